@@ -1222,7 +1222,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 3580 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2552 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1334,57 +1334,43 @@ pub struct Prepared<T> {
     pub h_ea1fb527ac: T,
     pub h_fa4f7316bd: T,
     pub k_0001217f95: T,
-    pub k_000a5770e8: T,
     pub k_0031340211: T,
     pub k_003afb2170: T,
     pub k_0079d09364: T,
-    pub k_008016d940: T,
-    pub k_00853a620f: T,
     pub k_0093e26183: T,
     pub k_009b0dbee7: T,
-    pub k_00a47f11bc: T,
     pub k_00b9e28b25: T,
     pub k_00c3eaa519: T,
-    pub k_00e02beb50: T,
-    pub k_0104190512: T,
     pub k_01124ebade: T,
-    pub k_011475adfa: T,
     pub k_0119d7fb5c: T,
     pub k_012399802a: T,
-    pub k_01369bc970: T,
     pub k_0138d88787: T,
     pub k_014158868d: T,
     pub k_014d36ef04: T,
     pub k_01526b1ea9: T,
     pub k_016798b22c: T,
-    pub k_016b9e5e65: T,
     pub k_018b48b5e4: T,
     pub k_018bb30058: T,
     pub k_019506f5f3: T,
-    pub k_01acc8185c: T,
     pub k_01bd64ede6: T,
     pub k_01befc25ab: T,
-    pub k_01c2dc4b0a: T,
     pub k_01ca2e3417: T,
+    pub k_01cf08d03e: T,
     pub k_01e2103f75: T,
     pub k_01e7e7a357: T,
     pub k_01efdf48fc: T,
-    pub k_0213a8f729: T,
-    pub k_0229b2c1a2: T,
+    pub k_020bc06f15: T,
     pub k_0246c8bfdc: T,
-    pub k_024a62f927: T,
     pub k_0281b4ae22: T,
     pub k_02b06be52a: T,
     pub k_02b5e04943: T,
     pub k_02f76daf28: T,
-    pub k_02fca53eb5: T,
     pub k_02fcdb0a6c: T,
     pub k_02fd1b0bcf: T,
-    pub k_0304e91af3: T,
     pub k_031e110afe: T,
     pub k_032574d636: T,
+    pub k_0328a0496b: T,
     pub k_0332652db6: T,
-    pub k_034577ff4f: T,
     pub k_036e94b562: T,
     pub k_03766e14fa: T,
     pub k_03cd25e58a: T,
@@ -1394,74 +1380,50 @@ pub struct Prepared<T> {
     pub k_04207aee37: T,
     pub k_042201fd17: T,
     pub k_042396a99b: T,
-    pub k_0427d6e8b9: T,
     pub k_042b3e0f96: T,
     pub k_042d401527: T,
-    pub k_0453150195: T,
     pub k_0469eaef1a: T,
-    pub k_0499af0c30: T,
-    pub k_04abeb9806: T,
+    pub k_04a2085ec1: T,
+    pub k_04b1b68eb6: T,
     pub k_04b95e139c: T,
     pub k_04c9dbc4f8: T,
     pub k_04cd4ee2ca: T,
-    pub k_04df84dcae: T,
-    pub k_04e6fb2102: T,
     pub k_0515e97079: T,
-    pub k_055198433f: T,
     pub k_055b52157c: T,
     pub k_05913856b7: T,
     pub k_05cadcdb26: T,
     pub k_05cd42325d: T,
-    pub k_05e662f2a0: T,
-    pub k_05f8574967: T,
     pub k_060fb1472e: T,
     pub k_0619431fe2: T,
-    pub k_062493b65e: T,
     pub k_064177cf7f: T,
     pub k_0643875ce0: T,
     pub k_0671962fb1: T,
-    pub k_067725b201: T,
     pub k_067814e86b: T,
-    pub k_068060828e: T,
-    pub k_06b75c8d51: T,
-    pub k_06bd50fe1a: T,
+    pub k_0690840660: T,
     pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
-    pub k_070a1b4249: T,
-    pub k_072a9bca83: T,
     pub k_072d47b885: T,
     pub k_073c9940a3: T,
-    pub k_074edd8426: T,
     pub k_0758dd5511: T,
     pub k_075def7bf7: T,
     pub k_077ba1169b: T,
     pub k_07820b1610: T,
-    pub k_078b5aebb8: T,
     pub k_07ac312844: T,
+    pub k_07b1b77198: T,
     pub k_07b579da4d: T,
+    pub k_07d11a4d0a: T,
     pub k_07d174c5fe: T,
-    pub k_0837cb1ab5: T,
-    pub k_0837cd1ab5: T,
     pub k_083ea53694: T,
-    pub k_08480f9827: T,
     pub k_086a69a91d: T,
     pub k_08874c6792: T,
-    pub k_0897ce687e: T,
     pub k_089ae762f3: T,
     pub k_08a740f0d2: T,
-    pub k_08ac4d694b: T,
-    pub k_08aff70f53: T,
-    pub k_08b4efcd32: T,
     pub k_08e8e62bed: T,
     pub k_08fe0f2c25: T,
-    pub k_090e33feaa: T,
     pub k_09152d7937: T,
     pub k_094431a28d: T,
-    pub k_097ef2c603: T,
-    pub k_09a1d26f07: T,
     pub k_09a3036fa0: T,
-    pub k_09ad63ce96: T,
     pub k_09be0c5172: T,
     pub k_09cd028d50: T,
     pub k_09e476b937: T,
@@ -1472,10 +1434,7 @@ pub struct Prepared<T> {
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
     pub k_0a60529c08: T,
-    pub k_0a6cdece52: T,
-    pub k_0a806ad2cb: T,
-    pub k_0a8aafd59f: T,
-    pub k_0a99b9477f: T,
+    pub k_0a7de0b539: T,
     pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
     pub k_0abc80bc1d: T,
@@ -1483,161 +1442,102 @@ pub struct Prepared<T> {
     pub k_0acbbc2bc8: T,
     pub k_0acd647afd: T,
     pub k_0ad4003a49: T,
-    pub k_0aebaf86b2: T,
     pub k_0af23a9044: T,
     pub k_0afdbed7c1: T,
-    pub k_0b0030fd16: T,
-    pub k_0b1130a750: T,
     pub k_0b43dfc9e8: T,
     pub k_0b4c5c472d: T,
+    pub k_0b60c32fd7: T,
     pub k_0b66761de4: T,
-    pub k_0b7cffb3cb: T,
     pub k_0b91a0351c: T,
     pub k_0b96b1707c: T,
-    pub k_0b9b4aca84: T,
     pub k_0ba478af22: T,
     pub k_0ba47c53e9: T,
-    pub k_0ba996493b: T,
-    pub k_0bad9ad503: T,
     pub k_0bb59720dd: T,
-    pub k_0bc377f994: T,
     pub k_0bc4d798ae: T,
-    pub k_0bd9ed8ac1: T,
     pub k_0be1c24820: T,
-    pub k_0c04be8406: T,
-    pub k_0c0cd1c566: T,
     pub k_0c1768a99f: T,
-    pub k_0c285652fa: T,
-    pub k_0c2bb981cf: T,
-    pub k_0c2e878624: T,
-    pub k_0c31340da3: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
     pub k_0c7d1c9df8: T,
     pub k_0c8f3d63a9: T,
     pub k_0cb0694f98: T,
-    pub k_0cb5237f93: T,
     pub k_0cbb1bbd23: T,
     pub k_0cca98a90d: T,
-    pub k_0ce4a43c23: T,
-    pub k_0cebcf674b: T,
     pub k_0d23013a7f: T,
     pub k_0d2941f3f3: T,
     pub k_0d5232f899: T,
-    pub k_0d5ab09993: T,
-    pub k_0d65228b8e: T,
-    pub k_0d6dc8f5af: T,
+    pub k_0d55b42b85: T,
     pub k_0d729a3932: T,
+    pub k_0d82ec0a77: T,
     pub k_0dae345f8a: T,
     pub k_0dae662e63: T,
-    pub k_0db11dacda: T,
     pub k_0dc4d5805f: T,
-    pub k_0dc96bacc0: T,
+    pub k_0e04c9d9a1: T,
     pub k_0e078d1b65: T,
-    pub k_0e078ff66c: T,
     pub k_0e0ce38c53: T,
-    pub k_0e176262c6: T,
-    pub k_0e1bcd7465: T,
     pub k_0e1d288d80: T,
     pub k_0e31f57948: T,
-    pub k_0e487a01de: T,
     pub k_0e4a5112f9: T,
     pub k_0e5bcb7d24: T,
-    pub k_0e68600524: T,
     pub k_0e6ee49384: T,
     pub k_0e7f318b94: T,
     pub k_0ea873ecdf: T,
     pub k_0eb6799831: T,
     pub k_0ed1232b40: T,
-    pub k_0eea52c54d: T,
     pub k_0eeeb0fa0e: T,
     pub k_0ef7244edf: T,
     pub k_0f088dee7d: T,
-    pub k_0f0adcae1b: T,
     pub k_0f41d60f53: T,
     pub k_0f5915228a: T,
     pub k_0f59167791: T,
     pub k_0f72141cd7: T,
     pub k_0f850ae6c5: T,
     pub k_0f8ce04dc8: T,
-    pub k_0fb8afac65: T,
-    pub k_0ff60e4db5: T,
+    pub k_0fb8bae9a7: T,
+    pub k_0fbdd476aa: T,
     pub k_101ad36c40: T,
     pub k_1034c58dd5: T,
     pub k_104447439d: T,
     pub k_1044d9d6de: T,
     pub k_106507cafd: T,
+    pub k_1073056260: T,
+    pub k_1073086260: T,
     pub k_108dc20fb9: T,
-    pub k_10924048f1: T,
     pub k_10abb81cc3: T,
     pub k_10abb91cc3: T,
-    pub k_10ac52637d: T,
     pub k_10b735d7b7: T,
-    pub k_10ed8d9ee5: T,
-    pub k_10ee706711: T,
+    pub k_10b8d7bf5b: T,
     pub k_10f622b5f7: T,
-    pub k_10f8a975bc: T,
-    pub k_110486b518: T,
     pub k_1123be06d2: T,
     pub k_11321f0c29: T,
-    pub k_1135816c5d: T,
-    pub k_115606cb78: T,
     pub k_115e62c7a4: T,
-    pub k_11c8185bea: T,
+    pub k_11a86bcf0f: T,
     pub k_11c8dfe53e: T,
-    pub k_11d88e0130: T,
-    pub k_11ef4f0fcd: T,
-    pub k_121f33a54c: T,
     pub k_1228aa2da2: T,
     pub k_123602a0cb: T,
-    pub k_123e81a9ca: T,
-    pub k_1251aedaa7: T,
-    pub k_127bdd714b: T,
-    pub k_127d1ee37d: T,
     pub k_128da0abbd: T,
-    pub k_12b8f2d8e1: T,
-    pub k_12c28288d1: T,
     pub k_12c61624c1: T,
     pub k_130e38aac8: T,
     pub k_1314cc3a49: T,
-    pub k_1328c3a28a: T,
-    pub k_135714255f: T,
-    pub k_135cd0a268: T,
-    pub k_1366e54344: T,
-    pub k_136f1aab99: T,
     pub k_1395f7c711: T,
     pub k_13a96022d8: T,
     pub k_13f86b6dd1: T,
     pub k_1401bf0fbd: T,
     pub k_141ad2e22c: T,
-    pub k_1421b599f7: T,
     pub k_1452830216: T,
-    pub k_1473e93476: T,
-    pub k_1473ea3476: T,
-    pub k_147db3958d: T,
-    pub k_149611478b: T,
-    pub k_14a36c2cf8: T,
-    pub k_14c9d67dea: T,
-    pub k_14d2a4d73c: T,
+    pub k_147b6fced2: T,
     pub k_14dfa484ea: T,
     pub k_14e54a2841: T,
     pub k_14fb8a7be3: T,
     pub k_152656c4a9: T,
     pub k_1534a57df9: T,
     pub k_1547eaab93: T,
-    pub k_155ad59adb: T,
-    pub k_15686d1c40: T,
     pub k_156de98df0: T,
     pub k_156f7f1d15: T,
     pub k_15877f2bcf: T,
-    pub k_159f9888bd: T,
     pub k_15b2e23b90: T,
-    pub k_15d128e63f: T,
     pub k_15fcaa0c13: T,
-    pub k_160da1c568: T,
     pub k_1618df8721: T,
-    pub k_16331241a3: T,
-    pub k_163a93cae2: T,
     pub k_16469fcddc: T,
     pub k_1647d56a60: T,
     pub k_1647fe64c5: T,
@@ -1645,15 +1545,11 @@ pub struct Prepared<T> {
     pub k_1683fd634f: T,
     pub k_168f9c996f: T,
     pub k_16dd6a2b44: T,
-    pub k_16f2446e36: T,
     pub k_16fc0ceeba: T,
-    pub k_1705d71d94: T,
     pub k_170b6638e8: T,
-    pub k_1712cfb11c: T,
-    pub k_1736e53fa6: T,
     pub k_1740882b8d: T,
     pub k_17498738e3: T,
-    pub k_174c6d5966: T,
+    pub k_175fc371df: T,
     pub k_176487c677: T,
     pub k_176f65469b: T,
     pub k_177a401326: T,
@@ -1661,16 +1557,12 @@ pub struct Prepared<T> {
     pub k_179c2cffa7: T,
     pub k_17a53aa18d: T,
     pub k_17bb40cdd6: T,
-    pub k_17ca8caaed: T,
     pub k_17dd4c9e7a: T,
-    pub k_17de880ebf: T,
     pub k_17fd5639f6: T,
     pub k_1848e5990d: T,
     pub k_1854b066f7: T,
     pub k_187a573050: T,
-    pub k_1885a5dc6b: T,
     pub k_189d5ee541: T,
-    pub k_18b4bf26e9: T,
     pub k_18c9141f96: T,
     pub k_18d5e870bb: T,
     pub k_18f17f6caf: T,
@@ -1678,121 +1570,84 @@ pub struct Prepared<T> {
     pub k_191d0de7be: T,
     pub k_191d2c4f8f: T,
     pub k_192be39d80: T,
-    pub k_193c6c0aae: T,
     pub k_197ad12e94: T,
     pub k_197ad42e94: T,
     pub k_197ad52e94: T,
-    pub k_1982239f1b: T,
+    pub k_198087e81e: T,
     pub k_198266bbb6: T,
-    pub k_19943fc9a4: T,
-    pub k_19a485a980: T,
-    pub k_19c6a83237: T,
-    pub k_19e32eecff: T,
     pub k_19ec1b4775: T,
     pub k_1a11c58872: T,
     pub k_1a25b0dca8: T,
     pub k_1a46b5fa44: T,
-    pub k_1a73bfd9b5: T,
     pub k_1a760c6ac0: T,
     pub k_1a798b7c2f: T,
     pub k_1a7b0a5e47: T,
-    pub k_1a7fd207e3: T,
     pub k_1a9545cd71: T,
-    pub k_1abe1d42f9: T,
-    pub k_1ac5648f81: T,
-    pub k_1ace37baf9: T,
-    pub k_1ad55b3cc0: T,
+    pub k_1aeddc9509: T,
     pub k_1b04955661: T,
-    pub k_1b072af1c6: T,
     pub k_1b1b33d1fe: T,
     pub k_1b2045e2b4: T,
     pub k_1b208e1cf5: T,
     pub k_1b43fda181: T,
-    pub k_1b44adee88: T,
     pub k_1b513734f7: T,
     pub k_1b55cfdf50: T,
     pub k_1b63c97897: T,
     pub k_1b663adec7: T,
     pub k_1b7ba37eac: T,
     pub k_1b871d7cb2: T,
-    pub k_1bca617737: T,
     pub k_1bf6c900c3: T,
-    pub k_1c00f147e6: T,
-    pub k_1c016f6712: T,
     pub k_1c079e408f: T,
-    pub k_1c0987dfe1: T,
-    pub k_1c12009700: T,
     pub k_1c2b357206: T,
-    pub k_1c472fd7ee: T,
     pub k_1c4c250961: T,
-    pub k_1c576a5c15: T,
     pub k_1c65d41bb8: T,
-    pub k_1c774e8017: T,
+    pub k_1c7f589b8a: T,
     pub k_1c8302661b: T,
-    pub k_1c94812cae: T,
     pub k_1cc592ad53: T,
     pub k_1cd16dd442: T,
     pub k_1ceed36935: T,
+    pub k_1cf388bb76: T,
     pub k_1cfee43f5a: T,
+    pub k_1d31ec224a: T,
     pub k_1d37050fe9: T,
     pub k_1d45203cc9: T,
-    pub k_1d4a5960d5: T,
     pub k_1d61822fd5: T,
     pub k_1d668f8049: T,
     pub k_1d7b20fc4e: T,
     pub k_1d8a065dbb: T,
-    pub k_1d92f98eee: T,
     pub k_1da995942e: T,
-    pub k_1db96005c5: T,
     pub k_1dbd8f9866: T,
     pub k_1dccbf0a7c: T,
-    pub k_1de1d22419: T,
-    pub k_1de5bd8b0b: T,
-    pub k_1df281e642: T,
+    pub k_1ddfd4018b: T,
+    pub k_1ddfd9018b: T,
     pub k_1e1cc2b370: T,
     pub k_1e1fb840c6: T,
     pub k_1e5ac3ff51: T,
-    pub k_1e6ebef44b: T,
-    pub k_1e73e25408: T,
+    pub k_1ea935f60a: T,
     pub k_1eac6c5ffb: T,
-    pub k_1eb1e6876d: T,
     pub k_1ec225fe89: T,
-    pub k_1ec7c403ab: T,
     pub k_1ecd31284d: T,
     pub k_1eec231cb0: T,
-    pub k_1f1fd02fb2: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
     pub k_1f9557582e: T,
     pub k_1f9963daba: T,
     pub k_1fa5943a59: T,
-    pub k_1fea70c549: T,
-    pub k_1ff04cdaaf: T,
     pub k_1ff6e7271d: T,
-    pub k_1ff87a3f33: T,
     pub k_20067d51a3: T,
-    pub k_200d39ae8e: T,
     pub k_20166b1629: T,
-    pub k_201e8cd89e: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
     pub k_203dca3f36: T,
-    pub k_204d5db8af: T,
     pub k_205c3c0dd9: T,
     pub k_2071da28dd: T,
     pub k_208e968e1c: T,
-    pub k_20a269fa01: T,
     pub k_20a85fadc1: T,
-    pub k_20bfc7f04d: T,
-    pub k_20c1fa9d16: T,
     pub k_20c403b3b2: T,
     pub k_20c87dc7b0: T,
     pub k_20cbca2856: T,
+    pub k_20d8836c24: T,
     pub k_20e0fc7ec2: T,
     pub k_20e9d253e4: T,
-    pub k_20f0b6f274: T,
-    pub k_20f6ba19a7: T,
-    pub k_212345a6a1: T,
     pub k_2127b9493d: T,
     pub k_212810d38c: T,
     pub k_21285a9306: T,
@@ -1800,39 +1655,28 @@ pub struct Prepared<T> {
     pub k_21855c11cf: T,
     pub k_21b0873a93: T,
     pub k_21d705a9de: T,
-    pub k_21dc304b53: T,
     pub k_221dce3f17: T,
     pub k_2228341f83: T,
     pub k_2257cc4200: T,
-    pub k_226417518d: T,
-    pub k_226efd1311: T,
     pub k_22817822aa: T,
-    pub k_2298ff7f80: T,
+    pub k_229a3c6f9c: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
-    pub k_22e9afdf08: T,
+    pub k_22cefb49c7: T,
     pub k_230c0dedfb: T,
-    pub k_232451083e: T,
-    pub k_232eda08fc: T,
-    pub k_2344222a64: T,
     pub k_234b6bd582: T,
     pub k_236196e27b: T,
-    pub k_236b746289: T,
     pub k_2378abda8e: T,
-    pub k_237daefb90: T,
     pub k_2386d55861: T,
-    pub k_23fd8092f3: T,
+    pub k_23ba2cdee5: T,
     pub k_2400e3688c: T,
-    pub k_24028ba952: T,
     pub k_2405b708b6: T,
     pub k_242ec39273: T,
-    pub k_24313a45e1: T,
     pub k_24403416af: T,
     pub k_24471643fa: T,
     pub k_244e63b195: T,
     pub k_24533faa16: T,
     pub k_245cae540a: T,
-    pub k_245d21e11c: T,
     pub k_246a4ca02a: T,
     pub k_247f5a0d3c: T,
     pub k_248de62259: T,
@@ -1843,29 +1687,22 @@ pub struct Prepared<T> {
     pub k_24cd2f8863: T,
     pub k_24cf7db373: T,
     pub k_24d97125f0: T,
-    pub k_251b290039: T,
     pub k_252de7c9ec: T,
-    pub k_2532af80ff: T,
     pub k_253b819e62: T,
     pub k_25467f6d1a: T,
     pub k_25657544c6: T,
-    pub k_2571253cf7: T,
     pub k_25730ace03: T,
     pub k_257b2b676a: T,
     pub k_258b8cbd8e: T,
     pub k_258e676cc0: T,
-    pub k_2590d1619a: T,
     pub k_25a1170065: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25b61c9919: T,
     pub k_25bf8f66c3: T,
     pub k_25d60b5114: T,
-    pub k_25e37716e1: T,
     pub k_25fe795489: T,
     pub k_2601cf9c47: T,
     pub k_2615facf4c: T,
-    pub k_2617001176: T,
     pub k_2636980f5b: T,
     pub k_2648becfe8: T,
     pub k_266c69c55f: T,
@@ -1874,69 +1711,49 @@ pub struct Prepared<T> {
     pub k_2681c25019: T,
     pub k_26d6b91604: T,
     pub k_26e6419615: T,
-    pub k_26ea3cbb0a: T,
     pub k_2706a5d9d5: T,
-    pub k_272d16b82d: T,
-    pub k_273a793fef: T,
     pub k_27543dbab2: T,
     pub k_2762188b96: T,
     pub k_276b734b08: T,
     pub k_2770fdd59a: T,
     pub k_2782e972b6: T,
+    pub k_27a2a9953b: T,
     pub k_27de0d1d94: T,
-    pub k_280e72ed4a: T,
-    pub k_281b674a31: T,
     pub k_281e8c92b0: T,
     pub k_2827366d03: T,
     pub k_282e0b39c0: T,
-    pub k_282fbe0134: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
-    pub k_285b354373: T,
     pub k_287921ce6b: T,
     pub k_288221718e: T,
-    pub k_2886ff3e39: T,
-    pub k_28bd749b92: T,
     pub k_28c1ee58e8: T,
     pub k_28c64104d7: T,
-    pub k_28d1c9c1e5: T,
     pub k_28e4510dcc: T,
     pub k_28e4515da7: T,
     pub k_28ecc33d88: T,
-    pub k_2909121e50: T,
-    pub k_291bff0f33: T,
     pub k_291f46c3db: T,
-    pub k_2922d92990: T,
-    pub k_292ab858a9: T,
-    pub k_29424e5416: T,
     pub k_295259f580: T,
     pub k_2979127907: T,
     pub k_297f8f7b77: T,
-    pub k_2980211d2b: T,
     pub k_29a7cba1de: T,
     pub k_29ac9477e3: T,
     pub k_29ce2a2c19: T,
     pub k_29f489a25a: T,
-    pub k_29f5fb96e0: T,
     pub k_2a067f4584: T,
-    pub k_2a0a44eca5: T,
     pub k_2a15798637: T,
     pub k_2a29bdff00: T,
     pub k_2a35382565: T,
-    pub k_2a5ea8ac43: T,
-    pub k_2a6b32409e: T,
-    pub k_2a9289dd19: T,
     pub k_2a98b1d902: T,
     pub k_2aa146c7ab: T,
-    pub k_2abfe975a4: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
     pub k_2b0a19427e: T,
+    pub k_2b35814576: T,
     pub k_2b49cc5126: T,
     pub k_2b522624ea: T,
-    pub k_2b8d2b1ff1: T,
     pub k_2b99792f0c: T,
-    pub k_2c04eeaa0e: T,
+    pub k_2b9a4768b8: T,
+    pub k_2b9a4868b8: T,
     pub k_2c21800824: T,
     pub k_2c2fa20046: T,
     pub k_2c2fd5d7f6: T,
@@ -1944,14 +1761,12 @@ pub struct Prepared<T> {
     pub k_2c348dc2f5: T,
     pub k_2c8bbb9709: T,
     pub k_2c9c3c1f07: T,
+    pub k_2cab36dc72: T,
     pub k_2cd6034175: T,
-    pub k_2cd6cded43: T,
     pub k_2ce8f80da2: T,
     pub k_2d047bd1ab: T,
     pub k_2d100ab948: T,
     pub k_2d145b743e: T,
-    pub k_2d28a71e8f: T,
-    pub k_2d48ae1581: T,
     pub k_2d697dbcdb: T,
     pub k_2d6f60a655: T,
     pub k_2d8ae8e358: T,
@@ -1963,23 +1778,12 @@ pub struct Prepared<T> {
     pub k_2de57b5886: T,
     pub k_2de73cb8f7: T,
     pub k_2dea56de44: T,
-    pub k_2deab68b07: T,
-    pub k_2deab78b07: T,
-    pub k_2df6d97f54: T,
     pub k_2dfca4762c: T,
-    pub k_2e00777f41: T,
-    pub k_2e16a1c829: T,
-    pub k_2e48655646: T,
     pub k_2e5565ca02: T,
-    pub k_2e5acec263: T,
     pub k_2e5d269a94: T,
     pub k_2e6800a4e9: T,
-    pub k_2e6f224370: T,
-    pub k_2ea3c54029: T,
     pub k_2eab25b781: T,
-    pub k_2ecbd302b3: T,
     pub k_2ed91a8c2e: T,
-    pub k_2ee9182192: T,
     pub k_2ef96e753b: T,
     pub k_2f07675822: T,
     pub k_2f0e8c2593: T,
@@ -1987,331 +1791,224 @@ pub struct Prepared<T> {
     pub k_2f4baf2fbc: T,
     pub k_2f6719d591: T,
     pub k_2f93934ed3: T,
-    pub k_2fa94c8866: T,
     pub k_2fb5d2e862: T,
-    pub k_2fc1ade55b: T,
     pub k_2fd1175abc: T,
-    pub k_2fd18a8480: T,
     pub k_2fdaeb27f6: T,
     pub k_2fe2f26f18: T,
     pub k_2fe7452e23: T,
-    pub k_2ff4ecafa9: T,
     pub k_2ff61c6851: T,
     pub k_2ffb488680: T,
+    pub k_2ffeb32691: T,
     pub k_300b00f178: T,
     pub k_3011355546: T,
     pub k_301b983adb: T,
-    pub k_30342c9e33: T,
     pub k_303485b7c6: T,
-    pub k_304936735d: T,
     pub k_3065f10fc2: T,
     pub k_3072e0bdc7: T,
-    pub k_307a6171df: T,
     pub k_3086925491: T,
-    pub k_30ae664927: T,
     pub k_30c9774ace: T,
     pub k_30f43e4ff7: T,
     pub k_3104709fac: T,
     pub k_3108746d6f: T,
     pub k_3109c12297: T,
     pub k_310aea81bf: T,
-    pub k_311030cf4a: T,
     pub k_311df48e92: T,
     pub k_311ec84ebd: T,
     pub k_31310cd56c: T,
-    pub k_313228143f: T,
     pub k_3156deef06: T,
     pub k_3168c60e00: T,
     pub k_3179eb1cde: T,
     pub k_317f8167f8: T,
-    pub k_31820a39bc: T,
-    pub k_31a0cf241c: T,
+    pub k_3182f148ab: T,
     pub k_31cf2a0bf7: T,
     pub k_31d14b70d5: T,
     pub k_31d1fab143: T,
     pub k_32096d6830: T,
+    pub k_3210f9a07c: T,
     pub k_321791e959: T,
-    pub k_3228d4fa80: T,
     pub k_325b51a716: T,
-    pub k_3283cd9517: T,
     pub k_328873d9ea: T,
     pub k_3295345f6f: T,
-    pub k_32b0d959d2: T,
-    pub k_32c43d4b7b: T,
-    pub k_32dce3d406: T,
     pub k_32ef082101: T,
     pub k_32ffd1e760: T,
     pub k_3301932aee: T,
     pub k_33170b31b4: T,
     pub k_333bfd77eb: T,
     pub k_335092d937: T,
+    pub k_3369e10dc4: T,
     pub k_338363a0e4: T,
     pub k_33935512b5: T,
     pub k_33c535b19d: T,
     pub k_33d4085413: T,
     pub k_33e418de3d: T,
     pub k_33e586c05d: T,
-    pub k_33ea046ccc: T,
-    pub k_340227ea60: T,
-    pub k_341800e92b: T,
-    pub k_3418beaee7: T,
     pub k_342851c3e5: T,
-    pub k_3442d82aa0: T,
     pub k_345293bd40: T,
-    pub k_346b269aec: T,
+    pub k_34bd3299a1: T,
     pub k_34cfd84b41: T,
     pub k_34cfeafecf: T,
     pub k_34e88c375e: T,
-    pub k_3513a42bec: T,
     pub k_352556f231: T,
-    pub k_35350742e5: T,
     pub k_353ee226e2: T,
     pub k_354ce13413: T,
     pub k_3567d2770d: T,
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
     pub k_35cc8efed2: T,
-    pub k_35d40b09e1: T,
-    pub k_35e69d8045: T,
     pub k_35fcd6de62: T,
-    pub k_36095349be: T,
-    pub k_363ad7b98f: T,
-    pub k_36483f3020: T,
     pub k_36513f6dae: T,
-    pub k_365645b525: T,
-    pub k_365c29dd0e: T,
     pub k_367142f861: T,
     pub k_367a7f95d1: T,
-    pub k_367d4c323f: T,
-    pub k_36acbaa938: T,
     pub k_36ae57ddd6: T,
     pub k_36e12b62c3: T,
     pub k_3721f63818: T,
     pub k_373b11c34f: T,
     pub k_373bf017e7: T,
-    pub k_3757f3d1df: T,
     pub k_37615aa7e9: T,
     pub k_376d9bdc5d: T,
     pub k_377f32ee22: T,
     pub k_37b604a05a: T,
     pub k_37c3644146: T,
     pub k_37cea5a44c: T,
-    pub k_37eeb0ccc7: T,
     pub k_37f22363c6: T,
     pub k_3800c8334c: T,
     pub k_381d99ec97: T,
-    pub k_38274d5834: T,
     pub k_3827bae6a6: T,
     pub k_38393ce6e4: T,
     pub k_3847a33c15: T,
     pub k_384afccdcc: T,
     pub k_3854d33ced: T,
-    pub k_3871e4b7cc: T,
-    pub k_38884c6006: T,
-    pub k_38a1af1e2d: T,
-    pub k_38b298ef02: T,
-    pub k_38b7c55cf9: T,
+    pub k_38b70dd7b3: T,
     pub k_38c30b8667: T,
     pub k_38cafe6c1b: T,
     pub k_38cffcbbe8: T,
-    pub k_38d7955e3e: T,
     pub k_38e1b5868d: T,
+    pub k_38e91fbea6: T,
     pub k_39062fb8d2: T,
-    pub k_39098f191b: T,
-    pub k_39128bb670: T,
     pub k_393a274d10: T,
     pub k_394dd85d3d: T,
     pub k_394fd776df: T,
-    pub k_3964f1f895: T,
-    pub k_397ab21225: T,
     pub k_397eed9007: T,
     pub k_39a7d1077a: T,
-    pub k_39aa5af02e: T,
-    pub k_39ad670d6d: T,
     pub k_39bcd1256d: T,
     pub k_39d651c15d: T,
     pub k_39d71e8fdd: T,
-    pub k_39db567cda: T,
     pub k_3a07788130: T,
-    pub k_3a0809f59d: T,
-    pub k_3a085bc4f5: T,
     pub k_3a3e4b67f7: T,
-    pub k_3a5af673dd: T,
-    pub k_3a7ed6abf7: T,
     pub k_3aa7c2dcf5: T,
     pub k_3ac7595aa8: T,
     pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b216fd5a7: T,
-    pub k_3b2cbbe688: T,
-    pub k_3b2cbce688: T,
     pub k_3b4381714b: T,
     pub k_3b4524fd8c: T,
-    pub k_3b68c77099: T,
-    pub k_3b7728aa1d: T,
     pub k_3b80e6b52a: T,
     pub k_3b85f77184: T,
-    pub k_3b9f311e38: T,
-    pub k_3bb0b188c1: T,
-    pub k_3bb7aba5a9: T,
-    pub k_3bdd5e7c40: T,
-    pub k_3c0c70294c: T,
     pub k_3c13ea5d87: T,
     pub k_3c1ed722b8: T,
     pub k_3c2e64d13d: T,
+    pub k_3c3f26ea1a: T,
     pub k_3c569b00f5: T,
     pub k_3c64a2daac: T,
-    pub k_3c667d3422: T,
-    pub k_3c6ce8acd5: T,
-    pub k_3c87be4a47: T,
     pub k_3c9b07b279: T,
     pub k_3ca3d7ece4: T,
     pub k_3cb22d7420: T,
     pub k_3cf31f385f: T,
     pub k_3cf658c5b4: T,
-    pub k_3d0e57c09d: T,
-    pub k_3d34bc4c65: T,
+    pub k_3d3a0a3819: T,
     pub k_3d4957bba7: T,
-    pub k_3d525ba3b1: T,
     pub k_3d54088810: T,
     pub k_3d67095624: T,
-    pub k_3d67d6f0ed: T,
-    pub k_3d69fe317a: T,
-    pub k_3d8d04f017: T,
-    pub k_3d8e1ab230: T,
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
+    pub k_3e0144ca42: T,
     pub k_3e40e83c3c: T,
-    pub k_3e4776b8df: T,
     pub k_3e6b35f9b9: T,
     pub k_3e6f47530f: T,
-    pub k_3e8ca8aa81: T,
     pub k_3eb3f5db47: T,
-    pub k_3eb467cf7f: T,
     pub k_3ec62c74af: T,
-    pub k_3ee47c21f1: T,
     pub k_3ee77940b8: T,
+    pub k_3efd605296: T,
     pub k_3efe9684c4: T,
     pub k_3f26894f9b: T,
-    pub k_3f2c7045f6: T,
     pub k_3f4871eeb5: T,
     pub k_3f4a545736: T,
     pub k_3f5110bcc7: T,
     pub k_3f61178f32: T,
     pub k_3f69ef6251: T,
-    pub k_3f779c0954: T,
-    pub k_3f77b349c3: T,
     pub k_3f80f3bf70: T,
-    pub k_3f8e5dbec2: T,
     pub k_3f94159962: T,
     pub k_3f965c7e67: T,
     pub k_3f98526d0f: T,
+    pub k_3fa4fff5c7: T,
     pub k_3fa550258a: T,
     pub k_3fad17c8e0: T,
     pub k_3fc68cda2c: T,
     pub k_3fcde9c601: T,
-    pub k_3fe8367757: T,
-    pub k_3ffb1b67c3: T,
-    pub k_3ffb1c67c3: T,
-    pub k_3ffb2067c3: T,
     pub k_3ffcc0a028: T,
     pub k_4033756c56: T,
     pub k_40345842d4: T,
     pub k_4039faa73c: T,
     pub k_4045dc3152: T,
     pub k_407f7cccd1: T,
-    pub k_4084e373c0: T,
     pub k_409fc86ab3: T,
     pub k_40a02344ba: T,
     pub k_40b07b3341: T,
     pub k_40b188a14e: T,
     pub k_40b62a10f5: T,
-    pub k_40d433088c: T,
     pub k_40f57732a7: T,
     pub k_40f7abc80a: T,
     pub k_411ca0e708: T,
     pub k_414347c74c: T,
     pub k_41a4102f7c: T,
-    pub k_41a5188a2b: T,
     pub k_41c130b499: T,
     pub k_41c52847ce: T,
     pub k_41e03415c2: T,
     pub k_41e7511bc3: T,
     pub k_4207acf4a1: T,
+    pub k_42370a11ea: T,
     pub k_424629a60d: T,
     pub k_424b439936: T,
     pub k_427f3eb95d: T,
     pub k_4283d603a8: T,
-    pub k_42843eac0c: T,
     pub k_4292b6df1d: T,
-    pub k_4294197ef3: T,
-    pub k_429717eb86: T,
     pub k_429cd43963: T,
-    pub k_42a4e0eb49: T,
     pub k_42bfc7392a: T,
     pub k_42e18926ea: T,
-    pub k_42f5504b8e: T,
+    pub k_42e7f4134a: T,
     pub k_42fc97457d: T,
-    pub k_42ffb0e7e2: T,
-    pub k_432346373a: T,
-    pub k_4327f78db0: T,
     pub k_43321fccde: T,
     pub k_433a65891b: T,
-    pub k_433b81ae1c: T,
     pub k_434a523a53: T,
-    pub k_4356be0b8c: T,
     pub k_435e161d47: T,
     pub k_435fa33984: T,
     pub k_439d748e3f: T,
     pub k_43e70b22a2: T,
-    pub k_43fb61e0d5: T,
-    pub k_44050fa9c4: T,
     pub k_44260c6f0f: T,
-    pub k_4426aff7cc: T,
     pub k_443d86aa43: T,
     pub k_4454397892: T,
-    pub k_445c1aa08e: T,
-    pub k_4479da571f: T,
-    pub k_4486afbd9f: T,
     pub k_4492485cb5: T,
     pub k_44c2695c5e: T,
-    pub k_44c347a271: T,
     pub k_44c9d9c207: T,
     pub k_44d5e8485d: T,
     pub k_44e70c5f1e: T,
     pub k_44eae0ced0: T,
-    pub k_44f5669dac: T,
-    pub k_44f5679dac: T,
     pub k_4515da23f9: T,
     pub k_4523ec5c57: T,
-    pub k_453904fbaa: T,
-    pub k_45417d2cdb: T,
     pub k_45727d0b56: T,
-    pub k_45881d7f0c: T,
     pub k_458a9c91cf: T,
     pub k_45bd812ce8: T,
-    pub k_45c3cc53d2: T,
     pub k_45f959c8e4: T,
-    pub k_45f95f22ed: T,
-    pub k_460472366a: T,
     pub k_460ae064cb: T,
     pub k_46184237b4: T,
-    pub k_4619ba1fe5: T,
-    pub k_461f886300: T,
-    pub k_46375b721a: T,
     pub k_464579eff9: T,
-    pub k_46462928eb: T,
-    pub k_464cea289b: T,
     pub k_4656094809: T,
     pub k_46563d45d2: T,
     pub k_465d66f506: T,
     pub k_4668b5b006: T,
     pub k_466c647793: T,
     pub k_467feecfd8: T,
-    pub k_4699c67bf7: T,
-    pub k_469b233152: T,
     pub k_46b73df583: T,
-    pub k_46c2e47bdd: T,
     pub k_47123b2c6b: T,
     pub k_471b4c51b1: T,
     pub k_473e11b980: T,
@@ -2320,222 +2017,150 @@ pub struct Prepared<T> {
     pub k_4762ea9c10: T,
     pub k_477ec8959b: T,
     pub k_478246c198: T,
+    pub k_4782ab45f3: T,
+    pub k_478de96f10: T,
+    pub k_478ded6f10: T,
     pub k_478e98c1f5: T,
+    pub k_47a4f5df12: T,
     pub k_47af86b280: T,
     pub k_47b2fc0fdc: T,
     pub k_47b4ad61c9: T,
     pub k_47c0e59a03: T,
-    pub k_47d350b966: T,
-    pub k_47d353b966: T,
-    pub k_47f95db746: T,
-    pub k_4802f55bb1: T,
-    pub k_480404fe93: T,
+    pub k_47d82a021b: T,
     pub k_48100f229b: T,
-    pub k_483f0e54cd: T,
+    pub k_48196fe72d: T,
     pub k_486d495496: T,
-    pub k_48788bf282: T,
-    pub k_489a21c0c9: T,
+    pub k_48af9e3c1a: T,
+    pub k_48ba2ac238: T,
     pub k_48cb0f1520: T,
     pub k_48d00ece21: T,
     pub k_48d8c05fd4: T,
     pub k_48defa50f4: T,
-    pub k_49199d0a28: T,
-    pub k_49569f64b7: T,
-    pub k_49601205dd: T,
+    pub k_4976ddc058: T,
     pub k_497f65f443: T,
     pub k_49909a7cf3: T,
-    pub k_49bc21c02e: T,
     pub k_49c630c613: T,
     pub k_49c77dc17b: T,
     pub k_49d3ddb279: T,
     pub k_49de5d4f1d: T,
     pub k_49e3e37bbb: T,
     pub k_49eb898936: T,
-    pub k_49ff77441a: T,
     pub k_4a116597d2: T,
     pub k_4a1aa3e721: T,
-    pub k_4a3143922b: T,
-    pub k_4a34cf5222: T,
     pub k_4a3f791952: T,
-    pub k_4a5564e539: T,
-    pub k_4a64c0f742: T,
     pub k_4a8a767468: T,
     pub k_4a8fdabe75: T,
     pub k_4aaf1adb57: T,
-    pub k_4ab7750558: T,
     pub k_4acf128588: T,
+    pub k_4ad82cd7c1: T,
     pub k_4ae22b122e: T,
-    pub k_4aea3e4532: T,
     pub k_4af4e40c17: T,
     pub k_4b0299fdc8: T,
-    pub k_4b14f60cff: T,
     pub k_4b265cde88: T,
     pub k_4b3a833b7e: T,
-    pub k_4b46d0dd81: T,
-    pub k_4b5347e2d7: T,
-    pub k_4b5f7ded5e: T,
     pub k_4b64f82da2: T,
-    pub k_4b92ac957b: T,
-    pub k_4ba4253801: T,
     pub k_4ba71e826e: T,
-    pub k_4bc29dd165: T,
-    pub k_4bc9ff971a: T,
-    pub k_4bca00971a: T,
-    pub k_4bca01971a: T,
-    pub k_4bea3941ae: T,
     pub k_4bf58b11c6: T,
     pub k_4bf8d21d4b: T,
     pub k_4c054acfe5: T,
-    pub k_4c084c874b: T,
-    pub k_4c0ac8f23d: T,
-    pub k_4c1561abb6: T,
     pub k_4c1bc24387: T,
     pub k_4c28951c60: T,
-    pub k_4c44b5ba1b: T,
-    pub k_4c6631c1e6: T,
     pub k_4c9694a5ad: T,
     pub k_4c97d2c451: T,
     pub k_4cada032b2: T,
     pub k_4d1201abe5: T,
-    pub k_4d166e845d: T,
-    pub k_4d1f2cec1c: T,
     pub k_4d20e63b5e: T,
-    pub k_4d21358866: T,
     pub k_4d6f68c0ee: T,
     pub k_4d785ffa3d: T,
     pub k_4d820c1bc4: T,
-    pub k_4d954b96ae: T,
     pub k_4d9e2dafb2: T,
     pub k_4dbcea7815: T,
+    pub k_4dcb38ed42: T,
     pub k_4ddf1ae89f: T,
     pub k_4de291d698: T,
     pub k_4de8914623: T,
     pub k_4df8850817: T,
-    pub k_4e05ae890a: T,
-    pub k_4e1779ab5a: T,
-    pub k_4e177aab5a: T,
-    pub k_4e31438f53: T,
-    pub k_4e5707c7fc: T,
-    pub k_4e634a6198: T,
+    pub k_4e5135c362: T,
     pub k_4e640d2c65: T,
     pub k_4e65cb7754: T,
     pub k_4e68d024fa: T,
     pub k_4e6d411c5f: T,
     pub k_4e8f70650e: T,
-    pub k_4eafa9be28: T,
     pub k_4efab51984: T,
     pub k_4f0c28a342: T,
     pub k_4f0e56b11e: T,
-    pub k_4f1f100884: T,
-    pub k_4f252f3cfb: T,
     pub k_4f2987fdce: T,
     pub k_4f66cb3f0f: T,
-    pub k_4f8fcc6b6a: T,
     pub k_4f9105feed: T,
-    pub k_4facc9133b: T,
     pub k_4fd42237cd: T,
-    pub k_4fda0470d8: T,
+    pub k_4fd9b1d396: T,
     pub k_4fdfa63525: T,
     pub k_4fe16f2452: T,
     pub k_4fe807ef29: T,
     pub k_4ff50e546e: T,
-    pub k_5013be9e1d: T,
     pub k_5018c2b786: T,
-    pub k_50392fc5b9: T,
     pub k_503bededa0: T,
     pub k_50438f6b93: T,
     pub k_505158e3a5: T,
     pub k_506dff9f0b: T,
     pub k_507b55e425: T,
-    pub k_5087d8fe15: T,
     pub k_5087d99304: T,
     pub k_509d12b5ad: T,
     pub k_509fe43b4c: T,
-    pub k_50a5ad844c: T,
     pub k_50ba26d042: T,
     pub k_50ba404e47: T,
     pub k_50da15e03f: T,
     pub k_50e14abf2c: T,
-    pub k_50f219b4d2: T,
     pub k_50fb7fecbe: T,
-    pub k_512519e65d: T,
-    pub k_516252395d: T,
+    pub k_511baf5d4e: T,
     pub k_5165a340c0: T,
-    pub k_516c327e3b: T,
     pub k_516e7219e6: T,
-    pub k_5170911b41: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_519085ed2d: T,
     pub k_5195d895df: T,
     pub k_5196e438d5: T,
-    pub k_519c7ee26d: T,
     pub k_51c4b67871: T,
     pub k_51dbe084cf: T,
-    pub k_51f9d5c017: T,
-    pub k_52011e3a56: T,
     pub k_523f28b386: T,
     pub k_524c80b062: T,
     pub k_525d7b9193: T,
     pub k_526b00e74d: T,
     pub k_526d323c86: T,
     pub k_5284521792: T,
+    pub k_528aa495ed: T,
     pub k_52a0a1a327: T,
     pub k_52a28a38e7: T,
-    pub k_52ae7e18e0: T,
-    pub k_52b0e4e5ba: T,
     pub k_52e6088eb6: T,
-    pub k_52fb520f41: T,
     pub k_52fb929007: T,
-    pub k_52ffb2f79a: T,
     pub k_531c9a25e2: T,
     pub k_5335fbcc55: T,
-    pub k_533afaf83e: T,
-    pub k_535c014628: T,
     pub k_5360079a0f: T,
     pub k_536f8f57fd: T,
-    pub k_539cdcd9d4: T,
-    pub k_53c745c02e: T,
     pub k_53cfebd969: T,
     pub k_53f641a872: T,
     pub k_540f4e2316: T,
     pub k_541e2f3db7: T,
-    pub k_543a73ca83: T,
-    pub k_543c506ac2: T,
-    pub k_5445f546b7: T,
     pub k_5465925c34: T,
-    pub k_54792ba3ff: T,
     pub k_54a1c2c183: T,
-    pub k_54acbda35c: T,
-    pub k_54c416a514: T,
     pub k_54cb78da2b: T,
-    pub k_54d2eedc2e: T,
     pub k_54f4ec55b5: T,
     pub k_54f4f27ad9: T,
     pub k_54fc88e9c2: T,
     pub k_55072f0f1f: T,
-    pub k_55388bf810: T,
     pub k_553b000085: T,
     pub k_5541a13a35: T,
-    pub k_5575149348: T,
-    pub k_557ac25e38: T,
     pub k_559d4b64ec: T,
     pub k_55a07c7d22: T,
     pub k_55b5e37f46: T,
     pub k_55e28d6469: T,
-    pub k_55e2c4a321: T,
     pub k_55e49cc4f5: T,
-    pub k_55fac160f3: T,
     pub k_5609761ecf: T,
     pub k_560fb8edd5: T,
     pub k_5610ca20cf: T,
-    pub k_561c3c3808: T,
-    pub k_561c9781a5: T,
     pub k_5621d401c8: T,
     pub k_56377a5756: T,
-    pub k_5657e1a1f7: T,
     pub k_568521cb03: T,
-    pub k_568e6f2efa: T,
     pub k_56a073b45b: T,
     pub k_56a8e4d753: T,
     pub k_56a912592a: T,
@@ -2549,52 +2174,30 @@ pub struct Prepared<T> {
     pub k_573ae89c37: T,
     pub k_573c17eaa5: T,
     pub k_5749571012: T,
-    pub k_576426ec6a: T,
+    pub k_578881f8ef: T,
     pub k_5789dad491: T,
     pub k_578a167788: T,
     pub k_57a846d61c: T,
-    pub k_57abce358a: T,
-    pub k_57b7d094c0: T,
     pub k_57b98c47b4: T,
     pub k_57bc31943a: T,
-    pub k_57bea0ee12: T,
-    pub k_57d0cc461c: T,
-    pub k_57df4af871: T,
     pub k_57ee5b4902: T,
-    pub k_57f8bcc7fc: T,
-    pub k_57fcdd75ed: T,
     pub k_580b664eb2: T,
     pub k_581bc6dd7c: T,
-    pub k_582d5ee167: T,
-    pub k_58408650f9: T,
-    pub k_58408950f9: T,
     pub k_586c595677: T,
     pub k_5871a61b0a: T,
-    pub k_58b23dbfba: T,
     pub k_58bf854d3f: T,
     pub k_58e57952b9: T,
     pub k_58f6cd983d: T,
-    pub k_58f8ed3981: T,
-    pub k_590d8eba6d: T,
     pub k_593f8bd7a0: T,
     pub k_5944f62e9a: T,
     pub k_5947e29709: T,
-    pub k_5959e492e8: T,
-    pub k_595bd93330: T,
-    pub k_596b69268b: T,
-    pub k_597bee699d: T,
-    pub k_598210577d: T,
     pub k_5986c834a8: T,
     pub k_599eef1dfa: T,
     pub k_59a33a9ed5: T,
     pub k_59b0f874a2: T,
     pub k_59b71d5810: T,
-    pub k_59c35241e3: T,
-    pub k_59c55e3cef: T,
-    pub k_59d891f358: T,
     pub k_59db99eb12: T,
     pub k_59de097297: T,
-    pub k_59e745fcab: T,
     pub k_5a02e1aeb9: T,
     pub k_5a449d7d1f: T,
     pub k_5a4caae0f8: T,
@@ -2604,8 +2207,8 @@ pub struct Prepared<T> {
     pub k_5a9f22e889: T,
     pub k_5aa3b66193: T,
     pub k_5aaa235a6a: T,
-    pub k_5aad9770c0: T,
     pub k_5abedf8bb5: T,
+    pub k_5ac3478d21: T,
     pub k_5aced63166: T,
     pub k_5ad0851f36: T,
     pub k_5ad4f4f828: T,
@@ -2614,44 +2217,33 @@ pub struct Prepared<T> {
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
     pub k_5b2b4a2459: T,
-    pub k_5b40fef686: T,
     pub k_5b7033e9c1: T,
     pub k_5b7514138e: T,
     pub k_5ba5f85d62: T,
     pub k_5bb900b8e7: T,
-    pub k_5bc31d5f38: T,
-    pub k_5bdb77614b: T,
     pub k_5bf4a93164: T,
-    pub k_5bf7cc472f: T,
     pub k_5c1d049a08: T,
     pub k_5c1fe9d7b9: T,
     pub k_5c2ef72356: T,
     pub k_5c6da56916: T,
     pub k_5c6e908e46: T,
     pub k_5c70fb9e19: T,
-    pub k_5c722cf2f0: T,
     pub k_5c94d53b5c: T,
     pub k_5c9587c8d5: T,
     pub k_5c99f8e99a: T,
-    pub k_5c9feb5103: T,
-    pub k_5ca88d380a: T,
-    pub k_5cd0b9f1d1: T,
-    pub k_5cd353d54a: T,
     pub k_5cd3f6998c: T,
     pub k_5ce2144050: T,
     pub k_5cfdf08b22: T,
     pub k_5d037d8a01: T,
+    pub k_5d15d35e5d: T,
     pub k_5d4218d49e: T,
-    pub k_5d563d6809: T,
-    pub k_5d69475000: T,
     pub k_5d88b2f4d1: T,
-    pub k_5d98fa8008: T,
+    pub k_5d8b440cb0: T,
     pub k_5dad2a38bd: T,
     pub k_5db01787ca: T,
+    pub k_5dbce7aabe: T,
     pub k_5dc47a1de8: T,
-    pub k_5deb33ad9f: T,
     pub k_5df8b39cd6: T,
-    pub k_5dfd85ef1f: T,
     pub k_5e0809310e: T,
     pub k_5e27398f0c: T,
     pub k_5e371d83cb: T,
@@ -2659,83 +2251,58 @@ pub struct Prepared<T> {
     pub k_5e3ed968c1: T,
     pub k_5e420da489: T,
     pub k_5e494278c4: T,
-    pub k_5e49f054e5: T,
     pub k_5e61424071: T,
+    pub k_5e6793c027: T,
     pub k_5e6c5f9969: T,
-    pub k_5e786ca279: T,
     pub k_5e839e3968: T,
     pub k_5ea6c6431f: T,
     pub k_5eb406f304: T,
     pub k_5ec62adab2: T,
-    pub k_5ed9e96c6a: T,
     pub k_5eda46bcc9: T,
+    pub k_5edb9919a3: T,
+    pub k_5edb9a19a3: T,
     pub k_5edc44c057: T,
     pub k_5ee903d891: T,
     pub k_5ef280ec5c: T,
     pub k_5f10983ba7: T,
     pub k_5f151f6df7: T,
     pub k_5f3f273923: T,
-    pub k_5f3fa83dc7: T,
     pub k_5f4aa876e5: T,
     pub k_5f4aad76e5: T,
     pub k_5f5a36e047: T,
     pub k_5f62dcb6f2: T,
-    pub k_5f918ce0d9: T,
     pub k_5face2a4f8: T,
-    pub k_5fadc1b64a: T,
-    pub k_5fb584d210: T,
     pub k_5fc9b2e5f8: T,
     pub k_5fe5a5d2c5: T,
     pub k_5fe8d57a5c: T,
-    pub k_5ff5010676: T,
     pub k_600e8066f2: T,
     pub k_6019f137b4: T,
-    pub k_601ebb3668: T,
-    pub k_6046079a70: T,
-    pub k_60579cdfc3: T,
     pub k_605a024b69: T,
-    pub k_605e734ceb: T,
-    pub k_606124cde2: T,
-    pub k_6062d66a3c: T,
     pub k_607aa382c6: T,
     pub k_607f0ed573: T,
-    pub k_609d520237: T,
-    pub k_60ca25c97b: T,
     pub k_60cc040079: T,
     pub k_60d88e9103: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
-    pub k_6111e3ffb7: T,
     pub k_6125eb7acb: T,
     pub k_61577a5b32: T,
     pub k_615ea1d7b9: T,
     pub k_61767d7a8e: T,
     pub k_618d5f65de: T,
-    pub k_619e9e9a69: T,
-    pub k_61a3279899: T,
     pub k_61a493fb90: T,
     pub k_61b0b2bddb: T,
     pub k_61b9e20259: T,
     pub k_61bcde3ec9: T,
-    pub k_61d4508cb6: T,
     pub k_61d9236e33: T,
     pub k_61fd5f992a: T,
-    pub k_620bc77618: T,
     pub k_6222e556cd: T,
-    pub k_6229212235: T,
     pub k_6236d7cd82: T,
-    pub k_624e0528e4: T,
-    pub k_626f37e3f1: T,
     pub k_627118de26: T,
     pub k_62b0f44542: T,
-    pub k_62b6f62cb7: T,
     pub k_62b810df3b: T,
-    pub k_62bcd8526d: T,
     pub k_630978c357: T,
-    pub k_631e5a0302: T,
     pub k_6332084d84: T,
     pub k_634f7bfe52: T,
-    pub k_63595f973e: T,
     pub k_6359b5e42d: T,
     pub k_6359dcd9f7: T,
     pub k_635fb564ea: T,
@@ -2748,22 +2315,18 @@ pub struct Prepared<T> {
     pub k_63e3b4a934: T,
     pub k_63fe9d5bd5: T,
     pub k_6408aab5d7: T,
+    pub k_640f000ed1: T,
     pub k_6410d6287c: T,
     pub k_642dfdb827: T,
     pub k_644eefd345: T,
-    pub k_6464b7ac62: T,
     pub k_647f48c981: T,
     pub k_6484d9da93: T,
-    pub k_6485390b32: T,
-    pub k_6487e25d7f: T,
-    pub k_64d66b9fc0: T,
     pub k_64ded50da2: T,
     pub k_64df5e7750: T,
-    pub k_64e9a1a637: T,
+    pub k_64e9f81d02: T,
     pub k_64f241da3f: T,
     pub k_64f5620c71: T,
     pub k_6500d5fe31: T,
-    pub k_65121fd097: T,
     pub k_6538240756: T,
     pub k_653b67872b: T,
     pub k_6561b33afe: T,
@@ -2774,10 +2337,8 @@ pub struct Prepared<T> {
     pub k_65c4f6d41c: T,
     pub k_65ded5c295: T,
     pub k_65e32286cb: T,
-    pub k_65e71a9c8a: T,
-    pub k_65e8a4fb00: T,
     pub k_65ecd791a5: T,
-    pub k_662510e463: T,
+    pub k_65f081685d: T,
     pub k_667075d14a: T,
     pub k_667c14d4ed: T,
     pub k_6692305b71: T,
@@ -2792,261 +2353,179 @@ pub struct Prepared<T> {
     pub k_67e7aff4a3: T,
     pub k_67f33b0ee0: T,
     pub k_680a1d978c: T,
-    pub k_680f3bfda5: T,
-    pub k_6816bb7277: T,
-    pub k_68779f688d: T,
     pub k_687c0d5f28: T,
     pub k_68a920953f: T,
-    pub k_68d2d690b8: T,
     pub k_68d2e46c62: T,
     pub k_68d791505e: T,
     pub k_68d9781e25: T,
     pub k_68f37a5945: T,
-    pub k_6907544243: T,
-    pub k_6920e87eea: T,
-    pub k_6928cd78f8: T,
-    pub k_6928ce78f8: T,
-    pub k_6928cf78f8: T,
+    pub k_694a6cd3f2: T,
     pub k_69632379f0: T,
-    pub k_69802e6932: T,
     pub k_69a2528aa3: T,
-    pub k_69a9c91b79: T,
     pub k_69abbc3f59: T,
-    pub k_69b95be9ee: T,
-    pub k_69c7cca35b: T,
     pub k_69d5b6e24c: T,
-    pub k_6a0687523b: T,
     pub k_6a1c773ace: T,
     pub k_6a21807dae: T,
     pub k_6a3590282c: T,
-    pub k_6a47173099: T,
     pub k_6a4e85ca67: T,
-    pub k_6a57596339: T,
     pub k_6a643bfc9a: T,
     pub k_6a8018103f: T,
     pub k_6a83480a2c: T,
-    pub k_6a9ac1bd05: T,
     pub k_6aa2f0c7be: T,
+    pub k_6aaaf8ed65: T,
     pub k_6ab75638b6: T,
     pub k_6ac5a82667: T,
     pub k_6ad0795d57: T,
     pub k_6ad68f5eb8: T,
-    pub k_6ae2317386: T,
     pub k_6af43748ed: T,
     pub k_6b09323496: T,
     pub k_6b0ca11054: T,
     pub k_6b15247ccd: T,
-    pub k_6b2c699b36: T,
+    pub k_6b212021e9: T,
     pub k_6b2ee8166a: T,
-    pub k_6b3b72027e: T,
+    pub k_6b6a4ea9b8: T,
     pub k_6b7e7b0bb8: T,
     pub k_6b7f4d0cc4: T,
-    pub k_6b8e883be2: T,
     pub k_6ba7bc50c3: T,
     pub k_6bbc4e2abe: T,
     pub k_6bc254ab69: T,
-    pub k_6bcef97916: T,
     pub k_6be51060c5: T,
     pub k_6be7b2b83d: T,
     pub k_6c077b3966: T,
     pub k_6c2d8b1231: T,
-    pub k_6c572c9ee1: T,
-    pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
     pub k_6c9b764687: T,
     pub k_6ca2028287: T,
-    pub k_6cbe265d16: T,
+    pub k_6ca4fbd101: T,
     pub k_6ce153a1e9: T,
     pub k_6d0e4415d2: T,
-    pub k_6d26b78d5d: T,
     pub k_6d3923a2bf: T,
     pub k_6d4e7e9ac4: T,
-    pub k_6d70af6b53: T,
-    pub k_6daa50e79f: T,
-    pub k_6ddebf3cbb: T,
+    pub k_6dca21de07: T,
     pub k_6def568ae8: T,
     pub k_6e1e9dea01: T,
     pub k_6e20c9869a: T,
     pub k_6e225b4164: T,
-    pub k_6e3664d249: T,
     pub k_6e3fb7af77: T,
-    pub k_6e4fd6113a: T,
-    pub k_6e54a30748: T,
-    pub k_6e5fc4b3e6: T,
     pub k_6e6828019d: T,
     pub k_6e71031402: T,
-    pub k_6e841f44c3: T,
-    pub k_6e8f9d9778: T,
     pub k_6ebba0ac7b: T,
     pub k_6ec1c4f1cf: T,
-    pub k_6ecfcdda0b: T,
     pub k_6eddeeabea: T,
     pub k_6ee306d53b: T,
-    pub k_6ef59439ee: T,
-    pub k_6f53a62186: T,
-    pub k_6f5b9a7b19: T,
     pub k_6f7828f9dd: T,
     pub k_6f81081fee: T,
-    pub k_6f8754d93f: T,
     pub k_6f87592aa3: T,
     pub k_6f98aaf9d1: T,
-    pub k_6fa52f1382: T,
-    pub k_6faacbe846: T,
-    pub k_6fada60dcd: T,
     pub k_6fb2ec0688: T,
     pub k_6fd1506f38: T,
     pub k_6fe33664a1: T,
     pub k_70269c0525: T,
-    pub k_702d576713: T,
     pub k_7067fabc51: T,
-    pub k_707306f39b: T,
     pub k_7079c5ae71: T,
     pub k_709ff636ba: T,
     pub k_70ca689018: T,
     pub k_70e834d9f2: T,
-    pub k_710bf2bad9: T,
-    pub k_711295f7b2: T,
-    pub k_713283144b: T,
     pub k_714fb42166: T,
     pub k_7159bc1001: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
+    pub k_71be55d693: T,
     pub k_71d45ef691: T,
     pub k_71e3ebf4d0: T,
     pub k_71e4b9d7d1: T,
     pub k_71ff79909e: T,
-    pub k_7203111e60: T,
-    pub k_7216d05009: T,
     pub k_72187f35db: T,
     pub k_721bf864c8: T,
-    pub k_7227209183: T,
     pub k_72416760cf: T,
     pub k_72666b737e: T,
     pub k_7266749802: T,
     pub k_726768d36d: T,
     pub k_726ea85237: T,
-    pub k_7297c5502d: T,
     pub k_72b954ac0f: T,
     pub k_72dc2bc3d2: T,
     pub k_72ffd60707: T,
     pub k_731ba435d9: T,
     pub k_732b5cdb63: T,
     pub k_7331065556: T,
-    pub k_7351e95bc3: T,
+    pub k_733a98e6ed: T,
     pub k_7360160a0d: T,
-    pub k_7376af2e2f: T,
-    pub k_737cd481a3: T,
+    pub k_7391c5305d: T,
     pub k_73ac3a3f0d: T,
-    pub k_73b9f5f132: T,
-    pub k_73bd84d87f: T,
-    pub k_73bdac272c: T,
-    pub k_73d2298316: T,
     pub k_73ee1c6384: T,
-    pub k_73f2823405: T,
     pub k_73f35194a5: T,
-    pub k_73f8e51c83: T,
     pub k_7404a33aac: T,
-    pub k_742e5b409f: T,
     pub k_7449f1f90a: T,
     pub k_74534dbf53: T,
     pub k_745805888e: T,
     pub k_747b5c89d0: T,
     pub k_748434298a: T,
     pub k_7498149104: T,
-    pub k_749cc1a832: T,
-    pub k_74a049593e: T,
     pub k_74a7c8189b: T,
-    pub k_74b1228060: T,
     pub k_74c1c3d05e: T,
     pub k_74e3a13f33: T,
     pub k_74fcefdcaa: T,
     pub k_750b05e922: T,
     pub k_751566e7dc: T,
-    pub k_75284b4691: T,
-    pub k_7552e00316: T,
+    pub k_7521079241: T,
     pub k_759dba48a6: T,
-    pub k_759f971cd1: T,
-    pub k_75b76377d4: T,
-    pub k_75d8fb8144: T,
     pub k_75db391e0c: T,
-    pub k_7623f2db45: T,
-    pub k_762d69c6ff: T,
-    pub k_764194d5d9: T,
     pub k_764333ede3: T,
-    pub k_766145733a: T,
     pub k_767915b0ae: T,
-    pub k_76a9eb6cdc: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
-    pub k_76dafb8983: T,
-    pub k_76dda7862a: T,
-    pub k_770abda792: T,
     pub k_772d1b3505: T,
     pub k_772e8c33d8: T,
     pub k_773e5bc809: T,
     pub k_7750942d90: T,
-    pub k_7757b72c32: T,
     pub k_7778f1c899: T,
     pub k_779b6e5cf6: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_78077b068b: T,
+    pub k_782b325228: T,
     pub k_7863415849: T,
     pub k_786ed17f43: T,
     pub k_787970cf25: T,
     pub k_7888118dcf: T,
     pub k_788c5cc8d6: T,
-    pub k_78918f084d: T,
     pub k_78958a1921: T,
     pub k_78a1e4d090: T,
-    pub k_78b92df512: T,
-    pub k_78bf3289ca: T,
     pub k_78c3739726: T,
     pub k_78e7aa73e9: T,
     pub k_78ebe5f08b: T,
     pub k_78fe3c8087: T,
-    pub k_791892bf3c: T,
     pub k_791a736130: T,
     pub k_7927fb59a3: T,
-    pub k_7931536842: T,
-    pub k_794cf7ae75: T,
-    pub k_7954ff1851: T,
-    pub k_7988caf5b8: T,
-    pub k_79bd43a525: T,
+    pub k_793939ff90: T,
     pub k_79cd2a82d4: T,
-    pub k_79e3772375: T,
     pub k_7a08ffab7e: T,
     pub k_7a137d0f3c: T,
     pub k_7a4bf32277: T,
     pub k_7a71c0846a: T,
-    pub k_7a8372ef1e: T,
+    pub k_7a814aa5c2: T,
     pub k_7a8e451b3b: T,
     pub k_7a9bb090ae: T,
     pub k_7aa18eb07e: T,
     pub k_7ac5cbd888: T,
     pub k_7ac60e89be: T,
-    pub k_7b13976e12: T,
     pub k_7b22dced88: T,
-    pub k_7b2cdd2303: T,
     pub k_7b2d435807: T,
     pub k_7b3596f347: T,
     pub k_7b4f580094: T,
     pub k_7b65f2991e: T,
-    pub k_7b84594842: T,
     pub k_7b8ef57007: T,
     pub k_7ba34b3fb8: T,
-    pub k_7bc8eb2d02: T,
+    pub k_7bcaf4a5b6: T,
     pub k_7bda620f42: T,
     pub k_7bdfddf2d0: T,
     pub k_7c01ce2aaf: T,
     pub k_7c23053842: T,
-    pub k_7c2e5f6f5b: T,
     pub k_7c333c98a0: T,
     pub k_7c59cdd578: T,
     pub k_7c666e6e49: T,
-    pub k_7c74e76b9e: T,
     pub k_7c98db6640: T,
     pub k_7ca5272080: T,
     pub k_7cc04b326d: T,
@@ -3055,48 +2534,36 @@ pub struct Prepared<T> {
     pub k_7cd12270d0: T,
     pub k_7ce019cc84: T,
     pub k_7ce1fcf43b: T,
-    pub k_7cebe6ca37: T,
     pub k_7cf01879d1: T,
-    pub k_7d40343356: T,
     pub k_7d49ff96b3: T,
     pub k_7d4b2a84ea: T,
     pub k_7d59ccbdee: T,
     pub k_7d5f37385d: T,
-    pub k_7d66cd9260: T,
-    pub k_7d69db90bf: T,
     pub k_7d7867c3f4: T,
     pub k_7dd39a937b: T,
     pub k_7df59c1f07: T,
+    pub k_7df7b231a0: T,
     pub k_7dfcc0840c: T,
+    pub k_7e0002115f: T,
     pub k_7e2f7e84ef: T,
-    pub k_7e4c37e372: T,
     pub k_7e5d84b98d: T,
-    pub k_7e8a24ac59: T,
     pub k_7e8c8f75ce: T,
     pub k_7e9bc78aac: T,
     pub k_7eb24103aa: T,
     pub k_7eb3a4d357: T,
-    pub k_7ee70ff6cd: T,
     pub k_7efa83b26f: T,
     pub k_7efbb1bb74: T,
     pub k_7f184a96f9: T,
     pub k_7f1beb94a3: T,
     pub k_7f2c1574fe: T,
-    pub k_7f35a23268: T,
     pub k_7f3f344fd7: T,
-    pub k_7f460ccf68: T,
     pub k_7f748a2203: T,
     pub k_7f872b77f1: T,
     pub k_7f91f64b10: T,
-    pub k_7fbcb6d246: T,
     pub k_7fe2aed827: T,
     pub k_7fe3940d92: T,
-    pub k_7fe888fcdb: T,
     pub k_7ff1d4369f: T,
-    pub k_7ff7463a44: T,
-    pub k_800110798e: T,
     pub k_800a303d63: T,
-    pub k_801bf35801: T,
     pub k_804d84c221: T,
     pub k_804f2cd34b: T,
     pub k_805f1649a4: T,
@@ -3104,45 +2571,36 @@ pub struct Prepared<T> {
     pub k_8069cb2272: T,
     pub k_808351d921: T,
     pub k_8086a8bc5a: T,
-    pub k_809f3c13e0: T,
     pub k_80a1c06539: T,
     pub k_80a28c94f7: T,
-    pub k_80a755c79b: T,
-    pub k_80a8d2df9c: T,
-    pub k_80afc09f91: T,
-    pub k_80c3581a63: T,
-    pub k_80c7c59d6a: T,
+    pub k_80b5e16353: T,
     pub k_80e3b88d42: T,
     pub k_80e77f7e5c: T,
-    pub k_80f78d6add: T,
-    pub k_80f90c8389: T,
-    pub k_80fdd601ab: T,
     pub k_80ff8d452c: T,
     pub k_8100195d29: T,
-    pub k_810612d114: T,
     pub k_8116486497: T,
     pub k_8127dc8343: T,
     pub k_812ee57a14: T,
     pub k_8152fc6e97: T,
     pub k_8154307bcb: T,
+    pub k_8156ddde4b: T,
     pub k_8164744e3b: T,
+    pub k_8190d2a617: T,
+    pub k_81976ce2bd: T,
     pub k_8199cf1483: T,
-    pub k_81a5f7dedf: T,
+    pub k_81b73be161: T,
     pub k_81d741574b: T,
     pub k_81fd74fffd: T,
     pub k_81ffff7ddf: T,
-    pub k_8216b45c73: T,
     pub k_8226e4ee75: T,
     pub k_8231daad5a: T,
     pub k_8233f0105a: T,
     pub k_82472f4ae7: T,
     pub k_824d565449: T,
-    pub k_82645b5ae9: T,
     pub k_827435353e: T,
     pub k_8279fe2170: T,
-    pub k_8289736ff6: T,
+    pub k_827e7215a3: T,
     pub k_828d4fec18: T,
-    pub k_829bf43454: T,
     pub k_82a78c2b70: T,
     pub k_82a991f98a: T,
     pub k_82afa99ad0: T,
@@ -3150,44 +2608,27 @@ pub struct Prepared<T> {
     pub k_82d07a2dbb: T,
     pub k_82e1d3d12a: T,
     pub k_82e80939a2: T,
-    pub k_82fb2324d0: T,
-    pub k_82fd7d4a85: T,
-    pub k_82ffea6127: T,
-    pub k_830b0bb9b6: T,
     pub k_830fba2162: T,
     pub k_8317478e54: T,
     pub k_83207bdd9f: T,
     pub k_8334cfbea4: T,
-    pub k_8340d74f2b: T,
     pub k_834e9a1270: T,
     pub k_835704c4b7: T,
-    pub k_836bfacffb: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
-    pub k_83834376b4: T,
-    pub k_83834776b4: T,
-    pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83cb036d34: T,
     pub k_83e155549a: T,
     pub k_83e8f9cf00: T,
-    pub k_83e974c5b4: T,
     pub k_840306ef6e: T,
     pub k_841699e809: T,
     pub k_84272a1020: T,
     pub k_8485997b15: T,
     pub k_8486120d08: T,
     pub k_848d51d289: T,
-    pub k_84a67b34e0: T,
-    pub k_84b88eadcb: T,
     pub k_84cb58efa4: T,
-    pub k_84edb59279: T,
     pub k_84ff3aefcc: T,
-    pub k_850013d0d0: T,
-    pub k_8502049814: T,
     pub k_850ce59c74: T,
-    pub k_8511a718c4: T,
-    pub k_85135d18da: T,
     pub k_853e3d1581: T,
     pub k_854976331d: T,
     pub k_854a8ebb20: T,
@@ -3196,93 +2637,64 @@ pub struct Prepared<T> {
     pub k_85c2d8992d: T,
     pub k_85c3f62673: T,
     pub k_85c41ce16f: T,
-    pub k_85f2895dc3: T,
     pub k_860aae7952: T,
-    pub k_8633e32488: T,
-    pub k_86495d4aa8: T,
-    pub k_86495e4aa8: T,
-    pub k_865253b35c: T,
-    pub k_865edb0ef3: T,
+    pub k_86650bc74d: T,
     pub k_8665dd824b: T,
-    pub k_866d8df932: T,
     pub k_8687f60206: T,
     pub k_868a139d14: T,
     pub k_868b9b9b5c: T,
-    pub k_86965c3af4: T,
     pub k_86db852ce0: T,
     pub k_86ddb92ee1: T,
     pub k_86e8797776: T,
     pub k_86e8b319f4: T,
     pub k_87077b6408: T,
     pub k_871e189a65: T,
-    pub k_872b231032: T,
     pub k_872bddd4f5: T,
     pub k_872ea1bce6: T,
     pub k_87409ba671: T,
     pub k_8744b96b27: T,
-    pub k_874a2b0608: T,
-    pub k_874a44da32: T,
     pub k_875fa3ecf1: T,
     pub k_876d39946f: T,
     pub k_876e3aef8c: T,
     pub k_87703aa290: T,
     pub k_8787aa016e: T,
-    pub k_878c7d9134: T,
     pub k_878f48e13c: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
     pub k_87e31acab8: T,
-    pub k_87e36d4669: T,
-    pub k_87eac3b3b8: T,
     pub k_87fa6fc948: T,
-    pub k_87fdef5467: T,
-    pub k_8802337226: T,
     pub k_881dfa4cef: T,
-    pub k_881f6144d9: T,
     pub k_881f839c58: T,
-    pub k_88255cd86a: T,
     pub k_8849115729: T,
-    pub k_885f0706b4: T,
-    pub k_88728e043a: T,
     pub k_888bb80442: T,
     pub k_888c6673f5: T,
     pub k_88944fca3a: T,
     pub k_889b6dad7e: T,
     pub k_88a711d457: T,
     pub k_88b5895ce2: T,
-    pub k_88c066f468: T,
-    pub k_88d2128144: T,
     pub k_88d39e2d07: T,
     pub k_88d39f2d07: T,
     pub k_88d3a32d07: T,
     pub k_88e8fef22e: T,
     pub k_88f08262ca: T,
-    pub k_8903b9c6f0: T,
     pub k_892b2bc538: T,
-    pub k_8943a454d8: T,
-    pub k_8948600ffb: T,
+    pub k_893e6f6905: T,
     pub k_89537a258b: T,
-    pub k_89a774ca87: T,
     pub k_89ad74df23: T,
+    pub k_89af8be3e7: T,
     pub k_89b4b21679: T,
-    pub k_89e72c6e54: T,
-    pub k_89eff1ebc2: T,
-    pub k_89f025d5dd: T,
     pub k_89f6fe299c: T,
     pub k_8a3ed96f2b: T,
     pub k_8a4b25ada5: T,
-    pub k_8a724995b1: T,
     pub k_8a8fac8a29: T,
     pub k_8aa757e33e: T,
     pub k_8ab44537c1: T,
-    pub k_8abb7e5d90: T,
     pub k_8ac3b423e7: T,
     pub k_8ad48da548: T,
     pub k_8aed2065a7: T,
+    pub k_8af821e2ab: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
-    pub k_8b2e961d5a: T,
-    pub k_8b4d76b10f: T,
     pub k_8b5deadbad: T,
     pub k_8b6802993f: T,
     pub k_8b84ca3749: T,
@@ -3290,112 +2702,80 @@ pub struct Prepared<T> {
     pub k_8ba39c7d52: T,
     pub k_8bbdf26e81: T,
     pub k_8bc97d3074: T,
-    pub k_8bd288568f: T,
-    pub k_8bf7d9b4b1: T,
+    pub k_8bf0521b7f: T,
     pub k_8c14e0db5c: T,
     pub k_8c156f7270: T,
     pub k_8c256bf488: T,
     pub k_8c3118a1c9: T,
-    pub k_8c3200233a: T,
     pub k_8c36b20170: T,
     pub k_8c3a0b5a38: T,
     pub k_8c47b07884: T,
-    pub k_8c4c10e8f6: T,
     pub k_8c4e9c4627: T,
     pub k_8c50231416: T,
     pub k_8c5b8232a5: T,
-    pub k_8c6deebc86: T,
     pub k_8c8d4740ac: T,
     pub k_8c938b3334: T,
-    pub k_8c9eb3d154: T,
     pub k_8ca8f7d4df: T,
     pub k_8ce64ba509: T,
-    pub k_8cf315693a: T,
     pub k_8d07713bc2: T,
     pub k_8d089e33a1: T,
-    pub k_8d0dd0d7df: T,
     pub k_8d382d7c32: T,
-    pub k_8d482050f0: T,
     pub k_8d4b2f999b: T,
-    pub k_8da47b90e9: T,
     pub k_8dda90c150: T,
     pub k_8de7e4258d: T,
     pub k_8df4dc2c0e: T,
     pub k_8df7c06d38: T,
     pub k_8e12df640b: T,
     pub k_8e1efc781a: T,
-    pub k_8e1f8da198: T,
     pub k_8e2b85d82c: T,
-    pub k_8e308a256e: T,
     pub k_8e36e35540: T,
     pub k_8e81d9a368: T,
-    pub k_8e8c21a7c6: T,
     pub k_8ea8ac25f5: T,
-    pub k_8eb173ba02: T,
-    pub k_8eb5ec11d0: T,
     pub k_8ec6ee61a6: T,
     pub k_8ee4e186d9: T,
     pub k_8efc657e26: T,
     pub k_8f0889a1ee: T,
     pub k_8f0d02ecf5: T,
     pub k_8f1622a0cf: T,
-    pub k_8f20c4dd9e: T,
     pub k_8f24339743: T,
     pub k_8f25e2816a: T,
     pub k_8f44587a1a: T,
     pub k_8f50fbb2b4: T,
-    pub k_8f563fdf44: T,
-    pub k_8f57396fee: T,
     pub k_8f64aca2b2: T,
     pub k_8f69edac88: T,
     pub k_8f6f6a8fc5: T,
-    pub k_8f741fe604: T,
     pub k_8f8d6f1dec: T,
-    pub k_8f914b6ecf: T,
-    pub k_8fada04f8f: T,
-    pub k_8fb1e73b86: T,
     pub k_8fbc350043: T,
     pub k_8fbc84032b: T,
     pub k_8fc31ead54: T,
-    pub k_8fcdccfc8a: T,
-    pub k_8fddb480c3: T,
     pub k_8feb1babca: T,
     pub k_9002676c37: T,
     pub k_9007c01e1a: T,
     pub k_9008b4e8ee: T,
     pub k_9024b57345: T,
     pub k_9068276180: T,
+    pub k_90b1668373: T,
     pub k_90b5d55829: T,
-    pub k_90c32ae5a7: T,
-    pub k_90c5a7aa9b: T,
+    pub k_90cc56705a: T,
     pub k_90d77ee48c: T,
     pub k_90dc30a5e6: T,
-    pub k_90e65d785e: T,
     pub k_90e7144b90: T,
-    pub k_90f15d5736: T,
     pub k_9105c6cb30: T,
     pub k_9124fb727b: T,
     pub k_91455ea3e7: T,
     pub k_9150789371: T,
     pub k_9178336308: T,
-    pub k_917c49e4a5: T,
-    pub k_919abb7aa0: T,
-    pub k_919cda39bb: T,
     pub k_91a5744e08: T,
     pub k_91c8d472cd: T,
     pub k_91d122111e: T,
     pub k_91d7b90623: T,
     pub k_91dc331bac: T,
-    pub k_91e26b9072: T,
-    pub k_91e97e0a11: T,
     pub k_91fd6d1175: T,
+    pub k_9215a337aa: T,
     pub k_921e39f913: T,
     pub k_9221129fcd: T,
-    pub k_9222d6c5b2: T,
     pub k_923b700017: T,
     pub k_9248ba2492: T,
-    pub k_926574725f: T,
-    pub k_926997e334: T,
     pub k_9274604b11: T,
     pub k_927f9ed8d6: T,
     pub k_92911d6197: T,
@@ -3404,45 +2784,30 @@ pub struct Prepared<T> {
     pub k_92bd34e6f9: T,
     pub k_92c20e2f1d: T,
     pub k_92cf497bcd: T,
-    pub k_92dbd244fb: T,
     pub k_92f89d42a6: T,
-    pub k_93065cc0f0: T,
-    pub k_9308facac2: T,
     pub k_9318760966: T,
     pub k_9363fab541: T,
-    pub k_936b961777: T,
     pub k_937abd5b71: T,
     pub k_938d6f0c8c: T,
-    pub k_93b0734bc5: T,
     pub k_93bd463102: T,
-    pub k_93d5606075: T,
-    pub k_93dcab979c: T,
     pub k_93e093bfcb: T,
-    pub k_93f6d80907: T,
-    pub k_940c59f45f: T,
     pub k_9410f1aa3e: T,
     pub k_941bddf7bf: T,
-    pub k_9453fea959: T,
+    pub k_944129c861: T,
     pub k_94623c1293: T,
     pub k_947855a7fd: T,
     pub k_9479dcaade: T,
-    pub k_947eaab10c: T,
-    pub k_9481aadbd0: T,
     pub k_9485d792d1: T,
     pub k_9487a8c6bc: T,
-    pub k_948becfb11: T,
     pub k_94b5d95b2a: T,
     pub k_94c36b2bc3: T,
     pub k_94c50eda8d: T,
-    pub k_94d0130509: T,
-    pub k_94d6b6692a: T,
     pub k_94d92af874: T,
     pub k_94d956fdd7: T,
     pub k_94e6a0f86c: T,
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
     pub k_950f20e664: T,
-    pub k_95161f75b4: T,
     pub k_9517eaf05b: T,
     pub k_952647b55f: T,
     pub k_952d069b61: T,
@@ -3450,7 +2815,6 @@ pub struct Prepared<T> {
     pub k_9535e61050: T,
     pub k_9553ecce39: T,
     pub k_956d600b3a: T,
-    pub k_958c1815ad: T,
     pub k_95a3b64821: T,
     pub k_95af700bbd: T,
     pub k_95c05d132f: T,
@@ -3459,12 +2823,8 @@ pub struct Prepared<T> {
     pub k_95f8c82c97: T,
     pub k_960bbb7bd1: T,
     pub k_9621e0914d: T,
-    pub k_963b94b79e: T,
-    pub k_9646c02392: T,
-    pub k_964f095d46: T,
-    pub k_965a0c25b2: T,
     pub k_967e541d9c: T,
-    pub k_96941b017d: T,
+    pub k_969863b409: T,
     pub k_969cf9e6b6: T,
     pub k_96a8cb3e83: T,
     pub k_96e19aa42b: T,
@@ -3472,129 +2832,89 @@ pub struct Prepared<T> {
     pub k_970d19b552: T,
     pub k_974465025b: T,
     pub k_974e36169b: T,
-    pub k_97611727dc: T,
     pub k_977ef420e1: T,
-    pub k_97815f16ca: T,
-    pub k_979e0d5b3c: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
+    pub k_980289927b: T,
     pub k_9806a7ece3: T,
     pub k_9827629b10: T,
     pub k_9829c959ad: T,
     pub k_983dce8457: T,
-    pub k_98588f9020: T,
-    pub k_9879247fd0: T,
-    pub k_9892264ce8: T,
-    pub k_989a3d3083: T,
     pub k_98c9273b4b: T,
     pub k_98dcc75b93: T,
-    pub k_98e2053b6b: T,
-    pub k_98f090558e: T,
-    pub k_9916371c93: T,
-    pub k_99279d0a86: T,
-    pub k_993c1e537b: T,
+    pub k_994088574d: T,
     pub k_994949f4e9: T,
-    pub k_9952fd7ad3: T,
     pub k_997564d8f1: T,
-    pub k_998bc03e2a: T,
     pub k_9991f7f990: T,
     pub k_999365ebfc: T,
     pub k_99c7d2390b: T,
-    pub k_99f03e8d96: T,
+    pub k_99cbf2f822: T,
     pub k_99fce88f89: T,
-    pub k_9a0a7c27d7: T,
-    pub k_9a0ce07933: T,
     pub k_9a1f9c6bed: T,
-    pub k_9a60c87d2b: T,
     pub k_9a6a5d5793: T,
     pub k_9a6aa97594: T,
     pub k_9a6b40b5b2: T,
     pub k_9a894bf2c6: T,
     pub k_9a9dec5b69: T,
-    pub k_9aa34fdd98: T,
-    pub k_9ab7ccd35d: T,
     pub k_9ab8520f23: T,
     pub k_9add09d27a: T,
     pub k_9ae00377b0: T,
-    pub k_9aed824290: T,
     pub k_9afd0aba6e: T,
     pub k_9b12403609: T,
-    pub k_9b21815e94: T,
-    pub k_9b26efa5b1: T,
     pub k_9b29ce42bd: T,
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
     pub k_9b80963225: T,
-    pub k_9bc5d7f436: T,
-    pub k_9bc7cdf442: T,
     pub k_9be94717d7: T,
-    pub k_9c13891dde: T,
-    pub k_9c2efde360: T,
     pub k_9c38fb73a9: T,
     pub k_9c3f23e412: T,
     pub k_9c43e85a51: T,
     pub k_9c488434c3: T,
     pub k_9c58f905ed: T,
     pub k_9c7338b88d: T,
-    pub k_9c7de0ae8c: T,
     pub k_9c87d256e2: T,
+    pub k_9c960e418d: T,
     pub k_9ce193844e: T,
-    pub k_9d33e15ea2: T,
     pub k_9d6da01abf: T,
     pub k_9d723361b4: T,
     pub k_9d821473bf: T,
     pub k_9d998296d1: T,
+    pub k_9d99f171ae: T,
     pub k_9daf856f6d: T,
     pub k_9daf866f6d: T,
     pub k_9daf8a6f6d: T,
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
+    pub k_9e565ab465: T,
     pub k_9e5a542e16: T,
     pub k_9e63230ed2: T,
     pub k_9e642e378f: T,
     pub k_9e6e107125: T,
     pub k_9e95541f24: T,
     pub k_9eafb99d04: T,
-    pub k_9eb5c76408: T,
+    pub k_9ed82c3490: T,
+    pub k_9ee651d3f8: T,
     pub k_9efb409561: T,
-    pub k_9f0327c9a5: T,
     pub k_9f26f216fd: T,
     pub k_9f2c72afca: T,
-    pub k_9f2e423715: T,
     pub k_9f8a6ad3cb: T,
     pub k_9f9b9d2364: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
-    pub k_9fb0f95be7: T,
     pub k_9fc3522722: T,
-    pub k_9fcca052aa: T,
-    pub k_9fda6555f1: T,
     pub k_9fef7054e0: T,
     pub k_a001441127: T,
     pub k_a04c0bcab9: T,
-    pub k_a04f1b8bdc: T,
-    pub k_a057814c9b: T,
-    pub k_a0757917ca: T,
-    pub k_a07697bc85: T,
     pub k_a09343e46a: T,
-    pub k_a0a6a9d946: T,
-    pub k_a0ad05fab3: T,
     pub k_a0b5b1667d: T,
     pub k_a0b67515f4: T,
     pub k_a0c364c7eb: T,
-    pub k_a0c808e62d: T,
     pub k_a0d8612dfe: T,
     pub k_a0eb06ebb3: T,
-    pub k_a0ef446395: T,
-    pub k_a1075692b7: T,
-    pub k_a1075792b7: T,
     pub k_a11200b426: T,
     pub k_a1283bae29: T,
-    pub k_a14609708b: T,
     pub k_a16e7bcd16: T,
-    pub k_a17e90d2b2: T,
-    pub k_a19ce13348: T,
     pub k_a1b4b9eaca: T,
     pub k_a1b99685cd: T,
     pub k_a1bdd31ecd: T,
@@ -3602,69 +2922,43 @@ pub struct Prepared<T> {
     pub k_a1ca79d05e: T,
     pub k_a1ccae963d: T,
     pub k_a1e4c9fa8e: T,
-    pub k_a1e5808493: T,
-    pub k_a1f2f1e0cf: T,
     pub k_a20a59ee06: T,
     pub k_a228c7a398: T,
-    pub k_a249de4f65: T,
     pub k_a25f1bdc13: T,
     pub k_a2672779ed: T,
     pub k_a26c1e41aa: T,
     pub k_a289654e84: T,
-    pub k_a289bd87db: T,
     pub k_a29f8fa274: T,
-    pub k_a2af6c98cc: T,
-    pub k_a2af6d98cc: T,
-    pub k_a2b1ede731: T,
     pub k_a2bc2c350d: T,
     pub k_a2c727d14c: T,
     pub k_a2cefce11c: T,
     pub k_a2e2bded16: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
-    pub k_a31de09afe: T,
     pub k_a324a3d08d: T,
-    pub k_a32de57d4c: T,
-    pub k_a32eb908df: T,
-    pub k_a353700677: T,
     pub k_a35f723fe7: T,
-    pub k_a3abd167b4: T,
-    pub k_a3d2e77cf9: T,
     pub k_a3e7a06b13: T,
-    pub k_a3eba18ea5: T,
     pub k_a3f7e38028: T,
     pub k_a3f8044cc3: T,
     pub k_a3fb3a62fd: T,
-    pub k_a404984fd6: T,
-    pub k_a44750993f: T,
-    pub k_a451d44a7d: T,
     pub k_a462323e44: T,
     pub k_a46234b57d: T,
     pub k_a46e0006e3: T,
-    pub k_a49950bb2b: T,
+    pub k_a47980130a: T,
     pub k_a49c20b0c8: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
     pub k_a54c2fa192: T,
     pub k_a55a52bd5f: T,
-    pub k_a55b2dcec3: T,
     pub k_a57e888c30: T,
     pub k_a59e8a709c: T,
     pub k_a604743e85: T,
     pub k_a61a9fcb50: T,
-    pub k_a62df694d3: T,
     pub k_a6370cf521: T,
-    pub k_a6426e9832: T,
     pub k_a653a62228: T,
     pub k_a69938a1c1: T,
     pub k_a6ce0b2e05: T,
     pub k_a6e5abe0d1: T,
-    pub k_a6f3955f87: T,
-    pub k_a6f551b56a: T,
-    pub k_a70461af42: T,
-    pub k_a70be2c641: T,
-    pub k_a7152461e1: T,
-    pub k_a71d2625d9: T,
     pub k_a72afb17b2: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
@@ -3674,29 +2968,21 @@ pub struct Prepared<T> {
     pub k_a795c6b518: T,
     pub k_a7a42482d5: T,
     pub k_a7b1d15a70: T,
-    pub k_a7d3bde85f: T,
     pub k_a813f4736b: T,
     pub k_a82154a69a: T,
-    pub k_a829d6dffa: T,
     pub k_a8652a4527: T,
     pub k_a87a47b9c9: T,
-    pub k_a87fe1745d: T,
     pub k_a888332e2b: T,
     pub k_a8a1602af2: T,
     pub k_a8a64df845: T,
-    pub k_a8ab3caa34: T,
     pub k_a8b2acbfc7: T,
     pub k_a8bf90832b: T,
     pub k_a8d5a220fa: T,
     pub k_a8db21defe: T,
     pub k_a8e434e58d: T,
     pub k_a901881ca2: T,
-    pub k_a90f0d26e1: T,
     pub k_a911be875a: T,
     pub k_a9120de2db: T,
-    pub k_a921d4311e: T,
-    pub k_a9287a26bf: T,
-    pub k_a9317f0e3a: T,
     pub k_a93ec80fb4: T,
     pub k_a97786b2c8: T,
     pub k_a97f28f7aa: T,
@@ -3704,20 +2990,13 @@ pub struct Prepared<T> {
     pub k_a99ab59fd8: T,
     pub k_a9bb920344: T,
     pub k_a9bccd20a4: T,
-    pub k_a9bdc2c078: T,
     pub k_a9d66addfd: T,
     pub k_a9da13b937: T,
-    pub k_a9edb108e9: T,
-    pub k_a9ee9fa49f: T,
     pub k_a9f1dd5368: T,
     pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_aa07a7c5a2: T,
-    pub k_aa276351be: T,
     pub k_aa385bd49f: T,
-    pub k_aa4693baa4: T,
-    pub k_aa4d5df5b7: T,
-    pub k_aa4f790f90: T,
     pub k_aa678c14dc: T,
     pub k_aa75727fc5: T,
     pub k_aa8172c654: T,
@@ -3728,218 +3007,150 @@ pub struct Prepared<T> {
     pub k_aaffb9bfbb: T,
     pub k_ab0c5d0f46: T,
     pub k_ab0e6f69d6: T,
-    pub k_ab382a5c46: T,
     pub k_ab50fcdb5a: T,
     pub k_ab5a3a306e: T,
     pub k_ab5a7c2f61: T,
     pub k_ab65cbd2e7: T,
     pub k_ab782453c8: T,
     pub k_ab790062cf: T,
-    pub k_ab7af92147: T,
     pub k_ab7ba30d1c: T,
     pub k_ab7c133f5e: T,
     pub k_ab8fa1567c: T,
     pub k_ab93d56775: T,
     pub k_aba7d1baac: T,
     pub k_abb0cb20c4: T,
-    pub k_abbda87eb6: T,
     pub k_abbfb8197b: T,
-    pub k_abc479d049: T,
-    pub k_abcdc4e1c1: T,
+    pub k_abe05fab2f: T,
     pub k_abf68eb06c: T,
-    pub k_ac2c14fff7: T,
-    pub k_ac3d7ba506: T,
     pub k_ac44f88863: T,
     pub k_ac54f73a3b: T,
     pub k_ac554850d6: T,
     pub k_ac5ca4a747: T,
     pub k_ac7bd0313f: T,
-    pub k_acc13eb273: T,
     pub k_acc5d451a4: T,
+    pub k_acce5cc1dc: T,
     pub k_ad079eac87: T,
     pub k_ad80eddc1c: T,
     pub k_ad925c02b4: T,
     pub k_ad936dd5e7: T,
-    pub k_adb2249b42: T,
-    pub k_adc498185d: T,
-    pub k_adca001630: T,
     pub k_adcc986dce: T,
-    pub k_adcd7d5f9e: T,
     pub k_addcb2737e: T,
     pub k_ade10381c2: T,
-    pub k_ade2f9816e: T,
     pub k_adef87b095: T,
     pub k_adf07c511d: T,
-    pub k_adfa4491b3: T,
     pub k_ae0f881cf2: T,
-    pub k_ae23afacaa: T,
     pub k_ae315bb744: T,
-    pub k_ae3ce16d1f: T,
-    pub k_ae3ecf75ff: T,
-    pub k_ae689c5acf: T,
     pub k_ae7b45723b: T,
     pub k_ae7f085e3d: T,
     pub k_ae8ee4740f: T,
-    pub k_ae9df215c8: T,
     pub k_aec103c43b: T,
     pub k_aeca1de599: T,
-    pub k_aee6f74022: T,
-    pub k_aef6def29e: T,
     pub k_af039b9854: T,
-    pub k_af10b3822f: T,
+    pub k_af0fd28122: T,
     pub k_af1d95a6bd: T,
-    pub k_af3799650e: T,
     pub k_af4f2d46b4: T,
     pub k_af5b98a28c: T,
     pub k_af6ef5d85f: T,
     pub k_af76fe5423: T,
-    pub k_af86830967: T,
-    pub k_afb8a47a61: T,
     pub k_afd4a32be8: T,
     pub k_afdd32da42: T,
     pub k_affc9b96c0: T,
-    pub k_affe19eb52: T,
     pub k_b01ca2623f: T,
-    pub k_b04bf12520: T,
     pub k_b07a256145: T,
-    pub k_b0820c087a: T,
     pub k_b089fef859: T,
+    pub k_b09b9d0006: T,
     pub k_b0c1aa96af: T,
     pub k_b0e0f4ed75: T,
     pub k_b0e366b815: T,
-    pub k_b0f0aa0f93: T,
-    pub k_b108f7e16f: T,
     pub k_b1198fb0cc: T,
     pub k_b121f5fdb8: T,
     pub k_b135827d9a: T,
     pub k_b15ad16989: T,
     pub k_b17d43ce9c: T,
-    pub k_b18eef196f: T,
-    pub k_b1ae853d13: T,
-    pub k_b1bf14d79c: T,
+    pub k_b19c8f3fc0: T,
     pub k_b1c6a7e63c: T,
-    pub k_b1c7f6c126: T,
-    pub k_b1d2fb08f4: T,
-    pub k_b1e3d58e6f: T,
     pub k_b1e4b5bbea: T,
     pub k_b1e4b6bbea: T,
     pub k_b1e4babbea: T,
     pub k_b1f52362d2: T,
     pub k_b20ea58528: T,
     pub k_b223893ff4: T,
-    pub k_b22d29912d: T,
+    pub k_b22e50439f: T,
     pub k_b2447a8d63: T,
     pub k_b249c5e6cd: T,
     pub k_b257531800: T,
     pub k_b262f318b4: T,
-    pub k_b26719c5be: T,
     pub k_b2860f81e6: T,
     pub k_b2940ca7f5: T,
     pub k_b2a0e46813: T,
-    pub k_b2a5af1e0b: T,
     pub k_b2a83481a7: T,
-    pub k_b2c1e9c3ce: T,
     pub k_b2e8f2d805: T,
     pub k_b2eac0deaa: T,
-    pub k_b31ee42b61: T,
-    pub k_b331833ac6: T,
-    pub k_b33a164598: T,
     pub k_b33ec20590: T,
-    pub k_b343062a2e: T,
-    pub k_b34a905817: T,
     pub k_b39171d32d: T,
     pub k_b3a7b6832c: T,
-    pub k_b3bb1ba342: T,
     pub k_b3c7c19f08: T,
-    pub k_b3d8a832e3: T,
     pub k_b3eb38699a: T,
     pub k_b4145c653f: T,
-    pub k_b416645ca2: T,
-    pub k_b44c5926f5: T,
-    pub k_b460f96965: T,
-    pub k_b47e999caf: T,
+    pub k_b42dc3b55d: T,
+    pub k_b481466fda: T,
     pub k_b4819e53cd: T,
     pub k_b48dfd027d: T,
     pub k_b48dfe027d: T,
-    pub k_b4a1e6eec5: T,
     pub k_b510a2966b: T,
     pub k_b545b7bd6f: T,
-    pub k_b55b43f89f: T,
+    pub k_b5695ee820: T,
     pub k_b5740a16a6: T,
-    pub k_b5a6b97dfe: T,
+    pub k_b58232cc54: T,
     pub k_b5ac12205e: T,
     pub k_b5b585112f: T,
     pub k_b5c5c9579c: T,
     pub k_b5ca741b3a: T,
     pub k_b5e204da66: T,
     pub k_b5e64f0697: T,
-    pub k_b60a5e65a0: T,
     pub k_b61618157c: T,
     pub k_b62916c826: T,
     pub k_b64c4aa5c7: T,
+    pub k_b652a2c78e: T,
     pub k_b655cad5e2: T,
-    pub k_b659989e3f: T,
-    pub k_b65c3e5b0a: T,
     pub k_b6848d80e2: T,
     pub k_b68dfa932a: T,
     pub k_b6917b39df: T,
-    pub k_b69d9a18bb: T,
     pub k_b6b3369303: T,
-    pub k_b6e27d3fed: T,
     pub k_b700c8ad94: T,
     pub k_b7078abb1b: T,
-    pub k_b723e922dd: T,
     pub k_b76498165a: T,
     pub k_b79a3c3197: T,
     pub k_b7af367183: T,
     pub k_b7b66bcc8a: T,
-    pub k_b7b8cb03da: T,
     pub k_b7ba49eb1e: T,
     pub k_b7ba9daf4f: T,
     pub k_b7bf2588fe: T,
     pub k_b7ce92ce5e: T,
     pub k_b7dd3ad5ad: T,
-    pub k_b7efee8cbe: T,
-    pub k_b800516e94: T,
     pub k_b8020f98ff: T,
     pub k_b8099ca526: T,
-    pub k_b815c76f91: T,
+    pub k_b812396c74: T,
     pub k_b825ee4d12: T,
-    pub k_b8261256ff: T,
     pub k_b8286a8205: T,
     pub k_b83632c658: T,
     pub k_b83fab1aee: T,
-    pub k_b84d177abe: T,
-    pub k_b8691d388b: T,
     pub k_b87ab8ee4b: T,
-    pub k_b8828dea2a: T,
     pub k_b883fe2205: T,
-    pub k_b89e571413: T,
     pub k_b89f9fe089: T,
     pub k_b8b1c48e92: T,
-    pub k_b8c90229b5: T,
     pub k_b8db7ba261: T,
     pub k_b8e8ed2bd3: T,
     pub k_b8f6c4d58a: T,
-    pub k_b8f89fe3af: T,
     pub k_b8fc16c457: T,
     pub k_b90d6f0d00: T,
-    pub k_b932c5490e: T,
     pub k_b937a17eaf: T,
     pub k_b93afd5c2c: T,
-    pub k_b957ea88e5: T,
     pub k_b96aeb94f3: T,
+    pub k_b97cc8da0e: T,
     pub k_b98c7e11a2: T,
-    pub k_b992d87ee5: T,
     pub k_b994f0d3bd: T,
     pub k_b99608cf69: T,
-    pub k_b9a5673ef5: T,
-    pub k_b9a5683ef5: T,
-    pub k_b9a5693ef5: T,
-    pub k_b9a814f5ef: T,
-    pub k_b9b3246752: T,
-    pub k_b9bf4aa4be: T,
-    pub k_b9c30752b7: T,
     pub k_b9d4086e0a: T,
     pub k_b9df12a267: T,
     pub k_b9e22857db: T,
@@ -3956,20 +3167,13 @@ pub struct Prepared<T> {
     pub k_bad631b096: T,
     pub k_badf058055: T,
     pub k_baea86c694: T,
-    pub k_baff616aec: T,
     pub k_bb14892243: T,
-    pub k_bb2e34e14a: T,
-    pub k_bb42ad9623: T,
     pub k_bb47046e22: T,
     pub k_bb5db7d6c9: T,
+    pub k_bb7fabe050: T,
     pub k_bbb9f44f80: T,
     pub k_bbcfa45bc3: T,
     pub k_bbf32a6fb5: T,
-    pub k_bbf76dc3b3: T,
-    pub k_bbfd37f597: T,
-    pub k_bbfd38f597: T,
-    pub k_bbfd39f597: T,
-    pub k_bc045fe843: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc10e6f285: T,
@@ -3978,48 +3182,32 @@ pub struct Prepared<T> {
     pub k_bc4620a7ba: T,
     pub k_bc59f255e2: T,
     pub k_bc5a344cb1: T,
-    pub k_bc7961f750: T,
     pub k_bc8317c1dd: T,
-    pub k_bc8f4e1c32: T,
     pub k_bc9f3a8070: T,
+    pub k_bca3f4e420: T,
     pub k_bcb52a9948: T,
-    pub k_bccfd7714a: T,
     pub k_bd224b3bbd: T,
     pub k_bd2fc72f38: T,
     pub k_bd41184aaf: T,
     pub k_bd49000970: T,
     pub k_bd7ebe6940: T,
-    pub k_bd86c2a5ec: T,
     pub k_bd86e49cc1: T,
-    pub k_bdd1b12505: T,
-    pub k_bde2580563: T,
-    pub k_bde663b076: T,
-    pub k_bdec35693a: T,
     pub k_bdec921291: T,
-    pub k_be2e95b3ca: T,
     pub k_be5badb629: T,
     pub k_be768e13bb: T,
     pub k_beb6180d07: T,
     pub k_becbe15cd4: T,
-    pub k_bed3d1deb9: T,
     pub k_bee91ddd74: T,
     pub k_bef3cb964f: T,
-    pub k_bf0b3cf1c5: T,
-    pub k_bf1740c1fd: T,
     pub k_bf281aed3a: T,
     pub k_bf37ac300e: T,
     pub k_bf42d6d8f5: T,
-    pub k_bf4ab4b69f: T,
     pub k_bf4b77373c: T,
     pub k_bf4c0fa013: T,
     pub k_bf53408c65: T,
     pub k_bf7356acfc: T,
-    pub k_bfa3401fa6: T,
-    pub k_bfaf70dc7e: T,
     pub k_bfd6bf2d15: T,
     pub k_bfdfe8d56d: T,
-    pub k_c00053b76f: T,
-    pub k_c011feaef8: T,
     pub k_c01745f29b: T,
     pub k_c07630811c: T,
     pub k_c080f69fd1: T,
@@ -4034,39 +3222,29 @@ pub struct Prepared<T> {
     pub k_c18e3a34c2: T,
     pub k_c1936c4aae: T,
     pub k_c1a1c57d85: T,
-    pub k_c1a9cb5205: T,
-    pub k_c1b7feb449: T,
-    pub k_c1c1939bc9: T,
     pub k_c1d2b135a5: T,
     pub k_c1dadefb22: T,
     pub k_c1e35a26e6: T,
     pub k_c1f68dd363: T,
     pub k_c21836681c: T,
-    pub k_c221795e79: T,
-    pub k_c223a26bbc: T,
-    pub k_c223a56bbc: T,
     pub k_c228485841: T,
     pub k_c23b4dbded: T,
-    pub k_c24f7a93c3: T,
     pub k_c279245b1f: T,
     pub k_c291cf9680: T,
     pub k_c297617367: T,
     pub k_c2a9491ce2: T,
     pub k_c2d545eae4: T,
     pub k_c2f99fc5b0: T,
-    pub k_c30039d20d: T,
     pub k_c309b80b05: T,
-    pub k_c30db12317: T,
     pub k_c314c797a3: T,
     pub k_c31cdc4033: T,
-    pub k_c32001d9a0: T,
     pub k_c322115b91: T,
-    pub k_c34df9768a: T,
     pub k_c3652c9ba9: T,
+    pub k_c365fc7f1a: T,
     pub k_c368e20f47: T,
-    pub k_c39049b2c7: T,
     pub k_c3fb93be16: T,
     pub k_c4032ee392: T,
+    pub k_c4266313da: T,
     pub k_c4405306f0: T,
     pub k_c45becde5e: T,
     pub k_c45d0f802a: T,
@@ -4075,50 +3253,36 @@ pub struct Prepared<T> {
     pub k_c4aabc7f6b: T,
     pub k_c4bc6351cb: T,
     pub k_c4c85692d5: T,
-    pub k_c4eef78359: T,
     pub k_c502ed3ddf: T,
     pub k_c54323719d: T,
-    pub k_c543d59034: T,
-    pub k_c553178d15: T,
     pub k_c555029a87: T,
     pub k_c55ac6763f: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
-    pub k_c5859ca15e: T,
-    pub k_c594f65d25: T,
-    pub k_c595849a68: T,
     pub k_c5a2c03aae: T,
     pub k_c5aebdc710: T,
     pub k_c5b8337e83: T,
     pub k_c5c1879941: T,
-    pub k_c5ea1ad4ff: T,
     pub k_c5f595f437: T,
     pub k_c601478cd4: T,
-    pub k_c62af460d8: T,
     pub k_c6672ccf47: T,
     pub k_c66b8aff67: T,
-    pub k_c68aecb8a0: T,
     pub k_c68aef2650: T,
     pub k_c68cdf268d: T,
     pub k_c69049e39d: T,
     pub k_c6a27052c5: T,
     pub k_c6b0ca882d: T,
-    pub k_c6b598094d: T,
     pub k_c6c25611f1: T,
     pub k_c6ca3d7423: T,
     pub k_c6ce1d3cae: T,
-    pub k_c6d3a18db1: T,
-    pub k_c6e185b97f: T,
     pub k_c6f0a8e18a: T,
+    pub k_c6f98c623b: T,
     pub k_c70d7984da: T,
-    pub k_c7105bfff3: T,
     pub k_c71ae9a65d: T,
-    pub k_c7219a2c1a: T,
     pub k_c747d29dd8: T,
     pub k_c75050f550: T,
     pub k_c751bcdf2f: T,
     pub k_c7605f630f: T,
-    pub k_c76299e768: T,
     pub k_c7678c7ccf: T,
     pub k_c78476b621: T,
     pub k_c790ea71c5: T,
@@ -4126,21 +3290,16 @@ pub struct Prepared<T> {
     pub k_c7972322f3: T,
     pub k_c7bf4d2ed2: T,
     pub k_c801d073b4: T,
-    pub k_c80a72bac8: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
-    pub k_c82c964138: T,
-    pub k_c8921b4129: T,
-    pub k_c8daec9f2c: T,
+    pub k_c8c49f9801: T,
     pub k_c8dfab861a: T,
-    pub k_c8ec491848: T,
     pub k_c8fce6dc7e: T,
     pub k_c90aa725b4: T,
     pub k_c923cea047: T,
     pub k_c92a822968: T,
     pub k_c98ac8503f: T,
     pub k_c9bd514005: T,
-    pub k_c9c446d870: T,
     pub k_c9eb048ca0: T,
     pub k_c9fad79115: T,
     pub k_c9fc7be58d: T,
@@ -4149,35 +3308,31 @@ pub struct Prepared<T> {
     pub k_ca4261d31e: T,
     pub k_ca42a27dd9: T,
     pub k_ca4ef266d6: T,
-    pub k_ca594e6ee1: T,
     pub k_ca5ff7ed0a: T,
     pub k_ca615227ed: T,
     pub k_ca63bf1429: T,
+    pub k_ca7b8e64c5: T,
     pub k_caa0bb96cf: T,
     pub k_caacb00c92: T,
     pub k_cab6997cc5: T,
     pub k_cb053a657b: T,
     pub k_cb055bf014: T,
-    pub k_cb17f223f2: T,
     pub k_cb1f7be342: T,
+    pub k_cb40a06a36: T,
     pub k_cb5099eb9d: T,
     pub k_cb5c1631de: T,
-    pub k_cb6ba6eee0: T,
-    pub k_cb767ea0cf: T,
+    pub k_cb74aa53b6: T,
     pub k_cb7961cba4: T,
     pub k_cbb072aa35: T,
     pub k_cbb1db8906: T,
     pub k_cbb7e7496f: T,
     pub k_cbba01ea6d: T,
-    pub k_cbc83b85b6: T,
     pub k_cbcf45a451: T,
     pub k_cbd55c470c: T,
     pub k_cbe9bee0f3: T,
     pub k_cc30213437: T,
     pub k_cc5a5dd5e7: T,
-    pub k_cc60f3422d: T,
     pub k_cc74867951: T,
-    pub k_cc8e107284: T,
     pub k_cc95d1b079: T,
     pub k_cc9dbf5938: T,
     pub k_ccb25a089c: T,
@@ -4186,71 +3341,53 @@ pub struct Prepared<T> {
     pub k_ccc83ad4eb: T,
     pub k_ccd1fe6be0: T,
     pub k_ccd3d96822: T,
-    pub k_ccdc6badca: T,
     pub k_cce260baf5: T,
-    pub k_ccf822679f: T,
-    pub k_ccfa7a6c1b: T,
     pub k_ccfd0b2331: T,
-    pub k_cd01084d86: T,
     pub k_cd15407fdd: T,
-    pub k_cd1b51d4f4: T,
-    pub k_cd250027c0: T,
     pub k_cd2b7139cf: T,
-    pub k_cd2c43491e: T,
-    pub k_cd3b1f97bb: T,
     pub k_cd403e1b33: T,
     pub k_cd64be62a9: T,
     pub k_cd8f8fb91c: T,
+    pub k_cda89b4977: T,
     pub k_cdabd7030d: T,
-    pub k_cdb247d086: T,
     pub k_cdd4fcb3ac: T,
     pub k_cdf81352c9: T,
-    pub k_cdf87b4c8b: T,
     pub k_ce14d949b9: T,
     pub k_ce14e2a217: T,
     pub k_ce1fad9b57: T,
-    pub k_ce22c0114b: T,
     pub k_ce2b9e7334: T,
     pub k_ce3e22bf59: T,
+    pub k_ce428a6c42: T,
     pub k_ce4c011aad: T,
     pub k_ce76e3a1a8: T,
     pub k_cec3dc6fa7: T,
     pub k_cec6972f57: T,
-    pub k_cef4c5844a: T,
     pub k_cef7ffb517: T,
     pub k_cf2fc61e5a: T,
-    pub k_cf5efc160a: T,
-    pub k_cf69e69e4f: T,
-    pub k_cf812bb4aa: T,
+    pub k_cf34804194: T,
     pub k_cfa167bc36: T,
     pub k_cfc0c9546e: T,
-    pub k_cfc98b77dc: T,
     pub k_cfd778e5f4: T,
     pub k_cfe088fe53: T,
     pub k_cff566043d: T,
-    pub k_cffa4fc8e0: T,
     pub k_d020b3212b: T,
     pub k_d037191603: T,
     pub k_d05809c63c: T,
     pub k_d081a62650: T,
-    pub k_d08c11015a: T,
     pub k_d096ac0af4: T,
     pub k_d0b78eb7b8: T,
-    pub k_d0b7de2696: T,
     pub k_d0ccb3387b: T,
-    pub k_d0d736637b: T,
     pub k_d0f1fbd79b: T,
     pub k_d106797af4: T,
     pub k_d11460db61: T,
+    pub k_d1185d7ecd: T,
     pub k_d11d25f13f: T,
     pub k_d1298b251b: T,
-    pub k_d14829c718: T,
     pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
     pub k_d156511a51: T,
     pub k_d15fcaa8e6: T,
     pub k_d172e09c55: T,
-    pub k_d18d737128: T,
     pub k_d1918cb3d3: T,
     pub k_d19c1fc8fe: T,
     pub k_d1a0f4b23a: T,
@@ -4259,7 +3396,6 @@ pub struct Prepared<T> {
     pub k_d20707d60d: T,
     pub k_d213cca859: T,
     pub k_d22e313add: T,
-    pub k_d260a20ca0: T,
     pub k_d26a3ef2e6: T,
     pub k_d281939916: T,
     pub k_d281f8396b: T,
@@ -4274,50 +3410,35 @@ pub struct Prepared<T> {
     pub k_d2e0afda98: T,
     pub k_d30146cbfe: T,
     pub k_d3266fab5e: T,
-    pub k_d326f6e15d: T,
     pub k_d3299fc862: T,
     pub k_d337b19f4e: T,
     pub k_d337de32a8: T,
     pub k_d339073796: T,
-    pub k_d34532149f: T,
     pub k_d352fc8ab7: T,
+    pub k_d377f4f1bc: T,
     pub k_d37bdfb057: T,
-    pub k_d38da573d2: T,
-    pub k_d38f4aa606: T,
     pub k_d394d9c594: T,
     pub k_d3a25ff8c6: T,
     pub k_d3ab3415fa: T,
     pub k_d3b48c7395: T,
-    pub k_d3baa35d95: T,
     pub k_d3be80a928: T,
     pub k_d3c0f85509: T,
-    pub k_d3c9bf95a2: T,
-    pub k_d3e931f772: T,
     pub k_d4138520de: T,
-    pub k_d415b4c1c0: T,
-    pub k_d420619df3: T,
-    pub k_d42168f101: T,
     pub k_d4292b33e4: T,
     pub k_d452cfed7e: T,
-    pub k_d45374dcf4: T,
     pub k_d463c5b5f5: T,
-    pub k_d4a57faf8a: T,
     pub k_d4ba477320: T,
     pub k_d4ba4f1c86: T,
     pub k_d4da1b6783: T,
-    pub k_d4e5d94954: T,
     pub k_d539ad90e0: T,
     pub k_d54977f3d3: T,
-    pub k_d54ad45063: T,
     pub k_d556fcb201: T,
     pub k_d55709619e: T,
-    pub k_d573211b90: T,
-    pub k_d57afdc5d1: T,
     pub k_d59f6019a4: T,
     pub k_d5a69bad83: T,
     pub k_d5a94fc12c: T,
     pub k_d5b3512cb5: T,
-    pub k_d5c07acd31: T,
+    pub k_d5b655d1cc: T,
     pub k_d5c949a9aa: T,
     pub k_d5d3c5f24a: T,
     pub k_d5efd8ddea: T,
@@ -4325,55 +3446,42 @@ pub struct Prepared<T> {
     pub k_d643789f3d: T,
     pub k_d6442506fb: T,
     pub k_d6762e5ce8: T,
+    pub k_d6930cd4cb: T,
     pub k_d69c80756c: T,
     pub k_d6a088ddc8: T,
-    pub k_d6d8bf0674: T,
-    pub k_d6f2ae9fbc: T,
     pub k_d703e3168c: T,
     pub k_d7041e3479: T,
     pub k_d734e26fb7: T,
+    pub k_d7363b8546: T,
     pub k_d73a65e288: T,
     pub k_d74935b43c: T,
     pub k_d77f180031: T,
     pub k_d7bf50b96f: T,
-    pub k_d7c17ac725: T,
     pub k_d7c99300fb: T,
+    pub k_d7d81536c9: T,
     pub k_d7e9834cde: T,
     pub k_d7ea2b9ae2: T,
-    pub k_d7f8de455e: T,
-    pub k_d7f8df455e: T,
-    pub k_d7f8e0455e: T,
     pub k_d831717a4c: T,
-    pub k_d84ace779b: T,
     pub k_d85a040314: T,
-    pub k_d8637892af: T,
     pub k_d86d8e1b94: T,
     pub k_d8792dcfd5: T,
-    pub k_d885da9313: T,
     pub k_d8b7d1ee79: T,
+    pub k_d8b7f71752: T,
     pub k_d8c58ed133: T,
+    pub k_d8d7ad8c89: T,
     pub k_d8d7e8618f: T,
     pub k_d8dd969fd1: T,
     pub k_d9338f90c0: T,
-    pub k_d949d6f2b4: T,
     pub k_d965fd4396: T,
-    pub k_d972931c02: T,
     pub k_d97cacbdaa: T,
-    pub k_d98132c0ac: T,
-    pub k_d99456768b: T,
-    pub k_d9951ec35c: T,
     pub k_d9ec38ee81: T,
-    pub k_d9f99d07e6: T,
     pub k_da3280c7a8: T,
     pub k_da548824fb: T,
     pub k_da9487c931: T,
     pub k_da9a3733b1: T,
     pub k_da9f049b65: T,
     pub k_dab7019eab: T,
-    pub k_dad55efc16: T,
     pub k_dae82346e5: T,
-    pub k_dafd167769: T,
-    pub k_db177631a9: T,
     pub k_db2075f090: T,
     pub k_db370415f9: T,
     pub k_db393c3a85: T,
@@ -4385,90 +3493,63 @@ pub struct Prepared<T> {
     pub k_dbe646d1b6: T,
     pub k_dbf9587bd0: T,
     pub k_dc0ad7ecc7: T,
-    pub k_dc141e5df7: T,
     pub k_dc298ede61: T,
-    pub k_dc2c473738: T,
     pub k_dc2feb1971: T,
-    pub k_dc54d8364b: T,
+    pub k_dc2fede899: T,
     pub k_dcb95d0546: T,
     pub k_dcb9611b85: T,
     pub k_dcb9661508: T,
     pub k_dcbf859ce3: T,
     pub k_dcd65eb48d: T,
     pub k_dcda33d7e6: T,
-    pub k_dcec73cebe: T,
     pub k_dd24872649: T,
-    pub k_dd25627bb8: T,
-    pub k_dd35460ad8: T,
     pub k_dd397417d0: T,
     pub k_dd438071f1: T,
     pub k_dd60623898: T,
     pub k_dd76d9a252: T,
-    pub k_dd797650d7: T,
     pub k_dd97410db0: T,
     pub k_ddb559f2c4: T,
-    pub k_ddbcd1d833: T,
     pub k_ddc78cbd5c: T,
     pub k_ddf02c4c31: T,
     pub k_ddf2a708c7: T,
     pub k_de09c002ba: T,
     pub k_de11c5228d: T,
     pub k_de27187b8e: T,
-    pub k_de2d20232c: T,
     pub k_de3782b05e: T,
     pub k_de552c0ae7: T,
-    pub k_de56a4ac26: T,
-    pub k_de59a8e8be: T,
-    pub k_de6ec2e170: T,
     pub k_de99eb7542: T,
     pub k_deb0dd0dc9: T,
     pub k_deb31b239a: T,
-    pub k_deb3b90bc3: T,
     pub k_debfe73184: T,
-    pub k_decf538f2c: T,
     pub k_df119fba57: T,
     pub k_df2295714e: T,
-    pub k_df31990eb9: T,
     pub k_df5300640c: T,
-    pub k_df5b1fde06: T,
-    pub k_df6a67a222: T,
     pub k_df6d7cd651: T,
-    pub k_df74c04e59: T,
     pub k_dfa22d0317: T,
     pub k_dfac5a120d: T,
     pub k_dfbe24f3b4: T,
-    pub k_dfd47a9199: T,
     pub k_dfd49a787b: T,
-    pub k_dfe8e2a8f2: T,
+    pub k_dfd7fedd7f: T,
     pub k_dff7560fde: T,
     pub k_e003bc1c12: T,
-    pub k_e007515284: T,
     pub k_e008fdf413: T,
     pub k_e013547b7d: T,
     pub k_e018765cf0: T,
     pub k_e03cd4858b: T,
+    pub k_e047a505bf: T,
     pub k_e055c8a18a: T,
     pub k_e06bb93c69: T,
     pub k_e076959ba4: T,
-    pub k_e083a1a5da: T,
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b066bb7: T,
-    pub k_e0a8c6e73f: T,
-    pub k_e0b6091e46: T,
     pub k_e0cfa63d81: T,
     pub k_e0e8a96941: T,
     pub k_e0e905a237: T,
-    pub k_e0f24b4429: T,
-    pub k_e10ee9b018: T,
-    pub k_e10eebb018: T,
-    pub k_e10eecb018: T,
-    pub k_e150aaba54: T,
-    pub k_e177b9f696: T,
+    pub k_e197c7be24: T,
     pub k_e1b0782f1f: T,
     pub k_e1b7d8b0b5: T,
     pub k_e1c979e988: T,
-    pub k_e1ea1c0503: T,
     pub k_e1f9b41966: T,
     pub k_e20079ad91: T,
     pub k_e2015300d7: T,
@@ -4476,35 +3557,24 @@ pub struct Prepared<T> {
     pub k_e265ca9703: T,
     pub k_e27d285289: T,
     pub k_e28ae4a6df: T,
-    pub k_e28eea30e7: T,
     pub k_e292d26a00: T,
     pub k_e29de2d0a8: T,
     pub k_e2b5350864: T,
-    pub k_e2eed7f71b: T,
-    pub k_e2f080aa9c: T,
     pub k_e2f8459927: T,
-    pub k_e302f6a985: T,
-    pub k_e314b322b7: T,
     pub k_e319bf38b5: T,
     pub k_e321400b6e: T,
-    pub k_e3615fdbd1: T,
+    pub k_e365ddfdf9: T,
     pub k_e374269d81: T,
     pub k_e39ed7230a: T,
     pub k_e3a0ec2aeb: T,
-    pub k_e3a6d7d612: T,
     pub k_e3ad72fb62: T,
+    pub k_e3c9554344: T,
     pub k_e3df99b632: T,
     pub k_e3e4fa40e7: T,
-    pub k_e41e9f5e95: T,
     pub k_e43f6f6e50: T,
     pub k_e44522ce54: T,
-    pub k_e445d61d2c: T,
-    pub k_e4543c271b: T,
-    pub k_e4543f5a5a: T,
     pub k_e47f961955: T,
     pub k_e4904e5559: T,
-    pub k_e4996cda0d: T,
-    pub k_e4a0901d82: T,
     pub k_e4da55eeef: T,
     pub k_e4e2b0e837: T,
     pub k_e4ee128868: T,
@@ -4514,27 +3584,23 @@ pub struct Prepared<T> {
     pub k_e55283bc2b: T,
     pub k_e55aae17c3: T,
     pub k_e560cb07e0: T,
-    pub k_e56b843e2d: T,
     pub k_e57a66b558: T,
-    pub k_e58c4db8ac: T,
-    pub k_e5b47121d3: T,
-    pub k_e5d713852a: T,
     pub k_e5e2c07f83: T,
-    pub k_e5e6e35422: T,
     pub k_e5eb0af87c: T,
     pub k_e61093d8fc: T,
     pub k_e62889e57c: T,
+    pub k_e6388b44f1: T,
     pub k_e63c9d814c: T,
     pub k_e6461007b8: T,
     pub k_e65d20aa73: T,
+    pub k_e66f196c0e: T,
     pub k_e67f0ced84: T,
-    pub k_e68a134a6d: T,
     pub k_e68e076f16: T,
-    pub k_e6cf741428: T,
+    pub k_e6a9f1bea3: T,
     pub k_e6de8be0db: T,
     pub k_e7077eabc4: T,
-    pub k_e719933d13: T,
     pub k_e7228fd6b6: T,
+    pub k_e72c776dbb: T,
     pub k_e7431a075a: T,
     pub k_e748e630f6: T,
     pub k_e74ee81114: T,
@@ -4543,21 +3609,16 @@ pub struct Prepared<T> {
     pub k_e79f7e89c3: T,
     pub k_e7a777d49c: T,
     pub k_e7abc311e1: T,
-    pub k_e7b76f0405: T,
-    pub k_e7bf594dd2: T,
-    pub k_e7cd3e9892: T,
-    pub k_e7cd3f9892: T,
-    pub k_e8021d7160: T,
     pub k_e81235d8f1: T,
     pub k_e81236d8f1: T,
     pub k_e8130efc0a: T,
-    pub k_e833a88576: T,
+    pub k_e823aa9e47: T,
     pub k_e837e575f1: T,
+    pub k_e83893fa84: T,
     pub k_e849d3325b: T,
     pub k_e855f32276: T,
-    pub k_e86409597e: T,
     pub k_e8b2d1b304: T,
-    pub k_e8c87e343b: T,
+    pub k_e8d68a0cf2: T,
     pub k_e8d84cf0f7: T,
     pub k_e8ecf3b32a: T,
     pub k_e90dcf643a: T,
@@ -4566,13 +3627,10 @@ pub struct Prepared<T> {
     pub k_e95c27cd0d: T,
     pub k_e965c5d3c4: T,
     pub k_e982751ea2: T,
-    pub k_e9875ca94b: T,
     pub k_e99c3a0aa6: T,
     pub k_e9a1a3038b: T,
-    pub k_e9a437ee60: T,
     pub k_e9b13dc790: T,
     pub k_e9b1993133: T,
-    pub k_e9b36c8fe3: T,
     pub k_e9bb7885f3: T,
     pub k_e9bca1fcca: T,
     pub k_e9cd204f45: T,
@@ -4580,28 +3638,16 @@ pub struct Prepared<T> {
     pub k_ea00632b29: T,
     pub k_ea29480f17: T,
     pub k_ea4cf01cdb: T,
-    pub k_ea620a55ba: T,
-    pub k_ea7e6e77c7: T,
     pub k_ea8226b646: T,
-    pub k_ea98a94b6c: T,
     pub k_ea9ab0d43c: T,
     pub k_ea9b6e10ee: T,
-    pub k_eaaf495455: T,
     pub k_eacd464e57: T,
-    pub k_ead662ebc8: T,
     pub k_eaf2ee878b: T,
     pub k_eb03b332cf: T,
-    pub k_eb051bef70: T,
     pub k_eb2f8f7929: T,
-    pub k_eb4bd683d0: T,
     pub k_eb5bbcbfa9: T,
     pub k_eb64efa8a9: T,
-    pub k_eb694d2fcc: T,
     pub k_eb69de3ec0: T,
-    pub k_eb8ca2fbe1: T,
-    pub k_eb91953651: T,
-    pub k_eb94696997: T,
-    pub k_eb946c6997: T,
     pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
     pub k_ebc0c44682: T,
@@ -4610,55 +3656,39 @@ pub struct Prepared<T> {
     pub k_ec2c00d293: T,
     pub k_ec37d4877b: T,
     pub k_ec3b1cb028: T,
+    pub k_ec4a1e007f: T,
     pub k_ec57fffe06: T,
-    pub k_ec5affd133: T,
     pub k_ec7e5d9139: T,
     pub k_eca400ca7e: T,
     pub k_ecb1a590d5: T,
     pub k_ecc5258ea0: T,
-    pub k_ecfee8f0da: T,
     pub k_ed0984a74e: T,
-    pub k_ed204fc55a: T,
-    pub k_ed35c14ee5: T,
-    pub k_ed36770329: T,
-    pub k_ed3d924914: T,
+    pub k_ed27c7d930: T,
     pub k_ed58743d2c: T,
     pub k_ed766c3846: T,
     pub k_ed80608ad7: T,
-    pub k_ed8a793cc3: T,
     pub k_ed8ec48a4e: T,
     pub k_ed992f3095: T,
-    pub k_ed99bb34e7: T,
     pub k_edb0a11e27: T,
-    pub k_edb136a604: T,
-    pub k_edd9fbd33f: T,
-    pub k_edda72eaa6: T,
     pub k_edf51ac6b7: T,
     pub k_ee0817f292: T,
     pub k_ee12410452: T,
     pub k_ee1e18824c: T,
     pub k_ee321d9ad3: T,
-    pub k_ee3b6e8ac0: T,
     pub k_ee5f802e8b: T,
     pub k_eea69951bb: T,
     pub k_eeb39407cd: T,
-    pub k_eed4b9340a: T,
     pub k_eed8c4bc1a: T,
-    pub k_eee504ab8a: T,
     pub k_eee6282ba7: T,
     pub k_ef0dc5d120: T,
-    pub k_ef1f19b901: T,
     pub k_ef38223270: T,
     pub k_ef3a37b3f5: T,
     pub k_ef4144dd36: T,
-    pub k_ef52855ecf: T,
-    pub k_ef69409caf: T,
     pub k_ef8061fd5a: T,
     pub k_ef839886a3: T,
     pub k_ef839986a3: T,
     pub k_ef9cf265ce: T,
     pub k_efac015c56: T,
-    pub k_efc11ef3e1: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
     pub k_efe192c27c: T,
@@ -4666,27 +3696,19 @@ pub struct Prepared<T> {
     pub k_f0325770ed: T,
     pub k_f043d2ab64: T,
     pub k_f04e1e8039: T,
+    pub k_f06a2d5e6c: T,
     pub k_f06e8b2961: T,
     pub k_f07a906d38: T,
-    pub k_f08201d58d: T,
-    pub k_f0cb028836: T,
-    pub k_f0f38c58b6: T,
-    pub k_f0f6e35da3: T,
-    pub k_f0f6e55da3: T,
-    pub k_f0f6e65da3: T,
     pub k_f11b85b79e: T,
     pub k_f1233814f1: T,
-    pub k_f12843271d: T,
     pub k_f12d728d91: T,
     pub k_f13b61b731: T,
-    pub k_f15c4a77b0: T,
-    pub k_f1637e5274: T,
     pub k_f16a5c10ad: T,
     pub k_f186c61c92: T,
     pub k_f19c2d9379: T,
     pub k_f1ab2ce7c8: T,
-    pub k_f1b2ac3ae3: T,
-    pub k_f1bb017477: T,
+    pub k_f1ac65ece2: T,
+    pub k_f1b53ab69a: T,
     pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
     pub k_f1ddaf6670: T,
@@ -4696,69 +3718,58 @@ pub struct Prepared<T> {
     pub k_f25cb9761f: T,
     pub k_f2a33cf86f: T,
     pub k_f2a60b743e: T,
-    pub k_f2a97b65cf: T,
     pub k_f2b0d92939: T,
     pub k_f2b15fbfad: T,
     pub k_f2b92b6a07: T,
-    pub k_f2c0eeda40: T,
+    pub k_f2c37e7553: T,
     pub k_f2df71f164: T,
     pub k_f2f883d142: T,
+    pub k_f331600371: T,
     pub k_f33b6b7f76: T,
-    pub k_f33ed9c65f: T,
     pub k_f354765a95: T,
+    pub k_f358cc71a9: T,
     pub k_f35f1356ea: T,
     pub k_f376ac92ad: T,
-    pub k_f387805071: T,
     pub k_f38da25d68: T,
     pub k_f3920974de: T,
     pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
     pub k_f400f6e350: T,
     pub k_f402b1f56c: T,
+    pub k_f4059f6741: T,
     pub k_f40d7f93cc: T,
     pub k_f41070ea3a: T,
     pub k_f4345689b2: T,
-    pub k_f44cc40e11: T,
     pub k_f45d6cb2ca: T,
     pub k_f45f27a751: T,
-    pub k_f473a0c4c0: T,
     pub k_f487876a93: T,
-    pub k_f48a938c5b: T,
-    pub k_f48df56684: T,
+    pub k_f496d98166: T,
     pub k_f49e780a78: T,
-    pub k_f4b7babbc4: T,
     pub k_f4b9750c6d: T,
     pub k_f4ba47fdf8: T,
-    pub k_f4c6faed9d: T,
     pub k_f4e43ce291: T,
-    pub k_f4f452f596: T,
-    pub k_f4ff487e56: T,
     pub k_f512b622c2: T,
     pub k_f521e75d34: T,
     pub k_f528220f4a: T,
-    pub k_f52b250fa5: T,
-    pub k_f52e3684b8: T,
+    pub k_f54cd8b24a: T,
     pub k_f5601e7ec6: T,
-    pub k_f564391a1b: T,
     pub k_f56f9d3eed: T,
     pub k_f57b5dc892: T,
     pub k_f58008b4f5: T,
     pub k_f586672695: T,
     pub k_f586682695: T,
+    pub k_f5880ab166: T,
     pub k_f5913e682a: T,
     pub k_f5913f682a: T,
     pub k_f59142682a: T,
-    pub k_f5a0637b97: T,
     pub k_f5f093b773: T,
     pub k_f5f95f795b: T,
     pub k_f600d3392a: T,
-    pub k_f61768a89c: T,
+    pub k_f60d8cd7fd: T,
     pub k_f618d173ba: T,
-    pub k_f6318ded88: T,
     pub k_f649a03ab1: T,
     pub k_f64fcd9e94: T,
     pub k_f653fdfde1: T,
-    pub k_f6642dd106: T,
     pub k_f676404b9c: T,
     pub k_f6aabe0efd: T,
     pub k_f6cba02a76: T,
@@ -4768,43 +3779,27 @@ pub struct Prepared<T> {
     pub k_f6edbcad74: T,
     pub k_f6fc636014: T,
     pub k_f711ced060: T,
-    pub k_f72aa42745: T,
     pub k_f72d2878d9: T,
-    pub k_f73152cb03: T,
     pub k_f7317d86a7: T,
     pub k_f733929140: T,
     pub k_f73cd7abc4: T,
     pub k_f74bcf41a2: T,
     pub k_f76300dfc1: T,
-    pub k_f784e8a32f: T,
     pub k_f794f62139: T,
     pub k_f7ab2c5be9: T,
     pub k_f7ad2b0583: T,
-    pub k_f7b2c74d1e: T,
     pub k_f7b8f42cd4: T,
     pub k_f7eef28a42: T,
-    pub k_f8086bc3a2: T,
-    pub k_f80e21678b: T,
-    pub k_f8129447af: T,
-    pub k_f85ca64384: T,
     pub k_f8641385dd: T,
     pub k_f8a9e4e66f: T,
-    pub k_f8b9b5195a: T,
-    pub k_f8c215272c: T,
-    pub k_f8cc9cbb0b: T,
-    pub k_f8d3ff70da: T,
     pub k_f8dc20c3dc: T,
     pub k_f8e20f25ac: T,
     pub k_f8e48b4373: T,
-    pub k_f8ecab0263: T,
-    pub k_f8f5c46c3b: T,
     pub k_f9031d6ceb: T,
     pub k_f91163e619: T,
-    pub k_f91b8ead41: T,
     pub k_f950c9b502: T,
     pub k_f9515413bf: T,
-    pub k_f9a030111e: T,
-    pub k_f9d0b2299f: T,
+    pub k_f9b0b4606f: T,
     pub k_f9d9faa03c: T,
     pub k_f9e71ef52f: T,
     pub k_f9f3f89d3d: T,
@@ -4822,64 +3817,45 @@ pub struct Prepared<T> {
     pub k_faaf31c321: T,
     pub k_faca87b8ca: T,
     pub k_fad49ec94a: T,
-    pub k_fadb018f04: T,
     pub k_fb03f3b7f6: T,
     pub k_fb14a24918: T,
-    pub k_fb19e0a737: T,
-    pub k_fb1de8c6a4: T,
     pub k_fb328276b1: T,
     pub k_fb3c10ac70: T,
     pub k_fb5378e657: T,
-    pub k_fb6e68b41f: T,
     pub k_fb978b9162: T,
     pub k_fbb20bc1f2: T,
-    pub k_fbca414f61: T,
-    pub k_fbd275d27f: T,
-    pub k_fbdc75cdec: T,
     pub k_fbed9c4e50: T,
     pub k_fbef89d92a: T,
-    pub k_fc04ed2021: T,
     pub k_fc170a97ce: T,
     pub k_fc67a55f27: T,
-    pub k_fc6ab81417: T,
     pub k_fc7a3d8807: T,
-    pub k_fc7bd82bca: T,
-    pub k_fc8e4fae59: T,
     pub k_fcbcffd116: T,
     pub k_fce9a3caf5: T,
-    pub k_fd01c6cdb2: T,
-    pub k_fd0ff8bf50: T,
     pub k_fd11673185: T,
     pub k_fd2d014617: T,
-    pub k_fd5066ade8: T,
+    pub k_fd50a3e84a: T,
     pub k_fd6159ce60: T,
     pub k_fd86c749f7: T,
     pub k_fd9d96abc6: T,
-    pub k_fd9fd5fb8f: T,
     pub k_fdb850d962: T,
     pub k_fddb9895c9: T,
     pub k_fddc60fee8: T,
     pub k_fdfbf98004: T,
     pub k_fe02d7c1dc: T,
-    pub k_fe10591937: T,
-    pub k_fe17938eae: T,
     pub k_fe32542c81: T,
     pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
-    pub k_fe4f500557: T,
     pub k_fe5a5b6a0e: T,
-    pub k_fe6b2abaa4: T,
     pub k_fe71c90230: T,
+    pub k_fe84e18925: T,
     pub k_fe87189fed: T,
-    pub k_fe87a1e316: T,
-    pub k_fe8e25a70f: T,
     pub k_fe8e2dac6d: T,
     pub k_fea6fa2cd8: T,
-    pub k_fea873bf17: T,
     pub k_fea8fe7cdc: T,
     pub k_fea8ff7cdc: T,
     pub k_fea9037cdc: T,
     pub k_feaf8390cf: T,
+    pub k_feb002230f: T,
     pub k_feced323d8: T,
     pub k_fed116b9c0: T,
     pub k_fee68ce849: T,
@@ -4887,12 +3863,8 @@ pub struct Prepared<T> {
     pub k_ff27bbbfbb: T,
     pub k_ff2909e3f6: T,
     pub k_ff49e4c19d: T,
-    pub k_ff55ec1220: T,
-    pub k_ff6c9d54c6: T,
-    pub k_ffcc51c187: T,
-    pub k_ffd025d9e6: T,
-    pub k_ffd2d423f1: T,
     pub k_ffd5a6f78d: T,
+    pub k_ffdda05eb7: T,
     pub k_ffe5d5bf79: T,
     pub k_ffec0c4d51: T,
     pub k_fff8abd0d0: T,
@@ -4905,7 +3877,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 3626)
+        write!(f, "Prepared {{ {} values }}", 2598)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -4957,25 +3929,26 @@ impl<T: Real> Prepared<T> {
         let ground_damping_d_left = p[43];
         let ground_stiffness_d_right = p[44];
         let ground_damping_d_right = p[45];
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
         let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
-        let h_a1b561a869 = -(ramp_length);
-        let h_b65a71107e = h_a1b561a869 + ramp_support;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
-        let k_4d563751a3 = h_daba540661;
+        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
+        let k_4d563751a3 = h_07915b0ca8;
+        let h_c6dfa486a3 = -(turret_x);
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_ee22f96f7d = azimuth_deg * h_5249c27cc6;
         let h_838a925fd1 = h_ee22f96f7d.cos();
-        let h_591992cf49 = T::c(-1.0) + h_838a925fd1;
-        let h_9954485753 = h_591992cf49 * turret_x;
-        let h_35984a0981 = h_9954485753 + pivot_x;
-        let k_57ee5b4902 = h_35984a0981;
+        let h_6b344bca4f = h_838a925fd1 * turret_x;
+        let h_e1d292994c = h_6b344bca4f + pivot_x;
+        let h_4fc652bba7 = h_c6dfa486a3 + h_e1d292994c;
+        let k_57ee5b4902 = h_4fc652bba7;
         let h_027e90dfcf = k_4d563751a3 * k_57ee5b4902;
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_6116794c7e = h_bb9fa26f7c * ramp_mass_per_length;
@@ -5000,7 +3973,6 @@ impl<T: Real> Prepared<T> {
         let h_64280893a2 = k_45bfeb4b82 * k_57ee5b4902;
         let k_42a6eb8b78 = h_bcaa8d1793;
         let h_8b0881d439 = k_42a6eb8b78 * k_435fa33984;
-        let h_c6dfa486a3 = -(turret_x);
         let h_1749f7ecef = h_c6dfa486a3 + pivot_x;
         let k_80a1c06539 = h_1749f7ecef;
         let k_f8a96f303c = h_a4d1a10909;
@@ -5010,21 +3982,19 @@ impl<T: Real> Prepared<T> {
         let h_a26c25d5d5 = k_80a1c06539 * k_ca112b05d4;
         let k_edcb508ecc = h_1fee1cc90a;
         let h_cc3c84e293 = k_57ee5b4902 * k_edcb508ecc;
+        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
+        let h_8cf89c6b89 = pivot_x * riding_mass;
+        let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_0aad632840 = stabilizer_mass * support_d;
         let h_367da36714 = -(h_0aad632840);
-        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
-        let h_5a09020ec7 = h_838a925fd1 * h_df4771bc26;
-        let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_e2033605b6 = h_77872a87cf + riding_mass;
-        let h_8a2d171712 = h_838a925fd1 * h_e2033605b6;
-        let h_bf02c50133 = -(riding_mass);
-        let h_5a1073a39d = h_8a2d171712 + h_bf02c50133;
-        let h_fc048ac4f0 = h_5a1073a39d * turret_x;
-        let h_9cc085d1de = h_8cf89c6b89 + h_fc048ac4f0;
-        let h_7de2b9591d = h_5a09020ec7 + h_9cc085d1de;
-        let k_672b28d3ba = h_7de2b9591d;
+        let h_c30ca896bc = h_e2033605b6 * turret_x;
+        let h_dffc48014f = h_0ab7e72840 + h_367da36714 + h_c30ca896bc;
+        let h_a42fab4bfb = h_838a925fd1 * h_dffc48014f;
+        let h_f26e20b473 = h_2013b37483 + h_a42fab4bfb;
+        let k_672b28d3ba = h_f26e20b473;
         let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
         let k_228b894dfe = h_4dea65bf41;
         let h_b4dc68e5dd = k_228b894dfe * k_57ee5b4902;
@@ -5062,9 +4032,9 @@ impl<T: Real> Prepared<T> {
         let h_d6ce0bb19e = k_80a1c06539 * k_a308ad8577;
         let k_443b241317 = h_1fee1cc90a;
         let h_df5dbe535e = k_443b241317 * k_57ee5b4902;
-        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
-        let h_0c6fbebb35 = T::c(0.3333333333333333) * h_dbda359092;
-        let k_d5633937ff = h_0c6fbebb35;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_d5633937ff = h_f8304ce48d;
         let h_dff0a30b23 = k_57ee5b4902 * k_d5633937ff;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
@@ -5072,20 +4042,21 @@ impl<T: Real> Prepared<T> {
         let k_f1fa176377 = h_1fee1cc90a;
         let h_2489fc77e3 = h_c7018faeb6 * k_f1fa176377;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_78983d3ae0 = T::c(-3.0) * h_5971121d5f * ramp_mass_per_length;
-        let h_d6b165d9f4 = h_78983d3ae0 + h_a4d1a10909;
-        let h_5770443e3c = h_d6b165d9f4 * ramp_length;
+        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
+        let h_3d58855de7 = T::c(-3.0) * h_c9079403d3;
+        let h_3ed42a24f2 = h_3d58855de7 + h_a4d1a10909;
+        let h_c23fb9d0ff = h_3ed42a24f2 * ramp_length;
+        let h_e65d133a0d = T::c(6.0) * h_59613e4dc3;
+        let h_4c72706550 = h_a573e3b1e2 + h_e65d133a0d;
+        let h_796fbe8a0e = h_4c72706550 * h_6b344bca4f;
         let h_215f4ff8b6 = T::c(6.0) * h_8cf89c6b89;
-        let h_aaaa6d31a9 = h_838a925fd1 * riding_mass;
-        let h_567634ebf6 = T::c(6.0) * h_aaaa6d31a9;
         let h_f43ef83b8f = T::c(-6.0) * riding_mass;
         let h_f568a3b2b2 = T::c(-3.0) * h_77872a87cf;
-        let h_36412ba005 = h_567634ebf6 + h_f43ef83b8f + h_f568a3b2b2;
-        let h_759ff49c8a = h_36412ba005 * turret_x;
-        let h_c2819db240 = T::c(-6.0) * pivot_x;
-        let h_f9a76c7415 = h_aaaa6d31a9 * h_c2819db240;
-        let h_41c3baf7c1 = h_215f4ff8b6 + h_759ff49c8a + h_f9a76c7415;
-        let h_016698ee49 = h_41c3baf7c1 * turret_x;
+        let h_3ab2521f9b = h_f43ef83b8f + h_f568a3b2b2;
+        let h_23b7fce002 = h_3ab2521f9b * turret_x;
+        let h_837ea068d6 = h_215f4ff8b6 + h_23b7fce002;
+        let h_b0cf3613ab = h_837ea068d6 * turret_x;
+        let h_2545dc7842 = h_796fbe8a0e + h_b0cf3613ab;
         let h_48a6ff487f = T::c(-3.0) * chassis_roll_inertia;
         let h_fa1a4e61e3 = support_half_track * support_half_track;
         let h_44d1ebbffa = h_fa1a4e61e3 * stabilizer_mass;
@@ -5114,130 +4085,85 @@ impl<T: Real> Prepared<T> {
             + h_71797d61e8 + h_8fc7a64dd9;
         let h_7ec8182588 = T::c(-3.0) * h_23427d88be;
         let h_ce9a48445b = h_28068d8a4d + h_7ec8182588;
-        let h_c5b511fc9b = h_016698ee49 + h_ce9a48445b;
-        let h_bb80bee502 = h_5770443e3c + h_c5b511fc9b;
-        let h_66bcee1a6d = T::c(-0.3333333333333333) * h_bb80bee502;
-        let k_e4c7ca6ad2 = h_66bcee1a6d;
+        let h_d19fe3ed78 = h_2545dc7842 + h_ce9a48445b;
+        let h_edff8263cc = h_c23fb9d0ff + h_d19fe3ed78;
+        let h_fdf3c06082 = T::c(-0.3333333333333333) * h_edff8263cc;
+        let k_e4c7ca6ad2 = h_fdf3c06082;
         let h_fa4f7316bd = h_2489fc77e3 + k_e4c7ca6ad2;
         let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
         let h_80431401d9 = h_838a925fd1 * support_a;
         let h_c819560757 = h_0664e7193c + h_80431401d9;
         let h_de7224b09a = -(h_c819560757);
         let k_0001217f95 = h_de7224b09a;
-        let h_0e81779363 = T::c(-2.0) * rocket_mass;
-        let k_000a5770e8 = h_0e81779363;
         let k_0031340211 = h_bcaa8d1793;
         let h_2175fbc515 = -(h_1749f7ecef);
         let k_003afb2170 = h_2175fbc515;
         let k_0079d09364 = tube_vertical_offset;
-        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
-        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
-        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
-        let h_aba9b8dc41 = ramp_support.recip();
-        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
-        let h_61f84ddebb = h_025222eb80 * h_b24bae4b43;
-        let h_227cf78477 = T::c(0.16666666666666666) * h_61f84ddebb;
-        let k_008016d940 = h_227cf78477;
-        let h_084b96851c = h_aba9b8dc41 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
-        let h_259c9bd437 = h_62638cbbdb * ramp_length;
-        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
-        let h_731728ee75 = h_17e1e99b4e * h_5dd2bb53b6;
-        let h_438b43144a = h_084b96851c * h_731728ee75;
-        let h_9954355e45 = T::c(0.16666666666666666) * h_438b43144a;
-        let k_00853a620f = h_9954355e45;
-        let h_3d0779ca35 = h_3e7d0c87a8 * tube_lateral_offset;
-        let h_6b344bca4f = h_838a925fd1 * turret_x;
-        let h_1ddae051e6 = h_3d0779ca35 + h_6b344bca4f;
-        let h_07f448fd7d = -(h_1ddae051e6);
-        let h_f3ff4245d6 = h_838a925fd1 * pivot_x;
-        let h_37b9be8a20 = h_07f448fd7d + h_f3ff4245d6;
-        let k_0093e26183 = h_37b9be8a20;
         let h_54d6940b01 = -(h_3e7d0c87a8);
+        let h_75c7f36b80 = h_54d6940b01 * tube_lateral_offset;
+        let h_ebe6db4bde = h_1749f7ecef * h_838a925fd1;
+        let h_3109a38db6 = h_75c7f36b80 + h_ebe6db4bde;
+        let k_0093e26183 = h_3109a38db6;
         let h_0c4694df19 = h_54d6940b01 * support_half_track;
         let h_80542001d9 = h_838a925fd1 * support_d;
         let h_4c0de50d04 = h_0c4694df19 + h_80542001d9;
         let k_009b0dbee7 = h_4c0de50d04;
-        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
-        let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
-        let k_00a47f11bc = h_1da98d1ef8;
         let k_00b9e28b25 = h_bcaa8d1793;
-        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
+        let h_514c39835e = h_697ee96594 * ramp_mass_per_length;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
-        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_497cc9804f = h_514c39835e + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
-        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
-        let h_64583edd2a = h_4ec611ead7 * ramp_length;
-        let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
-        let k_00c3eaa519 = h_70261b61fc;
-        let h_d6da8baa7c = T::c(2.0) * tube_vertical_offset;
-        let h_4bcb93bd62 = h_5832317bce * h_d6da8baa7c;
-        let k_00e02beb50 = h_4bcb93bd62;
-        let k_0104190512 = h_1da98d1ef8;
+        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
+        let h_7f3813e4e2 = h_497cc9804f * h_da1cccaed5;
+        let h_d846b443c9 = T::c(0.016666666666666666) * h_7f3813e4e2;
+        let k_00c3eaa519 = h_d846b443c9;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
         let k_01124ebade = h_fc69cb6b99;
-        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
-        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
-        let k_011475adfa = h_7b29504937;
         let k_0119d7fb5c = rocket_mass;
-        let h_1ac8088776 = h_3e7d0c87a8 * support_a;
         let h_3ba6c76628 = h_838a925fd1 * support_half_track;
-        let h_54525e1173 = -(h_3ba6c76628);
-        let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
-        let h_2a21e6af15 = ground_stiffness_a_left * h_9a9971c73f;
-        let k_012399802a = h_2a21e6af15;
-        let h_8ddbdcc1b5 = T::c(-2.0) * h_5832317bce;
-        let k_01369bc970 = h_8ddbdcc1b5;
+        let h_67c22fc0ad = -(ground_stiffness_a_left);
+        let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
+        let h_1ac8088776 = h_3e7d0c87a8 * support_a;
+        let h_e21eec2f32 = ground_stiffness_a_left * h_1ac8088776;
+        let h_9af4807e48 = h_707c3c1036 + h_e21eec2f32;
+        let k_012399802a = h_9af4807e48;
         let h_43c56a2771 = h_54d6940b01 * tube_vertical_offset;
         let k_0138d88787 = h_43c56a2771;
-        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
-        let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
         let k_014158868d = h_2013b37483;
         let h_5978a12f0a = T::c(-0.5) * h_e440db9e8a;
         let k_014d36ef04 = h_5978a12f0a;
         let h_a9be48a29f = h_4dea65bf41 * pivot_z;
         let k_01526b1ea9 = h_a9be48a29f;
         let k_016798b22c = rocket_mass;
-        let h_1fe9c8964e = -(rocket_mass);
-        let k_016b9e5e65 = h_1fe9c8964e;
         let k_018b48b5e4 = h_54d6940b01;
         let h_606dacf1eb = ground_damping_d_left * h_0c4694df19;
         let h_c8e7995c1a = ground_damping_d_left * h_80542001d9;
         let h_b96cf0865b = h_606dacf1eb + h_c8e7995c1a;
         let k_018bb30058 = h_b96cf0865b;
         let k_019506f5f3 = h_fc69cb6b99;
-        let h_532b717602 = h_5832317bce * pivot_z;
-        let k_01acc8185c = h_532b717602;
         let k_01bd64ede6 = rocket_mass;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let h_05c3f8e106 = rocket_mass * tube_vertical_offset;
-        let k_01c2dc4b0a = h_05c3f8e106;
         let k_01ca2e3417 = h_1749f7ecef;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_01fd901f6e = h_139461169d + h_93ec445ea7;
+        let h_7864504653 = h_01fd901f6e * h_37c75d0421;
+        let k_01cf08d03e = h_7864504653;
         let k_01e2103f75 = h_838a925fd1;
         let k_01e7e7a357 = h_838a925fd1;
         let h_38758171ef = tube_vertical_offset * tube_vertical_offset;
         let h_44c80418b1 = h_38758171ef * rocket_mass;
         let h_64240ec366 = T::c(-0.5) * h_44c80418b1;
         let k_01efdf48fc = h_64240ec366;
-        let k_0213a8f729 = h_0c6fbebb35;
-        let h_8513d2bca4 = T::c(26.0) * h_1fee1cc90a;
-        let h_b560c5814a = T::c(-33.0) * h_9dcd04426b;
-        let h_0fbaf7ee7a = h_8513d2bca4 + h_b560c5814a;
-        let h_3cb93cdf17 = h_0fbaf7ee7a * h_6a512a8187;
-        let h_4800117ab9 = h_084b96851c * h_3cb93cdf17;
-        let h_46fa54fbe1 = T::c(0.016666666666666666) * h_4800117ab9;
-        let k_0229b2c1a2 = h_46fa54fbe1;
+        let h_385d88ba61 = T::c(0.3333333333333333) * h_dcc9016816;
+        let k_020bc06f15 = h_385d88ba61;
         let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_204ab8ae4a = h_2be58a67af * h_3ba6c76628;
@@ -5252,8 +4178,6 @@ impl<T: Real> Prepared<T> {
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_0246c8bfdc = h_3e41a5fa15;
-        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
-        let k_024a62f927 = h_8aefc886e9;
         let h_029220525f = ground_damping_a_left * h_80431401d9;
         let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
         let h_40b9116e54 = h_029220525f + h_dba574cb23;
@@ -5264,25 +4188,25 @@ impl<T: Real> Prepared<T> {
         let k_02b5e04943 = h_9e3d52daa6;
         let h_74ed9f86b6 = -(tube_vertical_offset);
         let k_02f76daf28 = h_74ed9f86b6;
-        let k_02fca53eb5 = h_4bcb93bd62;
-        let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
-        let k_02fcdb0a6c = h_bff48ea939;
+        let h_c3b6e56a68 = T::c(-0.03333333333333333) * h_7f3813e4e2;
+        let k_02fcdb0a6c = h_c3b6e56a68;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_02fd1b0bcf = h_fcc68df7f1;
-        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
-        let k_0304e91af3 = h_4f6e71a2e4;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
         let h_1ad1ec8776 = h_3e7d0c87a8 * support_d;
         let h_d24c15ba0e = ground_damping_d_left * h_1ad1ec8776;
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
-        let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
-        let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
-        let k_032574d636 = h_9881866fbd;
-        let k_0332652db6 = h_bff48ea939;
-        let h_584a904873 = h_35984a0981 * h_5832317bce;
-        let k_034577ff4f = h_584a904873;
+        let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
+        let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
+        let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
+        let h_1e48256564 = h_17e1e99b4e * h_bb9fa26f7c;
+        let h_1c29d6fdf7 = h_0790dfbda5 * h_1e48256564;
+        let h_cbc0a752a3 = T::c(-0.08333333333333333) * h_1c29d6fdf7;
+        let k_032574d636 = h_cbc0a752a3;
+        let k_0328a0496b = rocket_mass;
+        let k_0332652db6 = h_c3b6e56a68;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
@@ -5291,13 +4215,15 @@ impl<T: Real> Prepared<T> {
         let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
         let k_036e94b562 = h_07539831b3;
         let k_03766e14fa = pivot_z;
-        let h_3ab74db1a6 = h_35984a0981 * rocket_mass;
-        let h_b3acc62bc6 = h_1fee1cc90a * h_35984a0981;
-        let h_8c376b4c0f = h_3ab74db1a6 + h_b3acc62bc6;
-        let h_2e88f1fc04 = h_7de2b9591d + h_8c376b4c0f;
-        let k_03cd25e58a = h_2e88f1fc04;
+        let h_36f70ec628 = h_4fc652bba7 * rocket_mass;
+        let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
+        let h_cb1fc6417f = h_36f70ec628 + h_e6a21aad08 + h_f26e20b473;
+        let k_03cd25e58a = h_cb1fc6417f;
         let k_03e7b2fe60 = h_54d6940b01;
         let k_03f4d7418d = rocket_mass;
+        let h_4ac831bd9f = -(support_half_track);
+        let h_2b51803384 = h_4ac831bd9f * support_d;
+        let h_5f597353c8 = ground_stiffness_d_right * h_2b51803384;
         let h_4582f5667b = T::c(2.0) * support_d;
         let h_b100b6f3b5 = h_0664e7193c * h_4582f5667b;
         let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
@@ -5307,16 +4233,13 @@ impl<T: Real> Prepared<T> {
         let h_f45423f677 = h_3dae184fd4 * h_838a925fd1;
         let h_6cca5cc814 = h_be2f9f6ba6 + h_f45423f677;
         let h_60e89c5755 = h_3e7d0c87a8 * h_6cca5cc814;
-        let h_48eac0c880 = support_d * support_half_track;
-        let h_83b8a1ecd0 = -(ground_stiffness_d_right);
-        let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
-        let h_c850d96106 = h_60e89c5755 + h_7baed605e9;
-        let k_040c0c3abb = h_c850d96106;
+        let h_7f89914635 = h_5f597353c8 + h_60e89c5755;
+        let k_040c0c3abb = h_7f89914635;
         let h_ba85c52569 = h_1749f7ecef * rocket_mass;
         let k_04207aee37 = h_ba85c52569;
+        let h_05c3f8e106 = rocket_mass * tube_vertical_offset;
         let k_042201fd17 = h_05c3f8e106;
         let k_042396a99b = h_05c3f8e106;
-        let k_0427d6e8b9 = h_1da98d1ef8;
         let h_84beb696a5 = ground_stiffness_d_left * h_053f9873be;
         let h_ade1e1daa4 = ground_stiffness_d_left * h_757b781cd7;
         let h_a397ddd7be = h_84beb696a5 + h_ade1e1daa4;
@@ -5330,32 +4253,26 @@ impl<T: Real> Prepared<T> {
         let h_694b194bd2 = T::c(0.5) * h_aa33badc80;
         let k_042b3e0f96 = h_694b194bd2;
         let k_042d401527 = h_838a925fd1;
-        let k_0453150195 = h_aba9b8dc41;
         let h_07988d776a = h_6116794c7e * pivot_z;
+        let h_d6da8baa7c = T::c(2.0) * tube_vertical_offset;
         let h_6603b3b77e = h_d6da8baa7c * pivot_x;
-        let h_c5070e4871 = T::c(-2.0) * tube_vertical_offset;
-        let h_e0ccfe79c2 = h_c5070e4871 * turret_x;
-        let h_d43ac305cb = h_6603b3b77e + h_e0ccfe79c2;
-        let h_e26d2622bc = h_d43ac305cb * rocket_mass;
-        let h_d6ce2ada16 = h_07988d776a + h_e26d2622bc;
-        let h_39fd430f2d = T::c(0.5) * h_d6ce2ada16;
-        let k_0469eaef1a = h_39fd430f2d;
-        let h_6e0eb18b4c = h_5832317bce * tube_vertical_offset;
-        let h_1fe100bc2e = T::c(4.0) * h_6e0eb18b4c;
-        let k_0499af0c30 = h_1fe100bc2e;
-        let k_04abeb9806 = h_5832317bce;
-        let h_f5288e29f5 = -(h_c850d96106);
-        let k_04b95e139c = h_f5288e29f5;
+        let h_84353743fb = T::c(-2.0) * turret_x;
+        let h_a266785f38 = h_84353743fb * tube_vertical_offset;
+        let h_bb2fc43e10 = h_6603b3b77e + h_a266785f38;
+        let h_a104d59806 = h_bb2fc43e10 * rocket_mass;
+        let h_3d3a599b17 = h_07988d776a + h_a104d59806;
+        let h_f3dc8350b3 = T::c(0.5) * h_3d3a599b17;
+        let k_0469eaef1a = h_f3dc8350b3;
+        let k_04a2085ec1 = h_74ed9f86b6;
+        let h_880cb924a9 = rocket_mass * tube_lateral_offset;
+        let k_04b1b68eb6 = h_880cb924a9;
+        let h_c2153e7b57 = -(h_7f89914635);
+        let k_04b95e139c = h_c2153e7b57;
+        let h_83b8a1ecd0 = -(ground_stiffness_d_right);
         let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
-        let k_04df84dcae = h_4f6e71a2e4;
-        let h_ed4a788427 = -(gravity);
-        let h_56bb665b96 = h_5832317bce * h_ed4a788427;
-        let k_04e6fb2102 = h_56bb665b96;
-        let k_0515e97079 = h_daba540661;
-        let h_29a37f5a5f = h_1749f7ecef * h_5832317bce;
-        let k_055198433f = h_29a37f5a5f;
+        let k_0515e97079 = h_07915b0ca8;
         let h_b646aaa391 = -(h_838a925fd1);
         let k_055b52157c = h_b646aaa391;
         let k_05913856b7 = rocket_mass;
@@ -5364,14 +4281,10 @@ impl<T: Real> Prepared<T> {
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
-        let k_05e662f2a0 = h_1fe9c8964e;
-        let k_05f8574967 = h_daba540661;
         let h_52e9c20597 = h_3e7d0c87a8 * tube_vertical_offset;
         let k_060fb1472e = h_52e9c20597;
-        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
-        let k_0619431fe2 = h_792752d985;
-        let k_062493b65e = h_8ddbdcc1b5;
-        let h_880cb924a9 = rocket_mass * tube_lateral_offset;
+        let h_209ca0a1a1 = T::c(-0.06666666666666667) * h_7f3813e4e2;
+        let k_0619431fe2 = h_209ca0a1a1;
         let k_064177cf7f = h_880cb924a9;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_0643875ce0 = h_7e2b8bbce4;
@@ -5381,14 +4294,8 @@ impl<T: Real> Prepared<T> {
         let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
         let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0671962fb1 = h_fc3e6c00ca;
-        let k_067725b201 = h_4bcb93bd62;
         let k_067814e86b = h_ba85c52569;
-        let k_068060828e = h_4bcb93bd62;
-        let k_06b75c8d51 = h_0c6fbebb35;
-        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
-        let h_6ecace12b4 = h_066ccc30ed + h_2013b37483 + h_ba85c52569;
-        let h_28d97991a7 = T::c(2.0) * h_6ecace12b4;
-        let k_06bd50fe1a = h_28d97991a7;
+        let k_0690840660 = riding_mass;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
@@ -5398,17 +4305,7 @@ impl<T: Real> Prepared<T> {
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
-        let h_f43ac0265a = T::c(0.6666666666666666) * h_dbda359092;
-        let k_070a1b4249 = h_f43ac0265a;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
-        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
-        let h_45ad47cda4 = T::c(2.0) * pivot_z;
-        let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
-        let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
-        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
-        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_117249cd2e = h_a449c209b9 * h_fe6ec723d9;
-        let k_072a9bca83 = h_117249cd2e;
+        let h_48eac0c880 = support_d * support_half_track;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
         let h_44874227ea = ground_damping_d_left * h_1d879e599d;
@@ -5422,7 +4319,6 @@ impl<T: Real> Prepared<T> {
         let h_c4d2d491fc = -(h_fd6cb9a94a);
         let k_072d47b885 = h_c4d2d491fc;
         let k_073c9940a3 = h_bcaa8d1793;
-        let k_074edd8426 = h_6ecace12b4;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
@@ -5431,7 +4327,6 @@ impl<T: Real> Prepared<T> {
         let k_075def7bf7 = h_1749f7ecef;
         let k_077ba1169b = h_43bde59b47;
         let k_07820b1610 = h_880cb924a9;
-        let k_078b5aebb8 = h_43bde59b47;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
         let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
@@ -5443,48 +4338,42 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
+        let h_6e33a779b9 = T::c(6.0) * ramp_length;
+        let h_fa34e6e334 = T::c(-15.0) * ramp_support;
+        let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
+        let h_afd655d066 = h_1b1dc2265c * ramp_length;
+        let h_6b6d5c5e2a = h_697ee96594 + h_afd655d066;
+        let h_763717acd5 = T::c(0.03333333333333333) * h_6b6d5c5e2a * h_da1cccaed5;
+        let k_07b1b77198 = h_763717acd5;
+        let h_1fe9c8964e = -(rocket_mass);
         let k_07b579da4d = h_1fe9c8964e;
+        let h_d19f173510 = T::c(0.375) * ramp_length;
+        let k_07d11a4d0a = h_d19f173510;
         let k_07d174c5fe = h_fcc68df7f1;
-        let k_0837cb1ab5 = h_43bde59b47;
-        let k_0837cd1ab5 = h_daba540661;
         let k_083ea53694 = h_3e7d0c87a8;
-        let h_a76cc8eadb = T::c(-3.0) * h_44c80418b1;
-        let h_1e2bf920ef = h_a76cc8eadb + h_d3d9e918be;
-        let h_fd8eef7eed = T::c(-0.3333333333333333) * h_aba9b8dc41;
-        let h_576d29fbb9 = h_1e2bf920ef * h_fd8eef7eed;
-        let k_08480f9827 = h_576d29fbb9;
-        let h_fb1af1934b = ground_stiffness_a_left * h_c819560757;
-        let k_086a69a91d = h_fb1af1934b;
+        let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
+        let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
+        let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
+        let k_086a69a91d = h_dd8d35eeb9;
         let h_38a01073dc = h_838a925fd1 * tube_vertical_offset;
         let k_08874c6792 = h_38a01073dc;
-        let k_0897ce687e = h_4f6e71a2e4;
         let k_089ae762f3 = h_74ed9f86b6;
         let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_e8a528315a = h_41dd8d5c20 * ramp_support;
         let k_08a740f0d2 = h_e8a528315a;
-        let k_08ac4d694b = h_0e81779363;
-        let h_9ee70312c4 = h_6116794c7e * h_aba9b8dc41;
-        let h_02773fd3db = T::c(-0.55) * h_9ee70312c4;
-        let k_08aff70f53 = h_02773fd3db;
-        let k_08b4efcd32 = rocket_mass;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
         let h_e879823276 = ground_stiffness_d_left * h_0c4694df19;
         let h_b33d5ae260 = h_ab03ea6aa6 + h_e879823276;
         let h_2192bcdeb0 = -(h_b33d5ae260);
         let k_08e8e62bed = h_2192bcdeb0;
         let k_08fe0f2c25 = h_838a925fd1;
-        let k_090e33feaa = h_6ecace12b4;
         let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_09152d7937 = h_ee5d95c35f;
         let k_094431a28d = h_b646aaa391;
-        let k_097ef2c603 = h_daba540661;
-        let k_09a1d26f07 = h_1da98d1ef8;
         let h_d878ba9437 = gravity * h_1fe9c8964e;
         let k_09a3036fa0 = h_d878ba9437;
-        let h_425cc2405d = h_5832317bce * h_a7932e5189;
-        let k_09ad63ce96 = h_425cc2405d;
-        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
-        let k_09be0c5172 = h_03229c8bd9;
+        let h_53da3616fd = T::c(0.16666666666666666) * h_1c29d6fdf7;
+        let k_09be0c5172 = h_53da3616fd;
         let k_09cd028d50 = h_1fe9c8964e;
         let k_09e476b937 = h_36be9d3df0;
         let h_c66bf3c707 = T::c(-2.0) * h_e440db9e8a;
@@ -5498,13 +4387,13 @@ impl<T: Real> Prepared<T> {
         let h_2afb669cb9 = T::c(0.5) * h_9ef40c6928;
         let k_09eff7b7b4 = h_2afb669cb9;
         let k_09fbdbfa54 = h_bcaa8d1793;
-        let h_8b77925ff6 = gravity * h_838a925fd1;
-        let h_22dc311b91 = h_8b77925ff6 + h_ed4a788427;
-        let h_2eb0d92198 = h_22dc311b91 * turret_x;
+        let h_1ca73de34c = gravity * h_6b344bca4f;
+        let h_70b0339271 = gravity * h_c6dfa486a3;
         let h_ea62f82ea0 = gravity * pivot_x;
-        let h_abd80ab2ed = h_2eb0d92198 + h_ea62f82ea0;
-        let h_4982ea1935 = h_abd80ab2ed * rocket_mass;
-        let k_09fbdcfa54 = h_4982ea1935;
+        let h_918ccc529f = h_70b0339271 + h_ea62f82ea0;
+        let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
+        let h_a0025f8694 = h_57cebde702 * rocket_mass;
+        let k_09fbdcfa54 = h_a0025f8694;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
@@ -5519,13 +4408,7 @@ impl<T: Real> Prepared<T> {
         let h_2e5225029f = h_19a575f212 + h_f548089109;
         let h_2bedf4cce7 = -(h_2e5225029f);
         let k_0a60529c08 = h_2bedf4cce7;
-        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
-        let k_0a6cdece52 = h_afdb3899f9;
-        let h_b9cd1964b1 = T::c(0.55) * h_9ee70312c4;
-        let k_0a806ad2cb = h_b9cd1964b1;
-        let k_0a8aafd59f = h_4bcb93bd62;
-        let h_0fb52f0d8e = h_1fe9c8964e * tube_vertical_offset;
-        let k_0a99b9477f = h_0fb52f0d8e;
+        let k_0a7de0b539 = h_d19f173510;
         let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
         let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
@@ -5544,127 +4427,76 @@ impl<T: Real> Prepared<T> {
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
         let k_0ad4003a49 = rocket_mass;
-        let h_16206cdebf = T::c(0.3333333333333333) * h_aba9b8dc41;
-        let h_91a89fd084 = h_41c798b6b4 * h_bb9fa26f7c;
-        let h_c8f111b9ba = T::c(6.0) * h_44c80418b1;
-        let h_9bd3a67734 = h_91a89fd084 + h_c8f111b9ba;
-        let h_ee48474cc9 = h_16206cdebf * h_9bd3a67734;
-        let k_0aebaf86b2 = h_ee48474cc9;
-        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
-        let k_0af23a9044 = h_30aedd7e67;
+        let h_d31ae5dcd0 = T::c(0.03333333333333333) * h_7f3813e4e2;
+        let k_0af23a9044 = h_d31ae5dcd0;
         let k_0afdbed7c1 = h_ba85c52569;
-        let k_0b0030fd16 = h_05c3f8e106;
-        let h_ac94811cb3 = T::c(-0.16666666666666666) * h_438b43144a;
-        let k_0b1130a750 = h_ac94811cb3;
         let h_769b7c5fcd = h_05c3f8e106 * pivot_z;
         let k_0b43dfc9e8 = h_769b7c5fcd;
         let h_471e83b59d = h_b646aaa391 * tube_vertical_offset;
         let k_0b4c5c472d = h_471e83b59d;
+        let h_6e1f82632d = h_bcaa8d1793 * tube_lateral_offset;
+        let k_0b60c32fd7 = h_6e1f82632d;
         let k_0b66761de4 = h_1fe9c8964e;
-        let k_0b7cffb3cb = h_4bcb93bd62;
         let k_0b91a0351c = rocket_mass;
         let h_a34fa831d0 = h_1749f7ecef * h_1fe9c8964e;
         let k_0b96b1707c = h_a34fa831d0;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_dd492801b5 = gravity * h_5b80f0e186;
-        let h_a2506fd98d = h_8076f4d16a + h_dd492801b5;
-        let h_fc70512e7e = h_a2506fd98d * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_fc70512e7e;
         let k_0ba478af22 = rocket_mass;
         let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
         let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
         let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
         let h_b603917a24 = -(h_04d5412b0f);
         let k_0ba47c53e9 = h_b603917a24;
-        let h_6881798312 = -(h_5832317bce);
-        let k_0ba996493b = h_6881798312;
-        let k_0bad9ad503 = h_6881798312;
         let k_0bb59720dd = h_a9be48a29f;
-        let k_0bc377f994 = h_425cc2405d;
-        let k_0bc4d798ae = h_3ab74db1a6;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
-        let k_0bd9ed8ac1 = h_fa5a6f9328;
+        let k_0bc4d798ae = h_36f70ec628;
         let k_0be1c24820 = rocket_mass;
-        let k_0c04be8406 = rocket_mass;
-        let k_0c0cd1c566 = h_29a37f5a5f;
-        let h_158992f1cb = gravity * h_0beb55cc6b;
-        let h_225734decc = T::c(-2.0) * gravity;
-        let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_87f8210214 = h_158992f1cb + h_95db367490;
-        let h_777f05a5dc = h_87f8210214 * h_f194c95f93;
-        let k_0c1768a99f = h_777f05a5dc;
-        let k_0c285652fa = h_daba540661;
-        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
-        let h_97e8cc78d4 = h_35f8ad207f * h_6116794c7e;
-        let h_0ecf077132 = h_7bd940dc30 * h_97e8cc78d4;
-        let k_0c2bb981cf = h_0ecf077132;
-        let k_0c2e878624 = h_8ddbdcc1b5;
-        let h_686f6adf4c = T::c(-4.0) * h_6e0eb18b4c;
-        let k_0c31340da3 = h_686f6adf4c;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
+        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
+        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
+        let k_0c1768a99f = h_da77ff862d;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
+        let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_0c7d1c9df8 = h_0e81779363;
         let k_0c8f3d63a9 = h_2a77c5a555;
         let h_b255cb4832 = -(tube_lateral_offset);
         let h_ffea31a6de = h_7bd940dc30 + h_b255cb4832;
         let h_d0db79ab06 = h_1fe9c8964e * h_ffea31a6de;
         let k_0cb0694f98 = h_d0db79ab06;
-        let h_a59d7f56d6 = -(h_ffea31a6de);
-        let h_0cf00b455f = h_5832317bce * h_a59d7f56d6;
-        let k_0cb5237f93 = h_0cf00b455f;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_b4b6a7f18a = T::c(-0.375) * h_64aa0f8809;
-        let k_0cbb1bbd23 = h_b4b6a7f18a;
+        let h_0c93488aff = T::c(-0.375) * h_1fee1cc90a * pivot_z;
+        let k_0cbb1bbd23 = h_0c93488aff;
         let k_0cca98a90d = h_fcc68df7f1;
-        let k_0ce4a43c23 = h_8ddbdcc1b5;
-        let k_0cebcf674b = h_5832317bce;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_0d23013a7f = h_112149f8c0;
         let k_0d2941f3f3 = rocket_mass;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let k_0d5ab09993 = h_8ddbdcc1b5;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
-        let h_72f1e842be = h_4f59b373c5 * pivot_z;
-        let k_0d65228b8e = h_72f1e842be;
-        let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
-        let k_0d6dc8f5af = h_0257a5cc08;
+        let k_0d55b42b85 = tube_vertical_offset;
         let k_0d729a3932 = rocket_mass;
+        let k_0d82ec0a77 = h_763717acd5;
+        let h_0fb52f0d8e = h_1fe9c8964e * tube_vertical_offset;
         let k_0dae345f8a = h_0fb52f0d8e;
         let k_0dae662e63 = h_1fe9c8964e;
-        let h_c92aa5d181 = h_38758171ef * h_5832317bce;
-        let h_a5cf74f389 = T::c(2.0) * h_c92aa5d181;
-        let k_0db11dacda = h_a5cf74f389;
         let k_0dc4d5805f = h_838a925fd1;
-        let k_0dc96bacc0 = h_1fe9c8964e;
-        let h_67c22fc0ad = -(ground_stiffness_a_left);
-        let h_da84d9cc34 = h_67c22fc0ad * h_9a9971c73f;
-        let k_0e078d1b65 = h_da84d9cc34;
-        let k_0e078ff66c = h_43bde59b47;
+        let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
+        let k_0e04c9d9a1 = h_c7eb7f97c4;
+        let h_2308d47442 = -(h_9af4807e48);
+        let k_0e078d1b65 = h_2308d47442;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
-        let h_0a2d9bd5db = -(h_35984a0981);
-        let h_1d06280286 = h_0a2d9bd5db * h_5832317bce;
-        let k_0e176262c6 = h_1d06280286;
-        let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0e1d288d80 = h_67c22fc0ad;
         let k_0e31f57948 = h_838a925fd1;
-        let k_0e487a01de = h_56bb665b96;
         let k_0e4a5112f9 = h_fc69cb6b99;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
-        let k_0e68600524 = h_8ddbdcc1b5;
         let k_0e6ee49384 = h_3e7d0c87a8;
-        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
         let k_0e7f318b94 = h_dff8589eca;
         let k_0ea873ecdf = h_b603917a24;
         let k_0eb6799831 = h_07988d776a;
         let k_0ed1232b40 = rocket_mass;
-        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
-        let k_0eea52c54d = h_4865638e11;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
         let h_4578f1667b = T::c(2.0) * support_a;
         let h_8f216343b0 = h_3ba6c76628 * h_4578f1667b;
@@ -5682,8 +4514,7 @@ impl<T: Real> Prepared<T> {
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let h_5e8915c3bf = h_f86299734c * ramp_modulus;
         let k_0f088dee7d = h_5e8915c3bf;
-        let k_0f0adcae1b = h_6116794c7e;
-        let k_0f41d60f53 = h_bff48ea939;
+        let k_0f41d60f53 = h_c3b6e56a68;
         let k_0f5915228a = h_05c3f8e106;
         let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
         let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
@@ -5693,87 +4524,52 @@ impl<T: Real> Prepared<T> {
         let k_0f72141cd7 = h_fcc68df7f1;
         let k_0f850ae6c5 = h_fc3e6c00ca;
         let k_0f8ce04dc8 = h_b646aaa391;
-        let h_a3877d21b7 = h_5832317bce * h_c5070e4871;
-        let k_0fb8afac65 = h_a3877d21b7;
-        let h_371f48d314 = T::c(-3.0) * pivot_x;
-        let h_58f6fea3a9 = T::c(-3.0) * h_838a925fd1;
-        let h_fa261122d5 = T::c(3.0) + h_58f6fea3a9;
-        let h_6c1f062e28 = h_fa261122d5 * turret_x;
-        let h_3519702f51 = h_371f48d314 + h_6c1f062e28;
-        let h_14647bb36d = h_3519702f51 * h_9dcd04426b;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_51468f38a0 = T::c(2.0) * h_838a925fd1;
-        let h_77be75e47e = T::c(-2.0) + h_51468f38a0;
-        let h_6baf15153d = h_77be75e47e * turret_x;
-        let h_d95c45d277 = h_45b443cda4 + h_6baf15153d;
-        let h_a52588484d = h_1fee1cc90a * h_d95c45d277;
-        let h_c7c2cddd4e = h_14647bb36d + h_a52588484d;
-        let h_14631c6a69 = h_c7c2cddd4e * h_fe6ec723d9;
-        let k_0ff60e4db5 = h_14631c6a69;
+        let h_c5070e4871 = T::c(-2.0) * tube_vertical_offset;
+        let k_0fb8bae9a7 = h_c5070e4871;
+        let k_0fbdd476aa = h_385d88ba61;
         let k_101ad36c40 = h_3e7d0c87a8;
         let k_1034c58dd5 = h_0fb52f0d8e;
         let k_104447439d = h_ba85c52569;
         let k_1044d9d6de = h_838a925fd1;
         let k_106507cafd = rocket_mass;
-        let h_70b0339271 = gravity * h_c6dfa486a3;
-        let h_918ccc529f = h_70b0339271 + h_ea62f82ea0;
+        let k_1073056260 = h_4fc652bba7;
+        let h_a59d7f56d6 = -(h_ffea31a6de);
+        let k_1073086260 = h_a59d7f56d6;
         let h_e5bd404ff8 = h_918ccc529f * rocket_mass;
         let k_108dc20fb9 = h_e5bd404ff8;
-        let k_10924048f1 = h_1da98d1ef8;
         let h_d16e7331ff = h_dcc9016816.recip();
         let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
         let k_10abb81cc3 = h_342e9b834a;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_9961dc3858 = T::c(1.5) * h_adf94cd3c4;
         let k_10abb91cc3 = h_9961dc3858;
-        let h_f0a2f24517 = h_1749f7ecef * h_4f59b373c5;
-        let k_10ac52637d = h_f0a2f24517;
         let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
         let k_10b735d7b7 = h_eb53bbb13a;
-        let k_10ed8d9ee5 = h_4f6e71a2e4;
-        let k_10ee706711 = h_a3877d21b7;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
+        let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
+        let h_c67e329c07 = T::c(0.08333333333333333) * h_1e48256564 * h_a8ce57a91a;
+        let k_10b8d7bf5b = h_c67e329c07;
         let k_10f622b5f7 = tube_vertical_offset;
-        let k_10f8a975bc = h_a3877d21b7;
-        let k_110486b518 = h_5832317bce;
-        let k_1123be06d2 = h_9881866fbd;
+        let k_1123be06d2 = h_cbc0a752a3;
         let k_11321f0c29 = h_fcc68df7f1;
-        let k_1135816c5d = h_1da98d1ef8;
-        let k_115606cb78 = h_4f6e71a2e4;
-        let h_6e62ce2500 = h_67c22fc0ad * h_c819560757;
-        let k_115e62c7a4 = h_6e62ce2500;
-        let h_6f16c35e5f = h_5832317bce * h_74ed9f86b6;
-        let h_7fdebdcbcb = h_6f16c35e5f * tube_lateral_offset;
-        let k_11c8185bea = h_7fdebdcbcb;
+        let h_ac66fe9a7d = -(h_dd8d35eeb9);
+        let k_115e62c7a4 = h_ac66fe9a7d;
+        let h_d561787a35 = gravity * h_0fb52f0d8e;
+        let k_11a86bcf0f = h_d561787a35;
         let h_6e66ee43b1 = h_b646aaa391 * pivot_z;
         let k_11c8dfe53e = h_6e66ee43b1;
-        let h_7b7defd9ee = gravity * h_4f59b373c5;
-        let k_11d88e0130 = h_7b7defd9ee;
-        let k_11ef4f0fcd = h_0c6fbebb35;
-        let k_121f33a54c = h_9954355e45;
-        let k_1228aa2da2 = h_9881866fbd;
+        let k_1228aa2da2 = h_cbc0a752a3;
         let k_123602a0cb = h_54d6940b01;
-        let k_123e81a9ca = h_1da98d1ef8;
-        let k_1251aedaa7 = h_a3877d21b7;
-        let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
-        let k_127bdd714b = h_3e90b964c2;
-        let k_127d1ee37d = h_425cc2405d;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
         let h_5d8e6fa8d1 = h_2bbc748885 + h_85b6764e3e;
         let h_d030bdad4b = T::c(-0.5) * h_5d8e6fa8d1;
         let k_128da0abbd = h_d030bdad4b;
-        let k_12b8f2d8e1 = rocket_mass;
-        let k_12c28288d1 = h_5832317bce;
         let h_8a97d6d2aa = h_582887009c * h_7228565c2c;
         let h_dceaca17ea = girder_stiffness * h_8a97d6d2aa;
         let k_12c61624c1 = h_dceaca17ea;
         let k_130e38aac8 = rocket_mass;
         let k_1314cc3a49 = h_a34fa831d0;
-        let k_1328c3a28a = rocket_mass;
-        let k_135714255f = h_0e81779363;
-        let k_135cd0a268 = h_fa5a6f9328;
-        let k_1366e54344 = h_1d06280286;
-        let h_d0a8aa71f4 = h_6e0eb18b4c * h_ed4a788427;
-        let k_136f1aab99 = h_d0a8aa71f4;
         let h_10bca8b7b5 = h_c6dfa486a3 * tube_vertical_offset;
         let h_11a2d2a6a8 = pivot_x * tube_vertical_offset;
         let h_0fa7a92448 = h_10bca8b7b5 + h_11a2d2a6a8;
@@ -5783,17 +4579,9 @@ impl<T: Real> Prepared<T> {
         let k_13f86b6dd1 = h_eb53bbb13a;
         let k_1401bf0fbd = pivot_z;
         let k_141ad2e22c = h_b646aaa391;
-        let k_1421b599f7 = rocket_mass;
         let k_1452830216 = h_838a925fd1;
-        let h_eacda66108 = h_0305d1f6d8 * h_b24bae4b43;
-        let k_1473e93476 = h_eacda66108;
-        let k_1473ea3476 = h_05c3f8e106;
-        let h_e5fe13bef5 = h_1749f7ecef * h_8ddbdcc1b5;
-        let k_147db3958d = h_e5fe13bef5;
-        let k_149611478b = h_686f6adf4c;
-        let k_14a36c2cf8 = h_1da98d1ef8;
-        let k_14c9d67dea = h_4865638e11;
-        let k_14d2a4d73c = rocket_mass;
+        let h_d7b8f0a90f = gravity * h_43bde59b47;
+        let k_147b6fced2 = h_d7b8f0a90f;
         let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
         let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
@@ -5812,7 +4600,6 @@ impl<T: Real> Prepared<T> {
         let h_973b48de02 = h_0d7f950da8 + h_6e34d6fde1 + h_c208a3be8f;
         let h_d72b35069f = T::c(0.5) * h_973b48de02;
         let k_14fb8a7be3 = h_d72b35069f;
-        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
@@ -5820,37 +4607,26 @@ impl<T: Real> Prepared<T> {
         let k_1534a57df9 = h_e46a885902;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_1547eaab93 = h_ba3f23eca9;
-        let h_af4a47edaa = T::c(-2.0) * h_05c3f8e106;
-        let k_155ad59adb = h_af4a47edaa;
-        let k_15686d1c40 = h_5832317bce;
         let k_156de98df0 = h_54d6940b01;
         let k_156f7f1d15 = h_bccc97dcba;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_dffaa93e02 = h_15baeaf1c7 * h_3ba6c76628;
-        let h_a2b1124e44 = h_dffaa93e02 * support_d;
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
-        let h_07d307ecaa = h_a2b1124e44 + h_b25f6a837f;
-        let h_923e08b4d5 = h_07d307ecaa * h_3e7d0c87a8;
+        let h_2a40ece2f5 = h_0aad632840 * h_3ba6c76628;
+        let h_b62e3b8282 = T::c(2.0) * h_2a40ece2f5;
+        let h_2f3b290b58 = h_b25f6a837f + h_b62e3b8282;
+        let h_1d28fceb27 = h_2f3b290b58 * h_3e7d0c87a8;
         let h_345c148df7 = -(stabilizer_mass);
         let h_e64068d6ac = h_345c148df7 * h_757b781cd7;
-        let h_3d05a387bf = h_923e08b4d5 + h_e64068d6ac;
-        let h_a8860d701f = T::c(-0.25) * h_3d05a387bf;
-        let k_15877f2bcf = h_a8860d701f;
-        let k_159f9888bd = h_8aefc886e9;
+        let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
+        let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
+        let k_15877f2bcf = h_379f5390ef;
         let k_15b2e23b90 = h_d0db79ab06;
-        let h_0c59177c40 = T::c(-0.016666666666666666) * h_4800117ab9;
-        let k_15d128e63f = h_0c59177c40;
         let k_15fcaa0c13 = h_2a77c5a555;
-        let k_160da1c568 = h_5832317bce;
         let k_1618df8721 = h_b646aaa391;
-        let k_16331241a3 = h_a3877d21b7;
-        let h_e8c025052e = h_64aa0f8809 + h_78aa5ab5a7 + h_fc69cb6b99;
-        let k_163a93cae2 = h_e8c025052e;
         let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_16469fcddc = h_835a26ae05;
-        let k_1647d56a60 = h_2a21e6af15;
+        let k_1647d56a60 = h_9af4807e48;
         let k_1647fe64c5 = h_44c80418b1;
         let k_165cc86c5d = rocket_mass;
         let k_1683fd634f = rocket_mass;
@@ -5860,57 +4636,32 @@ impl<T: Real> Prepared<T> {
         let h_7e38f04e81 = h_2b378c02ec + h_b96a52fed8;
         let k_168f9c996f = h_7e38f04e81;
         let k_16dd6a2b44 = h_eb53bbb13a;
-        let k_16f2446e36 = h_8ddbdcc1b5;
         let k_16fc0ceeba = h_83b8a1ecd0;
-        let k_1705d71d94 = h_4bcb93bd62;
         let k_170b6638e8 = h_43c56a2771;
-        let h_b0be25204b = T::c(0.3333333333333333) * h_61f84ddebb;
-        let k_1712cfb11c = h_b0be25204b;
-        let h_940f4603c4 = pivot_z * ramp_support;
-        let h_9c6251c8bc = tube_vertical_offset * turret_x;
-        let h_8b9db9e83c = h_940f4603c4 + h_9c6251c8bc;
-        let h_8a08d8b50f = T::c(-2.0) * h_8b9db9e83c;
-        let h_cc1fe73b8e = h_6603b3b77e + h_8a08d8b50f;
-        let h_a26555e69f = h_cc1fe73b8e * rocket_mass;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
-        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
-        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
-        let h_ce10146329 = h_119153e2dd * ramp_length;
-        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
-        let h_45f0a29c5a = h_a26555e69f + h_ffd7b96ca9;
-        let h_8cbac5212f = h_45f0a29c5a * h_79f724e5af;
-        let k_1736e53fa6 = h_8cbac5212f;
         let k_1740882b8d = h_bccc97dcba;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_17498738e3 = h_101884f5fb;
-        let h_f2ceb83dbb = h_0fa7a92448 * h_6881798312;
-        let k_174c6d5966 = h_f2ceb83dbb;
+        let k_175fc371df = h_c67e329c07;
         let k_176487c677 = h_2afb669cb9;
-        let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
-        let k_176f65469b = h_d11d730cc5;
+        let h_6fe102bae4 = T::c(0.08333333333333333) * h_1c29d6fdf7;
+        let k_176f65469b = h_6fe102bae4;
         let k_177a401326 = rocket_mass;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
         let k_17a53aa18d = h_2e5225029f;
         let k_17bb40cdd6 = h_1fe9c8964e;
-        let k_17ca8caaed = h_6881798312;
         let k_17dd4c9e7a = h_a44190291d;
-        let k_17de880ebf = h_1da98d1ef8;
         let h_97d1aee53b = h_1749f7ecef * h_4dea65bf41;
         let k_17fd5639f6 = h_97d1aee53b;
         let k_1848e5990d = h_d878ba9437;
         let k_1854b066f7 = h_05c3f8e106;
         let k_187a573050 = h_471e83b59d;
-        let k_1885a5dc6b = h_46fa54fbe1;
         let h_680b033e9b = h_1749f7ecef * h_3e7d0c87a8;
         let h_a04b2978fc = h_838a925fd1 * tube_lateral_offset;
         let h_f803af832f = h_680b033e9b + h_a04b2978fc;
         let h_e26712f97f = -(h_f803af832f);
         let k_189d5ee541 = h_e26712f97f;
-        let k_18b4bf26e9 = h_43bde59b47;
         let h_d17d14bf5b = ground_damping_a_right * h_8f216343b0;
         let h_1aa62e5dcd = ground_damping_a_right * h_77c7027acc;
         let h_d45d871ac8 = ground_damping_a_right * h_053f9873be;
@@ -5936,36 +4687,20 @@ impl<T: Real> Prepared<T> {
         let h_f1e4d6a2c2 = h_0b202cdda9 + h_4b10b77434;
         let h_bcc22469ad = T::c(-0.5) * h_f1e4d6a2c2;
         let k_192be39d80 = h_bcc22469ad;
-        let k_193c6c0aae = h_4f6e71a2e4;
         let k_197ad12e94 = h_e948a557f8;
         let k_197ad42e94 = h_b96cf0865b;
         let h_e89400f551 = -(ground_damping_d_left);
         let k_197ad52e94 = h_e89400f551;
-        let k_1982239f1b = h_1da98d1ef8;
+        let k_198087e81e = h_c67e329c07;
         let h_14926bf5bd = h_1ad1ec8776 * stabilizer_mass;
         let h_d8e3416e9f = h_345c148df7 * h_3ba6c76628;
         let h_aab91dba54 = h_14926bf5bd + h_d8e3416e9f;
         let h_976408dd70 = T::c(0.5) * h_aab91dba54;
         let k_198266bbb6 = h_976408dd70;
-        let k_19943fc9a4 = h_05c3f8e106;
-        let h_540136efbd = T::c(3.0) * turret_x;
-        let h_e820fa95a4 = h_371f48d314 + h_540136efbd;
-        let h_66989b5360 = h_9dcd04426b * h_e820fa95a4;
-        let h_84353743fb = T::c(-2.0) * turret_x;
-        let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
-        let h_e50f939e37 = h_1fee1cc90a * h_3ad0515e7b;
-        let h_251f840563 = h_66989b5360 + h_e50f939e37;
-        let h_aa1e184f9f = h_251f840563 * h_fe6ec723d9;
-        let k_19a485a980 = h_aa1e184f9f;
-        let k_19c6a83237 = h_6116794c7e;
-        let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
-        let k_19e32eecff = h_30c7e18eff;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_1a11c58872 = h_e256f9cc5d;
         let k_1a25b0dca8 = h_e440db9e8a;
         let k_1a46b5fa44 = h_b646aaa391;
-        let h_3f10c1f2c4 = T::c(-0.008333333333333333) * h_4800117ab9;
-        let k_1a73bfd9b5 = h_3f10c1f2c4;
         let h_9ce85bfb65 = T::c(0.4714285714285714) * h_1fee1cc90a;
         let k_1a760c6ac0 = h_9ce85bfb65;
         let h_4371990799 = T::c(0.5) * h_1968ac153e;
@@ -5973,17 +4708,10 @@ impl<T: Real> Prepared<T> {
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_1a7b0a5e47 = h_3a588f0856;
-        let k_1a7fd207e3 = h_a3877d21b7;
         let k_1a9545cd71 = h_1fe9c8964e;
-        let k_1abe1d42f9 = h_5832317bce;
-        let k_1ac5648f81 = h_6f16c35e5f;
-        let k_1ace37baf9 = h_6881798312;
-        let k_1ad55b3cc0 = h_8ddbdcc1b5;
+        let h_d0f363a8b0 = T::c(0.2357142857142857) * ramp_length;
+        let k_1aeddc9509 = h_d0f363a8b0;
         let k_1b04955661 = h_ba85c52569;
-        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
-        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
-        let h_ef83ce0899 = h_a2506fd98d * h_a6d6f77c49;
-        let k_1b072af1c6 = h_ef83ce0899;
         let h_5139bcd978 = friction * h_d878ba9437;
         let k_1b1b33d1fe = h_5139bcd978;
         let h_6c1d757dfc = ground_stiffness_d_left * h_1d879e599d;
@@ -5996,64 +4724,49 @@ impl<T: Real> Prepared<T> {
         let k_1b2045e2b4 = h_cbb8fa6f02;
         let k_1b208e1cf5 = h_1fee1cc90a;
         let k_1b43fda181 = h_0fb52f0d8e;
-        let k_1b44adee88 = h_4f6e71a2e4;
         let k_1b513734f7 = h_1fe9c8964e;
         let k_1b55cfdf50 = h_b646aaa391;
         let k_1b63c97897 = h_54d6940b01;
         let h_ce74d220b6 = h_1fe9c8964e * tube_lateral_offset;
         let k_1b663adec7 = h_ce74d220b6;
+        let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
         let h_3c254e7244 = chassis_roll_inertia + h_653e6e7365;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_658020e696 = h_15baeaf1c7 * h_fa1a4e61e3;
         let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
         let h_e9cff92e6d = -(chassis_roll_inertia);
-        let h_77130e3044 = h_e9213355b5 + h_e9cff92e6d;
-        let h_289214ddce = h_2d0863fb02 + h_77130e3044;
-        let h_023a5113b8 = h_289214ddce + h_4cfc57caf7;
-        let h_f23fc8dbe1 = h_023a5113b8 * h_582887009c;
-        let h_f742b1b3b0 = h_658020e696 + h_f23fc8dbe1;
-        let h_e94902c3e4 = h_3c254e7244 + h_f742b1b3b0;
-        let h_11f7d47ed7 = h_8fc7a64dd9 + h_e94902c3e4;
-        let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
-        let h_f5054fee16 = h_11f7d47ed7 + h_5f35ead487;
-        let k_1b7ba37eac = h_f5054fee16;
+        let h_a3d2f8dd8d = h_a528e402c4 + h_e9213355b5 + h_e9cff92e6d;
+        let h_f36dba57ba = h_582887009c * h_a3d2f8dd8d;
+        let h_cd14687e0a = h_658020e696 + h_f36dba57ba;
+        let h_09895fb6ff = h_3c254e7244 + h_cd14687e0a;
+        let h_6392af854c = h_09895fb6ff + h_8fc7a64dd9;
+        let h_796d586d72 = h_5f35ead487 + h_6392af854c;
+        let k_1b7ba37eac = h_796d586d72;
         let k_1b871d7cb2 = h_4dea65bf41;
-        let k_1bca617737 = h_a3877d21b7;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
-        let h_108ba134fd = h_aba9b8dc41 * h_e4bd843e37;
-        let k_1c00f147e6 = h_108ba134fd;
-        let k_1c016f6712 = h_4dea65bf41;
         let k_1c079e408f = h_54d6940b01;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
-        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
-        let k_1c0987dfe1 = h_f699da74f9;
-        let k_1c12009700 = h_7b7defd9ee;
         let k_1c2b357206 = h_5165983eac;
-        let h_314ed67379 = T::c(-0.3333333333333333) * h_41c798b6b4;
-        let h_e121d97fec = h_314ed67379 * h_b2fb01256c;
-        let k_1c472fd7ee = h_e121d97fec;
         let k_1c4c250961 = h_1fe9c8964e;
-        let k_1c576a5c15 = h_1fe100bc2e;
         let k_1c65d41bb8 = h_3e7d0c87a8;
-        let k_1c774e8017 = h_8ddbdcc1b5;
+        let k_1c7f589b8a = h_b255cb4832;
         let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
         let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
         let k_1c8302661b = h_683176ee59;
-        let k_1c94812cae = h_4f6e71a2e4;
+        let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_1cc592ad53 = h_4f6e71a2e4;
         let k_1cd16dd442 = h_fcc68df7f1;
         let h_5fb60d4c25 = T::c(-0.5) * rocket_mass;
         let k_1ceed36935 = h_5fb60d4c25;
+        let k_1cf388bb76 = ramp_mass_per_length;
         let k_1cfee43f5a = h_0d7f950da8;
+        let k_1d31ec224a = h_1749f7ecef;
         let k_1d37050fe9 = h_3e7d0c87a8;
         let k_1d45203cc9 = tube_vertical_offset;
-        let k_1d4a5960d5 = h_a3877d21b7;
         let k_1d61822fd5 = h_a7932e5189;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
@@ -6061,104 +4774,70 @@ impl<T: Real> Prepared<T> {
         let k_1d668f8049 = h_de7962c9f5;
         let k_1d7b20fc4e = h_4f6e71a2e4;
         let k_1d8a065dbb = h_4dea65bf41;
-        let h_47e0313b47 = h_5832317bce * tube_lateral_offset;
-        let k_1d92f98eee = h_47e0313b47;
-        let k_1da995942e = h_35984a0981;
-        let h_efd80b25f5 = -(h_aba9b8dc41);
-        let k_1db96005c5 = h_efd80b25f5;
+        let k_1da995942e = h_4fc652bba7;
         let k_1dbd8f9866 = pivot_z;
-        let k_1dccbf0a7c = h_30aedd7e67;
-        let k_1de1d22419 = h_daba540661;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let h_e41728780e = h_69ca79d154 + rocket_mass;
-        let k_1de5bd8b0b = h_e41728780e;
-        let k_1df281e642 = h_0c59177c40;
+        let k_1dccbf0a7c = h_d31ae5dcd0;
+        let k_1ddfd4018b = h_4fc652bba7;
+        let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
+        let k_1ddfd9018b = h_9da1d0b5d7;
         let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_1e1cc2b370 = h_6806489c03;
         let k_1e1fb840c6 = h_1fe9c8964e;
         let k_1e5ac3ff51 = h_54d6940b01;
-        let h_deedda7570 = -(h_1fee1cc90a);
-        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
-        let h_b73ccda401 = h_084b96851c * h_17699b4622;
-        let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
-        let k_1e6ebef44b = h_8b559d6a3c;
-        let k_1e73e25408 = rocket_mass;
+        let k_1ea935f60a = h_1fe9c8964e;
         let h_ceee0311c1 = h_3e7d0c87a8 * pivot_z;
         let k_1eac6c5ffb = h_ceee0311c1;
-        let k_1eb1e6876d = h_0e81779363;
         let k_1ec225fe89 = h_3e7d0c87a8;
-        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
-        let h_de44692ffb = h_2497555b38 + h_8d47030898;
-        let h_0b7d2fcd12 = h_084b96851c * h_de44692ffb;
-        let h_a5634d7bc6 = T::c(-0.025) * h_0b7d2fcd12;
-        let k_1ec7c403ab = h_a5634d7bc6;
         let k_1ecd31284d = h_4dea65bf41;
         let k_1eec231cb0 = h_2a77c5a555;
-        let k_1f1fd02fb2 = h_a3877d21b7;
         let k_1f3613593a = h_97d1aee53b;
-        let k_1f84a8bcf8 = h_792752d985;
+        let k_1f84a8bcf8 = h_209ca0a1a1;
         let k_1f9557582e = h_eb53bbb13a;
         let k_1f9963daba = h_54d6940b01;
         let k_1fa5943a59 = rocket_mass;
-        let k_1fea70c549 = h_8ddbdcc1b5;
-        let k_1ff04cdaaf = h_4f6e71a2e4;
         let k_1ff6e7271d = h_07539831b3;
-        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
-        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
-        let h_0921895493 = h_8e4de8d0dc * ramp_support;
-        let h_cc54d02e39 = h_9dcd04426b * h_b79b5f70ef;
-        let h_fdee2e50a1 = h_066ccc30ed + h_cc54d02e39;
-        let h_7976f7b7f3 = h_fdee2e50a1 * ramp_length;
-        let h_27d9517b5c = h_0921895493 + h_7976f7b7f3;
-        let h_0cff2d90ec = ramp_support * rocket_mass;
-        let h_73a71cf1da = h_0cff2d90ec * h_b79b5f70ef;
-        let h_9af1ac30e0 = h_27d9517b5c + h_73a71cf1da;
-        let h_a4d87f6ac6 = h_9af1ac30e0 * h_efd80b25f5;
-        let k_1ff87a3f33 = h_a4d87f6ac6;
         let k_20067d51a3 = h_b646aaa391;
-        let k_200d39ae8e = h_5832317bce;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_2301d60e2f = gravity * h_5043f15532;
         let k_20166b1629 = h_2301d60e2f;
-        let k_201e8cd89e = h_1da98d1ef8;
+        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
+        let h_6ecace12b4 = h_066ccc30ed + h_2013b37483 + h_ba85c52569;
         let k_2034ff8ef5 = h_6ecace12b4;
+        let h_a76cc8eadb = T::c(-3.0) * h_44c80418b1;
+        let h_1e2bf920ef = h_a76cc8eadb + h_d3d9e918be;
         let h_24a2ef38cf = T::c(0.16666666666666666) * h_1e2bf920ef;
         let k_2039b2e936 = h_24a2ef38cf;
         let k_203dca3f36 = h_838a925fd1;
-        let k_204d5db8af = h_0e81779363;
         let k_205c3c0dd9 = h_0d7f950da8;
         let k_2071da28dd = rocket_mass;
         let k_208e968e1c = h_b646aaa391;
-        let k_20a269fa01 = h_e121d97fec;
         let k_20a85fadc1 = h_54d6940b01;
-        let k_20bfc7f04d = h_4f6e71a2e4;
-        let k_20c1fa9d16 = h_1da98d1ef8;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
         let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
         let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
         let k_20c403b3b2 = h_88c202e4da;
-        let h_2bfb94f217 = support_a * support_half_track;
-        let h_7ae3d6ebe6 = -(h_2bfb94f217);
-        let h_5c39a0d662 = h_053f9873be + h_77c7027acc;
-        let h_0dca3165b5 = h_5c39a0d662 * h_838a925fd1;
         let h_d61c8cbefe = h_0664e7193c * h_4578f1667b;
-        let h_d61239395e = h_0dca3165b5 + h_d61c8cbefe;
-        let h_88f39cadaf = h_3e7d0c87a8 * h_d61239395e;
-        let h_a48b7cedd8 = h_7ae3d6ebe6 + h_88f39cadaf;
-        let h_472f00a5fc = ground_stiffness_a_left * h_a48b7cedd8;
-        let k_20c87dc7b0 = h_472f00a5fc;
+        let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
+        let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
+        let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
+        let h_fd4ea103b6 = h_4cf7c7a6f3 + h_86a5bfef20;
+        let h_95bd390366 = h_838a925fd1 * h_fd4ea103b6;
+        let h_ee8dc410a4 = h_8cc0e9e4f9 + h_95bd390366;
+        let h_8e440c0d0f = h_3e7d0c87a8 * h_ee8dc410a4;
+        let h_2b40743384 = h_4ac831bd9f * support_a;
+        let h_d822119221 = ground_stiffness_a_left * h_2b40743384;
+        let h_f5ffdb3043 = h_8e440c0d0f + h_d822119221;
+        let k_20c87dc7b0 = h_f5ffdb3043;
         let h_09d6aaee50 = ground_damping_d_left * h_9bbe20fdc1;
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
+        let k_20d8836c24 = h_0fb52f0d8e;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
         let k_20e9d253e4 = h_b646aaa391;
-        let k_20f0b6f274 = h_0cf00b455f;
-        let k_20f6ba19a7 = h_02773fd3db;
-        let k_212345a6a1 = h_6881798312;
         let k_2127b9493d = h_eb53bbb13a;
         let k_212810d38c = h_fc69cb6b99;
         let k_21285a9306 = h_0fb52f0d8e;
@@ -6173,16 +4852,11 @@ impl<T: Real> Prepared<T> {
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
         let k_21d705a9de = rocket_mass;
-        let h_da2c9e1c13 = h_2175fbc515 * h_5832317bce;
-        let k_21dc304b53 = h_da2c9e1c13;
         let k_221dce3f17 = h_fc69cb6b99;
         let k_2228341f83 = h_fc69cb6b99;
         let k_2257cc4200 = rocket_mass;
-        let h_f0eb11a11f = T::c(-4.0) * h_5832317bce;
-        let k_226417518d = h_f0eb11a11f;
-        let k_226efd1311 = h_227cf78477;
         let k_22817822aa = h_1fe9c8964e;
-        let k_2298ff7f80 = h_0e81779363;
+        let k_229a3c6f9c = rocket_mass;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
         let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
@@ -6191,41 +4865,28 @@ impl<T: Real> Prepared<T> {
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
-        let k_22e9afdf08 = h_8ddbdcc1b5;
+        let k_22cefb49c7 = ramp_length;
         let k_230c0dedfb = rocket_mass;
-        let k_232451083e = h_5832317bce;
-        let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
-        let k_232eda08fc = h_dc8786c6da;
-        let k_2344222a64 = h_3f10c1f2c4;
         let k_234b6bd582 = h_1fe9c8964e;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_d7dbf548f9 = h_c1d8ee4036 * h_f0ab53e620;
         let k_236196e27b = h_d7dbf548f9;
-        let k_236b746289 = h_1da98d1ef8;
         let k_2378abda8e = h_fecee984c8;
-        let k_237daefb90 = h_dc8786c6da;
-        let h_4f47dc0ccb = pivot_z * tube_vertical_offset;
-        let h_6ea4dc2213 = h_1fe9c8964e * h_4f47dc0ccb;
-        let k_2386d55861 = h_6ea4dc2213;
-        let k_23fd8092f3 = h_a3877d21b7;
-        let h_ef4af8166a = T::c(3.0) * h_838a925fd1;
-        let h_fdd4960824 = T::c(-3.0) + h_ef4af8166a;
-        let h_ad2ad90424 = h_fdd4960824 * turret_x;
-        let h_679d3cf35a = h_129669949c + h_ad2ad90424;
-        let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
-        let h_c438fbc99a = T::c(-2.0) * h_838a925fd1;
-        let h_c6122ae835 = T::c(2.0) + h_c438fbc99a;
-        let h_b994729345 = h_c6122ae835 * turret_x;
-        let h_364a3646f1 = h_b994729345 + h_f333e14148;
-        let h_5c259c999b = h_1fee1cc90a * h_364a3646f1;
-        let h_da6c12bf2c = h_5b16529e71 + h_5c259c999b;
-        let h_bf62b07fdd = h_37c75d0421 * h_da6c12bf2c;
-        let k_2400e3688c = h_bf62b07fdd;
-        let k_24028ba952 = h_1da98d1ef8;
+        let h_3beace2aa6 = h_0fb52f0d8e * pivot_z;
+        let k_2386d55861 = h_3beace2aa6;
+        let k_23ba2cdee5 = h_05c3f8e106;
+        let h_6f73ca2f27 = h_6b344bca4f * h_93ec445ea7;
+        let h_ed52707b14 = h_ba524e338c * ramp_support;
+        let h_18167bd12a = h_6f73ca2f27 + h_ed52707b14;
+        let h_4f445cbf4f = h_18167bd12a * ramp_mass_per_length;
+        let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
+        let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
+        let h_87bb1b34d3 = h_1fee1cc90a * h_7cbdb258ce;
+        let h_f40cbc8f29 = h_4f445cbf4f + h_87bb1b34d3;
+        let h_7a42547bd3 = h_37c75d0421 * h_f40cbc8f29;
+        let k_2400e3688c = h_7a42547bd3;
         let k_2405b708b6 = h_838a925fd1;
-        let k_242ec39273 = h_30aedd7e67;
-        let h_391d061b4a = h_6f16c35e5f * pivot_z;
-        let k_24313a45e1 = h_391d061b4a;
+        let k_242ec39273 = h_d31ae5dcd0;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
@@ -6238,58 +4899,45 @@ impl<T: Real> Prepared<T> {
         let h_5c00ac70fb = T::c(0.5) * ground_stiffness_d_left;
         let k_24533faa16 = h_5c00ac70fb;
         let k_245cae540a = h_fc3e6c00ca;
-        let k_245d21e11c = h_576d29fbb9;
         let k_246a4ca02a = h_5165983eac;
         let k_247f5a0d3c = h_52e9c20597;
         let k_248de62259 = h_1fe9c8964e;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_24ad0a4bb0 = h_1819933b4b;
-        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
-        let k_24b6de609c = h_e2a5cf2cc2;
+        let h_ae0bc68a46 = T::c(-0.16666666666666666) * h_1c29d6fdf7;
+        let k_24b6de609c = h_ae0bc68a46;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
         let k_24cd2f8863 = h_1fe9c8964e;
         let k_24cf7db373 = h_5fb60d4c25;
         let k_24d97125f0 = h_eb53bbb13a;
-        let k_251b290039 = h_0c6fbebb35;
         let k_252de7c9ec = h_442555e257;
-        let k_2532af80ff = h_0c6fbebb35;
         let k_253b819e62 = h_ba85c52569;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
         let k_25657544c6 = h_05c3f8e106;
-        let k_2571253cf7 = h_02773fd3db;
         let k_25730ace03 = h_1fe9c8964e;
         let k_257b2b676a = h_d0db79ab06;
         let k_258b8cbd8e = h_769b7c5fcd;
-        let h_730d63819f = -(ground_damping_d_right);
-        let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
+        let h_bf300ec014 = ground_damping_d_right * h_2b51803384;
         let h_9a1a43de5b = h_0e3c34223b * h_838a925fd1;
         let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
         let h_be012b014d = h_9a1a43de5b + h_d9a2f871de;
         let h_cb300325c3 = h_3e7d0c87a8 * h_be012b014d;
-        let h_d89377d0f4 = h_8fbdcf0c19 + h_cb300325c3;
-        let h_0c75b66fa6 = -(h_d89377d0f4);
-        let k_258e676cc0 = h_0c75b66fa6;
-        let h_64ee92a72e = T::c(-0.16666666666666666) * h_aba9b8dc41;
-        let h_13541082ca = h_64ee92a72e * h_9bd3a67734;
-        let k_2590d1619a = h_13541082ca;
+        let h_883c55bddb = h_bf300ec014 + h_cb300325c3;
+        let h_72a4a05943 = -(h_883c55bddb);
+        let k_258e676cc0 = h_72a4a05943;
+        let h_af4a47edaa = T::c(-2.0) * h_05c3f8e106;
         let k_25a1170065 = h_af4a47edaa;
         let k_25aeb18550 = h_5e862e711c;
-        let h_0f9cdd109d = h_ed4a788427 * riding_mass;
-        let h_39a177dfaf = gravity * h_aaaa6d31a9;
-        let h_95438d32f9 = h_0f9cdd109d + h_39a177dfaf;
-        let h_6786a1d62c = h_95438d32f9 * turret_x;
-        let h_08f5766669 = h_6786a1d62c + h_875ef1f1d0;
-        let k_25aeb28550 = h_08f5766669;
-        let k_25b61c9919 = h_dc8786c6da;
+        let h_25e1b7eead = h_5e862e711c * h_6b344bca4f;
+        let h_714f271475 = h_25e1b7eead + h_45eb917f09;
+        let k_25aeb28550 = h_714f271475;
         let k_25bf8f66c3 = h_3e7d0c87a8;
         let k_25d60b5114 = h_8ce63b7a7c;
-        let k_25e37716e1 = h_1da98d1ef8;
         let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
         let k_2615facf4c = h_3e7d0c87a8;
-        let k_2617001176 = h_8ddbdcc1b5;
         let k_2636980f5b = h_d2ec550e64;
         let k_2648becfe8 = h_e440db9e8a;
         let h_9611157378 = h_54d6940b01 * support_d;
@@ -6301,97 +4949,77 @@ impl<T: Real> Prepared<T> {
         let h_d1f61f40b1 = -(h_1968ac153e);
         let k_26d6b91604 = h_d1f61f40b1;
         let k_26e6419615 = h_1749f7ecef;
-        let h_ff50d981a6 = gravity * h_5832317bce;
-        let k_26ea3cbb0a = h_ff50d981a6;
         let k_2706a5d9d5 = h_97d1aee53b;
-        let k_272d16b82d = h_72f1e842be;
-        let k_273a793fef = h_0ecf077132;
         let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
         let k_27543dbab2 = h_abbe452a97;
         let k_2762188b96 = h_1fe9c8964e;
         let k_276b734b08 = rocket_mass;
         let k_2770fdd59a = h_52e9c20597;
         let k_2782e972b6 = h_2a77c5a555;
+        let k_27a2a9953b = h_d878ba9437;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_27de0d1d94 = h_0104f1ce72;
-        let k_280e72ed4a = h_227cf78477;
-        let k_281b674a31 = h_0e81779363;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_65a4622b39 = h_2bd48e67af * h_3ba6c76628;
-        let h_8c20f3bacc = h_3e7d0c87a8 * h_5c39a0d662;
-        let h_38b346ba81 = h_65a4622b39 + h_8c20f3bacc;
-        let h_41913e95a6 = h_38b346ba81 * h_3e7d0c87a8;
-        let h_f3cb0588be = h_41913e95a6 + h_fa1a4e61e3;
-        let h_806009e34c = ground_stiffness_a_left * h_f3cb0588be;
-        let k_281e8c92b0 = h_806009e34c;
+        let h_16d21ae2eb = ground_stiffness_a_left * h_65a4622b39;
+        let h_73485b8025 = h_3e7d0c87a8 * h_fd4ea103b6;
+        let h_d69d03719c = h_16d21ae2eb + h_73485b8025;
+        let h_b340634735 = h_3e7d0c87a8 * h_d69d03719c;
+        let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
+        let h_a8a4173369 = h_b340634735 + h_fab555df65;
+        let k_281e8c92b0 = h_a8a4173369;
         let k_2827366d03 = h_74ed9f86b6;
         let k_282e0b39c0 = h_2a77c5a555;
-        let k_282fbe0134 = h_0e81779363;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_1007638959 = ground_damping_a_right * h_fa1a4e61e3;
         let h_f0a3dd95d0 = h_1007638959 + h_bc71db7a05;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
         let k_284c7bd1c7 = h_632dc6ff37;
-        let k_285b354373 = h_7b29504937;
         let k_287921ce6b = h_fc69cb6b99;
         let k_288221718e = h_05c3f8e106;
-        let k_2886ff3e39 = h_e5fe13bef5;
-        let k_28bd749b92 = h_0c6fbebb35;
         let k_28c1ee58e8 = h_3e7d0c87a8;
-        let h_9d667669a5 = h_67c22fc0ad * h_f3cb0588be;
-        let k_28c64104d7 = h_9d667669a5;
-        let k_28d1c9c1e5 = h_13541082ca;
+        let h_f42091aec2 = -(h_a8a4173369);
+        let k_28c64104d7 = h_f42091aec2;
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
         let k_28ecc33d88 = h_fcc68df7f1;
-        let k_2909121e50 = h_7b29504937;
-        let k_291bff0f33 = h_5832317bce;
         let k_291f46c3db = h_838a925fd1;
-        let k_2922d92990 = h_4f6e71a2e4;
-        let k_292ab858a9 = h_0e81779363;
-        let k_29424e5416 = h_0e81779363;
-        let h_41e30dfb6e = h_0a2d9bd5db * h_c7010e2ec1;
-        let k_295259f580 = h_41e30dfb6e;
+        let h_d39d45bc4d = h_1749f7ecef * turret_x;
+        let h_eb54f13e8e = h_838a925fd1 * h_dd98c53862;
+        let h_6463ef4975 = h_d39d45bc4d + h_eb54f13e8e;
+        let h_838aafb3ce = h_1fee1cc90a * h_54d6940b01;
+        let h_c9c12ca5d3 = h_6463ef4975 * h_838aafb3ce;
+        let k_295259f580 = h_c9c12ca5d3;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
         let k_297f8f7b77 = h_af4a47edaa;
-        let k_2980211d2b = h_43bde59b47;
         let k_29a7cba1de = h_fcc68df7f1;
         let k_29ac9477e3 = h_838a925fd1;
         let k_29ce2a2c19 = h_1fe9c8964e;
+        let h_730d63819f = -(ground_damping_d_right);
         let k_29f489a25a = h_730d63819f;
-        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
-        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
-        let h_3344a2d466 = T::c(-0.6666666666666666) * h_8f95cdda4e;
-        let k_29f5fb96e0 = h_3344a2d466;
         let k_2a067f4584 = rocket_mass;
-        let k_2a0a44eca5 = h_43bde59b47;
         let k_2a15798637 = h_471e83b59d;
         let k_2a29bdff00 = h_3e7d0c87a8;
         let k_2a35382565 = h_54d6940b01;
-        let k_2a5ea8ac43 = h_0257a5cc08;
-        let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
-        let k_2a6b32409e = h_013d63e8f7;
-        let k_2a9289dd19 = h_6881798312;
         let k_2a98b1d902 = h_0fb52f0d8e;
         let k_2aa146c7ab = h_838a925fd1;
-        let k_2abfe975a4 = h_f0eb11a11f;
         let k_2ad718bc98 = h_04d5412b0f;
-        let h_c45d5a185b = T::c(-2.0) * h_3ba6c76628;
-        let h_d543dcaeed = h_0aad632840 * h_c45d5a185b;
-        let h_6a52611a05 = h_b25f6a837f + h_d543dcaeed;
-        let h_11b281291a = h_3e7d0c87a8 * h_6a52611a05;
-        let h_315c19ef8e = h_11b281291a + h_44d1ebbffa;
-        let h_a1a7ee90e1 = T::c(0.25) * h_315c19ef8e;
-        let k_2af5b3cb72 = h_a1a7ee90e1;
-        let k_2b0a19427e = h_b3acc62bc6;
+        let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
+        let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
+        let h_88192ca590 = h_0b0d3ee518 * h_3e7d0c87a8;
+        let h_b6b57bc9bd = h_44d1ebbffa + h_88192ca590;
+        let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
+        let k_2af5b3cb72 = h_297a3e9961;
+        let k_2b0a19427e = h_e6a21aad08;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let k_2b35814576 = h_3b5e04de96;
         let k_2b49cc5126 = h_b646aaa391;
-        let k_2b522624ea = h_3ab74db1a6;
-        let k_2b8d2b1ff1 = h_8ddbdcc1b5;
+        let k_2b522624ea = h_36f70ec628;
         let k_2b99792f0c = h_0fb52f0d8e;
-        let h_98705c04a4 = h_5832317bce * h_ffea31a6de;
-        let k_2c04eeaa0e = h_98705c04a4;
+        let k_2b9a4768b8 = h_1749f7ecef;
+        let k_2b9a4868b8 = h_a7932e5189;
         let k_2c21800824 = tube_lateral_offset;
         let k_2c2fa20046 = rocket_mass;
         let k_2c2fd5d7f6 = h_b255cb4832;
@@ -6399,24 +5027,23 @@ impl<T: Real> Prepared<T> {
         let k_2c348dc2f5 = h_1749f7ecef;
         let k_2c8bbb9709 = h_bc4c41850a;
         let k_2c9c3c1f07 = h_b33d5ae260;
-        let k_2cd6034175 = h_6e62ce2500;
-        let k_2cd6cded43 = h_1da98d1ef8;
+        let k_2cab36dc72 = h_6e1f82632d;
+        let k_2cd6034175 = h_ac66fe9a7d;
         let k_2ce8f80da2 = h_6e66ee43b1;
         let k_2d047bd1ab = h_1749f7ecef;
         let k_2d100ab948 = h_fcc68df7f1;
         let k_2d145b743e = rocket_mass;
-        let k_2d28a71e8f = h_5832317bce;
-        let k_2d48ae1581 = h_afdb3899f9;
-        let k_2d697dbcdb = h_30aedd7e67;
+        let k_2d697dbcdb = h_d31ae5dcd0;
         let k_2d6f60a655 = h_fc69cb6b99;
         let k_2d8ae8e358 = h_1fe9c8964e;
-        let k_2d95e46066 = h_70261b61fc;
+        let k_2d95e46066 = h_d846b443c9;
         let k_2da4127a53 = h_67c22fc0ad;
         let k_2db93a25a7 = h_74ed9f86b6;
         let k_2dc4be4370 = h_fc69cb6b99;
         let k_2dce00cba1 = h_74ed9f86b6;
-        let k_2de57b5886 = h_03229c8bd9;
+        let k_2de57b5886 = h_53da3616fd;
         let k_2de73cb8f7 = h_838a925fd1;
+        let h_2bfb94f217 = support_a * support_half_track;
         let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
         let h_6231a3d7a9 = h_60092932ad * h_838a925fd1;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
@@ -6425,15 +5052,8 @@ impl<T: Real> Prepared<T> {
         let h_c9a92a432e = h_3e7d0c87a8 * h_7078a071d9;
         let h_35a48a2f6c = h_89f1059eac + h_c9a92a432e;
         let k_2dea56de44 = h_35a48a2f6c;
-        let k_2deab68b07 = h_a3877d21b7;
-        let k_2deab78b07 = h_6881798312;
-        let k_2df6d97f54 = h_29a37f5a5f;
-        let k_2dfca4762c = h_da84d9cc34;
-        let k_2e00777f41 = h_5832317bce;
-        let k_2e16a1c829 = h_7b29504937;
-        let k_2e48655646 = rocket_mass;
+        let k_2dfca4762c = h_2308d47442;
         let k_2e5565ca02 = rocket_mass;
-        let k_2e5acec263 = h_4f6e71a2e4;
         let k_2e5d269a94 = h_05c3f8e106;
         let h_b99bbdea33 = ground_damping_a_left * h_513145bb64;
         let h_3328ce935a = ground_damping_a_left * h_053f9873be;
@@ -6446,12 +5066,8 @@ impl<T: Real> Prepared<T> {
         let h_cc01b55508 = h_b99bbdea33 + h_bc810ab2eb;
         let h_8da6df0761 = T::c(-0.5) * h_cc01b55508;
         let k_2e6800a4e9 = h_8da6df0761;
-        let k_2e6f224370 = h_4f59b373c5;
-        let k_2ea3c54029 = rocket_mass;
         let k_2eab25b781 = h_05c3f8e106;
-        let k_2ecbd302b3 = h_1da98d1ef8;
         let k_2ed91a8c2e = h_fc69cb6b99;
-        let k_2ee9182192 = rocket_mass;
         let k_2ef96e753b = h_838a925fd1;
         let k_2f07675822 = h_b646aaa391;
         let k_2f0e8c2593 = h_880cb924a9;
@@ -6459,41 +5075,22 @@ impl<T: Real> Prepared<T> {
         let k_2f4baf2fbc = h_fecee984c8;
         let k_2f6719d591 = h_fcc68df7f1;
         let k_2f93934ed3 = h_fc69cb6b99;
-        let h_2471dc8671 = T::c(2.0) * tube_lateral_offset;
-        let h_de487f6f32 = T::c(-2.0) * h_7bd940dc30;
-        let h_6e16e17e7f = h_2471dc8671 + h_de487f6f32;
-        let h_2f07fe118b = h_0cff2d90ec * h_6e16e17e7f;
-        let h_73bacde357 = h_7bd940dc30 * riding_mass;
-        let h_6e4d276743 = h_73bacde357 * h_a272403f70;
-        let h_d0b43620a2 = h_9dcd04426b * h_de487f6f32;
-        let h_ddd7c871c2 = h_c7010e2ec1 + h_d0b43620a2;
-        let h_fa6d9d9c7a = h_ddd7c871c2 * ramp_length;
-        let h_b3f68245f5 = h_2f07fe118b + h_6e4d276743 + h_fa6d9d9c7a;
-        let h_815d69bff7 = h_79f724e5af * h_b3f68245f5;
-        let k_2fa94c8866 = h_815d69bff7;
-        let k_2fb5d2e862 = h_d11d730cc5;
-        let k_2fc1ade55b = h_6881798312;
+        let k_2fb5d2e862 = h_6fe102bae4;
         let k_2fd1175abc = h_54d6940b01;
-        let h_0ec31d8044 = h_4f47dc0ccb * h_5832317bce;
-        let k_2fd18a8480 = h_0ec31d8044;
         let k_2fdaeb27f6 = h_5fb60d4c25;
         let k_2fe2f26f18 = h_ba85c52569;
-        let k_2fe7452e23 = h_9881866fbd;
-        let k_2ff4ecafa9 = h_0e81779363;
+        let k_2fe7452e23 = h_cbc0a752a3;
         let k_2ff61c6851 = h_ba85c52569;
         let k_2ffb488680 = h_d0db79ab06;
+        let k_2ffeb32691 = h_3b5e04de96;
         let k_300b00f178 = h_05c3f8e106;
-        let h_bd9d799d55 = T::c(0.5) * h_44c80418b1;
-        let k_3011355546 = h_bd9d799d55;
+        let h_49d75fafb6 = h_38758171ef * h_fcc68df7f1;
+        let k_3011355546 = h_49d75fafb6;
         let k_301b983adb = h_54d6940b01;
-        let k_30342c9e33 = h_8ddbdcc1b5;
         let k_303485b7c6 = h_2bedf4cce7;
-        let k_304936735d = h_4f6e71a2e4;
-        let k_3065f10fc2 = h_2a21e6af15;
+        let k_3065f10fc2 = h_9af4807e48;
         let k_3072e0bdc7 = h_05cc097735;
-        let k_307a6171df = h_1da98d1ef8;
-        let k_3086925491 = h_9881866fbd;
-        let k_30ae664927 = h_98705c04a4;
+        let k_3086925491 = h_cbc0a752a3;
         let k_30c9774ace = h_07539831b3;
         let k_30f43e4ff7 = h_05c3f8e106;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
@@ -6501,55 +5098,49 @@ impl<T: Real> Prepared<T> {
         let k_3104709fac = h_cc97cce4d4;
         let k_3108746d6f = rocket_mass;
         let k_3109c12297 = h_5043f15532;
-        let k_310aea81bf = h_30aedd7e67;
-        let k_311030cf4a = h_daba540661;
+        let k_310aea81bf = h_d31ae5dcd0;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
         let k_311ec84ebd = rocket_mass;
         let k_31310cd56c = h_74ed9f86b6;
-        let k_313228143f = h_a3877d21b7;
         let k_3156deef06 = h_2bedf4cce7;
-        let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
+        let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
-        let h_2bfe1769a5 = h_0664e7193c * h_15baeaf1c7;
-        let h_c9a23bb1e6 = h_2bfe1769a5 * support_a;
-        let h_83d3c1e3ea = h_2fcce43d8d + h_c9a23bb1e6;
-        let h_d675e9acf0 = h_3e7d0c87a8 * h_83d3c1e3ea;
-        let h_fb42c6d413 = h_069b5184e2 + h_d675e9acf0;
-        let h_a781949356 = T::c(-0.5) * h_fb42c6d413;
-        let k_3168c60e00 = h_a781949356;
+        let h_1c4cae19a8 = h_0664e7193c * h_0ab7e72840;
+        let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
+        let h_71004b275e = h_2fcce43d8d + h_82055f0bd6;
+        let h_41e5f772e3 = h_3e7d0c87a8 * h_71004b275e;
+        let h_ba5a65b306 = h_26ad7f5d51 + h_41e5f772e3;
+        let h_0258c21cee = T::c(-0.5) * h_ba5a65b306;
+        let k_3168c60e00 = h_0258c21cee;
         let k_3179eb1cde = rocket_mass;
         let k_317f8167f8 = h_b646aaa391;
-        let k_31820a39bc = h_1fe9c8964e;
-        let k_31a0cf241c = h_aa1e184f9f;
+        let k_3182f148ab = h_05c3f8e106;
         let k_31cf2a0bf7 = rocket_mass;
         let k_31d14b70d5 = h_1fe9c8964e;
         let k_31d1fab143 = h_1fe9c8964e;
         let k_32096d6830 = h_07539831b3;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let k_3210f9a07c = h_03495b2f75;
         let k_321791e959 = h_ceee0311c1;
-        let k_3228d4fa80 = h_e121d97fec;
-        let h_35a695bcdd = h_35984a0981 * h_7bd940dc30;
-        let h_d6282e1a44 = h_b646aaa391 * tube_lateral_offset;
-        let h_141037fac8 = h_d6282e1a44 + tube_lateral_offset;
-        let h_6137d9167c = h_141037fac8 * turret_x;
-        let h_f68044ccf6 = h_35a695bcdd + h_3aaaafc221 + h_6137d9167c;
-        let h_638a7d762c = h_1fe9c8964e * h_f68044ccf6;
-        let k_325b51a716 = h_638a7d762c;
-        let k_3283cd9517 = h_1da98d1ef8;
-        let h_7e235bfafe = h_51468f38a0 * tube_vertical_offset;
-        let h_f91f735032 = h_7e235bfafe + h_c5070e4871;
-        let h_71c8e6e12a = h_f91f735032 * turret_x;
-        let h_cec25c90c9 = h_6603b3b77e + h_71c8e6e12a;
-        let h_5bf0c480f7 = h_cec25c90c9 * rocket_mass;
-        let h_fb35072567 = h_07988d776a + h_5bf0c480f7;
-        let h_3684a5635d = T::c(0.5) * h_fb35072567;
-        let k_328873d9ea = h_3684a5635d;
+        let h_3fccfc5770 = pivot_x * tube_lateral_offset;
+        let h_af5edfec40 = h_6b344bca4f * tube_lateral_offset;
+        let h_42148b20e1 = h_3fccfc5770 + h_af5edfec40;
+        let h_12f064c6cf = -(h_42148b20e1);
+        let h_5c6061aa7e = h_3e7d0c87a8 * h_6463ef4975;
+        let h_46c78abe6b = h_12f064c6cf + h_5c6061aa7e + h_700b29dbb3;
+        let h_d127a21615 = h_1fe9c8964e * h_46c78abe6b;
+        let k_325b51a716 = h_d127a21615;
+        let h_386d4680d3 = h_6b344bca4f * tube_vertical_offset;
+        let h_1b4778aacd = h_11a2d2a6a8 + h_386d4680d3;
+        let h_02ed1a4606 = T::c(2.0) * h_1b4778aacd;
+        let h_4c49073e07 = h_02ed1a4606 + h_a266785f38;
+        let h_cc1ccfa6cb = h_4c49073e07 * rocket_mass;
+        let h_f48b5d5425 = h_07988d776a + h_cc1ccfa6cb;
+        let h_5b7960895c = T::c(0.5) * h_f48b5d5425;
+        let k_328873d9ea = h_5b7960895c;
         let k_3295345f6f = h_3e7d0c87a8;
-        let h_dfa0d38a5e = h_6e0eb18b4c * tube_lateral_offset;
-        let k_32b0d959d2 = h_dfa0d38a5e;
-        let k_32c43d4b7b = h_fa5a6f9328;
-        let k_32dce3d406 = h_98705c04a4;
         let k_32ef082101 = h_0fb52f0d8e;
         let k_32ffd1e760 = h_b646aaa391;
         let k_3301932aee = h_80c880110c;
@@ -6558,6 +5149,7 @@ impl<T: Real> Prepared<T> {
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_335092d937 = h_b646aaa391;
+        let k_3369e10dc4 = h_03495b2f75;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
         let k_33935512b5 = h_835a26ae05;
@@ -6569,28 +5161,16 @@ impl<T: Real> Prepared<T> {
         let k_33d4085413 = h_4dea65bf41;
         let k_33e418de3d = rocket_mass;
         let k_33e586c05d = h_d878ba9437;
-        let h_5cbed94512 = h_05c3f8e106 * h_45ad47cda4;
-        let h_920ad67ada = h_35984a0981 * h_6116794c7e;
-        let h_de80ca23d1 = h_5cbed94512 + h_920ad67ada;
-        let h_54fedabcfb = h_35f8ad207f * h_de80ca23d1;
-        let k_33ea046ccc = h_54fedabcfb;
-        let k_340227ea60 = h_8ddbdcc1b5;
-        let k_341800e92b = h_1fe9c8964e;
-        let k_3418beaee7 = h_0e81779363;
         let k_342851c3e5 = h_4f6e71a2e4;
-        let k_3442d82aa0 = h_e121d97fec;
         let k_345293bd40 = h_05c3f8e106;
-        let k_346b269aec = h_0257a5cc08;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let k_34bd3299a1 = h_aba9b8dc41;
         let k_34cfd84b41 = h_ba85c52569;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
         let k_34e88c375e = h_b646aaa391;
-        let h_d6e50350bc = h_1e2bf920ef * h_aba9b8dc41;
-        let h_cb1008dc04 = T::c(0.6666666666666666) * h_d6e50350bc;
-        let k_3513a42bec = h_cb1008dc04;
         let h_d9edcc0730 = -(h_683176ee59);
         let k_352556f231 = h_d9edcc0730;
-        let k_35350742e5 = h_aa1e184f9f;
         let k_353ee226e2 = h_e948a557f8;
         let k_354ce13413 = rocket_mass;
         let k_3567d2770d = h_a34fa831d0;
@@ -6598,164 +5178,102 @@ impl<T: Real> Prepared<T> {
         let k_357bf7e19d = h_d46ae3c195;
         let k_35858f09f0 = h_83b8a1ecd0;
         let k_35cc8efed2 = h_05c3f8e106;
-        let k_35d40b09e1 = h_4f6e71a2e4;
-        let k_35e69d8045 = h_1fe9c8964e;
         let k_35fcd6de62 = h_5fb60d4c25;
-        let k_36095349be = h_daba540661;
-        let k_363ad7b98f = h_1d06280286;
-        let k_36483f3020 = h_108ba134fd;
         let k_36513f6dae = h_838a925fd1;
-        let k_365645b525 = h_46fa54fbe1;
-        let k_365c29dd0e = h_cb1008dc04;
         let k_367142f861 = h_838a925fd1;
         let k_367a7f95d1 = h_b646aaa391;
-        let k_367d4c323f = h_8aefc886e9;
-        let k_36acbaa938 = h_532b717602;
         let k_36ae57ddd6 = h_d9edcc0730;
         let k_36e12b62c3 = h_36be9d3df0;
         let k_3721f63818 = h_b646aaa391;
         let k_373b11c34f = h_05cc097735;
         let k_373bf017e7 = h_dff8589eca;
-        let k_3757f3d1df = h_1da98d1ef8;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_376d9bdc5d = h_1fe9c8964e;
         let k_377f32ee22 = h_10f7cac538;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
+        let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
         let k_37c3644146 = h_0257a5cc08;
         let k_37cea5a44c = h_fc3e6c00ca;
-        let k_37eeb0ccc7 = h_0ec31d8044;
-        let h_c13d288c81 = h_44d1ebbffa + h_923e08b4d5;
-        let h_156e1c78b1 = T::c(0.25) * h_c13d288c81;
-        let k_37f22363c6 = h_156e1c78b1;
+        let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
+        let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
+        let k_37f22363c6 = h_1dcf3567f3;
         let k_3800c8334c = h_fcc68df7f1;
         let k_381d99ec97 = h_5139bcd978;
-        let k_38274d5834 = rocket_mass;
         let k_3827bae6a6 = h_1fe9c8964e;
         let k_38393ce6e4 = h_35a48a2f6c;
         let h_0d748e21c6 = -(h_1356244f60);
         let k_3847a33c15 = h_0d748e21c6;
         let k_384afccdcc = h_54d6940b01;
         let k_3854d33ced = h_471e83b59d;
-        let k_3871e4b7cc = rocket_mass;
-        let k_38884c6006 = h_4f6e71a2e4;
-        let k_38a1af1e2d = h_6881798312;
-        let k_38b298ef02 = h_686f6adf4c;
-        let k_38b7c55cf9 = rocket_mass;
+        let k_38b70dd7b3 = h_d878ba9437;
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
         let k_38cafe6c1b = h_6e34d6fde1;
         let k_38cffcbbe8 = h_0e81779363;
-        let k_38d7955e3e = h_8ddbdcc1b5;
         let k_38e1b5868d = h_a7932e5189;
+        let k_38e91fbea6 = h_7864504653;
         let k_39062fb8d2 = h_ba85c52569;
-        let k_39098f191b = h_0c59177c40;
-        let k_39128bb670 = h_aa1e184f9f;
         let k_393a274d10 = h_b646aaa391;
         let k_394dd85d3d = h_d2ec550e64;
         let k_394fd776df = h_05c3f8e106;
-        let h_338747bcbc = h_0fa7a92448 * h_5832317bce;
-        let h_1ba7c891ef = T::c(-2.0) * h_338747bcbc;
-        let k_3964f1f895 = h_1ba7c891ef;
-        let k_397ab21225 = h_4bcb93bd62;
         let k_397eed9007 = rocket_mass;
         let k_39a7d1077a = h_07539831b3;
-        let h_0ac8d47cea = h_e4bd843e37 * h_efd80b25f5;
-        let k_39aa5af02e = h_0ac8d47cea;
-        let k_39ad670d6d = h_0e81779363;
-        let h_0ab257403d = gravity * tube_vertical_offset;
-        let h_b70269bdb5 = h_0ab257403d * h_1fe9c8964e;
-        let k_39bcd1256d = h_b70269bdb5;
+        let k_39bcd1256d = h_d561787a35;
         let k_39d651c15d = h_05c3f8e106;
         let k_39d71e8fdd = h_36be9d3df0;
-        let k_39db567cda = h_391d061b4a;
         let h_e396310c46 = ground_damping_a_left * h_fa1a4e61e3;
         let h_af785457da = h_bc810ab2eb + h_e396310c46;
         let k_3a07788130 = h_af785457da;
-        let k_3a0809f59d = h_5043f15532;
-        let k_3a085bc4f5 = h_da2c9e1c13;
         let k_3a3e4b67f7 = rocket_mass;
-        let k_3a5af673dd = h_4f6e71a2e4;
-        let k_3a7ed6abf7 = h_0ecf077132;
         let k_3aa7c2dcf5 = h_05c3f8e106;
         let k_3ac7595aa8 = h_2e5225029f;
-        let k_3b05ef3d45 = h_d11d730cc5;
+        let k_3b05ef3d45 = h_6fe102bae4;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let k_3b216fd5a7 = h_af4a47edaa;
-        let k_3b2cbbe688 = h_4bcb93bd62;
-        let k_3b2cbce688 = h_5832317bce;
         let k_3b4381714b = h_1fe9c8964e;
         let k_3b4524fd8c = h_0fb52f0d8e;
-        let k_3b68c77099 = h_576d29fbb9;
-        let k_3b7728aa1d = h_5832317bce;
-        let h_e30b93824e = h_b646aaa391 * riding_mass;
-        let h_680788d40c = h_e30b93824e + riding_mass;
-        let h_2748f488e3 = h_680788d40c * turret_x;
-        let h_d6b79ff330 = h_aaaa6d31a9 * pivot_x;
-        let h_183320b4d5 = h_2748f488e3 + h_2f19ee1425 + h_d6b79ff330;
-        let h_d5810ea882 = h_183320b4d5 * turret_x;
-        let h_444f2d3ded = h_71797d61e8 + h_d5810ea882;
-        let k_3b80e6b52a = h_444f2d3ded;
+        let h_029e9ce6e2 = h_2013b37483 * h_6b344bca4f;
+        let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
+        let k_3b80e6b52a = h_fa1e02dc56;
         let k_3b85f77184 = h_83b8a1ecd0;
-        let k_3b9f311e38 = h_4f6e71a2e4;
-        let k_3bb0b188c1 = h_daba540661;
-        let h_57de490db5 = T::c(-0.6666666666666666) * h_dbda359092;
-        let k_3bb7aba5a9 = h_57de490db5;
-        let k_3bdd5e7c40 = h_ff50d981a6;
-        let k_3c0c70294c = h_5832317bce;
-        let h_c30ca896bc = h_e2033605b6 * turret_x;
-        let h_5c43ef6616 = h_c30ca896bc + h_df4771bc26;
-        let h_20959a3738 = h_3e7d0c87a8 * h_5c43ef6616;
+        let h_19a67e001a = h_3e7d0c87a8 * h_dffc48014f;
         let h_da7cb7fa93 = h_ffea31a6de * rocket_mass;
-        let h_c5d826d928 = h_c7010e2ec1 + h_da7cb7fa93;
-        let h_640bd0fb95 = h_20959a3738 + h_c5d826d928;
-        let h_4fa30342da = -(h_640bd0fb95);
-        let k_3c13ea5d87 = h_4fa30342da;
+        let h_986700a1a4 = h_19a67e001a + h_c7010e2ec1 + h_da7cb7fa93;
+        let h_08f8b1f782 = -(h_986700a1a4);
+        let k_3c13ea5d87 = h_08f8b1f782;
         let k_3c1ed722b8 = h_05c3f8e106;
-        let k_3c2e64d13d = h_daba540661;
+        let k_3c2e64d13d = h_07915b0ca8;
+        let h_8911335529 = T::c(0.275) * h_bb9fa26f7c;
+        let k_3c3f26ea1a = h_8911335529;
         let k_3c569b00f5 = h_1fe9c8964e;
         let k_3c64a2daac = h_3e7d0c87a8;
-        let k_3c667d3422 = h_5832317bce;
-        let k_3c6ce8acd5 = h_5043f15532;
-        let h_a51f12c9d8 = h_79f724e5af * h_de80ca23d1;
-        let k_3c87be4a47 = h_a51f12c9d8;
         let h_8061ce2014 = h_54d6940b01 * pivot_z;
         let k_3c9b07b279 = h_8061ce2014;
         let k_3ca3d7ece4 = h_bcaa8d1793;
-        let k_3cb22d7420 = h_30aedd7e67;
+        let k_3cb22d7420 = h_d31ae5dcd0;
         let k_3cf31f385f = h_ba85c52569;
         let k_3cf658c5b4 = h_36be9d3df0;
-        let h_48c329c9b1 = T::c(4.0) * h_5832317bce;
-        let k_3d0e57c09d = h_48c329c9b1;
-        let k_3d34bc4c65 = h_4f6e71a2e4;
+        let k_3d3a0a3819 = ramp_length;
         let k_3d4957bba7 = rocket_mass;
-        let k_3d525ba3b1 = h_a3877d21b7;
         let k_3d54088810 = rocket_mass;
-        let k_3d67095624 = h_9881866fbd;
-        let k_3d67d6f0ed = h_c92aa5d181;
-        let k_3d69fe317a = h_6116794c7e;
-        let k_3d8d04f017 = h_daba540661;
-        let k_3d8e1ab230 = h_6e0eb18b4c;
+        let k_3d67095624 = h_cbc0a752a3;
         let h_8942c2c7fa = T::c(0.3333333333333333) * h_1e2bf920ef;
         let k_3da9a49b3f = h_8942c2c7fa;
         let k_3dbad55486 = h_97d1aee53b;
+        let k_3e0144ca42 = h_05c3f8e106;
         let k_3e40e83c3c = h_b646aaa391;
-        let k_3e4776b8df = h_8ddbdcc1b5;
         let k_3e6b35f9b9 = h_fcc68df7f1;
         let h_563ee8a4dd = T::c(-1.5) * h_d16e7331ff;
         let k_3e6f47530f = h_563ee8a4dd;
-        let k_3e8ca8aa81 = h_da2c9e1c13;
         let k_3eb3f5db47 = rocket_mass;
-        let k_3eb467cf7f = h_532b717602;
         let k_3ec62c74af = rocket_mass;
-        let h_88851a87f1 = h_5832317bce * h_b255cb4832;
-        let k_3ee47c21f1 = h_88851a87f1;
         let h_3ecfff8fae = T::c(-0.16666666666666666) * h_1e2bf920ef;
         let k_3ee77940b8 = h_3ecfff8fae;
-        let k_3efe9684c4 = h_daba540661;
+        let k_3efd605296 = ramp_mass_per_length;
+        let k_3efe9684c4 = h_07915b0ca8;
         let k_3f26894f9b = tube_vertical_offset;
-        let k_3f2c7045f6 = h_a3877d21b7;
         let k_3f4871eeb5 = h_1fe9c8964e;
         let k_3f4a545736 = h_dff8589eca;
         let k_3f5110bcc7 = h_e26712f97f;
@@ -6765,141 +5283,87 @@ impl<T: Real> Prepared<T> {
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
         let h_1b0455c49e = h_1fe9c8964e * h_5b55f953c6;
         let k_3f69ef6251 = h_1b0455c49e;
-        let h_c637716f81 = h_38a01073dc + h_74ed9f86b6;
-        let h_1886c1c628 = h_c637716f81 * turret_x;
-        let h_1b81f8af93 = h_11a2d2a6a8 + h_1886c1c628;
-        let h_6f80fe14cc = h_1b81f8af93 * h_5832317bce;
-        let k_3f779c0954 = h_6f80fe14cc;
-        let k_3f77b349c3 = h_afdb3899f9;
         let k_3f80f3bf70 = h_1fe9c8964e;
-        let k_3f8e5dbec2 = h_f0a2f24517;
         let k_3f94159962 = h_54d6940b01;
         let k_3f965c7e67 = h_471e83b59d;
         let k_3f98526d0f = h_0fb52f0d8e;
-        let k_3fa550258a = h_777f05a5dc;
+        let k_3fa4fff5c7 = tube_vertical_offset;
+        let k_3fa550258a = h_da77ff862d;
         let k_3fad17c8e0 = h_1fe9c8964e;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fcde9c601 = h_fcc68df7f1;
-        let k_3fe8367757 = h_8ddbdcc1b5;
-        let h_26f4aaf980 = h_aaaa6d31a9 + h_bf02c50133;
-        let h_366744dc03 = h_26f4aaf980 * turret_x;
-        let h_0df838f575 = h_366744dc03 + h_8cf89c6b89;
-        let h_8872ace36f = h_0df838f575 + h_8c376b4c0f;
-        let k_3ffb1b67c3 = h_8872ace36f;
-        let k_3ffb1c67c3 = h_e41728780e;
-        let h_1aa4aca93b = h_73bacde357 + h_c5d826d928;
-        let h_8a445d405c = -(h_1aa4aca93b);
-        let k_3ffb2067c3 = h_8a445d405c;
         let k_3ffcc0a028 = h_5165983eac;
-        let k_4033756c56 = h_70261b61fc;
+        let k_4033756c56 = h_d846b443c9;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_40345842d4 = h_4d8f56f781;
         let k_4039faa73c = h_c94d981927;
         let k_4045dc3152 = h_1819933b4b;
         let k_407f7cccd1 = h_838a925fd1;
-        let k_4084e373c0 = h_1da98d1ef8;
         let k_409fc86ab3 = h_fcc68df7f1;
-        let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
         let k_40a02344ba = h_c7eb7f97c4;
         let k_40b07b3341 = h_3e7d0c87a8;
         let k_40b188a14e = h_0fb52f0d8e;
         let k_40b62a10f5 = h_74ed9f86b6;
-        let k_40d433088c = h_0e81779363;
         let k_40f57732a7 = h_54d6940b01;
         let k_40f7abc80a = h_3e7d0c87a8;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
         let k_414347c74c = h_74ed9f86b6;
         let k_41a4102f7c = h_1fe9c8964e;
-        let h_23c5c4cc05 = T::c(-0.275) * h_9ee70312c4;
-        let k_41a5188a2b = h_23c5c4cc05;
         let k_41c130b499 = h_5139bcd978;
         let k_41c52847ce = h_43bde59b47;
         let k_41e03415c2 = h_b646aaa391;
         let k_41e7511bc3 = h_74ed9f86b6;
         let k_4207acf4a1 = h_2301d60e2f;
-        let k_424629a60d = h_bff48ea939;
+        let k_42370a11ea = h_bcaa8d1793;
+        let k_424629a60d = h_c3b6e56a68;
         let k_424b439936 = h_dff8589eca;
         let k_427f3eb95d = h_1fe9c8964e;
         let k_4283d603a8 = h_cc97cce4d4;
-        let k_42843eac0c = h_a3877d21b7;
         let k_4292b6df1d = h_1749f7ecef;
-        let k_4294197ef3 = h_a3877d21b7;
-        let k_429717eb86 = h_29a37f5a5f;
         let k_429cd43963 = h_54d6940b01;
-        let k_42a4e0eb49 = h_4bcb93bd62;
         let k_42bfc7392a = h_bccc97dcba;
         let k_42e18926ea = h_fcc68df7f1;
-        let k_42f5504b8e = h_afdb3899f9;
-        let h_eeeecea95b = T::c(-0.016666666666666666) * h_64583edd2a;
-        let k_42fc97457d = h_eeeecea95b;
-        let k_42ffb0e7e2 = h_98705c04a4;
-        let k_432346373a = h_4865638e11;
-        let k_4327f78db0 = h_46fa54fbe1;
+        let k_42e7f4134a = h_a7932e5189;
+        let h_c9f6d074b6 = T::c(-0.016666666666666666) * h_7f3813e4e2;
+        let k_42fc97457d = h_c9f6d074b6;
         let k_43321fccde = h_1fe9c8964e;
         let k_433a65891b = h_5fb60d4c25;
-        let k_433b81ae1c = rocket_mass;
         let k_434a523a53 = h_b33d5ae260;
-        let k_4356be0b8c = h_6f16c35e5f;
         let k_435e161d47 = h_0257a5cc08;
         let k_439d748e3f = h_05c3f8e106;
-        let k_43e70b22a2 = h_d11d730cc5;
-        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
-        let k_43fb61e0d5 = h_c2add4bcfd;
-        let k_44050fa9c4 = h_1fe9c8964e;
-        let h_4f71783a81 = T::c(-0.5) * h_e4bd843e37;
-        let k_44260c6f0f = h_4f71783a81;
-        let k_4426aff7cc = h_13541082ca;
+        let k_43e70b22a2 = h_6fe102bae4;
+        let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
+        let k_44260c6f0f = h_c266dd4f69;
         let k_443d86aa43 = rocket_mass;
         let k_4454397892 = rocket_mass;
-        let k_445c1aa08e = h_1fe100bc2e;
-        let k_4479da571f = h_5043f15532;
-        let k_4486afbd9f = h_4bcb93bd62;
         let k_4492485cb5 = h_1fe9c8964e;
         let k_44c2695c5e = h_05c3f8e106;
-        let k_44c347a271 = h_584a904873;
         let k_44c9d9c207 = h_1fe9c8964e;
         let k_44d5e8485d = pivot_z;
         let k_44e70c5f1e = h_1fe9c8964e;
         let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_44eae0ced0 = h_f674d48aca;
-        let k_44f5669dac = h_4bcb93bd62;
-        let k_44f5679dac = h_5832317bce;
         let k_4515da23f9 = h_471e83b59d;
-        let k_4523ec5c57 = h_4f71783a81;
-        let k_453904fbaa = h_1fe9c8964e;
-        let k_45417d2cdb = h_0e81779363;
+        let k_4523ec5c57 = h_c266dd4f69;
         let k_45727d0b56 = h_3e7d0c87a8;
-        let k_45881d7f0c = h_4f6e71a2e4;
         let k_458a9c91cf = rocket_mass;
         let h_edd573688a = -(h_cc01b55508);
         let k_45bd812ce8 = h_edd573688a;
-        let k_45c3cc53d2 = h_1fe100bc2e;
-        let k_45f959c8e4 = h_e2a5cf2cc2;
-        let k_45f95f22ed = h_0cf00b455f;
-        let k_460472366a = h_a3877d21b7;
+        let k_45f959c8e4 = h_ae0bc68a46;
         let h_6f8608e17b = T::c(0.5) * h_af785457da;
         let k_460ae064cb = h_6f8608e17b;
         let k_46184237b4 = h_b646aaa391;
-        let k_4619ba1fe5 = h_fa5a6f9328;
-        let k_461f886300 = h_4bcb93bd62;
-        let k_46375b721a = h_6e0eb18b4c;
         let k_464579eff9 = h_40b9116e54;
-        let k_46462928eb = h_6881798312;
-        let h_b3d6c9233f = h_35f8ad207f * h_fb35072567;
-        let k_464cea289b = h_b3d6c9233f;
         let k_4656094809 = h_1fe9c8964e;
-        let k_46563d45d2 = h_f5288e29f5;
+        let k_46563d45d2 = h_c2153e7b57;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
         let k_4668b5b006 = h_838a925fd1;
         let k_466c647793 = h_4f6e71a2e4;
         let k_467feecfd8 = h_b646aaa391;
-        let k_4699c67bf7 = h_1fe9c8964e;
-        let k_469b233152 = h_4bcb93bd62;
         let k_46b73df583 = h_5fb60d4c25;
-        let k_46c2e47bdd = h_0fb52f0d8e;
         let k_47123b2c6b = h_54d6940b01;
         let k_471b4c51b1 = h_0fb52f0d8e;
         let k_473e11b980 = h_54d6940b01;
@@ -6913,109 +5377,72 @@ impl<T: Real> Prepared<T> {
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_477ec8959b = h_9efaf1ec6d;
         let k_478246c198 = h_973b48de02;
+        let k_4782ab45f3 = h_b255cb4832;
+        let k_478de96f10 = h_b255cb4832;
+        let k_478ded6f10 = h_a7932e5189;
         let k_478e98c1f5 = rocket_mass;
-        let k_47af86b280 = h_37b9be8a20;
-        let k_47b2fc0fdc = h_9881866fbd;
+        let k_47a4f5df12 = h_d19f173510;
+        let k_47af86b280 = h_3109a38db6;
+        let k_47b2fc0fdc = h_cbc0a752a3;
         let k_47b4ad61c9 = h_3e7d0c87a8;
         let k_47c0e59a03 = rocket_mass;
-        let k_47d350b966 = h_a3877d21b7;
-        let k_47d353b966 = h_6881798312;
-        let k_47f95db746 = h_1fe9c8964e;
-        let k_4802f55bb1 = h_fa5a6f9328;
-        let k_480404fe93 = h_1da98d1ef8;
+        let k_47d82a021b = h_74ed9f86b6;
         let k_48100f229b = h_0257a5cc08;
-        let k_483f0e54cd = h_3e90b964c2;
+        let k_48196fe72d = h_ce74d220b6;
         let k_486d495496 = h_05c3f8e106;
-        let k_48788bf282 = h_0e81779363;
-        let k_489a21c0c9 = h_1da98d1ef8;
+        let k_48af9e3c1a = ramp_length;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let k_48ba2ac238 = h_efd80b25f5;
         let k_48cb0f1520 = rocket_mass;
         let k_48d00ece21 = h_1fe9c8964e;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
-        let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
-        let k_48d8c05fd4 = h_f5383685ab;
+        let h_97fd769723 = T::c(0.5) * h_6e34d6fde1;
+        let k_48d8c05fd4 = h_97fd769723;
         let k_48defa50f4 = h_7ee1aaffde;
-        let k_49199d0a28 = h_fa5a6f9328;
-        let k_49569f64b7 = h_0e81779363;
-        let k_49601205dd = h_5043f15532;
+        let k_4976ddc058 = h_c7eb7f97c4;
         let k_497f65f443 = h_54d6940b01;
         let k_49909a7cf3 = h_835a26ae05;
-        let k_49bc21c02e = rocket_mass;
         let k_49c630c613 = h_e948a557f8;
-        let k_49c77dc17b = h_d11d730cc5;
+        let k_49c77dc17b = h_6fe102bae4;
         let k_49d3ddb279 = rocket_mass;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
         let k_49de5d4f1d = h_5ce7ffe34d;
         let k_49e3e37bbb = h_1819933b4b;
-        let k_49eb898936 = h_777f05a5dc;
-        let k_49ff77441a = h_0e81779363;
+        let k_49eb898936 = h_da77ff862d;
         let k_4a116597d2 = h_4dea65bf41;
         let k_4a1aa3e721 = h_0fb52f0d8e;
-        let k_4a3143922b = h_a4d1a10909;
-        let k_4a34cf5222 = h_1da98d1ef8;
-        let h_ecb166cf3b = -(h_7bd940dc30);
-        let h_f0de8fabc4 = h_ecb166cf3b * turret_mass;
-        let k_4a3f791952 = h_f0de8fabc4;
-        let k_4a5564e539 = h_4bcb93bd62;
-        let k_4a64c0f742 = h_1da98d1ef8;
+        let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
+        let k_4a3f791952 = h_8f9c713d31;
         let k_4a8a767468 = h_eb53bbb13a;
-        let k_4a8fdabe75 = h_30aedd7e67;
+        let k_4a8fdabe75 = h_d31ae5dcd0;
         let k_4aaf1adb57 = h_0fb52f0d8e;
-        let k_4ab7750558 = h_1da98d1ef8;
         let k_4acf128588 = h_1fe9c8964e;
+        let k_4ad82cd7c1 = h_74ed9f86b6;
         let k_4ae22b122e = h_3e7d0c87a8;
-        let k_4aea3e4532 = h_7b29504937;
         let k_4af4e40c17 = h_1fe9c8964e;
         let k_4b0299fdc8 = h_f86299734c;
-        let k_4b14f60cff = h_da2c9e1c13;
-        let k_4b265cde88 = h_9881866fbd;
+        let k_4b265cde88 = h_cbc0a752a3;
         let k_4b3a833b7e = h_54d6940b01;
-        let k_4b46d0dd81 = h_4bcb93bd62;
-        let k_4b5347e2d7 = h_1da98d1ef8;
-        let k_4b5f7ded5e = h_6881798312;
-        let k_4b64f82da2 = h_3ab74db1a6;
-        let k_4b92ac957b = h_1da98d1ef8;
-        let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
-        let k_4ba4253801 = h_95af5d52d8;
+        let k_4b64f82da2 = h_36f70ec628;
         let k_4ba71e826e = h_1fe9c8964e;
-        let h_f3d873a1d4 = T::c(4.0) * rocket_mass;
-        let k_4bc29dd165 = h_f3d873a1d4;
-        let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
-        let k_4bc9ff971a = h_582e398b1c;
-        let k_4bca00971a = h_6f16c35e5f;
-        let h_99814d1b05 = T::c(3.0) * h_44c80418b1;
-        let h_7ac0fa005a = h_99814d1b05 + h_d3d9e918be;
-        let h_fa537ef80f = h_7ac0fa005a * h_fd8eef7eed;
-        let k_4bca01971a = h_fa537ef80f;
-        let k_4bea3941ae = h_584a904873;
         let k_4bf58b11c6 = rocket_mass;
         let k_4bf8d21d4b = ground_stiffness_a_left;
-        let k_4c054acfe5 = h_30aedd7e67;
-        let k_4c084c874b = h_0cf00b455f;
-        let k_4c0ac8f23d = h_1da98d1ef8;
-        let k_4c1561abb6 = h_f0eb11a11f;
+        let k_4c054acfe5 = h_d31ae5dcd0;
         let k_4c1bc24387 = h_471e83b59d;
         let k_4c28951c60 = h_54d6940b01;
-        let h_8a62814471 = T::c(2.0) * h_1749f7ecef;
-        let h_8be9bc3d03 = h_5832317bce * h_8a62814471;
-        let k_4c44b5ba1b = h_8be9bc3d03;
-        let k_4c6631c1e6 = h_8ddbdcc1b5;
-        let h_461e6fe0c8 = h_35984a0981 * h_4dea65bf41;
-        let k_4c9694a5ad = h_461e6fe0c8;
+        let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
+        let k_4c9694a5ad = h_b1a7673cc5;
         let k_4c97d2c451 = h_54d6940b01;
         let k_4cada032b2 = h_838a925fd1;
         let k_4d1201abe5 = h_b646aaa391;
-        let k_4d166e845d = h_1fe9c8964e;
-        let k_4d1f2cec1c = h_a3877d21b7;
         let k_4d20e63b5e = h_2175fbc515;
-        let k_4d21358866 = h_5832317bce;
         let k_4d6f68c0ee = h_1749f7ecef;
         let k_4d785ffa3d = h_af4a47edaa;
         let k_4d820c1bc4 = h_ee5d95c35f;
-        let k_4d954b96ae = h_1fe9c8964e;
         let k_4d9e2dafb2 = h_838a925fd1;
         let k_4dbcea7815 = h_da7cb7fa93;
+        let k_4dcb38ed42 = h_1fe9c8964e;
         let h_b94a136e13 = h_80431401d9 * stabilizer_mass;
         let h_fa5bbeb5a5 = h_6cf4e9f181 + h_b94a136e13;
         let h_7bee2609d6 = T::c(0.5) * h_fa5bbeb5a5;
@@ -7025,45 +5452,23 @@ impl<T: Real> Prepared<T> {
         let k_4de291d698 = h_bef933d7f3;
         let k_4de8914623 = h_d0db79ab06;
         let k_4df8850817 = h_ef4147a03d;
-        let k_4e05ae890a = rocket_mass;
-        let k_4e1779ab5a = h_a3877d21b7;
-        let k_4e177aab5a = h_6881798312;
-        let k_4e31438f53 = h_1da98d1ef8;
-        let k_4e5707c7fc = h_1da98d1ef8;
-        let k_4e634a6198 = h_4f6e71a2e4;
+        let k_4e5135c362 = rocket_mass;
         let k_4e640d2c65 = h_1fe9c8964e;
         let k_4e65cb7754 = rocket_mass;
         let k_4e68d024fa = h_54d6940b01;
         let k_4e6d411c5f = h_ee5d95c35f;
         let k_4e8f70650e = h_3e7d0c87a8;
-        let k_4eafa9be28 = h_88851a87f1;
-        let k_4efab51984 = h_d89377d0f4;
+        let k_4efab51984 = h_883c55bddb;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
         let k_4f0e56b11e = h_05c3f8e106;
-        let h_3860e7661d = h_251f840563 * h_6a512a8187;
-        let h_e6a1f257be = h_084b96851c * h_3860e7661d;
-        let h_518e221309 = T::c(-0.3333333333333333) * h_e6a1f257be;
-        let k_4f1f100884 = h_518e221309;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
-        let h_00c1d9d91a = h_5e862e711c * ramp_support;
-        let h_86760de487 = h_bcaa8d1793 * ramp_support;
-        let h_f0ce8267c3 = h_00c1d9d91a + h_86760de487;
-        let h_c97618eaa7 = T::c(-2.0) * h_f0ce8267c3;
-        let h_422e68678b = h_65af558f45 + h_c97618eaa7;
-        let h_eff977e254 = h_35f8ad207f * h_422e68678b;
-        let k_4f252f3cfb = h_eff977e254;
         let h_aee7163c04 = -(h_aa33badc80);
         let k_4f2987fdce = h_aee7163c04;
         let k_4f66cb3f0f = h_e89400f551;
-        let k_4f8fcc6b6a = h_7b29504937;
-        let k_4f9105feed = h_bf62b07fdd;
-        let k_4facc9133b = h_f2ceb83dbb;
-        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
-        let k_4fd42237cd = h_49694d9b9c;
-        let k_4fda0470d8 = h_af4a47edaa;
+        let k_4f9105feed = h_7a42547bd3;
+        let h_e06828c376 = h_5043f15532 * pivot_z;
+        let k_4fd42237cd = h_e06828c376;
+        let k_4fd9b1d396 = ramp_mass_per_length;
         let k_4fdfa63525 = rocket_mass;
         let h_9ae9ecacbf = h_1fee1cc90a * h_918ccc529f;
         let h_a719ce179a = h_45eb917f09 + h_9ae9ecacbf + h_e5bd404ff8;
@@ -7071,60 +5476,52 @@ impl<T: Real> Prepared<T> {
         let k_4fe16f2452 = h_9393749dfa;
         let k_4fe807ef29 = h_fc69cb6b99;
         let k_4ff50e546e = h_24a2ef38cf;
-        let k_5013be9e1d = h_1fe100bc2e;
         let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
         let h_32c29e46eb = ground_damping_d_right * h_1ad1ec8776;
         let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
         let h_bbbecf19a1 = -(h_332846e9cb);
         let k_5018c2b786 = h_bbbecf19a1;
-        let k_50392fc5b9 = h_6881798312;
         let k_503bededa0 = h_1fe9c8964e;
         let k_50438f6b93 = rocket_mass;
         let k_505158e3a5 = h_d7dbf548f9;
         let k_506dff9f0b = h_b646aaa391;
         let h_f473dc9329 = h_0fa7a92448 * h_1fe9c8964e;
         let k_507b55e425 = h_f473dc9329;
-        let k_5087d8fe15 = h_4dea65bf41;
         let k_5087d99304 = h_bef933d7f3;
-        let k_509d12b5ad = h_d11d730cc5;
+        let k_509d12b5ad = h_6fe102bae4;
         let k_509fe43b4c = h_1fe9c8964e;
-        let k_50a5ad844c = h_6881798312;
         let k_50ba26d042 = rocket_mass;
-        let k_50ba404e47 = h_70261b61fc;
+        let k_50ba404e47 = h_d846b443c9;
         let k_50da15e03f = h_05c3f8e106;
         let k_50e14abf2c = h_8061ce2014;
-        let k_50f219b4d2 = h_e121d97fec;
         let h_ab1d897048 = h_05c3f8e106 * tube_lateral_offset;
         let k_50fb7fecbe = h_ab1d897048;
-        let k_512519e65d = h_0e81779363;
-        let k_516252395d = h_efd80b25f5;
-        let k_5165a340c0 = h_70261b61fc;
-        let k_516c327e3b = h_8ddbdcc1b5;
+        let k_511baf5d4e = h_1fe9c8964e;
+        let k_5165a340c0 = h_d846b443c9;
         let k_516e7219e6 = rocket_mass;
-        let k_5170911b41 = h_a4d1a10909;
-        let h_896dad7033 = h_8b77925ff6 * h_e2033605b6;
-        let h_0a771f75e3 = h_0f9cdd109d + h_896dad7033;
-        let h_bb0d0f5973 = h_0a771f75e3 * turret_x;
-        let h_c9ed83bc96 = h_8b77925ff6 * h_df4771bc26;
-        let h_d3790f955c = h_1fee1cc90a * h_abd80ab2ed;
-        let h_adc7136366 = h_4982ea1935 + h_875ef1f1d0 + h_bb0d0f5973 + h_c9ed83bc96
-            + h_d3790f955c;
-        let k_5183c758dd = h_adc7136366;
+        let h_ed4a788427 = -(gravity);
+        let h_71c8559fca = h_0aad632840 * h_ed4a788427;
+        let h_ee1c6d9a92 = gravity * h_0ab7e72840;
+        let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
+        let h_2398dfd282 = h_74434217e8 + h_9285cce14e;
+        let h_805900b3fa = h_2398dfd282 * h_838a925fd1;
+        let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
+        let h_64dd64be84 = h_45eb917f09 + h_805900b3fa + h_a0025f8694 + h_b8000df9ab;
+        let k_5183c758dd = h_64dd64be84;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_f340b20428 = chassis_mass + h_77872a87cf;
+        let h_7e3fee4dbb = h_7da40c1705 + h_f340b20428;
+        let h_5d7ac289c1 = gravity * h_7e3fee4dbb;
         let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_556fc126fb = h_5014c7988d + riding_mass;
-        let h_b9b9bf9313 = gravity * h_556fc126fb;
-        let h_2cbc6cbeb4 = h_9ce77a9969 + h_b9b9bf9313;
-        let k_5183c858dd = h_2cbc6cbeb4;
+        let h_f3a3c4ff98 = h_5d7ac289c1 + h_9ce77a9969;
+        let k_5183c858dd = h_f3a3c4ff98;
         let k_519085ed2d = tube_vertical_offset;
         let k_5195d895df = h_fc69cb6b99;
         let k_5196e438d5 = h_5fb60d4c25;
-        let k_519c7ee26d = rocket_mass;
         let k_51c4b67871 = h_1fe9c8964e;
-        let k_51dbe084cf = h_30aedd7e67;
-        let k_51f9d5c017 = h_117249cd2e;
-        let k_52011e3a56 = h_0fb52f0d8e;
+        let k_51dbe084cf = h_d31ae5dcd0;
         let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
         let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
@@ -7133,78 +5530,58 @@ impl<T: Real> Prepared<T> {
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
         let k_525d7b9193 = rocket_mass;
-        let k_526b00e74d = h_bff48ea939;
-        let h_4af31af377 = h_c7010e2ec1 * h_ed4a788427;
-        let k_526d323c86 = h_4af31af377;
+        let k_526b00e74d = h_c3b6e56a68;
+        let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
+        let k_526d323c86 = h_acb3f30651;
         let k_5284521792 = h_ba85c52569;
+        let k_528aa495ed = h_efd80b25f5;
         let k_52a0a1a327 = h_3e7d0c87a8;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
-        let k_52ae7e18e0 = h_0e81779363;
-        let k_52b0e4e5ba = h_227cf78477;
         let k_52e6088eb6 = h_1fe9c8964e;
-        let k_52fb520f41 = h_8ddbdcc1b5;
         let k_52fb929007 = h_b646aaa391;
-        let k_52ffb2f79a = h_e5fe13bef5;
         let h_2c5ec07af2 = -(h_af785457da);
         let k_531c9a25e2 = h_2c5ec07af2;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
         let k_5335fbcc55 = h_c41096834e;
-        let k_533afaf83e = h_4bcb93bd62;
-        let k_535c014628 = h_8ddbdcc1b5;
         let k_5360079a0f = h_d0db79ab06;
         let k_536f8f57fd = ground_stiffness_d_left;
-        let k_539cdcd9d4 = h_b9cd1964b1;
-        let k_53c745c02e = h_0e81779363;
-        let k_53cfebd969 = h_0df838f575;
+        let h_b773fb990a = h_6b344bca4f * riding_mass;
+        let h_9f552eafaa = h_2013b37483 + h_b773fb990a;
+        let k_53cfebd969 = h_9f552eafaa;
         let k_53f641a872 = h_ba85c52569;
-        let k_540f4e2316 = h_4f71783a81;
+        let k_540f4e2316 = h_c266dd4f69;
+        let h_8a62814471 = T::c(2.0) * h_1749f7ecef;
         let k_541e2f3db7 = h_8a62814471;
-        let k_543a73ca83 = h_1fe9c8964e;
-        let k_543c506ac2 = h_1da98d1ef8;
-        let k_5445f546b7 = h_4bcb93bd62;
-        let k_5465925c34 = h_3ab74db1a6;
-        let k_54792ba3ff = h_da2c9e1c13;
+        let k_5465925c34 = h_36f70ec628;
         let h_30301d7049 = h_2013b37483 * h_7bd940dc30;
         let h_4273203fed = h_28627dbf34 * rocket_mass;
         let h_516c36b080 = h_1749f7ecef * h_c7010e2ec1;
         let h_7717d5c0cc = h_30301d7049 + h_4273203fed + h_516c36b080;
         let h_f507dab804 = -(h_7717d5c0cc);
         let k_54a1c2c183 = h_f507dab804;
-        let k_54acbda35c = h_686f6adf4c;
-        let k_54c416a514 = h_0e81779363;
         let k_54cb78da2b = h_67c22fc0ad;
-        let k_54d2eedc2e = h_e5fe13bef5;
         let k_54f4ec55b5 = h_ce74d220b6;
         let k_54f4f27ad9 = h_1547fcdc37;
-        let k_54fc88e9c2 = h_d11d730cc5;
+        let k_54fc88e9c2 = h_6fe102bae4;
         let k_55072f0f1f = h_af4a47edaa;
-        let k_55388bf810 = h_f2ceb83dbb;
-        let k_553b000085 = h_bff48ea939;
+        let k_553b000085 = h_c3b6e56a68;
         let k_5541a13a35 = rocket_mass;
-        let k_5575149348 = h_425cc2405d;
-        let k_557ac25e38 = h_4bcb93bd62;
         let k_559d4b64ec = h_fcc68df7f1;
         let k_55a07c7d22 = h_43c56a2771;
         let k_55b5e37f46 = h_5139bcd978;
         let k_55e28d6469 = h_838a925fd1;
-        let k_55e2c4a321 = h_0e81779363;
         let k_55e49cc4f5 = h_fcc68df7f1;
-        let k_55fac160f3 = h_6f16c35e5f;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
-        let h_b64713f049 = h_2175fbc515 * h_c7010e2ec1;
-        let k_560fb8edd5 = h_b64713f049;
+        let h_1b11f3dfcb = h_838aafb3ce * h_d39d45bc4d;
+        let k_560fb8edd5 = h_1b11f3dfcb;
         let k_5610ca20cf = h_1fe9c8964e;
-        let k_561c3c3808 = rocket_mass;
-        let k_561c9781a5 = h_a4d1a10909;
         let k_5621d401c8 = h_5fb60d4c25;
         let k_56377a5756 = h_b646aaa391;
-        let k_5657e1a1f7 = h_ff50d981a6;
         let k_568521cb03 = h_a34fa831d0;
-        let k_568e6f2efa = h_1fe9c8964e;
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56a8e4d753 = h_fcc68df7f1;
         let k_56a912592a = h_4f6e71a2e4;
@@ -7221,170 +5598,130 @@ impl<T: Real> Prepared<T> {
         let k_572dc4cdac = h_da7cb7fa93;
         let k_573ae89c37 = rocket_mass;
         let k_573c17eaa5 = h_a59d7f56d6;
-        let h_664ffb17ea = h_67c22fc0ad * h_a48b7cedd8;
-        let k_5749571012 = h_664ffb17ea;
-        let k_576426ec6a = h_4bcb93bd62;
+        let h_3aec9061c2 = -(h_f5ffdb3043);
+        let k_5749571012 = h_3aec9061c2;
+        let k_578881f8ef = h_74ed9f86b6;
         let k_5789dad491 = h_d0db79ab06;
+        let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
+        let h_437e928226 = T::c(2.0) * h_9cd3c26249;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
-        let h_a2baf64e44 = h_dffaa93e02 * support_a;
-        let h_b0a871d939 = h_469109b3a0 + h_a2baf64e44;
-        let h_7bfe4ee21d = h_3e7d0c87a8 * h_b0a871d939;
-        let h_c198b6caec = h_44d1ebbffa + h_7bfe4ee21d;
-        let h_23ea61ea78 = T::c(0.25) * h_c198b6caec;
-        let k_578a167788 = h_23ea61ea78;
+        let h_b5b5fff819 = h_437e928226 + h_469109b3a0;
+        let h_170fa6609b = h_3e7d0c87a8 * h_b5b5fff819;
+        let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
+        let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
+        let k_578a167788 = h_1d29958ac2;
         let k_57a846d61c = h_ba85c52569;
-        let k_57abce358a = h_b9cd1964b1;
-        let k_57b7d094c0 = h_5832317bce;
         let k_57b98c47b4 = h_0104f1ce72;
         let k_57bc31943a = h_b646aaa391;
-        let k_57bea0ee12 = h_f699da74f9;
-        let k_57d0cc461c = h_4bcb93bd62;
-        let k_57df4af871 = h_1fe9c8964e;
-        let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
-        let k_57f8bcc7fc = h_5c9a2d12c3;
-        let k_57fcdd75ed = h_8ddbdcc1b5;
         let k_580b664eb2 = h_0fb52f0d8e;
         let k_581bc6dd7c = h_b646aaa391;
-        let k_582d5ee167 = h_30c7e18eff;
-        let k_58408650f9 = rocket_mass;
-        let k_58408950f9 = h_05c3f8e106;
         let k_586c595677 = h_74ed9f86b6;
         let k_5871a61b0a = h_05c3f8e106;
-        let k_58b23dbfba = h_0c6fbebb35;
-        let k_58bf854d3f = h_daba540661;
+        let k_58bf854d3f = h_07915b0ca8;
         let k_58e57952b9 = h_a7932e5189;
         let k_58f6cd983d = h_1fe9c8964e;
-        let k_58f8ed3981 = h_da2c9e1c13;
-        let k_590d8eba6d = rocket_mass;
+        let h_54525e1173 = -(h_3ba6c76628);
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
         let h_6e3ab8f168 = -(h_83cf6184bf);
         let k_593f8bd7a0 = h_6e3ab8f168;
         let k_5944f62e9a = h_1819933b4b;
         let k_5947e29709 = h_d878ba9437;
-        let k_5959e492e8 = h_48c329c9b1;
-        let k_595bd93330 = h_afdb3899f9;
-        let k_596b69268b = h_fa5a6f9328;
-        let k_597bee699d = h_5043f15532;
-        let h_0fef511423 = T::c(2.0) * h_338747bcbc;
-        let k_598210577d = h_0fef511423;
         let k_5986c834a8 = h_fcc68df7f1;
         let k_599eef1dfa = h_b646aaa391;
         let k_59a33a9ed5 = h_a719ce179a;
         let k_59b0f874a2 = h_aa536c807a;
         let k_59b71d5810 = h_b646aaa391;
-        let k_59c35241e3 = h_a3877d21b7;
-        let k_59c55e3cef = h_1da98d1ef8;
-        let k_59d891f358 = h_8ddbdcc1b5;
-        let k_59db99eb12 = h_bff48ea939;
+        let k_59db99eb12 = h_c3b6e56a68;
         let k_59de097297 = h_0fb52f0d8e;
-        let k_59e745fcab = h_29a37f5a5f;
         let k_5a02e1aeb9 = h_e26712f97f;
-        let k_5a449d7d1f = h_daba540661;
+        let k_5a449d7d1f = h_07915b0ca8;
         let k_5a4caae0f8 = h_ef4147a03d;
-        let k_5a59fceecf = h_b4b6a7f18a;
+        let k_5a59fceecf = h_0c93488aff;
         let k_5a6b227a8a = h_e26712f97f;
         let k_5a828b7146 = h_88c202e4da;
         let k_5a9f22e889 = h_b646aaa391;
         let k_5aa3b66193 = h_a34fa831d0;
         let k_5aaa235a6a = h_1749f7ecef;
-        let k_5aad9770c0 = h_532b717602;
         let h_28e5f36f38 = cm_height * gravity;
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_5abedf8bb5 = h_47a8feae56;
+        let k_5ac3478d21 = h_1fe9c8964e;
         let k_5aced63166 = h_e440db9e8a;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_5ad0851f36 = h_caabfae47e;
         let k_5ad4f4f828 = h_dff8589eca;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_e6ed4f8912 = h_280e070f6d * h_c1d8ee4036;
-        let k_5adb5e2fb3 = h_e6ed4f8912;
-        let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
-        let h_6a5c2b2e42 = h_8076f4d16a + h_b35df42ad6;
-        let h_2484de134a = h_6a5c2b2e42 * ramp_length;
+        let h_23544ef5c3 = h_54d6940b01 * h_eb54f13e8e;
+        let h_7e235d548c = h_23544ef5c3 * turret_mass;
+        let k_5adb5e2fb3 = h_7e235d548c;
         let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_a93ac4236a = h_2484de134a + h_2c1ba4780a;
-        let h_547492b274 = h_a4c113b7e6 * h_a93ac4236a;
-        let h_b267fd1a54 = T::c(0.16666666666666666) * h_547492b274;
-        let k_5ae6e86557 = h_b267fd1a54;
+        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
+        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
+        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
+        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
+        let h_513a7752ff = h_2c1ba4780a + h_7a3ea034db;
+        let h_8e868aeae0 = h_513a7752ff * h_a4c113b7e6;
+        let h_0dc4eb62f8 = T::c(0.16666666666666666) * h_8e868aeae0;
+        let k_5ae6e86557 = h_0dc4eb62f8;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d01e30aa7 = h_0b22b51638 * h_838a925fd1;
-        let h_b146ef9c40 = carriage_mass * h_4d01e30aa7;
-        let k_5b05ba6a2c = h_b146ef9c40;
+        let h_27bcd288b3 = h_6b344bca4f * h_7b5538fcbf;
+        let k_5b05ba6a2c = h_27bcd288b3;
         let k_5b2b4a2459 = h_a421bd4402;
-        let h_a6388191fb = h_38758171ef * h_6881798312;
-        let k_5b40fef686 = h_a6388191fb;
-        let k_5b7033e9c1 = h_03229c8bd9;
+        let k_5b7033e9c1 = h_53da3616fd;
         let k_5b7514138e = h_769b7c5fcd;
         let k_5ba5f85d62 = h_d0db79ab06;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
-        let k_5bc31d5f38 = h_56bb665b96;
-        let k_5bdb77614b = h_5832317bce;
         let k_5bf4a93164 = h_54d6940b01;
-        let k_5bf7cc472f = h_6881798312;
         let k_5c1d049a08 = h_471e83b59d;
         let k_5c1fe9d7b9 = h_74ed9f86b6;
-        let k_5c2ef72356 = h_03229c8bd9;
+        let k_5c2ef72356 = h_53da3616fd;
         let k_5c6da56916 = h_002ca46d64;
-        let h_dee5e73394 = h_41913e95a6 + h_513145bb64;
-        let h_6d16427bbc = ground_stiffness_a_left * h_dee5e73394;
-        let k_5c6e908e46 = h_6d16427bbc;
-        let h_29c2c9617a = carriage_mass * h_ecb166cf3b;
-        let k_5c70fb9e19 = h_29c2c9617a;
-        let k_5c722cf2f0 = h_0c6fbebb35;
+        let h_883fef7367 = ground_stiffness_a_left * h_513145bb64;
+        let h_354a5233c0 = h_883fef7367 + h_b340634735;
+        let k_5c6e908e46 = h_354a5233c0;
+        let h_9c5483b8fc = carriage_mass * h_9da1d0b5d7;
+        let k_5c70fb9e19 = h_9c5483b8fc;
         let k_5c94d53b5c = rocket_mass;
         let k_5c9587c8d5 = h_54d6940b01;
         let k_5c99f8e99a = rocket_mass;
-        let k_5c9feb5103 = h_1da98d1ef8;
-        let k_5ca88d380a = h_8be9bc3d03;
-        let k_5cd0b9f1d1 = h_a3877d21b7;
-        let k_5cd353d54a = h_a3877d21b7;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5ce2144050 = h_07539831b3;
-        let k_5cfdf08b22 = h_2a21e6af15;
+        let k_5cfdf08b22 = h_9af4807e48;
         let k_5d037d8a01 = h_0fb52f0d8e;
+        let k_5d15d35e5d = h_da77ff862d;
         let k_5d4218d49e = h_2a77c5a555;
-        let k_5d563d6809 = h_0e81779363;
-        let k_5d69475000 = h_7b7defd9ee;
-        let k_5d88b2f4d1 = h_70261b61fc;
-        let k_5d98fa8008 = h_4bcb93bd62;
+        let k_5d88b2f4d1 = h_d846b443c9;
+        let k_5d8b440cb0 = h_d0f363a8b0;
         let k_5dad2a38bd = rocket_mass;
         let k_5db01787ca = h_abbe452a97;
+        let k_5dbce7aabe = h_7864504653;
         let k_5dc47a1de8 = h_88c202e4da;
-        let h_6792a618a1 = T::c(2.0) * h_c7010e2ec1;
-        let h_7bd046ec16 = h_5b80f0e186 * h_7bd940dc30;
-        let h_b95aa9880d = h_6792a618a1 + h_7bd046ec16;
-        let h_23078aef22 = h_a6d6f77c49 * h_b95aa9880d;
-        let k_5deb33ad9f = h_23078aef22;
         let k_5df8b39cd6 = h_1fe9c8964e;
-        let k_5dfd85ef1f = h_0c59177c40;
-        let k_5e0809310e = h_30aedd7e67;
-        let k_5e27398f0c = h_35984a0981;
+        let k_5e0809310e = h_d31ae5dcd0;
+        let k_5e27398f0c = h_4fc652bba7;
         let k_5e371d83cb = rocket_mass;
         let k_5e3cbbbbc3 = h_fcc68df7f1;
         let k_5e3ed968c1 = rocket_mass;
         let k_5e420da489 = h_ba85c52569;
         let k_5e494278c4 = h_683176ee59;
-        let k_5e49f054e5 = h_8ddbdcc1b5;
         let k_5e61424071 = h_d878ba9437;
+        let k_5e6793c027 = h_1fe9c8964e;
         let k_5e6c5f9969 = h_05c3f8e106;
-        let k_5e786ca279 = h_3f10c1f2c4;
         let k_5e839e3968 = h_abbe452a97;
         let k_5ea6c6431f = h_c66bf3c707;
         let k_5eb406f304 = h_1fe9c8964e;
         let k_5ec62adab2 = h_880cb924a9;
-        let k_5ed9e96c6a = h_8ddbdcc1b5;
         let k_5eda46bcc9 = rocket_mass;
+        let k_5edb9919a3 = h_a7932e5189;
+        let k_5edb9a19a3 = h_1749f7ecef;
         let k_5edc44c057 = h_54d6940b01;
-        let k_5ee903d891 = h_d11d730cc5;
+        let k_5ee903d891 = h_6fe102bae4;
         let k_5ef280ec5c = h_d878ba9437;
         let k_5f10983ba7 = h_43c56a2771;
         let k_5f151f6df7 = h_6806489c03;
         let k_5f3f273923 = rocket_mass;
-        let k_5f3fa83dc7 = h_8aefc886e9;
         let k_5f4aa876e5 = h_cc97cce4d4;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aad76e5 = h_63f9a29ce0;
@@ -7397,76 +5734,41 @@ impl<T: Real> Prepared<T> {
         let h_02c9f65941 = h_e838807ada * h_fcc68df7f1;
         let k_5f5a36e047 = h_02c9f65941;
         let k_5f62dcb6f2 = h_38a01073dc;
-        let k_5f918ce0d9 = h_8ddbdcc1b5;
         let k_5face2a4f8 = h_37847bcd5b;
-        let k_5fadc1b64a = h_6881798312;
-        let k_5fb584d210 = h_14631c6a69;
         let k_5fc9b2e5f8 = h_b646aaa391;
         let k_5fe5a5d2c5 = h_0fb52f0d8e;
         let k_5fe8d57a5c = h_eb53bbb13a;
-        let k_5ff5010676 = h_8aefc886e9;
         let k_600e8066f2 = h_b646aaa391;
         let k_6019f137b4 = h_4f6e71a2e4;
-        let k_601ebb3668 = h_8ddbdcc1b5;
-        let h_4e9061435d = -(h_b73ccda401);
-        let k_6046079a70 = h_4e9061435d;
-        let k_60579cdfc3 = h_4f6e71a2e4;
         let k_605a024b69 = h_769b7c5fcd;
-        let k_605e734ceb = h_1da98d1ef8;
-        let k_606124cde2 = h_afdb3899f9;
-        let k_6062d66a3c = h_1da98d1ef8;
-        let k_607aa382c6 = h_d11d730cc5;
+        let k_607aa382c6 = h_6fe102bae4;
         let k_607f0ed573 = h_54d6940b01;
-        let h_fa622a6e64 = T::c(-0.3333333333333333) * h_61f84ddebb;
-        let k_609d520237 = h_fa622a6e64;
-        let k_60ca25c97b = h_4f6e71a2e4;
-        let k_60cc040079 = h_d11d730cc5;
+        let k_60cc040079 = h_6fe102bae4;
         let k_60d88e9103 = h_a7932e5189;
         let k_60e5ca7a14 = h_07539831b3;
         let k_6102722d1e = h_730d63819f;
-        let h_d400e063e1 = h_0ab257403d * h_5832317bce;
-        let k_6111e3ffb7 = h_d400e063e1;
         let k_6125eb7acb = h_fc69cb6b99;
-        let k_61577a5b32 = h_d11d730cc5;
+        let k_61577a5b32 = h_6fe102bae4;
         let k_615ea1d7b9 = h_b646aaa391;
         let k_61767d7a8e = h_6e66ee43b1;
         let k_618d5f65de = h_1fe9c8964e;
-        let h_ab1796f4a5 = h_7bd940dc30 * tube_vertical_offset;
-        let h_e0c0955d48 = h_74ed9f86b6 * tube_lateral_offset;
-        let h_d0632c8608 = h_ab1796f4a5 + h_e0c0955d48;
-        let h_ef5bf9e5a2 = h_6881798312 * h_d0632c8608;
-        let k_619e9e9a69 = h_ef5bf9e5a2;
-        let k_61a3279899 = h_6881798312;
         let k_61a493fb90 = rocket_mass;
-        let k_61b0b2bddb = h_d11d730cc5;
+        let k_61b0b2bddb = h_6fe102bae4;
         let k_61b9e20259 = rocket_mass;
         let h_51f2abf901 = T::c(-3.0) * h_d16e7331ff;
         let k_61bcde3ec9 = h_51f2abf901;
-        let h_0099c43a37 = T::c(0.275) * h_9ee70312c4;
-        let k_61d4508cb6 = h_0099c43a37;
         let k_61d9236e33 = h_1fe9c8964e;
         let k_61fd5f992a = rocket_mass;
-        let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
-        let k_620bc77618 = h_91531c1d4b;
         let k_6222e556cd = h_bcaa8d1793;
-        let k_6229212235 = h_aba9b8dc41;
         let k_6236d7cd82 = h_632dc6ff37;
-        let k_624e0528e4 = h_d0a8aa71f4;
-        let k_626f37e3f1 = h_4bcb93bd62;
-        let k_627118de26 = h_bff48ea939;
+        let k_627118de26 = h_c3b6e56a68;
         let k_62b0f44542 = h_3e7d0c87a8;
-        let h_c11d0d6e34 = h_35f8ad207f * h_9af1ac30e0;
-        let k_62b6f62cb7 = h_c11d0d6e34;
-        let k_62b810df3b = h_bd9d799d55;
-        let k_62bcd8526d = h_6881798312;
+        let k_62b810df3b = h_49d75fafb6;
         let k_630978c357 = h_b646aaa391;
-        let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
-        let k_631e5a0302 = h_dc0b45988e;
         let k_6332084d84 = h_36be9d3df0;
         let k_634f7bfe52 = h_4f6e71a2e4;
-        let k_63595f973e = h_8ddbdcc1b5;
-        let k_6359b5e42d = h_da84d9cc34;
-        let k_6359dcd9f7 = h_bf62b07fdd;
+        let k_6359b5e42d = h_2308d47442;
+        let k_6359dcd9f7 = h_7a42547bd3;
         let k_635fb564ea = h_7e38f04e81;
         let k_636b883304 = rocket_mass;
         let h_813c2804ce = cm_height + pivot_z;
@@ -7474,30 +5776,26 @@ impl<T: Real> Prepared<T> {
         let k_6371a2207f = h_986b306633;
         let k_639a91a93e = h_05c3f8e106;
         let k_63ba893872 = h_a59d7f56d6;
-        let k_63cc41a175 = h_03229c8bd9;
+        let k_63cc41a175 = h_53da3616fd;
         let k_63e36b3114 = rocket_mass;
         let k_63e3b4a934 = h_1fe9c8964e;
         let k_63fe9d5bd5 = h_c4d2d491fc;
         let h_1f8fd54c4c = h_1fe9c8964e * h_38758171ef;
         let k_6408aab5d7 = h_1f8fd54c4c;
+        let k_640f000ed1 = h_0fb52f0d8e;
         let k_6410d6287c = h_4dea65bf41;
         let k_642dfdb827 = tube_vertical_offset;
         let k_644eefd345 = tube_vertical_offset;
-        let k_6464b7ac62 = h_a3877d21b7;
         let k_647f48c981 = tube_lateral_offset;
-        let h_0e0ad2b225 = h_7bd940dc30 * h_ed4a788427;
-        let h_6b2f3bc785 = h_0e0ad2b225 * riding_mass;
-        let k_6484d9da93 = h_6b2f3bc785;
-        let k_6485390b32 = h_ce74d220b6;
-        let k_6487e25d7f = h_a3877d21b7;
-        let k_64d66b9fc0 = h_95af5d52d8;
+        let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
+        let h_94cf7615e0 = gravity * h_61c96ee31c;
+        let k_6484d9da93 = h_94cf7615e0;
         let k_64ded50da2 = h_2a77c5a555;
         let k_64df5e7750 = h_05c3f8e106;
-        let k_64e9a1a637 = h_4f6e71a2e4;
+        let k_64e9f81d02 = h_1fe9c8964e;
         let k_64f241da3f = h_f674d48aca;
         let k_64f5620c71 = rocket_mass;
         let k_6500d5fe31 = h_d0db79ab06;
-        let k_65121fd097 = h_518e221309;
         let k_6538240756 = h_b646aaa391;
         let k_653b67872b = h_ba85c52569;
         let k_6561b33afe = h_b603917a24;
@@ -7508,14 +5806,12 @@ impl<T: Real> Prepared<T> {
         let k_65aaffecdd = h_50ff316469;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
-        let k_65ded5c295 = h_2a21e6af15;
+        let k_65ded5c295 = h_9af4807e48;
         let k_65e32286cb = h_5fb60d4c25;
-        let k_65e71a9c8a = rocket_mass;
-        let k_65e8a4fb00 = h_5c9a2d12c3;
         let k_65ecd791a5 = h_52e9c20597;
-        let k_662510e463 = h_8ddbdcc1b5;
+        let k_65f081685d = rocket_mass;
         let k_667075d14a = h_1fe9c8964e;
-        let k_667c14d4ed = h_30aedd7e67;
+        let k_667c14d4ed = h_d31ae5dcd0;
         let k_6692305b71 = rocket_mass;
         let k_66c596b5da = h_3e7d0c87a8;
         let k_66e1b66211 = h_1fe9c8964e;
@@ -7525,152 +5821,101 @@ impl<T: Real> Prepared<T> {
         let k_678d231dfa = rocket_mass;
         let k_679890f82b = h_0e81779363;
         let k_67b6da7f5f = h_1fe9c8964e;
-        let k_67e7aff4a3 = h_c850d96106;
+        let k_67e7aff4a3 = h_7f89914635;
         let k_67f33b0ee0 = rocket_mass;
         let h_c5db3eb376 = T::c(3.0) * h_adf94cd3c4;
         let h_ba9353e942 = h_2b1a8a985f * h_c5db3eb376;
         let k_680a1d978c = h_ba9353e942;
-        let k_680f3bfda5 = h_8ddbdcc1b5;
-        let k_6816bb7277 = h_8ddbdcc1b5;
-        let k_68779f688d = h_0c6fbebb35;
         let k_687c0d5f28 = h_f473dc9329;
         let k_68a920953f = h_54d6940b01;
-        let k_68d2d690b8 = rocket_mass;
         let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let h_5287236e1c = h_37c75d0421 * h_87f8210214;
-        let k_68f37a5945 = h_5287236e1c;
-        let k_6907544243 = h_29a37f5a5f;
-        let k_6920e87eea = h_0fb52f0d8e;
-        let h_bfd6cea2dc = T::c(-6.0) * h_44c80418b1;
-        let h_496512eb76 = h_91a89fd084 + h_bfd6cea2dc;
-        let h_080519ef9d = h_496512eb76 * h_64ee92a72e;
-        let k_6928cd78f8 = h_080519ef9d;
-        let k_6928ce78f8 = h_6e0eb18b4c;
-        let h_a090089864 = T::c(0.08333333333333333) * h_438b43144a;
-        let k_6928cf78f8 = h_a090089864;
+        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
+        let k_68f37a5945 = h_a6f0519dc3;
+        let k_694a6cd3f2 = rocket_mass;
         let k_69632379f0 = h_af4a47edaa;
-        let k_69802e6932 = rocket_mass;
-        let k_69a2528aa3 = h_daba540661;
-        let k_69a9c91b79 = h_584a904873;
+        let k_69a2528aa3 = h_07915b0ca8;
         let k_69abbc3f59 = h_c731127b99;
-        let k_69b95be9ee = h_a3877d21b7;
-        let k_69c7cca35b = h_7b29504937;
         let k_69d5b6e24c = h_4f6e71a2e4;
-        let k_6a0687523b = h_8ddbdcc1b5;
         let k_6a1c773ace = h_c5070e4871;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_6a21807dae = h_e231e6d1f0;
         let k_6a3590282c = h_c3d3a49455;
-        let k_6a47173099 = h_4865638e11;
         let k_6a4e85ca67 = h_54d6940b01;
-        let k_6a57596339 = h_8ddbdcc1b5;
-        let k_6a643bfc9a = h_6e62ce2500;
+        let k_6a643bfc9a = h_ac66fe9a7d;
         let k_6a8018103f = h_ba3f23eca9;
         let k_6a83480a2c = h_1fe9c8964e;
-        let k_6a9ac1bd05 = h_a3877d21b7;
         let k_6aa2f0c7be = h_838a925fd1;
-        let k_6ab75638b6 = h_4f71783a81;
+        let k_6aaaf8ed65 = h_8911335529;
+        let k_6ab75638b6 = h_c266dd4f69;
         let k_6ac5a82667 = h_0257a5cc08;
         let k_6ad0795d57 = h_1fe9c8964e;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
-        let k_6ae2317386 = h_1da98d1ef8;
-        let k_6af43748ed = h_ecb166cf3b;
+        let k_6af43748ed = h_9da1d0b5d7;
         let k_6b09323496 = tube_vertical_offset;
         let k_6b0ca11054 = h_1fe9c8964e;
         let k_6b15247ccd = h_1819933b4b;
-        let k_6b2c699b36 = h_1da98d1ef8;
+        let k_6b212021e9 = h_7864504653;
         let k_6b2ee8166a = h_769b7c5fcd;
-        let h_b090d6c74c = h_a272403f70 * pivot_z;
-        let h_580d82694c = h_b090d6c74c + h_cec25c90c9;
-        let h_39407f2d41 = h_580d82694c * rocket_mass;
-        let h_6c9102d48f = h_39407f2d41 + h_ffd7b96ca9;
-        let h_07815b16ee = h_6c9102d48f * h_79f724e5af;
-        let k_6b3b72027e = h_07815b16ee;
+        let k_6b6a4ea9b8 = h_880cb924a9;
         let k_6b7e7b0bb8 = h_1f8fd54c4c;
         let k_6b7f4d0cc4 = h_b646aaa391;
-        let k_6b8e883be2 = h_30c7e18eff;
         let k_6ba7bc50c3 = rocket_mass;
         let k_6bbc4e2abe = h_4f6e71a2e4;
         let k_6bc254ab69 = h_1fee1cc90a;
-        let k_6bcef97916 = h_1fe9c8964e;
-        let k_6be51060c5 = h_03229c8bd9;
-        let k_6be7b2b83d = h_49694d9b9c;
+        let k_6be51060c5 = h_53da3616fd;
+        let k_6be7b2b83d = h_e06828c376;
         let k_6c077b3966 = rocket_mass;
         let k_6c2d8b1231 = h_ba9353e942;
-        let k_6c572c9ee1 = h_4bcb93bd62;
-        let k_6c6e5c7dea = h_dc0b45988e;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
-        let k_6cbe265d16 = h_4bcb93bd62;
-        let k_6ce153a1e9 = h_30aedd7e67;
+        let k_6ca4fbd101 = h_2301d60e2f;
+        let k_6ce153a1e9 = h_d31ae5dcd0;
         let k_6d0e4415d2 = h_9f2351509a;
-        let k_6d26b78d5d = h_af4a47edaa;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
-        let k_6d70af6b53 = h_5832317bce;
-        let k_6daa50e79f = h_95af5d52d8;
-        let k_6ddebf3cbb = h_30c7e18eff;
-        let k_6def568ae8 = h_3ab74db1a6;
+        let k_6dca21de07 = ramp_mass_per_length;
+        let k_6def568ae8 = h_36f70ec628;
         let k_6e1e9dea01 = h_36be9d3df0;
         let k_6e20c9869a = pivot_z;
         let k_6e225b4164 = h_0fb52f0d8e;
-        let k_6e3664d249 = h_880cb924a9;
         let k_6e3fb7af77 = h_838a925fd1;
-        let k_6e4fd6113a = h_e121d97fec;
-        let k_6e54a30748 = h_4f6e71a2e4;
-        let k_6e5fc4b3e6 = h_4f6e71a2e4;
         let k_6e6828019d = h_43bde59b47;
-        let k_6e71031402 = h_2a21e6af15;
-        let k_6e841f44c3 = h_1da98d1ef8;
-        let k_6e8f9d9778 = h_6f16c35e5f;
+        let k_6e71031402 = h_9af4807e48;
         let k_6ebba0ac7b = h_7ee1aaffde;
         let k_6ec1c4f1cf = h_fc3e6c00ca;
-        let k_6ecfcdda0b = h_29a37f5a5f;
         let k_6eddeeabea = h_fcc68df7f1;
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
-        let k_6ef59439ee = rocket_mass;
-        let k_6f53a62186 = h_1fe9c8964e;
-        let k_6f5b9a7b19 = h_8ddbdcc1b5;
         let k_6f7828f9dd = h_683176ee59;
         let k_6f81081fee = h_1749f7ecef;
-        let k_6f8754d93f = h_1fe9c8964e;
         let k_6f87592aa3 = h_05c3f8e106;
         let k_6f98aaf9d1 = h_3e7d0c87a8;
-        let k_6fa52f1382 = h_6881798312;
-        let k_6faacbe846 = h_fa5a6f9328;
-        let k_6fada60dcd = h_48c329c9b1;
-        let k_6fb2ec0688 = h_fb1af1934b;
+        let k_6fb2ec0688 = h_dd8d35eeb9;
         let k_6fd1506f38 = h_54d6940b01;
         let k_6fe33664a1 = h_44c80418b1;
-        let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
-        let k_70269c0525 = h_bd6402d872;
-        let k_702d576713 = rocket_mass;
+        let h_f41c88ba90 = T::c(-0.16666666666666666) * h_8e868aeae0;
+        let k_70269c0525 = h_f41c88ba90;
         let k_7067fabc51 = h_1fe9c8964e;
-        let k_707306f39b = h_6881798312;
         let k_7079c5ae71 = h_1fe9c8964e;
-        let k_709ff636ba = h_35984a0981;
+        let k_709ff636ba = h_4fc652bba7;
         let k_70ca689018 = h_ba85c52569;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
         let h_6edd1eab1e = h_1694bc4c6a.recip();
         let h_ae3f3b5fca = T::c(-1.5) * h_6edd1eab1e * h_9ffefc4aa0;
         let k_70e834d9f2 = h_ae3f3b5fca;
-        let k_710bf2bad9 = h_8ddbdcc1b5;
-        let k_711295f7b2 = h_b9cd1964b1;
-        let k_713283144b = h_4f6e71a2e4;
-        let k_714fb42166 = h_daba540661;
+        let k_714fb42166 = h_07915b0ca8;
         let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
         let k_7159bc1001 = h_41fdb95d00;
         let k_71938c5bac = h_8942c2c7fa;
@@ -7679,155 +5924,119 @@ impl<T: Real> Prepared<T> {
         let h_39922a293f = T::c(1.5) * h_f0bc9892ba;
         let k_7194c0e094 = h_39922a293f;
         let k_71958d34a5 = h_5ce7ffe34d;
+        let h_b1fab72869 = T::c(-26.0) * ramp_length;
+        let h_efe67f16da = T::c(33.0) * ramp_support;
+        let h_9f9c44af3b = h_b1fab72869 + h_efe67f16da;
+        let h_31d5b82520 = T::c(0.008333333333333333) * h_9f9c44af3b * h_b2fb01256c;
+        let k_71be55d693 = h_31d5b82520;
         let k_71d45ef691 = h_2a77c5a555;
         let k_71e3ebf4d0 = h_4dea65bf41;
         let k_71e4b9d7d1 = tube_vertical_offset;
         let k_71ff79909e = h_4f6e71a2e4;
-        let k_7203111e60 = h_0c6fbebb35;
-        let k_7216d05009 = h_0e81779363;
         let k_72187f35db = h_1fe9c8964e;
         let k_721bf864c8 = h_838a925fd1;
-        let k_7227209183 = h_8be9bc3d03;
         let k_72416760cf = rocket_mass;
         let k_72666b737e = h_b646aaa391;
         let h_ca2e0a09f7 = h_05c3f8e106 * h_f32cd54148;
+        let h_e4bd843e37 = h_1749f7ecef * h_6116794c7e;
         let h_b799b9d41a = h_ca2e0a09f7 + h_e4bd843e37;
         let h_ed4287f106 = T::c(-0.5) * h_b799b9d41a;
         let k_7266749802 = h_ed4287f106;
         let k_726768d36d = tube_vertical_offset;
         let k_726ea85237 = h_57df6dbd81;
-        let k_7297c5502d = h_6881798312;
-        let k_72b954ac0f = h_d11d730cc5;
+        let k_72b954ac0f = h_6fe102bae4;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_72ffd60707 = h_eb53bbb13a;
         let k_731ba435d9 = h_3e7d0c87a8;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_7331065556 = h_3e7d0c87a8;
-        let k_7351e95bc3 = h_4f6e71a2e4;
-        let k_7360160a0d = h_bff48ea939;
-        let h_44fb8b42bc = h_5832317bce * h_d0632c8608;
-        let k_7376af2e2f = h_44fb8b42bc;
-        let k_737cd481a3 = h_a3877d21b7;
+        let k_733a98e6ed = h_c67e329c07;
+        let k_7360160a0d = h_c3b6e56a68;
+        let k_7391c5305d = h_c67e329c07;
         let k_73ac3a3f0d = h_dff8589eca;
-        let k_73b9f5f132 = h_5832317bce;
-        let h_66f3f53edd = h_1749f7ecef * h_97e8cc78d4;
-        let k_73bd84d87f = h_66f3f53edd;
-        let k_73bdac272c = h_4f6e71a2e4;
-        let k_73d2298316 = h_582e398b1c;
         let k_73ee1c6384 = h_a34fa831d0;
-        let k_73f2823405 = h_0fb52f0d8e;
         let k_73f35194a5 = rocket_mass;
-        let k_73f8e51c83 = rocket_mass;
         let k_7404a33aac = rocket_mass;
-        let k_742e5b409f = h_4f6e71a2e4;
         let k_7449f1f90a = h_fcc68df7f1;
         let k_74534dbf53 = h_3e7d0c87a8;
-        let h_d7b8f0a90f = gravity * h_43bde59b47;
         let k_745805888e = h_d7b8f0a90f;
         let k_747b5c89d0 = h_54d6940b01;
         let k_748434298a = h_e8a528315a;
         let k_7498149104 = rocket_mass;
-        let k_749cc1a832 = h_a3877d21b7;
-        let k_74a049593e = h_532b717602;
         let k_74a7c8189b = h_838a925fd1;
-        let k_74b1228060 = h_6881798312;
         let h_f592cb402b = -(h_7e38f04e81);
         let k_74c1c3d05e = h_f592cb402b;
         let k_74e3a13f33 = h_1fe9c8964e;
         let k_74fcefdcaa = rocket_mass;
         let k_750b05e922 = h_fc3e6c00ca;
         let k_751566e7dc = turret_torsion_stiffness;
-        let k_75284b4691 = h_a3877d21b7;
-        let k_7552e00316 = h_8ddbdcc1b5;
+        let k_7521079241 = h_8a62814471;
         let k_759dba48a6 = h_0257a5cc08;
-        let k_759f971cd1 = h_4bcb93bd62;
-        let k_75b76377d4 = h_7b29504937;
-        let k_75d8fb8144 = h_daba540661;
         let k_75db391e0c = h_fc3e6c00ca;
-        let k_7623f2db45 = h_5c9a2d12c3;
-        let k_762d69c6ff = h_0e81779363;
-        let k_764194d5d9 = h_6e0eb18b4c;
         let k_764333ede3 = h_54d6940b01;
-        let k_766145733a = h_8ddbdcc1b5;
         let k_767915b0ae = rocket_mass;
-        let k_76a9eb6cdc = h_da2c9e1c13;
         let k_76bf905dd9 = h_5165983eac;
-        let k_76c11a6084 = h_9881866fbd;
-        let k_76dafb8983 = h_1da98d1ef8;
-        let h_eb5487e9b0 = T::c(0.3333333333333333) * h_e6a1f257be;
-        let k_76dda7862a = h_eb5487e9b0;
-        let k_770abda792 = h_e8c025052e;
+        let k_76c11a6084 = h_cbc0a752a3;
         let k_772d1b3505 = h_05c3f8e106;
-        let k_772e8c33d8 = h_03229c8bd9;
+        let k_772e8c33d8 = h_53da3616fd;
         let k_773e5bc809 = h_1fe9c8964e;
         let k_7750942d90 = h_05c3f8e106;
-        let k_7757b72c32 = h_02773fd3db;
         let k_7778f1c899 = h_0fb52f0d8e;
         let k_779b6e5cf6 = h_2a77c5a555;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_d46ae3c195;
         let k_78077b068b = h_b646aaa391;
+        let k_782b325228 = h_da77ff862d;
         let k_7863415849 = h_ab1d897048;
         let k_786ed17f43 = h_6f8608e17b;
         let k_787970cf25 = h_1749f7ecef;
         let k_7888118dcf = h_2bedf4cce7;
         let k_788c5cc8d6 = h_0e81779363;
-        let k_78918f084d = h_5832317bce;
-        let k_78958a1921 = h_d11d730cc5;
+        let k_78958a1921 = h_6fe102bae4;
         let k_78a1e4d090 = h_b96cf0865b;
-        let k_78b92df512 = h_425cc2405d;
-        let k_78bf3289ca = h_e121d97fec;
         let k_78c3739726 = h_880cb924a9;
         let k_78e7aa73e9 = h_1fe9c8964e;
         let k_78ebe5f08b = h_838a925fd1;
+        let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
         let k_78fe3c8087 = h_9a9971c73f;
-        let k_791892bf3c = h_4bcb93bd62;
         let k_791a736130 = h_b96cf0865b;
         let k_7927fb59a3 = h_fc3e6c00ca;
-        let k_7931536842 = h_dfa0d38a5e;
-        let k_794cf7ae75 = h_4e9061435d;
-        let k_7954ff1851 = h_8ddbdcc1b5;
-        let k_7988caf5b8 = h_5832317bce;
-        let k_79bd43a525 = h_4bcb93bd62;
-        let k_79cd2a82d4 = h_30aedd7e67;
-        let h_d7d35304fc = h_aba9b8dc41 * tube_vertical_offset;
-        let k_79e3772375 = h_d7d35304fc;
+        let k_793939ff90 = ramp_mass_per_length;
+        let k_79cd2a82d4 = h_d31ae5dcd0;
         let k_7a08ffab7e = h_54d6940b01;
         let k_7a137d0f3c = h_471e83b59d;
         let k_7a4bf32277 = rocket_mass;
+        let h_ab1796f4a5 = h_7bd940dc30 * tube_vertical_offset;
+        let h_e0c0955d48 = h_74ed9f86b6 * tube_lateral_offset;
+        let h_d0632c8608 = h_ab1796f4a5 + h_e0c0955d48;
         let h_d45a63e34b = h_1fe9c8964e * h_d0632c8608;
         let k_7a71c0846a = h_d45a63e34b;
-        let k_7a8372ef1e = h_af4a47edaa;
+        let k_7a814aa5c2 = tube_lateral_offset;
         let h_83377db88e = h_86c7335ae5 * h_fcc68df7f1;
         let k_7a8e451b3b = h_83377db88e;
         let k_7a9bb090ae = rocket_mass;
         let k_7aa18eb07e = h_b96cf0865b;
         let k_7ac5cbd888 = h_471e83b59d;
         let k_7ac60e89be = rocket_mass;
-        let k_7b13976e12 = rocket_mass;
-        let k_7b22dced88 = h_30aedd7e67;
-        let k_7b2cdd2303 = rocket_mass;
+        let k_7b22dced88 = h_d31ae5dcd0;
         let k_7b2d435807 = rocket_mass;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_7b3596f347 = h_a4968ab97f;
         let k_7b4f580094 = h_fecee984c8;
         let k_7b65f2991e = h_2bedf4cce7;
-        let k_7b84594842 = h_dc8786c6da;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7ba34b3fb8 = rocket_mass;
-        let k_7bc8eb2d02 = h_6116794c7e;
+        let k_7bcaf4a5b6 = h_b255cb4832;
         let k_7bda620f42 = h_1fe9c8964e;
         let k_7bdfddf2d0 = h_cc01b55508;
-        let h_f5677a15f1 = T::c(-0.5) * h_6d16427bbc;
-        let k_7c01ce2aaf = h_f5677a15f1;
+        let h_3d0f0e67c8 = T::c(-0.5) * h_354a5233c0;
+        let k_7c01ce2aaf = h_3d0f0e67c8;
         let k_7c23053842 = h_1749f7ecef;
-        let k_7c2e5f6f5b = h_4f6e71a2e4;
         let k_7c333c98a0 = h_3e7d0c87a8;
         let k_7c59cdd578 = h_fc3e6c00ca;
-        let h_c23cd9729a = h_54d6940b01 * h_5c43ef6616;
-        let k_7c666e6e49 = h_c23cd9729a;
-        let k_7c74e76b9e = h_6f16c35e5f;
-        let k_7c98db6640 = h_bff48ea939;
+        let h_58641f48cb = h_54d6940b01 * h_dffc48014f;
+        let k_7c666e6e49 = h_58641f48cb;
+        let k_7c98db6640 = h_c3b6e56a68;
         let k_7ca5272080 = h_fcc68df7f1;
         let h_0139dd96f1 = ground_stiffness_d_right * h_9bbe20fdc1;
         let h_163f8090c3 = h_0139dd96f1 + h_93f7799f20;
@@ -7838,59 +6047,45 @@ impl<T: Real> Prepared<T> {
         let k_7cd12270d0 = h_ceee0311c1;
         let k_7ce019cc84 = h_1749f7ecef;
         let k_7ce1fcf43b = h_e231e6d1f0;
-        let k_7cebe6ca37 = h_117249cd2e;
         let k_7cf01879d1 = h_6e66ee43b1;
-        let k_7d40343356 = h_f3d873a1d4;
         let k_7d49ff96b3 = h_0257a5cc08;
         let k_7d4b2a84ea = h_74ed9f86b6;
         let k_7d59ccbdee = h_3e7d0c87a8;
         let h_75cb423c4e = T::c(2.0) * h_e440db9e8a;
         let k_7d5f37385d = h_75cb423c4e;
-        let k_7d66cd9260 = h_6e0eb18b4c;
-        let k_7d69db90bf = h_fa5a6f9328;
         let h_cfd9bbdc98 = chassis_roll_inertia * h_582887009c;
         let h_b379c8b804 = h_cfd9bbdc98 + h_e9cff92e6d;
         let h_d73d131a73 = T::c(-0.5) * h_b379c8b804;
         let k_7d7867c3f4 = h_d73d131a73;
         let k_7dd39a937b = h_fcc68df7f1;
         let k_7df59c1f07 = h_a59d7f56d6;
+        let k_7df7b231a0 = h_03495b2f75;
         let k_7dfcc0840c = h_5139bcd978;
+        let k_7e0002115f = riding_mass;
         let k_7e2f7e84ef = h_838a925fd1;
-        let k_7e4c37e372 = rocket_mass;
         let k_7e5d84b98d = h_d2ec550e64;
-        let k_7e8a24ac59 = h_43bde59b47;
         let k_7e8c8f75ce = h_74ed9f86b6;
         let k_7e9bc78aac = h_95383a5465;
-        let k_7eb24103aa = h_6e62ce2500;
+        let k_7eb24103aa = h_ac66fe9a7d;
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
-        let k_7ee70ff6cd = h_1da98d1ef8;
         let k_7efa83b26f = h_5fb60d4c25;
-        let k_7efbb1bb74 = h_9881866fbd;
+        let k_7efbb1bb74 = h_cbc0a752a3;
         let k_7f184a96f9 = h_fc69cb6b99;
         let k_7f1beb94a3 = h_97d1aee53b;
         let k_7f2c1574fe = h_6e66ee43b1;
-        let k_7f35a23268 = h_0257a5cc08;
-        let h_44c7b00753 = h_1fe9c8964e * h_35984a0981;
-        let k_7f3f344fd7 = h_44c7b00753;
-        let k_7f460ccf68 = h_da2c9e1c13;
+        let h_cba7956f54 = h_1fe9c8964e * h_4fc652bba7;
+        let k_7f3f344fd7 = h_cba7956f54;
         let k_7f748a2203 = h_fcc68df7f1;
         let k_7f872b77f1 = h_fc69cb6b99;
         let k_7f91f64b10 = h_97d1aee53b;
-        let k_7fbcb6d246 = rocket_mass;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
         let k_7fe3940d92 = h_b603917a24;
-        let k_7fe888fcdb = h_4bcb93bd62;
         let k_7ff1d4369f = h_066ccc30ed;
-        let k_7ff7463a44 = h_0fb52f0d8e;
-        let k_800110798e = h_8ddbdcc1b5;
         let k_800a303d63 = h_4f6e71a2e4;
-        let h_2334d70168 = T::c(0.16666666666666666) * h_9bd3a67734 * h_aba9b8dc41;
-        let k_801bf35801 = h_2334d70168;
-        let h_e6368061be = h_7bd940dc30 * h_bf02c50133;
-        let k_804d84c221 = h_e6368061be;
+        let k_804d84c221 = h_61c96ee31c;
         let k_804f2cd34b = h_b603917a24;
         let k_805f1649a4 = h_3e7d0c87a8;
         let h_ea53675b98 = T::c(-0.5) * h_fc3f44fcdf;
@@ -7901,164 +6096,101 @@ impl<T: Real> Prepared<T> {
         let k_8069cb2272 = h_92aed94da3;
         let k_808351d921 = h_8228bb279f;
         let k_8086a8bc5a = h_ba85c52569;
-        let k_809f3c13e0 = h_0c59177c40;
         let k_80a28c94f7 = h_db383ab13d;
-        let k_80a755c79b = h_338747bcbc;
-        let k_80a8d2df9c = h_6881798312;
-        let k_80afc09f91 = h_f0eb11a11f;
-        let k_80c3581a63 = h_4bcb93bd62;
-        let h_6e8c4eba9c = T::c(0.025) * h_0b7d2fcd12;
-        let k_80c7c59d6a = h_6e8c4eba9c;
+        let k_80b5e16353 = h_1fe9c8964e;
         let k_80e3b88d42 = h_1fe9c8964e;
         let k_80e77f7e5c = h_1fe9c8964e;
-        let k_80f78d6add = h_425cc2405d;
-        let k_80f90c8389 = h_5832317bce;
-        let k_80fdd601ab = h_0c6fbebb35;
-        let k_80ff8d452c = h_daba540661;
+        let k_80ff8d452c = h_07915b0ca8;
         let k_8100195d29 = h_838a925fd1;
-        let k_810612d114 = h_532b717602;
-        let h_2ab7e6576d = h_2bfb94f217 * h_a44190291d;
+        let h_4b87319940 = ground_damping_a_left * h_2b40743384;
         let h_3de469c7e7 = ground_damping_a_left * h_d61c8cbefe;
         let h_df34c5e35f = h_785ebcc5d0 * h_838a925fd1;
         let h_fa1fb67b53 = h_3de469c7e7 + h_df34c5e35f;
         let h_edf891e453 = h_3e7d0c87a8 * h_fa1fb67b53;
-        let h_e59c1c715c = h_2ab7e6576d + h_edf891e453;
-        let h_200771c981 = -(h_e59c1c715c);
-        let k_8116486497 = h_200771c981;
+        let h_d273d11c34 = h_4b87319940 + h_edf891e453;
+        let h_2d155f3a0c = -(h_d273d11c34);
+        let k_8116486497 = h_2d155f3a0c;
         let k_8127dc8343 = h_b646aaa391;
         let k_812ee57a14 = h_0257a5cc08;
         let k_8152fc6e97 = h_3e7d0c87a8;
         let k_8154307bcb = h_ea53675b98;
+        let k_8156ddde4b = h_03495b2f75;
         let k_8164744e3b = h_0fb52f0d8e;
+        let k_8190d2a617 = h_05c3f8e106;
+        let k_81976ce2bd = h_bcaa8d1793;
         let k_8199cf1483 = h_3e7d0c87a8;
-        let k_81a5f7dedf = h_5832317bce;
+        let k_81b73be161 = ramp_mass_per_length;
         let k_81d741574b = h_af4a47edaa;
         let k_81fd74fffd = h_3e7d0c87a8;
         let k_81ffff7ddf = h_2baffa2e06;
-        let h_09bc687d78 = h_a6d6f77c49 * h_c7c2cddd4e;
-        let k_8216b45c73 = h_09bc687d78;
         let k_8226e4ee75 = h_838a925fd1;
         let k_8231daad5a = h_5fb60d4c25;
         let k_8233f0105a = h_54d6940b01;
         let k_82472f4ae7 = rocket_mass;
         let k_824d565449 = h_fcc68df7f1;
-        let k_82645b5ae9 = h_4f6e71a2e4;
         let k_827435353e = h_880cb924a9;
         let k_8279fe2170 = h_1fee1cc90a;
-        let k_8289736ff6 = h_8aefc886e9;
-        let k_828d4fec18 = h_eeeecea95b;
-        let k_829bf43454 = h_a3877d21b7;
+        let k_827e7215a3 = h_3b5e04de96;
+        let k_828d4fec18 = h_c9f6d074b6;
         let k_82a78c2b70 = rocket_mass;
         let k_82a991f98a = rocket_mass;
-        let k_82afa99ad0 = h_d11d730cc5;
+        let k_82afa99ad0 = h_6fe102bae4;
         let k_82cf0f44c7 = rocket_mass;
         let k_82d07a2dbb = tube_lateral_offset;
-        let k_82e1d3d12a = h_3ab74db1a6;
+        let k_82e1d3d12a = h_36f70ec628;
         let k_82e80939a2 = h_bcaa8d1793;
-        let k_82fb2324d0 = h_4f6e71a2e4;
-        let k_82fd7d4a85 = h_91531c1d4b;
-        let k_82ffea6127 = h_ff50d981a6;
-        let k_830b0bb9b6 = h_1fe9c8964e;
         let k_830fba2162 = h_471e83b59d;
         let k_8317478e54 = rocket_mass;
         let k_83207bdd9f = rocket_mass;
         let k_8334cfbea4 = h_c94d981927;
-        let k_8340d74f2b = h_4f6e71a2e4;
         let k_834e9a1270 = h_b646aaa391;
-        let k_835704c4b7 = h_49694d9b9c;
-        let k_836bfacffb = h_5832317bce;
+        let k_835704c4b7 = h_e06828c376;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_e8338372b4 = h_4d01e30aa7 * turret_mass;
-        let k_837080fca4 = h_e8338372b4;
-        let k_83834376b4 = h_e8c025052e;
-        let k_83834776b4 = h_880cb924a9;
-        let k_83ab5d3776 = h_0c6fbebb35;
+        let h_cc099a827c = h_21b536a3ca * h_6b344bca4f;
+        let k_837080fca4 = h_cc099a827c;
         let k_83aebaf72f = h_43bde59b47;
         let k_83cb036d34 = h_fcc68df7f1;
         let k_83e155549a = h_0fb52f0d8e;
-        let k_83e8f9cf00 = h_664ffb17ea;
-        let k_83e974c5b4 = h_e5fe13bef5;
+        let k_83e8f9cf00 = h_3aec9061c2;
         let k_840306ef6e = h_1fe9c8964e;
-        let k_841699e809 = h_d11d730cc5;
+        let k_841699e809 = h_6fe102bae4;
         let k_84272a1020 = rocket_mass;
         let k_8485997b15 = h_c731127b99;
         let k_8486120d08 = h_a59d7f56d6;
         let k_848d51d289 = h_8ce63b7a7c;
-        let k_84a67b34e0 = h_0fb52f0d8e;
-        let k_84b88eadcb = h_97e8cc78d4;
         let k_84cb58efa4 = h_1547fcdc37;
-        let k_84edb59279 = h_1da98d1ef8;
         let k_84ff3aefcc = h_5978a12f0a;
-        let k_850013d0d0 = rocket_mass;
-        let k_8502049814 = h_1da98d1ef8;
         let k_850ce59c74 = h_1749f7ecef;
-        let h_e8784f8593 = h_364a3646f1 * h_9dcd04426b;
-        let h_7761b0ad2d = h_b3acc62bc6 + h_e8784f8593;
-        let h_65af7b9945 = h_7761b0ad2d * ramp_length;
-        let h_916122db96 = T::c(-2.0) * h_aaaa6d31a9;
-        let h_972b710940 = T::c(2.0) * riding_mass;
-        let h_13ce258fa4 = h_916122db96 + h_972b710940;
-        let h_d7050ee280 = h_13ce258fa4 * turret_x;
-        let h_d6c70edfbf = h_2f19ee1425 + h_d7050ee280;
-        let h_77dac1fe31 = h_d6c70edfbf * ramp_support;
-        let h_dae89ab832 = h_364a3646f1 * ramp_support;
-        let h_e0791b6115 = h_c5070e4871 * pivot_z;
-        let h_cb8dfa584b = h_dae89ab832 + h_e0791b6115;
-        let h_af52bcf14d = h_cb8dfa584b * rocket_mass;
-        let h_fa0c6e263a = h_65af7b9945 + h_77dac1fe31 + h_af52bcf14d;
-        let h_7777876693 = h_35f8ad207f * h_fa0c6e263a;
-        let k_8511a718c4 = h_7777876693;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
-        let h_a7d659df68 = ramp_support * riding_mass;
-        let h_a0ea4ddcd3 = h_0cff2d90ec + h_a7d659df68;
-        let h_b17652bf9d = T::c(-2.0) * h_a0ea4ddcd3;
-        let h_719c2c9132 = h_7e3b695fcd + h_b17652bf9d;
-        let h_d396d9a038 = h_35f8ad207f * h_719c2c9132;
-        let k_85135d18da = h_d396d9a038;
         let k_853e3d1581 = h_2e5225029f;
         let k_854976331d = h_abbe452a97;
-        let k_854a8ebb20 = h_664ffb17ea;
+        let k_854a8ebb20 = h_3aec9061c2;
         let k_855a8ee982 = h_838a925fd1;
-        let k_8580773fd7 = h_bff48ea939;
-        let k_85c2d8992d = h_4f71783a81;
+        let k_8580773fd7 = h_c3b6e56a68;
+        let k_85c2d8992d = h_c266dd4f69;
         let k_85c3f62673 = h_5139bcd978;
         let k_85c41ce16f = rocket_mass;
-        let k_85f2895dc3 = h_29a37f5a5f;
         let k_860aae7952 = h_e948a557f8;
-        let k_8633e32488 = h_d400e063e1;
-        let k_86495d4aa8 = h_05c3f8e106;
-        let k_86495e4aa8 = rocket_mass;
-        let k_865253b35c = rocket_mass;
-        let h_387f31a67a = h_97e8cc78d4 * pivot_z;
-        let k_865edb0ef3 = h_387f31a67a;
+        let k_86650bc74d = h_1fe9c8964e;
         let k_8665dd824b = h_3e7d0c87a8;
-        let k_866d8df932 = h_5832317bce;
-        let k_8687f60206 = h_9881866fbd;
+        let k_8687f60206 = h_cbc0a752a3;
         let k_868a139d14 = h_835a26ae05;
         let k_868b9b9b5c = h_b646aaa391;
-        let k_86965c3af4 = h_e121d97fec;
         let k_86db852ce0 = h_fcc68df7f1;
         let k_86ddb92ee1 = h_b646aaa391;
         let k_86e8797776 = h_eb53bbb13a;
         let k_86e8b319f4 = h_f86299734c;
         let k_87077b6408 = h_05c3f8e106;
         let k_871e189a65 = h_1819933b4b;
-        let k_872b231032 = h_5832317bce;
         let k_872bddd4f5 = rocket_mass;
-        let k_872ea1bce6 = h_03229c8bd9;
-        let k_87409ba671 = h_bff48ea939;
+        let k_872ea1bce6 = h_53da3616fd;
+        let k_87409ba671 = h_c3b6e56a68;
         let k_8744b96b27 = h_066ccc30ed;
-        let k_874a2b0608 = h_0e81779363;
-        let k_874a44da32 = h_4bcb93bd62;
-        let k_875fa3ecf1 = h_37b9be8a20;
+        let k_875fa3ecf1 = h_3109a38db6;
         let k_876d39946f = h_af4a47edaa;
         let k_876e3aef8c = h_0fb52f0d8e;
-        let k_87703aa290 = h_daba540661;
+        let k_87703aa290 = h_07915b0ca8;
         let k_8787aa016e = h_fcc68df7f1;
-        let k_878c7d9134 = h_28d97991a7;
         let k_878f48e13c = rocket_mass;
         let k_87a1f48aa7 = h_9ae9ecacbf;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
@@ -8069,47 +6201,30 @@ impl<T: Real> Prepared<T> {
         let h_cba1adccbd = h_6f592ac3d7 + h_9ccfc91d01;
         let k_87a4d3b699 = h_cba1adccbd;
         let k_87e31acab8 = h_d0db79ab06;
-        let k_87e36d4669 = h_1ba7c891ef;
-        let k_87eac3b3b8 = h_4bcb93bd62;
         let k_87fa6fc948 = h_7e2b8bbce4;
-        let k_87fdef5467 = h_e121d97fec;
-        let k_8802337226 = h_0e81779363;
         let k_881dfa4cef = h_bcaa8d1793;
-        let k_881f6144d9 = h_56bb665b96;
         let k_881f839c58 = rocket_mass;
-        let k_88255cd86a = h_afdb3899f9;
         let k_8849115729 = tube_vertical_offset;
-        let k_885f0706b4 = h_4f6e71a2e4;
-        let k_88728e043a = h_0ac8d47cea;
         let k_888bb80442 = rocket_mass;
         let k_888c6673f5 = rocket_mass;
         let k_88944fca3a = rocket_mass;
         let k_889b6dad7e = h_fc69cb6b99;
-        let k_88a711d457 = h_e2a5cf2cc2;
+        let k_88a711d457 = h_ae0bc68a46;
         let k_88b5895ce2 = h_b646aaa391;
-        let k_88c066f468 = h_6881798312;
-        let k_88d2128144 = h_6116794c7e;
         let k_88d39e2d07 = h_9f2351509a;
         let k_88d39f2d07 = h_a44190291d;
         let k_88d3a32d07 = h_7e38f04e81;
-        let k_88e8fef22e = h_bff48ea939;
+        let k_88e8fef22e = h_c3b6e56a68;
         let k_88f08262ca = h_38a01073dc;
-        let h_5295656921 = h_79f724e5af * h_b799b9d41a;
-        let k_8903b9c6f0 = h_5295656921;
         let k_892b2bc538 = h_af4a47edaa;
-        let k_8943a454d8 = h_1fe100bc2e;
-        let k_8948600ffb = h_3e90b964c2;
-        let k_89537a258b = h_70261b61fc;
-        let k_89a774ca87 = h_8ddbdcc1b5;
+        let k_893e6f6905 = tube_vertical_offset;
+        let k_89537a258b = h_d846b443c9;
         let k_89ad74df23 = h_1fe9c8964e;
+        let k_89af8be3e7 = h_d0f363a8b0;
         let k_89b4b21679 = rocket_mass;
-        let k_89e72c6e54 = h_4f6e71a2e4;
-        let k_89eff1ebc2 = h_daba540661;
-        let k_89f025d5dd = h_8ddbdcc1b5;
         let k_89f6fe299c = h_1819933b4b;
         let k_8a3ed96f2b = h_2a77c5a555;
         let k_8a4b25ada5 = h_1fe9c8964e;
-        let k_8a724995b1 = rocket_mass;
         let h_ac327fff71 = h_d6da8baa7c * turret_x;
         let h_e0729f6115 = h_c5070e4871 * pivot_x;
         let h_e0f4b7cc55 = h_ac327fff71 + h_e0729f6115;
@@ -8118,11 +6233,13 @@ impl<T: Real> Prepared<T> {
         let h_c4b7bdf6ba = T::c(0.5) * h_697a615430;
         let k_8a8fac8a29 = h_c4b7bdf6ba;
         let k_8aa757e33e = h_fc69cb6b99;
-        let k_8ab44537c1 = h_2a21e6af15;
-        let k_8abb7e5d90 = h_8ddbdcc1b5;
+        let k_8ab44537c1 = h_9af4807e48;
         let k_8ac3b423e7 = h_54d6940b01;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8aed2065a7 = h_1749f7ecef;
+        let h_dc0b45988e = h_5e862e711c + h_9ce77a9969;
+        let k_8af821e2ab = h_dc0b45988e;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -8134,127 +6251,100 @@ impl<T: Real> Prepared<T> {
         let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
         let h_86c0c2746a = gravity * h_c20fe208e3;
         let k_8b29212920 = h_86c0c2746a;
-        let k_8b2e961d5a = h_425cc2405d;
-        let k_8b4d76b10f = h_6116794c7e;
         let k_8b5deadbad = h_b646aaa391;
         let k_8b6802993f = h_d878ba9437;
-        let k_8b84ca3749 = h_35984a0981;
+        let k_8b84ca3749 = h_4fc652bba7;
         let k_8b99af3bcf = h_1fee1cc90a;
         let k_8ba39c7d52 = h_6e66ee43b1;
         let k_8bbdf26e81 = h_3e7d0c87a8;
         let k_8bc97d3074 = h_3e7d0c87a8;
-        let k_8bd288568f = h_1da98d1ef8;
-        let k_8bf7d9b4b1 = h_4f6e71a2e4;
+        let k_8bf0521b7f = rocket_mass;
         let k_8c14e0db5c = h_54d6940b01;
         let k_8c156f7270 = h_2a77c5a555;
         let k_8c256bf488 = h_683176ee59;
         let k_8c3118a1c9 = h_cbb8fa6f02;
-        let k_8c3200233a = h_4dea65bf41;
-        let k_8c36b20170 = h_b4b6a7f18a;
+        let k_8c36b20170 = h_0c93488aff;
         let k_8c3a0b5a38 = h_54d6940b01;
         let k_8c47b07884 = rocket_mass;
-        let k_8c4c10e8f6 = h_fa5a6f9328;
         let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
         let k_8c4e9c4627 = h_35e2cd07d8;
         let k_8c50231416 = h_3e7d0c87a8;
         let k_8c5b8232a5 = h_fc3e6c00ca;
-        let k_8c6deebc86 = h_0e81779363;
         let k_8c8d4740ac = h_3e7d0c87a8;
         let k_8c938b3334 = h_838a925fd1;
-        let k_8c9eb3d154 = h_4f6e71a2e4;
         let k_8ca8f7d4df = h_e440db9e8a;
         let k_8ce64ba509 = rocket_mass;
-        let k_8cf315693a = h_8ddbdcc1b5;
-        let k_8d07713bc2 = h_3ab74db1a6;
-        let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
+        let k_8d07713bc2 = h_36f70ec628;
+        let h_1c4298213d = h_0aad632840 * h_4ac831bd9f;
         let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
-        let h_c9914fb1e6 = h_2bfe1769a5 * support_d;
-        let h_5f663a5c7b = h_4d71bda539 + h_c9914fb1e6;
-        let h_e47d8a8d63 = h_3e7d0c87a8 * h_5f663a5c7b;
-        let h_78bfdffe91 = h_a49f3d95dd + h_e47d8a8d63;
-        let h_82dd46b9e5 = T::c(-0.5) * h_78bfdffe91;
-        let k_8d089e33a1 = h_82dd46b9e5;
-        let k_8d0dd0d7df = h_1da98d1ef8;
+        let h_faa65547f0 = h_0664e7193c * h_0aad632840;
+        let h_7783f6166f = T::c(2.0) * h_faa65547f0;
+        let h_8e21441283 = h_4d71bda539 + h_7783f6166f;
+        let h_3f5ccbe1d2 = h_3e7d0c87a8 * h_8e21441283;
+        let h_d8a2d786a5 = h_1c4298213d + h_3f5ccbe1d2;
+        let h_3394f10f41 = T::c(-0.5) * h_d8a2d786a5;
+        let k_8d089e33a1 = h_3394f10f41;
         let k_8d382d7c32 = h_d72b35069f;
-        let k_8d482050f0 = h_43bde59b47;
         let k_8d4b2f999b = rocket_mass;
-        let k_8da47b90e9 = h_5832317bce;
         let h_910259abcd = T::c(2.0) * h_30301d7049;
         let k_8dda90c150 = h_910259abcd;
         let k_8de7e4258d = h_1fe9c8964e;
-        let k_8df4dc2c0e = h_4f71783a81;
+        let k_8df4dc2c0e = h_c266dd4f69;
         let k_8df7c06d38 = h_bcaa8d1793;
         let h_cdc78ca500 = h_fc69cb6b99 * tube_lateral_offset;
         let k_8e12df640b = h_cdc78ca500;
         let k_8e1efc781a = h_b603917a24;
-        let k_8e1f8da198 = h_23c5c4cc05;
-        let k_8e2b85d82c = h_03229c8bd9;
-        let k_8e308a256e = h_1da98d1ef8;
+        let k_8e2b85d82c = h_53da3616fd;
         let k_8e36e35540 = h_74ed9f86b6;
         let k_8e81d9a368 = h_54d6940b01;
-        let k_8e8c21a7c6 = h_1da98d1ef8;
         let k_8ea8ac25f5 = h_ba85c52569;
-        let k_8eb173ba02 = h_95af5d52d8;
-        let k_8eb5ec11d0 = h_f0a2f24517;
         let k_8ec6ee61a6 = h_fc69cb6b99;
         let k_8ee4e186d9 = h_fcc68df7f1;
         let k_8efc657e26 = h_0fb52f0d8e;
         let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f0d02ecf5 = h_8061ce2014;
         let k_8f1622a0cf = h_35e2cd07d8;
-        let h_bce79dd568 = h_b95aa9880d * h_fe6ec723d9;
-        let k_8f20c4dd9e = h_bce79dd568;
         let k_8f24339743 = h_0e81779363;
         let k_8f25e2816a = h_fc3e6c00ca;
         let k_8f44587a1a = h_471e83b59d;
         let k_8f50fbb2b4 = h_880cb924a9;
-        let k_8f563fdf44 = h_23c5c4cc05;
-        let k_8f57396fee = h_4f6e71a2e4;
         let k_8f64aca2b2 = h_bbbecf19a1;
         let k_8f69edac88 = h_d45a63e34b;
+        let h_0731b9ab22 = h_6b344bca4f * h_ba524e338c;
         let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
-        let h_68fc322dcd = T::c(3.0) * h_f3ff4245d6;
-        let h_b575685cca = h_68fc322dcd + h_6c1f062e28 + h_c2819db240;
-        let h_f03faf0925 = h_b575685cca * turret_x;
-        let h_18f5b4e86a = h_41cb1b7047 + h_f03faf0925;
-        let h_720c2de8af = h_18f5b4e86a * ramp_mass_per_length;
-        let h_0413989dd5 = h_720c2de8af + h_a4d1a10909;
-        let h_062eadae46 = h_0413989dd5 * ramp_length;
-        let h_df441d7ba0 = T::c(0.3333333333333333) * h_062eadae46;
-        let k_8f6f6a8fc5 = h_df441d7ba0;
-        let k_8f741fe604 = h_8ddbdcc1b5;
-        let h_442a4a8258 = h_5014c7988d + h_e41728780e;
-        let k_8f8d6f1dec = h_442a4a8258;
-        let k_8f914b6ecf = h_47e0313b47;
-        let k_8fada04f8f = h_1fe9c8964e;
-        let k_8fb1e73b86 = h_05c3f8e106;
+        let h_540136efbd = T::c(3.0) * turret_x;
+        let h_c2819db240 = T::c(-6.0) * pivot_x;
+        let h_1a41c7944f = h_540136efbd + h_c2819db240;
+        let h_ead535c2b6 = h_1a41c7944f * turret_x;
+        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
+        let h_4f4ff03d6c = h_0731b9ab22 + h_f569a4b3a5;
+        let h_89606d3949 = h_4f4ff03d6c * ramp_mass_per_length;
+        let h_dabdae56b7 = h_89606d3949 + h_a4d1a10909;
+        let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
+        let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
+        let k_8f6f6a8fc5 = h_4cfe4d88aa;
+        let h_ea9ad2b89a = h_1fee1cc90a + h_7e3fee4dbb + rocket_mass;
+        let k_8f8d6f1dec = h_ea9ad2b89a;
         let k_8fbc350043 = h_05cc097735;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8fcdccfc8a = h_a3877d21b7;
-        let k_8fddb480c3 = h_1da98d1ef8;
-        let k_8feb1babca = h_30aedd7e67;
+        let k_8feb1babca = h_d31ae5dcd0;
         let k_9002676c37 = h_fc69cb6b99;
         let k_9007c01e1a = h_0104f1ce72;
         let k_9008b4e8ee = rocket_mass;
         let k_9024b57345 = tube_vertical_offset;
         let k_9068276180 = rocket_mass;
-        let k_90b5d55829 = h_d11d730cc5;
-        let k_90c32ae5a7 = h_8872ace36f;
-        let k_90c5a7aa9b = h_1fe9c8964e;
+        let k_90b1668373 = h_03495b2f75;
+        let k_90b5d55829 = h_6fe102bae4;
+        let k_90cc56705a = h_31d5b82520;
         let k_90d77ee48c = h_54d6940b01;
         let k_90dc30a5e6 = h_a44190291d;
-        let k_90e65d785e = h_0fb52f0d8e;
         let k_90e7144b90 = h_43c56a2771;
-        let k_90f15d5736 = h_1da98d1ef8;
         let k_9105c6cb30 = h_471e83b59d;
         let k_9124fb727b = h_c5070e4871;
         let k_91455ea3e7 = h_1fe9c8964e;
         let k_9150789371 = h_74ed9f86b6;
         let k_9178336308 = h_9fb1b84e7a;
-        let k_917c49e4a5 = h_4f6e71a2e4;
-        let k_919abb7aa0 = h_4bcb93bd62;
-        let k_919cda39bb = h_108ba134fd;
         let k_91a5744e08 = h_f57435b751;
         let k_91c8d472cd = h_1fe9c8964e;
         let k_91d122111e = h_52e9c20597;
@@ -8265,84 +6355,57 @@ impl<T: Real> Prepared<T> {
         let h_8bb2d90cbb = h_0797f68aef + h_be741e9f86;
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
-        let k_91e26b9072 = h_efd80b25f5;
-        let h_2ce48858ff = -(h_6ecace12b4);
-        let k_91e97e0a11 = h_2ce48858ff;
         let k_91fd6d1175 = h_abbe452a97;
+        let k_9215a337aa = h_a6f0519dc3;
         let k_921e39f913 = h_496ba38878;
         let k_9221129fcd = h_0e81779363;
-        let k_9222d6c5b2 = h_66f3f53edd;
         let k_923b700017 = h_3e7d0c87a8;
         let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
         let k_9248ba2492 = h_c7b3370d49;
-        let k_926574725f = h_e121d97fec;
-        let k_926997e334 = h_117249cd2e;
         let k_9274604b11 = h_1749f7ecef;
         let k_927f9ed8d6 = h_2a77c5a555;
         let k_92911d6197 = h_838a925fd1;
-        let k_929a8c8166 = h_e2a5cf2cc2;
+        let k_929a8c8166 = h_ae0bc68a46;
         let k_92b9cb512a = h_75cb423c4e;
         let k_92bd34e6f9 = h_d6da8baa7c;
         let k_92c20e2f1d = h_1fe9c8964e;
         let k_92cf497bcd = ground_damping_a_right;
-        let k_92dbd244fb = h_4f6e71a2e4;
         let k_92f89d42a6 = h_f592cb402b;
-        let k_93065cc0f0 = h_af4a47edaa;
-        let k_9308facac2 = h_3f10c1f2c4;
         let k_9318760966 = rocket_mass;
-        let k_9363fab541 = h_9881866fbd;
-        let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
-        let k_936b961777 = h_6ba8a5b385;
+        let k_9363fab541 = h_cbc0a752a3;
         let k_937abd5b71 = h_37847bcd5b;
         let k_938d6f0c8c = h_54d6940b01;
-        let k_93b0734bc5 = h_a3877d21b7;
         let k_93bd463102 = h_c731127b99;
-        let k_93d5606075 = h_4f6e71a2e4;
-        let k_93dcab979c = rocket_mass;
         let k_93e093bfcb = h_838a925fd1;
-        let k_93f6d80907 = h_1fe9c8964e;
-        let k_940c59f45f = rocket_mass;
         let k_9410f1aa3e = h_ba85c52569;
-        let k_941bddf7bf = h_e59c1c715c;
-        let k_9453fea959 = h_1d06280286;
+        let k_941bddf7bf = h_d273d11c34;
+        let k_944129c861 = h_ce74d220b6;
         let k_94623c1293 = h_7ee1aaffde;
         let k_947855a7fd = h_a34fa831d0;
         let k_9479dcaade = h_b646aaa391;
-        let k_947eaab10c = h_1da98d1ef8;
-        let k_9481aadbd0 = h_8ddbdcc1b5;
         let k_9485d792d1 = h_b646aaa391;
         let k_9487a8c6bc = h_b646aaa391;
-        let k_948becfb11 = h_daba540661;
         let k_94b5d95b2a = h_c5db3eb376;
         let k_94c36b2bc3 = rocket_mass;
-        let h_1e2f60640f = h_38758171ef + h_42f2602eec;
-        let h_93439fe83a = T::c(1.0) + h_b646aaa391;
-        let h_b58ca53746 = h_93439fe83a * turret_x;
-        let h_677a624854 = h_b58ca53746 + h_f3ff4245d6;
-        let h_eda56ac6f7 = h_677a624854 + h_f333e14148;
-        let h_d5e0d1e825 = h_eda56ac6f7 * turret_x;
-        let h_fb56446204 = h_1e2f60640f + h_d5e0d1e825;
-        let h_3bef119dea = h_fb56446204 * rocket_mass;
-        let k_94c50eda8d = h_3bef119dea;
-        let h_45a19dc5bd = h_35f8ad207f * h_d6ce2ada16;
-        let k_94d0130509 = h_45a19dc5bd;
-        let k_94d6b6692a = h_0257a5cc08;
+        let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
+        let h_a74c4e0f47 = h_63add0bba6 + h_86c7335ae5;
+        let h_7c9541bc0f = h_38758171ef + h_a74c4e0f47;
+        let h_45c03f8359 = h_7c9541bc0f * rocket_mass;
+        let k_94c50eda8d = h_45c03f8359;
         let k_94d92af874 = h_fc69cb6b99;
         let k_94d956fdd7 = h_ce74d220b6;
         let k_94e6a0f86c = h_0fb52f0d8e;
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
         let k_950f20e664 = h_54d6940b01;
-        let k_95161f75b4 = h_afdb3899f9;
         let h_4d10bcaca4 = -(h_35a48a2f6c);
         let k_9517eaf05b = h_4d10bcaca4;
-        let k_952647b55f = h_461e6fe0c8;
+        let k_952647b55f = h_b1a7673cc5;
         let k_952d069b61 = h_b603917a24;
         let k_9535d3716d = h_b646aaa391;
         let k_9535e61050 = h_4dea65bf41;
         let k_9553ecce39 = h_a59d7f56d6;
         let k_956d600b3a = h_3e7d0c87a8;
-        let k_958c1815ad = h_91531c1d4b;
         let k_95a3b64821 = h_52e9c20597;
         let k_95af700bbd = h_1fe9c8964e;
         let k_95c05d132f = h_7e38f04e81;
@@ -8350,14 +6413,10 @@ impl<T: Real> Prepared<T> {
         let k_95e76d543d = h_05c3f8e106;
         let k_95f8c82c97 = h_1fee1cc90a;
         let k_960bbb7bd1 = h_6e66ee43b1;
-        let k_9621e0914d = h_f5677a15f1;
-        let k_963b94b79e = h_0e81779363;
-        let k_9646c02392 = h_7b29504937;
-        let k_964f095d46 = h_1da98d1ef8;
-        let k_965a0c25b2 = h_05c3f8e106;
+        let k_9621e0914d = h_3d0f0e67c8;
         let k_967e541d9c = h_4f6e71a2e4;
-        let k_96941b017d = h_8ddbdcc1b5;
-        let k_969cf9e6b6 = h_70261b61fc;
+        let k_969863b409 = h_31d5b82520;
+        let k_969cf9e6b6 = h_d846b443c9;
         let k_96a8cb3e83 = h_3e7d0c87a8;
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_96e19aa42b = h_a2dc0272fb;
@@ -8365,83 +6424,62 @@ impl<T: Real> Prepared<T> {
         let k_970d19b552 = h_97d1aee53b;
         let k_974465025b = h_5e8915c3bf;
         let k_974e36169b = h_838a925fd1;
-        let k_97611727dc = h_8ddbdcc1b5;
         let k_977ef420e1 = h_822b1bf777;
-        let k_97815f16ca = h_1da98d1ef8;
-        let k_979e0d5b3c = h_f3d873a1d4;
-        let k_97e912bfaf = h_461e6fe0c8;
+        let k_97e912bfaf = h_b1a7673cc5;
         let k_97fb071100 = h_5165983eac;
-        let h_9c6e222be4 = h_0df838f575 * h_ecb166cf3b;
-        let k_9806a7ece3 = h_9c6e222be4;
+        let k_980289927b = h_7864504653;
+        let h_4c7263c65d = h_eb54f13e8e * riding_mass;
+        let h_9779da92d5 = h_2013b37483 * turret_x;
+        let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
+        let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
+        let k_9806a7ece3 = h_cb0f252095;
         let k_9827629b10 = rocket_mass;
         let k_9829c959ad = h_fcc68df7f1;
         let k_983dce8457 = rocket_mass;
-        let k_98588f9020 = h_0e81779363;
-        let k_9879247fd0 = h_1fe9c8964e;
-        let k_9892264ce8 = h_8be9bc3d03;
-        let k_989a3d3083 = h_1da98d1ef8;
         let k_98c9273b4b = h_6806489c03;
         let k_98dcc75b93 = h_07988d776a;
-        let k_98e2053b6b = h_0e81779363;
-        let k_98f090558e = h_4865638e11;
-        let k_9916371c93 = h_532b717602;
-        let k_99279d0a86 = h_0e81779363;
-        let k_993c1e537b = h_98705c04a4;
+        let h_9a11ab7b68 = h_bcaa8d1793 * tube_vertical_offset;
+        let k_994088574d = h_9a11ab7b68;
         let k_994949f4e9 = rocket_mass;
-        let k_9952fd7ad3 = h_338747bcbc;
-        let h_0e4f7a3278 = h_42f2602eec + h_d5e0d1e825;
-        let h_06ea41773a = h_0e4f7a3278 * h_1fee1cc90a;
-        let h_ed3aced103 = h_06ea41773a + h_3bef119dea + h_444f2d3ded;
-        let k_997564d8f1 = h_ed3aced103;
-        let k_998bc03e2a = h_4bcb93bd62;
+        let h_8d0056edd9 = h_1fee1cc90a * h_a74c4e0f47;
+        let h_7e4d90dc2d = h_45c03f8359 + h_8d0056edd9 + h_fa1e02dc56;
+        let k_997564d8f1 = h_7e4d90dc2d;
         let k_9991f7f990 = h_d7dbf548f9;
         let k_999365ebfc = h_6ecace12b4;
         let k_99c7d2390b = rocket_mass;
-        let k_99f03e8d96 = h_0fb52f0d8e;
+        let k_99cbf2f822 = h_0fb52f0d8e;
         let k_99fce88f89 = h_bcc22469ad;
-        let k_9a0a7c27d7 = h_6881798312;
-        let k_9a0ce07933 = h_ac94811cb3;
         let k_9a1f9c6bed = h_5139bcd978;
-        let k_9a60c87d2b = h_9954355e45;
         let k_9a6a5d5793 = h_52e9c20597;
         let k_9a6aa97594 = rocket_mass;
         let k_9a6b40b5b2 = rocket_mass;
         let k_9a894bf2c6 = h_43c56a2771;
         let k_9a9dec5b69 = h_838a925fd1;
-        let k_9aa34fdd98 = h_8ddbdcc1b5;
-        let k_9ab7ccd35d = h_e121d97fec;
         let k_9ab8520f23 = h_5139bcd978;
         let k_9add09d27a = h_c208a3be8f;
         let k_9ae00377b0 = h_9a9971c73f;
-        let k_9aed824290 = h_8ddbdcc1b5;
         let k_9afd0aba6e = h_1fe9c8964e;
         let k_9b12403609 = h_632a84557f;
-        let k_9b21815e94 = h_8ddbdcc1b5;
-        let k_9b26efa5b1 = h_0099c43a37;
         let k_9b29ce42bd = h_1fe9c8964e;
         let k_9b310a2f9e = h_8da6df0761;
         let k_9b3ec0787b = h_83b8a1ecd0;
         let k_9b80963225 = h_dff8589eca;
-        let k_9bc5d7f436 = h_a3877d21b7;
-        let k_9bc7cdf442 = h_fc70512e7e;
         let k_9be94717d7 = h_1fe9c8964e;
-        let k_9c13891dde = h_4bcb93bd62;
-        let k_9c2efde360 = h_4bcb93bd62;
         let k_9c38fb73a9 = h_d0db79ab06;
         let k_9c3f23e412 = h_fc69cb6b99;
         let k_9c43e85a51 = h_badf5db471;
         let k_9c488434c3 = rocket_mass;
-        let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
-        let k_9c58f905ed = h_f9051951c8;
+        let h_3f90b079e1 = T::c(0.08333333333333333) * h_8e868aeae0;
+        let k_9c58f905ed = h_3f90b079e1;
         let k_9c7338b88d = h_1fe9c8964e;
-        let k_9c7de0ae8c = h_29a37f5a5f;
         let k_9c87d256e2 = h_fcc68df7f1;
+        let k_9c960e418d = h_31d5b82520;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d33e15ea2 = h_09bc687d78;
-        let k_9d6da01abf = h_30aedd7e67;
+        let k_9d6da01abf = h_d31ae5dcd0;
         let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
         let k_9d998296d1 = h_64240ec366;
+        let k_9d99f171ae = h_31d5b82520;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf8a6f6d = h_7ee1aaffde;
@@ -8449,6 +6487,7 @@ impl<T: Real> Prepared<T> {
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
         let k_9e0223de93 = h_dff8589eca;
+        let k_9e565ab465 = rocket_mass;
         let k_9e5a542e16 = h_b646aaa391;
         let k_9e63230ed2 = rocket_mass;
         let k_9e642e378f = h_52e9c20597;
@@ -8456,194 +6495,123 @@ impl<T: Real> Prepared<T> {
         let k_9e95541f24 = h_05c3f8e106;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_9eafb99d04 = h_80b9268adc;
-        let k_9eb5c76408 = h_ef5bf9e5a2;
+        let k_9ed82c3490 = h_d7b8f0a90f;
+        let k_9ee651d3f8 = ramp_mass_per_length;
         let k_9efb409561 = h_822b1bf777;
-        let k_9f0327c9a5 = h_8ddbdcc1b5;
         let k_9f26f216fd = h_54d6940b01;
         let k_9f2c72afca = h_1fe9c8964e;
-        let k_9f2e423715 = h_da2c9e1c13;
         let k_9f8a6ad3cb = h_0e81779363;
         let k_9f9b9d2364 = h_bbbecf19a1;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
-        let k_9fb0f95be7 = h_6881798312;
         let k_9fc3522722 = h_e256f9cc5d;
-        let k_9fcca052aa = h_66f3f53edd;
-        let k_9fda6555f1 = h_338747bcbc;
-        let k_9fef7054e0 = h_30aedd7e67;
+        let k_9fef7054e0 = h_d31ae5dcd0;
         let k_a001441127 = h_b646aaa391;
         let k_a04c0bcab9 = h_3e7d0c87a8;
-        let k_a04f1b8bdc = h_02773fd3db;
-        let k_a057814c9b = h_6881798312;
-        let k_a0757917ca = h_4f6e71a2e4;
-        let k_a07697bc85 = h_ef83ce0899;
         let k_a09343e46a = h_b96cf0865b;
-        let k_a0a6a9d946 = h_ac94811cb3;
-        let k_a0ad05fab3 = h_46fa54fbe1;
         let k_a0b5b1667d = h_fc69cb6b99;
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
-        let k_a0c808e62d = h_a3877d21b7;
         let k_a0d8612dfe = h_0fb52f0d8e;
         let k_a0eb06ebb3 = h_b646aaa391;
-        let k_a0ef446395 = h_1da98d1ef8;
-        let k_a1075692b7 = h_05c3f8e106;
-        let k_a1075792b7 = h_5043f15532;
         let k_a11200b426 = h_10f7cac538;
         let k_a1283bae29 = h_3e7d0c87a8;
-        let k_a14609708b = h_1fe9c8964e;
         let k_a16e7bcd16 = h_54d6940b01;
-        let k_a17e90d2b2 = h_3f10c1f2c4;
-        let k_a19ce13348 = h_8b559d6a3c;
         let k_a1b4b9eaca = h_ba85c52569;
-        let k_a1b99685cd = h_6e62ce2500;
+        let k_a1b99685cd = h_ac66fe9a7d;
         let k_a1bdd31ecd = h_332846e9cb;
         let k_a1c48cc18c = h_8228bb279f;
         let k_a1ca79d05e = h_5fb60d4c25;
         let k_a1ccae963d = h_e256f9cc5d;
         let k_a1e4c9fa8e = h_a9be48a29f;
-        let h_02b43aabb8 = T::c(-2.0) * h_c92aa5d181;
-        let k_a1e5808493 = h_02b43aabb8;
-        let k_a1f2f1e0cf = h_91531c1d4b;
         let k_a20a59ee06 = rocket_mass;
         let k_a228c7a398 = h_c731127b99;
-        let k_a249de4f65 = h_8ddbdcc1b5;
         let k_a25f1bdc13 = h_1819933b4b;
-        let k_a2672779ed = h_e59c1c715c;
-        let k_a26c1e41aa = h_3ab74db1a6;
+        let k_a2672779ed = h_d273d11c34;
+        let k_a26c1e41aa = h_36f70ec628;
         let h_68aef676c0 = h_2b1a8a985f * h_51f2abf901;
         let h_9ae908b11e = h_68aef676c0 * ramp_damping;
         let k_a289654e84 = h_9ae908b11e;
-        let k_a289bd87db = h_23078aef22;
         let k_a29f8fa274 = rocket_mass;
-        let k_a2af6c98cc = h_6f16c35e5f;
-        let k_a2af6d98cc = rocket_mass;
-        let k_a2b1ede731 = h_4bcb93bd62;
         let k_a2bc2c350d = h_1fe9c8964e;
         let k_a2c727d14c = h_b646aaa391;
         let k_a2cefce11c = h_9bfc57a3a2;
         let k_a2e2bded16 = h_fd6cb9a94a;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
-        let h_b8f27ac41b = h_c438fbc99a * tube_vertical_offset;
-        let h_1a2645ddb9 = h_b8f27ac41b + h_d6da8baa7c;
-        let h_2cd0b85264 = h_1a2645ddb9 * turret_x;
-        let h_dff9863360 = h_2cd0b85264 + h_e0729f6115;
-        let h_2898daaa40 = h_dff9863360 * rocket_mass;
-        let h_df9a1959ec = h_07988d776a + h_2898daaa40;
-        let h_aa00bf8b70 = h_79f724e5af * h_df9a1959ec;
-        let k_a31de09afe = h_aa00bf8b70;
         let k_a324a3d08d = h_6806489c03;
-        let k_a32de57d4c = h_6881798312;
-        let k_a32eb908df = h_dc8786c6da;
-        let k_a353700677 = h_4f6e71a2e4;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
-        let k_a3abd167b4 = h_0c59177c40;
-        let k_a3d2e77cf9 = h_30c7e18eff;
         let k_a3e7a06b13 = h_2a77c5a555;
-        let k_a3eba18ea5 = h_0e81779363;
         let k_a3f7e38028 = h_1819933b4b;
         let k_a3f8044cc3 = h_4dea65bf41;
-        let k_a3fb3a62fd = h_70261b61fc;
-        let k_a404984fd6 = h_1fe9c8964e;
-        let k_a44750993f = h_dc8786c6da;
-        let k_a451d44a7d = h_1da98d1ef8;
+        let k_a3fb3a62fd = h_d846b443c9;
         let k_a462323e44 = h_52e9c20597;
         let k_a46234b57d = tube_vertical_offset;
         let k_a46e0006e3 = h_1fe9c8964e;
-        let k_a49950bb2b = h_7b29504937;
-        let h_e23b911bc8 = h_5cbed94512 + h_e4bd843e37;
-        let h_8a6eb580a1 = T::c(-0.5) * h_e23b911bc8;
-        let k_a49c20b0c8 = h_8a6eb580a1;
+        let k_a47980130a = h_b255cb4832;
+        let h_106d8a5b7b = h_0257a5cc08 * pivot_z;
+        let h_6ba2da1262 = h_106d8a5b7b + h_e4bd843e37;
+        let h_3fb7e08be4 = T::c(-0.5) * h_6ba2da1262;
+        let k_a49c20b0c8 = h_3fb7e08be4;
         let k_a4ff73b763 = h_2192bcdeb0;
-        let k_a5149dc3c9 = h_6e62ce2500;
+        let k_a5149dc3c9 = h_ac66fe9a7d;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
-        let k_a55a52bd5f = h_5287236e1c;
-        let k_a55b2dcec3 = h_5832317bce;
+        let k_a55a52bd5f = h_a6f0519dc3;
         let k_a57e888c30 = h_43c56a2771;
         let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
         let k_a61a9fcb50 = h_0fb52f0d8e;
-        let k_a62df694d3 = h_8b559d6a3c;
         let k_a6370cf521 = h_1fe9c8964e;
-        let k_a6426e9832 = h_6e0eb18b4c;
         let k_a653a62228 = h_74ed9f86b6;
         let k_a69938a1c1 = h_5139bcd978;
         let k_a6ce0b2e05 = h_abbe452a97;
         let k_a6e5abe0d1 = h_a34fa831d0;
-        let h_5757e72f5d = h_efd80b25f5 * tube_vertical_offset;
-        let k_a6f3955f87 = h_5757e72f5d;
-        let k_a6f551b56a = h_686f6adf4c;
-        let k_a70461af42 = h_ee48474cc9;
-        let k_a70be2c641 = h_584a904873;
-        let k_a7152461e1 = h_686f6adf4c;
-        let k_a71d2625d9 = h_23c5c4cc05;
-        let h_185a3892b1 = h_9cc085d1de * turret_x;
-        let h_2265eca4a6 = chassis_pitch_inertia + h_289214ddce;
-        let h_60d6697544 = h_2265eca4a6 * h_838a925fd1;
-        let h_b6e9fd0034 = h_185a3892b1 + h_60d6697544;
-        let h_1c350b16cd = h_54d6940b01 * h_b6e9fd0034;
-        let k_a72afb17b2 = h_1c350b16cd;
-        let k_a7411e72ca = h_70261b61fc;
+        let h_5fae74f4ce = h_838a925fd1 * h_a3d2f8dd8d;
+        let h_df2d8e19e4 = h_5fae74f4ce + h_9779da92d5;
+        let h_2941bc8dd5 = h_54d6940b01 * h_df2d8e19e4;
+        let k_a72afb17b2 = h_2941bc8dd5;
+        let k_a7411e72ca = h_d846b443c9;
         let k_a743268ac5 = h_496ba38878;
         let k_a74a680d1d = h_a59d7f56d6;
-        let k_a759ea09ad = h_49694d9b9c;
+        let k_a759ea09ad = h_e06828c376;
         let k_a76b66ebe3 = h_af4a47edaa;
         let k_a795c6b518 = h_fc69cb6b99;
         let k_a7a42482d5 = rocket_mass;
         let k_a7b1d15a70 = h_54d6940b01;
-        let h_58d68a0bc7 = h_9bd3a67734 * h_fd8eef7eed;
-        let k_a7d3bde85f = h_58d68a0bc7;
         let k_a813f4736b = h_b646aaa391;
-        let k_a82154a69a = h_9881866fbd;
-        let k_a829d6dffa = h_5832317bce;
+        let k_a82154a69a = h_cbc0a752a3;
         let k_a8652a4527 = h_0fb52f0d8e;
-        let k_a87a47b9c9 = h_444f2d3ded;
-        let k_a87fe1745d = h_d0a8aa71f4;
+        let k_a87a47b9c9 = h_fa1e02dc56;
         let k_a888332e2b = h_54d6940b01;
         let k_a8a1602af2 = h_38a01073dc;
         let k_a8a64df845 = h_ba3f23eca9;
-        let k_a8ab3caa34 = h_4f6e71a2e4;
-        let k_a8b2acbfc7 = h_0c75b66fa6;
+        let k_a8b2acbfc7 = h_72a4a05943;
         let k_a8bf90832b = rocket_mass;
         let k_a8d5a220fa = rocket_mass;
         let k_a8db21defe = h_b646aaa391;
         let k_a8e434e58d = h_3e7d0c87a8;
         let k_a901881ca2 = h_4d8f56f781;
-        let k_a90f0d26e1 = h_1da98d1ef8;
         let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
         let k_a911be875a = h_2364878b08;
         let k_a9120de2db = tube_vertical_offset;
-        let k_a921d4311e = h_7b29504937;
-        let h_138e8cec5f = h_16206cdebf * h_1e2bf920ef;
-        let k_a9287a26bf = h_138e8cec5f;
-        let k_a9317f0e3a = h_3e90b964c2;
         let k_a93ec80fb4 = h_5139bcd978;
         let k_a97786b2c8 = h_1819933b4b;
-        let k_a97f28f7aa = h_35984a0981;
-        let k_a991fedc05 = h_d11d730cc5;
+        let k_a97f28f7aa = h_4fc652bba7;
+        let k_a991fedc05 = h_6fe102bae4;
         let k_a99ab59fd8 = h_163f8090c3;
         let k_a9bb920344 = rocket_mass;
         let k_a9bccd20a4 = h_abbe452a97;
-        let k_a9bdc2c078 = h_8ddbdcc1b5;
         let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
         let k_a9d66addfd = h_8d49987a91;
         let k_a9da13b937 = h_c7eb7f97c4;
-        let k_a9edb108e9 = h_5832317bce;
-        let h_9af0677761 = h_35984a0981 * h_97e8cc78d4;
-        let k_a9ee9fa49f = h_9af0677761;
         let k_a9f1dd5368 = h_05c3f8e106;
         let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
-        let k_aa276351be = h_6e0eb18b4c;
         let k_aa385bd49f = h_1749f7ecef;
-        let k_aa4693baa4 = h_6881798312;
-        let k_aa4d5df5b7 = h_47e0313b47;
-        let k_aa4f790f90 = h_4f6e71a2e4;
-        let k_aa678c14dc = h_bff48ea939;
+        let k_aa678c14dc = h_c3b6e56a68;
         let k_aa75727fc5 = h_1749f7ecef;
         let k_aa8172c654 = h_ba9353e942;
         let k_aa82840a51 = h_74ed9f86b6;
@@ -8652,11 +6620,8 @@ impl<T: Real> Prepared<T> {
         let k_aadf77a7b8 = h_e89400f551;
         let k_aae5de0977 = h_07539831b3;
         let k_aaffb9bfbb = h_5c238181b0;
-        let h_ba2983afea = T::c(0.5) * h_806009e34c;
-        let k_ab0c5d0f46 = h_ba2983afea;
-        let h_1a41c7944f = h_540136efbd + h_c2819db240;
-        let h_ead535c2b6 = h_1a41c7944f * turret_x;
-        let h_f569a4b3a5 = h_41cb1b7047 + h_ead535c2b6;
+        let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
+        let k_ab0c5d0f46 = h_c345d98e2f;
         let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
         let h_188a0a2a17 = h_6116794c7e + h_a0edc8be0c;
         let h_37c857702c = h_188a0a2a17 * ramp_length;
@@ -8667,15 +6632,13 @@ impl<T: Real> Prepared<T> {
         let h_63668b87bd = h_1526aae6ec + h_37c857702c + h_cd9d8323cd;
         let h_26da8644fd = T::c(0.16666666666666666) * h_63668b87bd;
         let k_ab0e6f69d6 = h_26da8644fd;
-        let k_ab382a5c46 = h_4f6e71a2e4;
         let k_ab50fcdb5a = h_b646aaa391;
-        let k_ab5a3a306e = h_f5288e29f5;
-        let k_ab5a7c2f61 = h_44c7b00753;
+        let k_ab5a3a306e = h_c2153e7b57;
+        let k_ab5a7c2f61 = h_cba7956f54;
         let k_ab65cbd2e7 = h_1fe9c8964e;
         let k_ab782453c8 = h_54d6940b01;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7af92147 = h_6ba8a5b385;
         let k_ab7ba30d1c = h_2a77c5a555;
         let k_ab7c133f5e = h_1749f7ecef;
         let k_ab8fa1567c = h_f592cb402b;
@@ -8683,365 +6646,274 @@ impl<T: Real> Prepared<T> {
         let h_54b1b004a1 = T::c(3.0) * h_42c0af9ede;
         let k_aba7d1baac = h_54b1b004a1;
         let k_abb0cb20c4 = h_3ecfff8fae;
-        let k_abbda87eb6 = h_1da98d1ef8;
-        let k_abbfb8197b = h_444f2d3ded;
-        let k_abc479d049 = h_56bb665b96;
-        let k_abcdc4e1c1 = h_88851a87f1;
+        let k_abbfb8197b = h_fa1e02dc56;
+        let k_abe05fab2f = h_7864504653;
         let k_abf68eb06c = h_9393749dfa;
-        let k_ac2c14fff7 = h_1da98d1ef8;
-        let k_ac3d7ba506 = h_0257a5cc08;
         let k_ac44f88863 = h_2a77c5a555;
         let k_ac54f73a3b = rocket_mass;
         let k_ac554850d6 = h_54d6940b01;
         let k_ac5ca4a747 = h_68aef676c0;
         let k_ac7bd0313f = h_74ed9f86b6;
-        let h_09e604584b = h_314ed67379 * h_b24bae4b43;
-        let k_acc13eb273 = h_09e604584b;
         let k_acc5d451a4 = h_d9edcc0730;
-        let k_ad079eac87 = h_d89377d0f4;
+        let k_acce5cc1dc = h_efd80b25f5;
+        let k_ad079eac87 = h_883c55bddb;
         let k_ad80eddc1c = h_d878ba9437;
         let k_ad925c02b4 = h_1fe9c8964e;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_ad936dd5e7 = h_d05e6e9e09;
-        let k_adb2249b42 = h_23078aef22;
-        let k_adc498185d = h_532b717602;
-        let k_adca001630 = h_0fef511423;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_adcc986dce = h_55aee657c9;
-        let k_adcd7d5f9e = h_6881798312;
         let k_addcb2737e = h_2a77c5a555;
         let k_ade10381c2 = h_838a925fd1;
-        let k_ade2f9816e = h_686f6adf4c;
         let k_adef87b095 = h_838a925fd1;
-        let k_adf07c511d = h_9881866fbd;
-        let k_adfa4491b3 = h_1d06280286;
+        let k_adf07c511d = h_cbc0a752a3;
         let k_ae0f881cf2 = h_dfefcad078;
-        let k_ae23afacaa = h_e5fe13bef5;
         let k_ae315bb744 = rocket_mass;
-        let k_ae3ce16d1f = h_4f6e71a2e4;
-        let k_ae3ecf75ff = h_4f6e71a2e4;
-        let k_ae689c5acf = h_0e81779363;
         let k_ae7b45723b = rocket_mass;
         let k_ae7f085e3d = h_0fb52f0d8e;
         let k_ae8ee4740f = h_c6415a8127;
-        let k_ae9df215c8 = h_6881798312;
         let k_aec103c43b = h_496ba38878;
         let k_aeca1de599 = h_5139bcd978;
-        let k_aee6f74022 = h_f2ceb83dbb;
-        let k_aef6def29e = h_6f16c35e5f;
         let k_af039b9854 = h_05c3f8e106;
-        let k_af10b3822f = h_8ddbdcc1b5;
-        let k_af1d95a6bd = h_30aedd7e67;
-        let k_af3799650e = h_a3877d21b7;
+        let k_af0fd28122 = h_d878ba9437;
+        let k_af1d95a6bd = h_d31ae5dcd0;
         let k_af4f2d46b4 = h_05c3f8e106;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af6ef5d85f = h_f0a3dd95d0;
         let k_af76fe5423 = h_9f2351509a;
-        let k_af86830967 = h_532b717602;
-        let k_afb8a47a61 = h_dfa0d38a5e;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
         let k_afdd32da42 = h_54d6940b01;
         let k_affc9b96c0 = h_d4a2f056f2;
-        let k_affe19eb52 = h_117249cd2e;
         let k_b01ca2623f = h_cba1adccbd;
-        let k_b04bf12520 = h_e121d97fec;
         let k_b07a256145 = h_b646aaa391;
-        let k_b0820c087a = h_1da98d1ef8;
-        let h_044e27a84b = h_35984a0981 * h_c7010e2ec1;
-        let h_0bc85cc010 = h_f68044ccf6 * rocket_mass;
-        let h_d695d0fd77 = h_3e7d0c87a8 * h_b6e9fd0034;
-        let h_14911e9252 = h_044e27a84b + h_0bc85cc010 + h_d695d0fd77;
-        let h_493e4c5633 = -(h_14911e9252);
-        let k_b089fef859 = h_493e4c5633;
-        let k_b0c1aa96af = h_200771c981;
+        let h_3e6f903848 = h_3e7d0c87a8 * h_df2d8e19e4;
+        let h_a81c32e9b2 = h_1fee1cc90a * h_5c6061aa7e;
+        let h_c3c9a6ca7c = h_46c78abe6b * rocket_mass;
+        let h_e1b7eb36f2 = h_3e6f903848 + h_a81c32e9b2 + h_c3c9a6ca7c;
+        let h_516a4d90f9 = -(h_e1b7eb36f2);
+        let k_b089fef859 = h_516a4d90f9;
+        let k_b09b9d0006 = ramp_mass_per_length;
+        let k_b0c1aa96af = h_2d155f3a0c;
         let k_b0e0f4ed75 = h_0fb52f0d8e;
         let k_b0e366b815 = h_ceee0311c1;
-        let k_b0f0aa0f93 = h_d400e063e1;
-        let k_b108f7e16f = rocket_mass;
         let k_b1198fb0cc = h_a7932e5189;
         let k_b121f5fdb8 = h_ae3f3b5fca;
-        let k_b135827d9a = h_d11d730cc5;
+        let k_b135827d9a = h_6fe102bae4;
         let k_b15ad16989 = h_6e66ee43b1;
         let k_b17d43ce9c = h_54d6940b01;
-        let k_b18eef196f = h_6881798312;
-        let k_b1ae853d13 = h_1fe9c8964e;
-        let k_b1bf14d79c = rocket_mass;
+        let k_b19c8f3fc0 = h_b255cb4832;
         let k_b1c6a7e63c = h_838a925fd1;
-        let k_b1c7f6c126 = h_aa1e184f9f;
-        let k_b1d2fb08f4 = h_1da98d1ef8;
-        let k_b1e3d58e6f = h_0c6fbebb35;
         let k_b1e4b5bbea = h_9f2351509a;
         let k_b1e4b6bbea = h_a44190291d;
         let k_b1e4babbea = h_7e38f04e81;
-        let h_13185b17a8 = h_4b5558d0b2 * h_bf02c50133;
-        let h_2222b3eb61 = h_51468f38a0 * h_8cf89c6b89;
-        let h_640d869109 = h_2222b3eb61 + h_d6c70edfbf;
-        let h_6dcce10f42 = h_640d869109 * turret_x;
-        let h_8ddb4fc106 = h_0797f68aef + h_13185b17a8 + h_6dcce10f42 + h_71797d61e8;
-        let h_ce9276ea00 = T::c(0.5) * h_8ddb4fc106;
-        let k_b1f52362d2 = h_ce9276ea00;
-        let k_b20ea58528 = h_3ab74db1a6;
+        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
+        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
+        let h_2d81ff15de = h_8e4de8d0dc * turret_x;
+        let h_de5af00145 = -(h_4b5558d0b2);
+        let h_3642a69f5e = h_de5af00145 * riding_mass;
+        let h_62cc6b4636 = T::c(-2.0) * h_59613e4dc3;
+        let h_b5aa919f0a = T::c(2.0) * h_8cf89c6b89;
+        let h_e5f899aebb = h_62cc6b4636 + h_b5aa919f0a;
+        let h_8dde68d092 = h_6b344bca4f * h_e5f899aebb;
+        let h_25d5b712d0 = h_0797f68aef + h_2d81ff15de + h_3642a69f5e + h_71797d61e8
+            + h_8dde68d092;
+        let h_48a70e028f = T::c(0.5) * h_25d5b712d0;
+        let k_b1f52362d2 = h_48a70e028f;
+        let k_b20ea58528 = h_36f70ec628;
         let k_b223893ff4 = h_0e81779363;
-        let k_b22d29912d = h_1da98d1ef8;
-        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
-        let h_8c45612c40 = h_3c3146d7d4 * h_c1d8ee4036;
-        let k_b2447a8d63 = h_8c45612c40;
+        let k_b22e50439f = h_03495b2f75;
+        let h_b690c4c3a1 = carriage_mass * h_23544ef5c3;
+        let k_b2447a8d63 = h_b690c4c3a1;
         let k_b249c5e6cd = h_d878ba9437;
         let k_b257531800 = h_af4a47edaa;
         let k_b262f318b4 = rocket_mass;
-        let k_b26719c5be = h_44fb8b42bc;
         let k_b2860f81e6 = h_8942c2c7fa;
         let k_b2940ca7f5 = h_54d6940b01;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
-        let h_3f443a42d9 = T::c(-6.0) * h_f3ff4245d6;
+        let h_10d463d120 = T::c(6.0) * turret_x;
+        let h_afeffb09d7 = h_10d463d120 + h_c2819db240;
+        let h_aa09bd928e = h_6b344bca4f * h_afeffb09d7;
+        let h_143c63adf9 = T::c(-6.0) * turret_x;
         let h_676b65d2db = T::c(6.0) * pivot_x;
-        let h_69a20ac39d = T::c(6.0) * h_838a925fd1;
-        let h_f374acf883 = T::c(-6.0) + h_69a20ac39d;
-        let h_785df76e98 = h_f374acf883 * turret_x;
-        let h_ea988ca451 = h_3f443a42d9 + h_676b65d2db + h_785df76e98;
-        let h_656dbbdaf0 = h_ea988ca451 * turret_x;
-        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
-        let h_d9e7ed9a04 = h_656dbbdaf0 + h_ec44b5ad32;
-        let h_916cc0f956 = h_62a87de5e1 + h_d9e7ed9a04;
-        let h_3e79a1b572 = h_916cc0f956 * ramp_mass_per_length;
-        let h_f335ca4da2 = h_3e79a1b572 + h_a4d1a10909;
-        let h_10b9d6af63 = h_f335ca4da2 * ramp_length;
+        let h_29b685afb2 = h_143c63adf9 + h_676b65d2db;
+        let h_af4b542859 = h_29b685afb2 * turret_x;
+        let h_ef0d7635c0 = h_aa09bd928e + h_af4b542859;
+        let h_62747f1511 = h_62a87de5e1 + h_ef0d7635c0;
+        let h_b211493d95 = h_62747f1511 * ramp_mass_per_length;
+        let h_fa224e3788 = h_4b5558d0b2 * ramp_mass_per_length;
+        let h_f023da5650 = T::c(3.0) * h_fa224e3788;
+        let h_2d9f61a719 = h_a4d1a10909 + h_b211493d95 + h_f023da5650;
+        let h_71744f9a92 = h_2d9f61a719 * ramp_length;
+        let h_1e2f60640f = h_38758171ef + h_42f2602eec;
         let h_afd338869c = h_1e2f60640f + h_5971121d5f;
         let h_d0a20301cf = T::c(-3.0) * h_afd338869c;
-        let h_baf8d4cee3 = h_d0a20301cf + h_d9e7ed9a04;
-        let h_3e9dccc7ee = h_baf8d4cee3 * rocket_mass;
-        let h_b421aa4952 = h_10b9d6af63 + h_3e9dccc7ee + h_c5b511fc9b;
-        let h_9fac82d616 = T::c(-0.16666666666666666) * h_b421aa4952;
-        let k_b2a0e46813 = h_9fac82d616;
-        let k_b2a5af1e0b = h_5832317bce;
+        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
+        let h_2ee03e5130 = h_d0a20301cf + h_ec44b5ad32 + h_ef0d7635c0;
+        let h_8c9cf76335 = h_2ee03e5130 * rocket_mass;
+        let h_a439da9860 = h_71744f9a92 + h_8c9cf76335 + h_d19fe3ed78;
+        let h_56bfb74268 = T::c(-0.16666666666666666) * h_a439da9860;
+        let k_b2a0e46813 = h_56bfb74268;
         let k_b2a83481a7 = h_1fe9c8964e;
-        let k_b2c1e9c3ce = h_b9cd1964b1;
         let k_b2e8f2d805 = h_1819933b4b;
         let k_b2eac0deaa = h_abbe452a97;
-        let k_b31ee42b61 = h_1da98d1ef8;
-        let k_b331833ac6 = h_aba9b8dc41;
-        let k_b33a164598 = rocket_mass;
         let k_b33ec20590 = h_b646aaa391;
-        let k_b343062a2e = h_a3877d21b7;
-        let k_b34a905817 = h_6e0eb18b4c;
         let k_b39171d32d = h_3e7d0c87a8;
         let k_b3a7b6832c = h_eb53bbb13a;
-        let k_b3bb1ba342 = h_8ddbdcc1b5;
-        let k_b3c7c19f08 = h_9881866fbd;
-        let k_b3d8a832e3 = h_6881798312;
+        let k_b3c7c19f08 = h_cbc0a752a3;
         let k_b3eb38699a = h_bcaa8d1793;
         let k_b4145c653f = h_1547fcdc37;
-        let k_b416645ca2 = rocket_mass;
-        let k_b44c5926f5 = h_7fdebdcbcb;
-        let k_b460f96965 = h_1fe9c8964e;
-        let k_b47e999caf = h_8ddbdcc1b5;
+        let k_b42dc3b55d = h_763717acd5;
+        let k_b481466fda = h_0fb52f0d8e;
         let k_b4819e53cd = h_1fe9c8964e;
         let h_90cdaf8514 = T::c(1.3333333333333333) * h_10abb4c9a9 * h_adf94cd3c4;
         let k_b48dfd027d = h_90cdaf8514;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
         let k_b48dfe027d = h_4f8333164d;
-        let k_b4a1e6eec5 = h_1da98d1ef8;
         let k_b510a2966b = h_a44190291d;
         let k_b545b7bd6f = h_95383a5465;
-        let k_b55b43f89f = h_5c9a2d12c3;
+        let k_b5695ee820 = h_8911335529;
         let k_b5740a16a6 = h_4c0de50d04;
-        let k_b5a6b97dfe = h_0099c43a37;
+        let k_b58232cc54 = h_74ed9f86b6;
         let k_b5ac12205e = h_54d6940b01;
         let k_b5b585112f = h_1fe9c8964e;
         let k_b5c5c9579c = h_1fe9c8964e;
         let k_b5ca741b3a = h_52e9c20597;
         let k_b5e204da66 = h_838a925fd1;
         let k_b5e64f0697 = h_07539831b3;
-        let k_b60a5e65a0 = h_8ddbdcc1b5;
         let k_b61618157c = h_0fb52f0d8e;
         let k_b62916c826 = h_ee22f96f7d;
         let k_b64c4aa5c7 = h_838a925fd1;
+        let k_b652a2c78e = h_74ed9f86b6;
         let k_b655cad5e2 = h_1fe9c8964e;
-        let k_b659989e3f = h_98705c04a4;
-        let k_b65c3e5b0a = h_1da98d1ef8;
         let k_b6848d80e2 = h_a34fa831d0;
         let k_b68dfa932a = h_0257a5cc08;
         let k_b6917b39df = h_af4a47edaa;
-        let h_78f333d896 = h_35f8ad207f * h_df9a1959ec;
-        let k_b69d9a18bb = h_78f333d896;
         let k_b6b3369303 = h_4dea65bf41;
-        let k_b6e27d3fed = h_1da98d1ef8;
         let k_b700c8ad94 = h_0257a5cc08;
         let k_b7078abb1b = h_5c00ac70fb;
-        let k_b723e922dd = h_1da98d1ef8;
         let k_b76498165a = h_eb53bbb13a;
         let k_b79a3c3197 = h_1fe9c8964e;
-        let k_b7af367183 = h_daba540661;
+        let k_b7af367183 = h_07915b0ca8;
         let k_b7b66bcc8a = h_4371990799;
-        let k_b7b8cb03da = h_686f6adf4c;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
         let k_b7bf2588fe = rocket_mass;
-        let k_b7ce92ce5e = h_06ea41773a;
+        let k_b7ce92ce5e = h_8d0056edd9;
         let k_b7dd3ad5ad = h_b646aaa391;
-        let k_b7efee8cbe = h_95af5d52d8;
-        let k_b800516e94 = h_05c3f8e106;
-        let k_b8020f98ff = h_03229c8bd9;
+        let k_b8020f98ff = h_53da3616fd;
         let k_b8099ca526 = h_d6da8baa7c;
-        let k_b815c76f91 = h_6881798312;
+        let k_b812396c74 = h_c67e329c07;
         let k_b825ee4d12 = h_bcaa8d1793;
-        let k_b8261256ff = h_4f6e71a2e4;
         let k_b8286a8205 = h_63f9a29ce0;
         let k_b83632c658 = h_5139bcd978;
         let k_b83fab1aee = h_3e7d0c87a8;
-        let k_b84d177abe = h_3f10c1f2c4;
-        let k_b8691d388b = h_4bcb93bd62;
         let k_b87ab8ee4b = h_3e7d0c87a8;
-        let k_b8828dea2a = h_8ddbdcc1b5;
         let k_b883fe2205 = h_ba85c52569;
-        let k_b89e571413 = h_09bc687d78;
-        let k_b89f9fe089 = h_b64713f049;
+        let k_b89f9fe089 = h_1b11f3dfcb;
         let k_b8b1c48e92 = h_54d6940b01;
-        let k_b8c90229b5 = rocket_mass;
-        let k_b8db7ba261 = h_70261b61fc;
+        let k_b8db7ba261 = h_d846b443c9;
         let k_b8e8ed2bd3 = h_c51fc19586;
-        let k_b8f6c4d58a = h_9881866fbd;
-        let k_b8f89fe3af = h_0e81779363;
+        let k_b8f6c4d58a = h_cbc0a752a3;
         let k_b8fc16c457 = h_1fe9c8964e;
         let k_b90d6f0d00 = h_05c3f8e106;
-        let k_b932c5490e = h_338747bcbc;
         let k_b937a17eaf = h_683176ee59;
         let k_b93afd5c2c = h_41faea89f9;
-        let h_456cf4ca8d = h_1b81f8af93 * h_6881798312;
-        let k_b957ea88e5 = h_456cf4ca8d;
         let k_b96aeb94f3 = rocket_mass;
+        let k_b97cc8da0e = h_3b5e04de96;
         let k_b98c7e11a2 = h_ba85c52569;
-        let k_b992d87ee5 = h_0c6fbebb35;
         let k_b994f0d3bd = h_eb53bbb13a;
         let k_b99608cf69 = h_694b194bd2;
-        let k_b9a5673ef5 = h_a090089864;
-        let k_b9a5683ef5 = h_6e0eb18b4c;
-        let k_b9a5693ef5 = h_080519ef9d;
-        let k_b9a814f5ef = h_6881798312;
-        let k_b9b3246752 = h_8ddbdcc1b5;
-        let k_b9bf4aa4be = h_0cf00b455f;
-        let h_3a070ba11a = h_b79b5f70ef * ramp_support;
-        let h_d0edef345f = h_3a070ba11a + h_e0791b6115;
-        let h_2244e959f0 = h_d0edef345f * rocket_mass;
-        let h_ba4b0af9a9 = h_2244e959f0 + h_27d9517b5c;
-        let h_84ff3fc0fa = h_35f8ad207f * h_ba4b0af9a9;
-        let k_b9c30752b7 = h_84ff3fc0fa;
         let k_b9d4086e0a = tube_vertical_offset;
         let k_b9df12a267 = h_bcaa8d1793;
         let k_b9e22857db = h_0257a5cc08;
-        let h_6d0a480813 = T::c(0.5) * h_442a4a8258;
-        let k_b9f6876817 = h_6d0a480813;
+        let h_2f89a8340e = T::c(0.5) * h_ea9ad2b89a;
+        let k_b9f6876817 = h_2f89a8340e;
         let k_ba07084628 = h_74ed9f86b6;
         let k_ba43ca68f8 = rocket_mass;
         let k_ba4b0c0f2a = h_10f7cac538;
         let k_ba53cbb857 = h_2a77c5a555;
-        let h_e25c000abe = h_51468f38a0 * pivot_x;
-        let h_60b642ce31 = h_364a3646f1 + h_e25c000abe;
-        let h_cfb8380a00 = h_60b642ce31 * turret_x;
-        let h_de5af00145 = -(h_4b5558d0b2);
-        let h_920e956810 = h_afd338869c + h_cfb8380a00 + h_de5af00145;
-        let h_a0ab427ee9 = h_920e956810 * h_fcc68df7f1;
-        let k_ba5e3006ea = h_a0ab427ee9;
-        let k_ba76185ddc = h_9881866fbd;
-        let h_85babebe71 = gravity * h_df4771bc26;
-        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
-        let h_0daa546a8f = h_85babebe71 + h_9285cce14e;
-        let h_688d9af723 = h_0daa546a8f * h_3e7d0c87a8;
+        let h_4bb3cb0795 = h_b79b5f70ef * turret_x;
+        let h_45b443cda4 = T::c(2.0) * pivot_x;
+        let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
+        let h_5d96cbdba6 = h_3ad0515e7b * h_6b344bca4f;
+        let h_2fa0825c36 = h_4bb3cb0795 + h_5d96cbdba6 + h_afd338869c + h_de5af00145;
+        let h_5ed0c06dad = h_2fa0825c36 * h_fcc68df7f1;
+        let k_ba5e3006ea = h_5ed0c06dad;
+        let k_ba76185ddc = h_cbc0a752a3;
         let h_cc8db15848 = h_ed4a788427 * tube_lateral_offset;
         let h_cd309f021c = gravity * h_7bd940dc30;
         let h_9094745bb4 = h_cc8db15848 + h_cd309f021c;
         let h_71e6c6d001 = h_9094745bb4 * rocket_mass;
-        let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_1f4b321b84 = h_688d9af723 + h_71e6c6d001 + h_77af79752f;
-        let k_baa2c7c6fe = h_1f4b321b84;
+        let h_cda085f135 = h_2d68f0464a * h_7bd940dc30;
+        let h_d5c022af40 = h_2398dfd282 * h_3e7d0c87a8;
+        let h_e4935551f6 = h_71e6c6d001 + h_cda085f135 + h_d5c022af40;
+        let k_baa2c7c6fe = h_e4935551f6;
         let k_bac3168fa0 = h_fcc68df7f1;
         let k_bacf0db469 = h_880cb924a9;
         let k_bad631b096 = h_38a01073dc;
         let k_badf058055 = h_10f7cac538;
         let k_baea86c694 = h_d0db79ab06;
-        let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
-        let k_baff616aec = h_5a2192fe7b;
-        let h_647f205e67 = h_1b81f8af93 * rocket_mass;
-        let k_bb14892243 = h_647f205e67;
-        let k_bb2e34e14a = h_8ddbdcc1b5;
-        let k_bb42ad9623 = h_1fe100bc2e;
+        let h_128485833b = h_10bca8b7b5 + h_1b4778aacd;
+        let h_acc312d65e = h_128485833b * rocket_mass;
+        let k_bb14892243 = h_acc312d65e;
         let k_bb47046e22 = h_730d63819f;
         let k_bb5db7d6c9 = h_a7932e5189;
+        let k_bb7fabe050 = h_03495b2f75;
         let k_bbb9f44f80 = h_9e3d52daa6;
         let k_bbcfa45bc3 = rocket_mass;
         let k_bbf32a6fb5 = rocket_mass;
-        let k_bbf76dc3b3 = h_8ddbdcc1b5;
-        let k_bbfd37f597 = h_fa537ef80f;
-        let k_bbfd38f597 = h_6f16c35e5f;
-        let k_bbfd39f597 = h_582e398b1c;
-        let k_bc045fe843 = h_4bcb93bd62;
+        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_8325057370 = -(h_831629bf48);
         let h_9487e7459b = h_4b5558d0b2 * turret_mass;
         let h_13ecbff9aa = h_8325057370 + h_9487e7459b;
         let h_1120d20617 = T::c(-0.5) * h_13ecbff9aa;
         let k_bc06b311ea = h_1120d20617;
-        let h_0b8589ed25 = T::c(0.3333333333333333) * h_4befd674b8 * h_b2fb01256c;
-        let k_bc0b12be1a = h_0b8589ed25;
+        let h_fc9eec446f = h_4befd674b8 * h_e816f7b1e2;
+        let k_bc0b12be1a = h_fc9eec446f;
         let k_bc10e6f285 = rocket_mass;
         let k_bc35ab28df = rocket_mass;
         let k_bc36d9a038 = h_5fb60d4c25;
         let k_bc4620a7ba = h_ba85c52569;
         let k_bc59f255e2 = h_b646aaa391;
         let k_bc5a344cb1 = h_0fb52f0d8e;
-        let k_bc7961f750 = h_e8c025052e;
         let k_bc8317c1dd = h_e440db9e8a;
-        let k_bc8f4e1c32 = h_47e0313b47;
         let k_bc9f3a8070 = h_f473dc9329;
+        let k_bca3f4e420 = riding_mass;
         let k_bcb52a9948 = h_8942c2c7fa;
-        let k_bccfd7714a = h_4bcb93bd62;
-        let k_bd224b3bbd = h_0c6fbebb35;
+        let k_bd224b3bbd = h_f8304ce48d;
         let k_bd2fc72f38 = h_05c3f8e106;
         let k_bd41184aaf = h_1fe9c8964e;
-        let h_99c7328a87 = T::c(-0.08333333333333333) * h_547492b274;
-        let k_bd49000970 = h_99c7328a87;
-        let k_bd7ebe6940 = h_bf62b07fdd;
-        let k_bd86c2a5ec = h_66f3f53edd;
+        let h_3a35a0843f = T::c(-0.08333333333333333) * h_8e868aeae0;
+        let k_bd49000970 = h_3a35a0843f;
+        let k_bd7ebe6940 = h_7a42547bd3;
         let k_bd86e49cc1 = h_5139bcd978;
-        let k_bdd1b12505 = h_6e0eb18b4c;
-        let k_bde2580563 = h_4f6e71a2e4;
-        let k_bde663b076 = h_5832317bce;
-        let k_bdec35693a = h_0e81779363;
         let k_bdec921291 = h_74ed9f86b6;
-        let k_be2e95b3ca = h_6881798312;
         let k_be5badb629 = rocket_mass;
         let k_be768e13bb = h_52e9c20597;
         let k_beb6180d07 = h_1fe9c8964e;
         let k_becbe15cd4 = h_7e38f04e81;
-        let k_bed3d1deb9 = h_1da98d1ef8;
         let k_bee91ddd74 = h_b646aaa391;
         let k_bef3cb964f = rocket_mass;
-        let k_bf0b3cf1c5 = h_4bcb93bd62;
-        let k_bf1740c1fd = h_a3877d21b7;
-        let k_bf281aed3a = h_bff48ea939;
-        let k_bf37ac300e = h_9881866fbd;
+        let k_bf281aed3a = h_c3b6e56a68;
+        let k_bf37ac300e = h_cbc0a752a3;
         let k_bf42d6d8f5 = h_822b1bf777;
-        let k_bf4ab4b69f = h_6881798312;
         let k_bf4b77373c = h_2a77c5a555;
         let k_bf4c0fa013 = h_e948a557f8;
         let k_bf53408c65 = h_ba85c52569;
         let k_bf7356acfc = h_fcc68df7f1;
-        let k_bfa3401fa6 = h_6881798312;
-        let k_bfaf70dc7e = h_eb5487e9b0;
         let k_bfd6bf2d15 = h_9ef40c6928;
         let k_bfdfe8d56d = h_54d6940b01;
-        let k_c00053b76f = h_1da98d1ef8;
-        let k_c011feaef8 = h_88851a87f1;
         let k_c01745f29b = h_1fe9c8964e;
         let k_c07630811c = h_fd6cb9a94a;
         let k_c080f69fd1 = h_54d6940b01;
         let k_c087e6ff48 = h_e440db9e8a;
         let k_c0a45d8e2c = h_37847bcd5b;
-        let k_c0debce39a = h_bff48ea939;
+        let k_c0debce39a = h_c3b6e56a68;
         let k_c0ec0d3e26 = h_a719ce179a;
         let k_c123fccd44 = h_ba85c52569;
         let k_c1402c6cf1 = h_1749f7ecef;
@@ -9050,44 +6922,35 @@ impl<T: Real> Prepared<T> {
         let k_c18e3a34c2 = h_52e9c20597;
         let k_c1936c4aae = h_54d6940b01;
         let k_c1a1c57d85 = h_d2ec550e64;
-        let k_c1a9cb5205 = rocket_mass;
-        let k_c1b7feb449 = h_88851a87f1;
-        let k_c1c1939bc9 = h_30c7e18eff;
         let k_c1d2b135a5 = h_d2ec550e64;
         let k_c1dadefb22 = rocket_mass;
         let k_c1e35a26e6 = h_fcc68df7f1;
         let k_c1f68dd363 = h_fcc68df7f1;
-        let k_c21836681c = h_70261b61fc;
-        let k_c221795e79 = h_0257a5cc08;
-        let k_c223a26bbc = h_05c3f8e106;
-        let k_c223a56bbc = rocket_mass;
-        let k_c228485841 = h_bff48ea939;
+        let k_c21836681c = h_d846b443c9;
+        let k_c228485841 = h_c3b6e56a68;
         let k_c23b4dbded = h_fcc68df7f1;
-        let k_c24f7a93c3 = h_afdb3899f9;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c291cf9680 = h_471e83b59d;
         let k_c297617367 = h_ba85c52569;
-        let k_c2a9491ce2 = h_35984a0981;
+        let k_c2a9491ce2 = h_4fc652bba7;
         let k_c2d545eae4 = rocket_mass;
         let k_c2f99fc5b0 = h_f674d48aca;
-        let k_c30039d20d = h_95af5d52d8;
         let k_c309b80b05 = h_3e7d0c87a8;
-        let k_c30db12317 = h_1fe100bc2e;
+        let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
         let k_c314c797a3 = h_91531c1d4b;
         let k_c31cdc4033 = h_05c3f8e106;
-        let k_c32001d9a0 = h_afdb3899f9;
         let h_7976e02bc4 = h_e838807ada * rocket_mass;
-        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
-        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
-        let h_bac5c35036 = h_11f7d47ed7 + h_7976e02bc4 + h_cb81e66b08;
-        let h_13a486a372 = T::c(0.5) * h_bac5c35036;
-        let k_c322115b91 = h_13a486a372;
-        let k_c34df9768a = h_0e81779363;
+        let h_2407e3b2f1 = h_c9079403d3 + h_fa224e3788;
+        let h_f6b31d6167 = h_2407e3b2f1 * ramp_length;
+        let h_f561df8306 = h_6392af854c + h_7976e02bc4 + h_f6b31d6167;
+        let h_2933fc9077 = T::c(0.5) * h_f561df8306;
+        let k_c322115b91 = h_2933fc9077;
         let k_c3652c9ba9 = h_0fb52f0d8e;
+        let k_c365fc7f1a = h_1749f7ecef;
         let k_c368e20f47 = h_b646aaa391;
-        let k_c39049b2c7 = rocket_mass;
         let k_c3fb93be16 = h_1fe9c8964e;
         let k_c4032ee392 = h_3e7d0c87a8;
+        let k_c4266313da = h_d561787a35;
         let k_c4405306f0 = h_fcc68df7f1;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
@@ -9097,58 +6960,44 @@ impl<T: Real> Prepared<T> {
         let k_c4aabc7f6b = h_b646aaa391;
         let k_c4bc6351cb = h_54d6940b01;
         let k_c4c85692d5 = h_b646aaa391;
-        let k_c4eef78359 = h_6e0eb18b4c;
         let k_c502ed3ddf = h_ba85c52569;
         let k_c54323719d = h_fcc68df7f1;
-        let k_c543d59034 = h_f0a2f24517;
-        let k_c553178d15 = h_1fe9c8964e;
         let k_c555029a87 = h_b646aaa391;
         let k_c55ac6763f = tube_vertical_offset;
-        let h_11b653a16d = -(h_1f4b321b84);
-        let k_c58409ca4e = h_11b653a16d;
+        let h_6f1dedb52b = -(h_e4935551f6);
+        let k_c58409ca4e = h_6f1dedb52b;
         let k_c585281b03 = h_67c22fc0ad;
-        let k_c5859ca15e = h_da2c9e1c13;
-        let k_c594f65d25 = h_5043f15532;
-        let k_c595849a68 = h_1da98d1ef8;
         let k_c5a2c03aae = h_b646aaa391;
         let k_c5aebdc710 = h_fcc68df7f1;
         let k_c5b8337e83 = rocket_mass;
         let k_c5c1879941 = h_91531c1d4b;
-        let k_c5ea1ad4ff = h_a3877d21b7;
         let k_c5f595f437 = h_fcc68df7f1;
         let k_c601478cd4 = h_74ed9f86b6;
-        let k_c62af460d8 = h_5832317bce;
         let k_c6672ccf47 = rocket_mass;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_c66b8aff67 = h_2eda45a09c;
-        let k_c68aecb8a0 = h_4bcb93bd62;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
         let h_51a6851508 = h_c46e96cf7f + h_daf7cfdce0;
         let h_fdcd658580 = T::c(0.5) * h_51a6851508;
         let k_c68aef2650 = h_fdcd658580;
         let k_c68cdf268d = rocket_mass;
         let k_c69049e39d = h_5139bcd978;
-        let h_aefab84fa3 = h_11b281291a + h_e64068d6ac;
-        let h_58a374ec8c = T::c(-0.25) * h_aefab84fa3;
-        let k_c6a27052c5 = h_58a374ec8c;
-        let k_c6b0ca882d = h_b267fd1a54;
-        let k_c6b598094d = h_56bb665b96;
+        let h_2b5aad6d96 = h_88192ca590 + h_e64068d6ac;
+        let h_7750b41633 = T::c(-0.25) * h_2b5aad6d96;
+        let k_c6a27052c5 = h_7750b41633;
+        let k_c6b0ca882d = h_0dc4eb62f8;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c6ca3d7423 = h_3e7d0c87a8;
         let k_c6ce1d3cae = h_3e7d0c87a8;
-        let k_c6d3a18db1 = h_4dea65bf41;
-        let k_c6e185b97f = h_5832317bce;
         let k_c6f0a8e18a = h_9a9971c73f;
+        let k_c6f98c623b = rocket_mass;
         let k_c70d7984da = h_05c3f8e106;
-        let k_c7105bfff3 = h_0e81779363;
         let k_c71ae9a65d = h_0e81779363;
-        let k_c7219a2c1a = h_1fe9c8964e;
-        let k_c747d29dd8 = h_bd9d799d55;
+        let k_c747d29dd8 = h_49d75fafb6;
         let k_c75050f550 = rocket_mass;
         let k_c751bcdf2f = h_fc69cb6b99;
         let k_c7605f630f = rocket_mass;
-        let k_c76299e768 = h_1da98d1ef8;
         let k_c7678c7ccf = h_9a9971c73f;
         let k_c78476b621 = rocket_mass;
         let k_c790ea71c5 = h_3e7d0c87a8;
@@ -9156,152 +7005,120 @@ impl<T: Real> Prepared<T> {
         let k_c7972322f3 = h_07539831b3;
         let k_c7bf4d2ed2 = h_a44190291d;
         let k_c801d073b4 = h_fc69cb6b99;
-        let k_c80a72bac8 = h_fa5a6f9328;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
-        let k_c82c964138 = h_ee48474cc9;
-        let k_c8921b4129 = h_6881798312;
-        let k_c8daec9f2c = rocket_mass;
+        let k_c8c49f9801 = h_03495b2f75;
         let k_c8dfab861a = h_36be9d3df0;
-        let k_c8ec491848 = h_5832317bce;
         let k_c8fce6dc7e = h_d0db79ab06;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c923cea047 = h_eeeecea95b;
+        let k_c923cea047 = h_c9f6d074b6;
         let k_c92a822968 = rocket_mass;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c9bd514005 = h_30aedd7e67;
-        let k_c9c446d870 = h_6881798312;
+        let k_c9bd514005 = h_d31ae5dcd0;
         let k_c9eb048ca0 = h_af4a47edaa;
         let k_c9fad79115 = h_7ee1aaffde;
         let k_c9fc7be58d = h_aa33badc80;
         let k_ca01c9e9a7 = rocket_mass;
         let k_ca0388edd7 = h_52e9c20597;
         let k_ca4261d31e = h_a34fa831d0;
-        let k_ca42a27dd9 = h_30aedd7e67;
+        let k_ca42a27dd9 = h_d31ae5dcd0;
         let k_ca4ef266d6 = rocket_mass;
-        let h_9958bd9b26 = h_920ad67ada + h_ca2e0a09f7;
-        let h_c9f073dd9b = h_79f724e5af * h_9958bd9b26;
-        let k_ca594e6ee1 = h_c9f073dd9b;
         let k_ca5ff7ed0a = h_2bedf4cce7;
-        let k_ca615227ed = h_9881866fbd;
+        let k_ca615227ed = h_cbc0a752a3;
         let k_ca63bf1429 = h_744dcdd0f8;
+        let k_ca7b8e64c5 = h_74ed9f86b6;
         let k_caa0bb96cf = rocket_mass;
         let k_caacb00c92 = h_ba85c52569;
         let k_cab6997cc5 = h_9f2351509a;
         let k_cb053a657b = h_112149f8c0;
         let k_cb055bf014 = h_3e7d0c87a8;
-        let k_cb17f223f2 = h_6f16c35e5f;
         let k_cb1f7be342 = h_43c56a2771;
+        let k_cb40a06a36 = h_03495b2f75;
         let k_cb5099eb9d = h_f86299734c;
         let k_cb5c1631de = h_769b7c5fcd;
-        let k_cb6ba6eee0 = h_8ddbdcc1b5;
-        let k_cb767ea0cf = h_1fe100bc2e;
+        let k_cb74aa53b6 = h_03495b2f75;
         let k_cb7961cba4 = h_05c3f8e106;
-        let h_7f3ebe3c07 = -(h_c7010e2ec1);
-        let k_cbb072aa35 = h_7f3ebe3c07;
+        let h_b9a1b5bada = h_838aafb3ce * turret_x;
+        let k_cbb072aa35 = h_b9a1b5bada;
         let k_cbb1db8906 = h_54d6940b01;
         let k_cbb7e7496f = h_b646aaa391;
         let k_cbba01ea6d = h_332846e9cb;
-        let k_cbc83b85b6 = h_47e0313b47;
         let k_cbcf45a451 = h_3e7d0c87a8;
         let h_d48e27c71c = -(h_a5d215c695);
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe9bee0f3 = h_0257a5cc08;
         let k_cc30213437 = h_3e7d0c87a8;
         let k_cc5a5dd5e7 = h_ed49151f18;
-        let k_cc60f3422d = h_4f6e71a2e4;
         let k_cc74867951 = h_1fe9c8964e;
-        let k_cc8e107284 = h_bce79dd568;
         let k_cc95d1b079 = h_a34fa831d0;
         let k_cc9dbf5938 = h_74ed9f86b6;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
         let k_ccb4fab74c = h_1f8fd54c4c;
-        let k_ccc0ff7354 = h_daba540661;
+        let k_ccc0ff7354 = h_07915b0ca8;
         let k_ccc83ad4eb = h_5139bcd978;
         let k_ccd1fe6be0 = h_0d7f950da8;
         let k_ccd3d96822 = h_fcc68df7f1;
-        let k_ccdc6badca = h_29a37f5a5f;
         let k_cce260baf5 = h_683176ee59;
-        let h_87f6d8d77e = h_35984a0981 * h_4f59b373c5;
-        let k_ccf822679f = h_87f6d8d77e;
-        let k_ccfa7a6c1b = h_29a37f5a5f;
         let k_ccfd0b2331 = h_97d1aee53b;
-        let k_cd01084d86 = h_8ddbdcc1b5;
         let k_cd15407fdd = h_fc3e6c00ca;
-        let k_cd1b51d4f4 = h_a3877d21b7;
-        let k_cd250027c0 = h_8ddbdcc1b5;
         let k_cd2b7139cf = h_74ed9f86b6;
-        let k_cd2c43491e = h_5832317bce;
-        let k_cd3b1f97bb = h_227cf78477;
         let k_cd403e1b33 = h_332846e9cb;
         let k_cd64be62a9 = h_6806489c03;
         let k_cd8f8fb91c = h_fcc68df7f1;
+        let k_cda89b4977 = h_385d88ba61;
         let k_cdabd7030d = h_813c2804ce;
-        let k_cdb247d086 = h_0099c43a37;
         let k_cdd4fcb3ac = h_2192bcdeb0;
         let k_cdf81352c9 = h_e18a96b83f;
-        let k_cdf87b4c8b = h_5832317bce;
         let k_ce14d949b9 = h_1fe9c8964e;
         let k_ce14e2a217 = h_1356244f60;
         let k_ce1fad9b57 = rocket_mass;
-        let k_ce22c0114b = h_425cc2405d;
         let k_ce2b9e7334 = h_abbe452a97;
         let k_ce3e22bf59 = rocket_mass;
+        let k_ce428a6c42 = h_aba9b8dc41;
         let k_ce4c011aad = h_c7eb7f97c4;
         let k_ce76e3a1a8 = h_fcc68df7f1;
         let k_cec3dc6fa7 = h_0fb52f0d8e;
         let k_cec6972f57 = h_b646aaa391;
-        let k_cef4c5844a = h_8ddbdcc1b5;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf2fc61e5a = h_d11d730cc5;
-        let k_cf5efc160a = h_95af5d52d8;
-        let k_cf69e69e4f = h_1da98d1ef8;
-        let k_cf812bb4aa = h_0257a5cc08;
+        let k_cf2fc61e5a = h_6fe102bae4;
+        let k_cf34804194 = h_d19f173510;
         let k_cfa167bc36 = h_c731127b99;
         let k_cfc0c9546e = rocket_mass;
-        let k_cfc98b77dc = h_0e81779363;
         let k_cfd778e5f4 = h_471e83b59d;
-        let h_d8d2072bca = gravity * h_05c3f8e106;
-        let k_cfe088fe53 = h_d8d2072bca;
+        let k_cfe088fe53 = h_9a11ab7b68;
         let k_cff566043d = h_97d1aee53b;
-        let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d020b3212b = h_0ee5199a68;
         let k_d037191603 = h_744dcdd0f8;
         let k_d05809c63c = h_05c3f8e106;
         let k_d081a62650 = h_3e7d0c87a8;
-        let k_d08c11015a = h_af4a47edaa;
         let k_d096ac0af4 = h_0257a5cc08;
         let k_d0b78eb7b8 = h_eb53bbb13a;
-        let k_d0b7de2696 = h_584a904873;
         let h_9f86bb7f87 = h_418f9d9ebf + h_86c7335ae5;
         let h_e439c35be2 = h_9f86bb7f87 * h_fcc68df7f1;
         let k_d0ccb3387b = h_e439c35be2;
-        let k_d0d736637b = h_4f6e71a2e4;
         let k_d0f1fbd79b = rocket_mass;
-        let k_d106797af4 = h_49694d9b9c;
+        let k_d106797af4 = h_e06828c376;
         let k_d11460db61 = rocket_mass;
+        let k_d1185d7ecd = h_ce74d220b6;
         let k_d11d25f13f = h_f507dab804;
         let k_d1298b251b = h_b646aaa391;
-        let k_d14829c718 = h_5832317bce;
         let k_d148c5bb7b = h_5165983eac;
-        let h_b1fc0ea75b = h_67c22fc0ad * h_dee5e73394;
-        let k_d153e5f87d = h_b1fc0ea75b;
+        let h_3ea8b4449b = -(h_354a5233c0);
+        let k_d153e5f87d = h_3ea8b4449b;
         let k_d156511a51 = h_838a925fd1;
         let k_d15fcaa8e6 = h_fcc68df7f1;
-        let h_a9141cd437 = h_2013b37483 * h_ecb166cf3b;
-        let k_d172e09c55 = h_a9141cd437;
-        let k_d18d737128 = h_5832317bce;
+        let h_499c62fa21 = h_54d6940b01 * h_9779da92d5;
+        let k_d172e09c55 = h_499c62fa21;
         let k_d1918cb3d3 = h_3e7d0c87a8;
         let k_d19c1fc8fe = h_74ed9f86b6;
         let k_d1a0f4b23a = h_1fe9c8964e;
         let k_d1a2ef94b4 = h_b646aaa391;
         let k_d1b504492b = h_05c3f8e106;
         let k_d20707d60d = h_0fb52f0d8e;
-        let k_d213cca859 = h_fb1af1934b;
+        let k_d213cca859 = h_dd8d35eeb9;
         let k_d22e313add = h_7e2b8bbce4;
-        let k_d260a20ca0 = h_0e81779363;
         let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d281939916 = h_6806489c03;
         let k_d281f8396b = pivot_z;
@@ -9312,122 +7129,96 @@ impl<T: Real> Prepared<T> {
         let k_d2b0b01b86 = h_751f0db203;
         let k_d2c7ba618e = h_f1e4d6a2c2;
         let k_d2ded5e7f7 = h_54d6940b01;
-        let k_d2dfc330e3 = h_d8d2072bca;
+        let k_d2dfc330e3 = h_9a11ab7b68;
         let k_d2e0afda98 = h_751f0db203;
         let k_d30146cbfe = h_838a925fd1;
-        let k_d3266fab5e = h_f5383685ab;
-        let k_d326f6e15d = h_4e9061435d;
+        let k_d3266fab5e = h_97fd769723;
         let k_d3299fc862 = h_fcc68df7f1;
         let k_d337b19f4e = h_471e83b59d;
         let k_d337de32a8 = h_0104f1ce72;
         let k_d339073796 = h_c4d2d491fc;
-        let k_d34532149f = h_a3877d21b7;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
+        let k_d377f4f1bc = h_8911335529;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
-        let h_fede54f945 = h_0ab7e72840 * h_c45d5a185b;
-        let h_a69d372d0c = h_469109b3a0 + h_fede54f945;
-        let h_fc78b3738c = h_3e7d0c87a8 * h_a69d372d0c;
-        let h_3b5dcda269 = h_10e5fcc32e + h_fc78b3738c;
-        let h_d2dffdeb62 = T::c(-0.25) * h_3b5dcda269;
-        let k_d37bdfb057 = h_d2dffdeb62;
-        let k_d38da573d2 = h_4f6e71a2e4;
-        let k_d38f4aa606 = h_af4a47edaa;
+        let h_07ea04b984 = T::c(-2.0) * h_9cd3c26249;
+        let h_85668755b4 = h_07ea04b984 + h_469109b3a0;
+        let h_714b5f3ea3 = h_3e7d0c87a8 * h_85668755b4;
+        let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
+        let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
+        let k_d37bdfb057 = h_8f6c098b54;
         let k_d394d9c594 = h_1fe9c8964e;
-        let h_a88f05427e = h_0e0ad2b225 * turret_mass;
-        let k_d3a25ff8c6 = h_a88f05427e;
+        let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
+        let h_907da5ddc6 = h_4d223449c4 * turret_mass;
+        let k_d3a25ff8c6 = h_907da5ddc6;
         let k_d3ab3415fa = h_af4a47edaa;
-        let k_d3b48c7395 = h_e2a5cf2cc2;
-        let k_d3baa35d95 = h_8ddbdcc1b5;
+        let k_d3b48c7395 = h_ae0bc68a46;
         let k_d3be80a928 = h_b646aaa391;
         let k_d3c0f85509 = h_0257a5cc08;
-        let k_d3c9bf95a2 = h_a4d1a10909;
-        let k_d3e931f772 = h_4f6e71a2e4;
         let k_d4138520de = h_1fe9c8964e;
-        let k_d415b4c1c0 = h_4f6e71a2e4;
-        let k_d420619df3 = h_0e81779363;
-        let k_d42168f101 = h_6f16c35e5f;
         let k_d4292b33e4 = h_b646aaa391;
         let k_d452cfed7e = h_d0db79ab06;
-        let k_d45374dcf4 = h_a3877d21b7;
         let k_d463c5b5f5 = h_730d63819f;
-        let k_d4a57faf8a = h_1da98d1ef8;
-        let k_d4ba477320 = h_99c7328a87;
-        let h_6062abd1bd = T::c(-0.5) * h_9958bd9b26;
-        let k_d4ba4f1c86 = h_6062abd1bd;
+        let k_d4ba477320 = h_3a35a0843f;
+        let h_ba567ac5ad = h_4fc652bba7 * h_6116794c7e;
+        let h_fd616316c5 = h_ba567ac5ad + h_ca2e0a09f7;
+        let h_775c583d22 = T::c(-0.5) * h_fd616316c5;
+        let k_d4ba4f1c86 = h_775c583d22;
         let k_d4da1b6783 = h_838a925fd1;
-        let k_d4e5d94954 = h_6881798312;
         let k_d539ad90e0 = rocket_mass;
         let k_d54977f3d3 = h_88c202e4da;
-        let k_d54ad45063 = h_4bcb93bd62;
         let k_d556fcb201 = h_1fe9c8964e;
         let k_d55709619e = rocket_mass;
-        let k_d573211b90 = h_afdb3899f9;
-        let k_d57afdc5d1 = h_8ddbdcc1b5;
-        let k_d59f6019a4 = h_70261b61fc;
+        let k_d59f6019a4 = h_d846b443c9;
         let k_d5a69bad83 = h_1f8fd54c4c;
         let k_d5a94fc12c = h_fcc68df7f1;
         let k_d5b3512cb5 = h_1fe9c8964e;
-        let k_d5c07acd31 = h_0fb52f0d8e;
+        let k_d5b655d1cc = h_1fe9c8964e;
         let k_d5c949a9aa = h_dff8589eca;
         let k_d5d3c5f24a = h_74ed9f86b6;
         let k_d5efd8ddea = rocket_mass;
         let k_d63ad55ba8 = h_a34fa831d0;
         let k_d643789f3d = h_fc69cb6b99;
         let k_d6442506fb = h_fcc68df7f1;
-        let k_d6762e5ce8 = h_3ab74db1a6;
+        let k_d6762e5ce8 = h_36f70ec628;
+        let k_d6930cd4cb = h_aba9b8dc41;
         let k_d69c80756c = h_74ed9f86b6;
-        let k_d6a088ddc8 = h_9881866fbd;
-        let k_d6d8bf0674 = h_23c5c4cc05;
-        let k_d6f2ae9fbc = h_1da98d1ef8;
+        let k_d6a088ddc8 = h_cbc0a752a3;
         let k_d703e3168c = h_822b1bf777;
         let k_d7041e3479 = h_05c3f8e106;
         let k_d734e26fb7 = h_683176ee59;
+        let k_d7363b8546 = h_8911335529;
         let k_d73a65e288 = h_3e7d0c87a8;
         let k_d74935b43c = h_0fb52f0d8e;
         let k_d77f180031 = h_f674d48aca;
-        let k_d7bf50b96f = h_d11d730cc5;
-        let k_d7c17ac725 = h_4f59b373c5;
+        let k_d7bf50b96f = h_6fe102bae4;
         let k_d7c99300fb = h_74ed9f86b6;
+        let k_d7d81536c9 = tube_vertical_offset;
         let k_d7e9834cde = h_f674d48aca;
         let k_d7ea2b9ae2 = h_c731127b99;
-        let h_9a7c057a0d = -(h_e8c025052e);
-        let k_d7f8de455e = h_9a7c057a0d;
-        let k_d7f8df455e = h_6ecace12b4;
-        let k_d7f8e0455e = h_4dea65bf41;
-        let k_d831717a4c = h_30aedd7e67;
-        let k_d84ace779b = h_6881798312;
+        let k_d831717a4c = h_d31ae5dcd0;
         let k_d85a040314 = h_f803af832f;
-        let k_d8637892af = h_a3877d21b7;
         let k_d86d8e1b94 = h_7e38f04e81;
         let k_d8792dcfd5 = h_b646aaa391;
-        let k_d885da9313 = h_8ddbdcc1b5;
         let k_d8b7d1ee79 = rocket_mass;
-        let k_d8c58ed133 = h_70261b61fc;
+        let k_d8b7f71752 = h_b255cb4832;
+        let k_d8c58ed133 = h_d846b443c9;
+        let k_d8d7ad8c89 = ramp_mass_per_length;
         let k_d8d7e8618f = h_bbbecf19a1;
         let k_d8dd969fd1 = h_74ed9f86b6;
         let k_d9338f90c0 = rocket_mass;
-        let k_d949d6f2b4 = h_a090089864;
         let k_d965fd4396 = h_ba85c52569;
-        let k_d972931c02 = h_1fe9c8964e;
         let k_d97cacbdaa = h_3e7d0c87a8;
-        let k_d98132c0ac = h_fa5a6f9328;
-        let k_d99456768b = h_6881798312;
-        let k_d9951ec35c = h_fc70512e7e;
         let k_d9ec38ee81 = h_97d1aee53b;
-        let k_d9f99d07e6 = h_48c329c9b1;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
         let k_da548824fb = h_fc3e6c00ca;
         let k_da9487c931 = h_fc69cb6b99;
         let k_da9a3733b1 = h_83b8a1ecd0;
-        let k_da9f049b65 = h_3ab74db1a6;
+        let k_da9f049b65 = h_36f70ec628;
         let h_0e61727e93 = -(h_163f8090c3);
         let k_dab7019eab = h_0e61727e93;
-        let k_dad55efc16 = h_a3877d21b7;
         let k_dae82346e5 = rocket_mass;
-        let k_dafd167769 = h_6e0eb18b4c;
-        let k_db177631a9 = h_da2c9e1c13;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
         let k_db370415f9 = h_3e7d0c87a8;
@@ -9435,36 +7226,28 @@ impl<T: Real> Prepared<T> {
         let k_db49b7d174 = rocket_mass;
         let k_db7b72c21a = h_1c0eb6a959;
         let k_dbb3525e44 = h_838a925fd1;
-        let h_da7cf61400 = h_35984a0981 * h_43bde59b47;
-        let k_dbb47d11cb = h_da7cf61400;
+        let h_fa01ac8fd1 = h_43bde59b47 * h_4fc652bba7;
+        let k_dbb47d11cb = h_fa01ac8fd1;
         let k_dbb8a84599 = ground_damping_a_left;
         let k_dbe646d1b6 = h_a34fa831d0;
         let k_dbf9587bd0 = h_3e7d0c87a8;
-        let k_dc0ad7ecc7 = h_70261b61fc;
-        let k_dc141e5df7 = h_5757e72f5d;
+        let k_dc0ad7ecc7 = h_d846b443c9;
         let k_dc298ede61 = h_1fe9c8964e;
-        let k_dc2c473738 = h_88851a87f1;
         let k_dc2feb1971 = h_0257a5cc08;
-        let k_dc54d8364b = h_6e0eb18b4c;
+        let k_dc2fede899 = ramp_mass_per_length;
         let k_dcb95d0546 = h_0e81779363;
         let k_dcb9611b85 = h_1fe9c8964e;
-        let k_dcb9661508 = h_bff48ea939;
+        let k_dcb9661508 = h_c3b6e56a68;
         let k_dcbf859ce3 = h_0257a5cc08;
         let k_dcd65eb48d = h_1b944066ed;
-        let k_dcda33d7e6 = h_30aedd7e67;
-        let h_c35bc0663c = T::c(-0.6666666666666666) * h_d6e50350bc;
-        let k_dcec73cebe = h_c35bc0663c;
+        let k_dcda33d7e6 = h_d31ae5dcd0;
         let k_dd24872649 = rocket_mass;
-        let k_dd25627bb8 = h_5832317bce;
-        let k_dd35460ad8 = h_43bde59b47;
         let k_dd397417d0 = h_af4a47edaa;
         let k_dd438071f1 = h_0e81779363;
         let k_dd60623898 = h_36be9d3df0;
         let k_dd76d9a252 = h_ba85c52569;
-        let k_dd797650d7 = h_afdb3899f9;
         let k_dd97410db0 = h_9f2351509a;
-        let k_ddb559f2c4 = h_30aedd7e67;
-        let k_ddbcd1d833 = h_1da98d1ef8;
+        let k_ddb559f2c4 = h_d31ae5dcd0;
         let k_ddc78cbd5c = h_3e7d0c87a8;
         let k_ddf02c4c31 = h_74ed9f86b6;
         let k_ddf2a708c7 = h_a249893082;
@@ -9472,145 +7255,106 @@ impl<T: Real> Prepared<T> {
         let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
         let k_de09c002ba = h_09c7806619;
         let k_de11c5228d = h_8061ce2014;
-        let k_de27187b8e = h_472f00a5fc;
-        let k_de2d20232c = h_6116794c7e;
+        let k_de27187b8e = h_f5ffdb3043;
         let k_de3782b05e = h_e18a96b83f;
         let k_de552c0ae7 = rocket_mass;
-        let k_de56a4ac26 = h_0e81779363;
-        let k_de59a8e8be = h_0c6fbebb35;
-        let h_6410c848a2 = gravity * h_97e8cc78d4;
-        let k_de6ec2e170 = h_6410c848a2;
         let k_de99eb7542 = h_1fe9c8964e;
         let k_deb0dd0dc9 = h_e46a885902;
         let k_deb31b239a = h_05c3f8e106;
-        let k_deb3b90bc3 = h_5832317bce;
-        let h_bbe38790fb = T::c(-2.0) * h_0664e7193c;
-        let h_0a5d36aaee = h_0ab7e72840 * h_bbe38790fb;
-        let h_e837e0cd7a = h_0a5d36aaee + h_2fcce43d8d;
-        let h_6e675c5f6a = h_3e7d0c87a8 * h_e837e0cd7a;
         let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
-        let h_5ccdf32e78 = h_6e675c5f6a + h_714a2d19df;
-        let h_23c6969fdc = T::c(-0.5) * h_5ccdf32e78;
-        let k_debfe73184 = h_23c6969fdc;
-        let k_decf538f2c = h_5832317bce;
+        let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
+        let h_1cae6cd94e = h_2fcce43d8d + h_7356013821;
+        let h_e981bc6eb4 = h_1cae6cd94e * h_3e7d0c87a8;
+        let h_7753a899c5 = h_714a2d19df + h_e981bc6eb4;
+        let h_85715093ec = T::c(-0.5) * h_7753a899c5;
+        let k_debfe73184 = h_85715093ec;
         let k_df119fba57 = h_b646aaa391;
         let k_df2295714e = h_838a925fd1;
-        let k_df31990eb9 = rocket_mass;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
-        let k_df5b1fde06 = h_7b29504937;
-        let k_df6a67a222 = h_bce79dd568;
         let k_df6d7cd651 = h_05c3f8e106;
-        let k_df74c04e59 = h_8ddbdcc1b5;
-        let h_75c7f36b80 = h_54d6940b01 * tube_lateral_offset;
-        let h_812e260bab = h_677a624854 + h_75c7f36b80;
-        let k_dfa22d0317 = h_812e260bab;
+        let h_59139a5aa3 = h_3109a38db6 + turret_x;
+        let k_dfa22d0317 = h_59139a5aa3;
         let k_dfac5a120d = h_fc69cb6b99;
         let k_dfbe24f3b4 = h_3a588f0856;
-        let k_dfd47a9199 = h_47e0313b47;
         let k_dfd49a787b = rocket_mass;
-        let k_dfe8e2a8f2 = h_97e8cc78d4;
-        let k_dff7560fde = h_9881866fbd;
-        let k_e003bc1c12 = h_200771c981;
-        let k_e007515284 = h_1da98d1ef8;
-        let k_e008fdf413 = h_30aedd7e67;
+        let k_dfd7fedd7f = h_d19f173510;
+        let k_dff7560fde = h_cbc0a752a3;
+        let k_e003bc1c12 = h_2d155f3a0c;
+        let k_e008fdf413 = h_d31ae5dcd0;
         let k_e013547b7d = h_b646aaa391;
         let k_e018765cf0 = h_54d6940b01;
         let k_e03cd4858b = h_b646aaa391;
-        let k_e055c8a18a = h_bff48ea939;
+        let k_e047a505bf = h_d19f173510;
+        let k_e055c8a18a = h_c3b6e56a68;
         let k_e06bb93c69 = h_3e7d0c87a8;
         let k_e076959ba4 = h_1fe9c8964e;
-        let k_e083a1a5da = h_0e81779363;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b066bb7 = h_bbbecf19a1;
-        let k_e0a8c6e73f = h_4f6e71a2e4;
-        let k_e0b6091e46 = h_5043f15532;
         let k_e0cfa63d81 = h_4f6e71a2e4;
         let k_e0e8a96941 = h_1fe9c8964e;
         let k_e0e905a237 = h_c34adbfa59;
-        let k_e0f24b4429 = h_4bcb93bd62;
-        let h_0b76a8706b = h_16206cdebf * h_7ac0fa005a;
-        let k_e10ee9b018 = h_0b76a8706b;
-        let k_e10eebb018 = h_5a2192fe7b;
-        let k_e10eecb018 = h_6e0eb18b4c;
-        let k_e150aaba54 = h_1da98d1ef8;
-        let k_e177b9f696 = h_6410c848a2;
+        let k_e197c7be24 = rocket_mass;
         let k_e1b0782f1f = h_38a01073dc;
         let k_e1b7d8b0b5 = h_0fb52f0d8e;
         let k_e1c979e988 = h_9ffd6b002f;
-        let k_e1ea1c0503 = h_8ddbdcc1b5;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e20079ad91 = h_88c202e4da;
         let k_e2015300d7 = h_471e83b59d;
         let k_e20935f056 = rocket_mass;
-        let k_e265ca9703 = h_bff48ea939;
-        let k_e27d285289 = h_3ab74db1a6;
+        let k_e265ca9703 = h_c3b6e56a68;
+        let k_e27d285289 = h_36f70ec628;
         let k_e28ae4a6df = h_bbbecf19a1;
-        let k_e28eea30e7 = h_4f6e71a2e4;
         let k_e292d26a00 = h_b646aaa391;
         let k_e29de2d0a8 = h_5978a12f0a;
-        let k_e2b5350864 = h_ba2983afea;
-        let k_e2eed7f71b = h_8ddbdcc1b5;
-        let k_e2f080aa9c = rocket_mass;
-        let k_e2f8459927 = h_0c75b66fa6;
-        let k_e302f6a985 = h_f2ceb83dbb;
-        let k_e314b322b7 = h_7b29504937;
+        let k_e2b5350864 = h_c345d98e2f;
+        let k_e2f8459927 = h_72a4a05943;
         let k_e319bf38b5 = h_4f6e71a2e4;
         let k_e321400b6e = h_8bd8b60508;
-        let k_e3615fdbd1 = h_5832317bce;
+        let k_e365ddfdf9 = rocket_mass;
         let k_e374269d81 = h_d2ec550e64;
         let k_e39ed7230a = h_3e7d0c87a8;
         let k_e3a0ec2aeb = rocket_mass;
-        let k_e3a6d7d612 = h_6f16c35e5f;
         let k_e3ad72fb62 = h_1fe9c8964e;
+        let k_e3c9554344 = h_b255cb4832;
         let k_e3df99b632 = h_fcc68df7f1;
-        let h_dae4cde91b = T::c(-2.0) * h_444f2d3ded;
-        let k_e3e4fa40e7 = h_dae4cde91b;
-        let k_e41e9f5e95 = h_c2add4bcfd;
+        let h_5060a9f84d = T::c(-2.0) * h_fa1e02dc56;
+        let k_e3e4fa40e7 = h_5060a9f84d;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_e43f6f6e50 = h_911339e16e;
         let k_e44522ce54 = h_f674d48aca;
-        let k_e445d61d2c = h_8ddbdcc1b5;
-        let k_e4543c271b = h_0cf00b455f;
-        let k_e4543f5a5a = h_8aefc886e9;
         let k_e47f961955 = h_0104f1ce72;
         let k_e4904e5559 = h_fcc68df7f1;
-        let k_e4996cda0d = h_8be9bc3d03;
-        let k_e4a0901d82 = h_4bcb93bd62;
         let k_e4da55eeef = h_1fe9c8964e;
-        let k_e4e2b0e837 = h_3ab74db1a6;
+        let k_e4e2b0e837 = h_36f70ec628;
         let k_e4ee128868 = h_3e7d0c87a8;
         let h_1f0cf6bbce = -(h_cba1adccbd);
         let k_e533494ede = h_1f0cf6bbce;
         let k_e535340647 = h_54d6940b01;
         let k_e54ba7289d = h_f51fbe7f72;
-        let h_2a6637a3ee = carriage_mass * h_0e0ad2b225;
-        let k_e55283bc2b = h_2a6637a3ee;
+        let h_d51ae0a324 = carriage_mass * h_4d223449c4;
+        let k_e55283bc2b = h_d51ae0a324;
         let k_e55aae17c3 = h_8a62814471;
         let k_e560cb07e0 = tube_vertical_offset;
-        let k_e56b843e2d = h_8aefc886e9;
         let k_e57a66b558 = h_52e9c20597;
-        let k_e58c4db8ac = h_4dea65bf41;
-        let k_e5b47121d3 = h_8a445d405c;
-        let k_e5d713852a = h_d7d35304fc;
         let k_e5e2c07f83 = h_de7224b09a;
-        let k_e5e6e35422 = h_532b717602;
-        let h_038134ec80 = -(h_adc7136366);
-        let k_e5eb0af87c = h_038134ec80;
+        let h_cee8072e34 = -(h_64dd64be84);
+        let k_e5eb0af87c = h_cee8072e34;
         let k_e61093d8fc = rocket_mass;
         let k_e62889e57c = h_2301d60e2f;
-        let k_e63c9d814c = h_35984a0981;
+        let k_e6388b44f1 = ramp_mass_per_length;
+        let k_e63c9d814c = h_4fc652bba7;
         let k_e6461007b8 = h_3e7d0c87a8;
-        let k_e65d20aa73 = h_9881866fbd;
+        let k_e65d20aa73 = h_cbc0a752a3;
+        let k_e66f196c0e = h_1749f7ecef;
         let k_e67f0ced84 = h_05c3f8e106;
-        let k_e68a134a6d = h_aa1e184f9f;
         let k_e68e076f16 = h_b646aaa391;
-        let k_e6cf741428 = h_43bde59b47;
-        let k_e6de8be0db = h_99c7328a87;
+        let k_e6a9f1bea3 = tube_vertical_offset;
+        let k_e6de8be0db = h_3a35a0843f;
         let k_e7077eabc4 = h_1749f7ecef;
-        let k_e719933d13 = rocket_mass;
         let k_e7228fd6b6 = h_4c0de50d04;
+        let k_e72c776dbb = ramp_mass_per_length;
         let k_e7431a075a = h_b646aaa391;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e74ee81114 = h_54d6940b01;
@@ -9619,38 +7363,30 @@ impl<T: Real> Prepared<T> {
         let k_e79f7e89c3 = h_838a925fd1;
         let k_e7a777d49c = h_04d5412b0f;
         let k_e7abc311e1 = h_838a925fd1;
-        let k_e7b76f0405 = h_fa622a6e64;
-        let k_e7bf594dd2 = h_f699da74f9;
-        let k_e7cd3e9892 = h_4dea65bf41;
-        let k_e7cd3f9892 = h_6ecace12b4;
-        let k_e8021d7160 = h_1fe9c8964e;
-        let k_e81235d8f1 = h_c9ed83bc96;
+        let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
+        let k_e81235d8f1 = h_14f0e8c3f2;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e8130efc0a = h_fc3e6c00ca;
-        let k_e833a88576 = rocket_mass;
+        let k_e823aa9e47 = rocket_mass;
         let k_e837e575f1 = h_a125fb4ac3;
+        let k_e83893fa84 = h_bcaa8d1793;
         let k_e849d3325b = h_b33d5ae260;
         let k_e855f32276 = h_0e81779363;
-        let k_e86409597e = h_1fe9c8964e;
         let k_e8b2d1b304 = h_1fe9c8964e;
-        let k_e8c87e343b = h_338747bcbc;
+        let k_e8d68a0cf2 = rocket_mass;
         let k_e8d84cf0f7 = h_d878ba9437;
         let k_e8ecf3b32a = h_838a925fd1;
         let k_e90dcf643a = h_fcc68df7f1;
         let k_e945b1456d = h_1fe9c8964e;
-        let k_e958736a80 = h_37b9be8a20;
+        let k_e958736a80 = h_3109a38db6;
         let k_e95c27cd0d = h_fc69cb6b99;
         let k_e965c5d3c4 = h_b646aaa391;
-        let k_e982751ea2 = h_9881866fbd;
-        let k_e9875ca94b = h_0099c43a37;
+        let k_e982751ea2 = h_cbc0a752a3;
         let k_e99c3a0aa6 = h_af4a47edaa;
-        let k_e9a1a3038b = h_49694d9b9c;
-        let k_e9a437ee60 = h_5c9a2d12c3;
+        let k_e9a1a3038b = h_e06828c376;
         let k_e9b13dc790 = h_b646aaa391;
         let k_e9b1993133 = h_b646aaa391;
-        let h_64fc23edd5 = T::c(-0.05) * h_0b7d2fcd12;
-        let k_e9b36c8fe3 = h_64fc23edd5;
         let k_e9bb7885f3 = h_4d10bcaca4;
         let k_e9bca1fcca = h_880cb924a9;
         let k_e9cd204f45 = h_3e7d0c87a8;
@@ -9658,41 +7394,25 @@ impl<T: Real> Prepared<T> {
         let k_ea00632b29 = h_1fe9c8964e;
         let k_ea29480f17 = h_3e7d0c87a8;
         let k_ea4cf01cdb = h_1fe9c8964e;
-        let k_ea620a55ba = h_0fb52f0d8e;
-        let k_ea7e6e77c7 = h_6881798312;
         let k_ea8226b646 = h_683176ee59;
-        let k_ea98a94b6c = h_46fa54fbe1;
         let k_ea9ab0d43c = rocket_mass;
         let k_ea9b6e10ee = h_e948a557f8;
-        let k_eaaf495455 = h_1ba7c891ef;
         let k_eacd464e57 = h_54d6940b01;
-        let k_ead662ebc8 = h_fa622a6e64;
         let k_eaf2ee878b = h_f51fbe7f72;
         let k_eb03b332cf = h_1fe9c8964e;
-        let k_eb051bef70 = h_6881798312;
         let k_eb2f8f7929 = h_b646aaa391;
-        let k_eb4bd683d0 = h_4f6e71a2e4;
         let k_eb5bbcbfa9 = h_e18a96b83f;
         let k_eb64efa8a9 = h_1fe9c8964e;
-        let k_eb694d2fcc = h_6f16c35e5f;
         let k_eb69de3ec0 = h_5e8915c3bf;
-        let k_eb8ca2fbe1 = h_29a37f5a5f;
-        let k_eb91953651 = h_5832317bce;
-        let k_eb94696997 = h_4bcb93bd62;
-        let k_eb946c6997 = h_5832317bce;
-        let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
-        let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
-        let h_2df333d514 = T::c(6.0) + h_047e333f59;
-        let h_37e06878c6 = h_2df333d514 * turret_x;
-        let h_2deb113a0c = h_32fad6361f + h_37e06878c6 + h_c2819db240;
-        let h_3430645a64 = h_2deb113a0c * turret_x;
+        let h_07be737b6d = T::c(-3.0) * h_fa224e3788;
+        let h_4be4304359 = h_29b685afb2 * h_6b344bca4f;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
-        let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
-        let h_3a87edf259 = h_3430645a64 + h_4cda444675 + h_cba3fcd4f0;
-        let h_7f1ea78202 = h_3a87edf259 * ramp_mass_per_length;
-        let h_205bc46b05 = h_6116794c7e + h_7f1ea78202;
-        let h_3c17a5f212 = h_02a763fc32 * h_205bc46b05;
-        let k_eba2e0d13f = h_3c17a5f212;
+        let h_fdc3fd0499 = h_afeffb09d7 * turret_x;
+        let h_be52a4a658 = h_4be4304359 + h_4cda444675 + h_fdc3fd0499;
+        let h_77bc0df31a = h_be52a4a658 * ramp_mass_per_length;
+        let h_047daf0243 = h_07be737b6d + h_6116794c7e + h_77bc0df31a;
+        let h_eca2a0f6f5 = h_02a763fc32 * h_047daf0243;
+        let k_eba2e0d13f = h_eca2a0f6f5;
         let k_ebae19b7dc = h_05cc097735;
         let k_ebc0c44682 = rocket_mass;
         let k_ebc0fbaae3 = h_9f2351509a;
@@ -9701,241 +7421,182 @@ impl<T: Real> Prepared<T> {
         let k_ec37d4877b = h_b646aaa391;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
+        let k_ec4a1e007f = h_d878ba9437;
         let h_e19102052c = h_5b55f953c6 * rocket_mass;
         let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
         let h_4b3dc8d569 = h_d0cdf6090e + h_e19102052c + h_e6b47856e9;
         let h_77d97c84e6 = -(h_4b3dc8d569);
         let k_ec57fffe06 = h_77d97c84e6;
-        let k_ec5affd133 = h_4865638e11;
         let k_ec7e5d9139 = h_6806489c03;
         let k_eca400ca7e = h_43c56a2771;
         let k_ecb1a590d5 = h_b646aaa391;
         let k_ecc5258ea0 = h_1fe9c8964e;
-        let k_ecfee8f0da = h_518e221309;
-        let k_ed0984a74e = h_70261b61fc;
-        let k_ed204fc55a = h_afdb3899f9;
-        let k_ed35c14ee5 = h_4f6e71a2e4;
-        let k_ed36770329 = h_a3877d21b7;
-        let k_ed3d924914 = h_0e81779363;
+        let k_ed0984a74e = h_d846b443c9;
+        let k_ed27c7d930 = h_31d5b82520;
         let k_ed58743d2c = h_a59d7f56d6;
         let k_ed766c3846 = h_7e38f04e81;
-        let k_ed80608ad7 = h_bd9d799d55;
-        let k_ed8a793cc3 = h_4bcb93bd62;
+        let k_ed80608ad7 = h_49d75fafb6;
         let k_ed8ec48a4e = rocket_mass;
         let k_ed992f3095 = h_a5d215c695;
-        let k_ed99bb34e7 = rocket_mass;
         let k_edb0a11e27 = h_3e7d0c87a8;
-        let k_edb136a604 = h_4f6e71a2e4;
-        let k_edd9fbd33f = h_8ddbdcc1b5;
-        let k_edda72eaa6 = h_8ddbdcc1b5;
         let k_edf51ac6b7 = tube_vertical_offset;
         let k_ee0817f292 = h_0fb52f0d8e;
         let k_ee12410452 = rocket_mass;
         let k_ee1e18824c = h_ee5d95c35f;
-        let k_ee321d9ad3 = h_444f2d3ded;
-        let k_ee3b6e8ac0 = h_4f6e71a2e4;
+        let k_ee321d9ad3 = h_fa1e02dc56;
         let k_ee5f802e8b = pivot_z;
         let k_eea69951bb = h_b646aaa391;
-        let k_eeb39407cd = h_5287236e1c;
-        let k_eed4b9340a = h_ff50d981a6;
-        let k_eed8c4bc1a = h_3ab74db1a6;
-        let k_eee504ab8a = h_425cc2405d;
+        let k_eeb39407cd = h_a6f0519dc3;
+        let k_eed8c4bc1a = h_36f70ec628;
         let k_eee6282ba7 = h_1fe9c8964e;
         let k_ef0dc5d120 = rocket_mass;
-        let k_ef1f19b901 = h_a3877d21b7;
         let k_ef38223270 = tube_vertical_offset;
         let k_ef3a37b3f5 = h_abbe452a97;
         let k_ef4144dd36 = h_b646aaa391;
-        let k_ef52855ecf = rocket_mass;
-        let k_ef69409caf = h_da2c9e1c13;
         let k_ef8061fd5a = h_bbbecf19a1;
-        let k_ef839886a3 = h_9881866fbd;
+        let k_ef839886a3 = h_cbc0a752a3;
         let k_ef839986a3 = h_05c3f8e106;
-        let k_ef9cf265ce = h_0b8589ed25;
+        let k_ef9cf265ce = h_fc9eec446f;
         let k_efac015c56 = h_54d6940b01;
-        let k_efc11ef3e1 = h_1fe9c8964e;
         let k_efc198cd68 = h_ee5d95c35f;
-        let k_efc7f699a7 = h_bff48ea939;
+        let k_efc7f699a7 = h_c3b6e56a68;
         let k_efe192c27c = h_3e7d0c87a8;
         let k_f012cb5875 = h_6806489c03;
-        let k_f0325770ed = h_9881866fbd;
+        let k_f0325770ed = h_cbc0a752a3;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04e1e8039 = h_e89400f551;
+        let k_f06a2d5e6c = h_1fe9c8964e;
         let k_f06e8b2961 = h_fcc68df7f1;
         let k_f07a906d38 = h_54d6940b01;
-        let k_f08201d58d = h_582e398b1c;
-        let k_f0cb028836 = h_1fe9c8964e;
-        let k_f0f38c58b6 = h_8ddbdcc1b5;
-        let k_f0f6e35da3 = h_fa537ef80f;
-        let k_f0f6e55da3 = h_582e398b1c;
-        let k_f0f6e65da3 = h_6f16c35e5f;
         let k_f11b85b79e = h_54d6940b01;
         let k_f1233814f1 = h_578c4dbf1e;
-        let k_f12843271d = h_8be9bc3d03;
         let k_f12d728d91 = h_2a77c5a555;
         let k_f13b61b731 = h_2013b37483;
-        let k_f15c4a77b0 = h_0257a5cc08;
-        let k_f1637e5274 = h_686f6adf4c;
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_f16a5c10ad = h_65c08e37da;
         let k_f186c61c92 = h_52e9c20597;
-        let h_b1d4a97cff = h_0e4f7a3278 * rocket_mass;
-        let k_f19c2d9379 = h_b1d4a97cff;
+        let h_2e3887f6c8 = h_a74c4e0f47 * rocket_mass;
+        let k_f19c2d9379 = h_2e3887f6c8;
         let k_f1ab2ce7c8 = h_2a77c5a555;
-        let h_9f1a3c4124 = h_fc69cb6b99 * ramp_support;
-        let h_a55f244c43 = h_940f4603c4 * riding_mass;
-        let h_15e83b355b = h_9f1a3c4124 + h_a55f244c43;
-        let h_78f6b80f50 = T::c(-2.0) * h_15e83b355b;
-        let h_c24b065fa2 = h_78f6b80f50 + h_ce10146329;
-        let h_715c7ec255 = h_35f8ad207f * h_c24b065fa2;
-        let k_f1b2ac3ae3 = h_715c7ec255;
-        let k_f1bb017477 = h_cb1008dc04;
-        let k_f1c5188801 = h_daba540661;
+        let k_f1ac65ece2 = h_8911335529;
+        let k_f1b53ab69a = h_c5070e4871;
+        let k_f1c5188801 = h_07915b0ca8;
         let k_f1d7aafea2 = h_b33d5ae260;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f2045c2c77 = h_ba85c52569;
         let k_f210fe3e20 = rocket_mass;
-        let k_f25430856d = h_9881866fbd;
+        let k_f25430856d = h_cbc0a752a3;
         let k_f25cb9761f = h_39922a293f;
         let k_f2a33cf86f = h_b646aaa391;
-        let k_f2a60b743e = h_03229c8bd9;
-        let k_f2a97b65cf = h_b73ccda401;
+        let k_f2a60b743e = h_53da3616fd;
         let k_f2b0d92939 = rocket_mass;
-        let h_650727c375 = h_10e5fcc32e + h_7bfe4ee21d;
-        let h_cdbd2f02c6 = T::c(-0.25) * h_650727c375;
-        let k_f2b15fbfad = h_cdbd2f02c6;
+        let h_21acc3bac4 = h_10e5fcc32e + h_170fa6609b;
+        let h_05699ac28a = T::c(-0.25) * h_21acc3bac4;
+        let k_f2b15fbfad = h_05699ac28a;
         let k_f2b92b6a07 = h_0e81779363;
-        let k_f2c0eeda40 = h_4865638e11;
+        let k_f2c37e7553 = rocket_mass;
         let k_f2df71f164 = h_05c3f8e106;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f2f883d142 = h_9b8f73249c;
+        let k_f331600371 = h_3b5e04de96;
         let k_f33b6b7f76 = h_1fee1cc90a;
-        let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
-        let k_f33ed9c65f = h_e63d0b6ae3;
-        let k_f354765a95 = h_9881866fbd;
+        let k_f354765a95 = h_cbc0a752a3;
+        let k_f358cc71a9 = h_8a62814471;
         let k_f35f1356ea = h_fc69cb6b99;
         let h_9b5838c44c = h_1fe9c8964e * h_9094745bb4;
         let k_f376ac92ad = h_9b5838c44c;
-        let k_f387805071 = h_ff50d981a6;
         let k_f38da25d68 = h_a9be48a29f;
         let k_f3920974de = tube_vertical_offset;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
         let k_f400f6e350 = h_54d6940b01;
-        let h_c380ac6965 = h_54d6940b01 * h_85babebe71;
-        let k_f402b1f56c = h_c380ac6965;
+        let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
+        let k_f402b1f56c = h_77d9d79206;
+        let k_f4059f6741 = h_3b5e04de96;
         let k_f40d7f93cc = h_3e7d0c87a8;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_cd9d09fe81 = -(h_ea8e0537be);
         let h_ed35e873cc = h_cd9d09fe81 + h_daf7cfdce0;
         let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
         let k_f41070ea3a = h_ca1ffa7471;
         let k_f4345689b2 = h_b646aaa391;
-        let k_f44cc40e11 = h_0fb52f0d8e;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
         let k_f45d6cb2ca = h_fa5a6f9328;
         let k_f45f27a751 = h_fcc68df7f1;
-        let k_f473a0c4c0 = h_1da98d1ef8;
-        let k_f487876a93 = h_6e62ce2500;
-        let k_f48a938c5b = h_8ddbdcc1b5;
-        let k_f48df56684 = h_4f6e71a2e4;
+        let k_f487876a93 = h_ac66fe9a7d;
+        let k_f496d98166 = h_1749f7ecef;
         let k_f49e780a78 = h_82984c390d;
-        let k_f4b7babbc4 = h_5757e72f5d;
         let k_f4b9750c6d = h_40b9116e54;
         let k_f4ba47fdf8 = h_1fe9c8964e;
-        let k_f4c6faed9d = h_f0a2f24517;
         let k_f4e43ce291 = h_471e83b59d;
-        let k_f4f452f596 = h_8ddbdcc1b5;
-        let k_f4ff487e56 = h_1fe9c8964e;
         let k_f512b622c2 = h_e89400f551;
         let k_f521e75d34 = h_838a925fd1;
         let k_f528220f4a = rocket_mass;
-        let k_f52b250fa5 = h_0e81779363;
-        let k_f52e3684b8 = h_6881798312;
-        let h_fcbdc52d83 = h_44d1ebbffa + h_fc78b3738c;
-        let h_e03f68e0f8 = T::c(0.25) * h_fcbdc52d83;
-        let k_f5601e7ec6 = h_e03f68e0f8;
-        let k_f564391a1b = h_daba540661;
+        let k_f54cd8b24a = h_1fe9c8964e;
+        let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
+        let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
+        let k_f5601e7ec6 = h_b64c914e85;
         let k_f56f9d3eed = h_4d10bcaca4;
         let k_f57b5dc892 = h_a34fa831d0;
-        let h_6e5ff8d09d = h_18f5b4e86a * rocket_mass;
-        let h_86ecf4ad54 = T::c(3.0) * riding_mass;
-        let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
-        let h_2c7cfa8c88 = T::c(-3.0) * h_aaaa6d31a9;
-        let h_1367ce0181 = h_2c7cfa8c88 + h_86ecf4ad54;
-        let h_4b7ffba4e3 = h_1367ce0181 * turret_x;
-        let h_9c9e6ca7c1 = h_129669949c * h_aaaa6d31a9;
-        let h_ea595296f5 = h_4b7ffba4e3 + h_9c9e6ca7c1 + h_a573e3b1e2;
-        let h_c556b4cf16 = h_ea595296f5 * turret_x;
-        let h_64fa1e477b = h_062eadae46 + h_6e5ff8d09d + h_8d3b0be5ca + h_c556b4cf16;
-        let h_c2bbc3fe4b = T::c(0.3333333333333333) * h_64fa1e477b;
-        let k_f58008b4f5 = h_c2bbc3fe4b;
-        let k_f586672695 = h_d3790f955c;
+        let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
+        let h_a7dc5c9c18 = T::c(3.0) * h_8cf89c6b89;
+        let h_f24a21f260 = T::c(-3.0) * h_59613e4dc3;
+        let h_c019045494 = h_a7dc5c9c18 + h_f24a21f260;
+        let h_866b5a92ae = h_6b344bca4f * h_c019045494;
+        let h_b5cb67ed46 = h_4f4ff03d6c * rocket_mass;
+        let h_7377f5d563 = h_496cca3b0d + h_4ab277c4ff + h_866b5a92ae + h_b5cb67ed46
+            + h_d524f6ac16;
+        let h_65b90caf74 = T::c(0.3333333333333333) * h_7377f5d563;
+        let k_f58008b4f5 = h_65b90caf74;
+        let k_f586672695 = h_b8000df9ab;
         let k_f586682695 = h_2d68f0464a;
+        let k_f5880ab166 = rocket_mass;
         let k_f5913e682a = h_37847bcd5b;
         let k_f5913f682a = h_10f7cac538;
         let k_f59142682a = h_7ee1aaffde;
-        let k_f5a0637b97 = h_8ddbdcc1b5;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
         let k_f5f95f795b = tube_vertical_offset;
-        let k_f600d3392a = h_e2a5cf2cc2;
-        let k_f61768a89c = h_0e81779363;
+        let k_f600d3392a = h_ae0bc68a46;
+        let k_f60d8cd7fd = ramp_mass_per_length;
         let k_f618d173ba = h_52e9c20597;
-        let k_f6318ded88 = h_eb5487e9b0;
-        let k_f649a03ab1 = h_eeeecea95b;
+        let k_f649a03ab1 = h_c9f6d074b6;
         let k_f64fcd9e94 = h_0fb52f0d8e;
         let k_f653fdfde1 = rocket_mass;
-        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
-        let k_f6642dd106 = h_7c354f82ec;
         let k_f676404b9c = h_b646aaa391;
         let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
         let k_f6aabe0efd = h_75de32a03a;
         let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
         let k_f6cba02a76 = h_7bf1bd4890;
         let k_f6d74cf1c2 = h_1fe9c8964e;
-        let k_f6e3e092ae = h_a9141cd437;
+        let k_f6e3e092ae = h_499c62fa21;
         let k_f6e89442b5 = h_2bedf4cce7;
-        let k_f6edbcad74 = h_2a21e6af15;
+        let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
         let k_f711ced060 = h_835a26ae05;
-        let k_f72aa42745 = h_4f6e71a2e4;
-        let k_f72d2878d9 = h_30aedd7e67;
-        let k_f73152cb03 = h_c2add4bcfd;
+        let k_f72d2878d9 = h_d31ae5dcd0;
         let k_f7317d86a7 = h_cdc78ca500;
-        let k_f733929140 = h_d11d730cc5;
+        let k_f733929140 = h_6fe102bae4;
         let k_f73cd7abc4 = h_e440db9e8a;
-        let k_f74bcf41a2 = h_b70269bdb5;
+        let k_f74bcf41a2 = h_d561787a35;
         let k_f76300dfc1 = h_54d6940b01;
-        let k_f784e8a32f = h_f3d873a1d4;
         let k_f794f62139 = rocket_mass;
         let k_f7ab2c5be9 = h_80c880110c;
         let k_f7ad2b0583 = h_ce74d220b6;
-        let k_f7b2c74d1e = h_1da98d1ef8;
         let k_f7b8f42cd4 = h_83377db88e;
         let k_f7eef28a42 = rocket_mass;
-        let k_f8086bc3a2 = rocket_mass;
-        let k_f80e21678b = h_6881798312;
-        let k_f8129447af = h_1fe9c8964e;
-        let k_f85ca64384 = h_4f59b373c5;
         let k_f8641385dd = h_0e81779363;
         let k_f8a9e4e66f = h_fcc68df7f1;
-        let k_f8b9b5195a = rocket_mass;
-        let k_f8c215272c = h_1da98d1ef8;
-        let k_f8cc9cbb0b = h_14631c6a69;
-        let k_f8d3ff70da = h_05c3f8e106;
-        let k_f8dc20c3dc = h_30aedd7e67;
+        let k_f8dc20c3dc = h_d31ae5dcd0;
         let k_f8e20f25ac = h_ba3f23eca9;
-        let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
-        let k_f8e48b4373 = h_7ec933bad5;
-        let k_f8ecab0263 = h_4865638e11;
-        let k_f8f5c46c3b = h_a3877d21b7;
-        let k_f9031d6ceb = h_4f71783a81;
+        let h_ff99c6eb13 = -(h_e6b47856e9);
+        let k_f8e48b4373 = h_ff99c6eb13;
+        let k_f9031d6ceb = h_c266dd4f69;
         let k_f91163e619 = h_5043f15532;
-        let k_f91b8ead41 = h_44fb8b42bc;
         let k_f950c9b502 = h_838a925fd1;
         let k_f9515413bf = h_1fe9c8964e;
-        let k_f9a030111e = h_0e81779363;
-        let k_f9d0b2299f = h_ef83ce0899;
-        let h_f340b20428 = chassis_mass + h_77872a87cf;
+        let k_f9b0b4606f = ramp_mass_per_length;
         let h_13f2f51ca4 = cm_height * h_f340b20428;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_0844ddde1d = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a1b083d044
@@ -9946,89 +7607,70 @@ impl<T: Real> Prepared<T> {
         let k_f9e71ef52f = h_fcc68df7f1;
         let k_f9f3f89d3d = h_1fe9c8964e;
         let k_fa207e8cc2 = h_1f0cf6bbce;
+        let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
+        let h_7e3162a53e = h_4d71bda539 + h_ff35aaa6af;
+        let h_0340d82eae = h_3e7d0c87a8 * h_7e3162a53e;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
-        let h_9d514183ff = h_0aad632840 * h_bbe38790fb;
-        let h_31415ba015 = h_4d71bda539 + h_9d514183ff;
-        let h_c30e6833d6 = h_31415ba015 * h_3e7d0c87a8;
-        let h_7d370cc519 = h_3ba40570da + h_c30e6833d6;
-        let h_21ffc7c34f = T::c(-0.5) * h_7d370cc519;
-        let k_fa27aa694d = h_21ffc7c34f;
+        let h_ccf44102ed = h_0340d82eae + h_3ba40570da;
+        let h_97eca3b4b0 = T::c(-0.5) * h_ccf44102ed;
+        let k_fa27aa694d = h_97eca3b4b0;
         let k_fa36db5465 = h_05c3f8e106;
         let k_fa38934d6a = h_c731127b99;
-        let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
-        let k_fa839aeab5 = h_486e112812;
+        let h_96918fed8a = T::c(0.5) * h_f6b31d6167;
+        let k_fa839aeab5 = h_96918fed8a;
         let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fa8f0441df = h_461e6fe0c8;
+        let k_fa8f0441df = h_b1a7673cc5;
         let k_fa94a3c3f3 = h_730d63819f;
-        let k_fa9e17d568 = h_a9141cd437;
+        let k_fa9e17d568 = h_499c62fa21;
         let k_faae81860e = h_74ed9f86b6;
         let k_faaf31c321 = h_c5db3eb376;
         let k_faca87b8ca = h_880cb924a9;
         let k_fad49ec94a = h_471e83b59d;
-        let k_fadb018f04 = h_4f6e71a2e4;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_fb03f3b7f6 = h_f6f82e23ca;
         let k_fb14a24918 = h_0fb52f0d8e;
-        let k_fb19e0a737 = h_0e81779363;
-        let k_fb1de8c6a4 = h_8ddbdcc1b5;
         let k_fb328276b1 = h_1fe9c8964e;
         let k_fb3c10ac70 = rocket_mass;
         let k_fb5378e657 = h_40b9116e54;
-        let k_fb6e68b41f = h_0e81779363;
         let k_fb978b9162 = h_1fe9c8964e;
         let k_fbb20bc1f2 = rocket_mass;
-        let k_fbca414f61 = h_fa5a6f9328;
-        let k_fbd275d27f = rocket_mass;
-        let k_fbdc75cdec = h_7fdebdcbcb;
-        let k_fbed9c4e50 = h_bff48ea939;
-        let h_765cdb4bcc = -(h_2cbc6cbeb4);
-        let k_fbef89d92a = h_765cdb4bcc;
-        let k_fc04ed2021 = h_0e81779363;
-        let k_fc170a97ce = h_eeeecea95b;
+        let k_fbed9c4e50 = h_c3b6e56a68;
+        let h_a56ad9f7f2 = -(h_f3a3c4ff98);
+        let k_fbef89d92a = h_a56ad9f7f2;
+        let k_fc170a97ce = h_c9f6d074b6;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
-        let k_fc6ab81417 = h_8ddbdcc1b5;
         let k_fc7a3d8807 = h_5043f15532;
-        let k_fc7bd82bca = h_0fb52f0d8e;
-        let k_fc8e4fae59 = h_4f6e71a2e4;
         let k_fcbcffd116 = h_05c3f8e106;
         let k_fce9a3caf5 = rocket_mass;
-        let k_fd01c6cdb2 = h_43bde59b47;
-        let k_fd0ff8bf50 = h_1fe9c8964e;
         let k_fd11673185 = h_54d6940b01;
         let k_fd2d014617 = h_d10d0734c8;
-        let k_fd5066ade8 = h_0fef511423;
+        let k_fd50a3e84a = h_bcaa8d1793;
         let k_fd6159ce60 = h_a9be48a29f;
         let k_fd86c749f7 = rocket_mass;
         let k_fd9d96abc6 = h_1f0cf6bbce;
-        let k_fd9fd5fb8f = h_ef5bf9e5a2;
         let k_fdb850d962 = h_be8cc2cc3b;
         let k_fddb9895c9 = rocket_mass;
-        let k_fddc60fee8 = h_3ab74db1a6;
+        let k_fddc60fee8 = h_36f70ec628;
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe02d7c1dc = h_05c3f8e106;
-        let k_fe10591937 = h_8ddbdcc1b5;
-        let k_fe17938eae = h_1d06280286;
-        let k_fe32542c81 = h_6e62ce2500;
-        let k_fe4195d87c = h_03229c8bd9;
+        let k_fe32542c81 = h_ac66fe9a7d;
+        let k_fe4195d87c = h_53da3616fd;
         let k_fe45c74e60 = h_822b1bf777;
-        let k_fe4f500557 = h_1fe9c8964e;
         let k_fe5a5b6a0e = rocket_mass;
-        let k_fe6b2abaa4 = h_1fe9c8964e;
         let k_fe71c90230 = tube_vertical_offset;
+        let k_fe84e18925 = h_880cb924a9;
         let k_fe87189fed = h_2a77c5a555;
-        let k_fe87a1e316 = h_0fb52f0d8e;
-        let k_fe8e25a70f = h_0e81779363;
         let k_fe8e2dac6d = rocket_mass;
         let k_fea6fa2cd8 = h_d2ec550e64;
-        let k_fea873bf17 = h_1da98d1ef8;
         let k_fea8fe7cdc = h_b96cf0865b;
         let k_fea8ff7cdc = h_e89400f551;
         let k_fea9037cdc = h_e948a557f8;
         let k_feaf8390cf = h_838a925fd1;
+        let k_feb002230f = h_03495b2f75;
         let k_feced323d8 = rocket_mass;
         let k_fed116b9c0 = h_838a925fd1;
         let k_fee68ce849 = h_c51fc19586;
@@ -10037,13 +7679,9 @@ impl<T: Real> Prepared<T> {
         let k_ff27bbbfbb = h_c68ff9b185;
         let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff49e4c19d = h_eb53bbb13a;
-        let k_ff55ec1220 = h_1da98d1ef8;
-        let k_ff6c9d54c6 = h_d7d35304fc;
-        let k_ffcc51c187 = rocket_mass;
-        let k_ffd025d9e6 = h_425cc2405d;
-        let k_ffd2d423f1 = h_0e81779363;
         let k_ffd5a6f78d = rocket_mass;
-        let k_ffe5d5bf79 = h_eeeecea95b;
+        let k_ffdda05eb7 = h_74ed9f86b6;
+        let k_ffe5d5bf79 = h_c9f6d074b6;
         let k_ffec0c4d51 = h_880cb924a9;
         let k_fff8abd0d0 = h_0fb52f0d8e;
         Prepared {
@@ -10111,57 +7749,43 @@ impl<T: Real> Prepared<T> {
             h_ea1fb527ac,
             h_fa4f7316bd,
             k_0001217f95,
-            k_000a5770e8,
             k_0031340211,
             k_003afb2170,
             k_0079d09364,
-            k_008016d940,
-            k_00853a620f,
             k_0093e26183,
             k_009b0dbee7,
-            k_00a47f11bc,
             k_00b9e28b25,
             k_00c3eaa519,
-            k_00e02beb50,
-            k_0104190512,
             k_01124ebade,
-            k_011475adfa,
             k_0119d7fb5c,
             k_012399802a,
-            k_01369bc970,
             k_0138d88787,
             k_014158868d,
             k_014d36ef04,
             k_01526b1ea9,
             k_016798b22c,
-            k_016b9e5e65,
             k_018b48b5e4,
             k_018bb30058,
             k_019506f5f3,
-            k_01acc8185c,
             k_01bd64ede6,
             k_01befc25ab,
-            k_01c2dc4b0a,
             k_01ca2e3417,
+            k_01cf08d03e,
             k_01e2103f75,
             k_01e7e7a357,
             k_01efdf48fc,
-            k_0213a8f729,
-            k_0229b2c1a2,
+            k_020bc06f15,
             k_0246c8bfdc,
-            k_024a62f927,
             k_0281b4ae22,
             k_02b06be52a,
             k_02b5e04943,
             k_02f76daf28,
-            k_02fca53eb5,
             k_02fcdb0a6c,
             k_02fd1b0bcf,
-            k_0304e91af3,
             k_031e110afe,
             k_032574d636,
+            k_0328a0496b,
             k_0332652db6,
-            k_034577ff4f,
             k_036e94b562,
             k_03766e14fa,
             k_03cd25e58a,
@@ -10171,74 +7795,50 @@ impl<T: Real> Prepared<T> {
             k_04207aee37,
             k_042201fd17,
             k_042396a99b,
-            k_0427d6e8b9,
             k_042b3e0f96,
             k_042d401527,
-            k_0453150195,
             k_0469eaef1a,
-            k_0499af0c30,
-            k_04abeb9806,
+            k_04a2085ec1,
+            k_04b1b68eb6,
             k_04b95e139c,
             k_04c9dbc4f8,
             k_04cd4ee2ca,
-            k_04df84dcae,
-            k_04e6fb2102,
             k_0515e97079,
-            k_055198433f,
             k_055b52157c,
             k_05913856b7,
             k_05cadcdb26,
             k_05cd42325d,
-            k_05e662f2a0,
-            k_05f8574967,
             k_060fb1472e,
             k_0619431fe2,
-            k_062493b65e,
             k_064177cf7f,
             k_0643875ce0,
             k_0671962fb1,
-            k_067725b201,
             k_067814e86b,
-            k_068060828e,
-            k_06b75c8d51,
-            k_06bd50fe1a,
+            k_0690840660,
             k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
-            k_070a1b4249,
-            k_072a9bca83,
             k_072d47b885,
             k_073c9940a3,
-            k_074edd8426,
             k_0758dd5511,
             k_075def7bf7,
             k_077ba1169b,
             k_07820b1610,
-            k_078b5aebb8,
             k_07ac312844,
+            k_07b1b77198,
             k_07b579da4d,
+            k_07d11a4d0a,
             k_07d174c5fe,
-            k_0837cb1ab5,
-            k_0837cd1ab5,
             k_083ea53694,
-            k_08480f9827,
             k_086a69a91d,
             k_08874c6792,
-            k_0897ce687e,
             k_089ae762f3,
             k_08a740f0d2,
-            k_08ac4d694b,
-            k_08aff70f53,
-            k_08b4efcd32,
             k_08e8e62bed,
             k_08fe0f2c25,
-            k_090e33feaa,
             k_09152d7937,
             k_094431a28d,
-            k_097ef2c603,
-            k_09a1d26f07,
             k_09a3036fa0,
-            k_09ad63ce96,
             k_09be0c5172,
             k_09cd028d50,
             k_09e476b937,
@@ -10249,10 +7849,7 @@ impl<T: Real> Prepared<T> {
             k_0a13948200,
             k_0a578ba9a2,
             k_0a60529c08,
-            k_0a6cdece52,
-            k_0a806ad2cb,
-            k_0a8aafd59f,
-            k_0a99b9477f,
+            k_0a7de0b539,
             k_0aaae8fcf8,
             k_0aad575bed,
             k_0abc80bc1d,
@@ -10260,161 +7857,102 @@ impl<T: Real> Prepared<T> {
             k_0acbbc2bc8,
             k_0acd647afd,
             k_0ad4003a49,
-            k_0aebaf86b2,
             k_0af23a9044,
             k_0afdbed7c1,
-            k_0b0030fd16,
-            k_0b1130a750,
             k_0b43dfc9e8,
             k_0b4c5c472d,
+            k_0b60c32fd7,
             k_0b66761de4,
-            k_0b7cffb3cb,
             k_0b91a0351c,
             k_0b96b1707c,
-            k_0b9b4aca84,
             k_0ba478af22,
             k_0ba47c53e9,
-            k_0ba996493b,
-            k_0bad9ad503,
             k_0bb59720dd,
-            k_0bc377f994,
             k_0bc4d798ae,
-            k_0bd9ed8ac1,
             k_0be1c24820,
-            k_0c04be8406,
-            k_0c0cd1c566,
             k_0c1768a99f,
-            k_0c285652fa,
-            k_0c2bb981cf,
-            k_0c2e878624,
-            k_0c31340da3,
             k_0c588a483b,
             k_0c5a68c1ec,
             k_0c7d1c9df8,
             k_0c8f3d63a9,
             k_0cb0694f98,
-            k_0cb5237f93,
             k_0cbb1bbd23,
             k_0cca98a90d,
-            k_0ce4a43c23,
-            k_0cebcf674b,
             k_0d23013a7f,
             k_0d2941f3f3,
             k_0d5232f899,
-            k_0d5ab09993,
-            k_0d65228b8e,
-            k_0d6dc8f5af,
+            k_0d55b42b85,
             k_0d729a3932,
+            k_0d82ec0a77,
             k_0dae345f8a,
             k_0dae662e63,
-            k_0db11dacda,
             k_0dc4d5805f,
-            k_0dc96bacc0,
+            k_0e04c9d9a1,
             k_0e078d1b65,
-            k_0e078ff66c,
             k_0e0ce38c53,
-            k_0e176262c6,
-            k_0e1bcd7465,
             k_0e1d288d80,
             k_0e31f57948,
-            k_0e487a01de,
             k_0e4a5112f9,
             k_0e5bcb7d24,
-            k_0e68600524,
             k_0e6ee49384,
             k_0e7f318b94,
             k_0ea873ecdf,
             k_0eb6799831,
             k_0ed1232b40,
-            k_0eea52c54d,
             k_0eeeb0fa0e,
             k_0ef7244edf,
             k_0f088dee7d,
-            k_0f0adcae1b,
             k_0f41d60f53,
             k_0f5915228a,
             k_0f59167791,
             k_0f72141cd7,
             k_0f850ae6c5,
             k_0f8ce04dc8,
-            k_0fb8afac65,
-            k_0ff60e4db5,
+            k_0fb8bae9a7,
+            k_0fbdd476aa,
             k_101ad36c40,
             k_1034c58dd5,
             k_104447439d,
             k_1044d9d6de,
             k_106507cafd,
+            k_1073056260,
+            k_1073086260,
             k_108dc20fb9,
-            k_10924048f1,
             k_10abb81cc3,
             k_10abb91cc3,
-            k_10ac52637d,
             k_10b735d7b7,
-            k_10ed8d9ee5,
-            k_10ee706711,
+            k_10b8d7bf5b,
             k_10f622b5f7,
-            k_10f8a975bc,
-            k_110486b518,
             k_1123be06d2,
             k_11321f0c29,
-            k_1135816c5d,
-            k_115606cb78,
             k_115e62c7a4,
-            k_11c8185bea,
+            k_11a86bcf0f,
             k_11c8dfe53e,
-            k_11d88e0130,
-            k_11ef4f0fcd,
-            k_121f33a54c,
             k_1228aa2da2,
             k_123602a0cb,
-            k_123e81a9ca,
-            k_1251aedaa7,
-            k_127bdd714b,
-            k_127d1ee37d,
             k_128da0abbd,
-            k_12b8f2d8e1,
-            k_12c28288d1,
             k_12c61624c1,
             k_130e38aac8,
             k_1314cc3a49,
-            k_1328c3a28a,
-            k_135714255f,
-            k_135cd0a268,
-            k_1366e54344,
-            k_136f1aab99,
             k_1395f7c711,
             k_13a96022d8,
             k_13f86b6dd1,
             k_1401bf0fbd,
             k_141ad2e22c,
-            k_1421b599f7,
             k_1452830216,
-            k_1473e93476,
-            k_1473ea3476,
-            k_147db3958d,
-            k_149611478b,
-            k_14a36c2cf8,
-            k_14c9d67dea,
-            k_14d2a4d73c,
+            k_147b6fced2,
             k_14dfa484ea,
             k_14e54a2841,
             k_14fb8a7be3,
             k_152656c4a9,
             k_1534a57df9,
             k_1547eaab93,
-            k_155ad59adb,
-            k_15686d1c40,
             k_156de98df0,
             k_156f7f1d15,
             k_15877f2bcf,
-            k_159f9888bd,
             k_15b2e23b90,
-            k_15d128e63f,
             k_15fcaa0c13,
-            k_160da1c568,
             k_1618df8721,
-            k_16331241a3,
-            k_163a93cae2,
             k_16469fcddc,
             k_1647d56a60,
             k_1647fe64c5,
@@ -10422,15 +7960,11 @@ impl<T: Real> Prepared<T> {
             k_1683fd634f,
             k_168f9c996f,
             k_16dd6a2b44,
-            k_16f2446e36,
             k_16fc0ceeba,
-            k_1705d71d94,
             k_170b6638e8,
-            k_1712cfb11c,
-            k_1736e53fa6,
             k_1740882b8d,
             k_17498738e3,
-            k_174c6d5966,
+            k_175fc371df,
             k_176487c677,
             k_176f65469b,
             k_177a401326,
@@ -10438,16 +7972,12 @@ impl<T: Real> Prepared<T> {
             k_179c2cffa7,
             k_17a53aa18d,
             k_17bb40cdd6,
-            k_17ca8caaed,
             k_17dd4c9e7a,
-            k_17de880ebf,
             k_17fd5639f6,
             k_1848e5990d,
             k_1854b066f7,
             k_187a573050,
-            k_1885a5dc6b,
             k_189d5ee541,
-            k_18b4bf26e9,
             k_18c9141f96,
             k_18d5e870bb,
             k_18f17f6caf,
@@ -10455,121 +7985,84 @@ impl<T: Real> Prepared<T> {
             k_191d0de7be,
             k_191d2c4f8f,
             k_192be39d80,
-            k_193c6c0aae,
             k_197ad12e94,
             k_197ad42e94,
             k_197ad52e94,
-            k_1982239f1b,
+            k_198087e81e,
             k_198266bbb6,
-            k_19943fc9a4,
-            k_19a485a980,
-            k_19c6a83237,
-            k_19e32eecff,
             k_19ec1b4775,
             k_1a11c58872,
             k_1a25b0dca8,
             k_1a46b5fa44,
-            k_1a73bfd9b5,
             k_1a760c6ac0,
             k_1a798b7c2f,
             k_1a7b0a5e47,
-            k_1a7fd207e3,
             k_1a9545cd71,
-            k_1abe1d42f9,
-            k_1ac5648f81,
-            k_1ace37baf9,
-            k_1ad55b3cc0,
+            k_1aeddc9509,
             k_1b04955661,
-            k_1b072af1c6,
             k_1b1b33d1fe,
             k_1b2045e2b4,
             k_1b208e1cf5,
             k_1b43fda181,
-            k_1b44adee88,
             k_1b513734f7,
             k_1b55cfdf50,
             k_1b63c97897,
             k_1b663adec7,
             k_1b7ba37eac,
             k_1b871d7cb2,
-            k_1bca617737,
             k_1bf6c900c3,
-            k_1c00f147e6,
-            k_1c016f6712,
             k_1c079e408f,
-            k_1c0987dfe1,
-            k_1c12009700,
             k_1c2b357206,
-            k_1c472fd7ee,
             k_1c4c250961,
-            k_1c576a5c15,
             k_1c65d41bb8,
-            k_1c774e8017,
+            k_1c7f589b8a,
             k_1c8302661b,
-            k_1c94812cae,
             k_1cc592ad53,
             k_1cd16dd442,
             k_1ceed36935,
+            k_1cf388bb76,
             k_1cfee43f5a,
+            k_1d31ec224a,
             k_1d37050fe9,
             k_1d45203cc9,
-            k_1d4a5960d5,
             k_1d61822fd5,
             k_1d668f8049,
             k_1d7b20fc4e,
             k_1d8a065dbb,
-            k_1d92f98eee,
             k_1da995942e,
-            k_1db96005c5,
             k_1dbd8f9866,
             k_1dccbf0a7c,
-            k_1de1d22419,
-            k_1de5bd8b0b,
-            k_1df281e642,
+            k_1ddfd4018b,
+            k_1ddfd9018b,
             k_1e1cc2b370,
             k_1e1fb840c6,
             k_1e5ac3ff51,
-            k_1e6ebef44b,
-            k_1e73e25408,
+            k_1ea935f60a,
             k_1eac6c5ffb,
-            k_1eb1e6876d,
             k_1ec225fe89,
-            k_1ec7c403ab,
             k_1ecd31284d,
             k_1eec231cb0,
-            k_1f1fd02fb2,
             k_1f3613593a,
             k_1f84a8bcf8,
             k_1f9557582e,
             k_1f9963daba,
             k_1fa5943a59,
-            k_1fea70c549,
-            k_1ff04cdaaf,
             k_1ff6e7271d,
-            k_1ff87a3f33,
             k_20067d51a3,
-            k_200d39ae8e,
             k_20166b1629,
-            k_201e8cd89e,
             k_2034ff8ef5,
             k_2039b2e936,
             k_203dca3f36,
-            k_204d5db8af,
             k_205c3c0dd9,
             k_2071da28dd,
             k_208e968e1c,
-            k_20a269fa01,
             k_20a85fadc1,
-            k_20bfc7f04d,
-            k_20c1fa9d16,
             k_20c403b3b2,
             k_20c87dc7b0,
             k_20cbca2856,
+            k_20d8836c24,
             k_20e0fc7ec2,
             k_20e9d253e4,
-            k_20f0b6f274,
-            k_20f6ba19a7,
-            k_212345a6a1,
             k_2127b9493d,
             k_212810d38c,
             k_21285a9306,
@@ -10577,39 +8070,28 @@ impl<T: Real> Prepared<T> {
             k_21855c11cf,
             k_21b0873a93,
             k_21d705a9de,
-            k_21dc304b53,
             k_221dce3f17,
             k_2228341f83,
             k_2257cc4200,
-            k_226417518d,
-            k_226efd1311,
             k_22817822aa,
-            k_2298ff7f80,
+            k_229a3c6f9c,
             k_22ae6e592c,
             k_22c2274076,
-            k_22e9afdf08,
+            k_22cefb49c7,
             k_230c0dedfb,
-            k_232451083e,
-            k_232eda08fc,
-            k_2344222a64,
             k_234b6bd582,
             k_236196e27b,
-            k_236b746289,
             k_2378abda8e,
-            k_237daefb90,
             k_2386d55861,
-            k_23fd8092f3,
+            k_23ba2cdee5,
             k_2400e3688c,
-            k_24028ba952,
             k_2405b708b6,
             k_242ec39273,
-            k_24313a45e1,
             k_24403416af,
             k_24471643fa,
             k_244e63b195,
             k_24533faa16,
             k_245cae540a,
-            k_245d21e11c,
             k_246a4ca02a,
             k_247f5a0d3c,
             k_248de62259,
@@ -10620,29 +8102,22 @@ impl<T: Real> Prepared<T> {
             k_24cd2f8863,
             k_24cf7db373,
             k_24d97125f0,
-            k_251b290039,
             k_252de7c9ec,
-            k_2532af80ff,
             k_253b819e62,
             k_25467f6d1a,
             k_25657544c6,
-            k_2571253cf7,
             k_25730ace03,
             k_257b2b676a,
             k_258b8cbd8e,
             k_258e676cc0,
-            k_2590d1619a,
             k_25a1170065,
             k_25aeb18550,
             k_25aeb28550,
-            k_25b61c9919,
             k_25bf8f66c3,
             k_25d60b5114,
-            k_25e37716e1,
             k_25fe795489,
             k_2601cf9c47,
             k_2615facf4c,
-            k_2617001176,
             k_2636980f5b,
             k_2648becfe8,
             k_266c69c55f,
@@ -10651,69 +8126,49 @@ impl<T: Real> Prepared<T> {
             k_2681c25019,
             k_26d6b91604,
             k_26e6419615,
-            k_26ea3cbb0a,
             k_2706a5d9d5,
-            k_272d16b82d,
-            k_273a793fef,
             k_27543dbab2,
             k_2762188b96,
             k_276b734b08,
             k_2770fdd59a,
             k_2782e972b6,
+            k_27a2a9953b,
             k_27de0d1d94,
-            k_280e72ed4a,
-            k_281b674a31,
             k_281e8c92b0,
             k_2827366d03,
             k_282e0b39c0,
-            k_282fbe0134,
             k_284b2c91b3,
             k_284c7bd1c7,
-            k_285b354373,
             k_287921ce6b,
             k_288221718e,
-            k_2886ff3e39,
-            k_28bd749b92,
             k_28c1ee58e8,
             k_28c64104d7,
-            k_28d1c9c1e5,
             k_28e4510dcc,
             k_28e4515da7,
             k_28ecc33d88,
-            k_2909121e50,
-            k_291bff0f33,
             k_291f46c3db,
-            k_2922d92990,
-            k_292ab858a9,
-            k_29424e5416,
             k_295259f580,
             k_2979127907,
             k_297f8f7b77,
-            k_2980211d2b,
             k_29a7cba1de,
             k_29ac9477e3,
             k_29ce2a2c19,
             k_29f489a25a,
-            k_29f5fb96e0,
             k_2a067f4584,
-            k_2a0a44eca5,
             k_2a15798637,
             k_2a29bdff00,
             k_2a35382565,
-            k_2a5ea8ac43,
-            k_2a6b32409e,
-            k_2a9289dd19,
             k_2a98b1d902,
             k_2aa146c7ab,
-            k_2abfe975a4,
             k_2ad718bc98,
             k_2af5b3cb72,
             k_2b0a19427e,
+            k_2b35814576,
             k_2b49cc5126,
             k_2b522624ea,
-            k_2b8d2b1ff1,
             k_2b99792f0c,
-            k_2c04eeaa0e,
+            k_2b9a4768b8,
+            k_2b9a4868b8,
             k_2c21800824,
             k_2c2fa20046,
             k_2c2fd5d7f6,
@@ -10721,14 +8176,12 @@ impl<T: Real> Prepared<T> {
             k_2c348dc2f5,
             k_2c8bbb9709,
             k_2c9c3c1f07,
+            k_2cab36dc72,
             k_2cd6034175,
-            k_2cd6cded43,
             k_2ce8f80da2,
             k_2d047bd1ab,
             k_2d100ab948,
             k_2d145b743e,
-            k_2d28a71e8f,
-            k_2d48ae1581,
             k_2d697dbcdb,
             k_2d6f60a655,
             k_2d8ae8e358,
@@ -10740,23 +8193,12 @@ impl<T: Real> Prepared<T> {
             k_2de57b5886,
             k_2de73cb8f7,
             k_2dea56de44,
-            k_2deab68b07,
-            k_2deab78b07,
-            k_2df6d97f54,
             k_2dfca4762c,
-            k_2e00777f41,
-            k_2e16a1c829,
-            k_2e48655646,
             k_2e5565ca02,
-            k_2e5acec263,
             k_2e5d269a94,
             k_2e6800a4e9,
-            k_2e6f224370,
-            k_2ea3c54029,
             k_2eab25b781,
-            k_2ecbd302b3,
             k_2ed91a8c2e,
-            k_2ee9182192,
             k_2ef96e753b,
             k_2f07675822,
             k_2f0e8c2593,
@@ -10764,331 +8206,224 @@ impl<T: Real> Prepared<T> {
             k_2f4baf2fbc,
             k_2f6719d591,
             k_2f93934ed3,
-            k_2fa94c8866,
             k_2fb5d2e862,
-            k_2fc1ade55b,
             k_2fd1175abc,
-            k_2fd18a8480,
             k_2fdaeb27f6,
             k_2fe2f26f18,
             k_2fe7452e23,
-            k_2ff4ecafa9,
             k_2ff61c6851,
             k_2ffb488680,
+            k_2ffeb32691,
             k_300b00f178,
             k_3011355546,
             k_301b983adb,
-            k_30342c9e33,
             k_303485b7c6,
-            k_304936735d,
             k_3065f10fc2,
             k_3072e0bdc7,
-            k_307a6171df,
             k_3086925491,
-            k_30ae664927,
             k_30c9774ace,
             k_30f43e4ff7,
             k_3104709fac,
             k_3108746d6f,
             k_3109c12297,
             k_310aea81bf,
-            k_311030cf4a,
             k_311df48e92,
             k_311ec84ebd,
             k_31310cd56c,
-            k_313228143f,
             k_3156deef06,
             k_3168c60e00,
             k_3179eb1cde,
             k_317f8167f8,
-            k_31820a39bc,
-            k_31a0cf241c,
+            k_3182f148ab,
             k_31cf2a0bf7,
             k_31d14b70d5,
             k_31d1fab143,
             k_32096d6830,
+            k_3210f9a07c,
             k_321791e959,
-            k_3228d4fa80,
             k_325b51a716,
-            k_3283cd9517,
             k_328873d9ea,
             k_3295345f6f,
-            k_32b0d959d2,
-            k_32c43d4b7b,
-            k_32dce3d406,
             k_32ef082101,
             k_32ffd1e760,
             k_3301932aee,
             k_33170b31b4,
             k_333bfd77eb,
             k_335092d937,
+            k_3369e10dc4,
             k_338363a0e4,
             k_33935512b5,
             k_33c535b19d,
             k_33d4085413,
             k_33e418de3d,
             k_33e586c05d,
-            k_33ea046ccc,
-            k_340227ea60,
-            k_341800e92b,
-            k_3418beaee7,
             k_342851c3e5,
-            k_3442d82aa0,
             k_345293bd40,
-            k_346b269aec,
+            k_34bd3299a1,
             k_34cfd84b41,
             k_34cfeafecf,
             k_34e88c375e,
-            k_3513a42bec,
             k_352556f231,
-            k_35350742e5,
             k_353ee226e2,
             k_354ce13413,
             k_3567d2770d,
             k_357bf7e19d,
             k_35858f09f0,
             k_35cc8efed2,
-            k_35d40b09e1,
-            k_35e69d8045,
             k_35fcd6de62,
-            k_36095349be,
-            k_363ad7b98f,
-            k_36483f3020,
             k_36513f6dae,
-            k_365645b525,
-            k_365c29dd0e,
             k_367142f861,
             k_367a7f95d1,
-            k_367d4c323f,
-            k_36acbaa938,
             k_36ae57ddd6,
             k_36e12b62c3,
             k_3721f63818,
             k_373b11c34f,
             k_373bf017e7,
-            k_3757f3d1df,
             k_37615aa7e9,
             k_376d9bdc5d,
             k_377f32ee22,
             k_37b604a05a,
             k_37c3644146,
             k_37cea5a44c,
-            k_37eeb0ccc7,
             k_37f22363c6,
             k_3800c8334c,
             k_381d99ec97,
-            k_38274d5834,
             k_3827bae6a6,
             k_38393ce6e4,
             k_3847a33c15,
             k_384afccdcc,
             k_3854d33ced,
-            k_3871e4b7cc,
-            k_38884c6006,
-            k_38a1af1e2d,
-            k_38b298ef02,
-            k_38b7c55cf9,
+            k_38b70dd7b3,
             k_38c30b8667,
             k_38cafe6c1b,
             k_38cffcbbe8,
-            k_38d7955e3e,
             k_38e1b5868d,
+            k_38e91fbea6,
             k_39062fb8d2,
-            k_39098f191b,
-            k_39128bb670,
             k_393a274d10,
             k_394dd85d3d,
             k_394fd776df,
-            k_3964f1f895,
-            k_397ab21225,
             k_397eed9007,
             k_39a7d1077a,
-            k_39aa5af02e,
-            k_39ad670d6d,
             k_39bcd1256d,
             k_39d651c15d,
             k_39d71e8fdd,
-            k_39db567cda,
             k_3a07788130,
-            k_3a0809f59d,
-            k_3a085bc4f5,
             k_3a3e4b67f7,
-            k_3a5af673dd,
-            k_3a7ed6abf7,
             k_3aa7c2dcf5,
             k_3ac7595aa8,
             k_3b05ef3d45,
             k_3b2062efb5,
             k_3b216fd5a7,
-            k_3b2cbbe688,
-            k_3b2cbce688,
             k_3b4381714b,
             k_3b4524fd8c,
-            k_3b68c77099,
-            k_3b7728aa1d,
             k_3b80e6b52a,
             k_3b85f77184,
-            k_3b9f311e38,
-            k_3bb0b188c1,
-            k_3bb7aba5a9,
-            k_3bdd5e7c40,
-            k_3c0c70294c,
             k_3c13ea5d87,
             k_3c1ed722b8,
             k_3c2e64d13d,
+            k_3c3f26ea1a,
             k_3c569b00f5,
             k_3c64a2daac,
-            k_3c667d3422,
-            k_3c6ce8acd5,
-            k_3c87be4a47,
             k_3c9b07b279,
             k_3ca3d7ece4,
             k_3cb22d7420,
             k_3cf31f385f,
             k_3cf658c5b4,
-            k_3d0e57c09d,
-            k_3d34bc4c65,
+            k_3d3a0a3819,
             k_3d4957bba7,
-            k_3d525ba3b1,
             k_3d54088810,
             k_3d67095624,
-            k_3d67d6f0ed,
-            k_3d69fe317a,
-            k_3d8d04f017,
-            k_3d8e1ab230,
             k_3da9a49b3f,
             k_3dbad55486,
+            k_3e0144ca42,
             k_3e40e83c3c,
-            k_3e4776b8df,
             k_3e6b35f9b9,
             k_3e6f47530f,
-            k_3e8ca8aa81,
             k_3eb3f5db47,
-            k_3eb467cf7f,
             k_3ec62c74af,
-            k_3ee47c21f1,
             k_3ee77940b8,
+            k_3efd605296,
             k_3efe9684c4,
             k_3f26894f9b,
-            k_3f2c7045f6,
             k_3f4871eeb5,
             k_3f4a545736,
             k_3f5110bcc7,
             k_3f61178f32,
             k_3f69ef6251,
-            k_3f779c0954,
-            k_3f77b349c3,
             k_3f80f3bf70,
-            k_3f8e5dbec2,
             k_3f94159962,
             k_3f965c7e67,
             k_3f98526d0f,
+            k_3fa4fff5c7,
             k_3fa550258a,
             k_3fad17c8e0,
             k_3fc68cda2c,
             k_3fcde9c601,
-            k_3fe8367757,
-            k_3ffb1b67c3,
-            k_3ffb1c67c3,
-            k_3ffb2067c3,
             k_3ffcc0a028,
             k_4033756c56,
             k_40345842d4,
             k_4039faa73c,
             k_4045dc3152,
             k_407f7cccd1,
-            k_4084e373c0,
             k_409fc86ab3,
             k_40a02344ba,
             k_40b07b3341,
             k_40b188a14e,
             k_40b62a10f5,
-            k_40d433088c,
             k_40f57732a7,
             k_40f7abc80a,
             k_411ca0e708,
             k_414347c74c,
             k_41a4102f7c,
-            k_41a5188a2b,
             k_41c130b499,
             k_41c52847ce,
             k_41e03415c2,
             k_41e7511bc3,
             k_4207acf4a1,
+            k_42370a11ea,
             k_424629a60d,
             k_424b439936,
             k_427f3eb95d,
             k_4283d603a8,
-            k_42843eac0c,
             k_4292b6df1d,
-            k_4294197ef3,
-            k_429717eb86,
             k_429cd43963,
-            k_42a4e0eb49,
             k_42bfc7392a,
             k_42e18926ea,
-            k_42f5504b8e,
+            k_42e7f4134a,
             k_42fc97457d,
-            k_42ffb0e7e2,
-            k_432346373a,
-            k_4327f78db0,
             k_43321fccde,
             k_433a65891b,
-            k_433b81ae1c,
             k_434a523a53,
-            k_4356be0b8c,
             k_435e161d47,
             k_435fa33984,
             k_439d748e3f,
             k_43e70b22a2,
-            k_43fb61e0d5,
-            k_44050fa9c4,
             k_44260c6f0f,
-            k_4426aff7cc,
             k_443d86aa43,
             k_4454397892,
-            k_445c1aa08e,
-            k_4479da571f,
-            k_4486afbd9f,
             k_4492485cb5,
             k_44c2695c5e,
-            k_44c347a271,
             k_44c9d9c207,
             k_44d5e8485d,
             k_44e70c5f1e,
             k_44eae0ced0,
-            k_44f5669dac,
-            k_44f5679dac,
             k_4515da23f9,
             k_4523ec5c57,
-            k_453904fbaa,
-            k_45417d2cdb,
             k_45727d0b56,
-            k_45881d7f0c,
             k_458a9c91cf,
             k_45bd812ce8,
-            k_45c3cc53d2,
             k_45f959c8e4,
-            k_45f95f22ed,
-            k_460472366a,
             k_460ae064cb,
             k_46184237b4,
-            k_4619ba1fe5,
-            k_461f886300,
-            k_46375b721a,
             k_464579eff9,
-            k_46462928eb,
-            k_464cea289b,
             k_4656094809,
             k_46563d45d2,
             k_465d66f506,
             k_4668b5b006,
             k_466c647793,
             k_467feecfd8,
-            k_4699c67bf7,
-            k_469b233152,
             k_46b73df583,
-            k_46c2e47bdd,
             k_47123b2c6b,
             k_471b4c51b1,
             k_473e11b980,
@@ -11097,222 +8432,150 @@ impl<T: Real> Prepared<T> {
             k_4762ea9c10,
             k_477ec8959b,
             k_478246c198,
+            k_4782ab45f3,
+            k_478de96f10,
+            k_478ded6f10,
             k_478e98c1f5,
+            k_47a4f5df12,
             k_47af86b280,
             k_47b2fc0fdc,
             k_47b4ad61c9,
             k_47c0e59a03,
-            k_47d350b966,
-            k_47d353b966,
-            k_47f95db746,
-            k_4802f55bb1,
-            k_480404fe93,
+            k_47d82a021b,
             k_48100f229b,
-            k_483f0e54cd,
+            k_48196fe72d,
             k_486d495496,
-            k_48788bf282,
-            k_489a21c0c9,
+            k_48af9e3c1a,
+            k_48ba2ac238,
             k_48cb0f1520,
             k_48d00ece21,
             k_48d8c05fd4,
             k_48defa50f4,
-            k_49199d0a28,
-            k_49569f64b7,
-            k_49601205dd,
+            k_4976ddc058,
             k_497f65f443,
             k_49909a7cf3,
-            k_49bc21c02e,
             k_49c630c613,
             k_49c77dc17b,
             k_49d3ddb279,
             k_49de5d4f1d,
             k_49e3e37bbb,
             k_49eb898936,
-            k_49ff77441a,
             k_4a116597d2,
             k_4a1aa3e721,
-            k_4a3143922b,
-            k_4a34cf5222,
             k_4a3f791952,
-            k_4a5564e539,
-            k_4a64c0f742,
             k_4a8a767468,
             k_4a8fdabe75,
             k_4aaf1adb57,
-            k_4ab7750558,
             k_4acf128588,
+            k_4ad82cd7c1,
             k_4ae22b122e,
-            k_4aea3e4532,
             k_4af4e40c17,
             k_4b0299fdc8,
-            k_4b14f60cff,
             k_4b265cde88,
             k_4b3a833b7e,
-            k_4b46d0dd81,
-            k_4b5347e2d7,
-            k_4b5f7ded5e,
             k_4b64f82da2,
-            k_4b92ac957b,
-            k_4ba4253801,
             k_4ba71e826e,
-            k_4bc29dd165,
-            k_4bc9ff971a,
-            k_4bca00971a,
-            k_4bca01971a,
-            k_4bea3941ae,
             k_4bf58b11c6,
             k_4bf8d21d4b,
             k_4c054acfe5,
-            k_4c084c874b,
-            k_4c0ac8f23d,
-            k_4c1561abb6,
             k_4c1bc24387,
             k_4c28951c60,
-            k_4c44b5ba1b,
-            k_4c6631c1e6,
             k_4c9694a5ad,
             k_4c97d2c451,
             k_4cada032b2,
             k_4d1201abe5,
-            k_4d166e845d,
-            k_4d1f2cec1c,
             k_4d20e63b5e,
-            k_4d21358866,
             k_4d6f68c0ee,
             k_4d785ffa3d,
             k_4d820c1bc4,
-            k_4d954b96ae,
             k_4d9e2dafb2,
             k_4dbcea7815,
+            k_4dcb38ed42,
             k_4ddf1ae89f,
             k_4de291d698,
             k_4de8914623,
             k_4df8850817,
-            k_4e05ae890a,
-            k_4e1779ab5a,
-            k_4e177aab5a,
-            k_4e31438f53,
-            k_4e5707c7fc,
-            k_4e634a6198,
+            k_4e5135c362,
             k_4e640d2c65,
             k_4e65cb7754,
             k_4e68d024fa,
             k_4e6d411c5f,
             k_4e8f70650e,
-            k_4eafa9be28,
             k_4efab51984,
             k_4f0c28a342,
             k_4f0e56b11e,
-            k_4f1f100884,
-            k_4f252f3cfb,
             k_4f2987fdce,
             k_4f66cb3f0f,
-            k_4f8fcc6b6a,
             k_4f9105feed,
-            k_4facc9133b,
             k_4fd42237cd,
-            k_4fda0470d8,
+            k_4fd9b1d396,
             k_4fdfa63525,
             k_4fe16f2452,
             k_4fe807ef29,
             k_4ff50e546e,
-            k_5013be9e1d,
             k_5018c2b786,
-            k_50392fc5b9,
             k_503bededa0,
             k_50438f6b93,
             k_505158e3a5,
             k_506dff9f0b,
             k_507b55e425,
-            k_5087d8fe15,
             k_5087d99304,
             k_509d12b5ad,
             k_509fe43b4c,
-            k_50a5ad844c,
             k_50ba26d042,
             k_50ba404e47,
             k_50da15e03f,
             k_50e14abf2c,
-            k_50f219b4d2,
             k_50fb7fecbe,
-            k_512519e65d,
-            k_516252395d,
+            k_511baf5d4e,
             k_5165a340c0,
-            k_516c327e3b,
             k_516e7219e6,
-            k_5170911b41,
             k_5183c758dd,
             k_5183c858dd,
             k_519085ed2d,
             k_5195d895df,
             k_5196e438d5,
-            k_519c7ee26d,
             k_51c4b67871,
             k_51dbe084cf,
-            k_51f9d5c017,
-            k_52011e3a56,
             k_523f28b386,
             k_524c80b062,
             k_525d7b9193,
             k_526b00e74d,
             k_526d323c86,
             k_5284521792,
+            k_528aa495ed,
             k_52a0a1a327,
             k_52a28a38e7,
-            k_52ae7e18e0,
-            k_52b0e4e5ba,
             k_52e6088eb6,
-            k_52fb520f41,
             k_52fb929007,
-            k_52ffb2f79a,
             k_531c9a25e2,
             k_5335fbcc55,
-            k_533afaf83e,
-            k_535c014628,
             k_5360079a0f,
             k_536f8f57fd,
-            k_539cdcd9d4,
-            k_53c745c02e,
             k_53cfebd969,
             k_53f641a872,
             k_540f4e2316,
             k_541e2f3db7,
-            k_543a73ca83,
-            k_543c506ac2,
-            k_5445f546b7,
             k_5465925c34,
-            k_54792ba3ff,
             k_54a1c2c183,
-            k_54acbda35c,
-            k_54c416a514,
             k_54cb78da2b,
-            k_54d2eedc2e,
             k_54f4ec55b5,
             k_54f4f27ad9,
             k_54fc88e9c2,
             k_55072f0f1f,
-            k_55388bf810,
             k_553b000085,
             k_5541a13a35,
-            k_5575149348,
-            k_557ac25e38,
             k_559d4b64ec,
             k_55a07c7d22,
             k_55b5e37f46,
             k_55e28d6469,
-            k_55e2c4a321,
             k_55e49cc4f5,
-            k_55fac160f3,
             k_5609761ecf,
             k_560fb8edd5,
             k_5610ca20cf,
-            k_561c3c3808,
-            k_561c9781a5,
             k_5621d401c8,
             k_56377a5756,
-            k_5657e1a1f7,
             k_568521cb03,
-            k_568e6f2efa,
             k_56a073b45b,
             k_56a8e4d753,
             k_56a912592a,
@@ -11326,52 +8589,30 @@ impl<T: Real> Prepared<T> {
             k_573ae89c37,
             k_573c17eaa5,
             k_5749571012,
-            k_576426ec6a,
+            k_578881f8ef,
             k_5789dad491,
             k_578a167788,
             k_57a846d61c,
-            k_57abce358a,
-            k_57b7d094c0,
             k_57b98c47b4,
             k_57bc31943a,
-            k_57bea0ee12,
-            k_57d0cc461c,
-            k_57df4af871,
             k_57ee5b4902,
-            k_57f8bcc7fc,
-            k_57fcdd75ed,
             k_580b664eb2,
             k_581bc6dd7c,
-            k_582d5ee167,
-            k_58408650f9,
-            k_58408950f9,
             k_586c595677,
             k_5871a61b0a,
-            k_58b23dbfba,
             k_58bf854d3f,
             k_58e57952b9,
             k_58f6cd983d,
-            k_58f8ed3981,
-            k_590d8eba6d,
             k_593f8bd7a0,
             k_5944f62e9a,
             k_5947e29709,
-            k_5959e492e8,
-            k_595bd93330,
-            k_596b69268b,
-            k_597bee699d,
-            k_598210577d,
             k_5986c834a8,
             k_599eef1dfa,
             k_59a33a9ed5,
             k_59b0f874a2,
             k_59b71d5810,
-            k_59c35241e3,
-            k_59c55e3cef,
-            k_59d891f358,
             k_59db99eb12,
             k_59de097297,
-            k_59e745fcab,
             k_5a02e1aeb9,
             k_5a449d7d1f,
             k_5a4caae0f8,
@@ -11381,8 +8622,8 @@ impl<T: Real> Prepared<T> {
             k_5a9f22e889,
             k_5aa3b66193,
             k_5aaa235a6a,
-            k_5aad9770c0,
             k_5abedf8bb5,
+            k_5ac3478d21,
             k_5aced63166,
             k_5ad0851f36,
             k_5ad4f4f828,
@@ -11391,44 +8632,33 @@ impl<T: Real> Prepared<T> {
             k_5b05b96a2c,
             k_5b05ba6a2c,
             k_5b2b4a2459,
-            k_5b40fef686,
             k_5b7033e9c1,
             k_5b7514138e,
             k_5ba5f85d62,
             k_5bb900b8e7,
-            k_5bc31d5f38,
-            k_5bdb77614b,
             k_5bf4a93164,
-            k_5bf7cc472f,
             k_5c1d049a08,
             k_5c1fe9d7b9,
             k_5c2ef72356,
             k_5c6da56916,
             k_5c6e908e46,
             k_5c70fb9e19,
-            k_5c722cf2f0,
             k_5c94d53b5c,
             k_5c9587c8d5,
             k_5c99f8e99a,
-            k_5c9feb5103,
-            k_5ca88d380a,
-            k_5cd0b9f1d1,
-            k_5cd353d54a,
             k_5cd3f6998c,
             k_5ce2144050,
             k_5cfdf08b22,
             k_5d037d8a01,
+            k_5d15d35e5d,
             k_5d4218d49e,
-            k_5d563d6809,
-            k_5d69475000,
             k_5d88b2f4d1,
-            k_5d98fa8008,
+            k_5d8b440cb0,
             k_5dad2a38bd,
             k_5db01787ca,
+            k_5dbce7aabe,
             k_5dc47a1de8,
-            k_5deb33ad9f,
             k_5df8b39cd6,
-            k_5dfd85ef1f,
             k_5e0809310e,
             k_5e27398f0c,
             k_5e371d83cb,
@@ -11436,83 +8666,58 @@ impl<T: Real> Prepared<T> {
             k_5e3ed968c1,
             k_5e420da489,
             k_5e494278c4,
-            k_5e49f054e5,
             k_5e61424071,
+            k_5e6793c027,
             k_5e6c5f9969,
-            k_5e786ca279,
             k_5e839e3968,
             k_5ea6c6431f,
             k_5eb406f304,
             k_5ec62adab2,
-            k_5ed9e96c6a,
             k_5eda46bcc9,
+            k_5edb9919a3,
+            k_5edb9a19a3,
             k_5edc44c057,
             k_5ee903d891,
             k_5ef280ec5c,
             k_5f10983ba7,
             k_5f151f6df7,
             k_5f3f273923,
-            k_5f3fa83dc7,
             k_5f4aa876e5,
             k_5f4aad76e5,
             k_5f5a36e047,
             k_5f62dcb6f2,
-            k_5f918ce0d9,
             k_5face2a4f8,
-            k_5fadc1b64a,
-            k_5fb584d210,
             k_5fc9b2e5f8,
             k_5fe5a5d2c5,
             k_5fe8d57a5c,
-            k_5ff5010676,
             k_600e8066f2,
             k_6019f137b4,
-            k_601ebb3668,
-            k_6046079a70,
-            k_60579cdfc3,
             k_605a024b69,
-            k_605e734ceb,
-            k_606124cde2,
-            k_6062d66a3c,
             k_607aa382c6,
             k_607f0ed573,
-            k_609d520237,
-            k_60ca25c97b,
             k_60cc040079,
             k_60d88e9103,
             k_60e5ca7a14,
             k_6102722d1e,
-            k_6111e3ffb7,
             k_6125eb7acb,
             k_61577a5b32,
             k_615ea1d7b9,
             k_61767d7a8e,
             k_618d5f65de,
-            k_619e9e9a69,
-            k_61a3279899,
             k_61a493fb90,
             k_61b0b2bddb,
             k_61b9e20259,
             k_61bcde3ec9,
-            k_61d4508cb6,
             k_61d9236e33,
             k_61fd5f992a,
-            k_620bc77618,
             k_6222e556cd,
-            k_6229212235,
             k_6236d7cd82,
-            k_624e0528e4,
-            k_626f37e3f1,
             k_627118de26,
             k_62b0f44542,
-            k_62b6f62cb7,
             k_62b810df3b,
-            k_62bcd8526d,
             k_630978c357,
-            k_631e5a0302,
             k_6332084d84,
             k_634f7bfe52,
-            k_63595f973e,
             k_6359b5e42d,
             k_6359dcd9f7,
             k_635fb564ea,
@@ -11525,22 +8730,18 @@ impl<T: Real> Prepared<T> {
             k_63e3b4a934,
             k_63fe9d5bd5,
             k_6408aab5d7,
+            k_640f000ed1,
             k_6410d6287c,
             k_642dfdb827,
             k_644eefd345,
-            k_6464b7ac62,
             k_647f48c981,
             k_6484d9da93,
-            k_6485390b32,
-            k_6487e25d7f,
-            k_64d66b9fc0,
             k_64ded50da2,
             k_64df5e7750,
-            k_64e9a1a637,
+            k_64e9f81d02,
             k_64f241da3f,
             k_64f5620c71,
             k_6500d5fe31,
-            k_65121fd097,
             k_6538240756,
             k_653b67872b,
             k_6561b33afe,
@@ -11551,10 +8752,8 @@ impl<T: Real> Prepared<T> {
             k_65c4f6d41c,
             k_65ded5c295,
             k_65e32286cb,
-            k_65e71a9c8a,
-            k_65e8a4fb00,
             k_65ecd791a5,
-            k_662510e463,
+            k_65f081685d,
             k_667075d14a,
             k_667c14d4ed,
             k_6692305b71,
@@ -11569,261 +8768,179 @@ impl<T: Real> Prepared<T> {
             k_67e7aff4a3,
             k_67f33b0ee0,
             k_680a1d978c,
-            k_680f3bfda5,
-            k_6816bb7277,
-            k_68779f688d,
             k_687c0d5f28,
             k_68a920953f,
-            k_68d2d690b8,
             k_68d2e46c62,
             k_68d791505e,
             k_68d9781e25,
             k_68f37a5945,
-            k_6907544243,
-            k_6920e87eea,
-            k_6928cd78f8,
-            k_6928ce78f8,
-            k_6928cf78f8,
+            k_694a6cd3f2,
             k_69632379f0,
-            k_69802e6932,
             k_69a2528aa3,
-            k_69a9c91b79,
             k_69abbc3f59,
-            k_69b95be9ee,
-            k_69c7cca35b,
             k_69d5b6e24c,
-            k_6a0687523b,
             k_6a1c773ace,
             k_6a21807dae,
             k_6a3590282c,
-            k_6a47173099,
             k_6a4e85ca67,
-            k_6a57596339,
             k_6a643bfc9a,
             k_6a8018103f,
             k_6a83480a2c,
-            k_6a9ac1bd05,
             k_6aa2f0c7be,
+            k_6aaaf8ed65,
             k_6ab75638b6,
             k_6ac5a82667,
             k_6ad0795d57,
             k_6ad68f5eb8,
-            k_6ae2317386,
             k_6af43748ed,
             k_6b09323496,
             k_6b0ca11054,
             k_6b15247ccd,
-            k_6b2c699b36,
+            k_6b212021e9,
             k_6b2ee8166a,
-            k_6b3b72027e,
+            k_6b6a4ea9b8,
             k_6b7e7b0bb8,
             k_6b7f4d0cc4,
-            k_6b8e883be2,
             k_6ba7bc50c3,
             k_6bbc4e2abe,
             k_6bc254ab69,
-            k_6bcef97916,
             k_6be51060c5,
             k_6be7b2b83d,
             k_6c077b3966,
             k_6c2d8b1231,
-            k_6c572c9ee1,
-            k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
             k_6c9b764687,
             k_6ca2028287,
-            k_6cbe265d16,
+            k_6ca4fbd101,
             k_6ce153a1e9,
             k_6d0e4415d2,
-            k_6d26b78d5d,
             k_6d3923a2bf,
             k_6d4e7e9ac4,
-            k_6d70af6b53,
-            k_6daa50e79f,
-            k_6ddebf3cbb,
+            k_6dca21de07,
             k_6def568ae8,
             k_6e1e9dea01,
             k_6e20c9869a,
             k_6e225b4164,
-            k_6e3664d249,
             k_6e3fb7af77,
-            k_6e4fd6113a,
-            k_6e54a30748,
-            k_6e5fc4b3e6,
             k_6e6828019d,
             k_6e71031402,
-            k_6e841f44c3,
-            k_6e8f9d9778,
             k_6ebba0ac7b,
             k_6ec1c4f1cf,
-            k_6ecfcdda0b,
             k_6eddeeabea,
             k_6ee306d53b,
-            k_6ef59439ee,
-            k_6f53a62186,
-            k_6f5b9a7b19,
             k_6f7828f9dd,
             k_6f81081fee,
-            k_6f8754d93f,
             k_6f87592aa3,
             k_6f98aaf9d1,
-            k_6fa52f1382,
-            k_6faacbe846,
-            k_6fada60dcd,
             k_6fb2ec0688,
             k_6fd1506f38,
             k_6fe33664a1,
             k_70269c0525,
-            k_702d576713,
             k_7067fabc51,
-            k_707306f39b,
             k_7079c5ae71,
             k_709ff636ba,
             k_70ca689018,
             k_70e834d9f2,
-            k_710bf2bad9,
-            k_711295f7b2,
-            k_713283144b,
             k_714fb42166,
             k_7159bc1001,
             k_71938c5bac,
             k_7194c0e094,
             k_71958d34a5,
+            k_71be55d693,
             k_71d45ef691,
             k_71e3ebf4d0,
             k_71e4b9d7d1,
             k_71ff79909e,
-            k_7203111e60,
-            k_7216d05009,
             k_72187f35db,
             k_721bf864c8,
-            k_7227209183,
             k_72416760cf,
             k_72666b737e,
             k_7266749802,
             k_726768d36d,
             k_726ea85237,
-            k_7297c5502d,
             k_72b954ac0f,
             k_72dc2bc3d2,
             k_72ffd60707,
             k_731ba435d9,
             k_732b5cdb63,
             k_7331065556,
-            k_7351e95bc3,
+            k_733a98e6ed,
             k_7360160a0d,
-            k_7376af2e2f,
-            k_737cd481a3,
+            k_7391c5305d,
             k_73ac3a3f0d,
-            k_73b9f5f132,
-            k_73bd84d87f,
-            k_73bdac272c,
-            k_73d2298316,
             k_73ee1c6384,
-            k_73f2823405,
             k_73f35194a5,
-            k_73f8e51c83,
             k_7404a33aac,
-            k_742e5b409f,
             k_7449f1f90a,
             k_74534dbf53,
             k_745805888e,
             k_747b5c89d0,
             k_748434298a,
             k_7498149104,
-            k_749cc1a832,
-            k_74a049593e,
             k_74a7c8189b,
-            k_74b1228060,
             k_74c1c3d05e,
             k_74e3a13f33,
             k_74fcefdcaa,
             k_750b05e922,
             k_751566e7dc,
-            k_75284b4691,
-            k_7552e00316,
+            k_7521079241,
             k_759dba48a6,
-            k_759f971cd1,
-            k_75b76377d4,
-            k_75d8fb8144,
             k_75db391e0c,
-            k_7623f2db45,
-            k_762d69c6ff,
-            k_764194d5d9,
             k_764333ede3,
-            k_766145733a,
             k_767915b0ae,
-            k_76a9eb6cdc,
             k_76bf905dd9,
             k_76c11a6084,
-            k_76dafb8983,
-            k_76dda7862a,
-            k_770abda792,
             k_772d1b3505,
             k_772e8c33d8,
             k_773e5bc809,
             k_7750942d90,
-            k_7757b72c32,
             k_7778f1c899,
             k_779b6e5cf6,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_78077b068b,
+            k_782b325228,
             k_7863415849,
             k_786ed17f43,
             k_787970cf25,
             k_7888118dcf,
             k_788c5cc8d6,
-            k_78918f084d,
             k_78958a1921,
             k_78a1e4d090,
-            k_78b92df512,
-            k_78bf3289ca,
             k_78c3739726,
             k_78e7aa73e9,
             k_78ebe5f08b,
             k_78fe3c8087,
-            k_791892bf3c,
             k_791a736130,
             k_7927fb59a3,
-            k_7931536842,
-            k_794cf7ae75,
-            k_7954ff1851,
-            k_7988caf5b8,
-            k_79bd43a525,
+            k_793939ff90,
             k_79cd2a82d4,
-            k_79e3772375,
             k_7a08ffab7e,
             k_7a137d0f3c,
             k_7a4bf32277,
             k_7a71c0846a,
-            k_7a8372ef1e,
+            k_7a814aa5c2,
             k_7a8e451b3b,
             k_7a9bb090ae,
             k_7aa18eb07e,
             k_7ac5cbd888,
             k_7ac60e89be,
-            k_7b13976e12,
             k_7b22dced88,
-            k_7b2cdd2303,
             k_7b2d435807,
             k_7b3596f347,
             k_7b4f580094,
             k_7b65f2991e,
-            k_7b84594842,
             k_7b8ef57007,
             k_7ba34b3fb8,
-            k_7bc8eb2d02,
+            k_7bcaf4a5b6,
             k_7bda620f42,
             k_7bdfddf2d0,
             k_7c01ce2aaf,
             k_7c23053842,
-            k_7c2e5f6f5b,
             k_7c333c98a0,
             k_7c59cdd578,
             k_7c666e6e49,
-            k_7c74e76b9e,
             k_7c98db6640,
             k_7ca5272080,
             k_7cc04b326d,
@@ -11832,48 +8949,36 @@ impl<T: Real> Prepared<T> {
             k_7cd12270d0,
             k_7ce019cc84,
             k_7ce1fcf43b,
-            k_7cebe6ca37,
             k_7cf01879d1,
-            k_7d40343356,
             k_7d49ff96b3,
             k_7d4b2a84ea,
             k_7d59ccbdee,
             k_7d5f37385d,
-            k_7d66cd9260,
-            k_7d69db90bf,
             k_7d7867c3f4,
             k_7dd39a937b,
             k_7df59c1f07,
+            k_7df7b231a0,
             k_7dfcc0840c,
+            k_7e0002115f,
             k_7e2f7e84ef,
-            k_7e4c37e372,
             k_7e5d84b98d,
-            k_7e8a24ac59,
             k_7e8c8f75ce,
             k_7e9bc78aac,
             k_7eb24103aa,
             k_7eb3a4d357,
-            k_7ee70ff6cd,
             k_7efa83b26f,
             k_7efbb1bb74,
             k_7f184a96f9,
             k_7f1beb94a3,
             k_7f2c1574fe,
-            k_7f35a23268,
             k_7f3f344fd7,
-            k_7f460ccf68,
             k_7f748a2203,
             k_7f872b77f1,
             k_7f91f64b10,
-            k_7fbcb6d246,
             k_7fe2aed827,
             k_7fe3940d92,
-            k_7fe888fcdb,
             k_7ff1d4369f,
-            k_7ff7463a44,
-            k_800110798e,
             k_800a303d63,
-            k_801bf35801,
             k_804d84c221,
             k_804f2cd34b,
             k_805f1649a4,
@@ -11881,45 +8986,36 @@ impl<T: Real> Prepared<T> {
             k_8069cb2272,
             k_808351d921,
             k_8086a8bc5a,
-            k_809f3c13e0,
             k_80a1c06539,
             k_80a28c94f7,
-            k_80a755c79b,
-            k_80a8d2df9c,
-            k_80afc09f91,
-            k_80c3581a63,
-            k_80c7c59d6a,
+            k_80b5e16353,
             k_80e3b88d42,
             k_80e77f7e5c,
-            k_80f78d6add,
-            k_80f90c8389,
-            k_80fdd601ab,
             k_80ff8d452c,
             k_8100195d29,
-            k_810612d114,
             k_8116486497,
             k_8127dc8343,
             k_812ee57a14,
             k_8152fc6e97,
             k_8154307bcb,
+            k_8156ddde4b,
             k_8164744e3b,
+            k_8190d2a617,
+            k_81976ce2bd,
             k_8199cf1483,
-            k_81a5f7dedf,
+            k_81b73be161,
             k_81d741574b,
             k_81fd74fffd,
             k_81ffff7ddf,
-            k_8216b45c73,
             k_8226e4ee75,
             k_8231daad5a,
             k_8233f0105a,
             k_82472f4ae7,
             k_824d565449,
-            k_82645b5ae9,
             k_827435353e,
             k_8279fe2170,
-            k_8289736ff6,
+            k_827e7215a3,
             k_828d4fec18,
-            k_829bf43454,
             k_82a78c2b70,
             k_82a991f98a,
             k_82afa99ad0,
@@ -11927,44 +9023,27 @@ impl<T: Real> Prepared<T> {
             k_82d07a2dbb,
             k_82e1d3d12a,
             k_82e80939a2,
-            k_82fb2324d0,
-            k_82fd7d4a85,
-            k_82ffea6127,
-            k_830b0bb9b6,
             k_830fba2162,
             k_8317478e54,
             k_83207bdd9f,
             k_8334cfbea4,
-            k_8340d74f2b,
             k_834e9a1270,
             k_835704c4b7,
-            k_836bfacffb,
             k_83707ffca4,
             k_837080fca4,
-            k_83834376b4,
-            k_83834776b4,
-            k_83ab5d3776,
             k_83aebaf72f,
             k_83cb036d34,
             k_83e155549a,
             k_83e8f9cf00,
-            k_83e974c5b4,
             k_840306ef6e,
             k_841699e809,
             k_84272a1020,
             k_8485997b15,
             k_8486120d08,
             k_848d51d289,
-            k_84a67b34e0,
-            k_84b88eadcb,
             k_84cb58efa4,
-            k_84edb59279,
             k_84ff3aefcc,
-            k_850013d0d0,
-            k_8502049814,
             k_850ce59c74,
-            k_8511a718c4,
-            k_85135d18da,
             k_853e3d1581,
             k_854976331d,
             k_854a8ebb20,
@@ -11973,93 +9052,64 @@ impl<T: Real> Prepared<T> {
             k_85c2d8992d,
             k_85c3f62673,
             k_85c41ce16f,
-            k_85f2895dc3,
             k_860aae7952,
-            k_8633e32488,
-            k_86495d4aa8,
-            k_86495e4aa8,
-            k_865253b35c,
-            k_865edb0ef3,
+            k_86650bc74d,
             k_8665dd824b,
-            k_866d8df932,
             k_8687f60206,
             k_868a139d14,
             k_868b9b9b5c,
-            k_86965c3af4,
             k_86db852ce0,
             k_86ddb92ee1,
             k_86e8797776,
             k_86e8b319f4,
             k_87077b6408,
             k_871e189a65,
-            k_872b231032,
             k_872bddd4f5,
             k_872ea1bce6,
             k_87409ba671,
             k_8744b96b27,
-            k_874a2b0608,
-            k_874a44da32,
             k_875fa3ecf1,
             k_876d39946f,
             k_876e3aef8c,
             k_87703aa290,
             k_8787aa016e,
-            k_878c7d9134,
             k_878f48e13c,
             k_87a1f48aa7,
             k_87a4d3b699,
             k_87e31acab8,
-            k_87e36d4669,
-            k_87eac3b3b8,
             k_87fa6fc948,
-            k_87fdef5467,
-            k_8802337226,
             k_881dfa4cef,
-            k_881f6144d9,
             k_881f839c58,
-            k_88255cd86a,
             k_8849115729,
-            k_885f0706b4,
-            k_88728e043a,
             k_888bb80442,
             k_888c6673f5,
             k_88944fca3a,
             k_889b6dad7e,
             k_88a711d457,
             k_88b5895ce2,
-            k_88c066f468,
-            k_88d2128144,
             k_88d39e2d07,
             k_88d39f2d07,
             k_88d3a32d07,
             k_88e8fef22e,
             k_88f08262ca,
-            k_8903b9c6f0,
             k_892b2bc538,
-            k_8943a454d8,
-            k_8948600ffb,
+            k_893e6f6905,
             k_89537a258b,
-            k_89a774ca87,
             k_89ad74df23,
+            k_89af8be3e7,
             k_89b4b21679,
-            k_89e72c6e54,
-            k_89eff1ebc2,
-            k_89f025d5dd,
             k_89f6fe299c,
             k_8a3ed96f2b,
             k_8a4b25ada5,
-            k_8a724995b1,
             k_8a8fac8a29,
             k_8aa757e33e,
             k_8ab44537c1,
-            k_8abb7e5d90,
             k_8ac3b423e7,
             k_8ad48da548,
             k_8aed2065a7,
+            k_8af821e2ab,
             k_8b0c54fb19,
             k_8b29212920,
-            k_8b2e961d5a,
-            k_8b4d76b10f,
             k_8b5deadbad,
             k_8b6802993f,
             k_8b84ca3749,
@@ -12067,112 +9117,80 @@ impl<T: Real> Prepared<T> {
             k_8ba39c7d52,
             k_8bbdf26e81,
             k_8bc97d3074,
-            k_8bd288568f,
-            k_8bf7d9b4b1,
+            k_8bf0521b7f,
             k_8c14e0db5c,
             k_8c156f7270,
             k_8c256bf488,
             k_8c3118a1c9,
-            k_8c3200233a,
             k_8c36b20170,
             k_8c3a0b5a38,
             k_8c47b07884,
-            k_8c4c10e8f6,
             k_8c4e9c4627,
             k_8c50231416,
             k_8c5b8232a5,
-            k_8c6deebc86,
             k_8c8d4740ac,
             k_8c938b3334,
-            k_8c9eb3d154,
             k_8ca8f7d4df,
             k_8ce64ba509,
-            k_8cf315693a,
             k_8d07713bc2,
             k_8d089e33a1,
-            k_8d0dd0d7df,
             k_8d382d7c32,
-            k_8d482050f0,
             k_8d4b2f999b,
-            k_8da47b90e9,
             k_8dda90c150,
             k_8de7e4258d,
             k_8df4dc2c0e,
             k_8df7c06d38,
             k_8e12df640b,
             k_8e1efc781a,
-            k_8e1f8da198,
             k_8e2b85d82c,
-            k_8e308a256e,
             k_8e36e35540,
             k_8e81d9a368,
-            k_8e8c21a7c6,
             k_8ea8ac25f5,
-            k_8eb173ba02,
-            k_8eb5ec11d0,
             k_8ec6ee61a6,
             k_8ee4e186d9,
             k_8efc657e26,
             k_8f0889a1ee,
             k_8f0d02ecf5,
             k_8f1622a0cf,
-            k_8f20c4dd9e,
             k_8f24339743,
             k_8f25e2816a,
             k_8f44587a1a,
             k_8f50fbb2b4,
-            k_8f563fdf44,
-            k_8f57396fee,
             k_8f64aca2b2,
             k_8f69edac88,
             k_8f6f6a8fc5,
-            k_8f741fe604,
             k_8f8d6f1dec,
-            k_8f914b6ecf,
-            k_8fada04f8f,
-            k_8fb1e73b86,
             k_8fbc350043,
             k_8fbc84032b,
             k_8fc31ead54,
-            k_8fcdccfc8a,
-            k_8fddb480c3,
             k_8feb1babca,
             k_9002676c37,
             k_9007c01e1a,
             k_9008b4e8ee,
             k_9024b57345,
             k_9068276180,
+            k_90b1668373,
             k_90b5d55829,
-            k_90c32ae5a7,
-            k_90c5a7aa9b,
+            k_90cc56705a,
             k_90d77ee48c,
             k_90dc30a5e6,
-            k_90e65d785e,
             k_90e7144b90,
-            k_90f15d5736,
             k_9105c6cb30,
             k_9124fb727b,
             k_91455ea3e7,
             k_9150789371,
             k_9178336308,
-            k_917c49e4a5,
-            k_919abb7aa0,
-            k_919cda39bb,
             k_91a5744e08,
             k_91c8d472cd,
             k_91d122111e,
             k_91d7b90623,
             k_91dc331bac,
-            k_91e26b9072,
-            k_91e97e0a11,
             k_91fd6d1175,
+            k_9215a337aa,
             k_921e39f913,
             k_9221129fcd,
-            k_9222d6c5b2,
             k_923b700017,
             k_9248ba2492,
-            k_926574725f,
-            k_926997e334,
             k_9274604b11,
             k_927f9ed8d6,
             k_92911d6197,
@@ -12181,45 +9199,30 @@ impl<T: Real> Prepared<T> {
             k_92bd34e6f9,
             k_92c20e2f1d,
             k_92cf497bcd,
-            k_92dbd244fb,
             k_92f89d42a6,
-            k_93065cc0f0,
-            k_9308facac2,
             k_9318760966,
             k_9363fab541,
-            k_936b961777,
             k_937abd5b71,
             k_938d6f0c8c,
-            k_93b0734bc5,
             k_93bd463102,
-            k_93d5606075,
-            k_93dcab979c,
             k_93e093bfcb,
-            k_93f6d80907,
-            k_940c59f45f,
             k_9410f1aa3e,
             k_941bddf7bf,
-            k_9453fea959,
+            k_944129c861,
             k_94623c1293,
             k_947855a7fd,
             k_9479dcaade,
-            k_947eaab10c,
-            k_9481aadbd0,
             k_9485d792d1,
             k_9487a8c6bc,
-            k_948becfb11,
             k_94b5d95b2a,
             k_94c36b2bc3,
             k_94c50eda8d,
-            k_94d0130509,
-            k_94d6b6692a,
             k_94d92af874,
             k_94d956fdd7,
             k_94e6a0f86c,
             k_94fea0fafc,
             k_9505f86da1,
             k_950f20e664,
-            k_95161f75b4,
             k_9517eaf05b,
             k_952647b55f,
             k_952d069b61,
@@ -12227,7 +9230,6 @@ impl<T: Real> Prepared<T> {
             k_9535e61050,
             k_9553ecce39,
             k_956d600b3a,
-            k_958c1815ad,
             k_95a3b64821,
             k_95af700bbd,
             k_95c05d132f,
@@ -12236,12 +9238,8 @@ impl<T: Real> Prepared<T> {
             k_95f8c82c97,
             k_960bbb7bd1,
             k_9621e0914d,
-            k_963b94b79e,
-            k_9646c02392,
-            k_964f095d46,
-            k_965a0c25b2,
             k_967e541d9c,
-            k_96941b017d,
+            k_969863b409,
             k_969cf9e6b6,
             k_96a8cb3e83,
             k_96e19aa42b,
@@ -12249,129 +9247,89 @@ impl<T: Real> Prepared<T> {
             k_970d19b552,
             k_974465025b,
             k_974e36169b,
-            k_97611727dc,
             k_977ef420e1,
-            k_97815f16ca,
-            k_979e0d5b3c,
             k_97e912bfaf,
             k_97fb071100,
+            k_980289927b,
             k_9806a7ece3,
             k_9827629b10,
             k_9829c959ad,
             k_983dce8457,
-            k_98588f9020,
-            k_9879247fd0,
-            k_9892264ce8,
-            k_989a3d3083,
             k_98c9273b4b,
             k_98dcc75b93,
-            k_98e2053b6b,
-            k_98f090558e,
-            k_9916371c93,
-            k_99279d0a86,
-            k_993c1e537b,
+            k_994088574d,
             k_994949f4e9,
-            k_9952fd7ad3,
             k_997564d8f1,
-            k_998bc03e2a,
             k_9991f7f990,
             k_999365ebfc,
             k_99c7d2390b,
-            k_99f03e8d96,
+            k_99cbf2f822,
             k_99fce88f89,
-            k_9a0a7c27d7,
-            k_9a0ce07933,
             k_9a1f9c6bed,
-            k_9a60c87d2b,
             k_9a6a5d5793,
             k_9a6aa97594,
             k_9a6b40b5b2,
             k_9a894bf2c6,
             k_9a9dec5b69,
-            k_9aa34fdd98,
-            k_9ab7ccd35d,
             k_9ab8520f23,
             k_9add09d27a,
             k_9ae00377b0,
-            k_9aed824290,
             k_9afd0aba6e,
             k_9b12403609,
-            k_9b21815e94,
-            k_9b26efa5b1,
             k_9b29ce42bd,
             k_9b310a2f9e,
             k_9b3ec0787b,
             k_9b80963225,
-            k_9bc5d7f436,
-            k_9bc7cdf442,
             k_9be94717d7,
-            k_9c13891dde,
-            k_9c2efde360,
             k_9c38fb73a9,
             k_9c3f23e412,
             k_9c43e85a51,
             k_9c488434c3,
             k_9c58f905ed,
             k_9c7338b88d,
-            k_9c7de0ae8c,
             k_9c87d256e2,
+            k_9c960e418d,
             k_9ce193844e,
-            k_9d33e15ea2,
             k_9d6da01abf,
             k_9d723361b4,
             k_9d821473bf,
             k_9d998296d1,
+            k_9d99f171ae,
             k_9daf856f6d,
             k_9daf866f6d,
             k_9daf8a6f6d,
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
+            k_9e565ab465,
             k_9e5a542e16,
             k_9e63230ed2,
             k_9e642e378f,
             k_9e6e107125,
             k_9e95541f24,
             k_9eafb99d04,
-            k_9eb5c76408,
+            k_9ed82c3490,
+            k_9ee651d3f8,
             k_9efb409561,
-            k_9f0327c9a5,
             k_9f26f216fd,
             k_9f2c72afca,
-            k_9f2e423715,
             k_9f8a6ad3cb,
             k_9f9b9d2364,
             k_9f9ba02364,
             k_9f9ba12364,
-            k_9fb0f95be7,
             k_9fc3522722,
-            k_9fcca052aa,
-            k_9fda6555f1,
             k_9fef7054e0,
             k_a001441127,
             k_a04c0bcab9,
-            k_a04f1b8bdc,
-            k_a057814c9b,
-            k_a0757917ca,
-            k_a07697bc85,
             k_a09343e46a,
-            k_a0a6a9d946,
-            k_a0ad05fab3,
             k_a0b5b1667d,
             k_a0b67515f4,
             k_a0c364c7eb,
-            k_a0c808e62d,
             k_a0d8612dfe,
             k_a0eb06ebb3,
-            k_a0ef446395,
-            k_a1075692b7,
-            k_a1075792b7,
             k_a11200b426,
             k_a1283bae29,
-            k_a14609708b,
             k_a16e7bcd16,
-            k_a17e90d2b2,
-            k_a19ce13348,
             k_a1b4b9eaca,
             k_a1b99685cd,
             k_a1bdd31ecd,
@@ -12379,69 +9337,43 @@ impl<T: Real> Prepared<T> {
             k_a1ca79d05e,
             k_a1ccae963d,
             k_a1e4c9fa8e,
-            k_a1e5808493,
-            k_a1f2f1e0cf,
             k_a20a59ee06,
             k_a228c7a398,
-            k_a249de4f65,
             k_a25f1bdc13,
             k_a2672779ed,
             k_a26c1e41aa,
             k_a289654e84,
-            k_a289bd87db,
             k_a29f8fa274,
-            k_a2af6c98cc,
-            k_a2af6d98cc,
-            k_a2b1ede731,
             k_a2bc2c350d,
             k_a2c727d14c,
             k_a2cefce11c,
             k_a2e2bded16,
             k_a2eaf2d0c2,
             k_a2ebfa926c,
-            k_a31de09afe,
             k_a324a3d08d,
-            k_a32de57d4c,
-            k_a32eb908df,
-            k_a353700677,
             k_a35f723fe7,
-            k_a3abd167b4,
-            k_a3d2e77cf9,
             k_a3e7a06b13,
-            k_a3eba18ea5,
             k_a3f7e38028,
             k_a3f8044cc3,
             k_a3fb3a62fd,
-            k_a404984fd6,
-            k_a44750993f,
-            k_a451d44a7d,
             k_a462323e44,
             k_a46234b57d,
             k_a46e0006e3,
-            k_a49950bb2b,
+            k_a47980130a,
             k_a49c20b0c8,
             k_a4ff73b763,
             k_a5149dc3c9,
             k_a54c2fa192,
             k_a55a52bd5f,
-            k_a55b2dcec3,
             k_a57e888c30,
             k_a59e8a709c,
             k_a604743e85,
             k_a61a9fcb50,
-            k_a62df694d3,
             k_a6370cf521,
-            k_a6426e9832,
             k_a653a62228,
             k_a69938a1c1,
             k_a6ce0b2e05,
             k_a6e5abe0d1,
-            k_a6f3955f87,
-            k_a6f551b56a,
-            k_a70461af42,
-            k_a70be2c641,
-            k_a7152461e1,
-            k_a71d2625d9,
             k_a72afb17b2,
             k_a7411e72ca,
             k_a743268ac5,
@@ -12451,29 +9383,21 @@ impl<T: Real> Prepared<T> {
             k_a795c6b518,
             k_a7a42482d5,
             k_a7b1d15a70,
-            k_a7d3bde85f,
             k_a813f4736b,
             k_a82154a69a,
-            k_a829d6dffa,
             k_a8652a4527,
             k_a87a47b9c9,
-            k_a87fe1745d,
             k_a888332e2b,
             k_a8a1602af2,
             k_a8a64df845,
-            k_a8ab3caa34,
             k_a8b2acbfc7,
             k_a8bf90832b,
             k_a8d5a220fa,
             k_a8db21defe,
             k_a8e434e58d,
             k_a901881ca2,
-            k_a90f0d26e1,
             k_a911be875a,
             k_a9120de2db,
-            k_a921d4311e,
-            k_a9287a26bf,
-            k_a9317f0e3a,
             k_a93ec80fb4,
             k_a97786b2c8,
             k_a97f28f7aa,
@@ -12481,20 +9405,13 @@ impl<T: Real> Prepared<T> {
             k_a99ab59fd8,
             k_a9bb920344,
             k_a9bccd20a4,
-            k_a9bdc2c078,
             k_a9d66addfd,
             k_a9da13b937,
-            k_a9edb108e9,
-            k_a9ee9fa49f,
             k_a9f1dd5368,
             k_a9f53044fc,
             k_a9f8ea24f5,
             k_aa07a7c5a2,
-            k_aa276351be,
             k_aa385bd49f,
-            k_aa4693baa4,
-            k_aa4d5df5b7,
-            k_aa4f790f90,
             k_aa678c14dc,
             k_aa75727fc5,
             k_aa8172c654,
@@ -12505,218 +9422,150 @@ impl<T: Real> Prepared<T> {
             k_aaffb9bfbb,
             k_ab0c5d0f46,
             k_ab0e6f69d6,
-            k_ab382a5c46,
             k_ab50fcdb5a,
             k_ab5a3a306e,
             k_ab5a7c2f61,
             k_ab65cbd2e7,
             k_ab782453c8,
             k_ab790062cf,
-            k_ab7af92147,
             k_ab7ba30d1c,
             k_ab7c133f5e,
             k_ab8fa1567c,
             k_ab93d56775,
             k_aba7d1baac,
             k_abb0cb20c4,
-            k_abbda87eb6,
             k_abbfb8197b,
-            k_abc479d049,
-            k_abcdc4e1c1,
+            k_abe05fab2f,
             k_abf68eb06c,
-            k_ac2c14fff7,
-            k_ac3d7ba506,
             k_ac44f88863,
             k_ac54f73a3b,
             k_ac554850d6,
             k_ac5ca4a747,
             k_ac7bd0313f,
-            k_acc13eb273,
             k_acc5d451a4,
+            k_acce5cc1dc,
             k_ad079eac87,
             k_ad80eddc1c,
             k_ad925c02b4,
             k_ad936dd5e7,
-            k_adb2249b42,
-            k_adc498185d,
-            k_adca001630,
             k_adcc986dce,
-            k_adcd7d5f9e,
             k_addcb2737e,
             k_ade10381c2,
-            k_ade2f9816e,
             k_adef87b095,
             k_adf07c511d,
-            k_adfa4491b3,
             k_ae0f881cf2,
-            k_ae23afacaa,
             k_ae315bb744,
-            k_ae3ce16d1f,
-            k_ae3ecf75ff,
-            k_ae689c5acf,
             k_ae7b45723b,
             k_ae7f085e3d,
             k_ae8ee4740f,
-            k_ae9df215c8,
             k_aec103c43b,
             k_aeca1de599,
-            k_aee6f74022,
-            k_aef6def29e,
             k_af039b9854,
-            k_af10b3822f,
+            k_af0fd28122,
             k_af1d95a6bd,
-            k_af3799650e,
             k_af4f2d46b4,
             k_af5b98a28c,
             k_af6ef5d85f,
             k_af76fe5423,
-            k_af86830967,
-            k_afb8a47a61,
             k_afd4a32be8,
             k_afdd32da42,
             k_affc9b96c0,
-            k_affe19eb52,
             k_b01ca2623f,
-            k_b04bf12520,
             k_b07a256145,
-            k_b0820c087a,
             k_b089fef859,
+            k_b09b9d0006,
             k_b0c1aa96af,
             k_b0e0f4ed75,
             k_b0e366b815,
-            k_b0f0aa0f93,
-            k_b108f7e16f,
             k_b1198fb0cc,
             k_b121f5fdb8,
             k_b135827d9a,
             k_b15ad16989,
             k_b17d43ce9c,
-            k_b18eef196f,
-            k_b1ae853d13,
-            k_b1bf14d79c,
+            k_b19c8f3fc0,
             k_b1c6a7e63c,
-            k_b1c7f6c126,
-            k_b1d2fb08f4,
-            k_b1e3d58e6f,
             k_b1e4b5bbea,
             k_b1e4b6bbea,
             k_b1e4babbea,
             k_b1f52362d2,
             k_b20ea58528,
             k_b223893ff4,
-            k_b22d29912d,
+            k_b22e50439f,
             k_b2447a8d63,
             k_b249c5e6cd,
             k_b257531800,
             k_b262f318b4,
-            k_b26719c5be,
             k_b2860f81e6,
             k_b2940ca7f5,
             k_b2a0e46813,
-            k_b2a5af1e0b,
             k_b2a83481a7,
-            k_b2c1e9c3ce,
             k_b2e8f2d805,
             k_b2eac0deaa,
-            k_b31ee42b61,
-            k_b331833ac6,
-            k_b33a164598,
             k_b33ec20590,
-            k_b343062a2e,
-            k_b34a905817,
             k_b39171d32d,
             k_b3a7b6832c,
-            k_b3bb1ba342,
             k_b3c7c19f08,
-            k_b3d8a832e3,
             k_b3eb38699a,
             k_b4145c653f,
-            k_b416645ca2,
-            k_b44c5926f5,
-            k_b460f96965,
-            k_b47e999caf,
+            k_b42dc3b55d,
+            k_b481466fda,
             k_b4819e53cd,
             k_b48dfd027d,
             k_b48dfe027d,
-            k_b4a1e6eec5,
             k_b510a2966b,
             k_b545b7bd6f,
-            k_b55b43f89f,
+            k_b5695ee820,
             k_b5740a16a6,
-            k_b5a6b97dfe,
+            k_b58232cc54,
             k_b5ac12205e,
             k_b5b585112f,
             k_b5c5c9579c,
             k_b5ca741b3a,
             k_b5e204da66,
             k_b5e64f0697,
-            k_b60a5e65a0,
             k_b61618157c,
             k_b62916c826,
             k_b64c4aa5c7,
+            k_b652a2c78e,
             k_b655cad5e2,
-            k_b659989e3f,
-            k_b65c3e5b0a,
             k_b6848d80e2,
             k_b68dfa932a,
             k_b6917b39df,
-            k_b69d9a18bb,
             k_b6b3369303,
-            k_b6e27d3fed,
             k_b700c8ad94,
             k_b7078abb1b,
-            k_b723e922dd,
             k_b76498165a,
             k_b79a3c3197,
             k_b7af367183,
             k_b7b66bcc8a,
-            k_b7b8cb03da,
             k_b7ba49eb1e,
             k_b7ba9daf4f,
             k_b7bf2588fe,
             k_b7ce92ce5e,
             k_b7dd3ad5ad,
-            k_b7efee8cbe,
-            k_b800516e94,
             k_b8020f98ff,
             k_b8099ca526,
-            k_b815c76f91,
+            k_b812396c74,
             k_b825ee4d12,
-            k_b8261256ff,
             k_b8286a8205,
             k_b83632c658,
             k_b83fab1aee,
-            k_b84d177abe,
-            k_b8691d388b,
             k_b87ab8ee4b,
-            k_b8828dea2a,
             k_b883fe2205,
-            k_b89e571413,
             k_b89f9fe089,
             k_b8b1c48e92,
-            k_b8c90229b5,
             k_b8db7ba261,
             k_b8e8ed2bd3,
             k_b8f6c4d58a,
-            k_b8f89fe3af,
             k_b8fc16c457,
             k_b90d6f0d00,
-            k_b932c5490e,
             k_b937a17eaf,
             k_b93afd5c2c,
-            k_b957ea88e5,
             k_b96aeb94f3,
+            k_b97cc8da0e,
             k_b98c7e11a2,
-            k_b992d87ee5,
             k_b994f0d3bd,
             k_b99608cf69,
-            k_b9a5673ef5,
-            k_b9a5683ef5,
-            k_b9a5693ef5,
-            k_b9a814f5ef,
-            k_b9b3246752,
-            k_b9bf4aa4be,
-            k_b9c30752b7,
             k_b9d4086e0a,
             k_b9df12a267,
             k_b9e22857db,
@@ -12733,20 +9582,13 @@ impl<T: Real> Prepared<T> {
             k_bad631b096,
             k_badf058055,
             k_baea86c694,
-            k_baff616aec,
             k_bb14892243,
-            k_bb2e34e14a,
-            k_bb42ad9623,
             k_bb47046e22,
             k_bb5db7d6c9,
+            k_bb7fabe050,
             k_bbb9f44f80,
             k_bbcfa45bc3,
             k_bbf32a6fb5,
-            k_bbf76dc3b3,
-            k_bbfd37f597,
-            k_bbfd38f597,
-            k_bbfd39f597,
-            k_bc045fe843,
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc10e6f285,
@@ -12755,48 +9597,32 @@ impl<T: Real> Prepared<T> {
             k_bc4620a7ba,
             k_bc59f255e2,
             k_bc5a344cb1,
-            k_bc7961f750,
             k_bc8317c1dd,
-            k_bc8f4e1c32,
             k_bc9f3a8070,
+            k_bca3f4e420,
             k_bcb52a9948,
-            k_bccfd7714a,
             k_bd224b3bbd,
             k_bd2fc72f38,
             k_bd41184aaf,
             k_bd49000970,
             k_bd7ebe6940,
-            k_bd86c2a5ec,
             k_bd86e49cc1,
-            k_bdd1b12505,
-            k_bde2580563,
-            k_bde663b076,
-            k_bdec35693a,
             k_bdec921291,
-            k_be2e95b3ca,
             k_be5badb629,
             k_be768e13bb,
             k_beb6180d07,
             k_becbe15cd4,
-            k_bed3d1deb9,
             k_bee91ddd74,
             k_bef3cb964f,
-            k_bf0b3cf1c5,
-            k_bf1740c1fd,
             k_bf281aed3a,
             k_bf37ac300e,
             k_bf42d6d8f5,
-            k_bf4ab4b69f,
             k_bf4b77373c,
             k_bf4c0fa013,
             k_bf53408c65,
             k_bf7356acfc,
-            k_bfa3401fa6,
-            k_bfaf70dc7e,
             k_bfd6bf2d15,
             k_bfdfe8d56d,
-            k_c00053b76f,
-            k_c011feaef8,
             k_c01745f29b,
             k_c07630811c,
             k_c080f69fd1,
@@ -12811,39 +9637,29 @@ impl<T: Real> Prepared<T> {
             k_c18e3a34c2,
             k_c1936c4aae,
             k_c1a1c57d85,
-            k_c1a9cb5205,
-            k_c1b7feb449,
-            k_c1c1939bc9,
             k_c1d2b135a5,
             k_c1dadefb22,
             k_c1e35a26e6,
             k_c1f68dd363,
             k_c21836681c,
-            k_c221795e79,
-            k_c223a26bbc,
-            k_c223a56bbc,
             k_c228485841,
             k_c23b4dbded,
-            k_c24f7a93c3,
             k_c279245b1f,
             k_c291cf9680,
             k_c297617367,
             k_c2a9491ce2,
             k_c2d545eae4,
             k_c2f99fc5b0,
-            k_c30039d20d,
             k_c309b80b05,
-            k_c30db12317,
             k_c314c797a3,
             k_c31cdc4033,
-            k_c32001d9a0,
             k_c322115b91,
-            k_c34df9768a,
             k_c3652c9ba9,
+            k_c365fc7f1a,
             k_c368e20f47,
-            k_c39049b2c7,
             k_c3fb93be16,
             k_c4032ee392,
+            k_c4266313da,
             k_c4405306f0,
             k_c45becde5e,
             k_c45d0f802a,
@@ -12852,50 +9668,36 @@ impl<T: Real> Prepared<T> {
             k_c4aabc7f6b,
             k_c4bc6351cb,
             k_c4c85692d5,
-            k_c4eef78359,
             k_c502ed3ddf,
             k_c54323719d,
-            k_c543d59034,
-            k_c553178d15,
             k_c555029a87,
             k_c55ac6763f,
             k_c58409ca4e,
             k_c585281b03,
-            k_c5859ca15e,
-            k_c594f65d25,
-            k_c595849a68,
             k_c5a2c03aae,
             k_c5aebdc710,
             k_c5b8337e83,
             k_c5c1879941,
-            k_c5ea1ad4ff,
             k_c5f595f437,
             k_c601478cd4,
-            k_c62af460d8,
             k_c6672ccf47,
             k_c66b8aff67,
-            k_c68aecb8a0,
             k_c68aef2650,
             k_c68cdf268d,
             k_c69049e39d,
             k_c6a27052c5,
             k_c6b0ca882d,
-            k_c6b598094d,
             k_c6c25611f1,
             k_c6ca3d7423,
             k_c6ce1d3cae,
-            k_c6d3a18db1,
-            k_c6e185b97f,
             k_c6f0a8e18a,
+            k_c6f98c623b,
             k_c70d7984da,
-            k_c7105bfff3,
             k_c71ae9a65d,
-            k_c7219a2c1a,
             k_c747d29dd8,
             k_c75050f550,
             k_c751bcdf2f,
             k_c7605f630f,
-            k_c76299e768,
             k_c7678c7ccf,
             k_c78476b621,
             k_c790ea71c5,
@@ -12903,21 +9705,16 @@ impl<T: Real> Prepared<T> {
             k_c7972322f3,
             k_c7bf4d2ed2,
             k_c801d073b4,
-            k_c80a72bac8,
             k_c80bd13ca8,
             k_c8136818e0,
-            k_c82c964138,
-            k_c8921b4129,
-            k_c8daec9f2c,
+            k_c8c49f9801,
             k_c8dfab861a,
-            k_c8ec491848,
             k_c8fce6dc7e,
             k_c90aa725b4,
             k_c923cea047,
             k_c92a822968,
             k_c98ac8503f,
             k_c9bd514005,
-            k_c9c446d870,
             k_c9eb048ca0,
             k_c9fad79115,
             k_c9fc7be58d,
@@ -12926,35 +9723,31 @@ impl<T: Real> Prepared<T> {
             k_ca4261d31e,
             k_ca42a27dd9,
             k_ca4ef266d6,
-            k_ca594e6ee1,
             k_ca5ff7ed0a,
             k_ca615227ed,
             k_ca63bf1429,
+            k_ca7b8e64c5,
             k_caa0bb96cf,
             k_caacb00c92,
             k_cab6997cc5,
             k_cb053a657b,
             k_cb055bf014,
-            k_cb17f223f2,
             k_cb1f7be342,
+            k_cb40a06a36,
             k_cb5099eb9d,
             k_cb5c1631de,
-            k_cb6ba6eee0,
-            k_cb767ea0cf,
+            k_cb74aa53b6,
             k_cb7961cba4,
             k_cbb072aa35,
             k_cbb1db8906,
             k_cbb7e7496f,
             k_cbba01ea6d,
-            k_cbc83b85b6,
             k_cbcf45a451,
             k_cbd55c470c,
             k_cbe9bee0f3,
             k_cc30213437,
             k_cc5a5dd5e7,
-            k_cc60f3422d,
             k_cc74867951,
-            k_cc8e107284,
             k_cc95d1b079,
             k_cc9dbf5938,
             k_ccb25a089c,
@@ -12963,71 +9756,53 @@ impl<T: Real> Prepared<T> {
             k_ccc83ad4eb,
             k_ccd1fe6be0,
             k_ccd3d96822,
-            k_ccdc6badca,
             k_cce260baf5,
-            k_ccf822679f,
-            k_ccfa7a6c1b,
             k_ccfd0b2331,
-            k_cd01084d86,
             k_cd15407fdd,
-            k_cd1b51d4f4,
-            k_cd250027c0,
             k_cd2b7139cf,
-            k_cd2c43491e,
-            k_cd3b1f97bb,
             k_cd403e1b33,
             k_cd64be62a9,
             k_cd8f8fb91c,
+            k_cda89b4977,
             k_cdabd7030d,
-            k_cdb247d086,
             k_cdd4fcb3ac,
             k_cdf81352c9,
-            k_cdf87b4c8b,
             k_ce14d949b9,
             k_ce14e2a217,
             k_ce1fad9b57,
-            k_ce22c0114b,
             k_ce2b9e7334,
             k_ce3e22bf59,
+            k_ce428a6c42,
             k_ce4c011aad,
             k_ce76e3a1a8,
             k_cec3dc6fa7,
             k_cec6972f57,
-            k_cef4c5844a,
             k_cef7ffb517,
             k_cf2fc61e5a,
-            k_cf5efc160a,
-            k_cf69e69e4f,
-            k_cf812bb4aa,
+            k_cf34804194,
             k_cfa167bc36,
             k_cfc0c9546e,
-            k_cfc98b77dc,
             k_cfd778e5f4,
             k_cfe088fe53,
             k_cff566043d,
-            k_cffa4fc8e0,
             k_d020b3212b,
             k_d037191603,
             k_d05809c63c,
             k_d081a62650,
-            k_d08c11015a,
             k_d096ac0af4,
             k_d0b78eb7b8,
-            k_d0b7de2696,
             k_d0ccb3387b,
-            k_d0d736637b,
             k_d0f1fbd79b,
             k_d106797af4,
             k_d11460db61,
+            k_d1185d7ecd,
             k_d11d25f13f,
             k_d1298b251b,
-            k_d14829c718,
             k_d148c5bb7b,
             k_d153e5f87d,
             k_d156511a51,
             k_d15fcaa8e6,
             k_d172e09c55,
-            k_d18d737128,
             k_d1918cb3d3,
             k_d19c1fc8fe,
             k_d1a0f4b23a,
@@ -13036,7 +9811,6 @@ impl<T: Real> Prepared<T> {
             k_d20707d60d,
             k_d213cca859,
             k_d22e313add,
-            k_d260a20ca0,
             k_d26a3ef2e6,
             k_d281939916,
             k_d281f8396b,
@@ -13051,50 +9825,35 @@ impl<T: Real> Prepared<T> {
             k_d2e0afda98,
             k_d30146cbfe,
             k_d3266fab5e,
-            k_d326f6e15d,
             k_d3299fc862,
             k_d337b19f4e,
             k_d337de32a8,
             k_d339073796,
-            k_d34532149f,
             k_d352fc8ab7,
+            k_d377f4f1bc,
             k_d37bdfb057,
-            k_d38da573d2,
-            k_d38f4aa606,
             k_d394d9c594,
             k_d3a25ff8c6,
             k_d3ab3415fa,
             k_d3b48c7395,
-            k_d3baa35d95,
             k_d3be80a928,
             k_d3c0f85509,
-            k_d3c9bf95a2,
-            k_d3e931f772,
             k_d4138520de,
-            k_d415b4c1c0,
-            k_d420619df3,
-            k_d42168f101,
             k_d4292b33e4,
             k_d452cfed7e,
-            k_d45374dcf4,
             k_d463c5b5f5,
-            k_d4a57faf8a,
             k_d4ba477320,
             k_d4ba4f1c86,
             k_d4da1b6783,
-            k_d4e5d94954,
             k_d539ad90e0,
             k_d54977f3d3,
-            k_d54ad45063,
             k_d556fcb201,
             k_d55709619e,
-            k_d573211b90,
-            k_d57afdc5d1,
             k_d59f6019a4,
             k_d5a69bad83,
             k_d5a94fc12c,
             k_d5b3512cb5,
-            k_d5c07acd31,
+            k_d5b655d1cc,
             k_d5c949a9aa,
             k_d5d3c5f24a,
             k_d5efd8ddea,
@@ -13102,55 +9861,42 @@ impl<T: Real> Prepared<T> {
             k_d643789f3d,
             k_d6442506fb,
             k_d6762e5ce8,
+            k_d6930cd4cb,
             k_d69c80756c,
             k_d6a088ddc8,
-            k_d6d8bf0674,
-            k_d6f2ae9fbc,
             k_d703e3168c,
             k_d7041e3479,
             k_d734e26fb7,
+            k_d7363b8546,
             k_d73a65e288,
             k_d74935b43c,
             k_d77f180031,
             k_d7bf50b96f,
-            k_d7c17ac725,
             k_d7c99300fb,
+            k_d7d81536c9,
             k_d7e9834cde,
             k_d7ea2b9ae2,
-            k_d7f8de455e,
-            k_d7f8df455e,
-            k_d7f8e0455e,
             k_d831717a4c,
-            k_d84ace779b,
             k_d85a040314,
-            k_d8637892af,
             k_d86d8e1b94,
             k_d8792dcfd5,
-            k_d885da9313,
             k_d8b7d1ee79,
+            k_d8b7f71752,
             k_d8c58ed133,
+            k_d8d7ad8c89,
             k_d8d7e8618f,
             k_d8dd969fd1,
             k_d9338f90c0,
-            k_d949d6f2b4,
             k_d965fd4396,
-            k_d972931c02,
             k_d97cacbdaa,
-            k_d98132c0ac,
-            k_d99456768b,
-            k_d9951ec35c,
             k_d9ec38ee81,
-            k_d9f99d07e6,
             k_da3280c7a8,
             k_da548824fb,
             k_da9487c931,
             k_da9a3733b1,
             k_da9f049b65,
             k_dab7019eab,
-            k_dad55efc16,
             k_dae82346e5,
-            k_dafd167769,
-            k_db177631a9,
             k_db2075f090,
             k_db370415f9,
             k_db393c3a85,
@@ -13162,90 +9908,63 @@ impl<T: Real> Prepared<T> {
             k_dbe646d1b6,
             k_dbf9587bd0,
             k_dc0ad7ecc7,
-            k_dc141e5df7,
             k_dc298ede61,
-            k_dc2c473738,
             k_dc2feb1971,
-            k_dc54d8364b,
+            k_dc2fede899,
             k_dcb95d0546,
             k_dcb9611b85,
             k_dcb9661508,
             k_dcbf859ce3,
             k_dcd65eb48d,
             k_dcda33d7e6,
-            k_dcec73cebe,
             k_dd24872649,
-            k_dd25627bb8,
-            k_dd35460ad8,
             k_dd397417d0,
             k_dd438071f1,
             k_dd60623898,
             k_dd76d9a252,
-            k_dd797650d7,
             k_dd97410db0,
             k_ddb559f2c4,
-            k_ddbcd1d833,
             k_ddc78cbd5c,
             k_ddf02c4c31,
             k_ddf2a708c7,
             k_de09c002ba,
             k_de11c5228d,
             k_de27187b8e,
-            k_de2d20232c,
             k_de3782b05e,
             k_de552c0ae7,
-            k_de56a4ac26,
-            k_de59a8e8be,
-            k_de6ec2e170,
             k_de99eb7542,
             k_deb0dd0dc9,
             k_deb31b239a,
-            k_deb3b90bc3,
             k_debfe73184,
-            k_decf538f2c,
             k_df119fba57,
             k_df2295714e,
-            k_df31990eb9,
             k_df5300640c,
-            k_df5b1fde06,
-            k_df6a67a222,
             k_df6d7cd651,
-            k_df74c04e59,
             k_dfa22d0317,
             k_dfac5a120d,
             k_dfbe24f3b4,
-            k_dfd47a9199,
             k_dfd49a787b,
-            k_dfe8e2a8f2,
+            k_dfd7fedd7f,
             k_dff7560fde,
             k_e003bc1c12,
-            k_e007515284,
             k_e008fdf413,
             k_e013547b7d,
             k_e018765cf0,
             k_e03cd4858b,
+            k_e047a505bf,
             k_e055c8a18a,
             k_e06bb93c69,
             k_e076959ba4,
-            k_e083a1a5da,
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b066bb7,
-            k_e0a8c6e73f,
-            k_e0b6091e46,
             k_e0cfa63d81,
             k_e0e8a96941,
             k_e0e905a237,
-            k_e0f24b4429,
-            k_e10ee9b018,
-            k_e10eebb018,
-            k_e10eecb018,
-            k_e150aaba54,
-            k_e177b9f696,
+            k_e197c7be24,
             k_e1b0782f1f,
             k_e1b7d8b0b5,
             k_e1c979e988,
-            k_e1ea1c0503,
             k_e1f9b41966,
             k_e20079ad91,
             k_e2015300d7,
@@ -13253,35 +9972,24 @@ impl<T: Real> Prepared<T> {
             k_e265ca9703,
             k_e27d285289,
             k_e28ae4a6df,
-            k_e28eea30e7,
             k_e292d26a00,
             k_e29de2d0a8,
             k_e2b5350864,
-            k_e2eed7f71b,
-            k_e2f080aa9c,
             k_e2f8459927,
-            k_e302f6a985,
-            k_e314b322b7,
             k_e319bf38b5,
             k_e321400b6e,
-            k_e3615fdbd1,
+            k_e365ddfdf9,
             k_e374269d81,
             k_e39ed7230a,
             k_e3a0ec2aeb,
-            k_e3a6d7d612,
             k_e3ad72fb62,
+            k_e3c9554344,
             k_e3df99b632,
             k_e3e4fa40e7,
-            k_e41e9f5e95,
             k_e43f6f6e50,
             k_e44522ce54,
-            k_e445d61d2c,
-            k_e4543c271b,
-            k_e4543f5a5a,
             k_e47f961955,
             k_e4904e5559,
-            k_e4996cda0d,
-            k_e4a0901d82,
             k_e4da55eeef,
             k_e4e2b0e837,
             k_e4ee128868,
@@ -13291,27 +9999,23 @@ impl<T: Real> Prepared<T> {
             k_e55283bc2b,
             k_e55aae17c3,
             k_e560cb07e0,
-            k_e56b843e2d,
             k_e57a66b558,
-            k_e58c4db8ac,
-            k_e5b47121d3,
-            k_e5d713852a,
             k_e5e2c07f83,
-            k_e5e6e35422,
             k_e5eb0af87c,
             k_e61093d8fc,
             k_e62889e57c,
+            k_e6388b44f1,
             k_e63c9d814c,
             k_e6461007b8,
             k_e65d20aa73,
+            k_e66f196c0e,
             k_e67f0ced84,
-            k_e68a134a6d,
             k_e68e076f16,
-            k_e6cf741428,
+            k_e6a9f1bea3,
             k_e6de8be0db,
             k_e7077eabc4,
-            k_e719933d13,
             k_e7228fd6b6,
+            k_e72c776dbb,
             k_e7431a075a,
             k_e748e630f6,
             k_e74ee81114,
@@ -13320,21 +10024,16 @@ impl<T: Real> Prepared<T> {
             k_e79f7e89c3,
             k_e7a777d49c,
             k_e7abc311e1,
-            k_e7b76f0405,
-            k_e7bf594dd2,
-            k_e7cd3e9892,
-            k_e7cd3f9892,
-            k_e8021d7160,
             k_e81235d8f1,
             k_e81236d8f1,
             k_e8130efc0a,
-            k_e833a88576,
+            k_e823aa9e47,
             k_e837e575f1,
+            k_e83893fa84,
             k_e849d3325b,
             k_e855f32276,
-            k_e86409597e,
             k_e8b2d1b304,
-            k_e8c87e343b,
+            k_e8d68a0cf2,
             k_e8d84cf0f7,
             k_e8ecf3b32a,
             k_e90dcf643a,
@@ -13343,13 +10042,10 @@ impl<T: Real> Prepared<T> {
             k_e95c27cd0d,
             k_e965c5d3c4,
             k_e982751ea2,
-            k_e9875ca94b,
             k_e99c3a0aa6,
             k_e9a1a3038b,
-            k_e9a437ee60,
             k_e9b13dc790,
             k_e9b1993133,
-            k_e9b36c8fe3,
             k_e9bb7885f3,
             k_e9bca1fcca,
             k_e9cd204f45,
@@ -13357,28 +10053,16 @@ impl<T: Real> Prepared<T> {
             k_ea00632b29,
             k_ea29480f17,
             k_ea4cf01cdb,
-            k_ea620a55ba,
-            k_ea7e6e77c7,
             k_ea8226b646,
-            k_ea98a94b6c,
             k_ea9ab0d43c,
             k_ea9b6e10ee,
-            k_eaaf495455,
             k_eacd464e57,
-            k_ead662ebc8,
             k_eaf2ee878b,
             k_eb03b332cf,
-            k_eb051bef70,
             k_eb2f8f7929,
-            k_eb4bd683d0,
             k_eb5bbcbfa9,
             k_eb64efa8a9,
-            k_eb694d2fcc,
             k_eb69de3ec0,
-            k_eb8ca2fbe1,
-            k_eb91953651,
-            k_eb94696997,
-            k_eb946c6997,
             k_eba2e0d13f,
             k_ebae19b7dc,
             k_ebc0c44682,
@@ -13387,55 +10071,39 @@ impl<T: Real> Prepared<T> {
             k_ec2c00d293,
             k_ec37d4877b,
             k_ec3b1cb028,
+            k_ec4a1e007f,
             k_ec57fffe06,
-            k_ec5affd133,
             k_ec7e5d9139,
             k_eca400ca7e,
             k_ecb1a590d5,
             k_ecc5258ea0,
-            k_ecfee8f0da,
             k_ed0984a74e,
-            k_ed204fc55a,
-            k_ed35c14ee5,
-            k_ed36770329,
-            k_ed3d924914,
+            k_ed27c7d930,
             k_ed58743d2c,
             k_ed766c3846,
             k_ed80608ad7,
-            k_ed8a793cc3,
             k_ed8ec48a4e,
             k_ed992f3095,
-            k_ed99bb34e7,
             k_edb0a11e27,
-            k_edb136a604,
-            k_edd9fbd33f,
-            k_edda72eaa6,
             k_edf51ac6b7,
             k_ee0817f292,
             k_ee12410452,
             k_ee1e18824c,
             k_ee321d9ad3,
-            k_ee3b6e8ac0,
             k_ee5f802e8b,
             k_eea69951bb,
             k_eeb39407cd,
-            k_eed4b9340a,
             k_eed8c4bc1a,
-            k_eee504ab8a,
             k_eee6282ba7,
             k_ef0dc5d120,
-            k_ef1f19b901,
             k_ef38223270,
             k_ef3a37b3f5,
             k_ef4144dd36,
-            k_ef52855ecf,
-            k_ef69409caf,
             k_ef8061fd5a,
             k_ef839886a3,
             k_ef839986a3,
             k_ef9cf265ce,
             k_efac015c56,
-            k_efc11ef3e1,
             k_efc198cd68,
             k_efc7f699a7,
             k_efe192c27c,
@@ -13443,27 +10111,19 @@ impl<T: Real> Prepared<T> {
             k_f0325770ed,
             k_f043d2ab64,
             k_f04e1e8039,
+            k_f06a2d5e6c,
             k_f06e8b2961,
             k_f07a906d38,
-            k_f08201d58d,
-            k_f0cb028836,
-            k_f0f38c58b6,
-            k_f0f6e35da3,
-            k_f0f6e55da3,
-            k_f0f6e65da3,
             k_f11b85b79e,
             k_f1233814f1,
-            k_f12843271d,
             k_f12d728d91,
             k_f13b61b731,
-            k_f15c4a77b0,
-            k_f1637e5274,
             k_f16a5c10ad,
             k_f186c61c92,
             k_f19c2d9379,
             k_f1ab2ce7c8,
-            k_f1b2ac3ae3,
-            k_f1bb017477,
+            k_f1ac65ece2,
+            k_f1b53ab69a,
             k_f1c5188801,
             k_f1d7aafea2,
             k_f1ddaf6670,
@@ -13473,69 +10133,58 @@ impl<T: Real> Prepared<T> {
             k_f25cb9761f,
             k_f2a33cf86f,
             k_f2a60b743e,
-            k_f2a97b65cf,
             k_f2b0d92939,
             k_f2b15fbfad,
             k_f2b92b6a07,
-            k_f2c0eeda40,
+            k_f2c37e7553,
             k_f2df71f164,
             k_f2f883d142,
+            k_f331600371,
             k_f33b6b7f76,
-            k_f33ed9c65f,
             k_f354765a95,
+            k_f358cc71a9,
             k_f35f1356ea,
             k_f376ac92ad,
-            k_f387805071,
             k_f38da25d68,
             k_f3920974de,
             k_f3c989c421,
             k_f3fea40af7,
             k_f400f6e350,
             k_f402b1f56c,
+            k_f4059f6741,
             k_f40d7f93cc,
             k_f41070ea3a,
             k_f4345689b2,
-            k_f44cc40e11,
             k_f45d6cb2ca,
             k_f45f27a751,
-            k_f473a0c4c0,
             k_f487876a93,
-            k_f48a938c5b,
-            k_f48df56684,
+            k_f496d98166,
             k_f49e780a78,
-            k_f4b7babbc4,
             k_f4b9750c6d,
             k_f4ba47fdf8,
-            k_f4c6faed9d,
             k_f4e43ce291,
-            k_f4f452f596,
-            k_f4ff487e56,
             k_f512b622c2,
             k_f521e75d34,
             k_f528220f4a,
-            k_f52b250fa5,
-            k_f52e3684b8,
+            k_f54cd8b24a,
             k_f5601e7ec6,
-            k_f564391a1b,
             k_f56f9d3eed,
             k_f57b5dc892,
             k_f58008b4f5,
             k_f586672695,
             k_f586682695,
+            k_f5880ab166,
             k_f5913e682a,
             k_f5913f682a,
             k_f59142682a,
-            k_f5a0637b97,
             k_f5f093b773,
             k_f5f95f795b,
             k_f600d3392a,
-            k_f61768a89c,
+            k_f60d8cd7fd,
             k_f618d173ba,
-            k_f6318ded88,
             k_f649a03ab1,
             k_f64fcd9e94,
             k_f653fdfde1,
-            k_f6642dd106,
             k_f676404b9c,
             k_f6aabe0efd,
             k_f6cba02a76,
@@ -13545,43 +10194,27 @@ impl<T: Real> Prepared<T> {
             k_f6edbcad74,
             k_f6fc636014,
             k_f711ced060,
-            k_f72aa42745,
             k_f72d2878d9,
-            k_f73152cb03,
             k_f7317d86a7,
             k_f733929140,
             k_f73cd7abc4,
             k_f74bcf41a2,
             k_f76300dfc1,
-            k_f784e8a32f,
             k_f794f62139,
             k_f7ab2c5be9,
             k_f7ad2b0583,
-            k_f7b2c74d1e,
             k_f7b8f42cd4,
             k_f7eef28a42,
-            k_f8086bc3a2,
-            k_f80e21678b,
-            k_f8129447af,
-            k_f85ca64384,
             k_f8641385dd,
             k_f8a9e4e66f,
-            k_f8b9b5195a,
-            k_f8c215272c,
-            k_f8cc9cbb0b,
-            k_f8d3ff70da,
             k_f8dc20c3dc,
             k_f8e20f25ac,
             k_f8e48b4373,
-            k_f8ecab0263,
-            k_f8f5c46c3b,
             k_f9031d6ceb,
             k_f91163e619,
-            k_f91b8ead41,
             k_f950c9b502,
             k_f9515413bf,
-            k_f9a030111e,
-            k_f9d0b2299f,
+            k_f9b0b4606f,
             k_f9d9faa03c,
             k_f9e71ef52f,
             k_f9f3f89d3d,
@@ -13599,64 +10232,45 @@ impl<T: Real> Prepared<T> {
             k_faaf31c321,
             k_faca87b8ca,
             k_fad49ec94a,
-            k_fadb018f04,
             k_fb03f3b7f6,
             k_fb14a24918,
-            k_fb19e0a737,
-            k_fb1de8c6a4,
             k_fb328276b1,
             k_fb3c10ac70,
             k_fb5378e657,
-            k_fb6e68b41f,
             k_fb978b9162,
             k_fbb20bc1f2,
-            k_fbca414f61,
-            k_fbd275d27f,
-            k_fbdc75cdec,
             k_fbed9c4e50,
             k_fbef89d92a,
-            k_fc04ed2021,
             k_fc170a97ce,
             k_fc67a55f27,
-            k_fc6ab81417,
             k_fc7a3d8807,
-            k_fc7bd82bca,
-            k_fc8e4fae59,
             k_fcbcffd116,
             k_fce9a3caf5,
-            k_fd01c6cdb2,
-            k_fd0ff8bf50,
             k_fd11673185,
             k_fd2d014617,
-            k_fd5066ade8,
+            k_fd50a3e84a,
             k_fd6159ce60,
             k_fd86c749f7,
             k_fd9d96abc6,
-            k_fd9fd5fb8f,
             k_fdb850d962,
             k_fddb9895c9,
             k_fddc60fee8,
             k_fdfbf98004,
             k_fe02d7c1dc,
-            k_fe10591937,
-            k_fe17938eae,
             k_fe32542c81,
             k_fe4195d87c,
             k_fe45c74e60,
-            k_fe4f500557,
             k_fe5a5b6a0e,
-            k_fe6b2abaa4,
             k_fe71c90230,
+            k_fe84e18925,
             k_fe87189fed,
-            k_fe87a1e316,
-            k_fe8e25a70f,
             k_fe8e2dac6d,
             k_fea6fa2cd8,
-            k_fea873bf17,
             k_fea8fe7cdc,
             k_fea8ff7cdc,
             k_fea9037cdc,
             k_feaf8390cf,
+            k_feb002230f,
             k_feced323d8,
             k_fed116b9c0,
             k_fee68ce849,
@@ -13664,12 +10278,8 @@ impl<T: Real> Prepared<T> {
             k_ff27bbbfbb,
             k_ff2909e3f6,
             k_ff49e4c19d,
-            k_ff55ec1220,
-            k_ff6c9d54c6,
-            k_ffcc51c187,
-            k_ffd025d9e6,
-            k_ffd2d423f1,
             k_ffd5a6f78d,
+            k_ffdda05eb7,
             k_ffe5d5bf79,
             k_ffec0c4d51,
             k_fff8abd0d0,
@@ -13715,7 +10325,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of yaw)
 ///- `34`: f[6] (equation of zeta1)
 ///
-///Total ops: 1197 per call (623 hoisted to `Prepared::new`; 6253 in the expression trees before elimination).
+///Total ops: 1211 per call (606 hoisted to `Prepared::new`; 6253 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13757,18 +10367,17 @@ pub fn dynamics<T: Real>(
     let t_60614118a9 = pre.k_a97f28f7aa + t_99365510e9 + t_f35fa7d120;
     let t_7b04a976f5 = pre.k_5c99f8e99a * t_60614118a9;
     let t_05e44647af = pre.h_aaadf66579 + t_13c7f620b8 + t_562f47eec9 + t_7b04a976f5;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
-    let t_b00b061b7f = t_609dea5a76 + t_d634da4efc;
     let t_93b4dd519d = pre.k_3e6f47530f * xi2;
     let t_4573b3894c = pre.k_94b5d95b2a + t_93b4dd519d;
     let t_3100017771 = t_4573b3894c * xi2;
     let t_a7db014ed9 = t_3100017771 * zeta1;
     let t_cdc2292fff = roll * t_a7db014ed9;
-    let t_f8ba44c537 = t_b00b061b7f + t_cdc2292fff;
-    let t_d0bad641f4 = pre.k_fefad691b2 * t_f8ba44c537;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_baaa521035 = t_72f1a8122e * xi3;
+    let t_d634da4efc = t_8693a5ec29 * t_baaa521035;
+    let t_5f17d0434b = t_609dea5a76 + t_cdc2292fff + t_d634da4efc;
+    let t_8481e9c191 = pre.k_fefad691b2 * t_5f17d0434b;
     let t_31d246c54e = pre.k_888c6673f5 * t_511e3bff32;
     let t_0beefba209 = pre.k_5a449d7d1f + t_31d246c54e;
     let t_d024de69e0 = t_0beefba209 * t_8693a5ec29;
@@ -13798,164 +10407,169 @@ pub fn dynamics<T: Real>(
     let t_4c68eb3859 = t_18ed5b3a4e + t_96fa62e86b;
     let t_7251b95ce0 = xi3 * yaw;
     let t_1e7290fc36 = t_7251b95ce0 * t_8693a5ec29;
-    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
-    let t_50849c2c93 = t_1e7290fc36 + t_7c3c96dc19;
-    let t_9b0b0975a3 = (-t_50849c2c93) * (-t_50849c2c93);
-    let t_182a4ce2cd = pre.k_dcda33d7e6 * t_9b0b0975a3;
+    let t_ab2f5ccbbb = roll * t_609dea5a76;
+    let t_52a0e48fe6 = t_ab2f5ccbbb * xi3;
+    let t_cf1b2f906d = t_1e7290fc36 + t_52a0e48fe6;
+    let t_e0bc32e470 = (-t_cf1b2f906d) * (-t_cf1b2f906d);
+    let t_033bff70fc = pre.k_dcda33d7e6 * t_e0bc32e470;
     let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
     let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
     let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
     let t_285df59b28 = pre.k_bc0b12be1a * xi3;
     let t_45e2722a94 = pre.h_1140a219b9 + t_285df59b28;
     let t_3d34470fe3 = t_45e2722a94 * t_8693a5ec29;
-    let t_325230a08c = (-t_609dea5a76) * xi2;
-    let t_197b6a7bdf = t_325230a08c * yaw;
-    let t_99b46e71ca = t_8693a5ec29 * xi2;
-    let t_ad191fd3b4 = t_511e3bff32 * (-xi3);
-    let t_11881a3fdf = pre.k_a653a62228 + t_ad191fd3b4;
-    let t_9ce3ce23d3 = t_11881a3fdf * t_609dea5a76;
-    let t_3c68788801 = t_99b46e71ca + t_9ce3ce23d3;
-    let t_879948ff82 = roll * t_3c68788801;
-    let t_2272d9ca1a = pre.k_d19c1fc8fe * yaw;
-    let t_7ddc16eb74 = t_ad191fd3b4 * yaw;
-    let t_63c72ba4eb = t_2272d9ca1a + t_7ddc16eb74;
-    let t_f6fa8f2d30 = t_63c72ba4eb * t_8693a5ec29;
-    let t_4d64b8d46a = t_197b6a7bdf + t_879948ff82 + t_f6fa8f2d30;
-    let t_482cda7a66 = t_4d64b8d46a * t_4d64b8d46a;
-    let t_44fda1a8cf = pre.k_0be1c24820 * t_482cda7a66;
     let t_f3340962e1 = xi3 * xi3;
     let t_8bbbbb46de = pre.k_7b22dced88 * t_f3340962e1;
-    let t_1f14278ecc = pre.k_b8020f98ff * (-t_50849c2c93);
-    let t_15125499a2 = (-t_609dea5a76) * yaw;
-    let t_6466ba2957 = roll * t_8693a5ec29;
-    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
-    let t_5e58677f3a = pre.k_f012cb5875 * t_f8de43b168;
-    let t_7fe8b72a9a = t_1f14278ecc + t_5e58677f3a;
-    let t_8c45f4cfc7 = t_7fe8b72a9a * t_f8de43b168;
+    let t_325230a08c = (-t_609dea5a76) * xi2;
+    let t_ad191fd3b4 = t_511e3bff32 * (-xi3);
     let t_443b3e7cdf = pre.k_2dce00cba1 + t_ad191fd3b4;
     let t_832c57511c = t_443b3e7cdf * t_8693a5ec29;
     let t_abb8d61312 = pre.k_60d88e9103 + t_325230a08c + t_832c57511c;
     let t_0e7d01e6de = t_abb8d61312 * t_abb8d61312;
     let t_9d340f041d = pre.k_f7eef28a42 * t_0e7d01e6de;
+    let t_15125499a2 = (-t_609dea5a76) * yaw;
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
+    let t_5e58677f3a = pre.k_f012cb5875 * t_f8de43b168;
+    let t_deb9773132 = pre.k_b8020f98ff * (-t_cf1b2f906d);
+    let t_2b4bde247b = t_5e58677f3a + t_deb9773132;
+    let t_a6350f6714 = t_2b4bde247b * t_f8de43b168;
     let t_5a46bfcf8d = t_60614118a9 * t_60614118a9;
     let t_e4d3a4cea4 = pre.k_0d729a3932 * t_5a46bfcf8d;
-    let t_8a54f8c009 = pre.h_fa4f7316bd + t_182a4ce2cd + t_355591a36d + t_3d34470fe3
-        + t_44fda1a8cf + t_8bbbbb46de + t_8c45f4cfc7 + t_9d340f041d + t_e4d3a4cea4;
+    let t_2272d9ca1a = pre.k_d19c1fc8fe * yaw;
+    let t_7ddc16eb74 = t_ad191fd3b4 * yaw;
+    let t_f5d05e17df = roll * xi2;
+    let t_66acf8b08c = t_7ddc16eb74 + t_f5d05e17df;
+    let t_19e164fe3e = t_2272d9ca1a + t_66acf8b08c;
+    let t_028279d0f1 = t_19e164fe3e * t_8693a5ec29;
+    let t_21e6a43712 = pre.k_a653a62228 * roll;
+    let t_9498ce8dc7 = roll * t_a10ed5bcf8;
+    let t_a98cfb9597 = xi2 * yaw;
+    let t_e5a36111d7 = t_9498ce8dc7 + t_a98cfb9597;
+    let t_61b73a03f7 = t_21e6a43712 - t_e5a36111d7;
+    let t_c2723482b7 = t_609dea5a76 * t_61b73a03f7;
+    let t_9ea367416e = t_028279d0f1 + t_c2723482b7;
+    let t_aaf4df6087 = t_9ea367416e * t_9ea367416e;
+    let t_eb15731bba = pre.k_0be1c24820 * t_aaf4df6087;
+    let t_2907b7a448 = pre.h_fa4f7316bd + t_033bff70fc + t_355591a36d + t_3d34470fe3
+        + t_8bbbbb46de + t_9d340f041d + t_a6350f6714 + t_e4d3a4cea4 + t_eb15731bba;
     let t_5f2964b732 = t_609dea5a76 * t_baaa521035;
     let t_9ce2048ad1 = t_a7db014ed9 * yaw;
     let t_515800e957 = t_8693a5ec29 + t_9ce2048ad1;
     let t_31cf938c5b = t_5f2964b732 - t_515800e957;
     let t_0b645b2c1b = pre.k_3ec62c74af * t_31cf938c5b * t_abb8d61312;
+    let t_401d9e351a = roll * t_baaa521035;
+    let t_f677dbb089 = t_401d9e351a + yaw;
+    let t_20a8cf3c4f = (-t_8693a5ec29) * t_f677dbb089;
+    let t_bb0d7fd486 = t_baaa521035 * yaw;
+    let t_9cecdeb689 = t_bb0d7fd486 - roll;
+    let t_63936dc596 = t_609dea5a76 * t_9cecdeb689;
+    let t_f1bf75fe84 = t_20a8cf3c4f + t_63936dc596 + t_a7db014ed9;
+    let t_4060ab310b = pre.k_73f35194a5 * t_9ea367416e * t_f1bf75fe84;
+    let t_b4912c38ba = pre.k_a7a42482d5 * t_5f17d0434b * t_60614118a9;
+    let t_0e337dd2de = t_0b645b2c1b + t_4060ab310b + t_b4912c38ba;
     let t_3d65a07d36 = t_609dea5a76 * yaw;
-    let t_47242c2892 = t_3d65a07d36 * t_baaa521035;
-    let t_7b2e926adf = t_8693a5ec29 * yaw;
-    let t_838a8e4e79 = roll * t_b00b061b7f;
-    let t_b19c394557 = t_7b2e926adf + t_838a8e4e79;
-    let t_4ed3a41a89 = t_47242c2892 + t_a7db014ed9 - t_b19c394557;
-    let t_57afdc9f3f = pre.k_73f35194a5 * t_4d64b8d46a * t_4ed3a41a89;
-    let t_b04d6bd35b = pre.k_a7a42482d5 * t_60614118a9 * t_f8ba44c537;
-    let t_f13f8f648d = t_0b645b2c1b + t_57afdc9f3f + t_b04d6bd35b;
+    let t_fc8d9a3a98 = roll * (-t_8693a5ec29);
+    let t_80117c628c = t_3d65a07d36 + t_fc8d9a3a98;
+    let t_325eff2a73 = pre.k_3cb22d7420 * (-t_cf1b2f906d) * t_80117c628c;
     let t_2609bf7113 = pre.k_983dce8457 * t_511e3bff32 * t_60614118a9;
     let t_57972f7828 = pre.h_027e90dfcf + t_2609bf7113;
     let t_415db7d0bc = t_57972f7828 * t_8693a5ec29;
     let t_88044a8803 = pre.k_8d4b2f999b * t_511e3bff32 * t_abb8d61312;
     let t_32df3e0a30 = pre.k_b5e64f0697 + t_88044a8803;
     let t_470fa3b8ef = t_32df3e0a30 * t_609dea5a76;
-    let t_fc8d9a3a98 = roll * (-t_8693a5ec29);
-    let t_80117c628c = t_3d65a07d36 + t_fc8d9a3a98;
-    let t_a5db5790f2 = pre.k_3cb22d7420 * t_80117c628c * (-t_50849c2c93);
     let t_d7a45c49f9 = pre.k_49c77dc17b * t_80117c628c * t_f8de43b168;
     let t_01e6e960b6 = t_511e3bff32 * t_fc8d9a3a98;
     let t_84862da91a = t_3d65a07d36 * t_511e3bff32;
     let t_303c60c98f = t_01e6e960b6 + t_84862da91a;
-    let t_de8dc86b2f = pre.k_3d4957bba7 * t_303c60c98f * t_4d64b8d46a;
-    let t_f8bcac6f53 = pre.k_ba76185ddc + t_415db7d0bc + t_470fa3b8ef + t_a5db5790f2
-        + t_d7a45c49f9 + t_de8dc86b2f;
+    let t_e0c0e57fbd = pre.k_3d4957bba7 * t_303c60c98f * t_9ea367416e;
+    let t_9bf82e8ee3 = pre.k_ba76185ddc + t_325eff2a73 + t_415db7d0bc + t_470fa3b8ef
+        + t_d7a45c49f9 + t_e0c0e57fbd;
+    let t_201c6f799a = pre.k_077ba1169b * t_23018eee84;
+    let t_0e842a66e3 = pre.k_02fcdb0a6c * (-t_cf1b2f906d);
+    let t_e9763ca79f = pre.k_e982751ea2 * t_f8de43b168;
+    let t_a67ea4b83e = t_0e842a66e3 + t_e9763ca79f;
+    let t_31db6e7d1c = t_a67ea4b83e * xi3;
+    let t_35d3e3ca34 = pre.k_36e12b62c3 * zeta1;
+    let t_b46dd4ff0d = t_201c6f799a + t_31db6e7d1c + t_35d3e3ca34;
+    let t_00e1fd9b3a = t_8693a5ec29 * t_b46dd4ff0d;
+    let t_385a4978f9 = pre.k_40b62a10f5 + t_ad191fd3b4;
+    let t_8040a433c4 = t_385a4978f9 * t_8693a5ec29;
+    let t_3a27cc20f9 = pre.k_58e57952b9 + t_325230a08c + t_8040a433c4;
+    let t_01579ef8f8 = pre.k_74fcefdcaa * t_3a27cc20f9 * t_9ea367416e;
     let t_0a91920faa = pre.k_c78476b621 * t_60614118a9 * t_6749d3f9fe;
     let t_0bcd1bbf1c = pre.k_ee321d9ad3 * yaw;
-    let t_201c6f799a = pre.k_077ba1169b * t_23018eee84;
-    let t_35d3e3ca34 = pre.k_36e12b62c3 * zeta1;
-    let t_a38db44c87 = pre.k_02fcdb0a6c * (-t_50849c2c93);
-    let t_e9763ca79f = pre.k_e982751ea2 * t_f8de43b168;
-    let t_e34147dae0 = t_a38db44c87 + t_e9763ca79f;
-    let t_ca02d0e741 = t_e34147dae0 * xi3;
-    let t_921d987dd8 = t_201c6f799a + t_35d3e3ca34 + t_ca02d0e741;
-    let t_18b964e086 = t_8693a5ec29 * t_921d987dd8;
-    let t_4eccaed4c7 = pre.k_e0e905a237 * t_f8de43b168;
-    let t_83da91b1e6 = pre.k_1ff6e7271d * (-t_50849c2c93);
+    let t_1157a9f9cc = pre.k_1ff6e7271d * (-t_cf1b2f906d);
     let t_2d23dd849a = pre.k_868a139d14 * t_f8de43b168;
+    let t_3ddf009d4b = pre.k_dff7560fde * (-t_cf1b2f906d);
     let t_2e9cfb6013 = pre.k_87703aa290 * t_23018eee84;
     let t_9a0c939aa5 = pre.k_e8130efc0a * zeta1;
     let t_8add06b7a1 = t_2e9cfb6013 + t_9a0c939aa5;
     let t_4465c22d80 = t_8add06b7a1 * xi3;
-    let t_9f744f3fce = pre.k_dff7560fde * (-t_50849c2c93);
-    let t_1442a1d4da = t_2d23dd849a + t_4465c22d80 + t_9f744f3fce;
-    let t_99c234b7ca = t_1442a1d4da * t_609dea5a76;
+    let t_0fb0e9b842 = t_2d23dd849a + t_3ddf009d4b + t_4465c22d80;
+    let t_1e315af99d = t_0fb0e9b842 * t_609dea5a76;
+    let t_4eccaed4c7 = pre.k_e0e905a237 * t_f8de43b168;
     let t_a79e1eb5df = pre.h_b4dc68e5dd * zeta1;
-    let t_385a4978f9 = pre.k_40b62a10f5 + t_ad191fd3b4;
-    let t_8040a433c4 = t_385a4978f9 * t_8693a5ec29;
-    let t_3a27cc20f9 = pre.k_58e57952b9 + t_325230a08c + t_8040a433c4;
-    let t_af1784e2e0 = pre.k_74fcefdcaa * t_3a27cc20f9 * t_4d64b8d46a;
     let t_b454ea40f0 = pre.h_4378cac724 * t_23018eee84;
-    let t_87f807c1c5 = pre.k_a72afb17b2 + t_0a91920faa + t_0bcd1bbf1c + t_18b964e086
-        + t_4eccaed4c7 + t_83da91b1e6 + t_99c234b7ca + t_a79e1eb5df + t_af1784e2e0
+    let t_f845bbca9b = pre.k_a72afb17b2 + t_00e1fd9b3a + t_01579ef8f8 + t_0a91920faa
+        + t_0bcd1bbf1c + t_1157a9f9cc + t_1e315af99d + t_4eccaed4c7 + t_a79e1eb5df
         + t_b454ea40f0;
     let t_1c7be56ab6 = pre.k_d539ad90e0 * t_60614118a9 * t_86d6c5c7a2;
     let t_48ce14107b = pre.k_fd6159ce60 * zeta1;
-    let t_ab0bc1b588 = pre.k_b135827d9a * t_f8de43b168;
-    let t_ae3281d903 = pre.k_9fef7054e0 * (-t_50849c2c93);
-    let t_ac33209ac4 = t_ab0bc1b588 + t_ae3281d903;
-    let t_040fd4d51d = t_ac33209ac4 * xi3;
     let t_2aaab412a9 = pre.k_8df4dc2c0e * yaw;
+    let t_ab0bc1b588 = pre.k_b135827d9a * t_f8de43b168;
+    let t_b0ac9791c5 = pre.k_9fef7054e0 * (-t_cf1b2f906d);
+    let t_f3f608bc46 = t_ab0bc1b588 + t_b0ac9791c5;
+    let t_6645e7dc2a = t_f3f608bc46 * xi3;
     let t_ee84fde1af = pre.k_57b98c47b4 * zeta1;
-    let t_94ef7663ba = t_040fd4d51d + t_2aaab412a9 + t_ee84fde1af;
-    let t_6b3b414c71 = t_609dea5a76 * t_94ef7663ba;
-    let t_bdc6ba7bd4 = pre.k_9024b57345 + t_a10ed5bcf8;
-    let t_9dadde69e9 = t_609dea5a76 * t_bdc6ba7bd4;
-    let t_c811a6bf0b = pre.k_01ca2e3417 + t_9dadde69e9 + t_f35fa7d120;
-    let t_ae6433534a = pre.k_ae315bb744 * t_4d64b8d46a * t_c811a6bf0b;
+    let t_43ae18827e = t_2aaab412a9 + t_6645e7dc2a + t_ee84fde1af;
+    let t_5609c62396 = t_43ae18827e * t_609dea5a76;
     let t_633844c0f7 = pre.k_8fbc350043 * yaw;
     let t_9da8dbd2eb = pre.k_37cea5a44c * zeta1;
     let t_d95129e1e0 = t_633844c0f7 + t_9da8dbd2eb;
     let t_2445019047 = t_d95129e1e0 * xi3;
     let t_64b8eb1711 = pre.k_49909a7cf3 * t_f8de43b168;
-    let t_a6ac415eab = pre.k_7efbb1bb74 * (-t_50849c2c93);
-    let t_ae0453fcb0 = t_2445019047 + t_64b8eb1711 + t_a6ac415eab;
-    let t_b511d8a340 = t_8693a5ec29 * t_ae0453fcb0;
+    let t_cf4bae8f79 = pre.k_7efbb1bb74 * (-t_cf1b2f906d);
+    let t_74c4e3e389 = t_2445019047 + t_64b8eb1711 + t_cf4bae8f79;
+    let t_99230c5598 = t_74c4e3e389 * t_8693a5ec29;
     let t_e251a61952 = (-zeta1) * t_cf138fe393;
     let t_202b786be7 = pre.k_2c2fd5d7f6 + t_e251a61952;
     let t_b6fee4aee6 = pre.k_dfd49a787b * t_202b786be7 * t_abb8d61312;
+    let t_bdc6ba7bd4 = pre.k_9024b57345 + t_a10ed5bcf8;
+    let t_9dadde69e9 = t_609dea5a76 * t_bdc6ba7bd4;
+    let t_c811a6bf0b = pre.k_01ca2e3417 + t_9dadde69e9 + t_f35fa7d120;
+    let t_d04eb45595 = pre.k_ae315bb744 * t_9ea367416e * t_c811a6bf0b;
     let t_e667d49244 = pre.h_df5dbe535e * t_d9fed1c1ea;
     let t_f53722c1cc = pre.k_3b80e6b52a * roll;
-    let t_a0a28fd3e3 = t_1c7be56ab6 + t_48ce14107b + t_6b3b414c71 + t_ae6433534a
-        + t_b511d8a340 + t_b6fee4aee6 + t_e667d49244 + t_f53722c1cc;
+    let t_57a480551e = t_1c7be56ab6 + t_48ce14107b + t_5609c62396 + t_99230c5598
+        + t_b6fee4aee6 + t_d04eb45595 + t_e667d49244 + t_f53722c1cc;
     let t_0ca0e661fe = pre.h_64280893a2 * roll;
     let t_b41944dc36 = pre.k_7bda620f42 * t_abb8d61312 * t_cf138fe393;
     let t_bd015c8796 = pre.k_01526b1ea9 + t_b41944dc36;
     let t_1ba27f30a6 = t_bd015c8796 * yaw;
+    let t_0baad3cfca = pre.k_878f48e13c * t_9ea367416e;
     let t_4d3f1e98d9 = pre.k_61b9e20259 * roll * t_60614118a9;
-    let t_ca0f2eb3e9 = pre.k_878f48e13c * t_4d64b8d46a;
-    let t_3be0c6d13b = t_4d3f1e98d9 + t_ca0f2eb3e9;
-    let t_e97007c0cc = t_3be0c6d13b * t_cf138fe393;
-    let t_76c1b2f010 = t_0ca0e661fe + t_1ba27f30a6 + t_e97007c0cc;
-    let t_8958f89b87 = t_f8ba44c537 * t_f8ba44c537;
-    let t_84e3c6d953 = pre.k_c6672ccf47 * t_8958f89b87;
+    let t_6906d5990d = t_0baad3cfca + t_4d3f1e98d9;
+    let t_92aeb96436 = t_6906d5990d * t_cf138fe393;
+    let t_29335b82b4 = t_0ca0e661fe + t_1ba27f30a6 + t_92aeb96436;
     let t_b94fff6b36 = t_31cf938c5b * t_31cf938c5b;
     let t_927fac99ed = pre.k_5eda46bcc9 * t_b94fff6b36;
-    let t_cd0619e28a = t_4ed3a41a89 * t_4ed3a41a89;
-    let t_fe97c1ee4b = pre.k_33e418de3d * t_cd0619e28a;
-    let t_31f827a2af = t_84e3c6d953 + t_927fac99ed + t_fe97c1ee4b;
-    let t_1d6aed8145 = pre.k_0ed1232b40 * t_303c60c98f * t_4ed3a41a89;
+    let t_3708fca6d8 = t_5f17d0434b * t_5f17d0434b;
+    let t_9f85601ba3 = pre.k_c6672ccf47 * t_3708fca6d8;
+    let t_211faf4577 = t_f1bf75fe84 * t_f1bf75fe84;
+    let t_e76104fce0 = pre.k_33e418de3d * t_211faf4577;
+    let t_a5f35a2de1 = t_927fac99ed + t_9f85601ba3 + t_e76104fce0;
+    let t_1ab81b1755 = pre.k_0ed1232b40 * t_303c60c98f * t_f1bf75fe84;
+    let t_5c63832828 = pre.k_d0f1fbd79b * t_511e3bff32 * t_5f17d0434b * t_8693a5ec29;
     let t_772555f9bf = pre.k_05913856b7 * t_31cf938c5b * t_511e3bff32 * t_609dea5a76;
-    let t_d6d93b97c4 = pre.k_d0f1fbd79b * t_511e3bff32 * t_8693a5ec29 * t_f8ba44c537;
-    let t_5f841b6fb0 = t_1d6aed8145 + t_772555f9bf + t_d6d93b97c4;
-    let t_284916d909 = pre.k_397eed9007 * t_3a27cc20f9 * t_4ed3a41a89;
-    let t_ad053ae435 = pre.k_354ce13413 * t_6749d3f9fe * t_f8ba44c537;
-    let t_db27fc2e61 = t_284916d909 + t_ad053ae435;
-    let t_764fb1ad8d = pre.k_e77408fef8 * t_4ed3a41a89 * t_c811a6bf0b;
+    let t_fe8c4c0851 = t_1ab81b1755 + t_5c63832828 + t_772555f9bf;
+    let t_3e405a07a1 = pre.k_354ce13413 * t_5f17d0434b * t_6749d3f9fe;
+    let t_eb4c10fc82 = pre.k_397eed9007 * t_3a27cc20f9 * t_f1bf75fe84;
+    let t_fe3d631527 = t_3e405a07a1 + t_eb4c10fc82;
+    let t_43d02aa2ea = pre.k_e77408fef8 * t_c811a6bf0b * t_f1bf75fe84;
     let t_b66857af89 = pre.k_e3a0ec2aeb * t_202b786be7 * t_31cf938c5b;
-    let t_c2fab40c50 = pre.k_31cf2a0bf7 * t_86d6c5c7a2 * t_f8ba44c537;
-    let t_facb841830 = t_764fb1ad8d + t_b66857af89 + t_c2fab40c50;
+    let t_c82b04cc98 = pre.k_31cf2a0bf7 * t_5f17d0434b * t_86d6c5c7a2;
+    let t_c74f668e89 = t_43d02aa2ea + t_b66857af89 + t_c82b04cc98;
     let t_6c58871af5 = pre.k_99c7d2390b * t_3100017771;
     let t_5adcde80df = roll * roll;
     let t_b6231e4191 = pre.k_636b883304 * t_3100017771 * t_5adcde80df;
@@ -14094,28 +10708,28 @@ pub fn dynamics<T: Real>(
     let t_4934848de9 = pre.k_84272a1020 + t_45ac3b283c;
     let t_fef78d3045 = t_0c2b6ba8ce * t_4934848de9;
     let t_7150ebc8ba = pre.k_a25f1bdc13 + t_9961406f69 + t_f56855636b + t_fef78d3045;
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_94081e94f2 = t_23ae1a48de * t_c9655670e8;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_a7f565ddb8 = t_8480f2e73e * (-xi3);
-    let t_36151e714e = t_94081e94f2 + t_a7f565ddb8;
-    let t_0d2e7fef1e = pre.k_714fb42166 * t_36151e714e;
-    let t_23ab10167f = droll * dyaw;
-    let t_4d2fe85e39 = pre.k_541e2f3db7 * t_23ab10167f;
-    let t_6e36f9e8b5 = pre.k_8279fe2170 * t_4d2fe85e39;
-    let t_42fcaf401d = droll * dzeta1;
-    let t_8b7942372b = pre.k_c5c1879941 * t_42fcaf401d;
-    let t_1917c7cad0 = t_4169bae1ff * t_609dea5a76;
-    let t_ab45835743 = pre.k_41c52847ce * t_1917c7cad0;
-    let t_b396d56913 = t_0d2e7fef1e + t_6e36f9e8b5 + t_8b7942372b + t_ab45835743;
     let t_3eeaff9bf9 = pre.k_1647d56a60 * roll;
     let t_430a44d090 = dxi1 * pre.k_af76fe5423;
     let t_b6e5427c01 = pre.k_c585281b03 * xi0;
     let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
     let t_4f0a509dfa = t_3eeaff9bf9 + t_430a44d090 + t_b6e5427c01 + t_c13e57dcdf;
     let t_44df9006f8 = contact_a_left * t_4f0a509dfa;
+    let t_23ab10167f = droll * dyaw;
+    let t_4d2fe85e39 = pre.k_541e2f3db7 * t_23ab10167f;
+    let t_6e36f9e8b5 = pre.k_8279fe2170 * t_4d2fe85e39;
+    let t_42fcaf401d = droll * dzeta1;
+    let t_8b7942372b = pre.k_c5c1879941 * t_42fcaf401d;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_1917c7cad0 = t_4169bae1ff * t_609dea5a76;
+    let t_ab45835743 = pre.k_41c52847ce * t_1917c7cad0;
+    let t_23ae1a48de = T::c(2.0) * dxi3;
+    let t_141e1c877a = t_23ae1a48de * t_609dea5a76;
+    let t_fdd3eb6e0f = dxi1 * xi3;
+    let t_ae85586180 = (-t_8693a5ec29) * t_fdd3eb6e0f;
+    let t_4e7b674b4d = t_141e1c877a + t_ae85586180;
+    let t_1f71887afc = dxi1 * t_4e7b674b4d;
+    let t_e71f214627 = pre.k_714fb42166 * t_1f71887afc;
+    let t_0b95fe755d = t_6e36f9e8b5 + t_8b7942372b + t_ab45835743 + t_e71f214627;
     let t_642cba4a1e = t_609dea5a76 * thrust;
     let t_22c912b776 = dyaw * pre.k_523f28b386;
     let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
@@ -14125,40 +10739,44 @@ pub fn dynamics<T: Real>(
     let t_73ac25732d = t_22c912b776 + t_3af661868f + t_3f8ee6faad + t_b5d5acae2e
         + t_f057a823aa;
     let t_7865e7de6f = droll * t_73ac25732d;
-    let t_130b1d6c2c = pre.k_e55aae17c3 * t_23ab10167f;
+    let t_414db8b1c2 = pre.k_2827366d03 + t_ad191fd3b4;
+    let t_3a2ad36e33 = t_414db8b1c2 * t_8693a5ec29;
+    let t_737168e9a6 = t_325230a08c + t_3a2ad36e33;
+    let t_10e2669988 = dxi1 * t_737168e9a6;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_0e35f39634 = dxi2 * t_7ca3b12037;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_761141e269 = t_0737af42d9 * xi3;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_fb27c98075 = t_761141e269 + t_d0d3e2ca51;
+    let t_8f0bbfecc0 = T::c(2.0) * t_609dea5a76 * t_fb27c98075;
+    let t_e1d35c466f = t_0e35f39634 + t_8f0bbfecc0;
+    let t_0347e0d649 = t_10e2669988 + t_e1d35c466f;
+    let t_543da38990 = dxi1 * t_0347e0d649;
+    let t_a7c1894f8c = dyaw * pre.k_e55aae17c3;
+    let t_2ad1a29c2a = T::c(2.0) * dzeta1;
+    let t_c54bdf9c05 = t_2ad1a29c2a * t_cf138fe393;
+    let t_f8a263be0a = t_a7c1894f8c + t_c54bdf9c05;
+    let t_63f58e6348 = droll * t_f8a263be0a;
+    let t_3b77e7cb48 = dxi2 * roll;
     let t_dc555f0908 = pre.k_61bcde3ec9 * xi2;
     let t_8efc99323f = pre.k_faaf31c321 + t_dc555f0908;
     let t_3369dc8676 = dxi2 * t_8efc99323f * zeta1;
-    let t_ce828c1362 = dzeta1 * t_3100017771;
-    let t_6cf44832ff = T::c(2.0) * t_ce828c1362;
-    let t_b8145e9a1e = t_3369dc8676 + t_6cf44832ff;
-    let t_1fc252ead6 = dxi2 * t_b8145e9a1e;
-    let t_67523e977c = roll * t_1fc252ead6;
-    let t_69a62aed34 = t_325230a08c * t_4169bae1ff;
-    let t_a4a5cac76d = dzeta1 * t_cf138fe393;
-    let t_0faa762eb6 = droll * t_a4a5cac76d;
-    let t_b20963f024 = dxi2 * t_baaa521035;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_2cb8ffe6d8 = t_b20963f024 + t_d0d3e2ca51;
-    let t_9d305a4e90 = t_2cb8ffe6d8 * t_c9655670e8;
-    let t_b08bcf81c3 = droll * dxi2 * t_a7db014ed9;
-    let t_91b1af04c4 = t_0faa762eb6 + t_9d305a4e90 + t_b08bcf81c3;
-    let t_7c610faf70 = T::c(2.0) * t_91b1af04c4;
-    let t_c2b93ce6ff = T::c(-2.0) * dxi2;
-    let t_414db8b1c2 = pre.k_2827366d03 + t_ad191fd3b4;
-    let t_e90dde010c = dxi1 * t_414db8b1c2;
-    let t_9b89f7ab7c = t_c2b93ce6ff + t_e90dde010c;
-    let t_2e85572ea6 = dxi1 * t_9b89f7ab7c;
-    let t_19a2f34410 = t_23ae1a48de * t_72f1a8122e;
-    let t_2a2985a47d = dxi2 * pre.k_435fa33984;
-    let t_f1c356b2de = t_2a2985a47d * xi3;
-    let t_e392dd4330 = t_19a2f34410 + t_f1c356b2de;
-    let t_f6e534bf19 = dxi2 * t_e392dd4330;
-    let t_35f2af6932 = t_2e85572ea6 + t_f6e534bf19;
-    let t_7d1d88048d = t_35f2af6932 * t_8693a5ec29;
-    let t_06da42da2c = t_130b1d6c2c + t_67523e977c + t_69a62aed34 + t_7c610faf70
-        + t_7d1d88048d;
-    let t_b40fcc019a = pre.k_503bededa0 * t_06da42da2c;
+    let t_ef28a0e7fa = t_2ad1a29c2a * t_3100017771;
+    let t_4a7f15516d = t_3369dc8676 + t_ef28a0e7fa;
+    let t_8a244cc914 = t_3b77e7cb48 * t_4a7f15516d;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_39370fb621 = t_5adf8a1a4c * xi3;
+    let t_9487749029 = t_0737af42d9 * t_23ae1a48de;
+    let t_5b434057c7 = t_39370fb621 + t_9487749029;
+    let t_6cc7ab7153 = t_5b434057c7 * t_8693a5ec29;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_749f398fa8 = dxi2 * t_8d792ba925 * t_a7db014ed9;
+    let t_deea3eb727 = t_6cc7ab7153 + t_749f398fa8;
+    let t_7d1865365b = t_8a244cc914 + t_deea3eb727;
+    let t_6f3b2624da = t_543da38990 + t_63f58e6348 + t_7d1865365b;
+    let t_8fc003a3c2 = pre.k_503bededa0 * t_6f3b2624da;
     let t_66f3ba1fed = contact_d_left * pre.k_2c9c3c1f07;
     let t_a19f27181e = contact_a_right * pre.k_fea6fa2cd8;
     let t_cf6e0ab90f = contact_a_left * pre.k_7eb24103aa;
@@ -14183,9 +10801,9 @@ pub fn dynamics<T: Real>(
     let t_db183fe515 = pre.k_6561b33afe * roll;
     let t_364f936486 = t_0aa188869a + t_75401908fb + t_9a489a0b06 + t_db183fe515;
     let t_efe8147d85 = contact_d_right * t_364f936486;
-    let t_9513792a95 = pre.k_fbef89d92a + t_44df9006f8 + t_642cba4a1e + t_7865e7de6f
-        + t_b40fcc019a + t_c67421227c + t_ca47977f44 + t_ed0705696e + t_efe8147d85
-        - t_b396d56913;
+    let t_4719bce09e = pre.k_fbef89d92a + t_44df9006f8 + t_642cba4a1e + t_7865e7de6f
+        + t_8fc003a3c2 + t_c67421227c + t_ca47977f44 + t_ed0705696e + t_efe8147d85
+        - t_0b95fe755d;
     let t_1b03ca2a5f = dxi0 * pre.k_cab6997cc5;
     let t_58b957c16f = pre.k_de27187b8e * roll;
     let t_a0f4dcccd2 = pre.k_a5149dc3c9 * xi0;
@@ -14198,58 +10816,8 @@ pub fn dynamics<T: Real>(
     let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
     let t_07f6da223b = t_25ea7e19e2 + t_6a3ab9fb16 + t_b368b774ed + t_d43d8aa6e5;
     let t_0ab697042b = contact_d_left * t_07f6da223b;
-    let t_ea8ca81ccc = pre.k_ac7bd0313f + t_ad191fd3b4;
-    let t_f9765afefe = dxi1 * t_ea8ca81ccc;
-    let t_06f5bdecbb = t_c2b93ce6ff + t_f9765afefe;
-    let t_1b487e372c = dxi1 * t_06f5bdecbb;
-    let t_1803f07744 = t_1b487e372c + t_f6e534bf19;
-    let t_16e5abe289 = t_1803f07744 * t_609dea5a76;
-    let t_43fda7884d = dxi1 * t_8693a5ec29;
-    let t_8755dc62fd = t_2cb8ffe6d8 * t_43fda7884d;
-    let t_f20b8bb12a = dyaw * t_a4a5cac76d;
-    let t_d9880de465 = t_8755dc62fd + t_f20b8bb12a;
-    let t_4ab9fe6e52 = T::c(-2.0) * t_d9880de465;
-    let t_358deb6a1d = dxi2 * yaw;
-    let t_2bd0f97aa2 = t_358deb6a1d * (-zeta1) * t_8efc99323f;
-    let t_cebe1d66e0 = t_ce828c1362 * yaw;
-    let t_e7cd068e0c = dyaw * t_a7db014ed9;
-    let t_f6a0e48feb = t_cebe1d66e0 + t_e7cd068e0c;
-    let t_3737652f35 = T::c(-2.0) * t_f6a0e48feb;
-    let t_18a1a7398f = t_2bd0f97aa2 + t_3737652f35;
-    let t_642bb730f3 = dxi2 * t_18a1a7398f;
-    let t_e9ddafa034 = t_8480f2e73e * xi2;
-    let t_10a6365473 = t_16e5abe289 + t_4ab9fe6e52 + t_642bb730f3 + t_e9ddafa034;
-    let t_1a6c4badbf = pre.k_e076959ba4 * t_10a6365473 * t_abb8d61312;
-    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
-    let t_8bf593c157 = t_1917c7cad0 * (-xi3);
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
-    let t_d4c9bb5f84 = t_8bf593c157 + t_99929d5d69;
-    let t_13eac97cab = pre.k_4a8fdabe75 * t_d4c9bb5f84;
-    let t_8f0385cd83 = dyaw * dzeta1;
-    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
-    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
-    let t_dbaa8aa8c6 = t_13eac97cab + t_82ca222799 + t_ebf5711ebf;
-    let t_8cd96826de = t_bb1956d09c + t_dbaa8aa8c6;
-    let t_34c927a0fc = t_8cd96826de * xi3;
-    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
-    let t_8b1c93854e = pre.k_3109c12297 * t_4d2fe85e39;
-    let t_e1d54c6a7c = pre.k_43e70b22a2 * t_36151e714e;
-    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
-    let t_7666da1e0e = t_42ec6fe554 + t_8b1c93854e + t_e1d54c6a7c + t_ecadc3450e;
-    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
-    let t_a35b925703 = pre.k_19ec1b4775 * xi2;
-    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
-    let t_544f232c7b = pre.k_20166b1629 + t_34c927a0fc + t_7666da1e0e + t_93c5d76bb0
-        + t_a35b925703 + t_d9ed46f88d;
-    let t_1e0facdc5d = t_544f232c7b * t_8693a5ec29;
     let t_0909969e7f = t_047290bc1a * thrust;
     let t_26abce232e = pre.k_0079d09364 * t_0909969e7f;
-    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
-    let t_9da2ea5c7d = pre.k_ccc0ff7354 * t_d4c9bb5f84;
-    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
-    let t_88629c4a14 = t_34253e400d + t_9da2ea5c7d + t_b0f1133b48;
-    let t_289c670668 = pre.k_1401bf0fbd * t_88629c4a14;
     let t_245e749961 = contact_d_right * pre.k_4efab51984;
     let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
     let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
@@ -14262,114 +10830,33 @@ pub fn dynamics<T: Real>(
     let t_e92aa5b048 = t_047290bc1a * t_f15017cccb;
     let t_cb3648b477 = t_e92aa5b048 + t_f15017cccb;
     let t_365eeeedfe = t_cb3648b477 * xi3;
-    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
-    let t_025476a7dd = T::c(2.0) * roll;
-    let t_b84e3b8ab9 = thrust * yaw;
-    let t_d9c5865972 = t_b84e3b8ab9 * xi2;
-    let t_683e1f5390 = t_025476a7dd * t_d9c5865972;
-    let t_cdc74454ae = t_5adcde80df * thrust;
-    let t_b9f6971fad = pre.k_71e4b9d7d1 * t_cdc74454ae;
-    let t_d42ca17c71 = t_5adcde80df * t_f15017cccb;
-    let t_9693062943 = t_d42ca17c71 - t_e92aa5b048;
-    let t_c0b39a0c7d = t_9693062943 * xi3;
-    let t_e49b8d9d81 = pre.k_aa82840a51 * t_0909969e7f;
-    let t_9343030d20 = t_683e1f5390 + t_b9f6971fad + t_c0b39a0c7d + t_e49b8d9d81;
-    let t_09ff1dc160 = t_609dea5a76 * t_9343030d20;
-    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
-    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
-    let t_dcb64d1485 = pre.k_3b05ef3d45 * t_d4c9bb5f84;
-    let t_637cec37b5 = t_26bd3822d8 + t_9b13b2f461 + t_dcb64d1485;
-    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
-    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
-    let t_769c26e636 = pre.k_51dbe084cf * t_36151e714e;
-    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
-    let t_ef7a07da6f = pre.k_3efe9684c4 * t_4d2fe85e39;
-    let t_c1e3c8dc60 = t_737b9f93dc + t_769c26e636 + t_791c76f1a2 + t_ef7a07da6f;
-    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
-    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
-    let t_c1949e0ed6 = t_158ebc961e * xi2;
-    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
-    let t_cfe9eea767 = t_6c42f45df2 * xi2;
-    let t_fca8cb8cca = sliding * xi3;
-    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
-    let t_ab3acad594 = pre.k_014d36ef04 * t_afea73dfc8;
-    let t_dee9df9019 = pre.k_49eb898936 + t_9bacab2269 + t_ab3acad594 - t_c1e3c8dc60;
-    let t_839712be47 = t_dee9df9019 * xi3;
-    let t_22e2ba8802 = pre.k_b8099ca526 * roll * t_b84e3b8ab9;
-    let t_f5ccfa17df = roll * xi3;
-    let t_3411d35513 = t_b84e3b8ab9 * t_f5ccfa17df;
-    let t_8744386df9 = T::c(2.0) * t_3411d35513 * t_511e3bff32;
-    let t_1c4b00bc12 = t_0909969e7f - t_cdc74454ae;
-    let t_e3afe4ca60 = t_1c4b00bc12 * xi2;
-    let t_e720d44eb2 = t_22e2ba8802 + t_8744386df9 + t_e3afe4ca60;
-    let t_b7529608c0 = t_8693a5ec29 * t_e720d44eb2;
-    let t_bfb6a3c6c7 = pre.k_f74bcf41a2 + t_01c344a45b + t_09ff1dc160 + t_637cec37b5
-        + t_839712be47 + t_b7529608c0;
-    let t_543cbb3182 = t_609dea5a76 * t_bfb6a3c6c7;
-    let t_84a8b71a81 = t_72f1a8122e * t_c2bce0e6ff;
-    let t_cf3f450a8a = t_2a2985a47d * (-xi3);
-    let t_63b293893d = t_84a8b71a81 + t_cf3f450a8a;
-    let t_6c4566bdc7 = dxi2 * t_63b293893d;
-    let t_23b17e48de = T::c(2.0) * dxi2;
-    let t_5cee39c865 = pre.k_726768d36d + t_a10ed5bcf8;
-    let t_4b7e2f7185 = dxi1 * t_5cee39c865;
-    let t_8b14a9f8d6 = t_23b17e48de + t_4b7e2f7185;
-    let t_c784af6dee = dxi1 * t_8b14a9f8d6;
-    let t_3fda1e7f4b = t_6c4566bdc7 + t_c784af6dee;
-    let t_1860033894 = t_3fda1e7f4b * t_8693a5ec29;
-    let t_5aa02c8c19 = t_1917c7cad0 * xi2;
-    let t_7cf12fb685 = T::c(-2.0) * t_9d305a4e90;
-    let t_ea0bb817e3 = t_1860033894 + t_5aa02c8c19 + t_7cf12fb685;
-    let t_6d979bf13d = roll * t_ea0bb817e3;
-    let t_7cf19b680e = dxi1 * yaw;
-    let t_8d792ba925 = T::c(2.0) * droll;
-    let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
-    let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
-    let t_e8b3bf1715 = T::c(-2.0) * dyaw * t_c9655670e8;
-    let t_685904f031 = t_5ab873ba8f + t_e8b3bf1715;
-    let t_9b64fcfbdd = t_685904f031 * xi2;
-    let t_1a0284b723 = droll * t_baaa521035;
-    let t_ede9ea9e98 = dyaw + t_1a0284b723;
-    let t_500b8b2492 = dxi2 * t_ede9ea9e98;
-    let t_7ef8268491 = droll * t_d0d3e2ca51;
-    let t_604dad56dd = t_500b8b2492 + t_7ef8268491;
-    let t_36fed0ee4e = T::c(-2.0) * t_604dad56dd;
-    let t_6a897f6d4e = dyaw * pre.k_6a1c773ace;
-    let t_b3e5377472 = t_358deb6a1d * t_baaa521035;
-    let t_0efc80f2b1 = dxi3 * yaw;
-    let t_fc669de6d0 = dyaw * xi3;
-    let t_dbe00f28dc = t_0efc80f2b1 + t_fc669de6d0;
-    let t_e2f6ed445f = t_511e3bff32 * t_dbe00f28dc;
-    let t_f6d3ac938b = t_b3e5377472 + t_e2f6ed445f;
-    let t_8bcf332e69 = T::c(-2.0) * t_f6d3ac938b;
-    let t_22cb6f29ff = t_6a897f6d4e + t_8bcf332e69;
-    let t_5545f901d3 = dxi1 * t_22cb6f29ff;
-    let t_1731785c0a = t_36fed0ee4e + t_5545f901d3;
-    let t_b95e2df777 = t_1731785c0a * t_8693a5ec29;
-    let t_b37c2c1e4c = T::c(-2.0) * droll;
-    let t_b53622f3d6 = t_2a2985a47d * t_7251b95ce0;
-    let t_134db20821 = dyaw * t_baaa521035;
-    let t_27b3f02a9e = t_0efc80f2b1 * t_72f1a8122e;
-    let t_775e15fdf2 = t_134db20821 + t_27b3f02a9e;
-    let t_eb2389e230 = T::c(2.0) * t_775e15fdf2;
-    let t_80e12758f4 = t_b37c2c1e4c + t_b53622f3d6 + t_eb2389e230;
-    let t_09a7dfbefb = dxi2 * t_80e12758f4;
-    let t_04a3c5e644 = dyaw * t_23ae1a48de;
-    let t_a8794f20d3 = t_04a3c5e644 * t_511e3bff32;
-    let t_70aa5f1e61 = pre.k_41e7511bc3 * yaw;
-    let t_2749fd89ed = t_70aa5f1e61 + t_7ddc16eb74;
-    let t_198ee568d3 = dxi1 * t_2749fd89ed;
-    let t_ac661251b4 = droll * t_a10ed5bcf8;
-    let t_ba2462f924 = t_358deb6a1d + t_ac661251b4;
-    let t_28a6d39626 = T::c(-2.0) * t_ba2462f924;
-    let t_da9c68ea4d = droll * pre.k_9124fb727b;
-    let t_8b732092af = t_198ee568d3 + t_28a6d39626 + t_da9c68ea4d;
-    let t_b032bf7a86 = dxi1 * t_8b732092af;
-    let t_92cf77b67d = t_09a7dfbefb + t_a8794f20d3 + t_b032bf7a86;
-    let t_fda13dabf6 = t_609dea5a76 * t_92cf77b67d;
-    let t_801b4b1333 = t_1fc252ead6 + t_6d979bf13d + t_9b64fcfbdd + t_b95e2df777
-        + t_fda13dabf6;
-    let t_5943d88a03 = pre.k_22817822aa * t_4d64b8d46a * t_801b4b1333;
+    let t_358deb6a1d = dxi2 * yaw;
+    let t_2bd0f97aa2 = t_358deb6a1d * (-zeta1) * t_8efc99323f;
+    let t_e0c80169c3 = dzeta1 * t_3100017771 * yaw;
+    let t_e7cd068e0c = dyaw * t_a7db014ed9;
+    let t_652da659da = t_e0c80169c3 + t_e7cd068e0c;
+    let t_50d84f031b = T::c(-2.0) * t_652da659da;
+    let t_a5e40b3402 = t_2bd0f97aa2 + t_50d84f031b;
+    let t_09e9240e5e = dxi2 * t_a5e40b3402;
+    let t_a428214824 = t_5b434057c7 * t_609dea5a76;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_b7d74f0f45 = t_6890102995 * t_cf138fe393;
+    let t_a2ddcdd5d9 = t_a428214824 + t_b7d74f0f45;
+    let t_20009a1477 = t_09e9240e5e + t_a2ddcdd5d9;
+    let t_ea8ca81ccc = pre.k_ac7bd0313f + t_ad191fd3b4;
+    let t_7f19793dcc = t_609dea5a76 * t_ea8ca81ccc;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_49d3a67db8 = t_7f19793dcc + t_99b46e71ca;
+    let t_85b68d24c7 = dxi1 * t_49d3a67db8;
+    let t_b545aa466b = t_8693a5ec29 * t_fb27c98075;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_74eb694da7 = t_b545aa466b + t_e98a671ef6;
+    let t_bfc9f1e3a0 = T::c(-2.0) * t_74eb694da7;
+    let t_83d5def88a = t_85b68d24c7 + t_bfc9f1e3a0;
+    let t_230bfdd8e7 = dxi1 * t_83d5def88a;
+    let t_177ffd324b = t_20009a1477 + t_230bfdd8e7;
+    let t_4b9674afca = pre.k_e076959ba4 * t_177ffd324b * t_abb8d61312;
     let t_0395cbe834 = dxi1 * pre.k_80a28c94f7;
     let t_0bded57fc5 = pre.k_67e7aff4a3 * roll;
     let t_b88b54a9f4 = pre.k_fe45c74e60 * xi0;
@@ -14382,38 +10869,97 @@ pub fn dynamics<T: Real>(
     let t_e11502ae59 = pre.k_2636980f5b * xi0;
     let t_c4a1c39483 = t_ae5191942d + t_c4ef2aa7bf + t_c73ae5d044 + t_e11502ae59;
     let t_8be1821219 = contact_a_right * t_c4a1c39483;
+    let t_24da83827f = dyaw * t_141e1c877a;
+    let t_21c0e9018f = dxi3 * t_7ca3b12037;
+    let t_ad3673efd2 = droll * t_21c0e9018f;
+    let t_8c1361d616 = droll * xi3;
+    let t_9776fbc1e2 = dxi3 * roll;
+    let t_6888bc6940 = t_8c1361d616 + t_9776fbc1e2;
+    let t_6f5784cf2f = t_609dea5a76 * t_6888bc6940;
+    let t_0efc80f2b1 = dxi3 * yaw;
+    let t_fc669de6d0 = dyaw * xi3;
+    let t_dbe00f28dc = t_0efc80f2b1 + t_fc669de6d0;
+    let t_9d950ec466 = t_8693a5ec29 * t_dbe00f28dc;
+    let t_b8b337c958 = t_6f5784cf2f + t_9d950ec466;
+    let t_28babc34de = T::c(-2.0) * t_b8b337c958;
+    let t_0531c8566b = t_7251b95ce0 * (-t_609dea5a76);
+    let t_a47729c6d1 = t_6466ba2957 * xi3;
+    let t_be5a2b407b = t_0531c8566b + t_a47729c6d1;
+    let t_e75c5d2b69 = dxi1 * t_be5a2b407b;
+    let t_a59308336c = t_28babc34de + t_e75c5d2b69;
+    let t_d97731a40d = dxi1 * t_a59308336c;
+    let t_974c1aba13 = t_24da83827f + t_ad3673efd2 + t_d97731a40d;
+    let t_1d9388fe77 = pre.k_f733929140 * t_974c1aba13;
+    let t_b763b3cc1e = t_8693a5ec29 * t_8d792ba925;
+    let t_c695cc137e = t_24fba0dc66 * t_609dea5a76;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_ed14645307 = t_7b2e926adf + t_ab2f5ccbbb;
+    let t_e42eb5812d = dxi1 * t_ed14645307;
+    let t_db455c613b = t_b763b3cc1e + t_c695cc137e + t_e42eb5812d;
+    let t_7dbcca8362 = dxi1 * t_db455c613b;
+    let t_bbcd53ada9 = pre.k_ec7e5d9139 * t_7dbcca8362;
+    let t_68cfd72459 = t_1d9388fe77 + t_bbcd53ada9;
+    let t_1be4cc1621 = t_68cfd72459 * t_f8de43b168;
+    let t_0a7c88c065 = pre.k_79cd2a82d4 * t_974c1aba13;
+    let t_d2d2bdeeaa = pre.k_607aa382c6 * t_7dbcca8362;
+    let t_8059732e88 = t_0a7c88c065 + t_d2d2bdeeaa;
+    let t_8f6541ba97 = (-t_cf1b2f906d) * t_8059732e88;
+    let t_c9638951b1 = pre.k_57ee5b4902 * t_0b95fe755d;
+    let t_b84e3b8ab9 = thrust * yaw;
+    let t_d9c5865972 = t_b84e3b8ab9 * xi2;
+    let t_f968c3ed7c = roll * t_d9c5865972;
+    let t_683df57947 = t_1be4cc1621 + t_8f6541ba97 + t_c9638951b1 + t_f968c3ed7c;
     let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
     let t_98bed80c87 = pre.k_4f0c28a342 * roll;
-    let t_96d8d98a8b = t_c2bce0e6ff * t_c9655670e8;
-    let t_e9da5ba034 = t_8480f2e73e * xi3;
-    let t_ea6d0c73a9 = t_96d8d98a8b + t_e9da5ba034;
-    let t_0dcf0ee23a = roll * t_ea6d0c73a9;
-    let t_0668000f95 = droll * dxi3;
-    let t_cfb13197a0 = dxi1 * t_dbe00f28dc;
-    let t_d4d58ea08f = t_0668000f95 + t_cfb13197a0;
-    let t_bc919202c9 = T::c(-2.0) * t_8693a5ec29 * t_d4d58ea08f;
-    let t_84b073b69a = t_b37c2c1e4c * xi3;
-    let t_c25229e4db = t_7cf19b680e * (-xi3);
-    let t_10693dfe61 = t_84b073b69a + t_c25229e4db;
-    let t_38aff967b2 = dxi1 * t_10693dfe61;
-    let t_de4606f235 = t_04a3c5e644 + t_38aff967b2;
-    let t_d00f6b505a = t_609dea5a76 * t_de4606f235;
-    let t_5fd7217610 = t_0dcf0ee23a + t_bc919202c9 + t_d00f6b505a;
-    let t_2e680c2c54 = pre.k_f733929140 * t_5fd7217610;
-    let t_3276c3c7a2 = roll * t_1917c7cad0;
-    let t_44ac9a7cae = t_3276c3c7a2 + t_685904f031;
-    let t_e0f4b9a3a8 = pre.k_ec7e5d9139 * t_44ac9a7cae;
-    let t_cc56b8bb77 = t_2e680c2c54 + t_e0f4b9a3a8;
-    let t_58e962b54b = t_cc56b8bb77 * t_f8de43b168;
-    let t_7115064ee0 = pre.k_57ee5b4902 * t_b396d56913;
-    let t_1eca670733 = pre.k_79cd2a82d4 * t_5fd7217610;
-    let t_ba6a882779 = pre.k_607aa382c6 * t_44ac9a7cae;
-    let t_2160bfabd7 = t_1eca670733 + t_ba6a882779;
-    let t_c106fde3cc = t_2160bfabd7 * (-t_50849c2c93);
-    let t_f968c3ed7c = roll * t_d9c5865972;
-    let t_b8e002c372 = t_58e962b54b + t_7115064ee0 + t_c106fde3cc + t_f968c3ed7c;
+    let t_9cc4bd0a6e = pre.k_248de62259 * t_60614118a9 * t_6f3b2624da;
     let t_b25d662b57 = pre.k_8849115729 * thrust;
-    let t_d2a2b163a1 = pre.k_248de62259 * t_06da42da2c * t_60614118a9;
+    let t_01c344a45b = pre.k_8b84ca3749 * thrust;
+    let t_025476a7dd = T::c(2.0) * roll;
+    let t_683e1f5390 = t_025476a7dd * t_d9c5865972;
+    let t_cdc74454ae = t_5adcde80df * thrust;
+    let t_b9f6971fad = pre.k_71e4b9d7d1 * t_cdc74454ae;
+    let t_d42ca17c71 = t_5adcde80df * t_f15017cccb;
+    let t_9693062943 = t_d42ca17c71 - t_e92aa5b048;
+    let t_c0b39a0c7d = t_9693062943 * xi3;
+    let t_e49b8d9d81 = pre.k_aa82840a51 * t_0909969e7f;
+    let t_9343030d20 = t_683e1f5390 + t_b9f6971fad + t_c0b39a0c7d + t_e49b8d9d81;
+    let t_09ff1dc160 = t_609dea5a76 * t_9343030d20;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
+    let t_8f0385cd83 = dyaw * dzeta1;
+    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
+    let t_6d5104415b = (-t_609dea5a76) * t_fdd3eb6e0f;
+    let t_72a2b02cb5 = t_21c0e9018f + t_6d5104415b;
+    let t_ea88f0236f = dxi1 * t_72a2b02cb5;
+    let t_a5ba73619d = pre.k_3b05ef3d45 * t_ea88f0236f;
+    let t_1e559f5d20 = t_26bd3822d8 + t_9b13b2f461 + t_a5ba73619d;
+    let t_9bacab2269 = pre.k_1848e5990d * t_511e3bff32;
+    let t_4e22d27ae3 = pre.k_b48dfd027d * xi2;
+    let t_158ebc961e = pre.k_b48dfe027d + t_4e22d27ae3;
+    let t_c1949e0ed6 = t_158ebc961e * xi2;
+    let t_6c42f45df2 = pre.k_e43f6f6e50 + t_c1949e0ed6;
+    let t_cfe9eea767 = t_6c42f45df2 * xi2;
+    let t_fca8cb8cca = sliding * xi3;
+    let t_afea73dfc8 = t_cfe9eea767 * t_fca8cb8cca;
+    let t_ab3acad594 = pre.k_014d36ef04 * t_afea73dfc8;
+    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
+    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
+    let t_a4737b1ff3 = pre.k_51dbe084cf * t_1f71887afc;
+    let t_ef7a07da6f = pre.k_3efe9684c4 * t_4d2fe85e39;
+    let t_5d6fa52153 = t_737b9f93dc + t_791c76f1a2 + t_a4737b1ff3 + t_ef7a07da6f;
+    let t_07a0c9639d = pre.k_49eb898936 + t_9bacab2269 + t_ab3acad594 - t_5d6fa52153;
+    let t_25ad95409f = t_07a0c9639d * xi3;
+    let t_22e2ba8802 = pre.k_b8099ca526 * roll * t_b84e3b8ab9;
+    let t_f5ccfa17df = roll * xi3;
+    let t_3411d35513 = t_b84e3b8ab9 * t_f5ccfa17df;
+    let t_8744386df9 = T::c(2.0) * t_3411d35513 * t_511e3bff32;
+    let t_1c4b00bc12 = t_0909969e7f - t_cdc74454ae;
+    let t_e3afe4ca60 = t_1c4b00bc12 * xi2;
+    let t_e720d44eb2 = t_22e2ba8802 + t_8744386df9 + t_e3afe4ca60;
+    let t_b7529608c0 = t_8693a5ec29 * t_e720d44eb2;
+    let t_5bef6494fc = pre.k_f74bcf41a2 + t_01c344a45b + t_09ff1dc160 + t_1e559f5d20
+        + t_25ad95409f + t_b7529608c0;
+    let t_b5aab69915 = t_5bef6494fc * t_609dea5a76;
     let t_224b22bd5e = contact_a_left * pre.k_5c6e908e46;
     let t_6cd7b2ab3c = contact_d_right * pre.k_a99ab59fd8;
     let t_ca551cb46d = contact_a_right * pre.k_d2c7ba618e;
@@ -14421,13 +10967,95 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_9121ee6619 = pre.k_e5eb0af87c + t_0929b26bc2 + t_0ab697042b + t_1a6c4badbf
-        + t_1e0facdc5d + t_26abce232e + t_289c670668 + t_28c53e465f + t_365eeeedfe
-        + t_543cbb3182 + t_5943d88a03 + t_6c2a9db6be + t_8be1821219 + t_9267e3e1fc
-        + t_98bed80c87 + t_b25d662b57 + t_d2a2b163a1 + t_f3091417b2 - t_b8e002c372;
+    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
+    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
+    let t_f807957a4b = pre.k_ccc0ff7354 * t_ea88f0236f;
+    let t_c932e95746 = t_34253e400d + t_b0f1133b48 + t_f807957a4b;
+    let t_f47f5bb8fe = pre.k_1401bf0fbd * t_c932e95746;
+    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
+    let t_8b1c93854e = pre.k_3109c12297 * t_4d2fe85e39;
+    let t_bc997ffce1 = pre.k_43e70b22a2 * t_1f71887afc;
+    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
+    let t_3ebf59bc01 = t_42ec6fe554 + t_8b1c93854e + t_bc997ffce1 + t_ecadc3450e;
+    let t_93c5d76bb0 = pre.k_6e20c9869a * thrust;
+    let t_a35b925703 = pre.k_19ec1b4775 * xi2;
+    let t_37db2d8f4c = pre.k_4a8fdabe75 * t_ea88f0236f;
+    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_5eed8433d8 = t_37db2d8f4c + t_82ca222799 + t_ebf5711ebf;
+    let t_bb1956d09c = pre.k_e6de8be0db * xi3;
+    let t_b52c5b6968 = t_5eed8433d8 + t_bb1956d09c;
+    let t_d968f72236 = t_b52c5b6968 * xi3;
+    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
+    let t_e6af40e320 = pre.k_20166b1629 + t_3ebf59bc01 + t_93c5d76bb0 + t_a35b925703
+        + t_d968f72236 + t_d9ed46f88d;
+    let t_fa9fe6bf41 = t_8693a5ec29 * t_e6af40e320;
+    let t_081393691b = roll * t_d0d3e2ca51;
+    let t_994715ff0a = roll * t_0737af42d9;
+    let t_ec74102394 = droll * t_511e3bff32;
+    let t_f347703246 = t_994715ff0a + t_ec74102394;
+    let t_2e9816ba98 = t_f347703246 * xi3;
+    let t_fc6a01e6d0 = dyaw * xi2;
+    let t_8c46a4dcdf = t_081393691b + t_2e9816ba98 + t_358deb6a1d + t_fc6a01e6d0;
+    let t_89a0427589 = T::c(-2.0) * t_8c46a4dcdf;
+    let t_da9c68ea4d = droll * pre.k_9124fb727b;
+    let t_20bfe23936 = t_89a0427589 + t_da9c68ea4d;
+    let t_9c0d0795e4 = t_20bfe23936 * t_609dea5a76;
+    let t_70aa5f1e61 = pre.k_41e7511bc3 * yaw;
+    let t_241523c8cd = t_66acf8b08c + t_70aa5f1e61;
+    let t_3f2d2c5ad1 = t_241523c8cd * t_609dea5a76;
+    let t_d4e7fa4e91 = pre.k_726768d36d * roll;
+    let t_8926734a28 = t_d4e7fa4e91 + t_e5a36111d7;
+    let t_6eedb91c20 = t_8693a5ec29 * t_8926734a28;
+    let t_2aa6d0bf02 = t_3f2d2c5ad1 + t_6eedb91c20;
+    let t_a2c96aff7c = dxi1 * t_2aa6d0bf02;
+    let t_7835ec61aa = dyaw * t_511e3bff32;
+    let t_d6b881d7cf = t_0737af42d9 * yaw;
+    let t_ade855cb22 = t_7835ec61aa + t_d6b881d7cf;
+    let t_a6d0444b71 = t_ade855cb22 * xi3;
+    let t_f0619fad73 = t_d0d3e2ca51 * yaw;
+    let t_14976c39cc = t_a6d0444b71 + t_f0619fad73;
+    let t_49af62605d = T::c(-2.0) * t_14976c39cc;
+    let t_8c16b5d616 = droll * xi2;
+    let t_b798829e01 = t_3b77e7cb48 + t_8c16b5d616;
+    let t_bdb29c83ad = T::c(2.0) * t_b798829e01;
+    let t_5cf6e453c2 = t_49af62605d + t_bdb29c83ad;
+    let t_6a897f6d4e = dyaw * pre.k_6a1c773ace;
+    let t_fef3e575bb = t_5cf6e453c2 + t_6a897f6d4e;
+    let t_cf8b05dc0d = t_8693a5ec29 * t_fef3e575bb;
+    let t_255716825d = t_9c0d0795e4 + t_a2c96aff7c + t_cf8b05dc0d;
+    let t_64a6f8f1a2 = dxi1 * t_255716825d;
+    let t_138e110052 = dxi2 * t_4a7f15516d;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_5dac80478b = t_0737af42d9 * t_b37c2c1e4c;
+    let t_8de997f9c3 = t_5adf8a1a4c * (-roll);
+    let t_3872d8fd93 = t_5dac80478b + t_8de997f9c3;
+    let t_4016edec39 = t_3872d8fd93 * xi3;
+    let t_4d3a11de03 = dxi2 * dyaw;
+    let t_5ff4e8fbbf = dxi3 * t_f347703246;
+    let t_5babfaab76 = t_4d3a11de03 + t_5ff4e8fbbf;
+    let t_6aac8f67bf = T::c(-2.0) * t_5babfaab76;
+    let t_b7c1d1fcc3 = t_4016edec39 + t_6aac8f67bf;
+    let t_38441561af = t_8693a5ec29 * t_b7c1d1fcc3;
+    let t_1f54195dc2 = dxi2 * t_b37c2c1e4c;
+    let t_420b1a640f = t_23ae1a48de * t_ade855cb22;
+    let t_1e965a8a04 = T::c(2.0) * dyaw * t_72f1a8122e;
+    let t_9b3fe9635f = pre.k_435fa33984 * t_358deb6a1d;
+    let t_ff915c6027 = t_1e965a8a04 + t_9b3fe9635f;
+    let t_861940416b = dxi2 * t_ff915c6027 * xi3;
+    let t_ae2f467d91 = t_1f54195dc2 + t_420b1a640f + t_861940416b;
+    let t_f04c79e959 = t_609dea5a76 * t_ae2f467d91;
+    let t_ad380d8cd6 = t_38441561af + t_f04c79e959;
+    let t_fb9971ebb1 = t_138e110052 + t_ad380d8cd6;
+    let t_adf8044611 = t_64a6f8f1a2 + t_fb9971ebb1;
+    let t_fc482b92e1 = pre.k_22817822aa * t_9ea367416e * t_adf8044611;
+    let t_f75353d08b = pre.k_e5eb0af87c + t_0929b26bc2 + t_0ab697042b + t_26abce232e
+        + t_28c53e465f + t_365eeeedfe + t_4b9674afca + t_6c2a9db6be + t_8be1821219
+        + t_9267e3e1fc + t_98bed80c87 + t_9cc4bd0a6e + t_b25d662b57 + t_b5aab69915
+        + t_f3091417b2 + t_f47f5bb8fe + t_fa9fe6bf41 + t_fc482b92e1 - t_683df57947;
+    let t_22b7e90c69 = pre.k_6a83480a2c * t_5f17d0434b * t_6f3b2624da;
     let t_392d635482 = t_3411d35513 * t_72f1a8122e;
-    let t_4703b91974 = pre.k_667075d14a * t_10a6365473 * t_31cf938c5b;
-    let t_6d3b541205 = pre.k_6b0ca11054 * t_4ed3a41a89 * t_801b4b1333;
+    let t_69fbacb050 = pre.k_6b0ca11054 * t_adf8044611 * t_f1bf75fe84;
     let t_bc3db0bdc4 = t_72f1a8122e * t_72f1a8122e;
     let t_0a9ed8fa1b = pre.k_84ff3aefcc * t_bc3db0bdc4 * t_fca8cb8cca;
     let t_682e867a84 = pre.k_5947e29709 * t_72f1a8122e;
@@ -14479,31 +11107,31 @@ pub fn dynamics<T: Real>(
     let t_1a0a4dbbdf = pre.k_8b6802993f + t_5235073e81 + t_9640225614 + t_ddaea643b9
         + t_ddca66dcb2;
     let t_c105a5edd6 = t_1a0a4dbbdf * t_609dea5a76;
-    let t_e645d0fb26 = pre.k_6a83480a2c * t_06da42da2c * t_f8ba44c537;
+    let t_e2ae0744f7 = pre.k_667075d14a * t_177ffd324b * t_31cf938c5b;
     let t_f97fea70ba = pre.k_b249c5e6cd * t_012387ee75 * t_3100017771;
-    let t_f6b255f79e = t_0909969e7f + t_392d635482 + t_4703b91974 + t_6d3b541205
-        + t_70fa8dcab8 + t_c105a5edd6 + t_e645d0fb26 + t_f97fea70ba + thrust;
+    let t_5ab920448f = t_0909969e7f + t_22b7e90c69 + t_392d635482 + t_69fbacb050
+        + t_70fa8dcab8 + t_c105a5edd6 + t_e2ae0744f7 + t_f97fea70ba + thrust;
+    let t_0e083dde54 = pre.k_17bb40cdd6 * t_177ffd324b * t_511e3bff32;
     let t_2a303fd7a5 = t_8693a5ec29 * t_9693062943;
     let t_a60a120f43 = roll * t_511e3bff32;
     let t_3e05f9e05d = t_a60a120f43 * t_b84e3b8ab9;
     let t_3b9d6bb583 = T::c(-2.0) * t_3e05f9e05d * t_609dea5a76;
-    let t_5fd9c0c945 = pre.k_17bb40cdd6 * t_10a6365473 * t_511e3bff32;
     let t_6d3e26c68a = pre.k_c6b0ca882d * xi3;
-    let t_94980d4d0c = t_2a303fd7a5 + t_3b9d6bb583 + t_5fd9c0c945 + t_6d3e26c68a
-        - t_dbaa8aa8c6;
-    let t_2c1037fb6d = t_609dea5a76 * t_94980d4d0c;
-    let t_7189233fbd = pre.k_477ec8959b * xi3;
-    let t_8f23b2a837 = t_80117c628c * (-t_2160bfabd7);
-    let t_9fab95fb03 = pre.k_31d1fab143 * t_303c60c98f * t_801b4b1333;
-    let t_b32d09d71c = dxi3 * pre.k_9eafb99d04;
+    let t_021bb6bc2e = t_0e083dde54 + t_2a303fd7a5 + t_3b9d6bb583 + t_6d3e26c68a
+        - t_5eed8433d8;
+    let t_2c9c511593 = t_021bb6bc2e * t_609dea5a76;
+    let t_a63d842df0 = pre.k_3b4381714b * t_6f3b2624da;
+    let t_0fed37f218 = pre.k_09a3036fa0 + t_a63d842df0;
+    let t_59b3364b02 = t_0fed37f218 * t_511e3bff32;
     let t_f2f607638b = pre.k_85c3f62673 * t_afea73dfc8;
-    let t_1cf29f2ffd = pre.k_3b4381714b * t_06da42da2c;
-    let t_e8eb8a0903 = pre.k_09a3036fa0 + t_1cf29f2ffd;
-    let t_fd7ee377ce = t_511e3bff32 * t_e8eb8a0903;
-    let t_281294242b = pre.k_3fa550258a + t_f2f607638b + t_fd7ee377ce - t_c1e3c8dc60;
-    let t_eb5a9c215b = t_281294242b * t_8693a5ec29;
-    let t_c26993aa41 = t_2c1037fb6d + t_3e05f9e05d + t_7189233fbd + t_8f23b2a837
-        + t_9fab95fb03 + t_b32d09d71c + t_eb5a9c215b;
+    let t_24b32172ff = pre.k_3fa550258a + t_59b3364b02 + t_f2f607638b - t_5d6fa52153;
+    let t_424e94fdd6 = t_24b32172ff * t_8693a5ec29;
+    let t_7189233fbd = pre.k_477ec8959b * xi3;
+    let t_8bc5fcf9a6 = (-t_8059732e88) * t_80117c628c;
+    let t_b32d09d71c = dxi3 * pre.k_9eafb99d04;
+    let t_fc055ed7fa = pre.k_31d1fab143 * t_303c60c98f * t_adf8044611;
+    let t_ae831ddbc9 = t_2c9c511593 + t_3e05f9e05d + t_424e94fdd6 + t_7189233fbd
+        + t_8bc5fcf9a6 + t_b32d09d71c + t_fc055ed7fa;
     let t_5631fb4213 = contact_a_left * pre.k_20c87dc7b0;
     let t_949db3bcd3 = contact_a_right * pre.k_2dea56de44;
     let t_b45d45995f = contact_d_left * pre.k_808351d921;
@@ -14519,8 +11147,17 @@ pub fn dynamics<T: Real>(
     let t_5220a71e0c = pre.k_c66b8aff67 + t_abe84b630d + t_ad005b1844 + t_cbd6744e26
         + t_d858cb44f2 + t_eed9056374;
     let t_4225a0f74d = droll * t_5220a71e0c;
+    let t_04ef11248b = pre.k_33d4085413 * t_4d2fe85e39;
+    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
+    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
+    let t_fcd1719377 = pre.k_245cae540a * t_1f71887afc;
+    let t_a1b74077f1 = t_04ef11248b + t_53733e0a86 + t_dfd1a4cdce + t_fcd1719377;
+    let t_cd02048040 = pre.k_5e61424071 * t_cf138fe393;
+    let t_75feed7657 = pre.k_7ce1fcf43b + t_cd02048040 - t_a1b74077f1;
+    let t_44dc97e6f5 = t_75feed7657 * zeta1;
     let t_50af5682fc = dxi1 * pre.k_1a7b0a5e47;
     let t_5d84a784a5 = pre.k_7b3596f347 * roll;
+    let t_64f3774c89 = pre.k_ea4cf01cdb * t_6749d3f9fe * t_6f3b2624da;
     let t_6739f2092e = dxi1 * pre.k_a2672779ed;
     let t_d771884394 = pre.k_65ded5c295 * xi0;
     let t_f098e43b67 = dxi0 * pre.k_635fb564ea;
@@ -14533,12 +11170,6 @@ pub fn dynamics<T: Real>(
     let t_990f8c464d = pre.k_ff27bbbfbb * roll;
     let t_6733b25aa0 = t_0d38405476 + t_73acebc6bb + t_84796efeca + t_990f8c464d;
     let t_75d5c9277d = contact_d_right * t_6733b25aa0;
-    let t_7c0588a509 = pre.k_dcb9611b85 * t_3a27cc20f9 * t_801b4b1333;
-    let t_07b74cc3b1 = pre.k_f1c5188801 * t_5fd7217610;
-    let t_50b2d0f48e = pre.k_fc7a3d8807 * t_44ac9a7cae;
-    let t_11456197b9 = t_07b74cc3b1 + t_50b2d0f48e;
-    let t_8bb59bac61 = pre.k_03766e14fa * t_11456197b9;
-    let t_8dbb7cdc45 = pre.k_ea4cf01cdb * t_06da42da2c * t_6749d3f9fe;
     let t_d53691f869 = roll * thrust;
     let t_2f572bc044 = t_d53691f869 * xi2;
     let t_d0fc15bb98 = t_a10ed5bcf8 * t_b84e3b8ab9;
@@ -14555,18 +11186,23 @@ pub fn dynamics<T: Real>(
     let t_2f266debbf = t_b692780d8a + t_df943f4814;
     let t_b8ffe0a025 = t_2f266debbf * t_8693a5ec29;
     let t_ce3b66309a = pre.k_787970cf25 * t_b84e3b8ab9;
-    let t_404c889b2e = t_1dbf0dee3d + t_a7ffdc113e + t_b8ffe0a025 + t_cc56b8bb77
+    let t_4d9e71e788 = t_1dbf0dee3d + t_68cfd72459 + t_a7ffdc113e + t_b8ffe0a025
         + t_ce3b66309a;
-    let t_8dd119fde0 = t_404c889b2e * t_609dea5a76;
+    let t_8c421706ef = t_4d9e71e788 * t_609dea5a76;
     let t_962f0cfe80 = pre.k_8c4e9c4627 * t_23ab10167f;
     let t_f17eb3d660 = pre.k_1d45203cc9 * thrust;
     let t_810e811106 = pre.k_4fe16f2452 + t_962f0cfe80 + t_f17eb3d660;
     let t_943ec80480 = t_810e811106 * yaw;
-    let t_9d7bfff39d = (-t_b396d56913) * t_23018eee84;
-    let t_de309557bd = t_2160bfabd7 * xi3;
+    let t_a19c9689f6 = t_23018eee84 * (-t_0b95fe755d);
+    let t_52b992c15e = pre.k_f1c5188801 * t_974c1aba13;
+    let t_678fceb776 = pre.k_fc7a3d8807 * t_7dbcca8362;
+    let t_9d81195012 = t_52b992c15e + t_678fceb776;
+    let t_a425056bf3 = pre.k_03766e14fa * t_9d81195012;
+    let t_b0a1341cb6 = pre.k_dcb9611b85 * t_3a27cc20f9 * t_adf8044611;
+    let t_58a3ce7e91 = t_8059732e88 * xi3;
     let t_e84bf9c618 = pre.k_d281f8396b * t_b84e3b8ab9;
-    let t_3c23cb5306 = t_de309557bd + t_e84bf9c618;
-    let t_a98da15085 = t_3c23cb5306 * t_8693a5ec29;
+    let t_fa82b05763 = t_58a3ce7e91 + t_e84bf9c618;
+    let t_ced07ae6de = t_8693a5ec29 * t_fa82b05763;
     let t_335125f875 = dxi0 * pre.k_bf4c0fa013;
     let t_6eb0d3da01 = pre.k_303485b7c6 * xi0;
     let t_a8ea131285 = dxi1 * pre.k_c07630811c;
@@ -14579,86 +11215,78 @@ pub fn dynamics<T: Real>(
     let t_b2430d9866 = pre.k_26d6b91604 * roll;
     let t_e19ff23929 = t_6bff45c5d6 + t_94a10c48c9 + t_a214588ccc + t_b2430d9866;
     let t_e2efc5dada = contact_a_right * t_e19ff23929;
-    let t_cd02048040 = pre.k_5e61424071 * t_cf138fe393;
-    let t_04ef11248b = pre.k_33d4085413 * t_4d2fe85e39;
-    let t_13107be926 = pre.k_245cae540a * t_36151e714e;
-    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
-    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
-    let t_432181d18b = t_04ef11248b + t_13107be926 + t_53733e0a86 + t_dfd1a4cdce;
-    let t_da78964dc9 = pre.k_7ce1fcf43b + t_cd02048040 - t_432181d18b;
-    let t_f2a9fe174a = t_da78964dc9 * zeta1;
-    let t_e232ea0a6c = pre.k_baa2c7c6fe + t_05e7906efe + t_4225a0f74d + t_50af5682fc
-        + t_5d84a784a5 + t_6d4261ee24 + t_75d5c9277d + t_7c0588a509 + t_8bb59bac61
-        + t_8dbb7cdc45 + t_8dd119fde0 + t_943ec80480 + t_9d7bfff39d + t_a98da15085
-        + t_d0fc15bb98 + t_d7bda3d7b4 + t_e2efc5dada + t_f2a9fe174a;
+    let t_45e55e3217 = pre.k_baa2c7c6fe + t_05e7906efe + t_4225a0f74d + t_44dc97e6f5
+        + t_50af5682fc + t_5d84a784a5 + t_64f3774c89 + t_6d4261ee24 + t_75d5c9277d
+        + t_8c421706ef + t_943ec80480 + t_a19c9689f6 + t_a425056bf3 + t_b0a1341cb6
+        + t_ced07ae6de + t_d0fc15bb98 + t_d7bda3d7b4 + t_e2efc5dada;
     let t_01e0516e9f = pre.k_abf68eb06c * roll;
+    let t_12c8dca769 = pre.k_d556fcb201 * t_adf8044611 * t_c811a6bf0b;
     let t_9f5e8cc104 = pre.k_cd2b7139cf * t_d53691f869;
     let t_59a1a90a72 = t_9f5e8cc104 - t_df943f4814;
     let t_0bcbd49740 = t_59a1a90a72 * t_609dea5a76;
     let t_1d2db0821a = pre.k_faae81860e * t_b84e3b8ab9;
     let t_189a5918ac = t_1d2db0821a + t_4b8829c135;
     let t_359d91a58d = t_189a5918ac * t_8693a5ec29;
-    let t_380f870a8b = (-t_2160bfabd7) * xi3;
-    let t_a6ab5d02ae = t_0bcbd49740 + t_359d91a58d + t_380f870a8b;
-    let t_07b98ddd0e = t_609dea5a76 * t_a6ab5d02ae;
-    let t_24d047d5f7 = pre.k_d556fcb201 * t_801b4b1333 * t_c811a6bf0b;
+    let t_bd1eae07c6 = (-t_8059732e88) * xi3;
+    let t_9d2d7e2df8 = t_0bcbd49740 + t_359d91a58d + t_bd1eae07c6;
+    let t_1de97becf1 = t_609dea5a76 * t_9d2d7e2df8;
+    let t_3aa62200b1 = pre.k_63e3b4a934 * t_6f3b2624da * t_86d6c5c7a2;
     let t_3afa82aa98 = pre.k_5ad0851f36 * yaw;
-    let t_7251326560 = pre.k_63e3b4a934 * t_06da42da2c * t_86d6c5c7a2;
-    let t_780d82af45 = pre.k_2762188b96 * t_10a6365473 * t_202b786be7;
-    let t_8af15317f0 = pre.k_8f1622a0cf * roll * t_23ab10167f;
     let t_6e42a499d6 = pre.k_f6aabe0efd * t_8f0385cd83;
-    let t_72a75b2acd = pre.k_6ec1c4f1cf * t_d4c9bb5f84;
+    let t_9a76484cac = pre.k_6ec1c4f1cf * t_ea88f0236f;
     let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
-    let t_a592d2a5ae = t_6e42a499d6 + t_72a75b2acd + t_adb6b07b7f;
-    let t_c02716c789 = t_a592d2a5ae * zeta1;
-    let t_cf604a16c4 = pre.k_80a1c06539 * t_11456197b9;
-    let t_dd91ab6dc2 = t_b396d56913 * t_d9fed1c1ea;
-    let t_8a5467ce34 = t_cf604a16c4 + t_dd91ab6dc2;
+    let t_ec659cd2c7 = t_6e42a499d6 + t_9a76484cac + t_adb6b07b7f;
+    let t_40e5a14f13 = t_ec659cd2c7 * zeta1;
+    let t_8af15317f0 = pre.k_8f1622a0cf * roll * t_23ab10167f;
+    let t_b77faa532f = pre.k_2762188b96 * t_177ffd324b * t_202b786be7;
     let t_058b3e7057 = pre.k_003afb2170 * t_b84e3b8ab9;
     let t_97a4a15896 = pre.k_647f48c981 + t_8f50ad47e7;
     let t_f0e556b928 = t_97a4a15896 * thrust;
-    let t_442f57d3b3 = t_058b3e7057 + t_cc56b8bb77 + t_f0e556b928;
-    let t_f3c1862957 = t_442f57d3b3 * t_8693a5ec29;
-    let t_623bf223bc = t_01e0516e9f + t_07b98ddd0e + t_24d047d5f7 + t_3afa82aa98
-        + t_7251326560 + t_780d82af45 + t_8af15317f0 + t_c02716c789 + t_d9c5865972
-        + t_f3c1862957 - t_8a5467ce34;
+    let t_690b925f99 = t_058b3e7057 + t_68cfd72459 + t_f0e556b928;
+    let t_bcded7db49 = t_690b925f99 * t_8693a5ec29;
+    let t_b5983676d6 = pre.k_80a1c06539 * t_9d81195012;
+    let t_c5255bb3a3 = t_0b95fe755d * t_d9fed1c1ea;
+    let t_d2fe1ec48a = t_b5983676d6 + t_c5255bb3a3;
+    let t_b7c4716a98 = t_01e0516e9f + t_12c8dca769 + t_1de97becf1 + t_3aa62200b1
+        + t_3afa82aa98 + t_40e5a14f13 + t_8af15317f0 + t_b77faa532f + t_bcded7db49
+        + t_d9c5865972 - t_d2fe1ec48a;
     let t_29905f3353 = dzeta1 * pre.k_a289654e84;
-    let t_2b24df09dc = pre.k_509fe43b4c * t_801b4b1333;
-    let t_b6911be1de = pre.k_74e3a13f33 * t_06da42da2c;
-    let t_2103d0feac = pre.k_e8d84cf0f7 + t_b6911be1de;
-    let t_a87d789acc = roll * t_2103d0feac;
-    let t_4366759c3d = t_2b24df09dc + t_a87d789acc;
-    let t_5ade03ba11 = t_4366759c3d * t_cf138fe393;
-    let t_36dd37a36d = pre.k_75db391e0c * t_5fd7217610;
-    let t_ff469bafeb = pre.k_9007c01e1a * t_44ac9a7cae;
-    let t_bf3338ad74 = t_36dd37a36d + t_ff469bafeb;
-    let t_284c545c85 = pre.k_6a21807dae - t_432181d18b;
-    let t_7d36a09ce8 = roll * t_284c545c85;
-    let t_a1ead1e3cf = pre.k_dd24872649 * t_10a6365473 * t_cf138fe393;
-    let t_86d9c60371 = t_a1ead1e3cf + t_a592d2a5ae;
-    let t_c47bd61a45 = t_86d9c60371 * yaw;
+    let t_377dee2a0c = pre.k_6a21807dae - t_a1b74077f1;
+    let t_2d292c8728 = roll * t_377dee2a0c;
+    let t_36b980cf98 = pre.k_75db391e0c * t_974c1aba13;
+    let t_d10587e017 = pre.k_9007c01e1a * t_7dbcca8362;
+    let t_b3ca0a1656 = t_36b980cf98 + t_d10587e017;
+    let t_5a8d3ce36e = pre.k_509fe43b4c * t_adf8044611;
+    let t_2eedaf190d = pre.k_74e3a13f33 * t_6f3b2624da;
+    let t_bd68dafbe2 = pre.k_e8d84cf0f7 + t_2eedaf190d;
+    let t_deaa2df53f = roll * t_bd68dafbe2;
+    let t_67ffe69027 = t_5a8d3ce36e + t_deaa2df53f;
+    let t_420ff49cee = t_67ffe69027 * t_cf138fe393;
+    let t_617fe243fb = pre.k_dd24872649 * t_177ffd324b * t_cf138fe393;
+    let t_83384dfc8e = t_617fe243fb + t_ec659cd2c7;
+    let t_ac07d934e9 = t_83384dfc8e * yaw;
     let t_d30475ce49 = pre.k_a901881ca2 * t_609dea5a76 * zeta1;
     let t_ef4a924a16 = pre.k_ac5ca4a747 * zeta1;
-    let t_7336284d3c = t_29905f3353 + t_5ade03ba11 + t_7d36a09ce8 + t_c47bd61a45
-        + t_d30475ce49 + t_ef4a924a16 - t_bf3338ad74;
+    let t_f773bfdb09 = t_29905f3353 + t_2d292c8728 + t_420ff49cee + t_ac07d934e9
+        + t_d30475ce49 + t_ef4a924a16 - t_b3ca0a1656;
     [
         pre.k_8f8d6f1dec,
         t_05e44647af,
-        t_d0bad641f4,
+        t_8481e9c191,
         t_d024de69e0,
         t_198cfc95f3,
         t_c9c9adc9d5,
         t_4c68eb3859,
-        t_8a54f8c009,
-        t_f13f8f648d,
-        t_f8bcac6f53,
-        t_87f807c1c5,
-        t_a0a28fd3e3,
-        t_76c1b2f010,
-        t_31f827a2af,
-        t_5f841b6fb0,
-        t_db27fc2e61,
-        t_facb841830,
+        t_2907b7a448,
+        t_0e337dd2de,
+        t_9bf82e8ee3,
+        t_f845bbca9b,
+        t_57a480551e,
+        t_29335b82b4,
+        t_a5f35a2de1,
+        t_fe8c4c0851,
+        t_fe3d631527,
+        t_c74f668e89,
         t_1290c69eed,
         t_394a5bd8c4,
         t_2a86b89b54,
@@ -14670,13 +11298,13 @@ pub fn dynamics<T: Real>(
         t_d8c1d9154b,
         t_44f288d239,
         t_7150ebc8ba,
-        t_9513792a95,
-        t_9121ee6619,
-        t_f6b255f79e,
-        t_c26993aa41,
-        t_e232ea0a6c,
-        t_623bf223bc,
-        t_7336284d3c,
+        t_4719bce09e,
+        t_f75353d08b,
+        t_5ab920448f,
+        t_ae831ddbc9,
+        t_45e55e3217,
+        t_b7c4716a98,
+        t_f773bfdb09,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -14686,7 +11314,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1316 per call (831 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
+///Total ops: 1316 per call (806 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -15800,7 +12428,7 @@ pub fn energies<T: Real>(
 ///- `27`: D2 [damping]: girder connection
 ///- `28`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 1591 per call (859 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
+///Total ops: 1591 per call (844 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17339,7 +13967,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dyawdzeta1
 ///- `27`: K[6][6] = d2V/dzeta1dzeta1
 ///
-///Total ops: 135 per call (238 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
+///Total ops: 135 per call (246 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17522,7 +14150,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 45 per call (168 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
+///Total ops: 45 per call (171 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17629,7 +14257,7 @@ pub fn damping<T: Real>(
 ///- `26`: d/dt lateral_tip_deflection
 ///- `27`: d/dt tube_azimuth
 ///
-///Total ops: 384 per call (89 hoisted to `Prepared::new`; 1862 in the expression trees before elimination).
+///Total ops: 384 per call (82 hoisted to `Prepared::new`; 1862 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18040,7 +14668,7 @@ pub fn outputs<T: Real>(
 ///- `10`: ramp_bending_strain_at_support
 ///- `11`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18186,7 +14814,7 @@ pub fn observed<T: Real>(
 ///- `10`: d/dt ramp_bending_strain_at_support
 ///- `11`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18325,7 +14953,7 @@ pub fn observed_rates<T: Real>(
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
 ///
-///Total ops: 2856 per call (474 hoisted to `Prepared::new`; 25776 in the expression trees before elimination).
+///Total ops: 706 per call (106 hoisted to `Prepared::new`; 91 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18353,2276 +14981,593 @@ pub fn accelerated<T: Real>(
     let a4 = a[4];
     let a5 = a[5];
     let a6 = a[6];
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_3aae186c68 = a5 * pre.k_c365fc7f1a * roll;
+    let t_67bb913248 = a4 * pre.k_1ddfd9018b;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_5a85391cd6 = a4 * yaw;
+    let t_e6ba2d613e = pre.k_f496d98166 * t_5a85391cd6;
+    let t_f289eca2fc = a0 + t_0845cdd98a + t_3aae186c68 + t_67bb913248 + t_8986369966
+        + t_e6ba2d613e;
+    let t_9b257c170a = pre.k_07d11a4d0a * t_f289eca2fc;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_60aab9c771 = t_a539300b9a + t_d4f86ea879;
+    let t_c3a49fa21b = pre.k_b5695ee820 * t_60aab9c771;
+    let t_2ad1a29c2a = T::c(2.0) * dzeta1;
+    let t_825be18bd5 = droll * t_2ad1a29c2a;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_e90222b122 = a6 * roll;
+    let t_646d270918 = t_825be18bd5 + t_d555f13c23 + t_e90222b122;
+    let t_cd9edb740f = pre.k_1aeddc9509 * t_646d270918;
+    let t_23ae1a48de = T::c(2.0) * dxi3;
+    let t_141e1c877a = t_23ae1a48de * t_609dea5a76;
+    let t_fdd3eb6e0f = dxi1 * xi3;
+    let t_ae85586180 = (-t_8693a5ec29) * t_fdd3eb6e0f;
+    let t_4e7b674b4d = t_141e1c877a + t_ae85586180;
+    let t_1f71887afc = dxi1 * t_4e7b674b4d;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_5c42c9e4e7 = a1 * t_144ef0724e;
+    let t_e15b5660f3 = a3 * t_8693a5ec29;
+    let t_264bd74b7f = t_5c42c9e4e7 + t_e15b5660f3;
+    let t_a5162c1815 = t_1f71887afc + t_264bd74b7f;
+    let t_d568babec6 = pre.k_ed27c7d930 * t_a5162c1815;
+    let t_9f80e7ad6c = t_9b257c170a + t_c3a49fa21b + t_cd9edb740f + t_d568babec6;
+    let t_17eb2fc246 = pre.k_9ee651d3f8 * t_9f80e7ad6c;
+    let t_c86beceecd = pre.k_d7d81536c9 * t_609dea5a76;
+    let t_c8a66ac048 = pre.k_1073056260 + t_c86beceecd;
+    let t_0cc2e00895 = a1 * t_c8a66ac048;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_03fdb68e31 = t_16a176ef0e * xi3;
+    let t_c1f833b715 = (-a1) * xi2;
+    let t_badbff587f = t_03fdb68e31 + t_c1f833b715;
+    let t_4988eb4f56 = t_8693a5ec29 * t_badbff587f;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_5a93b5c216 = t_264bd74b7f * t_511e3bff32;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_7ae1917951 = a5 * pre.k_1d31ec224a;
     let t_93b4dd519d = pre.k_3e6f47530f * xi2;
     let t_4573b3894c = pre.k_94b5d95b2a + t_93b4dd519d;
     let t_3100017771 = t_4573b3894c * xi2;
-    let t_a7db014ed9 = t_3100017771 * zeta1;
-    let t_b0fbb0a41f = dxi2 * t_a7db014ed9;
-    let t_49d2a82764 = pre.k_bccfd7714a * t_b0fbb0a41f;
-    let t_9e086a3163 = dyaw * pre.k_fd5066ade8;
+    let t_78b11aec41 = a2 * t_3100017771 * zeta1;
     let t_a2b4e8c5a8 = pre.k_10abb81cc3 * xi2;
     let t_1bcd448024 = pre.k_10abb91cc3 + t_a2b4e8c5a8;
     let t_8c4cff8eae = xi2 * xi2;
     let t_cf138fe393 = t_1bcd448024 * t_8c4cff8eae;
-    let t_a4a5cac76d = dzeta1 * t_cf138fe393;
-    let t_c05730fc73 = pre.k_bf0b3cf1c5 * t_a4a5cac76d;
-    let t_558a219aaf = t_49d2a82764 + t_9e086a3163 + t_c05730fc73;
-    let t_114ea24d05 = droll * t_558a219aaf;
-    let t_5c2329561f = pre.k_1c774e8017 * t_b0fbb0a41f;
-    let t_73ff513234 = pre.k_710bf2bad9 * t_a4a5cac76d;
-    let t_672b344157 = t_5c2329561f + t_73ff513234;
-    let t_5425c10bbd = dyaw * t_672b344157;
-    let t_96506fe9eb = a1 * pre.k_78b92df512;
-    let t_8f50ad47e7 = t_cf138fe393 * zeta1;
-    let t_856e0aa4a8 = pre.k_50a5ad844c * t_8f50ad47e7;
-    let t_f83a73c9c3 = pre.k_dc2c473738 + t_856e0aa4a8;
-    let t_b637e37bb4 = a5 * t_f83a73c9c3;
-    let t_5da25428c0 = t_5425c10bbd + t_96506fe9eb + t_b637e37bb4;
-    let t_534cee174b = t_5da25428c0 * xi2;
-    let t_8f0385cd83 = dyaw * dzeta1;
-    let t_6350b06730 = pre.k_7757b72c32 * t_8f0385cd83;
-    let t_d0c2a81ca7 = a5 * zeta1;
-    let t_8fe7b00a58 = pre.k_a71d2625d9 * t_d0c2a81ca7;
-    let t_af9a8d8389 = pre.k_dc54d8364b * t_8f50ad47e7;
-    let t_120b3273b7 = pre.k_9eb5c76408 + t_af9a8d8389;
-    let t_d7c58694b2 = a4 * t_120b3273b7;
-    let t_e2494a99a8 = a0 * pre.k_a6426e9832;
-    let t_e7c13aac4b = a1 * pre.k_b69d9a18bb;
-    let t_4a9fa023cc = pre.k_8633e32488 + t_114ea24d05 + t_534cee174b + t_6350b06730
-        + t_8fe7b00a58 + t_d7c58694b2 + t_e2494a99a8 + t_e7c13aac4b;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_67cf6bc319 = t_4a9fa023cc * t_8693a5ec29;
-    let t_709d0a2b02 = a1 * pre.k_5fb584d210;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_385da7287b = a0 * pre.k_110486b518;
-    let t_8c5f055cbc = a1 * pre.k_4bea3941ae;
-    let t_cd0d09f974 = pre.k_82ffea6127 + t_385da7287b + t_8c5f055cbc;
-    let t_7ccf02ab53 = t_511e3bff32 * t_cd0d09f974;
-    let t_a4ea63de96 = a0 * pre.k_e41e9f5e95;
-    let t_0a128dff04 = pre.k_5ca88d380a * t_511e3bff32;
-    let t_6d79bf11a7 = pre.k_f6318ded88 + t_0a128dff04;
-    let t_3070ac29ab = dyaw * t_6d79bf11a7;
-    let t_fcaaca1842 = t_511e3bff32 * t_a4a5cac76d;
-    let t_552422d0c1 = pre.k_543c506ac2 * t_fcaaca1842;
-    let t_7dba43ba10 = dxi2 * t_511e3bff32;
-    let t_a0c3f9f585 = t_7dba43ba10 * t_a7db014ed9;
-    let t_6d252d80e3 = pre.k_3283cd9517 * t_a0c3f9f585;
-    let t_8459fc7e6b = dzeta1 * pre.k_a0ad05fab3;
-    let t_ae9d076848 = t_3070ac29ab + t_552422d0c1 + t_6d252d80e3 + t_8459fc7e6b;
-    let t_c30fec416d = droll * t_ae9d076848;
-    let t_e35b98b2f5 = pre.k_c1c1939bc9 * zeta1;
-    let t_acc16ce784 = pre.k_57b7d094c0 * t_8f50ad47e7;
-    let t_8b782d65ed = pre.k_4c084c874b + t_acc16ce784;
-    let t_f7c4da313a = t_511e3bff32 * t_8b782d65ed;
-    let t_d99b5cf5c8 = pre.k_a289bd87db + t_e35b98b2f5 + t_f7c4da313a;
-    let t_f8ec96e68f = a4 * t_d99b5cf5c8;
-    let t_54bd311d38 = pre.k_d9951ec35c + t_709d0a2b02 + t_7ccf02ab53 + t_a4ea63de96
-        + t_c30fec416d + t_f8ec96e68f;
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_a551f2430b = t_54bd311d38 * t_99b81271ca;
-    let t_e0cf659c56 = a5 * t_8693a5ec29;
-    let t_970b562f31 = pre.k_9fda6555f1 * t_e0cf659c56;
-    let t_11d7bd19bf = a5 * pre.k_35350742e5;
-    let t_02b93b4860 = a5 * t_511e3bff32;
-    let t_cfe2196874 = pre.k_ccfa7a6c1b * t_02b93b4860;
-    let t_9068821452 = t_11d7bd19bf + t_cfe2196874;
-    let t_ad22eb57db = t_9068821452 * t_99b81271ca;
-    let t_ec403fb368 = t_970b562f31 + t_ad22eb57db;
-    let t_ea52ce99aa = roll * t_ec403fb368;
-    let t_a2ddc5187c = t_67cf6bc319 + t_a551f2430b + t_ea52ce99aa;
-    let t_3893d85f52 = roll * t_a2ddc5187c;
-    let t_12d9361c6d = pre.k_eb8ca2fbe1 * xi2;
-    let t_ebd2ead38f = pre.k_8903b9c6f0 + t_12d9361c6d;
-    let t_2d01a28c92 = a4 * t_ebd2ead38f;
-    let t_b3579a7456 = a5 * pre.k_9952fd7ad3;
-    let t_2f12d4e973 = t_2d01a28c92 + t_b3579a7456;
-    let t_5984db0fb6 = t_2f12d4e973 * t_8693a5ec29;
-    let t_09a6cfe8a5 = a2 * pre.k_f0f6e65da3;
-    let t_2a5b894b91 = a3 * pre.k_f0f6e55da3;
-    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_487a0a91c6 = dxi1 * t_d0d3e2ca51;
-    let t_4802f2f4c4 = pre.k_1bca617737 * t_487a0a91c6;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_0737af42d9 = dxi2 * t_72f1a8122e;
-    let t_2098bdff78 = dxi1 * t_511e3bff32;
-    let t_bfa813c694 = t_0737af42d9 * t_2098bdff78;
-    let t_1824e121a7 = pre.k_9f0327c9a5 * t_bfa813c694;
-    let t_61a377ea08 = a1 * pre.k_432346373a;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_1ef0cfeb7c = a1 * t_eb103ff6da;
-    let t_ca1547205f = pre.k_4b5f7ded5e * t_1ef0cfeb7c;
-    let t_8741ec74fa = t_1824e121a7 + t_61a377ea08 + t_ca1547205f;
-    let t_31e2676ae9 = t_8741ec74fa * xi3;
-    let t_12fa97be40 = dxi3 * pre.k_df5b1fde06;
-    let t_e331288dee = dxi3 * t_eb103ff6da;
-    let t_344bbbbec8 = pre.k_0e68600524 * t_e331288dee;
-    let t_c9bcf89113 = pre.k_ef1f19b901 * t_0737af42d9;
-    let t_ad763eeb38 = t_12fa97be40 + t_344bbbbec8 + t_c9bcf89113;
-    let t_4de01ce370 = dxi1 * t_ad763eeb38;
-    let t_639e958e00 = a2 * pre.k_2deab78b07;
-    let t_ce4a42b2d0 = a1 * pre.k_2deab68b07;
-    let t_f20c35a650 = pre.k_0453150195 * thrust;
-    let t_c90075fccc = t_639e958e00 + t_ce4a42b2d0 + t_f20c35a650;
-    let t_7410b2fee1 = t_511e3bff32 * t_c90075fccc;
-    let t_16a176ef0e = a2 * t_72f1a8122e;
-    let t_4a82ccf966 = pre.k_291bff0f33 * t_16a176ef0e;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
-    let t_b8f343a890 = pre.k_a55b2dcec3 * t_5adf8a1a4c;
-    let t_77f9de5d40 = t_4a82ccf966 + t_b8f343a890;
-    let t_d6a40a03ff = t_77f9de5d40 * xi2;
-    let t_e426ef91d0 = t_31e2676ae9 + t_4de01ce370 + t_7410b2fee1 + t_d6a40a03ff;
-    let t_6d858d1657 = t_e426ef91d0 * xi3;
-    let t_2c6f9a4b58 = a5 * xi2;
-    let t_27f60c7f1e = pre.k_ccdc6badca * t_2c6f9a4b58;
-    let t_a6a4cb7cbe = a5 * pre.k_10ac52637d;
-    let t_f0bccd33d4 = a4 * pre.k_80a755c79b;
-    let t_47e80d16ff = t_27f60c7f1e + t_a6a4cb7cbe + t_f0bccd33d4;
-    let t_b226a3e29d = t_47e80d16ff * t_8693a5ec29;
-    let t_8dc3ddb8ad = a4 * t_99b81271ca;
-    let t_7ffac406a9 = pre.k_9c7de0ae8c * t_511e3bff32;
-    let t_ec1f723e4f = pre.k_e68a134a6d + t_7ffac406a9;
-    let t_bed8c63336 = t_8dc3ddb8ad * t_ec1f723e4f;
-    let t_20186ba2ab = t_b226a3e29d + t_bed8c63336;
-    let t_79dba0c819 = roll * t_20186ba2ab;
-    let t_8c626f2dd9 = a1 * pre.k_f0f6e35da3;
-    let t_09e6cca383 = dzeta1 * pre.k_539cdcd9d4;
-    let t_a65bd569ad = dyaw * pre.k_919cda39bb;
-    let t_2519e313cf = t_09e6cca383 + t_a65bd569ad;
-    let t_300e2627b5 = droll * t_2519e313cf;
-    let t_6baeb59995 = pre.k_9b26efa5b1 * zeta1;
-    let t_9e547c6927 = pre.k_d18d737128 * t_8f50ad47e7;
-    let t_0c3403816b = pre.k_45f95f22ed + t_9e547c6927;
-    let t_b8133c756d = t_0c3403816b * xi2;
-    let t_7b20b19ccb = pre.k_3a7ed6abf7 + t_6baeb59995 + t_b8133c756d;
-    let t_7150ae8192 = a4 * t_7b20b19ccb;
-    let t_bf211cef19 = a1 * pre.k_ccf822679f;
-    let t_f17a81d4ed = a0 * pre.k_d7c17ac725;
-    let t_513a5856fc = a0 * pre.k_a9edb108e9;
-    let t_2430b31a7c = dyaw * pre.k_e4996cda0d;
-    let t_c9284821e7 = pre.k_123e81a9ca * t_b0fbb0a41f;
-    let t_fc04cf56de = pre.k_ff55ec1220 * t_a4a5cac76d;
-    let t_17fd07187e = t_2430b31a7c + t_c9284821e7 + t_fc04cf56de;
-    let t_8de11f1c70 = droll * t_17fd07187e;
-    let t_c7de8a14b1 = a1 * pre.k_44c347a271;
-    let t_46634f0fc6 = pre.k_26ea3cbb0a + t_513a5856fc + t_8de11f1c70 + t_c7de8a14b1;
-    let t_feb1d47d2b = t_46634f0fc6 * xi2;
-    let t_58e0860674 = pre.k_11d88e0130 + t_300e2627b5 + t_7150ae8192 + t_bf211cef19
-        + t_f17a81d4ed + t_feb1d47d2b;
-    let t_8fa2913380 = t_58e0860674 * t_8693a5ec29;
-    let t_74cb205c33 = a4 * t_8693a5ec29;
-    let t_2ed4ce8ff0 = t_74cb205c33 * yaw;
-    let t_4c828e854a = pre.k_429717eb86 * xi2;
-    let t_5164436510 = pre.k_c543d59034 + t_4c828e854a;
-    let t_958bf1c59a = t_2ed4ce8ff0 * t_5164436510;
-    let t_9a88801c10 = pre.k_ff6c9d54c6 * thrust;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_09c16eae67 = pre.k_2e00777f41 * t_7062ff68c5;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_68f5d02339 = pre.k_bbf76dc3b3 * t_415fbae1ff;
-    let t_d308c8d9bd = a1 * xi2;
-    let t_a06729ee15 = pre.k_9a0a7c27d7 * t_d308c8d9bd;
-    let t_cad026af1e = dxi3 * t_0737af42d9;
-    let t_dd46e5c55b = pre.k_0427d6e8b9 * t_cad026af1e;
-    let t_8c5b4de5e6 = t_09c16eae67 + t_68f5d02339 + t_a06729ee15 + t_dd46e5c55b;
-    let t_fe8b87115c = t_8c5b4de5e6 * xi2;
-    let t_9fd3632bf2 = t_09a6cfe8a5 + t_2a5b894b91 + t_4802f2f4c4 + t_6d858d1657
-        + t_79dba0c819 + t_8c626f2dd9 + t_8fa2913380 + t_958bf1c59a + t_9a88801c10
-        + t_fe8b87115c;
-    let t_701a22b3cc = t_9fd3632bf2 * yaw;
-    let t_7ef8268491 = droll * t_d0d3e2ca51;
-    let t_79ff228aac = pre.k_69b95be9ee * t_7ef8268491;
-    let t_4d3a11de03 = dxi2 * dyaw;
-    let t_8bfe4876b4 = pre.k_313228143f * t_4d3a11de03;
-    let t_248c5edb15 = dxi1 * dyaw;
-    let t_a49ad1599f = pre.k_a1e5808493 * t_248c5edb15;
-    let t_e28e52928b = a4 * pre.k_5b40fef686;
-    let t_0660f40f95 = droll * dxi1;
-    let t_dbc0eaa265 = t_0660f40f95 * t_511e3bff32;
-    let t_e355c4bcd8 = pre.k_ddbcd1d833 * t_dbc0eaa265;
-    let t_eb2f0998fa = pre.k_5fadc1b64a * t_02b93b4860;
-    let t_9d8d79ecdf = t_e355c4bcd8 + t_eb2f0998fa;
-    let t_0e6da8cae8 = t_9d8d79ecdf * xi2;
-    let t_85ff095dad = a4 * t_511e3bff32;
-    let t_3d7edd70ea = pre.k_ed36770329 * t_85ff095dad;
-    let t_95da1f34c6 = dyaw * t_7dba43ba10;
-    let t_7e6a35270d = pre.k_b9b3246752 * t_95da1f34c6;
-    let t_2674da7c73 = droll * pre.k_226efd1311;
-    let t_7835ec61aa = dyaw * t_511e3bff32;
-    let t_e43020cdc8 = pre.k_149611478b * t_7835ec61aa;
-    let t_426f86f878 = t_2674da7c73 + t_e43020cdc8;
-    let t_825f08f36f = dxi1 * t_426f86f878;
-    let t_204a892242 = pre.k_055198433f * t_02b93b4860;
-    let t_4d8d98bda2 = a5 * pre.k_b1c7f6c126;
-    let t_4a7dcf3488 = pre.k_5575149348 * t_511e3bff32;
-    let t_2c416af29a = pre.k_57f8bcc7fc + t_4a7dcf3488;
-    let t_6e95e0f05c = a4 * t_2c416af29a;
-    let t_2ed4d17989 = t_204a892242 + t_4d8d98bda2 + t_6e95e0f05c;
-    let t_9fdf922052 = t_2ed4d17989 * t_8693a5ec29;
-    let t_b9ace72da8 = a5 * pre.k_baff616aec;
-    let t_3a8af08efd = pre.k_6487e25d7f * t_0737af42d9;
-    let t_67a12dcd1c = dxi3 * pre.k_9646c02392;
-    let t_91af2f7fce = pre.k_5e49f054e5 * t_e331288dee;
-    let t_4251e38a93 = t_3a8af08efd + t_67a12dcd1c + t_91af2f7fce;
-    let t_eb49d372a4 = droll * t_4251e38a93;
-    let t_77f8bc94dd = pre.k_3e4776b8df * t_eb103ff6da;
-    let t_3517ad3449 = pre.k_69c7cca35b + t_77f8bc94dd;
-    let t_6db6c4a0d6 = t_248c5edb15 * t_3517ad3449;
-    let t_ec74102394 = droll * t_511e3bff32;
-    let t_05c23ed60b = t_0737af42d9 * t_ec74102394;
-    let t_987dce0ac3 = pre.k_cef4c5844a * t_05c23ed60b;
-    let t_0727c96c94 = pre.k_80a8d2df9c * t_eb103ff6da;
-    let t_a2bddbd3ad = pre.k_f8ecab0263 + t_0727c96c94;
-    let t_9f8a7fff55 = a4 * t_a2bddbd3ad;
-    let t_a8c48054dd = t_6db6c4a0d6 + t_987dce0ac3 + t_9f8a7fff55;
-    let t_ec15ca6830 = t_a8c48054dd * xi3;
-    let t_797ded498a = t_0e6da8cae8 + t_3d7edd70ea + t_7e6a35270d + t_825f08f36f
-        + t_9fdf922052 + t_b9ace72da8 + t_eb49d372a4 + t_ec15ca6830;
-    let t_e37da68b17 = t_797ded498a * xi3;
-    let t_a64fcf68d2 = a5 * pre.k_eb694d2fcc;
-    let t_c6e3fc61d4 = pre.k_791892bf3c * t_0660f40f95;
-    let t_0c9fbefcf1 = t_a64fcf68d2 + t_c6e3fc61d4;
-    let t_ea5b91cb9b = t_0c9fbefcf1 * xi2;
-    let t_42549d1726 = t_3893d85f52 + t_5984db0fb6 + t_701a22b3cc + t_79ff228aac
-        + t_8bfe4876b4 + t_a49ad1599f + t_e28e52928b + t_e37da68b17 + t_ea5b91cb9b;
-    let t_0f045b2d9a = t_42549d1726 * yaw;
-    let t_3b5fd3f4ab = pre.k_4294197ef3 * t_487a0a91c6;
-    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
-    let t_c430acd66e = pre.k_df74c04e59 * t_e331288dee;
-    let t_d6dc6071d6 = pre.k_1d4a5960d5 * t_0737af42d9;
-    let t_4a24cbdb03 = t_1aab31387d + t_c430acd66e + t_d6dc6071d6;
-    let t_33a1704667 = dxi1 * t_4a24cbdb03;
-    let t_25f19ded19 = pre.k_2a9289dd19 * t_1ef0cfeb7c;
-    let t_ac88f906e6 = pre.k_7954ff1851 * t_bfa813c694;
-    let t_dcee9abcdc = a1 * pre.k_98f090558e;
-    let t_97efd6dba7 = t_25f19ded19 + t_ac88f906e6 + t_dcee9abcdc;
-    let t_7c7711037d = t_97efd6dba7 * xi3;
-    let t_38fe0b89fc = pre.k_232451083e * t_16a176ef0e;
-    let t_edfe25ab8a = pre.k_7988caf5b8 * t_5adf8a1a4c;
-    let t_67bee8c603 = t_38fe0b89fc + t_edfe25ab8a;
-    let t_9fe8d806fd = t_67bee8c603 * xi2;
-    let t_77770c59ff = a1 * pre.k_47d350b966;
-    let t_b7687cc4ac = a2 * pre.k_47d353b966;
-    let t_f0f318ec62 = pre.k_6229212235 * thrust;
-    let t_1c6acbdacd = t_77770c59ff + t_b7687cc4ac + t_f0f318ec62;
-    let t_af10e008e9 = t_1c6acbdacd * t_511e3bff32;
-    let t_2dfbc07001 = pre.k_af10b3822f * t_fcaaca1842;
-    let t_9c1b0fabcd = pre.k_b60a5e65a0 * t_a0c3f9f585;
-    let t_b88304c7a5 = dzeta1 * pre.k_15d128e63f;
-    let t_33bf918fae = t_2dfbc07001 + t_9c1b0fabcd + t_b88304c7a5;
-    let t_3bef2cae2c = dyaw * t_33bf918fae;
-    let t_53e221f52b = a1 * pre.k_7623f2db45;
-    let t_7d1fb0b3c1 = pre.k_2344222a64 * t_d0c2a81ca7;
-    let t_7bf5c64f14 = a1 * pre.k_eee504ab8a;
-    let t_d0602ef02a = pre.k_212345a6a1 * t_8f50ad47e7;
-    let t_efc1c08eaf = pre.k_4eafa9be28 + t_d0602ef02a;
-    let t_e880eb0905 = a5 * t_efc1c08eaf;
-    let t_961bdbad00 = t_7bf5c64f14 + t_e880eb0905;
-    let t_fdf5856a3e = t_511e3bff32 * t_961bdbad00;
-    let t_c25c6e1633 = t_3bef2cae2c + t_53e221f52b + t_7d1fb0b3c1 + t_fdf5856a3e;
-    let t_e993b9dd17 = t_8693a5ec29 * t_c25c6e1633;
-    let t_08b341d297 = t_33a1704667 + t_7c7711037d + t_9fe8d806fd + t_af10e008e9
-        + t_e993b9dd17;
-    let t_5bac25fd88 = t_08b341d297 * xi3;
-    let t_61bf7d227a = a1 * pre.k_bbfd37f597;
-    let t_45581b9b71 = pre.k_9fb0f95be7 * t_d308c8d9bd;
-    let t_91342d9550 = pre.k_04abeb9806 * t_7062ff68c5;
-    let t_c85953db97 = pre.k_0e1bcd7465 * t_cad026af1e;
-    let t_f0db62bbac = pre.k_6a57596339 * t_415fbae1ff;
-    let t_e2fba3bd41 = t_45581b9b71 + t_91342d9550 + t_c85953db97 + t_f0db62bbac;
-    let t_85f614c928 = t_e2fba3bd41 * xi2;
-    let t_b6825e1e3f = pre.k_e5d713852a * thrust;
-    let t_1b69687250 = pre.k_41a5188a2b * t_d0c2a81ca7;
-    let t_93653d3332 = a1 * pre.k_865edb0ef3;
-    let t_c133178cb3 = pre.k_2571253cf7 * t_8f0385cd83;
-    let t_b6267ff2b8 = pre.k_88c066f468 * t_8f50ad47e7;
-    let t_76fa666ec3 = pre.k_c011feaef8 + t_b6267ff2b8;
-    let t_09306e825f = a5 * t_76fa666ec3;
-    let t_95dfa2a79e = a1 * pre.k_09ad63ce96;
-    let t_0abc9817e3 = pre.k_7552e00316 * t_a4a5cac76d;
-    let t_a5a78d5e3e = pre.k_680f3bfda5 * t_b0fbb0a41f;
-    let t_39aa93f0c2 = t_0abc9817e3 + t_a5a78d5e3e;
-    let t_cc7e9ee066 = dyaw * t_39aa93f0c2;
-    let t_9afd0fcb95 = t_09306e825f + t_95dfa2a79e + t_cc7e9ee066;
-    let t_fbd528558f = t_9afd0fcb95 * xi2;
-    let t_26810c6509 = t_1b69687250 + t_93653d3332 + t_c133178cb3 + t_fbd528558f;
-    let t_31f5b832ec = roll * t_26810c6509;
-    let t_104c47ebe3 = dxi3 * pre.k_64d66b9fc0;
-    let t_a8eff44a97 = dxi2 * pre.k_6464b7ac62;
-    let t_e31c311725 = t_104c47ebe3 + t_a8eff44a97;
-    let t_352fe73452 = dyaw * t_e31c311725;
-    let t_4e37f0dbc5 = pre.k_8da47b90e9 * t_8c4cff8eae;
-    let t_8cdfb361ca = pre.k_a9287a26bf + t_4e37f0dbc5;
-    let t_41bf0f18d2 = a4 * t_8cdfb361ca;
-    let t_4f30ecd18b = pre.k_f8f5c46c3b * t_7ef8268491;
-    let t_c613a86fbd = pre.k_3513a42bec * t_248c5edb15;
-    let t_81954b47a7 = t_248c5edb15 * xi2;
-    let t_03b7aaedc3 = pre.k_76dafb8983 * t_81954b47a7;
-    let t_066b140f95 = droll * dxi2;
-    let t_242fd097b7 = pre.k_4b92ac957b * t_066b140f95;
-    let t_4f2c9453b2 = pre.k_45c3cc53d2 * t_0660f40f95;
-    let t_8087d870ad = a5 * pre.k_d45374dcf4;
-    let t_9f143b51f0 = dyaw * t_d0d3e2ca51;
-    let t_c8971abeb9 = pre.k_b47e999caf * t_9f143b51f0;
-    let t_0310dd51c5 = t_03b7aaedc3 + t_242fd097b7 + t_4f2c9453b2 + t_8087d870ad
-        + t_c8971abeb9;
-    let t_f9390c7f1e = t_0310dd51c5 * xi2;
-    let t_a660f54efa = t_352fe73452 + t_41bf0f18d2 + t_4f30ecd18b + t_c613a86fbd
-        + t_f9390c7f1e;
-    let t_63a7fda438 = t_8693a5ec29 * t_a660f54efa;
-    let t_74ca9c0bbe = a4 * pre.k_39db567cda;
-    let t_04607a567b = pre.k_4c6631c1e6 * t_eb103ff6da;
-    let t_6263afdbe0 = pre.k_a921d4311e + t_04607a567b;
-    let t_4fafdbb550 = t_248c5edb15 * t_6263afdbe0;
-    let t_4fef9c2280 = pre.k_fc6ab81417 * t_05c23ed60b;
-    let t_e5c952502c = pre.k_c9c446d870 * t_eb103ff6da;
-    let t_696452c46a = pre.k_6a47173099 + t_e5c952502c;
-    let t_f723c11401 = a4 * t_696452c46a;
-    let t_fbcc2800e8 = t_4fafdbb550 + t_4fef9c2280 + t_f723c11401;
-    let t_4c29ced4ae = t_99b81271ca * t_fbcc2800e8;
-    let t_854f3cbcbc = pre.k_80f78d6add * t_511e3bff32;
-    let t_837f07f62c = pre.k_b55b43f89f + t_854f3cbcbc;
-    let t_90250af99b = a4 * t_837f07f62c;
-    let t_22e6b67dcd = pre.k_fe10591937 * t_95da1f34c6;
-    let t_2f507ffbd5 = a5 * pre.k_c30039d20d;
-    let t_7aa7887b1a = pre.k_ade2f9816e * t_7835ec61aa;
-    let t_95f51bb89a = droll * pre.k_1712cfb11c;
-    let t_4b6aa4a822 = t_7aa7887b1a + t_95f51bb89a;
-    let t_c34fa5049f = dxi1 * t_4b6aa4a822;
-    let t_164162a490 = pre.k_d9f99d07e6 * t_dbc0eaa265;
-    let t_75d7c5330b = dyaw * t_0737af42d9;
-    let t_f08120d354 = pre.k_9aed824290 * t_75d7c5330b;
-    let t_fe16d3601f = pre.k_cb6ba6eee0 * t_02b93b4860;
-    let t_8254be83e0 = t_164162a490 + t_f08120d354 + t_fe16d3601f;
-    let t_dc4345e618 = t_8254be83e0 * xi2;
-    let t_082ba04fe8 = pre.k_1fea70c549 * t_e331288dee;
-    let t_8ad17f0f4f = dxi3 * pre.k_2909121e50;
-    let t_9fb955fe8b = pre.k_9bc5d7f436 * t_0737af42d9;
-    let t_5348b94b38 = t_082ba04fe8 + t_8ad17f0f4f + t_9fb955fe8b;
-    let t_e766e9039f = droll * t_5348b94b38;
-    let t_ea4bc38524 = pre.k_737cd481a3 * t_85ff095dad;
-    let t_528cadf212 = t_22e6b67dcd + t_2f507ffbd5 + t_c34fa5049f + t_dc4345e618
-        + t_e766e9039f + t_ea4bc38524;
-    let t_ba9deaa340 = t_528cadf212 * t_8693a5ec29;
-    let t_e55ad99638 = t_4c29ced4ae + t_90250af99b + t_ba9deaa340;
-    let t_a13988f449 = t_e55ad99638 * xi3;
-    let t_d5e334d9b3 = t_31f5b832ec + t_63a7fda438 + t_74ca9c0bbe + t_a13988f449;
-    let t_0ee306dffd = roll * t_d5e334d9b3;
-    let t_1e42379af1 = dyaw * pre.k_3964f1f895;
-    let t_cd669e8ee2 = pre.k_d34532149f * t_a4a5cac76d;
-    let t_e02eccba2c = pre.k_23fd8092f3 * t_b0fbb0a41f;
-    let t_bba49cf276 = t_1e42379af1 + t_cd669e8ee2 + t_e02eccba2c;
-    let t_2b5265e512 = droll * t_bba49cf276;
-    let t_409438e349 = pre.k_a04f1b8bdc * t_8f0385cd83;
-    let t_b450df06c0 = pre.k_e3a6d7d612 * t_8f50ad47e7;
-    let t_4db40be633 = pre.k_b26719c5be + t_b450df06c0;
-    let t_4d2fb553dd = a4 * t_4db40be633;
-    let t_95e610e0f3 = a0 * pre.k_6e8f9d9778;
-    let t_98b96492fc = pre.k_8e1f8da198 * t_d0c2a81ca7;
-    let t_12247583e6 = pre.k_14a36c2cf8 * t_b0fbb0a41f;
-    let t_35d1a418cb = pre.k_4ab7750558 * t_a4a5cac76d;
-    let t_3b7a8bf71c = dyaw * pre.k_4c44b5ba1b;
-    let t_0278968fcf = t_12247583e6 + t_35d1a418cb + t_3b7a8bf71c;
-    let t_7cff33d23f = droll * t_0278968fcf;
-    let t_cb5fd12aaf = a0 * pre.k_872b231032;
-    let t_cd03243b0f = a1 * pre.k_a70be2c641;
-    let t_87f572e5a3 = pre.k_3bdd5e7c40 + t_7cff33d23f + t_cb5fd12aaf + t_cd03243b0f;
-    let t_20684e9c9e = t_87f572e5a3 * xi2;
-    let t_95c3cf32e5 = pre.k_c4eef78359 * t_8f50ad47e7;
-    let t_6d64473d46 = pre.k_afb8a47a61 + t_95c3cf32e5;
-    let t_44f55eb62a = a5 * t_6d64473d46;
-    let t_7a4a126ccb = dyaw * pre.k_36483f3020;
-    let t_81657d3122 = dzeta1 * pre.k_0a806ad2cb;
-    let t_5ed5f90a33 = t_7a4a126ccb + t_81657d3122;
-    let t_4e199b9198 = droll * t_5ed5f90a33;
-    let t_374b8dae4a = pre.k_4b46d0dd81 * t_b0fbb0a41f;
-    let t_a5a8a2fb2d = pre.k_068060828e * t_a4a5cac76d;
-    let t_f9c183b2e4 = t_374b8dae4a + t_a5a8a2fb2d;
-    let t_79667dd378 = dyaw * t_f9c183b2e4;
-    let t_549d0e41e7 = pre.k_0c0cd1c566 * t_2c6f9a4b58;
-    let t_a5c0ac7fc3 = a5 * pre.k_8eb5ec11d0;
-    let t_9dd883fd41 = t_549d0e41e7 + t_a5c0ac7fc3;
-    let t_ad17d24352 = roll * t_9dd883fd41;
-    let t_e00fe0f350 = a1 * pre.k_3c87be4a47;
-    let t_62c0862b49 = a1 * pre.k_926997e334;
-    let t_9d0a4dd66b = pre.k_6b8e883be2 * t_d0c2a81ca7;
-    let t_499968be7f = dzeta1 * pre.k_0229b2c1a2;
-    let t_aeec94a5bc = pre.k_b31ee42b61 * t_a0c3f9f585;
-    let t_d942819135 = pre.k_10924048f1 * t_fcaaca1842;
-    let t_9ea9d31de4 = t_499968be7f + t_aeec94a5bc + t_d942819135;
-    let t_bf9ce64e4c = dyaw * t_9ea9d31de4;
-    let t_04cb319239 = a1 * pre.k_36acbaa938;
-    let t_4ff240614f = pre.k_dd25627bb8 * t_8f50ad47e7;
-    let t_54337fd34a = pre.k_8f914b6ecf + t_4ff240614f;
-    let t_684e5dd933 = a5 * t_54337fd34a;
-    let t_9f55b58ce9 = t_04cb319239 + t_684e5dd933;
-    let t_fd2e78ec89 = t_511e3bff32 * t_9f55b58ce9;
-    let t_05cd22e58b = t_62c0862b49 + t_9d0a4dd66b + t_bf9ce64e4c + t_fd2e78ec89;
-    let t_e88ac1f392 = t_05cd22e58b * xi3;
-    let t_5acf0c5c11 = pre.k_b2a5af1e0b * t_8f50ad47e7;
-    let t_f74530ad46 = pre.k_0cb5237f93 + t_5acf0c5c11;
-    let t_48d9815285 = t_f74530ad46 * xi2;
-    let t_e8814f6929 = pre.k_e9875ca94b * zeta1;
-    let t_c295179c9c = pre.k_273a793fef + t_48d9815285 + t_e8814f6929;
-    let t_f011fc6e55 = a4 * t_c295179c9c;
-    let t_f5477d7186 = a0 * pre.k_2e6f224370;
-    let t_15783c6382 = pre.k_5d69475000 + t_20684e9c9e + t_44f55eb62a + t_4e199b9198
-        + t_79667dd378 + t_ad17d24352 + t_e00fe0f350 + t_e88ac1f392 + t_f011fc6e55
-        + t_f5477d7186;
-    let t_2deed1216c = roll * t_15783c6382;
-    let t_585a71fc1b = pre.k_e4a0901d82 * t_02b93b4860;
-    let t_a111e9bcf8 = t_511e3bff32 * xi2;
-    let t_a02cfe5d15 = pre.k_52fb520f41 * t_a111e9bcf8;
-    let t_74d5ecd93d = pre.k_8eb173ba02 + t_a02cfe5d15;
-    let t_6b1a064a28 = a4 * t_74d5ecd93d;
-    let t_b3e4aac98b = droll * t_7dba43ba10;
-    let t_6e155a919f = pre.k_01369bc970 * t_b3e4aac98b;
-    let t_ca150abd00 = dyaw * pre.k_ead662ebc8;
-    let t_e05df0e919 = pre.k_b7b8cb03da * t_ec74102394;
-    let t_9283b27128 = t_ca150abd00 + t_e05df0e919;
-    let t_99f716d791 = dxi1 * t_9283b27128;
-    let t_2ba5aab263 = pre.k_ac2c14fff7 * t_e331288dee;
-    let t_3fa66cc3f5 = pre.k_42a4e0eb49 * t_0737af42d9;
-    let t_80e2bd8db2 = dxi3 * pre.k_2d48ae1581;
-    let t_1642866076 = t_2ba5aab263 + t_3fa66cc3f5 + t_80e2bd8db2;
-    let t_caf99086e8 = dyaw * t_1642866076;
-    let t_6f608af0ab = t_248c5edb15 * t_511e3bff32;
-    let t_3109629800 = pre.k_2abfe975a4 * t_6f608af0ab;
-    let t_436ff2e4af = droll * t_0737af42d9;
-    let t_7bef768b90 = pre.k_2b8d2b1ff1 * t_436ff2e4af;
-    let t_6eeabdb583 = t_3109629800 + t_7bef768b90;
-    let t_e242a2c954 = t_6eeabdb583 * xi2;
-    let t_3c0354c9de = t_585a71fc1b + t_6b1a064a28 + t_6e155a919f + t_99f716d791
-        + t_caf99086e8 + t_e242a2c954;
-    let t_c5dd4c3639 = t_3c0354c9de * t_8693a5ec29;
-    let t_9362d621e9 = t_0737af42d9 * t_7835ec61aa;
-    let t_1557725bc1 = pre.k_b1d2fb08f4 * t_9362d621e9;
-    let t_5e5fe5df8d = a5 * t_eb103ff6da;
-    let t_5f2bc988fd = pre.k_c8ec491848 * t_5e5fe5df8d;
-    let t_18015379d2 = pre.k_d885da9313 * t_eb103ff6da;
-    let t_85d77e0be2 = pre.k_285b354373 + t_18015379d2;
-    let t_aa7aa8e066 = t_0660f40f95 * t_85d77e0be2;
-    let t_f602ddea07 = a5 * pre.k_024a62f927;
-    let t_1176c9f0be = t_1557725bc1 + t_5f2bc988fd + t_aa7aa8e066 + t_f602ddea07;
-    let t_cb1ccce97e = t_1176c9f0be * t_99b81271ca;
-    let t_535f3b25ef = pre.k_c5859ca15e * t_511e3bff32;
-    let t_d344167a68 = pre.k_7b84594842 + t_535f3b25ef;
-    let t_ea8b175325 = a4 * t_d344167a68;
-    let t_ae83cc687e = t_c5dd4c3639 + t_cb1ccce97e + t_ea8b175325;
-    let t_41a55cb10d = t_ae83cc687e * xi3;
-    let t_54d78ea43b = a5 * pre.k_3f8e5dbec2;
-    let t_e1499c8be6 = pre.k_8b2e961d5a * xi2;
-    let t_7d24790d75 = pre.k_94d0130509 + t_e1499c8be6;
-    let t_566adfaafa = a4 * t_7d24790d75;
-    let t_038944307a = a1 * pre.k_b957ea88e5;
-    let t_0a7f10d268 = pre.k_db177631a9 * t_02b93b4860;
-    let t_1dd5f0aac2 = a5 * pre.k_a44750993f;
-    let t_11babd5d7e = t_0a7f10d268 + t_1dd5f0aac2;
-    let t_126fe507a9 = t_11babd5d7e * xi3;
-    let t_4c260c4a70 = a5 * pre.k_e302f6a985;
-    let t_93351b6b1b = pre.k_6907544243 * xi2;
-    let t_09aca8e218 = pre.k_f4c6faed9d + t_93351b6b1b;
-    let t_93f1022b87 = a4 * t_09aca8e218;
-    let t_e2d1d59e49 = t_126fe507a9 + t_4c260c4a70 + t_93f1022b87;
-    let t_0a1d809b29 = roll * t_e2d1d59e49;
-    let t_70729e30da = pre.k_16331241a3 * t_a4a5cac76d;
-    let t_7267b60a93 = dyaw * pre.k_eaaf495455;
-    let t_b26bccdabc = pre.k_3d525ba3b1 * t_b0fbb0a41f;
-    let t_037cf04bf7 = t_70729e30da + t_7267b60a93 + t_b26bccdabc;
-    let t_67b965335c = droll * t_037cf04bf7;
-    let t_3106575c20 = pre.k_4356be0b8c * t_8f50ad47e7;
-    let t_bf3d2ff793 = pre.k_7376af2e2f + t_3106575c20;
-    let t_85ac5e68b2 = a4 * t_bf3d2ff793;
-    let t_86bd1c07ee = a0 * pre.k_aef6def29e;
-    let t_077c3910b4 = a4 * xi3;
-    let t_80b167597d = pre.k_ef69409caf * t_511e3bff32;
-    let t_81c7c3671c = pre.k_25b61c9919 + t_80b167597d;
-    let t_56353859e3 = t_077c3910b4 * t_81c7c3671c;
-    let t_da549425f2 = a4 * pre.k_55388bf810;
-    let t_268d2396c2 = t_56353859e3 + t_da549425f2;
-    let t_cfc7b3510e = t_268d2396c2 * yaw;
-    let t_8055621aa0 = a0 * pre.k_1c0987dfe1;
-    let t_92cf0adbdf = a1 * pre.k_b89e571413;
-    let t_448073977e = pre.k_be2e95b3ca * t_8f50ad47e7;
-    let t_e5d6d8972e = pre.k_993c1e537b + t_448073977e;
-    let t_c0a39801b5 = t_511e3bff32 * t_e5d6d8972e;
-    let t_d49f7cbc15 = pre.k_a17e90d2b2 * zeta1;
-    let t_3fda1d7fc7 = pre.k_cc8e107284 + t_c0a39801b5 + t_d49f7cbc15;
-    let t_999cd7d467 = a4 * t_3fda1d7fc7;
-    let t_8ca4e84c8d = a1 * pre.k_fe17938eae;
-    let t_e5cd4e59f7 = a0 * pre.k_a057814c9b;
-    let t_26bea3b0f7 = pre.k_0e487a01de + t_8ca4e84c8d + t_e5cd4e59f7;
-    let t_b65b2ae658 = t_26bea3b0f7 * t_511e3bff32;
-    let t_f038739c09 = pre.k_52ffb2f79a * t_511e3bff32;
-    let t_3522ffc2f7 = pre.k_4f1f100884 + t_f038739c09;
-    let t_7903eea286 = dyaw * t_3522ffc2f7;
-    let t_821bb3a443 = dzeta1 * pre.k_5dfd85ef1f;
-    let t_be76b4b97c = pre.k_edda72eaa6 * t_a0c3f9f585;
-    let t_e6f1226454 = pre.k_97611727dc * t_fcaaca1842;
-    let t_d9f760666f = t_7903eea286 + t_821bb3a443 + t_be76b4b97c + t_e6f1226454;
-    let t_d96bf99f73 = droll * t_d9f760666f;
-    let t_db7233dc5a = pre.k_1b072af1c6 + t_8055621aa0 + t_92cf0adbdf + t_999cd7d467
-        + t_b65b2ae658 + t_d96bf99f73;
-    let t_e57aae6586 = t_db7233dc5a * xi3;
-    let t_e4f51b456f = pre.k_136f1aab99 + t_038944307a + t_0a1d809b29 + t_67b965335c
-        + t_85ac5e68b2 + t_86bd1c07ee + t_cfc7b3510e + t_e57aae6586;
-    let t_78c4c4280c = t_e4f51b456f * yaw;
-    let t_114dfbf325 = pre.k_54acbda35c * t_248c5edb15;
-    let t_dfe8d2e6cf = a5 * pre.k_0bad9ad503;
-    let t_fca1e32525 = pre.k_3757f3d1df * t_0660f40f95;
-    let t_4c7ca59b21 = t_dfe8d2e6cf + t_fca1e32525;
-    let t_511d06a915 = t_4c7ca59b21 * xi2;
-    let t_74eb6a0231 = pre.k_062493b65e * t_7ef8268491;
-    let t_cb0cf81210 = pre.k_5f918ce0d9 * t_4d3a11de03;
-    let t_e4a36b025a = t_114dfbf325 + t_511d06a915 + t_74eb6a0231 + t_cb0cf81210;
-    let t_01c29c097d = t_e4a36b025a * xi2;
-    let t_19988e1bc4 = a5 * pre.k_08480f9827;
-    let t_e413b48222 = dxi3 * pre.k_4ba4253801;
-    let t_fa4cf80d6f = dxi2 * pre.k_75284b4691;
-    let t_90ea47ea5d = t_e413b48222 + t_fa4cf80d6f;
-    let t_2900693b96 = droll * t_90ea47ea5d;
-    let t_36e95b7aa3 = pre.k_5445f546b7 * t_9f143b51f0;
-    let t_524896db56 = pre.k_f1bb017477 * t_0660f40f95;
-    let t_077fad10b4 = a4 * xi2;
-    let t_f8439e4f44 = pre.k_6a9ac1bd05 * t_077fad10b4;
-    let t_fe9e7bc54f = t_01c29c097d + t_19988e1bc4 + t_2900693b96 + t_36e95b7aa3
-        + t_524896db56 + t_f8439e4f44;
-    let t_9ddb10383c = t_8693a5ec29 * t_fe9e7bc54f;
-    let t_f0989d8a01 = pre.k_2df6d97f54 * t_2c6f9a4b58;
-    let t_26a521632c = t_2deed1216c + t_41a55cb10d + t_54d78ea43b + t_566adfaafa
-        + t_78c4c4280c + t_9ddb10383c + t_f0989d8a01;
-    let t_bb450bcb59 = t_26a521632c * yaw;
-    let t_c1422f9b13 = a1 * pre.k_464cea289b;
-    let t_6282526b01 = pre.k_d99456768b * t_8f50ad47e7;
-    let t_5e8ff3ee59 = pre.k_abcdc4e1c1 + t_6282526b01;
-    let t_7ee3ed6f08 = a5 * t_5e8ff3ee59;
-    let t_5621f2e1e4 = pre.k_0d5ab09993 * t_b0fbb0a41f;
-    let t_dbcec3c5f6 = pre.k_9b21815e94 * t_a4a5cac76d;
-    let t_87d3556a0f = t_5621f2e1e4 + t_dbcec3c5f6;
-    let t_97a72bfa0d = dyaw * t_87d3556a0f;
-    let t_de4ce57801 = a1 * pre.k_0bc377f994;
-    let t_c39e6c24f9 = t_7ee3ed6f08 + t_97a72bfa0d + t_de4ce57801;
-    let t_da5e358d1d = t_c39e6c24f9 * xi2;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_1db21ec4da = a1 * pre.k_0e176262c6;
-    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
-    let t_30aed8d250 = pre.k_c6b598094d + t_1db21ec4da + t_3590cc2a4b;
-    let t_248e64e490 = t_30aed8d250 * t_511e3bff32;
-    let t_68647f0457 = a1 * pre.k_9d33e15ea2;
-    let t_be6166df72 = pre.k_adcd7d5f9e * t_8f50ad47e7;
-    let t_c5524431bf = pre.k_30ae664927 + t_be6166df72;
-    let t_384131b2c6 = t_511e3bff32 * t_c5524431bf;
-    let t_8ae4772521 = pre.k_1a73bfd9b5 * zeta1;
-    let t_13cdc1374e = pre.k_df6a67a222 + t_384131b2c6 + t_8ae4772521;
-    let t_88af49cfed = a4 * t_13cdc1374e;
-    let t_3a439f445b = dzeta1 * pre.k_39098f191b;
-    let t_a7d2e13f68 = pre.k_8abb7e5d90 * t_fcaaca1842;
-    let t_b068f5612f = pre.k_edd9fbd33f * t_a0c3f9f585;
-    let t_ced28d55b8 = pre.k_147db3958d * t_511e3bff32;
-    let t_6a1109d960 = pre.k_65121fd097 + t_ced28d55b8;
-    let t_d6351fbb7b = dyaw * t_6a1109d960;
-    let t_8712f5018b = t_3a439f445b + t_a7d2e13f68 + t_b068f5612f + t_d6351fbb7b;
-    let t_bf2b01757b = droll * t_8712f5018b;
-    let t_c32318ba3e = pre.k_f9d0b2299f + t_1a39f2134f + t_248e64e490 + t_68647f0457
-        + t_88af49cfed + t_bf2b01757b;
-    let t_e68aa48053 = t_c32318ba3e * xi3;
-    let t_171c57a587 = pre.k_365c29dd0e * t_0660f40f95;
-    let t_5525d14fa5 = pre.k_8fcdccfc8a * t_077fad10b4;
-    let t_5fe8b9cfbc = a5 * pre.k_245d21e11c;
-    let t_19d544cd17 = pre.k_96941b017d * t_7ef8268491;
-    let t_555db888e6 = pre.k_480404fe93 * t_0660f40f95;
-    let t_7c6a6f32e9 = a5 * pre.k_f80e21678b;
-    let t_eece0ce194 = t_555db888e6 + t_7c6a6f32e9;
-    let t_3ee6a48ef6 = t_eece0ce194 * xi2;
-    let t_64dfe8c214 = pre.k_0ce4a43c23 * t_4d3a11de03;
-    let t_f728780f35 = pre.k_f1637e5274 * t_248c5edb15;
-    let t_a10d96ff9b = t_19d544cd17 + t_3ee6a48ef6 + t_64dfe8c214 + t_f728780f35;
-    let t_729faa636c = t_a10d96ff9b * xi2;
-    let t_3d614bf07d = dxi3 * pre.k_b7efee8cbe;
-    let t_dea3130118 = dxi2 * pre.k_cd1b51d4f4;
-    let t_a601ea21df = t_3d614bf07d + t_dea3130118;
-    let t_7db8055d77 = droll * t_a601ea21df;
-    let t_059c15a47e = pre.k_469b233152 * t_02b93b4860;
-    let t_165a60d0ce = pre.k_3fe8367757 * t_b3e4aac98b;
-    let t_3221a594b9 = pre.k_8bd288568f * t_e331288dee;
-    let t_5bcb1e6052 = dxi3 * pre.k_88255cd86a;
-    let t_bcfa15ba71 = pre.k_5d98fa8008 * t_0737af42d9;
-    let t_e6dfdc3541 = t_3221a594b9 + t_5bcb1e6052 + t_bcfa15ba71;
-    let t_178a85c0e0 = dyaw * t_e6dfdc3541;
-    let t_7a2b9d0edd = pre.k_f48a938c5b * t_a111e9bcf8;
-    let t_91e78e40a5 = pre.k_6daa50e79f + t_7a2b9d0edd;
-    let t_72bba1f9a8 = a4 * t_91e78e40a5;
-    let t_9866385d9f = pre.k_a6f551b56a * t_ec74102394;
-    let t_d107a836e6 = dyaw * pre.k_609d520237;
-    let t_54d226e11f = t_9866385d9f + t_d107a836e6;
-    let t_93226bf0b6 = dxi1 * t_54d226e11f;
-    let t_2265b3ee42 = pre.k_38d7955e3e * t_436ff2e4af;
-    let t_c750b570f0 = pre.k_226417518d * t_6f608af0ab;
-    let t_0828f8925b = t_2265b3ee42 + t_c750b570f0;
-    let t_c5e4642d28 = t_0828f8925b * xi2;
-    let t_2a9296e4fa = pre.k_866d8df932 * t_5e5fe5df8d;
-    let t_3490feb4f2 = pre.k_a9bdc2c078 * t_eb103ff6da;
-    let t_b84dfc270b = pre.k_4f8fcc6b6a + t_3490feb4f2;
-    let t_4c3a92f487 = t_0660f40f95 * t_b84dfc270b;
-    let t_6ab40289a7 = a5 * pre.k_8289736ff6;
-    let t_9a096b7e20 = pre.k_97815f16ca * t_9362d621e9;
-    let t_c713bee6bb = t_2a9296e4fa + t_4c3a92f487 + t_6ab40289a7 + t_9a096b7e20;
-    let t_ccf7f9f9cf = t_c713bee6bb * xi3;
-    let t_000344231b = t_059c15a47e + t_165a60d0ce + t_178a85c0e0 + t_72bba1f9a8
-        + t_93226bf0b6 + t_c5e4642d28 + t_ccf7f9f9cf;
-    let t_8285a499cf = t_000344231b * xi3;
-    let t_a6d7aaf4b0 = pre.k_998bc03e2a * t_9f143b51f0;
-    let t_79e463f9eb = t_171c57a587 + t_5525d14fa5 + t_5fe8b9cfbc + t_729faa636c
-        + t_7db8055d77 + t_8285a499cf + t_a6d7aaf4b0;
-    let t_152a0b9515 = roll * t_79e463f9eb;
-    let t_56e74ef4f1 = pre.k_6c572c9ee1 * t_85ff095dad;
-    let t_708d85b8b7 = pre.k_201e8cd89e * t_95da1f34c6;
-    let t_7fb37d4afb = pre.k_59c55e3cef * t_eb103ff6da;
-    let t_a13aba9e2f = pre.k_606124cde2 + t_7fb37d4afb;
-    let t_3cc26edb7b = t_248c5edb15 * t_a13aba9e2f;
-    let t_9b39874850 = pre.k_b723e922dd * t_05c23ed60b;
-    let t_167286d78b = pre.k_4d21358866 * t_eb103ff6da;
-    let t_174615daca = pre.k_159f9888bd + t_167286d78b;
-    let t_ae94aa210f = a4 * t_174615daca;
-    let t_83de5a244e = t_3cc26edb7b + t_9b39874850 + t_ae94aa210f;
-    let t_71943939c1 = t_83de5a244e * xi3;
-    let t_74fdd496db = a5 * pre.k_280e72ed4a;
-    let t_66abdec0e8 = pre.k_4c1561abb6 * t_dbc0eaa265;
-    let t_8d7dc137da = pre.k_989a3d3083 * t_75d7c5330b;
-    let t_dca24a7fb3 = pre.k_e150aaba54 * t_02b93b4860;
-    let t_d4184be357 = t_66abdec0e8 + t_8d7dc137da + t_dca24a7fb3;
-    let t_8db9ec7fa6 = t_d4184be357 * xi2;
-    let t_14dd182478 = pre.k_c30db12317 * t_7835ec61aa;
-    let t_797c4c2988 = droll * pre.k_e7b76f0405;
-    let t_0c833e9311 = t_14dd182478 + t_797c4c2988;
-    let t_a4d268b276 = dxi1 * t_0c833e9311;
-    let t_6c06db8d46 = pre.k_09a1d26f07 * t_e331288dee;
-    let t_a7a8a116eb = pre.k_874a44da32 * t_0737af42d9;
-    let t_c6c5c08cef = dxi3 * pre.k_c32001d9a0;
-    let t_9b7fe6b9e4 = t_6c06db8d46 + t_a7a8a116eb + t_c6c5c08cef;
-    let t_d7a49a01dc = droll * t_9b7fe6b9e4;
-    let t_0952299a65 = t_56e74ef4f1 + t_708d85b8b7 + t_71943939c1 + t_74fdd496db
-        + t_8db9ec7fa6 + t_a4d268b276 + t_d7a49a01dc;
-    let t_03739188fe = t_0952299a65 * xi3;
-    let t_61710ddb9d = pre.k_d4e5d94954 * t_8c4cff8eae;
-    let t_df4ae75634 = pre.k_3b68c77099 + t_61710ddb9d;
-    let t_6254ab63d4 = a4 * t_df4ae75634;
-    let t_321151c138 = pre.k_6816bb7277 * t_066b140f95;
-    let t_36f8d75057 = pre.k_4c0ac8f23d * t_9f143b51f0;
-    let t_adaa7fbebc = a5 * pre.k_4486afbd9f;
-    let t_c3d375f545 = pre.k_bb2e34e14a * t_81954b47a7;
-    let t_f2f350db34 = pre.k_a7152461e1 * t_0660f40f95;
-    let t_4c88f677f2 = t_321151c138 + t_36f8d75057 + t_adaa7fbebc + t_c3d375f545
-        + t_f2f350db34;
-    let t_8d9dc97f98 = t_4c88f677f2 * xi2;
-    let t_8f4d93921a = pre.k_02fca53eb5 * t_7ef8268491;
-    let t_c154dbe8de = pre.k_dcec73cebe * t_248c5edb15;
-    let t_99ff95d66c = dxi3 * pre.k_008016d940;
-    let t_c26514bd4c = dxi2 * pre.k_1705d71d94;
-    let t_4cb28ec4a1 = t_99ff95d66c + t_c26514bd4c;
-    let t_c6ee80cf0f = dyaw * t_4cb28ec4a1;
-    let t_956f7d8821 = t_03739188fe + t_6254ab63d4 + t_8d9dc97f98 + t_8f4d93921a
-        + t_c154dbe8de + t_c6ee80cf0f;
-    let t_cfa30d55d1 = t_956f7d8821 * yaw;
-    let t_8f281c1acd = t_152a0b9515 + t_cfa30d55d1;
-    let t_fa7621da4c = t_609dea5a76 * t_8f281c1acd;
-    let t_df60ecb8ec = pre.k_624e0528e4 + t_0ee306dffd + t_2b5265e512 + t_409438e349
-        + t_4d2fb553dd + t_95e610e0f3 + t_98b96492fc + t_bb450bcb59 + t_c1422f9b13
-        + t_da5e358d1d + t_e68aa48053 + t_fa7621da4c;
-    let t_c30d11d406 = t_609dea5a76 * t_df60ecb8ec;
-    let t_4c604e732c = pre.k_55fac160f3 * t_8f50ad47e7;
-    let t_b27568bcbc = pre.k_11c8185bea + t_4c604e732c;
-    let t_21edf3f171 = a5 * t_b27568bcbc;
-    let t_77accd2502 = pre.k_59c35241e3 * t_a4a5cac76d;
-    let t_a22530dc65 = pre.k_42843eac0c * t_b0fbb0a41f;
-    let t_44f85102ee = t_77accd2502 + t_a22530dc65;
-    let t_4231245bc5 = dyaw * t_44f85102ee;
-    let t_974b0fce73 = a1 * pre.k_24313a45e1;
-    let t_40973f7af0 = t_21edf3f171 + t_4231245bc5 + t_974b0fce73;
-    let t_0c3e3dda07 = t_40973f7af0 * t_8693a5ec29;
-    let t_20f85f374d = pre.k_947eaab10c * t_cad026af1e;
-    let t_767af3cdb0 = pre.k_707306f39b * t_d308c8d9bd;
-    let t_8d6cb093de = pre.k_5bdb77614b * t_7062ff68c5;
-    let t_b90edd7df2 = pre.k_9aa34fdd98 * t_415fbae1ff;
-    let t_c5630c80f6 = t_20f85f374d + t_767af3cdb0 + t_8d6cb093de + t_b90edd7df2;
-    let t_1ddcdf2de9 = t_c5630c80f6 * xi2;
-    let t_2c4e8afd49 = pre.k_79e3772375 * thrust;
-    let t_704e2df35c = pre.k_1f1fd02fb2 * t_487a0a91c6;
-    let t_7887fd3dcd = a1 * pre.k_4bca01971a;
-    let t_9bc8344437 = a2 * pre.k_4bca00971a;
-    let t_b465be2391 = a3 * pre.k_4bc9ff971a;
-    let t_44aa8288f9 = pre.k_f5a0637b97 * t_fcaaca1842;
-    let t_c0e43d634e = pre.k_601ebb3668 * t_a0c3f9f585;
-    let t_f3a87146fc = dzeta1 * pre.k_809f3c13e0;
-    let t_75c755ece8 = t_44aa8288f9 + t_c0e43d634e + t_f3a87146fc;
-    let t_43dc4b6a1f = dyaw * t_75c755ece8;
-    let t_3f0d33f4de = a1 * pre.k_127d1ee37d;
-    let t_026c514ee0 = pre.k_74b1228060 * t_8f50ad47e7;
-    let t_03cbb94a15 = pre.k_c1b7feb449 + t_026c514ee0;
-    let t_82c642054c = a5 * t_03cbb94a15;
-    let t_ff2798e845 = t_3f0d33f4de + t_82c642054c;
-    let t_58ee15a695 = t_511e3bff32 * t_ff2798e845;
-    let t_6137224219 = a1 * pre.k_65e8a4fb00;
-    let t_696faf72d9 = pre.k_9308facac2 * t_d0c2a81ca7;
-    let t_0655163fe1 = t_43dc4b6a1f + t_58ee15a695 + t_6137224219 + t_696faf72d9;
-    let t_2de4f163c7 = t_0655163fe1 * t_8693a5ec29;
-    let t_0cea6a6f6b = a1 * pre.k_4e1779ab5a;
-    let t_dcec27335e = a2 * pre.k_4e177aab5a;
-    let t_de4ceac975 = pre.k_b331833ac6 * thrust;
-    let t_6becfe530b = t_0cea6a6f6b + t_dcec27335e + t_de4ceac975;
-    let t_2e39cceeb4 = t_511e3bff32 * t_6becfe530b;
-    let t_2690f4e387 = pre.k_12c28288d1 * t_5adf8a1a4c;
-    let t_648ada730f = pre.k_836bfacffb * t_16a176ef0e;
-    let t_b4dbe71f4a = t_2690f4e387 + t_648ada730f;
-    let t_3aaa8ab841 = t_b4dbe71f4a * xi2;
-    let t_0f88a1e790 = a1 * pre.k_f2c0eeda40;
-    let t_671df24277 = pre.k_62bcd8526d * t_1ef0cfeb7c;
-    let t_93f2a053c1 = pre.k_8f741fe604 * t_bfa813c694;
-    let t_089d7e1506 = t_0f88a1e790 + t_671df24277 + t_93f2a053c1;
-    let t_9f73a17439 = t_089d7e1506 * xi3;
-    let t_dab69a6078 = dxi3 * pre.k_4aea3e4532;
-    let t_f4b93fa794 = pre.k_800110798e * t_e331288dee;
-    let t_fdf590b718 = pre.k_93b0734bc5 * t_0737af42d9;
-    let t_f7b0259ac8 = t_dab69a6078 + t_f4b93fa794 + t_fdf590b718;
-    let t_a1e4165598 = dxi1 * t_f7b0259ac8;
-    let t_90732bdd46 = t_2de4f163c7 + t_2e39cceeb4 + t_3aaa8ab841 + t_9f73a17439
-        + t_a1e4165598;
-    let t_f0d0bb45e2 = t_90732bdd46 * xi3;
-    let t_43c8aab2e3 = t_0c3e3dda07 + t_1ddcdf2de9 + t_2c4e8afd49 + t_704e2df35c
-        + t_7887fd3dcd + t_9bc8344437 + t_b465be2391 + t_f0d0bb45e2;
-    let t_12fa135ef1 = roll * t_43c8aab2e3;
-    let t_0832d2dc4e = pre.k_decf538f2c * t_a111e9bcf8;
-    let t_7fa878cf97 = pre.k_f08201d58d + t_0832d2dc4e;
-    let t_3ed9656dc5 = a4 * t_7fa878cf97;
-    let t_2d8ab791e0 = pre.k_2cd6cded43 * t_6f608af0ab;
-    let t_a76161d2c0 = pre.k_4a34cf5222 * t_436ff2e4af;
-    let t_0b20e6dcae = t_2d8ab791e0 + t_a76161d2c0;
-    let t_52036af656 = t_0b20e6dcae * xi2;
-    let t_75eb1d9d12 = pre.k_cd3b1f97bb * t_248c5edb15;
-    let t_a4733f9a96 = t_3ed9656dc5 + t_52036af656 + t_75eb1d9d12;
-    let t_1db3181c00 = t_a4733f9a96 * xi3;
-    let t_33cc6b8aba = a5 * pre.k_f6642dd106;
-    let t_0522098818 = pre.k_0104190512 * t_4d3a11de03;
-    let t_79e48f2c63 = pre.k_ed8a793cc3 * t_248c5edb15;
-    let t_902d9274ea = pre.k_a0ef446395 * t_7ef8268491;
-    let t_92d1cccafd = pre.k_fb1de8c6a4 * t_0660f40f95;
-    let t_a108e08add = a5 * pre.k_3c667d3422;
-    let t_49199ea9dc = t_92d1cccafd + t_a108e08add;
-    let t_d3a561a59b = t_49199ea9dc * xi2;
-    let t_c2579ee125 = t_0522098818 + t_79e48f2c63 + t_902d9274ea + t_d3a561a59b;
-    let t_517ce7ada6 = t_c2579ee125 * xi2;
-    let t_537c89b2b3 = droll * dxi3 * pre.k_52b0e4e5ba;
-    let t_8a3436e4d1 = pre.k_bdd1b12505 * t_077fad10b4;
-    let t_2daf92891b = pre.k_01acc8185c * xi2;
-    let t_1fc94cddb1 = pre.k_0d65228b8e + t_2daf92891b;
-    let t_95daca6499 = t_1fc94cddb1 * t_74cb205c33;
-    let t_f95f262b6c = pre.k_29f5fb96e0 * t_0660f40f95;
-    let t_3da2ee3377 = t_12fa135ef1 + t_1db3181c00 + t_33cc6b8aba + t_517ce7ada6
-        + t_537c89b2b3 + t_8a3436e4d1 + t_95daca6499 + t_f95f262b6c;
-    let t_d023e6e351 = roll * t_3da2ee3377;
-    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
-    let t_03d2646faf = a1 * pre.k_ca594e6ee1;
-    let t_7f87e66664 = pre.k_b5a6b97dfe * zeta1;
-    let t_b27fbaa35e = pre.k_cdf87b4c8b * t_8f50ad47e7;
-    let t_f309359b9f = pre.k_b9bf4aa4be + t_b27fbaa35e;
-    let t_efa9ccebef = t_f309359b9f * xi2;
-    let t_98135ea9d5 = pre.k_0c2bb981cf + t_7f87e66664 + t_efa9ccebef;
-    let t_06919e5821 = a4 * t_98135ea9d5;
-    let t_705f749ba0 = pre.k_4e5707c7fc * t_a4a5cac76d;
-    let t_c5d747dbc9 = dyaw * pre.k_7227209183;
-    let t_df62277628 = pre.k_20c1fa9d16 * t_b0fbb0a41f;
-    let t_6f031952b5 = t_705f749ba0 + t_c5d747dbc9 + t_df62277628;
-    let t_1dc6187189 = droll * t_6f031952b5;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_746480d339 = a1 * pre.k_034577ff4f;
-    let t_9971044478 = pre.k_f387805071 + t_1dc6187189 + t_5760f0dbdf + t_746480d339;
-    let t_235ea02ff5 = t_9971044478 * xi2;
-    let t_70111f1069 = pre.k_b343062a2e * t_b0fbb0a41f;
-    let t_77ceebd57e = pre.k_a0c808e62d * t_a4a5cac76d;
-    let t_4ba2d9c992 = t_70111f1069 + t_77ceebd57e;
-    let t_5f314c0d28 = dyaw * t_4ba2d9c992;
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_53ace8725d = pre.k_d42168f101 * t_8f50ad47e7;
-    let t_2e98404d2c = pre.k_fbdc75cdec + t_53ace8725d;
-    let t_c3078b0f58 = a5 * t_2e98404d2c;
-    let t_a2c5efbd4b = dzeta1 * pre.k_711295f7b2;
-    let t_db3c5a2b10 = dyaw * pre.k_1c00f147e6;
-    let t_5f8d48b645 = t_a2c5efbd4b + t_db3c5a2b10;
-    let t_e8f34d9762 = droll * t_5f8d48b645;
-    let t_11ed64040e = pre.k_1c12009700 + t_03d2646faf + t_06919e5821 + t_235ea02ff5
-        + t_5f314c0d28 + t_9be307c619 + t_c3078b0f58 + t_e8f34d9762;
-    let t_d9a82ac771 = t_11ed64040e * t_8693a5ec29;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_0ca4aea6e7 = t_0f045b2d9a + t_3b5fd3f4ab + t_5bac25fd88 + t_61bf7d227a
-        + t_85f614c928 + t_b6825e1e3f + t_c30d11d406 + t_d023e6e351 + t_d7e3254976
-        + t_d9a82ac771 + t_e1be7718be;
-    let t_1211b4bef7 = a1 * pre.k_90c32ae5a7;
-    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
-    let t_2910b6145a = pre.k_8340d74f2b * t_511e3bff32;
-    let t_1e2df00393 = pre.k_2532af80ff + t_2910b6145a;
-    let t_156dc03784 = t_1e2df00393 * t_248c5edb15;
-    let t_27f162b3f4 = pre.k_b33a164598 * t_511e3bff32;
-    let t_b5a3a76eec = pre.k_36095349be + t_27f162b3f4;
-    let t_273de50afb = a4 * t_b5a3a76eec;
-    let t_485de90147 = pre.k_73bdac272c * t_436ff2e4af;
-    let t_8eeba90364 = t_156dc03784 + t_273de50afb + t_485de90147;
-    let t_11bb2a260b = t_8eeba90364 * t_99b81271ca;
-    let t_7fb283146d = a4 * pre.k_163a93cae2;
-    let t_0dd4680963 = pre.k_3a5af673dd * t_cad026af1e;
-    let t_189e9a42c4 = pre.k_4d166e845d * t_d308c8d9bd;
-    let t_1f58966379 = a1 * pre.k_0e078ff66c;
-    let t_20387c9905 = a3 * pre.k_89eff1ebc2;
-    let t_3d167d6168 = dxi2 * pre.k_40d433088c;
-    let t_dec007839e = dxi1 * pre.k_0a99b9477f;
-    let t_7b0dce82f0 = t_3d167d6168 + t_dec007839e;
-    let t_992374532b = dxi1 * t_7b0dce82f0;
-    let t_d33114f222 = pre.k_1328c3a28a * t_7062ff68c5;
-    let t_dee4a8e8dd = t_0dd4680963 + t_189e9a42c4 + t_1f58966379 + t_20387c9905
-        + t_992374532b + t_d33114f222;
-    let t_b8c1d1a379 = t_8693a5ec29 * t_dee4a8e8dd;
-    let t_18154e84a0 = pre.k_8a724995b1 * t_16a176ef0e;
-    let t_94d5c6d088 = pre.k_850013d0d0 * t_5adf8a1a4c;
-    let t_30a6ecd151 = pre.k_fe4f500557 * t_511e3bff32;
-    let t_2633e1dc39 = pre.k_c80a72bac8 + t_30a6ecd151;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_aeb2ef9201 = t_2633e1dc39 * t_4169bae1ff;
-    let t_b8ef372031 = t_18154e84a0 + t_94d5c6d088 + t_aeb2ef9201;
-    let t_e4f7fda06f = t_99b81271ca * t_b8ef372031;
-    let t_b3e7754fab = t_b8c1d1a379 + t_e4f7fda06f;
-    let t_b7a7736988 = roll * t_b3e7754fab;
-    let t_6403e3cb23 = a4 * pre.k_0b0030fd16;
-    let t_082bfe87c9 = droll * pre.k_561c9781a5;
-    let t_6d4e16fcf5 = dyaw * pre.k_f15c4a77b0;
-    let t_363fe57196 = t_082bfe87c9 + t_6d4e16fcf5;
-    let t_6780ebbcbc = dxi1 * t_363fe57196;
-    let t_2872812989 = pre.k_45417d2cdb * t_0660f40f95;
-    let t_61a550bc1e = a5 * pre.k_590d8eba6d;
-    let t_9d57afe9dc = t_2872812989 + t_61a550bc1e;
-    let t_83bfa6fd6f = t_9d57afe9dc * xi2;
-    let t_b4199d367d = a5 * pre.k_e0b6091e46;
-    let t_7ac7827937 = pre.k_304936735d * t_d0d3e2ca51;
-    let t_d43beab047 = dxi3 * pre.k_251b290039;
-    let t_fdf4958add = t_7ac7827937 + t_d43beab047;
-    let t_d5569b102e = droll * t_fdf4958add;
-    let t_e74db878ed = pre.k_f48df56684 * t_4d3a11de03;
-    let t_35705e4310 = t_6403e3cb23 + t_6780ebbcbc + t_83bfa6fd6f + t_b4199d367d
-        + t_d5569b102e + t_e74db878ed;
-    let t_bef266dd16 = t_35705e4310 * t_8693a5ec29;
-    let t_13cba0b86a = t_11bb2a260b + t_7fb283146d + t_b7a7736988 + t_bef266dd16;
-    let t_693105f349 = roll * t_13cba0b86a;
-    let t_404c8e1317 = pre.k_d38da573d2 * t_b0fbb0a41f;
-    let t_6c981f51dc = pre.k_1c94812cae * t_cf138fe393;
-    let t_fa998c8c6a = pre.k_620bc77618 + t_6c981f51dc;
-    let t_e0f147c3aa = dzeta1 * t_fa998c8c6a;
-    let t_fec6e3d53c = dyaw * pre.k_878c7d9134;
-    let t_54a22ada29 = t_404c8e1317 + t_e0f147c3aa + t_fec6e3d53c;
-    let t_b7e1a1b179 = droll * t_54a22ada29;
-    let t_04f306a0f3 = dyaw * pre.k_93065cc0f0;
-    let t_491afef000 = droll * pre.k_8b4d76b10f;
-    let t_683b7e992f = t_04f306a0f3 + t_491afef000;
-    let t_10d109de63 = dxi1 * t_683b7e992f;
-    let t_cc145249a9 = pre.k_568e6f2efa * t_511e3bff32;
-    let t_9ef301bb3c = pre.k_7d69db90bf + t_cc145249a9;
-    let t_1d6b918172 = a4 * t_9ef301bb3c;
-    let t_373c46d7ab = pre.k_204d5db8af * t_511e3bff32;
-    let t_239f008dce = pre.k_3228d4fa80 + t_373c46d7ab;
-    let t_7e5e88c3c3 = t_239f008dce * t_248c5edb15;
-    let t_fdbdfb0f88 = pre.k_39ad670d6d * t_436ff2e4af;
-    let t_5846840b98 = t_1d6b918172 + t_7e5e88c3c3 + t_fdbdfb0f88;
-    let t_456b5c60fd = t_5846840b98 * xi3;
-    let t_2f03f35a72 = a1 * pre.k_88d2128144;
-    let t_59e6622ee1 = pre.k_127bdd714b * t_cad026af1e;
-    let t_240f768ef2 = pre.k_29424e5416 * t_5adf8a1a4c;
-    let t_97a74953e7 = pre.k_5d563d6809 * t_16a176ef0e;
-    let t_e988b61ec8 = pre.k_aa4f790f90 * t_511e3bff32;
-    let t_5719aba0d2 = pre.k_11ef4f0fcd + t_e988b61ec8;
-    let t_d36c5f6390 = t_4169bae1ff * t_5719aba0d2;
-    let t_950e70229d = t_240f768ef2 + t_97a74953e7 + t_d36c5f6390;
-    let t_7beb1e32c5 = t_950e70229d * xi3;
-    let t_809d22fffa = a3 * pre.k_6e4fd6113a;
-    let t_d339e3fdaa = pre.k_a8ab3caa34 * t_d308c8d9bd;
-    let t_d34f2bc829 = pre.k_98e2053b6b * t_7062ff68c5;
-    let t_096e28f0ad = dxi1 * pre.k_ac3d7ba506;
-    let t_439c18be7c = dxi2 * pre.k_979e0d5b3c;
-    let t_6c6bdc09a5 = t_096e28f0ad + t_439c18be7c;
-    let t_ddc28e0e24 = dxi1 * t_6c6bdc09a5;
-    let t_f2001a94da = t_2f03f35a72 + t_59e6622ee1 + t_7beb1e32c5 + t_809d22fffa
-        + t_d339e3fdaa + t_d34f2bc829 + t_ddc28e0e24;
-    let t_470b4d5c20 = roll * t_f2001a94da;
-    let t_2b7d19b547 = dxi3 * pre.k_1c472fd7ee;
-    let t_5eac31d5b7 = pre.k_49ff77441a * t_d0d3e2ca51;
-    let t_6c00990615 = t_2b7d19b547 + t_5eac31d5b7;
-    let t_a7123836e1 = droll * t_6c00990615;
-    let t_b055f60059 = a4 * pre.k_7ff7463a44;
-    let t_32db2d2aae = t_4169bae1ff * xi2;
-    let t_34cce2027f = pre.k_c1a9cb5205 * t_32db2d2aae;
-    let t_588121fbce = a1 * pre.k_d5c07acd31;
-    let t_a7f9a1effd = a2 * pre.k_c553178d15;
-    let t_861106c01e = dxi3 * pre.k_78bf3289ca;
-    let t_8968403378 = pre.k_bdec35693a * t_d0d3e2ca51;
-    let t_b74efaf3d6 = dxi1 * pre.k_597bee699d;
-    let t_49c0cb5a24 = t_861106c01e + t_8968403378 + t_b74efaf3d6;
-    let t_f150f6d47e = dxi1 * t_49c0cb5a24;
-    let t_849b300f74 = dxi1 * t_0737af42d9;
-    let t_3889036252 = pre.k_55e2c4a321 * t_849b300f74;
-    let t_43c81a9802 = a1 * pre.k_135cd0a268;
-    let t_004c700a47 = a1 * t_511e3bff32;
-    let t_6287cf2281 = pre.k_4699c67bf7 * t_004c700a47;
-    let t_8f124ad6fa = t_3889036252 + t_43c81a9802 + t_6287cf2281;
-    let t_fc9e113d4f = t_8f124ad6fa * xi3;
-    let t_b229a45b6d = t_34cce2027f + t_588121fbce + t_a7f9a1effd + t_f150f6d47e
-        + t_fc9e113d4f + thrust;
-    let t_b4bcbb9d9d = t_b229a45b6d * yaw;
-    let t_c481a611db = a5 * pre.k_e6cf741428;
-    let t_c9426ac0ee = pre.k_1eb1e6876d * t_4d3a11de03;
-    let t_31bfb012d1 = pre.k_885f0706b4 * t_0660f40f95;
-    let t_89718753a1 = a5 * pre.k_57df4af871;
-    let t_cc898fdd1e = t_31bfb012d1 + t_89718753a1;
-    let t_cbf18841ad = t_cc898fdd1e * xi2;
-    let t_d8dd414fed = t_10d109de63 + t_456b5c60fd + t_470b4d5c20 + t_a7123836e1
-        + t_b055f60059 + t_b4bcbb9d9d + t_c481a611db + t_c9426ac0ee + t_cbf18841ad;
-    let t_53445a206e = t_d8dd414fed * yaw;
-    let t_0e141f115f = dxi3 * pre.k_20a269fa01;
-    let t_8948481392 = pre.k_ed3d924914 * t_d0d3e2ca51;
-    let t_3d2a6a529b = t_0e141f115f + t_8948481392;
-    let t_075288f876 = dyaw * t_3d2a6a529b;
-    let t_0c737697c5 = pre.k_a0757917ca * t_81954b47a7;
-    let t_1b2f38f0c0 = droll * pre.k_7f35a23268;
-    let t_fe58de11a0 = dyaw * pre.k_19c6a83237;
-    let t_350e124b04 = t_1b2f38f0c0 + t_fe58de11a0;
-    let t_0d29b4dbb1 = dxi1 * t_350e124b04;
-    let t_53512fb590 = pre.k_d415b4c1c0 * t_066b140f95;
-    let t_15d8d54aa6 = pre.k_14d2a4d73c * xi2;
-    let t_36ce49f94e = pre.k_49601205dd + t_15d8d54aa6;
-    let t_990cf14070 = a4 * t_36ce49f94e;
-    let t_223efe79cb = pre.k_f8129447af * t_32db2d2aae;
-    let t_71a68d4bb5 = a1 * pre.k_965a0c25b2;
-    let t_2d5a2ef5f4 = dxi1 * pre.k_7e8a24ac59;
-    let t_735560c9a0 = pre.k_742e5b409f * t_d0d3e2ca51;
-    let t_b83e41e5fc = dxi3 * pre.k_b1e3d58e6f;
-    let t_71cfbc44c2 = t_2d5a2ef5f4 + t_735560c9a0 + t_b83e41e5fc;
-    let t_921d1f9edf = dxi1 * t_71cfbc44c2;
-    let t_642f04e756 = pre.k_2ea3c54029 * t_004c700a47;
-    let t_903bf316b5 = a1 * pre.k_f564391a1b;
-    let t_cea352b636 = pre.k_92dbd244fb * t_849b300f74;
-    let t_54587ecec4 = t_642f04e756 + t_903bf316b5 + t_cea352b636;
-    let t_ab4afdbdfe = t_54587ecec4 * xi3;
-    let t_b3d85fa181 = a2 * pre.k_519c7ee26d;
-    let t_0e8fd02104 = t_223efe79cb + t_71a68d4bb5 + t_921d1f9edf + t_ab4afdbdfe
-        + t_b3d85fa181 - thrust;
-    let t_bc1c73b2eb = roll * t_0e8fd02104;
-    let t_d997ada1cd = a5 * pre.k_73f2823405;
-    let t_56f891888f = pre.k_1ff04cdaaf * t_511e3bff32;
-    let t_4cac142e6d = pre.k_de59a8e8be + t_56f891888f;
-    let t_2aa755c773 = t_0660f40f95 * t_4cac142e6d;
-    let t_8e07dd9bff = a5 * pre.k_49199d0a28;
-    let t_a39235745f = pre.k_9879247fd0 * t_02b93b4860;
-    let t_f29c9a2a61 = pre.k_762d69c6ff * t_75d7c5330b;
-    let t_acd1fd4226 = t_2aa755c773 + t_8e07dd9bff + t_a39235745f + t_f29c9a2a61;
-    let t_e57e4bf587 = t_acd1fd4226 * xi3;
-    let t_bff19e5822 = t_075288f876 + t_0c737697c5 + t_0d29b4dbb1 + t_53512fb590
-        + t_990cf14070 + t_bc1c73b2eb + t_d997ada1cd + t_e57e4bf587;
-    let t_7080ef9095 = roll * t_bff19e5822;
-    let t_05e9bfd4b0 = t_53445a206e + t_7080ef9095;
-    let t_e696e6764b = t_05e9bfd4b0 * t_609dea5a76;
-    let t_13e43e4c3d = pre.k_5087d8fe15 * zeta1;
-    let t_47897e6f39 = pre.k_1e73e25408 * t_8f50ad47e7;
-    let t_5fc529b3ed = pre.k_e5b47121d3 + t_13e43e4c3d + t_47897e6f39;
-    let t_f164148e21 = a4 * t_5fc529b3ed;
-    let t_3e9426107d = pre.k_561c3c3808 * xi2;
-    let t_3412dff78b = pre.k_4479da571f + t_3e9426107d;
-    let t_3b5ceb75ff = a4 * t_3412dff78b;
-    let t_0d40ec289b = pre.k_fc04ed2021 * t_d0d3e2ca51;
-    let t_77421061cf = dxi3 * pre.k_b04bf12520;
-    let t_ee23d2078b = t_0d40ec289b + t_77421061cf;
-    let t_4a22bdb850 = dyaw * t_ee23d2078b;
-    let t_58221f95ef = pre.k_edb136a604 * t_066b140f95;
-    let t_caa2860373 = droll * pre.k_346b269aec;
-    let t_f1d567b85d = dyaw * pre.k_7bc8eb2d02;
-    let t_2a74c1310d = t_caa2860373 + t_f1d567b85d;
-    let t_6b682be757 = dxi1 * t_2a74c1310d;
-    let t_87069c31c0 = a5 * pre.k_46c2e47bdd;
-    let t_e829642155 = pre.k_fc8e4fae59 * t_81954b47a7;
-    let t_7cd86c58ce = t_3b5ceb75ff + t_4a22bdb850 + t_58221f95ef + t_6b682be757
-        + t_87069c31c0 + t_e829642155;
-    let t_2e2f648185 = t_7cd86c58ce * t_8693a5ec29;
-    let t_650d8ebe39 = a4 * pre.k_090e33feaa;
-    let t_669ebab1e0 = pre.k_fadb018f04 * t_511e3bff32;
-    let t_5d681979bc = pre.k_b992d87ee5 + t_669ebab1e0;
-    let t_21fbda0617 = t_0660f40f95 * t_5d681979bc;
-    let t_6036a93e66 = pre.k_c34df9768a * t_75d7c5330b;
-    let t_83e1e4d312 = pre.k_a14609708b * t_02b93b4860;
-    let t_a545844eb3 = a5 * pre.k_6faacbe846;
-    let t_a4d5aa05a4 = t_21fbda0617 + t_6036a93e66 + t_83e1e4d312 + t_a545844eb3;
-    let t_935e636ab8 = t_99b81271ca * t_a4d5aa05a4;
-    let t_0d0dd451ef = a3 * pre.k_0bd9ed8ac1;
-    let t_4287f7cf2a = a1 * pre.k_c594f65d25;
-    let t_988db3265c = pre.k_512519e65d * t_cad026af1e;
-    let t_0d688f2c69 = dxi2 * pre.k_115606cb78;
-    let t_64a8b077f5 = dxi1 * pre.k_b800516e94;
-    let t_d03e7ec559 = t_0d688f2c69 + t_64a8b077f5;
-    let t_9a596e2b3e = dxi1 * t_d03e7ec559;
-    let t_dcb70be1f2 = pre.k_e8021d7160 * t_7062ff68c5;
-    let t_dcfb5aa68c = pre.k_b108f7e16f * t_d308c8d9bd;
-    let t_f36ffcbc86 = t_0d0dd451ef + t_4287f7cf2a + t_988db3265c + t_9a596e2b3e
-        + t_dcb70be1f2 + t_dcfb5aa68c;
-    let t_24ae8f0035 = t_8693a5ec29 * t_f36ffcbc86;
-    let t_2d12a49548 = pre.k_fd0ff8bf50 * t_16a176ef0e;
-    let t_5926b3370f = pre.k_93f6d80907 * t_5adf8a1a4c;
-    let t_441eaf2938 = pre.k_b1bf14d79c * t_511e3bff32;
-    let t_35e10d44f5 = pre.k_05f8574967 + t_441eaf2938;
-    let t_9bfd852fbf = t_35e10d44f5 * t_4169bae1ff;
-    let t_f714625b86 = t_2d12a49548 + t_5926b3370f + t_9bfd852fbf;
-    let t_2ae6ee76ea = t_99b81271ca * t_f714625b86;
-    let t_9a89bf601e = t_24ae8f0035 + t_2ae6ee76ea;
-    let t_c88d4993ad = t_9a89bf601e * yaw;
-    let t_2779d62c17 = T::c(-2.0) * thrust;
-    let t_5eba19f42a = dxi1 * pre.k_4a3143922b;
-    let t_b0f291f413 = dxi3 * pre.k_070a1b4249;
-    let t_f982af0035 = pre.k_4bc29dd165 * t_d0d3e2ca51;
-    let t_fbaad219f1 = t_5eba19f42a + t_b0f291f413 + t_f982af0035;
-    let t_75e123cfa9 = dxi1 * t_fbaad219f1;
-    let t_93338f012a = a1 * pre.k_0d6dc8f5af;
-    let t_a0634da94c = a2 * pre.k_e0a8c6e73f;
-    let t_d0d2fe5884 = pre.k_963b94b79e * t_32db2d2aae;
-    let t_5675c309a1 = t_2779d62c17 + t_75e123cfa9 + t_93338f012a + t_a0634da94c
-        + t_d0d2fe5884;
-    let t_66320f936b = t_5675c309a1 * t_8693a5ec29;
-    let t_0b830c3923 = pre.k_ae3ecf75ff * t_004c700a47;
-    let t_23637e86d4 = pre.k_f784e8a32f * t_849b300f74;
-    let t_2c99b7543f = a1 * pre.k_5c722cf2f0;
-    let t_5469a8de19 = t_0b830c3923 + t_23637e86d4 + t_2c99b7543f;
-    let t_f32bd551d3 = t_5469a8de19 * t_99b81271ca;
-    let t_4320b3bbfc = t_66320f936b + t_f32bd551d3;
-    let t_e59a327324 = roll * t_4320b3bbfc;
-    let t_0ed493c795 = t_2e2f648185 + t_650d8ebe39 + t_935e636ab8 + t_c88d4993ad
-        + t_e59a327324;
-    let t_ffe4f08b69 = t_0ed493c795 * yaw;
-    let t_8e33df1e1f = pre.k_631e5a0302 + t_1211b4bef7 + t_4613f87cf6 + t_693105f349
-        + t_b7e1a1b179 + t_e696e6764b + t_f164148e21 + t_ffe4f08b69;
-    let t_0fba42d870 = t_609dea5a76 * t_8e33df1e1f;
-    let t_24afd5b63e = a1 * pre.k_bc7961f750;
-    let t_d0247fc0c2 = pre.k_a353700677 * t_cf138fe393;
-    let t_90c2ea823e = pre.k_a1f2f1e0cf + t_d0247fc0c2;
-    let t_47c9142792 = dzeta1 * t_90c2ea823e;
-    let t_d2e98f73f7 = pre.k_2922d92990 * t_b0fbb0a41f;
-    let t_d920e12d81 = t_47c9142792 + t_d2e98f73f7;
-    let t_3766fe5f98 = dyaw * t_d920e12d81;
-    let t_2b5b947e03 = pre.k_e58c4db8ac * zeta1;
-    let t_c4930d3d74 = pre.k_49bc21c02e * t_8f50ad47e7;
-    let t_b933cb2a3e = pre.k_6e3664d249 + t_2b5b947e03 + t_c4930d3d74;
-    let t_600cc88132 = a5 * t_b933cb2a3e;
-    let t_fd76ed8328 = t_24afd5b63e + t_3766fe5f98 + t_600cc88132;
-    let t_109e226da2 = t_8693a5ec29 * t_fd76ed8328;
-    let t_1556bd493e = a1 * pre.k_c223a26bbc;
-    let t_00fcd5cf39 = a5 * pre.k_a1075792b7;
-    let t_251609a9ec = pre.k_b1ae853d13 * t_32db2d2aae;
-    let t_6600608650 = a2 * pre.k_86495e4aa8;
-    let t_860a66d628 = a1 * pre.k_86495d4aa8;
-    let t_5b37cc6d00 = pre.k_cc60f3422d * t_d0d3e2ca51;
-    let t_83f8e83a8e = dxi1 * pre.k_2980211d2b;
-    let t_cd056f4d38 = dxi3 * pre.k_80fdd601ab;
-    let t_6b2e14b391 = t_5b37cc6d00 + t_83f8e83a8e + t_cd056f4d38;
-    let t_95d60d23aa = dxi1 * t_6b2e14b391;
-    let t_22ecc25afe = pre.k_7c2e5f6f5b * t_849b300f74;
-    let t_4d0930a510 = pre.k_7b2cdd2303 * t_004c700a47;
-    let t_697365ee6e = a1 * pre.k_0c285652fa;
-    let t_400c8c2d2d = t_22ecc25afe + t_4d0930a510 + t_697365ee6e;
-    let t_c595bed838 = t_400c8c2d2d * xi3;
-    let t_ae3c485400 = t_251609a9ec + t_6600608650 + t_860a66d628 + t_95d60d23aa
-        + t_c595bed838 - thrust;
-    let t_22579a8410 = t_ae3c485400 * yaw;
-    let t_47d4779a38 = pre.k_65e71a9c8a * t_16a176ef0e;
-    let t_6fa3bab4de = pre.k_c8daec9f2c * t_5adf8a1a4c;
-    let t_24582cafa1 = pre.k_47f95db746 * t_511e3bff32;
-    let t_6f28a37717 = pre.k_4802f55bb1 + t_24582cafa1;
-    let t_ad2fcc502c = t_4169bae1ff * t_6f28a37717;
-    let t_5e75368bbb = t_47d4779a38 + t_6fa3bab4de + t_ad2fcc502c;
-    let t_14098f640b = t_5e75368bbb * xi3;
-    let t_6e5e0a8af3 = dxi1 * pre.k_52011e3a56;
-    let t_eec7b39aa3 = dxi2 * pre.k_98588f9020;
-    let t_74669289bc = t_6e5e0a8af3 + t_eec7b39aa3;
-    let t_b8d6fbcfc5 = dxi1 * t_74669289bc;
-    let t_bbd84377f6 = pre.k_193c6c0aae * t_cad026af1e;
-    let t_d5590b35bf = a3 * pre.k_0837cd1ab5;
-    let t_f5267497fa = pre.k_7e4c37e372 * t_7062ff68c5;
-    let t_f92e985f8f = a1 * pre.k_0837cb1ab5;
-    let t_ff3b9ab133 = pre.k_f0cb028836 * t_d308c8d9bd;
-    let t_ceb5a0a60d = t_14098f640b + t_b8d6fbcfc5 + t_bbd84377f6 + t_d5590b35bf
-        + t_f5267497fa + t_f92e985f8f + t_ff3b9ab133;
-    let t_5becb248f4 = roll * t_ceb5a0a60d;
-    let t_678e231a92 = a4 * pre.k_a1075692b7;
-    let t_1cfa9fff52 = droll * pre.k_d3c9bf95a2;
-    let t_b2bfffe8ec = dyaw * pre.k_cf812bb4aa;
-    let t_55b3b85c83 = t_1cfa9fff52 + t_b2bfffe8ec;
-    let t_80faa6651b = dxi1 * t_55b3b85c83;
-    let t_766da38b1b = pre.k_35d40b09e1 * t_d0d3e2ca51;
-    let t_97af7cc6c9 = dxi3 * pre.k_68779f688d;
-    let t_bf82a07de3 = t_766da38b1b + t_97af7cc6c9;
-    let t_90653c841d = droll * t_bf82a07de3;
-    let t_67ed2d9811 = a4 * pre.k_770abda792;
-    let t_fbd07eb36c = a5 * pre.k_91e97e0a11;
-    let t_257eb8dcf0 = t_67ed2d9811 + t_fbd07eb36c;
-    let t_9392afb1c3 = t_257eb8dcf0 * t_8693a5ec29;
-    let t_74015a7e24 = pre.k_3871e4b7cc * t_511e3bff32;
-    let t_4008387cb1 = pre.k_311030cf4a + t_74015a7e24;
-    let t_1235b9ae5b = a4 * t_4008387cb1;
-    let t_f4d79d417f = pre.k_2e5acec263 * t_511e3bff32;
-    let t_6dfcad9e9a = pre.k_06b75c8d51 + t_f4d79d417f;
-    let t_2a5b2fb587 = t_248c5edb15 * t_6dfcad9e9a;
-    let t_75f655db08 = pre.k_f72aa42745 * t_436ff2e4af;
-    let t_f5a8e3bddc = t_1235b9ae5b + t_2a5b2fb587 + t_75f655db08;
-    let t_9e71e84e14 = t_f5a8e3bddc * xi3;
-    let t_cd54498324 = a5 * pre.k_2e48655646;
-    let t_d1860a9c47 = pre.k_ae689c5acf * t_0660f40f95;
-    let t_fc1ca5efbe = t_cd54498324 + t_d1860a9c47;
-    let t_aeb6aaf6c0 = t_fc1ca5efbe * xi2;
-    let t_eba0ee328d = pre.k_917c49e4a5 * t_4d3a11de03;
-    let t_de2c902b7d = t_00fcd5cf39 + t_22579a8410 + t_5becb248f4 + t_678e231a92
-        + t_80faa6651b + t_90653c841d + t_9392afb1c3 + t_9e71e84e14 + t_aeb6aaf6c0
-        + t_eba0ee328d;
-    let t_309a41f54a = t_de2c902b7d * yaw;
-    let t_4481b03e6b = a2 * pre.k_c223a56bbc;
-    let t_99a037158d = pre.k_8fada04f8f * t_32db2d2aae;
-    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
-    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
-    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
-    let t_80ea3311f8 = t_1f46dd9285 + t_29e54b96ce + t_2dc999df28;
-    let t_a981c56053 = dxi1 * t_80ea3311f8;
-    let t_23b9da8511 = pre.k_0c04be8406 * t_004c700a47;
-    let t_88a19cea04 = pre.k_7351e95bc3 * t_849b300f74;
-    let t_c5bbdace57 = a1 * pre.k_3d8d04f017;
-    let t_458de259b3 = t_23b9da8511 + t_88a19cea04 + t_c5bbdace57;
-    let t_b1d63b37a1 = t_458de259b3 * xi3;
-    let t_288f8fe7bb = t_0fba42d870 + t_109e226da2 + t_1556bd493e + t_309a41f54a
-        + t_4481b03e6b + t_99a037158d + t_a981c56053 + t_b1d63b37a1 - thrust;
-    let t_019f04e5bf = pre.k_397ab21225 * t_0737af42d9;
-    let t_381d82bc7b = pre.k_2ecbd302b3 * t_e331288dee;
-    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
-    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
-    let t_578fd984a1 = dxi1 * t_2c2b1316cf;
-    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
-    let t_465849e9d3 = t_019f04e5bf + t_381d82bc7b + t_578fd984a1 + t_e0eaa11971;
-    let t_58cddecf31 = dxi1 * t_465849e9d3;
-    let t_6305f84c82 = pre.k_a32de57d4c * t_5adf8a1a4c;
-    let t_f50ddf4d97 = pre.k_2fc1ade55b * t_16a176ef0e;
-    let t_d7b170629e = t_6305f84c82 + t_f50ddf4d97;
-    let t_618ceb832e = t_d7b170629e * xi2;
-    let t_15055374ee = pre.k_b0820c087a * t_a0c3f9f585;
-    let t_85e0054d3e = dzeta1 * pre.k_1885a5dc6b;
-    let t_af7f8c7836 = pre.k_6062d66a3c * t_fcaaca1842;
-    let t_e0213261c2 = t_15055374ee + t_85e0054d3e + t_af7f8c7836;
-    let t_2ffe45e5f1 = dyaw * t_e0213261c2;
-    let t_3dc58dd6cc = a1 * pre.k_3eb467cf7f;
-    let t_1bf27c1eb1 = pre.k_eb91953651 * t_8f50ad47e7;
-    let t_c7037caaad = pre.k_dfd47a9199 + t_1bf27c1eb1;
-    let t_ec847f3dcb = a5 * t_c7037caaad;
-    let t_a50c106ec0 = t_3dc58dd6cc + t_ec847f3dcb;
-    let t_46ecd0f82c = t_511e3bff32 * t_a50c106ec0;
-    let t_4d465caf9a = a1 * pre.k_51f9d5c017;
-    let t_bb1199b291 = pre.k_6ddebf3cbb * t_d0c2a81ca7;
-    let t_fc993fe20d = t_2ffe45e5f1 + t_46ecd0f82c + t_4d465caf9a + t_bb1199b291;
-    let t_8fb2a4eb4d = t_8693a5ec29 * t_fc993fe20d;
-    let t_3b303ade1f = a2 * pre.k_eb946c6997;
-    let t_44c25c1406 = a1 * pre.k_eb94696997;
-    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
-    let t_02aaf4e06e = t_3b303ade1f + t_44c25c1406 + t_fe6f6a2509;
-    let t_d864aad906 = t_02aaf4e06e * t_511e3bff32;
-    let t_e3bc3669f4 = pre.k_df31990eb9 * t_5adf8a1a4c;
-    let t_e976ba40aa = pre.k_38274d5834 * t_16a176ef0e;
-    let t_d1f42b1e2a = a1 * pre.k_5ff5010676;
-    let t_e9fc54f5f4 = pre.k_c62af460d8 * t_1ef0cfeb7c;
-    let t_ff7dbacbe2 = pre.k_00a47f11bc * t_bfa813c694;
-    let t_95452b6058 = t_d1f42b1e2a + t_e9fc54f5f4 + t_ff7dbacbe2;
-    let t_ef160789e1 = t_95452b6058 * xi3;
-    let t_6913874154 = t_58cddecf31 + t_618ceb832e + t_8fb2a4eb4d + t_d864aad906
-        + t_e3bc3669f4 + t_e976ba40aa + t_ef160789e1;
-    let t_045b177070 = t_6913874154 * xi3;
-    let t_871498f993 = pre.k_b8c90229b5 * t_8f50ad47e7;
-    let t_aac08eae20 = pre.k_1ec7c403ab * zeta1;
-    let t_c621c4e55b = pre.k_ae9df215c8 * t_8f50ad47e7;
-    let t_97fa4601fc = pre.k_32dce3d406 + t_c621c4e55b;
-    let t_d490e2ddbf = t_97fa4601fc * xi2;
-    let t_841ef13cb5 = pre.k_2fa94c8866 + t_871498f993 + t_aac08eae20 + t_d490e2ddbf;
-    let t_04616081ff = a4 * t_841ef13cb5;
-    let t_1740a7730b = dyaw * pre.k_2886ff3e39;
-    let t_55a937ca9b = pre.k_cd01084d86 * t_a4a5cac76d;
-    let t_988d052d1c = pre.k_e1ea1c0503 * t_b0fbb0a41f;
-    let t_6b2c1d8e5b = t_1740a7730b + t_55a937ca9b + t_988d052d1c;
-    let t_10735c18d9 = droll * t_6b2c1d8e5b;
-    let t_314fdb0fa4 = a1 * pre.k_363ad7b98f;
-    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
-    let t_44ea1eed2f = pre.k_881f6144d9 + t_10735c18d9 + t_314fdb0fa4 + t_53650e14c7;
-    let t_0ea61ec496 = t_44ea1eed2f * xi2;
-    let t_3b69a26f20 = pre.k_0a8aafd59f * t_a4a5cac76d;
-    let t_bbd20c8973 = pre.k_a2b1ede731 * t_b0fbb0a41f;
-    let t_bd992442f1 = t_3b69a26f20 + t_bbd20c8973;
-    let t_1c29751f32 = dyaw * t_bd992442f1;
-    let t_7cf13933a7 = pre.k_d0d736637b * t_cf138fe393;
-    let t_32d91d1a4a = pre.k_e9b36c8fe3 + t_7cf13933a7;
-    let t_198befcd7a = dzeta1 * t_32d91d1a4a;
-    let t_4b9e7c839d = pre.k_38884c6006 * t_b0fbb0a41f;
-    let t_9f230513b2 = dyaw * pre.k_1ff87a3f33;
-    let t_4c2efdff22 = t_198befcd7a + t_4b9e7c839d + t_9f230513b2;
-    let t_75fa42a861 = droll * t_4c2efdff22;
-    let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_d22b6efb72 = a1 * pre.k_8511a718c4;
-    let t_cf9352d436 = pre.k_764194d5d9 * t_8f50ad47e7;
-    let t_22637affb2 = pre.k_32b0d959d2 + t_cf9352d436;
-    let t_eaa28e3439 = a5 * t_22637affb2;
-    let t_6af5b50190 = pre.k_4f252f3cfb + t_04616081ff + t_0ea61ec496 + t_1c29751f32
-        + t_75fa42a861 + t_80a36aa460 + t_d22b6efb72 + t_eaa28e3439;
-    let t_0b0eb451f6 = t_6af5b50190 * t_8693a5ec29;
-    let t_1ab97a16d7 = pre.k_f4b7babbc4 * thrust;
-    let t_299ee66288 = pre.k_6e54a30748 * t_cad026af1e;
-    let t_78706b9699 = dxi1 * pre.k_84a67b34e0;
-    let t_d8a5146680 = dxi2 * pre.k_2298ff7f80;
-    let t_e8d6a99bc8 = pre.k_6cbe265d16 * t_d0d3e2ca51;
-    let t_5174622a8b = t_78706b9699 + t_d8a5146680 + t_e8d6a99bc8;
-    let t_2cec19f711 = dxi1 * t_5174622a8b;
-    let t_329716c66b = a5 * pre.k_3b7728aa1d;
-    let t_fd144bba16 = pre.k_2617001176 * t_0660f40f95;
-    let t_c3ea87e5da = t_329716c66b + t_fd144bba16;
-    let t_213faac9c1 = t_c3ea87e5da * xi2;
-    let t_44ab3dfc6a = pre.k_4e31438f53 * t_7ef8268491;
-    let t_4a0cde97b0 = a5 * pre.k_4d954b96ae;
-    let t_538ac19f18 = pre.k_964f095d46 * t_4d3a11de03;
-    let t_c6c5235521 = dyaw * pre.k_1c576a5c15;
-    let t_c9a49614fa = droll * pre.k_ae3ce16d1f;
-    let t_7fb437c118 = t_c6c5235521 + t_c9a49614fa;
-    let t_be74e0f964 = dxi1 * t_7fb437c118;
-    let t_55dee0241e = t_213faac9c1 + t_44ab3dfc6a + t_4a0cde97b0 + t_538ac19f18
-        + t_be74e0f964;
-    let t_1ea47ae67a = t_55dee0241e * xi2;
-    let t_6b0ff5571f = droll * pre.k_c82c964138;
-    let t_be385440d3 = dyaw * pre.k_d38f4aa606;
-    let t_cb6c62ac0f = t_6b0ff5571f + t_be385440d3;
-    let t_24989f56cc = dxi1 * t_cb6c62ac0f;
-    let t_6e709b9ed3 = pre.k_80c3581a63 * xi2;
-    let t_194961953e = pre.k_99f03e8d96 + t_6e709b9ed3;
-    let t_2b6b016375 = a4 * t_194961953e;
-    let t_5c2d8a72c3 = pre.k_52ae7e18e0 * t_d0d3e2ca51;
-    let t_61944e3d3f = dxi2 * pre.k_067725b201;
-    let t_d7af3a04ae = dxi3 * pre.k_a0a6a9d946;
-    let t_5ec2dfd640 = t_5c2d8a72c3 + t_61944e3d3f + t_d7af3a04ae;
-    let t_6eb5b3bb21 = droll * t_5ec2dfd640;
-    let t_476d43c8d1 = pre.k_10ee706711 * t_d0d3e2ca51;
-    let t_b48705fcbe = dxi2 * pre.k_b8f89fe3af;
-    let t_0f80b42b1c = t_476d43c8d1 + t_b48705fcbe;
-    let t_a25d877cc1 = dyaw * t_0f80b42b1c;
-    let t_11cfe29407 = pre.k_99279d0a86 * t_72f1a8122e;
-    let t_79c27c6848 = pre.k_4a64c0f742 * t_511e3bff32;
-    let t_2c488373fd = t_11cfe29407 + t_79c27c6848;
-    let t_0be8c76835 = t_066b140f95 * t_2c488373fd;
-    let t_1cbf642901 = pre.k_e86409597e * t_511e3bff32;
-    let t_b151f2b087 = pre.k_e007515284 * t_a111e9bcf8;
-    let t_73c36a7f02 = pre.k_1e6ebef44b + t_1cbf642901 + t_b151f2b087;
-    let t_5865500ffe = a4 * t_73c36a7f02;
-    let t_56e22528b9 = pre.k_1982239f1b * t_436ff2e4af;
-    let t_86c85c64eb = pre.k_5959e492e8 * t_6f608af0ab;
-    let t_3acab04ddf = t_56e22528b9 + t_86c85c64eb;
-    let t_876f4fa1a4 = t_3acab04ddf * xi2;
-    let t_614f9614e9 = pre.k_8943a454d8 * t_ec74102394;
-    let t_d2f17c4cd4 = pre.k_cfc98b77dc * t_511e3bff32;
-    let t_14f0e582bb = pre.k_d326f6e15d + t_d2f17c4cd4;
-    let t_8aedac7e17 = dyaw * t_14f0e582bb;
-    let t_e407460bb7 = t_614f9614e9 + t_8aedac7e17;
-    let t_c6d264180d = dxi1 * t_e407460bb7;
-    let t_3a20e98d2e = pre.k_cd250027c0 * t_e331288dee;
-    let t_7f285a9d44 = pre.k_d8637892af * t_0737af42d9;
-    let t_9f52bca852 = dxi3 * pre.k_011475adfa;
-    let t_14b9aedef4 = t_3a20e98d2e + t_7f285a9d44 + t_9f52bca852;
-    let t_cc8fa147bf = dyaw * t_14b9aedef4;
-    let t_3c77c9ee8c = pre.k_b8828dea2a * t_9362d621e9;
-    let t_b2d739db04 = pre.k_6e841f44c3 * t_eb103ff6da;
-    let t_de45c7ccde = pre.k_ed204fc55a + t_b2d739db04;
-    let t_81ba22f494 = t_0660f40f95 * t_de45c7ccde;
-    let t_8d2673b2fe = pre.k_aa4693baa4 * t_5e5fe5df8d;
-    let t_9913b87680 = a5 * pre.k_14c9d67dea;
-    let t_ce9155faf3 = t_3c77c9ee8c + t_81ba22f494 + t_8d2673b2fe + t_9913b87680;
-    let t_f0655495bc = t_ce9155faf3 * xi3;
-    let t_f76db9f36f = pre.k_c5ea1ad4ff * t_02b93b4860;
-    let t_fa4e562f30 = t_0be8c76835 + t_5865500ffe + t_876f4fa1a4 + t_c6d264180d
-        + t_cc8fa147bf + t_f0655495bc + t_f76db9f36f;
-    let t_b4a4c3162f = t_fa4e562f30 * xi3;
-    let t_b6f7156324 = a5 * pre.k_2590d1619a;
-    let t_2dcf93262d = a1 * pre.k_3a0809f59d;
-    let t_5d17b74e74 = a3 * pre.k_32c43d4b7b;
-    let t_5e690e2d69 = pre.k_73f8e51c83 * t_d308c8d9bd;
-    let t_7a7ed11f9b = dxi1 * pre.k_01c2dc4b0a;
-    let t_fe3a00f1bf = dxi2 * pre.k_3b9f311e38;
-    let t_78a8544ef1 = t_7a7ed11f9b + t_fe3a00f1bf;
-    let t_7815ab7733 = dxi1 * t_78a8544ef1;
-    let t_83edeb4ca8 = pre.k_016b9e5e65 * t_7062ff68c5;
-    let t_90594d2caf = pre.k_08ac4d694b * t_cad026af1e;
-    let t_01b7b3fd66 = pre.k_fe6b2abaa4 * t_16a176ef0e;
-    let t_ced37e5df4 = pre.k_90c5a7aa9b * t_5adf8a1a4c;
-    let t_71ea3e6238 = pre.k_f8b9b5195a * t_511e3bff32;
-    let t_5112b3141c = pre.k_3bb0b188c1 + t_71ea3e6238;
-    let t_f12bbe9b10 = t_4169bae1ff * t_5112b3141c;
-    let t_862cab6a48 = t_01b7b3fd66 + t_ced37e5df4 + t_f12bbe9b10;
-    let t_be2a7a3cf6 = t_862cab6a48 * xi3;
-    let t_ba392ec069 = t_2dcf93262d + t_5d17b74e74 + t_5e690e2d69 + t_7815ab7733
-        + t_83edeb4ca8 + t_90594d2caf + t_be2a7a3cf6;
-    let t_f920b81fce = roll * t_ba392ec069;
-    let t_154f21769f = t_1ea47ae67a + t_24989f56cc + t_2b6b016375 + t_6eb5b3bb21
-        + t_a25d877cc1 + t_b4a4c3162f + t_b6f7156324 + t_f920b81fce;
-    let t_de2de16f8f = roll * t_154f21769f;
-    let t_1f3cae360c = a5 * pre.k_19943fc9a4;
-    let t_165b8c6e10 = droll * pre.k_0499af0c30;
-    let t_fc79c978ce = dyaw * pre.k_53c745c02e;
-    let t_d40b3cf06d = t_165b8c6e10 + t_fc79c978ce;
-    let t_160fd2353f = dxi1 * t_d40b3cf06d;
-    let t_8b1f687f62 = a5 * pre.k_0fb8afac65;
-    let t_9a1e925fba = pre.k_c00053b76f * t_066b140f95;
-    let t_cb92195bf2 = pre.k_57fcdd75ed * t_9f143b51f0;
-    let t_d6afed5380 = pre.k_bed3d1deb9 * t_81954b47a7;
-    let t_f334552317 = t_160fd2353f + t_8b1f687f62 + t_9a1e925fba + t_cb92195bf2
-        + t_d6afed5380;
-    let t_2f4363c612 = t_f334552317 * xi2;
-    let t_1833e789b7 = dyaw * pre.k_a7d3bde85f;
-    let t_fb80a39303 = droll * pre.k_6d26b78d5d;
-    let t_d218b62178 = t_1833e789b7 + t_fb80a39303;
-    let t_359d4c5701 = dxi1 * t_d218b62178;
-    let t_24de4ac554 = pre.k_deb3b90bc3 * xi2;
-    let t_ef4ca52ebd = pre.k_d972931c02 + t_24de4ac554;
-    let t_1c125ca026 = t_ef4ca52ebd * xi2;
-    let t_f27e3ec6ff = pre.k_4426aff7cc + t_1c125ca026;
-    let t_363193d154 = a4 * t_f27e3ec6ff;
-    let t_0b28803172 = a5 * pre.k_f33ed9c65f;
-    let t_13d178182c = pre.k_0c31340da3 * t_7835ec61aa;
-    let t_7aa07e3874 = pre.k_8802337226 * t_511e3bff32;
-    let t_94d2e17ab8 = pre.k_794cf7ae75 + t_7aa07e3874;
-    let t_d4aaea70ee = droll * t_94d2e17ab8;
-    let t_e02b5337ee = t_13d178182c + t_d4aaea70ee;
-    let t_176929eff5 = dxi1 * t_e02b5337ee;
-    let t_32929ae2e1 = pre.k_64e9a1a637 * t_72f1a8122e;
-    let t_99831c6305 = pre.k_a249de4f65 * t_511e3bff32;
-    let t_4de8ac46a3 = t_32929ae2e1 + t_99831c6305;
-    let t_31ed69fd77 = t_4d3a11de03 * t_4de8ac46a3;
-    let t_0aa63a46f3 = pre.k_6fada60dcd * t_dbc0eaa265;
-    let t_67f4706c2c = pre.k_6f5b9a7b19 * t_02b93b4860;
-    let t_6fb75afb79 = pre.k_59d891f358 * t_75d7c5330b;
-    let t_f61c591340 = t_0aa63a46f3 + t_67f4706c2c + t_6fb75afb79;
-    let t_33a5da1976 = t_f61c591340 * xi2;
-    let t_4cf8f1936f = pre.k_af3799650e * t_0737af42d9;
-    let t_8b58a5ad04 = pre.k_30342c9e33 * t_e331288dee;
-    let t_9d2df374af = dxi3 * pre.k_e314b322b7;
-    let t_b39ec03e45 = t_4cf8f1936f + t_8b58a5ad04 + t_9d2df374af;
-    let t_3c881c7a87 = droll * t_b39ec03e45;
-    let t_4e74f4f718 = pre.k_4e05ae890a * t_02b93b4860;
-    let t_7f4ab9317b = pre.k_5cd353d54a * t_85ff095dad;
-    let t_9b2c189aa0 = pre.k_b3d8a832e3 * t_eb103ff6da;
-    let t_dcb72ca942 = pre.k_0eea52c54d + t_9b2c189aa0;
-    let t_727b66ae1c = a4 * t_dcb72ca942;
-    let t_8493b3e845 = pre.k_662510e463 * t_05c23ed60b;
-    let t_ee45a912ee = pre.k_b3bb1ba342 * t_eb103ff6da;
-    let t_9f77b7cdee = pre.k_a49950bb2b + t_ee45a912ee;
-    let t_e463422074 = t_248c5edb15 * t_9f77b7cdee;
-    let t_cf1419b27c = t_727b66ae1c + t_8493b3e845 + t_e463422074;
-    let t_afc1f2f738 = t_cf1419b27c * xi3;
-    let t_06334a4974 = t_0b28803172 + t_176929eff5 + t_31ed69fd77 + t_33a5da1976
-        + t_3c881c7a87 + t_4e74f4f718 + t_7f4ab9317b + t_afc1f2f738;
-    let t_5793c5c182 = t_06334a4974 * xi3;
-    let t_02c762dcbd = T::c(2.0) * thrust;
-    let t_10c75fb448 = a2 * pre.k_281b674a31;
-    let t_1d22ed3acd = a1 * pre.k_d08c11015a;
-    let t_a6824c5b4d = pre.k_4e634a6198 * t_32db2d2aae;
-    let t_12709f9240 = pre.k_483f0e54cd * t_849b300f74;
-    let t_2a06790aa1 = a1 * pre.k_3442d82aa0;
-    let t_9850107365 = pre.k_000a5770e8 * t_004c700a47;
-    let t_ac19340646 = t_12709f9240 + t_2a06790aa1 + t_9850107365;
-    let t_b6f7ea651b = t_ac19340646 * xi3;
-    let t_2b0746c7df = dxi3 * pre.k_3bb7aba5a9;
-    let t_382993ad5c = pre.k_8948600ffb * t_d0d3e2ca51;
-    let t_f7c2f146ca = dxi1 * pre.k_de2d20232c;
-    let t_29e2fabd3f = t_2b0746c7df + t_382993ad5c + t_f7c2f146ca;
-    let t_c34d8daa20 = dxi1 * t_29e2fabd3f;
-    let t_adfa4855fd = t_02c762dcbd + t_10c75fb448 + t_1d22ed3acd + t_a6824c5b4d
-        + t_b6f7ea651b + t_c34d8daa20;
-    let t_5fca08e9b0 = roll * t_adfa4855fd;
-    let t_6134552224 = dxi2 * pre.k_10f8a975bc;
-    let t_6dc45b07c4 = dxi3 * pre.k_00853a620f;
-    let t_841f3503d4 = pre.k_bde2580563 * t_d0d3e2ca51;
-    let t_0073980628 = t_6134552224 + t_6dc45b07c4 + t_841f3503d4;
-    let t_69d12beb96 = dyaw * t_0073980628;
-    let t_a34e416413 = dxi1 * pre.k_fc7bd82bca;
-    let t_b59a09b1bd = dxi2 * pre.k_d420619df3;
-    let t_2d2a42f006 = t_a34e416413 + t_b59a09b1bd;
-    let t_061231c7cc = dxi1 * t_2d2a42f006;
-    let t_eb4749d4b0 = pre.k_35e69d8045 * t_511e3bff32;
-    let t_7e38479129 = pre.k_8c4c10e8f6 + t_eb4749d4b0;
-    let t_1bba7cd4b0 = t_4169bae1ff * t_7e38479129;
-    let t_5d046e9658 = pre.k_865253b35c * t_16a176ef0e;
-    let t_eb346a8902 = pre.k_ef52855ecf * t_5adf8a1a4c;
-    let t_00187e5ab9 = t_1bba7cd4b0 + t_5d046e9658 + t_eb346a8902;
-    let t_218767380e = t_00187e5ab9 * xi3;
-    let t_31ea768134 = a3 * pre.k_948becfb11;
-    let t_35bbad7072 = a1 * pre.k_8d482050f0;
-    let t_6ce009c9d0 = pre.k_e28eea30e7 * t_cad026af1e;
-    let t_7faa6f2b36 = pre.k_44050fa9c4 * t_d308c8d9bd;
-    let t_c542235f92 = pre.k_f8086bc3a2 * t_7062ff68c5;
-    let t_7323034163 = t_061231c7cc + t_218767380e + t_31ea768134 + t_35bbad7072
-        + t_6ce009c9d0 + t_7faa6f2b36 + t_c542235f92;
-    let t_8aa452d363 = t_7323034163 * yaw;
-    let t_3900d54fb3 = dxi2 * pre.k_d260a20ca0;
-    let t_ab32571e53 = pre.k_460472366a * t_d0d3e2ca51;
-    let t_d0de07b9a6 = t_3900d54fb3 + t_ab32571e53;
-    let t_aa5790bfec = droll * t_d0de07b9a6;
-    let t_02733d78e7 = t_1f3cae360c + t_2f4363c612 + t_359d4c5701 + t_363193d154
-        + t_5793c5c182 + t_5fca08e9b0 + t_69d12beb96 + t_8aa452d363 + t_aa5790bfec;
-    let t_eb9afd6004 = t_02733d78e7 * yaw;
-    let t_88064d7442 = t_de2de16f8f + t_eb9afd6004;
-    let t_1504bbcc51 = t_609dea5a76 * t_88064d7442;
-    let t_7352a52872 = pre.k_2ff4ecafa9 * t_b0fbb0a41f;
-    let t_20fc5772af = pre.k_292ab858a9 * t_cf138fe393;
-    let t_b332ea4ccb = pre.k_2a6b32409e + t_20fc5772af;
-    let t_7e65ff839b = dzeta1 * t_b332ea4ccb;
-    let t_96204e692e = t_7352a52872 + t_7e65ff839b;
-    let t_3a4cef2fc4 = dyaw * t_96204e692e;
-    let t_40d0a6efb0 = a1 * pre.k_6b3b72027e;
-    let t_8d7ce4622d = pre.k_6f53a62186 * t_8f50ad47e7;
-    let t_e0faad878c = pre.k_80c7c59d6a * zeta1;
-    let t_735a67b69c = pre.k_6485390b32 + t_8d7ce4622d + t_e0faad878c;
-    let t_4456728b3a = a5 * t_735a67b69c;
-    let t_8d3defc3db = a1 * pre.k_e5e6e35422;
-    let t_db3a74f96b = pre.k_d4a57faf8a * t_a4a5cac76d;
-    let t_fbe373eacd = pre.k_d6f2ae9fbc * t_b0fbb0a41f;
-    let t_f77010387d = t_db3a74f96b + t_fbe373eacd;
-    let t_9d718d4514 = dyaw * t_f77010387d;
-    let t_3471623975 = pre.k_0cebcf674b * t_8f50ad47e7;
-    let t_689bdf0363 = pre.k_aa4d5df5b7 + t_3471623975;
-    let t_da98299496 = a5 * t_689bdf0363;
-    let t_dbd23bc2f0 = t_8d3defc3db + t_9d718d4514 + t_da98299496;
-    let t_47fb6a3898 = t_dbd23bc2f0 * xi2;
-    let t_2540f77551 = pre.k_fea873bf17 * t_fcaaca1842;
-    let t_69029a6a23 = dzeta1 * pre.k_ea98a94b6c;
-    let t_7755841daa = pre.k_cf69e69e4f * t_a0c3f9f585;
-    let t_36f883414d = pre.k_f12843271d * t_511e3bff32;
-    let t_630c266a1b = pre.k_76dda7862a + t_36f883414d;
-    let t_b8a9908a01 = dyaw * t_630c266a1b;
-    let t_7c84d8e42e = t_2540f77551 + t_69029a6a23 + t_7755841daa + t_b8a9908a01;
-    let t_02157a38e9 = droll * t_7c84d8e42e;
-    let t_703c8678a8 = pre.k_cd2c43491e * t_8f50ad47e7;
-    let t_69786d41a0 = pre.k_e4543c271b + t_703c8678a8;
-    let t_2b99a330f9 = t_511e3bff32 * t_69786d41a0;
-    let t_e9c4d8610c = pre.k_a3d2e77cf9 * zeta1;
-    let t_fe72fb8aba = pre.k_adb2249b42 + t_2b99a330f9 + t_e9c4d8610c;
-    let t_124dfa7b87 = a4 * t_fe72fb8aba;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_d798777976 = a1 * pre.k_0ff60e4db5;
-    let t_e53c062869 = a1 * pre.k_d0b7de2696;
-    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
-    let t_2fb94f029a = pre.k_eed4b9340a + t_e53c062869 + t_ee6c24953f;
-    let t_f3409777c3 = t_2fb94f029a * t_511e3bff32;
-    let t_e7f521c07c = pre.k_0b9b4aca84 + t_02157a38e9 + t_124dfa7b87 + t_6216d3a3c7
-        + t_d798777976 + t_f3409777c3;
-    let t_4f641eab6e = t_e7f521c07c * xi3;
-    let t_5bd754ea38 = a0 * pre.k_dafd167769;
-    let t_68653ebd69 = pre.k_919abb7aa0 * t_b0fbb0a41f;
-    let t_df606467c4 = pre.k_c68aecb8a0 * t_a4a5cac76d;
-    let t_e5ee9d3744 = dyaw * pre.k_598210577d;
-    let t_3fa4ed05c2 = t_68653ebd69 + t_df606467c4 + t_e5ee9d3744;
-    let t_81d743d88d = droll * t_3fa4ed05c2;
-    let t_634fbd7d58 = pre.k_9c2efde360 * xi2;
-    let t_5ab7c1095f = pre.k_fe87a1e316 + t_634fbd7d58;
-    let t_340d048a53 = a4 * t_5ab7c1095f;
-    let t_42e19d5bb9 = dyaw * pre.k_7a8372ef1e;
-    let t_b4cd98a098 = droll * pre.k_a70461af42;
-    let t_62edc2b257 = t_42e19d5bb9 + t_b4cd98a098;
-    let t_55e16b088f = dxi1 * t_62edc2b257;
-    let t_7667a08182 = pre.k_a3eba18ea5 * t_d0d3e2ca51;
-    let t_9a65ddb0a5 = dxi3 * pre.k_9a0ce07933;
-    let t_bbda94fc29 = dxi2 * pre.k_576426ec6a;
-    let t_6770c2b40c = t_7667a08182 + t_9a65ddb0a5 + t_bbda94fc29;
-    let t_66f72781bc = droll * t_6770c2b40c;
-    let t_ce62341b5a = pre.k_3f2c7045f6 * t_d0d3e2ca51;
-    let t_e245bd379c = dxi2 * pre.k_3418beaee7;
-    let t_54a95627d5 = t_ce62341b5a + t_e245bd379c;
-    let t_6c76b53dcd = dyaw * t_54a95627d5;
-    let t_6246be9f93 = droll * pre.k_b8261256ff;
-    let t_a6442db88a = dyaw * pre.k_bb42ad9623;
-    let t_6c8053dd55 = t_6246be9f93 + t_a6442db88a;
-    let t_1582f4dfc1 = dxi1 * t_6c8053dd55;
-    let t_0d84668d85 = a5 * pre.k_15686d1c40;
-    let t_11f4f26ce7 = pre.k_1ad55b3cc0 * t_0660f40f95;
-    let t_548574f1f6 = t_0d84668d85 + t_11f4f26ce7;
-    let t_60a5a33fee = t_548574f1f6 * xi2;
-    let t_7a3372385f = a5 * pre.k_543a73ca83;
-    let t_7a5a871066 = pre.k_84edb59279 * t_4d3a11de03;
-    let t_e054f56862 = pre.k_6ae2317386 * t_7ef8268491;
-    let t_e058c78acf = t_1582f4dfc1 + t_60a5a33fee + t_7a3372385f + t_7a5a871066
-        + t_e054f56862;
-    let t_76dcc5ede4 = t_e058c78acf * xi2;
-    let t_9ef86be210 = a5 * pre.k_28d1c9c1e5;
-    let t_e67dc13b3d = t_340d048a53 + t_55e16b088f + t_66f72781bc + t_6c76b53dcd
-        + t_76dcc5ede4 + t_9ef86be210;
-    let t_1f3a446f6e = t_8693a5ec29 * t_e67dc13b3d;
-    let t_409abc13bd = pre.k_1135816c5d * t_436ff2e4af;
-    let t_e13067ed94 = pre.k_3d0e57c09d * t_6f608af0ab;
-    let t_e36422af64 = t_409abc13bd + t_e13067ed94;
-    let t_26c0074c3e = t_e36422af64 * xi2;
-    let t_88ef32658f = pre.k_4d1f2cec1c * t_02b93b4860;
-    let t_2d27db9182 = pre.k_445c1aa08e * t_ec74102394;
-    let t_1b74de4d78 = pre.k_fb19e0a737 * t_511e3bff32;
-    let t_3bfbdb8552 = pre.k_6046079a70 + t_1b74de4d78;
-    let t_bcc4848834 = dyaw * t_3bfbdb8552;
-    let t_32a1c33901 = t_2d27db9182 + t_bcc4848834;
-    let t_a4ce24feef = dxi1 * t_32a1c33901;
-    let t_52a1ba5cff = pre.k_1251aedaa7 * t_0737af42d9;
-    let t_970c976019 = dxi3 * pre.k_75b76377d4;
-    let t_e254805181 = pre.k_89f025d5dd * t_e331288dee;
-    let t_07dc776bbe = t_52a1ba5cff + t_970c976019 + t_e254805181;
-    let t_c5501f53b0 = dyaw * t_07dc776bbe;
-    let t_10c8562372 = pre.k_24028ba952 * t_a111e9bcf8;
-    let t_ddb0cb4f93 = pre.k_31820a39bc * t_511e3bff32;
-    let t_10505f89a0 = pre.k_a62df694d3 + t_10c8562372 + t_ddb0cb4f93;
-    let t_c87a2972d0 = a4 * t_10505f89a0;
-    let t_1c7195bb82 = pre.k_8c6deebc86 * t_72f1a8122e;
-    let t_2202284f34 = pre.k_8502049814 * t_511e3bff32;
-    let t_9f55e5efb9 = t_1c7195bb82 + t_2202284f34;
-    let t_e73475e975 = t_066b140f95 * t_9f55e5efb9;
-    let t_1c5aa3ef34 = t_26c0074c3e + t_88ef32658f + t_a4ce24feef + t_c5501f53b0
-        + t_c87a2972d0 + t_e73475e975;
-    let t_55246b7fbf = t_1c5aa3ef34 * t_8693a5ec29;
-    let t_1d3725ec95 = pre.k_8e8c21a7c6 * t_eb103ff6da;
-    let t_642ea2ffc2 = pre.k_0a6cdece52 + t_1d3725ec95;
-    let t_1bec4d9ca4 = t_0660f40f95 * t_642ea2ffc2;
-    let t_24acd4824b = pre.k_d84ace779b * t_5e5fe5df8d;
-    let t_38841d7e4b = a5 * pre.k_ec5affd133;
-    let t_e4841f6466 = pre.k_f0f38c58b6 * t_9362d621e9;
-    let t_732ee66c9a = t_1bec4d9ca4 + t_24acd4824b + t_38841d7e4b + t_e4841f6466;
-    let t_b4644768ea = t_732ee66c9a * t_99b81271ca;
-    let t_485e556760 = pre.k_59e745fcab * t_511e3bff32;
-    let t_7a185b1d70 = pre.k_19a485a980 + t_485e556760;
-    let t_e1cd0bc955 = a4 * t_7a185b1d70;
-    let t_e8629b4414 = t_55246b7fbf + t_b4644768ea + t_e1cd0bc955;
-    let t_586e847003 = t_e8629b4414 * xi3;
-    let t_74d166ab90 = pre.k_58f8ed3981 * t_2c6f9a4b58;
-    let t_8656c7e3ae = a5 * pre.k_62b6f62cb7;
-    let t_35350d649d = pre.k_74a049593e * xi2;
-    let t_dfc6d788dd = pre.k_1736e53fa6 + t_35350d649d;
-    let t_b4c74d17b8 = a4 * t_dfc6d788dd;
-    let t_35eb19c72d = pre.k_1a7fd207e3 * t_b0fbb0a41f;
-    let t_c3a0b62a37 = pre.k_749cc1a832 * t_a4a5cac76d;
-    let t_6235339d1d = t_35eb19c72d + t_c3a0b62a37;
-    let t_2482ae47f6 = dyaw * t_6235339d1d;
-    let t_66cc2fa74d = pre.k_7f460ccf68 * t_2c6f9a4b58;
-    let t_bcc8a7dbdb = a5 * pre.k_bd86c2a5ec;
-    let t_c61d2a88fd = t_66cc2fa74d + t_bcc8a7dbdb;
-    let t_29dcf3696b = roll * t_c61d2a88fd;
-    let t_0b49c72770 = a1 * pre.k_e9a437ee60;
-    let t_123c05d20d = pre.k_49569f64b7 * t_5adf8a1a4c;
-    let t_21b1f7951b = pre.k_fe8e25a70f * t_16a176ef0e;
-    let t_e04d6efe60 = pre.k_8bf7d9b4b1 * t_511e3bff32;
-    let t_ea11a53046 = pre.k_83ab5d3776 + t_e04d6efe60;
-    let t_c941703005 = t_4169bae1ff * t_ea11a53046;
-    let t_ed10098e0b = t_123c05d20d + t_21b1f7951b + t_c941703005;
-    let t_0da733e973 = t_8693a5ec29 * t_ed10098e0b;
-    let t_5a221c991b = pre.k_b84d177abe * t_d0c2a81ca7;
-    let t_05384bd397 = pre.k_516c327e3b * t_fcaaca1842;
-    let t_182f5c607e = pre.k_d3baa35d95 * t_a0c3f9f585;
-    let t_e05169a2a9 = dzeta1 * pre.k_a3abd167b4;
-    let t_3c7cc17f8e = t_05384bd397 + t_182f5c607e + t_e05169a2a9;
-    let t_5bddd270cb = dyaw * t_3c7cc17f8e;
-    let t_3548371530 = a1 * pre.k_ffd025d9e6;
-    let t_3b7ba3bd67 = pre.k_61a3279899 * t_8f50ad47e7;
-    let t_c3248dd3ee = pre.k_3ee47c21f1 + t_3b7ba3bd67;
-    let t_49869fcff1 = a5 * t_c3248dd3ee;
-    let t_04401a7155 = t_3548371530 + t_49869fcff1;
-    let t_76f69c57f7 = t_04401a7155 * t_511e3bff32;
-    let t_54af65027d = t_0b49c72770 + t_0da733e973 + t_5a221c991b + t_5bddd270cb
-        + t_76f69c57f7;
-    let t_2c6f85cbdf = t_54af65027d * xi3;
-    let t_2f12ae91cf = a0 * pre.k_84b88eadcb;
-    let t_145e873929 = pre.k_874a2b0608 * t_7062ff68c5;
-    let t_25b36be217 = a1 * pre.k_3d69fe317a;
-    let t_aa21c58c96 = pre.k_eb4bd683d0 * t_d308c8d9bd;
-    let t_b0d219f114 = pre.k_a9317f0e3a * t_cad026af1e;
-    let t_f409821c2a = a3 * pre.k_86965c3af4;
-    let t_467df0dd58 = dxi2 * pre.k_7d40343356;
-    let t_a0a99873a2 = dxi1 * pre.k_94d6b6692a;
-    let t_d076083a33 = t_467df0dd58 + t_a0a99873a2;
-    let t_fcb6ceae6e = dxi1 * t_d076083a33;
-    let t_c90e16375c = t_145e873929 + t_25b36be217 + t_aa21c58c96 + t_b0d219f114
-        + t_f409821c2a + t_fcb6ceae6e;
-    let t_35414f8839 = t_8693a5ec29 * t_c90e16375c;
-    let t_7afa35db84 = pre.k_8f563fdf44 * zeta1;
-    let t_a1c44939ca = pre.k_17ca8caaed * t_8f50ad47e7;
-    let t_04fe9b6ed8 = pre.k_2c04eeaa0e + t_a1c44939ca;
-    let t_d949047d9f = t_04fe9b6ed8 * xi2;
-    let t_e60c83c084 = pre.k_936b961777 + t_7afa35db84 + t_d949047d9f;
-    let t_39c59c5496 = a4 * t_e60c83c084;
-    let t_5de16cc0cc = dzeta1 * pre.k_08aff70f53;
-    let t_6cc08abecb = dyaw * pre.k_88728e043a;
-    let t_29cf8135a0 = t_5de16cc0cc + t_6cc08abecb;
-    let t_53f7ca6084 = droll * t_29cf8135a0;
-    let t_be42c78f50 = pre.k_1ac5648f81 * t_8f50ad47e7;
-    let t_ad82a5efdc = pre.k_b44c5926f5 + t_be42c78f50;
-    let t_df02b74b1c = a5 * t_ad82a5efdc;
-    let t_e1482d379a = a1 * pre.k_33ea046ccc;
-    let t_12bc313ab8 = pre.k_e445d61d2c * t_a4a5cac76d;
-    let t_d21b49b5a3 = dyaw * pre.k_54d2eedc2e;
-    let t_e19462afda = pre.k_9481aadbd0 * t_b0fbb0a41f;
-    let t_bd2225e1a2 = t_12bc313ab8 + t_d21b49b5a3 + t_e19462afda;
-    let t_9490f92c9d = droll * t_bd2225e1a2;
-    let t_dbbc67576f = a1 * pre.k_1366e54344;
-    let t_e6757ea0c9 = a0 * pre.k_b18eef196f;
-    let t_613bc96db6 = pre.k_abc479d049 + t_9490f92c9d + t_dbbc67576f + t_e6757ea0c9;
-    let t_febe668d67 = t_613bc96db6 * xi2;
-    let t_b5035ecc6a = pre.k_e177b9f696 + t_2482ae47f6 + t_29dcf3696b + t_2c6f85cbdf
-        + t_2f12ae91cf + t_35414f8839 + t_39c59c5496 + t_53f7ca6084 + t_df02b74b1c
-        + t_e1482d379a + t_febe668d67;
-    let t_bad9035431 = roll * t_b5035ecc6a;
-    let t_188fd0f763 = a0 * pre.k_aa276351be;
-    let t_41dd6079f4 = a1 * pre.k_3f779c0954;
-    let t_e4db881df5 = a5 * pre.k_b932c5490e;
-    let t_114ed7f1d0 = pre.k_9f2e423715 * xi2;
-    let t_453429d22a = pre.k_73bd84d87f + t_114ed7f1d0;
-    let t_eb71937a6b = a4 * t_453429d22a;
-    let t_2807b1aad0 = pre.k_85f2895dc3 * t_02b93b4860;
-    let t_e55ccf68f1 = a5 * pre.k_31a0cf241c;
-    let t_8d17cab654 = t_2807b1aad0 + t_e55ccf68f1;
-    let t_fc1e7233c4 = t_8d17cab654 * xi3;
-    let t_9a5c9c8bf0 = t_e4db881df5 + t_eb71937a6b + t_fc1e7233c4;
-    let t_595d925136 = roll * t_9a5c9c8bf0;
-    let t_24924a966c = pre.k_93dcab979c * t_32db2d2aae;
-    let t_4b5a9b77ba = a1 * pre.k_6920e87eea;
-    let t_0cb6dc38a4 = dxi1 * pre.k_3c6ce8acd5;
-    let t_49fec46326 = pre.k_c7105bfff3 * t_d0d3e2ca51;
-    let t_a3743b61b3 = dxi3 * pre.k_926574725f;
-    let t_ca4006b312 = t_0cb6dc38a4 + t_49fec46326 + t_a3743b61b3;
-    let t_c5a346b478 = dxi1 * t_ca4006b312;
-    let t_d9e3b48b4c = a2 * pre.k_f4ff487e56;
-    let t_68bb0c2ef9 = t_24924a966c + t_4b5a9b77ba + t_c5a346b478 + t_d9e3b48b4c
-        + thrust;
-    let t_9d3015186a = t_68bb0c2ef9 * t_8693a5ec29;
-    let t_3b919687e0 = pre.k_7ee70ff6cd * t_fcaaca1842;
-    let t_9d2af661cb = dzeta1 * pre.k_365645b525;
-    let t_a550e74636 = pre.k_307a6171df * t_a0c3f9f585;
-    let t_e4d1546e49 = pre.k_9892264ce8 * t_511e3bff32;
-    let t_760f0bbd81 = pre.k_bfaf70dc7e + t_e4d1546e49;
-    let t_be4c59b6ca = dyaw * t_760f0bbd81;
-    let t_f588cafb88 = t_3b919687e0 + t_9d2af661cb + t_a550e74636 + t_be4c59b6ca;
-    let t_235608ad47 = droll * t_f588cafb88;
-    let t_099f4931f3 = a1 * pre.k_69a9c91b79;
-    let t_8cd6bde901 = a0 * pre.k_c6e185b97f;
-    let t_2f6b35078e = pre.k_5657e1a1f7 + t_099f4931f3 + t_8cd6bde901;
-    let t_2c60b62e6f = t_2f6b35078e * t_511e3bff32;
-    let t_8a50a21305 = a0 * pre.k_43fb61e0d5;
-    let t_8ef38b6c00 = a1 * pre.k_f8cc9cbb0b;
-    let t_09b98b8652 = pre.k_582d5ee167 * zeta1;
-    let t_072be2108f = pre.k_2d28a71e8f * t_8f50ad47e7;
-    let t_02fbd7469d = pre.k_20f0b6f274 + t_072be2108f;
-    let t_418efcfc0c = t_02fbd7469d * t_511e3bff32;
-    let t_aedf383a70 = pre.k_5deb33ad9f + t_09b98b8652 + t_418efcfc0c;
-    let t_c64db804be = a4 * t_aedf383a70;
-    let t_39df9a0a67 = a1 * pre.k_596b69268b;
-    let t_cb65dbf30a = pre.k_f61768a89c * t_849b300f74;
-    let t_ed09bb3e3f = pre.k_c7219a2c1a * t_004c700a47;
-    let t_ba85bcb1e2 = t_39df9a0a67 + t_cb65dbf30a + t_ed09bb3e3f;
-    let t_e60183401a = t_8693a5ec29 * t_ba85bcb1e2;
-    let t_6ec9d7543c = pre.k_9bc7cdf442 + t_235608ad47 + t_2c60b62e6f + t_8a50a21305
-        + t_8ef38b6c00 + t_c64db804be + t_e60183401a;
-    let t_aaf28ea651 = t_6ec9d7543c * xi3;
-    let t_53e8ee40af = a4 * pre.k_e8c87e343b;
-    let t_260ca43d1e = pre.k_6ecfcdda0b * t_511e3bff32;
-    let t_c5d3e424fe = pre.k_39128bb670 + t_260ca43d1e;
-    let t_ac5e11c1bf = t_077c3910b4 * t_c5d3e424fe;
-    let t_b071495e1b = t_53e8ee40af + t_ac5e11c1bf;
-    let t_c3dd3f459e = t_b071495e1b * yaw;
-    let t_0107312c1b = dyaw * pre.k_adca001630;
-    let t_86e2ec444d = pre.k_bc045fe843 * t_b0fbb0a41f;
-    let t_ac183f6049 = pre.k_57d0cc461c * t_a4a5cac76d;
-    let t_93a6eb0776 = t_0107312c1b + t_86e2ec444d + t_ac183f6049;
-    let t_cd71002e71 = droll * t_93a6eb0776;
-    let t_0459c8b8cc = pre.k_7d66cd9260 * t_8f50ad47e7;
-    let t_efa5573107 = pre.k_619e9e9a69 + t_0459c8b8cc;
-    let t_e26ab98a94 = a4 * t_efa5573107;
-    let t_c6feccb6fc = pre.k_b0f0aa0f93 + t_188fd0f763 + t_41dd6079f4 + t_595d925136
-        + t_9d3015186a + t_aaf28ea651 + t_c3dd3f459e + t_cd71002e71 + t_e26ab98a94;
-    let t_c6b9870e38 = t_c6feccb6fc * yaw;
-    let t_0ffeb5527a = t_1f3a446f6e + t_586e847003 + t_74d166ab90 + t_8656c7e3ae
-        + t_b4c74d17b8 + t_bad9035431 + t_c6b9870e38;
-    let t_96ccae6cdf = t_0ffeb5527a * yaw;
-    let t_a397abc848 = pre.k_3d8e1ab230 * t_8f50ad47e7;
-    let t_9a1f4c68a2 = pre.k_fd9fd5fb8f + t_a397abc848;
-    let t_ba50346ac0 = a4 * t_9a1f4c68a2;
-    let t_11b8031f66 = pre.k_0b7cffb3cb * t_d0d3e2ca51;
-    let t_856c509a19 = dxi2 * pre.k_89e72c6e54;
-    let t_6f432341bd = t_11b8031f66 + t_856c509a19;
-    let t_1004622f8e = droll * t_6f432341bd;
-    let t_257123a98e = dyaw * pre.k_0aebaf86b2;
-    let t_9b08a5a022 = droll * pre.k_2a5ea8ac43;
-    let t_b265ff8538 = t_257123a98e + t_9b08a5a022;
-    let t_305c42e0b2 = dxi1 * t_b265ff8538;
-    let t_5baa21e031 = dxi2 * pre.k_87eac3b3b8;
-    let t_709ada7e25 = pre.k_7216d05009 * t_d0d3e2ca51;
-    let t_fd7008c68b = dxi3 * pre.k_0b1130a750;
-    let t_c337273f94 = t_5baa21e031 + t_709ada7e25 + t_fd7008c68b;
-    let t_85a35dd0ae = dyaw * t_c337273f94;
-    let t_9589efd615 = a5 * pre.k_90e65d785e;
-    let t_05a64d6406 = a5 * pre.k_b8691d388b;
-    let t_31b362dbb9 = pre.k_d57afdc5d1 * t_81954b47a7;
-    let t_2a3a9cb601 = dyaw * pre.k_6e5fc4b3e6;
-    let t_76a5284763 = droll * pre.k_38b298ef02;
-    let t_4b1e9a7b2a = t_2a3a9cb601 + t_76a5284763;
-    let t_81a9270f85 = dxi1 * t_4b1e9a7b2a;
-    let t_c92c7007f3 = pre.k_6a0687523b * t_066b140f95;
-    let t_fc3e3b7376 = pre.k_605e734ceb * t_9f143b51f0;
-    let t_e248f813b2 = t_05a64d6406 + t_31b362dbb9 + t_81a9270f85 + t_c92c7007f3
-        + t_fc3e3b7376;
-    let t_ec5bdf505c = t_e248f813b2 * xi2;
-    let t_956eca6551 = pre.k_ea7e6e77c7 * xi2;
-    let t_247a616e44 = pre.k_68d2d690b8 + t_956eca6551;
-    let t_b51f7a1e9a = t_247a616e44 * xi2;
-    let t_773d521b1d = pre.k_801bf35801 + t_b51f7a1e9a;
-    let t_f48da8a683 = a4 * t_773d521b1d;
-    let t_e4082d72e3 = t_1004622f8e + t_305c42e0b2 + t_85a35dd0ae + t_9589efd615
-        + t_ec5bdf505c + t_f48da8a683;
-    let t_00f5a6bbe8 = t_8693a5ec29 * t_e4082d72e3;
-    let t_438a02f318 = a4 * pre.k_37eeb0ccc7;
-    let t_20b4c7b4f6 = a5 * pre.k_a19ce13348;
-    let t_828bed6beb = pre.k_4b5347e2d7 * t_511e3bff32;
-    let t_cba57d9f42 = pre.k_f9a030111e * t_72f1a8122e;
-    let t_1333ed0e52 = t_828bed6beb + t_cba57d9f42;
-    let t_27803f453b = t_1333ed0e52 * t_4d3a11de03;
-    let t_532d3d89bb = pre.k_80afc09f91 * t_dbc0eaa265;
-    let t_c598444f91 = pre.k_abbda87eb6 * t_75d7c5330b;
-    let t_e544c3a1c5 = pre.k_8fddb480c3 * t_02b93b4860;
-    let t_f56f4e8251 = t_532d3d89bb + t_c598444f91 + t_e544c3a1c5;
-    let t_41c7ef810e = t_f56f4e8251 * xi2;
-    let t_65dea52e78 = pre.k_00e02beb50 * t_0737af42d9;
-    let t_c4e2628a7d = pre.k_b22d29912d * t_e331288dee;
-    let t_f5738b6dbc = dxi3 * pre.k_3f77b349c3;
-    let t_dfa6c0c165 = t_65dea52e78 + t_c4e2628a7d + t_f5738b6dbc;
-    let t_46c1f09df3 = droll * t_dfa6c0c165;
-    let t_837331c52d = pre.k_7fe888fcdb * t_85ff095dad;
-    let t_cf574f3998 = pre.k_0dc96bacc0 * t_02b93b4860;
-    let t_08e3c8f4e4 = pre.k_60579cdfc3 * t_511e3bff32;
-    let t_1e6272762d = pre.k_f2a97b65cf + t_08e3c8f4e4;
-    let t_4778f84cba = droll * t_1e6272762d;
-    let t_dc4d76ffb6 = pre.k_5013be9e1d * t_7835ec61aa;
-    let t_719d76753b = t_4778f84cba + t_dc4d76ffb6;
-    let t_e2fc1a6066 = dxi1 * t_719d76753b;
-    let t_522a58d438 = t_20b4c7b4f6 + t_27803f453b + t_41c7ef810e + t_46c1f09df3
-        + t_837331c52d + t_cf574f3998 + t_e2fc1a6066;
-    let t_11394bba97 = t_522a58d438 * t_8693a5ec29;
-    let t_1f777a222b = pre.k_5aad9770c0 * t_511e3bff32;
-    let t_21d4fc55a0 = pre.k_072a9bca83 + t_1f777a222b;
-    let t_3ea1b65aba = a4 * t_21d4fc55a0;
-    let t_058db17efb = pre.k_17de880ebf * t_05c23ed60b;
-    let t_d58a165e45 = pre.k_b65c3e5b0a * t_eb103ff6da;
-    let t_81d492ad87 = pre.k_dd797650d7 + t_d58a165e45;
-    let t_152a6a821f = t_248c5edb15 * t_81d492ad87;
-    let t_55c720c7ff = pre.k_3c0c70294c * t_eb103ff6da;
-    let t_7de745f66d = pre.k_5f3fa83dc7 + t_55c720c7ff;
-    let t_d9c6f22de0 = a4 * t_7de745f66d;
-    let t_c8e06d3d79 = t_058db17efb + t_152a6a821f + t_d9c6f22de0;
-    let t_fbf53ff9ce = t_99b81271ca * t_c8e06d3d79;
-    let t_1935f0b500 = t_11394bba97 + t_3ea1b65aba + t_fbf53ff9ce;
-    let t_a985f41e4b = t_1935f0b500 * xi3;
-    let t_2e617fa333 = pre.k_61d4508cb6 * t_d0c2a81ca7;
-    let t_8b440ca60d = a1 * pre.k_272d16b82d;
-    let t_4b197cf5aa = pre.k_a90f0d26e1 * t_a4a5cac76d;
-    let t_5946958ec8 = pre.k_25e37716e1 * t_b0fbb0a41f;
-    let t_cc7837cdeb = t_4b197cf5aa + t_5946958ec8;
-    let t_4fabe2931f = dyaw * t_cc7837cdeb;
-    let t_6c924316a6 = a1 * pre.k_af86830967;
-    let t_a10feca889 = pre.k_81a5f7dedf * t_8f50ad47e7;
-    let t_71fc181b16 = pre.k_cbc83b85b6 + t_a10feca889;
-    let t_d622a885dd = a5 * t_71fc181b16;
-    let t_f12e05cc32 = t_4fabe2931f + t_6c924316a6 + t_d622a885dd;
-    let t_95e861874a = t_f12e05cc32 * xi2;
-    let t_0a16c97856 = dxi3 * pre.k_28bd749b92;
-    let t_2859fa7f17 = dxi1 * pre.k_2a0a44eca5;
-    let t_b02428fd61 = pre.k_45881d7f0c * t_d0d3e2ca51;
-    let t_d90cc5f52b = t_0a16c97856 + t_2859fa7f17 + t_b02428fd61;
-    let t_2ca8c0789d = dxi1 * t_d90cc5f52b;
-    let t_48084b9965 = a1 * pre.k_8fb1e73b86;
-    let t_658856f416 = a2 * pre.k_e719933d13;
-    let t_bb3cedb252 = pre.k_efc11ef3e1 * t_32db2d2aae;
-    let t_d8c36f6f56 = t_2ca8c0789d + t_48084b9965 + t_658856f416 + t_bb3cedb252
-        - thrust;
-    let t_cdf432963b = t_8693a5ec29 * t_d8c36f6f56;
-    let t_1eb7e59230 = pre.k_8c9eb3d154 * t_849b300f74;
-    let t_bd873bc160 = a1 * pre.k_097ef2c603;
-    let t_bffc073b46 = pre.k_38b7c55cf9 * t_004c700a47;
-    let t_df422ebd89 = t_1eb7e59230 + t_bd873bc160 + t_bffc073b46;
-    let t_e544a7d907 = t_99b81271ca * t_df422ebd89;
-    let t_efff79db20 = pre.k_57abce358a * t_8f0385cd83;
-    let t_ec8f395ddc = t_2e617fa333 + t_8b440ca60d + t_95e861874a + t_cdf432963b
-        + t_e544a7d907 + t_efff79db20;
-    let t_afbec32a68 = roll * t_ec8f395ddc;
-    let t_0d969b8ea4 = t_00f5a6bbe8 + t_438a02f318 + t_a985f41e4b + t_afbec32a68;
-    let t_f8c3e01008 = roll * t_0d969b8ea4;
-    let t_5da9b3658c = pre.k_6111e3ffb7 + t_1504bbcc51 + t_3a4cef2fc4 + t_40d0a6efb0
-        + t_4456728b3a + t_47fb6a3898 + t_4f641eab6e + t_5bd754ea38 + t_81d743d88d
-        + t_96ccae6cdf + t_ba50346ac0 + t_f8c3e01008;
-    let t_30c02e72f4 = t_5da9b3658c * t_609dea5a76;
-    let t_59f7d8059e = pre.k_3d34bc4c65 * t_4d3a11de03;
-    let t_98fc573dac = pre.k_bde663b076 * t_1ef0cfeb7c;
-    let t_c0e554e56b = pre.k_8d0dd0d7df * t_bfa813c694;
-    let t_d5c2cb682b = a1 * pre.k_e56b843e2d;
-    let t_788348fb63 = t_98fc573dac + t_c0e554e56b + t_d5c2cb682b;
-    let t_13ef053470 = t_788348fb63 * xi3;
-    let t_356b1b0cb7 = pre.k_c595849a68 * t_e331288dee;
-    let t_3ffa3f7f96 = dxi3 * pre.k_d573211b90;
-    let t_f4f8220fb7 = pre.k_6f8754d93f * t_511e3bff32;
-    let t_efdc6ec79b = pre.k_fbca414f61 + t_f4f8220fb7;
-    let t_8aab50616a = dxi1 * t_efdc6ec79b;
-    let t_9fd6bd1e31 = pre.k_557ac25e38 * t_0737af42d9;
-    let t_27c3adb3b4 = t_356b1b0cb7 + t_3ffa3f7f96 + t_8aab50616a + t_9fd6bd1e31;
-    let t_224c255a85 = dxi1 * t_27c3adb3b4;
-    let t_b4fbfe361b = a1 * pre.k_9916371c93;
-    let t_fd6c310bca = pre.k_160da1c568 * t_8f50ad47e7;
-    let t_d52a9018e5 = pre.k_bc8f4e1c32 + t_fd6c310bca;
-    let t_ec8e36a6ad = a5 * t_d52a9018e5;
-    let t_1b68eb6db6 = t_b4fbfe361b + t_ec8e36a6ad;
-    let t_06a1c48bca = t_1b68eb6db6 * t_511e3bff32;
-    let t_2a9e2f0e01 = a1 * pre.k_affe19eb52;
-    let t_337bf8c239 = pre.k_19e32eecff * t_d0c2a81ca7;
-    let t_10822bf624 = pre.k_b4a1e6eec5 * t_a0c3f9f585;
-    let t_676afb74b1 = pre.k_5c9feb5103 * t_fcaaca1842;
-    let t_f55789ea32 = dzeta1 * pre.k_4327f78db0;
-    let t_39f4406ddf = t_10822bf624 + t_676afb74b1 + t_f55789ea32;
-    let t_7a6ba6dd8e = dyaw * t_39f4406ddf;
-    let t_7b3c08dea5 = t_06a1c48bca + t_2a9e2f0e01 + t_337bf8c239 + t_7a6ba6dd8e;
-    let t_6412b8d7a5 = t_7b3c08dea5 * t_8693a5ec29;
-    let t_87e0b0fbe2 = pre.k_69802e6932 * t_5adf8a1a4c;
-    let t_00a37779f7 = pre.k_bf4ab4b69f * t_5adf8a1a4c;
-    let t_be3c1e39f4 = pre.k_50392fc5b9 * t_16a176ef0e;
-    let t_a9847b5f93 = t_00a37779f7 + t_be3c1e39f4;
-    let t_c2592eb21a = t_a9847b5f93 * xi2;
-    let t_2b7dfeacac = a2 * pre.k_3b2cbce688;
-    let t_cb93c56f92 = pre.k_1db96005c5 * thrust;
-    let t_e608a12b04 = a1 * pre.k_3b2cbbe688;
-    let t_d0fd09a821 = t_2b7dfeacac + t_cb93c56f92 + t_e608a12b04;
-    let t_f4faa12495 = t_511e3bff32 * t_d0fd09a821;
-    let t_fc8b716364 = pre.k_b416645ca2 * t_16a176ef0e;
-    let t_c4349a65c2 = t_13ef053470 + t_224c255a85 + t_6412b8d7a5 + t_87e0b0fbe2
-        + t_c2592eb21a + t_f4faa12495 + t_fc8b716364;
-    let t_15335062b8 = t_c4349a65c2 * xi3;
-    let t_107d1527fe = pre.k_b6e27d3fed * t_415fbae1ff;
-    let t_11f4627db1 = pre.k_1abe1d42f9 * t_d308c8d9bd;
-    let t_4d5a30e310 = a1 * pre.k_453904fbaa;
-    let t_9c45006ed9 = pre.k_5ed9e96c6a * t_cad026af1e;
-    let t_d46f9499ba = pre.k_6fa52f1382 * t_7062ff68c5;
-    let t_2e0283f716 = t_107d1527fe + t_11f4627db1 + t_4d5a30e310 + t_9c45006ed9
-        + t_d46f9499ba;
-    let t_2094d5176a = t_2e0283f716 * xi2;
-    let t_ac43128ee5 = pre.k_46375b721a * t_8f50ad47e7;
-    let t_c0ad8060f6 = pre.k_7931536842 + t_ac43128ee5;
-    let t_750fac7dff = a5 * t_c0ad8060f6;
-    let t_91e82b54b5 = pre.k_4a5564e539 * t_b0fbb0a41f;
-    let t_c1f391f1a0 = pre.k_461f886300 * t_a4a5cac76d;
-    let t_799b62acd1 = t_91e82b54b5 + t_c1f391f1a0;
-    let t_89bd6d7d48 = dyaw * t_799b62acd1;
-    let t_d33c8cd37c = a1 * pre.k_2fd18a8480;
-    let t_4e3da11025 = t_750fac7dff + t_89bd6d7d48 + t_d33c8cd37c;
-    let t_2a441c67d7 = t_4e3da11025 * t_8693a5ec29;
-    let t_5e55ffe3eb = a2 * pre.k_b9a5683ef5;
-    let t_61d725670c = pre.k_1b44adee88 * t_cad026af1e;
-    let t_64b12a4cb4 = a1 * pre.k_b9a5693ef5;
-    let t_c08dac4058 = pre.k_a6f3955f87 * thrust;
-    let t_cbf986f6ff = a3 * pre.k_b9a5673ef5;
-    let t_2e1caf1bbc = dxi1 * pre.k_f44cc40e11;
-    let t_a01eac382b = pre.k_d54ad45063 * t_d0d3e2ca51;
-    let t_b725d5d40b = dxi2 * pre.k_ffd2d423f1;
-    let t_f1a0713f80 = t_2e1caf1bbc + t_a01eac382b + t_b725d5d40b;
-    let t_d0cf0bed53 = dxi1 * t_f1a0713f80;
-    let t_ea423546de = pre.k_e2f080aa9c * t_7062ff68c5;
-    let t_7f378df59b = t_15335062b8 + t_2094d5176a + t_2a441c67d7 + t_5e55ffe3eb
-        + t_61d725670c + t_64b12a4cb4 + t_c08dac4058 + t_cbf986f6ff + t_d0cf0bed53
-        + t_ea423546de;
-    let t_5aeeefc6c2 = roll * t_7f378df59b;
-    let t_2d2ef11e7b = pre.k_ce22c0114b * xi2;
-    let t_8214a8a4aa = pre.k_f1b2ac3ae3 + t_2d2ef11e7b;
-    let t_708ed071ff = t_74cb205c33 * t_8214a8a4aa;
-    let t_89b440ea7e = pre.k_a2af6c98cc * xi2;
-    let t_2f7593f936 = pre.k_1473ea3476 + t_89b440ea7e;
-    let t_76b9e257ca = a4 * t_2f7593f936;
-    let t_2bc9068a65 = pre.k_8cf315693a * t_7ef8268491;
-    let t_00b9cb272b = pre.k_f8c215272c * t_0660f40f95;
-    let t_c3c4e64959 = a5 * pre.k_b815c76f91;
-    let t_b975225a7e = t_00b9cb272b + t_c3c4e64959;
-    let t_50eeac49e4 = t_b975225a7e * xi2;
-    let t_a6f4ced205 = dyaw * pre.k_dad55efc16;
-    let t_ddf0be3be7 = droll * pre.k_fb6e68b41f;
-    let t_6a72fd88cb = t_a6f4ced205 + t_ddf0be3be7;
-    let t_580a910f25 = dxi1 * t_6a72fd88cb;
-    let t_753a7184d5 = pre.k_340227ea60 * t_4d3a11de03;
-    let t_7e0c7cd438 = a5 * pre.k_a2af6d98cc;
-    let t_59107158cf = t_2bc9068a65 + t_50eeac49e4 + t_580a910f25 + t_753a7184d5
-        + t_7e0c7cd438;
-    let t_87c9c859f9 = t_59107158cf * xi2;
-    let t_8cf5c5533b = droll * pre.k_acc13eb273;
-    let t_99a6bacdc0 = dyaw * pre.k_c221795e79;
-    let t_1e3f40f9a9 = t_8cf5c5533b + t_99a6bacdc0;
-    let t_917ce81862 = dxi1 * t_1e3f40f9a9;
-    let t_95d5a20714 = pre.k_04df84dcae * t_d0d3e2ca51;
-    let t_c010f118ef = dxi3 * pre.k_9a60c87d2b;
-    let t_db4434405f = t_95d5a20714 + t_c010f118ef;
-    let t_e0e62a0a72 = droll * t_db4434405f;
-    let t_e53b11b573 = a5 * pre.k_1473e93476;
-    let t_ae17d95cb6 = pre.k_0304e91af3 * t_511e3bff32;
-    let t_8c684ce103 = pre.k_121f33a54c + t_ae17d95cb6;
-    let t_4f1eb0eada = t_248c5edb15 * t_8c684ce103;
-    let t_854a613676 = pre.k_93d5606075 * t_436ff2e4af;
-    let t_75a7f9b407 = pre.k_63595f973e * t_436ff2e4af;
-    let t_cd4e6bd587 = pre.k_16f2446e36 * t_6f608af0ab;
-    let t_63888e27df = t_75a7f9b407 + t_cd4e6bd587;
-    let t_8e0998ec6d = t_63888e27df * xi2;
-    let t_3f198af03d = pre.k_c39049b2c7 * t_511e3bff32;
-    let t_f9af534df2 = pre.k_7297c5502d * t_a111e9bcf8;
-    let t_94d1ac364c = pre.k_d949d6f2b4 + t_3f198af03d + t_f9af534df2;
-    let t_ac18803f6a = a4 * t_94d1ac364c;
-    let t_18f0f5a813 = t_4f1eb0eada + t_854a613676 + t_8e0998ec6d + t_ac18803f6a;
-    let t_f2caad6a76 = t_18f0f5a813 * xi3;
-    let t_57e606d630 = t_59f7d8059e + t_5aeeefc6c2 + t_708ed071ff + t_76b9e257ca
-        + t_87c9c859f9 + t_917ce81862 + t_e0e62a0a72 + t_e53b11b573 + t_f2caad6a76;
-    let t_400bd81895 = roll * t_57e606d630;
-    let t_41d518eb7a = a5 * pre.k_b34a905817;
-    let t_b89c2a144e = pre.k_829bf43454 * t_0660f40f95;
-    let t_b9cc2c4fb7 = t_41d518eb7a + t_b89c2a144e;
-    let t_03fab49121 = t_b9cc2c4fb7 * xi2;
-    let t_1740731a9b = dxi3 * pre.k_95161f75b4;
-    let t_8a83bc06ae = pre.k_626f37e3f1 * t_0737af42d9;
-    let t_8e01f30b1a = pre.k_8e308a256e * t_e331288dee;
-    let t_23a5e1569e = t_1740731a9b + t_8a83bc06ae + t_8e01f30b1a;
-    let t_074c567c5a = droll * t_23a5e1569e;
-    let t_95dcf47683 = pre.k_76a9eb6cdc * t_02b93b4860;
-    let t_a133005bf6 = a5 * pre.k_a32eb908df;
-    let t_9728a64371 = pre.k_adc498185d * t_511e3bff32;
-    let t_edd14d9d08 = pre.k_7cebe6ca37 + t_9728a64371;
-    let t_edb6b0cb46 = a4 * t_edd14d9d08;
-    let t_dd1565e69d = t_95dcf47683 + t_a133005bf6 + t_edb6b0cb46;
-    let t_348f884ba6 = t_8693a5ec29 * t_dd1565e69d;
-    let t_46663d6bce = pre.k_6b2c699b36 * t_95da1f34c6;
-    let t_db380ccffc = droll * pre.k_cf5efc160a;
-    let t_eacaa4e9ab = pre.k_cb767ea0cf * t_7835ec61aa;
-    let t_a2f23c078b = t_db380ccffc + t_eacaa4e9ab;
-    let t_4998a8eb87 = dxi1 * t_a2f23c078b;
-    let t_4cb80843f2 = a5 * pre.k_73d2298316;
-    let t_798fc8fce4 = pre.k_9c13891dde * t_85ff095dad;
-    let t_4c0fdee1f1 = pre.k_d14829c718 * t_02b93b4860;
-    let t_670a2945a6 = pre.k_f4f452f596 * t_dbc0eaa265;
-    let t_48405f56b7 = t_4c0fdee1f1 + t_670a2945a6;
-    let t_96a59462c9 = t_48405f56b7 * xi2;
-    let t_32a7106035 = pre.k_a451d44a7d * t_05c23ed60b;
-    let t_c7eadfc8f5 = pre.k_236b746289 * t_eb103ff6da;
-    let t_437079a63c = pre.k_595bd93330 + t_c7eadfc8f5;
-    let t_416a38cfa0 = t_248c5edb15 * t_437079a63c;
-    let t_15c7e25944 = pre.k_200d39ae8e * t_eb103ff6da;
-    let t_d1f7581b41 = pre.k_367d4c323f + t_15c7e25944;
-    let t_7d86c3008a = a4 * t_d1f7581b41;
-    let t_94751a139c = t_32a7106035 + t_416a38cfa0 + t_7d86c3008a;
-    let t_db99cf092a = t_94751a139c * xi3;
-    let t_d9eaa2970c = t_074c567c5a + t_348f884ba6 + t_46663d6bce + t_4998a8eb87
-        + t_4cb80843f2 + t_798fc8fce4 + t_96a59462c9 + t_db99cf092a;
-    let t_3f1bf16006 = t_d9eaa2970c * xi3;
-    let t_a4f672e808 = a5 * pre.k_174c6d5966;
-    let t_058de7d3d8 = pre.k_54792ba3ff * xi2;
-    let t_34d121362e = pre.k_b9c30752b7 + t_058de7d3d8;
-    let t_b2ed7ba320 = a4 * t_34d121362e;
-    let t_c233eff87f = t_a4f672e808 + t_b2ed7ba320;
-    let t_40299c9e88 = t_8693a5ec29 * t_c233eff87f;
-    let t_8ac95b9df8 = pre.k_3a085bc4f5 * xi2;
-    let t_deaa777b68 = pre.k_9fcca052aa + t_8ac95b9df8;
-    let t_0a041e8fcb = t_2ed4ce8ff0 * t_deaa777b68;
-    let t_6018db1d92 = pre.k_4b14f60cff * t_511e3bff32;
-    let t_f585647c7f = pre.k_232eda08fc + t_6018db1d92;
-    let t_94cb350e1f = t_8dc3ddb8ad * t_f585647c7f;
-    let t_08884776bc = pre.k_3e8ca8aa81 * t_2c6f9a4b58;
-    let t_4a0c9b9621 = a5 * pre.k_9222d6c5b2;
-    let t_7ce96240fb = a4 * pre.k_aee6f74022;
-    let t_08b675d4f6 = t_08884776bc + t_4a0c9b9621 + t_7ce96240fb;
-    let t_a1fdebcc12 = t_08b675d4f6 * t_8693a5ec29;
-    let t_dd635b5f4e = t_94cb350e1f + t_a1fdebcc12;
-    let t_1376a677b2 = roll * t_dd635b5f4e;
-    let t_2da83df775 = a1 * pre.k_e10ee9b018;
-    let t_3b4fbaf542 = a3 * pre.k_e10eebb018;
-    let t_0b85f56612 = pre.k_79bd43a525 * t_0737af42d9;
-    let t_3e2fd535ac = dxi3 * pre.k_c24f7a93c3;
-    let t_e359db5275 = pre.k_f473a0c4c0 * t_e331288dee;
-    let t_e84304497f = t_0b85f56612 + t_3e2fd535ac + t_e359db5275;
-    let t_1df35b5437 = dxi1 * t_e84304497f;
-    let t_53e172437d = pre.k_516252395d * thrust;
-    let t_6ae7059c19 = a2 * pre.k_44f5679dac;
-    let t_c73c81f565 = a1 * pre.k_44f5669dac;
-    let t_9683726c0b = t_53e172437d + t_6ae7059c19 + t_c73c81f565;
-    let t_87be500ca8 = t_511e3bff32 * t_9683726c0b;
-    let t_11360a5517 = pre.k_e3615fdbd1 * t_1ef0cfeb7c;
-    let t_1219899f0f = pre.k_489a21c0c9 * t_bfa813c694;
-    let t_5a2070fbf1 = a1 * pre.k_e4543f5a5a;
-    let t_cfbbbf4ded = t_11360a5517 + t_1219899f0f + t_5a2070fbf1;
-    let t_b3f41f2e33 = t_cfbbbf4ded * xi3;
-    let t_79246464f7 = pre.k_0ba996493b * t_5adf8a1a4c;
-    let t_90b334a860 = pre.k_46462928eb * t_16a176ef0e;
-    let t_705069605c = t_79246464f7 + t_90b334a860;
-    let t_cd87160de4 = t_705069605c * xi2;
-    let t_e57e36ea6a = t_1df35b5437 + t_87be500ca8 + t_b3f41f2e33 + t_cd87160de4;
-    let t_4eba6dbf12 = t_e57e36ea6a * xi3;
-    let t_0288b40794 = a0 * pre.k_dfe8e2a8f2;
-    let t_a0ab18849e = a1 * pre.k_a9ee9fa49f;
-    let t_05d77c309e = a0 * pre.k_c8921b4129;
-    let t_51c8dc3db5 = pre.k_766145733a * t_b0fbb0a41f;
-    let t_a1fcad3dd3 = dyaw * pre.k_83e974c5b4;
-    let t_ec0c6c02f0 = pre.k_89a774ca87 * t_a4a5cac76d;
-    let t_77f9ac130c = t_51c8dc3db5 + t_a1fcad3dd3 + t_ec0c6c02f0;
-    let t_98af20fd7f = droll * t_77f9ac130c;
-    let t_9dd2ed5536 = a1 * pre.k_adfa4491b3;
-    let t_068f89a5a3 = pre.k_5bc31d5f38 + t_05d77c309e + t_98af20fd7f + t_9dd2ed5536;
-    let t_c837e054a8 = t_068f89a5a3 * xi2;
-    let t_04c2e80570 = dyaw * pre.k_39aa5af02e;
-    let t_e2c1d9bed7 = dzeta1 * pre.k_20f6ba19a7;
-    let t_d403ff36c0 = t_04c2e80570 + t_e2c1d9bed7;
-    let t_f17e37a4bb = droll * t_d403ff36c0;
-    let t_480868a9c8 = pre.k_b9a814f5ef * t_8f50ad47e7;
-    let t_1935bdc5ea = pre.k_42ffb0e7e2 + t_480868a9c8;
-    let t_1dd40bae4f = t_1935bdc5ea * xi2;
-    let t_5041cf6deb = pre.k_d6d8bf0674 * zeta1;
-    let t_fcf8089f55 = pre.k_ab7af92147 + t_1dd40bae4f + t_5041cf6deb;
-    let t_f9ace5b567 = a4 * t_fcf8089f55;
-    let t_c014ebf9ec = pre.k_de6ec2e170 + t_0288b40794 + t_a0ab18849e + t_c837e054a8
-        + t_f17e37a4bb + t_f9ace5b567;
-    let t_6a24d1f74b = t_8693a5ec29 * t_c014ebf9ec;
-    let t_8f4d68f589 = pre.k_533afaf83e * t_487a0a91c6;
-    let t_9046b4bc3c = pre.k_dc141e5df7 * thrust;
-    let t_b7ae6e022d = pre.k_f7b2c74d1e * t_415fbae1ff;
-    let t_c2811af1a2 = pre.k_78918f084d * t_d308c8d9bd;
-    let t_c3883e3a7f = pre.k_0c2e878624 * t_cad026af1e;
-    let t_d56c775aa0 = pre.k_bfa3401fa6 * t_7062ff68c5;
-    let t_5ef3c0d3f0 = t_b7ae6e022d + t_c2811af1a2 + t_c3883e3a7f + t_d56c775aa0;
-    let t_d0f184b0d9 = t_5ef3c0d3f0 * xi2;
-    let t_d912fcbf9d = a2 * pre.k_e10eecb018;
-    let t_b1c678a47a = t_0a041e8fcb + t_1376a677b2 + t_2da83df775 + t_3b4fbaf542
-        + t_4eba6dbf12 + t_6a24d1f74b + t_8f4d68f589 + t_9046b4bc3c + t_d0f184b0d9
-        + t_d912fcbf9d;
-    let t_5c9ae78c59 = t_b1c678a47a * yaw;
-    let t_60c25a0f9b = a4 * pre.k_3d67d6f0ed;
-    let t_6ca15e9ae4 = pre.k_0db11dacda * t_248c5edb15;
-    let t_0b5ce98efc = a2 * pre.k_58408650f9;
-    let t_0c83d22aa7 = a1 * pre.k_58408950f9;
-    let t_02fde10560 = pre.k_4facc9133b * t_e0cf659c56;
-    let t_8e2c4c6649 = pre.k_21dc304b53 * t_02b93b4860;
-    let t_dee9829acc = a5 * pre.k_237daefb90;
-    let t_d8561bc113 = t_8e2c4c6649 + t_dee9829acc;
-    let t_c10a0980e9 = t_99b81271ca * t_d8561bc113;
-    let t_cfb9cda7ed = t_02fde10560 + t_c10a0980e9;
-    let t_21fde19b78 = roll * t_cfb9cda7ed;
-    let t_7067dede39 = pre.k_1421b599f7 * t_004c700a47;
-    let t_02e7044556 = a1 * pre.k_8216b45c73;
-    let t_16bf248363 = a0 * pre.k_e7bf594dd2;
-    let t_8bee4bf64f = pre.k_e2eed7f71b * t_a0c3f9f585;
-    let t_9ce1ebd364 = pre.k_535c014628 * t_fcaaca1842;
-    let t_f1d08384d2 = dzeta1 * pre.k_1df281e642;
-    let t_c63b49bfa0 = pre.k_ae23afacaa * t_511e3bff32;
-    let t_47ae7f6aa8 = pre.k_ecfee8f0da + t_c63b49bfa0;
-    let t_f4ded4464e = dyaw * t_47ae7f6aa8;
-    let t_ab86869acd = t_8bee4bf64f + t_9ce1ebd364 + t_f1d08384d2 + t_f4ded4464e;
-    let t_1b7997f284 = droll * t_ab86869acd;
-    let t_129e07f861 = a0 * pre.k_1ace37baf9;
-    let t_3542dcbde3 = a1 * pre.k_9453fea959;
-    let t_22c28e4d76 = pre.k_04e6fb2102 + t_129e07f861 + t_3542dcbde3;
-    let t_22e2c96dfe = t_22c28e4d76 * t_511e3bff32;
-    let t_075b340dba = pre.k_5bf7cc472f * t_8f50ad47e7;
-    let t_15fd24a87b = pre.k_b659989e3f + t_075b340dba;
-    let t_0d1329d98c = t_15fd24a87b * t_511e3bff32;
-    let t_1998131667 = pre.k_5e786ca279 * zeta1;
-    let t_8e015a72a2 = pre.k_8f20c4dd9e + t_0d1329d98c + t_1998131667;
-    let t_7225d57897 = a4 * t_8e015a72a2;
-    let t_8505aef3a0 = pre.k_a07697bc85 + t_02e7044556 + t_16bf248363 + t_1b7997f284
-        + t_22e2c96dfe + t_7225d57897;
-    let t_ad487081ba = t_8505aef3a0 * t_8693a5ec29;
-    let t_b56a8f07b1 = a1 * pre.k_75d8fb8144;
-    let t_f98f838db4 = pre.k_0897ce687e * t_849b300f74;
-    let t_950c39172d = t_7067dede39 + t_ad487081ba + t_b56a8f07b1 + t_f98f838db4;
-    let t_a4da7ead41 = t_950c39172d * xi3;
-    let t_ae91e3755a = pre.k_830b0bb9b6 * t_32db2d2aae;
-    let t_03fb22b1aa = a0 * pre.k_7c74e76b9e;
-    let t_5fe7a77743 = a1 * pre.k_a31de09afe;
-    let t_5260af3fcc = pre.k_bf1740c1fd * t_b0fbb0a41f;
-    let t_720a4714d9 = dyaw * pre.k_87e36d4669;
-    let t_a6f136c1f5 = pre.k_5cd0b9f1d1 * t_a4a5cac76d;
-    let t_509f110b88 = t_5260af3fcc + t_720a4714d9 + t_a6f136c1f5;
-    let t_6c688100f5 = droll * t_509f110b88;
-    let t_91f37a7760 = pre.k_cdb247d086 * t_d0c2a81ca7;
-    let t_9c4abd3284 = pre.k_cb17f223f2 * t_8f50ad47e7;
-    let t_efe1b4927a = pre.k_f91b8ead41 + t_9c4abd3284;
-    let t_b9f3e3d993 = a4 * t_efe1b4927a;
-    let t_82dfce5f03 = a1 * pre.k_810612d114;
-    let t_13b2384630 = pre.k_90f15d5736 * t_b0fbb0a41f;
-    let t_ac84234230 = pre.k_c76299e768 * t_a4a5cac76d;
-    let t_ff09d89b59 = t_13b2384630 + t_ac84234230;
-    let t_ad80f9c811 = dyaw * t_ff09d89b59;
-    let t_3f984d815c = pre.k_a829d6dffa * t_8f50ad47e7;
-    let t_282b202764 = pre.k_1d92f98eee + t_3f984d815c;
-    let t_d4043c76b9 = a5 * t_282b202764;
-    let t_e5856b1448 = t_82dfce5f03 + t_ad80f9c811 + t_d4043c76b9;
-    let t_f4290f54c5 = t_e5856b1448 * xi2;
-    let t_fd313a4286 = pre.k_b2c1e9c3ce * t_8f0385cd83;
-    let t_1ea636a163 = pre.k_a87fe1745d + t_03fb22b1aa + t_5fe7a77743 + t_6c688100f5
-        + t_91f37a7760 + t_b9f3e3d993 + t_f4290f54c5 + t_fd313a4286;
-    let t_c898b44d3f = t_1ea636a163 * t_8693a5ec29;
-    let t_59804c0ebb = pre.k_82645b5ae9 * t_d0d3e2ca51;
-    let t_7ce5da1faa = dxi1 * pre.k_dd35460ad8;
-    let t_d3e1799ff2 = dxi3 * pre.k_58b23dbfba;
-    let t_413e3663d5 = t_59804c0ebb + t_7ce5da1faa + t_d3e1799ff2;
-    let t_ddd481a9d0 = dxi1 * t_413e3663d5;
-    let t_d98a246cc5 = t_0b5ce98efc + t_0c83d22aa7 + t_21fde19b78 + t_a4da7ead41
-        + t_ae91e3755a + t_c898b44d3f + t_ddd481a9d0 - thrust;
-    let t_c21456c515 = roll * t_d98a246cc5;
-    let t_db676dc597 = pre.k_759f971cd1 * t_7ef8268491;
-    let t_dcbdb51d3b = pre.k_e0f24b4429 * t_4d3a11de03;
-    let t_6a372ec7fd = t_03fab49121 + t_3f1bf16006 + t_40299c9e88 + t_5c9ae78c59
-        + t_60c25a0f9b + t_6ca15e9ae4 + t_c21456c515 + t_db676dc597 + t_dcbdb51d3b;
-    let t_40715d826f = t_6a372ec7fd * yaw;
-    let t_42adefeca3 = pre.k_ed99bb34e7 * t_7062ff68c5;
-    let t_1628759c4b = pre.k_6d70af6b53 * t_d308c8d9bd;
-    let t_17069670d1 = pre.k_4084e373c0 * t_415fbae1ff;
-    let t_565f00092b = pre.k_22e9afdf08 * t_cad026af1e;
-    let t_569570590b = a1 * pre.k_6bcef97916;
-    let t_9c93250257 = pre.k_eb051bef70 * t_7062ff68c5;
-    let t_c23b2f5d99 = t_1628759c4b + t_17069670d1 + t_565f00092b + t_569570590b
-        + t_9c93250257;
-    let t_55a4a289a5 = t_c23b2f5d99 * xi2;
-    let t_6d96724473 = a2 * pre.k_6928ce78f8;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_8f25565861 = a1 * pre.k_6928cd78f8;
-    let t_687df640e4 = t_045b177070 + t_0b0eb451f6 + t_1ab97a16d7 + t_299ee66288
-        + t_2cec19f711 + t_30c02e72f4 + t_400bd81895 + t_40715d826f + t_42adefeca3
-        + t_55a4a289a5 + t_6d96724473 + t_75d28f5fe9 + t_8f25565861;
-    let t_da93261a95 = pre.k_e083a1a5da * t_511e3bff32;
-    let t_032a48e1e8 = pre.k_87fdef5467 + t_da93261a95;
-    let t_3c798a98ad = t_032a48e1e8 * t_248c5edb15;
-    let t_96605d490a = pre.k_341800e92b * t_511e3bff32;
-    let t_9425b4d5b6 = pre.k_d98132c0ac + t_96605d490a;
-    let t_78a4901a44 = a4 * t_9425b4d5b6;
-    let t_a8d891eaee = pre.k_282fbe0134 * t_436ff2e4af;
-    let t_988e25ef35 = t_3c798a98ad + t_78a4901a44 + t_a8d891eaee;
-    let t_1c85b7291e = t_988e25ef35 * t_99b81271ca;
-    let t_01346c381e = pre.k_ed35c14ee5 * t_0660f40f95;
-    let t_129f104193 = a5 * pre.k_a404984fd6;
-    let t_4d840fcbc0 = t_01346c381e + t_129f104193;
-    let t_71a35823dc = t_4d840fcbc0 * xi2;
-    let t_03996cb48b = pre.k_de56a4ac26 * t_d0d3e2ca51;
-    let t_3cc8049351 = dxi3 * pre.k_50f219b4d2;
-    let t_b9e283aa5e = t_03996cb48b + t_3cc8049351;
-    let t_aa21c8a936 = droll * t_b9e283aa5e;
-    let t_3790588634 = droll * pre.k_0f0adcae1b;
-    let t_819402c6fa = dyaw * pre.k_4fda0470d8;
-    let t_645f6a082b = t_3790588634 + t_819402c6fa;
-    let t_d350f7b2c0 = dxi1 * t_645f6a082b;
-    let t_ecb42a5e9f = a4 * pre.k_ea620a55ba;
-    let t_f051815d0c = a5 * pre.k_fd01c6cdb2;
-    let t_f1afc69c51 = pre.k_54c416a514 * t_4d3a11de03;
-    let t_b3c785a1eb = t_71a35823dc + t_aa21c8a936 + t_d350f7b2c0 + t_ecb42a5e9f
-        + t_f051815d0c + t_f1afc69c51;
-    let t_1dbe183582 = t_8693a5ec29 * t_b3c785a1eb;
-    let t_5d38289d5c = pre.k_05e662f2a0 * xi2;
-    let t_c22053a385 = pre.k_18b4bf26e9 + t_5d38289d5c;
-    let t_1abbef68dc = a4 * t_c22053a385;
-    let t_3cd91be97b = pre.k_48788bf282 * t_066b140f95;
-    let t_43f4d1877f = a5 * pre.k_f8d3ff70da;
-    let t_b4cd939a63 = pre.k_82fb2324d0 * t_d0d3e2ca51;
-    let t_caf8e2fa5a = dxi3 * pre.k_7203111e60;
-    let t_043553d7bc = t_b4cd939a63 + t_caf8e2fa5a;
-    let t_531114a336 = dyaw * t_043553d7bc;
-    let t_b334e2cdc4 = a5 * pre.k_1de1d22419;
-    let t_b759f413bf = pre.k_ee3b6e8ac0 * t_75d7c5330b;
-    let t_ef72bd7e63 = pre.k_6ef59439ee * t_02b93b4860;
-    let t_83de0be5e8 = pre.k_f52b250fa5 * t_511e3bff32;
-    let t_8fe504004c = pre.k_9ab7ccd35d + t_83de0be5e8;
-    let t_f9b0020331 = t_0660f40f95 * t_8fe504004c;
-    let t_bc3b96c0e3 = t_b334e2cdc4 + t_b759f413bf + t_ef72bd7e63 + t_f9b0020331;
-    let t_5453bda4c8 = t_bc3b96c0e3 * xi3;
-    let t_2bbb629002 = dyaw * pre.k_5170911b41;
-    let t_fc4a1db4da = droll * pre.k_155ad59adb;
-    let t_3f5f071f29 = t_2bbb629002 + t_fc4a1db4da;
-    let t_98653a8796 = dxi1 * t_3f5f071f29;
-    let t_f549fad171 = pre.k_135714255f * t_81954b47a7;
-    let t_0659fed914 = t_1abbef68dc + t_3cd91be97b + t_43f4d1877f + t_531114a336
-        + t_5453bda4c8 + t_98653a8796 + t_f549fad171;
-    let t_59a949d9d6 = t_0659fed914 * t_609dea5a76;
-    let t_5c8208efb2 = a5 * pre.k_d7f8df455e;
-    let t_e76b04121b = a2 * t_a7db014ed9;
-    let t_811e3cd4ff = pre.k_e833a88576 * t_e76b04121b;
-    let t_1c5082ee61 = pre.k_ffcc51c187 * t_8f50ad47e7;
-    let t_22e069361e = pre.k_1c016f6712 * zeta1;
-    let t_afe7094c56 = pre.k_3ffb2067c3 + t_1c5082ee61 + t_22e069361e;
-    let t_12ffa43ff0 = a4 * t_afe7094c56;
-    let t_1ae3c90c24 = pre.k_60ca25c97b * t_b0fbb0a41f;
-    let t_e042d45e8d = pre.k_713283144b * t_cf138fe393;
-    let t_d9d7250baf = pre.k_958c1815ad + t_e042d45e8d;
-    let t_88f093666f = dzeta1 * t_d9d7250baf;
-    let t_c1f10cbb32 = dyaw * pre.k_06bd50fe1a;
-    let t_14f59f5034 = t_1ae3c90c24 + t_88f093666f + t_c1f10cbb32;
-    let t_602fa738ad = droll * t_14f59f5034;
-    let t_8576ab04fd = a1 * pre.k_3ffb1b67c3;
-    let t_e07921ccbc = a0 * pre.k_3ffb1c67c3;
-    let t_ce828c1362 = dzeta1 * t_3100017771;
-    let t_19d8bf34a6 = pre.k_8f57396fee * t_ce828c1362;
-    let t_6f4043c8ed = dxi2 * zeta1;
+    let t_a95e4169b7 = a6 * t_cf138fe393;
+    let t_ca80d343a7 = t_78b11aec41 + t_a95e4169b7;
+    let t_11bb469b79 = t_7ae1917951 + t_ca80d343a7;
+    let t_b55fee4766 = roll * t_11bb469b79;
+    let t_ccabdbde58 = pre.k_e66f196c0e * t_5a85391cd6;
+    let t_adbf2df27e = dyaw * pre.k_7521079241;
+    let t_c54bdf9c05 = t_2ad1a29c2a * t_cf138fe393;
+    let t_e1a246d01a = t_adbf2df27e + t_c54bdf9c05;
+    let t_46b5d66379 = droll * t_e1a246d01a;
+    let t_3b77e7cb48 = dxi2 * roll;
     let t_dc555f0908 = pre.k_61bcde3ec9 * xi2;
     let t_8efc99323f = pre.k_faaf31c321 + t_dc555f0908;
-    let t_1552fc75ab = t_6f4043c8ed * t_8efc99323f;
-    let t_95dc5cac7f = pre.k_2ee9182192 * t_1552fc75ab;
-    let t_f2484ca2c2 = t_19d8bf34a6 + t_95dc5cac7f;
-    let t_4f3ff9a6ee = dxi2 * t_f2484ca2c2;
-    let t_6028d832b2 = a6 * pre.k_e7cd3e9892;
-    let t_a95e4169b7 = a6 * t_cf138fe393;
-    let t_b6494404a4 = pre.k_7b13976e12 * t_a95e4169b7;
-    let t_c5dd5a51ce = a5 * pre.k_e7cd3f9892;
-    let t_fe6d568cc4 = pre.k_7fbcb6d246 * t_e76b04121b;
-    let t_edd4bf140b = t_4f3ff9a6ee + t_6028d832b2 + t_b6494404a4 + t_c5dd5a51ce
-        + t_fe6d568cc4;
-    let t_e65dd7c2bd = roll * t_edd4bf140b;
-    let t_0217ae3c92 = pre.k_6c6e5c7dea + t_12ffa43ff0 + t_602fa738ad + t_8576ab04fd
-        + t_e07921ccbc + t_e65dd7c2bd;
-    let t_8bbf6e77ca = roll * t_0217ae3c92;
-    let t_902c393f89 = a6 * pre.k_d7f8e0455e;
-    let t_918a2696b2 = pre.k_08b4efcd32 * t_a95e4169b7;
-    let t_2099d1fcb5 = a1 * pre.k_83834376b4;
-    let t_2084f8e929 = pre.k_10ed8d9ee5 * t_b0fbb0a41f;
-    let t_4b6a20b51e = pre.k_ab382a5c46 * t_cf138fe393;
-    let t_7857b2256f = pre.k_82fd7d4a85 + t_4b6a20b51e;
-    let t_307643f96d = dzeta1 * t_7857b2256f;
-    let t_5af125c9d6 = t_2084f8e929 + t_307643f96d;
-    let t_27c998e1e2 = dyaw * t_5af125c9d6;
-    let t_5dda2599ac = pre.k_8c3200233a * zeta1;
-    let t_612b962382 = pre.k_940c59f45f * t_8f50ad47e7;
-    let t_d2ef10d9ad = pre.k_83834776b4 + t_5dda2599ac + t_612b962382;
-    let t_5034528dbc = a5 * t_d2ef10d9ad;
-    let t_811d03a7f3 = a4 * pre.k_074edd8426 * roll;
-    let t_0ab3b07ff0 = pre.k_433b81ae1c * t_e76b04121b;
-    let t_1dfed2ce9d = pre.k_12b8f2d8e1 * t_a95e4169b7;
-    let t_759134e93c = pre.k_d3e931f772 * t_ce828c1362;
-    let t_7d4ebc45db = pre.k_fbd275d27f * t_1552fc75ab;
-    let t_63ee752f92 = t_759134e93c + t_7d4ebc45db;
-    let t_4110c1878c = dxi2 * t_63ee752f92;
-    let t_766b4b1d47 = a6 * pre.k_c6d3a18db1;
-    let t_78c8c949fa = t_0ab3b07ff0 + t_1dfed2ce9d + t_4110c1878c + t_766b4b1d47;
-    let t_cd114cb369 = t_78c8c949fa * yaw;
-    let t_1af0ae027d = t_2099d1fcb5 + t_27c998e1e2 + t_5034528dbc + t_811d03a7f3
-        + t_cd114cb369;
-    let t_a1e92e0cfe = t_1af0ae027d * yaw;
-    let t_a82ee87e6e = a4 * pre.k_d7f8de455e;
-    let t_9aa6917b47 = pre.k_702d576713 * t_1552fc75ab;
-    let t_ef3ac8633f = pre.k_20bfc7f04d * t_ce828c1362;
-    let t_ffacf23ee7 = t_9aa6917b47 + t_ef3ac8633f;
-    let t_b5c1af1c66 = dxi2 * t_ffacf23ee7;
-    let t_0bd870b5fc = t_1c85b7291e + t_1dbe183582 + t_59a949d9d6 + t_5c8208efb2
-        + t_811e3cd4ff + t_8bbf6e77ca + t_902c393f89 + t_918a2696b2 + t_a1e92e0cfe
-        + t_a82ee87e6e + t_b5c1af1c66;
-    let cylinder_force = t_0ca4aea6e7;
-    let pivot_force_along_ramp = t_288f8fe7bb;
-    let pivot_force_normal = t_687df640e4;
-    let pivot_force_lateral = t_0bd870b5fc;
+    let t_3369dc8676 = dxi2 * t_8efc99323f * zeta1;
+    let t_ef28a0e7fa = t_2ad1a29c2a * t_3100017771;
+    let t_4a7f15516d = t_3369dc8676 + t_ef28a0e7fa;
+    let t_8a244cc914 = t_3b77e7cb48 * t_4a7f15516d;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_39370fb621 = t_5adf8a1a4c * xi3;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_9487749029 = t_0737af42d9 * t_23ae1a48de;
+    let t_5b434057c7 = t_39370fb621 + t_9487749029;
+    let t_6cc7ab7153 = t_5b434057c7 * t_8693a5ec29;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_a7db014ed9 = t_3100017771 * zeta1;
+    let t_749f398fa8 = dxi2 * t_8d792ba925 * t_a7db014ed9;
+    let t_deea3eb727 = t_6cc7ab7153 + t_749f398fa8;
+    let t_7d1865365b = t_8a244cc914 + t_deea3eb727;
+    let t_325230a08c = (-t_609dea5a76) * xi2;
+    let t_ad191fd3b4 = t_511e3bff32 * (-xi3);
+    let t_18dd42a563 = pre.k_04a2085ec1 + t_ad191fd3b4;
+    let t_b94188972f = t_18dd42a563 * t_8693a5ec29;
+    let t_dcc2b78ff0 = t_325230a08c + t_b94188972f;
+    let t_68d83abd88 = dxi1 * t_dcc2b78ff0;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_0e35f39634 = dxi2 * t_7ca3b12037;
+    let t_761141e269 = t_0737af42d9 * xi3;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_fb27c98075 = t_761141e269 + t_d0d3e2ca51;
+    let t_8f0bbfecc0 = T::c(2.0) * t_609dea5a76 * t_fb27c98075;
+    let t_e1d35c466f = t_0e35f39634 + t_8f0bbfecc0;
+    let t_78ddf4313c = t_68d83abd88 + t_e1d35c466f;
+    let t_e9e41bb99f = dxi1 * t_78ddf4313c;
+    let t_d1ef7efc60 = t_46b5d66379 + t_7d1865365b + t_e9e41bb99f;
+    let t_8f50ad47e7 = t_cf138fe393 * zeta1;
+    let t_cac6ac92fc = pre.k_1073086260 + t_8f50ad47e7;
+    let t_ee8cf27a8b = a4 * t_cac6ac92fc;
+    let t_fb63a58e93 = a0 + t_0cc2e00895 + t_4988eb4f56 + t_5a93b5c216 + t_9dfc301408
+        + t_b55fee4766 + t_ccabdbde58 + t_d1ef7efc60 + t_ee8cf27a8b;
+    let t_042efd78d0 = pre.k_9e565ab465 * t_fb63a58e93;
+    let t_50388d4f45 = pre.k_fd50a3e84a + t_042efd78d0;
+    let t_81b947d225 = t_50388d4f45 * t_cf138fe393;
+    let t_03a22c86ff = pre.k_4976ddc058 + t_17eb2fc246 + t_81b947d225;
+    let t_1010126f08 = t_03a22c86ff * zeta1;
+    let t_3af046ef12 = pre.k_23ba2cdee5 * t_fb63a58e93;
+    let t_6d7dd956d8 = pre.k_b42dc3b55d * t_a5162c1815;
+    let t_8d3e6b4751 = pre.k_969863b409 * t_646d270918;
+    let t_9c4c44301d = pre.k_38e91fbea6 * t_f289eca2fc;
+    let t_f76f824b0b = pre.k_10b8d7bf5b * t_60aab9c771;
+    let t_d9d1799c1e = t_6d7dd956d8 + t_8d3e6b4751 + t_9c4c44301d + t_f76f824b0b;
+    let t_901e961c6e = pre.k_1cf388bb76 * t_d9d1799c1e;
+    let t_c7f1fc0abc = pre.k_c6f98c623b * t_fb63a58e93;
+    let t_eb519a13cd = pre.k_81976ce2bd + t_c7f1fc0abc;
+    let t_c966b19027 = t_511e3bff32 * t_eb519a13cd;
+    let t_7d20776a08 = pre.k_9215a337aa + t_901e961c6e + t_c966b19027;
+    let t_803c3700a5 = t_7d20776a08 * xi3;
+    let t_330eef4669 = pre.k_994088574d + t_3af046ef12 + t_803c3700a5;
+    let t_19b3a92084 = t_330eef4669 * yaw;
+    let t_d53691f869 = roll * thrust;
+    let t_ebd5673723 = pre.k_1c7f589b8a - t_8f50ad47e7;
+    let t_17052eabde = t_d53691f869 * t_ebd5673723;
+    let t_08c625bad3 = pre.k_3c3f26ea1a * t_646d270918;
+    let t_0dcd3ecfca = pre.k_2b35814576 * t_f289eca2fc;
+    let t_53ea2c7bdc = pre.k_198087e81e * t_a5162c1815;
+    let t_c44d61eab7 = pre.k_020bc06f15 * t_60aab9c771;
+    let t_e6de329309 = t_08c625bad3 + t_0dcd3ecfca + t_53ea2c7bdc + t_c44d61eab7;
+    let t_8d83f69d82 = pre.k_feb002230f * t_e6de329309;
+    let t_f6e81ce1ab = t_fb63a58e93 * xi2;
+    let t_f232397dc1 = pre.k_511baf5d4e * t_f6e81ce1ab;
+    let t_f4afa01bf3 = pre.k_ec4a1e007f * xi2;
+    let t_e386afe212 = pre.k_9ed82c3490 + t_17052eabde + t_8d83f69d82 + t_f232397dc1
+        + t_f4afa01bf3;
+    let t_1e99862484 = roll * t_e386afe212;
+    let t_077c3910b4 = a4 * xi3;
+    let t_27ba9df279 = a1 * xi3 * yaw;
+    let t_a39dc55f6b = a3 * roll;
+    let t_3a9b5af41a = t_077c3910b4 + t_27ba9df279 + t_a39dc55f6b;
+    let t_26b8c8c3a3 = t_3a9b5af41a * t_8693a5ec29;
+    let t_6fede86332 = a1 * roll;
+    let t_299966c6ac = t_144ef0724e * t_6fede86332;
+    let t_e7e98e60da = t_26b8c8c3a3 + t_299966c6ac;
+    let t_3d65a07d36 = t_609dea5a76 * yaw;
+    let t_678fa78846 = a3 * t_3d65a07d36;
+    let t_01d895c595 = t_678fa78846 - t_e7e98e60da;
+    let t_ba87a2ba18 = a5 * t_144ef0724e;
+    let t_e96e5bcc35 = t_01d895c595 + t_ba87a2ba18;
+    let t_0fe2af60ce = t_511e3bff32 * t_e96e5bcc35;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_7a9d42bd61 = roll * t_03fdb68e31;
+    let t_88772ba2ae = a2 * yaw;
+    let t_c213e5f74d = t_2c6f9a4b58 + t_7a9d42bd61 + t_88772ba2ae;
+    let t_25f758f01a = a4 * pre.k_ca7b8e64c5;
+    let t_b5cd82111f = pre.k_b652a2c78e * yaw;
+    let t_f5d05e17df = roll * xi2;
+    let t_0a5bb2acfb = t_b5cd82111f + t_f5d05e17df;
+    let t_9d112c6745 = a1 * t_0a5bb2acfb;
+    let t_dc61c4fefc = t_25f758f01a + t_9d112c6745 - t_c213e5f74d;
+    let t_5e996cd57d = t_8693a5ec29 * t_dc61c4fefc;
+    let t_fa9c104055 = t_144ef0724e * t_16a176ef0e;
+    let t_6b10bd640f = t_fa9c104055 * yaw;
+    let t_a24f53dbb2 = pre.k_e6a9f1bea3 * t_609dea5a76;
+    let t_edbabbdb1d = pre.k_2b9a4768b8 + t_a24f53dbb2;
+    let t_758c6f43c8 = a5 * t_edbabbdb1d;
+    let t_7a75c4c7f6 = a2 * roll * (-t_609dea5a76);
+    let t_094fccff7d = pre.k_47d82a021b * yaw;
+    let t_7ddc16eb74 = t_ad191fd3b4 * yaw;
+    let t_66acf8b08c = t_7ddc16eb74 + t_f5d05e17df;
+    let t_f7a939b17d = t_094fccff7d + t_66acf8b08c;
+    let t_594fbb357f = t_609dea5a76 * t_f7a939b17d;
+    let t_2bf8211660 = pre.k_893e6f6905 * roll;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_9498ce8dc7 = roll * t_a10ed5bcf8;
+    let t_a98cfb9597 = xi2 * yaw;
+    let t_e5a36111d7 = t_9498ce8dc7 + t_a98cfb9597;
+    let t_e97797396f = t_2bf8211660 + t_e5a36111d7;
+    let t_b55331c051 = t_8693a5ec29 * t_e97797396f;
+    let t_949ca463e6 = t_594fbb357f + t_b55331c051;
+    let t_7608513c41 = dxi1 * t_949ca463e6;
+    let t_7835ec61aa = dyaw * t_511e3bff32;
+    let t_d6b881d7cf = t_0737af42d9 * yaw;
+    let t_ade855cb22 = t_7835ec61aa + t_d6b881d7cf;
+    let t_a6d0444b71 = t_ade855cb22 * xi3;
+    let t_f0619fad73 = t_d0d3e2ca51 * yaw;
+    let t_14976c39cc = t_a6d0444b71 + t_f0619fad73;
+    let t_49af62605d = T::c(-2.0) * t_14976c39cc;
+    let t_8c16b5d616 = droll * xi2;
+    let t_b798829e01 = t_3b77e7cb48 + t_8c16b5d616;
+    let t_bdb29c83ad = T::c(2.0) * t_b798829e01;
+    let t_5cf6e453c2 = t_49af62605d + t_bdb29c83ad;
+    let t_d719911077 = dyaw * pre.k_f1b53ab69a;
+    let t_ce59d50b9f = t_5cf6e453c2 + t_d719911077;
+    let t_93d38eccd5 = t_8693a5ec29 * t_ce59d50b9f;
+    let t_69b57e300f = droll * pre.k_0fb8bae9a7;
+    let t_081393691b = roll * t_d0d3e2ca51;
+    let t_994715ff0a = roll * t_0737af42d9;
+    let t_ec74102394 = droll * t_511e3bff32;
+    let t_f347703246 = t_994715ff0a + t_ec74102394;
+    let t_2e9816ba98 = t_f347703246 * xi3;
+    let t_358deb6a1d = dxi2 * yaw;
+    let t_fc6a01e6d0 = dyaw * xi2;
+    let t_8c46a4dcdf = t_081393691b + t_2e9816ba98 + t_358deb6a1d + t_fc6a01e6d0;
+    let t_89a0427589 = T::c(-2.0) * t_8c46a4dcdf;
+    let t_e084c9a6a0 = t_69b57e300f + t_89a0427589;
+    let t_eab3951af1 = t_609dea5a76 * t_e084c9a6a0;
+    let t_137a798e89 = t_7608513c41 + t_93d38eccd5 + t_eab3951af1;
+    let t_18a8b49618 = dxi1 * t_137a798e89;
+    let t_138e110052 = dxi2 * t_4a7f15516d;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_5dac80478b = t_0737af42d9 * t_b37c2c1e4c;
+    let t_8de997f9c3 = t_5adf8a1a4c * (-roll);
+    let t_3872d8fd93 = t_5dac80478b + t_8de997f9c3;
+    let t_4016edec39 = t_3872d8fd93 * xi3;
+    let t_4d3a11de03 = dxi2 * dyaw;
+    let t_5ff4e8fbbf = dxi3 * t_f347703246;
+    let t_5babfaab76 = t_4d3a11de03 + t_5ff4e8fbbf;
+    let t_6aac8f67bf = T::c(-2.0) * t_5babfaab76;
+    let t_b7c1d1fcc3 = t_4016edec39 + t_6aac8f67bf;
+    let t_38441561af = t_8693a5ec29 * t_b7c1d1fcc3;
+    let t_1f54195dc2 = dxi2 * t_b37c2c1e4c;
+    let t_420b1a640f = t_23ae1a48de * t_ade855cb22;
+    let t_1e965a8a04 = T::c(2.0) * dyaw * t_72f1a8122e;
+    let t_9b3fe9635f = pre.k_435fa33984 * t_358deb6a1d;
+    let t_ff915c6027 = t_1e965a8a04 + t_9b3fe9635f;
+    let t_861940416b = dxi2 * t_ff915c6027 * xi3;
+    let t_ae2f467d91 = t_1f54195dc2 + t_420b1a640f + t_861940416b;
+    let t_f04c79e959 = t_609dea5a76 * t_ae2f467d91;
+    let t_ad380d8cd6 = t_38441561af + t_f04c79e959;
+    let t_fb9971ebb1 = t_138e110052 + t_ad380d8cd6;
+    let t_848da830d2 = t_18a8b49618 + t_fb9971ebb1;
+    let t_d3d8a6977f = pre.k_2b9a4868b8 + t_325230a08c;
+    let t_a01c9ff649 = a4 * t_d3d8a6977f;
+    let t_1292c2131d = pre.k_578881f8ef * roll * t_609dea5a76;
+    let t_197b6a7bdf = t_325230a08c * yaw;
+    let t_a846e7795f = t_1292c2131d + t_197b6a7bdf;
+    let t_e5bb3f2f66 = a1 * t_a846e7795f;
+    let t_09acc8d7f1 = t_0fe2af60ce + t_5e996cd57d + t_6b10bd640f + t_758c6f43c8
+        + t_7a75c4c7f6 + t_848da830d2 + t_a01c9ff649 + t_ca80d343a7 + t_e5bb3f2f66;
+    let t_8bf82854be = t_09acc8d7f1 * xi2;
+    let t_754438136c = pre.k_1ea935f60a * t_8bf82854be;
+    let t_24132a5413 = pre.k_b19c8f3fc0 - t_8f50ad47e7;
+    let t_b6bc4d45a3 = t_24132a5413 * thrust;
+    let t_ba6eb02028 = a5 * pre.k_5edb9a19a3;
+    let t_f23e3e1a76 = a4 * pre.k_5edb9919a3;
+    let t_59f5cef9a0 = T::c(0.0) + t_ba6eb02028 + t_f23e3e1a76;
+    let t_7c59c79765 = pre.k_b97cc8da0e * t_59f5cef9a0;
+    let t_b763b3cc1e = t_8693a5ec29 * t_8d792ba925;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_c695cc137e = t_24fba0dc66 * t_609dea5a76;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_ab2f5ccbbb = roll * t_609dea5a76;
+    let t_ed14645307 = t_7b2e926adf + t_ab2f5ccbbb;
+    let t_e42eb5812d = dxi1 * t_ed14645307;
+    let t_db455c613b = t_b763b3cc1e + t_c695cc137e + t_e42eb5812d;
+    let t_7dbcca8362 = dxi1 * t_db455c613b;
+    let t_c274e02398 = t_6fede86332 - a5;
+    let t_a9f5dd68d0 = t_8693a5ec29 * t_c274e02398;
+    let t_231aa00717 = a1 * t_3d65a07d36;
+    let t_2ae4596623 = a4 * t_609dea5a76;
+    let t_ee77e384ea = t_231aa00717 + t_2ae4596623;
+    let t_873643e3a4 = t_7dbcca8362 + t_a9f5dd68d0 - t_ee77e384ea;
+    let t_93bff27921 = pre.k_cda89b4977 * t_873643e3a4;
+    let t_6d5f03aaa8 = a6 + T::c(0.0);
+    let t_c95390aba7 = pre.k_d377f4f1bc * t_6d5f03aaa8;
+    let t_24da83827f = dyaw * t_141e1c877a;
+    let t_21c0e9018f = dxi3 * t_7ca3b12037;
+    let t_ad3673efd2 = droll * t_21c0e9018f;
+    let t_8c1361d616 = droll * xi3;
+    let t_9776fbc1e2 = dxi3 * roll;
+    let t_6888bc6940 = t_8c1361d616 + t_9776fbc1e2;
+    let t_6f5784cf2f = t_609dea5a76 * t_6888bc6940;
+    let t_0efc80f2b1 = dxi3 * yaw;
+    let t_fc669de6d0 = dyaw * xi3;
+    let t_dbe00f28dc = t_0efc80f2b1 + t_fc669de6d0;
+    let t_9d950ec466 = t_8693a5ec29 * t_dbe00f28dc;
+    let t_b8b337c958 = t_6f5784cf2f + t_9d950ec466;
+    let t_28babc34de = T::c(-2.0) * t_b8b337c958;
+    let t_7251b95ce0 = xi3 * yaw;
+    let t_0531c8566b = t_7251b95ce0 * (-t_609dea5a76);
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_a47729c6d1 = t_6466ba2957 * xi3;
+    let t_be5a2b407b = t_0531c8566b + t_a47729c6d1;
+    let t_e75c5d2b69 = dxi1 * t_be5a2b407b;
+    let t_a59308336c = t_28babc34de + t_e75c5d2b69;
+    let t_d97731a40d = dxi1 * t_a59308336c;
+    let t_974c1aba13 = t_24da83827f + t_ad3673efd2 + t_d97731a40d;
+    let t_f1561a0b46 = t_974c1aba13 + t_e96e5bcc35;
+    let t_e81b24d1c0 = pre.k_175fc371df * t_f1561a0b46;
+    let t_09e5ac6fea = t_7c59c79765 + t_93bff27921 + t_c95390aba7 + t_e81b24d1c0;
+    let t_d36e8a6417 = pre.k_cb40a06a36 * t_09e5ac6fea;
+    let t_f3f3e9bdea = t_19b3a92084 + t_1e99862484 + t_754438136c + t_b6bc4d45a3
+        + t_d36e8a6417;
+    let t_2bad663f88 = t_609dea5a76 * t_f3f3e9bdea;
+    let t_2e18dac111 = pre.k_4ad82cd7c1 - t_a10ed5bcf8;
+    let t_b84e3b8ab9 = thrust * yaw;
+    let t_664c821283 = t_2e18dac111 * t_b84e3b8ab9;
+    let t_2e8fd4e5e8 = pre.k_6aaaf8ed65 * t_873643e3a4;
+    let t_49397058fd = pre.k_89af8be3e7 * t_6d5f03aaa8;
+    let t_8352523c70 = pre.k_cf34804194 * t_59f5cef9a0;
+    let t_cb9dc09c10 = pre.k_90cc56705a * t_f1561a0b46;
+    let t_b02ade3f0d = t_2e8fd4e5e8 + t_49397058fd + t_8352523c70 + t_cb9dc09c10;
+    let t_438937d0fb = pre.k_8156ddde4b * t_b02ade3f0d;
+    let t_3deae70570 = t_09acc8d7f1 * t_cf138fe393;
+    let t_5f47c958da = pre.k_5ac3478d21 * t_3deae70570;
+    let t_b0dbc14dee = t_438937d0fb + t_5f47c958da;
+    let t_296863fe03 = t_b0dbc14dee * zeta1;
+    let t_96e004fa4a = pre.k_d1185d7ecd * t_09acc8d7f1;
+    let t_e6afbce307 = t_296863fe03 + t_96e004fa4a;
+    let t_6e9a292963 = roll * t_e6afbce307;
+    let t_008b3329fa = pre.k_b481466fda * t_fb63a58e93;
+    let t_2d534f5929 = pre.k_b22e50439f * t_d9d1799c1e;
+    let t_86e593819b = pre.k_5e6793c027 * t_fb63a58e93;
+    let t_ca361e106d = pre.k_38b70dd7b3 + t_86e593819b;
+    let t_c5422dbfda = t_511e3bff32 * t_ca361e106d;
+    let t_94c18c2f59 = pre.k_5d15d35e5d + t_2d534f5929 + t_c5422dbfda;
+    let t_1b18479139 = t_94c18c2f59 * xi3;
+    let t_efff8fcdb2 = pre.k_c4266313da + t_008b3329fa + t_1b18479139;
+    let t_1153e9eb22 = roll * t_efff8fcdb2;
+    let t_cd09e23894 = pre.k_a47980130a - t_8f50ad47e7;
+    let t_01350a552e = t_cd09e23894 * t_d53691f869;
+    let t_0590a718cc = pre.k_af0fd28122 * xi2;
+    let t_160fdaf3a9 = pre.k_f06a2d5e6c * t_f6e81ce1ab;
+    let t_5182837585 = pre.k_90b1668373 * t_e6de329309;
+    let t_19e94800bf = pre.k_147b6fced2 + t_01350a552e + t_0590a718cc + t_160fdaf3a9
+        + t_5182837585;
+    let t_275f4f91e4 = t_19e94800bf * yaw;
+    let t_45d45a17a9 = pre.k_640f000ed1 * t_09acc8d7f1;
+    let t_3ffb626c4d = pre.k_9c960e418d * t_6d5f03aaa8;
+    let t_5f1b6ff91f = pre.k_6b212021e9 * t_59f5cef9a0;
+    let t_9e3a96e368 = pre.k_07b1b77198 * t_f1561a0b46;
+    let t_b6e2d66c7d = pre.k_733a98e6ed * t_873643e3a4;
+    let t_9c727fb334 = t_3ffb626c4d + t_5f1b6ff91f + t_9e3a96e368 + t_b6e2d66c7d;
+    let t_3d406b1c1a = pre.k_cb74aa53b6 * t_9c727fb334;
+    let t_48741ceb02 = t_09acc8d7f1 * t_511e3bff32;
+    let t_6413651f58 = pre.k_d5b655d1cc * t_48741ceb02;
+    let t_417f55a9be = t_3d406b1c1a + t_6413651f58;
+    let t_98cbb6ad60 = t_417f55a9be * xi3;
+    let t_cb1e85f757 = t_1153e9eb22 + t_275f4f91e4 + t_45d45a17a9 + t_98cbb6ad60;
+    let t_94d452fda1 = t_8693a5ec29 * t_cb1e85f757;
+    let t_c8e7452a77 = pre.k_fe84e18925 * t_fb63a58e93;
+    let t_84578498f8 = pre.k_2cab36dc72 + t_1010126f08 + t_2bad663f88 + t_664c821283
+        + t_6e9a292963 + t_94d452fda1 + t_c8e7452a77;
+    let t_2d9a0a8f3d = pre.k_acce5cc1dc * t_84578498f8 * yaw;
+    let t_33c47c24d6 = a6 * yaw;
+    let t_d0c2a81ca7 = a5 * zeta1;
+    let t_194637ddbe = t_33c47c24d6 + t_d0c2a81ca7;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_edae162053 = t_6890102995 - t_194637ddbe;
+    let t_1efe7e8b13 = pre.k_5d8b440cb0 * t_edae162053;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_7f36560a39 = a3 * t_609dea5a76;
+    let t_9c14ba017c = t_725e6d9509 + t_7f36560a39;
+    let t_6d5104415b = (-t_609dea5a76) * t_fdd3eb6e0f;
+    let t_72a2b02cb5 = t_21c0e9018f + t_6d5104415b;
+    let t_ea88f0236f = dxi1 * t_72a2b02cb5;
+    let t_c215241624 = t_9c14ba017c + t_ea88f0236f;
+    let t_5a3ab331e6 = pre.k_9d99f171ae * t_c215241624;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_da12687f29 = a1 * (-t_609dea5a76);
+    let t_394795cc83 = t_8480f2e73e + t_da12687f29;
+    let t_f2cc4e0f80 = pre.k_d7363b8546 * t_394795cc83;
+    let t_4a57d3deba = t_1efe7e8b13 + t_5a3ab331e6 + t_d5abf3741b + t_f2cc4e0f80;
+    let t_d3ebf1f560 = pre.k_bb7fabe050 * t_4a57d3deba;
+    let t_29d4204742 = -(t_ca80d343a7 * yaw);
+    let t_af8183f4e3 = a1 * pre.k_b58232cc54;
+    let t_674c2fb5df = t_af8183f4e3 - a2;
+    let t_5c2e6b1578 = t_674c2fb5df * t_8693a5ec29;
+    let t_2bd0f97aa2 = t_358deb6a1d * (-zeta1) * t_8efc99323f;
+    let t_e0c80169c3 = dzeta1 * t_3100017771 * yaw;
+    let t_e7cd068e0c = dyaw * t_a7db014ed9;
+    let t_652da659da = t_e0c80169c3 + t_e7cd068e0c;
+    let t_50d84f031b = T::c(-2.0) * t_652da659da;
+    let t_a5e40b3402 = t_2bd0f97aa2 + t_50d84f031b;
+    let t_09e9240e5e = dxi2 * t_a5e40b3402;
+    let t_a428214824 = t_5b434057c7 * t_609dea5a76;
+    let t_b7d74f0f45 = t_6890102995 * t_cf138fe393;
+    let t_a2ddcdd5d9 = t_a428214824 + t_b7d74f0f45;
+    let t_20009a1477 = t_09e9240e5e + t_a2ddcdd5d9;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_59a2469e54 = pre.k_ffdda05eb7 + t_ad191fd3b4;
+    let t_ecdd8b4e4d = t_59a2469e54 * t_609dea5a76;
+    let t_3670b65cd6 = t_99b46e71ca + t_ecdd8b4e4d;
+    let t_0ab13aff99 = dxi1 * t_3670b65cd6;
+    let t_b545aa466b = t_8693a5ec29 * t_fb27c98075;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_74eb694da7 = t_b545aa466b + t_e98a671ef6;
+    let t_bfc9f1e3a0 = T::c(-2.0) * t_74eb694da7;
+    let t_0b110ab2c2 = t_0ab13aff99 + t_bfc9f1e3a0;
+    let t_696eb28264 = dxi1 * t_0b110ab2c2;
+    let t_632d35a558 = t_20009a1477 + t_696eb28264;
+    let t_9e8c61dc2d = pre.k_478ded6f10 + t_325230a08c;
+    let t_6bcd0da698 = a1 * t_9e8c61dc2d;
+    let t_a58ca1dc40 = t_511e3bff32 * t_9c14ba017c;
+    let t_11e20022a0 = pre.k_478de96f10 - t_8f50ad47e7;
+    let t_fb47e4810d = a5 * t_11e20022a0;
+    let t_81f38d35b9 = t_29d4204742 + t_5c2e6b1578 + t_632d35a558 + t_6bcd0da698
+        + t_a58ca1dc40 + t_fa9c104055 + t_fb47e4810d;
+    let t_0c2221cba3 = t_81f38d35b9 * t_cf138fe393;
+    let t_ec1dfb62d0 = pre.k_86650bc74d * t_0c2221cba3;
+    let t_dc47922f6e = t_d3ebf1f560 + t_ec1dfb62d0;
+    let t_00732932c9 = t_dc47922f6e * zeta1;
+    let t_43db7e0eaa = pre.k_3210f9a07c * t_b02ade3f0d;
+    let t_999ea2059c = pre.k_4dcb38ed42 * t_3deae70570;
+    let t_7aae3d962a = t_43db7e0eaa + t_999ea2059c;
+    let t_abab490212 = t_7aae3d962a * zeta1;
+    let t_ae5c0a459e = pre.k_944129c861 * t_09acc8d7f1;
+    let t_eb7cf014da = t_abab490212 + t_ae5c0a459e;
+    let t_7c458de1a0 = t_eb7cf014da * yaw;
+    let t_9368bf2d16 = pre.k_3fa4fff5c7 + t_a10ed5bcf8;
+    let t_8e2f7719f7 = t_9368bf2d16 * t_d53691f869;
+    let t_03f5659d3c = pre.k_b812396c74 * t_394795cc83;
+    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
+    let t_5419d1132f = pre.k_71be55d693 * t_edae162053;
+    let t_821b6589d1 = pre.k_0d82ec0a77 * t_c215241624;
+    let t_210a53a06b = t_03f5659d3c + t_3f77225b6d + t_5419d1132f + t_821b6589d1;
+    let t_3178b65784 = pre.k_e72c776dbb * t_210a53a06b;
+    let t_68b50bbf3d = t_511e3bff32 * t_81f38d35b9;
+    let t_761013409b = pre.k_229a3c6f9c * t_68b50bbf3d;
+    let t_eaacaec1dc = t_3178b65784 + t_761013409b;
+    let t_25d01e3d10 = t_eaacaec1dc * xi3;
+    let t_acf1896e9e = pre.k_8190d2a617 * t_81f38d35b9;
+    let t_5dd6f6ec34 = t_25d01e3d10 + t_acf1896e9e;
+    let t_58c0006dd6 = roll * t_5dd6f6ec34;
+    let t_ad18c4b6cc = pre.k_c8c49f9801 * t_09e5ac6fea;
+    let t_d2911aca28 = pre.k_64e9f81d02 * t_8bf82854be;
+    let t_ee4d662bc3 = t_81f38d35b9 * xi2;
+    let t_1b23f61907 = pre.k_e365ddfdf9 * t_ee4d662bc3;
+    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
+    let t_499922ff57 = pre.k_7391c5305d * t_c215241624;
+    let t_aea6ac6608 = pre.k_f1ac65ece2 * t_edae162053;
+    let t_e4d2a7ed6d = pre.k_0fbdd476aa * t_394795cc83;
+    let t_0f4439333f = t_48888e7d2f + t_499922ff57 + t_aea6ac6608 + t_e4d2a7ed6d;
+    let t_260c8adb4b = pre.k_4fd9b1d396 * t_0f4439333f;
+    let t_9d772abf0b = pre.k_e3c9554344 - t_8f50ad47e7;
+    let t_d6e1c42036 = t_9d772abf0b * t_b84e3b8ab9;
+    let t_97c2675dda = t_1b23f61907 + t_260c8adb4b + t_d6e1c42036;
+    let t_e603c6b89b = t_97c2675dda * yaw;
+    let t_3447d463c9 = pre.k_d8b7f71752 - t_8f50ad47e7;
+    let t_ef6553ef8e = t_3447d463c9 * thrust;
+    let t_9388a922c7 = t_58c0006dd6 + t_ad18c4b6cc + t_d2911aca28 + t_e603c6b89b
+        + t_ef6553ef8e;
+    let t_d06fea5200 = t_8693a5ec29 * t_9388a922c7;
+    let t_0e93edcb99 = pre.k_793939ff90 * t_9c727fb334;
+    let t_d0919c76bd = pre.k_4e5135c362 * t_48741ceb02;
+    let t_c5f862e0d9 = t_0e93edcb99 + t_d0919c76bd;
+    let t_054d1df69e = t_c5f862e0d9 * xi3;
+    let t_ef709fa06e = pre.k_4782ab45f3 - t_8f50ad47e7;
+    let t_2cab58339d = t_d53691f869 * t_ef709fa06e;
+    let t_5803fde1ac = pre.k_f54cd8b24a * t_68b50bbf3d;
+    let t_5d80040470 = pre.k_3369e10dc4 * t_210a53a06b;
+    let t_b3ad33c05b = t_5803fde1ac + t_5d80040470;
+    let t_c42141ed54 = t_b3ad33c05b * xi3;
+    let t_cf1fc2c761 = pre.k_99cbf2f822 * t_81f38d35b9;
+    let t_a11861eef5 = t_2cab58339d + t_c42141ed54 + t_cf1fc2c761;
+    let t_0b96ed97bc = t_a11861eef5 * yaw;
+    let t_528b4f8abc = pre.k_694a6cd3f2 * t_ee4d662bc3;
+    let t_be43a635fc = pre.k_d8d7ad8c89 * t_0f4439333f;
+    let t_c92481dc14 = t_528b4f8abc + t_be43a635fc;
+    let t_4cffce0acb = roll * t_c92481dc14;
+    let t_bbfacc065e = pre.k_3e0144ca42 * t_09acc8d7f1;
+    let t_985e188157 = t_054d1df69e + t_0b96ed97bc + t_4cffce0acb + t_bbfacc065e;
+    let t_d38ace28d2 = t_609dea5a76 * t_985e188157;
+    let t_efffe947ae = pre.k_48196fe72d * t_81f38d35b9;
+    let t_1802fe630b = t_00732932c9 + t_7c458de1a0 + t_8e2f7719f7 + t_d06fea5200
+        + t_d38ace28d2 + t_efffe947ae;
+    let t_35e48f5c5c = pre.k_d6930cd4cb * roll * t_1802fe630b;
+    let t_d596f6f239 = pre.k_0d55b42b85 + t_a10ed5bcf8;
+    let t_82c4031537 = t_d596f6f239 * thrust;
+    let t_164662c619 = pre.k_b09b9d0006 * t_0f4439333f;
+    let t_3ccce19ef0 = pre.k_f5880ab166 * t_ee4d662bc3;
+    let t_6bb2878b5a = pre.k_7bcaf4a5b6 - t_8f50ad47e7;
+    let t_811566cfec = t_6bb2878b5a * t_b84e3b8ab9;
+    let t_5b14f203ca = pre.k_7df7b231a0 * t_d9d1799c1e;
+    let t_76f67c15be = pre.k_80b5e16353 * t_fb63a58e93;
+    let t_1652b15221 = pre.k_27a2a9953b + t_76f67c15be;
+    let t_779dce8d02 = t_1652b15221 * t_511e3bff32;
+    let t_02b7ede0fe = pre.k_782b325228 + t_5b14f203ca + t_779dce8d02;
+    let t_82c1d1e264 = t_02b7ede0fe * xi3;
+    let t_980fb11933 = pre.k_20d8836c24 * t_fb63a58e93;
+    let t_244ac14209 = pre.k_11a86bcf0f + t_164662c619 + t_3ccce19ef0 + t_811566cfec
+        + t_82c1d1e264 + t_980fb11933;
+    let t_98139acc5d = t_244ac14209 * t_609dea5a76;
+    let t_3ae168cb03 = pre.k_6dca21de07 * t_e6de329309;
+    let t_d1c266af85 = pre.k_0328a0496b * t_68b50bbf3d;
+    let t_ee8668013f = pre.k_f9b0b4606f * t_210a53a06b;
+    let t_fde2ed12a1 = t_d1c266af85 + t_ee8668013f;
+    let t_50a4e97df2 = t_fde2ed12a1 * xi3;
+    let t_c0e26d9d2f = pre.k_7a814aa5c2 + t_8f50ad47e7;
+    let t_a9affc9fa8 = t_c0e26d9d2f * t_d53691f869;
+    let t_bd3b76fad9 = pre.k_65f081685d * t_f6e81ce1ab;
+    let t_f0035f7567 = pre.k_3182f148ab * t_81f38d35b9;
+    let t_fe774124c2 = pre.k_42370a11ea * xi2;
+    let t_21047e9bcc = pre.k_6ca4fbd101 + t_3ae168cb03 + t_50a4e97df2 + t_a9affc9fa8
+        + t_bd3b76fad9 + t_f0035f7567 + t_fe774124c2;
+    let t_9c24669121 = t_21047e9bcc * t_8693a5ec29;
+    let t_6975d0e100 = pre.k_6b6a4ea9b8 * t_81f38d35b9;
+    let t_3f20e592f1 = pre.k_e8d68a0cf2 * t_0c2221cba3;
+    let t_6cbd7e92af = pre.k_e6388b44f1 * t_4a57d3deba;
+    let t_97e43240fe = t_3f20e592f1 + t_6cbd7e92af;
+    let t_d17046d2ee = t_97e43240fe * zeta1;
+    let t_da20efaa5e = t_6975d0e100 + t_d17046d2ee;
+    let t_d934071eab = roll * t_da20efaa5e;
+    let t_f434cd348f = pre.k_8bf0521b7f * t_fb63a58e93;
+    let t_a5d763dbb1 = pre.k_e83893fa84 + t_f434cd348f;
+    let t_4628000f0e = t_a5d763dbb1 * t_cf138fe393;
+    let t_a9dfc58a60 = pre.k_f60d8cd7fd * t_9f80e7ad6c;
+    let t_44a6427392 = pre.k_0e04c9d9a1 + t_4628000f0e + t_a9dfc58a60;
+    let t_04d58deca3 = t_44a6427392 * zeta1;
+    let t_acdbad3315 = pre.k_04b1b68eb6 * t_fb63a58e93;
+    let t_bfb8ed0bcc = pre.k_0b60c32fd7 + t_04d58deca3 + t_acdbad3315;
+    let t_df60802b48 = t_bfb8ed0bcc * yaw;
+    let t_cd740fb999 = t_82c4031537 + t_98139acc5d + t_9c24669121 + t_d934071eab
+        + t_df60802b48;
+    let t_a22900df7c = pre.k_ce428a6c42 * t_cd740fb999;
+    let t_d149737dfc = t_2d9a0a8f3d + t_35e48f5c5c + t_a22900df7c;
+    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
+    let t_55f098bad5 = pre.k_47a4f5df12 * t_edae162053;
+    let t_812d30a4e1 = pre.k_f4059f6741 * t_394795cc83;
+    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
+    let t_b3070fbe07 = pre.k_abe05fab2f * t_c215241624;
+    let t_b5881ff61e = t_55f098bad5 + t_812d30a4e1 + t_af0994dd44 + t_b3070fbe07;
+    let t_68b2dca27f = pre.k_81b73be161 * t_b5881ff61e;
+    let t_a2e0214447 = t_8693a5ec29 * thrust;
+    let t_d5f604135d = pre.k_e823aa9e47 * t_81f38d35b9;
+    let t_cc6089b24c = t_1f746a5e76 + t_68b2dca27f + t_a2e0214447 + t_d5f604135d;
+    let t_299830562d = t_8693a5ec29 * t_cc6089b24c;
+    let t_5d144372a1 = pre.k_f2c37e7553 * t_09acc8d7f1;
+    let t_77d298433d = pre.k_2ffeb32691 * t_873643e3a4;
+    let t_a4af94d61f = pre.k_01cf08d03e * t_f1561a0b46;
+    let t_c0c02ba95f = pre.k_e047a505bf * t_6d5f03aaa8;
+    let t_d8af7167a3 = pre.k_48af9e3c1a * t_59f5cef9a0;
+    let t_1e65697ac8 = t_77d298433d + t_a4af94d61f + t_c0c02ba95f + t_d8af7167a3;
+    let t_6e057b329d = pre.k_dc2fede899 * t_1e65697ac8;
+    let t_7efcc43801 = t_609dea5a76 * t_d53691f869;
+    let t_8282246208 = pre.k_0690840660 * t_59f5cef9a0;
+    let t_bedfdd42b7 = t_8693a5ec29 * t_b84e3b8ab9;
+    let t_fd776be7d6 = t_5d144372a1 + t_6e057b329d + t_7efcc43801 + t_8282246208
+        + t_bedfdd42b7;
+    let t_98253b7a79 = t_8693a5ec29 * t_fd776be7d6;
+    let t_3f859a03e3 = t_98253b7a79 * yaw;
+    let t_3994aa244e = t_609dea5a76 * t_fd776be7d6;
+    let t_52562fb1ff = roll * t_3994aa244e;
+    let t_f26367400f = t_299830562d + t_3f859a03e3 + t_52562fb1ff;
+    let t_8fac2bb2c8 = pre.k_7e0002115f * t_f289eca2fc;
+    let t_00b94b05b0 = pre.k_5dbce7aabe * t_a5162c1815;
+    let t_0a58b94ea7 = pre.k_0a7de0b539 * t_646d270918;
+    let t_32810d54bf = pre.k_3d3a0a3819 * t_f289eca2fc;
+    let t_c19b18c0f0 = pre.k_f331600371 * t_60aab9c771;
+    let t_6563819b6e = t_00b94b05b0 + t_0a58b94ea7 + t_32810d54bf + t_c19b18c0f0;
+    let t_9ba9ec03fd = pre.k_3efd605296 * t_6563819b6e;
+    let t_b909d97ce7 = -(t_609dea5a76 * thrust);
+    let t_dba058f9a9 = pre.k_e197c7be24 * t_fb63a58e93;
+    let t_9feb1002d9 = pre.k_8af821e2ab + t_8fac2bb2c8 + t_9ba9ec03fd + t_b909d97ce7
+        + t_dba058f9a9;
+    let t_d3761ded14 = t_609dea5a76 * t_9feb1002d9;
+    let t_7598de6b8f = t_d3761ded14 - t_f26367400f;
+    let t_372fefc981 = pre.k_48ba2ac238 * t_cd740fb999;
+    let t_7c113dd01a = pre.k_34bd3299a1 * t_84578498f8;
+    let t_c8ef9ce44e = t_3994aa244e + t_7c113dd01a;
+    let t_4713931bd6 = t_c8ef9ce44e * yaw;
+    let t_2156967b2d = pre.k_528aa495ed * t_1802fe630b;
+    let t_be374001aa = t_2156967b2d - t_98253b7a79;
+    let t_6c40c9a54e = roll * t_be374001aa;
+    let t_c0d6dd8a23 = t_8693a5ec29 * t_9feb1002d9;
+    let t_eda5fcb8cc = t_609dea5a76 * t_cc6089b24c;
+    let t_1096a681ad = t_372fefc981 + t_4713931bd6 + t_6c40c9a54e + t_c0d6dd8a23
+        + t_eda5fcb8cc;
+    let t_c332d821d8 = roll * t_9feb1002d9;
+    let t_ce3ebd4185 = -(t_cc6089b24c * yaw);
+    let t_8a78848b0a = t_c332d821d8 + t_ce3ebd4185 + t_fd776be7d6;
+    let cylinder_force = t_d149737dfc;
+    let pivot_force_along_ramp = t_7598de6b8f;
+    let pivot_force_normal = t_1096a681ad;
+    let pivot_force_lateral = t_8a78848b0a;
     [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
 }
 ///The values of every field at its stations, field by field.
@@ -21226,7 +16171,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `390`: d(d/dt tube_azimuth)/ddyaw
 ///- `391`: d(d/dt tube_azimuth)/ddzeta1
 ///
-///Total ops: 775 per call (87 hoisted to `Prepared::new`; 4388 in the expression trees before elimination).
+///Total ops: 775 per call (84 hoisted to `Prepared::new`; 4388 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -22487,7 +17432,7 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `166`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
 ///- `167`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
 ///
-///Total ops: 60 per call (96 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
+///Total ops: 60 per call (98 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],

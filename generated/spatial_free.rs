@@ -1128,7 +1128,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1463 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1186 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1229,97 +1229,75 @@ pub struct Prepared<T> {
     pub h_fa4f7316bd: T,
     pub k_0001217f95: T,
     pub k_0006f61f83: T,
-    pub k_008016d940: T,
-    pub k_00853a620f: T,
     pub k_009b0dbee7: T,
     pub k_00c3eaa519: T,
-    pub k_011475adfa: T,
     pub k_012399802a: T,
     pub k_014158868d: T,
     pub k_018bb30058: T,
     pub k_01a2dfa606: T,
     pub k_01befc25ab: T,
-    pub k_0213a8f729: T,
-    pub k_0229b2c1a2: T,
+    pub k_01cf08d03e: T,
+    pub k_020bc06f15: T,
     pub k_0281b4ae22: T,
-    pub k_029e78e336: T,
     pub k_02b5e04943: T,
     pub k_031e110afe: T,
     pub k_032574d636: T,
-    pub k_032fd33f53: T,
     pub k_0332652db6: T,
-    pub k_0337e8d0f3: T,
     pub k_036e94b562: T,
-    pub k_037bdca088: T,
-    pub k_03b5f66876: T,
     pub k_03cd25e58a: T,
-    pub k_040dfa93ff: T,
     pub k_0410541983: T,
     pub k_042b3e0f96: T,
-    pub k_042f094376: T,
     pub k_0469eaef1a: T,
     pub k_04c9dbc4f8: T,
     pub k_04cd4ee2ca: T,
     pub k_04fde899c4: T,
     pub k_0515e97079: T,
     pub k_05cd42325d: T,
-    pub k_05f8574967: T,
     pub k_0619431fe2: T,
-    pub k_06b75c8d51: T,
-    pub k_06bd50fe1a: T,
+    pub k_0690840660: T,
     pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
-    pub k_070a1b4249: T,
-    pub k_074ee08426: T,
     pub k_0758dd5511: T,
-    pub k_078b5aebb8: T,
     pub k_07ac312844: T,
-    pub k_0837cb1ab5: T,
-    pub k_0837ce1ab5: T,
+    pub k_07b1b77198: T,
+    pub k_07d11a4d0a: T,
     pub k_083ea53694: T,
     pub k_086506ebc2: T,
     pub k_086a69a91d: T,
     pub k_0892c63a17: T,
-    pub k_08aff70f53: T,
     pub k_08e8e62bed: T,
     pub k_09152d7937: T,
     pub k_09317192f2: T,
-    pub k_097ef2c603: T,
     pub k_09be0c5172: T,
     pub k_09e476b937: T,
     pub k_09eff7b7b4: T,
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
     pub k_0a60529c08: T,
-    pub k_0a6cdece52: T,
-    pub k_0a806ad2cb: T,
+    pub k_0a7de0b539: T,
     pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
     pub k_0abc80bc1d: T,
     pub k_0acbbc2bc8: T,
     pub k_0acd647afd: T,
-    pub k_0aebaf86b2: T,
     pub k_0af23a9044: T,
     pub k_0af8be3f88: T,
-    pub k_0b0030fd16: T,
-    pub k_0b1130a750: T,
     pub k_0b2893c01f: T,
-    pub k_0b9b4aca84: T,
     pub k_0ba47c53e9: T,
     pub k_0bb59720dd: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
-    pub k_0c285652fa: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
     pub k_0c8f3d63a9: T,
     pub k_0cbb1bbd23: T,
     pub k_0d5232f899: T,
     pub k_0d7bf74700: T,
+    pub k_0d82ec0a77: T,
     pub k_0dc29e2dd7: T,
+    pub k_0e04c9d9a1: T,
     pub k_0e078d1b65: T,
-    pub k_0e078ff66c: T,
     pub k_0e0ce38c53: T,
     pub k_0e1d288d80: T,
     pub k_0e5bcb7d24: T,
@@ -1327,25 +1305,20 @@ pub struct Prepared<T> {
     pub k_0ea873ecdf: T,
     pub k_0eb6799831: T,
     pub k_0f088dee7d: T,
-    pub k_0f0adcae1b: T,
     pub k_0f41d60f53: T,
     pub k_0f59167791: T,
     pub k_0f850ae6c5: T,
-    pub k_0ff60e4db5: T,
+    pub k_0fbdd476aa: T,
     pub k_109345ba4e: T,
+    pub k_10b8d7bf5b: T,
     pub k_10d9cc227e: T,
     pub k_1123be06d2: T,
     pub k_115e62c7a4: T,
-    pub k_11d88e0130: T,
-    pub k_11ef4f0fcd: T,
-    pub k_121f33a54c: T,
     pub k_1228aa2da2: T,
     pub k_128da0abbd: T,
-    pub k_135cd0a268: T,
     pub k_137987ac7d: T,
-    pub k_13e907f7b8: T,
     pub k_1401bf0fbd: T,
-    pub k_1473ea3476: T,
+    pub k_147b6fced2: T,
     pub k_148e07b072: T,
     pub k_14dfa484ea: T,
     pub k_14f0f2b024: T,
@@ -1357,73 +1330,60 @@ pub struct Prepared<T> {
     pub k_156f7f1d15: T,
     pub k_15877f2bcf: T,
     pub k_158c57d52f: T,
-    pub k_15d128e63f: T,
     pub k_15fcaa0c13: T,
     pub k_1647d56a60: T,
     pub k_168f9c996f: T,
     pub k_16b5bb50fc: T,
     pub k_16daef1b0c: T,
     pub k_16fc0ceeba: T,
-    pub k_1712cfb11c: T,
-    pub k_1736e53fa6: T,
     pub k_1740882b8d: T,
+    pub k_175fc371df: T,
     pub k_176487c677: T,
     pub k_176f65469b: T,
     pub k_17985ae66c: T,
     pub k_179c2cffa7: T,
     pub k_17dd4c9e7a: T,
     pub k_17fd5639f6: T,
-    pub k_1885a5dc6b: T,
     pub k_18c9141f96: T,
     pub k_191d0de7be: T,
     pub k_192be39d80: T,
     pub k_197ad22e94: T,
     pub k_197ad42e94: T,
     pub k_197ad52e94: T,
+    pub k_198087e81e: T,
     pub k_198266bbb6: T,
     pub k_198d08370b: T,
-    pub k_19c6a83237: T,
     pub k_1a760c6ac0: T,
     pub k_1a798b7c2f: T,
-    pub k_1b072af1c6: T,
+    pub k_1aeddc9509: T,
     pub k_1b2045e2b4: T,
     pub k_1bf6c900c3: T,
-    pub k_1c00f147e6: T,
-    pub k_1c016e6712: T,
-    pub k_1c0987dfe1: T,
-    pub k_1c12009700: T,
     pub k_1c2b357206: T,
-    pub k_1c472fd7ee: T,
     pub k_1c8302661b: T,
+    pub k_1cf388bb76: T,
     pub k_1d1bc5aeda: T,
     pub k_1d668f8049: T,
     pub k_1d8a065dbb: T,
-    pub k_1de5bd8b0b: T,
-    pub k_1df281e642: T,
+    pub k_1ddfd2018b: T,
+    pub k_1ddfd4018b: T,
     pub k_1e1cc2b370: T,
     pub k_1eec231cb0: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
     pub k_1fb9e64a63: T,
-    pub k_1ff87a3f33: T,
     pub k_20166b1629: T,
-    pub k_202bd69a70: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
-    pub k_20a269fa01: T,
     pub k_20c403b3b2: T,
-    pub k_20c9fb051e: T,
     pub k_20cbca2856: T,
     pub k_20cda9f3c9: T,
     pub k_20e0fc7ec2: T,
-    pub k_20f6ba19a7: T,
     pub k_214b63dab7: T,
-    pub k_217480078f: T,
     pub k_21855c11cf: T,
     pub k_21b0873a93: T,
-    pub k_226efd1311: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
+    pub k_22cefb49c7: T,
     pub k_236196e27b: T,
     pub k_2376346169: T,
     pub k_23782f07bd: T,
@@ -1441,15 +1401,11 @@ pub struct Prepared<T> {
     pub k_24b6de609c: T,
     pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
-    pub k_251b290039: T,
     pub k_252de7c9ec: T,
-    pub k_2532af80ff: T,
     pub k_25467f6d1a: T,
-    pub k_2571253cf7: T,
     pub k_258e676cc0: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25cd1bf394: T,
     pub k_25d60b5114: T,
     pub k_25fe795489: T,
     pub k_2601cf9c47: T,
@@ -1460,63 +1416,41 @@ pub struct Prepared<T> {
     pub k_2681c25019: T,
     pub k_269cee9e1b: T,
     pub k_2706a5d9d5: T,
-    pub k_272d16b82d: T,
     pub k_27543dbab2: T,
     pub k_2782e972b6: T,
-    pub k_27a089f96c: T,
     pub k_27d14ba757: T,
     pub k_27de0d1d94: T,
     pub k_282e0b39c0: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
-    pub k_285b354373: T,
-    pub k_28bd749b92: T,
     pub k_28e4510dcc: T,
     pub k_28e4515da7: T,
-    pub k_2909121e50: T,
-    pub k_29278fafd7: T,
     pub k_295259f580: T,
-    pub k_295ce69f94: T,
     pub k_2979127907: T,
-    pub k_2980211d2b: T,
     pub k_29f489a25a: T,
-    pub k_29f5fb96e0: T,
-    pub k_2a0a44eca5: T,
-    pub k_2a4344698b: T,
     pub k_2a5ba57bf6: T,
-    pub k_2a5ec41127: T,
-    pub k_2a6b32409e: T,
     pub k_2a8352e106: T,
     pub k_2a86b2f597: T,
     pub k_2ad718bc98: T,
     pub k_2af5b3cb72: T,
     pub k_2b0a19427e: T,
-    pub k_2bdb3dbd6d: T,
+    pub k_2b35814576: T,
     pub k_2c33712de4: T,
-    pub k_2c38195d18: T,
     pub k_2c488c34b6: T,
     pub k_2c8bbb9709: T,
     pub k_2c9c3c1f07: T,
-    pub k_2cab1c06eb: T,
     pub k_2cd6034175: T,
-    pub k_2d48ae1581: T,
     pub k_2d5eb40432: T,
     pub k_2d697dbcdb: T,
     pub k_2d95e46066: T,
     pub k_2da4127a53: T,
     pub k_2de57b5886: T,
     pub k_2dfca4762c: T,
-    pub k_2e056e3df0: T,
-    pub k_2e16a1c829: T,
-    pub k_2e1a0f9b65: T,
     pub k_2e6800a4e9: T,
-    pub k_2e6f224370: T,
-    pub k_2e71951ca2: T,
-    pub k_2ec39a70f0: T,
-    pub k_2ec852ff75: T,
     pub k_2f4baf2fbc: T,
     pub k_2fb5d2e862: T,
     pub k_2fe7452e23: T,
+    pub k_2ffeb32691: T,
     pub k_30223aeb78: T,
     pub k_3065f10fc2: T,
     pub k_3068fabefc: T,
@@ -1526,35 +1460,27 @@ pub struct Prepared<T> {
     pub k_30cf2a94ca: T,
     pub k_3104709fac: T,
     pub k_3109c12297: T,
-    pub k_311033cf4a: T,
     pub k_311df48e92: T,
     pub k_3156deef06: T,
     pub k_3168c60e00: T,
     pub k_32096d6830: T,
-    pub k_3228d4fa80: T,
+    pub k_3210f9a07c: T,
     pub k_327f62d76e: T,
     pub k_328873d9ea: T,
-    pub k_331bd4e1cb: T,
     pub k_33373ea130: T,
     pub k_333bfd77eb: T,
+    pub k_3369e10dc4: T,
     pub k_338363a0e4: T,
     pub k_33935512b5: T,
     pub k_33c535b19d: T,
     pub k_33d4085413: T,
-    pub k_33ea046ccc: T,
-    pub k_3442d82aa0: T,
+    pub k_34bd3299a1: T,
     pub k_34cfeafecf: T,
-    pub k_3513a42bec: T,
     pub k_352556f231: T,
     pub k_353ee226e2: T,
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
-    pub k_36483f3020: T,
-    pub k_365645b525: T,
-    pub k_365c29dd0e: T,
     pub k_367142f861: T,
-    pub k_367b64d775: T,
-    pub k_367d45323f: T,
     pub k_36ae57ddd6: T,
     pub k_36ddef2e2f: T,
     pub k_373b11c34f: T,
@@ -1562,50 +1488,38 @@ pub struct Prepared<T> {
     pub k_37615aa7e9: T,
     pub k_377f32ee22: T,
     pub k_37b604a05a: T,
-    pub k_37d026f9c6: T,
     pub k_37f22363c6: T,
     pub k_38393ce6e4: T,
     pub k_3847a33c15: T,
     pub k_384f200a22: T,
     pub k_38c30b8667: T,
     pub k_38cafe6c1b: T,
-    pub k_39098f191b: T,
+    pub k_38e91fbea6: T,
     pub k_39266f8ab3: T,
     pub k_394dd85d3d: T,
-    pub k_39aa5af02e: T,
     pub k_39d71e8fdd: T,
-    pub k_3a0809f59d: T,
     pub k_3aaed6918f: T,
     pub k_3ac7595aa8: T,
     pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b4b4cc240: T,
     pub k_3b85f77184: T,
-    pub k_3bb0b188c1: T,
-    pub k_3bb7aba5a9: T,
-    pub k_3c05cf45da: T,
     pub k_3c13ea5d87: T,
     pub k_3c2e64d13d: T,
-    pub k_3c6ce8acd5: T,
-    pub k_3c87be4a47: T,
+    pub k_3c3f26ea1a: T,
     pub k_3cf658c5b4: T,
-    pub k_3d23e538bb: T,
+    pub k_3d3a0a3819: T,
     pub k_3d67095624: T,
-    pub k_3d69fe317a: T,
-    pub k_3d8d04f017: T,
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
     pub k_3e4a3d2f16: T,
     pub k_3ee77940b8: T,
+    pub k_3efd605296: T,
     pub k_3efe9684c4: T,
     pub k_3f4a545736: T,
     pub k_3f506f60a2: T,
     pub k_3f61178f32: T,
-    pub k_3f77b349c3: T,
     pub k_3fa5660be7: T,
-    pub k_3ffb1967c3: T,
-    pub k_3ffb1b67c3: T,
-    pub k_3ffb1c67c3: T,
     pub k_3ffcc0a028: T,
     pub k_4033756c56: T,
     pub k_4039faa73c: T,
@@ -1615,22 +1529,16 @@ pub struct Prepared<T> {
     pub k_411ca0e708: T,
     pub k_411ea07466: T,
     pub k_412fef5196: T,
-    pub k_4154006055: T,
     pub k_41c52847ce: T,
     pub k_4207acf4a1: T,
     pub k_424629a60d: T,
     pub k_424b439936: T,
     pub k_4283d603a8: T,
-    pub k_428ec0dcc5: T,
     pub k_42bfc7392a: T,
-    pub k_42d807ab23: T,
-    pub k_42f5504b8e: T,
+    pub k_42e7f4134a: T,
     pub k_42fc97457d: T,
-    pub k_432346373a: T,
-    pub k_4327f78db0: T,
     pub k_434a523a53: T,
     pub k_43e70b22a2: T,
-    pub k_43fb61e0d5: T,
     pub k_44260c6f0f: T,
     pub k_44a38777fa: T,
     pub k_44eae0ced0: T,
@@ -1638,39 +1546,29 @@ pub struct Prepared<T> {
     pub k_45bd812ce8: T,
     pub k_45f959c8e4: T,
     pub k_460ae064cb: T,
-    pub k_4619ba1fe5: T,
     pub k_464579eff9: T,
-    pub k_464cea289b: T,
     pub k_46563d45d2: T,
     pub k_465d66f506: T,
-    pub k_46bec18e80: T,
     pub k_4762ea9c10: T,
     pub k_478246c198: T,
     pub k_478b462b5b: T,
+    pub k_47a4f5df12: T,
     pub k_47b2fc0fdc: T,
-    pub k_47dd9e1e66: T,
-    pub k_4802f55bb1: T,
-    pub k_4882853a31: T,
+    pub k_48af9e3c1a: T,
+    pub k_48ba2ac238: T,
     pub k_48d8c05fd4: T,
     pub k_48defa50f4: T,
     pub k_49081b1631: T,
+    pub k_4976ddc058: T,
     pub k_49c06469d4: T,
     pub k_49c630c613: T,
     pub k_49de5d4f1d: T,
     pub k_49eb898936: T,
     pub k_4a116597d2: T,
-    pub k_4a3143922b: T,
     pub k_4a3f791952: T,
-    pub k_4a6625baee: T,
     pub k_4a8fdabe75: T,
-    pub k_4a9963eb6c: T,
-    pub k_4aea3e4532: T,
     pub k_4b0299fdc8: T,
     pub k_4b265cde88: T,
-    pub k_4b9e771356: T,
-    pub k_4ba4253801: T,
-    pub k_4bca00971a: T,
-    pub k_4bca01971a: T,
     pub k_4bf8d21d4b: T,
     pub k_4c054acfe5: T,
     pub k_4c9694a5ad: T,
@@ -1684,38 +1582,29 @@ pub struct Prepared<T> {
     pub k_4e6d411c5f: T,
     pub k_4efab51984: T,
     pub k_4f0c28a342: T,
-    pub k_4f1f100884: T,
-    pub k_4f252f3cfb: T,
     pub k_4f66cb3f0f: T,
-    pub k_4f8fcc6b6a: T,
     pub k_4f9105feed: T,
-    pub k_4fa5ef6d30: T,
     pub k_4fd42237cd: T,
+    pub k_4fd9b1d396: T,
     pub k_4ff50e546e: T,
     pub k_5018c2b786: T,
     pub k_505158e3a5: T,
     pub k_5087d99304: T,
     pub k_509d12b5ad: T,
     pub k_50ba404e47: T,
-    pub k_50bf8aea08: T,
-    pub k_50f219b4d2: T,
     pub k_5165a340c0: T,
-    pub k_5170911b41: T,
-    pub k_51818eda2b: T,
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_51dbe084cf: T,
-    pub k_51f9d5c017: T,
     pub k_523f28b386: T,
     pub k_524c80b062: T,
     pub k_526b00e74d: T,
     pub k_526d323c86: T,
+    pub k_528aa495ed: T,
     pub k_52a28a38e7: T,
-    pub k_52b0e4e5ba: T,
     pub k_52ca9da504: T,
     pub k_5335fbcc55: T,
     pub k_536f8f57fd: T,
-    pub k_539cdcd9d4: T,
     pub k_53cfebd969: T,
     pub k_540f4e2316: T,
     pub k_541e2f3db7: T,
@@ -1727,8 +1616,6 @@ pub struct Prepared<T> {
     pub k_55e28d6469: T,
     pub k_5609761ecf: T,
     pub k_560fb8edd5: T,
-    pub k_561c9781a5: T,
-    pub k_569688116e: T,
     pub k_56a073b45b: T,
     pub k_56bc13b68d: T,
     pub k_56d79e4937: T,
@@ -1736,17 +1623,9 @@ pub struct Prepared<T> {
     pub k_5721ecca9b: T,
     pub k_5749571012: T,
     pub k_578a167788: T,
-    pub k_57abce358a: T,
-    pub k_57bea0ee12: T,
     pub k_57ee5b4902: T,
-    pub k_57f8bcc7fc: T,
-    pub k_58515a1bf5: T,
-    pub k_58b23dbfba: T,
     pub k_58bf854d3f: T,
     pub k_593f8bd7a0: T,
-    pub k_595bd93330: T,
-    pub k_596b69268b: T,
-    pub k_597bee699d: T,
     pub k_59a33a9ed5: T,
     pub k_59b0f874a2: T,
     pub k_59db99eb12: T,
@@ -1766,103 +1645,85 @@ pub struct Prepared<T> {
     pub k_5c6da56916: T,
     pub k_5c6e908e46: T,
     pub k_5c70fb9e19: T,
-    pub k_5c722cf2f0: T,
     pub k_5cd3f6998c: T,
     pub k_5cfdf08b22: T,
+    pub k_5d15d35e5d: T,
     pub k_5d4218d49e: T,
-    pub k_5d69475000: T,
     pub k_5d88b2f4d1: T,
+    pub k_5d8b440cb0: T,
     pub k_5db01787ca: T,
+    pub k_5dbce7aabe: T,
     pub k_5dc47a1de8: T,
-    pub k_5dfd85ef1f: T,
-    pub k_5e041c8f6f: T,
     pub k_5e0809310e: T,
-    pub k_5e38e57e07: T,
     pub k_5e494278c4: T,
     pub k_5e67fcc356: T,
     pub k_5e839e3968: T,
+    pub k_5edb9919a3: T,
+    pub k_5edb9c19a3: T,
     pub k_5ee903d891: T,
     pub k_5f151f6df7: T,
     pub k_5f4aa676e5: T,
     pub k_5f4aa876e5: T,
     pub k_5f7797dc83: T,
     pub k_5face2a4f8: T,
-    pub k_5fb584d210: T,
-    pub k_5ff5010676: T,
     pub k_601d658985: T,
-    pub k_6046079a70: T,
-    pub k_606124cde2: T,
     pub k_607aa382c6: T,
-    pub k_609d520237: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
     pub k_61577a5b32: T,
     pub k_61b0b2bddb: T,
     pub k_61f34f9216: T,
-    pub k_620bc77618: T,
     pub k_6236d7cd82: T,
     pub k_627118de26: T,
-    pub k_631e5a0302: T,
     pub k_6332084d84: T,
     pub k_6359dcd9f7: T,
     pub k_6371a2207f: T,
     pub k_63cc41a175: T,
     pub k_63fe9d5bd5: T,
-    pub k_644741de38: T,
     pub k_6484d9da93: T,
-    pub k_64d66b9fc0: T,
     pub k_64ded50da2: T,
     pub k_64df0ee413: T,
     pub k_6504b5ed8b: T,
-    pub k_65121fd097: T,
-    pub k_653ce4bb38: T,
     pub k_6561b33afe: T,
     pub k_658c552de1: T,
     pub k_65a69d8429: T,
     pub k_65c4f6d41c: T,
     pub k_65cafa59e2: T,
-    pub k_65e8a4fb00: T,
     pub k_667c14d4ed: T,
     pub k_6736d69731: T,
-    pub k_67daac495c: T,
     pub k_67e7aff4a3: T,
     pub k_67f576b2a3: T,
     pub k_67fd3ba448: T,
     pub k_680a1d978c: T,
-    pub k_68779f688d: T,
     pub k_68d2e46c62: T,
     pub k_68d791505e: T,
     pub k_68d9781e25: T,
-    pub k_68ea57e663: T,
     pub k_68f37a5945: T,
-    pub k_6920dfe3bf: T,
-    pub k_6928cd78f8: T,
-    pub k_6928ce78f8: T,
     pub k_69a2528aa3: T,
     pub k_69abbc3f59: T,
-    pub k_69c7cca35b: T,
     pub k_6a3590282c: T,
     pub k_6a643bfc9a: T,
     pub k_6a8018103f: T,
     pub k_6aa2f0c7be: T,
-    pub k_6ab2177e03: T,
+    pub k_6aaaf8ed65: T,
     pub k_6ab75638b6: T,
     pub k_6ad68f5eb8: T,
     pub k_6af43748ed: T,
-    pub k_6b3b72027e: T,
+    pub k_6b212021e9: T,
     pub k_6be51060c5: T,
     pub k_6be7b2b83d: T,
     pub k_6c2d8b1231: T,
-    pub k_6c6e5c7dea: T,
     pub k_6c705dac5f: T,
     pub k_6c7193dde3: T,
     pub k_6c9c909b64: T,
     pub k_6ca2028287: T,
+    pub k_6ca4fbd101: T,
     pub k_6ce153a1e9: T,
     pub k_6d0e4415d2: T,
     pub k_6d3923a2bf: T,
     pub k_6d4e7e9ac4: T,
+    pub k_6dca21de07: T,
     pub k_6e6828019d: T,
     pub k_6e71031402: T,
     pub k_6ebba0ac7b: T,
@@ -1871,54 +1732,44 @@ pub struct Prepared<T> {
     pub k_6f7828f9dd: T,
     pub k_6f878cedfa: T,
     pub k_6fb2ec0688: T,
-    pub k_6fefb3eec6: T,
     pub k_70e834d9f2: T,
-    pub k_711295f7b2: T,
     pub k_714fb42166: T,
     pub k_7159bc1001: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
+    pub k_71be55d693: T,
     pub k_71d45ef691: T,
-    pub k_7203111e60: T,
-    pub k_724e28ef43: T,
     pub k_7266749802: T,
     pub k_726ea85237: T,
     pub k_728d62a430: T,
     pub k_72b954ac0f: T,
     pub k_72dc2bc3d2: T,
     pub k_732b5cdb63: T,
+    pub k_733a98e6ed: T,
     pub k_7360160a0d: T,
+    pub k_7391c5305d: T,
     pub k_73ac3a3f0d: T,
-    pub k_73d22a8316: T,
-    pub k_7448c78a2e: T,
     pub k_745805888e: T,
     pub k_747b5c89d0: T,
     pub k_74f72bdcb3: T,
-    pub k_75b76377d4: T,
-    pub k_75d8fb8144: T,
     pub k_75db391e0c: T,
-    pub k_7623f2db45: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
-    pub k_76dda7862a: T,
-    pub k_770abda792: T,
     pub k_772e8c33d8: T,
-    pub k_7757b72c32: T,
     pub k_779b6e5cf6: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
+    pub k_782b325228: T,
     pub k_786ed17f43: T,
     pub k_7888118dcf: T,
     pub k_78958a1921: T,
     pub k_78a1e4d090: T,
     pub k_78b5586dba: T,
-    pub k_78bf3289ca: T,
     pub k_78fe3c8087: T,
     pub k_791a736130: T,
     pub k_7927fb59a3: T,
-    pub k_794cf7ae75: T,
-    pub k_79bd772595: T,
+    pub k_793939ff90: T,
     pub k_79cd2a82d4: T,
     pub k_7a5e76fba3: T,
     pub k_7aa18eb07e: T,
@@ -1926,18 +1777,17 @@ pub struct Prepared<T> {
     pub k_7b4f580094: T,
     pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
-    pub k_7bc8eb2d02: T,
     pub k_7bdfddf2d0: T,
     pub k_7c01ce2aaf: T,
     pub k_7c59cdd578: T,
     pub k_7c840d5038: T,
     pub k_7c98db6640: T,
     pub k_7cc04b326d: T,
-    pub k_7cebe6ca37: T,
     pub k_7d7867c3f4: T,
+    pub k_7df7b231a0: T,
+    pub k_7e0002115f: T,
     pub k_7e4d39b344: T,
     pub k_7e5d84b98d: T,
-    pub k_7e8a24ac59: T,
     pub k_7eb24103aa: T,
     pub k_7eb3a4d357: T,
     pub k_7f1beb94a3: T,
@@ -1947,42 +1797,33 @@ pub struct Prepared<T> {
     pub k_7fe2aed827: T,
     pub k_7fe3940d92: T,
     pub k_7ff1d4369f: T,
-    pub k_7ff7463a44: T,
     pub k_804d84c221: T,
     pub k_806796a2a3: T,
     pub k_8069cb2272: T,
-    pub k_809f3c13e0: T,
     pub k_80a1c06539: T,
     pub k_80a28c94f7: T,
-    pub k_80a755c79b: T,
     pub k_80dca3e500: T,
-    pub k_80fdd601ab: T,
     pub k_8154307bcb: T,
+    pub k_8156ddde4b: T,
+    pub k_81b73be161: T,
     pub k_81e55f5cb6: T,
     pub k_81ffff7ddf: T,
-    pub k_8216b45c73: T,
     pub k_8279fe2170: T,
+    pub k_827e7215a3: T,
     pub k_828d4fec18: T,
     pub k_82afa99ad0: T,
-    pub k_82f4061bef: T,
-    pub k_82fd7d4a85: T,
     pub k_832669059f: T,
     pub k_83347cd0ab: T,
     pub k_8334cfbea4: T,
     pub k_835704c4b7: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
-    pub k_83834376b4: T,
-    pub k_83ab5d3776: T,
     pub k_83aebaf72f: T,
     pub k_83e8f9cf00: T,
     pub k_8485997b15: T,
     pub k_848d51d289: T,
-    pub k_84b88eadcb: T,
     pub k_84cb58efa4: T,
     pub k_84d6f530cf: T,
-    pub k_8511a718c4: T,
-    pub k_85135d18da: T,
     pub k_853e3d1581: T,
     pub k_854976331d: T,
     pub k_8580773fd7: T,
@@ -1990,58 +1831,46 @@ pub struct Prepared<T> {
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
     pub k_863a7666ec: T,
-    pub k_865edb0ef3: T,
-    pub k_8667de08df: T,
     pub k_8687f60206: T,
     pub k_86e8b319f4: T,
     pub k_871e189a65: T,
     pub k_872ea1bce6: T,
     pub k_87409ba671: T,
     pub k_8744b96b27: T,
-    pub k_878c7d9134: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
-    pub k_87fdef5467: T,
-    pub k_88255cd86a: T,
     pub k_882e8991a9: T,
-    pub k_88728e043a: T,
     pub k_88a711d457: T,
-    pub k_88d2128144: T,
     pub k_88d39e2d07: T,
     pub k_88d39f2d07: T,
     pub k_88d3a02d07: T,
     pub k_88e8fef22e: T,
     pub k_89537a258b: T,
-    pub k_8965e86ff8: T,
+    pub k_89af8be3e7: T,
     pub k_89e7486cbf: T,
     pub k_8a33312af7: T,
     pub k_8a3ed96f2b: T,
-    pub k_8a6bc2c269: T,
     pub k_8a8fac8a29: T,
     pub k_8ab44537c1: T,
+    pub k_8af821e2ab: T,
     pub k_8b0c54fb19: T,
     pub k_8b2088d4ab: T,
     pub k_8b2847d5b3: T,
     pub k_8b29212920: T,
-    pub k_8b4d76b10f: T,
     pub k_8bc02630bd: T,
     pub k_8c156f7270: T,
     pub k_8c3118a1c9: T,
-    pub k_8c31ff233a: T,
     pub k_8c36b20170: T,
-    pub k_8c4c10e8f6: T,
     pub k_8c5b8232a5: T,
     pub k_8c6169f81b: T,
     pub k_8cb0126a5d: T,
     pub k_8d089e33a1: T,
     pub k_8d382d7c32: T,
-    pub k_8d482050f0: T,
     pub k_8e1efc781a: T,
     pub k_8e2b85d82c: T,
     pub k_8ef83d7195: T,
     pub k_8f0889a1ee: T,
     pub k_8f25e2816a: T,
-    pub k_8f541c8c8f: T,
     pub k_8f6f6a8fc5: T,
     pub k_8f8d6f1dec: T,
     pub k_8fbc84032b: T,
@@ -2049,21 +1878,19 @@ pub struct Prepared<T> {
     pub k_8feb1babca: T,
     pub k_8fee0c6543: T,
     pub k_9007c01e1a: T,
+    pub k_90b1668373: T,
     pub k_90b36d5eee: T,
     pub k_90b5d55829: T,
-    pub k_90c32ae5a7: T,
+    pub k_90cc56705a: T,
     pub k_90dc30a5e6: T,
-    pub k_910e56c31b: T,
     pub k_9178336308: T,
-    pub k_919cda39bb: T,
     pub k_91a5744e08: T,
     pub k_91d7b90623: T,
     pub k_91dc331bac: T,
     pub k_91fd6d1175: T,
+    pub k_9215a337aa: T,
     pub k_921e39f913: T,
     pub k_9248ba2492: T,
-    pub k_926574725f: T,
-    pub k_926997e334: T,
     pub k_9274604b11: T,
     pub k_927f9ed8d6: T,
     pub k_929a8c8166: T,
@@ -2075,23 +1902,19 @@ pub struct Prepared<T> {
     pub k_93bd463102: T,
     pub k_93ef380006: T,
     pub k_941bddf7bf: T,
-    pub k_94d0130509: T,
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
-    pub k_95161f75b4: T,
     pub k_952647b55f: T,
     pub k_952d069b61: T,
     pub k_9535e61050: T,
     pub k_955ed4d97b: T,
-    pub k_958c1815ad: T,
     pub k_95c05d132f: T,
     pub k_95e5d067ab: T,
     pub k_9621e0914d: T,
-    pub k_9646c02392: T,
     pub k_967607550c: T,
+    pub k_969863b409: T,
     pub k_969cf9e6b6: T,
     pub k_970d19b552: T,
-    pub k_972f7df8f2: T,
     pub k_974465025b: T,
     pub k_976a4bc291: T,
     pub k_977d0d2eed: T,
@@ -2099,58 +1922,46 @@ pub struct Prepared<T> {
     pub k_978e2e3144: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
+    pub k_980289927b: T,
     pub k_9806a7ece3: T,
     pub k_98c9273b4b: T,
-    pub k_98f090558e: T,
     pub k_997564d8f1: T,
     pub k_999365ebfc: T,
-    pub k_99f03e8d96: T,
     pub k_99fce88f89: T,
-    pub k_9a0ce07933: T,
-    pub k_9a60c87d2b: T,
-    pub k_9ab1f6c92c: T,
-    pub k_9ab7ccd35d: T,
     pub k_9ae00377b0: T,
     pub k_9b0842b0b4: T,
     pub k_9b12403609: T,
     pub k_9b310a2f9e: T,
     pub k_9b3ec0787b: T,
-    pub k_9bc7cdf442: T,
     pub k_9c43e85a51: T,
     pub k_9c58f905ed: T,
-    pub k_9c5f18deda: T,
+    pub k_9c960e418d: T,
     pub k_9ce193844e: T,
-    pub k_9d33e15ea2: T,
     pub k_9d6da01abf: T,
     pub k_9d723361b4: T,
     pub k_9d821473bf: T,
+    pub k_9d99f171ae: T,
     pub k_9daf856f6d: T,
     pub k_9daf866f6d: T,
     pub k_9daf876f6d: T,
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
+    pub k_9ed82c3490: T,
+    pub k_9ee651d3f8: T,
     pub k_9efb409561: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
     pub k_9f9ba22364: T,
     pub k_9fc3522722: T,
-    pub k_a01a5fc41f: T,
-    pub k_a04f1b8bdc: T,
-    pub k_a07697bc85: T,
     pub k_a09343e46a: T,
-    pub k_a0a6a9d946: T,
-    pub k_a0ad05fab3: T,
     pub k_a0b67515f4: T,
     pub k_a0c364c7eb: T,
-    pub k_a1075692b7: T,
     pub k_a11200b426: T,
     pub k_a1b99685cd: T,
     pub k_a1c48cc18c: T,
     pub k_a1ccae963d: T,
     pub k_a1e4c9fa8e: T,
-    pub k_a1f2f1e0cf: T,
-    pub k_a20c09dbcb: T,
     pub k_a21b818e95: T,
     pub k_a228c7a398: T,
     pub k_a269088e11: T,
@@ -2158,45 +1969,34 @@ pub struct Prepared<T> {
     pub k_a2e2bded16: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
-    pub k_a31de09afe: T,
     pub k_a324a3d08d: T,
     pub k_a35f723fe7: T,
-    pub k_a3abd167b4: T,
     pub k_a3e7a06b13: T,
     pub k_a3fb3a62fd: T,
-    pub k_a44da1078d: T,
-    pub k_a49950bb2b: T,
     pub k_a49c20b0c8: T,
-    pub k_a4bab86bac: T,
     pub k_a4d0ebef7c: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
     pub k_a54c2fa192: T,
     pub k_a59e8a709c: T,
     pub k_a604743e85: T,
-    pub k_a610aa59fc: T,
     pub k_a6ce0b2e05: T,
     pub k_a702e31bc7: T,
-    pub k_a70461af42: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
-    pub k_a7d3bde85f: T,
     pub k_a82154a69a: T,
     pub k_a87a47b9c9: T,
     pub k_a8a64df845: T,
     pub k_a8cc3e524d: T,
-    pub k_a921d4311e: T,
     pub k_a97786b2c8: T,
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
     pub k_a9bccd20a4: T,
-    pub k_a9ee9fa49f: T,
     pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_aa07a7c5a2: T,
     pub k_aa8172c654: T,
     pub k_aa9bb6bd66: T,
-    pub k_aaba375db7: T,
     pub k_aadf77a7b8: T,
     pub k_aae5de0977: T,
     pub k_ab0c5d0f46: T,
@@ -2208,10 +2008,11 @@ pub struct Prepared<T> {
     pub k_ab93d56775: T,
     pub k_abb0cb20c4: T,
     pub k_abbfb8197b: T,
+    pub k_abe05fab2f: T,
     pub k_ac3adf910e: T,
     pub k_ac44f88863: T,
     pub k_acb6db2f44: T,
-    pub k_acc13eb273: T,
+    pub k_acce5cc1dc: T,
     pub k_ad936dd5e7: T,
     pub k_ad9c37352a: T,
     pub k_addcb2737e: T,
@@ -2220,46 +2021,40 @@ pub struct Prepared<T> {
     pub k_ae8ee4740f: T,
     pub k_aeb2e152a8: T,
     pub k_aec103c43b: T,
-    pub k_aee6f74022: T,
     pub k_af1d95a6bd: T,
     pub k_af30cf3696: T,
     pub k_af5b98a28c: T,
     pub k_af76fe5423: T,
     pub k_af9bba298e: T,
     pub k_afd4a32be8: T,
-    pub k_afebbf2bcb: T,
     pub k_affc9b96c0: T,
-    pub k_affe19eb52: T,
     pub k_b001709141: T,
-    pub k_b04bf12520: T,
     pub k_b089fef859: T,
+    pub k_b09b9d0006: T,
     pub k_b0c1aa96af: T,
-    pub k_b0e08419c3: T,
     pub k_b121f5fdb8: T,
-    pub k_b1e3d58e6f: T,
     pub k_b1e4b5bbea: T,
     pub k_b1e4b6bbea: T,
     pub k_b1e4b7bbea: T,
     pub k_b1f52362d2: T,
+    pub k_b22e50439f: T,
     pub k_b2447a8d63: T,
     pub k_b2860f81e6: T,
     pub k_b2a0e46813: T,
-    pub k_b2c1e9c3ce: T,
     pub k_b2e8f2d805: T,
     pub k_b2eac0deaa: T,
     pub k_b30fa07b08: T,
     pub k_b3167446fa: T,
     pub k_b38c9065ff: T,
-    pub k_b394779465: T,
     pub k_b3c7c19f08: T,
     pub k_b4145c653f: T,
-    pub k_b4dc5af2c1: T,
+    pub k_b42dc3b55d: T,
     pub k_b510a2966b: T,
     pub k_b545b7bd6f: T,
+    pub k_b5695ee820: T,
     pub k_b5740a16a6: T,
     pub k_b5ac12205e: T,
     pub k_b62916c826: T,
-    pub k_b69d9a18bb: T,
     pub k_b6b3369303: T,
     pub k_b7078abb1b: T,
     pub k_b7af367183: T,
@@ -2267,11 +2062,10 @@ pub struct Prepared<T> {
     pub k_b7ba49eb1e: T,
     pub k_b7ba9daf4f: T,
     pub k_b7ce92ce5e: T,
-    pub k_b7efee8cbe: T,
     pub k_b8020f98ff: T,
+    pub k_b812396c74: T,
     pub k_b8286a8205: T,
     pub k_b8875fc019: T,
-    pub k_b89e571413: T,
     pub k_b89f9fe089: T,
     pub k_b8d85c0a64: T,
     pub k_b8db7ba261: T,
@@ -2280,31 +2074,25 @@ pub struct Prepared<T> {
     pub k_b937a17eaf: T,
     pub k_b93afd5c2c: T,
     pub k_b96b912d80: T,
-    pub k_b992d87ee5: T,
+    pub k_b97cc8da0e: T,
     pub k_b99608cf69: T,
-    pub k_b9a5683ef5: T,
-    pub k_b9a5693ef5: T,
     pub k_b9f6876817: T,
     pub k_ba4b0c0f2a: T,
     pub k_ba53cbb857: T,
     pub k_ba709b9694: T,
     pub k_badf058055: T,
-    pub k_baff626aec: T,
     pub k_bb36ffd1ba: T,
-    pub k_bb3f0bfd73: T,
     pub k_bb47046e22: T,
+    pub k_bb7fabe050: T,
     pub k_bbb3b64e48: T,
     pub k_bbb9f44f80: T,
-    pub k_bbfd37f597: T,
-    pub k_bbfd38f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
-    pub k_bc7961f750: T,
+    pub k_bca3f4e420: T,
     pub k_bcb52a9948: T,
     pub k_bce8c70c01: T,
     pub k_bd49000970: T,
     pub k_bd7ebe6940: T,
-    pub k_be735d98e8: T,
     pub k_bebd7678d5: T,
     pub k_becbe15cd4: T,
     pub k_beffc258e9: T,
@@ -2312,44 +2100,34 @@ pub struct Prepared<T> {
     pub k_bf281aed3a: T,
     pub k_bf42d6d8f5: T,
     pub k_bf4b77373c: T,
-    pub k_bfa910da5e: T,
-    pub k_bfaf70dc7e: T,
     pub k_c0a45d8e2c: T,
     pub k_c0debce39a: T,
-    pub k_c0f55b948d: T,
     pub k_c1310c4c4c: T,
     pub k_c1a1c57d85: T,
     pub k_c1ba39178c: T,
     pub k_c1d2b135a5: T,
     pub k_c21836681c: T,
     pub k_c228485841: T,
-    pub k_c24f7a93c3: T,
     pub k_c2f99fc5b0: T,
     pub k_c309b80b05: T,
-    pub k_c32001d9a0: T,
     pub k_c322115b91: T,
+    pub k_c365fb7f1a: T,
     pub k_c45becde5e: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
-    pub k_c594f65d25: T,
     pub k_c5c1879941: T,
     pub k_c68aef2650: T,
     pub k_c6a27052c5: T,
     pub k_c6c25611f1: T,
-    pub k_c6d39e8db1: T,
     pub k_c6f0a8e18a: T,
-    pub k_c6f76eb68a: T,
     pub k_c7397c1852: T,
     pub k_c7678c7ccf: T,
     pub k_c7972322f3: T,
-    pub k_c7b8d38b50: T,
-    pub k_c7baad06c4: T,
     pub k_c7bf4d2ed2: T,
-    pub k_c80a72bac8: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
-    pub k_c82c964138: T,
     pub k_c84e194c4e: T,
+    pub k_c8c49f9801: T,
     pub k_c90aa725b4: T,
     pub k_c923cea047: T,
     pub k_c94098f1d7: T,
@@ -2358,39 +2136,37 @@ pub struct Prepared<T> {
     pub k_c9cd70f5d2: T,
     pub k_c9d3cfa2f4: T,
     pub k_c9fad79115: T,
-    pub k_ca594e6ee1: T,
     pub k_ca5ff7ed0a: T,
     pub k_ca615227ed: T,
     pub k_ca63bf1429: T,
     pub k_cab6997cc5: T,
-    pub k_cac95c7341: T,
     pub k_cb053a657b: T,
+    pub k_cb40a06a36: T,
     pub k_cb5099eb9d: T,
+    pub k_cb74aa53b6: T,
     pub k_cbb072aa35: T,
     pub k_cbba01ea6d: T,
     pub k_cbd55c470c: T,
     pub k_cbe7dedc1e: T,
-    pub k_cc58ce7317: T,
     pub k_cc5a5dd5e7: T,
     pub k_ccb25a089c: T,
     pub k_ccc0ff7354: T,
     pub k_cce260baf5: T,
-    pub k_ccf822679f: T,
     pub k_ccfd0b2331: T,
     pub k_cd15407fdd: T,
-    pub k_cd3b1f97bb: T,
     pub k_cd403e1b33: T,
     pub k_cd816a5291: T,
-    pub k_cdbb489b46: T,
+    pub k_cda89b4977: T,
     pub k_cdd4fcb3ac: T,
     pub k_cde084462d: T,
     pub k_cdf81352c9: T,
     pub k_ce14e2a217: T,
     pub k_ce2b9e7334: T,
+    pub k_ce428a6c42: T,
     pub k_ce4c011aad: T,
     pub k_ced197b1e7: T,
     pub k_cf2fc61e5a: T,
-    pub k_cf5efc160a: T,
+    pub k_cf34804194: T,
     pub k_cfa167bc36: T,
     pub k_cfd1d9a0e5: T,
     pub k_cff566043d: T,
@@ -2406,47 +2182,38 @@ pub struct Prepared<T> {
     pub k_d26a3ef2e6: T,
     pub k_d2a0e80843: T,
     pub k_d2b0b01b86: T,
-    pub k_d2c77f9d0d: T,
     pub k_d2c7ba618e: T,
     pub k_d2ded5e7f7: T,
     pub k_d2e0afda98: T,
     pub k_d3266fab5e: T,
-    pub k_d326f6e15d: T,
     pub k_d337de32a8: T,
     pub k_d339073796: T,
     pub k_d352fc8ab7: T,
+    pub k_d377f4f1bc: T,
     pub k_d37bdfb057: T,
     pub k_d3a25ff8c6: T,
-    pub k_d3c9bf95a2: T,
-    pub k_d44ca4a70e: T,
     pub k_d45aa098f4: T,
     pub k_d463c5b5f5: T,
     pub k_d4ba477320: T,
     pub k_d4ba4f1c86: T,
     pub k_d54977f3d3: T,
-    pub k_d573211b90: T,
     pub k_d59f6019a4: T,
     pub k_d5c949a9aa: T,
-    pub k_d655d6b010: T,
     pub k_d67d4d2cb4: T,
+    pub k_d6930cd4cb: T,
     pub k_d6a088ddc8: T,
     pub k_d703e3168c: T,
     pub k_d734e26fb7: T,
+    pub k_d7363b8546: T,
     pub k_d77f180031: T,
     pub k_d7bf50b96f: T,
-    pub k_d7c17ac725: T,
     pub k_d7ea2b9ae2: T,
     pub k_d7f3e4961a: T,
-    pub k_d7f8dd455e: T,
-    pub k_d7f8de455e: T,
-    pub k_d7f8df455e: T,
-    pub k_d8115d5851: T,
     pub k_d831717a4c: T,
     pub k_d86d8e1b94: T,
     pub k_d8c58ed133: T,
+    pub k_d8d7ad8c89: T,
     pub k_d8d7e8618f: T,
-    pub k_d949d3f2b4: T,
-    pub k_d9951ec35c: T,
     pub k_d9ec38ee81: T,
     pub k_da3280c7a8: T,
     pub k_da548824fb: T,
@@ -2459,89 +2226,66 @@ pub struct Prepared<T> {
     pub k_dbb47d11cb: T,
     pub k_dbb8a84599: T,
     pub k_dc0ad7ecc7: T,
-    pub k_dc842faa79: T,
+    pub k_dc2fede899: T,
     pub k_dc897fb4ea: T,
     pub k_dc8c69b7ed: T,
     pub k_dcb9661508: T,
     pub k_dcd65eb48d: T,
     pub k_dcda33d7e6: T,
-    pub k_dcec73cebe: T,
-    pub k_dd1d78b053: T,
-    pub k_dd35460ad8: T,
     pub k_dd60623898: T,
-    pub k_dd797650d7: T,
     pub k_dd97410db0: T,
     pub k_ddb559f2c4: T,
     pub k_ddf2a708c7: T,
     pub k_de09c002ba: T,
     pub k_de27187b8e: T,
-    pub k_de2d20232c: T,
     pub k_de3782b05e: T,
-    pub k_de59a8e8be: T,
-    pub k_de6ec2e170: T,
     pub k_deb0dd0dc9: T,
     pub k_debfe73184: T,
     pub k_df5300640c: T,
-    pub k_df5b1fde06: T,
     pub k_dfbe24f3b4: T,
-    pub k_dfe8e2a8f2: T,
+    pub k_dfd7fedd7f: T,
     pub k_e003bc1c12: T,
+    pub k_e047a505bf: T,
     pub k_e04fcf4785: T,
     pub k_e055c8a18a: T,
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b056bb7: T,
-    pub k_e10ee9b018: T,
-    pub k_e10eecb018: T,
-    pub k_e177b9f696: T,
     pub k_e1f9b41966: T,
     pub k_e1face43c3: T,
     pub k_e20079ad91: T,
     pub k_e28ae4a6df: T,
     pub k_e2b5350864: T,
     pub k_e2f8459927: T,
-    pub k_e314b322b7: T,
     pub k_e315a10255: T,
     pub k_e321400b6e: T,
     pub k_e374269d81: T,
     pub k_e3e4fa40e7: T,
-    pub k_e41e9f5e95: T,
     pub k_e44522ce54: T,
-    pub k_e4543f5a5a: T,
     pub k_e47f961955: T,
-    pub k_e4950c9c10: T,
     pub k_e533494ede: T,
     pub k_e54ba7289d: T,
     pub k_e55283bc2b: T,
-    pub k_e56b843e2d: T,
     pub k_e5e2c07f83: T,
     pub k_e5eb0af87c: T,
     pub k_e62889e57c: T,
+    pub k_e6388b44f1: T,
     pub k_e65d20aa73: T,
     pub k_e6a2006d3a: T,
     pub k_e6de8be0db: T,
     pub k_e6eedf9294: T,
     pub k_e7077eabc4: T,
     pub k_e7228fd6b6: T,
-    pub k_e7b76f0405: T,
-    pub k_e7bf594dd2: T,
-    pub k_e7cd3f9892: T,
-    pub k_e7cd409892: T,
+    pub k_e72c776dbb: T,
     pub k_e81235d8f1: T,
     pub k_e81236d8f1: T,
     pub k_e837e575f1: T,
     pub k_e849d3325b: T,
     pub k_e8f334a997: T,
     pub k_e9a1a3038b: T,
-    pub k_e9a437ee60: T,
-    pub k_e9b36c8fe3: T,
     pub k_e9bb7885f3: T,
-    pub k_ea620a55ba: T,
     pub k_ea8226b646: T,
-    pub k_ea98a94b6c: T,
     pub k_ea9b6e10ee: T,
-    pub k_eabfd09125: T,
-    pub k_ead662ebc8: T,
     pub k_eaf2ee878b: T,
     pub k_eb56e59adc: T,
     pub k_eb5a032185: T,
@@ -2549,16 +2293,13 @@ pub struct Prepared<T> {
     pub k_eb69de3ec0: T,
     pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
-    pub k_ebb9f11466: T,
     pub k_ebc0fbaae3: T,
     pub k_ec2c00d293: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
     pub k_ec7e5d9139: T,
-    pub k_ec9017a76a: T,
-    pub k_ecfee8f0da: T,
     pub k_ed0984a74e: T,
-    pub k_ed204fc55a: T,
+    pub k_ed27c7d930: T,
     pub k_ed766c3846: T,
     pub k_ed992f3095: T,
     pub k_ee1e18824c: T,
@@ -2568,43 +2309,38 @@ pub struct Prepared<T> {
     pub k_ef839886a3: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
-    pub k_f00a3f67fc: T,
     pub k_f012cb5875: T,
     pub k_f0325770ed: T,
     pub k_f043d2ab64: T,
     pub k_f04e1e8039: T,
-    pub k_f08206d58d: T,
-    pub k_f0f6e35da3: T,
-    pub k_f0f6e65da3: T,
     pub k_f1233814f1: T,
     pub k_f12d728d91: T,
     pub k_f16a5c10ad: T,
     pub k_f1ab2ce7c8: T,
-    pub k_f1b4dc18d6: T,
-    pub k_f1bb017477: T,
+    pub k_f1ac65ece2: T,
     pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
     pub k_f25430856d: T,
     pub k_f25cb9761f: T,
-    pub k_f2a97b65cf: T,
     pub k_f2b15fbfad: T,
-    pub k_f2c0eeda40: T,
     pub k_f2f883d142: T,
-    pub k_f31959f4e5: T,
+    pub k_f331600371: T,
     pub k_f34411724f: T,
     pub k_f354765a95: T,
+    pub k_f358cc71a9: T,
     pub k_f38da25d68: T,
     pub k_f3c81a04fc: T,
     pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
     pub k_f402b1f56c: T,
+    pub k_f4059f6741: T,
     pub k_f41070ea3a: T,
     pub k_f487876a93: T,
+    pub k_f496dc8166: T,
     pub k_f49e780a78: T,
     pub k_f4b9750c6d: T,
     pub k_f512b622c2: T,
     pub k_f5601e7ec6: T,
-    pub k_f564391a1b: T,
     pub k_f56f9d3eed: T,
     pub k_f58008b4f5: T,
     pub k_f586672695: T,
@@ -2613,9 +2349,8 @@ pub struct Prepared<T> {
     pub k_f5913f682a: T,
     pub k_f59141682a: T,
     pub k_f5f093b773: T,
-    pub k_f6318ded88: T,
+    pub k_f60d8cd7fd: T,
     pub k_f649a03ab1: T,
-    pub k_f6642ed106: T,
     pub k_f6aabe0efd: T,
     pub k_f6cba02a76: T,
     pub k_f6e3e092ae: T,
@@ -2624,19 +2359,13 @@ pub struct Prepared<T> {
     pub k_f6fc636014: T,
     pub k_f711ced060: T,
     pub k_f72d2878d9: T,
-    pub k_f73152cb03: T,
     pub k_f7317ca600: T,
     pub k_f733929140: T,
-    pub k_f7846c87d0: T,
-    pub k_f85ca64384: T,
-    pub k_f8cc9cbb0b: T,
     pub k_f8e20f25ac: T,
     pub k_f8e48b4373: T,
-    pub k_f8ecac0263: T,
     pub k_f9031d6ceb: T,
     pub k_f91163e619: T,
-    pub k_f97e3826c6: T,
-    pub k_f9d0b2299f: T,
+    pub k_f9b0b4606f: T,
     pub k_f9d9faa03c: T,
     pub k_fa27aa694d: T,
     pub k_fa38934d6a: T,
@@ -2648,13 +2377,9 @@ pub struct Prepared<T> {
     pub k_fa94a3c3f3: T,
     pub k_fa9e17d568: T,
     pub k_faf9052d6c: T,
-    pub k_fb32128a1f: T,
     pub k_fb5378e657: T,
     pub k_fb748f000d: T,
-    pub k_fbb81ad6a7: T,
-    pub k_fbca414f61: T,
     pub k_fbef89d92a: T,
-    pub k_fc0123f810: T,
     pub k_fc170a97ce: T,
     pub k_fc67a55f27: T,
     pub k_fc7a3d8807: T,
@@ -2667,15 +2392,13 @@ pub struct Prepared<T> {
     pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
     pub k_fe87189fed: T,
-    pub k_fe87a1e316: T,
     pub k_fea6fa2cd8: T,
     pub k_fea8fe7cdc: T,
     pub k_fea8ff7cdc: T,
     pub k_fea9007cdc: T,
+    pub k_feb002230f: T,
     pub k_fee68ce849: T,
     pub k_feeadaae83: T,
-    pub k_ff40f6fdd6: T,
-    pub k_ffdcb0f36e: T,
     pub k_ffe5d5bf79: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
@@ -2686,7 +2409,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1505)
+        write!(f, "Prepared {{ {} values }}", 1228)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2768,17 +2491,17 @@ impl<T: Real> Prepared<T> {
         let k_57ee5b4902 = h_4fc652bba7;
         let k_985587a6ca = h_1fee1cc90a;
         let h_49b46ad9fa = k_57ee5b4902 * k_985587a6ca;
-        let h_a1b561a869 = -(ramp_length);
-        let h_b65a71107e = h_a1b561a869 + ramp_support;
-        let h_17e1e99b4e = h_b65a71107e.recip();
-        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_9dcd04426b = ramp_mass_per_length * ramp_support;
         let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
         let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
-        let h_f85dde5574 = T::c(0.3333333333333333) * h_41c798b6b4;
-        let h_c53036643c = h_b2fb01256c * h_f85dde5574;
-        let k_6192d64d62 = h_c53036643c;
+        let h_a1b561a869 = -(ramp_length);
+        let h_b65a71107e = h_a1b561a869 + ramp_support;
+        let h_17e1e99b4e = h_b65a71107e.recip();
+        let h_b2fb01256c = h_17e1e99b4e * ramp_length;
+        let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
+        let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
+        let k_6192d64d62 = h_f8304ce48d;
         let h_5e59e602ba = k_6192d64d62 * k_80a1c06539;
         let h_4dea65bf41 = T::c(0.375) * h_1fee1cc90a;
         let k_a27e39a48e = h_4dea65bf41;
@@ -2787,20 +2510,19 @@ impl<T: Real> Prepared<T> {
         let h_7f7b7fb0ba = k_2669d8d9ef * k_57ee5b4902;
         let k_5006e1428f = h_4dea65bf41;
         let h_96bc031560 = k_5006e1428f * k_57ee5b4902;
-        let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
-        let h_cbfb7ccbae = -(h_64aa0f8809);
-        let k_38512c0733 = h_cbfb7ccbae;
+        let h_a7932e5189 = -(pivot_z);
+        let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
+        let k_38512c0733 = h_870fd99aa3;
         let h_b7685e86c6 = k_38512c0733 * k_80a1c06539;
         let h_26b2d3429e = h_8cf89c6b89 * pivot_z;
-        let h_78aa5ab5a7 = pivot_z * riding_mass;
-        let h_77b9dcbcc9 = h_78aa5ab5a7 * h_c6dfa486a3;
-        let h_d0cdf6090e = h_26b2d3429e + h_77b9dcbcc9;
-        let h_632a84557f = -(h_d0cdf6090e);
-        let k_439386dcca = h_632a84557f;
+        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
+        let h_74e2dc70d9 = h_0167ddd611 * pivot_z;
+        let h_4892247045 = h_26b2d3429e + h_74e2dc70d9;
+        let h_8a17f632b6 = -(h_4892247045);
+        let k_439386dcca = h_8a17f632b6;
         let h_a2444f2afc = h_b7685e86c6 + k_439386dcca;
         let k_edcb508ecc = h_1fee1cc90a;
         let h_cc3c84e293 = k_57ee5b4902 * k_edcb508ecc;
-        let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
         let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_77872a87cf = carriage_mass + turret_mass;
@@ -2815,7 +2537,7 @@ impl<T: Real> Prepared<T> {
         let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
         let k_f90db8a0b3 = h_4dea65bf41;
         let h_d4b11aac55 = k_80a1c06539 * k_f90db8a0b3;
-        let k_d5633937ff = h_c53036643c;
+        let k_d5633937ff = h_f8304ce48d;
         let h_dff0a30b23 = k_57ee5b4902 * k_d5633937ff;
         let h_ea1fb527ac = T::c(0.005555555555555556) * T::c(3.141592653589793)
             * elevation_deg;
@@ -2883,48 +2605,29 @@ impl<T: Real> Prepared<T> {
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
-        let h_025222eb80 = h_0790dfbda5 * h_17e1e99b4e;
-        let h_04238f17a4 = h_025222eb80 * h_bb9fa26f7c;
-        let h_9881866fbd = T::c(-0.08333333333333333) * h_04238f17a4;
-        let k_0006f61f83 = h_9881866fbd;
-        let h_aba9b8dc41 = ramp_support.recip();
-        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
-        let h_61f84ddebb = h_025222eb80 * h_b24bae4b43;
-        let h_227cf78477 = T::c(0.16666666666666666) * h_61f84ddebb;
-        let k_008016d940 = h_227cf78477;
-        let h_084b96851c = h_aba9b8dc41 * ramp_length;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
-        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
-        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_62638cbbdb = h_861f706225 + h_d1183c5748;
-        let h_259c9bd437 = h_62638cbbdb * ramp_length;
-        let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
-        let h_731728ee75 = h_17e1e99b4e * h_5dd2bb53b6;
-        let h_438b43144a = h_084b96851c * h_731728ee75;
-        let h_9954355e45 = T::c(0.16666666666666666) * h_438b43144a;
-        let k_00853a620f = h_9954355e45;
+        let h_1e48256564 = h_17e1e99b4e * h_bb9fa26f7c;
+        let h_1c29d6fdf7 = h_0790dfbda5 * h_1e48256564;
+        let h_cbc0a752a3 = T::c(-0.08333333333333333) * h_1c29d6fdf7;
+        let k_0006f61f83 = h_cbc0a752a3;
         let h_54d6940b01 = -(h_3e7d0c87a8);
         let h_0c4694df19 = h_54d6940b01 * support_half_track;
         let h_80542001d9 = h_838a925fd1 * support_d;
         let h_4c0de50d04 = h_0c4694df19 + h_80542001d9;
         let k_009b0dbee7 = h_4c0de50d04;
-        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
+        let h_514c39835e = h_697ee96594 * ramp_mass_per_length;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
-        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
+        let h_497cc9804f = h_514c39835e + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
-        let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
-        let h_64583edd2a = h_4ec611ead7 * ramp_length;
-        let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
-        let k_00c3eaa519 = h_70261b61fc;
-        let h_78379792d7 = h_084b96851c * h_4ec611ead7;
-        let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
-        let k_011475adfa = h_7b29504937;
+        let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
+        let h_7f3813e4e2 = h_497cc9804f * h_da1cccaed5;
+        let h_d846b443c9 = T::c(0.016666666666666666) * h_7f3813e4e2;
+        let k_00c3eaa519 = h_d846b443c9;
         let h_3ba6c76628 = h_838a925fd1 * support_half_track;
         let h_67c22fc0ad = -(ground_stiffness_a_left);
         let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
@@ -2950,23 +2653,19 @@ impl<T: Real> Prepared<T> {
         let k_01a2dfa606 = h_dce209468f;
         let h_8ce63b7a7c = h_1ac8088776 + h_3ba6c76628;
         let k_01befc25ab = h_8ce63b7a7c;
-        let k_0213a8f729 = h_c53036643c;
-        let h_8513d2bca4 = T::c(26.0) * h_1fee1cc90a;
-        let h_b560c5814a = T::c(-33.0) * h_9dcd04426b;
-        let h_0fbaf7ee7a = h_8513d2bca4 + h_b560c5814a;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_3cb93cdf17 = h_0fbaf7ee7a * h_6a512a8187;
-        let h_4800117ab9 = h_084b96851c * h_3cb93cdf17;
-        let h_46fa54fbe1 = T::c(0.016666666666666666) * h_4800117ab9;
-        let k_0229b2c1a2 = h_46fa54fbe1;
-        let h_a44190291d = -(ground_damping_a_left);
-        let h_c5a50b79ea = h_a44190291d * h_c819560757;
-        let k_0281b4ae22 = h_c5a50b79ea;
-        let h_0305d1f6d8 = T::c(0.16666666666666666) * h_41c798b6b4;
-        let h_daba540661 = h_0305d1f6d8 * h_b2fb01256c;
-        let k_029e78e336 = h_daba540661;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_01fd901f6e = h_139461169d + h_93ec445ea7;
+        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
+        let h_7864504653 = h_01fd901f6e * h_37c75d0421;
+        let k_01cf08d03e = h_7864504653;
+        let h_385d88ba61 = T::c(0.3333333333333333) * h_dcc9016816;
+        let k_020bc06f15 = h_385d88ba61;
+        let h_029220525f = ground_damping_a_left * h_80431401d9;
+        let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
+        let h_40b9116e54 = h_029220525f + h_dba574cb23;
+        let h_9f2351509a = -(h_40b9116e54);
+        let k_0281b4ae22 = h_9f2351509a;
         let h_9e3d52daa6 = T::c(0.5) * ground_damping_d_right;
         let k_02b5e04943 = h_9e3d52daa6;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
@@ -2975,40 +2674,19 @@ impl<T: Real> Prepared<T> {
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
-        let k_032574d636 = h_9881866fbd;
-        let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
-        let k_032fd33f53 = h_4865638e11;
-        let h_bff48ea939 = T::c(-0.03333333333333333) * h_64583edd2a;
-        let k_0332652db6 = h_bff48ea939;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let k_0337e8d0f3 = h_5043f15532;
+        let k_032574d636 = h_cbc0a752a3;
+        let h_c3b6e56a68 = T::c(-0.03333333333333333) * h_7f3813e4e2;
+        let k_0332652db6 = h_c3b6e56a68;
+        let h_33745023f6 = h_3bf62ad014 * pivot_z;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
-        let h_f32cd54148 = T::c(-2.0) * pivot_z;
-        let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
-        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
+        let h_6974282898 = h_33745023f6 + h_38c0cf84d2;
         let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
-        let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
-        let k_036e94b562 = h_07539831b3;
-        let h_3f10c1f2c4 = T::c(-0.008333333333333333) * h_4800117ab9;
-        let k_037bdca088 = h_3f10c1f2c4;
-        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_b1ce24d126 = h_a272403f70 * riding_mass;
-        let h_62eb32ff2a = h_7bd940dc30 * h_b1ce24d126;
-        let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_f01be32553 = h_58fec447a9 * h_7bd940dc30;
-        let h_0329b7e806 = h_c7010e2ec1 + h_f01be32553;
-        let h_f4565b1ef9 = h_0329b7e806 * ramp_length;
-        let h_42ee60aacf = h_62eb32ff2a + h_f4565b1ef9;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
-        let h_e6e0d54da3 = h_42ee60aacf * h_79f724e5af;
-        let k_03b5f66876 = h_e6e0d54da3;
+        let h_cf1335dba8 = h_6974282898 * h_f194c95f93;
+        let k_036e94b562 = h_cf1335dba8;
         let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
         let h_344f00a8d4 = h_a759713f88 + h_e6a21aad08;
         let k_03cd25e58a = h_344f00a8d4;
-        let k_040dfa93ff = h_daba540661;
-        let k_0410541983 = h_bff48ea939;
+        let k_0410541983 = h_c3b6e56a68;
         let h_053f9873be = -(h_fa1a4e61e3);
         let h_84beb696a5 = ground_stiffness_d_left * h_053f9873be;
         let h_ade1e1daa4 = ground_stiffness_d_left * h_757b781cd7;
@@ -3023,18 +2701,16 @@ impl<T: Real> Prepared<T> {
         let h_aa33badc80 = h_6373307c15 + h_ba4c96defe;
         let h_694b194bd2 = T::c(0.5) * h_aa33badc80;
         let k_042b3e0f96 = h_694b194bd2;
-        let h_9ee70312c4 = h_6116794c7e * h_aba9b8dc41;
-        let h_23c5c4cc05 = T::c(-0.275) * h_9ee70312c4;
-        let k_042f094376 = h_23c5c4cc05;
-        let h_07988d776a = h_6116794c7e * pivot_z;
-        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
-        let k_0469eaef1a = h_49694d9b9c;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let h_e06828c376 = h_5043f15532 * pivot_z;
+        let k_0469eaef1a = h_e06828c376;
         let h_83b8a1ecd0 = -(ground_stiffness_d_right);
         let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
-        let h_2bfb94f217 = support_a * support_half_track;
-        let h_8cac6afc3d = h_2bfb94f217 * h_67c22fc0ad;
+        let h_4ac831bd9f = -(support_half_track);
+        let h_2b40743384 = h_4ac831bd9f * support_a;
+        let h_d822119221 = ground_stiffness_a_left * h_2b40743384;
         let h_8e24fb2da2 = h_77c7027acc * h_838a925fd1;
         let h_168f79eaa2 = ground_stiffness_a_left * h_8e24fb2da2;
         let h_b646aaa391 = -(h_838a925fd1);
@@ -3045,23 +2721,22 @@ impl<T: Real> Prepared<T> {
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
         let h_270619bd50 = h_168f79eaa2 + h_365185d25d + h_8cc0e9e4f9;
         let h_d99e450c5e = h_270619bd50 * h_3e7d0c87a8;
-        let h_6ad2933c6d = h_8cac6afc3d + h_d99e450c5e;
-        let k_04fde899c4 = h_6ad2933c6d;
-        let k_0515e97079 = h_daba540661;
+        let h_e80574b8a8 = h_d822119221 + h_d99e450c5e;
+        let k_04fde899c4 = h_e80574b8a8;
+        let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
+        let k_0515e97079 = h_07915b0ca8;
         let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
-        let k_05f8574967 = h_daba540661;
-        let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
-        let k_0619431fe2 = h_792752d985;
-        let k_06b75c8d51 = h_c53036643c;
-        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
-        let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
-        let h_1d88cca549 = T::c(2.0) * h_674ab0c415;
-        let k_06bd50fe1a = h_1d88cca549;
+        let h_209ca0a1a1 = T::c(-0.06666666666666667) * h_7f3813e4e2;
+        let k_0619431fe2 = h_209ca0a1a1;
+        let k_0690840660 = riding_mass;
         let h_9ffefc4aa0 = ramp_length.recip();
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
         let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
@@ -3070,16 +2745,11 @@ impl<T: Real> Prepared<T> {
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
-        let h_dbda359092 = h_41c798b6b4 * h_b2fb01256c;
-        let h_f43ac0265a = T::c(0.6666666666666666) * h_dbda359092;
-        let k_070a1b4249 = h_f43ac0265a;
-        let k_074ee08426 = h_674ab0c415;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
         let h_126bb5841f = T::c(-0.5) * h_54f166a221;
         let k_0758dd5511 = h_126bb5841f;
-        let k_078b5aebb8 = h_43bde59b47;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
         let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
@@ -3091,27 +2761,32 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
-        let k_0837cb1ab5 = h_43bde59b47;
-        let k_0837ce1ab5 = h_daba540661;
+        let h_6e33a779b9 = T::c(6.0) * ramp_length;
+        let h_fa34e6e334 = T::c(-15.0) * ramp_support;
+        let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
+        let h_afd655d066 = h_1b1dc2265c * ramp_length;
+        let h_6b6d5c5e2a = h_697ee96594 + h_afd655d066;
+        let h_763717acd5 = T::c(0.03333333333333333) * h_6b6d5c5e2a * h_da1cccaed5;
+        let k_07b1b77198 = h_763717acd5;
+        let h_d19f173510 = T::c(0.375) * ramp_length;
+        let k_07d11a4d0a = h_d19f173510;
         let k_083ea53694 = h_3e7d0c87a8;
         let k_086506ebc2 = h_05cc097735;
         let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
         let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
         let k_086a69a91d = h_dd8d35eeb9;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
-        let h_6a5c2b2e42 = h_8076f4d16a + h_b35df42ad6;
-        let h_2484de134a = h_6a5c2b2e42 * ramp_length;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_a93ac4236a = h_2484de134a + h_2c1ba4780a;
-        let h_547492b274 = h_a4c113b7e6 * h_a93ac4236a;
-        let h_b267fd1a54 = T::c(0.16666666666666666) * h_547492b274;
-        let k_0892c63a17 = h_b267fd1a54;
-        let h_02773fd3db = T::c(-0.55) * h_9ee70312c4;
-        let k_08aff70f53 = h_02773fd3db;
+        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
+        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
+        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
+        let h_513a7752ff = h_2c1ba4780a + h_7a3ea034db;
+        let h_8e868aeae0 = h_513a7752ff * h_a4c113b7e6;
+        let h_0dc4eb62f8 = T::c(0.16666666666666666) * h_8e868aeae0;
+        let k_0892c63a17 = h_0dc4eb62f8;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
         let h_e879823276 = ground_stiffness_d_left * h_0c4694df19;
         let h_b33d5ae260 = h_ab03ea6aa6 + h_e879823276;
@@ -3121,9 +2796,8 @@ impl<T: Real> Prepared<T> {
         let k_09152d7937 = h_ee5d95c35f;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_09317192f2 = h_1819933b4b;
-        let k_097ef2c603 = h_daba540661;
-        let h_03229c8bd9 = T::c(0.16666666666666666) * h_04238f17a4;
-        let k_09be0c5172 = h_03229c8bd9;
+        let h_53da3616fd = T::c(0.16666666666666666) * h_1c29d6fdf7;
+        let k_09be0c5172 = h_53da3616fd;
         let k_09e476b937 = h_36be9d3df0;
         let h_65e9bf6606 = ground_stiffness_d_right * h_fa1a4e61e3;
         let h_5b2552a301 = ground_stiffness_d_right * h_053f9873be;
@@ -3152,12 +2826,11 @@ impl<T: Real> Prepared<T> {
         let h_2e5225029f = h_19a575f212 + h_f548089109;
         let h_2bedf4cce7 = -(h_2e5225029f);
         let k_0a60529c08 = h_2bedf4cce7;
-        let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
-        let k_0a6cdece52 = h_afdb3899f9;
-        let h_b9cd1964b1 = T::c(0.55) * h_9ee70312c4;
-        let k_0a806ad2cb = h_b9cd1964b1;
+        let k_0a7de0b539 = h_d19f173510;
         let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
+        let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
+        let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
         let h_c94d981927 = T::c(-0.375) * h_c7010e2ec1;
         let k_0abc80bc1d = h_c94d981927;
         let h_e18a96b83f = T::c(0.25) * stabilizer_mass;
@@ -3173,30 +2846,22 @@ impl<T: Real> Prepared<T> {
         let h_0ee5199a68 = h_065b8c3cd8 + h_e60d916d93;
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
-        let h_f8742e0ea0 = h_b24bae4b43 * h_f85dde5574;
-        let k_0aebaf86b2 = h_f8742e0ea0;
-        let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
-        let k_0af23a9044 = h_30aedd7e67;
-        let k_0af8be3f88 = h_bff48ea939;
-        let k_0b0030fd16 = h_5043f15532;
-        let h_ac94811cb3 = T::c(-0.16666666666666666) * h_438b43144a;
-        let k_0b1130a750 = h_ac94811cb3;
+        let h_d31ae5dcd0 = T::c(0.03333333333333333) * h_7f3813e4e2;
+        let k_0af23a9044 = h_d31ae5dcd0;
+        let k_0af8be3f88 = h_c3b6e56a68;
+        let h_3328ce935a = ground_damping_a_left * h_053f9873be;
+        let h_f6d69b52fb = ground_damping_a_left * h_77c7027acc;
+        let h_785ebcc5d0 = h_3328ce935a + h_f6d69b52fb;
+        let h_bcdb06f0aa = h_3e7d0c87a8 * h_785ebcc5d0;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_65a4622b39 = h_2bd48e67af * h_3ba6c76628;
-        let h_5c39a0d662 = h_053f9873be + h_77c7027acc;
-        let h_8c20f3bacc = h_3e7d0c87a8 * h_5c39a0d662;
-        let h_38b346ba81 = h_65a4622b39 + h_8c20f3bacc;
-        let h_41913e95a6 = h_38b346ba81 * h_3e7d0c87a8;
-        let h_f3cb0588be = h_41913e95a6 + h_fa1a4e61e3;
-        let h_cef6ef1e5e = h_a44190291d * h_f3cb0588be;
-        let k_0b2893c01f = h_cef6ef1e5e;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
-        let h_dd492801b5 = gravity * h_5b80f0e186;
-        let h_a2506fd98d = h_8076f4d16a + h_dd492801b5;
-        let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
-        let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_fc70512e7e = h_a2506fd98d * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_fc70512e7e;
+        let h_c9e94fd079 = ground_damping_a_left * h_65a4622b39;
+        let h_108d973fe9 = h_bcdb06f0aa + h_c9e94fd079;
+        let h_bc810ab2eb = h_108d973fe9 * h_3e7d0c87a8;
+        let h_e396310c46 = ground_damping_a_left * h_fa1a4e61e3;
+        let h_af785457da = h_bc810ab2eb + h_e396310c46;
+        let h_2c5ec07af2 = -(h_af785457da);
+        let k_0b2893c01f = h_2c5ec07af2;
         let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
         let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
         let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
@@ -3204,6 +2869,7 @@ impl<T: Real> Prepared<T> {
         let k_0ba47c53e9 = h_b603917a24;
         let h_a9be48a29f = h_4dea65bf41 * pivot_z;
         let k_0bb59720dd = h_a9be48a29f;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -3212,42 +2878,41 @@ impl<T: Real> Prepared<T> {
         let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
         let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
         let k_0c0f4a8fa2 = h_89ba28ea2a;
-        let h_158992f1cb = gravity * h_0beb55cc6b;
-        let h_225734decc = T::c(-2.0) * gravity;
-        let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_87f8210214 = h_158992f1cb + h_95db367490;
-        let h_777f05a5dc = h_87f8210214 * h_f194c95f93;
-        let k_0c1768a99f = h_777f05a5dc;
-        let k_0c285652fa = h_daba540661;
+        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
+        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
+        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
+        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
+        let k_0c1768a99f = h_da77ff862d;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
         let k_0c8f3d63a9 = h_2a77c5a555;
-        let h_b4b6a7f18a = T::c(-0.375) * h_64aa0f8809;
-        let k_0cbb1bbd23 = h_b4b6a7f18a;
+        let h_0c93488aff = T::c(-0.375) * h_1fee1cc90a * pivot_z;
+        let k_0cbb1bbd23 = h_0c93488aff;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
         let k_0d7bf74700 = h_91531c1d4b;
+        let k_0d82ec0a77 = h_763717acd5;
         let k_0dc29e2dd7 = h_36be9d3df0;
+        let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
+        let k_0e04c9d9a1 = h_c7eb7f97c4;
         let h_2308d47442 = -(h_9af4807e48);
         let k_0e078d1b65 = h_2308d47442;
-        let k_0e078ff66c = h_43bde59b47;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
         let k_0e0ce38c53 = h_c3d3a49455;
         let k_0e1d288d80 = h_67c22fc0ad;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
-        let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
         let k_0e7f318b94 = h_dff8589eca;
         let k_0ea873ecdf = h_b603917a24;
+        let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
         let h_445ac66ced = ramp_section_modulus.recip();
         let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
         let h_5e8915c3bf = h_f86299734c * ramp_modulus;
         let k_0f088dee7d = h_5e8915c3bf;
-        let k_0f0adcae1b = h_6116794c7e;
-        let k_0f41d60f53 = h_bff48ea939;
+        let k_0f41d60f53 = h_c3b6e56a68;
         let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
         let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
         let h_63d1843e33 = h_1b1a1bf3bd + h_98a0c3fa7b;
@@ -3259,43 +2924,28 @@ impl<T: Real> Prepared<T> {
         let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
         let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0f850ae6c5 = h_fc3e6c00ca;
-        let h_55718d8669 = T::c(2.0) * h_e1d292994c;
-        let h_84353743fb = T::c(-2.0) * turret_x;
-        let h_d7a9147109 = h_55718d8669 + h_84353743fb;
-        let h_4489089230 = h_1fee1cc90a * h_d7a9147109;
-        let h_325f8de941 = T::c(-3.0) * h_e1d292994c;
-        let h_540136efbd = T::c(3.0) * turret_x;
-        let h_fe89162d1c = h_325f8de941 + h_540136efbd;
-        let h_af516a65ab = h_9dcd04426b * h_fe89162d1c;
-        let h_fbd92d10f0 = h_4489089230 + h_af516a65ab;
-        let h_7f01868d01 = h_fbd92d10f0 * h_fe6ec723d9;
-        let k_0ff60e4db5 = h_7f01868d01;
+        let k_0fbdd476aa = h_385d88ba61;
         let k_109345ba4e = turret_torsion_stiffness;
+        let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
+        let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
+        let h_c67e329c07 = T::c(0.08333333333333333) * h_1e48256564 * h_a8ce57a91a;
+        let k_10b8d7bf5b = h_c67e329c07;
         let k_10d9cc227e = h_a9be48a29f;
-        let k_1123be06d2 = h_9881866fbd;
+        let k_1123be06d2 = h_cbc0a752a3;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
-        let h_7b7defd9ee = gravity * h_4f59b373c5;
-        let k_11d88e0130 = h_7b7defd9ee;
-        let k_11ef4f0fcd = h_c53036643c;
-        let k_121f33a54c = h_9954355e45;
-        let k_1228aa2da2 = h_9881866fbd;
+        let k_1228aa2da2 = h_cbc0a752a3;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
         let h_5d8e6fa8d1 = h_2bbc748885 + h_85b6764e3e;
         let h_d030bdad4b = T::c(-0.5) * h_5d8e6fa8d1;
         let k_128da0abbd = h_d030bdad4b;
-        let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
-        let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
-        let k_135cd0a268 = h_defaf12507;
-        let h_e2a5cf2cc2 = T::c(-0.16666666666666666) * h_04238f17a4;
-        let k_137987ac7d = h_e2a5cf2cc2;
-        let h_95af5d52d8 = T::c(-0.16666666666666666) * h_61f84ddebb;
-        let k_13e907f7b8 = h_95af5d52d8;
+        let h_ae0bc68a46 = T::c(-0.16666666666666666) * h_1c29d6fdf7;
+        let k_137987ac7d = h_ae0bc68a46;
         let k_1401bf0fbd = pivot_z;
-        let h_eacda66108 = h_0305d1f6d8 * h_b24bae4b43;
-        let k_1473ea3476 = h_eacda66108;
-        let k_148e07b072 = h_30aedd7e67;
+        let h_b66682dfa9 = T::c(-0.5) * h_7a402b5b5c * h_bb9fa26f7c;
+        let k_147b6fced2 = h_b66682dfa9;
+        let k_148e07b072 = h_d31ae5dcd0;
         let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
         let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
@@ -3313,7 +2963,6 @@ impl<T: Real> Prepared<T> {
         let h_f9c73b9136 = h_0d7f950da8 + h_6e34d6fde1;
         let h_d0f1b7b5de = T::c(0.5) * h_f9c73b9136;
         let k_14fb8a7be3 = h_d0f1b7b5de;
-        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
@@ -3336,43 +2985,30 @@ impl<T: Real> Prepared<T> {
         let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
         let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
         let k_15877f2bcf = h_379f5390ef;
-        let k_158c57d52f = h_07539831b3;
-        let h_0c59177c40 = T::c(-0.016666666666666666) * h_4800117ab9;
-        let k_15d128e63f = h_0c59177c40;
+        let k_158c57d52f = h_cf1335dba8;
         let k_15fcaa0c13 = h_2a77c5a555;
         let k_1647d56a60 = h_9af4807e48;
-        let h_54525e1173 = -(h_3ba6c76628);
-        let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
-        let h_7701b6d90c = ground_damping_a_left * h_9a9971c73f;
-        let k_168f9c996f = h_7701b6d90c;
+        let h_2b378c02ec = ground_damping_a_left * h_1ac8088776;
+        let h_a44190291d = -(ground_damping_a_left);
+        let h_b96a52fed8 = h_3ba6c76628 * h_a44190291d;
+        let h_7e38f04e81 = h_2b378c02ec + h_b96a52fed8;
+        let k_168f9c996f = h_7e38f04e81;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_16b5bb50fc = h_0104f1ce72;
-        let h_0b8589ed25 = T::c(0.3333333333333333) * h_4befd674b8 * h_b2fb01256c;
-        let k_16daef1b0c = h_0b8589ed25;
+        let h_0b9285fb19 = h_6974282898 * h_e816f7b1e2;
+        let k_16daef1b0c = h_0b9285fb19;
         let k_16fc0ceeba = h_83b8a1ecd0;
-        let h_b0be25204b = T::c(0.3333333333333333) * h_61f84ddebb;
-        let k_1712cfb11c = h_b0be25204b;
-        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
-        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
-        let h_0921895493 = h_8e4de8d0dc * ramp_support;
-        let h_cc54d02e39 = h_9dcd04426b * h_b79b5f70ef;
-        let h_fdee2e50a1 = h_066ccc30ed + h_cc54d02e39;
-        let h_7976f7b7f3 = h_fdee2e50a1 * ramp_length;
-        let h_27d9517b5c = h_0921895493 + h_7976f7b7f3;
-        let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
-        let h_2f71a40019 = h_27d9517b5c * h_35f8ad207f;
-        let k_1736e53fa6 = h_2f71a40019;
         let k_1740882b8d = h_bccc97dcba;
+        let k_175fc371df = h_c67e329c07;
         let k_176487c677 = h_2afb669cb9;
-        let h_d11d730cc5 = T::c(0.08333333333333333) * h_04238f17a4;
-        let k_176f65469b = h_d11d730cc5;
+        let h_6fe102bae4 = T::c(0.08333333333333333) * h_1c29d6fdf7;
+        let k_176f65469b = h_6fe102bae4;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
         let k_17dd4c9e7a = h_a44190291d;
         let h_97d1aee53b = h_1749f7ecef * h_4dea65bf41;
         let k_17fd5639f6 = h_97d1aee53b;
-        let k_1885a5dc6b = h_46fa54fbe1;
         let h_8f216343b0 = h_3ba6c76628 * h_4578f1667b;
         let h_d17d14bf5b = ground_damping_a_right * h_8f216343b0;
         let h_1aa62e5dcd = ground_damping_a_right * h_77c7027acc;
@@ -3401,23 +3037,21 @@ impl<T: Real> Prepared<T> {
         let k_197ad42e94 = h_b96cf0865b;
         let h_e89400f551 = -(ground_damping_d_left);
         let k_197ad52e94 = h_e89400f551;
+        let k_198087e81e = h_c67e329c07;
         let h_14926bf5bd = h_1ad1ec8776 * stabilizer_mass;
         let h_d8e3416e9f = h_345c148df7 * h_3ba6c76628;
         let h_aab91dba54 = h_14926bf5bd + h_d8e3416e9f;
         let h_976408dd70 = T::c(0.5) * h_aab91dba54;
         let k_198266bbb6 = h_976408dd70;
         let k_198d08370b = h_fc3e6c00ca;
-        let k_19c6a83237 = h_6116794c7e;
         let h_9ce85bfb65 = T::c(0.4714285714285714) * h_1fee1cc90a;
         let k_1a760c6ac0 = h_9ce85bfb65;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
         let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
         let h_4371990799 = T::c(0.5) * h_1968ac153e;
         let k_1a798b7c2f = h_4371990799;
-        let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
-        let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
-        let h_ef83ce0899 = h_a2506fd98d * h_a6d6f77c49;
-        let k_1b072af1c6 = h_ef83ce0899;
+        let h_d0f363a8b0 = T::c(0.2357142857142857) * ramp_length;
+        let k_1aeddc9509 = h_d0f363a8b0;
         let h_fd29d31163 = h_757b781cd7 * h_838a925fd1;
         let h_555cc69ef2 = ground_stiffness_d_left * h_fd29d31163;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
@@ -3434,81 +3068,60 @@ impl<T: Real> Prepared<T> {
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_0cd9a327c8 = h_1749f7ecef * h_aba9b8dc41;
-        let h_830205adbd = h_0cd9a327c8 * h_6116794c7e;
-        let k_1c00f147e6 = h_830205adbd;
-        let k_1c016e6712 = h_4dea65bf41;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
-        let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
-        let k_1c0987dfe1 = h_f699da74f9;
-        let k_1c12009700 = h_7b7defd9ee;
         let k_1c2b357206 = h_5165983eac;
-        let h_314ed67379 = T::c(-0.3333333333333333) * h_41c798b6b4;
-        let h_e121d97fec = h_314ed67379 * h_b2fb01256c;
-        let k_1c472fd7ee = h_e121d97fec;
         let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
         let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
         let k_1c8302661b = h_683176ee59;
+        let k_1cf388bb76 = ramp_mass_per_length;
         let k_1d1bc5aeda = h_0d7f950da8;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
         let h_80afdb1316 = h_14926bf5bd + h_5567f419ad;
         let h_de7962c9f5 = T::c(0.5) * h_80afdb1316;
         let k_1d668f8049 = h_de7962c9f5;
         let k_1d8a065dbb = h_4dea65bf41;
-        let h_69ca79d154 = h_1fee1cc90a + riding_mass;
-        let k_1de5bd8b0b = h_69ca79d154;
-        let k_1df281e642 = h_0c59177c40;
+        let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
+        let k_1ddfd2018b = h_9da1d0b5d7;
+        let k_1ddfd4018b = h_4fc652bba7;
         let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_1e1cc2b370 = h_6806489c03;
         let k_1eec231cb0 = h_2a77c5a555;
         let k_1f3613593a = h_97d1aee53b;
-        let k_1f84a8bcf8 = h_792752d985;
-        let h_7ae3d6ebe6 = -(h_2bfb94f217);
-        let h_e76e5c95a8 = h_b646aaa391 * h_fa1a4e61e3;
-        let h_4bd839218b = h_8e24fb2da2 + h_d61c8cbefe + h_e76e5c95a8;
-        let h_f72bf3b026 = h_3e7d0c87a8 * h_4bd839218b;
-        let h_f9c6de5972 = h_7ae3d6ebe6 + h_f72bf3b026;
-        let h_d1c0f7815e = h_a44190291d * h_f9c6de5972;
-        let k_1fb9e64a63 = h_d1c0f7815e;
-        let h_81b9ed4b42 = -(h_27d9517b5c * h_aba9b8dc41);
-        let k_1ff87a3f33 = h_81b9ed4b42;
-        let h_2301d60e2f = gravity * h_5043f15532;
-        let k_20166b1629 = h_2301d60e2f;
-        let k_202bd69a70 = h_e121d97fec;
+        let k_1f84a8bcf8 = h_209ca0a1a1;
+        let h_4b87319940 = ground_damping_a_left * h_2b40743384;
+        let h_3de469c7e7 = ground_damping_a_left * h_d61c8cbefe;
+        let h_506ffd2261 = h_b646aaa391 * h_e396310c46;
+        let h_b72c619348 = ground_damping_a_left * h_8e24fb2da2;
+        let h_67c321fa3f = h_3de469c7e7 + h_506ffd2261 + h_b72c619348;
+        let h_72f6b94b4c = h_3e7d0c87a8 * h_67c321fa3f;
+        let h_2d91246a4c = h_4b87319940 + h_72f6b94b4c;
+        let h_37dce3ca84 = -(h_2d91246a4c);
+        let k_1fb9e64a63 = h_37dce3ca84;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_20166b1629 = h_aa3c533991;
+        let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
+        let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
         let k_2034ff8ef5 = h_674ab0c415;
         let k_2039b2e936 = h_ba3f23eca9;
-        let k_20a269fa01 = h_e121d97fec;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
         let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
         let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
         let k_20c403b3b2 = h_88c202e4da;
-        let h_30c7e18eff = T::c(0.008333333333333333) * h_4800117ab9;
-        let k_20c9fb051e = h_30c7e18eff;
         let h_09d6aaee50 = ground_damping_d_left * h_9bbe20fdc1;
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
-        let h_2618b4d5a8 = ground_damping_a_left * h_f9c6de5972;
-        let k_20cda9f3c9 = h_2618b4d5a8;
-        let h_cd3c155089 = cm_height * riding_mass;
-        let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
-        let h_334b2f8871 = gravity * h_a1b083d044;
-        let k_20e0fc7ec2 = h_334b2f8871;
-        let k_20f6ba19a7 = h_02773fd3db;
+        let k_20cda9f3c9 = h_2d91246a4c;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
+        let k_20e0fc7ec2 = h_9dbe4ca36b;
         let k_214b63dab7 = h_1819933b4b;
-        let h_6792a618a1 = T::c(2.0) * h_c7010e2ec1;
-        let h_7bd046ec16 = h_5b80f0e186 * h_7bd940dc30;
-        let h_b95aa9880d = h_6792a618a1 + h_7bd046ec16;
-        let h_bce79dd568 = h_b95aa9880d * h_fe6ec723d9;
-        let k_217480078f = h_bce79dd568;
         let k_21855c11cf = h_45eb917f09;
         let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
         let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
-        let k_226efd1311 = h_227cf78477;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
         let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
@@ -3517,20 +3130,22 @@ impl<T: Real> Prepared<T> {
         let h_8c4fb4d38a = T::c(0.5) * h_582887009c;
         let h_f73e785105 = chassis_pitch_inertia * h_8c4fb4d38a;
         let k_22c2274076 = h_f73e785105;
+        let k_22cefb49c7 = ramp_length;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_d7dbf548f9 = h_c1d8ee4036 * h_f0ab53e620;
         let k_236196e27b = h_d7dbf548f9;
         let k_2376346169 = h_1819933b4b;
-        let h_77af79752f = gravity * h_c7010e2ec1;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
         let h_5959ce0e06 = gravity * h_e0d2a46915;
         let h_ee1c6d9a92 = gravity * h_0ab7e72840;
         let h_f8de70bc7f = h_5959ce0e06 + h_ee1c6d9a92;
-        let h_e04b22655a = h_9285cce14e + h_f8de70bc7f;
-        let h_daf7f026bf = h_3e7d0c87a8 * h_e04b22655a;
-        let h_7b30b53d10 = h_77af79752f + h_daf7f026bf;
-        let k_23782f07bd = h_7b30b53d10;
+        let h_917fb55294 = gravity * h_77872a87cf;
+        let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
+        let h_fd740f7cb0 = h_ae4f6383d2 * turret_x;
+        let h_429b7cca31 = h_f8de70bc7f + h_fd740f7cb0;
+        let h_032f2465c9 = h_3e7d0c87a8 * h_429b7cca31;
+        let h_cda085f135 = h_2d68f0464a * h_7bd940dc30;
+        let h_4807dce5ee = h_032f2465c9 + h_cda085f135;
+        let k_23782f07bd = h_4807dce5ee;
         let k_2378abda8e = h_fecee984c8;
         let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
         let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
@@ -3542,7 +3157,7 @@ impl<T: Real> Prepared<T> {
         let h_e3e74ea28b = h_37c75d0421 * h_961dfaf80e;
         let k_2400e3688c = h_e3e74ea28b;
         let k_2405b708b6 = h_838a925fd1;
-        let k_242ec39273 = h_30aedd7e67;
+        let k_242ec39273 = h_d31ae5dcd0;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
@@ -3557,15 +3172,12 @@ impl<T: Real> Prepared<T> {
         let k_245cae540a = h_fc3e6c00ca;
         let k_246a4ca02a = h_5165983eac;
         let k_24ad0a4bb0 = h_1819933b4b;
-        let k_24b6de609c = h_e2a5cf2cc2;
+        let k_24b6de609c = h_ae0bc68a46;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
-        let k_251b290039 = h_c53036643c;
         let k_252de7c9ec = h_442555e257;
-        let k_2532af80ff = h_c53036643c;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
-        let k_2571253cf7 = h_02773fd3db;
         let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_19ca44eade = h_082f7c699c * h_b646aaa391;
         let h_62c1cc207a = ground_damping_d_right * h_fd29d31163;
@@ -3573,16 +3185,15 @@ impl<T: Real> Prepared<T> {
         let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
         let h_11c6066c75 = h_19ca44eade + h_62c1cc207a + h_d9a2f871de;
         let h_572c4d8e16 = h_11c6066c75 * h_3e7d0c87a8;
-        let h_730d63819f = -(ground_damping_d_right);
-        let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
-        let h_d722eed7e7 = h_572c4d8e16 + h_8fbdcf0c19;
-        let h_f56332de44 = -(h_d722eed7e7);
-        let k_258e676cc0 = h_f56332de44;
+        let h_2b51803384 = h_4ac831bd9f * support_d;
+        let h_bf300ec014 = ground_damping_d_right * h_2b51803384;
+        let h_76a8231d5f = h_572c4d8e16 + h_bf300ec014;
+        let h_5bf928cf50 = -(h_76a8231d5f);
+        let k_258e676cc0 = h_5bf928cf50;
         let k_25aeb18550 = h_5e862e711c;
         let h_25e1b7eead = h_5e862e711c * h_6b344bca4f;
         let h_714f271475 = h_25e1b7eead + h_45eb917f09;
         let k_25aeb28550 = h_714f271475;
-        let k_25cd1bf394 = h_4865638e11;
         let k_25d60b5114 = h_8ce63b7a7c;
         let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
@@ -3598,15 +3209,9 @@ impl<T: Real> Prepared<T> {
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_269cee9e1b = h_a2dc0272fb;
         let k_2706a5d9d5 = h_97d1aee53b;
-        let h_72f1e842be = h_4f59b373c5 * pivot_z;
-        let k_272d16b82d = h_72f1e842be;
-        let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
-        let k_27543dbab2 = h_abbe452a97;
+        let h_447253a594 = h_37c75d0421 * h_6974282898;
+        let k_27543dbab2 = h_447253a594;
         let k_2782e972b6 = h_2a77c5a555;
-        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
-        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
-        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
-        let k_27a089f96c = h_db3f4ffc83;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_27d14ba757 = h_4d8f56f781;
         let k_27de0d1d94 = h_0104f1ce72;
@@ -3615,45 +3220,21 @@ impl<T: Real> Prepared<T> {
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
         let k_284c7bd1c7 = h_632dc6ff37;
-        let k_285b354373 = h_7b29504937;
-        let k_28bd749b92 = h_c53036643c;
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
-        let k_2909121e50 = h_7b29504937;
-        let k_29278fafd7 = h_674ab0c415;
         let h_d39d45bc4d = h_1749f7ecef * turret_x;
         let h_eb54f13e8e = h_838a925fd1 * h_dd98c53862;
         let h_6463ef4975 = h_d39d45bc4d + h_eb54f13e8e;
         let h_838aafb3ce = h_1fee1cc90a * h_54d6940b01;
         let h_c9c12ca5d3 = h_6463ef4975 * h_838aafb3ce;
         let k_295259f580 = h_c9c12ca5d3;
-        let h_371f48d314 = T::c(-3.0) * pivot_x;
-        let h_e820fa95a4 = h_371f48d314 + h_540136efbd;
-        let h_66989b5360 = h_9dcd04426b * h_e820fa95a4;
-        let h_45b443cda4 = T::c(2.0) * pivot_x;
-        let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
-        let h_e50f939e37 = h_1fee1cc90a * h_3ad0515e7b;
-        let h_251f840563 = h_66989b5360 + h_e50f939e37;
-        let h_aa1e184f9f = h_251f840563 * h_fe6ec723d9;
-        let k_295ce69f94 = h_aa1e184f9f;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
-        let k_2980211d2b = h_43bde59b47;
+        let h_730d63819f = -(ground_damping_d_right);
         let k_29f489a25a = h_730d63819f;
-        let h_3344a2d466 = T::c(-0.6666666666666666) * h_8f95cdda4e;
-        let k_29f5fb96e0 = h_3344a2d466;
-        let k_2a0a44eca5 = h_43bde59b47;
-        let k_2a4344698b = h_aa1e184f9f;
         let k_2a5ba57bf6 = h_4dea65bf41;
-        let h_f0a2f24517 = h_1749f7ecef * h_4f59b373c5;
-        let k_2a5ec41127 = h_f0a2f24517;
-        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
-        let h_de44692ffb = h_2497555b38 + h_8d47030898;
-        let h_0b7d2fcd12 = h_084b96851c * h_de44692ffb;
-        let h_013d63e8f7 = T::c(0.05) * h_0b7d2fcd12;
-        let k_2a6b32409e = h_013d63e8f7;
-        let k_2a8352e106 = h_9881866fbd;
-        let k_2a86b2f597 = h_b267fd1a54;
+        let k_2a8352e106 = h_cbc0a752a3;
+        let k_2a86b2f597 = h_0dc4eb62f8;
         let k_2ad718bc98 = h_04d5412b0f;
         let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
         let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
@@ -3662,44 +3243,31 @@ impl<T: Real> Prepared<T> {
         let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
         let k_2af5b3cb72 = h_297a3e9961;
         let k_2b0a19427e = h_e6a21aad08;
-        let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
-        let k_2bdb3dbd6d = h_8aefc886e9;
+        let k_2b35814576 = h_3b5e04de96;
         let k_2c33712de4 = h_fc3e6c00ca;
-        let k_2c38195d18 = h_5043f15532;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_2c488c34b6 = h_112149f8c0;
         let k_2c8bbb9709 = h_bc4c41850a;
         let k_2c9c3c1f07 = h_b33d5ae260;
-        let k_2cab1c06eb = h_aa1e184f9f;
         let k_2cd6034175 = h_ac66fe9a7d;
-        let k_2d48ae1581 = h_afdb3899f9;
-        let h_5287236e1c = h_37c75d0421 * h_87f8210214;
-        let k_2d5eb40432 = h_5287236e1c;
-        let k_2d697dbcdb = h_30aedd7e67;
-        let k_2d95e46066 = h_70261b61fc;
+        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
+        let k_2d5eb40432 = h_a6f0519dc3;
+        let k_2d697dbcdb = h_d31ae5dcd0;
+        let k_2d95e46066 = h_d846b443c9;
         let k_2da4127a53 = h_67c22fc0ad;
-        let k_2de57b5886 = h_03229c8bd9;
+        let k_2de57b5886 = h_53da3616fd;
         let k_2dfca4762c = h_2308d47442;
-        let h_0099c43a37 = T::c(0.275) * h_9ee70312c4;
-        let k_2e056e3df0 = h_0099c43a37;
-        let k_2e16a1c829 = h_7b29504937;
-        let k_2e1a0f9b65 = h_30c7e18eff;
-        let h_dee5e73394 = h_41913e95a6 + h_513145bb64;
-        let h_ff02e982a5 = ground_damping_a_left * h_dee5e73394;
-        let h_c70d7d8d8a = T::c(-0.5) * h_ff02e982a5;
-        let k_2e6800a4e9 = h_c70d7d8d8a;
-        let k_2e6f224370 = h_4f59b373c5;
-        let h_23078aef22 = h_a6d6f77c49 * h_b95aa9880d;
-        let k_2e71951ca2 = h_23078aef22;
-        let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
-        let k_2ec39a70f0 = h_0fe7073868;
-        let k_2ec852ff75 = h_8aefc886e9;
+        let h_b067d77eb2 = h_77c7027acc * h_a44190291d;
+        let h_5cb0e9b1ad = h_b067d77eb2 + h_bc810ab2eb;
+        let h_d324f01816 = T::c(-0.5) * h_5cb0e9b1ad;
+        let k_2e6800a4e9 = h_d324f01816;
         let k_2f4baf2fbc = h_fecee984c8;
-        let k_2fb5d2e862 = h_d11d730cc5;
-        let k_2fe7452e23 = h_9881866fbd;
-        let k_30223aeb78 = h_f56332de44;
+        let k_2fb5d2e862 = h_6fe102bae4;
+        let k_2fe7452e23 = h_cbc0a752a3;
+        let k_2ffeb32691 = h_3b5e04de96;
+        let k_30223aeb78 = h_5bf928cf50;
         let k_3065f10fc2 = h_9af4807e48;
-        let k_3068fabefc = h_daba540661;
+        let k_3068fabefc = h_07915b0ca8;
         let k_3072e0bdc7 = h_05cc097735;
         let h_16d21ae2eb = ground_stiffness_a_left * h_65a4622b39;
         let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
@@ -3711,17 +3279,16 @@ impl<T: Real> Prepared<T> {
         let h_a8a4173369 = h_b340634735 + h_fab555df65;
         let h_f42091aec2 = -(h_a8a4173369);
         let k_307ab4f2e3 = h_f42091aec2;
-        let k_30c9774ace = h_07539831b3;
-        let k_30cf2a94ca = h_defaf12507;
+        let k_30c9774ace = h_cf1335dba8;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
+        let k_30cf2a94ca = h_fa5a6f9328;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
         let k_3109c12297 = h_5043f15532;
-        let k_311033cf4a = h_daba540661;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
         let k_3156deef06 = h_2bedf4cce7;
-        let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
         let h_09f14a6e01 = h_838a925fd1 * stabilizer_mass;
         let h_4a4379940b = h_09f14a6e01 * h_77c7027acc;
         let h_654fd8b678 = h_44d1ebbffa * h_b646aaa391;
@@ -3730,20 +3297,22 @@ impl<T: Real> Prepared<T> {
         let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
         let h_2f04ded308 = h_4cdeb41f24 + h_82055f0bd6;
         let h_20714ae68c = h_2f04ded308 * h_3e7d0c87a8;
-        let h_bbe6b796b2 = h_069b5184e2 + h_20714ae68c;
-        let h_6a826c3983 = T::c(-0.5) * h_bbe6b796b2;
-        let k_3168c60e00 = h_6a826c3983;
-        let k_32096d6830 = h_07539831b3;
-        let k_3228d4fa80 = h_e121d97fec;
+        let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
+        let h_0348e21c87 = h_20714ae68c + h_26ad7f5d51;
+        let h_de7d53ffcc = T::c(-0.5) * h_0348e21c87;
+        let k_3168c60e00 = h_de7d53ffcc;
+        let k_32096d6830 = h_cf1335dba8;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let k_3210f9a07c = h_03495b2f75;
         let k_327f62d76e = h_36be9d3df0;
-        let k_328873d9ea = h_49694d9b9c;
-        let k_331bd4e1cb = h_4dea65bf41;
+        let k_328873d9ea = h_e06828c376;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
         let h_1d0e9c8b44 = h_1007638959 * h_b646aaa391;
         let h_8e2a49455f = ground_damping_a_right * h_8e24fb2da2;
         let h_79c33d63a4 = h_156ac62a2e + h_1d0e9c8b44 + h_8e2a49455f;
         let h_9bcf2da1e2 = h_3e7d0c87a8 * h_79c33d63a4;
+        let h_2bfb94f217 = support_a * support_half_track;
         let h_9ccfc91d01 = ground_damping_a_right * h_2bfb94f217;
         let h_772b517d57 = h_9bcf2da1e2 + h_9ccfc91d01;
         let h_d90b213757 = -(h_772b517d57);
@@ -3752,6 +3321,7 @@ impl<T: Real> Prepared<T> {
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
         let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
         let k_333bfd77eb = h_eb07039ae1;
+        let k_3369e10dc4 = h_03495b2f75;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
         let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
@@ -3764,34 +3334,24 @@ impl<T: Real> Prepared<T> {
         let h_57df6dbd81 = T::c(-0.5) * h_1356244f60;
         let k_33c535b19d = h_57df6dbd81;
         let k_33d4085413 = h_4dea65bf41;
-        let h_97e8cc78d4 = h_35f8ad207f * h_6116794c7e;
-        let h_92ba099cbd = h_4fc652bba7 * h_97e8cc78d4;
-        let k_33ea046ccc = h_92ba099cbd;
-        let k_3442d82aa0 = h_e121d97fec;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let k_34bd3299a1 = h_aba9b8dc41;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
-        let h_729f1b17e2 = T::c(0.6666666666666666) * h_8f95cdda4e;
-        let k_3513a42bec = h_729f1b17e2;
         let h_d9edcc0730 = -(h_683176ee59);
         let k_352556f231 = h_d9edcc0730;
         let k_353ee226e2 = h_e948a557f8;
         let k_357bf7e19d = h_835a26ae05;
         let k_35858f09f0 = h_83b8a1ecd0;
-        let k_36483f3020 = h_830205adbd;
-        let k_365645b525 = h_46fa54fbe1;
-        let k_365c29dd0e = h_729f1b17e2;
         let k_367142f861 = h_838a925fd1;
-        let k_367b64d775 = h_4dea65bf41;
-        let k_367d45323f = h_8aefc886e9;
         let k_36ae57ddd6 = h_d9edcc0730;
-        let k_36ddef2e2f = h_daba540661;
+        let k_36ddef2e2f = h_07915b0ca8;
         let k_373b11c34f = h_05cc097735;
         let k_373bf017e7 = h_dff8589eca;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_377f32ee22 = h_10f7cac538;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
-        let k_37d026f9c6 = h_227cf78477;
         let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
         let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
         let k_37f22363c6 = h_1dcf3567f3;
@@ -3813,42 +3373,28 @@ impl<T: Real> Prepared<T> {
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
         let k_38cafe6c1b = h_6e34d6fde1;
-        let k_39098f191b = h_0c59177c40;
+        let k_38e91fbea6 = h_7864504653;
         let k_39266f8ab3 = h_1819933b4b;
         let k_394dd85d3d = h_d2ec550e64;
-        let h_d63c57834b = -(h_830205adbd);
-        let k_39aa5af02e = h_d63c57834b;
         let k_39d71e8fdd = h_36be9d3df0;
-        let k_3a0809f59d = h_5043f15532;
         let k_3aaed6918f = h_2bedf4cce7;
         let k_3ac7595aa8 = h_2e5225029f;
-        let k_3b05ef3d45 = h_d11d730cc5;
+        let k_3b05ef3d45 = h_6fe102bae4;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_3b4b4cc240 = h_55aee657c9;
         let k_3b85f77184 = h_83b8a1ecd0;
-        let k_3bb0b188c1 = h_daba540661;
-        let h_57de490db5 = T::c(-0.6666666666666666) * h_dbda359092;
-        let k_3bb7aba5a9 = h_57de490db5;
-        let k_3c05cf45da = h_2f71a40019;
         let h_5b0d82e44c = h_3e7d0c87a8 * h_abc77c7efe;
         let h_8db1c6836e = h_5b0d82e44c + h_c7010e2ec1;
         let h_6788dd67a0 = -(h_8db1c6836e);
         let k_3c13ea5d87 = h_6788dd67a0;
-        let k_3c2e64d13d = h_daba540661;
-        let k_3c6ce8acd5 = h_5043f15532;
-        let h_0fffd7fbb6 = h_4f59b373c5 * h_4fc652bba7;
-        let k_3c87be4a47 = h_0fffd7fbb6;
+        let k_3c2e64d13d = h_07915b0ca8;
+        let h_8911335529 = T::c(0.275) * h_bb9fa26f7c;
+        let k_3c3f26ea1a = h_8911335529;
         let k_3cf658c5b4 = h_36be9d3df0;
-        let h_0de07d8383 = h_5b80f0e186 * pivot_z;
-        let h_52fbb5f104 = T::c(2.0) * h_64aa0f8809;
-        let h_0666cc62b4 = h_0de07d8383 + h_52fbb5f104;
-        let h_684b286d3f = h_0666cc62b4 * h_fe6ec723d9;
-        let k_3d23e538bb = h_684b286d3f;
-        let k_3d67095624 = h_9881866fbd;
-        let k_3d69fe317a = h_6116794c7e;
-        let k_3d8d04f017 = h_daba540661;
+        let k_3d3a0a3819 = ramp_length;
+        let k_3d67095624 = h_cbc0a752a3;
         let k_3da9a49b3f = h_6806489c03;
         let k_3dbad55486 = h_97d1aee53b;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
@@ -3858,34 +3404,24 @@ impl<T: Real> Prepared<T> {
         let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
         let k_3e4a3d2f16 = h_2364878b08;
         let k_3ee77940b8 = h_e46a885902;
-        let k_3efe9684c4 = h_daba540661;
+        let k_3efd605296 = ramp_mass_per_length;
+        let k_3efe9684c4 = h_07915b0ca8;
         let k_3f4a545736 = h_dff8589eca;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_3f506f60a2 = h_e231e6d1f0;
         let k_3f61178f32 = h_37847bcd5b;
-        let k_3f77b349c3 = h_afdb3899f9;
         let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
         let k_3fa5660be7 = h_35e2cd07d8;
-        let h_73bacde357 = h_7bd940dc30 * riding_mass;
-        let h_cc6bfb4538 = h_73bacde357 + h_c7010e2ec1;
-        let h_bc254fe86a = -(h_cc6bfb4538);
-        let k_3ffb1967c3 = h_bc254fe86a;
-        let h_b773fb990a = h_6b344bca4f * riding_mass;
-        let h_9f552eafaa = h_2013b37483 + h_b773fb990a;
-        let h_368bf4fc11 = h_9f552eafaa + h_e6a21aad08;
-        let k_3ffb1b67c3 = h_368bf4fc11;
-        let k_3ffb1c67c3 = h_69ca79d154;
         let k_3ffcc0a028 = h_5165983eac;
-        let k_4033756c56 = h_70261b61fc;
+        let k_4033756c56 = h_d846b443c9;
         let k_4039faa73c = h_c94d981927;
-        let h_c7eb7f97c4 = T::c(0.375) * h_2d68f0464a;
         let k_40a02344ba = h_c7eb7f97c4;
         let k_40a2d0d7c4 = h_4dea65bf41;
-        let k_411b4bf2f4 = h_b4b6a7f18a;
+        let k_411b4bf2f4 = h_0c93488aff;
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
-        let k_411ea07466 = h_30aedd7e67;
+        let k_411ea07466 = h_d31ae5dcd0;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_44874227ea = ground_damping_d_left * h_1d879e599d;
         let h_5dc49cfa17 = ground_damping_d_left * h_fd29d31163;
@@ -3895,59 +3431,41 @@ impl<T: Real> Prepared<T> {
         let h_5a5c7468b5 = h_7704138b94 + h_fa68fe1ab4;
         let h_c95be36deb = -(h_5a5c7468b5);
         let k_412fef5196 = h_c95be36deb;
-        let h_deedda7570 = -(h_1fee1cc90a);
-        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
-        let h_b73ccda401 = h_084b96851c * h_17699b4622;
-        let h_e63d0b6ae3 = T::c(0.5) * h_b73ccda401;
-        let k_4154006055 = h_e63d0b6ae3;
         let k_41c52847ce = h_43bde59b47;
-        let k_4207acf4a1 = h_2301d60e2f;
-        let k_424629a60d = h_bff48ea939;
+        let k_4207acf4a1 = h_aa3c533991;
+        let k_424629a60d = h_c3b6e56a68;
         let k_424b439936 = h_dff8589eca;
         let k_4283d603a8 = h_cc97cce4d4;
-        let k_428ec0dcc5 = h_3f10c1f2c4;
         let k_42bfc7392a = h_bccc97dcba;
-        let k_42d807ab23 = h_aa1e184f9f;
-        let k_42f5504b8e = h_afdb3899f9;
-        let h_eeeecea95b = T::c(-0.016666666666666666) * h_64583edd2a;
-        let k_42fc97457d = h_eeeecea95b;
-        let k_432346373a = h_4865638e11;
-        let k_4327f78db0 = h_46fa54fbe1;
+        let k_42e7f4134a = h_a7932e5189;
+        let h_c9f6d074b6 = T::c(-0.016666666666666666) * h_7f3813e4e2;
+        let k_42fc97457d = h_c9f6d074b6;
         let k_434a523a53 = h_b33d5ae260;
-        let k_43e70b22a2 = h_d11d730cc5;
-        let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
-        let k_43fb61e0d5 = h_c2add4bcfd;
+        let k_43e70b22a2 = h_6fe102bae4;
         let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_44260c6f0f = h_c266dd4f69;
         let k_44a38777fa = h_332846e9cb;
         let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_44eae0ced0 = h_f674d48aca;
         let k_4523ec5c57 = h_c266dd4f69;
-        let h_6f9ca6530d = h_a44190291d * h_dee5e73394;
-        let k_45bd812ce8 = h_6f9ca6530d;
-        let k_45f959c8e4 = h_e2a5cf2cc2;
-        let h_2ee35e1cc6 = ground_damping_a_left * h_f3cb0588be;
-        let h_339720ee6b = T::c(0.5) * h_2ee35e1cc6;
-        let k_460ae064cb = h_339720ee6b;
-        let k_4619ba1fe5 = h_defaf12507;
-        let h_ea9ece9b84 = ground_damping_a_left * h_c819560757;
-        let k_464579eff9 = h_ea9ece9b84;
-        let h_387f31a67a = h_97e8cc78d4 * pivot_z;
-        let k_464cea289b = h_387f31a67a;
-        let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
+        let h_e1a0056be4 = -(h_5cb0e9b1ad);
+        let k_45bd812ce8 = h_e1a0056be4;
+        let k_45f959c8e4 = h_ae0bc68a46;
+        let h_6f8608e17b = T::c(0.5) * h_af785457da;
+        let k_460ae064cb = h_6f8608e17b;
+        let k_464579eff9 = h_40b9116e54;
+        let h_5f597353c8 = ground_stiffness_d_right * h_2b51803384;
         let h_5eac1e468d = ground_stiffness_d_right * h_fd29d31163;
         let h_8263a16c79 = h_65e9bf6606 * h_b646aaa391;
         let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
         let h_f54543f355 = h_5eac1e468d + h_8263a16c79 + h_be2f9f6ba6;
         let h_c77cfe5803 = h_3e7d0c87a8 * h_f54543f355;
-        let h_a477d9b97a = h_7baed605e9 + h_c77cfe5803;
-        let h_2d0fb6c698 = -(h_a477d9b97a);
-        let k_46563d45d2 = h_2d0fb6c698;
+        let h_e42d5469de = h_5f597353c8 + h_c77cfe5803;
+        let h_5eb1370e91 = -(h_e42d5469de);
+        let k_46563d45d2 = h_5eb1370e91;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
-        let h_0ecf077132 = h_7bd940dc30 * h_97e8cc78d4;
-        let k_46bec18e80 = h_0ecf077132;
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let h_d10d0734c8 = girder_damping * h_8a97d6d2aa;
         let h_41faea89f9 = h_33752465ee + h_d10d0734c8;
@@ -3955,41 +3473,31 @@ impl<T: Real> Prepared<T> {
         let k_4762ea9c10 = h_9fb1b84e7a;
         let k_478246c198 = h_f9c73b9136;
         let k_478b462b5b = h_bf5b4e2b45;
-        let k_47b2fc0fdc = h_9881866fbd;
-        let k_47dd9e1e66 = h_23c5c4cc05;
-        let k_4802f55bb1 = h_defaf12507;
-        let h_8b559d6a3c = T::c(-0.5) * h_b73ccda401;
-        let k_4882853a31 = h_8b559d6a3c;
+        let k_47a4f5df12 = h_d19f173510;
+        let k_47b2fc0fdc = h_cbc0a752a3;
+        let k_48af9e3c1a = ramp_length;
+        let h_efd80b25f5 = -(h_aba9b8dc41);
+        let k_48ba2ac238 = h_efd80b25f5;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
         let k_48d8c05fd4 = h_f5383685ab;
         let k_48defa50f4 = h_7ee1aaffde;
         let k_49081b1631 = h_9ef40c6928;
+        let k_4976ddc058 = h_c7eb7f97c4;
         let k_49c06469d4 = h_1fee1cc90a;
         let k_49c630c613 = h_e948a557f8;
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
         let k_49de5d4f1d = h_5ce7ffe34d;
-        let k_49eb898936 = h_777f05a5dc;
+        let k_49eb898936 = h_da77ff862d;
         let k_4a116597d2 = h_4dea65bf41;
-        let k_4a3143922b = h_a4d1a10909;
-        let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
         let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
         let k_4a3f791952 = h_8f9c713d31;
-        let h_66f3f53edd = h_1749f7ecef * h_97e8cc78d4;
-        let k_4a6625baee = h_66f3f53edd;
-        let k_4a8fdabe75 = h_30aedd7e67;
-        let k_4a9963eb6c = h_3f10c1f2c4;
-        let k_4aea3e4532 = h_7b29504937;
+        let k_4a8fdabe75 = h_d31ae5dcd0;
         let k_4b0299fdc8 = h_f86299734c;
-        let k_4b265cde88 = h_9881866fbd;
-        let k_4b9e771356 = h_db3f4ffc83;
-        let k_4ba4253801 = h_95af5d52d8;
-        let h_582e398b1c = T::c(0.08333333333333333) * h_61f84ddebb;
-        let k_4bca00971a = h_582e398b1c;
-        let k_4bca01971a = h_db3f4ffc83;
+        let k_4b265cde88 = h_cbc0a752a3;
         let k_4bf8d21d4b = ground_stiffness_a_left;
-        let k_4c054acfe5 = h_30aedd7e67;
+        let k_4c054acfe5 = h_d31ae5dcd0;
         let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
         let k_4c9694a5ad = h_b1a7673cc5;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
@@ -4004,54 +3512,36 @@ impl<T: Real> Prepared<T> {
         let h_bef933d7f3 = -(h_a94640953e);
         let k_4de291d698 = h_bef933d7f3;
         let k_4df8850817 = h_ef4147a03d;
-        let k_4e6733c6fa = h_03229c8bd9;
+        let k_4e6733c6fa = h_53da3616fd;
         let k_4e6d411c5f = h_ee5d95c35f;
-        let k_4efab51984 = h_d722eed7e7;
+        let k_4efab51984 = h_76a8231d5f;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
-        let h_3860e7661d = h_251f840563 * h_6a512a8187;
-        let h_e6a1f257be = h_084b96851c * h_3860e7661d;
-        let h_518e221309 = T::c(-0.3333333333333333) * h_e6a1f257be;
-        let k_4f1f100884 = h_518e221309;
-        let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
-        let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
-        let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
-        let k_4f252f3cfb = h_f45dbfd9e7;
         let k_4f66cb3f0f = h_e89400f551;
-        let k_4f8fcc6b6a = h_7b29504937;
         let k_4f9105feed = h_e3e74ea28b;
-        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
-        let k_4fa5ef6d30 = h_7c354f82ec;
-        let k_4fd42237cd = h_49694d9b9c;
+        let k_4fd42237cd = h_e06828c376;
+        let k_4fd9b1d396 = ramp_mass_per_length;
         let k_4ff50e546e = h_ba3f23eca9;
         let k_5018c2b786 = h_bbbecf19a1;
         let k_505158e3a5 = h_d7dbf548f9;
         let k_5087d99304 = h_bef933d7f3;
-        let k_509d12b5ad = h_d11d730cc5;
-        let k_50ba404e47 = h_70261b61fc;
-        let k_50bf8aea08 = h_23c5c4cc05;
-        let k_50f219b4d2 = h_e121d97fec;
-        let k_5165a340c0 = h_70261b61fc;
-        let k_5170911b41 = h_a4d1a10909;
-        let k_51818eda2b = h_aa1e184f9f;
-        let h_532b47a177 = h_838a925fd1 * h_e04b22655a;
+        let k_509d12b5ad = h_6fe102bae4;
+        let k_50ba404e47 = h_d846b443c9;
+        let k_5165a340c0 = h_d846b443c9;
         let h_1ca73de34c = gravity * h_6b344bca4f;
         let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
         let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
-        let h_c7fa6f5852 = h_45eb917f09 + h_532b47a177 + h_b8000df9ab;
-        let k_5183c758dd = h_c7fa6f5852;
+        let h_e51d4b71d9 = h_429b7cca31 * h_838a925fd1;
+        let h_ea478275d1 = h_45eb917f09 + h_b8000df9ab + h_e51d4b71d9;
+        let k_5183c758dd = h_ea478275d1;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
         let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_556fc126fb = h_5014c7988d + riding_mass;
-        let h_b9b9bf9313 = gravity * h_556fc126fb;
-        let h_1d07ec5361 = h_2d68f0464a + h_b9b9bf9313;
-        let k_5183c858dd = h_1d07ec5361;
-        let k_51dbe084cf = h_30aedd7e67;
-        let k_51f9d5c017 = h_684b286d3f;
+        let h_b4bc80ee48 = gravity * h_5014c7988d;
+        let h_366d899923 = h_600299e788 + h_b4bc80ee48;
+        let k_5183c858dd = h_366d899923;
+        let k_51dbe084cf = h_d31ae5dcd0;
         let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
         let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
@@ -4059,19 +3549,21 @@ impl<T: Real> Prepared<T> {
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
-        let k_526b00e74d = h_bff48ea939;
+        let k_526b00e74d = h_c3b6e56a68;
+        let h_0b22b51638 = gravity * turret_x;
         let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
         let k_526d323c86 = h_acb3f30651;
+        let k_528aa495ed = h_efd80b25f5;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
-        let k_52b0e4e5ba = h_227cf78477;
-        let k_52ca9da504 = h_d722eed7e7;
+        let k_52ca9da504 = h_76a8231d5f;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
         let k_5335fbcc55 = h_c41096834e;
         let k_536f8f57fd = ground_stiffness_d_left;
-        let k_539cdcd9d4 = h_b9cd1964b1;
+        let h_b773fb990a = h_6b344bca4f * riding_mass;
+        let h_9f552eafaa = h_2013b37483 + h_b773fb990a;
         let k_53cfebd969 = h_9f552eafaa;
         let k_540f4e2316 = h_c266dd4f69;
         let h_8a62814471 = T::c(2.0) * h_1749f7ecef;
@@ -4083,15 +3575,13 @@ impl<T: Real> Prepared<T> {
         let k_54a1c2c183 = h_60fdaf1ea3;
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54f4f27ad9 = h_1547fcdc37;
-        let k_54fc88e9c2 = h_d11d730cc5;
-        let k_553b000085 = h_bff48ea939;
+        let k_54fc88e9c2 = h_6fe102bae4;
+        let k_553b000085 = h_c3b6e56a68;
         let k_55e28d6469 = h_838a925fd1;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
         let h_1b11f3dfcb = h_838aafb3ce * h_d39d45bc4d;
         let k_560fb8edd5 = h_1b11f3dfcb;
-        let k_561c9781a5 = h_a4d1a10909;
-        let k_569688116e = h_defaf12507;
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56bc13b68d = h_683176ee59;
         let k_56d79e4937 = h_b33d5ae260;
@@ -4099,8 +3589,8 @@ impl<T: Real> Prepared<T> {
         let h_aa536c807a = T::c(2.0) * h_57573a0ce5;
         let k_56da3c9c18 = h_aa536c807a;
         let k_5721ecca9b = h_6806489c03;
-        let h_7998fec167 = -(h_6ad2933c6d);
-        let k_5749571012 = h_7998fec167;
+        let h_235895e5cb = -(h_e80574b8a8);
+        let k_5749571012 = h_235895e5cb;
         let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
         let h_437e928226 = T::c(2.0) * h_9cd3c26249;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
@@ -4110,22 +3600,14 @@ impl<T: Real> Prepared<T> {
         let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
         let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
         let k_578a167788 = h_1d29958ac2;
-        let k_57abce358a = h_b9cd1964b1;
-        let k_57bea0ee12 = h_f699da74f9;
-        let k_57f8bcc7fc = h_aa1e184f9f;
-        let h_6e8c4eba9c = T::c(0.025) * h_0b7d2fcd12;
-        let k_58515a1bf5 = h_6e8c4eba9c;
-        let k_58b23dbfba = h_c53036643c;
-        let k_58bf854d3f = h_daba540661;
+        let k_58bf854d3f = h_07915b0ca8;
+        let h_54525e1173 = -(h_3ba6c76628);
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
         let h_6e3ab8f168 = -(h_83cf6184bf);
         let k_593f8bd7a0 = h_6e3ab8f168;
-        let k_595bd93330 = h_afdb3899f9;
-        let k_596b69268b = h_defaf12507;
-        let k_597bee699d = h_5043f15532;
         let k_59a33a9ed5 = h_bf5b4e2b45;
         let k_59b0f874a2 = h_aa536c807a;
-        let k_59db99eb12 = h_bff48ea939;
+        let k_59db99eb12 = h_c3b6e56a68;
         let k_5a0f25acd5 = h_4dea65bf41;
         let k_5a4caae0f8 = h_ef4147a03d;
         let k_5a828b7146 = h_88c202e4da;
@@ -4141,35 +3623,35 @@ impl<T: Real> Prepared<T> {
         let k_5b05ba6a2c = h_27bcd288b3;
         let h_d1f61f40b1 = -(h_1968ac153e);
         let k_5b2f5bcc3d = h_d1f61f40b1;
-        let k_5b7033e9c1 = h_03229c8bd9;
+        let k_5b7033e9c1 = h_53da3616fd;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
-        let k_5bca342ef8 = h_777f05a5dc;
-        let k_5c2ef72356 = h_03229c8bd9;
+        let k_5bca342ef8 = h_da77ff862d;
+        let k_5c2ef72356 = h_53da3616fd;
         let k_5c6da56916 = h_5edc8c90e6;
         let h_a1d9f8917d = h_67c22fc0ad * h_77c7027acc;
         let h_78187c4da0 = h_a1d9f8917d + h_b340634735;
         let k_5c6e908e46 = h_78187c4da0;
         let h_9c5483b8fc = carriage_mass * h_9da1d0b5d7;
         let k_5c70fb9e19 = h_9c5483b8fc;
-        let k_5c722cf2f0 = h_c53036643c;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cfdf08b22 = h_9af4807e48;
+        let k_5d15d35e5d = h_da77ff862d;
         let k_5d4218d49e = h_2a77c5a555;
-        let k_5d69475000 = h_7b7defd9ee;
-        let k_5d88b2f4d1 = h_70261b61fc;
-        let k_5db01787ca = h_abbe452a97;
+        let k_5d88b2f4d1 = h_d846b443c9;
+        let k_5d8b440cb0 = h_d0f363a8b0;
+        let k_5db01787ca = h_447253a594;
+        let k_5dbce7aabe = h_7864504653;
         let k_5dc47a1de8 = h_88c202e4da;
-        let k_5dfd85ef1f = h_0c59177c40;
-        let k_5e041c8f6f = h_43bde59b47;
-        let k_5e0809310e = h_30aedd7e67;
-        let k_5e38e57e07 = h_eacda66108;
+        let k_5e0809310e = h_d31ae5dcd0;
         let k_5e494278c4 = h_683176ee59;
-        let h_f3fa5bfc04 = h_9a9971c73f * h_a44190291d;
-        let k_5e67fcc356 = h_f3fa5bfc04;
-        let k_5e839e3968 = h_abbe452a97;
-        let k_5ee903d891 = h_d11d730cc5;
+        let h_f592cb402b = -(h_7e38f04e81);
+        let k_5e67fcc356 = h_f592cb402b;
+        let k_5e839e3968 = h_447253a594;
+        let k_5edb9919a3 = h_1749f7ecef;
+        let k_5edb9c19a3 = h_a7932e5189;
+        let k_5ee903d891 = h_6fe102bae4;
         let k_5f151f6df7 = h_6806489c03;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aa676e5 = h_63f9a29ce0;
@@ -4188,110 +3670,77 @@ impl<T: Real> Prepared<T> {
         let h_1083185403 = h_5f35ead487 + h_730434f668;
         let k_5f7797dc83 = h_1083185403;
         let k_5face2a4f8 = h_37847bcd5b;
-        let k_5fb584d210 = h_7f01868d01;
-        let k_5ff5010676 = h_8aefc886e9;
         let k_601d658985 = h_0d7f950da8;
-        let h_4e9061435d = -(h_b73ccda401);
-        let k_6046079a70 = h_4e9061435d;
-        let k_606124cde2 = h_afdb3899f9;
-        let k_607aa382c6 = h_d11d730cc5;
-        let h_fa622a6e64 = T::c(-0.3333333333333333) * h_61f84ddebb;
-        let k_609d520237 = h_fa622a6e64;
-        let k_60cc040079 = h_d11d730cc5;
-        let k_60e5ca7a14 = h_07539831b3;
+        let k_607aa382c6 = h_6fe102bae4;
+        let k_60cc040079 = h_6fe102bae4;
+        let k_60e5ca7a14 = h_cf1335dba8;
         let k_6102722d1e = h_730d63819f;
-        let k_61577a5b32 = h_d11d730cc5;
-        let k_61b0b2bddb = h_d11d730cc5;
+        let k_61577a5b32 = h_6fe102bae4;
+        let k_61b0b2bddb = h_6fe102bae4;
         let k_61f34f9216 = h_a4d1a10909;
-        let k_620bc77618 = h_91531c1d4b;
         let k_6236d7cd82 = h_632dc6ff37;
-        let k_627118de26 = h_bff48ea939;
-        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
-        let k_631e5a0302 = h_600299e788;
+        let k_627118de26 = h_c3b6e56a68;
         let k_6332084d84 = h_36be9d3df0;
         let k_6359dcd9f7 = h_e3e74ea28b;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
-        let k_63cc41a175 = h_03229c8bd9;
+        let k_63cc41a175 = h_53da3616fd;
         let k_63fe9d5bd5 = h_c95be36deb;
-        let k_644741de38 = h_defaf12507;
         let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
         let h_94cf7615e0 = gravity * h_61c96ee31c;
         let k_6484d9da93 = h_94cf7615e0;
-        let k_64d66b9fc0 = h_95af5d52d8;
         let k_64ded50da2 = h_2a77c5a555;
-        let k_64df0ee413 = h_2ee35e1cc6;
+        let k_64df0ee413 = h_af785457da;
         let k_6504b5ed8b = h_c266dd4f69;
-        let k_65121fd097 = h_518e221309;
-        let k_653ce4bb38 = h_95af5d52d8;
         let k_6561b33afe = h_b603917a24;
         let k_658c552de1 = h_bbbecf19a1;
         let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
         let k_65a69d8429 = h_d0b1dfcdf9;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
-        let k_65cafa59e2 = h_30aedd7e67;
-        let h_181e9b0160 = h_0666cc62b4 * h_a6d6f77c49;
-        let k_65e8a4fb00 = h_181e9b0160;
-        let k_667c14d4ed = h_30aedd7e67;
+        let k_65cafa59e2 = h_d31ae5dcd0;
+        let k_667c14d4ed = h_d31ae5dcd0;
         let k_6736d69731 = h_2a77c5a555;
-        let h_dc8786c6da = h_251f840563 * h_a6d6f77c49;
-        let k_67daac495c = h_dc8786c6da;
-        let k_67e7aff4a3 = h_a477d9b97a;
+        let k_67e7aff4a3 = h_e42d5469de;
         let k_67f576b2a3 = h_2308d47442;
         let h_7ed82f6fde = -(h_8c805944b8);
         let k_67fd3ba448 = h_7ed82f6fde;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_0cb3f514f5 = T::c(3.0) * h_2b1a8a985f * h_adf94cd3c4;
         let k_680a1d978c = h_0cb3f514f5;
-        let k_68779f688d = h_c53036643c;
         let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let k_68ea57e663 = h_0ecf077132;
-        let k_68f37a5945 = h_5287236e1c;
-        let h_a5634d7bc6 = T::c(-0.025) * h_0b7d2fcd12;
-        let k_6920dfe3bf = h_a5634d7bc6;
-        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
-        let k_6928cd78f8 = h_5fd51aeaa6;
-        let h_a090089864 = T::c(0.08333333333333333) * h_438b43144a;
-        let k_6928ce78f8 = h_a090089864;
-        let k_69a2528aa3 = h_daba540661;
+        let k_68f37a5945 = h_a6f0519dc3;
+        let k_69a2528aa3 = h_07915b0ca8;
         let k_69abbc3f59 = h_c731127b99;
-        let k_69c7cca35b = h_7b29504937;
         let k_6a3590282c = h_c3d3a49455;
         let k_6a643bfc9a = h_ac66fe9a7d;
         let k_6a8018103f = h_ba3f23eca9;
         let k_6aa2f0c7be = h_838a925fd1;
-        let k_6ab2177e03 = h_30c7e18eff;
+        let k_6aaaf8ed65 = h_8911335529;
         let k_6ab75638b6 = h_c266dd4f69;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let k_6af43748ed = h_9da1d0b5d7;
-        let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
-        let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
-        let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
-        let h_ce10146329 = h_119153e2dd * ramp_length;
-        let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
-        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
-        let k_6b3b72027e = h_13bd65433e;
-        let k_6be51060c5 = h_03229c8bd9;
-        let k_6be7b2b83d = h_49694d9b9c;
+        let k_6b212021e9 = h_7864504653;
+        let k_6be51060c5 = h_53da3616fd;
+        let k_6be7b2b83d = h_e06828c376;
         let k_6c2d8b1231 = h_0cb3f514f5;
-        let k_6c6e5c7dea = h_600299e788;
         let k_6c705dac5f = h_a249893082;
         let k_6c7193dde3 = h_754d895749;
         let k_6c9c909b64 = h_f0a3dd95d0;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
-        let k_6ce153a1e9 = h_30aedd7e67;
-        let k_6d0e4415d2 = h_c5a50b79ea;
+        let k_6ca4fbd101 = h_aa3c533991;
+        let k_6ce153a1e9 = h_d31ae5dcd0;
+        let k_6d0e4415d2 = h_9f2351509a;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
+        let k_6dca21de07 = ramp_mass_per_length;
         let k_6e6828019d = h_43bde59b47;
         let k_6e71031402 = h_9af4807e48;
         let k_6ebba0ac7b = h_7ee1aaffde;
@@ -4302,101 +3751,91 @@ impl<T: Real> Prepared<T> {
         let k_6f7828f9dd = h_683176ee59;
         let k_6f878cedfa = h_c7eb7f97c4;
         let k_6fb2ec0688 = h_dd8d35eeb9;
-        let k_6fefb3eec6 = h_181e9b0160;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
         let h_6edd1eab1e = h_1694bc4c6a.recip();
         let h_ae3f3b5fca = T::c(-1.5) * h_6edd1eab1e * h_9ffefc4aa0;
         let k_70e834d9f2 = h_ae3f3b5fca;
-        let k_711295f7b2 = h_b9cd1964b1;
-        let k_714fb42166 = h_daba540661;
+        let k_714fb42166 = h_07915b0ca8;
         let h_41fdb95d00 = T::c(0.016666666666666666) * h_dd50cc9a6a;
         let k_7159bc1001 = h_41fdb95d00;
         let k_71938c5bac = h_6806489c03;
         let h_39922a293f = T::c(1.5) * h_f0bc9892ba;
         let k_7194c0e094 = h_39922a293f;
         let k_71958d34a5 = h_5ce7ffe34d;
+        let h_b1fab72869 = T::c(-26.0) * ramp_length;
+        let h_efe67f16da = T::c(33.0) * ramp_support;
+        let h_9f9c44af3b = h_b1fab72869 + h_efe67f16da;
+        let h_31d5b82520 = T::c(0.008333333333333333) * h_9f9c44af3b * h_b2fb01256c;
+        let k_71be55d693 = h_31d5b82520;
         let k_71d45ef691 = h_2a77c5a555;
-        let k_7203111e60 = h_c53036643c;
-        let k_724e28ef43 = h_3f10c1f2c4;
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
         let k_728d62a430 = h_fc3e6c00ca;
-        let k_72b954ac0f = h_d11d730cc5;
+        let k_72b954ac0f = h_6fe102bae4;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_732b5cdb63 = h_3e7d0c87a8;
-        let k_7360160a0d = h_bff48ea939;
+        let k_733a98e6ed = h_c67e329c07;
+        let k_7360160a0d = h_c3b6e56a68;
+        let k_7391c5305d = h_c67e329c07;
         let k_73ac3a3f0d = h_dff8589eca;
-        let k_73d22a8316 = h_582e398b1c;
-        let k_7448c78a2e = h_daba540661;
-        let h_d7b8f0a90f = gravity * h_43bde59b47;
-        let k_745805888e = h_d7b8f0a90f;
+        let k_745805888e = h_b66682dfa9;
         let k_747b5c89d0 = h_54d6940b01;
         let k_74f72bdcb3 = h_05821c95a4;
-        let k_75b76377d4 = h_7b29504937;
-        let k_75d8fb8144 = h_daba540661;
         let k_75db391e0c = h_fc3e6c00ca;
-        let k_7623f2db45 = h_181e9b0160;
         let k_76bf905dd9 = h_5165983eac;
-        let k_76c11a6084 = h_9881866fbd;
-        let h_eb5487e9b0 = T::c(0.3333333333333333) * h_e6a1f257be;
-        let k_76dda7862a = h_eb5487e9b0;
-        let h_23c1761cd4 = -(h_674ab0c415);
-        let k_770abda792 = h_23c1761cd4;
-        let k_772e8c33d8 = h_03229c8bd9;
-        let k_7757b72c32 = h_02773fd3db;
+        let k_76c11a6084 = h_cbc0a752a3;
+        let k_772e8c33d8 = h_53da3616fd;
         let k_779b6e5cf6 = h_2a77c5a555;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
-        let k_786ed17f43 = h_339720ee6b;
+        let k_782b325228 = h_da77ff862d;
+        let k_786ed17f43 = h_6f8608e17b;
         let k_7888118dcf = h_2bedf4cce7;
-        let k_78958a1921 = h_d11d730cc5;
+        let k_78958a1921 = h_6fe102bae4;
         let k_78a1e4d090 = h_b96cf0865b;
-        let k_78b5586dba = h_bff48ea939;
-        let k_78bf3289ca = h_e121d97fec;
+        let k_78b5586dba = h_c3b6e56a68;
+        let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
         let k_78fe3c8087 = h_9a9971c73f;
         let k_791a736130 = h_b96cf0865b;
         let k_7927fb59a3 = h_fc3e6c00ca;
-        let k_794cf7ae75 = h_4e9061435d;
-        let k_79bd772595 = h_23c5c4cc05;
-        let k_79cd2a82d4 = h_30aedd7e67;
-        let k_7a5e76fba3 = h_9881866fbd;
+        let k_793939ff90 = ramp_mass_per_length;
+        let k_79cd2a82d4 = h_d31ae5dcd0;
+        let k_7a5e76fba3 = h_cbc0a752a3;
         let k_7aa18eb07e = h_b96cf0865b;
-        let k_7b22dced88 = h_30aedd7e67;
+        let k_7b22dced88 = h_d31ae5dcd0;
         let k_7b4f580094 = h_fecee984c8;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
-        let k_7bc8eb2d02 = h_6116794c7e;
-        let k_7bdfddf2d0 = h_ff02e982a5;
+        let k_7bdfddf2d0 = h_5cb0e9b1ad;
         let h_3e0771b093 = T::c(-0.5) * h_78187c4da0;
         let k_7c01ce2aaf = h_3e0771b093;
         let k_7c59cdd578 = h_fc3e6c00ca;
         let k_7c840d5038 = h_e948a557f8;
-        let k_7c98db6640 = h_bff48ea939;
+        let k_7c98db6640 = h_c3b6e56a68;
         let h_479afd083e = h_757b781cd7 * h_83b8a1ecd0;
         let h_c6d82288c0 = h_479afd083e + h_93f7799f20;
         let h_6abd75a444 = T::c(-0.5) * h_c6d82288c0;
         let k_7cc04b326d = h_6abd75a444;
-        let k_7cebe6ca37 = h_dc8786c6da;
         let h_cfd9bbdc98 = chassis_roll_inertia * h_582887009c;
         let h_b379c8b804 = h_cfd9bbdc98 + h_e9cff92e6d;
         let h_d73d131a73 = T::c(-0.5) * h_b379c8b804;
         let k_7d7867c3f4 = h_d73d131a73;
+        let k_7df7b231a0 = h_03495b2f75;
+        let k_7e0002115f = riding_mass;
         let k_7e4d39b344 = h_1968ac153e;
         let k_7e5d84b98d = h_d2ec550e64;
-        let k_7e8a24ac59 = h_43bde59b47;
         let k_7eb24103aa = h_ac66fe9a7d;
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
         let k_7f1beb94a3 = h_97d1aee53b;
-        let k_7f7593f9b6 = h_d11d730cc5;
+        let k_7f7593f9b6 = h_6fe102bae4;
         let k_7f91f64b10 = h_97d1aee53b;
-        let k_7fc9926a39 = h_e2a5cf2cc2;
+        let k_7fc9926a39 = h_ae0bc68a46;
         let h_ad9521e959 = -(h_fc3f44fcdf);
         let k_7fe2aed827 = h_ad9521e959;
         let k_7fe3940d92 = h_b603917a24;
         let k_7ff1d4369f = h_066ccc30ed;
-        let k_7ff7463a44 = h_43bde59b47;
         let k_804d84c221 = h_61c96ee31c;
         let h_ea53675b98 = T::c(-0.5) * h_fc3f44fcdf;
         let k_806796a2a3 = h_ea53675b98;
@@ -4411,129 +3850,96 @@ impl<T: Real> Prepared<T> {
         let h_103674e306 = h_a3f0e650e3 + h_f87d65f20b;
         let h_a9f7f92ed7 = -(h_103674e306);
         let k_8069cb2272 = h_a9f7f92ed7;
-        let k_809f3c13e0 = h_0c59177c40;
         let k_80a28c94f7 = h_103674e306;
-        let k_80a755c79b = h_f0a2f24517;
         let h_3db940bc94 = h_54d6940b01 * h_abc77c7efe;
         let k_80dca3e500 = h_3db940bc94;
-        let k_80fdd601ab = h_c53036643c;
         let k_8154307bcb = h_ea53675b98;
+        let k_8156ddde4b = h_03495b2f75;
+        let k_81b73be161 = ramp_mass_per_length;
         let k_81e55f5cb6 = h_2013b37483;
         let k_81ffff7ddf = h_2baffa2e06;
-        let h_2ed240b7ce = h_a6d6f77c49 * h_fbd92d10f0;
-        let k_8216b45c73 = h_2ed240b7ce;
         let k_8279fe2170 = h_1fee1cc90a;
-        let k_828d4fec18 = h_eeeecea95b;
-        let k_82afa99ad0 = h_d11d730cc5;
-        let k_82f4061bef = h_0099c43a37;
-        let k_82fd7d4a85 = h_91531c1d4b;
+        let k_827e7215a3 = h_3b5e04de96;
+        let k_828d4fec18 = h_c9f6d074b6;
+        let k_82afa99ad0 = h_6fe102bae4;
         let k_832669059f = h_1819933b4b;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_83347cd0ab = h_80b9268adc;
         let k_8334cfbea4 = h_c94d981927;
-        let k_835704c4b7 = h_49694d9b9c;
+        let k_835704c4b7 = h_e06828c376;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_cc099a827c = h_21b536a3ca * h_6b344bca4f;
         let k_837080fca4 = h_cc099a827c;
-        let k_83834376b4 = h_0fe7073868;
-        let k_83ab5d3776 = h_c53036643c;
         let k_83aebaf72f = h_43bde59b47;
-        let k_83e8f9cf00 = h_7998fec167;
+        let k_83e8f9cf00 = h_235895e5cb;
         let k_8485997b15 = h_c731127b99;
         let k_848d51d289 = h_8ce63b7a7c;
-        let k_84b88eadcb = h_97e8cc78d4;
         let k_84cb58efa4 = h_1547fcdc37;
         let k_84d6f530cf = h_f674d48aca;
-        let h_e5f391dfb9 = h_8cf89c6b89 + h_b773fb990a;
-        let h_6cdb4a083d = T::c(-2.0) * h_e5f391dfb9;
-        let h_ee774a3193 = h_415127c116 + h_6cdb4a083d;
-        let h_846ba3da97 = h_ee774a3193 * ramp_support;
-        let h_481e130ca6 = h_7cbdb258ce * h_9dcd04426b;
-        let h_af7d4558c1 = h_481e130ca6 + h_e6a21aad08;
-        let h_b23972b766 = h_af7d4558c1 * ramp_length;
-        let h_2140a42d70 = h_846ba3da97 + h_b23972b766;
-        let h_6296216b69 = h_2140a42d70 * h_35f8ad207f;
-        let k_8511a718c4 = h_6296216b69;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
-        let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
-        let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
-        let k_85135d18da = h_f3d51e4c64;
         let k_853e3d1581 = h_2e5225029f;
-        let k_854976331d = h_abbe452a97;
-        let k_8580773fd7 = h_bff48ea939;
+        let k_854976331d = h_447253a594;
+        let k_8580773fd7 = h_c3b6e56a68;
         let k_85c2d8992d = h_c266dd4f69;
         let k_860aae7952 = h_e948a557f8;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
-        let k_863a7666ec = h_9881866fbd;
-        let k_865edb0ef3 = h_387f31a67a;
-        let k_8667de08df = h_95af5d52d8;
-        let k_8687f60206 = h_9881866fbd;
+        let k_863a7666ec = h_cbc0a752a3;
+        let k_8687f60206 = h_cbc0a752a3;
         let k_86e8b319f4 = h_f86299734c;
         let k_871e189a65 = h_1819933b4b;
-        let k_872ea1bce6 = h_03229c8bd9;
-        let k_87409ba671 = h_bff48ea939;
+        let k_872ea1bce6 = h_53da3616fd;
+        let k_87409ba671 = h_c3b6e56a68;
         let k_8744b96b27 = h_066ccc30ed;
-        let k_878c7d9134 = h_1d88cca549;
         let k_87a1f48aa7 = h_9ae9ecacbf;
         let k_87a4d3b699 = h_772b517d57;
-        let k_87fdef5467 = h_e121d97fec;
-        let k_88255cd86a = h_afdb3899f9;
         let k_882e8991a9 = h_fc3e6c00ca;
-        let k_88728e043a = h_d63c57834b;
-        let k_88a711d457 = h_e2a5cf2cc2;
-        let k_88d2128144 = h_6116794c7e;
-        let k_88d39e2d07 = h_c5a50b79ea;
+        let k_88a711d457 = h_ae0bc68a46;
+        let k_88d39e2d07 = h_9f2351509a;
         let k_88d39f2d07 = h_a44190291d;
-        let k_88d3a02d07 = h_7701b6d90c;
-        let k_88e8fef22e = h_bff48ea939;
-        let k_89537a258b = h_70261b61fc;
-        let k_8965e86ff8 = h_30c7e18eff;
+        let k_88d3a02d07 = h_7e38f04e81;
+        let k_88e8fef22e = h_c3b6e56a68;
+        let k_89537a258b = h_d846b443c9;
+        let k_89af8be3e7 = h_d0f363a8b0;
         let k_89e7486cbf = h_1fee1cc90a;
-        let k_8a33312af7 = h_49694d9b9c;
+        let k_8a33312af7 = h_e06828c376;
         let k_8a3ed96f2b = h_2a77c5a555;
-        let k_8a6bc2c269 = h_3f10c1f2c4;
-        let k_8a8fac8a29 = h_49694d9b9c;
+        let k_8a8fac8a29 = h_e06828c376;
         let k_8ab44537c1 = h_9af4807e48;
+        let k_8af821e2ab = h_600299e788;
         let k_8b0c54fb19 = h_d10d0734c8;
         let k_8b2088d4ab = h_835a26ae05;
-        let k_8b2847d5b3 = h_bff48ea939;
+        let k_8b2847d5b3 = h_c3b6e56a68;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8b4d76b10f = h_6116794c7e;
-        let k_8bc02630bd = h_30aedd7e67;
+        let k_8bc02630bd = h_d31ae5dcd0;
         let k_8c156f7270 = h_2a77c5a555;
         let k_8c3118a1c9 = h_05821c95a4;
-        let k_8c31ff233a = h_4dea65bf41;
-        let k_8c36b20170 = h_b4b6a7f18a;
-        let k_8c4c10e8f6 = h_defaf12507;
+        let k_8c36b20170 = h_0c93488aff;
         let k_8c5b8232a5 = h_fc3e6c00ca;
         let k_8c6169f81b = h_772b517d57;
         let h_2ebe614132 = T::c(-3.0) * h_f0bc9892ba;
         let k_8cb0126a5d = h_2ebe614132;
+        let h_1c4298213d = h_0aad632840 * h_4ac831bd9f;
         let h_79dda21eb4 = h_09f14a6e01 * h_757b781cd7;
         let h_26d097f452 = h_654fd8b678 + h_79dda21eb4;
         let h_faa65547f0 = h_0664e7193c * h_0aad632840;
         let h_7783f6166f = T::c(2.0) * h_faa65547f0;
         let h_1abdd6ba39 = h_26d097f452 + h_7783f6166f;
         let h_3df966283f = h_1abdd6ba39 * h_3e7d0c87a8;
-        let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
-        let h_55a44945b6 = h_3df966283f + h_a49f3d95dd;
-        let h_4c41ac1f1c = T::c(-0.5) * h_55a44945b6;
-        let k_8d089e33a1 = h_4c41ac1f1c;
+        let h_1919a49346 = h_1c4298213d + h_3df966283f;
+        let h_b8aacb57db = T::c(-0.5) * h_1919a49346;
+        let k_8d089e33a1 = h_b8aacb57db;
         let k_8d382d7c32 = h_d0f1b7b5de;
-        let k_8d482050f0 = h_43bde59b47;
         let k_8e1efc781a = h_b603917a24;
-        let k_8e2b85d82c = h_03229c8bd9;
-        let k_8ef83d7195 = h_7701b6d90c;
+        let k_8e2b85d82c = h_53da3616fd;
+        let k_8ef83d7195 = h_7e38f04e81;
         let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f25e2816a = h_fc3e6c00ca;
-        let k_8f541c8c8f = h_0099c43a37;
         let h_0731b9ab22 = h_6b344bca4f * h_ba524e338c;
         let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
+        let h_540136efbd = T::c(3.0) * turret_x;
         let h_c2819db240 = T::c(-6.0) * pivot_x;
         let h_1a41c7944f = h_540136efbd + h_c2819db240;
         let h_ead535c2b6 = h_1a41c7944f * turret_x;
@@ -4544,20 +3950,19 @@ impl<T: Real> Prepared<T> {
         let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
         let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
         let k_8f6f6a8fc5 = h_4cfe4d88aa;
-        let h_b03e70a550 = h_5014c7988d + h_69ca79d154;
-        let k_8f8d6f1dec = h_b03e70a550;
+        let h_fcfcb5bfe7 = h_1fee1cc90a + h_5014c7988d + riding_mass;
+        let k_8f8d6f1dec = h_fcfcb5bfe7;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8feb1babca = h_30aedd7e67;
-        let k_8fee0c6543 = h_2d0fb6c698;
+        let k_8feb1babca = h_d31ae5dcd0;
+        let k_8fee0c6543 = h_5eb1370e91;
         let k_9007c01e1a = h_0104f1ce72;
-        let k_90b36d5eee = h_07539831b3;
-        let k_90b5d55829 = h_d11d730cc5;
-        let k_90c32ae5a7 = h_368bf4fc11;
+        let k_90b1668373 = h_03495b2f75;
+        let k_90b36d5eee = h_cf1335dba8;
+        let k_90b5d55829 = h_6fe102bae4;
+        let k_90cc56705a = h_31d5b82520;
         let k_90dc30a5e6 = h_a44190291d;
-        let k_910e56c31b = h_dc8786c6da;
         let k_9178336308 = h_9fb1b84e7a;
-        let k_919cda39bb = h_830205adbd;
         let k_91a5744e08 = h_f57435b751;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
@@ -4566,42 +3971,37 @@ impl<T: Real> Prepared<T> {
         let h_8bb2d90cbb = h_0797f68aef + h_be741e9f86;
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
-        let k_91fd6d1175 = h_abbe452a97;
+        let k_91fd6d1175 = h_447253a594;
+        let k_9215a337aa = h_a6f0519dc3;
         let k_921e39f913 = h_496ba38878;
         let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
         let k_9248ba2492 = h_c7b3370d49;
-        let k_926574725f = h_e121d97fec;
-        let k_926997e334 = h_684b286d3f;
         let k_9274604b11 = h_1749f7ecef;
         let k_927f9ed8d6 = h_2a77c5a555;
-        let k_929a8c8166 = h_e2a5cf2cc2;
+        let k_929a8c8166 = h_ae0bc68a46;
         let k_92cf497bcd = ground_damping_a_right;
-        let k_92f89d42a6 = h_f3fa5bfc04;
+        let k_92f89d42a6 = h_f592cb402b;
         let k_931f787be0 = h_0ee5199a68;
-        let k_9363fab541 = h_9881866fbd;
+        let k_9363fab541 = h_cbc0a752a3;
         let k_937abd5b71 = h_37847bcd5b;
         let k_93bd463102 = h_c731127b99;
         let h_029e9ce6e2 = h_2013b37483 * h_6b344bca4f;
         let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
         let k_93ef380006 = h_fa1e02dc56;
-        let k_941bddf7bf = h_2618b4d5a8;
-        let k_94d0130509 = h_f0a2f24517;
+        let k_941bddf7bf = h_2d91246a4c;
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
-        let k_95161f75b4 = h_afdb3899f9;
         let k_952647b55f = h_b1a7673cc5;
         let k_952d069b61 = h_b603917a24;
         let k_9535e61050 = h_4dea65bf41;
         let k_955ed4d97b = h_9af4807e48;
-        let k_958c1815ad = h_91531c1d4b;
-        let k_95c05d132f = h_7701b6d90c;
+        let k_95c05d132f = h_7e38f04e81;
         let k_95e5d067ab = h_43bde59b47;
         let k_9621e0914d = h_3e0771b093;
-        let k_9646c02392 = h_7b29504937;
-        let k_967607550c = h_07539831b3;
-        let k_969cf9e6b6 = h_70261b61fc;
+        let k_967607550c = h_cf1335dba8;
+        let k_969863b409 = h_31d5b82520;
+        let k_969cf9e6b6 = h_d846b443c9;
         let k_970d19b552 = h_97d1aee53b;
-        let k_972f7df8f2 = h_4865638e11;
         let k_974465025b = h_5e8915c3bf;
         let k_976a4bc291 = h_43bde59b47;
         let k_977d0d2eed = h_d7dbf548f9;
@@ -4610,40 +4010,34 @@ impl<T: Real> Prepared<T> {
         let k_978e2e3144 = h_a78e157baa;
         let k_97e912bfaf = h_b1a7673cc5;
         let k_97fb071100 = h_5165983eac;
+        let k_980289927b = h_7864504653;
         let h_4c7263c65d = h_eb54f13e8e * riding_mass;
         let h_9779da92d5 = h_2013b37483 * turret_x;
         let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
         let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
         let k_9806a7ece3 = h_cb0f252095;
         let k_98c9273b4b = h_6806489c03;
-        let k_98f090558e = h_4865638e11;
         let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
         let h_a74c4e0f47 = h_63add0bba6 + h_86c7335ae5;
         let h_8d0056edd9 = h_1fee1cc90a * h_a74c4e0f47;
         let h_2da1673d37 = h_8d0056edd9 + h_fa1e02dc56;
         let k_997564d8f1 = h_2da1673d37;
         let k_999365ebfc = h_674ab0c415;
-        let k_99f03e8d96 = h_5fd51aeaa6;
         let k_99fce88f89 = h_bcc22469ad;
-        let k_9a0ce07933 = h_ac94811cb3;
-        let k_9a60c87d2b = h_9954355e45;
-        let k_9ab1f6c92c = h_defaf12507;
-        let k_9ab7ccd35d = h_e121d97fec;
         let k_9ae00377b0 = h_9a9971c73f;
         let k_9b0842b0b4 = h_7ee1aaffde;
-        let k_9b12403609 = h_632a84557f;
-        let k_9b310a2f9e = h_c70d7d8d8a;
+        let k_9b12403609 = h_8a17f632b6;
+        let k_9b310a2f9e = h_d324f01816;
         let k_9b3ec0787b = h_83b8a1ecd0;
-        let k_9bc7cdf442 = h_fc70512e7e;
         let k_9c43e85a51 = h_6abd75a444;
-        let h_f9051951c8 = T::c(0.08333333333333333) * h_547492b274;
-        let k_9c58f905ed = h_f9051951c8;
-        let k_9c5f18deda = h_bc254fe86a;
+        let h_3f90b079e1 = T::c(0.08333333333333333) * h_8e868aeae0;
+        let k_9c58f905ed = h_3f90b079e1;
+        let k_9c960e418d = h_31d5b82520;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d33e15ea2 = h_2ed240b7ce;
-        let k_9d6da01abf = h_30aedd7e67;
+        let k_9d6da01abf = h_d31ae5dcd0;
         let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
+        let k_9d99f171ae = h_31d5b82520;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf876f6d = h_7ee1aaffde;
@@ -4651,45 +4045,34 @@ impl<T: Real> Prepared<T> {
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
         let k_9e0223de93 = h_dff8589eca;
+        let k_9ed82c3490 = h_b66682dfa9;
+        let k_9ee651d3f8 = ramp_mass_per_length;
         let k_9efb409561 = h_822b1bf777;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
         let k_9f9ba22364 = h_bbbecf19a1;
         let k_9fc3522722 = h_e256f9cc5d;
-        let k_a01a5fc41f = h_3f10c1f2c4;
-        let k_a04f1b8bdc = h_02773fd3db;
-        let k_a07697bc85 = h_ef83ce0899;
         let k_a09343e46a = h_b96cf0865b;
-        let k_a0a6a9d946 = h_ac94811cb3;
-        let k_a0ad05fab3 = h_46fa54fbe1;
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
-        let k_a1075692b7 = h_5043f15532;
         let k_a11200b426 = h_10f7cac538;
         let k_a1b99685cd = h_ac66fe9a7d;
         let k_a1c48cc18c = h_2ea9e0e5f3;
         let k_a1ccae963d = h_e256f9cc5d;
         let k_a1e4c9fa8e = h_a9be48a29f;
-        let k_a1f2f1e0cf = h_91531c1d4b;
-        let k_a20c09dbcb = h_23078aef22;
-        let k_a21b818e95 = h_07539831b3;
+        let k_a21b818e95 = h_cf1335dba8;
         let k_a228c7a398 = h_c731127b99;
         let k_a269088e11 = h_a9be48a29f;
         let k_a2cefce11c = h_9bfc57a3a2;
         let k_a2e2bded16 = h_5a5c7468b5;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
-        let k_a31de09afe = h_72f1e842be;
         let k_a324a3d08d = h_6806489c03;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
-        let k_a3abd167b4 = h_0c59177c40;
         let k_a3e7a06b13 = h_2a77c5a555;
-        let k_a3fb3a62fd = h_70261b61fc;
-        let k_a44da1078d = h_daba540661;
-        let k_a49950bb2b = h_7b29504937;
+        let k_a3fb3a62fd = h_d846b443c9;
         let k_a49c20b0c8 = h_c266dd4f69;
-        let k_a4bab86bac = h_30c7e18eff;
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_a4d0ebef7c = h_3e41a5fa15;
@@ -4699,33 +4082,26 @@ impl<T: Real> Prepared<T> {
         let k_a54c2fa192 = h_2ac1f523a0;
         let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
-        let k_a610aa59fc = h_defaf12507;
-        let k_a6ce0b2e05 = h_abbe452a97;
+        let k_a6ce0b2e05 = h_447253a594;
         let k_a702e31bc7 = h_aa33badc80;
-        let k_a70461af42 = h_f8742e0ea0;
-        let k_a7411e72ca = h_70261b61fc;
+        let k_a7411e72ca = h_d846b443c9;
         let k_a743268ac5 = h_496ba38878;
-        let h_09e604584b = h_314ed67379 * h_b24bae4b43;
-        let k_a7d3bde85f = h_09e604584b;
-        let k_a82154a69a = h_9881866fbd;
+        let k_a82154a69a = h_cbc0a752a3;
         let k_a87a47b9c9 = h_fa1e02dc56;
         let k_a8a64df845 = h_ba3f23eca9;
         let k_a8cc3e524d = h_835a26ae05;
-        let k_a921d4311e = h_7b29504937;
         let k_a97786b2c8 = h_1819933b4b;
-        let k_a991fedc05 = h_d11d730cc5;
+        let k_a991fedc05 = h_6fe102bae4;
         let k_a99ab59fd8 = h_c6d82288c0;
-        let k_a9bccd20a4 = h_abbe452a97;
-        let k_a9ee9fa49f = h_92ba099cbd;
+        let k_a9bccd20a4 = h_447253a594;
         let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
         let k_aa8172c654 = h_0cb3f514f5;
         let h_92d6762b47 = T::c(-0.5) * h_103674e306;
         let k_aa9bb6bd66 = h_92d6762b47;
-        let k_aaba375db7 = h_0fe7073868;
         let k_aadf77a7b8 = h_e89400f551;
-        let k_aae5de0977 = h_07539831b3;
+        let k_aae5de0977 = h_cf1335dba8;
         let h_c345d98e2f = T::c(0.5) * h_a8a4173369;
         let k_ab0c5d0f46 = h_c345d98e2f;
         let h_a0edc8be0c = h_f569a4b3a5 * ramp_mass_per_length;
@@ -4734,43 +4110,40 @@ impl<T: Real> Prepared<T> {
         let h_a9ce15e319 = h_1526aae6ec + h_37c857702c;
         let h_9e2228a74d = T::c(0.16666666666666666) * h_a9ce15e319;
         let k_ab0e6f69d6 = h_9e2228a74d;
-        let k_ab5a3a306e = h_2d0fb6c698;
+        let k_ab5a3a306e = h_5eb1370e91;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7ba30d1c = h_2a77c5a555;
-        let k_ab8fa1567c = h_f3fa5bfc04;
+        let k_ab8fa1567c = h_f592cb402b;
         let k_ab93d56775 = h_ee5d95c35f;
         let k_abb0cb20c4 = h_e46a885902;
         let k_abbfb8197b = h_fa1e02dc56;
+        let k_abe05fab2f = h_7864504653;
         let k_ac3adf910e = h_95383a5465;
         let k_ac44f88863 = h_2a77c5a555;
         let k_acb6db2f44 = h_a4d1a10909;
-        let k_acc13eb273 = h_09e604584b;
+        let k_acce5cc1dc = h_efd80b25f5;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_ad936dd5e7 = h_d05e6e9e09;
         let k_ad9c37352a = h_6806489c03;
         let k_addcb2737e = h_2a77c5a555;
-        let k_adf07c511d = h_9881866fbd;
+        let k_adf07c511d = h_cbc0a752a3;
         let k_ae0f881cf2 = h_eb07039ae1;
         let k_ae8ee4740f = h_c6415a8127;
         let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
         let k_aeb2e152a8 = h_8d49987a91;
         let k_aec103c43b = h_496ba38878;
-        let k_aee6f74022 = h_66f3f53edd;
-        let k_af1d95a6bd = h_30aedd7e67;
+        let k_af1d95a6bd = h_d31ae5dcd0;
         let k_af30cf3696 = pivot_z;
         let k_af5b98a28c = h_67c22fc0ad;
-        let k_af76fe5423 = h_c5a50b79ea;
-        let h_bd6402d872 = T::c(-0.16666666666666666) * h_547492b274;
-        let k_af9bba298e = h_bd6402d872;
+        let k_af76fe5423 = h_9f2351509a;
+        let h_f41c88ba90 = T::c(-0.16666666666666666) * h_8e868aeae0;
+        let k_af9bba298e = h_f41c88ba90;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
-        let k_afebbf2bcb = h_30c7e18eff;
         let k_affc9b96c0 = h_d4a2f056f2;
-        let k_affe19eb52 = h_684b286d3f;
         let k_b001709141 = h_8c805944b8;
-        let k_b04bf12520 = h_e121d97fec;
         let h_268a666b28 = h_1fee1cc90a * h_3e7d0c87a8 * h_6463ef4975;
         let h_2d1c0449ae = T::c(-2.0) * h_09f14a6e01 * h_fa1a4e61e3;
         let h_8558f0b60f = h_838a925fd1 * h_ccf1897586;
@@ -4779,14 +4152,15 @@ impl<T: Real> Prepared<T> {
         let h_83497dcc1e = h_268a666b28 + h_a27e5ef75d;
         let h_b22b2f51eb = -(h_83497dcc1e);
         let k_b089fef859 = h_b22b2f51eb;
-        let k_b0c1aa96af = h_d1c0f7815e;
-        let k_b0e08419c3 = h_e121d97fec;
+        let k_b09b9d0006 = ramp_mass_per_length;
+        let k_b0c1aa96af = h_37dce3ca84;
         let k_b121f5fdb8 = h_ae3f3b5fca;
-        let k_b1e3d58e6f = h_c53036643c;
-        let k_b1e4b5bbea = h_c5a50b79ea;
+        let k_b1e4b5bbea = h_9f2351509a;
         let k_b1e4b6bbea = h_a44190291d;
-        let k_b1e4b7bbea = h_7701b6d90c;
+        let k_b1e4b7bbea = h_7e38f04e81;
         let h_182e8ad180 = -(h_be741e9f86);
+        let h_415127c116 = T::c(2.0) * h_59613e4dc3;
+        let h_8e4de8d0dc = h_2f19ee1425 + h_415127c116;
         let h_2d81ff15de = h_8e4de8d0dc * turret_x;
         let h_62cc6b4636 = T::c(-2.0) * h_59613e4dc3;
         let h_b5aa919f0a = T::c(2.0) * h_8cf89c6b89;
@@ -4796,6 +4170,7 @@ impl<T: Real> Prepared<T> {
             + h_8dde68d092;
         let h_7fe6f15bc2 = T::c(0.5) * h_b298a17f3e;
         let k_b1f52362d2 = h_7fe6f15bc2;
+        let k_b22e50439f = h_03495b2f75;
         let h_b690c4c3a1 = carriage_mass * h_23544ef5c3;
         let k_b2447a8d63 = h_b690c4c3a1;
         let k_b2860f81e6 = h_6806489c03;
@@ -4816,64 +4191,54 @@ impl<T: Real> Prepared<T> {
         let h_de03c54e8c = h_9b433acb27 + h_d19fe3ed78;
         let h_8d779dd694 = T::c(-0.16666666666666666) * h_de03c54e8c;
         let k_b2a0e46813 = h_8d779dd694;
-        let k_b2c1e9c3ce = h_b9cd1964b1;
         let k_b2e8f2d805 = h_1819933b4b;
-        let k_b2eac0deaa = h_abbe452a97;
+        let k_b2eac0deaa = h_447253a594;
         let k_b30fa07b08 = h_4dea65bf41;
-        let k_b3167446fa = h_a477d9b97a;
+        let k_b3167446fa = h_e42d5469de;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_b38c9065ff = h_a4968ab97f;
-        let k_b394779465 = h_66f3f53edd;
-        let k_b3c7c19f08 = h_9881866fbd;
+        let k_b3c7c19f08 = h_cbc0a752a3;
         let k_b4145c653f = h_1547fcdc37;
-        let k_b4dc5af2c1 = h_66f3f53edd;
+        let k_b42dc3b55d = h_763717acd5;
         let k_b510a2966b = h_a44190291d;
         let k_b545b7bd6f = h_95383a5465;
+        let k_b5695ee820 = h_8911335529;
         let k_b5740a16a6 = h_4c0de50d04;
         let k_b5ac12205e = h_54d6940b01;
         let k_b62916c826 = h_ee22f96f7d;
-        let k_b69d9a18bb = h_387f31a67a;
         let k_b6b3369303 = h_4dea65bf41;
         let k_b7078abb1b = h_5c00ac70fb;
-        let k_b7af367183 = h_daba540661;
+        let k_b7af367183 = h_07915b0ca8;
         let k_b7b66bcc8a = h_4371990799;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
         let k_b7ce92ce5e = h_8d0056edd9;
-        let k_b7efee8cbe = h_95af5d52d8;
-        let k_b8020f98ff = h_03229c8bd9;
+        let k_b8020f98ff = h_53da3616fd;
+        let k_b812396c74 = h_c67e329c07;
         let k_b8286a8205 = h_63f9a29ce0;
         let k_b8875fc019 = h_d9edcc0730;
-        let k_b89e571413 = h_2ed240b7ce;
         let k_b89f9fe089 = h_1b11f3dfcb;
         let k_b8d85c0a64 = h_04d5412b0f;
-        let k_b8db7ba261 = h_70261b61fc;
+        let k_b8db7ba261 = h_d846b443c9;
         let k_b8e8ed2bd3 = h_c51fc19586;
-        let k_b8f6c4d58a = h_9881866fbd;
+        let k_b8f6c4d58a = h_cbc0a752a3;
         let k_b937a17eaf = h_683176ee59;
         let k_b93afd5c2c = h_41faea89f9;
         let h_54b1b004a1 = T::c(3.0) * h_42c0af9ede;
         let k_b96b912d80 = h_54b1b004a1;
-        let k_b992d87ee5 = h_c53036643c;
+        let k_b97cc8da0e = h_3b5e04de96;
         let k_b99608cf69 = h_694b194bd2;
-        let k_b9a5683ef5 = h_a090089864;
-        let k_b9a5693ef5 = h_5fd51aeaa6;
-        let h_b6f54a28eb = T::c(0.5) * h_b03e70a550;
-        let k_b9f6876817 = h_b6f54a28eb;
+        let h_9f2fa00fff = T::c(0.5) * h_fcfcb5bfe7;
+        let k_b9f6876817 = h_9f2fa00fff;
         let k_ba4b0c0f2a = h_10f7cac538;
         let k_ba53cbb857 = h_2a77c5a555;
-        let k_ba709b9694 = h_9881866fbd;
+        let k_ba709b9694 = h_cbc0a752a3;
         let k_badf058055 = h_10f7cac538;
-        let h_5a2192fe7b = T::c(-0.08333333333333333) * h_61f84ddebb;
-        let k_baff626aec = h_5a2192fe7b;
         let k_bb36ffd1ba = h_dff8589eca;
-        let h_6ba8a5b385 = h_4f59b373c5 * h_7bd940dc30;
-        let k_bb3f0bfd73 = h_6ba8a5b385;
         let k_bb47046e22 = h_730d63819f;
+        let k_bb7fabe050 = h_03495b2f75;
         let k_bbb3b64e48 = h_e231e6d1f0;
         let k_bbb9f44f80 = h_9e3d52daa6;
-        let k_bbfd37f597 = h_db3f4ffc83;
-        let k_bbfd38f597 = h_582e398b1c;
         let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_8325057370 = -(h_831629bf48);
@@ -4881,49 +4246,43 @@ impl<T: Real> Prepared<T> {
         let h_13ecbff9aa = h_8325057370 + h_9487e7459b;
         let h_1120d20617 = T::c(-0.5) * h_13ecbff9aa;
         let k_bc06b311ea = h_1120d20617;
-        let k_bc0b12be1a = h_0b8589ed25;
-        let k_bc7961f750 = h_0fe7073868;
+        let k_bc0b12be1a = h_0b9285fb19;
+        let k_bca3f4e420 = riding_mass;
         let k_bcb52a9948 = h_6806489c03;
         let k_bce8c70c01 = h_fc3e6c00ca;
-        let h_99c7328a87 = T::c(-0.08333333333333333) * h_547492b274;
-        let k_bd49000970 = h_99c7328a87;
+        let h_3a35a0843f = T::c(-0.08333333333333333) * h_8e868aeae0;
+        let k_bd49000970 = h_3a35a0843f;
         let k_bd7ebe6940 = h_e3e74ea28b;
-        let k_be735d98e8 = h_8aefc886e9;
-        let k_bebd7678d5 = h_30aedd7e67;
-        let k_becbe15cd4 = h_7701b6d90c;
+        let k_bebd7678d5 = h_d31ae5dcd0;
+        let k_becbe15cd4 = h_7e38f04e81;
         let h_499c62fa21 = h_54d6940b01 * h_9779da92d5;
         let k_beffc258e9 = h_499c62fa21;
         let k_bf1fb06411 = h_4dea65bf41;
-        let k_bf281aed3a = h_bff48ea939;
+        let k_bf281aed3a = h_c3b6e56a68;
         let k_bf42d6d8f5 = h_822b1bf777;
         let k_bf4b77373c = h_2a77c5a555;
-        let k_bfa910da5e = h_0099c43a37;
-        let k_bfaf70dc7e = h_eb5487e9b0;
         let k_c0a45d8e2c = h_37847bcd5b;
-        let k_c0debce39a = h_bff48ea939;
-        let k_c0f55b948d = h_8b559d6a3c;
+        let k_c0debce39a = h_c3b6e56a68;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_c1310c4c4c = h_caabfae47e;
         let k_c1a1c57d85 = h_d2ec550e64;
-        let k_c1ba39178c = h_7998fec167;
+        let k_c1ba39178c = h_235895e5cb;
         let k_c1d2b135a5 = h_d2ec550e64;
-        let k_c21836681c = h_70261b61fc;
-        let k_c228485841 = h_bff48ea939;
-        let k_c24f7a93c3 = h_afdb3899f9;
+        let k_c21836681c = h_d846b443c9;
+        let k_c228485841 = h_c3b6e56a68;
         let k_c2f99fc5b0 = h_f674d48aca;
         let k_c309b80b05 = h_3e7d0c87a8;
-        let k_c32001d9a0 = h_afdb3899f9;
         let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
         let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
         let h_187daf0184 = h_730434f668 + h_cb81e66b08;
         let h_4d0e18c282 = T::c(0.5) * h_187daf0184;
         let k_c322115b91 = h_4d0e18c282;
+        let k_c365fb7f1a = h_1749f7ecef;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
-        let h_162d3364af = -(h_7b30b53d10);
-        let k_c58409ca4e = h_162d3364af;
+        let h_470b1c5c2c = -(h_4807dce5ee);
+        let k_c58409ca4e = h_470b1c5c2c;
         let k_c585281b03 = h_67c22fc0ad;
-        let k_c594f65d25 = h_5043f15532;
         let k_c5c1879941 = h_91531c1d4b;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
         let h_51a6851508 = h_c46e96cf7f + h_daf7cfdce0;
@@ -4934,95 +4293,87 @@ impl<T: Real> Prepared<T> {
         let k_c6a27052c5 = h_7750b41633;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c6d39e8db1 = h_4dea65bf41;
         let k_c6f0a8e18a = h_9a9971c73f;
-        let k_c6f76eb68a = h_72f1e842be;
         let h_441b9d8b77 = h_03287180c4 * h_54d6940b01;
         let k_c7397c1852 = h_441b9d8b77;
         let k_c7678c7ccf = h_9a9971c73f;
-        let k_c7972322f3 = h_07539831b3;
-        let k_c7b8d38b50 = h_181e9b0160;
-        let k_c7baad06c4 = h_23078aef22;
+        let k_c7972322f3 = h_cf1335dba8;
         let k_c7bf4d2ed2 = h_a44190291d;
-        let k_c80a72bac8 = h_defaf12507;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
-        let k_c82c964138 = h_f8742e0ea0;
         let k_c84e194c4e = h_07988d776a;
+        let k_c8c49f9801 = h_03495b2f75;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c923cea047 = h_eeeecea95b;
+        let k_c923cea047 = h_c9f6d074b6;
         let k_c94098f1d7 = h_dceaca17ea;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c9bd514005 = h_30aedd7e67;
+        let k_c9bd514005 = h_d31ae5dcd0;
         let h_910259abcd = T::c(2.0) * h_30301d7049;
         let k_c9cd70f5d2 = h_910259abcd;
         let k_c9d3cfa2f4 = h_1819933b4b;
         let k_c9fad79115 = h_7ee1aaffde;
-        let k_ca594e6ee1 = h_0fffd7fbb6;
         let k_ca5ff7ed0a = h_2bedf4cce7;
-        let k_ca615227ed = h_9881866fbd;
+        let k_ca615227ed = h_cbc0a752a3;
         let k_ca63bf1429 = h_744dcdd0f8;
-        let k_cab6997cc5 = h_c5a50b79ea;
-        let k_cac95c7341 = h_387f31a67a;
+        let k_cab6997cc5 = h_9f2351509a;
         let k_cb053a657b = h_112149f8c0;
+        let k_cb40a06a36 = h_03495b2f75;
         let k_cb5099eb9d = h_f86299734c;
+        let k_cb74aa53b6 = h_03495b2f75;
         let h_b9a1b5bada = h_838aafb3ce * turret_x;
         let k_cbb072aa35 = h_b9a1b5bada;
         let k_cbba01ea6d = h_332846e9cb;
         let h_d48e27c71c = -(h_a5d215c695);
         let k_cbd55c470c = h_d48e27c71c;
         let k_cbe7dedc1e = h_835a26ae05;
-        let k_cc58ce7317 = h_0ecf077132;
         let k_cc5a5dd5e7 = h_ed49151f18;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
-        let k_ccc0ff7354 = h_daba540661;
+        let k_ccc0ff7354 = h_07915b0ca8;
         let k_cce260baf5 = h_683176ee59;
-        let k_ccf822679f = h_0fffd7fbb6;
         let k_ccfd0b2331 = h_97d1aee53b;
         let k_cd15407fdd = h_fc3e6c00ca;
-        let k_cd3b1f97bb = h_227cf78477;
         let k_cd403e1b33 = h_332846e9cb;
         let k_cd816a5291 = h_c34adbfa59;
-        let k_cdbb489b46 = h_f0a2f24517;
+        let k_cda89b4977 = h_385d88ba61;
         let k_cdd4fcb3ac = h_2192bcdeb0;
         let k_cde084462d = h_fa1e02dc56;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_ce14e2a217 = h_1356244f60;
-        let k_ce2b9e7334 = h_abbe452a97;
+        let k_ce2b9e7334 = h_447253a594;
+        let k_ce428a6c42 = h_aba9b8dc41;
         let k_ce4c011aad = h_c7eb7f97c4;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_ced197b1e7 = h_3a588f0856;
-        let k_cf2fc61e5a = h_d11d730cc5;
-        let k_cf5efc160a = h_95af5d52d8;
+        let k_cf2fc61e5a = h_6fe102bae4;
+        let k_cf34804194 = h_d19f173510;
         let k_cfa167bc36 = h_c731127b99;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_cfd1d9a0e5 = h_2eda45a09c;
         let k_cff566043d = h_97d1aee53b;
         let k_d037191603 = h_744dcdd0f8;
-        let k_d106797af4 = h_49694d9b9c;
+        let k_d106797af4 = h_e06828c376;
         let k_d11d25f13f = h_60fdaf1ea3;
         let k_d148c5bb7b = h_5165983eac;
         let h_6cc342c293 = -(h_78187c4da0);
         let k_d153e5f87d = h_6cc342c293;
         let k_d156511a51 = h_838a925fd1;
-        let k_d1ad2e6be1 = h_30aedd7e67;
+        let k_d1ad2e6be1 = h_d31ae5dcd0;
         let k_d211c79ab6 = h_1fee1cc90a;
         let k_d213cca859 = h_dd8d35eeb9;
         let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2b0b01b86 = h_751f0db203;
-        let k_d2c77f9d0d = h_684b286d3f;
         let k_d2c7ba618e = h_f1e4d6a2c2;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2e0afda98 = h_751f0db203;
         let k_d3266fab5e = h_f5383685ab;
-        let k_d326f6e15d = h_4e9061435d;
         let k_d337de32a8 = h_0104f1ce72;
         let k_d339073796 = h_c95be36deb;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
+        let k_d377f4f1bc = h_8911335529;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
         let h_07ea04b984 = T::c(-2.0) * h_9cd3c26249;
         let h_85668755b4 = h_07ea04b984 + h_469109b3a0;
@@ -5033,38 +4384,29 @@ impl<T: Real> Prepared<T> {
         let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
         let h_907da5ddc6 = h_4d223449c4 * turret_mass;
         let k_d3a25ff8c6 = h_907da5ddc6;
-        let k_d3c9bf95a2 = h_a4d1a10909;
-        let k_d44ca4a70e = h_6ba8a5b385;
-        let k_d45aa098f4 = h_d11d730cc5;
+        let k_d45aa098f4 = h_6fe102bae4;
         let k_d463c5b5f5 = h_730d63819f;
-        let k_d4ba477320 = h_99c7328a87;
+        let k_d4ba477320 = h_3a35a0843f;
         let h_fa01ac8fd1 = h_43bde59b47 * h_4fc652bba7;
         let k_d4ba4f1c86 = h_fa01ac8fd1;
         let k_d54977f3d3 = h_88c202e4da;
-        let k_d573211b90 = h_afdb3899f9;
-        let k_d59f6019a4 = h_70261b61fc;
+        let k_d59f6019a4 = h_d846b443c9;
         let k_d5c949a9aa = h_dff8589eca;
-        let k_d655d6b010 = h_13bd65433e;
         let k_d67d4d2cb4 = h_5a5c7468b5;
-        let k_d6a088ddc8 = h_9881866fbd;
+        let k_d6930cd4cb = h_aba9b8dc41;
+        let k_d6a088ddc8 = h_cbc0a752a3;
         let k_d703e3168c = h_822b1bf777;
         let k_d734e26fb7 = h_683176ee59;
+        let k_d7363b8546 = h_8911335529;
         let k_d77f180031 = h_f674d48aca;
-        let k_d7bf50b96f = h_d11d730cc5;
-        let k_d7c17ac725 = h_4f59b373c5;
+        let k_d7bf50b96f = h_6fe102bae4;
         let k_d7ea2b9ae2 = h_c731127b99;
-        let k_d7f3e4961a = h_daba540661;
-        let h_482232d1d2 = -(h_0fe7073868);
-        let k_d7f8dd455e = h_482232d1d2;
-        let k_d7f8de455e = h_674ab0c415;
-        let k_d7f8df455e = h_4dea65bf41;
-        let k_d8115d5851 = h_dc8786c6da;
-        let k_d831717a4c = h_30aedd7e67;
-        let k_d86d8e1b94 = h_7701b6d90c;
-        let k_d8c58ed133 = h_70261b61fc;
+        let k_d7f3e4961a = h_07915b0ca8;
+        let k_d831717a4c = h_d31ae5dcd0;
+        let k_d86d8e1b94 = h_7e38f04e81;
+        let k_d8c58ed133 = h_d846b443c9;
+        let k_d8d7ad8c89 = ramp_mass_per_length;
         let k_d8d7e8618f = h_bbbecf19a1;
-        let k_d949d3f2b4 = h_a090089864;
-        let k_d9951ec35c = h_fc70512e7e;
         let k_d9ec38ee81 = h_97d1aee53b;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
@@ -5075,34 +4417,26 @@ impl<T: Real> Prepared<T> {
         let k_db0c38052d = h_dce209468f;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
-        let k_db28baacbb = h_daba540661;
+        let k_db28baacbb = h_07915b0ca8;
         let k_db7b72c21a = h_1c0eb6a959;
         let k_dbb47d11cb = h_fa01ac8fd1;
         let k_dbb8a84599 = ground_damping_a_left;
-        let k_dc0ad7ecc7 = h_70261b61fc;
-        let k_dc842faa79 = h_8b559d6a3c;
+        let k_dc0ad7ecc7 = h_d846b443c9;
+        let k_dc2fede899 = ramp_mass_per_length;
         let k_dc897fb4ea = h_2e5225029f;
-        let k_dc8c69b7ed = h_d11d730cc5;
-        let k_dcb9661508 = h_bff48ea939;
+        let k_dc8c69b7ed = h_6fe102bae4;
+        let k_dcb9661508 = h_c3b6e56a68;
         let k_dcd65eb48d = h_1b944066ed;
-        let k_dcda33d7e6 = h_30aedd7e67;
-        let k_dcec73cebe = h_3344a2d466;
-        let k_dd1d78b053 = h_0099c43a37;
-        let k_dd35460ad8 = h_43bde59b47;
+        let k_dcda33d7e6 = h_d31ae5dcd0;
         let k_dd60623898 = h_36be9d3df0;
-        let k_dd797650d7 = h_afdb3899f9;
-        let k_dd97410db0 = h_c5a50b79ea;
-        let k_ddb559f2c4 = h_30aedd7e67;
+        let k_dd97410db0 = h_9f2351509a;
+        let k_ddb559f2c4 = h_d31ae5dcd0;
         let k_ddf2a708c7 = h_a249893082;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
         let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
         let k_de09c002ba = h_09c7806619;
-        let k_de27187b8e = h_6ad2933c6d;
-        let k_de2d20232c = h_6116794c7e;
+        let k_de27187b8e = h_e80574b8a8;
         let k_de3782b05e = h_e18a96b83f;
-        let k_de59a8e8be = h_c53036643c;
-        let h_6410c848a2 = gravity * h_97e8cc78d4;
-        let k_de6ec2e170 = h_6410c848a2;
         let k_deb0dd0dc9 = h_e46a885902;
         let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
         let h_a6cfbdef8e = h_4cdeb41f24 + h_7356013821;
@@ -5113,55 +4447,45 @@ impl<T: Real> Prepared<T> {
         let k_debfe73184 = h_25ea94284d;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
-        let k_df5b1fde06 = h_7b29504937;
         let k_dfbe24f3b4 = h_3a588f0856;
-        let k_dfe8e2a8f2 = h_97e8cc78d4;
-        let k_e003bc1c12 = h_d1c0f7815e;
+        let k_dfd7fedd7f = h_d19f173510;
+        let k_e003bc1c12 = h_37dce3ca84;
+        let k_e047a505bf = h_d19f173510;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_e04fcf4785 = h_c68ff9b185;
-        let k_e055c8a18a = h_bff48ea939;
+        let k_e055c8a18a = h_c3b6e56a68;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b056bb7 = h_bbbecf19a1;
-        let k_e10ee9b018 = h_7c354f82ec;
-        let k_e10eecb018 = h_5a2192fe7b;
-        let k_e177b9f696 = h_6410c848a2;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e1face43c3 = h_f674d48aca;
         let k_e20079ad91 = h_88c202e4da;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e2b5350864 = h_c345d98e2f;
-        let k_e2f8459927 = h_f56332de44;
-        let k_e314b322b7 = h_7b29504937;
+        let k_e2f8459927 = h_5bf928cf50;
         let k_e315a10255 = h_36be9d3df0;
         let k_e321400b6e = h_8bd8b60508;
         let k_e374269d81 = h_d2ec550e64;
         let h_5060a9f84d = T::c(-2.0) * h_fa1e02dc56;
         let k_e3e4fa40e7 = h_5060a9f84d;
-        let k_e41e9f5e95 = h_c2add4bcfd;
         let k_e44522ce54 = h_f674d48aca;
-        let k_e4543f5a5a = h_8aefc886e9;
         let k_e47f961955 = h_0104f1ce72;
-        let k_e4950c9c10 = h_23c5c4cc05;
         let k_e533494ede = h_d90b213757;
         let k_e54ba7289d = h_f51fbe7f72;
         let h_d51ae0a324 = carriage_mass * h_4d223449c4;
         let k_e55283bc2b = h_d51ae0a324;
-        let k_e56b843e2d = h_8aefc886e9;
         let k_e5e2c07f83 = h_de7224b09a;
-        let h_012039cbaf = -(h_c7fa6f5852);
-        let k_e5eb0af87c = h_012039cbaf;
-        let k_e62889e57c = h_2301d60e2f;
-        let k_e65d20aa73 = h_9881866fbd;
-        let k_e6a2006d3a = h_30aedd7e67;
-        let k_e6de8be0db = h_99c7328a87;
+        let h_6f00427642 = -(h_ea478275d1);
+        let k_e5eb0af87c = h_6f00427642;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6388b44f1 = ramp_mass_per_length;
+        let k_e65d20aa73 = h_cbc0a752a3;
+        let k_e6a2006d3a = h_d31ae5dcd0;
+        let k_e6de8be0db = h_3a35a0843f;
         let k_e6eedf9294 = h_2ea9e0e5f3;
         let k_e7077eabc4 = h_1749f7ecef;
         let k_e7228fd6b6 = h_4c0de50d04;
-        let k_e7b76f0405 = h_fa622a6e64;
-        let k_e7bf594dd2 = h_f699da74f9;
-        let k_e7cd3f9892 = h_4dea65bf41;
-        let k_e7cd409892 = h_674ab0c415;
+        let k_e72c776dbb = ramp_mass_per_length;
         let h_b205bab456 = h_838a925fd1 * h_f8de70bc7f;
         let k_e81235d8f1 = h_b205bab456;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
@@ -5169,17 +4493,10 @@ impl<T: Real> Prepared<T> {
         let k_e837e575f1 = h_a125fb4ac3;
         let k_e849d3325b = h_b33d5ae260;
         let k_e8f334a997 = h_1fee1cc90a;
-        let k_e9a1a3038b = h_49694d9b9c;
-        let k_e9a437ee60 = h_181e9b0160;
-        let h_64fc23edd5 = T::c(-0.05) * h_0b7d2fcd12;
-        let k_e9b36c8fe3 = h_64fc23edd5;
+        let k_e9a1a3038b = h_e06828c376;
         let k_e9bb7885f3 = h_7ed82f6fde;
-        let k_ea620a55ba = h_43bde59b47;
         let k_ea8226b646 = h_683176ee59;
-        let k_ea98a94b6c = h_46fa54fbe1;
         let k_ea9b6e10ee = h_e948a557f8;
-        let k_eabfd09125 = h_bce79dd568;
-        let k_ead662ebc8 = h_fa622a6e64;
         let k_eaf2ee878b = h_f51fbe7f72;
         let k_eb56e59adc = h_b603917a24;
         let k_eb5a032185 = h_a8a4173369;
@@ -5195,8 +4512,7 @@ impl<T: Real> Prepared<T> {
         let h_e10cadd878 = h_02a763fc32 * h_66370724c7;
         let k_eba2e0d13f = h_e10cadd878;
         let k_ebae19b7dc = h_05cc097735;
-        let k_ebb9f11466 = h_dc8786c6da;
-        let k_ebc0fbaae3 = h_c5a50b79ea;
+        let k_ebc0fbaae3 = h_9f2351509a;
         let k_ec2c00d293 = h_e89400f551;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
@@ -5205,58 +4521,50 @@ impl<T: Real> Prepared<T> {
         let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
         let h_e6b47856e9 = h_1fee1cc90a * h_5b55f953c6;
-        let h_ae0a53b046 = h_d0cdf6090e + h_e6b47856e9;
-        let h_d921b58b8c = -(h_ae0a53b046);
-        let k_ec57fffe06 = h_d921b58b8c;
+        let h_942d0ac0b0 = h_4892247045 + h_e6b47856e9;
+        let h_80e867e4b0 = -(h_942d0ac0b0);
+        let k_ec57fffe06 = h_80e867e4b0;
         let k_ec7e5d9139 = h_6806489c03;
-        let k_ec9017a76a = h_8aefc886e9;
-        let k_ecfee8f0da = h_518e221309;
-        let k_ed0984a74e = h_70261b61fc;
-        let k_ed204fc55a = h_afdb3899f9;
-        let k_ed766c3846 = h_7701b6d90c;
+        let k_ed0984a74e = h_d846b443c9;
+        let k_ed27c7d930 = h_31d5b82520;
+        let k_ed766c3846 = h_7e38f04e81;
         let k_ed992f3095 = h_a5d215c695;
         let k_ee1e18824c = h_ee5d95c35f;
-        let k_eeb39407cd = h_5287236e1c;
-        let k_ef3a37b3f5 = h_abbe452a97;
+        let k_eeb39407cd = h_a6f0519dc3;
+        let k_ef3a37b3f5 = h_447253a594;
         let k_ef8061fd5a = h_bbbecf19a1;
-        let k_ef839886a3 = h_9881866fbd;
+        let k_ef839886a3 = h_cbc0a752a3;
         let k_efc198cd68 = h_ee5d95c35f;
-        let k_efc7f699a7 = h_bff48ea939;
-        let h_21c0bcfacd = h_35f8ad207f * h_ffd7b96ca9;
-        let k_f00a3f67fc = h_21c0bcfacd;
+        let k_efc7f699a7 = h_c3b6e56a68;
         let k_f012cb5875 = h_6806489c03;
-        let k_f0325770ed = h_9881866fbd;
+        let k_f0325770ed = h_cbc0a752a3;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04e1e8039 = h_e89400f551;
-        let k_f08206d58d = h_582e398b1c;
-        let k_f0f6e35da3 = h_db3f4ffc83;
-        let k_f0f6e65da3 = h_582e398b1c;
         let k_f1233814f1 = h_578c4dbf1e;
         let k_f12d728d91 = h_2a77c5a555;
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_f16a5c10ad = h_65c08e37da;
         let k_f1ab2ce7c8 = h_2a77c5a555;
-        let k_f1b4dc18d6 = h_4865638e11;
-        let k_f1bb017477 = h_729f1b17e2;
-        let k_f1c5188801 = h_daba540661;
+        let k_f1ac65ece2 = h_8911335529;
+        let k_f1c5188801 = h_07915b0ca8;
         let k_f1d7aafea2 = h_b33d5ae260;
-        let k_f25430856d = h_9881866fbd;
+        let k_f25430856d = h_cbc0a752a3;
         let k_f25cb9761f = h_39922a293f;
-        let k_f2a97b65cf = h_b73ccda401;
         let h_21acc3bac4 = h_10e5fcc32e + h_170fa6609b;
         let h_05699ac28a = T::c(-0.25) * h_21acc3bac4;
         let k_f2b15fbfad = h_05699ac28a;
-        let k_f2c0eeda40 = h_4865638e11;
         let k_f2f883d142 = h_9b8f73249c;
-        let k_f31959f4e5 = h_f0a2f24517;
+        let k_f331600371 = h_3b5e04de96;
         let k_f34411724f = h_4d8f56f781;
-        let k_f354765a95 = h_9881866fbd;
+        let k_f354765a95 = h_cbc0a752a3;
+        let k_f358cc71a9 = h_8a62814471;
         let k_f38da25d68 = h_a9be48a29f;
         let k_f3c81a04fc = h_1fee1cc90a;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
         let h_5b26982725 = h_54d6940b01 * h_f8de70bc7f;
         let k_f402b1f56c = h_5b26982725;
+        let k_f4059f6741 = h_3b5e04de96;
         let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_cd9d09fe81 = -(h_ea8e0537be);
@@ -5264,13 +4572,13 @@ impl<T: Real> Prepared<T> {
         let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
         let k_f41070ea3a = h_ca1ffa7471;
         let k_f487876a93 = h_ac66fe9a7d;
+        let k_f496dc8166 = h_1749f7ecef;
         let k_f49e780a78 = h_92d6762b47;
-        let k_f4b9750c6d = h_ea9ece9b84;
+        let k_f4b9750c6d = h_40b9116e54;
         let k_f512b622c2 = h_e89400f551;
         let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
         let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
         let k_f5601e7ec6 = h_b64c914e85;
-        let k_f564391a1b = h_daba540661;
         let k_f56f9d3eed = h_7ed82f6fde;
         let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
         let h_a7dc5c9c18 = T::c(3.0) * h_8cf89c6b89;
@@ -5287,9 +4595,8 @@ impl<T: Real> Prepared<T> {
         let k_f59141682a = h_7ee1aaffde;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
-        let k_f6318ded88 = h_eb5487e9b0;
-        let k_f649a03ab1 = h_eeeecea95b;
-        let k_f6642ed106 = h_7c354f82ec;
+        let k_f60d8cd7fd = ramp_mass_per_length;
+        let k_f649a03ab1 = h_c9f6d074b6;
         let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
         let k_f6aabe0efd = h_75de32a03a;
         let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
@@ -5299,28 +4606,21 @@ impl<T: Real> Prepared<T> {
         let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
         let k_f711ced060 = h_835a26ae05;
-        let k_f72d2878d9 = h_30aedd7e67;
-        let k_f73152cb03 = h_c2add4bcfd;
+        let k_f72d2878d9 = h_d31ae5dcd0;
         let k_f7317ca600 = h_a421bd4402;
-        let k_f733929140 = h_d11d730cc5;
-        let k_f7846c87d0 = h_5fd51aeaa6;
-        let k_f85ca64384 = h_4f59b373c5;
-        let k_f8cc9cbb0b = h_7f01868d01;
+        let k_f733929140 = h_6fe102bae4;
         let k_f8e20f25ac = h_ba3f23eca9;
-        let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
-        let k_f8e48b4373 = h_7ec933bad5;
-        let k_f8ecac0263 = h_4865638e11;
+        let h_ff99c6eb13 = -(h_e6b47856e9);
+        let k_f8e48b4373 = h_ff99c6eb13;
         let k_f9031d6ceb = h_c266dd4f69;
         let k_f91163e619 = h_5043f15532;
-        let k_f97e3826c6 = h_db3f4ffc83;
-        let k_f9d0b2299f = h_ef83ce0899;
+        let k_f9b0b4606f = ramp_mass_per_length;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
-            + h_a1b083d044;
-        let h_3311ad1c93 = gravity * h_31928e0e60;
-        let h_09df037661 = h_3311ad1c93 + h_986b306633;
-        let k_f9d9faa03c = h_09df037661;
+        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
+        let h_b46b65e18a = gravity * h_3e3af65253;
+        let h_38f116721f = h_986b306633 + h_9dbe4ca36b + h_b46b65e18a;
+        let k_f9d9faa03c = h_38f116721f;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
         let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
         let h_ee0dca8a01 = h_26d097f452 + h_ff35aaa6af;
@@ -5340,38 +4640,32 @@ impl<T: Real> Prepared<T> {
         let k_fa9e17d568 = h_499c62fa21;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_faf9052d6c = h_101884f5fb;
-        let k_fb32128a1f = h_defaf12507;
-        let k_fb5378e657 = h_ea9ece9b84;
+        let k_fb5378e657 = h_40b9116e54;
         let k_fb748f000d = h_6806489c03;
-        let k_fbb81ad6a7 = h_dc8786c6da;
-        let k_fbca414f61 = h_defaf12507;
-        let h_dfc795683c = -(h_1d07ec5361);
-        let k_fbef89d92a = h_dfc795683c;
-        let k_fc0123f810 = h_bce79dd568;
-        let k_fc170a97ce = h_eeeecea95b;
+        let h_be2b6b803a = -(h_366d899923);
+        let k_fbef89d92a = h_be2b6b803a;
+        let k_fc170a97ce = h_c9f6d074b6;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
         let k_fc7a3d8807 = h_5043f15532;
         let k_fcfb1d7823 = h_5c238181b0;
         let k_fd9d96abc6 = h_d90b213757;
-        let k_fdb3eb3897 = h_9881866fbd;
+        let k_fdb3eb3897 = h_cbc0a752a3;
         let k_fdb850d962 = h_be8cc2cc3b;
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe32542c81 = h_ac66fe9a7d;
-        let k_fe4195d87c = h_03229c8bd9;
+        let k_fe4195d87c = h_53da3616fd;
         let k_fe45c74e60 = h_822b1bf777;
         let k_fe87189fed = h_2a77c5a555;
-        let k_fe87a1e316 = h_5fd51aeaa6;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea8fe7cdc = h_b96cf0865b;
         let k_fea8ff7cdc = h_e89400f551;
         let k_fea9007cdc = h_e948a557f8;
+        let k_feb002230f = h_03495b2f75;
         let k_fee68ce849 = h_c51fc19586;
         let k_feeadaae83 = h_1819933b4b;
-        let k_ff40f6fdd6 = h_f0a2f24517;
-        let k_ffdcb0f36e = h_defaf12507;
-        let k_ffe5d5bf79 = h_eeeecea95b;
+        let k_ffe5d5bf79 = h_c9f6d074b6;
         Prepared {
             gravity,
             chassis_mass,
@@ -5430,97 +4724,75 @@ impl<T: Real> Prepared<T> {
             h_fa4f7316bd,
             k_0001217f95,
             k_0006f61f83,
-            k_008016d940,
-            k_00853a620f,
             k_009b0dbee7,
             k_00c3eaa519,
-            k_011475adfa,
             k_012399802a,
             k_014158868d,
             k_018bb30058,
             k_01a2dfa606,
             k_01befc25ab,
-            k_0213a8f729,
-            k_0229b2c1a2,
+            k_01cf08d03e,
+            k_020bc06f15,
             k_0281b4ae22,
-            k_029e78e336,
             k_02b5e04943,
             k_031e110afe,
             k_032574d636,
-            k_032fd33f53,
             k_0332652db6,
-            k_0337e8d0f3,
             k_036e94b562,
-            k_037bdca088,
-            k_03b5f66876,
             k_03cd25e58a,
-            k_040dfa93ff,
             k_0410541983,
             k_042b3e0f96,
-            k_042f094376,
             k_0469eaef1a,
             k_04c9dbc4f8,
             k_04cd4ee2ca,
             k_04fde899c4,
             k_0515e97079,
             k_05cd42325d,
-            k_05f8574967,
             k_0619431fe2,
-            k_06b75c8d51,
-            k_06bd50fe1a,
+            k_0690840660,
             k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
-            k_070a1b4249,
-            k_074ee08426,
             k_0758dd5511,
-            k_078b5aebb8,
             k_07ac312844,
-            k_0837cb1ab5,
-            k_0837ce1ab5,
+            k_07b1b77198,
+            k_07d11a4d0a,
             k_083ea53694,
             k_086506ebc2,
             k_086a69a91d,
             k_0892c63a17,
-            k_08aff70f53,
             k_08e8e62bed,
             k_09152d7937,
             k_09317192f2,
-            k_097ef2c603,
             k_09be0c5172,
             k_09e476b937,
             k_09eff7b7b4,
             k_0a13948200,
             k_0a578ba9a2,
             k_0a60529c08,
-            k_0a6cdece52,
-            k_0a806ad2cb,
+            k_0a7de0b539,
             k_0aaae8fcf8,
             k_0aad575bed,
             k_0abc80bc1d,
             k_0acbbc2bc8,
             k_0acd647afd,
-            k_0aebaf86b2,
             k_0af23a9044,
             k_0af8be3f88,
-            k_0b0030fd16,
-            k_0b1130a750,
             k_0b2893c01f,
-            k_0b9b4aca84,
             k_0ba47c53e9,
             k_0bb59720dd,
             k_0c0f4a8fa2,
             k_0c1768a99f,
-            k_0c285652fa,
             k_0c588a483b,
             k_0c5a68c1ec,
             k_0c8f3d63a9,
             k_0cbb1bbd23,
             k_0d5232f899,
             k_0d7bf74700,
+            k_0d82ec0a77,
             k_0dc29e2dd7,
+            k_0e04c9d9a1,
             k_0e078d1b65,
-            k_0e078ff66c,
             k_0e0ce38c53,
             k_0e1d288d80,
             k_0e5bcb7d24,
@@ -5528,25 +4800,20 @@ impl<T: Real> Prepared<T> {
             k_0ea873ecdf,
             k_0eb6799831,
             k_0f088dee7d,
-            k_0f0adcae1b,
             k_0f41d60f53,
             k_0f59167791,
             k_0f850ae6c5,
-            k_0ff60e4db5,
+            k_0fbdd476aa,
             k_109345ba4e,
+            k_10b8d7bf5b,
             k_10d9cc227e,
             k_1123be06d2,
             k_115e62c7a4,
-            k_11d88e0130,
-            k_11ef4f0fcd,
-            k_121f33a54c,
             k_1228aa2da2,
             k_128da0abbd,
-            k_135cd0a268,
             k_137987ac7d,
-            k_13e907f7b8,
             k_1401bf0fbd,
-            k_1473ea3476,
+            k_147b6fced2,
             k_148e07b072,
             k_14dfa484ea,
             k_14f0f2b024,
@@ -5558,73 +4825,60 @@ impl<T: Real> Prepared<T> {
             k_156f7f1d15,
             k_15877f2bcf,
             k_158c57d52f,
-            k_15d128e63f,
             k_15fcaa0c13,
             k_1647d56a60,
             k_168f9c996f,
             k_16b5bb50fc,
             k_16daef1b0c,
             k_16fc0ceeba,
-            k_1712cfb11c,
-            k_1736e53fa6,
             k_1740882b8d,
+            k_175fc371df,
             k_176487c677,
             k_176f65469b,
             k_17985ae66c,
             k_179c2cffa7,
             k_17dd4c9e7a,
             k_17fd5639f6,
-            k_1885a5dc6b,
             k_18c9141f96,
             k_191d0de7be,
             k_192be39d80,
             k_197ad22e94,
             k_197ad42e94,
             k_197ad52e94,
+            k_198087e81e,
             k_198266bbb6,
             k_198d08370b,
-            k_19c6a83237,
             k_1a760c6ac0,
             k_1a798b7c2f,
-            k_1b072af1c6,
+            k_1aeddc9509,
             k_1b2045e2b4,
             k_1bf6c900c3,
-            k_1c00f147e6,
-            k_1c016e6712,
-            k_1c0987dfe1,
-            k_1c12009700,
             k_1c2b357206,
-            k_1c472fd7ee,
             k_1c8302661b,
+            k_1cf388bb76,
             k_1d1bc5aeda,
             k_1d668f8049,
             k_1d8a065dbb,
-            k_1de5bd8b0b,
-            k_1df281e642,
+            k_1ddfd2018b,
+            k_1ddfd4018b,
             k_1e1cc2b370,
             k_1eec231cb0,
             k_1f3613593a,
             k_1f84a8bcf8,
             k_1fb9e64a63,
-            k_1ff87a3f33,
             k_20166b1629,
-            k_202bd69a70,
             k_2034ff8ef5,
             k_2039b2e936,
-            k_20a269fa01,
             k_20c403b3b2,
-            k_20c9fb051e,
             k_20cbca2856,
             k_20cda9f3c9,
             k_20e0fc7ec2,
-            k_20f6ba19a7,
             k_214b63dab7,
-            k_217480078f,
             k_21855c11cf,
             k_21b0873a93,
-            k_226efd1311,
             k_22ae6e592c,
             k_22c2274076,
+            k_22cefb49c7,
             k_236196e27b,
             k_2376346169,
             k_23782f07bd,
@@ -5642,15 +4896,11 @@ impl<T: Real> Prepared<T> {
             k_24b6de609c,
             k_24ba1e860b,
             k_24c4809a6d,
-            k_251b290039,
             k_252de7c9ec,
-            k_2532af80ff,
             k_25467f6d1a,
-            k_2571253cf7,
             k_258e676cc0,
             k_25aeb18550,
             k_25aeb28550,
-            k_25cd1bf394,
             k_25d60b5114,
             k_25fe795489,
             k_2601cf9c47,
@@ -5661,63 +4911,41 @@ impl<T: Real> Prepared<T> {
             k_2681c25019,
             k_269cee9e1b,
             k_2706a5d9d5,
-            k_272d16b82d,
             k_27543dbab2,
             k_2782e972b6,
-            k_27a089f96c,
             k_27d14ba757,
             k_27de0d1d94,
             k_282e0b39c0,
             k_284b2c91b3,
             k_284c7bd1c7,
-            k_285b354373,
-            k_28bd749b92,
             k_28e4510dcc,
             k_28e4515da7,
-            k_2909121e50,
-            k_29278fafd7,
             k_295259f580,
-            k_295ce69f94,
             k_2979127907,
-            k_2980211d2b,
             k_29f489a25a,
-            k_29f5fb96e0,
-            k_2a0a44eca5,
-            k_2a4344698b,
             k_2a5ba57bf6,
-            k_2a5ec41127,
-            k_2a6b32409e,
             k_2a8352e106,
             k_2a86b2f597,
             k_2ad718bc98,
             k_2af5b3cb72,
             k_2b0a19427e,
-            k_2bdb3dbd6d,
+            k_2b35814576,
             k_2c33712de4,
-            k_2c38195d18,
             k_2c488c34b6,
             k_2c8bbb9709,
             k_2c9c3c1f07,
-            k_2cab1c06eb,
             k_2cd6034175,
-            k_2d48ae1581,
             k_2d5eb40432,
             k_2d697dbcdb,
             k_2d95e46066,
             k_2da4127a53,
             k_2de57b5886,
             k_2dfca4762c,
-            k_2e056e3df0,
-            k_2e16a1c829,
-            k_2e1a0f9b65,
             k_2e6800a4e9,
-            k_2e6f224370,
-            k_2e71951ca2,
-            k_2ec39a70f0,
-            k_2ec852ff75,
             k_2f4baf2fbc,
             k_2fb5d2e862,
             k_2fe7452e23,
+            k_2ffeb32691,
             k_30223aeb78,
             k_3065f10fc2,
             k_3068fabefc,
@@ -5727,35 +4955,27 @@ impl<T: Real> Prepared<T> {
             k_30cf2a94ca,
             k_3104709fac,
             k_3109c12297,
-            k_311033cf4a,
             k_311df48e92,
             k_3156deef06,
             k_3168c60e00,
             k_32096d6830,
-            k_3228d4fa80,
+            k_3210f9a07c,
             k_327f62d76e,
             k_328873d9ea,
-            k_331bd4e1cb,
             k_33373ea130,
             k_333bfd77eb,
+            k_3369e10dc4,
             k_338363a0e4,
             k_33935512b5,
             k_33c535b19d,
             k_33d4085413,
-            k_33ea046ccc,
-            k_3442d82aa0,
+            k_34bd3299a1,
             k_34cfeafecf,
-            k_3513a42bec,
             k_352556f231,
             k_353ee226e2,
             k_357bf7e19d,
             k_35858f09f0,
-            k_36483f3020,
-            k_365645b525,
-            k_365c29dd0e,
             k_367142f861,
-            k_367b64d775,
-            k_367d45323f,
             k_36ae57ddd6,
             k_36ddef2e2f,
             k_373b11c34f,
@@ -5763,50 +4983,38 @@ impl<T: Real> Prepared<T> {
             k_37615aa7e9,
             k_377f32ee22,
             k_37b604a05a,
-            k_37d026f9c6,
             k_37f22363c6,
             k_38393ce6e4,
             k_3847a33c15,
             k_384f200a22,
             k_38c30b8667,
             k_38cafe6c1b,
-            k_39098f191b,
+            k_38e91fbea6,
             k_39266f8ab3,
             k_394dd85d3d,
-            k_39aa5af02e,
             k_39d71e8fdd,
-            k_3a0809f59d,
             k_3aaed6918f,
             k_3ac7595aa8,
             k_3b05ef3d45,
             k_3b2062efb5,
             k_3b4b4cc240,
             k_3b85f77184,
-            k_3bb0b188c1,
-            k_3bb7aba5a9,
-            k_3c05cf45da,
             k_3c13ea5d87,
             k_3c2e64d13d,
-            k_3c6ce8acd5,
-            k_3c87be4a47,
+            k_3c3f26ea1a,
             k_3cf658c5b4,
-            k_3d23e538bb,
+            k_3d3a0a3819,
             k_3d67095624,
-            k_3d69fe317a,
-            k_3d8d04f017,
             k_3da9a49b3f,
             k_3dbad55486,
             k_3e4a3d2f16,
             k_3ee77940b8,
+            k_3efd605296,
             k_3efe9684c4,
             k_3f4a545736,
             k_3f506f60a2,
             k_3f61178f32,
-            k_3f77b349c3,
             k_3fa5660be7,
-            k_3ffb1967c3,
-            k_3ffb1b67c3,
-            k_3ffb1c67c3,
             k_3ffcc0a028,
             k_4033756c56,
             k_4039faa73c,
@@ -5816,22 +5024,16 @@ impl<T: Real> Prepared<T> {
             k_411ca0e708,
             k_411ea07466,
             k_412fef5196,
-            k_4154006055,
             k_41c52847ce,
             k_4207acf4a1,
             k_424629a60d,
             k_424b439936,
             k_4283d603a8,
-            k_428ec0dcc5,
             k_42bfc7392a,
-            k_42d807ab23,
-            k_42f5504b8e,
+            k_42e7f4134a,
             k_42fc97457d,
-            k_432346373a,
-            k_4327f78db0,
             k_434a523a53,
             k_43e70b22a2,
-            k_43fb61e0d5,
             k_44260c6f0f,
             k_44a38777fa,
             k_44eae0ced0,
@@ -5839,39 +5041,29 @@ impl<T: Real> Prepared<T> {
             k_45bd812ce8,
             k_45f959c8e4,
             k_460ae064cb,
-            k_4619ba1fe5,
             k_464579eff9,
-            k_464cea289b,
             k_46563d45d2,
             k_465d66f506,
-            k_46bec18e80,
             k_4762ea9c10,
             k_478246c198,
             k_478b462b5b,
+            k_47a4f5df12,
             k_47b2fc0fdc,
-            k_47dd9e1e66,
-            k_4802f55bb1,
-            k_4882853a31,
+            k_48af9e3c1a,
+            k_48ba2ac238,
             k_48d8c05fd4,
             k_48defa50f4,
             k_49081b1631,
+            k_4976ddc058,
             k_49c06469d4,
             k_49c630c613,
             k_49de5d4f1d,
             k_49eb898936,
             k_4a116597d2,
-            k_4a3143922b,
             k_4a3f791952,
-            k_4a6625baee,
             k_4a8fdabe75,
-            k_4a9963eb6c,
-            k_4aea3e4532,
             k_4b0299fdc8,
             k_4b265cde88,
-            k_4b9e771356,
-            k_4ba4253801,
-            k_4bca00971a,
-            k_4bca01971a,
             k_4bf8d21d4b,
             k_4c054acfe5,
             k_4c9694a5ad,
@@ -5885,38 +5077,29 @@ impl<T: Real> Prepared<T> {
             k_4e6d411c5f,
             k_4efab51984,
             k_4f0c28a342,
-            k_4f1f100884,
-            k_4f252f3cfb,
             k_4f66cb3f0f,
-            k_4f8fcc6b6a,
             k_4f9105feed,
-            k_4fa5ef6d30,
             k_4fd42237cd,
+            k_4fd9b1d396,
             k_4ff50e546e,
             k_5018c2b786,
             k_505158e3a5,
             k_5087d99304,
             k_509d12b5ad,
             k_50ba404e47,
-            k_50bf8aea08,
-            k_50f219b4d2,
             k_5165a340c0,
-            k_5170911b41,
-            k_51818eda2b,
             k_5183c758dd,
             k_5183c858dd,
             k_51dbe084cf,
-            k_51f9d5c017,
             k_523f28b386,
             k_524c80b062,
             k_526b00e74d,
             k_526d323c86,
+            k_528aa495ed,
             k_52a28a38e7,
-            k_52b0e4e5ba,
             k_52ca9da504,
             k_5335fbcc55,
             k_536f8f57fd,
-            k_539cdcd9d4,
             k_53cfebd969,
             k_540f4e2316,
             k_541e2f3db7,
@@ -5928,8 +5111,6 @@ impl<T: Real> Prepared<T> {
             k_55e28d6469,
             k_5609761ecf,
             k_560fb8edd5,
-            k_561c9781a5,
-            k_569688116e,
             k_56a073b45b,
             k_56bc13b68d,
             k_56d79e4937,
@@ -5937,17 +5118,9 @@ impl<T: Real> Prepared<T> {
             k_5721ecca9b,
             k_5749571012,
             k_578a167788,
-            k_57abce358a,
-            k_57bea0ee12,
             k_57ee5b4902,
-            k_57f8bcc7fc,
-            k_58515a1bf5,
-            k_58b23dbfba,
             k_58bf854d3f,
             k_593f8bd7a0,
-            k_595bd93330,
-            k_596b69268b,
-            k_597bee699d,
             k_59a33a9ed5,
             k_59b0f874a2,
             k_59db99eb12,
@@ -5967,103 +5140,85 @@ impl<T: Real> Prepared<T> {
             k_5c6da56916,
             k_5c6e908e46,
             k_5c70fb9e19,
-            k_5c722cf2f0,
             k_5cd3f6998c,
             k_5cfdf08b22,
+            k_5d15d35e5d,
             k_5d4218d49e,
-            k_5d69475000,
             k_5d88b2f4d1,
+            k_5d8b440cb0,
             k_5db01787ca,
+            k_5dbce7aabe,
             k_5dc47a1de8,
-            k_5dfd85ef1f,
-            k_5e041c8f6f,
             k_5e0809310e,
-            k_5e38e57e07,
             k_5e494278c4,
             k_5e67fcc356,
             k_5e839e3968,
+            k_5edb9919a3,
+            k_5edb9c19a3,
             k_5ee903d891,
             k_5f151f6df7,
             k_5f4aa676e5,
             k_5f4aa876e5,
             k_5f7797dc83,
             k_5face2a4f8,
-            k_5fb584d210,
-            k_5ff5010676,
             k_601d658985,
-            k_6046079a70,
-            k_606124cde2,
             k_607aa382c6,
-            k_609d520237,
             k_60cc040079,
             k_60e5ca7a14,
             k_6102722d1e,
             k_61577a5b32,
             k_61b0b2bddb,
             k_61f34f9216,
-            k_620bc77618,
             k_6236d7cd82,
             k_627118de26,
-            k_631e5a0302,
             k_6332084d84,
             k_6359dcd9f7,
             k_6371a2207f,
             k_63cc41a175,
             k_63fe9d5bd5,
-            k_644741de38,
             k_6484d9da93,
-            k_64d66b9fc0,
             k_64ded50da2,
             k_64df0ee413,
             k_6504b5ed8b,
-            k_65121fd097,
-            k_653ce4bb38,
             k_6561b33afe,
             k_658c552de1,
             k_65a69d8429,
             k_65c4f6d41c,
             k_65cafa59e2,
-            k_65e8a4fb00,
             k_667c14d4ed,
             k_6736d69731,
-            k_67daac495c,
             k_67e7aff4a3,
             k_67f576b2a3,
             k_67fd3ba448,
             k_680a1d978c,
-            k_68779f688d,
             k_68d2e46c62,
             k_68d791505e,
             k_68d9781e25,
-            k_68ea57e663,
             k_68f37a5945,
-            k_6920dfe3bf,
-            k_6928cd78f8,
-            k_6928ce78f8,
             k_69a2528aa3,
             k_69abbc3f59,
-            k_69c7cca35b,
             k_6a3590282c,
             k_6a643bfc9a,
             k_6a8018103f,
             k_6aa2f0c7be,
-            k_6ab2177e03,
+            k_6aaaf8ed65,
             k_6ab75638b6,
             k_6ad68f5eb8,
             k_6af43748ed,
-            k_6b3b72027e,
+            k_6b212021e9,
             k_6be51060c5,
             k_6be7b2b83d,
             k_6c2d8b1231,
-            k_6c6e5c7dea,
             k_6c705dac5f,
             k_6c7193dde3,
             k_6c9c909b64,
             k_6ca2028287,
+            k_6ca4fbd101,
             k_6ce153a1e9,
             k_6d0e4415d2,
             k_6d3923a2bf,
             k_6d4e7e9ac4,
+            k_6dca21de07,
             k_6e6828019d,
             k_6e71031402,
             k_6ebba0ac7b,
@@ -6072,54 +5227,44 @@ impl<T: Real> Prepared<T> {
             k_6f7828f9dd,
             k_6f878cedfa,
             k_6fb2ec0688,
-            k_6fefb3eec6,
             k_70e834d9f2,
-            k_711295f7b2,
             k_714fb42166,
             k_7159bc1001,
             k_71938c5bac,
             k_7194c0e094,
             k_71958d34a5,
+            k_71be55d693,
             k_71d45ef691,
-            k_7203111e60,
-            k_724e28ef43,
             k_7266749802,
             k_726ea85237,
             k_728d62a430,
             k_72b954ac0f,
             k_72dc2bc3d2,
             k_732b5cdb63,
+            k_733a98e6ed,
             k_7360160a0d,
+            k_7391c5305d,
             k_73ac3a3f0d,
-            k_73d22a8316,
-            k_7448c78a2e,
             k_745805888e,
             k_747b5c89d0,
             k_74f72bdcb3,
-            k_75b76377d4,
-            k_75d8fb8144,
             k_75db391e0c,
-            k_7623f2db45,
             k_76bf905dd9,
             k_76c11a6084,
-            k_76dda7862a,
-            k_770abda792,
             k_772e8c33d8,
-            k_7757b72c32,
             k_779b6e5cf6,
             k_77e9b13ee3,
             k_77ee44b6b4,
+            k_782b325228,
             k_786ed17f43,
             k_7888118dcf,
             k_78958a1921,
             k_78a1e4d090,
             k_78b5586dba,
-            k_78bf3289ca,
             k_78fe3c8087,
             k_791a736130,
             k_7927fb59a3,
-            k_794cf7ae75,
-            k_79bd772595,
+            k_793939ff90,
             k_79cd2a82d4,
             k_7a5e76fba3,
             k_7aa18eb07e,
@@ -6127,18 +5272,17 @@ impl<T: Real> Prepared<T> {
             k_7b4f580094,
             k_7b65f2991e,
             k_7b8ef57007,
-            k_7bc8eb2d02,
             k_7bdfddf2d0,
             k_7c01ce2aaf,
             k_7c59cdd578,
             k_7c840d5038,
             k_7c98db6640,
             k_7cc04b326d,
-            k_7cebe6ca37,
             k_7d7867c3f4,
+            k_7df7b231a0,
+            k_7e0002115f,
             k_7e4d39b344,
             k_7e5d84b98d,
-            k_7e8a24ac59,
             k_7eb24103aa,
             k_7eb3a4d357,
             k_7f1beb94a3,
@@ -6148,42 +5292,33 @@ impl<T: Real> Prepared<T> {
             k_7fe2aed827,
             k_7fe3940d92,
             k_7ff1d4369f,
-            k_7ff7463a44,
             k_804d84c221,
             k_806796a2a3,
             k_8069cb2272,
-            k_809f3c13e0,
             k_80a1c06539,
             k_80a28c94f7,
-            k_80a755c79b,
             k_80dca3e500,
-            k_80fdd601ab,
             k_8154307bcb,
+            k_8156ddde4b,
+            k_81b73be161,
             k_81e55f5cb6,
             k_81ffff7ddf,
-            k_8216b45c73,
             k_8279fe2170,
+            k_827e7215a3,
             k_828d4fec18,
             k_82afa99ad0,
-            k_82f4061bef,
-            k_82fd7d4a85,
             k_832669059f,
             k_83347cd0ab,
             k_8334cfbea4,
             k_835704c4b7,
             k_83707ffca4,
             k_837080fca4,
-            k_83834376b4,
-            k_83ab5d3776,
             k_83aebaf72f,
             k_83e8f9cf00,
             k_8485997b15,
             k_848d51d289,
-            k_84b88eadcb,
             k_84cb58efa4,
             k_84d6f530cf,
-            k_8511a718c4,
-            k_85135d18da,
             k_853e3d1581,
             k_854976331d,
             k_8580773fd7,
@@ -6191,58 +5326,46 @@ impl<T: Real> Prepared<T> {
             k_860aae7952,
             k_86150b2d27,
             k_863a7666ec,
-            k_865edb0ef3,
-            k_8667de08df,
             k_8687f60206,
             k_86e8b319f4,
             k_871e189a65,
             k_872ea1bce6,
             k_87409ba671,
             k_8744b96b27,
-            k_878c7d9134,
             k_87a1f48aa7,
             k_87a4d3b699,
-            k_87fdef5467,
-            k_88255cd86a,
             k_882e8991a9,
-            k_88728e043a,
             k_88a711d457,
-            k_88d2128144,
             k_88d39e2d07,
             k_88d39f2d07,
             k_88d3a02d07,
             k_88e8fef22e,
             k_89537a258b,
-            k_8965e86ff8,
+            k_89af8be3e7,
             k_89e7486cbf,
             k_8a33312af7,
             k_8a3ed96f2b,
-            k_8a6bc2c269,
             k_8a8fac8a29,
             k_8ab44537c1,
+            k_8af821e2ab,
             k_8b0c54fb19,
             k_8b2088d4ab,
             k_8b2847d5b3,
             k_8b29212920,
-            k_8b4d76b10f,
             k_8bc02630bd,
             k_8c156f7270,
             k_8c3118a1c9,
-            k_8c31ff233a,
             k_8c36b20170,
-            k_8c4c10e8f6,
             k_8c5b8232a5,
             k_8c6169f81b,
             k_8cb0126a5d,
             k_8d089e33a1,
             k_8d382d7c32,
-            k_8d482050f0,
             k_8e1efc781a,
             k_8e2b85d82c,
             k_8ef83d7195,
             k_8f0889a1ee,
             k_8f25e2816a,
-            k_8f541c8c8f,
             k_8f6f6a8fc5,
             k_8f8d6f1dec,
             k_8fbc84032b,
@@ -6250,21 +5373,19 @@ impl<T: Real> Prepared<T> {
             k_8feb1babca,
             k_8fee0c6543,
             k_9007c01e1a,
+            k_90b1668373,
             k_90b36d5eee,
             k_90b5d55829,
-            k_90c32ae5a7,
+            k_90cc56705a,
             k_90dc30a5e6,
-            k_910e56c31b,
             k_9178336308,
-            k_919cda39bb,
             k_91a5744e08,
             k_91d7b90623,
             k_91dc331bac,
             k_91fd6d1175,
+            k_9215a337aa,
             k_921e39f913,
             k_9248ba2492,
-            k_926574725f,
-            k_926997e334,
             k_9274604b11,
             k_927f9ed8d6,
             k_929a8c8166,
@@ -6276,23 +5397,19 @@ impl<T: Real> Prepared<T> {
             k_93bd463102,
             k_93ef380006,
             k_941bddf7bf,
-            k_94d0130509,
             k_94fea0fafc,
             k_9505f86da1,
-            k_95161f75b4,
             k_952647b55f,
             k_952d069b61,
             k_9535e61050,
             k_955ed4d97b,
-            k_958c1815ad,
             k_95c05d132f,
             k_95e5d067ab,
             k_9621e0914d,
-            k_9646c02392,
             k_967607550c,
+            k_969863b409,
             k_969cf9e6b6,
             k_970d19b552,
-            k_972f7df8f2,
             k_974465025b,
             k_976a4bc291,
             k_977d0d2eed,
@@ -6300,58 +5417,46 @@ impl<T: Real> Prepared<T> {
             k_978e2e3144,
             k_97e912bfaf,
             k_97fb071100,
+            k_980289927b,
             k_9806a7ece3,
             k_98c9273b4b,
-            k_98f090558e,
             k_997564d8f1,
             k_999365ebfc,
-            k_99f03e8d96,
             k_99fce88f89,
-            k_9a0ce07933,
-            k_9a60c87d2b,
-            k_9ab1f6c92c,
-            k_9ab7ccd35d,
             k_9ae00377b0,
             k_9b0842b0b4,
             k_9b12403609,
             k_9b310a2f9e,
             k_9b3ec0787b,
-            k_9bc7cdf442,
             k_9c43e85a51,
             k_9c58f905ed,
-            k_9c5f18deda,
+            k_9c960e418d,
             k_9ce193844e,
-            k_9d33e15ea2,
             k_9d6da01abf,
             k_9d723361b4,
             k_9d821473bf,
+            k_9d99f171ae,
             k_9daf856f6d,
             k_9daf866f6d,
             k_9daf876f6d,
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
+            k_9ed82c3490,
+            k_9ee651d3f8,
             k_9efb409561,
             k_9f9ba02364,
             k_9f9ba12364,
             k_9f9ba22364,
             k_9fc3522722,
-            k_a01a5fc41f,
-            k_a04f1b8bdc,
-            k_a07697bc85,
             k_a09343e46a,
-            k_a0a6a9d946,
-            k_a0ad05fab3,
             k_a0b67515f4,
             k_a0c364c7eb,
-            k_a1075692b7,
             k_a11200b426,
             k_a1b99685cd,
             k_a1c48cc18c,
             k_a1ccae963d,
             k_a1e4c9fa8e,
-            k_a1f2f1e0cf,
-            k_a20c09dbcb,
             k_a21b818e95,
             k_a228c7a398,
             k_a269088e11,
@@ -6359,45 +5464,34 @@ impl<T: Real> Prepared<T> {
             k_a2e2bded16,
             k_a2eaf2d0c2,
             k_a2ebfa926c,
-            k_a31de09afe,
             k_a324a3d08d,
             k_a35f723fe7,
-            k_a3abd167b4,
             k_a3e7a06b13,
             k_a3fb3a62fd,
-            k_a44da1078d,
-            k_a49950bb2b,
             k_a49c20b0c8,
-            k_a4bab86bac,
             k_a4d0ebef7c,
             k_a4ff73b763,
             k_a5149dc3c9,
             k_a54c2fa192,
             k_a59e8a709c,
             k_a604743e85,
-            k_a610aa59fc,
             k_a6ce0b2e05,
             k_a702e31bc7,
-            k_a70461af42,
             k_a7411e72ca,
             k_a743268ac5,
-            k_a7d3bde85f,
             k_a82154a69a,
             k_a87a47b9c9,
             k_a8a64df845,
             k_a8cc3e524d,
-            k_a921d4311e,
             k_a97786b2c8,
             k_a991fedc05,
             k_a99ab59fd8,
             k_a9bccd20a4,
-            k_a9ee9fa49f,
             k_a9f53044fc,
             k_a9f8ea24f5,
             k_aa07a7c5a2,
             k_aa8172c654,
             k_aa9bb6bd66,
-            k_aaba375db7,
             k_aadf77a7b8,
             k_aae5de0977,
             k_ab0c5d0f46,
@@ -6409,10 +5503,11 @@ impl<T: Real> Prepared<T> {
             k_ab93d56775,
             k_abb0cb20c4,
             k_abbfb8197b,
+            k_abe05fab2f,
             k_ac3adf910e,
             k_ac44f88863,
             k_acb6db2f44,
-            k_acc13eb273,
+            k_acce5cc1dc,
             k_ad936dd5e7,
             k_ad9c37352a,
             k_addcb2737e,
@@ -6421,46 +5516,40 @@ impl<T: Real> Prepared<T> {
             k_ae8ee4740f,
             k_aeb2e152a8,
             k_aec103c43b,
-            k_aee6f74022,
             k_af1d95a6bd,
             k_af30cf3696,
             k_af5b98a28c,
             k_af76fe5423,
             k_af9bba298e,
             k_afd4a32be8,
-            k_afebbf2bcb,
             k_affc9b96c0,
-            k_affe19eb52,
             k_b001709141,
-            k_b04bf12520,
             k_b089fef859,
+            k_b09b9d0006,
             k_b0c1aa96af,
-            k_b0e08419c3,
             k_b121f5fdb8,
-            k_b1e3d58e6f,
             k_b1e4b5bbea,
             k_b1e4b6bbea,
             k_b1e4b7bbea,
             k_b1f52362d2,
+            k_b22e50439f,
             k_b2447a8d63,
             k_b2860f81e6,
             k_b2a0e46813,
-            k_b2c1e9c3ce,
             k_b2e8f2d805,
             k_b2eac0deaa,
             k_b30fa07b08,
             k_b3167446fa,
             k_b38c9065ff,
-            k_b394779465,
             k_b3c7c19f08,
             k_b4145c653f,
-            k_b4dc5af2c1,
+            k_b42dc3b55d,
             k_b510a2966b,
             k_b545b7bd6f,
+            k_b5695ee820,
             k_b5740a16a6,
             k_b5ac12205e,
             k_b62916c826,
-            k_b69d9a18bb,
             k_b6b3369303,
             k_b7078abb1b,
             k_b7af367183,
@@ -6468,11 +5557,10 @@ impl<T: Real> Prepared<T> {
             k_b7ba49eb1e,
             k_b7ba9daf4f,
             k_b7ce92ce5e,
-            k_b7efee8cbe,
             k_b8020f98ff,
+            k_b812396c74,
             k_b8286a8205,
             k_b8875fc019,
-            k_b89e571413,
             k_b89f9fe089,
             k_b8d85c0a64,
             k_b8db7ba261,
@@ -6481,31 +5569,25 @@ impl<T: Real> Prepared<T> {
             k_b937a17eaf,
             k_b93afd5c2c,
             k_b96b912d80,
-            k_b992d87ee5,
+            k_b97cc8da0e,
             k_b99608cf69,
-            k_b9a5683ef5,
-            k_b9a5693ef5,
             k_b9f6876817,
             k_ba4b0c0f2a,
             k_ba53cbb857,
             k_ba709b9694,
             k_badf058055,
-            k_baff626aec,
             k_bb36ffd1ba,
-            k_bb3f0bfd73,
             k_bb47046e22,
+            k_bb7fabe050,
             k_bbb3b64e48,
             k_bbb9f44f80,
-            k_bbfd37f597,
-            k_bbfd38f597,
             k_bc06b311ea,
             k_bc0b12be1a,
-            k_bc7961f750,
+            k_bca3f4e420,
             k_bcb52a9948,
             k_bce8c70c01,
             k_bd49000970,
             k_bd7ebe6940,
-            k_be735d98e8,
             k_bebd7678d5,
             k_becbe15cd4,
             k_beffc258e9,
@@ -6513,44 +5595,34 @@ impl<T: Real> Prepared<T> {
             k_bf281aed3a,
             k_bf42d6d8f5,
             k_bf4b77373c,
-            k_bfa910da5e,
-            k_bfaf70dc7e,
             k_c0a45d8e2c,
             k_c0debce39a,
-            k_c0f55b948d,
             k_c1310c4c4c,
             k_c1a1c57d85,
             k_c1ba39178c,
             k_c1d2b135a5,
             k_c21836681c,
             k_c228485841,
-            k_c24f7a93c3,
             k_c2f99fc5b0,
             k_c309b80b05,
-            k_c32001d9a0,
             k_c322115b91,
+            k_c365fb7f1a,
             k_c45becde5e,
             k_c58409ca4e,
             k_c585281b03,
-            k_c594f65d25,
             k_c5c1879941,
             k_c68aef2650,
             k_c6a27052c5,
             k_c6c25611f1,
-            k_c6d39e8db1,
             k_c6f0a8e18a,
-            k_c6f76eb68a,
             k_c7397c1852,
             k_c7678c7ccf,
             k_c7972322f3,
-            k_c7b8d38b50,
-            k_c7baad06c4,
             k_c7bf4d2ed2,
-            k_c80a72bac8,
             k_c80bd13ca8,
             k_c8136818e0,
-            k_c82c964138,
             k_c84e194c4e,
+            k_c8c49f9801,
             k_c90aa725b4,
             k_c923cea047,
             k_c94098f1d7,
@@ -6559,39 +5631,37 @@ impl<T: Real> Prepared<T> {
             k_c9cd70f5d2,
             k_c9d3cfa2f4,
             k_c9fad79115,
-            k_ca594e6ee1,
             k_ca5ff7ed0a,
             k_ca615227ed,
             k_ca63bf1429,
             k_cab6997cc5,
-            k_cac95c7341,
             k_cb053a657b,
+            k_cb40a06a36,
             k_cb5099eb9d,
+            k_cb74aa53b6,
             k_cbb072aa35,
             k_cbba01ea6d,
             k_cbd55c470c,
             k_cbe7dedc1e,
-            k_cc58ce7317,
             k_cc5a5dd5e7,
             k_ccb25a089c,
             k_ccc0ff7354,
             k_cce260baf5,
-            k_ccf822679f,
             k_ccfd0b2331,
             k_cd15407fdd,
-            k_cd3b1f97bb,
             k_cd403e1b33,
             k_cd816a5291,
-            k_cdbb489b46,
+            k_cda89b4977,
             k_cdd4fcb3ac,
             k_cde084462d,
             k_cdf81352c9,
             k_ce14e2a217,
             k_ce2b9e7334,
+            k_ce428a6c42,
             k_ce4c011aad,
             k_ced197b1e7,
             k_cf2fc61e5a,
-            k_cf5efc160a,
+            k_cf34804194,
             k_cfa167bc36,
             k_cfd1d9a0e5,
             k_cff566043d,
@@ -6607,47 +5677,38 @@ impl<T: Real> Prepared<T> {
             k_d26a3ef2e6,
             k_d2a0e80843,
             k_d2b0b01b86,
-            k_d2c77f9d0d,
             k_d2c7ba618e,
             k_d2ded5e7f7,
             k_d2e0afda98,
             k_d3266fab5e,
-            k_d326f6e15d,
             k_d337de32a8,
             k_d339073796,
             k_d352fc8ab7,
+            k_d377f4f1bc,
             k_d37bdfb057,
             k_d3a25ff8c6,
-            k_d3c9bf95a2,
-            k_d44ca4a70e,
             k_d45aa098f4,
             k_d463c5b5f5,
             k_d4ba477320,
             k_d4ba4f1c86,
             k_d54977f3d3,
-            k_d573211b90,
             k_d59f6019a4,
             k_d5c949a9aa,
-            k_d655d6b010,
             k_d67d4d2cb4,
+            k_d6930cd4cb,
             k_d6a088ddc8,
             k_d703e3168c,
             k_d734e26fb7,
+            k_d7363b8546,
             k_d77f180031,
             k_d7bf50b96f,
-            k_d7c17ac725,
             k_d7ea2b9ae2,
             k_d7f3e4961a,
-            k_d7f8dd455e,
-            k_d7f8de455e,
-            k_d7f8df455e,
-            k_d8115d5851,
             k_d831717a4c,
             k_d86d8e1b94,
             k_d8c58ed133,
+            k_d8d7ad8c89,
             k_d8d7e8618f,
-            k_d949d3f2b4,
-            k_d9951ec35c,
             k_d9ec38ee81,
             k_da3280c7a8,
             k_da548824fb,
@@ -6660,89 +5721,66 @@ impl<T: Real> Prepared<T> {
             k_dbb47d11cb,
             k_dbb8a84599,
             k_dc0ad7ecc7,
-            k_dc842faa79,
+            k_dc2fede899,
             k_dc897fb4ea,
             k_dc8c69b7ed,
             k_dcb9661508,
             k_dcd65eb48d,
             k_dcda33d7e6,
-            k_dcec73cebe,
-            k_dd1d78b053,
-            k_dd35460ad8,
             k_dd60623898,
-            k_dd797650d7,
             k_dd97410db0,
             k_ddb559f2c4,
             k_ddf2a708c7,
             k_de09c002ba,
             k_de27187b8e,
-            k_de2d20232c,
             k_de3782b05e,
-            k_de59a8e8be,
-            k_de6ec2e170,
             k_deb0dd0dc9,
             k_debfe73184,
             k_df5300640c,
-            k_df5b1fde06,
             k_dfbe24f3b4,
-            k_dfe8e2a8f2,
+            k_dfd7fedd7f,
             k_e003bc1c12,
+            k_e047a505bf,
             k_e04fcf4785,
             k_e055c8a18a,
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b056bb7,
-            k_e10ee9b018,
-            k_e10eecb018,
-            k_e177b9f696,
             k_e1f9b41966,
             k_e1face43c3,
             k_e20079ad91,
             k_e28ae4a6df,
             k_e2b5350864,
             k_e2f8459927,
-            k_e314b322b7,
             k_e315a10255,
             k_e321400b6e,
             k_e374269d81,
             k_e3e4fa40e7,
-            k_e41e9f5e95,
             k_e44522ce54,
-            k_e4543f5a5a,
             k_e47f961955,
-            k_e4950c9c10,
             k_e533494ede,
             k_e54ba7289d,
             k_e55283bc2b,
-            k_e56b843e2d,
             k_e5e2c07f83,
             k_e5eb0af87c,
             k_e62889e57c,
+            k_e6388b44f1,
             k_e65d20aa73,
             k_e6a2006d3a,
             k_e6de8be0db,
             k_e6eedf9294,
             k_e7077eabc4,
             k_e7228fd6b6,
-            k_e7b76f0405,
-            k_e7bf594dd2,
-            k_e7cd3f9892,
-            k_e7cd409892,
+            k_e72c776dbb,
             k_e81235d8f1,
             k_e81236d8f1,
             k_e837e575f1,
             k_e849d3325b,
             k_e8f334a997,
             k_e9a1a3038b,
-            k_e9a437ee60,
-            k_e9b36c8fe3,
             k_e9bb7885f3,
-            k_ea620a55ba,
             k_ea8226b646,
-            k_ea98a94b6c,
             k_ea9b6e10ee,
-            k_eabfd09125,
-            k_ead662ebc8,
             k_eaf2ee878b,
             k_eb56e59adc,
             k_eb5a032185,
@@ -6750,16 +5788,13 @@ impl<T: Real> Prepared<T> {
             k_eb69de3ec0,
             k_eba2e0d13f,
             k_ebae19b7dc,
-            k_ebb9f11466,
             k_ebc0fbaae3,
             k_ec2c00d293,
             k_ec3b1cb028,
             k_ec57fffe06,
             k_ec7e5d9139,
-            k_ec9017a76a,
-            k_ecfee8f0da,
             k_ed0984a74e,
-            k_ed204fc55a,
+            k_ed27c7d930,
             k_ed766c3846,
             k_ed992f3095,
             k_ee1e18824c,
@@ -6769,43 +5804,38 @@ impl<T: Real> Prepared<T> {
             k_ef839886a3,
             k_efc198cd68,
             k_efc7f699a7,
-            k_f00a3f67fc,
             k_f012cb5875,
             k_f0325770ed,
             k_f043d2ab64,
             k_f04e1e8039,
-            k_f08206d58d,
-            k_f0f6e35da3,
-            k_f0f6e65da3,
             k_f1233814f1,
             k_f12d728d91,
             k_f16a5c10ad,
             k_f1ab2ce7c8,
-            k_f1b4dc18d6,
-            k_f1bb017477,
+            k_f1ac65ece2,
             k_f1c5188801,
             k_f1d7aafea2,
             k_f25430856d,
             k_f25cb9761f,
-            k_f2a97b65cf,
             k_f2b15fbfad,
-            k_f2c0eeda40,
             k_f2f883d142,
-            k_f31959f4e5,
+            k_f331600371,
             k_f34411724f,
             k_f354765a95,
+            k_f358cc71a9,
             k_f38da25d68,
             k_f3c81a04fc,
             k_f3c989c421,
             k_f3fea40af7,
             k_f402b1f56c,
+            k_f4059f6741,
             k_f41070ea3a,
             k_f487876a93,
+            k_f496dc8166,
             k_f49e780a78,
             k_f4b9750c6d,
             k_f512b622c2,
             k_f5601e7ec6,
-            k_f564391a1b,
             k_f56f9d3eed,
             k_f58008b4f5,
             k_f586672695,
@@ -6814,9 +5844,8 @@ impl<T: Real> Prepared<T> {
             k_f5913f682a,
             k_f59141682a,
             k_f5f093b773,
-            k_f6318ded88,
+            k_f60d8cd7fd,
             k_f649a03ab1,
-            k_f6642ed106,
             k_f6aabe0efd,
             k_f6cba02a76,
             k_f6e3e092ae,
@@ -6825,19 +5854,13 @@ impl<T: Real> Prepared<T> {
             k_f6fc636014,
             k_f711ced060,
             k_f72d2878d9,
-            k_f73152cb03,
             k_f7317ca600,
             k_f733929140,
-            k_f7846c87d0,
-            k_f85ca64384,
-            k_f8cc9cbb0b,
             k_f8e20f25ac,
             k_f8e48b4373,
-            k_f8ecac0263,
             k_f9031d6ceb,
             k_f91163e619,
-            k_f97e3826c6,
-            k_f9d0b2299f,
+            k_f9b0b4606f,
             k_f9d9faa03c,
             k_fa27aa694d,
             k_fa38934d6a,
@@ -6849,13 +5872,9 @@ impl<T: Real> Prepared<T> {
             k_fa94a3c3f3,
             k_fa9e17d568,
             k_faf9052d6c,
-            k_fb32128a1f,
             k_fb5378e657,
             k_fb748f000d,
-            k_fbb81ad6a7,
-            k_fbca414f61,
             k_fbef89d92a,
-            k_fc0123f810,
             k_fc170a97ce,
             k_fc67a55f27,
             k_fc7a3d8807,
@@ -6868,15 +5887,13 @@ impl<T: Real> Prepared<T> {
             k_fe4195d87c,
             k_fe45c74e60,
             k_fe87189fed,
-            k_fe87a1e316,
             k_fea6fa2cd8,
             k_fea8fe7cdc,
             k_fea8ff7cdc,
             k_fea9007cdc,
+            k_feb002230f,
             k_fee68ce849,
             k_feeadaae83,
-            k_ff40f6fdd6,
-            k_ffdcb0f36e,
             k_ffe5d5bf79,
         }
     }
@@ -6912,7 +5929,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of yaw)
 ///- `26`: f[5] (equation of zeta1)
 ///
-///Total ops: 611 per call (578 hoisted to `Prepared::new`; 4977 in the expression trees before elimination).
+///Total ops: 610 per call (585 hoisted to `Prepared::new`; 4977 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6958,6 +5975,14 @@ pub fn dynamics<T: Real>(
     let t_f8de43b168 = t_15125499a2 + t_6466ba2957;
     let t_309b218024 = t_f8de43b168 * t_f8de43b168;
     let t_0b5c23f0f6 = pre.k_f012cb5875 * t_309b218024;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_ab2f5ccbbb = roll * t_609dea5a76;
+    let t_ed14645307 = t_7b2e926adf + t_ab2f5ccbbb;
+    let t_659c1f20a8 = t_ed14645307 * (-xi3);
+    let t_964e624f96 = pre.k_dcda33d7e6 * t_659c1f20a8;
+    let t_9dd843f37c = pre.k_b8020f98ff * t_f8de43b168;
+    let t_c0db9dc382 = t_964e624f96 + t_9dd843f37c;
+    let t_1c211e9ad5 = t_659c1f20a8 * t_c0db9dc382;
     let t_5dae29fdb9 = pre.h_dff0a30b23 * xi3;
     let t_d57d1ffa6a = pre.k_0eb6799831 + t_5dae29fdb9;
     let t_355591a36d = t_609dea5a76 * t_d57d1ffa6a;
@@ -6967,68 +5992,61 @@ pub fn dynamics<T: Real>(
     let t_5f1a4319a3 = pre.k_7b22dced88 * xi3;
     let t_20b6b8a0cb = t_1b3ce4a1b5 + t_5f1a4319a3;
     let t_a689e177bf = t_20b6b8a0cb * xi3;
-    let t_1635243af2 = t_8693a5ec29 * xi3 * yaw;
-    let t_7c3c96dc19 = roll * t_609dea5a76 * xi3;
-    let t_f55107df42 = t_1635243af2 + t_7c3c96dc19;
-    let t_9dd843f37c = pre.k_b8020f98ff * t_f8de43b168;
-    let t_bd5a0bb754 = pre.k_dcda33d7e6 * (-t_f55107df42);
-    let t_d382e46095 = t_9dd843f37c + t_bd5a0bb754;
-    let t_e280c23a5c = (-t_f55107df42) * t_d382e46095;
-    let t_b260b87ea7 = pre.h_fa4f7316bd + t_0b5c23f0f6 + t_355591a36d + t_46c3f53d56
-        + t_a689e177bf + t_e280c23a5c;
+    let t_1d4575b906 = pre.h_fa4f7316bd + t_0b5c23f0f6 + t_1c211e9ad5 + t_355591a36d
+        + t_46c3f53d56 + t_a689e177bf;
     let t_3d65a07d36 = t_609dea5a76 * yaw;
     let t_9e776ebe40 = t_3d65a07d36 - t_6466ba2957;
     let t_052d07a503 = pre.k_d45aa098f4 * t_9e776ebe40 * t_f8de43b168;
     let t_34d0784d54 = pre.k_db28baacbb * t_b47f2d1256;
     let t_8b0265dc19 = pre.k_90b36d5eee * t_609dea5a76;
-    let t_b213c7a30b = pre.k_8bc02630bd * (-t_f55107df42) * t_9e776ebe40;
-    let t_67d003222c = pre.k_fdb3eb3897 + t_052d07a503 + t_34d0784d54 + t_8b0265dc19
-        + t_b213c7a30b;
+    let t_dd9cab1975 = pre.k_8bc02630bd * t_659c1f20a8 * t_9e776ebe40;
+    let t_0522eb0f56 = pre.k_fdb3eb3897 + t_052d07a503 + t_34d0784d54 + t_8b0265dc19
+        + t_dd9cab1975;
     let t_00bd069e32 = pre.k_cde084462d * yaw;
-    let t_4a025ad949 = pre.k_863a7666ec * (-t_f55107df42);
     let t_6412eb5c5c = pre.k_8b2088d4ab * t_f8de43b168;
     let t_4147fb6319 = pre.k_bce8c70c01 * zeta1;
     let t_51ff6f6a30 = pre.k_d7f3e4961a * t_23018eee84;
     let t_8203fd5e1d = t_4147fb6319 + t_51ff6f6a30;
     let t_7bf096ea15 = t_8203fd5e1d * xi3;
-    let t_1f92f5b227 = t_4a025ad949 + t_6412eb5c5c + t_7bf096ea15;
-    let t_0f044c176a = t_1f92f5b227 * t_609dea5a76;
-    let t_20c1df9af9 = pre.k_967607550c * (-t_f55107df42);
-    let t_99b81271ca = t_8693a5ec29 * xi3;
-    let t_2691dec9d8 = pre.k_ba709b9694 * t_f8de43b168;
-    let t_7d362750df = pre.k_8b2847d5b3 * (-t_f55107df42);
-    let t_e17708ccff = t_2691dec9d8 + t_7d362750df;
-    let t_226e544c6c = t_99b81271ca * t_e17708ccff;
+    let t_d9cf3a60f6 = pre.k_863a7666ec * t_659c1f20a8;
+    let t_e27de4a79f = t_6412eb5c5c + t_7bf096ea15 + t_d9cf3a60f6;
+    let t_08a025d012 = t_609dea5a76 * t_e27de4a79f;
+    let t_1be81789a5 = pre.k_967607550c * t_659c1f20a8;
     let t_4d3160118b = pre.h_6d4cce8fe2 * zeta1;
+    let t_2691dec9d8 = pre.k_ba709b9694 * t_f8de43b168;
+    let t_ea9de2b5b2 = pre.k_8b2847d5b3 * t_659c1f20a8;
+    let t_874c291bbe = t_2691dec9d8 + t_ea9de2b5b2;
+    let t_99b81271ca = t_8693a5ec29 * xi3;
+    let t_8abc3f1229 = t_874c291bbe * t_99b81271ca;
     let t_4dd81ae731 = pre.k_327f62d76e * zeta1;
     let t_c9cd907964 = pre.k_976a4bc291 * t_23018eee84;
     let t_02f843a965 = t_4dd81ae731 + t_c9cd907964;
     let t_9413e83ec7 = t_02f843a965 * t_8693a5ec29;
     let t_9590f0ecdd = pre.k_cd816a5291 * t_f8de43b168;
     let t_da585e9f13 = pre.h_7f7b7fb0ba * t_23018eee84;
-    let t_a6ebb1483a = pre.k_c7397c1852 + t_00bd069e32 + t_0f044c176a + t_20c1df9af9
-        + t_226e544c6c + t_4d3160118b + t_9413e83ec7 + t_9590f0ecdd + t_da585e9f13;
+    let t_5252667130 = pre.k_c7397c1852 + t_00bd069e32 + t_08a025d012 + t_1be81789a5
+        + t_4d3160118b + t_8abc3f1229 + t_9413e83ec7 + t_9590f0ecdd + t_da585e9f13;
     let t_0f14a38aef = pre.h_49b46ad9fa * t_d9fed1c1ea;
-    let t_1200e71b3c = pre.k_16b5bb50fc * zeta1;
-    let t_0dcdcebf19 = pre.k_d1ad2e6be1 * (-t_f55107df42);
-    let t_ff59acc524 = pre.k_7f7593f9b6 * t_f8de43b168;
-    let t_252d14ee28 = t_0dcdcebf19 + t_ff59acc524;
-    let t_d209fb39ea = t_252d14ee28 * xi3;
-    let t_dc801e3567 = pre.k_6504b5ed8b * yaw;
-    let t_4cbaa48aac = t_1200e71b3c + t_d209fb39ea + t_dc801e3567;
-    let t_24d39916d1 = t_4cbaa48aac * t_609dea5a76;
     let t_3fd89575fe = pre.k_93ef380006 * roll;
     let t_42d8f88d22 = pre.k_a8cc3e524d * t_f8de43b168;
-    let t_942fcd4a1d = pre.k_7a5e76fba3 * (-t_f55107df42);
-    let t_c605856677 = t_42d8f88d22 + t_942fcd4a1d;
-    let t_5abc4cc5f4 = t_8693a5ec29 * t_c605856677;
+    let t_6cf7f65f6b = pre.k_7a5e76fba3 * t_659c1f20a8;
+    let t_ce8406246d = t_42d8f88d22 + t_6cf7f65f6b;
+    let t_5feefc4b4e = t_8693a5ec29 * t_ce8406246d;
     let t_9313759f3f = pre.k_10d9cc227e * zeta1;
+    let t_1200e71b3c = pre.k_16b5bb50fc * zeta1;
+    let t_8514eac13b = pre.k_d1ad2e6be1 * t_659c1f20a8;
+    let t_ff59acc524 = pre.k_7f7593f9b6 * t_f8de43b168;
+    let t_3eb41e7507 = t_8514eac13b + t_ff59acc524;
+    let t_1f307fba8b = t_3eb41e7507 * xi3;
+    let t_dc801e3567 = pre.k_6504b5ed8b * yaw;
+    let t_5f5e707fa9 = t_1200e71b3c + t_1f307fba8b + t_dc801e3567;
+    let t_967279a7eb = t_5f5e707fa9 * t_609dea5a76;
     let t_434fb22873 = pre.k_086506ebc2 * yaw;
     let t_9fd89061e9 = pre.k_882e8991a9 * zeta1;
     let t_53b7bbd12f = t_434fb22873 + t_9fd89061e9;
     let t_fab3f03c1a = t_53b7bbd12f * t_99b81271ca;
-    let t_9019669c54 = t_0f14a38aef + t_24d39916d1 + t_3fd89575fe + t_5abc4cc5f4
-        + t_9313759f3f + t_fab3f03c1a;
+    let t_f3771cba8d = t_0f14a38aef + t_3fd89575fe + t_5feefc4b4e + t_9313759f3f
+        + t_967279a7eb + t_fab3f03c1a;
     let t_31dc92db23 = pre.h_96bc031560 * roll;
     let t_d7a04ca450 = pre.k_a269088e11 * yaw;
     let t_432667c35d = t_31dc92db23 + t_d7a04ca450;
@@ -7135,21 +6153,21 @@ pub fn dynamics<T: Real>(
     let t_9a489a0b06 = dxi0 * pre.k_bb47046e22;
     let t_7972c7d99d = t_0aa188869a + t_75401908fb + t_9a489a0b06;
     let t_36e6209165 = contact_d_right * t_7972c7d99d;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_5571894e3f = -(t_8480f2e73e * xi3);
-    let t_23ae1a48de = T::c(2.0) * dxi3;
-    let t_c9655670e8 = dxi1 * t_609dea5a76;
-    let t_94081e94f2 = t_23ae1a48de * t_c9655670e8;
-    let t_7935483ae8 = t_5571894e3f + t_94081e94f2;
-    let t_09ebbfef70 = pre.k_714fb42166 * t_7935483ae8;
-    let t_b25e2fc3ff = droll * dyaw * pre.k_541e2f3db7;
-    let t_20ae22124c = pre.k_8279fe2170 * t_b25e2fc3ff;
+    let t_23ab10167f = droll * dyaw;
+    let t_4d2fe85e39 = pre.k_541e2f3db7 * t_23ab10167f;
+    let t_6e36f9e8b5 = pre.k_8279fe2170 * t_4d2fe85e39;
     let t_42fcaf401d = droll * dzeta1;
     let t_8b7942372b = pre.k_c5c1879941 * t_42fcaf401d;
+    let t_4169bae1ff = dxi1 * dxi1;
     let t_1917c7cad0 = t_4169bae1ff * t_609dea5a76;
     let t_ab45835743 = pre.k_41c52847ce * t_1917c7cad0;
-    let t_a8a01cd057 = t_09ebbfef70 + t_20ae22124c + t_8b7942372b + t_ab45835743;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_66e0d6c780 = T::c(2.0) * t_4162dee1ff * t_609dea5a76;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_a7f565ddb8 = t_8480f2e73e * (-xi3);
+    let t_83618f6043 = t_66e0d6c780 + t_a7f565ddb8;
+    let t_f9bfe2cca7 = pre.k_714fb42166 * t_83618f6043;
+    let t_4519887dc2 = t_6e36f9e8b5 + t_8b7942372b + t_ab45835743 + t_f9bfe2cca7;
     let t_22c912b776 = dyaw * pre.k_523f28b386;
     let t_3af661868f = contact_d_right * pre.k_ef8061fd5a;
     let t_3f8ee6faad = contact_a_right * pre.k_24c4809a6d;
@@ -7180,8 +6198,45 @@ pub fn dynamics<T: Real>(
     let t_c13e57dcdf = dxi0 * pre.k_b510a2966b;
     let t_2b6edbdb3e = t_430a44d090 + t_b6e5427c01 + t_c13e57dcdf;
     let t_f50cbf01a0 = contact_a_left * t_2b6edbdb3e;
-    let t_c939da0e89 = pre.k_fbef89d92a + t_001efbf522 + t_36e6209165 + t_7865e7de6f
-        + t_88d7327b15 + t_c072799c51 + t_c67421227c + t_f50cbf01a0 - t_a8a01cd057;
+    let t_c33bff342e = pre.k_fbef89d92a + t_001efbf522 + t_36e6209165 + t_7865e7de6f
+        + t_88d7327b15 + t_c072799c51 + t_c67421227c + t_f50cbf01a0 - t_4519887dc2;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_0668000f95 = droll * dxi3;
+    let t_a6780cefb3 = t_4162dee1ff * yaw;
+    let t_d53ad2e181 = t_0668000f95 + t_a6780cefb3;
+    let t_0bc4454b8f = t_7ca3b12037 * t_d53ad2e181;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_5ddc32b9f1 = dxi1 * roll;
+    let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
+    let t_8af0b9e910 = t_43fda7884d * t_bb6cfbfa5a;
+    let t_7cf19b680e = dxi1 * yaw;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_b5b8f7cf58 = t_b37c2c1e4c - t_7cf19b680e;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_bbd721c766 = t_b5b8f7cf58 * t_c9655670e8;
+    let t_628ed6c21e = t_8af0b9e910 + t_bbd721c766;
+    let t_a4ef93fa96 = t_628ed6c21e * xi3;
+    let t_7e4488198e = T::c(2.0) * dxi3 * dyaw;
+    let t_c2f34173ef = T::c(-2.0) * roll * t_4162dee1ff;
+    let t_6c90d70d4e = t_7e4488198e + t_c2f34173ef;
+    let t_f5d6740ef8 = t_609dea5a76 * t_6c90d70d4e;
+    let t_54ad923f67 = t_0bc4454b8f + t_a4ef93fa96 + t_f5d6740ef8;
+    let t_974424d7d9 = pre.k_79cd2a82d4 * t_54ad923f67;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
+    let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
+    let t_e24fd757ae = t_bb6cfbfa5a * t_c9655670e8;
+    let t_aee1af27f1 = t_5ab873ba8f + t_e24fd757ae;
+    let t_e2d4ae9610 = pre.k_607aa382c6 * t_aee1af27f1;
+    let t_1a2c9ea929 = t_974424d7d9 + t_e2d4ae9610;
+    let t_09eba62968 = t_1a2c9ea929 * t_659c1f20a8;
+    let t_4a2a53d096 = pre.k_57ee5b4902 * t_4519887dc2;
+    let t_0b8c673472 = pre.k_f733929140 * t_54ad923f67;
+    let t_e3d5819542 = pre.k_ec7e5d9139 * t_aee1af27f1;
+    let t_22ad1a7d9a = t_0b8c673472 + t_e3d5819542;
+    let t_999aac01f5 = t_22ad1a7d9a * t_f8de43b168;
+    let t_e0b4c11b72 = t_09eba62968 + t_4a2a53d096 + t_999aac01f5;
     let t_245e749961 = contact_d_right * pre.k_4efab51984;
     let t_36d8a56e5e = dyaw * pre.k_e3e4fa40e7;
     let t_87da6d4dd3 = contact_d_left * pre.k_a2e2bded16;
@@ -7190,53 +6245,37 @@ pub fn dynamics<T: Real>(
     let t_51f67535a9 = pre.k_dfbe24f3b4 + t_245e749961 + t_36d8a56e5e + t_87da6d4dd3
         + t_8c13f93abc + t_ba5a0116ee;
     let t_28c53e465f = droll * t_51f67535a9;
-    let t_97a06e3dea = t_4169bae1ff * (-t_609dea5a76) * xi3;
-    let t_43fda7884d = dxi1 * t_8693a5ec29;
-    let t_c2bce0e6ff = T::c(-2.0) * dxi3;
-    let t_99929d5d69 = t_43fda7884d * t_c2bce0e6ff;
-    let t_7ef0c7c229 = t_97a06e3dea + t_99929d5d69;
-    let t_62237730c4 = pre.k_4a8fdabe75 * t_7ef0c7c229;
     let t_8f0385cd83 = dyaw * dzeta1;
-    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
-    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
-    let t_b66d2c0e45 = t_62237730c4 + t_82ca222799 + t_ebf5711ebf;
-    let t_62adeba3a4 = t_8693a5ec29 * t_b66d2c0e45;
-    let t_944e95ca3e = pre.k_e6de8be0db * t_99b81271ca;
-    let t_eaf6839ebd = t_62adeba3a4 + t_944e95ca3e;
-    let t_2c392b16d0 = t_eaf6839ebd * xi3;
-    let t_04a3c5e644 = dyaw * t_23ae1a48de;
-    let t_8c1361d616 = droll * xi3;
-    let t_9776fbc1e2 = dxi3 * roll;
-    let t_6888bc6940 = t_8c1361d616 + t_9776fbc1e2;
-    let t_6bf3e28fcb = T::c(-2.0) * dxi1 * t_6888bc6940;
-    let t_13b6d21c0d = t_04a3c5e644 + t_6bf3e28fcb;
-    let t_0fc1a014ce = t_13b6d21c0d * t_609dea5a76;
-    let t_dc12e44ec1 = t_7ef0c7c229 * yaw;
-    let t_24fba0dc66 = T::c(-2.0) * dyaw;
-    let t_b6f10ce132 = t_24fba0dc66 * xi3;
-    let t_5ddc32b9f1 = dxi1 * roll;
-    let t_ccb285bfec = t_5ddc32b9f1 * xi3;
-    let t_0ef9b2fc13 = t_b6f10ce132 + t_ccb285bfec;
-    let t_4f10739ea2 = dxi1 * t_0ef9b2fc13;
-    let t_80574493ae = droll * t_c2bce0e6ff;
-    let t_7d2b1ddd93 = t_4f10739ea2 + t_80574493ae;
-    let t_fcc3b12875 = t_7d2b1ddd93 * t_8693a5ec29;
-    let t_f8145d20b2 = t_0fc1a014ce + t_dc12e44ec1 + t_fcc3b12875;
-    let t_6a8bd49f7a = pre.k_f733929140 * t_f8145d20b2;
-    let t_de71eba5e5 = t_8480f2e73e * yaw;
-    let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
-    let t_e24fd757ae = t_bb6cfbfa5a * t_c9655670e8;
-    let t_f0def47e28 = T::c(2.0) * droll * t_43fda7884d;
-    let t_120ac4b3ba = t_de71eba5e5 + t_e24fd757ae + t_f0def47e28;
-    let t_79ffa484b8 = pre.k_ec7e5d9139 * t_120ac4b3ba;
-    let t_c7bd2c04cd = t_6a8bd49f7a + t_79ffa484b8;
-    let t_19ac8fe2e9 = t_c7bd2c04cd * t_f8de43b168;
-    let t_72ec36bd6a = pre.k_57ee5b4902 * t_a8a01cd057;
-    let t_71de95a18b = pre.k_79cd2a82d4 * t_f8145d20b2;
-    let t_dab4bdc16f = pre.k_607aa382c6 * t_120ac4b3ba;
-    let t_32755a2cef = t_71de95a18b + t_dab4bdc16f;
-    let t_8d1c7bee8f = t_32755a2cef * (-t_f55107df42);
-    let t_c28c1a7444 = t_19ac8fe2e9 + t_72ec36bd6a + t_8d1c7bee8f;
+    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
+    let t_29415bf9e3 = t_4162dee1ff * t_7ca3b12037;
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_38fafa9e7d = t_a539300b9a * xi3;
+    let t_eaacddc6de = t_29415bf9e3 + t_38fafa9e7d;
+    let t_5afef2ad24 = pre.k_ccc0ff7354 * t_eaacddc6de;
+    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
+    let t_bb81ddb530 = t_34253e400d + t_5afef2ad24 + t_b0f1133b48;
+    let t_407dec62da = pre.k_1401bf0fbd * t_bb81ddb530;
+    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
+    let t_7e2d082ed0 = pre.k_43e70b22a2 * t_83618f6043;
+    let t_8b1c93854e = pre.k_3109c12297 * t_4d2fe85e39;
+    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
+    let t_243548acac = t_42ec6fe554 + t_7e2d082ed0 + t_8b1c93854e + t_ecadc3450e;
+    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
+    let t_cd3afd6d65 = pre.k_20166b1629 + t_243548acac + t_d9ed46f88d;
+    let t_4d0e2623d6 = t_8693a5ec29 * t_cd3afd6d65;
+    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
+    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
+    let t_83f512e286 = pre.k_51dbe084cf * t_83618f6043;
+    let t_ef7a07da6f = pre.k_3efe9684c4 * t_4d2fe85e39;
+    let t_d5ed3fbc3d = t_737b9f93dc + t_791c76f1a2 + t_83f512e286 + t_ef7a07da6f;
+    let t_92e2563021 = pre.k_49eb898936 - t_d5ed3fbc3d;
+    let t_0a9270f49c = t_92e2563021 * xi3;
+    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
+    let t_5a725e723f = pre.k_3b05ef3d45 * t_eaacddc6de;
+    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
+    let t_2e67e35fdd = t_26bd3822d8 + t_5a725e723f + t_9b13b2f461;
+    let t_abab398304 = t_0a9270f49c + t_2e67e35fdd;
+    let t_54ef7c6bdb = t_609dea5a76 * t_abab398304;
     let t_25ea7e19e2 = dxi0 * pre.k_018bb30058;
     let t_6a3ab9fb16 = dxi1 * pre.k_ed992f3095;
     let t_d43d8aa6e5 = pre.k_f1d7aafea2 * xi0;
@@ -7252,33 +6291,15 @@ pub fn dynamics<T: Real>(
     let t_ce6348885a = dxi1 * pre.k_7bdfddf2d0;
     let t_c82942cf50 = t_1b03ca2a5f + t_a0f4dcccd2 + t_ce6348885a;
     let t_7b86d90b3c = contact_a_left * t_c82942cf50;
+    let t_82ca222799 = pre.k_f16a5c10ad * t_8f0385cd83;
+    let t_8dab09e809 = pre.k_4a8fdabe75 * t_eaacddc6de;
+    let t_ebf5711ebf = pre.k_cf2fc61e5a * t_8480f2e73e;
+    let t_c0f903f370 = t_82ca222799 + t_8dab09e809 + t_ebf5711ebf;
+    let t_767bed9a82 = t_8693a5ec29 * t_c0f903f370;
+    let t_944e95ca3e = pre.k_e6de8be0db * t_99b81271ca;
+    let t_3e03b586b8 = t_767bed9a82 + t_944e95ca3e;
+    let t_7c85c6579c = t_3e03b586b8 * xi3;
     let t_9267e3e1fc = dxi1 * pre.k_b93afd5c2c;
-    let t_34253e400d = pre.k_9248ba2492 * t_8f0385cd83;
-    let t_b0f1133b48 = pre.k_f91163e619 * t_8480f2e73e;
-    let t_bebe292f51 = pre.k_ccc0ff7354 * t_7ef0c7c229;
-    let t_7f20b5c9f0 = t_34253e400d + t_b0f1133b48 + t_bebe292f51;
-    let t_ba346e2796 = pre.k_1401bf0fbd * t_7f20b5c9f0;
-    let t_737b9f93dc = pre.k_7159bc1001 * t_42fcaf401d;
-    let t_791c76f1a2 = pre.k_4b265cde88 * t_1917c7cad0;
-    let t_85fbfdd90f = pre.k_3efe9684c4 * t_b25e2fc3ff;
-    let t_ee2b0bc4d5 = pre.k_51dbe084cf * t_7935483ae8;
-    let t_d6e2b4a2cc = t_737b9f93dc + t_791c76f1a2 + t_85fbfdd90f + t_ee2b0bc4d5;
-    let t_e7f1b25823 = pre.k_49eb898936 - t_d6e2b4a2cc;
-    let t_a473c607a5 = t_e7f1b25823 * xi3;
-    let t_26bd3822d8 = pre.k_1e1cc2b370 * t_8480f2e73e;
-    let t_6b1c2dfb81 = pre.k_3b05ef3d45 * t_7ef0c7c229;
-    let t_9b13b2f461 = pre.k_f6cba02a76 * t_8f0385cd83;
-    let t_b835a90ca0 = t_26bd3822d8 + t_6b1c2dfb81 + t_9b13b2f461;
-    let t_74f8e21e37 = t_a473c607a5 + t_b835a90ca0;
-    let t_bb33ea0a98 = t_609dea5a76 * t_74f8e21e37;
-    let t_d9ed46f88d = pre.k_9dedead025 * t_9a179bc952;
-    let t_42ec6fe554 = pre.k_ad936dd5e7 * t_42fcaf401d;
-    let t_4f8ac7216d = pre.k_43e70b22a2 * t_7935483ae8;
-    let t_e1325c0c9a = pre.k_3109c12297 * t_b25e2fc3ff;
-    let t_ecadc3450e = pre.k_68d791505e * t_1917c7cad0;
-    let t_da3cb64283 = t_42ec6fe554 + t_4f8ac7216d + t_e1325c0c9a + t_ecadc3450e;
-    let t_05c0121cb9 = pre.k_20166b1629 + t_d9ed46f88d + t_da3cb64283;
-    let t_c73a12540d = t_05c0121cb9 * t_8693a5ec29;
     let t_2f5b63c561 = contact_d_right * pre.k_67e7aff4a3;
     let t_b92272a837 = contact_d_left * pre.k_a1c48cc18c;
     let t_cd3e34d747 = contact_a_left * pre.k_de27187b8e;
@@ -7298,26 +6319,20 @@ pub fn dynamics<T: Real>(
     let t_27ce856928 = pre.k_ce14e2a217 + t_224b22bd5e + t_6cd7b2ab3c + t_ca551cb46d
         + t_cf208cc8ea;
     let t_f3091417b2 = t_27ce856928 * xi1;
-    let t_0b9b75f19a = pre.k_e5eb0af87c + t_28c53e465f + t_2c392b16d0 + t_609238d5f8
-        + t_79d9d77191 + t_7b86d90b3c + t_9267e3e1fc + t_ba346e2796 + t_bb33ea0a98
-        + t_c73a12540d + t_de1828035e + t_e67bcbc921 + t_f3091417b2 - t_c28c1a7444;
-    let t_0f98e77ace = pre.k_5bca342ef8 - t_d6e2b4a2cc;
-    let t_095f81fd26 = t_0f98e77ace * t_8693a5ec29;
-    let t_1a3341da0a = -(t_32755a2cef * t_9e776ebe40);
+    let t_fa4712e762 = pre.k_e5eb0af87c + t_28c53e465f + t_407dec62da + t_4d0e2623d6
+        + t_54ef7c6bdb + t_609238d5f8 + t_79d9d77191 + t_7b86d90b3c + t_7c85c6579c
+        + t_9267e3e1fc + t_de1828035e + t_e67bcbc921 + t_f3091417b2 - t_e0b4c11b72;
     let t_2fedf6e0fb = dxi3 * pre.k_83347cd0ab;
+    let t_3f6ae40ef4 = -(t_1a2c9ea929 * t_9e776ebe40);
+    let t_8d2063a00c = pre.k_5bca342ef8 - t_d5ed3fbc3d;
+    let t_721b13dd43 = t_8693a5ec29 * t_8d2063a00c;
     let t_b95d7f2865 = pre.k_4ca08718d7 * xi3;
     let t_bc0f01e944 = pre.k_2a86b2f597 * xi3;
-    let t_fc4fa3fba5 = t_bc0f01e944 - t_b66d2c0e45;
-    let t_c2754026ce = t_609dea5a76 * t_fc4fa3fba5;
-    let t_f3fd9695e9 = t_095f81fd26 + t_1a3341da0a + t_2fedf6e0fb + t_b95d7f2865
-        + t_c2754026ce;
-    let t_13f2ba36b0 = pre.k_245cae540a * t_7935483ae8;
-    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
-    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
-    let t_e4f1895c45 = pre.k_33d4085413 * t_b25e2fc3ff;
-    let t_b5f5bef070 = t_13f2ba36b0 + t_53733e0a86 + t_dfd1a4cdce + t_e4f1895c45;
-    let t_d824b42c71 = pre.k_bbb3b64e48 - t_b5f5bef070;
-    let t_0e6fe91dfc = t_d824b42c71 * zeta1;
+    let t_63a1f897c2 = t_bc0f01e944 - t_c0f903f370;
+    let t_f476daca1d = t_609dea5a76 * t_63a1f897c2;
+    let t_bc947e3343 = t_2fedf6e0fb + t_3f6ae40ef4 + t_721b13dd43 + t_b95d7f2865
+        + t_f476daca1d;
+    let t_1ae46b2e67 = t_23018eee84 * (-t_4519887dc2);
     let t_259a8244c5 = contact_a_left * pre.k_04fde899c4;
     let t_6128117a85 = contact_d_left * pre.k_e6eedf9294;
     let t_7f7f3ff0b1 = contact_d_right * pre.k_b3167446fa;
@@ -7338,15 +6353,17 @@ pub fn dynamics<T: Real>(
     let t_e9092cfcaa = t_0bf63dd746 + t_3582b88f50 + t_4c64ac9dcf;
     let t_325ceee8ec = contact_d_left * t_e9092cfcaa;
     let t_449b1009af = dxi1 * pre.k_ced197b1e7;
-    let t_456e0e7d46 = t_609dea5a76 * t_c7bd2c04cd;
     let t_5940222e7d = pre.k_01a2dfa606 * yaw;
     let t_0abf7d9859 = dxi1 * pre.k_52ca9da504;
     let t_6f1a60f77c = pre.k_eb56e59adc * xi0;
     let t_d2be16753c = dxi0 * pre.k_384f200a22;
     let t_4b994cbee5 = t_0abf7d9859 + t_6f1a60f77c + t_d2be16753c;
     let t_5b3434579c = contact_d_right * t_4b994cbee5;
-    let t_62710e0148 = t_23018eee84 * (-t_a8a01cd057);
-    let t_71987832cb = t_32755a2cef * t_99b81271ca;
+    let t_4a8c7f3c8d = pre.k_f1c5188801 * t_54ad923f67;
+    let t_70cae92280 = pre.k_fc7a3d8807 * t_aee1af27f1;
+    let t_c55eb44edb = t_4a8c7f3c8d + t_70cae92280;
+    let t_712cdc6940 = pre.k_af30cf3696 * t_c55eb44edb;
+    let t_787f7cdb06 = t_22ad1a7d9a * t_609dea5a76;
     let t_0e3e357167 = dyaw * pre.k_fa73237e99 * yaw;
     let t_13013d3c63 = contact_a_right * pre.k_269cee9e1b;
     let t_4eb7c4c9ee = contact_d_right * pre.k_a4d0ebef7c;
@@ -7356,51 +6373,55 @@ pub fn dynamics<T: Real>(
     let t_323bb289f7 = pre.k_cfd1d9a0e5 + t_0e3e357167 + t_13013d3c63 + t_4eb7c4c9ee
         + t_5ae44f2435 + t_bd428d8245 + t_e3e9a50ef4;
     let t_bfd1733db5 = droll * t_323bb289f7;
+    let t_d19332a129 = t_1a2c9ea929 * t_99b81271ca;
     let t_1cd65c4385 = pre.k_955ed4d97b * xi0;
     let t_5d60790e53 = dxi1 * pre.k_20cda9f3c9;
     let t_91e5643257 = dxi0 * pre.k_8ef83d7195;
     let t_b1c8feebd0 = t_1cd65c4385 + t_5d60790e53 + t_91e5643257;
     let t_d221716477 = contact_a_left * t_b1c8feebd0;
+    let t_04ef11248b = pre.k_33d4085413 * t_4d2fe85e39;
+    let t_53733e0a86 = pre.k_1a760c6ac0 * t_42fcaf401d;
+    let t_ae4fe74d96 = pre.k_245cae540a * t_83618f6043;
+    let t_dfd1a4cdce = pre.k_09e476b937 * t_1917c7cad0;
+    let t_8db9b19429 = t_04ef11248b + t_53733e0a86 + t_ae4fe74d96 + t_dfd1a4cdce;
+    let t_d507f7e9b3 = pre.k_bbb3b64e48 - t_8db9b19429;
+    let t_e28e88d0b6 = t_d507f7e9b3 * zeta1;
     let t_951f70771d = dxi0 * pre.k_9b0842b0b4;
     let t_a7829f6956 = dxi1 * pre.k_8c6169f81b;
     let t_b9f32192b6 = pre.k_56bc13b68d * xi0;
     let t_ead4038168 = t_951f70771d + t_a7829f6956 + t_b9f32192b6;
     let t_ef68d56678 = contact_a_right * t_ead4038168;
-    let t_5b2fadadbc = pre.k_f1c5188801 * t_f8145d20b2;
-    let t_ddf682836c = pre.k_fc7a3d8807 * t_120ac4b3ba;
-    let t_0827b1bef1 = t_5b2fadadbc + t_ddf682836c;
-    let t_f9a842e798 = pre.k_af30cf3696 * t_0827b1bef1;
-    let t_e26606199c = pre.k_23782f07bd + t_0e6fe91dfc + t_1b327380d2 + t_209a29e8ea
-        + t_325ceee8ec + t_449b1009af + t_456e0e7d46 + t_5940222e7d + t_5b3434579c
-        + t_62710e0148 + t_71987832cb + t_bfd1733db5 + t_d221716477 + t_ef68d56678
-        + t_f9a842e798;
+    let t_d0e18ec04f = pre.k_23782f07bd + t_1ae46b2e67 + t_1b327380d2 + t_209a29e8ea
+        + t_325ceee8ec + t_449b1009af + t_5940222e7d + t_5b3434579c + t_712cdc6940
+        + t_787f7cdb06 + t_bfd1733db5 + t_d19332a129 + t_d221716477 + t_e28e88d0b6
+        + t_ef68d56678;
     let t_0a661bc0e4 = pre.k_c1310c4c4c * yaw;
-    let t_28872d19b0 = t_8693a5ec29 * t_c7bd2c04cd;
-    let t_173137f74f = t_144ef0724e * t_32755a2cef;
-    let t_230b3c4c2b = pre.k_80a1c06539 * t_0827b1bef1;
-    let t_76f4eb26fc = t_a8a01cd057 * t_d9fed1c1ea;
-    let t_5de64f79bc = t_173137f74f + t_230b3c4c2b + t_76f4eb26fc;
+    let t_5e7a9fad8c = t_22ad1a7d9a * t_8693a5ec29;
+    let t_21bb33d0f8 = t_4519887dc2 * t_d9fed1c1ea;
+    let t_b8acc91af6 = t_144ef0724e * t_1a2c9ea929;
+    let t_f1c3d62558 = pre.k_80a1c06539 * t_c55eb44edb;
+    let t_645e583a03 = t_21bb33d0f8 + t_b8acc91af6 + t_f1c3d62558;
     let t_6e42a499d6 = pre.k_f6aabe0efd * t_8f0385cd83;
-    let t_72b836c518 = pre.k_6ec1c4f1cf * t_7ef0c7c229;
     let t_adb6b07b7f = pre.k_d337de32a8 * t_8480f2e73e;
-    let t_5c7b57a55d = t_6e42a499d6 + t_72b836c518 + t_adb6b07b7f;
-    let t_c8d9bf8e62 = t_5c7b57a55d * zeta1;
+    let t_c5b4b78936 = pre.k_6ec1c4f1cf * t_eaacddc6de;
+    let t_35227c9b61 = t_6e42a499d6 + t_adb6b07b7f + t_c5b4b78936;
+    let t_ddb71aaa7f = t_35227c9b61 * zeta1;
     let t_e3d43dca52 = droll * dyaw * pre.k_3fa5660be7;
     let t_9627bcb15d = pre.k_db0c38052d + t_e3d43dca52;
     let t_e53e47f970 = roll * t_9627bcb15d;
-    let t_9ae5248477 = t_0a661bc0e4 + t_28872d19b0 + t_c8d9bf8e62 + t_e53e47f970
-        - t_5de64f79bc;
-    let t_164643a867 = t_5c7b57a55d * yaw;
+    let t_63aee492d4 = t_0a661bc0e4 + t_5e7a9fad8c + t_ddb71aaa7f + t_e53e47f970
+        - t_645e583a03;
+    let t_7d1dc656ef = pre.k_9007c01e1a * t_aee1af27f1;
+    let t_8da8d87bda = pre.k_75db391e0c * t_54ad923f67;
+    let t_624860ef7e = t_7d1dc656ef + t_8da8d87bda;
     let t_2e1c4fd1c5 = pre.k_978e2e3144 * zeta1;
     let t_369d779b83 = pre.k_f34411724f * t_609dea5a76 * zeta1;
-    let t_64f42070d4 = pre.k_75db391e0c * t_f8145d20b2;
-    let t_6eb18a287b = pre.k_9007c01e1a * t_120ac4b3ba;
-    let t_232dba94b9 = t_64f42070d4 + t_6eb18a287b;
+    let t_8e88a6d529 = pre.k_3f506f60a2 - t_8db9b19429;
+    let t_3bd8589a36 = roll * t_8e88a6d529;
     let t_7bbfafc009 = dzeta1 * pre.k_8cb0126a5d;
-    let t_214414f6e8 = pre.k_3f506f60a2 - t_b5f5bef070;
-    let t_83e265133d = roll * t_214414f6e8;
-    let t_d0689be7bf = t_164643a867 + t_2e1c4fd1c5 + t_369d779b83 + t_7bbfafc009
-        + t_83e265133d - t_232dba94b9;
+    let t_8a62de1f1b = t_35227c9b61 * yaw;
+    let t_64ea2c0b92 = t_2e1c4fd1c5 + t_369d779b83 + t_3bd8589a36 + t_7bbfafc009
+        + t_8a62de1f1b - t_624860ef7e;
     [
         pre.k_8f8d6f1dec,
         t_69bec207ff,
@@ -7408,10 +6429,10 @@ pub fn dynamics<T: Real>(
         t_315a143beb,
         t_f4c35b1088,
         t_08d06ae483,
-        t_b260b87ea7,
-        t_67d003222c,
-        t_a6ebb1483a,
-        t_9019669c54,
+        t_1d4575b906,
+        t_0522eb0f56,
+        t_5252667130,
+        t_f3771cba8d,
         t_432667c35d,
         t_1e861767c7,
         t_34261c2d44,
@@ -7423,12 +6444,12 @@ pub fn dynamics<T: Real>(
         t_9c31714a86,
         t_70c84f68d2,
         t_0714405220,
-        t_c939da0e89,
-        t_0b9b75f19a,
-        t_f3fd9695e9,
-        t_e26606199c,
-        t_9ae5248477,
-        t_d0689be7bf,
+        t_c33bff342e,
+        t_fa4712e762,
+        t_bc947e3343,
+        t_d0e18ec04f,
+        t_63aee492d4,
+        t_64ea2c0b92,
     ]
 }
 ///Kinetic energy T, potential energy V and the Rayleigh dissipation function D.
@@ -7438,7 +6459,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 502 per call (665 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
+///Total ops: 502 per call (672 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7876,7 +6897,7 @@ pub fn energies<T: Real>(
 ///- `25`: D2 [damping]: girder connection
 ///- `26`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 676 per call (738 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
+///Total ops: 676 per call (743 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8615,7 +7636,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 45 per call (171 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
+///Total ops: 45 per call (182 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8829,7 +7850,7 @@ pub fn outputs<T: Real>(
 ///- `10`: ramp_bending_strain_at_support
 ///- `11`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8975,7 +7996,7 @@ pub fn observed<T: Real>(
 ///- `10`: d/dt ramp_bending_strain_at_support
 ///- `11`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (96 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9114,7 +8135,7 @@ pub fn observed_rates<T: Real>(
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
 ///
-///Total ops: 918 per call (263 hoisted to `Prepared::new`; 11634 in the expression trees before elimination).
+///Total ops: 316 per call (72 hoisted to `Prepared::new`; 91 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9138,760 +8159,257 @@ pub fn accelerated<T: Real>(
     let a3 = a[3];
     let a4 = a[4];
     let a5 = a[5];
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_9496664cbe = pre.k_2e16a1c829 * t_4162dee1ff;
-    let t_dcee9abcdc = a1 * pre.k_98f090558e;
-    let t_5adcde80df = roll * roll;
-    let t_6b07e5b11c = a1 * t_5adcde80df;
-    let t_fd29fab414 = pre.k_f2c0eeda40 * t_6b07e5b11c;
-    let t_84517a4091 = t_dcee9abcdc + t_fd29fab414;
-    let t_d2906d14ae = t_84517a4091 * xi3;
-    let t_75dcea3639 = a3 * pre.k_f08206d58d;
-    let t_248c5edb15 = dxi1 * dyaw;
-    let t_75eb1d9d12 = pre.k_cd3b1f97bb * t_248c5edb15;
-    let t_5ddc32b9f1 = dxi1 * roll;
-    let t_bc865c3bde = dxi3 * pre.k_4aea3e4532 * t_5ddc32b9f1;
-    let t_9a1fae652b = t_75dcea3639 + t_75eb1d9d12 + t_bc865c3bde;
-    let t_d9297330cc = roll * t_9a1fae652b;
-    let t_5586c4f2f2 = t_9496664cbe + t_d2906d14ae + t_d9297330cc;
-    let t_0f318dc72d = t_5586c4f2f2 * xi3;
-    let t_61bf7d227a = a1 * pre.k_bbfd37f597;
+    let t_6fede86332 = a1 * roll;
+    let t_0176863f34 = t_6fede86332 - a4;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_16c49b8215 = a4 * pre.k_4b9e771356;
-    let t_363c3156bd = dxi1 * pre.k_365c29dd0e;
-    let t_3d614bf07d = dxi3 * pre.k_b7efee8cbe;
-    let t_205202ff57 = t_363c3156bd + t_3d614bf07d;
-    let t_3ff760216a = droll * t_205202ff57;
-    let t_41b061275a = t_16c49b8215 + t_3ff760216a;
-    let t_19e0b08dd9 = roll * t_41b061275a;
-    let t_8e783d3898 = dxi1 * pre.k_e7b76f0405;
-    let t_c6c5c08cef = dxi3 * pre.k_c32001d9a0;
-    let t_3f02c906b9 = t_8e783d3898 + t_c6c5c08cef;
-    let t_51431c8639 = droll * t_3f02c906b9;
-    let t_3a866f8406 = pre.k_606124cde2 * t_248c5edb15;
-    let t_8b682d5049 = a3 * pre.k_2ec852ff75;
-    let t_379dd44146 = t_3a866f8406 + t_8b682d5049;
-    let t_62ef3b614c = t_379dd44146 * xi3;
-    let t_f587b8ef4f = a4 * pre.k_37d026f9c6;
-    let t_433f6b579b = t_51431c8639 + t_62ef3b614c + t_f587b8ef4f;
-    let t_5442af7e96 = t_433f6b579b * xi3;
-    let t_c154dbe8de = pre.k_dcec73cebe * t_248c5edb15;
-    let t_d4e29403d2 = a3 * pre.k_f97e3826c6;
-    let t_bcf937f253 = dxi3 * dyaw;
-    let t_e390fc73b9 = pre.k_008016d940 * t_bcf937f253;
-    let t_f7f9d6d759 = t_5442af7e96 + t_c154dbe8de + t_d4e29403d2 + t_e390fc73b9;
-    let t_23fc234740 = t_f7f9d6d759 * yaw;
-    let t_0660f40f95 = droll * dxi1;
-    let t_0134d27c3e = pre.k_4f8fcc6b6a * t_0660f40f95;
-    let t_0afa60d593 = a4 * pre.k_ec9017a76a;
-    let t_6842e3a495 = t_0134d27c3e + t_0afa60d593;
-    let t_f5ccfa17df = roll * xi3;
-    let t_4266d7c688 = t_6842e3a495 * t_f5ccfa17df;
-    let t_7d2c6950d3 = pre.k_609d520237 * t_248c5edb15;
-    let t_a66e3bb787 = pre.k_88255cd86a * t_bcf937f253;
-    let t_f73045f19e = a3 * pre.k_653ce4bb38;
-    let t_0582547b5a = t_7d2c6950d3 + t_a66e3bb787 + t_f73045f19e;
-    let t_9f96388ea5 = roll * t_0582547b5a;
-    let t_562b5869d5 = t_4266d7c688 + t_9f96388ea5;
-    let t_27a640c5e8 = t_562b5869d5 * xi3;
-    let t_db49bddea1 = t_19e0b08dd9 + t_23fc234740 + t_27a640c5e8;
-    let t_18502adcab = t_609dea5a76 * t_db49bddea1;
-    let t_8f0385cd83 = dyaw * dzeta1;
-    let t_409438e349 = pre.k_a04f1b8bdc * t_8f0385cd83;
-    let t_3a439f445b = dzeta1 * pre.k_39098f191b;
-    let t_a6d5d0d49e = dyaw * pre.k_65121fd097;
-    let t_e0c0dbc64a = t_3a439f445b + t_a6d5d0d49e;
-    let t_180a98bece = droll * t_e0c0dbc64a;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_68647f0457 = a1 * pre.k_9d33e15ea2;
-    let t_a39dc55f6b = a3 * roll;
-    let t_91c3dbc7b9 = pre.k_6fefb3eec6 * t_a39dc55f6b;
-    let t_987b610365 = pre.k_724e28ef43 * zeta1;
-    let t_454c39ca50 = pre.k_eabfd09125 + t_987b610365;
-    let t_bc1a4ad97b = a3 * t_454c39ca50;
-    let t_99343b37f8 = pre.k_f9d0b2299f + t_180a98bece + t_1a39f2134f + t_68647f0457
-        + t_91c3dbc7b9 + t_bc1a4ad97b;
-    let t_4754383973 = t_99343b37f8 * xi3;
-    let t_93653d3332 = a1 * pre.k_865edb0ef3;
-    let t_c133178cb3 = pre.k_2571253cf7 * t_8f0385cd83;
-    let t_d555f13c23 = a4 * zeta1;
-    let t_d603651784 = pre.k_79bd772595 * t_d555f13c23;
-    let t_d005a68cf8 = t_93653d3332 + t_c133178cb3 + t_d603651784;
-    let t_68fee9d4b1 = t_5adcde80df * t_d005a68cf8;
-    let t_7ef6004814 = pre.k_50bf8aea08 * t_d555f13c23;
-    let t_c1422f9b13 = a1 * pre.k_464cea289b;
-    let t_0fd1e7eaba = a4 * pre.k_94d0130509;
-    let t_55f81b1068 = pre.k_ff40f6fdd6 * t_a39dc55f6b;
-    let t_7b0156ab60 = a4 * roll;
-    let t_670b9f2056 = pre.k_d8115d5851 * t_7b0156ab60;
-    let t_8055621aa0 = a0 * pre.k_1c0987dfe1;
-    let t_92cf0adbdf = a1 * pre.k_b89e571413;
-    let t_821bb3a443 = dzeta1 * pre.k_5dfd85ef1f;
-    let t_d1754ce2a9 = dyaw * pre.k_4f1f100884;
-    let t_470cf26424 = t_821bb3a443 + t_d1754ce2a9;
-    let t_bea6cb11d8 = droll * t_470cf26424;
-    let t_cc8c02e55f = pre.k_4a9963eb6c * zeta1;
-    let t_a901c72f6c = pre.k_217480078f + t_cc8c02e55f;
-    let t_c2b0aba584 = a3 * t_a901c72f6c;
-    let t_7296d043f0 = pre.k_1b072af1c6 + t_670b9f2056 + t_8055621aa0 + t_92cf0adbdf
-        + t_bea6cb11d8 + t_c2b0aba584;
-    let t_591ed96336 = t_7296d043f0 * xi3;
-    let t_38201ff33f = a3 * yaw;
-    let t_2b63835884 = t_38201ff33f * xi3;
-    let t_d00d8af90d = pre.k_67daac495c * t_2b63835884;
-    let t_e886552dba = t_55f81b1068 + t_591ed96336 + t_d00d8af90d;
-    let t_14f6a3e14d = t_e886552dba * yaw;
-    let t_41196f41d0 = a3 * pre.k_cac95c7341;
-    let t_2423374afc = a3 * pre.k_ebb9f11466;
-    let t_62c0862b49 = a1 * pre.k_926997e334;
-    let t_9a3aaafc18 = pre.k_0229b2c1a2 * t_8f0385cd83;
-    let t_fb68c1e1d1 = pre.k_2e1a0f9b65 * t_d555f13c23;
-    let t_eb307d982b = t_62c0862b49 + t_9a3aaafc18 + t_fb68c1e1d1;
-    let t_e6fd278130 = roll * t_eb307d982b;
-    let t_be9a9587d6 = t_2423374afc + t_e6fd278130;
-    let t_c4a22cee4e = t_be9a9587d6 * xi3;
-    let t_7a4a126ccb = dyaw * pre.k_36483f3020;
-    let t_81657d3122 = dzeta1 * pre.k_0a806ad2cb;
-    let t_5ed5f90a33 = t_7a4a126ccb + t_81657d3122;
-    let t_4e199b9198 = droll * t_5ed5f90a33;
-    let t_b97d454fa6 = pre.k_f31959f4e5 * t_7b0156ab60;
-    let t_e00fe0f350 = a1 * pre.k_3c87be4a47;
-    let t_f5477d7186 = a0 * pre.k_2e6f224370;
-    let t_cab85a5b9e = pre.k_8f541c8c8f * zeta1;
-    let t_8ec3b0b415 = pre.k_cc58ce7317 + t_cab85a5b9e;
-    let t_fab51e71de = a3 * t_8ec3b0b415;
-    let t_ec64854df1 = pre.k_5d69475000 + t_4e199b9198 + t_b97d454fa6 + t_e00fe0f350
-        + t_f5477d7186 + t_fab51e71de;
-    let t_f40d1b3dc6 = roll * t_ec64854df1;
-    let t_0317454a6b = t_0fd1e7eaba + t_14f6a3e14d + t_41196f41d0 + t_c4a22cee4e
-        + t_f40d1b3dc6;
-    let t_eca8c6ed10 = t_0317454a6b * yaw;
-    let t_067946f52d = t_18502adcab + t_409438e349 + t_4754383973 + t_68fee9d4b1
-        + t_7ef6004814 + t_c1422f9b13 + t_eca8c6ed10;
-    let t_74b5dad798 = t_067946f52d * t_609dea5a76;
-    let t_7887fd3dcd = a1 * pre.k_4bca01971a;
-    let t_9bc8344437 = a2 * pre.k_4bca00971a;
-    let t_b7c9273080 = t_7887fd3dcd + t_9bc8344437;
-    let t_4acf3c82a5 = roll * t_b7c9273080;
-    let t_5e99623432 = a4 * pre.k_f6642ed106;
-    let t_c36f9e0e08 = dxi1 * pre.k_29f5fb96e0;
-    let t_dd2cc54227 = dxi3 * pre.k_52b0e4e5ba;
-    let t_ddfbb87b4d = t_c36f9e0e08 + t_dd2cc54227;
-    let t_d92b2d7c82 = droll * t_ddfbb87b4d;
-    let t_f9649296c4 = t_4acf3c82a5 + t_5e99623432 + t_d92b2d7c82;
-    let t_781845666c = roll * t_f9649296c4;
-    let t_03d2646faf = a1 * pre.k_ca594e6ee1;
-    let t_89691d33c5 = pre.k_dd1d78b053 * zeta1;
-    let t_23da9b1ba3 = pre.k_68ea57e663 + t_89691d33c5;
-    let t_0aef313efc = a3 * t_23da9b1ba3;
-    let t_1632f705c2 = pre.k_64d66b9fc0 * t_bcf937f253;
-    let t_98723e514f = a3 * pre.k_4fa5ef6d30;
-    let t_c613a86fbd = pre.k_3513a42bec * t_248c5edb15;
-    let t_fe860eae28 = t_1632f705c2 + t_98723e514f + t_c613a86fbd;
-    let t_027abadc3e = roll * t_fe860eae28;
-    let t_1bbedb1a92 = a3 * pre.k_25cd1bf394;
-    let t_8fbaee41af = pre.k_a921d4311e * t_248c5edb15;
-    let t_38c4875dec = t_1bbedb1a92 + t_8fbaee41af;
-    let t_84e4c6cc09 = t_38c4875dec * t_f5ccfa17df;
-    let t_0be372fef3 = dxi1 * pre.k_1712cfb11c;
-    let t_8ad17f0f4f = dxi3 * pre.k_2909121e50;
-    let t_89454d2ed7 = t_0be372fef3 + t_8ad17f0f4f;
-    let t_19d2fea7a7 = droll * t_89454d2ed7;
-    let t_ddd124919c = a4 * pre.k_13e907f7b8;
-    let t_9ce387a357 = t_19d2fea7a7 + t_ddd124919c;
-    let t_9bfedb30cd = roll * t_9ce387a357;
-    let t_12754baa4b = t_84e4c6cc09 + t_9bfedb30cd;
-    let t_72dd83d77f = t_12754baa4b * xi3;
-    let t_b714dc659a = dxi1 * pre.k_f1bb017477;
-    let t_e413b48222 = dxi3 * pre.k_4ba4253801;
-    let t_9408e6364f = t_b714dc659a + t_e413b48222;
-    let t_0f11f7d26c = droll * t_9408e6364f;
-    let t_bb7f6b5c77 = a4 * pre.k_27a089f96c;
-    let t_3009719ff0 = pre.k_ead662ebc8 * t_248c5edb15;
-    let t_8c90ee066e = pre.k_2d48ae1581 * t_bcf937f253;
-    let t_6eefc1c472 = a4 * pre.k_2bdb3dbd6d;
-    let t_9281e5e4db = pre.k_285b354373 * t_0660f40f95;
-    let t_7320afaada = t_6eefc1c472 + t_9281e5e4db;
-    let t_c245c670c4 = t_7320afaada * xi3;
-    let t_d4a325d0ec = a3 * pre.k_8667de08df;
-    let t_540c243e5f = t_3009719ff0 + t_8c90ee066e + t_c245c670c4 + t_d4a325d0ec;
-    let t_f887b2e682 = t_540c243e5f * xi3;
-    let t_bdf62de6b6 = t_0f11f7d26c + t_bb7f6b5c77 + t_f887b2e682;
-    let t_bc52f638af = t_bdf62de6b6 * yaw;
-    let t_60db13486c = t_027abadc3e + t_72dd83d77f + t_bc52f638af;
-    let t_50c9ea0c48 = t_609dea5a76 * t_60db13486c;
-    let t_287faa3f71 = pre.k_80a755c79b * t_7b0156ab60;
-    let t_09e6cca383 = dzeta1 * pre.k_539cdcd9d4;
-    let t_a65bd569ad = dyaw * pre.k_919cda39bb;
-    let t_2519e313cf = t_09e6cca383 + t_a65bd569ad;
-    let t_300e2627b5 = droll * t_2519e313cf;
-    let t_c84f710c0b = t_a39dc55f6b * xi3;
-    let t_9f5545d93e = pre.k_2cab1c06eb * t_c84f710c0b;
-    let t_a5e8a76df2 = pre.k_2a5ec41127 * t_38201ff33f;
-    let t_bf211cef19 = a1 * pre.k_ccf822679f;
-    let t_50f7ebe459 = pre.k_bfa910da5e * zeta1;
-    let t_4283280e90 = pre.k_46bec18e80 + t_50f7ebe459;
-    let t_ef4a831d67 = a3 * t_4283280e90;
-    let t_f17a81d4ed = a0 * pre.k_d7c17ac725;
-    let t_57ce78da22 = pre.k_11d88e0130 + t_287faa3f71 + t_300e2627b5 + t_9f5545d93e
-        + t_a5e8a76df2 + t_bf211cef19 + t_ef4a831d67 + t_f17a81d4ed;
-    let t_03739962c9 = t_57ce78da22 * yaw;
-    let t_98cd3cf190 = a3 * pre.k_cdbb489b46;
-    let t_51070bf3bb = a4 * pre.k_57f8bcc7fc;
-    let t_709d0a2b02 = a1 * pre.k_5fb584d210;
-    let t_a4ea63de96 = a0 * pre.k_e41e9f5e95;
-    let t_8459fc7e6b = dzeta1 * pre.k_a0ad05fab3;
-    let t_fe06d84c3a = dyaw * pre.k_f6318ded88;
-    let t_e06c93ffb6 = t_8459fc7e6b + t_fe06d84c3a;
-    let t_ad4358bc92 = droll * t_e06c93ffb6;
-    let t_dd91047e1d = pre.k_2a4344698b * t_7b0156ab60;
-    let t_b4a66210af = pre.k_afebbf2bcb * zeta1;
-    let t_71df6cc4e7 = pre.k_a20c09dbcb + t_b4a66210af;
-    let t_eccee94af2 = a3 * t_71df6cc4e7;
-    let t_88007fdb1a = pre.k_d9951ec35c + t_709d0a2b02 + t_a4ea63de96 + t_ad4358bc92
-        + t_dd91047e1d + t_eccee94af2;
-    let t_5d55666b25 = roll * t_88007fdb1a;
-    let t_640886c0d3 = a3 * pre.k_c7b8d38b50;
-    let t_2f69102d5d = t_51070bf3bb + t_5d55666b25 + t_640886c0d3;
-    let t_bcc122d5e2 = t_2f69102d5d * xi3;
-    let t_2340516dc3 = pre.k_47dd9e1e66 * t_d555f13c23;
-    let t_6350b06730 = pre.k_7757b72c32 * t_8f0385cd83;
-    let t_e7c13aac4b = a1 * pre.k_b69d9a18bb;
-    let t_4e07caaf87 = t_2340516dc3 + t_6350b06730 + t_e7c13aac4b;
-    let t_cac4a086b4 = roll * t_4e07caaf87;
-    let t_6a33b868bf = t_03739962c9 + t_98cd3cf190 + t_bcc122d5e2 + t_cac4a086b4;
-    let t_72af2e5711 = t_6a33b868bf * yaw;
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_d7dcbb71c1 = pre.k_c6f76eb68a * t_a39dc55f6b;
-    let t_a2c5efbd4b = dzeta1 * pre.k_711295f7b2;
-    let t_db3c5a2b10 = dyaw * pre.k_1c00f147e6;
-    let t_5f8d48b645 = t_a2c5efbd4b + t_db3c5a2b10;
-    let t_e8f34d9762 = droll * t_5f8d48b645;
-    let t_4bedd53ce1 = pre.k_15d128e63f * t_8f0385cd83;
-    let t_53e221f52b = a1 * pre.k_7623f2db45;
-    let t_a785e7dd2f = pre.k_428ec0dcc5 * t_d555f13c23;
-    let t_1d14be91b3 = pre.k_a01a5fc41f * t_d555f13c23;
-    let t_381c95843e = pre.k_809f3c13e0 * t_8f0385cd83;
-    let t_6137224219 = a1 * pre.k_65e8a4fb00;
-    let t_55437f7c4c = t_1d14be91b3 + t_381c95843e + t_6137224219;
-    let t_f621d3d66f = t_55437f7c4c * t_5adcde80df;
-    let t_188e17442a = t_4bedd53ce1 + t_53e221f52b + t_a785e7dd2f + t_f621d3d66f;
-    let t_f5cf0a034e = t_188e17442a * xi3;
-    let t_1eab8ade93 = pre.k_1c12009700 + t_03d2646faf + t_0aef313efc + t_50c9ea0c48
-        + t_72af2e5711 + t_9be307c619 + t_d7dcbb71c1 + t_e8f34d9762 + t_f5cf0a034e;
-    let t_a17e757e56 = t_1eab8ade93 * t_8693a5ec29;
-    let t_d7e3254976 = a2 * pre.k_bbfd38f597;
-    let t_09a6cfe8a5 = a2 * pre.k_f0f6e65da3;
-    let t_8c626f2dd9 = a1 * pre.k_f0f6e35da3;
+    let t_3d8e2b8823 = t_0176863f34 * t_8693a5ec29;
+    let t_7cf19b680e = dxi1 * yaw;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_5ddc32b9f1 = dxi1 * roll;
+    let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_e24fd757ae = t_bb6cfbfa5a * t_c9655670e8;
+    let t_aee1af27f1 = t_5ab873ba8f + t_e24fd757ae;
+    let t_53c17cd3be = a1 * yaw;
+    let t_1cf8951d8d = a3 + t_53c17cd3be;
+    let t_c7f473f53a = -(t_1cf8951d8d * t_609dea5a76);
+    let t_f2b9b8bb2f = t_3d8e2b8823 + t_aee1af27f1 + t_c7f473f53a;
+    let t_4b0048400c = pre.k_cda89b4977 * t_f2b9b8bb2f;
+    let t_74909c6723 = a3 * pre.k_5edb9c19a3;
+    let t_f23e3e1a76 = a4 * pre.k_5edb9919a3;
+    let t_a461bd3242 = T::c(0.0) + t_74909c6723 + t_f23e3e1a76;
+    let t_d87d982a15 = pre.k_b97cc8da0e * t_a461bd3242;
+    let t_00249fff11 = a3 * xi3;
+    let t_0a2973b878 = a2 * roll;
     let t_d30c3cd9bd = a1 * xi3;
-    let t_92ca413a34 = pre.k_432346373a * t_d30c3cd9bd;
-    let t_ab876c4d68 = pre.k_df5b1fde06 * t_4162dee1ff;
-    let t_8af1b84162 = t_92ca413a34 + t_ab876c4d68;
-    let t_d1cc250d7e = t_8af1b84162 * xi3;
-    let t_9d2a79a3d4 = t_09a6cfe8a5 + t_8c626f2dd9 + t_d1cc250d7e;
-    let t_413352abf5 = t_9d2a79a3d4 * yaw;
-    let t_67a12dcd1c = dxi3 * pre.k_9646c02392;
-    let t_c27a7fbc7d = dxi1 * pre.k_226efd1311;
-    let t_272f89e42b = t_67a12dcd1c + t_c27a7fbc7d;
-    let t_82821bd3bd = droll * t_272f89e42b;
-    let t_e42138740c = a4 * pre.k_baff626aec;
-    let t_94014ceb77 = pre.k_69c7cca35b * t_248c5edb15;
-    let t_c0aa774c1b = a3 * pre.k_f8ecac0263;
-    let t_a8215f8f2c = t_94014ceb77 + t_c0aa774c1b;
-    let t_f47203091a = t_a8215f8f2c * xi3;
-    let t_6121afe8ff = t_82821bd3bd + t_e42138740c + t_f47203091a;
-    let t_63ca8757b3 = t_6121afe8ff * xi3;
-    let t_ca76741ad6 = t_413352abf5 + t_63ca8757b3;
-    let t_da53ca18ec = t_ca76741ad6 * yaw;
-    let t_99113514c3 = t_0f318dc72d + t_61bf7d227a + t_74b5dad798 + t_781845666c
-        + t_a17e757e56 + t_d7e3254976 + t_da53ca18ec;
-    let t_67ed2d9811 = a4 * pre.k_770abda792;
-    let t_96115aefec = a3 * pre.k_2ec39a70f0;
-    let t_7faeca4a52 = t_67ed2d9811 + t_96115aefec;
-    let t_1020e0f0a8 = t_7faeca4a52 * yaw;
-    let t_24afd5b63e = a1 * pre.k_bc7961f750;
-    let t_85bb71cc47 = pre.k_367b64d775 * t_d555f13c23;
-    let t_8f962b3918 = pre.k_a1f2f1e0cf * t_8f0385cd83;
-    let t_4287f7cf2a = a1 * pre.k_c594f65d25;
-    let t_9a5784cb0a = a2 * pre.k_fb32128a1f;
+    let t_d962af47a4 = t_d30c3cd9bd * yaw;
+    let t_2101f083ac = t_00249fff11 + t_0a2973b878 + t_d962af47a4;
+    let t_4664d70589 = -(t_2101f083ac * t_8693a5ec29);
+    let t_077c3910b4 = a4 * xi3;
+    let t_38393e2603 = roll * (-a1) * xi3;
+    let t_88772ba2ae = a2 * yaw;
+    let t_3c254a102f = t_077c3910b4 + t_38393e2603 + t_88772ba2ae;
+    let t_51857c0d73 = t_3c254a102f * t_609dea5a76;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_0668000f95 = droll * dxi3;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_a6780cefb3 = t_4162dee1ff * yaw;
+    let t_d53ad2e181 = t_0668000f95 + t_a6780cefb3;
+    let t_0bc4454b8f = t_7ca3b12037 * t_d53ad2e181;
+    let t_8af0b9e910 = t_43fda7884d * t_bb6cfbfa5a;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_b5b8f7cf58 = t_b37c2c1e4c - t_7cf19b680e;
+    let t_bbd721c766 = t_b5b8f7cf58 * t_c9655670e8;
+    let t_628ed6c21e = t_8af0b9e910 + t_bbd721c766;
+    let t_a4ef93fa96 = t_628ed6c21e * xi3;
+    let t_7e4488198e = T::c(2.0) * dxi3 * dyaw;
+    let t_c2f34173ef = T::c(-2.0) * roll * t_4162dee1ff;
+    let t_6c90d70d4e = t_7e4488198e + t_c2f34173ef;
+    let t_f5d6740ef8 = t_609dea5a76 * t_6c90d70d4e;
+    let t_54ad923f67 = t_0bc4454b8f + t_a4ef93fa96 + t_f5d6740ef8;
+    let t_dce36ce8c2 = t_4664d70589 + t_51857c0d73 + t_54ad923f67;
+    let t_e165e51695 = pre.k_175fc371df * t_dce36ce8c2;
+    let t_b2c34a7282 = a5 + T::c(0.0);
+    let t_e927effc3f = pre.k_d377f4f1bc * t_b2c34a7282;
+    let t_4ea3aaaa19 = t_4b0048400c + t_d87d982a15 + t_e165e51695 + t_e927effc3f;
+    let t_4cce20b8c7 = pre.k_c8c49f9801 * t_4ea3aaaa19 * t_8693a5ec29;
     let t_4169bae1ff = dxi1 * dxi1;
-    let t_32de912aae = t_4169bae1ff * xi3;
-    let t_abc876d2e6 = pre.k_05f8574967 * t_32de912aae;
-    let t_06a9aca702 = t_4287f7cf2a + t_9a5784cb0a + t_abc876d2e6;
-    let t_2808e9e84c = t_06a9aca702 * yaw;
-    let t_039a271751 = a4 * pre.k_569688116e;
-    let t_82b928ecbe = pre.k_b992d87ee5 * t_0660f40f95;
-    let t_6fede86332 = a1 * roll;
-    let t_90dd9407ae = pre.k_5c722cf2f0 * t_6fede86332;
-    let t_43d088f934 = t_039a271751 + t_82b928ecbe + t_90dd9407ae;
-    let t_2cf600ba87 = t_43d088f934 * xi3;
-    let t_be607117ec = a3 * pre.k_0337e8d0f3;
-    let t_d6cf4d5e87 = pre.k_b04bf12520 * t_bcf937f253;
-    let t_dbf8f49852 = pre.k_7bc8eb2d02 * t_248c5edb15;
-    let t_5eba19f42a = dxi1 * pre.k_4a3143922b;
-    let t_b0f291f413 = dxi3 * pre.k_070a1b4249;
-    let t_4ea509fd0b = t_5eba19f42a + t_b0f291f413;
-    let t_feb8564a66 = t_4ea509fd0b * t_5ddc32b9f1;
-    let t_6ba6bce573 = t_2808e9e84c + t_2cf600ba87 + t_be607117ec + t_d6cf4d5e87
-        + t_dbf8f49852 + t_feb8564a66;
-    let t_2d5c57682f = t_6ba6bce573 * yaw;
-    let t_6403e3cb23 = a4 * pre.k_0b0030fd16;
-    let t_c8445a9ff2 = dxi1 * pre.k_561c9781a5;
-    let t_d43beab047 = dxi3 * pre.k_251b290039;
-    let t_4adc02735c = t_c8445a9ff2 + t_d43beab047;
-    let t_9c2a41e4e0 = droll * t_4adc02735c;
-    let t_1f58966379 = a1 * pre.k_0e078ff66c;
-    let t_ac0a9dd62b = a2 * pre.k_7448c78a2e;
-    let t_92f33070f8 = t_1f58966379 + t_ac0a9dd62b;
-    let t_f12c73662a = roll * t_92f33070f8;
-    let t_d1058e62c9 = t_6403e3cb23 + t_9c2a41e4e0 + t_f12c73662a;
-    let t_67b154d398 = roll * t_d1058e62c9;
-    let t_4d79b1089c = roll * t_4169bae1ff;
-    let t_000d0dafb2 = pre.k_c80a72bac8 * t_4d79b1089c;
-    let t_1284e6a9f1 = pre.k_2532af80ff * t_248c5edb15;
-    let t_38b4b019ca = a3 * pre.k_040dfa93ff;
-    let t_e37037ef2b = t_000d0dafb2 + t_1284e6a9f1 + t_38b4b019ca;
-    let t_9a14c831a3 = t_e37037ef2b * t_f5ccfa17df;
-    let t_b93371519a = t_2d5c57682f + t_67b154d398 + t_9a14c831a3;
-    let t_ca9d633f15 = t_609dea5a76 * t_b93371519a;
-    let t_37ea5707fa = t_1020e0f0a8 + t_24afd5b63e + t_85bb71cc47 + t_8f962b3918
-        + t_ca9d633f15;
-    let t_205726ad13 = t_37ea5707fa * t_8693a5ec29;
-    let t_1f46dd9285 = dxi1 * pre.k_078b5aebb8;
-    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
-    let t_61dd8195ce = t_1f46dd9285 + t_29e54b96ce;
-    let t_3afdbe6649 = dxi1 * t_61dd8195ce;
-    let t_c7655bcd34 = pre.k_3d8d04f017 * t_d30c3cd9bd;
-    let t_1211b4bef7 = a1 * pre.k_90c32ae5a7;
-    let t_bf9fdc6d3f = dzeta1 * pre.k_620bc77618;
-    let t_fec6e3d53c = dyaw * pre.k_878c7d9134;
-    let t_e6629d7242 = t_bf9fdc6d3f + t_fec6e3d53c;
-    let t_2fc74d7941 = droll * t_e6629d7242;
-    let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
-    let t_55a597de82 = pre.k_aaba375db7 * t_a39dc55f6b;
-    let t_5f62d01611 = pre.k_29278fafd7 * t_38201ff33f;
-    let t_0a483e7e59 = pre.k_20a269fa01 * t_bcf937f253;
-    let t_26c855a49f = a3 * pre.k_2c38195d18;
-    let t_dc868381f8 = pre.k_19c6a83237 * t_248c5edb15;
-    let t_2d5a2ef5f4 = dxi1 * pre.k_7e8a24ac59;
-    let t_b83e41e5fc = dxi3 * pre.k_b1e3d58e6f;
-    let t_759398358a = t_2d5a2ef5f4 + t_b83e41e5fc;
-    let t_e773d82952 = t_5ddc32b9f1 * t_759398358a;
-    let t_1cdf68ae5b = t_0a483e7e59 + t_26c855a49f + t_dc868381f8 + t_e773d82952;
-    let t_0e4264b111 = roll * t_1cdf68ae5b;
-    let t_861106c01e = dxi3 * pre.k_78bf3289ca;
-    let t_b74efaf3d6 = dxi1 * pre.k_597bee699d;
-    let t_88eec929c4 = t_861106c01e + t_b74efaf3d6;
-    let t_15c689ce0b = dxi1 * t_88eec929c4;
-    let t_ba3eb98fc1 = pre.k_135cd0a268 * t_d30c3cd9bd;
-    let t_af6d97c15e = t_15c689ce0b + t_ba3eb98fc1;
-    let t_1c280f663c = t_af6d97c15e * yaw;
-    let t_2f03f35a72 = a1 * pre.k_88d2128144;
-    let t_d223370b21 = a2 * pre.k_202bd69a70;
-    let t_1b33824ae6 = t_2f03f35a72 + t_d223370b21;
-    let t_32bb0914af = roll * t_1b33824ae6;
-    let t_2b7d19b547 = dxi3 * pre.k_1c472fd7ee;
-    let t_cc4be8aa71 = dxi1 * pre.k_8b4d76b10f;
-    let t_f5d2292314 = t_2b7d19b547 + t_cc4be8aa71;
-    let t_353258d2e7 = droll * t_f5d2292314;
-    let t_b055f60059 = a4 * pre.k_7ff7463a44;
-    let t_68d7106b1b = pre.k_11ef4f0fcd * t_4d79b1089c;
-    let t_70b10b72bf = pre.k_3228d4fa80 * t_248c5edb15;
-    let t_a6344041f1 = a3 * pre.k_a610aa59fc;
-    let t_c8d4519038 = t_68d7106b1b + t_70b10b72bf + t_a6344041f1;
-    let t_e0075da4f2 = t_c8d4519038 * xi3;
-    let t_4076c748a0 = t_1c280f663c + t_32bb0914af + t_353258d2e7 + t_b055f60059
-        + t_e0075da4f2;
-    let t_2cff6f7031 = t_4076c748a0 * yaw;
-    let t_23a3a7e133 = pre.k_de59a8e8be * t_0660f40f95;
-    let t_5051f63746 = pre.k_f564391a1b * t_6fede86332;
-    let t_d5a53b47c1 = a4 * pre.k_644741de38;
-    let t_25bbb5bc7b = t_23a3a7e133 + t_5051f63746 + t_d5a53b47c1;
-    let t_9060a8a00a = t_25bbb5bc7b * t_f5ccfa17df;
-    let t_a4847bf162 = t_0e4264b111 + t_2cff6f7031 + t_9060a8a00a;
-    let t_bfa07e5656 = t_609dea5a76 * t_a4847bf162;
-    let t_fea734173e = pre.k_331bd4e1cb * zeta1;
-    let t_051967a931 = pre.k_9c5f18deda + t_fea734173e;
-    let t_ebc369704e = a3 * t_051967a931;
-    let t_4b5aed0baa = pre.k_631e5a0302 + t_1211b4bef7 + t_2fc74d7941 + t_4613f87cf6
-        + t_55a597de82 + t_5f62d01611 + t_bfa07e5656 + t_ebc369704e;
-    let t_e103dfd162 = t_4b5aed0baa * t_609dea5a76;
-    let t_65cfbd99ca = a2 * pre.k_0837ce1ab5;
-    let t_f92e985f8f = a1 * pre.k_0837cb1ab5;
-    let t_04f60a2439 = t_65cfbd99ca + t_f92e985f8f;
-    let t_115c223cdb = roll * t_04f60a2439;
-    let t_74237408f9 = dxi1 * pre.k_d3c9bf95a2;
-    let t_97af7cc6c9 = dxi3 * pre.k_68779f688d;
-    let t_b2bdd1fad6 = t_74237408f9 + t_97af7cc6c9;
-    let t_3c95b71fa6 = droll * t_b2bdd1fad6;
-    let t_6db3c1e6ff = pre.k_4802f55bb1 * t_4d79b1089c;
-    let t_874dae67e9 = a3 * pre.k_311033cf4a;
-    let t_f55306015f = pre.k_06b75c8d51 * t_248c5edb15;
-    let t_8bd8aa97e6 = t_6db3c1e6ff + t_874dae67e9 + t_f55306015f;
-    let t_5d628cb281 = t_8bd8aa97e6 * xi3;
-    let t_678e231a92 = a4 * pre.k_a1075692b7;
-    let t_83f8e83a8e = dxi1 * pre.k_2980211d2b;
-    let t_cd056f4d38 = dxi3 * pre.k_80fdd601ab;
-    let t_919d453c03 = t_83f8e83a8e + t_cd056f4d38;
-    let t_0378e72c09 = dxi1 * t_919d453c03;
-    let t_f41b55ec68 = pre.k_0c285652fa * t_d30c3cd9bd;
-    let t_96317997d7 = t_0378e72c09 + t_f41b55ec68;
-    let t_95e4165291 = t_96317997d7 * yaw;
-    let t_fec09bb722 = t_115c223cdb + t_3c95b71fa6 + t_5d628cb281 + t_678e231a92
-        + t_95e4165291;
-    let t_ee1d8ff08f = t_fec09bb722 * yaw;
-    let t_1383a2758c = t_205726ad13 + t_3afdbe6649 + t_c7655bcd34 + t_e103dfd162
-        + t_ee1d8ff08f;
-    let t_3ef0b7123e = pre.k_596b69268b * t_d30c3cd9bd;
-    let t_0cb6dc38a4 = dxi1 * pre.k_3c6ce8acd5;
-    let t_a3743b61b3 = dxi3 * pre.k_926574725f;
-    let t_8c15ee2363 = t_0cb6dc38a4 + t_a3743b61b3;
-    let t_87682afe3b = dxi1 * t_8c15ee2363;
-    let t_8b2fc9a621 = t_3ef0b7123e + t_87682afe3b;
-    let t_2096556de5 = t_8b2fc9a621 * yaw;
-    let t_25b36be217 = a1 * pre.k_3d69fe317a;
-    let t_6d77415103 = a2 * pre.k_b0e08419c3;
-    let t_53f67f1519 = t_25b36be217 + t_6d77415103;
-    let t_4db47baa56 = roll * t_53f67f1519;
-    let t_0c0ce5432b = pre.k_0a6cdece52 * t_0660f40f95;
-    let t_64b70db96c = a4 * pre.k_972f7df8f2;
-    let t_2d0dcfabba = t_0c0ce5432b + t_64b70db96c;
-    let t_3f336163e3 = t_2d0dcfabba * xi3;
-    let t_518fc7a651 = pre.k_83ab5d3776 * t_4d79b1089c;
-    let t_6cbeef5519 = a3 * pre.k_4882853a31;
-    let t_b14595d7c3 = pre.k_75b76377d4 * t_bcf937f253;
-    let t_debcdffd5c = pre.k_6046079a70 * t_248c5edb15;
-    let t_541f04ae85 = t_3f336163e3 + t_518fc7a651 + t_6cbeef5519 + t_b14595d7c3
-        + t_debcdffd5c;
-    let t_927110f7bf = t_541f04ae85 * xi3;
-    let t_560fcfa537 = dxi1 * pre.k_a70461af42;
-    let t_9a65ddb0a5 = dxi3 * pre.k_9a0ce07933;
-    let t_a9f571db45 = t_560fcfa537 + t_9a65ddb0a5;
-    let t_97f80ff932 = droll * t_a9f571db45;
-    let t_f7df56debb = a4 * pre.k_fe87a1e316;
-    let t_a9f3335c2d = t_2096556de5 + t_4db47baa56 + t_927110f7bf + t_97f80ff932
-        + t_f7df56debb;
-    let t_2160531fef = t_a9f3335c2d * yaw;
-    let t_6dcef74248 = a3 * pre.k_be735d98e8;
-    let t_dd274a6f02 = pre.k_dd797650d7 * t_248c5edb15;
-    let t_6229e030d4 = t_6dcef74248 + t_dd274a6f02;
-    let t_8bf8ab4f48 = t_6229e030d4 * t_f5ccfa17df;
-    let t_7b94453578 = a4 * pre.k_c0f55b948d;
-    let t_60bade932f = dxi1 * pre.k_f2a97b65cf;
-    let t_f5738b6dbc = dxi3 * pre.k_3f77b349c3;
-    let t_87fa2fb004 = t_60bade932f + t_f5738b6dbc;
-    let t_b9ff38326b = droll * t_87fa2fb004;
-    let t_cc82fde885 = pre.k_097ef2c603 * t_6fede86332;
-    let t_a20717ab92 = t_7b94453578 + t_b9ff38326b + t_cc82fde885;
-    let t_bc131302fb = roll * t_a20717ab92;
-    let t_e8d4dfb17c = t_8bf8ab4f48 + t_bc131302fb;
-    let t_28d612638a = t_e8d4dfb17c * xi3;
-    let t_4b1a33f371 = pre.k_0b1130a750 * t_bcf937f253;
-    let t_0a16c97856 = dxi3 * pre.k_28bd749b92;
-    let t_2859fa7f17 = dxi1 * pre.k_2a0a44eca5;
-    let t_42ed15fd4b = t_0a16c97856 + t_2859fa7f17;
-    let t_5a58f13443 = t_42ed15fd4b * t_5ddc32b9f1;
-    let t_c8ac74b09f = pre.k_0aebaf86b2 * t_248c5edb15;
-    let t_d3b74b31b3 = a3 * pre.k_5e38e57e07;
-    let t_41336e2b6c = t_4b1a33f371 + t_5a58f13443 + t_c8ac74b09f + t_d3b74b31b3;
-    let t_4ff8526d07 = roll * t_41336e2b6c;
-    let t_b29e381cd0 = t_2160531fef + t_28d612638a + t_4ff8526d07;
-    let t_02e05954fa = t_609dea5a76 * t_b29e381cd0;
-    let t_8b5f2ca585 = pre.k_6920dfe3bf * zeta1;
-    let t_8a31857842 = pre.k_03b5f66876 + t_8b5f2ca585;
-    let t_0b2d944215 = a3 * t_8a31857842;
-    let t_0288b40794 = a0 * pre.k_dfe8e2a8f2;
-    let t_184f9300fb = pre.k_aee6f74022 * t_7b0156ab60;
-    let t_dced974763 = pre.k_e4950c9c10 * zeta1;
-    let t_0e67df0a3d = pre.k_bb3f0bfd73 + t_dced974763;
-    let t_3f12bf7b8e = a3 * t_0e67df0a3d;
-    let t_75b09e7954 = pre.k_fbb81ad6a7 * t_c84f710c0b;
-    let t_8a567afbd0 = pre.k_4a6625baee * t_38201ff33f;
-    let t_a0ab18849e = a1 * pre.k_a9ee9fa49f;
-    let t_04c2e80570 = dyaw * pre.k_39aa5af02e;
-    let t_e2c1d9bed7 = dzeta1 * pre.k_20f6ba19a7;
-    let t_d403ff36c0 = t_04c2e80570 + t_e2c1d9bed7;
-    let t_f17e37a4bb = droll * t_d403ff36c0;
-    let t_9327d34142 = pre.k_de6ec2e170 + t_0288b40794 + t_184f9300fb + t_3f12bf7b8e
-        + t_75b09e7954 + t_8a567afbd0 + t_a0ab18849e + t_f17e37a4bb;
-    let t_8d556c7aca = t_9327d34142 * yaw;
-    let t_00b3772dce = pre.k_82f4061bef * t_d555f13c23;
-    let t_5fe7a77743 = a1 * pre.k_a31de09afe;
-    let t_fd313a4286 = pre.k_b2c1e9c3ce * t_8f0385cd83;
-    let t_a52a01e104 = t_00b3772dce + t_5fe7a77743 + t_fd313a4286;
-    let t_c3cc390f91 = roll * t_a52a01e104;
-    let t_e80582046d = a3 * pre.k_3c05cf45da;
-    let t_0266699dc3 = a4 * pre.k_7cebe6ca37;
-    let t_02e7044556 = a1 * pre.k_8216b45c73;
-    let t_04be78b451 = pre.k_910e56c31b * t_7b0156ab60;
-    let t_16bf248363 = a0 * pre.k_e7bf594dd2;
-    let t_d7000474a5 = pre.k_8a6bc2c269 * zeta1;
-    let t_6d7d270a4f = pre.k_fc0123f810 + t_d7000474a5;
-    let t_bb2435824e = a3 * t_6d7d270a4f;
-    let t_f1d08384d2 = dzeta1 * pre.k_1df281e642;
-    let t_fc780ac7e7 = dyaw * pre.k_ecfee8f0da;
-    let t_112bd70ed9 = t_f1d08384d2 + t_fc780ac7e7;
-    let t_dbbad590f4 = droll * t_112bd70ed9;
-    let t_aa9ce9853d = pre.k_a07697bc85 + t_02e7044556 + t_04be78b451 + t_16bf248363
-        + t_bb2435824e + t_dbbad590f4;
-    let t_05e279282c = roll * t_aa9ce9853d;
-    let t_e9910a02e1 = a3 * pre.k_d2c77f9d0d;
-    let t_946e949816 = t_0266699dc3 + t_05e279282c + t_e9910a02e1;
-    let t_ec130f3158 = t_946e949816 * xi3;
-    let t_0b3d8a7632 = t_8d556c7aca + t_c3cc390f91 + t_e80582046d + t_ec130f3158;
-    let t_155fe2a530 = t_0b3d8a7632 * yaw;
-    let t_61dd77eba7 = dzeta1 * pre.k_e9b36c8fe3;
-    let t_9f230513b2 = dyaw * pre.k_1ff87a3f33;
-    let t_39da56f9c7 = t_61dd77eba7 + t_9f230513b2;
-    let t_24f6978e42 = droll * t_39da56f9c7;
-    let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_4d465caf9a = a1 * pre.k_51f9d5c017;
-    let t_541619800c = pre.k_6ab2177e03 * t_d555f13c23;
-    let t_826da82753 = pre.k_1885a5dc6b * t_8f0385cd83;
-    let t_2a9e2f0e01 = a1 * pre.k_affe19eb52;
-    let t_422ad6ca28 = pre.k_4327f78db0 * t_8f0385cd83;
-    let t_e4056dc31e = pre.k_8965e86ff8 * t_d555f13c23;
-    let t_6aea51a4ff = t_2a9e2f0e01 + t_422ad6ca28 + t_e4056dc31e;
-    let t_d8837d430c = t_5adcde80df * t_6aea51a4ff;
-    let t_e3804fbcca = t_4d465caf9a + t_541619800c + t_826da82753 + t_d8837d430c;
-    let t_b477b000d6 = t_e3804fbcca * xi3;
-    let t_d22b6efb72 = a1 * pre.k_8511a718c4;
-    let t_e2c13605cf = pre.k_f00a3f67fc * t_a39dc55f6b;
-    let t_484b7a5cdb = pre.k_4f252f3cfb + t_02e05954fa + t_0b2d944215 + t_155fe2a530
-        + t_24f6978e42 + t_80a36aa460 + t_b477b000d6 + t_d22b6efb72 + t_e2c13605cf;
-    let t_03afde7816 = t_484b7a5cdb * t_8693a5ec29;
-    let t_056ce0503d = a4 * pre.k_1473ea3476;
-    let t_7077641fb4 = dxi1 * pre.k_acc13eb273;
-    let t_c010f118ef = dxi3 * pre.k_9a60c87d2b;
-    let t_5b3da0ba21 = t_7077641fb4 + t_c010f118ef;
-    let t_6c4e6f5130 = droll * t_5b3da0ba21;
-    let t_5e55ffe3eb = a2 * pre.k_b9a5683ef5;
-    let t_64b12a4cb4 = a1 * pre.k_b9a5693ef5;
-    let t_cb1fd9b076 = t_5e55ffe3eb + t_64b12a4cb4;
-    let t_df469b9818 = roll * t_cb1fd9b076;
-    let t_5e4f2c8c7a = t_056ce0503d + t_6c4e6f5130 + t_df469b9818;
-    let t_1356dcae0e = roll * t_5e4f2c8c7a;
-    let t_8b440ca60d = a1 * pre.k_272d16b82d;
-    let t_90d16de17b = pre.k_2e056e3df0 * t_d555f13c23;
-    let t_efff79db20 = pre.k_57abce358a * t_8f0385cd83;
-    let t_f617560c41 = t_8b440ca60d + t_90d16de17b + t_efff79db20;
-    let t_0f25c9f292 = t_5adcde80df * t_f617560c41;
-    let t_2b0746c7df = dxi3 * pre.k_3bb7aba5a9;
-    let t_f7c2f146ca = dxi1 * pre.k_de2d20232c;
-    let t_c7cb2c165c = t_2b0746c7df + t_f7c2f146ca;
-    let t_3f380545e8 = t_5ddc32b9f1 * t_c7cb2c165c;
-    let t_4482e7795d = pre.k_00853a620f * t_bcf937f253;
-    let t_064a80aaa5 = a4 * pre.k_4154006055;
-    let t_114a6134c9 = pre.k_a49950bb2b * t_248c5edb15;
-    let t_f32b4c04d7 = a3 * pre.k_032fd33f53;
-    let t_ec23072ab4 = t_114a6134c9 + t_f32b4c04d7;
-    let t_2c49e31ed6 = t_ec23072ab4 * xi3;
-    let t_4ab661ef29 = pre.k_3442d82aa0 * t_6fede86332;
-    let t_9d2df374af = dxi3 * pre.k_e314b322b7;
-    let t_afc367f3ae = dxi1 * pre.k_794cf7ae75;
-    let t_2bc30e60b7 = t_9d2df374af + t_afc367f3ae;
-    let t_910d9fedd4 = droll * t_2bc30e60b7;
-    let t_46b8797bab = t_064a80aaa5 + t_2c49e31ed6 + t_4ab661ef29 + t_910d9fedd4;
-    let t_4ca1292423 = t_46b8797bab * xi3;
-    let t_a88783572f = a3 * pre.k_f7846c87d0;
-    let t_cb5a6f90a2 = pre.k_a7d3bde85f * t_248c5edb15;
-    let t_35bbad7072 = a1 * pre.k_8d482050f0;
-    let t_77968bb263 = a2 * pre.k_a44da1078d;
-    let t_bc7350e1cf = pre.k_8c4c10e8f6 * t_32de912aae;
-    let t_ae2f1ad925 = t_35bbad7072 + t_77968bb263 + t_bc7350e1cf;
-    let t_eff4c861c7 = t_ae2f1ad925 * yaw;
-    let t_aaf3a9eb95 = t_3f380545e8 + t_4482e7795d + t_4ca1292423 + t_a88783572f
-        + t_cb5a6f90a2 + t_eff4c861c7;
-    let t_38fc7c7118 = t_aaf3a9eb95 * yaw;
-    let t_31c84711d7 = pre.k_d326f6e15d * t_248c5edb15;
-    let t_4489e8b1ed = a3 * pre.k_dc842faa79;
-    let t_5c634a2417 = pre.k_011475adfa * t_bcf937f253;
-    let t_83772ac587 = pre.k_3bb0b188c1 * t_4d79b1089c;
-    let t_0a20af2d17 = t_31c84711d7 + t_4489e8b1ed + t_5c634a2417 + t_83772ac587;
-    let t_20b8da4105 = roll * t_0a20af2d17;
-    let t_767c6db8c1 = a4 * pre.k_f1b4dc18d6;
-    let t_ee3701679f = pre.k_ed204fc55a * t_0660f40f95;
-    let t_581acc0618 = t_767c6db8c1 + t_ee3701679f;
-    let t_e3257b4645 = t_581acc0618 * t_f5ccfa17df;
-    let t_3b739bb943 = t_20b8da4105 + t_e3257b4645;
-    let t_9a84b259d0 = t_3b739bb943 * xi3;
-    let t_0f9529176c = dxi1 * pre.k_c82c964138;
-    let t_d7af3a04ae = dxi3 * pre.k_a0a6a9d946;
-    let t_b5e532ed79 = t_0f9529176c + t_d7af3a04ae;
-    let t_0f4ac9bef5 = droll * t_b5e532ed79;
-    let t_cb3184fdb8 = a4 * pre.k_99f03e8d96;
-    let t_2dcf93262d = a1 * pre.k_3a0809f59d;
-    let t_50c762bf3a = a2 * pre.k_ffdcb0f36e;
-    let t_23db310db1 = t_2dcf93262d + t_50c762bf3a;
-    let t_f0d4267294 = roll * t_23db310db1;
-    let t_65bbbcc8f7 = t_0f4ac9bef5 + t_cb3184fdb8 + t_f0d4267294;
-    let t_dacb2c8f4e = roll * t_65bbbcc8f7;
-    let t_db3fcd70b2 = t_38fc7c7118 + t_9a84b259d0 + t_dacb2c8f4e;
-    let t_26ca18df72 = t_609dea5a76 * t_db3fcd70b2;
-    let t_31f148d6b7 = pre.k_2a6b32409e * t_8f0385cd83;
-    let t_40d0a6efb0 = a1 * pre.k_6b3b72027e;
-    let t_62cf0c1513 = dyaw * pre.k_76dda7862a;
-    let t_69029a6a23 = dzeta1 * pre.k_ea98a94b6c;
-    let t_471115c9f7 = t_62cf0c1513 + t_69029a6a23;
-    let t_0de4b1555b = droll * t_471115c9f7;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_bd5752dd88 = pre.k_3d23e538bb * t_a39dc55f6b;
-    let t_d798777976 = a1 * pre.k_0ff60e4db5;
-    let t_78e72135e1 = pre.k_a4bab86bac * zeta1;
-    let t_bc0913431b = pre.k_2e71951ca2 + t_78e72135e1;
-    let t_ed636e4281 = a3 * t_bc0913431b;
-    let t_d8c7326784 = pre.k_0b9b4aca84 + t_0de4b1555b + t_6216d3a3c7 + t_bd5752dd88
-        + t_d798777976 + t_ed636e4281;
-    let t_5a53534c22 = t_d8c7326784 * xi3;
-    let t_2f12ae91cf = a0 * pre.k_84b88eadcb;
-    let t_5de16cc0cc = dzeta1 * pre.k_08aff70f53;
-    let t_6cc08abecb = dyaw * pre.k_88728e043a;
-    let t_29cf8135a0 = t_5de16cc0cc + t_6cc08abecb;
-    let t_53f7ca6084 = droll * t_29cf8135a0;
-    let t_e1482d379a = a1 * pre.k_33ea046ccc;
-    let t_dcd02e2fe9 = pre.k_042f094376 * zeta1;
-    let t_178c10baa4 = pre.k_d44ca4a70e + t_dcd02e2fe9;
-    let t_e512edc4db = a3 * t_178c10baa4;
-    let t_eb2fe11f3a = pre.k_b4dc5af2c1 * t_7b0156ab60;
-    let t_47da2faae5 = pre.k_e177b9f696 + t_2f12ae91cf + t_53f7ca6084 + t_e1482d379a
-        + t_e512edc4db + t_eb2fe11f3a;
-    let t_12f861a007 = roll * t_47da2faae5;
-    let t_1c0a5453e1 = a3 * pre.k_42d807ab23;
-    let t_0b49c72770 = a1 * pre.k_e9a437ee60;
-    let t_6c316cae75 = pre.k_a3abd167b4 * t_8f0385cd83;
-    let t_b29090b83c = pre.k_037bdca088 * t_d555f13c23;
-    let t_e765ed1f1c = t_0b49c72770 + t_6c316cae75 + t_b29090b83c;
-    let t_82b76a1218 = roll * t_e765ed1f1c;
-    let t_ae9e08d836 = t_1c0a5453e1 + t_82b76a1218;
-    let t_77a6a1869c = t_ae9e08d836 * xi3;
-    let t_237a3c4735 = pre.k_51818eda2b * t_7b0156ab60;
-    let t_8a50a21305 = a0 * pre.k_43fb61e0d5;
-    let t_8ef38b6c00 = a1 * pre.k_f8cc9cbb0b;
-    let t_c13823d203 = pre.k_20c9fb051e * zeta1;
-    let t_a6f1a539e0 = pre.k_c7baad06c4 + t_c13823d203;
-    let t_b450baaab3 = a3 * t_a6f1a539e0;
-    let t_9d2af661cb = dzeta1 * pre.k_365645b525;
-    let t_cfc955173f = dyaw * pre.k_bfaf70dc7e;
-    let t_31157124a5 = t_9d2af661cb + t_cfc955173f;
-    let t_f71a29c754 = droll * t_31157124a5;
-    let t_e4d8c9ee35 = pre.k_9bc7cdf442 + t_237a3c4735 + t_8a50a21305 + t_8ef38b6c00
-        + t_b450baaab3 + t_f71a29c754;
-    let t_90d162d3b5 = t_e4d8c9ee35 * xi3;
-    let t_944773b7e6 = pre.k_295ce69f94 * t_2b63835884;
-    let t_fb9f87483c = pre.k_b394779465 * t_a39dc55f6b;
-    let t_f456fc73ee = t_90d162d3b5 + t_944773b7e6 + t_fb9f87483c;
-    let t_9ae8131ed2 = t_f456fc73ee * yaw;
-    let t_abcd6d5f33 = a4 * pre.k_1736e53fa6;
-    let t_e76a5771f2 = a3 * pre.k_d655d6b010;
-    let t_95fceec5e7 = t_12f861a007 + t_77a6a1869c + t_9ae8131ed2 + t_abcd6d5f33
-        + t_e76a5771f2;
-    let t_733c49a21f = t_95fceec5e7 * yaw;
-    let t_f3a617e5da = pre.k_58515a1bf5 * t_d555f13c23;
-    let t_c7962f2501 = t_0f25c9f292 + t_26ca18df72 + t_31f148d6b7 + t_40d0a6efb0
-        + t_5a53534c22 + t_733c49a21f + t_f3a617e5da;
-    let t_4de8c1ee2f = t_609dea5a76 * t_c7962f2501;
-    let t_6d96724473 = a2 * pre.k_6928ce78f8;
-    let t_8f25565861 = a1 * pre.k_6928cd78f8;
-    let t_9d1139b0d6 = dxi1 * pre.k_4619ba1fe5;
-    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
-    let t_8b4c83ef84 = t_9d1139b0d6 + t_e0eaa11971;
-    let t_032d547697 = dxi1 * t_8b4c83ef84;
-    let t_08e9c0291a = pre.k_e56b843e2d * t_6b07e5b11c;
-    let t_d1f42b1e2a = a1 * pre.k_5ff5010676;
-    let t_00bd9bce8f = t_08e9c0291a + t_d1f42b1e2a;
-    let t_22e0747da6 = t_00bd9bce8f * xi3;
-    let t_b638e7fdd0 = pre.k_121f33a54c * t_248c5edb15;
-    let t_3ffa3f7f96 = dxi3 * pre.k_d573211b90;
-    let t_d8cc46ce2f = dxi1 * pre.k_fbca414f61;
-    let t_f9df60b10f = t_3ffa3f7f96 + t_d8cc46ce2f;
-    let t_e1e0bf4578 = t_5ddc32b9f1 * t_f9df60b10f;
-    let t_f14f1ffda9 = a3 * pre.k_d949d3f2b4;
-    let t_776c854f68 = t_b638e7fdd0 + t_e1e0bf4578 + t_f14f1ffda9;
-    let t_8bb2fc559e = roll * t_776c854f68;
-    let t_9873039831 = t_032d547697 + t_22e0747da6 + t_8bb2fc559e;
-    let t_a6934ee6ea = t_9873039831 * xi3;
-    let t_7ce5da1faa = dxi1 * pre.k_dd35460ad8;
-    let t_d3e1799ff2 = dxi3 * pre.k_58b23dbfba;
-    let t_cb912f18a4 = t_7ce5da1faa + t_d3e1799ff2;
-    let t_2ebb442f87 = t_5ddc32b9f1 * t_cb912f18a4;
-    let t_2da83df775 = a1 * pre.k_e10ee9b018;
-    let t_2936839162 = pre.k_e4543f5a5a * t_d30c3cd9bd;
-    let t_b2deecc33c = pre.k_c24f7a93c3 * t_4162dee1ff;
-    let t_7f6ba76d98 = t_2936839162 + t_b2deecc33c;
-    let t_b1bb921860 = t_7f6ba76d98 * xi3;
-    let t_d912fcbf9d = a2 * pre.k_e10eecb018;
-    let t_6918fc4bda = t_2da83df775 + t_b1bb921860 + t_d912fcbf9d;
-    let t_68308440be = t_6918fc4bda * yaw;
-    let t_5c6d0f6214 = pre.k_75d8fb8144 * t_6fede86332;
-    let t_1740731a9b = dxi3 * pre.k_95161f75b4;
-    let t_4632b0b3a8 = dxi1 * pre.k_cf5efc160a;
-    let t_bbfb252be6 = t_1740731a9b + t_4632b0b3a8;
-    let t_8ba66a2d19 = droll * t_bbfb252be6;
-    let t_95a1670b7f = a4 * pre.k_73d22a8316;
-    let t_20b729f4ef = pre.k_595bd93330 * t_248c5edb15;
-    let t_ff60c419e1 = a3 * pre.k_367d45323f;
-    let t_6e20d213f6 = t_20b729f4ef + t_ff60c419e1;
-    let t_b225720557 = t_6e20d213f6 * xi3;
-    let t_bc9a0d7997 = t_5c6d0f6214 + t_8ba66a2d19 + t_95a1670b7f + t_b225720557;
-    let t_adc3bf2e4e = t_bc9a0d7997 * xi3;
-    let t_84ea14a52b = t_2ebb442f87 + t_68308440be + t_adc3bf2e4e;
-    let t_e55c6df5d1 = t_84ea14a52b * yaw;
-    let t_9aa879c9fb = t_03afde7816 + t_1356dcae0e + t_4de8c1ee2f + t_6d96724473
-        + t_8f25565861 + t_a6934ee6ea + t_e55c6df5d1;
-    let t_02c86303b7 = a4 * pre.k_029e78e336;
-    let t_69e76297a1 = pre.k_9ab7ccd35d * t_0660f40f95;
-    let t_4fe93b5a84 = t_02c86303b7 + t_69e76297a1;
-    let t_57cad06f07 = t_4fe93b5a84 * xi3;
-    let t_775978e058 = a3 * pre.k_5e041c8f6f;
-    let t_783fdb6377 = pre.k_5170911b41 * t_248c5edb15;
-    let t_eeb38bed1c = pre.k_7203111e60 * t_bcf937f253;
-    let t_98afd84966 = t_57cad06f07 + t_775978e058 + t_783fdb6377 + t_eeb38bed1c;
-    let t_5b840e1d8b = t_609dea5a76 * t_98afd84966;
-    let t_5c8208efb2 = a5 * pre.k_d7f8df455e;
-    let t_2099d1fcb5 = a1 * pre.k_83834376b4;
-    let t_3d2cb96765 = pre.k_074ee08426 * t_a39dc55f6b;
-    let t_482f3730f0 = pre.k_8c31ff233a * t_d555f13c23;
-    let t_58d533ec03 = a5 * pre.k_c6d39e8db1 * yaw;
-    let t_fbf1c35ca7 = pre.k_82fd7d4a85 * t_8f0385cd83;
-    let t_0a8da18489 = t_2099d1fcb5 + t_3d2cb96765 + t_482f3730f0 + t_58d533ec03
-        + t_fbf1c35ca7;
-    let t_60405ecb8a = t_0a8da18489 * yaw;
-    let t_c1f10cbb32 = dyaw * pre.k_06bd50fe1a;
-    let t_cdca8cb987 = dzeta1 * pre.k_958c1815ad;
-    let t_c3738f95f6 = t_c1f10cbb32 + t_cdca8cb987;
-    let t_73a79a6549 = droll * t_c3738f95f6;
-    let t_8576ab04fd = a1 * pre.k_3ffb1b67c3;
-    let t_111a0dc45c = a4 * pre.k_e7cd409892;
-    let t_c5dd5a51ce = a5 * pre.k_e7cd3f9892;
-    let t_377a0cfe9c = t_111a0dc45c + t_c5dd5a51ce;
-    let t_91cfa6d298 = roll * t_377a0cfe9c;
-    let t_ca3e1ac61b = pre.k_1c016e6712 * zeta1;
-    let t_1bf1ac5616 = pre.k_3ffb1967c3 + t_ca3e1ac61b;
-    let t_a48b5c458e = a3 * t_1bf1ac5616;
-    let t_e07921ccbc = a0 * pre.k_3ffb1c67c3;
-    let t_2007934823 = pre.k_6c6e5c7dea + t_73a79a6549 + t_8576ab04fd + t_91cfa6d298
-        + t_a48b5c458e + t_e07921ccbc;
-    let t_64a404234b = roll * t_2007934823;
-    let t_a82ee87e6e = a4 * pre.k_d7f8de455e;
-    let t_234d4db869 = dxi1 * pre.k_0f0adcae1b;
-    let t_3cc8049351 = dxi3 * pre.k_50f219b4d2;
-    let t_d571212790 = t_234d4db869 + t_3cc8049351;
-    let t_3e3391c939 = droll * t_d571212790;
-    let t_2711787dbb = pre.k_87fdef5467 * t_248c5edb15;
-    let t_88369a94d0 = a3 * pre.k_9ab1f6c92c;
-    let t_5cf8020c7e = t_2711787dbb + t_88369a94d0;
-    let t_8fcb83de91 = t_5cf8020c7e * xi3;
-    let t_ecb42a5e9f = a4 * pre.k_ea620a55ba;
-    let t_49b1a7e78f = t_3e3391c939 + t_8fcb83de91 + t_ecb42a5e9f;
-    let t_c156183789 = t_49b1a7e78f * t_8693a5ec29;
-    let t_d7058490dc = a3 * pre.k_d7f8dd455e;
-    let t_d7e3be8309 = t_5b840e1d8b + t_5c8208efb2 + t_60405ecb8a + t_64a404234b
-        + t_a82ee87e6e + t_c156183789 + t_d7058490dc;
-    let cylinder_force = t_99113514c3;
-    let pivot_force_along_ramp = t_1383a2758c;
-    let pivot_force_normal = t_9aa879c9fb;
-    let pivot_force_lateral = t_d7e3be8309;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_c494a69f4b = (-a1) * t_609dea5a76;
+    let t_9a0d5e8fdb = t_8480f2e73e + t_c494a69f4b;
+    let t_36415b8dc8 = pre.k_0fbdd476aa * t_9a0d5e8fdb;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_398ebe45a9 = a5 * yaw;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_cf811d5a96 = t_398ebe45a9 + t_d555f13c23;
+    let t_f3946e966c = t_6890102995 - t_cf811d5a96;
+    let t_3a1f53d9a7 = pre.k_f1ac65ece2 * t_f3946e966c;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_29415bf9e3 = t_4162dee1ff * t_7ca3b12037;
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_38fafa9e7d = t_a539300b9a * xi3;
+    let t_eaacddc6de = t_29415bf9e3 + t_38fafa9e7d;
+    let t_0ba7e59fc9 = t_725e6d9509 + t_9dfc301408 + t_eaacddc6de;
+    let t_4cb4998ed2 = pre.k_7391c5305d * t_0ba7e59fc9;
+    let t_a48e2e785f = t_36415b8dc8 + t_3a1f53d9a7 + t_48888e7d2f + t_4cb4998ed2;
+    let t_3199018056 = t_609dea5a76 * t_a48e2e785f;
+    let t_5fcfe85025 = pre.k_d8d7ad8c89 * roll * t_3199018056;
+    let t_0be4711f4b = pre.k_d7363b8546 * t_9a0d5e8fdb;
+    let t_34ef40a995 = pre.k_5d8b440cb0 * t_f3946e966c;
+    let t_7af2c3ef75 = pre.k_9d99f171ae * t_0ba7e59fc9;
+    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
+    let t_6d576812eb = t_0be4711f4b + t_34ef40a995 + t_7af2c3ef75 + t_d5abf3741b;
+    let t_24af2c5118 = pre.k_bb7fabe050 * t_6d576812eb;
+    let t_2f32742a28 = pre.k_89af8be3e7 * t_b2c34a7282;
+    let t_6b9b7076b4 = pre.k_cf34804194 * t_a461bd3242;
+    let t_79dab5a415 = pre.k_6aaaf8ed65 * t_f2b9b8bb2f;
+    let t_b699417122 = pre.k_90cc56705a * t_dce36ce8c2;
+    let t_08285d2505 = t_2f32742a28 + t_6b9b7076b4 + t_79dab5a415 + t_b699417122;
+    let t_dda9e031f7 = pre.k_3210f9a07c * t_08285d2505 * yaw;
+    let t_836b42452a = t_24af2c5118 + t_dda9e031f7;
+    let t_dcd92c532b = t_836b42452a * zeta1;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_f47c742891 = pre.k_4fd9b1d396 * t_7b2e926adf * t_a48e2e785f;
+    let t_0729d57d86 = pre.k_0d82ec0a77 * t_0ba7e59fc9;
+    let t_277d69adcb = pre.k_b812396c74 * t_9a0d5e8fdb;
+    let t_28721af4cb = pre.k_71be55d693 * t_f3946e966c;
+    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
+    let t_e7e2775b56 = t_0729d57d86 + t_277d69adcb + t_28721af4cb + t_3f77225b6d;
+    let t_4541598b64 = t_8693a5ec29 * t_e7e2775b56;
+    let t_b8c0829ee3 = pre.k_e72c776dbb * roll * t_4541598b64;
+    let t_00e7368b7a = pre.k_07b1b77198 * t_dce36ce8c2;
+    let t_47648e3364 = pre.k_6b212021e9 * t_a461bd3242;
+    let t_b6e198ebf6 = pre.k_9c960e418d * t_b2c34a7282;
+    let t_e8a9e790b9 = pre.k_733a98e6ed * t_f2b9b8bb2f;
+    let t_e9f4f29d15 = t_00e7368b7a + t_47648e3364 + t_b6e198ebf6 + t_e8a9e790b9;
+    let t_5ca2f49b6b = pre.k_793939ff90 * t_e9f4f29d15;
+    let t_8552246b18 = pre.k_3369e10dc4 * t_e7e2775b56 * yaw;
+    let t_fd1e6eb32f = t_5ca2f49b6b + t_8552246b18;
+    let t_c95f88077b = t_609dea5a76 * t_fd1e6eb32f;
+    let t_7cde26a2e1 = t_b8c0829ee3 + t_c95f88077b;
+    let t_fd0842e4f0 = t_7cde26a2e1 * xi3;
+    let t_7ea3c53a96 = t_4cce20b8c7 + t_5fcfe85025 + t_dcd92c532b + t_f47c742891
+        + t_fd0842e4f0;
+    let t_5d5aa9cc71 = pre.k_d6930cd4cb * roll * t_7ea3c53a96;
+    let t_a56cde9cbf = pre.k_8156ddde4b * roll * t_08285d2505;
+    let t_2b7313f62f = dzeta1 * t_8d792ba925;
+    let t_3f6d466bcd = a3 * zeta1;
+    let t_cded282bd3 = a5 * roll;
+    let t_c84c8c33a7 = t_2b7313f62f + t_3f6d466bcd + t_cded282bd3;
+    let t_107d928a78 = pre.k_1aeddc9509 * t_c84c8c33a7;
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_1138d53a58 = a4 * pre.k_c365fb7f1a * roll;
+    let t_d5cc800d4e = pre.k_f496dc8166 * yaw;
+    let t_19f5a2312b = pre.k_1ddfd2018b + t_d5cc800d4e;
+    let t_292843f148 = a3 * t_19f5a2312b;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_20e60c6680 = a0 + t_0845cdd98a + t_1138d53a58 + t_292843f148 + t_8986369966;
+    let t_7b9c8a6fe3 = pre.k_07d11a4d0a * t_20e60c6680;
+    let t_66e0d6c780 = T::c(2.0) * t_4162dee1ff * t_609dea5a76;
+    let t_a7f565ddb8 = t_8480f2e73e * (-xi3);
+    let t_83618f6043 = t_66e0d6c780 + t_a7f565ddb8;
+    let t_d31b7edffc = a2 * t_8693a5ec29;
+    let t_d66c75fe95 = t_609dea5a76 * t_d30c3cd9bd;
+    let t_516dcea827 = t_83618f6043 + t_d31b7edffc + t_d66c75fe95;
+    let t_b117a7781d = pre.k_ed27c7d930 * t_516dcea827;
+    let t_60aab9c771 = t_a539300b9a + t_d4f86ea879;
+    let t_c3a49fa21b = pre.k_b5695ee820 * t_60aab9c771;
+    let t_da148ac40d = t_107d928a78 + t_7b9c8a6fe3 + t_b117a7781d + t_c3a49fa21b;
+    let t_b83f30a4d9 = pre.k_9ee651d3f8 * t_da148ac40d;
+    let t_c45981280b = pre.k_4976ddc058 + t_a56cde9cbf + t_b83f30a4d9;
+    let t_62cb2e0f6d = t_c45981280b * zeta1;
+    let t_45ff238556 = pre.k_198087e81e * t_516dcea827;
+    let t_94165afee7 = pre.k_2b35814576 * t_20e60c6680;
+    let t_c44d61eab7 = pre.k_020bc06f15 * t_60aab9c771;
+    let t_ff5677dc21 = pre.k_3c3f26ea1a * t_c84c8c33a7;
+    let t_2210e9bbf4 = t_45ff238556 + t_94165afee7 + t_c44d61eab7 + t_ff5677dc21;
+    let t_99883dac2b = pre.k_90b1668373 * t_2210e9bbf4;
+    let t_2f183f7bde = pre.k_147b6fced2 + t_99883dac2b;
+    let t_697847bd76 = t_2f183f7bde * t_7b2e926adf;
+    let t_812fdccb31 = pre.k_969863b409 * t_c84c8c33a7;
+    let t_aa98e04f0a = pre.k_b42dc3b55d * t_516dcea827;
+    let t_ab3b487f90 = pre.k_38e91fbea6 * t_20e60c6680;
+    let t_f76f824b0b = pre.k_10b8d7bf5b * t_60aab9c771;
+    let t_c71a164084 = t_812fdccb31 + t_aa98e04f0a + t_ab3b487f90 + t_f76f824b0b;
+    let t_9bd53eff5e = pre.k_1cf388bb76 * t_c71a164084;
+    let t_77b5caa593 = pre.k_9215a337aa + t_9bd53eff5e;
+    let t_d448ea1c57 = t_609dea5a76 * t_77b5caa593 * yaw;
+    let t_30a7a29ded = pre.k_cb74aa53b6 * t_e9f4f29d15;
+    let t_10a603ab4e = pre.k_b22e50439f * t_c71a164084;
+    let t_2de3d3c1d1 = pre.k_5d15d35e5d + t_10a603ab4e;
+    let t_807a745102 = roll * t_2de3d3c1d1;
+    let t_aeb5e63e79 = t_30a7a29ded + t_807a745102;
+    let t_d7e4c3321d = t_8693a5ec29 * t_aeb5e63e79;
+    let t_214627f6ee = t_d448ea1c57 + t_d7e4c3321d;
+    let t_69e0b3de01 = t_214627f6ee * xi3;
+    let t_66608331a3 = pre.k_cb40a06a36 * t_4ea3aaaa19;
+    let t_d7c461ed55 = pre.k_feb002230f * t_2210e9bbf4;
+    let t_bb5429e6db = pre.k_9ed82c3490 + t_d7c461ed55;
+    let t_fe9a7aaffd = roll * t_bb5429e6db;
+    let t_3cd1f4adb7 = t_66608331a3 + t_fe9a7aaffd;
+    let t_e102740897 = t_3cd1f4adb7 * t_609dea5a76;
+    let t_86917a5eec = t_62cb2e0f6d + t_697847bd76 + t_69e0b3de01 + t_e102740897;
+    let t_942c0ac1fd = pre.k_acce5cc1dc * t_86917a5eec * yaw;
+    let t_042001c199 = pre.k_b09b9d0006 * t_3199018056;
+    let t_d43327a89a = pre.k_f60d8cd7fd * t_da148ac40d;
+    let t_260d77ecd2 = pre.k_0e04c9d9a1 + t_d43327a89a;
+    let t_04493df6d3 = t_260d77ecd2 * yaw;
+    let t_e586404a72 = pre.k_e6388b44f1 * roll * t_6d576812eb;
+    let t_f66b9ec483 = t_04493df6d3 + t_e586404a72;
+    let t_367d71f579 = t_f66b9ec483 * zeta1;
+    let t_0eebb5e425 = pre.k_7df7b231a0 * t_c71a164084;
+    let t_33eb4befeb = pre.k_782b325228 + t_0eebb5e425;
+    let t_4d07a6871e = t_33eb4befeb * t_609dea5a76;
+    let t_6f922b9ae4 = pre.k_f9b0b4606f * t_4541598b64;
+    let t_07bfa0c05b = t_4d07a6871e + t_6f922b9ae4;
+    let t_65f35a9fb8 = t_07bfa0c05b * xi3;
+    let t_c5211a0915 = pre.k_6dca21de07 * t_2210e9bbf4;
+    let t_b7675ea9e7 = pre.k_6ca4fbd101 + t_c5211a0915;
+    let t_beb1867994 = t_8693a5ec29 * t_b7675ea9e7;
+    let t_41afa65d3b = t_042001c199 + t_367d71f579 + t_65f35a9fb8 + t_beb1867994;
+    let t_e31e007efe = pre.k_ce428a6c42 * t_41afa65d3b;
+    let t_2643307c54 = t_5d5aa9cc71 + t_942c0ac1fd + t_e31e007efe;
+    let t_03037d708f = pre.k_7e0002115f * t_20e60c6680;
+    let t_8116d950a2 = pre.k_3d3a0a3819 * t_20e60c6680;
+    let t_99663b7a6a = pre.k_5dbce7aabe * t_516dcea827;
+    let t_c19b18c0f0 = pre.k_f331600371 * t_60aab9c771;
+    let t_cf33c6f9b7 = pre.k_0a7de0b539 * t_c84c8c33a7;
+    let t_1767276ad5 = t_8116d950a2 + t_99663b7a6a + t_c19b18c0f0 + t_cf33c6f9b7;
+    let t_a598acd9b9 = pre.k_3efd605296 * t_1767276ad5;
+    let t_7347062160 = pre.k_8af821e2ab + t_03037d708f + t_a598acd9b9;
+    let t_264abf223e = t_609dea5a76 * t_7347062160;
+    let t_2b3378dac6 = pre.k_2ffeb32691 * t_f2b9b8bb2f;
+    let t_623bff9530 = pre.k_01cf08d03e * t_dce36ce8c2;
+    let t_9fd658c9fa = pre.k_e047a505bf * t_b2c34a7282;
+    let t_da2917d34f = pre.k_48af9e3c1a * t_a461bd3242;
+    let t_0025e7fbd0 = t_2b3378dac6 + t_623bff9530 + t_9fd658c9fa + t_da2917d34f;
+    let t_32d5a1e033 = pre.k_dc2fede899 * t_0025e7fbd0;
+    let t_60404ccdf2 = pre.k_0690840660 * t_a461bd3242;
+    let t_ad886518f2 = t_32d5a1e033 + t_60404ccdf2;
+    let t_2bf79075ec = t_8693a5ec29 * t_ad886518f2;
+    let t_a14505d4f5 = t_2bf79075ec * yaw;
+    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
+    let t_3b41adc099 = pre.k_47a4f5df12 * t_f3946e966c;
+    let t_4175ecc38d = pre.k_abe05fab2f * t_0ba7e59fc9;
+    let t_87cb8e9bfb = pre.k_f4059f6741 * t_9a0d5e8fdb;
+    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
+    let t_4c5f48682f = t_3b41adc099 + t_4175ecc38d + t_87cb8e9bfb + t_af0994dd44;
+    let t_45d40e13b1 = pre.k_81b73be161 * t_4c5f48682f;
+    let t_90aea09e43 = t_1f746a5e76 + t_45d40e13b1;
+    let t_c78e770f00 = t_8693a5ec29 * t_90aea09e43;
+    let t_8d3b9bc2da = t_609dea5a76 * t_ad886518f2;
+    let t_c79dde65fa = roll * t_8d3b9bc2da;
+    let t_1ca37656e1 = t_a14505d4f5 + t_c78e770f00 + t_c79dde65fa;
+    let t_114dcf4e95 = t_264abf223e - t_1ca37656e1;
+    let t_ae29eedbcf = pre.k_34bd3299a1 * t_86917a5eec;
+    let t_3286cb98b0 = t_8d3b9bc2da + t_ae29eedbcf;
+    let t_3a5ff0636f = t_3286cb98b0 * yaw;
+    let t_3c99d378f9 = t_609dea5a76 * t_90aea09e43;
+    let t_5f9e68ce59 = pre.k_48ba2ac238 * t_41afa65d3b;
+    let t_bff4c35cf4 = pre.k_528aa495ed * t_7ea3c53a96;
+    let t_e3e74a0f95 = t_bff4c35cf4 - t_2bf79075ec;
+    let t_5faba3f0ea = roll * t_e3e74a0f95;
+    let t_9fce87b5de = t_7347062160 * t_8693a5ec29;
+    let t_1bd5e46456 = t_3a5ff0636f + t_3c99d378f9 + t_5f9e68ce59 + t_5faba3f0ea
+        + t_9fce87b5de;
+    let t_00f58c95a7 = -(t_90aea09e43 * yaw);
+    let t_3ae889f449 = roll * t_7347062160;
+    let t_53af610c42 = t_00f58c95a7 + t_3ae889f449 + t_ad886518f2;
+    let cylinder_force = t_2643307c54;
+    let pivot_force_along_ramp = t_114dcf4e95;
+    let pivot_force_normal = t_1bd5e46456;
+    let pivot_force_lateral = t_53af610c42;
     [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
 }
 ///The values of every field at its stations, field by field.
@@ -10754,7 +9272,7 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `142`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
 ///- `143`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
 ///
-///Total ops: 60 per call (96 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
+///Total ops: 60 per call (98 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],

@@ -66,8 +66,9 @@ pub struct Derived {
     pub mass: Vec<Vec<Atom>>,
     /// f_i.
     pub rhs: Vec<Atom>,
-    /// The quantities M and f read by name, in evaluation order (the carried masses'
-    /// Jacobians and convective accelerations).
+    /// The quantities read by name, in evaluation order: the model's named ones (read by the
+    /// quantities of the accelerations), then the carried masses' Jacobians and convective
+    /// accelerations (read by M and f).
     pub intermediates: Vec<Intermediate>,
     /// K_ij = ∂²V/∂q_i∂q_j.
     pub stiffness: Vec<Vec<Atom>>,
@@ -213,7 +214,14 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         let momenta = coords.iter().map(|c| free.derivative(c.v)).collect();
         (free, momenta)
     };
-    let (intermediates, kane) = kane_shares(model)?;
+    named_only_where_read(model)?;
+    let (kane_intermediates, kane) = kane_shares(model)?;
+    let intermediates: Vec<Intermediate> = model
+        .named
+        .iter()
+        .cloned()
+        .chain(kane_intermediates)
+        .collect();
     let mass = grid(n, n, |i, j| {
         simplify(&(free_momenta[i].derivative(coords[j].v) + &kane.mass[i][j]))
     });
@@ -441,6 +449,45 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
         defaults,
         coincidences,
     })
+}
+
+/// Refuse a named quantity (`Model::name`) anywhere but in the quantities of the
+/// accelerations: the engine differentiates everything else, and a named symbol has no
+/// derivative.
+fn named_only_where_read(model: &Model) -> Result<(), String> {
+    let stated = model
+        .kinetic
+        .iter()
+        .chain(&model.potential)
+        .chain(&model.dissipation)
+        .map(|t| (t.label.as_str(), &t.expr))
+        .chain(
+            model
+                .outputs
+                .iter()
+                .chain(&model.observed)
+                .map(|o| (o.term.label.as_str(), &o.term.expr)),
+        )
+        .chain(model.forces.iter().flat_map(|f| {
+            f.force
+                .iter()
+                .chain(&f.point)
+                .map(move |e| (f.label.as_str(), e))
+        }))
+        .chain(model.fields.iter().flat_map(|f| {
+            f.stations
+                .iter()
+                .flat_map(move |(x, v)| [(f.key.as_str(), x), (f.key.as_str(), v)])
+        }));
+    for (label, e) in stated {
+        if let Some(n) = model.named.iter().find(|n| e.contains_symbol(n.symbol)) {
+            return Err(format!(
+                "{label} holds the named quantity {}, which only the quantities of the accelerations may read",
+                n.symbol.get_stripped_name()
+            ));
+        }
+    }
+    Ok(())
 }
 
 /// The carried masses' share of M and f.

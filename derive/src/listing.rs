@@ -187,7 +187,7 @@ fn listing(model: &Model, d: &Derived, emitted: &[Emitted], header: &str, s: &St
     }
     if !d.intermediates.is_empty() {
         push((s.heading)(
-            "Intermediates of M and f: the carried masses' Jacobians and convective accelerations (Kane's form)",
+            "Named intermediates: the model's, and the carried masses' Jacobians and convective accelerations (Kane's form)",
         ));
         for im in &d.intermediates {
             push((s.item)(im.symbol.get_stripped_name(), &im.description));

@@ -378,6 +378,9 @@ pub struct Model {
     pub kinetic: Vec<Term>,
     /// The kinetic terms stated as masses carried by points (their share of f in Kane's form).
     pub carried: Vec<CarriedMasses>,
+    /// Quantities named once for the quantities of the accelerations, in declaration order
+    /// (values only: nothing the engine differentiates may hold them).
+    pub named: Vec<Intermediate>,
     /// Terms of the potential energy.
     pub potential: Vec<Term>,
     /// Terms of the Rayleigh dissipation function D(q, q̇), quadratic in q̇.
@@ -421,6 +424,7 @@ impl Model {
             auxiliaries: vec![],
             kinetic: vec![],
             carried: vec![],
+            named: vec![],
             potential: vec![],
             dissipation: vec![],
             forces: vec![],
@@ -825,6 +829,45 @@ impl Model {
             weights,
         });
         self.kinetic(label, source, description, t);
+    }
+
+    /// Name a quantity of the state and the accelerations once, for the quantities of the
+    /// accelerations to read (`observe_accelerated`); returns its symbol. Its definition may
+    /// hold earlier named quantities.
+    pub fn name(&mut self, key: &str, definition: Atom, description: &str) -> Atom {
+        let symbol = symbol!(key);
+        self.named.push(Intermediate {
+            symbol,
+            definition,
+            description: description.into(),
+        });
+        Atom::var(symbol)
+    }
+
+    /// The acceleration of a point, J q̈ + h, with each component of its convective part
+    /// h = Σ_k ∂ṙ/∂q_k q̇_k named `<key>_convective_<axis>` and each component as a whole
+    /// `<key>_<axis>` (`Model::name`).
+    pub fn named_acceleration3(&mut self, key: &str, r: &Vec3) -> Vec3 {
+        let v = self.velocity3(r);
+        let mut out = vec![];
+        for (axis, c) in ["x", "y", "z"].iter().zip([&v.x, &v.y, &v.z]) {
+            let convective = crate::lagrange::simplify(&self.rate(c));
+            let mut a = self.name(
+                &format!("{key}_convective_{axis}"),
+                convective,
+                &format!("convective acceleration of {key} along {axis}"),
+            );
+            for (j, co) in self.coordinates.iter().enumerate() {
+                a += c.derivative(co.v) * self.acceleration(j);
+            }
+            out.push(self.name(
+                &format!("{key}_{axis}"),
+                a,
+                &format!("acceleration of {key} along {axis}"),
+            ));
+        }
+        let [x, y, z]: [Atom; 3] = out.try_into().expect("three components");
+        Vec3::new(x, y, z)
     }
 
     /// Add a potential energy term.

@@ -198,15 +198,13 @@ fn zero_vector() -> Vec3 {
 }
 
 /// One function g(λ) of the pack's deflected line R(λ) = P + λ e + Σ a_k φ_k n + Σ ζ_k χ_k w,
-/// with what it multiplies in R − P and in Ṙ.
+/// with what it multiplies in R − P.
 struct PackTerm {
     name: String,
     latex: String,
     g: Atom,
     /// b in R − P = Σ g b.
     position: Vec3,
-    /// c in Ṙ = Σ g c.
-    velocity: Vec3,
 }
 
 /// The pack's line as a sum over functions of λ alone, g = (1, λ, φ_k, χ_k), with the
@@ -223,21 +221,18 @@ struct PackBasis {
 impl PackBasis {
     fn new(m: &mut Model, l: &Launcher, space: &Space) -> Result<PackBasis, String> {
         let lam = l.lam();
-        let (dn, dw) = (m.velocity3(&space.n), m.velocity3(&space.w));
         let mut terms = vec![
             PackTerm {
                 name: "1".into(),
                 latex: "1".into(),
                 g: Atom::num(1),
                 position: zero_vector(),
-                velocity: m.velocity3(&space.pivot),
             },
             PackTerm {
                 name: "lam".into(),
                 latex: "\\lambda".into(),
                 g: lam.clone(),
                 position: space.e.clone(),
-                velocity: m.velocity3(&space.e),
             },
         ];
         for (k, phi) in l.shapes(&At::Lambda).into_iter().enumerate() {
@@ -246,7 +241,6 @@ impl PackBasis {
                 latex: format!("\\varphi_{}", k + 1),
                 g: phi,
                 position: space.n.scaled(&l.ramp[k]),
-                velocity: space.n.scaled(&l.dramp[k]).plus(&dn.scaled(&l.ramp[k])),
             });
         }
         for (k, chi) in Space::lateral_shapes(l, &lam).into_iter().enumerate() {
@@ -255,10 +249,6 @@ impl PackBasis {
                 latex: format!("\\chi_{}", k + 1),
                 g: chi,
                 position: space.w.scaled(&space.lateral[k]),
-                velocity: space
-                    .w
-                    .scaled(&space.dlateral[k])
-                    .plus(&dw.scaled(&space.lateral[k])),
             });
         }
         let n = terms.len();
@@ -283,18 +273,7 @@ impl PackBasis {
         Ok(PackBasis { terms, weights })
     }
 
-    /// The pairs of terms (i, j) whose weight is not zero, with the weight.
-    fn weighted_pairs(&self) -> impl Iterator<Item = (&Atom, &PackTerm, &PackTerm)> {
-        self.terms.iter().enumerate().flat_map(move |(i, a)| {
-            self.terms
-                .iter()
-                .enumerate()
-                .map(move |(j, b)| (&self.weights[i][j], a, b))
-                .filter(|(w, _, _)| **w != Atom::num(0))
-        })
-    }
-
-    /// The points whose velocities are the c of Ṙ = Σ g c: the pivot P for g = 1, b in
+    /// The points that carry the pack's mass, Ṙ = Σ g ṙ: the pivot P for g = 1, b in
     /// R − P = Σ g b for the others.
     fn carriers(&self, pivot: &Vec3) -> Vec<Vec3> {
         self.terms
@@ -315,13 +294,6 @@ impl PackBasis {
             .iter()
             .zip(&self.weights[0])
             .fold(zero_vector(), |acc, (t, w)| acc.plus(&of(t).scaled(w)))
-    }
-
-    /// ∫ (R − P) × Ṙ dλ.
-    fn moment_of_velocity(&self) -> Vec3 {
-        self.weighted_pairs().fold(zero_vector(), |acc, (w, a, b)| {
-            acc.plus(&a.position.cross(&b.velocity).scaled(w))
-        })
     }
 }
 
@@ -1014,41 +986,85 @@ fn pack_balance(
     riding: &Atom,
 ) -> Result<(), String> {
     let up = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(1));
-    let v_p = m.velocity3(&space.pivot);
-    // Momentum p and moment of momentum H_P = Σ (r − P) × m v.
-    let mut momentum = basis
-        .integral(|t| &t.velocity)
+    let named3 = |m: &mut Model, key: &str, v: &Vec3, what: &str| {
+        let [x, y, z] = [("x", &v.x), ("y", &v.y), ("z", &v.z)].map(|(axis, c)| {
+            m.name(
+                &format!("{key}_{axis}"),
+                crate::lagrange::simplify(c),
+                &format!("{what} along {axis}"),
+            )
+        });
+        Vec3::new(x, y, z)
+    };
+    // The accelerations A_j of the basis' points (R̈ = Σ g_j A_j) and their weighted sums
+    // Ā_i = Σ_j W_ij A_j: ∫ R̈ dλ = Ā_1 (g_1 = 1) and ∫ (R − P) × R̈ dλ = Σ_i b_i × Ā_i.
+    let accelerations: Vec<Vec3> = basis
+        .carriers(&space.pivot)
+        .iter()
+        .zip(&basis.terms)
+        .map(|(r, t)| m.named_acceleration3(&format!("pack_{}_acceleration", t.name), r))
+        .collect();
+    let weighted: Vec<Vec3> = basis
+        .terms
+        .iter()
+        .zip(&basis.weights)
+        .map(|(t, row)| {
+            let sum = row
+                .iter()
+                .zip(&accelerations)
+                .fold(zero_vector(), |acc, (w, a)| acc.plus(&a.scaled(w)));
+            named3(
+                m,
+                &format!("pack_{}_weighted_acceleration", t.name),
+                &sum,
+                &format!(
+                    "sum over j of W_{}_j times the acceleration of the basis' point j",
+                    t.name
+                ),
+            )
+        })
+        .collect();
+    // dp/dt, and Σ (r − P) × m r̈ = dH_P/dt + v_P × p (the pack, the riding rockets at P, the
+    // rocket).
+    let mut momentum_rate = weighted[0]
         .scaled(&l.rho_a)
-        .plus(&v_p.scaled(riding));
-    let mut moment_of_momentum = basis.moment_of_velocity().scaled(&l.rho_a);
+        .plus(&accelerations[0].scaled(riding));
+    let mut moment_of_inertia_forces = basis
+        .terms
+        .iter()
+        .zip(&weighted)
+        .fold(zero_vector(), |acc, (t, a)| acc.plus(&t.position.cross(a)))
+        .scaled(&l.rho_a);
     // The weights' moment about P, (r − P) × (−w ẑ) for a weight w, and the thrust.
     let mut weight = &l.q4 * &l.l10 + riding * &l.g;
     let mut moment = basis.integral(|t| &t.position).cross(&up).scaled(&-(&l.q4));
     let mut thrust = zero_vector();
     if let Some(s) = rocket {
-        let v_s = m.velocity3(s);
+        let a_s = m.named_acceleration3("rocket_acceleration", s);
         let arm = s.minus(&space.pivot);
-        momentum = momentum.plus(&v_s.scaled(&l.m5));
-        moment_of_momentum = moment_of_momentum.plus(&arm.cross(&v_s).scaled(&l.m5));
+        momentum_rate = momentum_rate.plus(&a_s.scaled(&l.m5));
+        moment_of_inertia_forces = moment_of_inertia_forces.plus(&arm.cross(&a_s).scaled(&l.m5));
         weight += &l.g5;
         thrust = space.e.scaled(&l.thrust);
         moment = moment.plus(&arm.cross(&thrust.minus(&up.scaled(&l.g5))));
     }
-    let rate = |v: &Vec3| -> Result<Vec3, String> {
-        Ok(Vec3::new(
-            m.time_derivative(&v.x)?,
-            m.time_derivative(&v.y)?,
-            m.time_derivative(&v.z)?,
-        ))
-    };
-    let (dp, dh) = (rate(&momentum)?, rate(&moment_of_momentum)?);
     // Moments about the moving P: M_P + M_trunnions + (l9 e + ζ(l9) w) × F n
     // = dH_P/dt + v_P × p. The trunnions carry no moment about w, and the cylinder's is l9 F
     // about it (e × n = w, w × n = −e).
-    let unturned = dh.plus(&v_p.cross(&momentum)).minus(&moment);
+    let unturned = named3(
+        m,
+        "pack_unbalanced_moment",
+        &moment_of_inertia_forces.minus(&moment),
+        "moment about P the trunnions and the cylinder balance",
+    );
     let cylinder = space.w.dot(&unturned) / &l.l9;
     // R + F n = dp/dt − (thrust − weight ẑ), along e, n and w.
-    let unbalanced = dp.minus(&thrust).plus(&up.scaled(&weight));
+    let unbalanced = named3(
+        m,
+        "pack_unbalanced_force",
+        &momentum_rate.minus(&thrust).plus(&up.scaled(&weight)),
+        "force the trunnions and the cylinder balance",
+    );
     let components = [
         (
             "cylinder_force",
