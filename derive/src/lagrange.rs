@@ -501,8 +501,8 @@ struct KaneShares {
 /// The carried masses' share of the equations in Kane's form: for each set of points with
 /// T = ½ Σ_ij W_ij ṙ_i·ṙ_j, d/dt ∂T/∂q̇_k − ∂T/∂q_k = Σ_ij W_ij J_ik·(J_j q̈ + h_j) with
 /// J_ik = ∂r_i/∂q_k and h_j = Σ_l ∂ṙ_j/∂q_l q̇_l (the terms in ∂²r/∂q_k∂q_l cancel, the
-/// mixed partial derivatives being equal). Each h_j, each J_ik of more than one term and,
-/// for more than one point, each H_i = Σ_j W_ij h_j is an intermediate symbol.
+/// mixed partial derivatives being equal). Each h_j and J_ik of more than one term and, for
+/// more than one point, each such H_i = Σ_j W_ij h_j is an intermediate symbol.
 fn kane_shares(model: &Model) -> Result<(Vec<Intermediate>, KaneShares), String> {
     let n = model.coordinates.len();
     let mut intermediates = vec![];
