@@ -215,9 +215,9 @@ pub struct PointForce {
 /// of a basis of its deflected shape and the weights W_ij = ∫ρ g_i g_j of its functions).
 /// Stated so, their share of f comes in Kane's form −Σ_i J_iᵀ Σ_j W_ij h_j, with
 /// J_i = ∂r_i/∂q and the convective accelerations h_j = Σ_kl ∂²r_j/∂q_k∂q_l q̇_k q̇_l named
-/// once (`Intermediate`): the same equations as d/dt ∂T/∂q̇ − ∂T/∂q, without the expanded
-/// products of two velocities that make a fast-moving point's terms long. M is ∂²T/∂q̇²
-/// either way.
+/// once (`Intermediate`), and their share of M as Σ_ij W_ij J_iᵀJ_j: the same equations as
+/// d/dt ∂T/∂q̇ − ∂T/∂q, without the expanded products of two velocities that make a
+/// fast-moving point's terms long.
 #[derive(Clone)]
 pub struct CarriedMasses {
     /// The index of its term in `Model::kinetic`.

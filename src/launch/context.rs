@@ -218,9 +218,13 @@ impl<'a, const N: usize> Context<'a, N> {
     /// The rates of the observed quantities alone at a state (`load_rates`).
     pub fn observed_rates(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
         let u = self.inputs(s, mode);
-        let (m, f) = self.system_with(&u, y, mode);
-        let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
-        load_rates(&self.model, self.pre, y, &u, &a)
+        load_rates(
+            &self.model,
+            self.pre,
+            y,
+            &u,
+            &self.loads_accelerations(&u, y, mode),
+        )
     }
 
     /// The observed quantities as `Context::observed` gives them, before ignition: the thrust
@@ -232,9 +236,19 @@ impl<'a, const N: usize> Context<'a, N> {
     }
 
     fn observed_with(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> Vec<f64> {
+        load_values(
+            &self.model,
+            self.pre,
+            y,
+            u,
+            &self.loads_accelerations(u, y, mode),
+        )
+    }
+
+    /// q̈ for the loads that read it: NaN where M is singular (the loads then say so).
+    fn loads_accelerations(&self, u: &[f64; MAX_INPUTS], y: &State<N>, mode: &Mode) -> [f64; N] {
         let (m, f) = self.system_with(u, y, mode);
-        let a = solve_spd(&m, &f).unwrap_or([f64::NAN; N]);
-        load_values(&self.model, self.pre, y, u, &a)
+        solve_spd(&m, &f).unwrap_or([f64::NAN; N])
     }
 
     /// A field's stations at a state: (positions, values), if the model has the field.
