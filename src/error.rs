@@ -88,7 +88,17 @@ pub enum Error {
         /// How many cases, and why they failed.
         reason: String,
     },
-    /// A command-line argument or option is malformed.
+    /// A value given on the command line cannot be read at all (`--set KEY` without a value,
+    /// a verdict `--strict` does not know): a malformed command line, exit code 2.
+    #[error("{message}")]
+    Malformed {
+        /// The option at fault.
+        key: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A command-line argument or option does not apply (a model that cannot do what the
+    /// command asks, options that contradict each other or an earlier run).
     #[error("{message}")]
     Usage {
         /// The option at fault, when there is one.
@@ -107,6 +117,14 @@ impl Error {
         }
     }
 
+    /// A malformed command-line value naming its option (exit code 2).
+    pub fn malformed(key: &str, message: impl Into<String>) -> Error {
+        Error::Malformed {
+            key: key.to_string(),
+            message: message.into(),
+        }
+    }
+
     /// The kind, for scripts.
     pub fn kind(&self) -> &'static str {
         match self {
@@ -118,7 +136,7 @@ impl Error {
             Error::Integration { .. } => "integration",
             Error::NoExit { .. } => "no_exit",
             Error::NothingRan { .. } => "nothing_ran",
-            Error::Usage { .. } => "usage",
+            Error::Usage { .. } | Error::Malformed { .. } => "usage",
         }
     }
 
@@ -128,6 +146,7 @@ impl Error {
             Error::Parameter { key, .. } => Some(key.clone()),
             Error::Implausible { keys, .. } => keys.first().cloned(),
             Error::Usage { key, .. } => key.clone(),
+            Error::Malformed { key, .. } => Some(key.clone()),
             Error::Toml { file, .. } => Some(file.clone()),
             _ => None,
         }

@@ -94,7 +94,10 @@ fn main() -> ExitCode {
                 let text = serde_json::to_string_pretty(&v).unwrap_or_default();
                 let _ = writeln!(std::io::stdout(), "{text}");
             }
-            ExitCode::FAILURE
+            match e {
+                launcher::Error::Malformed { .. } => ExitCode::from(2),
+                _ => ExitCode::FAILURE,
+            }
         }
     }
 }

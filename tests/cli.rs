@@ -491,6 +491,20 @@ fn strict_gates_on_verdicts_and_json_reports_errors() {
         "--strict",
         "`stabel` is not a verdict; the verdicts are stable, ramp_within_allowable",
     );
+    // A command line that cannot be read exits 2 before anything runs: nothing is written.
+    let dir = temp_dir("strict-malformed");
+    let _ = std::fs::remove_dir_all(&dir);
+    let o = launcher(&["simulate", "--strict=stabel", "--out", p(&dir)]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(!dir.join("summary.json").exists());
+    for args in [
+        &["simulate", "--set", "rocket_mass"][..],
+        &["simulate", "--set", "rocket_mass=heavy"],
+        &["sweep", "--vary", "rocket_mass=1:2", "--out", p(&dir)],
+    ] {
+        let o = launcher(args);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
+    }
     let o = launcher(&["simulate", "--json", "--set", "rocket_mass=-1"]);
     assert_eq!(o.status.code(), Some(1));
     let v = json(&o);
@@ -574,6 +588,29 @@ fn eval_prints_the_derived_terms_at_a_state() {
         "eval integrates nothing: {}",
         stderr(&o)
     );
+}
+
+/// An unknown key in a launcher file is refused with its line and the nearest known key;
+/// the list of models names each family once.
+#[test]
+fn unknown_keys_and_models_are_refused_with_a_suggestion() {
+    let file = temp_file(
+        "typo.toml",
+        "# a launcher\nrocket_mass = 300\n\nramp_lenght = 7.6\n",
+    );
+    let o = launcher(&["simulate", "--config", p(&file)]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("ramp_lenght")
+            && e.contains("line 4")
+            && e.contains("did you mean `ramp_length`?"),
+        "{e}"
+    );
+    let o = launcher(&["simulate", "--model", "spatail"]);
+    let e = stderr(&o);
+    assert_eq!(e.matches("spatial_free").count(), 1, "{e}");
+    assert_eq!(e.matches("complete_free").count(), 1, "{e}");
 }
 
 #[test]
@@ -749,7 +786,17 @@ fn thrust_tables_honour_their_units_ignition_and_end() {
     assert!(late["thrust"]
         .as_str()
         .unwrap()
-        .contains("0 N before its first time 0.05 s"));
+        .contains("no thrust before its first time 0.05 s"));
+    // A record that starts with thrust gives none before its first row: the same launch
+    // 0.05 s later, released at that row (it overcomes weight and friction at once).
+    let record = json(&run("record.csv", "t,F\n0.05,30000\n0.35,30000\n", &[]));
+    let at_once = json(&run("at-once.csv", "t,F\n0,30000\n0.3,30000\n", &[]));
+    assert!(
+        (record["release_time_s"].as_f64().unwrap() - 0.05).abs() < 1e-9,
+        "{record}"
+    );
+    let shift = record["exit_time_s"].as_f64().unwrap() - at_once["exit_time_s"].as_f64().unwrap();
+    assert!((shift - 0.05).abs() < 1e-9, "{shift}");
     // A table that ends before the exit: zero thrust after it, and said so.
     let short = json(&run("short-burn.csv", "t,F\n0,60000\n0.05,60000\n", &[]));
     let warned = short["warnings"].as_array().unwrap().iter().any(|w| {
@@ -1026,7 +1073,45 @@ fn a_killed_sweep_resumes_and_a_finished_one_is_kept() {
     let other = args(&["--resume", "--set", "gravity=9.7"]);
     assert!(!other.status.success());
     assert!(stderr(&other).contains("--resume"), "{}", stderr(&other));
+    // Nor is another grid of the same keys: its rows would mix with the first grid's.
+    std::fs::write(&path, format!("{}\n", lines[..8].join("\n"))).unwrap();
+    let mut finer = vec!["sweep", "--vary", "rocket_mass=250:650:11", "--vary"];
+    finer.extend_from_slice(&["friction=0.02,0.08", "--out", p(&dir), "--resume"]);
+    let finer = launcher(&finer);
+    assert!(!finer.status.success());
+    assert!(
+        stderr(&finer).contains("grid") && stderr(&finer).contains("rocket_mass=250:650:11"),
+        "{}",
+        stderr(&finer)
+    );
+    assert_eq!(
+        std::fs::read_to_string(&path).unwrap().lines().count(),
+        8,
+        "nothing appended"
+    );
     assert!(args(&["--overwrite"]).status.success());
+}
+
+/// A key the model does not use is refused by a sweep (every case would be the same launch).
+#[test]
+fn a_sweep_of_a_key_the_model_ignores_is_refused() {
+    let dir = temp_dir("sweep-ignored");
+    let o = launcher(&[
+        "sweep",
+        "--model",
+        "complete",
+        "--vary",
+        "azimuth_deg=0:360:13",
+        "--out",
+        p(&dir),
+        "--overwrite",
+    ]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("azimuth_deg") && e.contains("does not use"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -2433,6 +2518,53 @@ fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
         .unwrap();
     let rows = std::fs::read_to_string(&cases).unwrap().lines().count() as u64 - 1;
     assert!(rows >= kept && kept >= 256, "kept {kept}, rows {rows}");
+}
+
+/// A sweep's finished cases reach `summary.csv` while it runs (not in blocks of thousands),
+/// and Ctrl-C keeps them: the count it names is the rows on disk.
+#[test]
+fn a_sweep_writes_its_rows_as_it_goes_and_an_interrupt_keeps_them() {
+    let dir = temp_dir("sweep-streams");
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args([
+            "sweep",
+            "--model",
+            "complete_4",
+            "--vary",
+            "rocket_mass=250:650:2000",
+        ])
+        .arg("--out")
+        .arg(&dir)
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let table = dir.join("summary.csv");
+    let start = std::time::Instant::now();
+    while std::fs::read_to_string(&table).map_or(0, |t| t.lines().count()) < 3 {
+        assert!(start.elapsed().as_secs() < 120, "no rows written");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    // Rows are there long before the 2000 launches (tens of seconds) are done.
+    assert!(child.try_wait().unwrap().is_none(), "rows only at the end");
+    let pid = child.id().to_string();
+    assert!(Command::new("kill")
+        .args(["-INT", &pid])
+        .status()
+        .unwrap()
+        .success());
+    let o = child.wait_with_output().unwrap();
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(130), "{err}");
+    let kept: u64 = err
+        .split("interrupted: ")
+        .nth(1)
+        .and_then(|r| r.split(' ').next())
+        .and_then(|n| n.parse().ok())
+        .unwrap_or_else(|| panic!("{err}"));
+    let rows = std::fs::read_to_string(&table).unwrap().lines().count() as u64 - 1;
+    assert!(kept >= 2 && rows >= kept, "kept {kept}, rows {rows}");
 }
 
 /// A reader that stops early (`launcher simulate | head -1`) ends the run quietly.

@@ -243,6 +243,8 @@ fn sweep_cases(
                 reason: "unknown key (a column of the cases)".into(),
             }));
         }
+        // A key the model ignores would make every case the same launch.
+        launcher::case::keys::check_used(k, inputs.model).map_err(value_error)?;
     }
     let quantities = summary_quantities(inputs.model);
     let text = py.detach(|| {

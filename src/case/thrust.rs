@@ -24,8 +24,9 @@ pub enum Thrust {
         /// Coefficients of 1, t, t^1.5, t³, t^0.5.
         coefficients: [f64; 5],
     },
-    /// A table of (t [s], F [N]), linearly interpolated; its first value before its first
-    /// time, zero after its last; with the units its header named.
+    /// A table of (t [s], F [N]), linearly interpolated; zero before its first time (a motor
+    /// gives no thrust before its record starts) and after its last; with the units its
+    /// header named.
     Table(Vec<(f64, f64)>, Units),
 }
 
@@ -302,7 +303,7 @@ impl Thrust {
                     format!(", read in {} and {}", units.time, units.force)
                 };
                 let delay = if p[0].0 > 0.0 {
-                    format!(", {} N before its first time {} s", p[0].1, p[0].0)
+                    format!(", no thrust before its first time {} s", p[0].0)
                 } else {
                     String::new()
                 };
@@ -321,10 +322,10 @@ fn interpolate(points: &[(f64, f64)], t: f64) -> f64 {
     if t >= last.0 {
         return if t == last.0 { last.1 } else { 0.0 };
     }
-    // Before the table's first time: its first value (a jump from zero there would be a
-    // discontinuity the integrator crawls over; an ignition delay is a first row of zero).
+    // Before the table's first time the motor has not fired: zero (a first row of zero thrust
+    // means the same; a first row of thrust is a jump there, which the release lands on).
     if t <= points[0].0 {
-        return points[0].1;
+        return if t == points[0].0 { points[0].1 } else { 0.0 };
     }
     let i = points.partition_point(|p| p.0 <= t);
     let (a, b) = (points[i - 1], points[i]);

@@ -71,11 +71,29 @@ fn bad(key: &str, reason: impl Into<String>) -> Error {
     }
 }
 
-fn unknown(key: &str) -> Error {
+/// An unknown key: the nearest known key, if one is near, and every known key.
+pub fn unknown(key: &str) -> Error {
+    let keys = all_keys();
+    let nearest = keys
+        .iter()
+        .map(|k| (strsim::jaro_winkler(key, k), k))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .filter(|(score, _)| *score > 0.85)
+        .map(|(_, k)| format!("did you mean `{k}`? "))
+        .unwrap_or_default();
     bad(
         key,
-        format!("unknown key; known keys: {}", all_keys().join(", ")),
+        format!("unknown key; {nearest}known keys: {}", keys.join(", ")),
     )
+}
+
+/// The line of a launcher file on which `key` is set, if it can be found.
+fn line_of(text: &str, key: &str) -> Option<usize> {
+    text.lines().position(|line| {
+        line.trim_start()
+            .strip_prefix(key)
+            .is_some_and(|rest| rest.trim_start().starts_with('='))
+    })
 }
 
 /// Shortest text that reads back as the same number.
@@ -128,16 +146,20 @@ impl Values {
 
     /// Apply a `KEY=VALUE` override.
     pub fn apply(&mut self, assignment: &str) -> Result<(), Error> {
+        // What cannot be read as KEY=NUMBER is a malformed command line (exit code 2).
+        let malformed = |key: &str, why: String| {
+            Error::malformed("set", format!("`set` {}: {why}", key.trim()))
+        };
         let (key, value) = assignment
             .split_once('=')
-            .ok_or_else(|| bad(assignment.trim(), "expected KEY=VALUE"))?;
+            .ok_or_else(|| malformed(assignment, "expected KEY=VALUE".into()))?;
         let (key, value) = (key.trim(), value.trim());
         if value.is_empty() {
-            return Err(bad(key, "missing value"));
+            return Err(malformed(key, "missing value".into()));
         }
         let v: f64 = value
             .parse()
-            .map_err(|_| bad(key, format!("`{value}` is not a number")))?;
+            .map_err(|_| malformed(key, format!("`{value}` is not a number")))?;
         self.set(key, v, "set")
     }
 
@@ -169,10 +191,14 @@ impl Values {
                     ))
                 }
             };
+            let place = match line_of(text, key) {
+                Some(i) => format!("{file}, line {}", i + 1),
+                None => file.to_string(),
+            };
             values.set(key, v, file).map_err(|e| match e {
                 Error::Parameter { key, reason } => Error::Parameter {
                     key,
-                    reason: format!("{reason} (in {file})"),
+                    reason: format!("{reason} (in {place})"),
                 },
                 other => other,
             })?;

@@ -18,7 +18,7 @@ use launcher::output::figures::time_histories;
 use launcher::output::files::{print, read_text, OutputDir};
 use launcher::output::plots::{save, Chart, Curve, Scale};
 use launcher::output::polar::save_polar;
-use launcher::output::quantities::{summary_quantities, PLOTS};
+use launcher::output::quantities::{summary_quantities, Verdict, PLOTS, VERDICTS};
 use launcher::output::resumable::{self, Opened, Table};
 use launcher::output::tables::{complete_rows, csv_line, series_csv, summary_header, summary_row};
 use launcher::output::text::summary_text;
@@ -157,6 +157,8 @@ fn modes_run(a: &ModesArgs) -> Vec<RunOption> {
 
 /// `simulate`.
 pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
+    // The verdicts `--strict` gates on, read before anything runs.
+    let gate = a.strict.as_deref().map(strict_gate).transpose()?;
     let case = a.case.load()?;
     let model = a.model.info()?;
     note_unused(&case, model);
@@ -192,35 +194,33 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
             print(&format!("wrote {}\n", dir.path().display()))?;
         }
     }
-    if let Some(gate) = &a.strict {
-        if strict_fails(gate, &launch.summary)? {
-            return Ok(ExitCode::from(3));
-        }
+    if gate.is_some_and(|g| g.iter().any(|v| (v.read)(&launch.summary) == Some(false))) {
+        return Ok(ExitCode::from(3));
     }
     Ok(ExitCode::SUCCESS)
 }
 
-/// Whether a verdict `--strict` gates on failed: any (`all`), or one of those it names.
-fn strict_fails(gate: &str, summary: &launcher::launch::Summary) -> Result<bool, Error> {
-    let verdicts = summary.verdicts();
+/// The verdicts `--strict` gates on: every one (`all`), or those it names; a name that is no
+/// verdict is a malformed command line.
+fn strict_gate(gate: &str) -> Result<Vec<&'static Verdict>, Error> {
     if gate == "all" {
-        return Ok(summary.any_verdict_fails());
+        return Ok(VERDICTS.iter().collect());
     }
-    let mut fails = false;
-    for name in gate.split(',').map(str::trim) {
-        let Some((_, v)) = verdicts.iter().find(|(k, _)| *k == name) else {
-            let known: Vec<&str> = verdicts.iter().map(|(k, _)| *k).collect();
-            return Err(Error::usage(
-                "--strict",
-                format!(
-                    "--strict={gate}: `{name}` is not a verdict; the verdicts are {}",
-                    known.join(", ")
-                ),
-            ));
-        };
-        fails |= *v == Some(false);
-    }
-    Ok(fails)
+    gate.split(',')
+        .map(str::trim)
+        .map(|name| {
+            VERDICTS.iter().find(|v| v.key == name).ok_or_else(|| {
+                let known: Vec<&str> = VERDICTS.iter().map(|v| v.key).collect();
+                Error::malformed(
+                    "--strict",
+                    format!(
+                        "--strict={gate}: `{name}` is not a verdict; the verdicts are {}",
+                        known.join(", ")
+                    ),
+                )
+            })
+        })
+        .collect()
 }
 
 /// `eval`: M, f, q̈, T, V and D at one state.
@@ -340,6 +340,20 @@ pub fn params_command(a: ParamsArgs) -> Result<ExitCode, Error> {
     Ok(ExitCode::SUCCESS)
 }
 
+/// The file of a sweep's folder that holds its grid, compared on a resume.
+const GRID_FILE: &str = "grid.csv";
+
+/// A sweep's grid: each varied key, then its values in full (a line each).
+fn grid_text(varies: &[Vary]) -> String {
+    varies
+        .iter()
+        .map(|v| {
+            let values: Vec<String> = v.values.iter().map(|x| format!("{x:?}")).collect();
+            format!("{},{}\n", v.key, values.join(","))
+        })
+        .collect()
+}
+
 /// The most curves a sweep figure draws; more cases are thinned evenly, and the title says so.
 const MAX_CURVES: usize = 200;
 
@@ -369,6 +383,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let header = summary_header(&quantities, &keys);
     let run_options = a.solver.run_options();
     let wanted = launcher_file(&case, &a.case, model, Some(&run_options))?;
+    let grid = grid_text(&varies);
     let (dir, how) = resumable::open(
         &a.out,
         "launcher.toml",
@@ -385,6 +400,17 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
                     "its case or options (its launcher.toml)",
                 ));
             }
+            // The rows are cases of the grid: the same grid, or the rows would mix two.
+            let grid_file = a.out.join(GRID_FILE);
+            if std::fs::read_to_string(&grid_file).ok().as_deref() != Some(grid.as_str()) {
+                return Err(resumable::differs(
+                    &a.out,
+                    &format!(
+                        "its grid of varied values ({GRID_FILE}; this run's: {})",
+                        a.vary.join(" ")
+                    ),
+                ));
+            }
             Table::reopen(&dir, "summary.csv", |text, path| {
                 complete_rows(text, &header, path, "--vary keys")
             })?
@@ -398,6 +424,7 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
                 );
             }
             write_case(&dir, &case, &a.case, model, &run_options)?;
+            dir.write(GRID_FILE, grid.as_bytes())?;
             Table::create(&dir, "summary.csv", &header)?
         }
     };
@@ -410,10 +437,11 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
     let mut curves: Vec<(u64, f64, Launch)> = vec![];
     let mut failed = 0u64;
     let start = std::time::Instant::now();
-    let block = if want_series { 64 } else { 2048 };
+    // Each launch's series is held until its block is written.
+    let most = if want_series { 64 } else { 1 << 16 };
     bar.set_position(done);
     let mut rows = String::new();
-    sweep.run((done, block), |i, point, result| {
+    sweep.run((done, most), |i, point, result, block_ends| {
         let values: Vec<f64> = point.iter().map(|p| p.1).collect();
         rows.push_str(&csv_line(&summary_row(
             &quantities,
@@ -435,8 +463,8 @@ pub fn sweep_command(a: SweepArgs) -> Result<ExitCode, Error> {
             }
             Err(_) => failed += 1,
         }
-        // Whole blocks on disk: what a kill keeps.
-        if (i + 1) % block == 0 || i + 1 == total {
+        // Whole blocks on disk (each about half a second of launches): what a kill keeps.
+        if block_ends {
             let count = (i + 1) - table.rows;
             table.append(&rows, count)?;
             rows.clear();

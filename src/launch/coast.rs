@@ -6,7 +6,7 @@
 
 use super::context::Mode;
 use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
-use super::loads::{load_rates, load_values, peak_along, Peak, Probe, MOMENT_FIELD};
+use super::loads::{load_rates, load_values, peak_along, Peak, Probe, Rates, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
 use super::summary::{Column, Extremes, LiftOff, Series};
@@ -71,7 +71,10 @@ pub fn coast<const N: usize>(
         },
         rows: vec![],
     };
-    let observed = |_: f64, y: &Phase<N>| stretch.loads(y);
+    let observed = |_: f64, y: &Phase<N>, rate: Option<&Phase<N>>| match rate {
+        Some(rate) => stretch.loads_from(y, &rate.v),
+        None => stretch.loads(y),
+    };
     let rates = |_: f64, y: &Phase<N>| stretch.load_rates(y);
     let peak = |t: f64, y: &Phase<N>| stretch.peak(t, y);
     let probe = Probe {
@@ -209,11 +212,16 @@ impl<'a, const N: usize> Stretch<'a, N> {
 
     /// The observed quantities and their rates (which read the accelerations).
     fn loads(&self, y: &Phase<N>) -> Vec<f64> {
-        load_values(self.model, &self.pre, y, &self.u, &self.rate(y).v)
+        self.loads_from(y, &self.rate(y).v)
+    }
+
+    /// The same with the accelerations `a` given.
+    fn loads_from(&self, y: &Phase<N>, a: &[f64; N]) -> Vec<f64> {
+        load_values(self.model, &self.pre, y, &self.u, a)
     }
 
     /// The rates of the observed quantities alone at a state.
-    fn load_rates(&self, y: &Phase<N>) -> Vec<f64> {
+    fn load_rates(&self, y: &Phase<N>) -> Rates {
         load_rates(self.model, &self.pre, y, &self.u, &self.rate(y).v)
     }
 

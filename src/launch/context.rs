@@ -2,7 +2,7 @@
 //! the ground), the events that change it, and the per-launch context that turns a model's
 //! equations into the right-hand side dy/ds and the event functions.
 
-use super::loads::{load_rates, load_values, peak_along, Peak};
+use super::loads::{load_rates, load_values, peak_along, Peak, Rates};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -215,8 +215,27 @@ impl<'a, const N: usize> Context<'a, N> {
         self.observed_with(&self.inputs(s, mode), y, mode)
     }
 
+    /// `observed`, with the accelerations from dy/ds at the state when it is given (the
+    /// integrator's derivative at a step's end: no second solve of M q̈ = f).
+    pub fn observed_from(
+        &self,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        rate: Option<&State<N>>,
+    ) -> Vec<f64> {
+        match rate {
+            Some(rate) if s > 0.0 && rate.v.iter().all(|r| r.is_finite()) => {
+                let k = 2.0 * s;
+                let a = std::array::from_fn(|i| rate.v[i] / k);
+                load_values(&self.model, self.pre, y, &self.inputs(s, mode), &a)
+            }
+            _ => self.observed(s, y, mode),
+        }
+    }
+
     /// The rates of the observed quantities alone at a state (`load_rates`).
-    pub fn observed_rates(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
+    pub fn observed_rates(&self, s: f64, y: &State<N>, mode: &Mode) -> Rates {
         let u = self.inputs(s, mode);
         load_rates(
             &self.model,
@@ -273,7 +292,7 @@ impl<'a, const N: usize> Context<'a, N> {
             value,
             at,
             t: s * s,
-            stations: values.clone(),
+            stations: values,
         })
     }
 

@@ -3,7 +3,7 @@
 //! between step ends where a rate changes sign, located on the dense output like an event.
 
 use super::context::{Context, Mode, Outputs};
-use super::loads::LoadWatch;
+use super::loads::{beats, hermite_extreme, LoadWatch};
 use super::roles::Roles;
 use super::summary::Extremes;
 use crate::model::ModelInfo;
@@ -160,7 +160,12 @@ pub fn scan<const N: usize>(
         let i = support.output;
         watch.offer_support(k, o1[i], t_of(s_end), Place::End { item });
         let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if minimum_inside(r0, r1) {
+        let ends = (step.x0, s_end, o0[i], o1[i]);
+        let slopes = (r0 * 2.0 * step.x0, r1 * 2.0 * s_end);
+        if minimum_inside(r0, r1)
+            && !watch.min_support[k]
+                .is_some_and(|m| beats(-m.value, -hermite_extreme(ends, slopes), -o0[i].min(o1[i])))
+        {
             let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
             watch.offer_support(
                 k,
@@ -183,7 +188,14 @@ pub fn scan<const N: usize>(
         }
         watch.offer_tip(a1, t_of(s_end), Place::End { item });
         let (r0, r1) = (o0[n_out + i], o1[n_out + i]);
-        if extreme_inside(r0, r1) {
+        let ends = (step.x0, s_end, a0, a1);
+        let estimate = hermite_extreme(ends, (r0 * 2.0 * step.x0, r1 * 2.0 * s_end));
+        let largest_end = a0.abs().max(a1.abs());
+        if extreme_inside(r0, r1)
+            && !watch
+                .max_tip
+                .is_some_and(|m| beats(m.value.abs(), estimate.abs(), largest_end))
+        {
             let x = locate(step, |x, y| out(x, y)[n_out + i], r0, (s_end, r1), tol);
             watch.offer_tip(
                 out(x, &step.at(x))[i],

@@ -264,17 +264,24 @@ pub fn load_values<const N: usize>(
     out
 }
 
+/// The most observed quantities a model has (`Roles::of` refuses a model with more).
+pub const MAX_OBSERVED: usize = 32;
+
+/// The rates of the observed quantities, in the first `ModelInfo::observed.len()` slots.
+pub type Rates = [f64; MAX_OBSERVED];
+
 /// The rates of the observed quantities alone at a state with its accelerations `a`: what
-/// locating an extreme reads, without the quantities of the accelerations.
+/// locating an extreme reads, without the quantities of the accelerations (on the stack:
+/// the root finder reads them at every iteration).
 pub fn load_rates<const N: usize>(
     model: &Functions<N>,
     pre: &Prepared,
     y: &Phase<N>,
     u: &[f64; MAX_INPUTS],
     a: &[f64; N],
-) -> Vec<f64> {
-    let mut out = vec![0.0; model.info.observed.len()];
-    (model.observed_rates)(pre, &y.q, &y.v, u, a, &mut out);
+) -> Rates {
+    let mut out = [0.0; MAX_OBSERVED];
+    (model.observed_rates)(pre, &y.q, &y.v, u, a, &mut out[..model.info.observed.len()]);
     out
 }
 
@@ -427,20 +434,25 @@ impl LoadWatch {
         let t_of = probe.time;
         let o0 = match self.last.take() {
             Some(last) if last.x == step.x0 && last.mode == *mode => last.values,
-            _ => (probe.observed)(step.x0, &step.y0),
+            _ => (probe.observed)(step.x0, &step.y0, Some(&step.f0)),
         };
-        let o1 = (probe.observed)(s_end, y_end);
+        // At the step's end the integrator's derivative there gives the accelerations.
+        let f_end = (s_end == step.x1).then_some(&step.f1);
+        let o1 = (probe.observed)(s_end, y_end, f_end);
         self.offer(&o0, t_of(step.x0), Place::End { item });
         self.offer(&o1, t_of(s_end), Place::End { item });
         self.offer_peak((probe.peak)(s_end, y_end));
         for k in 0..n {
             let (r0, r1) = (o0[n + k], o1[n + k]);
+            // Every extreme inside is located, not only one that could beat the one reached:
+            // the quantities of the accelerations (which have no rates) and the moment's
+            // peak along the ramp are taken at these instants too.
             if Direction::Either.crosses(r0, r1) && r0 != 0.0 {
                 densify(step);
                 let rate = |x: f64, y: &Phase<N>| (probe.rates)(x, y)[k];
                 let x = locate(step, rate, r0, (s_end, r1), tol);
                 let y = step.at(x);
-                let o = (probe.observed)(x, &y);
+                let o = (probe.observed)(x, &y, None);
                 self.offer(&o, t_of(x), Place::Inside { item, s: x });
                 self.offer_peak((probe.peak)(x, &y));
             }
@@ -456,14 +468,53 @@ impl LoadWatch {
 /// How a stretch of integration evaluates the loads: the observed quantities then their
 /// rates at (x, y), the bending moment's peak along the ramp there, and the time at x.
 pub struct Probe<'a, const N: usize> {
-    /// Values, rates, then the quantities of the accelerations.
-    pub observed: &'a dyn Fn(f64, &Phase<N>) -> Vec<f64>,
+    /// Values, rates, then the quantities of the accelerations at x, from the state's rate
+    /// on the axis when it is at hand.
+    pub observed: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
     /// The rates alone (`load_rates`).
-    pub rates: &'a dyn Fn(f64, &Phase<N>) -> Vec<f64>,
+    pub rates: &'a dyn Fn(f64, &Phase<N>) -> Rates,
     /// The largest |M| along the ramp.
     pub peak: &'a dyn Fn(f64, &Phase<N>) -> Option<Peak>,
     /// t at x (s² on a launch's axis s = √t).
     pub time: fn(f64) -> f64,
+}
+
+/// Whether a reached largest value `reached` beats an interior maximum estimated at
+/// `estimate` between ends whose larger value is `ends`: by more than twice the estimate's
+/// rise above the ends (a cubic's error on one extreme per step is a fraction of that rise).
+pub(super) fn beats(reached: f64, estimate: f64, ends: f64) -> bool {
+    let rise = (estimate - ends).abs();
+    reached > estimate + 2.0 * rise + 1e-9 * (reached.abs() + estimate.abs())
+}
+
+/// The interior extreme of the cubic through the values `v0`, `v1` at `x0`, `x1` with slopes
+/// `d0`, `d1` (of opposite signs) on x: an estimate of where a rate's change of sign puts it.
+pub(super) fn hermite_extreme((x0, x1, v0, v1): (f64, f64, f64, f64), (d0, d1): (f64, f64)) -> f64 {
+    let h = x1 - x0;
+    let (m0, m1, dv) = (h * d0, h * d1, v1 - v0);
+    // p'(θ) = aθ² + bθ + c, with p'(0) = m0 and p'(1) = m1 of opposite signs: one root in
+    // (0, 1), found by bisection (no evaluation of the model).
+    let (a, b, c) = (
+        3.0 * (m0 + m1) - 6.0 * dv,
+        6.0 * dv - 4.0 * m0 - 2.0 * m1,
+        m0,
+    );
+    let slope = |t: f64| (a * t + b) * t + c;
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..40 {
+        let mid = 0.5 * (lo + hi);
+        if (slope(mid) < 0.0) == (m0 < 0.0) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    let t = 0.5 * (lo + hi);
+    let (t2, t3) = (t * t, t * t * t);
+    (2.0 * t3 - 3.0 * t2 + 1.0) * v0
+        + (t3 - 2.0 * t2 + t) * m0
+        + (-2.0 * t3 + 3.0 * t2) * v1
+        + (t3 - t2) * m1
 }
 
 /// The largest |value| among stations (positions `at`, values `v`), refined by the parabola

@@ -53,6 +53,17 @@ impl Roles {
                 )
             })
         };
+        if model.observed.len() > super::loads::MAX_OBSERVED {
+            return Err(Error::usage(
+                "model",
+                format!(
+                    "model {} observes {} quantities; the runtime takes at most {} (loads::MAX_OBSERVED)",
+                    model.name,
+                    model.observed.len(),
+                    super::loads::MAX_OBSERVED
+                ),
+            ));
+        }
         let supports = model
             .outputs
             .iter()

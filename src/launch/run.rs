@@ -513,7 +513,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         );
         let (ctx, mode) = (self.ctx, &self.mode);
         let probe = Probe {
-            observed: &|x, y| ctx.observed(x, y, mode),
+            observed: &|x, y, rate| ctx.observed_from(x, y, mode, rate),
             rates: &|x, y| ctx.observed_rates(x, y, mode),
             peak: &|x, y| ctx.field_peak(MOMENT_FIELD, x, y, mode),
             time: |s| s * s,

@@ -81,8 +81,13 @@ pub fn visit<V: Visitor>(name: &str, visitor: V) -> Result<V::Output, Error> {
 }
 
 fn unknown(name: &str) -> Error {
-    let mut families: Vec<&str> = models().iter().map(|m| m.family).collect();
-    families.dedup();
+    // Each family once, in registry order (a family's variants need not be adjacent).
+    let mut families: Vec<&str> = vec![];
+    for m in models() {
+        if !families.contains(&m.family) {
+            families.push(m.family);
+        }
+    }
     Error::usage(
         "model",
         format!(

@@ -403,6 +403,7 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dop853<Y, F> {
                 y0: y,
                 y1: y_new,
                 f0: self.k[0],
+                f1: self.k[12],
                 dense: Dense::Pending,
             };
             self.last_x0 = x;

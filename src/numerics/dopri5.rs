@@ -194,6 +194,7 @@ impl<Y: Vector, F: FnMut(f64, &Y) -> Y> Dopri5<Y, F> {
                     y0: y,
                     y1: y_new,
                     f0: k1,
+                    f1: k7,
                     dense: Dense::Dopri5 {
                         k: [k1, k2, k3, k4, k5, k6],
                         r,

@@ -123,6 +123,8 @@ pub struct Step<Y: Vector> {
     pub y1: Y,
     /// The derivative at the start.
     pub f0: Y,
+    /// The derivative at the end (the next step's first stage).
+    pub f1: Y,
     /// The continuous extension.
     pub dense: Dense<Y>,
 }

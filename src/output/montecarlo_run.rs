@@ -20,8 +20,9 @@ use crate::studies::montecarlo::{
     design_point, DesignPoint, Estimate, FailedRuns, MonteCarlo, Sampling, Tally, MAX_CASES,
 };
 
-/// Cases launched between two appends to `cases.csv` (what a kill can lose).
-const BLOCK: u64 = 256;
+/// The most cases launched between two appends to `cases.csv` (each block also lasts about
+/// half a second at most: what a kill can lose).
+const BLOCK: u64 = 1 << 16;
 
 /// Where and how a run is kept.
 pub struct Folder<'a> {

@@ -245,13 +245,7 @@ impl Uncertain {
     /// A key and the text of its distribution, the key checked against the known keys.
     pub fn new(key: &str, spec: &str) -> Result<Uncertain, Error> {
         if crate::case::keys::describe(key).is_none() {
-            return Err(Error::Parameter {
-                key: key.to_string(),
-                reason: format!(
-                    "unknown key; known keys: {}",
-                    crate::case::keys::all_keys().join(", ")
-                ),
-            });
+            return Err(crate::case::values::unknown(key));
         }
         Ok(Uncertain {
             key: key.to_string(),

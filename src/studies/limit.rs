@@ -123,13 +123,7 @@ pub fn parse_range(text: &str) -> Result<(String, (f64, f64)), Error> {
     }
     let key = key.trim().to_string();
     if crate::case::keys::describe(&key).is_none() {
-        return Err(Error::Parameter {
-            key,
-            reason: format!(
-                "unknown key; known keys: {}",
-                crate::case::keys::all_keys().join(", ")
-            ),
-        });
+        return Err(crate::case::values::unknown(&key));
     }
     Ok((key, (lo, hi)))
 }

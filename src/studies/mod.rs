@@ -3,6 +3,7 @@
 //! the model fitted to one.
 
 pub mod beam;
+pub mod blocks;
 pub mod criteria;
 pub mod diff;
 pub mod distributions;

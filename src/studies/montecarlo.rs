@@ -13,8 +13,6 @@
 //! Where no case failed, the interval's upper end is the Wilson bound of the shifted sample
 //! times the largest weight on the design point's half-space, exp(−β²/2).
 
-use rayon::prelude::*;
-
 use super::criteria::{Criterion, EVENTS};
 use super::distributions::Sampler;
 use super::limit::margin;
@@ -102,24 +100,20 @@ impl MonteCarlo<'_> {
         }
     }
 
-    /// Launch cases `range` in parallel blocks, handing each block to `sink` in case order.
+    /// Launch cases `range` in parallel blocks of at most `most` cases, each about
+    /// [`PACE`](super::blocks::PACE) long, handing each block to `sink` in case order.
     pub fn run(
         &self,
         range: std::ops::Range<u64>,
-        block: u64,
+        most: u64,
         mut sink: impl FnMut(Vec<Drawn>) -> Result<(), Error>,
     ) -> Result<(), Error> {
-        let mut start = range.start;
-        while start < range.end {
-            let end = (start + block.max(1)).min(range.end);
-            let done: Vec<Drawn> = (start..end)
-                .into_par_iter()
-                .map(|i| self.launch(i))
-                .collect();
-            sink(done)?;
-            start = end;
-        }
-        Ok(())
+        super::blocks::in_blocks(
+            range,
+            most,
+            |i| self.launch(i),
+            |block| sink(block.into_iter().map(|(_, d)| d).collect()),
+        )
     }
 }
 

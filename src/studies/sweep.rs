@@ -1,8 +1,6 @@
 //! Parameter studies: every combination of the varied keys, launched in parallel and handed
 //! on in case order as they finish, so that memory stays flat however many cases there are.
 
-use rayon::prelude::*;
-
 use crate::case::Case;
 use crate::error::Error;
 use crate::launch::{simulate, Launch, Settings};
@@ -23,19 +21,13 @@ pub struct Vary {
 impl Vary {
     /// Parse `KEY=V1,V2,...` or `KEY=START:STOP:COUNT` (COUNT values, ends included).
     pub fn parse(text: &str) -> Result<Vary, Error> {
-        let bad = |reason: String| Error::usage("vary", format!("`vary` {text}: {reason}"));
+        let bad = |reason: String| Error::malformed("vary", format!("`vary` {text}: {reason}"));
         let (key, spec) = text
             .split_once('=')
             .ok_or_else(|| bad("expected KEY=V1,V2,... or KEY=START:STOP:COUNT".into()))?;
         let key = key.trim().to_string();
         if crate::case::keys::describe(&key).is_none() {
-            return Err(Error::Parameter {
-                key: key.clone(),
-                reason: format!(
-                    "unknown key; known keys: {}",
-                    crate::case::keys::all_keys().join(", ")
-                ),
-            });
+            return Err(crate::case::values::unknown(&key));
         }
         let number = |s: &str| {
             s.trim()
@@ -90,9 +82,11 @@ pub struct Sweep<'a> {
 }
 
 impl Sweep<'_> {
-    /// Refuse a sweep that cannot be run: a key varied twice, no values, too many cases.
+    /// Refuse a sweep that cannot be run: a key varied twice or that the model does not use
+    /// (every case would be the same launch), no values, too many cases.
     pub fn check(&self) -> Result<u64, Error> {
         for (i, v) in self.varies.iter().enumerate() {
+            crate::case::keys::check_used(&v.key, self.model)?;
             if self.varies[..i].iter().any(|w| w.key == v.key) {
                 return Err(Error::usage(
                     "vary",
@@ -141,26 +135,27 @@ impl Sweep<'_> {
         (point, result)
     }
 
-    /// Launch the cases from `from` on in parallel, in blocks, handing each to `sink` in case
-    /// order (a resumed sweep starts after the cases it has).
+    /// Launch the cases from `from` on in parallel, in blocks of at most `most` cases, each
+    /// about [`PACE`](super::blocks::PACE) long, handing each case to `sink` in case order
+    /// with whether it ends its block (a resumed sweep starts after the cases it has).
     pub fn run(
         &self,
-        (from, block): (u64, u64),
-        mut sink: impl FnMut(u64, Vec<(String, f64)>, Result<Launch, Error>) -> Result<(), Error>,
+        (from, most): (u64, u64),
+        mut sink: impl FnMut(u64, Vec<(String, f64)>, Result<Launch, Error>, bool) -> Result<(), Error>,
     ) -> Result<u64, Error> {
         let total = self.check()?;
-        let mut start = from;
-        while start < total {
-            let end = (start + block.max(1)).min(total);
-            let done: Vec<_> = (start..end)
-                .into_par_iter()
-                .map(|i| (i, self.launch(i)))
-                .collect();
-            for (i, (point, result)) in done {
-                sink(i, point, result)?;
-            }
-            start = end;
-        }
+        super::blocks::in_blocks(
+            from..total,
+            most,
+            |i| self.launch(i),
+            |block| {
+                let last = block.len().saturating_sub(1);
+                for (k, (i, (point, result))) in block.into_iter().enumerate() {
+                    sink(i, point, result, k == last)?;
+                }
+                Ok(())
+            },
+        )?;
         Ok(total)
     }
 }
