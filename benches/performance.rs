@@ -122,7 +122,7 @@ fn main() {
         let start = Instant::now();
         let mut ok = 0;
         let total = sweep
-            .run((0, 2048), |_, _, r| {
+            .run((0, 1 << 16), |_, _, r, _| {
                 ok += usize::from(r.is_ok());
                 Ok(())
             })

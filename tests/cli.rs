@@ -797,6 +797,30 @@ fn thrust_tables_honour_their_units_ignition_and_end() {
     );
     let shift = record["exit_time_s"].as_f64().unwrap() - at_once["exit_time_s"].as_f64().unwrap();
     assert!((shift - 0.05).abs() < 1e-9, "{shift}");
+    // Two rows at one time are a step of the thrust (a third is refused).
+    let step = json(&run(
+        "step.csv",
+        "t,F\n0,0\n0.05,0\n0.05,30000\n0.35,30000\n",
+        &[],
+    ));
+    assert!(
+        (step["release_time_s"].as_f64().unwrap() - 0.05).abs() < 1e-9,
+        "{step}"
+    );
+    let o = run(
+        "steps.csv",
+        "t,F\n0,0\n0.05,0\n0.05,1\n0.05,2\n0.3,2\n",
+        &[],
+    );
+    assert!(
+        !o.status.success() && stderr(&o).contains("a third time"),
+        "{}",
+        stderr(&o)
+    );
+    // A table in kN without a header: the refusal says that it looks like kN.
+    let o = run("kn.csv", "t,F\n0,0\n0.01,30\n0.3,30\n", &[]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("if it is in kN"), "{}", stderr(&o));
     // A table that ends before the exit: zero thrust after it, and said so.
     let short = json(&run("short-burn.csv", "t,F\n0,60000\n0.05,60000\n", &[]));
     let warned = short["warnings"].as_array().unwrap().iter().any(|w| {
@@ -991,10 +1015,10 @@ fn bad_thrust_tables_are_refused_with_their_line() {
             "sort the table",
         ),
         (
-            "duplicate.csv",
-            "0,1000\n0.1,2000\n0.1,2500\n",
-            "line 3",
-            "duplicate time",
+            "triplicate.csv",
+            "0,1000\n0.1,2000\n0.1,2500\n0.1,2600\n0.3,2600\n",
+            "line 4",
+            "a third time",
         ),
         (
             "negative_time.csv",
@@ -2303,6 +2327,23 @@ fn identify_finds_the_modes_of_a_record_and_refuses_a_bad_one() {
     for f in ["identify.txt", "singular-values.svg", "singular-values.png"] {
         assert!(dir.join(f).is_file(), "{f} not written");
     }
+    // The same decay with rows at events between the samples (as a salvo's series has):
+    // those rows are left out, counted, and the modes are the same.
+    let mut with_events = String::new();
+    for (i, line) in csv.lines().enumerate() {
+        with_events.push_str(line);
+        with_events.push('\n');
+        if i % 500 == 250 {
+            let t = (i - 1) as f64 * 1e-3 + 0.37e-3;
+            with_events.push_str(&format!("{t},0.5,0.5\n"));
+        }
+    }
+    let eventful = temp_file("decay-events.csv", &with_events);
+    let o = launcher(&["identify", "--data", p(&eventful), "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let w = json(&o);
+    assert_eq!(w["off_grid_rows_left_out"], 6);
+    assert_eq!(w["modes"], v["modes"]);
 }
 
 #[test]

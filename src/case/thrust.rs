@@ -167,8 +167,12 @@ impl Thrust {
                 return Err(err(format!("negative thrust {f} N")));
             }
             if let Some(&(last, _)) = points.last() {
-                if t == last {
-                    return Err(err(format!("duplicate time {t} s")));
+                // Two rows at one time are a step of the thrust; a third is not.
+                let before = points.len().checked_sub(2).map(|i| points[i].0);
+                if t == last && before == Some(t) {
+                    return Err(err(format!(
+                        "time {t} s a third time (two rows at one time are a step)"
+                    )));
                 }
                 if t < last {
                     return Err(err(format!(
@@ -273,6 +277,17 @@ impl Thrust {
         match self {
             Thrust::Fit { .. } => FIT_RANGE_S,
             Thrust::Table(p, _) => p[p.len() - 1].0,
+        }
+    }
+
+    /// The largest thrust [N] of a table read in newtons (None for the fit, or for a table
+    /// whose header named kN): the one whose unit may have been mistaken.
+    pub fn newton_table_peak(&self) -> Option<f64> {
+        match self {
+            Thrust::Table(p, units) if units.force == "N" => {
+                Some(p.iter().map(|x| x.1).fold(0.0, f64::max))
+            }
+            _ => None,
         }
     }
 

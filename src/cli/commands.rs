@@ -750,6 +750,12 @@ fn identify_text(
             .collect::<Vec<_>>()
             .join(" ")
     );
+    if found.off_grid_rows_left_out > 0 {
+        out.push_str(&format!(
+            "note: {} rows between the evenly spaced samples (a series' event rows) were left out\n\n",
+            found.off_grid_rows_left_out
+        ));
+    }
     out.push_str("  damped f [Hz]   natural f [Hz]   damping ratio   share\n");
     for m in &found.modes {
         out.push_str(&format!(

@@ -8,6 +8,7 @@ use super::commands::{note_unused, write_case};
 use launcher::error::Error;
 use launcher::model::registry;
 use launcher::output::files::{print, OutputDir};
+use launcher::output::json::fixed;
 use launcher::output::plots::{save, Chart, Curve, Mark};
 use launcher::output::quantities::PLOTS;
 use launcher::output::tables::{csv_line, series_csv};
@@ -418,7 +419,7 @@ fn scan_figure(dir: &OutputDir, points: &[ScanPoint], periods: &[f64]) -> Result
 }
 
 fn salvo_text(s: &Salvo) -> String {
-    let n = |x: Option<f64>, scale: f64| x.map_or("-".to_string(), |v| format!("{:.6}", v * scale));
+    let n = |x: Option<f64>, scale: f64| x.map_or("-".to_string(), |v| fixed(v * scale, 6));
     let mut o = format!(
         "Salvo of {} rockets, {} model (between rockets: {})\n",
         s.rockets.len(),

@@ -538,8 +538,19 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         if step.x1 >= self.s_max {
             self.counters += ops.counters();
             let reason = match self.summary.release_time_s {
-                None => "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released"
-                    .to_string(),
+                None => {
+                    let mut why = "the thrust never overcomes G5(sin β + μ cos β): the rocket is never released".to_string();
+                    // A table read in newtons whose thrust is a thousandth of the weight's
+                    // order was most likely written in kN.
+                    let peak = self.ctx.thrust.newton_table_peak().map(|p| p * self.ctx.thrust_scale);
+                    if let Some(peak) = peak.filter(|&p| p > 0.0 && p * 1000.0 > self.ctx.rocket_weight && p < self.ctx.rocket_weight) {
+                        why.push_str(&format!(
+                            "; the table's largest thrust is {peak} N against the rocket's weight of {:.0} N: if it is in kN, say so in its header (`t [s], F [kN]`)",
+                            self.ctx.rocket_weight
+                        ));
+                    }
+                    why
+                }
                 Some(r) if self.mode.held => format!(
                     "the rocket was released at t = {r:.6} s, then slid back to the pivot, where the latch holds it: the thrust no longer overcomes G5(sin β + μ cos β) by t_max = {} s",
                     self.settings.t_max

@@ -31,7 +31,7 @@ fn at_rest(key: &str, v: f64) -> String {
     ];
     for (suffix, scale, unit) in units {
         if let Some(name) = key.strip_suffix(suffix) {
-            return format!("{name} = {:.4} {unit}", v * scale);
+            return format!("{name} = {} {unit}", super::json::fixed(v * scale, 4));
         }
     }
     format!("{key} = {v:e}")

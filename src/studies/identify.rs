@@ -36,6 +36,9 @@ pub struct Identification {
     pub channels: Vec<String>,
     /// The samples used.
     pub samples: usize,
+    /// Rows of the record between its evenly spaced samples (a series' rows at events), left
+    /// out.
+    pub off_grid_rows_left_out: usize,
     /// Their step [s].
     pub step_s: f64,
     /// The realisation's order (twice the oscillating modes, plus the real roots).
@@ -52,6 +55,10 @@ pub struct Identification {
 /// (give the order when the singular values show another gap).
 pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification, Error> {
     let bad = |reason: String| Error::usage("record", format!("the record: {reason}"));
+    // The rows between the grid's samples (a series' rows at events: a release, an exit)
+    // are left out, and counted.
+    let (gridded, off_grid) = on_grid(record);
+    let record = &gridded;
     let n = record.t.len();
     let m = record.channels.len();
     if m == 0 {
@@ -162,6 +169,7 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
     Ok(Identification {
         channels: record.channels.iter().map(|(n, _)| n.clone()).collect(),
         samples: n,
+        off_grid_rows_left_out: off_grid,
         step_s: step,
         order,
         singular_values: relative.into_iter().take(order.max(36) + 4).collect(),
@@ -212,4 +220,47 @@ fn mode_share(
             }
         })
         .fold(0.0, f64::max)
+}
+
+/// The record on its grid: the step most of its rows keep (their median spacing), and the
+/// rows that fall between those samples left out, counted. A record with no such majority is
+/// returned whole (the spacing check then refuses it).
+fn on_grid(record: &Record) -> (Record, usize) {
+    let t = &record.t;
+    if t.len() < 3 {
+        return (record.clone(), 0);
+    }
+    let mut steps: Vec<f64> = t.windows(2).map(|w| w[1] - w[0]).collect();
+    steps.sort_by(f64::total_cmp);
+    let step = steps[steps.len() / 2];
+    if !(step.is_finite() && step > 0.0) {
+        return (record.clone(), 0);
+    }
+    let t0 = t[0];
+    // Each grid point once (an event row that falls on one repeats its time).
+    let mut last = None;
+    let keep: Vec<usize> = (0..t.len())
+        .filter(|&i| {
+            let k = ((t[i] - t0) / step).round();
+            let on = (t[i] - t0 - k * step).abs() <= 1e-6 * step && last != Some(k);
+            if on {
+                last = Some(k);
+            }
+            on
+        })
+        .collect();
+    // Only a few rows off the grid: beyond a tenth, the record is not one grid.
+    if keep.len() == t.len() || keep.len() * 10 < t.len() * 9 {
+        return (record.clone(), 0);
+    }
+    let pick = |v: &[f64]| keep.iter().map(|&i| v[i]).collect::<Vec<f64>>();
+    let gridded = Record {
+        t: pick(t),
+        channels: record
+            .channels
+            .iter()
+            .map(|(name, v)| (name.clone(), pick(v)))
+            .collect(),
+    };
+    (gridded, t.len() - keep.len())
 }

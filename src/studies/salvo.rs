@@ -245,10 +245,11 @@ pub fn salvo(
             "a salvo keeps the supports on bilateral springs between rockets: `contact` unilateral is not available for salvos",
         ));
     }
-    if base.values.get("riding_mass").is_some() {
+    // The file of a single launch may state the default (nothing riding): the same case.
+    if base.values.get("riding_mass").is_some_and(|m| m != 0.0) {
         return Err(Error::Parameter {
             key: "riding_mass".into(),
-            reason: "a salvo sets it from the unfired rockets; give their masses with `rocket_masses` instead".into(),
+            reason: "a salvo sets it from the unfired rockets; give their masses with `rocket_masses` instead (0, nothing riding, is accepted)".into(),
         });
     }
     for (k, r) in rockets.iter().enumerate() {
