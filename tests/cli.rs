@@ -1116,6 +1116,57 @@ fn a_killed_sweep_resumes_and_a_finished_one_is_kept() {
     assert!(args(&["--overwrite"]).status.success());
 }
 
+/// A geometry that cannot be built is refused by the key to blame (a pivot under the ground);
+/// one that is merely unusual (a pivot beyond the supports) runs, with a warning that says so.
+#[test]
+fn a_launcher_that_cannot_be_built_is_refused_and_an_unusual_one_warned_of() {
+    let o = launcher(&["simulate", "--set", "pivot_z=-3"]);
+    assert_eq!(o.status.code(), Some(1));
+    let e = stderr(&o);
+    assert!(
+        e.contains("pivot_z") && e.contains("1.800 m below the ground"),
+        "{e}"
+    );
+    let o = launcher(&["simulate", "--json", "--set", "pivot_x=-8"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let warned = json(&o)["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|w| w.as_str().unwrap().contains("5.600 m beyond support D"));
+    assert!(warned, "{}", stdout(&o));
+    let o = launcher(&["simulate", "--json", "--set", "pivot_x=-2"]);
+    assert!(json(&o)["warnings"].as_array().unwrap().is_empty());
+    // An overhang too short for four shape functions: the stalled launch and `modes` say
+    // what is degenerate and what to do; one shape function runs.
+    for command in ["simulate", "modes"] {
+        let o = launcher(&[
+            command,
+            "--model",
+            "complete_4",
+            "--set",
+            "ramp_support=6.25",
+        ]);
+        let e = stderr(&o);
+        assert!(
+            e.contains("overhang") && e.contains("0.050 m") && e.contains("--ramp-modes 1"),
+            "{command}: {e}"
+        );
+    }
+    let o = launcher(&[
+        "simulate",
+        "--model",
+        "complete",
+        "--set",
+        "ramp_support=6.25",
+    ]);
+    assert!(
+        o.status.success() && !stderr(&o).contains("overhang"),
+        "{}",
+        stderr(&o)
+    );
+}
+
 /// A key the model does not use is refused by a sweep (every case would be the same launch).
 #[test]
 fn a_sweep_of_a_key_the_model_ignores_is_refused() {
@@ -2287,7 +2338,11 @@ fn identify_finds_the_modes_of_a_record_and_refuses_a_bad_one() {
     let no_time = temp_file("no-time.csv", "x,y\n1,2\n");
     refused(&["identify", "--data", p(&no_time)], "t_s", "no t_s column");
     let text = temp_file("text.csv", "t_s,y\n0,1\n0.1,abc\n");
-    refused(&["identify", "--data", p(&text)], "abc", "is not a number");
+    refused(
+        &["identify", "--data", p(&text)],
+        "abc",
+        "is not a finite number",
+    );
     // Two damped modes, 3 Hz (ζ 0.02) and 11 Hz (ζ 0.05), in two channels [m].
     let mut csv = String::from("t_s,a [m],b [m]\n");
     for k in 0..3000 {
@@ -2529,12 +2584,20 @@ fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
         .spawn()
         .unwrap();
     // Wait until whole blocks are on disk, then interrupt as Ctrl-C does.
-    let cases = dir.join("cases.csv");
+    let (kept, rows) = interrupt_when(child, &dir.join("cases.csv"), 600);
+    assert!(rows >= kept && kept >= 256, "kept {kept}, rows {rows}");
+}
+
+/// Wait until `table` has `lines` lines (the run still going), interrupt the run as Ctrl-C
+/// does, and check what it says: exit 130, how many cases it kept and how to resume. Returns
+/// (the count it names, the rows the file holds).
+fn interrupt_when(mut child: std::process::Child, table: &Path, lines: usize) -> (u64, u64) {
     let start = std::time::Instant::now();
-    while std::fs::read_to_string(&cases).map_or(0, |t| t.lines().count()) < 600 {
-        assert!(start.elapsed().as_secs() < 60, "no cases written");
+    while std::fs::read_to_string(table).map_or(0, |t| t.lines().count()) < lines {
+        assert!(start.elapsed().as_secs() < 120, "no rows written");
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
+    assert!(child.try_wait().unwrap().is_none(), "rows only at the end");
     let pid = child.id().to_string();
     assert!(Command::new("kill")
         .args(["-INT", &pid])
@@ -2550,15 +2613,14 @@ fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
             && err.contains("--resume"),
         "{err}"
     );
-    // The count it names is what the file holds.
     let kept: u64 = err
         .split("interrupted: ")
         .nth(1)
         .and_then(|r| r.split(' ').next())
         .and_then(|n| n.parse().ok())
-        .unwrap();
-    let rows = std::fs::read_to_string(&cases).unwrap().lines().count() as u64 - 1;
-    assert!(rows >= kept && kept >= 256, "kept {kept}, rows {rows}");
+        .unwrap_or_else(|| panic!("{err}"));
+    let rows = std::fs::read_to_string(table).unwrap().lines().count() as u64 - 1;
+    (kept, rows)
 }
 
 /// A sweep's finished cases reach `summary.csv` while it runs (not in blocks of thousands),
@@ -2566,45 +2628,16 @@ fn an_interrupted_run_says_what_it_kept_and_how_to_resume() {
 #[test]
 fn a_sweep_writes_its_rows_as_it_goes_and_an_interrupt_keeps_them() {
     let dir = temp_dir("sweep-streams");
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut child = Command::new(env!("CARGO_BIN_EXE_launcher"))
-        .args([
-            "sweep",
-            "--model",
-            "complete_4",
-            "--vary",
-            "rocket_mass=250:650:2000",
-        ])
-        .arg("--out")
+    let child = Command::new(env!("CARGO_BIN_EXE_launcher"))
+        .args(["sweep", "--model", "complete_4"])
+        .args(["--vary", "rocket_mass=250:650:2000", "--out"])
         .arg(&dir)
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    let table = dir.join("summary.csv");
-    let start = std::time::Instant::now();
-    while std::fs::read_to_string(&table).map_or(0, |t| t.lines().count()) < 3 {
-        assert!(start.elapsed().as_secs() < 120, "no rows written");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
     // Rows are there long before the 2000 launches (tens of seconds) are done.
-    assert!(child.try_wait().unwrap().is_none(), "rows only at the end");
-    let pid = child.id().to_string();
-    assert!(Command::new("kill")
-        .args(["-INT", &pid])
-        .status()
-        .unwrap()
-        .success());
-    let o = child.wait_with_output().unwrap();
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(130), "{err}");
-    let kept: u64 = err
-        .split("interrupted: ")
-        .nth(1)
-        .and_then(|r| r.split(' ').next())
-        .and_then(|n| n.parse().ok())
-        .unwrap_or_else(|| panic!("{err}"));
-    let rows = std::fs::read_to_string(&table).unwrap().lines().count() as u64 - 1;
+    let (kept, rows) = interrupt_when(child, &dir.join("summary.csv"), 3);
     assert!(kept >= 2 && rows >= kept, "kept {kept}, rows {rows}");
 }
 

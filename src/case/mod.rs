@@ -2,6 +2,7 @@
 //! (the paper's fits or a measured table), resolved for one model. Nothing here reads files:
 //! the command line reads them and passes their text.
 
+pub mod geometry;
 pub mod keys;
 pub mod thrust;
 pub mod values;

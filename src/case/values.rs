@@ -291,9 +291,18 @@ impl Values {
                     .iter()
                     .filter_map(|c| self.get(c.key).map(|v| (c, v))),
             );
-        let implausible = given_values
+        let mut implausible: Vec<String> = given_values
             .filter_map(|(p, v)| implausibility(p, v))
             .collect();
+        // The geometry as a whole: refused if it cannot be built, warned about if unusual.
+        let value = |k: &str| model.parameter(k).map(|j| parameters[j]);
+        for f in super::geometry::findings(&value) {
+            if f.refuse {
+                return Err(bad(f.key, f.reason));
+            }
+            implausible.push(f.reason);
+        }
+        implausible.extend(super::geometry::short_overhang(&value, model.variant));
         Ok(Resolved {
             model,
             parameters,

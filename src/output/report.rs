@@ -429,8 +429,10 @@ pub fn write_report(
          (assumed values: the paper gives none), {values}; the thrust is {thrust}. Each finding \
          the paper states is judged by the rule beside it; nothing is tuned to agree, and a \
          disagreement is reported as one. A model \"with damping\" has ground_damping = 5e4 \
-         N s/m, girder_damping = 5e4 N s/m and ramp_damping = 6.4e-4 s (2 % of critical on the \
-         ramp's first bending mode).\n\n"
+         N s/m, girder_damping = 5e4 N s/m and ramp_damping = 6.4e-4 s (on the reference \
+         launcher about 5 % of critical in heave and 2 % on the ramp's first bending mode; \
+         `launcher modes` gives the damping ratios of the launcher reported here). A finding \
+         that does not apply to this launcher says so.\n\n"
     );
     md.push_str("## The paper's findings\n\n| finding (paper) | rule |");
     for e in entries {
@@ -443,7 +445,7 @@ pub fn write_report(
     md.push('\n');
     let judged: Vec<Vec<Judgement>> = studies
         .iter()
-        .map(|st| FINDINGS.iter().map(|f| (f.judge)(st)).collect())
+        .map(|st| FINDINGS.iter().map(|f| f.judge_on(st)).collect())
         .collect();
     let cell = |s: &str| s.replace('|', "\\|");
     for (i, f) in FINDINGS.iter().enumerate() {

@@ -70,17 +70,21 @@ pub fn identify(record: &Record, order: Option<usize>) -> Result<Identification,
         )));
     }
     let step = (record.t[n - 1] - record.t[0]) / (n - 1) as f64;
-    if step.is_nan()
-        || step <= 0.0
-        || record
-            .t
-            .windows(2)
-            .any(|w| ((w[1] - w[0]) - step).abs() > 1e-6 * step)
-    {
-        return Err(bad(
-            "the samples are not evenly spaced in t_s (ERA needs one step; resample the record)"
-                .into(),
-        ));
+    let uneven = record
+        .t
+        .windows(2)
+        .position(|w| ((w[1] - w[0]) - step).abs() > 1e-6 * step);
+    if step.is_nan() || step <= 0.0 || uneven.is_some() {
+        let at = uneven.map_or(String::new(), |i| {
+            format!(
+                ": from t = {} s to {} s, against a mean step of {step:e} s",
+                record.t[i],
+                record.t[i + 1]
+            )
+        });
+        return Err(bad(format!(
+            "the samples are not evenly spaced in t_s{at} (ERA needs one step; resample the record)"
+        )));
     }
     // Each channel about its mean and scaled to unit RMS, so that every channel counts alike
     // whatever its unit; a constant offset left over is a real root at z = 1, not a mode.

@@ -141,12 +141,29 @@ pub struct Judgement {
 pub struct Finding {
     /// A short key, for tests.
     pub key: &'static str,
+    /// The study whose launches it compares (empty: the base launch alone).
+    pub compares: &'static str,
     /// What the paper says.
     pub claim: &'static str,
     /// The rule applied.
     pub rule: &'static str,
     /// How to judge it from the studies.
     pub judge: fn(&Studies) -> Judgement,
+}
+
+impl Finding {
+    /// The finding judged on the studies, or why it does not apply to their launcher: the
+    /// engine count changes nothing when a thrust table gives the thrust.
+    pub fn judge_on(&self, st: &Studies) -> Judgement {
+        if self.compares == "engines" && st.base.thrust_table.is_some() {
+            return Judgement {
+                measured: "does not apply: a thrust table gives the thrust of all engines together"
+                    .into(),
+                agrees: None,
+            };
+        }
+        (self.judge)(st)
+    }
 }
 
 fn exit(l: &Launch) -> f64 {
@@ -195,6 +212,7 @@ fn static_a(st: &Studies) -> Option<f64> {
 pub static FINDINGS: &[Finding] = &[
     Finding {
         key: "four_engines_sooner",
+        compares: "engines",
         claim: "Four engines leave the ramp about 15 % sooner than three (Fig. 4)",
         rule: "10 % to 20 %",
         judge: |st| {
@@ -208,6 +226,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "one_dof_travel",
+        compares: "",
         claim: "The one-degree model differs from the four-degree one by under 0.5 % in rocket travel (Fig. 5)",
         rule: "under 0.5 %",
         judge: |st| {
@@ -230,6 +249,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "mass_450_longer",
+        compares: "rocket_mass",
         claim: "A 450 kg rocket takes 27 % longer to leave the ramp than 274 kg (Fig. 12)",
         rule: "27 % ± 2 points",
         judge: |st| {
@@ -242,6 +262,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "mass_600_longer",
+        compares: "rocket_mass",
         claim: "A 600 kg rocket takes 47 % longer (Fig. 12)",
         rule: "47 % ± 2 points",
         judge: |st| {
@@ -254,6 +275,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "reference_stable",
+        compares: "",
         claim: "Both supports stay in contact for 274 kg: the launcher is stable (Fig. 6)",
         rule: "both minima ≥ 0",
         judge: |st| {
@@ -269,6 +291,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "engines_ground",
+        compares: "engines",
         claim: "Three versus four engines barely change the ground deflection (Fig. 6)",
         rule: "under 5 % of the static Δ_A",
         judge: |st| match (min_a(st.at("engines", 3.0)), min_a(st.at("engines", 4.0)), static_a(st)) {
@@ -284,6 +307,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "mass_deformations",
+        compares: "rocket_mass",
         claim: "Rocket mass barely changes the deformations (Figs. 13, 14)",
         rule: "both under 10 %",
         judge: |st| {
@@ -306,6 +330,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "friction_small",
+        compares: "friction",
         claim: "Friction barely changes the dynamic behaviour",
         rule: "both under 5 %",
         judge: |st| {
@@ -329,6 +354,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "length_lowers_a",
+        compares: "ramp_length",
         claim: "A longer ramp lowers the deflection under A (Fig. 11)",
         rule: "decreasing with l10",
         judge: |st| match all(st.of("ramp_length").iter().map(|(_, l)| min_a(l)).collect()) {
@@ -338,6 +364,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "length_raises_tip",
+        compares: "ramp_length",
         claim: "A longer ramp raises the tip deflection (Fig. 10)",
         rule: "increasing with l10",
         judge: |st| match all(st.of("ramp_length").iter().map(|(_, l)| max_tip(l)).collect()) {
@@ -347,6 +374,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "ten_metres_exceeds",
+        compares: "ramp_length",
         claim: "At l10 = 10 m the tip deflection exceeds allowable values",
         rule: "max |ξ3| > allowable_tip_deflection",
         judge: |st| {
@@ -363,6 +391,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "elevation_lowers_a",
+        compares: "elevation_deg",
         claim: "A lower elevation lowers the deflection under A (Fig. 15)",
         rule: "increasing with α",
         judge: |st| match all(st.of("elevation_deg").iter().map(|(_, l)| min_a(l)).collect()) {
@@ -372,6 +401,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "elevation_raises_tip",
+        compares: "elevation_deg",
         claim: "A lower elevation raises the tip deflection (Fig. 16)",
         rule: "decreasing with α",
         judge: |st| match all(st.of("elevation_deg").iter().map(|(_, l)| max_tip(l)).collect()) {
@@ -381,6 +411,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "elevation_motion",
+        compares: "elevation_deg",
         claim: "The elevation barely changes the rocket's motion along the ramp",
         rule: "spread under 5 %",
         judge: |st| {
@@ -396,6 +427,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "exit_deflection_engines",
+        compares: "engines",
         claim: "At exit the tip deflection is smaller with three engines than with four (Fig. 7)",
         rule: "|ξ3|(3) < |ξ3|(4)",
         judge: |st| {
@@ -411,6 +443,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "exit_velocity_engines",
+        compares: "engines",
         claim: "At exit the tip deflection velocity is larger with three engines than with four (Fig. 8)",
         rule: "|dξ3/dt|(3) > |dξ3/dt|(4)",
         judge: |st| {
@@ -426,6 +459,7 @@ pub static FINDINGS: &[Finding] = &[
     },
     Finding {
         key: "tip_sign_change",
+        compares: "",
         claim: "The tip deflection changes sign after about 0.06 s (Fig. 7)",
         rule: "a sign change between 0.03 s and 0.12 s",
         judge: |st| {

@@ -37,13 +37,17 @@ impl Record {
         for (row, record) in reader.records().enumerate() {
             let record = record.map_err(|e| bad(format!("row {}: {e}", row + 2)))?;
             for (k, field) in record.iter().enumerate() {
-                let value: f64 = field.parse().map_err(|_| {
-                    bad(format!(
-                        "row {}, column {}: {field:?} is not a number",
-                        row + 2,
-                        names[k]
-                    ))
-                })?;
+                let value: f64 = field
+                    .parse()
+                    .ok()
+                    .filter(|v: &f64| v.is_finite())
+                    .ok_or_else(|| {
+                        bad(format!(
+                            "row {}, column {}: {field:?} is not a finite number",
+                            row + 2,
+                            names[k]
+                        ))
+                    })?;
                 columns[k].push(value);
             }
         }
