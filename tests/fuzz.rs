@@ -197,7 +197,7 @@ fn thrust_tables_never_panic_and_refusals_name_the_line_or_the_table() {
             match d.below(12) {
                 0 => text.push_str(&format!("{tt},\n")),
                 1 => text.push_str(&format!("{tt};{ff}\n")),
-                2 => text.push_str("\n"),
+                2 => text.push('\n'),
                 3 => text.push_str(&format!("{tt},{ff},1\n")),
                 _ => text.push_str(&format!("{tt},{ff}\n")),
             }
