@@ -80,7 +80,10 @@ impl Keyword {
     fn text(&self, name: &str) -> Result<&str, Error> {
         match self {
             Keyword::Text(t) => Ok(t),
-            _ => Err(Error::usage(name, format!("`{name}`: expected a name (a string)"))),
+            _ => Err(Error::usage(
+                name,
+                format!("`{name}`: expected a name (a string)"),
+            )),
         }
     }
 
@@ -94,7 +97,10 @@ impl Keyword {
     fn flag(&self, name: &str) -> Result<bool, Error> {
         match self {
             Keyword::Flag(b) => Ok(*b),
-            _ => Err(Error::usage(name, format!("`{name}`: expected True or False"))),
+            _ => Err(Error::usage(
+                name,
+                format!("`{name}`: expected True or False"),
+            )),
         }
     }
 }
@@ -114,7 +120,10 @@ const SOLVER_OPTIONS: &[(&str, SetOption)] = &[
     ("ramp_modes", |s, name, k| {
         let n = k.number(name)?;
         if n < 1.0 || n.fract() != 0.0 {
-            return Err(Error::usage(name, format!("`{name}` must be a whole number ≥ 1 (got {n})")));
+            return Err(Error::usage(
+                name,
+                format!("`{name}` must be a whole number ≥ 1 (got {n})"),
+            ));
         }
         s.ramp_modes = Some(n as usize);
         Ok(())
@@ -497,8 +506,12 @@ fn design(json: Option<&str>) -> PyResult<Option<DesignPoint>> {
 }
 
 fn failed_runs_of(name: &str) -> PyResult<FailedRuns> {
-    name.parse()
-        .map_err(|reason| value_error(Error::usage("failed_runs", format!("failed_runs: {reason}"))))
+    name.parse().map_err(|reason| {
+        value_error(Error::usage(
+            "failed_runs",
+            format!("failed_runs: {reason}"),
+        ))
+    })
 }
 
 /// The inputs of a Monte Carlo call: the case, the sampler, the design point, the columns.
@@ -621,7 +634,11 @@ fn montecarlo_in_folder(
     let sampler = sampler(&distributions, &correlations, seed, inputs.model)?;
     let importance = importance.as_deref().map(find_criterion).transpose()?;
     let failed_runs = failed_runs_of(&failed_runs)?;
-    let resolved = inputs.case.for_model(inputs.model).map_err(value_error)?.resolved;
+    let resolved = inputs
+        .case
+        .for_model(inputs.model)
+        .map_err(value_error)?
+        .resolved;
     let launcher_toml = format!(
         "# model: {}\n{}",
         inputs.model.name,
