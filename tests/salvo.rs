@@ -274,6 +274,11 @@ fn bad_salvos_are_refused_by_name() {
         e.contains("riding_mass") && e.contains("`rocket_masses`"),
         "{e}"
     );
+    // A launcher file that states the default, nothing riding, is the same salvo.
+    let stated = case.with("riding_mass", 0.0).unwrap();
+    let plain = salvo(&case, model, &settings, &rockets(2, 1.0), End::After(0.0)).unwrap();
+    let same = salvo(&stated, model, &settings, &rockets(2, 1.0), End::After(0.0)).unwrap();
+    assert_eq!(plain.rockets[1].exit_time_s, same.rockets[1].exit_time_s);
 }
 
 /// The schedule's clock is kept: a salvo that starts at 0.5 s is the salvo that starts at 0,

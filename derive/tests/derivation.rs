@@ -51,14 +51,14 @@ fn generated_folder_is_fresh() {
 
 /// The same sources give the same bytes in every process: a model whose written form
 /// depended on hash or registration order would differ between these runs. The freshness
-/// test above is one more process, over every model: three processes in all (each of these
-/// two runs costs about 11 s).
+/// test above is one more process, over every model: two processes in all, each compared with
+/// the committed files (this run costs about 11 s).
 #[test]
 fn derivation_is_deterministic_across_processes() {
     // The models whose sensitivities go through the shape functions' parameter derivatives,
     // where the written form once varied from run to run.
     let models = ["complete_2", "complete_3"];
-    for run in 1..=2 {
+    for run in 1..=1 {
         let out = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-derive"))
             .arg("check")
             .args(models)

@@ -134,7 +134,7 @@ pub fn short_overhang(
     let overhang = length - support;
     (shape_functions > 1 && overhang < SHORTEST_OVERHANG * length).then(|| {
         format!(
-            "the ramp's overhang beyond the cylinder, ramp_length − ramp_support = {overhang:.3} m ({:.1} % of the ramp), is short for {shape_functions} shape functions: the tip's mode stiffens as it shrinks, until the mass matrix turns singular or the integration stalls; give an overhang of at least {:.0} % of the ramp, or use one shape function (--ramp-modes 1)",
+            "the ramp's overhang beyond the cylinder, ramp_length − ramp_support = {overhang:.3} m ({:.1} % of the ramp), is short for {shape_functions} shape functions: the tip's mode stiffens as it shrinks, until the mass matrix turns singular or the integration stalls; give an overhang of at least {:.0} % of the ramp, or use one shape function (`ramp_modes` 1)",
             100.0 * overhang / length,
             100.0 * SHORTEST_OVERHANG
         )

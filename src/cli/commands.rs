@@ -29,7 +29,7 @@ use launcher::Case;
 pub(super) fn note_unused(case: &Case, model: &'static launcher::model::ModelInfo) {
     if let Ok(mc) = case.for_model(model) {
         if let Some(note) = unused_note(&mc.resolved) {
-            eprintln!("{note}");
+            eprintln!("{}", super::flags::present(&note));
         }
     }
 }
