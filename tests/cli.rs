@@ -1167,6 +1167,15 @@ fn a_launcher_that_cannot_be_built_is_refused_and_an_unusual_one_warned_of() {
     );
 }
 
+/// A value that rounds to zero is printed without a sign (`-0.0000 mm` reads as a finding):
+/// the spatial launcher at 45° has a resting yaw that rounds to zero from below.
+#[test]
+fn no_negative_zero_is_printed() {
+    let o = launcher(&["simulate", "--model", "spatial", "--set", "azimuth_deg=45"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stdout(&o).contains("-0.0000"), "{}", stdout(&o));
+}
+
 /// A key the model does not use is refused by a sweep (every case would be the same launch).
 #[test]
 fn a_sweep_of_a_key_the_model_ignores_is_refused() {
