@@ -58,20 +58,18 @@ fn derivation_is_deterministic_across_processes() {
     // The models whose sensitivities go through the shape functions' parameter derivatives,
     // where the written form once varied from run to run.
     let models = ["complete_2", "complete_3"];
-    for run in 1..=1 {
-        let out = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-derive"))
-            .arg("check")
-            .args(models)
-            .env("SYMBOLICA_HIDE_BANNER", "1")
-            .output()
-            .expect("run launcher-derive");
-        assert!(
-            out.status.success(),
-            "process {run}: {models:?} came out differently from generated/:\n{}{}",
-            String::from_utf8_lossy(&out.stdout),
-            String::from_utf8_lossy(&out.stderr)
-        );
-    }
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_launcher-derive"))
+        .arg("check")
+        .args(models)
+        .env("SYMBOLICA_HIDE_BANNER", "1")
+        .output()
+        .expect("run launcher-derive");
+    assert!(
+        out.status.success(),
+        "{models:?} came out differently from generated/ in a second process:\n{}{}",
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr)
+    );
 }
 
 #[test]

@@ -479,44 +479,6 @@ pub struct Probe<'a, const N: usize> {
     pub time: fn(f64) -> f64,
 }
 
-/// Whether a reached largest value `reached` beats an interior maximum estimated at
-/// `estimate` between ends whose larger value is `ends`: by more than twice the estimate's
-/// rise above the ends (a cubic's error on one extreme per step is a fraction of that rise).
-pub(super) fn beats(reached: f64, estimate: f64, ends: f64) -> bool {
-    let rise = (estimate - ends).abs();
-    reached > estimate + 2.0 * rise + 1e-9 * (reached.abs() + estimate.abs())
-}
-
-/// The interior extreme of the cubic through the values `v0`, `v1` at `x0`, `x1` with slopes
-/// `d0`, `d1` (of opposite signs) on x: an estimate of where a rate's change of sign puts it.
-pub(super) fn hermite_extreme((x0, x1, v0, v1): (f64, f64, f64, f64), (d0, d1): (f64, f64)) -> f64 {
-    let h = x1 - x0;
-    let (m0, m1, dv) = (h * d0, h * d1, v1 - v0);
-    // p'(θ) = aθ² + bθ + c, with p'(0) = m0 and p'(1) = m1 of opposite signs: one root in
-    // (0, 1), found by bisection (no evaluation of the model).
-    let (a, b, c) = (
-        3.0 * (m0 + m1) - 6.0 * dv,
-        6.0 * dv - 4.0 * m0 - 2.0 * m1,
-        m0,
-    );
-    let slope = |t: f64| (a * t + b) * t + c;
-    let (mut lo, mut hi) = (0.0, 1.0);
-    for _ in 0..40 {
-        let mid = 0.5 * (lo + hi);
-        if (slope(mid) < 0.0) == (m0 < 0.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    let t = 0.5 * (lo + hi);
-    let (t2, t3) = (t * t, t * t * t);
-    (2.0 * t3 - 3.0 * t2 + 1.0) * v0
-        + (t3 - 2.0 * t2 + t) * m0
-        + (-2.0 * t3 + 3.0 * t2) * v1
-        + (t3 - t2) * m1
-}
-
 /// The largest |value| among stations (positions `at`, values `v`), refined by the parabola
 /// through the largest and its neighbours on the same smooth piece (positions strictly
 /// increasing; a repeated position marks where the pieces meet).
