@@ -17,6 +17,8 @@ pub enum Failure {
     SingularMassMatrix,
     /// The support contacts changed more often than the limit (chattering).
     TooManyContactChanges,
+    /// Events kept changing the mode at one instant without the launch moving on.
+    Stalled,
 }
 
 /// Everything that can go wrong between a launcher file and a result.

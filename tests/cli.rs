@@ -788,15 +788,17 @@ fn thrust_tables_honour_their_units_ignition_and_end() {
         .unwrap()
         .contains("no thrust before its first time 0.05 s"));
     // A record that starts with thrust gives none before its first row: the same launch
-    // 0.05 s later, released at that row (it overcomes weight and friction at once).
-    let record = json(&run("record.csv", "t,F\n0.05,30000\n0.35,30000\n", &[]));
-    let at_once = json(&run("at-once.csv", "t,F\n0,30000\n0.3,30000\n", &[]));
+    // 0.05 s later, released at that row (it overcomes weight and friction at once). Both
+    // converged: at the default tolerance each exit time is within about 3e-9 s.
+    let tight = ["--rtol", "1e-12", "--atol", "1e-14"];
+    let record = json(&run("record.csv", "t,F\n0.05,30000\n0.35,30000\n", &tight));
+    let at_once = json(&run("at-once.csv", "t,F\n0,30000\n0.3,30000\n", &tight));
     assert!(
-        (record["release_time_s"].as_f64().unwrap() - 0.05).abs() < 1e-9,
+        (record["release_time_s"].as_f64().unwrap() - 0.05).abs() < 1e-12,
         "{record}"
     );
     let shift = record["exit_time_s"].as_f64().unwrap() - at_once["exit_time_s"].as_f64().unwrap();
-    assert!((shift - 0.05).abs() < 1e-9, "{shift}");
+    assert!((shift - 0.05).abs() < 1e-11, "{shift}");
     // Two rows at one time are a step of the thrust (a third is refused).
     let step = json(&run(
         "step.csv",

@@ -151,6 +151,29 @@ fn a_thrust_too_weak_to_release_is_an_error_saying_so() {
     assert!(err.to_string().contains("never released"), "{err}");
 }
 
+/// A thrust that jumps past the holding force while the rocket is held (a table starting
+/// late, jumping from zero; a step inside the table) releases it at the jump, and the launch
+/// goes on to the exit. (Landing just before the jump, where the thrust is still low, held
+/// it again at once, and the launch changed mode at that instant for ever.)
+#[test]
+fn a_thrust_that_jumps_while_the_rocket_is_held_releases_it_at_the_jump() {
+    let settings = Settings {
+        t_max: 2.0,
+        ..Settings::default()
+    };
+    for (table, jump) in [
+        ("0.5735245062573953,121386.27676689043\n0.6984835030060526,297361.2464981008\n", 0.5735245062573953),
+        ("0.6938832205606136,170805.2392\n1.1918906683739767,234352.98\n1.6398625400851383,101610.1\n", 0.6938832205606136),
+        ("0,500\n0.3,500\n0.3,150000\n0.9,150000\n", 0.3),
+    ] {
+        let case = Case::from_texts(None, &[], Some(table)).unwrap();
+        let r = simulate(&case, model("paper"), &settings).unwrap();
+        let release = r.summary.release_time_s.unwrap();
+        assert!((release - jump).abs() < 1e-12 * jump, "released at {release}, the jump at {jump}");
+        assert!(r.summary.exit_time_s.unwrap() > release);
+    }
+}
+
 #[test]
 fn integrator_failures_are_errors_that_say_what_happened() {
     // y' = y², y(0) = 1 blows up at x = 1: the step size collapses.
@@ -226,8 +249,21 @@ fn value(lo: f64, hi: f64) -> impl Strategy<Value = f64> {
     ]
 }
 
+/// 64 cases from a fixed seed, so that a run is repeatable (`PROPTEST_RNG_SEED` draws others).
+fn config() -> ProptestConfig {
+    let mut config = ProptestConfig {
+        cases: 64,
+        failure_persistence: None,
+        ..ProptestConfig::default()
+    };
+    if std::env::var_os("PROPTEST_RNG_SEED").is_none() {
+        config.rng_seed = proptest::test_runner::RngSeed::Fixed(20261221);
+    }
+    config
+}
+
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 64, failure_persistence: None, .. ProptestConfig::default() })]
+    #![proptest_config(config())]
 
     /// Random launchers, valid and not: resolution never panics; a valid one simulates or
     /// returns a typed error; every number in a result is finite.
@@ -279,16 +315,26 @@ proptest! {
         let text = String::from_utf8_lossy(&bytes);
         if let Ok(launcher::Thrust::Table(points, _)) = launcher::Thrust::from_csv(&text) {
             prop_assert!(points.len() >= 2);
-            prop_assert!(points.windows(2).all(|w| w[0].0 < w[1].0));
+            // Sorted; two rows at one time are a step, three are refused.
+            prop_assert!(points.windows(2).all(|w| w[0].0 <= w[1].0));
+            prop_assert!(points.windows(3).all(|w| w[0].0 < w[2].0));
             prop_assert!(points.iter().all(|p| p.0 >= 0.0 && p.1 >= 0.0 && p.1.is_finite()));
         }
     }
 
-    /// Numeric tables with hostile values: every accepted table simulates or errors cleanly.
+    /// Numeric tables with hostile values, sorted or not, starting late (a jump from zero)
+    /// or stepping: every accepted table simulates or errors cleanly, and ends.
     #[test]
     fn numeric_thrust_tables_simulate_or_are_refused(
-        rows in prop::collection::vec((-0.1f64..2.0, -1e3f64..3e5), 0..12)
+        mut rows in prop::collection::vec((-0.1f64..2.0, -1e3f64..3e5), 0..12),
+        sorted in any::<bool>(), step in any::<bool>(),
     ) {
+        if sorted {
+            rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+        }
+        if step && rows.len() > 2 {
+            rows[1].0 = rows[2].0;
+        }
         let text: String = rows.iter().map(|(t, f)| format!("{t},{f}\n")).collect();
         if let Ok(case) = Case::from_texts(None, &[], Some(&text)) {
             finite(&case, "paper")?;

@@ -104,6 +104,8 @@ pub struct Run<'c, 't, const N: usize> {
     /// The events of the current segment's mode, and the outputs at the last step's end.
     events: Vec<(Event, Direction)>,
     ends: Option<(f64, Outputs)>,
+    /// Events in a row that changed the mode where the segment started.
+    stalled: usize,
     /// The integration's method, options and end.
     pub method: Method,
     pub options: Options,
@@ -111,6 +113,9 @@ pub struct Run<'c, 't, const N: usize> {
 }
 
 const EVENT_TOL: f64 = 1e-15;
+
+/// The most events in a row that change the mode without the launch moving on.
+const MOST_STALLED: usize = 20;
 
 impl<'c, 't, const N: usize> Run<'c, 't, N> {
     /// The launch set up at its start: the resting state (refused if outside the model), the
@@ -315,6 +320,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             y,
             events,
             ends: None,
+            stalled: 0,
             method,
             options,
             s_max,
@@ -702,6 +708,21 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             self.y.q[travel] = 0.0;
             self.y.v[travel] = 0.0;
         }
+        self.stalled = if s_event > self.s {
+            0
+        } else {
+            self.stalled + 1
+        };
+        if self.stalled > MOST_STALLED {
+            return Next::Done(Err(Error::Integration {
+                failure: Failure::Stalled,
+                time: t_event,
+                step: None,
+                reason: format!(
+                    "events changed the mode {MOST_STALLED} times at one instant without the launch moving on (the last: {event:?}); is the thrust discontinuous there?"
+                ),
+            }));
+        }
         self.s = s_event;
         Next::Restart
     }
@@ -836,14 +857,25 @@ fn land<const N: usize>(
     let mut x = located;
     let h = step.x1 - step.x0;
     let at_start = (step.x0, step.y0, step.dopri5_stages().copied());
-    let mut landed = at_start;
+    let mut kept = at_start;
+    // Newton's corrections assume g smooth. Where g jumps (a thrust table's step) they would
+    // cross back to the side before the event, where it has not happened: the mode after it
+    // would be decided there and undo it, again and again. So a correction is kept only on
+    // the located side, or where its residual is far below the first (as a smooth g gives).
+    let mut first: Option<f64> = None;
     for _ in 0..3 {
         if x <= step.x0 {
-            return at_start;
+            break;
         }
         let (y, k) = integrator.exact_step(step, x - step.x0);
-        landed = (x, y, k);
         let value = g(x, &y);
+        let reference = *first.get_or_insert(value);
+        let on_side =
+            |v: f64| (v >= 0.0) == (reference >= 0.0) || v.abs() <= 1e-6 * reference.abs();
+        if !on_side(value) {
+            break;
+        }
+        kept = (x, y, k);
         let d = 1e-6 * h;
         let slope = (g(x + d, &step.at(x + d)) - g(x - d, &step.at(x - d))) / (2.0 * d);
         if !(slope.is_finite() && slope != 0.0 && value.is_finite()) {
@@ -853,9 +885,12 @@ fn land<const N: usize>(
         // Without stages to keep (DOP853), a correction this small is one Euler step from
         // the exact state, its error (dx/h)² ≤ 1e-16 of the state's scale, instead of
         // another full step.
-        if landed.2.is_none() && dx.abs() <= 1e-8 * h.abs() && x - dx > step.x0 {
+        if k.is_none() && dx.abs() <= 1e-8 * h.abs() && x - dx > step.x0 {
             let f = integrator.rate(x, &y);
-            landed = (x - dx, y - f * dx, None);
+            let polished = (x - dx, y - f * dx, None);
+            if on_side(g(polished.0, &polished.1)) {
+                kept = polished;
+            }
             break;
         }
         let next = (x - dx).clamp(step.x0, step.x1);
@@ -864,7 +899,7 @@ fn land<const N: usize>(
         }
         x = next;
     }
-    landed
+    kept
 }
 
 /// Where a stretch of a step ends: at the step's end, or at an event landed inside it.

@@ -93,6 +93,7 @@ impl std::fmt::Display for StepError {
             Failure::NonFinite => write!(f, "the state or its derivative became non-finite"),
             Failure::SingularMassMatrix => write!(f, "the mass matrix is not positive definite"),
             Failure::TooManyContactChanges => write!(f, "too many contact changes"),
+            Failure::Stalled => write!(f, "the mode changed again and again at one instant"),
         }
     }
 }
