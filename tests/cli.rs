@@ -199,7 +199,15 @@ fn values_far_outside_a_real_launchers_range_are_warned_of() {
             stderr(&o)
         );
     }
-    let plain = launcher(&["simulate", "--set", "rocket_mass=450", "--json"]);
+    // (complete_4: the paper's model warns that its bending moments are not converged.)
+    let plain = launcher(&[
+        "simulate",
+        "--model",
+        "complete_4",
+        "--set",
+        "rocket_mass=450",
+        "--json",
+    ]);
     assert!(!stderr(&plain).contains("warning"), "{}", stderr(&plain));
     assert_eq!(json(&plain)["warnings"], serde_json::json!([]));
 }
@@ -432,10 +440,16 @@ fn a_thrust_fit_used_past_its_range_is_reported() {
         "rocket_mass=7000",
     ]));
     assert_eq!(v["thrust_beyond_range_after_s"].as_f64(), Some(0.5));
-    assert!(v["warnings"][0].as_str().unwrap().contains("extrapolated"));
-    let v = json(&launcher(&["simulate", "--json"]));
+    let extrapolated = v["warnings"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|w| w.as_str().unwrap().contains("extrapolated"));
+    assert!(extrapolated, "{v}");
+    let v = json(&launcher(&["simulate", "--json", "--model", "complete_4"]));
     assert!(
-        v["thrust_beyond_range_after_s"].is_null() && v["warnings"].as_array().unwrap().is_empty()
+        v["thrust_beyond_range_after_s"].is_null() && v["warnings"].as_array().unwrap().is_empty(),
+        "{v}"
     );
 }
 
@@ -1137,8 +1151,19 @@ fn a_launcher_that_cannot_be_built_is_refused_and_an_unusual_one_warned_of() {
         .iter()
         .any(|w| w.as_str().unwrap().contains("5.600 m beyond support D"));
     assert!(warned, "{}", stdout(&o));
-    let o = launcher(&["simulate", "--json", "--set", "pivot_x=-2"]);
-    assert!(json(&o)["warnings"].as_array().unwrap().is_empty());
+    let o = launcher(&[
+        "simulate",
+        "--json",
+        "--model",
+        "complete_4",
+        "--set",
+        "pivot_x=-2",
+    ]);
+    assert!(
+        json(&o)["warnings"].as_array().unwrap().is_empty(),
+        "{}",
+        stdout(&o)
+    );
     // An overhang too short for four shape functions: the stalled launch and `modes` say
     // what is degenerate and what to do; one shape function runs.
     for command in ["simulate", "modes"] {

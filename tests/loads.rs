@@ -132,6 +132,53 @@ fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
     }
 }
 
+/// A model whose moment over the support at rest misses the statics by more than 5 % says so
+/// in the launch's warnings, naming the model to use: on the reference launcher and on a
+/// heavier, longer one (a 300 mm class pack), every N below 4 and the paper's model; from
+/// N = 4 no warning.
+#[test]
+fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
+    let pack = Case::reference()
+        .with("ramp_mass_per_length", 700.0)
+        .unwrap()
+        .with("ramp_length", 7.6)
+        .unwrap()
+        .with("ramp_support", 2.0)
+        .unwrap()
+        .with("ramp_area_moment", 2.5e-3)
+        .unwrap()
+        .with("chassis_mass", 22000.0)
+        .unwrap();
+    for (name, case) in [("reference", Case::reference()), ("pack", pack)] {
+        for (model, n) in [
+            ("paper", 1),
+            ("complete", 1),
+            ("complete", 2),
+            ("complete", 3),
+            ("complete", 4),
+            ("complete", 6),
+        ] {
+            let info = registry::resolve(model, Some(n)).unwrap();
+            let l = simulate(&case, info, &Settings::default()).unwrap();
+            let warning = l
+                .summary
+                .warnings
+                .iter()
+                .find(|w| w.contains("not converged"));
+            println!("{name} {}: {warning:?}", info.name);
+            if model == "complete" && n >= 4 {
+                assert!(warning.is_none(), "{name} {}: {warning:?}", info.name);
+            } else {
+                let w = warning.unwrap_or_else(|| panic!("{name} {}: no warning", info.name));
+                assert!(
+                    w.contains("complete_4") && w.contains("bending moment"),
+                    "{w}"
+                );
+            }
+        }
+    }
+}
+
 /// Rows left out on each side of the rocket's crossing of the cylinder.
 const CROSSING_ROWS: usize = 10;
 

@@ -11,6 +11,7 @@ pub mod roles;
 mod run;
 pub mod sensitivity;
 mod series;
+pub mod statics;
 pub mod summary;
 mod trace;
 

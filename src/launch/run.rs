@@ -13,6 +13,7 @@ use super::loads::{Probe, MOMENT_FIELD};
 use super::rest::{blame, implausibility, implausible_error, rest_inputs, static_state};
 use super::roles::Roles;
 use super::series::{columns, record, unit_key};
+use super::statics;
 use super::summary::{ContactChange, Diagram, Extremes, Launch, LiftOff, Series, Summary, AT_EXIT};
 use super::trace::{Item, Trace};
 use super::{no_launch, AfterLiftOff, Outcome, Settings};
@@ -203,6 +204,13 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         let loads_at_rest = rest_observed[..n].iter().chain(&rest_observed[2 * n..]);
         for (o, v) in info.loads().zip(loads_at_rest) {
             static_state.insert(format!("{}_{}", o.key, unit_key(o.unit)), *v);
+        }
+        let pitch = ctx.pitch.map_or(0.0, |i| q0[i]);
+        if let (Some(&moment), Some(hand)) = (
+            static_state.get("ramp_bending_moment_at_support_n_m"),
+            statics::moment_over_support(&key, pitch),
+        ) {
+            warnings.extend(statics::unconverged_moment(info, moment, hand));
         }
 
         let mut summary = Summary {
