@@ -350,3 +350,60 @@ fn a_channel_the_record_does_not_resolve_is_flagged() {
         found.estimates[0].value
     );
 }
+
+/// The record of the issue that found the log-space trap: `complete_3` at ground stiffness
+/// 3.1e7, ground damping 6e4 and ramp modulus 1.9e11; the compressions under A and D and the
+/// tip every 0.5 ms to the exit, with noise at 20 dB. Fitted from the reference stiffness and
+/// modulus, the damping, which the first steps pushed to 1e-43 in ln p ("not identifiable",
+/// the other intervals excluding the truth), now comes back and is found with the others; and
+/// a start too far off ends at its search's end, and says so.
+#[test]
+fn a_key_pushed_towards_zero_early_comes_back_and_one_at_its_search_end_says_so() {
+    let model = registry::resolve("complete_3", None).unwrap();
+    let truth = [3.1e7, 6e4, 1.9e11];
+    let mut case = Case::reference();
+    for (key, value) in GROUND_AND_RAMP.iter().zip(truth) {
+        case = case.with(key, value).unwrap();
+    }
+    let channels = [
+        "ground_compression_a_m",
+        "ground_compression_d_m",
+        "tip_deflection_m",
+    ];
+    let record = with_noise(&record_of(&case, model, &channels, 5e-4, 1.0), 3);
+    let start = Case::reference().with("ground_damping", 6e4).unwrap();
+    let found = fit_of(&start, "complete_3", &record, GROUND_AND_RAMP);
+    for (e, truth) in found.estimates.iter().zip(truth) {
+        eprintln!(
+            "{}: truth {truth:e}, estimate {:e}, interval {:?}",
+            e.key, e.value, e.ci95
+        );
+        assert!(e.at_bound.is_none(), "{}: {:?}", e.key, e.at_bound);
+        assert!(
+            (e.value / truth - 1.0).abs() < 0.05,
+            "{}: {:e}",
+            e.key,
+            e.value
+        );
+    }
+    assert!(
+        found.converged && found.unidentifiable.is_empty(),
+        "{found:#?}"
+    );
+    assert!(found.within_noise, "{:?}", found.channels);
+    let [lo, hi] = found.estimates[1].ci95.unwrap();
+    assert!(
+        lo <= truth[1] && truth[1] <= hi,
+        "damping interval [{lo:e}, {hi:e}]"
+    );
+
+    let far = Case::reference().with("ground_damping", 1.0).unwrap();
+    let found = fit_of(&far, "complete_3", &record, GROUND_AND_RAMP);
+    let end = found.estimates[1].at_bound.as_deref().unwrap_or_default();
+    assert!(
+        end.contains("upper end of its search"),
+        "{:?}",
+        found.estimates[1]
+    );
+    assert!((found.estimates[1].value / 1e3 - 1.0).abs() < 1e-9);
+}

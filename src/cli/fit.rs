@@ -46,7 +46,7 @@ pub fn fit_command(a: FitArgs) -> Result<ExitCode, Error> {
         max_iterations: a.max_iterations,
     })?;
     let json = launcher::output::fit::json(&found);
-    let text = launcher::output::fit::text(&found, &what);
+    let text = super::flags::present(&launcher::output::fit::text(&found, &what));
     if let Some(dir) = &dir {
         let mut fitted = case.clone();
         for e in &found.estimates {

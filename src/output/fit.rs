@@ -86,6 +86,14 @@ pub fn text(fit: &Fit, data: &str) -> String {
             e.key, e.start, e.value
         ));
     }
+    for e in &fit.estimates {
+        if let Some(end) = &e.at_bound {
+            o.push_str(&format!(
+                "  {} ended at {end}: the record pushes it further, so its estimate is that end, not a best fit; start it nearer (`set` {}=VALUE) or fix it\n",
+                e.key, e.key
+            ));
+        }
+    }
     if fit.estimates.len() > 1 {
         o.push_str("\nCorrelation of the estimates:\n");
         for (e, row) in fit.estimates.iter().zip(&fit.correlation) {

@@ -10,7 +10,10 @@
 //!   gives the residuals and their derivatives together.
 //! - A key that cannot be negative is fitted as ln p, the others as p over its starting value,
 //!   so the steps, the Fisher information and its directions are in relative terms; the
-//!   parameter table's bounds clamp each step.
+//!   parameter table's bounds clamp each step. No step moves a variable by more than ln 10,
+//!   and a key in ln p is searched within three decades of its start: towards zero p ∂r/∂p
+//!   fades, and a key pushed there by the first steps would never come back. A key that ends
+//!   at an end of its range says so.
 //! - The covariance is the inverse Fisher information JᵀWJ of the weighted residuals, on the
 //!   directions the record determines; a direction whose information is below 1e-10 of the
 //!   largest, or whose standard error exceeds 1 (a factor e), is reported as a combination of
@@ -77,6 +80,50 @@ impl Scale {
     }
 }
 
+/// How far a key fitted in log space may go from its start, in decades.
+pub const SEARCH_DECADES: f64 = 3.0;
+
+/// The largest change of any fitted variable in one step (ln p: a factor of 10).
+const MOST_STEP: f64 = std::f64::consts::LN_10;
+
+/// One end of a key's range in θ, and whether it is the parameter table's or the search's.
+#[derive(Clone, Copy, Debug)]
+struct Limit {
+    theta: f64,
+    search: bool,
+}
+
+impl Limit {
+    fn table(theta: f64) -> Limit {
+        Limit {
+            theta,
+            search: false,
+        }
+    }
+    /// The tighter of a lower table bound and a lower search bound.
+    fn lower(table: f64, search: f64) -> Limit {
+        if search > table {
+            Limit {
+                theta: search,
+                search: true,
+            }
+        } else {
+            Limit::table(table)
+        }
+    }
+    /// The tighter of an upper table bound and an upper search bound.
+    fn upper(table: f64, search: f64) -> Limit {
+        if search < table {
+            Limit {
+                theta: search,
+                search: true,
+            }
+        } else {
+            Limit::table(table)
+        }
+    }
+}
+
 /// A fitted key.
 #[derive(Clone, Debug, Serialize)]
 pub struct Estimate {
@@ -89,6 +136,9 @@ pub struct Estimate {
     pub ci95: Option<[f64; 2]>,
     /// `log` or `linear`.
     pub fitted_as: &'static str,
+    /// Where it ended at an end of its range: what that end is (its estimate is then that
+    /// end, not a minimum of the misfit).
+    pub at_bound: Option<String>,
 }
 
 /// A combination of keys the record cannot tell apart.
@@ -221,6 +271,7 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
     let resolved = case.for_model(model)?.resolved;
     let mut scales = vec![];
     let mut bounds = vec![];
+    let mut limits = vec![];
     for key in keys {
         let start = resolved.get(key).ok_or_else(|| {
             Error::usage(
@@ -265,10 +316,26 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
             }
         };
         scales.push(scale);
-        bounds.push((
+        let (lo, hi) = (
             to_theta(lo, 1.0, f64::NEG_INFINITY),
             to_theta(hi, -1.0, f64::INFINITY),
-        ));
+        );
+        // A key in log space is searched within SEARCH_DECADES of its start: towards zero
+        // its derivative p ∂r/∂p fades, and a key that wandered there early (while the
+        // others were still far off) would keep no information to come back with.
+        let (lo, hi) = match scale {
+            Scale::Log => {
+                let decades = SEARCH_DECADES * std::f64::consts::LN_10;
+                let around = scale.theta(start);
+                (
+                    Limit::lower(lo, around - decades),
+                    Limit::upper(hi, around + decades),
+                )
+            }
+            Scale::Linear(_) => (Limit::table(lo), Limit::table(hi)),
+        };
+        bounds.push((lo.theta, hi.theta));
+        limits.push((lo, hi));
     }
     let start: Vec<f64> = keys.iter().map(|k| resolved.get(k).unwrap()).collect();
     let evaluate = |theta: &[f64]| -> Result<Point, Error> {
@@ -429,6 +496,7 @@ pub fn fit(problem: &Problem) -> Result<Fit, Error> {
                     Scale::Log => "log",
                     Scale::Linear(_) => "linear",
                 },
+                at_bound: at_bound(theta, limits[k], scales[k]),
             }
         })
         .collect();
@@ -532,7 +600,13 @@ fn marquardt(
             lambda *= 10.0;
             continue;
         };
-        let step = cholesky.solve(&(-&g));
+        let mut step = cholesky.solve(&(-&g));
+        // Each variable moves at most MOST_STEP (the direction kept): a linearisation far
+        // from the minimum can propose leaps that the cost accepts and the fit never undoes.
+        let longest = step.amax();
+        if longest > MOST_STEP {
+            step *= MOST_STEP / longest;
+        }
         let trial_theta: Vec<f64> = (0..p)
             .map(|i| (point.theta[i] + step[i]).clamp(bounds[i].0, bounds[i].1))
             .collect();
@@ -585,6 +659,28 @@ fn marquardt(
                 }
             }
         }
+    }
+}
+
+/// What end of its range a key ended at, if any.
+fn at_bound(theta: f64, (lo, hi): (Limit, Limit), scale: Scale) -> Option<String> {
+    let near = |end: f64| end.is_finite() && (theta - end).abs() <= 1e-9 * end.abs().max(1.0);
+    let say = |end: Limit, which: &str| {
+        let value = scale.value(end.theta);
+        if end.search {
+            format!(
+                "the {which} end of its search, {value:.6e} ({SEARCH_DECADES} decades from its start)"
+            )
+        } else {
+            format!("its {which} bound, {value:.6e}")
+        }
+    };
+    if near(lo.theta) {
+        Some(say(lo, "lower"))
+    } else if near(hi.theta) {
+        Some(say(hi, "upper"))
+    } else {
+        None
     }
 }
 
