@@ -64,7 +64,7 @@ fn reference_launch_prints_its_summary_and_verdicts() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(out.contains("exit                     0.2008361"), "{out}");
     assert!(
-        out.contains("launcher stable (both supports on the ground throughout)   yes"),
+        out.contains("launcher stable (both supports on the ground to the exit)  yes"),
         "{out}"
     );
 }
@@ -99,9 +99,40 @@ fn json_summary_has_every_key_of_the_quantities_table() {
         text.contains("under a_left") && text.contains("max force on d_right"),
         "{text}"
     );
+    // Every verdict is a key; those of the free motion after the exit are null unless it
+    // was followed (`--after-exit`).
     for verdict in VERDICTS {
-        assert!(v[verdict.key].is_boolean(), "missing {}", verdict.key);
+        let judged = !verdict.key.ends_with("_after_exit");
+        assert_eq!(
+            v[verdict.key].is_boolean(),
+            judged,
+            "{} = {}",
+            verdict.key,
+            v[verdict.key]
+        );
     }
+    let followed = json(&launcher(&[
+        "simulate",
+        "--json",
+        "--model",
+        "complete",
+        "--after-exit",
+        "0.3",
+    ]));
+    for verdict in VERDICTS {
+        assert!(
+            followed[verdict.key].is_boolean(),
+            "{} = {}",
+            verdict.key,
+            followed[verdict.key]
+        );
+    }
+    assert!(
+        followed["after_exit"]["min_ground_compression_a_time_s"]
+            .as_f64()
+            .unwrap()
+            > followed["exit_time_s"].as_f64().unwrap()
+    );
     for key in [
         "xi0_m",
         "xi1_rad",

@@ -443,3 +443,94 @@ fn identification_of_the_decay_after_the_exit_recovers_the_modes() {
         );
     }
 }
+
+/// A launch followed after its exit (`after_exit_s`) is the whole event: its extremes after
+/// the exit are those of a one-round salvo run to the same end, every one of them timed after
+/// the exit; and over the whole event nothing is smaller than on the ramp alone (here the
+/// least compression under A and the largest cylinder force both come after the exit).
+#[test]
+fn a_launch_followed_after_its_exit_is_a_one_round_salvo() {
+    let model = registry::resolve("complete", Some(2)).unwrap();
+    let follow = Settings {
+        after_exit_s: 0.5,
+        ..Settings::default()
+    };
+    let l = simulate(&damped(), model, &follow).unwrap();
+    let s = &l.summary;
+    let exit = s.exit_time_s.unwrap();
+    let after = s.after_exit.as_ref().expect("followed after the exit");
+    assert_eq!(after.free_model, "complete_free_2");
+    assert!((after.until_s - (exit + 0.5)).abs() < 1e-12);
+    let one = salvo(
+        &damped(),
+        model,
+        &Settings::default(),
+        &rockets(1, 0.0),
+        End::After(0.5),
+    )
+    .unwrap();
+    let whole = |on: Option<f64>, off: Option<f64>| on.unwrap().min(off.unwrap());
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * a.abs().max(b.abs());
+    let min_a = whole(
+        s.extremes.min_ground_compression_a_m,
+        after.extremes.min_ground_compression_a_m,
+    );
+    let min_d = whole(
+        s.extremes.min_ground_compression_d_m,
+        after.extremes.min_ground_compression_d_m,
+    );
+    assert!(
+        close(min_a, one.min_ground_compression_a_m.unwrap()),
+        "{min_a} {:?}",
+        one.min_ground_compression_a_m
+    );
+    assert!(
+        close(min_d, one.min_ground_compression_d_m.unwrap()),
+        "{min_d} {:?}",
+        one.min_ground_compression_d_m
+    );
+    for key in [
+        "max_cylinder_force_n",
+        "max_abs_ramp_bending_moment_n_m",
+        "max_girder_force_n",
+    ] {
+        let on = s.extremes.loads.get(key).unwrap();
+        let off = after.extremes.loads.get(key).unwrap();
+        let both = if on.abs() >= off.abs() { on } else { off };
+        let salvo = one.loads.get(key).unwrap();
+        assert!(
+            close(both, salvo),
+            "{key}: launch {on}, after the exit {off}, salvo {salvo}"
+        );
+        let at = after
+            .extremes
+            .loads
+            .get(&key.replace("_n_m", "_time_s").replace("_n", "_time_s"))
+            .unwrap();
+        assert!(
+            at >= exit,
+            "{key} after the exit at {at} s, the exit at {exit} s"
+        );
+    }
+    assert!(
+        after.extremes.min_ground_compression_a_m.unwrap()
+            < s.extremes.min_ground_compression_a_m.unwrap()
+    );
+    assert!(
+        after.extremes.loads.get("max_cylinder_force_n").unwrap()
+            > s.extremes.loads.get("max_cylinder_force_n").unwrap()
+    );
+    assert_eq!(s.stable_after_exit, Some(true));
+    // A model without a launcher-only twin says that it could not follow.
+    let paper = simulate(&damped(), registry::info("paper").unwrap(), &follow).unwrap();
+    assert!(paper.summary.after_exit.is_none());
+    assert!(
+        paper
+            .summary
+            .warnings
+            .iter()
+            .any(|w| w.contains("not followed") && w.contains("launcher-only twin")),
+        "{:?}",
+        paper.summary.warnings
+    );
+}

@@ -171,6 +171,10 @@ pub struct SolverArgs {
     /// Go on, with a warning, from a resting state outside the model's small-motion range.
     #[arg(long)]
     pub allow_implausible: bool,
+    /// Follow the launcher's free motion this long after the exit [s], judged and loaded
+    /// too (0: the launch ends at the exit; needs complete or spatial, any `--ramp-modes`).
+    #[arg(long, default_value_t = Scientific(Settings::default().after_exit_s))]
+    pub after_exit: Scientific,
 }
 
 impl SolverArgs {
@@ -194,6 +198,9 @@ impl SolverArgs {
         if self.allow_implausible {
             o.push(("allow-implausible", None));
         }
+        if self.after_exit.0 > 0.0 {
+            o.push(("after-exit", Some(self.after_exit.to_string())));
+        }
         o
     }
 
@@ -209,6 +216,7 @@ impl SolverArgs {
             contact: self.contact,
             max_contact_changes: self.max_contact_changes,
             allow_implausible: self.allow_implausible,
+            after_exit_s: self.after_exit.0,
             ..Settings::default()
         }
     }

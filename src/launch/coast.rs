@@ -11,7 +11,7 @@ use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
-use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
+use crate::model::{registry, Functions, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::dopri5::Dopri5;
 use crate::numerics::events::{locate, Direction};
 use crate::numerics::integrator::{Counters, Options, Step};
@@ -321,4 +321,45 @@ impl<'a, const N: usize> Stretch<'a, N> {
             ..watch.extremes_by(self.supports.iter().map(|(name, _)| name.as_str()))
         }
     }
+}
+
+/// The model a launch model's launcher uses between rockets: its family's `…_free` twin.
+pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
+    if model.coordinate("xi2").is_none() {
+        return Err(Error::usage(
+            "model",
+            format!(
+                "{} has no sliding rocket (it is the launcher between rockets): a salvo and the free motion after the exit start from a launch model, use `model` complete (any `ramp_modes`)",
+                model.name
+            ),
+        ));
+    }
+    let family = format!("{}_free", model.family);
+    registry::models()
+        .iter()
+        .find(|m| m.family == family && m.variant == model.variant)
+        .copied()
+        .ok_or_else(|| {
+            Error::usage(
+                "model",
+                format!(
+                    "a salvo and the free motion after the exit need a model with a launcher-only twin ({family}); {} has none: use `model` complete (any `ramp_modes`)",
+                    model.name
+                ),
+            )
+        })
+}
+
+/// Carry a state from one model to another by coordinate name; coordinates the source lacks
+/// (the rocket's travel) start at zero.
+pub fn carry(from: &ModelInfo, state: &[f64], to: &ModelInfo) -> Vec<f64> {
+    let (n_from, n_to) = (from.coordinates.len(), to.coordinates.len());
+    let mut out = vec![0.0; 2 * n_to];
+    for (j, c) in to.coordinates.iter().enumerate() {
+        if let Some(i) = from.coordinate(c.key) {
+            out[j] = state[i];
+            out[n_to + j] = state[n_from + i];
+        }
+    }
+    out
 }

@@ -17,7 +17,8 @@ mod trace;
 
 pub use context::{Context, Mode};
 pub use summary::{
-    Allowables, Column, ContactChange, Diagram, Extremes, Launch, LiftOff, Loads, Series, Summary,
+    AfterExit, Allowables, Column, ContactChange, Diagram, Extremes, Launch, LiftOff, Loads,
+    Series, Summary,
 };
 
 use crate::case::Case;
@@ -135,6 +136,9 @@ pub struct Settings {
     pub max_steps: usize,
     /// Go on, with a warning, from a resting state outside the model's range.
     pub allow_implausible: bool,
+    /// Follow the launcher's free motion for this long after the exit [s] (0: the launch
+    /// ends at the exit). Needs a model with a launcher-only twin.
+    pub after_exit_s: f64,
 }
 
 impl std::default::Default for Settings {
@@ -150,6 +154,7 @@ impl std::default::Default for Settings {
             max_contact_changes: 1000,
             max_steps: 200_000,
             allow_implausible: false,
+            after_exit_s: 0.0,
         }
     }
 }
@@ -184,6 +189,15 @@ impl Settings {
                 ),
             ));
         }
+        if !(self.after_exit_s >= 0.0 && self.after_exit_s.is_finite()) {
+            return Err(Error::usage(
+                "after_exit",
+                format!(
+                    "`after_exit` must be a time in seconds, 0 or more (got {})",
+                    self.after_exit_s
+                ),
+            ));
+        }
         if let Some(dt) = self.output_step {
             if !(dt > 0.0 && dt.is_finite()) {
                 return Err(Error::usage(
@@ -215,12 +229,98 @@ pub fn simulate(
     simulate_from(case, model, settings, None)
 }
 
+/// Refuse `after_exit_s` where a result covers the launch to the exit only, naming it.
+fn not_after_exit(settings: &Settings, what: &str) -> Result<(), Error> {
+    if settings.after_exit_s > 0.0 {
+        return Err(Error::usage(
+            "after_exit",
+            format!(
+                "`after_exit`: {what} cover the launch to the exit; the free motion after it is not carried through them yet (leave `after_exit` at 0)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// The launcher's free motion after the exit, for `settings.after_exit_s`, from the state the
+/// rocket left it in: its extremes and verdicts into the summary, its rows onto the series
+/// (columns the free model lacks, the rocket's, as NaN). A launch that did not end at the
+/// exit, or a model without a launcher-only twin, is said in the warnings.
+fn follow_after_exit(
+    case: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    launch: &mut Launch,
+) -> Result<(), Error> {
+    let s = &mut launch.summary;
+    let Some(t_exit) = s.exit_time_s.filter(|_| s.ended_by == "exit") else {
+        s.warnings.push(format!(
+            "the free motion after the exit was not followed: the launch ended by {}",
+            s.ended_by
+        ));
+        return Ok(());
+    };
+    let free = match coast::free_twin(model) {
+        Ok(free) => free,
+        Err(e) => {
+            s.warnings.push(format!(
+                "the free motion after the exit was not followed: {e}"
+            ));
+            return Ok(());
+        }
+    };
+    let start = coast::carry(model, &launch.final_state, free);
+    let until = t_exit + settings.after_exit_s;
+    let c = coast_from(case, free, settings, &start, (t_exit, until))?;
+    let e = &c.extremes;
+    let allowables = &s.allowables;
+    let stress = e.loads.get(loads::PEAK.stress);
+    s.stable_after_exit = Some(
+        c.lift_off.is_none()
+            && [e.min_ground_compression_a_m, e.min_ground_compression_d_m]
+                .iter()
+                .flatten()
+                .all(|&d| d >= 0.0),
+    );
+    s.ramp_within_allowable_after_exit = e
+        .max_abs_tip_deflection_m
+        .map(|m| m <= allowables.allowable_tip_deflection_m);
+    s.ramp_stress_within_allowable_after_exit =
+        stress.map(|m| m <= allowables.ramp_allowable_stress_pa);
+    s.after_exit = Some(AfterExit {
+        free_model: free.name.to_string(),
+        until_s: until,
+        extremes: c.extremes.clone(),
+        lift_off: c.lift_off.clone(),
+    });
+    s.counters += c.counters;
+    if settings.output_step.is_some() {
+        let series = &mut launch.series;
+        let index: Vec<Option<usize>> = series
+            .columns
+            .iter()
+            .map(|col| c.series.column(&col.key))
+            .collect();
+        let last = series.rows.last().map_or(f64::NEG_INFINITY, |r| r[0]);
+        for row in c.series.rows.iter().filter(|r| r[0] > last) {
+            series.rows.push(
+                index
+                    .iter()
+                    .map(|i| i.map_or(f64::NAN, |i| row[i]))
+                    .collect(),
+            );
+        }
+    }
+    Ok(())
+}
+
 /// The sensitivities of a launch's outcomes to every parameter key (see [`sensitivity`]).
 pub fn sensitivities(
     case: &Case,
     model: &'static ModelInfo,
     settings: &Settings,
 ) -> Result<sensitivity::Sensitivities, Error> {
+    not_after_exit(settings, "the sensitivities")?;
     let model_case = case.for_model(model)?;
     struct Run<'a> {
         case: &'a crate::case::ModelCase,
@@ -251,6 +351,7 @@ pub fn predict(
     channels: &[String],
     keys: &[String],
 ) -> Result<channels::Predicted, Error> {
+    not_after_exit(settings, "a fit's prediction")?;
     let roles = roles::Roles::of(model)?;
     let resolved: Vec<channels::Channel> = channels
         .iter()
@@ -400,7 +501,7 @@ pub fn simulate_keeping_partial(
             run::simulate(model, self.case, self.settings, None, start.as_ref())
         }
     }
-    registry::visit(
+    let launch = registry::visit(
         model.name,
         Run {
             case: &model_case,
@@ -408,7 +509,12 @@ pub fn simulate_keeping_partial(
             start,
         },
     )
-    .map_err(no_launch)?
+    .map_err(no_launch)?;
+    let mut launch = launch?;
+    if settings.after_exit_s > 0.0 {
+        follow_after_exit(case, model, settings, &mut launch).map_err(no_launch)?;
+    }
+    Ok(launch)
 }
 
 /// The launcher without a rocket (a model without `xi2`) from `start` at `t0` to `t1`.

@@ -85,7 +85,7 @@ pub struct Diagram {
 }
 
 /// The allowables a launch's verdicts judge against (the case keys of the same names).
-#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Allowables {
     /// `allowable_tip_deflection` [m].
     pub allowable_tip_deflection_m: f64,
@@ -94,7 +94,7 @@ pub struct Allowables {
 }
 
 /// The summary of a launch.
-#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
 pub struct Summary {
     /// Model simulated.
     pub model: String,
@@ -134,6 +134,12 @@ pub struct Summary {
     pub tip_rising_at_exit: Option<bool>,
     /// The largest bending stress along the ramp within the allowable stress throughout.
     pub ramp_stress_within_allowable: Option<bool>,
+    /// Both supports on the ground in the free motion after the exit (where followed).
+    pub stable_after_exit: Option<bool>,
+    /// |η(l10)| within the allowable after the exit (where followed).
+    pub ramp_within_allowable_after_exit: Option<bool>,
+    /// The bending stress within the allowable after the exit (where followed).
+    pub ramp_stress_within_allowable_after_exit: Option<bool>,
     /// The resting state: each coordinate (`xi0_m`) and each output (`tip_deflection_m`).
     #[serde(rename = "static")]
     pub static_state: BTreeMap<String, f64>,
@@ -147,6 +153,9 @@ pub struct Summary {
     pub outside_model_after_s: Option<f64>,
     /// The extremes after that time, flagged as outside the model.
     pub outside_model: Option<Extremes>,
+    /// The launcher's free motion after the exit, where it was followed
+    /// (`Settings::after_exit_s`).
+    pub after_exit: Option<AfterExit>,
     /// Supports leaving and landing (unilateral contact).
     pub contact_changes: Vec<ContactChange>,
     /// What ended the launch: "exit" or "lift-off".
@@ -163,9 +172,24 @@ pub struct Summary {
     pub counters: Counters,
 }
 
+/// The launcher after the rocket has left: its free motion (the launch model's launcher-only
+/// twin, from the state at the exit), its extremes and the verdicts over it.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize)]
+pub struct AfterExit {
+    /// The model of the free launcher.
+    pub free_model: String,
+    /// The time it was followed to [s].
+    pub until_s: f64,
+    /// The extremes over the free motion (times from ignition).
+    #[serde(flatten)]
+    pub extremes: Extremes,
+    /// The first time a support's compression fell to zero after the exit.
+    pub lift_off: Option<LiftOff>,
+}
+
 impl Summary {
     /// The verdicts as a list of (name, value), for scripts that gate on them.
-    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 4] {
+    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 7] {
         [
             ("stable", self.stable),
             ("ramp_within_allowable", self.ramp_within_allowable),
@@ -173,6 +197,15 @@ impl Summary {
             (
                 "ramp_stress_within_allowable",
                 self.ramp_stress_within_allowable,
+            ),
+            ("stable_after_exit", self.stable_after_exit),
+            (
+                "ramp_within_allowable_after_exit",
+                self.ramp_within_allowable_after_exit,
+            ),
+            (
+                "ramp_stress_within_allowable_after_exit",
+                self.ramp_stress_within_allowable_after_exit,
             ),
         ]
     }

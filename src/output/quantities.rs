@@ -479,7 +479,7 @@ pub struct Verdict {
 pub static VERDICTS: &[Verdict] = &[
     Verdict {
         key: "stable",
-        label: "launcher stable (both supports on the ground throughout)",
+        label: "launcher stable (both supports on the ground to the exit)",
         read: |s| s.stable,
     },
     Verdict {
@@ -497,7 +497,27 @@ pub static VERDICTS: &[Verdict] = &[
         label: "ramp's bending stress within the allowable stress",
         read: |s| s.ramp_stress_within_allowable,
     },
+    Verdict {
+        key: "stable_after_exit",
+        label: "launcher stable after the exit too (free motion)",
+        read: |s| s.stable_after_exit,
+    },
+    Verdict {
+        key: "ramp_within_allowable_after_exit",
+        label: "tip deflection within the allowable after the exit too",
+        read: |s| s.ramp_within_allowable_after_exit,
+    },
+    Verdict {
+        key: "ramp_stress_within_allowable_after_exit",
+        label: "bending stress within the allowable after the exit too",
+        read: |s| s.ramp_stress_within_allowable_after_exit,
+    },
 ];
+
+/// Whether a verdict is one of the free motion after the exit (judged only where followed).
+pub fn after_exit_verdict(key: &str) -> bool {
+    key.ends_with("_after_exit")
+}
 
 /// A line of a time-series plot: a series column, its legend, and the scale it is drawn at.
 pub struct Line {

@@ -2,8 +2,8 @@
 
 use std::fmt::Write as _;
 
-use super::quantities::{summary_quantities, SUMMARY, VERDICTS};
-use crate::launch::Summary;
+use super::quantities::{after_exit_verdict, summary_quantities, Quantity, SUMMARY, VERDICTS};
+use crate::launch::{AfterExit, Summary};
 
 /// A verdict for people; one that was not judged says why: a launch that ended before the exit
 /// (at a lift-off, with `--after-lift-off stop`) cannot judge what the exit decides.
@@ -128,9 +128,62 @@ pub fn summary_text(s: &Summary) -> String {
     for w in &s.warnings {
         let _ = writeln!(o, "  WARNING                  {w}");
     }
+    if let Some(after) = &s.after_exit {
+        after_exit_text(&mut o, s, after, &quantities);
+    }
     let _ = writeln!(o, "Verdicts");
     for v in VERDICTS {
+        if after_exit_verdict(v.key) && s.after_exit.is_none() {
+            continue;
+        }
         let _ = writeln!(o, "  {:<58} {}", v.label, verdict((v.read)(s), s));
     }
     o
+}
+
+/// The free motion after the exit: the summary's extremes over it (its min and max rows).
+fn after_exit_text(o: &mut String, s: &Summary, after: &AfterExit, quantities: &[Quantity]) {
+    let _ = writeln!(
+        o,
+        "After the exit (the free launcher, model {}, to t = {:.3} s)",
+        after.free_model, after.until_s
+    );
+    let free = Summary {
+        extremes: after.extremes.clone(),
+        lift_off: after.lift_off.clone(),
+        ..Summary::default()
+    };
+    // A quantity and its time row, where it is an extreme the free motion has.
+    let mut shown_last = false;
+    for q in quantities {
+        let is_time = q.key.ends_with("_time_s") && q.label.trim() == "at";
+        if is_time && !shown_last {
+            continue;
+        }
+        shown_last = false;
+        let extreme =
+            q.key.starts_with("min_") || q.key.starts_with("max_") || q.key == "lift_off_time_s";
+        if !extreme {
+            continue;
+        }
+        let Some(v) = q.value(&free) else {
+            continue;
+        };
+        shown_last = !is_time;
+        let _ = writeln!(
+            o,
+            "  {:<24} {} {}",
+            q.label,
+            super::json::fixed(v * q.scale, q.digits),
+            q.unit
+        );
+    }
+    if let Some(l) = &after.lift_off {
+        let _ = writeln!(
+            o,
+            "  LIFT-OFF                 support {} at t = {:.9} s, after the exit",
+            l.support, l.time_s
+        );
+    }
+    let _ = s;
 }

@@ -14,12 +14,13 @@ use rayon::prelude::*;
 use crate::case::Case;
 use crate::error::Error;
 use crate::launch::coast::Coast;
+pub use crate::launch::coast::{carry, free_twin};
 use crate::launch::loads::PEAK;
 use crate::launch::summary::{Column, Loads};
 use crate::launch::{
     coast_from, simulate_from, ContactModel, Extremes, Launch, LiftOff, Series, Settings,
 };
-use crate::model::{registry, ModelInfo};
+use crate::model::ModelInfo;
 
 /// One rocket of a salvo.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -117,47 +118,6 @@ pub struct Salvo {
     pub series: Series,
 }
 
-/// The model a launch model's launcher uses between rockets: its family's `…_free` twin.
-pub fn free_twin(model: &'static ModelInfo) -> Result<&'static ModelInfo, Error> {
-    if model.coordinate("xi2").is_none() {
-        return Err(Error::usage(
-            "model",
-            format!(
-                "{} has no sliding rocket (it is the launcher between rockets): a salvo fires from a launch model, use `model` complete (any `ramp_modes`)",
-                model.name
-            ),
-        ));
-    }
-    let family = format!("{}_free", model.family);
-    registry::models()
-        .iter()
-        .find(|m| m.family == family && m.variant == model.variant)
-        .copied()
-        .ok_or_else(|| {
-            Error::usage(
-                "model",
-                format!(
-                    "a salvo needs a model with a launcher-only twin ({family}); {} has none: use `model` complete (any `ramp_modes`)",
-                    model.name
-                ),
-            )
-        })
-}
-
-/// Carry a state from one model to another by coordinate name; coordinates the source lacks
-/// (the rocket's travel) start at zero.
-pub fn carry(from: &ModelInfo, state: &[f64], to: &ModelInfo) -> Vec<f64> {
-    let (n_from, n_to) = (from.coordinates.len(), to.coordinates.len());
-    let mut out = vec![0.0; 2 * n_to];
-    for (j, c) in to.coordinates.iter().enumerate() {
-        if let Some(i) = from.coordinate(c.key) {
-            out[j] = state[i];
-            out[n_to + j] = state[n_from + i];
-        }
-    }
-    out
-}
-
 fn min(a: Option<f64>, b: Option<f64>) -> Option<f64> {
     match (a, b) {
         (Some(x), Some(y)) => Some(x.min(y)),
@@ -239,6 +199,11 @@ pub fn salvo(
     if rockets.is_empty() {
         return Err(Error::usage("rockets", "`rockets` must be at least 1"));
     }
+    // The salvo follows the launcher between rockets and after the last itself.
+    let settings = &Settings {
+        after_exit_s: 0.0,
+        ..settings.clone()
+    };
     if settings.contact == ContactModel::Unilateral {
         return Err(Error::usage(
             "contact",
