@@ -110,7 +110,7 @@ fn the_free_launcher_decays_at_the_damping_ratio_of_its_modes() {
         output_step: Some(1e-4),
         ..Settings::default()
     };
-    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.5)).unwrap();
+    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.5), None).unwrap();
     // The coordinate that carries the mode most, relative to rest; its successive maxima.
     let i = (0..n)
         .max_by(|&a, &b| shape[a].abs().total_cmp(&shape[b].abs()))
@@ -343,7 +343,7 @@ fn identification_of_the_decay_after_the_exit_recovers_the_modes() {
         output_step: Some(5e-4),
         ..Settings::default()
     };
-    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.0)).unwrap();
+    let c = launcher::launch::coast_from(&case, free, &settings, &start, (0.0, 1.0), None).unwrap();
     let channels: Vec<(String, Vec<f64>)> = free
         .outputs
         .iter()
@@ -533,4 +533,42 @@ fn a_launch_followed_after_its_exit_is_a_one_round_salvo() {
         "{:?}",
         paper.summary.warnings
     );
+}
+
+/// The free motion after the exit stops once it has settled (no watched quantity can pass the
+/// extremes it reached, by the bound of its modal energies): a damped launcher settles long
+/// before a cap of 3 s, with every extreme after the exit, and its time, the same as when it is
+/// followed to the cap; an undamped one runs to the cap.
+#[test]
+fn the_free_motion_stops_once_settled_and_loses_no_extreme() {
+    let follow = |case: &Case, model: &str, margin: f64| {
+        let settings = Settings {
+            after_exit_s: 3.0,
+            settle_margin: margin,
+            ..Settings::default()
+        };
+        let l = simulate(case, registry::info(model).unwrap(), &settings).unwrap();
+        (
+            l.summary.exit_time_s.unwrap(),
+            l.summary.after_exit.unwrap(),
+        )
+    };
+    for model in ["complete_2", "complete_4"] {
+        let (exit, settled) = follow(&damped(), model, 1.25);
+        let (_, whole) = follow(&damped(), model, 0.0);
+        println!(
+            "{model}: settled {} s after the exit",
+            settled.until_s - exit
+        );
+        assert!(
+            settled.settled && settled.until_s < exit + 2.0,
+            "{model}: {}",
+            settled.until_s
+        );
+        assert!(!whole.settled && (whole.until_s - (exit + 3.0)).abs() < 1e-9);
+        assert_eq!(settled.extremes, whole.extremes, "{model}");
+        assert_eq!(settled.lift_off, whole.lift_off);
+    }
+    let (exit, undamped) = follow(&Case::reference(), "complete", 1.25);
+    assert!(!undamped.settled && (undamped.until_s - (exit + 3.0)).abs() < 1e-9);
 }

@@ -175,6 +175,11 @@ pub struct SolverArgs {
     /// too (0: the launch ends at the exit; needs complete or spatial, any `--ramp-modes`).
     #[arg(long, default_value_t = Scientific(Settings::default().after_exit_s))]
     pub after_exit: Scientific,
+    /// With `--after-exit`: stop once the free motion has settled, when its energy can no
+    /// longer take any quantity past the extremes it reached, the bound widened by this
+    /// factor (0: follow it to the end of `--after-exit`).
+    #[arg(long, default_value_t = Scientific(Settings::default().settle_margin))]
+    pub settle_margin: Scientific,
 }
 
 impl SolverArgs {
@@ -200,6 +205,7 @@ impl SolverArgs {
         }
         if self.after_exit.0 > 0.0 {
             o.push(("after-exit", Some(self.after_exit.to_string())));
+            o.push(("settle-margin", Some(self.settle_margin.to_string())));
         }
         o
     }
@@ -217,6 +223,7 @@ impl SolverArgs {
             max_contact_changes: self.max_contact_changes,
             allow_implausible: self.allow_implausible,
             after_exit_s: self.after_exit.0,
+            settle_margin: self.settle_margin.0,
             ..Settings::default()
         }
     }

@@ -9,6 +9,7 @@ use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
 use super::loads::{load_rates, load_values, peak_along, Peak, Probe, Rates, MOMENT_FIELD};
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
+use super::settle::{self, Settle};
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
 use crate::model::{registry, Functions, ModelInfo, Prepared, MAX_INPUTS};
@@ -27,6 +28,9 @@ pub struct Coast {
     pub extremes: Extremes,
     /// The first time a support's compression fell to zero.
     pub lift_off: Option<LiftOff>,
+    /// Where the motion was found settled and the coast stopped (before its end): from then
+    /// on no watched quantity could pass the extremes it had reached (`settle.rs`).
+    pub settled_at_s: Option<f64>,
     /// The state at the end: coordinates, then rates.
     pub final_state: Vec<f64>,
     /// Integrator work.
@@ -48,7 +52,9 @@ pub fn columns_of(info: &ModelInfo) -> Vec<Column> {
 }
 
 /// Integrate a model (no rocket) from `start` (q then q̇) at time `t0` to `t1`, sampling the
-/// series on the grid k · `output_step` of absolute time.
+/// series on the grid k · `output_step` of absolute time; with a settling margin, stop early
+/// once the motion has settled (`settle.rs`).
+#[allow(clippy::too_many_arguments)]
 pub fn coast<const N: usize>(
     model: &Functions<N>,
     parameters: &[f64],
@@ -57,8 +63,14 @@ pub fn coast<const N: usize>(
     rtol: f64,
     atol: f64,
     output_step: Option<f64>,
+    settle_margin: Option<f64>,
 ) -> Result<Coast, Error> {
     let stretch = Stretch::new(model, parameters);
+    let watched =
+        |y: &Phase<N>| settle::watched(model, &stretch.pre, &stretch.u, y, &stretch.rate(y).v);
+    let mut settle = settle_margin
+        .and_then(|margin| Settle::new(model, &stretch.pre, &stretch.u, &watched, margin));
+    let mut settled_at_s = None;
     let mut y = Phase {
         q: std::array::from_fn(|i| start[i]),
         v: std::array::from_fn(|i| start[N + i]),
@@ -108,6 +120,9 @@ pub fn coast<const N: usize>(
         let rate = |_t: f64, y: &Phase<N>| stretch.rate(y);
         let mut integrator = Dopri5::new(rate, t0, y, t1, options)
             .map_err(|e| fail(e.failure, t0, e.to_string()))?;
+        if let Some(settle) = &mut settle {
+            settle.offer(&watched(&y));
+        }
         loop {
             let mut step: Step<Phase<N>> = integrator
                 .step(t1)
@@ -131,6 +146,13 @@ pub fn coast<const N: usize>(
             if step.x1 >= t1 {
                 break;
             }
+            if let Some(settle) = &mut settle {
+                settle.offer(&watched(&y));
+                if settle.settled(&y) {
+                    settled_at_s = Some(step.x1);
+                    break;
+                }
+            }
         }
         counters = integrator.counters;
     }
@@ -138,6 +160,7 @@ pub fn coast<const N: usize>(
         series,
         extremes: stretch.extremes(&watch),
         lift_off,
+        settled_at_s,
         final_state: y.q.iter().chain(&y.v).copied().collect(),
         counters,
     })

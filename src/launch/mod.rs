@@ -11,6 +11,7 @@ pub mod roles;
 mod run;
 pub mod sensitivity;
 mod series;
+mod settle;
 pub mod statics;
 pub mod summary;
 mod trace;
@@ -136,9 +137,13 @@ pub struct Settings {
     pub max_steps: usize,
     /// Go on, with a warning, from a resting state outside the model's range.
     pub allow_implausible: bool,
-    /// Follow the launcher's free motion for this long after the exit [s] (0: the launch
-    /// ends at the exit). Needs a model with a launcher-only twin.
+    /// Follow the launcher's free motion for at most this long after the exit [s] (0: the
+    /// launch ends at the exit). Needs a model with a launcher-only twin.
     pub after_exit_s: f64,
+    /// Stop following it once it has settled: when its energy bound, times this margin, can
+    /// no longer take any watched quantity past the extremes it has reached (`settle.rs`);
+    /// 0 follows it to `after_exit_s`.
+    pub settle_margin: f64,
 }
 
 impl std::default::Default for Settings {
@@ -155,6 +160,7 @@ impl std::default::Default for Settings {
             max_steps: 200_000,
             allow_implausible: false,
             after_exit_s: 0.0,
+            settle_margin: 1.25,
         }
     }
 }
@@ -195,6 +201,15 @@ impl Settings {
                 format!(
                     "`after_exit` must be a time in seconds, 0 or more (got {})",
                     self.after_exit_s
+                ),
+            ));
+        }
+        if !(self.settle_margin >= 0.0 && self.settle_margin.is_finite()) {
+            return Err(Error::usage(
+                "settle_margin",
+                format!(
+                    "`settle_margin` must be a factor, 0 or more (got {})",
+                    self.settle_margin
                 ),
             ));
         }
@@ -271,7 +286,8 @@ fn follow_after_exit(
     };
     let start = coast::carry(model, &launch.final_state, free);
     let until = t_exit + settings.after_exit_s;
-    let c = coast_from(case, free, settings, &start, (t_exit, until))?;
+    let settle = (settings.settle_margin > 0.0).then_some(settings.settle_margin);
+    let c = coast_from(case, free, settings, &start, (t_exit, until), settle)?;
     let e = &c.extremes;
     let allowables = &s.allowables;
     let stress = e.loads.get(loads::PEAK.stress);
@@ -289,7 +305,8 @@ fn follow_after_exit(
         stress.map(|m| m <= allowables.ramp_allowable_stress_pa);
     s.after_exit = Some(AfterExit {
         free_model: free.name.to_string(),
-        until_s: until,
+        until_s: c.settled_at_s.unwrap_or(until),
+        settled: c.settled_at_s.is_some(),
         extremes: c.extremes.clone(),
         lift_off: c.lift_off.clone(),
     });
@@ -524,6 +541,7 @@ pub fn coast_from(
     settings: &Settings,
     start: &[f64],
     span: (f64, f64),
+    settle_margin: Option<f64>,
 ) -> Result<coast::Coast, Error> {
     check_state(model, start)?;
     let model_case = case.for_model(model)?;
@@ -532,6 +550,7 @@ pub fn coast_from(
         settings: &'a Settings,
         start: &'a [f64],
         span: (f64, f64),
+        settle_margin: Option<f64>,
     }
     impl Visitor for Run<'_> {
         type Output = Result<coast::Coast, Error>;
@@ -544,6 +563,7 @@ pub fn coast_from(
                 self.settings.rtol,
                 self.settings.atol,
                 self.settings.output_step,
+                self.settle_margin,
             )
         }
     }
@@ -554,6 +574,7 @@ pub fn coast_from(
             settings,
             start,
             span,
+            settle_margin,
         },
     )?
 }

@@ -180,6 +180,8 @@ pub struct AfterExit {
     pub free_model: String,
     /// The time it was followed to [s].
     pub until_s: f64,
+    /// Whether it ended there because it had settled (else at the cap, `after_exit_s`).
+    pub settled: bool,
     /// The extremes over the free motion (times from ignition).
     #[serde(flatten)]
     pub extremes: Extremes,

@@ -329,7 +329,7 @@ pub fn salvo(
                 ));
             }
             let coast_case = base.with("riding_mass", riding + r.mass)?;
-            let c = coast_from(&coast_case, free, settings, s, (t, t0))?;
+            let c = coast_from(&coast_case, free, settings, s, (t, t0), None)?;
             whole.add(&c.extremes, c.lift_off.clone());
             if settings.output_step.is_some() {
                 append_coast(&mut series, &c);
@@ -394,7 +394,7 @@ pub fn salvo(
         End::After(dt) => t + dt.max(0.0),
     };
     if let Some(s) = &state {
-        let c = coast_from(base, free, settings, s, (t, end))?;
+        let c = coast_from(base, free, settings, s, (t, end), None)?;
         whole.add(&c.extremes, c.lift_off.clone());
         whole.loads = whole.loads.combined(&c.extremes.loads);
         if settings.output_step.is_some() {
