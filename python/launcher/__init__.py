@@ -127,8 +127,9 @@ def simulate(
     ``thrust_table``: a CSV file of t [s], F [N] or an array of such rows (replaces the
     paper's fit). ``output_step``: the series' time step [s] (None: no series). Other
     keywords: ``ramp_modes``, ``t_max``, ``contact`` ("bilateral" or "unilateral"),
-    ``after_lift_off`` ("continue" or "stop"), ``allow_implausible``, and any key of
-    :func:`params`.
+    ``after_lift_off`` ("continue" or "stop"), ``allow_implausible``, ``after_exit`` (follow
+    the free launcher this long after the exit [s], until it settles; ``settle_margin``), and
+    any key of :func:`params`.
     """
     options = _options(model, thrust_table=thrust_table, rtol=rtol, atol=atol, **params)
     summary, columns, rows = _native.simulate_case(options, output_step)

@@ -156,6 +156,14 @@ const SOLVER_OPTIONS: &[(&str, SetOption)] = &[
         s.settings.allow_implausible = k.flag(name)?;
         Ok(())
     }),
+    ("after_exit", |s, name, k| {
+        s.settings.after_exit_s = k.number(name)?;
+        Ok(())
+    }),
+    ("settle_margin", |s, name, k| {
+        s.settings.settle_margin = k.number(name)?;
+        Ok(())
+    }),
 ];
 
 /// The resolved inputs of a call.

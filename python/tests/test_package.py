@@ -223,6 +223,18 @@ def test_the_solver_choices_are_read_by_the_library_s_one_table(cli):
     assert "unknown contact model \"sideways\": one of bilateral, unilateral" in refused.stderr
 
 
+def test_the_free_motion_after_the_exit_reaches_python_as_the_cli_gives_it(cli):
+    by_python = launcher.simulate("complete", after_exit=0.5, settle_margin=1.25,
+                                  ground_damping=2e4, output_step=None).summary
+    by_cli = json.loads(cli("simulate", "--model", "complete", "--after-exit", "0.5",
+                            "--set", "ground_damping=2e4", "--json").stdout)
+    assert by_python == by_cli
+    after = by_python["after_exit"]
+    assert after["free_model"] == "complete_free"
+    assert after["min_ground_compression_a_time_s"] > by_python["exit_time_s"]
+    assert by_python["stable_after_exit"] is True
+
+
 def test_a_montecarlo_kept_in_a_folder_resumes_to_the_uninterrupted_run(cli, tmp_path):
     dists = {"rocket_mass": "lognormal(274,0.3)", "ground_stiffness": "normal(2.58e7,2e6)"}
     whole = launcher.montecarlo(dists, 600, seed=3, out=tmp_path / "whole")
@@ -264,7 +276,7 @@ def test_cases_that_cannot_run_count_as_the_user_chooses():
 def test_the_solver_options_are_named_once_by_the_library(cli):
     assert set(launcher.solver_options()) == {
         "ramp_modes", "method", "rtol", "atol", "t_max", "contact", "after_lift_off",
-        "allow_implausible"}
+        "allow_implausible", "after_exit", "settle_margin"}
     # Each reaches the launch as the CLI's flag does.
     given = dict(ramp_modes=2, method="dop853", rtol=1e-8, atol=1e-10, t_max=2.0,
                  contact="unilateral", after_lift_off="stop")
