@@ -13,9 +13,8 @@ use super::settle::{self, Settle};
 use super::summary::{Column, Extremes, LiftOff, Series};
 use crate::error::{Error, Failure};
 use crate::model::{registry, Functions, ModelInfo, Prepared, MAX_INPUTS};
-use crate::numerics::dopri5::Dopri5;
 use crate::numerics::events::{locate, Direction};
-use crate::numerics::integrator::{Counters, Options, Step};
+use crate::numerics::integrator::{Counters, Integrator, Method, Options, Step};
 use crate::numerics::linalg::solve_spd;
 use crate::numerics::vector::Phase;
 
@@ -60,8 +59,7 @@ pub fn coast<const N: usize>(
     parameters: &[f64],
     start: &[f64],
     (t0, t1): (f64, f64),
-    rtol: f64,
-    atol: f64,
+    (method, rtol, atol): (Method, f64, f64),
     output_step: Option<f64>,
     settle_margin: Option<f64>,
 ) -> Result<Coast, Error> {
@@ -118,7 +116,7 @@ pub fn coast<const N: usize>(
             reason: format!("between rockets: {reason}"),
         };
         let rate = |_t: f64, y: &Phase<N>| stretch.rate(y);
-        let mut integrator = Dopri5::new(rate, t0, y, t1, options)
+        let mut integrator = Integrator::new(method, rate, t0, y, t1, options)
             .map_err(|e| fail(e.failure, t0, e.to_string()))?;
         if let Some(settle) = &mut settle {
             settle.offer(&watched(&y));
@@ -127,6 +125,8 @@ pub fn coast<const N: usize>(
             let mut step: Step<Phase<N>> = integrator
                 .step(t1)
                 .map_err(|e| fail(e.failure, integrator.x(), e.to_string()))?;
+            // Everything inside the step is read on its continuous extension.
+            integrator.densify(&mut step);
             let ob = stretch.outputs(&step.y1);
             stretch.scan(&step, (&oa, &ob), &mut watch, &mut lift_off);
             stretch.offer_ends(&mut watch, step.x1, &ob);
@@ -154,7 +154,7 @@ pub fn coast<const N: usize>(
                 }
             }
         }
-        counters = integrator.counters;
+        counters = integrator.counters();
     }
     Ok(Coast {
         series,

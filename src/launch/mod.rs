@@ -560,8 +560,7 @@ pub fn coast_from(
                 self.parameters,
                 self.start,
                 self.span,
-                self.settings.rtol,
-                self.settings.atol,
+                (self.settings.method, self.settings.rtol, self.settings.atol),
                 self.settings.output_step,
                 self.settle_margin,
             )
