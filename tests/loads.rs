@@ -378,3 +378,44 @@ fn every_load_and_sensitivity_outcome_is_a_key_of_the_summary() {
         assert!(json[key].is_null(), "one_dof {key}: {}", json[key]);
     }
 }
+
+/// The quantities of the accelerations (the cylinder's and the pivot's forces) have no rates
+/// of their own: their extremes are located where their slope along each step changes sign
+/// (`LoadWatch::locate_accelerated`), not taken at the step ends (which missed the cylinder's
+/// largest force of the one-term model by 2.2 N, 1.6e-4). Against the largest magnitude in a
+/// series sampled every 5 µs: never below it, and above it by no more than that sampling
+/// misses (2e-6).
+#[test]
+fn the_extremes_of_the_forces_of_the_accelerations_are_located() {
+    let settings = Settings {
+        output_step: Some(5e-6),
+        ..Settings::default()
+    };
+    for (model, azimuth) in [("complete", 0.0), ("spatial_4", 30.0)] {
+        let case = Case::reference().with("azimuth_deg", azimuth).unwrap();
+        let l = simulate(&case, registry::info(model).unwrap(), &settings).unwrap();
+        for (column, key) in [
+            ("cylinder_force_n", "max_cylinder_force_n"),
+            ("pivot_force_normal_n", "max_pivot_force_normal_n"),
+            ("pivot_force_lateral_n", "max_pivot_force_lateral_n"),
+        ] {
+            let Some(i) = l.series.column(column) else {
+                continue;
+            };
+            let sampled = l.series.rows.iter().map(|r| r[i]).fold(0.0f64, |m, v| {
+                if v.abs() > m.abs() {
+                    v
+                } else {
+                    m
+                }
+            });
+            let located = l.summary.extremes.loads.get(key).unwrap();
+            let excess = located.abs() / sampled.abs() - 1.0;
+            println!("{model} {key}: located {located}, sampled {sampled} ({excess:e})");
+            assert!(
+                excess > -1e-12 && excess < 2e-6,
+                "{model} {key}: {located} against {sampled}"
+            );
+        }
+    }
+}

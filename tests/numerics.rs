@@ -116,6 +116,46 @@ fn dense_output_is_of_seventh_order() {
     assert!(order > 7.0, "local order {order} ({coarse:e}, {fine:e})");
 }
 
+/// The derivative of the continuous extension (`Step::rate_at`) is the exact derivative f at
+/// the step's ends, a central difference of `Step::at` inside, and the ODE's right-hand side
+/// along the step to the extension's accuracy; for both methods.
+#[test]
+fn the_continuous_extensions_derivative_is_the_right_hand_side() {
+    use launcher::numerics::dopri5::Dopri5;
+    let h = 0.2;
+    let opts = Options {
+        rtol: 1.0,
+        atol: 1.0,
+        max_step: h,
+        ..Options::default()
+    };
+    let (x0, y0) = (0.4, Y::new(exact(0.4)));
+    let mut dop853 = Dop853::new(rhs, x0, y0, x0 + h, opts).unwrap();
+    let mut a = dop853.step(x0 + h).unwrap();
+    dop853.densify(&mut a);
+    let mut dopri5 = Dopri5::new(rhs, x0, y0, x0 + h, opts).unwrap();
+    let b = dopri5.step(x0 + h).unwrap();
+    for (step, tol) in [(&a, 1e-7), (&b, 1e-4)] {
+        assert!((step.rate_at(step.x0)[0] - rhs(step.x0, &step.y0)[0]).abs() < 1e-14);
+        assert!((step.rate_at(step.x1)[0] - step.f1[0]).abs() < 1e-14);
+        for theta in [1e-9, 0.25, 0.5, 0.9, 1.0 - 1e-9] {
+            let x = step.x0 + theta * (step.x1 - step.x0);
+            let d = 1e-6;
+            let central = (step.at(x + d)[0] - step.at(x - d)[0]) / (2.0 * d);
+            let derivative = step.rate_at(x)[0];
+            assert!(
+                (derivative - central).abs() < 1e-8,
+                "θ {theta}: {derivative} against {central}"
+            );
+            let f = rhs(x, &step.at(x))[0];
+            assert!(
+                (derivative - f).abs() < tol,
+                "θ {theta}: {derivative} against f = {f}"
+            );
+        }
+    }
+}
+
 /// Adaptive steps meet the tolerance: the global error at x = 10 stays within a small
 /// multiple of rtol, and tightening rtol by 10^4 tightens the error by at least 10^3.
 #[test]

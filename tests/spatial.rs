@@ -193,7 +193,15 @@ fn reduces_to(spatial: &str, complete: &str) {
     eprintln!("{spatial} against {complete}:");
     for (key, r) in &report {
         eprintln!("{key:48} {r:.2e}");
-        let bound = if key.contains("lateral") { 1e-12 } else { 1e-9 };
+        // The time of a flat extreme is fixed only to √(2 δL / L″) by values that agree to
+        // δL: with loads equal to 1e-12, to about 1e-7 s.
+        let bound = if key.contains("lateral") {
+            1e-12
+        } else if key.ends_with("_time_s") {
+            1e-7
+        } else {
+            1e-9
+        };
         assert!(*r < bound, "{key}: {r:e} relative");
     }
     // What is lateral at exit is zero, and a planar model has none of it.

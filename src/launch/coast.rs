@@ -6,7 +6,9 @@
 
 use super::context::Mode;
 use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
-use super::loads::{load_rates, load_values, peak_along, Peak, Probe, Rates, MOMENT_FIELD};
+use super::loads::{
+    accelerated_values, load_rates, load_values, peak_along, Peak, Probe, Rates, MOMENT_FIELD,
+};
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
 use super::settle::{self, Settle};
@@ -90,6 +92,7 @@ pub fn coast<const N: usize>(
     let probe = Probe {
         observed: &observed,
         rates: &rates,
+        accelerated: &|_, y: &Phase<N>, rate: Option<&Phase<N>>| stretch.accelerated(y, rate),
         peak: &peak,
         time: |t| t,
     };
@@ -241,6 +244,13 @@ impl<'a, const N: usize> Stretch<'a, N> {
     /// The same with the accelerations `a` given.
     fn loads_from(&self, y: &Phase<N>, a: &[f64; N]) -> Vec<f64> {
         load_values(self.model, &self.pre, y, &self.u, a)
+    }
+
+    /// The quantities of the accelerations alone at a state, from its rate in time when it
+    /// is given.
+    fn accelerated(&self, y: &Phase<N>, rate: Option<&Phase<N>>) -> Vec<f64> {
+        let a = rate.map_or_else(|| self.rate(y).v, |r| r.v);
+        accelerated_values(self.model, &self.pre, y, &self.u, &a)
     }
 
     /// The rates of the observed quantities alone at a state.

@@ -2,7 +2,7 @@
 //! the ground), the events that change it, and the per-launch context that turns a model's
 //! equations into the right-hand side dy/ds and the event functions.
 
-use super::loads::{load_rates, load_values, peak_along, Peak, Rates};
+use super::loads::{accelerated_values, load_rates, load_values, peak_along, Peak, Rates};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -244,6 +244,26 @@ impl<'a, const N: usize> Context<'a, N> {
             &u,
             &self.loads_accelerations(&u, y, mode),
         )
+    }
+
+    /// The quantities of the accelerations alone at a state, q̈ from dy/ds when it is given
+    /// (as `observed_from`), else solved for.
+    pub fn accelerated(
+        &self,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        rate: Option<&State<N>>,
+    ) -> Vec<f64> {
+        let u = self.inputs(s, mode);
+        let a = match rate {
+            Some(rate) if s > 0.0 && rate.v.iter().all(|r| r.is_finite()) => {
+                let k = 2.0 * s;
+                std::array::from_fn(|i| rate.v[i] / k)
+            }
+            _ => self.loads_accelerations(&u, y, mode),
+        };
+        accelerated_values(&self.model, self.pre, y, &u, &a)
     }
 
     /// The observed quantities as `Context::observed` gives them, before ignition: the thrust

@@ -209,14 +209,14 @@ pub fn scan<const N: usize>(
 /// Whether a reached largest value `reached` beats an interior maximum estimated at
 /// `estimate` between ends whose larger value is `ends`: by more than twice the estimate's
 /// rise above the ends (a cubic's error on one extreme per step is a fraction of that rise).
-fn beats(reached: f64, estimate: f64, ends: f64) -> bool {
+pub(super) fn beats(reached: f64, estimate: f64, ends: f64) -> bool {
     let rise = (estimate - ends).abs();
     reached > estimate + 2.0 * rise + 1e-9 * (reached.abs() + estimate.abs())
 }
 
 /// The interior extreme of the cubic through the values `v0`, `v1` at `x0`, `x1` with slopes
 /// `d0`, `d1` (of opposite signs) on x: an estimate of where a rate's change of sign puts it.
-fn hermite_extreme((x0, x1, v0, v1): (f64, f64, f64, f64), (d0, d1): (f64, f64)) -> f64 {
+pub(super) fn hermite_extreme((x0, x1, v0, v1): (f64, f64, f64, f64), (d0, d1): (f64, f64)) -> f64 {
     let h = x1 - x0;
     let (m0, m1, dv) = (h * d0, h * d1, v1 - v0);
     // p'(θ) = aθ² + bθ + c, with p'(0) = m0 and p'(1) = m1 of opposite signs: one root in

@@ -6,11 +6,11 @@
 use std::borrow::Cow;
 
 use super::context::Mode;
-use super::extremes::{Place, Reached};
+use super::extremes::{beats, hermite_extreme, Place, Reached};
 use super::summary::Loads;
 use crate::model::{Functions, ModelInfo, Prepared, MAX_INPUTS};
 use crate::numerics::events::{locate, Direction};
-use crate::numerics::integrator::Step;
+use crate::numerics::integrator::{Dense, Step};
 use crate::numerics::vector::Phase;
 
 /// The field whose largest magnitude along the ramp the summary reports.
@@ -285,6 +285,19 @@ pub fn load_rates<const N: usize>(
     out
 }
 
+/// The quantities of the accelerations alone at a state with its accelerations `a`.
+pub fn accelerated_values<const N: usize>(
+    model: &Functions<N>,
+    pre: &Prepared,
+    y: &Phase<N>,
+    u: &[f64; MAX_INPUTS],
+    a: &[f64; N],
+) -> Vec<f64> {
+    let mut out = vec![0.0; model.info.accelerated.len()];
+    (model.accelerated)(pre, &y.q, &y.v, u, a, &mut out);
+    out
+}
+
 /// The values and rates of the observed quantities at one state.
 #[derive(Clone, Debug)]
 pub struct Observed {
@@ -294,6 +307,8 @@ pub struct Observed {
     pub mode: Mode,
     /// Values, then rates.
     pub values: Vec<f64>,
+    /// The slopes on the axis of the quantities of the accelerations there.
+    pub slopes: Vec<f64>,
 }
 
 /// The largest |value| of a field along the body, at one instant.
@@ -432,13 +447,25 @@ impl LoadWatch {
             return;
         }
         let t_of = probe.time;
-        let o0 = match self.last.take() {
-            Some(last) if last.x == step.x0 && last.mode == *mode => last.values,
-            _ => (probe.observed)(step.x0, &step.y0, Some(&step.f0)),
+        let (o0, slopes0) = match self.last.take() {
+            Some(last) if last.x == step.x0 && last.mode == *mode => (last.values, last.slopes),
+            _ => {
+                let o = (probe.observed)(step.x0, &step.y0, Some(&step.f0));
+                let slopes = accelerated_slopes(
+                    probe,
+                    &o,
+                    step.x0,
+                    &step.y0,
+                    &step.f0,
+                    n,
+                    step.x1 - step.x0,
+                );
+                (o, slopes)
+            }
         };
         // At the step's end the integrator's derivative there gives the accelerations.
-        let f_end = (s_end == step.x1).then_some(&step.f1);
-        let o1 = (probe.observed)(s_end, y_end, f_end);
+        let f_end = (s_end == step.x1).then_some(step.f1);
+        let o1 = (probe.observed)(s_end, y_end, f_end.as_ref());
         self.offer(&o0, t_of(step.x0), Place::End { item });
         self.offer(&o1, t_of(s_end), Place::End { item });
         self.offer_peak((probe.peak)(s_end, y_end));
@@ -457,12 +484,119 @@ impl LoadWatch {
                 self.offer_peak((probe.peak)(x, &y));
             }
         }
+        // The end's slopes, the next step's start's: on the continuous extension where the
+        // step has it (no solve), else from the state an Euler step ahead (one solve). (An
+        // event landed inside the step was located on its continuous extension.)
+        let slopes1 = if matches!(step.dense, Dense::Pending) {
+            let rate_end = f_end.unwrap_or_else(|| step.rate_at(s_end));
+            accelerated_slopes(probe, &o1, s_end, y_end, &rate_end, n, step.x1 - step.x0)
+        } else {
+            let d = 1e-4 * (step.x1 - step.x0);
+            let along = |x: f64| (probe.accelerated)(x, &step.at(x), Some(&step.rate_at(x)));
+            let (before, end) = (along(s_end - d), along(s_end));
+            end.iter().zip(&before).map(|(b, a)| (b - a) / d).collect()
+        };
+        self.locate_accelerated(
+            probe,
+            step,
+            densify,
+            (item, s_end),
+            (&o0, &o1),
+            (&slopes0, &slopes1),
+            tol,
+        );
         self.last = Some(Observed {
             x: s_end,
             mode: mode.clone(),
             values: o1,
+            slopes: slopes1,
         });
     }
+
+    /// The quantities of the accelerations have no rates: their extremes inside the step
+    /// are located where their slope along the step's continuous extension (its state and
+    /// its derivative, which give the accelerations without a solve) changes sign, and only
+    /// where a cubic through the ends could beat the extreme reached.
+    fn locate_accelerated<const N: usize>(
+        &mut self,
+        probe: &Probe<N>,
+        step: &mut Step<Phase<N>>,
+        densify: &mut dyn FnMut(&mut Step<Phase<N>>),
+        (item, s_end): (usize, f64),
+        (o0, o1): (&[f64], &[f64]),
+        (slopes0, slopes1): (&[f64], &[f64]),
+        tol: f64,
+    ) {
+        let n = self.observed;
+        let first = 2 * n;
+        if o1.len() <= first || s_end <= step.x0 {
+            return;
+        }
+        // Slopes by central differences over 1e-4 of the step: their rounding (1e-12 of the
+        // value over d) and their truncation ((d ω)² of the slope) both far below what places
+        // a flat extreme's time to 1e-9 s.
+        let d = 1e-4 * (s_end - step.x0);
+        for (k, i) in (first..o1.len()).enumerate() {
+            let (d0, d1) = (slopes0[k], slopes1[k]);
+            if !Direction::Either.crosses(d0, d1) || d0 == 0.0 {
+                continue;
+            }
+            let estimate = hermite_extreme((step.x0, s_end, o0[i], o1[i]), (d0, d1));
+            let load = n + k;
+            let rising = d0 > 0.0;
+            let can_beat = if rising {
+                self.max[load].is_none_or(|r| !beats(r.value, estimate, o0[i].max(o1[i])))
+            } else {
+                self.min[load].is_none_or(|r| !beats(-r.value, -estimate, -o0[i].min(o1[i])))
+            };
+            if !can_beat {
+                continue;
+            }
+            densify(step);
+            let step = &*step;
+            let along = |x: f64| (probe.accelerated)(x, &step.at(x), Some(&step.rate_at(x)))[k];
+            let slope = |x: f64, _: &Phase<N>| {
+                let (a, b) = ((x - d).max(step.x0), (x + d).min(s_end));
+                (along(b) - along(a)) / (b - a)
+            };
+            // The value at an extreme is flat in x: 1e-9 of the step places it to 1e-18 of
+            // its curvature.
+            let x = locate(
+                step,
+                slope,
+                d0,
+                (s_end, d1),
+                tol.max(1e-9 * (s_end - step.x0)),
+            );
+            let y = step.at(x);
+            let o = (probe.observed)(x, &y, None);
+            self.offer(&o, (probe.time)(x), Place::Inside { item, s: x });
+        }
+    }
+}
+
+/// The slopes on the axis of the quantities of the accelerations at (x, y), whose values
+/// `o` has: from their values an Euler step of 1e-7 of the step `h` ahead (the state there
+/// to (1e-7 h)², its accelerations solved for), one solve for all of them.
+fn accelerated_slopes<const N: usize>(
+    probe: &Probe<N>,
+    o: &[f64],
+    x: f64,
+    y: &Phase<N>,
+    rate: &Phase<N>,
+    n: usize,
+    h: f64,
+) -> Vec<f64> {
+    if o.len() <= 2 * n {
+        return vec![];
+    }
+    let e = 1e-7 * h;
+    let ahead = (probe.accelerated)(x + e, &(*y + *rate * e), None);
+    o[2 * n..]
+        .iter()
+        .zip(&ahead)
+        .map(|(a, b)| (b - a) / e)
+        .collect()
 }
 
 /// How a stretch of integration evaluates the loads: the observed quantities then their
@@ -473,6 +607,9 @@ pub struct Probe<'a, const N: usize> {
     pub observed: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
     /// The rates alone (`load_rates`).
     pub rates: &'a dyn Fn(f64, &Phase<N>) -> Rates,
+    /// The quantities of the accelerations alone, q̈ from the state's rate on the axis when
+    /// it is given, else solved for.
+    pub accelerated: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
     /// The largest |M| along the ramp.
     pub peak: &'a dyn Fn(f64, &Phase<N>) -> Option<Peak>,
     /// t at x (s² on a launch's axis s = √t).

@@ -533,6 +533,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         let probe = Probe {
             observed: &|x, y, rate| ctx.observed_from(x, y, mode, rate),
             rates: &|x, y| ctx.observed_rates(x, y, mode),
+            accelerated: &|x, y, rate| ctx.accelerated(x, y, mode, rate),
             peak: &|x, y| ctx.field_peak(MOMENT_FIELD, x, y, mode),
             time: |s| s * s,
         };

@@ -157,6 +157,39 @@ impl<Y: Vector> Step<Y> {
         self.y0 + acc * theta
     }
 
+    /// The derivative of the continuous extension at x inside the step: dy/dx of [`Step::at`]
+    /// (f0 and f1 at the ends, where both methods' extensions match the derivatives).
+    #[inline]
+    pub fn rate_at(&self, x: f64) -> Y {
+        if x == self.x1 {
+            return self.f1;
+        }
+        if x == self.x0 {
+            return self.f0;
+        }
+        let h = self.x1 - self.x0;
+        let theta = (x - self.x0) / h;
+        let r: &[Y] = match &self.dense {
+            Dense::Dopri5 { r, .. } => r,
+            Dense::Dop853 { r } => r,
+            Dense::Pending => panic!("the step's continuous extension was not computed"),
+        };
+        // y = y0 + θ P(θ); Horner for P and P′ together, the factor alternating θ, 1 − θ
+        // (their derivatives +1, −1).
+        let n = r.len();
+        let (mut p, mut dp) = (r[n - 1], r[n - 1] * 0.0);
+        for i in (0..n - 1).rev() {
+            let (factor, slope) = if (i + 1) % 2 == 1 {
+                (1.0 - theta, -1.0)
+            } else {
+                (theta, 1.0)
+            };
+            dp = p * slope + dp * factor;
+            p = r[i] + p * factor;
+        }
+        (p + dp * theta) * (1.0 / h)
+    }
+
     /// The stage derivatives of a DOPRI5 step.
     pub fn dopri5_stages(&self) -> Option<&[Y; 6]> {
         match &self.dense {
