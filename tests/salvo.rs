@@ -572,3 +572,51 @@ fn the_free_motion_stops_once_settled_and_loses_no_extreme() {
     let (exit, undamped) = follow(&Case::reference(), "complete", 1.25);
     assert!(!undamped.settled && (undamped.until_s - (exit + 3.0)).abs() < 1e-9);
 }
+
+/// An interval scan is refined around its peaks (a peak between two coarse points is found),
+/// says when its step is coarse against the launcher's slowest period, and says when its
+/// best interval lies on a flat floor (set by the first rocket, fired from rest).
+#[test]
+fn an_interval_scan_refines_its_peaks_and_says_what_its_table_does_not() {
+    use launcher::studies::salvo::{interval_scan, refined_scan, scan_notes, REFINE_POINTS};
+    let model = registry::resolve("complete", None).unwrap();
+    let settings = Settings::default();
+    let four = rockets(4, 0.0);
+    let intervals: Vec<f64> = (0..16).map(|i| 0.25 + 0.05 * i as f64).collect();
+    let coarse = interval_scan(&damped(), model, &settings, &four, &intervals).unwrap();
+    let peaks = (1..coarse.len() - 1)
+        .filter(|&i| {
+            let r = coarse[i].worst_ramp_rate_rad_s;
+            coarse[i - 1].worst_ramp_rate_rad_s < r && coarse[i + 1].worst_ramp_rate_rad_s <= r
+        })
+        .count();
+    let worst = |s: &[launcher::studies::salvo::ScanPoint]| {
+        s.iter()
+            .map(|p| p.worst_ramp_rate_rad_s)
+            .fold(0.0f64, f64::max)
+    };
+    let coarse_worst = worst(&coarse);
+    let fine = refined_scan(&damped(), model, &settings, &four, coarse).unwrap();
+    assert!(peaks > 0);
+    assert_eq!(fine.len(), 16 + 2 * REFINE_POINTS * peaks);
+    assert!(fine.windows(2).all(|w| w[0].interval_s < w[1].interval_s));
+    assert!(worst(&fine) >= coarse_worst);
+    let free = free_twin(model).unwrap();
+    let lin = linearise(
+        &damped().with("riding_mass", 3.0 * 274.0).unwrap(),
+        free,
+        None,
+    )
+    .unwrap();
+    let periods = lin.modes.periods_s();
+    let notes = scan_notes(&fine, 0.05, &periods);
+    assert!(
+        notes.iter().any(|n| n.contains("coarse against")),
+        "{notes:?}"
+    );
+    assert!(notes.iter().any(|n| n.contains("flat floor")), "{notes:?}");
+    let slowest = periods.iter().copied().fold(0.0f64, f64::max);
+    assert!(!scan_notes(&fine, slowest / 10.0, &periods)
+        .iter()
+        .any(|n| n.contains("coarse")));
+}

@@ -15,8 +15,8 @@ use launcher::output::tables::{csv_line, series_csv};
 use launcher::studies::firing_order::{search, Order, EXHAUSTIVE};
 use launcher::studies::modes::linearise;
 use launcher::studies::salvo::{
-    free_twin, interval_scan, intervals_to_avoid, quiet_intervals, salvo, End, Rocket, Salvo,
-    ScanPoint,
+    free_twin, interval_scan, intervals_to_avoid, quiet_intervals, refined_scan, salvo, scan_notes,
+    End, Rocket, Salvo, ScanPoint,
 };
 
 /// A list of numbers given to `option`, one per rocket.
@@ -190,13 +190,19 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
     if let Some(scan) = &a.interval_scan {
         let intervals = parse_scan(scan)?;
         let rockets = rockets_at(&vec![0.0; k]);
-        let points = interval_scan(&case, model, &settings, &rockets, &intervals)?;
+        let coarse = interval_scan(&case, model, &settings, &rockets, &intervals)?;
+        let points = refined_scan(&case, model, &settings, &rockets, coarse)?;
+        let step = intervals.get(1).map_or(0.0, |b| b - intervals[0]);
         // The natural periods of the launcher between the first two rockets.
         let free = free_twin(model)?;
         let riding: f64 = masses[1..].iter().sum();
         let lin = linearise(&case.with("riding_mass", riding)?, free, None)?;
         let periods = lin.modes.periods_s();
-        let text = scan_text(&points, &periods);
+        let notes = scan_notes(&points, step, &periods);
+        let mut text = scan_text(&points, &periods);
+        for note in &notes {
+            text.push_str(&format!("note: {note}\n"));
+        }
         if let Some(dir) = &dir {
             write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
             dir.write("interval_scan.csv", scan_csv(&points).as_bytes())?;
@@ -209,6 +215,7 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
                 "intervals_to_avoid_s": intervals_to_avoid(&points),
                 "quiet_intervals_s": quiet_intervals(&points),
                 "best_interval_s": best(&points),
+                "notes": notes,
             });
             print(&format!("{}\n", launcher::output::json::pretty(&json)))?;
         } else {

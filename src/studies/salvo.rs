@@ -518,6 +518,66 @@ pub fn interval_scan(
         .collect()
 }
 
+/// Sub-intervals of a refinement on each side of a scan's interior peak.
+pub const REFINE_POINTS: usize = 4;
+
+/// The scan refined around its peaks: for every interior local maximum of the worst ramp
+/// rate, `REFINE_POINTS` more intervals on each side, out to its neighbours; every point
+/// sorted by interval. (A peak between two coarse points is then found, not guessed.)
+pub fn refined_scan(
+    base: &Case,
+    model: &'static ModelInfo,
+    settings: &Settings,
+    rockets: &[Rocket],
+    coarse: Vec<ScanPoint>,
+) -> Result<Vec<ScanPoint>, Error> {
+    let mut more = vec![];
+    for i in 1..coarse.len().saturating_sub(1) {
+        let r = coarse[i].worst_ramp_rate_rad_s;
+        if coarse[i - 1].worst_ramp_rate_rad_s < r && coarse[i + 1].worst_ramp_rate_rad_s <= r {
+            for side in [i - 1, i + 1] {
+                let (a, b) = (coarse[i].interval_s, coarse[side].interval_s);
+                for k in 1..=REFINE_POINTS {
+                    more.push(a + (b - a) * k as f64 / (REFINE_POINTS + 1) as f64);
+                }
+            }
+        }
+    }
+    let mut all = coarse;
+    all.extend(interval_scan(base, model, settings, rockets, &more)?);
+    all.sort_by(|p, q| p.interval_s.total_cmp(&q.interval_s));
+    Ok(all)
+}
+
+/// What a reader of a scan must know that its table does not say: a step coarse against
+/// the launcher's slowest natural period (a peak can fall between the points), and a best
+/// interval that is only the lower end of a flat floor.
+pub fn scan_notes(scan: &[ScanPoint], step: f64, periods: &[f64]) -> Vec<String> {
+    let mut notes = vec![];
+    let slowest = periods.iter().copied().fold(0.0f64, f64::max);
+    if slowest > 0.0 && step > slowest / 8.0 {
+        notes.push(format!(
+            "the scan's step, {step:.4} s, is coarse against the launcher's slowest natural period, {slowest:.4} s: the worst disturbance swings within a period, so a peak can fall between the points (those found are refined); scan with a step of at most {:.4} s",
+            slowest / 8.0
+        ));
+    }
+    let best = scan
+        .iter()
+        .min_by(|p, q| p.worst_ramp_rate_rad_s.total_cmp(&q.worst_ramp_rate_rad_s))
+        .map(|p| p.interval_s);
+    if let Some(b) = best {
+        if let Some(&(lo, hi)) = quiet_intervals(scan)
+            .iter()
+            .find(|(lo, hi)| *lo <= b && b <= *hi && hi > lo)
+        {
+            notes.push(format!(
+                "the best interval, {b:.5} s, lies on a flat floor ({lo:.5}-{hi:.5} s within 1 % of the first rocket's own, which a launch from rest sets): any interval there is as good, and the scan's minimum among them says nothing more"
+            ));
+        }
+    }
+    notes
+}
+
 /// The intervals to avoid: the scan's interior local maxima of the worst ramp rate more
 /// than half as large again as the scan's floor (the smallest worst disturbance, which a
 /// launch from rest sets: the first rocket's own).
