@@ -189,32 +189,61 @@ pub struct AfterExit {
     pub lift_off: Option<LiftOff>,
 }
 
-impl Summary {
-    /// The verdicts as a list of (name, value), for scripts that gate on them.
-    pub fn verdicts(&self) -> [(&'static str, Option<bool>); 7] {
-        [
-            ("stable", self.stable),
-            ("ramp_within_allowable", self.ramp_within_allowable),
-            ("tip_rising_at_exit", self.tip_rising_at_exit),
-            (
-                "ramp_stress_within_allowable",
-                self.ramp_stress_within_allowable,
-            ),
-            ("stable_after_exit", self.stable_after_exit),
-            (
-                "ramp_within_allowable_after_exit",
-                self.ramp_within_allowable_after_exit,
-            ),
-            (
-                "ramp_stress_within_allowable_after_exit",
-                self.ramp_stress_within_allowable_after_exit,
-            ),
-        ]
-    }
+/// A verdict of the summary.
+pub struct Verdict {
+    /// Its JSON and CSV key.
+    pub key: &'static str,
+    /// The criterion, for people.
+    pub label: &'static str,
+    /// How to read it (None: the model cannot judge it).
+    pub read: fn(&Summary) -> Option<bool>,
+}
 
+/// The verdicts, by name: the paper's stability criteria, and the same over the free motion
+/// after the exit where it was followed (the one table the text, the tables, `--strict` and the
+/// criteria read).
+pub static VERDICTS: &[Verdict] = &[
+    Verdict {
+        key: "stable",
+        label: "launcher stable (both supports on the ground to the exit)",
+        read: |s| s.stable,
+    },
+    Verdict {
+        key: "ramp_within_allowable",
+        label: "ramp within the allowable tip deflection",
+        read: |s| s.ramp_within_allowable,
+    },
+    Verdict {
+        key: "tip_rising_at_exit",
+        label: "tip not moving towards the ground at exit",
+        read: |s| s.tip_rising_at_exit,
+    },
+    Verdict {
+        key: "ramp_stress_within_allowable",
+        label: "ramp's bending stress within the allowable stress",
+        read: |s| s.ramp_stress_within_allowable,
+    },
+    Verdict {
+        key: "stable_after_exit",
+        label: "launcher stable after the exit too (free motion)",
+        read: |s| s.stable_after_exit,
+    },
+    Verdict {
+        key: "ramp_within_allowable_after_exit",
+        label: "tip deflection within the allowable after the exit too",
+        read: |s| s.ramp_within_allowable_after_exit,
+    },
+    Verdict {
+        key: "ramp_stress_within_allowable_after_exit",
+        label: "bending stress within the allowable after the exit too",
+        read: |s| s.ramp_stress_within_allowable_after_exit,
+    },
+];
+
+impl Summary {
     /// Whether any verdict that could be judged failed.
     pub fn any_verdict_fails(&self) -> bool {
-        self.verdicts().iter().any(|(_, v)| *v == Some(false))
+        VERDICTS.iter().any(|v| (v.read)(self) == Some(false))
     }
 }
 

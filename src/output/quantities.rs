@@ -465,54 +465,7 @@ pub static SUMMARY: &[Quantity] = &[
     },
 ];
 
-/// A verdict of the summary.
-pub struct Verdict {
-    /// Its JSON and CSV key.
-    pub key: &'static str,
-    /// The criterion, for people.
-    pub label: &'static str,
-    /// How to read it (None: the model cannot judge it).
-    pub read: fn(&Summary) -> Option<bool>,
-}
-
-/// The paper's stability criteria.
-pub static VERDICTS: &[Verdict] = &[
-    Verdict {
-        key: "stable",
-        label: "launcher stable (both supports on the ground to the exit)",
-        read: |s| s.stable,
-    },
-    Verdict {
-        key: "ramp_within_allowable",
-        label: "ramp within the allowable tip deflection",
-        read: |s| s.ramp_within_allowable,
-    },
-    Verdict {
-        key: "tip_rising_at_exit",
-        label: "tip not moving towards the ground at exit",
-        read: |s| s.tip_rising_at_exit,
-    },
-    Verdict {
-        key: "ramp_stress_within_allowable",
-        label: "ramp's bending stress within the allowable stress",
-        read: |s| s.ramp_stress_within_allowable,
-    },
-    Verdict {
-        key: "stable_after_exit",
-        label: "launcher stable after the exit too (free motion)",
-        read: |s| s.stable_after_exit,
-    },
-    Verdict {
-        key: "ramp_within_allowable_after_exit",
-        label: "tip deflection within the allowable after the exit too",
-        read: |s| s.ramp_within_allowable_after_exit,
-    },
-    Verdict {
-        key: "ramp_stress_within_allowable_after_exit",
-        label: "bending stress within the allowable after the exit too",
-        read: |s| s.ramp_stress_within_allowable_after_exit,
-    },
-];
+pub use crate::launch::summary::{Verdict, VERDICTS};
 
 /// Whether a verdict is one of the free motion after the exit (judged only where followed).
 pub fn after_exit_verdict(key: &str) -> bool {
