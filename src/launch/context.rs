@@ -224,13 +224,27 @@ impl<'a, const N: usize> Context<'a, N> {
         mode: &Mode,
         rate: Option<&State<N>>,
     ) -> Vec<f64> {
+        let u = self.inputs(s, mode);
+        let a = self.accelerations_from(s, &u, y, mode, rate);
+        load_values(&self.model, self.pre, y, &u, &a)
+    }
+
+    /// q̈ from dy/ds at the state when it is given (q̈ = (dv/ds) / 2s), else solved for.
+    #[inline]
+    fn accelerations_from(
+        &self,
+        s: f64,
+        u: &[f64; MAX_INPUTS],
+        y: &State<N>,
+        mode: &Mode,
+        rate: Option<&State<N>>,
+    ) -> [f64; N] {
         match rate {
             Some(rate) if s > 0.0 && rate.v.iter().all(|r| r.is_finite()) => {
                 let k = 2.0 * s;
-                let a = std::array::from_fn(|i| rate.v[i] / k);
-                load_values(&self.model, self.pre, y, &self.inputs(s, mode), &a)
+                std::array::from_fn(|i| rate.v[i] / k)
             }
-            _ => self.observed(s, y, mode),
+            _ => self.loads_accelerations(u, y, mode),
         }
     }
 
@@ -256,13 +270,7 @@ impl<'a, const N: usize> Context<'a, N> {
         rate: Option<&State<N>>,
     ) -> Vec<f64> {
         let u = self.inputs(s, mode);
-        let a = match rate {
-            Some(rate) if s > 0.0 && rate.v.iter().all(|r| r.is_finite()) => {
-                let k = 2.0 * s;
-                std::array::from_fn(|i| rate.v[i] / k)
-            }
-            _ => self.loads_accelerations(&u, y, mode),
-        };
+        let a = self.accelerations_from(s, &u, y, mode, rate);
         accelerated_values(&self.model, self.pre, y, &u, &a)
     }
 

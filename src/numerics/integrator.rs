@@ -142,11 +142,7 @@ impl<Y: Vector> Step<Y> {
         }
         let h = self.x1 - self.x0;
         let theta = if h == 0.0 { 1.0 } else { (x - self.x0) / h };
-        let r: &[Y] = match &self.dense {
-            Dense::Dopri5 { r, .. } => r,
-            Dense::Dop853 { r } => r,
-            Dense::Pending => panic!("the step's continuous extension was not computed"),
-        };
+        let r = self.extension();
         // Horner from the innermost term out, the factor alternating θ, 1 − θ.
         let n = r.len();
         let mut acc = r[n - 1];
@@ -169,11 +165,7 @@ impl<Y: Vector> Step<Y> {
         }
         let h = self.x1 - self.x0;
         let theta = (x - self.x0) / h;
-        let r: &[Y] = match &self.dense {
-            Dense::Dopri5 { r, .. } => r,
-            Dense::Dop853 { r } => r,
-            Dense::Pending => panic!("the step's continuous extension was not computed"),
-        };
+        let r = self.extension();
         // y = y0 + θ P(θ); Horner for P and P′ together, the factor alternating θ, 1 − θ
         // (their derivatives +1, −1).
         let n = r.len();
@@ -188,6 +180,18 @@ impl<Y: Vector> Step<Y> {
             p = r[i] + p * factor;
         }
         (p + dp * theta) * (1.0 / h)
+    }
+
+    /// The continuous extension's terms r0, r1, ….
+    ///
+    /// # Panics
+    /// If it was not computed (a DOP853 step not densified).
+    fn extension(&self) -> &[Y] {
+        match &self.dense {
+            Dense::Dopri5 { r, .. } => r,
+            Dense::Dop853 { r } => r,
+            Dense::Pending => panic!("the step's continuous extension was not computed"),
+        }
     }
 
     /// The stage derivatives of a DOPRI5 step.
