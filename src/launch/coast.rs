@@ -150,7 +150,14 @@ pub fn coast<const N: usize>(
                 break;
             }
             if let Some(settle) = &mut settle {
-                settle.offer(&watched(&y));
+                // The step's end derivative gives the accelerations there: no solve.
+                settle.offer(&settle::watched(
+                    model,
+                    &stretch.pre,
+                    &stretch.u,
+                    &y,
+                    &step.f1.v,
+                ));
                 if settle.settled(&y) {
                     settled_at_s = Some(step.x1);
                     break;

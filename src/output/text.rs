@@ -65,16 +65,9 @@ pub fn summary_text(s: &Summary) -> String {
     let quantities = crate::model::registry::info(&s.model)
         .map_or_else(|_| SUMMARY.to_vec(), summary_quantities);
     for q in &quantities {
-        let Some(v) = q.value(s) else {
-            continue;
-        };
-        let _ = writeln!(
-            o,
-            "  {:<24} {} {}",
-            q.label,
-            super::json::fixed(v * q.scale, q.digits),
-            q.unit
-        );
+        if let Some(v) = q.value(s) {
+            quantity_row(&mut o, q, v);
+        }
     }
     let _ = writeln!(
         o,
@@ -129,7 +122,7 @@ pub fn summary_text(s: &Summary) -> String {
         let _ = writeln!(o, "  WARNING                  {w}");
     }
     if let Some(after) = &s.after_exit {
-        after_exit_text(&mut o, s, after, &quantities);
+        after_exit_text(&mut o, after, &quantities);
     }
     let _ = writeln!(o, "Verdicts");
     for v in VERDICTS {
@@ -141,8 +134,9 @@ pub fn summary_text(s: &Summary) -> String {
     o
 }
 
-/// The free motion after the exit: the summary's extremes over it (its min and max rows).
-fn after_exit_text(o: &mut String, s: &Summary, after: &AfterExit, quantities: &[Quantity]) {
+/// The free motion after the exit: the summary's extremes over it (its min and max rows,
+/// each with its time row).
+fn after_exit_text(o: &mut String, after: &AfterExit, quantities: &[Quantity]) {
     let _ = writeln!(
         o,
         "After the exit (the free launcher, model {}, to t = {:.3} s)",
@@ -153,30 +147,20 @@ fn after_exit_text(o: &mut String, s: &Summary, after: &AfterExit, quantities: &
         lift_off: after.lift_off.clone(),
         ..Summary::default()
     };
-    // A quantity and its time row, where it is an extreme the free motion has.
-    let mut shown_last = false;
+    // Whether the row before was an extreme shown (its time row follows it).
+    let mut shown = false;
     for q in quantities {
-        let is_time = q.key.ends_with("_time_s") && q.label.trim() == "at";
-        if is_time && !shown_last {
-            continue;
-        }
-        shown_last = false;
-        let extreme =
-            q.key.starts_with("min_") || q.key.starts_with("max_") || q.key == "lift_off_time_s";
-        if !extreme {
-            continue;
-        }
-        let Some(v) = q.value(&free) else {
-            continue;
+        let time_row = q.key.ends_with("_time_s") && q.label.trim() == "at";
+        let wanted = if time_row {
+            shown
+        } else {
+            q.key.starts_with("min_") || q.key.starts_with("max_") || q.key == "lift_off_time_s"
         };
-        shown_last = !is_time;
-        let _ = writeln!(
-            o,
-            "  {:<24} {} {}",
-            q.label,
-            super::json::fixed(v * q.scale, q.digits),
-            q.unit
-        );
+        let value = if wanted { q.value(&free) } else { None };
+        if let Some(v) = value {
+            quantity_row(o, q, v);
+        }
+        shown = !time_row && value.is_some();
     }
     if let Some(l) = &after.lift_off {
         let _ = writeln!(
@@ -185,5 +169,15 @@ fn after_exit_text(o: &mut String, s: &Summary, after: &AfterExit, quantities: &
             l.support, l.time_s
         );
     }
-    let _ = s;
+}
+
+/// One quantity's row: its label, its value in its unit.
+fn quantity_row(o: &mut String, q: &Quantity, v: f64) {
+    let _ = writeln!(
+        o,
+        "  {:<24} {} {}",
+        q.label,
+        super::json::fixed(v * q.scale, q.digits),
+        q.unit
+    );
 }
