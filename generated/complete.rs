@@ -159,10 +159,11 @@ impl crate::model::Model<4> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -720,23 +721,8 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
         },
     ],
@@ -756,11 +742,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -909,7 +920,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1420 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1508 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -972,6 +983,7 @@ pub struct Prepared<T> {
     ///unfired rockets riding on the ramp at the pivot P (a salvo) [kg].
     pub riding_mass: T,
     pub h_35eee45934: T,
+    pub h_6ff36d3fe3: T,
     pub h_74c9be40cc: T,
     pub h_8122e35132: T,
     pub h_949e51c7c5: T,
@@ -1023,13 +1035,17 @@ pub struct Prepared<T> {
     pub k_0607320e6c: T,
     pub k_060ead1f6b: T,
     pub k_0643902347: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
     pub k_06b22a2039: T,
-    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071ec94b82: T,
     pub k_073c9940a3: T,
     pub k_0764e04abb: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07b03028b3: T,
     pub k_07c5a709e0: T,
@@ -1058,7 +1074,6 @@ pub struct Prepared<T> {
     pub k_0a5be5937a: T,
     pub k_0a743eb88c: T,
     pub k_0aa4a87167: T,
-    pub k_0aaae8fcf8: T,
     pub k_0acf563111: T,
     pub k_0aea3f7a4f: T,
     pub k_0b59f6af95: T,
@@ -1070,10 +1085,9 @@ pub struct Prepared<T> {
     pub k_0c258457c0: T,
     pub k_0c26eb8f9a: T,
     pub k_0c2cd937be: T,
-    pub k_0c8f3d63a9: T,
-    pub k_0cc1480529: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
     pub k_0d44b098ff: T,
@@ -1087,9 +1101,9 @@ pub struct Prepared<T> {
     pub k_0e1bcd7465: T,
     pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
     pub k_0f1ec55fc3: T,
     pub k_0f801711b1: T,
+    pub k_0f9581bd80: T,
     pub k_0fc4ac8521: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
@@ -1105,6 +1119,7 @@ pub struct Prepared<T> {
     pub k_1124d884a2: T,
     pub k_112e4cbfe7: T,
     pub k_1133063885: T,
+    pub k_114e0dddca: T,
     pub k_118313e598: T,
     pub k_119bc7c4e3: T,
     pub k_11c8dfe53e: T,
@@ -1126,9 +1141,9 @@ pub struct Prepared<T> {
     pub k_14c00edfc6: T,
     pub k_14c2ede2f8: T,
     pub k_152656c4a9: T,
+    pub k_154310e1a3: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
-    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -1136,6 +1151,7 @@ pub struct Prepared<T> {
     pub k_165846469f: T,
     pub k_165cc86c5d: T,
     pub k_168532cabb: T,
+    pub k_16b94098de: T,
     pub k_17124f2f18: T,
     pub k_174eaa7862: T,
     pub k_176eb4eba2: T,
@@ -1145,6 +1161,7 @@ pub struct Prepared<T> {
     pub k_183cda642b: T,
     pub k_1848e5990d: T,
     pub k_1975ece2f7: T,
+    pub k_19a24dc532: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19f4e40ce2: T,
@@ -1154,6 +1171,7 @@ pub struct Prepared<T> {
     pub k_1aa2d3b250: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
@@ -1168,16 +1186,15 @@ pub struct Prepared<T> {
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c92327cd8: T,
-    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1d0010ed76: T,
     pub k_1d9296dc30: T,
     pub k_1da995942e: T,
     pub k_1de5bd8b0b: T,
+    pub k_1df7388c61: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e36a14036: T,
-    pub k_1e5dff9f40: T,
-    pub k_1eec231cb0: T,
     pub k_1ef4c630d1: T,
     pub k_1f0ee98f34: T,
     pub k_1f4c2ab43d: T,
@@ -1185,6 +1202,9 @@ pub struct Prepared<T> {
     pub k_20166b1629: T,
     pub k_201a4ef488: T,
     pub k_203b69e24c: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_208d9998a2: T,
     pub k_20e0fc7ec2: T,
@@ -1194,6 +1214,9 @@ pub struct Prepared<T> {
     pub k_210eb63f0c: T,
     pub k_21394f819f: T,
     pub k_21599d2509: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21ea066c4e: T,
     pub k_22423e6478: T,
@@ -1204,6 +1227,7 @@ pub struct Prepared<T> {
     pub k_232451083e: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
+    pub k_2381474a85: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
     pub k_244e63b195: T,
@@ -1217,24 +1241,24 @@ pub struct Prepared<T> {
     pub k_25ed17cc3b: T,
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
-    pub k_25fe795489: T,
     pub k_26035bd29a: T,
     pub k_263907c8af: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
     pub k_27625e7758: T,
-    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
-    pub k_282e0b39c0: T,
     pub k_28ca603269: T,
     pub k_28ecc33d88: T,
     pub k_290990e999: T,
     pub k_294e6363a5: T,
     pub k_2963e4f124: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b8308757: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
     pub k_2a3443b23b: T,
@@ -1251,8 +1275,14 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2cf5013fe1: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d4e48a5fb: T,
     pub k_2dea4fc621: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e1ca87e88: T,
     pub k_2ecbd302b3: T,
@@ -1261,7 +1291,11 @@ pub struct Prepared<T> {
     pub k_2f280a6086: T,
     pub k_2f93934ed3: T,
     pub k_2fc1ade55b: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
     pub k_3042464f80: T,
+    pub k_304b1c60f8: T,
     pub k_3058dbb804: T,
     pub k_30d9bc18fc: T,
     pub k_3104709fac: T,
@@ -1269,10 +1303,13 @@ pub struct Prepared<T> {
     pub k_316277ccee: T,
     pub k_31778998b7: T,
     pub k_31808eec74: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba9e2c9: T,
     pub k_324f2004c7: T,
     pub k_32701ad5c4: T,
     pub k_328873d9ea: T,
-    pub k_32c6b88b36: T,
+    pub k_32ab33d80d: T,
     pub k_33259c21d6: T,
     pub k_333bfd77eb: T,
     pub k_3341ff912e: T,
@@ -1292,7 +1329,6 @@ pub struct Prepared<T> {
     pub k_34a5f8cbaf: T,
     pub k_34c75cdfd6: T,
     pub k_34cfeafecf: T,
-    pub k_3533d19351: T,
     pub k_35a787b21e: T,
     pub k_363ad7b98f: T,
     pub k_36530a99fc: T,
@@ -1301,12 +1337,16 @@ pub struct Prepared<T> {
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
+    pub k_37803da5c3: T,
     pub k_37c308d35f: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
     pub k_38274d5834: T,
     pub k_382af64243: T,
     pub k_3847a33c15: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
     pub k_38a1af1e2d: T,
     pub k_395bf6b5cb: T,
     pub k_396fb08904: T,
@@ -1319,11 +1359,16 @@ pub struct Prepared<T> {
     pub k_3a5085de2f: T,
     pub k_3a85fcf407: T,
     pub k_3a9a0dbf42: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
     pub k_3b71230985: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3c55874bbb: T,
     pub k_3c5e5b2fb1: T,
@@ -1335,6 +1380,7 @@ pub struct Prepared<T> {
     pub k_3d21fb4ad7: T,
     pub k_3d8d04f017: T,
     pub k_3da685cb19: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e45914825: T,
     pub k_3eb467cf7f: T,
     pub k_3ebb9b56fa: T,
@@ -1357,8 +1403,12 @@ pub struct Prepared<T> {
     pub k_420a789b31: T,
     pub k_421c9a74da: T,
     pub k_4283d603a8: T,
+    pub k_42a1126ecb: T,
     pub k_42a4ad89b5: T,
     pub k_42a6eb8b78: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bcce3e6b: T,
     pub k_42e18926ea: T,
     pub k_42f5504b8e: T,
     pub k_42fffe9eee: T,
@@ -1375,6 +1425,10 @@ pub struct Prepared<T> {
     pub k_44e2a4c291: T,
     pub k_455199191d: T,
     pub k_4568c5f441: T,
+    pub k_458c43cf57: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45ab245809: T,
     pub k_45eaf43762: T,
     pub k_4609025da6: T,
@@ -1417,6 +1471,7 @@ pub struct Prepared<T> {
     pub k_4c55fda490: T,
     pub k_4c67920962: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4d39c7c488: T,
     pub k_4d47643868: T,
     pub k_4d497ffcc1: T,
@@ -1481,6 +1536,7 @@ pub struct Prepared<T> {
     pub k_55dc07728d: T,
     pub k_561f396abd: T,
     pub k_5667732957: T,
+    pub k_567814bc49: T,
     pub k_567be10055: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
@@ -1490,7 +1546,6 @@ pub struct Prepared<T> {
     pub k_56fc76ab82: T,
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
-    pub k_575cece652: T,
     pub k_57bea0ee12: T,
     pub k_57c56a38a2: T,
     pub k_58bf854d3f: T,
@@ -1507,7 +1562,6 @@ pub struct Prepared<T> {
     pub k_5a9b5f3856: T,
     pub k_5aaf9be3ef: T,
     pub k_5ac37c3d00: T,
-    pub k_5ad8f6d92c: T,
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -1515,6 +1569,7 @@ pub struct Prepared<T> {
     pub k_5b6fdb91ca: T,
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
+    pub k_5bb3652f85: T,
     pub k_5be02cf540: T,
     pub k_5c111de8e9: T,
     pub k_5c3ad8745b: T,
@@ -1524,13 +1579,15 @@ pub struct Prepared<T> {
     pub k_5cd3e4b617: T,
     pub k_5cd3f6998c: T,
     pub k_5d38c995c2: T,
-    pub k_5d4218d49e: T,
     pub k_5d605ede3f: T,
     pub k_5d716373a6: T,
     pub k_5dcaf13574: T,
     pub k_5de0c2a633: T,
     pub k_5de0c4a633: T,
     pub k_5debd67161: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e2078b98f: T,
     pub k_5e27398f0c: T,
     pub k_5e4eec0a66: T,
@@ -1555,6 +1612,9 @@ pub struct Prepared<T> {
     pub k_62092a7191: T,
     pub k_6222e556cd: T,
     pub k_6229212235: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
     pub k_625f8f21c0: T,
     pub k_625f9021c0: T,
     pub k_62aba317d1: T,
@@ -1568,26 +1628,28 @@ pub struct Prepared<T> {
     pub k_63ac459b54: T,
     pub k_640ebbeea6: T,
     pub k_6428064f87: T,
+    pub k_646d70aa1b: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
     pub k_648bc8cf2c: T,
     pub k_64b181511c: T,
     pub k_64db83b73c: T,
-    pub k_64ded50da2: T,
     pub k_650c1e7e6d: T,
     pub k_6516e4e643: T,
     pub k_6533460638: T,
     pub k_655b6214b4: T,
     pub k_65840a01ef: T,
-    pub k_659fd91b53: T,
     pub k_65a0dd5a56: T,
     pub k_65aaffecdd: T,
     pub k_65ef75ff43: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
     pub k_679065762a: T,
     pub k_6795ad9df9: T,
     pub k_67c373c40b: T,
@@ -1597,7 +1659,6 @@ pub struct Prepared<T> {
     pub k_68b91417ff: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
-    pub k_68fa952416: T,
     pub k_6900000370: T,
     pub k_690a8531f9: T,
     pub k_6928cd78f8: T,
@@ -1658,7 +1719,6 @@ pub struct Prepared<T> {
     pub k_710bdd553b: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
-    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7248152905: T,
     pub k_726c3dafea: T,
@@ -1669,8 +1729,10 @@ pub struct Prepared<T> {
     pub k_7351e95bc3: T,
     pub k_73b29c1a46: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73fd8765b8: T,
     pub k_741ffa8a45: T,
+    pub k_74231b9156: T,
     pub k_744e9bff4e: T,
     pub k_745805888e: T,
     pub k_748434298a: T,
@@ -1688,7 +1750,6 @@ pub struct Prepared<T> {
     pub k_7653d36ab4: T,
     pub k_775d134138: T,
     pub k_777493ba3b: T,
-    pub k_779b6e5cf6: T,
     pub k_77f7679b02: T,
     pub k_78cc22e555: T,
     pub k_78ec0ac5dd: T,
@@ -1711,6 +1772,7 @@ pub struct Prepared<T> {
     pub k_7bc00746e4: T,
     pub k_7c5e4d447a: T,
     pub k_7ccdf5a79d: T,
+    pub k_7cdf60fe56: T,
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d51887a5e: T,
@@ -1726,6 +1788,9 @@ pub struct Prepared<T> {
     pub k_7ec298cb46: T,
     pub k_7ed7d789bb: T,
     pub k_7f02517671: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f058abe43: T,
     pub k_7f3f344fd7: T,
     pub k_7f51f3b732: T,
     pub k_7f61fa587c: T,
@@ -1737,6 +1802,9 @@ pub struct Prepared<T> {
     pub k_802b29b762: T,
     pub k_8088ca704a: T,
     pub k_80e1548e51: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
     pub k_80f90c8389: T,
     pub k_8119cedc90: T,
     pub k_81d8e4e534: T,
@@ -1750,6 +1818,7 @@ pub struct Prepared<T> {
     pub k_838bc06adb: T,
     pub k_83aebaf72f: T,
     pub k_841e94b5d9: T,
+    pub k_84666d3855: T,
     pub k_84aaffe701: T,
     pub k_84c467ffd4: T,
     pub k_84ff3aefcc: T,
@@ -1775,8 +1844,11 @@ pub struct Prepared<T> {
     pub k_88e9e1c57c: T,
     pub k_893b29d0ba: T,
     pub k_8980c69e7b: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_89ef25d351: T,
-    pub k_8a3ed96f2b: T,
     pub k_8ad48da548: T,
     pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
@@ -1785,12 +1857,18 @@ pub struct Prepared<T> {
     pub k_8b29212920: T,
     pub k_8b6802993f: T,
     pub k_8b70eee9e8: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c3cba2: T,
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
     pub k_8c0661c9a1: T,
-    pub k_8c156f7270: T,
     pub k_8c8f6f1cbb: T,
     pub k_8ca4d5c52c: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
     pub k_8d07713bc2: T,
     pub k_8d1671bd3a: T,
     pub k_8d731d9637: T,
@@ -1813,37 +1891,48 @@ pub struct Prepared<T> {
     pub k_9178336308: T,
     pub k_919bd6bd5d: T,
     pub k_91e26b9072: T,
-    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
     pub k_934e43ed29: T,
     pub k_93544b169d: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
+    pub k_93a7ce10ce: T,
     pub k_944b8e1c8e: T,
     pub k_948bcc3c69: T,
     pub k_94fd58bfc5: T,
     pub k_9521fb7599: T,
+    pub k_95393338ad: T,
     pub k_956b2fce2c: T,
+    pub k_957a1f04ac: T,
     pub k_95a811e614: T,
     pub k_95c7d497b5: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_960bbb7bd1: T,
     pub k_960fae31ce: T,
+    pub k_9640d64b0d: T,
     pub k_9659f6859d: T,
     pub k_968ecb677c: T,
     pub k_96a68e2110: T,
     pub k_972420b7c3: T,
-    pub k_974465025b: T,
     pub k_97b6bf7afc: T,
     pub k_97f8acaf6e: T,
     pub k_9808560f21: T,
+    pub k_9892c96f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_98ae95fd7e: T,
+    pub k_98b956d6ed: T,
     pub k_98dcb0c3d6: T,
     pub k_98f090558e: T,
     pub k_990ef06524: T,
     pub k_991bdc86dd: T,
     pub k_991f207f7a: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
     pub k_9965549067: T,
     pub k_999f43be20: T,
     pub k_99e3ae6a4d: T,
@@ -1869,6 +1958,9 @@ pub struct Prepared<T> {
     pub k_9c58f905ed: T,
     pub k_9c96366a29: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d33e15ea2: T,
     pub k_9d3b9e45f0: T,
@@ -1883,6 +1975,7 @@ pub struct Prepared<T> {
     pub k_9f0f7284b6: T,
     pub k_9fad883c4e: T,
     pub k_9fb0f95be7: T,
+    pub k_9fe58a2ff4: T,
     pub k_a12504dbf8: T,
     pub k_a15d31c1d8: T,
     pub k_a1a5e5fee9: T,
@@ -1899,7 +1992,6 @@ pub struct Prepared<T> {
     pub k_a344ea744d: T,
     pub k_a3a34a006f: T,
     pub k_a3decc96cb: T,
-    pub k_a3e7a06b13: T,
     pub k_a476e073a0: T,
     pub k_a4b5e5727a: T,
     pub k_a544fc8b6a: T,
@@ -1911,6 +2003,7 @@ pub struct Prepared<T> {
     pub k_a651fc757f: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a72c9b3b2c: T,
@@ -1921,7 +2014,6 @@ pub struct Prepared<T> {
     pub k_a882e90d13: T,
     pub k_a90a3b2457: T,
     pub k_a9cb45574e: T,
-    pub k_a9f53044fc: T,
     pub k_aa3f85393a: T,
     pub k_aa6b42f245: T,
     pub k_aa759ab3cd: T,
@@ -1936,8 +2028,6 @@ pub struct Prepared<T> {
     pub k_ab60cfeb1f: T,
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ac44f88863: T,
     pub k_ac6727b06f: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
@@ -1950,7 +2040,7 @@ pub struct Prepared<T> {
     pub k_ada9c26f93: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
-    pub k_addcb2737e: T,
+    pub k_addf012ab4: T,
     pub k_ae0f881cf2: T,
     pub k_ae4a09c340: T,
     pub k_ae4ff9a6b4: T,
@@ -1966,12 +2056,16 @@ pub struct Prepared<T> {
     pub k_b0987840c2: T,
     pub k_b0a3d612cb: T,
     pub k_b1189d3b26: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
     pub k_b14340b226: T,
     pub k_b15b82f186: T,
     pub k_b1f52362d2: T,
     pub k_b21551d3d8: T,
     pub k_b25c199109: T,
     pub k_b27be09434: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b3006f9b9f: T,
     pub k_b3018ebd1e: T,
@@ -2005,6 +2099,7 @@ pub struct Prepared<T> {
     pub k_b7740274c3: T,
     pub k_b7af367183: T,
     pub k_b82f97846f: T,
+    pub k_b893595abb: T,
     pub k_b8b135a592: T,
     pub k_b93afd5c2c: T,
     pub k_b94b4a7120: T,
@@ -2012,7 +2107,6 @@ pub struct Prepared<T> {
     pub k_b9f6876817: T,
     pub k_ba0979ae78: T,
     pub k_ba234264db: T,
-    pub k_ba53cbb857: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
     pub k_ba76185ddc: T,
@@ -2025,6 +2119,10 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc1a008d48: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
@@ -2050,7 +2148,6 @@ pub struct Prepared<T> {
     pub k_bea5afea2a: T,
     pub k_beb9af18ed: T,
     pub k_bed8831e1b: T,
-    pub k_bf4b77373c: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
@@ -2078,6 +2175,9 @@ pub struct Prepared<T> {
     pub k_c223a56bbc: T,
     pub k_c24c7e89ef: T,
     pub k_c25849ed45: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
     pub k_c279245b1f: T,
     pub k_c28026a904: T,
     pub k_c2a9491ce2: T,
@@ -2105,10 +2205,10 @@ pub struct Prepared<T> {
     pub k_c71ccc2d3c: T,
     pub k_c72a901a35: T,
     pub k_c7763604f6: T,
+    pub k_c7ed4649d0: T,
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
-    pub k_c84544ec11: T,
     pub k_c864c5bdd1: T,
     pub k_c8fdae96ab: T,
     pub k_c96edd14e0: T,
@@ -2148,13 +2248,13 @@ pub struct Prepared<T> {
     pub k_ce5c222995: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
     pub k_cfb6379493: T,
     pub k_cffa4fc8e0: T,
     pub k_d02bf38ff0: T,
+    pub k_d0808b0b14: T,
     pub k_d0b7de2696: T,
     pub k_d0c6da59bf: T,
     pub k_d0ee29b348: T,
@@ -2165,7 +2265,6 @@ pub struct Prepared<T> {
     pub k_d22e313add: T,
     pub k_d24480db43: T,
     pub k_d2568f37e1: T,
-    pub k_d26a3ef2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d288527815: T,
@@ -2205,6 +2304,7 @@ pub struct Prepared<T> {
     pub k_dc62cc4f94: T,
     pub k_dc62cd4f94: T,
     pub k_dcb1e688bf: T,
+    pub k_dd139a4452: T,
     pub k_dd33d4fa3d: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
@@ -2278,25 +2378,25 @@ pub struct Prepared<T> {
     pub k_e80e5fa598: T,
     pub k_e8f1d893bd: T,
     pub k_e91bccc471: T,
+    pub k_e9585f7ac8: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
-    pub k_ea53504dcc: T,
     pub k_ea80a59228: T,
     pub k_eab03e89c5: T,
     pub k_eab03f89c5: T,
     pub k_eb051bef70: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb69de3ec0: T,
     pub k_eb946c6997: T,
     pub k_eba0208398: T,
     pub k_ec3b1cb028: T,
     pub k_ec6c2254d4: T,
     pub k_ec72075ab6: T,
-    pub k_ecc58672f7: T,
     pub k_ed0984a74e: T,
     pub k_ed17c00778: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed6712da94: T,
     pub k_ed858bf8ac: T,
@@ -2312,15 +2412,14 @@ pub struct Prepared<T> {
     pub k_ef839886a3: T,
     pub k_ef84e6b680: T,
     pub k_ef96fb666f: T,
+    pub k_efbef55e34: T,
     pub k_efda349415: T,
     pub k_f012f97c48: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f0d2b85be1: T,
     pub k_f0ec9c1c57: T,
-    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
-    pub k_f1ab2ce7c8: T,
     pub k_f1bf398ecd: T,
     pub k_f1ddaf6670: T,
     pub k_f21c74fcf0: T,
@@ -2363,11 +2462,11 @@ pub struct Prepared<T> {
     pub k_fa5a40e4c3: T,
     pub k_fa64295840: T,
     pub k_fa731fc2bb: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
     pub k_fad4ca977b: T,
+    pub k_fad868eec4: T,
     pub k_fb03f3b7f6: T,
     pub k_fb1e14e2db: T,
     pub k_fb42f8e13a: T,
@@ -2383,12 +2482,12 @@ pub struct Prepared<T> {
     pub k_fe28700303: T,
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
-    pub k_fe87189fed: T,
     pub k_fecb119054: T,
     pub k_ff2909e3f6: T,
     pub k_ff950adfe3: T,
     pub k_ff9e007648: T,
     pub k_ffc2a30240: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_fffb1deb41: T,
 }
@@ -2400,7 +2499,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1450)
+        write!(f, "Prepared {{ {} values }}", 1538)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2448,13 +2547,15 @@ impl<T: Real> Prepared<T> {
         let h_0d65d033a4 = -(h_e440db9e8a);
         let k_477784777e = h_0d65d033a4;
         let h_35eee45934 = k_435fa33984 * k_477784777e;
+        let h_1fe9c8964e = -(rocket_mass);
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
         let k_7f312b4642 = h_fc69cb6b99;
         let h_74c9be40cc = k_435fa33984 * k_7f312b4642;
         let k_8c67742f9d = rocket_mass;
         let h_8122e35132 = k_435fa33984 * k_8c67742f9d;
         let h_5570603bad = k_435fa33984 * k_435fa33984;
-        let h_1fe9c8964e = -(rocket_mass);
         let k_369383d67f = h_1fe9c8964e;
         let h_949e51c7c5 = h_5570603bad * k_369383d67f;
         let k_903e1fdd9f = rocket_mass;
@@ -2532,12 +2633,13 @@ impl<T: Real> Prepared<T> {
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
         let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
         let k_0265fcda91 = h_18acbfeee6;
-        let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
-        let h_4befd674b8 = h_38c0cf84d2 + h_55eebc20fd;
-        let h_48de10cdb7 = h_178f1a196c * h_4befd674b8;
-        let k_027ff798bc = h_48de10cdb7;
+        let h_128f8d949c = T::c(3.0) * pivot_z;
+        let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
+        let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
+        let h_32bbf3d76a = h_178f1a196c * h_ee4c9c1646;
+        let k_027ff798bc = h_32bbf3d76a;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
@@ -2590,15 +2692,15 @@ impl<T: Real> Prepared<T> {
         let h_615397b381 = h_bb9fa26f7c * pivot_x;
         let h_1232347d75 = T::c(0.5) * h_615397b381;
         let k_048712cbb0 = h_1232347d75;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_2301d60e2f = gravity * h_5043f15532;
-        let k_04a6f17120 = h_2301d60e2f;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let k_04a6f17120 = h_aa3c533991;
         let k_04abeb9806 = h_5832317bce;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
-        let h_abbe452a97 = h_37c75d0421 * h_4befd674b8;
-        let k_04f60f76bf = h_abbe452a97;
+        let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
+        let k_04f60f76bf = h_d2cf5937f4;
         let k_0528dcc528 = h_0e81779363;
         let h_00d6abf96c = T::c(-0.16666666666666666) * h_a4c113b7e6;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
@@ -2607,41 +2709,71 @@ impl<T: Real> Prepared<T> {
         let h_fadb135daf = h_a00776857f * pivot_x;
         let h_948b808f83 = h_1df1a38cfe + h_fadb135daf;
         let h_05de17c832 = h_948b808f83 * ramp_length;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_ffa158d72f = h_49de9da116 * h_89e613965b;
-        let h_5caebc85fb = h_05de17c832 + h_ffa158d72f;
-        let h_86485119de = h_00d6abf96c * h_5caebc85fb;
-        let k_05b47b26c1 = h_86485119de;
+        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
+        let h_d4a00af49a = h_05de17c832 + h_d0a5de9b47;
+        let h_9c5d099a67 = h_00d6abf96c * h_d4a00af49a;
+        let k_05b47b26c1 = h_9c5d099a67;
         let k_05f2150dfd = h_fc69cb6b99;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060ead1f6b = rocket_mass;
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e584526 = h_709b0f1af2;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e594526 = h_8a2e4834eb;
         let k_06b22a2039 = h_1fe9c8964e;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
-        let k_06bd8b5fa6 = h_2a77c5a555;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let h_eb53bbb13a = h_1fe9c8964e * pivot_z;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071ec94b82 = pivot_z;
         let k_073c9940a3 = h_bcaa8d1793;
         let k_0764e04abb = rocket_mass;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_e7911a2fc2 = h_5259e7fcd5 + h_ff4f6c9cd1;
+        let h_7c2732c3df = T::c(-0.005) * h_e7911a2fc2;
+        let k_0785dda72d = h_7c2732c3df;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
-        let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
-        let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
-        let h_38915d8dc2 = h_2a5d7c201b * h_e816f7b1e2;
-        let k_07b03028b3 = h_38915d8dc2;
-        let k_07c5a709e0 = h_48de10cdb7;
+        let h_dfa985b171 = h_129669949c * h_9dcd04426b;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
+        let k_07b03028b3 = h_75373af58b;
+        let k_07c5a709e0 = h_32bbf3d76a;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -2698,45 +2830,39 @@ impl<T: Real> Prepared<T> {
         let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
         let k_0aa4a87167 = girder_damping;
-        let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0acf563111 = h_9525088a27;
         let k_0aea3f7a4f = rocket_mass;
         let k_0b59f6af95 = h_0e81779363;
-        let h_6de98724e1 = T::c(2.0) * ramp_length;
-        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
-        let h_dd492801b5 = gravity * h_5b80f0e186;
-        let h_2a9959a98f = h_65b918bc58 + h_dd492801b5;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_042eb2f8b6 = h_2a9959a98f * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_042eb2f8b6;
+        let h_64df4df2b9 = h_ccc2684b0f * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_64df4df2b9;
         let k_0ba4498729 = h_bf42b846d7;
         let h_a7932e5189 = -(pivot_z);
         let h_425cc2405d = h_5832317bce * h_a7932e5189;
         let k_0bc377f994 = h_425cc2405d;
         let k_0c04be8406 = rocket_mass;
-        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
-        let h_158992f1cb = gravity * h_0beb55cc6b;
-        let h_e15d44de4f = h_13a64ae49a + h_158992f1cb;
-        let h_fd05f5719f = h_e15d44de4f * h_f194c95f93;
-        let k_0c1768a99f = h_fd05f5719f;
+        let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_242ad15da1 = h_6795743b75 + h_95db367490;
+        let h_ca9a9a41bd = h_242ad15da1 * h_f194c95f93;
+        let k_0c1768a99f = h_ca9a9a41bd;
         let k_0c258457c0 = pivot_z;
         let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
         let k_0c26eb8f9a = h_700148e033;
         let h_6d697374a3 = h_68e780515a * pivot_x;
         let k_0c2cd937be = h_6d697374a3;
-        let k_0c8f3d63a9 = h_2a77c5a555;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
-        let k_0cc1480529 = h_ed762bd11e;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d44b098ff = support_d;
@@ -2754,18 +2880,24 @@ impl<T: Real> Prepared<T> {
         let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0eaacb2ee6 = h_761aaae765;
         let k_0eb6799831 = h_07988d776a;
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
-        let k_0f088dee7d = h_5e8915c3bf;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
         let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
+        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_bc68ad868b = h_41163eaf75 + h_c70922c038;
+        let h_5f777d6e84 = T::c(-0.02) * h_bc68ad868b;
+        let k_0f9581bd80 = h_5f777d6e84;
         let k_0fc4ac8521 = rocket_mass;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
@@ -2790,20 +2922,27 @@ impl<T: Real> Prepared<T> {
         let k_11175797e3 = h_5700fd6973;
         let h_102da10547 = h_00d6abf96c * h_6116794c7e;
         let k_1124d884a2 = h_102da10547;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f870762ac4 = h_10abb4c9a9 * h_869ba62d08 * h_c8f2554d78;
-        let k_112e4cbfe7 = h_f870762ac4;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
+        let h_69bd5d2a8e = h_445ac66ced * h_c8f2554d78;
+        let h_e9d33f6a70 = T::c(2.0) * h_10abb4c9a9 * h_69bd5d2a8e;
+        let k_112e4cbfe7 = h_e9d33f6a70;
         let k_1133063885 = h_0e81779363;
-        let h_4ba4d9f00b = T::c(-4.0) * gravity;
-        let h_3d01351f9f = h_4ba4d9f00b * h_9dcd04426b;
-        let h_3f9c0026c8 = h_3d01351f9f + h_65b918bc58;
-        let h_4e340558ea = h_3f9c0026c8 * ramp_length;
+        let h_ed4a788427 = -(gravity);
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_950658bf35 = h_3e74a6246f + h_88503b8400;
+        let h_6d2f01bc41 = h_950658bf35 * ramp_length;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_ad4d15fb21 = h_4e340558ea + h_e740014ceb;
-        let h_12f5c8a8e7 = h_00d6abf96c * h_ad4d15fb21;
-        let k_118313e598 = h_12f5c8a8e7;
-        let h_3778200726 = h_10abb4c9a9 * h_cbbe44997f;
-        let k_119bc7c4e3 = h_3778200726;
+        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
+        let h_ae10dc2e91 = h_00d6abf96c * h_a73a599ede;
+        let k_118313e598 = h_ae10dc2e91;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
+        let h_2faa928368 = T::c(2.0) * h_c2258727ec;
+        let k_119bc7c4e3 = h_2faa928368;
         let k_11c8dfe53e = h_a7932e5189;
         let h_22be2febf0 = T::c(0.16666666666666666) * h_a4c113b7e6;
         let h_149cd765e5 = h_22be2febf0 * h_6116794c7e;
@@ -2826,7 +2965,7 @@ impl<T: Real> Prepared<T> {
         let h_c79ef3b6eb = h_1fee1cc90a + h_a261b2e727;
         let h_bf7f5de6f0 = -(h_c79ef3b6eb);
         let k_139b7dbc77 = h_bf7f5de6f0;
-        let k_13f04bf771 = h_38915d8dc2;
+        let k_13f04bf771 = h_75373af58b;
         let k_1413006073 = h_0d65d033a4;
         let h_079fa9776a = h_6116794c7e * pivot_x;
         let h_25dd36e71e = T::c(0.3333333333333333) * h_a4c113b7e6;
@@ -2840,23 +2979,28 @@ impl<T: Real> Prepared<T> {
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
         let k_152656c4a9 = h_002ca46d64;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_f31169683f = h_5259e7fcd5 + h_65af558f45;
+        let h_dd447a2226 = T::c(-0.5) * h_f31169683f;
+        let k_154310e1a3 = h_dd447a2226;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
-        let k_15fcaa0c13 = h_2a77c5a555;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let h_ed4a788427 = -(gravity);
-        let h_485af2e952 = h_ed4a788427 * ramp_length;
-        let k_16362a0947 = h_485af2e952;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_3ca89a9c3a = -(h_c75c015ba4);
+        let k_16362a0947 = h_3ca89a9c3a;
         let k_1651644750 = h_a7932e5189;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_39ecaa0e7f = h_6a512a8187 * h_e3d49f066c;
-        let h_44a72012ba = T::c(-2.0) * h_39ecaa0e7f;
-        let h_e949501d2a = h_44a72012ba * h_c8f2554d78;
-        let k_165846469f = h_e949501d2a;
+        let h_19b9f210c4 = T::c(-2.0) * h_6a512a8187 * h_c8f2554d78 * h_e3d49f066c;
+        let k_165846469f = h_19b9f210c4;
         let k_165cc86c5d = rocket_mass;
         let k_168532cabb = rocket_mass;
+        let h_bfd69cdd7a = T::c(-0.045) * h_f31169683f;
+        let k_16b94098de = h_bfd69cdd7a;
         let k_17124f2f18 = h_761aaae765;
         let h_01fd901f6e = h_139461169d + h_93ec445ea7;
         let h_7864504653 = h_01fd901f6e * h_37c75d0421;
@@ -2873,6 +3017,7 @@ impl<T: Real> Prepared<T> {
         let h_b9cda87c02 = T::c(-4.0) * h_10abb4c9a9;
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
+        let k_19a24dc532 = h_1fe9c8964e;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -2883,6 +3028,8 @@ impl<T: Real> Prepared<T> {
         let k_1aa2d3b250 = h_1fe9c8964e;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let k_1b5300ffd6 = h_36b281030b;
         let h_a5af523766 = h_ad72cd9084 * pivot_x;
         let h_01c87a494a = T::c(-0.011111111111111112) * h_a5af523766;
@@ -2896,24 +3043,19 @@ impl<T: Real> Prepared<T> {
         let h_475574ce7d = T::c(-2.0) * h_17c0cf18c9 * h_445ac66ced * h_eda61e6660;
         let k_1ba16de51e = h_475574ce7d;
         let k_1be2338f32 = h_4f6e71a2e4;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
         let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
         let h_e7ab46a361 = h_3371ff2c64 * ramp_length;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_fe2b6f1864 = h_77c8e3be9f * h_b7aeb05498;
-        let h_4d2ab8ae1e = h_e7ab46a361 + h_fe2b6f1864;
-        let h_ea9e0ac2ac = h_4d2ab8ae1e * h_a4c113b7e6;
-        let h_a4310bd253 = T::c(-0.3333333333333333) * h_ea9e0ac2ac;
-        let k_1be577c05e = h_a4310bd253;
+        let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
+        let h_3bd987b2d3 = h_5f9339fb0f * h_a4c113b7e6;
+        let h_7f4eb0489b = T::c(-0.3333333333333333) * h_3bd987b2d3;
+        let k_1be577c05e = h_7f4eb0489b;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
-        let h_afc5290fb2 = gravity * h_6116794c7e;
-        let h_7d1c96ef7e = h_79f724e5af * h_afc5290fb2;
-        let k_1c12009700 = h_7d1c96ef7e;
+        let k_1c12009700 = h_132321b231;
         let k_1c27dc12a5 = h_1fe9c8964e;
         let k_1c4046d2c4 = h_0e81779363;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2923,20 +3065,17 @@ impl<T: Real> Prepared<T> {
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_08de5c7ef7 = T::c(-2.0) * h_f255ca5ab8;
-        let h_ec55c4115e = h_08de5c7ef7 * h_eda61e6660;
-        let k_1c9ecd1ce8 = h_ec55c4115e;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
+        let h_d2bd9a61e5 = T::c(-0.405) * h_f31169683f;
+        let k_1cd2feea43 = h_d2bd9a61e5;
         let k_1d0010ed76 = ground_damping;
-        let h_95cebf10d5 = h_178f1a196c * h_2a5d7c201b;
-        let k_1d9296dc30 = h_95cebf10d5;
+        let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
+        let k_1d9296dc30 = h_32fb570c91;
         let k_1da995942e = pivot_x;
         let k_1de5bd8b0b = h_c79ef3b6eb;
+        let h_b58e448776 = T::c(-0.02) * h_f31169683f;
+        let k_1df7388c61 = h_b58e448776;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
         let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
@@ -2944,13 +3083,11 @@ impl<T: Real> Prepared<T> {
         let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
         let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e36a14036 = h_68e780515a;
-        let k_1e5dff9f40 = h_ba7a1a7754;
-        let k_1eec231cb0 = h_2a77c5a555;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f4c2ab43d = h_c66ccfd1ff;
         let k_1f596b4fcd = h_7aa874955a;
-        let k_20166b1629 = h_2301d60e2f;
+        let k_20166b1629 = h_aa3c533991;
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
         let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
         let k_201a4ef488 = h_defaf12507;
@@ -2959,6 +3096,9 @@ impl<T: Real> Prepared<T> {
         let h_442555e257 = T::c(2.0) * h_fab9832033;
         let h_1de976eb8d = h_442555e257 * ramp_damping;
         let k_203b69e24c = h_1de976eb8d;
+        let k_206788572f = h_709b0f1af2;
+        let k_206789572f = h_f582192126;
+        let k_20678b572f = h_8a2e4834eb;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
@@ -2979,9 +3119,30 @@ impl<T: Real> Prepared<T> {
         let h_7c57e923e4 = h_f380db3b39 * h_f57905530d;
         let k_21394f819f = h_7c57e923e4;
         let k_21599d2509 = h_ed4a788427;
-        let h_07539831b3 = h_4befd674b8 * h_f194c95f93;
-        let k_21bf6c4350 = h_07539831b3;
-        let k_21ea066c4e = h_07539831b3;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc66bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc69bd13 = h_9fc176bfc1;
+        let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
+        let k_21bf6c4350 = h_e12c88439f;
+        let k_21ea066c4e = h_e12c88439f;
         let k_22423e6478 = h_9c57153ca8;
         let k_225aa0637c = h_1fe9c8964e;
         let k_2298ff7f80 = h_0e81779363;
@@ -2991,35 +3152,37 @@ impl<T: Real> Prepared<T> {
         let k_232451083e = h_5832317bce;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
         let h_fad4075daf = h_a00776857f * pivot_z;
         let h_e708cc18ac = h_99358b28ec + h_fad4075daf;
         let h_37c8758172 = h_e708cc18ac * ramp_length;
-        let h_a20fc814e9 = h_fe2b6f1864 * pivot_z;
-        let h_e1bfeef53c = h_37c8758172 + h_a20fc814e9;
-        let h_1ff985e4dd = h_00d6abf96c * h_e1bfeef53c;
-        let k_240e212f54 = h_1ff985e4dd;
+        let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
+        let h_cdf122d455 = h_37c8758172 + h_cb787df1b4;
+        let h_6c246b0ae5 = h_00d6abf96c * h_cdf122d455;
+        let k_240e212f54 = h_6c246b0ae5;
         let k_244e63b195 = h_442555e257;
         let k_24830e6dfc = h_2d778736f7;
-        let k_248f64c65d = h_2301d60e2f;
+        let k_248f64c65d = h_aa3c533991;
         let k_24b9069714 = h_2d778736f7;
-        let h_476a126b13 = gravity * h_139461169d;
-        let h_d461cd8f85 = gravity * h_93ec445ea7;
-        let h_c79e865b3a = h_476a126b13 + h_d461cd8f85;
-        let h_320757b3ce = h_c79e865b3a * h_f194c95f93;
-        let k_250818e4da = h_320757b3ce;
+        let h_f14d3853ae = gravity * ramp_support;
+        let h_bb557b8246 = T::c(3.0) * h_f14d3853ae;
+        let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
+        let h_e189096277 = h_bb557b8246 + h_e8b495f2bf;
+        let h_25453806ba = h_e189096277 * h_f194c95f93;
+        let k_250818e4da = h_25453806ba;
         let h_1f4dd85d9e = -(h_a4c113b7e6);
         let k_25632fe52f = h_1f4dd85d9e;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
-        let k_25fe795489 = h_2a77c5a555;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_263907c8af = pivot_x;
@@ -3028,19 +3191,38 @@ impl<T: Real> Prepared<T> {
         let k_271701366f = support_d;
         let h_29939d5707 = h_445ac66ced * h_6d10f20001;
         let k_27625e7758 = h_29939d5707;
-        let k_2782e972b6 = h_2a77c5a555;
         let k_27a0a2f1c4 = h_36b281030b;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_282e0b39c0 = h_2a77c5a555;
         let k_28ca603269 = h_fed14a3e65;
         let k_28ecc33d88 = h_fcc68df7f1;
         let k_290990e999 = h_6116794c7e;
         let k_294e6363a5 = h_fc69cb6b99;
         let k_2963e4f124 = h_0e81779363;
-        let h_5b33205e20 = h_22be2febf0 * h_4d2ab8ae1e;
-        let k_29b6447812 = h_5b33205e20;
+        let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
+        let k_29b6447812 = h_577813e658;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b82d8757 = h_a95a857d17;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b8308757 = h_cbdc1c41ed;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_827b024610;
         let k_2a3443b23b = rocket_mass;
@@ -3048,9 +3230,9 @@ impl<T: Real> Prepared<T> {
         let k_2a6a576d20 = h_345c148df7;
         let h_6881798312 = -(h_5832317bce);
         let k_2a9289dd19 = h_6881798312;
-        let h_d8c73dde41 = h_2a5d7c201b * h_f194c95f93;
-        let k_2aace1f58f = h_d8c73dde41;
-        let k_2ab1e2ea95 = h_abbe452a97;
+        let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
+        let k_2aace1f58f = h_e5012bf9de;
+        let k_2ab1e2ea95 = h_d2cf5937f4;
         let k_2adf09b331 = ground_stiffness;
         let k_2b615467cf = h_1fe9c8964e;
         let k_2bce937c8c = h_0e81779363;
@@ -3060,15 +3242,62 @@ impl<T: Real> Prepared<T> {
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2cf5013fe1 = pivot_z;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e6a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e7a95f = h_51f8995455;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0dda2ebe = h_0faa4f3ca9;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_69bbb1220d = h_5175444006 * h_b7aeb05498;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_d9959fb2f8 = h_69bbb1220d + h_b92b3d6fae;
+        let h_9c359f4682 = T::c(-0.000225) * h_d9959fb2f8;
+        let k_2e0ddd2ebe = h_9c359f4682;
         let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
@@ -3079,24 +3308,73 @@ impl<T: Real> Prepared<T> {
         let k_2f280a6086 = h_ed4a788427;
         let k_2f93934ed3 = h_fc69cb6b99;
         let k_2fc1ade55b = h_6881798312;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108d91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108e91b0 = h_b246e7ee1e;
         let k_3042464f80 = h_14bd3e67c9;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3058dbb804 = h_1fe9c8964e;
-        let k_30d9bc18fc = h_12f5c8a8e7;
+        let k_30d9bc18fc = h_ae10dc2e91;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let h_68f59ab76e = h_e82a107114 * ramp_damping;
         let k_315a308706 = h_68f59ab76e;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_47cdd5f329;
-        let h_d632ecebbf = h_22be2febf0 * h_5caebc85fb;
-        let k_31808eec74 = h_d632ecebbf;
+        let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
+        let k_31808eec74 = h_5fff6fb697;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba6e2c9 = h_5e88c51bcd;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba9e2c9 = h_3bc0afa189;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_328873d9ea = h_49694d9b9c;
-        let k_32c6b88b36 = h_442555e257;
+        let k_32ab33d80d = h_7aa874955a;
         let k_33259c21d6 = h_14bd3e67c9;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_3341ff912e = h_36b281030b;
@@ -3109,7 +3387,6 @@ impl<T: Real> Prepared<T> {
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_502089d2c6 = gravity * h_3b5e04de96;
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_7aa874955a;
@@ -3123,9 +3400,6 @@ impl<T: Real> Prepared<T> {
         let k_34c75cdfd6 = h_2d778736f7;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
-        let h_7b71e9253a = h_c8f2554d78 * ramp_modulus;
-        let h_a999a08028 = h_44a72012ba * h_7b71e9253a;
-        let k_3533d19351 = h_a999a08028;
         let k_35a787b21e = h_9f6c29308b;
         let k_363ad7b98f = h_73e3622eae;
         let k_36530a99fc = rocket_mass;
@@ -3136,6 +3410,8 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
+        let h_9c697065a3 = T::c(-0.005) * h_f31169683f;
+        let k_37803da5c3 = h_9c697065a3;
         let k_37c308d35f = h_7aa874955a;
         let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
         let k_37dd80258d = h_ca4231b082;
@@ -3143,10 +3419,21 @@ impl<T: Real> Prepared<T> {
         let k_38274d5834 = rocket_mass;
         let k_382af64243 = h_fc69cb6b99;
         let k_3847a33c15 = h_f0ab53e620;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2947f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2a47f0 = h_7c354f82ec;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
         let k_38a1af1e2d = h_6881798312;
-        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
-        let h_b008508fae = h_3e2429f370 * ramp_damping;
-        let k_395bf6b5cb = h_b008508fae;
+        let h_2194cd03a3 = T::c(-4.0) * h_c2258727ec;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
+        let k_395bf6b5cb = h_0da0f1fac7;
         let k_396fb08904 = h_1fe9c8964e;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
@@ -3166,20 +3453,49 @@ impl<T: Real> Prepared<T> {
         let k_3a5085de2f = h_6e328098a7;
         let k_3a85fcf407 = h_f9c32c44b4;
         let k_3a9a0dbf42 = h_9f6c29308b;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_d7ff74aa5b = T::c(9.0) * h_5259e7fcd5;
+        let h_f70a313f72 = h_bdb86206ce + h_d7ff74aa5b;
+        let h_ff1593f7f1 = T::c(-0.02) * h_f70a313f72;
+        let k_3ae865ef1f = h_ff1593f7f1;
         let k_3aebc0a07f = h_5249c27cc6;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_7aa874955a;
-        let h_c75c015ba4 = gravity * ramp_length;
         let h_3b77b1de26 = T::c(2.0) * h_c75c015ba4;
-        let h_c5765ba6d1 = h_4ba4d9f00b * ramp_support;
-        let h_72b531f004 = h_3b77b1de26 + h_c5765ba6d1;
-        let h_bb43844753 = h_72b531f004 * ramp_length;
+        let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
+        let h_518fbfeaee = h_3b77b1de26 + h_b29373f2bb;
+        let h_0c24a6c4ef = h_518fbfeaee * ramp_length;
         let h_da25e11ca6 = gravity * h_49de9da116;
-        let h_2e632ce946 = h_bb43844753 + h_da25e11ca6;
-        let h_4987f0ca7a = h_22be2febf0 * h_2e632ce946;
-        let k_3b5ba7f90f = h_4987f0ca7a;
+        let h_41fe870490 = h_0c24a6c4ef + h_da25e11ca6;
+        let h_28e009586b = h_22be2febf0 * h_41fe870490;
+        let k_3b5ba7f90f = h_28e009586b;
         let k_3b71230985 = h_827b024610;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0eecdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0efcdfa = h_3bd1a2b8c6;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c55874bbb = rocket_mass;
         let k_3c5e5b2fb1 = h_4f6e71a2e4;
@@ -3192,13 +3508,20 @@ impl<T: Real> Prepared<T> {
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
-        let h_5cddc9aadd = h_00d6abf96c * h_4d2ab8ae1e;
-        let k_3e45914825 = h_5cddc9aadd;
+        let h_8fb3256b0a = T::c(81.0) * h_5259e7fcd5;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_1bbbf3964d = h_8fb3256b0a + h_b356ae2118;
+        let h_a46c670435 = T::c(-0.005) * h_1bbbf3964d;
+        let k_3e3c4b0c57 = h_a46c670435;
+        let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
+        let k_3e45914825 = h_dd81eee3a6;
         let h_532b717602 = h_5832317bce * pivot_z;
         let k_3eb467cf7f = h_532b717602;
         let k_3ebb9b56fa = rocket_mass;
         let k_3f4152cd11 = h_fed14a3e65;
-        let k_3fa550258a = h_fd05f5719f;
+        let k_3fa550258a = h_ca9a9a41bd;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
@@ -3211,26 +3534,39 @@ impl<T: Real> Prepared<T> {
         let k_4084e373c0 = h_1da98d1ef8;
         let k_40bd7814d1 = h_5361d08556;
         let k_410e6e735c = h_fed14a3e65;
-        let h_ac659bcf2b = h_22be2febf0 * h_ad4d15fb21;
-        let k_411519a67e = h_ac659bcf2b;
+        let h_560918845e = h_22be2febf0 * h_a73a599ede;
+        let k_411519a67e = h_560918845e;
         let k_41872cfa58 = h_a7932e5189;
         let k_41cae533d1 = rocket_mass;
         let k_420a789b31 = h_1fe9c8964e;
-        let h_8fea680598 = gravity * h_149cd765e5;
-        let k_421c9a74da = h_8fea680598;
+        let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
+        let h_b791d59587 = h_22be2febf0 * h_fb99ddbe5c;
+        let k_421c9a74da = h_b791d59587;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
+        let k_42a1126ecb = h_cc519a9a86;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42a6eb8b78 = h_bcaa8d1793;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bccb3e6b = h_a0af381853;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bcce3e6b = h_8dd38e676c;
         let k_42e18926ea = h_fcc68df7f1;
         let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
         let k_42f5504b8e = h_afdb3899f9;
         let k_42fffe9eee = h_ed4a788427;
         let k_4385b09649 = h_defaf12507;
         let h_813c2804ce = cm_height + pivot_z;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_fd74b42291 = h_813c2804ce * h_98215528fe;
-        let k_438f04148a = h_fd74b42291;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
         let k_43b8584616 = h_1fe9c8964e;
         let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
@@ -3246,6 +3582,10 @@ impl<T: Real> Prepared<T> {
         let k_455199191d = h_0d65d033a4;
         let h_2d87da0918 = -(h_d4a60ba5da);
         let k_4568c5f441 = h_2d87da0918;
+        let k_458c43cf57 = h_4f6e71a2e4;
+        let k_45a1d8e6db = h_a0af381853;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dbe6db = h_8dd38e676c;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
         let h_6ae3174ffe = -(h_941a97c971);
         let h_e50bf6c17f = h_139461169d * ramp_support;
@@ -3262,22 +3602,21 @@ impl<T: Real> Prepared<T> {
         let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
         let k_464cea289b = h_003e3c4a89;
         let h_9f4085c9c1 = T::c(-0.08333333333333333) * h_a4c113b7e6;
-        let h_5f32bd002b = h_2e632ce946 * h_9f4085c9c1;
-        let k_46810f59c0 = h_5f32bd002b;
+        let h_550f02f600 = h_41fe870490 * h_9f4085c9c1;
+        let k_46810f59c0 = h_550f02f600;
         let k_468429211c = rocket_mass;
-        let k_46863341fd = h_48de10cdb7;
-        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
+        let k_46863341fd = h_32bbf3d76a;
+        let h_75835f9af0 = T::c(3.141592653589793) * h_e740014ceb;
         let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_223e3dffe5 = h_988058fb41 * h_faf6b1db63;
         let h_f4b5842910 = h_988058fb41 * h_a00776857f;
-        let h_1edabc90cc = h_ee43d82250 + h_f4b5842910;
-        let h_a9d32dcfae = h_1edabc90cc * ramp_length;
-        let h_d993a09890 = h_935830ed2d + h_a9d32dcfae;
-        let h_cb22fdf96c = h_a4c113b7e6 * h_d993a09890;
-        let h_c8bc2257fc = T::c(0.000462962962962963) * h_cb22fdf96c;
-        let k_46da5e665c = h_c8bc2257fc;
-        let k_46e5c94bb9 = h_86485119de;
+        let h_70b0d21acf = h_223e3dffe5 + h_f4b5842910;
+        let h_d814b6ee51 = h_70b0d21acf * ramp_length;
+        let h_ee391b0bb2 = h_75835f9af0 + h_d814b6ee51;
+        let h_b3c4ec1280 = h_a4c113b7e6 * h_ee391b0bb2;
+        let h_580956a7d4 = T::c(0.000462962962962963) * h_b3c4ec1280;
+        let k_46da5e665c = h_580956a7d4;
+        let k_46e5c94bb9 = h_9c5d099a67;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -3287,7 +3626,7 @@ impl<T: Real> Prepared<T> {
         let k_47d353b966 = h_6881798312;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
-        let k_484afa74d6 = h_95cebf10d5;
+        let k_484afa74d6 = h_32fb570c91;
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
         let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
         let k_485a4fccb4 = h_2bdfd2c093;
@@ -3298,25 +3637,27 @@ impl<T: Real> Prepared<T> {
         let k_496fe928dc = h_1df1a38cfe;
         let k_49bf35fe87 = rocket_mass;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_fd05f5719f;
+        let k_49eb898936 = h_ca9a9a41bd;
         let k_4a5901f08f = pivot_x;
         let k_4a8a767468 = h_eb53bbb13a;
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
-        let k_4b0299fdc8 = h_f86299734c;
+        let h_debe791c78 = h_69bd5d2a8e * h_e5dce690ee;
+        let k_4b0299fdc8 = h_debe791c78;
         let k_4b26189766 = h_442555e257;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4ba9951d21 = h_45ad47cda4;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
-        let k_4bc363dc85 = h_e4cc4e0d0a;
+        let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
+        let k_4bc363dc85 = h_a4cc20df38;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let k_4c464fec0a = h_761aaae765;
         let k_4c55fda490 = h_14bd3e67c9;
         let k_4c67920962 = h_14bd3e67c9;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_3c253957ce = T::c(-0.32) * h_f31169683f;
+        let k_4cd3a89178 = h_3c253957ce;
         let k_4d39c7c488 = h_36b281030b;
         let k_4d47643868 = h_761aaae765;
         let k_4d497ffcc1 = h_967e269873;
@@ -3325,14 +3666,13 @@ impl<T: Real> Prepared<T> {
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
-        let h_cc8de69aa8 = h_a87a92ea5d * h_f58f793ea5;
-        let k_4d8e31e612 = h_cc8de69aa8;
+        let h_729cc73558 = h_a87a92ea5d * h_c8f2554d78;
+        let h_be0aa2ca79 = h_729cc73558 * h_999890b5ab;
+        let k_4d8e31e612 = h_be0aa2ca79;
         let k_4d97d6cd59 = h_761aaae765;
         let k_4dcaed4fc1 = h_47cdd5f329;
         let k_4de39f6dfb = h_827b024610;
-        let k_4de704b7aa = h_320757b3ce;
+        let k_4de704b7aa = h_25453806ba;
         let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
         let k_4e10a6b380 = h_8485c6d702;
@@ -3347,20 +3687,16 @@ impl<T: Real> Prepared<T> {
         let k_4ee2bf4931 = h_4690ff638e;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
-        let h_225734decc = T::c(-2.0) * gravity;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_ee120f8c42 = h_7ac7375462 + h_98215528fe;
-        let h_839df95eff = h_ee120f8c42 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
-        let h_dd187ec06e = h_839df95eff + h_b24c9d7a41;
-        let h_c253d04f0c = h_35f8ad207f * h_dd187ec06e;
-        let k_4f252f3cfb = h_c253d04f0c;
+        let h_b15425d33a = h_65af558f45 + h_b24c9d7a41;
+        let h_239a041e84 = h_35f8ad207f * h_b15425d33a;
+        let k_4f252f3cfb = h_239a041e84;
         let k_4f37919e8a = h_9525088a27;
         let k_4f6ca06adf = h_14bd3e67c9;
-        let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
-        let k_4f9105feed = h_6a509fe0a2;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
         let k_4fa2a52961 = h_3b5e04de96;
         let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
         let k_4fc1ab325d = h_7878ce3508;
@@ -3382,14 +3718,14 @@ impl<T: Real> Prepared<T> {
         let k_512f03ca7c = h_1fe9c8964e;
         let h_38af51c8b8 = h_3246101997 + h_8cf89c6b89;
         let h_5abfbb9235 = gravity * h_38af51c8b8;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_33d9a43d9b = h_5abfbb9235 + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_33d9a43d9b;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_a25f232da4 = h_5abfbb9235 + h_80f4b1769f + h_8bf1641a10;
+        let k_5183c758dd = h_a25f232da4;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
         let h_43367447ff = gravity * h_e340de7898;
-        let h_4d55fbb57c = h_43367447ff + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_4d55fbb57c;
+        let h_46cdb8891b = h_2d68f0464a + h_43367447ff + h_bcaa8d1793;
+        let k_5183c858dd = h_46cdb8891b;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
         let k_51deb77c3b = h_0e81779363;
@@ -3417,7 +3753,7 @@ impl<T: Real> Prepared<T> {
         let h_5969861719 = T::c(0.5) * ground_stiffness;
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
-        let k_55818fb105 = h_6a509fe0a2;
+        let k_55818fb105 = h_efe7cf7d7a;
         let k_55b1f1be52 = h_4f6e71a2e4;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_55dc07728d = h_a3a3ed8668;
@@ -3428,12 +3764,13 @@ impl<T: Real> Prepared<T> {
         let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_b97a5fb118 = h_0a2037aee7 + h_494744d5a6;
         let h_1fc84f2b8c = h_b97a5fb118 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_d72a05efe1 = T::c(5.0) * h_43138696bd * ramp_mass_per_length;
-        let h_5538f481f3 = h_1fc84f2b8c + h_d72a05efe1;
-        let h_ce5a79d32c = h_16bb0c2146 * h_5538f481f3;
-        let h_6b6c7b45f4 = T::c(-0.13333333333333333) * h_ce5a79d32c;
-        let k_5667732957 = h_6b6c7b45f4;
+        let h_c87bf3383d = T::c(5.0) * h_29f88c6087;
+        let h_3b7e3798a2 = h_1fc84f2b8c + h_c87bf3383d;
+        let h_b51f3e5139 = h_16bb0c2146 * h_3b7e3798a2;
+        let h_7dcc625170 = T::c(-0.13333333333333333) * h_b51f3e5139;
+        let k_5667732957 = h_7dcc625170;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567be10055 = rocket_mass;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
@@ -3442,8 +3779,8 @@ impl<T: Real> Prepared<T> {
         let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
         let h_60bafea0a7 = -(h_84b80ae7c3);
         let k_56fc74ab82 = h_60bafea0a7;
-        let h_741c1fcbe4 = -(h_89e613965b);
-        let k_56fc75ab82 = h_741c1fcbe4;
+        let h_4ee0a3405e = h_a78c525189 * ramp_mass_per_length;
+        let k_56fc75ab82 = h_4ee0a3405e;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
         let h_776136fbc7 = h_13fd4e017b + h_9b8fcf6c6a;
         let h_a2e5f3b451 = h_776136fbc7 * ramp_length;
@@ -3453,8 +3790,6 @@ impl<T: Real> Prepared<T> {
         let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
-        let k_575cece652 = h_f91dbb0a8f;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -3481,8 +3816,7 @@ impl<T: Real> Prepared<T> {
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5aaf9be3ef = h_1fe9c8964e;
         let k_5ac37c3d00 = h_7c57e923e4;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let k_5ae6e86557 = h_ac659bcf2b;
+        let k_5ae6e86557 = h_560918845e;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_0b22b51638 = gravity * turret_x;
@@ -3493,6 +3827,7 @@ impl<T: Real> Prepared<T> {
         let k_5b841c04a6 = h_7aa874955a;
         let h_e09904d166 = h_00d6abf96c * h_07988d776a;
         let k_5b9a5e363e = h_e09904d166;
+        let k_5bb3652f85 = rocket_mass;
         let k_5be02cf540 = rocket_mass;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c3ad8745b = h_14bd3e67c9;
@@ -3504,14 +3839,12 @@ impl<T: Real> Prepared<T> {
         let k_5cd3f6998c = h_192ecaf778;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_2a77c5a555;
         let k_5d605ede3f = h_761aaae765;
         let h_2af9a8ddbd = h_ad72cd9084 * h_ee12c7eebc;
         let h_16c5dcc0aa = T::c(-0.002777777777777778) * h_2af9a8ddbd;
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_c7ed5ae061 = h_9cf355f44e * h_f57905530d;
         let k_5dcaf13574 = h_c7ed5ae061;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
         let h_3dd3793987 = h_9f4085c9c1 * h_d3d9e918be;
         let k_5de0c2a633 = h_3dd3793987;
@@ -3519,6 +3852,32 @@ impl<T: Real> Prepared<T> {
         let k_5de0c4a633 = h_e0b5535004;
         let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
         let k_5debd67161 = h_a31b5c3f1c;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129ad25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129dd25f = h_242ea2659d;
         let k_5e2078b98f = h_defaf12507;
         let k_5e27398f0c = pivot_x;
         let k_5e4eec0a66 = h_0e81779363;
@@ -3536,16 +3895,22 @@ impl<T: Real> Prepared<T> {
         let k_604cf55790 = h_f32cd54148;
         let k_6079034c78 = h_761aaae765;
         let k_60d42db0e5 = h_07988d776a;
-        let k_60e5ca7a14 = h_07539831b3;
+        let k_60e5ca7a14 = h_e12c88439f;
         let k_61767d7a8e = h_a7932e5189;
         let k_618cd30063 = rocket_mass;
         let k_61d2568a55 = h_700148e033;
-        let k_62028b53d4 = h_38915d8dc2;
+        let k_62028b53d4 = h_75373af58b;
         let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
         let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
         let k_62092a7191 = h_9f02174d0c;
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cc99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232cd99f4 = h_2a35b44fd9;
         let h_eae546725c = h_2bd48e67af * stabilizer_mass;
         let k_625f8f21c0 = h_eae546725c;
         let k_625f9021c0 = h_345c148df7;
@@ -3561,35 +3926,58 @@ impl<T: Real> Prepared<T> {
         let h_61135a8c27 = -(h_3195f8e6d1);
         let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
         let k_63007344cc = h_13ff43d517;
-        let h_b0a395efea = h_5590ed627d + h_98215528fe;
-        let k_631e5a0302 = h_b0a395efea;
+        let h_f2b85a9d4c = h_2d68f0464a + h_5590ed627d;
+        let k_631e5a0302 = h_f2b85a9d4c;
         let k_6355159a8c = h_fc69cb6b99;
-        let k_6359dcd9f7 = h_6a509fe0a2;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_63a169ad25 = h_2d778736f7;
         let k_63ac459b54 = h_0e81779363;
         let k_640ebbeea6 = h_f333e14148;
         let k_6428064f87 = h_4f6e71a2e4;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64b181511c = h_5249c27cc6;
         let k_64db83b73c = h_36b281030b;
-        let k_64ded50da2 = h_2a77c5a555;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
         let k_6533460638 = h_967e269873;
         let k_655b6214b4 = rocket_mass;
         let k_65840a01ef = h_eb53bbb13a;
-        let k_659fd91b53 = h_ec55c4115e;
-        let k_65a0dd5a56 = h_48de10cdb7;
+        let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65aaffecdd = h_50ff316469;
         let k_65ef75ff43 = h_14bd3e67c9;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_dd447a2226;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1cec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1dec04 = h_135b7a7613;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_67100fb6ea = rocket_mass;
         let k_672b28d3ba = h_d4a60ba5da;
         let h_bbc8d1d173 = h_16bb0c2146 * h_9ffefc4aa0 * h_a272403f70;
         let k_6733ea8ba6 = h_bbc8d1d173;
-        let k_6736d69731 = h_2a77c5a555;
         let k_679065762a = h_eb53bbb13a;
         let k_6795ad9df9 = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
@@ -3600,17 +3988,13 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_8bae4f662d = h_869ba62d08 * h_fab9832033;
-        let k_68fa952416 = h_8bae4f662d;
-        let h_6b3c032769 = T::c(0.06666666666666667) * h_ce5a79d32c;
-        let k_6900000370 = h_6b3c032769;
+        let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
+        let k_6900000370 = h_c99d762f86;
         let k_690a8531f9 = h_a103bf06df;
         let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
         let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
         let k_6928cd78f8 = h_5fd51aeaa6;
-        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_62638cbbdb = h_861f706225 + h_d1183c5748;
         let h_259c9bd437 = h_62638cbbdb * ramp_length;
         let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
@@ -3664,8 +4048,8 @@ impl<T: Real> Prepared<T> {
         let k_6caee44132 = h_84a11e5f05;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_c61eefda1c = h_37c75d0421 * h_e15d44de4f;
-        let k_6d608cfb59 = h_c61eefda1c;
+        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
+        let k_6d608cfb59 = h_cda0ecf880;
         let k_6d70af6b53 = h_5832317bce;
         let k_6db49f67de = h_1fe9c8964e;
         let k_6df68b5eb4 = rocket_mass;
@@ -3684,7 +4068,7 @@ impl<T: Real> Prepared<T> {
         let k_6f1b3480ce = h_0e81779363;
         let k_6f37169f8c = h_c02b9b7745;
         let k_6fa8ffa98e = h_9f6c29308b;
-        let k_70269c0525 = h_12f5c8a8e7;
+        let k_70269c0525 = h_ae10dc2e91;
         let k_702a22bc6d = h_9f6c29308b;
         let h_aa668488d5 = h_9efaf1ec6d * ramp_damping;
         let k_70630e9c88 = h_aa668488d5;
@@ -3692,15 +4076,15 @@ impl<T: Real> Prepared<T> {
         let k_70ab5e977a = h_1fe9c8964e;
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfd4c719 = h_3e2429f370;
+        let h_074530c815 = h_2194cd03a3 * ramp_modulus;
+        let k_70cfd4c719 = h_074530c815;
         let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
         let k_710bdd553b = h_3d7cf63044;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
-        let k_71d45ef691 = h_2a77c5a555;
         let k_71d823114c = h_1fe9c8964e;
-        let k_7248152905 = h_d8c73dde41;
+        let k_7248152905 = h_e5012bf9de;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
@@ -3709,12 +4093,15 @@ impl<T: Real> Prepared<T> {
         let k_7351e95bc3 = h_4f6e71a2e4;
         let k_73b29c1a46 = h_761aaae765;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73fd8765b8 = rocket_mass;
         let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
         let k_741ffa8a45 = h_ee58176f7c;
+        let h_6cf7b3626a = h_445ac66ced * h_dd447a2226;
+        let k_74231b9156 = h_6cf7b3626a;
         let k_744e9bff4e = h_1fe9c8964e;
-        let h_3a51d1cd1d = T::c(-0.5) * h_afc5290fb2;
-        let k_745805888e = h_3a51d1cd1d;
+        let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
+        let k_745805888e = h_d2f4a37bc3;
         let k_748434298a = h_e8a528315a;
         let k_74d9406e2c = h_ce04c7e55e;
         let k_74d9416e2c = h_5361d08556;
@@ -3722,19 +4109,18 @@ impl<T: Real> Prepared<T> {
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_eb53bbb13a;
-        let k_7600feb914 = h_c61eefda1c;
+        let k_7600feb914 = h_cda0ecf880;
         let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
         let k_7603ab86ab = h_966cd49fa8;
-        let k_761b2ca8dd = h_6a509fe0a2;
+        let k_761b2ca8dd = h_efe7cf7d7a;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
         let k_76263b9a16 = h_36b281030b;
         let k_7653d36ab4 = h_827b024610;
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
-        let k_779b6e5cf6 = h_2a77c5a555;
-        let h_3125f8b96b = T::c(-0.08333333333333333) * h_ea9e0ac2ac;
-        let k_77f7679b02 = h_3125f8b96b;
+        let h_dc31b838af = T::c(-0.08333333333333333) * h_3bd987b2d3;
+        let k_77f7679b02 = h_dc31b838af;
         let k_78cc22e555 = h_1fe9c8964e;
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_7954ff1851 = h_8ddbdcc1b5;
@@ -3747,7 +4133,7 @@ impl<T: Real> Prepared<T> {
         let k_79dd24fba2 = h_49694d9b9c;
         let k_7a4fd1a7a4 = rocket_mass;
         let k_7a8234bc50 = h_1fe9c8964e;
-        let k_7aaf17349e = h_12f5c8a8e7;
+        let k_7aaf17349e = h_ae10dc2e91;
         let k_7b22dced88 = h_a31b5c3f1c;
         let k_7b33918559 = rocket_mass;
         let k_7b95632626 = h_3a06a777b5;
@@ -3756,6 +4142,7 @@ impl<T: Real> Prepared<T> {
         let k_7bc00746e4 = h_01c87a494a;
         let k_7c5e4d447a = h_0e81779363;
         let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7cdf60fe56 = h_50ff316469;
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d51887a5e = h_e14fd72b95;
@@ -3774,10 +4161,30 @@ impl<T: Real> Prepared<T> {
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_7ed7d789bb = h_3e90b964c2;
         let k_7f02517671 = h_9f6c29308b;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f0587be43 = h_3579eddf96;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f058abe43 = h_f8780b0481;
         let k_7f3f344fd7 = h_761aaae765;
         let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
-        let h_44ebc89c58 = h_05217b6b53 * h_e1bfeef53c;
-        let k_7f51f3b732 = h_44ebc89c58;
+        let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
+        let k_7f51f3b732 = h_a062509cc6;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let h_351efbea5e = girder_damping * h_8925896125;
@@ -3788,6 +4195,27 @@ impl<T: Real> Prepared<T> {
         let k_802b29b762 = h_c7ed5ae061;
         let k_8088ca704a = h_761aaae765;
         let k_80e1548e51 = h_e13bded230;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d4947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d5947b = h_e1f96d80e6;
         let k_80f90c8389 = h_5832317bce;
         let k_8119cedc90 = h_68e780515a;
         let k_81d8e4e534 = rocket_mass;
@@ -3803,6 +4231,8 @@ impl<T: Real> Prepared<T> {
         let k_838bc06adb = h_a78c525189;
         let k_83aebaf72f = h_43bde59b47;
         let k_841e94b5d9 = h_ecca7eefb6;
+        let h_33550872fa = T::c(-0.245) * h_f31169683f;
+        let k_84666d3855 = h_33550872fa;
         let h_8bbd2a361a = h_3a10d2f785 * rocket_mass;
         let k_84aaffe701 = h_8bbd2a361a;
         let k_84c467ffd4 = rocket_mass;
@@ -3814,127 +4244,215 @@ impl<T: Real> Prepared<T> {
         let h_0c0f940146 = h_5804fcc1a5 + h_eca9940c9a;
         let h_f2b5e7c0db = h_0c0f940146 * h_35f8ad207f;
         let k_8511a718c4 = h_f2b5e7c0db;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_eddc8b545e = h_a261b2e727 * h_a272403f70;
         let h_a256869019 = h_7e3b695fcd + h_eddc8b545e;
         let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
         let k_85135d18da = h_40f3b7c96e;
         let k_85c3f62673 = h_0d65d033a4;
         let k_86d7a02c01 = h_68e780515a;
-        let k_86e8b319f4 = h_f86299734c;
+        let k_86e8b319f4 = h_debe791c78;
         let h_1963fd2293 = h_6de98724e1 + h_a272403f70;
         let h_7e94665ff0 = h_1963fd2293 * ramp_length;
         let h_f32b8aa75c = h_77c8e3be9f + h_7e94665ff0;
         let h_315f810e81 = h_6ae3174ffe * h_f32b8aa75c;
         let k_86eebb02f3 = h_315f810e81;
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let k_87228606a6 = h_c2258727ec;
         let k_872cc65bea = h_30681fcf3b;
         let k_8760396237 = rocket_mass;
         let k_87e1409380 = pivot_z;
-        let k_87e9f77da9 = h_98215528fe;
+        let k_87e9f77da9 = h_2d68f0464a;
         let k_87f5e61c00 = h_1fe9c8964e;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let h_bdcd687911 = h_bcaa8d1793 * h_efd80b25f5;
         let k_881f6144d9 = h_bdcd687911;
         let k_888c6673f5 = rocket_mass;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_09db680b86 = T::c(-2.0) * h_56bd678d62;
-        let k_888dc32991 = h_09db680b86;
+        let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
+        let k_888dc32991 = h_8bd9ef57a1;
         let k_888f90afa3 = h_0d65d033a4;
         let k_88a9f0a3e0 = rocket_mass;
-        let k_88e67c5112 = h_48de10cdb7;
+        let k_88e67c5112 = h_32bbf3d76a;
         let k_88e9e1c57c = h_967e269873;
         let k_893b29d0ba = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_709b0f1af2;
+        let k_89ba92d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_89ef25d351 = h_c51b06fcd5;
-        let k_8a3ed96f2b = h_2a77c5a555;
         let k_8ad48da548 = h_bcaa8d1793;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
-        let k_8b0c54fb19 = h_89ba28ea2a;
+        let h_bc7551b363 = T::c(4.0) * h_8848f41800 * h_999890b5ab * h_c8f2554d78;
+        let k_8b0c54fb19 = h_bc7551b363;
         let k_8b27276ba3 = h_c66ccfd1ff;
         let k_8b272a6ba3 = h_c66ccfd1ff;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
         let k_8b6802993f = h_7aa874955a;
         let k_8b70eee9e8 = h_0e81779363;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c0cba2 = h_a0b2c993c6;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c3cba2 = h_558652fe56;
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
-        let k_8c0661c9a1 = h_07539831b3;
-        let k_8c156f7270 = h_2a77c5a555;
+        let k_8c0661c9a1 = h_e12c88439f;
         let k_8c8f6f1cbb = h_0e81779363;
         let k_8ca4d5c52c = h_fc69cb6b99;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_8cd9d8b12b = h_fea8d4907f;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa22d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_633fb264e1 = h_60098e6072 + h_69bbb1220d;
+        let h_4df006c9b7 = T::c(-0.0036) * h_633fb264e1;
+        let k_8ceaa32d24 = h_4df006c9b7;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d1671bd3a = h_0e81779363;
         let k_8d731d9637 = h_1fe9c8964e;
-        let h_54b6f9a155 = T::c(-0.06666666666666667) * h_ce5a79d32c;
-        let k_8dc344a247 = h_54b6f9a155;
+        let h_5c69c7e289 = T::c(-0.06666666666666667) * h_b51f3e5139;
+        let k_8dc344a247 = h_5c69c7e289;
         let k_8dc346a247 = h_2ff981f549;
         let k_8dc3920245 = h_761aaae765;
         let k_8dc68b5a9c = h_a7932e5189;
         let k_8df7c06d38 = h_bcaa8d1793;
         let k_8e00fa01f1 = h_0e81779363;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_8e0306e746 = h_5043f15532;
         let k_8ecf5cc22a = h_a31b5c3f1c;
         let k_8f4ea1dac8 = h_315f810e81;
         let k_8f5fbf74fd = h_55eebc20fd;
         let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
         let k_8f8d6f1dec = h_7c55ea4916;
-        let k_8fac629698 = h_6a509fe0a2;
+        let k_8fac629698 = h_efe7cf7d7a;
         let k_8fada04f8f = h_1fe9c8964e;
-        let k_8fd497c83c = h_5b33205e20;
+        let k_8fd497c83c = h_577813e658;
         let k_90c32ae5a7 = h_243bfbaaed;
         let h_ec0a077e3d = T::c(-0.5) * h_ee12c7eebc;
         let k_90f85703b1 = h_ec0a077e3d;
         let k_9178336308 = h_8db51cdd4f;
         let k_919bd6bd5d = h_eb53bbb13a;
         let k_91e26b9072 = h_efd80b25f5;
-        let k_927f9ed8d6 = h_2a77c5a555;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
         let k_934e43ed29 = rocket_mass;
         let k_93544b169d = h_0e81779363;
         let k_9385deea94 = h_0e81779363;
+        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_e7002d9781 = h_2335978fa5 + h_759fc71441;
+        let h_9722e1ead3 = T::c(-0.02) * h_e7002d9781;
+        let k_938ba61b6c = h_9722e1ead3;
+        let h_183a1d9039 = T::c(-0.18) * h_f31169683f;
+        let k_93a7ce10ce = h_183a1d9039;
         let k_944b8e1c8e = h_1fe9c8964e;
         let h_1cd969863a = h_0beb55cc6b * h_988058fb41;
-        let h_ebb633b711 = h_139461169d * h_f5407d007e;
-        let h_fa172db01a = h_1cd969863a + h_ebb633b711;
-        let h_7740606e3a = h_f380db3b39 * h_fa172db01a;
-        let k_948bcc3c69 = h_7740606e3a;
+        let h_c94401e3f6 = h_3bf62ad014 * h_988058fb41;
+        let h_5b990cedc2 = h_1cd969863a + h_c94401e3f6;
+        let h_0e7613db13 = h_5b990cedc2 * h_f380db3b39;
+        let k_948bcc3c69 = h_0e7613db13;
         let k_94fd58bfc5 = h_30681fcf3b;
         let k_9521fb7599 = h_defaf12507;
+        let k_95393338ad = h_761aaae765;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957a1f04ac = h_e8a528315a;
         let k_95a811e614 = h_82818e4610;
         let k_95c7d497b5 = h_7aa874955a;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_960bbb7bd1 = h_a7932e5189;
-        let h_7e27e4f907 = h_22be2febf0 * h_e1bfeef53c;
-        let k_960fae31ce = h_7e27e4f907;
+        let h_0b5c65a49b = h_22be2febf0 * h_cdf122d455;
+        let k_960fae31ce = h_0b5c65a49b;
+        let k_9640d64b0d = rocket_mass;
         let k_9659f6859d = h_a78c525189;
         let k_968ecb677c = h_30681fcf3b;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_972420b7c3 = h_fed14a3e65;
-        let k_974465025b = h_5e8915c3bf;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97f8acaf6e = h_1fe9c8964e;
         let k_9808560f21 = h_14bd3e67c9;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
+        let k_9892c96f03 = h_835a26ae05;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_43bde59b47;
         let k_98ae95fd7e = h_36b281030b;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_50a9589534 = h_4f2c5ab963 + h_d7ff74aa5b;
+        let h_dcb7d7d78a = T::c(-0.005) * h_50a9589534;
+        let k_98b956d6ed = h_dcb7d7d78a;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
-        let h_ec3b5ff4e7 = h_a4c113b7e6 * h_ad4d15fb21;
-        let h_654c919a1e = T::c(-0.08333333333333333) * h_ec3b5ff4e7;
-        let k_990ef06524 = h_654c919a1e;
+        let h_e5223f507b = h_a4c113b7e6 * h_a73a599ede;
+        let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
+        let k_990ef06524 = h_eb617e111d;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
-        let k_9965549067 = h_6a509fe0a2;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995868fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_995869fa53 = h_09fc5ce455;
+        let k_9965549067 = h_efe7cf7d7a;
         let k_999f43be20 = h_761aaae765;
         let k_99e3ae6a4d = h_07915b0ca8;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
@@ -3947,7 +4465,7 @@ impl<T: Real> Prepared<T> {
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
         let k_9a64ecc0c6 = h_53c4d87414;
-        let k_9a9ed4cb29 = h_6a509fe0a2;
+        let k_9a9ed4cb29 = h_efe7cf7d7a;
         let k_9ab8520f23 = h_0d65d033a4;
         let k_9abaafe66c = h_14bd3e67c9;
         let k_9ad7293e30 = h_36b281030b;
@@ -3963,10 +4481,28 @@ impl<T: Real> Prepared<T> {
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c446dbcd8 = h_761aaae765;
         let k_9c488434c3 = rocket_mass;
-        let h_be4d94477f = T::c(0.08333333333333333) * h_ec3b5ff4e7;
-        let k_9c58f905ed = h_be4d94477f;
+        let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
+        let k_9c58f905ed = h_8cca8766ab;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9cac8777e5 = h_36b281030b;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1450c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1480c50 = h_5687a7b871;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
         let k_9d33e15ea2 = h_8699bac49c;
@@ -3980,9 +4516,10 @@ impl<T: Real> Prepared<T> {
         let k_9e3c9e1046 = h_14bd3e67c9;
         let k_9eafb99d04 = h_aa668488d5;
         let k_9efe8eea3f = h_9f6c29308b;
-        let k_9f0f7284b6 = h_5cddc9aadd;
+        let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9fad883c4e = h_45b443cda4;
         let k_9fb0f95be7 = h_6881798312;
+        let k_9fe58a2ff4 = h_0e81779363;
         let k_a12504dbf8 = h_0e81779363;
         let k_a15d31c1d8 = h_0e81779363;
         let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
@@ -3991,32 +4528,32 @@ impl<T: Real> Prepared<T> {
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
         let k_a2862971f6 = h_1fe9c8964e;
-        let k_a29db22f01 = h_fd05f5719f;
-        let k_a2b0b166cf = h_5cddc9aadd;
+        let k_a29db22f01 = h_ca9a9a41bd;
+        let k_a2b0b166cf = h_dd81eee3a6;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
         let h_9d1af5427a = -(h_d55097e327);
         let k_a2f52f790a = h_9d1af5427a;
         let k_a2f530790a = h_c6dfa486a3;
-        let h_84e5472543 = -(h_b0a395efea);
-        let k_a30ca48eda = h_84e5472543;
+        let h_f2155e2a0f = -(h_f2b85a9d4c);
+        let k_a30ca48eda = h_f2155e2a0f;
         let k_a32de57d4c = h_6881798312;
         let k_a344ea744d = h_36b281030b;
         let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
-        let k_a3e7a06b13 = h_2a77c5a555;
-        let k_a476e073a0 = h_95cebf10d5;
+        let k_a476e073a0 = h_32fb570c91;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a544fc8b6a = h_680523816a;
         let k_a54c2fa192 = h_8793907c2c;
-        let k_a55a52bd5f = h_c61eefda1c;
+        let k_a55a52bd5f = h_cda0ecf880;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a59551a9ec = h_defaf12507;
         let k_a5c74aad29 = rocket_mass;
         let k_a651fc757f = h_0e81779363;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_dd447a2226;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
@@ -4028,14 +4565,13 @@ impl<T: Real> Prepared<T> {
         let k_a865f5cd66 = h_9efaf1ec6d;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a90a3b2457 = h_0e81779363;
-        let h_5831cbe380 = T::c(-0.002777777777777778) * h_6116794c7e;
-        let h_3bc1b596f4 = h_5831cbe380 * h_988058fb41;
-        let k_a9cb45574e = h_3bc1b596f4;
-        let k_a9f53044fc = h_2a77c5a555;
+        let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
+        let h_b69dc81239 = h_63888e0620 * h_fb99ddbe5c;
+        let k_a9cb45574e = h_b69dc81239;
         let k_aa3f85393a = h_1fe9c8964e;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa780ad772 = h_38915d8dc2;
+        let k_aa780ad772 = h_75373af58b;
         let k_aa7ace174d = h_1fe9c8964e;
         let k_aa935793f8 = h_d0e8e281b8;
         let k_aac43bd94f = h_1fe9c8964e;
@@ -4048,23 +4584,20 @@ impl<T: Real> Prepared<T> {
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
-        let k_ab7ba30d1c = h_2a77c5a555;
-        let k_ac44f88863 = h_2a77c5a555;
         let k_ac6727b06f = h_1fe9c8964e;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
         let k_ad17d30c7e = h_2b7c360f8f;
         let k_ad2f047c1d = h_5043f15532;
-        let k_ad58bc26e6 = h_654c919a1e;
+        let k_ad58bc26e6 = h_eb617e111d;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad80eddc1c = h_7aa874955a;
-        let k_ad8558dcf3 = h_fd05f5719f;
+        let k_ad8558dcf3 = h_ca9a9a41bd;
         let k_ada9c26f93 = h_fcc68df7f1;
-        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
-        let k_adc8d00794 = h_741c1fcbe4;
-        let k_addcb2737e = h_2a77c5a555;
+        let k_adc8d00794 = h_4ee0a3405e;
+        let k_addf012ab4 = h_445ac66ced;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae4ff9a6b4 = h_1fe9c8964e;
@@ -4080,6 +4613,29 @@ impl<T: Real> Prepared<T> {
         let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
         let k_b1189d3b26 = girder_arm;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af17593 = h_0e19c2f854;
+        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_569a76d5d6 = h_03c74f7c48 + h_5f9bc734eb;
+        let h_1115435c31 = T::c(-0.0405) * h_569a76d5d6;
+        let k_b11af27593 = h_1115435c31;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
         let k_b14340b226 = h_0d65d033a4;
         let k_b15b82f186 = rocket_mass;
         let h_0797f68aef = h_5971121d5f * riding_mass;
@@ -4090,6 +4646,12 @@ impl<T: Real> Prepared<T> {
         let k_b21551d3d8 = h_3b5e04de96;
         let k_b25c199109 = h_30681fcf3b;
         let k_b27be09434 = h_07915b0ca8;
+        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_0cd9431154 = h_142b33d9ea + h_88503b8400;
+        let h_499ba2ded6 = h_0cd9431154 * ramp_length;
+        let h_4a01a6024f = h_499ba2ded6 + h_5259e7fcd5;
+        let h_89da09d0ce = T::c(-0.125) * h_4a01a6024f;
+        let k_b2954d3e7f = h_89da09d0ce;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
         let h_34c9c8f306 = h_09a3d12339 * ramp_length;
@@ -4114,10 +4676,10 @@ impl<T: Real> Prepared<T> {
         let k_b3533419b2 = h_4f6e71a2e4;
         let k_b3939803c5 = h_6d697374a3;
         let k_b394c30367 = h_0d65d033a4;
-        let k_b3b522e768 = h_44ebc89c58;
+        let k_b3b522e768 = h_a062509cc6;
         let k_b3dff248c8 = h_eb53bbb13a;
         let k_b3f4cb8244 = h_fc69cb6b99;
-        let k_b44784086f = h_95cebf10d5;
+        let k_b44784086f = h_32fb570c91;
         let k_b460f96965 = h_1fe9c8964e;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_b48dfd027d = h_b6b2d69505;
@@ -4128,7 +4690,7 @@ impl<T: Real> Prepared<T> {
         let k_b58274e53c = h_3e90b964c2;
         let k_b5de607c06 = h_e14fd72b95;
         let k_b5de657c06 = h_5361d08556;
-        let k_b5e64f0697 = h_07539831b3;
+        let k_b5e64f0697 = h_e12c88439f;
         let k_b5f9776518 = h_68e780515a;
         let k_b61d7d3538 = h_0e81779363;
         let k_b659068b42 = h_0b606b693e;
@@ -4141,6 +4703,13 @@ impl<T: Real> Prepared<T> {
         let k_b7740274c3 = h_36b281030b;
         let k_b7af367183 = h_07915b0ca8;
         let k_b82f97846f = rocket_mass;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_0882e94863 = h_91db9b1b42 + h_f0c13401b6;
+        let h_48503348c7 = T::c(-0.005) * h_0882e94863;
+        let k_b893595abb = h_48503348c7;
         let k_b8b135a592 = h_1fe9c8964e;
         let k_b93afd5c2c = h_33752465ee;
         let h_bad35299de = h_9a80fa65e5 * h_f57905530d;
@@ -4150,7 +4719,6 @@ impl<T: Real> Prepared<T> {
         let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba234264db = h_1fe9c8964e;
-        let k_ba53cbb857 = h_2a77c5a555;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
         let k_ba76185ddc = h_f9853fca37;
@@ -4160,8 +4728,8 @@ impl<T: Real> Prepared<T> {
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bac6caf386 = h_fcc68df7f1;
         let k_bbb42b8260 = h_1fe9c8964e;
-        let h_0bf0cd79f0 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_d3d9e918be;
-        let k_bbfd37f597 = h_0bf0cd79f0;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_3bebd6aba7 = T::c(0.08333333333333333) * h_0790dfbda5 * h_17e1e99b4e
             * h_b24bae4b43;
         let k_bbfd39f597 = h_3bebd6aba7;
@@ -4169,9 +4737,33 @@ impl<T: Real> Prepared<T> {
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
         let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
         let k_bc06b311ea = h_e998cb6d91;
-        let h_fc9eec446f = h_4befd674b8 * h_e816f7b1e2;
-        let k_bc0b12be1a = h_fc9eec446f;
+        let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
+        let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400674cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400974cb = h_55d72d7acc;
         let h_8dd5fe9310 = T::c(4.0) * h_ccb440cb18 * h_e283b5818b;
         let k_bc461886ba = h_8dd5fe9310;
         let h_4edf1a2272 = T::c(-2.6666666666666665) * h_02e55d5bc1 * h_e283b5818b;
@@ -4182,14 +4774,14 @@ impl<T: Real> Prepared<T> {
         let k_bc999acd42 = h_1f4dd85d9e;
         let k_bc9cbac3a7 = h_fc69cb6b99;
         let k_bcbcb8dbe1 = h_ca4231b082;
-        let k_bcf7bc5820 = h_48de10cdb7;
+        let k_bcf7bc5820 = h_32bbf3d76a;
         let k_bcf9b8f7f0 = h_0e81779363;
         let k_bd0efbcf93 = h_36b281030b;
         let k_bd270804e8 = stabilizer_mass;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_f01ee52936 = h_2be58a67af * stabilizer_mass;
         let k_bd270904e8 = h_f01ee52936;
-        let k_bd49000970 = h_654c919a1e;
+        let k_bd49000970 = h_eb617e111d;
         let k_bd53f8bd2c = h_fcc68df7f1;
         let k_bd8d333784 = h_1fe9c8964e;
         let k_bda7e391fd = h_1fe9c8964e;
@@ -4202,7 +4794,6 @@ impl<T: Real> Prepared<T> {
         let k_bea5afea2a = h_eb53bbb13a;
         let k_beb9af18ed = h_1fe9c8964e;
         let k_bed8831e1b = h_36b281030b;
-        let k_bf4b77373c = h_2a77c5a555;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
@@ -4224,12 +4815,36 @@ impl<T: Real> Prepared<T> {
         let k_c0a95a4c88 = h_4f6e71a2e4;
         let k_c126e08d97 = h_0e81779363;
         let k_c161170bfe = h_14bd3e67c9;
-        let k_c180c247f8 = h_07539831b3;
+        let k_c180c247f8 = h_e12c88439f;
         let k_c1be1e3a4f = h_fc69cb6b99;
         let k_c21836681c = h_1b203681d0;
         let k_c223a56bbc = rocket_mass;
         let k_c24c7e89ef = h_c02b9b7745;
         let k_c25849ed45 = h_3e90b964c2;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb43397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb53397 = h_bce959ac9c;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
         let k_c2a9491ce2 = pivot_x;
@@ -4246,11 +4861,11 @@ impl<T: Real> Prepared<T> {
         let k_c62911f242 = h_0e81779363;
         let k_c62af460d8 = h_5832317bce;
         let k_c63a606394 = h_bcaa8d1793;
-        let k_c65e243e6d = h_54b6f9a155;
+        let k_c65e243e6d = h_5c69c7e289;
         let k_c682c7e7d8 = h_e440db9e8a;
         let k_c69049e39d = h_0d65d033a4;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_ac659bcf2b;
+        let k_c6b0ca882d = h_560918845e;
         let k_c6b598094d = h_bdcd687911;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -4259,10 +4874,10 @@ impl<T: Real> Prepared<T> {
         let k_c72a901a35 = h_f9c32c44b4;
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
         let k_c7763604f6 = h_322d903dd9;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
-        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c96edd14e0 = h_1b203681d0;
@@ -4278,6 +4893,8 @@ impl<T: Real> Prepared<T> {
         let k_caa6095e52 = h_14bd3e67c9;
         let k_cae9707f31 = h_eb53bbb13a;
         let k_cb2498d717 = h_30681fcf3b;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_cf628d02e4 = h_2d151e832d * ramp_damping;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
@@ -4287,13 +4904,14 @@ impl<T: Real> Prepared<T> {
         let h_f5a50bb395 = T::c(4.0) * h_be8f6bdbae;
         let h_6c92244a15 = h_1d120081ea * h_f5a50bb395;
         let k_cb34594d43 = h_6c92244a15;
-        let k_cb5099eb9d = h_f86299734c;
+        let k_cb5099eb9d = h_debe791c78;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
         let k_cb914c31b3 = h_c51b06fcd5;
-        let h_6e26e459c7 = h_54692445dc * h_6116794c7e;
-        let k_cb949734d6 = h_6e26e459c7;
+        let h_adfd508357 = h_0cec116157 * h_6116794c7e;
+        let h_3d0ee852bb = T::c(-0.005555555555555556) * h_adfd508357;
+        let k_cb949734d6 = h_3d0ee852bb;
         let h_d6c42fc410 = h_07988d776a * h_25dd36e71e;
         let k_cbed83091f = h_d6c42fc410;
         let k_cbee9ca000 = h_1fe9c8964e;
@@ -4306,8 +4924,8 @@ impl<T: Real> Prepared<T> {
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
-        let h_f4b84ff039 = h_05217b6b53 * h_5caebc85fb;
-        let k_cdc1970e08 = h_f4b84ff039;
+        let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
+        let k_cdc1970e08 = h_db4f3997c5;
         let k_cdc582cd45 = h_761aaae765;
         let k_cdf34a7588 = h_d6c42fc410;
         let k_ce14e2a217 = h_607b696390;
@@ -4315,27 +4933,31 @@ impl<T: Real> Prepared<T> {
         let k_ce5c222995 = h_7aa874955a;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf11409ca0 = h_f86299734c;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_e46905217c = T::c(0.000925925925925926) * h_cb22fdf96c;
-        let k_cfb6379493 = h_e46905217c;
+        let h_a06c62a8b1 = T::c(0.000925925925925926) * h_b3c4ec1280;
+        let k_cfb6379493 = h_a06c62a8b1;
         let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d02bf38ff0 = h_fc69cb6b99;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_7fd041a94c = h_5259e7fcd5 + h_66c61933c1;
+        let h_3804b0a80f = T::c(-0.02) * h_7fd041a94c;
+        let k_d0808b0b14 = h_3804b0a80f;
         let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c6da59bf = h_0d65d033a4;
         let k_d0ee29b348 = rocket_mass;
         let k_d0f50feb5d = h_1fe9c8964e;
         let k_d163bf99ba = h_7aa874955a;
         let k_d1b39a560e = h_4f6e71a2e4;
-        let k_d22d0bf9ef = h_5cddc9aadd;
+        let k_d22d0bf9ef = h_dd81eee3a6;
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
         let k_d2568f37e1 = h_fc69cb6b99;
-        let k_d26a3ef2e6 = h_2a77c5a555;
-        let h_4bdf9af696 = h_9cf355f44e * h_fa172db01a;
-        let k_d26d899153 = h_4bdf9af696;
+        let h_5ae88b6daa = h_5b990cedc2 * h_9cf355f44e;
+        let k_d26d899153 = h_5ae88b6daa;
         let k_d276797b97 = h_eb53bbb13a;
         let k_d288527815 = h_761aaae765;
         let k_d2cbba1fe4 = h_0e81779363;
@@ -4353,7 +4975,7 @@ impl<T: Real> Prepared<T> {
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
         let k_d6e79dcf08 = h_9f9fb13c17;
         let k_d71e211644 = h_1fe9c8964e;
-        let k_d740fc56c6 = h_7e27e4f907;
+        let k_d740fc56c6 = h_0b5c65a49b;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let h_be24ddf8f3 = ramp_length + ramp_support;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
@@ -4369,9 +4991,9 @@ impl<T: Real> Prepared<T> {
         let k_d89a560e09 = h_1fe9c8964e;
         let h_217ba94bd1 = ground_stiffness * h_2bd48e67af;
         let k_d8d1ddaf3c = h_217ba94bd1;
-        let h_acc2a6b569 = T::c(3.141592653589793) * h_5831cbe380;
-        let k_d8f0e42824 = h_acc2a6b569;
-        let k_d91bcf94ed = h_8fea680598;
+        let h_4388d3421e = h_6116794c7e * h_63888e0620;
+        let k_d8f0e42824 = h_4388d3421e;
+        let k_d91bcf94ed = h_b791d59587;
         let k_d95febe5ad = h_1a3162ccbf;
         let k_d977a7d022 = h_36b281030b;
         let k_d9e0d272e9 = h_1fe9c8964e;
@@ -4386,6 +5008,8 @@ impl<T: Real> Prepared<T> {
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
         let k_dcb1e688bf = h_0e81779363;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
         let k_dd33d4fa3d = h_5896c781ef;
         let k_dd61f9107f = ground_damping;
@@ -4394,8 +5018,8 @@ impl<T: Real> Prepared<T> {
         let k_dd80ce1297 = h_3b5e04de96;
         let k_dea334e33e = h_6d697374a3;
         let k_deb1e90583 = h_a4c113b7e6;
-        let h_114ede40ab = h_7b71e9253a * h_a87a92ea5d;
-        let k_deb73568ea = h_114ede40ab;
+        let h_103071e57a = h_729cc73558 * ramp_modulus;
+        let k_deb73568ea = h_103071e57a;
         let k_dec4c7a86d = h_f9b2bf4a2a;
         let k_df0b4e56dc = h_30681fcf3b;
         let k_df31990eb9 = rocket_mass;
@@ -4403,7 +5027,7 @@ impl<T: Real> Prepared<T> {
         let k_df49d426b2 = h_bc874d6a2f;
         let k_df74c04e59 = h_8ddbdcc1b5;
         let k_dfa22d0317 = pivot_x;
-        let k_e0079c992d = h_acc2a6b569;
+        let k_e0079c992d = h_4388d3421e;
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e140668402 = h_fa7e32e61d;
@@ -4421,7 +5045,7 @@ impl<T: Real> Prepared<T> {
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e303dce52c = h_3b8338b74e;
         let k_e32c75d357 = h_f32cd54148;
-        let k_e330be218f = h_f4b84ff039;
+        let k_e330be218f = h_db4f3997c5;
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
@@ -4430,7 +5054,7 @@ impl<T: Real> Prepared<T> {
         let k_e3d163843c = h_078c7409d9;
         let k_e3eed316fa = h_5249c27cc6;
         let k_e408dc9d59 = h_0e81779363;
-        let k_e40900c3e7 = h_48de10cdb7;
+        let k_e40900c3e7 = h_32bbf3d76a;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_e43f6f6e50 = h_911339e16e;
         let k_e446bed51d = h_0e81779363;
@@ -4447,14 +5071,14 @@ impl<T: Real> Prepared<T> {
         let k_e58701af95 = h_5043f15532;
         let k_e5c8c2988d = h_e13bded230;
         let k_e5e6e35422 = h_532b717602;
-        let h_11920f9e52 = -(h_33d9a43d9b);
-        let k_e5eb0af87c = h_11920f9e52;
+        let h_55159c653a = -(h_a25f232da4);
+        let k_e5eb0af87c = h_55159c653a;
         let k_e5feaeeaca = h_82818e4610;
-        let k_e62889e57c = h_2301d60e2f;
+        let k_e62889e57c = h_aa3c533991;
         let k_e63c9d814c = pivot_x;
         let k_e660b975aa = h_e13bded230;
-        let k_e6dbc866f6 = h_6a509fe0a2;
-        let k_e6de8be0db = h_654c919a1e;
+        let k_e6dbc866f6 = h_efe7cf7d7a;
+        let k_e6de8be0db = h_eb617e111d;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e79fb363f2 = h_e14fd72b95;
@@ -4468,27 +5092,29 @@ impl<T: Real> Prepared<T> {
         let k_e80e5fa598 = h_7e2b8bbce4;
         let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
+        let k_e9585f7ac8 = h_03f787a449;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
-        let k_ea53504dcc = h_442555e257;
         let k_ea80a59228 = h_0e81779363;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
         let k_eb051bef70 = h_6881798312;
         let k_eb4ce1d0eb = h_761aaae765;
-        let k_eb69de3ec0 = h_5e8915c3bf;
         let k_eb946c6997 = h_5832317bce;
         let k_eba0208398 = h_defaf12507;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
-        let h_3972cf04f9 = h_445ac66ced * h_ec55c4115e;
-        let k_ecc58672f7 = h_3972cf04f9;
         let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
+        let h_06e08b6a02 = T::c(-0.08) * h_f31169683f;
+        let k_ed2076edd1 = h_06e08b6a02;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed6712da94 = h_1fe9c8964e;
@@ -4497,34 +5123,34 @@ impl<T: Real> Prepared<T> {
         let k_ed99bb34e7 = rocket_mass;
         let k_edc9a314b2 = h_1fe9c8964e;
         let k_ee5f802e8b = pivot_z;
-        let k_eeb39407cd = h_c61eefda1c;
+        let k_eeb39407cd = h_cda0ecf880;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
-        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_98a38ccdff = h_02a763fc32 * h_09a3d12339;
-        let k_eeed68a406 = h_98a38ccdff;
-        let k_ef3a37b3f5 = h_abbe452a97;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
+        let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef839886a3 = h_f9853fca37;
         let k_ef84e6b680 = h_0e81779363;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efda349415 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
         let k_f02511b46a = h_8bbd2a361a;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0ec9c1c57 = h_45b443cda4;
-        let k_f12d728d91 = h_2a77c5a555;
         let k_f1334615f7 = pivot_z;
-        let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22dcca0a3 = h_c7ed5ae061;
-        let h_8c3b5bbe17 = h_16bb0c2146 * h_9dcd04426b;
-        let h_8b65c0fe6d = gravity * h_02a763fc32 * h_8c3b5bbe17;
-        let k_f256e709e3 = h_8b65c0fe6d;
+        let h_ad79b16d3a = h_16bb0c2146 * h_c75c015ba4;
+        let h_71a90a896e = h_9dcd04426b * h_ad79b16d3a;
+        let h_124cc4c840 = T::c(0.16666666666666666) * h_71a90a896e;
+        let k_f256e709e3 = h_124cc4c840;
         let k_f32fac1cbe = h_36b281030b;
         let k_f387805071 = h_c27bbaa631;
         let k_f3c85d378d = h_0e81779363;
@@ -4535,8 +5161,8 @@ impl<T: Real> Prepared<T> {
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f462dc8db5 = h_36b281030b;
-        let h_6f544dba58 = h_0cec116157 * h_5831cbe380;
-        let k_f4789d183d = h_6f544dba58;
+        let h_d95f3a8051 = T::c(-0.002777777777777778) * h_adfd508357;
+        let k_f4789d183d = h_d95f3a8051;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f52e0ab92d = h_0e81779363;
         let k_f52e3684b8 = h_6881798312;
@@ -4552,58 +5178,56 @@ impl<T: Real> Prepared<T> {
         let k_f784cfb1a4 = rocket_mass;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f7ff0ed6d4 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_ec0a077e3d;
-        let k_f8905fc6d4 = h_98215528fe;
-        let k_f89060c6d4 = h_c0d7fc20c4;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
         let h_e68e7be7d3 = T::c(0.06666666666666667) * h_4dd8f1a942;
         let k_f8ee6b3ca6 = h_e68e7be7d3;
         let k_f919c572db = h_1fe9c8964e;
         let k_f99af24148 = h_079fa9776a;
-        let h_34358f8370 = h_2a9959a98f * h_a6d6f77c49;
-        let k_f9d0b2299f = h_34358f8370;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
+        let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
+        let k_f9d0b2299f = h_01f1cc8840;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
             + h_a1b083d044;
-        let h_97d2135d05 = gravity * h_b263e5fc9b;
-        let h_1bf965bb80 = h_97d2135d05 + h_a8095d87f3 + h_fd74b42291;
-        let k_f9d9faa03c = h_1bf965bb80;
+        let h_df0d2e26b5 = gravity * h_da472db1b0;
+        let h_8f05a55a92 = h_986b306633 + h_a8095d87f3 + h_df0d2e26b5;
+        let k_f9d9faa03c = h_8f05a55a92;
         let k_f9f086f221 = h_0d65d033a4;
         let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
         let k_fa5a40e4c3 = h_0e81779363;
         let k_fa64295840 = h_4f6e71a2e4;
         let k_fa731fc2bb = h_0e81779363;
-        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_faa54098a7 = h_12f5c8a8e7;
+        let k_faa54098a7 = h_ae10dc2e91;
         let k_fab6348500 = h_e09904d166;
         let k_fad4ca977b = h_1fe9c8964e;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_fb03f3b7f6 = h_f6f82e23ca;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
         let k_fb51c6c610 = h_7aa874955a;
         let k_fba821110b = h_1fe9c8964e;
-        let h_03fed0f8c2 = -(h_4d55fbb57c);
-        let k_fbef89d92a = h_03fed0f8c2;
+        let h_c4d4005120 = -(h_46cdb8891b);
+        let k_fbef89d92a = h_c4d4005120;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd84ac5df1 = h_c51b06fcd5;
         let k_fd97c65bf5 = h_4f6e71a2e4;
         let k_fdc53046ce = h_4f6e71a2e4;
         let k_fddf88ba2f = h_0d65d033a4;
-        let k_fe28700303 = h_07539831b3;
+        let k_fe28700303 = h_e12c88439f;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_55c0ed7d9a = T::c(-0.3333333333333333) * h_8c3b5bbe17 * h_c75c015ba4;
-        let k_fe52e33fb0 = h_55c0ed7d9a;
-        let k_fe87189fed = h_2a77c5a555;
+        let h_e11f892ca9 = T::c(-0.3333333333333333) * h_71a90a896e;
+        let k_fe52e33fb0 = h_e11f892ca9;
         let k_fecb119054 = h_0e81779363;
         let k_ff2909e3f6 = h_6d10f20001;
         let k_ff950adfe3 = h_ed4a788427;
@@ -4612,6 +5236,8 @@ impl<T: Real> Prepared<T> {
         let k_ff9e007648 = h_df230ed387;
         let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
         let k_ffc2a30240 = h_ded2308648;
+        let h_b9e3182102 = T::c(-0.125) * h_f31169683f;
+        let k_ffddb48a64 = h_b9e3182102;
         let k_ffddcea2f1 = rocket_mass;
         let k_fffb1deb41 = h_a78c525189;
         Prepared {
@@ -4646,6 +5272,7 @@ impl<T: Real> Prepared<T> {
             ramp_damping,
             riding_mass,
             h_35eee45934,
+            h_6ff36d3fe3,
             h_74c9be40cc,
             h_8122e35132,
             h_949e51c7c5,
@@ -4697,13 +5324,17 @@ impl<T: Real> Prepared<T> {
             k_0607320e6c,
             k_060ead1f6b,
             k_0643902347,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
             k_06b22a2039,
-            k_06bd8b5fa6,
             k_06c38d7605,
             k_070b5fa684,
+            k_071d26af11,
             k_071ec94b82,
             k_073c9940a3,
             k_0764e04abb,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07b03028b3,
             k_07c5a709e0,
@@ -4732,7 +5363,6 @@ impl<T: Real> Prepared<T> {
             k_0a5be5937a,
             k_0a743eb88c,
             k_0aa4a87167,
-            k_0aaae8fcf8,
             k_0acf563111,
             k_0aea3f7a4f,
             k_0b59f6af95,
@@ -4744,10 +5374,9 @@ impl<T: Real> Prepared<T> {
             k_0c258457c0,
             k_0c26eb8f9a,
             k_0c2cd937be,
-            k_0c8f3d63a9,
-            k_0cc1480529,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d06ff24a4,
             k_0d073149cd,
             k_0d44b098ff,
@@ -4761,9 +5390,9 @@ impl<T: Real> Prepared<T> {
             k_0e1bcd7465,
             k_0eaacb2ee6,
             k_0eb6799831,
-            k_0f088dee7d,
             k_0f1ec55fc3,
             k_0f801711b1,
+            k_0f9581bd80,
             k_0fc4ac8521,
             k_0fd4641968,
             k_0fd4671968,
@@ -4779,6 +5408,7 @@ impl<T: Real> Prepared<T> {
             k_1124d884a2,
             k_112e4cbfe7,
             k_1133063885,
+            k_114e0dddca,
             k_118313e598,
             k_119bc7c4e3,
             k_11c8dfe53e,
@@ -4800,9 +5430,9 @@ impl<T: Real> Prepared<T> {
             k_14c00edfc6,
             k_14c2ede2f8,
             k_152656c4a9,
+            k_154310e1a3,
             k_155c5aa52c,
             k_155cf9c2b5,
-            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -4810,6 +5440,7 @@ impl<T: Real> Prepared<T> {
             k_165846469f,
             k_165cc86c5d,
             k_168532cabb,
+            k_16b94098de,
             k_17124f2f18,
             k_174eaa7862,
             k_176eb4eba2,
@@ -4819,6 +5450,7 @@ impl<T: Real> Prepared<T> {
             k_183cda642b,
             k_1848e5990d,
             k_1975ece2f7,
+            k_19a24dc532,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19f4e40ce2,
@@ -4828,6 +5460,7 @@ impl<T: Real> Prepared<T> {
             k_1aa2d3b250,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
@@ -4842,16 +5475,15 @@ impl<T: Real> Prepared<T> {
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c92327cd8,
-            k_1c9ecd1ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1d0010ed76,
             k_1d9296dc30,
             k_1da995942e,
             k_1de5bd8b0b,
+            k_1df7388c61,
             k_1e2fe1d0b6,
             k_1e36a14036,
-            k_1e5dff9f40,
-            k_1eec231cb0,
             k_1ef4c630d1,
             k_1f0ee98f34,
             k_1f4c2ab43d,
@@ -4859,6 +5491,9 @@ impl<T: Real> Prepared<T> {
             k_20166b1629,
             k_201a4ef488,
             k_203b69e24c,
+            k_206788572f,
+            k_206789572f,
+            k_20678b572f,
             k_207be83140,
             k_208d9998a2,
             k_20e0fc7ec2,
@@ -4868,6 +5503,9 @@ impl<T: Real> Prepared<T> {
             k_210eb63f0c,
             k_21394f819f,
             k_21599d2509,
+            k_21bc66bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21ea066c4e,
             k_22423e6478,
@@ -4878,6 +5516,7 @@ impl<T: Real> Prepared<T> {
             k_232451083e,
             k_23476a01ce,
             k_2366015b23,
+            k_2381474a85,
             k_23a47b5aaf,
             k_240e212f54,
             k_244e63b195,
@@ -4891,24 +5530,24 @@ impl<T: Real> Prepared<T> {
             k_25ed17cc3b,
             k_25ed18cc3b,
             k_25f00f4a42,
-            k_25fe795489,
             k_26035bd29a,
             k_263907c8af,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
             k_27625e7758,
-            k_2782e972b6,
             k_27a0a2f1c4,
             k_2809d02891,
             k_280af17eb8,
-            k_282e0b39c0,
             k_28ca603269,
             k_28ecc33d88,
             k_290990e999,
             k_294e6363a5,
             k_2963e4f124,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b8308757,
             k_29f3329713,
             k_2a0dbdb68f,
             k_2a3443b23b,
@@ -4925,8 +5564,14 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2cf5013fe1,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d4e48a5fb,
             k_2dea4fc621,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e1ca87e88,
             k_2ecbd302b3,
@@ -4935,7 +5580,11 @@ impl<T: Real> Prepared<T> {
             k_2f280a6086,
             k_2f93934ed3,
             k_2fc1ade55b,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
             k_3042464f80,
+            k_304b1c60f8,
             k_3058dbb804,
             k_30d9bc18fc,
             k_3104709fac,
@@ -4943,10 +5592,13 @@ impl<T: Real> Prepared<T> {
             k_316277ccee,
             k_31778998b7,
             k_31808eec74,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba9e2c9,
             k_324f2004c7,
             k_32701ad5c4,
             k_328873d9ea,
-            k_32c6b88b36,
+            k_32ab33d80d,
             k_33259c21d6,
             k_333bfd77eb,
             k_3341ff912e,
@@ -4966,7 +5618,6 @@ impl<T: Real> Prepared<T> {
             k_34a5f8cbaf,
             k_34c75cdfd6,
             k_34cfeafecf,
-            k_3533d19351,
             k_35a787b21e,
             k_363ad7b98f,
             k_36530a99fc,
@@ -4975,12 +5626,16 @@ impl<T: Real> Prepared<T> {
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
+            k_37803da5c3,
             k_37c308d35f,
             k_37dd80258d,
             k_37e5c1d372,
             k_38274d5834,
             k_382af64243,
             k_3847a33c15,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
             k_38a1af1e2d,
             k_395bf6b5cb,
             k_396fb08904,
@@ -4993,11 +5648,16 @@ impl<T: Real> Prepared<T> {
             k_3a5085de2f,
             k_3a85fcf407,
             k_3a9a0dbf42,
+            k_3ae865ef1f,
             k_3aebc0a07f,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3b58506788,
             k_3b5ba7f90f,
             k_3b71230985,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
             k_3c2e64d13d,
             k_3c55874bbb,
             k_3c5e5b2fb1,
@@ -5009,6 +5669,7 @@ impl<T: Real> Prepared<T> {
             k_3d21fb4ad7,
             k_3d8d04f017,
             k_3da685cb19,
+            k_3e3c4b0c57,
             k_3e45914825,
             k_3eb467cf7f,
             k_3ebb9b56fa,
@@ -5031,8 +5692,12 @@ impl<T: Real> Prepared<T> {
             k_420a789b31,
             k_421c9a74da,
             k_4283d603a8,
+            k_42a1126ecb,
             k_42a4ad89b5,
             k_42a6eb8b78,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bcce3e6b,
             k_42e18926ea,
             k_42f5504b8e,
             k_42fffe9eee,
@@ -5049,6 +5714,10 @@ impl<T: Real> Prepared<T> {
             k_44e2a4c291,
             k_455199191d,
             k_4568c5f441,
+            k_458c43cf57,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dbe6db,
             k_45ab245809,
             k_45eaf43762,
             k_4609025da6,
@@ -5091,6 +5760,7 @@ impl<T: Real> Prepared<T> {
             k_4c55fda490,
             k_4c67920962,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4d39c7c488,
             k_4d47643868,
             k_4d497ffcc1,
@@ -5155,6 +5825,7 @@ impl<T: Real> Prepared<T> {
             k_55dc07728d,
             k_561f396abd,
             k_5667732957,
+            k_567814bc49,
             k_567be10055,
             k_56a4c4562a,
             k_56a7679c41,
@@ -5164,7 +5835,6 @@ impl<T: Real> Prepared<T> {
             k_56fc76ab82,
             k_5702408fe1,
             k_571b4f93d3,
-            k_575cece652,
             k_57bea0ee12,
             k_57c56a38a2,
             k_58bf854d3f,
@@ -5181,7 +5851,6 @@ impl<T: Real> Prepared<T> {
             k_5a9b5f3856,
             k_5aaf9be3ef,
             k_5ac37c3d00,
-            k_5ad8f6d92c,
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -5189,6 +5858,7 @@ impl<T: Real> Prepared<T> {
             k_5b6fdb91ca,
             k_5b841c04a6,
             k_5b9a5e363e,
+            k_5bb3652f85,
             k_5be02cf540,
             k_5c111de8e9,
             k_5c3ad8745b,
@@ -5198,13 +5868,15 @@ impl<T: Real> Prepared<T> {
             k_5cd3e4b617,
             k_5cd3f6998c,
             k_5d38c995c2,
-            k_5d4218d49e,
             k_5d605ede3f,
             k_5d716373a6,
             k_5dcaf13574,
             k_5de0c2a633,
             k_5de0c4a633,
             k_5debd67161,
+            k_5e129ad25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e2078b98f,
             k_5e27398f0c,
             k_5e4eec0a66,
@@ -5229,6 +5901,9 @@ impl<T: Real> Prepared<T> {
             k_62092a7191,
             k_6222e556cd,
             k_6229212235,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
             k_625f8f21c0,
             k_625f9021c0,
             k_62aba317d1,
@@ -5242,26 +5917,28 @@ impl<T: Real> Prepared<T> {
             k_63ac459b54,
             k_640ebbeea6,
             k_6428064f87,
+            k_646d70aa1b,
             k_647fc1412d,
             k_648a09f49c,
             k_648bc8cf2c,
             k_64b181511c,
             k_64db83b73c,
-            k_64ded50da2,
             k_650c1e7e6d,
             k_6516e4e643,
             k_6533460638,
             k_655b6214b4,
             k_65840a01ef,
-            k_659fd91b53,
             k_65a0dd5a56,
             k_65aaffecdd,
             k_65ef75ff43,
             k_66b2b7f031,
+            k_66c6a568d1,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_67100fb6ea,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
             k_679065762a,
             k_6795ad9df9,
             k_67c373c40b,
@@ -5271,7 +5948,6 @@ impl<T: Real> Prepared<T> {
             k_68b91417ff,
             k_68c5530fcd,
             k_68c5560fcd,
-            k_68fa952416,
             k_6900000370,
             k_690a8531f9,
             k_6928cd78f8,
@@ -5332,7 +6008,6 @@ impl<T: Real> Prepared<T> {
             k_710bdd553b,
             k_715e29891b,
             k_715f672e7e,
-            k_71d45ef691,
             k_71d823114c,
             k_7248152905,
             k_726c3dafea,
@@ -5343,8 +6018,10 @@ impl<T: Real> Prepared<T> {
             k_7351e95bc3,
             k_73b29c1a46,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73fd8765b8,
             k_741ffa8a45,
+            k_74231b9156,
             k_744e9bff4e,
             k_745805888e,
             k_748434298a,
@@ -5362,7 +6039,6 @@ impl<T: Real> Prepared<T> {
             k_7653d36ab4,
             k_775d134138,
             k_777493ba3b,
-            k_779b6e5cf6,
             k_77f7679b02,
             k_78cc22e555,
             k_78ec0ac5dd,
@@ -5385,6 +6061,7 @@ impl<T: Real> Prepared<T> {
             k_7bc00746e4,
             k_7c5e4d447a,
             k_7ccdf5a79d,
+            k_7cdf60fe56,
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d51887a5e,
@@ -5400,6 +6077,9 @@ impl<T: Real> Prepared<T> {
             k_7ec298cb46,
             k_7ed7d789bb,
             k_7f02517671,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f058abe43,
             k_7f3f344fd7,
             k_7f51f3b732,
             k_7f61fa587c,
@@ -5411,6 +6091,9 @@ impl<T: Real> Prepared<T> {
             k_802b29b762,
             k_8088ca704a,
             k_80e1548e51,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
             k_80f90c8389,
             k_8119cedc90,
             k_81d8e4e534,
@@ -5424,6 +6107,7 @@ impl<T: Real> Prepared<T> {
             k_838bc06adb,
             k_83aebaf72f,
             k_841e94b5d9,
+            k_84666d3855,
             k_84aaffe701,
             k_84c467ffd4,
             k_84ff3aefcc,
@@ -5449,8 +6133,11 @@ impl<T: Real> Prepared<T> {
             k_88e9e1c57c,
             k_893b29d0ba,
             k_8980c69e7b,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89e08ed4ee,
             k_89ef25d351,
-            k_8a3ed96f2b,
             k_8ad48da548,
             k_8ad85435e5,
             k_8b0c54fb19,
@@ -5459,12 +6146,18 @@ impl<T: Real> Prepared<T> {
             k_8b29212920,
             k_8b6802993f,
             k_8b70eee9e8,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c3cba2,
             k_8b84ca3749,
             k_8ba39c7d52,
             k_8c0661c9a1,
-            k_8c156f7270,
             k_8c8f6f1cbb,
             k_8ca4d5c52c,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
             k_8d07713bc2,
             k_8d1671bd3a,
             k_8d731d9637,
@@ -5487,37 +6180,48 @@ impl<T: Real> Prepared<T> {
             k_9178336308,
             k_919bd6bd5d,
             k_91e26b9072,
-            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
             k_934e43ed29,
             k_93544b169d,
             k_9385deea94,
+            k_938ba61b6c,
+            k_93a7ce10ce,
             k_944b8e1c8e,
             k_948bcc3c69,
             k_94fd58bfc5,
             k_9521fb7599,
+            k_95393338ad,
             k_956b2fce2c,
+            k_957a1f04ac,
             k_95a811e614,
             k_95c7d497b5,
+            k_95d825ad17,
             k_95f19b9157,
             k_960bbb7bd1,
             k_960fae31ce,
+            k_9640d64b0d,
             k_9659f6859d,
             k_968ecb677c,
             k_96a68e2110,
             k_972420b7c3,
-            k_974465025b,
             k_97b6bf7afc,
             k_97f8acaf6e,
             k_9808560f21,
+            k_9892c96f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_98ae95fd7e,
+            k_98b956d6ed,
             k_98dcb0c3d6,
             k_98f090558e,
             k_990ef06524,
             k_991bdc86dd,
             k_991f207f7a,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
             k_9965549067,
             k_999f43be20,
             k_99e3ae6a4d,
@@ -5543,6 +6247,9 @@ impl<T: Real> Prepared<T> {
             k_9c58f905ed,
             k_9c96366a29,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
             k_9ce1d18d55,
             k_9d33e15ea2,
             k_9d3b9e45f0,
@@ -5557,6 +6264,7 @@ impl<T: Real> Prepared<T> {
             k_9f0f7284b6,
             k_9fad883c4e,
             k_9fb0f95be7,
+            k_9fe58a2ff4,
             k_a12504dbf8,
             k_a15d31c1d8,
             k_a1a5e5fee9,
@@ -5573,7 +6281,6 @@ impl<T: Real> Prepared<T> {
             k_a344ea744d,
             k_a3a34a006f,
             k_a3decc96cb,
-            k_a3e7a06b13,
             k_a476e073a0,
             k_a4b5e5727a,
             k_a544fc8b6a,
@@ -5585,6 +6292,7 @@ impl<T: Real> Prepared<T> {
             k_a651fc757f,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
             k_a72c9b3b2c,
@@ -5595,7 +6303,6 @@ impl<T: Real> Prepared<T> {
             k_a882e90d13,
             k_a90a3b2457,
             k_a9cb45574e,
-            k_a9f53044fc,
             k_aa3f85393a,
             k_aa6b42f245,
             k_aa759ab3cd,
@@ -5610,8 +6317,6 @@ impl<T: Real> Prepared<T> {
             k_ab60cfeb1f,
             k_ab790062cf,
             k_ab7970653b,
-            k_ab7ba30d1c,
-            k_ac44f88863,
             k_ac6727b06f,
             k_aca010a2fc,
             k_acc4b8ed38,
@@ -5624,7 +6329,7 @@ impl<T: Real> Prepared<T> {
             k_ada9c26f93,
             k_adc8cf0794,
             k_adc8d00794,
-            k_addcb2737e,
+            k_addf012ab4,
             k_ae0f881cf2,
             k_ae4a09c340,
             k_ae4ff9a6b4,
@@ -5640,12 +6345,16 @@ impl<T: Real> Prepared<T> {
             k_b0987840c2,
             k_b0a3d612cb,
             k_b1189d3b26,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
             k_b14340b226,
             k_b15b82f186,
             k_b1f52362d2,
             k_b21551d3d8,
             k_b25c199109,
             k_b27be09434,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b3006f9b9f,
             k_b3018ebd1e,
@@ -5679,6 +6388,7 @@ impl<T: Real> Prepared<T> {
             k_b7740274c3,
             k_b7af367183,
             k_b82f97846f,
+            k_b893595abb,
             k_b8b135a592,
             k_b93afd5c2c,
             k_b94b4a7120,
@@ -5686,7 +6396,6 @@ impl<T: Real> Prepared<T> {
             k_b9f6876817,
             k_ba0979ae78,
             k_ba234264db,
-            k_ba53cbb857,
             k_ba6099f212,
             k_ba75ef5f76,
             k_ba76185ddc,
@@ -5699,6 +6408,10 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc1a008d48,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400874cb,
+            k_bc400974cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
@@ -5724,7 +6437,6 @@ impl<T: Real> Prepared<T> {
             k_bea5afea2a,
             k_beb9af18ed,
             k_bed8831e1b,
-            k_bf4b77373c,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
@@ -5752,6 +6464,9 @@ impl<T: Real> Prepared<T> {
             k_c223a56bbc,
             k_c24c7e89ef,
             k_c25849ed45,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
             k_c279245b1f,
             k_c28026a904,
             k_c2a9491ce2,
@@ -5779,10 +6494,10 @@ impl<T: Real> Prepared<T> {
             k_c71ccc2d3c,
             k_c72a901a35,
             k_c7763604f6,
+            k_c7ed4649d0,
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
-            k_c84544ec11,
             k_c864c5bdd1,
             k_c8fdae96ab,
             k_c96edd14e0,
@@ -5822,13 +6537,13 @@ impl<T: Real> Prepared<T> {
             k_ce5c222995,
             k_cee3c361fb,
             k_cef7ffb517,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf8edf42e4,
             k_cfa2dd89f9,
             k_cfb6379493,
             k_cffa4fc8e0,
             k_d02bf38ff0,
+            k_d0808b0b14,
             k_d0b7de2696,
             k_d0c6da59bf,
             k_d0ee29b348,
@@ -5839,7 +6554,6 @@ impl<T: Real> Prepared<T> {
             k_d22e313add,
             k_d24480db43,
             k_d2568f37e1,
-            k_d26a3ef2e6,
             k_d26d899153,
             k_d276797b97,
             k_d288527815,
@@ -5879,6 +6593,7 @@ impl<T: Real> Prepared<T> {
             k_dc62cc4f94,
             k_dc62cd4f94,
             k_dcb1e688bf,
+            k_dd139a4452,
             k_dd33d4fa3d,
             k_dd61f9107f,
             k_dd61fc107f,
@@ -5952,25 +6667,25 @@ impl<T: Real> Prepared<T> {
             k_e80e5fa598,
             k_e8f1d893bd,
             k_e91bccc471,
+            k_e9585f7ac8,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_ea2626b44b,
             k_ea45958062,
-            k_ea53504dcc,
             k_ea80a59228,
             k_eab03e89c5,
             k_eab03f89c5,
             k_eb051bef70,
             k_eb4ce1d0eb,
-            k_eb69de3ec0,
             k_eb946c6997,
             k_eba0208398,
             k_ec3b1cb028,
             k_ec6c2254d4,
             k_ec72075ab6,
-            k_ecc58672f7,
             k_ed0984a74e,
             k_ed17c00778,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed6712da94,
             k_ed858bf8ac,
@@ -5986,15 +6701,14 @@ impl<T: Real> Prepared<T> {
             k_ef839886a3,
             k_ef84e6b680,
             k_ef96fb666f,
+            k_efbef55e34,
             k_efda349415,
             k_f012f97c48,
             k_f02511b46a,
             k_f025c14170,
             k_f0d2b85be1,
             k_f0ec9c1c57,
-            k_f12d728d91,
             k_f1334615f7,
-            k_f1ab2ce7c8,
             k_f1bf398ecd,
             k_f1ddaf6670,
             k_f21c74fcf0,
@@ -6037,11 +6751,11 @@ impl<T: Real> Prepared<T> {
             k_fa5a40e4c3,
             k_fa64295840,
             k_fa731fc2bb,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_faa54098a7,
             k_fab6348500,
             k_fad4ca977b,
+            k_fad868eec4,
             k_fb03f3b7f6,
             k_fb1e14e2db,
             k_fb42f8e13a,
@@ -6057,12 +6771,12 @@ impl<T: Real> Prepared<T> {
             k_fe28700303,
             k_fe4d9b69f3,
             k_fe52e33fb0,
-            k_fe87189fed,
             k_fecb119054,
             k_ff2909e3f6,
             k_ff950adfe3,
             k_ff9e007648,
             k_ffc2a30240,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_fffb1deb41,
         }
@@ -6086,7 +6800,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi2)
 ///- `13`: f[3] (equation of xi3)
 ///
-///Total ops: 316 per call (200 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
+///Total ops: 316 per call (203 hoisted to `Prepared::new`; 1715 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6367,7 +7081,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 174 per call (205 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
+///Total ops: 174 per call (207 hoisted to `Prepared::new`; 1065 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6835,7 +7549,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi2dxi3
 ///- `9`: K[3][3] = d2V/dxi3dxi3
 ///
-///Total ops: 75 per call (76 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
+///Total ops: 75 per call (75 hoisted to `Prepared::new`; 427 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7075,18 +7789,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
+///Total ops: 20 per call (17 hoisted to `Prepared::new`; 47 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 7] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -7109,26 +7820,12 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_fa6cbe8c47;
-    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
-    let ramp_bending_stress_at_support = t_fc7620161a;
     let ramp_bending_strain_at_support = t_ad2562bbc1;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -7136,19 +7833,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
+///Total ops: 20 per call (17 hoisted to `Prepared::new`; 47 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 7] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -7171,24 +7865,15 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
-    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
-    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
     let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
     ]
 }
@@ -7198,15 +7883,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 202 per call (165 hoisted to `Prepared::new`; 1337 in the expression trees before elimination).
+///Total ops: 306 per call (212 hoisted to `Prepared::new`; 1642 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -7218,49 +7908,61 @@ pub fn accelerated<T: Real>(
     let a1 = a[1];
     let a2 = a[2];
     let a3 = a[3];
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_d7caa5045e = t_6bf0829d5d * xi2;
-    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
-    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
-    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
-    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
-    let t_5d5bf8c6ce = pre.k_0bc377f994 * t_609dea5a76;
-    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
-    let t_6646b9b466 = t_5d5bf8c6ce + t_80ec44a7c8;
-    let t_2afb8439e3 = t_6646b9b466 * xi2;
-    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
-    let t_6935ddee43 = pre.k_bbfd37f597 + t_0122e5a01a + t_2afb8439e3 + t_5d3a200cc1;
-    let t_07e3068b4f = a1 * t_6935ddee43;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_0737af42d9 = dxi2 * t_72f1a8122e;
-    let t_760ddde269 = t_0737af42d9 * xi2;
-    let t_52bfd5b144 = dxi3 * pre.k_0e1bcd7465 * t_760ddde269;
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
+    let t_00217bff11 = a3 * xi2;
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_35b83fb93a = pre.k_eee504ab8a * t_511e3bff32;
-    let t_b182ec0418 = pre.k_7623f2db45 + t_35b83fb93a;
-    let t_b316472f6b = t_8693a5ec29 * t_b182ec0418;
-    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
-    let t_f4f6cdc134 = t_511e3bff32 * t_609dea5a76;
-    let t_c783f3f545 = pre.k_0e176262c6 * t_f4f6cdc134;
-    let t_fc8e53a2f7 = t_b316472f6b + t_b71e9e4eb2 + t_c783f3f545;
-    let t_13e2df6ac3 = a1 * t_fc8e53a2f7;
-    let t_2098bdff78 = dxi1 * t_511e3bff32;
-    let t_bfa813c694 = t_0737af42d9 * t_2098bdff78;
-    let t_ac88f906e6 = pre.k_7954ff1851 * t_bfa813c694;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_cad026af1e = dxi3 * t_0737af42d9;
+    let t_c85953db97 = pre.k_0e1bcd7465 * t_cad026af1e;
+    let t_555f63b3c4 = t_230ade9b51 + t_c85953db97;
+    let t_690a4c4dee = t_555f63b3c4 * xi2;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_143b2692b6 = pre.k_6a57596339 * t_16ec8f6332;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_6e17e32846 = t_0737af42d9 * t_a10ed5bcf8;
+    let t_767a8ef803 = pre.k_7954ff1851 * t_6e17e32846;
     let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_e331288dee = dxi3 * t_eb103ff6da;
+    let t_c430acd66e = pre.k_df74c04e59 * t_e331288dee;
+    let t_1faf4b28a7 = t_1aab31387d + t_767a8ef803 + t_c430acd66e;
+    let t_22a6a95d19 = t_1faf4b28a7 * xi3;
+    let t_ecdae51a9b = t_143b2692b6 + t_22a6a95d19;
+    let t_89ad74418d = dxi1 * t_ecdae51a9b;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_5d5bf8c6ce = pre.k_0bc377f994 * t_609dea5a76;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_248d6ea24b = t_3fff19670c + t_5d5bf8c6ce + t_80ec44a7c8;
+    let t_1c4c213f6c = t_248d6ea24b * xi2;
+    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_a5956e578f = pre.k_bbfd37f597 + t_1c4c213f6c + t_5d3a200cc1 + t_d4517fb139;
+    let t_c33a8d870e = a1 * t_a5956e578f;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
     let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
     let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
-    let t_e3bc4b460d = a1 * t_8a1d22df33;
-    let t_c8c6635243 = t_ac88f906e6 + t_e3bc4b460d;
-    let t_3c8639ea78 = t_c8c6635243 * xi3;
+    let t_d30c3cd9bd = a1 * xi3;
+    let t_1c9c5d81bb = t_8a1d22df33 * t_d30c3cd9bd;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
+    let t_49b3c433e2 = pre.k_0e176262c6 * t_609dea5a76;
+    let t_5503c8e6e5 = pre.k_eee504ab8a * t_8693a5ec29;
+    let t_d355fe2aae = t_49b3c433e2 + t_5503c8e6e5;
+    let t_e12cd77ba1 = t_511e3bff32 * t_d355fe2aae;
+    let t_e7d352993c = t_7c96b6a1a8 + t_b71e9e4eb2 + t_e12cd77ba1;
+    let t_33baf1480c = a1 * t_e7d352993c;
     let t_1a39f2134f = a0 * pre.k_57bea0ee12;
     let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
     let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
@@ -7271,10 +7973,6 @@ pub fn accelerated<T: Real>(
     let t_edfe25ab8a = pre.k_7988caf5b8 * t_5adf8a1a4c;
     let t_67bee8c603 = t_38fe0b89fc + t_edfe25ab8a;
     let t_9fe8d806fd = t_67bee8c603 * xi2;
-    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
-    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
-    let t_4162dee1ff = dxi1 * dxi3;
-    let t_b532d36a43 = t_2170ff744a * t_4162dee1ff;
     let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
     let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
     let t_a05803875c = t_0881690747 * t_609dea5a76;
@@ -7282,70 +7980,50 @@ pub fn accelerated<T: Real>(
     let t_f0f318ec62 = pre.k_6229212235 * thrust;
     let t_c77fd21541 = t_a05803875c + t_b7687cc4ac + t_f0f318ec62;
     let t_e67a319529 = t_511e3bff32 * t_c77fd21541;
-    let t_d8c459cfa3 = t_13e2df6ac3 + t_3c8639ea78 + t_63da047078 + t_9fe8d806fd
-        + t_b532d36a43 + t_e67a319529;
-    let t_9e16e68182 = t_d8c459cfa3 * xi3;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_91342d9550 = pre.k_04abeb9806 * t_7062ff68c5;
-    let t_415fbae1ff = dxi1 * dxi2;
-    let t_f0db62bbac = pre.k_6a57596339 * t_415fbae1ff;
-    let t_d5663a1334 = t_91342d9550 + t_f0db62bbac;
-    let t_b542986726 = t_d5663a1334 * xi2;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_2a3aee51b7 = t_04029d9d3c + t_07e3068b4f + t_52bfd5b144 + t_9e16e68182
-        + t_b542986726 + t_e1be7718be;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_130b2b3910 = pre.k_8fada04f8f * t_4169bae1ff * xi2;
-    let t_2267246e6d = pre.k_078b5aebb8 * t_4169bae1ff;
+    let t_5c384dddbe = t_1c9c5d81bb + t_33baf1480c + t_63da047078 + t_9fe8d806fd
+        + t_e67a319529;
+    let t_e82ea59ec1 = t_5c384dddbe * xi3;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_65a1fa13b4 = t_35cd161690 + t_690a4c4dee + t_89ad74418d + t_c33a8d870e
+        + t_e1be7718be + t_e82ea59ec1 + t_ef6f53dca4;
     let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
     let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
     let t_ca66dc96c9 = t_df18bc33b1 + t_ef351dc919;
     let t_30dceeeedc = a1 * t_ca66dc96c9;
     let t_4481b03e6b = a2 * pre.k_c223a56bbc;
+    let t_0d9bca089b = dxi3 * pre.k_cffa4fc8e0 * t_511e3bff32;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
+    let t_22ae316894 = pre.k_8fada04f8f * xi2;
+    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
+    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_45487e0299 = t_0d9bca089b + t_29e54b96ce + t_5e0183feb1 + t_cdccbe9f9a;
+    let t_7394c9e737 = dxi1 * t_45487e0299;
+    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
+    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
+    let t_7dfbc4b237 = t_d30c3cd9bd * t_edbb0114e1;
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
-    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
-    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
-    let t_b94a551fd4 = t_4162dee1ff * t_53249447bc;
-    let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
-    let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
-    let t_75a8f45614 = a1 * t_edbb0114e1;
-    let t_7caced1f2b = dxi1 * pre.k_7351e95bc3 * t_0737af42d9;
-    let t_ec519957ca = t_75a8f45614 + t_7caced1f2b;
-    let t_fcfc1c5a0c = t_ec519957ca * xi3;
-    let t_f0e0e43305 = t_130b2b3910 + t_2267246e6d + t_30dceeeedc + t_4481b03e6b
-        + t_a31745ec82 + t_b94a551fd4 + t_fcfc1c5a0c - thrust;
+    let t_eb35ebad22 = t_30dceeeedc + t_4481b03e6b + t_7394c9e737 + t_7dfbc4b237
+        + t_a31745ec82 - thrust;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_299ee66288 = pre.k_6e54a30748 * t_cad026af1e;
+    let t_565f00092b = pre.k_22e9afdf08 * t_cad026af1e;
     let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
     let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
-    let t_7183f66dba = t_f2622b736e * xi2;
-    let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
-    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
-    let t_1b71fd6b59 = pre.k_2298ff7f80 * t_415fbae1ff;
-    let t_42adefeca3 = pre.k_ed99bb34e7 * t_7062ff68c5;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_e3eab19f1a = t_565f00092b + t_8bf37f2d74;
+    let t_40afdd1b8e = t_e3eab19f1a * xi2;
     let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_17069670d1 = pre.k_4084e373c0 * t_415fbae1ff;
-    let t_9c93250257 = pre.k_eb051bef70 * t_7062ff68c5;
-    let t_0d68a0d4ba = t_17069670d1 + t_9c93250257;
-    let t_afce4927c6 = t_0d68a0d4ba * xi2;
-    let t_17ac53f254 = pre.k_22e9afdf08 * t_760ddde269;
-    let t_74e2d82aa6 = pre.k_6e54a30748 * t_0737af42d9;
-    let t_1449cf001e = t_17ac53f254 + t_74e2d82aa6;
-    let t_c0446b1a0b = dxi3 * t_1449cf001e;
-    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
-    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
-    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
-    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
-    let t_42b047cb6f = pre.k_e5e6e35422 * t_609dea5a76;
-    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
-    let t_c6a7d2c0a5 = pre.k_6bcef97916 + t_42b047cb6f + t_4b238cf844;
-    let t_dbda265702 = t_c6a7d2c0a5 * xi2;
-    let t_a76b8189af = pre.k_6928cd78f8 + t_2df1b1bbe5 + t_4c67a18101 + t_dbda265702;
-    let t_cbfa4279d6 = a1 * t_a76b8189af;
-    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
-    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
-    let t_25e796cb4c = t_2c2b1316cf * t_4169bae1ff;
     let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
     let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
     let t_292f475690 = t_609dea5a76 * t_6c0807857c;
@@ -7356,37 +8034,139 @@ pub fn accelerated<T: Real>(
     let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
     let t_7e3dde48a8 = t_3b303ade1f + t_735dae3828 + t_fe6f6a2509;
     let t_2cc877e1a0 = t_511e3bff32 * t_7e3dde48a8;
-    let t_7ca83f6601 = pre.k_3eb467cf7f * t_511e3bff32;
-    let t_222a992773 = pre.k_51f9d5c017 + t_7ca83f6601;
-    let t_7a597253de = t_222a992773 * t_8693a5ec29;
-    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
-    let t_b188aca6b0 = pre.k_d0b7de2696 * t_f4f6cdc134;
-    let t_07dfde9b24 = t_7a597253de + t_8a5ee6b3b8 + t_b188aca6b0;
-    let t_4a5cbbe609 = a1 * t_07dfde9b24;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_5c9ff43a86 = t_c7790ba50a * t_d30c3cd9bd;
     let t_6305f84c82 = pre.k_a32de57d4c * t_5adf8a1a4c;
     let t_f50ddf4d97 = pre.k_2fc1ade55b * t_16a176ef0e;
     let t_d7b170629e = t_6305f84c82 + t_f50ddf4d97;
     let t_618ceb832e = t_d7b170629e * xi2;
-    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
-    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
-    let t_a80003538f = a1 * t_c7790ba50a;
-    let t_ff7dbacbe2 = pre.k_00a47f11bc * t_bfa813c694;
-    let t_1358e9340a = t_a80003538f + t_ff7dbacbe2;
-    let t_71417c0831 = t_1358e9340a * xi3;
-    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
-    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
-    let t_bf5eaa16dd = t_4162dee1ff * t_aeafe1c9e3;
+    let t_06fdb2efa8 = pre.k_d0b7de2696 * t_609dea5a76;
+    let t_cabad9353e = pre.k_3eb467cf7f * t_8693a5ec29;
+    let t_63be02cf9b = t_06fdb2efa8 + t_cabad9353e;
+    let t_0869e77bc9 = t_511e3bff32 * t_63be02cf9b;
+    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_c8dc82a489 = t_0869e77bc9 + t_8a5ee6b3b8 + t_ba0a894aac;
+    let t_a0cd81e622 = a1 * t_c8dc82a489;
     let t_e3bc3669f4 = pre.k_df31990eb9 * t_5adf8a1a4c;
     let t_e976ba40aa = pre.k_38274d5834 * t_16a176ef0e;
-    let t_5ec6bedf0f = t_25e796cb4c + t_292f475690 + t_2cc877e1a0 + t_4a5cbbe609
-        + t_618ceb832e + t_71417c0831 + t_bf5eaa16dd + t_e3bc3669f4 + t_e976ba40aa;
-    let t_cd802aac29 = t_5ec6bedf0f * xi3;
-    let t_a029863966 = t_070b73076f + t_1b71fd6b59 + t_42adefeca3 + t_75d28f5fe9
-        + t_afce4927c6 + t_c0446b1a0b + t_cbfa4279d6 + t_cd802aac29;
-    let cylinder_force = t_2a3aee51b7;
-    let pivot_force_along_ramp = t_f0e0e43305;
-    let pivot_force_normal = t_a029863966;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let t_2ee0db5d6a = t_292f475690 + t_2cc877e1a0 + t_5c9ff43a86 + t_618ceb832e
+        + t_a0cd81e622 + t_e3bc3669f4 + t_e976ba40aa;
+    let t_98d6822baa = t_2ee0db5d6a * xi3;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_2ebd7d6ae6 = dxi1 * t_2c2b1316cf * xi3;
+    let t_d8a5146680 = dxi2 * pre.k_2298ff7f80;
+    let t_381d82bc7b = pre.k_2ecbd302b3 * t_e331288dee;
+    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_a573551c41 = t_381d82bc7b + t_4d7289453c + t_e0eaa11971;
+    let t_df047f601f = t_a573551c41 * xi3;
+    let t_e33d977131 = pre.k_4084e373c0 * t_16ec8f6332;
+    let t_a324e37a8d = t_2ebd7d6ae6 + t_d8a5146680 + t_df047f601f + t_e33d977131;
+    let t_a000c06ad6 = dxi1 * t_a324e37a8d;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
+    let t_42b047cb6f = pre.k_e5e6e35422 * t_609dea5a76;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_00a5ae6a23 = pre.k_6bcef97916 + t_0c8cbff16e + t_42b047cb6f + t_4b238cf844;
+    let t_392cb9f717 = t_00a5ae6a23 * xi2;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
+    let t_27c2d75de2 = pre.k_6928cd78f8 + t_392cb9f717 + t_4c52e10641 + t_4c67a18101;
+    let t_b4ce8e4640 = a1 * t_27c2d75de2;
+    let t_2a449bb80d = t_00fb5bcb94 + t_226ea1dbd3 + t_299ee66288 + t_40afdd1b8e
+        + t_75d28f5fe9 + t_98d6822baa + t_a000c06ad6 + t_b4ce8e4640;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32de912aae = t_4169bae1ff * xi3;
+    let t_a8be93308b = pre.k_42a1126ecb * t_32de912aae;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_08d056270f = t_a8be93308b + t_fd11e06a9a - a1;
+    let t_11edc51dff = pre.k_89ba91d26c * t_08d056270f;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_52bb0c0a5c = pre.k_89ba90d26c * t_f56211ca3b;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_765fc1668d = pre.k_8cd9d8b12b * t_32de912aae;
+    let t_00b3528332 = t_3c2d325a17 + t_765fc1668d;
+    let t_8fbd2c3669 = pre.k_89ba92d26c * t_00b3528332;
+    let t_398c4f1656 = pre.h_6ff36d3fe3 * t_cf5445d804;
+    let t_89f3b4cbe6 = a2 * pre.k_95d825ad17 * t_72f1a8122e;
+    let t_e189deb681 = pre.k_9640d64b0d * t_4169bae1ff * t_511e3bff32;
+    let t_37c4a5df1a = t_398c4f1656 + t_89f3b4cbe6 + t_e189deb681;
+    let t_0a95c1bd21 = t_37c4a5df1a * xi3;
+    let t_151324c9b7 = dxi1 * dxi2 * pre.k_458c43cf57;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_7abc9f03c4 = dxi2 * dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_9bc491d053 = t_0a95c1bd21 + t_151324c9b7 + t_169cac0b39 + t_319985a0c7
+        + t_7abc9f03c4 + t_c4807a7fab;
+    let t_934cfb0d94 = rocket_beyond_section0 * t_9bc491d053;
+    let t_55d833ed10 = t_11edc51dff + t_2b14c93b40 + t_52bb0c0a5c + t_8fbd2c3669
+        + t_934cfb0d94;
+    let t_282c5a5916 = pre.k_6232cd99f4 * t_00b3528332;
+    let t_c58b888dde = pre.k_addf012ab4 * t_934cfb0d94;
+    let t_d256093198 = pre.k_6232cc99f4 * t_08d056270f;
+    let t_d44524d0a8 = pre.k_6232cb99f4 * t_f56211ca3b;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_5b2031ae67 = t_282c5a5916 + t_c58b888dde + t_d256093198 + t_d44524d0a8
+        + t_d581bf97bc;
+    let t_234a868ceb = pre.k_9892c96f03 * t_00b3528332;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_2325f8587e = pre.k_387f2a47f0 * t_08d056270f;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_77aa7a7c04 = pre.k_73c6506d0c * t_9bc491d053 * xi2;
+    let t_9c6a4efde5 = pre.k_387f2947f0 * t_00b3528332;
+    let t_455f12d5c2 = t_1f552d6cb7 + t_2325f8587e + t_6eb7a532b8 + t_77aa7a7c04
+        + t_9c6a4efde5;
+    let t_a17457732e = pre.k_9892cb6f03 * t_f56211ca3b;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_e45c951457 = rocket_beyond_section1_step * t_9bc491d053;
+    let t_fa52d9181e = pre.k_9892cc6f03 * t_08d056270f;
+    let t_48e42cfa52 = t_234a868ceb + t_455f12d5c2 + t_a17457732e + t_ce8a84c08a
+        + t_e45c951457 + t_fa52d9181e;
+    let t_461119b5e9 = rocket_beyond_section0_step * t_9bc491d053;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_91247a6c67 = pre.k_42bccb3e6b * t_08d056270f;
+    let t_95bcf0a8ea = pre.k_42bccc3e6b * t_f56211ca3b;
+    let t_dc302addb9 = pre.k_42bcce3e6b * t_00b3528332;
+    let t_9da5f6ba7c = t_455f12d5c2 + t_461119b5e9 + t_5cb2833310 + t_91247a6c67
+        + t_95bcf0a8ea + t_dc302addb9;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_64e7bb0694 = pre.k_45a1dbe6db * t_00b3528332;
+    let t_7321865ead = pre.k_45a1d8e6db * t_08d056270f;
+    let t_7d6fa8c784 = pre.k_45a1d9e6db * t_f56211ca3b;
+    let t_82244ab372 = t_407d914a64 + t_461119b5e9 + t_64e7bb0694 + t_7321865ead
+        + t_7d6fa8c784;
+    let cylinder_force = t_65a1fa13b4;
+    let pivot_force_along_ramp = t_eb35ebad22;
+    let pivot_force_normal = t_2a449bb80d;
+    let ramp_bending_moment_at_support = t_55d833ed10;
+    let ramp_bending_stress_at_support = t_5b2031ae67;
+    let ramp_shear_force_at_pivot = t_48e42cfa52;
+    let ramp_shear_force_below_support = t_9da5f6ba7c;
+    let ramp_shear_force_above_support = t_82244ab372;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -7414,59 +8194,278 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+///Total ops: 260 per call (499 hoisted to `Prepared::new`; 1814 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32de912aae = t_4169bae1ff * xi3;
+    let t_765fc1668d = pre.k_8cd9d8b12b * t_32de912aae;
+    let t_00b3528332 = t_3c2d325a17 + t_765fc1668d;
+    let t_240fdeafa1 = pre.k_29b8308757 * t_00b3528332;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_398c4f1656 = pre.h_6ff36d3fe3 * t_cf5445d804;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_89f3b4cbe6 = a2 * pre.k_95d825ad17 * t_72f1a8122e;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_e189deb681 = pre.k_9640d64b0d * t_4169bae1ff * t_511e3bff32;
+    let t_37c4a5df1a = t_398c4f1656 + t_89f3b4cbe6 + t_e189deb681;
+    let t_0a95c1bd21 = t_37c4a5df1a * xi3;
+    let t_151324c9b7 = dxi1 * dxi2 * pre.k_458c43cf57;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_7abc9f03c4 = dxi2 * dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_9bc491d053 = t_0a95c1bd21 + t_151324c9b7 + t_169cac0b39 + t_319985a0c7
+        + t_7abc9f03c4 + t_c4807a7fab;
+    let t_287f4ccaef = rocket_beyond_section2 * t_9bc491d053;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_56cae87782 = pre.k_29b82e8757 * t_f56211ca3b;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_a8be93308b = pre.k_42a1126ecb * t_32de912aae;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_08d056270f = t_a8be93308b + t_fd11e06a9a - a1;
+    let t_2325f8587e = pre.k_387f2a47f0 * t_08d056270f;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_77aa7a7c04 = pre.k_73c6506d0c * t_9bc491d053 * xi2;
+    let t_9c6a4efde5 = pre.k_387f2947f0 * t_00b3528332;
+    let t_455f12d5c2 = t_1f552d6cb7 + t_2325f8587e + t_6eb7a532b8 + t_77aa7a7c04
+        + t_9c6a4efde5;
+    let t_6482a117f0 = pre.k_dd139a4452 * t_455f12d5c2;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_b9e2fd9532 = pre.k_29b82d8757 * t_08d056270f;
+    let t_f1a5b01741 = t_240fdeafa1 + t_287f4ccaef + t_56cae87782 + t_6482a117f0
+        + t_8c19c4b402 + t_b9e2fd9532;
+    let t_24838337e8 = pre.k_21bc69bd13 * t_08d056270f;
+    let t_3fb83c3356 = rocket_beyond_section3 * t_9bc491d053;
+    let t_920c9e68c7 = pre.k_21bc68bd13 * t_f56211ca3b;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_dc5287ed15 = pre.k_21bc66bd13 * t_00b3528332;
+    let t_e98c595d40 = pre.k_567814bc49 * t_455f12d5c2;
+    let t_70b0af36d9 = t_24838337e8 + t_3fb83c3356 + t_920c9e68c7 + t_b04b4a186c
+        + t_dc5287ed15 + t_e98c595d40;
+    let t_10d6efe114 = rocket_beyond_section4 * t_9bc491d053;
+    let t_220cf5bbfc = pre.k_e9c75a9403 * t_455f12d5c2;
+    let t_53313843d7 = pre.k_2d08e6a95f * t_00b3528332;
+    let t_8c1570ae10 = pre.k_2d08e7a95f * t_08d056270f;
+    let t_e081c0a5ea = pre.k_2d08e8a95f * t_f56211ca3b;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_bca623b88d = t_10d6efe114 + t_220cf5bbfc + t_53313843d7 + t_8c1570ae10
+        + t_e081c0a5ea + t_f59567082c;
+    let t_4482f3b19a = pre.k_30108d91b0 * t_08d056270f;
+    let t_9e3e470af3 = pre.k_646d70aa1b * t_455f12d5c2;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_d1621c13fc = pre.k_30108c91b0 * t_f56211ca3b;
+    let t_f728865443 = pre.k_30108e91b0 * t_00b3528332;
+    let t_f9cfaab893 = rocket_beyond_section5 * t_9bc491d053;
+    let t_37b02c67fc = t_4482f3b19a + t_9e3e470af3 + t_bea3443203 + t_d1621c13fc
+        + t_f728865443 + t_f9cfaab893;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_63303f1448 = pre.k_7f0587be43 * t_08d056270f;
+    let t_6ce54aa4b8 = rocket_beyond_section6 * t_9bc491d053;
+    let t_83df4377e3 = pre.k_7f058abe43 * t_00b3528332;
+    let t_867389d7e3 = pre.k_7f0588be43 * t_f56211ca3b;
+    let t_ed2f597baa = pre.k_efbef55e34 * t_455f12d5c2;
+    let t_bee8c64572 = t_1c07497c71 + t_63303f1448 + t_6ce54aa4b8 + t_83df4377e3
+        + t_867389d7e3 + t_ed2f597baa;
+    let t_0715d3450d = pre.k_304b1c60f8 * t_455f12d5c2;
+    let t_9db6040680 = rocket_beyond_section7 * t_9bc491d053;
+    let t_a241b77ee5 = pre.k_9cb1450c50 * t_00b3528332;
+    let t_b7c9a9ed4f = pre.k_9cb1480c50 * t_08d056270f;
+    let t_bfe08a64aa = pre.k_9cb1470c50 * t_f56211ca3b;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_b7145746a7 = t_0715d3450d + t_9db6040680 + t_a241b77ee5 + t_b7c9a9ed4f
+        + t_bfe08a64aa + t_eb22f9e3cc;
+    let t_60f332ac58 = pre.k_3bd0efcdfa * t_08d056270f;
+    let t_6d07040375 = rocket_beyond_section8 * t_9bc491d053;
+    let t_bec36bb76e = pre.k_3bd0f0cdfa * t_f56211ca3b;
+    let t_d4916b3237 = pre.k_fad868eec4 * t_455f12d5c2;
+    let t_e6d9debb0a = pre.k_3bd0eecdfa * t_00b3528332;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_61335c2609 = t_60f332ac58 + t_6d07040375 + t_bec36bb76e + t_d4916b3237
+        + t_e6d9debb0a + t_efa9da9cb8;
+    let t_3300650bf9 = pre.k_80e3d4947b * t_08d056270f;
+    let t_46aba4c718 = rocket_beyond_section9 * t_9bc491d053;
+    let t_512617a361 = pre.k_80e3d5947b * t_00b3528332;
+    let t_9d677d02cd = pre.k_071d26af11 * t_455f12d5c2;
+    let t_b0b04ce7c1 = pre.k_80e3d3947b * t_f56211ca3b;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_fd68a90b5b = t_3300650bf9 + t_46aba4c718 + t_512617a361 + t_9d677d02cd
+        + t_b0b04ce7c1 + t_eaa04b71f7;
+    let t_3a6edf43ba = rocket_beyond_section10 * t_9bc491d053;
+    let t_987caf5536 = pre.k_8b84c3cba2 * t_00b3528332;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_e7c45ef775 = pre.k_3af5f233bc * t_455f12d5c2;
+    let t_fc235847b3 = pre.k_8b84c0cba2 * t_08d056270f;
+    let t_ff4e3023af = pre.k_8b84c1cba2 * t_f56211ca3b;
+    let t_a00f434b0b = t_3a6edf43ba + t_987caf5536 + t_c26996497b + t_e7c45ef775
+        + t_fc235847b3 + t_ff4e3023af;
+    let t_5ba6ca26f8 = pre.k_206789572f * t_f56211ca3b;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_934cfb0d94 = rocket_beyond_section0 * t_9bc491d053;
+    let t_95c03d26c4 = pre.k_206788572f * t_08d056270f;
+    let t_ed50b967dd = pre.k_20678b572f * t_00b3528332;
+    let t_44c671f00e = t_5ba6ca26f8 + t_83bdd4b2e0 + t_934cfb0d94 + t_95c03d26c4
+        + t_ed50b967dd;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_3bcc647e67 = pre.k_067e574526 * t_f56211ca3b;
+    let t_43587df5c8 = pre.k_067e584526 * t_08d056270f;
+    let t_fa73e8507b = pre.k_067e594526 * t_00b3528332;
+    let t_76620ff8cf = t_1a590108d9 + t_3bcc647e67 + t_43587df5c8 + t_934cfb0d94
+        + t_fa73e8507b;
+    let t_22dd29751c = pre.k_b11af17593 * t_00b3528332;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_74bc51e429 = pre.k_b11af37593 * t_f56211ca3b;
+    let t_7d24469c39 = pre.k_b11af27593 * t_08d056270f;
+    let t_d6a03931ce = rocket_beyond_section11 * t_9bc491d053;
+    let t_de219f6448 = t_22dd29751c + t_600aa78d03 + t_74bc51e429 + t_7d24469c39
+        + t_d6a03931ce;
+    let t_21d8d8ec75 = rocket_beyond_section12 * t_9bc491d053;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_47f3d4d62e = pre.k_bc400674cb * t_00b3528332;
+    let t_9896b7a371 = pre.k_bc400974cb * t_08d056270f;
+    let t_bca63450d7 = pre.k_bc400874cb * t_f56211ca3b;
+    let t_9e68b13e67 = t_21d8d8ec75 + t_3f06623390 + t_47f3d4d62e + t_9896b7a371
+        + t_bca63450d7;
+    let t_3730f4aba7 = pre.k_31dba6e2c9 * t_08d056270f;
+    let t_609e16530e = pre.k_31dba7e2c9 * t_f56211ca3b;
+    let t_b30f9528a0 = pre.k_31dba9e2c9 * t_00b3528332;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_fea154b28f = rocket_beyond_section13 * t_9bc491d053;
+    let t_91da3ffb4a = t_3730f4aba7 + t_609e16530e + t_b30f9528a0 + t_ee4623ef49
+        + t_fea154b28f;
+    let t_522e65ca58 = rocket_beyond_section14 * t_9bc491d053;
+    let t_6f2b8464ff = pre.k_8ceaa22d24 * t_08d056270f;
+    let t_cab2a6bd0e = pre.k_8ceaa32d24 * t_00b3528332;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_ebda68e1d2 = pre.k_8ceaa12d24 * t_f56211ca3b;
+    let t_34f4d0f6d1 = t_522e65ca58 + t_6f2b8464ff + t_cab2a6bd0e + t_d149808af5
+        + t_ebda68e1d2;
+    let t_3786df3d72 = pre.k_66df1dec04 * t_08d056270f;
+    let t_59cbeba8e5 = pre.k_66df1cec04 * t_00b3528332;
+    let t_c36ba1f2e9 = rocket_beyond_section15 * t_9bc491d053;
+    let t_fb9e7e1a4e = pre.k_66df1eec04 * t_f56211ca3b;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_be0a0f0a65 = t_3786df3d72 + t_59cbeba8e5 + t_c36ba1f2e9 + t_fb9e7e1a4e
+        + t_fd90f1f98a;
+    let t_2959eb31b5 = pre.k_5e129ad25f * t_00b3528332;
+    let t_68766d1072 = pre.k_5e129cd25f * t_f56211ca3b;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_798226f19c = pre.k_5e129dd25f * t_08d056270f;
+    let t_c1fde52942 = rocket_beyond_section16 * t_9bc491d053;
+    let t_d5b0e86bb1 = t_2959eb31b5 + t_68766d1072 + t_68da05a600 + t_798226f19c
+        + t_c1fde52942;
+    let t_1667824d05 = pre.k_2e0ddd2ebe * t_00b3528332;
+    let t_7d831eb283 = pre.k_2e0ddb2ebe * t_f56211ca3b;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_bc5173e52f = pre.k_2e0dda2ebe * t_08d056270f;
+    let t_d2a303865b = rocket_beyond_section17 * t_9bc491d053;
+    let t_39402d54a6 = t_1667824d05 + t_7d831eb283 + t_8c43b5b327 + t_bc5173e52f
+        + t_d2a303865b;
+    let t_4282c393e4 = pre.k_995867fa53 * t_f56211ca3b;
+    let t_43a91912b3 = pre.k_995869fa53 * t_00b3528332;
+    let t_8321d803bd = pre.k_995868fa53 * t_08d056270f;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_95f3bf4630 = rocket_beyond_section18 * t_9bc491d053;
+    let t_5c5c20969a = t_4282c393e4 + t_43a91912b3 + t_8321d803bd + t_8672c961c5
+        + t_95f3bf4630;
+    let t_433a4544b7 = pre.k_c26cb53397 * t_00b3528332;
+    let t_4c7c5eb2c1 = pre.k_c26cb33397 * t_f56211ca3b;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_b08a713254 = pre.k_c26cb43397 * t_08d056270f;
+    let t_f676d39096 = rocket_beyond_section19 * t_9bc491d053;
+    let t_eb9d50c8ec = t_433a4544b7 + t_4c7c5eb2c1 + t_6dadb4d6f2 + t_b08a713254
+        + t_f676d39096;
     [
-        t_d519c4bc8d,
-        t_1e6c678dd5,
-        t_e844a24b05,
-        t_20c78c1e0c,
-        t_abffb0b85d,
-        t_89cf42c479,
-        t_0d5e288f57,
-        t_dbee9a58ad,
-        t_aa5e637b41,
-        t_2948086b4b,
-        t_84a277091c,
-        t_159228a50b,
-        t_51fac20eef,
-        t_d55c126845,
-        t_9cd064e7ef,
-        t_296c29fc89,
-        t_33e13e10b8,
-        t_175803d8e8,
-        t_d6509ff84c,
-        t_ad6c3fa8b3,
-        t_6d2432e40a,
-        t_db12fbac09,
+        T::c(0.0),
+        t_f1a5b01741,
+        t_70b0af36d9,
+        t_bca623b88d,
+        t_37b02c67fc,
+        t_bee8c64572,
+        t_b7145746a7,
+        t_61335c2609,
+        t_fd68a90b5b,
+        t_a00f434b0b,
+        t_44c671f00e,
+        t_76620ff8cf,
+        t_de219f6448,
+        t_9e68b13e67,
+        t_91da3ffb4a,
+        t_34f4d0f6d1,
+        t_be0a0f0a65,
+        t_d5b0e86bb1,
+        t_39402d54a6,
+        t_5c5c20969a,
+        t_eb9d50c8ec,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -7587,7 +8586,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `30`: dr[3]/ddxi2
 ///- `31`: dr[3]/ddxi3
 ///
-///Total ops: 758 per call (148 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
+///Total ops: 758 per call (151 hoisted to `Prepared::new`; 3998 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8460,7 +9459,7 @@ pub fn input_jacobian<T: Real>(
 ///- `118`: dr[3]/dramp_damping
 ///- `119`: dr[3]/driding_mass
 ///
-///Total ops: 1310 per call (475 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
+///Total ops: 1310 per call (474 hoisted to `Prepared::new`; 9592 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -10761,46 +11760,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `21`: d(girder_force)/ddxi1
 ///- `22`: d(girder_force)/ddxi2
 ///- `23`: d(girder_force)/ddxi3
-///- `24`: d(ramp_bending_moment_at_support)/dxi0
-///- `25`: d(ramp_bending_moment_at_support)/dxi1
-///- `26`: d(ramp_bending_moment_at_support)/dxi2
-///- `27`: d(ramp_bending_moment_at_support)/dxi3
-///- `28`: d(ramp_bending_moment_at_support)/ddxi0
-///- `29`: d(ramp_bending_moment_at_support)/ddxi1
-///- `30`: d(ramp_bending_moment_at_support)/ddxi2
-///- `31`: d(ramp_bending_moment_at_support)/ddxi3
-///- `32`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `33`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `34`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `35`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `36`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `37`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `38`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `39`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `40`: d(ramp_bending_stress_at_support)/dxi0
-///- `41`: d(ramp_bending_stress_at_support)/dxi1
-///- `42`: d(ramp_bending_stress_at_support)/dxi2
-///- `43`: d(ramp_bending_stress_at_support)/dxi3
-///- `44`: d(ramp_bending_stress_at_support)/ddxi0
-///- `45`: d(ramp_bending_stress_at_support)/ddxi1
-///- `46`: d(ramp_bending_stress_at_support)/ddxi2
-///- `47`: d(ramp_bending_stress_at_support)/ddxi3
-///- `48`: d(ramp_bending_strain_at_support)/dxi0
-///- `49`: d(ramp_bending_strain_at_support)/dxi1
-///- `50`: d(ramp_bending_strain_at_support)/dxi2
-///- `51`: d(ramp_bending_strain_at_support)/dxi3
-///- `52`: d(ramp_bending_strain_at_support)/ddxi0
-///- `53`: d(ramp_bending_strain_at_support)/ddxi1
-///- `54`: d(ramp_bending_strain_at_support)/ddxi2
-///- `55`: d(ramp_bending_strain_at_support)/ddxi3
+///- `24`: d(ramp_bending_strain_at_support)/dxi0
+///- `25`: d(ramp_bending_strain_at_support)/dxi1
+///- `26`: d(ramp_bending_strain_at_support)/dxi2
+///- `27`: d(ramp_bending_strain_at_support)/dxi3
+///- `28`: d(ramp_bending_strain_at_support)/ddxi0
+///- `29`: d(ramp_bending_strain_at_support)/ddxi1
+///- `30`: d(ramp_bending_strain_at_support)/ddxi2
+///- `31`: d(ramp_bending_strain_at_support)/ddxi3
 ///
-///Total ops: 8 per call (19 hoisted to `Prepared::new`; 55 in the expression trees before elimination).
+///Total ops: 8 per call (17 hoisted to `Prepared::new`; 29 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 56] {
+) -> [T; 32] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -10834,30 +11809,6 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_4283d603a8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_1eec231cb0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -10963,134 +11914,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 42 per call (51 hoisted to `Prepared::new`; 270 in the expression trees before elimination).
+///Total ops: 29 per call (32 hoisted to `Prepared::new`; 96 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 210] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -11123,19 +11984,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
     let t_c1c552a05c = pre.k_27625e7758 * xi3;
     let t_e74432db93 = pre.k_165846469f * xi3;
     let t_ff8047073a = pre.k_112e4cbfe7 * xi3;
@@ -11229,96 +12077,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         t_335758c0b1,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_592bfe514a,
-        t_089c7fa6dd,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f55e359ac4,
-        t_1b29ac9ad1,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_2cc09d8298,
-        t_97b8d5e420,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_0dd08b080e,
-        t_5b12a0c56c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4fcc95680f,
-        t_b1f18c7b09,
-        t_6e5c739b95,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_1cbc395460,
-        t_da1ad010fd,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

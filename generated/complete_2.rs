@@ -162,10 +162,11 @@ impl crate::model::Model<5> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -730,44 +731,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -786,11 +752,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -939,7 +930,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2761 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2828 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1018,22 +1009,20 @@ pub struct Prepared<T> {
     pub h_609791f9bb: T,
     pub h_60a03c53f9: T,
     pub h_65f521642f: T,
+    pub h_6ff36d3fe3: T,
     pub h_7d41df5a06: T,
     pub h_8b0881d439: T,
     pub h_93bb5f8564: T,
     pub h_949e51c7c5: T,
     pub h_9b31dcb631: T,
-    pub h_9df70426c7: T,
     pub h_9e6372a7e8: T,
     pub h_9e6a3dfc18: T,
     pub h_a2ebe9b05c: T,
     pub h_a4ce078f53: T,
-    pub h_a6e3af02b0: T,
     pub h_a724b6059b: T,
     pub h_affcc40b0e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
-    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_def91b8431: T,
     pub h_e913e56c6b: T,
@@ -1126,21 +1115,25 @@ pub struct Prepared<T> {
     pub k_063ecac384: T,
     pub k_0643902347: T,
     pub k_067a317406: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_068a4faf9e: T,
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
     pub k_06b22a2039: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd905fa6: T,
     pub k_06c38d7605: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071ec94b82: T,
     pub k_073c9940a3: T,
     pub k_07430d622b: T,
     pub k_076322f28e: T,
     pub k_0764e04abb: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07b03028b3: T,
     pub k_07bb5ce23e: T,
@@ -1189,8 +1182,6 @@ pub struct Prepared<T> {
     pub k_0a743eb88c: T,
     pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0abad05e6f: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
@@ -1206,7 +1197,6 @@ pub struct Prepared<T> {
     pub k_0bc377f994: T,
     pub k_0bc77d145a: T,
     pub k_0c04be8406: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c258457c0: T,
     pub k_0c26ea8f9a: T,
@@ -1216,16 +1206,13 @@ pub struct Prepared<T> {
     pub k_0c3d0359b3: T,
     pub k_0c3d0459b3: T,
     pub k_0c3f741425: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
-    pub k_0cc1480529: T,
-    pub k_0cc14b0529: T,
     pub k_0cd03d855c: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
     pub k_0d44b098ff: T,
@@ -1245,13 +1232,12 @@ pub struct Prepared<T> {
     pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
     pub k_0f08144c4a: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f1ec55fc3: T,
     pub k_0f6a3c3c6a: T,
     pub k_0f6a413c6a: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f9581bd80: T,
     pub k_0fa7cfc20f: T,
     pub k_0fc4ac8521: T,
     pub k_0fd4641968: T,
@@ -1280,6 +1266,7 @@ pub struct Prepared<T> {
     pub k_112e47bfe7: T,
     pub k_112e4cbfe7: T,
     pub k_1133063885: T,
+    pub k_114e0dddca: T,
     pub k_118313e598: T,
     pub k_119bc7c4e3: T,
     pub k_11c8dfe53e: T,
@@ -1320,12 +1307,11 @@ pub struct Prepared<T> {
     pub k_15264fc4a9: T,
     pub k_152656c4a9: T,
     pub k_153eabf1c2: T,
+    pub k_154310e1a3: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
     pub k_156e5de194: T,
     pub k_1590ba15fe: T,
-    pub k_15fca30c13: T,
-    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -1336,6 +1322,7 @@ pub struct Prepared<T> {
     pub k_165cc86c5d: T,
     pub k_167be61a85: T,
     pub k_168532cabb: T,
+    pub k_16b94098de: T,
     pub k_16cebe4670: T,
     pub k_16e1282e29: T,
     pub k_17124f2f18: T,
@@ -1353,6 +1340,7 @@ pub struct Prepared<T> {
     pub k_190c705fdc: T,
     pub k_1975ece2f7: T,
     pub k_1975ede2f7: T,
+    pub k_19a24dc532: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19f4e40ce2: T,
@@ -1372,6 +1360,7 @@ pub struct Prepared<T> {
     pub k_1b25e16160: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
@@ -1396,10 +1385,11 @@ pub struct Prepared<T> {
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c5102aa7d: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
     pub k_1c92327cd8: T,
-    pub k_1c9eca1ce8: T,
-    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1d0010ed76: T,
     pub k_1d5994c7a0: T,
     pub k_1d9296dc30: T,
@@ -1407,15 +1397,13 @@ pub struct Prepared<T> {
     pub k_1da995942e: T,
     pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
+    pub k_1df7388c61: T,
     pub k_1e2ca07e11: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e36a14036: T,
-    pub k_1e5dfc9f40: T,
-    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1eb478e84d: T,
     pub k_1ee6a44710: T,
-    pub k_1eec231cb0: T,
     pub k_1ef4c630d1: T,
     pub k_1f0ee98f34: T,
     pub k_1f4c2ab43d: T,
@@ -1431,6 +1419,10 @@ pub struct Prepared<T> {
     pub k_20166b1629: T,
     pub k_201a4ef488: T,
     pub k_203b69e24c: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
@@ -1447,6 +1439,10 @@ pub struct Prepared<T> {
     pub k_21599d2509: T,
     pub k_21989fa62a: T,
     pub k_21b0203a2b: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21c2bdaf8b: T,
     pub k_21e2a01ad8: T,
@@ -1468,6 +1464,7 @@ pub struct Prepared<T> {
     pub k_232451083e: T,
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
+    pub k_2381474a85: T,
     pub k_23a47b5aaf: T,
     pub k_240e212f54: T,
     pub k_244b75dfed: T,
@@ -1479,7 +1476,6 @@ pub struct Prepared<T> {
     pub k_249b8e671f: T,
     pub k_24b9069714: T,
     pub k_24c6d1defd: T,
-    pub k_24d5a458a3: T,
     pub k_24ff28798e: T,
     pub k_25020543cc: T,
     pub k_250818e4da: T,
@@ -1494,11 +1490,8 @@ pub struct Prepared<T> {
     pub k_25ed17cc3b: T,
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
-    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_267c625571: T,
     pub k_267de82732: T,
@@ -1510,8 +1503,6 @@ pub struct Prepared<T> {
     pub k_27625b7758: T,
     pub k_27625e7758: T,
     pub k_2766ef319f: T,
-    pub k_2782e672b6: T,
-    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27d0941cac: T,
@@ -1519,8 +1510,6 @@ pub struct Prepared<T> {
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
     pub k_282a5c8aab: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
     pub k_28ca603269: T,
@@ -1533,6 +1522,10 @@ pub struct Prepared<T> {
     pub k_29644f966c: T,
     pub k_297af3de97: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
     pub k_2a3443b23b: T,
@@ -1558,16 +1551,25 @@ pub struct Prepared<T> {
     pub k_2be6eb01a4: T,
     pub k_2bf1411903: T,
     pub k_2c13cf9cb1: T,
+    pub k_2c3f092cef: T,
     pub k_2c81988852: T,
     pub k_2cb959a95c: T,
     pub k_2cb9cd8aa1: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2cf5013fe1: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d4797f6bb: T,
     pub k_2d4e48a5fb: T,
     pub k_2d8cd6c571: T,
     pub k_2dea4fc621: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e1ca87e88: T,
@@ -1589,7 +1591,12 @@ pub struct Prepared<T> {
     pub k_2f724773fe: T,
     pub k_2f93934ed3: T,
     pub k_2fc1ade55b: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
     pub k_3042464f80: T,
+    pub k_304b1c60f8: T,
     pub k_30567898ce: T,
     pub k_3058dbb804: T,
     pub k_305bb10919: T,
@@ -1599,18 +1606,23 @@ pub struct Prepared<T> {
     pub k_31554978b8: T,
     pub k_315a308706: T,
     pub k_315a358706: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_316277ccee: T,
     pub k_31778998b7: T,
     pub k_31808eec74: T,
     pub k_31a12b8250: T,
     pub k_31be98558e: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
     pub k_31ea8183bd: T,
     pub k_31fd275254: T,
     pub k_324f2004c7: T,
     pub k_32701ad5c4: T,
     pub k_328873d9ea: T,
-    pub k_32c6b38b36: T,
-    pub k_32c6b88b36: T,
+    pub k_32ab33d80d: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
     pub k_33259c21d6: T,
@@ -1642,8 +1654,6 @@ pub struct Prepared<T> {
     pub k_34c75cdfd6: T,
     pub k_34cfeafecf: T,
     pub k_34e7c329db: T,
-    pub k_3533ca9351: T,
-    pub k_3533d19351: T,
     pub k_3561d0bd0f: T,
     pub k_3561d5bd0f: T,
     pub k_35a787b21e: T,
@@ -1659,6 +1669,7 @@ pub struct Prepared<T> {
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
+    pub k_37803da5c3: T,
     pub k_37814609ee: T,
     pub k_37a4f0bd21: T,
     pub k_37c308d35f: T,
@@ -1666,13 +1677,16 @@ pub struct Prepared<T> {
     pub k_37d84ee589: T,
     pub k_37dd80258d: T,
     pub k_37e5c1d372: T,
-    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_3817bf7ea4: T,
     pub k_38274d5834: T,
     pub k_382af64243: T,
     pub k_3838c8673e: T,
     pub k_3847a33c15: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
     pub k_388cee17de: T,
     pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
@@ -1700,14 +1714,20 @@ pub struct Prepared<T> {
     pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
     pub k_3adfd816fd: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
     pub k_3aeea99f36: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
     pub k_3b71230985: T,
     pub k_3bb06de67d: T,
     pub k_3bb072e67d: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
     pub k_3bfbc12419: T,
     pub k_3c2e64d13d: T,
     pub k_3c3b1c26bb: T,
@@ -1731,6 +1751,7 @@ pub struct Prepared<T> {
     pub k_3de2262057: T,
     pub k_3de2272057: T,
     pub k_3dfdbef04c: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e45914825: T,
     pub k_3e4f0fc967: T,
     pub k_3e5dc1e3a9: T,
@@ -1755,7 +1776,6 @@ pub struct Prepared<T> {
     pub k_40507d1059: T,
     pub k_4084e373c0: T,
     pub k_409629a5e8: T,
-    pub k_409dc8dd46: T,
     pub k_40b9b0d3a1: T,
     pub k_40bd7814d1: T,
     pub k_40fcb65553: T,
@@ -1777,8 +1797,13 @@ pub struct Prepared<T> {
     pub k_421c9a74da: T,
     pub k_4243d2b60c: T,
     pub k_4283d603a8: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
     pub k_42da32782c: T,
     pub k_42db836492: T,
     pub k_42e18926ea: T,
@@ -1806,6 +1831,11 @@ pub struct Prepared<T> {
     pub k_4568c5f441: T,
     pub k_456b6690c7: T,
     pub k_457b07b295: T,
+    pub k_458c43cf57: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45ab245809: T,
     pub k_45c458ed2f: T,
     pub k_45eaf43762: T,
@@ -1876,6 +1906,7 @@ pub struct Prepared<T> {
     pub k_4c67920962: T,
     pub k_4c90ef0e74: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
     pub k_4d39c7c488: T,
@@ -1953,7 +1984,6 @@ pub struct Prepared<T> {
     pub k_5229b6b3ed: T,
     pub k_52795b376f: T,
     pub k_5298dc76bb: T,
-    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5327328cda: T,
     pub k_532ca8ebcf: T,
@@ -1999,6 +2029,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567814bc49: T,
     pub k_567be10055: T,
     pub k_56a4c4562a: T,
     pub k_56a7679c41: T,
@@ -2013,8 +2044,6 @@ pub struct Prepared<T> {
     pub k_5702408fe1: T,
     pub k_571b4f93d3: T,
     pub k_574c9580cb: T,
-    pub k_575ce5e652: T,
-    pub k_575cece652: T,
     pub k_57bea0ee12: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
@@ -2052,8 +2081,6 @@ pub struct Prepared<T> {
     pub k_5a9b5f3856: T,
     pub k_5a9c457388: T,
     pub k_5ac37c3d00: T,
-    pub k_5ad8f6d92c: T,
-    pub k_5ad8f9d92c: T,
     pub k_5ae6e86557: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -2062,10 +2089,10 @@ pub struct Prepared<T> {
     pub k_5b6fdb91ca: T,
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
+    pub k_5bb3652f85: T,
     pub k_5bd351b7ae: T,
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
-    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
@@ -2082,8 +2109,6 @@ pub struct Prepared<T> {
     pub k_5cd3f6998c: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421dd49e: T,
     pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
@@ -2094,6 +2119,10 @@ pub struct Prepared<T> {
     pub k_5de0c4a633: T,
     pub k_5debd67161: T,
     pub k_5dee3b7a5d: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e197795b5: T,
     pub k_5e2078b98f: T,
     pub k_5e27398f0c: T,
@@ -2115,7 +2144,6 @@ pub struct Prepared<T> {
     pub k_600198aad7: T,
     pub k_60090b80b5: T,
     pub k_6028825eb1: T,
-    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6079034c78: T,
     pub k_60a2cec9eb: T,
@@ -2133,6 +2161,10 @@ pub struct Prepared<T> {
     pub k_62175b0e93: T,
     pub k_6222e556cd: T,
     pub k_6229212235: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_62408605fd: T,
     pub k_624e56aa62: T,
     pub k_625f8f21c0: T,
@@ -2160,6 +2192,7 @@ pub struct Prepared<T> {
     pub k_640eccf023: T,
     pub k_6428064f87: T,
     pub k_6465d9e517: T,
+    pub k_646d70aa1b: T,
     pub k_6477632314: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
@@ -2168,8 +2201,6 @@ pub struct Prepared<T> {
     pub k_64b181511c: T,
     pub k_64c05ae2bb: T,
     pub k_64db83b73c: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_64e4cdd727: T,
     pub k_650c1e7e6d: T,
     pub k_6516e4e643: T,
@@ -2181,8 +2212,6 @@ pub struct Prepared<T> {
     pub k_655b6214b4: T,
     pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
-    pub k_659fd91b53: T,
-    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -2193,13 +2222,16 @@ pub struct Prepared<T> {
     pub k_6668ffc8a6: T,
     pub k_668181fe82: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
     pub k_66ca0b2a61: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_66f76f9d98: T,
     pub k_67100fb6ea: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
     pub k_675f477a7b: T,
     pub k_678d0954a5: T,
     pub k_679065762a: T,
@@ -2217,8 +2249,6 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_68d0619562: T,
     pub k_68e9e089ca: T,
-    pub k_68fa922416: T,
-    pub k_68fa952416: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
     pub k_690a8531f9: T,
@@ -2255,7 +2285,6 @@ pub struct Prepared<T> {
     pub k_6c150237ae: T,
     pub k_6c1df52d74: T,
     pub k_6c33cc031e: T,
-    pub k_6c3e37b6f5: T,
     pub k_6c77e94c7f: T,
     pub k_6c814fb728: T,
     pub k_6c8153b728: T,
@@ -2321,8 +2350,6 @@ pub struct Prepared<T> {
     pub k_713ca937c2: T,
     pub k_715e29891b: T,
     pub k_715f672e7e: T,
-    pub k_71d459f691: T,
-    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
@@ -2341,9 +2368,11 @@ pub struct Prepared<T> {
     pub k_7351e95bc3: T,
     pub k_73b29c1a46: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73f08761f3: T,
     pub k_73fd8765b8: T,
     pub k_741ffa8a45: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_7463a7dbbc: T,
     pub k_748434298a: T,
@@ -2375,8 +2404,6 @@ pub struct Prepared<T> {
     pub k_775d134138: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b755cf6: T,
     pub k_77d20f8ce2: T,
     pub k_77f2e9b05d: T,
     pub k_77f7679b02: T,
@@ -2392,8 +2419,8 @@ pub struct Prepared<T> {
     pub k_7954ff1851: T,
     pub k_796870e5a7: T,
     pub k_7968de83ab: T,
+    pub k_7988caf5b8: T,
     pub k_79954e5e92: T,
-    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -2424,6 +2451,8 @@ pub struct Prepared<T> {
     pub k_7cb1336567: T,
     pub k_7cc0285a2b: T,
     pub k_7ccdf5a79d: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d28a57c4a: T,
@@ -2445,6 +2474,10 @@ pub struct Prepared<T> {
     pub k_7ed7d789bb: T,
     pub k_7edc9b06be: T,
     pub k_7f02517671: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f312b4642: T,
     pub k_7f3f344fd7: T,
     pub k_7f446e925c: T,
@@ -2469,6 +2502,10 @@ pub struct Prepared<T> {
     pub k_80cb221df3: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
     pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_811658a924: T,
@@ -2505,6 +2542,7 @@ pub struct Prepared<T> {
     pub k_83fad3fea5: T,
     pub k_8407c2edfe: T,
     pub k_841e94b5d9: T,
+    pub k_84666d3855: T,
     pub k_84aaffe701: T,
     pub k_84bfed6958: T,
     pub k_84c467ffd4: T,
@@ -2551,7 +2589,6 @@ pub struct Prepared<T> {
     pub k_87fe2fe885: T,
     pub k_8811815488: T,
     pub k_881f6144d9: T,
-    pub k_886def8bc6: T,
     pub k_888c6673f5: T,
     pub k_888dc32991: T,
     pub k_888f90afa3: T,
@@ -2566,13 +2603,16 @@ pub struct Prepared<T> {
     pub k_8957a68f71: T,
     pub k_8980c69e7b: T,
     pub k_89a01cdc63: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
     pub k_89bc7d9c96: T,
+    pub k_89e08ed4ee: T,
     pub k_89e426098c: T,
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a98266eaf: T,
     pub k_8a993ce5bb: T,
@@ -2587,13 +2627,15 @@ pub struct Prepared<T> {
     pub k_8b2faf857f: T,
     pub k_8b6802993f: T,
     pub k_8b70eee9e8: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
     pub k_8c02ec74ae: T,
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
-    pub k_8c156f7270: T,
-    pub k_8c15727270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -2603,6 +2645,12 @@ pub struct Prepared<T> {
     pub k_8cb094992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
     pub k_8cf8584ac3: T,
     pub k_8d07713bc2: T,
     pub k_8d080f6cb7: T,
@@ -2647,8 +2695,6 @@ pub struct Prepared<T> {
     pub k_91e26b9072: T,
     pub k_91e645e5d9: T,
     pub k_91fdac58a6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
@@ -2658,7 +2704,9 @@ pub struct Prepared<T> {
     pub k_93544b169d: T,
     pub k_936c29d8b1: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
     pub k_943a7b7377: T,
     pub k_943c139f12: T,
     pub k_9449b81249: T,
@@ -2667,15 +2715,18 @@ pub struct Prepared<T> {
     pub k_94b13b2ef1: T,
     pub k_94fd58bfc5: T,
     pub k_9521fb7599: T,
+    pub k_95393338ad: T,
     pub k_95477e155b: T,
     pub k_95477f155b: T,
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957a1a04ac: T,
     pub k_957d9e0a5a: T,
     pub k_959c31460a: T,
     pub k_95a811e614: T,
     pub k_95c7d497b5: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
     pub k_960bbb7bd1: T,
@@ -2683,6 +2734,7 @@ pub struct Prepared<T> {
     pub k_960fae31ce: T,
     pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
+    pub k_9640d64b0d: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -2694,8 +2746,6 @@ pub struct Prepared<T> {
     pub k_96cbf56993: T,
     pub k_96d1b017b2: T,
     pub k_972420b7c3: T,
-    pub k_974465025b: T,
-    pub k_97446a025b: T,
     pub k_9757e6d817: T,
     pub k_97b6bf7afc: T,
     pub k_97b778b31d: T,
@@ -2705,7 +2755,12 @@ pub struct Prepared<T> {
     pub k_982e740df1: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_98ae95fd7e: T,
+    pub k_98b956d6ed: T,
     pub k_98dcb0c3d6: T,
     pub k_98f090558e: T,
     pub k_990c27f69a: T,
@@ -2713,6 +2768,10 @@ pub struct Prepared<T> {
     pub k_9913799979: T,
     pub k_991bdc86dd: T,
     pub k_991f207f7a: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_9965549067: T,
     pub k_999f43be20: T,
     pub k_99e3ae6a4d: T,
@@ -2727,6 +2786,7 @@ pub struct Prepared<T> {
     pub k_9ab8520f23: T,
     pub k_9abaafe66c: T,
     pub k_9ad7293e30: T,
+    pub k_9aeb17af01: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
     pub k_9b200609ab: T,
@@ -2748,6 +2808,10 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
     pub k_9cb78e4c62: T,
     pub k_9ce1d18d55: T,
     pub k_9d0d029147: T,
@@ -2777,6 +2841,7 @@ pub struct Prepared<T> {
     pub k_9f9b3e5cf2: T,
     pub k_9fad883c4e: T,
     pub k_9fb0f95be7: T,
+    pub k_9fe58a2ff4: T,
     pub k_a12504dbf8: T,
     pub k_a1a5d0597f: T,
     pub k_a1a5e5fee9: T,
@@ -2799,6 +2864,7 @@ pub struct Prepared<T> {
     pub k_a309f2331c: T,
     pub k_a30ca48eda: T,
     pub k_a31f1319fb: T,
+    pub k_a32de57d4c: T,
     pub k_a344ea744d: T,
     pub k_a3615b1cec: T,
     pub k_a3652b37a6: T,
@@ -2806,8 +2872,6 @@ pub struct Prepared<T> {
     pub k_a38db47a41: T,
     pub k_a3a34a006f: T,
     pub k_a3decc96cb: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
     pub k_a40beeab74: T,
@@ -2834,6 +2898,7 @@ pub struct Prepared<T> {
     pub k_a667a3bc01: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a72c9b3b2c: T,
@@ -2854,8 +2919,6 @@ pub struct Prepared<T> {
     pub k_a9957defa4: T,
     pub k_a9ad5181a8: T,
     pub k_a9cb45574e: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
     pub k_aa1e31bac0: T,
     pub k_aa3f85393a: T,
@@ -2878,8 +2941,6 @@ pub struct Prepared<T> {
     pub k_ab790062cf: T,
     pub k_ab7970653b: T,
     pub k_ab7977653b: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba30d1c: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
     pub k_abcb06e416: T,
@@ -2889,8 +2950,6 @@ pub struct Prepared<T> {
     pub k_ac1e7cb866: T,
     pub k_ac1e7db866: T,
     pub k_ac2f72ebed: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fb8863: T,
     pub k_ac6727b06f: T,
     pub k_aca010a2fc: T,
     pub k_acc4b8ed38: T,
@@ -2907,10 +2966,10 @@ pub struct Prepared<T> {
     pub k_adb7d457ce: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
-    pub k_addcb2737e: T,
-    pub k_addcb9737e: T,
+    pub k_addf012ab4: T,
     pub k_ae0f881cf2: T,
     pub k_ae13c8e49f: T,
+    pub k_ae34c39f52: T,
     pub k_ae4a09c340: T,
     pub k_ae4ff9a6b4: T,
     pub k_ae6a82fd63: T,
@@ -2941,6 +3000,10 @@ pub struct Prepared<T> {
     pub k_b0c0c37cc4: T,
     pub k_b1189d3b26: T,
     pub k_b118d79969: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
     pub k_b14340b226: T,
     pub k_b14b717b67: T,
     pub k_b14b787b67: T,
@@ -2955,6 +3018,7 @@ pub struct Prepared<T> {
     pub k_b25c199109: T,
     pub k_b27be09434: T,
     pub k_b284f9b4f6: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2da3ae6e5: T,
     pub k_b2ecc0542e: T,
@@ -2975,7 +3039,6 @@ pub struct Prepared<T> {
     pub k_b3dff248c8: T,
     pub k_b3f4cb8244: T,
     pub k_b4005776e8: T,
-    pub k_b411686d12: T,
     pub k_b44784086f: T,
     pub k_b460f96965: T,
     pub k_b477aa98a0: T,
@@ -3021,6 +3084,7 @@ pub struct Prepared<T> {
     pub k_b857e3ab1b: T,
     pub k_b858d6177d: T,
     pub k_b878527f91: T,
+    pub k_b893595abb: T,
     pub k_b8b135a592: T,
     pub k_b911a908f2: T,
     pub k_b93afd5c2c: T,
@@ -3035,8 +3099,6 @@ pub struct Prepared<T> {
     pub k_ba0979ae78: T,
     pub k_ba1d8bbcc9: T,
     pub k_ba234264db: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
@@ -3057,6 +3119,11 @@ pub struct Prepared<T> {
     pub k_bc0b12be1a: T,
     pub k_bc1a008d48: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
@@ -3100,8 +3167,6 @@ pub struct Prepared<T> {
     pub k_bee9fb6cb7: T,
     pub k_bf32bd6b4f: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
     pub k_bf6e2368cd: T,
@@ -3122,6 +3187,7 @@ pub struct Prepared<T> {
     pub k_c087e6ff48: T,
     pub k_c0957c63aa: T,
     pub k_c0958163aa: T,
+    pub k_c09f75e9aa: T,
     pub k_c0a371a396: T,
     pub k_c0a95a4c88: T,
     pub k_c0d12ba986: T,
@@ -3144,6 +3210,10 @@ pub struct Prepared<T> {
     pub k_c24c7e89ef: T,
     pub k_c25849ed45: T,
     pub k_c25d2f0847: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
     pub k_c279245b1f: T,
     pub k_c28026a904: T,
     pub k_c282a963e5: T,
@@ -3199,13 +3269,12 @@ pub struct Prepared<T> {
     pub k_c7763604f6: T,
     pub k_c790f5df64: T,
     pub k_c7da0162eb: T,
+    pub k_c7ed4649d0: T,
     pub k_c7f953a423: T,
     pub k_c82c5f8e51: T,
     pub k_c83a573deb: T,
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
-    pub k_c84543ec11: T,
-    pub k_c84544ec11: T,
     pub k_c861257805: T,
     pub k_c864c5bdd1: T,
     pub k_c8fdae96ab: T,
@@ -3279,12 +3348,9 @@ pub struct Prepared<T> {
     pub k_cec9ca93de: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
-    pub k_cf11399ca0: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf2862ad59: T,
-    pub k_cf33f712bc: T,
     pub k_cf4feac765: T,
     pub k_cf8edf42e4: T,
     pub k_cfa2dd89f9: T,
@@ -3293,6 +3359,7 @@ pub struct Prepared<T> {
     pub k_cffa4fc8e0: T,
     pub k_d02bf38ff0: T,
     pub k_d04683336b: T,
+    pub k_d0808b0b14: T,
     pub k_d0b2493983: T,
     pub k_d0b7de2696: T,
     pub k_d0c6da59bf: T,
@@ -3302,7 +3369,6 @@ pub struct Prepared<T> {
     pub k_d101954a8a: T,
     pub k_d163bf99ba: T,
     pub k_d1b39a560e: T,
-    pub k_d1be257e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1e155618f: T,
     pub k_d2179397a1: T,
@@ -3310,8 +3376,6 @@ pub struct Prepared<T> {
     pub k_d22e313add: T,
     pub k_d24480db43: T,
     pub k_d2568f37e1: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a43f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d2864a8dc0: T,
@@ -3404,6 +3468,7 @@ pub struct Prepared<T> {
     pub k_dcb1e688bf: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
+    pub k_dd139a4452: T,
     pub k_dd27d4a3e5: T,
     pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
@@ -3428,6 +3493,7 @@ pub struct Prepared<T> {
     pub k_dee2608b1b: T,
     pub k_defabd46fb: T,
     pub k_df0b4e56dc: T,
+    pub k_df31990eb9: T,
     pub k_df49d426b2: T,
     pub k_df65dd6e54: T,
     pub k_df74c04e59: T,
@@ -3440,6 +3506,7 @@ pub struct Prepared<T> {
     pub k_e008fdf413: T,
     pub k_e0bf581901: T,
     pub k_e0dd15f323: T,
+    pub k_e0eba4593d: T,
     pub k_e138d48de0: T,
     pub k_e140668402: T,
     pub k_e166a2fc2b: T,
@@ -3532,15 +3599,15 @@ pub struct Prepared<T> {
     pub k_e8f1d893bd: T,
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
     pub k_e97ab564ec: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_ea2626b44b: T,
     pub k_ea45958062: T,
-    pub k_ea534d4dcc: T,
-    pub k_ea53504dcc: T,
     pub k_ea7379b339: T,
     pub k_ea80a59228: T,
     pub k_eaa8786209: T,
@@ -3550,7 +3617,6 @@ pub struct Prepared<T> {
     pub k_eacfc2738a: T,
     pub k_eb051bef70: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eb946c6997: T,
     pub k_eba0208398: T,
@@ -3565,12 +3631,11 @@ pub struct Prepared<T> {
     pub k_ec72075ab6: T,
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
-    pub k_ecc58672f7: T,
-    pub k_ecc58d72f7: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
     pub k_ed17c00778: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed65c645eb: T,
     pub k_ed6712da94: T,
@@ -3600,6 +3665,7 @@ pub struct Prepared<T> {
     pub k_ef90237ced: T,
     pub k_ef96fb666f: T,
     pub k_efa004798a: T,
+    pub k_efbef55e34: T,
     pub k_efda349415: T,
     pub k_f012f97c48: T,
     pub k_f02511b46a: T,
@@ -3612,13 +3678,9 @@ pub struct Prepared<T> {
     pub k_f0d2b85be1: T,
     pub k_f0d8299a92: T,
     pub k_f0ec9c1c57: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f163d2ea91: T,
     pub k_f16e1dc9e2: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
     pub k_f1bf398ecd: T,
     pub k_f1cd1bdf1e: T,
     pub k_f1ddaf6670: T,
@@ -3629,7 +3691,6 @@ pub struct Prepared<T> {
     pub k_f2684bba6c: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f3094ea7a2: T,
@@ -3659,7 +3720,6 @@ pub struct Prepared<T> {
     pub k_f5beb7a170: T,
     pub k_f5f82dd17b: T,
     pub k_f615dd67d4: T,
-    pub k_f65623323c: T,
     pub k_f691c09c70: T,
     pub k_f697b3ee5e: T,
     pub k_f69c05683b: T,
@@ -3708,11 +3768,11 @@ pub struct Prepared<T> {
     pub k_fa6d4c7a5e: T,
     pub k_fa71d956a7: T,
     pub k_fa731fc2bb: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa9cfebb16: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
+    pub k_fad868eec4: T,
     pub k_fb03f3b7f6: T,
     pub k_fb15aba7bf: T,
     pub k_fb1e14e2db: T,
@@ -3730,7 +3790,6 @@ pub struct Prepared<T> {
     pub k_fc6773776b: T,
     pub k_fc6ad19de7: T,
     pub k_fc75089655: T,
-    pub k_fcad41605f: T,
     pub k_fcdc284585: T,
     pub k_fce9a3caf5: T,
     pub k_fd11410ac0: T,
@@ -3749,8 +3808,6 @@ pub struct Prepared<T> {
     pub k_fe28700303: T,
     pub k_fe4d9b69f3: T,
     pub k_fe52e33fb0: T,
-    pub k_fe87119fed: T,
-    pub k_fe87189fed: T,
     pub k_febcb53f18: T,
     pub k_fecb119054: T,
     pub k_fef00d7018: T,
@@ -3759,6 +3816,7 @@ pub struct Prepared<T> {
     pub k_ff950adfe3: T,
     pub k_ff9e007648: T,
     pub k_ffc2a30240: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_fff80ac497: T,
     pub k_fffb1deb41: T,
@@ -3771,7 +3829,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 2791)
+        write!(f, "Prepared {{ {} values }}", 2858)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3875,6 +3933,8 @@ impl<T: Real> Prepared<T> {
         let h_60a03c53f9 = k_435fa33984 * k_6f62bae0a0;
         let k_6cfaae05c1 = h_1fe9c8964e;
         let h_65f521642f = k_435fa33984 * k_6cfaae05c1;
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let k_6f941c6f4c = h_1fe9c8964e;
         let h_7d41df5a06 = k_435fa33984 * k_6f941c6f4c;
         let k_42a6eb8b78 = h_bcaa8d1793;
@@ -3886,11 +3946,6 @@ impl<T: Real> Prepared<T> {
         let h_949e51c7c5 = h_5570603bad * k_369383d67f;
         let k_bea01259cc = h_1fe9c8964e;
         let h_9b31dcb631 = k_6a325ff932 * k_bea01259cc;
-        let h_aba9b8dc41 = ramp_support.recip();
-        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
-        let h_6881798312 = -(h_5832317bce);
-        let k_a32de57d4c = h_6881798312;
-        let h_9df70426c7 = k_435fa33984 * k_a32de57d4c;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_a15d31c1d8 = h_0e81779363;
         let h_9e6372a7e8 = k_435fa33984 * k_a15d31c1d8;
@@ -3900,8 +3955,6 @@ impl<T: Real> Prepared<T> {
         let h_a2ebe9b05c = k_435fa33984 * k_903e1fdd9f;
         let k_07ab11085a = h_1fe9c8964e;
         let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
-        let k_7988caf5b8 = h_5832317bce;
-        let h_a6e3af02b0 = k_435fa33984 * k_7988caf5b8;
         let k_a0a3083e9d = h_1fe9c8964e;
         let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let k_6df68b5eb4 = rocket_mass;
@@ -3910,8 +3963,6 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
-        let k_df31990eb9 = rocket_mass;
-        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_744e9bff4e = h_1fe9c8964e;
@@ -3932,27 +3983,26 @@ impl<T: Real> Prepared<T> {
         let h_fcc87be8ac = k_3d1a72ab55 * k_435fa33984;
         let k_2857926bf0 = h_0e81779363;
         let h_fdf7bbe19c = k_2857926bf0 * k_435fa33984;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
-        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
-        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_a8e782c236 = h_139461169d * h_a34c409534;
-        let h_d79d086cbf = h_a8e782c236 * pivot_z;
-        let h_2889046f33 = h_38d0db9cbd + h_d79d086cbf;
         let h_a1b561a869 = -(ramp_length);
         let h_b65a71107e = h_a1b561a869 + ramp_support;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
-        let h_307831ea1f = h_2889046f33 * h_f380db3b39;
-        let k_000dd5caf5 = h_307831ea1f;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_47acca35f9 = h_0cec116157 * h_3bf62ad014;
+        let h_f7fd6ec115 = h_38d0db9cbd + h_47acca35f9;
+        let h_1a3162ccbf = h_f380db3b39 * h_f7fd6ec115;
+        let k_000dd5caf5 = h_1a3162ccbf;
         let k_00136c2002 = h_0e81779363;
         let k_00138dbb97 = h_0e81779363;
         let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
         let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
@@ -3965,6 +4015,8 @@ impl<T: Real> Prepared<T> {
         let k_00173aa410 = h_1b203681d0;
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00478e1803 = h_1fe9c8964e;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
         let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
         let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
@@ -4011,7 +4063,6 @@ impl<T: Real> Prepared<T> {
         let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
         let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_0213a3f729 = h_4d4e096633;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
@@ -4022,11 +4073,11 @@ impl<T: Real> Prepared<T> {
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
         let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
         let k_0265fcda91 = h_18acbfeee6;
-        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
-        let k_026ac83283 = h_557d1a4f1d;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
+        let k_026ac83283 = h_cac313a8bc;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_9aacbe9dbb = h_128f8d949c * h_9dcd04426b;
@@ -4095,19 +4146,20 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
@@ -4122,6 +4174,7 @@ impl<T: Real> Prepared<T> {
         let k_0463fcf231 = h_1fe9c8964e;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
+        let h_6881798312 = -(h_5832317bce);
         let k_046a9ab027 = h_6881798312;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let h_49694d9b9c = T::c(0.5) * h_07988d776a;
@@ -4150,30 +4203,29 @@ impl<T: Real> Prepared<T> {
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
-        let h_6de98724e1 = T::c(2.0) * ramp_length;
-        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
-        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
-        let h_449fe0041f = h_65b918bc58 + h_d276f502f9;
-        let h_bfdc0abb2d = h_449fe0041f * ramp_length;
-        let h_a0e21f3e67 = h_919ece0dd9 + h_bfdc0abb2d;
-        let h_9a9e4da022 = h_a0e21f3e67 * ramp_length;
-        let h_5e74aa1949 = h_401103964c + h_9a9e4da022;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
+        let h_c6d5e39d13 = h_370956bb49 * ramp_length;
+        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
+        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
+        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
         let h_9b2d60f1ed = T::c(-0.016666666666666666) * h_c1578ba6c4;
-        let h_652e9ea77f = h_5e74aa1949 * h_9b2d60f1ed;
-        let k_0599e1829e = h_652e9ea77f;
+        let h_d99d2081f3 = h_188eb03f39 * h_9b2d60f1ed;
+        let k_0599e1829e = h_d99d2081f3;
         let h_00d6abf96c = T::c(-0.16666666666666666) * h_a4c113b7e6;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
-        let h_36da30f946 = h_9dcd04426b * pivot_x;
-        let h_bef17267b0 = T::c(-4.0) * h_36da30f946;
-        let h_f804357255 = h_1df1a38cfe + h_bef17267b0;
-        let h_75b6f79e83 = h_f804357255 * ramp_length;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_89e613965b = pivot_x * ramp_mass_per_length;
-        let h_ffa158d72f = h_49de9da116 * h_89e613965b;
-        let h_6755412b9a = h_75b6f79e83 + h_ffa158d72f;
-        let h_440f3496c7 = h_00d6abf96c * h_6755412b9a;
-        let k_05b47b26c1 = h_440f3496c7;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_fadb135daf = h_a00776857f * pivot_x;
+        let h_948b808f83 = h_1df1a38cfe + h_fadb135daf;
+        let h_05de17c832 = h_948b808f83 * ramp_length;
+        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_d0a5de9b47 = h_129669949c * h_b04482ee9e;
+        let h_d4a00af49a = h_05de17c832 + h_d0a5de9b47;
+        let h_9c5d099a67 = h_00d6abf96c * h_d4a00af49a;
+        let k_05b47b26c1 = h_9c5d099a67;
         let k_05f2150dfd = h_fc69cb6b99;
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_0607320e6c = h_4f6e71a2e4;
@@ -4184,10 +4236,43 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_068a4faf9e = h_0e81779363;
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_069f9c4f71 = h_3e90b964c2;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -4200,38 +4285,28 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_06a339b8f7 = h_51d0331a2c;
+        let h_1b3a4dc9cd = T::c(-3.0) * gravity;
+        let h_c732b790b5 = h_1b3a4dc9cd * h_1fee1cc90a;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
+        let h_ea1dcc6bdd = h_c732b790b5 + h_c73a504af3;
+        let h_59accc5a05 = h_ea1dcc6bdd * ramp_length;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_69fffc29a2 = T::c(-9.0) * h_5259e7fcd5;
-        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
-        let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_491d20531d = T::c(-11.0) * h_af693278f2;
-        let h_d32057369c = h_1259ebabd6 + h_491d20531d;
-        let h_806e522a79 = h_d32057369c * ramp_length;
-        let h_4421b3f696 = h_69fffc29a2 + h_806e522a79;
-        let h_951fa099dd = h_4421b3f696 * ramp_length;
-        let h_baadce3333 = h_401103964c + h_951fa099dd;
-        let h_844f0b4991 = h_3133b7405f * h_baadce3333;
-        let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
-        let k_06aedbb2ab = h_4f78e992d4;
+        let h_28edc57f79 = h_59accc5a05 + h_69fffc29a2;
+        let h_4973d2386b = h_28edc57f79 * ramp_length;
+        let h_9a2db9a74f = h_401103964c + h_4973d2386b;
+        let h_fab486af71 = h_3133b7405f * h_9a2db9a74f;
+        let h_9e5c1bd37d = T::c(-0.016666666666666666) * h_fab486af71;
+        let k_06aedbb2ab = h_9e5c1bd37d;
         let k_06b22a2039 = h_1fe9c8964e;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let k_07014ced3e = h_1fe9c8964e;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071ec94b82 = pivot_z;
         let k_073c9940a3 = h_bcaa8d1793;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
@@ -4239,24 +4314,30 @@ impl<T: Real> Prepared<T> {
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_e7911a2fc2 = h_5259e7fcd5 + h_ff4f6c9cd1;
+        let h_7c2732c3df = T::c(-0.005) * h_e7911a2fc2;
+        let k_0785dda72d = h_7c2732c3df;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
-        let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
-        let h_2a5d7c201b = h_10f37c7326 + h_38b9f384d2;
-        let h_38915d8dc2 = h_2a5d7c201b * h_e816f7b1e2;
-        let k_07b03028b3 = h_38915d8dc2;
+        let h_dfa985b171 = h_129669949c * h_9dcd04426b;
+        let h_5cdbed7605 = h_10f37c7326 + h_dfa985b171;
+        let h_75373af58b = h_5cdbed7605 * h_e816f7b1e2;
+        let k_07b03028b3 = h_75373af58b;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -4295,10 +4376,15 @@ impl<T: Real> Prepared<T> {
         let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
         let k_086ac414e7 = h_6c27192ff3;
         let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
         let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
         let h_71adf42749 = h_a8ce57a91a * h_bb9fa26f7c * h_fd98ba20ee;
         let k_086ac614e7 = h_71adf42749;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
@@ -4312,17 +4398,17 @@ impl<T: Real> Prepared<T> {
         let k_090f6ee3e8 = h_e440db9e8a;
         let h_66fb5c79bb = -(h_bb9fa26f7c);
         let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
-        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
-        let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
+        let h_786496951d = h_0cec116157 * h_432148da56;
         let h_f90ba8dac0 = h_0cec116157 * h_a4d1a10909;
-        let h_5b91cedd28 = h_d6f93ad734 + h_f90ba8dac0;
+        let h_915162956e = h_786496951d + h_f90ba8dac0;
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
-        let h_f08ec1ecd4 = h_5b91cedd28 * h_ee4152ec61;
-        let k_09234c6c3a = h_f08ec1ecd4;
+        let h_beff0b17e6 = h_915162956e * h_ee4152ec61;
+        let k_09234c6c3a = h_beff0b17e6;
         let k_094b6dd016 = h_1fe9c8964e;
         let k_095b4970cd = h_0e81779363;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
@@ -4365,31 +4451,30 @@ impl<T: Real> Prepared<T> {
         let k_0a5be5937a = h_82818e4610;
         let k_0a743eb88c = support_d;
         let k_0aa4a87167 = girder_damping;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
         let h_5804fcc1a5 = h_0e073627a9 * ramp_length;
-        let h_ded0858604 = h_5804fcc1a5 + h_ffa158d72f;
-        let h_ffa76d528b = h_10abb4c9a9 * h_ded0858604;
-        let h_cf02febfe8 = T::c(0.16666666666666666) * h_ffa76d528b;
-        let k_0aa760376e = h_cf02febfe8;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
+        let h_4d7ffe83cc = h_5804fcc1a5 + h_d0a5de9b47;
+        let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
+        let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
+        let k_0aa760376e = h_0f18f7e555;
         let k_0abad05e6f = rocket_mass;
         let k_0acf563111 = h_9525088a27;
-        let h_597a6f0d51 = h_77c8e3be9f * h_e48946fd32;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
+        let h_57ad489c7a = T::c(2.0) * h_edcf68b115;
+        let h_493788f951 = T::c(-8.0) * h_c0a22ca4b2 * ramp_support;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
-        let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
-        let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
-        let h_5fec6c68f9 = h_597a6f0d51 + h_9d1d8bb204;
+        let h_32f13b11dd = h_493788f951 + h_81a992e89a;
+        let h_c35a5e608a = h_32f13b11dd * ramp_length;
+        let h_6da32f6abb = h_57ad489c7a + h_c35a5e608a;
         let h_4e2ddbc141 = h_17e0a4b661 * h_17e0a4b661;
         let h_8d11b9362b = h_4e2ddbc141.recip();
         let h_6d027c7fbb = T::c(-4.0) * h_8d11b9362b;
         let h_c51166ccb2 = h_6d027c7fbb * h_adf94cd3c4;
-        let h_083c1b1dcc = h_5fec6c68f9 * h_c51166ccb2;
-        let k_0ad65466bc = h_083c1b1dcc;
+        let h_cbfa2939e0 = h_6da32f6abb * h_c51166ccb2;
+        let k_0ad65466bc = h_cbfa2939e0;
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
         let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
@@ -4401,44 +4486,38 @@ impl<T: Real> Prepared<T> {
         let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
         let k_0ad65b66bc = h_db6d2f8c2c;
         let k_0aea3f7a4f = rocket_mass;
+        let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
+        let h_3548ab053e = h_b04482ee9e * h_ebc5612be1;
         let h_e5a7365e37 = T::c(3.141592653589793) * h_a4d1a10909;
-        let h_739c3b14c0 = h_ce7dc3e231 + h_e5a7365e37;
+        let h_1dba204c95 = h_3548ab053e + h_e5a7365e37;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
-        let h_a9dd4bfa4f = h_739c3b14c0 * h_83be625b67;
-        let k_0b12778584 = h_a9dd4bfa4f;
+        let h_57cb0c485c = h_1dba204c95 * h_83be625b67;
+        let k_0b12778584 = h_57cb0c485c;
         let h_c51d3c1730 = T::c(0.08333333333333333) * h_a4c113b7e6;
         let h_c18055ba6b = h_c51d3c1730 * h_d861999d06;
         let k_0b24ac7dba = h_c18055ba6b;
         let k_0b293ea0c6 = h_1fe9c8964e;
         let k_0b59f6af95 = h_0e81779363;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_3b3eafc131 = h_1b3a4dc9cd * h_9dcd04426b;
+        let h_82c18aad4d = h_3b3eafc131 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_db80994c10;
+        let h_bfe06c1b14 = h_82c18aad4d * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_bfe06c1b14;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let h_425cc2405d = h_5832317bce * h_a7932e5189;
         let k_0bc377f994 = h_425cc2405d;
         let k_0bc77d145a = h_30681fcf3b;
         let k_0c04be8406 = rocket_mass;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
-        let k_0c14d04b3b = h_3309fef3f7;
-        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
-        let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
-        let k_0c1768a99f = h_c0f962fffc;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
         let k_0c258457c0 = pivot_z;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
@@ -4462,31 +4541,15 @@ impl<T: Real> Prepared<T> {
         let h_4771ed1b8c = T::c(-6.0) * h_9ffefc4aa0 * h_ac02f939ff;
         let k_0c3d0459b3 = h_4771ed1b8c;
         let k_0c3f741425 = h_0e81779363;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let h_ed762bd11e = h_445ac66ced * h_ba7a1a7754;
-        let k_0cc1480529 = h_ed762bd11e;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
-        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
-        let k_0cc14b0529 = h_d4e41629bf;
         let k_0cd03d855c = h_0e81779363;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d44b098ff = support_d;
@@ -4515,12 +4578,6 @@ impl<T: Real> Prepared<T> {
         let k_0eaacb2ee6 = h_35ac32db74;
         let k_0eb6799831 = h_07988d776a;
         let k_0f08144c4a = rocket_mass;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
         let h_6d6fef74a3 = h_68e780515a * pivot_z;
         let k_0f1ec55fc3 = h_6d6fef74a3;
         let h_f61daaaa98 = h_1b305fcb6e * h_1b305fcb6e;
@@ -4533,9 +4590,17 @@ impl<T: Real> Prepared<T> {
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_06ce18c71f = h_6116794c7e * h_a78c525189;
-        let h_8bebc368b4 = h_06ce18c71f + h_ffa158d72f;
-        let h_72201264ce = h_85f032b2d2 * h_8bebc368b4;
-        let k_0f83689d96 = h_72201264ce;
+        let h_31df8b4f21 = h_06ce18c71f + h_d0a5de9b47;
+        let h_1fa89cd628 = h_31df8b4f21 * h_85f032b2d2;
+        let k_0f83689d96 = h_1fa89cd628;
+        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_bc68ad868b = h_41163eaf75 + h_c70922c038;
+        let h_5f777d6e84 = T::c(-0.02) * h_bc68ad868b;
+        let k_0f9581bd80 = h_5f777d6e84;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
@@ -4543,15 +4608,16 @@ impl<T: Real> Prepared<T> {
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
         let k_0fdc8e5768 = h_0e81779363;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_8b48a0d341 = h_87ba1a3b3e * h_adf94cd3c4;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
-        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
-        let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
-        let k_0fe2f9fe82 = h_5bd34ec29d;
-        let h_9ba205ccca = T::c(-3.0) * h_36da30f946;
-        let h_197dedff3a = h_1df1a38cfe + h_9ba205ccca;
-        let h_b114da9227 = h_197dedff3a * h_fe6ec723d9;
-        let k_0ff60e4db5 = h_b114da9227;
+        let h_8ae7a996e7 = h_8b48a0d341 * h_e7cfdfc78c;
+        let k_0fe2f9fe82 = h_8ae7a996e7;
+        let h_0dd9818383 = h_5b80f0e186 * pivot_x;
+        let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
+        let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
+        let k_0ff60e4db5 = h_7ace489767;
         let h_827b024610 = h_bf42b846d7 * pivot_z;
         let k_0ff7f05493 = h_827b024610;
         let k_0ffb159d5a = h_0e81779363;
@@ -4561,8 +4627,8 @@ impl<T: Real> Prepared<T> {
         let k_108308b645 = h_17b0f35230;
         let k_10bb944029 = h_14bd3e67c9;
         let h_160e238d22 = T::c(0.08333333333333333) * h_10abb4c9a9;
-        let h_d1164c8c36 = h_160e238d22 * h_ded0858604;
-        let k_10d2fabb46 = h_d1164c8c36;
+        let h_f01ea38d07 = h_160e238d22 * h_4d7ffe83cc;
+        let k_10d2fabb46 = h_f01ea38d07;
         let k_10eb03e53d = h_4f6e71a2e4;
         let k_10f0915e61 = h_9f6c29308b;
         let k_10f799584f = h_ed4a788427;
@@ -4578,20 +4644,25 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
         let k_112e47bfe7 = h_c43092dcf8;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_f870762ac4 = h_10abb4c9a9 * h_869ba62d08 * h_c8f2554d78;
         let k_112e4cbfe7 = h_f870762ac4;
         let k_1133063885 = h_0e81779363;
-        let h_ab42decada = T::c(-4.0) * h_af693278f2;
-        let h_a3ead632b8 = h_65b918bc58 + h_ab42decada;
-        let h_bd8a9891a5 = h_a3ead632b8 * ramp_length;
-        let h_49ff8a82f2 = h_bd8a9891a5 + h_e740014ceb;
-        let h_0337a62245 = h_00d6abf96c * h_49ff8a82f2;
-        let k_118313e598 = h_0337a62245;
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_950658bf35 = h_3e74a6246f + h_88503b8400;
+        let h_6d2f01bc41 = h_950658bf35 * ramp_length;
+        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
+        let h_ae10dc2e91 = h_00d6abf96c * h_a73a599ede;
+        let k_118313e598 = h_ae10dc2e91;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_11c8dfe53e = h_a7932e5189;
@@ -4632,7 +4703,6 @@ impl<T: Real> Prepared<T> {
         let k_13056e5873 = h_7b40b2fdf4;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
         let h_bd74cc9561 = T::c(-2.0) * h_243bfbaaed;
@@ -4646,7 +4716,7 @@ impl<T: Real> Prepared<T> {
         let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
         let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
         let k_13c6d893bd = h_6c33d35b11;
-        let k_13f04bf771 = h_38915d8dc2;
+        let k_13f04bf771 = h_75373af58b;
         let k_1413006073 = h_c57e2a933e;
         let h_4801e47d3d = T::c(-0.03333333333333333) * h_df39e3fd11;
         let k_141bdaae0f = h_4801e47d3d;
@@ -4671,9 +4741,9 @@ impl<T: Real> Prepared<T> {
         let h_331fca0a92 = h_079fa9776a * h_25dd36e71e;
         let k_142f4f076c = h_331fca0a92;
         let k_1453737f57 = h_5249c27cc6;
-        let k_1456abc3dc = h_4f78e992d4;
-        let h_85c74c259b = h_8bebc368b4 * h_fd98ba20ee;
-        let k_14a9197163 = h_85c74c259b;
+        let k_1456abc3dc = h_9e5c1bd37d;
+        let h_dbe5653882 = h_31df8b4f21 * h_fd98ba20ee;
+        let k_14a9197163 = h_dbe5653882;
         let k_14ba9ed122 = h_35ac32db74;
         let k_14c00edfc6 = rocket_mass;
         let h_c1355095a0 = h_7a402b5b5c * h_a78c525189;
@@ -4687,22 +4757,25 @@ impl<T: Real> Prepared<T> {
         let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
         let k_152656c4a9 = h_5edc8c90e6;
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
+        let h_173f1d1457 = h_0cf30d6157 * h_432148da56;
         let h_4bdb57beb5 = h_0cf30d6157 * h_a4d1a10909;
-        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
-        let h_ba512ba294 = h_4bdb57beb5 + h_d6f21ed734;
-        let h_17bf7b8bb3 = h_ba512ba294 * h_ee4152ec61;
-        let k_153eabf1c2 = h_17bf7b8bb3;
+        let h_42541cb69d = h_173f1d1457 + h_4bdb57beb5;
+        let h_4ad81aaaa7 = h_42541cb69d * h_ee4152ec61;
+        let k_153eabf1c2 = h_4ad81aaaa7;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_f31169683f = h_5259e7fcd5 + h_65af558f45;
+        let h_dd447a2226 = T::c(-0.5) * h_f31169683f;
+        let k_154310e1a3 = h_dd447a2226;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
-        let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
-        let h_457aa56d0c = h_401103964c + h_81dba4909b;
-        let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
-        let k_156e5de194 = h_ebec85abef;
+        let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
+        let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
+        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
+        let h_a53aebdf9a = h_9b2d60f1ed * h_e0caf4f611;
+        let k_156e5de194 = h_a53aebdf9a;
         let k_1590ba15fe = h_0e81779363;
-        let k_15fca30c13 = h_265848e8ff;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
         let h_485af2e952 = h_ed4a788427 * ramp_length;
@@ -4718,15 +4791,17 @@ impl<T: Real> Prepared<T> {
         let k_1651644750 = h_a7932e5189;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
-        let k_165845469f = h_5db2d9cde3;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
-        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
-        let k_165846469f = h_d226621152;
+        let h_75ce3d78d7 = h_c8f2554d78 * h_e3d49f066c;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_06654894b1 = h_75ce3d78d7 * h_e5dce690ee;
+        let k_165845469f = h_06654894b1;
+        let h_dd9fac312c = T::c(-2.0) * h_6a512a8187 * h_75ce3d78d7;
+        let k_165846469f = h_dd9fac312c;
         let k_165cc86c5d = rocket_mass;
         let k_167be61a85 = h_fc69cb6b99;
         let k_168532cabb = rocket_mass;
+        let h_bfd69cdd7a = T::c(-0.045) * h_f31169683f;
+        let k_16b94098de = h_bfd69cdd7a;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
         let k_17124f2f18 = h_35ac32db74;
@@ -4753,6 +4828,7 @@ impl<T: Real> Prepared<T> {
         let h_e82a107114 = h_b9cda87c02 * h_c8f2554d78;
         let k_1975ece2f7 = h_e82a107114;
         let k_1975ede2f7 = h_d4f37f5c2b;
+        let k_19a24dc532 = h_1fe9c8964e;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -4774,6 +4850,8 @@ impl<T: Real> Prepared<T> {
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let k_1b5300ffd6 = h_36b281030b;
         let h_a5af523766 = h_ad72cd9084 * pivot_x;
         let h_01c87a494a = T::c(-0.011111111111111112) * h_a5af523766;
@@ -4788,35 +4866,31 @@ impl<T: Real> Prepared<T> {
         let h_73733c121c = h_c61615b945 * ramp_length;
         let h_d9b1a9bc4e = h_3d4163b9a1 * ramp_area_moment;
         let h_42d5dbdb17 = h_73733c121c + h_d9b1a9bc4e;
-        let h_a435678661 = h_42d5dbdb17 * h_eda61e6660;
-        let h_05a3602cf0 = h_869ba62d08 * h_a435678661;
-        let k_1ba16ae51e = h_05a3602cf0;
-        let h_ce7d67103c = h_47e3063220 * h_a435678661;
-        let k_1ba16de51e = h_ce7d67103c;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
+        let h_bc43261880 = h_42d5dbdb17 * h_869ba62d08 * h_eda61e6660;
+        let k_1ba16ae51e = h_bc43261880;
+        let h_38d0782acc = h_42d5dbdb17 * h_445ac66ced * h_8b48a0d341;
+        let k_1ba16de51e = h_38d0782acc;
         let k_1ba676cef9 = rocket_mass;
         let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
         let k_1be2338f32 = h_4f6e71a2e4;
         let h_05217b6b53 = T::c(-0.3333333333333333) * h_a4c113b7e6;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
         let h_3371ff2c64 = h_a00776857f + h_faf6b1db63;
         let h_e7ab46a361 = h_3371ff2c64 * ramp_length;
         let h_5f9339fb0f = h_432148da56 + h_e7ab46a361;
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let h_add84b682f = h_432148da56 + h_7e3b695fcd;
         let h_5912a2e5e6 = h_160e238d22 * h_add84b682f;
         let k_1c047117db = h_5912a2e5e6;
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
-        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
         let k_1c12009700 = h_132321b231;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
@@ -4827,40 +4901,37 @@ impl<T: Real> Prepared<T> {
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let k_1c4170b354 = h_33752465ee;
         let k_1c5102aa7d = h_9f6c29308b;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c7979f7d7 = h_fea8d4907f;
+        let k_1c797af7d7 = h_50ff316469;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
-        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
-        let k_1c9eca1ce8 = h_f92a875391;
-        let h_99df8dd0e0 = T::c(-2.0) * h_2b1907e7ee;
-        let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
+        let h_d2bd9a61e5 = T::c(-0.405) * h_f31169683f;
+        let k_1cd2feea43 = h_d2bd9a61e5;
         let k_1d0010ed76 = ground_damping;
         let k_1d5994c7a0 = h_1fe9c8964e;
-        let h_95cebf10d5 = h_178f1a196c * h_2a5d7c201b;
-        let k_1d9296dc30 = h_95cebf10d5;
+        let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
+        let k_1d9296dc30 = h_32fb570c91;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
         let k_1de5bd8b0b = h_c79ef3b6eb;
-        let k_1df459afe8 = h_72201264ce;
+        let k_1df459afe8 = h_1fa89cd628;
+        let h_b58e448776 = T::c(-0.02) * h_f31169683f;
+        let k_1df7388c61 = h_b58e448776;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
+        let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
-        let h_d7a3946cbf = h_a8e782c236 * pivot_x;
-        let h_e6d4910e75 = h_190f8fd468 + h_d7a3946cbf;
-        let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
-        let k_1e2fe1d0b6 = h_0bce4a7056;
+        let h_f05fbbf7fd = h_06477cfd9d + h_190f8fd468;
+        let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
+        let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e36a14036 = h_68e780515a;
-        let k_1e5dfc9f40 = h_f703b2a959;
-        let k_1e5dff9f40 = h_ba7a1a7754;
-        let k_1e70b09540 = h_d1164c8c36;
+        let k_1e70b09540 = h_f01ea38d07;
         let k_1eb478e84d = h_827b024610;
         let k_1ee6a44710 = h_0e81779363;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f0ee98f34 = h_1fe9c8964e;
         let k_1f4c2ab43d = h_c66ccfd1ff;
@@ -4869,28 +4940,29 @@ impl<T: Real> Prepared<T> {
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f758b21ac = h_36b281030b;
         let k_1fb126ac33 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
-        let k_1fb350fdaf = h_79ad2fc9a5;
+        let h_6836eca9ca = h_445ac66ced * h_6a512a8187;
+        let h_c59a4a3ab2 = T::c(-2.0) * h_6836eca9ca * h_c8f2554d78;
+        let k_1fb350fdaf = h_c59a4a3ab2;
+        let h_68e6079ac1 = h_4474594de3 * h_edcf68b115;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
         let h_c2d54adbad = h_c995046c58 * ramp_length;
-        let h_ca510abac8 = h_4474594de3 * h_77c8e3be9f * h_c0a22ca4b2;
-        let h_07e4012d13 = h_c2d54adbad + h_ca510abac8;
-        let h_f4e1ef7f80 = h_07e4012d13 * h_c51166ccb2;
-        let k_1fdd9aa469 = h_f4e1ef7f80;
+        let h_fcc54977ce = h_68e6079ac1 + h_c2d54adbad;
+        let h_eececac930 = h_c51166ccb2 * h_fcc54977ce;
+        let k_1fdd9aa469 = h_eececac930;
         let h_4f436f5481 = T::c(3.0) * h_5a70fe5dde;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_a6859c06a5 = h_4f436f5481 + h_8cce935f8e;
         let h_91347ccc5d = h_17784e0712 * h_a6859c06a5;
         let k_1fdd9da469 = h_91347ccc5d;
-        let h_8d2fc76a47 = T::c(-6.0) * h_36da30f946;
-        let h_cb2481ba51 = h_64a3138809 + h_8d2fc76a47;
-        let h_81ec5f23b0 = h_cb2481ba51 * ramp_length;
-        let h_ab99361c04 = h_81ec5f23b0 + h_ffa158d72f;
-        let h_7f0606c708 = h_ab99361c04 * h_c51d3c1730;
-        let k_1fe5ebac43 = h_7f0606c708;
+        let h_07ada28e23 = h_2ad4afc362 * pivot_x;
+        let h_0ba8876b83 = h_07ada28e23 + h_64a3138809;
+        let h_b073b14da0 = h_0ba8876b83 * ramp_length;
+        let h_0fe214cc14 = h_b073b14da0 + h_d0a5de9b47;
+        let h_32559509a8 = h_0fe214cc14 * h_c51d3c1730;
+        let k_1fe5ebac43 = h_32559509a8;
         let k_20166b1629 = h_aa3c533991;
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
         let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
@@ -4898,12 +4970,16 @@ impl<T: Real> Prepared<T> {
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
         let k_209694ef51 = h_17b0f35230;
-        let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
-        let k_20b11e9a57 = h_aa2ab089c3;
+        let h_17f1c72813 = h_188eb03f39 * h_af06ddaa11;
+        let k_20b11e9a57 = h_17f1c72813;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
         let h_cd3c155089 = cm_height * riding_mass;
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
@@ -4917,34 +4993,67 @@ impl<T: Real> Prepared<T> {
         let k_2106eed843 = h_35ac32db74;
         let h_965ef3fdd8 = h_ed4a788427 * stabilizer_mass;
         let k_210eb63f0c = h_965ef3fdd8;
-        let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
         let h_4c3de76e17 = h_9dcd04426b * h_ebc5612be1;
-        let h_40533c8afc = h_4c3de76e17 + h_a8e782c236;
-        let h_34d80ee1b5 = h_40533c8afc * h_f380db3b39;
-        let k_21394f819f = h_34d80ee1b5;
+        let h_a887317cc4 = T::c(3.141592653589793) * h_3bf62ad014;
+        let h_51e4ba3059 = h_4c3de76e17 + h_a887317cc4;
+        let h_a58c139504 = h_51e4ba3059 * h_f380db3b39;
+        let k_21394f819f = h_a58c139504;
         let k_21599d2509 = h_ed4a788427;
-        let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
-        let h_504ee078ce = T::c(0.016666666666666666) * h_95a2a4291a;
-        let k_21989fa62a = h_504ee078ce;
+        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
+        let h_cb5d58a22a = T::c(0.016666666666666666) * h_2fa4c12526;
+        let k_21989fa62a = h_cb5d58a22a;
         let k_21b0203a2b = rocket_mass;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
         let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_6973853be1 = h_3306d3d848 * h_98215528fe;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_4d3948084f = h_5b80f0e186 * h_c75c015ba4;
         let h_6caf145e88 = -(h_77c8e3be9f);
         let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
-        let h_2487440209 = h_6973853be1 + h_82eb73cf89;
-        let h_ce02e1d159 = h_2487440209 * ramp_length;
-        let h_40a177c999 = h_3b264f63c1 + h_ce02e1d159;
-        let h_754e310493 = h_40a177c999 * ramp_length;
-        let h_b864fa2ef4 = h_58bbeb3755 + h_754e310493;
+        let h_2dcd6a8008 = h_4d3948084f + h_82eb73cf89;
+        let h_3b5fb5aba2 = h_2dcd6a8008 * ramp_length;
+        let h_35250889f5 = h_3b264f63c1 + h_3b5fb5aba2;
+        let h_a24c30f0fe = h_35250889f5 * ramp_length;
+        let h_e653d91d99 = h_58bbeb3755 + h_a24c30f0fe;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
-        let h_87b88749ca = h_b864fa2ef4 * h_e7de4569a5;
-        let h_03b8ef7da4 = T::c(0.016666666666666666) * h_87b88749ca;
-        let k_21c2bdaf8b = h_03b8ef7da4;
+        let h_33f2a5f923 = h_e653d91d99 * h_e7de4569a5;
+        let h_3ad4f6b3a8 = T::c(0.016666666666666666) * h_33f2a5f923;
+        let k_21c2bdaf8b = h_3ad4f6b3a8;
         let k_21e2a01ad8 = h_82818e4610;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
         let h_21ec125b0d = ramp_length * ramp_modulus;
@@ -4954,16 +5063,15 @@ impl<T: Real> Prepared<T> {
         let k_21e437151c = h_4812270f19;
         let k_21ea066c4e = h_e12c88439f;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
-        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
-        let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
-        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_a88abd1d83 = h_f5407d007e * ramp_length;
-        let h_756ef18e66 = h_4caf691911 + h_a88abd1d83;
-        let h_c63d840658 = h_756ef18e66 * h_bb9fa26f7c;
-        let h_a7c3286ecc = h_03ab05a43e + h_c63d840658;
-        let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
-        let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
-        let k_220145937b = h_4b5c13303a;
+        let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_91d8c02ee5 = h_1fee1cc90a * h_988058fb41;
+        let h_e7ed1b7e2d = h_988058fb41 * h_9dcd04426b;
+        let h_5157a3f547 = h_91d8c02ee5 + h_e7ed1b7e2d;
+        let h_beabb0c942 = h_5157a3f547 * h_bb9fa26f7c;
+        let h_37fec00e8b = h_03ab05a43e + h_beabb0c942;
+        let h_64002a99aa = h_37fec00e8b * h_c1578ba6c4;
+        let h_518ca2f2fc = T::c(0.00018518518518518518) * h_64002a99aa;
+        let k_220145937b = h_518ca2f2fc;
         let k_2201b7bca1 = h_fc69cb6b99;
         let k_22098bbf9a = h_6d697374a3;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
@@ -4985,6 +5093,7 @@ impl<T: Real> Prepared<T> {
         let k_232451083e = h_5832317bce;
         let k_23476a01ce = h_0e81779363;
         let k_2366015b23 = h_fed14a3e65;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_23a47b5aaf = rocket_mass;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
@@ -5005,20 +5114,16 @@ impl<T: Real> Prepared<T> {
         let k_249b8e671f = h_01c87a494a;
         let k_24b9069714 = h_2d778736f7;
         let k_24c6d1defd = h_0e81779363;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_24d5a458a3 = h_48ed08adf3;
         let k_24ff28798e = h_29463ef57e;
         let k_25020543cc = h_21e4471d26;
         let h_f14d3853ae = gravity * ramp_support;
         let h_bb557b8246 = T::c(3.0) * h_f14d3853ae;
-        let h_c75c015ba4 = gravity * ramp_length;
         let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
         let h_e189096277 = h_bb557b8246 + h_e8b495f2bf;
         let h_25453806ba = h_e189096277 * h_f194c95f93;
         let k_250818e4da = h_25453806ba;
-        let h_0c9c2fbe2b = h_739c3b14c0 * h_ee4152ec61;
-        let k_253df32616 = h_0c9c2fbe2b;
+        let h_39d08e15d9 = h_1dba204c95 * h_ee4152ec61;
+        let k_253df32616 = h_39d08e15d9;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_2542b6a979 = h_f73e90d628;
         let h_1f4dd85d9e = -(h_a4c113b7e6);
@@ -5026,23 +5131,17 @@ impl<T: Real> Prepared<T> {
         let k_258ff76029 = h_4f6e71a2e4;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25e1722a28 = h_fc69cb6b99;
         let k_25ed17cc3b = h_e14fd72b95;
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_267c625571 = h_36b281030b;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
@@ -5054,35 +5153,29 @@ impl<T: Real> Prepared<T> {
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
-        let k_27625b7758 = h_75e4217e04;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_368634b0c9 = h_039d30e19a * h_6836eca9ca;
+        let k_27625b7758 = h_368634b0c9;
         let h_5c31ba1e61 = h_50ff316469 * h_869ba62d08;
         let k_27625e7758 = h_5c31ba1e61;
         let k_2766ef319f = h_827b024610;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
-        let h_7f3e2581ff = h_6973853be1 + h_a5b7fcef49;
-        let h_4e918d0b22 = h_7f3e2581ff * ramp_length;
-        let h_9c5f59f98b = h_3b264f63c1 + h_4e918d0b22;
-        let h_ffdeccebc7 = h_9c5f59f98b * ramp_length;
-        let h_62d17b1bb3 = h_58bbeb3755 + h_ffdeccebc7;
-        let h_c8833a1e64 = h_62d17b1bb3 * h_e7de4569a5;
-        let h_3c1cf9067f = T::c(-0.016666666666666666) * h_c8833a1e64;
-        let k_27d0941cac = h_3c1cf9067f;
+        let h_c21f932f40 = h_4d3948084f + h_a5b7fcef49;
+        let h_45052cb8f6 = h_c21f932f40 * ramp_length;
+        let h_5aaf38d3ad = h_3b264f63c1 + h_45052cb8f6;
+        let h_3e23360620 = h_5aaf38d3ad * ramp_length;
+        let h_ae4ad62dca = h_3e23360620 + h_58bbeb3755;
+        let h_0733605bcb = h_ae4ad62dca * h_e7de4569a5;
+        let h_3aaea6ad97 = T::c(-0.016666666666666666) * h_0733605bcb;
+        let k_27d0941cac = h_3aaea6ad97;
         let k_27f3c2dcd7 = h_5978a12f0a;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
         let k_280af17eb8 = h_0ab7e72840;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
         let h_f207451ffe = T::c(3.0) * h_16bb0c2146;
@@ -5098,6 +5191,43 @@ impl<T: Real> Prepared<T> {
         let k_297af3de97 = h_1da98d1ef8;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_827b024610;
         let k_2a3443b23b = rocket_mass;
@@ -5106,10 +5236,10 @@ impl<T: Real> Prepared<T> {
         let k_2a593de77b = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
-        let k_2a917415a4 = h_72201264ce;
+        let k_2a917415a4 = h_1fa89cd628;
         let k_2a9289dd19 = h_6881798312;
-        let h_d8c73dde41 = h_2a5d7c201b * h_f194c95f93;
-        let k_2aace1f58f = h_d8c73dde41;
+        let h_e5012bf9de = h_5cdbed7605 * h_f194c95f93;
+        let k_2aace1f58f = h_e5012bf9de;
         let k_2ab1e2ea95 = h_d2cf5937f4;
         let k_2abec511bb = rocket_mass;
         let k_2ad0c972c7 = h_35ac32db74;
@@ -5119,7 +5249,7 @@ impl<T: Real> Prepared<T> {
         let k_2af31df35d = h_ad01d08cae;
         let k_2b087e202e = h_63b5eb2c37;
         let k_2b2a65491b = h_0e81779363;
-        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2bce937c8c = h_0e81779363;
@@ -5129,39 +5259,105 @@ impl<T: Real> Prepared<T> {
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_2be6eb01a4 = h_efd80b25f5;
         let k_2bf1411903 = h_e2f9d62768;
-        let h_0efcf7f69f = gravity * h_8efe8e27ce;
-        let h_529d61e61f = gravity * h_a46c279bd9;
-        let h_04abeaae1e = h_ed4a788427 * ramp_support;
+        let h_2bfe133e2c = h_43138696bd * h_e295471e08;
+        let h_612ba13bbd = gravity * h_77c8e3be9f;
+        let h_09a8addf33 = T::c(6.0) * h_612ba13bbd;
         let h_3b77b1de26 = T::c(2.0) * h_c75c015ba4;
-        let h_5814849856 = h_04abeaae1e + h_3b77b1de26;
-        let h_d2fa248188 = h_5814849856 * ramp_length;
-        let h_3e33e55449 = h_529d61e61f + h_d2fa248188;
-        let h_160caabb16 = h_3e33e55449 * ramp_length;
-        let h_4a97abdb62 = h_0efcf7f69f + h_160caabb16;
-        let h_a959e1e890 = h_4a97abdb62 * h_af06ddaa11;
-        let k_2c13cf9cb1 = h_a959e1e890;
+        let h_637fef5e01 = -(h_f14d3853ae);
+        let h_53f42c2b4b = h_3b77b1de26 + h_637fef5e01;
+        let h_21f4e094aa = h_53f42c2b4b * ramp_length;
+        let h_ecfb574dc5 = h_09a8addf33 + h_21f4e094aa;
+        let h_f2f9f23956 = h_ecfb574dc5 * ramp_length;
+        let h_13dfc9af10 = h_2bfe133e2c + h_f2f9f23956;
+        let h_020870666f = h_13dfc9af10 * h_af06ddaa11;
+        let k_2c13cf9cb1 = h_020870666f;
+        let k_2c3f092cef = h_1fe9c8964e;
         let h_2f517dd657 = h_c75c015ba4 + h_f14d3853ae;
         let h_d09d456f75 = h_2f517dd657 * h_bb9fa26f7c;
-        let h_02a25c8028 = h_0efcf7f69f + h_d09d456f75;
-        let h_5c7ab13470 = h_02a25c8028 * h_fbaffa06c3;
-        let k_2c81988852 = h_5c7ab13470;
+        let h_dfe15afa2a = h_2bfe133e2c + h_d09d456f75;
+        let h_6add945ca2 = h_dfe15afa2a * h_fbaffa06c3;
+        let k_2c81988852 = h_6add945ca2;
         let k_2cb959a95c = h_1fee1cc90a;
         let k_2cb9cd8aa1 = h_f9b2bf4a2a;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
         let k_2cf5013fe1 = pivot_z;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let k_2d4797f6bb = h_1fe9c8964e;
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_2d4e48a5fb = h_f9c32c44b4;
         let k_2d8cd6c571 = h_7b40b2fdf4;
         let k_2dea4fc621 = h_4f6e71a2e4;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
         let k_2e16a2c829 = h_9f1044fcbf;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
@@ -5169,55 +5365,124 @@ impl<T: Real> Prepared<T> {
         let k_2e4e8ec646 = h_1fe9c8964e;
         let k_2e5bc4a300 = h_14bd3e67c9;
         let k_2e621ca3fb = h_044b63e788;
-        let h_180f794517 = h_8bebc368b4 * h_b3859a9f25;
-        let k_2e88e27965 = h_180f794517;
+        let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
+        let k_2e88e27965 = h_954820f756;
         let k_2ecbd302b3 = h_1da98d1ef8;
         let h_62b84c1d4d = h_25dd36e71e * h_6116794c7e;
         let k_2ed2b1127b = h_62b84c1d4d;
         let k_2ed91a8c2e = h_fc69cb6b99;
         let k_2ee870ca91 = h_1fe9c8964e;
-        let h_a0de880720 = T::c(-0.08333333333333333) * h_ffa76d528b;
-        let k_2ef28ec7c7 = h_a0de880720;
+        let h_e2153043f3 = T::c(-0.08333333333333333) * h_40eafb9ad7;
+        let k_2ef28ec7c7 = h_e2153043f3;
         let h_ded2308648 = T::c(0.011111111111111112) * h_a5af523766;
         let k_2f01e83c4d = h_ded2308648;
         let k_2f280a6086 = h_ed4a788427;
         let k_2f37defc73 = h_1fe9c8964e;
         let k_2f53519537 = h_36b281030b;
         let k_2f5d8c88fa = h_e440db9e8a;
-        let h_a2f6b12253 = T::c(0.00009259259259259259) * h_cc0e1fd845;
-        let k_2f724773fe = h_a2f6b12253;
+        let h_c9976efed4 = T::c(0.00009259259259259259) * h_64002a99aa;
+        let k_2f724773fe = h_c9976efed4;
         let k_2f93934ed3 = h_fc69cb6b99;
         let k_2fc1ade55b = h_6881798312;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
         let k_3042464f80 = h_14bd3e67c9;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_30567898ce = h_1fe9c8964e;
         let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
         let k_30865bdc33 = h_14bd3e67c9;
-        let k_30d9bc18fc = h_0337a62245;
+        let k_30d9bc18fc = h_ae10dc2e91;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let k_31554978b8 = h_0e81779363;
-        let h_68f59ab76e = h_e82a107114 * ramp_damping;
-        let k_315a308706 = h_68f59ab76e;
-        let h_dea139e9ad = h_d4f37f5c2b * ramp_damping;
-        let k_315a358706 = h_dea139e9ad;
+        let h_2194cd03a3 = T::c(-4.0) * h_c2258727ec;
+        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
+        let k_315a308706 = h_b9fdeea63a;
+        let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
+        let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
+        let k_315a358706 = h_6be5516bf1;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let k_316277ccee = h_0e81779363;
         let k_31778998b7 = h_47cdd5f329;
-        let h_84f59c6f6f = h_22be2febf0 * h_6755412b9a;
-        let k_31808eec74 = h_84f59c6f6f;
+        let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
+        let k_31808eec74 = h_5fff6fb697;
         let k_31a12b8250 = h_e440db9e8a;
         let k_31be98558e = rocket_mass;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
         let k_31ea8183bd = h_fc69cb6b99;
         let k_31fd275254 = h_21e4471d26;
         let k_324f2004c7 = h_1fe9c8964e;
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_328873d9ea = h_49694d9b9c;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
-        let k_32c6b38b36 = h_a5d0dc9a0a;
-        let k_32c6b88b36 = h_e4e1dfedef;
+        let k_32ab33d80d = h_21e4471d26;
         let k_32ec025ff8 = h_1fe9c8964e;
-        let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
-        let k_32ff832450 = h_60480b58e3;
+        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
+        let k_32ff832450 = h_a2e5ad0fab;
         let k_33259c21d6 = h_14bd3e67c9;
         let k_33320f74e0 = h_0e81779363;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
@@ -5256,14 +5521,9 @@ impl<T: Real> Prepared<T> {
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
-        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
-        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
-        let k_3533ca9351 = h_73786a6ae2;
-        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
-        let k_3533d19351 = h_cbd3d26e9e;
-        let h_1913d6c0a6 = h_056388997e * ramp_damping;
-        let k_3561d0bd0f = h_1913d6c0a6;
         let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
+        let k_3561d0bd0f = h_1add7561b6;
         let h_757c847244 = h_999890b5ab * h_a09ea164a6;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
         let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
@@ -5278,10 +5538,7 @@ impl<T: Real> Prepared<T> {
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
         let k_366f1cbeae = h_fbc7554c3c;
-        let h_a86135c5da = h_5175444006 * ramp_support;
-        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
         let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
@@ -5302,6 +5559,8 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_efef0c6928;
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
+        let h_9c697065a3 = T::c(-0.005) * h_f31169683f;
+        let k_37803da5c3 = h_9c697065a3;
         let k_37814609ee = h_c57e2a933e;
         let k_37a4f0bd21 = h_1fe9c8964e;
         let k_37c308d35f = h_21e4471d26;
@@ -5310,32 +5569,49 @@ impl<T: Real> Prepared<T> {
         let h_ca4231b082 = h_0f9f6e7f34 * h_37c75d0421;
         let k_37dd80258d = h_ca4231b082;
         let k_37e5c1d372 = h_30681fcf3b;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_3817bf7ea4 = h_0e81779363;
         let k_38274d5834 = rocket_mass;
         let k_382af64243 = h_fc69cb6b99;
         let k_3838c8673e = h_0e81779363;
         let k_3847a33c15 = h_f0ab53e620;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
         let k_388cee17de = h_1fe9c8964e;
         let k_38a1af1e2d = h_6881798312;
         let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
         let k_38da1d1f43 = h_a51ab6fdda;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_d16e7331ff = h_dcc9016816.recip();
         let h_e283b5818b = h_16bb0c2146 * h_d16e7331ff;
         let h_1861b4d00f = h_33c701d0f8 * h_e283b5818b;
         let h_1d0a1e363a = T::c(2.0) * h_1861b4d00f;
         let k_391f6a2c08 = h_1d0a1e363a;
         let k_3927b7b5da = h_1fe9c8964e;
-        let k_395bf1b5cb = h_1913d6c0a6;
-        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
-        let h_b008508fae = h_3e2429f370 * ramp_damping;
-        let k_395bf6b5cb = h_b008508fae;
+        let k_395bf1b5cb = h_1add7561b6;
+        let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
+        let k_395bf6b5cb = h_0da0f1fac7;
         let k_396fb08904 = h_1fe9c8964e;
         let h_aee694d244 = h_78aa5ab5a7 + h_fc69cb6b99;
         let h_dd86d292f5 = h_64aa0f8809 + h_aee694d244;
@@ -5366,17 +5642,16 @@ impl<T: Real> Prepared<T> {
         let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
         let h_1342aa20a7 = h_8446ce24de * h_ca7438a34b;
         let h_02793985f5 = T::c(-4.0) * h_1342aa20a7;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
-        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
-        let h_0127de4b8b = h_f96e560eac * ramp_support;
-        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
-        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
-        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
-        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
-        let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_159c7d8ea9 = T::c(6.0) * h_6355f83c98 * h_c538eca1d5 * h_ccbd12e321;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -5385,32 +5660,87 @@ impl<T: Real> Prepared<T> {
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_99708bd2c0 = h_3127e23f74 * h_3bd3b66b4b;
         let h_4ff3cc4289 = T::c(-12.0) * h_99708bd2c0;
-        let h_21dc2dffa6 = h_159c7d8ea9 + h_4ff3cc4289;
-        let h_6f7e64d81b = h_21dc2dffa6 * ramp_support;
-        let h_abb1ed66a8 = h_02793985f5 + h_18648e4343 + h_6f7e64d81b;
-        let k_3a968516d6 = h_abb1ed66a8;
+        let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
+        let h_0127de4b8b = h_f96e560eac * ramp_support;
+        let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
+        let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
+        let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
+        let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
+        let h_b8098da0c2 = T::c(6.0) * h_c538eca1d5 * h_c57cd3ecdd * h_ca7438a34b;
+        let h_4706553256 = h_4ff3cc4289 + h_b8098da0c2;
+        let h_93faefb162 = h_4706553256 * ramp_support;
+        let h_72860c3993 = h_02793985f5 + h_8b5f65e0dc + h_93faefb162;
+        let k_3a968516d6 = h_72860c3993;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let k_3abd0283fd = h_044b63e788;
         let k_3ac329ec0f = h_e440db9e8a;
         let k_3adfd816fd = rocket_mass;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_d7ff74aa5b = T::c(9.0) * h_5259e7fcd5;
+        let h_f70a313f72 = h_bdb86206ce + h_d7ff74aa5b;
+        let h_ff1593f7f1 = T::c(-0.02) * h_f70a313f72;
+        let k_3ae865ef1f = h_ff1593f7f1;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
-        let h_98f539d546 = h_589a7f8b25 * h_8bebc368b4;
-        let k_3aeea99f36 = h_98f539d546;
+        let h_d3f5903eea = h_31df8b4f21 * h_589a7f8b25;
+        let k_3aeea99f36 = h_d3f5903eea;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_21e4471d26;
         let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
         let h_518fbfeaee = h_3b77b1de26 + h_b29373f2bb;
         let h_0c24a6c4ef = h_518fbfeaee * ramp_length;
-        let h_da25e11ca6 = gravity * h_49de9da116;
-        let h_41fe870490 = h_0c24a6c4ef + h_da25e11ca6;
-        let h_28e009586b = h_22be2febf0 * h_41fe870490;
-        let k_3b5ba7f90f = h_28e009586b;
+        let h_e08e09f032 = T::c(3.0) * h_612ba13bbd;
+        let h_a84eafc22b = h_0c24a6c4ef + h_e08e09f032;
+        let h_24207bd1d1 = h_22be2febf0 * h_a84eafc22b;
+        let k_3b5ba7f90f = h_24207bd1d1;
         let k_3b71230985 = h_827b024610;
         let k_3bb06de67d = h_2986915827;
         let k_3bb072e67d = h_5b5573dfce;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
         let k_3bfbc12419 = h_0e81779363;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3c3b1c26bb = h_0e81779363;
@@ -5446,6 +5776,13 @@ impl<T: Real> Prepared<T> {
         let k_3de2272057 = h_3a2bfdfcc2;
         let h_fc5dcd29ab = h_6caf145e88 * h_941a97c971;
         let k_3dfdbef04c = h_fc5dcd29ab;
+        let h_8fb3256b0a = T::c(81.0) * h_5259e7fcd5;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_1bbbf3964d = h_8fb3256b0a + h_b356ae2118;
+        let h_a46c670435 = T::c(-0.005) * h_1bbbf3964d;
+        let k_3e3c4b0c57 = h_a46c670435;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
         let k_3e4f0fc967 = h_0e81779363;
@@ -5458,7 +5795,7 @@ impl<T: Real> Prepared<T> {
         let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
         let k_3f8c9f5d39 = h_0e81779363;
-        let k_3fa550258a = h_c0f962fffc;
+        let k_3fa550258a = h_9a44c528ba;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
@@ -5472,23 +5809,20 @@ impl<T: Real> Prepared<T> {
         let k_40507d1059 = h_68e780515a;
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409629a5e8 = h_35ac32db74;
-        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
-        let k_409dc8dd46 = h_fc2412e012;
-        let h_ebf8fa9cc7 = h_83be625b67 * h_ba512ba294;
-        let k_40b9b0d3a1 = h_ebf8fa9cc7;
+        let h_d29e41e399 = h_42541cb69d * h_83be625b67;
+        let k_40b9b0d3a1 = h_d29e41e399;
         let k_40bd7814d1 = h_5361d08556;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_40fcb65553 = h_0d574c00b7;
         let k_4105ca6987 = h_17b0f35230;
         let k_410e6e735c = h_fed14a3e65;
-        let h_56efcfdcad = h_22be2febf0 * h_49ff8a82f2;
-        let k_411519a67e = h_56efcfdcad;
+        let h_560918845e = h_22be2febf0 * h_a73a599ede;
+        let k_411519a67e = h_560918845e;
         let k_41275cc5db = rocket_mass;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_415df3f155 = h_abb1cc3518;
-        let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let k_41629608af = h_e3a5ff66aa;
-        let k_4171894a9f = h_652e9ea77f;
+        let k_4171894a9f = h_d99d2081f3;
         let k_41872cfa58 = h_a7932e5189;
         let h_368bf4a349 = h_02e55d5bc1 * h_e283b5818b;
         let h_46953f097e = T::c(2.6666666666666665) * h_368bf4a349;
@@ -5506,9 +5840,22 @@ impl<T: Real> Prepared<T> {
         let k_421c9a74da = h_b791d59587;
         let k_4243d2b60c = h_eb53bbb13a;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
         let k_42e18926ea = h_fcc68df7f1;
@@ -5518,23 +5865,21 @@ impl<T: Real> Prepared<T> {
         let k_42fffe9eee = h_ed4a788427;
         let k_4340df1e03 = h_21e4471d26;
         let k_4385b09649 = h_defaf12507;
-        let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
-        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
-        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
-        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
-        let k_438f04148a = h_54007c3699;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
         let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
-        let h_23b31f9d1e = h_1259ebabd6 + h_d276f502f9;
-        let h_46c6f76c60 = h_23b31f9d1e * ramp_length;
-        let h_50405c74ed = h_46c6f76c60 + h_69fffc29a2;
-        let h_b293a3de77 = h_50405c74ed * ramp_length;
-        let h_dfe7e54dd7 = h_401103964c + h_b293a3de77;
-        let h_8b0d47c3ed = h_3133b7405f * h_dfe7e54dd7;
-        let h_3be561fe72 = T::c(0.03333333333333333) * h_8b0d47c3ed;
-        let k_440ff6a34f = h_3be561fe72;
+        let h_264613ce20 = h_c732b790b5 + h_f7248a4e87;
+        let h_acac2d7356 = h_264613ce20 * ramp_length;
+        let h_5d6cf44363 = h_69fffc29a2 + h_acac2d7356;
+        let h_fe76a04087 = h_5d6cf44363 * ramp_length;
+        let h_759808601e = h_401103964c + h_fe76a04087;
+        let h_3428025134 = h_3133b7405f * h_759808601e;
+        let h_2ffdbf7f99 = T::c(0.03333333333333333) * h_3428025134;
+        let k_440ff6a34f = h_2ffdbf7f99;
         let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
@@ -5549,14 +5894,19 @@ impl<T: Real> Prepared<T> {
         let k_44e2a3c291 = h_cbba484488;
         let k_44e2a4c291 = h_a78c525189;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
-        let h_e73ffe88d5 = h_739c3b14c0 * h_9fbc8db05c;
-        let k_454ba65471 = h_e73ffe88d5;
+        let h_7fa0a5bbb4 = h_1dba204c95 * h_9fbc8db05c;
+        let k_454ba65471 = h_7fa0a5bbb4;
         let k_455199191d = h_c57e2a933e;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_f9b2bf4a2a;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
         let k_457b07b295 = h_c27bbaa631;
+        let k_458c43cf57 = h_4f6e71a2e4;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
         let h_99e761ecbf = -(h_14e85f0851);
         let k_45ab245809 = h_99e761ecbf;
@@ -5565,7 +5915,6 @@ impl<T: Real> Prepared<T> {
         let h_4cb865d2eb = T::c(0.03333333333333333) * h_df39e3fd11;
         let k_45fa94be5f = h_4cb865d2eb;
         let h_9dd13e57af = T::c(-0.016666666666666666) * h_a4c113b7e6;
-        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
         let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
         let h_d93c8256dc = h_605848eb64 + h_91d541c323;
         let h_de20137132 = h_d93c8256dc * ramp_length;
@@ -5587,24 +5936,25 @@ impl<T: Real> Prepared<T> {
         let h_003e3c4a89 = h_07988d776a * h_35f8ad207f;
         let k_464cea289b = h_003e3c4a89;
         let k_46792cad53 = h_bf42b846d7;
-        let h_550f02f600 = h_41fe870490 * h_9f4085c9c1;
-        let k_46810f59c0 = h_550f02f600;
+        let h_915ef979d2 = h_9f4085c9c1 * h_a84eafc22b;
+        let k_46810f59c0 = h_915ef979d2;
         let k_468429211c = rocket_mass;
         let k_46863341fd = h_32bbf3d76a;
+        let h_de7981e518 = T::c(2.0) * h_91d8c02ee5;
+        let h_f4b5842910 = h_988058fb41 * h_a00776857f;
+        let h_9ab464d5c8 = h_de7981e518 + h_f4b5842910;
+        let h_364dbbe44f = h_9ab464d5c8 * ramp_length;
+        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
-        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
-        let h_4f6470db36 = h_1f806be38d + h_ee43d82250;
-        let h_ab50124f0c = h_4f6470db36 * ramp_length;
-        let h_4f6a859b04 = h_935830ed2d + h_ab50124f0c;
-        let h_6672049017 = h_4f6a859b04 * h_a4c113b7e6;
-        let h_8ba4d02686 = T::c(0.000462962962962963) * h_6672049017;
-        let k_46da5e665c = h_8ba4d02686;
-        let k_46e5c94bb9 = h_440f3496c7;
+        let h_86dfe8ff8a = h_364dbbe44f + h_935830ed2d;
+        let h_01b05bc5df = h_86dfe8ff8a * h_a4c113b7e6;
+        let h_f4af57972f = T::c(0.000462962962962963) * h_01b05bc5df;
+        let k_46da5e665c = h_f4af57972f;
+        let k_46e5c94bb9 = h_9c5d099a67;
         let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
-        let h_0d773cbb50 = h_3eb93a0465 + h_da25e11ca6;
-        let h_fa64986bbc = h_0d773cbb50 * h_fd98ba20ee;
-        let k_46ec6ced32 = h_fa64986bbc;
+        let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
+        let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
+        let k_46ec6ced32 = h_3b4a6a2432;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -5620,10 +5970,10 @@ impl<T: Real> Prepared<T> {
         let k_47d353b966 = h_6881798312;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
-        let k_484afa74d6 = h_95cebf10d5;
+        let k_484afa74d6 = h_32fb570c91;
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
-        let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
-        let k_485a4fccb4 = h_8313704ad7;
+        let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
+        let k_485a4fccb4 = h_2bdfd2c093;
         let k_485fe8249a = h_35ac32db74;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_43ac229dfc = ground_damping * h_2bd48e67af;
@@ -5638,7 +5988,7 @@ impl<T: Real> Prepared<T> {
         let k_49bcd67d70 = h_1fe9c8964e;
         let k_49bf35fe87 = rocket_mass;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_c0f962fffc;
+        let k_49eb898936 = h_9a44c528ba;
         let k_4a185fda1e = h_21e4471d26;
         let k_4a33005fe7 = h_0e81779363;
         let k_4a5901f08f = pivot_x;
@@ -5647,8 +5997,8 @@ impl<T: Real> Prepared<T> {
         let k_4ab23e2514 = h_0e81779363;
         let k_4abfcdfae6 = h_0e81779363;
         let k_4ac09ea3a9 = h_0e81779363;
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let k_4b0299fdc8 = h_f86299734c;
+        let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
+        let k_4b0299fdc8 = h_45114ea4d9;
         let h_7ab509d32b = h_ac02f939ff * h_adf94cd3c4;
         let h_c51a92e559 = h_3318d686ec + ramp_support;
         let h_ef528c0b5c = h_7ab509d32b * h_c51a92e559;
@@ -5662,9 +6012,8 @@ impl<T: Real> Prepared<T> {
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4ba9951d21 = h_45ad47cda4;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
-        let k_4bc363dc85 = h_e4cc4e0d0a;
+        let h_cddd5a844d = h_485af2e952 * pivot_x;
+        let k_4bc363dc85 = h_cddd5a844d;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let h_56bb665b96 = h_5832317bce * h_ed4a788427;
         let k_4bfbcc673b = h_56bb665b96;
@@ -5676,11 +6025,13 @@ impl<T: Real> Prepared<T> {
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_4c90ef0e74 = h_5cf094452b;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_3c253957ce = T::c(-0.32) * h_f31169683f;
+        let k_4cd3a89178 = h_3c253957ce;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
         let k_4d39c7c488 = h_36b281030b;
         let k_4d3cb5b70a = h_c57e2a933e;
-        let k_4d46bb49b8 = h_aa2ab089c3;
+        let k_4d46bb49b8 = h_17f1c72813;
         let k_4d47643868 = h_35ac32db74;
         let k_4d497ffcc1 = h_967e269873;
         let k_4d4982fcc1 = support_d;
@@ -5713,22 +6064,19 @@ impl<T: Real> Prepared<T> {
         let k_4f16b0106e = rocket_mass;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
-        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
-        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
-        let k_4f252f3cfb = h_ec6b490786;
+        let h_b15425d33a = h_65af558f45 + h_b24c9d7a41;
+        let h_239a041e84 = h_35f8ad207f * h_b15425d33a;
+        let k_4f252f3cfb = h_239a041e84;
         let k_4f37919e8a = h_9525088a27;
         let k_4f6ca06adf = h_14bd3e67c9;
         let k_4f6f5dbad0 = h_45ad47cda4;
-        let h_6a509fe0a2 = h_2a5d7c201b * h_37c75d0421;
-        let k_4f9105feed = h_6a509fe0a2;
+        let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
+        let k_4f9105feed = h_efe7cf7d7a;
         let k_4fa2a52961 = h_3b5e04de96;
-        let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
-        let k_4fc1ab325d = h_d4ae6b4f7b;
+        let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
+        let k_4fc1ab325d = h_7878ce3508;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4ff01ec871 = rocket_mass;
@@ -5740,15 +6088,13 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_044b63e788;
         let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
-        let h_10c6cf4f18 = T::c(0.001851851851851852) * h_2889046f33 * h_b2fb01256c;
-        let k_507ba9f226 = h_10c6cf4f18;
+        let h_c62ee47af7 = T::c(0.001851851851851852) * h_b2fb01256c * h_f7fd6ec115;
+        let k_507ba9f226 = h_c62ee47af7;
         let k_50953112eb = h_36b281030b;
         let k_50a048898c = h_9525088a27;
         let k_50b15711e6 = h_c57e2a933e;
@@ -5761,20 +6107,18 @@ impl<T: Real> Prepared<T> {
         let k_50e390151c = h_1fe9c8964e;
         let k_51059c8b6a = h_82818e4610;
         let k_511e4cceaa = h_827b024610;
-        let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
-        let k_51219514f2 = h_16acf1b3d3;
-        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
-        let h_36b0b184fc = gravity * h_4bc91cdd34;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_6aa39a5c68;
+        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
+        let k_51219514f2 = h_681563ea2a;
+        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
+        let h_605d3a36f3 = gravity * h_3ac634f3fd;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_ebef8c3228 = h_605d3a36f3 + h_80f4b1769f + h_8bf1641a10;
+        let k_5183c758dd = h_ebef8c3228;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_8284901008 = chassis_mass + h_15baeaf1c7 + riding_mass + turret_mass;
-        let h_77a830ff15 = gravity * h_8284901008;
-        let h_890be32ced = h_77a830ff15 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_890be32ced;
+        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
+        let h_43367447ff = gravity * h_e340de7898;
+        let h_46cdb8891b = h_2d68f0464a + h_43367447ff + h_bcaa8d1793;
+        let k_5183c858dd = h_46cdb8891b;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
@@ -5788,9 +6132,6 @@ impl<T: Real> Prepared<T> {
         let k_5229b6b3ed = h_1fe9c8964e;
         let k_52795b376f = h_17b0f35230;
         let k_5298dc76bb = h_1fe9c8964e;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
-        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
-        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_eb53bbb13a;
         let k_5327328cda = h_0e81779363;
         let k_532ca8ebcf = rocket_mass;
@@ -5832,7 +6173,7 @@ impl<T: Real> Prepared<T> {
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
         let k_555a8dab6d = h_1fe9c8964e;
-        let k_55818fb105 = h_6a509fe0a2;
+        let k_55818fb105 = h_efe7cf7d7a;
         let k_558da3b62f = h_0e81779363;
         let k_55b1f1be52 = h_4f6e71a2e4;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
@@ -5843,7 +6184,6 @@ impl<T: Real> Prepared<T> {
         let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
         let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
         let h_0a2037aee7 = h_b45a5b056e * ramp_length;
-        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_b97a5fb118 = h_0a2037aee7 + h_494744d5a6;
         let h_1fc84f2b8c = h_b97a5fb118 * ramp_length;
         let h_c87bf3383d = T::c(5.0) * h_29f88c6087;
@@ -5852,7 +6192,6 @@ impl<T: Real> Prepared<T> {
         let h_7dcc625170 = T::c(-0.13333333333333333) * h_b51f3e5139;
         let k_5667732957 = h_7dcc625170;
         let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
-        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
         let h_6a12f6a125 = h_412a4b24c8 + h_52bf06a60f;
         let h_106577033b = h_6a12f6a125 * ramp_length;
         let h_70d5e967d4 = h_106577033b + h_96151031af;
@@ -5868,14 +6207,16 @@ impl<T: Real> Prepared<T> {
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
         let k_566b0e13a0 = h_4f8333164d;
         let h_06628812b7 = h_a46c279bd9 * h_f5407d007e;
-        let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
-        let h_a1c9fb33e7 = h_ee43d82250 + h_fadd90c5f1;
-        let h_c6f7380969 = h_a1c9fb33e7 * ramp_length;
-        let h_2b8e5a76f3 = h_06628812b7 + h_c6f7380969;
-        let h_ce61c25fee = h_2b8e5a76f3 * ramp_length;
-        let h_934b3327a5 = h_03ab05a43e + h_ce61c25fee;
-        let h_1df83cc514 = T::c(-0.00009259259259259259) * h_934b3327a5 * h_c1578ba6c4;
-        let k_5672f05a11 = h_1df83cc514;
+        let h_a9a74b5c7c = T::c(3.141592653589793) * h_f7248a4e87;
+        let h_86f1ce810d = h_a9a74b5c7c + h_de7981e518;
+        let h_432eda8fc2 = h_86f1ce810d * ramp_length;
+        let h_acfb597423 = h_06628812b7 + h_432eda8fc2;
+        let h_0ff7f01251 = h_acfb597423 * ramp_length;
+        let h_49da3ac6ed = h_03ab05a43e + h_0ff7f01251;
+        let h_b1999dc096 = T::c(-0.00009259259259259259) * h_49da3ac6ed * h_c1578ba6c4;
+        let k_5672f05a11 = h_b1999dc096;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567be10055 = rocket_mass;
         let k_56a4c4562a = h_1fe9c8964e;
         let k_56a7679c41 = h_0e81779363;
@@ -5892,14 +6233,12 @@ impl<T: Real> Prepared<T> {
         let h_6beb0f0451 = h_01f207383c + h_b60351fa92;
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
-        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
-        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
-        let h_ef08ba2bb9 = -(h_5e99191bbe);
-        let k_56fc74ab82 = h_ef08ba2bb9;
-        let h_741c1fcbe4 = -(h_89e613965b);
-        let k_56fc75ab82 = h_741c1fcbe4;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_60bafea0a7 = -(h_84b80ae7c3);
+        let k_56fc74ab82 = h_60bafea0a7;
+        let h_96ff7f495a = h_03495b2f75 * pivot_x;
+        let k_56fc75ab82 = h_96ff7f495a;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
         let h_776136fbc7 = h_13fd4e017b + h_9b8fcf6c6a;
         let h_a2e5f3b451 = h_776136fbc7 * ramp_length;
@@ -5909,11 +6248,7 @@ impl<T: Real> Prepared<T> {
         let k_56fc76ab82 = h_2ff981f549;
         let k_5702408fe1 = rocket_mass;
         let k_571b4f93d3 = h_6e328098a7;
-        let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let k_575ce5e652 = h_f07bf053a0;
-        let k_575cece652 = h_f91dbb0a8f;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -5922,10 +6257,10 @@ impl<T: Real> Prepared<T> {
         let k_57cbf2769e = h_0e81779363;
         let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
-        let k_580851470b = h_652e9ea77f;
-        let h_e67c716774 = h_138d029816 + h_e740014ceb;
-        let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
-        let k_581520c282 = h_7a5d5da37c;
+        let k_580851470b = h_d99d2081f3;
+        let h_1f6640f48e = h_65af558f45 + h_e740014ceb;
+        let h_51ac0551e2 = h_160e238d22 * h_1f6640f48e;
+        let k_581520c282 = h_51ac0551e2;
         let k_5890920658 = h_c57e2a933e;
         let k_58a81d85e2 = h_0e81779363;
         let k_58be7abe74 = h_0e81779363;
@@ -5934,12 +6269,12 @@ impl<T: Real> Prepared<T> {
         let k_5938b4d70c = h_7b40b2fdf4;
         let k_5944ddfc30 = h_0d574c00b7;
         let k_5947e29709 = h_21e4471d26;
-        let k_595d0b0707 = h_180f794517;
+        let k_595d0b0707 = h_954820f756;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_599d2d3858 = h_0e81779363;
         let k_59c5f1aebc = h_1fe9c8964e;
-        let h_a0b9b94b3d = h_22be2febf0 * h_ab99361c04;
-        let k_59cc640dd0 = h_a0b9b94b3d;
+        let h_763baa1278 = h_0fe214cc14 * h_22be2febf0;
+        let k_59cc640dd0 = h_763baa1278;
         let k_59e8e68344 = h_82818e4610;
         let k_59fda21251 = h_4f6e71a2e4;
         let k_5a12e65e2e = h_21e4471d26;
@@ -5957,11 +6292,12 @@ impl<T: Real> Prepared<T> {
         let k_5a8f78fde0 = rocket_mass;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
-        let k_5ac37c3d00 = h_34d80ee1b5;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let k_5ad8f9d92c = h_f703b2a959;
-        let k_5ae6e86557 = h_56efcfdcad;
+        let k_5ac37c3d00 = h_a58c139504;
+        let k_5ae6e86557 = h_560918845e;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0cdd82f3 = h_827b024610;
         let k_5b2850e138 = h_e440db9e8a;
@@ -5969,11 +6305,10 @@ impl<T: Real> Prepared<T> {
         let k_5b841c04a6 = h_21e4471d26;
         let h_e09904d166 = h_00d6abf96c * h_07988d776a;
         let k_5b9a5e363e = h_e09904d166;
+        let k_5bb3652f85 = rocket_mass;
         let k_5bd351b7ae = h_1fe9c8964e;
         let k_5be02cf540 = rocket_mass;
         let k_5be0e50aa6 = h_5912a2e5e6;
-        let h_88938a342d = h_638d85818b * ramp_modulus;
-        let k_5c062c1784 = h_88938a342d;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
@@ -5982,7 +6317,7 @@ impl<T: Real> Prepared<T> {
         let k_5c6bc200a7 = h_1fe9c8964e;
         let k_5c6da46916 = h_c5b03b100c;
         let k_5c6da56916 = h_5edc8c90e6;
-        let k_5cabd365e9 = h_ebec85abef;
+        let k_5cabd365e9 = h_a53aebdf9a;
         let k_5cbf98e277 = h_c57e2a933e;
         let k_5cc7c0dc49 = h_4f6e71a2e4;
         let k_5cd2f422a0 = h_3e90b964c2;
@@ -5992,15 +6327,13 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_5cf094452b;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421dd49e = h_265848e8ff;
         let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_16c5dcc0aa;
         let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
         let k_5d8690a0e5 = h_445dcf85c3;
-        let h_30e1cc8f5e = h_40533c8afc * h_9cf355f44e;
-        let k_5dcaf13574 = h_30e1cc8f5e;
+        let h_3e8d6f6ab0 = h_51e4ba3059 * h_9cf355f44e;
+        let k_5dcaf13574 = h_3e8d6f6ab0;
         let k_5de0bda633 = h_4cb865d2eb;
         let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
         let h_3dd3793987 = h_9f4085c9c1 * h_d3d9e918be;
@@ -6011,6 +6344,32 @@ impl<T: Real> Prepared<T> {
         let k_5debd67161 = h_a31b5c3f1c;
         let h_7d8b9a1c44 = -(h_16bb0c2146);
         let k_5dee3b7a5d = h_7d8b9a1c44;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e197795b5 = h_1fe9c8964e;
         let k_5e2078b98f = h_defaf12507;
         let k_5e27398f0c = pivot_x;
@@ -6018,8 +6377,9 @@ impl<T: Real> Prepared<T> {
         let k_5e4eec0a66 = h_0e81779363;
         let k_5e656c378b = h_07915b0ca8;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f3bd96891 = h_eb53bbb13a;
         let k_5f4aa876e5 = h_0ae4fcfdac;
@@ -6034,10 +6394,8 @@ impl<T: Real> Prepared<T> {
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let h_24b1f7082b = -(h_812ea82cd7);
-        let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
         let h_1dbcc7aeef = T::c(1.0) + h_24b1f7082b + h_c57cd3ecdd;
         let k_6028825eb1 = h_1dbcc7aeef;
-        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6079034c78 = h_35ac32db74;
         let k_60a2cec9eb = rocket_mass;
@@ -6050,14 +6408,22 @@ impl<T: Real> Prepared<T> {
         let k_61a63ffe87 = h_c53a5efe87;
         let k_61d2568a55 = h_700148e033;
         let k_61d25d8a55 = h_2986915827;
-        let k_62028b53d4 = h_38915d8dc2;
+        let k_62028b53d4 = h_75373af58b;
         let h_a0148fda52 = h_0cf30d6157 * h_6116794c7e;
         let h_9f02174d0c = T::c(-0.005555555555555556) * h_a0148fda52;
         let k_62092a7191 = h_9f02174d0c;
         let k_62175b0e93 = h_0e81779363;
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
-        let k_62408605fd = h_0c9c2fbe2b;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
+        let k_62408605fd = h_39d08e15d9;
         let k_624e56aa62 = h_17b0f35230;
         let h_eae546725c = h_2bd48e67af * stabilizer_mass;
         let k_625f8f21c0 = h_eae546725c;
@@ -6081,14 +6447,14 @@ impl<T: Real> Prepared<T> {
         let h_61135a8c27 = -(h_3195f8e6d1);
         let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
         let k_63007344cc = h_13ff43d517;
-        let h_b0a395efea = h_5590ed627d + h_98215528fe;
-        let k_631e5a0302 = h_b0a395efea;
+        let h_f2b85a9d4c = h_2d68f0464a + h_5590ed627d;
+        let k_631e5a0302 = h_f2b85a9d4c;
         let k_6355159a8c = h_fc69cb6b99;
-        let k_6359dcd9f7 = h_6a509fe0a2;
+        let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_665a02d4b1;
+        let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_640ebbeea6 = h_f333e14148;
@@ -6096,20 +6462,20 @@ impl<T: Real> Prepared<T> {
         let k_6428064f87 = h_4f6e71a2e4;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6477632314 = h_0e81779363;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
-        let k_648a57f7f6 = h_0c9c2fbe2b;
+        let k_648a57f7f6 = h_39d08e15d9;
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64b181511c = h_5249c27cc6;
         let k_64c05ae2bb = h_e440db9e8a;
         let k_64db83b73c = h_36b281030b;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
         let k_64e4cdd727 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
-        let k_6517f9d77b = h_652e9ea77f;
+        let k_6517f9d77b = h_d99d2081f3;
         let h_5896c781ef = T::c(0.002777777777777778) * h_2af9a8ddbd;
         let k_652fb87bd5 = h_5896c781ef;
         let k_6533460638 = h_967e269873;
@@ -6118,29 +6484,47 @@ impl<T: Real> Prepared<T> {
         let k_655b6214b4 = rocket_mass;
         let k_65839f3cdc = h_6881798312;
         let k_65840a01ef = h_eb53bbb13a;
-        let k_659fd91b53 = h_99df8dd0e0;
-        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_5978a12f0a;
         let k_65aaffecdd = h_50ff316469;
-        let k_65de8cc44d = h_72201264ce;
+        let k_65de8cc44d = h_1fa89cd628;
         let k_65ef75ff43 = h_14bd3e67c9;
         let k_6644adfb50 = h_4f6e71a2e4;
         let k_6668ffc8a6 = h_0e81779363;
         let k_668181fe82 = h_c53a5efe87;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_dd447a2226;
         let k_66ca0b2a61 = h_6881798312;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
-        let k_672b28d3ba = h_8690316cae;
-        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
-        let h_2378e1dffb = h_039d30e19a * h_08dd137ca8;
-        let k_6733ea8ba6 = h_2378e1dffb;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
-        let k_6736d79731 = h_f5f936772f;
+        let k_672b28d3ba = h_9cf85dee20;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
         let k_675f477a7b = h_0e81779363;
         let k_678d0954a5 = rocket_mass;
         let k_679065762a = h_eb53bbb13a;
@@ -6158,22 +6542,15 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_220b8c57c9 = T::c(0.016666666666666666) * h_c8833a1e64;
-        let k_68d0619562 = h_220b8c57c9;
+        let h_9a46dc74b9 = T::c(0.016666666666666666) * h_0733605bcb;
+        let k_68d0619562 = h_9a46dc74b9;
         let k_68e9e089ca = h_ed4a788427;
-        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
-        let k_68fa922416 = h_46e0128d6d;
-        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
-        let k_68fa952416 = h_f927caf680;
         let h_e5267c3834 = T::c(0.03333333333333333) * h_b103bcb37b;
         let k_68ffff0370 = h_e5267c3834;
         let h_c99d762f86 = T::c(0.06666666666666667) * h_b51f3e5139;
         let k_6900000370 = h_c99d762f86;
         let k_690a8531f9 = h_a103bf06df;
         let k_6924510c99 = h_c57e2a933e;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
         let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
@@ -6214,7 +6591,6 @@ impl<T: Real> Prepared<T> {
         let k_6b20bb0152 = h_0e81779363;
         let h_3d31921dec = h_a272403f70 * h_aee694d244;
         let h_654a95e53a = h_3d31921dec + h_ce10146329;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
         let k_6b3b72027e = h_333da6aeb7;
         let k_6b7e57c305 = h_6e328098a7;
@@ -6228,8 +6604,6 @@ impl<T: Real> Prepared<T> {
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
-        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
-        let k_6c3e37b6f5 = h_3728b8ff5b;
         let k_6c77e94c7f = h_6cfe49d3e3;
         let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
         let h_b4e8286536 = h_ad07422319 * ramp_length;
@@ -6242,12 +6616,10 @@ impl<T: Real> Prepared<T> {
         let k_6c8153b728 = h_19e77c46ad;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_8dcca8de99 = h_4cda444675 + h_bb9fa26f7c;
-        let h_b13fe5c8ea = T::c(-0.3333333333333333) * ramp_length;
-        let h_fd01447184 = h_8dcca8de99 * h_b13fe5c8ea;
-        let k_6c8154b728 = h_fd01447184;
+        let h_0f1650c70a = T::c(-0.3333333333333333) * h_8dcca8de99 * ramp_length;
+        let k_6c8154b728 = h_0f1650c70a;
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_5ea9a53d8b = h_68e780515a * h_ee12c7eebc;
@@ -6258,12 +6630,12 @@ impl<T: Real> Prepared<T> {
         let k_6caee44132 = h_84a11e5f05;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
-        let k_6d608cfb59 = h_d70c16d9fd;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_6d608cfb59 = h_951a5d69bd;
         let k_6d70af6b53 = h_5832317bce;
         let k_6d7e0fee99 = h_c57e2a933e;
         let k_6db49f67de = h_1fe9c8964e;
-        let k_6dd3d8ea30 = h_72201264ce;
+        let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e053c874c = h_c57e2a933e;
         let k_6e20c9869a = pivot_z;
         let k_6e341a79a9 = ground_stiffness;
@@ -6275,7 +6647,7 @@ impl<T: Real> Prepared<T> {
         let k_6e8c151b16 = h_3e90b964c2;
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
-        let k_6ec4627d78 = h_d4ae6b4f7b;
+        let k_6ec4627d78 = h_7878ce3508;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
@@ -6291,8 +6663,8 @@ impl<T: Real> Prepared<T> {
         let k_6f91a5f40f = h_425cc2405d;
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fd08f6409 = h_6f434fb280;
-        let k_6fe0e2cbc9 = h_72201264ce;
-        let k_70269c0525 = h_0337a62245;
+        let k_6fe0e2cbc9 = h_1fa89cd628;
+        let k_70269c0525 = h_ae10dc2e91;
         let k_702a22bc6d = h_9f6c29308b;
         let k_7037c287cc = rocket_mass;
         let k_705129ac65 = h_fcc68df7f1;
@@ -6303,6 +6675,7 @@ impl<T: Real> Prepared<T> {
         let k_70b9437a3e = h_2d778736f7;
         let k_70c6ce0a64 = rocket_mass;
         let k_70cfcfc719 = h_056388997e;
+        let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
         let h_f20a55a57c = h_039d30e19a * h_8d11b9362b * ramp_support;
         let k_70f0f40fed = h_f20a55a57c;
@@ -6311,19 +6684,17 @@ impl<T: Real> Prepared<T> {
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
         let k_715f672e7e = h_36b281030b;
-        let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
         let k_7221fc88f3 = h_35ac32db74;
-        let k_7248152905 = h_d8c73dde41;
+        let k_7248152905 = h_e5012bf9de;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
@@ -6339,10 +6710,13 @@ impl<T: Real> Prepared<T> {
         let k_7351e95bc3 = h_4f6e71a2e4;
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73fd8765b8 = rocket_mass;
         let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
         let k_741ffa8a45 = h_ee58176f7c;
+        let h_6cf7b3626a = h_445ac66ced * h_dd447a2226;
+        let k_74231b9156 = h_6cf7b3626a;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
         let k_7463a7dbbc = h_36b281030b;
@@ -6356,13 +6730,13 @@ impl<T: Real> Prepared<T> {
         let k_75ceaccb3f = rocket_mass;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_eb53bbb13a;
-        let h_f29bc49f4e = h_7d927b1364 * h_8bebc368b4;
-        let k_75f56c67b6 = h_f29bc49f4e;
-        let k_7600feb914 = h_d70c16d9fd;
-        let h_e8b40abb71 = h_2889046f33 * h_9cf355f44e;
-        let k_7603ab86ab = h_e8b40abb71;
+        let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
+        let k_75f56c67b6 = h_8e401a94dd;
+        let k_7600feb914 = h_951a5d69bd;
+        let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
+        let k_7603ab86ab = h_966cd49fa8;
         let k_7611f70bf4 = h_a7932e5189;
-        let k_761b2ca8dd = h_6a509fe0a2;
+        let k_761b2ca8dd = h_efe7cf7d7a;
         let k_761f0d43b2 = h_2d778736f7;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
@@ -6378,8 +6752,6 @@ impl<T: Real> Prepared<T> {
         let k_775d134138 = h_fcc68df7f1;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let k_779b755cf6 = h_265848e8ff;
         let k_77d20f8ce2 = rocket_mass;
         let k_77f2e9b05d = rocket_mass;
         let h_327358b16f = h_5f9339fb0f * h_9f4085c9c1;
@@ -6408,24 +6780,23 @@ impl<T: Real> Prepared<T> {
         let k_7954ff1851 = h_8ddbdcc1b5;
         let k_796870e5a7 = h_5978a12f0a;
         let k_7968de83ab = rocket_mass;
+        let k_7988caf5b8 = h_5832317bce;
         let k_79954e5e92 = rocket_mass;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
         let k_79af5efc44 = h_07915b0ca8;
         let k_79c05f6343 = h_6116794c7e;
         let k_79c87d766f = h_0e81779363;
         let k_79dd24fba2 = h_49694d9b9c;
-        let h_264fbe2826 = h_4a97abdb62 * h_9b2d60f1ed;
-        let k_7a44bef380 = h_264fbe2826;
+        let h_f55487d40c = h_13dfc9af10 * h_9b2d60f1ed;
+        let k_7a44bef380 = h_f55487d40c;
         let k_7a8234bc50 = h_1fe9c8964e;
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let h_8c6f0b3fd9 = T::c(0.016666666666666666) * h_844f0b4991;
-        let k_7aa6c5e9f6 = h_8c6f0b3fd9;
-        let k_7aaf17349e = h_0337a62245;
+        let h_d70bace5da = T::c(0.016666666666666666) * h_fab486af71;
+        let k_7aa6c5e9f6 = h_d70bace5da;
+        let k_7aaf17349e = h_ae10dc2e91;
         let k_7ad19b3750 = h_fc69cb6b99;
         let k_7af5116df6 = h_1fe9c8964e;
         let k_7b0636679c = h_1fe9c8964e;
@@ -6446,6 +6817,8 @@ impl<T: Real> Prepared<T> {
         let k_7cb1336567 = h_0e81779363;
         let k_7cc0285a2b = h_fc69cb6b99;
         let k_7ccdf5a79d = h_4f6e71a2e4;
+        let k_7cdf59fe56 = h_ad01d08cae;
+        let k_7cdf60fe56 = h_8d66c81180;
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d28a57c4a = rocket_mass;
@@ -6469,6 +6842,41 @@ impl<T: Real> Prepared<T> {
         let k_7ed7d789bb = h_3e90b964c2;
         let k_7edc9b06be = h_6881798312;
         let k_7f02517671 = h_9f6c29308b;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_7effa7fc98 = h_a86135c5da * h_b7aeb05498;
+        let h_6341b688fe = h_6d260ed59c + h_7effa7fc98;
+        let h_b3813735fc = T::c(0.025) * h_6341b688fe;
+        let k_7f0587be43 = h_b3813735fc;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f312b4642 = h_fc69cb6b99;
         let k_7f3f344fd7 = h_35ac32db74;
         let k_7f446e925c = h_1da98d1ef8;
@@ -6477,7 +6885,7 @@ impl<T: Real> Prepared<T> {
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74233e67 = h_557d1a4f1d;
+        let k_7f74233e67 = h_cac313a8bc;
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
         let k_7f8c2cd7b2 = h_9f6c29308b;
@@ -6487,9 +6895,9 @@ impl<T: Real> Prepared<T> {
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
-        let k_802b29b762 = h_30e1cc8f5e;
-        let h_42ac7043e6 = h_9f4085c9c1 * h_ab99361c04;
-        let k_805fe56cce = h_42ac7043e6;
+        let k_802b29b762 = h_3e8d6f6ab0;
+        let h_def27903ac = h_0fe214cc14 * h_9f4085c9c1;
+        let k_805fe56cce = h_def27903ac;
         let k_8088ca704a = h_35ac32db74;
         let k_808b91aab2 = h_0e81779363;
         let h_6fb8dd32bf = T::c(0.011111111111111112) * h_ad72cd9084;
@@ -6497,8 +6905,44 @@ impl<T: Real> Prepared<T> {
         let k_80cb221df3 = h_1fe9c8964e;
         let k_80e1548e51 = h_5978a12f0a;
         let k_80e395f7fd = h_36b281030b;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_07c4e6093e = h_7effa7fc98 + h_f47ab0cf7a;
+        let h_4e79479593 = T::c(0.05) * h_07c4e6093e;
+        let k_80e3d4947b = h_4e79479593;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
         let k_80f90c8389 = h_5832317bce;
-        let k_80fcbfe50d = h_85c74c259b;
+        let k_80fcbfe50d = h_dbe5653882;
         let k_811658a924 = h_0e81779363;
         let k_8119cedc90 = h_68e780515a;
         let k_814c6ed3e0 = h_1fe9c8964e;
@@ -6508,6 +6952,7 @@ impl<T: Real> Prepared<T> {
         let k_81b128f6dc = h_4f6c889f9d;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_82789fed8c = rocket_mass;
@@ -6523,6 +6968,7 @@ impl<T: Real> Prepared<T> {
         let k_82eb5d46b0 = h_35ac32db74;
         let k_82ffbb9617 = h_eb53bbb13a;
         let k_832f592b8f = h_c57e2a933e;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -6536,6 +6982,8 @@ impl<T: Real> Prepared<T> {
         let k_83fad3fea5 = h_1fe9c8964e;
         let k_8407c2edfe = rocket_mass;
         let k_841e94b5d9 = h_ecca7eefb6;
+        let h_33550872fa = T::c(-0.245) * h_f31169683f;
+        let k_84666d3855 = h_33550872fa;
         let k_84aaffe701 = h_abb1cc3518;
         let k_84bfed6958 = h_1fe9c8964e;
         let k_84c467ffd4 = rocket_mass;
@@ -6551,7 +6999,7 @@ impl<T: Real> Prepared<T> {
         let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
         let k_853b28dde0 = h_0e81779363;
-        let k_857522c2a9 = h_ebf8fa9cc7;
+        let k_857522c2a9 = h_d29e41e399;
         let k_859b1f28f9 = h_0e81779363;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
@@ -6568,8 +7016,8 @@ impl<T: Real> Prepared<T> {
         let k_86525b2420 = h_21e4471d26;
         let k_8686bb2494 = h_4f6e71a2e4;
         let k_86d7a02c01 = h_68e780515a;
-        let k_86e8b219f4 = h_79ad2fc9a5;
-        let k_86e8b319f4 = h_f86299734c;
+        let k_86e8b219f4 = h_c59a4a3ab2;
+        let k_86e8b319f4 = h_45114ea4d9;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
         let h_914cc2a54d = h_c2d5be42cf * ramp_length;
         let h_e3550b476f = h_77c8e3be9f + h_914cc2a54d;
@@ -6591,15 +7039,13 @@ impl<T: Real> Prepared<T> {
         let k_878129b2ae = h_0e81779363;
         let k_87cc339c65 = h_14bd3e67c9;
         let k_87e1409380 = pivot_z;
-        let k_87e9f77da9 = h_98215528fe;
-        let k_87f4285550 = h_652e9ea77f;
+        let k_87e9f77da9 = h_2d68f0464a;
+        let k_87f4285550 = h_d99d2081f3;
         let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let k_87fe2fe885 = h_4f6e71a2e4;
         let k_8811815488 = h_9f6c29308b;
         let k_881f6144d9 = h_56bb665b96;
-        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
-        let k_886def8bc6 = h_c4d6cb3691;
         let k_888c6673f5 = rocket_mass;
         let h_8bd9ef57a1 = T::c(-2.0) * turret_mass * turret_z;
         let k_888dc32991 = h_8bd9ef57a1;
@@ -6615,13 +7061,16 @@ impl<T: Real> Prepared<T> {
         let k_8957a68f71 = h_1fe9c8964e;
         let k_8980c69e7b = h_9f6c29308b;
         let k_89a01cdc63 = h_0e81779363;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
         let k_89bc7d9c96 = h_20e3966df1;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_89e426098c = h_1fe9c8964e;
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a98266eaf = h_35ac32db74;
         let k_8a993ce5bb = h_5832317bce;
@@ -6640,19 +7089,48 @@ impl<T: Real> Prepared<T> {
         let k_8b2faf857f = h_1fe9c8964e;
         let k_8b6802993f = h_21e4471d26;
         let k_8b70eee9e8 = h_0e81779363;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
         let k_8c02ec74ae = h_7e2b8bbce4;
         let k_8c05de0e1a = rocket_mass;
         let k_8c0661c9a1 = h_e12c88439f;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
-        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
-        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
-        let k_8c15727270 = h_3023c4d385;
-        let k_8c2028f00f = h_aa2ab089c3;
+        let k_8c2028f00f = h_17f1c72813;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
         let k_8c67742f9d = rocket_mass;
@@ -6662,6 +7140,33 @@ impl<T: Real> Prepared<T> {
         let k_8cb094992c = h_863e4fe176;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
+        let k_8cd9d1b12b = h_8d66c81180;
+        let k_8cd9d8b12b = h_ad01d08cae;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_c02b9b7745;
@@ -6688,8 +7193,8 @@ impl<T: Real> Prepared<T> {
         let k_8ecf5cc22a = h_a31b5c3f1c;
         let k_8ecf61c22a = h_17b0f35230;
         let k_8ed5a64fc0 = rocket_mass;
-        let h_b6ee467c61 = h_5b91cedd28 * h_9fbc8db05c;
-        let k_8eda361751 = h_b6ee467c61;
+        let h_20d086bbcd = h_915162956e * h_9fbc8db05c;
+        let k_8eda361751 = h_20d086bbcd;
         let k_8f09513e65 = h_0e81779363;
         let k_8f4ea1dac8 = h_12f98735a8;
         let k_8f4ea4dac8 = h_be2fe573ce;
@@ -6697,7 +7202,7 @@ impl<T: Real> Prepared<T> {
         let k_8f80e97aad = h_eb53bbb13a;
         let h_7c55ea4916 = h_15baeaf1c7 + h_3195f8e6d1;
         let k_8f8d6f1dec = h_7c55ea4916;
-        let k_8fac629698 = h_6a509fe0a2;
+        let k_8fac629698 = h_efe7cf7d7a;
         let k_8fada04f8f = h_1fe9c8964e;
         let k_8fd497c83c = h_577813e658;
         let k_90c32ae5a7 = h_243bfbaaed;
@@ -6708,40 +7213,45 @@ impl<T: Real> Prepared<T> {
         let k_915e2ae0ef = rocket_mass;
         let k_9178336308 = h_8db51cdd4f;
         let k_919bd6bd5d = h_eb53bbb13a;
-        let k_91a68c8062 = h_16acf1b3d3;
+        let k_91a68c8062 = h_681563ea2a;
         let k_91bb5a3eb9 = pivot_x;
         let k_91e26b9072 = h_efd80b25f5;
         let k_91e645e5d9 = h_4f6e71a2e4;
         let k_91fdac58a6 = h_fc69cb6b99;
-        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
-        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
-        let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928dec0cf9 = h_5978a12f0a;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let k_92e5cab0d5 = h_970a600c21;
         let k_9335487bdc = rocket_mass;
         let k_934e43ed29 = rocket_mass;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
         let k_9385deea94 = h_0e81779363;
+        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_e7002d9781 = h_2335978fa5 + h_759fc71441;
+        let h_9722e1ead3 = T::c(-0.02) * h_e7002d9781;
+        let k_938ba61b6c = h_9722e1ead3;
         let h_cec56b042c = h_aba9b8dc41 * h_fd98ba20ee;
-        let h_1939c175df = h_8bebc368b4 * h_cec56b042c;
-        let k_93993fb1d1 = h_1939c175df;
+        let h_6f09e304a3 = h_31df8b4f21 * h_cec56b042c;
+        let k_93993fb1d1 = h_6f09e304a3;
+        let h_183a1d9039 = T::c(-0.18) * h_f31169683f;
+        let k_93a7ce10ce = h_183a1d9039;
         let k_943a7b7377 = h_36b281030b;
         let k_943c139f12 = h_0e81779363;
         let k_9449b81249 = h_143c4df0b0;
         let k_944b8e1c8e = h_1fe9c8964e;
-        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
-        let h_ebb633b711 = h_139461169d * h_f5407d007e;
-        let h_c033ca698f = h_040febac6a + h_ebb633b711;
-        let h_bf2cc6db10 = h_c033ca698f * h_f380db3b39;
-        let k_948bcc3c69 = h_bf2cc6db10;
+        let h_1cd969863a = h_0beb55cc6b * h_988058fb41;
+        let h_c94401e3f6 = h_3bf62ad014 * h_988058fb41;
+        let h_5b990cedc2 = h_1cd969863a + h_c94401e3f6;
+        let h_0e7613db13 = h_5b990cedc2 * h_f380db3b39;
+        let k_948bcc3c69 = h_0e7613db13;
         let k_94b13b2ef1 = h_0e81779363;
         let k_94fd58bfc5 = h_30681fcf3b;
         let k_9521fb7599 = h_defaf12507;
+        let k_95393338ad = h_35ac32db74;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
@@ -6753,10 +7263,12 @@ impl<T: Real> Prepared<T> {
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957a1a04ac = h_7d8b9a1c44;
         let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_959c31460a = h_1fe9c8964e;
         let k_95a811e614 = h_82818e4610;
         let k_95c7d497b5 = h_21e4471d26;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
         let k_960bbb7bd1 = h_a7932e5189;
@@ -6765,6 +7277,7 @@ impl<T: Real> Prepared<T> {
         let k_960fae31ce = h_0b5c65a49b;
         let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
+        let k_9640d64b0d = rocket_mass;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -6776,8 +7289,6 @@ impl<T: Real> Prepared<T> {
         let k_96cbf56993 = h_0e81779363;
         let k_96d1b017b2 = h_35ac32db74;
         let k_972420b7c3 = h_fed14a3e65;
-        let k_974465025b = h_42160b0de1;
-        let k_97446a025b = h_dbe7390e2b;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97b6bf7afc = h_01c87a494a;
         let k_97b778b31d = h_1fe9c8964e;
@@ -6788,17 +7299,55 @@ impl<T: Real> Prepared<T> {
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
+        let k_9892ca6f03 = h_835a26ae05;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
         let k_98ae95fd7e = h_36b281030b;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_50a9589534 = h_4f2c5ab963 + h_d7ff74aa5b;
+        let h_dcb7d7d78a = T::c(-0.005) * h_50a9589534;
+        let k_98b956d6ed = h_dcb7d7d78a;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
         let k_990c27f69a = h_14bd3e67c9;
-        let h_c115fc9d29 = h_49ff8a82f2 * h_9f4085c9c1;
-        let k_990ef06524 = h_c115fc9d29;
-        let k_9913799979 = h_72201264ce;
+        let h_3f4ed4d9d0 = h_9f4085c9c1 * h_a73a599ede;
+        let k_990ef06524 = h_3f4ed4d9d0;
+        let k_9913799979 = h_1fa89cd628;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
-        let k_9965549067 = h_6a509fe0a2;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
+        let k_9965549067 = h_efe7cf7d7a;
         let k_999f43be20 = h_35ac32db74;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99ef2ed39d = h_466f6fb41d;
@@ -6808,12 +7357,13 @@ impl<T: Real> Prepared<T> {
         let h_3d9ded0c16 = h_757b781cd7 + h_77c7027acc;
         let h_53c4d87414 = -(h_3d9ded0c16);
         let k_9a64ecc0c6 = h_53c4d87414;
-        let k_9a9ed4cb29 = h_6a509fe0a2;
+        let k_9a9ed4cb29 = h_efe7cf7d7a;
         let k_9aa0b9ea96 = h_9f6c29308b;
         let k_9ab67b1678 = h_e440db9e8a;
         let k_9ab8520f23 = h_c57e2a933e;
         let k_9abaafe66c = h_14bd3e67c9;
         let k_9ad7293e30 = h_36b281030b;
+        let k_9aeb17af01 = h_0e81779363;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
         let k_9b200609ab = h_1fe9c8964e;
@@ -6829,18 +7379,50 @@ impl<T: Real> Prepared<T> {
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c446dbcd8 = h_35ac32db74;
         let k_9c488434c3 = rocket_mass;
-        let h_3eda8effb1 = h_49ff8a82f2 * h_c51d3c1730;
-        let k_9c58f905ed = h_3eda8effb1;
+        let h_6ce48f0906 = h_a73a599ede * h_c51d3c1730;
+        let k_9c58f905ed = h_6ce48f0906;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_5cf094452b;
         let k_9cac8777e5 = h_36b281030b;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d0d029147 = h_82fae38e37;
-        let h_71f73ff662 = h_197dedff3a * h_a6d6f77c49;
-        let k_9d33e15ea2 = h_71f73ff662;
+        let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
+        let k_9d33e15ea2 = h_8699bac49c;
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d500bbf2b = h_700148e033;
         let k_9d58266edb = h_0e81779363;
@@ -6852,7 +7434,7 @@ impl<T: Real> Prepared<T> {
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
         let k_9e3c9e1046 = h_14bd3e67c9;
-        let k_9e760391cd = h_ebec85abef;
+        let k_9e760391cd = h_a53aebdf9a;
         let k_9eafb99d04 = h_4909537e38;
         let k_9eafbe9d04 = h_20e3966df1;
         let k_9ede5fd758 = rocket_mass;
@@ -6862,7 +7444,7 @@ impl<T: Real> Prepared<T> {
         let h_654190e532 = h_0435c732e2 + h_9fd0b682e0;
         let h_564ca62367 = h_654190e532 * h_9924183727;
         let k_9ee4fe3a23 = h_564ca62367;
-        let k_9ef670b76f = h_60480b58e3;
+        let k_9ef670b76f = h_a2e5ad0fab;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9f4c7e5be1 = h_0e81779363;
@@ -6870,23 +7452,24 @@ impl<T: Real> Prepared<T> {
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fad883c4e = h_45b443cda4;
         let k_9fb0f95be7 = h_6881798312;
+        let k_9fe58a2ff4 = h_0e81779363;
         let k_a12504dbf8 = h_0e81779363;
         let k_a1a5d0597f = rocket_mass;
         let h_63863decd9 = h_37c75d0421 * h_4e1aaf22ac;
         let k_a1a5e5fee9 = h_63863decd9;
         let k_a1cea3cd84 = h_7b40b2fdf4;
         let k_a202a909b6 = h_0e81779363;
-        let k_a212dff8bd = h_557d1a4f1d;
+        let k_a212dff8bd = h_cac313a8bc;
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
         let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_5978a12f0a;
-        let k_a29db22f01 = h_c0f962fffc;
+        let k_a29db22f01 = h_9a44c528ba;
         let k_a2b0b166cf = h_dd81eee3a6;
         let k_a2b847bb21 = h_c18055ba6b;
-        let h_20571cfe48 = T::c(-0.03333333333333333) * h_87b88749ca;
-        let k_a2db053f7d = h_20571cfe48;
+        let h_c6e4d784c2 = T::c(-0.03333333333333333) * h_33f2a5f923;
+        let k_a2db053f7d = h_c6e4d784c2;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
         let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
@@ -6896,27 +7479,23 @@ impl<T: Real> Prepared<T> {
         let k_a2fa4cf408 = h_30681fcf3b;
         let k_a2fb8d8223 = h_1fe9c8964e;
         let k_a309f2331c = h_a78c525189;
-        let h_84e5472543 = -(h_b0a395efea);
-        let k_a30ca48eda = h_84e5472543;
+        let h_f2155e2a0f = -(h_f2b85a9d4c);
+        let k_a30ca48eda = h_f2155e2a0f;
         let k_a31f1319fb = h_36b281030b;
+        let k_a32de57d4c = h_6881798312;
         let k_a344ea744d = h_36b281030b;
         let k_a3615b1cec = h_88368562fd;
-        let k_a3652b37a6 = h_60480b58e3;
+        let k_a3652b37a6 = h_a2e5ad0fab;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a38db47a41 = h_1fe9c8964e;
-        let k_a3a34a006f = h_10c6cf4f18;
+        let k_a3a34a006f = h_c62ee47af7;
         let k_a3decc96cb = h_bcaa8d1793;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
         let k_a3ff2d8f89 = h_6a29700c39;
         let k_a40beeab74 = h_1fe9c8964e;
-        let k_a476e073a0 = h_95cebf10d5;
+        let k_a476e073a0 = h_32fb570c91;
         let k_a4b5e5727a = h_2d778736f7;
         let k_a4c911503b = h_1fe9c8964e;
         let k_a4e43e02d3 = h_1da98d1ef8;
@@ -6928,9 +7507,9 @@ impl<T: Real> Prepared<T> {
         let k_a544fc8b6a = h_680523816a;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a54f3bba28 = h_ec0a077e3d;
-        let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a55a52bd5f = h_951a5d69bd;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a57efde10c = h_1df83cc514;
+        let k_a57efde10c = h_b1999dc096;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
         let k_a59551a9ec = h_defaf12507;
@@ -6942,6 +7521,7 @@ impl<T: Real> Prepared<T> {
         let k_a667a3bc01 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_dd447a2226;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
@@ -6955,6 +7535,7 @@ impl<T: Real> Prepared<T> {
         let k_a81b20b0ea = h_0e81779363;
         let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
@@ -6962,13 +7543,12 @@ impl<T: Real> Prepared<T> {
         let k_a8e4e88fbf = h_1fe9c8964e;
         let k_a90a3b2457 = h_0e81779363;
         let k_a9957defa4 = h_0d574c00b7;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
         let k_a9ad5181a8 = h_010d0f7df8;
         let h_63888e0620 = T::c(3.141592653589793) * T::c(-0.002777777777777778);
         let h_b69dc81239 = h_63888e0620 * h_fb99ddbe5c;
         let k_a9cb45574e = h_b69dc81239;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1e31bac0 = h_8ddbdcc1b5;
         let k_aa3f85393a = h_1fe9c8964e;
@@ -6980,7 +7560,7 @@ impl<T: Real> Prepared<T> {
         let k_aa6afb13ee = h_f9c32c44b4;
         let k_aa6b42f245 = h_07915b0ca8;
         let k_aa759ab3cd = rocket_mass;
-        let k_aa780ad772 = h_38915d8dc2;
+        let k_aa780ad772 = h_75373af58b;
         let k_aa7ace174d = h_1fe9c8964e;
         let k_aa935793f8 = h_d0e8e281b8;
         let k_aac43bd94f = h_1fe9c8964e;
@@ -6993,11 +7573,6 @@ impl<T: Real> Prepared<T> {
         let k_ab790062cf = h_03e6fa15c4;
         let k_ab7970653b = h_700148e033;
         let k_ab7977653b = h_2986915827;
-        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
-        let h_7adb6c0619 = h_5a35bd2089 + h_d7aab8d1ae;
-        let h_48e74b8db9 = T::c(-0.4) * h_7adb6c0619 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_48e74b8db9;
-        let k_ab7ba30d1c = h_0755ca5e96;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
         let k_abcb06e416 = h_bcaa8d1793;
@@ -7010,8 +7585,6 @@ impl<T: Real> Prepared<T> {
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
-        let k_ac44f88863 = h_0755ca5e96;
-        let k_ac44fb8863 = h_265848e8ff;
         let k_ac6727b06f = h_1fe9c8964e;
         let k_aca010a2fc = rocket_mass;
         let k_acc4b8ed38 = h_fc69cb6b99;
@@ -7021,20 +7594,19 @@ impl<T: Real> Prepared<T> {
         let k_ad2f047c1d = h_5043f15532;
         let k_ad2f722e04 = h_0e81779363;
         let k_ad429b9079 = h_36b281030b;
-        let k_ad58bc26e6 = h_c115fc9d29;
+        let k_ad58bc26e6 = h_3f4ed4d9d0;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad80eddc1c = h_21e4471d26;
-        let k_ad8558dcf3 = h_c0f962fffc;
+        let k_ad8558dcf3 = h_9a44c528ba;
         let k_ada9c26f93 = h_fcc68df7f1;
         let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
         let k_adb7d457ce = h_0d2363c37d;
-        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
-        let k_adc8d00794 = h_741c1fcbe4;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb9737e = h_265848e8ff;
+        let k_adc8d00794 = h_96ff7f495a;
+        let k_addf012ab4 = h_445ac66ced;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae13c8e49f = h_c57e2a933e;
+        let k_ae34c39f52 = h_1fe9c8964e;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae4ff9a6b4 = h_1fe9c8964e;
         let k_ae6a82fd63 = h_2d778736f7;
@@ -7049,23 +7621,47 @@ impl<T: Real> Prepared<T> {
         let k_af56872859 = h_e26d0e5851;
         let k_af69481377 = h_1fe9c8964e;
         let k_af6aca5771 = h_eb53bbb13a;
-        let k_af81cad6bf = h_aa2ab089c3;
+        let k_af81cad6bf = h_17f1c72813;
         let k_afb337c838 = h_a103bf06df;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let k_aff469f90d = h_21e4471d26;
         let k_b051651787 = h_1fe9c8964e;
-        let k_b05592f1bf = h_cf02febfe8;
+        let k_b05592f1bf = h_0f18f7e555;
         let k_b05ebcc00c = h_1fe9c8964e;
         let k_b070ea2527 = h_2986915827;
         let k_b08b8d95c8 = h_abb1cc3518;
         let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
-        let h_6aebe60de3 = T::c(-0.000925925925925926) * h_17e1e99b4e * h_5b91cedd28;
-        let k_b0a6a2b435 = h_6aebe60de3;
+        let h_ce5cda9c6c = T::c(-0.000925925925925926) * h_17e1e99b4e * h_915162956e;
+        let k_b0a6a2b435 = h_ce5cda9c6c;
         let k_b0c0c37cc4 = h_c57e2a933e;
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
         let k_b14340b226 = h_c57e2a933e;
         let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
         let k_b14b717b67 = h_1a5cd2d1bb;
@@ -7088,26 +7684,32 @@ impl<T: Real> Prepared<T> {
         let k_b21551d3d8 = h_3b5e04de96;
         let k_b25c199109 = h_30681fcf3b;
         let k_b27be09434 = h_07915b0ca8;
-        let k_b284f9b4f6 = h_652e9ea77f;
-        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
-        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
-        let h_1f2636173d = h_f6aec59501 * ramp_length;
+        let k_b284f9b4f6 = h_d99d2081f3;
+        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_0cd9431154 = h_142b33d9ea + h_88503b8400;
+        let h_499ba2ded6 = h_0cd9431154 * ramp_length;
+        let h_4a01a6024f = h_499ba2ded6 + h_5259e7fcd5;
+        let h_89da09d0ce = T::c(-0.125) * h_4a01a6024f;
+        let k_b2954d3e7f = h_89da09d0ce;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
-        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
-        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
-        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
-        let k_b2a0e46813 = h_637e473542;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
+        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
+        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
+        let k_b2a0e46813 = h_b13fc5f0e1;
         let k_b2da3ae6e5 = h_6a29700c39;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_5978a12f0a;
@@ -7126,15 +7728,14 @@ impl<T: Real> Prepared<T> {
         let k_b3dff248c8 = h_eb53bbb13a;
         let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b4005776e8 = h_4f6e71a2e4;
-        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
-        let k_b411686d12 = h_a5e911a62e;
-        let k_b44784086f = h_95cebf10d5;
+        let k_b44784086f = h_32fb570c91;
         let k_b460f96965 = h_1fe9c8964e;
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48dfd027d = h_b6b2d69505;
         let k_b48dfe027d = h_4f8333164d;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
         let k_b5621741bc = h_f73e90d628;
@@ -7159,8 +7760,8 @@ impl<T: Real> Prepared<T> {
         let k_b6fe076277 = h_ac9096ccbb;
         let k_b70479e83a = h_f333e14148;
         let k_b741a52463 = h_c57e2a933e;
-        let h_b0c022c801 = h_a4c113b7e6 * h_aaa856d68a * ramp_support;
-        let k_b7640b19ed = h_b0c022c801;
+        let h_6006ac4f0e = h_941a97c971 * h_a09ea164a6;
+        let k_b7640b19ed = h_6006ac4f0e;
         let h_badd8a701d = T::c(-1.3333333333333333) * h_eda61e6660;
         let k_b7640c19ed = h_badd8a701d;
         let k_b76498165a = h_eb53bbb13a;
@@ -7176,17 +7777,24 @@ impl<T: Real> Prepared<T> {
         let k_b857e3ab1b = h_1fe9c8964e;
         let k_b858d6177d = h_2d778736f7;
         let k_b878527f91 = rocket_mass;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_0882e94863 = h_91db9b1b42 + h_f0c13401b6;
+        let h_48503348c7 = T::c(-0.005) * h_0882e94863;
+        let k_b893595abb = h_48503348c7;
         let k_b8b135a592 = h_1fe9c8964e;
-        let k_b911a908f2 = h_7a5d5da37c;
+        let k_b911a908f2 = h_51ac0551e2;
         let k_b93afd5c2c = h_33752465ee;
         let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
         let k_b93f3f1bfc = h_657f9fedc4;
-        let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
-        let k_b94b4a7120 = h_a1ea1c02bb;
+        let h_41ae00bbaa = h_51e4ba3059 * h_9a80fa65e5;
+        let k_b94b4a7120 = h_41ae00bbaa;
         let k_b9a8fc355c = h_eb53bbb13a;
         let k_b9c39c1b47 = h_47cdd5f329;
-        let h_3d1b438b3d = h_02a25c8028 * h_9b2d60f1ed;
-        let k_b9ce2af0b6 = h_3d1b438b3d;
+        let h_c67e9a1ad7 = h_9b2d60f1ed * h_dfe15afa2a;
+        let k_b9ce2af0b6 = h_c67e9a1ad7;
         let k_b9d8adaac8 = rocket_mass;
         let k_b9e6c50ce9 = h_01921624db;
         let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
@@ -7194,9 +7802,7 @@ impl<T: Real> Prepared<T> {
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1d8bbcc9 = h_56ae37a485;
         let k_ba234264db = h_1fe9c8964e;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
-        let k_ba56a25ebd = h_f29bc49f4e;
+        let k_ba56a25ebd = h_8e401a94dd;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
         let k_ba76185ddc = h_163daefc3b;
@@ -7211,18 +7817,44 @@ impl<T: Real> Prepared<T> {
         let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
         let k_bbf7e2b3ef = h_1fe9c8964e;
-        let h_0bf0cd79f0 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_d3d9e918be;
-        let k_bbfd37f597 = h_0bf0cd79f0;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_c3bcdf190d = h_0790dfbda5 * h_b24bae4b43 * h_fd98ba20ee;
         let k_bbfd39f597 = h_c3bcdf190d;
         let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
         let k_bbfd3af597 = h_c4bad1b079;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
-        let k_bc29563ea3 = h_aa2ab089c3;
+        let k_bc29563ea3 = h_17f1c72813;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
         let k_bc461886ba = h_e6b55cd420;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
@@ -7244,8 +7876,8 @@ impl<T: Real> Prepared<T> {
         let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
         let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
-        let k_bd49000970 = h_c115fc9d29;
-        let k_bd50b31916 = h_264fbe2826;
+        let k_bd49000970 = h_3f4ed4d9d0;
+        let k_bd50b31916 = h_f55487d40c;
         let k_bd53f8bd2c = h_fcc68df7f1;
         let k_bd7695a100 = rocket_mass;
         let k_bd8d333784 = h_1fe9c8964e;
@@ -7269,16 +7901,11 @@ impl<T: Real> Prepared<T> {
         let k_bed8831e1b = h_36b281030b;
         let k_bee9fb6cb7 = h_1fe9c8964e;
         let k_bf32bd6b4f = h_eb53bbb13a;
-        let k_bf3ecbe881 = h_180f794517;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
-        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
-        let k_bf4b7e373c = h_4585865a01;
+        let k_bf3ecbe881 = h_954820f756;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_bfb571e182 = h_1fe9c8964e;
@@ -7295,9 +7922,10 @@ impl<T: Real> Prepared<T> {
         let k_c087e6ff48 = h_e440db9e8a;
         let k_c0957c63aa = h_513145bb64;
         let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09f75e9aa = rocket_mass;
         let k_c0a371a396 = h_593714ee45;
         let k_c0a95a4c88 = h_4f6e71a2e4;
-        let k_c0d12ba986 = h_ebec85abef;
+        let k_c0d12ba986 = h_a53aebdf9a;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c126a21d62 = h_0e81779363;
@@ -7320,9 +7948,35 @@ impl<T: Real> Prepared<T> {
         let k_c24c7e89ef = h_c02b9b7745;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
-        let k_c282a963e5 = h_1df83cc514;
+        let k_c282a963e5 = h_b1999dc096;
         let k_c2980bc565 = h_fcc68df7f1;
         let k_c2a50e8fae = h_f333e14148;
         let k_c2a9491ce2 = pivot_x;
@@ -7360,7 +8014,7 @@ impl<T: Real> Prepared<T> {
         let k_c69049e39d = h_c57e2a933e;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_56efcfdcad;
+        let k_c6b0ca882d = h_560918845e;
         let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -7379,13 +8033,12 @@ impl<T: Real> Prepared<T> {
         let k_c7763604f6 = h_322d903dd9;
         let k_c790f5df64 = pivot_z;
         let k_c7da0162eb = rocket_mass;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c7f953a423 = rocket_mass;
         let k_c82c5f8e51 = h_36b281030b;
         let k_c83a573deb = h_c66ccfd1ff;
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
-        let k_c84543ec11 = h_f07bf053a0;
-        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c861257805 = rocket_mass;
         let k_c864c5bdd1 = h_967e269873;
         let k_c8fdae96ab = h_fc69cb6b99;
@@ -7417,8 +8070,8 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_f9b2bf4a2a;
-        let k_cb5092eb9d = h_79ad2fc9a5;
-        let k_cb5099eb9d = h_f86299734c;
+        let k_cb5092eb9d = h_c59a4a3ab2;
+        let k_cb5099eb9d = h_45114ea4d9;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
         let k_cb733d7d20 = h_14bd3e67c9;
@@ -7434,8 +8087,7 @@ impl<T: Real> Prepared<T> {
         let k_cc07ce4e27 = h_1fe9c8964e;
         let k_cc1cfa5aee = h_1fe9c8964e;
         let k_cc1efae432 = h_0e81779363;
-        let k_cc3c3f6582 = h_dea139e9ad;
-        let h_6fa570b832 = ramp_area_moment * ramp_damping;
+        let k_cc3c3f6582 = h_6be5516bf1;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
         let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
         let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
@@ -7450,16 +8102,16 @@ impl<T: Real> Prepared<T> {
         let k_ccdc161cf5 = h_30681fcf3b;
         let k_cce0b22ed8 = h_a78c525189;
         let k_cd00ac04dc = h_0e81779363;
-        let k_cd0d81a1ea = h_fa64986bbc;
+        let k_cd0d81a1ea = h_3b4a6a2432;
         let k_cd32288ce2 = h_a78c525189;
         let k_cd649e1d19 = h_0e81779363;
-        let k_cd67c672d8 = h_16acf1b3d3;
+        let k_cd67c672d8 = h_681563ea2a;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
         let k_cda174ad43 = h_1fe9c8964e;
         let k_cdabd7030d = h_813c2804ce;
-        let h_ea91d61e5c = h_05217b6b53 * h_6755412b9a;
-        let k_cdc1970e08 = h_ea91d61e5c;
+        let h_db4f3997c5 = h_05217b6b53 * h_d4a00af49a;
+        let k_cdc1970e08 = h_db4f3997c5;
         let k_cdc582cd45 = h_35ac32db74;
         let k_cdd61b64e3 = h_1da98d1ef8;
         let k_cdf34a7588 = h_d6c42fc410;
@@ -7473,21 +8125,24 @@ impl<T: Real> Prepared<T> {
         let k_cec9ca93de = h_97c4b5a00d;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf11399ca0 = h_79ad2fc9a5;
-        let k_cf11409ca0 = h_f86299734c;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf33f712bc = h_265848e8ff;
         let k_cf4feac765 = h_ec0a077e3d;
         let k_cf8edf42e4 = rocket_mass;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
-        let k_cfb6379493 = h_aa3a5d50dd;
+        let h_ee0ab3b6d1 = T::c(0.000925925925925926) * h_01b05bc5df;
+        let k_cfb6379493 = h_ee0ab3b6d1;
         let k_cff575443a = h_36b281030b;
         let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d02bf38ff0 = h_fc69cb6b99;
         let k_d04683336b = h_14e85f0851;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_7fd041a94c = h_5259e7fcd5 + h_66c61933c1;
+        let h_3804b0a80f = T::c(-0.02) * h_7fd041a94c;
+        let k_d0808b0b14 = h_3804b0a80f;
         let k_d0b2493983 = h_4d4e096633;
         let k_d0b7de2696 = h_97c4b5a00d;
         let k_d0c6da59bf = h_c57e2a933e;
@@ -7497,7 +8152,6 @@ impl<T: Real> Prepared<T> {
         let k_d101954a8a = h_a4c113b7e6;
         let k_d163bf99ba = h_21e4471d26;
         let k_d1b39a560e = h_4f6e71a2e4;
-        let k_d1be257e0f = h_9f34d173f1;
         let k_d1c27f0282 = h_1fe9c8964e;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
@@ -7506,17 +8160,15 @@ impl<T: Real> Prepared<T> {
         let k_d22e313add = h_7e2b8bbce4;
         let k_d24480db43 = h_2d778736f7;
         let k_d2568f37e1 = h_fc69cb6b99;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
-        let k_d26d899153 = h_a78d88f47d;
+        let h_5ae88b6daa = h_5b990cedc2 * h_9cf355f44e;
+        let k_d26d899153 = h_5ae88b6daa;
         let k_d276797b97 = h_eb53bbb13a;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
-        let k_d357e34cbf = h_aa2ab089c3;
+        let k_d357e34cbf = h_17f1c72813;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d38371205f = h_c6dfa486a3;
@@ -7526,8 +8178,8 @@ impl<T: Real> Prepared<T> {
         let k_d3d58bf836 = h_1fe9c8964e;
         let k_d3df16d6af = h_0e81779363;
         let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d424025e9b = h_aa2ab089c3;
-        let k_d4a8e848be = h_aa2ab089c3;
+        let k_d424025e9b = h_17f1c72813;
+        let k_d4a8e848be = h_17f1c72813;
         let k_d4ac2ac62e = h_c53a5efe87;
         let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d4d6b66705 = h_149cd765e5;
@@ -7543,21 +8195,21 @@ impl<T: Real> Prepared<T> {
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
-        let h_d9ca658bc4 = T::c(-0.016666666666666666) * h_8b0d47c3ed;
-        let k_d5a7b45c0b = h_d9ca658bc4;
+        let h_e3b16dae39 = T::c(-0.016666666666666666) * h_3428025134;
+        let k_d5a7b45c0b = h_e3b16dae39;
         let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_220b8c57c9;
+        let k_d5f6a91a70 = h_9a46dc74b9;
         let k_d5fd27f1af = h_0b606b693e;
         let k_d6177b1277 = h_1fe9c8964e;
         let k_d6300533bd = h_0e81779363;
         let k_d676156c0b = h_f32cd54148;
         let k_d6a7853a78 = h_82818e4610;
-        let k_d6c3e8bdf7 = h_f29bc49f4e;
+        let k_d6c3e8bdf7 = h_8e401a94dd;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
         let k_d6e79dcf08 = h_9f9fb13c17;
         let k_d71e211644 = h_1fe9c8964e;
         let k_d740fc56c6 = h_0b5c65a49b;
-        let k_d74bbe3c68 = h_72201264ce;
+        let k_d74bbe3c68 = h_1fa89cd628;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7aa649f92 = h_bae278a028;
@@ -7581,35 +8233,38 @@ impl<T: Real> Prepared<T> {
         let k_d91bcf94ed = h_b791d59587;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d9383e194c = rocket_mass;
-        let k_d95febe5ad = h_307831ea1f;
+        let k_d95febe5ad = h_1a3162ccbf;
         let k_d97170112b = h_1fe9c8964e;
         let k_d977a7d022 = h_36b281030b;
         let k_d9e0d272e9 = h_1fe9c8964e;
-        let k_d9eb3327ea = h_180f794517;
+        let k_d9eb3327ea = h_954820f756;
         let k_da2196dc10 = h_6e328098a7;
         let k_da3c2518dc = h_638d85818b;
-        let h_9f2672b87a = h_9fbc8db05c * h_ba512ba294;
-        let k_da44beeaa2 = h_9f2672b87a;
+        let h_7add871347 = h_42541cb69d * h_9fbc8db05c;
+        let k_da44beeaa2 = h_7add871347;
         let k_da9269dcbb = rocket_mass;
         let k_dab9208fce = h_4f6e71a2e4;
         let k_db2075f090 = h_56b66b8d62;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_82818e4610;
         let k_db899e5bcf = h_0e81779363;
-        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
-        let k_dc00b01819 = h_74e736198f;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
         let k_dc3d909de6 = h_0e81779363;
         let k_dc5cbad81f = h_3e90b964c2;
         let k_dc5d948de2 = h_0e81779363;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
         let k_dcb1e688bf = h_0e81779363;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd27d4a3e5 = h_21e4471d26;
         let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_5896c781ef;
@@ -7636,6 +8291,7 @@ impl<T: Real> Prepared<T> {
         let k_dee2608b1b = h_1fe9c8964e;
         let k_defabd46fb = rocket_mass;
         let k_df0b4e56dc = h_30681fcf3b;
+        let k_df31990eb9 = rocket_mass;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
         let k_df65dd6e54 = h_68e780515a;
@@ -7649,6 +8305,7 @@ impl<T: Real> Prepared<T> {
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e0bf581901 = h_6e328098a7;
         let k_e0dd15f323 = h_c57e2a933e;
+        let k_e0eba4593d = h_1fe9c8964e;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e140668402 = h_fa7e32e61d;
         let h_e9ebf668bc = T::c(0.002777777777777778) * h_a0148fda52;
@@ -7667,11 +8324,11 @@ impl<T: Real> Prepared<T> {
         let k_e29de2d0a8 = h_5978a12f0a;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e303dce52c = h_0bce4a7056;
+        let k_e303dce52c = h_3b8338b74e;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
         let k_e32c75d357 = h_f32cd54148;
-        let k_e330be218f = h_ea91d61e5c;
+        let k_e330be218f = h_db4f3997c5;
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
@@ -7680,7 +8337,7 @@ impl<T: Real> Prepared<T> {
         let k_e386beea4d = h_fc69cb6b99;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
-        let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3abd5b0d7 = h_970a600c21;
         let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
@@ -7699,8 +8356,8 @@ impl<T: Real> Prepared<T> {
         let k_e4603299e2 = h_0b6572ab5d;
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e4a0171872 = h_36b281030b;
-        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
-        let k_e4c7ca6ad2 = h_ffc9e5698e;
+        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
+        let k_e4c7ca6ad2 = h_127c8a6524;
         let k_e4d556fcf9 = h_82818e4610;
         let k_e4e2b0e837 = h_30681fcf3b;
         let h_9c9734e823 = h_cec56b042c * h_f89e6fc9b3;
@@ -7715,8 +8372,8 @@ impl<T: Real> Prepared<T> {
         let k_e5c8c2988d = h_5978a12f0a;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5e6e35422 = h_532b717602;
-        let h_06d434bd48 = -(h_6aa39a5c68);
-        let k_e5eb0af87c = h_06d434bd48;
+        let h_a4b2806670 = -(h_ebef8c3228);
+        let k_e5eb0af87c = h_a4b2806670;
         let k_e5feaeeaca = h_82818e4610;
         let k_e62889e57c = h_aa3c533991;
         let k_e63a7756ee = h_044b63e788;
@@ -7726,9 +8383,9 @@ impl<T: Real> Prepared<T> {
         let k_e67781c9a7 = h_0dc425f324;
         let k_e6905b98f7 = h_35ac32db74;
         let k_e6d097d319 = h_e440db9e8a;
-        let k_e6dbc866f6 = h_6a509fe0a2;
-        let k_e6de8be0db = h_c115fc9d29;
-        let k_e6fdc902ee = h_b6ee467c61;
+        let k_e6dbc866f6 = h_efe7cf7d7a;
+        let k_e6de8be0db = h_3f4ed4d9d0;
+        let k_e6fdc902ee = h_20d086bbcd;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e79fb363f2 = h_e14fd72b95;
@@ -7743,55 +8400,53 @@ impl<T: Real> Prepared<T> {
         let k_e80e5fa598 = h_7e2b8bbce4;
         let k_e81dcc1f3d = h_0e81779363;
         let k_e85c4adfbc = h_6881798312;
-        let k_e884b2daf9 = h_e73ffe88d5;
+        let k_e884b2daf9 = h_7fa0a5bbb4;
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8f1d893bd = girder_stiffness;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
+        let k_e9585f7ac8 = h_03f787a449;
         let h_4a5a3d5dab = h_1ffe9589a5 * h_cec56b042c;
         let k_e973b51657 = h_4a5a3d5dab;
         let k_e97ab564ec = h_1fe9c8964e;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let k_ea2626b44b = rocket_mass;
         let k_ea45958062 = h_5043f15532;
-        let k_ea534d4dcc = h_a5d0dc9a0a;
-        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea80a59228 = h_0e81779363;
-        let k_eaa8786209 = h_aa2ab089c3;
+        let k_eaa8786209 = h_17f1c72813;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eacfc2738a = h_a103bf06df;
         let k_eb051bef70 = h_6881798312;
         let k_eb4ce1d0eb = h_35ac32db74;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eb946c6997 = h_5832317bce;
         let k_eba0208398 = h_defaf12507;
         let k_ebc20cb9eb = h_eb53bbb13a;
         let k_ebd5db744d = h_fcc68df7f1;
         let k_ebe1acacfa = h_0e81779363;
-        let k_ec1705d039 = h_9f2672b87a;
+        let k_ec1705d039 = h_7add871347;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
         let k_ec3b809b60 = h_36b281030b;
-        let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec4f0a3eca = h_d99d2081f3;
         let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
-        let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
-        let k_ecc58672f7 = h_7c2740a003;
-        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
-        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
+        let h_06e08b6a02 = T::c(-0.08) * h_f31169683f;
+        let k_ed2076edd1 = h_06e08b6a02;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed65c645eb = h_1fe9c8964e;
@@ -7807,13 +8462,12 @@ impl<T: Real> Prepared<T> {
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_eeaabe681d = h_35ac32db74;
-        let k_eeb39407cd = h_d70c16d9fd;
+        let k_eeb39407cd = h_951a5d69bd;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
-        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_5f21a1a883 = h_02a763fc32 * h_f6aec59501;
-        let k_eeed68a406 = h_5f21a1a883;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef5c0d6281 = h_5832317bce;
@@ -7825,6 +8479,8 @@ impl<T: Real> Prepared<T> {
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
         let k_efa004798a = h_be97b72d33;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efda349415 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
         let k_f02511b46a = h_abb1cc3518;
@@ -7833,30 +8489,26 @@ impl<T: Real> Prepared<T> {
         let k_f05ee748f2 = h_bcaa8d1793;
         let k_f06c0e2337 = h_0e81779363;
         let k_f0c1eba77f = h_1fe9c8964e;
-        let k_f0cb11ec58 = h_f29bc49f4e;
+        let k_f0cb11ec58 = h_8e401a94dd;
         let k_f0d2b85be1 = h_ed4a788427;
         let k_f0d8299a92 = h_bf42b846d7;
         let k_f0ec9c1c57 = h_45b443cda4;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f163d2ea91 = h_0d574c00b7;
         let k_f16e1dc9e2 = h_8ddbdcc1b5;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
         let k_f1bf398ecd = h_1fe9c8964e;
         let k_f1cd1bdf1e = h_14bd3e67c9;
         let k_f1ddaf6670 = h_e440db9e8a;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f22dcca0a3 = h_30e1cc8f5e;
+        let k_f22dcca0a3 = h_3e8d6f6ab0;
         let k_f24572edfa = h_0e81779363;
-        let h_a8745ea50f = h_08dd137ca8 * h_7a402b5b5c;
-        let h_8a66f3595c = h_02a763fc32 * h_a8745ea50f;
-        let k_f256e709e3 = h_8a66f3595c;
+        let h_38ee93bace = h_9dcd04426b * h_c75c015ba4;
+        let h_d831ab64b9 = h_16bb0c2146 * h_38ee93bace;
+        let h_9922f044a7 = T::c(0.16666666666666666) * h_d831ab64b9;
+        let k_f256e709e3 = h_9922f044a7;
         let k_f2684bba6c = h_4f6e71a2e4;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_14e85f0851;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_5978a12f0a;
         let k_f3094ea7a2 = rocket_mass;
@@ -7864,12 +8516,12 @@ impl<T: Real> Prepared<T> {
         let k_f3490587d4 = h_21e4471d26;
         let k_f387805071 = h_c27bbaa631;
         let k_f39f1d2b94 = h_f32cd54148;
-        let k_f3a75ed9ea = h_7f0606c708;
+        let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3c85d378d = h_0e81779363;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
@@ -7877,7 +8529,7 @@ impl<T: Real> Prepared<T> {
         let h_d95f3a8051 = T::c(-0.002777777777777778) * h_adfd508357;
         let k_f4789d183d = h_d95f3a8051;
         let k_f481f16c4c = h_0e81779363;
-        let k_f48d5cbf71 = h_a0b9b94b3d;
+        let k_f48d5cbf71 = h_763baa1278;
         let k_f4d9b47510 = rocket_mass;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f51b9fc17d = rocket_mass;
@@ -7890,10 +8542,9 @@ impl<T: Real> Prepared<T> {
         let k_f5beb7a170 = h_0e81779363;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f615dd67d4 = h_010d0f7df8;
-        let k_f65623323c = h_a5e911a62e;
         let k_f691c09c70 = h_47cdd5f329;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2378e1dffb;
+        let k_f69c05683b = h_2a28717d63;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
@@ -7908,22 +8559,20 @@ impl<T: Real> Prepared<T> {
         let k_f7c61e6674 = h_3b03d724de;
         let k_f7e0626ca5 = rocket_mass;
         let k_f7e7ad268b = h_aa8d9a0527;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
-        let h_e99ace636a = h_3c132b9cde * h_7a402b5b5c;
-        let h_a8f3cf91ee = h_98215528fe + h_e99ace636a;
-        let h_dfd6a95e9a = h_a8f3cf91ee * ramp_length;
-        let h_9abb6f6987 = h_dfd6a95e9a + h_e740014ceb;
-        let h_b1fe0a3ebe = h_9abb6f6987 * h_c51d3c1730;
-        let k_f7e7c13d59 = h_b1fe0a3ebe;
+        let h_3a5ec72a56 = T::c(-6.0) * h_8dbed87d34;
+        let h_c04a8e33b4 = h_2d68f0464a + h_3a5ec72a56;
+        let h_9c629ac8ab = h_c04a8e33b4 * ramp_length;
+        let h_c15a3bfebf = h_9c629ac8ab + h_e740014ceb;
+        let h_f2e721158a = h_c15a3bfebf * h_c51d3c1730;
+        let k_f7e7c13d59 = h_f2e721158a;
         let k_f7ff0ed6d4 = h_1fe9c8964e;
         let k_f80ecbd993 = h_0e81779363;
         let k_f83fd658f4 = h_0e81779363;
         let k_f85ba14577 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_ec0a077e3d;
-        let k_f8905fc6d4 = h_98215528fe;
-        let k_f89060c6d4 = h_c0d7fc20c4;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
         let k_f8ca88d342 = h_1fe9c8964e;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
@@ -7936,16 +8585,17 @@ impl<T: Real> Prepared<T> {
         let k_f9755d8bf9 = h_5249c27cc6;
         let k_f9907e9651 = rocket_mass;
         let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f994c7e8ab = h_6aebe60de3;
+        let k_f994c7e8ab = h_ce5cda9c6c;
         let k_f99af24148 = h_079fa9776a;
-        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
-        let k_f9d0b2299f = h_fcd56182da;
+        let h_e2093a71cb = h_82c18aad4d * h_a6d6f77c49;
+        let k_f9d0b2299f = h_e2093a71cb;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_debd2c1492 = h_7f4812e227 + h_8e6450c4d8 + h_930be219a3 + h_a1b083d044;
-        let h_15afa7e739 = gravity * h_debd2c1492;
-        let h_b9252fb120 = h_15afa7e739 + h_54007c3699 + h_a8095d87f3 + h_c02e5d6dad;
-        let k_f9d9faa03c = h_b9252fb120;
+        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_df0d2e26b5 = gravity * h_da472db1b0;
+        let h_8f05a55a92 = h_986b306633 + h_a8095d87f3 + h_df0d2e26b5;
+        let k_f9d9faa03c = h_8f05a55a92;
         let k_f9f086f221 = h_c57e2a933e;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a67c523 = h_700148e033;
@@ -7955,12 +8605,13 @@ impl<T: Real> Prepared<T> {
         let k_fa6d4c7a5e = h_a4c113b7e6;
         let k_fa71d956a7 = h_eb53bbb13a;
         let k_fa731fc2bb = h_0e81779363;
-        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa9cfebb16 = rocket_mass;
-        let k_faa54098a7 = h_0337a62245;
+        let k_faa54098a7 = h_ae10dc2e91;
         let k_fab6348500 = h_e09904d166;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_fb03f3b7f6 = h_0dd1abc304;
         let k_fb15aba7bf = h_ce0fa8ff33;
@@ -7975,19 +8626,16 @@ impl<T: Real> Prepared<T> {
         let k_fbc8c1a092 = h_0e81779363;
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
-        let h_4ee4c3f3f4 = -(h_890be32ced);
-        let k_fbef89d92a = h_4ee4c3f3f4;
+        let h_c4d4005120 = -(h_46cdb8891b);
+        let k_fbef89d92a = h_c4d4005120;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc6773776b = h_0e81779363;
         let k_fc6ad19de7 = h_c57e2a933e;
         let k_fc75089655 = h_827b024610;
-        let k_fcad41605f = h_48ed08adf3;
         let k_fcdc284585 = h_14bd3e67c9;
         let k_fce9a3caf5 = rocket_mass;
         let k_fd11410ac0 = h_8ddbdcc1b5;
         let h_0625a93bb2 = T::c(24.0) * h_99708bd2c0;
-        let h_361881e926 = h_6355f83c98 * h_c5e9027b04 * ramp_damping;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
@@ -8008,14 +8656,16 @@ impl<T: Real> Prepared<T> {
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
-        let h_55e617c069 = h_361881e926 + h_c4d4f1ae84;
-        let h_6468f6eb24 = T::c(-12.0) * h_55e617c069 * ramp_support;
-        let h_e91d7ed6ff = h_0625a93bb2 + h_6468f6eb24;
-        let h_4cda9c1291 = h_e91d7ed6ff * ramp_support;
+        let h_ff01ef8435 = h_6a512a8187 * h_c5e9027b04 * h_ca7438a34b;
+        let h_d2352819b0 = h_c4d4f1ae84 + h_ff01ef8435;
+        let h_82335427f4 = T::c(-12.0) * h_d2352819b0 * ramp_support;
+        let h_9eb87f998d = h_0625a93bb2 + h_82335427f4;
+        let h_3426da5896 = h_9eb87f998d * ramp_support;
         let h_6c115c89a7 = T::c(4.0) * h_1342aa20a7;
         let h_326af0b178 = T::c(36.0) * h_0735d39b9b * h_77c8e3be9f * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -8037,8 +8687,8 @@ impl<T: Real> Prepared<T> {
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_dc8945ffa4 = h_326af0b178 + h_4ff3cc4289 + h_db4686ae44;
         let h_fa831c9020 = h_dc8945ffa4 * ramp_length;
-        let h_cceadd0030 = h_4cda9c1291 + h_6c115c89a7 + h_fa831c9020;
-        let k_fd2d014617 = h_cceadd0030;
+        let h_747f6efe35 = h_3426da5896 + h_6c115c89a7 + h_fa831c9020;
+        let k_fd2d014617 = h_747f6efe35;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd41334015 = h_2986915827;
         let k_fd84ac5df1 = h_c51b06fcd5;
@@ -8053,10 +8703,8 @@ impl<T: Real> Prepared<T> {
         let k_fe2835b6d6 = h_2986915827;
         let k_fe28700303 = h_e12c88439f;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_583f2b36bb = h_a8745ea50f * h_b13fe5c8ea;
-        let k_fe52e33fb0 = h_583f2b36bb;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87189fed = h_0755ca5e96;
+        let h_eb6c710d60 = T::c(-0.3333333333333333) * h_d831ab64b9;
+        let k_fe52e33fb0 = h_eb6c710d60;
         let k_febcb53f18 = h_2986915827;
         let k_fecb119054 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
@@ -8067,8 +8715,10 @@ impl<T: Real> Prepared<T> {
             * h_6116794c7e;
         let k_ff9e007648 = h_df230ed387;
         let k_ffc2a30240 = h_ded2308648;
+        let h_b9e3182102 = T::c(-0.125) * h_f31169683f;
+        let k_ffddb48a64 = h_b9e3182102;
         let k_ffddcea2f1 = rocket_mass;
-        let k_fff80ac497 = h_b1fe0a3ebe;
+        let k_fff80ac497 = h_f2e721158a;
         let k_fffb1deb41 = h_a78c525189;
         Prepared {
             gravity,
@@ -8118,22 +8768,20 @@ impl<T: Real> Prepared<T> {
             h_609791f9bb,
             h_60a03c53f9,
             h_65f521642f,
+            h_6ff36d3fe3,
             h_7d41df5a06,
             h_8b0881d439,
             h_93bb5f8564,
             h_949e51c7c5,
             h_9b31dcb631,
-            h_9df70426c7,
             h_9e6372a7e8,
             h_9e6a3dfc18,
             h_a2ebe9b05c,
             h_a4ce078f53,
-            h_a6e3af02b0,
             h_a724b6059b,
             h_affcc40b0e,
             h_d8ef036283,
             h_d921ae034d,
-            h_dbb4324dbb,
             h_de8dd9a707,
             h_def91b8431,
             h_e913e56c6b,
@@ -8226,21 +8874,25 @@ impl<T: Real> Prepared<T> {
             k_063ecac384,
             k_0643902347,
             k_067a317406,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_068a4faf9e,
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
             k_06b22a2039,
-            k_06bd8b5fa6,
-            k_06bd905fa6,
             k_06c38d7605,
             k_07014ced3e,
             k_070b5fa684,
+            k_071d26af11,
             k_071ec94b82,
             k_073c9940a3,
             k_07430d622b,
             k_076322f28e,
             k_0764e04abb,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07b03028b3,
             k_07bb5ce23e,
@@ -8289,8 +8941,6 @@ impl<T: Real> Prepared<T> {
             k_0a743eb88c,
             k_0aa4a87167,
             k_0aa760376e,
-            k_0aaae8fcf8,
-            k_0aaaeffcf8,
             k_0abad05e6f,
             k_0acf563111,
             k_0ad65466bc,
@@ -8306,7 +8956,6 @@ impl<T: Real> Prepared<T> {
             k_0bc377f994,
             k_0bc77d145a,
             k_0c04be8406,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c258457c0,
             k_0c26ea8f9a,
@@ -8316,16 +8965,13 @@ impl<T: Real> Prepared<T> {
             k_0c3d0359b3,
             k_0c3d0459b3,
             k_0c3f741425,
-            k_0c8f3663a8,
-            k_0c8f3d63a9,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
-            k_0cc1480529,
-            k_0cc14b0529,
             k_0cd03d855c,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d06ff24a4,
             k_0d073149cd,
             k_0d44b098ff,
@@ -8345,13 +8991,12 @@ impl<T: Real> Prepared<T> {
             k_0eaacb2ee6,
             k_0eb6799831,
             k_0f08144c4a,
-            k_0f088dee7d,
-            k_0f0894ee7d,
             k_0f1ec55fc3,
             k_0f6a3c3c6a,
             k_0f6a413c6a,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f9581bd80,
             k_0fa7cfc20f,
             k_0fc4ac8521,
             k_0fd4641968,
@@ -8380,6 +9025,7 @@ impl<T: Real> Prepared<T> {
             k_112e47bfe7,
             k_112e4cbfe7,
             k_1133063885,
+            k_114e0dddca,
             k_118313e598,
             k_119bc7c4e3,
             k_11c8dfe53e,
@@ -8420,12 +9066,11 @@ impl<T: Real> Prepared<T> {
             k_15264fc4a9,
             k_152656c4a9,
             k_153eabf1c2,
+            k_154310e1a3,
             k_155c5aa52c,
             k_155cf9c2b5,
             k_156e5de194,
             k_1590ba15fe,
-            k_15fca30c13,
-            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -8436,6 +9081,7 @@ impl<T: Real> Prepared<T> {
             k_165cc86c5d,
             k_167be61a85,
             k_168532cabb,
+            k_16b94098de,
             k_16cebe4670,
             k_16e1282e29,
             k_17124f2f18,
@@ -8453,6 +9099,7 @@ impl<T: Real> Prepared<T> {
             k_190c705fdc,
             k_1975ece2f7,
             k_1975ede2f7,
+            k_19a24dc532,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19f4e40ce2,
@@ -8472,6 +9119,7 @@ impl<T: Real> Prepared<T> {
             k_1b25e16160,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
@@ -8496,10 +9144,11 @@ impl<T: Real> Prepared<T> {
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c5102aa7d,
+            k_1c7979f7d7,
+            k_1c797af7d7,
             k_1c92327cd8,
-            k_1c9eca1ce8,
-            k_1c9ecd1ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1d0010ed76,
             k_1d5994c7a0,
             k_1d9296dc30,
@@ -8507,15 +9156,13 @@ impl<T: Real> Prepared<T> {
             k_1da995942e,
             k_1de5bd8b0b,
             k_1df459afe8,
+            k_1df7388c61,
             k_1e2ca07e11,
             k_1e2fe1d0b6,
             k_1e36a14036,
-            k_1e5dfc9f40,
-            k_1e5dff9f40,
             k_1e70b09540,
             k_1eb478e84d,
             k_1ee6a44710,
-            k_1eec231cb0,
             k_1ef4c630d1,
             k_1f0ee98f34,
             k_1f4c2ab43d,
@@ -8531,6 +9178,10 @@ impl<T: Real> Prepared<T> {
             k_20166b1629,
             k_201a4ef488,
             k_203b69e24c,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_208d9998a2,
             k_209694ef51,
@@ -8547,6 +9198,10 @@ impl<T: Real> Prepared<T> {
             k_21599d2509,
             k_21989fa62a,
             k_21b0203a2b,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21c2bdaf8b,
             k_21e2a01ad8,
@@ -8568,6 +9223,7 @@ impl<T: Real> Prepared<T> {
             k_232451083e,
             k_23476a01ce,
             k_2366015b23,
+            k_2381474a85,
             k_23a47b5aaf,
             k_240e212f54,
             k_244b75dfed,
@@ -8579,7 +9235,6 @@ impl<T: Real> Prepared<T> {
             k_249b8e671f,
             k_24b9069714,
             k_24c6d1defd,
-            k_24d5a458a3,
             k_24ff28798e,
             k_25020543cc,
             k_250818e4da,
@@ -8594,11 +9249,8 @@ impl<T: Real> Prepared<T> {
             k_25ed17cc3b,
             k_25ed18cc3b,
             k_25f00f4a42,
-            k_25fe795489,
-            k_25fe7a5489,
             k_26008cda10,
             k_26035bd29a,
-            k_2633d01cb4,
             k_263907c8af,
             k_267c625571,
             k_267de82732,
@@ -8610,8 +9262,6 @@ impl<T: Real> Prepared<T> {
             k_27625b7758,
             k_27625e7758,
             k_2766ef319f,
-            k_2782e672b6,
-            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27d0941cac,
@@ -8619,8 +9269,6 @@ impl<T: Real> Prepared<T> {
             k_2809d02891,
             k_280af17eb8,
             k_282a5c8aab,
-            k_282e0b39c0,
-            k_282e0c39c0,
             k_28414f30d1,
             k_28415030d1,
             k_28ca603269,
@@ -8633,6 +9281,10 @@ impl<T: Real> Prepared<T> {
             k_29644f966c,
             k_297af3de97,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
             k_29f3329713,
             k_2a0dbdb68f,
             k_2a3443b23b,
@@ -8658,16 +9310,25 @@ impl<T: Real> Prepared<T> {
             k_2be6eb01a4,
             k_2bf1411903,
             k_2c13cf9cb1,
+            k_2c3f092cef,
             k_2c81988852,
             k_2cb959a95c,
             k_2cb9cd8aa1,
             k_2cce799636,
             k_2cce7c9636,
             k_2cf5013fe1,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d4797f6bb,
             k_2d4e48a5fb,
             k_2d8cd6c571,
             k_2dea4fc621,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e1ca87e88,
@@ -8689,7 +9350,12 @@ impl<T: Real> Prepared<T> {
             k_2f724773fe,
             k_2f93934ed3,
             k_2fc1ade55b,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
             k_3042464f80,
+            k_304b1c60f8,
             k_30567898ce,
             k_3058dbb804,
             k_305bb10919,
@@ -8699,18 +9365,23 @@ impl<T: Real> Prepared<T> {
             k_31554978b8,
             k_315a308706,
             k_315a358706,
+            k_315aa055ff,
+            k_315aa155ff,
             k_316277ccee,
             k_31778998b7,
             k_31808eec74,
             k_31a12b8250,
             k_31be98558e,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
             k_31ea8183bd,
             k_31fd275254,
             k_324f2004c7,
             k_32701ad5c4,
             k_328873d9ea,
-            k_32c6b38b36,
-            k_32c6b88b36,
+            k_32ab33d80d,
             k_32ec025ff8,
             k_32ff832450,
             k_33259c21d6,
@@ -8742,8 +9413,6 @@ impl<T: Real> Prepared<T> {
             k_34c75cdfd6,
             k_34cfeafecf,
             k_34e7c329db,
-            k_3533ca9351,
-            k_3533d19351,
             k_3561d0bd0f,
             k_3561d5bd0f,
             k_35a787b21e,
@@ -8759,6 +9428,7 @@ impl<T: Real> Prepared<T> {
             k_3755bf0b4b,
             k_3755c00b4b,
             k_375673ee1f,
+            k_37803da5c3,
             k_37814609ee,
             k_37a4f0bd21,
             k_37c308d35f,
@@ -8766,13 +9436,16 @@ impl<T: Real> Prepared<T> {
             k_37d84ee589,
             k_37dd80258d,
             k_37e5c1d372,
-            k_37f0e6ce6f,
             k_37f7890b32,
             k_3817bf7ea4,
             k_38274d5834,
             k_382af64243,
             k_3838c8673e,
             k_3847a33c15,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
             k_388cee17de,
             k_38a1af1e2d,
             k_38da1d1f43,
@@ -8800,14 +9473,20 @@ impl<T: Real> Prepared<T> {
             k_3abd0283fd,
             k_3ac329ec0f,
             k_3adfd816fd,
+            k_3ae865ef1f,
             k_3aebc0a07f,
             k_3aeea99f36,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3b58506788,
             k_3b5ba7f90f,
             k_3b71230985,
             k_3bb06de67d,
             k_3bb072e67d,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
             k_3bfbc12419,
             k_3c2e64d13d,
             k_3c3b1c26bb,
@@ -8831,6 +9510,7 @@ impl<T: Real> Prepared<T> {
             k_3de2262057,
             k_3de2272057,
             k_3dfdbef04c,
+            k_3e3c4b0c57,
             k_3e45914825,
             k_3e4f0fc967,
             k_3e5dc1e3a9,
@@ -8855,7 +9535,6 @@ impl<T: Real> Prepared<T> {
             k_40507d1059,
             k_4084e373c0,
             k_409629a5e8,
-            k_409dc8dd46,
             k_40b9b0d3a1,
             k_40bd7814d1,
             k_40fcb65553,
@@ -8877,8 +9556,13 @@ impl<T: Real> Prepared<T> {
             k_421c9a74da,
             k_4243d2b60c,
             k_4283d603a8,
+            k_42a1156ecb,
             k_42a4ad89b5,
             k_42b969de7f,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
             k_42da32782c,
             k_42db836492,
             k_42e18926ea,
@@ -8906,6 +9590,11 @@ impl<T: Real> Prepared<T> {
             k_4568c5f441,
             k_456b6690c7,
             k_457b07b295,
+            k_458c43cf57,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_45ab245809,
             k_45c458ed2f,
             k_45eaf43762,
@@ -8976,6 +9665,7 @@ impl<T: Real> Prepared<T> {
             k_4c67920962,
             k_4c90ef0e74,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4cf5f2a450,
             k_4cf9bc58cf,
             k_4d39c7c488,
@@ -9053,7 +9743,6 @@ impl<T: Real> Prepared<T> {
             k_5229b6b3ed,
             k_52795b376f,
             k_5298dc76bb,
-            k_5304431e89,
             k_53048928b5,
             k_5327328cda,
             k_532ca8ebcf,
@@ -9099,6 +9788,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567814bc49,
             k_567be10055,
             k_56a4c4562a,
             k_56a7679c41,
@@ -9113,8 +9803,6 @@ impl<T: Real> Prepared<T> {
             k_5702408fe1,
             k_571b4f93d3,
             k_574c9580cb,
-            k_575ce5e652,
-            k_575cece652,
             k_57bea0ee12,
             k_57c546ffbe,
             k_57c56a38a2,
@@ -9152,8 +9840,6 @@ impl<T: Real> Prepared<T> {
             k_5a9b5f3856,
             k_5a9c457388,
             k_5ac37c3d00,
-            k_5ad8f6d92c,
-            k_5ad8f9d92c,
             k_5ae6e86557,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -9162,10 +9848,10 @@ impl<T: Real> Prepared<T> {
             k_5b6fdb91ca,
             k_5b841c04a6,
             k_5b9a5e363e,
+            k_5bb3652f85,
             k_5bd351b7ae,
             k_5be02cf540,
             k_5be0e50aa6,
-            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c37527d04,
@@ -9182,8 +9868,6 @@ impl<T: Real> Prepared<T> {
             k_5cd3f6998c,
             k_5d35e26df4,
             k_5d38c995c2,
-            k_5d4218d49e,
-            k_5d421dd49e,
             k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
@@ -9194,6 +9878,10 @@ impl<T: Real> Prepared<T> {
             k_5de0c4a633,
             k_5debd67161,
             k_5dee3b7a5d,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e197795b5,
             k_5e2078b98f,
             k_5e27398f0c,
@@ -9215,7 +9903,6 @@ impl<T: Real> Prepared<T> {
             k_600198aad7,
             k_60090b80b5,
             k_6028825eb1,
-            k_60445aabcc,
             k_604cf55790,
             k_6079034c78,
             k_60a2cec9eb,
@@ -9233,6 +9920,10 @@ impl<T: Real> Prepared<T> {
             k_62175b0e93,
             k_6222e556cd,
             k_6229212235,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_62408605fd,
             k_624e56aa62,
             k_625f8f21c0,
@@ -9260,6 +9951,7 @@ impl<T: Real> Prepared<T> {
             k_640eccf023,
             k_6428064f87,
             k_6465d9e517,
+            k_646d70aa1b,
             k_6477632314,
             k_647fc1412d,
             k_648a09f49c,
@@ -9268,8 +9960,6 @@ impl<T: Real> Prepared<T> {
             k_64b181511c,
             k_64c05ae2bb,
             k_64db83b73c,
-            k_64ded40da2,
-            k_64ded50da2,
             k_64e4cdd727,
             k_650c1e7e6d,
             k_6516e4e643,
@@ -9281,8 +9971,6 @@ impl<T: Real> Prepared<T> {
             k_655b6214b4,
             k_65839f3cdc,
             k_65840a01ef,
-            k_659fd91b53,
-            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -9293,13 +9981,16 @@ impl<T: Real> Prepared<T> {
             k_6668ffc8a6,
             k_668181fe82,
             k_66b2b7f031,
+            k_66c6a568d1,
             k_66ca0b2a61,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_66f76f9d98,
             k_67100fb6ea,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
-            k_6736d79731,
             k_675f477a7b,
             k_678d0954a5,
             k_679065762a,
@@ -9317,8 +10008,6 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_68d0619562,
             k_68e9e089ca,
-            k_68fa922416,
-            k_68fa952416,
             k_68ffff0370,
             k_6900000370,
             k_690a8531f9,
@@ -9355,7 +10044,6 @@ impl<T: Real> Prepared<T> {
             k_6c150237ae,
             k_6c1df52d74,
             k_6c33cc031e,
-            k_6c3e37b6f5,
             k_6c77e94c7f,
             k_6c814fb728,
             k_6c8153b728,
@@ -9421,8 +10109,6 @@ impl<T: Real> Prepared<T> {
             k_713ca937c2,
             k_715e29891b,
             k_715f672e7e,
-            k_71d459f691,
-            k_71d45ef691,
             k_71d823114c,
             k_7217da1f72,
             k_721e0cdbcc,
@@ -9441,9 +10127,11 @@ impl<T: Real> Prepared<T> {
             k_7351e95bc3,
             k_73b29c1a46,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73f08761f3,
             k_73fd8765b8,
             k_741ffa8a45,
+            k_74231b9156,
             k_745805888e,
             k_7463a7dbbc,
             k_748434298a,
@@ -9475,8 +10163,6 @@ impl<T: Real> Prepared<T> {
             k_775d134138,
             k_777493ba3b,
             k_778fe532e9,
-            k_779b6e5cf6,
-            k_779b755cf6,
             k_77d20f8ce2,
             k_77f2e9b05d,
             k_77f7679b02,
@@ -9492,8 +10178,8 @@ impl<T: Real> Prepared<T> {
             k_7954ff1851,
             k_796870e5a7,
             k_7968de83ab,
+            k_7988caf5b8,
             k_79954e5e92,
-            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af5efc44,
@@ -9524,6 +10210,8 @@ impl<T: Real> Prepared<T> {
             k_7cb1336567,
             k_7cc0285a2b,
             k_7ccdf5a79d,
+            k_7cdf59fe56,
+            k_7cdf60fe56,
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d28a57c4a,
@@ -9545,6 +10233,10 @@ impl<T: Real> Prepared<T> {
             k_7ed7d789bb,
             k_7edc9b06be,
             k_7f02517671,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f312b4642,
             k_7f3f344fd7,
             k_7f446e925c,
@@ -9569,6 +10261,10 @@ impl<T: Real> Prepared<T> {
             k_80cb221df3,
             k_80e1548e51,
             k_80e395f7fd,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
             k_80f90c8389,
             k_80fcbfe50d,
             k_811658a924,
@@ -9605,6 +10301,7 @@ impl<T: Real> Prepared<T> {
             k_83fad3fea5,
             k_8407c2edfe,
             k_841e94b5d9,
+            k_84666d3855,
             k_84aaffe701,
             k_84bfed6958,
             k_84c467ffd4,
@@ -9651,7 +10348,6 @@ impl<T: Real> Prepared<T> {
             k_87fe2fe885,
             k_8811815488,
             k_881f6144d9,
-            k_886def8bc6,
             k_888c6673f5,
             k_888dc32991,
             k_888f90afa3,
@@ -9666,13 +10362,16 @@ impl<T: Real> Prepared<T> {
             k_8957a68f71,
             k_8980c69e7b,
             k_89a01cdc63,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
             k_89bc7d9c96,
+            k_89e08ed4ee,
             k_89e426098c,
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
-            k_8a3ed26f2b,
-            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a98266eaf,
             k_8a993ce5bb,
@@ -9687,13 +10386,15 @@ impl<T: Real> Prepared<T> {
             k_8b2faf857f,
             k_8b6802993f,
             k_8b70eee9e8,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
             k_8b84ca3749,
             k_8ba39c7d52,
             k_8c02ec74ae,
             k_8c05de0e1a,
             k_8c0661c9a1,
-            k_8c156f7270,
-            k_8c15727270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -9703,6 +10404,12 @@ impl<T: Real> Prepared<T> {
             k_8cb094992c,
             k_8cba84dc11,
             k_8cd81fdc15,
+            k_8cd9d1b12b,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
             k_8cf8584ac3,
             k_8d07713bc2,
             k_8d080f6cb7,
@@ -9747,8 +10454,6 @@ impl<T: Real> Prepared<T> {
             k_91e26b9072,
             k_91e645e5d9,
             k_91fdac58a6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
@@ -9758,7 +10463,9 @@ impl<T: Real> Prepared<T> {
             k_93544b169d,
             k_936c29d8b1,
             k_9385deea94,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
             k_943a7b7377,
             k_943c139f12,
             k_9449b81249,
@@ -9767,15 +10474,18 @@ impl<T: Real> Prepared<T> {
             k_94b13b2ef1,
             k_94fd58bfc5,
             k_9521fb7599,
+            k_95393338ad,
             k_95477e155b,
             k_95477f155b,
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957a1a04ac,
             k_957d9e0a5a,
             k_959c31460a,
             k_95a811e614,
             k_95c7d497b5,
+            k_95d825ad17,
             k_95f19b9157,
             k_95f44aef93,
             k_960bbb7bd1,
@@ -9783,6 +10493,7 @@ impl<T: Real> Prepared<T> {
             k_960fae31ce,
             k_9621ba98fa,
             k_962eda9e62,
+            k_9640d64b0d,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -9794,8 +10505,6 @@ impl<T: Real> Prepared<T> {
             k_96cbf56993,
             k_96d1b017b2,
             k_972420b7c3,
-            k_974465025b,
-            k_97446a025b,
             k_9757e6d817,
             k_97b6bf7afc,
             k_97b778b31d,
@@ -9805,7 +10514,12 @@ impl<T: Real> Prepared<T> {
             k_982e740df1,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_98ae95fd7e,
+            k_98b956d6ed,
             k_98dcb0c3d6,
             k_98f090558e,
             k_990c27f69a,
@@ -9813,6 +10527,10 @@ impl<T: Real> Prepared<T> {
             k_9913799979,
             k_991bdc86dd,
             k_991f207f7a,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_9965549067,
             k_999f43be20,
             k_99e3ae6a4d,
@@ -9827,6 +10545,7 @@ impl<T: Real> Prepared<T> {
             k_9ab8520f23,
             k_9abaafe66c,
             k_9ad7293e30,
+            k_9aeb17af01,
             k_9b0cee8cd1,
             k_9b117a0543,
             k_9b200609ab,
@@ -9848,6 +10567,10 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
             k_9cb78e4c62,
             k_9ce1d18d55,
             k_9d0d029147,
@@ -9877,6 +10600,7 @@ impl<T: Real> Prepared<T> {
             k_9f9b3e5cf2,
             k_9fad883c4e,
             k_9fb0f95be7,
+            k_9fe58a2ff4,
             k_a12504dbf8,
             k_a1a5d0597f,
             k_a1a5e5fee9,
@@ -9899,6 +10623,7 @@ impl<T: Real> Prepared<T> {
             k_a309f2331c,
             k_a30ca48eda,
             k_a31f1319fb,
+            k_a32de57d4c,
             k_a344ea744d,
             k_a3615b1cec,
             k_a3652b37a6,
@@ -9906,8 +10631,6 @@ impl<T: Real> Prepared<T> {
             k_a38db47a41,
             k_a3a34a006f,
             k_a3decc96cb,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a3f51f8265,
             k_a3ff2d8f89,
             k_a40beeab74,
@@ -9934,6 +10657,7 @@ impl<T: Real> Prepared<T> {
             k_a667a3bc01,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
             k_a72c9b3b2c,
@@ -9954,8 +10678,6 @@ impl<T: Real> Prepared<T> {
             k_a9957defa4,
             k_a9ad5181a8,
             k_a9cb45574e,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aa0dd07922,
             k_aa1e31bac0,
             k_aa3f85393a,
@@ -9978,8 +10700,6 @@ impl<T: Real> Prepared<T> {
             k_ab790062cf,
             k_ab7970653b,
             k_ab7977653b,
-            k_ab7b9e0d1c,
-            k_ab7ba30d1c,
             k_aba31e26d0,
             k_aba8daf191,
             k_abcb06e416,
@@ -9989,8 +10709,6 @@ impl<T: Real> Prepared<T> {
             k_ac1e7cb866,
             k_ac1e7db866,
             k_ac2f72ebed,
-            k_ac44f88863,
-            k_ac44fb8863,
             k_ac6727b06f,
             k_aca010a2fc,
             k_acc4b8ed38,
@@ -10007,10 +10725,10 @@ impl<T: Real> Prepared<T> {
             k_adb7d457ce,
             k_adc8cf0794,
             k_adc8d00794,
-            k_addcb2737e,
-            k_addcb9737e,
+            k_addf012ab4,
             k_ae0f881cf2,
             k_ae13c8e49f,
+            k_ae34c39f52,
             k_ae4a09c340,
             k_ae4ff9a6b4,
             k_ae6a82fd63,
@@ -10041,6 +10759,10 @@ impl<T: Real> Prepared<T> {
             k_b0c0c37cc4,
             k_b1189d3b26,
             k_b118d79969,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
             k_b14340b226,
             k_b14b717b67,
             k_b14b787b67,
@@ -10055,6 +10777,7 @@ impl<T: Real> Prepared<T> {
             k_b25c199109,
             k_b27be09434,
             k_b284f9b4f6,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2da3ae6e5,
             k_b2ecc0542e,
@@ -10075,7 +10798,6 @@ impl<T: Real> Prepared<T> {
             k_b3dff248c8,
             k_b3f4cb8244,
             k_b4005776e8,
-            k_b411686d12,
             k_b44784086f,
             k_b460f96965,
             k_b477aa98a0,
@@ -10121,6 +10843,7 @@ impl<T: Real> Prepared<T> {
             k_b857e3ab1b,
             k_b858d6177d,
             k_b878527f91,
+            k_b893595abb,
             k_b8b135a592,
             k_b911a908f2,
             k_b93afd5c2c,
@@ -10135,8 +10858,6 @@ impl<T: Real> Prepared<T> {
             k_ba0979ae78,
             k_ba1d8bbcc9,
             k_ba234264db,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba6099f212,
             k_ba75ef5f76,
@@ -10157,6 +10878,11 @@ impl<T: Real> Prepared<T> {
             k_bc0b12be1a,
             k_bc1a008d48,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
@@ -10200,8 +10926,6 @@ impl<T: Real> Prepared<T> {
             k_bee9fb6cb7,
             k_bf32bd6b4f,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7e373c,
             k_bf5f7d9282,
             k_bf661a5b37,
             k_bf6e2368cd,
@@ -10222,6 +10946,7 @@ impl<T: Real> Prepared<T> {
             k_c087e6ff48,
             k_c0957c63aa,
             k_c0958163aa,
+            k_c09f75e9aa,
             k_c0a371a396,
             k_c0a95a4c88,
             k_c0d12ba986,
@@ -10244,6 +10969,10 @@ impl<T: Real> Prepared<T> {
             k_c24c7e89ef,
             k_c25849ed45,
             k_c25d2f0847,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
             k_c279245b1f,
             k_c28026a904,
             k_c282a963e5,
@@ -10299,13 +11028,12 @@ impl<T: Real> Prepared<T> {
             k_c7763604f6,
             k_c790f5df64,
             k_c7da0162eb,
+            k_c7ed4649d0,
             k_c7f953a423,
             k_c82c5f8e51,
             k_c83a573deb,
             k_c83a583deb,
             k_c83e02c913,
-            k_c84543ec11,
-            k_c84544ec11,
             k_c861257805,
             k_c864c5bdd1,
             k_c8fdae96ab,
@@ -10379,12 +11107,9 @@ impl<T: Real> Prepared<T> {
             k_cec9ca93de,
             k_cee3c361fb,
             k_cef7ffb517,
-            k_cf11399ca0,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf1a7206bc,
             k_cf2862ad59,
-            k_cf33f712bc,
             k_cf4feac765,
             k_cf8edf42e4,
             k_cfa2dd89f9,
@@ -10393,6 +11118,7 @@ impl<T: Real> Prepared<T> {
             k_cffa4fc8e0,
             k_d02bf38ff0,
             k_d04683336b,
+            k_d0808b0b14,
             k_d0b2493983,
             k_d0b7de2696,
             k_d0c6da59bf,
@@ -10402,7 +11128,6 @@ impl<T: Real> Prepared<T> {
             k_d101954a8a,
             k_d163bf99ba,
             k_d1b39a560e,
-            k_d1be257e0f,
             k_d1c27f0282,
             k_d1e155618f,
             k_d2179397a1,
@@ -10410,8 +11135,6 @@ impl<T: Real> Prepared<T> {
             k_d22e313add,
             k_d24480db43,
             k_d2568f37e1,
-            k_d26a3ef2e6,
-            k_d26a43f2e6,
             k_d26d899153,
             k_d276797b97,
             k_d2864a8dc0,
@@ -10504,6 +11227,7 @@ impl<T: Real> Prepared<T> {
             k_dcb1e688bf,
             k_dccc83ccbd,
             k_dce5944898,
+            k_dd139a4452,
             k_dd27d4a3e5,
             k_dd2844826c,
             k_dd33d4fa3d,
@@ -10528,6 +11252,7 @@ impl<T: Real> Prepared<T> {
             k_dee2608b1b,
             k_defabd46fb,
             k_df0b4e56dc,
+            k_df31990eb9,
             k_df49d426b2,
             k_df65dd6e54,
             k_df74c04e59,
@@ -10540,6 +11265,7 @@ impl<T: Real> Prepared<T> {
             k_e008fdf413,
             k_e0bf581901,
             k_e0dd15f323,
+            k_e0eba4593d,
             k_e138d48de0,
             k_e140668402,
             k_e166a2fc2b,
@@ -10632,15 +11358,15 @@ impl<T: Real> Prepared<T> {
             k_e8f1d893bd,
             k_e91bccc471,
             k_e94f56549f,
+            k_e9585f7ac8,
             k_e973b51657,
             k_e97ab564ec,
             k_e9bbf633d0,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_ea2626b44b,
             k_ea45958062,
-            k_ea534d4dcc,
-            k_ea53504dcc,
             k_ea7379b339,
             k_ea80a59228,
             k_eaa8786209,
@@ -10650,7 +11376,6 @@ impl<T: Real> Prepared<T> {
             k_eacfc2738a,
             k_eb051bef70,
             k_eb4ce1d0eb,
-            k_eb69de3ec0,
             k_eb9305c829,
             k_eb946c6997,
             k_eba0208398,
@@ -10665,12 +11390,11 @@ impl<T: Real> Prepared<T> {
             k_ec72075ab6,
             k_ec74b136a5,
             k_ec8601cdfa,
-            k_ecc58672f7,
-            k_ecc58d72f7,
             k_ecd77f1e09,
             k_ecf9208f83,
             k_ed0984a74e,
             k_ed17c00778,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed65c645eb,
             k_ed6712da94,
@@ -10700,6 +11424,7 @@ impl<T: Real> Prepared<T> {
             k_ef90237ced,
             k_ef96fb666f,
             k_efa004798a,
+            k_efbef55e34,
             k_efda349415,
             k_f012f97c48,
             k_f02511b46a,
@@ -10712,13 +11437,9 @@ impl<T: Real> Prepared<T> {
             k_f0d2b85be1,
             k_f0d8299a92,
             k_f0ec9c1c57,
-            k_f12d6f8d91,
-            k_f12d728d91,
             k_f1334615f7,
             k_f163d2ea91,
             k_f16e1dc9e2,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
             k_f1bf398ecd,
             k_f1cd1bdf1e,
             k_f1ddaf6670,
@@ -10729,7 +11450,6 @@ impl<T: Real> Prepared<T> {
             k_f2684bba6c,
             k_f29ef41453,
             k_f2accf0b2a,
-            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f3094ea7a2,
@@ -10759,7 +11479,6 @@ impl<T: Real> Prepared<T> {
             k_f5beb7a170,
             k_f5f82dd17b,
             k_f615dd67d4,
-            k_f65623323c,
             k_f691c09c70,
             k_f697b3ee5e,
             k_f69c05683b,
@@ -10808,11 +11527,11 @@ impl<T: Real> Prepared<T> {
             k_fa6d4c7a5e,
             k_fa71d956a7,
             k_fa731fc2bb,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa9cfebb16,
             k_faa54098a7,
             k_fab6348500,
+            k_fad868eec4,
             k_fb03f3b7f6,
             k_fb15aba7bf,
             k_fb1e14e2db,
@@ -10830,7 +11549,6 @@ impl<T: Real> Prepared<T> {
             k_fc6773776b,
             k_fc6ad19de7,
             k_fc75089655,
-            k_fcad41605f,
             k_fcdc284585,
             k_fce9a3caf5,
             k_fd11410ac0,
@@ -10849,8 +11567,6 @@ impl<T: Real> Prepared<T> {
             k_fe28700303,
             k_fe4d9b69f3,
             k_fe52e33fb0,
-            k_fe87119fed,
-            k_fe87189fed,
             k_febcb53f18,
             k_fecb119054,
             k_fef00d7018,
@@ -10859,6 +11575,7 @@ impl<T: Real> Prepared<T> {
             k_ff950adfe3,
             k_ff9e007648,
             k_ffc2a30240,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_fff80ac497,
             k_fffb1deb41,
@@ -10889,7 +11606,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi3)
 ///- `19`: f[4] (equation of xi4)
 ///
-///Total ops: 633 per call (349 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
+///Total ops: 633 per call (339 hoisted to `Prepared::new`; 10524 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11419,7 +12136,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 312 per call (342 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
+///Total ops: 312 per call (331 hoisted to `Prepared::new`; 5479 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -11721,7 +12438,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 396 per call (321 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
+///Total ops: 396 per call (316 hoisted to `Prepared::new`; 5464 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12372,7 +13089,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (142 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12424,7 +13141,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 74 per call (34 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
+///Total ops: 74 per call (35 hoisted to `Prepared::new`; 324 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12534,22 +13251,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 33 per call (38 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
+///Total ops: 22 per call (20 hoisted to `Prepared::new`; 58 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -12573,44 +13283,14 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_01ea7f42a4 = t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_d742e78d99 = t_1148ec46ba + t_f1020ff8b8;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_9640b4b7be = t_8218b47f8d + t_ad2562bbc1;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_01ea7f42a4;
-    let ramp_bending_moment_at_pivot = t_d742e78d99;
-    let ramp_bending_stress_at_support = t_cbc8f0ec78;
     let ramp_bending_strain_at_support = t_9640b4b7be;
-    let ramp_shear_force_at_pivot = T::c(0.0);
-    let ramp_shear_force_below_support = T::c(0.0);
-    let ramp_shear_force_above_support = t_37788ab023;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -12618,23 +13298,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 33 per call (38 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
+///Total ops: 22 per call (20 hoisted to `Prepared::new`; 58 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -12658,43 +13331,18 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_82b3370ef5 = t_36382557f6 + t_5bb3d7fa4d;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_646b8b16da = t_a4d3470e40 + t_be8ffcfba5;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_a5a1497711 = t_038d05b40a + t_275ba1edba;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_82b3370ef5;
-    let rate_of_ramp_bending_moment_at_pivot = t_646b8b16da;
-    let rate_of_ramp_bending_stress_at_support = t_dd6c063510;
     let rate_of_ramp_bending_strain_at_support = t_a5a1497711;
-    let rate_of_ramp_shear_force_at_pivot = T::c(0.0);
-    let rate_of_ramp_shear_force_below_support = T::c(0.0);
-    let rate_of_ramp_shear_force_above_support = t_3bc7b321b2;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -12703,15 +13351,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 393 per call (263 hoisted to `Prepared::new`; 6912 in the expression trees before elimination).
+///Total ops: 535 per call (335 hoisted to `Prepared::new`; 7380 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -12727,20 +13380,10 @@ pub fn accelerated<T: Real>(
     let a3 = a[3];
     let a4 = a[4];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_d7caa5045e = t_6bf0829d5d * xi2;
-    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
-    let t_00217bff11 = a3 * xi2;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
-    let t_077fad10b4 = a4 * xi2;
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -12748,8 +13391,9 @@ pub fn accelerated<T: Real>(
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
     let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
-    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
     let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
     let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
@@ -12759,11 +13403,6 @@ pub fn accelerated<T: Real>(
     let t_6078bf84ca = pre.k_f92ea2ce28 * t_dc26e2155d;
     let t_fc6360faff = t_0779963e89 + t_2ffd3693b0 + t_5383f93f70 + t_6078bf84ca;
     let t_3e689aeb94 = dxi1 * t_fc6360faff;
-    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
-    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_8f57f52af0 = t_cf5445d804 * xi2;
-    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
     let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
     let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
     let t_4875f147cf = a1 * t_b03d64ae98;
@@ -12776,6 +13415,17 @@ pub fn accelerated<T: Real>(
     let t_85b6599d4c = pre.k_4444283270 * t_41bb838708;
     let t_b5944526a4 = t_4875f147cf + t_85b6599d4c;
     let t_811def0e53 = t_b5944526a4 * xi4;
+    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
+    let t_2bd87e64f2 = pre.k_0e5af2e428 * t_9ed8d4f1bc;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_73e5b50fd6 = t_7f7d139370 * t_cf5445d804;
+    let t_86fe859058 = pre.k_9d5c239262 * t_73e5b50fd6;
+    let t_d655f823c7 = t_2bd87e64f2 + t_86fe859058;
+    let t_9429ce6d3f = t_d655f823c7 * xi2;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
     let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
     let t_1ec5f29ab0 = t_609dea5a76 * t_6a4c456c1a;
@@ -12794,24 +13444,25 @@ pub fn accelerated<T: Real>(
     let t_f3e862f44b = pre.k_93993fb1d1 * t_609dea5a76;
     let t_06b7d5d695 = t_511ef478fe + t_9327dae451 + t_f3e862f44b;
     let t_cfed8b7788 = a1 * t_06b7d5d695;
-    let t_6ba42f9bc5 = a2 * xi2;
-    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
-    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
-    let t_0825315cd2 = t_3e689aeb94 + t_5b5b10413b + t_811def0e53 + t_a9d24c183c
-        + t_bfcd641c15 + t_cfed8b7788 + t_dea2a16646;
-    let t_5b08be01b6 = t_0825315cd2 * xi4;
+    let t_9484e5d327 = t_3e689aeb94 + t_811def0e53 + t_9429ce6d3f + t_a9d24c183c
+        + t_bfcd641c15 + t_cfed8b7788;
+    let t_0a321f4c5c = t_9484e5d327 * xi4;
+    let t_0eb141164c = pre.k_04abeb9806 * t_511e3bff32 * xi2;
+    let t_337eee309d = pre.k_bbfd39f597 + t_0eb141164c;
+    let t_252478a3fd = a3 * t_337eee309d;
+    let t_077fad10b4 = a4 * xi2;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
+    let t_b1d54a6a50 = t_7396f80af3 * xi2;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_e9e3d70409 = pre.k_bbfd37f597 + t_b1d54a6a50 + t_d4517fb139 + t_f5bafefbed;
+    let t_a40abb8a57 = a1 * t_e9e3d70409;
     let t_ad8015bbfa = pre.k_6a57596339 * t_415fbae1ff * xi2;
-    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
-    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
-    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
-    let t_e4dd201b5d = t_4d68606831 + t_8a2ee4efe1;
-    let t_df048ab9de = dxi2 * t_e4dd201b5d * xi2;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
     let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
     let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
     let t_49b3c433e2 = pre.k_0e176262c6 * t_609dea5a76;
@@ -12823,6 +13474,8 @@ pub fn accelerated<T: Real>(
     let t_91451cf4af = dxi2 * t_28e37b45cc;
     let t_406b752b2b = t_511e3bff32 * t_91451cf4af;
     let t_1ecb6cbf20 = pre.k_37d84ee589 * t_406b752b2b;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
     let t_0737af42d9 = dxi2 * t_72f1a8122e;
     let t_1f2020c486 = t_0737af42d9 * t_2f5ada800b;
     let t_39917c4a57 = pre.k_aa1e31bac0 * t_1f2020c486;
@@ -12846,8 +13499,12 @@ pub fn accelerated<T: Real>(
     let t_90810e6719 = t_511e3bff32 * t_eb05042f22;
     let t_6d1dfef6d1 = t_1aab31387d + t_3b2318bc96 + t_90810e6719;
     let t_7330899b10 = dxi1 * t_6d1dfef6d1;
-    let t_ef19cbf314 = t_6ba42f9bc5 * t_72f1a8122e;
-    let t_85e73222a1 = pre.k_232451083e * t_ef19cbf314;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_38fe0b89fc = pre.k_232451083e * t_16a176ef0e;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_edfe25ab8a = pre.k_7988caf5b8 * t_5adf8a1a4c;
+    let t_67bee8c603 = t_38fe0b89fc + t_edfe25ab8a;
+    let t_9fe8d806fd = t_67bee8c603 * xi2;
     let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
     let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
     let t_a05803875c = t_0881690747 * t_609dea5a76;
@@ -12864,22 +13521,26 @@ pub fn accelerated<T: Real>(
     let t_e3bc4b460d = a1 * t_8a1d22df33;
     let t_51d53b5825 = t_4d422764b5 + t_e3bc4b460d;
     let t_fe66c871a2 = t_51d53b5825 * xi3;
-    let t_e1995f1990 = t_192316313a + t_33baf1480c + t_58909c4c78 + t_63da047078
-        + t_7330899b10 + t_85e73222a1 + t_e67a319529 + t_fe66c871a2;
-    let t_fcb933b68d = t_e1995f1990 * xi3;
-    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
-    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
-    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_53a159f0b1 = pre.k_9fb0f95be7 * t_8c4cff8eae;
-    let t_7b736f875e = pre.k_0bc377f994 * xi2;
-    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
-    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
-    let t_5f78a70a5b = pre.k_bbfd37f597 + t_0122e5a01a + t_53a159f0b1 + t_f5bafefbed;
-    let t_fd8dc7be03 = a1 * t_5f78a70a5b;
-    let t_e582ea6dc2 = t_04029d9d3c + t_35cd161690 + t_3ded0ea305 + t_5b08be01b6
-        + t_ad8015bbfa + t_dcbb738c69 + t_df048ab9de + t_e1be7718be + t_fcb933b68d
-        + t_fd8dc7be03;
+    let t_403bc46ac9 = t_33baf1480c + t_58909c4c78 + t_63da047078 + t_7330899b10
+        + t_9fe8d806fd + t_e67a319529 + t_fe66c871a2;
+    let t_c867874a2c = t_403bc46ac9 * xi3;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
+    let t_e4dd201b5d = t_4d68606831 + t_8a2ee4efe1;
+    let t_4d0e07f3dd = dxi2 * t_e4dd201b5d;
+    let t_69333955c3 = t_230ade9b51 + t_4d0e07f3dd;
+    let t_f92b2e2a3c = t_69333955c3 * xi2;
+    let t_6c16fd9134 = t_0a321f4c5c + t_252478a3fd + t_3ded0ea305 + t_a40abb8a57
+        + t_ad8015bbfa + t_c867874a2c + t_dcbb738c69 + t_ef6f53dca4 + t_f92b2e2a3c;
     let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
     let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
     let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
@@ -12912,12 +13573,32 @@ pub fn accelerated<T: Real>(
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
     let t_2de173b56f = t_12cfba5e4a + t_13cad15305 + t_30dceeeedc + t_4481b03e6b
         + t_9acbf6351f + t_a31745ec82 - thrust;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
     let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
     let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
-    let t_7183f66dba = t_f2622b736e * xi2;
-    let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
-    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
+    let t_912e1dc9f1 = t_ead51ca75f + t_ff4ddf4ceb;
+    let t_a24a947cc8 = dxi2 * t_912e1dc9f1;
+    let t_6035b1a3eb = t_8bf37f2d74 + t_a24a947cc8;
+    let t_0ec3188f4f = t_6035b1a3eb * xi2;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_0d86ab1e0d = pre.k_6bcef97916 + t_0c8cbff16e + t_4b238cf844;
+    let t_7a7ce08560 = t_0d86ab1e0d * xi2;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_6f1940d687 = pre.k_6928cd78f8 + t_4c52e10641 + t_7a7ce08560 + t_df8f8119bb;
+    let t_19e6778bc1 = a1 * t_6f1940d687;
+    let t_27713b20e8 = dxi2 * pre.k_4084e373c0 * xi2;
+    let t_d8a5146680 = dxi2 * pre.k_2298ff7f80;
+    let t_6631a2a9b2 = t_27713b20e8 + t_d8a5146680;
+    let t_480c176468 = dxi1 * t_6631a2a9b2;
     let t_a354abb8d8 = pre.k_00a47f11bc * t_bc782a151e;
     let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
     let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
@@ -12934,10 +13615,10 @@ pub fn accelerated<T: Real>(
     let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
     let t_7e3dde48a8 = t_3b303ade1f + t_735dae3828 + t_fe6f6a2509;
     let t_2cc877e1a0 = t_511e3bff32 * t_7e3dde48a8;
-    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
-    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
-    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
-    let t_911ab92a42 = pre.k_2fc1ade55b * t_ef19cbf314;
+    let t_6305f84c82 = pre.k_a32de57d4c * t_5adf8a1a4c;
+    let t_f50ddf4d97 = pre.k_2fc1ade55b * t_16a176ef0e;
+    let t_d7b170629e = t_6305f84c82 + t_f50ddf4d97;
+    let t_618ceb832e = t_d7b170629e * xi2;
     let t_06fdb2efa8 = pre.k_d0b7de2696 * t_609dea5a76;
     let t_cabad9353e = pre.k_3eb467cf7f * t_8693a5ec29;
     let t_63be02cf9b = t_06fdb2efa8 + t_cabad9353e;
@@ -12957,7 +13638,8 @@ pub fn accelerated<T: Real>(
     let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
     let t_797118da0c = t_249d2a31f1 + t_578fd984a1 + t_c39870ab80 + t_e0eaa11971;
     let t_a9de7be6b5 = dxi1 * t_797118da0c;
-    let t_c220935709 = a2 * pre.k_38274d5834 * t_72f1a8122e;
+    let t_e3bc3669f4 = pre.k_df31990eb9 * t_5adf8a1a4c;
+    let t_e976ba40aa = pre.k_38274d5834 * t_16a176ef0e;
     let t_7271275133 = pre.k_a4e43e02d3 * t_1f2020c486;
     let t_9393f99fff = pre.k_cdd61b64e3 * t_406b752b2b;
     let t_556f3e9e69 = t_7271275133 + t_9393f99fff;
@@ -12967,44 +13649,10 @@ pub fn accelerated<T: Real>(
     let t_7cdd2d25e1 = a1 * t_d28f868e71;
     let t_1fe5eb231f = t_302ecc6e42 + t_7cdd2d25e1;
     let t_eddc0a5161 = t_1fe5eb231f * xi4;
-    let t_76b0300001 = t_04c1aebeaf + t_292f475690 + t_2cc877e1a0 + t_49a6683b1a
-        + t_911ab92a42 + t_a0cd81e622 + t_a9de7be6b5 + t_c220935709 + t_eddc0a5161;
-    let t_0be28ef708 = t_76b0300001 * xi3;
-    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
-    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
-    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
-    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
-    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
-    let t_787b8074b8 = pre.k_6bcef97916 + t_4b238cf844;
-    let t_22f9ddbb4f = t_787b8074b8 * xi2;
-    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
-    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
-    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
-    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
-    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
-    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
-    let t_1bf6ac0e35 = pre.k_6928cd78f8 + t_22f9ddbb4f + t_2df1b1bbe5 + t_df8f8119bb;
-    let t_34ac34b479 = a1 * t_1bf6ac0e35;
-    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
-    let t_e2223fa882 = a4 * pre.k_c3269b9476;
-    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
-    let t_674c22a40f = t_2f5ada800b * t_c893065054;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
-    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
-    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
-    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
-    let t_912e1dc9f1 = t_ead51ca75f + t_ff4ddf4ceb;
-    let t_f7eb89032e = t_912e1dc9f1 * xi2;
-    let t_ee3868410b = t_36f879bebb + t_ce82c3f3f6 + t_f7eb89032e;
-    let t_800c95a6a1 = dxi2 * t_ee3868410b;
-    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
-    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
-    let t_9c163bc524 = t_2922b3b1bf * t_415fbae1ff;
-    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
-    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
-    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
-    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_9584476611 = t_04c1aebeaf + t_292f475690 + t_2cc877e1a0 + t_618ceb832e
+        + t_a0cd81e622 + t_a9de7be6b5 + t_e3bc3669f4 + t_e976ba40aa + t_eddc0a5161;
+    let t_4f951b01ac = t_9584476611 * xi3;
+    let t_222eb65c96 = pre.k_059727736b * t_73e5b50fd6;
     let t_6ad9586cc8 = pre.k_142370451a * t_8693a5ec29;
     let t_7927debae6 = pre.k_cec9ca93de * t_609dea5a76;
     let t_3ddc96734a = t_6ad9586cc8 + t_7927debae6;
@@ -13020,8 +13668,10 @@ pub fn accelerated<T: Real>(
     let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
     let t_ffbc45f79b = t_7c470e4607 + t_b8fe18f9f5 + t_c95e777eb0;
     let t_4812ad88a8 = t_2f5ada800b * t_ffbc45f79b;
-    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
-    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
+    let t_3cfaf0dab5 = pre.k_7edc9b06be * t_9ed8d4f1bc;
+    let t_66e1c036ca = pre.k_6f042f9e04 * t_73e5b50fd6;
+    let t_49649bcf5c = t_3cfaf0dab5 + t_66e1c036ca;
+    let t_6ce2ba2380 = t_49649bcf5c * xi2;
     let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
     let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
     let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
@@ -13035,23 +13685,153 @@ pub fn accelerated<T: Real>(
     let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
     let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
     let t_c6b0d8f803 = t_077fa2b663 * t_609dea5a76;
+    let t_c8f77d9e58 = pre.k_defabd46fb * t_9ed8d4f1bc;
     let t_7f6352a1cc = pre.k_7f446e925c * t_41bb838708;
     let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
     let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
     let t_fe4c3cbad4 = a1 * t_09812b8cca;
     let t_ce45666236 = t_7f6352a1cc + t_fe4c3cbad4;
     let t_f28284373a = t_ce45666236 * xi4;
-    let t_1b50fb136f = t_0d6caa5bda + t_3bc633b454 + t_4812ad88a8 + t_60651e832f
-        + t_6db14e5030 + t_8964e295ed + t_c6b0d8f803 + t_f28284373a;
-    let t_ad7069f291 = t_1b50fb136f * xi4;
+    let t_bf5e02a0fd = t_222eb65c96 + t_3bc633b454 + t_4812ad88a8 + t_6ce2ba2380
+        + t_8964e295ed + t_c6b0d8f803 + t_c8f77d9e58 + t_f28284373a;
+    let t_56b77d4e3b = t_bf5e02a0fd * xi4;
+    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_bbf3d5ffef = t_36f879bebb + t_ce82c3f3f6;
+    let t_614c600de6 = dxi2 * t_bbf3d5ffef;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
+    let t_c02b3c6485 = pre.k_eb051bef70 * xi2;
+    let t_c82c321fbd = pre.k_ed99bb34e7 + t_c02b3c6485;
+    let t_dec0c02600 = t_511e3bff32 * t_c82c321fbd;
+    let t_b3aefe150a = pre.k_6928cf78f8 + t_dec0c02600;
+    let t_bfa1c4ca80 = a3 * t_b3aefe150a;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
-    let t_41f0236d7a = t_070b73076f + t_0be28ef708 + t_226ea1dbd3 + t_34ac34b479
-        + t_674c22a40f + t_75d28f5fe9 + t_800c95a6a1 + t_9c163bc524 + t_ad7069f291
+    let t_8fae101c9e = t_00fb5bcb94 + t_0ec3188f4f + t_19e6778bc1 + t_480c176468
+        + t_4f951b01ac + t_56b77d4e3b + t_614c600de6 + t_674c22a40f + t_bfa1c4ca80
         + t_e434669e16;
-    let cylinder_force = t_e582ea6dc2;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_59fc87fa59 = t_8a272b15c6 + t_a3b71ec1ec;
+    let t_9d34e85dd7 = t_4169bae1ff * t_59fc87fa59;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_1a16f1b6c3 = t_63d26a1b4b + t_9d34e85dd7 + t_cd7f723ce3;
+    let t_37106ebad8 = pre.k_89ba93d26c * t_1a16f1b6c3;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_47ebae7671 = pre.k_89ba91d26c * t_489e80f645;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_204f518de3 = a2 * pre.k_ae34c39f52 * t_28e37b45cc;
+    let t_3fc171094e = pre.k_2c3f092cef * t_7f7d139370 * t_cf5445d804;
+    let t_324a9abc40 = t_204f518de3 + t_3fc171094e;
+    let t_574ae036e2 = t_324a9abc40 * xi4;
+    let t_398c4f1656 = pre.h_6ff36d3fe3 * t_cf5445d804;
+    let t_89f3b4cbe6 = a2 * pre.k_95d825ad17 * t_72f1a8122e;
+    let t_d46090ca3d = t_398c4f1656 + t_89f3b4cbe6;
+    let t_5f426d8580 = t_d46090ca3d * xi3;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_a8620d36c3 = t_16732da82d + t_698c11f8a5;
+    let t_99ad3742d1 = dxi1 * t_a8620d36c3;
+    let t_37f4c2178b = t_60dd1e0729 + t_99ad3742d1;
+    let t_ab92e7be75 = dxi1 * t_37f4c2178b;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_557fb49627 = t_3fc81b81bd + t_85c55b2f85;
+    let t_c40b4c23d7 = dxi2 * t_557fb49627;
+    let t_2bfe2a705f = t_11c4fb7d2d + t_169cac0b39 + t_2c97a6dfcc + t_574ae036e2
+        + t_5f426d8580 + t_72b740e9e3 + t_ab92e7be75 + t_c40b4c23d7;
+    let t_bdd5f93b2e = rocket_beyond_section0 * t_2bfe2a705f;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_16186ab39c = t_3c73273c12 + t_8ee0b2163b;
+    let t_1b226dc697 = t_16186ab39c * t_4169bae1ff;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_d25c2dfcb5 = t_1b226dc697 + t_3c2d325a17 + t_c80b1196be - a1;
+    let t_daa667eb01 = pre.k_89ba92d26c * t_d25c2dfcb5;
+    let t_3b38c4a447 = t_280e2b70ef + t_2b14c93b40 + t_37106ebad8 + t_47ebae7671
+        + t_bdd5f93b2e + t_daa667eb01;
+    let t_2e145b4132 = pre.k_6232cd99f4 * t_d25c2dfcb5;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_a905a34eef = pre.k_6232cc99f4 * t_489e80f645;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_dc23ba32a5 = pre.k_6232ce99f4 * t_1a16f1b6c3;
+    let t_dee557f442 = pre.k_addf012ab4 * t_bdd5f93b2e;
+    let t_1c29ebae8c = t_2e145b4132 + t_484dea7a6d + t_a905a34eef + t_d581bf97bc
+        + t_dc23ba32a5 + t_dee557f442;
+    let t_011c3ac376 = pre.k_9892cc6f03 * t_489e80f645;
+    let t_0ee59341f1 = rocket_beyond_section1_step * t_2bfe2a705f;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_63d3374991 = pre.k_9892ca6f03 * t_1a16f1b6c3;
+    let t_6b7027b22d = pre.k_9892c96f03 * t_d25c2dfcb5;
+    let t_0434901fab = pre.k_387f2947f0 * t_d25c2dfcb5;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_8e4e278156 = pre.k_387f2847f0 * t_1a16f1b6c3;
+    let t_9dfca59454 = pre.k_73c6506d0c * t_2bfe2a705f * xi2;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_a6e8278424 = t_0434901fab + t_1f552d6cb7 + t_3a421ce2de + t_8e4e278156
+        + t_9dfca59454 + t_adf54a0b3a;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_3370fb08f3 = t_011c3ac376 + t_0ee59341f1 + t_4b5be67386 + t_63d3374991
+        + t_6b7027b22d + t_a6e8278424 + t_ce8a84c08a;
+    let t_4c238927b3 = rocket_beyond_section0_step * t_2bfe2a705f;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_81727e871a = pre.k_42bcce3e6b * t_d25c2dfcb5;
+    let t_b8326cb1dd = pre.k_42bccb3e6b * t_489e80f645;
+    let t_d08cad512e = pre.k_42bccd3e6b * t_1a16f1b6c3;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_fe967b2ad2 = t_4c238927b3 + t_5cb2833310 + t_81727e871a + t_a6e8278424
+        + t_b8326cb1dd + t_d08cad512e + t_f1269ef13a;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_49ec72e13a = pre.k_45a1dae6db * t_1a16f1b6c3;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_ba4e11bf12 = pre.k_45a1dbe6db * t_d25c2dfcb5;
+    let t_db087d202c = pre.k_45a1d8e6db * t_489e80f645;
+    let t_2aecea32c8 = t_407d914a64 + t_49ec72e13a + t_4c238927b3 + t_6a72d728c0
+        + t_ba4e11bf12 + t_db087d202c;
+    let cylinder_force = t_6c16fd9134;
     let pivot_force_along_ramp = t_2de173b56f;
-    let pivot_force_normal = t_41f0236d7a;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let pivot_force_normal = t_8fae101c9e;
+    let ramp_bending_moment_at_support = t_3b38c4a447;
+    let ramp_bending_stress_at_support = t_1c29ebae8c;
+    let ramp_shear_force_at_pivot = t_3370fb08f3;
+    let ramp_shear_force_below_support = t_fe967b2ad2;
+    let ramp_shear_force_above_support = t_2aecea32c8;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -13079,104 +13859,339 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 66 per call (51 hoisted to `Prepared::new`; 538 in the expression trees before elimination).
+///Total ops: 345 per call (673 hoisted to `Prepared::new`; 2527 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_bf8e9aec0c = t_c00475d0b8 + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_673ff1e36c = t_0b5c569022 + t_1e6c678dd5;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_1915e55678 = t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_f151735a34 = t_20c78c1e0c + t_8fc28d1ce3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_9819d6e875 = t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_039066d2a0 = t_89cf42c479 + t_d67a06fa94;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_c6bb4b8b91 = t_0d5e288f57 + t_90b116b188;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_932f2c6232 = t_9f8798b6b9 + t_dbee9a58ad;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_d49e02c786 = t_83bbe25ffa + t_aa5e637b41;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_487d7d2fb6 = t_2948086b4b + t_3aa2b691d6;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_d461b3b7d4 = t_84a277091c + t_a5bd42b05c;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_3812d9edef = t_159228a50b + t_36ab9e308c;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_678fdedf70 = t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_53b6aa2c4b = t_2916b873e1 + t_d55c126845;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b6987b3da9 = t_82d4d32551 + t_9cd064e7ef;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_18e4396a1a = t_296c29fc89 + t_c5a030ee3a;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_33b174f295 = t_146b5f6125 + t_33e13e10b8;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_0ca976788a = t_175803d8e8 + t_43690ae250;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_96b012cc6a = t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_c84a914098 = t_8e409321d0 + t_ad6c3fa8b3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_c39119b437 = t_6d2432e40a + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_795dba782f = t_12d63b16bb + t_db12fbac09;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_246d50b449 = pre.k_29b82d8757 * t_489e80f645;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_16186ab39c = t_3c73273c12 + t_8ee0b2163b;
+    let t_1b226dc697 = t_16186ab39c * t_4169bae1ff;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_d25c2dfcb5 = t_1b226dc697 + t_3c2d325a17 + t_c80b1196be - a1;
+    let t_0434901fab = pre.k_387f2947f0 * t_d25c2dfcb5;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_59fc87fa59 = t_8a272b15c6 + t_a3b71ec1ec;
+    let t_9d34e85dd7 = t_4169bae1ff * t_59fc87fa59;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_1a16f1b6c3 = t_63d26a1b4b + t_9d34e85dd7 + t_cd7f723ce3;
+    let t_8e4e278156 = pre.k_387f2847f0 * t_1a16f1b6c3;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_204f518de3 = a2 * pre.k_ae34c39f52 * t_28e37b45cc;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_3fc171094e = pre.k_2c3f092cef * t_7f7d139370 * t_cf5445d804;
+    let t_324a9abc40 = t_204f518de3 + t_3fc171094e;
+    let t_574ae036e2 = t_324a9abc40 * xi4;
+    let t_398c4f1656 = pre.h_6ff36d3fe3 * t_cf5445d804;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_89f3b4cbe6 = a2 * pre.k_95d825ad17 * t_72f1a8122e;
+    let t_d46090ca3d = t_398c4f1656 + t_89f3b4cbe6;
+    let t_5f426d8580 = t_d46090ca3d * xi3;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_a8620d36c3 = t_16732da82d + t_698c11f8a5;
+    let t_99ad3742d1 = dxi1 * t_a8620d36c3;
+    let t_37f4c2178b = t_60dd1e0729 + t_99ad3742d1;
+    let t_ab92e7be75 = dxi1 * t_37f4c2178b;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_557fb49627 = t_3fc81b81bd + t_85c55b2f85;
+    let t_c40b4c23d7 = dxi2 * t_557fb49627;
+    let t_2bfe2a705f = t_11c4fb7d2d + t_169cac0b39 + t_2c97a6dfcc + t_574ae036e2
+        + t_5f426d8580 + t_72b740e9e3 + t_ab92e7be75 + t_c40b4c23d7;
+    let t_9dfca59454 = pre.k_73c6506d0c * t_2bfe2a705f * xi2;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_a6e8278424 = t_0434901fab + t_1f552d6cb7 + t_3a421ce2de + t_8e4e278156
+        + t_9dfca59454 + t_adf54a0b3a;
+    let t_30a1848a32 = pre.k_dd139a4452 * t_a6e8278424;
+    let t_58c33a2b5b = rocket_beyond_section2 * t_2bfe2a705f;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_6e62dbb57b = pre.k_29b8308757 * t_d25c2dfcb5;
+    let t_7ce204d1dd = pre.k_29b82f8757 * t_1a16f1b6c3;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_ba1c734370 = t_246d50b449 + t_30a1848a32 + t_58c33a2b5b + t_5a181efc3a
+        + t_6e62dbb57b + t_7ce204d1dd + t_8c19c4b402;
+    let t_2694812b57 = pre.k_21bc67bd13 * t_1a16f1b6c3;
+    let t_3008074e5d = pre.k_21bc66bd13 * t_d25c2dfcb5;
+    let t_7db5645d86 = pre.k_567814bc49 * t_a6e8278424;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_ccb8742b83 = rocket_beyond_section3 * t_2bfe2a705f;
+    let t_e994ec4aa7 = pre.k_21bc69bd13 * t_489e80f645;
+    let t_723bd9adb9 = t_2694812b57 + t_3008074e5d + t_7db5645d86 + t_b04b4a186c
+        + t_cb2d7c7ffb + t_ccb8742b83 + t_e994ec4aa7;
+    let t_11d72f45be = pre.k_2d08e6a95f * t_d25c2dfcb5;
+    let t_4b24565e6f = rocket_beyond_section4 * t_2bfe2a705f;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_799f4f499e = pre.k_2d08e5a95f * t_1a16f1b6c3;
+    let t_b73a0d5f13 = pre.k_2d08e7a95f * t_489e80f645;
+    let t_d773d4d8dd = pre.k_e9c75a9403 * t_a6e8278424;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_5ee6e0316d = t_11d72f45be + t_4b24565e6f + t_692516683c + t_799f4f499e
+        + t_b73a0d5f13 + t_d773d4d8dd + t_f59567082c;
+    let t_3ad14f70dc = pre.k_30108e91b0 * t_d25c2dfcb5;
+    let t_48b91866ff = pre.k_30108f91b0 * t_1a16f1b6c3;
+    let t_4abee67cf6 = pre.k_646d70aa1b * t_a6e8278424;
+    let t_5f5da91599 = pre.k_30108d91b0 * t_489e80f645;
+    let t_7b6dbba88d = rocket_beyond_section5 * t_2bfe2a705f;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_ce3842d1c8 = t_3ad14f70dc + t_48b91866ff + t_4abee67cf6 + t_5f5da91599
+        + t_7b6dbba88d + t_bea3443203 + t_fcd89d0af7;
+    let t_0fa0a9af18 = pre.k_efbef55e34 * t_a6e8278424;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_5bfc00dd95 = pre.k_7f058abe43 * t_d25c2dfcb5;
+    let t_7b7672cc89 = rocket_beyond_section6 * t_2bfe2a705f;
+    let t_cb413d2bf0 = pre.k_7f0589be43 * t_1a16f1b6c3;
+    let t_dd2c7ede99 = pre.k_7f0587be43 * t_489e80f645;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_a143bc5ebd = t_0fa0a9af18 + t_1c07497c71 + t_5bfc00dd95 + t_7b7672cc89
+        + t_cb413d2bf0 + t_dd2c7ede99 + t_e929c7ebf3;
+    let t_2d13a41503 = pre.k_9cb1450c50 * t_d25c2dfcb5;
+    let t_361f329511 = pre.k_9cb1460c50 * t_1a16f1b6c3;
+    let t_7dbeefbbd8 = rocket_beyond_section7 * t_2bfe2a705f;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_8427e23a3a = pre.k_304b1c60f8 * t_a6e8278424;
+    let t_be930b98a6 = pre.k_9cb1480c50 * t_489e80f645;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_87f1e74c46 = t_2d13a41503 + t_361f329511 + t_7dbeefbbd8 + t_7fa300be8d
+        + t_8427e23a3a + t_be930b98a6 + t_eb22f9e3cc;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_794843e291 = pre.k_3bd0efcdfa * t_489e80f645;
+    let t_cf4f92e0f6 = pre.k_3bd0eecdfa * t_d25c2dfcb5;
+    let t_df4bcc79f5 = pre.k_fad868eec4 * t_a6e8278424;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f6cf2d6900 = pre.k_3bd0edcdfa * t_1a16f1b6c3;
+    let t_fc42f43ccb = rocket_beyond_section8 * t_2bfe2a705f;
+    let t_5d3c343d98 = t_4dcdae5ec0 + t_794843e291 + t_cf4f92e0f6 + t_df4bcc79f5
+        + t_efa9da9cb8 + t_f6cf2d6900 + t_fc42f43ccb;
+    let t_0064ff70ee = pre.k_071d26af11 * t_a6e8278424;
+    let t_114ee426ea = pre.k_80e3d5947b * t_d25c2dfcb5;
+    let t_7afacaa876 = rocket_beyond_section9 * t_2bfe2a705f;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_a84bc2fee2 = pre.k_80e3d6947b * t_1a16f1b6c3;
+    let t_bdcfb6beb6 = pre.k_80e3d4947b * t_489e80f645;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_136c3c0335 = t_0064ff70ee + t_114ee426ea + t_7afacaa876 + t_a154cdcae2
+        + t_a84bc2fee2 + t_bdcfb6beb6 + t_eaa04b71f7;
+    let t_2747f4f8b6 = pre.k_8b84c0cba2 * t_489e80f645;
+    let t_2d4b97dc13 = pre.k_8b84c2cba2 * t_1a16f1b6c3;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_9db8bcf89d = rocket_beyond_section10 * t_2bfe2a705f;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_d2ff5ccf40 = pre.k_3af5f233bc * t_a6e8278424;
+    let t_ebcecf1983 = pre.k_8b84c3cba2 * t_d25c2dfcb5;
+    let t_034a6d79c1 = t_2747f4f8b6 + t_2d4b97dc13 + t_91e6bffa12 + t_9db8bcf89d
+        + t_c26996497b + t_d2ff5ccf40 + t_ebcecf1983;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_325c2a8403 = pre.k_20678b572f * t_d25c2dfcb5;
+    let t_327af0efdf = pre.k_20678a572f * t_1a16f1b6c3;
+    let t_5d2ab60817 = pre.k_206788572f * t_489e80f645;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_bdd5f93b2e = rocket_beyond_section0 * t_2bfe2a705f;
+    let t_9dc2e9a132 = t_12b5927360 + t_325c2a8403 + t_327af0efdf + t_5d2ab60817
+        + t_83bdd4b2e0 + t_bdd5f93b2e;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_923db42a47 = pre.k_067e594526 * t_d25c2dfcb5;
+    let t_c152fafa9f = pre.k_067e584526 * t_489e80f645;
+    let t_f5af0c4f84 = pre.k_067e5a4526 * t_1a16f1b6c3;
+    let t_d9bfa36e5a = t_1a590108d9 + t_6279060dd8 + t_923db42a47 + t_bdd5f93b2e
+        + t_c152fafa9f + t_f5af0c4f84;
+    let t_0d648ca739 = pre.k_b11af07593 * t_1a16f1b6c3;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_96c84b9caa = pre.k_b11af27593 * t_489e80f645;
+    let t_9997307edb = rocket_beyond_section11 * t_2bfe2a705f;
+    let t_ee84434f46 = pre.k_b11af17593 * t_d25c2dfcb5;
+    let t_96cdf5ad34 = t_0d648ca739 + t_600aa78d03 + t_84f04a4feb + t_96c84b9caa
+        + t_9997307edb + t_ee84434f46;
+    let t_0a636fcafc = rocket_beyond_section12 * t_2bfe2a705f;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_7a9ce35881 = pre.k_bc400674cb * t_d25c2dfcb5;
+    let t_d127308b8b = pre.k_bc400974cb * t_489e80f645;
+    let t_dcc02685c9 = pre.k_bc400774cb * t_1a16f1b6c3;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_112bf4dac3 = t_0a636fcafc + t_3f06623390 + t_7a9ce35881 + t_d127308b8b
+        + t_dcc02685c9 + t_df993f941d;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_665ed2ec38 = pre.k_31dba6e2c9 * t_489e80f645;
+    let t_848c8e31a4 = pre.k_31dba9e2c9 * t_d25c2dfcb5;
+    let t_d7cc38b282 = pre.k_31dba8e2c9 * t_1a16f1b6c3;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_f00179a435 = rocket_beyond_section13 * t_2bfe2a705f;
+    let t_5cc445cb09 = t_36052f6350 + t_665ed2ec38 + t_848c8e31a4 + t_d7cc38b282
+        + t_ee4623ef49 + t_f00179a435;
+    let t_524152585d = rocket_beyond_section14 * t_2bfe2a705f;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_963976aa75 = pre.k_8ceaa22d24 * t_489e80f645;
+    let t_c47acfcf2c = pre.k_8ceaa42d24 * t_1a16f1b6c3;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_fd5bb53f62 = pre.k_8ceaa32d24 * t_d25c2dfcb5;
+    let t_988225ad03 = t_524152585d + t_6d0e23afe8 + t_963976aa75 + t_c47acfcf2c
+        + t_d149808af5 + t_fd5bb53f62;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_3509807bf8 = pre.k_66df1bec04 * t_1a16f1b6c3;
+    let t_89bf99f050 = pre.k_66df1dec04 * t_489e80f645;
+    let t_ad1e0b6d31 = pre.k_66df1cec04 * t_d25c2dfcb5;
+    let t_b416465c61 = rocket_beyond_section15 * t_2bfe2a705f;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_c70ad42bc9 = t_2eb3191c44 + t_3509807bf8 + t_89bf99f050 + t_ad1e0b6d31
+        + t_b416465c61 + t_fd90f1f98a;
+    let t_07c648b0e1 = pre.k_5e129bd25f * t_1a16f1b6c3;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_30b24f96bf = pre.k_5e129ad25f * t_d25c2dfcb5;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_75f147519a = rocket_beyond_section16 * t_2bfe2a705f;
+    let t_947d4c1b4c = pre.k_5e129dd25f * t_489e80f645;
+    let t_56579c33b3 = t_07c648b0e1 + t_0fb5021f9b + t_30b24f96bf + t_68da05a600
+        + t_75f147519a + t_947d4c1b4c;
+    let t_3108d1957d = pre.k_2e0ddd2ebe * t_d25c2dfcb5;
+    let t_75bdf9a492 = rocket_beyond_section17 * t_2bfe2a705f;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9208493146 = pre.k_2e0dda2ebe * t_489e80f645;
+    let t_c9b10ea29c = pre.k_2e0ddc2ebe * t_1a16f1b6c3;
+    let t_c53b4a4f92 = t_3108d1957d + t_75bdf9a492 + t_87974f2076 + t_8c43b5b327
+        + t_9208493146 + t_c9b10ea29c;
+    let t_0725ea5838 = pre.k_995868fa53 * t_489e80f645;
+    let t_436f23ece8 = pre.k_99586afa53 * t_1a16f1b6c3;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_9fc7167c9f = pre.k_995869fa53 * t_d25c2dfcb5;
+    let t_f2fc02d735 = rocket_beyond_section18 * t_2bfe2a705f;
+    let t_bfcd891d28 = t_0725ea5838 + t_436f23ece8 + t_44546c3c02 + t_8672c961c5
+        + t_9fc7167c9f + t_f2fc02d735;
+    let t_1079b3a8d9 = pre.k_c26cb53397 * t_d25c2dfcb5;
+    let t_1178665244 = pre.k_c26cb43397 * t_489e80f645;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_86f7b03661 = rocket_beyond_section19 * t_2bfe2a705f;
+    let t_9db1cd8cbf = pre.k_c26cb63397 * t_1a16f1b6c3;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_3f3aba8943 = t_1079b3a8d9 + t_1178665244 + t_6dadb4d6f2 + t_86f7b03661
+        + t_9db1cd8cbf + t_feb42268d3;
     [
-        t_bf8e9aec0c,
-        t_673ff1e36c,
-        t_1915e55678,
-        t_f151735a34,
-        t_9819d6e875,
-        t_039066d2a0,
-        t_c6bb4b8b91,
-        t_932f2c6232,
-        t_d49e02c786,
-        t_487d7d2fb6,
-        t_d461b3b7d4,
-        t_3812d9edef,
-        t_678fdedf70,
-        t_53b6aa2c4b,
-        t_b6987b3da9,
-        t_18e4396a1a,
-        t_33b174f295,
-        t_0ca976788a,
-        t_96b012cc6a,
-        t_c84a914098,
-        t_c39119b437,
-        t_795dba782f,
+        T::c(0.0),
+        t_ba1c734370,
+        t_723bd9adb9,
+        t_5ee6e0316d,
+        t_ce3842d1c8,
+        t_a143bc5ebd,
+        t_87f1e74c46,
+        t_5d3c343d98,
+        t_136c3c0335,
+        t_034a6d79c1,
+        t_9dc2e9a132,
+        t_d9bfa36e5a,
+        t_96cdf5ad34,
+        t_112bf4dac3,
+        t_5cc445cb09,
+        t_988225ad03,
+        t_c70ad42bc9,
+        t_56579c33b3,
+        t_c53b4a4f92,
+        t_bfcd891d28,
+        t_3f3aba8943,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -13315,7 +14330,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `48`: dr[4]/ddxi3
 ///- `49`: dr[4]/ddxi4
 ///
-///Total ops: 1708 per call (295 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
+///Total ops: 1708 per call (293 hoisted to `Prepared::new`; 22243 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -14761,7 +15776,7 @@ pub fn jacobians<T: Real>(
 ///- `18`: dr[4]/dcontact_a
 ///- `19`: dr[4]/dcontact_d
 ///
-///Total ops: 119 per call (71 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
+///Total ops: 119 per call (70 hoisted to `Prepared::new`; 231 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -15052,7 +16067,7 @@ pub fn input_jacobian<T: Real>(
 ///- `148`: dr[4]/dramp_damping
 ///- `149`: dr[4]/driding_mass
 ///
-///Total ops: 2844 per call (978 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
+///Total ops: 2844 per call (971 hoisted to `Prepared::new`; 24586 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17573,7 +18588,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `118`: d(d/dt rocket_z)/ddxi3
 ///- `119`: d(d/dt rocket_z)/ddxi4
 ///
-///Total ops: 97 per call (36 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
+///Total ops: 97 per call (37 hoisted to `Prepared::new`; 649 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18165,7 +19180,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 166 per call (66 hoisted to `Prepared::new`; 715 in the expression trees before elimination).
+///Total ops: 166 per call (69 hoisted to `Prepared::new`; 715 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18727,94 +19742,24 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `27`: d(girder_force)/ddxi2
 ///- `28`: d(girder_force)/ddxi3
 ///- `29`: d(girder_force)/ddxi4
-///- `30`: d(ramp_bending_moment_at_support)/dxi0
-///- `31`: d(ramp_bending_moment_at_support)/dxi1
-///- `32`: d(ramp_bending_moment_at_support)/dxi2
-///- `33`: d(ramp_bending_moment_at_support)/dxi3
-///- `34`: d(ramp_bending_moment_at_support)/dxi4
-///- `35`: d(ramp_bending_moment_at_support)/ddxi0
-///- `36`: d(ramp_bending_moment_at_support)/ddxi1
-///- `37`: d(ramp_bending_moment_at_support)/ddxi2
-///- `38`: d(ramp_bending_moment_at_support)/ddxi3
-///- `39`: d(ramp_bending_moment_at_support)/ddxi4
-///- `40`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `41`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `42`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `43`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `44`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `45`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `46`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `47`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `48`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `49`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `50`: d(ramp_bending_stress_at_support)/dxi0
-///- `51`: d(ramp_bending_stress_at_support)/dxi1
-///- `52`: d(ramp_bending_stress_at_support)/dxi2
-///- `53`: d(ramp_bending_stress_at_support)/dxi3
-///- `54`: d(ramp_bending_stress_at_support)/dxi4
-///- `55`: d(ramp_bending_stress_at_support)/ddxi0
-///- `56`: d(ramp_bending_stress_at_support)/ddxi1
-///- `57`: d(ramp_bending_stress_at_support)/ddxi2
-///- `58`: d(ramp_bending_stress_at_support)/ddxi3
-///- `59`: d(ramp_bending_stress_at_support)/ddxi4
-///- `60`: d(ramp_bending_strain_at_support)/dxi0
-///- `61`: d(ramp_bending_strain_at_support)/dxi1
-///- `62`: d(ramp_bending_strain_at_support)/dxi2
-///- `63`: d(ramp_bending_strain_at_support)/dxi3
-///- `64`: d(ramp_bending_strain_at_support)/dxi4
-///- `65`: d(ramp_bending_strain_at_support)/ddxi0
-///- `66`: d(ramp_bending_strain_at_support)/ddxi1
-///- `67`: d(ramp_bending_strain_at_support)/ddxi2
-///- `68`: d(ramp_bending_strain_at_support)/ddxi3
-///- `69`: d(ramp_bending_strain_at_support)/ddxi4
-///- `70`: d(ramp_shear_force_at_pivot)/dxi0
-///- `71`: d(ramp_shear_force_at_pivot)/dxi1
-///- `72`: d(ramp_shear_force_at_pivot)/dxi2
-///- `73`: d(ramp_shear_force_at_pivot)/dxi3
-///- `74`: d(ramp_shear_force_at_pivot)/dxi4
-///- `75`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `76`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `77`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `78`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `79`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `80`: d(ramp_shear_force_below_support)/dxi0
-///- `81`: d(ramp_shear_force_below_support)/dxi1
-///- `82`: d(ramp_shear_force_below_support)/dxi2
-///- `83`: d(ramp_shear_force_below_support)/dxi3
-///- `84`: d(ramp_shear_force_below_support)/dxi4
-///- `85`: d(ramp_shear_force_below_support)/ddxi0
-///- `86`: d(ramp_shear_force_below_support)/ddxi1
-///- `87`: d(ramp_shear_force_below_support)/ddxi2
-///- `88`: d(ramp_shear_force_below_support)/ddxi3
-///- `89`: d(ramp_shear_force_below_support)/ddxi4
-///- `90`: d(ramp_shear_force_above_support)/dxi0
-///- `91`: d(ramp_shear_force_above_support)/dxi1
-///- `92`: d(ramp_shear_force_above_support)/dxi2
-///- `93`: d(ramp_shear_force_above_support)/dxi3
-///- `94`: d(ramp_shear_force_above_support)/dxi4
-///- `95`: d(ramp_shear_force_above_support)/ddxi0
-///- `96`: d(ramp_shear_force_above_support)/ddxi1
-///- `97`: d(ramp_shear_force_above_support)/ddxi2
-///- `98`: d(ramp_shear_force_above_support)/ddxi3
-///- `99`: d(ramp_shear_force_above_support)/ddxi4
-///- `100`: d(ramp_shear_jump_at_support)/dxi0
-///- `101`: d(ramp_shear_jump_at_support)/dxi1
-///- `102`: d(ramp_shear_jump_at_support)/dxi2
-///- `103`: d(ramp_shear_jump_at_support)/dxi3
-///- `104`: d(ramp_shear_jump_at_support)/dxi4
-///- `105`: d(ramp_shear_jump_at_support)/ddxi0
-///- `106`: d(ramp_shear_jump_at_support)/ddxi1
-///- `107`: d(ramp_shear_jump_at_support)/ddxi2
-///- `108`: d(ramp_shear_jump_at_support)/ddxi3
-///- `109`: d(ramp_shear_jump_at_support)/ddxi4
+///- `30`: d(ramp_bending_strain_at_support)/dxi0
+///- `31`: d(ramp_bending_strain_at_support)/dxi1
+///- `32`: d(ramp_bending_strain_at_support)/dxi2
+///- `33`: d(ramp_bending_strain_at_support)/dxi3
+///- `34`: d(ramp_bending_strain_at_support)/dxi4
+///- `35`: d(ramp_bending_strain_at_support)/ddxi0
+///- `36`: d(ramp_bending_strain_at_support)/ddxi1
+///- `37`: d(ramp_bending_strain_at_support)/ddxi2
+///- `38`: d(ramp_bending_strain_at_support)/ddxi3
+///- `39`: d(ramp_bending_strain_at_support)/ddxi4
 ///
-///Total ops: 8 per call (44 hoisted to `Prepared::new`; 122 in the expression trees before elimination).
+///Total ops: 8 per call (20 hoisted to `Prepared::new`; 38 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 110] {
+) -> [T; 40] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -18859,78 +19804,8 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -19031,254 +19906,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
-///- `210`: d(ramp_shear_force_at_pivot)/dgravity
-///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_at_pivot)/dfriction
-///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `240`: d(ramp_shear_force_below_support)/dgravity
-///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_below_support)/dturret_mass
-///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_below_support)/drocket_mass
-///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_below_support)/dfriction
-///- `254`: d(ramp_shear_force_below_support)/delevation_deg
-///- `255`: d(ramp_shear_force_below_support)/dpivot_x
-///- `256`: d(ramp_shear_force_below_support)/dpivot_z
-///- `257`: d(ramp_shear_force_below_support)/dturret_x
-///- `258`: d(ramp_shear_force_below_support)/dturret_z
-///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_below_support)/dsupport_a
-///- `261`: d(ramp_shear_force_below_support)/dsupport_d
-///- `262`: d(ramp_shear_force_below_support)/dcm_height
-///- `263`: d(ramp_shear_force_below_support)/dramp_support
-///- `264`: d(ramp_shear_force_below_support)/dramp_length
-///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_below_support)/dground_damping
-///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_below_support)/dramp_damping
-///- `269`: d(ramp_shear_force_below_support)/driding_mass
-///- `270`: d(ramp_shear_force_above_support)/dgravity
-///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_force_above_support)/dturret_mass
-///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_force_above_support)/drocket_mass
-///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_force_above_support)/dfriction
-///- `284`: d(ramp_shear_force_above_support)/delevation_deg
-///- `285`: d(ramp_shear_force_above_support)/dpivot_x
-///- `286`: d(ramp_shear_force_above_support)/dpivot_z
-///- `287`: d(ramp_shear_force_above_support)/dturret_x
-///- `288`: d(ramp_shear_force_above_support)/dturret_z
-///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `290`: d(ramp_shear_force_above_support)/dsupport_a
-///- `291`: d(ramp_shear_force_above_support)/dsupport_d
-///- `292`: d(ramp_shear_force_above_support)/dcm_height
-///- `293`: d(ramp_shear_force_above_support)/dramp_support
-///- `294`: d(ramp_shear_force_above_support)/dramp_length
-///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_force_above_support)/dground_damping
-///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `298`: d(ramp_shear_force_above_support)/dramp_damping
-///- `299`: d(ramp_shear_force_above_support)/driding_mass
-///- `300`: d(ramp_shear_jump_at_support)/dgravity
-///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `313`: d(ramp_shear_jump_at_support)/dfriction
-///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `317`: d(ramp_shear_jump_at_support)/dturret_x
-///- `318`: d(ramp_shear_jump_at_support)/dturret_z
-///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `322`: d(ramp_shear_jump_at_support)/dcm_height
-///- `323`: d(ramp_shear_jump_at_support)/dramp_support
-///- `324`: d(ramp_shear_jump_at_support)/dramp_length
-///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `326`: d(ramp_shear_jump_at_support)/dground_damping
-///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `329`: d(ramp_shear_jump_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 85 per call (83 hoisted to `Prepared::new`; 666 in the expression trees before elimination).
+///Total ops: 38 per call (41 hoisted to `Prepared::new`; 157 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 330] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -19287,20 +19952,19 @@ pub fn observed_parameter_jacobian<T: Real>(
     let dxi1 = v[1];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_49162a47ef = (-contact_a) * xi0;
-    let t_0a219ce474 = contact_a * xi1;
-    let t_5ea1446242 = pre.k_88e9e1c57c * t_0a219ce474;
-    let t_2330405fa4 = t_49162a47ef + t_5ea1446242;
-    let t_303906a6a0 = contact_a * dxi1;
-    let t_ac2152861e = pre.k_1f4c2ab43d * t_303906a6a0;
-    let t_b301c38575 = pre.k_972420b7c3 * t_0a219ce474;
-    let t_043b76d3a2 = t_ac2152861e + t_b301c38575;
-    let t_00fa021cc5 = dxi0 * (-contact_a);
-    let t_16102fb9b7 = pre.k_6533460638 * t_303906a6a0;
-    let t_ec5700aafa = t_00fa021cc5 + t_16102fb9b7;
-    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
-    let t_cc07707256 = t_145b9d4b8a - xi0;
-    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
+    let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
+    let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
+    let t_15b2aad65a = contact_a * t_d7b3a39ff2;
+    let t_2ac9d2bdd7 = contact_d * (-xi0);
+    let t_42a2c4a233 = contact_d * pre.k_4637e05466 * xi1;
+    let t_91b1f0d5a6 = t_2ac9d2bdd7 + t_42a2c4a233;
     let t_570e649b07 = dxi1 * pre.k_bc5612552c;
     let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
     let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
@@ -19313,45 +19977,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_eaf6ee5047 = t_18e789b1b9 + t_592bfe514a;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
-    let t_bc8aad2e2c = t_089c7fa6dd + t_c70ce49a3d;
-    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_2f064e903f = t_b98b8b6c6f + t_f55e359ac4;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_4622938a29 = pre.k_659fe01b53 * xi4;
-    let t_a31699b36c = t_1b29ac9ad1 + t_4622938a29;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_eb9684133e = pre.k_c84543ec11 * xi4;
-    let t_90ee0cd7e4 = t_2cc09d8298 + t_eb9684133e;
-    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_bbc511150e = t_2780a72142 + t_97b8d5e420;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
-    let t_1db51d6c2e = t_0dd08b080e + t_336b81c44e;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
-    let t_df075435be = t_5b12a0c56c + t_67132f03e9;
-    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_4f450773c1 = t_2283da53fd + t_4fcc95680f;
-    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_3fd5328953 = t_8ac17fe1b6 + t_b1f18c7b09;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
-    let t_a6f2d571f7 = t_6e5c739b95 + t_d36120ee28;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
-    let t_56ccb77514 = t_1cbc395460 + t_34ce5fffeb;
-    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
-    let t_53de2d014d = t_9d85a71636 + t_da1ad010fd;
     let t_285320868d = pre.k_27625b7758 * xi4;
     let t_c1c552a05c = pre.k_27625e7758 * xi3;
     let t_1e3e05021f = t_285320868d + t_c1c552a05c;
@@ -19364,14 +19989,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_1b88f9741b = pre.k_1ba16de51e * xi3;
     let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
     let t_4f72ff4a2e = t_1b88f9741b + t_dda88ccad3;
-    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
-    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
-    let t_4e409676eb = pre.k_5304431e89 * xi4;
-    let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_220985cb6b = pre.k_886def8bc6 * xi4;
-    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
-    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
-    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -19380,7 +19997,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_2330405fa4,
+        t_171295470f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -19393,13 +20010,13 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_043b76d3a2,
+        t_97a59db0c1,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_ec5700aafa,
+        t_15b2aad65a,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -19410,7 +20027,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_8ab3320385,
+        t_91b1f0d5a6,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -19473,96 +20090,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_eaf6ee5047,
-        t_bc8aad2e2c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_2f064e903f,
-        t_a31699b36c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_90ee0cd7e4,
-        t_bbc511150e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_1db51d6c2e,
-        t_df075435be,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4f450773c1,
-        t_3fd5328953,
-        t_a6f2d571f7,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_56ccb77514,
-        t_53de2d014d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         t_1e3e05021f,
         t_79799a4583,
@@ -19578,126 +20105,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_87726c8bc5,
         t_4f72ff4a2e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_5070752d21,
-        t_822a707e0a,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4e409676eb,
-        t_4031a49ace,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_220985cb6b,
-        t_ee2bc6a10e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f85d9eb5e2,
-        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -165,10 +165,11 @@ impl crate::model::Model<6> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -740,44 +741,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -796,11 +762,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -949,7 +940,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 4517 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 4559 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1041,6 +1032,7 @@ pub struct Prepared<T> {
     pub h_60a03c53f9: T,
     pub h_65f521642f: T,
     pub h_69d2df1fb4: T,
+    pub h_6ff36d3fe3: T,
     pub h_7d41df5a06: T,
     pub h_8b0881d439: T,
     pub h_8e8d1857cf: T,
@@ -1182,7 +1174,6 @@ pub struct Prepared<T> {
     pub k_04af3252f2: T,
     pub k_04bedb568e: T,
     pub k_04cb4e0514: T,
-    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -1213,23 +1204,27 @@ pub struct Prepared<T> {
     pub k_0643902347: T,
     pub k_066327ab0b: T,
     pub k_067a317406: T,
+    pub k_067e534526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_068a4faf9e: T,
     pub k_069f9c4f71: T,
     pub k_06a339b8f7: T,
     pub k_06aedbb2ab: T,
     pub k_06b22a2039: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071ec94b82: T,
     pub k_07296c7873: T,
     pub k_073c9940a3: T,
     pub k_07430d622b: T,
     pub k_076322f28e: T,
     pub k_0764e04abb: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07a05452a2: T,
     pub k_07a05552a2: T,
@@ -1301,9 +1296,6 @@ pub struct Prepared<T> {
     pub k_0a74a743e4: T,
     pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0abad05e6f: T,
     pub k_0acf563111: T,
     pub k_0ad65466bc: T,
@@ -1326,7 +1318,6 @@ pub struct Prepared<T> {
     pub k_0bc77d145a: T,
     pub k_0be5982127: T,
     pub k_0c04be8406: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b7b29e6: T,
     pub k_0c258457c0: T,
@@ -1342,21 +1333,16 @@ pub struct Prepared<T> {
     pub k_0c476d9f17: T,
     pub k_0c4c659bb3: T,
     pub k_0c575ac085: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbd440269: T,
-    pub k_0cc1480529: T,
-    pub k_0cc14a0529: T,
-    pub k_0cc14b0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
     pub k_0cd2d750de: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d02ed1ef3: T,
     pub k_0d06ff24a4: T,
     pub k_0d4188b6c1: T,
@@ -1381,9 +1367,6 @@ pub struct Prepared<T> {
     pub k_0eaacb2ee6: T,
     pub k_0eb6799831: T,
     pub k_0f08144c4a: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f1ec55fc3: T,
     pub k_0f2f44dc37: T,
@@ -1394,6 +1377,7 @@ pub struct Prepared<T> {
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
     pub k_0f91739310: T,
+    pub k_0f9581bd80: T,
     pub k_0f9f960998: T,
     pub k_0fa7cfc20f: T,
     pub k_0fc4ac8521: T,
@@ -1432,6 +1416,7 @@ pub struct Prepared<T> {
     pub k_112e4cbfe7: T,
     pub k_112efe3986: T,
     pub k_1133063885: T,
+    pub k_114e0dddca: T,
     pub k_117b9d0ebf: T,
     pub k_118313e598: T,
     pub k_119bc7c4e3: T,
@@ -1506,15 +1491,13 @@ pub struct Prepared<T> {
     pub k_1537709b59: T,
     pub k_153bcedab1: T,
     pub k_153eabf1c2: T,
+    pub k_154310e1a3: T,
     pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
     pub k_156e5de194: T,
     pub k_1583826d21: T,
     pub k_1590ba15fe: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_16362a0947: T,
@@ -1531,6 +1514,7 @@ pub struct Prepared<T> {
     pub k_1682cec939: T,
     pub k_168532cabb: T,
     pub k_1685955b16: T,
+    pub k_16b94098de: T,
     pub k_16cebe4670: T,
     pub k_16e1282e29: T,
     pub k_1705f5863c: T,
@@ -1562,10 +1546,10 @@ pub struct Prepared<T> {
     pub k_1975ece2f7: T,
     pub k_1975ede2f7: T,
     pub k_1975eee2f7: T,
+    pub k_19a24dc532: T,
     pub k_19ad227f38: T,
     pub k_19d46d8eba: T,
     pub k_19e2f34dbb: T,
-    pub k_19ea4d0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1598,6 +1582,7 @@ pub struct Prepared<T> {
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1b35f2c152: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
@@ -1627,17 +1612,17 @@ pub struct Prepared<T> {
     pub k_1c4046d2c4: T,
     pub k_1c4170b354: T,
     pub k_1c5102aa7d: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
     pub k_1c8eeb41e5: T,
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
-    pub k_1c9eca1ce8: T,
-    pub k_1c9ecb1ce8: T,
-    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1cdfb4b79b: T,
     pub k_1d0010ed76: T,
     pub k_1d399aedce: T,
-    pub k_1d3f1b4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d9296dc30: T,
@@ -1647,20 +1632,17 @@ pub struct Prepared<T> {
     pub k_1dabc19d80: T,
     pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
+    pub k_1df7388c61: T,
     pub k_1e071ba427: T,
     pub k_1e2ca07e11: T,
     pub k_1e2fe1d0b6: T,
     pub k_1e33acfc54: T,
     pub k_1e36a14036: T,
     pub k_1e5a91bea7: T,
-    pub k_1e5dfc9f40: T,
-    pub k_1e5dfd9f40: T,
-    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
     pub k_1eb478e84d: T,
     pub k_1ee6a44710: T,
-    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
@@ -1685,6 +1667,11 @@ pub struct Prepared<T> {
     pub k_201afd1769: T,
     pub k_203b69e24c: T,
     pub k_204a360eec: T,
+    pub k_206785572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
@@ -1717,6 +1704,11 @@ pub struct Prepared<T> {
     pub k_21989fa62a: T,
     pub k_21a24f16da: T,
     pub k_21b0203a2b: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21c2bdaf8b: T,
     pub k_21cbb00832: T,
@@ -1754,6 +1746,7 @@ pub struct Prepared<T> {
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
     pub k_236df3f6e2: T,
+    pub k_2381474a85: T,
     pub k_23a0972521: T,
     pub k_23a2a30c80: T,
     pub k_23a47b5aaf: T,
@@ -1776,7 +1769,6 @@ pub struct Prepared<T> {
     pub k_249b8e671f: T,
     pub k_24b9069714: T,
     pub k_24c6d1defd: T,
-    pub k_24d5a458a3: T,
     pub k_24e68405d8: T,
     pub k_24edad0b6d: T,
     pub k_24fad3216b: T,
@@ -1800,12 +1792,8 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
-    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_263b762468: T,
     pub k_267c625571: T,
@@ -1824,9 +1812,6 @@ pub struct Prepared<T> {
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27a3048018: T,
@@ -1840,16 +1825,12 @@ pub struct Prepared<T> {
     pub k_280af17eb8: T,
     pub k_280ba9c50c: T,
     pub k_282a5c8aab: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
     pub k_28569d52f8: T,
     pub k_2857926bf0: T,
     pub k_289fe7f252: T,
     pub k_28c10a8280: T,
-    pub k_28c1a947aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28ecc33d88: T,
@@ -1864,6 +1845,11 @@ pub struct Prepared<T> {
     pub k_29807c8175: T,
     pub k_29a4eaa429: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8328757: T,
     pub k_29f08d378d: T,
     pub k_29f3329713: T,
     pub k_2a0dbdb68f: T,
@@ -1895,6 +1881,7 @@ pub struct Prepared<T> {
     pub k_2be6eb01a4: T,
     pub k_2bf1411903: T,
     pub k_2c13cf9cb1: T,
+    pub k_2c3f092cef: T,
     pub k_2c5d6d499f: T,
     pub k_2c81988852: T,
     pub k_2c9e7232e0: T,
@@ -1910,6 +1897,11 @@ pub struct Prepared<T> {
     pub k_2ce45ad698: T,
     pub k_2cf5013fe1: T,
     pub k_2cf63e7c4b: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d19bcbe1b: T,
     pub k_2d4797f6bb: T,
     pub k_2d4e48a5fb: T,
@@ -1920,6 +1912,11 @@ pub struct Prepared<T> {
     pub k_2def1c8923: T,
     pub k_2dfdbeaf61: T,
     pub k_2e03c13bfe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
@@ -1956,9 +1953,15 @@ pub struct Prepared<T> {
     pub k_2fd9505c74: T,
     pub k_2fdd4d40e8: T,
     pub k_2fe35358dd: T,
+    pub k_30108891b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
     pub k_302d536097: T,
     pub k_3042464f80: T,
     pub k_3047b91332: T,
+    pub k_304b1c60f8: T,
     pub k_30567898ce: T,
     pub k_3058dbb804: T,
     pub k_305bb10919: T,
@@ -1974,7 +1977,6 @@ pub struct Prepared<T> {
     pub k_30d7ae1628: T,
     pub k_30d9bc18fc: T,
     pub k_30dedfde94: T,
-    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
     pub k_3104709fac: T,
     pub k_31198dfdb8: T,
@@ -1984,6 +1986,9 @@ pub struct Prepared<T> {
     pub k_315a358706: T,
     pub k_315a368706: T,
     pub k_315a6822a7: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_316277ccee: T,
     pub k_316c901042: T,
     pub k_31778998b7: T,
@@ -1994,6 +1999,11 @@ pub struct Prepared<T> {
     pub k_31be98558e: T,
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbabe2c9: T,
     pub k_31ea8183bd: T,
     pub k_31fcd3cbb7: T,
     pub k_31fd275254: T,
@@ -2008,9 +2018,7 @@ pub struct Prepared<T> {
     pub k_32701ad5c4: T,
     pub k_3280c05592: T,
     pub k_328873d9ea: T,
-    pub k_32c6b28b36: T,
-    pub k_32c6b38b36: T,
-    pub k_32c6b88b36: T,
+    pub k_32ab33d80d: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
     pub k_331a33c4db: T,
@@ -2052,9 +2060,6 @@ pub struct Prepared<T> {
     pub k_34c75cdfd6: T,
     pub k_34cfeafecf: T,
     pub k_34e7c329db: T,
-    pub k_3533ca9351: T,
-    pub k_3533cb9351: T,
-    pub k_3533d19351: T,
     pub k_354770734a: T,
     pub k_3561d0bd0f: T,
     pub k_3561d5bd0f: T,
@@ -2099,6 +2104,7 @@ pub struct Prepared<T> {
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
     pub k_375f16dc19: T,
+    pub k_37803da5c3: T,
     pub k_37814609ee: T,
     pub k_3790e506f2: T,
     pub k_37a4f0bd21: T,
@@ -2109,7 +2115,6 @@ pub struct Prepared<T> {
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
-    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_3805a54b34: T,
     pub k_380dadc250: T,
@@ -2124,6 +2129,11 @@ pub struct Prepared<T> {
     pub k_3842eb3abf: T,
     pub k_3847a33c15: T,
     pub k_387787d1ee: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2f47f0: T,
     pub k_388cee17de: T,
     pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
@@ -2170,9 +2180,11 @@ pub struct Prepared<T> {
     pub k_3abd0283fd: T,
     pub k_3ac329ec0f: T,
     pub k_3adfd816fd: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
     pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
     pub k_3b5ba7f90f: T,
@@ -2181,6 +2193,11 @@ pub struct Prepared<T> {
     pub k_3bb072e67d: T,
     pub k_3bb073e67d: T,
     pub k_3bbf8353d6: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3bdb159b00: T,
     pub k_3be4acb9e5: T,
     pub k_3bfbc12419: T,
@@ -2215,6 +2232,7 @@ pub struct Prepared<T> {
     pub k_3de2262057: T,
     pub k_3de2272057: T,
     pub k_3dfdbef04c: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e40f4e4d3: T,
     pub k_3e45914825: T,
     pub k_3e4a3d2f16: T,
@@ -2257,8 +2275,6 @@ pub struct Prepared<T> {
     pub k_405639035a: T,
     pub k_4084e373c0: T,
     pub k_409629a5e8: T,
-    pub k_409dc7dd46: T,
-    pub k_409dc8dd46: T,
     pub k_40a8da8046: T,
     pub k_40b9b0d3a1: T,
     pub k_40bd7814d1: T,
@@ -2289,8 +2305,14 @@ pub struct Prepared<T> {
     pub k_425a3b7c1b: T,
     pub k_4283d603a8: T,
     pub k_429b0e3ba4: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
     pub k_42b969de7f: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bcd03e6b: T,
     pub k_42cce940a8: T,
     pub k_42da32782c: T,
     pub k_42db836492: T,
@@ -2338,9 +2360,15 @@ pub struct Prepared<T> {
     pub k_4568c5f441: T,
     pub k_456b6690c7: T,
     pub k_457b07b295: T,
+    pub k_458c43cf57: T,
     pub k_459827537f: T,
     pub k_459828537f: T,
     pub k_459829537f: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45ab245809: T,
     pub k_45c458ed2f: T,
     pub k_45d527186d: T,
@@ -2459,6 +2487,7 @@ pub struct Prepared<T> {
     pub k_4c90ef0e74: T,
     pub k_4c991c5c39: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4cf219333e: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
@@ -2570,7 +2599,6 @@ pub struct Prepared<T> {
     pub k_5298dc76bb: T,
     pub k_52b4c812bc: T,
     pub k_52c0405631: T,
-    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5327328cda: T,
     pub k_532780d50c: T,
@@ -2632,6 +2660,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567814bc49: T,
     pub k_567be10055: T,
     pub k_5692d97a86: T,
     pub k_56a4c4562a: T,
@@ -2653,9 +2682,6 @@ pub struct Prepared<T> {
     pub k_5734e7f6c4: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
-    pub k_575ce5e652: T,
-    pub k_575ce6e652: T,
-    pub k_575cece652: T,
     pub k_57bea0ee12: T,
     pub k_57c546ffbe: T,
     pub k_57c56a38a2: T,
@@ -2717,9 +2743,6 @@ pub struct Prepared<T> {
     pub k_5a9b5f3856: T,
     pub k_5a9c457388: T,
     pub k_5ac37c3d00: T,
-    pub k_5ad8f6d92c: T,
-    pub k_5ad8f8d92c: T,
-    pub k_5ad8f9d92c: T,
     pub k_5ae6e86557: T,
     pub k_5afdbc74e2: T,
     pub k_5b05b96a2c: T,
@@ -2732,6 +2755,7 @@ pub struct Prepared<T> {
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
     pub k_5ba541b7e4: T,
+    pub k_5bb3652f85: T,
     pub k_5bbed2f691: T,
     pub k_5bc1b06488: T,
     pub k_5bc26297fd: T,
@@ -2739,7 +2763,6 @@ pub struct Prepared<T> {
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
-    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c37527d04: T,
@@ -2765,9 +2788,6 @@ pub struct Prepared<T> {
     pub k_5d0ab14f4c: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
     pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
@@ -2781,6 +2801,11 @@ pub struct Prepared<T> {
     pub k_5de0c4a633: T,
     pub k_5debd67161: T,
     pub k_5dee3b7a5d: T,
+    pub k_5e1298d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e197795b5: T,
     pub k_5e2078b98f: T,
     pub k_5e24fddd26: T,
@@ -2819,7 +2844,6 @@ pub struct Prepared<T> {
     pub k_6013f2355f: T,
     pub k_6028825eb1: T,
     pub k_6042ed9fef: T,
-    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6067f06980: T,
     pub k_6079034c78: T,
@@ -2862,6 +2886,11 @@ pub struct Prepared<T> {
     pub k_6222e556cd: T,
     pub k_6229212235: T,
     pub k_62303ac057: T,
+    pub k_6232c799f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_6237f45e57: T,
     pub k_6238417764: T,
     pub k_62408605fd: T,
@@ -2904,6 +2933,7 @@ pub struct Prepared<T> {
     pub k_640eccf023: T,
     pub k_6428064f87: T,
     pub k_6465d9e517: T,
+    pub k_646d70aa1b: T,
     pub k_6477632314: T,
     pub k_647fc1412d: T,
     pub k_648a09f49c: T,
@@ -2914,9 +2944,6 @@ pub struct Prepared<T> {
     pub k_64bf1f8d5f: T,
     pub k_64c05ae2bb: T,
     pub k_64db83b73c: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_650c1e7e6d: T,
@@ -2934,9 +2961,6 @@ pub struct Prepared<T> {
     pub k_65723fe20c: T,
     pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
-    pub k_659fd91b53: T,
-    pub k_659fdf1b53: T,
-    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -2952,7 +2976,13 @@ pub struct Prepared<T> {
     pub k_668181fe82: T,
     pub k_66ad9d435d: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
     pub k_66ca0b2a61: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_66eaa23f00: T,
     pub k_66f76f9d98: T,
     pub k_67100fb6ea: T,
@@ -2960,9 +2990,6 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
     pub k_675f477a7b: T,
     pub k_67804c3a59: T,
     pub k_678353d9bb: T,
@@ -2986,9 +3013,6 @@ pub struct Prepared<T> {
     pub k_68c5560fcd: T,
     pub k_68d0619562: T,
     pub k_68e9e089ca: T,
-    pub k_68fa922416: T,
-    pub k_68fa932416: T,
-    pub k_68fa952416: T,
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
     pub k_6900000370: T,
@@ -3043,8 +3067,6 @@ pub struct Prepared<T> {
     pub k_6c1a47e350: T,
     pub k_6c1df52d74: T,
     pub k_6c33cc031e: T,
-    pub k_6c3e37b6f5: T,
-    pub k_6c3e38b6f5: T,
     pub k_6c5a97e13b: T,
     pub k_6c77e94c7f: T,
     pub k_6c814fb728: T,
@@ -3153,9 +3175,6 @@ pub struct Prepared<T> {
     pub k_71861bc194: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_7217da1f72: T,
     pub k_721e0cdbcc: T,
@@ -3186,11 +3205,13 @@ pub struct Prepared<T> {
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73f08761f3: T,
     pub k_73fb6bc900: T,
     pub k_73fd8765b8: T,
     pub k_740d744a4b: T,
     pub k_741ffa8a45: T,
+    pub k_74231b9156: T,
     pub k_742a264bbf: T,
     pub k_745805888e: T,
     pub k_7463a7dbbc: T,
@@ -3237,9 +3258,6 @@ pub struct Prepared<T> {
     pub k_776af80937: T,
     pub k_777493ba3b: T,
     pub k_778fe532e9: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -3270,7 +3288,6 @@ pub struct Prepared<T> {
     pub k_796870e5a7: T,
     pub k_7968de83ab: T,
     pub k_79954e5e92: T,
-    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -3316,11 +3333,13 @@ pub struct Prepared<T> {
     pub k_7cc0285a2b: T,
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ce58f6050: T,
     pub k_7d07bfdfcb: T,
     pub k_7d28a57c4a: T,
     pub k_7d2c30c997: T,
-    pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d5bea5a1c: T,
@@ -3346,6 +3365,11 @@ pub struct Prepared<T> {
     pub k_7ef3449c8f: T,
     pub k_7ef40fb241: T,
     pub k_7f02517671: T,
+    pub k_7f0584be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f153733b2: T,
     pub k_7f1a1a68ce: T,
     pub k_7f312b4642: T,
@@ -3384,6 +3408,11 @@ pub struct Prepared<T> {
     pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
     pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_810148dc5d: T,
@@ -3441,6 +3470,7 @@ pub struct Prepared<T> {
     pub k_841e94b5d9: T,
     pub k_8448532704: T,
     pub k_845a82b317: T,
+    pub k_84666d3855: T,
     pub k_847f83b4a2: T,
     pub k_84aaffe701: T,
     pub k_84bfed6958: T,
@@ -3485,6 +3515,7 @@ pub struct Prepared<T> {
     pub k_86eebb02f3: T,
     pub k_86f485369a: T,
     pub k_86fad0d610: T,
+    pub k_86fdd069b6: T,
     pub k_870574434a: T,
     pub k_87228606a6: T,
     pub k_872b0dd4dc: T,
@@ -3512,7 +3543,6 @@ pub struct Prepared<T> {
     pub k_8824f34c5b: T,
     pub k_8839e29f22: T,
     pub k_8839e7517f: T,
-    pub k_886def8bc6: T,
     pub k_88885da81a: T,
     pub k_888862a81a: T,
     pub k_888863a81a: T,
@@ -3535,14 +3565,17 @@ pub struct Prepared<T> {
     pub k_8990c5c4bc: T,
     pub k_89a01cdc63: T,
     pub k_89b627dc80: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
     pub k_89bc7d9c96: T,
+    pub k_89e08ed4ee: T,
     pub k_89e426098c: T,
     pub k_89ef25d351: T,
     pub k_89f93464f4: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a85e89091: T,
     pub k_8a8c907560: T,
@@ -3571,15 +3604,17 @@ pub struct Prepared<T> {
     pub k_8b70eee9e8: T,
     pub k_8b78cacb3f: T,
     pub k_8b8218a244: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c5cba2: T,
     pub k_8b84ca3749: T,
     pub k_8ba39c7d52: T,
     pub k_8bc3db86c4: T,
     pub k_8c02ec74ae: T,
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -3591,6 +3626,14 @@ pub struct Prepared<T> {
     pub k_8cb094992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
     pub k_8cf8584ac3: T,
     pub k_8cfcba4c9e: T,
     pub k_8cffe60660: T,
@@ -3680,9 +3723,6 @@ pub struct Prepared<T> {
     pub k_923a762ab6: T,
     pub k_92400627fb: T,
     pub k_924eb336c1: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
     pub k_92a3bd3a48: T,
@@ -3699,7 +3739,9 @@ pub struct Prepared<T> {
     pub k_936c29d8b1: T,
     pub k_937889bb46: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
     pub k_93d1de6b2f: T,
     pub k_94024ed68a: T,
     pub k_94024fd68a: T,
@@ -3718,6 +3760,7 @@ pub struct Prepared<T> {
     pub k_95140f1bab: T,
     pub k_9521fb7599: T,
     pub k_95330138b6: T,
+    pub k_95393338ad: T,
     pub k_95477d155b: T,
     pub k_95477e155b: T,
     pub k_95477f155b: T,
@@ -3726,6 +3769,7 @@ pub struct Prepared<T> {
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957a1a04ac: T,
     pub k_957d9e0a5a: T,
     pub k_958d047d98: T,
     pub k_95921099a6: T,
@@ -3733,8 +3777,8 @@ pub struct Prepared<T> {
     pub k_959c31460a: T,
     pub k_95a12325e2: T,
     pub k_95a811e614: T,
-    pub k_95b1c82ee3: T,
     pub k_95c7d497b5: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
     pub k_960bbb7bd1: T,
@@ -3745,6 +3789,7 @@ pub struct Prepared<T> {
     pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
     pub k_963502e527: T,
+    pub k_9640d64b0d: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -3765,9 +3810,6 @@ pub struct Prepared<T> {
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
     pub k_972420b7c3: T,
-    pub k_974465025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_974bb3a085: T,
     pub k_9757e6d817: T,
     pub k_97601b3022: T,
@@ -3784,7 +3826,13 @@ pub struct Prepared<T> {
     pub k_982e740df1: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c76f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_98ae95fd7e: T,
+    pub k_98b956d6ed: T,
     pub k_98dcb0c3d6: T,
     pub k_98f090558e: T,
     pub k_990c27f69a: T,
@@ -3795,6 +3843,11 @@ pub struct Prepared<T> {
     pub k_991f207f7a: T,
     pub k_99322de40e: T,
     pub k_995099bbb3: T,
+    pub k_995863fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_9965549067: T,
     pub k_99b06ad861: T,
     pub k_99c1491a84: T,
@@ -3814,6 +3867,7 @@ pub struct Prepared<T> {
     pub k_9abaafe66c: T,
     pub k_9ad7293e30: T,
     pub k_9ae3029289: T,
+    pub k_9aeb17af01: T,
     pub k_9afdafc526: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
@@ -3850,6 +3904,11 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb14b0c50: T,
     pub k_9cb78e4c62: T,
     pub k_9ce1d18d55: T,
     pub k_9d0d029147: T,
@@ -3898,6 +3957,7 @@ pub struct Prepared<T> {
     pub k_9fad883c4e: T,
     pub k_9fb0f95be7: T,
     pub k_9fbd790c17: T,
+    pub k_9fe58a2ff4: T,
     pub k_a003432774: T,
     pub k_a00bf08e2d: T,
     pub k_a044c93249: T,
@@ -3950,9 +4010,6 @@ pub struct Prepared<T> {
     pub k_a3ac551105: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a3f51f8265: T,
     pub k_a3ff2d8f89: T,
     pub k_a40beeab74: T,
@@ -4006,6 +4063,7 @@ pub struct Prepared<T> {
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a6fe5f1363: T,
+    pub k_a7027d6c2b: T,
     pub k_a710426d24: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
@@ -4039,9 +4097,6 @@ pub struct Prepared<T> {
     pub k_a9ad5181a8: T,
     pub k_a9cb45574e: T,
     pub k_a9ee9df062: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aa0dd07922: T,
     pub k_aa1e31bac0: T,
     pub k_aa3be63ba5: T,
@@ -4074,9 +4129,6 @@ pub struct Prepared<T> {
     pub k_ab7970653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba30d1c: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
     pub k_abcb06e416: T,
@@ -4088,9 +4140,6 @@ pub struct Prepared<T> {
     pub k_ac1e7db866: T,
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
     pub k_ac6727b06f: T,
     pub k_acc4b8ed38: T,
     pub k_acc842125c: T,
@@ -4114,14 +4163,13 @@ pub struct Prepared<T> {
     pub k_adc7eaeda4: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
-    pub k_addcb2737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
+    pub k_addf012ab4: T,
     pub k_adfede41b8: T,
     pub k_ae00c508a5: T,
     pub k_ae0f881cf2: T,
     pub k_ae13c8e49f: T,
     pub k_ae23e22f04: T,
+    pub k_ae34c39f52: T,
     pub k_ae35e6ee75: T,
     pub k_ae4a09c340: T,
     pub k_ae4bea7280: T,
@@ -4175,6 +4223,11 @@ pub struct Prepared<T> {
     pub k_b0c0c37cc4: T,
     pub k_b1189d3b26: T,
     pub k_b118d79969: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af77593: T,
     pub k_b14340b226: T,
     pub k_b14b717b67: T,
     pub k_b14b777b67: T,
@@ -4206,6 +4259,7 @@ pub struct Prepared<T> {
     pub k_b284f9b4f6: T,
     pub k_b286fcb97d: T,
     pub k_b288980a17: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2da3ae6e5: T,
     pub k_b2da3be6e5: T,
@@ -4235,8 +4289,6 @@ pub struct Prepared<T> {
     pub k_b3f4cb8244: T,
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b44784086f: T,
     pub k_b449bd4ec0: T,
     pub k_b460f96965: T,
@@ -4268,6 +4320,7 @@ pub struct Prepared<T> {
     pub k_b60dc1c220: T,
     pub k_b61d7d3538: T,
     pub k_b625d10437: T,
+    pub k_b6324b2e5c: T,
     pub k_b65477986b: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
@@ -4309,6 +4362,7 @@ pub struct Prepared<T> {
     pub k_b857e3ab1b: T,
     pub k_b858d6177d: T,
     pub k_b878527f91: T,
+    pub k_b893595abb: T,
     pub k_b896700b80: T,
     pub k_b8a475a34e: T,
     pub k_b8b135a592: T,
@@ -4338,9 +4392,6 @@ pub struct Prepared<T> {
     pub k_ba1d8bbcc9: T,
     pub k_ba234264db: T,
     pub k_ba4022b846: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba6099f212: T,
     pub k_ba75ef5f76: T,
@@ -4372,6 +4423,12 @@ pub struct Prepared<T> {
     pub k_bc1a008d48: T,
     pub k_bc258de0da: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400c74cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
@@ -4433,9 +4490,6 @@ pub struct Prepared<T> {
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -4465,6 +4519,7 @@ pub struct Prepared<T> {
     pub k_c094c2fcff: T,
     pub k_c0957c63aa: T,
     pub k_c0958163aa: T,
+    pub k_c09f75e9aa: T,
     pub k_c0a371a396: T,
     pub k_c0a95a4c88: T,
     pub k_c0bb927ef3: T,
@@ -4500,6 +4555,11 @@ pub struct Prepared<T> {
     pub k_c255177e68: T,
     pub k_c25849ed45: T,
     pub k_c25d2f0847: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
     pub k_c270af4188: T,
     pub k_c27546e12d: T,
     pub k_c279245b1f: T,
@@ -4581,10 +4641,10 @@ pub struct Prepared<T> {
     pub k_c7763604f6: T,
     pub k_c790f5df64: T,
     pub k_c7c86c3066: T,
-    pub k_c7d0be12b8: T,
     pub k_c7da0162eb: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
+    pub k_c7ed4649d0: T,
     pub k_c7f953a423: T,
     pub k_c82c5f8e51: T,
     pub k_c839b4f3b9: T,
@@ -4592,9 +4652,6 @@ pub struct Prepared<T> {
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
     pub k_c83eaa6616: T,
-    pub k_c84542ec11: T,
-    pub k_c84543ec11: T,
-    pub k_c84544ec11: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
     pub k_c861257805: T,
@@ -4712,18 +4769,13 @@ pub struct Prepared<T> {
     pub k_cedd477af5: T,
     pub k_cee3c361fb: T,
     pub k_cef7ffb517: T,
-    pub k_cf11399ca0: T,
-    pub k_cf113a9ca0: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
-    pub k_cf33f712bc: T,
     pub k_cf48525c82: T,
     pub k_cf4d2fc7b9: T,
     pub k_cf4feac765: T,
-    pub k_cf6b891729: T,
     pub k_cf71f1f85c: T,
     pub k_cf8edf42e4: T,
     pub k_cf958b6eff: T,
@@ -4739,6 +4791,7 @@ pub struct Prepared<T> {
     pub k_d04683336b: T,
     pub k_d06b1d65a9: T,
     pub k_d079dca13f: T,
+    pub k_d0808b0b14: T,
     pub k_d08498f10d: T,
     pub k_d0a5bb1623: T,
     pub k_d0b2493983: T,
@@ -4757,8 +4810,6 @@ pub struct Prepared<T> {
     pub k_d181bb0414: T,
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
-    pub k_d1be257e0f: T,
-    pub k_d1be267e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1e155618f: T,
     pub k_d2179397a1: T,
@@ -4773,9 +4824,6 @@ pub struct Prepared<T> {
     pub k_d2568f37e1: T,
     pub k_d25dec0b86: T,
     pub k_d2683e73d0: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d276797b97: T,
     pub k_d2864a8dc0: T,
@@ -4822,6 +4870,7 @@ pub struct Prepared<T> {
     pub k_d51c31d281: T,
     pub k_d53285e119: T,
     pub k_d552f38d08: T,
+    pub k_d55856684e: T,
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
     pub k_d586485c86: T,
@@ -4859,7 +4908,6 @@ pub struct Prepared<T> {
     pub k_d7df7353a9: T,
     pub k_d7df7653a9: T,
     pub k_d7f672e7c3: T,
-    pub k_d7f8c459d9: T,
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
     pub k_d80845bf63: T,
@@ -4881,6 +4929,7 @@ pub struct Prepared<T> {
     pub k_d91bcf94ed: T,
     pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
+    pub k_d930246bbf: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
     pub k_d95febe5ad: T,
@@ -4924,6 +4973,7 @@ pub struct Prepared<T> {
     pub k_dcb1e688bf: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
+    pub k_dd139a4452: T,
     pub k_dd27d4a3e5: T,
     pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
@@ -4980,11 +5030,11 @@ pub struct Prepared<T> {
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
     pub k_e01acc7f02: T,
-    pub k_e020d64388: T,
     pub k_e06c4a56ec: T,
     pub k_e081393130: T,
     pub k_e0bf581901: T,
     pub k_e0dd15f323: T,
+    pub k_e0eba4593d: T,
     pub k_e0f698c254: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
@@ -5011,7 +5061,6 @@ pub struct Prepared<T> {
     pub k_e283b1b900: T,
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
-    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2af377157: T,
     pub k_e2b688e85f: T,
@@ -5127,20 +5176,19 @@ pub struct Prepared<T> {
     pub k_e91bccc471: T,
     pub k_e94f56549f: T,
     pub k_e95148a132: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
     pub k_e97ab564ec: T,
     pub k_e98e77af89: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_ea172390fe: T,
     pub k_ea2626b44b: T,
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
-    pub k_ea534d4dcc: T,
-    pub k_ea534e4dcc: T,
-    pub k_ea53504dcc: T,
     pub k_ea7379b339: T,
     pub k_ea80a59228: T,
     pub k_eaa116824c: T,
@@ -5153,10 +5201,8 @@ pub struct Prepared<T> {
     pub k_eaf179f60e: T,
     pub k_eb051bef70: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eb946c6997: T,
     pub k_eb9b3c3fef: T,
@@ -5177,14 +5223,12 @@ pub struct Prepared<T> {
     pub k_ec72075ab6: T,
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
-    pub k_ecc58672f7: T,
-    pub k_ecc58c72f7: T,
-    pub k_ecc58d72f7: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
     pub k_ed0984a74e: T,
     pub k_ed17c00778: T,
     pub k_ed1a4f1006: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed4b9d49c9: T,
     pub k_ed51adb9aa: T,
@@ -5232,11 +5276,11 @@ pub struct Prepared<T> {
     pub k_efa004798a: T,
     pub k_efabf9df4b: T,
     pub k_efbd0ffb3c: T,
+    pub k_efbef55e34: T,
     pub k_efc6c1d934: T,
     pub k_efda349415: T,
     pub k_efdfd73616: T,
     pub k_f012f97c48: T,
-    pub k_f01529cf37: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f025c74170: T,
@@ -5254,16 +5298,10 @@ pub struct Prepared<T> {
     pub k_f0ec9c1c57: T,
     pub k_f0ef7cbdc9: T,
     pub k_f11fda3b15: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
     pub k_f1334615f7: T,
     pub k_f159c4c1ca: T,
     pub k_f163d2ea91: T,
     pub k_f16e1dc9e2: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
     pub k_f1b5272bd4: T,
     pub k_f1b6820615: T,
     pub k_f1bf398ecd: T,
@@ -5287,7 +5325,6 @@ pub struct Prepared<T> {
     pub k_f2965ed3ee: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
@@ -5301,6 +5338,7 @@ pub struct Prepared<T> {
     pub k_f39f1d2b94: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
+    pub k_f3ab7516cf: T,
     pub k_f3ad04e328: T,
     pub k_f3b11d9553: T,
     pub k_f3c85d378d: T,
@@ -5337,12 +5375,11 @@ pub struct Prepared<T> {
     pub k_f5f0f4620a: T,
     pub k_f5f82dd17b: T,
     pub k_f60bc46601: T,
+    pub k_f6112e691b: T,
     pub k_f615dd67d4: T,
     pub k_f6270e5959: T,
     pub k_f63f0909ad: T,
     pub k_f63f710f01: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
     pub k_f66cbe46fe: T,
@@ -5355,6 +5392,7 @@ pub struct Prepared<T> {
     pub k_f69c05683b: T,
     pub k_f69e8528a9: T,
     pub k_f6acb112eb: T,
+    pub k_f6b727f96a: T,
     pub k_f6fadc8113: T,
     pub k_f704acaae4: T,
     pub k_f70b304e93: T,
@@ -5411,7 +5449,6 @@ pub struct Prepared<T> {
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_f9f086f221: T,
-    pub k_fa15243ec8: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
@@ -5426,12 +5463,12 @@ pub struct Prepared<T> {
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
     pub k_fa731fc2bb: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa963d27d2: T,
     pub k_fa9cfebb16: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
+    pub k_fad868eec4: T,
     pub k_fadacc146f: T,
     pub k_fae5890809: T,
     pub k_fafbff2fa2: T,
@@ -5463,7 +5500,6 @@ pub struct Prepared<T> {
     pub k_fc75089655: T,
     pub k_fc7a5c9c21: T,
     pub k_fc83e03a0e: T,
-    pub k_fcad41605f: T,
     pub k_fcd3594a39: T,
     pub k_fcdc284585: T,
     pub k_fce583dcb4: T,
@@ -5499,10 +5535,6 @@ pub struct Prepared<T> {
     pub k_fe75595b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87189fed: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
     pub k_febcb43f18: T,
@@ -5524,6 +5556,7 @@ pub struct Prepared<T> {
     pub k_ff950adfe3: T,
     pub k_ff9e007648: T,
     pub k_ffc2a30240: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_fff1931f8c: T,
     pub k_fff80ac497: T,
@@ -5537,7 +5570,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 4547)
+        write!(f, "Prepared {{ {} values }}", 4589)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5587,21 +5620,20 @@ impl<T: Real> Prepared<T> {
         let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
-        let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_e50bf6c17f = h_139461169d * ramp_support;
-        let h_ccb440cb18 = h_77c8e3be9f + h_e50bf6c17f;
-        let h_46a97a4668 = h_bb9fa26f7c + h_ccb440cb18;
-        let h_8446ce24de = h_46a97a4668.recip();
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_6aa64b5f4a = h_8446ce24de * h_9ffefc4aa0;
-        let h_dcab1e5d67 = h_23c00a2b54 + h_6aa64b5f4a;
-        let h_e86060a0da = T::c(-2.0) * h_dcab1e5d67;
-        let k_6a325ff932 = h_e86060a0da;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_77c8e3be9f = ramp_support * ramp_support;
+        let h_97afc34a8a = h_28154c7629 + h_77c8e3be9f;
+        let h_6b94e3fe10 = h_97afc34a8a + h_bb9fa26f7c;
+        let h_e9a8ac71da = h_6b94e3fe10.recip();
+        let h_540e97d6d5 = h_9ffefc4aa0 * h_e9a8ac71da;
+        let h_5d6a3adcf9 = h_23c00a2b54 + h_540e97d6d5;
+        let h_d4eb39b14e = T::c(-2.0) * h_5d6a3adcf9;
+        let k_6a325ff932 = h_d4eb39b14e;
         let h_01f6ef0f22 = k_5f7e8bc761 * k_6a325ff932;
         let k_5aaf9be3ef = h_1fe9c8964e;
         let h_0a189be19c = T::c(0.0) * k_5aaf9be3ef;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
@@ -5673,6 +5705,8 @@ impl<T: Real> Prepared<T> {
         let h_65f521642f = k_435fa33984 * k_6cfaae05c1;
         let k_471d20a299 = h_0e81779363;
         let h_69d2df1fb4 = k_435fa33984 * k_471d20a299;
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let k_6f941c6f4c = h_1fe9c8964e;
         let h_7d41df5a06 = k_435fa33984 * k_6f941c6f4c;
         let k_42a6eb8b78 = h_bcaa8d1793;
@@ -5779,28 +5813,27 @@ impl<T: Real> Prepared<T> {
         let h_fc8156fba7 = k_435fa33984 * k_832f592b8f;
         let k_3d1a72ab55 = h_1fe9c8964e;
         let h_fcc87be8ac = k_3d1a72ab55 * k_435fa33984;
-        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
-        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
-        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
-        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
-        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_bbbbc6a08b = h_a34c409534 * pivot_z;
-        let h_eb0d2c01c7 = h_139461169d * h_bbbbc6a08b;
-        let h_2b4762d413 = h_38d0db9cbd + h_eb0d2c01c7;
         let h_a1b561a869 = -(ramp_length);
         let h_b65a71107e = h_a1b561a869 + ramp_support;
         let h_17e1e99b4e = h_b65a71107e.recip();
         let h_b2fb01256c = h_17e1e99b4e * ramp_length;
         let h_f380db3b39 = T::c(0.000925925925925926) * h_b2fb01256c;
-        let h_d3fe30ad20 = h_2b4762d413 * h_f380db3b39;
-        let k_000dd5caf5 = h_d3fe30ad20;
+        let h_9dcd04426b = ramp_mass_per_length * ramp_support;
+        let h_0beb55cc6b = T::c(3.0) * h_9dcd04426b;
+        let h_0cec116157 = T::c(3.141592653589793) * pivot_z;
+        let h_38d0db9cbd = h_0beb55cc6b * h_0cec116157;
+        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
+        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
+        let h_47acca35f9 = h_0cec116157 * h_3bf62ad014;
+        let h_f7fd6ec115 = h_38d0db9cbd + h_47acca35f9;
+        let h_1a3162ccbf = h_f380db3b39 * h_f7fd6ec115;
+        let k_000dd5caf5 = h_1a3162ccbf;
         let k_000f842f57 = rocket_mass;
         let k_00136c2002 = h_0e81779363;
         let k_00138dbb97 = h_0e81779363;
         let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
         let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
-        let h_1fee1cc90a = ramp_length * ramp_mass_per_length;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
@@ -5814,31 +5847,32 @@ impl<T: Real> Prepared<T> {
         let k_001bfcc451 = h_1fe9c8964e;
         let k_00402d2457 = h_c57e2a933e;
         let k_00478e1803 = h_1fe9c8964e;
-        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
         let h_1fd4936d10 = h_97fe3ca776 * h_ebc5612be1;
-        let h_3c15b9de0a = T::c(3.141592653589793) * h_77c8e3be9f;
-        let h_2af7478010 = h_3c15b9de0a * h_7a402b5b5c;
-        let h_5ee78d5964 = -(h_2af7478010);
         let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_ebb633b711 = h_139461169d * h_f5407d007e;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_f308f24b1b = h_a09ea164a6 * h_f5407d007e;
-        let h_2711c3479c = h_ebb633b711 + h_f308f24b1b;
-        let h_79bf3c0d94 = h_2711c3479c * ramp_length;
-        let h_6f9ce1b16c = h_5ee78d5964 + h_79bf3c0d94;
-        let h_3588fb63ea = h_6f9ce1b16c * ramp_length;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_fe4ec4c7d5 = T::c(-9.0) * h_43138696bd;
         let h_532b17c94d = h_f5407d007e * h_fe4ec4c7d5;
-        let h_b8cb834127 = h_3588fb63ea + h_532b17c94d;
-        let h_4ad4e8c8a0 = h_b8cb834127 * ramp_length;
-        let h_f7ee4058fc = h_1fd4936d10 + h_4ad4e8c8a0;
-        let h_15e663fca2 = T::c(0.00009259259259259259) * h_d3b07c2212 * h_f7ee4058fc;
-        let k_004a09d8ce = h_15e663fca2;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_97b53f2179 = -(T::c(3.141592653589793));
+        let h_5449324482 = h_5259e7fcd5 * h_97b53f2179;
+        let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_c94401e3f6 = h_3bf62ad014 * h_988058fb41;
+        let h_e7ed1b7e2d = h_988058fb41 * h_9dcd04426b;
+        let h_d879119229 = T::c(2.0) * h_e7ed1b7e2d;
+        let h_7aa0cfa333 = h_c94401e3f6 + h_d879119229;
+        let h_6d96cd0af5 = h_7aa0cfa333 * ramp_length;
+        let h_485489af73 = h_5449324482 + h_6d96cd0af5;
+        let h_e974b8cdf6 = h_485489af73 * ramp_length;
+        let h_8baef7c90a = h_532b17c94d + h_e974b8cdf6;
+        let h_547342e8f6 = h_8baef7c90a * ramp_length;
+        let h_44338e1cbe = h_1fd4936d10 + h_547342e8f6;
+        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_6a7ff750fc = T::c(0.00009259259259259259) * h_44338e1cbe * h_d3b07c2212;
+        let k_004a09d8ce = h_6a7ff750fc;
         let k_00768154d9 = h_c57e2a933e;
         let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
         let k_00a47f11bc = h_1da98d1ef8;
@@ -5851,7 +5885,6 @@ impl<T: Real> Prepared<T> {
         let h_3e90b964c2 = T::c(-4.0) * rocket_mass;
         let k_00fae5c0c0 = h_3e90b964c2;
         let k_011e66f955 = h_0e81779363;
-        let h_988058fb41 = T::c(3.141592653589793) * gravity;
         let h_08fc8e5ddb = h_988058fb41 * rocket_mass;
         let h_045ecb5c74 = T::c(-0.005555555555555556) * h_08fc8e5ddb;
         let k_013d960b9e = h_045ecb5c74;
@@ -5885,6 +5918,7 @@ impl<T: Real> Prepared<T> {
         let h_f89e6fc9b3 = h_432148da56 + h_a4d1a10909;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_01d584e21d = h_7b40b2fdf4;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_586c8d0d60 = h_139461169d * pivot_z;
         let h_93ec445ea7 = T::c(3.0) * ramp_support;
         let h_96d2be6318 = h_93ec445ea7 * pivot_z;
@@ -5903,7 +5937,6 @@ impl<T: Real> Prepared<T> {
         let h_7d927b1364 = T::c(-0.16666666666666666) * h_17e1e99b4e;
         let h_4d4e096633 = h_7d927b1364 * h_f89e6fc9b3;
         let k_0213a3f729 = h_4d4e096633;
-        let h_3bf62ad014 = T::c(-2.0) * h_1fee1cc90a;
         let h_41c798b6b4 = h_0beb55cc6b + h_3bf62ad014;
         let h_e816f7b1e2 = T::c(0.3333333333333333) * h_b2fb01256c;
         let h_f8304ce48d = h_41c798b6b4 * h_e816f7b1e2;
@@ -5953,11 +5986,11 @@ impl<T: Real> Prepared<T> {
         let h_4e1aaf22ac = h_5865910d60 + h_96cc426318;
         let h_18acbfeee6 = h_178f1a196c * h_4e1aaf22ac;
         let k_0265fcda91 = h_18acbfeee6;
-        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
-        let k_026ac83283 = h_557d1a4f1d;
+        let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
+        let h_cac313a8bc = T::c(2.0) * h_adce86f527;
+        let k_026ac83283 = h_cac313a8bc;
         let k_026cbc7612 = rocket_mass;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
@@ -6021,19 +6054,20 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03d14dc369 = h_fc69cb6b99;
         let h_c66ccfd1ff = -(ground_damping);
         let h_536bd48556 = h_c66ccfd1ff * support_d;
@@ -6066,9 +6100,6 @@ impl<T: Real> Prepared<T> {
         let k_04af3252f2 = h_1fe9c8964e;
         let k_04bedb568e = rocket_mass;
         let k_04cb4e0514 = rocket_mass;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_4604118f2b = h_312d9added * h_d16e7331ff;
-        let k_04cca74b37 = h_4604118f2b;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -6088,33 +6119,34 @@ impl<T: Real> Prepared<T> {
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
-        let h_6de98724e1 = T::c(2.0) * ramp_length;
-        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
-        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
-        let h_449fe0041f = h_65b918bc58 + h_d276f502f9;
-        let h_bfdc0abb2d = h_449fe0041f * ramp_length;
-        let h_a0e21f3e67 = h_919ece0dd9 + h_bfdc0abb2d;
-        let h_9a9e4da022 = h_a0e21f3e67 * ramp_length;
-        let h_5e74aa1949 = h_401103964c + h_9a9e4da022;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
+        let h_c6d5e39d13 = h_370956bb49 * ramp_length;
+        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
+        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
+        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
         let h_9b2d60f1ed = T::c(-0.016666666666666666) * h_c1578ba6c4;
-        let h_652e9ea77f = h_5e74aa1949 * h_9b2d60f1ed;
-        let k_0599e1829e = h_652e9ea77f;
+        let h_d99d2081f3 = h_188eb03f39 * h_9b2d60f1ed;
+        let k_0599e1829e = h_d99d2081f3;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
-        let h_48e4bf45cc = h_7a402b5b5c * h_a09ea164a6;
-        let h_e07f1277cd = h_13a64ae49a + h_48e4bf45cc;
-        let h_676578b5d5 = h_e07f1277cd * ramp_length;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_ecd7c777b2 = h_9dcd04426b * h_bfdfbec076;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
         let h_6caf145e88 = -(h_77c8e3be9f);
         let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
-        let h_6c94c0c6b4 = h_676578b5d5 + h_82eb73cf89;
-        let h_2b17ea7d7d = h_6c94c0c6b4 * ramp_length;
+        let h_65ef5dcb68 = h_306ae6642b + h_82eb73cf89;
+        let h_5a825da379 = h_65ef5dcb68 * ramp_length;
         let h_ad3a619740 = h_7a402b5b5c * h_fe4ec4c7d5;
-        let h_d7ca07def0 = h_2b17ea7d7d + h_ad3a619740;
-        let h_57ddabedb8 = h_d7ca07def0 * ramp_length;
-        let h_1295dfdc38 = h_1229d30772 + h_57ddabedb8;
+        let h_1193d58724 = h_5a825da379 + h_ad3a619740;
+        let h_b138909baa = h_1193d58724 * ramp_length;
+        let h_0875e53e46 = h_1229d30772 + h_b138909baa;
         let h_baf1809a5e = T::c(0.016666666666666666) * h_d3b07c2212;
-        let h_9f5de77dd2 = h_1295dfdc38 * h_baf1809a5e;
-        let k_059c129695 = h_9f5de77dd2;
+        let h_e83a58b0ac = h_0875e53e46 * h_baf1809a5e;
+        let k_059c129695 = h_e83a58b0ac;
         let k_05affa5b53 = h_1fe9c8964e;
         let h_6fb8dd32bf = T::c(0.011111111111111112) * h_ad72cd9084;
         let k_05b28eba0f = h_6fb8dd32bf;
@@ -6138,19 +6170,18 @@ impl<T: Real> Prepared<T> {
         let k_05b4efa34a = h_e0dc533c25;
         let k_05bd82717c = h_0e81779363;
         let h_4973ff9bf1 = T::c(9.0) * h_97fe3ca776;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_1ae71b0de3 = h_04ea829e61 * h_c75c015ba4;
+        let h_21bacd49ec = T::c(26.0) * h_5259e7fcd5;
+        let h_26a511edca = h_1ae71b0de3 + h_21bacd49ec;
+        let h_6da8734d4c = h_26a511edca * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_21bacd49ec = T::c(26.0) * h_5259e7fcd5;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_58d0e73a59 = h_98215528fe * h_a09ea164a6;
-        let h_7d5f6657eb = h_21bacd49ec + h_58d0e73a59;
-        let h_da687f092c = h_7d5f6657eb * ramp_length;
-        let h_9262570a8f = h_ad7247b25e + h_da687f092c;
-        let h_a0d7f05065 = h_9262570a8f * ramp_length;
-        let h_6257d44d86 = h_4973ff9bf1 + h_a0d7f05065;
-        let h_f9b4dc36a9 = T::c(0.016666666666666666) * h_4f37355a0a * h_6257d44d86;
-        let k_05d9e94f91 = h_f9b4dc36a9;
+        let h_1bc501a810 = h_6da8734d4c + h_ad7247b25e;
+        let h_8ea3e7de42 = h_1bc501a810 * ramp_length;
+        let h_d494737561 = h_4973ff9bf1 + h_8ea3e7de42;
+        let h_366c79434c = T::c(0.016666666666666666) * h_4f37355a0a * h_d494737561;
+        let k_05d9e94f91 = h_366c79434c;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_05e89ef70f = h_7e2b8bbce4;
         let k_05f2150dfd = h_fc69cb6b99;
@@ -6164,9 +6195,46 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_068a4faf9e = h_0e81779363;
         let k_069f9c4f71 = h_3e90b964c2;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -6179,40 +6247,27 @@ impl<T: Real> Prepared<T> {
         let h_8e029e45ee = h_3e85734f2d * h_c1578ba6c4;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_06a339b8f7 = h_51d0331a2c;
+        let h_1b3a4dc9cd = T::c(-3.0) * gravity;
+        let h_c732b790b5 = h_1b3a4dc9cd * h_1fee1cc90a;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
+        let h_ea1dcc6bdd = h_c732b790b5 + h_c73a504af3;
+        let h_59accc5a05 = h_ea1dcc6bdd * ramp_length;
         let h_69fffc29a2 = T::c(-9.0) * h_5259e7fcd5;
-        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
-        let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_491d20531d = T::c(-11.0) * h_af693278f2;
-        let h_d32057369c = h_1259ebabd6 + h_491d20531d;
-        let h_806e522a79 = h_d32057369c * ramp_length;
-        let h_4421b3f696 = h_69fffc29a2 + h_806e522a79;
-        let h_951fa099dd = h_4421b3f696 * ramp_length;
-        let h_baadce3333 = h_401103964c + h_951fa099dd;
-        let h_844f0b4991 = h_3133b7405f * h_baadce3333;
-        let h_4f78e992d4 = T::c(-0.016666666666666666) * h_844f0b4991;
-        let k_06aedbb2ab = h_4f78e992d4;
+        let h_28edc57f79 = h_59accc5a05 + h_69fffc29a2;
+        let h_4973d2386b = h_28edc57f79 * ramp_length;
+        let h_9a2db9a74f = h_401103964c + h_4973d2386b;
+        let h_fab486af71 = h_3133b7405f * h_9a2db9a74f;
+        let h_9e5c1bd37d = T::c(-0.016666666666666666) * h_fab486af71;
+        let k_06aedbb2ab = h_9e5c1bd37d;
         let k_06b22a2039 = h_1fe9c8964e;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let k_07014ced3e = h_1fe9c8964e;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071ec94b82 = pivot_z;
         let k_07296c7873 = h_1da98d1ef8;
         let k_073c9940a3 = h_bcaa8d1793;
@@ -6220,19 +6275,28 @@ impl<T: Real> Prepared<T> {
         let h_680523816a = T::c(3.141592653589793) * T::c(-0.005555555555555556);
         let k_076322f28e = h_680523816a;
         let k_0764e04abb = rocket_mass;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_e7911a2fc2 = h_5259e7fcd5 + h_ff4f6c9cd1;
+        let h_7c2732c3df = T::c(-0.005) * h_e7911a2fc2;
+        let k_0785dda72d = h_7c2732c3df;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
-        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
-        let k_07a05452a2 = h_99c1ec8b0a;
         let h_6535637338 = h_941a97c971 * h_c0a22ca4b2;
+        let h_129207ee18 = T::c(2.0) * h_6535637338;
+        let k_07a05452a2 = h_129207ee18;
         let h_52f256f0bd = T::c(-8.0) * h_6535637338;
         let k_07a05552a2 = h_52f256f0bd;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_50af629c46 = h_489487a9e7.recip();
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -6247,10 +6311,8 @@ impl<T: Real> Prepared<T> {
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_5844dff6ce = h_61a8278de5 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_5844dff6ce;
+        let h_fdee96c543 = T::c(-2.0) * h_3133b7405f * h_61a8278de5;
+        let k_07bb5ce23e = h_fdee96c543;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -6281,6 +6343,7 @@ impl<T: Real> Prepared<T> {
         let h_4cb51923b9 = h_25698bb85c * h_fbaffa06c3;
         let k_086ac114e7 = h_4cb51923b9;
         let h_3c132b9cde = T::c(-6.0) * ramp_support;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
         let h_64b747b101 = h_3c132b9cde + h_6de98724e1;
         let h_32521d3cc8 = h_64b747b101 * ramp_length;
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
@@ -6298,11 +6361,14 @@ impl<T: Real> Prepared<T> {
         let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
         let k_086ac414e7 = h_6c27192ff3;
         let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
         let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
         let h_71adf42749 = h_a8ce57a91a * h_bb9fa26f7c * h_fd98ba20ee;
         let k_086ac614e7 = h_71adf42749;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -6318,6 +6384,8 @@ impl<T: Real> Prepared<T> {
         let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -6336,12 +6404,14 @@ impl<T: Real> Prepared<T> {
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
-        let h_5f5df3fc5e = h_49de9da116 * h_bbbbc6a08b;
-        let h_8aa2097969 = h_66fb5c79bb * h_bbbbc6a08b;
-        let h_52aaf38aaa = h_5f5df3fc5e + h_8aa2097969;
+        let h_786496951d = h_0cec116157 * h_432148da56;
+        let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
+        let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
+        let h_e0c6b9ef97 = h_400eea56c3 * pivot_z;
+        let h_0ca8f4d347 = h_786496951d + h_e0c6b9ef97;
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
-        let h_cd5cf22e02 = h_52aaf38aaa * h_ee4152ec61;
-        let k_09234c6c3a = h_cd5cf22e02;
+        let h_2c444e8302 = h_0ca8f4d347 * h_ee4152ec61;
+        let k_09234c6c3a = h_2c444e8302;
         let k_0932dd4cc3 = h_fcc68df7f1;
         let k_093c6c4cd8 = h_c57e2a933e;
         let k_0942cea0b0 = h_1fe9c8964e;
@@ -6426,15 +6496,10 @@ impl<T: Real> Prepared<T> {
         let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
         let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
         let k_0aa760376e = h_0f18f7e555;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
-        let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0abad05e6f = rocket_mass;
         let k_0acf563111 = h_9525088a27;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
         let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
         let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
         let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
@@ -6466,12 +6531,11 @@ impl<T: Real> Prepared<T> {
         let h_db6d2f8c2c = h_17784e0712 * h_dff45be8e1;
         let k_0ad65b66bc = h_db6d2f8c2c;
         let k_0aea3f7a4f = rocket_mass;
+        let h_3548ab053e = h_b04482ee9e * h_ebc5612be1;
+        let h_57ed585918 = h_3548ab053e + h_400eea56c3;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
-        let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
-        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
-        let h_d4f124aa2e = h_400eea56c3 + h_ce7dc3e231;
-        let h_05e786c120 = h_83be625b67 * h_d4f124aa2e;
-        let k_0b12778584 = h_05e786c120;
+        let h_9e52d194ec = h_57ed585918 * h_83be625b67;
+        let k_0b12778584 = h_9e52d194ec;
         let h_c51d3c1730 = T::c(0.08333333333333333) * h_a4c113b7e6;
         let h_c18055ba6b = h_c51d3c1730 * h_d861999d06;
         let k_0b24ac7dba = h_c18055ba6b;
@@ -6483,14 +6547,13 @@ impl<T: Real> Prepared<T> {
         let k_0b59f6af95 = h_0e81779363;
         let k_0b60f403fa = rocket_mass;
         let k_0b721fd8a8 = h_36b281030b;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_3b3eafc131 = h_1b3a4dc9cd * h_9dcd04426b;
+        let h_82c18aad4d = h_3b3eafc131 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_db80994c10;
+        let h_bfe06c1b14 = h_82c18aad4d * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_bfe06c1b14;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let h_425cc2405d = h_5832317bce * h_a7932e5189;
@@ -6498,19 +6561,11 @@ impl<T: Real> Prepared<T> {
         let k_0bc77d145a = h_30681fcf3b;
         let k_0be5982127 = h_1da98d1ef8;
         let k_0c04be8406 = rocket_mass;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
-        let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
-        let k_0c1768a99f = h_c0f962fffc;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
         let k_0c1b7b29e6 = h_4f6e71a2e4;
         let k_0c258457c0 = pivot_z;
         let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
@@ -6542,40 +6597,10 @@ impl<T: Real> Prepared<T> {
         let k_0c476d9f17 = h_1fe9c8964e;
         let k_0c4c659bb3 = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
-        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
-        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
-        let k_0c8f3663a8 = h_d77958ef28;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
-        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
-        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
-        let k_0c8f3763a8 = h_75002679b5;
-        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbd440269 = h_36b281030b;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
-        let k_0cc1480529 = h_c56a406090;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
-        let k_0cc14a0529 = h_c6ad1ff377;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
-        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
-        let k_0cc14b0529 = h_d4e41629bf;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
         let k_0cd2d750de = h_1fe9c8964e;
@@ -6583,13 +6608,14 @@ impl<T: Real> Prepared<T> {
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
-        let h_307a72821a = h_51f8b240c8 * ramp_length;
+        let h_46af102c12 = h_2d68f0464a + h_3b3eafc131;
+        let h_703c0771df = h_46af102c12 * ramp_length;
         let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_e3d9a13f18 = h_307a72821a + h_d8a267de02;
-        let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
-        let k_0d02ed1ef3 = h_135b432026;
+        let h_70abda6cf2 = h_703c0771df + h_d8a267de02;
+        let h_0f9d41a368 = h_0c655f17ba * h_70abda6cf2;
+        let k_0d02ed1ef3 = h_0f9d41a368;
         let k_0d06ff24a4 = h_36b281030b;
         let k_0d4188b6c1 = h_bf42b846d7;
         let k_0d44b098ff = support_d;
@@ -6606,8 +6632,8 @@ impl<T: Real> Prepared<T> {
         let k_0db3d30089 = h_29463ef57e;
         let k_0dc3157015 = h_0e81779363;
         let h_7fe5bc33dc = T::c(0.03333333333333333) * h_adf94cd3c4;
-        let h_19a048e002 = h_7fe5bc33dc * h_e3d9a13f18;
-        let k_0dd9d9bbda = h_19a048e002;
+        let h_dba7306ba9 = h_70abda6cf2 * h_7fe5bc33dc;
+        let k_0dd9d9bbda = h_dba7306ba9;
         let k_0ddfbe5558 = rocket_mass;
         let h_47cdd5f329 = friction * h_1fe9c8964e;
         let k_0df0afbf0d = h_47cdd5f329;
@@ -6624,13 +6650,6 @@ impl<T: Real> Prepared<T> {
         let k_0eaacb2ee6 = h_35ac32db74;
         let k_0eb6799831 = h_07988d776a;
         let k_0f08144c4a = rocket_mass;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_7894a566b0;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_89f62efe6c = -(h_6470360c92);
@@ -6669,6 +6688,14 @@ impl<T: Real> Prepared<T> {
         let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
         let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
         let k_0f91739310 = h_9a66ca9b61;
+        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_bc68ad868b = h_41163eaf75 + h_c70922c038;
+        let h_5f777d6e84 = T::c(-0.02) * h_bc68ad868b;
+        let k_0f9581bd80 = h_5f777d6e84;
         let k_0f9f960998 = h_0e81779363;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
@@ -6677,13 +6704,12 @@ impl<T: Real> Prepared<T> {
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
         let k_0fdc8e5768 = h_0e81779363;
+        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
+        let h_8b48a0d341 = h_87ba1a3b3e * h_adf94cd3c4;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
-        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
-        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
-        let h_5bd34ec29d = T::c(-2.0) * h_7a47dcd8bb;
-        let k_0fe2f9fe82 = h_5bd34ec29d;
+        let h_8ae7a996e7 = h_8b48a0d341 * h_e7cfdfc78c;
+        let k_0fe2f9fe82 = h_8ae7a996e7;
         let k_0ff36ff839 = h_c57e2a933e;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
@@ -6720,39 +6746,42 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_892c9b640c = h_445ac66ced * ramp_area_moment;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
         let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
         let k_112e46bfe7 = h_d0503d6608;
-        let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
         let k_112e47bfe7 = h_c43092dcf8;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
         let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
         let k_112e4cbfe7 = h_b6145d5acb;
         let k_112efe3986 = h_36b281030b;
         let k_1133063885 = h_0e81779363;
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let k_117b9d0ebf = h_0e81779363;
-        let h_331dda0d7b = T::c(-4.0) * ramp_support;
-        let h_106d37cb58 = h_331dda0d7b * h_7a402b5b5c;
-        let h_89fb6ab3d7 = h_106d37cb58 + h_65b918bc58;
-        let h_e22f00d81d = h_89fb6ab3d7 * ramp_length;
-        let h_939dadbae1 = h_e22f00d81d + h_e740014ceb;
-        let h_c7eedebe8e = h_00d6abf96c * h_939dadbae1;
-        let k_118313e598 = h_c7eedebe8e;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_950658bf35 = h_3e74a6246f + h_88503b8400;
+        let h_6d2f01bc41 = h_950658bf35 * ramp_length;
+        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
+        let h_ae10dc2e91 = h_00d6abf96c * h_a73a599ede;
+        let k_118313e598 = h_ae10dc2e91;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
-        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
-        let h_e88ec3d217 = h_7a402b5b5c * h_98b86a2bc9;
-        let h_6ba84cb77f = h_65b918bc58 + h_e88ec3d217;
-        let h_6767fbaa2c = h_6ba84cb77f * ramp_length;
-        let h_5a4416a23c = h_3bb1ab4586 + h_6767fbaa2c;
+        let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
+        let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
+        let h_fd4b02e22f = h_4b08822698 * ramp_length;
+        let h_0063ba0bd7 = h_3bb1ab4586 + h_fd4b02e22f;
         let h_fb9e80ee41 = T::c(0.016666666666666666) * h_41dd8d5c20;
-        let h_0b5ca45f63 = h_5a4416a23c * h_fb9e80ee41;
-        let k_11c481bc69 = h_0b5ca45f63;
+        let h_24b45e1942 = h_0063ba0bd7 * h_fb9e80ee41;
+        let k_11c481bc69 = h_24b45e1942;
         let k_11c8dfe53e = h_a7932e5189;
         let k_11e2e6bb05 = h_1fe9c8964e;
         let k_11e9382add = h_21e4471d26;
@@ -6782,13 +6811,12 @@ impl<T: Real> Prepared<T> {
         let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
         let k_125ed53565 = h_63cf1e18a9;
         let k_1260fca0b3 = h_f723d41944;
-        let h_9ef168d7a5 = h_a1b561a869 * h_a34c409534;
-        let h_e22c9f5702 = h_9ef168d7a5 * pivot_x;
         let h_0cf30d6157 = T::c(3.141592653589793) * pivot_x;
+        let h_b962baa7c3 = h_0cf30d6157 * h_deedda7570;
         let h_ed19c4fdaf = h_04ea829e61 * h_0cf30d6157;
-        let h_203d52fec6 = h_e22c9f5702 + h_ed19c4fdaf;
-        let h_4c0882f6ce = T::c(0.000462962962962963) * h_203d52fec6;
-        let k_12788e4d0b = h_4c0882f6ce;
+        let h_c4e77c58db = h_b962baa7c3 + h_ed19c4fdaf;
+        let h_9ef8786e68 = T::c(0.000462962962962963) * h_c4e77c58db;
+        let k_12788e4d0b = h_9ef8786e68;
         let k_128aa2cace = h_0e81779363;
         let k_12a8783c28 = h_a78c525189;
         let k_12a8beea0a = h_c57e2a933e;
@@ -6804,27 +6832,26 @@ impl<T: Real> Prepared<T> {
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_41b74347bf = T::c(-0.016666666666666666) * h_f477800bd7 * ramp_length;
         let k_12d7480700 = h_41b74347bf;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_12d7490700 = h_ae24faad01;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_dcb034baf7 = h_7e8987e6a7 * h_d7232cd1a7;
+        let k_12d7490700 = h_dcb034baf7;
         let k_12f0b4fc84 = h_e13bded230;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
         let k_13056e5873 = h_7b40b2fdf4;
         let k_131765f6c5 = h_36b281030b;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
         let h_5df6127877 = h_6858b92301 + h_faf6b1db63;
         let h_84e02da7b0 = h_5df6127877 * ramp_length;
         let h_324a152a3d = h_6e3c7a29f3 + h_84e02da7b0;
@@ -6838,7 +6865,6 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
@@ -6853,7 +6879,7 @@ impl<T: Real> Prepared<T> {
         let h_bf7f5de6f0 = -(h_c79ef3b6eb);
         let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
-        let k_13bc58a2d2 = h_9f5de77dd2;
+        let k_13bc58a2d2 = h_e83a58b0ac;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
         let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
         let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
@@ -6888,20 +6914,20 @@ impl<T: Real> Prepared<T> {
         let k_142f4f076c = h_331fca0a92;
         let k_143f9f3f86 = rocket_mass;
         let k_1453737f57 = h_5249c27cc6;
-        let k_1456abc3dc = h_4f78e992d4;
+        let k_1456abc3dc = h_9e5c1bd37d;
         let k_147b8e6878 = h_14bd3e67c9;
         let k_1496049fcd = h_0e81779363;
-        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
-        let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
-        let h_4682d7204a = T::c(-3.0) * h_4caf691911;
-        let h_a88abd1d83 = h_f5407d007e * ramp_length;
-        let h_23e7310117 = h_4682d7204a + h_a88abd1d83;
-        let h_5dd1aaf30c = h_23e7310117 * ramp_length;
+        let h_3c15b9de0a = T::c(3.141592653589793) * h_77c8e3be9f;
+        let h_2af7478010 = h_3c15b9de0a * h_7a402b5b5c;
         let h_95c01a4403 = T::c(5.0) * h_2af7478010;
-        let h_41e34c1e42 = h_5dd1aaf30c + h_95c01a4403;
-        let h_15a189ef43 = h_41e34c1e42 * h_adf94cd3c4;
-        let h_e11ee7a592 = T::c(0.00018518518518518518) * h_15a189ef43;
-        let k_149f086da9 = h_e11ee7a592;
+        let h_1f94429980 = T::c(-3.0) * h_e7ed1b7e2d;
+        let h_91d8c02ee5 = h_1fee1cc90a * h_988058fb41;
+        let h_8d54f3e574 = h_1f94429980 + h_91d8c02ee5;
+        let h_ab2be41380 = h_8d54f3e574 * ramp_length;
+        let h_8f57361a98 = h_95c01a4403 + h_ab2be41380;
+        let h_da89331cf2 = h_8f57361a98 * h_adf94cd3c4;
+        let h_291bfeda0d = T::c(0.00018518518518518518) * h_da89331cf2;
+        let k_149f086da9 = h_291bfeda0d;
         let k_14a83ed596 = h_21e4471d26;
         let h_dbe5653882 = h_31df8b4f21 * h_fd98ba20ee;
         let k_14a9197163 = h_dbe5653882;
@@ -6922,76 +6948,75 @@ impl<T: Real> Prepared<T> {
         let k_152656c4a9 = h_002ca46d64;
         let k_1537709b59 = h_36b281030b;
         let k_153bcedab1 = h_1fe9c8964e;
+        let h_173f1d1457 = h_0cf30d6157 * h_432148da56;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
-        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
-        let h_7519969d8d = h_783f871956 + h_d6f21ed734;
-        let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
-        let k_153eabf1c2 = h_2e2c4892cb;
+        let h_12bdc3beb0 = h_173f1d1457 + h_783f871956;
+        let h_82544b3c1f = h_12bdc3beb0 * h_ee4152ec61;
+        let k_153eabf1c2 = h_82544b3c1f;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_f31169683f = h_5259e7fcd5 + h_65af558f45;
+        let h_dd447a2226 = T::c(-0.5) * h_f31169683f;
+        let k_154310e1a3 = h_dd447a2226;
         let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
-        let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
-        let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
-        let h_457aa56d0c = h_401103964c + h_81dba4909b;
-        let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
-        let k_156e5de194 = h_ebec85abef;
+        let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
+        let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
+        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
+        let h_a53aebdf9a = h_9b2d60f1ed * h_e0caf4f611;
+        let k_156e5de194 = h_a53aebdf9a;
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let h_485af2e952 = h_ed4a788427 * ramp_length;
-        let k_16362a0947 = h_485af2e952;
-        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
+        let h_3ca89a9c3a = -(h_c75c015ba4);
+        let k_16362a0947 = h_3ca89a9c3a;
         let h_150e277088 = h_d0537fdf06 + h_faf6b1db63;
         let h_17ae517f8e = h_150e277088 * ramp_length;
         let h_4c796b874d = h_0fb846f7ab + h_17ae517f8e;
         let h_0b6101eb2c = h_4c796b874d * ramp_length;
-        let h_d9ef7c7f6b = h_03c74f7c48 + h_0b6101eb2c;
-        let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
-        let k_163dd48aff = h_f2593d8f88;
+        let h_0c49dc7a39 = h_0b6101eb2c + h_878ed0460b;
+        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
+        let h_1d1e5a3d64 = h_0c49dc7a39 * h_af06ddaa11;
+        let k_163dd48aff = h_1d1e5a3d64;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
         let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
-        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
-        let k_165844469f = h_5777df4e9b;
+        let h_c618fa07b2 = h_c5fef3dd1e * h_cca9b52c8e * h_e3d49f066c;
+        let k_165844469f = h_c618fa07b2;
+        let h_75ce3d78d7 = h_c8f2554d78 * h_e3d49f066c;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
-        let k_165845469f = h_5db2d9cde3;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
-        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
-        let k_165846469f = h_d226621152;
+        let h_06654894b1 = h_75ce3d78d7 * h_e5dce690ee;
+        let k_165845469f = h_06654894b1;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_31d4a36196 = h_725fd782fd * h_75ce3d78d7;
+        let k_165846469f = h_31d4a36196;
         let k_165cc86c5d = rocket_mass;
-        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
-        let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
-        let k_166ccb116c = h_c046d31b0c;
+        let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
+        let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
+        let k_166ccb116c = h_f220a6a22b;
         let k_167be61a85 = h_fc69cb6b99;
         let k_1682b10a04 = h_1fe9c8964e;
-        let h_5c4596753e = h_a1b561a869 * h_f5407d007e;
-        let h_83b552b492 = h_5c4596753e + h_f308f24b1b;
-        let h_fa37882781 = T::c(0.000462962962962963) * h_83b552b492;
-        let k_1682cec939 = h_fa37882781;
+        let h_b30f532af7 = -(h_91d8c02ee5);
+        let h_6dccd14f59 = h_b30f532af7 + h_d879119229;
+        let h_e0d5c1af56 = T::c(0.000462962962962963) * h_6dccd14f59;
+        let k_1682cec939 = h_e0d5c1af56;
         let k_168532cabb = rocket_mass;
         let k_1685955b16 = h_1fe9c8964e;
+        let h_bfd69cdd7a = T::c(-0.045) * h_f31169683f;
+        let k_16b94098de = h_bfd69cdd7a;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
-        let k_1705f5863c = h_19a048e002;
+        let k_1705f5863c = h_dba7306ba9;
         let k_17124f2f18 = h_35ac32db74;
         let k_173fff2185 = h_86422b7cd6;
         let k_174360b86a = h_1fe9c8964e;
@@ -7009,12 +7034,11 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_0c5546f248 = h_445ac66ced * h_8cf0c3a677 * h_c1c5c3a5ac;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_967d99265e = h_892c9b640c * h_e6378fb974;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_0dac17f3de = h_967d99265e + h_c4572a06e6;
-        let k_185017fdab = h_0dac17f3de;
+        let h_296f28d43f = h_0c5546f248 + h_967d99265e;
+        let k_185017fdab = h_296f28d43f;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
         let k_188b734818 = h_35ac32db74;
@@ -7034,16 +7058,14 @@ impl<T: Real> Prepared<T> {
         let k_1975ece2f7 = h_e82a107114;
         let k_1975ede2f7 = h_d4f37f5c2b;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
-        let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
-        let k_1975eee2f7 = h_e903e5b1b0;
+        let h_ec04fdfa2d = h_cca9b52c8e * h_dd4e3fdbc6;
+        let k_1975eee2f7 = h_ec04fdfa2d;
+        let k_19a24dc532 = h_1fe9c8964e;
         let k_19ad227f38 = rocket_mass;
         let k_19d46d8eba = h_c57e2a933e;
         let h_6524a7f4ba = T::c(-4.0) * h_d3b07c2212;
         let h_a433cd5aea = h_34945d8a3a * h_6524a7f4ba;
         let k_19e2f34dbb = h_a433cd5aea;
-        let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
-        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
-        let k_19ea4d0fba = h_62ae1d8637;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -7068,6 +7090,7 @@ impl<T: Real> Prepared<T> {
         let k_1a5233a64a = h_a0ca207066;
         let h_93671af5da = h_8d11b9362b * h_d16e7331ff;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_1f0c591c83 = T::c(1.5) * h_93671af5da * h_cf053e5c07;
         let k_1a5234a64a = h_1f0c591c83;
@@ -7089,8 +7112,10 @@ impl<T: Real> Prepared<T> {
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
-        let k_1b35f2c152 = h_5127725d6d;
+        let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
+        let k_1b35f2c152 = h_0f15556330;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let k_1b5300ffd6 = h_36b281030b;
         let h_01c87a494a = T::c(-0.011111111111111112) * h_a5af523766;
         let k_1b539f3ccb = h_01c87a494a;
@@ -7116,22 +7141,23 @@ impl<T: Real> Prepared<T> {
         let h_2eb53b7af0 = T::c(-0.004761904761904762) * h_e9495ca5b0;
         let k_1b8264ca62 = h_2eb53b7af0;
         let k_1b8f850fb7 = h_47cdd5f329;
-        let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
-        let k_1b98c8316e = h_14c090ac45;
+        let h_56ae37a485 = h_0c49dc7a39 * h_9b2d60f1ed;
+        let k_1b98c8316e = h_56ae37a485;
         let k_1b9f444978 = rocket_mass;
+        let h_291fe8e8ff = h_10abb4c9a9 * h_aaa856d68a;
         let h_33a45289d6 = -(h_8cf0c3a677);
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
         let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
         let h_230c2b896a = h_33a45289d6 + h_7aef363808;
-        let h_187adbf7f8 = h_230c2b896a * h_eda61e6660;
-        let h_c82eeeb86c = h_187adbf7f8 * h_869ba62d08;
-        let k_1ba16ae51e = h_c82eeeb86c;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_e97eae8e22 = h_230c2b896a * h_445ac66ced;
+        let h_0f7b615c63 = h_291fe8e8ff * h_e97eae8e22;
+        let k_1ba16ae51e = h_0f7b615c63;
         let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
-        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
-        let h_cf5d3a6b72 = h_3f5f94e20c * h_445ac66ced * h_e02dfe667f;
-        let k_1ba16be51e = h_cf5d3a6b72;
-        let h_a81c200e2c = h_187adbf7f8 * h_47e3063220;
-        let k_1ba16de51e = h_a81c200e2c;
+        let h_310b0e983d = h_0b3c1339fb + h_10a0578fdd;
+        let h_d233b72936 = T::c(-4.0) * h_310b0e983d * h_445ac66ced * h_919cbba54a;
+        let k_1ba16be51e = h_d233b72936;
+        let h_fe813d2e53 = h_8b48a0d341 * h_e97eae8e22;
+        let k_1ba16de51e = h_fe813d2e53;
         let k_1ba676cef9 = rocket_mass;
         let k_1bca2870fa = rocket_mass;
         let k_1be13c8045 = h_0e81779363;
@@ -7143,20 +7169,17 @@ impl<T: Real> Prepared<T> {
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
         let k_1be9442570 = h_0c6601f26d;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let h_add84b682f = h_432148da56 + h_7e3b695fcd;
         let h_5912a2e5e6 = h_160e238d22 * h_add84b682f;
         let k_1c047117db = h_5912a2e5e6;
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
         let k_1c0f9c2bdd = rocket_mass;
-        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
         let k_1c12009700 = h_132321b231;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
@@ -7167,78 +7190,64 @@ impl<T: Real> Prepared<T> {
         let h_33752465ee = girder_damping * h_9c57153ca8;
         let k_1c4170b354 = h_33752465ee;
         let k_1c5102aa7d = h_9f6c29308b;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7978f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c7979f7d7 = h_fea8d4907f;
+        let k_1c797af7d7 = h_50ff316469;
         let k_1c8eeb41e5 = h_1fe9c8964e;
         let k_1c8f8ea511 = h_0e81779363;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
-        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
-        let k_1c9eca1ce8 = h_f92a875391;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
-        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
-        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
-        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
-        let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_99df8dd0e0 = T::c(-2.0) * h_2b1907e7ee;
-        let k_1c9ecd1ce8 = h_99df8dd0e0;
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_1c9f112294 = h_2d778736f7;
+        let h_d2bd9a61e5 = T::c(-0.405) * h_f31169683f;
+        let k_1cd2feea43 = h_d2bd9a61e5;
         let k_1cdfb4b79b = h_c57e2a933e;
         let k_1d0010ed76 = ground_damping;
         let k_1d399aedce = h_0e81779363;
-        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
-        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
-        let k_1d3f1b4f73 = h_5368f03341;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
         let k_1d9296dc30 = h_32fb570c91;
-        let h_54087dfc4e = ramp_length * ramp_support;
-        let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
-        let h_7882042e28 = T::c(-3.0) * h_51b1c11da3;
-        let h_94c577c0af = h_3bb1ab4586 + h_7882042e28;
-        let h_985fa0c763 = h_94c577c0af * h_d16e7331ff;
-        let h_494ec72900 = T::c(0.016666666666666666) * h_985fa0c763;
-        let k_1d94126f21 = h_494ec72900;
+        let h_38ee93bace = h_9dcd04426b * h_c75c015ba4;
+        let h_fb331af952 = T::c(-3.0) * h_38ee93bace;
+        let h_973ed7de0a = h_3bb1ab4586 + h_fb331af952;
+        let h_3a47067fb4 = h_973ed7de0a * h_d16e7331ff;
+        let h_c9d22ed6da = T::c(0.016666666666666666) * h_3a47067fb4;
+        let k_1d94126f21 = h_c9d22ed6da;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
         let k_1dabc19d80 = h_1fe9c8964e;
         let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1df459afe8 = h_1fa89cd628;
+        let h_b58e448776 = T::c(-0.02) * h_f31169683f;
+        let k_1df7388c61 = h_b58e448776;
         let k_1e071ba427 = h_0e81779363;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_9a80fa65e5 = T::c(-0.001851851851851852) * h_b2fb01256c;
+        let h_06477cfd9d = h_0cf30d6157 * h_3bf62ad014;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
-        let h_a8e782c236 = h_139461169d * h_a34c409534;
-        let h_d7a3946cbf = h_a8e782c236 * pivot_x;
-        let h_e6d4910e75 = h_190f8fd468 + h_d7a3946cbf;
-        let h_0bce4a7056 = h_9a80fa65e5 * h_e6d4910e75;
-        let k_1e2fe1d0b6 = h_0bce4a7056;
+        let h_f05fbbf7fd = h_06477cfd9d + h_190f8fd468;
+        let h_3b8338b74e = h_9a80fa65e5 * h_f05fbbf7fd;
+        let k_1e2fe1d0b6 = h_3b8338b74e;
         let k_1e33acfc54 = h_0e81779363;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
         let k_1e36a14036 = h_68e780515a;
-        let h_41bb5a27bf = T::c(-5.0) * h_4caf691911;
-        let h_ee43d82250 = h_6de98724e1 * h_f5407d007e;
-        let h_9a40fcf997 = h_41bb5a27bf + h_ee43d82250;
-        let h_cc48c8959d = h_9a40fcf997 * ramp_length;
+        let h_b69011214f = T::c(-5.0) * h_e7ed1b7e2d;
+        let h_de7981e518 = T::c(2.0) * h_91d8c02ee5;
+        let h_d9a5442c5a = h_b69011214f + h_de7981e518;
+        let h_aff898f157 = h_d9a5442c5a * ramp_length;
         let h_fe2bc176a8 = T::c(10.0) * h_2af7478010;
-        let h_3117d78fa7 = h_cc48c8959d + h_fe2bc176a8;
-        let h_cc6cb284d7 = T::c(0.00009259259259259259) * h_3117d78fa7 * h_41dd8d5c20;
-        let k_1e5a91bea7 = h_cc6cb284d7;
-        let k_1e5dfc9f40 = h_f703b2a959;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
-        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
-        let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let k_1e5dff9f40 = h_ba7a1a7754;
+        let h_05ce0142e5 = h_aff898f157 + h_fe2bc176a8;
+        let h_29773f48e5 = T::c(0.00009259259259259259) * h_05ce0142e5 * h_41dd8d5c20;
+        let k_1e5a91bea7 = h_29773f48e5;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
         let k_1eb478e84d = h_f723d41944;
         let k_1ee6a44710 = h_0e81779363;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
@@ -7250,22 +7259,21 @@ impl<T: Real> Prepared<T> {
         let k_1f758b21ac = h_36b281030b;
         let h_a7531fa053 = T::c(-0.016666666666666666) * h_9ffefc4aa0;
         let h_0f5a6edc7a = h_17e1e99b4e * h_a7531fa053;
-        let h_993debab13 = h_0f5a6edc7a * h_5a4416a23c;
-        let k_1f941fe7ed = h_993debab13;
+        let h_8bf52c3281 = h_0063ba0bd7 * h_0f5a6edc7a;
+        let k_1f941fe7ed = h_8bf52c3281;
         let k_1fb126ac33 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
-        let k_1fb350fdaf = h_79ad2fc9a5;
+        let h_1ff44b8d27 = h_445ac66ced * h_725fd782fd * h_c8f2554d78;
+        let k_1fb350fdaf = h_1ff44b8d27;
         let k_1fd32e2dde = h_db941e9a01;
-        let h_d73df65a3f = -(h_d16e7331ff);
         let k_1fdb753509 = h_d73df65a3f;
-        let h_a7eca6c93b = h_d3cc5df23c * h_e48946fd32;
+        let h_08db6c9c58 = T::c(2.0) * h_bfff1cbed3;
         let h_862b2017b9 = T::c(-8.0) * h_6470360c92;
         let h_e739aa12fa = T::c(-3.0) * h_5a70fe5dde;
         let h_c995046c58 = h_862b2017b9 + h_e739aa12fa;
         let h_c2d54adbad = h_c995046c58 * ramp_length;
-        let h_2a08a9e532 = h_a7eca6c93b + h_c2d54adbad;
-        let h_5395c09e52 = h_2a08a9e532 * h_c51166ccb2;
-        let k_1fdd9aa469 = h_5395c09e52;
+        let h_13ff733716 = h_08db6c9c58 + h_c2d54adbad;
+        let h_9b0916569a = h_13ff733716 * h_c51166ccb2;
+        let k_1fdd9aa469 = h_9b0916569a;
         let h_84fdfa5814 = T::c(-2.0) * h_6470360c92;
         let h_5e275f1ba6 = h_84fdfa5814 + h_e739aa12fa;
         let h_5518c8d214 = h_5e275f1ba6 * ramp_length;
@@ -7293,6 +7301,11 @@ impl<T: Real> Prepared<T> {
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_203b69e24c = h_075c81b6e7;
         let k_204a360eec = h_14bd3e67c9;
+        let k_206785572f = h_ab35edc942;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_208d9998a2 = h_36b281030b;
@@ -7300,8 +7313,8 @@ impl<T: Real> Prepared<T> {
         let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
         let k_209fcc3a34 = h_23cdfdd192;
         let k_20ab6e17c8 = h_0e81779363;
-        let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
-        let k_20b11e9a57 = h_aa2ab089c3;
+        let h_17f1c72813 = h_188eb03f39 * h_af06ddaa11;
+        let k_20b11e9a57 = h_17f1c72813;
         let h_05d45b7d23 = h_6a512a8187 * h_cb8edf91ab;
         let k_20c4b7e1ef = h_05d45b7d23;
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
@@ -7335,9 +7348,10 @@ impl<T: Real> Prepared<T> {
         let k_210eb63f0c = h_965ef3fdd8;
         let k_212fdbf60b = h_1fe9c8964e;
         let h_4c3de76e17 = h_9dcd04426b * h_ebc5612be1;
-        let h_40533c8afc = h_4c3de76e17 + h_a8e782c236;
-        let h_34d80ee1b5 = h_40533c8afc * h_f380db3b39;
-        let k_21394f819f = h_34d80ee1b5;
+        let h_a887317cc4 = T::c(3.141592653589793) * h_3bf62ad014;
+        let h_51e4ba3059 = h_4c3de76e17 + h_a887317cc4;
+        let h_a58c139504 = h_51e4ba3059 * h_f380db3b39;
+        let k_21394f819f = h_a58c139504;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_21497cb83f = h_8a5d9741b8;
         let k_214e6c1d63 = h_e13bded230;
@@ -7347,41 +7361,83 @@ impl<T: Real> Prepared<T> {
         let k_21963ada52 = rocket_mass;
         let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
         let k_219666fafb = h_7484a80747;
-        let h_ff3f4481ef = h_457aa56d0c * h_af06ddaa11;
-        let k_21989fa62a = h_ff3f4481ef;
+        let h_73c60cab1a = h_af06ddaa11 * h_e0caf4f611;
+        let k_21989fa62a = h_73c60cab1a;
         let k_21a24f16da = rocket_mass;
         let k_21b0203a2b = rocket_mass;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
-        let h_1fdd237093 = h_7882042e28 + h_82eb73cf89;
-        let h_d21bc138f1 = h_1fdd237093 * ramp_length;
-        let h_6c8cd9edf1 = h_ad3a619740 + h_d21bc138f1;
-        let h_0a212d4b6a = h_6c8cd9edf1 * ramp_length;
-        let h_2aac54d469 = h_0a212d4b6a + h_1229d30772;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
-        let h_a1623482ca = h_2aac54d469 * h_e7de4569a5;
-        let h_a2b469030d = T::c(0.016666666666666666) * h_a1623482ca;
-        let k_21c2bdaf8b = h_a2b469030d;
+        let h_783f1fbd66 = h_82eb73cf89 + h_fb331af952;
+        let h_4ea15138fc = h_783f1fbd66 * ramp_length;
+        let h_bf1e485c1f = h_4ea15138fc + h_ad3a619740;
+        let h_70b189ccc1 = h_bf1e485c1f * ramp_length;
+        let h_fb0672c5b2 = h_1229d30772 + h_70b189ccc1;
+        let h_6bc70a8b7c = h_e7de4569a5 * h_fb0672c5b2;
+        let h_3e9ff64c33 = T::c(0.016666666666666666) * h_6bc70a8b7c;
+        let k_21c2bdaf8b = h_3e9ff64c33;
         let k_21cbb00832 = h_1fe9c8964e;
         let k_21cce89343 = rocket_mass;
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let k_21ea066c4e = h_e12c88439f;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
-        let h_756ef18e66 = h_4caf691911 + h_a88abd1d83;
-        let h_c63d840658 = h_756ef18e66 * h_bb9fa26f7c;
-        let h_a7c3286ecc = h_03ab05a43e + h_c63d840658;
-        let h_cc0e1fd845 = h_a7c3286ecc * h_c1578ba6c4;
-        let h_4b5c13303a = T::c(0.00018518518518518518) * h_cc0e1fd845;
-        let k_220145937b = h_4b5c13303a;
+        let h_5157a3f547 = h_91d8c02ee5 + h_e7ed1b7e2d;
+        let h_beabb0c942 = h_5157a3f547 * h_bb9fa26f7c;
+        let h_37fec00e8b = h_03ab05a43e + h_beabb0c942;
+        let h_64002a99aa = h_37fec00e8b * h_c1578ba6c4;
+        let h_518ca2f2fc = T::c(0.00018518518518518518) * h_64002a99aa;
+        let k_220145937b = h_518ca2f2fc;
         let k_2201b7bca1 = h_fc69cb6b99;
         let k_22022eb9ab = h_1fe9c8964e;
         let k_22098bbf9a = h_9947b1ccbb;
@@ -7395,9 +7451,9 @@ impl<T: Real> Prepared<T> {
         let k_22776cd789 = h_35ac32db74;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
-        let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
-        let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
-        let k_22935ffbe6 = h_bf28069bf5;
+        let h_34d08870a2 = h_6097083fa8 + h_878ed0460b;
+        let h_04f9f9294f = h_34d08870a2 * h_fbaffa06c3;
+        let k_22935ffbe6 = h_04f9f9294f;
         let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
@@ -7414,6 +7470,7 @@ impl<T: Real> Prepared<T> {
         let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_23a0972521 = h_f723d41944;
         let k_23a2a30c80 = rocket_mass;
         let k_23a47b5aaf = rocket_mass;
@@ -7446,9 +7503,6 @@ impl<T: Real> Prepared<T> {
         let k_249b8e671f = h_01c87a494a;
         let k_24b9069714 = h_2d778736f7;
         let k_24c6d1defd = h_0e81779363;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_24d5a458a3 = h_48ed08adf3;
         let k_24e68405d8 = h_0e81779363;
         let k_24edad0b6d = h_fc69cb6b99;
         let k_24fad3216b = h_c57e2a933e;
@@ -7458,25 +7512,25 @@ impl<T: Real> Prepared<T> {
         let k_25020543cc = h_21e4471d26;
         let h_f14d3853ae = gravity * ramp_support;
         let h_bb557b8246 = T::c(3.0) * h_f14d3853ae;
-        let h_c75c015ba4 = gravity * ramp_length;
         let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
         let h_e189096277 = h_bb557b8246 + h_e8b495f2bf;
         let h_25453806ba = h_e189096277 * h_f194c95f93;
         let k_250818e4da = h_25453806ba;
-        let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
-        let k_253df32616 = h_c33ebdcc09;
+        let h_4202ed08e8 = h_57ed585918 * h_ee4152ec61;
+        let k_253df32616 = h_4202ed08e8;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
-        let h_5d0e107860 = T::c(-0.000925925925925926) * h_203d52fec6;
-        let k_255e6ec4da = h_5d0e107860;
+        let h_893331426d = T::c(-0.000925925925925926) * h_c4e77c58db;
+        let k_255e6ec4da = h_893331426d;
         let h_1f4dd85d9e = -(h_a4c113b7e6);
         let k_25632fe52f = h_1f4dd85d9e;
         let k_258ff76029 = h_4f6e71a2e4;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
         let k_25e03bc0f1 = rocket_mass;
@@ -7485,21 +7539,9 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_263b762468 = h_c57e2a933e;
         let k_267c625571 = h_36b281030b;
@@ -7515,8 +7557,10 @@ impl<T: Real> Prepared<T> {
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
-        let k_27625b7758 = h_75e4217e04;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let h_6b7a9e2a95 = h_445ac66ced * h_970a600c21;
+        let k_27625b7758 = h_6b7a9e2a95;
         let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
         let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
@@ -7526,17 +7570,6 @@ impl<T: Real> Prepared<T> {
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
-        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
-        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
-        let h_0b4f74fb47 = h_cda5bd7a30 + h_ef92869843;
-        let h_e47563b844 = h_0b4f74fb47 * h_ef10ba6d03;
-        let k_2782e672b6 = h_e47563b844;
-        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_8df42d78e8 = h_3274fd6670 + h_d328da3db7;
-        let h_2c0aeb9305 = h_8df42d78e8 * h_ae57018186;
-        let k_2782e772b6 = h_2c0aeb9305;
-        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let k_27a3048018 = rocket_mass;
@@ -7549,21 +7582,21 @@ impl<T: Real> Prepared<T> {
         let h_948540575f = h_6f6538797d * ramp_length;
         let h_a99a85cffa = h_61877bca52 + h_948540575f;
         let h_502fc7bca8 = h_a99a85cffa * ramp_length;
-        let h_69bbb1220d = h_5175444006 * h_b7aeb05498;
-        let h_abb6f94819 = h_502fc7bca8 + h_69bbb1220d;
-        let h_ecb2281d92 = h_0d7af4016f * h_abb6f94819;
-        let k_27b4b1c50a = h_ecb2281d92;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_933486acb9 = h_502fc7bca8 + h_5bbf9b75d2;
+        let h_256acf13f7 = h_0d7af4016f * h_933486acb9;
+        let k_27b4b1c50a = h_256acf13f7;
         let h_ef8c7c7b82 = T::c(-0.16666666666666666) * h_a7e676ea88;
         let k_27c344d51c = h_ef8c7c7b82;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
-        let h_dc5ea53821 = h_7882042e28 + h_a5b7fcef49;
-        let h_ca856d04d8 = h_dc5ea53821 * ramp_length;
-        let h_1c4ca38625 = h_ad3a619740 + h_ca856d04d8;
-        let h_228a9b117c = h_1c4ca38625 * ramp_length;
-        let h_bed8e2f8b3 = h_1229d30772 + h_228a9b117c;
-        let h_8088e9d332 = h_bed8e2f8b3 * h_e7de4569a5;
-        let h_2ddd8951ae = T::c(-0.016666666666666666) * h_8088e9d332;
-        let k_27d0941cac = h_2ddd8951ae;
+        let h_a1c00622b4 = h_a5b7fcef49 + h_fb331af952;
+        let h_f8869ad019 = h_a1c00622b4 * ramp_length;
+        let h_7dccdd6bef = h_ad3a619740 + h_f8869ad019;
+        let h_210cf830be = h_7dccdd6bef * ramp_length;
+        let h_0d30e391ed = h_1229d30772 + h_210cf830be;
+        let h_7a58b51bfc = h_0d30e391ed * h_e7de4569a5;
+        let h_2aeaea65e2 = T::c(-0.016666666666666666) * h_7a58b51bfc;
+        let k_27d0941cac = h_2aeaea65e2;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_27eb48d31a = h_f9c32c44b4;
         let k_27f2c53d7d = h_21e4471d26;
@@ -7578,29 +7611,23 @@ impl<T: Real> Prepared<T> {
         let k_280ba9c50c = h_2b54381eda;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
         let h_f207451ffe = T::c(3.0) * h_16bb0c2146;
         let k_28415030d1 = h_f207451ffe;
         let k_28569d52f8 = rocket_mass;
         let k_2857926bf0 = h_0e81779363;
-        let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
-        let k_289fe7f252 = h_0d5f108a02;
+        let h_285a833047 = h_933486acb9 * h_baf1809a5e;
+        let k_289fe7f252 = h_285a833047;
         let k_28c10a8280 = h_1fe9c8964e;
-        let k_28c1a947aa = h_5368f03341;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28ecc33d88 = h_fcc68df7f1;
         let h_01fb7fc044 = T::c(3.141592653589793) * h_04ea829e61;
-        let h_50e8e5395a = h_01fb7fc044 + h_9ef168d7a5;
-        let h_df2806b137 = T::c(-0.000925925925925926) * h_50e8e5395a;
-        let k_28ff9a505d = h_df2806b137;
+        let h_c29f8a0593 = h_1fee1cc90a * h_97b53f2179;
+        let h_d6b24f2c73 = h_01fb7fc044 + h_c29f8a0593;
+        let h_a71666374c = T::c(-0.000925925925925926) * h_d6b24f2c73;
+        let k_28ff9a505d = h_a71666374c;
         let k_2900de5e76 = h_36b281030b;
         let k_290990e999 = h_6116794c7e;
         let k_294461205d = rocket_mass;
@@ -7612,6 +7639,50 @@ impl<T: Real> Prepared<T> {
         let k_29a4eaa429 = h_21e4471d26;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
         let k_29f08d378d = rocket_mass;
         let k_29f3329713 = h_30681fcf3b;
         let k_2a0dbdb68f = h_f723d41944;
@@ -7640,7 +7711,7 @@ impl<T: Real> Prepared<T> {
         let k_2b28ed4b02 = h_0e81779363;
         let k_2b2a65491b = h_0e81779363;
         let k_2b63516610 = h_c57e2a933e;
-        let k_2b8af19c00 = h_5844dff6ce;
+        let k_2b8af19c00 = h_fdee96c543;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2bce937c8c = h_0e81779363;
@@ -7649,7 +7720,6 @@ impl<T: Real> Prepared<T> {
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_2be6eb01a4 = h_efd80b25f5;
         let k_2bf1411903 = h_e2f9d62768;
-        let h_e295471e08 = T::c(3.0) * gravity;
         let h_2bfe133e2c = h_43138696bd * h_e295471e08;
         let h_612ba13bbd = gravity * h_77c8e3be9f;
         let h_09a8addf33 = T::c(6.0) * h_612ba13bbd;
@@ -7662,12 +7732,14 @@ impl<T: Real> Prepared<T> {
         let h_13dfc9af10 = h_2bfe133e2c + h_f2f9f23956;
         let h_020870666f = h_13dfc9af10 * h_af06ddaa11;
         let k_2c13cf9cb1 = h_020870666f;
+        let k_2c3f092cef = h_1fe9c8964e;
         let k_2c5d6d499f = h_0e81779363;
         let h_2f517dd657 = h_c75c015ba4 + h_f14d3853ae;
         let h_d09d456f75 = h_2f517dd657 * h_bb9fa26f7c;
         let h_dfe15afa2a = h_2bfe133e2c + h_d09d456f75;
         let h_6add945ca2 = h_dfe15afa2a * h_fbaffa06c3;
         let k_2c81988852 = h_6add945ca2;
+        let h_331dda0d7b = T::c(-4.0) * ramp_support;
         let h_7def8dbfb7 = T::c(5.0) * ramp_length;
         let h_c5968ea613 = h_331dda0d7b + h_7def8dbfb7;
         let h_06c61d5e10 = h_50af629c46 * h_c5968ea613;
@@ -7684,6 +7756,7 @@ impl<T: Real> Prepared<T> {
         let h_bde40e0782 = h_5b6e6d7aeb * h_a744c1fa0b;
         let h_db0113cecf = T::c(0.3333333333333333) * h_bde40e0782;
         let k_2c9e7732e0 = h_db0113cecf;
+        let h_54087dfc4e = ramp_length * ramp_support;
         let h_b9d0f517d0 = T::c(-8.0) * h_54087dfc4e;
         let h_550b78de22 = h_77c8e3be9f + h_b9d0f517d0;
         let h_35bd759328 = h_550b78de22 * ramp_length;
@@ -7701,6 +7774,49 @@ impl<T: Real> Prepared<T> {
         let k_2ce45ad698 = h_0e81779363;
         let k_2cf5013fe1 = pivot_z;
         let k_2cf63e7c4b = h_14bd3e67c9;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d4797f6bb = h_1fe9c8964e;
         let k_2d4e48a5fb = h_f9c32c44b4;
@@ -7712,13 +7828,55 @@ impl<T: Real> Prepared<T> {
         let h_f29c47842f = T::c(-0.3333333333333333) * ramp_mass_per_length;
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2e03c13bfe = rocket_mass;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
         let k_2e16a2c829 = h_9f1044fcbf;
         let k_2e16a3c829 = h_8665c610d0;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
@@ -7726,7 +7884,7 @@ impl<T: Real> Prepared<T> {
         let k_2e36769400 = h_5912a2e5e6;
         let k_2e4e8ec646 = h_1fe9c8964e;
         let k_2e5bc4a300 = h_14bd3e67c9;
-        let k_2e605c7e72 = h_19a048e002;
+        let k_2e605c7e72 = h_dba7306ba9;
         let k_2e621ca3fb = h_044b63e788;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_2e88e27965 = h_954820f756;
@@ -7758,8 +7916,8 @@ impl<T: Real> Prepared<T> {
         let k_2f5d8c88fa = h_e440db9e8a;
         let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
         let k_2f680c0aba = h_c4fa5376f2;
-        let h_a2f6b12253 = T::c(0.00009259259259259259) * h_cc0e1fd845;
-        let k_2f724773fe = h_a2f6b12253;
+        let h_c9976efed4 = T::c(0.00009259259259259259) * h_64002a99aa;
+        let k_2f724773fe = h_c9976efed4;
         let k_2f93934ed3 = h_fc69cb6b99;
         let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
         let k_2fac7e9c16 = h_0560d9258f;
@@ -7767,9 +7925,52 @@ impl<T: Real> Prepared<T> {
         let k_2fd9505c74 = h_1fe9c8964e;
         let k_2fdd4d40e8 = h_5832317bce;
         let k_2fe35358dd = h_0e81779363;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
         let k_302d536097 = h_0e81779363;
         let k_3042464f80 = h_14bd3e67c9;
         let k_3047b91332 = h_1fe9c8964e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_30567898ce = h_1fe9c8964e;
         let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
@@ -7782,23 +7983,19 @@ impl<T: Real> Prepared<T> {
         let k_30a8fb38c5 = h_0e81779363;
         let k_30b6dd822e = h_0e81779363;
         let k_30bfd5bb57 = h_0e81779363;
-        let k_30d7ae1628 = h_9f5de77dd2;
-        let k_30d9bc18fc = h_c7eedebe8e;
+        let k_30d7ae1628 = h_e83a58b0ac;
+        let k_30d9bc18fc = h_ae10dc2e91;
         let k_30dedfde94 = h_1fe9c8964e;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
         let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
         let k_31198dfdb8 = h_21e4471d26;
+        let h_57d8cb447e = h_0cec116157 * h_deedda7570;
         let h_6a93847e79 = h_04ea829e61 * h_0cec116157;
-        let h_f12c2c2dfe = h_a1b561a869 * h_bbbbc6a08b;
-        let h_5410be79a7 = h_6a93847e79 + h_f12c2c2dfe;
-        let h_198e0303bc = T::c(0.000462962962962963) * h_5410be79a7;
-        let k_3150d010a2 = h_198e0303bc;
+        let h_e9219ace78 = h_57d8cb447e + h_6a93847e79;
+        let h_fa019ba451 = T::c(0.000462962962962963) * h_e9219ace78;
+        let k_3150d010a2 = h_fa019ba451;
         let k_31554978b8 = h_0e81779363;
         let h_2194cd03a3 = T::c(-4.0) * h_c2258727ec;
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
@@ -7814,10 +8011,14 @@ impl<T: Real> Prepared<T> {
         let k_315a368706 = h_155ceb7182;
         let h_6e328098a7 = friction * h_ed4a788427;
         let k_315a6822a7 = h_6e328098a7;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let k_316277ccee = h_0e81779363;
-        let h_2fa6b71d9c = h_adf94cd3c4 * h_e3d9a13f18;
-        let h_0f4868dca8 = T::c(0.016666666666666666) * h_2fa6b71d9c;
-        let k_316c901042 = h_0f4868dca8;
+        let h_fce785bdc8 = h_70abda6cf2 * h_adf94cd3c4;
+        let h_93e95025df = T::c(0.016666666666666666) * h_fce785bdc8;
+        let k_316c901042 = h_93e95025df;
         let k_31778998b7 = h_47cdd5f329;
         let k_317aabca81 = h_2dc471b366;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
@@ -7828,7 +8029,52 @@ impl<T: Real> Prepared<T> {
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
-        let k_31d6f66291 = h_9f5de77dd2;
+        let k_31d6f66291 = h_e83a58b0ac;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
         let k_31ea8183bd = h_fc69cb6b99;
         let k_31fcd3cbb7 = h_14bd3e67c9;
         let k_31fd275254 = h_21e4471d26;
@@ -7846,15 +8092,11 @@ impl<T: Real> Prepared<T> {
         let k_32701ad5c4 = h_fc69cb6b99;
         let k_3280c05592 = h_bf42b846d7;
         let k_328873d9ea = h_49694d9b9c;
-        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
-        let k_32c6b28b36 = h_e1f299d205;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
-        let k_32c6b38b36 = h_a5d0dc9a0a;
-        let k_32c6b88b36 = h_e4e1dfedef;
+        let k_32ab33d80d = h_21e4471d26;
         let k_32ec025ff8 = h_1fe9c8964e;
-        let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
-        let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
-        let k_32ff832450 = h_60480b58e3;
+        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
+        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
+        let k_32ff832450 = h_a2e5ad0fab;
         let k_331a33c4db = h_ce571e84b6;
         let k_331a9724b8 = rocket_mass;
         let k_33259c21d6 = h_14bd3e67c9;
@@ -7868,8 +8110,8 @@ impl<T: Real> Prepared<T> {
         let k_335dc18945 = h_0e81779363;
         let k_33763013d6 = h_0e81779363;
         let k_338136a1d8 = h_7e2b8bbce4;
-        let h_ecefdf1771 = h_0d7af4016f * h_1295dfdc38;
-        let k_338579245b = h_ecefdf1771;
+        let h_b56cbf699f = h_0875e53e46 * h_0d7af4016f;
+        let k_338579245b = h_b56cbf699f;
         let k_338bfc7629 = h_defaf12507;
         let k_339b588156 = h_1fe9c8964e;
         let k_33b8b455b7 = h_c66ccfd1ff;
@@ -7905,13 +8147,6 @@ impl<T: Real> Prepared<T> {
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
         let k_34e7c329db = h_044b63e788;
-        let h_965e264039 = h_6355f83c98 * h_e3d49f066c;
-        let h_73786a6ae2 = T::c(2.0) * h_965e264039;
-        let k_3533ca9351 = h_73786a6ae2;
-        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
-        let k_3533cb9351 = h_abf178da4d;
-        let h_cbd3d26e9e = T::c(-2.0) * h_965e264039;
-        let k_3533d19351 = h_cbd3d26e9e;
         let k_354770734a = h_4f6e71a2e4;
         let h_999890b5ab = ramp_damping * ramp_modulus;
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
@@ -7926,7 +8161,7 @@ impl<T: Real> Prepared<T> {
         let h_9538044534 = h_40532ea101 * h_ee448f11f7;
         let k_3561d6bd0f = h_9538044534;
         let k_3565e1c7ea = h_5832317bce;
-        let k_35665a88ed = h_ecefdf1771;
+        let k_35665a88ed = h_b56cbf699f;
         let k_3570ae6b46 = h_0c6601f26d;
         let h_a49b9654c7 = T::c(-2.0) * h_6116794c7e;
         let h_718efe9ebc = h_a49b9654c7 + h_e63c9c4f74;
@@ -7957,6 +8192,7 @@ impl<T: Real> Prepared<T> {
         let h_9bb8c32301 = h_6ea782294a * h_c258145860;
         let k_36536552cf = h_9bb8c32301;
         let k_36536652cf = h_cf95d756dc;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
         let h_4bb3b4413c = h_39b9c42210 + h_cda5bd7a30;
         let h_9692f20909 = h_4bb3b4413c * ramp_length;
         let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
@@ -8024,6 +8260,8 @@ impl<T: Real> Prepared<T> {
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
         let k_375f16dc19 = h_1fe9c8964e;
+        let h_9c697065a3 = T::c(-0.005) * h_f31169683f;
+        let k_37803da5c3 = h_9c697065a3;
         let k_37814609ee = h_c57e2a933e;
         let k_3790e506f2 = h_c57e2a933e;
         let k_37a4f0bd21 = h_1fe9c8964e;
@@ -8036,9 +8274,6 @@ impl<T: Real> Prepared<T> {
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_3805a54b34 = h_7833f6f99f;
         let k_380dadc250 = h_1fe9c8964e;
@@ -8054,6 +8289,28 @@ impl<T: Real> Prepared<T> {
         let k_3842eb3abf = h_8a5d9741b8;
         let k_3847a33c15 = h_f0ab53e620;
         let k_387787d1ee = h_4f6e71a2e4;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
         let k_388cee17de = h_1fe9c8964e;
         let k_38a1af1e2d = h_6881798312;
         let h_95336ca7c9 = h_61a8278de5 * h_9924183727;
@@ -8063,9 +8320,8 @@ impl<T: Real> Prepared<T> {
         let k_39158fad07 = h_f9c32c44b4;
         let h_4d2c059b5c = h_139461169d * h_77c8e3be9f;
         let h_33c701d0f8 = h_43138696bd + h_4d2c059b5c;
-        let h_9241d53e48 = h_16bb0c2146 * h_33c701d0f8;
-        let h_a452cc9373 = h_446a32e2b9 * h_9241d53e48;
-        let k_391f6a2c08 = h_a452cc9373;
+        let h_6b1839167d = T::c(2.0) * h_33c701d0f8 * h_e283b5818b;
+        let k_391f6a2c08 = h_6b1839167d;
         let k_3927b7b5da = h_1fe9c8964e;
         let k_393e999c7e = rocket_mass;
         let k_394f4f084f = h_c57e2a933e;
@@ -8111,11 +8367,8 @@ impl<T: Real> Prepared<T> {
         let k_3a8d7fbb18 = h_1fe9c8964e;
         let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
         let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
-        let h_1342aa20a7 = h_8446ce24de * h_ca7438a34b;
-        let h_02793985f5 = T::c(-4.0) * h_1342aa20a7;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
+        let h_57f0befe84 = h_ca7438a34b * h_e9a8ac71da;
+        let h_4ca7a598fe = T::c(-4.0) * h_57f0befe84;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -8128,7 +8381,9 @@ impl<T: Real> Prepared<T> {
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_9923dbf3f1 = -(h_43138696bd);
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
@@ -8136,8 +8391,16 @@ impl<T: Real> Prepared<T> {
         let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
         let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
         let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
-        let h_a6512588dd = h_02793985f5 + h_18648e4343 + h_7b1d3e9520;
-        let k_3a968516d6 = h_a6512588dd;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
+        let h_57c66f5855 = h_4ca7a598fe + h_7b1d3e9520 + h_8b5f65e0dc;
+        let k_3a968516d6 = h_57c66f5855;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_e8369eb713 = h_a862679693 * h_dcc9016816;
         let h_7755beb370 = h_e8369eb713.recip();
@@ -8163,12 +8426,21 @@ impl<T: Real> Prepared<T> {
         let k_3abd0283fd = h_044b63e788;
         let k_3ac329ec0f = h_e440db9e8a;
         let k_3adfd816fd = rocket_mass;
+        let h_0af3d2827d = h_7a402b5b5c * h_ac880cc5d2;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_a485987c4b = h_0af3d2827d + h_bdb86206ce;
+        let h_24fe5d5335 = T::c(-0.02) * h_a485987c4b;
+        let k_3ae865ef1f = h_24fe5d5335;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_d3f5903eea = h_31df8b4f21 * h_589a7f8b25;
         let k_3aeea99f36 = h_d3f5903eea;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_3af2252bbd = h_e86751510a;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b58506788 = h_21e4471d26;
@@ -8185,6 +8457,50 @@ impl<T: Real> Prepared<T> {
         let k_3bb073e67d = h_86422b7cd6;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3bdb159b00 = rocket_mass;
         let k_3be4acb9e5 = h_ded2308648;
         let k_3bfbc12419 = h_0e81779363;
@@ -8213,7 +8529,7 @@ impl<T: Real> Prepared<T> {
         let k_3d3f508340 = h_aba9b8dc41;
         let k_3d560f713e = h_fc69cb6b99;
         let k_3d60021b81 = h_4f6e71a2e4;
-        let k_3d6ec7a680 = h_993debab13;
+        let k_3d6ec7a680 = h_8bf52c3281;
         let k_3d82a786bc = rocket_mass;
         let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
@@ -8233,18 +8549,25 @@ impl<T: Real> Prepared<T> {
         let k_3de2272057 = h_3a2bfdfcc2;
         let h_fc5dcd29ab = h_6caf145e88 * h_941a97c971;
         let k_3dfdbef04c = h_fc5dcd29ab;
+        let h_8fb3256b0a = T::c(81.0) * h_5259e7fcd5;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_1bbbf3964d = h_8fb3256b0a + h_b356ae2118;
+        let h_a46c670435 = T::c(-0.005) * h_1bbbf3964d;
+        let k_3e3c4b0c57 = h_a46c670435;
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
+        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_08b59e6340 = h_50af629c46 * h_51047234fc;
         let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_5377497d2c = h_a2c1ecc6d4 * h_f2c03e2da9;
-        let h_c38306a6c2 = h_08b59e6340 + h_5377497d2c;
-        let h_a162487c2a = h_c38306a6c2 * ramp_support;
-        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
-        let h_19fd3ed548 = h_a162487c2a + h_b729fd3e64;
-        let k_3e4a3d2f16 = h_19fd3ed548;
+        let h_2c5186bc08 = h_919cbba54a * h_a2c1ecc6d4 * h_c0a22ca4b2;
+        let h_971c7bbadb = h_08b59e6340 + h_2c5186bc08;
+        let h_e896883bdd = h_971c7bbadb * ramp_support;
+        let h_1547312505 = h_b729fd3e64 + h_e896883bdd;
+        let k_3e4a3d2f16 = h_1547312505;
         let k_3e4f0fc967 = h_0e81779363;
         let k_3e4f98495b = rocket_mass;
         let k_3e5dc1e3a9 = h_30681fcf3b;
@@ -8275,10 +8598,10 @@ impl<T: Real> Prepared<T> {
         let k_3f2eb3e62c = h_8665c610d0;
         let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
-        let h_2cb0b23365 = T::c(-0.03333333333333333) * h_2fa6b71d9c;
-        let k_3f62725a23 = h_2cb0b23365;
+        let h_60ee63533a = T::c(-0.03333333333333333) * h_fce785bdc8;
+        let k_3f62725a23 = h_60ee63533a;
         let k_3f8c9f5d39 = h_0e81779363;
-        let k_3fa550258a = h_c0f962fffc;
+        let k_3fa550258a = h_9a44c528ba;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
         let k_3fc923d655 = h_680523816a;
@@ -8300,15 +8623,12 @@ impl<T: Real> Prepared<T> {
         let k_40339d82a2 = h_21e4471d26;
         let k_403d361f46 = h_543772df30;
         let k_40507d1059 = h_68e780515a;
-        let k_405639035a = h_135b432026;
+        let k_405639035a = h_0f9d41a368;
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_5368f03341;
-        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
-        let k_409dc8dd46 = h_fc2412e012;
         let k_40a8da8046 = h_4f6e71a2e4;
-        let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
-        let k_40b9b0d3a1 = h_a0c9da60ba;
+        let h_e548b0d09e = h_12bdc3beb0 * h_83be625b67;
+        let k_40b9b0d3a1 = h_e548b0d09e;
         let k_40bd7814d1 = h_5361d08556;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_40fcb65553 = h_0d574c00b7;
@@ -8316,21 +8636,21 @@ impl<T: Real> Prepared<T> {
         let k_4105c96987 = h_a8863a77ea;
         let k_4105ca6987 = h_17b0f35230;
         let k_410e6e735c = h_fed14a3e65;
-        let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
-        let k_411519a67e = h_a0aed43cf9;
+        let h_560918845e = h_22be2febf0 * h_a73a599ede;
+        let k_411519a67e = h_560918845e;
         let k_41275cc5db = rocket_mass;
         let k_41554e4fb9 = h_47cdd5f329;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_415df3f155 = h_abb1cc3518;
         let k_41629608af = h_e3a5ff66aa;
-        let k_4171894a9f = h_652e9ea77f;
+        let k_4171894a9f = h_d99d2081f3;
         let k_41766c73a0 = h_4f6e71a2e4;
         let k_41872cfa58 = h_a7932e5189;
         let h_368bf4a349 = h_02e55d5bc1 * h_e283b5818b;
         let h_46953f097e = T::c(2.6666666666666665) * h_368bf4a349;
         let k_4196e88ddf = h_46953f097e;
-        let h_c0177a6f22 = T::c(-4.0) * h_ccb440cb18 * h_e283b5818b;
-        let k_4196e98ddf = h_c0177a6f22;
+        let h_52db9b11aa = T::c(-4.0) * h_97afc34a8a * h_e283b5818b;
+        let k_4196e98ddf = h_52db9b11aa;
         let k_41b4b69b72 = rocket_mass;
         let k_41b7b07746 = rocket_mass;
         let k_41cae533d1 = rocket_mass;
@@ -8345,9 +8665,26 @@ impl<T: Real> Prepared<T> {
         let k_425a3b7c1b = h_1fe9c8964e;
         let k_4283d603a8 = h_0ae4fcfdac;
         let k_429b0e3ba4 = h_1fe9c8964e;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42b969de7f = h_30681fcf3b;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
         let k_42cce940a8 = h_0e81779363;
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
@@ -8361,29 +8698,28 @@ impl<T: Real> Prepared<T> {
         let k_4340df1e03 = h_21e4471d26;
         let k_4341754577 = h_30681fcf3b;
         let k_4385b09649 = h_defaf12507;
-        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
-        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
-        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
-        let k_438f04148a = h_54007c3699;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
         let k_43b8584616 = h_1fe9c8964e;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
         let k_43e9376760 = h_e440db9e8a;
-        let h_26aa5a91c1 = T::c(-0.08333333333333333) * h_2eebbc5e86;
-        let k_43f0758458 = h_26aa5a91c1;
-        let h_23b31f9d1e = h_1259ebabd6 + h_d276f502f9;
-        let h_46c6f76c60 = h_23b31f9d1e * ramp_length;
-        let h_50405c74ed = h_46c6f76c60 + h_69fffc29a2;
-        let h_b293a3de77 = h_50405c74ed * ramp_length;
-        let h_dfe7e54dd7 = h_401103964c + h_b293a3de77;
-        let h_8b0d47c3ed = h_3133b7405f * h_dfe7e54dd7;
-        let h_3be561fe72 = T::c(0.03333333333333333) * h_8b0d47c3ed;
-        let k_440ff6a34f = h_3be561fe72;
+        let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
+        let k_43f0758458 = h_40a7e7cfca;
+        let h_264613ce20 = h_c732b790b5 + h_f7248a4e87;
+        let h_acac2d7356 = h_264613ce20 * ramp_length;
+        let h_5d6cf44363 = h_69fffc29a2 + h_acac2d7356;
+        let h_fe76a04087 = h_5d6cf44363 * ramp_length;
+        let h_759808601e = h_401103964c + h_fe76a04087;
+        let h_3428025134 = h_3133b7405f * h_759808601e;
+        let h_2ffdbf7f99 = T::c(0.03333333333333333) * h_3428025134;
+        let k_440ff6a34f = h_2ffdbf7f99;
         let k_4411fc2e9d = h_68e780515a;
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
-        let k_4439aaec7f = h_26aa5a91c1;
+        let k_4439aaec7f = h_40a7e7cfca;
         let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
         let k_445c3770fc = rocket_mass;
@@ -8418,17 +8754,18 @@ impl<T: Real> Prepared<T> {
         let k_4514d889e8 = h_1fe9c8964e;
         let k_453d5ae1b6 = h_c57e2a933e;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
-        let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
-        let k_454ba65471 = h_d17cff98a2;
+        let h_2f06bb1b1e = h_57ed585918 * h_9fbc8db05c;
+        let k_454ba65471 = h_2f06bb1b1e;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
         let k_457b07b295 = h_c27bbaa631;
+        let k_458c43cf57 = h_4f6e71a2e4;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
@@ -8437,11 +8774,18 @@ impl<T: Real> Prepared<T> {
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_459827537f = h_b1f05959b3;
         let k_459828537f = h_2f34cecc51;
-        let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
-        let k_459829537f = h_a79235a3c6;
-        let h_1014af7b72 = -(h_ccb440cb18);
-        let h_a545e49ba6 = h_1014af7b72 * h_941a97c971;
-        let k_45ab245809 = h_a545e49ba6;
+        let h_f39e176679 = h_a1b561a869 * ramp_modulus;
+        let h_f78a47333b = h_0aa477eaa3 + h_f39e176679;
+        let h_58976ba8ad = h_dd4e3fdbc6 * h_f78a47333b;
+        let k_459829537f = h_58976ba8ad;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
+        let h_616ebd1930 = -(h_97afc34a8a);
+        let h_76ea23bfb2 = h_616ebd1930 * h_941a97c971;
+        let k_45ab245809 = h_76ea23bfb2;
         let k_45c458ed2f = h_0e81779363;
         let k_45d527186d = h_35ac32db74;
         let k_45eaf43762 = pivot_z;
@@ -8478,24 +8822,25 @@ impl<T: Real> Prepared<T> {
         let k_46863341fd = h_32bbf3d76a;
         let k_46a021f0a5 = rocket_mass;
         let k_46b43f7863 = h_a433cd5aea;
+        let h_2ac9a22ded = T::c(-4.0) * h_e7ed1b7e2d;
+        let h_5c94fa0dbd = h_2ac9a22ded + h_de7981e518;
+        let h_77134c1f29 = h_5c94fa0dbd * ramp_length;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
-        let h_4f6470db36 = h_1f806be38d + h_ee43d82250;
-        let h_ab50124f0c = h_4f6470db36 * ramp_length;
-        let h_4f6a859b04 = h_935830ed2d + h_ab50124f0c;
-        let h_6672049017 = h_4f6a859b04 * h_a4c113b7e6;
-        let h_8ba4d02686 = T::c(0.000462962962962963) * h_6672049017;
-        let k_46da5e665c = h_8ba4d02686;
+        let h_1a86f6ff50 = h_77134c1f29 + h_935830ed2d;
+        let h_70e416776c = h_1a86f6ff50 * h_a4c113b7e6;
+        let h_706407cbff = T::c(0.000462962962962963) * h_70e416776c;
+        let k_46da5e665c = h_706407cbff;
         let k_46e5c94bb9 = h_9c5d099a67;
         let h_3eb93a0465 = h_bb9fa26f7c * h_ed4a788427;
         let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
         let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
         let k_46ec6ced32 = h_3b4a6a2432;
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
-        let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
-        let k_470d257eba = h_5e1d99ca6d;
+        let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
+        let h_8707a17186 = T::c(2.0) * h_0766cc177e;
+        let k_470d257eba = h_8707a17186;
         let k_471653f7be = h_5832317bce;
-        let k_4749885c81 = h_9f5de77dd2;
+        let k_4749885c81 = h_e83a58b0ac;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
@@ -8513,8 +8858,8 @@ impl<T: Real> Prepared<T> {
         let k_47a6cbccb3 = h_c57e2a933e;
         let k_47c2c5f907 = h_14bd3e67c9;
         let k_47c6890d81 = rocket_mass;
-        let h_9c71a8630f = h_9241d53e48 * h_c5fef3dd1e;
-        let k_47cae5edfd = h_9c71a8630f;
+        let h_ba456dc6f2 = h_16bb0c2146 * h_33c701d0f8 * h_c5fef3dd1e;
+        let k_47cae5edfd = h_ba456dc6f2;
         let k_47ccc1a20a = h_0e81779363;
         let k_47cd7f3707 = h_0e81779363;
         let k_47d353b966 = h_6881798312;
@@ -8524,11 +8869,11 @@ impl<T: Real> Prepared<T> {
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
         let k_484afa74d6 = h_32fb570c91;
-        let h_bf91020b53 = T::c(-0.000462962962962963) * h_5410be79a7;
-        let k_484b2f228a = h_bf91020b53;
+        let h_c0785e9c65 = T::c(-0.000462962962962963) * h_e9219ace78;
+        let k_484b2f228a = h_c0785e9c65;
         let h_9cf355f44e = T::c(-0.000925925925925926) * h_b2fb01256c;
-        let h_8313704ad7 = h_9cf355f44e * h_e6d4910e75;
-        let k_485a4fccb4 = h_8313704ad7;
+        let h_2bdfd2c093 = h_9cf355f44e * h_f05fbbf7fd;
+        let k_485a4fccb4 = h_2bdfd2c093;
         let k_485fe8249a = h_35ac32db74;
         let k_488665ecbf = h_1fe9c8964e;
         let k_48a394f2d2 = h_0e81779363;
@@ -8554,7 +8899,7 @@ impl<T: Real> Prepared<T> {
         let k_49bf35fe87 = rocket_mass;
         let k_49c94cdece = h_1fe9c8964e;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_c0f962fffc;
+        let k_49eb898936 = h_9a44c528ba;
         let k_4a14f2cbde = h_4f6e71a2e4;
         let k_4a185fda1e = h_21e4471d26;
         let k_4a23a4280f = h_0e81779363;
@@ -8587,10 +8932,6 @@ impl<T: Real> Prepared<T> {
         let h_e5b1987375 = h_024bef8227 * h_acb958e094;
         let k_4b1377c1d2 = h_e5b1987375;
         let k_4b26189766 = h_e4e1dfedef;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_b77c4c7fec = h_725fd782fd * h_adf94cd3c4;
-        let h_ae8d7afb50 = h_5a62e50026 + h_b77c4c7fec;
-        let h_355f67a4aa = h_ae8d7afb50 * h_f8cff2ec95;
         let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
@@ -8598,17 +8939,20 @@ impl<T: Real> Prepared<T> {
         let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
         let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
         let h_f4770f41ef = h_1cc2914994 * ramp_support;
-        let h_01fbdc5f69 = h_355f67a4aa + h_f4770f41ef;
-        let k_4b52294c8c = h_01fbdc5f69;
+        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
+        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
+        let h_f153544c53 = h_f4770f41ef + h_fcef7b1c5f;
+        let k_4b52294c8c = h_f153544c53;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let k_4ba9951d21 = h_45ad47cda4;
         let k_4baecd011d = h_bcaa8d1793;
         let h_1a8aecdaff = T::c(0.08333333333333333) * h_89e613965b;
         let k_4bb8ad47dc = h_1a8aecdaff;
-        let h_29732ea92d = pivot_x * ramp_length;
-        let h_e4cc4e0d0a = h_29732ea92d * h_ed4a788427;
-        let k_4bc363dc85 = h_e4cc4e0d0a;
+        let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
+        let k_4bc363dc85 = h_a4cc20df38;
         let k_4bc56f7c79 = h_bcaa8d1793;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let h_1a41d6acf6 = T::c(-0.16666666666666666) * h_89e613965b;
@@ -8626,6 +8970,8 @@ impl<T: Real> Prepared<T> {
         let k_4c90ef0e74 = h_5cf094452b;
         let k_4c991c5c39 = h_1da98d1ef8;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_3c253957ce = T::c(-0.32) * h_f31169683f;
+        let k_4cd3a89178 = h_3c253957ce;
         let k_4cf219333e = h_0e81779363;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
@@ -8634,7 +8980,7 @@ impl<T: Real> Prepared<T> {
         let k_4d3e8d9b01 = h_0e81779363;
         let k_4d4163ce39 = h_2d778736f7;
         let k_4d4260022d = rocket_mass;
-        let k_4d46bb49b8 = h_aa2ab089c3;
+        let k_4d46bb49b8 = h_17f1c72813;
         let k_4d47643868 = h_35ac32db74;
         let k_4d497ffcc1 = h_967e269873;
         let k_4d4982fcc1 = support_d;
@@ -8655,7 +9001,7 @@ impl<T: Real> Prepared<T> {
         let k_4de704b7aa = h_25453806ba;
         let k_4df8850817 = h_4d007922bb;
         let k_4e0802f7cd = h_07915b0ca8;
-        let k_4e10a6b380 = h_a545e49ba6;
+        let k_4e10a6b380 = h_76ea23bfb2;
         let k_4e2c61c840 = h_36b281030b;
         let k_4e2cd504cf = h_30681fcf3b;
         let h_9d54cd2822 = T::c(-0.03333333333333333) * h_17e1e99b4e * h_58d8d3af45;
@@ -8676,33 +9022,30 @@ impl<T: Real> Prepared<T> {
         let k_4ee5c6bf08 = h_db941e9a01;
         let k_4ee869d24e = h_abb1cc3518;
         let k_4efb5c028b = rocket_mass;
+        let h_9983c347e6 = gravity * h_fe4ec4c7d5;
+        let h_2e4ad639fa = -(h_612ba13bbd);
         let h_4bc62feace = T::c(2.0) * h_f14d3853ae;
         let h_fc6f9fea5c = h_4bc62feace + h_e8b495f2bf;
         let h_9034cc32fa = h_fc6f9fea5c * ramp_length;
-        let h_f3d7d5950e = h_77c8e3be9f * h_ed4a788427;
-        let h_7947bcb38c = h_9034cc32fa + h_f3d7d5950e;
-        let h_8dbb2537a5 = h_7947bcb38c * ramp_length;
-        let h_9983c347e6 = gravity * h_fe4ec4c7d5;
-        let h_17c414c01e = h_8dbb2537a5 + h_9983c347e6;
-        let h_b0c554fd25 = h_17c414c01e * ramp_length;
+        let h_21c0c2b2d7 = h_2e4ad639fa + h_9034cc32fa;
+        let h_ffbd17054a = h_21c0c2b2d7 * ramp_length;
+        let h_a4a55a7a05 = h_9983c347e6 + h_ffbd17054a;
+        let h_8a4633e77e = h_a4a55a7a05 * ramp_length;
         let h_b9d3b80ab8 = h_5175444006 * h_e295471e08;
-        let h_e31dda8c20 = h_b0c554fd25 + h_b9d3b80ab8;
-        let h_3226ec5dfb = h_0d7af4016f * h_e31dda8c20;
-        let k_4f0225139e = h_3226ec5dfb;
+        let h_bcd8fa56bf = h_8a4633e77e + h_b9d3b80ab8;
+        let h_a41a4cfc3c = h_0d7af4016f * h_bcd8fa56bf;
+        let k_4f0225139e = h_a41a4cfc3c;
         let k_4f0b7176dd = h_2e8bc669e9;
         let k_4f13c3cd51 = h_0e81779363;
         let k_4f16b0106e = rocket_mass;
         let k_4f1f8b2d3a = support_d;
         let k_4f1f8e2d3a = h_967e269873;
         let k_4f241b0df4 = h_1fe9c8964e;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
-        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
-        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
-        let k_4f252f3cfb = h_ec6b490786;
+        let h_b15425d33a = h_65af558f45 + h_b24c9d7a41;
+        let h_239a041e84 = h_35f8ad207f * h_b15425d33a;
+        let k_4f252f3cfb = h_239a041e84;
         let k_4f37919e8a = h_9525088a27;
         let k_4f37edc2d6 = h_0e81779363;
         let k_4f6ca06adf = h_14bd3e67c9;
@@ -8711,8 +9054,8 @@ impl<T: Real> Prepared<T> {
         let k_4f9105feed = h_efe7cf7d7a;
         let k_4fa1bfa08e = h_0560d9258f;
         let k_4fa2a52961 = h_3b5e04de96;
-        let h_d4ae6b4f7b = h_e6d4910e75 * h_f380db3b39;
-        let k_4fc1ab325d = h_d4ae6b4f7b;
+        let h_7878ce3508 = h_f05fbbf7fd * h_f380db3b39;
+        let k_4fc1ab325d = h_7878ce3508;
         let k_4fc5f81526 = h_36b281030b;
         let k_4fd0589f7d = h_c57e2a933e;
         let k_4fdcd1ff31 = rocket_mass;
@@ -8726,16 +9069,14 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_044b63e788;
         let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a85066c = h_1fe9c8964e;
         let k_505db2a7d1 = h_4f6e71a2e4;
         let k_5075bc0fa4 = h_2b54381eda;
-        let h_10a6d356c8 = T::c(0.001851851851851852) * h_2b4762d413 * h_b2fb01256c;
-        let k_507ba9f226 = h_10a6d356c8;
+        let h_c62ee47af7 = T::c(0.001851851851851852) * h_b2fb01256c * h_f7fd6ec115;
+        let k_507ba9f226 = h_c62ee47af7;
         let k_50953112eb = h_36b281030b;
         let k_509a9684ca = h_35ac32db74;
         let k_50a048898c = h_9525088a27;
@@ -8749,23 +9090,20 @@ impl<T: Real> Prepared<T> {
         let k_50e390151c = h_1fe9c8964e;
         let k_51059c8b6a = h_0c6601f26d;
         let k_511e4cceaa = h_f723d41944;
-        let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
-        let k_51219514f2 = h_16acf1b3d3;
+        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
+        let k_51219514f2 = h_681563ea2a;
         let k_515748892a = h_e440db9e8a;
         let k_517f91c5b8 = h_fc69cb6b99;
-        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
-        let h_36b0b184fc = gravity * h_4bc91cdd34;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_6aa39a5c68;
+        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
+        let h_605d3a36f3 = gravity * h_3ac634f3fd;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_ebef8c3228 = h_605d3a36f3 + h_80f4b1769f + h_8bf1641a10;
+        let k_5183c758dd = h_ebef8c3228;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_71b230860c = h_15baeaf1c7 + h_9eb954c0ca + turret_mass;
-        let h_1a50e6e932 = gravity * h_71b230860c;
-        let h_da4dbdf868 = h_1a50e6e932 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_da4dbdf868;
+        let h_e340de7898 = chassis_mass + h_15baeaf1c7 + h_77872a87cf + riding_mass;
+        let h_43367447ff = gravity * h_e340de7898;
+        let h_46cdb8891b = h_2d68f0464a + h_43367447ff + h_bcaa8d1793;
+        let k_5183c858dd = h_46cdb8891b;
         let k_5186b7ebb5 = h_9b5e1a4152;
         let k_5195d895df = h_fc69cb6b99;
         let k_51b13ec9ed = h_9525088a27;
@@ -8787,9 +9125,6 @@ impl<T: Real> Prepared<T> {
         let k_5298dc76bb = h_1fe9c8964e;
         let k_52b4c812bc = h_0e81779363;
         let k_52c0405631 = h_425cc2405d;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
-        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
-        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_eb53bbb13a;
         let k_5327328cda = h_0e81779363;
         let k_532780d50c = h_5249c27cc6;
@@ -8808,8 +9143,8 @@ impl<T: Real> Prepared<T> {
         let k_541587beb7 = rocket_mass;
         let k_543a5709f6 = h_1fe9c8964e;
         let k_544096987a = h_1fe9c8964e;
-        let h_46d2d0ad7f = h_16bb0c2146 * h_c1c5c3a5ac * h_ccb440cb18;
-        let k_5442991c4f = h_46d2d0ad7f;
+        let h_97ce58d482 = h_16bb0c2146 * h_97afc34a8a * h_c1c5c3a5ac;
+        let k_5442991c4f = h_97ce58d482;
         let h_831e96cef2 = T::c(-2.6666666666666665) * h_368bf4a349;
         let k_54429a1c4f = h_831e96cef2;
         let k_545ddab668 = h_1fe9c8964e;
@@ -8826,17 +9161,17 @@ impl<T: Real> Prepared<T> {
         let k_54f660ba2e = h_35ac32db74;
         let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
         let k_54f7120ff7 = h_4b5c8120a2;
-        let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
-        let h_a86a216135 = h_5259e7fcd5 * h_6de98724e1;
-        let h_aaf6da844f = h_8e2237d20a + h_a86a216135;
-        let h_b741a1ebd7 = h_aaf6da844f * ramp_length;
-        let h_d5e5904956 = T::c(-30.0) * h_97fe3ca776;
-        let h_c3015ab313 = h_b741a1ebd7 + h_d5e5904956;
-        let h_05ecf2e4dc = h_c3015ab313 * ramp_length;
         let h_075b0ac000 = T::c(9.0) * h_7a402b5b5c * h_a86135c5da;
-        let h_d1bcb3ad8f = h_05ecf2e4dc + h_075b0ac000;
-        let h_72ad4573ad = T::c(0.016666666666666666) * h_4a62741d6a * h_d1bcb3ad8f;
-        let k_54fce9829c = h_72ad4573ad;
+        let h_70612693d2 = h_612ba13bbd * h_faf6b1db63;
+        let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
+        let h_87c805ed7f = h_70612693d2 + h_8e2237d20a;
+        let h_94b8662664 = h_87c805ed7f * ramp_length;
+        let h_d5e5904956 = T::c(-30.0) * h_97fe3ca776;
+        let h_558137bf79 = h_94b8662664 + h_d5e5904956;
+        let h_fcd909018d = h_558137bf79 * ramp_length;
+        let h_4120ecac32 = h_075b0ac000 + h_fcd909018d;
+        let h_56c32a4d1f = T::c(0.016666666666666666) * h_4120ecac32 * h_4a62741d6a;
+        let k_54fce9829c = h_56c32a4d1f;
         let h_b860279f08 = h_16bb0c2146 * h_f477800bd7;
         let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
         let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
@@ -8867,7 +9202,6 @@ impl<T: Real> Prepared<T> {
         let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
         let h_b45a5b056e = h_215294c4c8 + h_2342d09f3c;
         let h_0a2037aee7 = h_b45a5b056e * ramp_length;
-        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_b97a5fb118 = h_0a2037aee7 + h_494744d5a6;
         let h_1fc84f2b8c = h_b97a5fb118 * ramp_length;
         let h_c87bf3383d = T::c(5.0) * h_29f88c6087;
@@ -8879,7 +9213,6 @@ impl<T: Real> Prepared<T> {
         let h_a08f3f492b = T::c(0.03333333333333333) * h_68621a323f * h_a4c113b7e6;
         let k_5667792957 = h_a08f3f492b;
         let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
-        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
         let h_6a12f6a125 = h_412a4b24c8 + h_52bf06a60f;
         let h_106577033b = h_6a12f6a125 * ramp_length;
         let h_70d5e967d4 = h_106577033b + h_96151031af;
@@ -8890,19 +9223,22 @@ impl<T: Real> Prepared<T> {
         let h_b103bcb37b = h_2ef6e4b00f * h_e7de4569a5;
         let h_532f78df3b = T::c(-0.06666666666666667) * h_b103bcb37b;
         let k_56677a2957 = h_532f78df3b;
+        let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
         let h_4f8333164d = h_941a97c971 * h_a272403f70;
         let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
-        let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
-        let h_a1c9fb33e7 = h_ee43d82250 + h_fadd90c5f1;
-        let h_c6f7380969 = h_a1c9fb33e7 * ramp_length;
-        let h_81f6a71160 = h_2a4d71cd36 + h_c6f7380969;
-        let h_cb80964b07 = h_81f6a71160 * ramp_length;
-        let h_64024370ec = h_03ab05a43e + h_cb80964b07;
-        let h_a9cea267ae = T::c(-0.00009259259259259259) * h_64024370ec * h_c1578ba6c4;
-        let k_5672f05a11 = h_a9cea267ae;
+        let h_af1ee6aefd = -(h_e7ed1b7e2d);
+        let h_3df5cdb468 = h_af1ee6aefd + h_de7981e518;
+        let h_749ff2f3bc = h_3df5cdb468 * ramp_length;
+        let h_a8e748e884 = h_2a4d71cd36 + h_749ff2f3bc;
+        let h_e1fe05e4d4 = h_a8e748e884 * ramp_length;
+        let h_4904f30000 = h_03ab05a43e + h_e1fe05e4d4;
+        let h_317747297f = T::c(-0.00009259259259259259) * h_4904f30000 * h_c1578ba6c4;
+        let k_5672f05a11 = h_317747297f;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567be10055 = rocket_mass;
         let h_9131c2793d = h_77c8e3be9f * h_e004a6fd8f;
         let k_5692d97a86 = h_9131c2793d;
@@ -8930,12 +9266,10 @@ impl<T: Real> Prepared<T> {
         let h_6beb0f0451 = h_01f207383c + h_b60351fa92;
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
-        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
-        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
-        let h_ef08ba2bb9 = -(h_5e99191bbe);
-        let k_56fc74ab82 = h_ef08ba2bb9;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_60bafea0a7 = -(h_84b80ae7c3);
+        let k_56fc74ab82 = h_60bafea0a7;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
@@ -8949,13 +9283,7 @@ impl<T: Real> Prepared<T> {
         let k_571b4f93d3 = h_6e328098a7;
         let k_5734e7f6c4 = h_35ac32db74;
         let k_573e644831 = h_0e81779363;
-        let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let k_575ce5e652 = h_f07bf053a0;
-        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
-        let k_575ce6e652 = h_80964c2109;
-        let k_575cece652 = h_f91dbb0a8f;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -8973,10 +9301,10 @@ impl<T: Real> Prepared<T> {
         let h_80dc25f3a1 = h_90ab671c4b + h_9739121234;
         let h_78caf03d7a = h_80dc25f3a1 * h_fb9e80ee41;
         let k_57fbd1f1c4 = h_78caf03d7a;
-        let k_580851470b = h_652e9ea77f;
-        let h_e67c716774 = h_138d029816 + h_e740014ceb;
-        let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
-        let k_581520c282 = h_7a5d5da37c;
+        let k_580851470b = h_d99d2081f3;
+        let h_1f6640f48e = h_65af558f45 + h_e740014ceb;
+        let h_51ac0551e2 = h_160e238d22 * h_1f6640f48e;
+        let k_581520c282 = h_51ac0551e2;
         let k_585bfac364 = h_4d1b2a4d84;
         let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
         let k_585bffc364 = h_0f5ce05147;
@@ -8997,11 +9325,11 @@ impl<T: Real> Prepared<T> {
         let k_5944ddfc30 = h_0d574c00b7;
         let k_5947e29709 = h_21e4471d26;
         let k_595d0b0707 = h_954820f756;
-        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
-        let k_59654099b2 = h_2199a9c853;
+        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
+        let k_59654099b2 = h_e7755f9922;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
-        let k_5993664321 = h_26aa5a91c1;
+        let k_5993664321 = h_40a7e7cfca;
         let k_599d2d3858 = h_0e81779363;
         let k_59b10a60dc = h_1fe9c8964e;
         let k_59b16be2d4 = h_c57e2a933e;
@@ -9011,13 +9339,12 @@ impl<T: Real> Prepared<T> {
         let k_59e46d6b6d = rocket_mass;
         let k_59e8e68344 = h_0c6601f26d;
         let k_59ecc4bddd = h_36b281030b;
-        let h_2de4002f7f = T::c(-20.0) * h_af693278f2;
-        let h_c8997e4749 = h_522de4af53 * h_7a402b5b5c;
-        let h_3a8b2ac311 = h_2de4002f7f + h_c8997e4749;
-        let h_7dd3f93f7a = h_3a8b2ac311 * ramp_length;
-        let h_39c6e2200f = h_3bb1ab4586 + h_7dd3f93f7a;
-        let h_6379b6b5ab = h_39c6e2200f * h_9b2d60f1ed;
-        let k_59eeda7737 = h_6379b6b5ab;
+        let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
+        let h_c8c0b9c8ca = h_2d189c7aa9 + h_6cd50b1a03;
+        let h_ceab3d32f7 = h_c8c0b9c8ca * ramp_length;
+        let h_a326a3d51a = h_3bb1ab4586 + h_ceab3d32f7;
+        let h_b114877cb1 = h_9b2d60f1ed * h_a326a3d51a;
+        let k_59eeda7737 = h_b114877cb1;
         let k_59fda21251 = h_4f6e71a2e4;
         let k_5a12e65e2e = h_21e4471d26;
         let k_5a19ad198b = h_0e81779363;
@@ -9038,14 +9365,13 @@ impl<T: Real> Prepared<T> {
         let k_5a936d0994 = h_fcc68df7f1;
         let k_5a9b5f3856 = h_30681fcf3b;
         let k_5a9c457388 = h_fc69cb6b99;
-        let k_5ac37c3d00 = h_34d80ee1b5;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
-        let k_5ad8f8d92c = h_01bf1180a6;
-        let k_5ad8f9d92c = h_f703b2a959;
-        let k_5ae6e86557 = h_a0aed43cf9;
+        let k_5ac37c3d00 = h_a58c139504;
+        let k_5ae6e86557 = h_560918845e;
         let k_5afdbc74e2 = h_fc69cb6b99;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
         let k_5b0cdd82f3 = h_f723d41944;
@@ -9056,6 +9382,7 @@ impl<T: Real> Prepared<T> {
         let h_e09904d166 = h_00d6abf96c * h_07988d776a;
         let k_5b9a5e363e = h_e09904d166;
         let k_5ba541b7e4 = h_0e81779363;
+        let k_5bb3652f85 = rocket_mass;
         let k_5bbed2f691 = rocket_mass;
         let k_5bc1b06488 = h_1fe9c8964e;
         let k_5bc26297fd = h_1fe9c8964e;
@@ -9064,9 +9391,6 @@ impl<T: Real> Prepared<T> {
         let k_5be0e50aa6 = h_5912a2e5e6;
         let h_f8ea421f25 = h_0f5a6edc7a * h_80dc25f3a1;
         let k_5bfe977bd4 = h_f8ea421f25;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_5c062c1784 = h_69d7c943b6;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c37527d04 = h_0e81779363;
@@ -9080,7 +9404,7 @@ impl<T: Real> Prepared<T> {
         let h_18cdfcdc85 = h_919cbba54a * h_a09ea164a6;
         let k_5c96e98ae9 = h_18cdfcdc85;
         let k_5ca08abff2 = h_1fe9c8964e;
-        let k_5cabd365e9 = h_ebec85abef;
+        let k_5cabd365e9 = h_a53aebdf9a;
         let k_5caf725315 = h_1fe9c8964e;
         let k_5cbf98e277 = h_c57e2a933e;
         let k_5cc1a09327 = h_c57e2a933e;
@@ -9095,9 +9419,6 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_5cf094452b;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_60ff22d6da;
         let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
@@ -9105,8 +9426,8 @@ impl<T: Real> Prepared<T> {
         let h_445dcf85c3 = T::c(-3.0) * h_16bb0c2146;
         let k_5d8690a0e5 = h_445dcf85c3;
         let k_5da19f097a = h_0e81779363;
-        let h_30e1cc8f5e = h_40533c8afc * h_9cf355f44e;
-        let k_5dcaf13574 = h_30e1cc8f5e;
+        let h_3e8d6f6ab0 = h_51e4ba3059 * h_9cf355f44e;
+        let k_5dcaf13574 = h_3e8d6f6ab0;
         let k_5de0bda633 = h_4cb865d2eb;
         let k_5de0bea633 = h_dd738f37d4;
         let h_0c6287b0c1 = h_9f4085c9c1 * h_dcc9016816 * ramp_mass_per_length;
@@ -9117,6 +9438,48 @@ impl<T: Real> Prepared<T> {
         let k_5debd67161 = h_a31b5c3f1c;
         let h_7d8b9a1c44 = -(h_16bb0c2146);
         let k_5dee3b7a5d = h_7d8b9a1c44;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e197795b5 = h_1fe9c8964e;
         let k_5e2078b98f = h_defaf12507;
         let k_5e24fddd26 = h_35ac32db74;
@@ -9134,8 +9497,9 @@ impl<T: Real> Prepared<T> {
         let k_5ed2454fd4 = h_d1365ab4df;
         let k_5ed31b8a0a = h_eb53bbb13a;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_eb53bbb13a;
@@ -9144,8 +9508,8 @@ impl<T: Real> Prepared<T> {
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
         let k_5f68f87ad4 = h_4f6e71a2e4;
-        let h_8ba91d6c90 = h_39c6e2200f * h_af06ddaa11;
-        let k_5f8570e9a6 = h_8ba91d6c90;
+        let h_6b7ab2f950 = h_a326a3d51a * h_af06ddaa11;
+        let k_5f8570e9a6 = h_6b7ab2f950;
         let k_5f8bcf3eb5 = h_f723d41944;
         let k_5f8efd8a90 = h_4f6e71a2e4;
         let k_5f929d4062 = h_543772df30;
@@ -9156,7 +9520,7 @@ impl<T: Real> Prepared<T> {
         let k_5feeacf18c = h_0e81779363;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
-        let k_5fff2dc21c = h_26aa5a91c1;
+        let k_5fff2dc21c = h_40a7e7cfca;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
@@ -9165,7 +9529,6 @@ impl<T: Real> Prepared<T> {
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
         let k_6042ed9fef = h_0e81779363;
-        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6067f06980 = h_1fe9c8964e;
         let k_6079034c78 = h_35ac32db74;
@@ -9173,8 +9536,8 @@ impl<T: Real> Prepared<T> {
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
         let k_60b330ed54 = h_1fe9c8964e;
-        let h_273588e5c9 = T::c(0.00009259259259259259) * h_15a189ef43;
-        let k_60c78afe94 = h_273588e5c9;
+        let h_99774601c7 = T::c(0.00009259259259259259) * h_da89331cf2;
+        let k_60c78afe94 = h_99774601c7;
         let k_60cb915bba = h_0e81779363;
         let k_60d42db0e5 = h_07988d776a;
         let k_60e5ca7a14 = h_e12c88439f;
@@ -9199,8 +9562,8 @@ impl<T: Real> Prepared<T> {
         let k_61d2568a55 = h_700148e033;
         let k_61d25c8a55 = h_7833f6f99f;
         let k_61d25d8a55 = h_2986915827;
-        let k_61d38f1426 = h_5127725d6d;
-        let k_61db447832 = h_ecefdf1771;
+        let k_61d38f1426 = h_0f15556330;
+        let k_61db447832 = h_b56cbf699f;
         let k_61eed20674 = h_0e81779363;
         let k_61ef873d15 = h_0e81779363;
         let k_61f4b648ae = h_0e81779363;
@@ -9216,9 +9579,19 @@ impl<T: Real> Prepared<T> {
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
-        let k_6237f45e57 = h_5d0e107860;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
+        let k_6237f45e57 = h_893331426d;
         let k_6238417764 = h_c5fef3dd1e;
-        let k_62408605fd = h_c33ebdcc09;
+        let k_62408605fd = h_4202ed08e8;
         let k_62465240fe = rocket_mass;
         let k_6248e99980 = h_21e4471d26;
         let k_624e55aa62 = h_a8863a77ea;
@@ -9250,10 +9623,10 @@ impl<T: Real> Prepared<T> {
         let h_61135a8c27 = -(h_3195f8e6d1);
         let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
         let k_63007344cc = h_13ff43d517;
-        let h_b0a395efea = h_5590ed627d + h_98215528fe;
-        let k_631e5a0302 = h_b0a395efea;
+        let h_f2b85a9d4c = h_2d68f0464a + h_5590ed627d;
+        let k_631e5a0302 = h_f2b85a9d4c;
         let k_631e5de06a = h_eb53bbb13a;
-        let k_6321a5877a = h_0b5ca45f63;
+        let k_6321a5877a = h_24b45e1942;
         let k_632e224fed = h_1fe9c8964e;
         let k_6340466247 = h_8ddbdcc1b5;
         let h_3de849288f = T::c(-0.004761904761904762) * h_8e9e5f4f1c;
@@ -9262,9 +9635,9 @@ impl<T: Real> Prepared<T> {
         let k_6359dcd9f7 = h_efe7cf7d7a;
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
-        let k_63a0f8a0a5 = h_993debab13;
+        let k_63a0f8a0a5 = h_8bf52c3281;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_665a02d4b1;
+        let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_640ebbeea6 = h_f333e14148;
@@ -9272,30 +9645,24 @@ impl<T: Real> Prepared<T> {
         let k_6428064f87 = h_4f6e71a2e4;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6477632314 = h_0e81779363;
         let k_647fc1412d = h_fcc68df7f1;
         let k_648a09f49c = h_1fe9c8964e;
-        let k_648a57f7f6 = h_c33ebdcc09;
+        let k_648a57f7f6 = h_4202ed08e8;
         let k_648bc8cf2c = h_fc69cb6b99;
-        let h_83ecc15440 = T::c(-0.000462962962962963) * h_203d52fec6;
-        let k_6498502104 = h_83ecc15440;
+        let h_b3bd2873e4 = T::c(-0.000462962962962963) * h_c4e77c58db;
+        let k_6498502104 = h_b3bd2873e4;
         let k_64b181511c = h_5249c27cc6;
         let k_64bf1f8d5f = h_2e8bc669e9;
         let k_64c05ae2bb = h_e440db9e8a;
         let k_64db83b73c = h_36b281030b;
-        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
-        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
-        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
-        let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
-        let k_64e1ac487a = h_993debab13;
+        let k_64e1ac487a = h_8bf52c3281;
         let k_64e4cdd727 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
-        let k_6517f9d77b = h_652e9ea77f;
+        let k_6517f9d77b = h_d99d2081f3;
         let k_65205389a2 = h_e440db9e8a;
         let h_bca96e44b7 = T::c(0.002777777777777778) * h_ed43358772;
         let k_652fb87bd5 = h_bca96e44b7;
@@ -9309,11 +9676,6 @@ impl<T: Real> Prepared<T> {
         let k_65723fe20c = h_1fe9c8964e;
         let k_65839f3cdc = h_6881798312;
         let k_65840a01ef = h_eb53bbb13a;
-        let k_659fd91b53 = h_99df8dd0e0;
-        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
-        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
-        let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -9329,22 +9691,53 @@ impl<T: Real> Prepared<T> {
         let k_668181fe82 = h_c53a5efe87;
         let k_66ad9d435d = h_eb53bbb13a;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_dd447a2226;
         let k_66ca0b2a61 = h_6881798312;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_66eaa23f00 = h_680523816a;
         let k_66f76f9d98 = h_21e4471d26;
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
-        let h_08dd137ca8 = h_16bb0c2146 * ramp_support;
-        let h_2378e1dffb = h_039d30e19a * h_08dd137ca8;
-        let k_6733ea8ba6 = h_2378e1dffb;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
-        let k_6736d79731 = h_f5f936772f;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
+        let k_672b28d3ba = h_9cf85dee20;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
         let k_675f477a7b = h_0e81779363;
         let k_67804c3a59 = h_0e81779363;
         let k_678353d9bb = h_30681fcf3b;
@@ -9355,13 +9748,13 @@ impl<T: Real> Prepared<T> {
         let k_67aef7b4db = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
-        let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
-        let k_67cae13cda = h_86a280f72c;
+        let h_c8168468cf = h_34d08870a2 * h_9b2d60f1ed;
+        let k_67cae13cda = h_c8168468cf;
         let k_67da040f7d = h_1fe9c8964e;
         let k_67e027abcc = rocket_mass;
         let k_67f377f4ac = h_fc69cb6b99;
-        let h_30e3c9f6a2 = T::c(0.000462962962962963) * h_50e8e5395a;
-        let k_680af0407c = h_30e3c9f6a2;
+        let h_95dbc15ac5 = T::c(0.000462962962962963) * h_d6b24f2c73;
+        let k_680af0407c = h_95dbc15ac5;
         let k_6875f629f4 = h_30681fcf3b;
         let k_688250043f = h_0e81779363;
         let h_56ee95ffaa = T::c(-0.16666666666666666) * h_c657824129;
@@ -9369,16 +9762,9 @@ impl<T: Real> Prepared<T> {
         let k_68b91417ff = h_14bd3e67c9;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_1768d5ac09 = T::c(0.016666666666666666) * h_8088e9d332;
-        let k_68d0619562 = h_1768d5ac09;
+        let h_f6a0053e1f = T::c(0.016666666666666666) * h_7a58b51bfc;
+        let k_68d0619562 = h_f6a0053e1f;
         let k_68e9e089ca = h_ed4a788427;
-        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
-        let k_68fa922416 = h_46e0128d6d;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
-        let k_68fa932416 = h_e59b06cad0;
-        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
-        let k_68fa952416 = h_f927caf680;
         let h_8aa179327b = h_68621a323f * h_9dd13e57af;
         let k_68fffe0370 = h_8aa179327b;
         let h_e5267c3834 = T::c(0.03333333333333333) * h_b103bcb37b;
@@ -9388,9 +9774,6 @@ impl<T: Real> Prepared<T> {
         let k_690a8531f9 = h_a103bf06df;
         let k_6910525cea = h_a78c525189;
         let k_6924510c99 = h_c57e2a933e;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
         let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
@@ -9414,10 +9797,10 @@ impl<T: Real> Prepared<T> {
         let k_6997fdf9c6 = h_fc69cb6b99;
         let k_699eb9280e = h_21e4471d26;
         let k_69ac69f511 = h_ef8c7c7b82;
-        let h_47531e7e4c = h_7a402b5b5c * h_e25dd8c0b1;
-        let h_f950388be1 = h_1259ebabd6 + h_47531e7e4c;
-        let h_940ef66899 = h_0c655f17ba * h_f950388be1;
-        let k_69b6981328 = h_940ef66899;
+        let h_0ba4ab4964 = T::c(10.0) * h_8dbed87d34;
+        let h_65e763c39e = h_0ba4ab4964 + h_c732b790b5;
+        let h_7ea042e570 = h_0c655f17ba * h_65e763c39e;
+        let k_69b6981328 = h_7ea042e570;
         let k_69c3d7dab4 = h_0c6601f26d;
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a1d1ba1fe = h_c57e2a933e;
@@ -9449,7 +9832,6 @@ impl<T: Real> Prepared<T> {
         let k_6b36d47439 = pivot_z;
         let h_3d31921dec = h_a272403f70 * h_aee694d244;
         let h_654a95e53a = h_3d31921dec + h_ce10146329;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
         let k_6b3b72027e = h_333da6aeb7;
         let k_6b7e57c305 = h_6e328098a7;
@@ -9457,9 +9839,9 @@ impl<T: Real> Prepared<T> {
         let k_6ba11d5a3c = h_1fe9c8964e;
         let h_dfb111451e = T::c(-4.0) * h_6470360c92;
         let h_76d1c90445 = h_6a512a8187 * h_d16e7331ff * h_dfb111451e;
-        let h_acb66f9e69 = h_adf94cd3c4 * h_e5dce690ee * h_f8cff2ec95;
-        let h_546746475d = h_76d1c90445 + h_acb66f9e69;
-        let k_6ba29d0cb2 = h_546746475d;
+        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
+        let h_ec8d6e805c = h_76d1c90445 + h_8150e1b2f8;
+        let k_6ba29d0cb2 = h_ec8d6e805c;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_49694d9b9c;
         let k_6bc39d48ad = h_a78c525189;
@@ -9470,10 +9852,6 @@ impl<T: Real> Prepared<T> {
         let k_6c1df52d74 = h_1fe9c8964e;
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
-        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
-        let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
-        let k_6c3e38b6f5 = h_d55def9027;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c77e94c7f = h_6cfe49d3e3;
         let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
@@ -9491,7 +9869,6 @@ impl<T: Real> Prepared<T> {
         let k_6c8154b728 = h_0f1650c70a;
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_07ac98759b = T::c(-0.005555555555555556) * h_ed43358772;
@@ -9501,12 +9878,12 @@ impl<T: Real> Prepared<T> {
         let h_84a11e5f05 = h_5ec9703597 * h_fcc68df7f1;
         let k_6caee44132 = h_84a11e5f05;
         let k_6cf6c85b5f = h_0e81779363;
-        let k_6d077bbffa = h_9f5de77dd2;
+        let k_6d077bbffa = h_e83a58b0ac;
         let k_6d1592377e = h_0e81779363;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
-        let k_6d608cfb59 = h_d70c16d9fd;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_6d608cfb59 = h_951a5d69bd;
         let k_6d70af6b53 = h_5832317bce;
         let k_6d7e0fee99 = h_c57e2a933e;
         let k_6d92158c14 = h_0e81779363;
@@ -9533,12 +9910,12 @@ impl<T: Real> Prepared<T> {
         let k_6e9060818a = pivot_z;
         let k_6e93a3c0bf = h_0e81779363;
         let k_6e9d8e3f64 = h_0e81779363;
-        let k_6ec4627d78 = h_d4ae6b4f7b;
+        let k_6ec4627d78 = h_7878ce3508;
         let k_6ed44fe8eb = h_0e81779363;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6ee3ae054d = h_ecefdf1771;
+        let k_6ee3ae054d = h_b56cbf699f;
         let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
         let k_6efa209583 = h_abb1cc3518;
@@ -9563,7 +9940,7 @@ impl<T: Real> Prepared<T> {
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
         let k_70161dca79 = rocket_mass;
-        let k_70269c0525 = h_c7eedebe8e;
+        let k_70269c0525 = h_ae10dc2e91;
         let k_702a22bc6d = h_9f6c29308b;
         let k_7037c287cc = rocket_mass;
         let k_705129ac65 = h_fcc68df7f1;
@@ -9585,11 +9962,11 @@ impl<T: Real> Prepared<T> {
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfcec719 = h_a79235a3c6;
+        let k_70cfcec719 = h_58976ba8ad;
         let k_70cfcfc719 = h_056388997e;
         let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
-        let k_70e613853d = h_e903e5b1b0;
+        let k_70e613853d = h_ec04fdfa2d;
         let h_d0bbe617b5 = h_8cf0c3a677 + h_9fd0b682e0;
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
@@ -9608,8 +9985,8 @@ impl<T: Real> Prepared<T> {
         let h_5718c5faee = T::c(1.8) * h_84377910ac;
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
         let k_715e29891b = h_607b696390;
@@ -9619,12 +9996,6 @@ impl<T: Real> Prepared<T> {
         let k_71861bc194 = h_0e81779363;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
-        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
-        let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_7217da1f72 = rocket_mass;
         let k_721e0cdbcc = h_0e81779363;
@@ -9655,16 +10026,19 @@ impl<T: Real> Prepared<T> {
         let k_7351e95bc3 = h_4f6e71a2e4;
         let k_735ac2dba0 = h_3e90b964c2;
         let k_7367ecc861 = h_680523816a;
-        let k_7378362581 = h_135b432026;
+        let k_7378362581 = h_0f9d41a368;
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73fb6bc900 = h_c57e2a933e;
         let k_73fd8765b8 = rocket_mass;
         let k_740d744a4b = rocket_mass;
         let h_ee58176f7c = h_00d6abf96c * h_079fa9776a;
         let k_741ffa8a45 = h_ee58176f7c;
+        let h_6cf7b3626a = h_445ac66ced * h_dd447a2226;
+        let k_74231b9156 = h_6cf7b3626a;
         let k_742a264bbf = h_c57e2a933e;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
@@ -9688,9 +10062,9 @@ impl<T: Real> Prepared<T> {
         let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
         let k_75f56c67b6 = h_8e401a94dd;
         let k_75fd5733e6 = h_1fe9c8964e;
-        let k_7600feb914 = h_d70c16d9fd;
-        let h_742fe89b23 = h_2b4762d413 * h_9cf355f44e;
-        let k_7603ab86ab = h_742fe89b23;
+        let k_7600feb914 = h_951a5d69bd;
+        let h_966cd49fa8 = h_9cf355f44e * h_f7fd6ec115;
+        let k_7603ab86ab = h_966cd49fa8;
         let k_7611f70bf4 = h_a7932e5189;
         let k_761b2ca8dd = h_efe7cf7d7a;
         let k_761f0d43b2 = h_2d778736f7;
@@ -9715,11 +10089,6 @@ impl<T: Real> Prepared<T> {
         let k_776af80937 = h_e13bded230;
         let k_777493ba3b = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
-        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
-        let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_265848e8ff;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -9730,15 +10099,15 @@ impl<T: Real> Prepared<T> {
         let h_327358b16f = h_5f9339fb0f * h_9f4085c9c1;
         let k_77f7679b02 = h_327358b16f;
         let k_78394a9829 = h_1fe9c8964e;
-        let h_45d5081adf = h_93ec445ea7 * h_98215528fe;
+        let h_015beec488 = T::c(3.0) * h_38ee93bace;
         let h_aab21ea215 = T::c(-20.0) * h_5259e7fcd5;
-        let h_c124fc0300 = h_45d5081adf + h_aab21ea215;
-        let h_b52b8fc9b3 = h_c124fc0300 * ramp_length;
+        let h_e6c145292f = h_015beec488 + h_aab21ea215;
+        let h_82b035d0d3 = h_e6c145292f * ramp_length;
         let h_bad0c43e7e = T::c(10.0) * h_35043c5da3;
-        let h_0216ead0df = h_b52b8fc9b3 + h_bad0c43e7e;
-        let h_1892f58836 = h_0216ead0df * h_941a97c971;
-        let h_67cc7bcc87 = T::c(0.016666666666666666) * h_1892f58836;
-        let k_783ae62d7f = h_67cc7bcc87;
+        let h_15f2d79023 = h_82b035d0d3 + h_bad0c43e7e;
+        let h_23d37dc5d4 = h_15f2d79023 * h_941a97c971;
+        let h_086089a08d = T::c(0.016666666666666666) * h_23d37dc5d4;
+        let k_783ae62d7f = h_086089a08d;
         let k_786c50beee = h_76ed16e3d7;
         let k_78ad321986 = h_47cdd5f329;
         let k_78c90a4e20 = h_3e90b964c2;
@@ -9763,7 +10132,7 @@ impl<T: Real> Prepared<T> {
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_78f88d30e9 = h_2e8bc669e9;
         let k_793546e377 = h_c57e2a933e;
-        let k_7942dfe173 = h_ecefdf1771;
+        let k_7942dfe173 = h_b56cbf699f;
         let k_79478fc3a0 = h_c57e2a933e;
         let h_936623ed31 = h_77c8e3be9f * h_919cbba54a;
         let k_794c729db1 = h_936623ed31;
@@ -9772,8 +10141,6 @@ impl<T: Real> Prepared<T> {
         let k_796870e5a7 = h_e13bded230;
         let k_7968de83ab = rocket_mass;
         let k_79954e5e92 = rocket_mass;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
         let k_79af5efc44 = h_07915b0ca8;
@@ -9787,9 +10154,9 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let h_8c6f0b3fd9 = T::c(0.016666666666666666) * h_844f0b4991;
-        let k_7aa6c5e9f6 = h_8c6f0b3fd9;
-        let k_7aaf17349e = h_c7eedebe8e;
+        let h_d70bace5da = T::c(0.016666666666666666) * h_fab486af71;
+        let k_7aa6c5e9f6 = h_d70bace5da;
+        let k_7aaf17349e = h_ae10dc2e91;
         let k_7ad19b3750 = h_fc69cb6b99;
         let k_7af5116df6 = h_1fe9c8964e;
         let k_7b0636679c = h_1fe9c8964e;
@@ -9827,11 +10194,13 @@ impl<T: Real> Prepared<T> {
         let k_7cc0285a2b = h_fc69cb6b99;
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
+        let k_7cdf59fe56 = h_cc519a9a86;
+        let k_7cdf5afe56 = h_87d2343fff;
+        let k_7cdf60fe56 = h_e8a528315a;
         let k_7ce58f6050 = rocket_mass;
         let k_7d07bfdfcb = h_bf42b846d7;
         let k_7d28a57c4a = rocket_mass;
         let k_7d2c30c997 = h_1fe9c8964e;
-        let k_7d36791c3b = h_4604118f2b;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d5bea5a1c = h_eb53bbb13a;
@@ -9861,6 +10230,48 @@ impl<T: Real> Prepared<T> {
         let k_7ef3449c8f = h_e1441578ff;
         let k_7ef40fb241 = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_7effa7fc98 = h_a86135c5da * h_b7aeb05498;
+        let h_6341b688fe = h_6d260ed59c + h_7effa7fc98;
+        let h_b3813735fc = T::c(0.025) * h_6341b688fe;
+        let k_7f0587be43 = h_b3813735fc;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f153733b2 = h_0e81779363;
         let k_7f1a1a68ce = h_86422b7cd6;
         let k_7f312b4642 = h_fc69cb6b99;
@@ -9876,7 +10287,7 @@ impl<T: Real> Prepared<T> {
         let k_7f736f19c9 = h_7b40b2fdf4;
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_7f74223e67 = h_9dd44dde0b;
-        let k_7f74233e67 = h_557d1a4f1d;
+        let k_7f74233e67 = h_cac313a8bc;
         let k_7f74cfba83 = h_c57e2a933e;
         let h_351efbea5e = girder_damping * h_8925896125;
         let k_7f8482e8ac = h_351efbea5e;
@@ -9890,7 +10301,7 @@ impl<T: Real> Prepared<T> {
         let k_80236739c1 = h_f490559b3d;
         let k_80236a39c1 = h_0b606b693e;
         let k_802587898f = h_21e4471d26;
-        let k_802b29b762 = h_30e1cc8f5e;
+        let k_802b29b762 = h_3e8d6f6ab0;
         let k_8042b4383d = h_1fe9c8964e;
         let k_8055929936 = h_30681fcf3b;
         let h_def27903ac = h_0fe214cc14 * h_9f4085c9c1;
@@ -9904,6 +10315,48 @@ impl<T: Real> Prepared<T> {
         let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_07c4e6093e = h_7effa7fc98 + h_f47ab0cf7a;
+        let h_4e79479593 = T::c(0.05) * h_07c4e6093e;
+        let k_80e3d4947b = h_4e79479593;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
         let k_80f90c8389 = h_5832317bce;
         let k_80fcbfe50d = h_dbe5653882;
         let k_810148dc5d = h_eb53bbb13a;
@@ -9920,6 +10373,7 @@ impl<T: Real> Prepared<T> {
         let k_81bd78f7d6 = h_1fe9c8964e;
         let k_81bdd02c93 = h_1fe9c8964e;
         let k_81d8e4e534 = rocket_mass;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -9941,6 +10395,7 @@ impl<T: Real> Prepared<T> {
         let k_82ffbb9617 = h_eb53bbb13a;
         let k_83044f28bd = h_1fe9c8964e;
         let k_831dd23722 = h_fc69cb6b99;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -9967,6 +10422,8 @@ impl<T: Real> Prepared<T> {
         let k_8448532704 = h_1fe9c8964e;
         let h_ca6dec049c = T::c(0.08333333333333333) * h_3fa914a7df;
         let k_845a82b317 = h_ca6dec049c;
+        let h_33550872fa = T::c(-0.245) * h_f31169683f;
+        let k_84666d3855 = h_33550872fa;
         let k_847f83b4a2 = rocket_mass;
         let k_84aaffe701 = h_abb1cc3518;
         let k_84bfed6958 = h_1fe9c8964e;
@@ -9987,9 +10444,9 @@ impl<T: Real> Prepared<T> {
         let k_855ed42bae = rocket_mass;
         let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
-        let k_857522c2a9 = h_a0c9da60ba;
+        let k_857522c2a9 = h_e548b0d09e;
         let k_859b1f28f9 = h_0e81779363;
-        let k_85a77af39c = h_0b5ca45f63;
+        let k_85a77af39c = h_24b45e1942;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
         let k_85b5bfcffe = h_17b0f35230;
@@ -10007,12 +10464,12 @@ impl<T: Real> Prepared<T> {
         let k_864dac87e7 = h_0e81779363;
         let k_86525b2420 = h_21e4471d26;
         let k_8686bb2494 = h_4f6e71a2e4;
-        let k_86c405fcf6 = h_8ba91d6c90;
+        let k_86c405fcf6 = h_6b7ab2f950;
         let k_86d49d166c = h_0e81779363;
         let k_86d7a02c01 = h_68e780515a;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
-        let k_86e8b219f4 = h_79ad2fc9a5;
+        let h_70d4e799c9 = h_869ba62d08 * h_cca9b52c8e * h_d16e7331ff;
+        let k_86e8b119f4 = h_70d4e799c9;
+        let k_86e8b219f4 = h_1ff44b8d27;
         let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
@@ -10028,6 +10485,7 @@ impl<T: Real> Prepared<T> {
         let k_86eebb02f3 = h_12f98735a8;
         let k_86f485369a = h_c57e2a933e;
         let k_86fad0d610 = h_6e328098a7;
+        let k_86fdd069b6 = rocket_mass;
         let k_870574434a = h_0e81779363;
         let k_87228606a6 = h_c2258727ec;
         let k_872b0dd4dc = h_1fe9c8964e;
@@ -10041,10 +10499,10 @@ impl<T: Real> Prepared<T> {
         let k_878129b2ae = h_0e81779363;
         let k_87ad0ee9ab = h_0b87267f0f;
         let k_87cc339c65 = h_14bd3e67c9;
-        let k_87dcdf3710 = h_2cb0b23365;
+        let k_87dcdf3710 = h_60ee63533a;
         let k_87e1409380 = pivot_z;
-        let k_87e9f77da9 = h_98215528fe;
-        let k_87f4285550 = h_652e9ea77f;
+        let k_87e9f77da9 = h_2d68f0464a;
+        let k_87f4285550 = h_d99d2081f3;
         let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let k_87fe2fe885 = h_4f6e71a2e4;
@@ -10056,8 +10514,6 @@ impl<T: Real> Prepared<T> {
         let k_8824f34c5b = h_1fe9c8964e;
         let k_8839e29f22 = h_a08f3f492b;
         let k_8839e7517f = rocket_mass;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_886def8bc6 = h_980e4b6c77;
         let k_88885da81a = h_a8863a77ea;
         let k_888862a81a = h_9ffe4d7c86;
         let k_888863a81a = h_d8a5cb378c;
@@ -10081,15 +10537,17 @@ impl<T: Real> Prepared<T> {
         let k_8990c5c4bc = rocket_mass;
         let k_89a01cdc63 = h_0e81779363;
         let k_89b627dc80 = h_db941e9a01;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
         let k_89bc7d9c96 = h_20e3966df1;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_89e426098c = h_1fe9c8964e;
         let k_89ef25d351 = h_c51b06fcd5;
         let k_89f93464f4 = h_4f6e71a2e4;
         let k_8a0ec0f2de = h_5cf094452b;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a85e89091 = h_6e328098a7;
         let k_8a8c907560 = h_2e8bc669e9;
@@ -10126,38 +10584,114 @@ impl<T: Real> Prepared<T> {
         let k_8b70eee9e8 = h_0e81779363;
         let k_8b78cacb3f = h_a7932e5189;
         let k_8b8218a244 = h_21e4471d26;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
         let k_8b84ca3749 = pivot_x;
         let k_8ba39c7d52 = h_a7932e5189;
         let k_8bc3db86c4 = h_e0dc533c25;
         let k_8c02ec74ae = h_7e2b8bbce4;
         let k_8c05de0e1a = rocket_mass;
         let k_8c0661c9a1 = h_e12c88439f;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
-        let h_5731141881 = h_2b062210a1 + h_94980d6351;
-        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
-        let k_8c15717270 = h_88f406b02e;
-        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
-        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
-        let k_8c15727270 = h_f9f9c78b2e;
-        let k_8c2028f00f = h_aa2ab089c3;
+        let k_8c2028f00f = h_17f1c72813;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
         let k_8c67742f9d = rocket_mass;
         let k_8c8f6f1cbb = h_0e81779363;
-        let k_8ca2faede9 = h_993debab13;
+        let k_8ca2faede9 = h_8bf52c3281;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8cb093992c = h_2eb53b7af0;
         let h_863e4fe176 = T::c(-0.009523809523809525) * h_7a2d8bcca2;
         let k_8cb094992c = h_863e4fe176;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d8b12b = h_cc519a9a86;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8cfcba4c9e = h_1fe9c8964e;
         let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_0b5ca45f63;
+        let k_8d0041e06a = h_24b45e1942;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_045ecb5c74;
         let k_8d154cbbf6 = h_4f6e71a2e4;
@@ -10186,26 +10720,26 @@ impl<T: Real> Prepared<T> {
         let k_8e0306e746 = h_5043f15532;
         let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
         let k_8e05386d9f = h_3afa220378;
-        let h_8e31173c5d = h_baf1809a5e * h_e31dda8c20;
-        let k_8e598eb227 = h_8e31173c5d;
+        let h_78e8415f93 = h_baf1809a5e * h_bcd8fa56bf;
+        let k_8e598eb227 = h_78e8415f93;
         let k_8e797e3456 = h_47cdd5f329;
         let k_8e922d7189 = h_9df60e108d;
         let k_8e99a867ff = h_c19c48c54a;
         let k_8ea2adf587 = h_e86751510a;
-        let k_8ec4adfd91 = h_4c0882f6ce;
+        let k_8ec4adfd91 = h_9ef8786e68;
         let k_8ecf5cc22a = h_a31b5c3f1c;
         let k_8ecf61c22a = h_17b0f35230;
         let k_8ecf62c22a = h_a8863a77ea;
         let k_8ed5a64fc0 = rocket_mass;
-        let h_5855d6d165 = h_52aaf38aaa * h_9fbc8db05c;
-        let k_8eda361751 = h_5855d6d165;
+        let h_7a19fa854d = h_0ca8f4d347 * h_9fbc8db05c;
+        let k_8eda361751 = h_7a19fa854d;
         let k_8ee6546cbd = h_c57e2a933e;
         let k_8ee98c89aa = h_0e81779363;
         let k_8ef9f05313 = h_c57e2a933e;
         let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
         let k_8efb84abdb = h_dab5a35bb7;
-        let h_72abeaa947 = h_2eebbc5e86 * h_81863e3c45;
-        let k_8f00dc2736 = h_72abeaa947;
+        let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
+        let k_8f00dc2736 = h_8df38cc3ca;
         let k_8f09513e65 = h_0e81779363;
         let k_8f272e1c14 = h_9f6c29308b;
         let k_8f3f129151 = rocket_mass;
@@ -10240,48 +10774,48 @@ impl<T: Real> Prepared<T> {
         let k_9178336308 = h_8db51cdd4f;
         let k_91982f4f3b = h_0e81779363;
         let k_919bd6bd5d = h_eb53bbb13a;
-        let k_91a68c8062 = h_16acf1b3d3;
+        let k_91a68c8062 = h_681563ea2a;
         let k_91bb5a3eb9 = pivot_x;
         let k_91e26b9072 = h_efd80b25f5;
         let k_91e645e5d9 = h_4f6e71a2e4;
         let k_91f37dde32 = h_35ac32db74;
         let k_91fdac58a6 = h_fc69cb6b99;
         let k_9209033c11 = rocket_mass;
-        let h_6bbdf9a8f7 = h_485af2e952 + h_4bc62feace;
-        let h_22dd70f0ee = T::c(-0.08333333333333333) * h_6bbdf9a8f7;
-        let k_921b3212fd = h_22dd70f0ee;
+        let h_8aeeacaf03 = h_3ca89a9c3a + h_4bc62feace;
+        let h_b1965766af = T::c(-0.08333333333333333) * h_8aeeacaf03;
+        let k_921b3212fd = h_b1965766af;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_92400627fb = h_1fe9c8964e;
         let k_924eb336c1 = rocket_mass;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
-        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
-        let k_927f9dd8d6 = h_b91bf46b87;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_18acbfeee6;
         let k_92a3bd3a48 = h_5043f15532;
         let k_92abaff87e = h_4f6e71a2e4;
         let k_92acb52c64 = h_680523816a;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
+        let k_92e5cab0d5 = h_970a600c21;
         let k_92ef11e54e = h_0e81779363;
         let k_92f04f66a3 = h_8ddbdcc1b5;
         let k_93039ce287 = h_0e81779363;
         let k_9335487bdc = rocket_mass;
         let k_934e43ed29 = rocket_mass;
-        let k_9350bf0f58 = h_5127725d6d;
+        let k_9350bf0f58 = h_0f15556330;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
         let k_937889bb46 = h_1fe9c8964e;
         let k_9385deea94 = h_0e81779363;
+        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_e7002d9781 = h_2335978fa5 + h_759fc71441;
+        let h_9722e1ead3 = T::c(-0.02) * h_e7002d9781;
+        let k_938ba61b6c = h_9722e1ead3;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_f62bcdd67d = h_31df8b4f21 * h_fcb326f179;
         let k_93993fb1d1 = h_f62bcdd67d;
+        let h_183a1d9039 = T::c(-0.18) * h_f31169683f;
+        let k_93a7ce10ce = h_183a1d9039;
         let k_93d1de6b2f = rocket_mass;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
         let k_94024ed68a = h_3508bd028b;
@@ -10295,10 +10829,10 @@ impl<T: Real> Prepared<T> {
         let k_944b8e1c8e = h_1fe9c8964e;
         let k_947d7b5a2b = h_21e4471d26;
         let k_94853af4e7 = pivot_z;
-        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
-        let h_c033ca698f = h_040febac6a + h_ebb633b711;
-        let h_bf2cc6db10 = h_c033ca698f * h_f380db3b39;
-        let k_948bcc3c69 = h_bf2cc6db10;
+        let h_5cd604a84e = T::c(3.0) * h_e7ed1b7e2d;
+        let h_5a01974eae = h_5cd604a84e + h_c94401e3f6;
+        let h_ee903e08f0 = h_5a01974eae * h_f380db3b39;
+        let k_948bcc3c69 = h_ee903e08f0;
         let k_9495965cfd = h_c27bbaa631;
         let k_94b13b2ef1 = h_0e81779363;
         let k_94fd58bfc5 = h_30681fcf3b;
@@ -10306,6 +10840,7 @@ impl<T: Real> Prepared<T> {
         let k_95140f1bab = h_0e81779363;
         let k_9521fb7599 = h_defaf12507;
         let k_95330138b6 = h_e440db9e8a;
+        let k_95393338ad = h_35ac32db74;
         let k_95477d155b = h_0f5ce05147;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
@@ -10319,6 +10854,7 @@ impl<T: Real> Prepared<T> {
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957a1a04ac = h_7d8b9a1c44;
         let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_958d047d98 = h_0e81779363;
         let k_95921099a6 = h_c57e2a933e;
@@ -10326,8 +10862,8 @@ impl<T: Real> Prepared<T> {
         let k_959c31460a = h_1fe9c8964e;
         let k_95a12325e2 = h_eb53bbb13a;
         let k_95a811e614 = h_0c6601f26d;
-        let k_95b1c82ee3 = h_62ae1d8637;
         let k_95c7d497b5 = h_21e4471d26;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
         let k_960bbb7bd1 = h_a7932e5189;
@@ -10339,6 +10875,7 @@ impl<T: Real> Prepared<T> {
         let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
         let k_963502e527 = h_bf42b846d7;
+        let k_9640d64b0d = rocket_mass;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -10347,7 +10884,7 @@ impl<T: Real> Prepared<T> {
         let k_968967d51d = h_7b40b2fdf4;
         let k_968ecb677c = h_30681fcf3b;
         let k_9693db003f = rocket_mass;
-        let k_96950862d5 = h_f9b4dc36a9;
+        let k_96950862d5 = h_366c79434c;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_96b2aed6ad = h_c57e2a933e;
         let k_96c8eb6803 = h_d1359c9968;
@@ -10362,9 +10899,6 @@ impl<T: Real> Prepared<T> {
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
         let k_972420b7c3 = h_fed14a3e65;
-        let k_974465025b = h_42160b0de1;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_7894a566b0;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
@@ -10382,26 +10916,82 @@ impl<T: Real> Prepared<T> {
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_896b931fa2 = h_dcc9016816 * h_f29c47842f;
+        let k_9892ca6f03 = h_896b931fa2;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
         let k_98ae95fd7e = h_36b281030b;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_10a7fdc123 = h_0af3d2827d + h_4f2c5ab963;
+        let h_9f0ae84c48 = T::c(-0.005) * h_10a7fdc123;
+        let k_98b956d6ed = h_9f0ae84c48;
         let k_98dcb0c3d6 = h_4f6e71a2e4;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
         let k_990c27f69a = h_14bd3e67c9;
-        let h_dffc74d225 = h_939dadbae1 * h_9f4085c9c1;
-        let k_990ef06524 = h_dffc74d225;
+        let h_3f4ed4d9d0 = h_9f4085c9c1 * h_a73a599ede;
+        let k_990ef06524 = h_3f4ed4d9d0;
         let k_9913799979 = h_1fa89cd628;
         let k_9916e36f1f = h_2d778736f7;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
         let k_99322de40e = h_0e81779363;
         let k_995099bbb3 = h_36b281030b;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_9965549067 = h_efe7cf7d7a;
         let k_99b06ad861 = rocket_mass;
         let k_99c1491a84 = rocket_mass;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
-        let k_99ef2ed39d = h_9c71a8630f;
+        let k_99ef2ed39d = h_ba456dc6f2;
         let k_9a16636162 = h_1fe9c8964e;
         let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a64ebc0c6 = h_d3683a395c;
@@ -10416,6 +11006,7 @@ impl<T: Real> Prepared<T> {
         let k_9abaafe66c = h_14bd3e67c9;
         let k_9ad7293e30 = h_36b281030b;
         let k_9ae3029289 = h_0e81779363;
+        let k_9aeb17af01 = h_0e81779363;
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
@@ -10442,8 +11033,8 @@ impl<T: Real> Prepared<T> {
         let k_9c446dbcd8 = h_35ac32db74;
         let k_9c472fdb38 = h_fc69cb6b99;
         let k_9c488434c3 = rocket_mass;
-        let h_87c1f71275 = h_939dadbae1 * h_c51d3c1730;
-        let k_9c58f905ed = h_87c1f71275;
+        let h_6ce48f0906 = h_a73a599ede * h_c51d3c1730;
+        let k_9c58f905ed = h_6ce48f0906;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c7da379b7 = h_155ceb7182;
         let h_31b5ed35ad = h_6fa570b832 * ramp_support;
@@ -10463,6 +11054,43 @@ impl<T: Real> Prepared<T> {
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_5cf094452b;
         let k_9cac8777e5 = h_36b281030b;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d0d029147 = h_82fae38e37;
@@ -10487,7 +11115,7 @@ impl<T: Real> Prepared<T> {
         let k_9e219ee5cc = h_a78c525189;
         let k_9e219fe5cc = h_cbba484488;
         let k_9e3c9e1046 = h_14bd3e67c9;
-        let k_9e760391cd = h_ebec85abef;
+        let k_9e760391cd = h_a53aebdf9a;
         let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9eafb99d04 = h_d68520fedd;
         let k_9eafbe9d04 = h_20e3966df1;
@@ -10501,19 +11129,20 @@ impl<T: Real> Prepared<T> {
         let h_e82dcb1423 = h_3f9e50dbc0 * h_9924183727;
         let k_9ee4fe3a23 = h_e82dcb1423;
         let k_9ef3e2a5a9 = h_0e81779363;
-        let k_9ef670b76f = h_60480b58e3;
+        let k_9ef670b76f = h_a2e5ad0fab;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
-        let k_9f293ed4fe = h_198e0303bc;
+        let k_9f293ed4fe = h_fa019ba451;
         let k_9f34e102c5 = h_0e81779363;
         let k_9f4c7e5be1 = h_0e81779363;
         let k_9f63728639 = h_5cf094452b;
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fa2a6d953 = h_e440db9e8a;
-        let k_9fa71250a8 = h_26aa5a91c1;
+        let k_9fa71250a8 = h_40a7e7cfca;
         let k_9fad883c4e = h_45b443cda4;
         let k_9fb0f95be7 = h_6881798312;
         let k_9fbd790c17 = h_c4fa5376f2;
+        let k_9fe58a2ff4 = h_0e81779363;
         let h_feae4b445b = T::c(0.08333333333333333) * h_3bb29e6456;
         let k_a003432774 = h_feae4b445b;
         let k_a00bf08e2d = rocket_mass;
@@ -10538,19 +11167,19 @@ impl<T: Real> Prepared<T> {
         let k_a202a909b6 = h_0e81779363;
         let k_a2041816d4 = h_2d778736f7;
         let k_a212def8bd = h_9dd44dde0b;
-        let k_a212dff8bd = h_557d1a4f1d;
+        let k_a212dff8bd = h_cac313a8bc;
         let k_a2359fe62d = h_0e81779363;
         let k_a24bf3d10b = h_2d778736f7;
         let k_a26c1e41aa = h_30681fcf3b;
         let k_a272aed1a6 = h_0e81779363;
         let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_e13bded230;
-        let k_a29db22f01 = h_c0f962fffc;
+        let k_a29db22f01 = h_9a44c528ba;
         let k_a2b0b166cf = h_dd81eee3a6;
         let k_a2b797557f = h_0e81779363;
         let k_a2b847bb21 = h_c18055ba6b;
-        let h_7ad0280c0c = T::c(-0.03333333333333333) * h_a1623482ca;
-        let k_a2db053f7d = h_7ad0280c0c;
+        let h_07c1377937 = T::c(-0.03333333333333333) * h_6bc70a8b7c;
+        let k_a2db053f7d = h_07c1377937;
         let k_a2ef567158 = h_0e81779363;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
@@ -10561,28 +11190,19 @@ impl<T: Real> Prepared<T> {
         let k_a2fa4cf408 = h_30681fcf3b;
         let k_a2fb8d8223 = h_1fe9c8964e;
         let k_a309f2331c = h_a78c525189;
-        let h_84e5472543 = -(h_b0a395efea);
-        let k_a30ca48eda = h_84e5472543;
+        let h_f2155e2a0f = -(h_f2b85a9d4c);
+        let k_a30ca48eda = h_f2155e2a0f;
         let k_a31f1319fb = h_36b281030b;
         let k_a33071f1c0 = h_1fe9c8964e;
         let k_a344ea744d = h_36b281030b;
         let k_a3615b1cec = h_88368562fd;
-        let k_a3652b37a6 = h_60480b58e3;
+        let k_a3652b37a6 = h_a2e5ad0fab;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a38db47a41 = h_1fe9c8964e;
-        let k_a3a34a006f = h_10a6d356c8;
+        let k_a3a34a006f = h_c62ee47af7;
         let k_a3ac551105 = h_0e81779363;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
-        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
-        let k_a3e79e6b13 = h_b229970a19;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_db8ffcf730 = h_64f9ecf2c5 + h_dc12c3dcf6;
-        let h_255090a83a = h_6e7ee1f299 * h_db8ffcf730;
-        let k_a3e79f6b13 = h_255090a83a;
-        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3f51f8265 = h_5249c27cc6;
         let h_69fa9a5914 = h_25698bb85c * h_c1578ba6c4;
         let h_6a29700c39 = T::c(0.06666666666666667) * h_69fa9a5914;
@@ -10593,7 +11213,7 @@ impl<T: Real> Prepared<T> {
         let k_a46e128d32 = h_0e81779363;
         let k_a476e073a0 = h_32fb570c91;
         let k_a47d1d0c38 = h_8a5d9741b8;
-        let k_a4a1e3206e = h_8e31173c5d;
+        let k_a4a1e3206e = h_78e8415f93;
         let k_a4af3c4b4f = h_0e81779363;
         let k_a4b5a1dabe = h_1da98d1ef8;
         let k_a4b5e5727a = h_2d778736f7;
@@ -10610,14 +11230,14 @@ impl<T: Real> Prepared<T> {
         let k_a54c2fa192 = h_8793907c2c;
         let k_a54f3bba28 = h_15d1e0a303;
         let k_a551d364a7 = h_e440db9e8a;
-        let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a55a52bd5f = h_951a5d69bd;
         let h_8eaa628a93 = T::c(-0.004761904761904762) * h_ccc95b9d68;
         let k_a57566d6b8 = h_8eaa628a93;
         let h_64438cf5ff = T::c(-0.002380952380952381) * h_91fec55cfb;
         let k_a57567d6b8 = h_64438cf5ff;
         let k_a5756cd6b8 = h_8aa179327b;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a57efde10c = h_a9cea267ae;
+        let k_a57efde10c = h_317747297f;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
         let k_a5938d97f0 = h_860b05e4a5;
         let k_a59551a9ec = h_defaf12507;
@@ -10625,12 +11245,12 @@ impl<T: Real> Prepared<T> {
         let k_a59da12834 = h_fc69cb6b99;
         let k_a5ba54a86e = h_1fe9c8964e;
         let k_a5c74aad29 = rocket_mass;
-        let k_a5cc029c43 = h_ecefdf1771;
+        let k_a5cc029c43 = h_b56cbf699f;
         let k_a5d40d350a = h_7b40b2fdf4;
         let k_a5db176bd8 = h_0e81779363;
         let k_a6261c0cd6 = h_55dc08d122;
         let k_a6281b3e73 = h_0e81779363;
-        let k_a6457b14de = h_0b5ca45f63;
+        let k_a6457b14de = h_24b45e1942;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
         let k_a663140f20 = rocket_mass;
@@ -10638,12 +11258,13 @@ impl<T: Real> Prepared<T> {
         let k_a6ae059537 = h_0e81779363;
         let k_a6be9fdde0 = h_5249c27cc6;
         let k_a6c0d2f617 = h_1fe9c8964e;
-        let k_a6c40483a8 = h_993debab13;
+        let k_a6c40483a8 = h_8bf52c3281;
         let k_a6e5bc0256 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
-        let k_a6fe5f1363 = h_30e3c9f6a2;
-        let k_a710426d24 = h_2cb0b23365;
+        let k_a6fe5f1363 = h_95dbc15ac5;
+        let k_a7027d6c2b = h_dd447a2226;
+        let k_a710426d24 = h_60ee63533a;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
@@ -10666,6 +11287,7 @@ impl<T: Real> Prepared<T> {
         let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f5cd66 = h_d292020d06;
         let k_a882e90d13 = h_9f6c29308b;
@@ -10676,15 +11298,12 @@ impl<T: Real> Prepared<T> {
         let k_a95884a674 = h_0e81779363;
         let k_a959f209c4 = rocket_mass;
         let k_a9957defa4 = h_0d574c00b7;
-        let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
-        let k_a9ad5181a8 = h_010d0f7df8;
+        let h_6c2ff9761f = h_291fe8e8ff * h_e7cfdfc78c;
+        let k_a9ad5181a8 = h_6c2ff9761f;
         let h_5a84e09532 = T::c(-0.002777777777777778) * h_bb9fa26f7c;
         let h_79ec2057e5 = h_5a84e09532 * h_f5407d007e;
         let k_a9cb45574e = h_79ec2057e5;
         let k_a9ee9df062 = h_8a5d9741b8;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1e31bac0 = h_8ddbdcc1b5;
         let k_aa3be63ba5 = h_0e81779363;
@@ -10719,14 +11338,6 @@ impl<T: Real> Prepared<T> {
         let k_ab7970653b = h_700148e033;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
-        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
-        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_e311e9381c;
-        let h_ba0ecd9274 = h_98b86a2bc9 * h_c0a22ca4b2;
-        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
-        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_c7fed4c6de;
-        let k_ab7ba30d1c = h_0755ca5e96;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
         let k_abcb06e416 = h_bcaa8d1793;
@@ -10741,19 +11352,12 @@ impl<T: Real> Prepared<T> {
         let k_ac2f71ebed = h_3de849288f;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
-        let k_ac44f88863 = h_0755ca5e96;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
-        let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_265848e8ff;
         let k_ac6727b06f = h_1fe9c8964e;
         let k_acc4b8ed38 = h_fc69cb6b99;
         let k_acc842125c = h_f9c32c44b4;
         let k_acd9278585 = h_4f6e71a2e4;
-        let h_36dfec3757 = h_4f37355a0a * h_ccb440cb18;
-        let k_acdf0098bc = h_36dfec3757;
+        let h_65160f56a0 = h_4f37355a0a * h_97afc34a8a;
+        let k_acdf0098bc = h_65160f56a0;
         let h_2b7c360f8f = h_07988d776a * h_22be2febf0;
         let k_ad17d30c7e = h_2b7c360f8f;
         let k_ad2e58b2a5 = h_0e81779363;
@@ -10762,28 +11366,26 @@ impl<T: Real> Prepared<T> {
         let k_ad3444f6e6 = h_1fe9c8964e;
         let k_ad38cd89d0 = rocket_mass;
         let k_ad429b9079 = h_36b281030b;
-        let k_ad58bc26e6 = h_dffc74d225;
+        let k_ad58bc26e6 = h_3f4ed4d9d0;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad80eddc1c = h_21e4471d26;
-        let k_ad8558dcf3 = h_c0f962fffc;
+        let k_ad8558dcf3 = h_9a44c528ba;
         let k_ada0cc9679 = h_36b281030b;
         let k_ada9c26f93 = h_fcc68df7f1;
         let k_adab586488 = h_c57e2a933e;
         let h_0d2363c37d = T::c(9.0) * h_8d11b9362b;
         let k_adb7d457ce = h_0d2363c37d;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_265848e8ff;
+        let k_addf012ab4 = h_445ac66ced;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae13c8e49f = h_c57e2a933e;
         let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
+        let k_ae34c39f52 = h_1fe9c8964e;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4a09c340 = h_4f6e71a2e4;
         let k_ae4bea7280 = rocket_mass;
@@ -10821,14 +11423,14 @@ impl<T: Real> Prepared<T> {
         let k_af69481377 = h_1fe9c8964e;
         let k_af6953d1c7 = h_1fe9c8964e;
         let k_af6aca5771 = h_eb53bbb13a;
-        let k_af81cad6bf = h_aa2ab089c3;
+        let k_af81cad6bf = h_17f1c72813;
         let k_afb337c838 = h_a103bf06df;
         let k_afb85af5ce = rocket_mass;
         let k_afcf81079b = h_9dd44dde0b;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let k_aff469f90d = h_21e4471d26;
-        let k_b00acc8507 = h_5e1d99ca6d;
+        let k_b00acc8507 = h_8707a17186;
         let k_b017e92b79 = h_1fe9c8964e;
         let k_b01f20f47b = h_8a5d9741b8;
         let k_b04be8a450 = h_fc69cb6b99;
@@ -10840,16 +11442,57 @@ impl<T: Real> Prepared<T> {
         let k_b08b8d95c8 = h_abb1cc3518;
         let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
-        let h_0be27f79af = T::c(-0.000925925925925926) * h_17e1e99b4e * h_52aaf38aaa;
-        let k_b0a6a2b435 = h_0be27f79af;
+        let h_c4c87c956b = T::c(-0.000925925925925926) * h_0ca8f4d347 * h_17e1e99b4e;
+        let k_b0a6a2b435 = h_c4c87c956b;
         let k_b0b9045605 = h_0e81779363;
         let k_b0c0c37cc4 = h_c57e2a933e;
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b14340b226 = h_c57e2a933e;
         let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
         let k_b14b717b67 = h_1a5cd2d1bb;
         let k_b14b777b67 = h_52f256f0bd;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -10860,10 +11503,10 @@ impl<T: Real> Prepared<T> {
         let k_b17c2c2b2a = h_1fe9c8964e;
         let k_b1a4f32f63 = h_1fe9c8964e;
         let k_b1b8517f26 = h_01c87a494a;
-        let k_b1ba48e15a = h_15e663fca2;
+        let k_b1ba48e15a = h_6a7ff750fc;
         let k_b1cd4638a8 = h_fc69cb6b99;
         let k_b1d0cc41bb = rocket_mass;
-        let k_b1d99acca9 = h_ecefdf1771;
+        let k_b1d99acca9 = h_b56cbf699f;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_71797d61e8 = h_42f2602eec * riding_mass;
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
@@ -10883,30 +11526,36 @@ impl<T: Real> Prepared<T> {
         let k_b25c199109 = h_30681fcf3b;
         let k_b2759e11ef = h_0e81779363;
         let k_b27be09434 = h_07915b0ca8;
-        let k_b284f9b4f6 = h_652e9ea77f;
-        let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
-        let k_b286fcb97d = h_f63ed7f01d;
+        let k_b284f9b4f6 = h_d99d2081f3;
+        let h_f9f019cc93 = h_65e763c39e * h_7fe5bc33dc;
+        let k_b286fcb97d = h_f9f019cc93;
         let k_b288980a17 = h_0e81779363;
-        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
-        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
-        let h_1f2636173d = h_f6aec59501 * ramp_length;
+        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_0cd9431154 = h_142b33d9ea + h_88503b8400;
+        let h_499ba2ded6 = h_0cd9431154 * ramp_length;
+        let h_4a01a6024f = h_499ba2ded6 + h_5259e7fcd5;
+        let h_89da09d0ce = T::c(-0.125) * h_4a01a6024f;
+        let k_b2954d3e7f = h_89da09d0ce;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
-        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
-        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
-        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
-        let k_b2a0e46813 = h_637e473542;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_943f541aa8 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_d74796b8a0 + h_ea8e0537be;
+        let h_3057f43c15 = T::c(3.0) * h_943f541aa8;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_189f3dfe62 = h_3057f43c15 + h_34c9c8f306;
+        let h_b13fc5f0e1 = T::c(0.16666666666666666) * h_189f3dfe62;
+        let k_b2a0e46813 = h_b13fc5f0e1;
         let k_b2da3ae6e5 = h_6a29700c39;
         let k_b2da3be6e5 = h_9d54cd2822;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fed9c954 = h_e13bded230;
@@ -10933,9 +11582,6 @@ impl<T: Real> Prepared<T> {
         let k_b3f4cb8244 = h_fc69cb6b99;
         let k_b4005776e8 = h_4f6e71a2e4;
         let k_b408d111d2 = h_fcc7898dfa;
-        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
-        let k_b411686d12 = h_a5e911a62e;
-        let k_b411696d12 = h_4604118f2b;
         let k_b44784086f = h_32fb570c91;
         let k_b449bd4ec0 = h_76ed16e3d7;
         let k_b460f96965 = h_1fe9c8964e;
@@ -10949,16 +11595,17 @@ impl<T: Real> Prepared<T> {
         let k_b48dfe027d = h_4f8333164d;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
         let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
         let k_b525b9507e = h_0f56dfad33;
-        let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b556a6c941 = h_e13bded230;
         let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
         let k_b57059a22e = h_331fca0a92;
+        let h_7a47dcd8bb = h_e7cfdfc78c * h_eda61e6660;
         let k_b5789f5119 = h_7a47dcd8bb;
         let k_b58274e53c = h_3e90b964c2;
         let k_b5d9077fa6 = h_0e81779363;
@@ -10969,6 +11616,7 @@ impl<T: Real> Prepared<T> {
         let k_b60dc1c220 = h_1fe9c8964e;
         let k_b61d7d3538 = h_0e81779363;
         let k_b625d10437 = h_1fe9c8964e;
+        let k_b6324b2e5c = h_d16e7331ff;
         let k_b65477986b = h_4f6e71a2e4;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
@@ -11014,13 +11662,20 @@ impl<T: Real> Prepared<T> {
         let k_b857e3ab1b = h_1fe9c8964e;
         let k_b858d6177d = h_2d778736f7;
         let k_b878527f91 = rocket_mass;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_0882e94863 = h_91db9b1b42 + h_f0c13401b6;
+        let h_48503348c7 = T::c(-0.005) * h_0882e94863;
+        let k_b893595abb = h_48503348c7;
         let k_b896700b80 = h_35ac32db74;
         let h_e5f1097068 = T::c(0.16666666666666666) * h_89e613965b;
         let k_b8a475a34e = h_e5f1097068;
         let k_b8b135a592 = h_1fe9c8964e;
         let k_b8bc2d579a = h_0e81779363;
         let k_b8fd3a372c = rocket_mass;
-        let k_b911a908f2 = h_7a5d5da37c;
+        let k_b911a908f2 = h_51ac0551e2;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b9361604ea = h_c57e2a933e;
@@ -11028,8 +11683,8 @@ impl<T: Real> Prepared<T> {
         let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
         let k_b93f3f1bfc = h_657f9fedc4;
         let k_b9481a72ff = h_c57e2a933e;
-        let h_a1ea1c02bb = h_40533c8afc * h_9a80fa65e5;
-        let k_b94b4a7120 = h_a1ea1c02bb;
+        let h_41ae00bbaa = h_51e4ba3059 * h_9a80fa65e5;
+        let k_b94b4a7120 = h_41ae00bbaa;
         let k_b94d6e571c = h_1fe9c8964e;
         let k_b96057a6ac = h_14bd3e67c9;
         let k_b98af6a731 = h_c19c48c54a;
@@ -11046,12 +11701,9 @@ impl<T: Real> Prepared<T> {
         let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
         let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba0979ae78 = h_0e81779363;
-        let k_ba1d8bbcc9 = h_14c090ac45;
+        let k_ba1d8bbcc9 = h_56ae37a485;
         let k_ba234264db = h_1fe9c8964e;
         let k_ba4022b846 = h_c57e2a933e;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_8e401a94dd;
         let k_ba6099f212 = h_0e81779363;
         let k_ba75ef5f76 = h_7e2b8bbce4;
@@ -11069,31 +11721,72 @@ impl<T: Real> Prepared<T> {
         let k_baf1633772 = h_07ac98759b;
         let k_baf9ecab50 = h_21e4471d26;
         let k_bba49f18e7 = h_1fe9c8964e;
-        let k_bbadfcec44 = h_0d5f108a02;
+        let k_bbadfcec44 = h_285a833047;
         let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
-        let h_acb7786345 = T::c(0.000925925925925926) * h_5410be79a7;
-        let k_bbd3020196 = h_acb7786345;
+        let h_ac592de6af = T::c(0.000925925925925926) * h_e9219ace78;
+        let k_bbd3020196 = h_ac592de6af;
         let k_bbe27be5aa = h_0e81779363;
         let k_bbf7e2b3ef = h_1fe9c8964e;
-        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
-        let k_bbfd37f597 = h_937a82151f;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd39f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd3af597 = h_5237b48b72;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd3af597 = h_c4bad1b079;
         let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
         let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
         let k_bbfd3bf597 = h_96c51c4b14;
         let k_bc03de2f6d = h_0e81779363;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let h_05766642f1 = h_e816f7b1e2 * h_ee4c9c1646;
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
         let k_bc258de0da = h_1fe9c8964e;
-        let k_bc29563ea3 = h_aa2ab089c3;
-        let k_bc461886ba = h_46d2d0ad7f;
+        let k_bc29563ea3 = h_17f1c72813;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let k_bc461886ba = h_97ce58d482;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
         let k_bc74fe2407 = h_babb3532a2;
@@ -11117,7 +11810,7 @@ impl<T: Real> Prepared<T> {
         let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
         let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
-        let k_bd49000970 = h_dffc74d225;
+        let k_bd49000970 = h_3f4ed4d9d0;
         let k_bd4df2e564 = h_4f6e71a2e4;
         let k_bd50b31916 = h_f55487d40c;
         let k_bd53f8bd2c = h_fcc68df7f1;
@@ -11126,7 +11819,7 @@ impl<T: Real> Prepared<T> {
         let k_bd7695a100 = rocket_mass;
         let k_bd886bee2f = h_0e81779363;
         let k_bd8d333784 = h_1fe9c8964e;
-        let k_bd96c09a05 = h_0b5ca45f63;
+        let k_bd96c09a05 = h_24b45e1942;
         let k_bd972069c9 = rocket_mass;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bdbade3259 = h_7b40b2fdf4;
@@ -11158,19 +11851,11 @@ impl<T: Real> Prepared<T> {
         let k_bf32bd6b4f = h_eb53bbb13a;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_954820f756;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
-        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
-        let k_bf4b7d373c = h_d436003d8d;
-        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
-        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
-        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_bfb1f1a8be = h_1fe9c8964e;
@@ -11195,11 +11880,12 @@ impl<T: Real> Prepared<T> {
         let k_c094c2fcff = h_0e81779363;
         let k_c0957c63aa = h_513145bb64;
         let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09f75e9aa = rocket_mass;
         let k_c0a371a396 = h_593714ee45;
         let k_c0a95a4c88 = h_4f6e71a2e4;
         let k_c0bb927ef3 = rocket_mass;
         let k_c0c4181cf3 = rocket_mass;
-        let k_c0d12ba986 = h_ebec85abef;
+        let k_c0d12ba986 = h_a53aebdf9a;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c0e6b9da48 = h_0e81779363;
@@ -11207,7 +11893,7 @@ impl<T: Real> Prepared<T> {
         let k_c122b271d2 = rocket_mass;
         let k_c126a21d62 = h_0e81779363;
         let k_c126e08d97 = h_0e81779363;
-        let k_c135382d62 = h_5127725d6d;
+        let k_c135382d62 = h_0f15556330;
         let k_c140fcf2a3 = h_a78c525189;
         let k_c154a4af3b = h_6d86ecf403;
         let k_c161170bfe = h_14bd3e67c9;
@@ -11233,11 +11919,53 @@ impl<T: Real> Prepared<T> {
         let k_c255177e68 = h_2e8bc669e9;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
         let k_c270af4188 = h_e440db9e8a;
         let k_c27546e12d = rocket_mass;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
-        let k_c282a963e5 = h_a9cea267ae;
+        let k_c282a963e5 = h_317747297f;
         let k_c2893a1488 = h_c57e2a933e;
         let k_c2980bc565 = h_fcc68df7f1;
         let k_c2a50e8fae = h_f333e14148;
@@ -11275,8 +12003,8 @@ impl<T: Real> Prepared<T> {
         let k_c51d14f6dd = rocket_mass;
         let k_c532b9346b = h_1fe9c8964e;
         let k_c548c2e50c = h_14bd3e67c9;
-        let h_45281c842a = h_1014af7b72 * h_4f37355a0a;
-        let k_c557b5a0db = h_45281c842a;
+        let h_b6ef86c9a7 = h_4f37355a0a * h_616ebd1930;
+        let k_c557b5a0db = h_b6ef86c9a7;
         let k_c56806b750 = h_1fe9c8964e;
         let h_fe68d6ab61 = T::c(-0.06666666666666667) * h_17bb9d619b;
         let k_c59ea3cf16 = h_fe68d6ab61;
@@ -11296,7 +12024,7 @@ impl<T: Real> Prepared<T> {
         let k_c699fbb2cc = h_47cdd5f329;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_a0aed43cf9;
+        let k_c6b0ca882d = h_560918845e;
         let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -11321,15 +12049,11 @@ impl<T: Real> Prepared<T> {
         let h_322d903dd9 = T::c(-0.06666666666666667) * h_bf9b8d6531;
         let k_c7763604f6 = h_322d903dd9;
         let k_c790f5df64 = pivot_z;
-        let k_c7c86c3066 = h_2199a9c853;
-        let h_a6ffbf8a4a = h_2b062210a1 * h_d16e7331ff;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_67c544e729 = h_a6ffbf8a4a + h_f27d631fbf;
-        let h_e6e8362778 = T::c(-2.0) * h_67c544e729;
-        let k_c7d0be12b8 = h_e6e8362778;
+        let k_c7c86c3066 = h_e7755f9922;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c7f953a423 = rocket_mass;
         let k_c82c5f8e51 = h_36b281030b;
         let k_c839b4f3b9 = h_86422b7cd6;
@@ -11337,10 +12061,6 @@ impl<T: Real> Prepared<T> {
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
         let k_c83eaa6616 = rocket_mass;
-        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
-        let k_c84542ec11 = h_c42244ec06;
-        let k_c84543ec11 = h_f07bf053a0;
-        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
         let k_c861257805 = rocket_mass;
@@ -11374,7 +12094,7 @@ impl<T: Real> Prepared<T> {
         let k_caa0ee8aa4 = h_fc69cb6b99;
         let k_caa6095e52 = h_14bd3e67c9;
         let k_cacdf32f52 = h_9f6c29308b;
-        let k_cad26355ee = h_acb7786345;
+        let k_cad26355ee = h_ac592de6af;
         let k_cae03273a6 = h_bcaa8d1793;
         let k_cae9707f31 = h_eb53bbb13a;
         let k_cb04da0ef9 = h_1fe9c8964e;
@@ -11398,8 +12118,8 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
-        let k_cb5092eb9d = h_79ad2fc9a5;
-        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb5092eb9d = h_1ff44b8d27;
+        let k_cb5093eb9d = h_70d4e799c9;
         let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
@@ -11449,7 +12169,7 @@ impl<T: Real> Prepared<T> {
         let k_cd32288ce2 = h_a78c525189;
         let k_cd411eb388 = rocket_mass;
         let k_cd649e1d19 = h_0e81779363;
-        let k_cd67c672d8 = h_16acf1b3d3;
+        let k_cd67c672d8 = h_681563ea2a;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
         let k_cd9cf6566a = rocket_mass;
@@ -11478,35 +12198,36 @@ impl<T: Real> Prepared<T> {
         let k_cedd477af5 = h_1fe9c8964e;
         let k_cee3c361fb = h_1fe9c8964e;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf11399ca0 = h_79ad2fc9a5;
-        let k_cf113a9ca0 = h_ae40e9357a;
-        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf33f712bc = h_265848e8ff;
         let k_cf48525c82 = h_1fe9c8964e;
         let k_cf4d2fc7b9 = h_8ddbdcc1b5;
         let k_cf4feac765 = h_15d1e0a303;
-        let k_cf6b891729 = h_4604118f2b;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cf958b6eff = h_07ac98759b;
         let k_cfa2dd89f9 = stabilizer_mass;
-        let h_aa3a5d50dd = T::c(0.000925925925925926) * h_6672049017;
-        let k_cfb6379493 = h_aa3a5d50dd;
-        let k_cfc292a7e3 = h_cc6cb284d7;
+        let h_9a55ac6466 = T::c(0.000925925925925926) * h_70e416776c;
+        let k_cfb6379493 = h_9a55ac6466;
+        let k_cfc292a7e3 = h_29773f48e5;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
         let k_cffa4fc8e0 = h_4f6e71a2e4;
         let k_d0118225e2 = h_0e81779363;
         let k_d028e088a7 = h_ca6dec049c;
         let k_d02bf38ff0 = h_fc69cb6b99;
-        let h_14e85f0851 = h_941a97c971 * h_ccb440cb18;
-        let k_d04683336b = h_14e85f0851;
+        let h_56f3f6abbe = h_941a97c971 * h_97afc34a8a;
+        let k_d04683336b = h_56f3f6abbe;
         let k_d06b1d65a9 = h_5832317bce;
         let k_d079dca13f = h_bcaa8d1793;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_7fd041a94c = h_5259e7fcd5 + h_66c61933c1;
+        let h_3804b0a80f = T::c(-0.02) * h_7fd041a94c;
+        let k_d0808b0b14 = h_3804b0a80f;
         let k_d08498f10d = rocket_mass;
         let k_d0a5bb1623 = h_55dc08d122;
         let k_d0b2493983 = h_4d4e096633;
@@ -11521,12 +12242,10 @@ impl<T: Real> Prepared<T> {
         let k_d1370d0665 = rocket_mass;
         let k_d163bf99ba = h_21e4471d26;
         let k_d16a178eeb = h_0e81779363;
-        let k_d177ea5734 = h_135b432026;
+        let k_d177ea5734 = h_0f9d41a368;
         let k_d181bb0414 = h_f723d41944;
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
-        let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_62ae1d8637;
         let k_d1c27f0282 = h_1fe9c8964e;
         let h_6604856532 = h_b097c98b2a * h_ee4152ec61;
         let k_d1e155618f = h_6604856532;
@@ -11546,27 +12265,21 @@ impl<T: Real> Prepared<T> {
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d2568f37e1 = h_fc69cb6b99;
         let k_d25dec0b86 = h_5832317bce;
-        let k_d2683e73d0 = h_9f5de77dd2;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
-        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
-        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_124fef32b1;
-        let h_a78d88f47d = h_9cf355f44e * h_c033ca698f;
-        let k_d26d899153 = h_a78d88f47d;
+        let k_d2683e73d0 = h_e83a58b0ac;
+        let h_b79c7d8f1b = h_5a01974eae * h_9cf355f44e;
+        let k_d26d899153 = h_b79c7d8f1b;
         let k_d276797b97 = h_eb53bbb13a;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2b46863a7 = h_993debab13;
+        let k_d2b46863a7 = h_8bf52c3281;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
-        let k_d2e79daee7 = h_993debab13;
+        let k_d2e79daee7 = h_8bf52c3281;
         let k_d2f2278af8 = h_e3d4e5356c;
         let k_d31a1be364 = h_6e328098a7;
         let k_d31defcb1e = h_8ddbdcc1b5;
-        let k_d357e34cbf = h_aa2ab089c3;
+        let k_d357e34cbf = h_17f1c72813;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d38371205f = h_c6dfa486a3;
@@ -11580,11 +12293,11 @@ impl<T: Real> Prepared<T> {
         let k_d3df16d6af = h_0e81779363;
         let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d424025e9b = h_aa2ab089c3;
-        let h_d14667496f = h_6257d44d86 * h_9dd13e57af * h_d16e7331ff;
-        let k_d476ee77a3 = h_d14667496f;
+        let k_d424025e9b = h_17f1c72813;
+        let h_690dd49107 = h_9dd13e57af * h_d16e7331ff * h_d494737561;
+        let k_d476ee77a3 = h_690dd49107;
         let k_d482725d39 = h_1fe9c8964e;
-        let k_d4a8e848be = h_aa2ab089c3;
+        let k_d4a8e848be = h_17f1c72813;
         let k_d4ac2ac62e = h_c53a5efe87;
         let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d4d6b66705 = h_149cd765e5;
@@ -11602,14 +12315,15 @@ impl<T: Real> Prepared<T> {
         let k_d53285e119 = h_64aa0f8809;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
         let k_d552f38d08 = h_9372c77e38;
+        let k_d55856684e = h_0e81779363;
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
-        let h_d9ca658bc4 = T::c(-0.016666666666666666) * h_8b0d47c3ed;
-        let k_d5a7b45c0b = h_d9ca658bc4;
+        let h_e3b16dae39 = T::c(-0.016666666666666666) * h_3428025134;
+        let k_d5a7b45c0b = h_e3b16dae39;
         let k_d5d43ea0b7 = rocket_mass;
         let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_1768d5ac09;
+        let k_d5f6a91a70 = h_f6a0053e1f;
         let k_d5fd27f1af = h_0b606b693e;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_d6149977ee = h_b69a26561a;
@@ -11642,7 +12356,6 @@ impl<T: Real> Prepared<T> {
         let k_d7df7353a9 = h_f490559b3d;
         let k_d7df7653a9 = h_0b606b693e;
         let k_d7f672e7c3 = h_1da98d1ef8;
-        let k_d7f8c459d9 = h_4604118f2b;
         let k_d80843bf63 = h_61d26fa062;
         let k_d80844bf63 = h_db6d2f8c2c;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
@@ -11650,7 +12363,7 @@ impl<T: Real> Prepared<T> {
         let k_d83c1062c1 = h_4f6e71a2e4;
         let k_d8424b6c48 = h_c57e2a933e;
         let k_d852aad041 = h_0e81779363;
-        let k_d87856fa54 = h_ecefdf1771;
+        let k_d87856fa54 = h_b56cbf699f;
         let k_d87c09dbd6 = h_f32cd54148;
         let k_d8ae781e0c = h_0e81779363;
         let k_d8afea4bf0 = rocket_mass;
@@ -11667,9 +12380,10 @@ impl<T: Real> Prepared<T> {
         let k_d91bcf94ed = h_b791d59587;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
+        let k_d930246bbf = h_d73df65a3f;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
-        let k_d95febe5ad = h_d3fe30ad20;
+        let k_d95febe5ad = h_1a3162ccbf;
         let k_d97170112b = h_1fe9c8964e;
         let k_d977a7d022 = h_36b281030b;
         let k_d980e8e9da = h_0e81779363;
@@ -11680,8 +12394,8 @@ impl<T: Real> Prepared<T> {
         let k_da2196dc10 = h_6e328098a7;
         let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
-        let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
-        let k_da44beeaa2 = h_6f06764a07;
+        let h_ef86f51488 = h_12bdc3beb0 * h_9fbc8db05c;
+        let k_da44beeaa2 = h_ef86f51488;
         let k_da50f96810 = h_c57e2a933e;
         let k_da67be2e5d = h_21fec26ceb;
         let k_da752a3381 = h_94065be6a9;
@@ -11696,8 +12410,8 @@ impl<T: Real> Prepared<T> {
         let k_db899e5bcf = h_0e81779363;
         let k_dba7b49ec9 = h_47cdd5f329;
         let k_dbd925e098 = h_0e81779363;
-        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
-        let k_dc00b01819 = h_74e736198f;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc386dc513 = h_14bd3e67c9;
         let k_dc3c867c4c = h_4f6e71a2e4;
@@ -11705,6 +12419,7 @@ impl<T: Real> Prepared<T> {
         let k_dc4ba714eb = h_c19c48c54a;
         let k_dc5cbad81f = h_3e90b964c2;
         let k_dc5d948de2 = h_0e81779363;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -11713,6 +12428,8 @@ impl<T: Real> Prepared<T> {
         let k_dcb1e688bf = h_0e81779363;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd27d4a3e5 = h_21e4471d26;
         let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_bca96e44b7;
@@ -11746,7 +12463,7 @@ impl<T: Real> Prepared<T> {
         let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
         let k_deb73568ea = h_8eb0a75250;
         let k_deb73a68ea = h_1a5cd2d1bb;
-        let k_deb73b68ea = h_99c1ec8b0a;
+        let k_deb73b68ea = h_129207ee18;
         let k_dec4c7a86d = h_db941e9a01;
         let k_deccd785d7 = h_1da98d1ef8;
         let k_ded7b97cae = rocket_mass;
@@ -11754,8 +12471,8 @@ impl<T: Real> Prepared<T> {
         let k_dee2608b1b = h_1fe9c8964e;
         let k_defabd46fb = rocket_mass;
         let k_df0b4e56dc = h_30681fcf3b;
-        let h_f8b3e6ab7d = T::c(-0.000462962962962963) * h_50e8e5395a;
-        let k_df1842fdb3 = h_f8b3e6ab7d;
+        let h_095189f46b = T::c(-0.000462962962962963) * h_d6b24f2c73;
+        let k_df1842fdb3 = h_095189f46b;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
         let k_df4b57bef4 = h_35ac32db74;
@@ -11773,11 +12490,11 @@ impl<T: Real> Prepared<T> {
         let k_e0079c992d = h_ba593ba890;
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e01acc7f02 = h_1fe9c8964e;
-        let k_e020d64388 = h_d55def9027;
         let k_e06c4a56ec = h_0e81779363;
         let k_e081393130 = h_0e81779363;
         let k_e0bf581901 = h_6e328098a7;
         let k_e0dd15f323 = h_c57e2a933e;
+        let k_e0eba4593d = h_1fe9c8964e;
         let k_e0f698c254 = h_1fe9c8964e;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
@@ -11795,8 +12512,8 @@ impl<T: Real> Prepared<T> {
         let k_e1e3a0f7ab = h_0e81779363;
         let k_e20935f056 = rocket_mass;
         let k_e21b1e6115 = h_e5f1097068;
-        let h_d2ed3f19e8 = T::c(-0.000462962962962963) * h_83b552b492;
-        let k_e23c80e217 = h_d2ed3f19e8;
+        let h_43ba7c84fd = T::c(-0.000462962962962963) * h_6dccd14f59;
+        let k_e23c80e217 = h_43ba7c84fd;
         let k_e2426eaa24 = h_f333e14148;
         let k_e24fb06071 = h_2d778736f7;
         let k_e25784fd24 = h_1fe9c8964e;
@@ -11806,12 +12523,11 @@ impl<T: Real> Prepared<T> {
         let k_e283b1b900 = h_4690ff638e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
-        let k_e296ed8867 = h_4604118f2b;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2af377157 = h_0e81779363;
         let k_e2b688e85f = h_fc69cb6b99;
         let k_e2c7ca14ee = h_d1359c9968;
-        let k_e303dce52c = h_0bce4a7056;
+        let k_e303dce52c = h_3b8338b74e;
         let k_e30e3699dd = h_14bd3e67c9;
         let k_e31b57363f = h_bf42b846d7;
         let k_e32c75d357 = h_f32cd54148;
@@ -11819,9 +12535,9 @@ impl<T: Real> Prepared<T> {
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
-        let k_e350f480e3 = h_0b5ca45f63;
+        let k_e350f480e3 = h_24b45e1942;
         let k_e35a0f59cc = h_0e81779363;
-        let k_e35e3a5467 = h_cc6cb284d7;
+        let k_e35e3a5467 = h_29773f48e5;
         let k_e3697e3b80 = h_0e81779363;
         let k_e37144836d = h_c57e2a933e;
         let k_e3774ad9da = h_4f6e71a2e4;
@@ -11830,7 +12546,7 @@ impl<T: Real> Prepared<T> {
         let k_e387291aaf = h_4f6e71a2e4;
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
-        let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3abd5b0d7 = h_970a600c21;
         let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
@@ -11851,8 +12567,8 @@ impl<T: Real> Prepared<T> {
         let k_e476be9011 = h_4f6e71a2e4;
         let k_e478d5dc55 = h_78caf03d7a;
         let k_e4a0171872 = h_36b281030b;
-        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
-        let k_e4c7ca6ad2 = h_ffc9e5698e;
+        let h_127c8a6524 = T::c(0.3333333333333333) * h_189f3dfe62;
+        let k_e4c7ca6ad2 = h_127c8a6524;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_eb53bbb13a;
         let k_e4e2b0e837 = h_30681fcf3b;
@@ -11873,8 +12589,8 @@ impl<T: Real> Prepared<T> {
         let k_e5c8c2988d = h_e13bded230;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5e6e35422 = h_532b717602;
-        let h_06d434bd48 = -(h_6aa39a5c68);
-        let k_e5eb0af87c = h_06d434bd48;
+        let h_a4b2806670 = -(h_ebef8c3228);
+        let k_e5eb0af87c = h_a4b2806670;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
         let k_e62e1a13f0 = h_9ffe4d7c86;
@@ -11891,9 +12607,9 @@ impl<T: Real> Prepared<T> {
         let k_e6cf3f169a = h_db941e9a01;
         let k_e6d097d319 = h_e440db9e8a;
         let k_e6dbc866f6 = h_efe7cf7d7a;
-        let k_e6de8be0db = h_dffc74d225;
+        let k_e6de8be0db = h_3f4ed4d9d0;
         let k_e6f2e9b10f = h_ef8c7c7b82;
-        let k_e6fdc902ee = h_5855d6d165;
+        let k_e6fdc902ee = h_7a19fa854d;
         let k_e73df69bca = h_0e81779363;
         let k_e748e630f6 = h_1fe9c8964e;
         let k_e79fb363f2 = h_e14fd72b95;
@@ -11917,22 +12633,25 @@ impl<T: Real> Prepared<T> {
         let k_e85c4adfbc = h_6881798312;
         let k_e87533c9ed = h_fcc68df7f1;
         let k_e87b540aee = h_1fe9c8964e;
-        let k_e884b2daf9 = h_d17cff98a2;
+        let k_e884b2daf9 = h_2f06bb1b1e;
         let k_e89b7e3dba = h_8ddbdcc1b5;
         let k_e8adafc70a = h_c57e2a933e;
-        let k_e8cc2ab789 = h_f8b3e6ab7d;
+        let k_e8cc2ab789 = h_095189f46b;
         let k_e8d870733c = rocket_mass;
         let k_e8f1d893bd = girder_stiffness;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e95148a132 = h_e0dc533c25;
+        let k_e9585f7ac8 = h_03f787a449;
         let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
         let k_e973b51657 = h_c86d69b13d;
         let k_e97ab564ec = h_1fe9c8964e;
         let k_e98e77af89 = h_7e0c3383e6;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let h_8f3cab74d6 = h_7fe5bc33dc * h_fadc29f1e4;
         let k_ea172390fe = h_8f3cab74d6;
@@ -11940,13 +12659,10 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
-        let k_ea534d4dcc = h_a5d0dc9a0a;
-        let k_ea534e4dcc = h_a56d6eca29;
-        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea80a59228 = h_0e81779363;
         let k_eaa116824c = h_e440db9e8a;
-        let k_eaa8786209 = h_aa2ab089c3;
+        let k_eaa8786209 = h_17f1c72813;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
         let k_eab0b97970 = h_7b40b2fdf4;
@@ -11955,43 +12671,38 @@ impl<T: Real> Prepared<T> {
         let k_eaf179f60e = h_0e81779363;
         let k_eb051bef70 = h_6881798312;
         let k_eb4ce1d0eb = h_35ac32db74;
-        let k_eb509e625d = h_4604118f2b;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_41b74347bf;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eb946c6997 = h_5832317bce;
         let k_eb9b3c3fef = h_c57e2a933e;
-        let k_eb9bc41a2a = h_ecefdf1771;
+        let k_eb9bc41a2a = h_b56cbf699f;
         let k_eba0208398 = h_defaf12507;
         let k_ebc20cb9eb = h_eb53bbb13a;
         let k_ebccf7ab5b = h_e073948109;
         let k_ebd5db744d = h_fcc68df7f1;
-        let h_47ae010715 = h_919cbba54a * h_9dd13e57af * h_d1bcb3ad8f;
-        let k_ebde6578b9 = h_47ae010715;
+        let h_05d460cf07 = h_4120ecac32 * h_919cbba54a * h_9dd13e57af;
+        let k_ebde6578b9 = h_05d460cf07;
         let k_ebe1acacfa = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
-        let k_ec1705d039 = h_6f06764a07;
-        let h_f2339c9cdb = cm_height * h_8f21f83c47;
-        let k_ec3b1cb028 = h_f2339c9cdb;
+        let k_ec1705d039 = h_ef86f51488;
+        let h_8e6450c4d8 = chassis_mass * cm_height;
+        let h_edab4337ca = gravity * h_8e6450c4d8;
+        let k_ec3b1cb028 = h_edab4337ca;
         let k_ec3b809b60 = h_36b281030b;
-        let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec4f0a3eca = h_d99d2081f3;
         let k_ec631b6ac9 = h_adf94cd3c4;
         let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec72075ab6 = h_07915b0ca8;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
-        let h_7c2740a003 = h_2b1907e7ee * h_47e3063220;
-        let k_ecc58672f7 = h_7c2740a003;
-        let h_a5969a852c = h_445ac66ced * h_a49ed7322c;
-        let k_ecc58c72f7 = h_a5969a852c;
-        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
-        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
         let k_ed0984a74e = h_1b203681d0;
         let k_ed17c00778 = h_e86751510a;
         let k_ed1a4f1006 = h_0e81779363;
+        let h_06e08b6a02 = T::c(-0.08) * h_f31169683f;
+        let k_ed2076edd1 = h_06e08b6a02;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed4b9d49c9 = h_a8863a77ea;
@@ -12011,31 +12722,29 @@ impl<T: Real> Prepared<T> {
         let k_edff65351f = h_eb53bbb13a;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
-        let h_657dddf532 = T::c(-0.016666666666666666) * h_1892f58836;
-        let k_ee3e0eaf51 = h_657dddf532;
+        let h_9eb2a8f9bd = T::c(-0.016666666666666666) * h_23d37dc5d4;
+        let k_ee3e0eaf51 = h_9eb2a8f9bd;
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_ee643a87ba = h_c4fa5376f2;
-        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
         let k_ee78d64fc8 = h_4c79ede582;
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee9cc9f8be = h_6d86ecf403;
         let k_eeaabe681d = h_35ac32db74;
-        let k_eeb39407cd = h_d70c16d9fd;
+        let k_eeb39407cd = h_951a5d69bd;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eec627c560 = h_4f6e71a2e4;
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
-        let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
-        let h_5f21a1a883 = h_02a763fc32 * h_f6aec59501;
-        let k_eeed68a406 = h_5f21a1a883;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3a37b3f5 = h_d2cf5937f4;
         let k_ef3a8783ad = h_c57e2a933e;
         let k_ef5c0d6281 = h_5832317bce;
         let k_ef72d10522 = h_1fe9c8964e;
         let k_ef839286a3 = h_41b74347bf;
-        let k_ef839386a3 = h_ae24faad01;
+        let k_ef839386a3 = h_dcb034baf7;
         let k_ef839886a3 = h_297b7aeb3b;
         let k_ef84e6b680 = h_0e81779363;
         let k_ef90237ced = h_0e81779363;
@@ -12045,11 +12754,12 @@ impl<T: Real> Prepared<T> {
         let k_efa004798a = h_be97b72d33;
         let k_efabf9df4b = rocket_mass;
         let k_efbd0ffb3c = h_c57e2a933e;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc6c1d934 = h_14bd3e67c9;
         let k_efda349415 = h_1fe9c8964e;
         let k_efdfd73616 = h_b20aad09fe;
         let k_f012f97c48 = h_1fe9c8964e;
-        let k_f01529cf37 = h_d55def9027;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c74170 = h_024bef8227;
@@ -12067,20 +12777,10 @@ impl<T: Real> Prepared<T> {
         let k_f0ec9c1c57 = h_45b443cda4;
         let k_f0ef7cbdc9 = h_5770be6412;
         let k_f11fda3b15 = h_35ac32db74;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_0755ca5e96;
         let k_f1334615f7 = pivot_z;
         let k_f159c4c1ca = h_fc69cb6b99;
         let k_f163d2ea91 = h_0d574c00b7;
         let k_f16e1dc9e2 = h_8ddbdcc1b5;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_2a28b2f07e = h_0f46e84527 + h_5ee43fae43;
-        let h_66f19ea279 = h_2a28b2f07e * h_9c6b370bd3;
-        let k_f1ab2ee7c8 = h_66f19ea279;
         let k_f1b5272bd4 = h_ed4a788427;
         let k_f1b6820615 = h_ae8d9da7a4;
         let k_f1bf398ecd = h_1fe9c8964e;
@@ -12091,26 +12791,26 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_baa711eb30;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_657dddf532;
+        let k_f2169f5471 = h_9eb2a8f9bd;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22730f249 = h_1fe9c8964e;
-        let k_f22dcca0a3 = h_30e1cc8f5e;
-        let k_f234a96ec0 = h_47ae010715;
+        let k_f22dcca0a3 = h_3e8d6f6ab0;
+        let k_f234a96ec0 = h_05d460cf07;
         let k_f236888382 = h_0e81779363;
         let k_f24572edfa = h_0e81779363;
-        let h_a7d70470ed = h_02a763fc32 * h_08dd137ca8 * h_7a402b5b5c;
-        let k_f256e709e3 = h_a7d70470ed;
+        let h_d831ab64b9 = h_16bb0c2146 * h_38ee93bace;
+        let h_9922f044a7 = T::c(0.16666666666666666) * h_d831ab64b9;
+        let k_f256e709e3 = h_9922f044a7;
         let k_f2684bba6c = h_4f6e71a2e4;
         let k_f29658d3ee = h_76ed16e3d7;
         let k_f29659d3ee = h_86422b7cd6;
         let k_f2965ed3ee = h_7833f6f99f;
         let k_f29ef41453 = rocket_mass;
-        let k_f2accf0b2a = h_14e85f0851;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
+        let k_f2accf0b2a = h_56f3f6abbe;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
-        let k_f2e7ccb2fc = h_15e663fca2;
+        let k_f2e7ccb2fc = h_6a7ff750fc;
         let k_f2ebb30610 = h_1fe9c8964e;
         let k_f2fdd562ff = rocket_mass;
         let k_f3094ea7a2 = rocket_mass;
@@ -12120,12 +12820,13 @@ impl<T: Real> Prepared<T> {
         let k_f39f1d2b94 = h_f32cd54148;
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
+        let k_f3ab7516cf = h_1fe9c8964e;
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3c85d378d = h_0e81779363;
         let k_f3ebca7687 = h_1fe9c8964e;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
         let k_f45f27a751 = h_fcc68df7f1;
@@ -12134,7 +12835,7 @@ impl<T: Real> Prepared<T> {
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
-        let k_f489a7fecd = h_993debab13;
+        let k_f489a7fecd = h_8bf52c3281;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f492ffefd3 = h_532b717602;
         let k_f49d3a4b05 = h_6881798312;
@@ -12160,13 +12861,12 @@ impl<T: Real> Prepared<T> {
         let k_f5f0f4620a = h_4f6e71a2e4;
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f60bc46601 = h_0e81779363;
-        let k_f615dd67d4 = h_010d0f7df8;
+        let k_f6112e691b = h_1fe9c8964e;
+        let k_f615dd67d4 = h_6c2ff9761f;
         let k_f6270e5959 = h_1fe9c8964e;
         let k_f63f0909ad = h_1fe9c8964e;
-        let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
-        let k_f63f710f01 = h_bcf56426ce;
-        let k_f65622323c = h_4604118f2b;
-        let k_f65623323c = h_a5e911a62e;
+        let h_8edc50397b = T::c(-0.03333333333333333) * h_3a47067fb4;
+        let k_f63f710f01 = h_8edc50397b;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
         let k_f66cbe46fe = h_6881798312;
@@ -12176,9 +12876,10 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_2378e1dffb;
+        let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6acb112eb = h_1fe9c8964e;
+        let k_f6b727f96a = h_1fe9c8964e;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
         let h_9d04a6d471 = h_77c8e3be9f * h_d3b07c2212;
@@ -12196,12 +12897,12 @@ impl<T: Real> Prepared<T> {
         let k_f7c61e6674 = h_3b03d724de;
         let k_f7e0626ca5 = rocket_mass;
         let k_f7e7ad268b = h_aa8d9a0527;
-        let h_e99ace636a = h_3c132b9cde * h_7a402b5b5c;
-        let h_a8f3cf91ee = h_98215528fe + h_e99ace636a;
-        let h_dfd6a95e9a = h_a8f3cf91ee * ramp_length;
-        let h_9abb6f6987 = h_dfd6a95e9a + h_e740014ceb;
-        let h_b1fe0a3ebe = h_9abb6f6987 * h_c51d3c1730;
-        let k_f7e7c13d59 = h_b1fe0a3ebe;
+        let h_3a5ec72a56 = T::c(-6.0) * h_8dbed87d34;
+        let h_c04a8e33b4 = h_2d68f0464a + h_3a5ec72a56;
+        let h_9c629ac8ab = h_c04a8e33b4 * ramp_length;
+        let h_c15a3bfebf = h_9c629ac8ab + h_e740014ceb;
+        let h_f2e721158a = h_c15a3bfebf * h_c51d3c1730;
+        let k_f7e7c13d59 = h_f2e721158a;
         let k_f7ecc2bab1 = rocket_mass;
         let k_f7ff0ed6d4 = h_1fe9c8964e;
         let k_f808521d7e = h_9f6c29308b;
@@ -12209,12 +12910,11 @@ impl<T: Real> Prepared<T> {
         let k_f81ce8b352 = h_1fe9c8964e;
         let k_f83fd658f4 = h_0e81779363;
         let k_f85ba14577 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
-        let k_f8905fc6d4 = h_98215528fe;
-        let k_f89060c6d4 = h_c0d7fc20c4;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
         let k_f8b9707496 = h_36b281030b;
         let k_f8c028f47a = h_e5f1097068;
         let k_f8c39c25bf = h_0e81779363;
@@ -12238,29 +12938,25 @@ impl<T: Real> Prepared<T> {
         let k_f9755d8bf9 = h_5249c27cc6;
         let k_f9907e9651 = rocket_mass;
         let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f994c7e8ab = h_0be27f79af;
+        let k_f994c7e8ab = h_c4c87c956b;
         let k_f99af24148 = h_079fa9776a;
         let k_f9b8b5aeb8 = h_c57e2a933e;
         let k_f9be483684 = h_db941e9a01;
-        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
-        let k_f9d0b2299f = h_fcd56182da;
+        let h_e2093a71cb = h_82c18aad4d * h_a6d6f77c49;
+        let k_f9d0b2299f = h_e2093a71cb;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_cebbce4814 = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a725f3779d;
-        let h_a6f9034b70 = gravity * h_cebbce4814;
-        let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
-        let k_f9d9faa03c = h_1940c30286;
+        let h_da472db1b0 = h_32e5f1cb63 + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
+            + h_a1b083d044;
+        let h_df0d2e26b5 = gravity * h_da472db1b0;
+        let h_8f05a55a92 = h_986b306633 + h_a8095d87f3 + h_df0d2e26b5;
+        let k_f9d9faa03c = h_8f05a55a92;
         let k_f9f086f221 = h_c57e2a933e;
-        let h_298a5daa04 = h_47e3063220 * h_f27d631fbf;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_9916496fe1 = h_298a5daa04 + h_55e7ceb688;
-        let k_fa15243ec8 = h_9916496fe1;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let k_fa2a67c523 = h_700148e033;
         let k_fa2f8fc506 = h_4f6e71a2e4;
-        let k_fa35029678 = h_22dd70f0ee;
+        let k_fa35029678 = h_b1965766af;
         let k_fa3bc71c6a = h_e440db9e8a;
         let k_fa4030d1dd = h_0e81779363;
         let k_fa4e75179f = h_0e81779363;
@@ -12270,20 +12966,21 @@ impl<T: Real> Prepared<T> {
         let k_fa71d956a7 = h_eb53bbb13a;
         let k_fa7256cd20 = h_0e81779363;
         let k_fa731fc2bb = h_0e81779363;
-        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa963d27d2 = h_0e81779363;
         let k_fa9cfebb16 = rocket_mass;
-        let k_faa54098a7 = h_c7eedebe8e;
+        let k_faa54098a7 = h_ae10dc2e91;
         let k_fab6348500 = h_e09904d166;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fae5890809 = h_0e81779363;
         let k_fafbff2fa2 = h_36b281030b;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_fb03f3b7f6 = h_0dd1abc304;
         let k_fb13e3f6ae = h_0e81779363;
-        let k_fb15aba7bf = h_ae24faad01;
+        let k_fb15aba7bf = h_dcb034baf7;
         let k_fb16693dab = h_0e81779363;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
@@ -12302,8 +12999,8 @@ impl<T: Real> Prepared<T> {
         let h_cb8ea66141 = T::c(0.16666666666666666) * h_4ca12678c0;
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
-        let h_38ec3731fd = -(h_da4dbdf868);
-        let k_fbef89d92a = h_38ec3731fd;
+        let h_c4d4005120 = -(h_46cdb8891b);
+        let k_fbef89d92a = h_c4d4005120;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc56f3c9e8 = h_c57e2a933e;
         let k_fc6773776b = h_0e81779363;
@@ -12311,13 +13008,13 @@ impl<T: Real> Prepared<T> {
         let k_fc75089655 = h_f723d41944;
         let k_fc7a5c9c21 = h_4f6e71a2e4;
         let k_fc83e03a0e = h_1fe9c8964e;
-        let k_fcad41605f = h_48ed08adf3;
         let k_fcd3594a39 = h_1fe9c8964e;
         let k_fcdc284585 = h_14bd3e67c9;
         let k_fce583dcb4 = rocket_mass;
         let k_fce9a3caf5 = rocket_mass;
         let k_fcf17285ff = h_8ddbdcc1b5;
         let k_fd11410ac0 = h_8ddbdcc1b5;
+        let h_62c2ffb246 = T::c(4.0) * h_57f0befe84;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -12335,14 +13032,6 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
-        let h_fb74ef0b68 = h_50ff316469 * h_c5e9027b04 * h_f8cff2ec95;
-        let h_d8bf84b516 = h_c4d4f1ae84 + h_fb74ef0b68;
-        let h_95719cc76a = T::c(-12.0) * h_d8bf84b516 * ramp_support;
-        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
-        let h_ae09f2d9bd = h_95719cc76a + h_b421313f79;
-        let h_02861cb9da = h_ae09f2d9bd * ramp_support;
-        let h_6c115c89a7 = T::c(4.0) * h_1342aa20a7;
         let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
@@ -12361,13 +13050,20 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
         let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
         let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
         let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
-        let h_e56f13e6bf = h_02861cb9da + h_6c115c89a7 + h_cf401c5aa9;
-        let k_fd2d014617 = h_e56f13e6bf;
+        let h_ff01ef8435 = h_6a512a8187 * h_c5e9027b04 * h_ca7438a34b;
+        let h_d2352819b0 = h_c4d4f1ae84 + h_ff01ef8435;
+        let h_82335427f4 = T::c(-12.0) * h_d2352819b0 * ramp_support;
+        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
+        let h_1f55ddff5b = h_82335427f4 + h_b421313f79;
+        let h_d88225c1f5 = h_1f55ddff5b * ramp_support;
+        let h_309204661d = h_62c2ffb246 + h_cf401c5aa9 + h_d88225c1f5;
+        let k_fd2d014617 = h_309204661d;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd412d4015 = h_86422b7cd6;
         let k_fd41334015 = h_2986915827;
@@ -12392,17 +13088,13 @@ impl<T: Real> Prepared<T> {
         let k_fe2835b6d6 = h_2986915827;
         let k_fe28700303 = h_e12c88439f;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_4c6c41ae4a = T::c(-0.3333333333333333) * h_16bb0c2146 * h_51b1c11da3;
-        let k_fe52e33fb0 = h_4c6c41ae4a;
+        let h_eb6c710d60 = T::c(-0.3333333333333333) * h_d831ab64b9;
+        let k_fe52e33fb0 = h_eb6c710d60;
         let k_fe5df774a2 = h_1fe9c8964e;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755e5b7c = h_e9f4143333;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_60ff22d6da;
-        let k_fe87189fed = h_0755ca5e96;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
         let k_feabd37a03 = h_3b6be0a956;
@@ -12415,12 +13107,13 @@ impl<T: Real> Prepared<T> {
         let k_fef00d7018 = rocket_mass;
         let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff30221d12 = h_35ac32db74;
-        let k_ff363fc611 = h_f8b3e6ab7d;
+        let k_ff363fc611 = h_095189f46b;
         let k_ff453e0c94 = h_2dc471b366;
         let k_ff69c05de6 = h_1fe9c8964e;
         let h_9a5186fd60 = h_a09ea164a6 + ramp_length;
         let h_85b303a82c = h_931dbbc63d * h_9a5186fd60;
         let k_ff6ca828ed = h_85b303a82c;
+        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
         let h_8cdbb077fd = h_46faab9065 + h_7f3adc5b60;
         let h_5e29478f7d = h_8cdbb077fd * h_d7b5d75a1b;
         let k_ff6ca928ed = h_5e29478f7d;
@@ -12430,9 +13123,11 @@ impl<T: Real> Prepared<T> {
         let h_16a6d10e3e = T::c(0.002777777777777778) * h_a34c409534 * h_bb9fa26f7c;
         let k_ff9e007648 = h_16a6d10e3e;
         let k_ffc2a30240 = h_ded2308648;
+        let h_b9e3182102 = T::c(-0.125) * h_f31169683f;
+        let k_ffddb48a64 = h_b9e3182102;
         let k_ffddcea2f1 = rocket_mass;
         let k_fff1931f8c = h_1fe9c8964e;
-        let k_fff80ac497 = h_b1fe0a3ebe;
+        let k_fff80ac497 = h_f2e721158a;
         let k_fffb1deb41 = h_a78c525189;
         Prepared {
             gravity,
@@ -12495,6 +13190,7 @@ impl<T: Real> Prepared<T> {
             h_60a03c53f9,
             h_65f521642f,
             h_69d2df1fb4,
+            h_6ff36d3fe3,
             h_7d41df5a06,
             h_8b0881d439,
             h_8e8d1857cf,
@@ -12636,7 +13332,6 @@ impl<T: Real> Prepared<T> {
             k_04af3252f2,
             k_04bedb568e,
             k_04cb4e0514,
-            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -12667,23 +13362,27 @@ impl<T: Real> Prepared<T> {
             k_0643902347,
             k_066327ab0b,
             k_067a317406,
+            k_067e534526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_068a4faf9e,
             k_069f9c4f71,
             k_06a339b8f7,
             k_06aedbb2ab,
             k_06b22a2039,
-            k_06bd8b5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
             k_06c38d7605,
             k_07014ced3e,
             k_070b5fa684,
+            k_071d26af11,
             k_071ec94b82,
             k_07296c7873,
             k_073c9940a3,
             k_07430d622b,
             k_076322f28e,
             k_0764e04abb,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07a05452a2,
             k_07a05552a2,
@@ -12755,9 +13454,6 @@ impl<T: Real> Prepared<T> {
             k_0a74a743e4,
             k_0aa4a87167,
             k_0aa760376e,
-            k_0aaae8fcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0abad05e6f,
             k_0acf563111,
             k_0ad65466bc,
@@ -12780,7 +13476,6 @@ impl<T: Real> Prepared<T> {
             k_0bc77d145a,
             k_0be5982127,
             k_0c04be8406,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b7b29e6,
             k_0c258457c0,
@@ -12796,21 +13491,16 @@ impl<T: Real> Prepared<T> {
             k_0c476d9f17,
             k_0c4c659bb3,
             k_0c575ac085,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbd440269,
-            k_0cc1480529,
-            k_0cc14a0529,
-            k_0cc14b0529,
             k_0ccde6447c,
             k_0cd03d855c,
             k_0cd2d750de,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d02ed1ef3,
             k_0d06ff24a4,
             k_0d4188b6c1,
@@ -12835,9 +13525,6 @@ impl<T: Real> Prepared<T> {
             k_0eaacb2ee6,
             k_0eb6799831,
             k_0f08144c4a,
-            k_0f088dee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f111fe242,
             k_0f1ec55fc3,
             k_0f2f44dc37,
@@ -12848,6 +13535,7 @@ impl<T: Real> Prepared<T> {
             k_0f801711b1,
             k_0f83689d96,
             k_0f91739310,
+            k_0f9581bd80,
             k_0f9f960998,
             k_0fa7cfc20f,
             k_0fc4ac8521,
@@ -12886,6 +13574,7 @@ impl<T: Real> Prepared<T> {
             k_112e4cbfe7,
             k_112efe3986,
             k_1133063885,
+            k_114e0dddca,
             k_117b9d0ebf,
             k_118313e598,
             k_119bc7c4e3,
@@ -12960,15 +13649,13 @@ impl<T: Real> Prepared<T> {
             k_1537709b59,
             k_153bcedab1,
             k_153eabf1c2,
+            k_154310e1a3,
             k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
             k_156e5de194,
             k_1583826d21,
             k_1590ba15fe,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
             k_16362a0947,
@@ -12985,6 +13672,7 @@ impl<T: Real> Prepared<T> {
             k_1682cec939,
             k_168532cabb,
             k_1685955b16,
+            k_16b94098de,
             k_16cebe4670,
             k_16e1282e29,
             k_1705f5863c,
@@ -13016,10 +13704,10 @@ impl<T: Real> Prepared<T> {
             k_1975ece2f7,
             k_1975ede2f7,
             k_1975eee2f7,
+            k_19a24dc532,
             k_19ad227f38,
             k_19d46d8eba,
             k_19e2f34dbb,
-            k_19ea4d0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -13052,6 +13740,7 @@ impl<T: Real> Prepared<T> {
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1b35f2c152,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
@@ -13081,17 +13770,17 @@ impl<T: Real> Prepared<T> {
             k_1c4046d2c4,
             k_1c4170b354,
             k_1c5102aa7d,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
             k_1c8eeb41e5,
             k_1c8f8ea511,
             k_1c92327cd8,
-            k_1c9eca1ce8,
-            k_1c9ecb1ce8,
-            k_1c9ecd1ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1cdfb4b79b,
             k_1d0010ed76,
             k_1d399aedce,
-            k_1d3f1b4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d9296dc30,
@@ -13101,20 +13790,17 @@ impl<T: Real> Prepared<T> {
             k_1dabc19d80,
             k_1de5bd8b0b,
             k_1df459afe8,
+            k_1df7388c61,
             k_1e071ba427,
             k_1e2ca07e11,
             k_1e2fe1d0b6,
             k_1e33acfc54,
             k_1e36a14036,
             k_1e5a91bea7,
-            k_1e5dfc9f40,
-            k_1e5dfd9f40,
-            k_1e5dff9f40,
             k_1e70b09540,
             k_1e7a34baed,
             k_1eb478e84d,
             k_1ee6a44710,
-            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
@@ -13139,6 +13825,11 @@ impl<T: Real> Prepared<T> {
             k_201afd1769,
             k_203b69e24c,
             k_204a360eec,
+            k_206785572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_208d9998a2,
             k_209694ef51,
@@ -13171,6 +13862,11 @@ impl<T: Real> Prepared<T> {
             k_21989fa62a,
             k_21a24f16da,
             k_21b0203a2b,
+            k_21bc64bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21c2bdaf8b,
             k_21cbb00832,
@@ -13208,6 +13904,7 @@ impl<T: Real> Prepared<T> {
             k_23476a01ce,
             k_2366015b23,
             k_236df3f6e2,
+            k_2381474a85,
             k_23a0972521,
             k_23a2a30c80,
             k_23a47b5aaf,
@@ -13230,7 +13927,6 @@ impl<T: Real> Prepared<T> {
             k_249b8e671f,
             k_24b9069714,
             k_24c6d1defd,
-            k_24d5a458a3,
             k_24e68405d8,
             k_24edad0b6d,
             k_24fad3216b,
@@ -13254,12 +13950,8 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
             k_26008cda10,
             k_26035bd29a,
-            k_2633d01cb4,
             k_263907c8af,
             k_263b762468,
             k_267c625571,
@@ -13278,9 +13970,6 @@ impl<T: Real> Prepared<T> {
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27a3048018,
@@ -13294,16 +13983,12 @@ impl<T: Real> Prepared<T> {
             k_280af17eb8,
             k_280ba9c50c,
             k_282a5c8aab,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
             k_28414f30d1,
             k_28415030d1,
             k_28569d52f8,
             k_2857926bf0,
             k_289fe7f252,
             k_28c10a8280,
-            k_28c1a947aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28ecc33d88,
@@ -13318,6 +14003,11 @@ impl<T: Real> Prepared<T> {
             k_29807c8175,
             k_29a4eaa429,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8328757,
             k_29f08d378d,
             k_29f3329713,
             k_2a0dbdb68f,
@@ -13349,6 +14039,7 @@ impl<T: Real> Prepared<T> {
             k_2be6eb01a4,
             k_2bf1411903,
             k_2c13cf9cb1,
+            k_2c3f092cef,
             k_2c5d6d499f,
             k_2c81988852,
             k_2c9e7232e0,
@@ -13364,6 +14055,11 @@ impl<T: Real> Prepared<T> {
             k_2ce45ad698,
             k_2cf5013fe1,
             k_2cf63e7c4b,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d19bcbe1b,
             k_2d4797f6bb,
             k_2d4e48a5fb,
@@ -13374,6 +14070,11 @@ impl<T: Real> Prepared<T> {
             k_2def1c8923,
             k_2dfdbeaf61,
             k_2e03c13bfe,
+            k_2e0dd72ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
@@ -13410,9 +14111,15 @@ impl<T: Real> Prepared<T> {
             k_2fd9505c74,
             k_2fdd4d40e8,
             k_2fe35358dd,
+            k_30108891b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
             k_302d536097,
             k_3042464f80,
             k_3047b91332,
+            k_304b1c60f8,
             k_30567898ce,
             k_3058dbb804,
             k_305bb10919,
@@ -13428,7 +14135,6 @@ impl<T: Real> Prepared<T> {
             k_30d7ae1628,
             k_30d9bc18fc,
             k_30dedfde94,
-            k_30fd691cbb,
             k_3103f13905,
             k_3104709fac,
             k_31198dfdb8,
@@ -13438,6 +14144,9 @@ impl<T: Real> Prepared<T> {
             k_315a358706,
             k_315a368706,
             k_315a6822a7,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_316277ccee,
             k_316c901042,
             k_31778998b7,
@@ -13448,6 +14157,11 @@ impl<T: Real> Prepared<T> {
             k_31be98558e,
             k_31c91a390f,
             k_31d6f66291,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbabe2c9,
             k_31ea8183bd,
             k_31fcd3cbb7,
             k_31fd275254,
@@ -13462,9 +14176,7 @@ impl<T: Real> Prepared<T> {
             k_32701ad5c4,
             k_3280c05592,
             k_328873d9ea,
-            k_32c6b28b36,
-            k_32c6b38b36,
-            k_32c6b88b36,
+            k_32ab33d80d,
             k_32ec025ff8,
             k_32ff832450,
             k_331a33c4db,
@@ -13506,9 +14218,6 @@ impl<T: Real> Prepared<T> {
             k_34c75cdfd6,
             k_34cfeafecf,
             k_34e7c329db,
-            k_3533ca9351,
-            k_3533cb9351,
-            k_3533d19351,
             k_354770734a,
             k_3561d0bd0f,
             k_3561d5bd0f,
@@ -13553,6 +14262,7 @@ impl<T: Real> Prepared<T> {
             k_3755c00b4b,
             k_375673ee1f,
             k_375f16dc19,
+            k_37803da5c3,
             k_37814609ee,
             k_3790e506f2,
             k_37a4f0bd21,
@@ -13563,7 +14273,6 @@ impl<T: Real> Prepared<T> {
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
-            k_37f0e6ce6f,
             k_37f7890b32,
             k_3805a54b34,
             k_380dadc250,
@@ -13578,6 +14287,11 @@ impl<T: Real> Prepared<T> {
             k_3842eb3abf,
             k_3847a33c15,
             k_387787d1ee,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2f47f0,
             k_388cee17de,
             k_38a1af1e2d,
             k_38da1d1f43,
@@ -13624,9 +14338,11 @@ impl<T: Real> Prepared<T> {
             k_3abd0283fd,
             k_3ac329ec0f,
             k_3adfd816fd,
+            k_3ae865ef1f,
             k_3aebc0a07f,
             k_3aeea99f36,
             k_3af2252bbd,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3b58506788,
             k_3b5ba7f90f,
@@ -13635,6 +14351,11 @@ impl<T: Real> Prepared<T> {
             k_3bb072e67d,
             k_3bb073e67d,
             k_3bbf8353d6,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f4cdfa,
             k_3bdb159b00,
             k_3be4acb9e5,
             k_3bfbc12419,
@@ -13669,6 +14390,7 @@ impl<T: Real> Prepared<T> {
             k_3de2262057,
             k_3de2272057,
             k_3dfdbef04c,
+            k_3e3c4b0c57,
             k_3e40f4e4d3,
             k_3e45914825,
             k_3e4a3d2f16,
@@ -13711,8 +14433,6 @@ impl<T: Real> Prepared<T> {
             k_405639035a,
             k_4084e373c0,
             k_409629a5e8,
-            k_409dc7dd46,
-            k_409dc8dd46,
             k_40a8da8046,
             k_40b9b0d3a1,
             k_40bd7814d1,
@@ -13743,8 +14463,14 @@ impl<T: Real> Prepared<T> {
             k_425a3b7c1b,
             k_4283d603a8,
             k_429b0e3ba4,
+            k_42a1156ecb,
             k_42a4ad89b5,
             k_42b969de7f,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bcd03e6b,
             k_42cce940a8,
             k_42da32782c,
             k_42db836492,
@@ -13792,9 +14518,15 @@ impl<T: Real> Prepared<T> {
             k_4568c5f441,
             k_456b6690c7,
             k_457b07b295,
+            k_458c43cf57,
             k_459827537f,
             k_459828537f,
             k_459829537f,
+            k_45a1d5e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_45ab245809,
             k_45c458ed2f,
             k_45d527186d,
@@ -13913,6 +14645,7 @@ impl<T: Real> Prepared<T> {
             k_4c90ef0e74,
             k_4c991c5c39,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4cf219333e,
             k_4cf5f2a450,
             k_4cf9bc58cf,
@@ -14024,7 +14757,6 @@ impl<T: Real> Prepared<T> {
             k_5298dc76bb,
             k_52b4c812bc,
             k_52c0405631,
-            k_5304431e89,
             k_53048928b5,
             k_5327328cda,
             k_532780d50c,
@@ -14086,6 +14818,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567814bc49,
             k_567be10055,
             k_5692d97a86,
             k_56a4c4562a,
@@ -14107,9 +14840,6 @@ impl<T: Real> Prepared<T> {
             k_5734e7f6c4,
             k_573e644831,
             k_574c9580cb,
-            k_575ce5e652,
-            k_575ce6e652,
-            k_575cece652,
             k_57bea0ee12,
             k_57c546ffbe,
             k_57c56a38a2,
@@ -14171,9 +14901,6 @@ impl<T: Real> Prepared<T> {
             k_5a9b5f3856,
             k_5a9c457388,
             k_5ac37c3d00,
-            k_5ad8f6d92c,
-            k_5ad8f8d92c,
-            k_5ad8f9d92c,
             k_5ae6e86557,
             k_5afdbc74e2,
             k_5b05b96a2c,
@@ -14186,6 +14913,7 @@ impl<T: Real> Prepared<T> {
             k_5b841c04a6,
             k_5b9a5e363e,
             k_5ba541b7e4,
+            k_5bb3652f85,
             k_5bbed2f691,
             k_5bc1b06488,
             k_5bc26297fd,
@@ -14193,7 +14921,6 @@ impl<T: Real> Prepared<T> {
             k_5be02cf540,
             k_5be0e50aa6,
             k_5bfe977bd4,
-            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c37527d04,
@@ -14219,9 +14946,6 @@ impl<T: Real> Prepared<T> {
             k_5d0ab14f4c,
             k_5d35e26df4,
             k_5d38c995c2,
-            k_5d4218d49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
             k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
@@ -14235,6 +14959,11 @@ impl<T: Real> Prepared<T> {
             k_5de0c4a633,
             k_5debd67161,
             k_5dee3b7a5d,
+            k_5e1298d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e197795b5,
             k_5e2078b98f,
             k_5e24fddd26,
@@ -14273,7 +15002,6 @@ impl<T: Real> Prepared<T> {
             k_6013f2355f,
             k_6028825eb1,
             k_6042ed9fef,
-            k_60445aabcc,
             k_604cf55790,
             k_6067f06980,
             k_6079034c78,
@@ -14316,6 +15044,11 @@ impl<T: Real> Prepared<T> {
             k_6222e556cd,
             k_6229212235,
             k_62303ac057,
+            k_6232c799f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_6237f45e57,
             k_6238417764,
             k_62408605fd,
@@ -14358,6 +15091,7 @@ impl<T: Real> Prepared<T> {
             k_640eccf023,
             k_6428064f87,
             k_6465d9e517,
+            k_646d70aa1b,
             k_6477632314,
             k_647fc1412d,
             k_648a09f49c,
@@ -14368,9 +15102,6 @@ impl<T: Real> Prepared<T> {
             k_64bf1f8d5f,
             k_64c05ae2bb,
             k_64db83b73c,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_650c1e7e6d,
@@ -14388,9 +15119,6 @@ impl<T: Real> Prepared<T> {
             k_65723fe20c,
             k_65839f3cdc,
             k_65840a01ef,
-            k_659fd91b53,
-            k_659fdf1b53,
-            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -14406,7 +15134,13 @@ impl<T: Real> Prepared<T> {
             k_668181fe82,
             k_66ad9d435d,
             k_66b2b7f031,
+            k_66c6a568d1,
             k_66ca0b2a61,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_66eaa23f00,
             k_66f76f9d98,
             k_67100fb6ea,
@@ -14414,9 +15148,6 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
             k_675f477a7b,
             k_67804c3a59,
             k_678353d9bb,
@@ -14440,9 +15171,6 @@ impl<T: Real> Prepared<T> {
             k_68c5560fcd,
             k_68d0619562,
             k_68e9e089ca,
-            k_68fa922416,
-            k_68fa932416,
-            k_68fa952416,
             k_68fffe0370,
             k_68ffff0370,
             k_6900000370,
@@ -14497,8 +15225,6 @@ impl<T: Real> Prepared<T> {
             k_6c1a47e350,
             k_6c1df52d74,
             k_6c33cc031e,
-            k_6c3e37b6f5,
-            k_6c3e38b6f5,
             k_6c5a97e13b,
             k_6c77e94c7f,
             k_6c814fb728,
@@ -14607,9 +15333,6 @@ impl<T: Real> Prepared<T> {
             k_71861bc194,
             k_71bf6e231e,
             k_71c45de9a4,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45ef691,
             k_71d823114c,
             k_7217da1f72,
             k_721e0cdbcc,
@@ -14640,11 +15363,13 @@ impl<T: Real> Prepared<T> {
             k_73b29c1a46,
             k_73b7f92bd5,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73f08761f3,
             k_73fb6bc900,
             k_73fd8765b8,
             k_740d744a4b,
             k_741ffa8a45,
+            k_74231b9156,
             k_742a264bbf,
             k_745805888e,
             k_7463a7dbbc,
@@ -14691,9 +15416,6 @@ impl<T: Real> Prepared<T> {
             k_776af80937,
             k_777493ba3b,
             k_778fe532e9,
-            k_779b6e5cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -14724,7 +15446,6 @@ impl<T: Real> Prepared<T> {
             k_796870e5a7,
             k_7968de83ab,
             k_79954e5e92,
-            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af5efc44,
@@ -14770,11 +15491,13 @@ impl<T: Real> Prepared<T> {
             k_7cc0285a2b,
             k_7ccdf5a79d,
             k_7cd3a30538,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf60fe56,
             k_7ce58f6050,
             k_7d07bfdfcb,
             k_7d28a57c4a,
             k_7d2c30c997,
-            k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d5bea5a1c,
@@ -14800,6 +15523,11 @@ impl<T: Real> Prepared<T> {
             k_7ef3449c8f,
             k_7ef40fb241,
             k_7f02517671,
+            k_7f0584be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f153733b2,
             k_7f1a1a68ce,
             k_7f312b4642,
@@ -14838,6 +15566,11 @@ impl<T: Real> Prepared<T> {
             k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
             k_80f90c8389,
             k_80fcbfe50d,
             k_810148dc5d,
@@ -14895,6 +15628,7 @@ impl<T: Real> Prepared<T> {
             k_841e94b5d9,
             k_8448532704,
             k_845a82b317,
+            k_84666d3855,
             k_847f83b4a2,
             k_84aaffe701,
             k_84bfed6958,
@@ -14939,6 +15673,7 @@ impl<T: Real> Prepared<T> {
             k_86eebb02f3,
             k_86f485369a,
             k_86fad0d610,
+            k_86fdd069b6,
             k_870574434a,
             k_87228606a6,
             k_872b0dd4dc,
@@ -14966,7 +15701,6 @@ impl<T: Real> Prepared<T> {
             k_8824f34c5b,
             k_8839e29f22,
             k_8839e7517f,
-            k_886def8bc6,
             k_88885da81a,
             k_888862a81a,
             k_888863a81a,
@@ -14989,14 +15723,17 @@ impl<T: Real> Prepared<T> {
             k_8990c5c4bc,
             k_89a01cdc63,
             k_89b627dc80,
+            k_89ba8cd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
             k_89bc7d9c96,
+            k_89e08ed4ee,
             k_89e426098c,
             k_89ef25d351,
             k_89f93464f4,
             k_8a0ec0f2de,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a85e89091,
             k_8a8c907560,
@@ -15025,15 +15762,17 @@ impl<T: Real> Prepared<T> {
             k_8b70eee9e8,
             k_8b78cacb3f,
             k_8b8218a244,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c5cba2,
             k_8b84ca3749,
             k_8ba39c7d52,
             k_8bc3db86c4,
             k_8c02ec74ae,
             k_8c05de0e1a,
             k_8c0661c9a1,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -15045,6 +15784,14 @@ impl<T: Real> Prepared<T> {
             k_8cb094992c,
             k_8cba84dc11,
             k_8cd81fdc15,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
             k_8cf8584ac3,
             k_8cfcba4c9e,
             k_8cffe60660,
@@ -15134,9 +15881,6 @@ impl<T: Real> Prepared<T> {
             k_923a762ab6,
             k_92400627fb,
             k_924eb336c1,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_928dec0cf9,
             k_928f4ea967,
             k_92a3bd3a48,
@@ -15153,7 +15897,9 @@ impl<T: Real> Prepared<T> {
             k_936c29d8b1,
             k_937889bb46,
             k_9385deea94,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
             k_93d1de6b2f,
             k_94024ed68a,
             k_94024fd68a,
@@ -15172,6 +15918,7 @@ impl<T: Real> Prepared<T> {
             k_95140f1bab,
             k_9521fb7599,
             k_95330138b6,
+            k_95393338ad,
             k_95477d155b,
             k_95477e155b,
             k_95477f155b,
@@ -15180,6 +15927,7 @@ impl<T: Real> Prepared<T> {
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957a1a04ac,
             k_957d9e0a5a,
             k_958d047d98,
             k_95921099a6,
@@ -15187,8 +15935,8 @@ impl<T: Real> Prepared<T> {
             k_959c31460a,
             k_95a12325e2,
             k_95a811e614,
-            k_95b1c82ee3,
             k_95c7d497b5,
+            k_95d825ad17,
             k_95f19b9157,
             k_95f44aef93,
             k_960bbb7bd1,
@@ -15199,6 +15947,7 @@ impl<T: Real> Prepared<T> {
             k_9621ba98fa,
             k_962eda9e62,
             k_963502e527,
+            k_9640d64b0d,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -15219,9 +15968,6 @@ impl<T: Real> Prepared<T> {
             k_9715ca0eca,
             k_9715cb0eca,
             k_972420b7c3,
-            k_974465025b,
-            k_97446a025b,
-            k_97446b025b,
             k_974bb3a085,
             k_9757e6d817,
             k_97601b3022,
@@ -15238,7 +15984,13 @@ impl<T: Real> Prepared<T> {
             k_982e740df1,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c76f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_98ae95fd7e,
+            k_98b956d6ed,
             k_98dcb0c3d6,
             k_98f090558e,
             k_990c27f69a,
@@ -15249,6 +16001,11 @@ impl<T: Real> Prepared<T> {
             k_991f207f7a,
             k_99322de40e,
             k_995099bbb3,
+            k_995863fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_9965549067,
             k_99b06ad861,
             k_99c1491a84,
@@ -15268,6 +16025,7 @@ impl<T: Real> Prepared<T> {
             k_9abaafe66c,
             k_9ad7293e30,
             k_9ae3029289,
+            k_9aeb17af01,
             k_9afdafc526,
             k_9b0cee8cd1,
             k_9b117a0543,
@@ -15304,6 +16062,11 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb14b0c50,
             k_9cb78e4c62,
             k_9ce1d18d55,
             k_9d0d029147,
@@ -15352,6 +16115,7 @@ impl<T: Real> Prepared<T> {
             k_9fad883c4e,
             k_9fb0f95be7,
             k_9fbd790c17,
+            k_9fe58a2ff4,
             k_a003432774,
             k_a00bf08e2d,
             k_a044c93249,
@@ -15404,9 +16168,6 @@ impl<T: Real> Prepared<T> {
             k_a3ac551105,
             k_a3decc96cb,
             k_a3e212a7b7,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a3f51f8265,
             k_a3ff2d8f89,
             k_a40beeab74,
@@ -15460,6 +16221,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a6fe5f1363,
+            k_a7027d6c2b,
             k_a710426d24,
             k_a729aab06b,
             k_a729adb06b,
@@ -15493,9 +16255,6 @@ impl<T: Real> Prepared<T> {
             k_a9ad5181a8,
             k_a9cb45574e,
             k_a9ee9df062,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aa0dd07922,
             k_aa1e31bac0,
             k_aa3be63ba5,
@@ -15528,9 +16287,6 @@ impl<T: Real> Prepared<T> {
             k_ab7970653b,
             k_ab7976653b,
             k_ab7977653b,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7ba30d1c,
             k_aba31e26d0,
             k_aba8daf191,
             k_abcb06e416,
@@ -15542,9 +16298,6 @@ impl<T: Real> Prepared<T> {
             k_ac1e7db866,
             k_ac2f71ebed,
             k_ac2f72ebed,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
             k_ac6727b06f,
             k_acc4b8ed38,
             k_acc842125c,
@@ -15568,14 +16321,13 @@ impl<T: Real> Prepared<T> {
             k_adc7eaeda4,
             k_adc8cf0794,
             k_adc8d00794,
-            k_addcb2737e,
-            k_addcb8737e,
-            k_addcb9737e,
+            k_addf012ab4,
             k_adfede41b8,
             k_ae00c508a5,
             k_ae0f881cf2,
             k_ae13c8e49f,
             k_ae23e22f04,
+            k_ae34c39f52,
             k_ae35e6ee75,
             k_ae4a09c340,
             k_ae4bea7280,
@@ -15629,6 +16381,11 @@ impl<T: Real> Prepared<T> {
             k_b0c0c37cc4,
             k_b1189d3b26,
             k_b118d79969,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af77593,
             k_b14340b226,
             k_b14b717b67,
             k_b14b777b67,
@@ -15660,6 +16417,7 @@ impl<T: Real> Prepared<T> {
             k_b284f9b4f6,
             k_b286fcb97d,
             k_b288980a17,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2da3ae6e5,
             k_b2da3be6e5,
@@ -15689,8 +16447,6 @@ impl<T: Real> Prepared<T> {
             k_b3f4cb8244,
             k_b4005776e8,
             k_b408d111d2,
-            k_b411686d12,
-            k_b411696d12,
             k_b44784086f,
             k_b449bd4ec0,
             k_b460f96965,
@@ -15722,6 +16478,7 @@ impl<T: Real> Prepared<T> {
             k_b60dc1c220,
             k_b61d7d3538,
             k_b625d10437,
+            k_b6324b2e5c,
             k_b65477986b,
             k_b659068b42,
             k_b6590b8b42,
@@ -15763,6 +16520,7 @@ impl<T: Real> Prepared<T> {
             k_b857e3ab1b,
             k_b858d6177d,
             k_b878527f91,
+            k_b893595abb,
             k_b896700b80,
             k_b8a475a34e,
             k_b8b135a592,
@@ -15792,9 +16550,6 @@ impl<T: Real> Prepared<T> {
             k_ba1d8bbcc9,
             k_ba234264db,
             k_ba4022b846,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba6099f212,
             k_ba75ef5f76,
@@ -15826,6 +16581,12 @@ impl<T: Real> Prepared<T> {
             k_bc1a008d48,
             k_bc258de0da,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400c74cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
@@ -15887,9 +16648,6 @@ impl<T: Real> Prepared<T> {
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -15919,6 +16677,7 @@ impl<T: Real> Prepared<T> {
             k_c094c2fcff,
             k_c0957c63aa,
             k_c0958163aa,
+            k_c09f75e9aa,
             k_c0a371a396,
             k_c0a95a4c88,
             k_c0bb927ef3,
@@ -15954,6 +16713,11 @@ impl<T: Real> Prepared<T> {
             k_c255177e68,
             k_c25849ed45,
             k_c25d2f0847,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
             k_c270af4188,
             k_c27546e12d,
             k_c279245b1f,
@@ -16035,10 +16799,10 @@ impl<T: Real> Prepared<T> {
             k_c7763604f6,
             k_c790f5df64,
             k_c7c86c3066,
-            k_c7d0be12b8,
             k_c7da0162eb,
             k_c7e9a292ac,
             k_c7ec6c175d,
+            k_c7ed4649d0,
             k_c7f953a423,
             k_c82c5f8e51,
             k_c839b4f3b9,
@@ -16046,9 +16810,6 @@ impl<T: Real> Prepared<T> {
             k_c83a583deb,
             k_c83e02c913,
             k_c83eaa6616,
-            k_c84542ec11,
-            k_c84543ec11,
-            k_c84544ec11,
             k_c851a1fd6c,
             k_c85dfa7e2d,
             k_c861257805,
@@ -16166,18 +16927,13 @@ impl<T: Real> Prepared<T> {
             k_cedd477af5,
             k_cee3c361fb,
             k_cef7ffb517,
-            k_cf11399ca0,
-            k_cf113a9ca0,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1f7feeb4,
             k_cf2862ad59,
-            k_cf33f712bc,
             k_cf48525c82,
             k_cf4d2fc7b9,
             k_cf4feac765,
-            k_cf6b891729,
             k_cf71f1f85c,
             k_cf8edf42e4,
             k_cf958b6eff,
@@ -16193,6 +16949,7 @@ impl<T: Real> Prepared<T> {
             k_d04683336b,
             k_d06b1d65a9,
             k_d079dca13f,
+            k_d0808b0b14,
             k_d08498f10d,
             k_d0a5bb1623,
             k_d0b2493983,
@@ -16211,8 +16968,6 @@ impl<T: Real> Prepared<T> {
             k_d181bb0414,
             k_d1b39a560e,
             k_d1b5f461c7,
-            k_d1be257e0f,
-            k_d1be267e0f,
             k_d1c27f0282,
             k_d1e155618f,
             k_d2179397a1,
@@ -16227,9 +16982,6 @@ impl<T: Real> Prepared<T> {
             k_d2568f37e1,
             k_d25dec0b86,
             k_d2683e73d0,
-            k_d26a3ef2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d26d899153,
             k_d276797b97,
             k_d2864a8dc0,
@@ -16276,6 +17028,7 @@ impl<T: Real> Prepared<T> {
             k_d51c31d281,
             k_d53285e119,
             k_d552f38d08,
+            k_d55856684e,
             k_d570195e72,
             k_d57859f14e,
             k_d586485c86,
@@ -16313,7 +17066,6 @@ impl<T: Real> Prepared<T> {
             k_d7df7353a9,
             k_d7df7653a9,
             k_d7f672e7c3,
-            k_d7f8c459d9,
             k_d80843bf63,
             k_d80844bf63,
             k_d80845bf63,
@@ -16335,6 +17087,7 @@ impl<T: Real> Prepared<T> {
             k_d91bcf94ed,
             k_d9242df41a,
             k_d92ee356d7,
+            k_d930246bbf,
             k_d9383e194c,
             k_d95a30b9e4,
             k_d95febe5ad,
@@ -16378,6 +17131,7 @@ impl<T: Real> Prepared<T> {
             k_dcb1e688bf,
             k_dccc83ccbd,
             k_dce5944898,
+            k_dd139a4452,
             k_dd27d4a3e5,
             k_dd2844826c,
             k_dd33d4fa3d,
@@ -16434,11 +17188,11 @@ impl<T: Real> Prepared<T> {
             k_e0079c992d,
             k_e008fdf413,
             k_e01acc7f02,
-            k_e020d64388,
             k_e06c4a56ec,
             k_e081393130,
             k_e0bf581901,
             k_e0dd15f323,
+            k_e0eba4593d,
             k_e0f698c254,
             k_e138d48de0,
             k_e13d2f506d,
@@ -16465,7 +17219,6 @@ impl<T: Real> Prepared<T> {
             k_e283b1b900,
             k_e2906ace47,
             k_e2922d2bf1,
-            k_e296ed8867,
             k_e29de2d0a8,
             k_e2af377157,
             k_e2b688e85f,
@@ -16581,20 +17334,19 @@ impl<T: Real> Prepared<T> {
             k_e91bccc471,
             k_e94f56549f,
             k_e95148a132,
+            k_e9585f7ac8,
             k_e973b51657,
             k_e97ab564ec,
             k_e98e77af89,
             k_e9bbf633d0,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_ea172390fe,
             k_ea2626b44b,
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
-            k_ea534d4dcc,
-            k_ea534e4dcc,
-            k_ea53504dcc,
             k_ea7379b339,
             k_ea80a59228,
             k_eaa116824c,
@@ -16607,10 +17359,8 @@ impl<T: Real> Prepared<T> {
             k_eaf179f60e,
             k_eb051bef70,
             k_eb4ce1d0eb,
-            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
-            k_eb69de3ec0,
             k_eb9305c829,
             k_eb946c6997,
             k_eb9b3c3fef,
@@ -16631,14 +17381,12 @@ impl<T: Real> Prepared<T> {
             k_ec72075ab6,
             k_ec74b136a5,
             k_ec8601cdfa,
-            k_ecc58672f7,
-            k_ecc58c72f7,
-            k_ecc58d72f7,
             k_ecd77f1e09,
             k_ecf9208f83,
             k_ed0984a74e,
             k_ed17c00778,
             k_ed1a4f1006,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed4b9d49c9,
             k_ed51adb9aa,
@@ -16686,11 +17434,11 @@ impl<T: Real> Prepared<T> {
             k_efa004798a,
             k_efabf9df4b,
             k_efbd0ffb3c,
+            k_efbef55e34,
             k_efc6c1d934,
             k_efda349415,
             k_efdfd73616,
             k_f012f97c48,
-            k_f01529cf37,
             k_f02511b46a,
             k_f025c14170,
             k_f025c74170,
@@ -16708,16 +17456,10 @@ impl<T: Real> Prepared<T> {
             k_f0ec9c1c57,
             k_f0ef7cbdc9,
             k_f11fda3b15,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
             k_f1334615f7,
             k_f159c4c1ca,
             k_f163d2ea91,
             k_f16e1dc9e2,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
             k_f1b5272bd4,
             k_f1b6820615,
             k_f1bf398ecd,
@@ -16741,7 +17483,6 @@ impl<T: Real> Prepared<T> {
             k_f2965ed3ee,
             k_f29ef41453,
             k_f2accf0b2a,
-            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f2e145e6bf,
@@ -16755,6 +17496,7 @@ impl<T: Real> Prepared<T> {
             k_f39f1d2b94,
             k_f3a75ed9ea,
             k_f3aa530bae,
+            k_f3ab7516cf,
             k_f3ad04e328,
             k_f3b11d9553,
             k_f3c85d378d,
@@ -16791,12 +17533,11 @@ impl<T: Real> Prepared<T> {
             k_f5f0f4620a,
             k_f5f82dd17b,
             k_f60bc46601,
+            k_f6112e691b,
             k_f615dd67d4,
             k_f6270e5959,
             k_f63f0909ad,
             k_f63f710f01,
-            k_f65622323c,
-            k_f65623323c,
             k_f65d1a7d03,
             k_f66ae28846,
             k_f66cbe46fe,
@@ -16809,6 +17550,7 @@ impl<T: Real> Prepared<T> {
             k_f69c05683b,
             k_f69e8528a9,
             k_f6acb112eb,
+            k_f6b727f96a,
             k_f6fadc8113,
             k_f704acaae4,
             k_f70b304e93,
@@ -16865,7 +17607,6 @@ impl<T: Real> Prepared<T> {
             k_f9d0b2299f,
             k_f9d9faa03c,
             k_f9f086f221,
-            k_fa15243ec8,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
@@ -16880,12 +17621,12 @@ impl<T: Real> Prepared<T> {
             k_fa71d956a7,
             k_fa7256cd20,
             k_fa731fc2bb,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa963d27d2,
             k_fa9cfebb16,
             k_faa54098a7,
             k_fab6348500,
+            k_fad868eec4,
             k_fadacc146f,
             k_fae5890809,
             k_fafbff2fa2,
@@ -16917,7 +17658,6 @@ impl<T: Real> Prepared<T> {
             k_fc75089655,
             k_fc7a5c9c21,
             k_fc83e03a0e,
-            k_fcad41605f,
             k_fcd3594a39,
             k_fcdc284585,
             k_fce583dcb4,
@@ -16953,10 +17693,6 @@ impl<T: Real> Prepared<T> {
             k_fe75595b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87189fed,
             k_fe96017ac4,
             k_feabd37a03,
             k_febcb43f18,
@@ -16978,6 +17714,7 @@ impl<T: Real> Prepared<T> {
             k_ff950adfe3,
             k_ff9e007648,
             k_ffc2a30240,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_fff1931f8c,
             k_fff80ac497,
@@ -17016,7 +17753,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi4)
 ///- `26`: f[5] (equation of xi5)
 ///
-///Total ops: 1043 per call (543 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
+///Total ops: 1043 per call (533 hoisted to `Prepared::new`; 14354 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17860,7 +18597,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 488 per call (515 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
+///Total ops: 488 per call (506 hoisted to `Prepared::new`; 6995 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18296,7 +19033,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 568 per call (495 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
+///Total ops: 568 per call (491 hoisted to `Prepared::new`; 6980 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -18871,7 +19608,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dxi4dxi5
 ///- `20`: K[5][5] = d2V/dxi5dxi5
 ///
-///Total ops: 341 per call (267 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
+///Total ops: 341 per call (268 hoisted to `Prepared::new`; 5538 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19215,7 +19952,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (177 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (175 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19273,7 +20010,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 94 per call (44 hoisted to `Prepared::new`; 409 in the expression trees before elimination).
+///Total ops: 94 per call (45 hoisted to `Prepared::new`; 409 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19403,22 +20140,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 45 per call (61 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
+///Total ops: 24 per call (30 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -19443,52 +20173,15 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_bda901b8ea = t_0ee6b0cd89 + t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_c9c405f6e5 = t_1148ec46ba + t_d4b55c955d + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_a49156bc28 = t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_bda901b8ea;
-    let ramp_bending_moment_at_pivot = t_c9c405f6e5;
-    let ramp_bending_stress_at_support = t_70c730d376;
     let ramp_bending_strain_at_support = t_a49156bc28;
-    let ramp_shear_force_at_pivot = t_007aeb9e2c;
-    let ramp_shear_force_below_support = t_30dbd71ed6;
-    let ramp_shear_force_above_support = t_2caaab2805;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -19496,23 +20189,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 45 per call (61 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
+///Total ops: 24 per call (30 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -19537,51 +20223,19 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_78a5dbaaf7 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_0f9606e5b4 = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_5c8a93a0f1 = t_038d05b40a + t_16cdfb9878 + t_275ba1edba;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_78a5dbaaf7;
-    let rate_of_ramp_bending_moment_at_pivot = t_0f9606e5b4;
-    let rate_of_ramp_bending_stress_at_support = t_eb8228510a;
     let rate_of_ramp_bending_strain_at_support = t_5c8a93a0f1;
-    let rate_of_ramp_shear_force_at_pivot = t_03497074ea;
-    let rate_of_ramp_shear_force_below_support = t_8441c3fc88;
-    let rate_of_ramp_shear_force_above_support = t_c08db90456;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -19590,15 +20244,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 601 per call (349 hoisted to `Prepared::new`; 9042 in the expression trees before elimination).
+///Total ops: 779 per call (434 hoisted to `Prepared::new`; 9573 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -19617,12 +20276,20 @@ pub fn accelerated<T: Real>(
     let a4 = a[4];
     let a5 = a[5];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_00217bff11 = a3 * xi2;
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
-    let t_077fad10b4 = a4 * xi2;
+    let t_0eb141164c = pre.k_04abeb9806 * t_511e3bff32 * xi2;
+    let t_337eee309d = pre.k_bbfd39f597 + t_0eb141164c;
+    let t_252478a3fd = a3 * t_337eee309d;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -19630,43 +20297,65 @@ pub fn accelerated<T: Real>(
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
     let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baa6fe1035 = t_72f1a8122e * xi2;
-    let t_36d869c145 = dxi3 * pre.k_0e1bcd7465 * t_baa6fe1035;
+    let t_e221affcd3 = a4 * t_2f5ada800b;
+    let t_7ee9ff8b48 = pre.k_9b522c06d5 * t_e221affcd3;
+    let t_c3e29f8cdf = t_230ade9b51 + t_7ee9ff8b48;
+    let t_25b26c71fb = t_c3e29f8cdf * xi2;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_2817e2e65d = pre.k_3565e1c7ea * t_2c6f9a4b58 * t_76dd43490b;
     let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
     let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
     let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
     let t_28d52c0f84 = dxi4 * t_28e37b45cc;
     let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
     let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
     let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
     let t_c9e5c82fce = t_e002a51ee7 * xi2;
     let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
     let t_9808b6c99c = dxi5 * t_de331cf805;
     let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
-    let t_023a51409f = t_4d68606831 + t_d500819505;
-    let t_7450bc9dee = t_023a51409f * xi2;
-    let t_a41f8098c6 = t_36d869c145 + t_7450bc9dee;
-    let t_4e1db1d8cb = dxi2 * t_a41f8098c6;
+    let t_1123dda2c6 = t_4d68606831 + t_8a2ee4efe1 + t_d500819505;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_44f81956b6 = t_1123dda2c6 * t_16ec8f6332;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
+    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
+    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_3bba0127d0 = a2 * pre.k_232451083e * t_baa6fe1035;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
+    let t_56132a2612 = t_511e3bff32 * t_e835863606;
+    let t_857c8289b6 = t_192316313a + t_1f3739b483 + t_3bba0127d0 + t_56132a2612;
+    let t_4c2aec8fc6 = t_857c8289b6 * xi3;
+    let t_143b2692b6 = pre.k_6a57596339 * t_16ec8f6332;
     let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
     let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
     let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
     let t_5383f93f70 = dxi3 * pre.k_247db316cd;
-    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
-    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
-    let t_80adcf841f = t_0966627d89 * xi2;
-    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
-    let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
-    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
-    let t_b911124cef = t_3ce098c4b7 + t_d329cba488;
-    let t_9b4c6ae492 = t_2f5ada800b * t_b911124cef;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_dc26e2155d = dxi4 * t_57f7a72d21;
+    let t_6078bf84ca = pre.k_f92ea2ce28 * t_dc26e2155d;
     let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
+    let t_36011a7357 = t_2f5ada800b * t_55b6e0efd5;
+    let t_e8cdb44045 = pre.k_72d753bbff * t_36011a7357;
     let t_16e26f6332 = dxi2 * xi5;
     let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
     let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
@@ -19678,10 +20367,25 @@ pub fn accelerated<T: Real>(
     let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
     let t_33845286e0 = t_16e6036332 * t_ab3b59087c;
     let t_f52291ab2d = pre.k_4444283270 * t_33845286e0;
-    let t_afc31626cc = t_0779963e89 + t_2ffd3693b0 + t_5383f93f70 + t_9b4c6ae492
-        + t_a46cfaceb5 + t_ede6e48993 + t_f52291ab2d;
-    let t_055ce59b99 = t_afc31626cc * xi4;
-    let t_3d4f2a175b = dxi2 * pre.k_6a57596339 * xi2;
+    let t_61b9b08a9a = t_0779963e89 + t_2ffd3693b0 + t_5383f93f70 + t_6078bf84ca
+        + t_a46cfaceb5 + t_e8cdb44045 + t_ede6e48993 + t_f52291ab2d;
+    let t_8856e7cb31 = t_61b9b08a9a * xi4;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_54eba8a389 = pre.k_fcf17285ff * t_4a58e5b87f;
+    let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
+    let t_e43c6bf5b7 = t_54eba8a389 + t_a1d82fc2e5;
+    let t_6009eec791 = t_76dd43490b * t_e43c6bf5b7;
+    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
+    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_9e46080cfa = t_76dd43490b * t_de331cf805;
+    let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
+    let t_cb84e0399e = pre.k_e89b7e3dba * t_234e2f9449;
+    let t_15c0e92c00 = t_2411c5bc7b + t_6009eec791 + t_622d0d67d9 + t_9ebc242ebf
+        + t_c557dea917 + t_cb84e0399e;
+    let t_aad3fe32f4 = t_15c0e92c00 * xi5;
     let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
     let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
     let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
@@ -19709,61 +20413,44 @@ pub fn accelerated<T: Real>(
     let t_880534be3f = t_1aab31387d + t_33868c6b37 + t_3b2318bc96 + t_5ac143620e
         + t_767a8ef803 + t_d73ebb8263 + t_d8738bea01;
     let t_b7811a0541 = t_880534be3f * xi3;
-    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
-    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
-    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
-    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
-    let t_6f997aadea = dxi5 * t_f8f1374240;
-    let t_650fc19afb = pre.k_92f04f66a3 * t_6f997aadea;
-    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
-    let t_c557dea917 = dxi5 * pre.k_0f91739310;
-    let t_9e46080cfa = t_76dd43490b * t_de331cf805;
-    let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
-    let t_cb84e0399e = pre.k_e89b7e3dba * t_234e2f9449;
-    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
-    let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
-    let t_ac653d6a85 = t_2411c5bc7b + t_622d0d67d9 + t_650fc19afb + t_9ebc242ebf
-        + t_c557dea917 + t_cb84e0399e + t_f69b4841e2;
-    let t_e65581bf97 = t_ac653d6a85 * xi5;
-    let t_fabecfa519 = t_055ce59b99 + t_3d4f2a175b + t_b7811a0541 + t_e65581bf97;
-    let t_58cbc541ae = dxi1 * t_fabecfa519;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_8f57f52af0 = t_cf5445d804 * xi2;
-    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
-    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
-    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
-    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
-    let t_b7687cc4ac = a2 * pre.k_47d353b966;
-    let t_f0f318ec62 = pre.k_6229212235 * thrust;
-    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
-    let t_56132a2612 = t_511e3bff32 * t_e835863606;
-    let t_6ba42f9bc5 = a2 * xi2;
-    let t_ef19cbf314 = t_6ba42f9bc5 * t_72f1a8122e;
-    let t_85e73222a1 = pre.k_232451083e * t_ef19cbf314;
-    let t_1595ce546d = t_192316313a + t_1f3739b483 + t_56132a2612 + t_85e73222a1;
-    let t_6d2596fa5f = t_1595ce546d * xi3;
-    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
-    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
-    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
-    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
+    let t_6716481d9a = t_143b2692b6 + t_8856e7cb31 + t_aad3fe32f4 + t_b7811a0541;
+    let t_507c7b168d = dxi1 * t_6716481d9a;
+    let t_c5eba7d303 = t_28e37b45cc * xi2;
+    let t_297277d532 = pre.k_0e5af2e428 * t_c5eba7d303;
+    let t_7a4bd56b18 = pre.k_e85c4adfbc * t_2f5ada800b;
+    let t_383ee0ab33 = t_297277d532 + t_7a4bd56b18;
+    let t_162cfaf95c = a2 * t_383ee0ab33;
+    let t_e5f74fd675 = pre.k_66ca0b2a61 * t_2f5ada800b;
+    let t_c2fae0e67d = pre.k_e4eff65be1 + t_e5f74fd675;
+    let t_3751717e63 = a0 * t_c2fae0e67d;
+    let t_fd83df6834 = pre.k_4bfbcc673b * t_2f5ada800b;
+    let t_33adb78021 = pre.k_e973b51657 + t_3751717e63 + t_fd83df6834;
+    let t_52ecaba5dd = t_33adb78021 * t_609dea5a76;
     let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
     let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
     let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
-    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
-    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
-    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
-    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
-    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
-    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
-    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
-    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
-    let t_ce0f0899aa = t_48c7b6df95 + t_5b5b10413b + t_d96142a96a + t_dea2a16646;
-    let t_712db9a02d = t_ce0f0899aa * xi4;
+    let t_9705bfdc67 = t_2f5ada800b * thrust;
+    let t_a665685376 = pre.k_9621ba98fa * t_9705bfdc67;
+    let t_db44935552 = t_162cfaf95c + t_52ecaba5dd + t_5b5b10413b + t_a665685376;
+    let t_860d4f72b7 = t_db44935552 * xi4;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
+    let t_eabe72c931 = t_de331cf805 * xi2;
+    let t_07e7dcb5bc = pre.k_d25dec0b86 * t_eabe72c931;
+    let t_ae84d5650c = pre.k_e53641f788 * t_76dd43490b;
+    let t_c6981ee368 = t_07e7dcb5bc + t_ae84d5650c;
+    let t_5ff83a2ae3 = a2 * t_c6981ee368;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_13dd238261 = a0 * pre.k_5909722f5e;
+    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
+    let t_8b0b624e2f = t_76dd43490b * t_97e832c564;
+    let t_8f1fc9d690 = pre.k_8f00dc2736 + t_170442250e + t_8b0b624e2f;
+    let t_6519e471dc = t_609dea5a76 * t_8f1fc9d690;
+    let t_739083abd9 = t_76dd43490b * thrust;
+    let t_7d928578cf = pre.k_3d3f508340 * t_739083abd9;
+    let t_9434db2437 = t_4c26bf2434 + t_5ff83a2ae3 + t_6519e471dc + t_7d928578cf;
+    let t_8a03f5727c = t_9434db2437 * xi5;
     let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
     let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
     let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
@@ -19785,78 +20472,52 @@ pub fn accelerated<T: Real>(
     let t_39e12aa0f3 = t_24984ccc91 + t_3040566d8e + t_7c96b6a1a8 + t_815c16dd69
         + t_b90a50655e + t_d59af695ce;
     let t_3e66ba53d8 = t_39e12aa0f3 * xi3;
-    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
-    let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
-    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_ca27fb7a11 = pre.k_6f91a5f40f * t_2f5ada800b;
+    let t_73e4a543a4 = pre.k_c48eb91230 + t_ca27fb7a11;
+    let t_75878431b7 = t_73e4a543a4 * t_8693a5ec29;
     let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
     let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
     let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
     let t_9197b0af2b = t_42e40ff66a * xi5;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
     let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
     let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
     let t_92aa832849 = t_b03d64ae98 * xi4;
     let t_73334b9938 = pre.k_2bf1411903 * t_2f5ada800b;
     let t_735929aae4 = pre.k_93993fb1d1 + t_73334b9938;
     let t_c5b3207a61 = t_609dea5a76 * t_735929aae4;
-    let t_6f82908b22 = t_1ee4c12da7 + t_511ef478fe + t_9197b0af2b + t_92aa832849
-        + t_c5b3207a61;
-    let t_a441c1120a = t_6f82908b22 * xi4;
+    let t_ecea08301e = t_75878431b7 + t_9197b0af2b + t_92aa832849 + t_c5b3207a61;
+    let t_40b5e56c30 = t_ecea08301e * xi4;
+    let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
+    let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
+    let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
+    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
+    let t_53c63fb2ac = t_76dd43490b * t_8693a5ec29;
+    let t_e7d82210f0 = pre.k_52c0405631 * t_53c63fb2ac;
+    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
+    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
+    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
+    let t_f062836a07 = t_e8f223e28c * xi5;
+    let t_4c56448d72 = t_6304354aaf + t_ad65403837 + t_e7d82210f0 + t_f062836a07;
+    let t_98cb483035 = t_4c56448d72 * xi5;
     let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
     let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
     let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
     let t_b1d54a6a50 = t_7396f80af3 * xi2;
-    let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
-    let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
-    let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
-    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
-    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
-    let t_f062836a07 = t_e8f223e28c * xi5;
-    let t_2df3b23730 = pre.k_52c0405631 * t_76dd43490b;
-    let t_6613582bd6 = pre.k_7ea0fabdfd + t_2df3b23730;
-    let t_f19cf47bf4 = t_6613582bd6 * t_8693a5ec29;
-    let t_75e48648b6 = t_6304354aaf + t_f062836a07 + t_f19cf47bf4;
-    let t_c7ef24e624 = t_75e48648b6 * xi5;
     let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
     let t_7b736f875e = pre.k_0bc377f994 * xi2;
     let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
     let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
-    let t_1f3c45cbfd = pre.k_bbfd37f597 + t_3e66ba53d8 + t_a441c1120a + t_b1d54a6a50
-        + t_c7ef24e624 + t_d4517fb139 + t_f5bafefbed;
-    let t_7a797113d2 = a1 * t_1f3c45cbfd;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
-    let t_bfae35a592 = a5 * t_76dd43490b;
-    let t_7ce6523c0b = pre.k_3565e1c7ea * t_bfae35a592;
-    let t_c9f6950866 = t_230ade9b51 + t_7ce6523c0b;
-    let t_be89c0527f = t_c9f6950866 * xi2;
-    let t_640423a5af = pre.k_8e922d7189 * xi2;
-    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
-    let t_170442250e = a0 * pre.k_4782ac297b;
-    let t_13dd238261 = a0 * pre.k_5909722f5e;
-    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
-    let t_8b0b624e2f = t_76dd43490b * t_97e832c564;
-    let t_8f1fc9d690 = pre.k_8f00dc2736 + t_170442250e + t_8b0b624e2f;
-    let t_6519e471dc = t_609dea5a76 * t_8f1fc9d690;
-    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
-    let t_cb805a1619 = a2 * pre.k_e53641f788;
-    let t_5677300c2d = t_574c3cba54 + t_cb805a1619;
-    let t_a7ca03c28a = t_5677300c2d * t_76dd43490b;
-    let t_4a5e92ccd4 = t_6ba42f9bc5 * t_de331cf805;
-    let t_fc57496c43 = pre.k_d25dec0b86 * t_4a5e92ccd4;
-    let t_3a1689c947 = t_4c26bf2434 + t_6519e471dc + t_a7ca03c28a + t_fc57496c43;
-    let t_ca01d8de0d = t_3a1689c947 * xi5;
+    let t_b1b9eee899 = pre.k_bbfd37f597 + t_3e66ba53d8 + t_40b5e56c30 + t_98cb483035
+        + t_b1d54a6a50 + t_d4517fb139 + t_f5bafefbed;
+    let t_a827c00220 = a1 * t_b1b9eee899;
     let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
     let t_9be307c619 = a0 * pre.k_f85ca64384;
     let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
     let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_81ad4d8197 = t_35cd161690 + t_3ded0ea305 + t_4e1db1d8cb + t_58cbc541ae
-        + t_6d2596fa5f + t_712db9a02d + t_7a797113d2 + t_be89c0527f + t_ca01d8de0d
-        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4 + t_fe8caac76d;
+    let t_cab0f79799 = t_252478a3fd + t_25b26c71fb + t_2817e2e65d + t_44f81956b6
+        + t_4c2aec8fc6 + t_507c7b168d + t_860d4f72b7 + t_8a03f5727c + t_a827c00220
+        + t_dcbb738c69 + t_ef6f53dca4 + t_fe8caac76d;
     let t_4481b03e6b = a2 * pre.k_c223a56bbc;
     let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
     let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
@@ -19896,60 +20557,102 @@ pub fn accelerated<T: Real>(
     let t_80a36aa460 = a0 * pre.k_85135d18da;
     let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
     let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
-    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
-    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
-    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
-    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
-    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
-    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
-    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
-    let t_d5eebb8eb8 = pre.k_828d0543b9 * t_bfae35a592;
-    let t_452613e516 = t_8bf37f2d74 + t_d5eebb8eb8;
-    let t_2288df3eb2 = t_452613e516 * xi2;
     let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
     let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
     let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
     let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
-    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
-    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
-    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
-    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
-    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
-    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
-    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
-    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
-    let t_7c470e4607 = a2 * pre.k_e40846138f;
-    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
-    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
-    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
-    let t_4d0435c9fc = t_0d6caa5bda + t_60651e832f + t_6db14e5030 + t_6fa9ba3f39
-        + t_ddb11e706c;
-    let t_3c9491ffa8 = t_4d0435c9fc * xi4;
+    let t_90efcf4ccf = pre.k_2be6eb01a4 * t_9705bfdc67;
+    let t_9c5325b315 = pre.k_e40846138f * t_2f5ada800b;
+    let t_9e1358f934 = pre.k_defabd46fb * t_28e37b45cc;
+    let t_ec9bdd78f3 = pre.k_7edc9b06be * t_c5eba7d303;
+    let t_1386aa28d8 = t_9c5325b315 + t_9e1358f934 + t_ec9bdd78f3;
+    let t_9f25706fc7 = a2 * t_1386aa28d8;
+    let t_9a82f19ab2 = pre.k_457b07b295 * t_2f5ada800b;
+    let t_74433d14e9 = pre.k_8a993ce5bb * t_2f5ada800b;
+    let t_82e4fd44ee = pre.k_54f7120ff7 + t_74433d14e9;
+    let t_ee97cb1074 = a0 * t_82e4fd44ee;
+    let t_8eeb3ac584 = pre.k_bd382a8d35 + t_9a82f19ab2 + t_ee97cb1074;
+    let t_ef79e98b6c = t_609dea5a76 * t_8eeb3ac584;
+    let t_bebaae2b06 = t_0d6caa5bda + t_90efcf4ccf + t_9f25706fc7 + t_ef79e98b6c;
+    let t_1ab49ce19a = t_bebaae2b06 * xi4;
+    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
+    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
+    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
+    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_c86cd8499b = t_159a0fe073 + t_779fe1a0b5 + t_7f0d192e64;
+    let t_81a00452c0 = t_511e3bff32 * t_c86cd8499b;
+    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
+    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
+    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
+    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_64477bef8f = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
+        + t_81a00452c0 + t_c7fa87705e + t_e0eaa11971;
+    let t_00bcdc1097 = t_64477bef8f * xi3;
+    let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
+    let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
+    let t_31560a8072 = t_c930a12401 * xi4;
+    let t_e13f15f864 = pre.k_4edca52849 * t_76dd43490b;
+    let t_d51551e803 = pre.k_4619b41fe5 + t_e13f15f864;
+    let t_96eb979829 = t_d51551e803 * xi5;
+    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
+    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
+    let t_be580423d9 = t_2c2b1316cf * xi3;
+    let t_adc3b3cbf6 = t_31560a8072 + t_96eb979829 + t_be580423d9;
+    let t_7c15796ab4 = dxi1 * t_adc3b3cbf6;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
+    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
+    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
+    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
+    let t_32ba7d0fa0 = pre.k_4c4f29208a * t_dc26e2155d;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
+    let t_f8f499ea7f = pre.k_181b7c15ba * t_36011a7357;
+    let t_04c0505fe1 = t_05c3ca22e4 + t_0622d728d9 + t_32ba7d0fa0 + t_7fabbaf34b
+        + t_aef4370c5f + t_b77c9664f7 + t_f4107b40f4 + t_f8f499ea7f;
+    let t_9a6171e4e3 = t_04c0505fe1 * xi4;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
+    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
+    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
+    let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
+    let t_4126c14b71 = pre.k_223e703e69 * t_4a58e5b87f;
+    let t_1a432db067 = t_3a7c16b18f + t_4126c14b71;
+    let t_d2ec3a951e = t_1a432db067 * t_76dd43490b;
+    let t_bdc7c465b2 = t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b + t_31296ab6a6
+        + t_4b8f342cbc + t_d2ec3a951e;
+    let t_c7ae6687a6 = t_bdc7c465b2 * xi5;
+    let t_0b3419e46f = t_00bcdc1097 + t_7c15796ab4 + t_9a6171e4e3 + t_c2fd513c52
+        + t_c7ae6687a6;
+    let t_35d6957479 = dxi1 * t_0b3419e46f;
     let t_50018b2327 = a5 * pre.k_6928c978f8;
-    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
-    let t_e2223fa882 = a4 * pre.k_c3269b9476;
-    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
-    let t_674c22a40f = t_2f5ada800b * t_c893065054;
-    let t_72a111c31a = pre.k_4d4260022d * t_bfae35a592;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_3b303ade1f = a2 * pre.k_eb946c6997;
-    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
-    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
-    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
-    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
-    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
-    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
-    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
-    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
-    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
-    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
-    let t_911ab92a42 = pre.k_2fc1ade55b * t_ef19cbf314;
-    let t_c220935709 = a2 * pre.k_38274d5834 * t_72f1a8122e;
-    let t_083c6b65d5 = t_171a2f788e + t_49a6683b1a + t_4e08e6ce1a + t_911ab92a42
-        + t_c220935709;
-    let t_810f03937f = t_083c6b65d5 * xi3;
+    let t_160a6d6bb3 = pre.k_142370451a * t_2f5ada800b;
+    let t_7c9fb7b8d6 = pre.k_8e05386d9f + t_160a6d6bb3;
+    let t_3666b246b7 = t_7c9fb7b8d6 * t_8693a5ec29;
+    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
+    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
+    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_7894525506 = t_09812b8cca * xi4;
+    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
+    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
+    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
+    let t_b1eaab109e = t_3666b246b7 + t_3b4fc251a6 + t_7894525506 + t_f9bbb2deca;
+    let t_02e36559fc = t_b1eaab109e * xi4;
     let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
     let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
     let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
@@ -19975,136 +20678,223 @@ pub fn accelerated<T: Real>(
     let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
     let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
     let t_000055329f = t_08ce1aeb28 * xi5;
-    let t_50963d324a = pre.k_f492ffefd3 * t_76dd43490b;
-    let t_9f28b25b6d = pre.k_a7717a401e + t_50963d324a;
-    let t_1e20237f23 = t_8693a5ec29 * t_9f28b25b6d;
+    let t_12a806d682 = pre.k_f492ffefd3 * t_53c63fb2ac;
     let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
     let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
     let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
-    let t_20f5a89e61 = t_000055329f + t_1e20237f23 + t_2bc94f1043;
-    let t_d7856e05bd = t_20f5a89e61 * xi5;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_4573583814 = t_000055329f + t_12a806d682 + t_2bc94f1043 + t_34bed754a4;
+    let t_a54c129c0c = t_4573583814 * xi5;
     let t_0a604b562b = pre.k_e5e6e35422 * xi2;
     let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
     let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
-    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
-    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
-    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
-    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
-    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
-    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
-    let t_7894525506 = t_09812b8cca * xi4;
-    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
-    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
-    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
-    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
-    let t_d3caa9b161 = t_3b4fc251a6 + t_64a15e64dc + t_7894525506 + t_f701bf0ba0
-        + t_f9bbb2deca;
-    let t_f90eb8bcef = t_d3caa9b161 * xi4;
-    let t_6781400bd6 = pre.k_6928cd78f8 + t_4c52e10641 + t_60b6a5bfb6 + t_7a7ce08560
-        + t_d7856e05bd + t_df8f8119bb + t_f90eb8bcef;
-    let t_a2a563920d = a1 * t_6781400bd6;
-    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
-    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
-    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
-    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
+    let t_b787549d5f = pre.k_6928cd78f8 + t_02e36559fc + t_4c52e10641 + t_60b6a5bfb6
+        + t_7a7ce08560 + t_a54c129c0c + t_df8f8119bb;
+    let t_5286599b50 = a1 * t_b787549d5f;
+    let t_6aeb7e4348 = pre.k_c3269b9476 * t_e221affcd3;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
+    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
+    let t_11e782cb95 = t_3d2e5a5c1a + t_ead51ca75f + t_ff4ddf4ceb;
+    let t_6a707d5eb7 = t_11e782cb95 * xi2;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_3fe4747c1d = t_0e4ccc4ec0 + t_36f879bebb + t_6a707d5eb7 + t_ce82c3f3f6;
+    let t_77b95b6851 = dxi2 * t_3fe4747c1d;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
+    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
+    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
+    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
+    let t_2079bc748e = pre.k_2fc1ade55b * t_baa6fe1035;
+    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
+    let t_1966d77e52 = t_2079bc748e + t_53eaff1246;
+    let t_931af0a964 = a2 * t_1966d77e52;
+    let t_36bb695705 = t_171a2f788e + t_49a6683b1a + t_4e08e6ce1a + t_931af0a964;
+    let t_818a125584 = t_36bb695705 * xi3;
+    let t_49e1613ae0 = pre.k_828d0543b9 * t_2c6f9a4b58;
+    let t_aeb33ce90b = a5 * pre.k_4d4260022d;
+    let t_b6ea0199f4 = t_49e1613ae0 + t_aeb33ce90b;
+    let t_a50df67285 = t_76dd43490b * t_b6ea0199f4;
+    let t_c02b3c6485 = pre.k_eb051bef70 * xi2;
+    let t_c82c321fbd = pre.k_ed99bb34e7 + t_c02b3c6485;
+    let t_dec0c02600 = t_511e3bff32 * t_c82c321fbd;
+    let t_b3aefe150a = pre.k_6928cf78f8 + t_dec0c02600;
+    let t_bfa1c4ca80 = a3 * t_b3aefe150a;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_c1d6ed0928 = pre.k_046a9ab027 * t_e221affcd3;
+    let t_84d5366151 = t_8bf37f2d74 + t_c1d6ed0928;
+    let t_dc5e62a8b8 = t_84d5366151 * xi2;
+    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_662c629dd8 = pre.k_ed9c032ac9 * t_eabe72c931;
+    let t_f689a0e768 = pre.k_22d202062d * t_de331cf805;
+    let t_fb2b94b56a = pre.k_d06b1d65a9 * t_76dd43490b;
+    let t_de361d27db = t_662c629dd8 + t_f689a0e768 + t_fb2b94b56a;
+    let t_3e4bedb83c = a2 * t_de361d27db;
     let t_5f64da727c = a0 * pre.k_219666fafb;
     let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
     let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
     let t_98811d6132 = t_76dd43490b * t_92318a27b2;
     let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
     let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
-    let t_9113aa91dd = a2 * pre.k_22d202062d * t_de331cf805;
+    let t_6cadb5986b = pre.k_ed972f1922 * t_739083abd9;
     let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
     let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
     let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
     let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
-    let t_ec556e2368 = pre.k_ed9c032ac9 * t_4a5e92ccd4;
-    let t_498676c24d = t_21f6123ec0 + t_4d8341ce60 + t_9113aa91dd + t_958d2e9305
-        + t_ec556e2368;
-    let t_b3a4774e34 = t_498676c24d * xi5;
-    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
-    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
-    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
-    let t_37679b8ba5 = t_3d2e5a5c1a + t_ead51ca75f;
-    let t_124b601b2a = t_37679b8ba5 * xi2;
-    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
-    let t_02241e7138 = pre.k_22e9afdf08 * t_baa6fe1035;
-    let t_ea90ce3774 = pre.k_6e54a30748 * t_72f1a8122e;
-    let t_305ebe9f5a = t_02241e7138 + t_ea90ce3774;
-    let t_deb731cab8 = dxi3 * t_305ebe9f5a;
-    let t_e63bb0559b = t_0e4ccc4ec0 + t_124b601b2a + t_ce82c3f3f6 + t_deb731cab8;
-    let t_bc5982d0bd = dxi2 * t_e63bb0559b;
-    let t_e434669e16 = a4 * pre.k_6928c878f8;
-    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
-    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
-    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
-    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
-    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
-    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
-    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
-    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
-    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
-    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
-    let t_c86cd8499b = t_159a0fe073 + t_779fe1a0b5 + t_7f0d192e64;
-    let t_81a00452c0 = t_511e3bff32 * t_c86cd8499b;
-    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
-    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
-    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
-    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
-    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
-    let t_64477bef8f = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
-        + t_81a00452c0 + t_c7fa87705e + t_e0eaa11971;
-    let t_00bcdc1097 = t_64477bef8f * xi3;
-    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
-    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
-    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
-    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
-    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
-    let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
-    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
-    let t_338df888d3 = t_cc81c44215 + t_e9f91d6175;
-    let t_357e1560eb = t_2f5ada800b * t_338df888d3;
-    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
-    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
-    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
-    let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
-    let t_f6ad66ce6d = t_05c3ca22e4 + t_0622d728d9 + t_357e1560eb + t_7fabbaf34b
-        + t_aef4370c5f + t_b77c9664f7 + t_f4107b40f4;
-    let t_556f35c8c9 = t_f6ad66ce6d * xi4;
-    let t_19c60da935 = dxi4 * pre.k_897854979c;
-    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
-    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
-    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
-    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
-    let t_ad48bbf295 = pre.k_c04057bf50 * t_6f997aadea;
-    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
-    let t_64abb0c7bb = t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b + t_31296ab6a6
-        + t_4b8f342cbc + t_ad48bbf295 + t_e0958260ce;
-    let t_69aa576517 = t_64abb0c7bb * xi5;
-    let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
-    let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
-    let t_31560a8072 = t_c930a12401 * xi4;
-    let t_e13f15f864 = pre.k_4edca52849 * t_76dd43490b;
-    let t_d51551e803 = pre.k_4619b41fe5 + t_e13f15f864;
-    let t_96eb979829 = t_d51551e803 * xi5;
-    let t_177fcef9e9 = pre.k_b460f96965 * t_511e3bff32;
-    let t_2c2b1316cf = pre.k_4619ba1fe5 + t_177fcef9e9;
-    let t_be580423d9 = t_2c2b1316cf * xi3;
-    let t_adc3b3cbf6 = t_31560a8072 + t_96eb979829 + t_be580423d9;
-    let t_7c15796ab4 = dxi1 * t_adc3b3cbf6;
-    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
-    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
-    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
-    let t_eee4ceada2 = t_00bcdc1097 + t_556f35c8c9 + t_69aa576517 + t_7c15796ab4
-        + t_c2fd513c52;
-    let t_f8a3666250 = dxi1 * t_eee4ceada2;
-    let t_2526547625 = t_00fb5bcb94 + t_226ea1dbd3 + t_2288df3eb2 + t_3c9491ffa8
-        + t_50018b2327 + t_674c22a40f + t_72a111c31a + t_75d28f5fe9 + t_810f03937f
-        + t_a2a563920d + t_b3a4774e34 + t_bc5982d0bd + t_e434669e16 + t_f8a3666250;
-    let cylinder_force = t_81ad4d8197;
+    let t_fe6a38f81c = t_3e4bedb83c + t_4d8341ce60 + t_6cadb5986b + t_958d2e9305;
+    let t_e6607ededc = t_fe6a38f81c * xi5;
+    let t_360d827784 = t_00fb5bcb94 + t_1ab49ce19a + t_35d6957479 + t_50018b2327
+        + t_5286599b50 + t_6aeb7e4348 + t_77b95b6851 + t_818a125584 + t_a50df67285
+        + t_bfa1c4ca80 + t_dc5e62a8b8 + t_e434669e16 + t_e6607ededc;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_47ebae7671 = pre.k_89ba91d26c * t_489e80f645;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_b821b67d45 = t_2b705712d7 + t_8a272b15c6 + t_a3b71ec1ec;
+    let t_6ba860aa06 = t_4169bae1ff * t_b821b67d45;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_9ec69e847c = t_00ef604a60 + t_63d26a1b4b + t_6ba860aa06 + t_cd7f723ce3;
+    let t_501903d9f0 = pre.k_89ba93d26c * t_9ec69e847c;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_89de9cb2e5 = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b;
+    let t_1406c6d622 = t_4169bae1ff * t_89de9cb2e5;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_5df34c3743 = t_1406c6d622 + t_3c2d325a17 + t_c80b1196be + t_db95bcf70f - a1;
+    let t_60ffb0288c = pre.k_89ba92d26c * t_5df34c3743;
+    let t_1c7341dfd6 = pre.k_d930246bbf * t_4169bae1ff * xi5;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_f096f24d54 = t_1c7341dfd6 + t_6b60adccd7;
+    let t_8db7c13142 = pre.k_89ba8cd26c * t_f096f24d54;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_1e601bf4fd = a2 * pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_437685afda = a2 * pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_ab93a7af54 = t_16732da82d + t_698c11f8a5 + t_bac7b11b04;
+    let t_e09af1b0e5 = dxi1 * t_ab93a7af54;
+    let t_3c6e3cf3f2 = t_60dd1e0729 + t_e09af1b0e5;
+    let t_ac018b3d6f = dxi1 * t_3c6e3cf3f2;
+    let t_b16cd53a11 = a2 * pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_71dc21bdcf = t_0d74a35cca + t_3f7cb28b2e + t_558be77e94;
+    let t_c6fafecf90 = dxi2 * t_71dc21bdcf;
+    let t_aebae86f8e = t_3fc81b81bd + t_85c55b2f85 + t_ba469cf51a + t_c6fafecf90;
+    let t_f2a59d1a43 = dxi2 * t_aebae86f8e;
+    let t_a3f0a20aaa = t_11c4fb7d2d + t_169cac0b39 + t_1e601bf4fd + t_283b0052c8
+        + t_2c97a6dfcc + t_437685afda + t_72b740e9e3 + t_ac018b3d6f + t_b16cd53a11
+        + t_f2a59d1a43;
+    let t_f7599b47d6 = rocket_beyond_section0 * t_a3f0a20aaa;
+    let t_2fc01d4eed = t_280e2b70ef + t_2b14c93b40 + t_47ebae7671 + t_501903d9f0
+        + t_60ffb0288c + t_8db7c13142 + t_f7599b47d6;
+    let t_12c452a7df = pre.k_addf012ab4 * t_f7599b47d6;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_6de2c6b576 = pre.k_6232c799f4 * t_f096f24d54;
+    let t_a752530ebe = pre.k_6232cd99f4 * t_5df34c3743;
+    let t_a905a34eef = pre.k_6232cc99f4 * t_489e80f645;
+    let t_c88a210892 = pre.k_6232ce99f4 * t_9ec69e847c;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_253c912505 = t_12c452a7df + t_484dea7a6d + t_6de2c6b576 + t_a752530ebe
+        + t_a905a34eef + t_c88a210892 + t_d581bf97bc;
+    let t_011c3ac376 = pre.k_9892cc6f03 * t_489e80f645;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_84b1272ec9 = pre.k_387f2847f0 * t_9ec69e847c;
+    let t_87175f4bb6 = pre.k_73c6506d0c * t_a3f0a20aaa * xi2;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_cb7e5da143 = pre.k_387f2947f0 * t_5df34c3743;
+    let t_d400662e81 = pre.k_387f2f47f0 * t_f096f24d54;
+    let t_42431e024d = t_1f552d6cb7 + t_3a421ce2de + t_84b1272ec9 + t_87175f4bb6
+        + t_adf54a0b3a + t_cb7e5da143 + t_d400662e81;
+    let t_46809517e9 = pre.k_9892ca6f03 * t_9ec69e847c;
+    let t_4869354e98 = rocket_beyond_section1_step * t_a3f0a20aaa;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_6f7e23e810 = pre.k_9892c76f03 * t_f096f24d54;
+    let t_b16dc2ccc0 = pre.k_9892c96f03 * t_5df34c3743;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_6830bd790c = t_011c3ac376 + t_42431e024d + t_46809517e9 + t_4869354e98
+        + t_4b5be67386 + t_6f7e23e810 + t_b16dc2ccc0 + t_ce8a84c08a;
+    let t_29e100e5ad = rocket_beyond_section0_step * t_a3f0a20aaa;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_8a61250186 = pre.k_42bcd03e6b * t_f096f24d54;
+    let t_b8326cb1dd = pre.k_42bccb3e6b * t_489e80f645;
+    let t_ba1851bcb6 = pre.k_42bccd3e6b * t_9ec69e847c;
+    let t_e2368da1f8 = pre.k_42bcce3e6b * t_5df34c3743;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_621bfb536b = t_29e100e5ad + t_42431e024d + t_5cb2833310 + t_8a61250186
+        + t_b8326cb1dd + t_ba1851bcb6 + t_e2368da1f8 + t_f1269ef13a;
+    let t_08b185f36c = pre.k_45a1dbe6db * t_5df34c3743;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_d48a2ee0da = pre.k_45a1d5e6db * t_f096f24d54;
+    let t_d8c7e8e5c5 = pre.k_45a1dae6db * t_9ec69e847c;
+    let t_db087d202c = pre.k_45a1d8e6db * t_489e80f645;
+    let t_fb4614f1bd = t_08b185f36c + t_29e100e5ad + t_407d914a64 + t_6a72d728c0
+        + t_d48a2ee0da + t_d8c7e8e5c5 + t_db087d202c;
+    let cylinder_force = t_cab0f79799;
     let pivot_force_along_ramp = t_f96fda58d3;
-    let pivot_force_normal = t_2526547625;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let pivot_force_normal = t_360d827784;
+    let ramp_bending_moment_at_support = t_2fc01d4eed;
+    let ramp_bending_stress_at_support = t_253c912505;
+    let ramp_shear_force_at_pivot = t_6830bd790c;
+    let ramp_shear_force_below_support = t_621bfb536b;
+    let ramp_shear_force_above_support = t_fb4614f1bd;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -20132,127 +20922,384 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 110 per call (125 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+///Total ops: 426 per call (883 hoisted to `Prepared::new`; 3027 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
     let xi5 = q[5];
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_4abc3a552c = t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_bdd01ccfe5 = t_0b5c569022 + t_1e6c678dd5 + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_73bd067f6e = t_44ed47d3ff + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_c3f12edea0 = t_20c78c1e0c + t_8fc28d1ce3 + t_c0e666dd8b;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_ab0d9960de = t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_b837d736ff = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_6df83b39e6 = t_0d5e288f57 + t_0fe4f15d94 + t_90b116b188;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_4379d890de = t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_afd21c15d1 = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_13b6b602f5 = t_2948086b4b + t_3aa2b691d6 + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_286837d5fc = t_84a277091c + t_a5bd42b05c + t_e59d328b6b;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_925dacaf3e = t_159228a50b + t_36ab9e308c + t_6151899f68;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_460c72e2db = t_04c7d4b96c + t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_075e3d481d = t_2916b873e1 + t_6bc31f6d6b + t_d55c126845;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_9fd0ed0047 = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_5125a0d1f6 = t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_62ab22ade9 = t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_e0ee9487e2 = t_175803d8e8 + t_43690ae250 + t_f5885a1f6d;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_6359edbe10 = t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_f32870e846 = t_8e409321d0 + t_ad6c3fa8b3 + t_e5def55aef;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4822fe59ff = t_6d2432e40a + t_b34dd668ee + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_033cc3b152 = t_12d63b16bb + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_89de9cb2e5 = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b;
+    let t_1406c6d622 = t_4169bae1ff * t_89de9cb2e5;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_5df34c3743 = t_1406c6d622 + t_3c2d325a17 + t_c80b1196be + t_db95bcf70f - a1;
+    let t_11642ce238 = pre.k_29b8308757 * t_5df34c3743;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_246d50b449 = pre.k_29b82d8757 * t_489e80f645;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_b821b67d45 = t_2b705712d7 + t_8a272b15c6 + t_a3b71ec1ec;
+    let t_6ba860aa06 = t_4169bae1ff * t_b821b67d45;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_9ec69e847c = t_00ef604a60 + t_63d26a1b4b + t_6ba860aa06 + t_cd7f723ce3;
+    let t_55f010d0da = pre.k_29b82f8757 * t_9ec69e847c;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_84b1272ec9 = pre.k_387f2847f0 * t_9ec69e847c;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_1e601bf4fd = a2 * pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_437685afda = a2 * pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_ab93a7af54 = t_16732da82d + t_698c11f8a5 + t_bac7b11b04;
+    let t_e09af1b0e5 = dxi1 * t_ab93a7af54;
+    let t_3c6e3cf3f2 = t_60dd1e0729 + t_e09af1b0e5;
+    let t_ac018b3d6f = dxi1 * t_3c6e3cf3f2;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_b16cd53a11 = a2 * pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_71dc21bdcf = t_0d74a35cca + t_3f7cb28b2e + t_558be77e94;
+    let t_c6fafecf90 = dxi2 * t_71dc21bdcf;
+    let t_aebae86f8e = t_3fc81b81bd + t_85c55b2f85 + t_ba469cf51a + t_c6fafecf90;
+    let t_f2a59d1a43 = dxi2 * t_aebae86f8e;
+    let t_a3f0a20aaa = t_11c4fb7d2d + t_169cac0b39 + t_1e601bf4fd + t_283b0052c8
+        + t_2c97a6dfcc + t_437685afda + t_72b740e9e3 + t_ac018b3d6f + t_b16cd53a11
+        + t_f2a59d1a43;
+    let t_87175f4bb6 = pre.k_73c6506d0c * t_a3f0a20aaa * xi2;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_cb7e5da143 = pre.k_387f2947f0 * t_5df34c3743;
+    let t_1c7341dfd6 = pre.k_d930246bbf * t_4169bae1ff * xi5;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_f096f24d54 = t_1c7341dfd6 + t_6b60adccd7;
+    let t_d400662e81 = pre.k_387f2f47f0 * t_f096f24d54;
+    let t_42431e024d = t_1f552d6cb7 + t_3a421ce2de + t_84b1272ec9 + t_87175f4bb6
+        + t_adf54a0b3a + t_cb7e5da143 + t_d400662e81;
+    let t_68cbc8d131 = pre.k_dd139a4452 * t_42431e024d;
+    let t_85d487aec0 = rocket_beyond_section2 * t_a3f0a20aaa;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_d6a3ea40f2 = pre.k_29b8328757 * t_f096f24d54;
+    let t_78020984d5 = t_11642ce238 + t_246d50b449 + t_55f010d0da + t_5a181efc3a
+        + t_68cbc8d131 + t_85d487aec0 + t_8c19c4b402 + t_d6a3ea40f2;
+    let t_264e7c93a5 = pre.k_21bc66bd13 * t_5df34c3743;
+    let t_7e583fc0dd = pre.k_567814bc49 * t_42431e024d;
+    let t_8ee79e97cc = pre.k_21bc64bd13 * t_f096f24d54;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_db8d3f25b9 = pre.k_21bc67bd13 * t_9ec69e847c;
+    let t_e994ec4aa7 = pre.k_21bc69bd13 * t_489e80f645;
+    let t_fadede6cc6 = rocket_beyond_section3 * t_a3f0a20aaa;
+    let t_3f66d20436 = t_264e7c93a5 + t_7e583fc0dd + t_8ee79e97cc + t_b04b4a186c
+        + t_cb2d7c7ffb + t_db8d3f25b9 + t_e994ec4aa7 + t_fadede6cc6;
+    let t_0959a2fed7 = pre.k_e9c75a9403 * t_42431e024d;
+    let t_20a4857f44 = pre.k_2d08e5a95f * t_9ec69e847c;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_6fffb7905a = pre.k_2d08e4a95f * t_f096f24d54;
+    let t_a6da9a0a73 = pre.k_2d08e6a95f * t_5df34c3743;
+    let t_b73a0d5f13 = pre.k_2d08e7a95f * t_489e80f645;
+    let t_c30fe71647 = rocket_beyond_section4 * t_a3f0a20aaa;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_9845fc0714 = t_0959a2fed7 + t_20a4857f44 + t_692516683c + t_6fffb7905a
+        + t_a6da9a0a73 + t_b73a0d5f13 + t_c30fe71647 + t_f59567082c;
+    let t_23226bd8e8 = pre.k_30108891b0 * t_f096f24d54;
+    let t_5f5da91599 = pre.k_30108d91b0 * t_489e80f645;
+    let t_6904891407 = pre.k_30108e91b0 * t_5df34c3743;
+    let t_8d64dcfa95 = pre.k_30108f91b0 * t_9ec69e847c;
+    let t_b0a429aa1c = pre.k_646d70aa1b * t_42431e024d;
+    let t_b2d663f5aa = rocket_beyond_section5 * t_a3f0a20aaa;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_a66ea0f121 = t_23226bd8e8 + t_5f5da91599 + t_6904891407 + t_8d64dcfa95
+        + t_b0a429aa1c + t_b2d663f5aa + t_bea3443203 + t_fcd89d0af7;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_3e97b59a08 = pre.k_efbef55e34 * t_42431e024d;
+    let t_7891f9f529 = pre.k_7f058abe43 * t_5df34c3743;
+    let t_aee724ab1c = pre.k_7f0584be43 * t_f096f24d54;
+    let t_b310a34e9d = pre.k_7f0589be43 * t_9ec69e847c;
+    let t_c00ddaa444 = rocket_beyond_section6 * t_a3f0a20aaa;
+    let t_dd2c7ede99 = pre.k_7f0587be43 * t_489e80f645;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_fb4fa5baed = t_1c07497c71 + t_3e97b59a08 + t_7891f9f529 + t_aee724ab1c
+        + t_b310a34e9d + t_c00ddaa444 + t_dd2c7ede99 + t_e929c7ebf3;
+    let t_0330383e3b = rocket_beyond_section7 * t_a3f0a20aaa;
+    let t_3df3899e80 = pre.k_9cb1450c50 * t_5df34c3743;
+    let t_7eb0d4f11e = pre.k_9cb14b0c50 * t_f096f24d54;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_be930b98a6 = pre.k_9cb1480c50 * t_489e80f645;
+    let t_d8cde52482 = pre.k_304b1c60f8 * t_42431e024d;
+    let t_eb17f08f73 = pre.k_9cb1460c50 * t_9ec69e847c;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_e05be8d156 = t_0330383e3b + t_3df3899e80 + t_7eb0d4f11e + t_7fa300be8d
+        + t_be930b98a6 + t_d8cde52482 + t_eb17f08f73 + t_eb22f9e3cc;
+    let t_0594109d0f = pre.k_3bd0edcdfa * t_9ec69e847c;
+    let t_38454ed354 = pre.k_3bd0f4cdfa * t_f096f24d54;
+    let t_45e64700fa = pre.k_fad868eec4 * t_42431e024d;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_794843e291 = pre.k_3bd0efcdfa * t_489e80f645;
+    let t_9f07080b94 = pre.k_3bd0eecdfa * t_5df34c3743;
+    let t_d6e2fc98ff = rocket_beyond_section8 * t_a3f0a20aaa;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_a3f0f2cf11 = t_0594109d0f + t_38454ed354 + t_45e64700fa + t_4dcdae5ec0
+        + t_794843e291 + t_9f07080b94 + t_d6e2fc98ff + t_efa9da9cb8;
+    let t_47ca369467 = pre.k_80e3d5947b * t_5df34c3743;
+    let t_975ef98277 = rocket_beyond_section9 * t_a3f0a20aaa;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_a285577229 = pre.k_80e3d7947b * t_f096f24d54;
+    let t_bdcfb6beb6 = pre.k_80e3d4947b * t_489e80f645;
+    let t_daa7aedece = pre.k_80e3d6947b * t_9ec69e847c;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_ef08f7fd28 = pre.k_071d26af11 * t_42431e024d;
+    let t_ded439735b = t_47ca369467 + t_975ef98277 + t_a154cdcae2 + t_a285577229
+        + t_bdcfb6beb6 + t_daa7aedece + t_eaa04b71f7 + t_ef08f7fd28;
+    let t_2747f4f8b6 = pre.k_8b84c0cba2 * t_489e80f645;
+    let t_3c9639a437 = pre.k_3af5f233bc * t_42431e024d;
+    let t_5a2b7644b2 = pre.k_8b84c5cba2 * t_f096f24d54;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_d28c7a2b1e = pre.k_8b84c2cba2 * t_9ec69e847c;
+    let t_f3243c1974 = rocket_beyond_section10 * t_a3f0a20aaa;
+    let t_fa6ebe2467 = pre.k_8b84c3cba2 * t_5df34c3743;
+    let t_a7a96f2243 = t_2747f4f8b6 + t_3c9639a437 + t_5a2b7644b2 + t_91e6bffa12
+        + t_c26996497b + t_d28c7a2b1e + t_f3243c1974 + t_fa6ebe2467;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_13bdcef406 = pre.k_206785572f * t_f096f24d54;
+    let t_500f1963f8 = pre.k_20678a572f * t_9ec69e847c;
+    let t_5d2ab60817 = pre.k_206788572f * t_489e80f645;
+    let t_698605c1b2 = pre.k_20678b572f * t_5df34c3743;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_f7599b47d6 = rocket_beyond_section0 * t_a3f0a20aaa;
+    let t_b9811a7bf0 = t_12b5927360 + t_13bdcef406 + t_500f1963f8 + t_5d2ab60817
+        + t_698605c1b2 + t_83bdd4b2e0 + t_f7599b47d6;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_1e16fb6e12 = pre.k_067e5a4526 * t_9ec69e847c;
+    let t_30dbebc9e0 = pre.k_067e534526 * t_f096f24d54;
+    let t_5f86c7d6b7 = pre.k_067e594526 * t_5df34c3743;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_c152fafa9f = pre.k_067e584526 * t_489e80f645;
+    let t_3285a1a66f = t_1a590108d9 + t_1e16fb6e12 + t_30dbebc9e0 + t_5f86c7d6b7
+        + t_6279060dd8 + t_c152fafa9f + t_f7599b47d6;
+    let t_1ef6f412a3 = pre.k_b11af07593 * t_9ec69e847c;
+    let t_43a9f98bb9 = pre.k_b11af17593 * t_5df34c3743;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_80ce4f549c = pre.k_b11af77593 * t_f096f24d54;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_96c84b9caa = pre.k_b11af27593 * t_489e80f645;
+    let t_a65857baf0 = rocket_beyond_section11 * t_a3f0a20aaa;
+    let t_9691874de2 = t_1ef6f412a3 + t_43a9f98bb9 + t_600aa78d03 + t_80ce4f549c
+        + t_84f04a4feb + t_96c84b9caa + t_a65857baf0;
+    let t_1fcfddf16a = rocket_beyond_section12 * t_a3f0a20aaa;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_59d2e75e99 = pre.k_bc400774cb * t_9ec69e847c;
+    let t_bc89af5825 = pre.k_bc400c74cb * t_f096f24d54;
+    let t_d127308b8b = pre.k_bc400974cb * t_489e80f645;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_f9f9edcd3c = pre.k_bc400674cb * t_5df34c3743;
+    let t_adf825c704 = t_1fcfddf16a + t_3f06623390 + t_59d2e75e99 + t_bc89af5825
+        + t_d127308b8b + t_df993f941d + t_f9f9edcd3c;
+    let t_261fbc43d0 = pre.k_31dba8e2c9 * t_9ec69e847c;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_3ebfa74d68 = pre.k_31dba9e2c9 * t_5df34c3743;
+    let t_5fd2aaee1e = rocket_beyond_section13 * t_a3f0a20aaa;
+    let t_665ed2ec38 = pre.k_31dba6e2c9 * t_489e80f645;
+    let t_b039c82cd1 = pre.k_31dbabe2c9 * t_f096f24d54;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_8cdd781dbb = t_261fbc43d0 + t_36052f6350 + t_3ebfa74d68 + t_5fd2aaee1e
+        + t_665ed2ec38 + t_b039c82cd1 + t_ee4623ef49;
+    let t_3e2733a922 = rocket_beyond_section14 * t_a3f0a20aaa;
+    let t_4467f0f56d = pre.k_8ceaa42d24 * t_9ec69e847c;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_7cb8bfb41d = pre.k_8ceaa32d24 * t_5df34c3743;
+    let t_963976aa75 = pre.k_8ceaa22d24 * t_489e80f645;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_eed449c20f = pre.k_8ceaa52d24 * t_f096f24d54;
+    let t_fb16792b4c = t_3e2733a922 + t_4467f0f56d + t_6d0e23afe8 + t_7cb8bfb41d
+        + t_963976aa75 + t_d149808af5 + t_eed449c20f;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_35f30756a7 = pre.k_66df1bec04 * t_9ec69e847c;
+    let t_7e4e9e8f9f = rocket_beyond_section15 * t_a3f0a20aaa;
+    let t_89bf99f050 = pre.k_66df1dec04 * t_489e80f645;
+    let t_a6a6405d8a = pre.k_66df1aec04 * t_f096f24d54;
+    let t_bbbdfa7815 = pre.k_66df1cec04 * t_5df34c3743;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_1f78d3c262 = t_2eb3191c44 + t_35f30756a7 + t_7e4e9e8f9f + t_89bf99f050
+        + t_a6a6405d8a + t_bbbdfa7815 + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_1a98eba3fc = rocket_beyond_section16 * t_a3f0a20aaa;
+    let t_222315d683 = pre.k_5e129ad25f * t_5df34c3743;
+    let t_65587ed942 = pre.k_5e129bd25f * t_9ec69e847c;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_947d4c1b4c = pre.k_5e129dd25f * t_489e80f645;
+    let t_adfdc55b22 = pre.k_5e1298d25f * t_f096f24d54;
+    let t_69de3033d3 = t_0fb5021f9b + t_1a98eba3fc + t_222315d683 + t_65587ed942
+        + t_68da05a600 + t_947d4c1b4c + t_adfdc55b22;
+    let t_1ea6842a5b = pre.k_2e0dd72ebe * t_f096f24d54;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9208493146 = pre.k_2e0dda2ebe * t_489e80f645;
+    let t_ba308049e5 = pre.k_2e0ddd2ebe * t_5df34c3743;
+    let t_c66efaddc2 = pre.k_2e0ddc2ebe * t_9ec69e847c;
+    let t_cb6a783312 = rocket_beyond_section17 * t_a3f0a20aaa;
+    let t_b202e98a4c = t_1ea6842a5b + t_87974f2076 + t_8c43b5b327 + t_9208493146
+        + t_ba308049e5 + t_c66efaddc2 + t_cb6a783312;
+    let t_0725ea5838 = pre.k_995868fa53 * t_489e80f645;
+    let t_31968ffed9 = pre.k_995869fa53 * t_5df34c3743;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_5e5d168cee = pre.k_995863fa53 * t_f096f24d54;
+    let t_801c57a2d3 = rocket_beyond_section18 * t_a3f0a20aaa;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_f0b611a518 = pre.k_99586afa53 * t_9ec69e847c;
+    let t_0455076241 = t_0725ea5838 + t_31968ffed9 + t_44546c3c02 + t_5e5d168cee
+        + t_801c57a2d3 + t_8672c961c5 + t_f0b611a518;
+    let t_1178665244 = pre.k_c26cb43397 * t_489e80f645;
+    let t_34c6a7c77d = pre.k_c26cb63397 * t_9ec69e847c;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_81c96c3134 = pre.k_c26cb73397 * t_f096f24d54;
+    let t_a10bccaa96 = rocket_beyond_section19 * t_a3f0a20aaa;
+    let t_f9a9723117 = pre.k_c26cb53397 * t_5df34c3743;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_8ae96670c2 = t_1178665244 + t_34c6a7c77d + t_6dadb4d6f2 + t_81c96c3134
+        + t_a10bccaa96 + t_f9a9723117 + t_feb42268d3;
     [
-        t_4abc3a552c,
-        t_bdd01ccfe5,
-        t_73bd067f6e,
-        t_c3f12edea0,
-        t_ab0d9960de,
-        t_b837d736ff,
-        t_6df83b39e6,
-        t_4379d890de,
-        t_afd21c15d1,
-        t_13b6b602f5,
-        t_286837d5fc,
-        t_925dacaf3e,
-        t_460c72e2db,
-        t_075e3d481d,
-        t_9fd0ed0047,
-        t_5125a0d1f6,
-        t_62ab22ade9,
-        t_e0ee9487e2,
-        t_6359edbe10,
-        t_f32870e846,
-        t_4822fe59ff,
-        t_033cc3b152,
+        T::c(0.0),
+        t_78020984d5,
+        t_3f66d20436,
+        t_9845fc0714,
+        t_a66ea0f121,
+        t_fb4fa5baed,
+        t_e05be8d156,
+        t_a3f0f2cf11,
+        t_ded439735b,
+        t_a7a96f2243,
+        t_b9811a7bf0,
+        t_3285a1a66f,
+        t_9691874de2,
+        t_adf825c704,
+        t_8cdd781dbb,
+        t_fb16792b4c,
+        t_1f78d3c262,
+        t_69de3033d3,
+        t_b202e98a4c,
+        t_0455076241,
+        t_8ae96670c2,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -20413,7 +21460,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `70`: dr[5]/ddxi4
 ///- `71`: dr[5]/ddxi5
 ///
-///Total ops: 3030 per call (507 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
+///Total ops: 3030 per call (506 hoisted to `Prepared::new`; 31430 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -23247,7 +24294,7 @@ pub fn input_jacobian<T: Real>(
 ///- `178`: dr[5]/dramp_damping
 ///- `179`: dr[5]/driding_mass
 ///
-///Total ops: 4762 per call (1575 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
+///Total ops: 4762 per call (1566 hoisted to `Prepared::new`; 38331 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27262,7 +28309,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `142`: d(d/dt rocket_z)/ddxi4
 ///- `143`: d(d/dt rocket_z)/ddxi5
 ///
-///Total ops: 123 per call (50 hoisted to `Prepared::new`; 889 in the expression trees before elimination).
+///Total ops: 123 per call (51 hoisted to `Prepared::new`; 889 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27905,7 +28952,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 222 per call (90 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
+///Total ops: 222 per call (93 hoisted to `Prepared::new`; 961 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -28519,110 +29566,26 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `33`: d(girder_force)/ddxi3
 ///- `34`: d(girder_force)/ddxi4
 ///- `35`: d(girder_force)/ddxi5
-///- `36`: d(ramp_bending_moment_at_support)/dxi0
-///- `37`: d(ramp_bending_moment_at_support)/dxi1
-///- `38`: d(ramp_bending_moment_at_support)/dxi2
-///- `39`: d(ramp_bending_moment_at_support)/dxi3
-///- `40`: d(ramp_bending_moment_at_support)/dxi4
-///- `41`: d(ramp_bending_moment_at_support)/dxi5
-///- `42`: d(ramp_bending_moment_at_support)/ddxi0
-///- `43`: d(ramp_bending_moment_at_support)/ddxi1
-///- `44`: d(ramp_bending_moment_at_support)/ddxi2
-///- `45`: d(ramp_bending_moment_at_support)/ddxi3
-///- `46`: d(ramp_bending_moment_at_support)/ddxi4
-///- `47`: d(ramp_bending_moment_at_support)/ddxi5
-///- `48`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `49`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `50`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `51`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `52`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `53`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `54`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `55`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `56`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `57`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `58`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `59`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `60`: d(ramp_bending_stress_at_support)/dxi0
-///- `61`: d(ramp_bending_stress_at_support)/dxi1
-///- `62`: d(ramp_bending_stress_at_support)/dxi2
-///- `63`: d(ramp_bending_stress_at_support)/dxi3
-///- `64`: d(ramp_bending_stress_at_support)/dxi4
-///- `65`: d(ramp_bending_stress_at_support)/dxi5
-///- `66`: d(ramp_bending_stress_at_support)/ddxi0
-///- `67`: d(ramp_bending_stress_at_support)/ddxi1
-///- `68`: d(ramp_bending_stress_at_support)/ddxi2
-///- `69`: d(ramp_bending_stress_at_support)/ddxi3
-///- `70`: d(ramp_bending_stress_at_support)/ddxi4
-///- `71`: d(ramp_bending_stress_at_support)/ddxi5
-///- `72`: d(ramp_bending_strain_at_support)/dxi0
-///- `73`: d(ramp_bending_strain_at_support)/dxi1
-///- `74`: d(ramp_bending_strain_at_support)/dxi2
-///- `75`: d(ramp_bending_strain_at_support)/dxi3
-///- `76`: d(ramp_bending_strain_at_support)/dxi4
-///- `77`: d(ramp_bending_strain_at_support)/dxi5
-///- `78`: d(ramp_bending_strain_at_support)/ddxi0
-///- `79`: d(ramp_bending_strain_at_support)/ddxi1
-///- `80`: d(ramp_bending_strain_at_support)/ddxi2
-///- `81`: d(ramp_bending_strain_at_support)/ddxi3
-///- `82`: d(ramp_bending_strain_at_support)/ddxi4
-///- `83`: d(ramp_bending_strain_at_support)/ddxi5
-///- `84`: d(ramp_shear_force_at_pivot)/dxi0
-///- `85`: d(ramp_shear_force_at_pivot)/dxi1
-///- `86`: d(ramp_shear_force_at_pivot)/dxi2
-///- `87`: d(ramp_shear_force_at_pivot)/dxi3
-///- `88`: d(ramp_shear_force_at_pivot)/dxi4
-///- `89`: d(ramp_shear_force_at_pivot)/dxi5
-///- `90`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `91`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `92`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `93`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `94`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `95`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `96`: d(ramp_shear_force_below_support)/dxi0
-///- `97`: d(ramp_shear_force_below_support)/dxi1
-///- `98`: d(ramp_shear_force_below_support)/dxi2
-///- `99`: d(ramp_shear_force_below_support)/dxi3
-///- `100`: d(ramp_shear_force_below_support)/dxi4
-///- `101`: d(ramp_shear_force_below_support)/dxi5
-///- `102`: d(ramp_shear_force_below_support)/ddxi0
-///- `103`: d(ramp_shear_force_below_support)/ddxi1
-///- `104`: d(ramp_shear_force_below_support)/ddxi2
-///- `105`: d(ramp_shear_force_below_support)/ddxi3
-///- `106`: d(ramp_shear_force_below_support)/ddxi4
-///- `107`: d(ramp_shear_force_below_support)/ddxi5
-///- `108`: d(ramp_shear_force_above_support)/dxi0
-///- `109`: d(ramp_shear_force_above_support)/dxi1
-///- `110`: d(ramp_shear_force_above_support)/dxi2
-///- `111`: d(ramp_shear_force_above_support)/dxi3
-///- `112`: d(ramp_shear_force_above_support)/dxi4
-///- `113`: d(ramp_shear_force_above_support)/dxi5
-///- `114`: d(ramp_shear_force_above_support)/ddxi0
-///- `115`: d(ramp_shear_force_above_support)/ddxi1
-///- `116`: d(ramp_shear_force_above_support)/ddxi2
-///- `117`: d(ramp_shear_force_above_support)/ddxi3
-///- `118`: d(ramp_shear_force_above_support)/ddxi4
-///- `119`: d(ramp_shear_force_above_support)/ddxi5
-///- `120`: d(ramp_shear_jump_at_support)/dxi0
-///- `121`: d(ramp_shear_jump_at_support)/dxi1
-///- `122`: d(ramp_shear_jump_at_support)/dxi2
-///- `123`: d(ramp_shear_jump_at_support)/dxi3
-///- `124`: d(ramp_shear_jump_at_support)/dxi4
-///- `125`: d(ramp_shear_jump_at_support)/dxi5
-///- `126`: d(ramp_shear_jump_at_support)/ddxi0
-///- `127`: d(ramp_shear_jump_at_support)/ddxi1
-///- `128`: d(ramp_shear_jump_at_support)/ddxi2
-///- `129`: d(ramp_shear_jump_at_support)/ddxi3
-///- `130`: d(ramp_shear_jump_at_support)/ddxi4
-///- `131`: d(ramp_shear_jump_at_support)/ddxi5
+///- `36`: d(ramp_bending_strain_at_support)/dxi0
+///- `37`: d(ramp_bending_strain_at_support)/dxi1
+///- `38`: d(ramp_bending_strain_at_support)/dxi2
+///- `39`: d(ramp_bending_strain_at_support)/dxi3
+///- `40`: d(ramp_bending_strain_at_support)/dxi4
+///- `41`: d(ramp_bending_strain_at_support)/dxi5
+///- `42`: d(ramp_bending_strain_at_support)/ddxi0
+///- `43`: d(ramp_bending_strain_at_support)/ddxi1
+///- `44`: d(ramp_bending_strain_at_support)/ddxi2
+///- `45`: d(ramp_bending_strain_at_support)/ddxi3
+///- `46`: d(ramp_bending_strain_at_support)/ddxi4
+///- `47`: d(ramp_bending_strain_at_support)/ddxi5
 ///
-///Total ops: 8 per call (67 hoisted to `Prepared::new`; 180 in the expression trees before elimination).
+///Total ops: 8 per call (32 hoisted to `Prepared::new`; 50 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 132] {
+) -> [T; 48] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -28673,93 +29636,9 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -28861,254 +29740,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
-///- `210`: d(ramp_shear_force_at_pivot)/dgravity
-///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_at_pivot)/dfriction
-///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `240`: d(ramp_shear_force_below_support)/dgravity
-///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_below_support)/dturret_mass
-///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_below_support)/drocket_mass
-///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_below_support)/dfriction
-///- `254`: d(ramp_shear_force_below_support)/delevation_deg
-///- `255`: d(ramp_shear_force_below_support)/dpivot_x
-///- `256`: d(ramp_shear_force_below_support)/dpivot_z
-///- `257`: d(ramp_shear_force_below_support)/dturret_x
-///- `258`: d(ramp_shear_force_below_support)/dturret_z
-///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_below_support)/dsupport_a
-///- `261`: d(ramp_shear_force_below_support)/dsupport_d
-///- `262`: d(ramp_shear_force_below_support)/dcm_height
-///- `263`: d(ramp_shear_force_below_support)/dramp_support
-///- `264`: d(ramp_shear_force_below_support)/dramp_length
-///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_below_support)/dground_damping
-///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_below_support)/dramp_damping
-///- `269`: d(ramp_shear_force_below_support)/driding_mass
-///- `270`: d(ramp_shear_force_above_support)/dgravity
-///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_force_above_support)/dturret_mass
-///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_force_above_support)/drocket_mass
-///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_force_above_support)/dfriction
-///- `284`: d(ramp_shear_force_above_support)/delevation_deg
-///- `285`: d(ramp_shear_force_above_support)/dpivot_x
-///- `286`: d(ramp_shear_force_above_support)/dpivot_z
-///- `287`: d(ramp_shear_force_above_support)/dturret_x
-///- `288`: d(ramp_shear_force_above_support)/dturret_z
-///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `290`: d(ramp_shear_force_above_support)/dsupport_a
-///- `291`: d(ramp_shear_force_above_support)/dsupport_d
-///- `292`: d(ramp_shear_force_above_support)/dcm_height
-///- `293`: d(ramp_shear_force_above_support)/dramp_support
-///- `294`: d(ramp_shear_force_above_support)/dramp_length
-///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_force_above_support)/dground_damping
-///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `298`: d(ramp_shear_force_above_support)/dramp_damping
-///- `299`: d(ramp_shear_force_above_support)/driding_mass
-///- `300`: d(ramp_shear_jump_at_support)/dgravity
-///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `313`: d(ramp_shear_jump_at_support)/dfriction
-///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `317`: d(ramp_shear_jump_at_support)/dturret_x
-///- `318`: d(ramp_shear_jump_at_support)/dturret_z
-///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `322`: d(ramp_shear_jump_at_support)/dcm_height
-///- `323`: d(ramp_shear_jump_at_support)/dramp_support
-///- `324`: d(ramp_shear_jump_at_support)/dramp_length
-///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `326`: d(ramp_shear_jump_at_support)/dground_damping
-///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `329`: d(ramp_shear_jump_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 131 per call (142 hoisted to `Prepared::new`; 899 in the expression trees before elimination).
+///Total ops: 46 per call (65 hoisted to `Prepared::new`; 204 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 330] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -29118,9 +29787,9 @@ pub fn observed_parameter_jacobian<T: Real>(
     let dxi1 = v[1];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
-    let t_81efaa5f43 = t_82ba6c5292 - xi0;
-    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_5b8fa2121e = contact_a * (-xi0);
+    let t_a476226ea1 = contact_a * pre.k_88e9e1c57c * xi1;
+    let t_a2ddab28e0 = t_5b8fa2121e + t_a476226ea1;
     let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
     let t_d9282810df = pre.k_972420b7c3 * xi1;
     let t_c39556e66d = t_0635ae0143 + t_d9282810df;
@@ -29128,74 +29797,21 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
     let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
     let t_15b2aad65a = contact_a * t_d7b3a39ff2;
-    let t_0898d06893 = (-contact_d) * xi0;
-    let t_d3b6c91fb7 = contact_d * xi1;
-    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
-    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
-    let t_e49283d356 = contact_d * dxi1;
-    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
-    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
-    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
-    let t_361d9657f5 = dxi0 * (-contact_d);
-    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
-    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
     let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
     let t_b747957562 = dxi1 * pre.k_0aa4a87167;
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_94fed94616 = pre.k_575ce6e652 * xi5;
-    let t_658ef9495b = t_18e789b1b9 + t_592bfe514a + t_94fed94616;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
-    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
-    let t_f9d9596842 = t_089c7fa6dd + t_c70ce49a3d + t_c7c2c85d96;
-    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
-    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_64757659ff = t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_4622938a29 = pre.k_659fe01b53 * xi4;
-    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
-    let t_a2736dffc5 = t_1b29ac9ad1 + t_4622938a29 + t_a2cb552427;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
-    let t_eb9684133e = pre.k_c84543ec11 * xi4;
-    let t_786697a2e9 = t_2cc09d8298 + t_988d519aa8 + t_eb9684133e;
-    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
-    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_1aad86d3ac = t_2780a72142 + t_888f078bd8 + t_97b8d5e420;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
-    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
-    let t_4bd2780985 = t_0dd08b080e + t_336b81c44e + t_d084f15879;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
-    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
-    let t_92f972ae40 = t_5b12a0c56c + t_67132f03e9 + t_a79be69dbb;
-    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
-    let t_634539a183 = t_2283da53fd + t_4fcc95680f + t_c8eb5a1f6a;
-    let t_5517617bee = pre.k_0cc14a0529 * xi5;
-    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_f8b56a6be9 = t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09;
-    let t_361d080ffe = pre.k_3533cb9351 * xi5;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
-    let t_ea0de9d500 = t_361d080ffe + t_6e5c739b95 + t_d36120ee28;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
-    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
-    let t_f252790803 = t_1cbc395460 + t_34ce5fffeb + t_cb4abf3ca9;
-    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
-    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
-    let t_ca95c01ff3 = t_9d85a71636 + t_bf67750b54 + t_da1ad010fd;
     let t_285320868d = pre.k_27625b7758 * xi4;
     let t_acebe5b68f = pre.k_27625c7758 * xi5;
     let t_c1c552a05c = pre.k_27625e7758 * xi3;
@@ -29212,26 +29828,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_99fcd704fe = pre.k_1ba16be51e * xi5;
     let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
     let t_abb34f3a3d = t_1b88f9741b + t_99fcd704fe + t_dda88ccad3;
-    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
-    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
-    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
-    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
-    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
-    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
-    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
-    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
-    let t_4dab35ed2d = t_5070752d21 + t_bee0e9dde8;
-    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
-    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
-    let t_7c22c0ab15 = t_822a707e0a + t_e87e129589;
-    let t_4e409676eb = pre.k_5304431e89 * xi4;
-    let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
-    let t_ec18c7f51e = t_4031a49ace + t_cc9bd9487f;
-    let t_220985cb6b = pre.k_886def8bc6 * xi4;
-    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
-    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
-    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -29240,7 +29836,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_171295470f,
+        t_a2ddab28e0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -29270,7 +29866,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_449a3df335,
+        t_8ab3320385,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -29284,12 +29880,12 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e074d79d28,
+        t_70a9b462ef,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_f5b83b2385,
+        t_53c85a34fc,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -29333,96 +29929,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_658ef9495b,
-        t_f9d9596842,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_64757659ff,
-        t_a2736dffc5,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_786697a2e9,
-        t_1aad86d3ac,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4bd2780985,
-        t_92f972ae40,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_634539a183,
-        t_f8b56a6be9,
-        t_ea0de9d500,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f252790803,
-        t_ca95c01ff3,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         t_d645541173,
         t_a1bacfb009,
@@ -29438,126 +29944,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_b23d09a8be,
         t_abb34f3a3d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_707d9a66af,
-        t_2ff21d77c8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_6ccc7e0b3a,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_6c7b23846b,
-        t_9434b8aa0c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_349d84d47b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4dab35ed2d,
-        t_7c22c0ab15,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4e409676eb,
-        t_ec18c7f51e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_220985cb6b,
-        t_ee2bc6a10e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f85d9eb5e2,
-        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

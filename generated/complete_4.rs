@@ -168,10 +168,11 @@ impl crate::model::Model<7> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -750,44 +751,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -806,11 +772,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -959,7 +950,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 6706 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 6722 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1055,6 +1046,7 @@ pub struct Prepared<T> {
     pub h_6227a24293: T,
     pub h_65f521642f: T,
     pub h_69d2df1fb4: T,
+    pub h_6ff36d3fe3: T,
     pub h_703b7f525e: T,
     pub h_72c0d98a22: T,
     pub h_7d41df5a06: T,
@@ -1245,10 +1237,8 @@ pub struct Prepared<T> {
     pub k_04b6870415: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
-    pub k_04c2d13ece: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
-    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -1295,6 +1285,12 @@ pub struct Prepared<T> {
     pub k_06762a2cdc: T,
     pub k_0677730af6: T,
     pub k_067a317406: T,
+    pub k_067e534526: T,
+    pub k_067e544526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_0682a2904b: T,
     pub k_068a4faf9e: T,
     pub k_06982081d9: T,
@@ -1306,16 +1302,13 @@ pub struct Prepared<T> {
     pub k_06aedbb2ab: T,
     pub k_06b22a2039: T,
     pub k_06b3fe4cfb: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
     pub k_06c2dd6cf3: T,
     pub k_06c38d7605: T,
     pub k_06e7f6c8ca: T,
     pub k_06fa2b535f: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071ec94b82: T,
     pub k_07296c7873: T,
     pub k_0734d95bb0: T,
@@ -1328,6 +1321,7 @@ pub struct Prepared<T> {
     pub k_0764e04abb: T,
     pub k_076d71805e: T,
     pub k_077d0f773e: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07a05452a2: T,
     pub k_07a05552a2: T,
@@ -1419,10 +1413,6 @@ pub struct Prepared<T> {
     pub k_0a80d0323e: T,
     pub k_0aa4a87167: T,
     pub k_0aa760376e: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abad05e6f: T,
     pub k_0abe5cc76b: T,
@@ -1457,7 +1447,6 @@ pub struct Prepared<T> {
     pub k_0bc83cdc70: T,
     pub k_0be5982127: T,
     pub k_0c04be8406: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1b3ed334: T,
     pub k_0c1b7b29e6: T,
@@ -1478,25 +1467,18 @@ pub struct Prepared<T> {
     pub k_0c4c659bb3: T,
     pub k_0c575ac085: T,
     pub k_0c6b1479b4: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbb7f83a2: T,
     pub k_0cbd440269: T,
-    pub k_0cc1480529: T,
-    pub k_0cc14a0529: T,
-    pub k_0cc14b0529: T,
-    pub k_0cc14d0529: T,
     pub k_0ccde6447c: T,
     pub k_0cd03d855c: T,
     pub k_0cd2d750de: T,
     pub k_0cd6b37f21: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d02ed1ef3: T,
     pub k_0d06ff24a4: T,
     pub k_0d073149cd: T,
@@ -1531,10 +1513,6 @@ pub struct Prepared<T> {
     pub k_0eb6799831: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1553,6 +1531,7 @@ pub struct Prepared<T> {
     pub k_0f88192e54: T,
     pub k_0f91709310: T,
     pub k_0f91739310: T,
+    pub k_0f9581bd80: T,
     pub k_0f9f960998: T,
     pub k_0fa7cfc20f: T,
     pub k_0fc4ac8521: T,
@@ -1602,6 +1581,7 @@ pub struct Prepared<T> {
     pub k_112efe3986: T,
     pub k_1133063885: T,
     pub k_1148d46b72: T,
+    pub k_114e0dddca: T,
     pub k_1154eb9fc9: T,
     pub k_117b9d0ebf: T,
     pub k_118313e598: T,
@@ -1709,6 +1689,7 @@ pub struct Prepared<T> {
     pub k_1537709b59: T,
     pub k_153bcedab1: T,
     pub k_153eabf1c2: T,
+    pub k_154310e1a3: T,
     pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
@@ -1718,10 +1699,6 @@ pub struct Prepared<T> {
     pub k_1590ba15fe: T,
     pub k_15d18dba2c: T,
     pub k_15eb1c8212: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fcaa0c13: T,
     pub k_160ed7dbce: T,
     pub k_1619574d24: T,
     pub k_1621cb23e5: T,
@@ -1743,6 +1720,7 @@ pub struct Prepared<T> {
     pub k_1682cec939: T,
     pub k_168532cabb: T,
     pub k_1685955b16: T,
+    pub k_16b94098de: T,
     pub k_16cebe4670: T,
     pub k_16e1282e29: T,
     pub k_1705f5863c: T,
@@ -1791,6 +1769,7 @@ pub struct Prepared<T> {
     pub k_1975eee2f7: T,
     pub k_1975efe2f7: T,
     pub k_1976f72a54: T,
+    pub k_19a24dc532: T,
     pub k_19ad227f38: T,
     pub k_19be08cf61: T,
     pub k_19c16018f4: T,
@@ -1799,8 +1778,6 @@ pub struct Prepared<T> {
     pub k_19d46d8eba: T,
     pub k_19e2f34dbb: T,
     pub k_19e2f44dbb: T,
-    pub k_19ea4d0fba: T,
-    pub k_19ea4e0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -1843,6 +1820,7 @@ pub struct Prepared<T> {
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
     pub k_1b35f2c152: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
@@ -1886,24 +1864,23 @@ pub struct Prepared<T> {
     pub k_1c4e0808d3: T,
     pub k_1c4fdda13c: T,
     pub k_1c5102aa7d: T,
+    pub k_1c7977f7d7: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
     pub k_1c8cbc3c20: T,
     pub k_1c8eeb41e5: T,
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
     pub k_1c9571b197: T,
-    pub k_1c9ec81ce8: T,
-    pub k_1c9eca1ce8: T,
-    pub k_1c9ecb1ce8: T,
-    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1cdfb4b79b: T,
     pub k_1ce67ce074: T,
     pub k_1d0010ed76: T,
     pub k_1d29680ebb: T,
     pub k_1d31f9b5b1: T,
     pub k_1d399aedce: T,
-    pub k_1d3f1b4f73: T,
-    pub k_1d3f1c4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d9296dc30: T,
@@ -1914,6 +1891,7 @@ pub struct Prepared<T> {
     pub k_1dd0732fe0: T,
     pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
+    pub k_1df7388c61: T,
     pub k_1e068ca366: T,
     pub k_1e071ba427: T,
     pub k_1e0bcc45d8: T,
@@ -1923,10 +1901,6 @@ pub struct Prepared<T> {
     pub k_1e33acfc54: T,
     pub k_1e36a14036: T,
     pub k_1e5a91bea7: T,
-    pub k_1e5dfa9f40: T,
-    pub k_1e5dfc9f40: T,
-    pub k_1e5dfd9f40: T,
-    pub k_1e5dff9f40: T,
     pub k_1e70b09540: T,
     pub k_1e7a34baed: T,
     pub k_1e8b7fae7f: T,
@@ -1935,7 +1909,6 @@ pub struct Prepared<T> {
     pub k_1eb478e84d: T,
     pub k_1ec5eefa60: T,
     pub k_1ee6a44710: T,
-    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1f09ed1206: T,
@@ -1968,6 +1941,12 @@ pub struct Prepared<T> {
     pub k_203b69e24c: T,
     pub k_204a360eec: T,
     pub k_205032b956: T,
+    pub k_206784572f: T,
+    pub k_206785572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_2085b8c1f0: T,
     pub k_208d9998a2: T,
@@ -2015,6 +1994,12 @@ pub struct Prepared<T> {
     pub k_21989fa62a: T,
     pub k_21a24f16da: T,
     pub k_21b0203a2b: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc65bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21c2bdaf8b: T,
     pub k_21c9a1b315: T,
@@ -2061,6 +2046,7 @@ pub struct Prepared<T> {
     pub k_23476a01ce: T,
     pub k_2366015b23: T,
     pub k_236df3f6e2: T,
+    pub k_2381474a85: T,
     pub k_23a0972521: T,
     pub k_23a2a30c80: T,
     pub k_23a47b5aaf: T,
@@ -2097,7 +2083,6 @@ pub struct Prepared<T> {
     pub k_24bc3c264e: T,
     pub k_24c6d1defd: T,
     pub k_24cbdf14dd: T,
-    pub k_24d5a458a3: T,
     pub k_24e68405d8: T,
     pub k_24ecae4f0a: T,
     pub k_24edad0b6d: T,
@@ -2131,13 +2116,8 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
-    pub k_2633d01cb4: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
     pub k_263b762468: T,
@@ -2170,10 +2150,6 @@ pub struct Prepared<T> {
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
-    pub k_2782e472b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_27a0a2f1c4: T,
     pub k_27a207a768: T,
     pub k_27a3048018: T,
@@ -2189,10 +2165,6 @@ pub struct Prepared<T> {
     pub k_280af17eb8: T,
     pub k_280ba9c50c: T,
     pub k_282a5c8aab: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -2205,8 +2177,6 @@ pub struct Prepared<T> {
     pub k_28980905af: T,
     pub k_289fe7f252: T,
     pub k_28c10a8280: T,
-    pub k_28c1a947aa: T,
-    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28e2ef8e9a: T,
@@ -2225,6 +2195,12 @@ pub struct Prepared<T> {
     pub k_29807c8175: T,
     pub k_29a4eaa429: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8318757: T,
+    pub k_29b8328757: T,
     pub k_29b96a08e3: T,
     pub k_29bf6bff18: T,
     pub k_29d0a717be: T,
@@ -2291,6 +2267,7 @@ pub struct Prepared<T> {
     pub k_2c13cf9cb1: T,
     pub k_2c1db891d4: T,
     pub k_2c28a5456e: T,
+    pub k_2c3f092cef: T,
     pub k_2c52c20308: T,
     pub k_2c5d6d499f: T,
     pub k_2c614c6908: T,
@@ -2312,6 +2289,12 @@ pub struct Prepared<T> {
     pub k_2cf5013fe1: T,
     pub k_2cf63e7c4b: T,
     pub k_2d0040d47b: T,
+    pub k_2d08e3a95f: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d19bcbe1b: T,
     pub k_2d2ae93a04: T,
     pub k_2d333769de: T,
@@ -2330,6 +2313,12 @@ pub struct Prepared<T> {
     pub k_2def1c8923: T,
     pub k_2dfdbeaf61: T,
     pub k_2e03c13bfe: T,
+    pub k_2e0dd62ebe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
@@ -2386,11 +2375,18 @@ pub struct Prepared<T> {
     pub k_2fdd4d40e8: T,
     pub k_2fe35358dd: T,
     pub k_300d6221a9: T,
+    pub k_30108891b0: T,
+    pub k_30108991b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
     pub k_301bb33b91: T,
     pub k_302d536097: T,
     pub k_3037f906d2: T,
     pub k_3042464f80: T,
     pub k_3047b91332: T,
+    pub k_304b1c60f8: T,
     pub k_30567898ce: T,
     pub k_3058dbb804: T,
     pub k_305bb10919: T,
@@ -2409,7 +2405,6 @@ pub struct Prepared<T> {
     pub k_30dc1ab248: T,
     pub k_30dedfde94: T,
     pub k_30f008ece0: T,
-    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
     pub k_3104709fac: T,
     pub k_31198dfdb8: T,
@@ -2423,6 +2418,10 @@ pub struct Prepared<T> {
     pub k_315a358706: T,
     pub k_315a368706: T,
     pub k_315a6822a7: T,
+    pub k_315a9e55ff: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_315b17856d: T,
     pub k_316277ccee: T,
     pub k_31648674e7: T,
@@ -2444,6 +2443,12 @@ pub struct Prepared<T> {
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
     pub k_31d87b72f0: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbaae2c9: T,
+    pub k_31dbabe2c9: T,
     pub k_31ea8183bd: T,
     pub k_31eca891b6: T,
     pub k_31f1ba60a3: T,
@@ -2471,11 +2476,8 @@ pub struct Prepared<T> {
     pub k_328873d9ea: T,
     pub k_3288be7f58: T,
     pub k_329274180e: T,
+    pub k_32ab33d80d: T,
     pub k_32bd581442: T,
-    pub k_32c6b28b36: T,
-    pub k_32c6b38b36: T,
-    pub k_32c6b58b36: T,
-    pub k_32c6b88b36: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
     pub k_32ff832450: T,
@@ -2540,10 +2542,6 @@ pub struct Prepared<T> {
     pub k_351e64bc6b: T,
     pub k_352e9e83ae: T,
     pub k_3530842366: T,
-    pub k_3533ca9351: T,
-    pub k_3533cb9351: T,
-    pub k_3533cc9351: T,
-    pub k_3533d19351: T,
     pub k_353743ff93: T,
     pub k_354770734a: T,
     pub k_354ec382d8: T,
@@ -2612,6 +2610,7 @@ pub struct Prepared<T> {
     pub k_3755c00b4b: T,
     pub k_375673ee1f: T,
     pub k_375f16dc19: T,
+    pub k_37803da5c3: T,
     pub k_37814609ee: T,
     pub k_378b82b898: T,
     pub k_3790e506f2: T,
@@ -2623,7 +2622,6 @@ pub struct Prepared<T> {
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
-    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_37f89fb430: T,
     pub k_3805a54b34: T,
@@ -2637,10 +2635,15 @@ pub struct Prepared<T> {
     pub k_3838c8673e: T,
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_387787d1ee: T,
     pub k_387a88a2e8: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2e47f0: T,
+    pub k_387f2f47f0: T,
     pub k_388cee17de: T,
     pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
@@ -2707,9 +2710,11 @@ pub struct Prepared<T> {
     pub k_3abfb14eb8: T,
     pub k_3ac329ec0f: T,
     pub k_3adfd816fd: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
     pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
+    pub k_3af5f233bc: T,
     pub k_3af797bd5d: T,
     pub k_3b4eea89b2: T,
     pub k_3b58506788: T,
@@ -2724,6 +2729,12 @@ pub struct Prepared<T> {
     pub k_3bb073e67d: T,
     pub k_3bbb183736: T,
     pub k_3bbf8353d6: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f3cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3bdb159b00: T,
     pub k_3be4acb9e5: T,
     pub k_3bfbc12419: T,
@@ -2774,6 +2785,7 @@ pub struct Prepared<T> {
     pub k_3e1cbc6197: T,
     pub k_3e1fed0112: T,
     pub k_3e2201ba21: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e40f4e4d3: T,
     pub k_3e45914825: T,
     pub k_3e4a3d2f16: T,
@@ -2829,9 +2841,6 @@ pub struct Prepared<T> {
     pub k_4084e373c0: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
-    pub k_409dc7dd46: T,
-    pub k_409dc8dd46: T,
-    pub k_409dcadd46: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
     pub k_40b9b0d3a1: T,
@@ -2877,9 +2886,16 @@ pub struct Prepared<T> {
     pub k_42818f8be0: T,
     pub k_4283d603a8: T,
     pub k_429b0e3ba4: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
     pub k_42ab2d8fb9: T,
     pub k_42b969de7f: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bccf3e6b: T,
+    pub k_42bcd03e6b: T,
     pub k_42cce940a8: T,
     pub k_42da32782c: T,
     pub k_42db836492: T,
@@ -2952,10 +2968,17 @@ pub struct Prepared<T> {
     pub k_45742992e8: T,
     pub k_457b07b295: T,
     pub k_458045eb71: T,
+    pub k_458c43cf57: T,
     pub k_459826537f: T,
     pub k_459827537f: T,
     pub k_459828537f: T,
     pub k_459829537f: T,
+    pub k_45a1d4e6db: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45ab245809: T,
     pub k_45b71de6dc: T,
     pub k_45c195ee09: T,
@@ -3128,6 +3151,7 @@ pub struct Prepared<T> {
     pub k_4c957077f9: T,
     pub k_4c991c5c39: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4cf219333e: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
@@ -3302,8 +3326,6 @@ pub struct Prepared<T> {
     pub k_52c7395f50: T,
     pub k_52e9578d88: T,
     pub k_52eff82aac: T,
-    pub k_5304411e89: T,
-    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_5324a87cf7: T,
     pub k_5327328cda: T,
@@ -3388,6 +3410,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567814bc49: T,
     pub k_567be10055: T,
     pub k_5692d97a86: T,
     pub k_56a4c4562a: T,
@@ -3411,10 +3434,6 @@ pub struct Prepared<T> {
     pub k_5734e7f6c4: T,
     pub k_573e644831: T,
     pub k_574c9580cb: T,
-    pub k_575ce5e652: T,
-    pub k_575ce6e652: T,
-    pub k_575ce7e652: T,
-    pub k_575cece652: T,
     pub k_575f4d89b6: T,
     pub k_577867e72e: T,
     pub k_5779a7dfb9: T,
@@ -3511,10 +3530,6 @@ pub struct Prepared<T> {
     pub k_5aa1e360ef: T,
     pub k_5ac37c3d00: T,
     pub k_5ad599cc9c: T,
-    pub k_5ad8f6d92c: T,
-    pub k_5ad8f8d92c: T,
-    pub k_5ad8f9d92c: T,
-    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae6e86557: T,
     pub k_5af02d3663: T,
@@ -3535,6 +3550,7 @@ pub struct Prepared<T> {
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
     pub k_5ba541b7e4: T,
+    pub k_5bb3652f85: T,
     pub k_5bbed2f691: T,
     pub k_5bc1b06488: T,
     pub k_5bc26297fd: T,
@@ -3543,7 +3559,6 @@ pub struct Prepared<T> {
     pub k_5be02cf540: T,
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
-    pub k_5c062c1784: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
     pub k_5c2691257c: T,
@@ -3575,10 +3590,6 @@ pub struct Prepared<T> {
     pub k_5d2deecb28: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
     pub k_5d605ede3f: T,
     pub k_5d61629a6f: T,
     pub k_5d716373a6: T,
@@ -3594,6 +3605,12 @@ pub struct Prepared<T> {
     pub k_5de0c4a633: T,
     pub k_5debd67161: T,
     pub k_5dee3b7a5d: T,
+    pub k_5e1298d25f: T,
+    pub k_5e1299d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e15c042d2: T,
     pub k_5e197795b5: T,
     pub k_5e2078b98f: T,
@@ -3646,7 +3663,6 @@ pub struct Prepared<T> {
     pub k_6018afb449: T,
     pub k_6028825eb1: T,
     pub k_6042ed9fef: T,
-    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6067f06980: T,
     pub k_6079034c78: T,
@@ -3703,6 +3719,12 @@ pub struct Prepared<T> {
     pub k_6222e556cd: T,
     pub k_6229212235: T,
     pub k_62303ac057: T,
+    pub k_6232c799f4: T,
+    pub k_6232c899f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_6237f45e57: T,
     pub k_6238417764: T,
     pub k_62408605fd: T,
@@ -3746,7 +3768,6 @@ pub struct Prepared<T> {
     pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
-    pub k_639f967c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
@@ -3762,6 +3783,7 @@ pub struct Prepared<T> {
     pub k_6431512996: T,
     pub k_644074ae0e: T,
     pub k_6465d9e517: T,
+    pub k_646d70aa1b: T,
     pub k_6477632314: T,
     pub k_647f717062: T,
     pub k_647fc1412d: T,
@@ -3776,10 +3798,6 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_64fcc4ac93: T,
@@ -3802,10 +3820,6 @@ pub struct Prepared<T> {
     pub k_65839f3cdc: T,
     pub k_65840a01ef: T,
     pub k_6599e757e6: T,
-    pub k_659fd91b53: T,
-    pub k_659fde1b53: T,
-    pub k_659fdf1b53: T,
-    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -3834,7 +3848,14 @@ pub struct Prepared<T> {
     pub k_66a328f0fb: T,
     pub k_66ad9d435d: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
     pub k_66ca0b2a61: T,
+    pub k_66df19ec04: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_66eaa23f00: T,
     pub k_66f76f9d98: T,
     pub k_6701d64c26: T,
@@ -3843,10 +3864,6 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -3882,10 +3899,6 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
-    pub k_68fa902416: T,
-    pub k_68fa922416: T,
-    pub k_68fa932416: T,
-    pub k_68fa952416: T,
     pub k_68fffd0370: T,
     pub k_68fffe0370: T,
     pub k_68ffff0370: T,
@@ -3978,9 +3991,6 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
-    pub k_6c3e37b6f5: T,
-    pub k_6c3e38b6f5: T,
-    pub k_6c3e39b6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c5a97e13b: T,
     pub k_6c77e94c7f: T,
@@ -4133,10 +4143,6 @@ pub struct Prepared<T> {
     pub k_719070058b: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
     pub k_71d823114c: T,
     pub k_71f3e9fd3f: T,
     pub k_71f6737dff: T,
@@ -4184,12 +4190,14 @@ pub struct Prepared<T> {
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73f08761f3: T,
     pub k_73f83c649c: T,
     pub k_73fb6bc900: T,
     pub k_73fd8765b8: T,
     pub k_740d744a4b: T,
     pub k_741ffa8a45: T,
+    pub k_74231b9156: T,
     pub k_742a264bbf: T,
     pub k_745805888e: T,
     pub k_745827fac3: T,
@@ -4258,10 +4266,6 @@ pub struct Prepared<T> {
     pub k_777493ba3b: T,
     pub k_777a7f7f1f: T,
     pub k_778fe532e9: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -4308,7 +4312,6 @@ pub struct Prepared<T> {
     pub k_7971d5875c: T,
     pub k_79954e5e92: T,
     pub k_799a20bbcc: T,
-    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
@@ -4378,6 +4381,10 @@ pub struct Prepared<T> {
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
     pub k_7cd86b43a4: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf5bfe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ce58f6050: T,
     pub k_7d01d0923a: T,
     pub k_7d07bfdfcb: T,
@@ -4389,8 +4396,6 @@ pub struct Prepared<T> {
     pub k_7d28a57c4a: T,
     pub k_7d2c30c997: T,
     pub k_7d3446143a: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36791c3b: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
     pub k_7d54f32173: T,
@@ -4438,6 +4443,12 @@ pub struct Prepared<T> {
     pub k_7ef40fb241: T,
     pub k_7efdf3597b: T,
     pub k_7f02517671: T,
+    pub k_7f0583be43: T,
+    pub k_7f0584be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f153733b2: T,
     pub k_7f1a1a68ce: T,
     pub k_7f1a1b68ce: T,
@@ -4492,6 +4503,12 @@ pub struct Prepared<T> {
     pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
+    pub k_80e3d8947b: T,
     pub k_80f90c8389: T,
     pub k_80fcbfe50d: T,
     pub k_810148dc5d: T,
@@ -4579,6 +4596,7 @@ pub struct Prepared<T> {
     pub k_8433d8dd1d: T,
     pub k_8448532704: T,
     pub k_845a82b317: T,
+    pub k_84666d3855: T,
     pub k_847f83b4a2: T,
     pub k_84aaffe701: T,
     pub k_84bfed6958: T,
@@ -4647,6 +4665,7 @@ pub struct Prepared<T> {
     pub k_86fad0d610: T,
     pub k_86fbcd99c1: T,
     pub k_86fcfe854e: T,
+    pub k_86fdd069b6: T,
     pub k_870574434a: T,
     pub k_870ceded5c: T,
     pub k_870e6c2e90: T,
@@ -4686,7 +4705,6 @@ pub struct Prepared<T> {
     pub k_8839c6a641: T,
     pub k_8839e29f22: T,
     pub k_8839e7517f: T,
-    pub k_886def8bc6: T,
     pub k_88885da81a: T,
     pub k_888860a81a: T,
     pub k_888862a81a: T,
@@ -4717,8 +4735,15 @@ pub struct Prepared<T> {
     pub k_8990c5c4bc: T,
     pub k_89a01cdc63: T,
     pub k_89b627dc80: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba8dd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
     pub k_89bc7d9c96: T,
     pub k_89bd0d6a57: T,
+    pub k_89e08ed4ee: T,
     pub k_89e426098c: T,
     pub k_89e624234f: T,
     pub k_89ef25d351: T,
@@ -4726,10 +4751,6 @@ pub struct Prepared<T> {
     pub k_8a0ec0f2de: T,
     pub k_8a0f81b9c2: T,
     pub k_8a1953143e: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a573fbad7: T,
     pub k_8a85e89091: T,
@@ -4766,6 +4787,12 @@ pub struct Prepared<T> {
     pub k_8b78cacb3f: T,
     pub k_8b7f13b09f: T,
     pub k_8b8218a244: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c4cba2: T,
+    pub k_8b84c5cba2: T,
     pub k_8b84ca3749: T,
     pub k_8b9038d1ad: T,
     pub k_8ba39c7d52: T,
@@ -4777,10 +4804,6 @@ pub struct Prepared<T> {
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
     pub k_8c12f52af7: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15747270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c50c13c9e: T,
@@ -4797,7 +4820,17 @@ pub struct Prepared<T> {
     pub k_8cb096992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d3b12b: T,
+    pub k_8cd9d8b12b: T,
     pub k_8ce98c8a5d: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
+    pub k_8ceaa62d24: T,
     pub k_8cf8584ac3: T,
     pub k_8cfcba4c9e: T,
     pub k_8cffe60660: T,
@@ -4931,10 +4964,6 @@ pub struct Prepared<T> {
     pub k_92622eac4d: T,
     pub k_926233ac4d: T,
     pub k_926234ac4d: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_928701296c: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
@@ -4963,7 +4992,9 @@ pub struct Prepared<T> {
     pub k_936c29d8b1: T,
     pub k_937889bb46: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
     pub k_93b0e99ee3: T,
     pub k_93bdd955cb: T,
     pub k_93d1de6b2f: T,
@@ -4995,6 +5026,7 @@ pub struct Prepared<T> {
     pub k_9521fb7599: T,
     pub k_95246a7a56: T,
     pub k_95330138b6: T,
+    pub k_95393338ad: T,
     pub k_95477c155b: T,
     pub k_95477d155b: T,
     pub k_95477e155b: T,
@@ -5005,6 +5037,7 @@ pub struct Prepared<T> {
     pub k_955bde5399: T,
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
+    pub k_957a1a04ac: T,
     pub k_957d9e0a5a: T,
     pub k_958d047d98: T,
     pub k_95921099a6: T,
@@ -5013,9 +5046,8 @@ pub struct Prepared<T> {
     pub k_95a12325e2: T,
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
-    pub k_95b1c72ee3: T,
-    pub k_95b1c82ee3: T,
     pub k_95c7d497b5: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
     pub k_95fed0591d: T,
@@ -5027,6 +5059,7 @@ pub struct Prepared<T> {
     pub k_9621ba98fa: T,
     pub k_962eda9e62: T,
     pub k_963502e527: T,
+    pub k_9640d64b0d: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_966a1a361a: T,
@@ -5058,10 +5091,6 @@ pub struct Prepared<T> {
     pub k_9715ca0eca: T,
     pub k_9715cb0eca: T,
     pub k_972420b7c3: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_974bb3a085: T,
     pub k_9757e6d817: T,
     pub k_97601b3022: T,
@@ -5086,8 +5115,15 @@ pub struct Prepared<T> {
     pub k_98515dd1a5: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c76f03: T,
+    pub k_9892c86f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_989e015d5f: T,
     pub k_98ae95fd7e: T,
+    pub k_98b956d6ed: T,
     pub k_98c9fdcf77: T,
     pub k_98cf0d0af2: T,
     pub k_98d3f28f03: T,
@@ -5104,6 +5140,12 @@ pub struct Prepared<T> {
     pub k_991f207f7a: T,
     pub k_99322de40e: T,
     pub k_995099bbb3: T,
+    pub k_995863fa53: T,
+    pub k_995864fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_995f55bdc9: T,
     pub k_9965549067: T,
     pub k_99689ea4f9: T,
@@ -5138,9 +5180,11 @@ pub struct Prepared<T> {
     pub k_9ac97c935c: T,
     pub k_9ad7293e30: T,
     pub k_9ae3029289: T,
+    pub k_9aeb17af01: T,
     pub k_9afdafc526: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
+    pub k_9b188c2804: T,
     pub k_9b19e8f160: T,
     pub k_9b1e10eff5: T,
     pub k_9b200609ab: T,
@@ -5187,6 +5231,12 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb14b0c50: T,
+    pub k_9cb14c0c50: T,
     pub k_9cb78e4c62: T,
     pub k_9cbd5016e9: T,
     pub k_9ce1d18d55: T,
@@ -5195,6 +5245,7 @@ pub struct Prepared<T> {
     pub k_9d0d029147: T,
     pub k_9d0d0907f6: T,
     pub k_9d244a191f: T,
+    pub k_9d26affeaa: T,
     pub k_9d3358e44a: T,
     pub k_9d33e15ea2: T,
     pub k_9d35199a61: T,
@@ -5260,7 +5311,9 @@ pub struct Prepared<T> {
     pub k_9fb0f95be7: T,
     pub k_9fbd790c17: T,
     pub k_9fe4cdac69: T,
+    pub k_9fe58a2ff4: T,
     pub k_a003432774: T,
+    pub k_a00b693fd5: T,
     pub k_a00bf08e2d: T,
     pub k_a0107c08f0: T,
     pub k_a010a2a707: T,
@@ -5350,10 +5403,6 @@ pub struct Prepared<T> {
     pub k_a3b72942cc: T,
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3f70356a1: T,
@@ -5437,6 +5486,7 @@ pub struct Prepared<T> {
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
     pub k_a6fe5f1363: T,
+    pub k_a7027d6c2b: T,
     pub k_a710426d24: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
@@ -5495,10 +5545,6 @@ pub struct Prepared<T> {
     pub k_a9cb45574e: T,
     pub k_a9dc816a8d: T,
     pub k_a9ee9df062: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
     pub k_aa1e31bac0: T,
@@ -5547,10 +5593,6 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
     pub k_ab876d30b5: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
@@ -5570,10 +5612,6 @@ pub struct Prepared<T> {
     pub k_ac2f70ebed: T,
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fd8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac6727b06f: T,
@@ -5612,10 +5650,7 @@ pub struct Prepared<T> {
     pub k_adc7eaeda4: T,
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
-    pub k_addcb2737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
+    pub k_addf012ab4: T,
     pub k_adfede41b8: T,
     pub k_ae00c508a5: T,
     pub k_ae07133a0c: T,
@@ -5624,6 +5659,7 @@ pub struct Prepared<T> {
     pub k_ae16657947: T,
     pub k_ae1e1c176b: T,
     pub k_ae23e22f04: T,
+    pub k_ae34c39f52: T,
     pub k_ae35e6ee75: T,
     pub k_ae4728fc31: T,
     pub k_ae4a09c340: T,
@@ -5696,6 +5732,12 @@ pub struct Prepared<T> {
     pub k_b101ebe321: T,
     pub k_b1189d3b26: T,
     pub k_b118d79969: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af67593: T,
+    pub k_b11af77593: T,
     pub k_b121780483: T,
     pub k_b14340b226: T,
     pub k_b14b717b67: T,
@@ -5742,6 +5784,7 @@ pub struct Prepared<T> {
     pub k_b286fcb97d: T,
     pub k_b288980a17: T,
     pub k_b28c0e6c9a: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2a246f783: T,
     pub k_b2bbb634a1: T,
@@ -5784,9 +5827,6 @@ pub struct Prepared<T> {
     pub k_b4005776e8: T,
     pub k_b408d111d2: T,
     pub k_b408d286aa: T,
-    pub k_b411666d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b4380c2040: T,
     pub k_b43a622d38: T,
     pub k_b44784086f: T,
@@ -5810,6 +5850,7 @@ pub struct Prepared<T> {
     pub k_b525b9507e: T,
     pub k_b525ba507e: T,
     pub k_b5278bb4fc: T,
+    pub k_b530fc0ad9: T,
     pub k_b556a6c941: T,
     pub k_b5621741bc: T,
     pub k_b56ca77443: T,
@@ -5831,6 +5872,8 @@ pub struct Prepared<T> {
     pub k_b616717df6: T,
     pub k_b61d7d3538: T,
     pub k_b625d10437: T,
+    pub k_b632482e5c: T,
+    pub k_b6324b2e5c: T,
     pub k_b64304c495: T,
     pub k_b64eabe635: T,
     pub k_b65477986b: T,
@@ -5889,6 +5932,7 @@ pub struct Prepared<T> {
     pub k_b85b7ff029: T,
     pub k_b878527f91: T,
     pub k_b88e446626: T,
+    pub k_b893595abb: T,
     pub k_b896700b80: T,
     pub k_b8a475a34e: T,
     pub k_b8b135a592: T,
@@ -5936,10 +5980,6 @@ pub struct Prepared<T> {
     pub k_ba3c625e97: T,
     pub k_ba3d509a80: T,
     pub k_ba4022b846: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -5966,6 +6006,7 @@ pub struct Prepared<T> {
     pub k_bb5106be1d: T,
     pub k_bb64cdc3ed: T,
     pub k_bb73e8aea6: T,
+    pub k_bb811eaa1f: T,
     pub k_bba49f18e7: T,
     pub k_bbadfcec44: T,
     pub k_bbb42b8260: T,
@@ -5984,7 +6025,14 @@ pub struct Prepared<T> {
     pub k_bc1a008d48: T,
     pub k_bc258de0da: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
     pub k_bc349cf0c7: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400c74cb: T,
+    pub k_bc400d74cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
@@ -6082,10 +6130,6 @@ pub struct Prepared<T> {
     pub k_bf32bd6b4f: T,
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -6128,6 +6172,7 @@ pub struct Prepared<T> {
     pub k_c094c2fcff: T,
     pub k_c0957c63aa: T,
     pub k_c0958163aa: T,
+    pub k_c09f75e9aa: T,
     pub k_c0a363621a: T,
     pub k_c0a371a396: T,
     pub k_c0a95a4c88: T,
@@ -6145,6 +6190,7 @@ pub struct Prepared<T> {
     pub k_c126e08d97: T,
     pub k_c135382d62: T,
     pub k_c140fcf2a3: T,
+    pub k_c1515fbe4a: T,
     pub k_c154a4af3b: T,
     pub k_c161170bfe: T,
     pub k_c162312ba3: T,
@@ -6177,6 +6223,12 @@ pub struct Prepared<T> {
     pub k_c25849ed45: T,
     pub k_c25d2f0847: T,
     pub k_c26a691ba7: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
+    pub k_c26cb83397: T,
     pub k_c270af4188: T,
     pub k_c27546e12d: T,
     pub k_c279245b1f: T,
@@ -6306,11 +6358,11 @@ pub struct Prepared<T> {
     pub k_c795a75cdb: T,
     pub k_c7a59b8258: T,
     pub k_c7c86c3066: T,
-    pub k_c7d0be12b8: T,
     pub k_c7d633fdcb: T,
     pub k_c7da0162eb: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
+    pub k_c7ed4649d0: T,
     pub k_c7f953a423: T,
     pub k_c815548ed7: T,
     pub k_c82c5f8e51: T,
@@ -6319,10 +6371,6 @@ pub struct Prepared<T> {
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
     pub k_c83eaa6616: T,
-    pub k_c84541ec11: T,
-    pub k_c84542ec11: T,
-    pub k_c84543ec11: T,
-    pub k_c84544ec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -6497,16 +6545,11 @@ pub struct Prepared<T> {
     pub k_cee3f1be9c: T,
     pub k_cef7ffb517: T,
     pub k_cf05ec29de: T,
-    pub k_cf11399ca0: T,
-    pub k_cf113a9ca0: T,
-    pub k_cf113b9ca0: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
-    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
@@ -6515,8 +6558,6 @@ pub struct Prepared<T> {
     pub k_cf4d2fc7b9: T,
     pub k_cf4feac765: T,
     pub k_cf64fb6c5d: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8c1729: T,
     pub k_cf71f1f85c: T,
     pub k_cf8edf42e4: T,
     pub k_cf958b6eff: T,
@@ -6541,6 +6582,7 @@ pub struct Prepared<T> {
     pub k_d070422204: T,
     pub k_d079dca13f: T,
     pub k_d07a930b3a: T,
+    pub k_d0808b0b14: T,
     pub k_d08498f10d: T,
     pub k_d0a5bb1623: T,
     pub k_d0b2493983: T,
@@ -6570,9 +6612,6 @@ pub struct Prepared<T> {
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
     pub k_d1ba315f2f: T,
-    pub k_d1be257e0f: T,
-    pub k_d1be267e0f: T,
-    pub k_d1be277e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1cd3fc8ec: T,
     pub k_d1dbdac2f6: T,
@@ -6597,10 +6636,6 @@ pub struct Prepared<T> {
     pub k_d2568f37e1: T,
     pub k_d25dec0b86: T,
     pub k_d2683e73d0: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d27371b2d0: T,
     pub k_d276797b97: T,
@@ -6624,7 +6659,6 @@ pub struct Prepared<T> {
     pub k_d35c121f70: T,
     pub k_d368dca297: T,
     pub k_d369aea374: T,
-    pub k_d371e9320c: T,
     pub k_d38371205f: T,
     pub k_d3931b61f1: T,
     pub k_d395e8e459: T,
@@ -6671,6 +6705,7 @@ pub struct Prepared<T> {
     pub k_d531ef7d24: T,
     pub k_d53285e119: T,
     pub k_d552f38d08: T,
+    pub k_d55856684e: T,
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
     pub k_d586485c86: T,
@@ -6726,8 +6761,6 @@ pub struct Prepared<T> {
     pub k_d7ec88aeeb: T,
     pub k_d7f672e7c3: T,
     pub k_d7f8bd430e: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c759d9: T,
     pub k_d80842bf63: T,
     pub k_d80843bf63: T,
     pub k_d80844bf63: T,
@@ -6754,6 +6787,8 @@ pub struct Prepared<T> {
     pub k_d91bcf94ed: T,
     pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
+    pub k_d930216bbf: T,
+    pub k_d930246bbf: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
     pub k_d95febe5ad: T,
@@ -6830,6 +6865,7 @@ pub struct Prepared<T> {
     pub k_dcb1e688bf: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
+    pub k_dd139a4452: T,
     pub k_dd27d4a3e5: T,
     pub k_dd2844826c: T,
     pub k_dd33d4fa3d: T,
@@ -6907,8 +6943,6 @@ pub struct Prepared<T> {
     pub k_e0079c992d: T,
     pub k_e008fdf413: T,
     pub k_e01acc7f02: T,
-    pub k_e020d64388: T,
-    pub k_e020d94388: T,
     pub k_e0383c1bdd: T,
     pub k_e06c4a56ec: T,
     pub k_e081393130: T,
@@ -6922,10 +6956,10 @@ pub struct Prepared<T> {
     pub k_e0dd15f323: T,
     pub k_e0e17f4f57: T,
     pub k_e0e309ee84: T,
+    pub k_e0eba4593d: T,
     pub k_e0f698c254: T,
     pub k_e10b7fa09c: T,
     pub k_e121c59a60: T,
-    pub k_e12a4d12c6: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
     pub k_e13f7fb9f1: T,
@@ -6963,8 +6997,6 @@ pub struct Prepared<T> {
     pub k_e283b1b900: T,
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
-    pub k_e296ea8867: T,
-    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2af377157: T,
     pub k_e2b688e85f: T,
@@ -7124,6 +7156,7 @@ pub struct Prepared<T> {
     pub k_e94f56549f: T,
     pub k_e950a92f48: T,
     pub k_e95148a132: T,
+    pub k_e9585f7ac8: T,
     pub k_e95e3ada6e: T,
     pub k_e973b51657: T,
     pub k_e97ab564ec: T,
@@ -7131,6 +7164,7 @@ pub struct Prepared<T> {
     pub k_e99ee1e48c: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_e9eb327cd8: T,
     pub k_e9ee60e174: T,
@@ -7141,10 +7175,6 @@ pub struct Prepared<T> {
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
-    pub k_ea534b4dcc: T,
-    pub k_ea534d4dcc: T,
-    pub k_ea534e4dcc: T,
-    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea7379b339: T,
     pub k_ea7b1ad917: T,
@@ -7164,10 +7194,8 @@ pub struct Prepared<T> {
     pub k_eb051bef70: T,
     pub k_eb325c26e5: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9305c829: T,
     pub k_eb946c6997: T,
     pub k_eb9b3c3fef: T,
@@ -7196,10 +7224,6 @@ pub struct Prepared<T> {
     pub k_ec74b136a5: T,
     pub k_ec8601cdfa: T,
     pub k_eca312d0f6: T,
-    pub k_ecc58672f7: T,
-    pub k_ecc58b72f7: T,
-    pub k_ecc58c72f7: T,
-    pub k_ecc58d72f7: T,
     pub k_ecd5583adf: T,
     pub k_ecd77f1e09: T,
     pub k_ecf9208f83: T,
@@ -7207,6 +7231,7 @@ pub struct Prepared<T> {
     pub k_ed17c00778: T,
     pub k_ed1a4f1006: T,
     pub k_ed1ab84d94: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed4b9d49c9: T,
     pub k_ed51adb9aa: T,
@@ -7265,14 +7290,13 @@ pub struct Prepared<T> {
     pub k_efa004798a: T,
     pub k_efabf9df4b: T,
     pub k_efbd0ffb3c: T,
+    pub k_efbef55e34: T,
     pub k_efc6c1d934: T,
     pub k_efda349415: T,
     pub k_efdfd73616: T,
     pub k_efee716141: T,
     pub k_eff5015cf9: T,
     pub k_f012f97c48: T,
-    pub k_f01529cf37: T,
-    pub k_f0152acf37: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
     pub k_f025c64170: T,
@@ -7296,10 +7320,6 @@ pub struct Prepared<T> {
     pub k_f0ef7cbdc9: T,
     pub k_f116047ded: T,
     pub k_f11fda3b15: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
     pub k_f12d85e531: T,
     pub k_f1334615f7: T,
     pub k_f145e5a2f3: T,
@@ -7310,10 +7330,6 @@ pub struct Prepared<T> {
     pub k_f178dcb715: T,
     pub k_f18ebf4675: T,
     pub k_f196e3b62f: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b5272bd4: T,
     pub k_f1b6820615: T,
@@ -7341,10 +7357,8 @@ pub struct Prepared<T> {
     pub k_f29659d3ee: T,
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
-    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2accf0b2a: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f2d5fb9113: T,
     pub k_f2ded64376: T,
     pub k_f2e145e6bf: T,
@@ -7374,6 +7388,7 @@ pub struct Prepared<T> {
     pub k_f3a32a24cb: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
+    pub k_f3ab7516cf: T,
     pub k_f3ad04e328: T,
     pub k_f3b11d9553: T,
     pub k_f3c0e2d281: T,
@@ -7383,7 +7398,6 @@ pub struct Prepared<T> {
     pub k_f3c85d378d: T,
     pub k_f3cdddabcd: T,
     pub k_f3d16ec568: T,
-    pub k_f3d5bca868: T,
     pub k_f3ebca7687: T,
     pub k_f3ebd1a068: T,
     pub k_f3f6cba537: T,
@@ -7410,6 +7424,7 @@ pub struct Prepared<T> {
     pub k_f4de0ae233: T,
     pub k_f4e093c57c: T,
     pub k_f4f0ad158e: T,
+    pub k_f4f0be83fe: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
     pub k_f51b9fc17d: T,
@@ -7440,6 +7455,7 @@ pub struct Prepared<T> {
     pub k_f5f82dd17b: T,
     pub k_f5fda0b3b6: T,
     pub k_f60bc46601: T,
+    pub k_f6112e691b: T,
     pub k_f615dd67d4: T,
     pub k_f61f585394: T,
     pub k_f6270e5959: T,
@@ -7450,9 +7466,6 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
     pub k_f66ae28846: T,
     pub k_f66cbe46fe: T,
@@ -7467,6 +7480,7 @@ pub struct Prepared<T> {
     pub k_f69e8528a9: T,
     pub k_f6acb112eb: T,
     pub k_f6addc2275: T,
+    pub k_f6b727f96a: T,
     pub k_f6c155bc3f: T,
     pub k_f6fadc8113: T,
     pub k_f704acaae4: T,
@@ -7553,8 +7567,6 @@ pub struct Prepared<T> {
     pub k_f9eb8599c9: T,
     pub k_f9f086f221: T,
     pub k_f9f7e70195: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
@@ -7570,7 +7582,6 @@ pub struct Prepared<T> {
     pub k_fa71d956a7: T,
     pub k_fa7256cd20: T,
     pub k_fa731fc2bb: T,
-    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -7585,6 +7596,7 @@ pub struct Prepared<T> {
     pub k_faa4a15f3f: T,
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
+    pub k_fad868eec4: T,
     pub k_fadac9146f: T,
     pub k_fadacc146f: T,
     pub k_fae5890809: T,
@@ -7630,7 +7642,6 @@ pub struct Prepared<T> {
     pub k_fc8986e458: T,
     pub k_fc8dbc43a2: T,
     pub k_fca38f0d34: T,
-    pub k_fcad41605f: T,
     pub k_fcb53837ce: T,
     pub k_fcd3594a39: T,
     pub k_fcdc284585: T,
@@ -7681,11 +7692,6 @@ pub struct Prepared<T> {
     pub k_fe755c5b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87189fed: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
@@ -7722,6 +7728,7 @@ pub struct Prepared<T> {
     pub k_ffa2f743cd: T,
     pub k_ffc2a30240: T,
     pub k_ffd2440c33: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_fff1931f8c: T,
     pub k_fff80ac497: T,
@@ -7736,7 +7743,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 6736)
+        write!(f, "Prepared {{ {} values }}", 6752)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -7879,6 +7886,8 @@ impl<T: Real> Prepared<T> {
         let h_65f521642f = k_435fa33984 * k_6cfaae05c1;
         let k_471d20a299 = h_0e81779363;
         let h_69d2df1fb4 = k_435fa33984 * k_471d20a299;
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let k_6333aef613 = h_1fe9c8964e;
         let h_703b7f525e = k_435fa33984 * k_6333aef613;
         let k_e9b5b18b09 = h_1fe9c8964e;
@@ -8054,27 +8063,27 @@ impl<T: Real> Prepared<T> {
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_ebc5612be1 = T::c(3.0) * T::c(3.141592653589793);
         let h_1fd4936d10 = h_97fe3ca776 * h_ebc5612be1;
-        let h_3c15b9de0a = T::c(3.141592653589793) * h_77c8e3be9f;
-        let h_2af7478010 = h_3c15b9de0a * h_7a402b5b5c;
-        let h_5ee78d5964 = -(h_2af7478010);
-        let h_9fa3dcf96a = T::c(3.141592653589793) * ramp_length;
-        let h_4e81320b16 = h_7a402b5b5c * h_9fa3dcf96a;
-        let h_3f8e133414 = T::c(-2.0) * h_4e81320b16;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
         let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_f308f24b1b = h_a09ea164a6 * h_f5407d007e;
-        let h_23ef1ca219 = h_3f8e133414 + h_f308f24b1b;
-        let h_fcb3277fde = h_23ef1ca219 * ramp_length;
-        let h_26bc1183f0 = h_5ee78d5964 + h_fcb3277fde;
-        let h_1e97e74d30 = h_26bc1183f0 * ramp_length;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_fe4ec4c7d5 = T::c(-9.0) * h_43138696bd;
         let h_532b17c94d = h_f5407d007e * h_fe4ec4c7d5;
-        let h_66237a3ee4 = h_1e97e74d30 + h_532b17c94d;
-        let h_c8d055b729 = h_66237a3ee4 * ramp_length;
-        let h_f4b1e7f792 = h_1fd4936d10 + h_c8d055b729;
-        let h_2cb252c774 = T::c(0.00009259259259259259) * h_d3b07c2212 * h_f4b1e7f792;
-        let k_004a09d8ce = h_2cb252c774;
+        let h_3c15b9de0a = T::c(3.141592653589793) * h_77c8e3be9f;
+        let h_2af7478010 = h_3c15b9de0a * h_7a402b5b5c;
+        let h_5ee78d5964 = -(h_2af7478010);
+        let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_91d8c02ee5 = h_1fee1cc90a * h_988058fb41;
+        let h_5b915afe17 = T::c(-2.0) * h_91d8c02ee5;
+        let h_e7ed1b7e2d = h_988058fb41 * h_9dcd04426b;
+        let h_d879119229 = T::c(2.0) * h_e7ed1b7e2d;
+        let h_bac9f21618 = h_5b915afe17 + h_d879119229;
+        let h_ee84f15000 = h_bac9f21618 * ramp_length;
+        let h_105e0ab5da = h_5ee78d5964 + h_ee84f15000;
+        let h_eb50cf9426 = h_105e0ab5da * ramp_length;
+        let h_c78b236fcd = h_532b17c94d + h_eb50cf9426;
+        let h_9d51f065f5 = h_c78b236fcd * ramp_length;
+        let h_ec3141c6b1 = h_1fd4936d10 + h_9d51f065f5;
+        let h_562c617b46 = T::c(0.00009259259259259259) * h_d3b07c2212 * h_ec3141c6b1;
+        let k_004a09d8ce = h_562c617b46;
         let k_006b25b0da = h_35ac32db74;
         let k_00768154d9 = h_c57e2a933e;
         let h_21e4471d26 = h_ed4a788427 * rocket_mass;
@@ -8131,7 +8140,6 @@ impl<T: Real> Prepared<T> {
         let k_01097cf2bd = h_86d368e4f8;
         let k_010a252af6 = h_1fe9c8964e;
         let k_011e66f955 = h_0e81779363;
-        let h_988058fb41 = T::c(3.141592653589793) * gravity;
         let h_08fc8e5ddb = h_988058fb41 * rocket_mass;
         let h_045ecb5c74 = T::c(-0.005555555555555556) * h_08fc8e5ddb;
         let k_013d960b9e = h_045ecb5c74;
@@ -8329,19 +8337,20 @@ impl<T: Real> Prepared<T> {
         let h_01921624db = T::c(0.06666666666666667) * h_df39e3fd11;
         let k_03c1092c73 = h_01921624db;
         let k_03c84fac75 = h_0e81779363;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_966d7a9873 = -(support_d);
-        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
-        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_269203f3d2 = h_30681fcf3b + h_8cf89c6b89;
         let h_64a3138809 = h_1fee1cc90a * pivot_x;
         let h_243bfbaaed = h_269203f3d2 + h_64a3138809;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_966d7a9873 = -(support_d);
+        let h_8f469a9529 = h_966d7a9873 * stabilizer_mass;
+        let h_114e6d5141 = h_0ab7e72840 + h_8f469a9529;
         let h_1a3d66ffaa = carriage_mass * turret_x;
         let h_56b66b8d62 = turret_mass * turret_x;
         let h_e0a3ef142e = h_1a3d66ffaa + h_56b66b8d62;
-        let h_8690316cae = h_114e6d5141 + h_243bfbaaed + h_e0a3ef142e;
-        let k_03cd25e58a = h_8690316cae;
+        let h_4eaa8af9f4 = h_114e6d5141 + h_e0a3ef142e;
+        let h_9cf85dee20 = h_243bfbaaed + h_4eaa8af9f4;
+        let k_03cd25e58a = h_9cf85dee20;
         let k_03ce51b302 = h_c57e2a933e;
         let k_03d14dc369 = h_fc69cb6b99;
         let k_03d70b0b73 = h_1fe9c8964e;
@@ -8383,27 +8392,8 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
-        let h_998f9f84d3 = T::c(-12.0) * h_d16e7331ff;
-        let h_369684de74 = h_998f9f84d3 * h_c0a22ca4b2;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_abfc08ebc2 = h_369684de74 * h_445ac66ced;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
-        let h_f1bf696a43 = h_2b062210a1 * h_fab9647997;
-        let h_61cacb4d15 = h_abfc08ebc2 + h_f1bf696a43;
-        let h_2ba50e26e0 = h_61cacb4d15 * ramp_support;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
-        let h_97dff69953 = h_2ba50e26e0 + h_b1e5d4b2bf;
-        let k_04c2d13ece = h_97dff69953;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
-        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
-        let h_e6997e48ff = T::c(-6.0) * h_e26dcacbd0;
-        let k_04cca74b37 = h_e6997e48ff;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -8427,34 +8417,35 @@ impl<T: Real> Prepared<T> {
         let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
-        let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
-        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
-        let h_449fe0041f = h_65b918bc58 + h_d276f502f9;
-        let h_bfdc0abb2d = h_449fe0041f * ramp_length;
-        let h_a0e21f3e67 = h_919ece0dd9 + h_bfdc0abb2d;
-        let h_9a9e4da022 = h_a0e21f3e67 * ramp_length;
-        let h_5e74aa1949 = h_401103964c + h_9a9e4da022;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
+        let h_c6d5e39d13 = h_370956bb49 * ramp_length;
+        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
+        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
+        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
         let h_9b2d60f1ed = T::c(-0.016666666666666666) * h_c1578ba6c4;
-        let h_652e9ea77f = h_5e74aa1949 * h_9b2d60f1ed;
-        let k_0599e1829e = h_652e9ea77f;
+        let h_d99d2081f3 = h_188eb03f39 * h_9b2d60f1ed;
+        let k_0599e1829e = h_d99d2081f3;
         let k_059b4df01d = h_0e81779363;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
-        let h_48e4bf45cc = h_7a402b5b5c * h_a09ea164a6;
-        let h_e07f1277cd = h_13a64ae49a + h_48e4bf45cc;
-        let h_676578b5d5 = h_e07f1277cd * ramp_length;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_ecd7c777b2 = h_9dcd04426b * h_bfdfbec076;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
         let h_6caf145e88 = -(h_77c8e3be9f);
         let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
-        let h_6c94c0c6b4 = h_676578b5d5 + h_82eb73cf89;
-        let h_2b17ea7d7d = h_6c94c0c6b4 * ramp_length;
+        let h_65ef5dcb68 = h_306ae6642b + h_82eb73cf89;
+        let h_5a825da379 = h_65ef5dcb68 * ramp_length;
         let h_ad3a619740 = h_7a402b5b5c * h_fe4ec4c7d5;
-        let h_d7ca07def0 = h_2b17ea7d7d + h_ad3a619740;
-        let h_57ddabedb8 = h_d7ca07def0 * ramp_length;
-        let h_1295dfdc38 = h_1229d30772 + h_57ddabedb8;
+        let h_1193d58724 = h_5a825da379 + h_ad3a619740;
+        let h_b138909baa = h_1193d58724 * ramp_length;
+        let h_0875e53e46 = h_1229d30772 + h_b138909baa;
         let h_baf1809a5e = T::c(0.016666666666666666) * h_d3b07c2212;
-        let h_9f5de77dd2 = h_1295dfdc38 * h_baf1809a5e;
-        let k_059c129695 = h_9f5de77dd2;
+        let h_e83a58b0ac = h_0875e53e46 * h_baf1809a5e;
+        let k_059c129695 = h_e83a58b0ac;
         let k_059df20158 = h_1fe9c8964e;
         let k_05ac08658d = h_4f6e71a2e4;
         let k_05aeee8094 = h_1fe9c8964e;
@@ -8485,16 +8476,18 @@ impl<T: Real> Prepared<T> {
         let h_4973ff9bf1 = T::c(9.0) * h_97fe3ca776;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_21bacd49ec = T::c(26.0) * h_5259e7fcd5;
-        let h_eeb3539b8f = h_48e4bf45cc * ramp_length;
-        let h_c2f736aef0 = h_21bacd49ec + h_eeb3539b8f;
-        let h_00364ea9d5 = h_c2f736aef0 * ramp_length;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_38ee93bace = h_9dcd04426b * h_c75c015ba4;
+        let h_b4671a3967 = T::c(2.0) * h_38ee93bace;
+        let h_a180317551 = h_21bacd49ec + h_b4671a3967;
+        let h_8c544aebbc = h_a180317551 * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
-        let h_9615dc8e37 = h_00364ea9d5 + h_ad7247b25e;
-        let h_f0cc1845c1 = h_9615dc8e37 * ramp_length;
-        let h_6f5ff5352d = h_4973ff9bf1 + h_f0cc1845c1;
-        let h_abeab5b1b2 = T::c(0.016666666666666666) * h_4f37355a0a * h_6f5ff5352d;
-        let k_05d9e94f91 = h_abeab5b1b2;
+        let h_04c531efc3 = h_8c544aebbc + h_ad7247b25e;
+        let h_9ad55f11ca = h_04c531efc3 * ramp_length;
+        let h_c640db9867 = h_4973ff9bf1 + h_9ad55f11ca;
+        let h_dd20026569 = T::c(0.016666666666666666) * h_4f37355a0a * h_c640db9867;
+        let k_05d9e94f91 = h_dd20026569;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_05e89ef70f = h_7e2b8bbce4;
         let k_05e9539ef9 = h_0e81779363;
@@ -8502,6 +8495,7 @@ impl<T: Real> Prepared<T> {
         let k_0607320e6c = h_4f6e71a2e4;
         let k_060b723550 = h_21e4471d26;
         let k_060ead1f6b = rocket_mass;
+        let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_18752dba2a = T::c(3.0) * h_fdac39ae61;
@@ -8533,6 +8527,50 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_46c3d970f4 = h_2ad4afc362 + h_df2d6a7c67;
+        let h_bd09923f10 = h_46c3d970f4 * h_489487a9e7;
+        let h_d24cd3b1d0 = h_5c40cb00c0 + h_bd09923f10;
+        let h_c22c1f3f3a = T::c(-0.03333333333333333) * h_d24cd3b1d0;
+        let k_067e544526 = h_c22c1f3f3a;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_0682a2904b = rocket_mass;
         let k_068a4faf9e = h_0e81779363;
         let k_06982081d9 = h_1fe9c8964e;
@@ -8543,7 +8581,6 @@ impl<T: Real> Prepared<T> {
         let k_069a934e02 = h_43495390f8;
         let k_069f9c4f71 = h_3e90b964c2;
         let k_06a24aaa8b = h_0e81779363;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -8558,39 +8595,20 @@ impl<T: Real> Prepared<T> {
         let k_06a339b8f7 = h_51d0331a2c;
         let h_9cf08557a0 = T::c(-9.0) * h_77c8e3be9f;
         let h_3292d4d6c7 = h_7a402b5b5c * h_9cf08557a0;
-        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
-        let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_491d20531d = T::c(-11.0) * h_af693278f2;
-        let h_d32057369c = h_1259ebabd6 + h_491d20531d;
-        let h_806e522a79 = h_d32057369c * ramp_length;
-        let h_b634ed02a3 = h_3292d4d6c7 + h_806e522a79;
-        let h_737947a6cf = h_b634ed02a3 * ramp_length;
-        let h_83244f297c = h_401103964c + h_737947a6cf;
-        let h_5c8191176a = h_3133b7405f * h_83244f297c;
-        let h_97cac1d278 = T::c(-0.016666666666666666) * h_5c8191176a;
-        let k_06aedbb2ab = h_97cac1d278;
+        let h_1b3a4dc9cd = T::c(-3.0) * gravity;
+        let h_c732b790b5 = h_1b3a4dc9cd * h_1fee1cc90a;
+        let h_4b4efc1d73 = T::c(-11.0) * gravity;
+        let h_e05c54ca03 = h_4b4efc1d73 * h_9dcd04426b;
+        let h_394ea61d9b = h_c732b790b5 + h_e05c54ca03;
+        let h_95f33feba1 = h_394ea61d9b * ramp_length;
+        let h_4a55cfa8f0 = h_3292d4d6c7 + h_95f33feba1;
+        let h_93dfabd7f2 = h_4a55cfa8f0 * ramp_length;
+        let h_5e221a8f08 = h_401103964c + h_93dfabd7f2;
+        let h_c7da57bcae = h_3133b7405f * h_5e221a8f08;
+        let h_8502d4f1de = T::c(-0.016666666666666666) * h_c7da57bcae;
+        let k_06aedbb2ab = h_8502d4f1de;
         let k_06b22a2039 = h_1fe9c8964e;
         let k_06b3fe4cfb = h_a7932e5189;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
-        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
-        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_8df311d955;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
         let k_06c2dd6cf3 = h_35ac32db74;
         let h_5249c27cc6 = T::c(0.005555555555555556) * T::c(3.141592653589793);
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
@@ -8599,6 +8617,8 @@ impl<T: Real> Prepared<T> {
         let k_06fa2b535f = rocket_mass;
         let k_07014ced3e = h_1fe9c8964e;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071ec94b82 = pivot_z;
         let k_07296c7873 = h_1da98d1ef8;
         let k_0734d95bb0 = h_21922de358;
@@ -8612,17 +8632,27 @@ impl<T: Real> Prepared<T> {
         let k_0764e04abb = rocket_mass;
         let k_076d71805e = h_1fe9c8964e;
         let k_077d0f773e = h_0e81779363;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_e7911a2fc2 = h_5259e7fcd5 + h_ff4f6c9cd1;
+        let h_7c2732c3df = T::c(-0.005) * h_e7911a2fc2;
+        let k_0785dda72d = h_7c2732c3df;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
-        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
-        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
-        let h_20e3f58e90 = h_3754956b2a * h_a4c113b7e6;
-        let k_07a05452a2 = h_20e3f58e90;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
-        let h_a1d3cf1f92 = T::c(-8.0) * h_941a97c971;
-        let h_7f05ba5e34 = h_a1d3cf1f92 * h_c0a22ca4b2;
-        let k_07a05552a2 = h_7f05ba5e34;
+        let h_99c1ec8b0a = h_941a97c971 * h_e48946fd32;
+        let k_07a05452a2 = h_99c1ec8b0a;
+        let h_956a1dae62 = T::c(-8.0) * h_c0a22ca4b2;
+        let h_72fd3c18b7 = h_941a97c971 * h_956a1dae62;
+        let k_07a05552a2 = h_72fd3c18b7;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -8640,10 +8670,8 @@ impl<T: Real> Prepared<T> {
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c5a709e0 = h_32bbf3d76a;
         let k_07c9f80089 = h_35ac32db74;
         let k_07d3d9958d = h_35ac32db74;
@@ -8702,6 +8730,7 @@ impl<T: Real> Prepared<T> {
         let h_6c27192ff3 = T::c(-0.03333333333333333) * h_bf9b8d6531;
         let k_086ac414e7 = h_6c27192ff3;
         let h_46faab9065 = T::c(4.0) * ramp_support;
+        let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
         let h_a8ce57a91a = h_46faab9065 + h_f4a43e6de7;
         let h_71adf42749 = h_a8ce57a91a * h_bb9fa26f7c * h_fd98ba20ee;
         let k_086ac614e7 = h_71adf42749;
@@ -8709,6 +8738,8 @@ impl<T: Real> Prepared<T> {
         let k_086d6c5b1a = h_ca5ff3f309;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -8717,12 +8748,15 @@ impl<T: Real> Prepared<T> {
         let k_08a740f0d2 = h_e8a528315a;
         let h_ce250f1ec3 = T::c(3.6666666666666665) * h_4f37355a0a;
         let k_08afa299f2 = h_ce250f1ec3;
+        let h_139461169d = T::c(-2.0) * ramp_length;
         let h_be24ddf8f3 = ramp_length + ramp_support;
         let h_1c21257925 = h_139461169d * h_be24ddf8f3;
         let h_106e5449df = h_1c21257925 + h_77c8e3be9f;
         let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -8738,15 +8772,14 @@ impl<T: Real> Prepared<T> {
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
+        let h_786496951d = h_0cec116157 * h_432148da56;
         let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
-        let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
         let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
         let h_e0c6b9ef97 = h_400eea56c3 * pivot_z;
-        let h_6688aaaf73 = h_d6f93ad734 + h_e0c6b9ef97;
+        let h_0ca8f4d347 = h_786496951d + h_e0c6b9ef97;
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
-        let h_dc756aca48 = h_6688aaaf73 * h_ee4152ec61;
-        let k_09234c6c3a = h_dc756aca48;
+        let h_2c444e8302 = h_0ca8f4d347 * h_ee4152ec61;
+        let k_09234c6c3a = h_2c444e8302;
         let k_0928e08fa8 = h_0e81779363;
         let k_0932dd4cc3 = h_fcc68df7f1;
         let k_093c6c4cd8 = h_c57e2a933e;
@@ -8759,25 +8792,24 @@ impl<T: Real> Prepared<T> {
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_095d85ee9b = h_3a06a777b5;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
+        let h_04ed375dd8 = -(h_651ec603d0);
         let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
         let h_458f468fec = T::c(2.0) * h_b04482ee9e;
         let h_fa308385a2 = h_458f468fec + h_a4d1a10909;
         let h_b204d89e06 = h_fa308385a2 * ramp_length;
         let h_b1faa2c792 = h_6ddc4d2207 + h_b204d89e06;
         let h_78036820d6 = h_b1faa2c792 * ramp_length;
-        let h_03495b2f75 = -(ramp_mass_per_length);
-        let h_d3a87eb1cb = h_03495b2f75 * h_5175444006;
-        let h_e01fe3ebcd = h_78036820d6 + h_d3a87eb1cb;
-        let h_817ccb59e8 = h_e01fe3ebcd * ramp_length;
-        let h_95f6830835 = h_1bfadb5f0c + h_817ccb59e8;
-        let h_1e83101fe5 = h_95f6830835 * ramp_length;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
-        let h_ee4eb9dfd5 = h_1e83101fe5 + h_766728a1a3;
-        let h_b792424709 = h_0e0a93b717 * h_ee4eb9dfd5;
-        let h_9b880d2e26 = T::c(-0.004761904761904762) * h_b792424709;
-        let k_0966fb6450 = h_9b880d2e26;
+        let h_a659ebd328 = h_04ed375dd8 + h_78036820d6;
+        let h_e484be6bc6 = h_a659ebd328 * ramp_length;
+        let h_5a85675988 = h_1bfadb5f0c + h_e484be6bc6;
+        let h_b8e0e4f7bf = h_5a85675988 * ramp_length;
+        let h_9c3d7da38b = h_766728a1a3 + h_b8e0e4f7bf;
+        let h_1029aae41e = h_0e0a93b717 * h_9c3d7da38b;
+        let h_dc2241cbd7 = T::c(-0.004761904761904762) * h_1029aae41e;
+        let k_0966fb6450 = h_dc2241cbd7;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_0966fd6450 = h_5b5573dfce;
         let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
@@ -8869,20 +8901,6 @@ impl<T: Real> Prepared<T> {
         let h_40eafb9ad7 = h_10abb4c9a9 * h_4d7ffe83cc;
         let h_0f18f7e555 = T::c(0.16666666666666666) * h_40eafb9ad7;
         let k_0aa760376e = h_0f18f7e555;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
-        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
-        let k_0aaaedfcf8 = h_fe98f79ecb;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
-        let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0ab46c395e = h_f0eea8786f;
         let k_0abad05e6f = rocket_mass;
         let k_0abe5cc76b = h_1fe9c8964e;
@@ -8892,14 +8910,14 @@ impl<T: Real> Prepared<T> {
         let h_8d11b9362b = h_4e2ddbc141.recip();
         let h_a416182441 = T::c(-4.0) * h_adf94cd3c4;
         let h_33f3c02483 = h_8d11b9362b * h_a416182441;
+        let h_3e2b244577 = h_956a1dae62 * ramp_support;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_e69958d170 = T::c(-8.0) * h_2b062210a1;
-        let h_3e915b9ba7 = h_81a992e89a + h_e69958d170;
-        let h_9d1d8bb204 = h_3e915b9ba7 * ramp_length;
+        let h_3200daeb3c = h_3e2b244577 + h_81a992e89a;
+        let h_b311275102 = h_3200daeb3c * ramp_length;
         let h_ffea59973a = h_7b51dbce88 * h_c0a22ca4b2;
-        let h_a4793c52ee = h_9d1d8bb204 + h_ffea59973a;
-        let h_c9dca5eaa0 = h_33f3c02483 * h_a4793c52ee;
-        let k_0ad65466bc = h_c9dca5eaa0;
+        let h_66e87da1eb = h_b311275102 + h_ffea59973a;
+        let h_096bca0a8d = h_33f3c02483 * h_66e87da1eb;
+        let k_0ad65466bc = h_096bca0a8d;
         let h_db7124dfb0 = T::c(-4.0) * h_4a62741d6a;
         let h_004e0a9013 = h_49de9da116 * h_c0a22ca4b2;
         let h_00aaf7a2ab = h_a272403f70 * h_c0a22ca4b2;
@@ -8917,6 +8935,7 @@ impl<T: Real> Prepared<T> {
         let k_0ad65666bc = h_a1bc8781d8;
         let h_45dd09e73e = h_1b305fcb6e * h_af65d6e2f2;
         let h_5b5b6c174c = h_45dd09e73e.recip();
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
         let h_17784e0712 = h_5b5b6c174c * h_aaa856d68a;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_dff45be8e1 = h_2d151e832d + h_39b9c42210;
@@ -8925,10 +8944,11 @@ impl<T: Real> Prepared<T> {
         let k_0ae5a33803 = h_0e81779363;
         let k_0aea3f7a4f = rocket_mass;
         let k_0af7ecbac2 = h_c57e2a933e;
+        let h_3548ab053e = h_b04482ee9e * h_ebc5612be1;
+        let h_57ed585918 = h_3548ab053e + h_400eea56c3;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
-        let h_d4f124aa2e = h_400eea56c3 + h_ce7dc3e231;
-        let h_05e786c120 = h_83be625b67 * h_d4f124aa2e;
-        let k_0b12778584 = h_05e786c120;
+        let h_9e52d194ec = h_57ed585918 * h_83be625b67;
+        let k_0b12778584 = h_9e52d194ec;
         let h_c51d3c1730 = T::c(0.08333333333333333) * h_a4c113b7e6;
         let h_c18055ba6b = h_c51d3c1730 * h_d861999d06;
         let k_0b24ac7dba = h_c18055ba6b;
@@ -8946,14 +8966,13 @@ impl<T: Real> Prepared<T> {
         let k_0b60076693 = h_1fe9c8964e;
         let k_0b60f403fa = rocket_mass;
         let k_0b721fd8a8 = h_36b281030b;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_3b3eafc131 = h_1b3a4dc9cd * h_9dcd04426b;
+        let h_82c18aad4d = h_3b3eafc131 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_db80994c10;
+        let h_bfe06c1b14 = h_82c18aad4d * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_bfe06c1b14;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
@@ -8964,41 +8983,32 @@ impl<T: Real> Prepared<T> {
         let k_0bc83cdc70 = rocket_mass;
         let k_0be5982127 = h_1da98d1ef8;
         let k_0c04be8406 = rocket_mass;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
-        let k_0c14d04b3b = h_3309fef3f7;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
-        let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
-        let k_0c1768a99f = h_c0f962fffc;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
         let h_5f1f495294 = T::c(-0.002380952380952381) * h_0e0a93b717;
         let h_ad223451f5 = T::c(30.0) * h_a86135c5da;
         let h_5672b8d968 = h_7a402b5b5c * h_ad223451f5;
         let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
         let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
-        let h_331dda0d7b = T::c(-4.0) * ramp_support;
-        let h_106d37cb58 = h_331dda0d7b * h_7a402b5b5c;
-        let h_e94197692a = h_106d37cb58 + h_13a64ae49a;
-        let h_dbe19a1f60 = h_e94197692a * ramp_length;
-        let h_7df39b8861 = h_158f952fd5 + h_dbe19a1f60;
-        let h_7fe008991b = h_7df39b8861 * ramp_length;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_0187aefb7f = h_88503b8400 + h_95db367490;
+        let h_f581272b5d = h_0187aefb7f * ramp_length;
+        let h_0e85713dca = h_158f952fd5 + h_f581272b5d;
+        let h_13ddd7c51a = h_0e85713dca * ramp_length;
         let h_91cc0bb557 = T::c(69.0) * h_43138696bd;
         let h_e59edd7eff = h_7a402b5b5c * h_91cc0bb557;
-        let h_7565885838 = h_7fe008991b + h_e59edd7eff;
-        let h_e19509c872 = h_7565885838 * ramp_length;
+        let h_fcc6d61abf = h_13ddd7c51a + h_e59edd7eff;
+        let h_a85902c690 = h_fcc6d61abf * ramp_length;
         let h_2d06df38b8 = T::c(-87.0) * h_5175444006;
         let h_f28f5f0806 = h_2d06df38b8 * h_7a402b5b5c;
-        let h_0970a35eb3 = h_e19509c872 + h_f28f5f0806;
-        let h_d765385fd0 = h_0970a35eb3 * ramp_length;
-        let h_bd7567805d = h_5672b8d968 + h_d765385fd0;
-        let h_84d7d2de94 = h_5f1f495294 * h_bd7567805d;
-        let k_0c1b3ed334 = h_84d7d2de94;
+        let h_5b12ba8071 = h_a85902c690 + h_f28f5f0806;
+        let h_988f3b827a = h_5b12ba8071 * ramp_length;
+        let h_d76549b696 = h_5672b8d968 + h_988f3b827a;
+        let h_f582f31cd8 = h_5f1f495294 * h_d76549b696;
+        let k_0c1b3ed334 = h_f582f31cd8;
         let k_0c1b7b29e6 = h_4f6e71a2e4;
         let k_0c258457c0 = pivot_z;
         let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
@@ -9017,7 +9027,6 @@ impl<T: Real> Prepared<T> {
         let h_6f989ef072 = gravity * h_ad223451f5;
         let h_f14d3853ae = gravity * ramp_support;
         let h_b29373f2bb = T::c(-4.0) * h_f14d3853ae;
-        let h_c75c015ba4 = gravity * ramp_length;
         let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
         let h_5e32389c43 = h_b29373f2bb + h_e8b495f2bf;
         let h_0a70b658be = h_5e32389c43 * ramp_length;
@@ -9058,77 +9067,28 @@ impl<T: Real> Prepared<T> {
         let k_0c4c659bb3 = h_1fe9c8964e;
         let k_0c575ac085 = h_1fe9c8964e;
         let k_0c6b1479b4 = h_0e81779363;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
-        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
-        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
-        let k_0c8f3663a8 = h_d77958ef28;
-        let h_078b90c5db = T::c(-11.0) * ramp_length;
-        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
-        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
-        let k_0c8f3763a8 = h_838fb93e76;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
-        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
-        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
-        let k_0c8f3863a8 = h_6be7647207;
-        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0cb0ac5000 = h_c57e2a933e;
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
-        let k_0cc1480529 = h_c56a406090;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
-        let k_0cc14a0529 = h_c6ad1ff377;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
-        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
-        let k_0cc14b0529 = h_d4e41629bf;
-        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
-        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
-        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
-        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
-        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
-        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
-        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
-        let k_0cc14d0529 = h_7bbbf22d62;
         let k_0ccde6447c = h_2e8bc669e9;
         let k_0cd03d855c = h_0e81779363;
         let k_0cd2d750de = h_1fe9c8964e;
-        let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
-        let h_fb8db5174f = h_7a402b5b5c * h_8918125f3c;
-        let k_0cd6b37f21 = h_fb8db5174f;
+        let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
+        let k_0cd6b37f21 = h_3b84f8bdb3;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
-        let h_307a72821a = h_51f8b240c8 * ramp_length;
+        let h_46af102c12 = h_2d68f0464a + h_3b3eafc131;
+        let h_703c0771df = h_46af102c12 * ramp_length;
         let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_e3d9a13f18 = h_307a72821a + h_d8a267de02;
-        let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
-        let k_0d02ed1ef3 = h_135b432026;
+        let h_70abda6cf2 = h_703c0771df + h_d8a267de02;
+        let h_0f9d41a368 = h_0c655f17ba * h_70abda6cf2;
+        let k_0d02ed1ef3 = h_0f9d41a368;
         let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let h_c27bbaa631 = h_aba9b8dc41 * h_bcaa8d1793;
@@ -9151,8 +9111,8 @@ impl<T: Real> Prepared<T> {
         let k_0db3d30089 = h_29463ef57e;
         let k_0dc3157015 = h_0e81779363;
         let h_7fe5bc33dc = T::c(0.03333333333333333) * h_adf94cd3c4;
-        let h_19a048e002 = h_7fe5bc33dc * h_e3d9a13f18;
-        let k_0dd9d9bbda = h_19a048e002;
+        let h_dba7306ba9 = h_70abda6cf2 * h_7fe5bc33dc;
+        let k_0dd9d9bbda = h_dba7306ba9;
         let k_0ddfbe5558 = rocket_mass;
         let k_0de17eb2b8 = h_0e81779363;
         let h_47cdd5f329 = friction * h_1fe9c8964e;
@@ -9174,16 +9134,6 @@ impl<T: Real> Prepared<T> {
         let k_0eb6799831 = h_4927dce37d;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_7894a566b0;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -9196,10 +9146,10 @@ impl<T: Real> Prepared<T> {
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_ce571e84b6 = T::c(-0.005555555555555556) * h_a5b62e3766;
         let k_0f1ec55fc3 = h_ce571e84b6;
-        let h_153e4b73fb = h_a4c113b7e6 * ramp_support;
-        let h_54cdde9989 = h_153e4b73fb * h_7a402b5b5c;
-        let h_0745211d18 = T::c(-0.05) * h_54cdde9989;
-        let k_0f297a9718 = h_0745211d18;
+        let h_cebc483cfc = gravity * h_a4c113b7e6;
+        let h_056bf151c9 = h_9dcd04426b * h_cebc483cfc;
+        let h_33fad56096 = T::c(-0.05) * h_056bf151c9;
+        let k_0f297a9718 = h_33fad56096;
         let k_0f2f44dc37 = h_0e81779363;
         let k_0f303c6044 = pivot_z;
         let k_0f35556f83 = rocket_mass;
@@ -9234,6 +9184,14 @@ impl<T: Real> Prepared<T> {
         let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
         let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
         let k_0f91739310 = h_9a66ca9b61;
+        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_bc68ad868b = h_41163eaf75 + h_c70922c038;
+        let h_5f777d6e84 = T::c(-0.02) * h_bc68ad868b;
+        let k_0f9581bd80 = h_5f777d6e84;
         let k_0f9f960998 = h_0e81779363;
         let k_0fa7cfc20f = rocket_mass;
         let k_0fc4ac8521 = rocket_mass;
@@ -9252,7 +9210,6 @@ impl<T: Real> Prepared<T> {
         let k_0fe2f9fe82 = h_f78a3e368d;
         let k_0ff2521d13 = h_0e81779363;
         let k_0ff36ff839 = h_c57e2a933e;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
@@ -9299,6 +9256,7 @@ impl<T: Real> Prepared<T> {
         let k_1124d884a2 = h_102da10547;
         let k_1125f1fde6 = h_0e81779363;
         let k_112e0c6949 = h_1fe9c8964e;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_892c9b640c = h_445ac66ced * ramp_area_moment;
         let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
         let k_112e46bfe7 = h_d0503d6608;
@@ -9307,27 +9265,33 @@ impl<T: Real> Prepared<T> {
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
         let h_c43092dcf8 = h_445ac66ced * h_d4f37f5c2b;
         let k_112e47bfe7 = h_c43092dcf8;
-        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
         let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
-        let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
-        let k_112e49bfe7 = h_ea48c739e4;
+        let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
+        let h_dd072be489 = h_cca9b52c8e * h_fab9647997;
+        let k_112e49bfe7 = h_dd072be489;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
         let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
         let k_112e4cbfe7 = h_b6145d5acb;
         let k_112efe3986 = h_36b281030b;
         let k_1133063885 = h_0e81779363;
         let k_1148d46b72 = h_1fe9c8964e;
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let k_1154eb9fc9 = h_1fe9c8964e;
         let k_117b9d0ebf = h_0e81779363;
-        let h_89fb6ab3d7 = h_106d37cb58 + h_65b918bc58;
-        let h_e22f00d81d = h_89fb6ab3d7 * ramp_length;
-        let h_939dadbae1 = h_e22f00d81d + h_e740014ceb;
-        let h_c7eedebe8e = h_00d6abf96c * h_939dadbae1;
-        let k_118313e598 = h_c7eedebe8e;
+        let h_950658bf35 = h_3e74a6246f + h_88503b8400;
+        let h_6d2f01bc41 = h_950658bf35 * ramp_length;
+        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
+        let h_ae10dc2e91 = h_00d6abf96c * h_a73a599ede;
+        let k_118313e598 = h_ae10dc2e91;
         let k_11858ac8f7 = h_0e81779363;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -9337,16 +9301,15 @@ impl<T: Real> Prepared<T> {
         let h_12304c5979 = h_ca95d6959c + h_e63c9c4f74;
         let h_2455f5e9bb = T::c(0.004761904761904762) * h_12304c5979 * h_a4c113b7e6;
         let k_11bd4c9805 = h_2455f5e9bb;
-        let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
-        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
-        let h_e88ec3d217 = h_7a402b5b5c * h_98b86a2bc9;
-        let h_6ba84cb77f = h_65b918bc58 + h_e88ec3d217;
-        let h_6767fbaa2c = h_6ba84cb77f * ramp_length;
-        let h_5a4416a23c = h_3bb1ab4586 + h_6767fbaa2c;
-        let h_4f5bb2e73b = h_5a4416a23c * h_9ffefc4aa0;
         let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_4b080660c2 = h_4f5bb2e73b * h_7e8987e6a7;
-        let k_11c481bc69 = h_4b080660c2;
+        let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
+        let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
+        let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
+        let h_fd4b02e22f = h_4b08822698 * ramp_length;
+        let h_0063ba0bd7 = h_3bb1ab4586 + h_fd4b02e22f;
+        let h_f181be7c2f = h_0063ba0bd7 * h_9ffefc4aa0;
+        let h_c8898bf871 = h_7e8987e6a7 * h_f181be7c2f;
+        let k_11c481bc69 = h_c8898bf871;
         let k_11c8dfe53e = h_a7932e5189;
         let k_11e2e6bb05 = h_1fe9c8964e;
         let k_11e9382add = h_21e4471d26;
@@ -9401,18 +9364,19 @@ impl<T: Real> Prepared<T> {
         let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_12d7460700 = h_297b7aeb3b;
+        let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_b6fd064d9b = h_8918125f3c * h_f477800bd7;
         let k_12d7480700 = h_b6fd064d9b;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_12d7490700 = h_ae24faad01;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_dcb034baf7 = h_7e8987e6a7 * h_d7232cd1a7;
+        let k_12d7490700 = h_dcb034baf7;
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_12d74b0700 = h_3e98f19761;
@@ -9425,11 +9389,12 @@ impl<T: Real> Prepared<T> {
         let k_13001376a2 = h_bf42b846d7;
         let k_13056e5873 = h_7b40b2fdf4;
         let k_131765f6c5 = h_36b281030b;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_133170a96f = h_7e0c3383e6;
         let k_13410d3813 = h_0e81779363;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
         let h_5df6127877 = h_6858b92301 + h_faf6b1db63;
         let h_84e02da7b0 = h_5df6127877 * ramp_length;
         let h_324a152a3d = h_6e3c7a29f3 + h_84e02da7b0;
@@ -9444,13 +9409,13 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let k_137044acdc = h_1fe9c8964e;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_26b55c416a = h_3754956b2a * h_3bd3b66b4b;
-        let k_137c933399 = h_26b55c416a;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_137c933399 = h_f43f9290eb;
+        let h_aa0d6d2df7 = h_4474594de3 * h_c0a22ca4b2;
+        let h_6831bbb6fd = h_aa0d6d2df7 * h_c1578ba6c4;
+        let k_137c953399 = h_6831bbb6fd;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
@@ -9467,7 +9432,7 @@ impl<T: Real> Prepared<T> {
         let h_bf7f5de6f0 = -(h_c79ef3b6eb);
         let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
-        let k_13bc58a2d2 = h_9f5de77dd2;
+        let k_13bc58a2d2 = h_e83a58b0ac;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
         let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
         let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
@@ -9478,12 +9443,10 @@ impl<T: Real> Prepared<T> {
         let k_1413006073 = h_c57e2a933e;
         let h_4801e47d3d = T::c(-0.03333333333333333) * h_df39e3fd11;
         let k_141bdaae0f = h_4801e47d3d;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_0e179a61cb = T::c(15.0) * h_5c40cb00c0;
         let h_634862ebad = T::c(-42.0) * h_815b3cd6b2;
         let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
         let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
         let h_552a3382eb = h_ff2a58dab3 * ramp_length;
         let h_b63e4181c7 = h_494744d5a6 + h_552a3382eb;
@@ -9530,22 +9493,20 @@ impl<T: Real> Prepared<T> {
         let h_d89731152d = T::c(0.00018518518518518518) * h_2c5c00899b;
         let k_144dcc9d80 = h_d89731152d;
         let k_1453737f57 = h_5249c27cc6;
-        let k_1456abc3dc = h_97cac1d278;
+        let k_1456abc3dc = h_8502d4f1de;
         let k_1464c1c264 = h_483cbd6584;
         let k_147b8e6878 = h_14bd3e67c9;
         let k_148e098bc3 = h_0e81779363;
         let k_1496049fcd = h_0e81779363;
         let k_1497d7f9cc = h_0e81779363;
-        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
-        let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
-        let h_4682d7204a = T::c(-3.0) * h_4caf691911;
-        let h_0ac8db7fc0 = h_4682d7204a + h_4e81320b16;
-        let h_4918b82383 = h_0ac8db7fc0 * ramp_length;
         let h_95c01a4403 = T::c(5.0) * h_2af7478010;
-        let h_a9c1876964 = h_4918b82383 + h_95c01a4403;
-        let h_0246ec1e11 = h_a9c1876964 * h_adf94cd3c4;
-        let h_3ffa279b66 = T::c(0.00018518518518518518) * h_0246ec1e11;
-        let k_149f086da9 = h_3ffa279b66;
+        let h_1f94429980 = T::c(-3.0) * h_e7ed1b7e2d;
+        let h_8d54f3e574 = h_1f94429980 + h_91d8c02ee5;
+        let h_ab2be41380 = h_8d54f3e574 * ramp_length;
+        let h_8f57361a98 = h_95c01a4403 + h_ab2be41380;
+        let h_da89331cf2 = h_8f57361a98 * h_adf94cd3c4;
+        let h_291bfeda0d = T::c(0.00018518518518518518) * h_da89331cf2;
+        let k_149f086da9 = h_291bfeda0d;
         let k_14a3ab248a = pivot_z;
         let k_14a63d2f22 = rocket_mass;
         let k_14a83ed596 = h_21e4471d26;
@@ -9574,35 +9535,31 @@ impl<T: Real> Prepared<T> {
         let k_152d95c195 = h_1fe9c8964e;
         let k_1537709b59 = h_36b281030b;
         let k_153bcedab1 = h_1fe9c8964e;
+        let h_173f1d1457 = h_0cf30d6157 * h_432148da56;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
-        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
-        let h_7519969d8d = h_783f871956 + h_d6f21ed734;
-        let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
-        let k_153eabf1c2 = h_2e2c4892cb;
+        let h_12bdc3beb0 = h_173f1d1457 + h_783f871956;
+        let h_82544b3c1f = h_12bdc3beb0 * h_ee4152ec61;
+        let k_153eabf1c2 = h_82544b3c1f;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_f31169683f = h_5259e7fcd5 + h_65af558f45;
+        let h_dd447a2226 = T::c(-0.5) * h_f31169683f;
+        let k_154310e1a3 = h_dd447a2226;
         let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
         let k_15615e3f49 = h_f333e14148;
-        let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
-        let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
-        let h_457aa56d0c = h_401103964c + h_81dba4909b;
-        let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
-        let k_156e5de194 = h_ebec85abef;
+        let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
+        let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
+        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
+        let h_a53aebdf9a = h_9b2d60f1ed * h_e0caf4f611;
+        let k_156e5de194 = h_a53aebdf9a;
         let k_1583826d21 = h_0e81779363;
         let k_1590ba15fe = h_0e81779363;
         let k_15d18dba2c = h_97c4b5a00d;
         let k_15eb1c8212 = h_fc69cb6b99;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_d73df65a3f = -(h_d16e7331ff);
-        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
-        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
-        let k_15fca50c13 = h_f043238201;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_160ed7dbce = h_0e81779363;
         let k_1619574d24 = h_e13bded230;
         let k_1621cb23e5 = h_9c3740e1d7;
@@ -9616,55 +9573,55 @@ impl<T: Real> Prepared<T> {
         let k_16257c70e1 = h_fed14a3e65;
         let h_3ca89a9c3a = -(h_c75c015ba4);
         let k_16362a0947 = h_3ca89a9c3a;
-        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
         let h_150e277088 = h_d0537fdf06 + h_faf6b1db63;
         let h_17ae517f8e = h_150e277088 * ramp_length;
         let h_4c796b874d = h_0fb846f7ab + h_17ae517f8e;
         let h_0b6101eb2c = h_4c796b874d * ramp_length;
-        let h_d9ef7c7f6b = h_03c74f7c48 + h_0b6101eb2c;
-        let h_f2593d8f88 = h_af06ddaa11 * h_d9ef7c7f6b;
-        let k_163dd48aff = h_f2593d8f88;
+        let h_0c49dc7a39 = h_0b6101eb2c + h_878ed0460b;
+        let h_af06ddaa11 = T::c(0.016666666666666666) * h_c1578ba6c4;
+        let h_1d1e5a3d64 = h_0c49dc7a39 * h_af06ddaa11;
+        let k_163dd48aff = h_1d1e5a3d64;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
-        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
-        let h_e3d49f066c = h_3570d9021c.recip();
-        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
+        let h_9fd0b682e0 = ramp_area_moment * ramp_length;
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
         let h_58456251a7 = h_88e5f6f016 * ramp_length;
         let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
         let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
-        let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
-        let h_81309d816a = h_1b73b72719 * h_c94d234342;
-        let k_165843469f = h_81309d816a;
-        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
-        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
-        let k_165844469f = h_5777df4e9b;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
+        let h_e3d49f066c = h_3570d9021c.recip();
+        let h_68050fde49 = h_42527e2bb6 * h_569431c7e7 * h_e3d49f066c;
+        let k_165843469f = h_68050fde49;
+        let h_c618fa07b2 = h_c5fef3dd1e * h_cca9b52c8e * h_e3d49f066c;
+        let k_165844469f = h_c618fa07b2;
+        let h_75ce3d78d7 = h_c8f2554d78 * h_e3d49f066c;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
-        let k_165845469f = h_5db2d9cde3;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
-        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
-        let k_165846469f = h_d226621152;
+        let h_06654894b1 = h_75ce3d78d7 * h_e5dce690ee;
+        let k_165845469f = h_06654894b1;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_31d4a36196 = h_725fd782fd * h_75ce3d78d7;
+        let k_165846469f = h_31d4a36196;
         let k_165cc86c5d = rocket_mass;
-        let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
-        let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
-        let k_166ccb116c = h_c046d31b0c;
+        let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
+        let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
+        let k_166ccb116c = h_f220a6a22b;
         let k_167be61a85 = h_fc69cb6b99;
         let k_1682b10a04 = h_1fe9c8964e;
-        let h_d41f000916 = -(h_4e81320b16);
-        let h_46aaa8fd18 = h_d41f000916 + h_f308f24b1b;
-        let h_0e8d7f737c = T::c(0.000462962962962963) * h_46aaa8fd18;
-        let k_1682cec939 = h_0e8d7f737c;
+        let h_b30f532af7 = -(h_91d8c02ee5);
+        let h_6dccd14f59 = h_b30f532af7 + h_d879119229;
+        let h_e0d5c1af56 = T::c(0.000462962962962963) * h_6dccd14f59;
+        let k_1682cec939 = h_e0d5c1af56;
         let k_168532cabb = rocket_mass;
         let k_1685955b16 = h_1fe9c8964e;
+        let h_bfd69cdd7a = T::c(-0.045) * h_f31169683f;
+        let k_16b94098de = h_bfd69cdd7a;
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
-        let k_1705f5863c = h_19a048e002;
+        let k_1705f5863c = h_dba7306ba9;
         let k_17124f2f18 = h_35ac32db74;
         let k_173fff2185 = h_86422b7cd6;
         let k_174360b86a = h_1fe9c8964e;
@@ -9688,12 +9645,11 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
+        let h_0c5546f248 = h_445ac66ced * h_8cf0c3a677 * h_c1c5c3a5ac;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
-        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_b2cc7d1918 = h_8d30b63473 + h_c4572a06e6;
-        let k_185017fdab = h_b2cc7d1918;
+        let h_2e0d3fbf35 = T::c(-2.0) * h_445ac66ced * h_ff46dbf589;
+        let h_165d67beb3 = h_0c5546f248 + h_2e0d3fbf35;
+        let k_185017fdab = h_165d67beb3;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
         let k_188b734818 = h_35ac32db74;
@@ -9723,11 +9679,12 @@ impl<T: Real> Prepared<T> {
         let k_1975ece2f7 = h_e82a107114;
         let k_1975ede2f7 = h_d4f37f5c2b;
         let h_dd4e3fdbc6 = T::c(-2.0) * h_d3b07c2212;
-        let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
-        let k_1975eee2f7 = h_e903e5b1b0;
+        let h_ec04fdfa2d = h_cca9b52c8e * h_dd4e3fdbc6;
+        let k_1975eee2f7 = h_ec04fdfa2d;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
         let k_1976f72a54 = rocket_mass;
+        let k_19a24dc532 = h_1fe9c8964e;
         let k_19ad227f38 = rocket_mass;
         let k_19be08cf61 = h_1fe9c8964e;
         let k_19c16018f4 = h_0e81779363;
@@ -9740,13 +9697,6 @@ impl<T: Real> Prepared<T> {
         let k_19e2f34dbb = h_a433cd5aea;
         let h_7bf3bdf70e = h_17e1e99b4e * h_a416182441 * h_c0a22ca4b2;
         let k_19e2f44dbb = h_7bf3bdf70e;
-        let h_33490cc9f4 = T::c(18.0) * h_919cbba54a * h_c0a22ca4b2;
-        let k_19ea4d0fba = h_33490cc9f4;
-        let h_b965e6855f = T::c(8.0) * ramp_support;
-        let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
-        let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
-        let h_518c371493 = T::c(18.0) * h_454a1e54b5 * h_50af629c46;
-        let k_19ea4e0fba = h_518c371493;
         let k_19ec1b4775 = h_bcaa8d1793;
         let h_a103bf06df = T::c(-0.011111111111111112) * h_ad72cd9084;
         let k_19ece3fdb3 = h_a103bf06df;
@@ -9774,6 +9724,7 @@ impl<T: Real> Prepared<T> {
         let k_1a5233a64a = h_a0ca207066;
         let h_93671af5da = h_8d11b9362b * h_d16e7331ff;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_1f0c591c83 = T::c(1.5) * h_93671af5da * h_cf053e5c07;
         let k_1a5234a64a = h_1f0c591c83;
@@ -9803,8 +9754,11 @@ impl<T: Real> Prepared<T> {
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
-        let k_1b35f2c152 = h_5127725d6d;
+        let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
+        let k_1b35f2c152 = h_0f15556330;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1b4049dff8 = h_9fa2d313e1;
         let k_1b5300ffd6 = h_36b281030b;
         let k_1b539f3ccb = h_01c87a494a;
         let k_1b6954f26b = h_36b281030b;
@@ -9830,8 +9784,8 @@ impl<T: Real> Prepared<T> {
         let k_1b8264ca62 = h_2eb53b7af0;
         let k_1b89ce43b1 = h_21e4471d26;
         let k_1b8f850fb7 = h_47cdd5f329;
-        let h_14c090ac45 = h_9b2d60f1ed * h_d9ef7c7f6b;
-        let k_1b98c8316e = h_14c090ac45;
+        let h_56ae37a485 = h_0c49dc7a39 * h_9b2d60f1ed;
+        let k_1b98c8316e = h_56ae37a485;
         let k_1b9f444978 = rocket_mass;
         let h_75dd16ba71 = T::c(12.0) * h_005b7a217a;
         let h_f854578b11 = T::c(-9.0) * h_8cf0c3a677;
@@ -9846,15 +9800,13 @@ impl<T: Real> Prepared<T> {
         let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
         let k_1ba16ae51e = h_ffb9a7bd3c;
-        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
         let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
-        let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
-        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
-        let k_1ba16be51e = h_a4c55e22e2;
-        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
-        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
-        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
-        let k_1ba16de51e = h_ba6ceb3271;
+        let h_310b0e983d = h_0b3c1339fb + h_10a0578fdd;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_0f8b12487c = h_310b0e983d * h_3f5f94e20c * h_445ac66ced;
+        let k_1ba16be51e = h_0f8b12487c;
+        let h_4e6ef92728 = h_230c2b896a * h_445ac66ced * h_faeb232622;
+        let k_1ba16de51e = h_4e6ef92728;
         let k_1ba676cef9 = rocket_mass;
         let k_1bc83c160d = h_1fe9c8964e;
         let k_1bca2870fa = rocket_mass;
@@ -9867,22 +9819,18 @@ impl<T: Real> Prepared<T> {
         let h_31a50c0c20 = h_05217b6b53 * h_5f9339fb0f;
         let k_1be577c05e = h_31a50c0c20;
         let k_1be9442570 = h_0c6601f26d;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let k_1c008976ff = h_1fe9c8964e;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_add84b682f = h_432148da56 + h_7e3b695fcd;
         let h_5912a2e5e6 = h_160e238d22 * h_add84b682f;
         let k_1c047117db = h_5912a2e5e6;
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
         let k_1c0f9c2bdd = rocket_mass;
-        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
-        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
         let k_1c12009700 = h_9fa2d313e1;
         let k_1c236563ba = h_1fe9c8964e;
         let k_1c27dc12a5 = h_1fe9c8964e;
@@ -9901,28 +9849,24 @@ impl<T: Real> Prepared<T> {
         let k_1c4e0808d3 = h_0e81779363;
         let k_1c4fdda13c = h_9f6c29308b;
         let k_1c5102aa7d = h_9f6c29308b;
+        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
+        let k_1c7977f7d7 = h_c9935e5a28;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7978f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c7979f7d7 = h_fea8d4907f;
+        let k_1c797af7d7 = h_50ff316469;
         let k_1c8cbc3c20 = rocket_mass;
         let k_1c8eeb41e5 = h_1fe9c8964e;
         let k_1c8f8ea511 = h_0e81779363;
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9571b197 = h_14bd3e67c9;
-        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
-        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
-        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
-        let k_1c9ec81ce8 = h_a5fc6caaed;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
-        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
-        let k_1c9eca1ce8 = h_f92a875391;
-        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
-        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
-        let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
-        let k_1c9ecd1ce8 = h_69143a0c77;
         let k_1c9f112294 = h_2d778736f7;
+        let h_d2bd9a61e5 = T::c(-0.405) * h_f31169683f;
+        let k_1cd2feea43 = h_d2bd9a61e5;
         let k_1cdfb4b79b = h_c57e2a933e;
         let h_b2fc1bde5c = T::c(-0.016666666666666666) * h_475b0c0bd9;
         let k_1ce67ce074 = h_b2fc1bde5c;
@@ -9930,24 +9874,15 @@ impl<T: Real> Prepared<T> {
         let k_1d29680ebb = h_56889a2d31;
         let k_1d31f9b5b1 = h_f723d41944;
         let k_1d399aedce = h_0e81779363;
-        let h_cb7bd1e5d8 = T::c(-6.0) * ramp_area_moment;
-        let h_5368f03341 = h_cb7bd1e5d8 * h_d16e7331ff;
-        let k_1d3f1b4f73 = h_5368f03341;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
-        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
-        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
-        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
-        let k_1d3f1c4f73 = h_c24b17ca75;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
         let k_1d9296dc30 = h_32fb570c91;
-        let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
-        let h_7882042e28 = T::c(-3.0) * h_51b1c11da3;
-        let h_94c577c0af = h_3bb1ab4586 + h_7882042e28;
-        let h_985fa0c763 = h_94c577c0af * h_d16e7331ff;
-        let h_494ec72900 = T::c(0.016666666666666666) * h_985fa0c763;
-        let k_1d94126f21 = h_494ec72900;
+        let h_fb331af952 = T::c(-3.0) * h_38ee93bace;
+        let h_973ed7de0a = h_3bb1ab4586 + h_fb331af952;
+        let h_3a47067fb4 = h_973ed7de0a * h_d16e7331ff;
+        let h_c9d22ed6da = T::c(0.016666666666666666) * h_3a47067fb4;
+        let k_1d94126f21 = h_c9d22ed6da;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_1d9cca25f0 = h_92255d1201;
         let k_1da995942e = pivot_x;
@@ -9955,16 +9890,18 @@ impl<T: Real> Prepared<T> {
         let k_1dd0732fe0 = h_6881798312;
         let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1df459afe8 = h_4280665215;
+        let h_b58e448776 = T::c(-0.02) * h_f31169683f;
+        let k_1df7388c61 = h_b58e448776;
         let k_1e068ca366 = h_d196bb87a4;
         let k_1e071ba427 = h_0e81779363;
         let k_1e0bcc45d8 = rocket_mass;
         let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_c8997e4749 = h_522de4af53 * h_7a402b5b5c;
-        let h_27299d46ec = h_491d20531d + h_c8997e4749;
-        let h_c9ed769ab2 = h_27299d46ec * ramp_length;
-        let h_034094e36c = h_828d877879 + h_c9ed769ab2;
-        let h_360a4b7852 = h_034094e36c * h_5bb251456a;
-        let k_1e20a562d5 = h_360a4b7852;
+        let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
+        let h_d9034dd73f = h_6cd50b1a03 + h_e05c54ca03;
+        let h_af860f83aa = h_d9034dd73f * ramp_length;
+        let h_452ea7930f = h_828d877879 + h_af860f83aa;
+        let h_ac3543beeb = h_452ea7930f * h_5bb251456a;
+        let k_1e20a562d5 = h_ac3543beeb;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
         let h_79c09a11e9 = T::c(-2.0) * h_2c5c00899b;
@@ -9975,24 +9912,14 @@ impl<T: Real> Prepared<T> {
         let k_1e33acfc54 = h_0e81779363;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
         let k_1e36a14036 = h_68e780515a;
-        let h_2e1d482cea = T::c(2.0) * h_4e81320b16;
-        let h_41bb5a27bf = T::c(-5.0) * h_4caf691911;
-        let h_702fe7c92e = h_2e1d482cea + h_41bb5a27bf;
-        let h_987d5dc34b = h_702fe7c92e * ramp_length;
+        let h_b69011214f = T::c(-5.0) * h_e7ed1b7e2d;
+        let h_de7981e518 = T::c(2.0) * h_91d8c02ee5;
+        let h_d9a5442c5a = h_b69011214f + h_de7981e518;
+        let h_aff898f157 = h_d9a5442c5a * ramp_length;
         let h_fe2bc176a8 = T::c(10.0) * h_2af7478010;
-        let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
-        let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
-        let k_1e5a91bea7 = h_439a625714;
-        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
-        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
-        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
-        let k_1e5dfa9f40 = h_8b36c5b3d5;
-        let k_1e5dfc9f40 = h_f703b2a959;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
-        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
-        let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let k_1e5dff9f40 = h_ba7a1a7754;
+        let h_05ce0142e5 = h_aff898f157 + h_fe2bc176a8;
+        let h_29773f48e5 = T::c(0.00009259259259259259) * h_05ce0142e5 * h_41dd8d5c20;
+        let k_1e5a91bea7 = h_29773f48e5;
         let k_1e70b09540 = h_f01ea38d07;
         let k_1e7a34baed = h_6d86ecf403;
         let k_1e8b7fae7f = h_0e81779363;
@@ -10002,7 +9929,6 @@ impl<T: Real> Prepared<T> {
         let k_1eb478e84d = h_f723d41944;
         let k_1ec5eefa60 = h_0e81779363;
         let k_1ee6a44710 = h_0e81779363;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1f09ed1206 = rocket_mass;
@@ -10013,13 +9939,13 @@ impl<T: Real> Prepared<T> {
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f6c8ca965 = rocket_mass;
         let k_1f758b21ac = h_36b281030b;
-        let h_fdd2bb4fc7 = h_4f5bb2e73b * h_9bb1f50d3b;
-        let k_1f941fe7ed = h_fdd2bb4fc7;
+        let h_da49a8878f = h_9bb1f50d3b * h_f181be7c2f;
+        let k_1f941fe7ed = h_da49a8878f;
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fb126ac33 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
-        let k_1fb350fdaf = h_79ad2fc9a5;
+        let h_1ff44b8d27 = h_445ac66ced * h_725fd782fd * h_c8f2554d78;
+        let k_1fb350fdaf = h_1ff44b8d27;
         let k_1fd32e2dde = h_db941e9a01;
         let k_1fdb753509 = h_d73df65a3f;
         let k_1fdc5f4951 = h_c57e2a933e;
@@ -10067,6 +9993,12 @@ impl<T: Real> Prepared<T> {
         let h_73c30a36ab = T::c(0.004761904761904762) * h_adf94cd3c4;
         let h_806a0944a5 = h_73c30a36ab * h_b01c346a9c;
         let k_205032b956 = h_806a0944a5;
+        let k_206784572f = h_c22c1f3f3a;
+        let k_206785572f = h_ab35edc942;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_2085b8c1f0 = h_36b281030b;
@@ -10076,8 +10008,8 @@ impl<T: Real> Prepared<T> {
         let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
         let k_209fcc3a34 = h_23cdfdd192;
         let k_20ab6e17c8 = h_0e81779363;
-        let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
-        let k_20b11e9a57 = h_aa2ab089c3;
+        let h_17f1c72813 = h_188eb03f39 * h_af06ddaa11;
+        let k_20b11e9a57 = h_17f1c72813;
         let h_05d45b7d23 = h_6a512a8187 * h_cb8edf91ab;
         let k_20c4b7e1ef = h_05d45b7d23;
         let h_1d375850f3 = h_a09ea164a6 * ramp_length;
@@ -10136,28 +10068,70 @@ impl<T: Real> Prepared<T> {
         let h_d5a96b82ca = h_13d495b529 * h_9ffefc4aa0;
         let h_6cfff8329e = T::c(0.0015873015873015873) * h_d5a96b82ca;
         let k_218df8c485 = h_6cfff8329e;
-        let h_3e474953be = T::c(0.002380952380952381) * h_b792424709;
-        let k_218dfac485 = h_3e474953be;
+        let h_63538d2d05 = T::c(0.002380952380952381) * h_1029aae41e;
+        let k_218dfac485 = h_63538d2d05;
         let k_218dfbc485 = h_4558e3704c;
         let k_219451945f = h_0e81779363;
         let k_21963ada52 = rocket_mass;
         let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
         let k_219666fafb = h_7484a80747;
-        let h_ff3f4481ef = h_457aa56d0c * h_af06ddaa11;
-        let k_21989fa62a = h_ff3f4481ef;
+        let h_73c60cab1a = h_af06ddaa11 * h_e0caf4f611;
+        let k_21989fa62a = h_73c60cab1a;
         let k_21a24f16da = rocket_mass;
         let k_21b0203a2b = rocket_mass;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_0ddc6fd299 = T::c(78125.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_d117f350b4 = h_0ddc6fd299 + h_b144c988a5;
+        let h_195e7a80ff = h_489487a9e7 * h_d117f350b4;
+        let h_3441c93572 = h_195e7a80ff + h_5c40cb00c0;
+        let h_179a8b3f77 = T::c(-0.0000021333333333333334) * h_3441c93572;
+        let k_21bc65bd13 = h_179a8b3f77;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
-        let h_1fdd237093 = h_7882042e28 + h_82eb73cf89;
-        let h_d21bc138f1 = h_1fdd237093 * ramp_length;
-        let h_6c8cd9edf1 = h_ad3a619740 + h_d21bc138f1;
-        let h_0a212d4b6a = h_6c8cd9edf1 * ramp_length;
-        let h_2aac54d469 = h_0a212d4b6a + h_1229d30772;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
-        let h_a1623482ca = h_2aac54d469 * h_e7de4569a5;
-        let h_a2b469030d = T::c(0.016666666666666666) * h_a1623482ca;
-        let k_21c2bdaf8b = h_a2b469030d;
+        let h_783f1fbd66 = h_82eb73cf89 + h_fb331af952;
+        let h_4ea15138fc = h_783f1fbd66 * ramp_length;
+        let h_bf1e485c1f = h_4ea15138fc + h_ad3a619740;
+        let h_70b189ccc1 = h_bf1e485c1f * ramp_length;
+        let h_fb0672c5b2 = h_1229d30772 + h_70b189ccc1;
+        let h_6bc70a8b7c = h_e7de4569a5 * h_fb0672c5b2;
+        let h_3e9ff64c33 = T::c(0.016666666666666666) * h_6bc70a8b7c;
+        let k_21c2bdaf8b = h_3e9ff64c33;
         let h_16407540ee = T::c(0.016666666666666666) * h_29732ea92d;
         let k_21c9a1b315 = h_16407540ee;
         let k_21cbb00832 = h_1fe9c8964e;
@@ -10165,11 +10139,16 @@ impl<T: Real> Prepared<T> {
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -10179,18 +10158,18 @@ impl<T: Real> Prepared<T> {
         let k_21ea066c4e = h_e12c88439f;
         let k_21ef5f7a5b = h_0e81779363;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
-        let h_02a56d497d = h_4caf691911 + h_4e81320b16;
-        let h_f95b396fc3 = h_02a56d497d * h_bb9fa26f7c;
-        let h_2bb63c8045 = h_03ab05a43e + h_f95b396fc3;
-        let h_67da101f65 = h_2bb63c8045 * h_c1578ba6c4;
-        let h_e8de7d9a5e = T::c(0.00018518518518518518) * h_67da101f65;
-        let k_220145937b = h_e8de7d9a5e;
+        let h_5157a3f547 = h_91d8c02ee5 + h_e7ed1b7e2d;
+        let h_beabb0c942 = h_5157a3f547 * h_bb9fa26f7c;
+        let h_37fec00e8b = h_03ab05a43e + h_beabb0c942;
+        let h_64002a99aa = h_37fec00e8b * h_c1578ba6c4;
+        let h_518ca2f2fc = T::c(0.00018518518518518518) * h_64002a99aa;
+        let k_220145937b = h_518ca2f2fc;
         let k_2201b7bca1 = h_fc69cb6b99;
         let k_22022eb9ab = h_1fe9c8964e;
-        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
-        let h_87b2ae4bb5 = h_7a402b5b5c * h_87d2343fff;
-        let h_d4060e6ee3 = T::c(0.13333333333333333) * h_87b2ae4bb5;
-        let k_2203083c5c = h_d4060e6ee3;
+        let h_3f9b4a0909 = gravity * h_adf94cd3c4;
+        let h_b960b39b0e = h_3f9b4a0909 * h_9dcd04426b;
+        let h_db9bfe68e8 = T::c(0.13333333333333333) * h_b960b39b0e;
+        let k_2203083c5c = h_db9bfe68e8;
         let k_22098bbf9a = h_9947b1ccbb;
         let h_911339e16e = h_77c8e3be9f * h_941a97c971;
         let k_220bd00eb6 = h_911339e16e;
@@ -10204,9 +10183,9 @@ impl<T: Real> Prepared<T> {
         let k_22919eea88 = h_ce571e84b6;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
-        let h_8abf8dfe97 = h_03c74f7c48 + h_6097083fa8;
-        let h_bf28069bf5 = h_8abf8dfe97 * h_fbaffa06c3;
-        let k_22935ffbe6 = h_bf28069bf5;
+        let h_34d08870a2 = h_6097083fa8 + h_878ed0460b;
+        let h_04f9f9294f = h_34d08870a2 * h_fbaffa06c3;
+        let k_22935ffbe6 = h_04f9f9294f;
         let k_2298ff7f80 = h_0e81779363;
         let k_22ca6de105 = h_30681fcf3b;
         let k_22cc107304 = h_4f6e71a2e4;
@@ -10227,6 +10206,7 @@ impl<T: Real> Prepared<T> {
         let k_2366015b23 = h_fed14a3e65;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_23a0972521 = h_f723d41944;
         let k_23a2a30c80 = rocket_mass;
         let k_23a47b5aaf = rocket_mass;
@@ -10249,11 +10229,10 @@ impl<T: Real> Prepared<T> {
         let k_241d977f3a = h_0e81779363;
         let k_24352e9bfc = h_237778446b;
         let k_243776557f = rocket_mass;
-        let h_5a507b23d5 = T::c(5.0) * ramp_support;
-        let h_fa69d8d898 = h_5a507b23d5 * h_7a402b5b5c;
-        let h_9b9f8b46e9 = h_13a64ae49a + h_fa69d8d898;
-        let h_b93f54af2b = h_9b9f8b46e9 * h_9bb1f50d3b;
-        let k_243b2b123e = h_b93f54af2b;
+        let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
+        let h_997635cca4 = h_95db367490 + h_b642c0a625;
+        let h_5c6b809fbf = h_997635cca4 * h_9bb1f50d3b;
+        let k_243b2b123e = h_5c6b809fbf;
         let k_243ed1de51 = h_0e81779363;
         let k_244b75dfed = rocket_mass;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
@@ -10279,9 +10258,6 @@ impl<T: Real> Prepared<T> {
         let k_24c6d1defd = h_0e81779363;
         let h_094b1a2d2e = T::c(24.0) * h_919cbba54a;
         let k_24cbdf14dd = h_094b1a2d2e;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_24d5a458a3 = h_48ed08adf3;
         let k_24e68405d8 = h_0e81779363;
         let h_68aa49f508 = h_a09ea164a6 * h_d16e7331ff;
         let k_24ecae4f0a = h_68aa49f508;
@@ -10300,8 +10276,9 @@ impl<T: Real> Prepared<T> {
         let h_25453806ba = h_e189096277 * h_f194c95f93;
         let k_250818e4da = h_25453806ba;
         let k_252e759a79 = h_1fe9c8964e;
-        let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
-        let k_253df32616 = h_c33ebdcc09;
+        let h_4202ed08e8 = h_57ed585918 * h_ee4152ec61;
+        let k_253df32616 = h_4202ed08e8;
+        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
@@ -10316,8 +10293,9 @@ impl<T: Real> Prepared<T> {
         let k_2593f49b6d = h_1da98d1ef8;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
-        let h_875ef1f1d0 = gravity * h_8cf89c6b89;
-        let k_25aeb28550 = h_875ef1f1d0;
+        let h_ea62f82ea0 = gravity * pivot_x;
+        let h_35b1156087 = h_ea62f82ea0 * riding_mass;
+        let k_25aeb28550 = h_35b1156087;
         let k_25b1ff1f40 = h_0e81779363;
         let k_25bc7fa004 = h_1fe9c8964e;
         let k_25c1a96e9e = rocket_mass;
@@ -10328,32 +10306,9 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_2c3ebdc20a = T::c(-10.0) * ramp_support;
-        let h_8f206c6de7 = h_2c3ebdc20a * h_c0a22ca4b2;
-        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_c86b62ccac;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
-        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
-        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
-        let h_107575d7aa = h_11b068d15e * h_9862d02534;
-        let k_25fe7c5489 = h_107575d7aa;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
         let k_263b762468 = h_c57e2a933e;
@@ -10365,9 +10320,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
-        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
-        let k_267de92732 = h_5a663cc974;
+        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
+        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
+        let k_267de92732 = h_ed112b3f7b;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_269cb77d67 = h_abb1cc3518;
         let k_26a59c0061 = h_0e81779363;
@@ -10383,16 +10338,19 @@ impl<T: Real> Prepared<T> {
         let k_270d06399b = h_fc69cb6b99;
         let k_271701366f = support_d;
         let k_2718030b07 = h_4f6e71a2e4;
-        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
+        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
         let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
         let k_2762597758 = h_a905dcedfb;
-        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
-        let k_27625b7758 = h_75e4217e04;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let h_6b7a9e2a95 = h_445ac66ced * h_970a600c21;
+        let k_27625b7758 = h_6b7a9e2a95;
         let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
         let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
@@ -10402,24 +10360,6 @@ impl<T: Real> Prepared<T> {
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
-        let h_367b10299c = h_eb822e9b15 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
-        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
-        let k_2782e472b6 = h_d7889acb02;
-        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
-        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
-        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
-        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
-        let k_2782e672b6 = h_4d2d31a1ab;
-        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_8df42d78e8 = h_3274fd6670 + h_d328da3db7;
-        let h_2c0aeb9305 = h_8df42d78e8 * h_ae57018186;
-        let k_2782e772b6 = h_2c0aeb9305;
-        let k_2782e972b6 = h_0755ca5e96;
         let k_27a0a2f1c4 = h_36b281030b;
         let k_27a207a768 = h_aa8d9a0527;
         let k_27a3048018 = rocket_mass;
@@ -10432,23 +10372,23 @@ impl<T: Real> Prepared<T> {
         let h_948540575f = h_6f6538797d * ramp_length;
         let h_a99a85cffa = h_61877bca52 + h_948540575f;
         let h_502fc7bca8 = h_a99a85cffa * ramp_length;
-        let h_69bbb1220d = h_5175444006 * h_b7aeb05498;
-        let h_abb6f94819 = h_502fc7bca8 + h_69bbb1220d;
-        let h_ecb2281d92 = h_0d7af4016f * h_abb6f94819;
-        let k_27b4b1c50a = h_ecb2281d92;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_933486acb9 = h_502fc7bca8 + h_5bbf9b75d2;
+        let h_256acf13f7 = h_0d7af4016f * h_933486acb9;
+        let k_27b4b1c50a = h_256acf13f7;
         let k_27bb6db249 = h_0e81779363;
         let h_ef8c7c7b82 = T::c(-0.16666666666666666) * h_a7e676ea88;
         let k_27c344d51c = h_ef8c7c7b82;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
-        let h_dc5ea53821 = h_7882042e28 + h_a5b7fcef49;
-        let h_ca856d04d8 = h_dc5ea53821 * ramp_length;
-        let h_1c4ca38625 = h_ad3a619740 + h_ca856d04d8;
-        let h_228a9b117c = h_1c4ca38625 * ramp_length;
-        let h_bed8e2f8b3 = h_1229d30772 + h_228a9b117c;
-        let h_8088e9d332 = h_bed8e2f8b3 * h_e7de4569a5;
-        let h_2ddd8951ae = T::c(-0.016666666666666666) * h_8088e9d332;
-        let k_27d0941cac = h_2ddd8951ae;
-        let k_27e172d636 = h_b93f54af2b;
+        let h_a1c00622b4 = h_a5b7fcef49 + h_fb331af952;
+        let h_f8869ad019 = h_a1c00622b4 * ramp_length;
+        let h_7dccdd6bef = h_ad3a619740 + h_f8869ad019;
+        let h_210cf830be = h_7dccdd6bef * ramp_length;
+        let h_0d30e391ed = h_1229d30772 + h_210cf830be;
+        let h_7a58b51bfc = h_0d30e391ed * h_e7de4569a5;
+        let h_2aeaea65e2 = T::c(-0.016666666666666666) * h_7a58b51bfc;
+        let k_27d0941cac = h_2aeaea65e2;
+        let k_27e172d636 = h_5c6b809fbf;
         let h_f9c32c44b4 = T::c(0.011111111111111112) * h_a5b62e3766;
         let k_27eb48d31a = h_f9c32c44b4;
         let k_27f2c53d7d = h_21e4471d26;
@@ -10463,19 +10403,6 @@ impl<T: Real> Prepared<T> {
         let k_280ba9c50c = h_2b54381eda;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -10487,17 +10414,13 @@ impl<T: Real> Prepared<T> {
         let k_28569d52f8 = rocket_mass;
         let k_2857926bf0 = h_0e81779363;
         let k_2878aeeae7 = h_c57e2a933e;
-        let h_f682214963 = T::c(0.016666666666666666) * h_084b96851c;
-        let h_9e562be33c = h_7a402b5b5c * h_f682214963;
-        let k_287fbe251b = h_9e562be33c;
+        let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
+        let h_7175920bbd = h_2d68f0464a * h_bd560cfb59;
+        let k_287fbe251b = h_7175920bbd;
         let k_28980905af = h_1fe9c8964e;
-        let h_0d5f108a02 = h_abb6f94819 * h_baf1809a5e;
-        let k_289fe7f252 = h_0d5f108a02;
+        let h_285a833047 = h_933486acb9 * h_baf1809a5e;
+        let k_289fe7f252 = h_285a833047;
         let k_28c10a8280 = h_1fe9c8964e;
-        let k_28c1a947aa = h_5368f03341;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
-        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
-        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28e2ef8e9a = h_fc69cb6b99;
@@ -10521,6 +10444,57 @@ impl<T: Real> Prepared<T> {
         let k_29a4eaa429 = h_21e4471d26;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_07bab44330 = T::c(-600000.0) * h_9dcd04426b;
+        let h_f7dff20607 = T::c(5000000.0) * h_1fee1cc90a;
+        let h_f0856a60d8 = h_07bab44330 + h_f7dff20607;
+        let h_4e69cdbbd0 = h_489487a9e7 * h_f0856a60d8;
+        let h_0ca85d3822 = h_4e69cdbbd0 + h_5c40cb00c0;
+        let h_91e1841831 = T::c(-0.000000033333333333333334) * h_0ca85d3822;
+        let k_29b8318757 = h_91e1841831;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
         let k_29b96a08e3 = h_483cbd6584;
         let k_29bf6bff18 = h_bcaa8d1793;
         let k_29d0a717be = rocket_mass;
@@ -10532,24 +10506,24 @@ impl<T: Real> Prepared<T> {
         let k_2a1cc552fc = rocket_mass;
         let k_2a3178b4aa = h_0e81779363;
         let k_2a3443b23b = rocket_mass;
-        let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
-        let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
-        let h_18feb2ef21 = h_2c3ebdc20a * h_7a402b5b5c;
-        let h_e448003935 = h_18feb2ef21 + h_65b918bc58;
-        let h_630a472a38 = h_e448003935 * ramp_length;
-        let h_890f5cf7a8 = h_14b9b63ca9 + h_630a472a38;
-        let h_922b519865 = h_890f5cf7a8 * ramp_length;
-        let h_0dd8dacc02 = h_80f9fa3962 + h_922b519865;
-        let h_2b86ccc773 = h_0dd8dacc02 * ramp_length;
         let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
-        let h_e7f2a26345 = h_2b86ccc773 + h_2e7a922b11;
-        let h_78fa213fac = h_e7f2a26345 * ramp_length;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_74386d388a = h_3e74a6246f + h_9d92803513;
+        let h_0f04b48fd4 = h_74386d388a * ramp_length;
+        let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
+        let h_b0bfac74d0 = h_0f04b48fd4 + h_14b9b63ca9;
+        let h_6e13688efa = h_b0bfac74d0 * ramp_length;
+        let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
+        let h_0c800e6a4e = h_6e13688efa + h_80f9fa3962;
+        let h_4b3a6b68b0 = h_0c800e6a4e * ramp_length;
+        let h_114506f9f4 = h_2e7a922b11 + h_4b3a6b68b0;
+        let h_3ed5da2980 = h_114506f9f4 * ramp_length;
         let h_4b195f6f39 = h_7a402b5b5c * h_a86135c5da;
         let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
-        let h_142ce56ba6 = h_78fa213fac + h_b1da431365;
-        let h_919f1138e2 = h_142ce56ba6 * h_4a62741d6a;
-        let h_959d1c984d = T::c(0.007142857142857143) * h_919f1138e2;
-        let k_2a3517d177 = h_959d1c984d;
+        let h_56e9da0a8c = h_3ed5da2980 + h_b1da431365;
+        let h_4d9b2d4991 = h_4a62741d6a * h_56e9da0a8c;
+        let h_0986034dd8 = T::c(0.007142857142857143) * h_4d9b2d4991;
+        let k_2a3517d177 = h_0986034dd8;
         let k_2a4c390f13 = rocket_mass;
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
@@ -10594,7 +10568,7 @@ impl<T: Real> Prepared<T> {
         let k_2b63516610 = h_c57e2a933e;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -10641,7 +10615,6 @@ impl<T: Real> Prepared<T> {
         let k_2bf1411903 = h_e2f9d62768;
         let k_2bfc2be1e0 = h_1fe9c8964e;
         let k_2c02d5cde2 = h_0e81779363;
-        let h_e295471e08 = T::c(3.0) * gravity;
         let h_2bfe133e2c = h_43138696bd * h_e295471e08;
         let h_09a8addf33 = T::c(6.0) * h_612ba13bbd;
         let h_3b77b1de26 = T::c(2.0) * h_c75c015ba4;
@@ -10655,6 +10628,7 @@ impl<T: Real> Prepared<T> {
         let k_2c13cf9cb1 = h_020870666f;
         let k_2c1db891d4 = h_8ddbdcc1b5;
         let k_2c28a5456e = h_0e81779363;
+        let k_2c3f092cef = h_1fe9c8964e;
         let k_2c52c20308 = rocket_mass;
         let k_2c5d6d499f = h_0e81779363;
         let k_2c614c6908 = h_0e81779363;
@@ -10665,6 +10639,7 @@ impl<T: Real> Prepared<T> {
         let h_6add945ca2 = h_dfe15afa2a * h_fbaffa06c3;
         let k_2c81988852 = h_6add945ca2;
         let k_2c9a2bd8bc = h_c57e2a933e;
+        let h_331dda0d7b = T::c(-4.0) * ramp_support;
         let h_7def8dbfb7 = T::c(5.0) * ramp_length;
         let h_c5968ea613 = h_331dda0d7b + h_7def8dbfb7;
         let h_83420b0ecb = h_c5968ea613 * h_fdab8965ef;
@@ -10688,7 +10663,7 @@ impl<T: Real> Prepared<T> {
         let h_93af0dceb4 = h_b16f13c8d0 * h_d59c0f0023;
         let k_2c9e7832e0 = h_93af0dceb4;
         let k_2c9ee1100e = h_86422b7cd6;
-        let k_2c9ee4100e = h_9b880d2e26;
+        let k_2c9ee4100e = h_dc2241cbd7;
         let k_2cb4d1e6cb = h_1fe9c8964e;
         let k_2cb6153182 = h_fc69cb6b99;
         let k_2cb959a95c = h_1fee1cc90a;
@@ -10698,9 +10673,57 @@ impl<T: Real> Prepared<T> {
         let k_2ce45ad698 = h_0e81779363;
         let k_2cf5013fe1 = pivot_z;
         let k_2cf63e7c4b = h_14bd3e67c9;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
         let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
         let k_2d0040d47b = h_0cedb48a9d;
+        let h_73ad0d7e75 = T::c(-1800000.0) * h_9dcd04426b;
+        let h_b89c1f46a1 = h_73ad0d7e75 + h_f7dff20607;
+        let h_86434e545c = h_489487a9e7 * h_b89c1f46a1;
+        let h_b2456819ee = T::c(729.0) * h_5c40cb00c0;
+        let h_b5bf4952d4 = h_86434e545c + h_b2456819ee;
+        let h_0164ed9f79 = T::c(-0.000000033333333333333334) * h_b5bf4952d4;
+        let k_2d08e3a95f = h_0164ed9f79;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d2ae93a04 = h_4f6e71a2e4;
         let k_2d333769de = h_1fe9c8964e;
@@ -10720,6 +10743,69 @@ impl<T: Real> Prepared<T> {
         let h_f29c47842f = T::c(-0.3333333333333333) * ramp_mass_per_length;
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2e03c13bfe = rocket_mass;
+        let h_11b3b8fe61 = T::c(27.0) * h_5c40cb00c0;
+        let h_5a16deac32 = T::c(378.0) * h_815b3cd6b2;
+        let h_956e1eed3e = T::c(2205.0) * h_651ec603d0;
+        let h_01fb50e6fd = T::c(-55462.0) * h_9dcd04426b;
+        let h_973967a7ae = T::c(33987.0) * h_1fee1cc90a;
+        let h_6b41a93dce = h_01fb50e6fd + h_973967a7ae;
+        let h_8709291b3d = h_6b41a93dce * ramp_length;
+        let h_d7c7e9df0a = T::c(12005.0) * h_b04482ee9e;
+        let h_73783fe426 = h_8709291b3d + h_d7c7e9df0a;
+        let h_918cf55910 = h_73783fe426 * ramp_length;
+        let h_fdb449d38b = T::c(6860.0) * h_29f88c6087;
+        let h_454207adba = h_918cf55910 + h_fdb449d38b;
+        let h_f227efc0d6 = h_454207adba * ramp_length;
+        let h_3f857995c8 = h_956e1eed3e + h_f227efc0d6;
+        let h_a90e09ae67 = h_3f857995c8 * ramp_length;
+        let h_ca831796b8 = h_5a16deac32 + h_a90e09ae67;
+        let h_c3cea2c7d0 = h_ca831796b8 * ramp_length;
+        let h_3c42fb7dc4 = h_11b3b8fe61 + h_c3cea2c7d0;
+        let h_c64504caaa = T::c(-0.0000009) * h_3c42fb7dc4;
+        let k_2e0dd62ebe = h_c64504caaa;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -10729,7 +10815,6 @@ impl<T: Real> Prepared<T> {
         let k_2e16ce0aef = h_0e81779363;
         let h_333edc76fc = T::c(0.016666666666666666) * ramp_mass_per_length;
         let k_2e17d8f321 = h_333edc76fc;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
@@ -10739,7 +10824,7 @@ impl<T: Real> Prepared<T> {
         let k_2e4be0f8c9 = rocket_mass;
         let k_2e4e8ec646 = h_1fe9c8964e;
         let k_2e5bc4a300 = h_14bd3e67c9;
-        let k_2e605c7e72 = h_19a048e002;
+        let k_2e605c7e72 = h_dba7306ba9;
         let k_2e621ca3fb = h_376838e911;
         let k_2e6f193f4d = h_35ac32db74;
         let k_2e71289085 = h_db941e9a01;
@@ -10770,6 +10855,7 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
@@ -10782,8 +10868,8 @@ impl<T: Real> Prepared<T> {
         let k_2f5d8c88fa = h_e440db9e8a;
         let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
         let k_2f680c0aba = h_c4fa5376f2;
-        let h_426d461d0a = T::c(0.00009259259259259259) * h_67da101f65;
-        let k_2f724773fe = h_426d461d0a;
+        let h_c9976efed4 = T::c(0.00009259259259259259) * h_64002a99aa;
+        let k_2f724773fe = h_c9976efed4;
         let k_2f7c8029da = h_0e81779363;
         let k_2f8c9766d0 = h_333edc76fc;
         let k_2f93934ed3 = h_fc69cb6b99;
@@ -10797,11 +10883,60 @@ impl<T: Real> Prepared<T> {
         let k_2fdd4d40e8 = h_5832317bce;
         let k_2fe35358dd = h_0e81779363;
         let k_300d6221a9 = h_10d479e91b;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_9f0ca68508 = T::c(-37500.0) * h_9dcd04426b;
+        let h_db8f62e193 = h_0ddc6fd299 + h_9f0ca68508;
+        let h_86c8177ab0 = h_489487a9e7 * h_db8f62e193;
+        let h_eb592b16c9 = T::c(64.0) * h_5c40cb00c0;
+        let h_b6012b216e = h_86c8177ab0 + h_eb592b16c9;
+        let h_30c16b4879 = T::c(-0.0000021333333333333334) * h_b6012b216e;
+        let k_30108991b0 = h_30c16b4879;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
         let k_301bb33b91 = h_617461e79f;
         let k_302d536097 = h_0e81779363;
         let k_3037f906d2 = h_0e81779363;
         let k_3042464f80 = h_14bd3e67c9;
         let k_3047b91332 = h_1fe9c8964e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_30567898ce = h_1fe9c8964e;
         let k_3058dbb804 = h_1fe9c8964e;
         let k_305bb10919 = h_14bd3e67c9;
@@ -10814,16 +10949,13 @@ impl<T: Real> Prepared<T> {
         let k_30a8fb38c5 = h_0e81779363;
         let k_30b6dd822e = h_0e81779363;
         let k_30bfd5bb57 = h_0e81779363;
-        let k_30d7ae1628 = h_9f5de77dd2;
+        let k_30d7ae1628 = h_e83a58b0ac;
         let k_30d8e01830 = h_6e328098a7;
-        let k_30d9bc18fc = h_c7eedebe8e;
+        let k_30d9bc18fc = h_ae10dc2e91;
         let k_30dc1ab248 = rocket_mass;
         let k_30dedfde94 = h_1fe9c8964e;
         let k_30f008ece0 = h_0e81779363;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
@@ -10841,9 +10973,9 @@ impl<T: Real> Prepared<T> {
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
         let k_315a308706 = h_b9fdeea63a;
-        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
-        let h_04cb1b03ff = h_03df0dce25 * h_6fa570b832;
-        let k_315a338706 = h_04cb1b03ff;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_edaa665f2e = h_6fa570b832 * h_a699831094;
+        let k_315a338706 = h_edaa665f2e;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
@@ -10853,13 +10985,19 @@ impl<T: Real> Prepared<T> {
         let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
         let k_315a368706 = h_155ceb7182;
         let k_315a6822a7 = h_6e328098a7;
+        let h_28cb8f29a5 = h_941d70f0f6 * h_d73df65a3f;
+        let k_315a9e55ff = h_28cb8f29a5;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let k_315b17856d = rocket_mass;
         let k_316277ccee = h_0e81779363;
         let k_31648674e7 = h_21e4471d26;
         let k_3165c32ea2 = h_1fe9c8964e;
-        let h_2fa6b71d9c = h_adf94cd3c4 * h_e3d9a13f18;
-        let h_0f4868dca8 = T::c(0.016666666666666666) * h_2fa6b71d9c;
-        let k_316c901042 = h_0f4868dca8;
+        let h_fce785bdc8 = h_70abda6cf2 * h_adf94cd3c4;
+        let h_93e95025df = T::c(0.016666666666666666) * h_fce785bdc8;
+        let k_316c901042 = h_93e95025df;
         let k_31778998b7 = h_47cdd5f329;
         let k_317aabca81 = h_2dc471b366;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
@@ -10867,6 +11005,7 @@ impl<T: Real> Prepared<T> {
         let k_318b205e18 = h_1fe9c8964e;
         let k_318b6f774a = h_c57e2a933e;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
+        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
         let h_ba0ecd9274 = h_98b86a2bc9 * h_c0a22ca4b2;
         let h_4dec31bdf6 = h_39b9c42210 + h_ba0ecd9274;
         let h_facf14c40a = h_4dec31bdf6 * ramp_length;
@@ -10875,8 +11014,8 @@ impl<T: Real> Prepared<T> {
         let h_c33b02407a = T::c(2.4) * h_938e22e018;
         let k_318f865770 = h_c33b02407a;
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_334d95d0d2 = h_03df0dce25 * h_999890b5ab;
-        let k_3197d55956 = h_334d95d0d2;
+        let h_44d9ae3f48 = h_999890b5ab * h_a699831094;
+        let k_3197d55956 = h_44d9ae3f48;
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
@@ -10896,17 +11035,82 @@ impl<T: Real> Prepared<T> {
         let k_3197d85956 = h_e4d6f35db9;
         let k_31a12b8250 = h_e440db9e8a;
         let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_ba0dc49e29 = h_892c9b640c * h_998f9f84d3;
+        let h_0435ee76c0 = T::c(-12.0) * h_892c9b640c * h_d16e7331ff;
         let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
-        let h_4ab3159a38 = h_ba0dc49e29 + h_dc397bde88;
-        let h_8b1050bbc1 = h_4ab3159a38 * ramp_support;
-        let h_126f91c7fc = h_05fe1f9b6b + h_8b1050bbc1;
-        let k_31a926fdb9 = h_126f91c7fc;
+        let h_852c510f46 = h_0435ee76c0 + h_dc397bde88;
+        let h_2bcae12197 = h_852c510f46 * ramp_support;
+        let h_3946e9e1fb = h_05fe1f9b6b + h_2bcae12197;
+        let k_31a926fdb9 = h_3946e9e1fb;
         let k_31be98558e = rocket_mass;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
-        let k_31d6f66291 = h_9f5de77dd2;
+        let k_31d6f66291 = h_e83a58b0ac;
         let k_31d87b72f0 = h_1fe9c8964e;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_b81f3784f8 = T::c(2401.0) * h_5c40cb00c0;
+        let h_5dda3a61c3 = T::c(6174.0) * h_815b3cd6b2;
+        let h_43ddcd6adb = T::c(1215.0) * h_b04482ee9e;
+        let h_307ce37964 = T::c(65321.0) * h_1fee1cc90a;
+        let h_599faf7a54 = T::c(-85506.0) * h_9dcd04426b;
+        let h_beaa541a99 = h_307ce37964 + h_599faf7a54;
+        let h_8f4d83dc85 = h_beaa541a99 * ramp_length;
+        let h_0bc799db35 = h_43ddcd6adb + h_8f4d83dc85;
+        let h_2b9176d4fb = h_0bc799db35 * ramp_length;
+        let h_7674842cd7 = T::c(3780.0) * h_29f88c6087;
+        let h_81d38ee755 = h_2b9176d4fb + h_7674842cd7;
+        let h_038d89d637 = h_81d38ee755 * ramp_length;
+        let h_0c4e41f984 = T::c(6615.0) * h_651ec603d0;
+        let h_0d3007d3db = h_038d89d637 + h_0c4e41f984;
+        let h_97d9f88226 = h_0d3007d3db * ramp_length;
+        let h_85606a82b3 = h_5dda3a61c3 + h_97d9f88226;
+        let h_d9a2f0f1cd = h_85606a82b3 * ramp_length;
+        let h_0e377ba945 = h_b81f3784f8 + h_d9a2f0f1cd;
+        let h_5f0dd84d0a = T::c(-0.0000016333333333333333) * h_0e377ba945;
+        let k_31dbaae2c9 = h_5f0dd84d0a;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
         let k_31ea8183bd = h_fc69cb6b99;
         let k_31eca891b6 = h_1fe9c8964e;
         let k_31f1ba60a3 = rocket_mass;
@@ -10918,12 +11122,12 @@ impl<T: Real> Prepared<T> {
         let k_320ff5bd2f = h_2eb53b7af0;
         let k_32139615d3 = pivot_z;
         let k_3214040985 = h_1fe9c8964e;
-        let h_a310ad7917 = h_7a402b5b5c * h_95888d7b2a;
-        let k_321604639a = h_a310ad7917;
+        let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
+        let k_321604639a = h_de6b709ca0;
         let k_3227e1c295 = rocket_mass;
         let k_322fdb6ff4 = h_e0dc533c25;
-        let h_1d6dfd4a6f = h_559b76efcd * h_b792424709;
-        let k_3249e41a92 = h_1d6dfd4a6f;
+        let h_171049ce7f = h_1029aae41e * h_559b76efcd;
+        let k_3249e41a92 = h_171049ce7f;
         let h_ea09bc20da = h_559b76efcd * h_a9383bb7bf;
         let k_3249e51a92 = h_ea09bc20da;
         let k_324f2004c7 = h_1fe9c8964e;
@@ -10941,19 +11145,13 @@ impl<T: Real> Prepared<T> {
         let k_328873d9ea = h_1b40491d85;
         let k_3288be7f58 = h_fc69cb6b99;
         let k_329274180e = h_c57e2a933e;
+        let k_32ab33d80d = h_21e4471d26;
         let k_32bd581442 = h_42082e17a7;
-        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
-        let k_32c6b28b36 = h_e1f299d205;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
-        let k_32c6b38b36 = h_a5d0dc9a0a;
-        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
-        let k_32c6b58b36 = h_6aa59dd706;
-        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
-        let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
-        let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
-        let k_32ff832450 = h_60480b58e3;
+        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
+        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
+        let k_32ff832450 = h_a2e5ad0fab;
         let k_331a33c4db = h_ce571e84b6;
         let k_331a9724b8 = rocket_mass;
         let k_331fc9f991 = h_0e81779363;
@@ -10970,8 +11168,8 @@ impl<T: Real> Prepared<T> {
         let k_3372a85e8b = h_1fe9c8964e;
         let k_33763013d6 = h_0e81779363;
         let k_338136a1d8 = h_7e2b8bbce4;
-        let h_ecefdf1771 = h_0d7af4016f * h_1295dfdc38;
-        let k_338579245b = h_ecefdf1771;
+        let h_b56cbf699f = h_0875e53e46 * h_0d7af4016f;
+        let k_338579245b = h_b56cbf699f;
         let k_338bfc7629 = h_defaf12507;
         let k_339b588156 = h_1fe9c8964e;
         let k_33a2ea1021 = h_14bd3e67c9;
@@ -11005,8 +11203,8 @@ impl<T: Real> Prepared<T> {
         let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
         let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
         let k_3463f7698a = h_f7cd769f6f;
-        let h_cde07bd767 = h_6344bbbf37 * h_b792424709;
-        let k_3463f9698a = h_cde07bd767;
+        let h_825c92968e = h_1029aae41e * h_6344bbbf37;
+        let k_3463f9698a = h_825c92968e;
         let k_34729099e5 = rocket_mass;
         let k_347a893a33 = h_0e81779363;
         let k_348b9293e7 = h_680523816a;
@@ -11027,20 +11225,12 @@ impl<T: Real> Prepared<T> {
         let k_34f87544f2 = h_bcfd54e650;
         let k_34f909d786 = rocket_mass;
         let k_351e64bc6b = h_1fe9c8964e;
-        let h_0d5fa8e7bb = h_034094e36c * h_73c30a36ab;
-        let k_352e9e83ae = h_0d5fa8e7bb;
+        let h_aa5a76bdfd = h_452ea7930f * h_73c30a36ab;
+        let k_352e9e83ae = h_aa5a76bdfd;
         let k_3530842366 = rocket_mass;
-        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
-        let k_3533ca9351 = h_f305ca63e9;
-        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
-        let k_3533cb9351 = h_abf178da4d;
-        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
-        let k_3533cc9351 = h_a69abfcbf5;
-        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
-        let k_3533d19351 = h_b0425bea3e;
-        let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
-        let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
-        let k_353743ff93 = h_3f63160585;
+        let h_2f92e6c381 = h_1fee1cc90a * h_cebc483cfc;
+        let h_bb60e5f016 = T::c(-0.05) * h_2f92e6c381;
+        let k_353743ff93 = h_bb60e5f016;
         let k_354770734a = h_4f6e71a2e4;
         let k_354ec382d8 = h_1fe9c8964e;
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
@@ -11055,7 +11245,7 @@ impl<T: Real> Prepared<T> {
         let h_9538044534 = h_40532ea101 * h_ee448f11f7;
         let k_3561d6bd0f = h_9538044534;
         let k_3565e1c7ea = h_5832317bce;
-        let k_35665a88ed = h_ecefdf1771;
+        let k_35665a88ed = h_b56cbf699f;
         let k_3570ae6b46 = h_0c6601f26d;
         let h_a49b9654c7 = T::c(-2.0) * h_6116794c7e;
         let h_718efe9ebc = h_a49b9654c7 + h_e63c9c4f74;
@@ -11069,8 +11259,8 @@ impl<T: Real> Prepared<T> {
         let k_35b1cd6898 = h_0e81779363;
         let k_35b89e1725 = h_c57e2a933e;
         let k_35c826c5e1 = h_1fe9c8964e;
-        let h_2decb4f7b5 = h_bd7567805d * h_c235f5585b;
-        let k_35d091b88b = h_2decb4f7b5;
+        let h_c3c7331a03 = h_c235f5585b * h_d76549b696;
+        let k_35d091b88b = h_c3c7331a03;
         let k_35db7eb87c = h_35ac32db74;
         let k_35ee38f07d = h_c57e2a933e;
         let k_35ef070f10 = h_14bd3e67c9;
@@ -11090,14 +11280,19 @@ impl<T: Real> Prepared<T> {
         let h_9bb8c32301 = h_6ea782294a * h_c258145860;
         let k_36536552cf = h_9bb8c32301;
         let k_36536652cf = h_cf95d756dc;
+        let h_b965e6855f = T::c(8.0) * ramp_support;
+        let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
+        let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
         let h_10237f260a = h_454a1e54b5 * h_e004a6fd8f;
         let k_36536852cf = h_10237f260a;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_4bb3b4413c = h_39b9c42210 + h_cda5bd7a30;
+        let h_9692f20909 = h_4bb3b4413c * ramp_length;
+        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
+        let h_44e0ea4ccd = h_9692f20909 + h_d982cc0f52;
         let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
-        let h_b7f7fa46fe = h_39b9c42210 + h_8f206c6de7;
-        let h_761e78a627 = h_b7f7fa46fe * ramp_length;
-        let h_b593e24e86 = h_761e78a627 + h_d982cc0f52;
-        let h_cd50187367 = h_75a2153f19 * h_b593e24e86;
-        let k_36536b52cf = h_cd50187367;
+        let h_61d26fa062 = h_44e0ea4ccd * h_75a2153f19;
+        let k_36536b52cf = h_61d26fa062;
         let k_365a3061e7 = h_0e81779363;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
@@ -11146,7 +11341,7 @@ impl<T: Real> Prepared<T> {
         let h_53d5178dbf = h_4a62741d6a * h_a3afb01acc;
         let h_beb661c532 = T::c(0.004761904761904762) * h_53d5178dbf;
         let k_36825cefcc = h_beb661c532;
-        let k_3683b03196 = h_0d5fa8e7bb;
+        let k_3683b03196 = h_aa5a76bdfd;
         let k_3688d53811 = rocket_mass;
         let k_369c87811d = rocket_mass;
         let k_369f60cf53 = rocket_mass;
@@ -11170,6 +11365,8 @@ impl<T: Real> Prepared<T> {
         let k_3755c00b4b = h_2d9b982833;
         let k_375673ee1f = h_bf42b846d7;
         let k_375f16dc19 = h_1fe9c8964e;
+        let h_9c697065a3 = T::c(-0.005) * h_f31169683f;
+        let k_37803da5c3 = h_9c697065a3;
         let k_37814609ee = h_c57e2a933e;
         let h_2a052dcefa = h_2afafe27d4 * h_73c30a36ab;
         let k_378b82b898 = h_2a052dcefa;
@@ -11184,9 +11381,6 @@ impl<T: Real> Prepared<T> {
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_37f89fb430 = h_91f4fcda97;
         let k_3805a54b34 = h_7833f6f99f;
@@ -11201,15 +11395,33 @@ impl<T: Real> Prepared<T> {
         let k_3838c8673e = h_0e81779363;
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_469b1f611c = T::c(12.0) * h_919cbba54a;
-        let h_ed7de3c55a = h_2b062210a1 * h_469b1f611c;
-        let h_5dddf2d2ac = h_369684de74 + h_ed7de3c55a;
-        let h_0fbf7fc850 = h_5dddf2d2ac * ramp_support;
-        let h_77e17da905 = h_0fbf7fc850 + h_3754956b2a;
-        let k_3845161cbf = h_77e17da905;
         let k_3847a33c15 = h_f0ab53e620;
         let k_387787d1ee = h_4f6e71a2e4;
         let k_387a88a2e8 = h_1da98d1ef8;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
+        let h_7a6d3cfb47 = T::c(0.16666666666666666) * h_b895049356 * h_d24a0eb08c;
+        let k_387f2e47f0 = h_7a6d3cfb47;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
         let k_388cee17de = h_1fe9c8964e;
         let k_38a1af1e2d = h_6881798312;
         let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
@@ -11236,7 +11448,7 @@ impl<T: Real> Prepared<T> {
         let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
         let k_395bf0b5cb = h_312333c810;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf3b5cb = h_334d95d0d2;
+        let k_395bf3b5cb = h_44d9ae3f48;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
         let k_396b29f18a = h_47cdd5f329;
@@ -11277,15 +11489,22 @@ impl<T: Real> Prepared<T> {
         let k_3a87e3b09c = h_ea09bc20da;
         let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
         let k_3a87e4b09c = h_2e86dd6936;
-        let k_3a87e6b09c = h_1d6dfd4a6f;
+        let k_3a87e6b09c = h_171049ce7f;
         let k_3a87ee88d3 = h_0e81779363;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
-        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
         let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_331104cc68 = h_1266cc0bdc * h_de87160fef;
-        let h_2f2f785294 = h_331104cc68 * h_e9a8ac71da;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_57f0befe84 = h_ca7438a34b * h_e9a8ac71da;
+        let h_4ca7a598fe = T::c(-4.0) * h_57f0befe84;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -11296,6 +11515,7 @@ impl<T: Real> Prepared<T> {
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
         let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
@@ -11305,8 +11525,8 @@ impl<T: Real> Prepared<T> {
         let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
         let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
         let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
-        let h_b056d2daf9 = h_0351b18fda + h_2f2f785294 + h_7b1d3e9520;
-        let k_3a968516d6 = h_b056d2daf9;
+        let h_175a2c0f1b = h_342e31eaf6 + h_4ca7a598fe + h_7b1d3e9520;
+        let k_3a968516d6 = h_175a2c0f1b;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -11335,12 +11555,21 @@ impl<T: Real> Prepared<T> {
         let k_3abfb14eb8 = rocket_mass;
         let k_3ac329ec0f = h_e440db9e8a;
         let k_3adfd816fd = rocket_mass;
+        let h_0af3d2827d = h_7a402b5b5c * h_ac880cc5d2;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_a485987c4b = h_0af3d2827d + h_bdb86206ce;
+        let h_24fe5d5335 = T::c(-0.02) * h_a485987c4b;
+        let k_3ae865ef1f = h_24fe5d5335;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
         let k_3aeea99f36 = h_6b1071c068;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_3af2252bbd = h_e86751510a;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let k_3af797bd5d = h_3e90b964c2;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
@@ -11356,12 +11585,63 @@ impl<T: Real> Prepared<T> {
         let k_3b71230985 = h_f723d41944;
         let k_3b9dad2ca7 = rocket_mass;
         let k_3bb06de67d = h_2986915827;
-        let k_3bb070e67d = h_9b880d2e26;
+        let k_3bb070e67d = h_dc2241cbd7;
         let k_3bb072e67d = h_5b5573dfce;
         let k_3bb073e67d = h_86422b7cd6;
         let k_3bbb183736 = h_0e81779363;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_f25550a396 = T::c(-4200000.0) * h_9dcd04426b;
+        let h_231b6281a7 = h_f25550a396 + h_f7dff20607;
+        let h_62b5488a22 = h_231b6281a7 * h_489487a9e7;
+        let h_c049d15a7a = T::c(117649.0) * h_5c40cb00c0;
+        let h_cc8e12db97 = h_62b5488a22 + h_c049d15a7a;
+        let h_f66425b230 = T::c(-0.000000033333333333333334) * h_cc8e12db97;
+        let k_3bd0f3cdfa = h_f66425b230;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3bdb159b00 = rocket_mass;
         let k_3be4acb9e5 = h_ded2308648;
         let k_3bfbc12419 = h_0e81779363;
@@ -11413,7 +11693,7 @@ impl<T: Real> Prepared<T> {
         let k_3d52c774e3 = h_21922de358;
         let k_3d560f713e = h_fc69cb6b99;
         let k_3d60021b81 = h_4f6e71a2e4;
-        let k_3d6ec7a680 = h_fdd2bb4fc7;
+        let k_3d6ec7a680 = h_da49a8878f;
         let k_3d82a786bc = rocket_mass;
         let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
@@ -11440,20 +11720,27 @@ impl<T: Real> Prepared<T> {
         let k_3e1cbc6197 = rocket_mass;
         let k_3e1fed0112 = h_1fe9c8964e;
         let k_3e2201ba21 = rocket_mass;
+        let h_8fb3256b0a = T::c(81.0) * h_5259e7fcd5;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_1bbbf3964d = h_8fb3256b0a + h_b356ae2118;
+        let h_a46c670435 = T::c(-0.005) * h_1bbbf3964d;
+        let k_3e3c4b0c57 = h_a46c670435;
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
         let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_0615a9ac73 = h_a2c1ecc6d4 * h_c0a22ca4b2;
-        let h_943898865e = h_0615a9ac73 * h_919cbba54a;
+        let h_2c5186bc08 = h_919cbba54a * h_a2c1ecc6d4 * h_c0a22ca4b2;
         let h_d8376c0723 = h_6470360c92 * h_e5eaa4473e;
-        let h_90e588b897 = h_943898865e + h_d8376c0723;
-        let h_b689bc620d = h_90e588b897 * ramp_support;
-        let h_a62e7f090e = h_b689bc620d + h_b729fd3e64;
-        let k_3e4a3d2f16 = h_a62e7f090e;
+        let h_791185a96c = h_2c5186bc08 + h_d8376c0723;
+        let h_e449d5959b = h_791185a96c * ramp_support;
+        let h_4a64fbf9c7 = h_b729fd3e64 + h_e449d5959b;
+        let k_3e4a3d2f16 = h_4a64fbf9c7;
         let k_3e4f0fc967 = h_0e81779363;
         let k_3e4f98495b = rocket_mass;
         let k_3e5dc1e3a9 = h_30681fcf3b;
+        let h_5a507b23d5 = T::c(5.0) * ramp_support;
         let h_8f5ef93923 = h_5a507b23d5 + h_f4a43e6de7;
         let h_566e71fc8c = h_8f5ef93923 * h_95888d7b2a;
         let k_3e6f67d30f = h_566e71fc8c;
@@ -11487,10 +11774,10 @@ impl<T: Real> Prepared<T> {
         let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
         let k_3f4befec7b = h_1fe9c8964e;
-        let h_2cb0b23365 = T::c(-0.03333333333333333) * h_2fa6b71d9c;
-        let k_3f62725a23 = h_2cb0b23365;
+        let h_60ee63533a = T::c(-0.03333333333333333) * h_fce785bdc8;
+        let k_3f62725a23 = h_60ee63533a;
         let k_3f8c9f5d39 = h_0e81779363;
-        let k_3fa550258a = h_c0f962fffc;
+        let k_3fa550258a = h_9a44c528ba;
         let k_3fa7b89ec0 = h_36b281030b;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fc7549631 = h_bf42b846d7;
@@ -11517,21 +11804,17 @@ impl<T: Real> Prepared<T> {
         let k_4041c9267b = h_35ac32db74;
         let k_40507d1059 = h_68e780515a;
         let k_405638bce0 = h_952ef23a82;
-        let k_405639035a = h_135b432026;
+        let k_405639035a = h_0f9d41a368;
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_5368f03341;
-        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
-        let k_409dc8dd46 = h_fc2412e012;
-        let k_409dcadd46 = h_5ae01a023b;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
-        let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
-        let k_40b9b0d3a1 = h_a0c9da60ba;
+        let h_e548b0d09e = h_12bdc3beb0 * h_83be625b67;
+        let k_40b9b0d3a1 = h_e548b0d09e;
         let k_40bd7814d1 = h_5361d08556;
-        let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
-        let k_40c77379bb = h_8d64cccae5;
+        let h_a9681494e9 = T::c(-0.00009259259259259259) * h_91d8c02ee5;
+        let k_40c77379bb = h_a9681494e9;
         let k_40f95b1008 = h_333edc76fc;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_40fcb65553 = h_0d574c00b7;
@@ -11542,15 +11825,15 @@ impl<T: Real> Prepared<T> {
         let k_410c79d6b7 = h_21922de358;
         let k_410d9ac3b7 = h_9df60e108d;
         let k_410e6e735c = h_fed14a3e65;
-        let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
-        let k_411519a67e = h_a0aed43cf9;
+        let h_560918845e = h_22be2febf0 * h_a73a599ede;
+        let k_411519a67e = h_560918845e;
         let k_41275cc5db = rocket_mass;
         let k_41336bdf79 = h_0e81779363;
         let k_41554e4fb9 = h_47cdd5f329;
         let k_415df3f155 = h_abb1cc3518;
         let k_41629608af = h_e3a5ff66aa;
         let k_4165ad1287 = h_21922de358;
-        let k_4171894a9f = h_652e9ea77f;
+        let k_4171894a9f = h_d99d2081f3;
         let k_41766c73a0 = h_4f6e71a2e4;
         let k_41872cfa58 = h_a7932e5189;
         let h_368bf4a349 = h_02e55d5bc1 * h_e283b5818b;
@@ -11582,10 +11865,30 @@ impl<T: Real> Prepared<T> {
         let k_42818f8be0 = h_0e81779363;
         let k_4283d603a8 = h_0ae4fcfdac;
         let k_429b0e3ba4 = h_1fe9c8964e;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42ab2d8fb9 = h_1fe9c8964e;
         let k_42b969de7f = h_30681fcf3b;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_8215cc7101 = h_03495b2f75 * h_489487a9e7;
+        let h_0b5ef621f1 = h_815b3cd6b2 + h_8215cc7101;
+        let h_d8d3c990d3 = T::c(0.2) * h_0b5ef621f1;
+        let k_42bccf3e6b = h_d8d3c990d3;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
         let k_42cce940a8 = h_0e81779363;
         let k_42da32782c = pivot_z;
         let k_42db836492 = h_0e81779363;
@@ -11606,10 +11909,9 @@ impl<T: Real> Prepared<T> {
         let k_43556f7495 = h_e440db9e8a;
         let k_43624c1d31 = h_eb53bbb13a;
         let k_4385b09649 = h_defaf12507;
-        let h_d5b13e5156 = cm_height * ramp_mass_per_length;
-        let h_67bb965385 = h_475b0c0bd9 + h_d5b13e5156;
-        let h_54007c3699 = h_67bb965385 * h_c75c015ba4;
-        let k_438f04148a = h_54007c3699;
+        let h_813c2804ce = cm_height + pivot_z;
+        let h_986b306633 = h_2d68f0464a * h_813c2804ce;
+        let k_438f04148a = h_986b306633;
         let k_43b8584616 = h_1fe9c8964e;
         let k_43bddd9f26 = h_db941e9a01;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
@@ -11621,23 +11923,23 @@ impl<T: Real> Prepared<T> {
         let h_c073fe18b8 = T::c(6.0) * h_1a656f9ab9;
         let k_43dd4630d2 = h_c073fe18b8;
         let k_43e9376760 = h_e440db9e8a;
-        let h_26aa5a91c1 = T::c(-0.08333333333333333) * h_2eebbc5e86;
-        let k_43f0758458 = h_26aa5a91c1;
+        let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
+        let k_43f0758458 = h_40a7e7cfca;
         let k_440d4eeb93 = h_4f6e71a2e4;
-        let h_23b31f9d1e = h_1259ebabd6 + h_d276f502f9;
-        let h_46c6f76c60 = h_23b31f9d1e * ramp_length;
-        let h_dc81db57f3 = h_3292d4d6c7 + h_46c6f76c60;
-        let h_6c77add05b = h_dc81db57f3 * ramp_length;
-        let h_d34ff46912 = h_401103964c + h_6c77add05b;
-        let h_433442638f = h_3133b7405f * h_d34ff46912;
-        let h_c91218e065 = T::c(0.03333333333333333) * h_433442638f;
-        let k_440ff6a34f = h_c91218e065;
+        let h_264613ce20 = h_c732b790b5 + h_f7248a4e87;
+        let h_acac2d7356 = h_264613ce20 * ramp_length;
+        let h_95f8c192ba = h_3292d4d6c7 + h_acac2d7356;
+        let h_5e0cc01197 = h_95f8c192ba * ramp_length;
+        let h_2a0415f2d5 = h_401103964c + h_5e0cc01197;
+        let h_70992edbf2 = h_2a0415f2d5 * h_3133b7405f;
+        let h_c871ba3da6 = T::c(0.03333333333333333) * h_70992edbf2;
+        let k_440ff6a34f = h_c871ba3da6;
         let k_4411fc2e9d = h_68e780515a;
         let k_44176d79c9 = h_c57e2a933e;
         let k_441ab92f9c = h_1fe9c8964e;
         let k_442bfc4176 = h_07915b0ca8;
         let k_44347ea89e = h_0e81779363;
-        let k_4439aaec7f = h_26aa5a91c1;
+        let k_4439aaec7f = h_40a7e7cfca;
         let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
         let k_445c3770fc = rocket_mass;
@@ -11681,33 +11983,43 @@ impl<T: Real> Prepared<T> {
         let k_453d5ae1b6 = h_c57e2a933e;
         let k_45480df72f = h_0e81779363;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
-        let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
-        let k_454ba65471 = h_d17cff98a2;
+        let h_2f06bb1b1e = h_57ed585918 * h_9fbc8db05c;
+        let k_454ba65471 = h_2f06bb1b1e;
         let k_454beb3875 = h_1fe9c8964e;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
         let k_455199191d = h_c57e2a933e;
-        let k_456748513b = h_b93f54af2b;
-        let h_29922afeb7 = -(h_8690316cae);
-        let k_4568c5f441 = h_29922afeb7;
+        let k_456748513b = h_5c6b809fbf;
+        let h_894acbb4d8 = -(h_9cf85dee20);
+        let k_4568c5f441 = h_894acbb4d8;
         let k_456b6690c7 = h_db941e9a01;
         let k_4570b2dccf = h_4f6e71a2e4;
         let k_4573b56beb = h_fc69cb6b99;
         let k_45742992e8 = h_e13bded230;
         let k_457b07b295 = h_c27bbaa631;
         let k_458045eb71 = h_0e81779363;
-        let h_0efb6fad4a = h_b0834ad65e * h_b34b77f871;
-        let k_459826537f = h_0efb6fad4a;
+        let k_458c43cf57 = h_4f6e71a2e4;
+        let h_f39e176679 = h_a1b561a869 * ramp_modulus;
+        let h_f78a47333b = h_0aa477eaa3 + h_f39e176679;
+        let h_635af2a995 = h_b34b77f871 * h_f78a47333b;
+        let k_459826537f = h_635af2a995;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_459827537f = h_b1f05959b3;
         let k_459828537f = h_2f34cecc51;
-        let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
-        let k_459829537f = h_a79235a3c6;
+        let h_58976ba8ad = h_dd4e3fdbc6 * h_f78a47333b;
+        let k_459829537f = h_58976ba8ad;
+        let k_45a1d4e6db = h_d8d3c990d3;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_56f3f6abbe = h_941a97c971 * h_97afc34a8a;
         let h_78e27aa5b2 = -(h_56f3f6abbe);
         let k_45ab245809 = h_78e27aa5b2;
@@ -11760,43 +12072,46 @@ impl<T: Real> Prepared<T> {
         let k_46b35945da = h_21e4471d26;
         let k_46b43f7863 = h_a433cd5aea;
         let k_46c90e8897 = h_df58037708;
-        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
-        let h_3df42500bd = h_1f806be38d + h_2e1d482cea;
-        let h_37576a4904 = h_3df42500bd * ramp_length;
+        let h_2ac9a22ded = T::c(-4.0) * h_e7ed1b7e2d;
+        let h_5c94fa0dbd = h_2ac9a22ded + h_de7981e518;
+        let h_77134c1f29 = h_5c94fa0dbd * ramp_length;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_3c2561c134 = h_37576a4904 + h_935830ed2d;
-        let h_bdc4a21dac = h_3c2561c134 * h_a4c113b7e6;
-        let h_0d91835bae = T::c(0.000462962962962963) * h_bdc4a21dac;
-        let k_46da5e665c = h_0d91835bae;
+        let h_1a86f6ff50 = h_77134c1f29 + h_935830ed2d;
+        let h_70e416776c = h_1a86f6ff50 * h_a4c113b7e6;
+        let h_706407cbff = T::c(0.000462962962962963) * h_70e416776c;
+        let k_46da5e665c = h_706407cbff;
         let k_46e5c94bb9 = h_9c5d099a67;
         let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
         let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
         let k_46ec6ced32 = h_3b4a6a2432;
         let k_46f7368fb2 = h_0e81779363;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
         let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
         let k_470d257eba = h_5e1d99ca6d;
         let k_471653f7be = h_5832317bce;
         let k_473ee1dfc0 = h_db941e9a01;
-        let k_4749885c81 = h_9f5de77dd2;
+        let k_4749885c81 = h_e83a58b0ac;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let k_477784777e = h_c57e2a933e;
         let k_477bcbdb2e = h_eb53bbb13a;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_477ec8959b = h_d292020d06;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_27a501f5be = h_1266cc0bdc * h_c2258727ec;
+        let k_477ec8959b = h_27a501f5be;
         let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
-        let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
-        let k_477ecb959b = h_c0a83aec78;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_477ecb959b = h_afcac5950b;
         let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
         let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
         let k_4782ac297b = h_26e9bf9582;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_e59d76c20d = h_06c5e6df39 * h_75bc08d13f * h_c0a22ca4b2;
-        let k_4785631f4a = h_e59d76c20d;
+        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
+        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
+        let k_4785631f4a = h_67744d1280;
         let k_4788dc8f18 = h_0e81779363;
         let k_479c6ddd72 = h_1fe9c8964e;
         let k_47a2756a64 = h_680523816a;
@@ -11860,7 +12175,7 @@ impl<T: Real> Prepared<T> {
         let k_49bf35fe87 = rocket_mass;
         let k_49c94cdece = h_1fe9c8964e;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_c0f962fffc;
+        let k_49eb898936 = h_9a44c528ba;
         let k_4a076bbb2e = h_1fe9c8964e;
         let k_4a14f2cbde = h_4f6e71a2e4;
         let k_4a185fda1e = h_21e4471d26;
@@ -11908,8 +12223,11 @@ impl<T: Real> Prepared<T> {
         let h_e5b1987375 = h_024bef8227 * h_acb958e094;
         let k_4b1377c1d2 = h_e5b1987375;
         let k_4b26189766 = h_e4e1dfedef;
-        let h_be6940a1c1 = h_7e8987e6a7 * h_9b9f8b46e9;
-        let k_4b39ec5f0f = h_be6940a1c1;
+        let h_4acff7c92e = h_7e8987e6a7 * h_997635cca4;
+        let k_4b39ec5f0f = h_4acff7c92e;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
         let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
@@ -11917,19 +12235,14 @@ impl<T: Real> Prepared<T> {
         let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
         let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
         let h_f4770f41ef = h_1cc2914994 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
-        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
-        let h_f153544c53 = h_f4770f41ef + h_fcef7b1c5f;
-        let k_4b52294c8c = h_f153544c53;
+        let h_dcd9ee77a7 = h_a1ca3f120b + h_f4770f41ef;
+        let k_4b52294c8c = h_dcd9ee77a7;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
-        let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
         let h_398b39123c = T::c(-0.002380952380952381) * h_adf94cd3c4;
         let h_4b2598ebc2 = T::c(21.0) * h_b04482ee9e;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
         let h_22c5a4f91a = h_d1183c5748 + h_d7edec89b9;
         let h_eca1ef9345 = h_22c5a4f91a * ramp_length;
@@ -11943,9 +12256,9 @@ impl<T: Real> Prepared<T> {
         let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
         let k_4bc363dc85 = h_a4cc20df38;
         let k_4bc56f7c79 = h_bcaa8d1793;
-        let h_c958409e4e = h_034094e36c * h_adf94cd3c4;
-        let h_e87398c5e2 = T::c(-0.002380952380952381) * h_c958409e4e;
-        let k_4bd22302f9 = h_e87398c5e2;
+        let h_ed2603d5cc = h_452ea7930f * h_adf94cd3c4;
+        let h_2b6c296beb = T::c(-0.002380952380952381) * h_ed2603d5cc;
+        let k_4bd22302f9 = h_2b6c296beb;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let k_4bd8cf56c8 = h_1fe9c8964e;
         let k_4be57d47e6 = h_1fe9c8964e;
@@ -11976,6 +12289,8 @@ impl<T: Real> Prepared<T> {
         let k_4c957077f9 = h_0cddb80685;
         let k_4c991c5c39 = h_1da98d1ef8;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_3c253957ce = T::c(-0.32) * h_f31169683f;
+        let k_4cd3a89178 = h_3c253957ce;
         let k_4cf219333e = h_0e81779363;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
@@ -11985,7 +12300,7 @@ impl<T: Real> Prepared<T> {
         let k_4d3e8d9b01 = h_0e81779363;
         let k_4d4163ce39 = h_2d778736f7;
         let k_4d4260022d = rocket_mass;
-        let k_4d46bb49b8 = h_aa2ab089c3;
+        let k_4d46bb49b8 = h_17f1c72813;
         let k_4d47643868 = h_35ac32db74;
         let k_4d49067451 = h_0e81779363;
         let k_4d497ffcc1 = h_967e269873;
@@ -11996,13 +12311,12 @@ impl<T: Real> Prepared<T> {
         let k_4d74b755d8 = h_f723d41944;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
         let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
         let k_4d8e31e612 = h_083808a2e4;
-        let h_9895c7f899 = h_331104cc68 * h_5b5b6c174c;
-        let k_4d8e32e612 = h_9895c7f899;
-        let h_d4134697b8 = h_a4c113b7e6 * h_aaa856d68a * h_f8cff2ec95;
-        let k_4d8e33e612 = h_d4134697b8;
+        let h_83707c6a2d = T::c(-4.0) * h_5b5b6c174c * h_ca7438a34b;
+        let k_4d8e32e612 = h_83707c6a2d;
+        let h_26e77f0899 = h_941a97c971 * h_aa0d6d2df7;
+        let k_4d8e33e612 = h_26e77f0899;
         let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
         let k_4d8e34e612 = h_d58599a703;
         let k_4d97d6cd59 = h_35ac32db74;
@@ -12023,20 +12337,20 @@ impl<T: Real> Prepared<T> {
         let h_9d54cd2822 = T::c(-0.03333333333333333) * h_17e1e99b4e * h_58d8d3af45;
         let k_4e38239908 = h_9d54cd2822;
         let h_5fcabbcd06 = h_ad223451f5 * h_f5407d007e;
-        let h_aeb1ce054f = h_2d06df38b8 * h_f5407d007e;
         let h_073aee7963 = T::c(15.0) * h_2af7478010;
-        let h_fd10944da1 = h_1f806be38d + h_3f8e133414;
-        let h_7d905b9b8b = h_fd10944da1 * ramp_length;
-        let h_270eafcc8d = h_073aee7963 + h_7d905b9b8b;
-        let h_0146ffb362 = h_270eafcc8d * ramp_length;
+        let h_4fe2e68f71 = h_2ac9a22ded + h_5b915afe17;
+        let h_94c9c6afcc = h_4fe2e68f71 * ramp_length;
+        let h_028964cb12 = h_073aee7963 + h_94c9c6afcc;
+        let h_327daf7c68 = h_028964cb12 * ramp_length;
         let h_e47bf5e4ec = h_91cc0bb557 * h_f5407d007e;
-        let h_9b50f6e177 = h_0146ffb362 + h_e47bf5e4ec;
-        let h_b2a40d1c09 = h_9b50f6e177 * ramp_length;
-        let h_61ec002f00 = h_aeb1ce054f + h_b2a40d1c09;
-        let h_cd7e015744 = h_61ec002f00 * ramp_length;
-        let h_34b0327ed7 = h_5fcabbcd06 + h_cd7e015744;
-        let h_d951b78a1b = T::c(0.000013227513227513228) * h_0e0a93b717 * h_34b0327ed7;
-        let k_4e51f59c9f = h_d951b78a1b;
+        let h_775925fab2 = h_327daf7c68 + h_e47bf5e4ec;
+        let h_47e468f043 = h_775925fab2 * ramp_length;
+        let h_aeb1ce054f = h_2d06df38b8 * h_f5407d007e;
+        let h_3a1fd5407e = h_47e468f043 + h_aeb1ce054f;
+        let h_ca3de23ef6 = h_3a1fd5407e * ramp_length;
+        let h_f8b5c82b94 = h_5fcabbcd06 + h_ca3de23ef6;
+        let h_59cb6436f2 = T::c(0.000013227513227513228) * h_0e0a93b717 * h_f8b5c82b94;
+        let k_4e51f59c9f = h_59cb6436f2;
         let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_d3683a395c = -(h_203ff57a59);
         let k_4e5d2de537 = h_d3683a395c;
@@ -12068,8 +12382,8 @@ impl<T: Real> Prepared<T> {
         let k_4e7e237ddd = h_072857ccf1;
         let k_4e81e89a86 = rocket_mass;
         let k_4e828a0eea = h_35ac32db74;
-        let h_1458e5f575 = T::c(0.05) * h_e5a53cad5d;
-        let k_4e9ab97121 = h_1458e5f575;
+        let h_de50c134b8 = T::c(0.05) * h_2f92e6c381;
+        let k_4e9ab97121 = h_de50c134b8;
         let k_4e9d68cc19 = h_7e2b8bbce4;
         let k_4ea415d476 = h_36b281030b;
         let k_4ea9023746 = h_c57e2a933e;
@@ -12108,14 +12422,11 @@ impl<T: Real> Prepared<T> {
         let k_4f1f8e2d3a = h_967e269873;
         let k_4f241b0df4 = h_1fe9c8964e;
         let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
-        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
-        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
-        let k_4f252f3cfb = h_ec6b490786;
+        let h_b15425d33a = h_65af558f45 + h_b24c9d7a41;
+        let h_239a041e84 = h_35f8ad207f * h_b15425d33a;
+        let k_4f252f3cfb = h_239a041e84;
         let k_4f37919e8a = h_9525088a27;
         let k_4f37edc2d6 = h_0e81779363;
         let k_4f40480df5 = h_0e81779363;
@@ -12145,22 +12456,22 @@ impl<T: Real> Prepared<T> {
         let k_4ff01ec871 = rocket_mass;
         let k_4ff3b0cec7 = h_1fe9c8964e;
         let h_2c65a0e562 = T::c(-137.0) * h_4b195f6f39;
-        let h_6611b29755 = T::c(-64.0) * h_35043c5da3;
         let h_bea91683cc = T::c(-10.0) * h_5259e7fcd5;
-        let h_3c441793b1 = h_bea91683cc + h_eeb3539b8f;
-        let h_e7d9e69a6e = h_3c441793b1 * ramp_length;
-        let h_9762ed98b3 = h_6611b29755 + h_e7d9e69a6e;
-        let h_486bde9959 = h_9762ed98b3 * ramp_length;
+        let h_239f148514 = h_b4671a3967 + h_bea91683cc;
+        let h_0e3dcd6378 = h_239f148514 * ramp_length;
+        let h_6611b29755 = T::c(-64.0) * h_35043c5da3;
+        let h_23cb002011 = h_0e3dcd6378 + h_6611b29755;
+        let h_87a6c20817 = h_23cb002011 * ramp_length;
         let h_d9e402cf4b = T::c(162.0) * h_97fe3ca776;
-        let h_6a1f2eea77 = h_486bde9959 + h_d9e402cf4b;
-        let h_598c7ed42b = h_6a1f2eea77 * ramp_length;
-        let h_1ebcea175c = h_2c65a0e562 + h_598c7ed42b;
-        let h_211774c672 = h_1ebcea175c * ramp_length;
+        let h_cca9f483f6 = h_87a6c20817 + h_d9e402cf4b;
+        let h_b0cd84dcac = h_cca9f483f6 * ramp_length;
+        let h_1f9731aaf1 = h_2c65a0e562 + h_b0cd84dcac;
+        let h_10d678e3fa = h_1f9731aaf1 * ramp_length;
         let h_854606a001 = T::c(40.0) * h_7a402b5b5c * h_fdac39ae61;
-        let h_85571bc269 = h_211774c672 + h_854606a001;
-        let h_c19e119c8c = h_5b6e6d7aeb * h_85571bc269;
-        let h_9d88164760 = T::c(-0.007142857142857143) * h_c19e119c8c;
-        let k_4ffdd03b24 = h_9d88164760;
+        let h_c0df9ce6ab = h_10d678e3fa + h_854606a001;
+        let h_29bb3f13fe = h_5b6e6d7aeb * h_c0df9ce6ab;
+        let h_aed39f77fc = T::c(-0.007142857142857143) * h_29bb3f13fe;
+        let k_4ffdd03b24 = h_aed39f77fc;
         let k_5002327fc2 = h_0e81779363;
         let k_501077c315 = rocket_mass;
         let k_5016e89cae = rocket_mass;
@@ -12174,10 +12485,8 @@ impl<T: Real> Prepared<T> {
         let k_5046052a84 = h_376838e911;
         let k_5047ff4bee = h_1da98d1ef8;
         let k_505110ae66 = h_1fe9c8964e;
-        let h_21b536a3ca = gravity * turret_mass;
-        let h_058ed069f4 = h_21b536a3ca + h_7b5538fcbf;
-        let h_84a6fb7450 = -(h_058ed069f4);
-        let k_50577989c3 = h_84a6fb7450;
+        let h_58b8d9c32e = h_77872a87cf * h_ed4a788427;
+        let k_50577989c3 = h_58b8d9c32e;
         let k_505a318f15 = h_e440db9e8a;
         let k_505a479a6d = h_3ae969f609;
         let k_505a85066c = h_1fe9c8964e;
@@ -12202,8 +12511,8 @@ impl<T: Real> Prepared<T> {
         let k_50e390151c = h_1fe9c8964e;
         let k_51059c8b6a = h_0c6601f26d;
         let k_511e4cceaa = h_f723d41944;
-        let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
-        let k_51219514f2 = h_16acf1b3d3;
+        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
+        let k_51219514f2 = h_681563ea2a;
         let k_5146063a95 = h_21e4471d26;
         let k_51533834fe = h_0e81779363;
         let k_5154249325 = h_e86751510a;
@@ -12211,19 +12520,17 @@ impl<T: Real> Prepared<T> {
         let k_5168e4d776 = h_36b281030b;
         let k_51717b6271 = h_4f6e71a2e4;
         let k_517f91c5b8 = h_fc69cb6b99;
-        let h_4bc91cdd34 = h_114e6d5141 + h_56b66b8d62 + h_8cf89c6b89;
-        let h_36b0b184fc = gravity * h_4bc91cdd34;
-        let h_0b22b51638 = gravity * turret_x;
-        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
-        let h_c0d7fc20c4 = h_29732ea92d * h_7a402b5b5c;
-        let h_6aa39a5c68 = h_36b0b184fc + h_4d93eeefdb + h_80f4b1769f + h_c0d7fc20c4;
-        let k_5183c758dd = h_6aa39a5c68;
+        let h_3ac634f3fd = h_4eaa8af9f4 + h_8cf89c6b89;
+        let h_605d3a36f3 = gravity * h_3ac634f3fd;
+        let h_8bf1641a10 = h_1fee1cc90a * h_ea62f82ea0;
+        let h_ebef8c3228 = h_605d3a36f3 + h_80f4b1769f + h_8bf1641a10;
+        let k_5183c758dd = h_ebef8c3228;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_9eb954c0ca = chassis_mass + riding_mass;
-        let h_71b230860c = h_15baeaf1c7 + h_9eb954c0ca + turret_mass;
-        let h_1a50e6e932 = gravity * h_71b230860c;
-        let h_da4dbdf868 = h_1a50e6e932 + h_7b5538fcbf + h_98215528fe + h_bcaa8d1793;
-        let k_5183c858dd = h_da4dbdf868;
+        let h_66520314bc = h_15baeaf1c7 + h_77872a87cf + h_9eb954c0ca;
+        let h_62f85c94aa = gravity * h_66520314bc;
+        let h_cb6c76c94a = h_2d68f0464a + h_62f85c94aa + h_bcaa8d1793;
+        let k_5183c858dd = h_cb6c76c94a;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_5195d895df = h_fc69cb6b99;
         let k_5199a7a24c = h_e2f9d62768;
@@ -12261,12 +12568,6 @@ impl<T: Real> Prepared<T> {
         let k_52c7395f50 = h_0e81779363;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
-        let h_3465344359 = T::c(-36.0) * h_919cbba54a;
-        let h_49b15e4975 = h_3465344359 * h_c0a22ca4b2;
-        let k_5304411e89 = h_49b15e4975;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
-        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
-        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_eb53bbb13a;
         let k_5324a87cf7 = h_35ac32db74;
         let k_5327328cda = h_0e81779363;
@@ -12313,25 +12614,24 @@ impl<T: Real> Prepared<T> {
         let k_54f660ba2e = h_35ac32db74;
         let h_4b5c8120a2 = h_589a7f8b25 * h_f89e6fc9b3;
         let k_54f7120ff7 = h_4b5c8120a2;
-        let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
-        let h_a86a216135 = h_5259e7fcd5 * h_6de98724e1;
-        let h_aaf6da844f = h_8e2237d20a + h_a86a216135;
-        let h_b741a1ebd7 = h_aaf6da844f * ramp_length;
-        let h_d5e5904956 = T::c(-30.0) * h_97fe3ca776;
-        let h_c3015ab313 = h_b741a1ebd7 + h_d5e5904956;
-        let h_05ecf2e4dc = h_c3015ab313 * ramp_length;
         let h_28d361a3e0 = T::c(9.0) * h_4b195f6f39;
-        let h_865c0a1e7c = h_05ecf2e4dc + h_28d361a3e0;
-        let h_1d12931a7f = h_4a62741d6a * h_865c0a1e7c;
-        let h_d570dbf087 = T::c(0.016666666666666666) * h_1d12931a7f;
-        let k_54fce9829c = h_d570dbf087;
+        let h_70612693d2 = h_612ba13bbd * h_faf6b1db63;
+        let h_8e2237d20a = T::c(26.0) * h_35043c5da3;
+        let h_87c805ed7f = h_70612693d2 + h_8e2237d20a;
+        let h_94b8662664 = h_87c805ed7f * ramp_length;
+        let h_d5e5904956 = T::c(-30.0) * h_97fe3ca776;
+        let h_558137bf79 = h_94b8662664 + h_d5e5904956;
+        let h_fcd909018d = h_558137bf79 * ramp_length;
+        let h_bc077ec7c9 = h_28d361a3e0 + h_fcd909018d;
+        let h_4e4d4cd13e = h_4a62741d6a * h_bc077ec7c9;
+        let h_07e4181212 = T::c(0.016666666666666666) * h_4e4d4cd13e;
+        let k_54fce9829c = h_07e4181212;
         let k_550905f206 = h_0e81779363;
         let k_550b1bab45 = h_b3b8063c4a;
         let h_b860279f08 = h_16bb0c2146 * h_f477800bd7;
         let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
         let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
         let k_551002d3be = h_2a484183a0;
-        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
         let h_c70e0961f3 = h_80b540e694 + h_c75e6a871e;
         let h_3f9c684b53 = h_c70e0961f3 * ramp_length;
         let h_58b0887041 = h_3f9c684b53 + h_e63c9c4f74;
@@ -12386,7 +12686,6 @@ impl<T: Real> Prepared<T> {
         let h_a08f3f492b = T::c(0.03333333333333333) * h_68621a323f * h_a4c113b7e6;
         let k_5667792957 = h_a08f3f492b;
         let h_0f572f7246 = T::c(-3.0) * h_651ec603d0;
-        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
         let h_6a12f6a125 = h_412a4b24c8 + h_52bf06a60f;
         let h_106577033b = h_6a12f6a125 * ramp_length;
         let h_70d5e967d4 = h_106577033b + h_96151031af;
@@ -12399,17 +12698,19 @@ impl<T: Real> Prepared<T> {
         let k_56677a2957 = h_532f78df3b;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
-        let k_566b0e13a0 = h_7260ba8a54;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
-        let h_fadd90c5f1 = h_3d4163b9a1 * h_f5407d007e;
-        let h_79b0fcc710 = h_2e1d482cea + h_fadd90c5f1;
-        let h_6787e80cb4 = h_79b0fcc710 * ramp_length;
-        let h_b3454beaa1 = h_2a4d71cd36 + h_6787e80cb4;
-        let h_7401ca4e81 = h_b3454beaa1 * ramp_length;
-        let h_38feaef4c0 = h_03ab05a43e + h_7401ca4e81;
-        let h_5e4cbd2432 = T::c(-0.00009259259259259259) * h_38feaef4c0 * h_c1578ba6c4;
-        let k_5672f05a11 = h_5e4cbd2432;
+        let h_af1ee6aefd = -(h_e7ed1b7e2d);
+        let h_3df5cdb468 = h_af1ee6aefd + h_de7981e518;
+        let h_749ff2f3bc = h_3df5cdb468 * ramp_length;
+        let h_a8e748e884 = h_2a4d71cd36 + h_749ff2f3bc;
+        let h_e1fe05e4d4 = h_a8e748e884 * ramp_length;
+        let h_4904f30000 = h_03ab05a43e + h_e1fe05e4d4;
+        let h_317747297f = T::c(-0.00009259259259259259) * h_4904f30000 * h_c1578ba6c4;
+        let k_5672f05a11 = h_317747297f;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567be10055 = rocket_mass;
         let k_5692d97a86 = h_9131c2793d;
         let k_56a4c4562a = h_1fe9c8964e;
@@ -12437,12 +12738,10 @@ impl<T: Real> Prepared<T> {
         let h_69f2ff407f = h_6beb0f0451 * h_9dd13e57af;
         let k_56fc71ab82 = h_69f2ff407f;
         let k_56fc73ab82 = h_042e2d7bdf;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_e9dcf83f14 = h_42f2602eec * ramp_mass_per_length;
-        let h_790a284d23 = h_c9079403d3 + h_e9dcf83f14;
-        let h_5e99191bbe = h_6116794c7e + h_790a284d23;
-        let h_ef08ba2bb9 = -(h_5e99191bbe);
-        let k_56fc74ab82 = h_ef08ba2bb9;
+        let h_97a2065a8d = h_5ec9703597 * ramp_mass_per_length;
+        let h_84b80ae7c3 = h_6116794c7e + h_97a2065a8d;
+        let h_60bafea0a7 = -(h_84b80ae7c3);
+        let k_56fc74ab82 = h_60bafea0a7;
         let h_741c1fcbe4 = -(h_89e613965b);
         let k_56fc75ab82 = h_741c1fcbe4;
         let h_13fd4e017b = T::c(-13.0) * h_9dcd04426b;
@@ -12456,23 +12755,15 @@ impl<T: Real> Prepared<T> {
         let k_571b4f93d3 = h_6e328098a7;
         let k_5734e7f6c4 = h_35ac32db74;
         let k_573e644831 = h_0e81779363;
-        let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let k_575ce5e652 = h_f07bf053a0;
-        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
-        let k_575ce6e652 = h_80964c2109;
-        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
-        let k_575ce7e652 = h_03ff450f43;
-        let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_577867e72e = h_1fe9c8964e;
-        let k_5779a7dfb9 = h_a310ad7917;
+        let k_5779a7dfb9 = h_de6b709ca0;
         let k_578870311e = h_1fe9c8964e;
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
         let k_57a884c2d2 = rocket_mass;
         let k_57ab313e53 = h_8ddbdcc1b5;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -12483,8 +12774,8 @@ impl<T: Real> Prepared<T> {
         let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
-        let k_57f2f0def9 = h_50cc29dd68;
+        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
+        let k_57f2f0def9 = h_a1e810f15a;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
         let h_22afa2b91e = h_3b77b1de26 + h_a009573cd8;
         let h_90ab671c4b = h_22afa2b91e * ramp_length;
@@ -12493,21 +12784,21 @@ impl<T: Real> Prepared<T> {
         let h_f5dc1a9bef = h_80dc25f3a1 * h_9ffefc4aa0;
         let h_104eb3611f = h_7e8987e6a7 * h_f5dc1a9bef;
         let k_57fbd1f1c4 = h_104eb3611f;
-        let k_580851470b = h_652e9ea77f;
-        let h_e67c716774 = h_138d029816 + h_e740014ceb;
-        let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
-        let k_581520c282 = h_7a5d5da37c;
+        let k_580851470b = h_d99d2081f3;
+        let h_1f6640f48e = h_65af558f45 + h_e740014ceb;
+        let h_51ac0551e2 = h_160e238d22 * h_1f6640f48e;
+        let k_581520c282 = h_51ac0551e2;
         let k_581b30c1fe = h_0e81779363;
         let k_581beea6a4 = h_1fe9c8964e;
         let k_583ab465ed = h_483cbd6584;
         let k_5841eea435 = h_c57e2a933e;
-        let k_585bfac364 = h_d4134697b8;
+        let k_585bfac364 = h_26e77f0899;
         let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
         let h_424a71d82a = h_c0a22ca4b2 * h_d8bd336ed0;
         let h_0239fa2a6a = T::c(8.0) * h_424a71d82a;
         let k_585bfdc364 = h_0239fa2a6a;
-        let h_2c58046d2d = h_a1d3cf1f92 * h_f8cff2ec95;
-        let k_585bffc364 = h_2c58046d2d;
+        let h_0f5ce05147 = T::c(-8.0) * h_941a97c971 * h_f8cff2ec95;
+        let k_585bffc364 = h_0f5ce05147;
         let h_933d9a15cd = h_d15b438ea2 * h_e004a6fd8f;
         let k_585c00c364 = h_933d9a15cd;
         let k_5890920658 = h_c57e2a933e;
@@ -12524,6 +12815,7 @@ impl<T: Real> Prepared<T> {
         let h_aee1ec218c = T::c(204.0) * ramp_support;
         let h_0e5e07a83d = h_743cfaf143 + h_aee1ec218c;
         let h_863185756c = h_0e5e07a83d * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_1b455437f1 = h_863185756c + h_eb42354466;
         let h_2cf436eaa7 = T::c(0.2) * h_1b455437f1 * h_d4da2bbfe1;
         let k_58f5bbad26 = h_2cf436eaa7;
@@ -12562,12 +12854,12 @@ impl<T: Real> Prepared<T> {
         let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
         let k_59487ce716 = h_d1570b8c9d;
         let k_595d0b0707 = h_fbf402d52b;
-        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
-        let k_59654099b2 = h_2199a9c853;
+        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
+        let k_59654099b2 = h_e7755f9922;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_598e7c55b7 = rocket_mass;
-        let k_5993664321 = h_26aa5a91c1;
+        let k_5993664321 = h_40a7e7cfca;
         let k_599d2d3858 = h_0e81779363;
         let k_59b10a60dc = h_1fe9c8964e;
         let k_59b16be2d4 = h_c57e2a933e;
@@ -12578,13 +12870,11 @@ impl<T: Real> Prepared<T> {
         let k_59e46d6b6d = rocket_mass;
         let k_59e8e68344 = h_0c6601f26d;
         let k_59ecc4bddd = h_36b281030b;
-        let h_36dc37814a = T::c(-20.0) * ramp_support;
-        let h_655e6bd8a4 = h_36dc37814a * h_7a402b5b5c;
-        let h_461c5e603b = h_655e6bd8a4 + h_c8997e4749;
-        let h_c73e92a0c4 = h_461c5e603b * ramp_length;
-        let h_f86dbd2306 = h_3bb1ab4586 + h_c73e92a0c4;
-        let h_f509bf12b6 = h_9b2d60f1ed * h_f86dbd2306;
-        let k_59eeda7737 = h_f509bf12b6;
+        let h_c8c0b9c8ca = h_2d189c7aa9 + h_6cd50b1a03;
+        let h_ceab3d32f7 = h_c8c0b9c8ca * ramp_length;
+        let h_a326a3d51a = h_3bb1ab4586 + h_ceab3d32f7;
+        let h_b114877cb1 = h_9b2d60f1ed * h_a326a3d51a;
+        let k_59eeda7737 = h_b114877cb1;
         let k_59fda21251 = h_4f6e71a2e4;
         let k_5a0d2c9068 = h_1fe9c8964e;
         let k_5a12e65e2e = h_21e4471d26;
@@ -12613,17 +12903,14 @@ impl<T: Real> Prepared<T> {
         let k_5aa1e360ef = h_e86751510a;
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ad599cc9c = h_5249c27cc6;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
-        let k_5ad8f8d92c = h_01bf1180a6;
-        let k_5ad8f9d92c = h_f703b2a959;
-        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
-        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
-        let k_5ae6e86557 = h_a0aed43cf9;
+        let k_5ae6e86557 = h_560918845e;
         let k_5af02d3663 = h_db941e9a01;
         let k_5afdbc74e2 = h_fc69cb6b99;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_4d93eeefdb = carriage_mass * h_0b22b51638;
         let k_5b05ba6a2c = h_4d93eeefdb;
         let k_5b0b02826d = h_0e81779363;
         let k_5b0c63f045 = h_1da98d1ef8;
@@ -12641,6 +12928,7 @@ impl<T: Real> Prepared<T> {
         let h_28785c973a = T::c(-0.16666666666666666) * h_373681a6a8;
         let k_5b9a5e363e = h_28785c973a;
         let k_5ba541b7e4 = h_0e81779363;
+        let k_5bb3652f85 = rocket_mass;
         let k_5bbed2f691 = rocket_mass;
         let k_5bc1b06488 = h_1fe9c8964e;
         let k_5bc26297fd = h_1fe9c8964e;
@@ -12650,9 +12938,6 @@ impl<T: Real> Prepared<T> {
         let k_5be0e50aa6 = h_5912a2e5e6;
         let h_85a1cb4266 = h_9bb1f50d3b * h_f5dc1a9bef;
         let k_5bfe977bd4 = h_85a1cb4266;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_5c062c1784 = h_69d7c943b6;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c2691257c = rocket_mass;
@@ -12669,7 +12954,7 @@ impl<T: Real> Prepared<T> {
         let k_5c96e98ae9 = h_18cdfcdc85;
         let k_5c9cd28ec3 = h_4558e3704c;
         let k_5ca08abff2 = h_1fe9c8964e;
-        let k_5cabd365e9 = h_ebec85abef;
+        let k_5cabd365e9 = h_a53aebdf9a;
         let k_5caf725315 = h_1fe9c8964e;
         let k_5cbf98e277 = h_c57e2a933e;
         let k_5cc1a09327 = h_c57e2a933e;
@@ -12687,10 +12972,6 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_e2d798002a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421bd49e = h_fe98f79ecb;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_60ff22d6da;
         let k_5d605ede3f = h_35ac32db74;
         let k_5d61629a6f = h_5249c27cc6;
         let k_5d716373a6 = h_81bd18424b;
@@ -12714,6 +12995,66 @@ impl<T: Real> Prepared<T> {
         let k_5debd67161 = h_a31b5c3f1c;
         let h_7d8b9a1c44 = -(h_16bb0c2146);
         let k_5dee3b7a5d = h_7d8b9a1c44;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_32fbe4a055 = T::c(540.0) * h_651ec603d0;
+        let h_1d44ff9adc = T::c(-8646.0) * h_9dcd04426b;
+        let h_88ffa27584 = T::c(5651.0) * h_1fee1cc90a;
+        let h_b6a4d20371 = h_1d44ff9adc + h_88ffa27584;
+        let h_0eceb637f8 = h_b6a4d20371 * ramp_length;
+        let h_2e2a49d0f1 = h_0eceb637f8 + h_43ddcd6adb;
+        let h_3020ee9d18 = h_2e2a49d0f1 * ramp_length;
+        let h_63bf32e0b2 = T::c(1080.0) * h_29f88c6087;
+        let h_4709696275 = h_3020ee9d18 + h_63bf32e0b2;
+        let h_8a53e82cb4 = h_4709696275 * ramp_length;
+        let h_4b8e151233 = h_32fbe4a055 + h_8a53e82cb4;
+        let h_8b1b7c87af = h_4b8e151233 * ramp_length;
+        let h_47449a38e5 = h_28734fd302 + h_8b1b7c87af;
+        let h_fb0a37e71d = h_47449a38e5 * ramp_length;
+        let h_b6e2b96e0b = h_aff05b5da6 + h_fb0a37e71d;
+        let h_4961ffb47d = T::c(-0.000008533333333333334) * h_b6e2b96e0b;
+        let k_5e1299d25f = h_4961ffb47d;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e15c042d2 = h_0e81779363;
         let k_5e197795b5 = h_1fe9c8964e;
         let k_5e2078b98f = h_defaf12507;
@@ -12739,8 +13080,9 @@ impl<T: Real> Prepared<T> {
         let k_5eda073f94 = rocket_mass;
         let k_5edb3ad61c = h_fc69cb6b99;
         let k_5ef280ec5c = h_21e4471d26;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
         let k_5f3bd96891 = h_eb53bbb13a;
@@ -12750,15 +13092,15 @@ impl<T: Real> Prepared<T> {
         let k_5f5a889a86 = h_1fe9c8964e;
         let k_5f650b569e = rocket_mass;
         let k_5f68f87ad4 = h_4f6e71a2e4;
-        let h_3210d62eaa = h_af06ddaa11 * h_f86dbd2306;
-        let k_5f8570e9a6 = h_3210d62eaa;
+        let h_6b7ab2f950 = h_a326a3d51a * h_af06ddaa11;
+        let k_5f8570e9a6 = h_6b7ab2f950;
         let k_5f8ba70563 = h_c57e2a933e;
         let k_5f8bcf3eb5 = h_f723d41944;
         let k_5f8efd8a90 = h_4f6e71a2e4;
         let k_5f929d4062 = h_543772df30;
         let k_5f955aeb1f = h_63cf1e18a9;
         let k_5fa0e9c534 = h_072857ccf1;
-        let k_5fa9bd358c = h_84d7d2de94;
+        let k_5fa9bd358c = h_f582f31cd8;
         let k_5fbb9ec230 = h_1fe9c8964e;
         let k_5fdaf46d9c = rocket_mass;
         let k_5fe89db889 = h_3e90b964c2;
@@ -12767,7 +13109,7 @@ impl<T: Real> Prepared<T> {
         let k_5ff19d129e = h_30681fcf3b;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
-        let k_5fff2dc21c = h_26aa5a91c1;
+        let k_5fff2dc21c = h_40a7e7cfca;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
@@ -12777,7 +13119,6 @@ impl<T: Real> Prepared<T> {
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
         let k_6042ed9fef = h_0e81779363;
-        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6067f06980 = h_1fe9c8964e;
         let k_6079034c78 = h_35ac32db74;
@@ -12786,8 +13127,8 @@ impl<T: Real> Prepared<T> {
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
         let k_60b330ed54 = h_1fe9c8964e;
-        let h_b0db85eb86 = T::c(0.00009259259259259259) * h_0246ec1e11;
-        let k_60c78afe94 = h_b0db85eb86;
+        let h_99774601c7 = T::c(0.00009259259259259259) * h_da89331cf2;
+        let k_60c78afe94 = h_99774601c7;
         let k_60cb915bba = h_0e81779363;
         let k_60d42db0e5 = h_4927dce37d;
         let k_60e5ca7a14 = h_e12c88439f;
@@ -12825,8 +13166,8 @@ impl<T: Real> Prepared<T> {
         let k_61d25b8a55 = h_71fb84c7f7;
         let k_61d25c8a55 = h_7833f6f99f;
         let k_61d25d8a55 = h_2986915827;
-        let k_61d38f1426 = h_5127725d6d;
-        let k_61db447832 = h_ecefdf1771;
+        let k_61d38f1426 = h_0f15556330;
+        let k_61db447832 = h_b56cbf699f;
         let k_61e33fd3bb = h_0e81779363;
         let k_61eed20674 = h_0e81779363;
         let k_61ef873d15 = h_0e81779363;
@@ -12843,9 +13184,21 @@ impl<T: Real> Prepared<T> {
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_7b08476896 = h_445ac66ced * h_c22c1f3f3a;
+        let k_6232c899f4 = h_7b08476896;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_6237f45e57 = h_9832962443;
         let k_6238417764 = h_c5fef3dd1e;
-        let k_62408605fd = h_c33ebdcc09;
+        let k_62408605fd = h_4202ed08e8;
         let k_62465240fe = rocket_mass;
         let k_6248e99980 = h_21e4471d26;
         let k_624e54aa62 = h_11dac7b477;
@@ -12855,7 +13208,7 @@ impl<T: Real> Prepared<T> {
         let k_625f8f21c0 = h_eae546725c;
         let k_625f9021c0 = h_345c148df7;
         let k_625ffe7d83 = h_045ecb5c74;
-        let k_6270c587f0 = h_3e474953be;
+        let k_6270c587f0 = h_63538d2d05;
         let h_adf01fc1de = h_88cb22ac09 * h_c51d3c1730;
         let k_62716a4367 = h_adf01fc1de;
         let h_15d1e0a303 = gravity * h_3a10d2f785;
@@ -12863,7 +13216,7 @@ impl<T: Real> Prepared<T> {
         let k_62868726f4 = h_0e81779363;
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
-        let k_629adf2a11 = h_d951b78a1b;
+        let k_629adf2a11 = h_59cb6436f2;
         let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
         let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
@@ -12883,10 +13236,10 @@ impl<T: Real> Prepared<T> {
         let h_61135a8c27 = -(h_3195f8e6d1);
         let h_13ff43d517 = h_42d3ff96dd + h_61135a8c27;
         let k_63007344cc = h_13ff43d517;
-        let h_b0a395efea = h_5590ed627d + h_98215528fe;
-        let k_631e5a0302 = h_b0a395efea;
+        let h_f2b85a9d4c = h_2d68f0464a + h_5590ed627d;
+        let k_631e5a0302 = h_f2b85a9d4c;
         let k_631e5de06a = h_eb53bbb13a;
-        let k_6321a5877a = h_4b080660c2;
+        let k_6321a5877a = h_c8898bf871;
         let k_632b9b0100 = h_0e81779363;
         let k_632e224fed = h_1fe9c8964e;
         let k_6338092d5a = h_0e81779363;
@@ -12899,11 +13252,9 @@ impl<T: Real> Prepared<T> {
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
-        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
-        let k_639f967c68 = h_2611bf8779;
-        let k_63a0f8a0a5 = h_fdd2bb4fc7;
+        let k_63a0f8a0a5 = h_da49a8878f;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_665a02d4b1;
+        let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -12917,10 +13268,12 @@ impl<T: Real> Prepared<T> {
         let k_644074ae0e = h_1fe9c8964e;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6477632314 = h_0e81779363;
         let k_647f717062 = h_a15ec9bddb;
         let k_647fc1412d = h_fcc68df7f1;
-        let k_648a57f7f6 = h_c33ebdcc09;
+        let k_648a57f7f6 = h_4202ed08e8;
         let k_648bc8cf2c = h_fc69cb6b99;
         let h_0110bc24c4 = T::c(-0.000462962962962963) * h_8c67612977;
         let k_6498502104 = h_0110bc24c4;
@@ -12932,29 +13285,12 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
-        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
-        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
-        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
-        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
-        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
-        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
-        let k_64ded20da2 = h_724cb7a6c2;
-        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
-        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
-        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
-        let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
-        let k_64e1ac487a = h_fdd2bb4fc7;
+        let k_64e1ac487a = h_da49a8878f;
         let k_64e4cdd727 = h_0e81779363;
         let k_64fcc4ac93 = h_0e81779363;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
-        let k_6517f9d77b = h_652e9ea77f;
+        let k_6517f9d77b = h_d99d2081f3;
         let k_65205389a2 = h_e440db9e8a;
         let k_65268079c4 = h_ccbed13ec8;
         let k_652fb87bd5 = h_bca96e44b7;
@@ -12971,17 +13307,6 @@ impl<T: Real> Prepared<T> {
         let k_65839f3cdc = h_6881798312;
         let k_65840a01ef = h_eb53bbb13a;
         let k_6599e757e6 = rocket_mass;
-        let k_659fd91b53 = h_69143a0c77;
-        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
-        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
-        let h_1ca03d13de = h_a3abf52690 * ramp_length;
-        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
-        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
-        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
-        let k_659fde1b53 = h_1068cd5df4;
-        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
-        let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -13012,28 +13337,74 @@ impl<T: Real> Prepared<T> {
         let k_66a328f0fb = h_0e81779363;
         let k_66ad9d435d = h_eb53bbb13a;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_dd447a2226;
         let k_66ca0b2a61 = h_6881798312;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6f5e398b5e = T::c(-186.0) * h_9dcd04426b;
+        let h_8ea54248a5 = T::c(129.0) * h_1fee1cc90a;
+        let h_48a219e31e = h_6f5e398b5e + h_8ea54248a5;
+        let h_026953eacb = h_48a219e31e * ramp_length;
+        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
+        let h_fbe1471f11 = h_026953eacb + h_4939d33d30;
+        let h_cf9ed301d8 = h_fbe1471f11 * ramp_length;
+        let h_c184f8f29e = h_bcb0fccfc6 + h_cf9ed301d8;
+        let h_2d0e204409 = h_c184f8f29e * ramp_length;
+        let h_6bd60910df = h_1fd168898f + h_2d0e204409;
+        let h_3870b8bc71 = h_6bd60910df * ramp_length;
+        let h_16525804a5 = h_0ed0c7de11 + h_3870b8bc71;
+        let h_6b37394237 = h_16525804a5 * ramp_length;
+        let h_4e65f30d4b = h_5c40cb00c0 + h_6b37394237;
+        let h_2fb80d172d = T::c(-0.0005208333333333333) * h_4e65f30d4b;
+        let k_66df19ec04 = h_2fb80d172d;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_66eaa23f00 = h_680523816a;
         let k_66f76f9d98 = h_21e4471d26;
-        let k_6701d64c26 = h_9b880d2e26;
+        let k_6701d64c26 = h_dc2241cbd7;
         let k_67100fb6ea = rocket_mass;
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
-        let k_672b28d3ba = h_8690316cae;
-        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
-        let k_6733ea8ba6 = h_346de8ae78;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
-        let k_6736d79731 = h_f5f936772f;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
-        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
-        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
-        let k_6736d99731 = h_d397377a68;
-        let k_673d456fc2 = h_84d7d2de94;
-        let k_6751b109fb = h_3e474953be;
+        let k_672b28d3ba = h_9cf85dee20;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
+        let k_673d456fc2 = h_f582f31cd8;
+        let k_6751b109fb = h_63538d2d05;
         let k_675205d12d = h_1fe9c8964e;
         let k_675f477a7b = h_0e81779363;
         let k_67804c3a59 = h_0e81779363;
@@ -13046,8 +13417,8 @@ impl<T: Real> Prepared<T> {
         let k_67aef7b4db = h_0e81779363;
         let k_67c373c40b = h_9f6c29308b;
         let k_67c864ff86 = h_0e81779363;
-        let h_86a280f72c = h_8abf8dfe97 * h_9b2d60f1ed;
-        let k_67cae13cda = h_86a280f72c;
+        let h_c8168468cf = h_34d08870a2 * h_9b2d60f1ed;
+        let k_67cae13cda = h_c8168468cf;
         let k_67da040f7d = h_1fe9c8964e;
         let k_67e027abcc = rocket_mass;
         let k_67e0b0339f = h_1fe9c8964e;
@@ -13065,21 +13436,12 @@ impl<T: Real> Prepared<T> {
         let k_68c46e03ee = h_0e81779363;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_1768d5ac09 = T::c(0.016666666666666666) * h_8088e9d332;
-        let k_68d0619562 = h_1768d5ac09;
+        let h_f6a0053e1f = T::c(0.016666666666666666) * h_7a58b51bfc;
+        let k_68d0619562 = h_f6a0053e1f;
         let k_68e9e089ca = h_ed4a788427;
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
-        let k_68f78b781e = h_2decb4f7b5;
-        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
-        let k_68fa902416 = h_480754e6aa;
-        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
-        let k_68fa922416 = h_46e0128d6d;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
-        let k_68fa932416 = h_e59b06cad0;
-        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
-        let k_68fa952416 = h_f927caf680;
+        let k_68f78b781e = h_c3c7331a03;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
         let k_68fffd0370 = h_d14f7bf533;
         let h_8aa179327b = h_68621a323f * h_9dd13e57af;
@@ -13093,7 +13455,6 @@ impl<T: Real> Prepared<T> {
         let k_6924510c99 = h_c57e2a933e;
         let k_6925df873d = rocket_mass;
         let k_6927d461f7 = h_e440db9e8a;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
         let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
@@ -13106,8 +13467,8 @@ impl<T: Real> Prepared<T> {
         let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
         let h_80065fdb32 = h_bd560cfb59 * h_fcc8e4ecbd;
         let k_6928c978f8 = h_80065fdb32;
-        let h_dbaa2e401a = h_2410d47faf * h_f682214963;
-        let k_6928ca78f8 = h_dbaa2e401a;
+        let h_ff12587311 = T::c(0.016666666666666666) * h_084b96851c * h_2410d47faf;
+        let k_6928ca78f8 = h_ff12587311;
         let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
         let k_6928cd78f8 = h_5fd51aeaa6;
         let h_62638cbbdb = h_861f706225 + h_d1183c5748;
@@ -13118,18 +13479,18 @@ impl<T: Real> Prepared<T> {
         let k_692ba0ce46 = rocket_mass;
         let k_692c4b3300 = rocket_mass;
         let k_69300a3ab1 = h_1fe9c8964e;
-        let k_694a4c7962 = h_be6940a1c1;
+        let k_694a4c7962 = h_4acff7c92e;
         let k_695e1fc5f3 = rocket_mass;
         let k_695e79b2e1 = h_e13bded230;
         let k_6997fdf9c6 = h_fc69cb6b99;
         let k_699eb9280e = h_21e4471d26;
         let k_69ac69f511 = h_ef8c7c7b82;
-        let h_47531e7e4c = h_7a402b5b5c * h_e25dd8c0b1;
-        let h_f950388be1 = h_1259ebabd6 + h_47531e7e4c;
-        let h_940ef66899 = h_0c655f17ba * h_f950388be1;
-        let k_69b6981328 = h_940ef66899;
+        let h_0ba4ab4964 = T::c(10.0) * h_8dbed87d34;
+        let h_65e763c39e = h_0ba4ab4964 + h_c732b790b5;
+        let h_7ea042e570 = h_0c655f17ba * h_65e763c39e;
+        let k_69b6981328 = h_7ea042e570;
         let k_69c3d7dab4 = h_0c6601f26d;
-        let k_69f5b20579 = h_9d88164760;
+        let k_69f5b20579 = h_aed39f77fc;
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a0cd04a06 = h_1fe9c8964e;
         let k_6a1d1ba1fe = h_c57e2a933e;
@@ -13178,7 +13539,6 @@ impl<T: Real> Prepared<T> {
         let k_6b36d47439 = pivot_z;
         let h_3d31921dec = h_a272403f70 * h_aee694d244;
         let h_654a95e53a = h_3d31921dec + h_ce10146329;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
         let k_6b3b72027e = h_333da6aeb7;
         let k_6b47ff4b13 = h_c57e2a933e;
@@ -13187,8 +13547,8 @@ impl<T: Real> Prepared<T> {
         let k_6b932884b6 = h_1fe9c8964e;
         let k_6ba11d5a3c = h_1fe9c8964e;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_3089e79114 = h_26b55c416a + h_fe2a300ce3;
-        let k_6ba29d0cb2 = h_3089e79114;
+        let h_f87203acf6 = h_f43f9290eb + h_fe2a300ce3;
+        let k_6ba29d0cb2 = h_f87203acf6;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -13209,12 +13569,6 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
-        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
-        let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
-        let k_6c3e38b6f5 = h_d55def9027;
-        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
-        let k_6c3e39b6f5 = h_14499f08a0;
         let k_6c4bdc128b = h_0e81779363;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c77e94c7f = h_6cfe49d3e3;
@@ -13235,7 +13589,6 @@ impl<T: Real> Prepared<T> {
         let k_6c8156b728 = h_71adf42749;
         let k_6c83aff199 = h_64a3138809;
         let k_6c84051a40 = h_0e81779363;
-        let h_813c2804ce = cm_height + pivot_z;
         let h_a8095d87f3 = h_813c2804ce * h_bcaa8d1793;
         let k_6c9b764687 = h_a8095d87f3;
         let h_07ac98759b = T::c(-0.005555555555555556) * h_ed43358772;
@@ -13248,13 +13601,13 @@ impl<T: Real> Prepared<T> {
         let k_6caee44132 = h_84a11e5f05;
         let k_6cf6c85b5f = h_0e81779363;
         let k_6d0619143a = h_c57e2a933e;
-        let k_6d077bbffa = h_9f5de77dd2;
+        let k_6d077bbffa = h_e83a58b0ac;
         let k_6d1592377e = h_0e81779363;
         let k_6d37c33323 = h_eb53bbb13a;
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
-        let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
-        let k_6d608cfb59 = h_d70c16d9fd;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_6d608cfb59 = h_951a5d69bd;
         let h_ecd45006ea = h_6de98724e1 + h_d1a385cb0f;
         let h_e10117c534 = h_569431c7e7 * h_ecd45006ea;
         let k_6d6652dea1 = h_e10117c534;
@@ -13302,7 +13655,7 @@ impl<T: Real> Prepared<T> {
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6ee3ae054d = h_ecefdf1771;
+        let k_6ee3ae054d = h_b56cbf699f;
         let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
         let k_6efa209583 = h_abb1cc3518;
@@ -13326,15 +13679,15 @@ impl<T: Real> Prepared<T> {
         let k_6fa8ffa98e = h_9f6c29308b;
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
-        let k_6fd08d6409 = h_26b55c416a;
+        let k_6fd08d6409 = h_f43f9290eb;
         let k_6fd08e6409 = h_61ec08b820;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08f6409 = h_6831bbb6fd;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_6ff51589ca = rocket_mass;
         let k_70057edc7a = h_a103bf06df;
         let k_70161dca79 = rocket_mass;
         let k_7018c61e99 = h_42082e17a7;
-        let k_70269c0525 = h_c7eedebe8e;
+        let k_70269c0525 = h_ae10dc2e91;
         let k_702a22bc6d = h_9f6c29308b;
         let k_702c2f488f = rocket_mass;
         let k_7037c287cc = rocket_mass;
@@ -13361,16 +13714,16 @@ impl<T: Real> Prepared<T> {
         let k_70b9437a3e = h_2d778736f7;
         let k_70c4c91480 = rocket_mass;
         let k_70c6ce0a64 = rocket_mass;
-        let k_70cfcec719 = h_a79235a3c6;
+        let k_70cfcec719 = h_58976ba8ad;
         let k_70cfcfc719 = h_056388997e;
         let h_d220f4ca16 = h_725fd782fd * h_ff5c4467ef;
         let k_70cfd1c719 = h_d220f4ca16;
         let h_3e2429f370 = h_656c08bec9 * h_b9cda87c02;
         let k_70cfd4c719 = h_3e2429f370;
         let k_70dd11421b = h_0c6601f26d;
-        let k_70e613853d = h_e903e5b1b0;
-        let h_0cffc69147 = h_6e2b3754d3 * h_b34b77f871;
-        let k_70e616853d = h_0cffc69147;
+        let k_70e613853d = h_ec04fdfa2d;
+        let h_89f68131c6 = h_b34b77f871 * h_cca9b52c8e;
+        let k_70e616853d = h_89f68131c6;
         let h_d0bbe617b5 = h_8cf0c3a677 + h_9fd0b682e0;
         let h_1f6a9abe78 = h_d0bbe617b5 * h_ee448f11f7;
         let k_70e618853d = h_1f6a9abe78;
@@ -13379,7 +13732,7 @@ impl<T: Real> Prepared<T> {
         let h_b99b50a590 = h_005b7a217a + h_0f6e6b18ce;
         let h_a89b71ede9 = h_b99b50a590 * h_e004a6fd8f;
         let k_70e619853d = h_a89b71ede9;
-        let k_70e65bedaa = h_3e474953be;
+        let k_70e65bedaa = h_63538d2d05;
         let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
         let k_70e65eedaa = h_9ffe4d7c86;
         let k_70efc864d6 = h_024bef8227;
@@ -13391,8 +13744,8 @@ impl<T: Real> Prepared<T> {
         let k_70f0f60fed = h_5718c5faee;
         let k_70feb17777 = h_30681fcf3b;
         let k_710503479f = h_0e81779363;
-        let h_f3c8361ba7 = T::c(-2.0) * carriage_mass * carriage_z;
-        let k_710bdd553b = h_f3c8361ba7;
+        let h_3d7cf63044 = T::c(-2.0) * h_a8f5659d33;
+        let k_710bdd553b = h_3d7cf63044;
         let k_711b2991c4 = h_1fe9c8964e;
         let k_713ca937c2 = h_0e81779363;
         let h_607b696390 = girder_stiffness * h_9c57153ca8;
@@ -13408,19 +13761,6 @@ impl<T: Real> Prepared<T> {
         let k_719070058b = h_bcaa8d1793;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
-        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
-        let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_265848e8ff;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
-        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
-        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
-        let h_da8557048a = h_e91fd19176 + h_f3269946ab;
-        let h_38b8d747e5 = h_1f9a5055c7 * h_da8557048a;
-        let k_71d45bf691 = h_38b8d747e5;
-        let k_71d45ef691 = h_0755ca5e96;
         let k_71d823114c = h_1fe9c8964e;
         let k_71f3e9fd3f = h_0e81779363;
         let k_71f6737dff = h_c57e2a933e;
@@ -13446,8 +13786,9 @@ impl<T: Real> Prepared<T> {
         let k_72b246211f = h_95888d7b2a;
         let k_72b5cbfdd1 = h_1aca25bf5c;
         let k_72bdbeecaf = h_5b5573dfce;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_20e3966df1;
+        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
+        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
+        let k_72d4a81f63 = h_06081bf64c;
         let k_72d753bbff = h_8ddbdcc1b5;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_72d8e6b3f4 = h_d8a5cb378c;
@@ -13461,13 +13802,13 @@ impl<T: Real> Prepared<T> {
         let k_7351e95bc3 = h_4f6e71a2e4;
         let k_735ac2dba0 = h_3e90b964c2;
         let k_7367ecc861 = h_680523816a;
-        let k_7378362581 = h_135b432026;
+        let k_7378362581 = h_0f9d41a368;
         let k_7398988ad0 = h_1fe9c8964e;
         let k_73a103f80d = h_0e81779363;
         let h_8afca01881 = T::c(0.016666666666666666) * h_475b0c0bd9;
         let k_73a4d1ef7b = h_8afca01881;
-        let h_dc9da2bdb1 = h_10abb4c9a9 * h_a6ac2f6747;
-        let k_73a77d6119 = h_dc9da2bdb1;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
         let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
         let k_73a7806119 = h_935d42703c;
@@ -13477,6 +13818,7 @@ impl<T: Real> Prepared<T> {
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73f83c649c = h_1fe9c8964e;
         let k_73fb6bc900 = h_c57e2a933e;
@@ -13484,13 +13826,15 @@ impl<T: Real> Prepared<T> {
         let k_740d744a4b = rocket_mass;
         let h_4461dc2fd5 = T::c(-0.16666666666666666) * h_05537f68db;
         let k_741ffa8a45 = h_4461dc2fd5;
+        let h_6cf7b3626a = h_445ac66ced * h_dd447a2226;
+        let k_74231b9156 = h_6cf7b3626a;
         let k_742a264bbf = h_c57e2a933e;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
         let k_745805888e = h_66bb09a098;
         let k_745827fac3 = h_4f6e71a2e4;
         let k_7463a7dbbc = h_36b281030b;
         let k_748434298a = h_e8a528315a;
-        let k_7484e591ed = h_be6940a1c1;
+        let k_7484e591ed = h_4acff7c92e;
         let k_749080e552 = h_0e81779363;
         let k_749ca31101 = h_1fe9c8964e;
         let k_74a5cfdcd4 = h_0e81779363;
@@ -13509,14 +13853,14 @@ impl<T: Real> Prepared<T> {
         let k_75ae2d1b1a = h_f333e14148;
         let k_75b6f8aad2 = h_1fe9c8964e;
         let k_75ceaccb3f = rocket_mass;
-        let k_75d2ac732b = h_2decb4f7b5;
+        let k_75d2ac732b = h_c3c7331a03;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_eb53bbb13a;
         let k_75dc4cd170 = h_9e77c3aef0;
         let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
         let k_75f56c67b6 = h_b9ec79ac25;
         let k_75fd5733e6 = h_1fe9c8964e;
-        let k_7600feb914 = h_d70c16d9fd;
+        let k_7600feb914 = h_951a5d69bd;
         let h_7c7bb9553a = h_87deb1540d * h_9cf355f44e;
         let k_7603ab86ab = h_7c7bb9553a;
         let k_760bdc0ef4 = rocket_mass;
@@ -13557,20 +13901,6 @@ impl<T: Real> Prepared<T> {
         let k_777493ba3b = h_0e81779363;
         let k_777a7f7f1f = h_0e81779363;
         let k_778fe532e9 = h_0e81779363;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
-        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
-        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
-        let h_e1bbaf19e7 = h_4edbfa0719 + h_6f032397ea;
-        let h_ff60302118 = h_e1bbaf19e7 * ramp_length;
-        let h_a2d646edb1 = h_f0255d407c + h_ff60302118;
-        let h_f1ea885e57 = h_1f20c48a79 * h_a2d646edb1;
-        let k_779b735cf6 = h_f1ea885e57;
-        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
-        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
-        let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_265848e8ff;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -13584,15 +13914,15 @@ impl<T: Real> Prepared<T> {
         let k_7808e5c784 = h_910f270c28;
         let k_780c7378f2 = h_1fe9c8964e;
         let k_78394a9829 = h_1fe9c8964e;
+        let h_015beec488 = T::c(3.0) * h_38ee93bace;
         let h_aab21ea215 = T::c(-20.0) * h_5259e7fcd5;
-        let h_b60f4488b1 = h_c12ed620de * ramp_length;
-        let h_3b768f25dd = h_aab21ea215 + h_b60f4488b1;
-        let h_49c5d58de9 = h_3b768f25dd * ramp_length;
+        let h_e6c145292f = h_015beec488 + h_aab21ea215;
+        let h_82b035d0d3 = h_e6c145292f * ramp_length;
         let h_bad0c43e7e = T::c(10.0) * h_35043c5da3;
-        let h_f54591ad17 = h_49c5d58de9 + h_bad0c43e7e;
-        let h_945a3ebede = h_941a97c971 * h_f54591ad17;
-        let h_16187ec091 = T::c(0.016666666666666666) * h_945a3ebede;
-        let k_783ae62d7f = h_16187ec091;
+        let h_15f2d79023 = h_82b035d0d3 + h_bad0c43e7e;
+        let h_23d37dc5d4 = h_15f2d79023 * h_941a97c971;
+        let h_086089a08d = T::c(0.016666666666666666) * h_23d37dc5d4;
+        let k_783ae62d7f = h_086089a08d;
         let k_783cd71359 = h_1fe9c8964e;
         let k_7866e00eda = h_9e77c3aef0;
         let k_786c50beee = h_76ed16e3d7;
@@ -13627,7 +13957,7 @@ impl<T: Real> Prepared<T> {
         let k_791dd1bc08 = rocket_mass;
         let k_79342ac06c = h_0e81779363;
         let k_793546e377 = h_c57e2a933e;
-        let k_7942dfe173 = h_ecefdf1771;
+        let k_7942dfe173 = h_b56cbf699f;
         let k_79478fc3a0 = h_c57e2a933e;
         let k_794c729db1 = h_936623ed31;
         let k_794da9b6b7 = h_c57e2a933e;
@@ -13638,8 +13968,6 @@ impl<T: Real> Prepared<T> {
         let k_7971d5875c = h_e13bded230;
         let k_79954e5e92 = rocket_mass;
         let k_799a20bbcc = h_1fe9c8964e;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79ac8fede4 = h_8f469a9529;
         let k_79af5efc44 = h_07915b0ca8;
@@ -13657,13 +13985,13 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_50cc29dd68;
+        let k_7a9052a43c = h_a1e810f15a;
         let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
         let k_7a96f4e10b = h_7916895c69;
-        let h_ee5463fc49 = T::c(0.016666666666666666) * h_5c8191176a;
-        let k_7aa6c5e9f6 = h_ee5463fc49;
+        let h_95b3a7a4ec = T::c(0.016666666666666666) * h_c7da57bcae;
+        let k_7aa6c5e9f6 = h_95b3a7a4ec;
         let k_7aade7801b = h_0e81779363;
-        let k_7aaf17349e = h_c7eedebe8e;
+        let k_7aaf17349e = h_ae10dc2e91;
         let k_7abb847315 = h_0e81779363;
         let k_7abca57fbb = h_0e81779363;
         let k_7abfc5e332 = h_6e328098a7;
@@ -13718,6 +14046,10 @@ impl<T: Real> Prepared<T> {
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
         let k_7cd86b43a4 = h_1fe9c8964e;
+        let k_7cdf59fe56 = h_cc519a9a86;
+        let k_7cdf5afe56 = h_87d2343fff;
+        let k_7cdf5bfe56 = h_09d502a853;
+        let k_7cdf60fe56 = h_e8a528315a;
         let k_7ce58f6050 = rocket_mass;
         let k_7d01d0923a = h_c57e2a933e;
         let k_7d07bfdfcb = h_bf42b846d7;
@@ -13728,11 +14060,7 @@ impl<T: Real> Prepared<T> {
         let k_7d1d729b00 = h_3399adda00;
         let k_7d28a57c4a = rocket_mass;
         let k_7d2c30c997 = h_1fe9c8964e;
-        let k_7d3446143a = h_b93f54af2b;
-        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
-        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
-        let k_7d36761c3b = h_2e8a5e4bb0;
-        let k_7d36791c3b = h_e6997e48ff;
+        let k_7d3446143a = h_5c6b809fbf;
         let k_7d51887a5e = h_e14fd72b95;
         let k_7d518d7a5e = h_5361d08556;
         let k_7d54f32173 = h_1da98d1ef8;
@@ -13771,7 +14099,7 @@ impl<T: Real> Prepared<T> {
         let k_7ead403b56 = h_d542f11f31;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
-        let k_7ead463b56 = h_c0a83aec78;
+        let k_7ead463b56 = h_afcac5950b;
         let k_7eba679ec6 = h_1fe9c8964e;
         let k_7ebf9890ef = h_36b281030b;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
@@ -13786,9 +14114,57 @@ impl<T: Real> Prepared<T> {
         let k_7ef40fb241 = h_0e81779363;
         let k_7efdf3597b = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
+        let h_3effb4c59c = T::c(-192.0) * h_9dcd04426b;
+        let h_85bef5783e = T::c(320.0) * h_1fee1cc90a;
+        let h_09b47000c6 = h_3effb4c59c + h_85bef5783e;
+        let h_d4b0483098 = h_09b47000c6 * h_489487a9e7;
+        let h_92aff347de = h_5c40cb00c0 + h_d4b0483098;
+        let h_6f59053b63 = T::c(-0.0005208333333333333) * h_92aff347de;
+        let k_7f0583be43 = h_6f59053b63;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_db0707016f = h_331504eb6c + h_6d260ed59c;
+        let h_f5415abf09 = T::c(0.025) * h_db0707016f;
+        let k_7f0587be43 = h_f5415abf09;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f153733b2 = h_0e81779363;
         let k_7f1a1a68ce = h_86422b7cd6;
-        let k_7f1a1b68ce = h_9b880d2e26;
+        let k_7f1a1b68ce = h_dc2241cbd7;
         let k_7f312b4642 = h_fc69cb6b99;
         let k_7f3f344fd7 = h_35ac32db74;
         let k_7f446e925c = h_1da98d1ef8;
@@ -13800,21 +14176,22 @@ impl<T: Real> Prepared<T> {
         let k_7f61ff587c = h_0b5647693e;
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
-        let k_7f74213e67 = h_5a14a8f231;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
         let k_7f82ca6777 = h_ac0fe4e25b;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
         let h_586bcc92aa = h_3a6f1eef02 + h_4d0dfe79d7;
         let h_2254a93a1a = h_586bcc92aa * h_c06dfab173;
         let k_7f82cf6777 = h_2254a93a1a;
-        let k_7f82d06777 = h_0cffc69147;
+        let k_7f82d06777 = h_89f68131c6;
         let h_1881c66452 = h_7b5d2a98f5 * h_ff46dbf589;
         let k_7f82d16777 = h_1881c66452;
         let h_351efbea5e = girder_damping * h_8925896125;
@@ -13828,7 +14205,7 @@ impl<T: Real> Prepared<T> {
         let k_7fc468a00f = h_0e81779363;
         let k_7fd1c8e8a4 = rocket_mass;
         let k_7fe2ee826a = rocket_mass;
-        let k_800b432f59 = h_be6940a1c1;
+        let k_800b432f59 = h_4acff7c92e;
         let k_80146a29ad = h_fcc68df7f1;
         let k_801dc8844a = rocket_mass;
         let k_8021e40b56 = h_1fe9c8964e;
@@ -13853,6 +14230,55 @@ impl<T: Real> Prepared<T> {
         let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_16c2b884f6 = h_331504eb6c + h_f47ab0cf7a;
+        let h_3b73b3b41f = T::c(0.05) * h_16c2b884f6;
+        let k_80e3d4947b = h_3b73b3b41f;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
+        let h_636c3397a0 = T::c(4096.0) * h_5c40cb00c0;
+        let h_aac8af3e52 = T::c(-75000.0) * h_9dcd04426b;
+        let h_e6e6a80de1 = h_0ddc6fd299 + h_aac8af3e52;
+        let h_cb1458a19e = h_489487a9e7 * h_e6e6a80de1;
+        let h_b877ec6888 = h_636c3397a0 + h_cb1458a19e;
+        let h_5818501d74 = T::c(-0.0000021333333333333334) * h_b877ec6888;
+        let k_80e3d8947b = h_5818501d74;
         let k_80f90c8389 = h_5832317bce;
         let k_80fcbfe50d = h_d6f543803f;
         let k_810148dc5d = h_eb53bbb13a;
@@ -13877,6 +14303,7 @@ impl<T: Real> Prepared<T> {
         let k_81ce38f70e = rocket_mass;
         let k_81d8e4e534 = rocket_mass;
         let k_81db4c8c47 = h_c57e2a933e;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -13915,6 +14342,7 @@ impl<T: Real> Prepared<T> {
         let k_83327cd808 = rocket_mass;
         let k_8349388930 = h_0e81779363;
         let k_83625fc884 = h_4f6e71a2e4;
+        let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -13946,6 +14374,8 @@ impl<T: Real> Prepared<T> {
         let k_8448532704 = h_1fe9c8964e;
         let h_ca6dec049c = T::c(0.08333333333333333) * h_3fa914a7df;
         let k_845a82b317 = h_ca6dec049c;
+        let h_33550872fa = T::c(-0.245) * h_f31169683f;
+        let k_84666d3855 = h_33550872fa;
         let k_847f83b4a2 = rocket_mass;
         let k_84aaffe701 = h_abb1cc3518;
         let k_84bfed6958 = h_1fe9c8964e;
@@ -13962,21 +14392,21 @@ impl<T: Real> Prepared<T> {
         let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
         let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
-        let k_853aa87b41 = h_84d7d2de94;
+        let k_853aa87b41 = h_f582f31cd8;
         let k_853b28dde0 = h_0e81779363;
         let k_853ed0dbaf = rocket_mass;
         let k_85598ba443 = h_d542f11f31;
         let k_855ed42bae = rocket_mass;
         let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
-        let k_857522c2a9 = h_a0c9da60ba;
+        let k_857522c2a9 = h_e548b0d09e;
         let k_859b1f28f9 = h_0e81779363;
         let k_85a0d58417 = rocket_mass;
-        let k_85a77af39c = h_4b080660c2;
+        let k_85a77af39c = h_c8898bf871;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
         let k_85b5bfcffe = h_17b0f35230;
-        let k_85b5c2cffe = h_3e474953be;
+        let k_85b5c2cffe = h_63538d2d05;
         let k_85b5c4cffe = h_51d0331a2c;
         let k_85b5c5cffe = h_9ffe4d7c86;
         let k_85bb609c61 = h_c57e2a933e;
@@ -14002,19 +14432,19 @@ impl<T: Real> Prepared<T> {
         let k_869a4bf795 = h_c57e2a933e;
         let k_869f20fec3 = h_0e81779363;
         let k_86b132341f = h_0e81779363;
-        let k_86c405fcf6 = h_3210d62eaa;
+        let k_86c405fcf6 = h_6b7ab2f950;
         let k_86d49d166c = h_0e81779363;
         let k_86d7a02c01 = h_68e780515a;
         let k_86dde3576e = h_0e81779363;
         let k_86e382a865 = h_71fb84c7f7;
-        let k_86e383a865 = h_9b880d2e26;
+        let k_86e383a865 = h_dc2241cbd7;
         let k_86e384a865 = h_5738f990b6;
         let k_86e385a865 = h_3ebd0d1629;
-        let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
-        let k_86e8b019f4 = h_4d6e97ef7f;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
-        let k_86e8b219f4 = h_79ad2fc9a5;
+        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
+        let k_86e8b019f4 = h_cc92d2da3a;
+        let h_70d4e799c9 = h_869ba62d08 * h_cca9b52c8e * h_d16e7331ff;
+        let k_86e8b119f4 = h_70d4e799c9;
+        let k_86e8b219f4 = h_1ff44b8d27;
         let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
@@ -14032,11 +14462,12 @@ impl<T: Real> Prepared<T> {
         let k_86f485369a = h_c57e2a933e;
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
-        let h_62fc35cdfa = T::c(42.0) * h_af693278f2;
-        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
-        let h_063bb2dd3f = h_62fc35cdfa + h_68aa2255b5;
-        let h_63665750da = h_063bb2dd3f * h_398b39123c;
-        let k_86fcfe854e = h_63665750da;
+        let h_2bc4d1fd0c = T::c(42.0) * h_8dbed87d34;
+        let h_65a505b7b7 = h_1fee1cc90a * h_4b4efc1d73;
+        let h_6e6a8fed29 = h_2bc4d1fd0c + h_65a505b7b7;
+        let h_2b06a15247 = h_398b39123c * h_6e6a8fed29;
+        let k_86fcfe854e = h_2b06a15247;
+        let k_86fdd069b6 = rocket_mass;
         let k_870574434a = h_0e81779363;
         let k_870ceded5c = h_0e81779363;
         let k_870e6c2e90 = h_2d778736f7;
@@ -14046,7 +14477,7 @@ impl<T: Real> Prepared<T> {
         let k_8731e5ab6e = h_0e81779363;
         let k_873252be33 = h_0e81779363;
         let k_8738dea845 = h_0e81779363;
-        let k_875d622203 = h_9b880d2e26;
+        let k_875d622203 = h_dc2241cbd7;
         let k_875d632203 = h_86422b7cd6;
         let k_875d642203 = h_5b5573dfce;
         let k_8760396237 = rocket_mass;
@@ -14055,12 +14486,12 @@ impl<T: Real> Prepared<T> {
         let k_878a344019 = h_0e81779363;
         let k_87ad0ee9ab = h_0b87267f0f;
         let k_87cc339c65 = h_14bd3e67c9;
-        let k_87dcdf3710 = h_2cb0b23365;
+        let k_87dcdf3710 = h_60ee63533a;
         let k_87e1409380 = pivot_z;
         let k_87e66981ec = h_e440db9e8a;
-        let k_87e9f77da9 = h_98215528fe;
+        let k_87e9f77da9 = h_2d68f0464a;
         let k_87f21abf6e = h_11dac7b477;
-        let k_87f4285550 = h_652e9ea77f;
+        let k_87f4285550 = h_d99d2081f3;
         let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let k_87fe2fe885 = h_4f6e71a2e4;
@@ -14077,8 +14508,6 @@ impl<T: Real> Prepared<T> {
         let k_8839c6a641 = h_0c6601f26d;
         let k_8839e29f22 = h_a08f3f492b;
         let k_8839e7517f = rocket_mass;
-        let h_980e4b6c77 = h_16bb0c2146 * h_cb7bd1e5d8;
-        let k_886def8bc6 = h_980e4b6c77;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
         let k_888862a81a = h_9ffe4d7c86;
@@ -14104,16 +14533,23 @@ impl<T: Real> Prepared<T> {
         let k_8954e53031 = h_0d574c00b7;
         let k_8957a68f71 = h_1fe9c8964e;
         let k_89613e550c = rocket_mass;
-        let k_897853979c = h_cde07bd767;
+        let k_897853979c = h_825c92968e;
         let k_897854979c = h_0a6ec462ff;
         let k_8980c69e7b = h_9f6c29308b;
         let k_8990c5c4bc = rocket_mass;
         let k_89a01cdc63 = h_0e81779363;
         let k_89b627dc80 = h_db941e9a01;
-        let k_89bc7d9c96 = h_20e3966df1;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba8dd26c = h_c22c1f3f3a;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89bc7d9c96 = h_06081bf64c;
         let h_a8561161a2 = -(h_919cbba54a);
         let h_ce967f200c = h_77c8e3be9f * h_a8561161a2;
         let k_89bd0d6a57 = h_ce967f200c;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_89e426098c = h_1fe9c8964e;
         let k_89e624234f = rocket_mass;
         let k_89ef25d351 = h_c51b06fcd5;
@@ -14121,13 +14557,6 @@ impl<T: Real> Prepared<T> {
         let k_8a0ec0f2de = h_e2d798002a;
         let k_8a0f81b9c2 = h_0e81779363;
         let k_8a1953143e = h_c57e2a933e;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
-        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
-        let k_8a3ed46f2b = h_1bc239774f;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a573fbad7 = h_0e81779363;
         let k_8a85e89091 = h_6e328098a7;
@@ -14146,9 +14575,8 @@ impl<T: Real> Prepared<T> {
         let k_8af8367f96 = h_0560d9258f;
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
-        let h_f35116e773 = T::c(4.0) * h_ca7438a34b;
-        let h_71ab5e3893 = h_8848f41800 * h_f35116e773;
-        let k_8b0c54fb19 = h_71ab5e3893;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_8b0c54fb19 = h_8626064983;
         let k_8b1aafea65 = h_bcaa8d1793;
         let k_8b1e4a538e = h_143c4df0b0;
         let k_8b268713be = h_14bd3e67c9;
@@ -14173,6 +14601,56 @@ impl<T: Real> Prepared<T> {
         let k_8b78cacb3f = h_a7932e5189;
         let k_8b7f13b09f = h_806a0944a5;
         let k_8b8218a244 = h_21e4471d26;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_3202fea576 = T::c(531441.0) * h_5c40cb00c0;
+        let h_c81b1461e9 = T::c(-5400000.0) * h_9dcd04426b;
+        let h_8d97aa90d8 = h_c81b1461e9 + h_f7dff20607;
+        let h_c00515edf6 = h_489487a9e7 * h_8d97aa90d8;
+        let h_0cc07909a3 = h_3202fea576 + h_c00515edf6;
+        let h_616a403f1a = T::c(-0.000000033333333333333334) * h_0cc07909a3;
+        let k_8b84c4cba2 = h_616a403f1a;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
         let k_8b84ca3749 = pivot_x;
         let k_8b9038d1ad = h_21e4471d26;
         let k_8ba39c7d52 = h_a7932e5189;
@@ -14185,23 +14663,7 @@ impl<T: Real> Prepared<T> {
         let k_8c0661c9a1 = h_e12c88439f;
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
-        let h_5731141881 = h_2b062210a1 + h_94980d6351;
-        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
-        let k_8c15717270 = h_88f406b02e;
-        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
-        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
-        let k_8c15727270 = h_f9f9c78b2e;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
-        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
-        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
-        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
-        let k_8c15747270 = h_167a74ccbc;
-        let k_8c2028f00f = h_aa2ab089c3;
+        let k_8c2028f00f = h_17f1c72813;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c50c13c9e = h_0e81779363;
         let k_8c67742f9d = rocket_mass;
@@ -14209,7 +14671,7 @@ impl<T: Real> Prepared<T> {
         let k_8c937e371f = rocket_mass;
         let k_8c98217804 = h_0e81779363;
         let k_8ca138a447 = h_27add7c6f2;
-        let k_8ca2faede9 = h_fdd2bb4fc7;
+        let k_8ca2faede9 = h_da49a8878f;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8cab880525 = h_1fe9c8964e;
         let k_8cb093992c = h_2eb53b7af0;
@@ -14218,19 +14680,79 @@ impl<T: Real> Prepared<T> {
         let k_8cb096992c = h_fc2142243b;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d3b12b = h_87d2343fff;
+        let k_8cd9d8b12b = h_cc519a9a86;
         let k_8ce98c8a5d = h_fc69cb6b99;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_e07c9b1347 = T::c(108.0) * h_815b3cd6b2;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_2cf8a91ec8 = T::c(-2062.0) * h_9dcd04426b;
+        let h_c155613381 = T::c(1507.0) * h_1fee1cc90a;
+        let h_59ec4297f6 = h_2cf8a91ec8 + h_c155613381;
+        let h_b1c475637e = h_59ec4297f6 * ramp_length;
+        let h_b5e32e751c = h_2868ea5a1f + h_b1c475637e;
+        let h_6758cb0e40 = h_b5e32e751c * ramp_length;
+        let h_a4e6001ee6 = h_03a2eafcc8 + h_6758cb0e40;
+        let h_3e85eb14f2 = h_a4e6001ee6 * ramp_length;
+        let h_78e3007701 = T::c(180.0) * h_651ec603d0;
+        let h_cc2e29757b = h_3e85eb14f2 + h_78e3007701;
+        let h_fe48ad756e = h_cc2e29757b * ramp_length;
+        let h_84d87c0eb1 = h_e07c9b1347 + h_fe48ad756e;
+        let h_90518eebe9 = h_84d87c0eb1 * ramp_length;
+        let h_46183dff1f = h_11b3b8fe61 + h_90518eebe9;
+        let h_2c081a9073 = T::c(-0.0000576) * h_46183dff1f;
+        let k_8ceaa62d24 = h_2c081a9073;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8cfcba4c9e = h_1fe9c8964e;
         let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_4b080660c2;
+        let k_8d0041e06a = h_c8898bf871;
         let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
         let k_8d0189a4fc = h_25dcec164d;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_045ecb5c74;
-        let k_8d0f61948f = h_84d7d2de94;
+        let k_8d0f61948f = h_f582f31cd8;
         let k_8d154cbbf6 = h_4f6e71a2e4;
-        let h_a94d7be2da = T::c(0.004761904761904762) * h_b792424709;
-        let k_8d16021c6e = h_a94d7be2da;
+        let h_e631afa9cc = T::c(0.004761904761904762) * h_1029aae41e;
+        let k_8d16021c6e = h_e631afa9cc;
         let k_8d16051c6e = h_a1dc5b8c56;
         let k_8d1671bd3a = h_0e81779363;
         let k_8d1b17e257 = h_0e81779363;
@@ -14242,7 +14764,7 @@ impl<T: Real> Prepared<T> {
         let h_cefe219448 = h_865f1eb6b0 * h_9bb1f50d3b;
         let k_8d86c8f7bc = h_cefe219448;
         let k_8d8a9e6275 = h_1fe9c8964e;
-        let k_8d8ce5e547 = h_fb8db5174f;
+        let k_8d8ce5e547 = h_3b84f8bdb3;
         let k_8dc341a247 = h_762fe3c588;
         let k_8dc342a247 = h_e48e5f20cb;
         let k_8dc343a247 = h_b35f94da2a;
@@ -14279,16 +14801,16 @@ impl<T: Real> Prepared<T> {
         let k_8ecf61c22a = h_17b0f35230;
         let k_8ecf62c22a = h_a8863a77ea;
         let k_8ed5a64fc0 = rocket_mass;
-        let h_d2a4c67540 = h_6688aaaf73 * h_9fbc8db05c;
-        let k_8eda361751 = h_d2a4c67540;
+        let h_7a19fa854d = h_0ca8f4d347 * h_9fbc8db05c;
+        let k_8eda361751 = h_7a19fa854d;
         let k_8ee6546cbd = h_c57e2a933e;
         let k_8ee98c89aa = h_0e81779363;
         let k_8eea69376b = rocket_mass;
         let k_8ef9f05313 = h_c57e2a933e;
         let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
         let k_8efb84abdb = h_dab5a35bb7;
-        let h_72abeaa947 = h_2eebbc5e86 * h_81863e3c45;
-        let k_8f00dc2736 = h_72abeaa947;
+        let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
+        let k_8f00dc2736 = h_8df38cc3ca;
         let k_8f09513e65 = h_0e81779363;
         let k_8f192f1691 = h_c57e2a933e;
         let k_8f272e1c14 = h_9f6c29308b;
@@ -14341,7 +14863,7 @@ impl<T: Real> Prepared<T> {
         let k_91982f4f3b = h_0e81779363;
         let k_919bd6bd5d = h_eb53bbb13a;
         let k_919da8d84b = h_0e81779363;
-        let k_91a68c8062 = h_16acf1b3d3;
+        let k_91a68c8062 = h_681563ea2a;
         let h_c331d7b384 = T::c(0.03333333333333333) * h_475b0c0bd9;
         let k_91a7157ab4 = h_c331d7b384;
         let k_91bb5a3eb9 = pivot_x;
@@ -14364,8 +14886,9 @@ impl<T: Real> Prepared<T> {
         let k_923eb5cdcb = h_9f6c29308b;
         let k_92400627fb = h_1fe9c8964e;
         let k_924eb336c1 = rocket_mass;
-        let k_9250be7cb2 = h_be6940a1c1;
+        let k_9250be7cb2 = h_4acff7c92e;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -14381,20 +14904,6 @@ impl<T: Real> Prepared<T> {
         let k_926233ac4d = h_5337af7071;
         let h_e8b62cbb0c = T::c(-9.5) * h_4a62741d6a;
         let k_926234ac4d = h_e8b62cbb0c;
-        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
-        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
-        let h_6d1c728dac = h_7c5a1202c8 + h_f3269946ab;
-        let h_56a947820a = h_1f9a5055c7 * h_6d1c728dac;
-        let k_927f9bd8d6 = h_56a947820a;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
-        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
-        let k_927f9dd8d6 = h_b91bf46b87;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928701296c = h_1fe9c8964e;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
@@ -14403,32 +14912,39 @@ impl<T: Real> Prepared<T> {
         let k_92a56bd94f = h_ccbed13ec8;
         let k_92abaff87e = h_4f6e71a2e4;
         let k_92acb52c64 = h_680523816a;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
-        let k_92e758c094 = h_2decb4f7b5;
+        let k_92e5cab0d5 = h_970a600c21;
+        let k_92e758c094 = h_c3c7331a03;
         let k_92ef11e54e = h_0e81779363;
         let k_92f04f66a3 = h_8ddbdcc1b5;
         let k_92f173fa7b = h_ed4a788427;
         let k_93039ce287 = h_0e81779363;
-        let h_753234bce5 = h_3bd3b66b4b * h_a6ac2f6747;
-        let k_930f9c1336 = h_753234bce5;
+        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
+        let k_930f9c1336 = h_a1fbe22785;
         let h_679edc60c5 = h_6a56824480 * h_c06dfab173;
         let k_930f9f1336 = h_679edc60c5;
-        let k_930fa11336 = h_e59d76c20d;
+        let k_930fa11336 = h_67744d1280;
         let k_930fa21336 = h_8e0c542976;
         let k_9316cb8268 = h_1fe9c8964e;
         let k_9327fa6c42 = h_c57e2a933e;
         let k_9335487bdc = rocket_mass;
         let k_93404d821e = h_91f4fcda97;
         let k_934e43ed29 = rocket_mass;
-        let k_9350bf0f58 = h_5127725d6d;
+        let k_9350bf0f58 = h_0f15556330;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
         let k_937889bb46 = h_1fe9c8964e;
         let k_9385deea94 = h_0e81779363;
+        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_e7002d9781 = h_2335978fa5 + h_759fc71441;
+        let h_9722e1ead3 = T::c(-0.02) * h_e7002d9781;
+        let k_938ba61b6c = h_9722e1ead3;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
         let k_93993fb1d1 = h_4a5d8d6c17;
+        let h_183a1d9039 = T::c(-0.18) * h_f31169683f;
+        let k_93a7ce10ce = h_183a1d9039;
         let k_93b0e99ee3 = h_c57e2a933e;
         let k_93bdd955cb = h_0e81779363;
         let k_93d1de6b2f = rocket_mass;
@@ -14451,10 +14967,10 @@ impl<T: Real> Prepared<T> {
         let k_9469933c2e = h_0e81779363;
         let k_947d7b5a2b = h_21e4471d26;
         let k_94853af4e7 = pivot_z;
-        let h_040febac6a = h_93ec445ea7 * h_f5407d007e;
-        let h_7f3755528e = h_040febac6a + h_3f8e133414;
-        let h_b948fb929f = h_7f3755528e * h_f380db3b39;
-        let k_948bcc3c69 = h_b948fb929f;
+        let h_5cd604a84e = T::c(3.0) * h_e7ed1b7e2d;
+        let h_3dbfab9e02 = h_5b915afe17 + h_5cd604a84e;
+        let h_226acef1ba = h_3dbfab9e02 * h_f380db3b39;
+        let k_948bcc3c69 = h_226acef1ba;
         let k_948e588d1a = rocket_mass;
         let k_9495965cfd = h_c27bbaa631;
         let k_94b13b2ef1 = h_0e81779363;
@@ -14469,9 +14985,10 @@ impl<T: Real> Prepared<T> {
         let h_a09b4564ad = h_5f1f495294 * h_ee9ba16a61;
         let k_95246a7a56 = h_a09b4564ad;
         let k_95330138b6 = h_e440db9e8a;
-        let h_7452464361 = h_0615a9ac73 * h_eda61e6660;
-        let k_95477c155b = h_7452464361;
-        let k_95477d155b = h_2c58046d2d;
+        let k_95393338ad = h_35ac32db74;
+        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
+        let k_95477c155b = h_8901d38812;
+        let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
         let h_260338cd1d = h_51047234fc + h_f78880a7df;
@@ -14479,13 +14996,14 @@ impl<T: Real> Prepared<T> {
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
         let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
         let k_95477e155b = h_edce6fcf46;
-        let k_95477f155b = h_9895c7f899;
+        let k_95477f155b = h_83707c6a2d;
         let k_9547d48ded = h_9947b1ccbb;
         let k_954c65346a = h_0e81779363;
         let k_9551fdc2a8 = h_30681fcf3b;
         let k_955bde5399 = h_bcaa8d1793;
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
+        let k_957a1a04ac = h_7d8b9a1c44;
         let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_958d047d98 = h_0e81779363;
         let k_95921099a6 = h_c57e2a933e;
@@ -14494,12 +15012,8 @@ impl<T: Real> Prepared<T> {
         let k_95a12325e2 = h_eb53bbb13a;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_0c6601f26d;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
-        let h_cec025856f = h_473a416d93 + h_5bb4151497;
-        let h_ed41433479 = T::c(-6.0) * h_50af629c46 * h_cec025856f;
-        let k_95b1c72ee3 = h_ed41433479;
-        let k_95b1c82ee3 = h_33490cc9f4;
         let k_95c7d497b5 = h_21e4471d26;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
         let k_95fed0591d = rocket_mass;
@@ -14512,6 +15026,7 @@ impl<T: Real> Prepared<T> {
         let k_9621ba98fa = h_aba9b8dc41;
         let k_962eda9e62 = h_f32cd54148;
         let k_963502e527 = h_bf42b846d7;
+        let k_9640d64b0d = rocket_mass;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_966a1a361a = rocket_mass;
@@ -14522,7 +15037,7 @@ impl<T: Real> Prepared<T> {
         let k_968ecb677c = h_30681fcf3b;
         let k_968ef15818 = h_c57e2a933e;
         let k_9693db003f = rocket_mass;
-        let k_96950862d5 = h_abeab5b1b2;
+        let k_96950862d5 = h_dd20026569;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_96b2aed6ad = h_c57e2a933e;
         let h_b3b020f6cd = T::c(9.5) * h_4a62741d6a;
@@ -14542,15 +15057,15 @@ impl<T: Real> Prepared<T> {
         let k_96e10c74c4 = h_0e81779363;
         let k_96f34d5388 = h_425cc2405d;
         let k_96ff941b8f = h_679edc60c5;
+        let h_2d263691c3 = T::c(3.0) * h_91d8c02ee5;
+        let h_3bcc680535 = T::c(-11.0) * h_e7ed1b7e2d;
+        let h_f2e794caec = h_2d263691c3 + h_3bcc680535;
+        let h_53a2c5720c = h_f2e794caec * ramp_length;
         let h_6d8c51190c = T::c(21.0) * h_2af7478010;
-        let h_1a71fcf240 = T::c(3.0) * h_4e81320b16;
-        let h_905cf30a62 = T::c(-11.0) * h_4caf691911;
-        let h_7ab5809c91 = h_1a71fcf240 + h_905cf30a62;
-        let h_cdec68ea0d = h_7ab5809c91 * ramp_length;
-        let h_0a7a2b1128 = h_6d8c51190c + h_cdec68ea0d;
-        let h_5281d2229e = h_0a7a2b1128 * h_adf94cd3c4;
-        let h_d3ddfc7314 = T::c(0.000026455026455026456) * h_5281d2229e;
-        let k_97141dc030 = h_d3ddfc7314;
+        let h_749f3d8dab = h_53a2c5720c + h_6d8c51190c;
+        let h_71bf685401 = h_749f3d8dab * h_adf94cd3c4;
+        let h_84620bdec8 = T::c(0.000026455026455026456) * h_71bf685401;
+        let k_97141dc030 = h_84620bdec8;
         let h_4f303e8faf = h_10abb4c9a9 * h_74465f55f5;
         let k_9715c40eca = h_4f303e8faf;
         let h_7593a642b2 = h_106e5449df * h_4574eaf1ce;
@@ -14558,10 +15073,6 @@ impl<T: Real> Prepared<T> {
         let h_26bfa7a8eb = T::c(-3.6666666666666665) * h_4f37355a0a;
         let k_9715cb0eca = h_26bfa7a8eb;
         let k_972420b7c3 = h_fed14a3e65;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_7894a566b0;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
@@ -14580,17 +15091,32 @@ impl<T: Real> Prepared<T> {
         let k_9808560f21 = h_14bd3e67c9;
         let k_98144cddcb = h_3e90b964c2;
         let k_981865d0af = h_0e81779363;
-        let h_6efbd7c7ce = T::c(0.002380952380952381) * h_c958409e4e;
-        let k_982b201843 = h_6efbd7c7ce;
+        let h_fbfc15aa18 = T::c(0.002380952380952381) * h_ed2603d5cc;
+        let k_982b201843 = h_fbfc15aa18;
         let k_982c00b9f9 = h_2e8bc669e9;
         let k_982e740df1 = h_4f6e71a2e4;
-        let h_a492b5f5a8 = h_063bb2dd3f * h_73c30a36ab;
-        let k_98515dd1a5 = h_a492b5f5a8;
+        let h_7118a80e9d = h_6e6a8fed29 * h_73c30a36ab;
+        let k_98515dd1a5 = h_7118a80e9d;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let h_01b161158a = T::c(-0.2) * h_489487a9e7 * ramp_mass_per_length;
+        let k_9892c86f03 = h_01b161158a;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_896b931fa2 = h_dcc9016816 * h_f29c47842f;
+        let k_9892ca6f03 = h_896b931fa2;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
         let k_989e015d5f = h_1fe9c8964e;
         let k_98ae95fd7e = h_36b281030b;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_10a7fdc123 = h_0af3d2827d + h_4f2c5ab963;
+        let h_9f0ae84c48 = T::c(-0.005) * h_10a7fdc123;
+        let k_98b956d6ed = h_9f0ae84c48;
         let k_98c9fdcf77 = h_c57e2a933e;
         let k_98cf0d0af2 = h_9e77c3aef0;
         let k_98d3f28f03 = h_1fe9c8964e;
@@ -14600,15 +15126,76 @@ impl<T: Real> Prepared<T> {
         let k_98f090558e = h_4865638e11;
         let k_98fe458e08 = h_0e81779363;
         let k_990c27f69a = h_14bd3e67c9;
-        let h_dffc74d225 = h_939dadbae1 * h_9f4085c9c1;
-        let k_990ef06524 = h_dffc74d225;
+        let h_3f4ed4d9d0 = h_9f4085c9c1 * h_a73a599ede;
+        let k_990ef06524 = h_3f4ed4d9d0;
         let k_9913799979 = h_4280665215;
         let k_9916e36f1f = h_2d778736f7;
-        let k_9919fb55df = h_2decb4f7b5;
+        let k_9919fb55df = h_c3c7331a03;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
         let k_99322de40e = h_0e81779363;
         let k_995099bbb3 = h_36b281030b;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_06806ba481 = T::c(240.0) * h_651ec603d0;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_2b105c571a = T::c(7221.0) * h_1fee1cc90a;
+        let h_72579aafbe = T::c(-12606.0) * h_9dcd04426b;
+        let h_e391ba644e = h_2b105c571a + h_72579aafbe;
+        let h_b59eae34f7 = h_e391ba644e * ramp_length;
+        let h_e34b250475 = h_42c8099a43 + h_b59eae34f7;
+        let h_3aeec057dd = h_e34b250475 * ramp_length;
+        let h_524c07d090 = T::c(1280.0) * h_29f88c6087;
+        let h_e4d67faae2 = h_3aeec057dd + h_524c07d090;
+        let h_b93a0b8b50 = h_e4d67faae2 * ramp_length;
+        let h_4f23aabb47 = h_06806ba481 + h_b93a0b8b50;
+        let h_97f6fc4d14 = h_4f23aabb47 * ramp_length;
+        let h_17e3a160be = h_0a4996504b + h_97f6fc4d14;
+        let h_706552f3f5 = h_17e3a160be * ramp_length;
+        let h_d70c8db257 = h_5c40cb00c0 + h_706552f3f5;
+        let h_40ca68d71f = T::c(-0.0000021333333333333334) * h_d70c8db257;
+        let k_995864fa53 = h_40ca68d71f;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_995f55bdc9 = h_c57e2a933e;
         let k_9965549067 = h_efe7cf7d7a;
         let k_99689ea4f9 = h_1fe9c8964e;
@@ -14617,7 +15204,7 @@ impl<T: Real> Prepared<T> {
         let k_99b06ad861 = rocket_mass;
         let k_99b705fa17 = rocket_mass;
         let k_99c1491a84 = rocket_mass;
-        let k_99ce8451ee = h_959d1c984d;
+        let k_99ce8451ee = h_0986034dd8;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
@@ -14627,7 +15214,7 @@ impl<T: Real> Prepared<T> {
         let k_9a16636162 = h_1fe9c8964e;
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
-        let k_9a421d24bf = h_26b55c416a;
+        let k_9a421d24bf = h_f43f9290eb;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a553310f4 = h_e440db9e8a;
@@ -14644,16 +15231,18 @@ impl<T: Real> Prepared<T> {
         let k_9abaafe66c = h_14bd3e67c9;
         let h_1d8b04e83b = T::c(42.0) * h_77c8e3be9f;
         let h_3fe024fb91 = h_1d8b04e83b * h_7a402b5b5c;
-        let h_c612a442a8 = T::c(-11.0) * h_51b1c11da3;
-        let h_ab5ea4f27a = h_3fe024fb91 + h_c612a442a8;
-        let h_cbd4e44225 = h_ab5ea4f27a * h_d16e7331ff;
-        let h_ee36974218 = T::c(-0.004761904761904762) * h_cbd4e44225;
-        let k_9ac97c935c = h_ee36974218;
+        let h_69396b4485 = T::c(-11.0) * h_38ee93bace;
+        let h_d3661c06c8 = h_3fe024fb91 + h_69396b4485;
+        let h_7237333017 = h_d16e7331ff * h_d3661c06c8;
+        let h_c76b7985da = T::c(-0.004761904761904762) * h_7237333017;
+        let k_9ac97c935c = h_c76b7985da;
         let k_9ad7293e30 = h_36b281030b;
         let k_9ae3029289 = h_0e81779363;
+        let k_9aeb17af01 = h_0e81779363;
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
+        let k_9b188c2804 = h_16bf5b07a1;
         let k_9b19e8f160 = h_47cdd5f329;
         let k_9b1e10eff5 = h_c57e2a933e;
         let k_9b200609ab = h_1fe9c8964e;
@@ -14669,7 +15258,7 @@ impl<T: Real> Prepared<T> {
         let k_9ba1647313 = h_c57e2a933e;
         let k_9ba48c392b = h_0e81779363;
         let k_9bb1f3422e = h_68e780515a;
-        let k_9bb2539ca0 = h_753234bce5;
+        let k_9bb2539ca0 = h_a1fbe22785;
         let k_9bba161362 = h_0e81779363;
         let k_9bc84fc0c3 = h_8ddbdcc1b5;
         let k_9bca437fba = h_2d778736f7;
@@ -14680,7 +15269,7 @@ impl<T: Real> Prepared<T> {
         let k_9bfcacfb44 = h_c57e2a933e;
         let k_9c01a5a19f = h_6e328098a7;
         let k_9c06b17432 = h_1fe9c8964e;
-        let k_9c08a841ae = h_d292020d06;
+        let k_9c08a841ae = h_27a501f5be;
         let k_9c09676d18 = rocket_mass;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c1ffaa0e1 = h_14bd3e67c9;
@@ -14688,8 +15277,8 @@ impl<T: Real> Prepared<T> {
         let k_9c446dbcd8 = h_35ac32db74;
         let k_9c472fdb38 = h_fc69cb6b99;
         let k_9c488434c3 = rocket_mass;
-        let h_87c1f71275 = h_939dadbae1 * h_c51d3c1730;
-        let k_9c58f905ed = h_87c1f71275;
+        let h_6ce48f0906 = h_a73a599ede * h_c51d3c1730;
+        let k_9c58f905ed = h_6ce48f0906;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c7da379b7 = h_155ceb7182;
         let h_31b5ed35ad = h_6fa570b832 * ramp_support;
@@ -14712,6 +15301,49 @@ impl<T: Real> Prepared<T> {
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_e2d798002a;
         let k_9cac8777e5 = h_36b281030b;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
+        let h_9169cd4178 = T::c(-56250.0) * h_9dcd04426b;
+        let h_0c258c7d42 = h_0ddc6fd299 + h_9169cd4178;
+        let h_f0d2e3fe2e = h_0c258c7d42 * h_489487a9e7;
+        let h_368b44592e = h_b2456819ee + h_f0d2e3fe2e;
+        let h_fbd4a879b0 = T::c(-0.0000021333333333333334) * h_368b44592e;
+        let k_9cb14c0c50 = h_fbd4a879b0;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9cbd5016e9 = h_0e81779363;
         let k_9ce1d18d55 = h_c66ccfd1ff;
@@ -14720,6 +15352,7 @@ impl<T: Real> Prepared<T> {
         let k_9d0d029147 = h_82fae38e37;
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d244a191f = h_11dac7b477;
+        let k_9d26affeaa = rocket_mass;
         let k_9d3358e44a = h_1fe9c8964e;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
         let k_9d33e15ea2 = h_8699bac49c;
@@ -14727,8 +15360,8 @@ impl<T: Real> Prepared<T> {
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d40482e2d = h_0e81779363;
         let k_9d41110090 = h_c57e2a933e;
-        let h_cfe03b5435 = T::c(-0.13333333333333333) * h_87b2ae4bb5;
-        let k_9d44f71fa6 = h_cfe03b5435;
+        let h_52d004a073 = T::c(-0.13333333333333333) * h_b960b39b0e;
+        let k_9d44f71fa6 = h_52d004a073;
         let k_9d46d9c94a = h_0e81779363;
         let k_9d500bbf2b = h_700148e033;
         let h_bdb5b0e2b3 = T::c(-0.016666666666666666) * ramp_mass_per_length;
@@ -14756,12 +15389,12 @@ impl<T: Real> Prepared<T> {
         let k_9e3c9e1046 = h_14bd3e67c9;
         let k_9e58485b94 = h_e440db9e8a;
         let k_9e69821f56 = h_0e81779363;
-        let k_9e6c2e3327 = h_84d7d2de94;
-        let k_9e760391cd = h_ebec85abef;
+        let k_9e6c2e3327 = h_f582f31cd8;
+        let k_9e760391cd = h_a53aebdf9a;
         let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9eafb99d04 = h_d68520fedd;
-        let k_9eafbc9d04 = h_753234bce5;
-        let k_9eafbe9d04 = h_20e3966df1;
+        let k_9eafbc9d04 = h_a1fbe22785;
+        let k_9eafbe9d04 = h_06081bf64c;
         let k_9eafbf9d04 = h_ab71968e98;
         let k_9ece33d9ce = h_64aa105d1b;
         let k_9ecf37338d = h_0e81779363;
@@ -14773,11 +15406,11 @@ impl<T: Real> Prepared<T> {
         let k_9ee4fe3a23 = h_e82dcb1423;
         let k_9ee5003a23 = h_1881c66452;
         let k_9ef3e2a5a9 = h_0e81779363;
-        let k_9ef670b76f = h_60480b58e3;
+        let k_9ef670b76f = h_a2e5ad0fab;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9f173c9f12 = h_c57e2a933e;
-        let k_9f2743a31d = h_b93f54af2b;
+        let k_9f2743a31d = h_5c6b809fbf;
         let k_9f293ed4fe = h_6878a1908a;
         let k_9f34e102c5 = h_0e81779363;
         let k_9f4c7e5be1 = h_0e81779363;
@@ -14785,13 +15418,15 @@ impl<T: Real> Prepared<T> {
         let k_9f63728639 = h_e2d798002a;
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fa2a6d953 = h_e440db9e8a;
-        let k_9fa71250a8 = h_26aa5a91c1;
+        let k_9fa71250a8 = h_40a7e7cfca;
         let k_9fad883c4e = h_45b443cda4;
         let k_9fb0f95be7 = h_6881798312;
         let k_9fbd790c17 = h_c4fa5376f2;
         let k_9fe4cdac69 = rocket_mass;
+        let k_9fe58a2ff4 = h_0e81779363;
         let h_ed269e6b98 = T::c(0.08333333333333333) * h_510b13c89f;
         let k_a003432774 = h_ed269e6b98;
+        let k_a00b693fd5 = h_1fe9c8964e;
         let k_a00bf08e2d = rocket_mass;
         let k_a0107c08f0 = h_1fe9c8964e;
         let k_a010a2a707 = h_15d1e0a303;
@@ -14805,7 +15440,7 @@ impl<T: Real> Prepared<T> {
         let k_a06a08a48f = h_14bd3e67c9;
         let k_a070cf9ae5 = h_e440db9e8a;
         let k_a073ce78c9 = h_91f4fcda97;
-        let k_a084498148 = h_84d7d2de94;
+        let k_a084498148 = h_f582f31cd8;
         let k_a09844f5c5 = h_1fe9c8964e;
         let k_a0ca84a46c = h_1fe9c8964e;
         let k_a0de29064f = h_c57e2a933e;
@@ -14831,8 +15466,8 @@ impl<T: Real> Prepared<T> {
         let k_a2041816d4 = h_2d778736f7;
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e1f8bd = h_5a14a8f231;
-        let k_a22109fb83 = h_d951b78a1b;
+        let k_a212e1f8bd = h_de7834afa7;
+        let k_a22109fb83 = h_59cb6436f2;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a2359fe62d = h_0e81779363;
         let k_a23e83cfc7 = h_c57e2a933e;
@@ -14860,13 +15495,13 @@ impl<T: Real> Prepared<T> {
         let k_a272aed1a6 = h_0e81779363;
         let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_e13bded230;
-        let k_a29db22f01 = h_c0f962fffc;
+        let k_a29db22f01 = h_9a44c528ba;
         let k_a2ae51b93b = h_1fe9c8964e;
         let k_a2b0b166cf = h_dd81eee3a6;
         let k_a2b797557f = h_0e81779363;
         let k_a2b847bb21 = h_c18055ba6b;
-        let h_7ad0280c0c = T::c(-0.03333333333333333) * h_a1623482ca;
-        let k_a2db053f7d = h_7ad0280c0c;
+        let h_07c1377937 = T::c(-0.03333333333333333) * h_6bc70a8b7c;
+        let k_a2db053f7d = h_07c1377937;
         let k_a2ef567158 = h_0e81779363;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
@@ -14879,8 +15514,8 @@ impl<T: Real> Prepared<T> {
         let k_a2fc77db39 = h_0e81779363;
         let k_a2feff4423 = h_0e81779363;
         let k_a309f2331c = h_a78c525189;
-        let h_84e5472543 = -(h_b0a395efea);
-        let k_a30ca48eda = h_84e5472543;
+        let h_f2155e2a0f = -(h_f2b85a9d4c);
+        let k_a30ca48eda = h_f2155e2a0f;
         let k_a31f1319fb = h_36b281030b;
         let k_a324a7dc89 = h_1fe9c8964e;
         let k_a33071f1c0 = h_1fe9c8964e;
@@ -14896,7 +15531,7 @@ impl<T: Real> Prepared<T> {
         let k_a354a78fd0 = h_0e81779363;
         let k_a35bb55239 = rocket_mass;
         let k_a3615b1cec = h_88368562fd;
-        let k_a3652b37a6 = h_60480b58e3;
+        let k_a3652b37a6 = h_a2e5ad0fab;
         let k_a36f8056d8 = h_3e90b964c2;
         let k_a38db47a41 = h_1fe9c8964e;
         let k_a3a34a006f = h_55296f2cd6;
@@ -14904,23 +15539,6 @@ impl<T: Real> Prepared<T> {
         let k_a3b72942cc = h_0e81779363;
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
-        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
-        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
-        let k_a3e79d6b13 = h_0c753e0af7;
-        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
-        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
-        let k_a3e79e6b13 = h_b229970a19;
-        let h_faefbaf016 = T::c(17.0) * ramp_length;
-        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
-        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
-        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
-        let k_a3e79f6b13 = h_a70ef604db;
-        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let k_a3f70356a1 = h_0e81779363;
@@ -14948,7 +15566,7 @@ impl<T: Real> Prepared<T> {
         let h_4672e4b423 = T::c(0.009523809523809525) * h_8e029e45ee;
         let k_a4eb2bcb16 = h_4672e4b423;
         let k_a4eb2ccb16 = h_a1dc5b8c56;
-        let k_a4eb2dcb16 = h_a94d7be2da;
+        let k_a4eb2dcb16 = h_e631afa9cc;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
         let k_a4eb32cb16 = h_d1e26f7af6;
         let k_a500a3b0bf = h_1fe9c8964e;
@@ -14960,7 +15578,7 @@ impl<T: Real> Prepared<T> {
         let k_a54c2fa192 = h_8793907c2c;
         let k_a54f3bba28 = h_15d1e0a303;
         let k_a551d364a7 = h_e440db9e8a;
-        let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a55a52bd5f = h_951a5d69bd;
         let k_a56a0f8cdd = h_f32cd54148;
         let h_b806366d5a = h_5bb251456a * h_718efe9ebc;
         let k_a57566d6b8 = h_b806366d5a;
@@ -14970,7 +15588,7 @@ impl<T: Real> Prepared<T> {
         let k_a57569d6b8 = h_63a7c274db;
         let k_a5756cd6b8 = h_8aa179327b;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a57efde10c = h_5e4cbd2432;
+        let k_a57efde10c = h_317747297f;
         let k_a58251a1c9 = h_1fe9c8964e;
         let k_a58cbcccf8 = h_0e81779363;
         let h_860b05e4a5 = T::c(-9.0) * h_8d11b9362b;
@@ -14979,7 +15597,7 @@ impl<T: Real> Prepared<T> {
         let k_a59a6a547a = h_0e81779363;
         let k_a59bc20c1f = h_0e81779363;
         let k_a59da12834 = h_fc69cb6b99;
-        let k_a5a7f2e688 = h_2decb4f7b5;
+        let k_a5a7f2e688 = h_c3c7331a03;
         let k_a5ae80292a = h_e440db9e8a;
         let k_a5afdb4e98 = h_3e90b964c2;
         let k_a5b28dd54d = rocket_mass;
@@ -14987,15 +15605,15 @@ impl<T: Real> Prepared<T> {
         let k_a5ba54a86e = h_1fe9c8964e;
         let k_a5bd8dfee0 = h_4558e3704c;
         let k_a5c74aad29 = rocket_mass;
-        let k_a5cc029c43 = h_ecefdf1771;
+        let k_a5cc029c43 = h_b56cbf699f;
         let k_a5d40d350a = h_7b40b2fdf4;
         let k_a5db176bd8 = h_0e81779363;
-        let k_a5e4dc1f3b = h_be6940a1c1;
+        let k_a5e4dc1f3b = h_4acff7c92e;
         let k_a5f58fc300 = h_07ac98759b;
         let k_a60180a5e9 = h_0e81779363;
         let k_a6261c0cd6 = h_55dc08d122;
         let k_a6281b3e73 = h_0e81779363;
-        let k_a6457b14de = h_4b080660c2;
+        let k_a6457b14de = h_c8898bf871;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
         let k_a663140f20 = rocket_mass;
@@ -15008,12 +15626,13 @@ impl<T: Real> Prepared<T> {
         let k_a6be9fdde0 = h_5249c27cc6;
         let k_a6c0d2f617 = h_1fe9c8964e;
         let k_a6c27f588c = h_724bbe17be;
-        let k_a6c40483a8 = h_fdd2bb4fc7;
+        let k_a6c40483a8 = h_da49a8878f;
         let k_a6e5bc0256 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let k_a6fe5f1363 = h_1156b86966;
-        let k_a710426d24 = h_2cb0b23365;
+        let k_a7027d6c2b = h_dd447a2226;
+        let k_a710426d24 = h_60ee63533a;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
@@ -15028,7 +15647,7 @@ impl<T: Real> Prepared<T> {
         let k_a786cdbd08 = h_6cfff8329e;
         let k_a788208f9c = h_1fe9c8964e;
         let k_a7a124a1b3 = h_9ffe4d7c86;
-        let k_a7a125a1b3 = h_3e474953be;
+        let k_a7a125a1b3 = h_63538d2d05;
         let k_a7a4ee9cbd = h_c57e2a933e;
         let k_a7b6946697 = h_0e81779363;
         let k_a7df5a7c4c = h_e440db9e8a;
@@ -15044,10 +15663,11 @@ impl<T: Real> Prepared<T> {
         let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
-        let k_a865f2cd66 = h_c0a83aec78;
-        let k_a865f5cd66 = h_d292020d06;
-        let k_a8711e2d2c = h_2decb4f7b5;
+        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f5cd66 = h_27a501f5be;
+        let k_a8711e2d2c = h_c3c7331a03;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a883159944 = h_c57e2a933e;
         let h_3ddb8f7607 = h_6fa570b832 * h_fec6234107;
@@ -15061,12 +15681,12 @@ impl<T: Real> Prepared<T> {
         let k_a8b4fdb1b4 = h_674aa800cd;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
-        let k_a8b4ffb1b4 = h_04cb1b03ff;
+        let k_a8b4ffb1b4 = h_edaa665f2e;
         let k_a8bbc457cc = h_0e81779363;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a8e4e88fbf = h_1fe9c8964e;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a910fa1b99 = h_e59d76c20d;
+        let k_a910fa1b99 = h_67744d1280;
         let h_0cf80468cd = T::c(-12.0) * h_424a71d82a;
         let h_1b01a4321c = T::c(12.0) * h_50af629c46 * h_6470360c92;
         let h_f5c5f5fbe6 = h_0cf80468cd + h_1b01a4321c;
@@ -15084,7 +15704,7 @@ impl<T: Real> Prepared<T> {
         let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
         let k_a9ad5181a8 = h_010d0f7df8;
         let k_a9b12abdc8 = h_1fe9c8964e;
-        let k_a9b3481820 = h_84d7d2de94;
+        let k_a9b3481820 = h_f582f31cd8;
         let k_a9c4a1547f = h_4f6e71a2e4;
         let k_a9c6fbbe89 = h_0e81779363;
         let h_5a84e09532 = T::c(-0.002777777777777778) * h_bb9fa26f7c;
@@ -15092,10 +15712,6 @@ impl<T: Real> Prepared<T> {
         let k_a9cb45574e = h_79ec2057e5;
         let k_a9dc816a8d = rocket_mass;
         let k_a9ee9df062 = h_8a5d9741b8;
-        let k_a9f52d44fc = h_1bc239774f;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let k_aa05ff8b1e = h_0e81779363;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1e31bac0 = h_8ddbdcc1b5;
@@ -15140,7 +15756,6 @@ impl<T: Real> Prepared<T> {
         let k_aa44bffbd8 = h_fab28280b2;
         let h_d9b5a449ba = h_a8561161a2 * h_d5163ead9c;
         let k_aa564078eb = h_d9b5a449ba;
-        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
         let k_aa564178eb = h_c9935e5a28;
         let k_aa564778eb = h_16bf5b07a1;
         let k_aa5791fe65 = h_0e81779363;
@@ -15173,19 +15788,6 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
-        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
-        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_e311e9381c;
-        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
-        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_c7fed4c6de;
-        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
-        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
-        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
-        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
-        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
-        let k_ab7ba00d1c = h_d1f883a5b3;
-        let k_ab7ba30d1c = h_0755ca5e96;
         let k_ab876d30b5 = h_0e81779363;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
@@ -15195,6 +15797,7 @@ impl<T: Real> Prepared<T> {
         let h_953758f966 = h_85e4153a4d + ramp_length;
         let h_970bcbbe08 = h_931dbbc63d * h_953758f966;
         let k_abfa3d60c9 = h_970bcbbe08;
+        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
         let h_ca2e8ace27 = T::c(16.0) * ramp_support;
         let h_65c13354db = h_7f3adc5b60 + h_ca2e8ace27;
         let h_5251d7ca12 = h_65c13354db * h_6a3524fce2;
@@ -15204,6 +15807,7 @@ impl<T: Real> Prepared<T> {
         let h_ec6cbaadb8 = h_02cc33e0cd + h_550c9f8224;
         let h_c600b1434c = h_7a182ab7bf * h_ec6cbaadb8;
         let k_abfa3f60c9 = h_c600b1434c;
+        let h_faefbaf016 = T::c(17.0) * ramp_length;
         let h_6b8b5dd3be = h_85e4153a4d + h_faefbaf016;
         let h_18ecdaa2c4 = T::c(2.4) * h_6b8b5dd3be * h_d4da2bbfe1;
         let k_abfa4060c9 = h_18ecdaa2c4;
@@ -15212,8 +15816,8 @@ impl<T: Real> Prepared<T> {
         let k_abffd6c333 = h_6e328098a7;
         let k_ac0a451158 = rocket_mass;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
-        let k_ac1e7cb866 = h_b0d55f4e2c;
+        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
+        let k_ac1e7cb866 = h_bae278a028;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_e3492ea4f5 = T::c(-0.004761904761904762) * h_007a815e86;
@@ -15221,25 +15825,12 @@ impl<T: Real> Prepared<T> {
         let k_ac2f71ebed = h_3de849288f;
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
-        let k_ac44f88863 = h_0755ca5e96;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
-        let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
-        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
-        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
-        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
-        let k_ac44fd8863 = h_25564bc93e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac6727b06f = h_1fe9c8964e;
         let k_ac857e27bd = h_0e81779363;
         let k_ac86cb3b3f = h_c57e2a933e;
-        let k_ac966d0f04 = h_cfe03b5435;
+        let k_ac966d0f04 = h_52d004a073;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acc4b8ed38 = h_fc69cb6b99;
@@ -15260,11 +15851,11 @@ impl<T: Real> Prepared<T> {
         let k_ad426bc217 = h_4f6e71a2e4;
         let k_ad429b9079 = h_36b281030b;
         let k_ad568dafda = h_e440db9e8a;
-        let k_ad58bc26e6 = h_dffc74d225;
+        let k_ad58bc26e6 = h_3f4ed4d9d0;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad67d981bc = h_0e81779363;
         let k_ad80eddc1c = h_21e4471d26;
-        let k_ad8558dcf3 = h_c0f962fffc;
+        let k_ad8558dcf3 = h_9a44c528ba;
         let k_ada0cc9679 = h_36b281030b;
         let k_ada9c26f93 = h_fcc68df7f1;
         let k_adab586488 = h_c57e2a933e;
@@ -15274,10 +15865,7 @@ impl<T: Real> Prepared<T> {
         let k_adc7eaeda4 = h_d8a5cb378c;
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb7737e = h_fe98f79ecb;
-        let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_265848e8ff;
+        let k_addf012ab4 = h_445ac66ced;
         let k_adfede41b8 = h_e9749bbabc;
         let k_ae00c508a5 = h_ed4a788427;
         let k_ae07133a0c = h_c57e2a933e;
@@ -15285,7 +15873,9 @@ impl<T: Real> Prepared<T> {
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae16657947 = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
+        let k_ae34c39f52 = h_1fe9c8964e;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4728fc31 = rocket_mass;
         let k_ae4a09c340 = h_4f6e71a2e4;
@@ -15331,7 +15921,7 @@ impl<T: Real> Prepared<T> {
         let k_af69481377 = h_1fe9c8964e;
         let k_af6953d1c7 = h_1fe9c8964e;
         let k_af6aca5771 = h_eb53bbb13a;
-        let k_af81cad6bf = h_aa2ab089c3;
+        let k_af81cad6bf = h_17f1c72813;
         let k_af8ca02959 = h_0e81779363;
         let k_afaadb7b45 = h_0e81779363;
         let k_afb337c838 = h_a103bf06df;
@@ -15360,20 +15950,78 @@ impl<T: Real> Prepared<T> {
         let k_b08b8d95c8 = h_abb1cc3518;
         let k_b0987840c2 = h_1fe9c8964e;
         let k_b0a3d612cb = h_0e81779363;
-        let h_5d081d8f3f = T::c(-0.000925925925925926) * h_17e1e99b4e * h_6688aaaf73;
-        let k_b0a6a2b435 = h_5d081d8f3f;
+        let h_c4c87c956b = T::c(-0.000925925925925926) * h_0ca8f4d347 * h_17e1e99b4e;
+        let k_b0a6a2b435 = h_c4c87c956b;
         let k_b0b9045605 = h_0e81779363;
         let k_b0bc8ce97e = h_30681fcf3b;
         let k_b0c0c37cc4 = h_c57e2a933e;
         let k_b101ebe321 = h_806a0944a5;
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_09e8caf5f9 = T::c(60.0) * h_29f88c6087;
+        let h_39aaedf86a = T::c(-22222.0) * h_9dcd04426b;
+        let h_d928afcbeb = T::c(18107.0) * h_1fee1cc90a;
+        let h_79d3779249 = h_39aaedf86a + h_d928afcbeb;
+        let h_aeaf719e4e = h_79d3779249 * ramp_length;
+        let h_bdd2c158f1 = h_aeaf719e4e + h_ea4ca24eeb;
+        let h_abbd3912b1 = h_bdd2c158f1 * ramp_length;
+        let h_9220fde97f = h_09e8caf5f9 + h_abbd3912b1;
+        let h_ce39336a76 = h_9220fde97f * ramp_length;
+        let h_eedde2c4da = h_32bfed5724 + h_ce39336a76;
+        let h_aec409414f = h_eedde2c4da * ramp_length;
+        let h_d241ff7220 = T::c(1458.0) * h_815b3cd6b2;
+        let h_340d96c59a = h_aec409414f + h_d241ff7220;
+        let h_54d9d688d2 = h_340d96c59a * ramp_length;
+        let h_dbb076495d = T::c(2187.0) * h_5c40cb00c0;
+        let h_432c4d0c0b = h_54d9d688d2 + h_dbb076495d;
+        let h_d7ac1e1ac5 = T::c(-0.0000081) * h_432c4d0c0b;
+        let k_b11af67593 = h_d7ac1e1ac5;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b121780483 = h_0e81779363;
         let k_b14340b226 = h_c57e2a933e;
         let h_1a5cd2d1bb = h_12e32dc9ae * h_5b5b6c174c * h_c0a22ca4b2;
         let k_b14b717b67 = h_1a5cd2d1bb;
         let k_b14b767b67 = h_935d42703c;
-        let k_b14b777b67 = h_7f05ba5e34;
+        let k_b14b777b67 = h_72fd3c18b7;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -15389,13 +16037,13 @@ impl<T: Real> Prepared<T> {
         let h_e4f11a78e2 = T::c(0.016666666666666666) * h_c75c015ba4;
         let k_b1a8630f41 = h_e4f11a78e2;
         let k_b1b8517f26 = h_01c87a494a;
-        let k_b1ba48e15a = h_2cb252c774;
+        let k_b1ba48e15a = h_562c617b46;
         let k_b1c2247923 = h_1fe9c8964e;
         let k_b1c7b476d2 = rocket_mass;
         let k_b1cd4638a8 = h_fc69cb6b99;
         let k_b1d0cc41bb = rocket_mass;
         let k_b1d314bc5e = h_c57e2a933e;
-        let k_b1d99acca9 = h_ecefdf1771;
+        let k_b1d99acca9 = h_b56cbf699f;
         let k_b1e5d321b0 = h_1fe9c8964e;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_71797d61e8 = h_42f2602eec * riding_mass;
@@ -15421,30 +16069,37 @@ impl<T: Real> Prepared<T> {
         let k_b27396dfa7 = rocket_mass;
         let k_b2759e11ef = h_0e81779363;
         let k_b27be09434 = h_07915b0ca8;
-        let k_b284f9b4f6 = h_652e9ea77f;
-        let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
-        let k_b286fcb97d = h_f63ed7f01d;
+        let k_b284f9b4f6 = h_d99d2081f3;
+        let h_f9f019cc93 = h_65e763c39e * h_7fe5bc33dc;
+        let k_b286fcb97d = h_f9f019cc93;
         let k_b288980a17 = h_0e81779363;
         let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
         let k_b28c0e6c9a = h_4f14d911c3;
-        let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
-        let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
-        let h_1f2636173d = h_f6aec59501 * ramp_length;
+        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_0cd9431154 = h_142b33d9ea + h_88503b8400;
+        let h_499ba2ded6 = h_0cd9431154 * ramp_length;
+        let h_4a01a6024f = h_499ba2ded6 + h_5259e7fcd5;
+        let h_89da09d0ce = T::c(-0.125) * h_4a01a6024f;
+        let k_b2954d3e7f = h_89da09d0ce;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_653e6e7365 = h_f97ec30195 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
-        let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
         let h_d74796b8a0 = h_5ec9703597 * rocket_mass;
-        let h_8a7c3211ff = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_831629bf48 + h_ca355debad + h_d74796b8a0;
-        let h_bb69592d28 = T::c(3.0) * h_8a7c3211ff;
-        let h_3775c24157 = h_1f2636173d + h_bb69592d28;
-        let h_637e473542 = T::c(0.16666666666666666) * h_3775c24157;
-        let k_b2a0e46813 = h_637e473542;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
+        let h_55c67ee7a7 = carriage_z * carriage_z;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_848796465c = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_d74796b8a0 + h_ea8e0537be;
+        let h_2ffdd5cd0a = T::c(3.0) * h_848796465c;
+        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
+        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
+        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_cf531aea23 = h_2ffdd5cd0a + h_34c9c8f306;
+        let h_062e1d38da = T::c(0.16666666666666666) * h_cf531aea23;
+        let k_b2a0e46813 = h_062e1d38da;
         let k_b2a246f783 = h_0e81779363;
         let k_b2bbb634a1 = rocket_mass;
         let k_b2bbf02285 = h_1fe9c8964e;
@@ -15452,6 +16107,7 @@ impl<T: Real> Prepared<T> {
         let k_b2da3be6e5 = h_9d54cd2822;
         let k_b2da3ce6e5 = h_baef32e235;
         let k_b2e16cb409 = h_1fe9c8964e;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2fc8eb1c2 = h_4f6e71a2e4;
         let k_b2fd2dccf4 = h_db941e9a01;
@@ -15514,11 +16170,6 @@ impl<T: Real> Prepared<T> {
         let k_b4005776e8 = h_4f6e71a2e4;
         let k_b408d111d2 = h_a7f40eb19d;
         let k_b408d286aa = h_1fe9c8964e;
-        let h_fb339555cd = h_df963dd87c * h_f95a41e4f7;
-        let k_b411666d12 = h_fb339555cd;
-        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
-        let k_b411686d12 = h_a5e911a62e;
-        let k_b411696d12 = h_e6997e48ff;
         let k_b4380c2040 = h_a103bf06df;
         let k_b43a622d38 = h_1fe9c8964e;
         let k_b44784086f = h_32fb570c91;
@@ -15532,11 +16183,12 @@ impl<T: Real> Prepared<T> {
         let k_b477aa98a0 = h_bcaa8d1793;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_7260ba8a54;
+        let k_b48dfe027d = h_4f8333164d;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b5212707a8 = h_aa8d9a0527;
         let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
@@ -15544,6 +16196,7 @@ impl<T: Real> Prepared<T> {
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b5278bb4fc = h_4f6e71a2e4;
+        let k_b530fc0ad9 = h_0e81779363;
         let k_b556a6c941 = h_e13bded230;
         let k_b5621741bc = h_f73e90d628;
         let k_b56ca77443 = h_0e81779363;
@@ -15565,8 +16218,9 @@ impl<T: Real> Prepared<T> {
         let k_b616717df6 = h_df58037708;
         let k_b61d7d3538 = h_0e81779363;
         let k_b625d10437 = h_1fe9c8964e;
+        let k_b632482e5c = h_d9b5a449ba;
+        let k_b6324b2e5c = h_d16e7331ff;
         let h_1deb066f33 = T::c(69.0) * h_29f88c6087;
-        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
         let h_3a9a525053 = h_3bf62ad014 + h_a00776857f;
         let h_f6a9056eda = h_3a9a525053 * ramp_length;
         let h_e70d2ec6a8 = h_4939d33d30 + h_f6a9056eda;
@@ -15589,8 +16243,8 @@ impl<T: Real> Prepared<T> {
         let k_b6aae9dff2 = h_36b281030b;
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
-        let k_b6d0dcbf00 = h_20e3966df1;
-        let k_b6d0dfbf00 = h_e59d76c20d;
+        let k_b6d0dcbf00 = h_06081bf64c;
+        let k_b6d0dfbf00 = h_67744d1280;
         let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
         let k_b6e0983bf6 = rocket_mass;
@@ -15629,7 +16283,7 @@ impl<T: Real> Prepared<T> {
         let k_b7df8411a7 = h_35ac32db74;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_c0a83aec78;
+        let k_b7f0fda45f = h_afcac5950b;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -15641,6 +16295,13 @@ impl<T: Real> Prepared<T> {
         let k_b85b7ff029 = h_1fe9c8964e;
         let k_b878527f91 = rocket_mass;
         let k_b88e446626 = h_483cbd6584;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_0882e94863 = h_91db9b1b42 + h_f0c13401b6;
+        let h_48503348c7 = T::c(-0.005) * h_0882e94863;
+        let k_b893595abb = h_48503348c7;
         let k_b896700b80 = h_35ac32db74;
         let h_e5f1097068 = T::c(0.16666666666666666) * h_89e613965b;
         let k_b8a475a34e = h_e5f1097068;
@@ -15655,7 +16316,7 @@ impl<T: Real> Prepared<T> {
         let k_b8f653b64b = rocket_mass;
         let k_b8fd3a372c = rocket_mass;
         let k_b907a8654c = h_0e81779363;
-        let k_b911a908f2 = h_7a5d5da37c;
+        let k_b911a908f2 = h_51ac0551e2;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b935301647 = h_6e328098a7;
@@ -15684,25 +16345,21 @@ impl<T: Real> Prepared<T> {
         let k_b9e6c60ce9 = h_b20aad09fe;
         let k_b9ea9894fa = h_0c6601f26d;
         let k_b9ec85ca5e = h_36b281030b;
-        let k_b9f180049d = h_3e474953be;
+        let k_b9f180049d = h_63538d2d05;
         let h_1ca0c9cd7c = T::c(0.5) * h_7c55ea4916;
         let k_b9f6876817 = h_1ca0c9cd7c;
         let k_ba04db0a52 = h_9f6c29308b;
         let k_ba0979ae78 = h_0e81779363;
         let k_ba1225c21d = h_76a1066a3a;
-        let k_ba1d8bbcc9 = h_14c090ac45;
+        let k_ba1d8bbcc9 = h_56ae37a485;
         let k_ba234264db = h_1fe9c8964e;
-        let h_13239462bf = T::c(5.0) * h_4caf691911;
-        let h_e55c1b28a7 = h_13239462bf + h_3f8e133414;
-        let h_66fad2ba66 = T::c(-0.00009259259259259259) * h_17e1e99b4e * h_e55c1b28a7;
-        let k_ba3c625e97 = h_66fad2ba66;
-        let h_46bde8cce5 = T::c(0.000013227513227513228) * h_5281d2229e;
-        let k_ba3d509a80 = h_46bde8cce5;
+        let h_17f13d38a7 = T::c(5.0) * h_e7ed1b7e2d;
+        let h_fe026d3cdf = h_17f13d38a7 + h_5b915afe17;
+        let h_9f6dd818b4 = T::c(-0.00009259259259259259) * h_17e1e99b4e * h_fe026d3cdf;
+        let k_ba3c625e97 = h_9f6dd818b4;
+        let h_a417ad69fc = T::c(0.000013227513227513228) * h_71bf685401;
+        let k_ba3d509a80 = h_a417ad69fc;
         let k_ba4022b846 = h_c57e2a933e;
-        let k_ba53c8b857 = h_1bc239774f;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -15731,20 +16388,21 @@ impl<T: Real> Prepared<T> {
         let k_bb5106be1d = h_4f6e71a2e4;
         let k_bb64cdc3ed = h_4f6e71a2e4;
         let k_bb73e8aea6 = h_1fe9c8964e;
+        let k_bb811eaa1f = h_569431c7e7;
         let k_bba49f18e7 = h_1fe9c8964e;
-        let k_bbadfcec44 = h_0d5f108a02;
+        let k_bbadfcec44 = h_285a833047;
         let k_bbb42b8260 = h_1fe9c8964e;
         let k_bbd1a1bfcc = rocket_mass;
         let h_26c4cc2f55 = T::c(0.000925925925925926) * h_1a1f5e124d;
         let k_bbd3020196 = h_26c4cc2f55;
         let k_bbe27be5aa = h_0e81779363;
         let k_bbf7e2b3ef = h_1fe9c8964e;
-        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
-        let k_bbfd37f597 = h_937a82151f;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd39f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd3af597 = h_5237b48b72;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd3af597 = h_c4bad1b079;
         let h_a36231b26a = T::c(-0.016666666666666666) * h_084b96851c;
         let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
         let h_f50623012c = h_a36231b26a * h_b561e7ddb4;
@@ -15758,8 +16416,66 @@ impl<T: Real> Prepared<T> {
         let k_bc0b12be1a = h_05766642f1;
         let k_bc1a008d48 = rocket_mass;
         let k_bc258de0da = h_1fe9c8964e;
-        let k_bc29563ea3 = h_aa2ab089c3;
+        let k_bc29563ea3 = h_17f1c72813;
+        let k_bc2ff6c4dd = h_a7932e5189;
         let k_bc349cf0c7 = rocket_mass;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let h_0bcf6d804c = T::c(3711.0) * h_1fee1cc90a;
+        let h_20c748136b = T::c(-4686.0) * h_9dcd04426b;
+        let h_c3f2e6b0e8 = h_0bcf6d804c + h_20c748136b;
+        let h_c99b2d1622 = h_c3f2e6b0e8 * ramp_length;
+        let h_985d952f3d = h_4939d33d30 + h_c99b2d1622;
+        let h_9a530dc962 = h_985d952f3d * ramp_length;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_f6f4303184 = h_9a530dc962 + h_a671e0a510;
+        let h_8e3410febc = h_f6f4303184 * ramp_length;
+        let h_b8fe8c2dc4 = h_06806ba481 + h_8e3410febc;
+        let h_7748ae2253 = h_b8fe8c2dc4 * ramp_length;
+        let h_82f0024d9c = T::c(384.0) * h_815b3cd6b2;
+        let h_14c56c7e1b = h_7748ae2253 + h_82f0024d9c;
+        let h_7a40590737 = h_14c56c7e1b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_6f73c5e696 = h_7a40590737 + h_97f0ca0078;
+        let h_2511819f2d = T::c(-0.000034133333333333334) * h_6f73c5e696;
+        let k_bc400d74cb = h_2511819f2d;
         let k_bc461886ba = h_97ce58d482;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
@@ -15775,7 +16491,7 @@ impl<T: Real> Prepared<T> {
         let k_bc7f8d4a9c = h_fc69cb6b99;
         let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_0239fa2a6a;
-        let k_bc80c321f9 = h_7452464361;
+        let k_bc80c321f9 = h_8901d38812;
         let h_5c21a26d1f = h_af097dce8f * h_d15b438ea2;
         let k_bc80c521f9 = h_5c21a26d1f;
         let k_bc8252beea = h_1fe9c8964e;
@@ -15802,7 +16518,7 @@ impl<T: Real> Prepared<T> {
         let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
         let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
-        let k_bd49000970 = h_dffc74d225;
+        let k_bd49000970 = h_3f4ed4d9d0;
         let k_bd4df2e564 = h_4f6e71a2e4;
         let k_bd50b31916 = h_f55487d40c;
         let k_bd53f8bd2c = h_fcc68df7f1;
@@ -15814,7 +16530,7 @@ impl<T: Real> Prepared<T> {
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd886bee2f = h_0e81779363;
         let k_bd8d333784 = h_1fe9c8964e;
-        let k_bd96c09a05 = h_4b080660c2;
+        let k_bd96c09a05 = h_c8898bf871;
         let k_bd972069c9 = rocket_mass;
         let k_bda7e391fd = h_1fe9c8964e;
         let k_bda96c30e6 = h_c57e2a933e;
@@ -15822,14 +16538,15 @@ impl<T: Real> Prepared<T> {
         let k_bdc02b5009 = rocket_mass;
         let h_673a0f9d9b = h_446a32e2b9 * h_539f114df9;
         let k_bdc72c631d = h_673a0f9d9b;
-        let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
-        let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
-        let h_80679c762f = h_1f30c9fef1 * ramp_length;
-        let h_9cb0b777e9 = T::c(25.0) * h_edcf68b115;
-        let h_c2e149054a = h_80679c762f + h_9cb0b777e9;
         let h_c51110102e = T::c(2.4) * h_79f1264f85;
-        let h_7960c002c4 = h_c2e149054a * h_c51110102e;
-        let k_bdc72f631d = h_7960c002c4;
+        let h_9cb0b777e9 = T::c(25.0) * h_edcf68b115;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
+        let h_963c9be6ac = T::c(-20.0) * h_2b062210a1;
+        let h_a375c338ba = h_473a416d93 + h_963c9be6ac;
+        let h_a03dd89452 = h_a375c338ba * ramp_length;
+        let h_d52833995e = h_9cb0b777e9 + h_a03dd89452;
+        let h_f204553ab8 = h_c51110102e * h_d52833995e;
+        let k_bdc72f631d = h_f204553ab8;
         let k_bdc731631d = h_a1bc8781d8;
         let k_bdc732631d = h_10237f260a;
         let k_bdcc95f4c4 = h_1fe9c8964e;
@@ -15873,25 +16590,11 @@ impl<T: Real> Prepared<T> {
         let k_bf32bd6b4f = h_eb53bbb13a;
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
-        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
-        let k_bf4b7c373c = h_7e7e9a3d5d;
-        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
-        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
-        let k_bf4b7d373c = h_d436003d8d;
-        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
-        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
-        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_bf9c2043d1 = h_21e4471d26;
@@ -15927,8 +16630,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
-        let k_c05c154349 = h_68182e3467;
+        let h_afb218383b = T::c(12.0) * h_52c1272977;
+        let k_c05c154349 = h_afb218383b;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -15947,13 +16650,14 @@ impl<T: Real> Prepared<T> {
         let k_c094c2fcff = h_0e81779363;
         let k_c0957c63aa = h_513145bb64;
         let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09f75e9aa = rocket_mass;
         let k_c0a363621a = h_0e81779363;
         let k_c0a371a396 = h_593714ee45;
         let k_c0a95a4c88 = h_4f6e71a2e4;
         let k_c0bb927ef3 = rocket_mass;
         let k_c0c4181cf3 = rocket_mass;
         let k_c0c85a5f0e = h_1fe9c8964e;
-        let k_c0d12ba986 = h_ebec85abef;
+        let k_c0d12ba986 = h_a53aebdf9a;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c0e6b9da48 = h_0e81779363;
@@ -15962,13 +16666,14 @@ impl<T: Real> Prepared<T> {
         let k_c122b271d2 = rocket_mass;
         let k_c126a21d62 = h_0e81779363;
         let k_c126e08d97 = h_0e81779363;
-        let k_c135382d62 = h_5127725d6d;
+        let k_c135382d62 = h_0f15556330;
         let k_c140fcf2a3 = h_a78c525189;
+        let k_c1515fbe4a = h_1fe9c8964e;
         let k_c154a4af3b = h_6d86ecf403;
         let k_c161170bfe = h_14bd3e67c9;
         let k_c162312ba3 = h_e440db9e8a;
         let k_c1632f933d = h_9ffe4d7c86;
-        let k_c16330933d = h_3e474953be;
+        let k_c16330933d = h_63538d2d05;
         let k_c180c247f8 = h_e12c88439f;
         let k_c18e20a949 = h_4f6e71a2e4;
         let k_c19b35dbb3 = h_0e81779363;
@@ -15986,7 +16691,7 @@ impl<T: Real> Prepared<T> {
         let h_54e635adb8 = T::c(3.0) * h_ef528c0b5c;
         let k_c1e1d237fd = h_54e635adb8;
         let k_c21836681c = h_bb5b4e51d5;
-        let k_c21d458fac = h_e87398c5e2;
+        let k_c21d458fac = h_2b6c296beb;
         let k_c222aa996d = rocket_mass;
         let k_c223a56bbc = rocket_mass;
         let k_c2274b5017 = rocket_mass;
@@ -15998,13 +16703,74 @@ impl<T: Real> Prepared<T> {
         let k_c25656804d = h_4f6e71a2e4;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
-        let k_c26a691ba7 = h_753234bce5;
+        let k_c26a691ba7 = h_a1fbe22785;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
+        let h_14ffa50d1c = T::c(1215.0) * h_651ec603d0;
+        let h_2d3741a342 = T::c(131441.0) * h_1fee1cc90a;
+        let h_bf16e30dde = T::c(-245706.0) * h_9dcd04426b;
+        let h_bef4e63903 = h_2d3741a342 + h_bf16e30dde;
+        let h_317505812d = h_bef4e63903 * ramp_length;
+        let h_5c85713487 = T::c(98415.0) * h_b04482ee9e;
+        let h_f770cd9979 = h_317505812d + h_5c85713487;
+        let h_3b7dcc61cd = h_f770cd9979 * ramp_length;
+        let h_6c1bab933b = T::c(14580.0) * h_29f88c6087;
+        let h_4800f99f60 = h_3b7dcc61cd + h_6c1bab933b;
+        let h_2a93b37eb6 = h_4800f99f60 * ramp_length;
+        let h_0b6155c4e5 = h_14ffa50d1c + h_2a93b37eb6;
+        let h_5f088b444a = h_0b6155c4e5 * ramp_length;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_93a7f5be3a = h_5f088b444a + h_71803fa00e;
+        let h_e2592cc0df = h_93a7f5be3a * ramp_length;
+        let h_72ac14603d = h_5c40cb00c0 + h_e2592cc0df;
+        let h_afb87c2109 = T::c(-0.000000033333333333333334) * h_72ac14603d;
+        let k_c26cb83397 = h_afb87c2109;
         let k_c270af4188 = h_e440db9e8a;
         let k_c27546e12d = rocket_mass;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
         let k_c28278e203 = h_0e81779363;
-        let k_c282a963e5 = h_5e4cbd2432;
+        let k_c282a963e5 = h_317747297f;
         let k_c2893a1488 = h_c57e2a933e;
         let k_c2980bc565 = h_fcc68df7f1;
         let k_c2a50e8fae = h_f333e14148;
@@ -16016,7 +16782,7 @@ impl<T: Real> Prepared<T> {
         let k_c2d545eae4 = rocket_mass;
         let k_c2ea205e73 = h_3e90b964c2;
         let k_c2f178c253 = rocket_mass;
-        let k_c2fe1bafb3 = h_b93f54af2b;
+        let k_c2fe1bafb3 = h_5c6b809fbf;
         let k_c300cc1707 = h_0e81779363;
         let k_c3269b9476 = rocket_mass;
         let k_c33732ab49 = h_8726f8b042;
@@ -16030,7 +16796,7 @@ impl<T: Real> Prepared<T> {
         let h_66d078e951 = T::c(-0.016666666666666666) * h_29732ea92d;
         let k_c3b3f36b9d = h_66d078e951;
         let k_c3cc2e173f = h_0e81779363;
-        let k_c3dc01a3e9 = h_5a14a8f231;
+        let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3e23992d4 = h_0e81779363;
         let k_c403b10b41 = h_1fe9c8964e;
         let k_c42230ca58 = h_1fe9c8964e;
@@ -16053,7 +16819,7 @@ impl<T: Real> Prepared<T> {
         let k_c4e21f1295 = h_30681fcf3b;
         let k_c4ef41d3d3 = h_1fe9c8964e;
         let k_c4f911e7ba = h_e13bded230;
-        let k_c5049b083d = h_be6940a1c1;
+        let k_c5049b083d = h_4acff7c92e;
         let k_c5076192be = h_0e81779363;
         let k_c50765727f = h_fc69cb6b99;
         let k_c51a55ba65 = h_0e81779363;
@@ -16093,7 +16859,7 @@ impl<T: Real> Prepared<T> {
         let k_c69acf6f50 = h_1fe9c8964e;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_a0aed43cf9;
+        let k_c6b0ca882d = h_560918845e;
         let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -16139,13 +16905,13 @@ impl<T: Real> Prepared<T> {
         let h_5ebca2494f = h_bc79ee60d4 * h_c3bb3ff214;
         let k_c7080a00f8 = h_5ebca2494f;
         let k_c7085b9f76 = h_e2d798002a;
-        let k_c715c73173 = h_66fad2ba66;
+        let k_c715c73173 = h_9f6dd818b4;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
         let k_c732a9e46b = rocket_mass;
         let k_c742378302 = h_47cdd5f329;
         let k_c7433b7812 = h_1fe9c8964e;
-        let k_c757ed41c6 = h_c0a83aec78;
+        let k_c757ed41c6 = h_afcac5950b;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
         let k_c764c41791 = h_1da98d1ef8;
@@ -16164,16 +16930,12 @@ impl<T: Real> Prepared<T> {
         let h_0ac50f0967 = T::c(-0.3333333333333333) * h_1a299ed483;
         let k_c795a75cdb = h_0ac50f0967;
         let k_c7a59b8258 = h_1fe9c8964e;
-        let k_c7c86c3066 = h_2199a9c853;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
-        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
-        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
-        let k_c7d0be12b8 = h_42ad85368c;
+        let k_c7c86c3066 = h_e7755f9922;
         let k_c7d633fdcb = h_0e81779363;
         let k_c7da0162eb = rocket_mass;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c7f953a423 = rocket_mass;
         let k_c815548ed7 = h_0e81779363;
         let k_c82c5f8e51 = h_36b281030b;
@@ -16182,13 +16944,6 @@ impl<T: Real> Prepared<T> {
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
         let k_c83eaa6616 = rocket_mass;
-        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
-        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
-        let k_c84541ec11 = h_6a1c44a891;
-        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
-        let k_c84542ec11 = h_c42244ec06;
-        let k_c84543ec11 = h_f07bf053a0;
-        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c84974bca6 = h_a8bb552b1a;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -16202,7 +16957,7 @@ impl<T: Real> Prepared<T> {
         let k_c8884c3be3 = rocket_mass;
         let k_c889178042 = h_9947b1ccbb;
         let k_c8ceaa84fe = h_0e81779363;
-        let k_c8d55bc709 = h_84d7d2de94;
+        let k_c8d55bc709 = h_f582f31cd8;
         let k_c8d8f6a644 = h_4f6e71a2e4;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c9006f18da = rocket_mass;
@@ -16275,9 +17030,9 @@ impl<T: Real> Prepared<T> {
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
         let k_cb486d6210 = h_db941e9a01;
-        let k_cb5092eb9d = h_79ad2fc9a5;
-        let k_cb5093eb9d = h_ae40e9357a;
-        let k_cb5094eb9d = h_4d6e97ef7f;
+        let k_cb5092eb9d = h_1ff44b8d27;
+        let k_cb5093eb9d = h_70d4e799c9;
+        let k_cb5094eb9d = h_cc92d2da3a;
         let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5e0206f7 = h_e14fd72b95;
         let k_cb5e0306f7 = h_c66ccfd1ff;
@@ -16338,7 +17093,7 @@ impl<T: Real> Prepared<T> {
         let k_cd411eb388 = rocket_mass;
         let k_cd477f5279 = h_0e81779363;
         let k_cd649e1d19 = h_0e81779363;
-        let k_cd67c672d8 = h_16acf1b3d3;
+        let k_cd67c672d8 = h_681563ea2a;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd9a9566d6 = h_0e81779363;
         let k_cd9cf6566a = rocket_mass;
@@ -16351,7 +17106,7 @@ impl<T: Real> Prepared<T> {
         let k_cdc9a51f3c = h_c57e2a933e;
         let k_cdd18f043c = h_0e81779363;
         let k_cdd61b64e3 = h_1da98d1ef8;
-        let k_cdf338b75d = h_66fad2ba66;
+        let k_cdf338b75d = h_9f6dd818b4;
         let k_cdf34a7588 = h_2dbcaaefcc;
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
@@ -16387,16 +17142,11 @@ impl<T: Real> Prepared<T> {
         let k_cee3f1be9c = h_a78c525189;
         let k_cef7ffb517 = h_bcaa8d1793;
         let k_cf05ec29de = h_0e81779363;
-        let k_cf11399ca0 = h_79ad2fc9a5;
-        let k_cf113a9ca0 = h_ae40e9357a;
-        let k_cf113b9ca0 = h_4d6e97ef7f;
-        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf33f712bc = h_265848e8ff;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -16409,8 +17159,6 @@ impl<T: Real> Prepared<T> {
         let k_cf4d2fc7b9 = h_8ddbdcc1b5;
         let k_cf4feac765 = h_15d1e0a303;
         let k_cf64fb6c5d = h_1fe9c8964e;
-        let k_cf6b891729 = h_e6997e48ff;
-        let k_cf6b8c1729 = h_2e8a5e4bb0;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf8edf42e4 = rocket_mass;
         let k_cf958b6eff = h_07ac98759b;
@@ -16418,9 +17166,9 @@ impl<T: Real> Prepared<T> {
         let k_cfa47f6246 = h_c0e9156f04;
         let k_cfacff6f2c = h_47cdd5f329;
         let k_cfb2bb3609 = h_0e81779363;
-        let h_6e58bd0412 = T::c(0.000925925925925926) * h_bdc4a21dac;
-        let k_cfb6379493 = h_6e58bd0412;
-        let k_cfc292a7e3 = h_439a625714;
+        let h_9a55ac6466 = T::c(0.000925925925925926) * h_70e416776c;
+        let k_cfb6379493 = h_9a55ac6466;
+        let k_cfc292a7e3 = h_29773f48e5;
         let k_cfd0589035 = rocket_mass;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
@@ -16436,6 +17184,11 @@ impl<T: Real> Prepared<T> {
         let k_d070422204 = h_0e81779363;
         let k_d079dca13f = h_bcaa8d1793;
         let k_d07a930b3a = h_db941e9a01;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_7fd041a94c = h_5259e7fcd5 + h_66c61933c1;
+        let h_3804b0a80f = T::c(-0.02) * h_7fd041a94c;
+        let k_d0808b0b14 = h_3804b0a80f;
         let k_d08498f10d = rocket_mass;
         let k_d0a5bb1623 = h_55dc08d122;
         let k_d0b2493983 = h_4d4e096633;
@@ -16458,16 +17211,13 @@ impl<T: Real> Prepared<T> {
         let k_d163bf99ba = h_21e4471d26;
         let k_d16a178eeb = h_0e81779363;
         let k_d16b6ad3a4 = h_0e81779363;
-        let k_d177ea5734 = h_135b432026;
+        let k_d177ea5734 = h_0f9d41a368;
         let k_d181bb0414 = h_f723d41944;
         let k_d1881f1a73 = h_0e81779363;
         let k_d1a459d2b0 = h_0e81779363;
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
-        let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_33490cc9f4;
-        let k_d1be277e0f = h_518c371493;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1cd3fc8ec = h_1fe9c8964e;
         let h_957a1ff14b = T::c(-8.0) * h_50af629c46;
@@ -16502,33 +17252,20 @@ impl<T: Real> Prepared<T> {
         let k_d24dfdb2ee = h_c57e2a933e;
         let k_d2568f37e1 = h_fc69cb6b99;
         let k_d25dec0b86 = h_5832317bce;
-        let k_d2683e73d0 = h_9f5de77dd2;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
-        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
-        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
-        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
-        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
-        let k_d26a41f2e6 = h_548542fef0;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
-        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
-        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_f8e506f321;
-        let h_2a61c0e6de = h_7f3755528e * h_9cf355f44e;
-        let k_d26d899153 = h_2a61c0e6de;
-        let k_d27371b2d0 = h_be6940a1c1;
+        let k_d2683e73d0 = h_e83a58b0ac;
+        let h_76faa25582 = h_3dbfab9e02 * h_9cf355f44e;
+        let k_d26d899153 = h_76faa25582;
+        let k_d27371b2d0 = h_4acff7c92e;
         let k_d276797b97 = h_eb53bbb13a;
         let k_d2859c7fdc = h_c57e2a933e;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2b46863a7 = h_fdd2bb4fc7;
+        let k_d2b46863a7 = h_da49a8878f;
         let k_d2c392661e = h_f0eea8786f;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
-        let k_d2e79daee7 = h_fdd2bb4fc7;
+        let k_d2e79daee7 = h_da49a8878f;
         let k_d2ecb7760c = h_e440db9e8a;
         let k_d2ef1f4c53 = h_1fe9c8964e;
         let k_d2f2278af8 = h_e3d4e5356c;
@@ -16536,11 +17273,10 @@ impl<T: Real> Prepared<T> {
         let k_d31a1be364 = h_6e328098a7;
         let k_d31defcb1e = h_8ddbdcc1b5;
         let k_d333c2796a = h_4f6e71a2e4;
-        let k_d357e34cbf = h_aa2ab089c3;
+        let k_d357e34cbf = h_17f1c72813;
         let k_d35c121f70 = h_1fe9c8964e;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
-        let k_d371e9320c = h_49b15e4975;
         let k_d38371205f = h_c6dfa486a3;
         let k_d3931b61f1 = h_21e4471d26;
         let k_d395e8e459 = h_2986915827;
@@ -16562,13 +17298,13 @@ impl<T: Real> Prepared<T> {
         let k_d4115e8e9c = h_1fe9c8964e;
         let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d424025e9b = h_aa2ab089c3;
+        let k_d424025e9b = h_17f1c72813;
         let k_d42640cc57 = h_0e81779363;
-        let h_31d81ebd38 = h_6f5ff5352d * h_9dd13e57af * h_d16e7331ff;
-        let k_d476ee77a3 = h_31d81ebd38;
+        let h_febfe78252 = h_9dd13e57af * h_c640db9867 * h_d16e7331ff;
+        let k_d476ee77a3 = h_febfe78252;
         let k_d482725d39 = h_1fe9c8964e;
         let k_d4944ff0cc = h_faf5cc7876;
-        let k_d4a8e848be = h_aa2ab089c3;
+        let k_d4a8e848be = h_17f1c72813;
         let k_d4ac2ac62e = h_c53a5efe87;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let k_d4c9de1199 = h_e440db9e8a;
@@ -16590,15 +17326,16 @@ impl<T: Real> Prepared<T> {
         let k_d53285e119 = h_64aa0f8809;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
         let k_d552f38d08 = h_9372c77e38;
+        let k_d55856684e = h_0e81779363;
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
         let k_d5a3b36d6e = h_03c896a33f;
-        let h_ce1cd34447 = T::c(-0.016666666666666666) * h_433442638f;
-        let k_d5a7b45c0b = h_ce1cd34447;
+        let h_580ca92b0c = T::c(-0.016666666666666666) * h_70992edbf2;
+        let k_d5a7b45c0b = h_580ca92b0c;
         let k_d5d43ea0b7 = rocket_mass;
         let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_1768d5ac09;
+        let k_d5f6a91a70 = h_f6a0053e1f;
         let k_d5fd27f1af = h_0b606b693e;
         let k_d6093f9e8a = h_1fe9c8964e;
         let h_58d1e4d40f = h_e5eaa4473e * h_ed2d883284;
@@ -16639,7 +17376,7 @@ impl<T: Real> Prepared<T> {
         let k_d798a1af7e = h_d542f11f31;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
-        let k_d7aa649f92 = h_b0d55f4e2c;
+        let k_d7aa649f92 = h_bae278a028;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7c04e9b92 = h_0e81779363;
         let k_d7c1bd3fda = h_35ac32db74;
@@ -16648,10 +17385,8 @@ impl<T: Real> Prepared<T> {
         let k_d7ec88aeeb = h_0e81779363;
         let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8bd430e = h_0cedb48a9d;
-        let k_d7f8c459d9 = h_e6997e48ff;
-        let k_d7f8c759d9 = h_fb339555cd;
         let k_d80842bf63 = h_673a0f9d9b;
-        let k_d80843bf63 = h_cd50187367;
+        let k_d80843bf63 = h_61d26fa062;
         let k_d80844bf63 = h_db6d2f8c2c;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
         let k_d80845bf63 = h_16cf3db1da;
@@ -16659,7 +17394,7 @@ impl<T: Real> Prepared<T> {
         let k_d8424b6c48 = h_c57e2a933e;
         let k_d852aad041 = h_0e81779363;
         let k_d85f72a9e0 = h_4f6e71a2e4;
-        let k_d87856fa54 = h_ecefdf1771;
+        let k_d87856fa54 = h_b56cbf699f;
         let k_d87c09dbd6 = h_f32cd54148;
         let k_d88c1b39b2 = h_95888d7b2a;
         let k_d8a9eb540b = h_c57e2a933e;
@@ -16679,6 +17414,8 @@ impl<T: Real> Prepared<T> {
         let k_d91bcf94ed = h_673c418b7e;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
+        let k_d930216bbf = h_405d722fd4;
+        let k_d930246bbf = h_d73df65a3f;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
         let k_d95febe5ad = h_04f8f5bdf2;
@@ -16700,8 +17437,8 @@ impl<T: Real> Prepared<T> {
         let k_da2196dc10 = h_6e328098a7;
         let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
-        let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
-        let k_da44beeaa2 = h_6f06764a07;
+        let h_ef86f51488 = h_12bdc3beb0 * h_9fbc8db05c;
+        let k_da44beeaa2 = h_ef86f51488;
         let h_d89dbc4b71 = T::c(-0.0031746031746031746) * h_76755df803;
         let k_da47673d91 = h_d89dbc4b71;
         let k_da50f96810 = h_c57e2a933e;
@@ -16719,10 +17456,10 @@ impl<T: Real> Prepared<T> {
         let k_daf49286f6 = h_1fe9c8964e;
         let k_dafa7e5ac0 = h_c57e2a933e;
         let k_db0092bcec = h_0e81779363;
-        let k_db06786a57 = h_a310ad7917;
+        let k_db06786a57 = h_de6b709ca0;
         let k_db2075f090 = h_56b66b8d62;
         let k_db20bae850 = h_e0dc533c25;
-        let k_db596c9b67 = h_1d6dfd4a6f;
+        let k_db596c9b67 = h_171049ce7f;
         let k_db7b3e3ba7 = h_c7d3d2ba7f;
         let k_db7f6af870 = h_0c6601f26d;
         let k_db83deb97c = rocket_mass;
@@ -16734,10 +17471,10 @@ impl<T: Real> Prepared<T> {
         let k_dbdf81f7e0 = h_14bd3e67c9;
         let k_dbed0677e3 = h_1fe9c8964e;
         let k_dbf32b957a = rocket_mass;
-        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
-        let k_dc00b01819 = h_74e736198f;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
         let k_dc0b6e29d3 = h_0e81779363;
-        let k_dc1a879fea = h_0d5fa8e7bb;
+        let k_dc1a879fea = h_aa5a76bdfd;
         let k_dc1d5cdb29 = h_14bd3e67c9;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc31439730 = h_0e81779363;
@@ -16751,6 +17488,7 @@ impl<T: Real> Prepared<T> {
         let k_dc5958b7bd = h_454b762aa3;
         let k_dc5cbad81f = h_3e90b964c2;
         let k_dc5d948de2 = h_0e81779363;
+        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
         let h_d4a8cbfc3f = -(h_75da81431b);
         let k_dc62cc4f94 = h_d4a8cbfc3f;
         let k_dc62cd4f94 = h_c6dfa486a3;
@@ -16761,6 +17499,8 @@ impl<T: Real> Prepared<T> {
         let k_dcb1e688bf = h_0e81779363;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd27d4a3e5 = h_21e4471d26;
         let k_dd2844826c = h_0e81779363;
         let k_dd33d4fa3d = h_bca96e44b7;
@@ -16777,7 +17517,7 @@ impl<T: Real> Prepared<T> {
         let k_dd9c545c97 = h_1fe9c8964e;
         let k_dd9d8b9d20 = h_319d69cd7a;
         let k_dd9fc9edfc = h_fc69cb6b99;
-        let k_dda37afbc1 = h_9b880d2e26;
+        let k_dda37afbc1 = h_dc2241cbd7;
         let k_ddaf6b314a = h_eb53bbb13a;
         let h_c548d2c5cc = T::c(0.016666666666666666) * h_db7bc716a3;
         let k_ddc067923d = h_c548d2c5cc;
@@ -16805,9 +17545,9 @@ impl<T: Real> Prepared<T> {
         let k_deb1e90583 = h_a4c113b7e6;
         let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
         let k_deb73568ea = h_8eb0a75250;
-        let k_deb73868ea = h_dc9da2bdb1;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73a68ea = h_1a5cd2d1bb;
-        let k_deb73b68ea = h_20e3f58e90;
+        let k_deb73b68ea = h_99c1ec8b0a;
         let k_dec4c7a86d = h_db941e9a01;
         let k_deccd785d7 = h_1da98d1ef8;
         let k_decf171246 = rocket_mass;
@@ -16850,11 +17590,6 @@ impl<T: Real> Prepared<T> {
         let k_e0079c992d = h_ba593ba890;
         let k_e008fdf413 = h_a31b5c3f1c;
         let k_e01acc7f02 = h_1fe9c8964e;
-        let k_e020d64388 = h_d55def9027;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
-        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
-        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
-        let k_e020d94388 = h_66890052c6;
         let k_e0383c1bdd = h_36b281030b;
         let k_e06c4a56ec = h_0e81779363;
         let k_e081393130 = h_0e81779363;
@@ -16868,12 +17603,10 @@ impl<T: Real> Prepared<T> {
         let k_e0dd15f323 = h_c57e2a933e;
         let k_e0e17f4f57 = h_4f6e71a2e4;
         let k_e0e309ee84 = h_b295e24f35;
+        let k_e0eba4593d = h_1fe9c8964e;
         let k_e0f698c254 = h_1fe9c8964e;
         let k_e10b7fa09c = h_0e81779363;
         let k_e121c59a60 = h_0e81779363;
-        let h_c85654c6ad = T::c(6.0) * h_3766643022;
-        let h_6c0ef59630 = h_3754956b2a + h_c85654c6ad;
-        let k_e12a4d12c6 = h_6c0ef59630;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e13f7fb9f1 = rocket_mass;
@@ -16899,11 +17632,11 @@ impl<T: Real> Prepared<T> {
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e21b1e6115 = h_e5f1097068;
         let k_e23401fe6e = h_e10117c534;
-        let h_b1914628b4 = T::c(-0.000462962962962963) * h_46aaa8fd18;
-        let k_e23c80e217 = h_b1914628b4;
+        let h_43ba7c84fd = T::c(-0.000462962962962963) * h_6dccd14f59;
+        let k_e23c80e217 = h_43ba7c84fd;
         let k_e2426eaa24 = h_f333e14148;
-        let k_e242a71142 = h_360a4b7852;
-        let k_e24f47e26d = h_fb8db5174f;
+        let k_e242a71142 = h_ac3543beeb;
+        let k_e24f47e26d = h_3b84f8bdb3;
         let k_e24fb06071 = h_2d778736f7;
         let k_e25784fd24 = h_1fe9c8964e;
         let k_e25c0e2401 = h_1fe9c8964e;
@@ -16914,8 +17647,6 @@ impl<T: Real> Prepared<T> {
         let k_e283b1b900 = h_d3f0c6521e;
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
-        let k_e296ea8867 = h_fb339555cd;
-        let k_e296ed8867 = h_e6997e48ff;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2af377157 = h_0e81779363;
         let k_e2b688e85f = h_fc69cb6b99;
@@ -16930,10 +17661,10 @@ impl<T: Real> Prepared<T> {
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
-        let k_e344bc0f95 = h_1458e5f575;
-        let k_e350f480e3 = h_4b080660c2;
+        let k_e344bc0f95 = h_de50c134b8;
+        let k_e350f480e3 = h_c8898bf871;
         let k_e35a0f59cc = h_0e81779363;
-        let k_e35e3a5467 = h_439a625714;
+        let k_e35e3a5467 = h_29773f48e5;
         let k_e3697e3b80 = h_0e81779363;
         let k_e3705d0eab = h_0e81779363;
         let k_e37144836d = h_c57e2a933e;
@@ -16945,7 +17676,7 @@ impl<T: Real> Prepared<T> {
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
-        let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3abd5b0d7 = h_970a600c21;
         let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3c7f234a3 = h_1fe9c8964e;
         let k_e3d160843c = h_b07f281c51;
@@ -16973,9 +17704,9 @@ impl<T: Real> Prepared<T> {
         let h_1a0b05ef94 = h_919cbba54a * h_a272403f70;
         let k_e49ef9661e = h_1a0b05ef94;
         let k_e4a0171872 = h_36b281030b;
-        let h_ffc9e5698e = T::c(0.3333333333333333) * h_3775c24157;
-        let k_e4c7ca6ad2 = h_ffc9e5698e;
-        let k_e4ccf296a2 = h_a310ad7917;
+        let h_c0bb351c18 = T::c(0.3333333333333333) * h_cf531aea23;
+        let k_e4c7ca6ad2 = h_c0bb351c18;
+        let k_e4ccf296a2 = h_de6b709ca0;
         let k_e4d556fcf9 = h_0c6601f26d;
         let k_e4d91fefb7 = h_eb53bbb13a;
         let k_e4e2b0e837 = h_30681fcf3b;
@@ -16994,8 +17725,8 @@ impl<T: Real> Prepared<T> {
         let k_e568c9494f = h_0e81779363;
         let k_e56d0f188a = rocket_mass;
         let k_e578e2fd4c = h_35ac32db74;
-        let h_fd71f25e6b = T::c(0.05) * h_54cdde9989;
-        let k_e57a0f12f1 = h_fd71f25e6b;
+        let h_8083f020f3 = T::c(0.05) * h_056bf151c9;
+        let k_e57a0f12f1 = h_8083f020f3;
         let k_e58701af95 = h_5043f15532;
         let k_e598cd0b3b = h_0e81779363;
         let k_e5a48b1a6e = h_5738f990b6;
@@ -17003,12 +17734,12 @@ impl<T: Real> Prepared<T> {
         let k_e5db917243 = rocket_mass;
         let k_e5dccff5ab = h_e3a5ff66aa;
         let k_e5e6e35422 = h_532b717602;
-        let h_06d434bd48 = -(h_6aa39a5c68);
-        let k_e5eb0af87c = h_06d434bd48;
+        let h_a4b2806670 = -(h_ebef8c3228);
+        let k_e5eb0af87c = h_a4b2806670;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
-        let h_d8030ee0ef = T::c(0.007142857142857143) * h_c19e119c8c;
-        let k_e62a707071 = h_d8030ee0ef;
+        let h_c40541f049 = T::c(0.007142857142857143) * h_29bb3f13fe;
+        let k_e62a707071 = h_c40541f049;
         let k_e62e1a13f0 = h_9ffe4d7c86;
         let k_e62f487817 = h_11dac7b477;
         let k_e633553e21 = h_1fe9c8964e;
@@ -17026,11 +17757,11 @@ impl<T: Real> Prepared<T> {
         let k_e6cf3f169a = h_db941e9a01;
         let k_e6d097d319 = h_e440db9e8a;
         let k_e6dbc866f6 = h_efe7cf7d7a;
-        let k_e6de8be0db = h_dffc74d225;
+        let k_e6de8be0db = h_3f4ed4d9d0;
         let k_e6df444a91 = h_0e81779363;
-        let k_e6e4fb5a06 = h_0745211d18;
+        let k_e6e4fb5a06 = h_33fad56096;
         let k_e6f2e9b10f = h_ef8c7c7b82;
-        let k_e6fdc902ee = h_d2a4c67540;
+        let k_e6fdc902ee = h_7a19fa854d;
         let k_e71e840ee3 = h_8918125f3c;
         let k_e73df69bca = h_0e81779363;
         let k_e741ee9715 = h_4f6e71a2e4;
@@ -17038,7 +17769,7 @@ impl<T: Real> Prepared<T> {
         let k_e75d29a51c = h_eb53bbb13a;
         let h_bfd155a2af = T::c(0.0031746031746031746) * h_d5a96b82ca;
         let k_e772bec18b = h_bfd155a2af;
-        let k_e772c0c18b = h_a94d7be2da;
+        let k_e772c0c18b = h_e631afa9cc;
         let k_e772c1c18b = h_952ef23a82;
         let k_e772c3c18b = h_639da08cc3;
         let k_e7766d7458 = h_68e780515a;
@@ -17056,8 +17787,8 @@ impl<T: Real> Prepared<T> {
         let k_e7d62a6cf3 = h_dd647669c2;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
-        let h_2a3339c6a5 = T::c(0.002380952380952381) * h_cbd4e44225;
-        let k_e7f56860c9 = h_2a3339c6a5;
+        let h_d67ad1da2a = T::c(0.002380952380952381) * h_7237333017;
+        let k_e7f56860c9 = h_d67ad1da2a;
         let k_e7fea051ee = h_eb53bbb13a;
         let k_e808864492 = h_1da98d1ef8;
         let k_e80e5fa598 = h_7e2b8bbce4;
@@ -17069,7 +17800,7 @@ impl<T: Real> Prepared<T> {
         let k_e85c4adfbc = h_6881798312;
         let k_e87533c9ed = h_fcc68df7f1;
         let k_e87b540aee = h_1fe9c8964e;
-        let k_e884b2daf9 = h_d17cff98a2;
+        let k_e884b2daf9 = h_2f06bb1b1e;
         let k_e89b7e3dba = h_8ddbdcc1b5;
         let k_e8adafc70a = h_c57e2a933e;
         let k_e8cc2ab789 = h_68a68f3003;
@@ -17077,14 +17808,15 @@ impl<T: Real> Prepared<T> {
         let k_e8f1d893bd = girder_stiffness;
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c922bb2 = h_47cdd5f329;
-        let k_e91a558ded = h_c0a83aec78;
-        let k_e91a568ded = h_50cc29dd68;
+        let k_e91a558ded = h_afcac5950b;
+        let k_e91a568ded = h_a1e810f15a;
         let k_e91a578ded = h_d542f11f31;
         let k_e91a588ded = h_27add7c6f2;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e950a92f48 = h_efd80b25f5;
         let k_e95148a132 = h_e0dc533c25;
+        let k_e9585f7ac8 = h_03f787a449;
         let h_702903e179 = h_73c30a36ab * h_d0414fcf66;
         let k_e95e3ada6e = h_702903e179;
         let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
@@ -17094,6 +17826,8 @@ impl<T: Real> Prepared<T> {
         let k_e99ee1e48c = h_bf42b846d7;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let k_e9eb327cd8 = h_0e81779363;
         let k_e9ee60e174 = h_6881798312;
@@ -17105,19 +17839,14 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
-        let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
-        let k_ea534b4dcc = h_97b7982916;
-        let k_ea534d4dcc = h_a5d0dc9a0a;
-        let k_ea534e4dcc = h_a56d6eca29;
-        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea7379b339 = h_fcc68df7f1;
         let k_ea7b1ad917 = h_0cedb48a9d;
         let k_ea80a59228 = h_0e81779363;
-        let k_ea9ec050e9 = h_b93f54af2b;
+        let k_ea9ec050e9 = h_5c6b809fbf;
         let k_eaa0d6197f = h_4f6e71a2e4;
         let k_eaa116824c = h_e440db9e8a;
-        let k_eaa8786209 = h_aa2ab089c3;
+        let k_eaa8786209 = h_17f1c72813;
         let k_eaa974558e = h_1fe9c8964e;
         let k_eab03e89c5 = h_fed14a3e65;
         let k_eab03f89c5 = h_f490559b3d;
@@ -17129,14 +17858,12 @@ impl<T: Real> Prepared<T> {
         let k_eb051bef70 = h_6881798312;
         let k_eb325c26e5 = h_680523816a;
         let k_eb4ce1d0eb = h_35ac32db74;
-        let k_eb509e625d = h_e6997e48ff;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb9305c829 = rocket_mass;
         let k_eb946c6997 = h_5832317bce;
         let k_eb9b3c3fef = h_c57e2a933e;
-        let k_eb9bc41a2a = h_ecefdf1771;
+        let k_eb9bc41a2a = h_b56cbf699f;
         let k_eba0208398 = h_defaf12507;
         let k_eba838a378 = h_8ddbdcc1b5;
         let k_ebc20cb9eb = h_eb53bbb13a;
@@ -17144,17 +17871,17 @@ impl<T: Real> Prepared<T> {
         let k_ebccf7ab5b = h_e073948109;
         let k_ebd0be25ae = rocket_mass;
         let k_ebd5db744d = h_fcc68df7f1;
-        let h_664ae77ea8 = T::c(-0.016666666666666666) * h_1d12931a7f;
-        let k_ebde6578b9 = h_664ae77ea8;
+        let h_fd775bede7 = T::c(-0.016666666666666666) * h_4e4d4cd13e;
+        let k_ebde6578b9 = h_fd775bede7;
         let k_ebe1acacfa = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
-        let k_ec1705d039 = h_6f06764a07;
+        let k_ec1705d039 = h_ef86f51488;
         let k_ec20b54f76 = h_0e81779363;
         let h_f2339c9cdb = cm_height * h_8f21f83c47;
         let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec462419bb = h_f723d41944;
-        let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec4f0a3eca = h_d99d2081f3;
         let k_ec583a6cfc = h_1fe9c8964e;
         let k_ec62901fbe = h_1fe9c8964e;
         let k_ec631b6ac9 = h_adf94cd3c4;
@@ -17163,14 +17890,6 @@ impl<T: Real> Prepared<T> {
         let k_ec74b136a5 = h_36b281030b;
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
-        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
-        let k_ecc58672f7 = h_566f1b8f2a;
-        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
-        let k_ecc58b72f7 = h_9087410b88;
-        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
-        let k_ecc58c72f7 = h_840fec00cc;
-        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
-        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecd5583adf = h_0c6601f26d;
         let k_ecd77f1e09 = h_eb53bbb13a;
         let k_ecf9208f83 = h_c57e2a933e;
@@ -17178,6 +17897,8 @@ impl<T: Real> Prepared<T> {
         let k_ed17c00778 = h_e86751510a;
         let k_ed1a4f1006 = h_0e81779363;
         let k_ed1ab84d94 = h_1fe9c8964e;
+        let h_06e08b6a02 = T::c(-0.08) * h_f31169683f;
+        let k_ed2076edd1 = h_06e08b6a02;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed4b9d49c9 = h_a8863a77ea;
@@ -17198,27 +17919,26 @@ impl<T: Real> Prepared<T> {
         let k_edff65351f = h_eb53bbb13a;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
-        let h_338eb179f5 = T::c(-0.016666666666666666) * h_945a3ebede;
-        let k_ee3e0eaf51 = h_338eb179f5;
+        let h_9eb2a8f9bd = T::c(-0.016666666666666666) * h_23d37dc5d4;
+        let k_ee3e0eaf51 = h_9eb2a8f9bd;
         let k_ee5f802e8b = pivot_z;
         let k_ee621a7f93 = h_0e81779363;
         let k_ee643a87ba = h_c4fa5376f2;
-        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
         let k_ee78d64fc8 = h_4c79ede582;
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee9cc9f8be = h_6d86ecf403;
         let k_ee9f42c7a1 = h_0e81779363;
         let k_eea046b540 = h_1da98d1ef8;
-        let k_eea72d31b2 = h_a310ad7917;
+        let k_eea72d31b2 = h_de6b709ca0;
         let k_eeaabe681d = h_35ac32db74;
-        let k_eeb39407cd = h_d70c16d9fd;
+        let k_eeb39407cd = h_951a5d69bd;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eec627c560 = h_4f6e71a2e4;
         let k_eed4b9340a = h_c27bbaa631;
         let k_eee504ab8a = h_425cc2405d;
         let k_eee62d3b90 = h_1fe9c8964e;
-        let h_1c9d1056fb = T::c(0.16666666666666666) * h_1f2636173d;
-        let k_eeed68a406 = h_1c9d1056fb;
+        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
+        let k_eeed68a406 = h_0f1dc08e02;
         let k_eefeb9293f = h_0e81779363;
         let k_ef0ef0cad8 = h_0e81779363;
         let k_ef3936bce4 = h_47cdd5f329;
@@ -17228,7 +17948,7 @@ impl<T: Real> Prepared<T> {
         let k_ef5c0d6281 = h_5832317bce;
         let k_ef72d10522 = h_1fe9c8964e;
         let k_ef839286a3 = h_b6fd064d9b;
-        let k_ef839386a3 = h_ae24faad01;
+        let k_ef839386a3 = h_dcb034baf7;
         let k_ef839586a3 = h_3e98f19761;
         let k_ef839886a3 = h_297b7aeb3b;
         let k_ef84e6b680 = h_0e81779363;
@@ -17241,14 +17961,14 @@ impl<T: Real> Prepared<T> {
         let k_efa004798a = h_be97b72d33;
         let k_efabf9df4b = rocket_mass;
         let k_efbd0ffb3c = h_c57e2a933e;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc6c1d934 = h_14bd3e67c9;
         let k_efda349415 = h_1fe9c8964e;
         let k_efdfd73616 = h_b20aad09fe;
         let k_efee716141 = h_f9c32c44b4;
         let k_eff5015cf9 = h_c57e2a933e;
         let k_f012f97c48 = h_1fe9c8964e;
-        let k_f01529cf37 = h_d55def9027;
-        let k_f0152acf37 = h_14499f08a0;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
         let k_f025c64170 = h_024bef8227;
@@ -17272,17 +17992,6 @@ impl<T: Real> Prepared<T> {
         let k_f0ef7cbdc9 = h_5770be6412;
         let k_f116047ded = rocket_mass;
         let k_f11fda3b15 = h_35ac32db74;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_0755ca5e96;
         let k_f12d85e531 = h_56bb665b96;
         let k_f1334615f7 = pivot_z;
         let k_f145e5a2f3 = h_1fe9c8964e;
@@ -17293,16 +18002,6 @@ impl<T: Real> Prepared<T> {
         let k_f178dcb715 = h_0e81779363;
         let k_f18ebf4675 = rocket_mass;
         let k_f196e3b62f = h_47cdd5f329;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
-        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
-        let k_f1ab2ee7c8 = h_c957fd77ed;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
-        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
-        let k_f1ab2fe7c8 = h_565520e7b9;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b5272bd4 = h_ed4a788427;
         let k_f1b6820615 = h_ae8d9da7a4;
@@ -17314,36 +18013,32 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_baa711eb30;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_338eb179f5;
+        let k_f2169f5471 = h_9eb2a8f9bd;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22730f249 = h_1fe9c8964e;
         let k_f22b2493cf = h_1fe9c8964e;
         let k_f22dcca0a3 = h_5a70d07437;
-        let k_f233639235 = h_fb8db5174f;
-        let k_f234a96ec0 = h_664ae77ea8;
+        let k_f233639235 = h_3b84f8bdb3;
+        let k_f234a96ec0 = h_fd775bede7;
         let k_f236888382 = h_0e81779363;
-        let h_429e7e0ee0 = T::c(0.00009259259259259259) * h_4e81320b16;
-        let k_f243fe4c38 = h_429e7e0ee0;
+        let h_2962105df1 = T::c(0.00009259259259259259) * h_91d8c02ee5;
+        let k_f243fe4c38 = h_2962105df1;
         let k_f24572edfa = h_0e81779363;
-        let h_a93d74c9ca = h_16bb0c2146 * h_51b1c11da3;
-        let h_2f80d6f58c = T::c(0.16666666666666666) * h_a93d74c9ca;
-        let k_f256e709e3 = h_2f80d6f58c;
+        let h_d831ab64b9 = h_16bb0c2146 * h_38ee93bace;
+        let h_9922f044a7 = T::c(0.16666666666666666) * h_d831ab64b9;
+        let k_f256e709e3 = h_9922f044a7;
         let k_f2684bba6c = h_4f6e71a2e4;
         let k_f28b089d45 = h_0e81779363;
         let k_f29658d3ee = h_76ed16e3d7;
         let k_f29659d3ee = h_86422b7cd6;
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
-        let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
-        let h_17ec2b5a2e = h_d72e8f0ba5 + h_ed7de3c55a;
-        let k_f298cb6260 = h_17ec2b5a2e;
         let k_f29ef41453 = rocket_mass;
         let k_f2accf0b2a = h_56f3f6abbe;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
-        let k_f2e7ccb2fc = h_2cb252c774;
+        let k_f2e7ccb2fc = h_562c617b46;
         let k_f2ebb30610 = h_1fe9c8964e;
         let k_f2fdd562ff = rocket_mass;
         let k_f3094ea7a2 = rocket_mass;
@@ -17362,20 +18057,22 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
         let h_3b59f7560a = h_6dc7394986 * h_c06dfab173;
         let k_f37664d998 = h_3b59f7560a;
         let k_f37666d998 = h_a4483d479f;
-        let k_f37667d998 = h_0efb6fad4a;
+        let k_f37667d998 = h_635af2a995;
         let k_f387805071 = h_c27bbaa631;
         let k_f388b5cd7c = rocket_mass;
         let k_f39f1d2b94 = h_f32cd54148;
-        let k_f39fd44b6d = h_be6940a1c1;
+        let k_f39fd44b6d = h_4acff7c92e;
         let k_f3a32a24cb = h_1fe9c8964e;
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
+        let k_f3ab7516cf = h_1fe9c8964e;
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3c0e2d281 = h_ed29fa2100;
@@ -17386,14 +18083,11 @@ impl<T: Real> Prepared<T> {
         let k_f3c85d378d = h_0e81779363;
         let k_f3cdddabcd = h_0e81779363;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_f359e030ca = h_2b062210a1 * h_3465344359;
-        let h_89b66a8cde = h_d72e8f0ba5 + h_f359e030ca;
-        let k_f3d5bca868 = h_89b66a8cde;
         let k_f3ebca7687 = h_1fe9c8964e;
         let k_f3ebd1a068 = h_1fe9c8964e;
         let k_f3f6cba537 = h_9f6c29308b;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
         let k_f4266a6202 = h_35ac32db74;
         let k_f43fc76890 = rocket_mass;
         let k_f452d84cc4 = h_9c57153ca8;
@@ -17404,7 +18098,7 @@ impl<T: Real> Prepared<T> {
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
-        let k_f489a7fecd = h_fdd2bb4fc7;
+        let k_f489a7fecd = h_da49a8878f;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f48f498680 = h_18cdfcdc85;
         let k_f492ffefd3 = h_532b717602;
@@ -17417,6 +18111,7 @@ impl<T: Real> Prepared<T> {
         let k_f4de0ae233 = h_8d885cd1f4;
         let k_f4e093c57c = h_1fe9c8964e;
         let k_f4f0ad158e = h_e14fd72b95;
+        let k_f4f0be83fe = h_1fe9c8964e;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
         let k_f51b9fc17d = rocket_mass;
@@ -17450,24 +18145,22 @@ impl<T: Real> Prepared<T> {
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f5fda0b3b6 = h_e440db9e8a;
         let k_f60bc46601 = h_0e81779363;
+        let k_f6112e691b = h_1fe9c8964e;
         let k_f615dd67d4 = h_010d0f7df8;
         let k_f61f585394 = rocket_mass;
         let k_f6270e5959 = h_1fe9c8964e;
-        let k_f6364bcd9d = h_e87398c5e2;
+        let k_f6364bcd9d = h_2b6c296beb;
         let h_8aa2738361 = h_6916c0587d * h_ca7438a34b;
         let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
         let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
-        let h_f9f8dd9a2b = h_5c2b39a7c7 + h_fcef7b1c5f;
-        let k_f63ef1569b = h_f9f8dd9a2b;
+        let h_52dd9c7d12 = h_5c2b39a7c7 + h_a1ca3f120b;
+        let k_f63ef1569b = h_52dd9c7d12;
         let k_f63f0909ad = h_1fe9c8964e;
-        let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
-        let k_f63f710f01 = h_bcf56426ce;
+        let h_8edc50397b = T::c(-0.03333333333333333) * h_3a47067fb4;
+        let k_f63f710f01 = h_8edc50397b;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
-        let k_f65622323c = h_e6997e48ff;
-        let k_f65623323c = h_a5e911a62e;
-        let k_f65625323c = h_fb339555cd;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f66ae28846 = h_f333e14148;
         let k_f66cbe46fe = h_6881798312;
@@ -17478,10 +18171,11 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_346de8ae78;
+        let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6addc2275 = h_e440db9e8a;
+        let k_f6b727f96a = h_1fe9c8964e;
         let k_f6c155bc3f = h_f32cd54148;
         let k_f6fadc8113 = h_0e81779363;
         let k_f704acaae4 = h_1fe9c8964e;
@@ -17507,12 +18201,12 @@ impl<T: Real> Prepared<T> {
         let k_f7c61e6674 = h_3b03d724de;
         let k_f7e0626ca5 = rocket_mass;
         let k_f7e7ad268b = h_aa8d9a0527;
-        let h_e99ace636a = h_3c132b9cde * h_7a402b5b5c;
-        let h_a8f3cf91ee = h_98215528fe + h_e99ace636a;
-        let h_dfd6a95e9a = h_a8f3cf91ee * ramp_length;
-        let h_9abb6f6987 = h_dfd6a95e9a + h_e740014ceb;
-        let h_b1fe0a3ebe = h_9abb6f6987 * h_c51d3c1730;
-        let k_f7e7c13d59 = h_b1fe0a3ebe;
+        let h_3a5ec72a56 = T::c(-6.0) * h_8dbed87d34;
+        let h_c04a8e33b4 = h_2d68f0464a + h_3a5ec72a56;
+        let h_9c629ac8ab = h_c04a8e33b4 * ramp_length;
+        let h_c15a3bfebf = h_9c629ac8ab + h_e740014ceb;
+        let h_f2e721158a = h_c15a3bfebf * h_c51d3c1730;
+        let k_f7e7c13d59 = h_f2e721158a;
         let k_f7ecc2bab1 = rocket_mass;
         let h_6d389144ad = T::c(-96.0) * h_50af629c46;
         let k_f7fbef3149 = h_6d389144ad;
@@ -17524,13 +18218,12 @@ impl<T: Real> Prepared<T> {
         let k_f8282c44ac = h_0e81779363;
         let k_f83fd658f4 = h_0e81779363;
         let k_f85ba14577 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
-        let k_f880e6d98b = h_e87398c5e2;
-        let k_f8905fc6d4 = h_98215528fe;
-        let k_f89060c6d4 = h_c0d7fc20c4;
+        let k_f880e6d98b = h_2b6c296beb;
+        let k_f8905fc6d4 = h_2d68f0464a;
+        let k_f89060c6d4 = h_8bf1641a10;
         let k_f8a2e1144b = h_36b281030b;
         let k_f8ae6103d9 = h_0e81779363;
         let k_f8b9707496 = h_36b281030b;
@@ -17554,8 +18247,8 @@ impl<T: Real> Prepared<T> {
         let k_f91a6f6bb0 = h_fc69cb6b99;
         let k_f929d4d602 = h_30681fcf3b;
         let k_f92b39a507 = h_0e81779363;
-        let h_b852102f82 = T::c(-0.007142857142857143) * h_919f1138e2;
-        let k_f92e84ef46 = h_b852102f82;
+        let h_4362170860 = T::c(-0.007142857142857143) * h_4d9b2d4991;
+        let k_f92e84ef46 = h_4362170860;
         let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f92f694a5f = h_1fe9c8964e;
         let k_f93b1becae = h_e13bded230;
@@ -17568,30 +18261,26 @@ impl<T: Real> Prepared<T> {
         let k_f97e833cb7 = h_20c35a82b8;
         let k_f9907e9651 = rocket_mass;
         let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f994c7e8ab = h_5d081d8f3f;
+        let k_f994c7e8ab = h_c4c87c956b;
         let k_f99af24148 = h_dc1a7f77cf;
         let k_f9b8b5aeb8 = h_c57e2a933e;
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
         let k_f9c1846378 = h_8ddbdcc1b5;
-        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
-        let k_f9d0b2299f = h_fcd56182da;
-        let k_f9d801a961 = h_50cc29dd68;
+        let h_e2093a71cb = h_82c18aad4d * h_a6d6f77c49;
+        let k_f9d0b2299f = h_e2093a71cb;
+        let k_f9d801a961 = h_a1e810f15a;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_a725f3779d = cm_height * h_9eb954c0ca;
-        let h_cebbce4814 = h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3 + h_a725f3779d;
-        let h_a6f9034b70 = gravity * h_cebbce4814;
-        let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
-        let k_f9d9faa03c = h_1940c30286;
+        let h_177ab5e9e6 = h_32e5f1cb63 + h_78aa5ab5a7 + h_7f4812e227 + h_930be219a3
+            + h_a725f3779d;
+        let h_45ef7c8612 = gravity * h_177ab5e9e6;
+        let h_daa03a9741 = h_45ef7c8612 + h_986b306633 + h_a8095d87f3;
+        let k_f9d9faa03c = h_daa03a9741;
         let k_f9eb8599c9 = h_1fe9c8964e;
         let k_f9f086f221 = h_c57e2a933e;
         let k_f9f7e70195 = h_c331d7b384;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
-        let k_fa15243ec8 = h_b9bc02f51b;
-        let k_fa1e7a4b31 = h_89b66a8cde;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
@@ -17607,9 +18296,8 @@ impl<T: Real> Prepared<T> {
         let k_fa71d956a7 = h_eb53bbb13a;
         let k_fa7256cd20 = h_0e81779363;
         let k_fa731fc2bb = h_0e81779363;
-        let k_fa83c012d4 = h_0755ca5e96;
         let k_fa874373fe = h_3ebd0d1629;
-        let k_fa874573fe = h_9b880d2e26;
+        let k_fa874573fe = h_dc2241cbd7;
         let k_fa874673fe = h_5738f990b6;
         let k_fa874873fe = h_71fb84c7f7;
         let h_131c27094f = T::c(0.5) * carriage_mass;
@@ -17625,9 +18313,11 @@ impl<T: Real> Prepared<T> {
         let k_fa9c01d8ec = h_17c7ffb045;
         let k_fa9cfebb16 = rocket_mass;
         let k_faa4a15f3f = h_0e81779363;
-        let k_faa54098a7 = h_c7eedebe8e;
+        let k_faa54098a7 = h_ae10dc2e91;
         let k_fab6348500 = h_28785c973a;
-        let k_fadac9146f = h_3e474953be;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
+        let k_fadac9146f = h_63538d2d05;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fae5890809 = h_0e81779363;
         let k_faed078015 = h_1fe9c8964e;
@@ -17636,7 +18326,7 @@ impl<T: Real> Prepared<T> {
         let k_fb03f3b7f6 = h_0dd1abc304;
         let k_fb06267a11 = h_c57e2a933e;
         let k_fb13e3f6ae = h_0e81779363;
-        let k_fb15aba7bf = h_ae24faad01;
+        let k_fb15aba7bf = h_dcb034baf7;
         let k_fb16693dab = h_0e81779363;
         let k_fb1e14e2db = h_f333e14148;
         let k_fb42f8e13a = h_30681fcf3b;
@@ -17661,8 +18351,8 @@ impl<T: Real> Prepared<T> {
         let k_fbcc1c0f32 = h_cb8ea66141;
         let k_fbcd0cb1c8 = h_0e81779363;
         let k_fbeec7655f = h_f9fc668ce4;
-        let h_38ec3731fd = -(h_da4dbdf868);
-        let k_fbef89d92a = h_38ec3731fd;
+        let h_2553d5e805 = -(h_cb6c76c94a);
+        let k_fbef89d92a = h_2553d5e805;
         let k_fc01e1d6d4 = h_0e81779363;
         let k_fc2edec71f = h_1fe9c8964e;
         let k_fc56f3c9e8 = h_c57e2a933e;
@@ -17675,7 +18365,6 @@ impl<T: Real> Prepared<T> {
         let k_fc8986e458 = h_47cdd5f329;
         let k_fc8dbc43a2 = h_0e81779363;
         let k_fca38f0d34 = rocket_mass;
-        let k_fcad41605f = h_48ed08adf3;
         let k_fcb53837ce = h_1fe9c8964e;
         let k_fcd3594a39 = h_1fe9c8964e;
         let k_fcdc284585 = h_14bd3e67c9;
@@ -17683,6 +18372,7 @@ impl<T: Real> Prepared<T> {
         let k_fce9a3caf5 = rocket_mass;
         let k_fcf17285ff = h_8ddbdcc1b5;
         let k_fd11410ac0 = h_8ddbdcc1b5;
+        let h_62c2ffb246 = T::c(4.0) * h_57f0befe84;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -17701,13 +18391,12 @@ impl<T: Real> Prepared<T> {
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
-        let h_fb74ef0b68 = h_50ff316469 * h_c5e9027b04 * h_f8cff2ec95;
-        let h_d8bf84b516 = h_c4d4f1ae84 + h_fb74ef0b68;
-        let h_1164dc2427 = h_0ff00f4e4f * h_d8bf84b516;
+        let h_ff01ef8435 = h_6a512a8187 * h_c5e9027b04 * h_ca7438a34b;
+        let h_d2352819b0 = h_c4d4f1ae84 + h_ff01ef8435;
+        let h_7354be86e1 = h_0ff00f4e4f * h_d2352819b0;
         let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
-        let h_3899aeeb57 = h_1164dc2427 + h_b421313f79;
-        let h_8526b3c3ac = h_3899aeeb57 * ramp_support;
-        let h_c445b7fbf3 = h_e9a8ac71da * h_f35116e773;
+        let h_02bada771c = h_7354be86e1 + h_b421313f79;
+        let h_a7aa8b380c = h_02bada771c * ramp_support;
         let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -17727,12 +18416,12 @@ impl<T: Real> Prepared<T> {
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
         let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
-        let h_d888ed2388 = h_8526b3c3ac + h_c445b7fbf3 + h_cf401c5aa9;
-        let k_fd2d014617 = h_d888ed2388;
+        let h_2025cb308b = h_62c2ffb246 + h_a7aa8b380c + h_cf401c5aa9;
+        let k_fd2d014617 = h_2025cb308b;
         let k_fd3975a4fd = rocket_mass;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd412d4015 = h_86422b7cd6;
-        let k_fd412e4015 = h_9b880d2e26;
+        let k_fd412e4015 = h_dc2241cbd7;
         let k_fd41334015 = h_2986915827;
         let k_fd4a454024 = h_1fe9c8964e;
         let k_fd5a1a1a4d = h_fc69cb6b99;
@@ -17764,22 +18453,17 @@ impl<T: Real> Prepared<T> {
         let k_fe28700303 = h_e12c88439f;
         let k_fe49b00a40 = h_0e81779363;
         let k_fe4d9b69f3 = h_36b281030b;
-        let h_463be35d61 = T::c(-0.3333333333333333) * h_a93d74c9ca;
-        let k_fe52e33fb0 = h_463be35d61;
-        let k_fe547d31dc = h_cde07bd767;
+        let h_eb6c710d60 = T::c(-0.3333333333333333) * h_d831ab64b9;
+        let k_fe52e33fb0 = h_eb6c710d60;
+        let k_fe547d31dc = h_825c92968e;
         let k_fe5df774a2 = h_1fe9c8964e;
         let k_fe5ed1a7b9 = h_8ddbdcc1b5;
-        let k_fe6cec94a0 = h_360a4b7852;
+        let k_fe6cec94a0 = h_ac3543beeb;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755c5b7c = h_03c896a33f;
         let k_fe755e5b7c = h_e9f4143333;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe83e9a86f = h_e6997e48ff;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_60ff22d6da;
-        let k_fe87139fed = h_fe98f79ecb;
-        let k_fe87189fed = h_0755ca5e96;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
@@ -17792,8 +18476,8 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let h_6fb9c76dd6 = h_7a402b5b5c * h_a36231b26a;
-        let k_ff096635ca = h_6fb9c76dd6;
+        let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
+        let k_ff096635ca = h_74c40c27cd;
         let k_ff2909e3f6 = h_e1ac83d9e3;
         let k_ff2aef864e = h_35ac32db74;
         let k_ff30221d12 = h_35ac32db74;
@@ -17830,9 +18514,11 @@ impl<T: Real> Prepared<T> {
         let k_ffa2f743cd = h_0e81779363;
         let k_ffc2a30240 = h_ded2308648;
         let k_ffd2440c33 = h_c57e2a933e;
+        let h_b9e3182102 = T::c(-0.125) * h_f31169683f;
+        let k_ffddb48a64 = h_b9e3182102;
         let k_ffddcea2f1 = rocket_mass;
         let k_fff1931f8c = h_1fe9c8964e;
-        let k_fff80ac497 = h_b1fe0a3ebe;
+        let k_fff80ac497 = h_f2e721158a;
         let k_fffb1deb41 = h_a78c525189;
         let k_ffff9dc879 = rocket_mass;
         Prepared {
@@ -17900,6 +18586,7 @@ impl<T: Real> Prepared<T> {
             h_6227a24293,
             h_65f521642f,
             h_69d2df1fb4,
+            h_6ff36d3fe3,
             h_703b7f525e,
             h_72c0d98a22,
             h_7d41df5a06,
@@ -18090,10 +18777,8 @@ impl<T: Real> Prepared<T> {
             k_04b6870415,
             k_04bd117e47,
             k_04bedb568e,
-            k_04c2d13ece,
             k_04cafabe9b,
             k_04cb4e0514,
-            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -18140,6 +18825,12 @@ impl<T: Real> Prepared<T> {
             k_06762a2cdc,
             k_0677730af6,
             k_067a317406,
+            k_067e534526,
+            k_067e544526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_0682a2904b,
             k_068a4faf9e,
             k_06982081d9,
@@ -18151,16 +18842,13 @@ impl<T: Real> Prepared<T> {
             k_06aedbb2ab,
             k_06b22a2039,
             k_06b3fe4cfb,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
             k_06c2dd6cf3,
             k_06c38d7605,
             k_06e7f6c8ca,
             k_06fa2b535f,
             k_07014ced3e,
             k_070b5fa684,
+            k_071d26af11,
             k_071ec94b82,
             k_07296c7873,
             k_0734d95bb0,
@@ -18173,6 +18861,7 @@ impl<T: Real> Prepared<T> {
             k_0764e04abb,
             k_076d71805e,
             k_077d0f773e,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07a05452a2,
             k_07a05552a2,
@@ -18264,10 +18953,6 @@ impl<T: Real> Prepared<T> {
             k_0a80d0323e,
             k_0aa4a87167,
             k_0aa760376e,
-            k_0aaae8fcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0ab46c395e,
             k_0abad05e6f,
             k_0abe5cc76b,
@@ -18302,7 +18987,6 @@ impl<T: Real> Prepared<T> {
             k_0bc83cdc70,
             k_0be5982127,
             k_0c04be8406,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1b3ed334,
             k_0c1b7b29e6,
@@ -18323,25 +19007,18 @@ impl<T: Real> Prepared<T> {
             k_0c4c659bb3,
             k_0c575ac085,
             k_0c6b1479b4,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbb7f83a2,
             k_0cbd440269,
-            k_0cc1480529,
-            k_0cc14a0529,
-            k_0cc14b0529,
-            k_0cc14d0529,
             k_0ccde6447c,
             k_0cd03d855c,
             k_0cd2d750de,
             k_0cd6b37f21,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d02ed1ef3,
             k_0d06ff24a4,
             k_0d073149cd,
@@ -18376,10 +19053,6 @@ impl<T: Real> Prepared<T> {
             k_0eb6799831,
             k_0eff6fea46,
             k_0f08144c4a,
-            k_0f088dee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -18398,6 +19071,7 @@ impl<T: Real> Prepared<T> {
             k_0f88192e54,
             k_0f91709310,
             k_0f91739310,
+            k_0f9581bd80,
             k_0f9f960998,
             k_0fa7cfc20f,
             k_0fc4ac8521,
@@ -18447,6 +19121,7 @@ impl<T: Real> Prepared<T> {
             k_112efe3986,
             k_1133063885,
             k_1148d46b72,
+            k_114e0dddca,
             k_1154eb9fc9,
             k_117b9d0ebf,
             k_118313e598,
@@ -18554,6 +19229,7 @@ impl<T: Real> Prepared<T> {
             k_1537709b59,
             k_153bcedab1,
             k_153eabf1c2,
+            k_154310e1a3,
             k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
@@ -18563,10 +19239,6 @@ impl<T: Real> Prepared<T> {
             k_1590ba15fe,
             k_15d18dba2c,
             k_15eb1c8212,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fcaa0c13,
             k_160ed7dbce,
             k_1619574d24,
             k_1621cb23e5,
@@ -18588,6 +19260,7 @@ impl<T: Real> Prepared<T> {
             k_1682cec939,
             k_168532cabb,
             k_1685955b16,
+            k_16b94098de,
             k_16cebe4670,
             k_16e1282e29,
             k_1705f5863c,
@@ -18636,6 +19309,7 @@ impl<T: Real> Prepared<T> {
             k_1975eee2f7,
             k_1975efe2f7,
             k_1976f72a54,
+            k_19a24dc532,
             k_19ad227f38,
             k_19be08cf61,
             k_19c16018f4,
@@ -18644,8 +19318,6 @@ impl<T: Real> Prepared<T> {
             k_19d46d8eba,
             k_19e2f34dbb,
             k_19e2f44dbb,
-            k_19ea4d0fba,
-            k_19ea4e0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -18688,6 +19360,7 @@ impl<T: Real> Prepared<T> {
             k_1b2fc87421,
             k_1b2fcd7421,
             k_1b35f2c152,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
@@ -18731,24 +19404,23 @@ impl<T: Real> Prepared<T> {
             k_1c4e0808d3,
             k_1c4fdda13c,
             k_1c5102aa7d,
+            k_1c7977f7d7,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
             k_1c8cbc3c20,
             k_1c8eeb41e5,
             k_1c8f8ea511,
             k_1c92327cd8,
             k_1c9571b197,
-            k_1c9ec81ce8,
-            k_1c9eca1ce8,
-            k_1c9ecb1ce8,
-            k_1c9ecd1ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1cdfb4b79b,
             k_1ce67ce074,
             k_1d0010ed76,
             k_1d29680ebb,
             k_1d31f9b5b1,
             k_1d399aedce,
-            k_1d3f1b4f73,
-            k_1d3f1c4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d9296dc30,
@@ -18759,6 +19431,7 @@ impl<T: Real> Prepared<T> {
             k_1dd0732fe0,
             k_1de5bd8b0b,
             k_1df459afe8,
+            k_1df7388c61,
             k_1e068ca366,
             k_1e071ba427,
             k_1e0bcc45d8,
@@ -18768,10 +19441,6 @@ impl<T: Real> Prepared<T> {
             k_1e33acfc54,
             k_1e36a14036,
             k_1e5a91bea7,
-            k_1e5dfa9f40,
-            k_1e5dfc9f40,
-            k_1e5dfd9f40,
-            k_1e5dff9f40,
             k_1e70b09540,
             k_1e7a34baed,
             k_1e8b7fae7f,
@@ -18780,7 +19449,6 @@ impl<T: Real> Prepared<T> {
             k_1eb478e84d,
             k_1ec5eefa60,
             k_1ee6a44710,
-            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1f09ed1206,
@@ -18813,6 +19481,12 @@ impl<T: Real> Prepared<T> {
             k_203b69e24c,
             k_204a360eec,
             k_205032b956,
+            k_206784572f,
+            k_206785572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_2085b8c1f0,
             k_208d9998a2,
@@ -18860,6 +19534,12 @@ impl<T: Real> Prepared<T> {
             k_21989fa62a,
             k_21a24f16da,
             k_21b0203a2b,
+            k_21bc64bd13,
+            k_21bc65bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21c2bdaf8b,
             k_21c9a1b315,
@@ -18906,6 +19586,7 @@ impl<T: Real> Prepared<T> {
             k_23476a01ce,
             k_2366015b23,
             k_236df3f6e2,
+            k_2381474a85,
             k_23a0972521,
             k_23a2a30c80,
             k_23a47b5aaf,
@@ -18942,7 +19623,6 @@ impl<T: Real> Prepared<T> {
             k_24bc3c264e,
             k_24c6d1defd,
             k_24cbdf14dd,
-            k_24d5a458a3,
             k_24e68405d8,
             k_24ecae4f0a,
             k_24edad0b6d,
@@ -18976,13 +19656,8 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
             k_26008cda10,
             k_26035bd29a,
-            k_2633d01cb4,
             k_263907c8af,
             k_263ada0ad5,
             k_263b762468,
@@ -19015,10 +19690,6 @@ impl<T: Real> Prepared<T> {
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
-            k_2782e472b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_27a0a2f1c4,
             k_27a207a768,
             k_27a3048018,
@@ -19034,10 +19705,6 @@ impl<T: Real> Prepared<T> {
             k_280af17eb8,
             k_280ba9c50c,
             k_282a5c8aab,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -19050,8 +19717,6 @@ impl<T: Real> Prepared<T> {
             k_28980905af,
             k_289fe7f252,
             k_28c10a8280,
-            k_28c1a947aa,
-            k_28c1ac47aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28e2ef8e9a,
@@ -19070,6 +19735,12 @@ impl<T: Real> Prepared<T> {
             k_29807c8175,
             k_29a4eaa429,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8318757,
+            k_29b8328757,
             k_29b96a08e3,
             k_29bf6bff18,
             k_29d0a717be,
@@ -19136,6 +19807,7 @@ impl<T: Real> Prepared<T> {
             k_2c13cf9cb1,
             k_2c1db891d4,
             k_2c28a5456e,
+            k_2c3f092cef,
             k_2c52c20308,
             k_2c5d6d499f,
             k_2c614c6908,
@@ -19157,6 +19829,12 @@ impl<T: Real> Prepared<T> {
             k_2cf5013fe1,
             k_2cf63e7c4b,
             k_2d0040d47b,
+            k_2d08e3a95f,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d19bcbe1b,
             k_2d2ae93a04,
             k_2d333769de,
@@ -19175,6 +19853,12 @@ impl<T: Real> Prepared<T> {
             k_2def1c8923,
             k_2dfdbeaf61,
             k_2e03c13bfe,
+            k_2e0dd62ebe,
+            k_2e0dd72ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
@@ -19231,11 +19915,18 @@ impl<T: Real> Prepared<T> {
             k_2fdd4d40e8,
             k_2fe35358dd,
             k_300d6221a9,
+            k_30108891b0,
+            k_30108991b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
             k_301bb33b91,
             k_302d536097,
             k_3037f906d2,
             k_3042464f80,
             k_3047b91332,
+            k_304b1c60f8,
             k_30567898ce,
             k_3058dbb804,
             k_305bb10919,
@@ -19254,7 +19945,6 @@ impl<T: Real> Prepared<T> {
             k_30dc1ab248,
             k_30dedfde94,
             k_30f008ece0,
-            k_30fd691cbb,
             k_3103f13905,
             k_3104709fac,
             k_31198dfdb8,
@@ -19268,6 +19958,10 @@ impl<T: Real> Prepared<T> {
             k_315a358706,
             k_315a368706,
             k_315a6822a7,
+            k_315a9e55ff,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_315b17856d,
             k_316277ccee,
             k_31648674e7,
@@ -19289,6 +19983,12 @@ impl<T: Real> Prepared<T> {
             k_31c91a390f,
             k_31d6f66291,
             k_31d87b72f0,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbaae2c9,
+            k_31dbabe2c9,
             k_31ea8183bd,
             k_31eca891b6,
             k_31f1ba60a3,
@@ -19316,11 +20016,8 @@ impl<T: Real> Prepared<T> {
             k_328873d9ea,
             k_3288be7f58,
             k_329274180e,
+            k_32ab33d80d,
             k_32bd581442,
-            k_32c6b28b36,
-            k_32c6b38b36,
-            k_32c6b58b36,
-            k_32c6b88b36,
             k_32d994177a,
             k_32ec025ff8,
             k_32ff832450,
@@ -19385,10 +20082,6 @@ impl<T: Real> Prepared<T> {
             k_351e64bc6b,
             k_352e9e83ae,
             k_3530842366,
-            k_3533ca9351,
-            k_3533cb9351,
-            k_3533cc9351,
-            k_3533d19351,
             k_353743ff93,
             k_354770734a,
             k_354ec382d8,
@@ -19457,6 +20150,7 @@ impl<T: Real> Prepared<T> {
             k_3755c00b4b,
             k_375673ee1f,
             k_375f16dc19,
+            k_37803da5c3,
             k_37814609ee,
             k_378b82b898,
             k_3790e506f2,
@@ -19468,7 +20162,6 @@ impl<T: Real> Prepared<T> {
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
-            k_37f0e6ce6f,
             k_37f7890b32,
             k_37f89fb430,
             k_3805a54b34,
@@ -19482,10 +20175,15 @@ impl<T: Real> Prepared<T> {
             k_3838c8673e,
             k_383fd49b47,
             k_3842eb3abf,
-            k_3845161cbf,
             k_3847a33c15,
             k_387787d1ee,
             k_387a88a2e8,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2e47f0,
+            k_387f2f47f0,
             k_388cee17de,
             k_38a1af1e2d,
             k_38da1d1f43,
@@ -19552,9 +20250,11 @@ impl<T: Real> Prepared<T> {
             k_3abfb14eb8,
             k_3ac329ec0f,
             k_3adfd816fd,
+            k_3ae865ef1f,
             k_3aebc0a07f,
             k_3aeea99f36,
             k_3af2252bbd,
+            k_3af5f233bc,
             k_3af797bd5d,
             k_3b4eea89b2,
             k_3b58506788,
@@ -19569,6 +20269,12 @@ impl<T: Real> Prepared<T> {
             k_3bb073e67d,
             k_3bbb183736,
             k_3bbf8353d6,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f3cdfa,
+            k_3bd0f4cdfa,
             k_3bdb159b00,
             k_3be4acb9e5,
             k_3bfbc12419,
@@ -19619,6 +20325,7 @@ impl<T: Real> Prepared<T> {
             k_3e1cbc6197,
             k_3e1fed0112,
             k_3e2201ba21,
+            k_3e3c4b0c57,
             k_3e40f4e4d3,
             k_3e45914825,
             k_3e4a3d2f16,
@@ -19674,9 +20381,6 @@ impl<T: Real> Prepared<T> {
             k_4084e373c0,
             k_409207c2d0,
             k_409629a5e8,
-            k_409dc7dd46,
-            k_409dc8dd46,
-            k_409dcadd46,
             k_40a6ab745a,
             k_40a8da8046,
             k_40b9b0d3a1,
@@ -19722,9 +20426,16 @@ impl<T: Real> Prepared<T> {
             k_42818f8be0,
             k_4283d603a8,
             k_429b0e3ba4,
+            k_42a1156ecb,
             k_42a4ad89b5,
             k_42ab2d8fb9,
             k_42b969de7f,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bccf3e6b,
+            k_42bcd03e6b,
             k_42cce940a8,
             k_42da32782c,
             k_42db836492,
@@ -19797,10 +20508,17 @@ impl<T: Real> Prepared<T> {
             k_45742992e8,
             k_457b07b295,
             k_458045eb71,
+            k_458c43cf57,
             k_459826537f,
             k_459827537f,
             k_459828537f,
             k_459829537f,
+            k_45a1d4e6db,
+            k_45a1d5e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_45ab245809,
             k_45b71de6dc,
             k_45c195ee09,
@@ -19973,6 +20691,7 @@ impl<T: Real> Prepared<T> {
             k_4c957077f9,
             k_4c991c5c39,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4cf219333e,
             k_4cf5f2a450,
             k_4cf9bc58cf,
@@ -20147,8 +20866,6 @@ impl<T: Real> Prepared<T> {
             k_52c7395f50,
             k_52e9578d88,
             k_52eff82aac,
-            k_5304411e89,
-            k_5304431e89,
             k_53048928b5,
             k_5324a87cf7,
             k_5327328cda,
@@ -20233,6 +20950,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567814bc49,
             k_567be10055,
             k_5692d97a86,
             k_56a4c4562a,
@@ -20256,10 +20974,6 @@ impl<T: Real> Prepared<T> {
             k_5734e7f6c4,
             k_573e644831,
             k_574c9580cb,
-            k_575ce5e652,
-            k_575ce6e652,
-            k_575ce7e652,
-            k_575cece652,
             k_575f4d89b6,
             k_577867e72e,
             k_5779a7dfb9,
@@ -20356,10 +21070,6 @@ impl<T: Real> Prepared<T> {
             k_5aa1e360ef,
             k_5ac37c3d00,
             k_5ad599cc9c,
-            k_5ad8f6d92c,
-            k_5ad8f8d92c,
-            k_5ad8f9d92c,
-            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae6e86557,
             k_5af02d3663,
@@ -20380,6 +21090,7 @@ impl<T: Real> Prepared<T> {
             k_5b841c04a6,
             k_5b9a5e363e,
             k_5ba541b7e4,
+            k_5bb3652f85,
             k_5bbed2f691,
             k_5bc1b06488,
             k_5bc26297fd,
@@ -20388,7 +21099,6 @@ impl<T: Real> Prepared<T> {
             k_5be02cf540,
             k_5be0e50aa6,
             k_5bfe977bd4,
-            k_5c062c1784,
             k_5c101be8c2,
             k_5c111de8e9,
             k_5c2691257c,
@@ -20420,10 +21130,6 @@ impl<T: Real> Prepared<T> {
             k_5d2deecb28,
             k_5d35e26df4,
             k_5d38c995c2,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
             k_5d605ede3f,
             k_5d61629a6f,
             k_5d716373a6,
@@ -20439,6 +21145,12 @@ impl<T: Real> Prepared<T> {
             k_5de0c4a633,
             k_5debd67161,
             k_5dee3b7a5d,
+            k_5e1298d25f,
+            k_5e1299d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e15c042d2,
             k_5e197795b5,
             k_5e2078b98f,
@@ -20491,7 +21203,6 @@ impl<T: Real> Prepared<T> {
             k_6018afb449,
             k_6028825eb1,
             k_6042ed9fef,
-            k_60445aabcc,
             k_604cf55790,
             k_6067f06980,
             k_6079034c78,
@@ -20548,6 +21259,12 @@ impl<T: Real> Prepared<T> {
             k_6222e556cd,
             k_6229212235,
             k_62303ac057,
+            k_6232c799f4,
+            k_6232c899f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_6237f45e57,
             k_6238417764,
             k_62408605fd,
@@ -20591,7 +21308,6 @@ impl<T: Real> Prepared<T> {
             k_638a0bc645,
             k_6392e76444,
             k_6399695572,
-            k_639f967c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
@@ -20607,6 +21323,7 @@ impl<T: Real> Prepared<T> {
             k_6431512996,
             k_644074ae0e,
             k_6465d9e517,
+            k_646d70aa1b,
             k_6477632314,
             k_647f717062,
             k_647fc1412d,
@@ -20621,10 +21338,6 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_64fcc4ac93,
@@ -20647,10 +21360,6 @@ impl<T: Real> Prepared<T> {
             k_65839f3cdc,
             k_65840a01ef,
             k_6599e757e6,
-            k_659fd91b53,
-            k_659fde1b53,
-            k_659fdf1b53,
-            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -20679,7 +21388,14 @@ impl<T: Real> Prepared<T> {
             k_66a328f0fb,
             k_66ad9d435d,
             k_66b2b7f031,
+            k_66c6a568d1,
             k_66ca0b2a61,
+            k_66df19ec04,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_66eaa23f00,
             k_66f76f9d98,
             k_6701d64c26,
@@ -20688,10 +21404,6 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -20727,10 +21439,6 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
-            k_68fa902416,
-            k_68fa922416,
-            k_68fa932416,
-            k_68fa952416,
             k_68fffd0370,
             k_68fffe0370,
             k_68ffff0370,
@@ -20823,9 +21531,6 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
-            k_6c3e37b6f5,
-            k_6c3e38b6f5,
-            k_6c3e39b6f5,
             k_6c4bdc128b,
             k_6c5a97e13b,
             k_6c77e94c7f,
@@ -20978,10 +21683,6 @@ impl<T: Real> Prepared<T> {
             k_719070058b,
             k_71bf6e231e,
             k_71c45de9a4,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45bf691,
-            k_71d45ef691,
             k_71d823114c,
             k_71f3e9fd3f,
             k_71f6737dff,
@@ -21029,12 +21730,14 @@ impl<T: Real> Prepared<T> {
             k_73b29c1a46,
             k_73b7f92bd5,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73f08761f3,
             k_73f83c649c,
             k_73fb6bc900,
             k_73fd8765b8,
             k_740d744a4b,
             k_741ffa8a45,
+            k_74231b9156,
             k_742a264bbf,
             k_745805888e,
             k_745827fac3,
@@ -21103,10 +21806,6 @@ impl<T: Real> Prepared<T> {
             k_777493ba3b,
             k_777a7f7f1f,
             k_778fe532e9,
-            k_779b6e5cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -21153,7 +21852,6 @@ impl<T: Real> Prepared<T> {
             k_7971d5875c,
             k_79954e5e92,
             k_799a20bbcc,
-            k_799debf4b0,
             k_79a2058e6f,
             k_79ac8fede4,
             k_79af5efc44,
@@ -21223,6 +21921,10 @@ impl<T: Real> Prepared<T> {
             k_7ccdf5a79d,
             k_7cd3a30538,
             k_7cd86b43a4,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf5bfe56,
+            k_7cdf60fe56,
             k_7ce58f6050,
             k_7d01d0923a,
             k_7d07bfdfcb,
@@ -21234,8 +21936,6 @@ impl<T: Real> Prepared<T> {
             k_7d28a57c4a,
             k_7d2c30c997,
             k_7d3446143a,
-            k_7d36761c3b,
-            k_7d36791c3b,
             k_7d51887a5e,
             k_7d518d7a5e,
             k_7d54f32173,
@@ -21283,6 +21983,12 @@ impl<T: Real> Prepared<T> {
             k_7ef40fb241,
             k_7efdf3597b,
             k_7f02517671,
+            k_7f0583be43,
+            k_7f0584be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f153733b2,
             k_7f1a1a68ce,
             k_7f1a1b68ce,
@@ -21337,6 +22043,12 @@ impl<T: Real> Prepared<T> {
             k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
+            k_80e3d8947b,
             k_80f90c8389,
             k_80fcbfe50d,
             k_810148dc5d,
@@ -21424,6 +22136,7 @@ impl<T: Real> Prepared<T> {
             k_8433d8dd1d,
             k_8448532704,
             k_845a82b317,
+            k_84666d3855,
             k_847f83b4a2,
             k_84aaffe701,
             k_84bfed6958,
@@ -21492,6 +22205,7 @@ impl<T: Real> Prepared<T> {
             k_86fad0d610,
             k_86fbcd99c1,
             k_86fcfe854e,
+            k_86fdd069b6,
             k_870574434a,
             k_870ceded5c,
             k_870e6c2e90,
@@ -21531,7 +22245,6 @@ impl<T: Real> Prepared<T> {
             k_8839c6a641,
             k_8839e29f22,
             k_8839e7517f,
-            k_886def8bc6,
             k_88885da81a,
             k_888860a81a,
             k_888862a81a,
@@ -21562,8 +22275,15 @@ impl<T: Real> Prepared<T> {
             k_8990c5c4bc,
             k_89a01cdc63,
             k_89b627dc80,
+            k_89ba8cd26c,
+            k_89ba8dd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
             k_89bc7d9c96,
             k_89bd0d6a57,
+            k_89e08ed4ee,
             k_89e426098c,
             k_89e624234f,
             k_89ef25d351,
@@ -21571,10 +22291,6 @@ impl<T: Real> Prepared<T> {
             k_8a0ec0f2de,
             k_8a0f81b9c2,
             k_8a1953143e,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a573fbad7,
             k_8a85e89091,
@@ -21611,6 +22327,12 @@ impl<T: Real> Prepared<T> {
             k_8b78cacb3f,
             k_8b7f13b09f,
             k_8b8218a244,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c4cba2,
+            k_8b84c5cba2,
             k_8b84ca3749,
             k_8b9038d1ad,
             k_8ba39c7d52,
@@ -21622,10 +22344,6 @@ impl<T: Real> Prepared<T> {
             k_8c05de0e1a,
             k_8c0661c9a1,
             k_8c12f52af7,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15747270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c50c13c9e,
@@ -21642,7 +22360,17 @@ impl<T: Real> Prepared<T> {
             k_8cb096992c,
             k_8cba84dc11,
             k_8cd81fdc15,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d3b12b,
+            k_8cd9d8b12b,
             k_8ce98c8a5d,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
+            k_8ceaa62d24,
             k_8cf8584ac3,
             k_8cfcba4c9e,
             k_8cffe60660,
@@ -21776,10 +22504,6 @@ impl<T: Real> Prepared<T> {
             k_92622eac4d,
             k_926233ac4d,
             k_926234ac4d,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_928701296c,
             k_928dec0cf9,
             k_928f4ea967,
@@ -21808,7 +22532,9 @@ impl<T: Real> Prepared<T> {
             k_936c29d8b1,
             k_937889bb46,
             k_9385deea94,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
             k_93b0e99ee3,
             k_93bdd955cb,
             k_93d1de6b2f,
@@ -21840,6 +22566,7 @@ impl<T: Real> Prepared<T> {
             k_9521fb7599,
             k_95246a7a56,
             k_95330138b6,
+            k_95393338ad,
             k_95477c155b,
             k_95477d155b,
             k_95477e155b,
@@ -21850,6 +22577,7 @@ impl<T: Real> Prepared<T> {
             k_955bde5399,
             k_955dac3d52,
             k_956b2fce2c,
+            k_957a1a04ac,
             k_957d9e0a5a,
             k_958d047d98,
             k_95921099a6,
@@ -21858,9 +22586,8 @@ impl<T: Real> Prepared<T> {
             k_95a12325e2,
             k_95a6fcf20a,
             k_95a811e614,
-            k_95b1c72ee3,
-            k_95b1c82ee3,
             k_95c7d497b5,
+            k_95d825ad17,
             k_95f19b9157,
             k_95f44aef93,
             k_95fed0591d,
@@ -21872,6 +22599,7 @@ impl<T: Real> Prepared<T> {
             k_9621ba98fa,
             k_962eda9e62,
             k_963502e527,
+            k_9640d64b0d,
             k_965699230b,
             k_9659f6859d,
             k_966a1a361a,
@@ -21903,10 +22631,6 @@ impl<T: Real> Prepared<T> {
             k_9715ca0eca,
             k_9715cb0eca,
             k_972420b7c3,
-            k_974465025b,
-            k_974468025b,
-            k_97446a025b,
-            k_97446b025b,
             k_974bb3a085,
             k_9757e6d817,
             k_97601b3022,
@@ -21931,8 +22655,15 @@ impl<T: Real> Prepared<T> {
             k_98515dd1a5,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c76f03,
+            k_9892c86f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_989e015d5f,
             k_98ae95fd7e,
+            k_98b956d6ed,
             k_98c9fdcf77,
             k_98cf0d0af2,
             k_98d3f28f03,
@@ -21949,6 +22680,12 @@ impl<T: Real> Prepared<T> {
             k_991f207f7a,
             k_99322de40e,
             k_995099bbb3,
+            k_995863fa53,
+            k_995864fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_995f55bdc9,
             k_9965549067,
             k_99689ea4f9,
@@ -21983,9 +22720,11 @@ impl<T: Real> Prepared<T> {
             k_9ac97c935c,
             k_9ad7293e30,
             k_9ae3029289,
+            k_9aeb17af01,
             k_9afdafc526,
             k_9b0cee8cd1,
             k_9b117a0543,
+            k_9b188c2804,
             k_9b19e8f160,
             k_9b1e10eff5,
             k_9b200609ab,
@@ -22032,6 +22771,12 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb14b0c50,
+            k_9cb14c0c50,
             k_9cb78e4c62,
             k_9cbd5016e9,
             k_9ce1d18d55,
@@ -22040,6 +22785,7 @@ impl<T: Real> Prepared<T> {
             k_9d0d029147,
             k_9d0d0907f6,
             k_9d244a191f,
+            k_9d26affeaa,
             k_9d3358e44a,
             k_9d33e15ea2,
             k_9d35199a61,
@@ -22105,7 +22851,9 @@ impl<T: Real> Prepared<T> {
             k_9fb0f95be7,
             k_9fbd790c17,
             k_9fe4cdac69,
+            k_9fe58a2ff4,
             k_a003432774,
+            k_a00b693fd5,
             k_a00bf08e2d,
             k_a0107c08f0,
             k_a010a2a707,
@@ -22195,10 +22943,6 @@ impl<T: Real> Prepared<T> {
             k_a3b72942cc,
             k_a3decc96cb,
             k_a3e212a7b7,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3f70356a1,
@@ -22282,6 +23026,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e3c42c,
             k_a6e9e8c42c,
             k_a6fe5f1363,
+            k_a7027d6c2b,
             k_a710426d24,
             k_a729aab06b,
             k_a729adb06b,
@@ -22340,10 +23085,6 @@ impl<T: Real> Prepared<T> {
             k_a9cb45574e,
             k_a9dc816a8d,
             k_a9ee9df062,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aa05ff8b1e,
             k_aa0dd07922,
             k_aa1e31bac0,
@@ -22392,10 +23133,6 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
             k_ab876d30b5,
             k_aba31e26d0,
             k_aba8daf191,
@@ -22415,10 +23152,6 @@ impl<T: Real> Prepared<T> {
             k_ac2f70ebed,
             k_ac2f71ebed,
             k_ac2f72ebed,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fd8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac6727b06f,
@@ -22457,10 +23190,7 @@ impl<T: Real> Prepared<T> {
             k_adc7eaeda4,
             k_adc8cf0794,
             k_adc8d00794,
-            k_addcb2737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
+            k_addf012ab4,
             k_adfede41b8,
             k_ae00c508a5,
             k_ae07133a0c,
@@ -22469,6 +23199,7 @@ impl<T: Real> Prepared<T> {
             k_ae16657947,
             k_ae1e1c176b,
             k_ae23e22f04,
+            k_ae34c39f52,
             k_ae35e6ee75,
             k_ae4728fc31,
             k_ae4a09c340,
@@ -22541,6 +23272,12 @@ impl<T: Real> Prepared<T> {
             k_b101ebe321,
             k_b1189d3b26,
             k_b118d79969,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af67593,
+            k_b11af77593,
             k_b121780483,
             k_b14340b226,
             k_b14b717b67,
@@ -22587,6 +23324,7 @@ impl<T: Real> Prepared<T> {
             k_b286fcb97d,
             k_b288980a17,
             k_b28c0e6c9a,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2a246f783,
             k_b2bbb634a1,
@@ -22629,9 +23367,6 @@ impl<T: Real> Prepared<T> {
             k_b4005776e8,
             k_b408d111d2,
             k_b408d286aa,
-            k_b411666d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b4380c2040,
             k_b43a622d38,
             k_b44784086f,
@@ -22655,6 +23390,7 @@ impl<T: Real> Prepared<T> {
             k_b525b9507e,
             k_b525ba507e,
             k_b5278bb4fc,
+            k_b530fc0ad9,
             k_b556a6c941,
             k_b5621741bc,
             k_b56ca77443,
@@ -22676,6 +23412,8 @@ impl<T: Real> Prepared<T> {
             k_b616717df6,
             k_b61d7d3538,
             k_b625d10437,
+            k_b632482e5c,
+            k_b6324b2e5c,
             k_b64304c495,
             k_b64eabe635,
             k_b65477986b,
@@ -22734,6 +23472,7 @@ impl<T: Real> Prepared<T> {
             k_b85b7ff029,
             k_b878527f91,
             k_b88e446626,
+            k_b893595abb,
             k_b896700b80,
             k_b8a475a34e,
             k_b8b135a592,
@@ -22781,10 +23520,6 @@ impl<T: Real> Prepared<T> {
             k_ba3c625e97,
             k_ba3d509a80,
             k_ba4022b846,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -22811,6 +23546,7 @@ impl<T: Real> Prepared<T> {
             k_bb5106be1d,
             k_bb64cdc3ed,
             k_bb73e8aea6,
+            k_bb811eaa1f,
             k_bba49f18e7,
             k_bbadfcec44,
             k_bbb42b8260,
@@ -22829,7 +23565,14 @@ impl<T: Real> Prepared<T> {
             k_bc1a008d48,
             k_bc258de0da,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
             k_bc349cf0c7,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400c74cb,
+            k_bc400d74cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
@@ -22927,10 +23670,6 @@ impl<T: Real> Prepared<T> {
             k_bf32bd6b4f,
             k_bf3eb1cbc9,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -22973,6 +23712,7 @@ impl<T: Real> Prepared<T> {
             k_c094c2fcff,
             k_c0957c63aa,
             k_c0958163aa,
+            k_c09f75e9aa,
             k_c0a363621a,
             k_c0a371a396,
             k_c0a95a4c88,
@@ -22990,6 +23730,7 @@ impl<T: Real> Prepared<T> {
             k_c126e08d97,
             k_c135382d62,
             k_c140fcf2a3,
+            k_c1515fbe4a,
             k_c154a4af3b,
             k_c161170bfe,
             k_c162312ba3,
@@ -23022,6 +23763,12 @@ impl<T: Real> Prepared<T> {
             k_c25849ed45,
             k_c25d2f0847,
             k_c26a691ba7,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
+            k_c26cb83397,
             k_c270af4188,
             k_c27546e12d,
             k_c279245b1f,
@@ -23151,11 +23898,11 @@ impl<T: Real> Prepared<T> {
             k_c795a75cdb,
             k_c7a59b8258,
             k_c7c86c3066,
-            k_c7d0be12b8,
             k_c7d633fdcb,
             k_c7da0162eb,
             k_c7e9a292ac,
             k_c7ec6c175d,
+            k_c7ed4649d0,
             k_c7f953a423,
             k_c815548ed7,
             k_c82c5f8e51,
@@ -23164,10 +23911,6 @@ impl<T: Real> Prepared<T> {
             k_c83a583deb,
             k_c83e02c913,
             k_c83eaa6616,
-            k_c84541ec11,
-            k_c84542ec11,
-            k_c84543ec11,
-            k_c84544ec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -23342,16 +24085,11 @@ impl<T: Real> Prepared<T> {
             k_cee3f1be9c,
             k_cef7ffb517,
             k_cf05ec29de,
-            k_cf11399ca0,
-            k_cf113a9ca0,
-            k_cf113b9ca0,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
-            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
@@ -23360,8 +24098,6 @@ impl<T: Real> Prepared<T> {
             k_cf4d2fc7b9,
             k_cf4feac765,
             k_cf64fb6c5d,
-            k_cf6b891729,
-            k_cf6b8c1729,
             k_cf71f1f85c,
             k_cf8edf42e4,
             k_cf958b6eff,
@@ -23386,6 +24122,7 @@ impl<T: Real> Prepared<T> {
             k_d070422204,
             k_d079dca13f,
             k_d07a930b3a,
+            k_d0808b0b14,
             k_d08498f10d,
             k_d0a5bb1623,
             k_d0b2493983,
@@ -23415,9 +24152,6 @@ impl<T: Real> Prepared<T> {
             k_d1b39a560e,
             k_d1b5f461c7,
             k_d1ba315f2f,
-            k_d1be257e0f,
-            k_d1be267e0f,
-            k_d1be277e0f,
             k_d1c27f0282,
             k_d1cd3fc8ec,
             k_d1dbdac2f6,
@@ -23442,10 +24176,6 @@ impl<T: Real> Prepared<T> {
             k_d2568f37e1,
             k_d25dec0b86,
             k_d2683e73d0,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d26d899153,
             k_d27371b2d0,
             k_d276797b97,
@@ -23469,7 +24199,6 @@ impl<T: Real> Prepared<T> {
             k_d35c121f70,
             k_d368dca297,
             k_d369aea374,
-            k_d371e9320c,
             k_d38371205f,
             k_d3931b61f1,
             k_d395e8e459,
@@ -23516,6 +24245,7 @@ impl<T: Real> Prepared<T> {
             k_d531ef7d24,
             k_d53285e119,
             k_d552f38d08,
+            k_d55856684e,
             k_d570195e72,
             k_d57859f14e,
             k_d586485c86,
@@ -23571,8 +24301,6 @@ impl<T: Real> Prepared<T> {
             k_d7ec88aeeb,
             k_d7f672e7c3,
             k_d7f8bd430e,
-            k_d7f8c459d9,
-            k_d7f8c759d9,
             k_d80842bf63,
             k_d80843bf63,
             k_d80844bf63,
@@ -23599,6 +24327,8 @@ impl<T: Real> Prepared<T> {
             k_d91bcf94ed,
             k_d9242df41a,
             k_d92ee356d7,
+            k_d930216bbf,
+            k_d930246bbf,
             k_d9383e194c,
             k_d95a30b9e4,
             k_d95febe5ad,
@@ -23675,6 +24405,7 @@ impl<T: Real> Prepared<T> {
             k_dcb1e688bf,
             k_dccc83ccbd,
             k_dce5944898,
+            k_dd139a4452,
             k_dd27d4a3e5,
             k_dd2844826c,
             k_dd33d4fa3d,
@@ -23752,8 +24483,6 @@ impl<T: Real> Prepared<T> {
             k_e0079c992d,
             k_e008fdf413,
             k_e01acc7f02,
-            k_e020d64388,
-            k_e020d94388,
             k_e0383c1bdd,
             k_e06c4a56ec,
             k_e081393130,
@@ -23767,10 +24496,10 @@ impl<T: Real> Prepared<T> {
             k_e0dd15f323,
             k_e0e17f4f57,
             k_e0e309ee84,
+            k_e0eba4593d,
             k_e0f698c254,
             k_e10b7fa09c,
             k_e121c59a60,
-            k_e12a4d12c6,
             k_e138d48de0,
             k_e13d2f506d,
             k_e13f7fb9f1,
@@ -23808,8 +24537,6 @@ impl<T: Real> Prepared<T> {
             k_e283b1b900,
             k_e2906ace47,
             k_e2922d2bf1,
-            k_e296ea8867,
-            k_e296ed8867,
             k_e29de2d0a8,
             k_e2af377157,
             k_e2b688e85f,
@@ -23969,6 +24696,7 @@ impl<T: Real> Prepared<T> {
             k_e94f56549f,
             k_e950a92f48,
             k_e95148a132,
+            k_e9585f7ac8,
             k_e95e3ada6e,
             k_e973b51657,
             k_e97ab564ec,
@@ -23976,6 +24704,7 @@ impl<T: Real> Prepared<T> {
             k_e99ee1e48c,
             k_e9bbf633d0,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_e9eb327cd8,
             k_e9ee60e174,
@@ -23986,10 +24715,6 @@ impl<T: Real> Prepared<T> {
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
-            k_ea534b4dcc,
-            k_ea534d4dcc,
-            k_ea534e4dcc,
-            k_ea53504dcc,
             k_ea556beec5,
             k_ea7379b339,
             k_ea7b1ad917,
@@ -24009,10 +24734,8 @@ impl<T: Real> Prepared<T> {
             k_eb051bef70,
             k_eb325c26e5,
             k_eb4ce1d0eb,
-            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
-            k_eb69de3ec0,
             k_eb9305c829,
             k_eb946c6997,
             k_eb9b3c3fef,
@@ -24041,10 +24764,6 @@ impl<T: Real> Prepared<T> {
             k_ec74b136a5,
             k_ec8601cdfa,
             k_eca312d0f6,
-            k_ecc58672f7,
-            k_ecc58b72f7,
-            k_ecc58c72f7,
-            k_ecc58d72f7,
             k_ecd5583adf,
             k_ecd77f1e09,
             k_ecf9208f83,
@@ -24052,6 +24771,7 @@ impl<T: Real> Prepared<T> {
             k_ed17c00778,
             k_ed1a4f1006,
             k_ed1ab84d94,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed4b9d49c9,
             k_ed51adb9aa,
@@ -24110,14 +24830,13 @@ impl<T: Real> Prepared<T> {
             k_efa004798a,
             k_efabf9df4b,
             k_efbd0ffb3c,
+            k_efbef55e34,
             k_efc6c1d934,
             k_efda349415,
             k_efdfd73616,
             k_efee716141,
             k_eff5015cf9,
             k_f012f97c48,
-            k_f01529cf37,
-            k_f0152acf37,
             k_f02511b46a,
             k_f025c14170,
             k_f025c64170,
@@ -24141,10 +24860,6 @@ impl<T: Real> Prepared<T> {
             k_f0ef7cbdc9,
             k_f116047ded,
             k_f11fda3b15,
-            k_f12d6d8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
             k_f12d85e531,
             k_f1334615f7,
             k_f145e5a2f3,
@@ -24155,10 +24870,6 @@ impl<T: Real> Prepared<T> {
             k_f178dcb715,
             k_f18ebf4675,
             k_f196e3b62f,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
             k_f1af14651c,
             k_f1b5272bd4,
             k_f1b6820615,
@@ -24186,10 +24897,8 @@ impl<T: Real> Prepared<T> {
             k_f29659d3ee,
             k_f2965bd3ee,
             k_f2965ed3ee,
-            k_f298cb6260,
             k_f29ef41453,
             k_f2accf0b2a,
-            k_f2b1eb3ec4,
             k_f2d5fb9113,
             k_f2ded64376,
             k_f2e145e6bf,
@@ -24219,6 +24928,7 @@ impl<T: Real> Prepared<T> {
             k_f3a32a24cb,
             k_f3a75ed9ea,
             k_f3aa530bae,
+            k_f3ab7516cf,
             k_f3ad04e328,
             k_f3b11d9553,
             k_f3c0e2d281,
@@ -24228,7 +24938,6 @@ impl<T: Real> Prepared<T> {
             k_f3c85d378d,
             k_f3cdddabcd,
             k_f3d16ec568,
-            k_f3d5bca868,
             k_f3ebca7687,
             k_f3ebd1a068,
             k_f3f6cba537,
@@ -24255,6 +24964,7 @@ impl<T: Real> Prepared<T> {
             k_f4de0ae233,
             k_f4e093c57c,
             k_f4f0ad158e,
+            k_f4f0be83fe,
             k_f5066fe995,
             k_f511bb72a9,
             k_f51b9fc17d,
@@ -24285,6 +24995,7 @@ impl<T: Real> Prepared<T> {
             k_f5f82dd17b,
             k_f5fda0b3b6,
             k_f60bc46601,
+            k_f6112e691b,
             k_f615dd67d4,
             k_f61f585394,
             k_f6270e5959,
@@ -24295,9 +25006,6 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65625323c,
             k_f65d1a7d03,
             k_f66ae28846,
             k_f66cbe46fe,
@@ -24312,6 +25020,7 @@ impl<T: Real> Prepared<T> {
             k_f69e8528a9,
             k_f6acb112eb,
             k_f6addc2275,
+            k_f6b727f96a,
             k_f6c155bc3f,
             k_f6fadc8113,
             k_f704acaae4,
@@ -24398,8 +25107,6 @@ impl<T: Real> Prepared<T> {
             k_f9eb8599c9,
             k_f9f086f221,
             k_f9f7e70195,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a64c523,
             k_fa2a65c523,
@@ -24415,7 +25122,6 @@ impl<T: Real> Prepared<T> {
             k_fa71d956a7,
             k_fa7256cd20,
             k_fa731fc2bb,
-            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -24430,6 +25136,7 @@ impl<T: Real> Prepared<T> {
             k_faa4a15f3f,
             k_faa54098a7,
             k_fab6348500,
+            k_fad868eec4,
             k_fadac9146f,
             k_fadacc146f,
             k_fae5890809,
@@ -24475,7 +25182,6 @@ impl<T: Real> Prepared<T> {
             k_fc8986e458,
             k_fc8dbc43a2,
             k_fca38f0d34,
-            k_fcad41605f,
             k_fcb53837ce,
             k_fcd3594a39,
             k_fcdc284585,
@@ -24526,11 +25232,6 @@ impl<T: Real> Prepared<T> {
             k_fe755c5b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87189fed,
             k_fe8bc424e5,
             k_fe96017ac4,
             k_feabd37a03,
@@ -24567,6 +25268,7 @@ impl<T: Real> Prepared<T> {
             k_ffa2f743cd,
             k_ffc2a30240,
             k_ffd2440c33,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_fff1931f8c,
             k_fff80ac497,
@@ -24614,7 +25316,7 @@ impl<T: Real> Prepared<T> {
 ///- `33`: f[5] (equation of xi5)
 ///- `34`: f[6] (equation of xi6)
 ///
-///Total ops: 1530 per call (769 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
+///Total ops: 1530 per call (760 hoisted to `Prepared::new`; 18307 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -25835,7 +26537,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 706 per call (721 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
+///Total ops: 706 per call (712 hoisted to `Prepared::new`; 8498 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -26447,7 +27149,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 804 per call (701 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
+///Total ops: 804 per call (698 hoisted to `Prepared::new`; 8483 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27215,7 +27917,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dxi5dxi6
 ///- `27`: K[6][6] = d2V/dxi6dxi6
 ///
-///Total ops: 554 per call (436 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
+///Total ops: 554 per call (435 hoisted to `Prepared::new`; 7352 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27737,7 +28439,7 @@ pub fn stiffness<T: Real>(
 ///- `26`: C[5][6]
 ///- `27`: C[6][6]
 ///
-///Total ops: 10 per call (193 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (192 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27802,7 +28504,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 117 per call (61 hoisted to `Prepared::new`; 494 in the expression trees before elimination).
+///Total ops: 117 per call (62 hoisted to `Prepared::new`; 494 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -27952,22 +28654,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 59 per call (94 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
+///Total ops: 26 per call (42 hoisted to `Prepared::new`; 97 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -27993,61 +28688,16 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_9e2e0daf2f = t_0ee6b0cd89 + t_6abab6a1c8 + t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_8ec9b030c9 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_f2f6b73984 = t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_de3ecac66e = t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_9e2e0daf2f;
-    let ramp_bending_moment_at_pivot = t_8ec9b030c9;
-    let ramp_bending_stress_at_support = t_813b756dc6;
     let ramp_bending_strain_at_support = t_f2f6b73984;
-    let ramp_shear_force_at_pivot = t_1236433268;
-    let ramp_shear_force_below_support = t_de3ecac66e;
-    let ramp_shear_force_above_support = t_28c8f013f9;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -28055,23 +28705,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 59 per call (94 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
+///Total ops: 26 per call (42 hoisted to `Prepared::new`; 97 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -28097,60 +28740,20 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_c9d89885a1 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_bc3d39c880;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_ca0427195b = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5 + t_c05cf41444;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
     let t_65b642259e = t_038d05b40a + t_16cdfb9878 + t_275ba1edba + t_510df7ea99;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_4410c764f2 = t_03497074ea + t_39a161ed78;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_983de48f0b = t_491c5a8c09 + t_8441c3fc88;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_c9d89885a1;
-    let rate_of_ramp_bending_moment_at_pivot = t_ca0427195b;
-    let rate_of_ramp_bending_stress_at_support = t_1ca06d5bfb;
     let rate_of_ramp_bending_strain_at_support = t_65b642259e;
-    let rate_of_ramp_shear_force_at_pivot = t_4410c764f2;
-    let rate_of_ramp_shear_force_below_support = t_983de48f0b;
-    let rate_of_ramp_shear_force_above_support = t_b2133b6141;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -28159,15 +28762,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 866 per call (423 hoisted to `Prepared::new`; 11252 in the expression trees before elimination).
+///Total ops: 1082 per call (524 hoisted to `Prepared::new`; 11846 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -28189,24 +28797,9 @@ pub fn accelerated<T: Real>(
     let a5 = a[5];
     let a6 = a[6];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_d7caa5045e = t_6bf0829d5d * xi2;
-    let t_49f54f8252 = pre.k_1c12009700 + t_9be307c619 + t_d7caa5045e;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_04029d9d3c = t_49f54f8252 * t_8693a5ec29;
-    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
-    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_8f57f52af0 = t_cf5445d804 * xi2;
-    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
-    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
-    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
-    let t_1ec5f29ab0 = t_609dea5a76 * t_6a4c456c1a;
-    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
-    let t_185e6315ba = t_1ec5f29ab0 + t_7d128f6089;
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
     let t_812e2cfb5f = pre.k_574c9580cb * xi2;
     let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
     let t_3f66dd6c49 = t_302b942d8d * xi2;
@@ -28214,82 +28807,11 @@ pub fn accelerated<T: Real>(
     let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
     let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
     let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_9f41785b41 = t_185e6315ba * t_2f5ada800b;
-    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
-    let t_ce484a6aa8 = pre.k_e973b51657 + t_8d2b773aac;
-    let t_bfcd641c15 = t_609dea5a76 * t_ce484a6aa8;
-    let t_e3a0237d69 = t_5b5b10413b + t_9f41785b41 + t_bfcd641c15;
-    let t_0f13e05580 = t_e3a0237d69 * xi4;
-    let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
-    let t_2c6f9a4b58 = a5 * xi2;
-    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
-    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
-    let t_80adcf841f = t_0966627d89 * xi2;
-    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
-    let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_2817e2e65d = pre.k_3565e1c7ea * t_2c6f9a4b58 * t_76dd43490b;
-    let t_00217bff11 = a3 * xi2;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
-    let t_077fad10b4 = a4 * xi2;
-    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
-    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_5d764c5c33 = pre.k_f9d0b2299f + t_1a39f2134f;
-    let t_63da047078 = t_5d764c5c33 * t_609dea5a76;
-    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
-    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
-    let t_a05803875c = t_0881690747 * t_609dea5a76;
-    let t_f0f318ec62 = pre.k_6229212235 * thrust;
-    let t_db94517b78 = t_a05803875c + t_f0f318ec62;
-    let t_c4ea0475b1 = t_511e3bff32 * t_db94517b78;
-    let t_ad645b47f9 = t_192316313a + t_63da047078 + t_c4ea0475b1;
-    let t_883177e6c5 = t_ad645b47f9 * xi3;
-    let t_170442250e = a0 * pre.k_4782ac297b;
-    let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
-    let t_1a8d3a70d8 = t_609dea5a76 * t_e2882e8b27;
-    let t_640423a5af = pre.k_8e922d7189 * xi2;
-    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
-    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
-    let t_13dd238261 = a0 * pre.k_5909722f5e;
-    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
-    let t_caa5419985 = t_609dea5a76 * t_97e832c564;
-    let t_6ebdd97352 = t_574c3cba54 + t_caa5419985;
-    let t_d4835f37d3 = t_6ebdd97352 * t_76dd43490b;
-    let t_1129528f2c = t_1a8d3a70d8 + t_4c26bf2434 + t_d4835f37d3;
-    let t_8e69bae89e = t_1129528f2c * xi5;
-    let t_4d302527ff = pre.k_ce098bd516 * xi2;
-    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
-    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
-    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
-    let t_a4fb6762ac = t_74f6285e43 * xi2;
-    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
-    let t_a44801da69 = dxi6 * t_c212af0e96;
-    let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
-    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
-    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
-    let t_c9e5c82fce = t_e002a51ee7 * xi2;
-    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
-    let t_9808b6c99c = dxi5 * t_de331cf805;
-    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
-    let t_6c1bdb2b16 = t_3167ecaacc + t_d500819505;
-    let t_2ce23495ad = t_6c1bdb2b16 * xi2;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baa6fe1035 = t_72f1a8122e * xi2;
-    let t_36d869c145 = dxi3 * pre.k_0e1bcd7465 * t_baa6fe1035;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
-    let t_c5eba7d303 = t_28e37b45cc * xi2;
-    let t_8bba3da484 = dxi4 * pre.k_297af3de97 * t_c5eba7d303;
-    let t_54623de204 = t_2ce23495ad + t_36d869c145 + t_8bba3da484;
-    let t_9bd9202f30 = dxi2 * t_54623de204;
-    let t_3d4f2a175b = dxi2 * pre.k_6a57596339 * xi2;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
+    let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
     let t_04841ba349 = pre.k_aa564778eb * xi2;
     let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
     let t_030fc71da4 = t_197b05bf89 * xi2;
@@ -28297,31 +28819,154 @@ pub fn accelerated<T: Real>(
     let t_dfcc434f1c = t_319dd7597e * xi2;
     let t_d2040cdb18 = pre.k_de98da232e + t_dfcc434f1c;
     let t_9aa300e6b8 = t_d2040cdb18 * xi2;
+    let t_1f09ad9a67 = t_2f5ada800b * t_9aa300e6b8;
+    let t_f916e28caf = pre.k_fe5ed1a7b9 * t_1f09ad9a67;
+    let t_98933829e7 = pre.k_db596c9b67 + t_f916e28caf;
+    let t_844e25034b = t_98933829e7 * xi6;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
+    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
+    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
+    let t_9197b0af2b = t_42e40ff66a * xi5;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
+    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
+    let t_92aa832849 = t_b03d64ae98 * xi4;
+    let t_73334b9938 = pre.k_2bf1411903 * t_2f5ada800b;
+    let t_735929aae4 = pre.k_93993fb1d1 + t_73334b9938;
+    let t_c5b3207a61 = t_609dea5a76 * t_735929aae4;
+    let t_76138a0fde = t_1ee4c12da7 + t_511ef478fe + t_844e25034b + t_9197b0af2b
+        + t_92aa832849 + t_c5b3207a61;
+    let t_37bc43b33b = t_76138a0fde * xi4;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
+    let t_b1d54a6a50 = t_7396f80af3 * xi2;
+    let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
+    let t_b91853a22c = t_9aa300e6b8 * t_9aa300e6b8;
+    let t_df453bd624 = pre.k_1dd0732fe0 * t_b91853a22c;
+    let t_1324695941 = pre.k_dc4a41619c + t_df453bd624;
+    let t_4f5b97078e = t_1324695941 * xi6;
+    let t_a6012728c0 = t_8693a5ec29 * t_9aa300e6b8;
+    let t_68d47a8cf2 = pre.k_96f34d5388 * t_a6012728c0;
+    let t_eceec725f3 = pre.k_5199a7a24c * t_9aa300e6b8;
+    let t_4965971e91 = pre.k_d3d0e65221 + t_eceec725f3;
+    let t_e4b5bf4133 = t_4965971e91 * t_609dea5a76;
+    let t_f881cef001 = t_0727eb9d73 + t_4f5b97078e + t_68d47a8cf2 + t_e4b5bf4133;
+    let t_b703ad3b93 = t_f881cef001 * xi6;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
+    let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
+    let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
+    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
+    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
+    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
+    let t_f062836a07 = t_e8f223e28c * xi5;
+    let t_2df3b23730 = pre.k_52c0405631 * t_76dd43490b;
+    let t_6613582bd6 = pre.k_7ea0fabdfd + t_2df3b23730;
+    let t_f19cf47bf4 = t_6613582bd6 * t_8693a5ec29;
+    let t_b3e5d827bb = t_76dd43490b * t_9aa300e6b8;
+    let t_a54a6bbec9 = pre.k_85e73d3678 * t_b3e5d827bb;
+    let t_39f3734d6c = pre.k_1e068ca366 + t_a54a6bbec9;
+    let t_f9836b9e02 = t_39f3734d6c * xi6;
+    let t_b23e1e6d6e = t_6304354aaf + t_f062836a07 + t_f19cf47bf4 + t_f9836b9e02;
+    let t_e5b4f1e403 = t_b23e1e6d6e * xi5;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
+    let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
+    let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
+    let t_24984ccc91 = t_717ce1dd6b * xi5;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_3040566d8e = pre.k_eee504ab8a * t_a647d4ce8b;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
+    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
+    let t_815c16dd69 = t_a9784c4ba5 * xi4;
+    let t_512b59daa8 = t_511e3bff32 * t_9aa300e6b8;
+    let t_cc7fdb0935 = pre.k_eba838a378 * t_512b59daa8;
+    let t_25de066c34 = pre.k_e0e309ee84 + t_cc7fdb0935;
+    let t_8b62289716 = t_25de066c34 * xi6;
+    let t_f1e7ca071d = pre.k_0e176262c6 * t_511e3bff32;
+    let t_cccebf02a4 = pre.k_9d33e15ea2 + t_f1e7ca071d;
+    let t_b90a50655e = t_609dea5a76 * t_cccebf02a4;
+    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
+    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
+    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
+    let t_d59af695ce = t_8a1d22df33 * xi3;
+    let t_20d906279f = t_24984ccc91 + t_3040566d8e + t_7c96b6a1a8 + t_815c16dd69
+        + t_8b62289716 + t_b90a50655e + t_d59af695ce;
+    let t_f1b33ad739 = t_20d906279f * xi3;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_1afcd297d8 = pre.k_bbfd37f597 + t_37bc43b33b + t_b1d54a6a50 + t_b703ad3b93
+        + t_d4517fb139 + t_e5b4f1e403 + t_f1b33ad739 + t_f5bafefbed;
+    let t_0336438229 = a1 * t_1afcd297d8;
+    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
+    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_c5eba7d303 = t_28e37b45cc * xi2;
+    let t_c812d3fbeb = a2 * pre.k_0e5af2e428 * t_c5eba7d303;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
+    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
+    let t_bf3236e681 = t_48c7b6df95 + t_5b5b10413b + t_c812d3fbeb + t_d96142a96a;
+    let t_10f2597130 = t_bf3236e681 * xi4;
+    let t_050916015b = dxi3 * pre.k_247db516cd;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
     let t_ce69cb09e5 = t_4a58e5b87f * t_9aa300e6b8;
     let t_1832c8658f = pre.k_06e7f6c8ca * t_ce69cb09e5;
-    let t_b91853a22c = t_9aa300e6b8 * t_9aa300e6b8;
-    let t_6b4e3e8b89 = dxi6 * t_b91853a22c;
-    let t_807b430a11 = pre.k_e4fc490b00 * t_6b4e3e8b89;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_919c686cf8 = t_9aa300e6b8 * t_d0d3e2ca51;
+    let t_1eb48fbfe5 = pre.k_be35a5c992 * t_919c686cf8;
     let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
-    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
+    let t_515a589755 = pre.k_722817d835 * t_55b6e0efd5;
+    let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
+    let t_d0a0f8227b = pre.k_e4fc490b00 * t_682b3eb7a9;
+    let t_da902e59b5 = t_515a589755 + t_d0a0f8227b;
+    let t_2d1b863335 = t_9aa300e6b8 * t_da902e59b5;
     let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
     let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
     let t_16df076332 = dxi2 * xi6;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
     let t_2b45ab457e = t_9aa300e6b8 * t_c212af0e96;
     let t_cd81b83b02 = t_16df076332 * t_2b45ab457e;
     let t_e353fe32d4 = pre.k_af1a02b350 * t_cd81b83b02;
-    let t_512b59daa8 = t_511e3bff32 * t_9aa300e6b8;
-    let t_c60ce7dcb2 = pre.k_be35a5c992 * t_512b59daa8;
-    let t_2b68060505 = pre.k_247db516cd + t_c60ce7dcb2;
-    let t_e7deb1fca2 = dxi3 * t_2b68060505;
     let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
-    let t_a6ce6d6325 = t_1832c8658f + t_807b430a11 + t_a0f29ecd1c + t_c0e470f546
-        + t_d27132fc2f + t_e353fe32d4 + t_e7deb1fca2 + t_fd6a095638;
-    let t_a061bdaad9 = t_a6ce6d6325 * xi6;
+    let t_9a5d43e34f = t_050916015b + t_1832c8658f + t_1eb48fbfe5 + t_2d1b863335
+        + t_c0e470f546 + t_d27132fc2f + t_e353fe32d4 + t_fd6a095638;
+    let t_0d91726335 = t_9a5d43e34f * xi6;
+    let t_16ec8f6332 = dxi2 * xi2;
+    let t_143b2692b6 = pre.k_6a57596339 * t_16ec8f6332;
     let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
     let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
-    let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
     let t_23146d998c = pre.k_633de40e12 * t_682b3eb7a9;
     let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
     let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
@@ -28334,13 +28979,13 @@ pub fn accelerated<T: Real>(
     let t_d9814215e2 = pre.k_3e1a0584db * t_88a40cc08a;
     let t_ab5859329b = t_54cc0a098a + t_d9814215e2;
     let t_c35ae69fd3 = t_16df076332 * t_ab5859329b;
-    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
-    let t_89465d83e5 = pre.k_957d9e0a5a * t_01acb724ac;
-    let t_dac38905ba = pre.k_247db316cd + t_89465d83e5;
-    let t_e1e55444c1 = dxi3 * t_dac38905ba;
     let t_16e26f6332 = dxi2 * xi5;
     let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
     let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
     let t_c8802e183d = t_2f5ada800b * t_de331cf805;
     let t_a1bd2210ee = pre.k_e143f796ce * t_c8802e183d;
     let t_db1065179f = t_0264212e15 + t_a1bd2210ee;
@@ -28349,9 +28994,18 @@ pub fn accelerated<T: Real>(
     let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
     let t_33845286e0 = t_16e6036332 * t_ab3b59087c;
     let t_f52291ab2d = pre.k_4444283270 * t_33845286e0;
-    let t_88f1796593 = t_0779963e89 + t_3e3bb635e6 + t_912726920a + t_a46cfaceb5
-        + t_c35ae69fd3 + t_e1e55444c1 + t_ede6e48993 + t_f52291ab2d;
-    let t_a38c1fa84a = t_88f1796593 * xi4;
+    let t_68eda61f38 = t_0779963e89 + t_2ffd3693b0 + t_3e3bb635e6 + t_5383f93f70
+        + t_912726920a + t_a46cfaceb5 + t_c35ae69fd3 + t_ede6e48993 + t_f52291ab2d;
+    let t_22cc77f285 = t_68eda61f38 * xi4;
+    let t_2121169059 = pre.k_3429addda5 * t_682b3eb7a9;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_cf0d46eed2 = pre.k_df74c04e59 * t_d0d3e2ca51;
+    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
+    let t_8a5ce91781 = t_2121169059 + t_64f59c5252 + t_cf0d46eed2 + t_da47321066;
+    let t_19ec8067ba = t_511e3bff32 * t_8a5ce91781;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
     let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
     let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
     let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
@@ -28364,21 +29018,12 @@ pub fn accelerated<T: Real>(
     let t_a10ed5bcf8 = t_511e3bff32 * xi3;
     let t_6e17e32846 = t_0737af42d9 * t_a10ed5bcf8;
     let t_767a8ef803 = pre.k_7954ff1851 * t_6e17e32846;
-    let t_2121169059 = pre.k_3429addda5 * t_682b3eb7a9;
-    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
-    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
-    let t_6c5b942c86 = t_2121169059 + t_64f59c5252 + t_da47321066;
-    let t_7d02a236ee = t_511e3bff32 * t_6c5b942c86;
     let t_86be3c077b = t_511e3bff32 * t_c212af0e96;
     let t_32eb370948 = pre.k_0677730af6 * t_86be3c077b;
     let t_da4ba90f05 = t_72f1a8122e * t_9aa300e6b8;
     let t_960e68f561 = pre.k_66778cc7c1 * t_da4ba90f05;
     let t_5d8773db1b = t_32eb370948 + t_960e68f561;
     let t_85d3223a5b = t_16df076332 * t_5d8773db1b;
-    let t_eb103ff6da = t_511e3bff32 * t_511e3bff32;
-    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
-    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
-    let t_911053cd1f = dxi3 * t_2170ff744a;
     let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
     let t_55931d1d03 = pre.k_9bc84fc0c3 * t_534cc2d1dd;
     let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
@@ -28386,24 +29031,23 @@ pub fn accelerated<T: Real>(
     let t_57805bfb84 = t_55931d1d03 + t_6a1d304936;
     let t_d73ebb8263 = t_16e26f6332 * t_57805bfb84;
     let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
-    let t_18a01d844b = t_33868c6b37 + t_3b2318bc96 + t_5ac143620e + t_767a8ef803
-        + t_7d02a236ee + t_85d3223a5b + t_911053cd1f + t_d73ebb8263 + t_fdfc2f5ecb;
-    let t_df3d9bc53c = t_18a01d844b * xi3;
-    let t_5511e0903f = pre.k_f9c1846378 * t_682b3eb7a9;
-    let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
-    let t_d74278d109 = t_5511e0903f + t_a1d82fc2e5;
-    let t_63b65f98df = t_76dd43490b * t_d74278d109;
+    let t_97f6298518 = t_19ec8067ba + t_1aab31387d + t_33868c6b37 + t_3b2318bc96
+        + t_5ac143620e + t_767a8ef803 + t_85d3223a5b + t_d73ebb8263 + t_fdfc2f5ecb;
+    let t_49b1109b7b = t_97f6298518 * xi3;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
+    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
+    let t_6f997aadea = dxi5 * t_f8f1374240;
+    let t_650fc19afb = pre.k_92f04f66a3 * t_6f997aadea;
     let t_ee1e18070a = t_76dd43490b * t_c212af0e96;
     let t_1bcdc36e4c = pre.k_57ab313e53 * t_ee1e18070a;
     let t_3151dfbd16 = t_9aa300e6b8 * t_de331cf805;
     let t_b68932557e = pre.k_c05a68074f * t_3151dfbd16;
     let t_8db20e9bbc = t_1bcdc36e4c + t_b68932557e;
     let t_75d88099c7 = t_16df076332 * t_8db20e9bbc;
-    let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
-    let t_012fd5e5d5 = pre.k_d31defcb1e * t_b6980a308b;
-    let t_d6bbd6841b = pre.k_247db416cd + t_012fd5e5d5;
-    let t_916e9ebea9 = dxi3 * t_d6bbd6841b;
     let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_a6789b9175 = t_682b3eb7a9 * t_76dd43490b;
+    let t_a41ef39913 = pre.k_f9c1846378 * t_a6789b9175;
     let t_c557dea917 = dxi5 * pre.k_0f91739310;
     let t_9e46080cfa = t_76dd43490b * t_de331cf805;
     let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
@@ -28411,159 +29055,101 @@ pub fn accelerated<T: Real>(
     let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
     let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
     let t_fd249004ca = dxi6 * pre.k_0f91709310;
-    let t_ae4edeef8a = t_63b65f98df + t_75d88099c7 + t_916e9ebea9 + t_9ebc242ebf
-        + t_c557dea917 + t_cb84e0399e + t_f69b4841e2 + t_fd249004ca;
-    let t_e54421a3b8 = t_ae4edeef8a * xi5;
-    let t_526b36ae43 = t_3d4f2a175b + t_a061bdaad9 + t_a38c1fa84a + t_df3d9bc53c
-        + t_e54421a3b8;
-    let t_b6ad5690eb = dxi1 * t_526b36ae43;
+    let t_6a5b72849a = t_2411c5bc7b + t_622d0d67d9 + t_650fc19afb + t_75d88099c7
+        + t_9ebc242ebf + t_a41ef39913 + t_c557dea917 + t_cb84e0399e + t_f69b4841e2
+        + t_fd249004ca;
+    let t_b8eb065b6f = t_6a5b72849a * xi5;
+    let t_c48b0c07bf = t_0d91726335 + t_143b2692b6 + t_22cc77f285 + t_49b1109b7b
+        + t_b8eb065b6f;
+    let t_12deb9c971 = dxi1 * t_c48b0c07bf;
+    let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
+    let t_037addcb84 = pre.k_c992a88c21 * t_76dd43490b;
+    let t_a9538ec8b1 = pre.k_5909722f5e * t_76dd43490b;
+    let t_d37d04769d = pre.k_4782ac297b + t_a9538ec8b1;
+    let t_5bfa48e5b5 = a0 * t_d37d04769d;
+    let t_2648984196 = pre.k_8f00dc2736 + t_037addcb84 + t_5bfa48e5b5;
+    let t_0406fdc49a = t_2648984196 * t_609dea5a76;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
     let t_eabe72c931 = t_de331cf805 * xi2;
     let t_07e7dcb5bc = pre.k_d25dec0b86 * t_eabe72c931;
     let t_ae84d5650c = pre.k_e53641f788 * t_76dd43490b;
     let t_c6981ee368 = t_07e7dcb5bc + t_ae84d5650c;
-    let t_4ac8166d55 = t_c6981ee368 * xi5;
-    let t_9ba6612bce = pre.k_47d353b966 * t_511e3bff32;
-    let t_ab30af94a3 = pre.k_232451083e * t_baa6fe1035;
-    let t_e426d45902 = t_9ba6612bce + t_ab30af94a3;
-    let t_4f39cd28fd = t_e426d45902 * xi3;
-    let t_297277d532 = pre.k_0e5af2e428 * t_c5eba7d303;
-    let t_7a4bd56b18 = pre.k_e85c4adfbc * t_2f5ada800b;
-    let t_383ee0ab33 = t_297277d532 + t_7a4bd56b18;
-    let t_5d1f0f8cb2 = t_383ee0ab33 * xi4;
-    let t_072fe67164 = pre.k_e9ee60e174 * t_9aa300e6b8;
-    let t_95e47e68a6 = t_c212af0e96 * xi2;
-    let t_59745f3e12 = pre.k_083b31a0e9 * t_95e47e68a6;
-    let t_f59ae0c446 = t_072fe67164 + t_59745f3e12;
-    let t_6d5d653f8c = t_f59ae0c446 * xi6;
-    let t_6b1b2de445 = t_4ac8166d55 + t_4f39cd28fd + t_5d1f0f8cb2 + t_6d5d653f8c;
-    let t_cb7325add8 = a2 * t_6b1b2de445;
-    let t_f3b4f039d7 = pre.k_034577ff4f * xi2;
-    let t_0c7b9196f2 = pre.k_ca594e6ee1 + t_f3b4f039d7;
-    let t_0122e5a01a = t_0c7b9196f2 * t_8693a5ec29;
-    let t_8c4cff8eae = xi2 * xi2;
-    let t_53a159f0b1 = pre.k_9fb0f95be7 * t_8c4cff8eae;
-    let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
-    let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
-    let t_24984ccc91 = t_717ce1dd6b * xi5;
-    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
-    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
-    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
-    let t_815c16dd69 = t_a9784c4ba5 * xi4;
-    let t_cc7fdb0935 = pre.k_eba838a378 * t_512b59daa8;
-    let t_25de066c34 = pre.k_e0e309ee84 + t_cc7fdb0935;
-    let t_8b62289716 = t_25de066c34 * xi6;
-    let t_b71e9e4eb2 = pre.k_9d33e15ea2 * t_609dea5a76;
-    let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
-    let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
-    let t_d59af695ce = t_8a1d22df33 * xi3;
-    let t_49b3c433e2 = pre.k_0e176262c6 * t_609dea5a76;
-    let t_5503c8e6e5 = pre.k_eee504ab8a * t_8693a5ec29;
-    let t_d355fe2aae = t_49b3c433e2 + t_5503c8e6e5;
-    let t_e12cd77ba1 = t_511e3bff32 * t_d355fe2aae;
-    let t_59bbd29a5c = t_24984ccc91 + t_7c96b6a1a8 + t_815c16dd69 + t_8b62289716
-        + t_b71e9e4eb2 + t_d59af695ce + t_e12cd77ba1;
-    let t_5d126b6b54 = t_59bbd29a5c * xi3;
-    let t_97888cd5dd = pre.k_e1c7af63cf * t_609dea5a76;
-    let t_aafc1f57d6 = pre.k_52c0405631 * t_8693a5ec29;
-    let t_f0da9d478c = t_97888cd5dd + t_aafc1f57d6;
-    let t_513a5c33c3 = t_76dd43490b * t_f0da9d478c;
-    let t_7e621b7625 = pre.k_f1f04a360b * t_609dea5a76;
-    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
-    let t_f8f1374240 = t_76dd43490b * t_76dd43490b;
-    let t_d2de9b71d8 = pre.k_f49d3a4b05 * t_f8f1374240;
-    let t_e8f223e28c = pre.k_1a3a8d2f54 + t_d2de9b71d8;
-    let t_f062836a07 = t_e8f223e28c * xi5;
-    let t_b3e5d827bb = t_76dd43490b * t_9aa300e6b8;
-    let t_a54a6bbec9 = pre.k_85e73d3678 * t_b3e5d827bb;
-    let t_39f3734d6c = pre.k_1e068ca366 + t_a54a6bbec9;
-    let t_f9836b9e02 = t_39f3734d6c * xi6;
-    let t_36ab9402a3 = t_513a5c33c3 + t_7e621b7625 + t_ad65403837 + t_f062836a07
-        + t_f9836b9e02;
-    let t_6d8534ba5f = t_36ab9402a3 * xi5;
-    let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
-    let t_22fb992228 = pre.k_d3d0e65221 * t_609dea5a76;
-    let t_df453bd624 = pre.k_1dd0732fe0 * t_b91853a22c;
-    let t_1324695941 = pre.k_dc4a41619c + t_df453bd624;
-    let t_4f5b97078e = t_1324695941 * xi6;
-    let t_282ff38af7 = pre.k_96f34d5388 * t_8693a5ec29;
-    let t_35979ad387 = pre.k_5199a7a24c * t_609dea5a76;
-    let t_1c4bb2408b = t_282ff38af7 + t_35979ad387;
-    let t_79331de178 = t_1c4bb2408b * t_9aa300e6b8;
-    let t_8093ac5474 = t_0727eb9d73 + t_22fb992228 + t_4f5b97078e + t_79331de178;
-    let t_b126fa510b = t_8093ac5474 * xi6;
-    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
-    let t_1f09ad9a67 = t_2f5ada800b * t_9aa300e6b8;
-    let t_f916e28caf = pre.k_fe5ed1a7b9 * t_1f09ad9a67;
-    let t_98933829e7 = pre.k_db596c9b67 + t_f916e28caf;
-    let t_844e25034b = t_98933829e7 * xi6;
-    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
-    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
-    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
-    let t_9197b0af2b = t_42e40ff66a * xi5;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
-    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
-    let t_92aa832849 = t_b03d64ae98 * xi4;
-    let t_9c9313fa32 = pre.k_2bf1411903 * t_609dea5a76;
-    let t_b9f949f531 = pre.k_6f91a5f40f * t_8693a5ec29;
-    let t_c818ce202e = t_9c9313fa32 + t_b9f949f531;
-    let t_9327dae451 = t_2f5ada800b * t_c818ce202e;
-    let t_f3e862f44b = pre.k_93993fb1d1 * t_609dea5a76;
-    let t_7323a8a9ba = t_511ef478fe + t_844e25034b + t_9197b0af2b + t_92aa832849
-        + t_9327dae451 + t_f3e862f44b;
-    let t_eadfe04eb2 = t_7323a8a9ba * xi4;
-    let t_7b736f875e = pre.k_0bc377f994 * xi2;
-    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
-    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
-    let t_5b70adc447 = pre.k_bbfd37f597 + t_0122e5a01a + t_53a159f0b1 + t_5d126b6b54
-        + t_6d8534ba5f + t_b126fa510b + t_eadfe04eb2 + t_f5bafefbed;
-    let t_d16392f1ba = a1 * t_5b70adc447;
-    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_def0f018b3 = a6 * xi2;
-    let t_f23ff562ce = pre.k_9a3f3622f7 * t_9aa300e6b8 * t_def0f018b3;
+    let t_5ff83a2ae3 = a2 * t_c6981ee368;
+    let t_739083abd9 = t_76dd43490b * thrust;
+    let t_7d928578cf = pre.k_3d3f508340 * t_739083abd9;
+    let t_3a7d69903a = t_0406fdc49a + t_4c26bf2434 + t_5ff83a2ae3 + t_7d928578cf;
+    let t_2c00d96d76 = t_3a7d69903a * xi5;
+    let t_00217bff11 = a3 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
+    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
+    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
+    let t_baa6fe1035 = t_72f1a8122e * xi2;
+    let t_3bba0127d0 = a2 * pre.k_232451083e * t_baa6fe1035;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
+    let t_56132a2612 = t_511e3bff32 * t_e835863606;
+    let t_857c8289b6 = t_192316313a + t_1f3739b483 + t_3bba0127d0 + t_56132a2612;
+    let t_4c2aec8fc6 = t_857c8289b6 * xi3;
+    let t_a44801da69 = dxi6 * t_c212af0e96;
+    let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
+    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
+    let t_9808b6c99c = dxi5 * t_de331cf805;
+    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
+    let t_bced2e67dc = t_3167ecaacc + t_4d68606831 + t_8a2ee4efe1 + t_d500819505;
+    let t_6846ec5543 = t_16ec8f6332 * t_bced2e67dc;
+    let t_e6097f13e2 = pre.k_9b522c06d5 * t_2f5ada800b * xi2;
+    let t_998e5ee5d1 = pre.k_bbfd3af597 + t_e6097f13e2;
+    let t_840be1258b = a4 * t_998e5ee5d1;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
+    let t_bfae35a592 = a5 * t_76dd43490b;
+    let t_7ce6523c0b = pre.k_3565e1c7ea * t_bfae35a592;
+    let t_c9f6950866 = t_230ade9b51 + t_7ce6523c0b;
+    let t_be89c0527f = t_c9f6950866 * xi2;
     let t_b571df30ca = a0 * pre.k_0d6919f429;
     let t_5bdea533e8 = pre.k_f12d85e531 + t_b571df30ca;
-    let t_b02c4c3ce2 = t_5bdea533e8 * t_609dea5a76;
-    let t_ffdb78662f = pre.k_dd4f01e822 * thrust;
-    let t_28f370ab6d = t_b02c4c3ce2 + t_ffdb78662f;
-    let t_1250fdfeb9 = t_28f370ab6d * t_9aa300e6b8;
+    let t_4149fa98e5 = t_5bdea533e8 * t_9aa300e6b8;
     let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
-    let t_b1351418a0 = pre.k_287fbe251b + t_ccdcbff35a;
-    let t_237e1067eb = t_609dea5a76 * t_b1351418a0;
+    let t_91663ce67a = pre.k_287fbe251b + t_4149fa98e5 + t_ccdcbff35a;
+    let t_03fc314286 = t_609dea5a76 * t_91663ce67a;
     let t_074b52db17 = pre.k_24cbdf14dd * xi2;
     let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
     let t_edb32d9c01 = t_a9bc911b34 * xi2;
     let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
     let t_2a0a70f6c8 = pre.k_de7587bee3 * t_38e09dee46 * t_8f57f52af0;
-    let t_a180f05837 = t_1250fdfeb9 + t_237e1067eb + t_2a0a70f6c8;
-    let t_f5af24d2f5 = t_a180f05837 * xi6;
+    let t_072fe67164 = pre.k_e9ee60e174 * t_9aa300e6b8;
+    let t_95e47e68a6 = t_c212af0e96 * xi2;
+    let t_59745f3e12 = pre.k_083b31a0e9 * t_95e47e68a6;
+    let t_f59ae0c446 = t_072fe67164 + t_59745f3e12;
+    let t_5900cd3ff1 = a2 * t_f59ae0c446;
+    let t_cb070c2ab8 = t_9aa300e6b8 * thrust;
+    let t_6a1e277e13 = pre.k_dd4f01e822 * t_cb070c2ab8;
+    let t_f12b297c44 = t_03fc314286 + t_2a0a70f6c8 + t_5900cd3ff1 + t_6a1e277e13;
+    let t_ca1f930d9a = t_f12b297c44 * xi6;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_def0f018b3 = a6 * xi2;
+    let t_f23ff562ce = pre.k_9a3f3622f7 * t_9aa300e6b8 * t_def0f018b3;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_e98b092422 = t_04029d9d3c + t_0f13e05580 + t_1b7dbe23ca + t_2817e2e65d
-        + t_35cd161690 + t_3ded0ea305 + t_883177e6c5 + t_8e69bae89e + t_9bd9202f30
-        + t_b6ad5690eb + t_cb7325add8 + t_d16392f1ba + t_dcbb738c69 + t_e1be7718be
-        + t_f23ff562ce + t_f5af24d2f5 + t_fe8caac76d;
+    let t_47f521ca53 = t_0336438229 + t_10f2597130 + t_12deb9c971 + t_1b7dbe23ca
+        + t_2c00d96d76 + t_35cd161690 + t_4c2aec8fc6 + t_6846ec5543 + t_840be1258b
+        + t_be89c0527f + t_ca1f930d9a + t_e1be7718be + t_ef6f53dca4 + t_f23ff562ce
+        + t_fe8caac76d;
     let t_4481b03e6b = a2 * pre.k_c223a56bbc;
-    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
-    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
-    let t_32d5502eb4 = pre.k_f2684bba6c * t_16e6036332 * t_28e37b45cc;
-    let t_35fdb71c3f = pre.k_154f7fbe6e * t_16e26f6332 * t_de331cf805;
-    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
-    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
-    let t_701140b18d = pre.k_e741ee9715 * t_16df076332 * t_c212af0e96;
-    let t_86db3ddc49 = pre.k_b5278bb4fc * t_682b3eb7a9;
-    let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
-    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
-    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
-    let t_97591d1d90 = dxi3 * t_53249447bc;
-    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
-    let t_22ae316894 = pre.k_8fada04f8f * xi2;
-    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
-    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
-    let t_835179728b = t_17c30219b8 + t_2b59297980 + t_32d5502eb4 + t_35fdb71c3f
-        + t_56650b258f + t_5e0183feb1 + t_701140b18d + t_86db3ddc49 + t_90f945a5c9
-        + t_97591d1d90 + t_9cba59b920 + t_cdccbe9f9a;
-    let t_57202d6ecc = dxi1 * t_835179728b;
     let t_47d8d9459f = pre.k_0c04be8406 * t_511e3bff32;
     let t_edbb0114e1 = pre.k_3d8d04f017 + t_47d8d9459f;
     let t_0ab7c08823 = t_edbb0114e1 * xi3;
@@ -28584,81 +29170,72 @@ pub fn accelerated<T: Real>(
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
-    let t_2fb804cc62 = t_4481b03e6b + t_57202d6ecc + t_94c9fa77ac + t_a31745ec82
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
+    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
+    let t_32d5502eb4 = pre.k_f2684bba6c * t_16e6036332 * t_28e37b45cc;
+    let t_35fdb71c3f = pre.k_154f7fbe6e * t_16e26f6332 * t_de331cf805;
+    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
+    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
+    let t_701140b18d = pre.k_e741ee9715 * t_16df076332 * t_c212af0e96;
+    let t_86db3ddc49 = pre.k_b5278bb4fc * t_682b3eb7a9;
+    let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
+    let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
+    let t_22ae316894 = pre.k_8fada04f8f * xi2;
+    let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
+    let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_46d46dfb6f = t_17c30219b8 + t_29e54b96ce + t_2b59297980 + t_2dc999df28
+        + t_32d5502eb4 + t_35fdb71c3f + t_56650b258f + t_5e0183feb1 + t_701140b18d
+        + t_86db3ddc49 + t_90f945a5c9 + t_9cba59b920 + t_cdccbe9f9a;
+    let t_b5ed4b3dc7 = dxi1 * t_46d46dfb6f;
+    let t_69936e854f = t_4481b03e6b + t_94c9fa77ac + t_a31745ec82 + t_b5ed4b3dc7
         - thrust;
-    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
-    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
-    let t_7183f66dba = t_f2622b736e * xi2;
     let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_60e74a9a49 = pre.k_4f252f3cfb + t_7183f66dba + t_80a36aa460;
-    let t_070b73076f = t_60e74a9a49 * t_8693a5ec29;
-    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
-    let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
-    let t_113121ed73 = t_3d2e5a5c1a + t_736e178806;
-    let t_0d99c03937 = t_113121ed73 * xi2;
-    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
-    let t_f2a5456baa = pre.k_de1de12624 * t_28e37b45cc;
-    let t_f6a52dfa56 = pre.k_9c7ff1671e * t_c5eba7d303;
-    let t_197ab74b01 = t_f2a5456baa + t_f6a52dfa56;
-    let t_526303aed6 = dxi4 * t_197ab74b01;
-    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
-    let t_02241e7138 = pre.k_22e9afdf08 * t_baa6fe1035;
-    let t_ea90ce3774 = pre.k_6e54a30748 * t_72f1a8122e;
-    let t_305ebe9f5a = t_02241e7138 + t_ea90ce3774;
-    let t_deb731cab8 = dxi3 * t_305ebe9f5a;
-    let t_45af1d5a11 = t_0d99c03937 + t_0e4ccc4ec0 + t_526303aed6 + t_a2f1c47163
-        + t_deb731cab8;
-    let t_0c3e093e91 = dxi2 * t_45af1d5a11;
+    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
+    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_1b8124791a = pre.k_0cbb7f83a2 * t_95e47e68a6;
+    let t_53ecec7db7 = pre.k_09f3d96ed1 * t_c212af0e96;
+    let t_58e80f81e2 = pre.k_667baf1728 * t_9aa300e6b8;
+    let t_9fc2cf94f0 = t_1b8124791a + t_53ecec7db7 + t_58e80f81e2;
+    let t_11ff3462d1 = a2 * t_9fc2cf94f0;
+    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
+    let t_4908f336ca = a0 * pre.k_7dddb588c6;
+    let t_b9a023b52a = pre.k_0d3770d86d + t_4908f336ca;
+    let t_a8d7168a8b = t_9aa300e6b8 * t_b9a023b52a;
+    let t_e7092abf83 = pre.k_ff096635ca + t_0bcc47cb5c + t_a8d7168a8b;
+    let t_65073e7411 = t_609dea5a76 * t_e7092abf83;
+    let t_b010042e8e = pre.k_e950a92f48 * t_cb070c2ab8;
+    let t_8571fb447f = pre.k_fd3975a4fd * t_38e09dee46;
+    let t_89572541bc = pre.k_da780225d3 * t_38e09dee46 * xi2;
+    let t_cc0eb70153 = t_8571fb447f + t_89572541bc;
+    let t_f659155c47 = t_cc0eb70153 * t_cf5445d804;
+    let t_414d85a4db = t_11ff3462d1 + t_65073e7411 + t_b010042e8e + t_f659155c47;
+    let t_048ed41766 = t_414d85a4db * xi6;
     let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
     let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
     let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
     let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
-    let t_b05a84633d = pre.k_d7f672e7c3 * t_b6980a308b;
-    let t_cafe0c0b92 = pre.k_0a429ac152 + t_b05a84633d;
-    let t_13627ed316 = dxi3 * t_cafe0c0b92;
-    let t_19c60da935 = dxi4 * pre.k_897854979c;
-    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
-    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
-    let t_546c3f6439 = pre.k_2593f49b6d * t_ee1e18070a;
-    let t_c0c2064698 = pre.k_1c31184f54 * t_3151dfbd16;
-    let t_bd3dcdec2f = t_546c3f6439 + t_c0c2064698;
-    let t_59d1389d3d = t_16df076332 * t_bd3dcdec2f;
-    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
-    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
-    let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
-    let t_8cfdc2482c = pre.k_9a4fa28079 * t_682b3eb7a9;
-    let t_d16fac0906 = t_3a7c16b18f + t_8cfdc2482c;
-    let t_f1d271fddd = t_76dd43490b * t_d16fac0906;
-    let t_e31f72a35c = t_13627ed316 + t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b
-        + t_59d1389d3d + t_c5dfbe335c + t_e0958260ce + t_f1d271fddd;
-    let t_1105cec222 = t_e31f72a35c * xi5;
-    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
-    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
-    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
-    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
-    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
-    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
-    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
-    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
-    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
-    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
-    let t_b3e768f01c = dxi3 * t_aeafe1c9e3;
-    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
-    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
-    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
-    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
-    let t_550c12bd4b = pre.k_0d89ae5687 * t_86be3c077b;
-    let t_e0885d71f0 = pre.k_d0441ebd19 * t_da4ba90f05;
-    let t_e8f4a5e8f0 = t_550c12bd4b + t_e0885d71f0;
-    let t_e96fd4cdb7 = t_16df076332 * t_e8f4a5e8f0;
-    let t_12f0e21db3 = pre.k_eea046b540 * t_682b3eb7a9;
-    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
-    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
-    let t_0445653638 = t_12f0e21db3 + t_159a0fe073 + t_779fe1a0b5;
-    let t_f770fcb62c = t_0445653638 * t_511e3bff32;
-    let t_d92d6d9b37 = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
-        + t_533c2375b6 + t_b3e768f01c + t_c7fa87705e + t_e96fd4cdb7 + t_f770fcb62c;
-    let t_1e688d41d1 = t_d92d6d9b37 * xi3;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_d5eebb8eb8 = pre.k_828d0543b9 * t_bfae35a592;
+    let t_452613e516 = t_8bf37f2d74 + t_d5eebb8eb8;
+    let t_2288df3eb2 = t_452613e516 * xi2;
+    let t_41d4d9f1b1 = pre.k_f372ff01de * t_919c686cf8;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
+    let t_705f56e95e = pre.k_6cab1a38ad * t_cd81b83b02;
+    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
+    let t_82ec1458ee = pre.k_7a5e4dbd9c * t_682b3eb7a9;
+    let t_8a91b1c818 = pre.k_7d54f32173 * t_55b6e0efd5;
+    let t_5cf19e7ae7 = t_82ec1458ee + t_8a91b1c818;
+    let t_a14fd18889 = t_5cf19e7ae7 * t_9aa300e6b8;
+    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
+    let t_14bb8daae2 = t_41d4d9f1b1 + t_453aed7290 + t_552a3b20bb + t_5b030651f3
+        + t_705f56e95e + t_9ec939f4ea + t_a14fd18889 + t_e1f77855c1;
+    let t_050152e97f = t_14bb8daae2 * xi6;
     let t_86468f8dc6 = pre.k_37a4f0bd21 * t_2f5ada800b;
     let t_c930a12401 = pre.k_4619b31fe5 + t_86468f8dc6;
     let t_31560a8072 = t_c930a12401 * xi4;
@@ -28673,22 +29250,24 @@ pub fn accelerated<T: Real>(
     let t_be580423d9 = t_2c2b1316cf * xi3;
     let t_dbda01ec2a = t_31560a8072 + t_321d681e2c + t_96eb979829 + t_be580423d9;
     let t_7a08a2e40a = dxi1 * t_dbda01ec2a;
-    let t_aea14cb0cd = pre.k_f372ff01de * t_512b59daa8;
-    let t_d81c867ac3 = pre.k_0a429bc152 + t_aea14cb0cd;
-    let t_00ea92afdc = dxi3 * t_d81c867ac3;
-    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
-    let t_28d22ccb75 = pre.k_7a5e4dbd9c * t_6b4e3e8b89;
-    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
-    let t_552a3b20bb = dxi4 * pre.k_897853979c;
-    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
-    let t_705f56e95e = pre.k_6cab1a38ad * t_cd81b83b02;
-    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
-    let t_0ad7b0e95d = t_00ea92afdc + t_11c5011383 + t_28d22ccb75 + t_453aed7290
-        + t_552a3b20bb + t_5b030651f3 + t_705f56e95e + t_9ec939f4ea;
-    let t_7a502623e9 = t_0ad7b0e95d * xi6;
-    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
-    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
-    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
+    let t_546c3f6439 = pre.k_2593f49b6d * t_ee1e18070a;
+    let t_c0c2064698 = pre.k_1c31184f54 * t_3151dfbd16;
+    let t_bd3dcdec2f = t_546c3f6439 + t_c0c2064698;
+    let t_59d1389d3d = t_16df076332 * t_bd3dcdec2f;
+    let t_ad48bbf295 = pre.k_c04057bf50 * t_6f997aadea;
+    let t_b749ffc184 = pre.k_9a4fa28079 * t_a6789b9175;
+    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
+    let t_1d6b877edc = t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b + t_31296ab6a6
+        + t_4b8f342cbc + t_59d1389d3d + t_ad48bbf295 + t_b749ffc184 + t_c5dfbe335c
+        + t_e0958260ce;
+    let t_7a642550ae = t_1d6b877edc * xi5;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
     let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
     let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
     let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
@@ -28697,6 +29276,7 @@ pub fn accelerated<T: Real>(
     let t_5c5b78d5bc = pre.k_b8b7a6575d * t_88a40cc08a;
     let t_4e47f771e4 = t_31b05319f8 + t_5c5b78d5bc;
     let t_170a75928c = t_16df076332 * t_4e47f771e4;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
     let t_441b1fb89a = pre.k_c764c41791 * t_682b3eb7a9;
     let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
     let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
@@ -28705,122 +29285,94 @@ pub fn accelerated<T: Real>(
     let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
     let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
     let t_e18550e38f = dxi6 * pre.k_3463f9698a;
-    let t_9fb77cf0f8 = pre.k_5047ff4bee * t_01acb724ac;
-    let t_4bd6fe5c94 = pre.k_0a4299c152 + t_9fb77cf0f8;
-    let t_f06a34047f = dxi3 * t_4bd6fe5c94;
     let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
-    let t_bff40b0e18 = t_0622d728d9 + t_170a75928c + t_873ed81a0c + t_aef4370c5f
-        + t_b77c9664f7 + t_e18550e38f + t_f06a34047f + t_f4107b40f4;
-    let t_c7e8dd1196 = t_bff40b0e18 * xi4;
-    let t_3cdf8a481b = t_1105cec222 + t_1e688d41d1 + t_7a08a2e40a + t_7a502623e9
-        + t_c2fd513c52 + t_c7e8dd1196;
-    let t_2f5ef6ddc8 = dxi1 * t_3cdf8a481b;
-    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
-    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
-    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
-    let t_b0a9c6e4f1 = t_609dea5a76 * t_92318a27b2;
-    let t_0a53fb6deb = t_ae0f4b0e2f + t_b0a9c6e4f1;
-    let t_4de5e6b93c = t_0a53fb6deb * t_76dd43490b;
-    let t_5f64da727c = a0 * pre.k_219666fafb;
-    let t_fc6bfc2b71 = pre.k_166ccb116c + t_5f64da727c;
-    let t_88bf23e74d = t_609dea5a76 * t_fc6bfc2b71;
-    let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
-    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
-    let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
-    let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
-    let t_207fc4d77c = t_4de5e6b93c + t_88bf23e74d + t_958d2e9305;
-    let t_48e312bbd0 = t_207fc4d77c * xi5;
-    let t_50018b2327 = a5 * pre.k_6928c978f8;
-    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
-    let t_e2223fa882 = a4 * pre.k_c3269b9476;
-    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
-    let t_674c22a40f = t_2f5ada800b * t_c893065054;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
-    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
-    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
-    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
-    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
-    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
-    let t_b8fe18f9f5 = t_1777aa144b * t_609dea5a76;
-    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
-    let t_7f8b8b5af0 = t_b8fe18f9f5 + t_c95e777eb0;
-    let t_7db435a598 = t_2f5ada800b * t_7f8b8b5af0;
-    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
-    let t_077fa2b663 = pre.k_bd382a8d35 + t_cc46aa9f2d;
-    let t_c6b0d8f803 = t_077fa2b663 * t_609dea5a76;
-    let t_8f3bc7b1de = t_0d6caa5bda + t_7db435a598 + t_c6b0d8f803;
-    let t_7bdae58231 = t_8f3bc7b1de * xi4;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
-    let t_292f475690 = t_609dea5a76 * t_6c0807857c;
-    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
-    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
-    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
-    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
-    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
-    let t_735dae3828 = t_27ebdc5b96 * t_609dea5a76;
-    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
-    let t_685ca4b960 = t_735dae3828 + t_fe6f6a2509;
-    let t_655271f3cd = t_511e3bff32 * t_685ca4b960;
-    let t_0bcf599369 = t_292f475690 + t_49a6683b1a + t_655271f3cd;
-    let t_8b2d451e80 = t_0bcf599369 * xi3;
-    let t_49e1613ae0 = pre.k_828d0543b9 * t_2c6f9a4b58;
-    let t_aeb33ce90b = a5 * pre.k_4d4260022d;
-    let t_b6ea0199f4 = t_49e1613ae0 + t_aeb33ce90b;
-    let t_a50df67285 = t_76dd43490b * t_b6ea0199f4;
-    let t_9c5325b315 = pre.k_e40846138f * t_2f5ada800b;
-    let t_9e1358f934 = pre.k_defabd46fb * t_28e37b45cc;
-    let t_ec9bdd78f3 = pre.k_7edc9b06be * t_c5eba7d303;
-    let t_1386aa28d8 = t_9c5325b315 + t_9e1358f934 + t_ec9bdd78f3;
-    let t_117fec3593 = t_1386aa28d8 * xi4;
-    let t_0009f90bd6 = pre.k_eb946c6997 * t_511e3bff32;
-    let t_2079bc748e = pre.k_2fc1ade55b * t_baa6fe1035;
-    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
-    let t_c1579bd661 = t_0009f90bd6 + t_2079bc748e + t_53eaff1246;
-    let t_5102887c01 = t_c1579bd661 * xi3;
-    let t_662c629dd8 = pre.k_ed9c032ac9 * t_eabe72c931;
-    let t_f689a0e768 = pre.k_22d202062d * t_de331cf805;
-    let t_fb2b94b56a = pre.k_d06b1d65a9 * t_76dd43490b;
-    let t_de361d27db = t_662c629dd8 + t_f689a0e768 + t_fb2b94b56a;
-    let t_706c13afcb = t_de361d27db * xi5;
-    let t_1b8124791a = pre.k_0cbb7f83a2 * t_95e47e68a6;
-    let t_53ecec7db7 = pre.k_09f3d96ed1 * t_c212af0e96;
-    let t_58e80f81e2 = pre.k_667baf1728 * t_9aa300e6b8;
-    let t_9fc2cf94f0 = t_1b8124791a + t_53ecec7db7 + t_58e80f81e2;
-    let t_aeae43d2cd = t_9fc2cf94f0 * xi6;
-    let t_3286730125 = t_117fec3593 + t_5102887c01 + t_706c13afcb + t_aeae43d2cd;
-    let t_b3b5fdd1ec = a2 * t_3286730125;
-    let t_66cedd6573 = pre.k_7b526f3bf5 * t_def0f018b3;
-    let t_dbce58104a = a6 * pre.k_e13f7fb9f1;
-    let t_ad709d5cf3 = t_66cedd6573 + t_dbce58104a;
-    let t_b5133373ea = t_9aa300e6b8 * t_ad709d5cf3;
-    let t_4908f336ca = a0 * pre.k_7dddb588c6;
-    let t_b9a023b52a = pre.k_0d3770d86d + t_4908f336ca;
-    let t_08fa371c1e = t_609dea5a76 * t_b9a023b52a;
-    let t_8b5baea3d3 = pre.k_e950a92f48 * thrust;
-    let t_dc0a74f460 = t_08fa371c1e + t_8b5baea3d3;
-    let t_2570169d96 = t_9aa300e6b8 * t_dc0a74f460;
-    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
-    let t_459bb6a02a = pre.k_ff096635ca + t_0bcc47cb5c;
-    let t_32292227e9 = t_459bb6a02a * t_609dea5a76;
-    let t_8571fb447f = pre.k_fd3975a4fd * t_38e09dee46;
-    let t_89572541bc = pre.k_da780225d3 * t_38e09dee46 * xi2;
-    let t_cc0eb70153 = t_8571fb447f + t_89572541bc;
-    let t_f659155c47 = t_cc0eb70153 * t_cf5445d804;
-    let t_dfd883d570 = t_2570169d96 + t_32292227e9 + t_f659155c47;
-    let t_b55dde2fbe = t_dfd883d570 * xi6;
-    let t_e434669e16 = a4 * pre.k_6928c878f8;
+    let t_4df73f2575 = t_05c3ca22e4 + t_0622d728d9 + t_170a75928c + t_7fabbaf34b
+        + t_873ed81a0c + t_aef4370c5f + t_b77c9664f7 + t_e18550e38f + t_f4107b40f4;
+    let t_b46eafc561 = t_4df73f2575 * xi4;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
+    let t_2922b3b1bf = pre.k_2298ff7f80 + t_dbd41c1e05;
+    let t_c2fd513c52 = dxi2 * t_2922b3b1bf;
+    let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
+    let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
+    let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
+    let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
+    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
+    let t_12f0e21db3 = pre.k_eea046b540 * t_682b3eb7a9;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_58ea0753ca = t_12f0e21db3 + t_159a0fe073 + t_779fe1a0b5 + t_7f0d192e64;
+    let t_69c3e903a3 = t_511e3bff32 * t_58ea0753ca;
+    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
+    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
+    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
+    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_550c12bd4b = pre.k_0d89ae5687 * t_86be3c077b;
+    let t_e0885d71f0 = pre.k_d0441ebd19 * t_da4ba90f05;
+    let t_e8f4a5e8f0 = t_550c12bd4b + t_e0885d71f0;
+    let t_e96fd4cdb7 = t_16df076332 * t_e8f4a5e8f0;
+    let t_b78a50a5b3 = t_0547a8bb7e + t_249d2a31f1 + t_3d47587eef + t_4d7289453c
+        + t_533c2375b6 + t_69c3e903a3 + t_c7fa87705e + t_e0eaa11971 + t_e96fd4cdb7;
+    let t_fd48f5bca8 = t_b78a50a5b3 * xi3;
+    let t_e0140eb97a = t_050152e97f + t_7a08a2e40a + t_7a642550ae + t_b46eafc561
+        + t_c2fd513c52 + t_fd48f5bca8;
+    let t_26a9c2dc3c = dxi1 * t_e0140eb97a;
+    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
+    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
+    let t_331870a1b0 = t_4a34ec7c2d * xi5;
+    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
+    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
+    let t_44c3365bab = t_32b46e131b * xi6;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_45498583f6 = t_c7790ba50a * xi3;
+    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
+    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
+    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
+    let t_7a8473c7a1 = pre.k_3eb467cf7f * t_a647d4ce8b;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_fbeccdbfdb = t_d28f868e71 * xi4;
+    let t_2ada8a00c4 = t_331870a1b0 + t_44c3365bab + t_45498583f6 + t_4bdf82175c
+        + t_7a8473c7a1 + t_ba0a894aac + t_fbeccdbfdb;
+    let t_098c5fe1b1 = t_2ada8a00c4 * xi3;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_2fe1bd7991 = pre.k_0f8194cd6c * t_a6012728c0;
+    let t_dfd83803e6 = pre.k_15d18dba2c * t_9aa300e6b8;
+    let t_db1ae42420 = pre.k_91e62c3743 + t_dfd83803e6;
+    let t_402e82323c = t_609dea5a76 * t_db1ae42420;
+    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
+    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
+    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
+    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
+    let t_7825d99a24 = t_2fe1bd7991 + t_402e82323c + t_6b176e0ee5 + t_be2e43979f;
+    let t_64e05f1dcd = t_7825d99a24 * xi6;
+    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
+    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
+    let t_000055329f = t_08ce1aeb28 * xi5;
+    let t_50963d324a = pre.k_f492ffefd3 * t_76dd43490b;
+    let t_9f28b25b6d = pre.k_a7717a401e + t_50963d324a;
+    let t_1e20237f23 = t_8693a5ec29 * t_9f28b25b6d;
+    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
+    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
+    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
+    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
+    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
+    let t_660fbe7aeb = t_71f02fd511 * xi6;
+    let t_c0bed440b8 = t_000055329f + t_1e20237f23 + t_2bc94f1043 + t_660fbe7aeb;
+    let t_791b8089b6 = t_c0bed440b8 * xi5;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
     let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
-    let t_787b8074b8 = pre.k_6bcef97916 + t_4b238cf844;
-    let t_22f9ddbb4f = t_787b8074b8 * xi2;
-    let t_8e306b28a6 = pre.k_363ad7b98f * xi2;
-    let t_0922eda843 = pre.k_8511a718c4 + t_8e306b28a6;
-    let t_2df1b1bbe5 = t_0922eda843 * t_8693a5ec29;
-    let t_6ad9586cc8 = pre.k_142370451a * t_8693a5ec29;
-    let t_7927debae6 = pre.k_cec9ca93de * t_609dea5a76;
-    let t_3ddc96734a = t_6ad9586cc8 + t_7927debae6;
-    let t_0962f9436b = t_2f5ada800b * t_3ddc96734a;
+    let t_0d86ab1e0d = pre.k_6bcef97916 + t_0c8cbff16e + t_4b238cf844;
+    let t_7a7ce08560 = t_0d86ab1e0d * xi2;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
     let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
     let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
     let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
@@ -28831,72 +29383,267 @@ pub fn accelerated<T: Real>(
     let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
     let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
     let t_c4d567a22c = t_4fb012ee06 * xi6;
-    let t_f8df8d232e = pre.k_3aeea99f36 * t_609dea5a76;
-    let t_6573eb4455 = t_0962f9436b + t_3b4fc251a6 + t_64a15e64dc + t_7894525506
-        + t_c4d567a22c + t_f8df8d232e;
-    let t_3269b6bbb9 = t_6573eb4455 * xi4;
-    let t_06fdb2efa8 = pre.k_d0b7de2696 * t_609dea5a76;
-    let t_cabad9353e = pre.k_3eb467cf7f * t_8693a5ec29;
-    let t_63be02cf9b = t_06fdb2efa8 + t_cabad9353e;
-    let t_0869e77bc9 = t_511e3bff32 * t_63be02cf9b;
-    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
-    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
-    let t_331870a1b0 = t_4a34ec7c2d * xi5;
-    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
-    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
-    let t_44c3365bab = t_32b46e131b * xi6;
-    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
-    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
-    let t_45498583f6 = t_c7790ba50a * xi3;
-    let t_8a5ee6b3b8 = pre.k_0ff60e4db5 * t_609dea5a76;
-    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
-    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
-    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
-    let t_fbeccdbfdb = t_d28f868e71 * xi4;
-    let t_55701ffbdd = t_0869e77bc9 + t_331870a1b0 + t_44c3365bab + t_45498583f6
-        + t_8a5ee6b3b8 + t_ba0a894aac + t_fbeccdbfdb;
-    let t_3c8cf7e688 = t_55701ffbdd * xi3;
-    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
-    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
-    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
-    let t_45b8fc9232 = pre.k_0f8194cd6c * t_8693a5ec29;
-    let t_cef50524f8 = pre.k_15d18dba2c * t_609dea5a76;
-    let t_2fc0e0bd28 = t_45b8fc9232 + t_cef50524f8;
-    let t_b93d95cb80 = t_2fc0e0bd28 * t_9aa300e6b8;
-    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
-    let t_fd9350a895 = pre.k_91e62c3743 * t_609dea5a76;
-    let t_49cc5a9e58 = t_6b176e0ee5 + t_b93d95cb80 + t_be2e43979f + t_fd9350a895;
-    let t_40d535c35a = t_49cc5a9e58 * xi6;
-    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
-    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
-    let t_000055329f = t_08ce1aeb28 * xi5;
-    let t_35a23a9e36 = pre.k_856faf3459 * t_609dea5a76;
-    let t_9c854dd630 = pre.k_f492ffefd3 * t_8693a5ec29;
-    let t_7f60bd6534 = t_35a23a9e36 + t_9c854dd630;
-    let t_2ce6bc59c6 = t_76dd43490b * t_7f60bd6534;
-    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
-    let t_6104bdcd06 = pre.k_7f56793d0d * t_609dea5a76;
-    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
-    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
-    let t_660fbe7aeb = t_71f02fd511 * xi6;
-    let t_168a6f43b0 = t_000055329f + t_2ce6bc59c6 + t_34bed754a4 + t_6104bdcd06
-        + t_660fbe7aeb;
-    let t_6d3cc76161 = t_168a6f43b0 * xi5;
-    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
-    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
-    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
-    let t_897b1e573f = pre.k_6928cd78f8 + t_22f9ddbb4f + t_2df1b1bbe5 + t_3269b6bbb9
-        + t_3c8cf7e688 + t_40d535c35a + t_6d3cc76161 + t_df8f8119bb;
-    let t_e454f17c9f = a1 * t_897b1e573f;
+    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
+    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
+    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
+    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
+    let t_edd27fb908 = t_3b4fc251a6 + t_64a15e64dc + t_7894525506 + t_c4d567a22c
+        + t_f701bf0ba0 + t_f9bbb2deca;
+    let t_fc4e63e8e5 = t_edd27fb908 * xi4;
+    let t_c7bf39a6f9 = pre.k_6928cd78f8 + t_098c5fe1b1 + t_4c52e10641 + t_64e05f1dcd
+        + t_791b8089b6 + t_7a7ce08560 + t_df8f8119bb + t_fc4e63e8e5;
+    let t_29685faa73 = a1 * t_c7bf39a6f9;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
+    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
+    let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
+    let t_9f17a14eeb = t_3d2e5a5c1a + t_736e178806 + t_ead51ca75f + t_ff4ddf4ceb;
+    let t_5294b53fab = t_9f17a14eeb * xi2;
+    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_f70fd3384a = t_0e4ccc4ec0 + t_36f879bebb + t_5294b53fab + t_a2f1c47163
+        + t_ce82c3f3f6;
+    let t_4260969afa = dxi2 * t_f70fd3384a;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_2dbbe9a117 = pre.k_046a9ab027 * xi2;
+    let t_a4ef65e6c0 = pre.k_c3269b9476 + t_2dbbe9a117;
+    let t_26228241a0 = t_2f5ada800b * t_a4ef65e6c0;
+    let t_276f93e6ab = pre.k_6928c878f8 + t_26228241a0;
+    let t_55528eff67 = a4 * t_276f93e6ab;
+    let t_662c629dd8 = pre.k_ed9c032ac9 * t_eabe72c931;
+    let t_f689a0e768 = pre.k_22d202062d * t_de331cf805;
+    let t_fb2b94b56a = pre.k_d06b1d65a9 * t_76dd43490b;
+    let t_de361d27db = t_662c629dd8 + t_f689a0e768 + t_fb2b94b56a;
+    let t_3e4bedb83c = a2 * t_de361d27db;
+    let t_83f3089f7f = pre.k_9495965cfd * t_76dd43490b;
+    let t_2539725802 = pre.k_2fdd4d40e8 * t_76dd43490b;
+    let t_ea058a2ea5 = pre.k_219666fafb + t_2539725802;
+    let t_9c94bd3ed0 = a0 * t_ea058a2ea5;
+    let t_ad2c2b75bb = pre.k_166ccb116c + t_83f3089f7f + t_9c94bd3ed0;
+    let t_645a6af795 = t_609dea5a76 * t_ad2c2b75bb;
+    let t_6cadb5986b = pre.k_ed972f1922 * t_739083abd9;
+    let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
+    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
+    let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
+    let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
+    let t_409c04684e = t_3e4bedb83c + t_645a6af795 + t_6cadb5986b + t_958d2e9305;
+    let t_662a1771fa = t_409c04684e * xi5;
+    let t_72a111c31a = pre.k_4d4260022d * t_bfae35a592;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
+    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
+    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
+    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
+    let t_2079bc748e = pre.k_2fc1ade55b * t_baa6fe1035;
+    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
+    let t_1966d77e52 = t_2079bc748e + t_53eaff1246;
+    let t_931af0a964 = a2 * t_1966d77e52;
+    let t_36bb695705 = t_171a2f788e + t_49a6683b1a + t_4e08e6ce1a + t_931af0a964;
+    let t_818a125584 = t_36bb695705 * xi3;
+    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
+    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
+    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
+    let t_9e1358f934 = pre.k_defabd46fb * t_28e37b45cc;
+    let t_ec9bdd78f3 = pre.k_7edc9b06be * t_c5eba7d303;
+    let t_af0750d99e = t_9e1358f934 + t_ec9bdd78f3;
+    let t_96b0f912e8 = a2 * t_af0750d99e;
+    let t_7c470e4607 = a2 * pre.k_e40846138f;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
+    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
+    let t_b7d3a639eb = t_0d6caa5bda + t_6fa9ba3f39 + t_96b0f912e8 + t_ddb11e706c;
+    let t_903c8817c7 = t_b7d3a639eb * xi4;
+    let t_66cedd6573 = pre.k_7b526f3bf5 * t_def0f018b3;
+    let t_dbce58104a = a6 * pre.k_e13f7fb9f1;
+    let t_ad709d5cf3 = t_66cedd6573 + t_dbce58104a;
+    let t_b5133373ea = t_9aa300e6b8 * t_ad709d5cf3;
     let t_f63569bfbf = a6 * pre.k_6928ca78f8;
-    let t_28bbff78c3 = t_070b73076f + t_0c3e093e91 + t_226ea1dbd3 + t_2f5ef6ddc8
-        + t_48e312bbd0 + t_50018b2327 + t_674c22a40f + t_75d28f5fe9 + t_7bdae58231
-        + t_8b2d451e80 + t_a50df67285 + t_b3b5fdd1ec + t_b5133373ea + t_b55dde2fbe
-        + t_e434669e16 + t_e454f17c9f + t_f63569bfbf;
-    let cylinder_force = t_e98b092422;
-    let pivot_force_along_ramp = t_2fb804cc62;
-    let pivot_force_normal = t_28bbff78c3;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let t_41d1e4ab13 = t_00fb5bcb94 + t_048ed41766 + t_226ea1dbd3 + t_2288df3eb2
+        + t_26a9c2dc3c + t_29685faa73 + t_4260969afa + t_50018b2327 + t_55528eff67
+        + t_662a1771fa + t_72a111c31a + t_75d28f5fe9 + t_818a125584 + t_903c8817c7
+        + t_b5133373ea + t_f63569bfbf;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_f11c2c177c = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b + t_bccb9a85b6;
+    let t_697283ecbd = t_4169bae1ff * t_f11c2c177c;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_11e2c87aa0 = t_26235bb835 + t_3c2d325a17 + t_697283ecbd + t_c80b1196be
+        + t_db95bcf70f - a1;
+    let t_11730c674b = pre.k_89ba92d26c * t_11e2c87aa0;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_47ebae7671 = pre.k_89ba91d26c * t_489e80f645;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_65483c4006 = t_12682422b6 + t_d8b9694ea4;
+    let t_8c85e35513 = t_4169bae1ff * t_65483c4006;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_bd784224ca = t_6b60adccd7 + t_8c85e35513 + t_e0038cfa6a;
+    let t_70aa9b90fe = pre.k_89ba8cd26c * t_bd784224ca;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_ed4d71535a = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec;
+    let t_e579a9ec3e = t_4169bae1ff * t_ed4d71535a;
+    let t_7fb499d7a4 = t_00ef604a60 + t_63d26a1b4b + t_c1d79c6ac3 + t_cd7f723ce3
+        + t_e579a9ec3e;
+    let t_7322f2d599 = pre.k_89ba93d26c * t_7fb499d7a4;
+    let t_b324d6ac14 = pre.k_bb811eaa1f * t_4169bae1ff * xi6;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_d697f41a75 = t_b324d6ac14 + t_fe1a0574a8;
+    let t_9dbcae354b = pre.k_89ba8dd26c * t_d697f41a75;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_96e1bf9694 = pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_3090a4052f = t_96e1bf9694 + t_f4f79ade69;
+    let t_3b5395ce3a = a2 * t_3090a4052f;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_9e3432ff9a = t_16732da82d + t_698c11f8a5 + t_bac7b11b04 + t_d9704c0fb4;
+    let t_3ec618b735 = dxi1 * t_9e3432ff9a;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_0137110b3c = t_3ec618b735 + t_60dd1e0729;
+    let t_8777b7280e = dxi1 * t_0137110b3c;
+    let t_b16cd53a11 = a2 * pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_705978246e = t_0d74a35cca + t_3f7cb28b2e + t_558be77e94 + t_5bed59671c;
+    let t_58b1750176 = dxi2 * t_705978246e;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_96eadc967d = t_3fc81b81bd + t_58b1750176 + t_75c3572d5b + t_85c55b2f85
+        + t_ba469cf51a;
+    let t_e4f7e6403a = dxi2 * t_96eadc967d;
+    let t_f7e67335fc = a2 * pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_158c72cd7b = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_2c97a6dfcc
+        + t_3b5395ce3a + t_72b740e9e3 + t_8777b7280e + t_b16cd53a11 + t_defe8c6c28
+        + t_e4f7e6403a + t_f7e67335fc;
+    let t_d27c510c6b = rocket_beyond_section0 * t_158c72cd7b;
+    let t_d4c2ec6d15 = t_11730c674b + t_280e2b70ef + t_2b14c93b40 + t_47ebae7671
+        + t_70aa9b90fe + t_7322f2d599 + t_9dbcae354b + t_d27c510c6b;
+    let t_17a4078e3e = pre.k_6232c899f4 * t_d697f41a75;
+    let t_3f75b39398 = pre.k_6232ce99f4 * t_7fb499d7a4;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_56b1c43acb = pre.k_6232c799f4 * t_bd784224ca;
+    let t_692f475b75 = pre.k_6232cd99f4 * t_11e2c87aa0;
+    let t_820b5ea20b = pre.k_addf012ab4 * t_d27c510c6b;
+    let t_a905a34eef = pre.k_6232cc99f4 * t_489e80f645;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_2744959c1f = t_17a4078e3e + t_3f75b39398 + t_484dea7a6d + t_56b1c43acb
+        + t_692f475b75 + t_820b5ea20b + t_a905a34eef + t_d581bf97bc;
+    let t_011c3ac376 = pre.k_9892cc6f03 * t_489e80f645;
+    let t_238beb132e = rocket_beyond_section1_step * t_158c72cd7b;
+    let t_39b4a8b3cb = pre.k_9892c76f03 * t_bd784224ca;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_67686d3037 = pre.k_9892ca6f03 * t_7fb499d7a4;
+    let t_9598437c92 = pre.k_9892c96f03 * t_11e2c87aa0;
+    let t_ab5f792dc1 = pre.k_9892c86f03 * t_d697f41a75;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_37ab1bbe9b = pre.k_387f2847f0 * t_7fb499d7a4;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_5a0b1a7387 = pre.k_387f2947f0 * t_11e2c87aa0;
+    let t_8befdc74b4 = pre.k_73c6506d0c * t_158c72cd7b * xi2;
+    let t_a00e3e645b = pre.k_387f2f47f0 * t_bd784224ca;
+    let t_a4ca11a119 = pre.k_387f2e47f0 * t_d697f41a75;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_f5aa46bbc7 = t_1f552d6cb7 + t_37ab1bbe9b + t_3a421ce2de + t_5a0b1a7387
+        + t_8befdc74b4 + t_a00e3e645b + t_a4ca11a119 + t_adf54a0b3a;
+    let t_5242ded52b = t_011c3ac376 + t_238beb132e + t_39b4a8b3cb + t_4b5be67386
+        + t_67686d3037 + t_9598437c92 + t_ab5f792dc1 + t_ce8a84c08a + t_f5aa46bbc7;
+    let t_2dbff6c00a = rocket_beyond_section0_step * t_158c72cd7b;
+    let t_5497a9cd42 = pre.k_42bcd03e6b * t_bd784224ca;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_b8326cb1dd = pre.k_42bccb3e6b * t_489e80f645;
+    let t_e4c3b9f189 = pre.k_42bccf3e6b * t_d697f41a75;
+    let t_e8ce615ecd = pre.k_42bcce3e6b * t_11e2c87aa0;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_f1fb0de629 = pre.k_42bccd3e6b * t_7fb499d7a4;
+    let t_5140acfec0 = t_2dbff6c00a + t_5497a9cd42 + t_5cb2833310 + t_b8326cb1dd
+        + t_e4c3b9f189 + t_e8ce615ecd + t_f1269ef13a + t_f1fb0de629 + t_f5aa46bbc7;
+    let t_2ce08bb90c = pre.k_45a1dae6db * t_7fb499d7a4;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_73e9dba58e = pre.k_45a1dbe6db * t_11e2c87aa0;
+    let t_a95a4686f6 = pre.k_45a1d5e6db * t_bd784224ca;
+    let t_db087d202c = pre.k_45a1d8e6db * t_489e80f645;
+    let t_fb4f82723b = pre.k_45a1d4e6db * t_d697f41a75;
+    let t_9e8050f095 = t_2ce08bb90c + t_2dbff6c00a + t_407d914a64 + t_6a72d728c0
+        + t_73e9dba58e + t_a95a4686f6 + t_db087d202c + t_fb4f82723b;
+    let cylinder_force = t_47f521ca53;
+    let pivot_force_along_ramp = t_69936e854f;
+    let pivot_force_normal = t_41d1e4ab13;
+    let ramp_bending_moment_at_support = t_d4c2ec6d15;
+    let ramp_bending_stress_at_support = t_2744959c1f;
+    let ramp_shear_force_at_pivot = t_5242ded52b;
+    let ramp_shear_force_below_support = t_5140acfec0;
+    let ramp_shear_force_above_support = t_9e8050f095;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -28924,150 +29671,446 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 154 per call (259 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
+///Total ops: 516 per call (1123 hoisted to `Prepared::new`; 3590 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
     let xi5 = q[5];
     let xi6 = q[6];
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_5fca6fccf9 = t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_37d41520ae = t_0b5c569022 + t_1e6c678dd5 + t_b018f89da4 + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_cc19a39e8e = t_44ed47d3ff + t_e683d2b0c1 + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ac3e73f1a2 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_57fa2262bf = t_298a0d2c4c + t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_42a211895b = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39 + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_75b7bc0c51 = t_0d5e288f57 + t_0fe4f15d94 + t_7a333276ff + t_90b116b188;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_079edc7dc0 = t_2a517d1e5b + t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_9ec41dd76c = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41 + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_e3d11b234d = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_3b7b831f52 = t_84a277091c + t_a5bd42b05c + t_e59d328b6b + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_3f7753b032 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_b0d271c448 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_e216cc48df = t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05 + t_d55c126845;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_c845ce4a4e = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef + t_b4dd17c3f1;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_f3a394744a = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_1e53c8ef22 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_6cced2dedd = t_175803d8e8 + t_43690ae250 + t_ccc6cd9426 + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_6a44703840 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_c379c1e47a = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4a2ffe47c0 = t_6d2432e40a + t_71a49e8496 + t_b34dd668ee + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_1fdf867bcf = t_12d63b16bb + t_a7d81a4389 + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_65483c4006 = t_12682422b6 + t_d8b9694ea4;
+    let t_8c85e35513 = t_4169bae1ff * t_65483c4006;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_bd784224ca = t_6b60adccd7 + t_8c85e35513 + t_e0038cfa6a;
+    let t_0c9121e1bd = pre.k_29b8328757 * t_bd784224ca;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_246d50b449 = pre.k_29b82d8757 * t_489e80f645;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_ed4d71535a = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec;
+    let t_e579a9ec3e = t_4169bae1ff * t_ed4d71535a;
+    let t_7fb499d7a4 = t_00ef604a60 + t_63d26a1b4b + t_c1d79c6ac3 + t_cd7f723ce3
+        + t_e579a9ec3e;
+    let t_37ab1bbe9b = pre.k_387f2847f0 * t_7fb499d7a4;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_f11c2c177c = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b + t_bccb9a85b6;
+    let t_697283ecbd = t_4169bae1ff * t_f11c2c177c;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_11e2c87aa0 = t_26235bb835 + t_3c2d325a17 + t_697283ecbd + t_c80b1196be
+        + t_db95bcf70f - a1;
+    let t_5a0b1a7387 = pre.k_387f2947f0 * t_11e2c87aa0;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_e9e7a3f0c4 = pre.k_32ab33d80d + t_8ec1deab9b;
+    let t_2c97a6dfcc = t_8693a5ec29 * t_e9e7a3f0c4;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_96e1bf9694 = pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_3090a4052f = t_96e1bf9694 + t_f4f79ade69;
+    let t_3b5395ce3a = a2 * t_3090a4052f;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_dd27ca3227 = pre.k_95393338ad * t_8693a5ec29;
+    let t_6e55425df3 = t_3a48bfe85c + t_628752abbe + t_dd27ca3227;
+    let t_72b740e9e3 = a1 * t_6e55425df3;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_04841ba349 = pre.k_aa564778eb * xi2;
+    let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
+    let t_030fc71da4 = t_197b05bf89 * xi2;
+    let t_319dd7597e = pre.k_aa564178eb + t_030fc71da4;
+    let t_dfcc434f1c = t_319dd7597e * xi2;
+    let t_d2040cdb18 = pre.k_de98da232e + t_dfcc434f1c;
+    let t_9aa300e6b8 = t_d2040cdb18 * xi2;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_9e3432ff9a = t_16732da82d + t_698c11f8a5 + t_bac7b11b04 + t_d9704c0fb4;
+    let t_3ec618b735 = dxi1 * t_9e3432ff9a;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_0137110b3c = t_3ec618b735 + t_60dd1e0729;
+    let t_8777b7280e = dxi1 * t_0137110b3c;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_b16cd53a11 = a2 * pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_705978246e = t_0d74a35cca + t_3f7cb28b2e + t_558be77e94 + t_5bed59671c;
+    let t_58b1750176 = dxi2 * t_705978246e;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_96eadc967d = t_3fc81b81bd + t_58b1750176 + t_75c3572d5b + t_85c55b2f85
+        + t_ba469cf51a;
+    let t_e4f7e6403a = dxi2 * t_96eadc967d;
+    let t_f7e67335fc = a2 * pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_158c72cd7b = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_2c97a6dfcc
+        + t_3b5395ce3a + t_72b740e9e3 + t_8777b7280e + t_b16cd53a11 + t_defe8c6c28
+        + t_e4f7e6403a + t_f7e67335fc;
+    let t_8befdc74b4 = pre.k_73c6506d0c * t_158c72cd7b * xi2;
+    let t_a00e3e645b = pre.k_387f2f47f0 * t_bd784224ca;
+    let t_b324d6ac14 = pre.k_bb811eaa1f * t_4169bae1ff * xi6;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_d697f41a75 = t_b324d6ac14 + t_fe1a0574a8;
+    let t_a4ca11a119 = pre.k_387f2e47f0 * t_d697f41a75;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_f5aa46bbc7 = t_1f552d6cb7 + t_37ab1bbe9b + t_3a421ce2de + t_5a0b1a7387
+        + t_8befdc74b4 + t_a00e3e645b + t_a4ca11a119 + t_adf54a0b3a;
+    let t_4d333edb41 = pre.k_dd139a4452 * t_f5aa46bbc7;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_5ddac7987d = pre.k_29b8318757 * t_d697f41a75;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_a487826da6 = rocket_beyond_section2 * t_158c72cd7b;
+    let t_a73410510f = pre.k_29b82f8757 * t_7fb499d7a4;
+    let t_b8b6befd4d = pre.k_29b8308757 * t_11e2c87aa0;
+    let t_7b778df359 = t_0c9121e1bd + t_246d50b449 + t_4d333edb41 + t_5a181efc3a
+        + t_5ddac7987d + t_8c19c4b402 + t_a487826da6 + t_a73410510f + t_b8b6befd4d;
+    let t_14f6031529 = pre.k_21bc64bd13 * t_bd784224ca;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_c568c33792 = rocket_beyond_section3 * t_158c72cd7b;
+    let t_c7182f6b1f = pre.k_567814bc49 * t_f5aa46bbc7;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_d2c22aa7ae = pre.k_21bc67bd13 * t_7fb499d7a4;
+    let t_d853322867 = pre.k_21bc66bd13 * t_11e2c87aa0;
+    let t_e994ec4aa7 = pre.k_21bc69bd13 * t_489e80f645;
+    let t_fdbb5d95cc = pre.k_21bc65bd13 * t_d697f41a75;
+    let t_97482a045d = t_14f6031529 + t_b04b4a186c + t_c568c33792 + t_c7182f6b1f
+        + t_cb2d7c7ffb + t_d2c22aa7ae + t_d853322867 + t_e994ec4aa7 + t_fdbb5d95cc;
+    let t_0bb7871245 = pre.k_2d08e5a95f * t_7fb499d7a4;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_7f8fae18ba = pre.k_2d08e3a95f * t_d697f41a75;
+    let t_aa44a99922 = pre.k_2d08e4a95f * t_bd784224ca;
+    let t_b73a0d5f13 = pre.k_2d08e7a95f * t_489e80f645;
+    let t_ded727606d = pre.k_e9c75a9403 * t_f5aa46bbc7;
+    let t_e34fc57b8f = rocket_beyond_section4 * t_158c72cd7b;
+    let t_f56df2940c = pre.k_2d08e6a95f * t_11e2c87aa0;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_06e7681c59 = t_0bb7871245 + t_692516683c + t_7f8fae18ba + t_aa44a99922
+        + t_b73a0d5f13 + t_ded727606d + t_e34fc57b8f + t_f56df2940c + t_f59567082c;
+    let t_044420f152 = pre.k_30108e91b0 * t_11e2c87aa0;
+    let t_1e8ca271b2 = pre.k_30108f91b0 * t_7fb499d7a4;
+    let t_2034e37030 = pre.k_30108991b0 * t_d697f41a75;
+    let t_5f5da91599 = pre.k_30108d91b0 * t_489e80f645;
+    let t_b1f99b24ab = pre.k_30108891b0 * t_bd784224ca;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_c8c2360b09 = rocket_beyond_section5 * t_158c72cd7b;
+    let t_d77a0eb2d9 = pre.k_646d70aa1b * t_f5aa46bbc7;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_1e02885dde = t_044420f152 + t_1e8ca271b2 + t_2034e37030 + t_5f5da91599
+        + t_b1f99b24ab + t_bea3443203 + t_c8c2360b09 + t_d77a0eb2d9 + t_fcd89d0af7;
+    let t_17e0e2c54c = pre.k_7f058abe43 * t_11e2c87aa0;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_29a3b2c62c = pre.k_efbef55e34 * t_f5aa46bbc7;
+    let t_6bb055ef1b = pre.k_7f0584be43 * t_bd784224ca;
+    let t_ace41cc284 = rocket_beyond_section6 * t_158c72cd7b;
+    let t_b3dd2d3cd0 = pre.k_7f0583be43 * t_d697f41a75;
+    let t_dd2c7ede99 = pre.k_7f0587be43 * t_489e80f645;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_f87e4f9ded = pre.k_7f0589be43 * t_7fb499d7a4;
+    let t_72191f742a = t_17e0e2c54c + t_1c07497c71 + t_29a3b2c62c + t_6bb055ef1b
+        + t_ace41cc284 + t_b3dd2d3cd0 + t_dd2c7ede99 + t_e929c7ebf3 + t_f87e4f9ded;
+    let t_03e56df814 = rocket_beyond_section7 * t_158c72cd7b;
+    let t_0be77ccfe2 = pre.k_9cb14c0c50 * t_d697f41a75;
+    let t_0d1e3d8c5e = pre.k_304b1c60f8 * t_f5aa46bbc7;
+    let t_4793bb8986 = pre.k_9cb1450c50 * t_11e2c87aa0;
+    let t_626d268ea3 = pre.k_9cb14b0c50 * t_bd784224ca;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_be930b98a6 = pre.k_9cb1480c50 * t_489e80f645;
+    let t_e24cdc1167 = pre.k_9cb1460c50 * t_7fb499d7a4;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_df2340ccba = t_03e56df814 + t_0be77ccfe2 + t_0d1e3d8c5e + t_4793bb8986
+        + t_626d268ea3 + t_7fa300be8d + t_be930b98a6 + t_e24cdc1167 + t_eb22f9e3cc;
+    let t_118bda0fa8 = pre.k_fad868eec4 * t_f5aa46bbc7;
+    let t_39ee5b9f82 = pre.k_3bd0eecdfa * t_11e2c87aa0;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_794843e291 = pre.k_3bd0efcdfa * t_489e80f645;
+    let t_7d5687113f = pre.k_3bd0edcdfa * t_7fb499d7a4;
+    let t_a8670a3240 = rocket_beyond_section8 * t_158c72cd7b;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f9fd5957d1 = pre.k_3bd0f3cdfa * t_d697f41a75;
+    let t_ffa086318f = pre.k_3bd0f4cdfa * t_bd784224ca;
+    let t_f3aae2386c = t_118bda0fa8 + t_39ee5b9f82 + t_4dcdae5ec0 + t_794843e291
+        + t_7d5687113f + t_a8670a3240 + t_efa9da9cb8 + t_f9fd5957d1 + t_ffa086318f;
+    let t_469fef790c = rocket_beyond_section9 * t_158c72cd7b;
+    let t_5cd110bded = pre.k_80e3d5947b * t_11e2c87aa0;
+    let t_5fa60a6958 = pre.k_80e3d8947b * t_d697f41a75;
+    let t_63cca49fd2 = pre.k_071d26af11 * t_f5aa46bbc7;
+    let t_88591aca67 = pre.k_80e3d6947b * t_7fb499d7a4;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_bdcfb6beb6 = pre.k_80e3d4947b * t_489e80f645;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_f41f460bf6 = pre.k_80e3d7947b * t_bd784224ca;
+    let t_475856aa1e = t_469fef790c + t_5cd110bded + t_5fa60a6958 + t_63cca49fd2
+        + t_88591aca67 + t_a154cdcae2 + t_bdcfb6beb6 + t_eaa04b71f7 + t_f41f460bf6;
+    let t_01de5c5cbb = pre.k_8b84c3cba2 * t_11e2c87aa0;
+    let t_2747f4f8b6 = pre.k_8b84c0cba2 * t_489e80f645;
+    let t_4f921b8a4f = pre.k_8b84c5cba2 * t_bd784224ca;
+    let t_834bb9afde = rocket_beyond_section10 * t_158c72cd7b;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_a5f533d918 = pre.k_3af5f233bc * t_f5aa46bbc7;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_cbd1dfb847 = pre.k_8b84c4cba2 * t_d697f41a75;
+    let t_dd70942940 = pre.k_8b84c2cba2 * t_7fb499d7a4;
+    let t_9070bc14f5 = t_01de5c5cbb + t_2747f4f8b6 + t_4f921b8a4f + t_834bb9afde
+        + t_91e6bffa12 + t_a5f533d918 + t_c26996497b + t_cbd1dfb847 + t_dd70942940;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_5d2ab60817 = pre.k_206788572f * t_489e80f645;
+    let t_733acb4b3c = pre.k_206785572f * t_bd784224ca;
+    let t_74300cfe62 = pre.k_20678b572f * t_11e2c87aa0;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_a35339fcbb = pre.k_20678a572f * t_7fb499d7a4;
+    let t_aad7230826 = pre.k_206784572f * t_d697f41a75;
+    let t_d27c510c6b = rocket_beyond_section0 * t_158c72cd7b;
+    let t_707a0ff175 = t_12b5927360 + t_5d2ab60817 + t_733acb4b3c + t_74300cfe62
+        + t_83bdd4b2e0 + t_a35339fcbb + t_aad7230826 + t_d27c510c6b;
+    let t_06abe90445 = pre.k_067e544526 * t_d697f41a75;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_4f6340561e = pre.k_067e594526 * t_11e2c87aa0;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_6e5ea91f1b = pre.k_067e5a4526 * t_7fb499d7a4;
+    let t_c152fafa9f = pre.k_067e584526 * t_489e80f645;
+    let t_fd7fa905b4 = pre.k_067e534526 * t_bd784224ca;
+    let t_a744a6ec92 = t_06abe90445 + t_1a590108d9 + t_4f6340561e + t_6279060dd8
+        + t_6e5ea91f1b + t_c152fafa9f + t_d27c510c6b + t_fd7fa905b4;
+    let t_2a22428f11 = pre.k_b11af07593 * t_7fb499d7a4;
+    let t_2d40c808d3 = rocket_beyond_section11 * t_158c72cd7b;
+    let t_4ef5ccaff4 = pre.k_b11af17593 * t_11e2c87aa0;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_6177e19424 = pre.k_b11af77593 * t_bd784224ca;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_96c84b9caa = pre.k_b11af27593 * t_489e80f645;
+    let t_cb7c417f7f = pre.k_b11af67593 * t_d697f41a75;
+    let t_5e7d7c2692 = t_2a22428f11 + t_2d40c808d3 + t_4ef5ccaff4 + t_600aa78d03
+        + t_6177e19424 + t_84f04a4feb + t_96c84b9caa + t_cb7c417f7f;
+    let t_2f554c99d7 = pre.k_bc400c74cb * t_bd784224ca;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_4fc4682f1f = rocket_beyond_section12 * t_158c72cd7b;
+    let t_65e9de8fcf = pre.k_bc400774cb * t_7fb499d7a4;
+    let t_7bfd31066b = pre.k_bc400674cb * t_11e2c87aa0;
+    let t_d127308b8b = pre.k_bc400974cb * t_489e80f645;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_e410d4fa34 = pre.k_bc400d74cb * t_d697f41a75;
+    let t_56860f3b09 = t_2f554c99d7 + t_3f06623390 + t_4fc4682f1f + t_65e9de8fcf
+        + t_7bfd31066b + t_d127308b8b + t_df993f941d + t_e410d4fa34;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_4c32492286 = pre.k_31dba8e2c9 * t_7fb499d7a4;
+    let t_665ed2ec38 = pre.k_31dba6e2c9 * t_489e80f645;
+    let t_88a6075132 = pre.k_31dbabe2c9 * t_bd784224ca;
+    let t_903afcc549 = pre.k_31dbaae2c9 * t_d697f41a75;
+    let t_bdde6d93d5 = rocket_beyond_section13 * t_158c72cd7b;
+    let t_c1a84ee2fd = pre.k_31dba9e2c9 * t_11e2c87aa0;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_9d6e9b9bd2 = t_36052f6350 + t_4c32492286 + t_665ed2ec38 + t_88a6075132
+        + t_903afcc549 + t_bdde6d93d5 + t_c1a84ee2fd + t_ee4623ef49;
+    let t_433bde4faa = rocket_beyond_section14 * t_158c72cd7b;
+    let t_56ca72e3c2 = pre.k_8ceaa62d24 * t_d697f41a75;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_963976aa75 = pre.k_8ceaa22d24 * t_489e80f645;
+    let t_9dc0ea2033 = pre.k_8ceaa42d24 * t_7fb499d7a4;
+    let t_abc4e68e70 = pre.k_8ceaa52d24 * t_bd784224ca;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_febc02ed4c = pre.k_8ceaa32d24 * t_11e2c87aa0;
+    let t_048271ae68 = t_433bde4faa + t_56ca72e3c2 + t_6d0e23afe8 + t_963976aa75
+        + t_9dc0ea2033 + t_abc4e68e70 + t_d149808af5 + t_febc02ed4c;
+    let t_1146c8c884 = pre.k_66df1aec04 * t_bd784224ca;
+    let t_26fa42388a = rocket_beyond_section15 * t_158c72cd7b;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_302e2c59bb = pre.k_66df1bec04 * t_7fb499d7a4;
+    let t_89bf99f050 = pre.k_66df1dec04 * t_489e80f645;
+    let t_8feb892727 = pre.k_66df19ec04 * t_d697f41a75;
+    let t_c32d98b06a = pre.k_66df1cec04 * t_11e2c87aa0;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_070bdd3a8d = t_1146c8c884 + t_26fa42388a + t_2eb3191c44 + t_302e2c59bb
+        + t_89bf99f050 + t_8feb892727 + t_c32d98b06a + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_20b25fb096 = pre.k_5e129ad25f * t_11e2c87aa0;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_7aa18296f7 = pre.k_5e1298d25f * t_bd784224ca;
+    let t_947d4c1b4c = pre.k_5e129dd25f * t_489e80f645;
+    let t_be58381fd0 = pre.k_5e129bd25f * t_7fb499d7a4;
+    let t_cda91c5f15 = rocket_beyond_section16 * t_158c72cd7b;
+    let t_d251cf97c7 = pre.k_5e1299d25f * t_d697f41a75;
+    let t_41f0319c15 = t_0fb5021f9b + t_20b25fb096 + t_68da05a600 + t_7aa18296f7
+        + t_947d4c1b4c + t_be58381fd0 + t_cda91c5f15 + t_d251cf97c7;
+    let t_82fa4d5ba0 = pre.k_2e0dd72ebe * t_bd784224ca;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9208493146 = pre.k_2e0dda2ebe * t_489e80f645;
+    let t_9a0d13f2bf = pre.k_2e0dd62ebe * t_d697f41a75;
+    let t_b980ad3eca = pre.k_2e0ddc2ebe * t_7fb499d7a4;
+    let t_bb6d6148bf = rocket_beyond_section17 * t_158c72cd7b;
+    let t_cbdb77d2be = pre.k_2e0ddd2ebe * t_11e2c87aa0;
+    let t_1566f2e29b = t_82fa4d5ba0 + t_87974f2076 + t_8c43b5b327 + t_9208493146
+        + t_9a0d13f2bf + t_b980ad3eca + t_bb6d6148bf + t_cbdb77d2be;
+    let t_0725ea5838 = pre.k_995868fa53 * t_489e80f645;
+    let t_1590eec8d8 = pre.k_995863fa53 * t_bd784224ca;
+    let t_363b84270e = pre.k_99586afa53 * t_7fb499d7a4;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_6b6dbce879 = pre.k_995864fa53 * t_d697f41a75;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_d70330236e = rocket_beyond_section18 * t_158c72cd7b;
+    let t_fb1791d1b4 = pre.k_995869fa53 * t_11e2c87aa0;
+    let t_e076d3871f = t_0725ea5838 + t_1590eec8d8 + t_363b84270e + t_44546c3c02
+        + t_6b6dbce879 + t_8672c961c5 + t_d70330236e + t_fb1791d1b4;
+    let t_1178665244 = pre.k_c26cb43397 * t_489e80f645;
+    let t_510644d050 = pre.k_c26cb73397 * t_bd784224ca;
+    let t_6401ced542 = pre.k_c26cb83397 * t_d697f41a75;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_8c63e1146e = pre.k_c26cb53397 * t_11e2c87aa0;
+    let t_a20df45686 = rocket_beyond_section19 * t_158c72cd7b;
+    let t_d755f60310 = pre.k_c26cb63397 * t_7fb499d7a4;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_a0516e1a38 = t_1178665244 + t_510644d050 + t_6401ced542 + t_6dadb4d6f2
+        + t_8c63e1146e + t_a20df45686 + t_d755f60310 + t_feb42268d3;
     [
-        t_5fca6fccf9,
-        t_37d41520ae,
-        t_cc19a39e8e,
-        t_ac3e73f1a2,
-        t_57fa2262bf,
-        t_42a211895b,
-        t_75b7bc0c51,
-        t_079edc7dc0,
-        t_9ec41dd76c,
-        t_e3d11b234d,
-        t_3b7b831f52,
-        t_3f7753b032,
-        t_b0d271c448,
-        t_e216cc48df,
-        t_c845ce4a4e,
-        t_f3a394744a,
-        t_1e53c8ef22,
-        t_6cced2dedd,
-        t_6a44703840,
-        t_c379c1e47a,
-        t_4a2ffe47c0,
-        t_1fdf867bcf,
+        T::c(0.0),
+        t_7b778df359,
+        t_97482a045d,
+        t_06e7681c59,
+        t_1e02885dde,
+        t_72191f742a,
+        t_df2340ccba,
+        t_f3aae2386c,
+        t_475856aa1e,
+        t_9070bc14f5,
+        t_707a0ff175,
+        t_a744a6ec92,
+        t_5e7d7c2692,
+        t_56860f3b09,
+        t_9d6e9b9bd2,
+        t_048271ae68,
+        t_070bdd3a8d,
+        t_41f0319c15,
+        t_1566f2e29b,
+        t_e076d3871f,
+        t_a0516e1a38,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -29254,7 +30297,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `96`: dr[6]/ddxi5
 ///- `97`: dr[6]/ddxi6
 ///
-///Total ops: 4654 per call (752 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
+///Total ops: 4654 per call (750 hoisted to `Prepared::new`; 41263 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -32916,7 +33959,7 @@ pub fn jacobians<T: Real>(
 ///- `26`: dr[6]/dcontact_a
 ///- `27`: dr[6]/dcontact_d
 ///
-///Total ops: 309 per call (233 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
+///Total ops: 309 per call (232 hoisted to `Prepared::new`; 566 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -33435,7 +34478,7 @@ pub fn input_jacobian<T: Real>(
 ///- `208`: dr[6]/dramp_damping
 ///- `209`: dr[6]/driding_mass
 ///
-///Total ops: 7207 per call (2281 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
+///Total ops: 7207 per call (2271 hoisted to `Prepared::new`; 52739 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -39305,7 +40348,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `166`: d(d/dt rocket_z)/ddxi5
 ///- `167`: d(d/dt rocket_z)/ddxi6
 ///
-///Total ops: 158 per call (68 hoisted to `Prepared::new`; 1129 in the expression trees before elimination).
+///Total ops: 158 per call (69 hoisted to `Prepared::new`; 1129 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -40006,7 +41049,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 296 per call (119 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
+///Total ops: 296 per call (120 hoisted to `Prepared::new`; 1207 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -40686,126 +41729,28 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `39`: d(girder_force)/ddxi4
 ///- `40`: d(girder_force)/ddxi5
 ///- `41`: d(girder_force)/ddxi6
-///- `42`: d(ramp_bending_moment_at_support)/dxi0
-///- `43`: d(ramp_bending_moment_at_support)/dxi1
-///- `44`: d(ramp_bending_moment_at_support)/dxi2
-///- `45`: d(ramp_bending_moment_at_support)/dxi3
-///- `46`: d(ramp_bending_moment_at_support)/dxi4
-///- `47`: d(ramp_bending_moment_at_support)/dxi5
-///- `48`: d(ramp_bending_moment_at_support)/dxi6
-///- `49`: d(ramp_bending_moment_at_support)/ddxi0
-///- `50`: d(ramp_bending_moment_at_support)/ddxi1
-///- `51`: d(ramp_bending_moment_at_support)/ddxi2
-///- `52`: d(ramp_bending_moment_at_support)/ddxi3
-///- `53`: d(ramp_bending_moment_at_support)/ddxi4
-///- `54`: d(ramp_bending_moment_at_support)/ddxi5
-///- `55`: d(ramp_bending_moment_at_support)/ddxi6
-///- `56`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `57`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `58`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `59`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `60`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `61`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `62`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `63`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `64`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `65`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `66`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `67`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `68`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `69`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `70`: d(ramp_bending_stress_at_support)/dxi0
-///- `71`: d(ramp_bending_stress_at_support)/dxi1
-///- `72`: d(ramp_bending_stress_at_support)/dxi2
-///- `73`: d(ramp_bending_stress_at_support)/dxi3
-///- `74`: d(ramp_bending_stress_at_support)/dxi4
-///- `75`: d(ramp_bending_stress_at_support)/dxi5
-///- `76`: d(ramp_bending_stress_at_support)/dxi6
-///- `77`: d(ramp_bending_stress_at_support)/ddxi0
-///- `78`: d(ramp_bending_stress_at_support)/ddxi1
-///- `79`: d(ramp_bending_stress_at_support)/ddxi2
-///- `80`: d(ramp_bending_stress_at_support)/ddxi3
-///- `81`: d(ramp_bending_stress_at_support)/ddxi4
-///- `82`: d(ramp_bending_stress_at_support)/ddxi5
-///- `83`: d(ramp_bending_stress_at_support)/ddxi6
-///- `84`: d(ramp_bending_strain_at_support)/dxi0
-///- `85`: d(ramp_bending_strain_at_support)/dxi1
-///- `86`: d(ramp_bending_strain_at_support)/dxi2
-///- `87`: d(ramp_bending_strain_at_support)/dxi3
-///- `88`: d(ramp_bending_strain_at_support)/dxi4
-///- `89`: d(ramp_bending_strain_at_support)/dxi5
-///- `90`: d(ramp_bending_strain_at_support)/dxi6
-///- `91`: d(ramp_bending_strain_at_support)/ddxi0
-///- `92`: d(ramp_bending_strain_at_support)/ddxi1
-///- `93`: d(ramp_bending_strain_at_support)/ddxi2
-///- `94`: d(ramp_bending_strain_at_support)/ddxi3
-///- `95`: d(ramp_bending_strain_at_support)/ddxi4
-///- `96`: d(ramp_bending_strain_at_support)/ddxi5
-///- `97`: d(ramp_bending_strain_at_support)/ddxi6
-///- `98`: d(ramp_shear_force_at_pivot)/dxi0
-///- `99`: d(ramp_shear_force_at_pivot)/dxi1
-///- `100`: d(ramp_shear_force_at_pivot)/dxi2
-///- `101`: d(ramp_shear_force_at_pivot)/dxi3
-///- `102`: d(ramp_shear_force_at_pivot)/dxi4
-///- `103`: d(ramp_shear_force_at_pivot)/dxi5
-///- `104`: d(ramp_shear_force_at_pivot)/dxi6
-///- `105`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `106`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `107`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `108`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `109`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `110`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `111`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `112`: d(ramp_shear_force_below_support)/dxi0
-///- `113`: d(ramp_shear_force_below_support)/dxi1
-///- `114`: d(ramp_shear_force_below_support)/dxi2
-///- `115`: d(ramp_shear_force_below_support)/dxi3
-///- `116`: d(ramp_shear_force_below_support)/dxi4
-///- `117`: d(ramp_shear_force_below_support)/dxi5
-///- `118`: d(ramp_shear_force_below_support)/dxi6
-///- `119`: d(ramp_shear_force_below_support)/ddxi0
-///- `120`: d(ramp_shear_force_below_support)/ddxi1
-///- `121`: d(ramp_shear_force_below_support)/ddxi2
-///- `122`: d(ramp_shear_force_below_support)/ddxi3
-///- `123`: d(ramp_shear_force_below_support)/ddxi4
-///- `124`: d(ramp_shear_force_below_support)/ddxi5
-///- `125`: d(ramp_shear_force_below_support)/ddxi6
-///- `126`: d(ramp_shear_force_above_support)/dxi0
-///- `127`: d(ramp_shear_force_above_support)/dxi1
-///- `128`: d(ramp_shear_force_above_support)/dxi2
-///- `129`: d(ramp_shear_force_above_support)/dxi3
-///- `130`: d(ramp_shear_force_above_support)/dxi4
-///- `131`: d(ramp_shear_force_above_support)/dxi5
-///- `132`: d(ramp_shear_force_above_support)/dxi6
-///- `133`: d(ramp_shear_force_above_support)/ddxi0
-///- `134`: d(ramp_shear_force_above_support)/ddxi1
-///- `135`: d(ramp_shear_force_above_support)/ddxi2
-///- `136`: d(ramp_shear_force_above_support)/ddxi3
-///- `137`: d(ramp_shear_force_above_support)/ddxi4
-///- `138`: d(ramp_shear_force_above_support)/ddxi5
-///- `139`: d(ramp_shear_force_above_support)/ddxi6
-///- `140`: d(ramp_shear_jump_at_support)/dxi0
-///- `141`: d(ramp_shear_jump_at_support)/dxi1
-///- `142`: d(ramp_shear_jump_at_support)/dxi2
-///- `143`: d(ramp_shear_jump_at_support)/dxi3
-///- `144`: d(ramp_shear_jump_at_support)/dxi4
-///- `145`: d(ramp_shear_jump_at_support)/dxi5
-///- `146`: d(ramp_shear_jump_at_support)/dxi6
-///- `147`: d(ramp_shear_jump_at_support)/ddxi0
-///- `148`: d(ramp_shear_jump_at_support)/ddxi1
-///- `149`: d(ramp_shear_jump_at_support)/ddxi2
-///- `150`: d(ramp_shear_jump_at_support)/ddxi3
-///- `151`: d(ramp_shear_jump_at_support)/ddxi4
-///- `152`: d(ramp_shear_jump_at_support)/ddxi5
-///- `153`: d(ramp_shear_jump_at_support)/ddxi6
+///- `42`: d(ramp_bending_strain_at_support)/dxi0
+///- `43`: d(ramp_bending_strain_at_support)/dxi1
+///- `44`: d(ramp_bending_strain_at_support)/dxi2
+///- `45`: d(ramp_bending_strain_at_support)/dxi3
+///- `46`: d(ramp_bending_strain_at_support)/dxi4
+///- `47`: d(ramp_bending_strain_at_support)/dxi5
+///- `48`: d(ramp_bending_strain_at_support)/dxi6
+///- `49`: d(ramp_bending_strain_at_support)/ddxi0
+///- `50`: d(ramp_bending_strain_at_support)/ddxi1
+///- `51`: d(ramp_bending_strain_at_support)/ddxi2
+///- `52`: d(ramp_bending_strain_at_support)/ddxi3
+///- `53`: d(ramp_bending_strain_at_support)/ddxi4
+///- `54`: d(ramp_bending_strain_at_support)/ddxi5
+///- `55`: d(ramp_bending_strain_at_support)/ddxi6
 ///
-///Total ops: 8 per call (102 hoisted to `Prepared::new`; 280 in the expression trees before elimination).
+///Total ops: 8 per call (44 hoisted to `Prepared::new`; 70 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 154] {
+) -> [T; 56] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -40862,108 +41807,10 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -41066,254 +41913,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
-///- `210`: d(ramp_shear_force_at_pivot)/dgravity
-///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_at_pivot)/dfriction
-///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `240`: d(ramp_shear_force_below_support)/dgravity
-///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_below_support)/dturret_mass
-///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_below_support)/drocket_mass
-///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_below_support)/dfriction
-///- `254`: d(ramp_shear_force_below_support)/delevation_deg
-///- `255`: d(ramp_shear_force_below_support)/dpivot_x
-///- `256`: d(ramp_shear_force_below_support)/dpivot_z
-///- `257`: d(ramp_shear_force_below_support)/dturret_x
-///- `258`: d(ramp_shear_force_below_support)/dturret_z
-///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_below_support)/dsupport_a
-///- `261`: d(ramp_shear_force_below_support)/dsupport_d
-///- `262`: d(ramp_shear_force_below_support)/dcm_height
-///- `263`: d(ramp_shear_force_below_support)/dramp_support
-///- `264`: d(ramp_shear_force_below_support)/dramp_length
-///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_below_support)/dground_damping
-///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_below_support)/dramp_damping
-///- `269`: d(ramp_shear_force_below_support)/driding_mass
-///- `270`: d(ramp_shear_force_above_support)/dgravity
-///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_force_above_support)/dturret_mass
-///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_force_above_support)/drocket_mass
-///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_force_above_support)/dfriction
-///- `284`: d(ramp_shear_force_above_support)/delevation_deg
-///- `285`: d(ramp_shear_force_above_support)/dpivot_x
-///- `286`: d(ramp_shear_force_above_support)/dpivot_z
-///- `287`: d(ramp_shear_force_above_support)/dturret_x
-///- `288`: d(ramp_shear_force_above_support)/dturret_z
-///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `290`: d(ramp_shear_force_above_support)/dsupport_a
-///- `291`: d(ramp_shear_force_above_support)/dsupport_d
-///- `292`: d(ramp_shear_force_above_support)/dcm_height
-///- `293`: d(ramp_shear_force_above_support)/dramp_support
-///- `294`: d(ramp_shear_force_above_support)/dramp_length
-///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_force_above_support)/dground_damping
-///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `298`: d(ramp_shear_force_above_support)/dramp_damping
-///- `299`: d(ramp_shear_force_above_support)/driding_mass
-///- `300`: d(ramp_shear_jump_at_support)/dgravity
-///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `313`: d(ramp_shear_jump_at_support)/dfriction
-///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `317`: d(ramp_shear_jump_at_support)/dturret_x
-///- `318`: d(ramp_shear_jump_at_support)/dturret_z
-///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `322`: d(ramp_shear_jump_at_support)/dcm_height
-///- `323`: d(ramp_shear_jump_at_support)/dramp_support
-///- `324`: d(ramp_shear_jump_at_support)/dramp_length
-///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `326`: d(ramp_shear_jump_at_support)/dground_damping
-///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `329`: d(ramp_shear_jump_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 189 per call (243 hoisted to `Prepared::new`; 1299 in the expression trees before elimination).
+///Total ops: 53 per call (96 hoisted to `Prepared::new`; 281 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 330] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -41324,97 +41961,31 @@ pub fn observed_parameter_jacobian<T: Real>(
     let dxi1 = v[1];
     let contact_a = u[2];
     let contact_d = u[3];
-    let t_4806e22e90 = -(contact_a * xi0);
-    let t_0a219ce474 = contact_a * xi1;
-    let t_5ea1446242 = pre.k_88e9e1c57c * t_0a219ce474;
-    let t_59a4617b25 = t_4806e22e90 + t_5ea1446242;
-    let t_81d100b5ff = contact_a * dxi1 * pre.k_1f4c2ab43d;
-    let t_b301c38575 = pre.k_972420b7c3 * t_0a219ce474;
-    let t_4d08ba3526 = t_81d100b5ff + t_b301c38575;
+    let t_82ba6c5292 = pre.k_88e9e1c57c * xi1;
+    let t_81efaa5f43 = t_82ba6c5292 - xi0;
+    let t_171295470f = contact_a * t_81efaa5f43;
+    let t_0635ae0143 = dxi1 * pre.k_1f4c2ab43d;
+    let t_d9282810df = pre.k_972420b7c3 * xi1;
+    let t_c39556e66d = t_0635ae0143 + t_d9282810df;
+    let t_97a59db0c1 = contact_a * t_c39556e66d;
     let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
     let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
     let t_15b2aad65a = contact_a * t_d7b3a39ff2;
-    let t_0898d06893 = (-contact_d) * xi0;
-    let t_d3b6c91fb7 = contact_d * xi1;
-    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
-    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
-    let t_e49283d356 = contact_d * dxi1;
-    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
-    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
-    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
-    let t_361d9657f5 = dxi0 * (-contact_d);
-    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
-    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
     let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
     let t_b747957562 = dxi1 * pre.k_0aa4a87167;
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_94fed94616 = pre.k_575ce6e652 * xi5;
-    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
-    let t_741e217d73 = t_18e789b1b9 + t_592bfe514a + t_94fed94616 + t_e9dbc741e3;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
-    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
-    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
-    let t_59ed7578f3 = t_089c7fa6dd + t_5adb1f419b + t_c70ce49a3d + t_c7c2c85d96;
-    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
-    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
-    let t_712871df54 = t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4 + t_f7c10f0215;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_4622938a29 = pre.k_659fe01b53 * xi4;
-    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
-    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
-    let t_86a659eee8 = t_1b29ac9ad1 + t_4622938a29 + t_a2cb552427 + t_f3892a8bca;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
-    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
-    let t_eb9684133e = pre.k_c84543ec11 * xi4;
-    let t_4256eb9f0f = t_2cc09d8298 + t_6ffafb7b9a + t_988d519aa8 + t_eb9684133e;
-    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
-    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
-    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_a6996a4d61 = t_2780a72142 + t_6b6b863d04 + t_888f078bd8 + t_97b8d5e420;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
-    let t_522114b918 = pre.k_32c6b58b36 * xi6;
-    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
-    let t_207fb897bf = t_0dd08b080e + t_336b81c44e + t_522114b918 + t_d084f15879;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
-    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
-    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
-    let t_9f4ec5d31e = t_5b12a0c56c + t_67132f03e9 + t_a79be69dbb + t_f848cb25c1;
-    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
-    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
-    let t_463f5b6609 = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_c8eb5a1f6a;
-    let t_5517617bee = pre.k_0cc14a0529 * xi5;
-    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
-    let t_4a8cf4168e = t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09 + t_de012f8c5b;
-    let t_361d080ffe = pre.k_3533cb9351 * xi5;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
-    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
-    let t_52df322a54 = t_361d080ffe + t_6e5c739b95 + t_a838afdf23 + t_d36120ee28;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_1d4a546707 = pre.k_68fa902416 * xi6;
-    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
-    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
-    let t_044c58234d = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_cb4abf3ca9;
-    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
-    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
-    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
-    let t_ed409487fd = t_9d85a71636 + t_bf67750b54 + t_c7f3de6280 + t_da1ad010fd;
     let t_285320868d = pre.k_27625b7758 * xi4;
     let t_8fa34f450e = pre.k_2762597758 * xi6;
     let t_acebe5b68f = pre.k_27625c7758 * xi5;
@@ -41435,45 +42006,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_99fcd704fe = pre.k_1ba16be51e * xi5;
     let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
     let t_65599b2c6c = t_1b88f9741b + t_30ad87d9bf + t_99fcd704fe + t_dda88ccad3;
-    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
-    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
-    let t_7c6655f080 = t_707d9a66af + t_9579b670f2;
-    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
-    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
-    let t_025443eb3b = t_0ab5b7faf9 + t_2ff21d77c8;
-    let t_37a62732c9 = pre.k_639f967c68 * xi6;
-    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
-    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
-    let t_5ec207a006 = t_6ccc7e0b3a + t_91b90833da;
-    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
-    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
-    let t_9b0f2c6043 = t_64c32a05f3 + t_6c7b23846b;
-    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
-    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
-    let t_b4adf863a7 = t_9434b8aa0c + t_998a5b8f76;
-    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
-    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
-    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
-    let t_d0256c105b = t_2de831d5e4 + t_349d84d47b;
-    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
-    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
-    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
-    let t_811ccf79bc = t_5070752d21 + t_5ae8efd3b4 + t_bee0e9dde8;
-    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
-    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
-    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
-    let t_fb447a4dbd = t_822a707e0a + t_85363a41d8 + t_e87e129589;
-    let t_4e409676eb = pre.k_5304431e89 * xi4;
-    let t_93c882f36e = pre.k_5304411e89 * xi6;
-    let t_7e0b6aacec = t_4e409676eb + t_93c882f36e;
-    let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
-    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
-    let t_b302c16d64 = t_4031a49ace + t_6ec0f5d47b + t_cc9bd9487f;
-    let t_220985cb6b = pre.k_886def8bc6 * xi4;
-    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
-    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
-    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -41482,7 +42014,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_59a4617b25,
+        t_171295470f,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -41495,7 +42027,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_4d08ba3526,
+        t_97a59db0c1,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -41512,7 +42044,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_449a3df335,
+        t_8ab3320385,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -41526,12 +42058,12 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e074d79d28,
+        t_70a9b462ef,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_f5b83b2385,
+        t_53c85a34fc,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -41575,96 +42107,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_741e217d73,
-        t_59ed7578f3,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_712871df54,
-        t_86a659eee8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4256eb9f0f,
-        t_a6996a4d61,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_207fb897bf,
-        t_9f4ec5d31e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_463f5b6609,
-        t_4a8cf4168e,
-        t_52df322a54,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_044c58234d,
-        t_ed409487fd,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         t_ae2893491f,
         t_b43cfc6125,
@@ -41680,126 +42122,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_6a6479444e,
         t_65599b2c6c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_7c6655f080,
-        t_025443eb3b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_37a62732c9,
-        t_5ec207a006,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_9b0f2c6043,
-        t_b4adf863a7,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_0187bf32e1,
-        t_d0256c105b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_811ccf79bc,
-        t_fb447a4dbd,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_7e0b6aacec,
-        t_b302c16d64,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_220985cb6b,
-        t_ee2bc6a10e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f85d9eb5e2,
-        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -171,10 +171,11 @@ impl crate::model::Model<8> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -760,44 +761,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -816,11 +782,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -969,7 +960,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_5.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 9321 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 9313 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1074,6 +1065,7 @@ pub struct Prepared<T> {
     pub h_65f521642f: T,
     pub h_6677f1a7c9: T,
     pub h_69d2df1fb4: T,
+    pub h_6ff36d3fe3: T,
     pub h_703b7f525e: T,
     pub h_72c0d98a22: T,
     pub h_7d41df5a06: T,
@@ -1089,6 +1081,7 @@ pub struct Prepared<T> {
     pub h_9aa6a8ca7d: T,
     pub h_9b31dcb631: T,
     pub h_9df3c6634c: T,
+    pub h_9df70426c7: T,
     pub h_9e6a3dfc18: T,
     pub h_9fbe2853db: T,
     pub h_a2ebe9b05c: T,
@@ -1097,6 +1090,7 @@ pub struct Prepared<T> {
     pub h_a45710a133: T,
     pub h_a45dba129d: T,
     pub h_a4ce078f53: T,
+    pub h_a6e3af02b0: T,
     pub h_a724b6059b: T,
     pub h_abba4aff0d: T,
     pub h_ad244f46ae: T,
@@ -1120,6 +1114,7 @@ pub struct Prepared<T> {
     pub h_d8d739e61e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
+    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_deaef34fab: T,
     pub h_def91b8431: T,
@@ -1311,10 +1306,8 @@ pub struct Prepared<T> {
     pub k_04b6870415: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
-    pub k_04c2d13ece: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
-    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -1374,6 +1367,13 @@ pub struct Prepared<T> {
     pub k_06762a2cdc: T,
     pub k_0677730af6: T,
     pub k_067a317406: T,
+    pub k_067e534526: T,
+    pub k_067e544526: T,
+    pub k_067e554526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_0682a2904b: T,
     pub k_068a4faf9e: T,
     pub k_06982081d9: T,
@@ -1385,11 +1385,6 @@ pub struct Prepared<T> {
     pub k_06aedbb2ab: T,
     pub k_06b22a2039: T,
     pub k_06b3fe4cfb: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd8f5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
     pub k_06be19c504: T,
     pub k_06c01b4620: T,
     pub k_06c2dd6cf3: T,
@@ -1402,6 +1397,7 @@ pub struct Prepared<T> {
     pub k_06fa2b535f: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071ec94b82: T,
     pub k_07256bef1c: T,
     pub k_07296c7873: T,
@@ -1417,6 +1413,7 @@ pub struct Prepared<T> {
     pub k_076d71805e: T,
     pub k_07746443f3: T,
     pub k_077d0f773e: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07a05452a2: T,
     pub k_07a05552a2: T,
@@ -1545,11 +1542,6 @@ pub struct Prepared<T> {
     pub k_0aa8de948b: T,
     pub k_0aa8df948b: T,
     pub k_0aa8e1948b: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaecfcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abad05e6f: T,
     pub k_0abe5cc76b: T,
@@ -1595,8 +1587,6 @@ pub struct Prepared<T> {
     pub k_0be29efb72: T,
     pub k_0be5982127: T,
     pub k_0c04be8406: T,
-    pub k_0c0afa3ed2: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1948038b: T,
     pub k_0c1b3ed334: T,
@@ -1625,22 +1615,12 @@ pub struct Prepared<T> {
     pub k_0c6b1479b4: T,
     pub k_0c75038c3f: T,
     pub k_0c79989dd0: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3963a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0c905b3bff: T,
     pub k_0caf9d2dbb: T,
     pub k_0cb0ac5000: T,
     pub k_0cb1d67f5f: T,
     pub k_0cbb7f83a2: T,
     pub k_0cbd440269: T,
-    pub k_0cc1480529: T,
-    pub k_0cc14a0529: T,
-    pub k_0cc14b0529: T,
-    pub k_0cc14c0529: T,
-    pub k_0cc14d0529: T,
     pub k_0cc3f2125e: T,
     pub k_0ccae1361d: T,
     pub k_0ccde6447c: T,
@@ -1653,6 +1633,7 @@ pub struct Prepared<T> {
     pub k_0ce840511c: T,
     pub k_0ce841511c: T,
     pub k_0ceb007343: T,
+    pub k_0cef60bc04: T,
     pub k_0cf695354f: T,
     pub k_0cf697354f: T,
     pub k_0cf699354f: T,
@@ -1705,11 +1686,6 @@ pub struct Prepared<T> {
     pub k_0ef14bc402: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0891ee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1733,6 +1709,7 @@ pub struct Prepared<T> {
     pub k_0f91709310: T,
     pub k_0f91719310: T,
     pub k_0f91739310: T,
+    pub k_0f9581bd80: T,
     pub k_0f9cb075bf: T,
     pub k_0f9f960998: T,
     pub k_0fa14b1d3b: T,
@@ -1802,6 +1779,7 @@ pub struct Prepared<T> {
     pub k_113e020ba5: T,
     pub k_1143c3fd68: T,
     pub k_1148d46b72: T,
+    pub k_114e0dddca: T,
     pub k_1154eb9fc9: T,
     pub k_11629ea574: T,
     pub k_1170dda0b1: T,
@@ -1945,6 +1923,7 @@ pub struct Prepared<T> {
     pub k_1537709b59: T,
     pub k_153bcedab1: T,
     pub k_153eabf1c2: T,
+    pub k_154310e1a3: T,
     pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
@@ -1960,11 +1939,6 @@ pub struct Prepared<T> {
     pub k_15d18dba2c: T,
     pub k_15eb1c8212: T,
     pub k_15eca0591f: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fca60c13: T,
-    pub k_15fcaa0c13: T,
     pub k_1604e7b8ad: T,
     pub k_1606079399: T,
     pub k_160ed7dbce: T,
@@ -1997,6 +1971,7 @@ pub struct Prepared<T> {
     pub k_1685955b16: T,
     pub k_169fac2a40: T,
     pub k_16b023e0a2: T,
+    pub k_16b94098de: T,
     pub k_16bb183c11: T,
     pub k_16be37dd85: T,
     pub k_16c70d9e64: T,
@@ -2072,6 +2047,7 @@ pub struct Prepared<T> {
     pub k_197a175a36: T,
     pub k_198f960247: T,
     pub k_1991f576fa: T,
+    pub k_19a24dc532: T,
     pub k_19a9e63312: T,
     pub k_19a9e73312: T,
     pub k_19a9e83312: T,
@@ -2090,9 +2066,6 @@ pub struct Prepared<T> {
     pub k_19e2f44dbb: T,
     pub k_19e2f54dbb: T,
     pub k_19e6706205: T,
-    pub k_19ea4d0fba: T,
-    pub k_19ea4e0fba: T,
-    pub k_19ea4f0fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -2146,6 +2119,7 @@ pub struct Prepared<T> {
     pub k_1b2fcd7421: T,
     pub k_1b339298f4: T,
     pub k_1b35f2c152: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b6954f26b: T,
@@ -2205,6 +2179,11 @@ pub struct Prepared<T> {
     pub k_1c61ae82f5: T,
     pub k_1c682fa81b: T,
     pub k_1c69a2222f: T,
+    pub k_1c7976f7d7: T,
+    pub k_1c7977f7d7: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
     pub k_1c7f202b3c: T,
     pub k_1c810053ed: T,
     pub k_1c8cbc3c20: T,
@@ -2212,12 +2191,8 @@ pub struct Prepared<T> {
     pub k_1c8f8ea511: T,
     pub k_1c92327cd8: T,
     pub k_1c9571b197: T,
-    pub k_1c9ec81ce8: T,
-    pub k_1c9ec91ce8: T,
-    pub k_1c9eca1ce8: T,
-    pub k_1c9ecb1ce8: T,
-    pub k_1c9ecd1ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1cdc2fd501: T,
     pub k_1cdfb4b79b: T,
     pub k_1ce67ce074: T,
@@ -2228,9 +2203,6 @@ pub struct Prepared<T> {
     pub k_1d398e6488: T,
     pub k_1d399aedce: T,
     pub k_1d3f146ff2: T,
-    pub k_1d3f1b4f73: T,
-    pub k_1d3f1c4f73: T,
-    pub k_1d3f1d4f73: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
     pub k_1d714beda3: T,
@@ -2246,6 +2218,7 @@ pub struct Prepared<T> {
     pub k_1de57ceaa3: T,
     pub k_1de5bd8b0b: T,
     pub k_1df459afe8: T,
+    pub k_1df7388c61: T,
     pub k_1e068ca366: T,
     pub k_1e071ba427: T,
     pub k_1e0bcc45d8: T,
@@ -2257,11 +2230,6 @@ pub struct Prepared<T> {
     pub k_1e45d67dcf: T,
     pub k_1e56afeeee: T,
     pub k_1e5a91bea7: T,
-    pub k_1e5dfa9f40: T,
-    pub k_1e5dfb9f40: T,
-    pub k_1e5dfc9f40: T,
-    pub k_1e5dfd9f40: T,
-    pub k_1e5dff9f40: T,
     pub k_1e638b23f2: T,
     pub k_1e6572e8d2: T,
     pub k_1e70b09540: T,
@@ -2276,7 +2244,6 @@ pub struct Prepared<T> {
     pub k_1eb478e84d: T,
     pub k_1ec5eefa60: T,
     pub k_1ee6a44710: T,
-    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1ef5d6d137: T,
@@ -2329,8 +2296,16 @@ pub struct Prepared<T> {
     pub k_205032b956: T,
     pub k_20619daf25: T,
     pub k_206524e198: T,
+    pub k_206784572f: T,
+    pub k_206785572f: T,
+    pub k_206787572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_2085b8c1f0: T,
+    pub k_208a255969: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
     pub k_209fc93a34: T,
@@ -2387,6 +2362,13 @@ pub struct Prepared<T> {
     pub k_21a24f16da: T,
     pub k_21b0203a2b: T,
     pub k_21b1c430df: T,
+    pub k_21bc62bd13: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc65bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21c2bdaf8b: T,
     pub k_21c631bdab: T,
@@ -2456,6 +2438,7 @@ pub struct Prepared<T> {
     pub k_2366015b23: T,
     pub k_236a4f9b5a: T,
     pub k_236df3f6e2: T,
+    pub k_2381474a85: T,
     pub k_23982bd76e: T,
     pub k_23a0972521: T,
     pub k_23a2a30c80: T,
@@ -2511,7 +2494,6 @@ pub struct Prepared<T> {
     pub k_24bc3c264e: T,
     pub k_24c6d1defd: T,
     pub k_24cbdf14dd: T,
-    pub k_24d5a458a3: T,
     pub k_24e68405d8: T,
     pub k_24ecae4f0a: T,
     pub k_24edad0b6d: T,
@@ -2554,15 +2536,9 @@ pub struct Prepared<T> {
     pub k_25ed18cc3b: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
-    pub k_25fe7d5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
     pub k_26116b3557: T,
-    pub k_2633d01cb4: T,
     pub k_2637b92284: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
@@ -2605,11 +2581,6 @@ pub struct Prepared<T> {
     pub k_2766ef319f: T,
     pub k_27676afdf8: T,
     pub k_2772e71809: T,
-    pub k_2782e472b6: T,
-    pub k_2782e572b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_278532da40: T,
     pub k_278bd5261a: T,
     pub k_27a0a2f1c4: T,
@@ -2633,11 +2604,6 @@ pub struct Prepared<T> {
     pub k_281c2445d0: T,
     pub k_28219a6bd2: T,
     pub k_282a5c8aab: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
-    pub k_282e0f39c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -2653,9 +2619,6 @@ pub struct Prepared<T> {
     pub k_28980905af: T,
     pub k_289fe7f252: T,
     pub k_28c10a8280: T,
-    pub k_28c1a947aa: T,
-    pub k_28c1ab47aa: T,
-    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28d36c8c0d: T,
     pub k_28e2ef8e9a: T,
@@ -2685,6 +2648,13 @@ pub struct Prepared<T> {
     pub k_29814da1af: T,
     pub k_29a4eaa429: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8318757: T,
+    pub k_29b8328757: T,
+    pub k_29b8348757: T,
     pub k_29b96a08e3: T,
     pub k_29bf6bff18: T,
     pub k_29c5ae94cc: T,
@@ -2771,6 +2741,7 @@ pub struct Prepared<T> {
     pub k_2c13cf9cb1: T,
     pub k_2c1db891d4: T,
     pub k_2c28a5456e: T,
+    pub k_2c3f092cef: T,
     pub k_2c52c20308: T,
     pub k_2c5d6d499f: T,
     pub k_2c614c6908: T,
@@ -2798,6 +2769,13 @@ pub struct Prepared<T> {
     pub k_2d003fd47b: T,
     pub k_2d0040d47b: T,
     pub k_2d054bcde9: T,
+    pub k_2d08e2a95f: T,
+    pub k_2d08e3a95f: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d19bcbe1b: T,
     pub k_2d202fdc0a: T,
     pub k_2d2ae93a04: T,
@@ -2827,6 +2805,13 @@ pub struct Prepared<T> {
     pub k_2dfdbeaf61: T,
     pub k_2dfdcc242a: T,
     pub k_2e03c13bfe: T,
+    pub k_2e0dd62ebe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dd92ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
@@ -2913,11 +2898,19 @@ pub struct Prepared<T> {
     pub k_3003557f82: T,
     pub k_300d6221a9: T,
     pub k_300fc57b64: T,
+    pub k_30108891b0: T,
+    pub k_30108991b0: T,
+    pub k_30108a91b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
     pub k_301bb33b91: T,
     pub k_302d536097: T,
     pub k_3037f906d2: T,
     pub k_3042464f80: T,
     pub k_3047b91332: T,
+    pub k_304b1c60f8: T,
     pub k_3050ca2a33: T,
     pub k_3052d65d2f: T,
     pub k_30567898ce: T,
@@ -2941,7 +2934,6 @@ pub struct Prepared<T> {
     pub k_30f008ece0: T,
     pub k_30f4941b12: T,
     pub k_30f8fca3a9: T,
-    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
     pub k_3104709fac: T,
     pub k_31198dfdb8: T,
@@ -2959,6 +2951,11 @@ pub struct Prepared<T> {
     pub k_315a358706: T,
     pub k_315a368706: T,
     pub k_315a6822a7: T,
+    pub k_315a9d55ff: T,
+    pub k_315a9e55ff: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_315b17856d: T,
     pub k_316248ed22: T,
     pub k_316277ccee: T,
@@ -2984,6 +2981,13 @@ pub struct Prepared<T> {
     pub k_31c91a390f: T,
     pub k_31d6f66291: T,
     pub k_31d87b72f0: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbaae2c9: T,
+    pub k_31dbabe2c9: T,
+    pub k_31dbade2c9: T,
     pub k_31df320b9a: T,
     pub k_31ea8183bd: T,
     pub k_31eca891b6: T,
@@ -3020,12 +3024,8 @@ pub struct Prepared<T> {
     pub k_329274180e: T,
     pub k_329c88a56e: T,
     pub k_32a9120203: T,
+    pub k_32ab33d80d: T,
     pub k_32bd581442: T,
-    pub k_32c6b28b36: T,
-    pub k_32c6b38b36: T,
-    pub k_32c6b48b36: T,
-    pub k_32c6b58b36: T,
-    pub k_32c6b88b36: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
     pub k_32ef1e078c: T,
@@ -3114,11 +3114,6 @@ pub struct Prepared<T> {
     pub k_352e9e83ae: T,
     pub k_352f03c9be: T,
     pub k_3530842366: T,
-    pub k_3533ca9351: T,
-    pub k_3533cb9351: T,
-    pub k_3533cc9351: T,
-    pub k_3533cd9351: T,
-    pub k_3533d19351: T,
     pub k_353743ff93: T,
     pub k_354574432f: T,
     pub k_354770734a: T,
@@ -3209,6 +3204,7 @@ pub struct Prepared<T> {
     pub k_375f16dc19: T,
     pub k_376cf1fe5b: T,
     pub k_377eefb757: T,
+    pub k_37803da5c3: T,
     pub k_37814609ee: T,
     pub k_378b82b898: T,
     pub k_3790e506f2: T,
@@ -3224,7 +3220,6 @@ pub struct Prepared<T> {
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
-    pub k_37f0e6ce6f: T,
     pub k_37f7890b32: T,
     pub k_37f89fb430: T,
     pub k_3805a54b34: T,
@@ -3240,12 +3235,18 @@ pub struct Prepared<T> {
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_38448733c3: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_3862c15d5d: T,
     pub k_386edc79ae: T,
     pub k_387787d1ee: T,
     pub k_387a88a2e8: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2d47f0: T,
+    pub k_387f2e47f0: T,
+    pub k_387f2f47f0: T,
     pub k_388cee17de: T,
     pub k_38a1af1e2d: T,
     pub k_38da1d1f43: T,
@@ -3329,9 +3330,11 @@ pub struct Prepared<T> {
     pub k_3ac329ec0f: T,
     pub k_3adfd816fd: T,
     pub k_3ae11f94c7: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
     pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
+    pub k_3af5f233bc: T,
     pub k_3af797bd5d: T,
     pub k_3b03ff90ad: T,
     pub k_3b09122da0: T,
@@ -3353,6 +3356,13 @@ pub struct Prepared<T> {
     pub k_3bb073e67d: T,
     pub k_3bbb183736: T,
     pub k_3bbf8353d6: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f2cdfa: T,
+    pub k_3bd0f3cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3bd55a826d: T,
     pub k_3bdb159b00: T,
     pub k_3be0ad747b: T,
@@ -3426,6 +3436,7 @@ pub struct Prepared<T> {
     pub k_3e27c59b37: T,
     pub k_3e2829598e: T,
     pub k_3e368d5c00: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e40f4e4d3: T,
     pub k_3e45914825: T,
     pub k_3e4a3d2f16: T,
@@ -3469,7 +3480,6 @@ pub struct Prepared<T> {
     pub k_3f7e01cf88: T,
     pub k_3f87c86afa: T,
     pub k_3f8c9f5d39: T,
-    pub k_3f8d3f1cc2: T,
     pub k_3f8d5545ec: T,
     pub k_3fa550258a: T,
     pub k_3fa7b89ec0: T,
@@ -3510,10 +3520,6 @@ pub struct Prepared<T> {
     pub k_4084e373c0: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
-    pub k_409dc7dd46: T,
-    pub k_409dc8dd46: T,
-    pub k_409dc9dd46: T,
-    pub k_409dcadd46: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
     pub k_40b1942f96: T,
@@ -3578,10 +3584,18 @@ pub struct Prepared<T> {
     pub k_4283d603a8: T,
     pub k_4297322c1b: T,
     pub k_429b0e3ba4: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
     pub k_42ab2d8fb9: T,
     pub k_42b6486115: T,
     pub k_42b969de7f: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bccf3e6b: T,
+    pub k_42bcd03e6b: T,
+    pub k_42bcd23e6b: T,
     pub k_42bf1c0935: T,
     pub k_42c8da3675: T,
     pub k_42cce940a8: T,
@@ -3692,11 +3706,19 @@ pub struct Prepared<T> {
     pub k_45742992e8: T,
     pub k_457b07b295: T,
     pub k_458045eb71: T,
+    pub k_458c43cf57: T,
     pub k_459825537f: T,
     pub k_459826537f: T,
     pub k_459827537f: T,
     pub k_459828537f: T,
     pub k_459829537f: T,
+    pub k_45a1d4e6db: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d7e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45ab245809: T,
     pub k_45b71de6dc: T,
     pub k_45c195ee09: T,
@@ -3930,6 +3952,7 @@ pub struct Prepared<T> {
     pub k_4c991c5c39: T,
     pub k_4caf09753c: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4cf219333e: T,
     pub k_4cf5f2a450: T,
     pub k_4cf9bc58cf: T,
@@ -4166,9 +4189,6 @@ pub struct Prepared<T> {
     pub k_52e9578d88: T,
     pub k_52eff82aac: T,
     pub k_52f32d040c: T,
-    pub k_5304401e89: T,
-    pub k_5304411e89: T,
-    pub k_5304431e89: T,
     pub k_53048928b5: T,
     pub k_531d34b15a: T,
     pub k_5324a87cf7: T,
@@ -4290,6 +4310,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567814bc49: T,
     pub k_567be10055: T,
     pub k_5692d97a86: T,
     pub k_56a4c4562a: T,
@@ -4325,11 +4346,6 @@ pub struct Prepared<T> {
     pub k_573e644831: T,
     pub k_5741292a5d: T,
     pub k_574c9580cb: T,
-    pub k_575ce5e652: T,
-    pub k_575ce6e652: T,
-    pub k_575ce7e652: T,
-    pub k_575ce8e652: T,
-    pub k_575cece652: T,
     pub k_575f4d89b6: T,
     pub k_576708aa28: T,
     pub k_577867e72e: T,
@@ -4474,11 +4490,6 @@ pub struct Prepared<T> {
     pub k_5ac37c3d00: T,
     pub k_5ac45467bc: T,
     pub k_5ad599cc9c: T,
-    pub k_5ad8f6d92c: T,
-    pub k_5ad8f8d92c: T,
-    pub k_5ad8f9d92c: T,
-    pub k_5ad8fad92c: T,
-    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae2082880: T,
     pub k_5ae6e86557: T,
@@ -4505,6 +4516,7 @@ pub struct Prepared<T> {
     pub k_5b841c04a6: T,
     pub k_5b9a5e363e: T,
     pub k_5ba541b7e4: T,
+    pub k_5bb3652f85: T,
     pub k_5bbed2f691: T,
     pub k_5bc1b06488: T,
     pub k_5bc26297fd: T,
@@ -4514,7 +4526,6 @@ pub struct Prepared<T> {
     pub k_5be0e50aa6: T,
     pub k_5bfe977bd4: T,
     pub k_5c03bfc9f1: T,
-    pub k_5c062c1784: T,
     pub k_5c07862b6b: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
@@ -4556,11 +4567,6 @@ pub struct Prepared<T> {
     pub k_5d349af6d6: T,
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421cd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
     pub k_5d4bb49e60: T,
     pub k_5d5b56d913: T,
     pub k_5d605ede3f: T,
@@ -4588,6 +4594,13 @@ pub struct Prepared<T> {
     pub k_5dee3b7a5d: T,
     pub k_5df43c1bb0: T,
     pub k_5df98aaa23: T,
+    pub k_5e1296d25f: T,
+    pub k_5e1298d25f: T,
+    pub k_5e1299d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e15c042d2: T,
     pub k_5e197795b5: T,
     pub k_5e1d140ddc: T,
@@ -4659,7 +4672,6 @@ pub struct Prepared<T> {
     pub k_6028825eb1: T,
     pub k_6034036009: T,
     pub k_6042ed9fef: T,
-    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6059882543: T,
     pub k_605d811bfd: T,
@@ -4735,6 +4747,13 @@ pub struct Prepared<T> {
     pub k_6222e556cd: T,
     pub k_6229212235: T,
     pub k_62303ac057: T,
+    pub k_6232c799f4: T,
+    pub k_6232c899f4: T,
+    pub k_6232c999f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_6234e42b0b: T,
     pub k_6237f45e57: T,
     pub k_6238417764: T,
@@ -4789,8 +4808,6 @@ pub struct Prepared<T> {
     pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
-    pub k_639f967c68: T,
-    pub k_639f977c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
@@ -4812,6 +4829,7 @@ pub struct Prepared<T> {
     pub k_64511f23ab: T,
     pub k_645fd2ff7e: T,
     pub k_6465d9e517: T,
+    pub k_646d70aa1b: T,
     pub k_6473f69c46: T,
     pub k_6477632314: T,
     pub k_6478d8e4ea: T,
@@ -4829,11 +4847,6 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
-    pub k_64ded10da2: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_64e1ac487a: T,
     pub k_64e4cdd727: T,
     pub k_64fcc4ac93: T,
@@ -4846,6 +4859,7 @@ pub struct Prepared<T> {
     pub k_652fb87bd5: T,
     pub k_6533460638: T,
     pub k_6540907dce: T,
+    pub k_654a1270e3: T,
     pub k_6552b1ade0: T,
     pub k_6553046c99: T,
     pub k_6554d7a156: T,
@@ -4862,11 +4876,6 @@ pub struct Prepared<T> {
     pub k_658cfd0f5d: T,
     pub k_658cff0f5d: T,
     pub k_6599e757e6: T,
-    pub k_659fd91b53: T,
-    pub k_659fdd1b53: T,
-    pub k_659fde1b53: T,
-    pub k_659fdf1b53: T,
-    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -4902,8 +4911,16 @@ pub struct Prepared<T> {
     pub k_66a328f0fb: T,
     pub k_66ad9d435d: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
     pub k_66ca0b2a61: T,
     pub k_66cb655d43: T,
+    pub k_66df18ec04: T,
+    pub k_66df19ec04: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_66e266294e: T,
     pub k_66eaa23f00: T,
     pub k_66f76f9d98: T,
@@ -4913,11 +4930,6 @@ pub struct Prepared<T> {
     pub k_67214f5f11: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
-    pub k_6736da9731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -4976,11 +4988,6 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
-    pub k_68fa902416: T,
-    pub k_68fa912416: T,
-    pub k_68fa922416: T,
-    pub k_68fa932416: T,
-    pub k_68fa952416: T,
     pub k_68fffc0370: T,
     pub k_68fffd0370: T,
     pub k_68fffe0370: T,
@@ -5100,10 +5107,6 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
-    pub k_6c3e37b6f5: T,
-    pub k_6c3e38b6f5: T,
-    pub k_6c3e39b6f5: T,
-    pub k_6c3e3ab6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c5a97e13b: T,
     pub k_6c73c4f842: T,
@@ -5319,11 +5322,6 @@ pub struct Prepared<T> {
     pub k_71bebc374b: T,
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45af691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
     pub k_71d7eb0dda: T,
     pub k_71d823114c: T,
     pub k_71f3e9fd3f: T,
@@ -5386,6 +5384,7 @@ pub struct Prepared<T> {
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73f08761f3: T,
     pub k_73f0bb857a: T,
     pub k_73f83c649c: T,
@@ -5394,6 +5393,7 @@ pub struct Prepared<T> {
     pub k_7407d76c9d: T,
     pub k_740d744a4b: T,
     pub k_741ffa8a45: T,
+    pub k_74231b9156: T,
     pub k_7424b80160: T,
     pub k_742a264bbf: T,
     pub k_745805888e: T,
@@ -5496,11 +5496,6 @@ pub struct Prepared<T> {
     pub k_777bc063f0: T,
     pub k_778caee829: T,
     pub k_778fe532e9: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b725cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
     pub k_77bd1b4803: T,
@@ -5559,10 +5554,8 @@ pub struct Prepared<T> {
     pub k_7968de83ab: T,
     pub k_796f9f4975: T,
     pub k_7971d5875c: T,
-    pub k_7988caf5b8: T,
     pub k_79954e5e92: T,
     pub k_799a20bbcc: T,
-    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79a5df69c3: T,
     pub k_79ac8fede4: T,
@@ -5657,6 +5650,11 @@ pub struct Prepared<T> {
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
     pub k_7cd86b43a4: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf5bfe56: T,
+    pub k_7cdf5cfe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ce58f6050: T,
     pub k_7d01d0923a: T,
     pub k_7d07bfdfcb: T,
@@ -5672,9 +5670,6 @@ pub struct Prepared<T> {
     pub k_7d30eb5be5: T,
     pub k_7d3446143a: T,
     pub k_7d351bc08e: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36771c3b: T,
-    pub k_7d36791c3b: T,
     pub k_7d490d8cc8: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
@@ -5739,7 +5734,15 @@ pub struct Prepared<T> {
     pub k_7ef40fb241: T,
     pub k_7efdf3597b: T,
     pub k_7f02517671: T,
+    pub k_7f0583be43: T,
+    pub k_7f0584be43: T,
+    pub k_7f0586be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f153733b2: T,
+    pub k_7f176d21ab: T,
     pub k_7f1a1a68ce: T,
     pub k_7f1a1b68ce: T,
     pub k_7f1a1c68ce: T,
@@ -5808,6 +5811,13 @@ pub struct Prepared<T> {
     pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
+    pub k_80e3d8947b: T,
+    pub k_80e3d9947b: T,
     pub k_80efca9fbe: T,
     pub k_80f38ee679: T,
     pub k_80f90c8389: T,
@@ -5922,6 +5932,7 @@ pub struct Prepared<T> {
     pub k_843a27b1dd: T,
     pub k_8448532704: T,
     pub k_845a82b317: T,
+    pub k_84666d3855: T,
     pub k_847f83b4a2: T,
     pub k_84820a0fec: T,
     pub k_8496dcb6be: T,
@@ -6020,6 +6031,7 @@ pub struct Prepared<T> {
     pub k_86fad0d610: T,
     pub k_86fbcd99c1: T,
     pub k_86fcfe854e: T,
+    pub k_86fdd069b6: T,
     pub k_870574434a: T,
     pub k_870ceded5c: T,
     pub k_870e6c2e90: T,
@@ -6067,7 +6079,6 @@ pub struct Prepared<T> {
     pub k_8839e7517f: T,
     pub k_8858efcabb: T,
     pub k_885e5cecc6: T,
-    pub k_886def8bc6: T,
     pub k_886df71680: T,
     pub k_88885da81a: T,
     pub k_888860a81a: T,
@@ -6116,10 +6127,18 @@ pub struct Prepared<T> {
     pub k_89a01cdc63: T,
     pub k_89b36b8357: T,
     pub k_89b627dc80: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba8dd26c: T,
+    pub k_89ba8ed26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
     pub k_89bc7d9c96: T,
     pub k_89bd0d6a57: T,
     pub k_89dd18f2ce: T,
     pub k_89de4e775d: T,
+    pub k_89e08ed4ee: T,
     pub k_89e426098c: T,
     pub k_89e624234f: T,
     pub k_89ef25d351: T,
@@ -6130,11 +6149,6 @@ pub struct Prepared<T> {
     pub k_8a0ec0f2de: T,
     pub k_8a0f81b9c2: T,
     pub k_8a1953143e: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed56f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a54efe461: T,
     pub k_8a573fbad7: T,
@@ -6185,6 +6199,13 @@ pub struct Prepared<T> {
     pub k_8b7f13b09f: T,
     pub k_8b8218a244: T,
     pub k_8b82cda309: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c4cba2: T,
+    pub k_8b84c5cba2: T,
+    pub k_8b84c7cba2: T,
     pub k_8b84ca3749: T,
     pub k_8b9038d1ad: T,
     pub k_8ba39c7d52: T,
@@ -6205,11 +6226,6 @@ pub struct Prepared<T> {
     pub k_8c05de0e1a: T,
     pub k_8c0661c9a1: T,
     pub k_8c12f52af7: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15737270: T,
-    pub k_8c15747270: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
     pub k_8c44536f67: T,
@@ -6229,7 +6245,19 @@ pub struct Prepared<T> {
     pub k_8cb096992c: T,
     pub k_8cba84dc11: T,
     pub k_8cd81fdc15: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d3b12b: T,
+    pub k_8cd9d4b12b: T,
+    pub k_8cd9d8b12b: T,
     pub k_8ce98c8a5d: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
+    pub k_8ceaa62d24: T,
+    pub k_8ceaa72d24: T,
     pub k_8cee14e253: T,
     pub k_8cf8584ac3: T,
     pub k_8cfcba4c9e: T,
@@ -6434,11 +6462,6 @@ pub struct Prepared<T> {
     pub k_926233ac4d: T,
     pub k_926234ac4d: T,
     pub k_927d2f0c0e: T,
-    pub k_927f9ad8d6: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_928701296c: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
@@ -6472,10 +6495,12 @@ pub struct Prepared<T> {
     pub k_937723e531: T,
     pub k_937889bb46: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
     pub k_9396168fc2: T,
     pub k_9397d4680b: T,
     pub k_93993fb1d1: T,
     pub k_93a65915ca: T,
+    pub k_93a7ce10ce: T,
     pub k_93b0e99ee3: T,
     pub k_93bdd955cb: T,
     pub k_93cb6ed6dd: T,
@@ -6526,6 +6551,7 @@ pub struct Prepared<T> {
     pub k_952f915cd8: T,
     pub k_9532c0ff59: T,
     pub k_95330138b6: T,
+    pub k_95393338ad: T,
     pub k_95477b155b: T,
     pub k_95477c155b: T,
     pub k_95477d155b: T,
@@ -6538,6 +6564,7 @@ pub struct Prepared<T> {
     pub k_955dac3d52: T,
     pub k_956b2fce2c: T,
     pub k_9571875759: T,
+    pub k_957a1a04ac: T,
     pub k_957d9e0a5a: T,
     pub k_9581263e09: T,
     pub k_95831eab16: T,
@@ -6550,12 +6577,10 @@ pub struct Prepared<T> {
     pub k_95a2ce338e: T,
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
-    pub k_95b1c62ee3: T,
-    pub k_95b1c72ee3: T,
-    pub k_95b1c82ee3: T,
     pub k_95c383a4d6: T,
     pub k_95c7d497b5: T,
     pub k_95d074cd87: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
     pub k_95fed0591d: T,
@@ -6569,6 +6594,7 @@ pub struct Prepared<T> {
     pub k_962eda9e62: T,
     pub k_963502e527: T,
     pub k_963d35c30c: T,
+    pub k_9640d64b0d: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_965d2fff41: T,
@@ -6610,11 +6636,6 @@ pub struct Prepared<T> {
     pub k_972420b7c3: T,
     pub k_97264096bd: T,
     pub k_9740d2eb90: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_974469025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_9744935789: T,
     pub k_974bb3a085: T,
     pub k_9757e6d817: T,
@@ -6622,6 +6643,7 @@ pub struct Prepared<T> {
     pub k_9764e35ced: T,
     pub k_976687d56c: T,
     pub k_9783837923: T,
+    pub k_9795238b7d: T,
     pub k_97a71b1af2: T,
     pub k_97acd552e4: T,
     pub k_97b59775b5: T,
@@ -6654,8 +6676,16 @@ pub struct Prepared<T> {
     pub k_986a55f36d: T,
     pub k_986fdf9086: T,
     pub k_987cc7cae7: T,
+    pub k_9892c56f03: T,
+    pub k_9892c76f03: T,
+    pub k_9892c86f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_989e015d5f: T,
     pub k_98ae95fd7e: T,
+    pub k_98b956d6ed: T,
     pub k_98c9fdcf77: T,
     pub k_98cf0d0af2: T,
     pub k_98d3f28f03: T,
@@ -6673,6 +6703,13 @@ pub struct Prepared<T> {
     pub k_99322de40e: T,
     pub k_994e085200: T,
     pub k_995099bbb3: T,
+    pub k_995863fa53: T,
+    pub k_995864fa53: T,
+    pub k_995865fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_995f55bdc9: T,
     pub k_9965549067: T,
     pub k_99689ea4f9: T,
@@ -6722,9 +6759,12 @@ pub struct Prepared<T> {
     pub k_9ad7293e30: T,
     pub k_9ae3029289: T,
     pub k_9ae980f79f: T,
+    pub k_9aeb17af01: T,
     pub k_9afdafc526: T,
     pub k_9b0cee8cd1: T,
     pub k_9b117a0543: T,
+    pub k_9b188b2804: T,
+    pub k_9b188c2804: T,
     pub k_9b19e8f160: T,
     pub k_9b1e10eff5: T,
     pub k_9b200609ab: T,
@@ -6787,6 +6827,13 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb1490c50: T,
+    pub k_9cb14b0c50: T,
+    pub k_9cb14c0c50: T,
     pub k_9cb78e4c62: T,
     pub k_9cbd5016e9: T,
     pub k_9cdf08e4a6: T,
@@ -6798,6 +6845,7 @@ pub struct Prepared<T> {
     pub k_9d11e497c9: T,
     pub k_9d1d3a43c7: T,
     pub k_9d244a191f: T,
+    pub k_9d26affeaa: T,
     pub k_9d29453a0d: T,
     pub k_9d3358e44a: T,
     pub k_9d33e15ea2: T,
@@ -6894,7 +6942,9 @@ pub struct Prepared<T> {
     pub k_9fcc0a46ac: T,
     pub k_9fd05e37a7: T,
     pub k_9fe4cdac69: T,
+    pub k_9fe58a2ff4: T,
     pub k_a003432774: T,
+    pub k_a00b693fd5: T,
     pub k_a00bf08e2d: T,
     pub k_a0107c08f0: T,
     pub k_a010a2a707: T,
@@ -6994,7 +7044,6 @@ pub struct Prepared<T> {
     pub k_a30ca48eda: T,
     pub k_a31f1319fb: T,
     pub k_a324a7dc89: T,
-    pub k_a32de57d4c: T,
     pub k_a33071f1c0: T,
     pub k_a330bd1515: T,
     pub k_a33ba732a6: T,
@@ -7022,11 +7071,6 @@ pub struct Prepared<T> {
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e3ba8292: T,
-    pub k_a3e79c6b13: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3f70356a1: T,
@@ -7135,6 +7179,7 @@ pub struct Prepared<T> {
     pub k_a6e9e8c42c: T,
     pub k_a6fd80f1f4: T,
     pub k_a6fe5f1363: T,
+    pub k_a7027d6c2b: T,
     pub k_a710426d24: T,
     pub k_a714aed12c: T,
     pub k_a7168e836d: T,
@@ -7213,11 +7258,6 @@ pub struct Prepared<T> {
     pub k_a9e5145a38: T,
     pub k_a9e6de3448: T,
     pub k_a9ee9df062: T,
-    pub k_a9f52c44fc: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0dd07922: T,
     pub k_aa1e31bac0: T,
@@ -7282,17 +7322,13 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7b9f0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
     pub k_ab7bf67363: T,
     pub k_ab84615d91: T,
     pub k_ab876d30b5: T,
     pub k_ab91ec09ab: T,
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
+    pub k_abb40638ca: T,
     pub k_abcb06e416: T,
     pub k_abcf464843: T,
     pub k_abd0f00e8a: T,
@@ -7314,11 +7350,6 @@ pub struct Prepared<T> {
     pub k_ac2f71ebed: T,
     pub k_ac2f72ebed: T,
     pub k_ac3be5c5e5: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fc8863: T,
-    pub k_ac44fd8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac4e63c88e: T,
@@ -7368,11 +7399,7 @@ pub struct Prepared<T> {
     pub k_adc8cf0794: T,
     pub k_adc8d00794: T,
     pub k_adce75660f: T,
-    pub k_addcb2737e: T,
-    pub k_addcb6737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
+    pub k_addf012ab4: T,
     pub k_adf9921ce2: T,
     pub k_adfede41b8: T,
     pub k_adff46e882: T,
@@ -7384,6 +7411,7 @@ pub struct Prepared<T> {
     pub k_ae16657947: T,
     pub k_ae1e1c176b: T,
     pub k_ae23e22f04: T,
+    pub k_ae34c39f52: T,
     pub k_ae35e6ee75: T,
     pub k_ae4728fc31: T,
     pub k_ae4a09c340: T,
@@ -7500,6 +7528,13 @@ pub struct Prepared<T> {
     pub k_b10bcb640b: T,
     pub k_b1189d3b26: T,
     pub k_b118d79969: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af57593: T,
+    pub k_b11af67593: T,
+    pub k_b11af77593: T,
     pub k_b1214744fb: T,
     pub k_b121780483: T,
     pub k_b122359c27: T,
@@ -7559,6 +7594,7 @@ pub struct Prepared<T> {
     pub k_b286fcb97d: T,
     pub k_b288980a17: T,
     pub k_b28c0e6c9a: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2a246f783: T,
     pub k_b2aeb61bce: T,
@@ -7621,10 +7657,6 @@ pub struct Prepared<T> {
     pub k_b408d111d2: T,
     pub k_b408d286aa: T,
     pub k_b409a9408e: T,
-    pub k_b411666d12: T,
-    pub k_b411676d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b4380c2040: T,
     pub k_b43a622d38: T,
     pub k_b44784086f: T,
@@ -7658,6 +7690,7 @@ pub struct Prepared<T> {
     pub k_b525b9507e: T,
     pub k_b525ba507e: T,
     pub k_b5278bb4fc: T,
+    pub k_b530fc0ad9: T,
     pub k_b556a6c941: T,
     pub k_b562160d09: T,
     pub k_b5621741bc: T,
@@ -7687,6 +7720,9 @@ pub struct Prepared<T> {
     pub k_b60dc1c220: T,
     pub k_b616717df6: T,
     pub k_b625d10437: T,
+    pub k_b632482e5c: T,
+    pub k_b632492e5c: T,
+    pub k_b6324b2e5c: T,
     pub k_b64304c495: T,
     pub k_b64eabe635: T,
     pub k_b65477986b: T,
@@ -7769,6 +7805,7 @@ pub struct Prepared<T> {
     pub k_b86ef9af78: T,
     pub k_b878527f91: T,
     pub k_b88e446626: T,
+    pub k_b893595abb: T,
     pub k_b8940b4893: T,
     pub k_b894c7c23c: T,
     pub k_b896700b80: T,
@@ -7832,11 +7869,6 @@ pub struct Prepared<T> {
     pub k_ba3c625e97: T,
     pub k_ba3d509a80: T,
     pub k_ba4022b846: T,
-    pub k_ba53c7b857: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -7869,6 +7901,8 @@ pub struct Prepared<T> {
     pub k_bb68c0e112: T,
     pub k_bb73e8aea6: T,
     pub k_bb74a550a2: T,
+    pub k_bb811daa1f: T,
+    pub k_bb811eaa1f: T,
     pub k_bb90844517: T,
     pub k_bba0b78510: T,
     pub k_bba49f18e7: T,
@@ -7908,7 +7942,15 @@ pub struct Prepared<T> {
     pub k_bc24a4b306: T,
     pub k_bc258de0da: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
     pub k_bc349cf0c7: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400a74cb: T,
+    pub k_bc400c74cb: T,
+    pub k_bc400d74cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc5612552c: T,
@@ -7990,6 +8032,7 @@ pub struct Prepared<T> {
     pub k_bdd509cf08: T,
     pub k_bddd151388: T,
     pub k_bde0d1f520: T,
+    pub k_bdf082fa1a: T,
     pub k_bdfd1a87fa: T,
     pub k_be05eb9ebe: T,
     pub k_be0a1bd2da: T,
@@ -8036,11 +8079,6 @@ pub struct Prepared<T> {
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
     pub k_bf49968809: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7b373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -8099,6 +8137,7 @@ pub struct Prepared<T> {
     pub k_c094c2fcff: T,
     pub k_c0957c63aa: T,
     pub k_c0958163aa: T,
+    pub k_c09f75e9aa: T,
     pub k_c0a363621a: T,
     pub k_c0a371a396: T,
     pub k_c0a95a4c88: T,
@@ -8123,6 +8162,7 @@ pub struct Prepared<T> {
     pub k_c12cc32dc0: T,
     pub k_c135382d62: T,
     pub k_c140fcf2a3: T,
+    pub k_c1515fbe4a: T,
     pub k_c154a4af3b: T,
     pub k_c161170bfe: T,
     pub k_c162312ba3: T,
@@ -8164,6 +8204,13 @@ pub struct Prepared<T> {
     pub k_c25849ed45: T,
     pub k_c25d2f0847: T,
     pub k_c26a691ba7: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
+    pub k_c26cb83397: T,
+    pub k_c26cb93397: T,
     pub k_c270af4188: T,
     pub k_c27546e12d: T,
     pub k_c2766aa31f: T,
@@ -8340,13 +8387,13 @@ pub struct Prepared<T> {
     pub k_c7a59b8258: T,
     pub k_c7ba6aaa89: T,
     pub k_c7c86c3066: T,
-    pub k_c7d0be12b8: T,
     pub k_c7d633fdcb: T,
     pub k_c7d96a40de: T,
     pub k_c7da0162eb: T,
     pub k_c7df54b67e: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
+    pub k_c7ed4649d0: T,
     pub k_c7f953a423: T,
     pub k_c80f504db5: T,
     pub k_c813876371: T,
@@ -8363,11 +8410,6 @@ pub struct Prepared<T> {
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
     pub k_c83eaa6616: T,
-    pub k_c84540ec11: T,
-    pub k_c84541ec11: T,
-    pub k_c84542ec11: T,
-    pub k_c84543ec11: T,
-    pub k_c84544ec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -8623,18 +8665,12 @@ pub struct Prepared<T> {
     pub k_cf05ec29de: T,
     pub k_cf0c69c4b6: T,
     pub k_cf111828d9: T,
-    pub k_cf11399ca0: T,
-    pub k_cf113a9ca0: T,
-    pub k_cf113b9ca0: T,
-    pub k_cf113c9ca0: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
     pub k_cf30cb7de2: T,
-    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
@@ -8644,9 +8680,6 @@ pub struct Prepared<T> {
     pub k_cf4feac765: T,
     pub k_cf5c7e5fd5: T,
     pub k_cf64fb6c5d: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8b1729: T,
-    pub k_cf6b8c1729: T,
     pub k_cf6c64541b: T,
     pub k_cf71f1f85c: T,
     pub k_cf74e18f01: T,
@@ -8689,6 +8722,7 @@ pub struct Prepared<T> {
     pub k_d070422204: T,
     pub k_d079dca13f: T,
     pub k_d07a930b3a: T,
+    pub k_d0808b0b14: T,
     pub k_d08498f10d: T,
     pub k_d0a5bb1623: T,
     pub k_d0a5d1b386: T,
@@ -8730,10 +8764,6 @@ pub struct Prepared<T> {
     pub k_d1b39a560e: T,
     pub k_d1b5f461c7: T,
     pub k_d1ba315f2f: T,
-    pub k_d1be257e0f: T,
-    pub k_d1be267e0f: T,
-    pub k_d1be277e0f: T,
-    pub k_d1be287e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1cd3fc8ec: T,
     pub k_d1d4453588: T,
@@ -8767,11 +8797,6 @@ pub struct Prepared<T> {
     pub k_d25dec0b86: T,
     pub k_d261bfc988: T,
     pub k_d2683e73d0: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a42f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d26d899153: T,
     pub k_d27371b2d0: T,
     pub k_d276797b97: T,
@@ -8803,8 +8828,6 @@ pub struct Prepared<T> {
     pub k_d368dca297: T,
     pub k_d369aea374: T,
     pub k_d36f6ed9f3: T,
-    pub k_d371e8320c: T,
-    pub k_d371e9320c: T,
     pub k_d38371205f: T,
     pub k_d3931b61f1: T,
     pub k_d395e8e459: T,
@@ -8837,6 +8860,7 @@ pub struct Prepared<T> {
     pub k_d44b418671: T,
     pub k_d44f7a749a: T,
     pub k_d45dd9ffa1: T,
+    pub k_d46b12344f: T,
     pub k_d46d866418: T,
     pub k_d476ee77a3: T,
     pub k_d482725d39: T,
@@ -8871,6 +8895,7 @@ pub struct Prepared<T> {
     pub k_d53c23142f: T,
     pub k_d54cc67276: T,
     pub k_d552f38d08: T,
+    pub k_d55856684e: T,
     pub k_d570195e72: T,
     pub k_d57859f14e: T,
     pub k_d586485c86: T,
@@ -8944,9 +8969,6 @@ pub struct Prepared<T> {
     pub k_d7f672e7c3: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c659d9: T,
-    pub k_d7f8c759d9: T,
     pub k_d807fa4a38: T,
     pub k_d80841bf63: T,
     pub k_d80842bf63: T,
@@ -8986,6 +9008,9 @@ pub struct Prepared<T> {
     pub k_d91bcf94ed: T,
     pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
+    pub k_d930216bbf: T,
+    pub k_d930226bbf: T,
+    pub k_d930246bbf: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
     pub k_d95febe5ad: T,
@@ -9004,7 +9029,6 @@ pub struct Prepared<T> {
     pub k_d9ce4a360d: T,
     pub k_d9e0d272e9: T,
     pub k_d9e203866d: T,
-    pub k_d9e22412c2: T,
     pub k_d9e3f82e6d: T,
     pub k_d9eb3327ea: T,
     pub k_da08c8180f: T,
@@ -9098,6 +9122,7 @@ pub struct Prepared<T> {
     pub k_dcb1e688bf: T,
     pub k_dccc83ccbd: T,
     pub k_dce5944898: T,
+    pub k_dd139a4452: T,
     pub k_dd1ec3ad31: T,
     pub k_dd229c0507: T,
     pub k_dd246d3332: T,
@@ -9173,7 +9198,6 @@ pub struct Prepared<T> {
     pub k_df0b4e56dc: T,
     pub k_df160751f5: T,
     pub k_df1842fdb3: T,
-    pub k_df31990eb9: T,
     pub k_df389965c2: T,
     pub k_df49d426b2: T,
     pub k_df4b57bef4: T,
@@ -9207,9 +9231,6 @@ pub struct Prepared<T> {
     pub k_e0092e8c9c: T,
     pub k_e012f04ee0: T,
     pub k_e01acc7f02: T,
-    pub k_e020d64388: T,
-    pub k_e020d84388: T,
-    pub k_e020d94388: T,
     pub k_e025835ad8: T,
     pub k_e031d7173b: T,
     pub k_e0383c1bdd: T,
@@ -9236,6 +9257,7 @@ pub struct Prepared<T> {
     pub k_e0dd15f323: T,
     pub k_e0e17f4f57: T,
     pub k_e0e309ee84: T,
+    pub k_e0eba4593d: T,
     pub k_e0f4f80c6d: T,
     pub k_e0f662dc61: T,
     pub k_e0f698c254: T,
@@ -9243,7 +9265,6 @@ pub struct Prepared<T> {
     pub k_e10de66e6e: T,
     pub k_e10f63b30c: T,
     pub k_e121c59a60: T,
-    pub k_e12a4d12c6: T,
     pub k_e1316c88f8: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
@@ -9297,9 +9318,6 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
     pub k_e294bb57b7: T,
-    pub k_e296ea8867: T,
-    pub k_e296eb8867: T,
-    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e2a22fdbb7: T,
     pub k_e2a2c4a34f: T,
@@ -9544,6 +9562,7 @@ pub struct Prepared<T> {
     pub k_e95148a132: T,
     pub k_e9541641cd: T,
     pub k_e9552fab98: T,
+    pub k_e9585f7ac8: T,
     pub k_e95e3ada6e: T,
     pub k_e973b51657: T,
     pub k_e97ab564ec: T,
@@ -9551,6 +9570,7 @@ pub struct Prepared<T> {
     pub k_e99ee1e48c: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_e9eb327cd8: T,
     pub k_e9ee60e174: T,
@@ -9562,11 +9582,6 @@ pub struct Prepared<T> {
     pub k_ea3be3144e: T,
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
-    pub k_ea534b4dcc: T,
-    pub k_ea534c4dcc: T,
-    pub k_ea534d4dcc: T,
-    pub k_ea534e4dcc: T,
-    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea6bbfb3c4: T,
     pub k_ea7379b339: T,
@@ -9597,10 +9612,8 @@ pub struct Prepared<T> {
     pub k_eb36d2112a: T,
     pub k_eb46d6bb51: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
-    pub k_eb69de3ec0: T,
     pub k_eb8e757c0b: T,
     pub k_eb9305c829: T,
     pub k_eb946c6997: T,
@@ -9632,17 +9645,11 @@ pub struct Prepared<T> {
     pub k_ec6c2254d4: T,
     pub k_ec6f9fd63a: T,
     pub k_ec72075ab6: T,
-    pub k_ec72a3a865: T,
     pub k_ec74b136a5: T,
     pub k_ec7a121b7f: T,
     pub k_ec8601cdfa: T,
     pub k_eca312d0f6: T,
     pub k_ecb106d1d4: T,
-    pub k_ecc58672f7: T,
-    pub k_ecc58a72f7: T,
-    pub k_ecc58b72f7: T,
-    pub k_ecc58c72f7: T,
-    pub k_ecc58d72f7: T,
     pub k_ecc6457647: T,
     pub k_ecc84a75f5: T,
     pub k_ecd5583adf: T,
@@ -9654,6 +9661,7 @@ pub struct Prepared<T> {
     pub k_ed17c00778: T,
     pub k_ed1a4f1006: T,
     pub k_ed1ab84d94: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed3f1235e1: T,
     pub k_ed4b9d49c9: T,
@@ -9738,6 +9746,7 @@ pub struct Prepared<T> {
     pub k_efa004798a: T,
     pub k_efabf9df4b: T,
     pub k_efbd0ffb3c: T,
+    pub k_efbef55e34: T,
     pub k_efc6c1d934: T,
     pub k_efcdf745d2: T,
     pub k_efda349415: T,
@@ -9747,9 +9756,6 @@ pub struct Prepared<T> {
     pub k_efee716141: T,
     pub k_eff5015cf9: T,
     pub k_f012f97c48: T,
-    pub k_f01529cf37: T,
-    pub k_f0152acf37: T,
-    pub k_f0152bcf37: T,
     pub k_f01cdfc284: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
@@ -9788,11 +9794,6 @@ pub struct Prepared<T> {
     pub k_f116047ded: T,
     pub k_f11c5dc8a3: T,
     pub k_f11fda3b15: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6e8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
     pub k_f12d85e531: T,
     pub k_f1334615f7: T,
     pub k_f145d27d8a: T,
@@ -9808,11 +9809,6 @@ pub struct Prepared<T> {
     pub k_f196e3b62f: T,
     pub k_f19dfa0354: T,
     pub k_f1ab0e3559: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
-    pub k_f1ab30e7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b418f11a: T,
     pub k_f1b5272bd4: T,
@@ -9847,12 +9843,9 @@ pub struct Prepared<T> {
     pub k_f2965ad3ee: T,
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
-    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2a24bc1d1: T,
     pub k_f2accf0b2a: T,
-    pub k_f2b1eb3ec4: T,
-    pub k_f2bb614b2d: T,
     pub k_f2d5fb9113: T,
     pub k_f2dc47baac: T,
     pub k_f2ded64376: T,
@@ -9888,6 +9881,7 @@ pub struct Prepared<T> {
     pub k_f3a32a24cb: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
+    pub k_f3ab7516cf: T,
     pub k_f3ad04e328: T,
     pub k_f3b11d9553: T,
     pub k_f3bf95d3b4: T,
@@ -9899,7 +9893,6 @@ pub struct Prepared<T> {
     pub k_f3cdddabcd: T,
     pub k_f3ce13a906: T,
     pub k_f3d16ec568: T,
-    pub k_f3d5bca868: T,
     pub k_f3e9ae3f23: T,
     pub k_f3ebca7687: T,
     pub k_f3ebd1a068: T,
@@ -9932,6 +9925,7 @@ pub struct Prepared<T> {
     pub k_f4de0ae233: T,
     pub k_f4e093c57c: T,
     pub k_f4f0ad158e: T,
+    pub k_f4f0be83fe: T,
     pub k_f5064bf4bd: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
@@ -9972,6 +9966,7 @@ pub struct Prepared<T> {
     pub k_f5f82dd17b: T,
     pub k_f5fda0b3b6: T,
     pub k_f60bc46601: T,
+    pub k_f6112e691b: T,
     pub k_f613d38caa: T,
     pub k_f615dd67d4: T,
     pub k_f61f585394: T,
@@ -9985,10 +9980,6 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65624323c: T,
-    pub k_f65625323c: T,
     pub k_f656cd2a39: T,
     pub k_f65d1a7d03: T,
     pub k_f664b12718: T,
@@ -10008,6 +9999,7 @@ pub struct Prepared<T> {
     pub k_f6acb112eb: T,
     pub k_f6addc2275: T,
     pub k_f6b58202d2: T,
+    pub k_f6b727f96a: T,
     pub k_f6c155bc3f: T,
     pub k_f6c2f9257e: T,
     pub k_f6d21d1fcd: T,
@@ -10117,7 +10109,6 @@ pub struct Prepared<T> {
     pub k_f9d5294558: T,
     pub k_f9d801a961: T,
     pub k_f9d9faa03c: T,
-    pub k_f9e0f46264: T,
     pub k_f9eb55ae80: T,
     pub k_f9eb8599c9: T,
     pub k_f9f086f221: T,
@@ -10125,8 +10116,6 @@ pub struct Prepared<T> {
     pub k_f9f5584d4d: T,
     pub k_f9f7e70195: T,
     pub k_fa090a7cbd: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a63c523: T,
     pub k_fa2a64c523: T,
@@ -10144,7 +10133,6 @@ pub struct Prepared<T> {
     pub k_fa7256cd20: T,
     pub k_fa731fc2bb: T,
     pub k_fa76f1e6a7: T,
-    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -10160,6 +10148,7 @@ pub struct Prepared<T> {
     pub k_faa54098a7: T,
     pub k_fab6348500: T,
     pub k_fab834f9da: T,
+    pub k_fad868eec4: T,
     pub k_fadac9146f: T,
     pub k_fadaca146f: T,
     pub k_fadacc146f: T,
@@ -10219,7 +10208,6 @@ pub struct Prepared<T> {
     pub k_fc999a7780: T,
     pub k_fc9c0e831c: T,
     pub k_fca38f0d34: T,
-    pub k_fcad41605f: T,
     pub k_fcb53837ce: T,
     pub k_fccdff066c: T,
     pub k_fcd3594a39: T,
@@ -10292,12 +10280,6 @@ pub struct Prepared<T> {
     pub k_fe755d5b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87149fed: T,
-    pub k_fe87189fed: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
     pub k_feabd37a03: T,
@@ -10346,6 +10328,7 @@ pub struct Prepared<T> {
     pub k_ffcb44ad2d: T,
     pub k_ffcf694bbb: T,
     pub k_ffd2440c33: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_ffecdb494b: T,
     pub k_fff1931f8c: T,
@@ -10361,7 +10344,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 9351)
+        write!(f, "Prepared {{ {} values }}", 9343)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -10522,6 +10505,8 @@ impl<T: Real> Prepared<T> {
         let h_6677f1a7c9 = k_57c56a38a2 * k_d422db534f;
         let k_471d20a299 = h_0e81779363;
         let h_69d2df1fb4 = k_435fa33984 * k_471d20a299;
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let k_6333aef613 = h_1fe9c8964e;
         let h_703b7f525e = k_435fa33984 * k_6333aef613;
         let k_e9b5b18b09 = h_1fe9c8964e;
@@ -10553,6 +10538,11 @@ impl<T: Real> Prepared<T> {
         let h_9b31dcb631 = k_6a325ff932 * k_bea01259cc;
         let k_cbf99c5853 = h_1fe9c8964e;
         let h_9df3c6634c = k_435fa33984 * k_cbf99c5853;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
+        let h_6881798312 = -(h_5832317bce);
+        let k_a32de57d4c = h_6881798312;
+        let h_9df70426c7 = k_435fa33984 * k_a32de57d4c;
         let k_fad4ca977b = h_1fe9c8964e;
         let h_9e6a3dfc18 = k_57c56a38a2 * k_fad4ca977b;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
@@ -10570,6 +10560,8 @@ impl<T: Real> Prepared<T> {
         let h_a45dba129d = k_dfe3ce64a0 * k_e6c88f4889;
         let k_07ab11085a = h_1fe9c8964e;
         let h_a4ce078f53 = T::c(0.0) * k_07ab11085a;
+        let k_7988caf5b8 = h_5832317bce;
+        let h_a6e3af02b0 = k_435fa33984 * k_7988caf5b8;
         let k_a0a3083e9d = h_1fe9c8964e;
         let h_a724b6059b = k_435fa33984 * k_a0a3083e9d;
         let k_adb40336c7 = h_1fe9c8964e;
@@ -10619,6 +10611,8 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_df31990eb9 = rocket_mass;
+        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_dd2a46efe2 = h_e440db9e8a;
@@ -10708,7 +10702,6 @@ impl<T: Real> Prepared<T> {
         let k_003dfc36f3 = h_0e81779363;
         let k_00402d2457 = h_c57e2a933e;
         let k_00478e1803 = h_1fe9c8964e;
-        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
         let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
@@ -10720,22 +10713,23 @@ impl<T: Real> Prepared<T> {
         let h_9fa3dcf96a = T::c(3.141592653589793) * ramp_length;
         let h_4e81320b16 = h_7a402b5b5c * h_9fa3dcf96a;
         let h_3f8e133414 = T::c(-2.0) * h_4e81320b16;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
-        let h_f308f24b1b = h_a09ea164a6 * h_f5407d007e;
-        let h_23ef1ca219 = h_3f8e133414 + h_f308f24b1b;
-        let h_fcb3277fde = h_23ef1ca219 * ramp_length;
-        let h_26bc1183f0 = h_5ee78d5964 + h_fcb3277fde;
-        let h_1e97e74d30 = h_26bc1183f0 * ramp_length;
+        let h_988058fb41 = T::c(3.141592653589793) * gravity;
+        let h_e7ed1b7e2d = h_988058fb41 * h_9dcd04426b;
+        let h_d879119229 = T::c(2.0) * h_e7ed1b7e2d;
+        let h_fa92ceed05 = h_3f8e133414 + h_d879119229;
+        let h_662ec76c52 = h_fa92ceed05 * ramp_length;
+        let h_7148c3ba29 = h_5ee78d5964 + h_662ec76c52;
+        let h_6023f5e5e1 = h_7148c3ba29 * ramp_length;
         let h_43138696bd = h_77c8e3be9f * ramp_support;
         let h_44c0fce36e = T::c(3.141592653589793) * h_43138696bd;
         let h_ab05762359 = h_44c0fce36e * h_7a402b5b5c;
         let h_75b4f4db8f = T::c(-9.0) * h_ab05762359;
-        let h_f55915c497 = h_1e97e74d30 + h_75b4f4db8f;
-        let h_766c090990 = h_f55915c497 * ramp_length;
-        let h_f3368c52ad = h_1fd4936d10 + h_766c090990;
-        let h_ca9518555b = T::c(0.00009259259259259259) * h_d3b07c2212 * h_f3368c52ad;
-        let k_004a09d8ce = h_ca9518555b;
+        let h_854c3e3ea3 = h_6023f5e5e1 + h_75b4f4db8f;
+        let h_6c97e23eb1 = h_854c3e3ea3 * ramp_length;
+        let h_0907d67d84 = h_1fd4936d10 + h_6c97e23eb1;
+        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_4bf0cca195 = T::c(0.00009259259259259259) * h_0907d67d84 * h_d3b07c2212;
+        let k_004a09d8ce = h_4bf0cca195;
         let k_0053679019 = h_c57e2a933e;
         let h_89e613965b = pivot_x * ramp_mass_per_length;
         let h_156c7da75a = T::c(-0.03333333333333333) * h_89e613965b;
@@ -10745,8 +10739,6 @@ impl<T: Real> Prepared<T> {
         let h_21e4471d26 = h_ed4a788427 * rocket_mass;
         let k_0078d126bc = h_21e4471d26;
         let k_007b3a6c83 = h_1fe9c8964e;
-        let h_aba9b8dc41 = ramp_support.recip();
-        let h_5832317bce = h_aba9b8dc41 * rocket_mass;
         let h_1da98d1ef8 = T::c(2.0) * h_5832317bce;
         let k_00a47f11bc = h_1da98d1ef8;
         let k_00ae1df1d9 = h_0e81779363;
@@ -10810,7 +10802,6 @@ impl<T: Real> Prepared<T> {
         let h_ee448f11f7 = T::c(4.0) * h_d3b07c2212;
         let h_7e0c3383e6 = h_34945d8a3a * h_ee448f11f7;
         let k_013b1aa964 = h_7e0c3383e6;
-        let h_988058fb41 = T::c(3.141592653589793) * gravity;
         let h_08fc8e5ddb = h_988058fb41 * rocket_mass;
         let h_045ecb5c74 = T::c(-0.005555555555555556) * h_08fc8e5ddb;
         let k_013d960b9e = h_045ecb5c74;
@@ -10959,11 +10950,12 @@ impl<T: Real> Prepared<T> {
         let h_ee4c9c1646 = h_55eebc20fd + h_9aacbe9dbb;
         let h_32bbf3d76a = h_178f1a196c * h_ee4c9c1646;
         let k_027ff798bc = h_32bbf3d76a;
-        let h_48e4bf45cc = h_7a402b5b5c * h_a09ea164a6;
         let h_5ee1b0c47d = h_7a402b5b5c * h_a1b561a869;
-        let h_2eebbc5e86 = h_48e4bf45cc + h_5ee1b0c47d;
-        let h_b2a06ab384 = T::c(-0.016666666666666666) * h_2eebbc5e86;
-        let k_0282a74618 = h_b2a06ab384;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_ecd7c777b2 = h_9dcd04426b * h_bfdfbec076;
+        let h_287b16984c = h_5ee1b0c47d + h_ecd7c777b2;
+        let h_4099ae2b4e = T::c(-0.016666666666666666) * h_287b16984c;
+        let k_0282a74618 = h_4099ae2b4e;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
@@ -11056,6 +11048,7 @@ impl<T: Real> Prepared<T> {
         let h_2d778736f7 = T::c(2.0) * h_30681fcf3b;
         let k_03d8f240a1 = h_2d778736f7;
         let h_bdb2261a79 = -(h_29732ea92d);
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
         let h_fcb48ece3b = h_a09ea164a6 * pivot_x;
         let h_510b13c89f = h_bdb2261a79 + h_fcb48ece3b;
         let h_2def521a34 = T::c(0.016666666666666666) * h_510b13c89f;
@@ -11090,7 +11083,6 @@ impl<T: Real> Prepared<T> {
         let k_04657939f7 = h_2dc471b366;
         let h_ad42af8da6 = gravity * stabilizer_mass;
         let k_046a533efb = h_ad42af8da6;
-        let h_6881798312 = -(h_5832317bce);
         let k_046a9ab027 = h_6881798312;
         let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
@@ -11113,41 +11105,20 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
-        let h_b91f581ac8 = h_4292cb7b27 * h_c0a22ca4b2;
-        let h_01b589d827 = T::c(-12.0) * h_b91f581ac8;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
-        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_0357a6b062 = h_4010bd9353 * h_5262e8f8fe;
-        let h_7a9c3185ad = h_01b589d827 + h_0357a6b062;
-        let h_4bf8907180 = h_7a9c3185ad * ramp_support;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
-        let h_c27c11aecd = h_4bf8907180 + h_b1e5d4b2bf;
-        let k_04c2d13ece = h_c27c11aecd;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
-        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
-        let h_e6997e48ff = T::c(-6.0) * h_e26dcacbd0;
-        let k_04cca74b37 = h_e6997e48ff;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
         let h_3533a2e5a2 = T::c(23.0) * h_2af7478010;
-        let h_56db925dd6 = T::c(3.141592653589793) * ramp_support;
-        let h_4caf691911 = h_56db925dd6 * h_7a402b5b5c;
-        let h_a6508482b2 = T::c(-15.0) * h_4caf691911;
+        let h_6c1269d88f = T::c(-15.0) * h_e7ed1b7e2d;
         let h_cefebc3ca6 = T::c(4.0) * h_4e81320b16;
-        let h_ff7b0b5235 = h_a6508482b2 + h_cefebc3ca6;
-        let h_4f002a8cd4 = h_ff7b0b5235 * ramp_length;
-        let h_78cbcffad2 = h_3533a2e5a2 + h_4f002a8cd4;
-        let h_b6a1ab61cc = h_78cbcffad2 * h_adf94cd3c4;
-        let h_c0ee58db06 = T::c(0.000013227513227513228) * h_b6a1ab61cc;
-        let k_04e4738371 = h_c0ee58db06;
+        let h_04876c9e3f = h_6c1269d88f + h_cefebc3ca6;
+        let h_9a5c2a95af = h_04876c9e3f * ramp_length;
+        let h_cd506167d1 = h_3533a2e5a2 + h_9a5c2a95af;
+        let h_c27d951f7e = h_adf94cd3c4 * h_cd506167d1;
+        let h_100f84dd05 = T::c(0.000013227513227513228) * h_c27d951f7e;
+        let k_04e4738371 = h_100f84dd05;
         let k_04ec60aa25 = h_0e81779363;
         let h_6e328098a7 = friction * h_ed4a788427;
         let k_04ecca67c4 = h_6e328098a7;
@@ -11157,16 +11128,16 @@ impl<T: Real> Prepared<T> {
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_d2cf5937f4 = h_37c75d0421 * h_ee4c9c1646;
         let k_04f60f76bf = h_d2cf5937f4;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_0ae0b69489 = T::c(-28.0) * h_8dbed87d34;
         let h_51c11b3724 = T::c(9.0) * ramp_length;
         let h_18c8d0d9f5 = h_51c11b3724 * h_7a402b5b5c;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_f11286b4b9 = T::c(-28.0) * h_af693278f2;
-        let h_1d2d3af69c = h_18c8d0d9f5 + h_f11286b4b9;
-        let h_a1e3a5ea6c = h_1d2d3af69c * ramp_length;
-        let h_4d9614c6b8 = h_776e2f82da + h_a1e3a5ea6c;
-        let h_1d28020ee9 = h_4d9614c6b8 * h_c1578ba6c4;
-        let h_2a550ea79a = T::c(-0.002380952380952381) * h_1d28020ee9;
-        let k_04f987477d = h_2a550ea79a;
+        let h_87746d9e50 = h_0ae0b69489 + h_18c8d0d9f5;
+        let h_8e6a83f96b = h_87746d9e50 * ramp_length;
+        let h_41a8a56275 = h_776e2f82da + h_8e6a83f96b;
+        let h_ffc87360b7 = h_41a8a56275 * h_c1578ba6c4;
+        let h_2fbe364ddc = T::c(-0.002380952380952381) * h_ffc87360b7;
+        let k_04f987477d = h_2fbe364ddc;
         let k_050f7194a5 = h_42082e17a7;
         let h_eb9f473ce4 = h_a1b561a869 * pivot_z;
         let h_fcadb2ce3b = h_a09ea164a6 * pivot_z;
@@ -11185,38 +11156,38 @@ impl<T: Real> Prepared<T> {
         let k_059632d7f0 = h_c57e2a933e;
         let k_059727736b = rocket_mass;
         let k_0597f808ee = h_36b281030b;
-        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
-        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
         let h_65b918bc58 = h_6de98724e1 * h_7a402b5b5c;
-        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
-        let h_449fe0041f = h_65b918bc58 + h_d276f502f9;
-        let h_bfdc0abb2d = h_449fe0041f * ramp_length;
-        let h_a0e21f3e67 = h_919ece0dd9 + h_bfdc0abb2d;
-        let h_9a9e4da022 = h_a0e21f3e67 * ramp_length;
-        let h_5e74aa1949 = h_401103964c + h_9a9e4da022;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_38aa6e6396 = h_65b918bc58 + h_f7248a4e87;
+        let h_ea8f981e5f = h_38aa6e6396 * ramp_length;
+        let h_666bf9db87 = h_919ece0dd9 + h_ea8f981e5f;
+        let h_27ba981ae4 = h_666bf9db87 * ramp_length;
+        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
+        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
+        let h_794f601c0b = h_27ba981ae4 + h_401103964c;
         let h_9b2d60f1ed = T::c(-0.016666666666666666) * h_c1578ba6c4;
-        let h_652e9ea77f = h_5e74aa1949 * h_9b2d60f1ed;
-        let k_0599e1829e = h_652e9ea77f;
+        let h_ffba6863f3 = h_794f601c0b * h_9b2d60f1ed;
+        let k_0599e1829e = h_ffba6863f3;
         let k_059b4df01d = h_0e81779363;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_139461169d = T::c(-2.0) * ramp_length;
-        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
-        let h_e07f1277cd = h_13a64ae49a + h_48e4bf45cc;
-        let h_676578b5d5 = h_e07f1277cd * ramp_length;
-        let h_6caf145e88 = -(h_77c8e3be9f);
-        let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
-        let h_6c94c0c6b4 = h_676578b5d5 + h_82eb73cf89;
-        let h_2b17ea7d7d = h_6c94c0c6b4 * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_fd6ea391be = h_2b17ea7d7d + h_3b264f63c1;
-        let h_598d324424 = h_fd6ea391be * ramp_length;
-        let h_b8a4d61829 = h_1229d30772 + h_598d324424;
+        let h_6caf145e88 = -(h_77c8e3be9f);
+        let h_82eb73cf89 = h_6caf145e88 * h_7a402b5b5c;
+        let h_139461169d = T::c(-2.0) * ramp_length;
+        let h_13a64ae49a = h_139461169d * h_7a402b5b5c;
+        let h_9abdc59310 = h_13a64ae49a + h_ecd7c777b2;
+        let h_e9bea09c53 = h_9abdc59310 * ramp_length;
+        let h_5fa4307e00 = h_82eb73cf89 + h_e9bea09c53;
+        let h_ea76fb692f = h_5fa4307e00 * ramp_length;
+        let h_755b6b08e1 = h_3b264f63c1 + h_ea76fb692f;
+        let h_6649fb26c2 = h_755b6b08e1 * ramp_length;
+        let h_535b272f90 = h_1229d30772 + h_6649fb26c2;
         let h_baf1809a5e = T::c(0.016666666666666666) * h_d3b07c2212;
-        let h_73d04b4772 = h_b8a4d61829 * h_baf1809a5e;
-        let k_059c129695 = h_73d04b4772;
+        let h_4a25595d23 = h_535b272f90 * h_baf1809a5e;
+        let k_059c129695 = h_4a25595d23;
         let k_059df20158 = h_1fe9c8964e;
         let k_05ac08658d = h_4f6e71a2e4;
         let k_05aeee8094 = h_1fe9c8964e;
@@ -11246,18 +11217,19 @@ impl<T: Real> Prepared<T> {
         let k_05d1af21cd = rocket_mass;
         let h_4f37355a0a = h_a4c113b7e6 * h_d16e7331ff;
         let h_4973ff9bf1 = T::c(9.0) * h_97fe3ca776;
-        let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
         let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
         let h_21bacd49ec = T::c(26.0) * h_5259e7fcd5;
-        let h_98215528fe = h_7a402b5b5c * ramp_length;
-        let h_58d0e73a59 = h_98215528fe * h_a09ea164a6;
-        let h_7d5f6657eb = h_21bacd49ec + h_58d0e73a59;
-        let h_da687f092c = h_7d5f6657eb * ramp_length;
-        let h_9262570a8f = h_ad7247b25e + h_da687f092c;
-        let h_a0d7f05065 = h_9262570a8f * ramp_length;
-        let h_6257d44d86 = h_4973ff9bf1 + h_a0d7f05065;
-        let h_f9b4dc36a9 = T::c(0.016666666666666666) * h_4f37355a0a * h_6257d44d86;
-        let k_05d9e94f91 = h_f9b4dc36a9;
+        let h_c75c015ba4 = gravity * ramp_length;
+        let h_38ee93bace = h_9dcd04426b * h_c75c015ba4;
+        let h_b4671a3967 = T::c(2.0) * h_38ee93bace;
+        let h_a180317551 = h_21bacd49ec + h_b4671a3967;
+        let h_8c544aebbc = h_a180317551 * ramp_length;
+        let h_ad7247b25e = T::c(-30.0) * h_35043c5da3;
+        let h_04c531efc3 = h_8c544aebbc + h_ad7247b25e;
+        let h_9ad55f11ca = h_04c531efc3 * ramp_length;
+        let h_c640db9867 = h_4973ff9bf1 + h_9ad55f11ca;
+        let h_dd20026569 = T::c(0.016666666666666666) * h_4f37355a0a * h_c640db9867;
+        let k_05d9e94f91 = h_dd20026569;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_05e89ef70f = h_7e2b8bbce4;
         let k_05e9539ef9 = h_0e81779363;
@@ -11269,6 +11241,7 @@ impl<T: Real> Prepared<T> {
         let k_060aa1260b = h_0e81779363;
         let k_060b723550 = h_21e4471d26;
         let k_060ead1f6b = rocket_mass;
+        let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_18752dba2a = T::c(3.0) * h_fdac39ae61;
@@ -11290,13 +11263,12 @@ impl<T: Real> Prepared<T> {
         let k_063ecac384 = h_4f6e71a2e4;
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_51b1c11da3 = h_54087dfc4e * h_7a402b5b5c;
-        let h_4f900b3ba8 = T::c(-15.0) * h_51b1c11da3;
+        let h_10f93bcb5e = T::c(-15.0) * h_38ee93bace;
         let h_68abb9a9b3 = T::c(46.0) * h_5259e7fcd5;
-        let h_2627a72ac4 = h_4f900b3ba8 + h_68abb9a9b3;
+        let h_9056fc86a4 = h_10f93bcb5e + h_68abb9a9b3;
         let h_c40a8126e3 = T::c(0.002380952380952381) * h_d16e7331ff;
-        let h_8667c1d9b9 = h_2627a72ac4 * h_c40a8126e3;
-        let k_0658fea612 = h_8667c1d9b9;
+        let h_fa3722c728 = h_9056fc86a4 * h_c40a8126e3;
+        let k_0658fea612 = h_fa3722c728;
         let k_065bec0588 = h_0e81779363;
         let k_066327ab0b = h_7e2b8bbce4;
         let k_066525e23e = h_4f6e71a2e4;
@@ -11307,6 +11279,58 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_46c3d970f4 = h_2ad4afc362 + h_df2d6a7c67;
+        let h_bd09923f10 = h_46c3d970f4 * h_489487a9e7;
+        let h_d24cd3b1d0 = h_5c40cb00c0 + h_bd09923f10;
+        let h_c22c1f3f3a = T::c(-0.03333333333333333) * h_d24cd3b1d0;
+        let k_067e544526 = h_c22c1f3f3a;
+        let h_28f72e2833 = h_43138696bd * h_5175444006;
+        let h_4f1a6a19ff = h_28f72e2833 * ramp_mass_per_length;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_3923ec3f92 = h_9b8fcf6c6a + h_ce57e01247;
+        let h_f3e64ff6fc = h_3923ec3f92 * h_d24a0eb08c;
+        let h_38b6507007 = h_4f1a6a19ff + h_f3e64ff6fc;
+        let h_403ee1e978 = T::c(-0.023809523809523808) * h_38b6507007;
+        let k_067e554526 = h_403ee1e978;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_0682a2904b = rocket_mass;
         let k_068a4faf9e = h_0e81779363;
         let k_06982081d9 = h_1fe9c8964e;
@@ -11317,7 +11341,6 @@ impl<T: Real> Prepared<T> {
         let k_069a934e02 = h_43495390f8;
         let k_069f9c4f71 = h_3e90b964c2;
         let k_06a24aaa8b = h_0e81779363;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -11334,44 +11357,17 @@ impl<T: Real> Prepared<T> {
         let h_3292d4d6c7 = h_7a402b5b5c * h_9cf08557a0;
         let h_f4a43e6de7 = T::c(-3.0) * ramp_length;
         let h_1259ebabd6 = h_7a402b5b5c * h_f4a43e6de7;
-        let h_a29a14402f = T::c(-11.0) * ramp_support;
-        let h_f243ca587a = h_7a402b5b5c * h_a29a14402f;
-        let h_e43716580c = h_1259ebabd6 + h_f243ca587a;
-        let h_59b3672664 = h_e43716580c * ramp_length;
-        let h_4713ce9fcd = h_3292d4d6c7 + h_59b3672664;
-        let h_6e352c4796 = h_4713ce9fcd * ramp_length;
-        let h_b698667a15 = h_401103964c + h_6e352c4796;
-        let h_455605007d = h_3133b7405f * h_b698667a15;
-        let h_07419fb5e1 = T::c(-0.016666666666666666) * h_455605007d;
-        let k_06aedbb2ab = h_07419fb5e1;
+        let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
+        let h_c1ecfedb9a = h_1259ebabd6 + h_c73a504af3;
+        let h_3d386f0191 = h_c1ecfedb9a * ramp_length;
+        let h_22526b3dbe = h_3292d4d6c7 + h_3d386f0191;
+        let h_20c235c7be = h_22526b3dbe * ramp_length;
+        let h_e36b3c3ea0 = h_20c235c7be + h_401103964c;
+        let h_61a8529a73 = h_3133b7405f * h_e36b3c3ea0;
+        let h_78c12f0de8 = T::c(-0.016666666666666666) * h_61a8529a73;
+        let k_06aedbb2ab = h_78c12f0de8;
         let k_06b22a2039 = h_1fe9c8964e;
         let k_06b3fe4cfb = h_a7932e5189;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
-        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
-        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_8df311d955;
-        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
-        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
-        let h_9f5808eed2 = h_9cf08557a0 * h_c0a22ca4b2;
-        let h_234a21e325 = h_312fd29dc6 + h_9f5808eed2;
-        let h_b76828f5f9 = h_234a21e325 * ramp_length;
-        let h_7b907f7967 = h_24f7dc3969 + h_b76828f5f9;
-        let h_92ee9dbe6c = -(h_50af629c46);
-        let h_b214fb86ef = h_7b907f7967 * h_92ee9dbe6c;
-        let k_06bd8f5fa6 = h_b214fb86ef;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
         let k_06be19c504 = h_0e81779363;
         let k_06c01b4620 = h_0e81779363;
         let k_06c2dd6cf3 = h_35ac32db74;
@@ -11381,7 +11377,6 @@ impl<T: Real> Prepared<T> {
         let h_831745e220 = T::c(14.0) * h_612ba13bbd;
         let h_f14d3853ae = gravity * ramp_support;
         let h_5bfe141e96 = T::c(-7.0) * h_f14d3853ae;
-        let h_c75c015ba4 = gravity * ramp_length;
         let h_e8b495f2bf = T::c(-2.0) * h_c75c015ba4;
         let h_d75db657c8 = h_5bfe141e96 + h_e8b495f2bf;
         let h_bfa01a6b57 = h_d75db657c8 * ramp_length;
@@ -11398,6 +11393,8 @@ impl<T: Real> Prepared<T> {
         let k_06fa2b535f = rocket_mass;
         let k_07014ced3e = h_1fe9c8964e;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071ec94b82 = pivot_z;
         let k_07256bef1c = h_0e81779363;
         let k_07296c7873 = h_1da98d1ef8;
@@ -11414,6 +11411,14 @@ impl<T: Real> Prepared<T> {
         let k_076d71805e = h_1fe9c8964e;
         let k_07746443f3 = h_f32cd54148;
         let k_077d0f773e = h_0e81779363;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_98215528fe = h_7a402b5b5c * ramp_length;
+        let h_7b5e21f58f = T::c(100.0) * h_98215528fe;
+        let h_0d3c07befb = h_2d189c7aa9 + h_7b5e21f58f;
+        let h_b98f2bfbc0 = h_0d3c07befb * ramp_length;
+        let h_71ab6ad443 = h_5259e7fcd5 + h_b98f2bfbc0;
+        let h_95b6e90097 = T::c(-0.005) * h_71ab6ad443;
+        let k_0785dda72d = h_95b6e90097;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_941a97c971 = h_a4c113b7e6 * h_adf94cd3c4;
@@ -11423,6 +11428,8 @@ impl<T: Real> Prepared<T> {
         let h_52f256f0bd = T::c(-8.0) * h_6535637338;
         let k_07a05552a2 = h_52f256f0bd;
         let h_e004a6fd8f = T::c(-4.0) * h_50af629c46;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
         let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
         let h_6cabe0cf2f = h_e004a6fd8f * h_f95a41e4f7;
         let k_07a05652a2 = h_6cabe0cf2f;
@@ -11441,10 +11448,8 @@ impl<T: Real> Prepared<T> {
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c1678d02 = h_0e81779363;
         let k_07c2a39407 = h_1fe9c8964e;
         let k_07c5a709e0 = h_32bbf3d76a;
@@ -11455,18 +11460,17 @@ impl<T: Real> Prepared<T> {
         let k_07ed7561b8 = h_aa8d9a0527;
         let k_07fe6dc695 = h_c57e2a933e;
         let k_08099c9f99 = h_c57e2a933e;
-        let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
-        let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
-        let h_2c3ebdc20a = T::c(-10.0) * ramp_support;
-        let h_8f206c6de7 = h_2c3ebdc20a * h_c0a22ca4b2;
-        let h_b7f7fa46fe = h_39b9c42210 + h_8f206c6de7;
-        let h_761e78a627 = h_b7f7fa46fe * ramp_length;
+        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
+        let h_4bb3b4413c = h_39b9c42210 + h_cda5bd7a30;
+        let h_9692f20909 = h_4bb3b4413c * ramp_length;
         let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
-        let h_b593e24e86 = h_761e78a627 + h_d982cc0f52;
-        let h_cd50187367 = h_75a2153f19 * h_b593e24e86;
-        let k_0810df5d75 = h_cd50187367;
+        let h_44e0ea4ccd = h_9692f20909 + h_d982cc0f52;
+        let h_4a62741d6a = h_919cbba54a * h_a4c113b7e6;
+        let h_75a2153f19 = T::c(2.0) * h_4a62741d6a;
+        let h_61d26fa062 = h_44e0ea4ccd * h_75a2153f19;
+        let k_0810df5d75 = h_61d26fa062;
         let h_cdc2aa7fc6 = T::c(-1148.0) * h_2b062210a1;
         let h_e4583c2d1e = T::c(429.0) * h_1fe61274c2;
         let h_4d4c7bfddd = h_cdc2aa7fc6 + h_e4583c2d1e;
@@ -11477,13 +11481,13 @@ impl<T: Real> Prepared<T> {
         let h_4f8ffed72f = T::c(0.11428571428571428) * h_79f1264f85;
         let h_0f7ab380e2 = h_3cef79e38d * h_4f8ffed72f;
         let k_0810e35d75 = h_0f7ab380e2;
+        let h_234f2f354c = T::c(-8.8) * h_50af629c46;
         let h_b965e6855f = T::c(8.0) * ramp_support;
         let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
         let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
         let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
-        let h_44c54d9166 = h_454a1e54b5 * h_50af629c46;
-        let h_a065078fc3 = T::c(-8.8) * h_44c54d9166;
-        let k_0810e45d75 = h_a065078fc3;
+        let h_e3125ef385 = h_234f2f354c * h_454a1e54b5;
+        let k_0810e45d75 = h_e3125ef385;
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_331dda0d7b = T::c(-4.0) * ramp_support;
@@ -11574,6 +11578,7 @@ impl<T: Real> Prepared<T> {
         let k_086f16185d = h_75af72bd07;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -11589,6 +11594,8 @@ impl<T: Real> Prepared<T> {
         let h_106e5449df = h_1c21257925 + h_77c8e3be9f;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -11607,15 +11614,14 @@ impl<T: Real> Prepared<T> {
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
+        let h_786496951d = h_0cec116157 * h_432148da56;
         let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
-        let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
         let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
         let h_e0c6b9ef97 = h_400eea56c3 * pivot_z;
-        let h_6688aaaf73 = h_d6f93ad734 + h_e0c6b9ef97;
+        let h_0ca8f4d347 = h_786496951d + h_e0c6b9ef97;
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
-        let h_dc756aca48 = h_6688aaaf73 * h_ee4152ec61;
-        let k_09234c6c3a = h_dc756aca48;
+        let h_2c444e8302 = h_0ca8f4d347 * h_ee4152ec61;
+        let k_09234c6c3a = h_2c444e8302;
         let k_0928e08fa8 = h_0e81779363;
         let k_0932dd4cc3 = h_fcc68df7f1;
         let k_093c6c4cd8 = h_c57e2a933e;
@@ -11629,7 +11635,6 @@ impl<T: Real> Prepared<T> {
         let k_095d80ee9b = h_aa62610c86;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_095d85ee9b = h_3a06a777b5;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_047f809e5c = T::c(3.0) * h_5c40cb00c0;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
         let h_04ed375dd8 = -(h_651ec603d0);
@@ -11649,9 +11654,6 @@ impl<T: Real> Prepared<T> {
         let k_0966fb6450 = h_bd183d27ac;
         let h_be936f369c = T::c(-10.0) * h_5c40cb00c0;
         let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_fe896960bb = T::c(-3.0) * h_b04482ee9e;
         let h_8c22a9bf0e = h_7e3b695fcd + h_fe896960bb;
         let h_32f6499952 = h_8c22a9bf0e * ramp_length;
@@ -11664,8 +11666,6 @@ impl<T: Real> Prepared<T> {
         let h_ccb5a4bbf1 = h_541ea605c1 * ramp_length;
         let h_053bfcb213 = h_be936f369c + h_ccb5a4bbf1;
         let h_2e91451a33 = h_053bfcb213 * ramp_length;
-        let h_28f72e2833 = h_43138696bd * h_5175444006;
-        let h_4f1a6a19ff = h_28f72e2833 * ramp_mass_per_length;
         let h_cbbfcb91a4 = T::c(4.0) * h_4f1a6a19ff;
         let h_445e61dca8 = h_2e91451a33 + h_cbbfcb91a4;
         let h_6981567c3e = h_17e1e99b4e * h_50af629c46;
@@ -11700,6 +11700,7 @@ impl<T: Real> Prepared<T> {
         let h_f3a0f8f043 = T::c(30.0) * h_50af629c46;
         let k_098888a1bb = h_f3a0f8f043;
         let h_7f3adc5b60 = T::c(7.0) * ramp_length;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
         let h_f2dc4933c8 = h_7f3adc5b60 + h_db8671b91c;
         let h_97d31ea50d = h_919cbba54a * h_f2dc4933c8;
         let h_4a542596e9 = T::c(3.0) * h_97d31ea50d;
@@ -11832,31 +11833,6 @@ impl<T: Real> Prepared<T> {
         let h_c550bae7ae = h_3ed140c7b4 + h_dd99e4c3d7;
         let h_32217f2b8d = h_16bb0c2146 * h_79f1264f85 * h_c550bae7ae;
         let k_0aa8e1948b = h_32217f2b8d;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
-        let h_29e68abed8 = h_43d4c6f957 * h_c0a22ca4b2;
-        let h_6d325296d4 = h_b769649f0a * h_c0a22ca4b2;
-        let h_4651afc61b = h_3261eb91fd + h_6d325296d4;
-        let h_0f4317042f = h_4651afc61b * ramp_length;
-        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
-        let h_b951d3cfc0 = h_b1c7356f88 * h_c0a22ca4b2;
-        let h_855b6f09b8 = h_0f4317042f + h_b951d3cfc0;
-        let h_bb002f1bd1 = h_855b6f09b8 * ramp_length;
-        let h_ff89a99955 = h_29e68abed8 + h_bb002f1bd1;
-        let h_8c7773effb = h_e62adfdcff * h_ff89a99955;
-        let k_0aaaecfcf8 = h_8c7773effb;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
-        let k_0aaaedfcf8 = h_fe98f79ecb;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
-        let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0ab46c395e = h_f0eea8786f;
         let k_0abad05e6f = rocket_mass;
         let k_0abe5cc76b = h_1fe9c8964e;
@@ -11890,11 +11866,13 @@ impl<T: Real> Prepared<T> {
         let k_0ae5a33803 = h_0e81779363;
         let k_0aea3f7a4f = rocket_mass;
         let k_0af7ecbac2 = h_c57e2a933e;
+        let h_3548ab053e = h_b04482ee9e * h_ebc5612be1;
+        let h_57ed585918 = h_3548ab053e + h_400eea56c3;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
-        let h_d4f124aa2e = h_400eea56c3 + h_ce7dc3e231;
-        let h_05e786c120 = h_83be625b67 * h_d4f124aa2e;
-        let k_0b12778584 = h_05e786c120;
+        let h_9e52d194ec = h_57ed585918 * h_83be625b67;
+        let k_0b12778584 = h_9e52d194ec;
         let h_5448684b4e = T::c(11.0) * h_77c8e3be9f;
+        let h_a29a14402f = T::c(-11.0) * ramp_support;
         let h_dfc819b132 = h_522de4af53 + h_a29a14402f;
         let h_d3b41c3dd4 = h_dfc819b132 * ramp_length;
         let h_618c031aa1 = h_5448684b4e + h_d3b41c3dd4;
@@ -11923,45 +11901,44 @@ impl<T: Real> Prepared<T> {
         let k_0b8bd6602b = h_eb53bbb13a;
         let k_0b95b2c7c4 = h_1fe9c8964e;
         let h_50f33f53af = T::c(-0.004761904761904762) * h_d16e7331ff;
-        let h_973aefe560 = h_2627a72ac4 * h_50f33f53af;
-        let k_0b99e0cf72 = h_973aefe560;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_ec1499c575 = h_65b918bc58 + h_a5b2328583;
+        let h_fcfd4dcd83 = h_50f33f53af * h_9056fc86a4;
+        let k_0b99e0cf72 = h_fcfd4dcd83;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_c37fdbc3b7 = h_3b6981f882 + h_65b918bc58;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_db80994c10 = h_ec1499c575 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_db80994c10;
+        let h_a8139800d5 = h_c37fdbc3b7 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_a8139800d5;
         let k_0b9bda0c4c = h_21e4471d26;
         let k_0ba4498729 = h_bf42b846d7;
         let k_0baff5252a = h_0e81779363;
         let h_df58037708 = T::c(0.016666666666666666) * h_1fee1cc90a;
         let k_0bb3a69550 = h_df58037708;
-        let h_4c77dbd72b = T::c(0.002380952380952381) * h_6981567c3e;
-        let h_18feb2ef21 = h_2c3ebdc20a * h_7a402b5b5c;
-        let h_d1dbaff737 = h_7a402b5b5c * h_7f3adc5b60;
-        let h_46c9b4700d = h_18feb2ef21 + h_d1dbaff737;
-        let h_2d21a28ac8 = h_46c9b4700d * ramp_length;
-        let h_9f7a2eb422 = T::c(-22.0) * h_5259e7fcd5;
-        let h_fce5151561 = h_2d21a28ac8 + h_9f7a2eb422;
-        let h_0cc85754de = h_fce5151561 * ramp_length;
         let h_350a38107b = T::c(-27.0) * h_35043c5da3;
-        let h_cccf8304de = h_0cc85754de + h_350a38107b;
-        let h_6958bfdb61 = h_cccf8304de * ramp_length;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_d1dbaff737 = h_7a402b5b5c * h_7f3adc5b60;
+        let h_ecacf86c88 = h_9d92803513 + h_d1dbaff737;
+        let h_3be47a5346 = h_ecacf86c88 * ramp_length;
+        let h_9f7a2eb422 = T::c(-22.0) * h_5259e7fcd5;
+        let h_d01bc9041b = h_3be47a5346 + h_9f7a2eb422;
+        let h_d93f88045b = h_d01bc9041b * ramp_length;
+        let h_5fecc62b2e = h_350a38107b + h_d93f88045b;
+        let h_aa5eda05a8 = h_5fecc62b2e * ramp_length;
         let h_0f618e2a81 = T::c(192.0) * h_5175444006;
         let h_ee143f8d29 = h_0f618e2a81 * h_7a402b5b5c;
-        let h_86d907d9e3 = h_6958bfdb61 + h_ee143f8d29;
-        let h_d249a08074 = h_86d907d9e3 * ramp_length;
+        let h_2c936b9f80 = h_aa5eda05a8 + h_ee143f8d29;
+        let h_97eeb972fb = h_2c936b9f80 * ramp_length;
         let h_9e76040f3e = T::c(-198.0) * h_a86135c5da;
         let h_fee9be6518 = h_7a402b5b5c * h_9e76040f3e;
-        let h_1866ff88d1 = h_d249a08074 + h_fee9be6518;
-        let h_44eb8447ff = h_1866ff88d1 * ramp_length;
+        let h_91f4f1723d = h_97eeb972fb + h_fee9be6518;
+        let h_34671346ce = h_91f4f1723d * ramp_length;
         let h_f790a18e36 = T::c(63.0) * h_fdac39ae61;
         let h_472ba7e3ad = h_7a402b5b5c * h_f790a18e36;
-        let h_ca2b584b02 = h_44eb8447ff + h_472ba7e3ad;
-        let h_579e6d664b = h_4c77dbd72b * h_ca2b584b02;
-        let k_0bc1808572 = h_579e6d664b;
+        let h_0e2f5958b5 = h_34671346ce + h_472ba7e3ad;
+        let h_4c77dbd72b = T::c(0.002380952380952381) * h_6981567c3e;
+        let h_7e44f9b521 = h_0e2f5958b5 * h_4c77dbd72b;
+        let k_0bc1808572 = h_7e44f9b521;
         let h_425cc2405d = h_5832317bce * h_a7932e5189;
         let k_0bc377f994 = h_425cc2405d;
         let k_0bc77d145a = h_30681fcf3b;
@@ -11972,55 +11949,32 @@ impl<T: Real> Prepared<T> {
         let k_0be29efb72 = h_0e81779363;
         let k_0be5982127 = h_1da98d1ef8;
         let k_0c04be8406 = rocket_mass;
-        let h_909550fadb = h_445ac66ced * h_50af629c46;
-        let h_8af66cead1 = T::c(48.0) * h_909550fadb;
-        let h_52a4b47228 = h_2b062210a1 * h_8af66cead1;
-        let h_23929f8f5e = T::c(-72.0) * h_c0a22ca4b2;
-        let h_e2f25c8752 = h_23929f8f5e * h_5262e8f8fe;
-        let h_0d810f4ce5 = h_52a4b47228 + h_e2f25c8752;
-        let h_60ed3c0734 = h_0d810f4ce5 * ramp_support;
-        let h_ff008dce53 = T::c(28.0) * h_b91f581ac8;
-        let h_5e98f6f85f = h_60ed3c0734 + h_ff008dce53;
-        let h_93ab12c567 = h_5e98f6f85f * ramp_support;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_c438e0406e = h_93ab12c567 + h_c279506a9a;
-        let k_0c0afa3ed2 = h_c438e0406e;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
-        let k_0c14d04b3b = h_3309fef3f7;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
-        let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
-        let k_0c1768a99f = h_c0f962fffc;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_4d4ab9e82c = h_13a64ae49a + h_ebd8097590;
+        let h_73d4486728 = h_4d4ab9e82c * h_f194c95f93;
+        let k_0c1768a99f = h_73d4486728;
         let k_0c1948038b = rocket_mass;
-        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
-        let h_106d37cb58 = h_331dda0d7b * h_7a402b5b5c;
-        let h_e94197692a = h_106d37cb58 + h_13a64ae49a;
-        let h_dbe19a1f60 = h_e94197692a * ramp_length;
-        let h_7df39b8861 = h_158f952fd5 + h_dbe19a1f60;
-        let h_7fe008991b = h_7df39b8861 * ramp_length;
-        let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_03482197c8 = h_7fe008991b + h_dc5979ec6b;
-        let h_3d37c4487d = h_03482197c8 * ramp_length;
-        let h_2d06df38b8 = T::c(-87.0) * h_5175444006;
-        let h_f28f5f0806 = h_2d06df38b8 * h_7a402b5b5c;
-        let h_4c538517dd = h_3d37c4487d + h_f28f5f0806;
-        let h_2bd2523f94 = h_4c538517dd * ramp_length;
+        let h_5f1f495294 = T::c(-0.002380952380952381) * h_0e0a93b717;
         let h_ad223451f5 = T::c(30.0) * h_a86135c5da;
         let h_5672b8d968 = h_7a402b5b5c * h_ad223451f5;
-        let h_4bd5bc5531 = h_2bd2523f94 + h_5672b8d968;
-        let h_5f1f495294 = T::c(-0.002380952380952381) * h_0e0a93b717;
-        let h_a1f451b53a = h_4bd5bc5531 * h_5f1f495294;
-        let k_0c1b3ed334 = h_a1f451b53a;
+        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_e444a73812 = h_13a64ae49a + h_88503b8400;
+        let h_7c3c6580c3 = h_e444a73812 * ramp_length;
+        let h_5f880bff7e = h_158f952fd5 + h_7c3c6580c3;
+        let h_a95aba2fe6 = h_5f880bff7e * ramp_length;
+        let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
+        let h_c571c4d098 = h_a95aba2fe6 + h_dc5979ec6b;
+        let h_f26447b8d7 = h_c571c4d098 * ramp_length;
+        let h_2d06df38b8 = T::c(-87.0) * h_5175444006;
+        let h_f28f5f0806 = h_2d06df38b8 * h_7a402b5b5c;
+        let h_177273116f = h_f26447b8d7 + h_f28f5f0806;
+        let h_644944b69f = h_177273116f * ramp_length;
+        let h_eeecb15a10 = h_5672b8d968 + h_644944b69f;
+        let h_81b5ec1ecd = h_5f1f495294 * h_eeecb15a10;
+        let k_0c1b3ed334 = h_81b5ec1ecd;
         let k_0c1b7b29e6 = h_4f6e71a2e4;
         let k_0c258457c0 = pivot_z;
         let h_0f1d5c3eed = T::c(0.004761904761904762) * h_17e1e99b4e;
@@ -12089,43 +12043,6 @@ impl<T: Real> Prepared<T> {
         let h_325ba29e99 = h_7a402b5b5c * h_c6cf720759;
         let h_020a0ce07e = T::c(-0.0761904761904762) * h_325ba29e99;
         let k_0c79989dd0 = h_020a0ce07e;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
-        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_a20a322909 = h_64f9ecf2c5 + h_84c334d106;
-        let h_d77958ef28 = h_6e7ee1f299 * h_a20a322909;
-        let k_0c8f3663a8 = h_d77958ef28;
-        let h_078b90c5db = T::c(-11.0) * ramp_length;
-        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
-        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
-        let k_0c8f3763a8 = h_838fb93e76;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
-        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
-        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
-        let k_0c8f3863a8 = h_6be7647207;
-        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
-        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
-        let h_6c24eb52db = h_7146f3aeec * ramp_length;
-        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
-        let h_a3b05321b2 = h_44e7745240 * ramp_length;
-        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
-        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
-        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
-        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
-        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
-        let k_0c8f3963a8 = h_e10364ebfd;
-        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c905b3bff = h_1fe9c8964e;
         let h_c3beb7bca2 = h_25c7577e74 * h_bd560cfb59;
         let k_0caf9d2dbb = h_c3beb7bca2;
@@ -12133,41 +12050,6 @@ impl<T: Real> Prepared<T> {
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
-        let k_0cc1480529 = h_c56a406090;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
-        let k_0cc14a0529 = h_c6ad1ff377;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
-        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
-        let k_0cc14b0529 = h_d4e41629bf;
-        let h_12ae6cfd62 = h_43d4c6f957 * ramp_modulus;
-        let h_083760c30a = T::c(14.0) * h_f5b612bf1d;
-        let h_a9dad2ca87 = h_083760c30a + h_eaff84a4b3;
-        let h_59b38f1b65 = h_a9dad2ca87 * ramp_length;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
-        let h_b3f21b4db2 = T::c(-36.0) * h_9c8f14066d;
-        let h_e8d9f372ce = h_59b38f1b65 + h_b3f21b4db2;
-        let h_4ad6740425 = h_e8d9f372ce * ramp_length;
-        let h_8766806f45 = h_12ae6cfd62 + h_4ad6740425;
-        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
-        let h_4bb78709fb = h_8766806f45 * h_be7cfea75a;
-        let k_0cc14c0529 = h_4bb78709fb;
-        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
-        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
-        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
-        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
-        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
-        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
-        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
-        let k_0cc14d0529 = h_7bbbf22d62;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
         let k_0cc3f2125e = h_6916684d27;
         let k_0ccae1361d = h_0e81779363;
@@ -12194,6 +12076,7 @@ impl<T: Real> Prepared<T> {
         let h_fa9de01898 = T::c(-9.0) * h_58f5b7de8c;
         let k_0ce841511c = h_fa9de01898;
         let k_0ceb007343 = h_1fe9c8964e;
+        let k_0cef60bc04 = pivot_x;
         let k_0cf695354f = h_a6ed48feb7;
         let h_10fd61babc = h_dbe9b7782f + h_f4a43e6de7;
         let h_7186b92131 = T::c(-0.002380952380952381) * h_10fd61babc * ramp_length;
@@ -12225,12 +12108,12 @@ impl<T: Real> Prepared<T> {
         let h_a87c24c1b7 = T::c(0.002380952380952381) * h_357ed1a136 * h_9ffefc4aa0;
         let k_0cf69b354f = h_a87c24c1b7;
         let h_0c655f17ba = T::c(-0.016666666666666666) * h_adf94cd3c4;
-        let h_51f8b240c8 = h_98215528fe + h_a5b2328583;
-        let h_307a72821a = h_51f8b240c8 * ramp_length;
+        let h_466bcf81af = h_3b6981f882 + h_98215528fe;
+        let h_574cb9fa65 = h_466bcf81af * ramp_length;
         let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_e3d9a13f18 = h_307a72821a + h_d8a267de02;
-        let h_135b432026 = h_0c655f17ba * h_e3d9a13f18;
-        let k_0d02ed1ef3 = h_135b432026;
+        let h_5bbaaac294 = h_574cb9fa65 + h_d8a267de02;
+        let h_6f2179d161 = h_0c655f17ba * h_5bbaaac294;
+        let k_0d02ed1ef3 = h_6f2179d161;
         let k_0d06ff24a4 = h_36b281030b;
         let k_0d073149cd = h_fc69cb6b99;
         let k_0d0cf5b47a = h_c57e2a933e;
@@ -12245,31 +12128,33 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_0a9c149f4d = T::c(21.0) * ramp_support;
         let h_05dcd33540 = h_0a9c149f4d + h_6de98724e1;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_f0bf39278d = h_05dcd33540 * h_16bf5b07a1;
         let k_0d5ab2cc14 = h_f0bf39278d;
         let k_0d62f03501 = h_14bd3e67c9;
         let k_0d6919f429 = h_6881798312;
         let k_0d89ae5687 = h_1da98d1ef8;
-        let h_1d791e720c = h_f5407d007e * h_f790a18e36;
-        let h_5fceede2e6 = T::c(-10.0) * h_4caf691911;
-        let h_c50367b221 = T::c(7.0) * h_4e81320b16;
-        let h_6671c8767a = h_5fceede2e6 + h_c50367b221;
-        let h_2a355dda8a = h_6671c8767a * ramp_length;
-        let h_2ac5410e5a = T::c(-22.0) * h_2af7478010;
-        let h_d2e2b56324 = h_2a355dda8a + h_2ac5410e5a;
-        let h_3220ecb3a2 = h_d2e2b56324 * ramp_length;
         let h_d80546d776 = T::c(-27.0) * h_ab05762359;
-        let h_1909268462 = h_3220ecb3a2 + h_d80546d776;
-        let h_22ae84492e = h_1909268462 * ramp_length;
+        let h_c030b0ef23 = T::c(-10.0) * h_e7ed1b7e2d;
+        let h_c50367b221 = T::c(7.0) * h_4e81320b16;
+        let h_c0223d655e = h_c030b0ef23 + h_c50367b221;
+        let h_2215e2caf6 = h_c0223d655e * ramp_length;
+        let h_2ac5410e5a = T::c(-22.0) * h_2af7478010;
+        let h_e7d8d5e2b3 = h_2215e2caf6 + h_2ac5410e5a;
+        let h_de54151d4c = h_e7d8d5e2b3 * ramp_length;
+        let h_e24b9a1898 = h_d80546d776 + h_de54151d4c;
+        let h_7ea5f00ce8 = h_e24b9a1898 * ramp_length;
+        let h_f5407d007e = T::c(3.141592653589793) * h_7a402b5b5c;
         let h_cd133c757f = h_0f618e2a81 * h_f5407d007e;
-        let h_9b3313d6d6 = h_22ae84492e + h_cd133c757f;
-        let h_90cb4272aa = h_9b3313d6d6 * ramp_length;
+        let h_3e7adb2166 = h_7ea5f00ce8 + h_cd133c757f;
+        let h_78f2b067fc = h_3e7adb2166 * ramp_length;
         let h_b67885dd7f = h_9e76040f3e * h_f5407d007e;
-        let h_7c70baa028 = h_90cb4272aa + h_b67885dd7f;
-        let h_21061f7432 = h_7c70baa028 * ramp_length;
-        let h_5636f6b98e = h_1d791e720c + h_21061f7432;
-        let h_6b847f0365 = T::c(0.000013227513227513228) * h_5636f6b98e * h_6981567c3e;
-        let k_0d9043a931 = h_6b847f0365;
+        let h_34317060aa = h_78f2b067fc + h_b67885dd7f;
+        let h_172582c9b4 = h_34317060aa * ramp_length;
+        let h_1d791e720c = h_f5407d007e * h_f790a18e36;
+        let h_3166c4e396 = h_172582c9b4 + h_1d791e720c;
+        let h_d89d2fb9ca = T::c(0.000013227513227513228) * h_3166c4e396 * h_6981567c3e;
+        let k_0d9043a931 = h_d89d2fb9ca;
         let k_0d9acacaa1 = h_1fe9c8964e;
         let k_0da3427c23 = h_0b1128c74e;
         let k_0da862b44f = h_0e81779363;
@@ -12283,8 +12168,8 @@ impl<T: Real> Prepared<T> {
         let k_0db3d30089 = h_29463ef57e;
         let k_0dc3157015 = h_0e81779363;
         let h_7fe5bc33dc = T::c(0.03333333333333333) * h_adf94cd3c4;
-        let h_19a048e002 = h_7fe5bc33dc * h_e3d9a13f18;
-        let k_0dd9d9bbda = h_19a048e002;
+        let h_63697f9a8c = h_5bbaaac294 * h_7fe5bc33dc;
+        let k_0dd9d9bbda = h_63697f9a8c;
         let k_0ddfbe5558 = rocket_mass;
         let k_0de17eb2b8 = h_0e81779363;
         let h_47cdd5f329 = friction * h_1fe9c8964e;
@@ -12298,14 +12183,13 @@ impl<T: Real> Prepared<T> {
         let k_0e1bcd7465 = h_1da98d1ef8;
         let k_0e22b42d24 = h_0e81779363;
         let k_0e3124d0cd = h_1fe9c8964e;
+        let h_5073cc67bf = T::c(-24.0) * h_8dbed87d34;
+        let h_18cf9afa25 = h_5073cc67bf + h_d1dbaff737;
+        let h_5a98a295d0 = h_18cf9afa25 * ramp_length;
+        let h_1e6641c9ff = h_5a98a295d0 + h_776e2f82da;
         let h_4b60119cd6 = T::c(0.002380952380952381) * h_adf94cd3c4;
-        let h_ab1a8093ab = T::c(-24.0) * ramp_support;
-        let h_6a9a1eb935 = h_7a402b5b5c * h_ab1a8093ab;
-        let h_84bb6fb3b2 = h_6a9a1eb935 + h_d1dbaff737;
-        let h_873d8a2386 = h_84bb6fb3b2 * ramp_length;
-        let h_ffef50ff31 = h_776e2f82da + h_873d8a2386;
-        let h_6de2969e65 = h_4b60119cd6 * h_ffef50ff31;
-        let k_0e38a00644 = h_6de2969e65;
+        let h_56a94cc733 = h_1e6641c9ff * h_4b60119cd6;
+        let k_0e38a00644 = h_56a94cc733;
         let k_0e3f1c5b4d = h_0e81779363;
         let k_0e5af2e428 = h_5832317bce;
         let k_0e5baa7387 = h_4f6e71a2e4;
@@ -12320,18 +12204,6 @@ impl<T: Real> Prepared<T> {
         let k_0ef14bc402 = h_a103bf06df;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_290d713905 = h_be7cfea75a * h_ff89a99955;
-        let k_0f0891ee7d = h_290d713905;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_7894a566b0;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -12344,10 +12216,10 @@ impl<T: Real> Prepared<T> {
         let h_a5b62e3766 = h_ad72cd9084 * pivot_z;
         let h_ce571e84b6 = T::c(-0.005555555555555556) * h_a5b62e3766;
         let k_0f1ec55fc3 = h_ce571e84b6;
-        let h_153e4b73fb = h_a4c113b7e6 * ramp_support;
-        let h_54cdde9989 = h_153e4b73fb * h_7a402b5b5c;
-        let h_0745211d18 = T::c(-0.05) * h_54cdde9989;
-        let k_0f297a9718 = h_0745211d18;
+        let h_cebc483cfc = gravity * h_a4c113b7e6;
+        let h_056bf151c9 = h_9dcd04426b * h_cebc483cfc;
+        let h_33fad56096 = T::c(-0.05) * h_056bf151c9;
+        let k_0f297a9718 = h_33fad56096;
         let k_0f2f44dc37 = h_0e81779363;
         let k_0f303c6044 = pivot_z;
         let k_0f35556f83 = rocket_mass;
@@ -12385,13 +12257,22 @@ impl<T: Real> Prepared<T> {
         let h_d3beb99e9f = h_2bba8006ff * h_e2b8d8dbf7;
         let h_fc1c8a5828 = T::c(0.004761904761904762) * h_d3beb99e9f;
         let k_0f91719310 = h_fc1c8a5828;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
         let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
         let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
         let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
         let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
         let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
         let k_0f91739310 = h_9a66ca9b61;
+        let h_f4c90ee807 = T::c(25.0) * ramp_length;
+        let h_1df1b8998a = h_7a402b5b5c * h_f4c90ee807;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_37f5dc9951 = h_1df1b8998a + h_77560d35bb;
+        let h_1524f545aa = h_37f5dc9951 * ramp_length;
+        let h_a0f07bc853 = T::c(16.0) * h_77c8e3be9f;
+        let h_6582d6353d = h_7a402b5b5c * h_a0f07bc853;
+        let h_2ac7c6a648 = h_1524f545aa + h_6582d6353d;
+        let h_b61fdc31ae = T::c(-0.02) * h_2ac7c6a648;
+        let k_0f9581bd80 = h_b61fdc31ae;
         let k_0f9cb075bf = h_eb53bbb13a;
         let k_0f9f960998 = h_0e81779363;
         let h_20db73f186 = h_25c7577e74 * h_dfa1a5199b;
@@ -12407,13 +12288,13 @@ impl<T: Real> Prepared<T> {
         let k_0fdc8e5768 = h_0e81779363;
         let k_0fe0b4014f = h_fc69cb6b99;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
         let h_f78a3e368d = h_e7cfdfc78c * h_faeb232622;
         let k_0fe2f9fe82 = h_f78a3e368d;
         let k_0fee0c7987 = h_0e81779363;
         let k_0ff2521d13 = h_0e81779363;
         let k_0ff36ff839 = h_c57e2a933e;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
@@ -12457,13 +12338,13 @@ impl<T: Real> Prepared<T> {
         let h_376838e911 = h_15461ddcb2 * h_b3859a9f25;
         let k_110e3dd3c1 = h_376838e911;
         let k_110e4731dd = h_1fe9c8964e;
-        let h_b5abfefd88 = T::c(-7.0) * h_4caf691911;
-        let h_a5506b4455 = h_3f8e133414 + h_b5abfefd88;
-        let h_59b95c4a17 = h_a5506b4455 * ramp_length;
         let h_83287340d6 = T::c(14.0) * h_2af7478010;
-        let h_557dbf72bd = h_59b95c4a17 + h_83287340d6;
-        let h_1ae9945c55 = T::c(-0.000013227513227513228) * h_41dd8d5c20 * h_557dbf72bd;
-        let k_11142e5987 = h_1ae9945c55;
+        let h_9a0b59c711 = T::c(-7.0) * h_e7ed1b7e2d;
+        let h_42d8658383 = h_3f8e133414 + h_9a0b59c711;
+        let h_fb402f0591 = h_42d8658383 * ramp_length;
+        let h_8fe1d8762d = h_83287340d6 + h_fb402f0591;
+        let h_1b249bc158 = T::c(-0.000013227513227513228) * h_41dd8d5c20 * h_8fe1d8762d;
+        let k_11142e5987 = h_1b249bc158;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
@@ -12480,10 +12361,10 @@ impl<T: Real> Prepared<T> {
         let h_15d1e0a303 = gravity * h_3a10d2f785;
         let k_1128b0b296 = h_15d1e0a303;
         let k_112e0c6949 = h_1fe9c8964e;
-        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
-        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
-        let h_0bed0ae180 = T::c(4.0) * h_646b27687c;
-        let k_112e46bfe7 = h_0bed0ae180;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
+        let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
+        let k_112e46bfe7 = h_d0503d6608;
         let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
@@ -12498,15 +12379,17 @@ impl<T: Real> Prepared<T> {
         let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
         let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
-        let h_a5c88f2bf5 = T::c(4.0) * h_909550fadb;
-        let h_7c11626923 = h_2698c1ec8f * h_a5c88f2bf5;
-        let k_112e48bfe7 = h_7c11626923;
+        let h_e5eaa4473e = T::c(4.0) * h_50af629c46;
+        let h_bdba538c57 = h_2698c1ec8f * h_445ac66ced * h_e5eaa4473e;
+        let k_112e48bfe7 = h_bdba538c57;
         let h_bd0a1eb6f6 = -(h_9fd0b682e0);
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
         let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
         let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
         let k_112e49bfe7 = h_ea48c739e4;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
         let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
         let k_112e4cbfe7 = h_b6145d5acb;
@@ -12525,20 +12408,23 @@ impl<T: Real> Prepared<T> {
         let h_12ffc53706 = T::c(0.016666666666666666) * h_8aeeacaf03;
         let k_1143c3fd68 = h_12ffc53706;
         let k_1148d46b72 = h_1fe9c8964e;
+        let h_32031a3c40 = h_5ee1b0c47d + h_8dbed87d34;
+        let k_114e0dddca = h_32031a3c40;
         let k_1154eb9fc9 = h_1fe9c8964e;
         let k_11629ea574 = h_156c7da75a;
         let k_1170dda0b1 = h_0e81779363;
         let k_1179a32a59 = h_0e81779363;
         let k_117b9d0ebf = h_0e81779363;
         let k_11818f164d = h_1fe9c8964e;
-        let h_89fb6ab3d7 = h_106d37cb58 + h_65b918bc58;
-        let h_e22f00d81d = h_89fb6ab3d7 * ramp_length;
-        let h_939dadbae1 = h_e22f00d81d + h_e740014ceb;
-        let h_c7eedebe8e = h_00d6abf96c * h_939dadbae1;
-        let k_118313e598 = h_c7eedebe8e;
+        let h_61befe6453 = h_65b918bc58 + h_88503b8400;
+        let h_bedb0c66db = h_61befe6453 * ramp_length;
+        let h_f77de6b7cc = h_bedb0c66db + h_e740014ceb;
+        let h_fb50d78ef9 = h_00d6abf96c * h_f77de6b7cc;
+        let k_118313e598 = h_fb50d78ef9;
         let k_11858ac8f7 = h_0e81779363;
         let k_1189cd1640 = h_14bd3e67c9;
         let k_1195ff3dde = rocket_mass;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -12551,14 +12437,13 @@ impl<T: Real> Prepared<T> {
         let h_294cf47b17 = h_12304c5979 * h_e9f9c1620e;
         let k_11bd4c9805 = h_294cf47b17;
         let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
-        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
-        let h_e88ec3d217 = h_7a402b5b5c * h_98b86a2bc9;
-        let h_6ba84cb77f = h_65b918bc58 + h_e88ec3d217;
-        let h_6767fbaa2c = h_6ba84cb77f * ramp_length;
-        let h_5a4416a23c = h_3bb1ab4586 + h_6767fbaa2c;
+        let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
+        let h_21938529dd = h_65b918bc58 + h_94fa039a81;
+        let h_7f76b1d849 = h_21938529dd * ramp_length;
+        let h_2f7ec10a99 = h_3bb1ab4586 + h_7f76b1d849;
         let h_fb9e80ee41 = T::c(0.016666666666666666) * h_41dd8d5c20;
-        let h_0b5ca45f63 = h_5a4416a23c * h_fb9e80ee41;
-        let k_11c481bc69 = h_0b5ca45f63;
+        let h_e3fe4b70c3 = h_2f7ec10a99 * h_fb9e80ee41;
+        let k_11c481bc69 = h_e3fe4b70c3;
         let k_11c8dfe53e = h_a7932e5189;
         let k_11e2e6bb05 = h_1fe9c8964e;
         let k_11e9382add = h_21e4471d26;
@@ -12589,17 +12474,17 @@ impl<T: Real> Prepared<T> {
         let k_123e4cefa7 = h_0e81779363;
         let k_1249487bb6 = h_35ac32db74;
         let h_16ecd5c85b = h_7a402b5b5c * h_8755c0159e;
-        let h_4d036f806b = T::c(-6.0) * h_51b1c11da3;
-        let h_c5bac6438e = h_16ecd5c85b + h_4d036f806b;
-        let h_ae0b9ae4c9 = h_c5bac6438e * h_d16e7331ff;
-        let h_7cb8842a53 = T::c(0.009523809523809525) * h_ae0b9ae4c9;
-        let k_1249cf8c43 = h_7cb8842a53;
+        let h_839011a03c = T::c(-6.0) * h_38ee93bace;
+        let h_fd43bff58e = h_16ecd5c85b + h_839011a03c;
+        let h_e8ac6abd77 = h_d16e7331ff * h_fd43bff58e;
+        let h_e3ac639284 = T::c(0.009523809523809525) * h_e8ac6abd77;
+        let k_1249cf8c43 = h_e3ac639284;
         let k_124b75a093 = rocket_mass;
         let k_1255a4b901 = h_0e81779363;
         let k_1256852c02 = rocket_mass;
         let k_12585c361f = h_0e81779363;
-        let h_c522cd1a18 = T::c(-0.009523809523809525) * h_ae0b9ae4c9;
-        let k_1259b9e23e = h_c522cd1a18;
+        let h_a1b4ab18a1 = T::c(-0.009523809523809525) * h_e8ac6abd77;
+        let k_1259b9e23e = h_a1b4ab18a1;
         let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
         let k_125ed53565 = h_63cf1e18a9;
         let k_1260fca0b3 = h_f723d41944;
@@ -12612,13 +12497,12 @@ impl<T: Real> Prepared<T> {
         let k_1284043d4d = h_9f6c29308b;
         let k_128454c9fc = h_c57e2a933e;
         let h_0babdb56ae = T::c(-0.002380952380952381) * h_41dd8d5c20;
-        let h_57ece896d8 = T::c(-7.0) * ramp_support;
-        let h_9d18829032 = h_57ece896d8 * h_7a402b5b5c;
-        let h_1fbccbfcc7 = h_13a64ae49a + h_9d18829032;
-        let h_7a1f3ee14b = h_1fbccbfcc7 * ramp_length;
-        let h_9df53f092d = h_776e2f82da + h_7a1f3ee14b;
-        let h_7c5bb3db6d = h_0babdb56ae * h_9df53f092d;
-        let k_12847ecbcf = h_7c5bb3db6d;
+        let h_9936fd6666 = T::c(-7.0) * h_8dbed87d34;
+        let h_a1fdbf7c1f = h_13a64ae49a + h_9936fd6666;
+        let h_1ca69ac942 = h_a1fdbf7c1f * ramp_length;
+        let h_303842250a = h_1ca69ac942 + h_776e2f82da;
+        let h_3c9a6dea2e = h_0babdb56ae * h_303842250a;
+        let k_12847ecbcf = h_3c9a6dea2e;
         let k_128aa2cace = h_0e81779363;
         let k_129a757e16 = h_21e4471d26;
         let k_12a8783c28 = h_a78c525189;
@@ -12676,7 +12560,6 @@ impl<T: Real> Prepared<T> {
         let h_1a97537cef = h_388cc77d2e * h_adf94cd3c4;
         let h_26a8484ad9 = T::c(0.0004329004329004329) * h_1a97537cef;
         let k_134841b946 = h_26a8484ad9;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
         let h_5df6127877 = h_6858b92301 + h_faf6b1db63;
         let h_84e02da7b0 = h_5df6127877 * ramp_length;
         let h_324a152a3d = h_6e3c7a29f3 + h_84e02da7b0;
@@ -12687,14 +12570,13 @@ impl<T: Real> Prepared<T> {
         let k_1359f2b5fb = h_36b281030b;
         let k_136b398ee7 = h_0e81779363;
         let k_137044acdc = h_1fe9c8964e;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
-        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
-        let k_137c933399 = h_8150e1b2f8;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_137c933399 = h_f43f9290eb;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_61ec08b820 = h_23f4664f87 * h_d15b438ea2;
         let k_137c943399 = h_61ec08b820;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
@@ -12709,13 +12591,13 @@ impl<T: Real> Prepared<T> {
         let h_bf7f5de6f0 = -(h_c79ef3b6eb);
         let k_139b7dbc77 = h_bf7f5de6f0;
         let k_13aee0cfba = rocket_mass;
-        let k_13bc58a2d2 = h_73d04b4772;
+        let k_13bc58a2d2 = h_4a25595d23;
         let h_9e24b3ee2b = h_49de9da116 * pivot_z;
         let h_b015d93afc = h_311e3dfd9c + h_9e24b3ee2b;
         let h_6c33d35b11 = h_b015d93afc * h_b3859a9f25;
         let k_13c6d893bd = h_6c33d35b11;
-        let h_3f90d902ab = T::c(0.016666666666666666) * h_2eebbc5e86;
-        let k_13d70933af = h_3f90d902ab;
+        let h_3034b4e66a = T::c(0.016666666666666666) * h_287b16984c;
+        let k_13d70933af = h_3034b4e66a;
         let k_13ef0f7e2d = h_1fe9c8964e;
         let k_13f04bf771 = h_75373af58b;
         let k_14016ea021 = h_db941e9a01;
@@ -12748,7 +12630,6 @@ impl<T: Real> Prepared<T> {
         let h_634862ebad = T::c(-42.0) * h_815b3cd6b2;
         let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
         let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_b63e4181c7 = h_494744d5a6 + h_552a3382eb;
         let h_aefc06cc75 = h_b63e4181c7 * ramp_length;
         let h_cdbe7260aa = h_68b8bf0757 + h_aefc06cc75;
@@ -12795,7 +12676,7 @@ impl<T: Real> Prepared<T> {
         let h_d89731152d = T::c(0.00018518518518518518) * h_2c5c00899b;
         let k_144dcc9d80 = h_d89731152d;
         let k_1453737f57 = h_5249c27cc6;
-        let k_1456abc3dc = h_07419fb5e1;
+        let k_1456abc3dc = h_78c12f0de8;
         let k_1464c1c264 = h_483cbd6584;
         let k_146905dfb5 = h_db941e9a01;
         let k_147b8e6878 = h_14bd3e67c9;
@@ -12804,14 +12685,14 @@ impl<T: Real> Prepared<T> {
         let k_148e5e5de8 = h_3a862c1b5a;
         let k_1496049fcd = h_0e81779363;
         let k_1497d7f9cc = h_0e81779363;
-        let h_4682d7204a = T::c(-3.0) * h_4caf691911;
-        let h_0ac8db7fc0 = h_4682d7204a + h_4e81320b16;
-        let h_4918b82383 = h_0ac8db7fc0 * ramp_length;
+        let h_1f94429980 = T::c(-3.0) * h_e7ed1b7e2d;
+        let h_ce8851a110 = h_1f94429980 + h_4e81320b16;
+        let h_72e0c7bfaa = h_ce8851a110 * ramp_length;
         let h_95c01a4403 = T::c(5.0) * h_2af7478010;
-        let h_a9c1876964 = h_4918b82383 + h_95c01a4403;
-        let h_0246ec1e11 = h_a9c1876964 * h_adf94cd3c4;
-        let h_3ffa279b66 = T::c(0.00018518518518518518) * h_0246ec1e11;
-        let k_149f086da9 = h_3ffa279b66;
+        let h_c8cf3f382a = h_72e0c7bfaa + h_95c01a4403;
+        let h_72f5311905 = h_adf94cd3c4 * h_c8cf3f382a;
+        let h_30a86e5218 = T::c(0.00018518518518518518) * h_72f5311905;
+        let k_149f086da9 = h_30a86e5218;
         let k_14a3ab248a = pivot_z;
         let k_14a63d2f22 = rocket_mass;
         let k_14a83ed596 = h_21e4471d26;
@@ -12844,21 +12725,28 @@ impl<T: Real> Prepared<T> {
         let k_1530cd4c6c = h_0e81779363;
         let k_1537709b59 = h_36b281030b;
         let k_153bcedab1 = h_1fe9c8964e;
+        let h_173f1d1457 = h_0cf30d6157 * h_432148da56;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
-        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
-        let h_7519969d8d = h_783f871956 + h_d6f21ed734;
-        let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
-        let k_153eabf1c2 = h_2e2c4892cb;
+        let h_12bdc3beb0 = h_173f1d1457 + h_783f871956;
+        let h_82544b3c1f = h_12bdc3beb0 * h_ee4152ec61;
+        let k_153eabf1c2 = h_82544b3c1f;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_ee120f8c42 = h_7ac7375462 + h_98215528fe;
+        let h_839df95eff = h_ee120f8c42 * ramp_length;
+        let h_927fa82737 = h_5259e7fcd5 + h_839df95eff;
+        let h_befe37724f = T::c(-0.5) * h_927fa82737;
+        let k_154310e1a3 = h_befe37724f;
         let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
         let k_15615e3f49 = h_f333e14148;
-        let h_c37c77bfb5 = h_98215528fe + h_af693278f2;
-        let h_81dba4909b = h_bb9fa26f7c * h_c37c77bfb5;
-        let h_457aa56d0c = h_401103964c + h_81dba4909b;
-        let h_ebec85abef = h_457aa56d0c * h_9b2d60f1ed;
-        let k_156e5de194 = h_ebec85abef;
+        let h_337a197e05 = h_8dbed87d34 + h_98215528fe;
+        let h_c68bff94e5 = h_337a197e05 * h_bb9fa26f7c;
+        let h_f5ff837297 = h_401103964c + h_c68bff94e5;
+        let h_86b845b7fe = h_9b2d60f1ed * h_f5ff837297;
+        let k_156e5de194 = h_86b845b7fe;
         let h_73c30a36ab = T::c(0.004761904761904762) * h_adf94cd3c4;
         let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
         let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
@@ -12876,23 +12764,6 @@ impl<T: Real> Prepared<T> {
         let k_15d18dba2c = h_97c4b5a00d;
         let k_15eb1c8212 = h_fc69cb6b99;
         let k_15eca0591f = h_db941e9a01;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_d73df65a3f = -(h_d16e7331ff);
-        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
-        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
-        let k_15fca50c13 = h_f043238201;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_8ab6d36e24 = h_57ece896d8 * h_c0a22ca4b2;
-        let h_f85765fdf5 = h_5a35bd2089 + h_8ab6d36e24;
-        let h_967365103b = h_bb9fa26f7c * h_f85765fdf5;
-        let h_0157219710 = h_24f7dc3969 + h_967365103b;
-        let h_4895e88a8d = h_0157219710 * h_92ee9dbe6c;
-        let k_15fca60c13 = h_4895e88a8d;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_1604e7b8ad = h_c57e2a933e;
         let k_1606079399 = rocket_mass;
         let k_160ed7dbce = h_0e81779363;
@@ -12928,54 +12799,53 @@ impl<T: Real> Prepared<T> {
         let k_164495d5be = h_94c1bbe782;
         let k_1651644750 = h_a7932e5189;
         let k_1653553140 = h_1da98d1ef8;
-        let h_db541d4d66 = h_43138696bd * ramp_area_moment;
-        let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
+        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
+        let h_47f780a769 = h_43d4c6f957 * ramp_area_moment;
         let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
         let h_af7f807e10 = h_bd0a1eb6f6 + h_efaeaf19a6;
         let h_1a0ae780a9 = h_af7f807e10 * ramp_length;
         let h_864bf5186a = T::c(-36.0) * h_005b7a217a;
         let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
         let h_83c090f2ec = h_c27a2e244b * ramp_length;
-        let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
+        let h_21a4b7c538 = h_47f780a769 + h_83c090f2ec;
         let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_deb2d06887 = h_931dbbc63d * h_e3d49f066c;
-        let h_ad9ccf1fdf = h_8a72ea4426 * h_deb2d06887;
-        let k_165842469f = h_ad9ccf1fdf;
-        let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
+        let h_f418fcbc35 = h_21a4b7c538 * h_931dbbc63d * h_e3d49f066c;
+        let k_165842469f = h_f418fcbc35;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
         let h_58456251a7 = h_88e5f6f016 * ramp_length;
         let h_f0890c4b4f = T::c(6.0) * h_005b7a217a;
         let h_42527e2bb6 = h_58456251a7 + h_f0890c4b4f;
-        let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
-        let h_81309d816a = h_1b73b72719 * h_c94d234342;
-        let k_165843469f = h_81309d816a;
-        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
-        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
-        let k_165844469f = h_5777df4e9b;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let h_68050fde49 = h_42527e2bb6 * h_569431c7e7 * h_e3d49f066c;
+        let k_165843469f = h_68050fde49;
+        let h_d0d6568153 = h_6e2b3754d3 * h_c5fef3dd1e * h_e3d49f066c;
+        let k_165844469f = h_d0d6568153;
+        let h_75ce3d78d7 = h_c8f2554d78 * h_e3d49f066c;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
-        let k_165845469f = h_5db2d9cde3;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
-        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
-        let k_165846469f = h_d226621152;
+        let h_06654894b1 = h_75ce3d78d7 * h_e5dce690ee;
+        let k_165845469f = h_06654894b1;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_31d4a36196 = h_725fd782fd * h_75ce3d78d7;
+        let k_165846469f = h_31d4a36196;
         let k_165cc86c5d = rocket_mass;
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
-        let h_c046d31b0c = h_2eebbc5e86 * h_55e9c689fb;
-        let k_166ccb116c = h_c046d31b0c;
+        let h_9d832d287e = h_287b16984c * h_55e9c689fb;
+        let k_166ccb116c = h_9d832d287e;
         let k_167be61a85 = h_fc69cb6b99;
         let k_1682b10a04 = h_1fe9c8964e;
         let h_d41f000916 = -(h_4e81320b16);
-        let h_46aaa8fd18 = h_d41f000916 + h_f308f24b1b;
-        let h_0e8d7f737c = T::c(0.000462962962962963) * h_46aaa8fd18;
-        let k_1682cec939 = h_0e8d7f737c;
+        let h_06c1003b72 = h_d41f000916 + h_d879119229;
+        let h_f630d5436d = T::c(0.000462962962962963) * h_06c1003b72;
+        let k_1682cec939 = h_f630d5436d;
         let k_168532cabb = rocket_mass;
         let k_1685955b16 = h_1fe9c8964e;
         let k_169fac2a40 = h_1fe9c8964e;
         let k_16b023e0a2 = h_0e81779363;
+        let h_e78bd57605 = T::c(-0.045) * h_927fa82737;
+        let k_16b94098de = h_e78bd57605;
         let h_d02f7a74bf = T::c(-0.016666666666666666) * h_a7e676ea88;
         let k_16bb183c11 = h_d02f7a74bf;
         let k_16be37dd85 = h_4f6e71a2e4;
@@ -12983,9 +12853,10 @@ impl<T: Real> Prepared<T> {
         let k_16cebe4670 = h_c57e2a933e;
         let k_16e1282e29 = h_1fe9c8964e;
         let k_16e4ddbdde = h_1fe9c8964e;
-        let h_9bb6fa4ace = T::c(-8.8) * h_919cbba54a * h_d15b438ea2;
-        let k_16fea7e816 = h_9bb6fa4ace;
-        let k_1705f5863c = h_19a048e002;
+        let h_8948b31261 = T::c(-8.8) * h_919cbba54a;
+        let h_eb604cf63d = h_8948b31261 * h_d15b438ea2;
+        let k_16fea7e816 = h_eb604cf63d;
+        let k_1705f5863c = h_63697f9a8c;
         let k_1707eb8490 = h_f9c32c44b4;
         let k_170dbadc43 = h_36b281030b;
         let k_17124f2f18 = h_35ac32db74;
@@ -13018,11 +12889,11 @@ impl<T: Real> Prepared<T> {
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
-        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_b2cc7d1918 = h_8d30b63473 + h_c4572a06e6;
-        let k_185017fdab = h_b2cc7d1918;
+        let h_2e0d3fbf35 = T::c(-2.0) * h_445ac66ced * h_ff46dbf589;
+        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
+        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
+        let h_d01f751c0d = h_2e0d3fbf35 + h_afb5465a7b;
+        let k_185017fdab = h_d01f751c0d;
         let k_185d70daa1 = h_0e81779363;
         let k_187608de3d = h_5249c27cc6;
         let k_1881be8d09 = rocket_mass;
@@ -13092,6 +12963,7 @@ impl<T: Real> Prepared<T> {
         let k_197a175a36 = rocket_mass;
         let k_198f960247 = h_d02f7a74bf;
         let k_1991f576fa = h_1fe9c8964e;
+        let k_19a24dc532 = h_1fe9c8964e;
         let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
         let h_5a1de89547 = T::c(17.6) * h_f2c03e2da9;
         let k_19a9e63312 = h_5a1de89547;
@@ -13122,44 +12994,31 @@ impl<T: Real> Prepared<T> {
         let h_4b195f6f39 = h_7a402b5b5c * h_a86135c5da;
         let h_075e8cbb1e = T::c(-1170.0) * h_4b195f6f39;
         let h_37d9a5d094 = T::c(-822.0) * h_35043c5da3;
-        let h_621f16568a = T::c(44.0) * h_af693278f2;
+        let h_4dfdc36fae = T::c(44.0) * h_8dbed87d34;
         let h_c8997e4749 = h_522de4af53 * h_7a402b5b5c;
-        let h_7204cb47b3 = h_621f16568a + h_c8997e4749;
-        let h_9186b9daf2 = h_7204cb47b3 * ramp_length;
+        let h_2bb6b50a4c = h_4dfdc36fae + h_c8997e4749;
+        let h_2c0584bc8c = h_2bb6b50a4c * ramp_length;
         let h_e5843ceec2 = T::c(59.0) * h_5259e7fcd5;
-        let h_c48b4344b2 = h_9186b9daf2 + h_e5843ceec2;
-        let h_c4319878f4 = h_c48b4344b2 * ramp_length;
-        let h_815684b9c1 = h_37d9a5d094 + h_c4319878f4;
-        let h_3377758972 = h_815684b9c1 * ramp_length;
+        let h_ab8e9a8058 = h_2c0584bc8c + h_e5843ceec2;
+        let h_f4869b15df = h_ab8e9a8058 * ramp_length;
+        let h_2c2ba99bec = h_37d9a5d094 + h_f4869b15df;
+        let h_85552c04e0 = h_2c2ba99bec * ramp_length;
         let h_b78949091b = T::c(1566.0) * h_97fe3ca776;
-        let h_483d7475db = h_3377758972 + h_b78949091b;
-        let h_e98938a679 = h_483d7475db * ramp_length;
-        let h_2a0fd1bf46 = h_075e8cbb1e + h_e98938a679;
-        let h_e02aecce96 = h_2a0fd1bf46 * ramp_length;
-        let h_4ab56913e8 = h_58b7d4c5d3 + h_e02aecce96;
-        let h_14eb143c53 = h_4ab56913e8 * h_5b6e6d7aeb;
-        let h_f99d75fa34 = T::c(-0.002380952380952381) * h_14eb143c53;
-        let k_19e6706205 = h_f99d75fa34;
-        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
-        let k_19ea4d0fba = h_62ae1d8637;
-        let h_9bc5c26268 = T::c(18.0) * h_44c54d9166;
-        let k_19ea4e0fba = h_9bc5c26268;
-        let h_99b0ec12fe = T::c(-48.0) * h_2b062210a1;
-        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
-        let h_4dfbd88dc9 = h_99b0ec12fe + h_ef92869843;
-        let h_42f9165c1b = h_4dfbd88dc9 * ramp_length;
-        let h_6ddde0df46 = T::c(60.0) * h_edcf68b115;
-        let h_4f9f4626de = h_42f9165c1b + h_6ddde0df46;
-        let h_e560b551bc = T::c(18.0) * h_4f9f4626de * h_79f1264f85;
-        let k_19ea4f0fba = h_e560b551bc;
+        let h_78d894071f = h_85552c04e0 + h_b78949091b;
+        let h_8facebd504 = h_78d894071f * ramp_length;
+        let h_3bd8e45906 = h_075e8cbb1e + h_8facebd504;
+        let h_d5b1bd9421 = h_3bd8e45906 * ramp_length;
+        let h_e3b704a7f0 = h_58b7d4c5d3 + h_d5b1bd9421;
+        let h_62b6d000d0 = h_5b6e6d7aeb * h_e3b704a7f0;
+        let h_f38678f162 = T::c(-0.002380952380952381) * h_62b6d000d0;
+        let k_19e6706205 = h_f38678f162;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_19ece3fdb3 = h_a103bf06df;
         let k_19ee45816b = h_0e81779363;
         let k_19f4e40ce2 = h_149cd765e5;
         let k_19f8d2b612 = h_1fe9c8964e;
-        let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
-        let h_b0aa48514a = T::c(-8.8) * h_b993f2de82;
-        let k_1a01c79cb3 = h_b0aa48514a;
+        let h_b7c214348c = h_8948b31261 * h_f95a41e4f7;
+        let k_1a01c79cb3 = h_b7c214348c;
         let k_1a0a1dcea2 = h_0e81779363;
         let k_1a0aab105f = h_c57e2a933e;
         let k_1a0b423731 = h_0e81779363;
@@ -13184,6 +13043,7 @@ impl<T: Real> Prepared<T> {
         let h_a0ca207066 = h_d55cf170a9 * h_e283b5818b;
         let k_1a5233a64a = h_a0ca207066;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_f33746ebbc = h_cf053e5c07 * h_d16e7331ff * h_f3de28ab54;
         let k_1a5234a64a = h_f33746ebbc;
@@ -13215,21 +13075,24 @@ impl<T: Real> Prepared<T> {
         let h_4558e3704c = T::c(-0.002380952380952381) * h_544aa7e4c7;
         let k_1b1b53b4cd = h_4558e3704c;
         let k_1b203f5ad1 = h_1fe9c8964e;
-        let h_c2cdadfe2f = T::c(23.0) * h_5259e7fcd5;
         let h_885feeb794 = T::c(4.0) * ramp_length;
         let h_3378a18a2b = h_7a402b5b5c * h_885feeb794;
-        let h_da0661e267 = h_7a402b5b5c * h_fa34e6e334;
-        let h_5313228721 = h_3378a18a2b + h_da0661e267;
-        let h_e0707885e6 = h_5313228721 * ramp_length;
-        let h_76f3227423 = h_c2cdadfe2f + h_e0707885e6;
-        let h_e92b4107de = h_398b39123c * h_76f3227423;
-        let k_1b211766ea = h_e92b4107de;
+        let h_5b6014e79d = T::c(-15.0) * h_8dbed87d34;
+        let h_fc21ec8f00 = h_3378a18a2b + h_5b6014e79d;
+        let h_278d62bc9f = h_fc21ec8f00 * ramp_length;
+        let h_c2cdadfe2f = T::c(23.0) * h_5259e7fcd5;
+        let h_9ad874fe8a = h_278d62bc9f + h_c2cdadfe2f;
+        let h_be86907593 = h_398b39123c * h_9ad874fe8a;
+        let k_1b211766ea = h_be86907593;
         let k_1b25e16160 = h_0e81779363;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
         let k_1b339298f4 = h_0e81779363;
-        let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
-        let k_1b35f2c152 = h_5127725d6d;
+        let h_4a31b72d6b = T::c(0.08333333333333333) * h_287b16984c;
+        let k_1b35f2c152 = h_4a31b72d6b;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1b4049dff8 = h_9fa2d313e1;
         let k_1b5300ffd6 = h_36b281030b;
         let k_1b539f3ccb = h_01c87a494a;
         let k_1b6954f26b = h_36b281030b;
@@ -13269,33 +13132,29 @@ impl<T: Real> Prepared<T> {
         let h_955f4dbb65 = h_75dd16ba71 + h_a3bf6f72dc;
         let h_6d89ccf5e8 = h_445ac66ced * h_955f4dbb65 * h_e004a6fd8f;
         let k_1ba168e51e = h_6d89ccf5e8;
+        let h_27d6d16192 = h_de297ed59d * ramp_area_moment;
         let h_4c4670b439 = T::c(-72.0) * h_005b7a217a;
         let h_88912b6afd = T::c(21.0) * h_8cf0c3a677;
         let h_d75509de91 = h_88912b6afd + h_bd0a1eb6f6;
         let h_ab9d04b65b = h_d75509de91 * ramp_length;
         let h_48ce0d7d99 = h_4c4670b439 + h_ab9d04b65b;
         let h_669079c2e3 = h_48ce0d7d99 * ramp_length;
-        let h_754e4b127b = T::c(60.0) * h_db541d4d66;
-        let h_1b8bad14c7 = h_669079c2e3 + h_754e4b127b;
-        let h_ea13862702 = T::c(-4.0) * h_445ac66ced;
-        let h_58ce700589 = h_79f1264f85 * h_ea13862702;
-        let h_74a2afcd6f = h_1b8bad14c7 * h_58ce700589;
-        let k_1ba169e51e = h_74a2afcd6f;
+        let h_38aeaf830d = h_27d6d16192 + h_669079c2e3;
+        let h_7cc63866de = T::c(-4.0) * h_79f1264f85;
+        let h_7b6ad3a69a = h_38aeaf830d * h_445ac66ced * h_7cc63866de;
+        let k_1ba169e51e = h_7b6ad3a69a;
         let h_33a45289d6 = -(h_8cf0c3a677);
         let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
         let h_230c2b896a = h_33a45289d6 + h_7aef363808;
         let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
         let k_1ba16ae51e = h_ffb9a7bd3c;
-        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
         let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
-        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
-        let k_1ba16be51e = h_a4c55e22e2;
-        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
-        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
-        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
-        let k_1ba16de51e = h_ba6ceb3271;
+        let h_80f747d0d2 = T::c(-4.0) * h_5262e8f8fe * h_e02dfe667f;
+        let k_1ba16be51e = h_80f747d0d2;
+        let h_4e6ef92728 = h_230c2b896a * h_445ac66ced * h_faeb232622;
+        let k_1ba16de51e = h_4e6ef92728;
         let k_1ba676cef9 = rocket_mass;
         let k_1bc83c160d = h_1fe9c8964e;
         let k_1bca2870fa = rocket_mass;
@@ -13320,8 +13179,6 @@ impl<T: Real> Prepared<T> {
         let h_684ccccb80 = h_84b385be61 * h_b3859a9f25;
         let k_1c0a7fd5e9 = h_684ccccb80;
         let k_1c0f9c2bdd = rocket_mass;
-        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
-        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
         let k_1c12009700 = h_9fa2d313e1;
         let h_e3a831c400 = T::c(-6.0) * h_50af629c46;
         let k_1c19a7c9e8 = h_e3a831c400;
@@ -13349,11 +13206,22 @@ impl<T: Real> Prepared<T> {
         let k_1c4e0808d3 = h_0e81779363;
         let k_1c4fdda13c = h_9f6c29308b;
         let k_1c5102aa7d = h_9f6c29308b;
-        let h_d64da6613e = h_36f56e3ea4 * h_9df53f092d;
-        let k_1c61ae82f5 = h_d64da6613e;
+        let h_b25e0e5b78 = h_303842250a * h_36f56e3ea4;
+        let k_1c61ae82f5 = h_b25e0e5b78;
         let k_1c682fa81b = h_0e81779363;
-        let h_c22b214ac3 = T::c(0.002380952380952381) * h_1d28020ee9;
-        let k_1c69a2222f = h_c22b214ac3;
+        let h_5856385a82 = T::c(0.002380952380952381) * h_ffc87360b7;
+        let k_1c69a2222f = h_5856385a82;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
+        let k_1c7976f7d7 = h_5a85191e1e;
+        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
+        let k_1c7977f7d7 = h_c9935e5a28;
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7978f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c7979f7d7 = h_fea8d4907f;
+        let k_1c797af7d7 = h_50ff316469;
         let k_1c7f202b3c = rocket_mass;
         let k_1c810053ed = h_1fe9c8964e;
         let k_1c8cbc3c20 = rocket_mass;
@@ -13362,25 +13230,9 @@ impl<T: Real> Prepared<T> {
         let h_77aa65beb1 = T::c(0.005555555555555556) * h_0cf30d6157;
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9571b197 = h_14bd3e67c9;
-        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
-        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
-        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
-        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
-        let k_1c9ec81ce8 = h_a5fc6caaed;
-        let h_01c3acdb85 = h_0a9c149f4d * h_c0a22ca4b2;
-        let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
-        let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
-        let k_1c9ec91ce8 = h_f8c59e6940;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
-        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
-        let k_1c9eca1ce8 = h_f92a875391;
-        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
-        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
-        let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
-        let k_1c9ecd1ce8 = h_69143a0c77;
         let k_1c9f112294 = h_2d778736f7;
+        let h_0df346e88c = T::c(-0.405) * h_927fa82737;
+        let k_1cd2feea43 = h_0df346e88c;
         let k_1cdc2fd501 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
         let h_b2fc1bde5c = T::c(-0.016666666666666666) * h_475b0c0bd9;
@@ -13392,31 +13244,19 @@ impl<T: Real> Prepared<T> {
         let k_1d398e6488 = h_0e81779363;
         let k_1d399aedce = h_0e81779363;
         let k_1d3f146ff2 = h_0e81779363;
-        let h_14da2e4fc5 = T::c(-6.0) * h_6c8c1adc3f;
-        let k_1d3f1b4f73 = h_14da2e4fc5;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
-        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
-        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
-        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
-        let k_1d3f1c4f73 = h_c24b17ca75;
-        let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
-        let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
-        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
-        let h_5f5c70cf7b = h_04090f8673 * h_ca90ec5e20;
-        let k_1d3f1d4f73 = h_5f5c70cf7b;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
         let k_1d714beda3 = rocket_mass;
         let h_32fb570c91 = h_178f1a196c * h_5cdbed7605;
         let k_1d9296dc30 = h_32fb570c91;
-        let h_7882042e28 = T::c(-3.0) * h_51b1c11da3;
-        let h_94c577c0af = h_3bb1ab4586 + h_7882042e28;
-        let h_985fa0c763 = h_94c577c0af * h_d16e7331ff;
-        let h_494ec72900 = T::c(0.016666666666666666) * h_985fa0c763;
-        let k_1d94126f21 = h_494ec72900;
+        let h_fb331af952 = T::c(-3.0) * h_38ee93bace;
+        let h_973ed7de0a = h_3bb1ab4586 + h_fb331af952;
+        let h_3a47067fb4 = h_973ed7de0a * h_d16e7331ff;
+        let h_c9d22ed6da = T::c(0.016666666666666666) * h_3a47067fb4;
+        let k_1d94126f21 = h_c9d22ed6da;
         let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
         let k_1d9cca25f0 = h_92255d1201;
-        let k_1da4fc7952 = h_d64da6613e;
+        let k_1da4fc7952 = h_b25e0e5b78;
         let k_1da995942e = pivot_x;
         let k_1dabc19d80 = h_1fe9c8964e;
         let k_1dafb7a79d = rocket_mass;
@@ -13425,15 +13265,17 @@ impl<T: Real> Prepared<T> {
         let k_1de57ceaa3 = h_1fe9c8964e;
         let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1df459afe8 = h_4280665215;
+        let h_93d4679a0c = T::c(-0.02) * h_927fa82737;
+        let k_1df7388c61 = h_93d4679a0c;
         let k_1e068ca366 = h_d196bb87a4;
         let k_1e071ba427 = h_0e81779363;
         let k_1e0bcc45d8 = rocket_mass;
-        let h_2832866ce9 = h_c8997e4749 + h_f243ca587a;
-        let h_1c9f7a3aff = h_2832866ce9 * ramp_length;
         let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_06fe3803f4 = h_1c9f7a3aff + h_828d877879;
-        let h_78205cba9d = h_06fe3803f4 * h_5bb251456a;
-        let k_1e20a562d5 = h_78205cba9d;
+        let h_9a9973f648 = h_c73a504af3 + h_c8997e4749;
+        let h_ab9651429f = h_9a9973f648 * ramp_length;
+        let h_8dd1abf24d = h_828d877879 + h_ab9651429f;
+        let h_ddd712df10 = h_5bb251456a * h_8dd1abf24d;
+        let k_1e20a562d5 = h_ddd712df10;
         let k_1e2ca07e11 = h_c57e2a933e;
         let h_190f8fd468 = h_0beb55cc6b * h_0cf30d6157;
         let h_79c09a11e9 = T::c(-2.0) * h_2c5c00899b;
@@ -13443,7 +13285,6 @@ impl<T: Real> Prepared<T> {
         let k_1e2fe1d0b6 = h_45e1ce36d4;
         let k_1e33acfc54 = h_0e81779363;
         let k_1e36a14036 = h_68e780515a;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
         let h_22c5a4f91a = h_d1183c5748 + h_d7edec89b9;
         let h_eca1ef9345 = h_22c5a4f91a * ramp_length;
@@ -13457,27 +13298,13 @@ impl<T: Real> Prepared<T> {
         let h_53dc1081b0 = h_36f56e3ea4 * h_d2aa4dbed9;
         let k_1e56afeeee = h_53dc1081b0;
         let h_2e1d482cea = T::c(2.0) * h_4e81320b16;
-        let h_41bb5a27bf = T::c(-5.0) * h_4caf691911;
-        let h_702fe7c92e = h_2e1d482cea + h_41bb5a27bf;
-        let h_987d5dc34b = h_702fe7c92e * ramp_length;
+        let h_b69011214f = T::c(-5.0) * h_e7ed1b7e2d;
+        let h_670c24b660 = h_2e1d482cea + h_b69011214f;
+        let h_5474c5f862 = h_670c24b660 * ramp_length;
         let h_fe2bc176a8 = T::c(10.0) * h_2af7478010;
-        let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
-        let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
-        let k_1e5a91bea7 = h_439a625714;
-        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
-        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
-        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
-        let k_1e5dfa9f40 = h_8b36c5b3d5;
-        let h_ca27e6c7c5 = T::c(7.0) * h_f5b612bf1d;
-        let h_14530441b5 = h_21ec125b0d + h_ca27e6c7c5;
-        let h_699bba6e00 = h_14530441b5 * h_c5fef3dd1e;
-        let k_1e5dfb9f40 = h_699bba6e00;
-        let k_1e5dfc9f40 = h_f703b2a959;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
-        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
-        let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let k_1e5dff9f40 = h_ba7a1a7754;
+        let h_35e20f38c4 = h_5474c5f862 + h_fe2bc176a8;
+        let h_e3e69c4e6d = T::c(0.00009259259259259259) * h_35e20f38c4 * h_41dd8d5c20;
+        let k_1e5a91bea7 = h_e3e69c4e6d;
         let k_1e638b23f2 = h_0e81779363;
         let k_1e6572e8d2 = rocket_mass;
         let k_1e70b09540 = h_f01ea38d07;
@@ -13495,7 +13322,6 @@ impl<T: Real> Prepared<T> {
         let k_1eb478e84d = h_f723d41944;
         let k_1ec5eefa60 = h_0e81779363;
         let k_1ee6a44710 = h_0e81779363;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_0c6601f26d;
         let k_1ef4c630d1 = h_01c87a494a;
         let k_1ef5d6d137 = h_1fe9c8964e;
@@ -13513,19 +13339,19 @@ impl<T: Real> Prepared<T> {
         let k_1f5cc71c0c = h_0e81779363;
         let k_1f641dfa08 = h_1fe9c8964e;
         let k_1f6c8ca965 = rocket_mass;
-        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
-        let k_1f70d25270 = h_2199a9c853;
+        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
+        let k_1f70d25270 = h_e7755f9922;
         let k_1f758b21ac = h_36b281030b;
         let k_1f849bea56 = h_fc69cb6b99;
         let h_8644dfabdd = T::c(-0.016666666666666666) * h_41dd8d5c20;
-        let h_07f01c7cc8 = h_5a4416a23c * h_8644dfabdd;
-        let k_1f941fe7ed = h_07f01c7cc8;
+        let h_e73d6fedc8 = h_2f7ec10a99 * h_8644dfabdd;
+        let k_1f941fe7ed = h_e73d6fedc8;
         let k_1f96d94cbd = h_0e81779363;
         let h_724bbe17be = T::c(0.009523809523809525) * ramp_mass_per_length;
         let k_1f9b7cb5cf = h_724bbe17be;
         let k_1fb126ac33 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
-        let k_1fb350fdaf = h_79ad2fc9a5;
+        let h_1ff44b8d27 = h_445ac66ced * h_725fd782fd * h_c8f2554d78;
+        let k_1fb350fdaf = h_1ff44b8d27;
         let k_1fb9d33703 = h_1fe9c8964e;
         let k_1fc8ba1e84 = h_c57e2a933e;
         let k_1fd32e2dde = h_db941e9a01;
@@ -13582,9 +13408,17 @@ impl<T: Real> Prepared<T> {
         let k_205032b956 = h_806a0944a5;
         let k_20619daf25 = h_1fe9c8964e;
         let k_206524e198 = h_a7932e5189;
+        let k_206784572f = h_c22c1f3f3a;
+        let k_206785572f = h_ab35edc942;
+        let k_206787572f = h_403ee1e978;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_2085b8c1f0 = h_36b281030b;
+        let k_208a255969 = h_1fe9c8964e;
         let k_208d9998a2 = h_36b281030b;
         let k_209694ef51 = h_17b0f35230;
         let k_209fc93a34 = h_43495390f8;
@@ -13593,8 +13427,8 @@ impl<T: Real> Prepared<T> {
         let h_23cdfdd192 = T::c(0.009523809523809525) * h_c8789e46c4;
         let k_209fcc3a34 = h_23cdfdd192;
         let k_20ab6e17c8 = h_0e81779363;
-        let h_aa2ab089c3 = h_5e74aa1949 * h_af06ddaa11;
-        let k_20b11e9a57 = h_aa2ab089c3;
+        let h_27e9cf1ad8 = h_794f601c0b * h_af06ddaa11;
+        let k_20b11e9a57 = h_27e9cf1ad8;
         let k_20b2716008 = h_0e81779363;
         let k_20b987e1e7 = h_0e81779363;
         let h_05d45b7d23 = h_6a512a8187 * h_cb8edf91ab;
@@ -13608,7 +13442,7 @@ impl<T: Real> Prepared<T> {
         let h_f30524a1eb = T::c(-0.3333333333333333) * h_9d265cc7b2;
         let k_20c4bae1ef = h_f30524a1eb;
         let k_20d2e7ffe7 = h_1fe9c8964e;
-        let k_20d6e19404 = h_6de2969e65;
+        let k_20d6e19404 = h_56a94cc733;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
         let k_20dfa44221 = h_15d4299236;
         let h_78aa5ab5a7 = pivot_z * riding_mass;
@@ -13668,36 +13502,90 @@ impl<T: Real> Prepared<T> {
         let k_21963ada52 = rocket_mass;
         let h_7484a80747 = h_544aa7e4c7 * h_55e9c689fb;
         let k_219666fafb = h_7484a80747;
-        let h_ff3f4481ef = h_457aa56d0c * h_af06ddaa11;
-        let k_21989fa62a = h_ff3f4481ef;
+        let h_e9078c0f4f = h_af06ddaa11 * h_f5ff837297;
+        let k_21989fa62a = h_e9078c0f4f;
         let k_21a24f16da = rocket_mass;
         let k_21b0203a2b = rocket_mass;
         let k_21b1c430df = h_1fe9c8964e;
+        let h_c03b0c1422 = T::c(468750.0) * h_1fee1cc90a;
+        let h_d83f694170 = T::c(-109375.0) * h_9dcd04426b;
+        let h_eddf63b254 = h_c03b0c1422 + h_d83f694170;
+        let h_6501ae8fbe = h_d24a0eb08c * h_eddf63b254;
+        let h_47ed2c1236 = h_4f1a6a19ff + h_6501ae8fbe;
+        let h_a3197d9984 = T::c(-0.00000030476190476190477) * h_47ed2c1236;
+        let k_21bc62bd13 = h_a3197d9984;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_0ddc6fd299 = T::c(78125.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_d117f350b4 = h_0ddc6fd299 + h_b144c988a5;
+        let h_195e7a80ff = h_489487a9e7 * h_d117f350b4;
+        let h_3441c93572 = h_195e7a80ff + h_5c40cb00c0;
+        let h_179a8b3f77 = T::c(-0.0000021333333333333334) * h_3441c93572;
+        let k_21bc65bd13 = h_179a8b3f77;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
-        let h_1fdd237093 = h_7882042e28 + h_82eb73cf89;
-        let h_d21bc138f1 = h_1fdd237093 * ramp_length;
-        let h_53c1210693 = h_3b264f63c1 + h_d21bc138f1;
-        let h_f71d50fc9a = h_53c1210693 * ramp_length;
-        let h_cd63783daf = h_1229d30772 + h_f71d50fc9a;
+        let h_783f1fbd66 = h_82eb73cf89 + h_fb331af952;
+        let h_4ea15138fc = h_783f1fbd66 * ramp_length;
+        let h_1523c8f0b5 = h_3b264f63c1 + h_4ea15138fc;
+        let h_189162b2d2 = h_1523c8f0b5 * ramp_length;
+        let h_045c7ae6b7 = h_1229d30772 + h_189162b2d2;
         let h_e7de4569a5 = h_16bb0c2146 * h_adf94cd3c4;
-        let h_43b5126419 = h_cd63783daf * h_e7de4569a5;
-        let h_b08dd2ea32 = T::c(0.016666666666666666) * h_43b5126419;
-        let k_21c2bdaf8b = h_b08dd2ea32;
+        let h_1bf5e14a71 = h_045c7ae6b7 * h_e7de4569a5;
+        let h_38f09a2888 = T::c(0.016666666666666666) * h_1bf5e14a71;
+        let k_21c2bdaf8b = h_38f09a2888;
         let k_21c631bdab = rocket_mass;
         let h_16407540ee = T::c(0.016666666666666666) * h_29732ea92d;
         let k_21c9a1b315 = h_16407540ee;
         let k_21cbb00832 = h_1fe9c8964e;
         let k_21cce89343 = rocket_mass;
-        let k_21ceeb94d8 = h_7c5bb3db6d;
+        let k_21ceeb94d8 = h_3c9a6dea2e;
         let k_21d5e8fff6 = h_c57e2a933e;
         let k_21d861f205 = h_0e81779363;
         let k_21e2a01ad8 = h_0c6601f26d;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -13709,19 +13597,19 @@ impl<T: Real> Prepared<T> {
         let k_21eb59225b = h_0e81779363;
         let k_21ef5f7a5b = h_0e81779363;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
-        let h_02a56d497d = h_4caf691911 + h_4e81320b16;
-        let h_f95b396fc3 = h_02a56d497d * h_bb9fa26f7c;
-        let h_2bb63c8045 = h_03ab05a43e + h_f95b396fc3;
-        let h_67da101f65 = h_2bb63c8045 * h_c1578ba6c4;
-        let h_e8de7d9a5e = T::c(0.00018518518518518518) * h_67da101f65;
-        let k_220145937b = h_e8de7d9a5e;
+        let h_d5a973827a = h_4e81320b16 + h_e7ed1b7e2d;
+        let h_5417f2816b = h_bb9fa26f7c * h_d5a973827a;
+        let h_c854da1765 = h_03ab05a43e + h_5417f2816b;
+        let h_3c869199bd = h_c1578ba6c4 * h_c854da1765;
+        let h_bdf1dae594 = T::c(0.00018518518518518518) * h_3c869199bd;
+        let k_220145937b = h_bdf1dae594;
         let k_2201b7bca1 = h_fc69cb6b99;
         let k_2201d72690 = rocket_mass;
         let k_22022eb9ab = h_1fe9c8964e;
-        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
-        let h_87b2ae4bb5 = h_7a402b5b5c * h_87d2343fff;
-        let h_d4060e6ee3 = T::c(0.13333333333333333) * h_87b2ae4bb5;
-        let k_2203083c5c = h_d4060e6ee3;
+        let h_3f9b4a0909 = gravity * h_adf94cd3c4;
+        let h_b960b39b0e = h_3f9b4a0909 * h_9dcd04426b;
+        let h_db9bfe68e8 = T::c(0.13333333333333333) * h_b960b39b0e;
+        let k_2203083c5c = h_db9bfe68e8;
         let k_22042eba26 = h_0e81779363;
         let k_22091973ad = h_30681fcf3b;
         let k_22098bbf9a = h_9947b1ccbb;
@@ -13735,8 +13623,6 @@ impl<T: Real> Prepared<T> {
         let k_22423e6478 = h_9c57153ca8;
         let k_225aa0637c = h_1fe9c8964e;
         let k_226578a703 = h_e440db9e8a;
-        let h_a0f07bc853 = T::c(16.0) * h_77c8e3be9f;
-        let h_6582d6353d = h_7a402b5b5c * h_a0f07bc853;
         let h_8b25f927b7 = h_6582d6353d + h_bbf23e6754;
         let h_655522c110 = h_4b60119cd6 * h_8b25f927b7;
         let k_226687f1e4 = h_655522c110;
@@ -13788,6 +13674,7 @@ impl<T: Real> Prepared<T> {
         let k_236a4f9b5a = h_36b281030b;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_23982bd76e = h_c57e2a933e;
         let k_23a0972521 = h_f723d41944;
         let k_23a2a30c80 = rocket_mass;
@@ -13812,11 +13699,14 @@ impl<T: Real> Prepared<T> {
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
         let k_24128f5b97 = h_21e4471d26;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
         let h_a79235a3c6 = h_b0834ad65e * h_dd4e3fdbc6;
         let k_24150f1aed = h_a79235a3c6;
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_2415111aed = h_b1f05959b3;
@@ -13841,10 +13731,10 @@ impl<T: Real> Prepared<T> {
         let k_24352e9bfc = h_237778446b;
         let k_243776557f = rocket_mass;
         let k_24389a4d00 = h_fc69cb6b99;
-        let h_fa69d8d898 = h_5a507b23d5 * h_7a402b5b5c;
-        let h_9b9f8b46e9 = h_13a64ae49a + h_fa69d8d898;
-        let h_b93f54af2b = h_9b9f8b46e9 * h_9bb1f50d3b;
-        let k_243b2b123e = h_b93f54af2b;
+        let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
+        let h_236e147c72 = h_13a64ae49a + h_b642c0a625;
+        let h_b0068d098f = h_236e147c72 * h_9bb1f50d3b;
+        let k_243b2b123e = h_b0068d098f;
         let k_243ed1de51 = h_0e81779363;
         let k_244b75dfed = rocket_mass;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
@@ -13868,8 +13758,8 @@ impl<T: Real> Prepared<T> {
         let k_248f64c65d = h_aa3c533991;
         let k_2492f5037d = rocket_mass;
         let k_249b8e671f = h_01c87a494a;
-        let h_160479d017 = h_ca2b584b02 * h_ea2c00aa8c;
-        let k_24a043e21f = h_160479d017;
+        let h_3761dd6ff1 = h_0e2f5958b5 * h_ea2c00aa8c;
+        let k_24a043e21f = h_3761dd6ff1;
         let k_24aa4e5689 = h_1fe9c8964e;
         let k_24ae15f6be = h_30681fcf3b;
         let k_24b9069714 = h_2d778736f7;
@@ -13877,9 +13767,6 @@ impl<T: Real> Prepared<T> {
         let k_24c6d1defd = h_0e81779363;
         let h_094b1a2d2e = T::c(24.0) * h_919cbba54a;
         let k_24cbdf14dd = h_094b1a2d2e;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_24d5a458a3 = h_48ed08adf3;
         let k_24e68405d8 = h_0e81779363;
         let h_68aa49f508 = h_a09ea164a6 * h_d16e7331ff;
         let k_24ecae4f0a = h_68aa49f508;
@@ -13898,8 +13785,8 @@ impl<T: Real> Prepared<T> {
         let h_25453806ba = h_e189096277 * h_f194c95f93;
         let k_250818e4da = h_25453806ba;
         let k_252e759a79 = h_1fe9c8964e;
-        let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
-        let k_253df32616 = h_c33ebdcc09;
+        let h_4202ed08e8 = h_57ed585918 * h_ee4152ec61;
+        let k_253df32616 = h_4202ed08e8;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
@@ -13960,44 +13847,10 @@ impl<T: Real> Prepared<T> {
         let k_25ed18cc3b = h_c6164e632f;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_c86b62ccac;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_8ecf32a85b = h_5bfc94ea2a * h_c0a22ca4b2;
-        let h_fb5a9017aa = h_3261eb91fd + h_8ecf32a85b;
-        let h_69981f0246 = h_ae57018186 * h_fb5a9017aa;
-        let k_25fe7b5489 = h_69981f0246;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_89604ce511 = T::c(-31.0) * ramp_length;
-        let h_45d464ff51 = h_89604ce511 * h_c0a22ca4b2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_c79a03783d = h_45d464ff51 + h_e050d537ad;
-        let h_4a302e08ae = h_c79a03783d * ramp_length;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_d2a1207f2e = h_4a302e08ae + h_74e3e5aeaa;
-        let h_0cecf4b409 = h_11b068d15e * h_d2a1207f2e;
-        let k_25fe7c5489 = h_0cecf4b409;
-        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
-        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
-        let h_030c4da478 = h_c0a22ca4b2 * h_d4b4379f04;
-        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
-        let h_30221eaf5b = T::c(22.0) * h_1fe61274c2;
-        let h_0b4f38ac18 = h_04a4e1ea38 + h_30221eaf5b;
-        let h_3cd1cb6721 = h_0b4f38ac18 * ramp_length;
-        let h_1f00ad2aba = h_030c4da478 + h_3cd1cb6721;
-        let h_73de44f57b = h_1f00ad2aba * ramp_length;
-        let h_379afc397f = h_58d010da12 + h_73de44f57b;
-        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
-        let h_2766b8ce0e = h_379afc397f * h_cd59b3b3b8;
-        let k_25fe7d5489 = h_2766b8ce0e;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_26116b3557 = h_0e81779363;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_2637b92284 = h_c57e2a933e;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
@@ -14012,9 +13865,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
-        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
-        let k_267de92732 = h_5a663cc974;
+        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
+        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
+        let k_267de92732 = h_ed112b3f7b;
         let k_267fcc1a53 = h_0e81779363;
         let h_abb1cc3518 = T::c(-0.5) * h_11e022e735;
         let k_268b7fcdb9 = h_abb1cc3518;
@@ -14035,22 +13888,27 @@ impl<T: Real> Prepared<T> {
         let k_270fd51a9b = h_0e81779363;
         let k_271701366f = support_d;
         let k_2718030b07 = h_4f6e71a2e4;
-        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
         let k_27618501a6 = h_8ddbdcc1b5;
+        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
         let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
         let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
         let k_2762597758 = h_a905dcedfb;
         let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
         let h_635ba76f5a = h_43c5e7b179 * ramp_length;
+        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
         let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
         let h_cfff9228ff = h_0bfec01717 * ramp_length;
         let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
         let h_2db4c4ea4b = h_944ba053bc * h_be7cfea75a;
         let k_27625a7758 = h_2db4c4ea4b;
-        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
-        let k_27625b7758 = h_75e4217e04;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let h_6b7a9e2a95 = h_445ac66ced * h_970a600c21;
+        let k_27625b7758 = h_6b7a9e2a95;
         let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
         let k_27625c7758 = h_03e9ee16ee;
@@ -14059,32 +13917,6 @@ impl<T: Real> Prepared<T> {
         let k_2766ef319f = h_f723d41944;
         let k_27676afdf8 = h_1fe9c8964e;
         let k_2772e71809 = h_0e81779363;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
-        let h_367b10299c = h_eb822e9b15 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
-        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
-        let k_2782e472b6 = h_d7889acb02;
-        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
-        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
-        let h_f44c0c88d6 = h_30221eaf5b + h_78b2eff777;
-        let h_a884812b69 = h_f44c0c88d6 * ramp_length;
-        let h_0cc0784237 = h_1dde27af0a + h_a884812b69;
-        let h_174e074a6e = h_0cc0784237 * ramp_length;
-        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
-        let h_a30a5ae72e = h_174e074a6e + h_99f131f4d1;
-        let h_ae6587a047 = h_a30a5ae72e * h_cd59b3b3b8;
-        let k_2782e572b6 = h_ae6587a047;
-        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
-        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
-        let k_2782e672b6 = h_4d2d31a1ab;
-        let h_2469570670 = h_b6efa8b96b * h_c0a22ca4b2;
-        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
-        let h_570c012c66 = h_2469570670 + h_3274fd6670;
-        let h_a05fed70db = h_570c012c66 * h_ae57018186;
-        let k_2782e772b6 = h_a05fed70db;
-        let k_2782e972b6 = h_0755ca5e96;
         let k_278532da40 = h_1fe9c8964e;
         let h_f772436a29 = T::c(0.0761904761904762) * h_325ba29e99;
         let k_278bd5261a = h_f772436a29;
@@ -14108,16 +13940,16 @@ impl<T: Real> Prepared<T> {
         let h_ef8c7c7b82 = T::c(-0.16666666666666666) * h_a7e676ea88;
         let k_27c344d51c = h_ef8c7c7b82;
         let h_a5b7fcef49 = T::c(-11.0) * h_5259e7fcd5;
-        let h_dc5ea53821 = h_7882042e28 + h_a5b7fcef49;
-        let h_ca856d04d8 = h_dc5ea53821 * ramp_length;
-        let h_a545f81d8b = h_3b264f63c1 + h_ca856d04d8;
-        let h_b8ff09b520 = h_a545f81d8b * ramp_length;
-        let h_84e24af6f2 = h_1229d30772 + h_b8ff09b520;
-        let h_1cf2f4acb6 = h_84e24af6f2 * h_e7de4569a5;
-        let h_875ea30926 = T::c(-0.016666666666666666) * h_1cf2f4acb6;
-        let k_27d0941cac = h_875ea30926;
+        let h_a1c00622b4 = h_a5b7fcef49 + h_fb331af952;
+        let h_f8869ad019 = h_a1c00622b4 * ramp_length;
+        let h_d48c4d1a6d = h_3b264f63c1 + h_f8869ad019;
+        let h_ca34d80f61 = h_d48c4d1a6d * ramp_length;
+        let h_485e214b9a = h_1229d30772 + h_ca34d80f61;
+        let h_34a5745b4b = h_485e214b9a * h_e7de4569a5;
+        let h_c8d2acf0c5 = T::c(-0.016666666666666666) * h_34a5745b4b;
+        let k_27d0941cac = h_c8d2acf0c5;
         let k_27d9227862 = h_0e81779363;
-        let k_27e172d636 = h_b93f54af2b;
+        let k_27e172d636 = h_b0068d098f;
         let k_27eb48d31a = h_f9c32c44b4;
         let k_27ed4c9ef1 = h_47cdd5f329;
         let k_27f2c53d7d = h_21e4471d26;
@@ -14133,28 +13965,6 @@ impl<T: Real> Prepared<T> {
         let k_28219a6bd2 = h_14bd3e67c9;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_09edd77ba6 = h_2469570670 + h_b5e3343f79;
-        let h_8f81b65cc6 = h_09edd77ba6 * h_ae57018186;
-        let k_282e0d39c0 = h_8f81b65cc6;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_815690a595 = T::c(595.0) * h_2b062210a1;
-        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
-        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
-        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
-        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
-        let h_a576434c1b = h_f355f5338b * ramp_length;
-        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
-        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
-        let k_282e0f39c0 = h_dd1afa863f;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -14176,12 +13986,6 @@ impl<T: Real> Prepared<T> {
         let h_285a833047 = h_933486acb9 * h_baf1809a5e;
         let k_289fe7f252 = h_285a833047;
         let k_28c10a8280 = h_1fe9c8964e;
-        let k_28c1a947aa = h_14da2e4fc5;
-        let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
-        let k_28c1ab47aa = h_ce820db507;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
-        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
-        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28d36c8c0d = h_e13bded230;
         let k_28e2ef8e9a = h_fc69cb6b99;
@@ -14217,6 +14021,63 @@ impl<T: Real> Prepared<T> {
         let k_29a4eaa429 = h_21e4471d26;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_07bab44330 = T::c(-600000.0) * h_9dcd04426b;
+        let h_f7dff20607 = T::c(5000000.0) * h_1fee1cc90a;
+        let h_f0856a60d8 = h_07bab44330 + h_f7dff20607;
+        let h_4e69cdbbd0 = h_489487a9e7 * h_f0856a60d8;
+        let h_0ca85d3822 = h_4e69cdbbd0 + h_5c40cb00c0;
+        let h_91e1841831 = T::c(-0.000000033333333333333334) * h_0ca85d3822;
+        let k_29b8318757 = h_91e1841831;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
+        let h_302faa6be9 = T::c(-7000000.0) * h_9dcd04426b;
+        let h_f09a89d5b1 = T::c(60000000.0) * h_1fee1cc90a;
+        let h_4dd8f83853 = h_302faa6be9 + h_f09a89d5b1;
+        let h_e35b154bd6 = h_4dd8f83853 * h_d24a0eb08c;
+        let h_fd8d8800f3 = h_4f1a6a19ff + h_e35b154bd6;
+        let h_4e4cac8fdc = T::c(-0.000000002380952380952381) * h_fd8d8800f3;
+        let k_29b8348757 = h_4e4cac8fdc;
         let k_29b96a08e3 = h_483cbd6584;
         let k_29bf6bff18 = h_bcaa8d1793;
         let k_29c5ae94cc = rocket_mass;
@@ -14233,35 +14094,36 @@ impl<T: Real> Prepared<T> {
         let k_2a3178b4aa = h_0e81779363;
         let k_2a326ddfcd = rocket_mass;
         let k_2a3443b23b = rocket_mass;
+        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
         let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
         let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
-        let h_e448003935 = h_18feb2ef21 + h_65b918bc58;
-        let h_630a472a38 = h_e448003935 * ramp_length;
-        let h_890f5cf7a8 = h_14b9b63ca9 + h_630a472a38;
-        let h_922b519865 = h_890f5cf7a8 * ramp_length;
-        let h_0dd8dacc02 = h_80f9fa3962 + h_922b519865;
-        let h_2b86ccc773 = h_0dd8dacc02 * ramp_length;
-        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
-        let h_e7f2a26345 = h_2b86ccc773 + h_2e7a922b11;
-        let h_78fa213fac = h_e7f2a26345 * ramp_length;
+        let h_88ac55a354 = h_65b918bc58 + h_9d92803513;
+        let h_2259ba71ba = h_88ac55a354 * ramp_length;
+        let h_776f61bc31 = h_14b9b63ca9 + h_2259ba71ba;
+        let h_de6f7c097f = h_776f61bc31 * ramp_length;
+        let h_fec3bc3173 = h_80f9fa3962 + h_de6f7c097f;
+        let h_e40d0b9f93 = h_fec3bc3173 * ramp_length;
+        let h_8296a855ef = h_2e7a922b11 + h_e40d0b9f93;
+        let h_22cdb13734 = h_8296a855ef * ramp_length;
         let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
-        let h_142ce56ba6 = h_78fa213fac + h_b1da431365;
-        let h_919f1138e2 = h_142ce56ba6 * h_4a62741d6a;
-        let h_959d1c984d = T::c(0.007142857142857143) * h_919f1138e2;
-        let k_2a3517d177 = h_959d1c984d;
+        let h_1ded449004 = h_22cdb13734 + h_b1da431365;
+        let h_aa845fd104 = h_1ded449004 * h_4a62741d6a;
+        let h_7532e09ed7 = T::c(0.007142857142857143) * h_aa845fd104;
+        let k_2a3517d177 = h_7532e09ed7;
         let k_2a4c390f13 = rocket_mass;
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
         let k_2a593de77b = h_0e81779363;
-        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
-        let h_31139d9c4d = h_8af66cead1 * h_8cf0c3a677;
-        let h_98d80d0e3f = T::c(-72.0) * h_5262e8f8fe * ramp_area_moment;
-        let h_c84e6af097 = h_31139d9c4d + h_98d80d0e3f;
-        let h_fb2db42600 = h_c84e6af097 * ramp_support;
-        let h_cf6685a63c = h_14921cd0ea + h_fb2db42600;
-        let h_8f44442db8 = h_cf6685a63c * ramp_support;
-        let h_7e62c9750f = h_8d30b63473 + h_8f44442db8;
-        let k_2a617dfdb6 = h_7e62c9750f;
+        let h_2c42e6edb8 = T::c(48.0) * h_50af629c46 * h_931d8560da;
+        let h_ee62ff6fd6 = T::c(-72.0) * h_892c9b640c * h_919cbba54a;
+        let h_da752f79e5 = h_2c42e6edb8 + h_ee62ff6fd6;
+        let h_1c1eb7e17e = h_da752f79e5 * ramp_support;
+        let h_84da0362e0 = h_892c9b640c * h_d16e7331ff;
+        let h_2e8a475b6c = T::c(28.0) * h_84da0362e0;
+        let h_8ba17068d3 = h_1c1eb7e17e + h_2e8a475b6c;
+        let h_27d1f7263d = h_8ba17068d3 * ramp_support;
+        let h_222a84e77f = h_27d1f7263d + h_2e0d3fbf35;
+        let k_2a617dfdb6 = h_222a84e77f;
         let k_2a6586bcb4 = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
         let k_2a6a576d20 = h_345c148df7;
@@ -14283,11 +14145,10 @@ impl<T: Real> Prepared<T> {
         let k_2abfbd20b5 = h_55dc08d122;
         let k_2acc8434fd = h_1fe9c8964e;
         let k_2ad0c972c7 = h_35ac32db74;
-        let k_2ad88aaa00 = h_160479d017;
+        let k_2ad88aaa00 = h_3761dd6ff1;
         let k_2adad58a78 = h_1fe9c8964e;
         let k_2adf09b331 = ground_stiffness;
         let k_2ae4c16391 = h_c57e2a933e;
-        let h_e5eaa4473e = T::c(4.0) * h_50af629c46;
         let h_65371d7e57 = h_77c8e3be9f * h_e5eaa4473e;
         let k_2aed4ad4e4 = h_65371d7e57;
         let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
@@ -14309,14 +14170,14 @@ impl<T: Real> Prepared<T> {
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
         let k_2b7eb515dc = rocket_mass;
-        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
         let k_2b93f120e0 = rocket_mass;
         let k_2b940d226c = h_1fe9c8964e;
-        let h_54ae8d3da8 = T::c(0.002380952380952381) * h_14eb143c53;
-        let k_2ba0d7f4ec = h_54ae8d3da8;
+        let h_bd139be5c2 = T::c(0.002380952380952381) * h_62b6d000d0;
+        let k_2ba0d7f4ec = h_bd139be5c2;
         let k_2ba4c7ad46 = rocket_mass;
         let k_2ba7b50283 = h_0e81779363;
         let k_2bbc4fc5be = h_1fe9c8964e;
@@ -14374,6 +14235,7 @@ impl<T: Real> Prepared<T> {
         let k_2c13cf9cb1 = h_adb28678d3;
         let k_2c1db891d4 = h_8ddbdcc1b5;
         let k_2c28a5456e = h_0e81779363;
+        let k_2c3f092cef = h_1fe9c8964e;
         let k_2c52c20308 = rocket_mass;
         let k_2c5d6d499f = h_0e81779363;
         let k_2c614c6908 = h_0e81779363;
@@ -14430,6 +14292,62 @@ impl<T: Real> Prepared<T> {
         let k_2d0040d47b = h_0cedb48a9d;
         let h_aec4c40d0a = h_a7e676ea88 * h_dfa1a5199b;
         let k_2d054bcde9 = h_aec4c40d0a;
+        let h_1a1f4eb90a = T::c(20000000.0) * h_1fee1cc90a;
+        let h_84456f82bf = h_1a1f4eb90a + h_302faa6be9;
+        let h_38f6137fa7 = h_84456f82bf * h_d24a0eb08c;
+        let h_b64dd4dd35 = T::c(729.0) * h_4f1a6a19ff;
+        let h_1e51ba6241 = h_38f6137fa7 + h_b64dd4dd35;
+        let h_e7aa1570b3 = T::c(-0.000000007142857142857143) * h_1e51ba6241;
+        let k_2d08e2a95f = h_e7aa1570b3;
+        let h_73ad0d7e75 = T::c(-1800000.0) * h_9dcd04426b;
+        let h_b89c1f46a1 = h_73ad0d7e75 + h_f7dff20607;
+        let h_86434e545c = h_489487a9e7 * h_b89c1f46a1;
+        let h_b2456819ee = T::c(729.0) * h_5c40cb00c0;
+        let h_b5bf4952d4 = h_86434e545c + h_b2456819ee;
+        let h_0164ed9f79 = T::c(-0.000000033333333333333334) * h_b5bf4952d4;
+        let k_2d08e3a95f = h_0164ed9f79;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d202fdc0a = h_c57e2a933e;
         let k_2d2ae93a04 = h_4f6e71a2e4;
@@ -14460,6 +14378,92 @@ impl<T: Real> Prepared<T> {
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2dfdcc242a = h_0e81779363;
         let k_2e03c13bfe = rocket_mass;
+        let h_11b3b8fe61 = T::c(27.0) * h_5c40cb00c0;
+        let h_5a16deac32 = T::c(378.0) * h_815b3cd6b2;
+        let h_956e1eed3e = T::c(2205.0) * h_651ec603d0;
+        let h_01fb50e6fd = T::c(-55462.0) * h_9dcd04426b;
+        let h_973967a7ae = T::c(33987.0) * h_1fee1cc90a;
+        let h_6b41a93dce = h_01fb50e6fd + h_973967a7ae;
+        let h_8709291b3d = h_6b41a93dce * ramp_length;
+        let h_d7c7e9df0a = T::c(12005.0) * h_b04482ee9e;
+        let h_73783fe426 = h_8709291b3d + h_d7c7e9df0a;
+        let h_918cf55910 = h_73783fe426 * ramp_length;
+        let h_fdb449d38b = T::c(6860.0) * h_29f88c6087;
+        let h_454207adba = h_918cf55910 + h_fdb449d38b;
+        let h_f227efc0d6 = h_454207adba * ramp_length;
+        let h_3f857995c8 = h_956e1eed3e + h_f227efc0d6;
+        let h_a90e09ae67 = h_3f857995c8 * ramp_length;
+        let h_ca831796b8 = h_5a16deac32 + h_a90e09ae67;
+        let h_c3cea2c7d0 = h_ca831796b8 * ramp_length;
+        let h_3c42fb7dc4 = h_11b3b8fe61 + h_c3cea2c7d0;
+        let h_c64504caaa = T::c(-0.0000009) * h_3c42fb7dc4;
+        let k_2e0dd62ebe = h_c64504caaa;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_e710c7f6fd = T::c(1323.0) * h_5c40cb00c0;
+        let h_354bc12590 = T::c(9261.0) * h_815b3cd6b2;
+        let h_b20bafc32a = T::c(36015.0) * h_651ec603d0;
+        let h_24f3e96cf2 = T::c(-686273.0) * h_9dcd04426b;
+        let h_f23f948cc8 = T::c(437909.0) * h_1fee1cc90a;
+        let h_4710235d6f = h_24f3e96cf2 + h_f23f948cc8;
+        let h_503d8fc5d9 = h_4710235d6f * ramp_length;
+        let h_ca0233ffe5 = T::c(117649.0) * h_b04482ee9e;
+        let h_d2d07c0e36 = h_503d8fc5d9 + h_ca0233ffe5;
+        let h_72266cb0d1 = h_d2d07c0e36 * ramp_length;
+        let h_f8dcfcd635 = T::c(84035.0) * h_29f88c6087;
+        let h_4ac95ab3d4 = h_72266cb0d1 + h_f8dcfcd635;
+        let h_c4fce119e7 = h_4ac95ab3d4 * ramp_length;
+        let h_f0dd6dc420 = h_b20bafc32a + h_c4fce119e7;
+        let h_77e9583495 = h_f0dd6dc420 * ramp_length;
+        let h_3f66742ebb = h_354bc12590 + h_77e9583495;
+        let h_f9e8557746 = h_3f66742ebb * ramp_length;
+        let h_dddae39cf9 = h_e710c7f6fd + h_f9e8557746;
+        let h_066dd82eda = h_dddae39cf9 * ramp_length;
+        let h_b2751d91f1 = T::c(81.0) * h_4f1a6a19ff;
+        let h_87acabb644 = h_066dd82eda + h_b2751d91f1;
+        let h_bbe1c98703 = T::c(-0.00000006428571428571429) * h_87acabb644;
+        let k_2e0dd92ebe = h_bbe1c98703;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -14470,7 +14474,6 @@ impl<T: Real> Prepared<T> {
         let k_2e16ce0aef = h_0e81779363;
         let h_333edc76fc = T::c(0.016666666666666666) * ramp_mass_per_length;
         let k_2e17d8f321 = h_333edc76fc;
-        let h_bfdfbec076 = T::c(2.0) * gravity;
         let h_2d9b982833 = h_bfdfbec076 * stabilizer_mass;
         let h_f067f671f1 = cm_height * h_2d9b982833;
         let k_2e1ca87e88 = h_f067f671f1;
@@ -14482,7 +14485,7 @@ impl<T: Real> Prepared<T> {
         let k_2e4be0f8c9 = rocket_mass;
         let k_2e4e8ec646 = h_1fe9c8964e;
         let k_2e5bc4a300 = h_14bd3e67c9;
-        let k_2e605c7e72 = h_19a048e002;
+        let k_2e605c7e72 = h_63697f9a8c;
         let k_2e621ca3fb = h_376838e911;
         let k_2e6bd08150 = h_0e81779363;
         let k_2e6f193f4d = h_35ac32db74;
@@ -14495,7 +14498,7 @@ impl<T: Real> Prepared<T> {
         let k_2e88e27965 = h_fbf402d52b;
         let k_2e9f403018 = h_0e81779363;
         let k_2ea1ce9121 = rocket_mass;
-        let k_2ecae53d81 = h_579e6d664b;
+        let k_2ecae53d81 = h_7e44f9b521;
         let k_2ecbd302b3 = h_1da98d1ef8;
         let k_2ed09ccb54 = h_e440db9e8a;
         let k_2ed0f93881 = h_0e81779363;
@@ -14534,8 +14537,9 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
-        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
-        let k_2f34d66f69 = h_37ef50dcb4;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
+        let k_2f34d66f69 = h_d542f11f31;
         let k_2f34d76f69 = h_e815a9d4b0;
         let k_2f37defc73 = h_1fe9c8964e;
         let k_2f41c5ff15 = h_c57e2a933e;
@@ -14544,8 +14548,8 @@ impl<T: Real> Prepared<T> {
         let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
         let k_2f680c0aba = h_c4fa5376f2;
         let k_2f6b99944c = h_36b281030b;
-        let h_426d461d0a = T::c(0.00009259259259259259) * h_67da101f65;
-        let k_2f724773fe = h_426d461d0a;
+        let h_a082be09a1 = T::c(0.00009259259259259259) * h_3c869199bd;
+        let k_2f724773fe = h_a082be09a1;
         let k_2f7c8029da = h_0e81779363;
         let k_2f8c9766d0 = h_333edc76fc;
         let k_2f93934ed3 = h_fc69cb6b99;
@@ -14566,17 +14570,71 @@ impl<T: Real> Prepared<T> {
         let k_2fe0634283 = h_63e251b95d;
         let k_2fe35358dd = h_0e81779363;
         let k_2fed595468 = h_0e81779363;
-        let h_f64dfe6573 = h_398b39123c * h_ffef50ff31;
-        let k_2fef4c143b = h_f64dfe6573;
-        let k_2ffbb7bc6c = h_3f90d902ab;
+        let h_bbc5998bca = h_1e6641c9ff * h_398b39123c;
+        let k_2fef4c143b = h_bbc5998bca;
+        let k_2ffbb7bc6c = h_3034b4e66a;
         let k_3003557f82 = h_1fe9c8964e;
         let k_300d6221a9 = h_10d479e91b;
         let k_300fc57b64 = h_0e81779363;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_9f0ca68508 = T::c(-37500.0) * h_9dcd04426b;
+        let h_db8f62e193 = h_0ddc6fd299 + h_9f0ca68508;
+        let h_86c8177ab0 = h_489487a9e7 * h_db8f62e193;
+        let h_eb592b16c9 = T::c(64.0) * h_5c40cb00c0;
+        let h_b6012b216e = h_86c8177ab0 + h_eb592b16c9;
+        let h_30c16b4879 = T::c(-0.0000021333333333333334) * h_b6012b216e;
+        let k_30108991b0 = h_30c16b4879;
+        let h_29d6fad246 = T::c(234375.0) * h_1fee1cc90a;
+        let h_a2560d52fc = h_29d6fad246 + h_d83f694170;
+        let h_1cdffc0cfb = h_a2560d52fc * h_d24a0eb08c;
+        let h_90dc5cee38 = T::c(64.0) * h_4f1a6a19ff;
+        let h_7c9c7adba4 = h_1cdffc0cfb + h_90dc5cee38;
+        let h_d4b03cc922 = T::c(-0.0000006095238095238095) * h_7c9c7adba4;
+        let k_30108a91b0 = h_d4b03cc922;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
         let k_301bb33b91 = h_617461e79f;
         let k_302d536097 = h_0e81779363;
         let k_3037f906d2 = h_0e81779363;
         let k_3042464f80 = h_14bd3e67c9;
         let k_3047b91332 = h_1fe9c8964e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3050ca2a33 = h_1fe9c8964e;
         let k_3052d65d2f = h_0e81779363;
         let k_30567898ce = h_1fe9c8964e;
@@ -14591,9 +14649,9 @@ impl<T: Real> Prepared<T> {
         let k_30a8fb38c5 = h_0e81779363;
         let k_30b6dd822e = h_0e81779363;
         let k_30bfd5bb57 = h_0e81779363;
-        let k_30d7ae1628 = h_73d04b4772;
+        let k_30d7ae1628 = h_4a25595d23;
         let k_30d8e01830 = h_6e328098a7;
-        let k_30d9bc18fc = h_c7eedebe8e;
+        let k_30d9bc18fc = h_fb50d78ef9;
         let k_30db23c6d1 = h_0e81779363;
         let k_30dc1ab248 = rocket_mass;
         let k_30dedfde94 = h_1fe9c8964e;
@@ -14601,9 +14659,7 @@ impl<T: Real> Prepared<T> {
         let h_edab77aa83 = T::c(-0.009523809523809525) * h_17bb9d619b;
         let k_30f4941b12 = h_edab77aa83;
         let k_30f8fca3a9 = h_1fe9c8964e;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
@@ -14624,33 +14680,42 @@ impl<T: Real> Prepared<T> {
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
         let k_315a308706 = h_b9fdeea63a;
-        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
-        let h_04cb1b03ff = h_03df0dce25 * h_6fa570b832;
-        let k_315a338706 = h_04cb1b03ff;
-        let h_29823df682 = h_4474594de3 * h_8cf0c3a677;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_edaa665f2e = h_6fa570b832 * h_a699831094;
+        let k_315a338706 = h_edaa665f2e;
+        let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
         let h_b76d2f2cfd = h_6fa570b832 * h_a1b561a869;
-        let h_28a8aad02e = h_29823df682 + h_b76d2f2cfd;
-        let h_57b158d632 = h_28a8aad02e * h_dd4e3fdbc6;
-        let k_315a348706 = h_57b158d632;
+        let h_7d6efc68cc = h_8aca47b026 + h_b76d2f2cfd;
+        let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
+        let k_315a348706 = h_155ceb7182;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
-        let k_315a368706 = h_57b158d632;
+        let k_315a368706 = h_155ceb7182;
         let k_315a6822a7 = h_6e328098a7;
+        let h_8bc69c66c9 = h_7f7e0d6604 * h_d16e7331ff;
+        let k_315a9d55ff = h_8bc69c66c9;
+        let h_28cb8f29a5 = h_941d70f0f6 * h_d73df65a3f;
+        let k_315a9e55ff = h_28cb8f29a5;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let k_315b17856d = rocket_mass;
         let k_316248ed22 = rocket_mass;
         let k_316277ccee = h_0e81779363;
         let k_31648674e7 = h_21e4471d26;
         let k_3165c32ea2 = h_1fe9c8964e;
-        let h_2fa6b71d9c = h_adf94cd3c4 * h_e3d9a13f18;
-        let h_0f4868dca8 = T::c(0.016666666666666666) * h_2fa6b71d9c;
-        let k_316c901042 = h_0f4868dca8;
+        let h_eda688b777 = h_5bbaaac294 * h_adf94cd3c4;
+        let h_8a78d373fd = T::c(0.016666666666666666) * h_eda688b777;
+        let k_316c901042 = h_8a78d373fd;
         let k_31778998b7 = h_47cdd5f329;
         let k_317aabca81 = h_2dc471b366;
         let h_5fff6fb697 = h_22be2febf0 * h_d4a00af49a;
         let k_31808eec74 = h_5fff6fb697;
         let k_318b205e18 = h_1fe9c8964e;
         let k_318b6f774a = h_c57e2a933e;
+        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
         let h_ba0ecd9274 = h_98b86a2bc9 * h_c0a22ca4b2;
         let h_4dec31bdf6 = h_39b9c42210 + h_ba0ecd9274;
         let h_facf14c40a = h_4dec31bdf6 * ramp_length;
@@ -14659,48 +14724,132 @@ impl<T: Real> Prepared<T> {
         let h_c33b02407a = T::c(2.4) * h_938e22e018;
         let k_318f865770 = h_c33b02407a;
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_334d95d0d2 = h_03df0dce25 * h_999890b5ab;
-        let k_3197d55956 = h_334d95d0d2;
+        let h_44d9ae3f48 = h_999890b5ab * h_a699831094;
+        let k_3197d55956 = h_44d9ae3f48;
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
-        let h_4042af29bb = h_4474594de3 * h_f5b612bf1d;
+        let h_757c847244 = h_999890b5ab * h_a09ea164a6;
         let h_9d0838d8ad = h_999890b5ab * h_a1b561a869;
-        let h_89868b077f = h_4042af29bb + h_9d0838d8ad;
-        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
-        let h_e025112933 = h_89868b077f * h_b34b77f871;
-        let k_3197d75956 = h_e025112933;
+        let h_062170e350 = h_757c847244 + h_9d0838d8ad;
+        let h_d075a8df42 = h_062170e350 * h_b34b77f871;
+        let k_3197d75956 = h_d075a8df42;
         let h_34f5bde38d = h_999890b5ab * h_fec6234107;
-        let h_d3350ecbb0 = T::c(-5.0) * ramp_damping;
-        let h_7cb95c19b5 = h_d3350ecbb0 * h_f5b612bf1d;
+        let h_0a90abc753 = h_98b86a2bc9 * h_999890b5ab;
         let h_c6519e2cd7 = h_522de4af53 * h_999890b5ab;
-        let h_6cf90ddca6 = h_7cb95c19b5 + h_c6519e2cd7;
-        let h_9238c271e3 = h_6cf90ddca6 * ramp_length;
-        let h_8158a10ba8 = h_34f5bde38d + h_9238c271e3;
+        let h_41a100dd05 = h_0a90abc753 + h_c6519e2cd7;
+        let h_3c0e017079 = h_41a100dd05 * ramp_length;
+        let h_265f7c8205 = h_34f5bde38d + h_3c0e017079;
         let h_c06dfab173 = T::c(-2.4) * h_50af629c46;
-        let h_81a143de83 = h_8158a10ba8 * h_c06dfab173;
-        let k_3197d85956 = h_81a143de83;
-        let h_1b5f49f2e6 = h_84c2bba14a * h_89868b077f;
-        let k_3197d95956 = h_1b5f49f2e6;
+        let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
+        let k_3197d85956 = h_e4d6f35db9;
+        let h_cca9c1e5d3 = h_062170e350 * h_84c2bba14a;
+        let k_3197d95956 = h_cca9c1e5d3;
         let k_31a12b8250 = h_e440db9e8a;
         let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_250db32d46 = T::c(-12.0) * h_84da0362e0;
         let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
-        let h_74bbf28ce0 = h_8fcc55373d + h_dc397bde88;
-        let h_41bc800bce = h_74bbf28ce0 * ramp_support;
-        let h_defa190582 = h_05fe1f9b6b + h_41bc800bce;
-        let k_31a926fdb9 = h_defa190582;
+        let h_a1fc46227b = h_250db32d46 + h_dc397bde88;
+        let h_2f6b5ae32c = h_a1fc46227b * ramp_support;
+        let h_e54d6e3b28 = h_05fe1f9b6b + h_2f6b5ae32c;
+        let k_31a926fdb9 = h_e54d6e3b28;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
-        let h_cb8e8959e2 = T::c(46.0) * h_af693278f2;
-        let h_5dd7c14172 = h_8da9fbb445 + h_cb8e8959e2;
-        let h_27e6ed729a = h_5dd7c14172 * h_73c30a36ab;
-        let k_31b50ad37d = h_27e6ed729a;
+        let h_955a247ee2 = T::c(46.0) * h_8dbed87d34;
+        let h_9a91d29a88 = h_8da9fbb445 + h_955a247ee2;
+        let h_ff2066cd88 = h_73c30a36ab * h_9a91d29a88;
+        let k_31b50ad37d = h_ff2066cd88;
         let k_31be98558e = rocket_mass;
         let k_31c8a54b6f = h_4f6e71a2e4;
         let h_babb3532a2 = T::c(-0.3333333333333333) * h_89e613965b;
         let k_31c91a390f = h_babb3532a2;
-        let k_31d6f66291 = h_73d04b4772;
+        let k_31d6f66291 = h_4a25595d23;
         let k_31d87b72f0 = h_1fe9c8964e;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_b81f3784f8 = T::c(2401.0) * h_5c40cb00c0;
+        let h_5dda3a61c3 = T::c(6174.0) * h_815b3cd6b2;
+        let h_43ddcd6adb = T::c(1215.0) * h_b04482ee9e;
+        let h_307ce37964 = T::c(65321.0) * h_1fee1cc90a;
+        let h_599faf7a54 = T::c(-85506.0) * h_9dcd04426b;
+        let h_beaa541a99 = h_307ce37964 + h_599faf7a54;
+        let h_8f4d83dc85 = h_beaa541a99 * ramp_length;
+        let h_0bc799db35 = h_43ddcd6adb + h_8f4d83dc85;
+        let h_2b9176d4fb = h_0bc799db35 * ramp_length;
+        let h_7674842cd7 = T::c(3780.0) * h_29f88c6087;
+        let h_81d38ee755 = h_2b9176d4fb + h_7674842cd7;
+        let h_038d89d637 = h_81d38ee755 * ramp_length;
+        let h_0c4e41f984 = T::c(6615.0) * h_651ec603d0;
+        let h_0d3007d3db = h_038d89d637 + h_0c4e41f984;
+        let h_97d9f88226 = h_0d3007d3db * ramp_length;
+        let h_85606a82b3 = h_5dda3a61c3 + h_97d9f88226;
+        let h_d9a2f0f1cd = h_85606a82b3 * ramp_length;
+        let h_0e377ba945 = h_b81f3784f8 + h_d9a2f0f1cd;
+        let h_5f0dd84d0a = T::c(-0.0000016333333333333333) * h_0e377ba945;
+        let k_31dbaae2c9 = h_5f0dd84d0a;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
+        let h_aad48180fd = T::c(7203.0) * h_5c40cb00c0;
+        let h_af411d4b70 = T::c(729.0) * h_b04482ee9e;
+        let h_252d10d6cf = T::c(113709.0) * h_1fee1cc90a;
+        let h_67413dcf44 = T::c(-142753.0) * h_9dcd04426b;
+        let h_221d772843 = h_252d10d6cf + h_67413dcf44;
+        let h_c5e278a73a = h_221d772843 * ramp_length;
+        let h_8cd9c7d610 = h_af411d4b70 + h_c5e278a73a;
+        let h_89b8ae57b0 = h_8cd9c7d610 * ramp_length;
+        let h_c933cfa5cf = T::c(2835.0) * h_29f88c6087;
+        let h_5117f2a2fe = h_89b8ae57b0 + h_c933cfa5cf;
+        let h_cd74a2e1c4 = h_5117f2a2fe * ramp_length;
+        let h_b932f7ea73 = h_0c4e41f984 + h_cd74a2e1c4;
+        let h_efbdcf7358 = h_b932f7ea73 * ramp_length;
+        let h_fb108920cd = h_354bc12590 + h_efbdcf7358;
+        let h_d602a2bac9 = h_fb108920cd * ramp_length;
+        let h_0498dbfba0 = h_aad48180fd + h_d602a2bac9;
+        let h_94097b3014 = h_0498dbfba0 * ramp_length;
+        let h_b5556e49b1 = T::c(2401.0) * h_4f1a6a19ff;
+        let h_a4585d80ae = h_94097b3014 + h_b5556e49b1;
+        let h_fe5d253ca0 = T::c(-0.0000008166666666666666) * h_a4585d80ae;
+        let k_31dbade2c9 = h_fe5d253ca0;
         let k_31df320b9a = h_c57e2a933e;
         let k_31ea8183bd = h_fc69cb6b99;
         let k_31eca891b6 = h_1fe9c8964e;
@@ -14751,24 +14900,16 @@ impl<T: Real> Prepared<T> {
         let k_328873d9ea = h_1b40491d85;
         let k_3288be7f58 = h_fc69cb6b99;
         let k_329274180e = h_c57e2a933e;
-        let k_329c88a56e = h_160479d017;
+        let k_329c88a56e = h_3761dd6ff1;
         let k_32a9120203 = h_0e81779363;
+        let k_32ab33d80d = h_21e4471d26;
         let k_32bd581442 = h_42082e17a7;
-        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
-        let k_32c6b28b36 = h_e1f299d205;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
-        let k_32c6b38b36 = h_a5d0dc9a0a;
-        let h_a8f8f98cf6 = h_94c1bbe782 * h_c0a22ca4b2;
-        let k_32c6b48b36 = h_a8f8f98cf6;
-        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
-        let k_32c6b58b36 = h_6aa59dd706;
-        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
         let k_32ef1e078c = h_0e81779363;
-        let h_95a2a4291a = h_457aa56d0c * h_c1578ba6c4;
-        let h_60480b58e3 = T::c(-0.03333333333333333) * h_95a2a4291a;
-        let k_32ff832450 = h_60480b58e3;
+        let h_d973f85496 = h_c1578ba6c4 * h_f5ff837297;
+        let h_37eef6b7f4 = T::c(-0.03333333333333333) * h_d973f85496;
+        let k_32ff832450 = h_37eef6b7f4;
         let h_e43f996ee9 = h_fdc2c21ba9 * ramp_length;
         let h_029c433a4b = h_e43f996ee9.recip();
         let h_e640bcbb22 = T::c(30.0) * h_029c433a4b;
@@ -14776,6 +14917,7 @@ impl<T: Real> Prepared<T> {
         let h_0ac94ffdca = h_54087dfc4e + h_fec6234107;
         let h_9275a4c78a = h_0ac94ffdca * h_e62adfdcff;
         let k_3305c4daf3 = h_9275a4c78a;
+        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
         let h_ff0ef76142 = T::c(35.0) * ramp_support;
         let h_6328ebd58d = h_6de98724e1 + h_ff0ef76142;
         let h_f76d181bb3 = h_6328ebd58d * ramp_length;
@@ -14828,8 +14970,8 @@ impl<T: Real> Prepared<T> {
         let k_3372a85e8b = h_1fe9c8964e;
         let k_33763013d6 = h_0e81779363;
         let k_338136a1d8 = h_7e2b8bbce4;
-        let h_5af0a4c6de = h_0d7af4016f * h_b8a4d61829;
-        let k_338579245b = h_5af0a4c6de;
+        let h_39a664b490 = h_0d7af4016f * h_535b272f90;
+        let k_338579245b = h_39a664b490;
         let k_338bfc7629 = h_defaf12507;
         let k_339b588156 = h_1fe9c8964e;
         let k_33a2ea1021 = h_14bd3e67c9;
@@ -14847,7 +14989,7 @@ impl<T: Real> Prepared<T> {
         let k_33e575d79f = h_502089d2c6;
         let k_33e586c05d = h_21e4471d26;
         let k_33f5246139 = h_680523816a;
-        let k_33f7df8284 = h_6de2969e65;
+        let k_33f7df8284 = h_56a94cc733;
         let k_33fc703f67 = support_d;
         let k_3401470164 = h_68e780515a;
         let k_340f56a5ad = h_81bd18424b;
@@ -14902,20 +15044,10 @@ impl<T: Real> Prepared<T> {
         let k_3504fef495 = h_abb1cc3518;
         let k_351e64bc6b = h_1fe9c8964e;
         let k_351ee302b1 = h_21e4471d26;
-        let h_b9e07c162d = h_06fe3803f4 * h_73c30a36ab;
-        let k_352e9e83ae = h_b9e07c162d;
+        let h_e5848fbc7d = h_73c30a36ab * h_8dd1abf24d;
+        let k_352e9e83ae = h_e5848fbc7d;
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
-        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
-        let k_3533ca9351 = h_f305ca63e9;
-        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
-        let k_3533cb9351 = h_abf178da4d;
-        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
-        let k_3533cc9351 = h_a69abfcbf5;
-        let h_6a0a35fb57 = h_deb2d06887 * h_ff89a99955;
-        let k_3533cd9351 = h_6a0a35fb57;
-        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
-        let k_3533d19351 = h_b0425bea3e;
         let h_e5a53cad5d = h_7a402b5b5c * h_da1cccaed5;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
@@ -14934,17 +15066,17 @@ impl<T: Real> Prepared<T> {
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
         let k_3561d0bd0f = h_1add7561b6;
         let k_3561d3bd0f = h_6f1e9a4607;
-        let h_5be24a9244 = h_f5b612bf1d * ramp_damping;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
-        let h_f22d791b9e = h_5be24a9244 + h_a53af1bfef;
-        let h_8e7e813930 = h_ee448f11f7 * h_f22d791b9e;
-        let k_3561d4bd0f = h_8e7e813930;
-        let h_7865871950 = h_4042af29bb + h_a53af1bfef;
-        let h_5d4197a06f = h_7865871950 * h_9924183727;
-        let k_3561d5bd0f = h_5d4197a06f;
-        let k_3561d6bd0f = h_8e7e813930;
+        let h_dd6083bd1a = h_999890b5ab * ramp_support;
+        let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
+        let h_9538044534 = h_40532ea101 * h_ee448f11f7;
+        let k_3561d4bd0f = h_9538044534;
+        let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
+        let h_5fcf1ff9c5 = h_9924183727 * h_c9bab4d1f9;
+        let k_3561d5bd0f = h_5fcf1ff9c5;
+        let k_3561d6bd0f = h_9538044534;
         let k_3565e1c7ea = h_5832317bce;
-        let k_35665a88ed = h_5af0a4c6de;
+        let k_35665a88ed = h_39a664b490;
         let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
         let h_f85ca8cca8 = h_569f02fdb8 + h_a4d1a10909;
         let h_1dff37aa7d = h_398b39123c * h_f85ca8cca8;
@@ -14963,8 +15095,8 @@ impl<T: Real> Prepared<T> {
         let k_35b1cd6898 = h_0e81779363;
         let k_35b89e1725 = h_c57e2a933e;
         let k_35c826c5e1 = h_1fe9c8964e;
-        let h_ff9b2c15b7 = h_4bd5bc5531 * h_c235f5585b;
-        let k_35d091b88b = h_ff9b2c15b7;
+        let h_6ded288dac = h_c235f5585b * h_eeecb15a10;
+        let k_35d091b88b = h_6ded288dac;
         let k_35db48bc91 = h_1fe9c8964e;
         let k_35db7eb87c = h_35ac32db74;
         let k_35ee38f07d = h_c57e2a933e;
@@ -14983,7 +15115,7 @@ impl<T: Real> Prepared<T> {
         let k_36536752cf = h_9bb8c32301;
         let h_10237f260a = h_454a1e54b5 * h_e004a6fd8f;
         let k_36536852cf = h_10237f260a;
-        let k_36536b52cf = h_cd50187367;
+        let k_36536b52cf = h_61d26fa062;
         let k_365a3061e7 = h_0e81779363;
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_fbc7554c3c = -(h_77872a87cf);
@@ -15054,7 +15186,7 @@ impl<T: Real> Prepared<T> {
         let h_53d5178dbf = h_4a62741d6a * h_a3afb01acc;
         let h_beb661c532 = T::c(0.004761904761904762) * h_53d5178dbf;
         let k_36825cefcc = h_beb661c532;
-        let k_3683b03196 = h_b9e07c162d;
+        let k_3683b03196 = h_e5848fbc7d;
         let k_3688d53811 = rocket_mass;
         let k_369c87811d = rocket_mass;
         let k_369f60cf53 = rocket_mass;
@@ -15090,11 +15222,13 @@ impl<T: Real> Prepared<T> {
         let k_375f16dc19 = h_1fe9c8964e;
         let k_376cf1fe5b = h_0e81779363;
         let k_377eefb757 = h_0e81779363;
+        let h_0fc0beacc0 = T::c(-0.005) * h_927fa82737;
+        let k_37803da5c3 = h_0fc0beacc0;
         let k_37814609ee = h_c57e2a933e;
         let h_2a052dcefa = h_2afafe27d4 * h_73c30a36ab;
         let k_378b82b898 = h_2a052dcefa;
         let k_3790e506f2 = h_c57e2a933e;
-        let k_3798d0ef6a = h_1ae9945c55;
+        let k_3798d0ef6a = h_1b249bc158;
         let h_7025832522 = h_398b39123c * h_bd1f055647;
         let k_37a312c382 = h_7025832522;
         let k_37a4f0bd21 = h_1fe9c8964e;
@@ -15110,9 +15244,6 @@ impl<T: Real> Prepared<T> {
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_37f0e6ce6f = h_9f34d173f1;
         let k_37f7890b32 = h_35ac32db74;
         let k_37f89fb430 = h_91f4fcda97;
         let k_3805a54b34 = h_7833f6f99f;
@@ -15129,18 +15260,35 @@ impl<T: Real> Prepared<T> {
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_38448733c3 = h_0e81779363;
-        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
-        let h_ed7de3c55a = h_2b062210a1 * h_469b1f611c;
-        let h_f2591c6878 = T::c(-12.0) * h_e26dcacbd0;
-        let h_84aa9bba48 = h_ed7de3c55a + h_f2591c6878;
-        let h_6b898ae0a6 = h_84aa9bba48 * ramp_support;
-        let h_c0978e6bbd = h_3754956b2a + h_6b898ae0a6;
-        let k_3845161cbf = h_c0978e6bbd;
         let k_3847a33c15 = h_f0ab53e620;
         let k_3862c15d5d = h_0e81779363;
         let k_386edc79ae = h_21e4471d26;
         let k_387787d1ee = h_4f6e71a2e4;
         let k_387a88a2e8 = h_1da98d1ef8;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
+        let h_20df1e06c7 = T::c(0.14285714285714285) * h_b895049356 * h_e8369eb713;
+        let k_387f2d47f0 = h_20df1e06c7;
+        let h_7a6d3cfb47 = T::c(0.16666666666666666) * h_b895049356 * h_d24a0eb08c;
+        let k_387f2e47f0 = h_7a6d3cfb47;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
         let k_388cee17de = h_1fe9c8964e;
         let k_38a1af1e2d = h_6881798312;
         let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
@@ -15168,11 +15316,11 @@ impl<T: Real> Prepared<T> {
         let k_394f4f084f = h_c57e2a933e;
         let k_39598e22a5 = h_0e81779363;
         let k_395bbfee81 = h_0e81779363;
-        let h_f13f65853a = h_89868b077f * h_dd4e3fdbc6;
-        let k_395bf0b5cb = h_f13f65853a;
+        let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
+        let k_395bf0b5cb = h_312333c810;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf2b5cb = h_f13f65853a;
-        let k_395bf3b5cb = h_334d95d0d2;
+        let k_395bf2b5cb = h_312333c810;
+        let k_395bf3b5cb = h_44d9ae3f48;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
         let k_396b29f18a = h_47cdd5f329;
@@ -15229,12 +15377,19 @@ impl<T: Real> Prepared<T> {
         let k_3a87e6b09c = h_31eacada6b;
         let k_3a87ee88d3 = h_0e81779363;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
-        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
         let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_331104cc68 = h_1266cc0bdc * h_de87160fef;
-        let h_2f2f785294 = h_331104cc68 * h_e9a8ac71da;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_57f0befe84 = h_ca7438a34b * h_e9a8ac71da;
+        let h_4ca7a598fe = T::c(-4.0) * h_57f0befe84;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
@@ -15245,6 +15400,8 @@ impl<T: Real> Prepared<T> {
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -15253,8 +15410,8 @@ impl<T: Real> Prepared<T> {
         let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
         let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
         let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
-        let h_b056d2daf9 = h_0351b18fda + h_2f2f785294 + h_7b1d3e9520;
-        let k_3a968516d6 = h_b056d2daf9;
+        let h_175a2c0f1b = h_342e31eaf6 + h_4ca7a598fe + h_7b1d3e9520;
+        let k_3a968516d6 = h_175a2c0f1b;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -15281,12 +15438,21 @@ impl<T: Real> Prepared<T> {
         let k_3ac329ec0f = h_e440db9e8a;
         let k_3adfd816fd = rocket_mass;
         let k_3ae11f94c7 = rocket_mass;
+        let h_0af3d2827d = h_7a402b5b5c * h_ac880cc5d2;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_3e80525b0d = h_1df1b8998a + h_e332723428;
+        let h_7986f5ce22 = h_3e80525b0d * ramp_length;
+        let h_fe8fa3a012 = h_0af3d2827d + h_7986f5ce22;
+        let h_19d6371fa3 = T::c(-0.02) * h_fe8fa3a012;
+        let k_3ae865ef1f = h_19d6371fa3;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
         let k_3aeea99f36 = h_6b1071c068;
         let h_e86751510a = T::c(-0.5) * h_bcaa8d1793;
         let k_3af2252bbd = h_e86751510a;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let k_3af797bd5d = h_3e90b964c2;
         let k_3b03ff90ad = h_e1ad59efb5;
         let k_3b09122da0 = h_14bd3e67c9;
@@ -15316,10 +15482,68 @@ impl<T: Real> Prepared<T> {
         let k_3bbb183736 = h_0e81779363;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_33bf077f9f = T::c(823543.0) * h_4f1a6a19ff;
+        let h_c92c87ab37 = T::c(-49000000.0) * h_9dcd04426b;
+        let h_f50cefc372 = h_c92c87ab37 + h_f09a89d5b1;
+        let h_b09cf855f4 = h_d24a0eb08c * h_f50cefc372;
+        let h_5667dc617e = h_33bf077f9f + h_b09cf855f4;
+        let h_3d4a8b4407 = T::c(-0.000000002380952380952381) * h_5667dc617e;
+        let k_3bd0f2cdfa = h_3d4a8b4407;
+        let h_f25550a396 = T::c(-4200000.0) * h_9dcd04426b;
+        let h_231b6281a7 = h_f25550a396 + h_f7dff20607;
+        let h_62b5488a22 = h_231b6281a7 * h_489487a9e7;
+        let h_c049d15a7a = T::c(117649.0) * h_5c40cb00c0;
+        let h_cc8e12db97 = h_62b5488a22 + h_c049d15a7a;
+        let h_f66425b230 = T::c(-0.000000033333333333333334) * h_cc8e12db97;
+        let k_3bd0f3cdfa = h_f66425b230;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3bd55a826d = h_0e81779363;
         let k_3bdb159b00 = rocket_mass;
-        let h_38494ba826 = h_73c30a36ab * h_76f3227423;
-        let k_3be0ad747b = h_38494ba826;
+        let h_427c920b41 = h_73c30a36ab * h_9ad874fe8a;
+        let k_3be0ad747b = h_427c920b41;
         let k_3be4acb9e5 = h_ded2308648;
         let k_3bf9f2fcd2 = rocket_mass;
         let k_3bfbc12419 = h_0e81779363;
@@ -15386,7 +15610,7 @@ impl<T: Real> Prepared<T> {
         let k_3d5b94fdd4 = h_1da98d1ef8;
         let k_3d60021b81 = h_4f6e71a2e4;
         let k_3d69250eb9 = h_bf42b846d7;
-        let k_3d6ec7a680 = h_07f01c7cc8;
+        let k_3d6ec7a680 = h_e73d6fedc8;
         let k_3d82a786bc = rocket_mass;
         let k_3d8d04f017 = h_07915b0ca8;
         let k_3da685cb19 = h_14bd3e67c9;
@@ -15422,6 +15646,13 @@ impl<T: Real> Prepared<T> {
         let k_3e27c59b37 = h_c57e2a933e;
         let k_3e2829598e = h_81bd18424b;
         let k_3e368d5c00 = h_1fe9c8964e;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_cf4dce6929 = h_08315042ea + h_7b5e21f58f;
+        let h_5fccc11f72 = h_cf4dce6929 * ramp_length;
+        let h_b65d0339f4 = h_7a402b5b5c * h_cbaa04aab2;
+        let h_6c78e78ad8 = h_5fccc11f72 + h_b65d0339f4;
+        let h_58d4876f5c = T::c(-0.005) * h_6c78e78ad8;
+        let k_3e3c4b0c57 = h_58d4876f5c;
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
@@ -15443,6 +15674,7 @@ impl<T: Real> Prepared<T> {
         let k_3e6f69d30f = h_bad30fbadf;
         let h_da7ab4b65c = T::c(-0.002380952380952381) * h_e9495ca5b0;
         let k_3e6f6ad30f = h_da7ab4b65c;
+        let h_57ece896d8 = T::c(-7.0) * ramp_support;
         let h_35898afae5 = h_57ece896d8 + h_6de98724e1;
         let h_c20fb5f417 = h_35898afae5 * ramp_length;
         let h_3dd8eb6759 = h_8755c0159e + h_c20fb5f417;
@@ -15451,8 +15683,8 @@ impl<T: Real> Prepared<T> {
         let h_9da548bcf6 = T::c(0.002380952380952381) * h_6b2b0b1f89;
         let k_3e6f6cd30f = h_9da548bcf6;
         let k_3e6f6dd30f = h_a87c24c1b7;
-        let h_7cbf4cf967 = h_e9152c69b9 * h_f2dc4933c8;
-        let k_3e8c157327 = h_7cbf4cf967;
+        let h_26492b7f3b = T::c(6.0) * h_97d31ea50d;
+        let k_3e8c157327 = h_26492b7f3b;
         let k_3e91f32cb6 = h_1fe9c8964e;
         let k_3e95cb7cd3 = h_1fe9c8964e;
         let k_3eab7f127c = h_eb53bbb13a;
@@ -15477,26 +15709,15 @@ impl<T: Real> Prepared<T> {
         let k_3f39e4e63d = h_1fe9c8964e;
         let k_3f4152cd11 = h_fed14a3e65;
         let k_3f4befec7b = h_1fe9c8964e;
-        let h_2cb0b23365 = T::c(-0.03333333333333333) * h_2fa6b71d9c;
-        let k_3f62725a23 = h_2cb0b23365;
+        let h_2571997348 = T::c(-0.03333333333333333) * h_eda688b777;
+        let k_3f62725a23 = h_2571997348;
         let k_3f63a99756 = h_1fe9c8964e;
         let k_3f6cadbbe9 = h_0e81779363;
         let k_3f7e01cf88 = h_c57e2a933e;
         let k_3f87c86afa = h_c57e2a933e;
         let k_3f8c9f5d39 = h_0e81779363;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_938824f3d8 = h_c0a22ca4b2 * h_c550b291d2;
-        let h_48bf2bedd3 = T::c(48.0) * h_938824f3d8;
-        let h_949cfcc355 = T::c(-72.0) * h_f2c03e2da9;
-        let h_499d28e863 = h_48bf2bedd3 + h_949cfcc355;
-        let h_0d40b805b3 = h_499d28e863 * ramp_support;
-        let h_54acf27793 = T::c(28.0) * h_e26dcacbd0;
-        let h_906a8f7703 = h_0d40b805b3 + h_54acf27793;
-        let h_fa4c076fab = h_906a8f7703 * ramp_support;
-        let h_86e91dce87 = h_a6ac2f6747 + h_fa4c076fab;
-        let k_3f8d3f1cc2 = h_86e91dce87;
         let k_3f8d5545ec = h_0e81779363;
-        let k_3fa550258a = h_c0f962fffc;
+        let k_3fa550258a = h_73d4486728;
         let k_3fa7b89ec0 = h_36b281030b;
         let k_3fa895cef6 = h_0e81779363;
         let k_3fbacb3b62 = h_0e81779363;
@@ -15529,7 +15750,7 @@ impl<T: Real> Prepared<T> {
         let k_40507d1059 = h_68e780515a;
         let k_405637bce0 = h_70f7b2d170;
         let k_405638bce0 = h_952ef23a82;
-        let k_405639035a = h_135b432026;
+        let k_405639035a = h_6f2179d161;
         let h_1d20110661 = h_bb9fa26f7c * h_fdc2c21ba9;
         let h_f5ed4429b4 = h_1d20110661.recip();
         let h_547000447e = T::c(-270.0) * h_f5ed4429b4;
@@ -15554,7 +15775,6 @@ impl<T: Real> Prepared<T> {
         let h_ded8c844a6 = T::c(0.4) * h_029c433a4b * h_1d4100b069;
         let k_406be1ceb1 = h_ded8c844a6;
         let h_70ea1ee945 = T::c(196.0) * ramp_support;
-        let h_f4c90ee807 = T::c(25.0) * ramp_length;
         let h_b2239dc625 = h_70ea1ee945 + h_f4c90ee807;
         let h_45da1acca5 = h_b2239dc625 * ramp_length;
         let h_b76adfb6c7 = T::c(189.0) * h_77c8e3be9f;
@@ -15576,22 +15796,17 @@ impl<T: Real> Prepared<T> {
         let h_333d720f7e = T::c(-2.0) * h_bd42e18d8d * h_f5ed4429b4;
         let k_406be4ceb1 = h_333d720f7e;
         let k_406e492f33 = h_e440db9e8a;
-        let h_9040a54bf5 = T::c(0.00009259259259259259) * h_46aaa8fd18;
-        let k_4072c23a93 = h_9040a54bf5;
+        let h_9e1149d511 = T::c(0.00009259259259259259) * h_06c1003b72;
+        let k_4072c23a93 = h_9e1149d511;
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_14da2e4fc5;
-        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
-        let k_409dc8dd46 = h_fc2412e012;
-        let k_409dc9dd46 = h_ce820db507;
-        let k_409dcadd46 = h_5ae01a023b;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
         let k_40b1942f96 = h_1fe9c8964e;
         let k_40b4dc2473 = h_7277673434;
-        let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
-        let k_40b9b0d3a1 = h_a0c9da60ba;
+        let h_e548b0d09e = h_12bdc3beb0 * h_83be625b67;
+        let k_40b9b0d3a1 = h_e548b0d09e;
         let k_40bd7814d1 = h_5361d08556;
         let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
         let k_40c77379bb = h_8d64cccae5;
@@ -15609,8 +15824,8 @@ impl<T: Real> Prepared<T> {
         let k_410c79d6b7 = h_21922de358;
         let k_410d9ac3b7 = h_9df60e108d;
         let k_410e6e735c = h_fed14a3e65;
-        let h_a0aed43cf9 = h_22be2febf0 * h_939dadbae1;
-        let k_411519a67e = h_a0aed43cf9;
+        let h_26cb57120c = h_22be2febf0 * h_f77de6b7cc;
+        let k_411519a67e = h_26cb57120c;
         let k_412097985a = h_1fe9c8964e;
         let k_41275cc5db = rocket_mass;
         let k_41336bdf79 = h_0e81779363;
@@ -15621,7 +15836,7 @@ impl<T: Real> Prepared<T> {
         let k_415df3f155 = h_abb1cc3518;
         let k_41629608af = h_e3a5ff66aa;
         let k_4165ad1287 = h_21922de358;
-        let k_4171894a9f = h_652e9ea77f;
+        let k_4171894a9f = h_ffba6863f3;
         let k_417477c9ff = h_14127810fe;
         let k_41766c73a0 = h_4f6e71a2e4;
         let k_41872cfa58 = h_a7932e5189;
@@ -15668,11 +15883,35 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let k_4297322c1b = h_0e81779363;
         let k_429b0e3ba4 = h_1fe9c8964e;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
         let k_42ab2d8fb9 = h_1fe9c8964e;
         let k_42b6486115 = rocket_mass;
         let k_42b969de7f = h_30681fcf3b;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_8215cc7101 = h_03495b2f75 * h_489487a9e7;
+        let h_0b5ef621f1 = h_815b3cd6b2 + h_8215cc7101;
+        let h_d8d3c990d3 = T::c(0.2) * h_0b5ef621f1;
+        let k_42bccf3e6b = h_d8d3c990d3;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
+        let h_a595e85898 = h_03495b2f75 * h_d24a0eb08c;
+        let h_531a066141 = h_5c40cb00c0 + h_a595e85898;
+        let h_fae76bebbc = T::c(0.16666666666666666) * h_531a066141;
+        let k_42bcd23e6b = h_fae76bebbc;
         let k_42bf1c0935 = h_0e81779363;
         let k_42c8da3675 = h_0e81779363;
         let k_42cce940a8 = h_0e81779363;
@@ -15717,22 +15956,22 @@ impl<T: Real> Prepared<T> {
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
         let h_0a5d207402 = h_51c11b3724 + h_b965e6855f;
-        let h_1a656f9ab9 = h_0a5d207402 * h_50af629c46;
-        let h_c073fe18b8 = T::c(6.0) * h_1a656f9ab9;
-        let k_43dd4630d2 = h_c073fe18b8;
+        let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
+        let h_98ad0e4770 = h_0a5d207402 * h_94edcb2c3f;
+        let k_43dd4630d2 = h_98ad0e4770;
         let k_43e9376760 = h_e440db9e8a;
-        let h_26aa5a91c1 = T::c(-0.08333333333333333) * h_2eebbc5e86;
-        let k_43f0758458 = h_26aa5a91c1;
+        let h_35dc481ea8 = T::c(-0.08333333333333333) * h_287b16984c;
+        let k_43f0758458 = h_35dc481ea8;
         let k_4405753c62 = h_c57e2a933e;
         let k_440d4eeb93 = h_4f6e71a2e4;
-        let h_23b31f9d1e = h_1259ebabd6 + h_d276f502f9;
-        let h_46c6f76c60 = h_23b31f9d1e * ramp_length;
-        let h_dc81db57f3 = h_3292d4d6c7 + h_46c6f76c60;
-        let h_6c77add05b = h_dc81db57f3 * ramp_length;
-        let h_d34ff46912 = h_401103964c + h_6c77add05b;
-        let h_433442638f = h_3133b7405f * h_d34ff46912;
-        let h_c91218e065 = T::c(0.03333333333333333) * h_433442638f;
-        let k_440ff6a34f = h_c91218e065;
+        let h_9fb9d6df1d = h_1259ebabd6 + h_f7248a4e87;
+        let h_2b203429d0 = h_9fb9d6df1d * ramp_length;
+        let h_507f0242ba = h_2b203429d0 + h_3292d4d6c7;
+        let h_5a35529f99 = h_507f0242ba * ramp_length;
+        let h_3d3aed02db = h_401103964c + h_5a35529f99;
+        let h_af773d95d9 = h_3133b7405f * h_3d3aed02db;
+        let h_5c5099f8e0 = T::c(0.03333333333333333) * h_af773d95d9;
+        let k_440ff6a34f = h_5c5099f8e0;
         let k_4410e52206 = h_1fe9c8964e;
         let k_4411fc2e9d = h_68e780515a;
         let k_44176d79c9 = h_c57e2a933e;
@@ -15782,7 +16021,7 @@ impl<T: Real> Prepared<T> {
         let h_b78efd18c2 = T::c(-1.5) * h_cf08ca05be;
         let k_4432d2ba01 = h_b78efd18c2;
         let k_44347ea89e = h_0e81779363;
-        let k_4439aaec7f = h_26aa5a91c1;
+        let k_4439aaec7f = h_35dc481ea8;
         let k_444000b3b2 = h_21e4471d26;
         let k_4444283270 = h_8ddbdcc1b5;
         let k_4449d63c79 = h_0e81779363;
@@ -15818,17 +16057,18 @@ impl<T: Real> Prepared<T> {
         let k_44e2a4c291 = h_a78c525189;
         let k_44e8463492 = h_8ddbdcc1b5;
         let k_44ea83bbdd = h_0e81779363;
-        let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
-        let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
         let h_f8ca6ed2be = T::c(143.0) * ramp_length;
         let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
-        let h_69c76ab054 = T::c(-287.0) * h_2b062210a1;
-        let h_a3dc0dbe11 = h_47231f4f05 + h_69c76ab054;
-        let h_e996edbcfd = h_a3dc0dbe11 * ramp_length;
-        let h_dc27370894 = h_6540788e53 + h_e996edbcfd;
-        let h_fc2ffc2d1d = h_50af629c46 * h_dc27370894;
-        let h_b92c010ad4 = T::c(0.05714285714285714) * h_fc2ffc2d1d;
-        let k_44ef7fb1a6 = h_b92c010ad4;
+        let h_8c1a1dc8b4 = T::c(-287.0) * ramp_support;
+        let h_6875ec9394 = h_8c1a1dc8b4 * h_c0a22ca4b2;
+        let h_c874008f0c = h_47231f4f05 + h_6875ec9394;
+        let h_60d20fe2a5 = h_c874008f0c * ramp_length;
+        let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
+        let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
+        let h_8cd0c7035b = h_60d20fe2a5 + h_6540788e53;
+        let h_4303b3043f = h_50af629c46 * h_8cd0c7035b;
+        let h_9b309b945c = T::c(0.05714285714285714) * h_4303b3043f;
+        let k_44ef7fb1a6 = h_9b309b945c;
         let h_6e91905003 = h_6de98724e1 + h_dbe9b7782f;
         let h_1dd6bedf50 = h_6e91905003 * ramp_length;
         let h_0f47229061 = h_1dd6bedf50 + h_7b51dbce88;
@@ -15852,8 +16092,8 @@ impl<T: Real> Prepared<T> {
         let k_454b12ee3d = h_0e81779363;
         let k_454b77be70 = h_1fe9c8964e;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
-        let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
-        let k_454ba65471 = h_d17cff98a2;
+        let h_2f06bb1b1e = h_57ed585918 * h_9fbc8db05c;
+        let k_454ba65471 = h_2f06bb1b1e;
         let k_454beb3875 = h_1fe9c8964e;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
@@ -15861,7 +16101,7 @@ impl<T: Real> Prepared<T> {
         let k_4550d72aed = h_ed4a788427;
         let k_455199191d = h_c57e2a933e;
         let k_455d4e6522 = h_7277673434;
-        let k_456748513b = h_b93f54af2b;
+        let k_456748513b = h_b0068d098f;
         let h_29922afeb7 = -(h_8690316cae);
         let k_4568c5f441 = h_29922afeb7;
         let k_456b6690c7 = h_db941e9a01;
@@ -15870,12 +16110,20 @@ impl<T: Real> Prepared<T> {
         let k_45742992e8 = h_e13bded230;
         let k_457b07b295 = h_c27bbaa631;
         let k_458045eb71 = h_0e81779363;
+        let k_458c43cf57 = h_4f6e71a2e4;
         let k_459825537f = h_b1f05959b3;
         let h_0efb6fad4a = h_b0834ad65e * h_b34b77f871;
         let k_459826537f = h_0efb6fad4a;
         let k_459827537f = h_b1f05959b3;
         let k_459828537f = h_2f34cecc51;
         let k_459829537f = h_a79235a3c6;
+        let k_45a1d4e6db = h_d8d3c990d3;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d7e6db = h_fae76bebbc;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_56f3f6abbe = h_941a97c971 * h_97afc34a8a;
         let h_78e27aa5b2 = -(h_56f3f6abbe);
         let k_45ab245809 = h_78e27aa5b2;
@@ -15924,25 +16172,25 @@ impl<T: Real> Prepared<T> {
         let k_464cea289b = h_79efdb7b7a;
         let k_4650c232b7 = h_c57e2a933e;
         let h_25f4c3689a = T::c(1566.0) * h_4b195f6f39;
-        let h_aa183c9a3c = T::c(-822.0) * h_97fe3ca776;
-        let h_45d5081adf = h_93ec445ea7 * h_98215528fe;
+        let h_015beec488 = T::c(3.0) * h_38ee93bace;
         let h_e9fd433bae = T::c(44.0) * h_5259e7fcd5;
-        let h_2e78aa8f21 = h_45d5081adf + h_e9fd433bae;
-        let h_c8e97f4899 = h_2e78aa8f21 * ramp_length;
+        let h_30df519f5f = h_015beec488 + h_e9fd433bae;
+        let h_21954669bb = h_30df519f5f * ramp_length;
         let h_da3914d6fa = T::c(59.0) * h_35043c5da3;
-        let h_303417f2e2 = h_c8e97f4899 + h_da3914d6fa;
-        let h_ea45c7f19e = h_303417f2e2 * ramp_length;
-        let h_a65b58cc0d = h_aa183c9a3c + h_ea45c7f19e;
-        let h_acc74e1a85 = h_a65b58cc0d * ramp_length;
-        let h_7702dbaa7e = h_25f4c3689a + h_acc74e1a85;
-        let h_a43f98e629 = h_7702dbaa7e * ramp_length;
+        let h_9324398900 = h_21954669bb + h_da3914d6fa;
+        let h_8dccf3896d = h_9324398900 * ramp_length;
+        let h_aa183c9a3c = T::c(-822.0) * h_97fe3ca776;
+        let h_5599d4e447 = h_8dccf3896d + h_aa183c9a3c;
+        let h_9791c909c0 = h_5599d4e447 * ramp_length;
+        let h_ba51d21fff = h_25f4c3689a + h_9791c909c0;
+        let h_b640634e3e = h_ba51d21fff * ramp_length;
         let h_c1de626445 = T::c(-1170.0) * h_b2bb48f64d;
-        let h_e8578b9edf = h_a43f98e629 + h_c1de626445;
-        let h_5f1ae50baf = h_e8578b9edf * ramp_length;
+        let h_1fd5579623 = h_b640634e3e + h_c1de626445;
+        let h_0edfb8c042 = h_1fd5579623 * ramp_length;
         let h_7643711cfe = T::c(315.0) * h_28f72e2833 * h_7a402b5b5c;
-        let h_7ff6d2d4a1 = h_5f1ae50baf + h_7643711cfe;
-        let h_9f46bcb083 = T::c(-0.002380952380952381) * h_7ff6d2d4a1 * h_80e9e55f50;
-        let k_46557acf28 = h_9f46bcb083;
+        let h_e0a62fa6b0 = h_0edfb8c042 + h_7643711cfe;
+        let h_e189acf6af = T::c(-0.002380952380952381) * h_80e9e55f50 * h_e0a62fa6b0;
+        let k_46557acf28 = h_e189acf6af;
         let k_46658ee910 = h_6e328098a7;
         let k_46746cea23 = h_1fe9c8964e;
         let k_46792cad53 = h_bf42b846d7;
@@ -15962,14 +16210,14 @@ impl<T: Real> Prepared<T> {
         let k_46b53a5229 = h_c57e2a933e;
         let k_46b9bf894d = h_c57e2a933e;
         let k_46c90e8897 = h_df58037708;
-        let h_1f806be38d = T::c(-4.0) * h_4caf691911;
-        let h_3df42500bd = h_1f806be38d + h_2e1d482cea;
-        let h_37576a4904 = h_3df42500bd * ramp_length;
+        let h_2ac9a22ded = T::c(-4.0) * h_e7ed1b7e2d;
+        let h_0bb5f0aa13 = h_2ac9a22ded + h_2e1d482cea;
+        let h_6893ff6e8c = h_0bb5f0aa13 * ramp_length;
         let h_935830ed2d = h_49de9da116 * h_f5407d007e;
-        let h_3c2561c134 = h_37576a4904 + h_935830ed2d;
-        let h_bdc4a21dac = h_3c2561c134 * h_a4c113b7e6;
-        let h_0d91835bae = T::c(0.000462962962962963) * h_bdc4a21dac;
-        let k_46da5e665c = h_0d91835bae;
+        let h_4483ab6e4d = h_6893ff6e8c + h_935830ed2d;
+        let h_ca9a9b83ce = h_4483ab6e4d * h_a4c113b7e6;
+        let h_d0a222edf7 = T::c(0.000462962962962963) * h_ca9a9b83ce;
+        let k_46da5e665c = h_d0a222edf7;
         let k_46e5c94bb9 = h_9c5d099a67;
         let h_b838975413 = h_3eb93a0465 + h_e08e09f032;
         let h_3b4a6a2432 = h_b838975413 * h_fd98ba20ee;
@@ -15979,12 +16227,12 @@ impl<T: Real> Prepared<T> {
         let h_3cffaafd0c = h_6de98724e1 + h_93ec445ea7;
         let h_5e1d99ca6d = h_16bf5b07a1 * h_3cffaafd0c;
         let k_470d257eba = h_5e1d99ca6d;
-        let k_470f9cef11 = h_6b847f0365;
+        let k_470f9cef11 = h_d89d2fb9ca;
         let k_471653f7be = h_5832317bce;
         let k_472e7041f6 = h_1fe9c8964e;
         let k_473e51fb42 = h_c57e2a933e;
         let k_473ee1dfc0 = h_db941e9a01;
-        let k_4749885c81 = h_73d04b4772;
+        let k_4749885c81 = h_4a25595d23;
         let k_475d703f36 = h_35ac32db74;
         let k_475dc47910 = h_e440db9e8a;
         let h_8793907c2c = girder_damping * h_7228565c2c;
@@ -15995,12 +16243,13 @@ impl<T: Real> Prepared<T> {
         let k_477784777e = h_c57e2a933e;
         let k_477a7cea00 = h_68e780515a;
         let k_477bcbdb2e = h_eb53bbb13a;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_477ec8959b = h_d292020d06;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_27a501f5be = h_1266cc0bdc * h_c2258727ec;
+        let k_477ec8959b = h_27a501f5be;
         let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
-        let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
-        let k_477ecb959b = h_c0a83aec78;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_477ecb959b = h_afcac5950b;
         let k_477ecc959b = h_e9749bbabc;
         let k_4781ba0e4a = h_c57e2a933e;
         let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
@@ -16008,8 +16257,9 @@ impl<T: Real> Prepared<T> {
         let k_4782ac297b = h_26e9bf9582;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_e59d76c20d = h_06c5e6df39 * h_75bc08d13f * h_c0a22ca4b2;
-        let k_4785631f4a = h_e59d76c20d;
+        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
+        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
+        let k_4785631f4a = h_67744d1280;
         let k_4788dc8f18 = h_0e81779363;
         let k_479c6ddd72 = h_1fe9c8964e;
         let k_47a2756a64 = h_680523816a;
@@ -16028,7 +16278,7 @@ impl<T: Real> Prepared<T> {
         let k_47e33b7dac = h_0e81779363;
         let k_47ea8c388e = h_2e8bc669e9;
         let k_47ec636d8c = rocket_mass;
-        let k_47fdddc4fe = h_d64da6613e;
+        let k_47fdddc4fe = h_b25e0e5b78;
         let k_480ae8294a = h_01c87a494a;
         let h_97db7ce060 = T::c(-0.011111111111111112) * h_a5b62e3766;
         let k_482e464ba4 = h_97db7ce060;
@@ -16107,7 +16357,7 @@ impl<T: Real> Prepared<T> {
         let k_49bf35fe87 = rocket_mass;
         let k_49c94cdece = h_1fe9c8964e;
         let k_49e31824a5 = h_bf42b846d7;
-        let k_49eb898936 = h_c0f962fffc;
+        let k_49eb898936 = h_73d4486728;
         let k_4a076bbb2e = h_1fe9c8964e;
         let k_4a14f2cbde = h_4f6e71a2e4;
         let k_4a185fda1e = h_21e4471d26;
@@ -16165,8 +16415,11 @@ impl<T: Real> Prepared<T> {
         let h_e5b1987375 = h_024bef8227 * h_acb958e094;
         let k_4b1377c1d2 = h_e5b1987375;
         let k_4b26189766 = h_e4e1dfedef;
-        let h_be6940a1c1 = h_7e8987e6a7 * h_9b9f8b46e9;
-        let k_4b39ec5f0f = h_be6940a1c1;
+        let h_4c9be3ce2c = h_236e147c72 * h_7e8987e6a7;
+        let k_4b39ec5f0f = h_4c9be3ce2c;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
         let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
@@ -16174,11 +16427,8 @@ impl<T: Real> Prepared<T> {
         let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
         let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
         let h_f4770f41ef = h_1cc2914994 * ramp_support;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
-        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
-        let h_f153544c53 = h_f4770f41ef + h_fcef7b1c5f;
-        let k_4b52294c8c = h_f153544c53;
+        let h_dcd9ee77a7 = h_a1ca3f120b + h_f4770f41ef;
+        let k_4b52294c8c = h_dcd9ee77a7;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
@@ -16201,8 +16451,8 @@ impl<T: Real> Prepared<T> {
         let h_a4cc20df38 = h_a78c525189 * h_c75c015ba4;
         let k_4bc363dc85 = h_a4cc20df38;
         let k_4bc56f7c79 = h_bcaa8d1793;
-        let h_048a5f8977 = h_06fe3803f4 * h_398b39123c;
-        let k_4bd22302f9 = h_048a5f8977;
+        let h_476cd2c98d = h_398b39123c * h_8dd1abf24d;
+        let k_4bd22302f9 = h_476cd2c98d;
         let k_4bd6c08d79 = h_1fee1cc90a;
         let k_4bd8cf56c8 = h_1fe9c8964e;
         let k_4bdb5869fd = h_1fe9c8964e;
@@ -16242,6 +16492,8 @@ impl<T: Real> Prepared<T> {
         let k_4c991c5c39 = h_1da98d1ef8;
         let k_4caf09753c = h_0e81779363;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_cc3fb547bd = T::c(-0.32) * h_927fa82737;
+        let k_4cd3a89178 = h_cc3fb547bd;
         let k_4cf219333e = h_0e81779363;
         let k_4cf5f2a450 = h_0e81779363;
         let k_4cf9bc58cf = rocket_mass;
@@ -16258,7 +16510,7 @@ impl<T: Real> Prepared<T> {
         let k_4d3e8d9b01 = h_0e81779363;
         let k_4d4163ce39 = h_2d778736f7;
         let k_4d4260022d = rocket_mass;
-        let k_4d46bb49b8 = h_aa2ab089c3;
+        let k_4d46bb49b8 = h_27e9cf1ad8;
         let k_4d47643868 = h_35ac32db74;
         let k_4d49067451 = h_0e81779363;
         let k_4d497ffcc1 = h_967e269873;
@@ -16271,11 +16523,10 @@ impl<T: Real> Prepared<T> {
         let k_4d74b755d8 = h_f723d41944;
         let k_4d813f5f4d = h_0e81779363;
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
-        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
         let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
         let k_4d8e31e612 = h_083808a2e4;
-        let h_9895c7f899 = h_331104cc68 * h_5b5b6c174c;
-        let k_4d8e32e612 = h_9895c7f899;
+        let h_83707c6a2d = T::c(-4.0) * h_5b5b6c174c * h_ca7438a34b;
+        let k_4d8e32e612 = h_83707c6a2d;
         let k_4d8e33e612 = h_4d1b2a4d84;
         let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
         let k_4d8e34e612 = h_d58599a703;
@@ -16305,20 +16556,20 @@ impl<T: Real> Prepared<T> {
         let k_4e38239908 = h_9d54cd2822;
         let k_4e47f990d8 = h_1fe9c8964e;
         let h_5fcabbcd06 = h_ad223451f5 * h_f5407d007e;
-        let h_aeb1ce054f = h_2d06df38b8 * h_f5407d007e;
         let h_073aee7963 = T::c(15.0) * h_2af7478010;
-        let h_fd10944da1 = h_1f806be38d + h_3f8e133414;
-        let h_7d905b9b8b = h_fd10944da1 * ramp_length;
-        let h_270eafcc8d = h_073aee7963 + h_7d905b9b8b;
-        let h_0146ffb362 = h_270eafcc8d * ramp_length;
+        let h_9c33f5677f = h_2ac9a22ded + h_3f8e133414;
+        let h_f04f4e7436 = h_9c33f5677f * ramp_length;
+        let h_6d8089d97d = h_073aee7963 + h_f04f4e7436;
+        let h_69525a0c7b = h_6d8089d97d * ramp_length;
         let h_8946d0e776 = T::c(69.0) * h_ab05762359;
-        let h_6401845fce = h_0146ffb362 + h_8946d0e776;
-        let h_b93176e594 = h_6401845fce * ramp_length;
-        let h_7faeb5805b = h_aeb1ce054f + h_b93176e594;
-        let h_b9d373feca = h_7faeb5805b * ramp_length;
-        let h_5a684d83f1 = h_5fcabbcd06 + h_b9d373feca;
-        let h_f76cc67dd2 = T::c(0.000013227513227513228) * h_0e0a93b717 * h_5a684d83f1;
-        let k_4e51f59c9f = h_f76cc67dd2;
+        let h_32352ca7ab = h_69525a0c7b + h_8946d0e776;
+        let h_20b8dd64c7 = h_32352ca7ab * ramp_length;
+        let h_aeb1ce054f = h_2d06df38b8 * h_f5407d007e;
+        let h_57ce5d80cd = h_20b8dd64c7 + h_aeb1ce054f;
+        let h_80001b7845 = h_57ce5d80cd * ramp_length;
+        let h_8de8ab0611 = h_5fcabbcd06 + h_80001b7845;
+        let h_3097060da7 = T::c(0.000013227513227513228) * h_0e0a93b717 * h_8de8ab0611;
+        let k_4e51f59c9f = h_3097060da7;
         let h_203ff57a59 = h_966d7a9873 + support_a;
         let h_d3683a395c = -(h_203ff57a59);
         let k_4e5d2de537 = h_d3683a395c;
@@ -16330,7 +16581,6 @@ impl<T: Real> Prepared<T> {
         let h_15e6bd28bc = h_3402405a01 + h_bda407c729;
         let h_0efa1f51d0 = T::c(1.3333333333333333) * h_15e6bd28bc * h_7755beb370;
         let k_4e6fcf869e = h_0efa1f51d0;
-        let h_7cc63866de = T::c(-4.0) * h_79f1264f85;
         let h_f61177efe3 = h_1d375850f3 + h_fec6234107;
         let h_6bb2f47b55 = h_7cc63866de * h_f61177efe3;
         let k_4e6fd0869e = h_6bb2f47b55;
@@ -16382,10 +16632,10 @@ impl<T: Real> Prepared<T> {
         let h_ffbd17054a = h_21c0c2b2d7 * ramp_length;
         let h_3c419a0304 = h_450d01c1f2 + h_ffbd17054a;
         let h_252c7f7499 = h_3c419a0304 * ramp_length;
-        let h_2be7ccd901 = T::c(3.0) * h_31cb4eb31e;
-        let h_f963aedf03 = h_252c7f7499 + h_2be7ccd901;
-        let h_ffa6ce81b2 = h_0d7af4016f * h_f963aedf03;
-        let k_4f0225139e = h_ffa6ce81b2;
+        let h_b9d3b80ab8 = h_5175444006 * h_e295471e08;
+        let h_73d3fcafc1 = h_252c7f7499 + h_b9d3b80ab8;
+        let h_238492a03e = h_0d7af4016f * h_73d3fcafc1;
+        let k_4f0225139e = h_238492a03e;
         let k_4f09dbfa65 = h_1fe9c8964e;
         let k_4f0b7176dd = h_2e8bc669e9;
         let k_4f0e16bb50 = h_c57e2a933e;
@@ -16398,14 +16648,11 @@ impl<T: Real> Prepared<T> {
         let k_4f2192c9bd = rocket_mass;
         let k_4f241b0df4 = h_1fe9c8964e;
         let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
-        let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
-        let h_ec6b490786 = h_35f8ad207f * h_781b9982ba;
-        let k_4f252f3cfb = h_ec6b490786;
+        let h_dd187ec06e = h_839df95eff + h_b24c9d7a41;
+        let h_c253d04f0c = h_35f8ad207f * h_dd187ec06e;
+        let k_4f252f3cfb = h_c253d04f0c;
         let k_4f341c2ab0 = h_c57e2a933e;
         let k_4f37919e8a = h_9525088a27;
         let k_4f37edc2d6 = h_0e81779363;
@@ -16419,8 +16666,9 @@ impl<T: Real> Prepared<T> {
         let k_4f7083b6c1 = h_0e81779363;
         let k_4f7287d427 = h_1fe9c8964e;
         let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
-        let h_a068e12bd2 = h_ca90ec5e20 * h_d5163ead9c;
-        let k_4f84c56889 = h_a068e12bd2;
+        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
+        let h_117a6481ad = T::c(-6.0) * h_405d722fd4;
+        let k_4f84c56889 = h_117a6481ad;
         let k_4f8710b2cc = h_0e81779363;
         let k_4f87ace547 = h_4f6e71a2e4;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
@@ -16444,23 +16692,23 @@ impl<T: Real> Prepared<T> {
         let k_4fe7238cb5 = h_c57e2a933e;
         let k_4ff01ec871 = rocket_mass;
         let k_4ff3b0cec7 = h_1fe9c8964e;
-        let h_6dd3dd0781 = T::c(40.0) * h_b2bb48f64d;
-        let h_6611b29755 = T::c(-64.0) * h_35043c5da3;
-        let h_bea91683cc = T::c(-10.0) * h_5259e7fcd5;
-        let h_6cad370099 = h_58d0e73a59 + h_bea91683cc;
-        let h_f22c6a71f8 = h_6cad370099 * ramp_length;
-        let h_9fe1696960 = h_6611b29755 + h_f22c6a71f8;
-        let h_2c0d51b1e3 = h_9fe1696960 * ramp_length;
-        let h_d9e402cf4b = T::c(162.0) * h_97fe3ca776;
-        let h_5937f098e3 = h_2c0d51b1e3 + h_d9e402cf4b;
-        let h_1bcbbffea0 = h_5937f098e3 * ramp_length;
         let h_2c65a0e562 = T::c(-137.0) * h_4b195f6f39;
-        let h_f2f1c1ed3f = h_1bcbbffea0 + h_2c65a0e562;
-        let h_daed9b228a = h_f2f1c1ed3f * ramp_length;
-        let h_3e35770142 = h_6dd3dd0781 + h_daed9b228a;
-        let h_a26b79570d = h_3e35770142 * h_5b6e6d7aeb;
-        let h_46610975bd = T::c(-0.007142857142857143) * h_a26b79570d;
-        let k_4ffdd03b24 = h_46610975bd;
+        let h_bea91683cc = T::c(-10.0) * h_5259e7fcd5;
+        let h_239f148514 = h_b4671a3967 + h_bea91683cc;
+        let h_0e3dcd6378 = h_239f148514 * ramp_length;
+        let h_6611b29755 = T::c(-64.0) * h_35043c5da3;
+        let h_23cb002011 = h_0e3dcd6378 + h_6611b29755;
+        let h_87a6c20817 = h_23cb002011 * ramp_length;
+        let h_d9e402cf4b = T::c(162.0) * h_97fe3ca776;
+        let h_cca9f483f6 = h_87a6c20817 + h_d9e402cf4b;
+        let h_b0cd84dcac = h_cca9f483f6 * ramp_length;
+        let h_1f9731aaf1 = h_2c65a0e562 + h_b0cd84dcac;
+        let h_10d678e3fa = h_1f9731aaf1 * ramp_length;
+        let h_6dd3dd0781 = T::c(40.0) * h_b2bb48f64d;
+        let h_90a2ee0406 = h_10d678e3fa + h_6dd3dd0781;
+        let h_915c933ad7 = h_5b6e6d7aeb * h_90a2ee0406;
+        let h_083b71d36b = T::c(-0.007142857142857143) * h_915c933ad7;
+        let k_4ffdd03b24 = h_083b71d36b;
         let k_5002327fc2 = h_0e81779363;
         let k_501077c315 = rocket_mass;
         let k_501380e692 = rocket_mass;
@@ -16507,8 +16755,8 @@ impl<T: Real> Prepared<T> {
         let k_50e390151c = h_1fe9c8964e;
         let k_51059c8b6a = h_0c6601f26d;
         let k_511e4cceaa = h_f723d41944;
-        let h_16acf1b3d3 = T::c(0.03333333333333333) * h_95a2a4291a;
-        let k_51219514f2 = h_16acf1b3d3;
+        let h_11afbf23c9 = T::c(0.03333333333333333) * h_d973f85496;
+        let k_51219514f2 = h_11afbf23c9;
         let h_c248cec516 = h_0babdb56ae * h_d2aa4dbed9;
         let k_51307caba5 = h_c248cec516;
         let k_51375d0c34 = h_c57e2a933e;
@@ -16543,6 +16791,7 @@ impl<T: Real> Prepared<T> {
         let h_f2aefe1f8d = T::c(-72.0) * ramp_support;
         let h_368e7add53 = h_7cedef8978 + h_f2aefe1f8d;
         let h_87a5a933e9 = h_368e7add53 * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_51c451d8e7 = h_87a5a933e9 + h_eb42354466;
         let h_b4bc72f652 = T::c(-0.3333333333333333) * h_5b6e6d7aeb;
         let h_71fe213d18 = h_51c451d8e7 * h_b4bc72f652;
@@ -16621,18 +16870,11 @@ impl<T: Real> Prepared<T> {
         let k_52d7d3f8c7 = h_3d6d123e00;
         let k_52e0845c91 = h_1fe9c8964e;
         let k_52e1d1635d = h_1da98d1ef8;
-        let h_abb9e351df = h_8bda594220 * h_dc27370894;
-        let k_52e3dcd66b = h_abb9e351df;
+        let h_da3e2eef84 = h_8bda594220 * h_8cd0c7035b;
+        let k_52e3dcd66b = h_da3e2eef84;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
         let k_52f32d040c = rocket_mass;
-        let h_a5987be724 = T::c(-216.0) * h_a63344df6f;
-        let k_5304401e89 = h_a5987be724;
-        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
-        let k_5304411e89 = h_3f3c0afead;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
-        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
-        let k_5304431e89 = h_267e7ec33e;
         let k_53048928b5 = h_eb53bbb13a;
         let k_531d34b15a = h_1fe9c8964e;
         let k_5324a87cf7 = h_35ac32db74;
@@ -16644,7 +16886,7 @@ impl<T: Real> Prepared<T> {
         let k_5356bfd7ed = h_0e81779363;
         let k_5365a69986 = rocket_mass;
         let k_5370fa008d = h_0e81779363;
-        let k_537fe45813 = h_7c5bb3db6d;
+        let k_537fe45813 = h_3c9a6dea2e;
         let k_538e915a15 = h_1fe9c8964e;
         let k_5396af98b6 = h_1fe9c8964e;
         let k_53af721c0f = h_5361d08556;
@@ -16669,7 +16911,7 @@ impl<T: Real> Prepared<T> {
         let k_541587beb7 = rocket_mass;
         let k_5421ec13f8 = h_0e81779363;
         let k_542b50c05a = h_4f6e71a2e4;
-        let k_5437063aab = h_579e6d664b;
+        let k_5437063aab = h_7e44f9b521;
         let k_543a5709f6 = h_1fe9c8964e;
         let k_544096987a = h_1fe9c8964e;
         let h_97ce58d482 = h_16bb0c2146 * h_97afc34a8a * h_c1c5c3a5ac;
@@ -16720,13 +16962,11 @@ impl<T: Real> Prepared<T> {
         let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
         let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
         let k_551002d3be = h_2a484183a0;
-        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
         let h_c70e0961f3 = h_80b540e694 + h_c75e6a871e;
         let h_3f9c684b53 = h_c70e0961f3 * ramp_length;
         let h_58b0887041 = h_3f9c684b53 + h_e63c9c4f74;
         let h_6a66460471 = T::c(-0.004761904761904762) * h_58b0887041 * h_a4c113b7e6;
         let k_551005d3be = h_6a66460471;
-        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
         let h_2fc7001c93 = h_80b540e694 + h_df2d6a7c67;
         let h_6f2e5caed0 = h_2fc7001c93 * ramp_length;
         let h_b9d7397d26 = h_6f2e5caed0 + h_e63c9c4f74;
@@ -16810,17 +17050,19 @@ impl<T: Real> Prepared<T> {
         let k_56690e974b = rocket_mass;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
-        let k_566b0e13a0 = h_7260ba8a54;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
-        let h_e95d01591f = -(h_4caf691911);
-        let h_c602293869 = h_2e1d482cea + h_e95d01591f;
-        let h_9118575757 = h_c602293869 * ramp_length;
-        let h_d17345e404 = h_2a4d71cd36 + h_9118575757;
-        let h_46f25a3e4b = h_d17345e404 * ramp_length;
-        let h_cfed17bd4b = h_03ab05a43e + h_46f25a3e4b;
-        let h_12d42f6eb1 = T::c(-0.00009259259259259259) * h_c1578ba6c4 * h_cfed17bd4b;
-        let k_5672f05a11 = h_12d42f6eb1;
+        let h_af1ee6aefd = -(h_e7ed1b7e2d);
+        let h_866f6d3e73 = h_2e1d482cea + h_af1ee6aefd;
+        let h_5e87437d52 = h_866f6d3e73 * ramp_length;
+        let h_8492a44a76 = h_2a4d71cd36 + h_5e87437d52;
+        let h_35aa577112 = h_8492a44a76 * ramp_length;
+        let h_58d56f9e64 = h_03ab05a43e + h_35aa577112;
+        let h_a48063e807 = T::c(-0.00009259259259259259) * h_58d56f9e64 * h_c1578ba6c4;
+        let k_5672f05a11 = h_a48063e807;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567be10055 = rocket_mass;
         let k_5692d97a86 = h_9131c2793d;
         let k_56a4c4562a = h_1fe9c8964e;
@@ -16829,8 +17071,8 @@ impl<T: Real> Prepared<T> {
         let k_56a9d6e58c = h_0e81779363;
         let k_56ac3c52a6 = rocket_mass;
         let h_a68c3809b4 = h_687fb4401f * h_79f1264f85;
-        let h_6cc60e4d97 = h_7ff6d2d4a1 * h_a68c3809b4;
-        let k_56ad7a2e67 = h_6cc60e4d97;
+        let h_f227c87411 = h_a68c3809b4 * h_e0a62fa6b0;
+        let k_56ad7a2e67 = h_f227c87411;
         let k_56b12b6cbb = h_1fe9c8964e;
         let k_56b7e7d8e8 = h_1fe9c8964e;
         let k_56be0e688b = h_14bd3e67c9;
@@ -16883,16 +17125,7 @@ impl<T: Real> Prepared<T> {
         let k_5734e7f6c4 = h_35ac32db74;
         let k_573e644831 = h_0e81779363;
         let k_5741292a5d = h_0e81779363;
-        let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let k_575ce5e652 = h_f07bf053a0;
-        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
-        let k_575ce6e652 = h_80964c2109;
-        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
-        let k_575ce7e652 = h_03ff450f43;
-        let h_ff357421f9 = h_8a72ea4426 * h_e62adfdcff;
-        let k_575ce8e652 = h_ff357421f9;
-        let k_575cece652 = h_f91dbb0a8f;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
         let k_577867e72e = h_1fe9c8964e;
@@ -16901,35 +17134,32 @@ impl<T: Real> Prepared<T> {
         let k_578870311e = h_1fe9c8964e;
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
-        let h_b2f316c0e2 = h_28a8aad02e * h_84c2bba14a;
-        let k_57a6e0ed8d = h_b2f316c0e2;
+        let h_f933cf913f = h_7d6efc68cc * h_84c2bba14a;
+        let k_57a6e0ed8d = h_f933cf913f;
         let h_5634b1b89c = h_524f081318 * h_6fa570b832;
-        let h_bbc6e151c1 = T::c(-287.0) * ramp_damping;
-        let h_c5751a4904 = h_8cf0c3a677 * h_bbc6e151c1;
+        let h_41ce83f237 = h_6fa570b832 * h_8c1a1dc8b4;
         let h_dcb3dd7093 = h_6fa570b832 * h_f8ca6ed2be;
-        let h_273271a2e4 = h_c5751a4904 + h_dcb3dd7093;
-        let h_b5c826a01f = h_273271a2e4 * ramp_length;
-        let h_10e2190988 = h_5634b1b89c + h_b5c826a01f;
-        let h_fec7ef4364 = h_10e2190988 * h_8bda594220;
-        let k_57a6e1ed8d = h_fec7ef4364;
-        let h_1595cc7416 = h_8cf0c3a677 * ramp_damping;
+        let h_d9fa959ee0 = h_41ce83f237 + h_dcb3dd7093;
+        let h_6175b0270d = h_d9fa959ee0 * ramp_length;
+        let h_1b88ed37d1 = h_5634b1b89c + h_6175b0270d;
+        let h_7ad856a0cb = h_1b88ed37d1 * h_8bda594220;
+        let k_57a6e1ed8d = h_7ad856a0cb;
+        let h_31b5ed35ad = h_6fa570b832 * ramp_support;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
-        let h_5038f77ea9 = h_1595cc7416 + h_6c61c495a9;
-        let h_088a4348ac = h_5038f77ea9 * h_ee448f11f7;
-        let k_57a6e2ed8d = h_088a4348ac;
+        let h_8da9d2ce7b = h_31b5ed35ad + h_6c61c495a9;
+        let h_e494f068b7 = h_8da9d2ce7b * h_ee448f11f7;
+        let k_57a6e2ed8d = h_e494f068b7;
         let h_2fe6e23a5d = h_6fa570b832 * h_77c8e3be9f;
-        let h_37b6a79163 = -(ramp_damping);
-        let h_73bc91c0e4 = h_37b6a79163 * h_8cf0c3a677;
-        let h_f6ab7ec065 = h_6c61c495a9 + h_73bc91c0e4;
-        let h_3200776c1c = h_f6ab7ec065 * ramp_length;
-        let h_f4e1b4e988 = h_2fe6e23a5d + h_3200776c1c;
-        let h_e64198b54a = h_e004a6fd8f * h_f4e1b4e988;
-        let k_57a6e3ed8d = h_e64198b54a;
-        let k_57a6e5ed8d = h_57b158d632;
+        let h_fd2d3eea68 = h_3d4163b9a1 * h_6fa570b832;
+        let h_ac4b267bde = h_6c61c495a9 + h_fd2d3eea68;
+        let h_ca20990443 = h_ac4b267bde * ramp_length;
+        let h_7e521c1205 = h_2fe6e23a5d + h_ca20990443;
+        let h_4f1b5a5914 = h_7e521c1205 * h_e004a6fd8f;
+        let k_57a6e3ed8d = h_4f1b5a5914;
+        let k_57a6e5ed8d = h_155ceb7182;
         let k_57a884c2d2 = rocket_mass;
         let k_57ab313e53 = h_8ddbdcc1b5;
         let k_57ba383d86 = h_b31ac59d2e;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -16941,8 +17171,8 @@ impl<T: Real> Prepared<T> {
         let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
-        let k_57f2f0def9 = h_50cc29dd68;
+        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
+        let k_57f2f0def9 = h_a1e810f15a;
         let k_57f2f1def9 = h_7e0c3383e6;
         let k_57f9d10481 = rocket_mass;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
@@ -16953,12 +17183,12 @@ impl<T: Real> Prepared<T> {
         let h_78caf03d7a = h_80dc25f3a1 * h_fb9e80ee41;
         let k_57fbd1f1c4 = h_78caf03d7a;
         let k_57fc8b9d81 = h_c248cec516;
-        let k_580851470b = h_652e9ea77f;
+        let k_580851470b = h_ffba6863f3;
         let k_580d6ca9ae = h_1fe9c8964e;
-        let k_580ff60dc3 = h_38494ba826;
-        let h_e67c716774 = h_138d029816 + h_e740014ceb;
-        let h_7a5d5da37c = h_160e238d22 * h_e67c716774;
-        let k_581520c282 = h_7a5d5da37c;
+        let k_580ff60dc3 = h_427c920b41;
+        let h_90a31baea6 = h_839df95eff + h_e740014ceb;
+        let h_02996ab6e0 = h_160e238d22 * h_90a31baea6;
+        let k_581520c282 = h_02996ab6e0;
         let k_581b30c1fe = h_0e81779363;
         let k_581beea6a4 = h_1fe9c8964e;
         let k_5827697a02 = h_1fe9c8964e;
@@ -17034,18 +17264,16 @@ impl<T: Real> Prepared<T> {
         let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
         let k_59487ce716 = h_d1570b8c9d;
         let k_595d0b0707 = h_fbf402d52b;
-        let k_59654099b2 = h_2199a9c853;
+        let k_59654099b2 = h_e7755f9922;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
-        let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
         let k_598d057b41 = h_5a85191e1e;
         let k_598d067b41 = h_97d31ea50d;
-        let h_b4e00514ce = h_959a615a30 * h_e3a831c400;
-        let k_598d0b7b41 = h_b4e00514ce;
-        let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
+        let h_6d7e0a8d76 = T::c(-6.0) * h_057fa0c52a;
+        let k_598d0b7b41 = h_6d7e0a8d76;
         let k_598d0c7b41 = h_94edcb2c3f;
         let k_598e7c55b7 = rocket_mass;
-        let k_5993664321 = h_26aa5a91c1;
+        let k_5993664321 = h_35dc481ea8;
         let k_59944306bc = h_c57e2a933e;
         let k_5994c47584 = h_5832317bce;
         let k_599d2d3858 = h_0e81779363;
@@ -17059,12 +17287,11 @@ impl<T: Real> Prepared<T> {
         let k_59e46d6b6d = rocket_mass;
         let k_59e8e68344 = h_0c6601f26d;
         let k_59ecc4bddd = h_36b281030b;
-        let h_655e6bd8a4 = h_36dc37814a * h_7a402b5b5c;
-        let h_461c5e603b = h_655e6bd8a4 + h_c8997e4749;
-        let h_c73e92a0c4 = h_461c5e603b * ramp_length;
-        let h_f86dbd2306 = h_3bb1ab4586 + h_c73e92a0c4;
-        let h_f509bf12b6 = h_9b2d60f1ed * h_f86dbd2306;
-        let k_59eeda7737 = h_f509bf12b6;
+        let h_bdf278858e = h_2d189c7aa9 + h_c8997e4749;
+        let h_cec2b3ee3d = h_bdf278858e * ramp_length;
+        let h_29ae5e09db = h_3bb1ab4586 + h_cec2b3ee3d;
+        let h_5e7927b6ae = h_29ae5e09db * h_9b2d60f1ed;
+        let k_59eeda7737 = h_5e7927b6ae;
         let k_59fda21251 = h_4f6e71a2e4;
         let k_5a011d98b9 = h_21e4471d26;
         let k_5a0d2c9068 = h_1fe9c8964e;
@@ -17075,15 +17302,15 @@ impl<T: Real> Prepared<T> {
         let k_5a224328c3 = h_c57e2a933e;
         let k_5a251a3886 = h_e13bded230;
         let k_5a28f315e9 = h_6196ea330e;
-        let h_7b60325d41 = T::c(8.8) * h_b993f2de82;
-        let k_5a2c05d66e = h_7b60325d41;
+        let h_c5b19f00f9 = h_84c2bba14a * h_f95a41e4f7;
+        let k_5a2c05d66e = h_c5b19f00f9;
         let k_5a2cd9c883 = rocket_mass;
         let k_5a355819eb = h_a78c525189;
         let k_5a3f02cae3 = h_42082e17a7;
         let k_5a3f1f68a2 = h_0e81779363;
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a470ac555 = h_0e81779363;
-        let k_5a4bbc55ba = h_d64da6613e;
+        let k_5a4bbc55ba = h_b25e0e5b78;
         let k_5a4caae0f8 = h_4d007922bb;
         let k_5a51a1afb9 = h_d38f696e5b;
         let k_5a5377bc12 = rocket_mass;
@@ -17106,17 +17333,9 @@ impl<T: Real> Prepared<T> {
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ac45467bc = h_4f6e71a2e4;
         let k_5ad599cc9c = h_5249c27cc6;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
-        let k_5ad8f8d92c = h_01bf1180a6;
-        let k_5ad8f9d92c = h_f703b2a959;
-        let h_66104d1af9 = h_8766806f45 * h_e62adfdcff;
-        let k_5ad8fad92c = h_66104d1af9;
-        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
-        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
-        let k_5ae2082880 = h_2199a9c853;
-        let k_5ae6e86557 = h_a0aed43cf9;
+        let k_5ae2082880 = h_e7755f9922;
+        let k_5ae6e86557 = h_26cb57120c;
         let h_0f1fe8925b = T::c(0.0004329004329004329) * h_2eddda727f;
         let k_5ae8c8fe9d = h_0f1fe8925b;
         let k_5af02d3663 = h_db941e9a01;
@@ -17144,6 +17363,7 @@ impl<T: Real> Prepared<T> {
         let h_28785c973a = T::c(-0.16666666666666666) * h_373681a6a8;
         let k_5b9a5e363e = h_28785c973a;
         let k_5ba541b7e4 = h_0e81779363;
+        let k_5bb3652f85 = rocket_mass;
         let k_5bbed2f691 = rocket_mass;
         let k_5bc1b06488 = h_1fe9c8964e;
         let k_5bc26297fd = h_1fe9c8964e;
@@ -17155,9 +17375,6 @@ impl<T: Real> Prepared<T> {
         let k_5bfe977bd4 = h_7c0a14ba7f;
         let h_2ef15e33b2 = T::c(72.0) * h_919cbba54a;
         let k_5c03bfc9f1 = h_2ef15e33b2;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_5c062c1784 = h_69d7c943b6;
         let k_5c07862b6b = h_e440db9e8a;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
@@ -17179,7 +17396,7 @@ impl<T: Real> Prepared<T> {
         let k_5c9cd18ec3 = h_95f41ae3de;
         let k_5c9cd28ec3 = h_4558e3704c;
         let k_5ca08abff2 = h_1fe9c8964e;
-        let k_5cabd365e9 = h_ebec85abef;
+        let k_5cabd365e9 = h_86b845b7fe;
         let k_5caf725315 = h_1fe9c8964e;
         let k_5cbf98e277 = h_c57e2a933e;
         let k_5cc1a09327 = h_c57e2a933e;
@@ -17202,11 +17419,6 @@ impl<T: Real> Prepared<T> {
         let k_5d35e26df4 = h_e2d798002a;
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421bd49e = h_fe98f79ecb;
-        let k_5d421cd49e = h_8c7773effb;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_60ff22d6da;
         let k_5d4bb49e60 = h_14bd3e67c9;
         let k_5d5b56d913 = h_36b281030b;
         let k_5d605ede3f = h_35ac32db74;
@@ -17243,6 +17455,88 @@ impl<T: Real> Prepared<T> {
         let k_5dee3b7a5d = h_7d8b9a1c44;
         let k_5df43c1bb0 = h_36b281030b;
         let k_5df98aaa23 = h_c57e2a933e;
+        let h_699b66d2ab = T::c(32.0) * h_4f1a6a19ff;
+        let h_d432d8e87a = T::c(1512.0) * h_815b3cd6b2;
+        let h_5d07b136f6 = T::c(3780.0) * h_651ec603d0;
+        let h_c25d13cada = T::c(35703.0) * h_1fee1cc90a;
+        let h_e0bcbc261f = T::c(-52136.0) * h_9dcd04426b;
+        let h_98e28e45d8 = h_c25d13cada + h_e0bcbc261f;
+        let h_3603355010 = h_98e28e45d8 * ramp_length;
+        let h_77eda7d963 = T::c(5103.0) * h_b04482ee9e;
+        let h_6ff875d9fb = h_3603355010 + h_77eda7d963;
+        let h_2b4412b8fb = h_6ff875d9fb * ramp_length;
+        let h_c27955ffb9 = T::c(5670.0) * h_29f88c6087;
+        let h_a0c4165d1c = h_2b4412b8fb + h_c27955ffb9;
+        let h_bf0aac5a01 = h_a0c4165d1c * ramp_length;
+        let h_222e5c7ba1 = h_5d07b136f6 + h_bf0aac5a01;
+        let h_faed3f0612 = h_222e5c7ba1 * ramp_length;
+        let h_ffc25a44a4 = h_d432d8e87a + h_faed3f0612;
+        let h_11931365ad = h_ffc25a44a4 * ramp_length;
+        let h_cac58a30c4 = T::c(336.0) * h_5c40cb00c0;
+        let h_3c38cbfe7b = h_11931365ad + h_cac58a30c4;
+        let h_7187a6450e = h_3c38cbfe7b * ramp_length;
+        let h_fd573c7acb = h_699b66d2ab + h_7187a6450e;
+        let h_dd8505b212 = T::c(-0.000001219047619047619) * h_fd573c7acb;
+        let k_5e1296d25f = h_dd8505b212;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_32fbe4a055 = T::c(540.0) * h_651ec603d0;
+        let h_1d44ff9adc = T::c(-8646.0) * h_9dcd04426b;
+        let h_88ffa27584 = T::c(5651.0) * h_1fee1cc90a;
+        let h_b6a4d20371 = h_1d44ff9adc + h_88ffa27584;
+        let h_0eceb637f8 = h_b6a4d20371 * ramp_length;
+        let h_2e2a49d0f1 = h_0eceb637f8 + h_43ddcd6adb;
+        let h_3020ee9d18 = h_2e2a49d0f1 * ramp_length;
+        let h_63bf32e0b2 = T::c(1080.0) * h_29f88c6087;
+        let h_4709696275 = h_3020ee9d18 + h_63bf32e0b2;
+        let h_8a53e82cb4 = h_4709696275 * ramp_length;
+        let h_4b8e151233 = h_32fbe4a055 + h_8a53e82cb4;
+        let h_8b1b7c87af = h_4b8e151233 * ramp_length;
+        let h_47449a38e5 = h_28734fd302 + h_8b1b7c87af;
+        let h_fb0a37e71d = h_47449a38e5 * ramp_length;
+        let h_b6e2b96e0b = h_aff05b5da6 + h_fb0a37e71d;
+        let h_4961ffb47d = T::c(-0.000008533333333333334) * h_b6e2b96e0b;
+        let k_5e1299d25f = h_4961ffb47d;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e15c042d2 = h_0e81779363;
         let k_5e197795b5 = h_1fe9c8964e;
         let k_5e1d140ddc = h_c57e2a933e;
@@ -17277,10 +17571,11 @@ impl<T: Real> Prepared<T> {
         let k_5eda073f94 = rocket_mass;
         let k_5edb3ad61c = h_fc69cb6b99;
         let k_5ef280ec5c = h_21e4471d26;
-        let k_5ef3e0fad6 = h_9f46bcb083;
+        let k_5ef3e0fad6 = h_e189acf6af;
         let k_5efc40ee5c = h_c57e2a933e;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f35f5112c = h_e440db9e8a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
@@ -17294,8 +17589,8 @@ impl<T: Real> Prepared<T> {
         let k_5f68f87ad4 = h_4f6e71a2e4;
         let k_5f73c1e3fa = h_c57e2a933e;
         let k_5f7ce9f9ed = h_0e81779363;
-        let h_3210d62eaa = h_af06ddaa11 * h_f86dbd2306;
-        let k_5f8570e9a6 = h_3210d62eaa;
+        let h_c574282b26 = h_29ae5e09db * h_af06ddaa11;
+        let k_5f8570e9a6 = h_c574282b26;
         let k_5f8ba70563 = h_c57e2a933e;
         let k_5f8bcf3eb5 = h_f723d41944;
         let k_5f8efd8a90 = h_4f6e71a2e4;
@@ -17303,7 +17598,7 @@ impl<T: Real> Prepared<T> {
         let k_5f955aeb1f = h_63cf1e18a9;
         let k_5f9b088603 = h_c57e2a933e;
         let k_5fa0e9c534 = h_072857ccf1;
-        let k_5fa9bd358c = h_a1f451b53a;
+        let k_5fa9bd358c = h_81b5ec1ecd;
         let k_5fbb9ec230 = h_1fe9c8964e;
         let k_5fcc0aa662 = h_4d8cd32271;
         let k_5fdaf46d9c = rocket_mass;
@@ -17313,7 +17608,7 @@ impl<T: Real> Prepared<T> {
         let k_5ff19d129e = h_30681fcf3b;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
-        let k_5fff2dc21c = h_26aa5a91c1;
+        let k_5fff2dc21c = h_35dc481ea8;
         let k_600198aad7 = girder_arm;
         let k_60090b80b5 = h_36b281030b;
         let k_6013f2355f = h_1fe9c8964e;
@@ -17323,9 +17618,8 @@ impl<T: Real> Prepared<T> {
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_6034036009 = h_9bb6fa4ace;
+        let k_6034036009 = h_eb604cf63d;
         let k_6042ed9fef = h_0e81779363;
-        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6059882543 = h_6e328098a7;
         let k_605d811bfd = h_e440db9e8a;
@@ -17341,8 +17635,8 @@ impl<T: Real> Prepared<T> {
         let k_60aa4b0428 = h_0e81779363;
         let k_60b17fa53c = h_6d86ecf403;
         let k_60b330ed54 = h_1fe9c8964e;
-        let h_b0db85eb86 = T::c(0.00009259259259259259) * h_0246ec1e11;
-        let k_60c78afe94 = h_b0db85eb86;
+        let h_a8828d0166 = T::c(0.00009259259259259259) * h_72f5311905;
+        let k_60c78afe94 = h_a8828d0166;
         let k_60cb915bba = h_0e81779363;
         let k_60d2b7c8d4 = h_680523816a;
         let k_60d42db0e5 = h_4927dce37d;
@@ -17390,9 +17684,9 @@ impl<T: Real> Prepared<T> {
         let k_61d25b8a55 = h_71fb84c7f7;
         let k_61d25c8a55 = h_7833f6f99f;
         let k_61d25d8a55 = h_2986915827;
-        let k_61d38f1426 = h_5127725d6d;
+        let k_61d38f1426 = h_4a31b72d6b;
         let k_61d8f350c2 = h_35ac32db74;
-        let k_61db447832 = h_5af0a4c6de;
+        let k_61db447832 = h_39a664b490;
         let k_61e0cdb159 = rocket_mass;
         let k_61e33fd3bb = h_0e81779363;
         let k_61eed20674 = h_0e81779363;
@@ -17401,7 +17695,7 @@ impl<T: Real> Prepared<T> {
         let k_61fd272f0a = pivot_z;
         let k_62028b53d4 = h_75373af58b;
         let k_6206aee619 = h_1fe9c8964e;
-        let k_62078bd7b1 = h_160479d017;
+        let k_62078bd7b1 = h_3761dd6ff1;
         let h_414031f658 = T::c(-0.005555555555555556) * h_ae146feff6;
         let k_62092a7191 = h_414031f658;
         let h_a8bb552b1a = h_4a62741d6a * h_c9aa5413ee;
@@ -17411,11 +17705,25 @@ impl<T: Real> Prepared<T> {
         let k_6222e556cd = h_bcaa8d1793;
         let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_7b08476896 = h_445ac66ced * h_c22c1f3f3a;
+        let k_6232c899f4 = h_7b08476896;
+        let h_8d92df6ed0 = h_403ee1e978 * h_445ac66ced;
+        let k_6232c999f4 = h_8d92df6ed0;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_6234e42b0b = h_0c6601f26d;
         let k_6237f45e57 = h_9832962443;
         let k_6238417764 = h_c5fef3dd1e;
         let k_6239542b7a = h_0e81779363;
-        let k_62408605fd = h_c33ebdcc09;
+        let k_62408605fd = h_4202ed08e8;
         let k_62465240fe = rocket_mass;
         let k_6247c2c35d = h_e440db9e8a;
         let k_6248e99980 = h_21e4471d26;
@@ -17436,7 +17744,7 @@ impl<T: Real> Prepared<T> {
         let k_6289cf7ead = rocket_mass;
         let k_628c68eee9 = h_35ac32db74;
         let k_6294a23e42 = h_1fe9c8964e;
-        let k_629adf2a11 = h_f76cc67dd2;
+        let k_629adf2a11 = h_3097060da7;
         let h_c9fa04dd50 = T::c(-2.0) * h_e0a3ef142e;
         let k_62aba317d1 = h_c9fa04dd50;
         let k_62aba417d1 = h_fbc7554c3c;
@@ -17462,7 +17770,7 @@ impl<T: Real> Prepared<T> {
         let h_b0a395efea = h_5590ed627d + h_98215528fe;
         let k_631e5a0302 = h_b0a395efea;
         let k_631e5de06a = h_eb53bbb13a;
-        let k_6321a5877a = h_0b5ca45f63;
+        let k_6321a5877a = h_e3fe4b70c3;
         let k_632b9b0100 = h_0e81779363;
         let k_632e224fed = h_1fe9c8964e;
         let k_6338092d5a = h_0e81779363;
@@ -17477,12 +17785,9 @@ impl<T: Real> Prepared<T> {
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
-        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
-        let k_639f967c68 = h_2611bf8779;
-        let k_639f977c68 = h_949cfcc355;
-        let k_63a0f8a0a5 = h_07f01c7cc8;
+        let k_63a0f8a0a5 = h_e73d6fedc8;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_665a02d4b1;
+        let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -17503,12 +17808,14 @@ impl<T: Real> Prepared<T> {
         let k_645fd2ff7e = h_1fe9c8964e;
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6473f69c46 = h_7277673434;
         let k_6477632314 = h_0e81779363;
-        let k_6478d8e4ea = h_7c5bb3db6d;
+        let k_6478d8e4ea = h_3c9a6dea2e;
         let k_647f717062 = h_a15ec9bddb;
         let k_647fc1412d = h_fcc68df7f1;
-        let k_648a57f7f6 = h_c33ebdcc09;
+        let k_648a57f7f6 = h_4202ed08e8;
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64934bf698 = h_bcaa8d1793;
         let h_0110bc24c4 = T::c(-0.000462962962962963) * h_8c67612977;
@@ -17521,49 +17828,19 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
-        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
-        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
-        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
-        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
-        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
-        let h_dd8511e04b = h_bd0ae0df36 * h_c0a22ca4b2;
-        let h_837b2aaa96 = h_4edbfa0719 + h_dd8511e04b;
-        let h_a20b268f90 = h_837b2aaa96 * ramp_length;
-        let h_0ccb0f8a49 = h_4ce1821db1 + h_a20b268f90;
-        let h_f1408ede89 = h_0ccb0f8a49 * ramp_length;
-        let h_46c475368e = h_80d8bb6bbd + h_f1408ede89;
-        let h_cc60ee3869 = h_29410af7f8 * h_46c475368e;
-        let k_64ded10da2 = h_cc60ee3869;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_312ec6b587 = h_c0a22ca4b2 * h_f4c90ee807;
-        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
-        let h_a4c7eff137 = h_312ec6b587 + h_8dc0616862;
-        let h_0e21e0c176 = h_a4c7eff137 * ramp_length;
-        let h_f8ae37858b = h_c0a22ca4b2 * h_e17f6e2913;
-        let h_bed01dc0c9 = h_0e21e0c176 + h_f8ae37858b;
-        let h_32d814c4c0 = h_1f9a5055c7 * h_bed01dc0c9;
-        let k_64ded20da2 = h_32d814c4c0;
-        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
-        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
-        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
-        let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
-        let k_64e1ac487a = h_07f01c7cc8;
+        let k_64e1ac487a = h_e73d6fedc8;
         let k_64e4cdd727 = h_0e81779363;
         let k_64fcc4ac93 = h_0e81779363;
         let k_64fdbe87e8 = h_1fe9c8964e;
         let k_650c1e7e6d = rocket_mass;
         let k_6516e4e643 = h_2d778736f7;
-        let k_6517f9d77b = h_652e9ea77f;
+        let k_6517f9d77b = h_ffba6863f3;
         let k_65205389a2 = h_e440db9e8a;
         let k_65268079c4 = h_ccbed13ec8;
         let k_652fb87bd5 = h_bca96e44b7;
         let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
+        let k_654a1270e3 = h_1fe9c8964e;
         let k_6552b1ade0 = h_c57e2a933e;
         let k_6553046c99 = h_0e81779363;
         let k_6554d7a156 = h_0e81779363;
@@ -17582,26 +17859,6 @@ impl<T: Real> Prepared<T> {
         let h_f8f8e38154 = h_544aa7e4c7 * h_73d5722f6c;
         let k_658cff0f5d = h_f8f8e38154;
         let k_6599e757e6 = rocket_mass;
-        let k_659fd91b53 = h_69143a0c77;
-        let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
-        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
-        let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
-        let h_72adbd37ab = h_317835c2b6 * ramp_length;
-        let h_fea521aa82 = h_4c9b95d7cc + h_72adbd37ab;
-        let h_a41b0b49f3 = h_fea521aa82 * ramp_length;
-        let h_523b12a3da = h_8981f29611 + h_a41b0b49f3;
-        let h_a99a2e78eb = h_523b12a3da * h_7cc63866de;
-        let k_659fdd1b53 = h_a99a2e78eb;
-        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
-        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
-        let h_1ca03d13de = h_a3abf52690 * ramp_length;
-        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
-        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
-        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
-        let k_659fde1b53 = h_1068cd5df4;
-        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
-        let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -17613,7 +17870,7 @@ impl<T: Real> Prepared<T> {
         let k_65ab8834e1 = h_c57e2a933e;
         let k_65ac47c097 = h_0e81779363;
         let k_65b184af54 = rocket_mass;
-        let k_65b7cceb33 = h_7cb8842a53;
+        let k_65b7cceb33 = h_e3ac639284;
         let k_65c3e1aa4c = rocket_mass;
         let k_65cd7acdb0 = rocket_mass;
         let k_65d2ad2d47 = h_1fe9c8964e;
@@ -17623,8 +17880,8 @@ impl<T: Real> Prepared<T> {
         let k_65ef75ff43 = h_14bd3e67c9;
         let k_6608d14b7e = h_0e81779363;
         let k_660c6fe868 = h_0e81779363;
-        let h_4b35112f80 = h_398b39123c * h_5dd7c14172;
-        let k_662cf00498 = h_4b35112f80;
+        let h_201ed84d7a = h_398b39123c * h_9a91d29a88;
+        let k_662cf00498 = h_201ed84d7a;
         let k_66304f0099 = h_1fe9c8964e;
         let k_6639b814ab = h_1fe9c8964e;
         let k_6644adfb50 = h_4f6e71a2e4;
@@ -17640,8 +17897,85 @@ impl<T: Real> Prepared<T> {
         let k_66a328f0fb = h_0e81779363;
         let k_66ad9d435d = h_eb53bbb13a;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_befe37724f;
         let k_66ca0b2a61 = h_6881798312;
         let k_66cb655d43 = h_9bcdedc9f6;
+        let h_199d9bf6dc = T::c(7.0) * h_5c40cb00c0;
+        let h_8f3b4849ce = T::c(21.0) * h_815b3cd6b2;
+        let h_47064edfb7 = T::c(35.0) * h_651ec603d0;
+        let h_644f2cf637 = T::c(35.0) * h_29f88c6087;
+        let h_3e2fdc0954 = T::c(321.0) * h_1fee1cc90a;
+        let h_51a80fe294 = T::c(-441.0) * h_9dcd04426b;
+        let h_88f16c7f8b = h_3e2fdc0954 + h_51a80fe294;
+        let h_f359e82e75 = h_88f16c7f8b * ramp_length;
+        let h_c650e5f1b1 = h_4b2598ebc2 + h_f359e82e75;
+        let h_b168582a24 = h_c650e5f1b1 * ramp_length;
+        let h_6a6b263be4 = h_644f2cf637 + h_b168582a24;
+        let h_57e8a30b2c = h_6a6b263be4 * ramp_length;
+        let h_688c57fa0d = h_47064edfb7 + h_57e8a30b2c;
+        let h_e9e1baef89 = h_688c57fa0d * ramp_length;
+        let h_1e176e5c5f = h_8f3b4849ce + h_e9e1baef89;
+        let h_fea5c71c46 = h_1e176e5c5f * ramp_length;
+        let h_f4fddadafb = h_199d9bf6dc + h_fea5c71c46;
+        let h_deef6a6d16 = h_f4fddadafb * ramp_length;
+        let h_605a27e85b = h_4f1a6a19ff + h_deef6a6d16;
+        let h_e1eb5ff5c9 = T::c(-0.00018601190476190475) * h_605a27e85b;
+        let k_66df18ec04 = h_e1eb5ff5c9;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6f5e398b5e = T::c(-186.0) * h_9dcd04426b;
+        let h_8ea54248a5 = T::c(129.0) * h_1fee1cc90a;
+        let h_48a219e31e = h_6f5e398b5e + h_8ea54248a5;
+        let h_026953eacb = h_48a219e31e * ramp_length;
+        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
+        let h_fbe1471f11 = h_026953eacb + h_4939d33d30;
+        let h_cf9ed301d8 = h_fbe1471f11 * ramp_length;
+        let h_c184f8f29e = h_bcb0fccfc6 + h_cf9ed301d8;
+        let h_2d0e204409 = h_c184f8f29e * ramp_length;
+        let h_6bd60910df = h_1fd168898f + h_2d0e204409;
+        let h_3870b8bc71 = h_6bd60910df * ramp_length;
+        let h_16525804a5 = h_0ed0c7de11 + h_3870b8bc71;
+        let h_6b37394237 = h_16525804a5 * ramp_length;
+        let h_4e65f30d4b = h_5c40cb00c0 + h_6b37394237;
+        let h_2fb80d172d = T::c(-0.0005208333333333333) * h_4e65f30d4b;
+        let k_66df19ec04 = h_2fb80d172d;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_66e266294e = h_0e81779363;
         let k_66eaa23f00 = h_680523816a;
         let k_66f76f9d98 = h_21e4471d26;
@@ -17650,23 +17984,9 @@ impl<T: Real> Prepared<T> {
         let k_67132e95d5 = h_1fe9c8964e;
         let k_67214f5f11 = h_0e81779363;
         let k_672b28d3ba = h_8690316cae;
-        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
-        let k_6733ea8ba6 = h_346de8ae78;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
-        let k_6736d79731 = h_f5f936772f;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
-        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
-        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
-        let k_6736d99731 = h_d397377a68;
-        let h_ead5b267c9 = h_5170acaada * h_c0a22ca4b2;
-        let h_96c1658a4e = h_5ee43fae43 + h_ead5b267c9;
-        let h_6d7a04f448 = h_96c1658a4e * h_c5fef3dd1e;
-        let k_6736da9731 = h_6d7a04f448;
-        let k_673d456fc2 = h_a1f451b53a;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
+        let k_673d456fc2 = h_81b5ec1ecd;
         let k_6751b109fb = h_26262931d6;
         let k_675205d12d = h_1fe9c8964e;
         let k_675f477a7b = h_0e81779363;
@@ -17708,8 +18028,8 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_94ab87bcd6 = h_8150e1b2f8 + h_fe2a300ce3;
-        let k_681a0d1d38 = h_94ab87bcd6;
+        let h_f87203acf6 = h_f43f9290eb + h_fe2a300ce3;
+        let k_681a0d1d38 = h_f87203acf6;
         let k_681f43f6c8 = h_1fe9c8964e;
         let k_68377a8d78 = h_ab71968e98;
         let h_b68bbcb370 = h_84c2bba14a * h_d15b438ea2;
@@ -17731,29 +18051,13 @@ impl<T: Real> Prepared<T> {
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let k_68c70946b3 = h_e440db9e8a;
-        let h_840486e977 = T::c(0.016666666666666666) * h_1cf2f4acb6;
-        let k_68d0619562 = h_840486e977;
+        let h_43fc7190b4 = T::c(0.016666666666666666) * h_34a5745b4b;
+        let k_68d0619562 = h_43fc7190b4;
         let k_68e9e089ca = h_ed4a788427;
         let k_68ee815046 = h_87d2343fff;
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
-        let k_68f78b781e = h_ff9b2c15b7;
-        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
-        let k_68fa902416 = h_480754e6aa;
-        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
-        let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
-        let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
-        let h_38772295de = h_e5913f0366 * ramp_length;
-        let h_440152ae9c = h_38772295de + h_f688397234;
-        let h_7fc4f998f2 = h_440152ae9c * h_a5c88f2bf5;
-        let k_68fa912416 = h_7fc4f998f2;
-        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
-        let k_68fa922416 = h_46e0128d6d;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
-        let k_68fa932416 = h_e59b06cad0;
-        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
-        let k_68fa952416 = h_f927caf680;
+        let k_68f78b781e = h_6ded288dac;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
         let k_68fffc0370 = h_7018ed3a49;
         let h_d14f7bf533 = h_12304c5979 * h_7a858e10cd;
@@ -17772,7 +18076,6 @@ impl<T: Real> Prepared<T> {
         let k_6924510c99 = h_c57e2a933e;
         let k_6925df873d = rocket_mass;
         let k_6927d461f7 = h_e440db9e8a;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
         let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
@@ -17802,13 +18105,13 @@ impl<T: Real> Prepared<T> {
         let k_69294142bc = rocket_mass;
         let k_692ba0ce46 = rocket_mass;
         let k_692c4b3300 = rocket_mass;
-        let k_692fda2696 = h_160479d017;
+        let k_692fda2696 = h_3761dd6ff1;
         let k_69300a3ab1 = h_1fe9c8964e;
         let k_693b7a28f3 = h_0e81779363;
         let k_6943a47f24 = h_4f6e71a2e4;
         let k_694673cca9 = h_c57e2a933e;
         let k_694a26caed = rocket_mass;
-        let k_694a4c7962 = h_be6940a1c1;
+        let k_694a4c7962 = h_4c9be3ce2c;
         let k_695e1fc5f3 = rocket_mass;
         let k_695e79b2e1 = h_e13bded230;
         let k_697f6813bb = h_c57e2a933e;
@@ -17816,22 +18119,22 @@ impl<T: Real> Prepared<T> {
         let k_6997fdf9c6 = h_fc69cb6b99;
         let k_699eb9280e = h_21e4471d26;
         let k_69ac69f511 = h_ef8c7c7b82;
-        let h_47531e7e4c = h_7a402b5b5c * h_e25dd8c0b1;
-        let h_f950388be1 = h_1259ebabd6 + h_47531e7e4c;
-        let h_940ef66899 = h_0c655f17ba * h_f950388be1;
-        let k_69b6981328 = h_940ef66899;
+        let h_0ba4ab4964 = T::c(10.0) * h_8dbed87d34;
+        let h_aac71de7c3 = h_0ba4ab4964 + h_1259ebabd6;
+        let h_7f37ec1326 = h_0c655f17ba * h_aac71de7c3;
+        let k_69b6981328 = h_7f37ec1326;
         let k_69c3d7dab4 = h_0c6601f26d;
         let k_69d6ffbf24 = h_30681fcf3b;
-        let h_3f7d017649 = T::c(9.0) * h_51b1c11da3;
-        let h_488fb143e6 = T::c(-28.0) * h_5259e7fcd5;
-        let h_c221714d96 = h_3f7d017649 + h_488fb143e6;
-        let h_341fdd35a5 = h_c221714d96 * ramp_length;
         let h_527c12b94d = T::c(14.0) * h_35043c5da3;
-        let h_3953234b5d = h_341fdd35a5 + h_527c12b94d;
-        let h_29c8e2a322 = h_3953234b5d * h_941a97c971;
-        let h_c9372174b3 = T::c(-0.002380952380952381) * h_29c8e2a322;
-        let k_69e3299f76 = h_c9372174b3;
-        let k_69f5b20579 = h_46610975bd;
+        let h_488fb143e6 = T::c(-28.0) * h_5259e7fcd5;
+        let h_8f24a0e1c6 = T::c(9.0) * h_38ee93bace;
+        let h_858ab54f65 = h_488fb143e6 + h_8f24a0e1c6;
+        let h_b3a5a2cf7c = h_858ab54f65 * ramp_length;
+        let h_f170404707 = h_527c12b94d + h_b3a5a2cf7c;
+        let h_04c988fa36 = h_941a97c971 * h_f170404707;
+        let h_583edf1bbd = T::c(-0.002380952380952381) * h_04c988fa36;
+        let k_69e3299f76 = h_583edf1bbd;
+        let k_69f5b20579 = h_083b71d36b;
         let k_69fd9bea37 = h_f772436a29;
         let k_6a0a5ddb40 = h_0e81779363;
         let k_6a0cd04a06 = h_1fe9c8964e;
@@ -17889,7 +18192,6 @@ impl<T: Real> Prepared<T> {
         let k_6b380a444d = h_0e81779363;
         let h_3d31921dec = h_a272403f70 * h_aee694d244;
         let h_654a95e53a = h_3d31921dec + h_ce10146329;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
         let k_6b3b72027e = h_333da6aeb7;
         let k_6b47ff4b13 = h_c57e2a933e;
@@ -17898,7 +18200,7 @@ impl<T: Real> Prepared<T> {
         let k_6b932884b6 = h_1fe9c8964e;
         let k_6b9d52b63f = h_35ac32db74;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_94ab87bcd6;
+        let k_6ba29d0cb2 = h_f87203acf6;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -17921,20 +18223,6 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
-        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
-        let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
-        let k_6c3e38b6f5 = h_d55def9027;
-        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
-        let k_6c3e39b6f5 = h_14499f08a0;
-        let h_ab80df2983 = T::c(7.0) * h_21ec125b0d;
-        let h_c76b1a6d49 = T::c(-36.0) * h_f5b612bf1d;
-        let h_b70f432705 = h_ab80df2983 + h_c76b1a6d49;
-        let h_3ad3eaf52f = h_b70f432705 * ramp_length;
-        let h_7df387b311 = T::c(36.0) * h_9c8f14066d;
-        let h_a5cf2b1aba = h_3ad3eaf52f + h_7df387b311;
-        let h_a866d8d57f = h_a5cf2b1aba * h_e3a831c400;
-        let k_6c3e3ab6f5 = h_a866d8d57f;
         let k_6c4bdc128b = h_0e81779363;
         let k_6c5a97e13b = h_f0eea8786f;
         let k_6c73c4f842 = h_1fe9c8964e;
@@ -17979,7 +18267,7 @@ impl<T: Real> Prepared<T> {
         let k_6cf88f8029 = h_1fe9c8964e;
         let k_6cf9eb849d = h_1da98d1ef8;
         let k_6d0619143a = h_c57e2a933e;
-        let k_6d077bbffa = h_73d04b4772;
+        let k_6d077bbffa = h_4a25595d23;
         let k_6d0e823f5e = h_0e81779363;
         let k_6d1592377e = h_0e81779363;
         let k_6d22b0de20 = h_f9c32c44b4;
@@ -17988,8 +18276,8 @@ impl<T: Real> Prepared<T> {
         let k_6d410a042b = support_d;
         let k_6d410f042b = h_967e269873;
         let k_6d49d4618c = rocket_mass;
-        let h_d70c16d9fd = h_37c75d0421 * h_d56dbb1591;
-        let k_6d608cfb59 = h_d70c16d9fd;
+        let h_a123f43524 = h_37c75d0421 * h_4d4ab9e82c;
+        let k_6d608cfb59 = h_a123f43524;
         let h_ecd45006ea = h_6de98724e1 + h_d1a385cb0f;
         let h_e10117c534 = h_569431c7e7 * h_ecd45006ea;
         let k_6d6652dea1 = h_e10117c534;
@@ -18028,7 +18316,7 @@ impl<T: Real> Prepared<T> {
         let k_6e3b2da709 = h_4f6e71a2e4;
         let k_6e46ff2462 = h_c57e2a933e;
         let k_6e483ed916 = h_c57e2a933e;
-        let k_6e5434977a = h_b92c010ad4;
+        let k_6e5434977a = h_9b309b945c;
         let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
@@ -18053,7 +18341,7 @@ impl<T: Real> Prepared<T> {
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
         let k_6ee2bf789c = h_0e81779363;
-        let k_6ee3ae054d = h_5af0a4c6de;
+        let k_6ee3ae054d = h_39a664b490;
         let k_6ee492f50a = h_eb53bbb13a;
         let k_6eea2d76ad = h_1fe9c8964e;
         let k_6efa209583 = h_abb1cc3518;
@@ -18063,8 +18351,8 @@ impl<T: Real> Prepared<T> {
         let k_6f08e521f2 = h_4f6e71a2e4;
         let k_6f0ef27c83 = h_0e81779363;
         let k_6f0faad392 = h_483cbd6584;
-        let h_206b30eac5 = T::c(0.0761904761904762) * h_87b2ae4bb5;
-        let k_6f112cae3e = h_206b30eac5;
+        let h_cec4429d37 = T::c(0.0761904761904762) * h_b960b39b0e;
+        let k_6f112cae3e = h_cec4429d37;
         let k_6f13454894 = h_eb53bbb13a;
         let h_a7f40eb19d = T::c(-0.16666666666666666) * h_510b13c89f;
         let k_6f15c492ae = h_a7f40eb19d;
@@ -18091,7 +18379,7 @@ impl<T: Real> Prepared<T> {
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fd08c6409 = h_61ec08b820;
-        let k_6fd08d6409 = h_8150e1b2f8;
+        let k_6fd08d6409 = h_f43f9290eb;
         let k_6fd08e6409 = h_61ec08b820;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fd39020b8 = h_1fe9c8964e;
@@ -18105,7 +18393,7 @@ impl<T: Real> Prepared<T> {
         let k_70057edc7a = h_a103bf06df;
         let k_70161dca79 = rocket_mass;
         let k_7018c61e99 = h_42082e17a7;
-        let k_70269c0525 = h_c7eedebe8e;
+        let k_70269c0525 = h_fb50d78ef9;
         let k_702a22bc6d = h_9f6c29308b;
         let k_702c2f488f = rocket_mass;
         let k_7037c287cc = rocket_mass;
@@ -18113,17 +18401,17 @@ impl<T: Real> Prepared<T> {
         let k_703f0094bd = h_0e81779363;
         let k_705129ac65 = h_fcc68df7f1;
         let k_7057644754 = h_21e4471d26;
-        let k_705f867bec = h_f13f65853a;
+        let k_705f867bec = h_312333c810;
+        let h_c835fbcc0f = h_3d4163b9a1 * h_999890b5ab;
+        let h_4e29cee02c = h_a53af1bfef + h_c835fbcc0f;
+        let h_072d25dfac = h_4e29cee02c * ramp_length;
         let h_6f40090e80 = h_77c8e3be9f * h_999890b5ab;
-        let h_8c45436a48 = h_37b6a79163 * h_f5b612bf1d;
-        let h_a14868bb17 = h_8c45436a48 + h_a53af1bfef;
-        let h_b6b7f46f31 = h_a14868bb17 * ramp_length;
-        let h_58f41e6402 = h_6f40090e80 + h_b6b7f46f31;
-        let h_bf46af7f75 = h_58f41e6402 * h_e004a6fd8f;
-        let k_705f8a7bec = h_bf46af7f75;
-        let k_705f8b7bec = h_e025112933;
-        let k_705f8c7bec = h_bf46af7f75;
-        let k_705f8d7bec = h_8e7e813930;
+        let h_cdd33ea4c0 = h_072d25dfac + h_6f40090e80;
+        let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
+        let k_705f8a7bec = h_b59d0b8fa0;
+        let k_705f8b7bec = h_d075a8df42;
+        let k_705f8c7bec = h_b59d0b8fa0;
+        let k_705f8d7bec = h_9538044534;
         let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
         let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
@@ -18194,27 +18482,6 @@ impl<T: Real> Prepared<T> {
         let k_71bebc374b = h_0e81779363;
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
-        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
-        let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_265848e8ff;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_aa16389be5 = h_1014ebd4f7 * h_c0a22ca4b2;
-        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
-        let h_df3769b49a = h_312ec6b587 + h_a31d0e860d;
-        let h_fe767a91bb = h_df3769b49a * ramp_length;
-        let h_826f6d1f01 = h_aa16389be5 + h_fe767a91bb;
-        let h_f5a33075e6 = h_1f20c48a79 * h_826f6d1f01;
-        let k_71d45af691 = h_f5a33075e6;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_a2305a9387 = h_312ec6b587 + h_b7eb28a4ba;
-        let h_cf938a2b10 = h_a2305a9387 * ramp_length;
-        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
-        let h_99fa11c46b = h_cf938a2b10 + h_f3269946ab;
-        let h_094c109420 = h_1f9a5055c7 * h_99fa11c46b;
-        let k_71d45bf691 = h_094c109420;
-        let k_71d45ef691 = h_0755ca5e96;
         let k_71d7eb0dda = rocket_mass;
         let k_71d823114c = h_1fe9c8964e;
         let k_71f3e9fd3f = h_0e81779363;
@@ -18245,8 +18512,9 @@ impl<T: Real> Prepared<T> {
         let k_72bdbeecaf = h_5b5573dfce;
         let h_7926edacc5 = T::c(-0.016666666666666666) * h_510b13c89f;
         let k_72c4dc4cd4 = h_7926edacc5;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_20e3966df1;
+        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
+        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
+        let k_72d4a81f63 = h_06081bf64c;
         let k_72d753bbff = h_8ddbdcc1b5;
         let k_72d8488cb3 = h_1fe9c8964e;
         let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
@@ -18269,13 +18537,13 @@ impl<T: Real> Prepared<T> {
         let k_7352cd3c71 = h_0e81779363;
         let k_735ac2dba0 = h_3e90b964c2;
         let k_7367ecc861 = h_680523816a;
-        let k_7378362581 = h_135b432026;
+        let k_7378362581 = h_6f2179d161;
         let k_73876e827f = h_4f6e71a2e4;
         let k_7398988ad0 = h_1fe9c8964e;
         let k_73a103f80d = h_0e81779363;
         let k_73a4d1ef7b = h_8afca01881;
-        let h_dc9da2bdb1 = h_10abb4c9a9 * h_a6ac2f6747;
-        let k_73a77d6119 = h_dc9da2bdb1;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
         let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
         let k_73a7806119 = h_935d42703c;
@@ -18285,6 +18553,7 @@ impl<T: Real> Prepared<T> {
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73f0bb857a = h_0e81779363;
         let k_73f83c649c = h_1fe9c8964e;
@@ -18294,6 +18563,8 @@ impl<T: Real> Prepared<T> {
         let k_740d744a4b = rocket_mass;
         let h_4461dc2fd5 = T::c(-0.16666666666666666) * h_05537f68db;
         let k_741ffa8a45 = h_4461dc2fd5;
+        let h_1dccbbcd7e = h_445ac66ced * h_befe37724f;
+        let k_74231b9156 = h_1dccbbcd7e;
         let k_7424b80160 = h_1fe9c8964e;
         let k_742a264bbf = h_c57e2a933e;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
@@ -18301,7 +18572,7 @@ impl<T: Real> Prepared<T> {
         let k_745827fac3 = h_4f6e71a2e4;
         let k_7463a7dbbc = h_36b281030b;
         let k_748434298a = h_e8a528315a;
-        let k_7484e591ed = h_be6940a1c1;
+        let k_7484e591ed = h_4c9be3ce2c;
         let k_74861a685b = h_36b281030b;
         let k_749040287e = h_1fe9c8964e;
         let k_749080e552 = h_0e81779363;
@@ -18334,7 +18605,7 @@ impl<T: Real> Prepared<T> {
         let k_75b6f8aad2 = h_1fe9c8964e;
         let k_75bc3d8be8 = h_6e328098a7;
         let k_75ceaccb3f = rocket_mass;
-        let k_75d2ac732b = h_ff9b2c15b7;
+        let k_75d2ac732b = h_6ded288dac;
         let k_75d5bfdfbf = h_9f6c29308b;
         let k_75dba71b5a = h_eb53bbb13a;
         let k_75dc4cd170 = h_9e77c3aef0;
@@ -18342,7 +18613,7 @@ impl<T: Real> Prepared<T> {
         let k_75f56c67b6 = h_b9ec79ac25;
         let k_75f7dfdc90 = h_36b281030b;
         let k_75fd5733e6 = h_1fe9c8964e;
-        let k_7600feb914 = h_d70c16d9fd;
+        let k_7600feb914 = h_a123f43524;
         let h_7c7bb9553a = h_87deb1540d * h_9cf355f44e;
         let k_7603ab86ab = h_7c7bb9553a;
         let k_760bdc0ef4 = rocket_mass;
@@ -18398,30 +18669,9 @@ impl<T: Real> Prepared<T> {
         let k_776af80937 = h_e13bded230;
         let k_777493ba3b = h_0e81779363;
         let k_777a7f7f1f = h_0e81779363;
-        let k_777bc063f0 = h_6de2969e65;
+        let k_777bc063f0 = h_56a94cc733;
         let k_778caee829 = rocket_mass;
         let k_778fe532e9 = h_0e81779363;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
-        let h_c2f652d351 = h_22132a56ae + h_312ec6b587;
-        let h_7b16bba624 = h_c2f652d351 * ramp_length;
-        let h_545a42c3ce = h_4c9b95d7cc + h_7b16bba624;
-        let h_2548198f35 = h_545a42c3ce * ramp_length;
-        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
-        let h_4d7c90e588 = h_2548198f35 + h_e822b64197;
-        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
-        let h_c3e21d74c5 = h_4d7c90e588 * h_c48218fb3d;
-        let k_779b725cf6 = h_c3e21d74c5;
-        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
-        let h_e1bbaf19e7 = h_4edbfa0719 + h_6f032397ea;
-        let h_ff60302118 = h_e1bbaf19e7 * ramp_length;
-        let h_a2d646edb1 = h_f0255d407c + h_ff60302118;
-        let h_f1ea885e57 = h_1f20c48a79 * h_a2d646edb1;
-        let k_779b735cf6 = h_f1ea885e57;
-        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
-        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
-        let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_265848e8ff;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
         let k_77bd1b4803 = h_0c6601f26d;
@@ -18435,16 +18685,16 @@ impl<T: Real> Prepared<T> {
         let k_7808bd0401 = h_4f6e71a2e4;
         let k_7808e5c784 = h_910f270c28;
         let k_780c7378f2 = h_1fe9c8964e;
-        let k_782c2595bc = h_f64dfe6573;
+        let k_782c2595bc = h_bbc5998bca;
         let k_78394a9829 = h_1fe9c8964e;
-        let h_da2d0b561f = h_20a08e234c * h_7a402b5b5c;
-        let h_78af54134a = h_45d5081adf + h_da2d0b561f;
-        let h_08cfeeb747 = h_78af54134a * ramp_length;
         let h_bad0c43e7e = T::c(10.0) * h_35043c5da3;
-        let h_9437e044e2 = h_08cfeeb747 + h_bad0c43e7e;
-        let h_2306e001df = h_941a97c971 * h_9437e044e2;
-        let h_aa4e023a54 = T::c(0.016666666666666666) * h_2306e001df;
-        let k_783ae62d7f = h_aa4e023a54;
+        let h_da2d0b561f = h_20a08e234c * h_7a402b5b5c;
+        let h_8a8764eed3 = h_015beec488 + h_da2d0b561f;
+        let h_fe2441e880 = h_8a8764eed3 * ramp_length;
+        let h_d5e6c76118 = h_bad0c43e7e + h_fe2441e880;
+        let h_9c55df6770 = h_941a97c971 * h_d5e6c76118;
+        let h_52d612f837 = T::c(0.016666666666666666) * h_9c55df6770;
+        let k_783ae62d7f = h_52d612f837;
         let k_783cd71359 = h_1fe9c8964e;
         let k_7866e00eda = h_9e77c3aef0;
         let k_786c50beee = h_76ed16e3d7;
@@ -18490,7 +18740,7 @@ impl<T: Real> Prepared<T> {
         let k_7921245e68 = rocket_mass;
         let k_79342ac06c = h_0e81779363;
         let k_793546e377 = h_c57e2a933e;
-        let k_7942dfe173 = h_5af0a4c6de;
+        let k_7942dfe173 = h_39a664b490;
         let k_79478fc3a0 = h_c57e2a933e;
         let k_794c729db1 = h_936623ed31;
         let k_794da9b6b7 = h_c57e2a933e;
@@ -18500,11 +18750,8 @@ impl<T: Real> Prepared<T> {
         let k_7968de83ab = rocket_mass;
         let k_796f9f4975 = h_0e81779363;
         let k_7971d5875c = h_e13bded230;
-        let k_7988caf5b8 = h_5832317bce;
         let k_79954e5e92 = rocket_mass;
         let k_799a20bbcc = h_1fe9c8964e;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79a5df69c3 = h_1fe9c8964e;
         let k_79ac8fede4 = h_8f469a9529;
@@ -18533,14 +18780,14 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_50cc29dd68;
+        let k_7a9052a43c = h_a1e810f15a;
         let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
         let k_7a96f4e10b = h_7916895c69;
-        let h_774d81b99a = T::c(0.016666666666666666) * h_455605007d;
-        let k_7aa6c5e9f6 = h_774d81b99a;
+        let h_5b9b753336 = T::c(0.016666666666666666) * h_61a8529a73;
+        let k_7aa6c5e9f6 = h_5b9b753336;
         let k_7aac88a466 = h_1fe9c8964e;
         let k_7aade7801b = h_0e81779363;
-        let k_7aaf17349e = h_c7eedebe8e;
+        let k_7aaf17349e = h_fb50d78ef9;
         let k_7ab2c9e8b0 = h_0e81779363;
         let k_7abb847315 = h_0e81779363;
         let k_7abca57fbb = h_0e81779363;
@@ -18610,6 +18857,11 @@ impl<T: Real> Prepared<T> {
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
         let k_7cd86b43a4 = h_1fe9c8964e;
+        let k_7cdf59fe56 = h_cc519a9a86;
+        let k_7cdf5afe56 = h_87d2343fff;
+        let k_7cdf5bfe56 = h_09d502a853;
+        let k_7cdf5cfe56 = h_87d2343fff;
+        let k_7cdf60fe56 = h_e8a528315a;
         let k_7ce58f6050 = rocket_mass;
         let k_7d01d0923a = h_c57e2a933e;
         let k_7d07bfdfcb = h_bf42b846d7;
@@ -18623,16 +18875,9 @@ impl<T: Real> Prepared<T> {
         let k_7d28a57c4a = rocket_mass;
         let k_7d2c30c997 = h_1fe9c8964e;
         let k_7d30eb5be5 = h_0e81779363;
-        let k_7d3446143a = h_b93f54af2b;
-        let h_4e962584ef = T::c(-0.0761904761904762) * h_87b2ae4bb5;
-        let k_7d351bc08e = h_4e962584ef;
-        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
-        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
-        let k_7d36761c3b = h_2e8a5e4bb0;
-        let h_9c5df68f66 = h_4010bd9353 + h_ef92869843;
-        let h_5e59d5253d = h_9c5df68f66 * h_ca90ec5e20;
-        let k_7d36771c3b = h_5e59d5253d;
-        let k_7d36791c3b = h_e6997e48ff;
+        let k_7d3446143a = h_b0068d098f;
+        let h_0ff397c47b = T::c(-0.0761904761904762) * h_b960b39b0e;
+        let k_7d351bc08e = h_0ff397c47b;
         let h_38f71f9155 = h_398b39123c * h_ed0b351c10;
         let k_7d490d8cc8 = h_38f71f9155;
         let k_7d51887a5e = h_e14fd72b95;
@@ -18647,7 +18892,7 @@ impl<T: Real> Prepared<T> {
         let k_7da943d889 = h_30681fcf3b;
         let k_7da9f2d5c2 = h_0e81779363;
         let k_7db41acdd6 = h_1da98d1ef8;
-        let k_7dc07bec8d = h_e92b4107de;
+        let k_7dc07bec8d = h_be86907593;
         let k_7dc53a7757 = h_1fe9c8964e;
         let k_7dc69f0a44 = h_0e81779363;
         let k_7dce4a6807 = h_f8304ce48d;
@@ -18683,11 +18928,11 @@ impl<T: Real> Prepared<T> {
         let k_7eacd6e6e9 = h_1fe9c8964e;
         let h_b91803ca8b = h_1266cc0bdc * h_23c00a2b54;
         let k_7ead3f3b56 = h_b91803ca8b;
-        let k_7ead403b56 = h_37ef50dcb4;
+        let k_7ead403b56 = h_d542f11f31;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
-        let k_7ead423b56 = h_7b60325d41;
-        let k_7ead463b56 = h_c0a83aec78;
+        let k_7ead423b56 = h_c5b19f00f9;
+        let k_7ead463b56 = h_afcac5950b;
         let k_7eba679ec6 = h_1fe9c8964e;
         let k_7ebf9890ef = h_36b281030b;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
@@ -18704,7 +18949,63 @@ impl<T: Real> Prepared<T> {
         let k_7ef40fb241 = h_0e81779363;
         let k_7efdf3597b = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
+        let h_3effb4c59c = T::c(-192.0) * h_9dcd04426b;
+        let h_85bef5783e = T::c(320.0) * h_1fee1cc90a;
+        let h_09b47000c6 = h_3effb4c59c + h_85bef5783e;
+        let h_d4b0483098 = h_09b47000c6 * h_489487a9e7;
+        let h_92aff347de = h_5c40cb00c0 + h_d4b0483098;
+        let h_6f59053b63 = T::c(-0.0005208333333333333) * h_92aff347de;
+        let k_7f0583be43 = h_6f59053b63;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_325b55df73 = T::c(-448.0) * h_9dcd04426b;
+        let h_c56dabcb4f = T::c(768.0) * h_1fee1cc90a;
+        let h_2af9fdff33 = h_325b55df73 + h_c56dabcb4f;
+        let h_3042af07bf = h_2af9fdff33 * h_d24a0eb08c;
+        let h_7e7a71caa0 = h_3042af07bf + h_4f1a6a19ff;
+        let h_05f08ef299 = T::c(-0.00018601190476190475) * h_7e7a71caa0;
+        let k_7f0586be43 = h_05f08ef299;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_db0707016f = h_331504eb6c + h_6d260ed59c;
+        let h_f5415abf09 = T::c(0.025) * h_db0707016f;
+        let k_7f0587be43 = h_f5415abf09;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f153733b2 = h_0e81779363;
+        let k_7f176d21ab = h_94edcb2c3f;
         let k_7f1a1a68ce = h_86422b7cd6;
         let k_7f1a1b68ce = h_bd183d27ac;
         let k_7f1a1c68ce = h_b3c264bd67;
@@ -18714,12 +19015,12 @@ impl<T: Real> Prepared<T> {
         let k_7f446e925c = h_1da98d1ef8;
         let h_a062509cc6 = h_05217b6b53 * h_cdf122d455;
         let k_7f51f3b732 = h_a062509cc6;
+        let h_31d0b5d6fe = T::c(7.0) * h_8dbed87d34;
         let h_bb417a9728 = T::c(-6.0) * ramp_length;
         let h_5c70a094de = h_7a402b5b5c * h_bb417a9728;
-        let h_857f105ac7 = h_7a402b5b5c * h_dbe9b7782f;
-        let h_06463b4746 = h_5c70a094de + h_857f105ac7;
-        let h_4b0b7c6584 = h_06463b4746 * h_b04083723a;
-        let k_7f544618bf = h_4b0b7c6584;
+        let h_df03449875 = h_31d0b5d6fe + h_5c70a094de;
+        let h_2016b2de64 = h_b04083723a * h_df03449875;
+        let k_7f544618bf = h_2016b2de64;
         let h_9976434df8 = h_55e9c689fb * h_a7e676ea88;
         let k_7f56793d0d = h_9976434df8;
         let k_7f61fa587c = h_f49a799b3d;
@@ -18727,8 +19028,8 @@ impl<T: Real> Prepared<T> {
         let k_7f68935792 = h_e440db9e8a;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_9dd44dde0b;
-        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
-        let k_7f74213e67 = h_5a14a8f231;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7f74cfba83 = h_c57e2a933e;
@@ -18736,6 +19037,7 @@ impl<T: Real> Prepared<T> {
         let h_918f503a34 = h_6e2b3754d3 * h_84c2bba14a;
         let k_7f82ce6777 = h_918f503a34;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
@@ -18758,8 +19060,8 @@ impl<T: Real> Prepared<T> {
         let k_7fc468a00f = h_0e81779363;
         let k_7fd1c8e8a4 = rocket_mass;
         let k_7fe2ee826a = rocket_mass;
-        let k_7fe5d107ee = h_7c5bb3db6d;
-        let k_800b432f59 = h_be6940a1c1;
+        let k_7fe5d107ee = h_3c9a6dea2e;
+        let k_800b432f59 = h_4c9be3ce2c;
         let k_80146a29ad = h_fcc68df7f1;
         let k_80194fa231 = h_c57e2a933e;
         let k_801dc8844a = rocket_mass;
@@ -18791,6 +19093,61 @@ impl<T: Real> Prepared<T> {
         let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_16c2b884f6 = h_331504eb6c + h_f47ab0cf7a;
+        let h_3b73b3b41f = T::c(0.05) * h_16c2b884f6;
+        let k_80e3d4947b = h_3b73b3b41f;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
+        let h_636c3397a0 = T::c(4096.0) * h_5c40cb00c0;
+        let h_aac8af3e52 = T::c(-75000.0) * h_9dcd04426b;
+        let h_e6e6a80de1 = h_0ddc6fd299 + h_aac8af3e52;
+        let h_cb1458a19e = h_489487a9e7 * h_e6e6a80de1;
+        let h_b877ec6888 = h_636c3397a0 + h_cb1458a19e;
+        let h_5818501d74 = T::c(-0.0000021333333333333334) * h_b877ec6888;
+        let k_80e3d8947b = h_5818501d74;
+        let h_0d045083b7 = T::c(-218750.0) * h_9dcd04426b;
+        let h_5730ced62e = h_0d045083b7 + h_29d6fad246;
+        let h_909dd23e64 = h_5730ced62e * h_d24a0eb08c;
+        let h_b82e0fd300 = T::c(8192.0) * h_4f1a6a19ff;
+        let h_10e85dcc96 = h_909dd23e64 + h_b82e0fd300;
+        let h_37d2228817 = T::c(-0.0000006095238095238095) * h_10e85dcc96;
+        let k_80e3d9947b = h_37d2228817;
         let k_80efca9fbe = h_1fe9c8964e;
         let k_80f38ee679 = h_1fe9c8964e;
         let k_80f90c8389 = h_5832317bce;
@@ -18824,6 +19181,7 @@ impl<T: Real> Prepared<T> {
         let k_81d8e4e534 = rocket_mass;
         let k_81db4c8c47 = h_c57e2a933e;
         let k_81db775869 = h_21e4471d26;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -18911,6 +19269,8 @@ impl<T: Real> Prepared<T> {
         let k_8448532704 = h_1fe9c8964e;
         let h_ca6dec049c = T::c(0.08333333333333333) * h_3fa914a7df;
         let k_845a82b317 = h_ca6dec049c;
+        let h_4e65be31a3 = T::c(-0.245) * h_927fa82737;
+        let k_84666d3855 = h_4e65be31a3;
         let k_847f83b4a2 = rocket_mass;
         let k_84820a0fec = h_0e81779363;
         let k_8496dcb6be = rocket_mass;
@@ -18931,22 +19291,22 @@ impl<T: Real> Prepared<T> {
         let h_40f3b7c96e = h_35f8ad207f * h_a256869019;
         let k_85135d18da = h_40f3b7c96e;
         let k_8533460d38 = h_c57e2a933e;
-        let k_853aa87b41 = h_a1f451b53a;
+        let k_853aa87b41 = h_81b5ec1ecd;
         let k_853b28dde0 = h_0e81779363;
         let k_853ed0dbaf = rocket_mass;
-        let k_8544ba3c03 = h_6de2969e65;
+        let k_8544ba3c03 = h_56a94cc733;
         let k_854b73253f = h_0e81779363;
-        let k_85598ba443 = h_37ef50dcb4;
-        let k_855c1a6c8e = h_7c5bb3db6d;
+        let k_85598ba443 = h_d542f11f31;
+        let k_855c1a6c8e = h_3c9a6dea2e;
         let k_855ed42bae = rocket_mass;
         let k_856c8728c4 = h_1da98d1ef8;
         let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
-        let k_857522c2a9 = h_a0c9da60ba;
+        let k_857522c2a9 = h_e548b0d09e;
         let k_859a515cf1 = h_4f6e71a2e4;
         let k_859b1f28f9 = h_0e81779363;
         let k_85a0d58417 = rocket_mass;
-        let k_85a77af39c = h_0b5ca45f63;
+        let k_85a77af39c = h_e3fe4b70c3;
         let k_85adea0059 = h_0d574c00b7;
         let k_85adee8ded = rocket_mass;
         let k_85b5bfcffe = h_17b0f35230;
@@ -18995,7 +19355,7 @@ impl<T: Real> Prepared<T> {
         let k_86b132341f = h_0e81779363;
         let k_86b80fb724 = rocket_mass;
         let k_86b91c208f = h_1fe9c8964e;
-        let k_86c405fcf6 = h_3210d62eaa;
+        let k_86c405fcf6 = h_c574282b26;
         let k_86d25aa080 = h_61572f9aa9;
         let k_86d49d166c = h_0e81779363;
         let k_86d7a02c01 = h_68e780515a;
@@ -19004,13 +19364,13 @@ impl<T: Real> Prepared<T> {
         let k_86e383a865 = h_bd183d27ac;
         let k_86e384a865 = h_5738f990b6;
         let k_86e385a865 = h_3ebd0d1629;
-        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
-        let k_86e8af19f4 = h_3d05241dc9;
-        let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
-        let k_86e8b019f4 = h_4d6e97ef7f;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
-        let k_86e8b219f4 = h_79ad2fc9a5;
+        let h_05570d5607 = h_21a4b7c538 * h_be7cfea75a;
+        let k_86e8af19f4 = h_05570d5607;
+        let h_cc92d2da3a = h_42527e2bb6 * h_62db1d2df1;
+        let k_86e8b019f4 = h_cc92d2da3a;
+        let h_4fe5860c78 = h_6e2b3754d3 * h_869ba62d08 * h_d16e7331ff;
+        let k_86e8b119f4 = h_4fe5860c78;
+        let k_86e8b219f4 = h_1ff44b8d27;
         let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let h_c2d5be42cf = h_a1b561a869 + h_a272403f70;
@@ -19029,11 +19389,12 @@ impl<T: Real> Prepared<T> {
         let k_86f485369a = h_c57e2a933e;
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
-        let h_62fc35cdfa = T::c(42.0) * h_af693278f2;
-        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
-        let h_063bb2dd3f = h_62fc35cdfa + h_68aa2255b5;
-        let h_63665750da = h_063bb2dd3f * h_398b39123c;
-        let k_86fcfe854e = h_63665750da;
+        let h_2bc4d1fd0c = T::c(42.0) * h_8dbed87d34;
+        let h_fcfc9dc034 = T::c(-11.0) * h_98215528fe;
+        let h_7d6f446b2e = h_2bc4d1fd0c + h_fcfc9dc034;
+        let h_76a2002bc4 = h_398b39123c * h_7d6f446b2e;
+        let k_86fcfe854e = h_76a2002bc4;
+        let k_86fdd069b6 = rocket_mass;
         let k_870574434a = h_0e81779363;
         let k_870ceded5c = h_0e81779363;
         let k_870e6c2e90 = h_2d778736f7;
@@ -19058,12 +19419,12 @@ impl<T: Real> Prepared<T> {
         let k_87ad0ee9ab = h_0b87267f0f;
         let k_87bf800117 = rocket_mass;
         let k_87cc339c65 = h_14bd3e67c9;
-        let k_87dcdf3710 = h_2cb0b23365;
+        let k_87dcdf3710 = h_2571997348;
         let k_87e1409380 = pivot_z;
         let k_87e66981ec = h_e440db9e8a;
         let k_87e9f77da9 = h_98215528fe;
         let k_87f21abf6e = h_11dac7b477;
-        let k_87f4285550 = h_652e9ea77f;
+        let k_87f4285550 = h_ffba6863f3;
         let k_87f5e61c00 = h_1fe9c8964e;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let k_87fe2fe885 = h_4f6e71a2e4;
@@ -19082,8 +19443,6 @@ impl<T: Real> Prepared<T> {
         let k_8839e7517f = rocket_mass;
         let k_8858efcabb = h_4f6e71a2e4;
         let k_885e5cecc6 = h_1fe9c8964e;
-        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
-        let k_886def8bc6 = h_c4d6cb3691;
         let k_886df71680 = h_045ecb5c74;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
@@ -19096,7 +19455,7 @@ impl<T: Real> Prepared<T> {
         let k_888f90afa3 = h_c57e2a933e;
         let k_8892948328 = h_bcaa8d1793;
         let k_88a2bd2008 = h_bf42b846d7;
-        let k_88b36b4b8c = h_579e6d664b;
+        let k_88b36b4b8c = h_7e44f9b521;
         let k_88b4a6e9d3 = h_0e81779363;
         let k_88bafb0ecf = h_9c01034b72;
         let h_414f90d804 = T::c(45.0) * ramp_support;
@@ -19150,12 +19509,20 @@ impl<T: Real> Prepared<T> {
         let k_89a01cdc63 = h_0e81779363;
         let k_89b36b8357 = h_1fe9c8964e;
         let k_89b627dc80 = h_db941e9a01;
-        let k_89bc7d9c96 = h_20e3966df1;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba8dd26c = h_c22c1f3f3a;
+        let k_89ba8ed26c = h_403ee1e978;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89bc7d9c96 = h_06081bf64c;
         let h_a8561161a2 = -(h_919cbba54a);
         let h_ce967f200c = h_77c8e3be9f * h_a8561161a2;
         let k_89bd0d6a57 = h_ce967f200c;
         let k_89dd18f2ce = h_1fe9c8964e;
         let k_89de4e775d = rocket_mass;
+        let k_89e08ed4ee = h_5ee1b0c47d;
         let k_89e426098c = h_1fe9c8964e;
         let k_89e624234f = rocket_mass;
         let k_89ef25d351 = h_c51b06fcd5;
@@ -19166,16 +19533,6 @@ impl<T: Real> Prepared<T> {
         let k_8a0ec0f2de = h_e2d798002a;
         let k_8a0f81b9c2 = h_0e81779363;
         let k_8a1953143e = h_c57e2a933e;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
-        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
-        let k_8a3ed46f2b = h_1bc239774f;
-        let h_7d4833fa55 = h_1fe61274c2 + h_5ee43fae43;
-        let h_22a9649490 = h_7d4833fa55 * h_c5fef3dd1e;
-        let k_8a3ed56f2b = h_22a9649490;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a54efe461 = h_e440db9e8a;
         let k_8a573fbad7 = h_0e81779363;
@@ -19199,9 +19556,8 @@ impl<T: Real> Prepared<T> {
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
         let k_8b0ab817fe = h_47cdd5f329;
-        let h_f35116e773 = T::c(4.0) * h_ca7438a34b;
-        let h_71ab5e3893 = h_8848f41800 * h_f35116e773;
-        let k_8b0c54fb19 = h_71ab5e3893;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_8b0c54fb19 = h_8626064983;
         let k_8b1aafea65 = h_bcaa8d1793;
         let k_8b1bd1cae7 = h_8ddbdcc1b5;
         let k_8b1e4a538e = h_143c4df0b0;
@@ -19234,6 +19590,63 @@ impl<T: Real> Prepared<T> {
         let k_8b7f13b09f = h_806a0944a5;
         let k_8b8218a244 = h_21e4471d26;
         let k_8b82cda309 = h_655522c110;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_3202fea576 = T::c(531441.0) * h_5c40cb00c0;
+        let h_c81b1461e9 = T::c(-5400000.0) * h_9dcd04426b;
+        let h_8d97aa90d8 = h_c81b1461e9 + h_f7dff20607;
+        let h_c00515edf6 = h_489487a9e7 * h_8d97aa90d8;
+        let h_0cc07909a3 = h_3202fea576 + h_c00515edf6;
+        let h_616a403f1a = T::c(-0.000000033333333333333334) * h_0cc07909a3;
+        let k_8b84c4cba2 = h_616a403f1a;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
+        let h_c4d7bf3344 = T::c(-21000000.0) * h_9dcd04426b;
+        let h_d7a1322a9f = h_1a1f4eb90a + h_c4d7bf3344;
+        let h_b9f8e395b1 = h_d24a0eb08c * h_d7a1322a9f;
+        let h_e355f5c428 = T::c(1594323.0) * h_4f1a6a19ff;
+        let h_f30bea377b = h_b9f8e395b1 + h_e355f5c428;
+        let h_471c1c145f = T::c(-0.000000007142857142857143) * h_f30bea377b;
+        let k_8b84c7cba2 = h_471c1c145f;
         let k_8b84ca3749 = pivot_x;
         let k_8b9038d1ad = h_21e4471d26;
         let k_8ba39c7d52 = h_a7932e5189;
@@ -19284,6 +19697,7 @@ impl<T: Real> Prepared<T> {
         let h_e2812cc108 = h_a9eb898035 + h_cc4c03d7eb;
         let h_9969a91b05 = h_6a3524fce2 * h_e2812cc108;
         let k_8bf8cd873e = h_9969a91b05;
+        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
         let h_4ca66f9752 = h_3d02ad786b + h_bd0ae0df36;
         let h_1559037dbe = h_4ca66f9752 * ramp_length;
         let h_808f6d517b = T::c(804.0) * h_77c8e3be9f;
@@ -19297,31 +19711,7 @@ impl<T: Real> Prepared<T> {
         let k_8c0661c9a1 = h_e12c88439f;
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
-        let h_5731141881 = h_2b062210a1 + h_94980d6351;
-        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
-        let k_8c15717270 = h_88f406b02e;
-        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
-        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
-        let k_8c15727270 = h_f9f9c78b2e;
-        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
-        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
-        let h_e390a7d41c = h_24d8bded12 * ramp_length;
-        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
-        let h_572ff5d84b = h_df0c55c495 * ramp_length;
-        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
-        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
-        let k_8c15737270 = h_282bc67809;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
-        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
-        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
-        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
-        let k_8c15747270 = h_167a74ccbc;
-        let k_8c2028f00f = h_aa2ab089c3;
+        let k_8c2028f00f = h_27e9cf1ad8;
         let k_8c34c88e4a = h_aa8d9a0527;
         let k_8c44536f67 = h_1fe9c8964e;
         let k_8c50c13c9e = h_0e81779363;
@@ -19331,7 +19721,7 @@ impl<T: Real> Prepared<T> {
         let k_8c98217804 = h_0e81779363;
         let k_8c9a733658 = h_0e81779363;
         let k_8ca138a447 = h_27add7c6f2;
-        let k_8ca2faede9 = h_07f01c7cc8;
+        let k_8ca2faede9 = h_e73d6fedc8;
         let k_8ca4d5c52c = h_fc69cb6b99;
         let k_8cab880525 = h_1fe9c8964e;
         let k_8cb093992c = h_2eb53b7af0;
@@ -19341,17 +19731,100 @@ impl<T: Real> Prepared<T> {
         let k_8cb096992c = h_fc2142243b;
         let k_8cba84dc11 = h_a78c525189;
         let k_8cd81fdc15 = h_01c87a494a;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d3b12b = h_87d2343fff;
+        let k_8cd9d4b12b = h_09d502a853;
+        let k_8cd9d8b12b = h_cc519a9a86;
         let k_8ce98c8a5d = h_fc69cb6b99;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_e07c9b1347 = T::c(108.0) * h_815b3cd6b2;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_2cf8a91ec8 = T::c(-2062.0) * h_9dcd04426b;
+        let h_c155613381 = T::c(1507.0) * h_1fee1cc90a;
+        let h_59ec4297f6 = h_2cf8a91ec8 + h_c155613381;
+        let h_b1c475637e = h_59ec4297f6 * ramp_length;
+        let h_b5e32e751c = h_2868ea5a1f + h_b1c475637e;
+        let h_6758cb0e40 = h_b5e32e751c * ramp_length;
+        let h_a4e6001ee6 = h_03a2eafcc8 + h_6758cb0e40;
+        let h_3e85eb14f2 = h_a4e6001ee6 * ramp_length;
+        let h_78e3007701 = T::c(180.0) * h_651ec603d0;
+        let h_cc2e29757b = h_3e85eb14f2 + h_78e3007701;
+        let h_fe48ad756e = h_cc2e29757b * ramp_length;
+        let h_84d87c0eb1 = h_e07c9b1347 + h_fe48ad756e;
+        let h_90518eebe9 = h_84d87c0eb1 * ramp_length;
+        let h_46183dff1f = h_11b3b8fe61 + h_90518eebe9;
+        let h_2c081a9073 = T::c(-0.0000576) * h_46183dff1f;
+        let k_8ceaa62d24 = h_2c081a9073;
+        let h_9afc5ed3bf = T::c(560.0) * h_29f88c6087;
+        let h_36a87829ce = T::c(9264.0) * h_1fee1cc90a;
+        let h_aee912131d = T::c(-12103.0) * h_9dcd04426b;
+        let h_f3d0bb9d31 = h_36a87829ce + h_aee912131d;
+        let h_9349da2fdf = h_f3d0bb9d31 * ramp_length;
+        let h_c94154d23d = T::c(224.0) * h_b04482ee9e;
+        let h_da0fa9fbbe = h_9349da2fdf + h_c94154d23d;
+        let h_d95a90463c = h_da0fa9fbbe * ramp_length;
+        let h_97f748b927 = h_9afc5ed3bf + h_d95a90463c;
+        let h_9272fea8c2 = h_97f748b927 * ramp_length;
+        let h_c54dfaaec3 = T::c(840.0) * h_651ec603d0;
+        let h_8dddaec7f2 = h_9272fea8c2 + h_c54dfaaec3;
+        let h_1b964396c5 = h_8dddaec7f2 * ramp_length;
+        let h_fa0876ce39 = T::c(756.0) * h_815b3cd6b2;
+        let h_82dc8ca6ab = h_1b964396c5 + h_fa0876ce39;
+        let h_924da966b4 = h_82dc8ca6ab * ramp_length;
+        let h_b6831a95a8 = T::c(378.0) * h_5c40cb00c0;
+        let h_2ab52a848d = h_924da966b4 + h_b6831a95a8;
+        let h_cbea1dbe4f = h_2ab52a848d * ramp_length;
+        let h_18d4dca7b5 = h_b2751d91f1 + h_cbea1dbe4f;
+        let h_00e4e0f64b = T::c(-0.00000822857142857143) * h_18d4dca7b5;
+        let k_8ceaa72d24 = h_00e4e0f64b;
         let k_8cee14e253 = h_0e81779363;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8cfcba4c9e = h_1fe9c8964e;
         let k_8cffe60660 = h_1fe9c8964e;
-        let k_8d0041e06a = h_0b5ca45f63;
+        let k_8d0041e06a = h_e3fe4b70c3;
         let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
         let k_8d0189a4fc = h_25dcec164d;
         let k_8d07713bc2 = h_30681fcf3b;
         let k_8d080f6cb7 = h_045ecb5c74;
-        let k_8d0f61948f = h_a1f451b53a;
+        let k_8d0f61948f = h_81b5ec1ecd;
         let k_8d114add93 = h_0e81779363;
         let k_8d154cbbf6 = h_4f6e71a2e4;
         let h_06eeca97ea = T::c(0.004761904761904762) * h_226a274eb6;
@@ -19421,8 +19894,8 @@ impl<T: Real> Prepared<T> {
         let k_8e15f08e0f = h_0e81779363;
         let k_8e3affb07b = h_21e4471d26;
         let k_8e491c8601 = h_0e81779363;
-        let h_6eda1f1731 = h_baf1809a5e * h_f963aedf03;
-        let k_8e598eb227 = h_6eda1f1731;
+        let h_aed6e06c5a = h_73d3fcafc1 * h_baf1809a5e;
+        let k_8e598eb227 = h_aed6e06c5a;
         let k_8e5b35884c = h_1fe9c8964e;
         let k_8e797e3456 = h_47cdd5f329;
         let k_8e82c36017 = h_91f4fcda97;
@@ -19438,8 +19911,8 @@ impl<T: Real> Prepared<T> {
         let k_8ecf62c22a = h_a8863a77ea;
         let k_8ed5a64fc0 = rocket_mass;
         let k_8ed8821277 = h_1fe9c8964e;
-        let h_d2a4c67540 = h_6688aaaf73 * h_9fbc8db05c;
-        let k_8eda361751 = h_d2a4c67540;
+        let h_7a19fa854d = h_0ca8f4d347 * h_9fbc8db05c;
+        let k_8eda361751 = h_7a19fa854d;
         let k_8ede3f063b = h_1fe9c8964e;
         let k_8ee6546cbd = h_c57e2a933e;
         let k_8ee98c89aa = h_0e81779363;
@@ -19448,8 +19921,8 @@ impl<T: Real> Prepared<T> {
         let k_8ef9f05313 = h_c57e2a933e;
         let h_dab5a35bb7 = T::c(-0.08333333333333333) * h_89e613965b;
         let k_8efb84abdb = h_dab5a35bb7;
-        let h_72abeaa947 = h_2eebbc5e86 * h_81863e3c45;
-        let k_8f00dc2736 = h_72abeaa947;
+        let h_cc487c1c5f = h_287b16984c * h_81863e3c45;
+        let k_8f00dc2736 = h_cc487c1c5f;
         let k_8f09513e65 = h_0e81779363;
         let k_8f0d7213e9 = h_0e81779363;
         let k_8f11e437c7 = h_1fe9c8964e;
@@ -19516,7 +19989,7 @@ impl<T: Real> Prepared<T> {
         let k_8fee707ae3 = h_5249c27cc6;
         let k_900f0f563e = h_c57e2a933e;
         let k_9024657ed2 = h_0e81779363;
-        let k_904491b021 = h_f64dfe6573;
+        let k_904491b021 = h_bbc5998bca;
         let k_9048661800 = h_e86751510a;
         let k_90657e107d = h_f723d41944;
         let k_907c771e10 = h_5770be6412;
@@ -19586,8 +20059,8 @@ impl<T: Real> Prepared<T> {
         let k_9106996bc6 = rocket_mass;
         let k_913e4d96e3 = h_ccbed13ec8;
         let k_914ad3025f = h_0e81779363;
-        let h_4cba8a50a4 = T::c(-0.009523809523809525) * h_06463b4746 * h_adf94cd3c4;
-        let k_91526a993b = h_4cba8a50a4;
+        let h_17a769734c = T::c(-0.009523809523809525) * h_adf94cd3c4 * h_df03449875;
+        let k_91526a993b = h_17a769734c;
         let k_915e2ae0ef = rocket_mass;
         let k_916b851ce1 = h_0cddb80685;
         let k_9178336308 = h_8db51cdd4f;
@@ -19595,12 +20068,12 @@ impl<T: Real> Prepared<T> {
         let k_91982f4f3b = h_0e81779363;
         let k_919bd6bd5d = h_eb53bbb13a;
         let k_919da8d84b = h_0e81779363;
-        let k_91a68c8062 = h_16acf1b3d3;
+        let k_91a68c8062 = h_11afbf23c9;
         let h_c331d7b384 = T::c(0.03333333333333333) * h_475b0c0bd9;
         let k_91a7157ab4 = h_c331d7b384;
         let k_91ba808f53 = h_9f6c29308b;
         let k_91bb5a3eb9 = pivot_x;
-        let k_91c5f6dd22 = h_1ae9945c55;
+        let k_91c5f6dd22 = h_1b249bc158;
         let k_91dcbb9387 = h_0e81779363;
         let k_91e26b9072 = h_efd80b25f5;
         let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
@@ -19616,7 +20089,7 @@ impl<T: Real> Prepared<T> {
         let k_923327695d = h_8ddbdcc1b5;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a732ab6 = h_e815a9d4b0;
-        let k_923a742ab6 = h_37ef50dcb4;
+        let k_923a742ab6 = h_d542f11f31;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_923d0028a2 = h_1fe9c8964e;
@@ -19625,8 +20098,9 @@ impl<T: Real> Prepared<T> {
         let k_9241ab3047 = h_fcc68df7f1;
         let k_92457ba1ae = h_e440db9e8a;
         let k_924eb336c1 = rocket_mass;
-        let k_9250be7cb2 = h_be6940a1c1;
+        let k_9250be7cb2 = h_4c9be3ce2c;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -19642,26 +20116,6 @@ impl<T: Real> Prepared<T> {
         let h_e8b62cbb0c = T::c(-9.5) * h_4a62741d6a;
         let k_926234ac4d = h_e8b62cbb0c;
         let k_927d2f0c0e = h_1fe9c8964e;
-        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
-        let h_163b0b8d17 = h_3274fd6670 + h_d3828288f7;
-        let h_714f1800e9 = h_163b0b8d17 * ramp_length;
-        let h_dff02a9fc8 = h_714f1800e9 + h_aa16389be5;
-        let h_1c5039fa65 = h_1f9a5055c7 * h_dff02a9fc8;
-        let k_927f9ad8d6 = h_1c5039fa65;
-        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
-        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
-        let h_6d1c728dac = h_7c5a1202c8 + h_f3269946ab;
-        let h_56a947820a = h_1f9a5055c7 * h_6d1c728dac;
-        let k_927f9bd8d6 = h_56a947820a;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
-        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
-        let k_927f9dd8d6 = h_b91bf46b87;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928701296c = h_1fe9c8964e;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
@@ -19673,46 +20127,53 @@ impl<T: Real> Prepared<T> {
         let h_6dea1f59ab = h_bc53b86fdc * h_ea2c00aa8c;
         let k_92bd9315b9 = h_6dea1f59ab;
         let k_92d84f8ed5 = h_4d8cd32271;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
-        let k_92e758c094 = h_ff9b2c15b7;
+        let k_92e5cab0d5 = h_970a600c21;
+        let k_92e758c094 = h_6ded288dac;
         let k_92ef11e54e = h_0e81779363;
         let k_92f04f66a3 = h_8ddbdcc1b5;
         let k_92f173fa7b = h_ed4a788427;
         let k_93009ee8cb = h_1da98d1ef8;
         let k_93039ce287 = h_0e81779363;
-        let h_753234bce5 = h_3bd3b66b4b * h_a6ac2f6747;
-        let k_930f9c1336 = h_753234bce5;
+        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
+        let k_930f9c1336 = h_a1fbe22785;
         let h_a4c05213a4 = h_22d91111fa * h_c06dfab173;
         let k_930f9f1336 = h_a4c05213a4;
         let k_930fa01336 = h_b68bbcb370;
-        let k_930fa11336 = h_e59d76c20d;
+        let k_930fa11336 = h_67744d1280;
         let k_930fa21336 = h_8e0c542976;
         let k_9316cb8268 = h_1fe9c8964e;
         let k_9327fa6c42 = h_c57e2a933e;
         let k_9335487bdc = rocket_mass;
         let k_93404d821e = h_91f4fcda97;
         let k_934e43ed29 = rocket_mass;
-        let k_9350bf0f58 = h_5127725d6d;
+        let k_9350bf0f58 = h_4a31b72d6b;
         let k_93544b169d = h_0e81779363;
         let k_936c29d8b1 = h_0e81779363;
         let k_937723e531 = rocket_mass;
         let k_937889bb46 = h_1fe9c8964e;
         let k_9385deea94 = h_0e81779363;
+        let h_f575ae0c59 = h_1df1b8998a + h_2d189c7aa9;
+        let h_002e34185a = h_f575ae0c59 * ramp_length;
+        let h_cb93ce21c4 = h_64b90cb5a0 * h_7a402b5b5c;
+        let h_8e0c3f8d5f = h_002e34185a + h_cb93ce21c4;
+        let h_eb241c7cdc = T::c(-0.02) * h_8e0c3f8d5f;
+        let k_938ba61b6c = h_eb241c7cdc;
         let k_9396168fc2 = h_ad7f739805;
         let k_9397d4680b = h_1fe9c8964e;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
         let k_93993fb1d1 = h_4a5d8d6c17;
         let k_93a65915ca = h_4f6e71a2e4;
+        let h_92c03a8295 = T::c(-0.18) * h_927fa82737;
+        let k_93a7ce10ce = h_92c03a8295;
         let k_93b0e99ee3 = h_c57e2a933e;
         let k_93bdd955cb = h_0e81779363;
         let k_93cb6ed6dd = h_1fe9c8964e;
         let k_93d1de6b2f = rocket_mass;
         let k_93e8346d40 = h_4f6e71a2e4;
-        let k_93e961a44b = h_7b60325d41;
+        let k_93e961a44b = h_c5b19f00f9;
         let k_93f0539038 = rocket_mass;
-        let k_93feada2be = h_a068e12bd2;
+        let k_93feada2be = h_117a6481ad;
         let k_9401208d02 = h_0e81779363;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
         let k_94024ed68a = h_3508bd028b;
@@ -19742,21 +20203,21 @@ impl<T: Real> Prepared<T> {
         let k_947d7b5a2b = h_21e4471d26;
         let k_94853af4e7 = pivot_z;
         let k_94854cc2e5 = rocket_mass;
-        let h_579e46b35d = T::c(3.0) * h_4caf691911;
-        let h_3e504134f2 = h_3f8e133414 + h_579e46b35d;
-        let h_31ce8fc003 = h_3e504134f2 * h_f380db3b39;
-        let k_948bcc3c69 = h_31ce8fc003;
+        let h_5cd604a84e = T::c(3.0) * h_e7ed1b7e2d;
+        let h_c0127662b0 = h_3f8e133414 + h_5cd604a84e;
+        let h_41e3a9913d = h_c0127662b0 * h_f380db3b39;
+        let k_948bcc3c69 = h_41e3a9913d;
         let k_948e588d1a = rocket_mass;
         let k_9495965cfd = h_c27bbaa631;
         let h_57ce874daf = T::c(-0.03333333333333333) * h_475b0c0bd9;
         let k_949fd9c23f = h_57ce874daf;
         let k_94b13b2ef1 = h_0e81779363;
-        let h_0d1825426f = T::c(-24.0) * h_4caf691911;
-        let h_1786045ef9 = h_0d1825426f + h_c50367b221;
-        let h_1959daaf14 = h_1786045ef9 * ramp_length;
-        let h_e52644e73f = h_1959daaf14 + h_83287340d6;
-        let h_c30c0975ac = h_2ab8fba05a * h_e52644e73f;
-        let k_94beccd5b0 = h_c30c0975ac;
+        let h_bc378dbaad = T::c(-24.0) * h_e7ed1b7e2d;
+        let h_dc6c7c2058 = h_bc378dbaad + h_c50367b221;
+        let h_65f9596165 = h_dc6c7c2058 * ramp_length;
+        let h_c50137e4d8 = h_65f9596165 + h_83287340d6;
+        let h_127725389b = h_2ab8fba05a * h_c50137e4d8;
+        let k_94beccd5b0 = h_127725389b;
         let k_94c65801b0 = h_3e90b964c2;
         let k_94e184b685 = h_0e81779363;
         let k_94e2502900 = rocket_mass;
@@ -19772,9 +20233,10 @@ impl<T: Real> Prepared<T> {
         let k_952f915cd8 = h_0e81779363;
         let k_9532c0ff59 = h_21e4471d26;
         let k_95330138b6 = h_e440db9e8a;
+        let k_95393338ad = h_35ac32db74;
         let k_95477b155b = h_0f5ce05147;
-        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
-        let k_95477c155b = h_6e59dc1199;
+        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
+        let k_95477c155b = h_8901d38812;
         let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
@@ -19783,7 +20245,7 @@ impl<T: Real> Prepared<T> {
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
         let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
         let k_95477e155b = h_edce6fcf46;
-        let k_95477f155b = h_9895c7f899;
+        let k_95477f155b = h_83707c6a2d;
         let k_9547d48ded = h_9947b1ccbb;
         let k_954c65346a = h_0e81779363;
         let k_9551fdc2a8 = h_30681fcf3b;
@@ -19791,6 +20253,7 @@ impl<T: Real> Prepared<T> {
         let k_955dac3d52 = h_5249c27cc6;
         let k_956b2fce2c = h_14bd3e67c9;
         let k_9571875759 = h_36b281030b;
+        let k_957a1a04ac = h_7d8b9a1c44;
         let k_957d9e0a5a = h_8ddbdcc1b5;
         let k_9581263e09 = h_6e328098a7;
         let k_95831eab16 = h_c57e2a933e;
@@ -19803,18 +20266,10 @@ impl<T: Real> Prepared<T> {
         let k_95a2ce338e = h_4f6e71a2e4;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_0c6601f26d;
-        let h_81bb387acb = h_c0a22ca4b2 * h_ca2e8ace27;
-        let h_fd2c3500f3 = h_81bb387acb + h_ef92869843;
-        let h_1af27e91f8 = T::c(18.0) * h_50af629c46 * h_fd2c3500f3;
-        let k_95b1c62ee3 = h_1af27e91f8;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
-        let h_cec025856f = h_473a416d93 + h_5bb4151497;
-        let h_85de12a45d = h_cec025856f * h_e3a831c400;
-        let k_95b1c72ee3 = h_85de12a45d;
-        let k_95b1c82ee3 = h_62ae1d8637;
         let k_95c383a4d6 = rocket_mass;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95d074cd87 = h_6916684d27;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
         let k_95fed0591d = rocket_mass;
@@ -19829,6 +20284,7 @@ impl<T: Real> Prepared<T> {
         let k_962eda9e62 = h_f32cd54148;
         let k_963502e527 = h_bf42b846d7;
         let k_963d35c30c = h_c57e2a933e;
+        let k_9640d64b0d = rocket_mass;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_965d2fff41 = h_f723d41944;
@@ -19841,7 +20297,7 @@ impl<T: Real> Prepared<T> {
         let k_968ef15818 = h_c57e2a933e;
         let k_9693db003f = rocket_mass;
         let k_9694d7ef0a = h_1fe9c8964e;
-        let k_96950862d5 = h_f9b4dc36a9;
+        let k_96950862d5 = h_dd20026569;
         let k_969b7185cd = rocket_mass;
         let k_96a68e2110 = h_4f6e71a2e4;
         let k_96b2aed6ad = h_c57e2a933e;
@@ -19867,15 +20323,15 @@ impl<T: Real> Prepared<T> {
         let k_96f34d5388 = h_425cc2405d;
         let k_96f5d52d32 = h_0e81779363;
         let k_96ff941b8f = h_a4c05213a4;
-        let h_6d8c51190c = T::c(21.0) * h_2af7478010;
         let h_1a71fcf240 = T::c(3.0) * h_4e81320b16;
-        let h_905cf30a62 = T::c(-11.0) * h_4caf691911;
-        let h_7ab5809c91 = h_1a71fcf240 + h_905cf30a62;
-        let h_cdec68ea0d = h_7ab5809c91 * ramp_length;
-        let h_0a7a2b1128 = h_6d8c51190c + h_cdec68ea0d;
-        let h_5281d2229e = h_0a7a2b1128 * h_adf94cd3c4;
-        let h_d3ddfc7314 = T::c(0.000026455026455026456) * h_5281d2229e;
-        let k_97141dc030 = h_d3ddfc7314;
+        let h_3bcc680535 = T::c(-11.0) * h_e7ed1b7e2d;
+        let h_561c6d8445 = h_1a71fcf240 + h_3bcc680535;
+        let h_0d5f303027 = h_561c6d8445 * ramp_length;
+        let h_6d8c51190c = T::c(21.0) * h_2af7478010;
+        let h_e78c1093e7 = h_0d5f303027 + h_6d8c51190c;
+        let h_e3f690a076 = h_adf94cd3c4 * h_e78c1093e7;
+        let h_9126c4189c = T::c(0.000026455026455026456) * h_e3f690a076;
+        let k_97141dc030 = h_9126c4189c;
         let h_4f303e8faf = h_10abb4c9a9 * h_74465f55f5;
         let k_9715c40eca = h_4f303e8faf;
         let h_7593a642b2 = h_106e5449df * h_4574eaf1ce;
@@ -19885,28 +20341,24 @@ impl<T: Real> Prepared<T> {
         let k_972420b7c3 = h_fed14a3e65;
         let k_97264096bd = h_9fd4b2ca3a;
         let k_9740d2eb90 = h_2adb351faf;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_974469025b = h_290d713905;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_7894a566b0;
-        let k_9744935789 = h_d64da6613e;
+        let k_9744935789 = h_b25e0e5b78;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
         let k_97601b3022 = h_0e81779363;
         let k_9764e35ced = h_0e81779363;
         let k_976687d56c = rocket_mass;
         let k_9783837923 = h_0e81779363;
+        let k_9795238b7d = h_1fe9c8964e;
         let k_97a71b1af2 = h_0e81779363;
         let k_97acd552e4 = h_bca96e44b7;
         let k_97b59775b5 = h_14bd3e67c9;
         let k_97b6bf7afc = h_01c87a494a;
-        let k_97b6c4659d = h_160479d017;
+        let k_97b6c4659d = h_3761dd6ff1;
         let k_97b7623861 = rocket_mass;
         let k_97b778b31d = h_1fe9c8964e;
         let k_97c3dbca80 = h_4f6e71a2e4;
         let k_97c3e5c8b9 = h_1fe9c8964e;
-        let k_97c53c5685 = h_38494ba826;
+        let k_97c53c5685 = h_427c920b41;
         let k_97c9d01d25 = h_0e81779363;
         let k_97dd94f726 = h_1da98d1ef8;
         let k_97f8acaf6e = h_1fe9c8964e;
@@ -19918,13 +20370,13 @@ impl<T: Real> Prepared<T> {
         let k_98144cddcb = h_3e90b964c2;
         let k_981865d0af = h_0e81779363;
         let k_9825ac6eb5 = h_1fe9c8964e;
-        let h_a96eeeb028 = h_06fe3803f4 * h_4b60119cd6;
-        let k_982b201843 = h_a96eeeb028;
+        let h_5cc4552f6f = h_4b60119cd6 * h_8dd1abf24d;
+        let k_982b201843 = h_5cc4552f6f;
         let k_982c00b9f9 = h_2e8bc669e9;
         let k_982e740df1 = h_4f6e71a2e4;
         let k_98474c98ab = h_c57e2a933e;
-        let h_a492b5f5a8 = h_063bb2dd3f * h_73c30a36ab;
-        let k_98515dd1a5 = h_a492b5f5a8;
+        let h_5fbb2ec77f = h_73c30a36ab * h_7d6f446b2e;
+        let k_98515dd1a5 = h_5fbb2ec77f;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let k_985d83723f = h_0e81779363;
         let k_9865a3d168 = h_6fb8dd32bf;
@@ -19932,8 +20384,25 @@ impl<T: Real> Prepared<T> {
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
         let k_987cc7cae7 = h_1da98d1ef8;
+        let h_13654b963a = h_2dc471b366 * h_d24a0eb08c;
+        let k_9892c56f03 = h_13654b963a;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let h_01b161158a = T::c(-0.2) * h_489487a9e7 * ramp_mass_per_length;
+        let k_9892c86f03 = h_01b161158a;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_896b931fa2 = h_dcc9016816 * h_f29c47842f;
+        let k_9892ca6f03 = h_896b931fa2;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
         let k_989e015d5f = h_1fe9c8964e;
         let k_98ae95fd7e = h_36b281030b;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_5ff5436eda = h_7b5e21f58f + h_9c805b214b;
+        let h_2adec78c72 = h_5ff5436eda * ramp_length;
+        let h_319bc8e5a4 = h_0af3d2827d + h_2adec78c72;
+        let h_3f912777ee = T::c(-0.005) * h_319bc8e5a4;
+        let k_98b956d6ed = h_3f912777ee;
         let k_98c9fdcf77 = h_c57e2a933e;
         let k_98cf0d0af2 = h_9e77c3aef0;
         let k_98d3f28f03 = h_1fe9c8964e;
@@ -19943,16 +20412,99 @@ impl<T: Real> Prepared<T> {
         let k_98f090558e = h_4865638e11;
         let k_98fe458e08 = h_0e81779363;
         let k_990c27f69a = h_14bd3e67c9;
-        let h_dffc74d225 = h_939dadbae1 * h_9f4085c9c1;
-        let k_990ef06524 = h_dffc74d225;
+        let h_da5f99984d = h_9f4085c9c1 * h_f77de6b7cc;
+        let k_990ef06524 = h_da5f99984d;
         let k_9913799979 = h_4280665215;
         let k_9916e36f1f = h_2d778736f7;
-        let k_9919fb55df = h_ff9b2c15b7;
+        let k_9919fb55df = h_6ded288dac;
         let k_991bdc86dd = h_a78c525189;
         let k_991f207f7a = h_36b281030b;
         let k_99322de40e = h_0e81779363;
         let k_994e085200 = h_0e81779363;
         let k_995099bbb3 = h_36b281030b;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_06806ba481 = T::c(240.0) * h_651ec603d0;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_2b105c571a = T::c(7221.0) * h_1fee1cc90a;
+        let h_72579aafbe = T::c(-12606.0) * h_9dcd04426b;
+        let h_e391ba644e = h_2b105c571a + h_72579aafbe;
+        let h_b59eae34f7 = h_e391ba644e * ramp_length;
+        let h_e34b250475 = h_42c8099a43 + h_b59eae34f7;
+        let h_3aeec057dd = h_e34b250475 * ramp_length;
+        let h_524c07d090 = T::c(1280.0) * h_29f88c6087;
+        let h_e4d67faae2 = h_3aeec057dd + h_524c07d090;
+        let h_b93a0b8b50 = h_e4d67faae2 * ramp_length;
+        let h_4f23aabb47 = h_06806ba481 + h_b93a0b8b50;
+        let h_97f6fc4d14 = h_4f23aabb47 * ramp_length;
+        let h_17e3a160be = h_0a4996504b + h_97f6fc4d14;
+        let h_706552f3f5 = h_17e3a160be * ramp_length;
+        let h_d70c8db257 = h_5c40cb00c0 + h_706552f3f5;
+        let h_40ca68d71f = T::c(-0.0000021333333333333334) * h_d70c8db257;
+        let k_995864fa53 = h_40ca68d71f;
+        let h_2aabee1475 = T::c(28.0) * h_5c40cb00c0;
+        let h_b703c027f4 = T::c(336.0) * h_815b3cd6b2;
+        let h_987e1ee031 = T::c(21504.0) * h_b04482ee9e;
+        let h_25fa02768c = T::c(-80703.0) * h_9dcd04426b;
+        let h_9fb658ea47 = T::c(47634.0) * h_1fee1cc90a;
+        let h_554a21436f = h_25fa02768c + h_9fb658ea47;
+        let h_db4acaaa3a = h_554a21436f * ramp_length;
+        let h_c75a599d3f = h_987e1ee031 + h_db4acaaa3a;
+        let h_4d92d33119 = h_c75a599d3f * ramp_length;
+        let h_e4f13e555b = T::c(8960.0) * h_29f88c6087;
+        let h_6ad422f744 = h_4d92d33119 + h_e4f13e555b;
+        let h_40641aa7c6 = h_6ad422f744 * ramp_length;
+        let h_eb1b191a3b = T::c(2240.0) * h_651ec603d0;
+        let h_a93d29c059 = h_40641aa7c6 + h_eb1b191a3b;
+        let h_e3949f371d = h_a93d29c059 * ramp_length;
+        let h_8c77708a6b = h_b703c027f4 + h_e3949f371d;
+        let h_5b51f25455 = h_8c77708a6b * ramp_length;
+        let h_4f7dd944a2 = h_2aabee1475 + h_5b51f25455;
+        let h_15ec49122b = h_4f7dd944a2 * ramp_length;
+        let h_26cfc02d5f = h_15ec49122b + h_4f1a6a19ff;
+        let h_0f77311ba6 = T::c(-0.00000030476190476190477) * h_26cfc02d5f;
+        let k_995865fa53 = h_0f77311ba6;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_995f55bdc9 = h_c57e2a933e;
         let k_9965549067 = h_efe7cf7d7a;
         let k_99689ea4f9 = h_1fe9c8964e;
@@ -19966,7 +20518,7 @@ impl<T: Real> Prepared<T> {
         let k_99c474cbd7 = h_21e4471d26;
         let k_99c8335493 = h_1fe9c8964e;
         let k_99cd308eac = h_0e81779363;
-        let k_99ce8451ee = h_959d1c984d;
+        let k_99ce8451ee = h_7532e09ed7;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
         let k_99e626bcf2 = h_1fe9c8964e;
@@ -19980,7 +20532,7 @@ impl<T: Real> Prepared<T> {
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
         let k_9a405c57bd = h_0e81779363;
-        let k_9a421d24bf = h_8150e1b2f8;
+        let k_9a421d24bf = h_f43f9290eb;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
         let k_9a553310f4 = h_e440db9e8a;
@@ -20002,16 +20554,19 @@ impl<T: Real> Prepared<T> {
         let k_9abaafe66c = h_14bd3e67c9;
         let h_1d8b04e83b = T::c(42.0) * h_77c8e3be9f;
         let h_3fe024fb91 = h_1d8b04e83b * h_7a402b5b5c;
-        let h_c612a442a8 = T::c(-11.0) * h_51b1c11da3;
-        let h_ab5ea4f27a = h_3fe024fb91 + h_c612a442a8;
-        let h_e342769558 = h_50f33f53af * h_ab5ea4f27a;
-        let k_9ac97c935c = h_e342769558;
+        let h_69396b4485 = T::c(-11.0) * h_38ee93bace;
+        let h_d3661c06c8 = h_3fe024fb91 + h_69396b4485;
+        let h_c755729f6c = h_50f33f53af * h_d3661c06c8;
+        let k_9ac97c935c = h_c755729f6c;
         let k_9ad7293e30 = h_36b281030b;
         let k_9ae3029289 = h_0e81779363;
         let k_9ae980f79f = h_1fe9c8964e;
+        let k_9aeb17af01 = h_0e81779363;
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b0cee8cd1 = h_a103bf06df;
         let k_9b117a0543 = h_0e81779363;
+        let k_9b188b2804 = h_6d7e0a8d76;
+        let k_9b188c2804 = h_16bf5b07a1;
         let k_9b19e8f160 = h_47cdd5f329;
         let k_9b1e10eff5 = h_c57e2a933e;
         let k_9b200609ab = h_1fe9c8964e;
@@ -20031,7 +20586,7 @@ impl<T: Real> Prepared<T> {
         let k_9ba1647313 = h_c57e2a933e;
         let k_9ba48c392b = h_0e81779363;
         let k_9bb1f3422e = h_68e780515a;
-        let k_9bb2539ca0 = h_753234bce5;
+        let k_9bb2539ca0 = h_a1fbe22785;
         let k_9bba161362 = h_0e81779363;
         let k_9bc1a0fd73 = h_36b281030b;
         let k_9bc26c811f = h_0e81779363;
@@ -20047,28 +20602,28 @@ impl<T: Real> Prepared<T> {
         let k_9c05b12f87 = h_1fe9c8964e;
         let k_9c06b17432 = h_1fe9c8964e;
         let k_9c06ca3a2e = h_36b281030b;
-        let k_9c07e791ba = h_160479d017;
-        let k_9c08a841ae = h_d292020d06;
+        let k_9c07e791ba = h_3761dd6ff1;
+        let k_9c08a841ae = h_27a501f5be;
         let k_9c09676d18 = rocket_mass;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c1ffaa0e1 = h_14bd3e67c9;
         let k_9c2e42aba9 = h_fc1c8a5828;
-        let k_9c388e3345 = h_b0aa48514a;
+        let k_9c388e3345 = h_b7c214348c;
         let k_9c414d1d63 = h_6a66460471;
         let k_9c41c887c9 = h_c57e2a933e;
         let k_9c446dbcd8 = h_35ac32db74;
         let k_9c472fdb38 = h_fc69cb6b99;
         let k_9c488434c3 = rocket_mass;
-        let h_87c1f71275 = h_939dadbae1 * h_c51d3c1730;
-        let k_9c58f905ed = h_87c1f71275;
+        let h_a957ab7dbe = h_c51d3c1730 * h_f77de6b7cc;
+        let k_9c58f905ed = h_a957ab7dbe;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c6489e291 = h_1fe9c8964e;
-        let k_9c7da379b7 = h_57b158d632;
-        let k_9c7da479b7 = h_088a4348ac;
-        let k_9c7da579b7 = h_e64198b54a;
-        let h_1562156b8f = h_28a8aad02e * h_b34b77f871;
-        let k_9c7da679b7 = h_1562156b8f;
-        let k_9c7da779b7 = h_e64198b54a;
+        let k_9c7da379b7 = h_155ceb7182;
+        let k_9c7da479b7 = h_e494f068b7;
+        let k_9c7da579b7 = h_4f1b5a5914;
+        let h_674aa800cd = h_7d6efc68cc * h_b34b77f871;
+        let k_9c7da679b7 = h_674aa800cd;
+        let k_9c7da779b7 = h_4f1b5a5914;
         let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c8ed8e783 = h_6881798312;
         let k_9c911ebd7b = h_0e81779363;
@@ -20076,6 +20631,55 @@ impl<T: Real> Prepared<T> {
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_e2d798002a;
         let k_9cac8777e5 = h_36b281030b;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_e72af1ee5f = T::c(156250.0) * h_1fee1cc90a;
+        let h_eed5e0b6e9 = h_d83f694170 + h_e72af1ee5f;
+        let h_1a0cdb38d8 = h_d24a0eb08c * h_eed5e0b6e9;
+        let h_bbc980751c = h_1a0cdb38d8 + h_b64dd4dd35;
+        let h_96c0dfc2b3 = T::c(-0.0000009142857142857143) * h_bbc980751c;
+        let k_9cb1490c50 = h_96c0dfc2b3;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
+        let h_9169cd4178 = T::c(-56250.0) * h_9dcd04426b;
+        let h_0c258c7d42 = h_0ddc6fd299 + h_9169cd4178;
+        let h_f0d2e3fe2e = h_0c258c7d42 * h_489487a9e7;
+        let h_368b44592e = h_b2456819ee + h_f0d2e3fe2e;
+        let h_fbd4a879b0 = T::c(-0.0000021333333333333334) * h_368b44592e;
+        let k_9cb14c0c50 = h_fbd4a879b0;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9cbd5016e9 = h_0e81779363;
         let k_9cdf08e4a6 = h_0e81779363;
@@ -20087,6 +20691,7 @@ impl<T: Real> Prepared<T> {
         let k_9d11e497c9 = h_0e81779363;
         let k_9d1d3a43c7 = h_3e90b964c2;
         let k_9d244a191f = h_11dac7b477;
+        let k_9d26affeaa = rocket_mass;
         let k_9d29453a0d = rocket_mass;
         let k_9d3358e44a = h_1fe9c8964e;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
@@ -20095,8 +20700,8 @@ impl<T: Real> Prepared<T> {
         let k_9d3b9e45f0 = ground_stiffness;
         let k_9d40482e2d = h_0e81779363;
         let k_9d41110090 = h_c57e2a933e;
-        let h_cfe03b5435 = T::c(-0.13333333333333333) * h_87b2ae4bb5;
-        let k_9d44f71fa6 = h_cfe03b5435;
+        let h_52d004a073 = T::c(-0.13333333333333333) * h_b960b39b0e;
+        let k_9d44f71fa6 = h_52d004a073;
         let k_9d46d9c94a = h_0e81779363;
         let k_9d500bbf2b = h_700148e033;
         let k_9d52d7c7bb = h_bdb5b0e2b3;
@@ -20131,15 +20736,15 @@ impl<T: Real> Prepared<T> {
         let k_9e62cd1b93 = h_b68bbcb370;
         let k_9e67e1533b = h_0e81779363;
         let k_9e69821f56 = h_0e81779363;
-        let k_9e6c2e3327 = h_a1f451b53a;
-        let k_9e760391cd = h_ebec85abef;
+        let k_9e6c2e3327 = h_81b5ec1ecd;
+        let k_9e760391cd = h_86b845b7fe;
         let k_9e839498a5 = h_c57e2a933e;
         let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9e99aedd62 = h_e13bded230;
         let k_9eafb99d04 = h_d68520fedd;
-        let k_9eafbc9d04 = h_753234bce5;
+        let k_9eafbc9d04 = h_a1fbe22785;
         let k_9eafbd9d04 = h_ab71968e98;
-        let k_9eafbe9d04 = h_20e3966df1;
+        let k_9eafbe9d04 = h_06081bf64c;
         let k_9eafbf9d04 = h_ab71968e98;
         let h_4b316daed1 = T::c(-0.00009259259259259259) * h_eac69a8054;
         let k_9eb7df8fc3 = h_4b316daed1;
@@ -20156,19 +20761,19 @@ impl<T: Real> Prepared<T> {
         let k_9ee86f3511 = h_e9749bbabc;
         let k_9ee8703511 = h_7e0c3383e6;
         let k_9ee8713511 = h_e815a9d4b0;
-        let k_9ee8723511 = h_7b60325d41;
-        let k_9ee8733511 = h_abb9e351df;
+        let k_9ee8723511 = h_c5b19f00f9;
+        let k_9ee8733511 = h_da3e2eef84;
         let k_9ee9c3dd17 = rocket_mass;
-        let k_9eec7d02de = h_e92b4107de;
+        let k_9eec7d02de = h_be86907593;
         let k_9ef3e2a5a9 = h_0e81779363;
-        let k_9ef670b76f = h_60480b58e3;
+        let k_9ef670b76f = h_37eef6b7f4;
         let k_9efb053190 = rocket_mass;
         let k_9efe8eea3f = h_9f6c29308b;
         let k_9f0010ffa5 = h_0e81779363;
         let k_9f0f5af172 = h_0e81779363;
         let k_9f0f7284b6 = h_dd81eee3a6;
         let k_9f173c9f12 = h_c57e2a933e;
-        let k_9f2743a31d = h_b93f54af2b;
+        let k_9f2743a31d = h_b0068d098f;
         let k_9f293ed4fe = h_6878a1908a;
         let k_9f34e102c5 = h_0e81779363;
         let k_9f4162e64a = h_db941e9a01;
@@ -20180,16 +20785,18 @@ impl<T: Real> Prepared<T> {
         let k_9f9b3e5cf2 = h_c57e2a933e;
         let k_9fa2a6d953 = h_e440db9e8a;
         let k_9fa52ad767 = h_e13bded230;
-        let k_9fa71250a8 = h_26aa5a91c1;
+        let k_9fa71250a8 = h_35dc481ea8;
         let k_9fad883c4e = h_45b443cda4;
         let k_9fb0f95be7 = h_6881798312;
         let k_9fb608668f = h_0e81779363;
         let k_9fbd790c17 = h_c4fa5376f2;
-        let k_9fcc0a46ac = h_f64dfe6573;
+        let k_9fcc0a46ac = h_bbc5998bca;
         let k_9fd05e37a7 = h_0e81779363;
         let k_9fe4cdac69 = rocket_mass;
+        let k_9fe58a2ff4 = h_0e81779363;
         let h_ed269e6b98 = T::c(0.08333333333333333) * h_510b13c89f;
         let k_a003432774 = h_ed269e6b98;
+        let k_a00b693fd5 = h_1fe9c8964e;
         let k_a00bf08e2d = rocket_mass;
         let k_a0107c08f0 = h_1fe9c8964e;
         let k_a010a2a707 = h_15d1e0a303;
@@ -20207,14 +20814,14 @@ impl<T: Real> Prepared<T> {
         let k_a06a08a48f = h_14bd3e67c9;
         let k_a070cf9ae5 = h_e440db9e8a;
         let k_a073ce78c9 = h_91f4fcda97;
-        let k_a084498148 = h_a1f451b53a;
+        let k_a084498148 = h_81b5ec1ecd;
         let k_a09844f5c5 = h_1fe9c8964e;
         let k_a0ca84a46c = h_1fe9c8964e;
         let k_a0dd0241a2 = h_0e81779363;
         let k_a0de29064f = h_c57e2a933e;
         let k_a0de4ad0e3 = h_0e81779363;
         let k_a0e25d021f = h_7277673434;
-        let k_a0e9a8c8a7 = h_579e6d664b;
+        let k_a0e9a8c8a7 = h_7e44f9b521;
         let k_a0efce2487 = h_4f6e71a2e4;
         let k_a0f1fbc492 = h_d02f7a74bf;
         let k_a0fe49c54d = h_bf42b846d7;
@@ -20234,7 +20841,7 @@ impl<T: Real> Prepared<T> {
         let k_a16ff8728d = h_1fe9c8964e;
         let k_a176fa680a = h_782054802d;
         let k_a193e8aa10 = h_adf94cd3c4;
-        let k_a198bde693 = h_3f90d902ab;
+        let k_a198bde693 = h_3034b4e66a;
         let k_a1a5d0597f = rocket_mass;
         let h_7b8836899f = h_37c75d0421 * h_bac4f2d2ff;
         let k_a1a5e5fee9 = h_7b8836899f;
@@ -20249,8 +20856,8 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_9dd44dde0b;
-        let k_a212e1f8bd = h_5a14a8f231;
-        let k_a22109fb83 = h_f76cc67dd2;
+        let k_a212e1f8bd = h_de7834afa7;
+        let k_a22109fb83 = h_3097060da7;
         let k_a2258ed751 = h_ccbed13ec8;
         let k_a231753735 = h_c57e2a933e;
         let k_a2359fe62d = h_0e81779363;
@@ -20278,7 +20885,7 @@ impl<T: Real> Prepared<T> {
         let k_a272aed1a6 = h_0e81779363;
         let k_a2862971f6 = h_1fe9c8964e;
         let k_a28f383c37 = h_e13bded230;
-        let k_a29db22f01 = h_c0f962fffc;
+        let k_a29db22f01 = h_73d4486728;
         let k_a2ae51b93b = h_1fe9c8964e;
         let k_a2b0b166cf = h_dd81eee3a6;
         let k_a2b1b95c66 = h_cb7e862049;
@@ -20309,8 +20916,8 @@ impl<T: Real> Prepared<T> {
         let h_d8e859a6c4 = h_1d375850f3 + h_8755c0159e;
         let h_3bd4c98991 = h_250cbfcb7b * h_d8e859a6c4;
         let k_a2ba52cf76 = h_3bd4c98991;
-        let h_e7fe766187 = T::c(-0.03333333333333333) * h_43b5126419;
-        let k_a2db053f7d = h_e7fe766187;
+        let h_e2e912d0cc = T::c(-0.03333333333333333) * h_1bf5e14a71;
+        let k_a2db053f7d = h_e2e912d0cc;
         let k_a2ef567158 = h_0e81779363;
         let h_dd98c53862 = turret_x * turret_x;
         let h_f97ec30195 = turret_z * turret_z;
@@ -20328,7 +20935,6 @@ impl<T: Real> Prepared<T> {
         let k_a30ca48eda = h_84e5472543;
         let k_a31f1319fb = h_36b281030b;
         let k_a324a7dc89 = h_1fe9c8964e;
-        let k_a32de57d4c = h_6881798312;
         let k_a33071f1c0 = h_1fe9c8964e;
         let k_a330bd1515 = h_c57e2a933e;
         let k_a33ba732a6 = h_c57e2a933e;
@@ -20344,7 +20950,7 @@ impl<T: Real> Prepared<T> {
         let k_a35bb55239 = rocket_mass;
         let k_a3615b1cec = h_88368562fd;
         let k_a363df7494 = h_ed4a788427;
-        let k_a3652b37a6 = h_60480b58e3;
+        let k_a3652b37a6 = h_37eef6b7f4;
         let k_a36b053717 = rocket_mass;
         let k_a36bfedd70 = h_8ddbdcc1b5;
         let k_a36f8056d8 = h_3e90b964c2;
@@ -20358,32 +20964,6 @@ impl<T: Real> Prepared<T> {
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let k_a3e3ba8292 = h_21e4471d26;
-        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
-        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
-        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
-        let h_768feeed62 = h_beff64cea2 + h_dd7e511234;
-        let h_ccec459b6d = h_768feeed62 * ramp_length;
-        let h_8a616ce2ab = h_8bc2061e5c + h_ccec459b6d;
-        let h_fa22f6fa57 = h_8a616ce2ab * ramp_length;
-        let h_b21ecedc6b = h_76cd8e7bcf + h_fa22f6fa57;
-        let h_531e80027a = h_8f09a0b677 * h_b21ecedc6b;
-        let k_a3e79c6b13 = h_531e80027a;
-        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
-        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
-        let k_a3e79d6b13 = h_0c753e0af7;
-        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
-        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
-        let k_a3e79e6b13 = h_b229970a19;
-        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
-        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
-        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
-        let k_a3e79f6b13 = h_a70ef604db;
-        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let k_a3f70356a1 = h_0e81779363;
@@ -20405,11 +20985,11 @@ impl<T: Real> Prepared<T> {
         let k_a46e128d32 = h_0e81779363;
         let k_a4726cdf3e = h_14bd3e67c9;
         let k_a476e073a0 = h_32fb570c91;
-        let k_a47790ba51 = h_b2a06ab384;
+        let k_a47790ba51 = h_4099ae2b4e;
         let k_a47d1d0c38 = h_8a5d9741b8;
         let k_a48419414a = h_e440db9e8a;
         let k_a498eb9419 = h_0e81779363;
-        let k_a4a1e3206e = h_6eda1f1731;
+        let k_a4a1e3206e = h_aed6e06c5a;
         let k_a4a51b54dc = h_9e77c3aef0;
         let k_a4af3c4b4f = h_0e81779363;
         let k_a4b5a1dabe = h_1da98d1ef8;
@@ -20435,7 +21015,7 @@ impl<T: Real> Prepared<T> {
         let k_a54c2fa192 = h_8793907c2c;
         let k_a54f3bba28 = h_15d1e0a303;
         let k_a551d364a7 = h_e440db9e8a;
-        let k_a55a52bd5f = h_d70c16d9fd;
+        let k_a55a52bd5f = h_a123f43524;
         let k_a56a0f8cdd = h_f32cd54148;
         let h_b806366d5a = h_5bb251456a * h_718efe9ebc;
         let k_a57566d6b8 = h_b806366d5a;
@@ -20447,7 +21027,7 @@ impl<T: Real> Prepared<T> {
         let k_a57569d6b8 = h_63a7c274db;
         let k_a5756cd6b8 = h_8aa179327b;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a57efde10c = h_12d42f6eb1;
+        let k_a57efde10c = h_a48063e807;
         let k_a58251a1c9 = h_1fe9c8964e;
         let k_a5866caf1d = h_1fe9c8964e;
         let k_a58cbcccf8 = h_0e81779363;
@@ -20457,7 +21037,7 @@ impl<T: Real> Prepared<T> {
         let k_a59a6a547a = h_0e81779363;
         let k_a59bc20c1f = h_0e81779363;
         let k_a59da12834 = h_fc69cb6b99;
-        let k_a5a7f2e688 = h_ff9b2c15b7;
+        let k_a5a7f2e688 = h_6ded288dac;
         let k_a5aaf7098e = h_51e468aa5e;
         let k_a5aafb098e = h_15d4299236;
         let k_a5aafc098e = h_2adb351faf;
@@ -20470,11 +21050,11 @@ impl<T: Real> Prepared<T> {
         let k_a5bd8cfee0 = h_95f41ae3de;
         let k_a5bd8dfee0 = h_4558e3704c;
         let k_a5c74aad29 = rocket_mass;
-        let k_a5cc029c43 = h_5af0a4c6de;
+        let k_a5cc029c43 = h_39a664b490;
         let k_a5d40d350a = h_7b40b2fdf4;
         let k_a5db176bd8 = h_0e81779363;
         let k_a5dd06023a = h_0e81779363;
-        let k_a5e4dc1f3b = h_be6940a1c1;
+        let k_a5e4dc1f3b = h_4c9be3ce2c;
         let k_a5f58fc300 = h_07ac98759b;
         let k_a5fa572a14 = h_1da98d1ef8;
         let k_a60180a5e9 = h_0e81779363;
@@ -20483,7 +21063,7 @@ impl<T: Real> Prepared<T> {
         let k_a6281b3e73 = h_0e81779363;
         let k_a6360abdd3 = h_eb53bbb13a;
         let k_a6376f256d = h_1fe9c8964e;
-        let k_a6457b14de = h_0b5ca45f63;
+        let k_a6457b14de = h_e3fe4b70c3;
         let k_a649866fc6 = h_6881798312;
         let k_a651fc757f = h_0e81779363;
         let k_a65dd8ca86 = h_e13bded230;
@@ -20499,14 +21079,15 @@ impl<T: Real> Prepared<T> {
         let k_a6c27f588c = h_724bbe17be;
         let h_0d2f268cea = T::c(0.01904761904761905) * h_17bb9d619b;
         let k_a6c280588c = h_0d2f268cea;
-        let k_a6c40483a8 = h_07f01c7cc8;
+        let k_a6c40483a8 = h_e73d6fedc8;
         let k_a6d8911139 = rocket_mass;
         let k_a6e5bc0256 = rocket_mass;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
         let k_a6fd80f1f4 = h_c57e2a933e;
         let k_a6fe5f1363 = h_1156b86966;
-        let k_a710426d24 = h_2cb0b23365;
+        let k_a7027d6c2b = h_befe37724f;
+        let k_a710426d24 = h_2571997348;
         let k_a714aed12c = h_c57e2a933e;
         let k_a7168e836d = h_0e81779363;
         let k_a717424c58 = rocket_mass;
@@ -20547,32 +21128,33 @@ impl<T: Real> Prepared<T> {
         let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f1cd66 = h_e9749bbabc;
-        let k_a865f2cd66 = h_c0a83aec78;
-        let k_a865f5cd66 = h_d292020d06;
-        let k_a8711e2d2c = h_ff9b2c15b7;
+        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f5cd66 = h_27a501f5be;
+        let k_a8711e2d2c = h_6ded288dac;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a883159944 = h_c57e2a933e;
         let k_a8a4844a69 = h_bdb46cc85a;
-        let k_a8b4fbb1b4 = h_b2f316c0e2;
+        let k_a8b4fbb1b4 = h_f933cf913f;
         let h_3ddb8f7607 = h_6fa570b832 * h_fec6234107;
-        let h_42bed397bc = h_8cf0c3a677 * h_d3350ecbb0;
         let h_be65f05753 = h_522de4af53 * h_6fa570b832;
-        let h_9cf98a18a2 = h_42bed397bc + h_be65f05753;
-        let h_7acb922be8 = h_9cf98a18a2 * ramp_length;
-        let h_38e30a533c = h_3ddb8f7607 + h_7acb922be8;
-        let h_1ccf18eaf1 = h_38e30a533c * h_c06dfab173;
-        let k_a8b4fcb1b4 = h_1ccf18eaf1;
-        let k_a8b4fdb1b4 = h_1562156b8f;
+        let h_cef08ba378 = h_6fa570b832 * h_98b86a2bc9;
+        let h_b87676a1dc = h_be65f05753 + h_cef08ba378;
+        let h_4d3e49d7e1 = h_b87676a1dc * ramp_length;
+        let h_dd7c5a3b79 = h_3ddb8f7607 + h_4d3e49d7e1;
+        let h_a3d302edd5 = h_c06dfab173 * h_dd7c5a3b79;
+        let k_a8b4fcb1b4 = h_a3d302edd5;
+        let k_a8b4fdb1b4 = h_674aa800cd;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
-        let k_a8b4ffb1b4 = h_04cb1b03ff;
+        let k_a8b4ffb1b4 = h_edaa665f2e;
         let k_a8bbc457cc = h_0e81779363;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a8e4e88fbf = h_1fe9c8964e;
         let k_a90a3b2457 = h_0e81779363;
-        let k_a910fa1b99 = h_e59d76c20d;
+        let k_a910fa1b99 = h_67744d1280;
         let h_0cf80468cd = T::c(-12.0) * h_424a71d82a;
         let h_816fa40778 = T::c(12.0) * h_d1890a9735;
         let h_45c0ccc5ca = h_0cf80468cd + h_816fa40778;
@@ -20593,7 +21175,7 @@ impl<T: Real> Prepared<T> {
         let h_010d0f7df8 = T::c(2.0) * h_7a47dcd8bb;
         let k_a9ad5181a8 = h_010d0f7df8;
         let k_a9b12abdc8 = h_1fe9c8964e;
-        let k_a9b3481820 = h_a1f451b53a;
+        let k_a9b3481820 = h_81b5ec1ecd;
         let k_a9b480bc26 = h_07ac98759b;
         let k_a9c4a1547f = h_4f6e71a2e4;
         let k_a9c511ad78 = h_3d6d123e00;
@@ -20605,11 +21187,6 @@ impl<T: Real> Prepared<T> {
         let k_a9e5145a38 = h_1fe9c8964e;
         let k_a9e6de3448 = h_36b281030b;
         let k_a9ee9df062 = h_8a5d9741b8;
-        let k_a9f52c44fc = h_22a9649490;
-        let k_a9f52d44fc = h_1bc239774f;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let k_aa05ff8b1e = h_0e81779363;
         let k_aa0dd07922 = h_1fe9c8964e;
         let k_aa1e31bac0 = h_8ddbdcc1b5;
@@ -20640,9 +21217,9 @@ impl<T: Real> Prepared<T> {
         let h_473704012d = h_7e9adc7654 + h_8a95395b99;
         let h_6736667cff = h_0901b6becf * h_473704012d;
         let k_aa44b8fbd8 = h_6736667cff;
-        let h_e99d301607 = h_8d11b9362b * h_a969118405 * h_e5eaa4473e;
-        let k_aa44bdfbd8 = h_e99d301607;
         let h_b831c30ff8 = h_50af629c46 * h_8d11b9362b;
+        let h_1d49f25d68 = T::c(4.0) * h_a969118405 * h_b831c30ff8;
+        let k_aa44bdfbd8 = h_1d49f25d68;
         let h_8572f812d1 = T::c(-17.0) * ramp_support;
         let h_a082efc4b9 = h_6e33a779b9 + h_8572f812d1;
         let h_877a36d2fd = h_a082efc4b9 * ramp_length;
@@ -20663,7 +21240,6 @@ impl<T: Real> Prepared<T> {
         let k_aa544133d4 = h_6916684d27;
         let h_d9b5a449ba = h_a8561161a2 * h_d5163ead9c;
         let k_aa564078eb = h_d9b5a449ba;
-        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
         let k_aa564178eb = h_c9935e5a28;
         let k_aa564778eb = h_16bf5b07a1;
         let k_aa5791fe65 = h_0e81779363;
@@ -20684,7 +21260,7 @@ impl<T: Real> Prepared<T> {
         let k_aadbb23acc = rocket_mass;
         let k_aadbd11972 = h_bcaa8d1793;
         let k_aae32f1aab = h_21e4471d26;
-        let k_aaf1902ff8 = h_f64dfe6573;
+        let k_aaf1902ff8 = h_bbc5998bca;
         let k_ab06e87716 = rocket_mass;
         let k_ab14868754 = h_c66ccfd1ff;
         let k_ab20e4ba2c = h_1a41d6acf6;
@@ -20704,35 +21280,14 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
-        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
-        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_e311e9381c;
-        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
-        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_c7fed4c6de;
-        let h_80778c5d91 = h_c0a22ca4b2 * h_f64fdb19ec;
-        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
-        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
-        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
-        let h_84dbe316a2 = h_83e0017899 * ramp_length;
-        let h_0b0b187362 = h_80778c5d91 + h_84dbe316a2;
-        let h_6e50344697 = h_0b0b187362 * ramp_length;
-        let h_5539564b29 = h_6e50344697 + h_80d8bb6bbd;
-        let h_8a100fadb5 = h_29410af7f8 * h_5539564b29;
-        let k_ab7b9f0d1c = h_8a100fadb5;
-        let h_184bc43450 = h_299ea57b2d + h_ead5b267c9;
-        let h_217ab44e29 = h_184bc43450 * ramp_length;
-        let h_1a4bfe1883 = h_217ab44e29 + h_f8ae37858b;
-        let h_497f2ffcae = h_1a4bfe1883 * h_1f9a5055c7;
-        let k_ab7ba00d1c = h_497f2ffcae;
-        let k_ab7ba30d1c = h_0755ca5e96;
-        let h_30f6941ba8 = T::c(-0.00009259259259259259) * h_46aaa8fd18;
-        let k_ab7bf67363 = h_30f6941ba8;
+        let h_34deb8e0a8 = T::c(-0.00009259259259259259) * h_06c1003b72;
+        let k_ab7bf67363 = h_34deb8e0a8;
         let k_ab84615d91 = h_0e81779363;
         let k_ab876d30b5 = h_0e81779363;
         let k_ab91ec09ab = h_35ac32db74;
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
+        let k_abb40638ca = h_0e81779363;
         let k_abcb06e416 = h_bcaa8d1793;
         let k_abcf464843 = h_0e81779363;
         let k_abd0f00e8a = rocket_mass;
@@ -20758,8 +21313,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0a451158 = rocket_mass;
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
-        let k_ac1e7cb866 = h_b0d55f4e2c;
+        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
+        let k_ac1e7cb866 = h_bae278a028;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let h_f6088629ff = T::c(-0.004761904761904762) * h_9bfb01da30;
@@ -20770,28 +21325,6 @@ impl<T: Real> Prepared<T> {
         let h_c5b53f9080 = T::c(-0.009523809523809525) * h_e86efbc726;
         let k_ac2f72ebed = h_c5b53f9080;
         let k_ac3be5c5e5 = h_fc69cb6b99;
-        let k_ac44f88863 = h_0755ca5e96;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
-        let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
-        let h_55e7361f55 = h_312ec6b587 + h_d92ddcbfd7;
-        let h_aab3a2d19f = h_55e7361f55 * ramp_length;
-        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
-        let h_b9aa134555 = h_aab3a2d19f + h_b05b4b00c1;
-        let h_54d60a7758 = h_b9aa134555 * ramp_length;
-        let h_5ebf34e4b2 = h_29e68abed8 + h_54d60a7758;
-        let h_ef2c7253c9 = h_5ebf34e4b2 * h_c48218fb3d;
-        let k_ac44fc8863 = h_ef2c7253c9;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
-        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
-        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
-        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
-        let k_ac44fd8863 = h_25564bc93e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac4e63c88e = h_1fe9c8964e;
@@ -20800,7 +21333,7 @@ impl<T: Real> Prepared<T> {
         let k_ac7cec5b54 = rocket_mass;
         let k_ac857e27bd = h_0e81779363;
         let k_ac86cb3b3f = h_c57e2a933e;
-        let k_ac966d0f04 = h_cfe03b5435;
+        let k_ac966d0f04 = h_52d004a073;
         let k_aca010a2fc = rocket_mass;
         let k_acaba4e9b9 = h_0e81779363;
         let k_acbef70350 = h_0e81779363;
@@ -20826,11 +21359,11 @@ impl<T: Real> Prepared<T> {
         let k_ad426bc217 = h_4f6e71a2e4;
         let k_ad429b9079 = h_36b281030b;
         let k_ad568dafda = h_e440db9e8a;
-        let k_ad58bc26e6 = h_dffc74d225;
+        let k_ad58bc26e6 = h_da5f99984d;
         let k_ad6426c1a2 = h_4f6e71a2e4;
         let k_ad67d981bc = h_0e81779363;
         let k_ad80eddc1c = h_21e4471d26;
-        let k_ad8558dcf3 = h_c0f962fffc;
+        let k_ad8558dcf3 = h_73d4486728;
         let k_ad8817923b = h_1fe9c8964e;
         let k_ad886ba611 = h_1fe9c8964e;
         let k_ada0cc9679 = h_36b281030b;
@@ -20840,15 +21373,10 @@ impl<T: Real> Prepared<T> {
         let k_adb7d457ce = h_0d2363c37d;
         let k_adc25afc00 = h_47cdd5f329;
         let k_adc7eaeda4 = h_9c01034b72;
-        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
         let k_adce75660f = h_36b281030b;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb6737e = h_8c7773effb;
-        let k_addcb7737e = h_fe98f79ecb;
-        let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_265848e8ff;
+        let k_addf012ab4 = h_445ac66ced;
         let k_adf9921ce2 = h_7277673434;
         let k_adfede41b8 = h_e9749bbabc;
         let k_adff46e882 = h_0e81779363;
@@ -20859,7 +21387,9 @@ impl<T: Real> Prepared<T> {
         let k_ae13c8e49f = h_c57e2a933e;
         let k_ae16657947 = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
+        let k_ae34c39f52 = h_1fe9c8964e;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae4728fc31 = rocket_mass;
         let k_ae4a09c340 = h_4f6e71a2e4;
@@ -20928,7 +21458,7 @@ impl<T: Real> Prepared<T> {
         let k_af6aca5771 = h_eb53bbb13a;
         let k_af797f9603 = h_1fe9c8964e;
         let k_af81006089 = rocket_mass;
-        let k_af81cad6bf = h_aa2ab089c3;
+        let k_af81cad6bf = h_27e9cf1ad8;
         let k_af8663cc5a = h_7e2b8bbce4;
         let k_af87e0377a = rocket_mass;
         let k_af8ca02959 = h_0e81779363;
@@ -20963,7 +21493,7 @@ impl<T: Real> Prepared<T> {
         let k_b05682d0c2 = rocket_mass;
         let k_b059231b9d = h_8e0c542976;
         let k_b05ebcc00c = h_1fe9c8964e;
-        let k_b062750a64 = h_6de2969e65;
+        let k_b062750a64 = h_56a94cc733;
         let k_b070e82527 = h_71fb84c7f7;
         let k_b070e92527 = h_226eace992;
         let k_b070ea2527 = h_2986915827;
@@ -20973,13 +21503,13 @@ impl<T: Real> Prepared<T> {
         let k_b09ca8bb50 = h_e26770d7db;
         let k_b0a3d612cb = h_0e81779363;
         let k_b0a64c47ba = h_36b281030b;
-        let h_5d081d8f3f = T::c(-0.000925925925925926) * h_17e1e99b4e * h_6688aaaf73;
-        let k_b0a6a2b435 = h_5d081d8f3f;
+        let h_c4c87c956b = T::c(-0.000925925925925926) * h_0ca8f4d347 * h_17e1e99b4e;
+        let k_b0a6a2b435 = h_c4c87c956b;
         let k_b0aaff3636 = h_e9749bbabc;
         let k_b0ab013636 = h_e815a9d4b0;
         let k_b0ab023636 = h_7e0c3383e6;
-        let k_b0ab033636 = h_abb9e351df;
-        let k_b0ab043636 = h_7b60325d41;
+        let k_b0ab033636 = h_da3e2eef84;
+        let k_b0ab043636 = h_c5b19f00f9;
         let k_b0b9045605 = h_0e81779363;
         let k_b0bc8ce97e = h_30681fcf3b;
         let k_b0c0a43eb9 = h_1fe9c8964e;
@@ -20990,9 +21520,86 @@ impl<T: Real> Prepared<T> {
         let k_b101ebe321 = h_806a0944a5;
         let k_b10465a83f = h_0e81779363;
         let k_b1080d6563 = rocket_mass;
-        let k_b10bcb640b = h_b2a06ab384;
+        let k_b10bcb640b = h_4099ae2b4e;
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_7856fb4c37 = T::c(19683.0) * h_4f1a6a19ff;
+        let h_b3cb7442e9 = T::c(15309.0) * h_5c40cb00c0;
+        let h_151e2401ae = T::c(945.0) * h_651ec603d0;
+        let h_c5566a5169 = T::c(105.0) * h_29f88c6087;
+        let h_a6ab768195 = T::c(218107.0) * h_1fee1cc90a;
+        let h_d695389021 = T::c(-259259.0) * h_9dcd04426b;
+        let h_ddf7a38448 = h_a6ab768195 + h_d695389021;
+        let h_ca8c6b510d = h_ddf7a38448 * ramp_length;
+        let h_a737a99b23 = h_ca8c6b510d + h_e63c9c4f74;
+        let h_f0026a0edd = h_a737a99b23 * ramp_length;
+        let h_f0e5cd6ccb = h_c5566a5169 + h_f0026a0edd;
+        let h_f2aa7f1d34 = h_f0e5cd6ccb * ramp_length;
+        let h_92a1a48dcd = h_151e2401ae + h_f2aa7f1d34;
+        let h_9c74686243 = h_92a1a48dcd * ramp_length;
+        let h_c485e6555d = T::c(5103.0) * h_815b3cd6b2;
+        let h_729ac3c76d = h_9c74686243 + h_c485e6555d;
+        let h_ed26d61415 = h_729ac3c76d * ramp_length;
+        let h_5c8f297241 = h_b3cb7442e9 + h_ed26d61415;
+        let h_94917a766e = h_5c8f297241 * ramp_length;
+        let h_3c0484e781 = h_7856fb4c37 + h_94917a766e;
+        let h_b5f37b09c4 = T::c(-0.0000005785714285714286) * h_3c0484e781;
+        let k_b11af57593 = h_b5f37b09c4;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_09e8caf5f9 = T::c(60.0) * h_29f88c6087;
+        let h_39aaedf86a = T::c(-22222.0) * h_9dcd04426b;
+        let h_d928afcbeb = T::c(18107.0) * h_1fee1cc90a;
+        let h_79d3779249 = h_39aaedf86a + h_d928afcbeb;
+        let h_aeaf719e4e = h_79d3779249 * ramp_length;
+        let h_bdd2c158f1 = h_aeaf719e4e + h_ea4ca24eeb;
+        let h_abbd3912b1 = h_bdd2c158f1 * ramp_length;
+        let h_9220fde97f = h_09e8caf5f9 + h_abbd3912b1;
+        let h_ce39336a76 = h_9220fde97f * ramp_length;
+        let h_eedde2c4da = h_32bfed5724 + h_ce39336a76;
+        let h_aec409414f = h_eedde2c4da * ramp_length;
+        let h_d241ff7220 = T::c(1458.0) * h_815b3cd6b2;
+        let h_340d96c59a = h_aec409414f + h_d241ff7220;
+        let h_54d9d688d2 = h_340d96c59a * ramp_length;
+        let h_dbb076495d = T::c(2187.0) * h_5c40cb00c0;
+        let h_432c4d0c0b = h_54d9d688d2 + h_dbb076495d;
+        let h_d7ac1e1ac5 = T::c(-0.0000081) * h_432c4d0c0b;
+        let k_b11af67593 = h_d7ac1e1ac5;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b1214744fb = h_c57e2a933e;
         let k_b121780483 = h_0e81779363;
         let k_b122359c27 = h_1fe9c8964e;
@@ -21002,6 +21609,8 @@ impl<T: Real> Prepared<T> {
         let k_b14b757b67 = h_52f256f0bd;
         let k_b14b767b67 = h_935d42703c;
         let k_b14b777b67 = h_52f256f0bd;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -21019,15 +21628,15 @@ impl<T: Real> Prepared<T> {
         let k_b1a8630f41 = h_e4f11a78e2;
         let k_b1acf54e1e = h_a78c525189;
         let k_b1b8517f26 = h_01c87a494a;
-        let k_b1ba48e15a = h_ca9518555b;
+        let k_b1ba48e15a = h_4bf0cca195;
         let k_b1c2247923 = h_1fe9c8964e;
         let k_b1c7b476d2 = rocket_mass;
         let k_b1cd4638a8 = h_fc69cb6b99;
         let k_b1d0cc41bb = rocket_mass;
         let k_b1d314bc5e = h_c57e2a933e;
-        let k_b1d99acca9 = h_5af0a4c6de;
+        let k_b1d99acca9 = h_39a664b490;
         let k_b1e5d321b0 = h_1fe9c8964e;
-        let k_b1ef507b7e = h_3f90d902ab;
+        let k_b1ef507b7e = h_3034b4e66a;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_71797d61e8 = h_42f2602eec * riding_mass;
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
@@ -21048,7 +21657,7 @@ impl<T: Real> Prepared<T> {
         let k_b22c62dd5c = h_e13bded230;
         let k_b23a6f4a8a = h_0e81779363;
         let k_b23f977dea = rocket_mass;
-        let k_b240d2420c = h_f64dfe6573;
+        let k_b240d2420c = h_bbc5998bca;
         let h_4f140c7c62 = T::c(-0.16666666666666666) * h_6b2b0b1f89;
         let k_b2490514ce = h_4f140c7c62;
         let k_b256cd520c = h_0e81779363;
@@ -21059,12 +21668,17 @@ impl<T: Real> Prepared<T> {
         let k_b2759e11ef = h_0e81779363;
         let k_b27be09434 = h_07915b0ca8;
         let k_b28000030b = h_35ac32db74;
-        let k_b284f9b4f6 = h_652e9ea77f;
-        let h_f63ed7f01d = h_7fe5bc33dc * h_f950388be1;
-        let k_b286fcb97d = h_f63ed7f01d;
+        let k_b284f9b4f6 = h_ffba6863f3;
+        let h_92c9e0c52e = h_7fe5bc33dc * h_aac71de7c3;
+        let k_b286fcb97d = h_92c9e0c52e;
         let k_b288980a17 = h_0e81779363;
         let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
         let k_b28c0e6c9a = h_4f14d911c3;
+        let h_21dddc69b3 = h_3378a18a2b + h_88503b8400;
+        let h_c6aa6bedba = h_21dddc69b3 * ramp_length;
+        let h_ec03cc2857 = h_5259e7fcd5 + h_c6aa6bedba;
+        let h_c984f54211 = T::c(-0.125) * h_ec03cc2857;
+        let k_b2954d3e7f = h_c984f54211;
         let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
         let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
         let h_1f2636173d = h_f6aec59501 * ramp_length;
@@ -21085,8 +21699,8 @@ impl<T: Real> Prepared<T> {
         let k_b2a0e46813 = h_637e473542;
         let k_b2a246f783 = h_0e81779363;
         let k_b2aeb61bce = h_0e81779363;
-        let h_39543d5984 = T::c(0.002380952380952381) * h_29c8e2a322;
-        let k_b2b55009db = h_39543d5984;
+        let h_9bf981f794 = T::c(0.002380952380952381) * h_04c988fa36;
+        let k_b2b55009db = h_9bf981f794;
         let k_b2bbb634a1 = rocket_mass;
         let k_b2bbf02285 = h_1fe9c8964e;
         let k_b2c5aca3bc = h_1fe9c8964e;
@@ -21096,6 +21710,7 @@ impl<T: Real> Prepared<T> {
         let k_b2da3ce6e5 = h_baef32e235;
         let k_b2da3de6e5 = h_1f3f71c9c5;
         let k_b2e16cb409 = h_1fe9c8964e;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2ee873619 = h_1fe9c8964e;
         let k_b2f7304205 = h_1fe9c8964e;
@@ -21138,6 +21753,7 @@ impl<T: Real> Prepared<T> {
         let h_0587d576d3 = T::c(-0.3333333333333333) * h_32f555260a;
         let k_b37342eaea = h_0587d576d3;
         let h_43eab0bc04 = T::c(-45.0) * ramp_length;
+        let h_ab1a8093ab = T::c(-24.0) * ramp_support;
         let h_1b34788b9f = h_43eab0bc04 + h_ab1a8093ab;
         let h_2f16abb96d = h_1b34788b9f * ramp_length;
         let h_d98bd19e4c = T::c(50.0) * h_77c8e3be9f;
@@ -21169,13 +21785,6 @@ impl<T: Real> Prepared<T> {
         let k_b408d111d2 = h_a7f40eb19d;
         let k_b408d286aa = h_1fe9c8964e;
         let k_b409a9408e = h_f723d41944;
-        let h_844f12f12e = T::c(-18.0) * h_b993f2de82;
-        let k_b411666d12 = h_844f12f12e;
-        let h_ba4f085720 = h_440152ae9c * h_e3a831c400;
-        let k_b411676d12 = h_ba4f085720;
-        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
-        let k_b411686d12 = h_a5e911a62e;
-        let k_b411696d12 = h_e6997e48ff;
         let k_b4380c2040 = h_a103bf06df;
         let k_b43a622d38 = h_1fe9c8964e;
         let k_b44784086f = h_32fb570c91;
@@ -21197,12 +21806,13 @@ impl<T: Real> Prepared<T> {
         let k_b4809e1c31 = h_e440db9e8a;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_7260ba8a54;
+        let k_b48dfe027d = h_4f8333164d;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4c81a6dc0 = h_3e90b964c2;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b50ab61479 = rocket_mass;
         let k_b51fe76dd1 = h_1fe9c8964e;
@@ -21212,6 +21822,7 @@ impl<T: Real> Prepared<T> {
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b5278bb4fc = h_4f6e71a2e4;
+        let k_b530fc0ad9 = h_0e81779363;
         let k_b556a6c941 = h_e13bded230;
         let k_b562160d09 = h_e440db9e8a;
         let k_b5621741bc = h_f73e90d628;
@@ -21233,6 +21844,7 @@ impl<T: Real> Prepared<T> {
         let h_1f511e754b = T::c(216.0) * h_43138696bd;
         let h_291067b2b5 = T::c(-396.0) * h_77c8e3be9f;
         let h_60f063a075 = T::c(214.0) * ramp_support;
+        let h_89604ce511 = T::c(-31.0) * ramp_length;
         let h_db0a302b3d = h_60f063a075 + h_89604ce511;
         let h_690014559c = h_db0a302b3d * ramp_length;
         let h_2ac79ae885 = h_291067b2b5 + h_690014559c;
@@ -21278,8 +21890,10 @@ impl<T: Real> Prepared<T> {
         let k_b60dc1c220 = h_1fe9c8964e;
         let k_b616717df6 = h_df58037708;
         let k_b625d10437 = h_1fe9c8964e;
+        let k_b632482e5c = h_d9b5a449ba;
+        let k_b632492e5c = h_97d31ea50d;
+        let k_b6324b2e5c = h_d16e7331ff;
         let h_1deb066f33 = T::c(69.0) * h_29f88c6087;
-        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
         let h_3a9a525053 = h_3bf62ad014 + h_a00776857f;
         let h_f6a9056eda = h_3a9a525053 * ramp_length;
         let h_e70d2ec6a8 = h_4939d33d30 + h_f6a9056eda;
@@ -21306,8 +21920,8 @@ impl<T: Real> Prepared<T> {
         let k_b6aae9dff2 = h_36b281030b;
         let k_b6b3e7e2b1 = h_0e81779363;
         let k_b6b59a3b3c = h_0e81779363;
-        let k_b6d0dcbf00 = h_20e3966df1;
-        let k_b6d0dfbf00 = h_e59d76c20d;
+        let k_b6d0dcbf00 = h_06081bf64c;
+        let k_b6d0dfbf00 = h_67744d1280;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
@@ -21364,13 +21978,13 @@ impl<T: Real> Prepared<T> {
         let k_b7df8411a7 = h_35ac32db74;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_c0a83aec78;
+        let k_b7f0fda45f = h_afcac5950b;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
         let k_b82f0639d8 = h_57ce874daf;
         let k_b82f97846f = rocket_mass;
-        let k_b846e3caa3 = h_579e6d664b;
+        let k_b846e3caa3 = h_7e44f9b521;
         let k_b84af4aba8 = rocket_mass;
         let k_b84b39d379 = h_0e81779363;
         let k_b84c4c09d1 = h_14bd3e67c9;
@@ -21381,6 +21995,13 @@ impl<T: Real> Prepared<T> {
         let k_b86ef9af78 = h_0e81779363;
         let k_b878527f91 = rocket_mass;
         let k_b88e446626 = h_483cbd6584;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_ca0db41734 = h_5997c23309 + h_7b5e21f58f;
+        let h_388b35825f = h_ca0db41734 * ramp_length;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_172da58cb7 = h_388b35825f + h_91db9b1b42;
+        let h_21b21e88b8 = T::c(-0.005) * h_172da58cb7;
+        let k_b893595abb = h_21b21e88b8;
         let k_b8940b4893 = rocket_mass;
         let k_b894c7c23c = h_c57e2a933e;
         let k_b896700b80 = h_35ac32db74;
@@ -21404,7 +22025,7 @@ impl<T: Real> Prepared<T> {
         let k_b8fd3a372c = rocket_mass;
         let k_b907a8654c = h_0e81779363;
         let k_b90d5e5536 = h_47cdd5f329;
-        let k_b911a908f2 = h_7a5d5da37c;
+        let k_b911a908f2 = h_02996ab6e0;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b935301647 = h_6e328098a7;
@@ -21448,20 +22069,15 @@ impl<T: Real> Prepared<T> {
         let k_ba1d8bbcc9 = h_56ae37a485;
         let k_ba2187bcb8 = h_0e81779363;
         let k_ba234264db = h_1fe9c8964e;
-        let h_3af81a2068 = h_5bb251456a * h_76f3227423;
-        let k_ba31e3372c = h_3af81a2068;
-        let h_13239462bf = T::c(5.0) * h_4caf691911;
-        let h_e55c1b28a7 = h_13239462bf + h_3f8e133414;
-        let h_66fad2ba66 = T::c(-0.00009259259259259259) * h_17e1e99b4e * h_e55c1b28a7;
-        let k_ba3c625e97 = h_66fad2ba66;
-        let h_46bde8cce5 = T::c(0.000013227513227513228) * h_5281d2229e;
-        let k_ba3d509a80 = h_46bde8cce5;
+        let h_48681629f4 = h_5bb251456a * h_9ad874fe8a;
+        let k_ba31e3372c = h_48681629f4;
+        let h_17f13d38a7 = T::c(5.0) * h_e7ed1b7e2d;
+        let h_d4dbdb84b0 = h_17f13d38a7 + h_3f8e133414;
+        let h_bdcd1d27ec = T::c(-0.00009259259259259259) * h_17e1e99b4e * h_d4dbdb84b0;
+        let k_ba3c625e97 = h_bdcd1d27ec;
+        let h_b17ffb9e38 = T::c(0.000013227513227513228) * h_e3f690a076;
+        let k_ba3d509a80 = h_b17ffb9e38;
         let k_ba4022b846 = h_c57e2a933e;
-        let k_ba53c7b857 = h_22a9649490;
-        let k_ba53c8b857 = h_1bc239774f;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -21495,7 +22111,10 @@ impl<T: Real> Prepared<T> {
         let k_bb64cdc3ed = h_4f6e71a2e4;
         let k_bb68c0e112 = h_9f6c29308b;
         let k_bb73e8aea6 = h_1fe9c8964e;
-        let k_bb74a550a2 = h_160479d017;
+        let k_bb74a550a2 = h_3761dd6ff1;
+        let h_e6b15522bf = T::c(6.0) * h_057fa0c52a;
+        let k_bb811daa1f = h_e6b15522bf;
+        let k_bb811eaa1f = h_569431c7e7;
         let k_bb90844517 = h_fc69cb6b99;
         let k_bba0b78510 = h_0e81779363;
         let k_bba49f18e7 = h_1fe9c8964e;
@@ -21513,8 +22132,8 @@ impl<T: Real> Prepared<T> {
         let k_bbf4f94601 = rocket_mass;
         let k_bbf7e1c733 = h_0e81779363;
         let k_bbf7e2b3ef = h_1fe9c8964e;
-        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
-        let k_bbfd37f597 = h_937a82151f;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd39f597 = h_d0ef3837a6;
         let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
@@ -21546,8 +22165,88 @@ impl<T: Real> Prepared<T> {
         let k_bc24a2b306 = h_f9ddf0ba28;
         let k_bc24a4b306 = h_5913c1599c;
         let k_bc258de0da = h_1fe9c8964e;
-        let k_bc29563ea3 = h_aa2ab089c3;
+        let k_bc29563ea3 = h_27e9cf1ad8;
+        let k_bc2ff6c4dd = h_a7932e5189;
         let k_bc349cf0c7 = rocket_mass;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_ba4b3d0693 = T::c(1024.0) * h_4f1a6a19ff;
+        let h_30c7177dcf = T::c(1792.0) * h_5c40cb00c0;
+        let h_8afd87fe96 = T::c(1344.0) * h_815b3cd6b2;
+        let h_18723d1228 = T::c(22461.0) * h_1fee1cc90a;
+        let h_c8b11891c5 = T::c(-27342.0) * h_9dcd04426b;
+        let h_840732ffc8 = h_18723d1228 + h_c8b11891c5;
+        let h_c6caf5f968 = h_840732ffc8 * ramp_length;
+        let h_f7716d26cc = h_4b2598ebc2 + h_c6caf5f968;
+        let h_7ab157d815 = h_f7716d26cc * ramp_length;
+        let h_923af84cc9 = T::c(140.0) * h_29f88c6087;
+        let h_85e9a0ca0d = h_7ab157d815 + h_923af84cc9;
+        let h_e3b9d8811a = h_85e9a0ca0d * ramp_length;
+        let h_f75979c6e0 = T::c(560.0) * h_651ec603d0;
+        let h_ebcb68ae1e = h_e3b9d8811a + h_f75979c6e0;
+        let h_df0bc87a9c = h_ebcb68ae1e * ramp_length;
+        let h_15a237bb34 = h_8afd87fe96 + h_df0bc87a9c;
+        let h_830bb294ff = h_15a237bb34 * ramp_length;
+        let h_8e9246d815 = h_30c7177dcf + h_830bb294ff;
+        let h_c824816ace = h_8e9246d815 * ramp_length;
+        let h_8f08496d3e = h_ba4b3d0693 + h_c824816ace;
+        let h_7ca97c0da8 = T::c(-0.000004876190476190476) * h_8f08496d3e;
+        let k_bc400a74cb = h_7ca97c0da8;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let h_0bcf6d804c = T::c(3711.0) * h_1fee1cc90a;
+        let h_20c748136b = T::c(-4686.0) * h_9dcd04426b;
+        let h_c3f2e6b0e8 = h_0bcf6d804c + h_20c748136b;
+        let h_c99b2d1622 = h_c3f2e6b0e8 * ramp_length;
+        let h_985d952f3d = h_4939d33d30 + h_c99b2d1622;
+        let h_9a530dc962 = h_985d952f3d * ramp_length;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_f6f4303184 = h_9a530dc962 + h_a671e0a510;
+        let h_8e3410febc = h_f6f4303184 * ramp_length;
+        let h_b8fe8c2dc4 = h_06806ba481 + h_8e3410febc;
+        let h_7748ae2253 = h_b8fe8c2dc4 * ramp_length;
+        let h_82f0024d9c = T::c(384.0) * h_815b3cd6b2;
+        let h_14c56c7e1b = h_7748ae2253 + h_82f0024d9c;
+        let h_7a40590737 = h_14c56c7e1b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_6f73c5e696 = h_7a40590737 + h_97f0ca0078;
+        let h_2511819f2d = T::c(-0.000034133333333333334) * h_6f73c5e696;
+        let k_bc400d74cb = h_2511819f2d;
         let k_bc461886ba = h_97ce58d482;
         let k_bc461986ba = h_831e96cef2;
         let k_bc5612552c = ground_damping;
@@ -21555,6 +22254,7 @@ impl<T: Real> Prepared<T> {
         let k_bc5ceebcc9 = h_380ec901e0;
         let h_424dcf2d83 = T::c(-24.0) * h_0901b6becf * h_6b2b0b1f89;
         let k_bc5cefbcc9 = h_424dcf2d83;
+        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_7266411962 = h_57486b6ad0 + h_7f3adc5b60;
         let h_be04306933 = h_7266411962 * ramp_length;
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
@@ -21576,7 +22276,7 @@ impl<T: Real> Prepared<T> {
         let k_bc7f8d4a9c = h_fc69cb6b99;
         let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_0239fa2a6a;
-        let k_bc80c321f9 = h_6e59dc1199;
+        let k_bc80c321f9 = h_8901d38812;
         let k_bc80c421f9 = h_b2699cfeab;
         let h_27c899504f = T::c(-12.0) * h_ac03fd0edd;
         let k_bc80c521f9 = h_27c899504f;
@@ -21600,7 +22300,7 @@ impl<T: Real> Prepared<T> {
         let k_bd0a433ac7 = h_99e599ed0d;
         let k_bd0a453ac7 = h_f6088629ff;
         let k_bd0a463ac7 = h_e3492ea4f5;
-        let k_bd0bed9799 = h_3f90d902ab;
+        let k_bd0bed9799 = h_3034b4e66a;
         let k_bd0efbcf93 = h_36b281030b;
         let k_bd166a81f9 = h_4f6e71a2e4;
         let k_bd17017390 = h_c57e2a933e;
@@ -21613,7 +22313,7 @@ impl<T: Real> Prepared<T> {
         let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
         let k_bd382a8d35 = h_26a3718e33;
         let k_bd3fec9447 = h_f32cd54148;
-        let k_bd49000970 = h_dffc74d225;
+        let k_bd49000970 = h_da5f99984d;
         let k_bd4df2e564 = h_4f6e71a2e4;
         let k_bd50b31916 = h_0d1e639ca7;
         let k_bd53f8bd2c = h_fcc68df7f1;
@@ -21628,7 +22328,7 @@ impl<T: Real> Prepared<T> {
         let k_bd886bee2f = h_0e81779363;
         let k_bd8d333784 = h_1fe9c8964e;
         let k_bd934d214a = h_eb53bbb13a;
-        let k_bd96c09a05 = h_0b5ca45f63;
+        let k_bd96c09a05 = h_e3fe4b70c3;
         let k_bd972069c9 = rocket_mass;
         let k_bd99942a3b = rocket_mass;
         let k_bda7e391fd = h_1fe9c8964e;
@@ -21638,6 +22338,7 @@ impl<T: Real> Prepared<T> {
         let h_673a0f9d9b = h_446a32e2b9 * h_539f114df9;
         let k_bdc72c631d = h_673a0f9d9b;
         let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
         let h_80679c762f = h_1f30c9fef1 * ramp_length;
         let h_949dcb6aba = h_aa554053ec * h_c0a22ca4b2;
@@ -21645,7 +22346,7 @@ impl<T: Real> Prepared<T> {
         let h_c51110102e = T::c(2.4) * h_79f1264f85;
         let h_e2a805699d = h_853f9983be * h_c51110102e;
         let k_bdc72f631d = h_e2a805699d;
-        let k_bdc730631d = h_a065078fc3;
+        let k_bdc730631d = h_e3125ef385;
         let k_bdc731631d = h_a1bc8781d8;
         let k_bdc732631d = h_10237f260a;
         let k_bdcc95f4c4 = h_1fe9c8964e;
@@ -21653,6 +22354,7 @@ impl<T: Real> Prepared<T> {
         let k_bddd151388 = h_0e81779363;
         let h_f5c4f73920 = T::c(0.00009259259259259259) * h_eac69a8054;
         let k_bde0d1f520 = h_f5c4f73920;
+        let k_bdf082fa1a = rocket_mass;
         let k_bdfd1a87fa = rocket_mass;
         let k_be05eb9ebe = h_226eace992;
         let k_be0a1bd2da = h_0e81779363;
@@ -21700,34 +22402,12 @@ impl<T: Real> Prepared<T> {
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf49968809 = h_3e90b964c2;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
-        let h_7bd56dac1e = h_38befdb3bf + h_486c53e664;
-        let h_ac1889192b = h_7bd56dac1e * ramp_length;
-        let h_8dc1744590 = h_ac1889192b + h_f688397234;
-        let h_7b99250610 = h_8dc1744590 * ramp_length;
-        let h_2a56748cc2 = h_29e68abed8 + h_7b99250610;
-        let h_08790f36bd = h_2a56748cc2 * h_c48218fb3d;
-        let k_bf4b7b373c = h_08790f36bd;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
-        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
-        let k_bf4b7c373c = h_7e7e9a3d5d;
-        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
-        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
-        let k_bf4b7d373c = h_d436003d8d;
-        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
-        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
-        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf67888f81 = h_1fe9c8964e;
         let k_bf6e2368cd = h_aa62610c86;
         let k_bf6e2468cd = h_f490559b3d;
-        let h_225734decc = T::c(-2.0) * gravity;
         let k_bf6f5e0e10 = h_225734decc;
         let k_bf90472f00 = h_9f6c29308b;
         let k_bf96d479d8 = h_e14fd72b95;
@@ -21744,8 +22424,8 @@ impl<T: Real> Prepared<T> {
         let k_bfb459aaec = h_2084c23d3f;
         let h_8a4d248172 = T::c(8.0) * h_6470360c92;
         let h_6799127a00 = h_8a4d248172 + h_e739aa12fa;
-        let h_84438558f0 = T::c(-8.8) * h_50af629c46 * h_6799127a00;
-        let k_bfb45aaaec = h_84438558f0;
+        let h_c57e05e7b8 = h_234f2f354c * h_6799127a00;
+        let k_bfb45aaaec = h_c57e05e7b8;
         let h_dfb111451e = T::c(-4.0) * h_6470360c92;
         let h_9b8a8fa678 = h_4f436f5481 + h_dfb111451e;
         let h_6c81ea3145 = h_9b8a8fa678 * ramp_length;
@@ -21781,7 +22461,7 @@ impl<T: Real> Prepared<T> {
         let k_c01eac66fd = h_1fe9c8964e;
         let k_c021472688 = h_0e81779363;
         let k_c02fac5bf6 = rocket_mass;
-        let k_c034d3d712 = h_d64da6613e;
+        let k_c034d3d712 = h_b25e0e5b78;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c04057bf50 = h_1da98d1ef8;
@@ -21797,8 +22477,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
-        let k_c05c154349 = h_68182e3467;
+        let h_afb218383b = T::c(12.0) * h_52c1272977;
+        let k_c05c154349 = h_afb218383b;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -21819,6 +22499,7 @@ impl<T: Real> Prepared<T> {
         let k_c094c2fcff = h_0e81779363;
         let k_c0957c63aa = h_513145bb64;
         let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09f75e9aa = rocket_mass;
         let k_c0a363621a = h_0e81779363;
         let k_c0a371a396 = h_593714ee45;
         let k_c0a95a4c88 = h_4f6e71a2e4;
@@ -21826,7 +22507,7 @@ impl<T: Real> Prepared<T> {
         let k_c0c4181cf3 = rocket_mass;
         let k_c0c85a5f0e = h_1fe9c8964e;
         let k_c0ca57033d = h_1fe9c8964e;
-        let k_c0d12ba986 = h_ebec85abef;
+        let k_c0d12ba986 = h_86b845b7fe;
         let k_c0e0e914ce = h_c57e2a933e;
         let k_c0e2d36f33 = h_14bd3e67c9;
         let k_c0e6b9da48 = h_0e81779363;
@@ -21841,8 +22522,9 @@ impl<T: Real> Prepared<T> {
         let k_c126a21d62 = h_0e81779363;
         let k_c126e08d97 = h_0e81779363;
         let k_c12cc32dc0 = h_0e81779363;
-        let k_c135382d62 = h_5127725d6d;
+        let k_c135382d62 = h_4a31b72d6b;
         let k_c140fcf2a3 = h_a78c525189;
+        let k_c1515fbe4a = h_1fe9c8964e;
         let k_c154a4af3b = h_6d86ecf403;
         let k_c161170bfe = h_14bd3e67c9;
         let k_c162312ba3 = h_e440db9e8a;
@@ -21868,7 +22550,7 @@ impl<T: Real> Prepared<T> {
         let k_c1ef4662c3 = h_0e81779363;
         let k_c20babda72 = h_1fe9c8964e;
         let k_c21836681c = h_bb5b4e51d5;
-        let k_c21d458fac = h_048a5f8977;
+        let k_c21d458fac = h_476cd2c98d;
         let k_c21fdf78d7 = h_0e81779363;
         let k_c222aa996d = rocket_mass;
         let k_c223a56bbc = rocket_mass;
@@ -21880,20 +22562,102 @@ impl<T: Real> Prepared<T> {
         let k_c22d058867 = h_1fe9c8964e;
         let k_c22e926644 = rocket_mass;
         let k_c246d41f19 = rocket_mass;
-        let k_c24a619903 = h_f64dfe6573;
+        let k_c24a619903 = h_bbc5998bca;
         let k_c24c7e89ef = h_045ecb5c74;
         let k_c255177e68 = h_2e8bc669e9;
         let k_c25656804d = h_4f6e71a2e4;
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
-        let k_c26a691ba7 = h_753234bce5;
+        let k_c26a691ba7 = h_a1fbe22785;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
+        let h_14ffa50d1c = T::c(1215.0) * h_651ec603d0;
+        let h_2d3741a342 = T::c(131441.0) * h_1fee1cc90a;
+        let h_bf16e30dde = T::c(-245706.0) * h_9dcd04426b;
+        let h_bef4e63903 = h_2d3741a342 + h_bf16e30dde;
+        let h_317505812d = h_bef4e63903 * ramp_length;
+        let h_5c85713487 = T::c(98415.0) * h_b04482ee9e;
+        let h_f770cd9979 = h_317505812d + h_5c85713487;
+        let h_3b7dcc61cd = h_f770cd9979 * ramp_length;
+        let h_6c1bab933b = T::c(14580.0) * h_29f88c6087;
+        let h_4800f99f60 = h_3b7dcc61cd + h_6c1bab933b;
+        let h_2a93b37eb6 = h_4800f99f60 * ramp_length;
+        let h_0b6155c4e5 = h_14ffa50d1c + h_2a93b37eb6;
+        let h_5f088b444a = h_0b6155c4e5 * ramp_length;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_93a7f5be3a = h_5f088b444a + h_71803fa00e;
+        let h_e2592cc0df = h_93a7f5be3a * ramp_length;
+        let h_72ac14603d = h_5c40cb00c0 + h_e2592cc0df;
+        let h_afb87c2109 = T::c(-0.000000033333333333333334) * h_72ac14603d;
+        let k_c26cb83397 = h_afb87c2109;
+        let h_aca2e18191 = T::c(25515.0) * h_651ec603d0;
+        let h_633b77277c = T::c(229635.0) * h_29f88c6087;
+        let h_29dfecf018 = T::c(-3279913.0) * h_9dcd04426b;
+        let h_9edbdff12a = T::c(1782969.0) * h_1fee1cc90a;
+        let h_820a8f9d85 = h_29dfecf018 + h_9edbdff12a;
+        let h_2cacf8a59e = h_820a8f9d85 * ramp_length;
+        let h_94eeb0b1f5 = T::c(1240029.0) * h_b04482ee9e;
+        let h_5139622595 = h_2cacf8a59e + h_94eeb0b1f5;
+        let h_d15d5c7c0b = h_5139622595 * ramp_length;
+        let h_d6ce28d2ed = h_633b77277c + h_d15d5c7c0b;
+        let h_d3372e9f82 = h_d6ce28d2ed * ramp_length;
+        let h_adf4cf9192 = h_aca2e18191 + h_d3372e9f82;
+        let h_f8da927de9 = h_adf4cf9192 * ramp_length;
+        let h_fda2dea7c2 = T::c(1701.0) * h_815b3cd6b2;
+        let h_b60a74b322 = h_f8da927de9 + h_fda2dea7c2;
+        let h_8dfdfccb48 = h_b60a74b322 * ramp_length;
+        let h_eae2b8faf9 = h_00e84cb482 + h_8dfdfccb48;
+        let h_394c1110d4 = h_eae2b8faf9 * ramp_length;
+        let h_d0eb94f813 = h_394c1110d4 + h_4f1a6a19ff;
+        let h_049150d3d5 = T::c(-0.000000002380952380952381) * h_d0eb94f813;
+        let k_c26cb93397 = h_049150d3d5;
         let k_c270af4188 = h_e440db9e8a;
         let k_c27546e12d = rocket_mass;
         let k_c2766aa31f = rocket_mass;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c28026a904 = rocket_mass;
         let k_c28278e203 = h_0e81779363;
-        let k_c282a963e5 = h_12d42f6eb1;
+        let k_c282a963e5 = h_a48063e807;
         let k_c2893a1488 = h_c57e2a933e;
         let k_c295ced852 = h_d123315c98;
         let k_c2980bc565 = h_fcc68df7f1;
@@ -21904,13 +22668,13 @@ impl<T: Real> Prepared<T> {
         let k_c2c1d8ba46 = h_e3d4e5356c;
         let k_c2c5a7bc68 = rocket_mass;
         let k_c2c89f3d97 = h_c57e2a933e;
-        let k_c2cf0b207c = h_b2a06ab384;
+        let k_c2cf0b207c = h_4099ae2b4e;
         let k_c2d545eae4 = rocket_mass;
         let k_c2e79fd718 = h_1fe9c8964e;
         let k_c2ea205e73 = h_3e90b964c2;
         let k_c2f178c253 = rocket_mass;
         let k_c2f66de165 = h_0e81779363;
-        let k_c2fe1bafb3 = h_b93f54af2b;
+        let k_c2fe1bafb3 = h_b0068d098f;
         let k_c300cc1707 = h_0e81779363;
         let k_c3269b9476 = rocket_mass;
         let k_c3292785b0 = h_c57e2a933e;
@@ -21929,7 +22693,7 @@ impl<T: Real> Prepared<T> {
         let k_c3cab39a71 = h_db941e9a01;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3cd57f88a = h_0e81779363;
-        let k_c3dc01a3e9 = h_5a14a8f231;
+        let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3e23992d4 = h_0e81779363;
         let k_c403b10b41 = h_1fe9c8964e;
         let k_c408e59c6d = h_14bd3e67c9;
@@ -21964,10 +22728,10 @@ impl<T: Real> Prepared<T> {
         let k_c4d9a7094a = h_0e81779363;
         let k_c4e21f1295 = h_30681fcf3b;
         let k_c4ea012328 = h_0e81779363;
-        let k_c4edf07a8d = h_6de2969e65;
+        let k_c4edf07a8d = h_56a94cc733;
         let k_c4ef41d3d3 = h_1fe9c8964e;
         let k_c4f911e7ba = h_e13bded230;
-        let k_c5049b083d = h_be6940a1c1;
+        let k_c5049b083d = h_4c9be3ce2c;
         let k_c5076192be = h_0e81779363;
         let k_c50765727f = h_fc69cb6b99;
         let k_c51a55ba65 = h_0e81779363;
@@ -22022,7 +22786,7 @@ impl<T: Real> Prepared<T> {
         let k_c69bc99a81 = h_83ea15f47d;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
-        let k_c6b0ca882d = h_a0aed43cf9;
+        let k_c6b0ca882d = h_26cb57120c;
         let k_c6b598094d = h_56bb665b96;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -22068,14 +22832,14 @@ impl<T: Real> Prepared<T> {
         let k_c7085b9f76 = h_e2d798002a;
         let k_c70b9f3f10 = h_db941e9a01;
         let k_c70c6bf78b = h_0e81779363;
-        let k_c715c73173 = h_66fad2ba66;
+        let k_c715c73173 = h_bdcd1d27ec;
         let k_c71ccc2d3c = h_4f6e71a2e4;
         let k_c72a901a35 = h_f9c32c44b4;
         let k_c732a9e46b = rocket_mass;
         let k_c742378302 = h_47cdd5f329;
         let k_c7433b7812 = h_1fe9c8964e;
         let k_c74d79d61d = h_6916684d27;
-        let k_c757ed41c6 = h_c0a83aec78;
+        let k_c757ed41c6 = h_afcac5950b;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
         let k_c764c41791 = h_1da98d1ef8;
@@ -22100,12 +22864,7 @@ impl<T: Real> Prepared<T> {
         let k_c7979e4c33 = h_21e4471d26;
         let k_c7a59b8258 = h_1fe9c8964e;
         let k_c7ba6aaa89 = h_e1ad59efb5;
-        let k_c7c86c3066 = h_2199a9c853;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
-        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
-        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
-        let k_c7d0be12b8 = h_42ad85368c;
+        let k_c7c86c3066 = h_e7755f9922;
         let k_c7d633fdcb = h_0e81779363;
         let h_91158610f9 = T::c(0.00018518518518518518) * h_eac69a8054;
         let k_c7d96a40de = h_91158610f9;
@@ -22113,6 +22872,7 @@ impl<T: Real> Prepared<T> {
         let k_c7df54b67e = h_bcaa8d1793;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c7f953a423 = rocket_mass;
         let k_c80f504db5 = h_8ddbdcc1b5;
         let k_c813876371 = h_bcaa8d1793;
@@ -22130,17 +22890,6 @@ impl<T: Real> Prepared<T> {
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
         let k_c83eaa6616 = rocket_mass;
-        let h_b3bd2f552a = T::c(7.0) * h_8cf0c3a677;
-        let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
-        let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
-        let k_c84540ec11 = h_9bfd06c27c;
-        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
-        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
-        let k_c84541ec11 = h_6a1c44a891;
-        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
-        let k_c84542ec11 = h_c42244ec06;
-        let k_c84543ec11 = h_f07bf053a0;
-        let k_c84544ec11 = h_f91dbb0a8f;
         let k_c84974bca6 = h_a8bb552b1a;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -22160,7 +22909,7 @@ impl<T: Real> Prepared<T> {
         let k_c8c06aed79 = h_30681fcf3b;
         let k_c8ceaa84fe = h_0e81779363;
         let k_c8d0639ce4 = h_0e81779363;
-        let k_c8d55bc709 = h_a1f451b53a;
+        let k_c8d55bc709 = h_81b5ec1ecd;
         let k_c8d8f6a644 = h_4f6e71a2e4;
         let k_c8fdae96ab = h_fc69cb6b99;
         let k_c8ffb39e56 = rocket_mass;
@@ -22188,7 +22937,7 @@ impl<T: Real> Prepared<T> {
         let k_c9c2490564 = h_b3c264bd67;
         let k_c9c2855c29 = rocket_mass;
         let k_c9cf23d85f = h_1fe9c8964e;
-        let k_c9d0e12f24 = h_6b847f0365;
+        let k_c9d0e12f24 = h_d89d2fb9ca;
         let k_c9e3fe7d08 = h_1fe9c8964e;
         let k_c9e4418fde = rocket_mass;
         let k_c9e7d2f2f3 = h_4f6e71a2e4;
@@ -22217,6 +22966,7 @@ impl<T: Real> Prepared<T> {
         let k_ca76d265d4 = h_c57e2a933e;
         let k_ca8b00e2bd = h_e86751510a;
         let k_ca8dce25d8 = h_0e81779363;
+        let h_1a656f9ab9 = h_0a5d207402 * h_50af629c46;
         let h_b277b28348 = T::c(3.0) * h_1a656f9ab9;
         let k_ca92fd6ed4 = h_b277b28348;
         let h_d4201375de = T::c(-32.0) * h_50af629c46;
@@ -22255,14 +23005,14 @@ impl<T: Real> Prepared<T> {
         let k_cb40289f33 = h_0e81779363;
         let h_7b0b127f90 = h_b015d93afc * h_fd98ba20ee;
         let k_cb40d305a8 = h_7b0b127f90;
-        let h_95bd4dcc87 = h_2eebbc5e86 * h_bd560cfb59;
-        let k_cb48018715 = h_95bd4dcc87;
+        let h_024eb428b3 = h_287b16984c * h_bd560cfb59;
+        let k_cb48018715 = h_024eb428b3;
         let k_cb486d6210 = h_db941e9a01;
         let k_cb48deeb66 = h_1fe9c8964e;
-        let k_cb5092eb9d = h_79ad2fc9a5;
-        let k_cb5093eb9d = h_ae40e9357a;
-        let k_cb5094eb9d = h_4d6e97ef7f;
-        let k_cb5095eb9d = h_3d05241dc9;
+        let k_cb5092eb9d = h_1ff44b8d27;
+        let k_cb5093eb9d = h_4fe5860c78;
+        let k_cb5094eb9d = h_cc92d2da3a;
+        let k_cb5095eb9d = h_05570d5607;
         let k_cb5099eb9d = h_6cc2161e71;
         let k_cb5dfb3c12 = h_1fe9c8964e;
         let k_cb5e0206f7 = h_e14fd72b95;
@@ -22307,13 +23057,13 @@ impl<T: Real> Prepared<T> {
         let k_cc1f52d5a1 = h_ccbed13ec8;
         let k_cc1f76483e = h_1da98d1ef8;
         let k_cc2350b480 = h_c57e2a933e;
-        let k_cc37b893c1 = h_c30c0975ac;
+        let k_cc37b893c1 = h_127725389b;
         let k_cc3c3f6582 = h_6be5516bf1;
-        let k_cc3c416582 = h_088a4348ac;
-        let h_5d6b270625 = h_29823df682 + h_6c61c495a9;
-        let h_3915c889cf = h_5d6b270625 * h_9924183727;
-        let k_cc3c426582 = h_3915c889cf;
-        let k_cc3c436582 = h_088a4348ac;
+        let k_cc3c416582 = h_e494f068b7;
+        let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
+        let h_be0546098b = h_9924183727 * h_db81e49321;
+        let k_cc3c426582 = h_be0546098b;
+        let k_cc3c436582 = h_e494f068b7;
         let k_cc3c446582 = h_6786ea9315;
         let k_cc49ee8f63 = h_0e81779363;
         let k_cc4adda2a1 = h_9ade019487;
@@ -22350,11 +23100,11 @@ impl<T: Real> Prepared<T> {
         let h_ed293c59da = h_4b60119cd6 * h_f85ca8cca8;
         let k_cd3d800739 = h_ed293c59da;
         let k_cd411eb388 = rocket_mass;
-        let h_235d6ab200 = h_2eebbc5e86 * h_dfa1a5199b;
-        let k_cd43dac674 = h_235d6ab200;
+        let h_f6d3080e52 = h_287b16984c * h_dfa1a5199b;
+        let k_cd43dac674 = h_f6d3080e52;
         let k_cd477f5279 = h_0e81779363;
         let k_cd649e1d19 = h_0e81779363;
-        let k_cd67c672d8 = h_16acf1b3d3;
+        let k_cd67c672d8 = h_11afbf23c9;
         let k_cd6e641e9a = h_eb53bbb13a;
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cd99c3ad4f = h_4f6e71a2e4;
@@ -22373,14 +23123,14 @@ impl<T: Real> Prepared<T> {
         let k_cdd18f043c = h_0e81779363;
         let k_cdd55fe490 = h_f32cd54148;
         let k_cdd61b64e3 = h_1da98d1ef8;
-        let k_cdd9cb2096 = h_579e6d664b;
-        let k_cdf338b75d = h_66fad2ba66;
+        let k_cdd9cb2096 = h_7e44f9b521;
+        let k_cdf338b75d = h_bdcd1d27ec;
         let k_cdf34a7588 = h_2dbcaaefcc;
         let k_cdf87368d5 = h_0e81779363;
         let k_ce01f6ceae = h_0e81779363;
         let k_ce098bd516 = h_69d3ed9125;
-        let h_db6ab1c758 = h_0f56dfad33 * h_d5163ead9c;
-        let k_ce098cd516 = h_db6ab1c758;
+        let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
+        let k_ce098cd516 = h_24cb98dffc;
         let k_ce0c19f273 = h_21e4471d26;
         let k_ce114e32b4 = h_1fe9c8964e;
         let k_ce139c9205 = h_21e4471d26;
@@ -22419,18 +23169,12 @@ impl<T: Real> Prepared<T> {
         let k_cf05ec29de = h_0e81779363;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
-        let k_cf11399ca0 = h_79ad2fc9a5;
-        let k_cf113a9ca0 = h_ae40e9357a;
-        let k_cf113b9ca0 = h_4d6e97ef7f;
-        let k_cf113c9ca0 = h_3d05241dc9;
-        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
-        let k_cf30cb7de2 = h_2a550ea79a;
-        let k_cf33f712bc = h_265848e8ff;
+        let k_cf30cb7de2 = h_2fbe364ddc;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -22444,9 +23188,6 @@ impl<T: Real> Prepared<T> {
         let k_cf4feac765 = h_15d1e0a303;
         let k_cf5c7e5fd5 = rocket_mass;
         let k_cf64fb6c5d = h_1fe9c8964e;
-        let k_cf6b891729 = h_e6997e48ff;
-        let k_cf6b8b1729 = h_5e59d5253d;
-        let k_cf6b8c1729 = h_2e8a5e4bb0;
         let k_cf6c64541b = h_1fe9c8964e;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf74e18f01 = h_0e81779363;
@@ -22459,23 +23200,23 @@ impl<T: Real> Prepared<T> {
         let k_cfaa53529d = h_0e81779363;
         let k_cfacff6f2c = h_47cdd5f329;
         let k_cfb2bb3609 = h_0e81779363;
-        let h_6e58bd0412 = T::c(0.000925925925925926) * h_bdc4a21dac;
-        let k_cfb6379493 = h_6e58bd0412;
-        let k_cfc292a7e3 = h_439a625714;
+        let h_9a20c0517c = T::c(0.000925925925925926) * h_ca9a9b83ce;
+        let k_cfb6379493 = h_9a20c0517c;
+        let k_cfc292a7e3 = h_e3e69c4e6d;
         let k_cfcebf226a = h_0e81779363;
         let k_cfd0589035 = rocket_mass;
-        let k_cfe32dd97f = h_f13f65853a;
-        let k_cfe32fd97f = h_bf46af7f75;
-        let k_cfe330d97f = h_8e7e813930;
+        let k_cfe32dd97f = h_312333c810;
+        let k_cfe32fd97f = h_b59d0b8fa0;
+        let k_cfe330d97f = h_9538044534;
         let h_5b92ee61b7 = h_999890b5ab * h_f8ca6ed2be;
-        let h_91a1ae9ef2 = h_bbc6e151c1 * h_f5b612bf1d;
-        let h_2a31c74b36 = h_5b92ee61b7 + h_91a1ae9ef2;
-        let h_84417689fe = h_2a31c74b36 * ramp_length;
+        let h_b8ed24843d = h_8c1a1dc8b4 * h_999890b5ab;
+        let h_5ed4838991 = h_5b92ee61b7 + h_b8ed24843d;
+        let h_5a1b355fe5 = h_5ed4838991 * ramp_length;
         let h_ae69b21b38 = h_524f081318 * h_999890b5ab;
-        let h_a1781c15be = h_84417689fe + h_ae69b21b38;
-        let h_5e11bed5aa = h_8bda594220 * h_a1781c15be;
-        let k_cfe331d97f = h_5e11bed5aa;
-        let k_cfe332d97f = h_1b5f49f2e6;
+        let h_21261472c4 = h_5a1b355fe5 + h_ae69b21b38;
+        let h_e8188dfb7f = h_21261472c4 * h_8bda594220;
+        let k_cfe331d97f = h_e8188dfb7f;
+        let k_cfe332d97f = h_cca9c1e5d3;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff575443a = h_36b281030b;
         let k_cffa4fc8e0 = h_4f6e71a2e4;
@@ -22498,6 +23239,11 @@ impl<T: Real> Prepared<T> {
         let k_d070422204 = h_0e81779363;
         let k_d079dca13f = h_bcaa8d1793;
         let k_d07a930b3a = h_db941e9a01;
+        let h_c0ae7f13b3 = h_1df1b8998a + h_9d92803513;
+        let h_a1e6416f29 = h_c0ae7f13b3 * ramp_length;
+        let h_5c771cf047 = h_5259e7fcd5 + h_a1e6416f29;
+        let h_c7bd09dcf3 = T::c(-0.02) * h_5c771cf047;
+        let k_d0808b0b14 = h_c7bd09dcf3;
         let k_d08498f10d = rocket_mass;
         let k_d0a5bb1623 = h_55dc08d122;
         let k_d0a5d1b386 = h_ddae3520eb;
@@ -22523,7 +23269,7 @@ impl<T: Real> Prepared<T> {
         let k_d1358568c9 = h_0e81779363;
         let k_d1370d0665 = rocket_mass;
         let k_d13e38841f = h_0e81779363;
-        let k_d150a2628b = h_4cba8a50a4;
+        let k_d150a2628b = h_17a769734c;
         let k_d156a481f7 = h_4f6e71a2e4;
         let h_45656c3dc9 = T::c(0.00009259259259259259) * h_8c67612977;
         let k_d15787ad1a = h_45656c3dc9;
@@ -22531,7 +23277,7 @@ impl<T: Real> Prepared<T> {
         let k_d16a178eeb = h_0e81779363;
         let k_d16a82bece = h_51e468aa5e;
         let k_d16b6ad3a4 = h_0e81779363;
-        let k_d177ea5734 = h_135b432026;
+        let k_d177ea5734 = h_6f2179d161;
         let k_d181bb0414 = h_f723d41944;
         let k_d1881f1a73 = h_0e81779363;
         let k_d1983645bd = h_1fe9c8964e;
@@ -22540,10 +23286,6 @@ impl<T: Real> Prepared<T> {
         let k_d1b39a560e = h_4f6e71a2e4;
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1ba315f2f = h_1fe9c8964e;
-        let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_62ae1d8637;
-        let k_d1be277e0f = h_9bc5c26268;
-        let k_d1be287e0f = h_e560b551bc;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1cd3fc8ec = h_1fe9c8964e;
         let k_d1d4453588 = rocket_mass;
@@ -22580,43 +23322,22 @@ impl<T: Real> Prepared<T> {
         let k_d2568f37e1 = h_fc69cb6b99;
         let k_d25dec0b86 = h_5832317bce;
         let k_d261bfc988 = h_4f6e71a2e4;
-        let k_d2683e73d0 = h_73d04b4772;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
-        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
-        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
-        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
-        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
-        let k_d26a41f2e6 = h_548542fef0;
-        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
-        let h_aade08e18c = h_c0a22ca4b2 * h_ff0ef76142;
-        let h_77a0c6dfa4 = h_845123ae30 + h_aade08e18c;
-        let h_e3ec0d9e17 = h_77a0c6dfa4 * ramp_length;
-        let h_936955c001 = h_67314bbad5 + h_e3ec0d9e17;
-        let h_8645d31b6d = h_936955c001 * ramp_length;
-        let h_2e949c16f8 = h_8645d31b6d + h_e0c2f40cad;
-        let h_a344bc8584 = h_2e949c16f8 * h_8f09a0b677;
-        let k_d26a42f2e6 = h_a344bc8584;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
-        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
-        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_f8e506f321;
-        let h_6aeb4c05fa = h_3e504134f2 * h_9cf355f44e;
-        let k_d26d899153 = h_6aeb4c05fa;
-        let k_d27371b2d0 = h_be6940a1c1;
+        let k_d2683e73d0 = h_4a25595d23;
+        let h_008f31028c = h_9cf355f44e * h_c0127662b0;
+        let k_d26d899153 = h_008f31028c;
+        let k_d27371b2d0 = h_4c9be3ce2c;
         let k_d276797b97 = h_eb53bbb13a;
         let k_d2859c7fdc = h_c57e2a933e;
         let k_d2864a8dc0 = h_0e81779363;
         let k_d288527815 = h_35ac32db74;
-        let k_d2b46863a7 = h_07f01c7cc8;
+        let k_d2b46863a7 = h_e73d6fedc8;
         let k_d2c392661e = h_f0eea8786f;
         let k_d2c581e372 = h_0e81779363;
         let k_d2cbba1fe4 = h_0e81779363;
         let k_d2cfab1501 = support_d;
         let k_d2db3fe0f2 = h_1fe9c8964e;
         let k_d2e7124eeb = h_1fe9c8964e;
-        let k_d2e79daee7 = h_07f01c7cc8;
+        let k_d2e79daee7 = h_e73d6fedc8;
         let k_d2ecb7760c = h_e440db9e8a;
         let k_d2ef1f4c53 = h_1fe9c8964e;
         let k_d2f08a2030 = h_c57e2a933e;
@@ -22628,14 +23349,12 @@ impl<T: Real> Prepared<T> {
         let k_d31a1be364 = h_6e328098a7;
         let k_d31defcb1e = h_8ddbdcc1b5;
         let k_d333c2796a = h_4f6e71a2e4;
-        let k_d357e34cbf = h_aa2ab089c3;
+        let k_d357e34cbf = h_27e9cf1ad8;
         let k_d35c121f70 = h_1fe9c8964e;
         let k_d3684b8dfa = h_06d3d1d3ab;
         let k_d368dca297 = h_fed14a3e65;
         let k_d369aea374 = h_0e81779363;
         let k_d36f6ed9f3 = h_0e81779363;
-        let k_d371e8320c = h_a5987be724;
-        let k_d371e9320c = h_3f3c0afead;
         let k_d38371205f = h_c6dfa486a3;
         let k_d3931b61f1 = h_21e4471d26;
         let k_d395e8e459 = h_2986915827;
@@ -22658,23 +23377,24 @@ impl<T: Real> Prepared<T> {
         let k_d3d58bf836 = h_1fe9c8964e;
         let k_d3d85e5ff9 = h_f5c4f73920;
         let k_d3df16d6af = h_0e81779363;
-        let k_d40afef3bd = h_c30c0975ac;
+        let k_d40afef3bd = h_127725389b;
         let k_d4115e8e9c = h_1fe9c8964e;
         let k_d41b6ad18f = h_e13bded230;
         let k_d41ca6e27e = h_bcaa8d1793;
-        let k_d424025e9b = h_aa2ab089c3;
+        let k_d424025e9b = h_27e9cf1ad8;
         let k_d42640cc57 = h_0e81779363;
         let k_d42aa9482d = h_1e1abd02c4;
         let k_d42c4726cf = h_1fe9c8964e;
         let k_d44b418671 = h_22fc10d775;
         let k_d44f7a749a = h_1fe9c8964e;
         let k_d45dd9ffa1 = h_1fe9c8964e;
+        let k_d46b12344f = h_e3a831c400;
         let k_d46d866418 = h_1fe9c8964e;
-        let h_d14667496f = h_6257d44d86 * h_9dd13e57af * h_d16e7331ff;
-        let k_d476ee77a3 = h_d14667496f;
+        let h_febfe78252 = h_9dd13e57af * h_c640db9867 * h_d16e7331ff;
+        let k_d476ee77a3 = h_febfe78252;
         let k_d482725d39 = h_1fe9c8964e;
         let k_d4944ff0cc = h_faf5cc7876;
-        let k_d4a8e848be = h_aa2ab089c3;
+        let k_d4a8e848be = h_27e9cf1ad8;
         let k_d4ab0ee8bc = h_0e81779363;
         let k_d4ac2ac62e = h_c53a5efe87;
         let k_d4af322c36 = h_fc69cb6b99;
@@ -22705,19 +23425,20 @@ impl<T: Real> Prepared<T> {
         let k_d54cc67276 = rocket_mass;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
         let k_d552f38d08 = h_9372c77e38;
+        let k_d55856684e = h_0e81779363;
         let k_d570195e72 = h_3e90b964c2;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
         let k_d5a3b26d6e = h_0b82c00bdb;
         let k_d5a3b36d6e = h_03c896a33f;
-        let h_ce1cd34447 = T::c(-0.016666666666666666) * h_433442638f;
-        let k_d5a7b45c0b = h_ce1cd34447;
+        let h_0c04fec018 = T::c(-0.016666666666666666) * h_af773d95d9;
+        let k_d5a7b45c0b = h_0c04fec018;
         let k_d5aae7cfe4 = h_21e4471d26;
         let k_d5b6624660 = h_47cdd5f329;
         let k_d5d41121dd = h_1da98d1ef8;
         let k_d5d43ea0b7 = rocket_mass;
         let k_d5ec1792b9 = h_0e81779363;
-        let k_d5f6a91a70 = h_840486e977;
+        let k_d5f6a91a70 = h_43fc7190b4;
         let k_d5fa22e45c = h_1fe9c8964e;
         let k_d5fd27f1af = h_0b606b693e;
         let k_d601ef70c7 = h_1fe9c8964e;
@@ -22766,11 +23487,11 @@ impl<T: Real> Prepared<T> {
         let k_d77eeb7060 = rocket_mass;
         let k_d77fcf1280 = h_fcc68df7f1;
         let k_d78c2e7d67 = h_30681fcf3b;
-        let k_d798a1af7e = h_37ef50dcb4;
+        let k_d798a1af7e = h_d542f11f31;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_b0d55f4e2c;
+        let k_d7aa649f92 = h_bae278a028;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7c04e9b92 = h_0e81779363;
         let k_d7c1bd3fda = h_35ac32db74;
@@ -22780,13 +23501,10 @@ impl<T: Real> Prepared<T> {
         let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8bc430e = h_58d1e4d40f;
         let k_d7f8bd430e = h_0cedb48a9d;
-        let k_d7f8c459d9 = h_e6997e48ff;
-        let k_d7f8c659d9 = h_ba4f085720;
-        let k_d7f8c759d9 = h_844f12f12e;
         let k_d807fa4a38 = h_0e81779363;
-        let k_d80841bf63 = h_cd50187367;
+        let k_d80841bf63 = h_61d26fa062;
         let k_d80842bf63 = h_673a0f9d9b;
-        let k_d80843bf63 = h_cd50187367;
+        let k_d80843bf63 = h_61d26fa062;
         let k_d80844bf63 = h_db6d2f8c2c;
         let h_16cf3db1da = h_dff45be8e1 * h_f5a50bb395;
         let k_d80845bf63 = h_16cf3db1da;
@@ -22799,7 +23517,7 @@ impl<T: Real> Prepared<T> {
         let k_d85c110fb8 = h_14bd3e67c9;
         let k_d85f72a9e0 = h_4f6e71a2e4;
         let k_d877894cd6 = h_0e81779363;
-        let k_d87856fa54 = h_5af0a4c6de;
+        let k_d87856fa54 = h_39a664b490;
         let k_d87c09dbd6 = h_f32cd54148;
         let k_d87cea2332 = h_f32cd54148;
         let k_d884708d27 = h_0e81779363;
@@ -22825,6 +23543,10 @@ impl<T: Real> Prepared<T> {
         let k_d91bcf94ed = h_673c418b7e;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
+        let k_d930216bbf = h_405d722fd4;
+        let h_8b7e96a08c = h_a8561161a2 * h_f2dc4933c8;
+        let k_d930226bbf = h_8b7e96a08c;
+        let k_d930246bbf = h_d73df65a3f;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
         let k_d95febe5ad = h_04f8f5bdf2;
@@ -22843,9 +23565,6 @@ impl<T: Real> Prepared<T> {
         let k_d9ce4a360d = h_0e81779363;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9e203866d = h_fc69cb6b99;
-        let h_8879346c27 = T::c(-14.0) * h_3766643022;
-        let h_11b3479183 = h_8879346c27 + h_a6ac2f6747;
-        let k_d9e22412c2 = h_11b3479183;
         let k_d9e3f82e6d = h_21e4471d26;
         let k_d9eb3327ea = h_fbf402d52b;
         let k_da08c8180f = rocket_mass;
@@ -22857,8 +23576,8 @@ impl<T: Real> Prepared<T> {
         let k_da23f5b199 = h_1fe9c8964e;
         let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
-        let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
-        let k_da44beeaa2 = h_6f06764a07;
+        let h_ef86f51488 = h_12bdc3beb0 * h_9fbc8db05c;
+        let k_da44beeaa2 = h_ef86f51488;
         let h_d89dbc4b71 = T::c(-0.0031746031746031746) * h_76755df803;
         let k_da47673d91 = h_d89dbc4b71;
         let k_da50f96810 = h_c57e2a933e;
@@ -22898,7 +23617,7 @@ impl<T: Real> Prepared<T> {
         let k_dba6dcc938 = rocket_mass;
         let k_dba7b49ec9 = h_47cdd5f329;
         let k_dbae428ba7 = rocket_mass;
-        let k_dbbe7a22bc = h_39543d5984;
+        let k_dbbe7a22bc = h_9bf981f794;
         let k_dbcb156237 = h_c57e2a933e;
         let k_dbcd1831f7 = h_61572f9aa9;
         let k_dbd5edbbd9 = h_36b281030b;
@@ -22909,11 +23628,11 @@ impl<T: Real> Prepared<T> {
         let k_dbeeb5a413 = h_6e328098a7;
         let k_dbf32b957a = rocket_mass;
         let k_dbfc4bf18a = rocket_mass;
-        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
-        let k_dc00b01819 = h_74e736198f;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
         let k_dc0b6e29d3 = h_0e81779363;
         let k_dc13fcb8d3 = h_0e81779363;
-        let k_dc1a879fea = h_b9e07c162d;
+        let k_dc1a879fea = h_e5848fbc7d;
         let k_dc1d5cdb29 = h_14bd3e67c9;
         let k_dc2290638c = rocket_mass;
         let k_dc231027e8 = rocket_mass;
@@ -22951,6 +23670,8 @@ impl<T: Real> Prepared<T> {
         let k_dcb1e688bf = h_0e81779363;
         let k_dccc83ccbd = h_1fe9c8964e;
         let k_dce5944898 = h_35ac32db74;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd1ec3ad31 = h_14127810fe;
         let k_dd229c0507 = h_d02f7a74bf;
         let k_dd246d3332 = rocket_mass;
@@ -22986,7 +23707,7 @@ impl<T: Real> Prepared<T> {
         let k_dddb0e457f = h_b31ac59d2e;
         let k_dddbb7918a = rocket_mass;
         let k_dde3f6921a = rocket_mass;
-        let k_ddf00a1cb8 = h_e92b4107de;
+        let k_ddf00a1cb8 = h_be86907593;
         let k_de02fb0f65 = h_0e81779363;
         let k_de1c302402 = h_30681fcf3b;
         let k_de1de12624 = h_4f6e71a2e4;
@@ -23014,7 +23735,7 @@ impl<T: Real> Prepared<T> {
         let k_deb1e90583 = h_a4c113b7e6;
         let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
         let k_deb73568ea = h_8eb0a75250;
-        let k_deb73868ea = h_dc9da2bdb1;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73968ea = h_99c1ec8b0a;
         let k_deb73a68ea = h_1a5cd2d1bb;
         let k_deb73b68ea = h_99c1ec8b0a;
@@ -23030,7 +23751,6 @@ impl<T: Real> Prepared<T> {
         let k_df160751f5 = h_c57e2a933e;
         let h_68a68f3003 = T::c(-0.000462962962962963) * h_eac69a8054;
         let k_df1842fdb3 = h_68a68f3003;
-        let k_df31990eb9 = rocket_mass;
         let k_df389965c2 = h_1fe9c8964e;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
         let k_df49d426b2 = h_bc874d6a2f;
@@ -23051,7 +23771,7 @@ impl<T: Real> Prepared<T> {
         let h_4403f49899 = h_2a2e820d76 + h_41d6f30a45;
         let h_9e4e41f9ab = h_4403f49899 * h_c51110102e;
         let k_df8d5889ab = h_9e4e41f9ab;
-        let k_df8d5989ab = h_84438558f0;
+        let k_df8d5989ab = h_c57e05e7b8;
         let k_df8d9465ea = h_4f6e71a2e4;
         let k_df9c70da36 = h_1fe9c8964e;
         let k_dfa22d0317 = pivot_x;
@@ -23072,15 +23792,6 @@ impl<T: Real> Prepared<T> {
         let k_e0092e8c9c = h_e440db9e8a;
         let k_e012f04ee0 = rocket_mass;
         let k_e01acc7f02 = h_1fe9c8964e;
-        let k_e020d64388 = h_d55def9027;
-        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
-        let h_a44eb48aae = h_ab80df2983 + h_aced8134c6;
-        let h_4ae3ddb0e6 = h_a44eb48aae * h_ca90ec5e20;
-        let k_e020d84388 = h_4ae3ddb0e6;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
-        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
-        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
-        let k_e020d94388 = h_66890052c6;
         let k_e025835ad8 = h_e440db9e8a;
         let k_e031d7173b = h_1fe9c8964e;
         let k_e0383c1bdd = h_36b281030b;
@@ -23107,6 +23818,7 @@ impl<T: Real> Prepared<T> {
         let k_e0dd15f323 = h_c57e2a933e;
         let k_e0e17f4f57 = h_4f6e71a2e4;
         let k_e0e309ee84 = h_e8fa7f0518;
+        let k_e0eba4593d = h_1fe9c8964e;
         let k_e0f4f80c6d = rocket_mass;
         let k_e0f662dc61 = h_1fe9c8964e;
         let k_e0f698c254 = h_1fe9c8964e;
@@ -23114,17 +23826,14 @@ impl<T: Real> Prepared<T> {
         let k_e10de66e6e = h_0e81779363;
         let k_e10f63b30c = h_822c213e4f;
         let k_e121c59a60 = h_0e81779363;
-        let h_c85654c6ad = T::c(6.0) * h_3766643022;
-        let h_6c0ef59630 = h_3754956b2a + h_c85654c6ad;
-        let k_e12a4d12c6 = h_6c0ef59630;
         let k_e1316c88f8 = h_21e4471d26;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
         let k_e13f7fb9f1 = rocket_mass;
         let k_e140668402 = h_fa7e32e61d;
         let k_e143f796ce = h_8ddbdcc1b5;
-        let h_4db139c35b = T::c(0.11428571428571428) * h_fc2ffc2d1d;
-        let k_e164d12cbb = h_4db139c35b;
+        let h_ec649e9724 = T::c(0.11428571428571428) * h_4303b3043f;
+        let k_e164d12cbb = h_ec649e9724;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1688c919d = h_0e81779363;
@@ -23141,8 +23850,8 @@ impl<T: Real> Prepared<T> {
         let k_e1bf62cdb8 = h_30681fcf3b;
         let k_e1c7af63cf = h_e2f9d62768;
         let k_e1d2c393a0 = h_0e81779363;
-        let h_d50eb0a997 = T::c(0.000026455026455026456) * h_b6a1ab61cc;
-        let k_e1e05b4820 = h_d50eb0a997;
+        let h_3f0862aae5 = T::c(0.000026455026455026456) * h_c27d951f7e;
+        let k_e1e05b4820 = h_3f0862aae5;
         let k_e1e3a0f7ab = h_0e81779363;
         let k_e1e9274a27 = h_1fe9c8964e;
         let k_e1fdccda93 = h_0e81779363;
@@ -23151,14 +23860,14 @@ impl<T: Real> Prepared<T> {
         let k_e20ee655a0 = h_9e77c3aef0;
         let k_e20fdda3b1 = h_1fe9c8964e;
         let k_e21b1e6115 = h_e5f1097068;
-        let k_e220f4da3b = h_54ae8d3da8;
+        let k_e220f4da3b = h_bd139be5c2;
         let k_e2238372ab = h_0e81779363;
         let k_e23401fe6e = h_e10117c534;
         let k_e2350abe39 = h_0d2f268cea;
-        let h_b1914628b4 = T::c(-0.000462962962962963) * h_46aaa8fd18;
-        let k_e23c80e217 = h_b1914628b4;
+        let h_59302d132b = T::c(-0.000462962962962963) * h_06c1003b72;
+        let k_e23c80e217 = h_59302d132b;
         let k_e2426eaa24 = h_f333e14148;
-        let k_e242a71142 = h_78205cba9d;
+        let k_e242a71142 = h_ddd712df10;
         let k_e243776c11 = rocket_mass;
         let k_e24f47e26d = h_fb8db5174f;
         let k_e24fb06071 = h_2d778736f7;
@@ -23175,9 +23884,6 @@ impl<T: Real> Prepared<T> {
         let k_e2906ace47 = h_01c87a494a;
         let k_e2922d2bf1 = rocket_mass;
         let k_e294bb57b7 = h_1fe9c8964e;
-        let k_e296ea8867 = h_844f12f12e;
-        let k_e296eb8867 = h_ba4f085720;
-        let k_e296ed8867 = h_e6997e48ff;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e2a22fdbb7 = h_1fe9c8964e;
         let k_e2a2c4a34f = h_0e81779363;
@@ -23206,9 +23912,9 @@ impl<T: Real> Prepared<T> {
         let k_e339e1baa8 = h_3a06a777b5;
         let k_e344bc0f95 = h_1458e5f575;
         let k_e34aeb011a = h_9f6c29308b;
-        let k_e350f480e3 = h_0b5ca45f63;
+        let k_e350f480e3 = h_e3fe4b70c3;
         let k_e35a0f59cc = h_0e81779363;
-        let k_e35e3a5467 = h_439a625714;
+        let k_e35e3a5467 = h_e3e69c4e6d;
         let k_e3697e3b80 = h_0e81779363;
         let k_e3705d0eab = h_0e81779363;
         let k_e37144836d = h_c57e2a933e;
@@ -23222,7 +23928,7 @@ impl<T: Real> Prepared<T> {
         let k_e38b61a01e = h_e440db9e8a;
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
-        let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3abd5b0d7 = h_970a600c21;
         let k_e3b0ce795d = h_0e81779363;
         let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3c7f234a3 = h_1fe9c8964e;
@@ -23235,7 +23941,7 @@ impl<T: Real> Prepared<T> {
         let k_e40846138f = h_5832317bce;
         let k_e408dc9d59 = h_0e81779363;
         let k_e40900c3e7 = h_32bbf3d76a;
-        let k_e4098bdf02 = h_3af81a2068;
+        let k_e4098bdf02 = h_48681629f4;
         let k_e42e30d656 = h_1fe9c8964e;
         let k_e432c37ece = h_418337fd37;
         let h_919fd5b477 = h_1822011c27 * h_931dbbc63d;
@@ -23325,8 +24031,8 @@ impl<T: Real> Prepared<T> {
         let k_e568c9494f = h_0e81779363;
         let k_e56d0f188a = rocket_mass;
         let k_e578e2fd4c = h_35ac32db74;
-        let h_fd71f25e6b = T::c(0.05) * h_54cdde9989;
-        let k_e57a0f12f1 = h_fd71f25e6b;
+        let h_8083f020f3 = T::c(0.05) * h_056bf151c9;
+        let k_e57a0f12f1 = h_8083f020f3;
         let k_e5833a7c64 = h_0e81779363;
         let k_e58701af95 = h_5043f15532;
         let k_e594e180e8 = h_d02f7a74bf;
@@ -23345,11 +24051,11 @@ impl<T: Real> Prepared<T> {
         let k_e5f03a8757 = h_61572f9aa9;
         let k_e5f34d8164 = h_0e81779363;
         let k_e5f49699ae = h_1fe9c8964e;
-        let k_e5f989f1d7 = h_160479d017;
+        let k_e5f989f1d7 = h_3761dd6ff1;
         let k_e5feaeeaca = h_0c6601f26d;
         let k_e62889e57c = h_aa3c533991;
-        let h_4c3b29d6bd = T::c(0.007142857142857143) * h_a26b79570d;
-        let k_e62a707071 = h_4c3b29d6bd;
+        let h_2f6b86725e = T::c(0.007142857142857143) * h_915c933ad7;
+        let k_e62a707071 = h_2f6b86725e;
         let k_e62e1a13f0 = h_9ffe4d7c86;
         let k_e62f487817 = h_11dac7b477;
         let k_e633553e21 = h_1fe9c8964e;
@@ -23364,8 +24070,8 @@ impl<T: Real> Prepared<T> {
         let h_0dc425f324 = h_160e238d22 * h_719bac2055;
         let k_e67781c9a7 = h_0dc425f324;
         let k_e68abbaa5a = h_07ac98759b;
-        let h_559fa95899 = h_4b60119cd6 * h_76f3227423;
-        let k_e68edf2d01 = h_559fa95899;
+        let h_8452a50ccc = h_4b60119cd6 * h_9ad874fe8a;
+        let k_e68edf2d01 = h_8452a50ccc;
         let k_e6905b98f7 = h_35ac32db74;
         let k_e691341c12 = h_1fe9c8964e;
         let k_e6a185e140 = h_4f6e71a2e4;
@@ -23376,12 +24082,12 @@ impl<T: Real> Prepared<T> {
         let k_e6d097d319 = h_e440db9e8a;
         let k_e6d6c995ac = h_1fe9c8964e;
         let k_e6dbc866f6 = h_efe7cf7d7a;
-        let k_e6de8be0db = h_dffc74d225;
+        let k_e6de8be0db = h_da5f99984d;
         let k_e6df444a91 = h_0e81779363;
-        let k_e6e4fb5a06 = h_0745211d18;
+        let k_e6e4fb5a06 = h_33fad56096;
         let k_e6f2c0286b = h_0e81779363;
         let k_e6f2e9b10f = h_ef8c7c7b82;
-        let k_e6fdc902ee = h_d2a4c67540;
+        let k_e6fdc902ee = h_7a19fa854d;
         let k_e71e840ee3 = h_8918125f3c;
         let h_9f322355cb = h_4a1a31bb29 * h_4b60119cd6;
         let k_e72130a7c6 = h_9f322355cb;
@@ -23418,8 +24124,8 @@ impl<T: Real> Prepared<T> {
         let k_e7d62a6cf3 = h_dd647669c2;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
-        let h_58915d8a48 = h_ab5ea4f27a * h_c40a8126e3;
-        let k_e7f56860c9 = h_58915d8a48;
+        let h_1b9e80843a = h_c40a8126e3 * h_d3661c06c8;
+        let k_e7f56860c9 = h_1b9e80843a;
         let k_e7fea051ee = h_eb53bbb13a;
         let k_e808864492 = h_1da98d1ef8;
         let k_e80e5fa598 = h_7e2b8bbce4;
@@ -23433,7 +24139,7 @@ impl<T: Real> Prepared<T> {
         let k_e85c4adfbc = h_6881798312;
         let k_e87533c9ed = h_fcc68df7f1;
         let k_e87b540aee = h_1fe9c8964e;
-        let k_e884b2daf9 = h_d17cff98a2;
+        let k_e884b2daf9 = h_2f06bb1b1e;
         let k_e89802d0ec = h_c331d7b384;
         let k_e89a27d7a7 = rocket_mass;
         let k_e89b7e3dba = h_8ddbdcc1b5;
@@ -23446,17 +24152,18 @@ impl<T: Real> Prepared<T> {
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c274769 = h_7277673434;
         let k_e90c922bb2 = h_47cdd5f329;
-        let k_e91a558ded = h_c0a83aec78;
-        let k_e91a568ded = h_50cc29dd68;
-        let k_e91a578ded = h_37ef50dcb4;
+        let k_e91a558ded = h_afcac5950b;
+        let k_e91a568ded = h_a1e810f15a;
+        let k_e91a578ded = h_d542f11f31;
         let k_e91a588ded = h_27add7c6f2;
-        let k_e91a598ded = h_7b60325d41;
+        let k_e91a598ded = h_c5b19f00f9;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e950a92f48 = h_efd80b25f5;
         let k_e95148a132 = h_e0dc533c25;
         let k_e9541641cd = h_21e4471d26;
         let k_e9552fab98 = h_1fe9c8964e;
+        let k_e9585f7ac8 = h_32031a3c40;
         let h_702903e179 = h_73c30a36ab * h_d0414fcf66;
         let k_e95e3ada6e = h_702903e179;
         let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
@@ -23466,6 +24173,8 @@ impl<T: Real> Prepared<T> {
         let k_e99ee1e48c = h_bf42b846d7;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let k_e9eb327cd8 = h_0e81779363;
         let k_e9ee60e174 = h_6881798312;
@@ -23478,13 +24187,6 @@ impl<T: Real> Prepared<T> {
         let k_ea3be3144e = h_eb53bbb13a;
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
-        let h_97b7982916 = h_469b1f611c * h_f95a41e4f7;
-        let k_ea534b4dcc = h_97b7982916;
-        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
-        let k_ea534c4dcc = h_594ae3ae18;
-        let k_ea534d4dcc = h_a5d0dc9a0a;
-        let k_ea534e4dcc = h_a56d6eca29;
-        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea6bbfb3c4 = h_14bd3e67c9;
         let k_ea7379b339 = h_fcc68df7f1;
@@ -23492,11 +24194,11 @@ impl<T: Real> Prepared<T> {
         let k_ea80a59228 = h_0e81779363;
         let k_ea8648434e = h_f333e14148;
         let k_ea9443aa99 = h_36b281030b;
-        let k_ea9ec050e9 = h_b93f54af2b;
+        let k_ea9ec050e9 = h_b0068d098f;
         let k_eaa0d6197f = h_4f6e71a2e4;
         let k_eaa116824c = h_e440db9e8a;
         let k_eaa7d5c3d2 = rocket_mass;
-        let k_eaa8786209 = h_aa2ab089c3;
+        let k_eaa8786209 = h_27e9cf1ad8;
         let k_eaa974558e = h_1fe9c8964e;
         let k_eaadf6eb67 = h_1fe9c8964e;
         let k_eab03e89c5 = h_fed14a3e65;
@@ -23509,22 +24211,20 @@ impl<T: Real> Prepared<T> {
         let k_ead0dc7b5f = h_1fe9c8964e;
         let k_eaf0639f50 = rocket_mass;
         let k_eaf179f60e = h_0e81779363;
-        let k_eb020348e3 = h_d64da6613e;
+        let k_eb020348e3 = h_b25e0e5b78;
         let k_eb051bef70 = h_6881798312;
         let k_eb325c26e5 = h_680523816a;
         let k_eb36d2112a = h_fc69cb6b99;
         let k_eb46d6bb51 = h_5832317bce;
         let k_eb4ce1d0eb = h_35ac32db74;
-        let k_eb509e625d = h_e6997e48ff;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb8e757c0b = h_0e81779363;
         let k_eb9305c829 = rocket_mass;
         let k_eb946c6997 = h_5832317bce;
         let k_eb96b8172c = h_35ac32db74;
         let k_eb9b3c3fef = h_c57e2a933e;
-        let k_eb9bc41a2a = h_5af0a4c6de;
+        let k_eb9bc41a2a = h_39a664b490;
         let k_eba0208398 = h_defaf12507;
         let k_eba838a378 = h_8ddbdcc1b5;
         let k_ebaf3f43d2 = rocket_mass;
@@ -23538,42 +24238,25 @@ impl<T: Real> Prepared<T> {
         let k_ebe1acacfa = h_0e81779363;
         let k_ebfef0c2ec = h_0e81779363;
         let k_ebff698ec5 = h_1fe9c8964e;
-        let k_ec1705d039 = h_6f06764a07;
+        let k_ec1705d039 = h_ef86f51488;
         let k_ec20b54f76 = h_0e81779363;
         let h_f2339c9cdb = cm_height * h_8f21f83c47;
         let k_ec3b1cb028 = h_f2339c9cdb;
         let k_ec3b809b60 = h_36b281030b;
         let k_ec462419bb = h_f723d41944;
         let k_ec4ec41c48 = h_1fe9c8964e;
-        let k_ec4f0a3eca = h_652e9ea77f;
+        let k_ec4f0a3eca = h_ffba6863f3;
         let k_ec583a6cfc = h_1fe9c8964e;
         let k_ec62901fbe = h_1fe9c8964e;
         let k_ec631b6ac9 = h_adf94cd3c4;
         let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec6f9fd63a = h_8ddbdcc1b5;
         let k_ec72075ab6 = h_07915b0ca8;
-        let h_142b708e01 = T::c(-42.0) * h_e26dcacbd0;
-        let h_645411fe77 = T::c(-216.0) * h_938824f3d8;
-        let h_b7638e1451 = T::c(216.0) * h_f2c03e2da9;
-        let h_2c6dde1445 = h_645411fe77 + h_b7638e1451;
-        let h_e69a5a01a6 = h_2c6dde1445 * ramp_support;
-        let h_3688288da4 = h_142b708e01 + h_e69a5a01a6;
-        let k_ec72a3a865 = h_3688288da4;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec7a121b7f = h_c57e2a933e;
         let k_ec8601cdfa = rocket_mass;
         let k_eca312d0f6 = h_1fe9c8964e;
         let k_ecb106d1d4 = h_8ddbdcc1b5;
-        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
-        let k_ecc58672f7 = h_566f1b8f2a;
-        let h_93ceab92fa = h_523b12a3da * h_58ce700589;
-        let k_ecc58a72f7 = h_93ceab92fa;
-        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
-        let k_ecc58b72f7 = h_9087410b88;
-        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
-        let k_ecc58c72f7 = h_840fec00cc;
-        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
-        let k_ecc58d72f7 = h_8218cd2577;
         let k_ecc6457647 = h_4b316daed1;
         let k_ecc84a75f5 = h_47cdd5f329;
         let k_ecd5583adf = h_0c6601f26d;
@@ -23585,6 +24268,8 @@ impl<T: Real> Prepared<T> {
         let k_ed17c00778 = h_e86751510a;
         let k_ed1a4f1006 = h_0e81779363;
         let k_ed1ab84d94 = h_1fe9c8964e;
+        let h_7f9edc052a = T::c(-0.08) * h_927fa82737;
+        let k_ed2076edd1 = h_7f9edc052a;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed3f1235e1 = h_0e81779363;
@@ -23616,8 +24301,8 @@ impl<T: Real> Prepared<T> {
         let k_edff65351f = h_eb53bbb13a;
         let k_ee0501b637 = h_6e328098a7;
         let k_ee1c099e89 = h_14bd3e67c9;
-        let h_a306d0a084 = T::c(-0.016666666666666666) * h_2306e001df;
-        let k_ee3e0eaf51 = h_a306d0a084;
+        let h_33a193899d = T::c(-0.016666666666666666) * h_9c55df6770;
+        let k_ee3e0eaf51 = h_33a193899d;
         let k_ee5743246b = h_38d89aa48d;
         let k_ee5f802e8b = pivot_z;
         let k_ee620dc34f = h_222a30f665;
@@ -23625,7 +24310,6 @@ impl<T: Real> Prepared<T> {
         let k_ee643a87ba = h_c4fa5376f2;
         let k_ee70b8b386 = h_c57e2a933e;
         let k_ee763efe7b = h_61572f9aa9;
-        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
         let k_ee78d64fc8 = h_4c79ede582;
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee8627f565 = h_ddf23ce4ee;
@@ -23637,7 +24321,7 @@ impl<T: Real> Prepared<T> {
         let k_eeaabe681d = h_35ac32db74;
         let k_eeac3382ca = h_0e81779363;
         let k_eeb1b8308b = h_fc69cb6b99;
-        let k_eeb39407cd = h_d70c16d9fd;
+        let k_eeb39407cd = h_a123f43524;
         let k_eebf6a37e6 = h_c57e2a933e;
         let k_eec627c560 = h_4f6e71a2e4;
         let h_396c3fc89f = T::c(360.0) * h_50af629c46;
@@ -23675,6 +24359,8 @@ impl<T: Real> Prepared<T> {
         let k_efa004798a = h_be97b72d33;
         let k_efabf9df4b = rocket_mass;
         let k_efbd0ffb3c = h_c57e2a933e;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc6c1d934 = h_14bd3e67c9;
         let k_efcdf745d2 = h_0e81779363;
         let k_efda349415 = h_1fe9c8964e;
@@ -23684,9 +24370,6 @@ impl<T: Real> Prepared<T> {
         let k_efee716141 = h_f9c32c44b4;
         let k_eff5015cf9 = h_c57e2a933e;
         let k_f012f97c48 = h_1fe9c8964e;
-        let k_f01529cf37 = h_d55def9027;
-        let k_f0152acf37 = h_14499f08a0;
-        let k_f0152bcf37 = h_a866d8d57f;
         let k_f01cdfc284 = h_65160f56a0;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
@@ -23726,26 +24409,6 @@ impl<T: Real> Prepared<T> {
         let k_f116047ded = rocket_mass;
         let k_f11c5dc8a3 = h_6881798312;
         let k_f11fda3b15 = h_35ac32db74;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
-        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
-        let h_466d0914f7 = h_f284b2f979 * ramp_length;
-        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
-        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
-        let h_3c80793648 = h_37ead70a91 * ramp_length;
-        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
-        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
-        let k_f12d6e8d91 = h_6bef96a8c0;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_7d0487f289 = h_8ecf32a85b + h_b5e3343f79;
-        let h_978e35c29c = h_7d0487f289 * h_ae57018186;
-        let k_f12d708d91 = h_978e35c29c;
-        let k_f12d728d91 = h_0755ca5e96;
         let k_f12d85e531 = h_56bb665b96;
         let k_f1334615f7 = pivot_z;
         let k_f145d27d8a = h_c57e2a933e;
@@ -23761,23 +24424,6 @@ impl<T: Real> Prepared<T> {
         let k_f196e3b62f = h_47cdd5f329;
         let k_f19dfa0354 = h_1fe9c8964e;
         let k_f1ab0e3559 = h_0e81779363;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
-        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
-        let k_f1ab2ee7c8 = h_c957fd77ed;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
-        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
-        let k_f1ab2fe7c8 = h_565520e7b9;
-        let h_b7784e3fc5 = h_845123ae30 + h_dd8511e04b;
-        let h_8ed373d5e3 = h_b7784e3fc5 * ramp_length;
-        let h_70d910c40e = h_80778c5d91 + h_8ed373d5e3;
-        let h_fc90bc4a28 = h_70d910c40e * ramp_length;
-        let h_0637812f8d = h_76cd8e7bcf + h_fc90bc4a28;
-        let h_cb4f8888b4 = h_0637812f8d * h_8f09a0b677;
-        let k_f1ab30e7c8 = h_cb4f8888b4;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b418f11a = rocket_mass;
         let k_f1b5272bd4 = h_ed4a788427;
@@ -23791,7 +24437,7 @@ impl<T: Real> Prepared<T> {
         let k_f1f04a360b = h_baa711eb30;
         let k_f1fc5cc384 = rocket_mass;
         let k_f212649628 = h_e440db9e8a;
-        let k_f2169f5471 = h_a306d0a084;
+        let k_f2169f5471 = h_33a193899d;
         let k_f21c74fcf0 = h_967e269873;
         let k_f22730f249 = h_1fe9c8964e;
         let k_f22b2493cf = h_1fe9c8964e;
@@ -23803,12 +24449,12 @@ impl<T: Real> Prepared<T> {
         let k_f243fe4c38 = h_429e7e0ee0;
         let k_f2443af6c6 = h_0e81779363;
         let k_f24572edfa = h_0e81779363;
-        let h_a93d74c9ca = h_16bb0c2146 * h_51b1c11da3;
-        let h_2f80d6f58c = T::c(0.16666666666666666) * h_a93d74c9ca;
-        let k_f256e709e3 = h_2f80d6f58c;
+        let h_d831ab64b9 = h_16bb0c2146 * h_38ee93bace;
+        let h_9922f044a7 = T::c(0.16666666666666666) * h_d831ab64b9;
+        let k_f256e709e3 = h_9922f044a7;
         let k_f2684bba6c = h_4f6e71a2e4;
         let k_f276330147 = h_0e81779363;
-        let k_f287bbda2b = h_3af81a2068;
+        let k_f287bbda2b = h_48681629f4;
         let k_f2881dec18 = h_e2f9d62768;
         let k_f28b089d45 = h_0e81779363;
         let k_f29658d3ee = h_76ed16e3d7;
@@ -23816,22 +24462,17 @@ impl<T: Real> Prepared<T> {
         let k_f2965ad3ee = h_46aa47f93f;
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
-        let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
-        let h_17ec2b5a2e = h_d72e8f0ba5 + h_ed7de3c55a;
-        let k_f298cb6260 = h_17ec2b5a2e;
         let k_f29ef41453 = rocket_mass;
         let k_f2a24bc1d1 = rocket_mass;
         let k_f2accf0b2a = h_56f3f6abbe;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f2bb614b2d = h_3688288da4;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2dc47baac = h_14bd3e67c9;
         let k_f2ded64376 = h_e13bded230;
         let k_f2e145e6bf = h_1fe9c8964e;
         let k_f2e3bd6340 = h_1da98d1ef8;
-        let k_f2e7ccb2fc = h_ca9518555b;
+        let k_f2e7ccb2fc = h_4bf0cca195;
         let k_f2ebb30610 = h_1fe9c8964e;
-        let k_f2f5f13cc1 = h_6de2969e65;
+        let k_f2f5f13cc1 = h_56a94cc733;
         let k_f2fdd562ff = rocket_mass;
         let k_f3094ea7a2 = rocket_mass;
         let k_f30d2b7da1 = h_c57e2a933e;
@@ -23851,6 +24492,7 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
@@ -23862,10 +24504,11 @@ impl<T: Real> Prepared<T> {
         let k_f387805071 = h_c27bbaa631;
         let k_f388b5cd7c = rocket_mass;
         let k_f39f1d2b94 = h_f32cd54148;
-        let k_f39fd44b6d = h_be6940a1c1;
+        let k_f39fd44b6d = h_4c9be3ce2c;
         let k_f3a32a24cb = h_1fe9c8964e;
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
+        let k_f3ab7516cf = h_1fe9c8964e;
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3bf95d3b4 = h_3e90b964c2;
@@ -23878,10 +24521,6 @@ impl<T: Real> Prepared<T> {
         let k_f3cdddabcd = h_0e81779363;
         let k_f3ce13a906 = h_35ac32db74;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_746b3d1537 = T::c(-36.0) * h_48045c1351 * h_c0a22ca4b2;
-        let h_43fd67f687 = h_746b3d1537 + h_d72e8f0ba5;
-        let k_f3d5bca868 = h_43fd67f687;
         let k_f3e9ae3f23 = h_0e81779363;
         let k_f3ebca7687 = h_1fe9c8964e;
         let k_f3ebd1a068 = h_1fe9c8964e;
@@ -23901,7 +24540,7 @@ impl<T: Real> Prepared<T> {
         let h_b875096021 = T::c(-0.002777777777777778) * h_6e70773044;
         let k_f4789d183d = h_b875096021;
         let k_f481f16c4c = h_0e81779363;
-        let k_f489a7fecd = h_07f01c7cc8;
+        let k_f489a7fecd = h_e73d6fedc8;
         let k_f48d5cbf71 = h_763baa1278;
         let k_f48f498680 = h_18cdfcdc85;
         let k_f492ffefd3 = h_532b717602;
@@ -23916,11 +24555,12 @@ impl<T: Real> Prepared<T> {
         let k_f4de0ae233 = h_c9f4d69817;
         let k_f4e093c57c = h_1fe9c8964e;
         let k_f4f0ad158e = h_e14fd72b95;
+        let k_f4f0be83fe = h_1fe9c8964e;
         let k_f5064bf4bd = h_30681fcf3b;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
         let k_f51b9fc17d = rocket_mass;
-        let k_f51cacdb56 = h_d64da6613e;
+        let k_f51cacdb56 = h_b25e0e5b78;
         let k_f51db61adc = h_db941e9a01;
         let k_f521aca280 = h_21e4471d26;
         let k_f52af9776e = h_c57e2a933e;
@@ -23936,6 +24576,7 @@ impl<T: Real> Prepared<T> {
         let k_f597bbddc1 = h_806a0944a5;
         let k_f597bf05d2 = rocket_mass;
         let k_f59b31588e = h_0e81779363;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
         let k_f5a2fd8807 = h_ca90ec5e20;
         let k_f5a868309c = h_1fe9c8964e;
         let k_f5aef497be = h_0e81779363;
@@ -23958,28 +24599,25 @@ impl<T: Real> Prepared<T> {
         let k_f5f82dd17b = h_c57e2a933e;
         let k_f5fda0b3b6 = h_e440db9e8a;
         let k_f60bc46601 = h_0e81779363;
+        let k_f6112e691b = h_1fe9c8964e;
         let k_f613d38caa = h_15d1e0a303;
         let k_f615dd67d4 = h_010d0f7df8;
         let k_f61f585394 = rocket_mass;
         let k_f62124c0d0 = h_f0eea8786f;
         let k_f6270e5959 = h_1fe9c8964e;
-        let k_f6364bcd9d = h_048a5f8977;
+        let k_f6364bcd9d = h_476cd2c98d;
         let h_8aa2738361 = h_6916c0587d * h_ca7438a34b;
         let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
         let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
-        let h_f9f8dd9a2b = h_5c2b39a7c7 + h_fcef7b1c5f;
-        let k_f63ef1569b = h_f9f8dd9a2b;
+        let h_52dd9c7d12 = h_5c2b39a7c7 + h_a1ca3f120b;
+        let k_f63ef1569b = h_52dd9c7d12;
         let k_f63f0909ad = h_1fe9c8964e;
-        let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
-        let k_f63f710f01 = h_bcf56426ce;
-        let k_f6414e2361 = h_b0aa48514a;
+        let h_8edc50397b = T::c(-0.03333333333333333) * h_3a47067fb4;
+        let k_f63f710f01 = h_8edc50397b;
+        let k_f6414e2361 = h_b7c214348c;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
-        let k_f65622323c = h_e6997e48ff;
-        let k_f65623323c = h_a5e911a62e;
-        let k_f65624323c = h_ba4f085720;
-        let k_f65625323c = h_844f12f12e;
         let k_f656cd2a39 = h_619fbf34a5;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f664b12718 = h_7025832522;
@@ -23993,12 +24631,13 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_346de8ae78;
+        let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f6ac60bd63 = h_1fe9c8964e;
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6addc2275 = h_e440db9e8a;
         let k_f6b58202d2 = h_1fe9c8964e;
+        let k_f6b727f96a = h_1fe9c8964e;
         let k_f6c155bc3f = h_f32cd54148;
         let k_f6c2f9257e = rocket_mass;
         let k_f6d21d1fcd = h_5832317bce;
@@ -24033,12 +24672,12 @@ impl<T: Real> Prepared<T> {
         let k_f7dc6ee1a1 = h_c57e2a933e;
         let k_f7e0626ca5 = rocket_mass;
         let k_f7e7ad268b = h_aa8d9a0527;
-        let h_e99ace636a = h_3c132b9cde * h_7a402b5b5c;
-        let h_a8f3cf91ee = h_98215528fe + h_e99ace636a;
-        let h_dfd6a95e9a = h_a8f3cf91ee * ramp_length;
-        let h_9abb6f6987 = h_dfd6a95e9a + h_e740014ceb;
-        let h_b1fe0a3ebe = h_9abb6f6987 * h_c51d3c1730;
-        let k_f7e7c13d59 = h_b1fe0a3ebe;
+        let h_3a5ec72a56 = T::c(-6.0) * h_8dbed87d34;
+        let h_4e29e4191a = h_3a5ec72a56 + h_98215528fe;
+        let h_8fd64bb43f = h_4e29e4191a * ramp_length;
+        let h_9287248bcd = h_8fd64bb43f + h_e740014ceb;
+        let h_43f4b72cc1 = h_9287248bcd * h_c51d3c1730;
+        let k_f7e7c13d59 = h_43f4b72cc1;
         let k_f7ecc2bab1 = rocket_mass;
         let h_6d389144ad = T::c(-96.0) * h_50af629c46;
         let k_f7fbef3149 = h_6d389144ad;
@@ -24052,12 +24691,11 @@ impl<T: Real> Prepared<T> {
         let k_f83fd658f4 = h_0e81779363;
         let k_f8470b7a2f = h_e440db9e8a;
         let k_f85ba14577 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
-        let k_f880e6d98b = h_048a5f8977;
-        let k_f885619956 = h_4e962584ef;
+        let k_f880e6d98b = h_476cd2c98d;
+        let k_f885619956 = h_0ff397c47b;
         let k_f8905fc6d4 = h_98215528fe;
         let k_f89060c6d4 = h_c0d7fc20c4;
         let k_f89b9b269e = h_1fe9c8964e;
@@ -24088,8 +24726,8 @@ impl<T: Real> Prepared<T> {
         let k_f91a6f6bb0 = h_fc69cb6b99;
         let k_f929d4d602 = h_30681fcf3b;
         let k_f92b39a507 = h_0e81779363;
-        let h_b852102f82 = T::c(-0.007142857142857143) * h_919f1138e2;
-        let k_f92e84ef46 = h_b852102f82;
+        let h_2280c528fb = T::c(-0.007142857142857143) * h_aa845fd104;
+        let k_f92e84ef46 = h_2280c528fb;
         let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f92f694a5f = h_1fe9c8964e;
         let k_f93b1becae = h_e13bded230;
@@ -24097,7 +24735,7 @@ impl<T: Real> Prepared<T> {
         let k_f9445c85c9 = h_6e328098a7;
         let k_f9512b149a = h_0e81779363;
         let k_f951784b4c = h_0e81779363;
-        let k_f955d7bb3a = h_6de2969e65;
+        let k_f955d7bb3a = h_56a94cc733;
         let k_f958f83b53 = h_bcaa8d1793;
         let k_f95f01765a = h_c57e2a933e;
         let k_f96a108e72 = rocket_mass;
@@ -24106,7 +24744,7 @@ impl<T: Real> Prepared<T> {
         let k_f97e833cb7 = h_20c35a82b8;
         let k_f9907e9651 = rocket_mass;
         let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f994c7e8ab = h_5d081d8f3f;
+        let k_f994c7e8ab = h_c4c87c956b;
         let k_f99af24148 = h_dc1a7f77cf;
         let k_f99f4cfcbd = h_0e81779363;
         let k_f9a569fa96 = h_0e81779363;
@@ -24115,10 +24753,10 @@ impl<T: Real> Prepared<T> {
         let k_f9be483684 = h_db941e9a01;
         let k_f9be9256a9 = h_36b281030b;
         let k_f9c1846378 = h_8ddbdcc1b5;
-        let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
-        let k_f9d0b2299f = h_fcd56182da;
+        let h_d2d24991ec = h_a6d6f77c49 * h_c37fdbc3b7;
+        let k_f9d0b2299f = h_d2d24991ec;
         let k_f9d5294558 = rocket_mass;
-        let k_f9d801a961 = h_50cc29dd68;
+        let k_f9d801a961 = h_a1e810f15a;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_a725f3779d = cm_height * h_9eb954c0ca;
@@ -24126,9 +24764,6 @@ impl<T: Real> Prepared<T> {
         let h_a6f9034b70 = gravity * h_cebbce4814;
         let h_1940c30286 = h_54007c3699 + h_a6f9034b70 + h_a8095d87f3 + h_c02e5d6dad;
         let k_f9d9faa03c = h_1940c30286;
-        let h_187d3a3f52 = h_23929f8f5e * h_48045c1351;
-        let h_23c8c6d3f7 = h_142b708e01 + h_187d3a3f52;
-        let k_f9e0f46264 = h_23c8c6d3f7;
         let k_f9eb55ae80 = pivot_z;
         let k_f9eb8599c9 = h_1fe9c8964e;
         let k_f9f086f221 = h_c57e2a933e;
@@ -24136,10 +24771,6 @@ impl<T: Real> Prepared<T> {
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
-        let k_fa15243ec8 = h_b9bc02f51b;
-        let k_fa1e7a4b31 = h_43fd67f687;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
         let k_fa2a64c523 = h_2986915827;
@@ -24157,7 +24788,6 @@ impl<T: Real> Prepared<T> {
         let k_fa7256cd20 = h_0e81779363;
         let k_fa731fc2bb = h_0e81779363;
         let k_fa76f1e6a7 = h_1fe9c8964e;
-        let k_fa83c012d4 = h_0755ca5e96;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_bd183d27ac;
         let k_fa874673fe = h_5738f990b6;
@@ -24175,9 +24805,11 @@ impl<T: Real> Prepared<T> {
         let k_fa9c01d8ec = h_17c7ffb045;
         let k_fa9cfebb16 = rocket_mass;
         let k_faa4a15f3f = h_0e81779363;
-        let k_faa54098a7 = h_c7eedebe8e;
+        let k_faa54098a7 = h_fb50d78ef9;
         let k_fab6348500 = h_28785c973a;
         let k_fab834f9da = h_1fe9c8964e;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let k_fadac9146f = h_26262931d6;
         let k_fadaca146f = h_2adb351faf;
         let k_fadacc146f = h_9ffe4d7c86;
@@ -24241,7 +24873,6 @@ impl<T: Real> Prepared<T> {
         let k_fc999a7780 = h_c57e2a933e;
         let k_fc9c0e831c = h_0e81779363;
         let k_fca38f0d34 = rocket_mass;
-        let k_fcad41605f = h_48ed08adf3;
         let k_fcb53837ce = h_1fe9c8964e;
         let k_fccdff066c = h_1fe9c8964e;
         let k_fcd3594a39 = h_1fe9c8964e;
@@ -24253,6 +24884,7 @@ impl<T: Real> Prepared<T> {
         let k_fd00f854e8 = h_4f6e71a2e4;
         let k_fd11410ac0 = h_8ddbdcc1b5;
         let k_fd1beba3e5 = h_36b281030b;
+        let h_62c2ffb246 = T::c(4.0) * h_57f0befe84;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -24270,13 +24902,12 @@ impl<T: Real> Prepared<T> {
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
         let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
-        let h_fb74ef0b68 = h_50ff316469 * h_c5e9027b04 * h_f8cff2ec95;
-        let h_d8bf84b516 = h_c4d4f1ae84 + h_fb74ef0b68;
-        let h_1164dc2427 = h_0ff00f4e4f * h_d8bf84b516;
+        let h_ff01ef8435 = h_6a512a8187 * h_c5e9027b04 * h_ca7438a34b;
+        let h_d2352819b0 = h_c4d4f1ae84 + h_ff01ef8435;
+        let h_7354be86e1 = h_0ff00f4e4f * h_d2352819b0;
         let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
-        let h_3899aeeb57 = h_1164dc2427 + h_b421313f79;
-        let h_8526b3c3ac = h_3899aeeb57 * ramp_support;
-        let h_c445b7fbf3 = h_e9a8ac71da * h_f35116e773;
+        let h_02bada771c = h_7354be86e1 + h_b421313f79;
+        let h_a7aa8b380c = h_02bada771c * ramp_support;
         let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -24296,8 +24927,8 @@ impl<T: Real> Prepared<T> {
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
         let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
-        let h_d888ed2388 = h_8526b3c3ac + h_c445b7fbf3 + h_cf401c5aa9;
-        let k_fd2d014617 = h_d888ed2388;
+        let h_2025cb308b = h_62c2ffb246 + h_a7aa8b380c + h_cf401c5aa9;
+        let k_fd2d014617 = h_2025cb308b;
         let k_fd3975a4fd = rocket_mass;
         let k_fd412c4015 = h_5b5573dfce;
         let k_fd412d4015 = h_86422b7cd6;
@@ -24331,7 +24962,7 @@ impl<T: Real> Prepared<T> {
         let k_fdf8f115de = rocket_mass;
         let k_fe04a8f195 = h_fc69cb6b99;
         let k_fe0a3e60c2 = h_db941e9a01;
-        let k_fe0b8e3cce = h_7c5bb3db6d;
+        let k_fe0b8e3cce = h_3c9a6dea2e;
         let k_fe114e84e7 = rocket_mass;
         let k_fe194f47fb = h_2609da9459;
         let h_c895c9472a = T::c(0.004761904761904762) * h_7a2d8bcca2;
@@ -24345,29 +24976,23 @@ impl<T: Real> Prepared<T> {
         let k_fe28700303 = h_e12c88439f;
         let k_fe400199e3 = h_eb53bbb13a;
         let k_fe48851630 = h_fc69cb6b99;
-        let k_fe49a3f916 = h_7cbf4cf967;
+        let k_fe49a3f916 = h_26492b7f3b;
         let k_fe49b00a40 = h_0e81779363;
         let k_fe4d9b69f3 = h_36b281030b;
         let k_fe50ed2e30 = h_1fe9c8964e;
-        let h_463be35d61 = T::c(-0.3333333333333333) * h_a93d74c9ca;
-        let k_fe52e33fb0 = h_463be35d61;
+        let h_eb6c710d60 = T::c(-0.3333333333333333) * h_d831ab64b9;
+        let k_fe52e33fb0 = h_eb6c710d60;
         let k_fe547d31dc = h_f839c9c147;
-        let k_fe55b5c21b = h_d64da6613e;
+        let k_fe55b5c21b = h_b25e0e5b78;
         let k_fe5df774a2 = h_1fe9c8964e;
         let k_fe5ed1a7b9 = h_8ddbdcc1b5;
-        let k_fe6cec94a0 = h_78205cba9d;
+        let k_fe6cec94a0 = h_ddd712df10;
         let k_fe75595b7c = h_a1f1950ac2;
         let k_fe755c5b7c = h_03c896a33f;
         let k_fe755d5b7c = h_edab77aa83;
         let k_fe755e5b7c = h_0ad415b91d;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe83e9a86f = h_e6997e48ff;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_60ff22d6da;
-        let k_fe87139fed = h_fe98f79ecb;
-        let k_fe87149fed = h_8c7773effb;
-        let k_fe87189fed = h_0755ca5e96;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_f9c32c44b4;
         let h_3b6be0a956 = T::c(-0.08333333333333333) * h_3fa914a7df;
@@ -24425,15 +25050,17 @@ impl<T: Real> Prepared<T> {
         let k_ff9f649af0 = rocket_mass;
         let k_ffa21ba57c = h_14127810fe;
         let k_ffa2f743cd = h_0e81779363;
-        let k_ffbb415ce9 = h_f153544c53;
+        let k_ffbb415ce9 = h_dcd9ee77a7;
         let k_ffc2a30240 = h_ded2308648;
         let k_ffcb44ad2d = h_e440db9e8a;
         let k_ffcf694bbb = h_1fe9c8964e;
         let k_ffd2440c33 = h_c57e2a933e;
+        let h_000c82b12c = T::c(-0.125) * h_927fa82737;
+        let k_ffddb48a64 = h_000c82b12c;
         let k_ffddcea2f1 = rocket_mass;
         let k_ffecdb494b = h_0e81779363;
         let k_fff1931f8c = h_1fe9c8964e;
-        let k_fff80ac497 = h_b1fe0a3ebe;
+        let k_fff80ac497 = h_43f4b72cc1;
         let k_fffb1deb41 = h_a78c525189;
         let k_ffff9dc879 = rocket_mass;
         Prepared {
@@ -24510,6 +25137,7 @@ impl<T: Real> Prepared<T> {
             h_65f521642f,
             h_6677f1a7c9,
             h_69d2df1fb4,
+            h_6ff36d3fe3,
             h_703b7f525e,
             h_72c0d98a22,
             h_7d41df5a06,
@@ -24525,6 +25153,7 @@ impl<T: Real> Prepared<T> {
             h_9aa6a8ca7d,
             h_9b31dcb631,
             h_9df3c6634c,
+            h_9df70426c7,
             h_9e6a3dfc18,
             h_9fbe2853db,
             h_a2ebe9b05c,
@@ -24533,6 +25162,7 @@ impl<T: Real> Prepared<T> {
             h_a45710a133,
             h_a45dba129d,
             h_a4ce078f53,
+            h_a6e3af02b0,
             h_a724b6059b,
             h_abba4aff0d,
             h_ad244f46ae,
@@ -24556,6 +25186,7 @@ impl<T: Real> Prepared<T> {
             h_d8d739e61e,
             h_d8ef036283,
             h_d921ae034d,
+            h_dbb4324dbb,
             h_de8dd9a707,
             h_deaef34fab,
             h_def91b8431,
@@ -24747,10 +25378,8 @@ impl<T: Real> Prepared<T> {
             k_04b6870415,
             k_04bd117e47,
             k_04bedb568e,
-            k_04c2d13ece,
             k_04cafabe9b,
             k_04cb4e0514,
-            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -24810,6 +25439,13 @@ impl<T: Real> Prepared<T> {
             k_06762a2cdc,
             k_0677730af6,
             k_067a317406,
+            k_067e534526,
+            k_067e544526,
+            k_067e554526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_0682a2904b,
             k_068a4faf9e,
             k_06982081d9,
@@ -24821,11 +25457,6 @@ impl<T: Real> Prepared<T> {
             k_06aedbb2ab,
             k_06b22a2039,
             k_06b3fe4cfb,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd8f5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
             k_06be19c504,
             k_06c01b4620,
             k_06c2dd6cf3,
@@ -24838,6 +25469,7 @@ impl<T: Real> Prepared<T> {
             k_06fa2b535f,
             k_07014ced3e,
             k_070b5fa684,
+            k_071d26af11,
             k_071ec94b82,
             k_07256bef1c,
             k_07296c7873,
@@ -24853,6 +25485,7 @@ impl<T: Real> Prepared<T> {
             k_076d71805e,
             k_07746443f3,
             k_077d0f773e,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07a05452a2,
             k_07a05552a2,
@@ -24981,11 +25614,6 @@ impl<T: Real> Prepared<T> {
             k_0aa8de948b,
             k_0aa8df948b,
             k_0aa8e1948b,
-            k_0aaae8fcf8,
-            k_0aaaecfcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0ab46c395e,
             k_0abad05e6f,
             k_0abe5cc76b,
@@ -25031,8 +25659,6 @@ impl<T: Real> Prepared<T> {
             k_0be29efb72,
             k_0be5982127,
             k_0c04be8406,
-            k_0c0afa3ed2,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1948038b,
             k_0c1b3ed334,
@@ -25061,22 +25687,12 @@ impl<T: Real> Prepared<T> {
             k_0c6b1479b4,
             k_0c75038c3f,
             k_0c79989dd0,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3963a8,
-            k_0c8f3d63a9,
             k_0c905b3bff,
             k_0caf9d2dbb,
             k_0cb0ac5000,
             k_0cb1d67f5f,
             k_0cbb7f83a2,
             k_0cbd440269,
-            k_0cc1480529,
-            k_0cc14a0529,
-            k_0cc14b0529,
-            k_0cc14c0529,
-            k_0cc14d0529,
             k_0cc3f2125e,
             k_0ccae1361d,
             k_0ccde6447c,
@@ -25089,6 +25705,7 @@ impl<T: Real> Prepared<T> {
             k_0ce840511c,
             k_0ce841511c,
             k_0ceb007343,
+            k_0cef60bc04,
             k_0cf695354f,
             k_0cf697354f,
             k_0cf699354f,
@@ -25141,11 +25758,6 @@ impl<T: Real> Prepared<T> {
             k_0ef14bc402,
             k_0eff6fea46,
             k_0f08144c4a,
-            k_0f088dee7d,
-            k_0f0891ee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -25169,6 +25781,7 @@ impl<T: Real> Prepared<T> {
             k_0f91709310,
             k_0f91719310,
             k_0f91739310,
+            k_0f9581bd80,
             k_0f9cb075bf,
             k_0f9f960998,
             k_0fa14b1d3b,
@@ -25238,6 +25851,7 @@ impl<T: Real> Prepared<T> {
             k_113e020ba5,
             k_1143c3fd68,
             k_1148d46b72,
+            k_114e0dddca,
             k_1154eb9fc9,
             k_11629ea574,
             k_1170dda0b1,
@@ -25381,6 +25995,7 @@ impl<T: Real> Prepared<T> {
             k_1537709b59,
             k_153bcedab1,
             k_153eabf1c2,
+            k_154310e1a3,
             k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
@@ -25396,11 +26011,6 @@ impl<T: Real> Prepared<T> {
             k_15d18dba2c,
             k_15eb1c8212,
             k_15eca0591f,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fca60c13,
-            k_15fcaa0c13,
             k_1604e7b8ad,
             k_1606079399,
             k_160ed7dbce,
@@ -25433,6 +26043,7 @@ impl<T: Real> Prepared<T> {
             k_1685955b16,
             k_169fac2a40,
             k_16b023e0a2,
+            k_16b94098de,
             k_16bb183c11,
             k_16be37dd85,
             k_16c70d9e64,
@@ -25508,6 +26119,7 @@ impl<T: Real> Prepared<T> {
             k_197a175a36,
             k_198f960247,
             k_1991f576fa,
+            k_19a24dc532,
             k_19a9e63312,
             k_19a9e73312,
             k_19a9e83312,
@@ -25526,9 +26138,6 @@ impl<T: Real> Prepared<T> {
             k_19e2f44dbb,
             k_19e2f54dbb,
             k_19e6706205,
-            k_19ea4d0fba,
-            k_19ea4e0fba,
-            k_19ea4f0fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -25582,6 +26191,7 @@ impl<T: Real> Prepared<T> {
             k_1b2fcd7421,
             k_1b339298f4,
             k_1b35f2c152,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b6954f26b,
@@ -25641,6 +26251,11 @@ impl<T: Real> Prepared<T> {
             k_1c61ae82f5,
             k_1c682fa81b,
             k_1c69a2222f,
+            k_1c7976f7d7,
+            k_1c7977f7d7,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
             k_1c7f202b3c,
             k_1c810053ed,
             k_1c8cbc3c20,
@@ -25648,12 +26263,8 @@ impl<T: Real> Prepared<T> {
             k_1c8f8ea511,
             k_1c92327cd8,
             k_1c9571b197,
-            k_1c9ec81ce8,
-            k_1c9ec91ce8,
-            k_1c9eca1ce8,
-            k_1c9ecb1ce8,
-            k_1c9ecd1ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1cdc2fd501,
             k_1cdfb4b79b,
             k_1ce67ce074,
@@ -25664,9 +26275,6 @@ impl<T: Real> Prepared<T> {
             k_1d398e6488,
             k_1d399aedce,
             k_1d3f146ff2,
-            k_1d3f1b4f73,
-            k_1d3f1c4f73,
-            k_1d3f1d4f73,
             k_1d4c8d810d,
             k_1d5994c7a0,
             k_1d714beda3,
@@ -25682,6 +26290,7 @@ impl<T: Real> Prepared<T> {
             k_1de57ceaa3,
             k_1de5bd8b0b,
             k_1df459afe8,
+            k_1df7388c61,
             k_1e068ca366,
             k_1e071ba427,
             k_1e0bcc45d8,
@@ -25693,11 +26302,6 @@ impl<T: Real> Prepared<T> {
             k_1e45d67dcf,
             k_1e56afeeee,
             k_1e5a91bea7,
-            k_1e5dfa9f40,
-            k_1e5dfb9f40,
-            k_1e5dfc9f40,
-            k_1e5dfd9f40,
-            k_1e5dff9f40,
             k_1e638b23f2,
             k_1e6572e8d2,
             k_1e70b09540,
@@ -25712,7 +26316,6 @@ impl<T: Real> Prepared<T> {
             k_1eb478e84d,
             k_1ec5eefa60,
             k_1ee6a44710,
-            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1ef5d6d137,
@@ -25765,8 +26368,16 @@ impl<T: Real> Prepared<T> {
             k_205032b956,
             k_20619daf25,
             k_206524e198,
+            k_206784572f,
+            k_206785572f,
+            k_206787572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_2085b8c1f0,
+            k_208a255969,
             k_208d9998a2,
             k_209694ef51,
             k_209fc93a34,
@@ -25823,6 +26434,13 @@ impl<T: Real> Prepared<T> {
             k_21a24f16da,
             k_21b0203a2b,
             k_21b1c430df,
+            k_21bc62bd13,
+            k_21bc64bd13,
+            k_21bc65bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21c2bdaf8b,
             k_21c631bdab,
@@ -25892,6 +26510,7 @@ impl<T: Real> Prepared<T> {
             k_2366015b23,
             k_236a4f9b5a,
             k_236df3f6e2,
+            k_2381474a85,
             k_23982bd76e,
             k_23a0972521,
             k_23a2a30c80,
@@ -25947,7 +26566,6 @@ impl<T: Real> Prepared<T> {
             k_24bc3c264e,
             k_24c6d1defd,
             k_24cbdf14dd,
-            k_24d5a458a3,
             k_24e68405d8,
             k_24ecae4f0a,
             k_24edad0b6d,
@@ -25990,15 +26608,9 @@ impl<T: Real> Prepared<T> {
             k_25ed18cc3b,
             k_25f00f4a42,
             k_25fce18d5b,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
-            k_25fe7d5489,
             k_26008cda10,
             k_26035bd29a,
             k_26116b3557,
-            k_2633d01cb4,
             k_2637b92284,
             k_263907c8af,
             k_263ada0ad5,
@@ -26041,11 +26653,6 @@ impl<T: Real> Prepared<T> {
             k_2766ef319f,
             k_27676afdf8,
             k_2772e71809,
-            k_2782e472b6,
-            k_2782e572b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_278532da40,
             k_278bd5261a,
             k_27a0a2f1c4,
@@ -26069,11 +26676,6 @@ impl<T: Real> Prepared<T> {
             k_281c2445d0,
             k_28219a6bd2,
             k_282a5c8aab,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
-            k_282e0f39c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -26089,9 +26691,6 @@ impl<T: Real> Prepared<T> {
             k_28980905af,
             k_289fe7f252,
             k_28c10a8280,
-            k_28c1a947aa,
-            k_28c1ab47aa,
-            k_28c1ac47aa,
             k_28ca603269,
             k_28d36c8c0d,
             k_28e2ef8e9a,
@@ -26121,6 +26720,13 @@ impl<T: Real> Prepared<T> {
             k_29814da1af,
             k_29a4eaa429,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8318757,
+            k_29b8328757,
+            k_29b8348757,
             k_29b96a08e3,
             k_29bf6bff18,
             k_29c5ae94cc,
@@ -26207,6 +26813,7 @@ impl<T: Real> Prepared<T> {
             k_2c13cf9cb1,
             k_2c1db891d4,
             k_2c28a5456e,
+            k_2c3f092cef,
             k_2c52c20308,
             k_2c5d6d499f,
             k_2c614c6908,
@@ -26234,6 +26841,13 @@ impl<T: Real> Prepared<T> {
             k_2d003fd47b,
             k_2d0040d47b,
             k_2d054bcde9,
+            k_2d08e2a95f,
+            k_2d08e3a95f,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d19bcbe1b,
             k_2d202fdc0a,
             k_2d2ae93a04,
@@ -26263,6 +26877,13 @@ impl<T: Real> Prepared<T> {
             k_2dfdbeaf61,
             k_2dfdcc242a,
             k_2e03c13bfe,
+            k_2e0dd62ebe,
+            k_2e0dd72ebe,
+            k_2e0dd92ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
@@ -26349,11 +26970,19 @@ impl<T: Real> Prepared<T> {
             k_3003557f82,
             k_300d6221a9,
             k_300fc57b64,
+            k_30108891b0,
+            k_30108991b0,
+            k_30108a91b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
             k_301bb33b91,
             k_302d536097,
             k_3037f906d2,
             k_3042464f80,
             k_3047b91332,
+            k_304b1c60f8,
             k_3050ca2a33,
             k_3052d65d2f,
             k_30567898ce,
@@ -26377,7 +27006,6 @@ impl<T: Real> Prepared<T> {
             k_30f008ece0,
             k_30f4941b12,
             k_30f8fca3a9,
-            k_30fd691cbb,
             k_3103f13905,
             k_3104709fac,
             k_31198dfdb8,
@@ -26395,6 +27023,11 @@ impl<T: Real> Prepared<T> {
             k_315a358706,
             k_315a368706,
             k_315a6822a7,
+            k_315a9d55ff,
+            k_315a9e55ff,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_315b17856d,
             k_316248ed22,
             k_316277ccee,
@@ -26420,6 +27053,13 @@ impl<T: Real> Prepared<T> {
             k_31c91a390f,
             k_31d6f66291,
             k_31d87b72f0,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbaae2c9,
+            k_31dbabe2c9,
+            k_31dbade2c9,
             k_31df320b9a,
             k_31ea8183bd,
             k_31eca891b6,
@@ -26456,12 +27096,8 @@ impl<T: Real> Prepared<T> {
             k_329274180e,
             k_329c88a56e,
             k_32a9120203,
+            k_32ab33d80d,
             k_32bd581442,
-            k_32c6b28b36,
-            k_32c6b38b36,
-            k_32c6b48b36,
-            k_32c6b58b36,
-            k_32c6b88b36,
             k_32d994177a,
             k_32ec025ff8,
             k_32ef1e078c,
@@ -26550,11 +27186,6 @@ impl<T: Real> Prepared<T> {
             k_352e9e83ae,
             k_352f03c9be,
             k_3530842366,
-            k_3533ca9351,
-            k_3533cb9351,
-            k_3533cc9351,
-            k_3533cd9351,
-            k_3533d19351,
             k_353743ff93,
             k_354574432f,
             k_354770734a,
@@ -26645,6 +27276,7 @@ impl<T: Real> Prepared<T> {
             k_375f16dc19,
             k_376cf1fe5b,
             k_377eefb757,
+            k_37803da5c3,
             k_37814609ee,
             k_378b82b898,
             k_3790e506f2,
@@ -26660,7 +27292,6 @@ impl<T: Real> Prepared<T> {
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
-            k_37f0e6ce6f,
             k_37f7890b32,
             k_37f89fb430,
             k_3805a54b34,
@@ -26676,12 +27307,18 @@ impl<T: Real> Prepared<T> {
             k_383fd49b47,
             k_3842eb3abf,
             k_38448733c3,
-            k_3845161cbf,
             k_3847a33c15,
             k_3862c15d5d,
             k_386edc79ae,
             k_387787d1ee,
             k_387a88a2e8,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2d47f0,
+            k_387f2e47f0,
+            k_387f2f47f0,
             k_388cee17de,
             k_38a1af1e2d,
             k_38da1d1f43,
@@ -26765,9 +27402,11 @@ impl<T: Real> Prepared<T> {
             k_3ac329ec0f,
             k_3adfd816fd,
             k_3ae11f94c7,
+            k_3ae865ef1f,
             k_3aebc0a07f,
             k_3aeea99f36,
             k_3af2252bbd,
+            k_3af5f233bc,
             k_3af797bd5d,
             k_3b03ff90ad,
             k_3b09122da0,
@@ -26789,6 +27428,13 @@ impl<T: Real> Prepared<T> {
             k_3bb073e67d,
             k_3bbb183736,
             k_3bbf8353d6,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f2cdfa,
+            k_3bd0f3cdfa,
+            k_3bd0f4cdfa,
             k_3bd55a826d,
             k_3bdb159b00,
             k_3be0ad747b,
@@ -26862,6 +27508,7 @@ impl<T: Real> Prepared<T> {
             k_3e27c59b37,
             k_3e2829598e,
             k_3e368d5c00,
+            k_3e3c4b0c57,
             k_3e40f4e4d3,
             k_3e45914825,
             k_3e4a3d2f16,
@@ -26905,7 +27552,6 @@ impl<T: Real> Prepared<T> {
             k_3f7e01cf88,
             k_3f87c86afa,
             k_3f8c9f5d39,
-            k_3f8d3f1cc2,
             k_3f8d5545ec,
             k_3fa550258a,
             k_3fa7b89ec0,
@@ -26946,10 +27592,6 @@ impl<T: Real> Prepared<T> {
             k_4084e373c0,
             k_409207c2d0,
             k_409629a5e8,
-            k_409dc7dd46,
-            k_409dc8dd46,
-            k_409dc9dd46,
-            k_409dcadd46,
             k_40a6ab745a,
             k_40a8da8046,
             k_40b1942f96,
@@ -27014,10 +27656,18 @@ impl<T: Real> Prepared<T> {
             k_4283d603a8,
             k_4297322c1b,
             k_429b0e3ba4,
+            k_42a1156ecb,
             k_42a4ad89b5,
             k_42ab2d8fb9,
             k_42b6486115,
             k_42b969de7f,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bccf3e6b,
+            k_42bcd03e6b,
+            k_42bcd23e6b,
             k_42bf1c0935,
             k_42c8da3675,
             k_42cce940a8,
@@ -27128,11 +27778,19 @@ impl<T: Real> Prepared<T> {
             k_45742992e8,
             k_457b07b295,
             k_458045eb71,
+            k_458c43cf57,
             k_459825537f,
             k_459826537f,
             k_459827537f,
             k_459828537f,
             k_459829537f,
+            k_45a1d4e6db,
+            k_45a1d5e6db,
+            k_45a1d7e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_45ab245809,
             k_45b71de6dc,
             k_45c195ee09,
@@ -27366,6 +28024,7 @@ impl<T: Real> Prepared<T> {
             k_4c991c5c39,
             k_4caf09753c,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4cf219333e,
             k_4cf5f2a450,
             k_4cf9bc58cf,
@@ -27602,9 +28261,6 @@ impl<T: Real> Prepared<T> {
             k_52e9578d88,
             k_52eff82aac,
             k_52f32d040c,
-            k_5304401e89,
-            k_5304411e89,
-            k_5304431e89,
             k_53048928b5,
             k_531d34b15a,
             k_5324a87cf7,
@@ -27726,6 +28382,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567814bc49,
             k_567be10055,
             k_5692d97a86,
             k_56a4c4562a,
@@ -27761,11 +28418,6 @@ impl<T: Real> Prepared<T> {
             k_573e644831,
             k_5741292a5d,
             k_574c9580cb,
-            k_575ce5e652,
-            k_575ce6e652,
-            k_575ce7e652,
-            k_575ce8e652,
-            k_575cece652,
             k_575f4d89b6,
             k_576708aa28,
             k_577867e72e,
@@ -27910,11 +28562,6 @@ impl<T: Real> Prepared<T> {
             k_5ac37c3d00,
             k_5ac45467bc,
             k_5ad599cc9c,
-            k_5ad8f6d92c,
-            k_5ad8f8d92c,
-            k_5ad8f9d92c,
-            k_5ad8fad92c,
-            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae2082880,
             k_5ae6e86557,
@@ -27941,6 +28588,7 @@ impl<T: Real> Prepared<T> {
             k_5b841c04a6,
             k_5b9a5e363e,
             k_5ba541b7e4,
+            k_5bb3652f85,
             k_5bbed2f691,
             k_5bc1b06488,
             k_5bc26297fd,
@@ -27950,7 +28598,6 @@ impl<T: Real> Prepared<T> {
             k_5be0e50aa6,
             k_5bfe977bd4,
             k_5c03bfc9f1,
-            k_5c062c1784,
             k_5c07862b6b,
             k_5c101be8c2,
             k_5c111de8e9,
@@ -27992,11 +28639,6 @@ impl<T: Real> Prepared<T> {
             k_5d349af6d6,
             k_5d35e26df4,
             k_5d38c995c2,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421cd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
             k_5d4bb49e60,
             k_5d5b56d913,
             k_5d605ede3f,
@@ -28024,6 +28666,13 @@ impl<T: Real> Prepared<T> {
             k_5dee3b7a5d,
             k_5df43c1bb0,
             k_5df98aaa23,
+            k_5e1296d25f,
+            k_5e1298d25f,
+            k_5e1299d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e15c042d2,
             k_5e197795b5,
             k_5e1d140ddc,
@@ -28095,7 +28744,6 @@ impl<T: Real> Prepared<T> {
             k_6028825eb1,
             k_6034036009,
             k_6042ed9fef,
-            k_60445aabcc,
             k_604cf55790,
             k_6059882543,
             k_605d811bfd,
@@ -28171,6 +28819,13 @@ impl<T: Real> Prepared<T> {
             k_6222e556cd,
             k_6229212235,
             k_62303ac057,
+            k_6232c799f4,
+            k_6232c899f4,
+            k_6232c999f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_6234e42b0b,
             k_6237f45e57,
             k_6238417764,
@@ -28225,8 +28880,6 @@ impl<T: Real> Prepared<T> {
             k_638a0bc645,
             k_6392e76444,
             k_6399695572,
-            k_639f967c68,
-            k_639f977c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
@@ -28248,6 +28901,7 @@ impl<T: Real> Prepared<T> {
             k_64511f23ab,
             k_645fd2ff7e,
             k_6465d9e517,
+            k_646d70aa1b,
             k_6473f69c46,
             k_6477632314,
             k_6478d8e4ea,
@@ -28265,11 +28919,6 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
-            k_64ded10da2,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_64e1ac487a,
             k_64e4cdd727,
             k_64fcc4ac93,
@@ -28282,6 +28931,7 @@ impl<T: Real> Prepared<T> {
             k_652fb87bd5,
             k_6533460638,
             k_6540907dce,
+            k_654a1270e3,
             k_6552b1ade0,
             k_6553046c99,
             k_6554d7a156,
@@ -28298,11 +28948,6 @@ impl<T: Real> Prepared<T> {
             k_658cfd0f5d,
             k_658cff0f5d,
             k_6599e757e6,
-            k_659fd91b53,
-            k_659fdd1b53,
-            k_659fde1b53,
-            k_659fdf1b53,
-            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -28338,8 +28983,16 @@ impl<T: Real> Prepared<T> {
             k_66a328f0fb,
             k_66ad9d435d,
             k_66b2b7f031,
+            k_66c6a568d1,
             k_66ca0b2a61,
             k_66cb655d43,
+            k_66df18ec04,
+            k_66df19ec04,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_66e266294e,
             k_66eaa23f00,
             k_66f76f9d98,
@@ -28349,11 +29002,6 @@ impl<T: Real> Prepared<T> {
             k_67214f5f11,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
-            k_6736da9731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -28412,11 +29060,6 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
-            k_68fa902416,
-            k_68fa912416,
-            k_68fa922416,
-            k_68fa932416,
-            k_68fa952416,
             k_68fffc0370,
             k_68fffd0370,
             k_68fffe0370,
@@ -28536,10 +29179,6 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
-            k_6c3e37b6f5,
-            k_6c3e38b6f5,
-            k_6c3e39b6f5,
-            k_6c3e3ab6f5,
             k_6c4bdc128b,
             k_6c5a97e13b,
             k_6c73c4f842,
@@ -28755,11 +29394,6 @@ impl<T: Real> Prepared<T> {
             k_71bebc374b,
             k_71bf6e231e,
             k_71c45de9a4,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45af691,
-            k_71d45bf691,
-            k_71d45ef691,
             k_71d7eb0dda,
             k_71d823114c,
             k_71f3e9fd3f,
@@ -28822,6 +29456,7 @@ impl<T: Real> Prepared<T> {
             k_73b29c1a46,
             k_73b7f92bd5,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73f08761f3,
             k_73f0bb857a,
             k_73f83c649c,
@@ -28830,6 +29465,7 @@ impl<T: Real> Prepared<T> {
             k_7407d76c9d,
             k_740d744a4b,
             k_741ffa8a45,
+            k_74231b9156,
             k_7424b80160,
             k_742a264bbf,
             k_745805888e,
@@ -28932,11 +29568,6 @@ impl<T: Real> Prepared<T> {
             k_777bc063f0,
             k_778caee829,
             k_778fe532e9,
-            k_779b6e5cf6,
-            k_779b725cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_77a3e02774,
             k_77a768a86d,
             k_77bd1b4803,
@@ -28995,10 +29626,8 @@ impl<T: Real> Prepared<T> {
             k_7968de83ab,
             k_796f9f4975,
             k_7971d5875c,
-            k_7988caf5b8,
             k_79954e5e92,
             k_799a20bbcc,
-            k_799debf4b0,
             k_79a2058e6f,
             k_79a5df69c3,
             k_79ac8fede4,
@@ -29093,6 +29722,11 @@ impl<T: Real> Prepared<T> {
             k_7ccdf5a79d,
             k_7cd3a30538,
             k_7cd86b43a4,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf5bfe56,
+            k_7cdf5cfe56,
+            k_7cdf60fe56,
             k_7ce58f6050,
             k_7d01d0923a,
             k_7d07bfdfcb,
@@ -29108,9 +29742,6 @@ impl<T: Real> Prepared<T> {
             k_7d30eb5be5,
             k_7d3446143a,
             k_7d351bc08e,
-            k_7d36761c3b,
-            k_7d36771c3b,
-            k_7d36791c3b,
             k_7d490d8cc8,
             k_7d51887a5e,
             k_7d518d7a5e,
@@ -29175,7 +29806,15 @@ impl<T: Real> Prepared<T> {
             k_7ef40fb241,
             k_7efdf3597b,
             k_7f02517671,
+            k_7f0583be43,
+            k_7f0584be43,
+            k_7f0586be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f153733b2,
+            k_7f176d21ab,
             k_7f1a1a68ce,
             k_7f1a1b68ce,
             k_7f1a1c68ce,
@@ -29244,6 +29883,13 @@ impl<T: Real> Prepared<T> {
             k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
+            k_80e3d8947b,
+            k_80e3d9947b,
             k_80efca9fbe,
             k_80f38ee679,
             k_80f90c8389,
@@ -29358,6 +30004,7 @@ impl<T: Real> Prepared<T> {
             k_843a27b1dd,
             k_8448532704,
             k_845a82b317,
+            k_84666d3855,
             k_847f83b4a2,
             k_84820a0fec,
             k_8496dcb6be,
@@ -29456,6 +30103,7 @@ impl<T: Real> Prepared<T> {
             k_86fad0d610,
             k_86fbcd99c1,
             k_86fcfe854e,
+            k_86fdd069b6,
             k_870574434a,
             k_870ceded5c,
             k_870e6c2e90,
@@ -29503,7 +30151,6 @@ impl<T: Real> Prepared<T> {
             k_8839e7517f,
             k_8858efcabb,
             k_885e5cecc6,
-            k_886def8bc6,
             k_886df71680,
             k_88885da81a,
             k_888860a81a,
@@ -29552,10 +30199,18 @@ impl<T: Real> Prepared<T> {
             k_89a01cdc63,
             k_89b36b8357,
             k_89b627dc80,
+            k_89ba8cd26c,
+            k_89ba8dd26c,
+            k_89ba8ed26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
             k_89bc7d9c96,
             k_89bd0d6a57,
             k_89dd18f2ce,
             k_89de4e775d,
+            k_89e08ed4ee,
             k_89e426098c,
             k_89e624234f,
             k_89ef25d351,
@@ -29566,11 +30221,6 @@ impl<T: Real> Prepared<T> {
             k_8a0ec0f2de,
             k_8a0f81b9c2,
             k_8a1953143e,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed56f2b,
-            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a54efe461,
             k_8a573fbad7,
@@ -29621,6 +30271,13 @@ impl<T: Real> Prepared<T> {
             k_8b7f13b09f,
             k_8b8218a244,
             k_8b82cda309,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c4cba2,
+            k_8b84c5cba2,
+            k_8b84c7cba2,
             k_8b84ca3749,
             k_8b9038d1ad,
             k_8ba39c7d52,
@@ -29641,11 +30298,6 @@ impl<T: Real> Prepared<T> {
             k_8c05de0e1a,
             k_8c0661c9a1,
             k_8c12f52af7,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15737270,
-            k_8c15747270,
             k_8c2028f00f,
             k_8c34c88e4a,
             k_8c44536f67,
@@ -29665,7 +30317,19 @@ impl<T: Real> Prepared<T> {
             k_8cb096992c,
             k_8cba84dc11,
             k_8cd81fdc15,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d3b12b,
+            k_8cd9d4b12b,
+            k_8cd9d8b12b,
             k_8ce98c8a5d,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
+            k_8ceaa62d24,
+            k_8ceaa72d24,
             k_8cee14e253,
             k_8cf8584ac3,
             k_8cfcba4c9e,
@@ -29870,11 +30534,6 @@ impl<T: Real> Prepared<T> {
             k_926233ac4d,
             k_926234ac4d,
             k_927d2f0c0e,
-            k_927f9ad8d6,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_928701296c,
             k_928dec0cf9,
             k_928f4ea967,
@@ -29908,10 +30567,12 @@ impl<T: Real> Prepared<T> {
             k_937723e531,
             k_937889bb46,
             k_9385deea94,
+            k_938ba61b6c,
             k_9396168fc2,
             k_9397d4680b,
             k_93993fb1d1,
             k_93a65915ca,
+            k_93a7ce10ce,
             k_93b0e99ee3,
             k_93bdd955cb,
             k_93cb6ed6dd,
@@ -29962,6 +30623,7 @@ impl<T: Real> Prepared<T> {
             k_952f915cd8,
             k_9532c0ff59,
             k_95330138b6,
+            k_95393338ad,
             k_95477b155b,
             k_95477c155b,
             k_95477d155b,
@@ -29974,6 +30636,7 @@ impl<T: Real> Prepared<T> {
             k_955dac3d52,
             k_956b2fce2c,
             k_9571875759,
+            k_957a1a04ac,
             k_957d9e0a5a,
             k_9581263e09,
             k_95831eab16,
@@ -29986,12 +30649,10 @@ impl<T: Real> Prepared<T> {
             k_95a2ce338e,
             k_95a6fcf20a,
             k_95a811e614,
-            k_95b1c62ee3,
-            k_95b1c72ee3,
-            k_95b1c82ee3,
             k_95c383a4d6,
             k_95c7d497b5,
             k_95d074cd87,
+            k_95d825ad17,
             k_95f19b9157,
             k_95f44aef93,
             k_95fed0591d,
@@ -30005,6 +30666,7 @@ impl<T: Real> Prepared<T> {
             k_962eda9e62,
             k_963502e527,
             k_963d35c30c,
+            k_9640d64b0d,
             k_965699230b,
             k_9659f6859d,
             k_965d2fff41,
@@ -30046,11 +30708,6 @@ impl<T: Real> Prepared<T> {
             k_972420b7c3,
             k_97264096bd,
             k_9740d2eb90,
-            k_974465025b,
-            k_974468025b,
-            k_974469025b,
-            k_97446a025b,
-            k_97446b025b,
             k_9744935789,
             k_974bb3a085,
             k_9757e6d817,
@@ -30058,6 +30715,7 @@ impl<T: Real> Prepared<T> {
             k_9764e35ced,
             k_976687d56c,
             k_9783837923,
+            k_9795238b7d,
             k_97a71b1af2,
             k_97acd552e4,
             k_97b59775b5,
@@ -30090,8 +30748,16 @@ impl<T: Real> Prepared<T> {
             k_986a55f36d,
             k_986fdf9086,
             k_987cc7cae7,
+            k_9892c56f03,
+            k_9892c76f03,
+            k_9892c86f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_989e015d5f,
             k_98ae95fd7e,
+            k_98b956d6ed,
             k_98c9fdcf77,
             k_98cf0d0af2,
             k_98d3f28f03,
@@ -30109,6 +30775,13 @@ impl<T: Real> Prepared<T> {
             k_99322de40e,
             k_994e085200,
             k_995099bbb3,
+            k_995863fa53,
+            k_995864fa53,
+            k_995865fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_995f55bdc9,
             k_9965549067,
             k_99689ea4f9,
@@ -30158,9 +30831,12 @@ impl<T: Real> Prepared<T> {
             k_9ad7293e30,
             k_9ae3029289,
             k_9ae980f79f,
+            k_9aeb17af01,
             k_9afdafc526,
             k_9b0cee8cd1,
             k_9b117a0543,
+            k_9b188b2804,
+            k_9b188c2804,
             k_9b19e8f160,
             k_9b1e10eff5,
             k_9b200609ab,
@@ -30223,6 +30899,13 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb1490c50,
+            k_9cb14b0c50,
+            k_9cb14c0c50,
             k_9cb78e4c62,
             k_9cbd5016e9,
             k_9cdf08e4a6,
@@ -30234,6 +30917,7 @@ impl<T: Real> Prepared<T> {
             k_9d11e497c9,
             k_9d1d3a43c7,
             k_9d244a191f,
+            k_9d26affeaa,
             k_9d29453a0d,
             k_9d3358e44a,
             k_9d33e15ea2,
@@ -30330,7 +31014,9 @@ impl<T: Real> Prepared<T> {
             k_9fcc0a46ac,
             k_9fd05e37a7,
             k_9fe4cdac69,
+            k_9fe58a2ff4,
             k_a003432774,
+            k_a00b693fd5,
             k_a00bf08e2d,
             k_a0107c08f0,
             k_a010a2a707,
@@ -30430,7 +31116,6 @@ impl<T: Real> Prepared<T> {
             k_a30ca48eda,
             k_a31f1319fb,
             k_a324a7dc89,
-            k_a32de57d4c,
             k_a33071f1c0,
             k_a330bd1515,
             k_a33ba732a6,
@@ -30458,11 +31143,6 @@ impl<T: Real> Prepared<T> {
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e3ba8292,
-            k_a3e79c6b13,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3f70356a1,
@@ -30571,6 +31251,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e8c42c,
             k_a6fd80f1f4,
             k_a6fe5f1363,
+            k_a7027d6c2b,
             k_a710426d24,
             k_a714aed12c,
             k_a7168e836d,
@@ -30649,11 +31330,6 @@ impl<T: Real> Prepared<T> {
             k_a9e5145a38,
             k_a9e6de3448,
             k_a9ee9df062,
-            k_a9f52c44fc,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aa05ff8b1e,
             k_aa0dd07922,
             k_aa1e31bac0,
@@ -30718,17 +31394,13 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7b9f0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
             k_ab7bf67363,
             k_ab84615d91,
             k_ab876d30b5,
             k_ab91ec09ab,
             k_aba31e26d0,
             k_aba8daf191,
+            k_abb40638ca,
             k_abcb06e416,
             k_abcf464843,
             k_abd0f00e8a,
@@ -30750,11 +31422,6 @@ impl<T: Real> Prepared<T> {
             k_ac2f71ebed,
             k_ac2f72ebed,
             k_ac3be5c5e5,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fc8863,
-            k_ac44fd8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac4e63c88e,
@@ -30804,11 +31471,7 @@ impl<T: Real> Prepared<T> {
             k_adc8cf0794,
             k_adc8d00794,
             k_adce75660f,
-            k_addcb2737e,
-            k_addcb6737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
+            k_addf012ab4,
             k_adf9921ce2,
             k_adfede41b8,
             k_adff46e882,
@@ -30820,6 +31483,7 @@ impl<T: Real> Prepared<T> {
             k_ae16657947,
             k_ae1e1c176b,
             k_ae23e22f04,
+            k_ae34c39f52,
             k_ae35e6ee75,
             k_ae4728fc31,
             k_ae4a09c340,
@@ -30936,6 +31600,13 @@ impl<T: Real> Prepared<T> {
             k_b10bcb640b,
             k_b1189d3b26,
             k_b118d79969,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af57593,
+            k_b11af67593,
+            k_b11af77593,
             k_b1214744fb,
             k_b121780483,
             k_b122359c27,
@@ -30995,6 +31666,7 @@ impl<T: Real> Prepared<T> {
             k_b286fcb97d,
             k_b288980a17,
             k_b28c0e6c9a,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2a246f783,
             k_b2aeb61bce,
@@ -31057,10 +31729,6 @@ impl<T: Real> Prepared<T> {
             k_b408d111d2,
             k_b408d286aa,
             k_b409a9408e,
-            k_b411666d12,
-            k_b411676d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b4380c2040,
             k_b43a622d38,
             k_b44784086f,
@@ -31094,6 +31762,7 @@ impl<T: Real> Prepared<T> {
             k_b525b9507e,
             k_b525ba507e,
             k_b5278bb4fc,
+            k_b530fc0ad9,
             k_b556a6c941,
             k_b562160d09,
             k_b5621741bc,
@@ -31123,6 +31792,9 @@ impl<T: Real> Prepared<T> {
             k_b60dc1c220,
             k_b616717df6,
             k_b625d10437,
+            k_b632482e5c,
+            k_b632492e5c,
+            k_b6324b2e5c,
             k_b64304c495,
             k_b64eabe635,
             k_b65477986b,
@@ -31205,6 +31877,7 @@ impl<T: Real> Prepared<T> {
             k_b86ef9af78,
             k_b878527f91,
             k_b88e446626,
+            k_b893595abb,
             k_b8940b4893,
             k_b894c7c23c,
             k_b896700b80,
@@ -31268,11 +31941,6 @@ impl<T: Real> Prepared<T> {
             k_ba3c625e97,
             k_ba3d509a80,
             k_ba4022b846,
-            k_ba53c7b857,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -31305,6 +31973,8 @@ impl<T: Real> Prepared<T> {
             k_bb68c0e112,
             k_bb73e8aea6,
             k_bb74a550a2,
+            k_bb811daa1f,
+            k_bb811eaa1f,
             k_bb90844517,
             k_bba0b78510,
             k_bba49f18e7,
@@ -31344,7 +32014,15 @@ impl<T: Real> Prepared<T> {
             k_bc24a4b306,
             k_bc258de0da,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
             k_bc349cf0c7,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400a74cb,
+            k_bc400c74cb,
+            k_bc400d74cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc5612552c,
@@ -31426,6 +32104,7 @@ impl<T: Real> Prepared<T> {
             k_bdd509cf08,
             k_bddd151388,
             k_bde0d1f520,
+            k_bdf082fa1a,
             k_bdfd1a87fa,
             k_be05eb9ebe,
             k_be0a1bd2da,
@@ -31472,11 +32151,6 @@ impl<T: Real> Prepared<T> {
             k_bf3eb1cbc9,
             k_bf3ecbe881,
             k_bf49968809,
-            k_bf4b77373c,
-            k_bf4b7b373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -31535,6 +32209,7 @@ impl<T: Real> Prepared<T> {
             k_c094c2fcff,
             k_c0957c63aa,
             k_c0958163aa,
+            k_c09f75e9aa,
             k_c0a363621a,
             k_c0a371a396,
             k_c0a95a4c88,
@@ -31559,6 +32234,7 @@ impl<T: Real> Prepared<T> {
             k_c12cc32dc0,
             k_c135382d62,
             k_c140fcf2a3,
+            k_c1515fbe4a,
             k_c154a4af3b,
             k_c161170bfe,
             k_c162312ba3,
@@ -31600,6 +32276,13 @@ impl<T: Real> Prepared<T> {
             k_c25849ed45,
             k_c25d2f0847,
             k_c26a691ba7,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
+            k_c26cb83397,
+            k_c26cb93397,
             k_c270af4188,
             k_c27546e12d,
             k_c2766aa31f,
@@ -31776,13 +32459,13 @@ impl<T: Real> Prepared<T> {
             k_c7a59b8258,
             k_c7ba6aaa89,
             k_c7c86c3066,
-            k_c7d0be12b8,
             k_c7d633fdcb,
             k_c7d96a40de,
             k_c7da0162eb,
             k_c7df54b67e,
             k_c7e9a292ac,
             k_c7ec6c175d,
+            k_c7ed4649d0,
             k_c7f953a423,
             k_c80f504db5,
             k_c813876371,
@@ -31799,11 +32482,6 @@ impl<T: Real> Prepared<T> {
             k_c83a583deb,
             k_c83e02c913,
             k_c83eaa6616,
-            k_c84540ec11,
-            k_c84541ec11,
-            k_c84542ec11,
-            k_c84543ec11,
-            k_c84544ec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -32059,18 +32737,12 @@ impl<T: Real> Prepared<T> {
             k_cf05ec29de,
             k_cf0c69c4b6,
             k_cf111828d9,
-            k_cf11399ca0,
-            k_cf113a9ca0,
-            k_cf113b9ca0,
-            k_cf113c9ca0,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
             k_cf30cb7de2,
-            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
@@ -32080,9 +32752,6 @@ impl<T: Real> Prepared<T> {
             k_cf4feac765,
             k_cf5c7e5fd5,
             k_cf64fb6c5d,
-            k_cf6b891729,
-            k_cf6b8b1729,
-            k_cf6b8c1729,
             k_cf6c64541b,
             k_cf71f1f85c,
             k_cf74e18f01,
@@ -32125,6 +32794,7 @@ impl<T: Real> Prepared<T> {
             k_d070422204,
             k_d079dca13f,
             k_d07a930b3a,
+            k_d0808b0b14,
             k_d08498f10d,
             k_d0a5bb1623,
             k_d0a5d1b386,
@@ -32166,10 +32836,6 @@ impl<T: Real> Prepared<T> {
             k_d1b39a560e,
             k_d1b5f461c7,
             k_d1ba315f2f,
-            k_d1be257e0f,
-            k_d1be267e0f,
-            k_d1be277e0f,
-            k_d1be287e0f,
             k_d1c27f0282,
             k_d1cd3fc8ec,
             k_d1d4453588,
@@ -32203,11 +32869,6 @@ impl<T: Real> Prepared<T> {
             k_d25dec0b86,
             k_d261bfc988,
             k_d2683e73d0,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a42f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d26d899153,
             k_d27371b2d0,
             k_d276797b97,
@@ -32239,8 +32900,6 @@ impl<T: Real> Prepared<T> {
             k_d368dca297,
             k_d369aea374,
             k_d36f6ed9f3,
-            k_d371e8320c,
-            k_d371e9320c,
             k_d38371205f,
             k_d3931b61f1,
             k_d395e8e459,
@@ -32273,6 +32932,7 @@ impl<T: Real> Prepared<T> {
             k_d44b418671,
             k_d44f7a749a,
             k_d45dd9ffa1,
+            k_d46b12344f,
             k_d46d866418,
             k_d476ee77a3,
             k_d482725d39,
@@ -32307,6 +32967,7 @@ impl<T: Real> Prepared<T> {
             k_d53c23142f,
             k_d54cc67276,
             k_d552f38d08,
+            k_d55856684e,
             k_d570195e72,
             k_d57859f14e,
             k_d586485c86,
@@ -32380,9 +33041,6 @@ impl<T: Real> Prepared<T> {
             k_d7f672e7c3,
             k_d7f8bc430e,
             k_d7f8bd430e,
-            k_d7f8c459d9,
-            k_d7f8c659d9,
-            k_d7f8c759d9,
             k_d807fa4a38,
             k_d80841bf63,
             k_d80842bf63,
@@ -32422,6 +33080,9 @@ impl<T: Real> Prepared<T> {
             k_d91bcf94ed,
             k_d9242df41a,
             k_d92ee356d7,
+            k_d930216bbf,
+            k_d930226bbf,
+            k_d930246bbf,
             k_d9383e194c,
             k_d95a30b9e4,
             k_d95febe5ad,
@@ -32440,7 +33101,6 @@ impl<T: Real> Prepared<T> {
             k_d9ce4a360d,
             k_d9e0d272e9,
             k_d9e203866d,
-            k_d9e22412c2,
             k_d9e3f82e6d,
             k_d9eb3327ea,
             k_da08c8180f,
@@ -32534,6 +33194,7 @@ impl<T: Real> Prepared<T> {
             k_dcb1e688bf,
             k_dccc83ccbd,
             k_dce5944898,
+            k_dd139a4452,
             k_dd1ec3ad31,
             k_dd229c0507,
             k_dd246d3332,
@@ -32609,7 +33270,6 @@ impl<T: Real> Prepared<T> {
             k_df0b4e56dc,
             k_df160751f5,
             k_df1842fdb3,
-            k_df31990eb9,
             k_df389965c2,
             k_df49d426b2,
             k_df4b57bef4,
@@ -32643,9 +33303,6 @@ impl<T: Real> Prepared<T> {
             k_e0092e8c9c,
             k_e012f04ee0,
             k_e01acc7f02,
-            k_e020d64388,
-            k_e020d84388,
-            k_e020d94388,
             k_e025835ad8,
             k_e031d7173b,
             k_e0383c1bdd,
@@ -32672,6 +33329,7 @@ impl<T: Real> Prepared<T> {
             k_e0dd15f323,
             k_e0e17f4f57,
             k_e0e309ee84,
+            k_e0eba4593d,
             k_e0f4f80c6d,
             k_e0f662dc61,
             k_e0f698c254,
@@ -32679,7 +33337,6 @@ impl<T: Real> Prepared<T> {
             k_e10de66e6e,
             k_e10f63b30c,
             k_e121c59a60,
-            k_e12a4d12c6,
             k_e1316c88f8,
             k_e138d48de0,
             k_e13d2f506d,
@@ -32733,9 +33390,6 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e2922d2bf1,
             k_e294bb57b7,
-            k_e296ea8867,
-            k_e296eb8867,
-            k_e296ed8867,
             k_e29de2d0a8,
             k_e2a22fdbb7,
             k_e2a2c4a34f,
@@ -32980,6 +33634,7 @@ impl<T: Real> Prepared<T> {
             k_e95148a132,
             k_e9541641cd,
             k_e9552fab98,
+            k_e9585f7ac8,
             k_e95e3ada6e,
             k_e973b51657,
             k_e97ab564ec,
@@ -32987,6 +33642,7 @@ impl<T: Real> Prepared<T> {
             k_e99ee1e48c,
             k_e9bbf633d0,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_e9eb327cd8,
             k_e9ee60e174,
@@ -32998,11 +33654,6 @@ impl<T: Real> Prepared<T> {
             k_ea3be3144e,
             k_ea45958062,
             k_ea494d2ecb,
-            k_ea534b4dcc,
-            k_ea534c4dcc,
-            k_ea534d4dcc,
-            k_ea534e4dcc,
-            k_ea53504dcc,
             k_ea556beec5,
             k_ea6bbfb3c4,
             k_ea7379b339,
@@ -33033,10 +33684,8 @@ impl<T: Real> Prepared<T> {
             k_eb36d2112a,
             k_eb46d6bb51,
             k_eb4ce1d0eb,
-            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
-            k_eb69de3ec0,
             k_eb8e757c0b,
             k_eb9305c829,
             k_eb946c6997,
@@ -33068,17 +33717,11 @@ impl<T: Real> Prepared<T> {
             k_ec6c2254d4,
             k_ec6f9fd63a,
             k_ec72075ab6,
-            k_ec72a3a865,
             k_ec74b136a5,
             k_ec7a121b7f,
             k_ec8601cdfa,
             k_eca312d0f6,
             k_ecb106d1d4,
-            k_ecc58672f7,
-            k_ecc58a72f7,
-            k_ecc58b72f7,
-            k_ecc58c72f7,
-            k_ecc58d72f7,
             k_ecc6457647,
             k_ecc84a75f5,
             k_ecd5583adf,
@@ -33090,6 +33733,7 @@ impl<T: Real> Prepared<T> {
             k_ed17c00778,
             k_ed1a4f1006,
             k_ed1ab84d94,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed3f1235e1,
             k_ed4b9d49c9,
@@ -33174,6 +33818,7 @@ impl<T: Real> Prepared<T> {
             k_efa004798a,
             k_efabf9df4b,
             k_efbd0ffb3c,
+            k_efbef55e34,
             k_efc6c1d934,
             k_efcdf745d2,
             k_efda349415,
@@ -33183,9 +33828,6 @@ impl<T: Real> Prepared<T> {
             k_efee716141,
             k_eff5015cf9,
             k_f012f97c48,
-            k_f01529cf37,
-            k_f0152acf37,
-            k_f0152bcf37,
             k_f01cdfc284,
             k_f02511b46a,
             k_f025c14170,
@@ -33224,11 +33866,6 @@ impl<T: Real> Prepared<T> {
             k_f116047ded,
             k_f11c5dc8a3,
             k_f11fda3b15,
-            k_f12d6d8d91,
-            k_f12d6e8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
             k_f12d85e531,
             k_f1334615f7,
             k_f145d27d8a,
@@ -33244,11 +33881,6 @@ impl<T: Real> Prepared<T> {
             k_f196e3b62f,
             k_f19dfa0354,
             k_f1ab0e3559,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
-            k_f1ab30e7c8,
             k_f1af14651c,
             k_f1b418f11a,
             k_f1b5272bd4,
@@ -33283,12 +33915,9 @@ impl<T: Real> Prepared<T> {
             k_f2965ad3ee,
             k_f2965bd3ee,
             k_f2965ed3ee,
-            k_f298cb6260,
             k_f29ef41453,
             k_f2a24bc1d1,
             k_f2accf0b2a,
-            k_f2b1eb3ec4,
-            k_f2bb614b2d,
             k_f2d5fb9113,
             k_f2dc47baac,
             k_f2ded64376,
@@ -33324,6 +33953,7 @@ impl<T: Real> Prepared<T> {
             k_f3a32a24cb,
             k_f3a75ed9ea,
             k_f3aa530bae,
+            k_f3ab7516cf,
             k_f3ad04e328,
             k_f3b11d9553,
             k_f3bf95d3b4,
@@ -33335,7 +33965,6 @@ impl<T: Real> Prepared<T> {
             k_f3cdddabcd,
             k_f3ce13a906,
             k_f3d16ec568,
-            k_f3d5bca868,
             k_f3e9ae3f23,
             k_f3ebca7687,
             k_f3ebd1a068,
@@ -33368,6 +33997,7 @@ impl<T: Real> Prepared<T> {
             k_f4de0ae233,
             k_f4e093c57c,
             k_f4f0ad158e,
+            k_f4f0be83fe,
             k_f5064bf4bd,
             k_f5066fe995,
             k_f511bb72a9,
@@ -33408,6 +34038,7 @@ impl<T: Real> Prepared<T> {
             k_f5f82dd17b,
             k_f5fda0b3b6,
             k_f60bc46601,
+            k_f6112e691b,
             k_f613d38caa,
             k_f615dd67d4,
             k_f61f585394,
@@ -33421,10 +34052,6 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65624323c,
-            k_f65625323c,
             k_f656cd2a39,
             k_f65d1a7d03,
             k_f664b12718,
@@ -33444,6 +34071,7 @@ impl<T: Real> Prepared<T> {
             k_f6acb112eb,
             k_f6addc2275,
             k_f6b58202d2,
+            k_f6b727f96a,
             k_f6c155bc3f,
             k_f6c2f9257e,
             k_f6d21d1fcd,
@@ -33553,7 +34181,6 @@ impl<T: Real> Prepared<T> {
             k_f9d5294558,
             k_f9d801a961,
             k_f9d9faa03c,
-            k_f9e0f46264,
             k_f9eb55ae80,
             k_f9eb8599c9,
             k_f9f086f221,
@@ -33561,8 +34188,6 @@ impl<T: Real> Prepared<T> {
             k_f9f5584d4d,
             k_f9f7e70195,
             k_fa090a7cbd,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a63c523,
             k_fa2a64c523,
@@ -33580,7 +34205,6 @@ impl<T: Real> Prepared<T> {
             k_fa7256cd20,
             k_fa731fc2bb,
             k_fa76f1e6a7,
-            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -33596,6 +34220,7 @@ impl<T: Real> Prepared<T> {
             k_faa54098a7,
             k_fab6348500,
             k_fab834f9da,
+            k_fad868eec4,
             k_fadac9146f,
             k_fadaca146f,
             k_fadacc146f,
@@ -33655,7 +34280,6 @@ impl<T: Real> Prepared<T> {
             k_fc999a7780,
             k_fc9c0e831c,
             k_fca38f0d34,
-            k_fcad41605f,
             k_fcb53837ce,
             k_fccdff066c,
             k_fcd3594a39,
@@ -33728,12 +34352,6 @@ impl<T: Real> Prepared<T> {
             k_fe755d5b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87149fed,
-            k_fe87189fed,
             k_fe8bc424e5,
             k_fe96017ac4,
             k_feabd37a03,
@@ -33782,6 +34400,7 @@ impl<T: Real> Prepared<T> {
             k_ffcb44ad2d,
             k_ffcf694bbb,
             k_ffd2440c33,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_ffecdb494b,
             k_fff1931f8c,
@@ -33839,7 +34458,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi6)
 ///- `43`: f[7] (equation of xi7)
 ///
-///Total ops: 2163 per call (1096 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
+///Total ops: 2163 per call (1087 hoisted to `Prepared::new`; 23358 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -35550,7 +36169,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 995 per call (1025 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
+///Total ops: 995 per call (1018 hoisted to `Prepared::new`; 10428 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -36385,7 +37004,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1101 per call (1005 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
+///Total ops: 1101 per call (997 hoisted to `Prepared::new`; 10413 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -37394,7 +38013,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi6dxi7
 ///- `35`: K[7][7] = d2V/dxi7dxi7
 ///
-///Total ops: 834 per call (695 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
+///Total ops: 834 per call (686 hoisted to `Prepared::new`; 9849 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -38418,22 +39037,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 73 per call (142 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
+///Total ops: 28 per call (55 hoisted to `Prepared::new`; 130 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -38460,27 +39072,6 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_c5f091b627 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
-        + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_d6d1f71f57 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_e3f82dbf6f
-        + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_96e68e6b62 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
-        + t_fc7620161a;
     let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
@@ -38488,44 +39079,11 @@ pub fn observed<T: Real>(
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_232ea13a73 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1
         + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_fb1c90c538 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0;
-    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_611a531a34 = t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_d1a521ece7 = pre.k_f65624323c * xi7;
-    let t_e2d309366f = t_1163d11c5b + t_37788ab023 + t_bc7207f146 + t_d1a521ece7;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_c5f091b627;
-    let ramp_bending_moment_at_pivot = t_d6d1f71f57;
-    let ramp_bending_stress_at_support = t_96e68e6b62;
     let ramp_bending_strain_at_support = t_232ea13a73;
-    let ramp_shear_force_at_pivot = t_fb1c90c538;
-    let ramp_shear_force_below_support = t_611a531a34;
-    let ramp_shear_force_above_support = t_e2d309366f;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -38533,23 +39091,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 73 per call (142 hoisted to `Prepared::new`; 518 in the expression trees before elimination).
+///Total ops: 28 per call (55 hoisted to `Prepared::new`; 130 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -38576,27 +39127,6 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_da80ddc59a = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
-        + t_bc3d39c880;
-    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_c96642a829 = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
-        + t_c05cf41444;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
-    let t_c994aff92a = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a
-        + t_dc0d441a94;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
@@ -38604,43 +39134,15 @@ pub fn observed_rates<T: Real>(
     let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
     let t_4f0b9f8efe = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
         + t_510df7ea99;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
-    let t_33a90df134 = t_03497074ea + t_39a161ed78 + t_f770081a46;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
-    let t_99de9ceb50 = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_d7f8581c7a = t_3bc7b321b2 + t_8911fb8f0a + t_ec8517d277 + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_da80ddc59a;
-    let rate_of_ramp_bending_moment_at_pivot = t_c96642a829;
-    let rate_of_ramp_bending_stress_at_support = t_c994aff92a;
     let rate_of_ramp_bending_strain_at_support = t_4f0b9f8efe;
-    let rate_of_ramp_shear_force_at_pivot = t_33a90df134;
-    let rate_of_ramp_shear_force_below_support = t_99de9ceb50;
-    let rate_of_ramp_shear_force_above_support = t_d7f8581c7a;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -38649,15 +39151,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 1144 per call (503 hoisted to `Prepared::new`; 13834 in the expression trees before elimination).
+///Total ops: 1432 per call (618 hoisted to `Prepared::new`; 14491 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -38682,7 +39189,34 @@ pub fn accelerated<T: Real>(
     let a6 = a[6];
     let a7 = a[7];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
     let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_2817e2e65d = pre.k_3565e1c7ea * t_2c6f9a4b58 * t_76dd43490b;
+    let t_730df2ba70 = a0 * pre.k_0bd5112694;
+    let t_49f64eb6e0 = a0 * pre.k_f11c5dc8a3;
+    let t_970c1a02fb = pre.k_0430a8f7d9 + t_49f64eb6e0;
+    let t_cee42f8400 = pre.k_598d0c7b41 * xi2;
+    let t_e1485c8277 = pre.k_598d0b7b41 + t_cee42f8400;
+    let t_93ac0103af = t_e1485c8277 * xi2;
+    let t_88ba2c63fe = pre.k_598d067b41 + t_93ac0103af;
+    let t_6a55d9e8e9 = t_88ba2c63fe * xi2;
+    let t_435e81b230 = pre.k_598d057b41 + t_6a55d9e8e9;
+    let t_563b774571 = t_435e81b230 * xi2;
+    let t_4177fee9eb = pre.k_795bb67e4d + t_563b774571;
+    let t_e3e5e22e2c = t_4177fee9eb * xi2;
+    let t_8297c0e6ee = t_970c1a02fb * t_e3e5e22e2c;
+    let t_1ef0ac17e1 = pre.k_cb48018715 + t_730df2ba70 + t_8297c0e6ee;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_3f4ffa773e = t_1ef0ac17e1 * t_609dea5a76;
     let t_4f678147f2 = pre.k_098888a1bb * xi2;
     let t_59a295c577 = pre.k_09888ba1bb + t_4f678147f2;
     let t_f2e06e2d17 = t_59a295c577 * xi2;
@@ -38691,6 +39225,72 @@ pub fn accelerated<T: Real>(
     let t_1bd4b13744 = pre.k_03f6dbe848 + t_7326c6ebee;
     let t_29579d6c51 = t_1bd4b13744 * xi2;
     let t_528be931e9 = pre.k_68ee815046 + t_29579d6c51;
+    let t_6ba42f9bc5 = a2 * xi2;
+    let t_a04d698959 = t_528be931e9 * t_6ba42f9bc5;
+    let t_92f2ff9862 = pre.k_e067e2213e * t_a04d698959;
+    let t_4e425d9551 = pre.k_b0152d2759 * thrust;
+    let t_5e3f6b4d80 = a2 * pre.k_2bcc79c167;
+    let t_40af4accc1 = t_4e425d9551 + t_5e3f6b4d80;
+    let t_edd36b4ee1 = t_40af4accc1 * t_e3e5e22e2c;
+    let t_654616ba55 = t_3f4ffa773e + t_92f2ff9862 + t_edd36b4ee1;
+    let t_2b91db7561 = t_654616ba55 * xi7;
+    let t_00217bff11 = a3 * xi2;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_077fad10b4 = a4 * xi2;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_3ea2109256 = a7 * pre.k_bbfd3df597;
+    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
+    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_8f57f52af0 = t_cf5445d804 * xi2;
+    let t_5b5b10413b = pre.k_9d5c239262 * t_7f7d139370 * t_8f57f52af0;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
+    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
+    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
+    let t_ce0f0899aa = t_48c7b6df95 + t_5b5b10413b + t_d96142a96a + t_dea2a16646;
+    let t_712db9a02d = t_ce0f0899aa * xi4;
+    let t_2f509cf99d = dxi3 * xi2;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_13a6a82268 = pre.k_0e1bcd7465 * t_2f509cf99d * t_72f1a8122e;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_536c3d2262 = t_38e09dee46 * xi2;
+    let t_6c0b70b9a2 = pre.k_de7587bee3 * t_536c3d2262 * xi6;
+    let t_23fbd967ba = pre.k_7af3187e76 * xi2;
+    let t_2ca525bf6d = pre.k_7af3177e76 + t_23fbd967ba;
+    let t_892f4b862b = t_2ca525bf6d * xi2;
+    let t_c7032015da = pre.k_fe49a3f916 + t_892f4b862b;
+    let t_d98574be74 = t_c7032015da * xi2;
+    let t_09213051ef = pre.k_910458df95 + t_d98574be74;
+    let t_251dcef47a = t_09213051ef * xi2;
+    let t_6f108f2031 = pre.k_5994c47584 * t_251dcef47a * xi7;
+    let t_81730d11eb = t_6c0b70b9a2 + t_6f108f2031;
+    let t_b30ea3db06 = dxi2 * t_81730d11eb;
     let t_76c675ad3b = dxi7 * t_528be931e9;
     let t_05594b6f8e = pre.k_5a7b34aa1e * t_76c675ad3b;
     let t_4d302527ff = pre.k_ce098bd516 * xi2;
@@ -38701,57 +39301,35 @@ pub fn accelerated<T: Real>(
     let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
     let t_a44801da69 = dxi6 * t_c212af0e96;
     let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
     let t_28d52c0f84 = dxi4 * t_28e37b45cc;
     let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
-    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
-    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
     let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
     let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
     let t_c9e5c82fce = t_e002a51ee7 * xi2;
     let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
     let t_9808b6c99c = dxi5 * t_de331cf805;
     let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
-    let t_23fbd967ba = pre.k_7af3187e76 * xi2;
-    let t_2ca525bf6d = pre.k_7af3177e76 + t_23fbd967ba;
-    let t_892f4b862b = t_2ca525bf6d * xi2;
-    let t_c7032015da = pre.k_fe49a3f916 + t_892f4b862b;
-    let t_d98574be74 = t_c7032015da * xi2;
-    let t_09213051ef = pre.k_910458df95 + t_d98574be74;
-    let t_252852f47a = t_09213051ef * xi7;
-    let t_4086697f42 = pre.k_5994c47584 * t_252852f47a;
-    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
-    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
-    let t_edb32d9c01 = t_a9bc911b34 * xi2;
-    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
-    let t_537a152262 = t_38e09dee46 * xi6;
-    let t_6c5b85e237 = pre.k_de7587bee3 * t_537a152262;
-    let t_d58c501d9b = t_4086697f42 + t_6c5b85e237;
-    let t_dc2bb37c4f = dxi2 * t_d58c501d9b;
-    let t_a90df383d7 = t_05594b6f8e + t_3167ecaacc + t_4d68606831 + t_8a2ee4efe1
-        + t_d500819505 + t_dc2bb37c4f;
-    let t_21d505ce66 = dxi2 * t_a90df383d7;
+    let t_ba8373a3c6 = t_05594b6f8e + t_3167ecaacc + t_4d68606831 + t_d500819505;
+    let t_bd38845cea = t_ba8373a3c6 * xi2;
+    let t_5261fd0a4b = t_13a6a82268 + t_b30ea3db06 + t_bd38845cea;
+    let t_8192b013d3 = dxi2 * t_5261fd0a4b;
+    let t_192316313a = pre.h_a6e3af02b0 * t_8f57f52af0;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
+    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
+    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
+    let t_56132a2612 = t_511e3bff32 * t_e835863606;
+    let t_ffe36a3e05 = pre.k_232451083e * t_6ba42f9bc5 * t_72f1a8122e;
+    let t_95dc6e8b83 = t_192316313a + t_1f3739b483 + t_56132a2612 + t_ffe36a3e05;
+    let t_8dcd8a440f = t_95dc6e8b83 * xi3;
     let t_5760f0dbdf = a0 * pre.k_80f90c8389;
     let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
-    let t_cee42f8400 = pre.k_598d0c7b41 * xi2;
-    let t_e1485c8277 = pre.k_598d0b7b41 + t_cee42f8400;
-    let t_93ac0103af = t_e1485c8277 * xi2;
-    let t_88ba2c63fe = pre.k_598d067b41 + t_93ac0103af;
-    let t_6a55d9e8e9 = t_88ba2c63fe * xi2;
-    let t_435e81b230 = pre.k_598d057b41 + t_6a55d9e8e9;
-    let t_563b774571 = t_435e81b230 * xi2;
-    let t_4177fee9eb = pre.k_795bb67e4d + t_563b774571;
-    let t_e3e5e22e2c = t_4177fee9eb * xi2;
-    let t_8fe987fa75 = a7 * t_e3e5e22e2c;
-    let t_39c47ad353 = pre.k_eb46d6bb51 * t_8fe987fa75;
     let t_04841ba349 = pre.k_aa564778eb * xi2;
     let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
     let t_030fc71da4 = t_197b05bf89 * xi2;
@@ -38761,72 +39339,13 @@ pub fn accelerated<T: Real>(
     let t_9aa300e6b8 = t_d2040cdb18 * xi2;
     let t_ed4c79fae9 = a6 * t_9aa300e6b8;
     let t_3e41fd97b4 = pre.k_9a3f3622f7 * t_ed4c79fae9;
-    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
-    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
-    let t_80adcf841f = t_0966627d89 * xi2;
-    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
-    let t_76dd43490b = t_b3f0d3388e * xi2;
-    let t_bfae35a592 = a5 * t_76dd43490b;
-    let t_7ce6523c0b = pre.k_3565e1c7ea * t_bfae35a592;
-    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
-    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
-    let t_3f66dd6c49 = t_302b942d8d * xi2;
-    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
-    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
-    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
-    let t_e221affcd3 = a4 * t_2f5ada800b;
-    let t_7ee9ff8b48 = pre.k_9b522c06d5 * t_e221affcd3;
-    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
-    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
-    let t_511e3bff32 = t_cf6361f1e2 * xi2;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_91342d9550 = pre.k_04abeb9806 * t_7062ff68c5;
-    let t_9ed8d4f1bc = a2 * t_28e37b45cc;
-    let t_2bd87e64f2 = pre.k_0e5af2e428 * t_9ed8d4f1bc;
-    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
-    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_cf5445d804 = dxi2 * dxi2;
-    let t_73e5b50fd6 = t_7f7d139370 * t_cf5445d804;
-    let t_86fe859058 = pre.k_9d5c239262 * t_73e5b50fd6;
-    let t_d655f823c7 = t_2bd87e64f2 + t_86fe859058;
-    let t_94152a6d3f = t_d655f823c7 * xi4;
-    let t_284b732a44 = a2 * t_528be931e9;
-    let t_926ed24b70 = t_284b732a44 * xi7;
-    let t_94fb6b6ad3 = pre.k_e067e2213e * t_926ed24b70;
-    let t_16a176ef0e = a2 * t_72f1a8122e;
-    let t_38fe0b89fc = pre.k_232451083e * t_16a176ef0e;
-    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
-    let t_edfe25ab8a = pre.k_7988caf5b8 * t_5adf8a1a4c;
-    let t_67bee8c603 = t_38fe0b89fc + t_edfe25ab8a;
-    let t_9fec6c06fd = t_67bee8c603 * xi3;
+    let t_3488813c12 = t_230ade9b51 + t_3e41fd97b4;
+    let t_9c3945c047 = t_3488813c12 * xi2;
+    let t_8c79bdb36a = a7 * xi2;
+    let t_b00a5c4f7d = pre.k_eb46d6bb51 * t_8c79bdb36a * t_e3e5e22e2c;
     let t_640423a5af = pre.k_8e922d7189 * xi2;
     let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_c651c43914 = t_57ff7ce83b * t_cf5445d804;
-    let t_27d18d1299 = pre.k_e53f940051 * t_c651c43914;
-    let t_0094993d2e = a2 * t_de331cf805;
-    let t_e487dc537c = pre.k_d25dec0b86 * t_0094993d2e;
-    let t_b4c0784322 = t_27d18d1299 + t_e487dc537c;
-    let t_a6ff54fd39 = t_b4c0784322 * xi5;
-    let t_95d6d668a6 = t_c212af0e96 * xi6;
-    let t_758dbc8ac0 = a2 * t_95d6d668a6;
-    let t_e8aa1c1f05 = pre.k_083b31a0e9 * t_758dbc8ac0;
-    let t_b680a5634e = t_21d505ce66 + t_230ade9b51 + t_39c47ad353 + t_3e41fd97b4
-        + t_7ce6523c0b + t_7ee9ff8b48 + t_91342d9550 + t_94152a6d3f + t_94fb6b6ad3
-        + t_9fec6c06fd + t_a6ff54fd39 + t_e8aa1c1f05;
-    let t_1fb06d83eb = t_b680a5634e * xi2;
-    let t_3ea2109256 = a7 * pre.k_bbfd3df597;
-    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
-    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
-    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
-    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
-    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
-    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
-    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
-    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
-    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
-    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
-    let t_6f9e60eaf4 = t_48c7b6df95 + t_d96142a96a;
-    let t_6ca7400ddc = t_6f9e60eaf4 * xi4;
+    let t_4c26bf2434 = pre.k_e53f940051 * t_57ff7ce83b * t_8f57f52af0;
     let t_170442250e = a0 * pre.k_4782ac297b;
     let t_13dd238261 = a0 * pre.k_5909722f5e;
     let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
@@ -38837,22 +39356,37 @@ pub fn accelerated<T: Real>(
     let t_cb805a1619 = a2 * pre.k_e53641f788;
     let t_5677300c2d = t_574c3cba54 + t_cb805a1619;
     let t_a7ca03c28a = t_5677300c2d * t_76dd43490b;
-    let t_f6190f18ea = t_6519e471dc + t_a7ca03c28a;
-    let t_944e2aa663 = t_f6190f18ea * xi5;
-    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
-    let t_5d5bf8c6ce = pre.k_0bc377f994 * t_609dea5a76;
-    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
-    let t_248d6ea24b = t_3fff19670c + t_5d5bf8c6ce + t_80ec44a7c8;
-    let t_1c4c213f6c = t_248d6ea24b * xi2;
-    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
+    let t_4a5e92ccd4 = t_6ba42f9bc5 * t_de331cf805;
+    let t_fc57496c43 = pre.k_d25dec0b86 * t_4a5e92ccd4;
+    let t_3a1689c947 = t_4c26bf2434 + t_6519e471dc + t_a7ca03c28a + t_fc57496c43;
+    let t_ca01d8de0d = t_3a1689c947 * xi5;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
+    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
+    let t_a6dcf62ca5 = pre.k_96f34d5388 * t_9aa300e6b8;
+    let t_3c23347237 = pre.k_8d0189a4fc + t_a6dcf62ca5;
+    let t_12b02de5b8 = t_3c23347237 * t_8693a5ec29;
+    let t_42898af3a9 = t_9aa300e6b8 * t_e3e5e22e2c;
+    let t_d2c3a0d022 = t_42898af3a9 * xi7;
+    let t_3d5ba97974 = pre.k_06dc1c09d1 * t_d2c3a0d022;
+    let t_b91853a22c = t_9aa300e6b8 * t_9aa300e6b8;
+    let t_df453bd624 = pre.k_1dd0732fe0 * t_b91853a22c;
+    let t_1324695941 = pre.k_dc4a41619c + t_df453bd624;
+    let t_4f5b97078e = t_1324695941 * xi6;
+    let t_eceec725f3 = pre.k_5199a7a24c * t_9aa300e6b8;
+    let t_4965971e91 = pre.k_d3d0e65221 + t_eceec725f3;
+    let t_e4b5bf4133 = t_4965971e91 * t_609dea5a76;
+    let t_56d701f899 = t_12b02de5b8 + t_3d5ba97974 + t_4f5b97078e + t_e4b5bf4133;
+    let t_2c245d16e6 = t_56d701f899 * xi6;
     let t_b6980a308b = t_511e3bff32 * t_76dd43490b;
     let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
     let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
     let t_24984ccc91 = t_717ce1dd6b * xi5;
-    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
-    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
-    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
-    let t_815c16dd69 = t_a9784c4ba5 * xi4;
+    let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
+    let t_3040566d8e = pre.k_eee504ab8a * t_a647d4ce8b;
+    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
     let t_512b59daa8 = t_511e3bff32 * t_9aa300e6b8;
     let t_cc7fdb0935 = pre.k_eba838a378 * t_512b59daa8;
     let t_25de066c34 = pre.k_e0e309ee84 + t_cc7fdb0935;
@@ -38861,9 +39395,6 @@ pub fn accelerated<T: Real>(
     let t_b1a6483ead = pre.k_ece05151d5 * t_35b48f8606;
     let t_9a287fe089 = pre.k_ee8627f565 + t_b1a6483ead;
     let t_ae6d1bce5f = t_9a287fe089 * xi7;
-    let t_35b83fb93a = pre.k_eee504ab8a * t_511e3bff32;
-    let t_b182ec0418 = pre.k_7623f2db45 + t_35b83fb93a;
-    let t_b316472f6b = t_8693a5ec29 * t_b182ec0418;
     let t_f1e7ca071d = pre.k_0e176262c6 * t_511e3bff32;
     let t_cccebf02a4 = pre.k_9d33e15ea2 + t_f1e7ca071d;
     let t_b90a50655e = t_609dea5a76 * t_cccebf02a4;
@@ -38871,9 +39402,9 @@ pub fn accelerated<T: Real>(
     let t_bb269ea87d = pre.k_2a9289dd19 * t_eb103ff6da;
     let t_8a1d22df33 = pre.k_98f090558e + t_bb269ea87d;
     let t_d59af695ce = t_8a1d22df33 * xi3;
-    let t_a4838e9f42 = t_24984ccc91 + t_815c16dd69 + t_8b62289716 + t_ae6d1bce5f
-        + t_b316472f6b + t_b90a50655e + t_d59af695ce;
-    let t_77ad7028ea = t_a4838e9f42 * xi3;
+    let t_116879580d = t_24984ccc91 + t_3040566d8e + t_7c96b6a1a8 + t_8b62289716
+        + t_ae6d1bce5f + t_b90a50655e + t_d59af695ce;
+    let t_381fe75f8e = t_116879580d * xi3;
     let t_188476aa1b = pre.k_0caf9d2dbb * t_8693a5ec29;
     let t_3b1d643d5a = t_e3e5e22e2c * t_e3e5e22e2c;
     let t_40e73882ba = pre.k_a649866fc6 * t_3b1d643d5a;
@@ -38886,22 +39417,35 @@ pub fn accelerated<T: Real>(
     let t_e7a16f431a = t_609dea5a76 * t_d37e5644a2;
     let t_6c04ed9352 = t_188476aa1b + t_50efc9488b + t_cca16661e4 + t_e7a16f431a;
     let t_7a163881ed = t_6c04ed9352 * xi7;
-    let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
-    let t_42898af3a9 = t_9aa300e6b8 * t_e3e5e22e2c;
-    let t_d2c3a0d022 = t_42898af3a9 * xi7;
-    let t_3d5ba97974 = pre.k_06dc1c09d1 * t_d2c3a0d022;
-    let t_b91853a22c = t_9aa300e6b8 * t_9aa300e6b8;
-    let t_df453bd624 = pre.k_1dd0732fe0 * t_b91853a22c;
-    let t_1324695941 = pre.k_dc4a41619c + t_df453bd624;
-    let t_4f5b97078e = t_1324695941 * xi6;
-    let t_a6012728c0 = t_8693a5ec29 * t_9aa300e6b8;
-    let t_68d47a8cf2 = pre.k_96f34d5388 * t_a6012728c0;
-    let t_eceec725f3 = pre.k_5199a7a24c * t_9aa300e6b8;
-    let t_4965971e91 = pre.k_d3d0e65221 + t_eceec725f3;
-    let t_e4b5bf4133 = t_4965971e91 * t_609dea5a76;
-    let t_12eca38e91 = t_0727eb9d73 + t_3d5ba97974 + t_4f5b97078e + t_68d47a8cf2
-        + t_e4b5bf4133;
-    let t_7eb7f95298 = t_12eca38e91 * xi6;
+    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
+    let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_821cd16c3e = t_2f5ada800b * t_e3e5e22e2c;
+    let t_c46ebdc66f = pre.k_bcd252af1b * t_821cd16c3e;
+    let t_082f20d8d4 = pre.k_6098369326 + t_c46ebdc66f;
+    let t_742fc29b08 = t_082f20d8d4 * xi7;
+    let t_01acb724ac = t_2f5ada800b * t_511e3bff32;
+    let t_527e437073 = pre.k_fd11410ac0 * t_01acb724ac;
+    let t_a9784c4ba5 = pre.k_985b3ddcb1 + t_527e437073;
+    let t_816d16dd69 = t_a9784c4ba5 * xi3;
+    let t_1f09ad9a67 = t_2f5ada800b * t_9aa300e6b8;
+    let t_f916e28caf = pre.k_fe5ed1a7b9 * t_1f09ad9a67;
+    let t_98933829e7 = pre.k_db596c9b67 + t_f916e28caf;
+    let t_844e25034b = t_98933829e7 * xi6;
+    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
+    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
+    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
+    let t_9197b0af2b = t_42e40ff66a * xi5;
+    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
+    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
+    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
+    let t_92aa832849 = t_b03d64ae98 * xi4;
+    let t_73334b9938 = pre.k_2bf1411903 * t_2f5ada800b;
+    let t_735929aae4 = pre.k_93993fb1d1 + t_73334b9938;
+    let t_c5b3207a61 = t_609dea5a76 * t_735929aae4;
+    let t_66a7c9d313 = t_1ee4c12da7 + t_511ef478fe + t_742fc29b08 + t_816d16dd69
+        + t_844e25034b + t_9197b0af2b + t_92aa832849 + t_c5b3207a61;
+    let t_9f1fc7686f = t_66a7c9d313 * xi4;
     let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
     let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
     let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
@@ -38923,147 +39467,29 @@ pub fn accelerated<T: Real>(
     let t_6917c7eda9 = t_6304354aaf + t_7b04efcfc8 + t_ad65403837 + t_e7d82210f0
         + t_f062836a07 + t_f9836b9e02;
     let t_aace4d5e7a = t_6917c7eda9 * xi5;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
+    let t_b1d54a6a50 = t_7396f80af3 * xi2;
     let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
-    let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
-    let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
-    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
-    let t_821cd16c3e = t_2f5ada800b * t_e3e5e22e2c;
-    let t_c46ebdc66f = pre.k_bcd252af1b * t_821cd16c3e;
-    let t_082f20d8d4 = pre.k_6098369326 + t_c46ebdc66f;
-    let t_742fc29b08 = t_082f20d8d4 * xi7;
-    let t_1f09ad9a67 = t_2f5ada800b * t_9aa300e6b8;
-    let t_f916e28caf = pre.k_fe5ed1a7b9 * t_1f09ad9a67;
-    let t_98933829e7 = pre.k_db596c9b67 + t_f916e28caf;
-    let t_844e25034b = t_98933829e7 * xi6;
-    let t_cc46519fea = t_2f5ada800b * t_76dd43490b;
-    let t_3e640bf46b = pre.k_7c561ba988 * t_cc46519fea;
-    let t_42e40ff66a = pre.k_51d602a284 + t_3e640bf46b;
-    let t_9197b0af2b = t_42e40ff66a * xi5;
-    let t_57f7a72d21 = t_2f5ada800b * t_2f5ada800b;
-    let t_649e4ebb66 = pre.k_65839f3cdc * t_57f7a72d21;
-    let t_b03d64ae98 = pre.k_81b128f6dc + t_649e4ebb66;
-    let t_92aa832849 = t_b03d64ae98 * xi4;
-    let t_73334b9938 = pre.k_2bf1411903 * t_2f5ada800b;
-    let t_735929aae4 = pre.k_93993fb1d1 + t_73334b9938;
-    let t_c5b3207a61 = t_609dea5a76 * t_735929aae4;
-    let t_2e44267a2c = t_1ee4c12da7 + t_511ef478fe + t_742fc29b08 + t_844e25034b
-        + t_9197b0af2b + t_92aa832849 + t_c5b3207a61;
-    let t_d90281f224 = t_2e44267a2c * xi4;
-    let t_3f7dc06eda = pre.k_bbfd37f597 + t_1c4c213f6c + t_5d3a200cc1 + t_77ad7028ea
-        + t_7a163881ed + t_7eb7f95298 + t_aace4d5e7a + t_d4517fb139 + t_d90281f224;
-    let t_a50cd13c13 = a1 * t_3f7dc06eda;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
-    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
-    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
-    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
-    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
-    let t_f15017cccb = t_511e3bff32 * thrust;
-    let t_2e896ef006 = pre.k_6229212235 * t_f15017cccb;
-    let t_56695505fc = a2 * pre.k_47d353b966 * t_511e3bff32;
-    let t_e5b1eaa9f2 = t_1f3739b483 + t_2e896ef006 + t_56695505fc;
-    let t_b8542c777d = t_e5b1eaa9f2 * xi3;
-    let t_730df2ba70 = a0 * pre.k_0bd5112694;
-    let t_49f64eb6e0 = a0 * pre.k_f11c5dc8a3;
-    let t_970c1a02fb = pre.k_0430a8f7d9 + t_49f64eb6e0;
-    let t_8297c0e6ee = t_970c1a02fb * t_e3e5e22e2c;
-    let t_1ef0ac17e1 = pre.k_cb48018715 + t_730df2ba70 + t_8297c0e6ee;
-    let t_3f4ffa773e = t_1ef0ac17e1 * t_609dea5a76;
-    let t_4e425d9551 = pre.k_b0152d2759 * thrust;
-    let t_5e3f6b4d80 = a2 * pre.k_2bcc79c167;
-    let t_40af4accc1 = t_4e425d9551 + t_5e3f6b4d80;
-    let t_edd36b4ee1 = t_40af4accc1 * t_e3e5e22e2c;
-    let t_553ab8efab = t_3f4ffa773e + t_edd36b4ee1;
-    let t_bc0ae3564b = t_553ab8efab * xi7;
-    let t_16ec8f6332 = dxi2 * xi2;
-    let t_143b2692b6 = pre.k_6a57596339 * t_16ec8f6332;
-    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
-    let t_ce69cb09e5 = t_4a58e5b87f * t_9aa300e6b8;
-    let t_1832c8658f = pre.k_06e7f6c8ca * t_ce69cb09e5;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_cfc513bd0b = pre.k_bbfd37f597 + t_2c245d16e6 + t_381fe75f8e + t_7a163881ed
+        + t_9f1fc7686f + t_aace4d5e7a + t_b1d54a6a50 + t_d4517fb139 + t_f5bafefbed;
+    let t_ef8c9f5b62 = a1 * t_cfc513bd0b;
     let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
-    let t_d0a0f8227b = pre.k_e4fc490b00 * t_682b3eb7a9;
-    let t_a11aeac2db = dxi7 * t_e3e5e22e2c;
-    let t_fc387d8454 = pre.k_cb2f481b25 * t_a11aeac2db;
-    let t_9740daf1c6 = t_d0a0f8227b + t_fc387d8454;
-    let t_8701834c05 = t_9740daf1c6 * t_9aa300e6b8;
-    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
-    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
-    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
-    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
-    let t_c60ce7dcb2 = pre.k_be35a5c992 * t_512b59daa8;
-    let t_2b68060505 = pre.k_247db516cd + t_c60ce7dcb2;
-    let t_e7deb1fca2 = dxi3 * t_2b68060505;
-    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
-    let t_fd4f76f2ca = t_1832c8658f + t_8701834c05 + t_a0f29ecd1c + t_c0e470f546
-        + t_d27132fc2f + t_e7deb1fca2 + t_fd6a095638;
-    let t_47e5a225a7 = t_fd4f76f2ca * xi6;
-    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
-    let t_4d06eebd6d = t_28e37b45cc * t_9aa300e6b8;
-    let t_54cc0a098a = pre.k_923327695d * t_4d06eebd6d;
-    let t_88a40cc08a = t_2f5ada800b * t_c212af0e96;
-    let t_d9814215e2 = pre.k_3e1a0584db * t_88a40cc08a;
-    let t_ab5859329b = t_54cc0a098a + t_d9814215e2;
-    let t_ccb1cbdfb2 = t_ab5859329b * xi6;
-    let t_5536191595 = t_28e37b45cc * t_e3e5e22e2c;
-    let t_3cb0490743 = pre.k_27618501a6 * t_5536191595;
-    let t_6ba4f820c9 = t_2f5ada800b * t_528be931e9;
-    let t_eb0bcdab34 = pre.k_deef930d96 * t_6ba4f820c9;
-    let t_9c4a91d704 = t_3cb0490743 + t_eb0bcdab34;
-    let t_fb38e28c1d = t_9c4a91d704 * xi7;
-    let t_848bac067f = t_ccb1cbdfb2 + t_fb38e28c1d;
-    let t_12195d90e5 = dxi2 * t_848bac067f;
-    let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
-    let t_23146d998c = pre.k_633de40e12 * t_682b3eb7a9;
-    let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
-    let t_ba5571f6d5 = pre.k_c5c60e2f6d * t_a11aeac2db;
-    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
-    let t_cfd45d6758 = t_23146d998c + t_3ce098c4b7 + t_ba5571f6d5 + t_d329cba488;
-    let t_9cb4ff1c97 = t_2f5ada800b * t_cfd45d6758;
-    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
-    let t_89465d83e5 = pre.k_957d9e0a5a * t_01acb724ac;
-    let t_dac38905ba = pre.k_247db316cd + t_89465d83e5;
-    let t_e1e55444c1 = dxi3 * t_dac38905ba;
-    let t_16e26f6332 = dxi2 * xi5;
-    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
-    let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
-    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
-    let t_a1bd2210ee = pre.k_e143f796ce * t_c8802e183d;
-    let t_db1065179f = t_0264212e15 + t_a1bd2210ee;
-    let t_ede6e48993 = t_16e26f6332 * t_db1065179f;
-    let t_f310877430 = dxi7 * pre.k_3a87e5b09c;
-    let t_16e6036332 = dxi2 * xi4;
-    let t_ab3b59087c = t_28e37b45cc * t_2f5ada800b;
-    let t_33845286e0 = t_16e6036332 * t_ab3b59087c;
-    let t_f52291ab2d = pre.k_4444283270 * t_33845286e0;
-    let t_bb957104c4 = t_0779963e89 + t_12195d90e5 + t_3e3bb635e6 + t_9cb4ff1c97
-        + t_a46cfaceb5 + t_e1e55444c1 + t_ede6e48993 + t_f310877430 + t_f52291ab2d;
-    let t_5beb1cf183 = t_bb957104c4 * xi4;
-    let t_d566f91336 = dxi7 * t_3b1d643d5a;
-    let t_043823cbd5 = pre.k_8bfcd052ec * t_d566f91336;
-    let t_0438ab5300 = dxi7 * pre.k_fbad2885bd;
-    let t_312d46bbeb = dxi5 * pre.k_36c899cb29;
-    let t_74c8be5b3e = pre.k_a36bfedd70 * t_35b48f8606;
-    let t_17d0f4e5b6 = pre.k_247db616cd + t_74c8be5b3e;
-    let t_431cf8986a = dxi3 * t_17d0f4e5b6;
-    let t_5f69e82606 = dxi4 * pre.k_3249e31a92;
-    let t_b7111342a4 = t_55b6e0efd5 * t_e3e5e22e2c;
-    let t_9430945631 = pre.k_0f863c7e52 * t_b7111342a4;
-    let t_c0841cb6b5 = t_4a58e5b87f * t_e3e5e22e2c;
-    let t_ade867a442 = pre.k_8d6763c58e * t_c0841cb6b5;
-    let t_4ea3d77297 = t_682b3eb7a9 * t_e3e5e22e2c;
-    let t_f1dba34d23 = pre.k_44e8463492 * t_4ea3d77297;
-    let t_fb3993dafe = t_043823cbd5 + t_0438ab5300 + t_312d46bbeb + t_431cf8986a
-        + t_5f69e82606 + t_9430945631 + t_ade867a442 + t_f1dba34d23;
-    let t_6b81050f39 = t_fb3993dafe * xi7;
     let t_5511e0903f = pre.k_f9c1846378 * t_682b3eb7a9;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
     let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
+    let t_a11aeac2db = dxi7 * t_e3e5e22e2c;
     let t_a69ebd46ec = pre.k_ecb106d1d4 * t_a11aeac2db;
     let t_8bf1ac161a = t_5511e0903f + t_a1d82fc2e5 + t_a69ebd46ec;
     let t_23b37edc61 = t_76dd43490b * t_8bf1ac161a;
-    let t_012fd5e5d5 = pre.k_d31defcb1e * t_b6980a308b;
-    let t_d6bbd6841b = pre.k_247db416cd + t_012fd5e5d5;
-    let t_916e9ebea9 = dxi3 * t_d6bbd6841b;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
+    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
     let t_9420ca2f77 = dxi7 * pre.k_0f91719310;
     let t_ee1e18070a = t_76dd43490b * t_c212af0e96;
     let t_1bcdc36e4c = pre.k_57ab313e53 * t_ee1e18070a;
@@ -39081,42 +39507,20 @@ pub fn accelerated<T: Real>(
     let t_9b6baa0642 = dxi2 * t_1407dfc5c1;
     let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
     let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_16e26f6332 = dxi2 * xi5;
     let t_9e46080cfa = t_76dd43490b * t_de331cf805;
     let t_234e2f9449 = t_16e26f6332 * t_9e46080cfa;
     let t_cb84e0399e = pre.k_e89b7e3dba * t_234e2f9449;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
     let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
     let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
     let t_fd249004ca = dxi6 * pre.k_0f91709310;
-    let t_bef6a2425c = t_23b37edc61 + t_916e9ebea9 + t_9420ca2f77 + t_9b6baa0642
-        + t_9ebc242ebf + t_c557dea917 + t_cb84e0399e + t_f69b4841e2 + t_fd249004ca;
-    let t_956ff3da19 = t_bef6a2425c * xi5;
-    let t_f3143be0ef = t_528be931e9 * t_9aa300e6b8;
-    let t_10260f53b7 = pre.k_570b391073 * t_f3143be0ef;
-    let t_2e2eaf46f7 = t_c212af0e96 * t_e3e5e22e2c;
-    let t_aa9fa08859 = pre.k_6103187993 * t_2e2eaf46f7;
-    let t_1763294180 = t_10260f53b7 + t_aa9fa08859;
-    let t_1c22eb7b67 = t_1763294180 * xi7;
-    let t_a7738274a8 = t_95d6d668a6 * t_9aa300e6b8;
-    let t_9defa198c1 = pre.k_af1a02b350 * t_a7738274a8;
-    let t_ed71664bb7 = t_1c22eb7b67 + t_9defa198c1;
-    let t_1325958377 = t_ed71664bb7 * xi6;
-    let t_66e91fae88 = xi7 * xi7;
-    let t_c66aaa9167 = t_66e91fae88 * t_e3e5e22e2c;
-    let t_69548232f0 = t_528be931e9 * t_c66aaa9167;
-    let t_3fcba331c4 = pre.k_8b1bd1cae7 * t_69548232f0;
-    let t_d7a31dc0a5 = t_1325958377 + t_3fcba331c4;
-    let t_9ee8c88891 = dxi2 * t_d7a31dc0a5;
-    let t_c866556bba = t_511e3bff32 * t_682b3eb7a9;
-    let t_037930e650 = pre.k_3429addda5 * t_c866556bba;
-    let t_8ed28504a0 = t_4a58e5b87f * t_511e3bff32;
-    let t_144662dc21 = pre.k_f16e1dc9e2 * t_8ed28504a0;
+    let t_8bbed90473 = t_23b37edc61 + t_2411c5bc7b + t_622d0d67d9 + t_9420ca2f77
+        + t_9b6baa0642 + t_9ebc242ebf + t_c557dea917 + t_cb84e0399e + t_f69b4841e2
+        + t_fd249004ca;
+    let t_b773bbc794 = t_8bbed90473 * xi5;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
     let t_2c7b1ff3e2 = dxi7 * pre.k_2e16a5c829;
-    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
-    let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
-    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
-    let t_c0d223fde3 = pre.k_37d84ee589 * t_17be75db08;
-    let t_dbf73f9cf4 = t_9779683534 + t_c0d223fde3;
-    let t_33868c6b37 = t_16e6036332 * t_dbf73f9cf4;
     let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
     let t_7388532881 = t_72f1a8122e * t_e3e5e22e2c;
     let t_0d8dcee561 = pre.k_06089203e4 * t_7388532881;
@@ -39133,77 +39537,173 @@ pub fn accelerated<T: Real>(
     let t_1267724ad2 = t_20e7074765 + t_9534df1075;
     let t_3c91c1222c = dxi2 * t_1267724ad2;
     let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
-    let t_0737af42d9 = dxi2 * t_72f1a8122e;
-    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
-    let t_6e17e32846 = t_0737af42d9 * t_a10ed5bcf8;
-    let t_767a8ef803 = pre.k_7954ff1851 * t_6e17e32846;
-    let t_59c7b9ac7a = t_511e3bff32 * t_a11aeac2db;
-    let t_8e3fb49589 = pre.k_3499091fbb * t_59c7b9ac7a;
-    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
-    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
-    let t_911053cd1f = dxi3 * t_2170ff744a;
     let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
     let t_55931d1d03 = pre.k_9bc84fc0c3 * t_534cc2d1dd;
     let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
     let t_6a1d304936 = pre.k_55f9279529 * t_b2c50dc993;
     let t_57805bfb84 = t_55931d1d03 + t_6a1d304936;
     let t_d73ebb8263 = t_16e26f6332 * t_57805bfb84;
-    let t_5e2f963aa1 = t_511e3bff32 * t_55b6e0efd5;
-    let t_f27051ea85 = pre.k_0b2add4344 * t_5e2f963aa1;
+    let t_17beb39fa6 = pre.k_3499091fbb * t_a11aeac2db;
+    let t_2121169059 = pre.k_3429addda5 * t_682b3eb7a9;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_cf0d46eed2 = pre.k_df74c04e59 * t_d0d3e2ca51;
+    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
+    let t_c72356cae1 = t_17beb39fa6 + t_2121169059 + t_64f59c5252 + t_cf0d46eed2
+        + t_da47321066;
+    let t_dcdd9e5b51 = t_511e3bff32 * t_c72356cae1;
+    let t_0ef2511f1b = t_511e3bff32 * t_72f1a8122e;
+    let t_16e96b6332 = dxi2 * xi3;
+    let t_f9530e4629 = t_0ef2511f1b * t_16e96b6332;
+    let t_de9f40c065 = pre.k_7954ff1851 * t_f9530e4629;
     let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
-    let t_973eece31f = t_037930e650 + t_144662dc21 + t_2c7b1ff3e2 + t_33868c6b37
-        + t_3b2318bc96 + t_3c91c1222c + t_5ac143620e + t_767a8ef803 + t_8e3fb49589
-        + t_911053cd1f + t_d73ebb8263 + t_f27051ea85 + t_fdfc2f5ecb;
-    let t_fdb94dc0b6 = t_973eece31f * xi3;
-    let t_fbf5d92e76 = t_143b2692b6 + t_47e5a225a7 + t_5beb1cf183 + t_6b81050f39
-        + t_956ff3da19 + t_9ee8c88891 + t_fdb94dc0b6;
-    let t_d95e18c3f6 = dxi1 * t_fbf5d92e76;
-    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
-    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
-    let t_b571df30ca = a0 * pre.k_0d6919f429;
-    let t_5bdea533e8 = pre.k_f12d85e531 + t_b571df30ca;
-    let t_4149fa98e5 = t_5bdea533e8 * t_9aa300e6b8;
-    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
-    let t_91663ce67a = pre.k_287fbe251b + t_4149fa98e5 + t_ccdcbff35a;
-    let t_03fc314286 = t_609dea5a76 * t_91663ce67a;
-    let t_6b18867c0c = a2 * pre.k_e9ee60e174;
-    let t_ffdb78662f = pre.k_dd4f01e822 * thrust;
-    let t_f5f9c373ee = t_6b18867c0c + t_ffdb78662f;
-    let t_d48c6f8f66 = t_9aa300e6b8 * t_f5f9c373ee;
-    let t_5b75ed6f6e = t_03fc314286 + t_d48c6f8f66;
-    let t_fa23d778b0 = t_5b75ed6f6e * xi6;
+    let t_530197806a = t_1aab31387d + t_2c7b1ff3e2 + t_3b2318bc96 + t_3c91c1222c
+        + t_5ac143620e + t_d73ebb8263 + t_dcdd9e5b51 + t_de9f40c065 + t_fdfc2f5ecb;
+    let t_be231758c1 = t_530197806a * xi3;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_4d06eebd6d = t_28e37b45cc * t_9aa300e6b8;
+    let t_54cc0a098a = pre.k_923327695d * t_4d06eebd6d;
+    let t_88a40cc08a = t_2f5ada800b * t_c212af0e96;
+    let t_d9814215e2 = pre.k_3e1a0584db * t_88a40cc08a;
+    let t_ab5859329b = t_54cc0a098a + t_d9814215e2;
+    let t_ccb1cbdfb2 = t_ab5859329b * xi6;
+    let t_5536191595 = t_28e37b45cc * t_e3e5e22e2c;
+    let t_3cb0490743 = pre.k_27618501a6 * t_5536191595;
+    let t_6ba4f820c9 = t_2f5ada800b * t_528be931e9;
+    let t_eb0bcdab34 = pre.k_deef930d96 * t_6ba4f820c9;
+    let t_9c4a91d704 = t_3cb0490743 + t_eb0bcdab34;
+    let t_fb38e28c1d = t_9c4a91d704 * xi7;
+    let t_848bac067f = t_ccb1cbdfb2 + t_fb38e28c1d;
+    let t_12195d90e5 = dxi2 * t_848bac067f;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
+    let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
+    let t_5383f93f70 = dxi3 * pre.k_247db316cd;
+    let t_696a881b4e = t_2f5ada800b * xi4;
+    let t_91451cf4af = dxi2 * t_28e37b45cc;
+    let t_a747c8f8ba = t_696a881b4e * t_91451cf4af;
+    let t_75468da5cc = pre.k_4444283270 * t_a747c8f8ba;
+    let t_23146d998c = pre.k_633de40e12 * t_682b3eb7a9;
+    let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
+    let t_ba5571f6d5 = pre.k_c5c60e2f6d * t_a11aeac2db;
+    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
+    let t_cfd45d6758 = t_23146d998c + t_3ce098c4b7 + t_ba5571f6d5 + t_d329cba488;
+    let t_9cb4ff1c97 = t_2f5ada800b * t_cfd45d6758;
+    let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
+    let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
+    let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
+    let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
+    let t_c0d223fde3 = pre.k_37d84ee589 * t_17be75db08;
+    let t_dbf73f9cf4 = t_9779683534 + t_c0d223fde3;
+    let t_b078403728 = t_16e96b6332 * t_dbf73f9cf4;
+    let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
+    let t_0264212e15 = pre.k_cf4d2fc7b9 * t_5cedd1b435;
+    let t_c8802e183d = t_2f5ada800b * t_de331cf805;
+    let t_a1bd2210ee = pre.k_e143f796ce * t_c8802e183d;
+    let t_db1065179f = t_0264212e15 + t_a1bd2210ee;
+    let t_ede6e48993 = t_16e26f6332 * t_db1065179f;
+    let t_f310877430 = dxi7 * pre.k_3a87e5b09c;
+    let t_6427059ef3 = t_0779963e89 + t_12195d90e5 + t_2ffd3693b0 + t_3e3bb635e6
+        + t_5383f93f70 + t_75468da5cc + t_9cb4ff1c97 + t_a46cfaceb5 + t_b078403728
+        + t_ede6e48993 + t_f310877430;
+    let t_ee5012dafd = t_6427059ef3 * xi4;
+    let t_3fda23ffdb = pre.k_44e8463492 * t_682b3eb7a9;
+    let t_8f910f5405 = pre.k_8bfcd052ec * t_a11aeac2db;
+    let t_5e76d219b2 = t_3fda23ffdb + t_8f910f5405;
+    let t_01eac18c57 = t_5e76d219b2 * t_e3e5e22e2c;
+    let t_0438ab5300 = dxi7 * pre.k_fbad2885bd;
+    let t_312d46bbeb = dxi5 * pre.k_36c899cb29;
+    let t_5f69e82606 = dxi4 * pre.k_3249e31a92;
+    let t_93065ba104 = dxi3 * pre.k_247db616cd;
+    let t_b7111342a4 = t_55b6e0efd5 * t_e3e5e22e2c;
+    let t_9430945631 = pre.k_0f863c7e52 * t_b7111342a4;
+    let t_c0841cb6b5 = t_4a58e5b87f * t_e3e5e22e2c;
+    let t_ade867a442 = pre.k_8d6763c58e * t_c0841cb6b5;
+    let t_3d9383a898 = t_d0d3e2ca51 * t_e3e5e22e2c;
+    let t_be3e4f73b2 = pre.k_a36bfedd70 * t_3d9383a898;
+    let t_fd5921ce1c = t_01eac18c57 + t_0438ab5300 + t_312d46bbeb + t_5f69e82606
+        + t_93065ba104 + t_9430945631 + t_ade867a442 + t_be3e4f73b2;
+    let t_f1823122b8 = t_fd5921ce1c * xi7;
+    let t_050916015b = dxi3 * pre.k_247db516cd;
+    let t_ce69cb09e5 = t_4a58e5b87f * t_9aa300e6b8;
+    let t_1832c8658f = pre.k_06e7f6c8ca * t_ce69cb09e5;
+    let t_919c686cf8 = t_9aa300e6b8 * t_d0d3e2ca51;
+    let t_1eb48fbfe5 = pre.k_be35a5c992 * t_919c686cf8;
+    let t_8504373460 = t_9aa300e6b8 * t_a11aeac2db;
+    let t_7529a8f370 = pre.k_cb2f481b25 * t_8504373460;
+    let t_3437988b90 = pre.k_e4fc490b00 * t_b91853a22c;
+    let t_7d0cb05b27 = pre.k_7a96f4e10b + t_3437988b90;
+    let t_8746000921 = dxi6 * t_7d0cb05b27;
+    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
+    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
+    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
+    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
+    let t_26bcc0ed0f = t_050916015b + t_1832c8658f + t_1eb48fbfe5 + t_7529a8f370
+        + t_8746000921 + t_a0f29ecd1c + t_c0e470f546 + t_fd6a095638;
+    let t_f4641ad1d8 = t_26bcc0ed0f * xi6;
+    let t_f3143be0ef = t_528be931e9 * t_9aa300e6b8;
+    let t_10260f53b7 = pre.k_570b391073 * t_f3143be0ef;
+    let t_2e2eaf46f7 = t_c212af0e96 * t_e3e5e22e2c;
+    let t_aa9fa08859 = pre.k_6103187993 * t_2e2eaf46f7;
+    let t_1763294180 = t_10260f53b7 + t_aa9fa08859;
+    let t_1c22eb7b67 = t_1763294180 * xi7;
+    let t_95d6d668a6 = t_c212af0e96 * xi6;
+    let t_a7738274a8 = t_95d6d668a6 * t_9aa300e6b8;
+    let t_9defa198c1 = pre.k_af1a02b350 * t_a7738274a8;
+    let t_ed71664bb7 = t_1c22eb7b67 + t_9defa198c1;
+    let t_1325958377 = t_ed71664bb7 * xi6;
+    let t_66e91fae88 = xi7 * xi7;
+    let t_c66aaa9167 = t_66e91fae88 * t_e3e5e22e2c;
+    let t_69548232f0 = t_528be931e9 * t_c66aaa9167;
+    let t_3fcba331c4 = pre.k_8b1bd1cae7 * t_69548232f0;
+    let t_555d41fd1b = pre.k_6a57596339 * xi2;
+    let t_d84f09bfe7 = t_1325958377 + t_3fcba331c4 + t_555d41fd1b;
+    let t_fb004fe66a = dxi2 * t_d84f09bfe7;
+    let t_95133cbcde = t_b773bbc794 + t_be231758c1 + t_ee5012dafd + t_f1823122b8
+        + t_f4641ad1d8 + t_fb004fe66a;
+    let t_f6baa16b21 = dxi1 * t_95133cbcde;
+    let t_424196b393 = pre.k_f12d85e531 * t_9aa300e6b8;
+    let t_03938f9741 = pre.k_0d6919f429 * t_9aa300e6b8;
+    let t_ac1ba8aaea = pre.k_4b794e9bb9 + t_03938f9741;
+    let t_9616249d70 = a0 * t_ac1ba8aaea;
+    let t_b6d3d8efad = pre.k_287fbe251b + t_424196b393 + t_9616249d70;
+    let t_2218a5392e = t_609dea5a76 * t_b6d3d8efad;
+    let t_cb070c2ab8 = t_9aa300e6b8 * thrust;
+    let t_6a1e277e13 = pre.k_dd4f01e822 * t_cb070c2ab8;
+    let t_e4a953ac83 = t_6ba42f9bc5 * t_c212af0e96;
+    let t_843e55b2cf = pre.k_083b31a0e9 * t_e4a953ac83;
+    let t_ebf54e256c = a2 * pre.k_e9ee60e174 * t_9aa300e6b8;
+    let t_601ca00864 = t_2218a5392e + t_6a1e277e13 + t_843e55b2cf + t_ebf54e256c;
+    let t_f8b1219512 = t_601ca00864 * xi6;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_0e8d7310d2 = t_1b7dbe23ca + t_1fb06d83eb + t_3ea2109256 + t_6ca7400ddc
-        + t_944e2aa663 + t_a50cd13c13 + t_b8542c777d + t_bc0ae3564b + t_d95e18c3f6
-        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4 + t_fa23d778b0 + t_fe8caac76d;
+    let t_ae41d9afe1 = t_1b7dbe23ca + t_2817e2e65d + t_2b91db7561 + t_35cd161690
+        + t_3ded0ea305 + t_3ea2109256 + t_712db9a02d + t_8192b013d3 + t_8dcd8a440f
+        + t_9c3945c047 + t_b00a5c4f7d + t_ca01d8de0d + t_dcbb738c69 + t_e1be7718be
+        + t_ef6f53dca4 + t_ef8c9f5b62 + t_f6baa16b21 + t_f8b1219512 + t_fe8caac76d;
     let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
     let t_1dfbd3f244 = dxi7 * pre.k_0213a4f729;
-    let t_2b59297980 = dxi6 * pre.k_0213a5f729;
-    let t_32d5502eb4 = pre.k_f2684bba6c * t_16e6036332 * t_28e37b45cc;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
+    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
     let t_35fdb71c3f = pre.k_154f7fbe6e * t_16e26f6332 * t_de331cf805;
     let t_6c0d75a810 = pre.k_e741ee9715 * t_95d6d668a6;
     let t_f87dc8b332 = pre.k_c12255d827 * t_528be931e9 * xi7;
     let t_58ec5b982b = t_6c0d75a810 + t_f87dc8b332;
     let t_541e6fa1e8 = dxi2 * t_58ec5b982b;
     let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
-    let t_5e0183feb1 = pre.k_7351e95bc3 * t_0737af42d9 * xi3;
-    let t_86db3ddc49 = pre.k_b5278bb4fc * t_682b3eb7a9;
+    let t_680fbc9f14 = pre.k_b5278bb4fc * t_9aa300e6b8;
+    let t_48208e332d = pre.k_0213a5f729 + t_680fbc9f14;
+    let t_59c51c7368 = dxi6 * t_48208e332d;
     let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
-    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
-    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
-    let t_97591d1d90 = dxi3 * t_53249447bc;
     let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
     let t_a391cf089a = pre.k_23b26b9fa8 * t_a11aeac2db;
+    let t_caadca107f = pre.k_f2684bba6c * t_91451cf4af * xi4;
     let t_22ae316894 = pre.k_8fada04f8f * xi2;
     let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
     let t_cdccbe9f9a = dxi1 * t_23375ed15b;
-    let t_6f0843d9d4 = t_17c30219b8 + t_1dfbd3f244 + t_2b59297980 + t_32d5502eb4
-        + t_35fdb71c3f + t_541e6fa1e8 + t_56650b258f + t_5e0183feb1 + t_86db3ddc49
-        + t_90f945a5c9 + t_97591d1d90 + t_9cba59b920 + t_a391cf089a + t_cdccbe9f9a;
-    let t_354bee84f2 = dxi1 * t_6f0843d9d4;
+    let t_efc7f7276c = pre.k_7351e95bc3 * t_16e96b6332 * t_72f1a8122e;
+    let t_a9a22bd68b = t_17c30219b8 + t_1dfbd3f244 + t_29e54b96ce + t_2dc999df28
+        + t_35fdb71c3f + t_541e6fa1e8 + t_56650b258f + t_59c51c7368 + t_90f945a5c9
+        + t_9cba59b920 + t_a391cf089a + t_caadca107f + t_cdccbe9f9a + t_efc7f7276c;
+    let t_09cd6fd9f7 = dxi1 * t_a9a22bd68b;
     let t_5e8a1dcb90 = pre.k_8025d881d2 * t_e3e5e22e2c;
     let t_cd83dd10de = pre.k_95d074cd87 + t_5e8a1dcb90;
     let t_0311ea5449 = t_cd83dd10de * xi7;
@@ -39228,42 +39728,165 @@ pub fn accelerated<T: Real>(
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
-    let t_727693505b = t_354bee84f2 + t_3dcf25fa6b + t_4481b03e6b + t_a31745ec82
+    let t_d6afea2bc2 = t_09cd6fd9f7 + t_3dcf25fa6b + t_4481b03e6b + t_a31745ec82
         - thrust;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
+    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
+    let t_d8a908a135 = pre.h_9df70426c7 * xi2;
+    let t_254a61ccf9 = pre.h_dbb4324dbb + t_d8a908a135;
+    let t_49a6683b1a = t_254a61ccf9 * t_cf5445d804;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
+    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
+    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
+    let t_2647f89c84 = a2 * pre.k_38274d5834;
+    let t_65e9971766 = pre.k_2fc1ade55b * t_6ba42f9bc5;
+    let t_ffebbe1798 = t_2647f89c84 + t_65e9971766;
+    let t_ea3a35e014 = t_72f1a8122e * t_ffebbe1798;
+    let t_2a089ca115 = t_171a2f788e + t_49a6683b1a + t_4e08e6ce1a + t_ea3a35e014;
+    let t_0006b835c8 = t_2a089ca115 * xi3;
     let t_80a36aa460 = a0 * pre.k_85135d18da;
     let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
     let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
-    let t_2665d1279e = a2 * pre.k_667baf1728;
-    let t_8b5baea3d3 = pre.k_e950a92f48 * thrust;
-    let t_acd7d07894 = t_2665d1279e + t_8b5baea3d3;
-    let t_5ea945cbc2 = t_9aa300e6b8 * t_acd7d07894;
-    let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
-    let t_4908f336ca = a0 * pre.k_7dddb588c6;
-    let t_b9a023b52a = pre.k_0d3770d86d + t_4908f336ca;
-    let t_a8d7168a8b = t_9aa300e6b8 * t_b9a023b52a;
-    let t_e7092abf83 = pre.k_ff096635ca + t_0bcc47cb5c + t_a8d7168a8b;
-    let t_65073e7411 = t_609dea5a76 * t_e7092abf83;
-    let t_a9228ab552 = a2 * pre.k_09f3d96ed1 * t_c212af0e96;
-    let t_4605dd9de8 = t_5ea945cbc2 + t_65073e7411 + t_a9228ab552;
-    let t_049884b0b6 = t_4605dd9de8 * xi6;
-    let t_29e01994d2 = pre.k_abd0f00e8a * t_8fe987fa75;
-    let t_42adefeca3 = pre.k_ed99bb34e7 * t_7062ff68c5;
-    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
-    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
-    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
-    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
-    let t_2b5a89b397 = pre.k_22d202062d * t_0094993d2e;
-    let t_5f64da727c = a0 * pre.k_219666fafb;
-    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
-    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
-    let t_98811d6132 = t_76dd43490b * t_92318a27b2;
-    let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
-    let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
-    let t_f1293f216f = pre.k_c83eaa6616 * t_c651c43914;
-    let t_4c6256e29f = t_21f6123ec0 + t_2b5a89b397 + t_4d8341ce60 + t_f1293f216f;
-    let t_468b53b9e9 = t_4c6256e29f * xi5;
+    let t_027553903a = pre.k_7dddb588c6 * t_9aa300e6b8;
+    let t_8f9f31d660 = pre.k_3c53ca43d3 + t_027553903a;
+    let t_53d2fb0b69 = a0 * t_8f9f31d660;
+    let t_9c4f0baf73 = pre.k_0d3770d86d * t_9aa300e6b8;
+    let t_3cdcca687f = pre.k_ff096635ca + t_53d2fb0b69 + t_9c4f0baf73;
+    let t_502ee3c477 = t_3cdcca687f * t_609dea5a76;
+    let t_53ecec7db7 = pre.k_09f3d96ed1 * t_c212af0e96;
+    let t_58e80f81e2 = pre.k_667baf1728 * t_9aa300e6b8;
+    let t_085c054cab = t_53ecec7db7 + t_58e80f81e2;
+    let t_89d212e81a = a2 * t_085c054cab;
+    let t_b010042e8e = pre.k_e950a92f48 * t_cb070c2ab8;
+    let t_dfd7d891f0 = pre.k_0cbb7f83a2 * t_e4a953ac83;
+    let t_f840549956 = t_502ee3c477 + t_89d212e81a + t_b010042e8e + t_dfd7d891f0;
+    let t_099dd962f8 = t_f840549956 * xi6;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
+    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
+    let t_331870a1b0 = t_4a34ec7c2d * xi5;
+    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
+    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
+    let t_44c3365bab = t_32b46e131b * xi6;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_45498583f6 = t_c7790ba50a * xi3;
+    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
+    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
+    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
+    let t_7a8473c7a1 = pre.k_3eb467cf7f * t_a647d4ce8b;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_ea7bca9616 = pre.k_f2e3bd6340 * t_35b48f8606;
+    let t_7ee487a2f8 = pre.k_086f16185d + t_ea7bca9616;
+    let t_bb0c51ee54 = t_7ee487a2f8 * xi7;
+    let t_03ecc18b8e = t_331870a1b0 + t_44c3365bab + t_45498583f6 + t_4bdf82175c
+        + t_7a8473c7a1 + t_ba0a894aac + t_bb0c51ee54;
+    let t_2e0abb0884 = t_03ecc18b8e * xi3;
+    let t_435b3e4448 = pre.k_754b13c2af * t_12e10fd08c;
+    let t_0d093f99e8 = pre.k_43419d35d9 * t_e3e5e22e2c;
+    let t_78d23ba52d = pre.k_2d054bcde9 + t_0d093f99e8;
+    let t_90fce5b595 = t_609dea5a76 * t_78d23ba52d;
+    let t_1932e4ee5a = pre.k_564098a993 * t_3b1d643d5a;
+    let t_a9219f8983 = pre.k_5ae8c8fe9d + t_1932e4ee5a;
+    let t_c4077fb2a4 = t_a9219f8983 * xi7;
+    let t_dfb8ce9834 = pre.k_0fa14b1d3b * t_8693a5ec29;
+    let t_2e8b0b794e = t_435b3e4448 + t_90fce5b595 + t_c4077fb2a4 + t_dfb8ce9834;
+    let t_3295e8bf40 = t_2e8b0b794e * xi7;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_dfd83803e6 = pre.k_15d18dba2c * t_9aa300e6b8;
+    let t_db1ae42420 = pre.k_91e62c3743 + t_dfd83803e6;
+    let t_402e82323c = t_609dea5a76 * t_db1ae42420;
+    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
+    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
+    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
+    let t_9e3d517adc = pre.k_0f8194cd6c * t_9aa300e6b8;
+    let t_f0892dd8ab = pre.k_01097cf2bd + t_9e3d517adc;
+    let t_a5ffda4a04 = t_8693a5ec29 * t_f0892dd8ab;
+    let t_f8abe67d19 = pre.k_3430a897b7 * t_d2c3a0d022;
+    let t_c047191e46 = t_402e82323c + t_6b176e0ee5 + t_a5ffda4a04 + t_f8abe67d19;
+    let t_65f699c150 = t_c047191e46 * xi6;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_0d86ab1e0d = pre.k_6bcef97916 + t_0c8cbff16e + t_4b238cf844;
+    let t_7a7ce08560 = t_0d86ab1e0d * xi2;
+    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
+    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
+    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_66c03fd47b = pre.k_88e0bb3172 * t_821cd16c3e;
+    let t_5585199d9e = pre.k_802d472999 + t_66c03fd47b;
+    let t_764f4b3476 = t_5585199d9e * xi7;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_7894525506 = t_09812b8cca * xi4;
+    let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
+    let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
+    let t_c4d567a22c = t_4fb012ee06 * xi6;
+    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
+    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
+    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
+    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_fbf74dbfdb = t_d28f868e71 * xi3;
+    let t_7f07a9c5d4 = t_3b4fc251a6 + t_64a15e64dc + t_764f4b3476 + t_7894525506
+        + t_c4d567a22c + t_f701bf0ba0 + t_f9bbb2deca + t_fbf74dbfdb;
+    let t_ddc2a77446 = t_7f07a9c5d4 * xi4;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
+    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
+    let t_000055329f = t_08ce1aeb28 * xi5;
+    let t_12a806d682 = pre.k_f492ffefd3 * t_53c63fb2ac;
+    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
+    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
+    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
+    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
+    let t_660fbe7aeb = t_71f02fd511 * xi6;
+    let t_a41a9aa071 = pre.k_987cc7cae7 * t_977203bbc0;
+    let t_7c124180ef = pre.k_58b089550a + t_a41a9aa071;
+    let t_d3a4bb8398 = t_7c124180ef * xi7;
+    let t_d83fff82ff = t_000055329f + t_12a806d682 + t_2bc94f1043 + t_34bed754a4
+        + t_660fbe7aeb + t_d3a4bb8398;
+    let t_e45ee77e89 = t_d83fff82ff * xi5;
+    let t_e7a3c4e206 = pre.k_6928cd78f8 + t_2e0abb0884 + t_3295e8bf40 + t_4c52e10641
+        + t_65f699c150 + t_7a7ce08560 + t_ddc2a77446 + t_df8f8119bb + t_e45ee77e89;
+    let t_32b148183e = a1 * t_e7a3c4e206;
+    let t_02d2618178 = a7 * pre.k_abd0f00e8a;
+    let t_30f14a1dbd = pre.k_9c8ed8e783 * t_8c79bdb36a;
+    let t_7ed90c5b18 = t_02d2618178 + t_30f14a1dbd;
+    let t_375954b58f = t_7ed90c5b18 * t_e3e5e22e2c;
+    let t_6788b06c8a = pre.k_6f042f9e04 * t_7f7d139370 * xi2;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f35f0e94ea = t_6788b06c8a + t_850e7f2ea0;
+    let t_0d6caa5bda = t_cf5445d804 * t_f35f0e94ea;
+    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
+    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
+    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
+    let t_7c470e4607 = a2 * pre.k_e40846138f;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
+    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
+    let t_4d0435c9fc = t_0d6caa5bda + t_60651e832f + t_6db14e5030 + t_6fa9ba3f39
+        + t_ddb11e706c;
+    let t_3c9491ffa8 = t_4d0435c9fc * xi4;
     let t_50018b2327 = a5 * pre.k_6928c978f8;
-    let t_007b524f7a = pre.k_8eecd56fc2 * t_284b732a44;
     let t_28c96a9b28 = pre.k_0453c993b9 * thrust;
     let t_ad1ca5af0e = a2 * pre.k_f6d21d1fcd;
     let t_061d15a9fa = t_28c96a9b28 + t_ad1ca5af0e;
@@ -39274,160 +39897,103 @@ pub fn accelerated<T: Real>(
     let t_dd4f0e1998 = t_d5b74683fa * t_e3e5e22e2c;
     let t_db577187d4 = pre.k_cd43dac674 + t_5d4caa923b + t_dd4f0e1998;
     let t_3837e634e2 = t_609dea5a76 * t_db577187d4;
-    let t_ab3c692042 = t_007b524f7a + t_0a898b60f0 + t_3837e634e2;
-    let t_654b133a0b = t_ab3c692042 * xi7;
-    let t_6aeb7e4348 = pre.k_c3269b9476 * t_e221affcd3;
-    let t_72a111c31a = pre.k_4d4260022d * t_bfae35a592;
-    let t_222eb65c96 = pre.k_059727736b * t_73e5b50fd6;
-    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
-    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
-    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
-    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
-    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
-    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
-    let t_c8f77d9e58 = pre.k_defabd46fb * t_9ed8d4f1bc;
-    let t_7c470e4607 = a2 * pre.k_e40846138f;
-    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
-    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
-    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
-    let t_0863e8b83c = t_222eb65c96 + t_6fa9ba3f39 + t_c8f77d9e58 + t_ddb11e706c;
-    let t_73222d292c = t_0863e8b83c * xi4;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_7d3e286c4a = pre.k_f66cbe46fe * t_c651c43914;
-    let t_b26f368ae3 = pre.k_ed9c032ac9 * t_0094993d2e;
-    let t_30c15a659a = t_7d3e286c4a + t_b26f368ae3;
-    let t_0e0bbe5ec6 = t_30c15a659a * xi5;
-    let t_2bed9de74f = pre.k_0cbb7f83a2 * t_758dbc8ac0;
-    let t_3253c9da6d = pre.k_121b7f3a3c * t_926ed24b70;
-    let t_6305f84c82 = pre.k_a32de57d4c * t_5adf8a1a4c;
-    let t_f50ddf4d97 = pre.k_2fc1ade55b * t_16a176ef0e;
-    let t_d7b170629e = t_6305f84c82 + t_f50ddf4d97;
-    let t_61908f832e = t_d7b170629e * xi3;
-    let t_3cfaf0dab5 = pre.k_7edc9b06be * t_9ed8d4f1bc;
-    let t_66e1c036ca = pre.k_6f042f9e04 * t_73e5b50fd6;
-    let t_49649bcf5c = t_3cfaf0dab5 + t_66e1c036ca;
-    let t_6cce162380 = t_49649bcf5c * xi4;
-    let t_7f4dec416e = pre.k_9c8ed8e783 * t_8fe987fa75;
+    let t_d4a30a9be2 = pre.k_121b7f3a3c * t_a04d698959;
+    let t_f1c6137839 = a2 * pre.k_8eecd56fc2 * t_528be931e9;
+    let t_d32eccbe0e = t_0a898b60f0 + t_3837e634e2 + t_d4a30a9be2 + t_f1c6137839;
+    let t_57f3cbe9ab = t_d32eccbe0e * xi7;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
     let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
     let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
     let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
-    let t_9c93250257 = pre.k_eb051bef70 * t_7062ff68c5;
     let t_b00550e8ff = pre.k_7b526f3bf5 * t_ed4c79fae9;
-    let t_c1d6ed0928 = pre.k_046a9ab027 * t_e221affcd3;
+    let t_6547e04789 = t_8bf37f2d74 + t_b00550e8ff;
+    let t_72a60e1a93 = t_6547e04789 * xi2;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
     let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
-    let t_17509556eb = pre.k_cb6b37f86e * t_252852f47a;
-    let t_438e4e5d2f = pre.k_da780225d3 * t_537a152262;
-    let t_edf93b27dc = t_17509556eb + t_438e4e5d2f;
-    let t_409ea48dcb = dxi2 * t_edf93b27dc;
     let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
     let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
     let t_fb6fe6d890 = pre.k_487f3a013d * t_76c675ad3b;
-    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
-    let t_8cc34b0e65 = t_3d2e5a5c1a + t_409ea48dcb + t_736e178806 + t_ead51ca75f
-        + t_fb6fe6d890 + t_ff4ddf4ceb;
-    let t_cd67867f1c = dxi2 * t_8cc34b0e65;
-    let t_d5eebb8eb8 = pre.k_828d0543b9 * t_bfae35a592;
-    let t_00a5289da6 = t_0e0bbe5ec6 + t_2bed9de74f + t_3253c9da6d + t_61908f832e
-        + t_6cce162380 + t_7f4dec416e + t_8bf37f2d74 + t_9c93250257 + t_b00550e8ff
-        + t_c1d6ed0928 + t_cd67867f1c + t_d5eebb8eb8;
-    let t_a83308a682 = t_00a5289da6 * xi2;
-    let t_aea14cb0cd = pre.k_f372ff01de * t_512b59daa8;
-    let t_d81c867ac3 = pre.k_0a429bc152 + t_aea14cb0cd;
-    let t_00ea92afdc = dxi3 * t_d81c867ac3;
-    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
-    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
-    let t_552a3b20bb = dxi4 * pre.k_897853979c;
-    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
-    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
-    let t_047a2e44fa = pre.k_52e1d1635d * t_a11aeac2db;
-    let t_82ec1458ee = pre.k_7a5e4dbd9c * t_682b3eb7a9;
-    let t_489fddd198 = t_047a2e44fa + t_82ec1458ee;
-    let t_a19f35af5c = t_489fddd198 * t_9aa300e6b8;
-    let t_6e6f419c3e = t_00ea92afdc + t_11c5011383 + t_453aed7290 + t_552a3b20bb
-        + t_5b030651f3 + t_9ec939f4ea + t_a19f35af5c;
-    let t_11343f4595 = t_6e6f419c3e * xi6;
+    let t_6b6b6c93da = t_3d2e5a5c1a + t_736e178806 + t_ead51ca75f + t_fb6fe6d890;
+    let t_08acbea6ef = t_6b6b6c93da * xi2;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_632502894c = pre.k_6943a47f24 * t_76c675ad3b;
+    let t_6eb07249f8 = pre.k_22e9afdf08 * t_2f509cf99d;
+    let t_d781e38f22 = dxi3 * pre.k_6e54a30748;
+    let t_2c552ac244 = t_6eb07249f8 + t_d781e38f22;
+    let t_643442cfe6 = t_2c552ac244 * t_72f1a8122e;
+    let t_cf57bae2dc = pre.k_d8ba559cea * t_09213051ef;
+    let t_efc7d966d8 = pre.k_cb6b37f86e * t_251dcef47a;
+    let t_5f35fd0acf = t_cf57bae2dc + t_efc7d966d8;
+    let t_6631e05974 = t_5f35fd0acf * xi7;
+    let t_5840119bef = pre.k_da780225d3 * t_536c3d2262;
+    let t_8571fb447f = pre.k_fd3975a4fd * t_38e09dee46;
+    let t_662dfcdb90 = t_5840119bef + t_8571fb447f;
+    let t_ec048b5964 = t_662dfcdb90 * xi6;
+    let t_8620def7e3 = t_6631e05974 + t_ec048b5964;
+    let t_800bbfb958 = dxi2 * t_8620def7e3;
+    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_ddc9ffaf32 = t_08acbea6ef + t_0e4ccc4ec0 + t_632502894c + t_643442cfe6
+        + t_800bbfb958 + t_a2f1c47163 + t_ce82c3f3f6;
+    let t_960f6fecdb = dxi2 * t_ddc9ffaf32;
+    let t_49e1613ae0 = pre.k_828d0543b9 * t_2c6f9a4b58;
+    let t_aeb33ce90b = a5 * pre.k_4d4260022d;
+    let t_b6ea0199f4 = t_49e1613ae0 + t_aeb33ce90b;
+    let t_a50df67285 = t_76dd43490b * t_b6ea0199f4;
+    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
+    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
+    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
+    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
+    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
+    let t_98811d6132 = t_76dd43490b * t_92318a27b2;
+    let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
+    let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
+    let t_9113aa91dd = a2 * pre.k_22d202062d * t_de331cf805;
+    let t_0f1f1ba106 = pre.k_f66cbe46fe * t_57ff7ce83b * xi2;
+    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
+    let t_6d826009d9 = t_0f1f1ba106 + t_7fbec6a92e;
+    let t_958d2e9305 = t_6d826009d9 * t_cf5445d804;
+    let t_ec556e2368 = pre.k_ed9c032ac9 * t_4a5e92ccd4;
+    let t_498676c24d = t_21f6123ec0 + t_4d8341ce60 + t_9113aa91dd + t_958d2e9305
+        + t_ec556e2368;
+    let t_b3a4774e34 = t_498676c24d * xi5;
+    let t_b9c54465b5 = a7 * pre.k_6928cb78f8;
     let t_0d20dfed24 = pre.k_3d5b94fdd4 * t_b7111342a4;
     let t_13fc1b1edd = dxi7 * pre.k_4be7921ca8;
     let t_1b565e7783 = pre.k_d5d41121dd * t_c0841cb6b5;
     let t_1e2e2bae4d = dxi4 * pre.k_897852979c;
-    let t_c45ecef6e6 = pre.k_7db41acdd6 * t_35b48f8606;
-    let t_3086f0d943 = pre.k_0a429cc152 + t_c45ecef6e6;
-    let t_27ac28c292 = dxi3 * t_3086f0d943;
-    let t_802649f6e2 = pre.k_14fa4e8587 * t_d566f91336;
-    let t_9489a46e2d = pre.k_97dd94f726 * t_4ea3d77297;
+    let t_409a2a56f5 = pre.k_7db41acdd6 * t_3d9383a898;
     let t_a209a7808f = dxi5 * pre.k_80af7bdf26;
-    let t_b9298505d7 = t_0d20dfed24 + t_13fc1b1edd + t_1b565e7783 + t_1e2e2bae4d
-        + t_27ac28c292 + t_802649f6e2 + t_9489a46e2d + t_a209a7808f;
-    let t_1ab5672c7d = t_b9298505d7 * xi7;
-    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
-    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
-    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
-    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
-    let t_1f8ae13b93 = pre.k_ee911655f4 * t_a11aeac2db;
-    let t_441b1fb89a = pre.k_c764c41791 * t_682b3eb7a9;
-    let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
-    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
-    let t_d7013f54d0 = t_1f8ae13b93 + t_441b1fb89a + t_cc81c44215 + t_e9f91d6175;
-    let t_09be5e5634 = t_2f5ada800b * t_d7013f54d0;
-    let t_360b132638 = pre.k_a3b4d95229 * t_5536191595;
-    let t_a5f3868bb3 = pre.k_158cf6efa8 * t_6ba4f820c9;
-    let t_4153eac155 = t_360b132638 + t_a5f3868bb3;
-    let t_b267376bea = t_4153eac155 * xi7;
-    let t_31b05319f8 = pre.k_47cdc87fd5 * t_4d06eebd6d;
-    let t_5c5b78d5bc = pre.k_b8b7a6575d * t_88a40cc08a;
-    let t_4e47f771e4 = t_31b05319f8 + t_5c5b78d5bc;
-    let t_fc4171df88 = t_4e47f771e4 * xi6;
-    let t_59b5ec7535 = t_b267376bea + t_fc4171df88;
-    let t_863909d3c9 = dxi2 * t_59b5ec7535;
-    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
-    let t_b0e6f20502 = dxi7 * pre.k_3463f8698a;
-    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
-    let t_e18550e38f = dxi6 * pre.k_3463f9698a;
-    let t_9fb77cf0f8 = pre.k_5047ff4bee * t_01acb724ac;
-    let t_4bd6fe5c94 = pre.k_0a4299c152 + t_9fb77cf0f8;
-    let t_f06a34047f = dxi3 * t_4bd6fe5c94;
-    let t_f4107b40f4 = pre.k_7f446e925c * t_33845286e0;
-    let t_5d6ac6402c = t_0622d728d9 + t_09be5e5634 + t_863909d3c9 + t_aef4370c5f
-        + t_b0e6f20502 + t_b77c9664f7 + t_e18550e38f + t_f06a34047f + t_f4107b40f4;
-    let t_8f54720f3d = t_5d6ac6402c * xi4;
-    let t_b05a84633d = pre.k_d7f672e7c3 * t_b6980a308b;
-    let t_cafe0c0b92 = pre.k_0a429ac152 + t_b05a84633d;
-    let t_13627ed316 = dxi3 * t_cafe0c0b92;
-    let t_19c60da935 = dxi4 * pre.k_897854979c;
-    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
-    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
-    let t_19824a4bae = pre.k_856c8728c4 * t_a11aeac2db;
-    let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
-    let t_8cfdc2482c = pre.k_9a4fa28079 * t_682b3eb7a9;
-    let t_f8a89e308e = t_19824a4bae + t_3a7c16b18f + t_8cfdc2482c;
-    let t_2f82b6ce76 = t_76dd43490b * t_f8a89e308e;
-    let t_0e46abe1c6 = pre.k_c57d487d9a * t_11752d8e88;
-    let t_356697331e = pre.k_78865ef8e0 * t_eab2e144cc;
-    let t_77c0222083 = t_0e46abe1c6 + t_356697331e;
-    let t_3fa51d2eaf = t_77c0222083 * xi7;
-    let t_546c3f6439 = pre.k_2593f49b6d * t_ee1e18070a;
-    let t_c0c2064698 = pre.k_1c31184f54 * t_3151dfbd16;
-    let t_bd3dcdec2f = t_546c3f6439 + t_c0c2064698;
-    let t_ab5ff39c0d = t_bd3dcdec2f * xi6;
-    let t_b6de084a3f = t_3fa51d2eaf + t_ab5ff39c0d;
-    let t_43c773a319 = dxi2 * t_b6de084a3f;
-    let t_afa08ea1c7 = dxi7 * pre.k_209fca3a34;
-    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
-    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
-    let t_5e165abcdc = t_13627ed316 + t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b
-        + t_2f82b6ce76 + t_43c773a319 + t_afa08ea1c7 + t_c5dfbe335c + t_e0958260ce;
-    let t_942233c378 = t_5e165abcdc * xi5;
+    let t_cd95a8067c = dxi3 * pre.k_0a429cc152;
+    let t_294c9a0313 = pre.k_14fa4e8587 * t_a11aeac2db;
+    let t_fcc4037e27 = pre.k_97dd94f726 * t_682b3eb7a9;
+    let t_7357e51647 = t_294c9a0313 + t_fcc4037e27;
+    let t_e712375d23 = t_7357e51647 * t_e3e5e22e2c;
+    let t_1b70b43dd3 = t_0d20dfed24 + t_13fc1b1edd + t_1b565e7783 + t_1e2e2bae4d
+        + t_409a2a56f5 + t_a209a7808f + t_cd95a8067c + t_e712375d23;
+    let t_8181e1f604 = t_1b70b43dd3 * xi7;
     let t_314e2f2b2a = pre.k_4c991c5c39 * t_534cc2d1dd;
     let t_e8dc84927b = pre.k_0be5982127 * t_b2c50dc993;
     let t_c30ef28dad = t_314e2f2b2a + t_e8dc84927b;
     let t_0547a8bb7e = t_16e26f6332 * t_c30ef28dad;
     let t_0eb2ad335a = dxi7 * pre.k_42f54c4b8e;
+    let t_12f0e21db3 = pre.k_eea046b540 * t_682b3eb7a9;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_84e1a6af99 = pre.k_2f04bb5341 * t_a11aeac2db;
+    let t_c8e3974995 = t_12f0e21db3 + t_159a0fe073 + t_779fe1a0b5 + t_7f0d192e64
+        + t_84e1a6af99;
+    let t_23ebd5d783 = t_511e3bff32 * t_c8e3974995;
     let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
-    let t_2d82800e1d = pre.k_deccd785d7 * t_8ed28504a0;
     let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
-    let t_4d7289453c = pre.k_00a47f11bc * t_6e17e32846;
     let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
-    let t_994932e0ca = pre.k_2f04bb5341 * t_59c7b9ac7a;
+    let t_5a9f92e103 = pre.k_00a47f11bc * t_f9530e4629;
     let t_6d6b1cd324 = pre.k_c0f31896f5 * t_7388532881;
     let t_a16d36c57e = pre.k_101b0cb771 * t_f8fc8046be;
     let t_fad3b440c9 = t_6d6b1cd324 + t_a16d36c57e;
@@ -39438,19 +40004,10 @@ pub fn accelerated<T: Real>(
     let t_5c5a22b360 = t_e8f4a5e8f0 * xi6;
     let t_9c12f894ed = t_5a30122337 + t_5c5a22b360;
     let t_9b4b0c7333 = dxi2 * t_9c12f894ed;
-    let t_b1cf80cdf9 = pre.k_eea046b540 * t_c866556bba;
-    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
-    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
-    let t_b3e768f01c = dxi3 * t_aeafe1c9e3;
-    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
-    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
-    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
-    let t_c7fa87705e = t_16e6036332 * t_e8968f9777;
-    let t_ddfe23e235 = pre.k_a4b5a1dabe * t_5e2f963aa1;
-    let t_af24e4cde9 = t_0547a8bb7e + t_0eb2ad335a + t_249d2a31f1 + t_2d82800e1d
-        + t_3d47587eef + t_4d7289453c + t_533c2375b6 + t_994932e0ca + t_9b4b0c7333
-        + t_b1cf80cdf9 + t_b3e768f01c + t_c7fa87705e + t_ddfe23e235;
-    let t_9e43beb9b0 = t_af24e4cde9 * xi3;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_9d3d2ceb83 = t_0547a8bb7e + t_0eb2ad335a + t_23ebd5d783 + t_249d2a31f1
+        + t_3d47587eef + t_533c2375b6 + t_5a9f92e103 + t_9b4b0c7333 + t_e0eaa11971;
+    let t_bab4c12640 = t_9d3d2ceb83 * xi3;
     let t_d7689f18b5 = pre.k_d4d6f6c489 * t_e3e5e22e2c;
     let t_60381990df = pre.k_4619b61fe5 + t_d7689f18b5;
     let t_00675e4d04 = t_60381990df * xi7;
@@ -39469,7 +40026,33 @@ pub fn accelerated<T: Real>(
     let t_2658ca09dc = t_00675e4d04 + t_31560a8072 + t_321d681e2c + t_96eb979829
         + t_be580423d9;
     let t_bfda9c5e60 = dxi1 * t_2658ca09dc;
-    let t_e33d977131 = pre.k_4084e373c0 * t_16ec8f6332;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
+    let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
+    let t_2e7470d44b = pre.k_07296c7873 * t_234e2f9449;
+    let t_19824a4bae = pre.k_856c8728c4 * t_a11aeac2db;
+    let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
+    let t_8cfdc2482c = pre.k_9a4fa28079 * t_682b3eb7a9;
+    let t_f8a89e308e = t_19824a4bae + t_3a7c16b18f + t_8cfdc2482c;
+    let t_2f82b6ce76 = t_76dd43490b * t_f8a89e308e;
+    let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
+    let t_0e46abe1c6 = pre.k_c57d487d9a * t_11752d8e88;
+    let t_356697331e = pre.k_78865ef8e0 * t_eab2e144cc;
+    let t_77c0222083 = t_0e46abe1c6 + t_356697331e;
+    let t_3fa51d2eaf = t_77c0222083 * xi7;
+    let t_546c3f6439 = pre.k_2593f49b6d * t_ee1e18070a;
+    let t_c0c2064698 = pre.k_1c31184f54 * t_3151dfbd16;
+    let t_bd3dcdec2f = t_546c3f6439 + t_c0c2064698;
+    let t_ab5ff39c0d = t_bd3dcdec2f * xi6;
+    let t_b6de084a3f = t_3fa51d2eaf + t_ab5ff39c0d;
+    let t_43c773a319 = dxi2 * t_b6de084a3f;
+    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
+    let t_afa08ea1c7 = dxi7 * pre.k_209fca3a34;
+    let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
+    let t_4615ada75b = t_19c60da935 + t_1ceb4ad76f + t_2e7470d44b + t_2f82b6ce76
+        + t_31296ab6a6 + t_43c773a319 + t_4b8f342cbc + t_afa08ea1c7 + t_c5dfbe335c
+        + t_e0958260ce;
+    let t_c2387e7842 = t_4615ada75b * xi5;
     let t_5ec984125d = pre.k_6cab1a38ad * t_a7738274a8;
     let t_9c83dcde37 = pre.k_6cf9eb849d * t_2e2eaf46f7;
     let t_d7f31f8cfd = pre.k_a5fa572a14 * t_f3143be0ef;
@@ -39477,144 +40060,262 @@ pub fn accelerated<T: Real>(
     let t_d90c930906 = t_977f5d8342 * xi7;
     let t_e6acb25b14 = t_5ec984125d + t_d90c930906;
     let t_9ad5d78e00 = t_e6acb25b14 * xi6;
+    let t_dbd41c1e05 = pre.k_4084e373c0 * xi2;
     let t_eeaaa6e641 = pre.k_93009ee8cb * t_69548232f0;
-    let t_266966d0f9 = pre.k_2298ff7f80 + t_9ad5d78e00 + t_eeaaa6e641;
-    let t_ec7b8e5d96 = dxi2 * t_266966d0f9;
-    let t_dd4d6bc6dd = t_11343f4595 + t_1ab5672c7d + t_8f54720f3d + t_942233c378
-        + t_9e43beb9b0 + t_bfda9c5e60 + t_e33d977131 + t_ec7b8e5d96;
-    let t_ac2c9aee30 = dxi1 * t_dd4d6bc6dd;
-    let t_b9c54465b5 = a7 * pre.k_6928cb78f8;
-    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
-    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
-    let t_27ad034923 = pre.k_fd3975a4fd * t_537a152262;
-    let t_98b727079d = pre.k_d8ba559cea * t_252852f47a;
-    let t_1d12f859f1 = t_27ad034923 + t_98b727079d;
-    let t_5c274d9ba1 = dxi2 * t_1d12f859f1;
-    let t_632502894c = pre.k_6943a47f24 * t_76c675ad3b;
-    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
-    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
-    let t_46b85db061 = t_0e4ccc4ec0 + t_36f879bebb + t_5c274d9ba1 + t_632502894c
-        + t_a2f1c47163 + t_ce82c3f3f6;
-    let t_bab31f0bee = dxi2 * t_46b85db061;
-    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
-    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
-    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
-    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
-    let t_66c03fd47b = pre.k_88e0bb3172 * t_821cd16c3e;
-    let t_5585199d9e = pre.k_802d472999 + t_66c03fd47b;
-    let t_764f4b3476 = t_5585199d9e * xi7;
-    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
-    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
-    let t_7894525506 = t_09812b8cca * xi4;
-    let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
-    let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
-    let t_c4d567a22c = t_4fb012ee06 * xi6;
-    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
-    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
-    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
-    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
-    let t_eb728b6131 = t_3b4fc251a6 + t_64a15e64dc + t_764f4b3476 + t_7894525506
-        + t_c4d567a22c + t_f701bf0ba0 + t_f9bbb2deca;
-    let t_0730a06448 = t_eb728b6131 * xi4;
-    let t_435b3e4448 = pre.k_754b13c2af * t_12e10fd08c;
-    let t_0d093f99e8 = pre.k_43419d35d9 * t_e3e5e22e2c;
-    let t_78d23ba52d = pre.k_2d054bcde9 + t_0d093f99e8;
-    let t_90fce5b595 = t_609dea5a76 * t_78d23ba52d;
-    let t_1932e4ee5a = pre.k_564098a993 * t_3b1d643d5a;
-    let t_a9219f8983 = pre.k_5ae8c8fe9d + t_1932e4ee5a;
-    let t_c4077fb2a4 = t_a9219f8983 * xi7;
-    let t_dfb8ce9834 = pre.k_0fa14b1d3b * t_8693a5ec29;
-    let t_2e8b0b794e = t_435b3e4448 + t_90fce5b595 + t_c4077fb2a4 + t_dfb8ce9834;
-    let t_3295e8bf40 = t_2e8b0b794e * xi7;
-    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
-    let t_42b047cb6f = pre.k_e5e6e35422 * t_609dea5a76;
-    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
-    let t_00a5ae6a23 = pre.k_6bcef97916 + t_0c8cbff16e + t_42b047cb6f + t_4b238cf844;
-    let t_392cb9f717 = t_00a5ae6a23 * xi2;
-    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
-    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
-    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
-    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
-    let t_331870a1b0 = t_4a34ec7c2d * xi5;
-    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
-    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
-    let t_44c3365bab = t_32b46e131b * xi6;
-    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
-    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
-    let t_45498583f6 = t_c7790ba50a * xi3;
-    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
-    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
-    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
-    let t_7ca83f6601 = pre.k_3eb467cf7f * t_511e3bff32;
-    let t_222a992773 = pre.k_51f9d5c017 + t_7ca83f6601;
-    let t_7a597253de = t_222a992773 * t_8693a5ec29;
-    let t_ea7bca9616 = pre.k_f2e3bd6340 * t_35b48f8606;
-    let t_7ee487a2f8 = pre.k_086f16185d + t_ea7bca9616;
-    let t_bb0c51ee54 = t_7ee487a2f8 * xi7;
-    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
-    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
-    let t_fbeccdbfdb = t_d28f868e71 * xi4;
-    let t_1ddb77d3ba = t_331870a1b0 + t_44c3365bab + t_45498583f6 + t_4bdf82175c
-        + t_7a597253de + t_bb0c51ee54 + t_fbeccdbfdb;
-    let t_db71579ef4 = t_1ddb77d3ba * xi3;
-    let t_2fe1bd7991 = pre.k_0f8194cd6c * t_a6012728c0;
-    let t_dfd83803e6 = pre.k_15d18dba2c * t_9aa300e6b8;
-    let t_db1ae42420 = pre.k_91e62c3743 + t_dfd83803e6;
-    let t_402e82323c = t_609dea5a76 * t_db1ae42420;
-    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
-    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
-    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
-    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
-    let t_f8abe67d19 = pre.k_3430a897b7 * t_d2c3a0d022;
-    let t_d191eaa741 = t_2fe1bd7991 + t_402e82323c + t_6b176e0ee5 + t_be2e43979f
-        + t_f8abe67d19;
-    let t_db74bc3c41 = t_d191eaa741 * xi6;
-    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
-    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
-    let t_000055329f = t_08ce1aeb28 * xi5;
-    let t_12a806d682 = pre.k_f492ffefd3 * t_53c63fb2ac;
-    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
-    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
-    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
-    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
-    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
-    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
-    let t_660fbe7aeb = t_71f02fd511 * xi6;
-    let t_a41a9aa071 = pre.k_987cc7cae7 * t_977203bbc0;
-    let t_7c124180ef = pre.k_58b089550a + t_a41a9aa071;
-    let t_d3a4bb8398 = t_7c124180ef * xi7;
-    let t_d83fff82ff = t_000055329f + t_12a806d682 + t_2bc94f1043 + t_34bed754a4
-        + t_660fbe7aeb + t_d3a4bb8398;
-    let t_e45ee77e89 = t_d83fff82ff * xi5;
-    let t_26999e75e6 = pre.k_6928cd78f8 + t_0730a06448 + t_3295e8bf40 + t_392cb9f717
-        + t_4c52e10641 + t_4c67a18101 + t_db71579ef4 + t_db74bc3c41 + t_e45ee77e89;
-    let t_d1d948bf23 = a1 * t_26999e75e6;
+    let t_28b496c4c3 = pre.k_2298ff7f80 + t_9ad5d78e00 + t_dbd41c1e05 + t_eeaaa6e641;
+    let t_c5ffd03abd = dxi2 * t_28b496c4c3;
+    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
+    let t_41d4d9f1b1 = pre.k_f372ff01de * t_919c686cf8;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
+    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
+    let t_1c0688234b = pre.k_7a5e4dbd9c * t_b91853a22c;
+    let t_818906414d = pre.k_b28c0e6c9a + t_1c0688234b;
+    let t_e7cbcbc9fe = dxi6 * t_818906414d;
+    let t_fea24df751 = pre.k_52e1d1635d * t_8504373460;
+    let t_f97620b7d1 = t_11c5011383 + t_41d4d9f1b1 + t_453aed7290 + t_552a3b20bb
+        + t_5b030651f3 + t_e1f77855c1 + t_e7cbcbc9fe + t_fea24df751;
+    let t_e93226e6b7 = t_f97620b7d1 * xi6;
+    let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
+    let t_5bcae80dab = pre.k_e808864492 * t_5cedd1b435;
+    let t_e54d064712 = pre.k_cc1f76483e * t_c8802e183d;
+    let t_d00967ba88 = t_5bcae80dab + t_e54d064712;
+    let t_0622d728d9 = t_16e26f6332 * t_d00967ba88;
+    let t_097ba67d30 = pre.k_7f446e925c * t_a747c8f8ba;
+    let t_1f8ae13b93 = pre.k_ee911655f4 * t_a11aeac2db;
+    let t_441b1fb89a = pre.k_c764c41791 * t_682b3eb7a9;
+    let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
+    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
+    let t_d7013f54d0 = t_1f8ae13b93 + t_441b1fb89a + t_cc81c44215 + t_e9f91d6175;
+    let t_09be5e5634 = t_2f5ada800b * t_d7013f54d0;
+    let t_03ac5c6349 = pre.k_a4e43e02d3 * t_d3e215357f;
+    let t_c1b4666ae8 = pre.k_cdd61b64e3 * t_17be75db08;
+    let t_e8968f9777 = t_03ac5c6349 + t_c1b4666ae8;
+    let t_0daab4b1ac = t_16e96b6332 * t_e8968f9777;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
+    let t_360b132638 = pre.k_a3b4d95229 * t_5536191595;
+    let t_a5f3868bb3 = pre.k_158cf6efa8 * t_6ba4f820c9;
+    let t_4153eac155 = t_360b132638 + t_a5f3868bb3;
+    let t_b267376bea = t_4153eac155 * xi7;
+    let t_31b05319f8 = pre.k_47cdc87fd5 * t_4d06eebd6d;
+    let t_5c5b78d5bc = pre.k_b8b7a6575d * t_88a40cc08a;
+    let t_4e47f771e4 = t_31b05319f8 + t_5c5b78d5bc;
+    let t_fc4171df88 = t_4e47f771e4 * xi6;
+    let t_59b5ec7535 = t_b267376bea + t_fc4171df88;
+    let t_863909d3c9 = dxi2 * t_59b5ec7535;
+    let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
+    let t_b0e6f20502 = dxi7 * pre.k_3463f8698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
+    let t_e18550e38f = dxi6 * pre.k_3463f9698a;
+    let t_136a57f2fb = t_05c3ca22e4 + t_0622d728d9 + t_097ba67d30 + t_09be5e5634
+        + t_0daab4b1ac + t_7fabbaf34b + t_863909d3c9 + t_aef4370c5f + t_b0e6f20502
+        + t_b77c9664f7 + t_e18550e38f;
+    let t_f3241371c3 = t_136a57f2fb * xi4;
+    let t_c62fa8ca80 = t_8181e1f604 + t_bab4c12640 + t_bfda9c5e60 + t_c2387e7842
+        + t_c5ffd03abd + t_e93226e6b7 + t_f3241371c3;
+    let t_c2ace2a350 = dxi1 * t_c62fa8ca80;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
     let t_f63569bfbf = a6 * pre.k_6928ca78f8;
     let t_fa9e3c9b5b = pre.k_e13f7fb9f1 * t_ed4c79fae9;
-    let t_0009f90bd6 = pre.k_eb946c6997 * t_511e3bff32;
-    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
-    let t_5c3963a36d = t_0009f90bd6 + t_53eaff1246;
-    let t_42fc805c39 = a2 * t_5c3963a36d;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
-    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
-    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
-    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
-    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
-    let t_7ffb9e9afe = pre.k_91e26b9072 * t_f15017cccb;
-    let t_e3bc3669f4 = pre.k_df31990eb9 * t_5adf8a1a4c;
-    let t_8db1b38155 = t_42fc805c39 + t_4e08e6ce1a + t_7ffb9e9afe + t_e3bc3669f4;
-    let t_ffea82f0b4 = t_8db1b38155 * xi3;
-    let t_384bbfe6f7 = t_00fb5bcb94 + t_049884b0b6 + t_29e01994d2 + t_42adefeca3
-        + t_468b53b9e9 + t_50018b2327 + t_654b133a0b + t_6aeb7e4348 + t_72a111c31a
-        + t_73222d292c + t_75d28f5fe9 + t_a83308a682 + t_ac2c9aee30 + t_b9c54465b5
-        + t_bab31f0bee + t_d1d948bf23 + t_e434669e16 + t_f63569bfbf + t_fa9e3c9b5b
-        + t_ffea82f0b4;
-    let cylinder_force = t_0e8d7310d2;
-    let pivot_force_along_ramp = t_727693505b;
-    let pivot_force_normal = t_384bbfe6f7;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let t_8ff093209b = t_0006b835c8 + t_00fb5bcb94 + t_099dd962f8 + t_226ea1dbd3
+        + t_32b148183e + t_375954b58f + t_3c9491ffa8 + t_50018b2327 + t_57f3cbe9ab
+        + t_674c22a40f + t_72a60e1a93 + t_75d28f5fe9 + t_960f6fecdb + t_a50df67285
+        + t_b3a4774e34 + t_b9c54465b5 + t_c2ace2a350 + t_e434669e16 + t_f63569bfbf
+        + t_fa9e3c9b5b;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_9777e530bc = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec
+        + t_f016c72b94;
+    let t_b6277ab990 = t_4169bae1ff * t_9777e530bc;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_f7d3db88c3 = t_00ef604a60 + t_63d26a1b4b + t_94ce39da06 + t_b6277ab990
+        + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_09de78af00 = pre.k_89ba93d26c * t_f7d3db88c3;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_80a7f0ce5d = pre.k_d46b12344f * t_4169bae1ff * xi7;
+    let t_c91d7e02c6 = t_576f448a27 + t_80a7f0ce5d;
+    let t_0dadd2eb66 = pre.k_89ba8ed26c * t_c91d7e02c6;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_4f60db1044 = a2 * pre.k_9795238b7d * t_528be931e9 * xi7;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_f71ae34677 = pre.k_bdf082fa1a * t_e3e5e22e2c * xi7;
+    let t_01c294cf89 = t_16732da82d + t_698c11f8a5 + t_bac7b11b04 + t_d9704c0fb4
+        + t_f71ae34677;
+    let t_8a3155abb2 = dxi1 * t_01c294cf89;
+    let t_b426393e7d = t_60dd1e0729 + t_8a3155abb2;
+    let t_7afc8a103c = dxi1 * t_b426393e7d;
+    let t_9235fdbe0c = a7 * pre.k_654a1270e3 * t_e3e5e22e2c;
+    let t_4c1b73bfc8 = pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_65541b04fd = pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_96e1bf9694 = pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_669554fadb = t_4c1b73bfc8 + t_65541b04fd + t_96e1bf9694 + t_f4f79ade69;
+    let t_96486a9047 = a2 * t_669554fadb;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_cda5d2848f = dxi7 * pre.k_abb40638ca * t_528be931e9;
+    let t_09264fa4bd = pre.k_208a255969 * t_09213051ef * xi7;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_cf72dea50b = t_09264fa4bd + t_0d74a35cca + t_3f7cb28b2e + t_558be77e94
+        + t_5bed59671c;
+    let t_e6d8b96e02 = dxi2 * t_cf72dea50b;
+    let t_35123434b9 = t_3fc81b81bd + t_75c3572d5b + t_85c55b2f85 + t_ba469cf51a
+        + t_cda5d2848f + t_e6d8b96e02;
+    let t_e54c06b989 = dxi2 * t_35123434b9;
+    let t_e3540d75ca = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_319985a0c7
+        + t_4f60db1044 + t_7afc8a103c + t_9235fdbe0c + t_96486a9047 + t_c4807a7fab
+        + t_defe8c6c28 + t_e54c06b989;
+    let t_3a0353de81 = rocket_beyond_section0 * t_e3540d75ca;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_47ebae7671 = pre.k_89ba91d26c * t_489e80f645;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_52bb0c0a5c = pre.k_89ba90d26c * t_f56211ca3b;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_0406cf2959 = t_abe8de9d44 + t_f3a19917e1;
+    let t_b1c774c663 = t_0406cf2959 * t_4169bae1ff;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_3f742b0ff6 = t_5893e442d5 + t_b1c774c663 + t_fe1a0574a8;
+    let t_9bde38a66a = pre.k_89ba8dd26c * t_3f742b0ff6;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_159c84e9ef = t_14a8840ba8 + t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b
+        + t_bccb9a85b6;
+    let t_4baab7c49b = t_159c84e9ef * t_4169bae1ff;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_69deeee447 = t_26235bb835 + t_3c2d325a17 + t_4baab7c49b + t_9e40e933eb
+        + t_c80b1196be + t_db95bcf70f - a1;
+    let t_c903e7b335 = pre.k_89ba92d26c * t_69deeee447;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_7d3f875ad4 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6;
+    let t_dde69c311e = t_4169bae1ff * t_7d3f875ad4;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_15c8012ebf = t_6b60adccd7 + t_dde69c311e + t_e0038cfa6a + t_e8b0681467;
+    let t_f3686d5b5d = pre.k_89ba8cd26c * t_15c8012ebf;
+    let t_6d8cde5067 = t_09de78af00 + t_0dadd2eb66 + t_2b14c93b40 + t_3a0353de81
+        + t_47ebae7671 + t_52bb0c0a5c + t_9bde38a66a + t_c903e7b335 + t_f3686d5b5d;
+    let t_275407be4c = pre.k_6232c899f4 * t_3f742b0ff6;
+    let t_8fea712233 = pre.k_addf012ab4 * t_3a0353de81;
+    let t_919a4a0a98 = pre.k_6232ce99f4 * t_f7d3db88c3;
+    let t_a905a34eef = pre.k_6232cc99f4 * t_489e80f645;
+    let t_bc08282132 = pre.k_6232c799f4 * t_15c8012ebf;
+    let t_cecb711325 = pre.k_6232c999f4 * t_c91d7e02c6;
+    let t_d44524d0a8 = pre.k_6232cb99f4 * t_f56211ca3b;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_e7f911e173 = pre.k_6232cd99f4 * t_69deeee447;
+    let t_110b8b8632 = t_275407be4c + t_8fea712233 + t_919a4a0a98 + t_a905a34eef
+        + t_bc08282132 + t_cecb711325 + t_d44524d0a8 + t_d581bf97bc + t_e7f911e173;
+    let t_011c3ac376 = pre.k_9892cc6f03 * t_489e80f645;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3e415a471a = pre.k_387f2947f0 * t_69deeee447;
+    let t_581b376ab7 = pre.k_387f2e47f0 * t_3f742b0ff6;
+    let t_59a6cffa04 = pre.k_387f2847f0 * t_f7d3db88c3;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_ab63aa0826 = pre.k_387f2d47f0 * t_c91d7e02c6;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_d3c8ea626f = pre.k_73c6506d0c * t_e3540d75ca * xi2;
+    let t_e232681dc0 = pre.k_387f2f47f0 * t_15c8012ebf;
+    let t_05230f97e9 = t_1f552d6cb7 + t_3e415a471a + t_581b376ab7 + t_59a6cffa04
+        + t_6eb7a532b8 + t_ab63aa0826 + t_adf54a0b3a + t_d3c8ea626f + t_e232681dc0;
+    let t_2707725f51 = pre.k_9892c96f03 * t_69deeee447;
+    let t_671c5e6cce = pre.k_9892ca6f03 * t_f7d3db88c3;
+    let t_76d6485242 = pre.k_9892c76f03 * t_15c8012ebf;
+    let t_8b12ede543 = rocket_beyond_section1_step * t_e3540d75ca;
+    let t_a17457732e = pre.k_9892cb6f03 * t_f56211ca3b;
+    let t_ba6152b0e6 = pre.k_9892c56f03 * t_c91d7e02c6;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_ee727116d1 = pre.k_9892c86f03 * t_3f742b0ff6;
+    let t_15156abf96 = t_011c3ac376 + t_05230f97e9 + t_2707725f51 + t_671c5e6cce
+        + t_76d6485242 + t_8b12ede543 + t_a17457732e + t_ba6152b0e6 + t_ce8a84c08a
+        + t_ee727116d1;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_698104406d = pre.k_42bcd23e6b * t_c91d7e02c6;
+    let t_91b9496bb8 = pre.k_42bcd03e6b * t_15c8012ebf;
+    let t_95bcf0a8ea = pre.k_42bccc3e6b * t_f56211ca3b;
+    let t_ab902a530c = pre.k_42bccf3e6b * t_3f742b0ff6;
+    let t_afb4988cba = rocket_beyond_section0_step * t_e3540d75ca;
+    let t_b75143a91f = pre.k_42bccd3e6b * t_f7d3db88c3;
+    let t_b8326cb1dd = pre.k_42bccb3e6b * t_489e80f645;
+    let t_e6d56246de = pre.k_42bcce3e6b * t_69deeee447;
+    let t_44eebcff9f = t_05230f97e9 + t_5cb2833310 + t_698104406d + t_91b9496bb8
+        + t_95bcf0a8ea + t_ab902a530c + t_afb4988cba + t_b75143a91f + t_b8326cb1dd
+        + t_e6d56246de;
+    let t_1243ba8f2f = pre.k_45a1d5e6db * t_15c8012ebf;
+    let t_324c4a5716 = pre.k_45a1d4e6db * t_3f742b0ff6;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_4d95a62d25 = pre.k_45a1dae6db * t_f7d3db88c3;
+    let t_64e965a1e0 = pre.k_45a1dbe6db * t_69deeee447;
+    let t_6985268a31 = pre.k_45a1d7e6db * t_c91d7e02c6;
+    let t_7d6fa8c784 = pre.k_45a1d9e6db * t_f56211ca3b;
+    let t_db087d202c = pre.k_45a1d8e6db * t_489e80f645;
+    let t_ba36cf831e = t_1243ba8f2f + t_324c4a5716 + t_407d914a64 + t_4d95a62d25
+        + t_64e965a1e0 + t_6985268a31 + t_7d6fa8c784 + t_afb4988cba + t_db087d202c;
+    let cylinder_force = t_ae41d9afe1;
+    let pivot_force_along_ramp = t_d6afea2bc2;
+    let pivot_force_normal = t_8ff093209b;
+    let ramp_bending_moment_at_support = t_6d8cde5067;
+    let ramp_bending_stress_at_support = t_110b8b8632;
+    let ramp_shear_force_at_pivot = t_15156abf96;
+    let ramp_shear_force_below_support = t_44eebcff9f;
+    let ramp_shear_force_above_support = t_ba36cf831e;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -39642,195 +40343,523 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 198 per call (438 hoisted to `Prepared::new`; 1833 in the expression trees before elimination).
+///Total ops: 615 per call (1405 hoisted to `Prepared::new`; 4216 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
     let xi5 = q[5];
     let xi6 = q[6];
     let xi7 = q[7];
-    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_6b42eb8ea6 = t_18d2a1755e + t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af
-        + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_b9aa76d16c = t_0b5c569022 + t_1e6c678dd5 + t_8415bf8735 + t_b018f89da4
-        + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_fbbf323598 = t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1 + t_e844a24b05
-        + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
-    let t_e47c8ba246 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b
-        + t_ed70f382c8;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_6a104630ef = pre.k_779b725cf6 * xi7;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_698b9a4e68 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
-        + t_dd79fd8190;
-    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_6d84b31642 = t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94 + t_f4417cff39
-        + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_5afd20b34b = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
-        + t_90b116b188;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_cf65759671 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_9f8798b6b9
-        + t_dbee9a58ad;
-    let t_190b26c84b = pre.k_64ded10da2 * xi7;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_8fbf4c8532 = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
-        + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_f207ae9c57 = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_d8ef4a4113
-        + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_95164ac3ec = pre.k_fe87149fed * xi7;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_088ad1dd7f = t_84a277091c + t_95164ac3ec + t_a5bd42b05c + t_e59d328b6b
-        + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_9a3621e06b = pre.k_addcb6737e * xi7;
-    let t_9fceba8076 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68
-        + t_9a3621e06b;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_d90f9c265f = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
-        + t_768f46e49e;
-    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_a14f1ea0ef = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
-        + t_d55c126845;
-    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_6ee0e80816 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
-        + t_b4dd17c3f1;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
-    let t_150a53fc7c = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
-        + t_d5aecb602d;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_c998c791f3 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_b7f6fa280b
-        + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_82488c7853 = t_175803d8e8 + t_43690ae250 + t_b7b71efb56 + t_ccc6cd9426
-        + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_aa060426e1 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_d9c3be2d78
-        + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
-    let t_f3f81454da = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef
-        + t_ffdc62ed16;
-    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4f13f41c26 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
-        + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_2822f2271e = pre.k_6736da9731 * xi7;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_dc46f36c0c = t_12d63b16bb + t_2822f2271e + t_a7d81a4389 + t_c2bbb4bbcc
-        + t_db12fbac09;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let dxi7 = v[7];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let a7 = a[7];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_246d50b449 = pre.k_29b82d8757 * t_489e80f645;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_56cae87782 = pre.k_29b82e8757 * t_f56211ca3b;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_7d3f875ad4 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6;
+    let t_dde69c311e = t_4169bae1ff * t_7d3f875ad4;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_15c8012ebf = t_6b60adccd7 + t_dde69c311e + t_e0038cfa6a + t_e8b0681467;
+    let t_80144eb5cc = pre.k_29b8328757 * t_15c8012ebf;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_159c84e9ef = t_14a8840ba8 + t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b
+        + t_bccb9a85b6;
+    let t_4baab7c49b = t_159c84e9ef * t_4169bae1ff;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_69deeee447 = t_26235bb835 + t_3c2d325a17 + t_4baab7c49b + t_9e40e933eb
+        + t_c80b1196be + t_db95bcf70f - a1;
+    let t_c25d23cd8b = pre.k_29b8308757 * t_69deeee447;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_9777e530bc = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec
+        + t_f016c72b94;
+    let t_b6277ab990 = t_4169bae1ff * t_9777e530bc;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_f7d3db88c3 = t_00ef604a60 + t_63d26a1b4b + t_94ce39da06 + t_b6277ab990
+        + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_c42432dc58 = pre.k_29b82f8757 * t_f7d3db88c3;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_4f678147f2 = pre.k_098888a1bb * xi2;
+    let t_59a295c577 = pre.k_09888ba1bb + t_4f678147f2;
+    let t_f2e06e2d17 = t_59a295c577 * xi2;
+    let t_994294f585 = pre.k_09888aa1bb + t_f2e06e2d17;
+    let t_7326c6ebee = t_994294f585 * xi2;
+    let t_1bd4b13744 = pre.k_03f6dbe848 + t_7326c6ebee;
+    let t_29579d6c51 = t_1bd4b13744 * xi2;
+    let t_528be931e9 = pre.k_68ee815046 + t_29579d6c51;
+    let t_4f60db1044 = a2 * pre.k_9795238b7d * t_528be931e9 * xi7;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_04841ba349 = pre.k_aa564778eb * xi2;
+    let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
+    let t_030fc71da4 = t_197b05bf89 * xi2;
+    let t_319dd7597e = pre.k_aa564178eb + t_030fc71da4;
+    let t_dfcc434f1c = t_319dd7597e * xi2;
+    let t_d2040cdb18 = pre.k_de98da232e + t_dfcc434f1c;
+    let t_9aa300e6b8 = t_d2040cdb18 * xi2;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_cee42f8400 = pre.k_598d0c7b41 * xi2;
+    let t_e1485c8277 = pre.k_598d0b7b41 + t_cee42f8400;
+    let t_93ac0103af = t_e1485c8277 * xi2;
+    let t_88ba2c63fe = pre.k_598d067b41 + t_93ac0103af;
+    let t_6a55d9e8e9 = t_88ba2c63fe * xi2;
+    let t_435e81b230 = pre.k_598d057b41 + t_6a55d9e8e9;
+    let t_563b774571 = t_435e81b230 * xi2;
+    let t_4177fee9eb = pre.k_795bb67e4d + t_563b774571;
+    let t_e3e5e22e2c = t_4177fee9eb * xi2;
+    let t_f71ae34677 = pre.k_bdf082fa1a * t_e3e5e22e2c * xi7;
+    let t_01c294cf89 = t_16732da82d + t_698c11f8a5 + t_bac7b11b04 + t_d9704c0fb4
+        + t_f71ae34677;
+    let t_8a3155abb2 = dxi1 * t_01c294cf89;
+    let t_b426393e7d = t_60dd1e0729 + t_8a3155abb2;
+    let t_7afc8a103c = dxi1 * t_b426393e7d;
+    let t_9235fdbe0c = a7 * pre.k_654a1270e3 * t_e3e5e22e2c;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
+    let t_4c1b73bfc8 = pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_65541b04fd = pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_96e1bf9694 = pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_669554fadb = t_4c1b73bfc8 + t_65541b04fd + t_96e1bf9694 + t_f4f79ade69;
+    let t_96486a9047 = a2 * t_669554fadb;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_cda5d2848f = dxi7 * pre.k_abb40638ca * t_528be931e9;
+    let t_23fbd967ba = pre.k_7af3187e76 * xi2;
+    let t_2ca525bf6d = pre.k_7af3177e76 + t_23fbd967ba;
+    let t_892f4b862b = t_2ca525bf6d * xi2;
+    let t_c7032015da = pre.k_fe49a3f916 + t_892f4b862b;
+    let t_d98574be74 = t_c7032015da * xi2;
+    let t_09213051ef = pre.k_910458df95 + t_d98574be74;
+    let t_09264fa4bd = pre.k_208a255969 * t_09213051ef * xi7;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_cf72dea50b = t_09264fa4bd + t_0d74a35cca + t_3f7cb28b2e + t_558be77e94
+        + t_5bed59671c;
+    let t_e6d8b96e02 = dxi2 * t_cf72dea50b;
+    let t_35123434b9 = t_3fc81b81bd + t_75c3572d5b + t_85c55b2f85 + t_ba469cf51a
+        + t_cda5d2848f + t_e6d8b96e02;
+    let t_e54c06b989 = dxi2 * t_35123434b9;
+    let t_e3540d75ca = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_319985a0c7
+        + t_4f60db1044 + t_7afc8a103c + t_9235fdbe0c + t_96486a9047 + t_c4807a7fab
+        + t_defe8c6c28 + t_e54c06b989;
+    let t_ce45e33ec8 = rocket_beyond_section2 * t_e3540d75ca;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_80a7f0ce5d = pre.k_d46b12344f * t_4169bae1ff * xi7;
+    let t_c91d7e02c6 = t_576f448a27 + t_80a7f0ce5d;
+    let t_de845c271a = pre.k_29b8348757 * t_c91d7e02c6;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_0406cf2959 = t_abe8de9d44 + t_f3a19917e1;
+    let t_b1c774c663 = t_0406cf2959 * t_4169bae1ff;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_3f742b0ff6 = t_5893e442d5 + t_b1c774c663 + t_fe1a0574a8;
+    let t_e0dee3922d = pre.k_29b8318757 * t_3f742b0ff6;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3e415a471a = pre.k_387f2947f0 * t_69deeee447;
+    let t_581b376ab7 = pre.k_387f2e47f0 * t_3f742b0ff6;
+    let t_59a6cffa04 = pre.k_387f2847f0 * t_f7d3db88c3;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_ab63aa0826 = pre.k_387f2d47f0 * t_c91d7e02c6;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_d3c8ea626f = pre.k_73c6506d0c * t_e3540d75ca * xi2;
+    let t_e232681dc0 = pre.k_387f2f47f0 * t_15c8012ebf;
+    let t_05230f97e9 = t_1f552d6cb7 + t_3e415a471a + t_581b376ab7 + t_59a6cffa04
+        + t_6eb7a532b8 + t_ab63aa0826 + t_adf54a0b3a + t_d3c8ea626f + t_e232681dc0;
+    let t_e84ce4333d = pre.k_dd139a4452 * t_05230f97e9;
+    let t_8d2312d77b = t_246d50b449 + t_56cae87782 + t_80144eb5cc + t_8c19c4b402
+        + t_c25d23cd8b + t_c42432dc58 + t_ce45e33ec8 + t_de845c271a + t_e0dee3922d
+        + t_e84ce4333d;
+    let t_2cd190841c = pre.k_21bc66bd13 * t_69deeee447;
+    let t_5dcca2b062 = pre.k_21bc67bd13 * t_f7d3db88c3;
+    let t_920c9e68c7 = pre.k_21bc68bd13 * t_f56211ca3b;
+    let t_9d5974f80b = pre.k_567814bc49 * t_05230f97e9;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_badb121c8b = rocket_beyond_section3 * t_e3540d75ca;
+    let t_bc7a871028 = pre.k_21bc62bd13 * t_c91d7e02c6;
+    let t_c112a7713c = pre.k_21bc65bd13 * t_3f742b0ff6;
+    let t_dfa0f250fb = pre.k_21bc64bd13 * t_15c8012ebf;
+    let t_e994ec4aa7 = pre.k_21bc69bd13 * t_489e80f645;
+    let t_4174b3ce35 = t_2cd190841c + t_5dcca2b062 + t_920c9e68c7 + t_9d5974f80b
+        + t_b04b4a186c + t_badb121c8b + t_bc7a871028 + t_c112a7713c + t_dfa0f250fb
+        + t_e994ec4aa7;
+    let t_00d699c84b = pre.k_e9c75a9403 * t_05230f97e9;
+    let t_13bcb31abe = pre.k_2d08e3a95f * t_3f742b0ff6;
+    let t_3e14b4bac0 = rocket_beyond_section4 * t_e3540d75ca;
+    let t_95151fc292 = pre.k_2d08e2a95f * t_c91d7e02c6;
+    let t_9a207c17b1 = pre.k_2d08e4a95f * t_15c8012ebf;
+    let t_b73a0d5f13 = pre.k_2d08e7a95f * t_489e80f645;
+    let t_b7e9ae3fcf = pre.k_2d08e6a95f * t_69deeee447;
+    let t_c3675de1b9 = pre.k_2d08e5a95f * t_f7d3db88c3;
+    let t_e081c0a5ea = pre.k_2d08e8a95f * t_f56211ca3b;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_18984e0711 = t_00d699c84b + t_13bcb31abe + t_3e14b4bac0 + t_95151fc292
+        + t_9a207c17b1 + t_b73a0d5f13 + t_b7e9ae3fcf + t_c3675de1b9 + t_e081c0a5ea
+        + t_f59567082c;
+    let t_4831a8a37a = pre.k_30108a91b0 * t_c91d7e02c6;
+    let t_5f5da91599 = pre.k_30108d91b0 * t_489e80f645;
+    let t_5f5e0fcbcf = pre.k_30108e91b0 * t_69deeee447;
+    let t_5f70960fc3 = pre.k_30108891b0 * t_15c8012ebf;
+    let t_620b56486c = pre.k_30108f91b0 * t_f7d3db88c3;
+    let t_6d16a9dcb1 = pre.k_646d70aa1b * t_05230f97e9;
+    let t_afe69d7768 = rocket_beyond_section5 * t_e3540d75ca;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_d1621c13fc = pre.k_30108c91b0 * t_f56211ca3b;
+    let t_f0d04aac7e = pre.k_30108991b0 * t_3f742b0ff6;
+    let t_09f160e072 = t_4831a8a37a + t_5f5da91599 + t_5f5e0fcbcf + t_5f70960fc3
+        + t_620b56486c + t_6d16a9dcb1 + t_afe69d7768 + t_bea3443203 + t_d1621c13fc
+        + t_f0d04aac7e;
+    let t_02e30564b5 = pre.k_efbef55e34 * t_05230f97e9;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_33b1c4d24b = pre.k_7f0584be43 * t_15c8012ebf;
+    let t_64dd01871f = pre.k_7f0589be43 * t_f7d3db88c3;
+    let t_684dc70e68 = rocket_beyond_section6 * t_e3540d75ca;
+    let t_86551a5a45 = pre.k_7f058abe43 * t_69deeee447;
+    let t_867389d7e3 = pre.k_7f0588be43 * t_f56211ca3b;
+    let t_d72182aeb4 = pre.k_7f0586be43 * t_c91d7e02c6;
+    let t_d9978e9f23 = pre.k_7f0583be43 * t_3f742b0ff6;
+    let t_dd2c7ede99 = pre.k_7f0587be43 * t_489e80f645;
+    let t_33194e3516 = t_02e30564b5 + t_1c07497c71 + t_33b1c4d24b + t_64dd01871f
+        + t_684dc70e68 + t_86551a5a45 + t_867389d7e3 + t_d72182aeb4 + t_d9978e9f23
+        + t_dd2c7ede99;
+    let t_26aba6cc17 = pre.k_9cb1490c50 * t_c91d7e02c6;
+    let t_4c2f22c4ea = rocket_beyond_section7 * t_e3540d75ca;
+    let t_6d57541a1c = pre.k_9cb1460c50 * t_f7d3db88c3;
+    let t_be930b98a6 = pre.k_9cb1480c50 * t_489e80f645;
+    let t_bfb9a9ffee = pre.k_9cb14c0c50 * t_3f742b0ff6;
+    let t_bfe08a64aa = pre.k_9cb1470c50 * t_f56211ca3b;
+    let t_c00dc9384c = pre.k_304b1c60f8 * t_05230f97e9;
+    let t_d8fe69b62e = pre.k_9cb1450c50 * t_69deeee447;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_f9623559f0 = pre.k_9cb14b0c50 * t_15c8012ebf;
+    let t_eb000a672f = t_26aba6cc17 + t_4c2f22c4ea + t_6d57541a1c + t_be930b98a6
+        + t_bfb9a9ffee + t_bfe08a64aa + t_c00dc9384c + t_d8fe69b62e + t_eb22f9e3cc
+        + t_f9623559f0;
+    let t_262377c0ee = rocket_beyond_section8 * t_e3540d75ca;
+    let t_5ce3a283ed = pre.k_3bd0eecdfa * t_69deeee447;
+    let t_60a216ce1d = pre.k_fad868eec4 * t_05230f97e9;
+    let t_62cd49eb12 = pre.k_3bd0f2cdfa * t_c91d7e02c6;
+    let t_794843e291 = pre.k_3bd0efcdfa * t_489e80f645;
+    let t_b46e662fed = pre.k_3bd0f3cdfa * t_3f742b0ff6;
+    let t_bbd20c4c00 = pre.k_3bd0f4cdfa * t_15c8012ebf;
+    let t_bec36bb76e = pre.k_3bd0f0cdfa * t_f56211ca3b;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f34dfce4ef = pre.k_3bd0edcdfa * t_f7d3db88c3;
+    let t_ee9c67335f = t_262377c0ee + t_5ce3a283ed + t_60a216ce1d + t_62cd49eb12
+        + t_794843e291 + t_b46e662fed + t_bbd20c4c00 + t_bec36bb76e + t_efa9da9cb8
+        + t_f34dfce4ef;
+    let t_0d845be67c = pre.k_80e3d9947b * t_c91d7e02c6;
+    let t_336a756160 = pre.k_80e3d8947b * t_3f742b0ff6;
+    let t_6c2b9a4910 = pre.k_80e3d6947b * t_f7d3db88c3;
+    let t_b0b04ce7c1 = pre.k_80e3d3947b * t_f56211ca3b;
+    let t_b87316eaa1 = pre.k_80e3d5947b * t_69deeee447;
+    let t_ba584d5ec1 = rocket_beyond_section9 * t_e3540d75ca;
+    let t_bdcfb6beb6 = pre.k_80e3d4947b * t_489e80f645;
+    let t_d2683f4506 = pre.k_071d26af11 * t_05230f97e9;
+    let t_ddd9aafc4b = pre.k_80e3d7947b * t_15c8012ebf;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_9aaafc7bee = t_0d845be67c + t_336a756160 + t_6c2b9a4910 + t_b0b04ce7c1
+        + t_b87316eaa1 + t_ba584d5ec1 + t_bdcfb6beb6 + t_d2683f4506 + t_ddd9aafc4b
+        + t_eaa04b71f7;
+    let t_2747f4f8b6 = pre.k_8b84c0cba2 * t_489e80f645;
+    let t_46c3a4388c = pre.k_8b84c5cba2 * t_15c8012ebf;
+    let t_574627f5f5 = pre.k_8b84c3cba2 * t_69deeee447;
+    let t_966b76adf1 = rocket_beyond_section10 * t_e3540d75ca;
+    let t_c117c49d74 = pre.k_8b84c4cba2 * t_3f742b0ff6;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_ef5a062448 = pre.k_3af5f233bc * t_05230f97e9;
+    let t_f6cee2a26e = pre.k_8b84c2cba2 * t_f7d3db88c3;
+    let t_fe817b2801 = pre.k_8b84c7cba2 * t_c91d7e02c6;
+    let t_ff4e3023af = pre.k_8b84c1cba2 * t_f56211ca3b;
+    let t_3518bf093e = t_2747f4f8b6 + t_46c3a4388c + t_574627f5f5 + t_966b76adf1
+        + t_c117c49d74 + t_c26996497b + t_ef5a062448 + t_f6cee2a26e + t_fe817b2801
+        + t_ff4e3023af;
+    let t_3a0353de81 = rocket_beyond_section0 * t_e3540d75ca;
+    let t_42ff4b0caa = pre.k_206787572f * t_c91d7e02c6;
+    let t_5ba6ca26f8 = pre.k_206789572f * t_f56211ca3b;
+    let t_5d2ab60817 = pre.k_206788572f * t_489e80f645;
+    let t_6e2e6ce396 = pre.k_206784572f * t_3f742b0ff6;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_87267140aa = pre.k_20678a572f * t_f7d3db88c3;
+    let t_c3cbe41217 = pre.k_20678b572f * t_69deeee447;
+    let t_f0b067004c = pre.k_206785572f * t_15c8012ebf;
+    let t_14ad491e0d = t_3a0353de81 + t_42ff4b0caa + t_5ba6ca26f8 + t_5d2ab60817
+        + t_6e2e6ce396 + t_83bdd4b2e0 + t_87267140aa + t_c3cbe41217 + t_f0b067004c;
+    let t_03e40da17c = pre.k_067e554526 * t_c91d7e02c6;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_373405abd6 = pre.k_067e5a4526 * t_f7d3db88c3;
+    let t_3bcc647e67 = pre.k_067e574526 * t_f56211ca3b;
+    let t_3de07dc756 = pre.k_067e534526 * t_15c8012ebf;
+    let t_41a2f5a5dc = pre.k_067e594526 * t_69deeee447;
+    let t_c152fafa9f = pre.k_067e584526 * t_489e80f645;
+    let t_f11d105246 = pre.k_067e544526 * t_3f742b0ff6;
+    let t_611eb9b116 = t_03e40da17c + t_1a590108d9 + t_373405abd6 + t_3a0353de81
+        + t_3bcc647e67 + t_3de07dc756 + t_41a2f5a5dc + t_c152fafa9f + t_f11d105246;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_74bc51e429 = pre.k_b11af37593 * t_f56211ca3b;
+    let t_7b5c21a5d7 = pre.k_b11af17593 * t_69deeee447;
+    let t_7e7f271a31 = pre.k_b11af57593 * t_c91d7e02c6;
+    let t_81101ec60d = pre.k_b11af77593 * t_15c8012ebf;
+    let t_96c84b9caa = pre.k_b11af27593 * t_489e80f645;
+    let t_a6c4863d7e = pre.k_b11af67593 * t_3f742b0ff6;
+    let t_c794267227 = rocket_beyond_section11 * t_e3540d75ca;
+    let t_f3e66b1f27 = pre.k_b11af07593 * t_f7d3db88c3;
+    let t_63f59a0fbc = t_600aa78d03 + t_74bc51e429 + t_7b5c21a5d7 + t_7e7f271a31
+        + t_81101ec60d + t_96c84b9caa + t_a6c4863d7e + t_c794267227 + t_f3e66b1f27;
+    let t_041c9cec67 = pre.k_bc400a74cb * t_c91d7e02c6;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_3f62b35c99 = pre.k_bc400c74cb * t_15c8012ebf;
+    let t_473ff48711 = pre.k_bc400d74cb * t_3f742b0ff6;
+    let t_60dafe8606 = pre.k_bc400674cb * t_69deeee447;
+    let t_64f736a5e2 = pre.k_bc400774cb * t_f7d3db88c3;
+    let t_bca63450d7 = pre.k_bc400874cb * t_f56211ca3b;
+    let t_c297c7655a = rocket_beyond_section12 * t_e3540d75ca;
+    let t_d127308b8b = pre.k_bc400974cb * t_489e80f645;
+    let t_b037ffc195 = t_041c9cec67 + t_3f06623390 + t_3f62b35c99 + t_473ff48711
+        + t_60dafe8606 + t_64f736a5e2 + t_bca63450d7 + t_c297c7655a + t_d127308b8b;
+    let t_083498661b = rocket_beyond_section13 * t_e3540d75ca;
+    let t_51782ad300 = pre.k_31dbabe2c9 * t_15c8012ebf;
+    let t_609e16530e = pre.k_31dba7e2c9 * t_f56211ca3b;
+    let t_665ed2ec38 = pre.k_31dba6e2c9 * t_489e80f645;
+    let t_ae26ef7a97 = pre.k_31dba8e2c9 * t_f7d3db88c3;
+    let t_b0b8808c63 = pre.k_31dbade2c9 * t_c91d7e02c6;
+    let t_b5f55e279c = pre.k_31dbaae2c9 * t_3f742b0ff6;
+    let t_c21f44d57e = pre.k_31dba9e2c9 * t_69deeee447;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_c70ab201a3 = t_083498661b + t_51782ad300 + t_609e16530e + t_665ed2ec38
+        + t_ae26ef7a97 + t_b0b8808c63 + t_b5f55e279c + t_c21f44d57e + t_ee4623ef49;
+    let t_06352570d7 = rocket_beyond_section14 * t_e3540d75ca;
+    let t_2837071dfc = pre.k_8ceaa62d24 * t_3f742b0ff6;
+    let t_963976aa75 = pre.k_8ceaa22d24 * t_489e80f645;
+    let t_c16e5d031f = pre.k_8ceaa52d24 * t_15c8012ebf;
+    let t_c4fa15855a = pre.k_8ceaa72d24 * t_c91d7e02c6;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_e399d06ce7 = pre.k_8ceaa32d24 * t_69deeee447;
+    let t_ebda68e1d2 = pre.k_8ceaa12d24 * t_f56211ca3b;
+    let t_ed231bf72c = pre.k_8ceaa42d24 * t_f7d3db88c3;
+    let t_a3c8f9b270 = t_06352570d7 + t_2837071dfc + t_963976aa75 + t_c16e5d031f
+        + t_c4fa15855a + t_d149808af5 + t_e399d06ce7 + t_ebda68e1d2 + t_ed231bf72c;
+    let t_18956449a4 = pre.k_66df1cec04 * t_69deeee447;
+    let t_68edf9e67f = pre.k_66df18ec04 * t_c91d7e02c6;
+    let t_89bf99f050 = pre.k_66df1dec04 * t_489e80f645;
+    let t_9f6f798846 = pre.k_66df1bec04 * t_f7d3db88c3;
+    let t_b06bf87ef1 = rocket_beyond_section15 * t_e3540d75ca;
+    let t_d2fe811037 = pre.k_66df19ec04 * t_3f742b0ff6;
+    let t_ee1603900f = pre.k_66df1aec04 * t_15c8012ebf;
+    let t_fb9e7e1a4e = pre.k_66df1eec04 * t_f56211ca3b;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_de82b52e23 = t_18956449a4 + t_68edf9e67f + t_89bf99f050 + t_9f6f798846
+        + t_b06bf87ef1 + t_d2fe811037 + t_ee1603900f + t_fb9e7e1a4e + t_fd90f1f98a;
+    let t_15844bca9c = pre.k_5e1296d25f * t_c91d7e02c6;
+    let t_4adaeb57fc = rocket_beyond_section16 * t_e3540d75ca;
+    let t_5c83761a79 = pre.k_5e129ad25f * t_69deeee447;
+    let t_68766d1072 = pre.k_5e129cd25f * t_f56211ca3b;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_70114ea43a = pre.k_5e1299d25f * t_3f742b0ff6;
+    let t_947d4c1b4c = pre.k_5e129dd25f * t_489e80f645;
+    let t_bb02575899 = pre.k_5e1298d25f * t_15c8012ebf;
+    let t_f1508704ec = pre.k_5e129bd25f * t_f7d3db88c3;
+    let t_6bffaa54a9 = t_15844bca9c + t_4adaeb57fc + t_5c83761a79 + t_68766d1072
+        + t_68da05a600 + t_70114ea43a + t_947d4c1b4c + t_bb02575899 + t_f1508704ec;
+    let t_034f751bc0 = rocket_beyond_section17 * t_e3540d75ca;
+    let t_28d22422f6 = pre.k_2e0ddc2ebe * t_f7d3db88c3;
+    let t_3b6e879cdd = pre.k_2e0ddd2ebe * t_69deeee447;
+    let t_7d831eb283 = pre.k_2e0ddb2ebe * t_f56211ca3b;
+    let t_865f34ec30 = pre.k_2e0dd62ebe * t_3f742b0ff6;
+    let t_8ab5200784 = pre.k_2e0dd92ebe * t_c91d7e02c6;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9208493146 = pre.k_2e0dda2ebe * t_489e80f645;
+    let t_b21557d2e6 = pre.k_2e0dd72ebe * t_15c8012ebf;
+    let t_beffedf148 = t_034f751bc0 + t_28d22422f6 + t_3b6e879cdd + t_7d831eb283
+        + t_865f34ec30 + t_8ab5200784 + t_8c43b5b327 + t_9208493146 + t_b21557d2e6;
+    let t_039f0a5d8a = pre.k_995863fa53 * t_15c8012ebf;
+    let t_0725ea5838 = pre.k_995868fa53 * t_489e80f645;
+    let t_4282c393e4 = pre.k_995867fa53 * t_f56211ca3b;
+    let t_86531eb82e = pre.k_995869fa53 * t_69deeee447;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_8a7f362af1 = rocket_beyond_section18 * t_e3540d75ca;
+    let t_a0ac8b7382 = pre.k_995864fa53 * t_3f742b0ff6;
+    let t_cecb725b5e = pre.k_995865fa53 * t_c91d7e02c6;
+    let t_fb63d18593 = pre.k_99586afa53 * t_f7d3db88c3;
+    let t_3165958e0a = t_039f0a5d8a + t_0725ea5838 + t_4282c393e4 + t_86531eb82e
+        + t_8672c961c5 + t_8a7f362af1 + t_a0ac8b7382 + t_cecb725b5e + t_fb63d18593;
+    let t_1178665244 = pre.k_c26cb43397 * t_489e80f645;
+    let t_2f975dda35 = pre.k_c26cb53397 * t_69deeee447;
+    let t_4c11d41b51 = pre.k_c26cb83397 * t_3f742b0ff6;
+    let t_4c7c5eb2c1 = pre.k_c26cb33397 * t_f56211ca3b;
+    let t_6c35b55c3b = pre.k_c26cb93397 * t_c91d7e02c6;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_acf8e8698c = pre.k_c26cb63397 * t_f7d3db88c3;
+    let t_e37efb626e = rocket_beyond_section19 * t_e3540d75ca;
+    let t_e812b3ce60 = pre.k_c26cb73397 * t_15c8012ebf;
+    let t_02d34366ea = t_1178665244 + t_2f975dda35 + t_4c11d41b51 + t_4c7c5eb2c1
+        + t_6c35b55c3b + t_6dadb4d6f2 + t_acf8e8698c + t_e37efb626e + t_e812b3ce60;
     [
-        t_6b42eb8ea6,
-        t_b9aa76d16c,
-        t_fbbf323598,
-        t_e47c8ba246,
-        t_698b9a4e68,
-        t_6d84b31642,
-        t_5afd20b34b,
-        t_cf65759671,
-        t_8fbf4c8532,
-        t_f207ae9c57,
-        t_088ad1dd7f,
-        t_9fceba8076,
-        t_d90f9c265f,
-        t_a14f1ea0ef,
-        t_6ee0e80816,
-        t_150a53fc7c,
-        t_c998c791f3,
-        t_82488c7853,
-        t_aa060426e1,
-        t_f3f81454da,
-        t_4f13f41c26,
-        t_dc46f36c0c,
+        T::c(0.0),
+        t_8d2312d77b,
+        t_4174b3ce35,
+        t_18984e0711,
+        t_09f160e072,
+        t_33194e3516,
+        t_eb000a672f,
+        t_ee9c67335f,
+        t_9aaafc7bee,
+        t_3518bf093e,
+        t_14ad491e0d,
+        t_611eb9b116,
+        t_63f59a0fbc,
+        t_b037ffc195,
+        t_c70ab201a3,
+        t_a3c8f9b270,
+        t_de82b52e23,
+        t_6bffaa54a9,
+        t_beffedf148,
+        t_3165958e0a,
+        t_02d34366ea,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -40047,7 +41076,7 @@ pub fn field_positions(p: &[f64; NP]) -> [f64; 22] {
 ///- `126`: dr[7]/ddxi6
 ///- `127`: dr[7]/ddxi7
 ///
-///Total ops: 6667 per call (1091 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
+///Total ops: 6667 per call (1082 hoisted to `Prepared::new`; 53707 in the expression trees before elimination).
 pub fn jacobians<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -45261,7 +46290,7 @@ pub fn jacobians<T: Real>(
 ///- `30`: dr[7]/dcontact_a
 ///- `31`: dr[7]/dcontact_d
 ///
-///Total ops: 454 per call (415 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
+///Total ops: 454 per call (413 hoisted to `Prepared::new`; 810 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -45947,7 +46976,7 @@ pub fn input_jacobian<T: Real>(
 ///- `238`: dr[7]/dramp_damping
 ///- `239`: dr[7]/driding_mass
 ///
-///Total ops: 10287 per call (3229 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
+///Total ops: 10287 per call (3223 hoisted to `Prepared::new`; 71829 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -54239,7 +55268,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `190`: d(d/dt rocket_z)/ddxi6
 ///- `191`: d(d/dt rocket_z)/ddxi7
 ///
-///Total ops: 199 per call (92 hoisted to `Prepared::new`; 1369 in the expression trees before elimination).
+///Total ops: 199 per call (90 hoisted to `Prepared::new`; 1369 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -55006,7 +56035,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 382 per call (158 hoisted to `Prepared::new`; 1453 in the expression trees before elimination).
+///Total ops: 382 per call (160 hoisted to `Prepared::new`; 1453 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -55776,142 +56805,30 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `45`: d(girder_force)/ddxi5
 ///- `46`: d(girder_force)/ddxi6
 ///- `47`: d(girder_force)/ddxi7
-///- `48`: d(ramp_bending_moment_at_support)/dxi0
-///- `49`: d(ramp_bending_moment_at_support)/dxi1
-///- `50`: d(ramp_bending_moment_at_support)/dxi2
-///- `51`: d(ramp_bending_moment_at_support)/dxi3
-///- `52`: d(ramp_bending_moment_at_support)/dxi4
-///- `53`: d(ramp_bending_moment_at_support)/dxi5
-///- `54`: d(ramp_bending_moment_at_support)/dxi6
-///- `55`: d(ramp_bending_moment_at_support)/dxi7
-///- `56`: d(ramp_bending_moment_at_support)/ddxi0
-///- `57`: d(ramp_bending_moment_at_support)/ddxi1
-///- `58`: d(ramp_bending_moment_at_support)/ddxi2
-///- `59`: d(ramp_bending_moment_at_support)/ddxi3
-///- `60`: d(ramp_bending_moment_at_support)/ddxi4
-///- `61`: d(ramp_bending_moment_at_support)/ddxi5
-///- `62`: d(ramp_bending_moment_at_support)/ddxi6
-///- `63`: d(ramp_bending_moment_at_support)/ddxi7
-///- `64`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `65`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `66`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `67`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `68`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `69`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `70`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `71`: d(ramp_bending_moment_at_pivot)/dxi7
-///- `72`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `73`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `74`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `75`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `76`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `77`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `78`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `79`: d(ramp_bending_moment_at_pivot)/ddxi7
-///- `80`: d(ramp_bending_stress_at_support)/dxi0
-///- `81`: d(ramp_bending_stress_at_support)/dxi1
-///- `82`: d(ramp_bending_stress_at_support)/dxi2
-///- `83`: d(ramp_bending_stress_at_support)/dxi3
-///- `84`: d(ramp_bending_stress_at_support)/dxi4
-///- `85`: d(ramp_bending_stress_at_support)/dxi5
-///- `86`: d(ramp_bending_stress_at_support)/dxi6
-///- `87`: d(ramp_bending_stress_at_support)/dxi7
-///- `88`: d(ramp_bending_stress_at_support)/ddxi0
-///- `89`: d(ramp_bending_stress_at_support)/ddxi1
-///- `90`: d(ramp_bending_stress_at_support)/ddxi2
-///- `91`: d(ramp_bending_stress_at_support)/ddxi3
-///- `92`: d(ramp_bending_stress_at_support)/ddxi4
-///- `93`: d(ramp_bending_stress_at_support)/ddxi5
-///- `94`: d(ramp_bending_stress_at_support)/ddxi6
-///- `95`: d(ramp_bending_stress_at_support)/ddxi7
-///- `96`: d(ramp_bending_strain_at_support)/dxi0
-///- `97`: d(ramp_bending_strain_at_support)/dxi1
-///- `98`: d(ramp_bending_strain_at_support)/dxi2
-///- `99`: d(ramp_bending_strain_at_support)/dxi3
-///- `100`: d(ramp_bending_strain_at_support)/dxi4
-///- `101`: d(ramp_bending_strain_at_support)/dxi5
-///- `102`: d(ramp_bending_strain_at_support)/dxi6
-///- `103`: d(ramp_bending_strain_at_support)/dxi7
-///- `104`: d(ramp_bending_strain_at_support)/ddxi0
-///- `105`: d(ramp_bending_strain_at_support)/ddxi1
-///- `106`: d(ramp_bending_strain_at_support)/ddxi2
-///- `107`: d(ramp_bending_strain_at_support)/ddxi3
-///- `108`: d(ramp_bending_strain_at_support)/ddxi4
-///- `109`: d(ramp_bending_strain_at_support)/ddxi5
-///- `110`: d(ramp_bending_strain_at_support)/ddxi6
-///- `111`: d(ramp_bending_strain_at_support)/ddxi7
-///- `112`: d(ramp_shear_force_at_pivot)/dxi0
-///- `113`: d(ramp_shear_force_at_pivot)/dxi1
-///- `114`: d(ramp_shear_force_at_pivot)/dxi2
-///- `115`: d(ramp_shear_force_at_pivot)/dxi3
-///- `116`: d(ramp_shear_force_at_pivot)/dxi4
-///- `117`: d(ramp_shear_force_at_pivot)/dxi5
-///- `118`: d(ramp_shear_force_at_pivot)/dxi6
-///- `119`: d(ramp_shear_force_at_pivot)/dxi7
-///- `120`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `121`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `122`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `123`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `124`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `125`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `126`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `127`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `128`: d(ramp_shear_force_below_support)/dxi0
-///- `129`: d(ramp_shear_force_below_support)/dxi1
-///- `130`: d(ramp_shear_force_below_support)/dxi2
-///- `131`: d(ramp_shear_force_below_support)/dxi3
-///- `132`: d(ramp_shear_force_below_support)/dxi4
-///- `133`: d(ramp_shear_force_below_support)/dxi5
-///- `134`: d(ramp_shear_force_below_support)/dxi6
-///- `135`: d(ramp_shear_force_below_support)/dxi7
-///- `136`: d(ramp_shear_force_below_support)/ddxi0
-///- `137`: d(ramp_shear_force_below_support)/ddxi1
-///- `138`: d(ramp_shear_force_below_support)/ddxi2
-///- `139`: d(ramp_shear_force_below_support)/ddxi3
-///- `140`: d(ramp_shear_force_below_support)/ddxi4
-///- `141`: d(ramp_shear_force_below_support)/ddxi5
-///- `142`: d(ramp_shear_force_below_support)/ddxi6
-///- `143`: d(ramp_shear_force_below_support)/ddxi7
-///- `144`: d(ramp_shear_force_above_support)/dxi0
-///- `145`: d(ramp_shear_force_above_support)/dxi1
-///- `146`: d(ramp_shear_force_above_support)/dxi2
-///- `147`: d(ramp_shear_force_above_support)/dxi3
-///- `148`: d(ramp_shear_force_above_support)/dxi4
-///- `149`: d(ramp_shear_force_above_support)/dxi5
-///- `150`: d(ramp_shear_force_above_support)/dxi6
-///- `151`: d(ramp_shear_force_above_support)/dxi7
-///- `152`: d(ramp_shear_force_above_support)/ddxi0
-///- `153`: d(ramp_shear_force_above_support)/ddxi1
-///- `154`: d(ramp_shear_force_above_support)/ddxi2
-///- `155`: d(ramp_shear_force_above_support)/ddxi3
-///- `156`: d(ramp_shear_force_above_support)/ddxi4
-///- `157`: d(ramp_shear_force_above_support)/ddxi5
-///- `158`: d(ramp_shear_force_above_support)/ddxi6
-///- `159`: d(ramp_shear_force_above_support)/ddxi7
-///- `160`: d(ramp_shear_jump_at_support)/dxi0
-///- `161`: d(ramp_shear_jump_at_support)/dxi1
-///- `162`: d(ramp_shear_jump_at_support)/dxi2
-///- `163`: d(ramp_shear_jump_at_support)/dxi3
-///- `164`: d(ramp_shear_jump_at_support)/dxi4
-///- `165`: d(ramp_shear_jump_at_support)/dxi5
-///- `166`: d(ramp_shear_jump_at_support)/dxi6
-///- `167`: d(ramp_shear_jump_at_support)/dxi7
-///- `168`: d(ramp_shear_jump_at_support)/ddxi0
-///- `169`: d(ramp_shear_jump_at_support)/ddxi1
-///- `170`: d(ramp_shear_jump_at_support)/ddxi2
-///- `171`: d(ramp_shear_jump_at_support)/ddxi3
-///- `172`: d(ramp_shear_jump_at_support)/ddxi4
-///- `173`: d(ramp_shear_jump_at_support)/ddxi5
-///- `174`: d(ramp_shear_jump_at_support)/ddxi6
-///- `175`: d(ramp_shear_jump_at_support)/ddxi7
+///- `48`: d(ramp_bending_strain_at_support)/dxi0
+///- `49`: d(ramp_bending_strain_at_support)/dxi1
+///- `50`: d(ramp_bending_strain_at_support)/dxi2
+///- `51`: d(ramp_bending_strain_at_support)/dxi3
+///- `52`: d(ramp_bending_strain_at_support)/dxi4
+///- `53`: d(ramp_bending_strain_at_support)/dxi5
+///- `54`: d(ramp_bending_strain_at_support)/dxi6
+///- `55`: d(ramp_bending_strain_at_support)/dxi7
+///- `56`: d(ramp_bending_strain_at_support)/ddxi0
+///- `57`: d(ramp_bending_strain_at_support)/ddxi1
+///- `58`: d(ramp_bending_strain_at_support)/ddxi2
+///- `59`: d(ramp_bending_strain_at_support)/ddxi3
+///- `60`: d(ramp_bending_strain_at_support)/ddxi4
+///- `61`: d(ramp_bending_strain_at_support)/ddxi5
+///- `62`: d(ramp_bending_strain_at_support)/ddxi6
+///- `63`: d(ramp_bending_strain_at_support)/ddxi7
 ///
-///Total ops: 8 per call (150 hoisted to `Prepared::new`; 418 in the expression trees before elimination).
+///Total ops: 8 per call (56 hoisted to `Prepared::new`; 98 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 176] {
+) -> [T; 64] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -55974,123 +56891,11 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        pre.k_3f8d3f1cc2,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        pre.k_d9e22412c2,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        pre.k_0c0afa3ed2,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
         pre.k_2a617dfdb6,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        pre.k_f9e0f46264,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        pre.k_ec72a3a865,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        pre.k_f2bb614b2d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -56194,254 +56999,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
-///- `210`: d(ramp_shear_force_at_pivot)/dgravity
-///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_at_pivot)/dfriction
-///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `240`: d(ramp_shear_force_below_support)/dgravity
-///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_below_support)/dturret_mass
-///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_below_support)/drocket_mass
-///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_below_support)/dfriction
-///- `254`: d(ramp_shear_force_below_support)/delevation_deg
-///- `255`: d(ramp_shear_force_below_support)/dpivot_x
-///- `256`: d(ramp_shear_force_below_support)/dpivot_z
-///- `257`: d(ramp_shear_force_below_support)/dturret_x
-///- `258`: d(ramp_shear_force_below_support)/dturret_z
-///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_below_support)/dsupport_a
-///- `261`: d(ramp_shear_force_below_support)/dsupport_d
-///- `262`: d(ramp_shear_force_below_support)/dcm_height
-///- `263`: d(ramp_shear_force_below_support)/dramp_support
-///- `264`: d(ramp_shear_force_below_support)/dramp_length
-///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_below_support)/dground_damping
-///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_below_support)/dramp_damping
-///- `269`: d(ramp_shear_force_below_support)/driding_mass
-///- `270`: d(ramp_shear_force_above_support)/dgravity
-///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_force_above_support)/dturret_mass
-///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_force_above_support)/drocket_mass
-///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_force_above_support)/dfriction
-///- `284`: d(ramp_shear_force_above_support)/delevation_deg
-///- `285`: d(ramp_shear_force_above_support)/dpivot_x
-///- `286`: d(ramp_shear_force_above_support)/dpivot_z
-///- `287`: d(ramp_shear_force_above_support)/dturret_x
-///- `288`: d(ramp_shear_force_above_support)/dturret_z
-///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `290`: d(ramp_shear_force_above_support)/dsupport_a
-///- `291`: d(ramp_shear_force_above_support)/dsupport_d
-///- `292`: d(ramp_shear_force_above_support)/dcm_height
-///- `293`: d(ramp_shear_force_above_support)/dramp_support
-///- `294`: d(ramp_shear_force_above_support)/dramp_length
-///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_force_above_support)/dground_damping
-///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `298`: d(ramp_shear_force_above_support)/dramp_damping
-///- `299`: d(ramp_shear_force_above_support)/driding_mass
-///- `300`: d(ramp_shear_jump_at_support)/dgravity
-///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `313`: d(ramp_shear_jump_at_support)/dfriction
-///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `317`: d(ramp_shear_jump_at_support)/dturret_x
-///- `318`: d(ramp_shear_jump_at_support)/dturret_z
-///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `322`: d(ramp_shear_jump_at_support)/dcm_height
-///- `323`: d(ramp_shear_jump_at_support)/dramp_support
-///- `324`: d(ramp_shear_jump_at_support)/dramp_length
-///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `326`: d(ramp_shear_jump_at_support)/dground_damping
-///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `329`: d(ramp_shear_jump_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 245 per call (376 hoisted to `Prepared::new`; 1851 in the expression trees before elimination).
+///Total ops: 61 per call (140 hoisted to `Prepared::new`; 389 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 330] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -56463,113 +57058,21 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
     let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
     let t_15b2aad65a = contact_a * t_d7b3a39ff2;
-    let t_0898d06893 = (-contact_d) * xi0;
-    let t_d3b6c91fb7 = contact_d * xi1;
-    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
-    let t_449a3df335 = t_0898d06893 + t_a4028a5759;
-    let t_e49283d356 = contact_d * dxi1;
-    let t_093591789f = pre.k_bc5612552c * t_e49283d356;
-    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
-    let t_e074d79d28 = t_093591789f + t_9cc50ced5d;
-    let t_361d9657f5 = dxi0 * (-contact_d);
-    let t_bd94a686a3 = pre.k_0d44b098ff * t_e49283d356;
-    let t_f5b83b2385 = t_361d9657f5 + t_bd94a686a3;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
+    let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
+    let t_0956c7d396 = t_13f4de363a - dxi0;
+    let t_53c85a34fc = contact_d * t_0956c7d396;
     let t_e62b6dead6 = pre.k_b1189d3b26 * xi1;
     let t_b747957562 = dxi1 * pre.k_0aa4a87167;
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_94fed94616 = pre.k_575ce6e652 * xi5;
-    let t_b066b85a74 = pre.k_575ce8e652 * xi7;
-    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
-    let t_6b75370a2d = t_18e789b1b9 + t_592bfe514a + t_94fed94616 + t_b066b85a74
-        + t_e9dbc741e3;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_36bb8f92de = pre.k_5ad8fad92c * xi7;
-    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
-    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
-    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
-    let t_0696fb5c85 = t_089c7fa6dd + t_36bb8f92de + t_5adb1f419b + t_c70ce49a3d
-        + t_c7c2c85d96;
-    let t_8719288adc = pre.k_ea534c4dcc * xi7;
-    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
-    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
-    let t_ffb1478152 = t_8719288adc + t_b98b8b6c6f + t_d16ae7c83a + t_f55e359ac4
-        + t_f7c10f0215;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_4622938a29 = pre.k_659fe01b53 * xi4;
-    let t_5a237b0b96 = pre.k_659fdd1b53 * xi7;
-    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
-    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
-    let t_751f177473 = t_1b29ac9ad1 + t_4622938a29 + t_5a237b0b96 + t_a2cb552427
-        + t_f3892a8bca;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_65f4cd4ea7 = pre.k_c84540ec11 * xi7;
-    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
-    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
-    let t_eb9684133e = pre.k_c84543ec11 * xi4;
-    let t_e49dccbc96 = t_2cc09d8298 + t_65f4cd4ea7 + t_6ffafb7b9a + t_988d519aa8
-        + t_eb9684133e;
-    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
-    let t_566369e388 = pre.k_1e5dfb9f40 * xi7;
-    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
-    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_c5284e01ea = t_2780a72142 + t_566369e388 + t_6b6b863d04 + t_888f078bd8
-        + t_97b8d5e420;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
-    let t_522114b918 = pre.k_32c6b58b36 * xi6;
-    let t_baf4a9b9fa = pre.k_32c6b48b36 * xi7;
-    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
-    let t_511315e0f3 = t_0dd08b080e + t_336b81c44e + t_522114b918 + t_baf4a9b9fa
-        + t_d084f15879;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
-    let t_a00122a839 = pre.k_1c9ec91ce8 * xi7;
-    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
-    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
-    let t_aaf0e3795d = t_5b12a0c56c + t_67132f03e9 + t_a00122a839 + t_a79be69dbb
-        + t_f848cb25c1;
-    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
-    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_b60284df82 = pre.k_cf113c9ca0 * xi7;
-    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
-    let t_617f4fbc07 = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_b60284df82
-        + t_c8eb5a1f6a;
-    let t_309f9e0c52 = pre.k_0cc14c0529 * xi7;
-    let t_5517617bee = pre.k_0cc14a0529 * xi5;
-    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
-    let t_7719cd1b36 = t_309f9e0c52 + t_5517617bee + t_8ac17fe1b6 + t_b1f18c7b09
-        + t_de012f8c5b;
-    let t_361d080ffe = pre.k_3533cb9351 * xi5;
-    let t_4059361ab8 = pre.k_3533cd9351 * xi7;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
-    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
-    let t_46066bea7c = t_361d080ffe + t_4059361ab8 + t_6e5c739b95 + t_a838afdf23
-        + t_d36120ee28;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_1d4a546707 = pre.k_68fa902416 * xi6;
-    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
-    let t_b39a96f86b = pre.k_68fa912416 * xi7;
-    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
-    let t_6331a285a2 = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_b39a96f86b
-        + t_cb4abf3ca9;
-    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
-    let t_a7238283c1 = pre.k_ecc58a72f7 * xi7;
-    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
-    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
-    let t_8b28d038b5 = t_9d85a71636 + t_a7238283c1 + t_bf67750b54 + t_c7f3de6280
-        + t_da1ad010fd;
     let t_15f5ced103 = pre.k_27625a7758 * xi7;
     let t_285320868d = pre.k_27625b7758 * xi4;
     let t_8fa34f450e = pre.k_2762597758 * xi6;
@@ -56598,59 +57101,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_dda88ccad3 = pre.k_1ba16ae51e * xi4;
     let t_fb0f6df0cf = t_1b88f9741b + t_30ad87d9bf + t_56ba07007a + t_99fcd704fe
         + t_dda88ccad3;
-    let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
-    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
-    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
-    let t_4b496d7685 = t_0ce096c0d6 + t_707d9a66af + t_9579b670f2;
-    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
-    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
-    let t_86c11427a0 = pre.k_e020d84388 * xi7;
-    let t_451a11e802 = t_0ab5b7faf9 + t_2ff21d77c8 + t_86c11427a0;
-    let t_37a62732c9 = pre.k_639f967c68 * xi6;
-    let t_e4d30f7d75 = pre.k_639f977c68 * xi7;
-    let t_468fc8205f = t_37a62732c9 + t_e4d30f7d75;
-    let t_2b021b6b64 = pre.k_95b1c62ee3 * xi7;
-    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
-    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
-    let t_fd30097d8c = t_2b021b6b64 + t_6ccc7e0b3a + t_91b90833da;
-    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
-    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
-    let t_b3430e422a = pre.k_28c1ab47aa * xi7;
-    let t_a2646ce94b = t_64c32a05f3 + t_6c7b23846b + t_b3430e422a;
-    let t_7ae2b7da11 = pre.k_f0152bcf37 * xi7;
-    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
-    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
-    let t_70fb6a0be2 = t_7ae2b7da11 + t_9434b8aa0c + t_998a5b8f76;
-    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
-    let t_99ad5d97c4 = pre.k_d371e8320c * xi7;
-    let t_a5e0f9bcfc = t_0187bf32e1 + t_99ad5d97c4;
-    let t_1fc1845309 = pre.k_19ea4f0fba * xi7;
-    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
-    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
-    let t_ce85adb01e = t_1fc1845309 + t_2de831d5e4 + t_349d84d47b;
-    let t_02d83f6810 = pre.k_409dc9dd46 * xi7;
-    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
-    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
-    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
-    let t_7cc2d7ac22 = t_02d83f6810 + t_5070752d21 + t_5ae8efd3b4 + t_bee0e9dde8;
-    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
-    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
-    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
-    let t_ff1682beeb = pre.k_6c3e3ab6f5 * xi7;
-    let t_b417cdc8d4 = t_822a707e0a + t_85363a41d8 + t_e87e129589 + t_ff1682beeb;
-    let t_223fb10c55 = pre.k_5304401e89 * xi7;
-    let t_4e409676eb = pre.k_5304431e89 * xi4;
-    let t_93c882f36e = pre.k_5304411e89 * xi6;
-    let t_43cb2fed24 = t_223fb10c55 + t_4e409676eb + t_93c882f36e;
-    let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
-    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
-    let t_ed2e531024 = pre.k_d1be287e0f * xi7;
-    let t_344eb06766 = t_4031a49ace + t_6ec0f5d47b + t_cc9bd9487f + t_ed2e531024;
-    let t_220985cb6b = pre.k_886def8bc6 * xi4;
-    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
-    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
-    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -56689,7 +57139,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_449a3df335,
+        t_8ab3320385,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -56703,12 +57153,12 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e074d79d28,
+        t_70a9b462ef,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_f5b83b2385,
+        t_53c85a34fc,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -56752,96 +57202,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_6b75370a2d,
-        t_0696fb5c85,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_ffb1478152,
-        t_751f177473,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_e49dccbc96,
-        t_c5284e01ea,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_511315e0f3,
-        t_aaf0e3795d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_617f4fbc07,
-        t_7719cd1b36,
-        t_46066bea7c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_6331a285a2,
-        t_8b28d038b5,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         t_b27bc2ef3f,
         t_d625b137a0,
@@ -56857,126 +57217,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_7e47c89400,
         t_fb0f6df0cf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_4b496d7685,
-        t_451a11e802,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_468fc8205f,
-        t_fd30097d8c,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_a2646ce94b,
-        t_70fb6a0be2,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_a5e0f9bcfc,
-        t_ce85adb01e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_7cc2d7ac22,
-        t_b417cdc8d4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_43cb2fed24,
-        t_344eb06766,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_220985cb6b,
-        t_ee2bc6a10e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f85d9eb5e2,
-        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

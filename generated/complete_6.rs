@@ -174,10 +174,11 @@ impl crate::model::Model<9> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -770,44 +771,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -826,11 +792,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -979,7 +970,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: true,
     listing: include_str!("complete_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 12433 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 12403 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1092,6 +1083,7 @@ pub struct Prepared<T> {
     pub h_65f521642f: T,
     pub h_6677f1a7c9: T,
     pub h_69d2df1fb4: T,
+    pub h_6ff36d3fe3: T,
     pub h_703b7f525e: T,
     pub h_70abd4606a: T,
     pub h_72c0d98a22: T,
@@ -1146,6 +1138,7 @@ pub struct Prepared<T> {
     pub h_d8d739e61e: T,
     pub h_d8ef036283: T,
     pub h_d921ae034d: T,
+    pub h_dbb4324dbb: T,
     pub h_de8dd9a707: T,
     pub h_deaef34fab: T,
     pub h_def91b8431: T,
@@ -1395,7 +1388,6 @@ pub struct Prepared<T> {
     pub k_04844d8581: T,
     pub k_0484aee229: T,
     pub k_048712cbb0: T,
-    pub k_048ea1626b: T,
     pub k_0497540d0c: T,
     pub k_04a58ffeed: T,
     pub k_04a59fffe8: T,
@@ -1409,11 +1401,9 @@ pub struct Prepared<T> {
     pub k_04b720c806: T,
     pub k_04bd117e47: T,
     pub k_04bedb568e: T,
-    pub k_04c2d13ece: T,
     pub k_04c2e0bd5b: T,
     pub k_04cafabe9b: T,
     pub k_04cb4e0514: T,
-    pub k_04cca74b37: T,
     pub k_04db88089a: T,
     pub k_04dc795829: T,
     pub k_04dec5490a: T,
@@ -1491,6 +1481,14 @@ pub struct Prepared<T> {
     pub k_06762a2cdc: T,
     pub k_0677730af6: T,
     pub k_067a317406: T,
+    pub k_067e534526: T,
+    pub k_067e544526: T,
+    pub k_067e554526: T,
+    pub k_067e564526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_0682a2904b: T,
     pub k_068a4faf9e: T,
     pub k_06982081d9: T,
@@ -1503,12 +1501,6 @@ pub struct Prepared<T> {
     pub k_06aedbb2ab: T,
     pub k_06b22a2039: T,
     pub k_06b3fe4cfb: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd8f5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
-    pub k_06bd945fa6: T,
     pub k_06be19c504: T,
     pub k_06c01b4620: T,
     pub k_06c2dd6cf3: T,
@@ -1523,6 +1515,7 @@ pub struct Prepared<T> {
     pub k_06fa2b535f: T,
     pub k_07014ced3e: T,
     pub k_070b5fa684: T,
+    pub k_071d26af11: T,
     pub k_071deadbe0: T,
     pub k_071ec94b82: T,
     pub k_07256bef1c: T,
@@ -1547,6 +1540,7 @@ pub struct Prepared<T> {
     pub k_0772ee6336: T,
     pub k_07746443f3: T,
     pub k_077d0f773e: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07a04952a2: T,
     pub k_07a05452a2: T,
@@ -1712,12 +1706,6 @@ pub struct Prepared<T> {
     pub k_0aa8de948b: T,
     pub k_0aa8df948b: T,
     pub k_0aa8e1948b: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaecfcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
-    pub k_0aaaf3fcf8: T,
     pub k_0ab46c395e: T,
     pub k_0abad05e6f: T,
     pub k_0abe5cc76b: T,
@@ -1778,9 +1766,7 @@ pub struct Prepared<T> {
     pub k_0be5982127: T,
     pub k_0bfe06a06d: T,
     pub k_0c04be8406: T,
-    pub k_0c0afa3ed2: T,
     pub k_0c1497b63a: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c1948038b: T,
     pub k_0c1b3ed334: T,
@@ -1815,12 +1801,6 @@ pub struct Prepared<T> {
     pub k_0c6b1479b4: T,
     pub k_0c75038c3f: T,
     pub k_0c79989dd0: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3963a8: T,
-    pub k_0c8f3d63a9: T,
-    pub k_0c8f4263a9: T,
     pub k_0c905b3bff: T,
     pub k_0c91e9e16c: T,
     pub k_0ca11f2c8d: T,
@@ -1829,12 +1809,6 @@ pub struct Prepared<T> {
     pub k_0cb1d67f5f: T,
     pub k_0cbb7f83a2: T,
     pub k_0cbd440269: T,
-    pub k_0cc1480529: T,
-    pub k_0cc14a0529: T,
-    pub k_0cc14b0529: T,
-    pub k_0cc14c0529: T,
-    pub k_0cc14d0529: T,
-    pub k_0cc14f0529: T,
     pub k_0cc3f2125e: T,
     pub k_0ccae1361d: T,
     pub k_0ccde6447c: T,
@@ -1849,6 +1823,7 @@ pub struct Prepared<T> {
     pub k_0ce841511c: T,
     pub k_0ceb007343: T,
     pub k_0cebc3b5f8: T,
+    pub k_0cef60bc04: T,
     pub k_0cf405d194: T,
     pub k_0cf68e354f: T,
     pub k_0cf695354f: T,
@@ -1924,12 +1899,6 @@ pub struct Prepared<T> {
     pub k_0ef14bc402: T,
     pub k_0eff6fea46: T,
     pub k_0f08144c4a: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0891ee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
-    pub k_0f0898ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f189e8984: T,
     pub k_0f1ec55fc3: T,
@@ -1957,6 +1926,7 @@ pub struct Prepared<T> {
     pub k_0f91719310: T,
     pub k_0f91739310: T,
     pub k_0f91769310: T,
+    pub k_0f9581bd80: T,
     pub k_0f9cb075bf: T,
     pub k_0f9f960998: T,
     pub k_0fa04aaa28: T,
@@ -2044,6 +2014,7 @@ pub struct Prepared<T> {
     pub k_113e020ba5: T,
     pub k_1143c3fd68: T,
     pub k_1148d46b72: T,
+    pub k_114e0dddca: T,
     pub k_1154eb9fc9: T,
     pub k_115873d188: T,
     pub k_115944d9b8: T,
@@ -2241,6 +2212,7 @@ pub struct Prepared<T> {
     pub k_153bcedab1: T,
     pub k_153cd0417d: T,
     pub k_153eabf1c2: T,
+    pub k_154310e1a3: T,
     pub k_154f7fbe6e: T,
     pub k_155c5aa52c: T,
     pub k_155cf9c2b5: T,
@@ -2259,12 +2231,6 @@ pub struct Prepared<T> {
     pub k_15d40d271e: T,
     pub k_15eb1c8212: T,
     pub k_15eca0591f: T,
-    pub k_15fc9f0c13: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fca60c13: T,
-    pub k_15fcaa0c13: T,
     pub k_1604e7b8ad: T,
     pub k_1606079399: T,
     pub k_160ed7dbce: T,
@@ -2312,7 +2278,7 @@ pub struct Prepared<T> {
     pub k_169a3562bc: T,
     pub k_169fac2a40: T,
     pub k_16b023e0a2: T,
-    pub k_16b9273ed9: T,
+    pub k_16b94098de: T,
     pub k_16bb183c11: T,
     pub k_16be37dd85: T,
     pub k_16bf17f7e2: T,
@@ -2419,6 +2385,7 @@ pub struct Prepared<T> {
     pub k_1991f576fa: T,
     pub k_1995cd1acd: T,
     pub k_19a1a1a454: T,
+    pub k_19a24dc532: T,
     pub k_19a9e43312: T,
     pub k_19a9e63312: T,
     pub k_19a9e73312: T,
@@ -2443,10 +2410,6 @@ pub struct Prepared<T> {
     pub k_19e2fe4dbb: T,
     pub k_19e4820563: T,
     pub k_19e6706205: T,
-    pub k_19ea4d0fba: T,
-    pub k_19ea4e0fba: T,
-    pub k_19ea4f0fba: T,
-    pub k_19ea580fba: T,
     pub k_19ec1b4775: T,
     pub k_19ece3fdb3: T,
     pub k_19ee45816b: T,
@@ -2511,6 +2474,7 @@ pub struct Prepared<T> {
     pub k_1b2fcd7421: T,
     pub k_1b339298f4: T,
     pub k_1b35f2c152: T,
+    pub k_1b4049dff8: T,
     pub k_1b5300ffd6: T,
     pub k_1b539f3ccb: T,
     pub k_1b5bc8325d: T,
@@ -2588,6 +2552,12 @@ pub struct Prepared<T> {
     pub k_1c61ae82f5: T,
     pub k_1c682fa81b: T,
     pub k_1c69a2222f: T,
+    pub k_1c7975f7d7: T,
+    pub k_1c7976f7d7: T,
+    pub k_1c7977f7d7: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
     pub k_1c7f202b3c: T,
     pub k_1c810053ed: T,
     pub k_1c8cbc3c20: T,
@@ -2597,13 +2567,8 @@ pub struct Prepared<T> {
     pub k_1c92327cd8: T,
     pub k_1c9338ab7e: T,
     pub k_1c9571b197: T,
-    pub k_1c9ec81ce8: T,
-    pub k_1c9ec91ce8: T,
-    pub k_1c9eca1ce8: T,
-    pub k_1c9ecb1ce8: T,
-    pub k_1c9ecd1ce8: T,
-    pub k_1c9ed61ce8: T,
     pub k_1c9f112294: T,
+    pub k_1cd2feea43: T,
     pub k_1cd45ec88b: T,
     pub k_1cdc2fd501: T,
     pub k_1cdfb4b79b: T,
@@ -2619,10 +2584,6 @@ pub struct Prepared<T> {
     pub k_1d399aedce: T,
     pub k_1d39bc0ab2: T,
     pub k_1d3f146ff2: T,
-    pub k_1d3f164f73: T,
-    pub k_1d3f1b4f73: T,
-    pub k_1d3f1c4f73: T,
-    pub k_1d3f1d4f73: T,
     pub k_1d4bf71f4c: T,
     pub k_1d4c8d810d: T,
     pub k_1d5994c7a0: T,
@@ -2646,6 +2607,7 @@ pub struct Prepared<T> {
     pub k_1de5bd8b0b: T,
     pub k_1dec5e5c5c: T,
     pub k_1df459afe8: T,
+    pub k_1df7388c61: T,
     pub k_1e068ca366: T,
     pub k_1e06a89a01: T,
     pub k_1e071ba427: T,
@@ -2660,12 +2622,6 @@ pub struct Prepared<T> {
     pub k_1e56afeeee: T,
     pub k_1e574ebc86: T,
     pub k_1e5a91bea7: T,
-    pub k_1e5df89f40: T,
-    pub k_1e5dfa9f40: T,
-    pub k_1e5dfb9f40: T,
-    pub k_1e5dfc9f40: T,
-    pub k_1e5dfd9f40: T,
-    pub k_1e5dff9f40: T,
     pub k_1e638b23f2: T,
     pub k_1e6572e8d2: T,
     pub k_1e70b09540: T,
@@ -2685,7 +2641,6 @@ pub struct Prepared<T> {
     pub k_1ec5eefa60: T,
     pub k_1ee4668324: T,
     pub k_1ee6a44710: T,
-    pub k_1eec231cb0: T,
     pub k_1ef3401998: T,
     pub k_1ef4c630d1: T,
     pub k_1ef5d6d137: T,
@@ -2762,8 +2717,17 @@ pub struct Prepared<T> {
     pub k_205032b956: T,
     pub k_20619daf25: T,
     pub k_206524e198: T,
+    pub k_206784572f: T,
+    pub k_206785572f: T,
+    pub k_206786572f: T,
+    pub k_206787572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_2085b8c1f0: T,
+    pub k_208a255969: T,
     pub k_208d9998a2: T,
     pub k_209694ef51: T,
     pub k_209fc93a34: T,
@@ -2833,6 +2797,14 @@ pub struct Prepared<T> {
     pub k_21b51323ba: T,
     pub k_21b7313136: T,
     pub k_21bae01c68: T,
+    pub k_21bc62bd13: T,
+    pub k_21bc63bd13: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc65bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21bf6c4350: T,
     pub k_21c2bdaf8b: T,
     pub k_21c631bdab: T,
@@ -2922,6 +2894,7 @@ pub struct Prepared<T> {
     pub k_2366015b23: T,
     pub k_236a4f9b5a: T,
     pub k_236df3f6e2: T,
+    pub k_2381474a85: T,
     pub k_2393ec6b07: T,
     pub k_23982bd76e: T,
     pub k_23a0972521: T,
@@ -2992,7 +2965,6 @@ pub struct Prepared<T> {
     pub k_24c6d1defd: T,
     pub k_24cbdf14dd: T,
     pub k_24d214bd94: T,
-    pub k_24d5a458a3: T,
     pub k_24da48b9d1: T,
     pub k_24e68405d8: T,
     pub k_24ecae4f0a: T,
@@ -3050,16 +3022,9 @@ pub struct Prepared<T> {
     pub k_25ef321db4: T,
     pub k_25f00f4a42: T,
     pub k_25fce18d5b: T,
-    pub k_25fe6e5489: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
-    pub k_25fe7d5489: T,
     pub k_26008cda10: T,
     pub k_26035bd29a: T,
     pub k_26116b3557: T,
-    pub k_2633d01cb4: T,
     pub k_2637b92284: T,
     pub k_263907c8af: T,
     pub k_263ada0ad5: T,
@@ -3120,12 +3085,6 @@ pub struct Prepared<T> {
     pub k_2772e71809: T,
     pub k_277872b74a: T,
     pub k_277e2b73de: T,
-    pub k_2782e472b6: T,
-    pub k_2782e572b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
-    pub k_2782f272b6: T,
     pub k_278532da40: T,
     pub k_278bd5261a: T,
     pub k_27a0a2f1c4: T,
@@ -3154,6 +3113,7 @@ pub struct Prepared<T> {
     pub k_27f2c53d7d: T,
     pub k_27f3c2dcd7: T,
     pub k_27f96b4008: T,
+    pub k_27fdff3940: T,
     pub k_27ffca97e2: T,
     pub k_2809d02891: T,
     pub k_280af17eb8: T,
@@ -3163,12 +3123,6 @@ pub struct Prepared<T> {
     pub k_28219a6bd2: T,
     pub k_2824609638: T,
     pub k_282a5c8aab: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
-    pub k_282e0f39c0: T,
-    pub k_282e1039c0: T,
     pub k_2833036355: T,
     pub k_28414f30d1: T,
     pub k_28415030d1: T,
@@ -3188,10 +3142,6 @@ pub struct Prepared<T> {
     pub k_28a2caed3d: T,
     pub k_28b8cc2f15: T,
     pub k_28c10a8280: T,
-    pub k_28c19e47aa: T,
-    pub k_28c1a947aa: T,
-    pub k_28c1ab47aa: T,
-    pub k_28c1ac47aa: T,
     pub k_28ca603269: T,
     pub k_28cac27b0c: T,
     pub k_28d36c8c0d: T,
@@ -3229,6 +3179,14 @@ pub struct Prepared<T> {
     pub k_29a4eaa429: T,
     pub k_29a7141570: T,
     pub k_29b6447812: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8318757: T,
+    pub k_29b8328757: T,
+    pub k_29b8338757: T,
+    pub k_29b8348757: T,
     pub k_29b96a08e3: T,
     pub k_29bf6bff18: T,
     pub k_29bf775e51: T,
@@ -3340,6 +3298,7 @@ pub struct Prepared<T> {
     pub k_2c1db891d4: T,
     pub k_2c257dea7e: T,
     pub k_2c28a5456e: T,
+    pub k_2c3f092cef: T,
     pub k_2c52c20308: T,
     pub k_2c5d6d499f: T,
     pub k_2c614c6908: T,
@@ -3373,6 +3332,14 @@ pub struct Prepared<T> {
     pub k_2d003fd47b: T,
     pub k_2d0040d47b: T,
     pub k_2d054bcde9: T,
+    pub k_2d08e1a95f: T,
+    pub k_2d08e2a95f: T,
+    pub k_2d08e3a95f: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d19bcbe1b: T,
     pub k_2d202fdc0a: T,
     pub k_2d2ae93a04: T,
@@ -3388,6 +3355,7 @@ pub struct Prepared<T> {
     pub k_2d512077cf: T,
     pub k_2d5aebace7: T,
     pub k_2d62160ac3: T,
+    pub k_2d71bd1223: T,
     pub k_2d8298c03f: T,
     pub k_2d84b7e5b3: T,
     pub k_2d8cd6c571: T,
@@ -3408,6 +3376,14 @@ pub struct Prepared<T> {
     pub k_2dfdbeaf61: T,
     pub k_2dfdcc242a: T,
     pub k_2e03c13bfe: T,
+    pub k_2e0dd62ebe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dd82ebe: T,
+    pub k_2e0dd92ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
@@ -3518,12 +3494,21 @@ pub struct Prepared<T> {
     pub k_3003557f82: T,
     pub k_300d6221a9: T,
     pub k_300fc57b64: T,
+    pub k_30108891b0: T,
+    pub k_30108991b0: T,
+    pub k_30108a91b0: T,
+    pub k_30108b91b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
     pub k_301bb33b91: T,
     pub k_30236ddfa2: T,
     pub k_302d536097: T,
     pub k_3037f906d2: T,
     pub k_3042464f80: T,
     pub k_3047b91332: T,
+    pub k_304b1c60f8: T,
     pub k_3050ca2a33: T,
     pub k_3052d65d2f: T,
     pub k_30567898ce: T,
@@ -3557,7 +3542,6 @@ pub struct Prepared<T> {
     pub k_30f4911b12: T,
     pub k_30f4941b12: T,
     pub k_30f8fca3a9: T,
-    pub k_30fd691cbb: T,
     pub k_3103f13905: T,
     pub k_3104709fac: T,
     pub k_31198dfdb8: T,
@@ -3577,6 +3561,12 @@ pub struct Prepared<T> {
     pub k_315a368706: T,
     pub k_315a398706: T,
     pub k_315a6822a7: T,
+    pub k_315a9c55ff: T,
+    pub k_315a9d55ff: T,
+    pub k_315a9e55ff: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_315b17856d: T,
     pub k_316248ed22: T,
     pub k_316277ccee: T,
@@ -3607,6 +3597,14 @@ pub struct Prepared<T> {
     pub k_31d6d2e915: T,
     pub k_31d6f66291: T,
     pub k_31d87b72f0: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbaae2c9: T,
+    pub k_31dbabe2c9: T,
+    pub k_31dbace2c9: T,
+    pub k_31dbade2c9: T,
     pub k_31df320b9a: T,
     pub k_31ea8183bd: T,
     pub k_31eca891b6: T,
@@ -3651,6 +3649,7 @@ pub struct Prepared<T> {
     pub k_329274180e: T,
     pub k_329c88a56e: T,
     pub k_32a9120203: T,
+    pub k_32ab33d80d: T,
     pub k_32b9d065f7: T,
     pub k_32b9d165f7: T,
     pub k_32b9d465f7: T,
@@ -3660,12 +3659,6 @@ pub struct Prepared<T> {
     pub k_32b9da65f7: T,
     pub k_32b9db65f7: T,
     pub k_32bd581442: T,
-    pub k_32c6af8b36: T,
-    pub k_32c6b28b36: T,
-    pub k_32c6b38b36: T,
-    pub k_32c6b48b36: T,
-    pub k_32c6b58b36: T,
-    pub k_32c6b88b36: T,
     pub k_32c7c5bb3e: T,
     pub k_32d994177a: T,
     pub k_32ec025ff8: T,
@@ -3796,12 +3789,6 @@ pub struct Prepared<T> {
     pub k_352e9e83ae: T,
     pub k_352f03c9be: T,
     pub k_3530842366: T,
-    pub k_3533ca9351: T,
-    pub k_3533cb9351: T,
-    pub k_3533cc9351: T,
-    pub k_3533cd9351: T,
-    pub k_3533d19351: T,
-    pub k_3533d69351: T,
     pub k_353743ff93: T,
     pub k_354574432f: T,
     pub k_354770734a: T,
@@ -3921,6 +3908,7 @@ pub struct Prepared<T> {
     pub k_375f16dc19: T,
     pub k_376cf1fe5b: T,
     pub k_377eefb757: T,
+    pub k_37803da5c3: T,
     pub k_37814609ee: T,
     pub k_378b82b898: T,
     pub k_3790e506f2: T,
@@ -3944,11 +3932,9 @@ pub struct Prepared<T> {
     pub k_37dbc86afb: T,
     pub k_37dd80258d: T,
     pub k_37e42383aa: T,
-    pub k_37e44b12f7: T,
     pub k_37e5c1d372: T,
     pub k_37e6896b11: T,
     pub k_37e882f97c: T,
-    pub k_37f0e6ce6f: T,
     pub k_37f517d48c: T,
     pub k_37f7890b32: T,
     pub k_37f89fb430: T,
@@ -3969,7 +3955,6 @@ pub struct Prepared<T> {
     pub k_383fd49b47: T,
     pub k_3842eb3abf: T,
     pub k_38448733c3: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_384eb6a2b3: T,
     pub k_3858d367df: T,
@@ -3978,6 +3963,14 @@ pub struct Prepared<T> {
     pub k_386edc79ae: T,
     pub k_387787d1ee: T,
     pub k_387a88a2e8: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2c47f0: T,
+    pub k_387f2d47f0: T,
+    pub k_387f2e47f0: T,
+    pub k_387f2f47f0: T,
     pub k_3887698367: T,
     pub k_388cee17de: T,
     pub k_38a1af1e2d: T,
@@ -4090,12 +4083,15 @@ pub struct Prepared<T> {
     pub k_3abfb14eb8: T,
     pub k_3ac329ec0f: T,
     pub k_3aca3c3834: T,
+    pub k_3ad6ead071: T,
     pub k_3adfd816fd: T,
     pub k_3ae11f94c7: T,
+    pub k_3ae865ef1f: T,
     pub k_3aebc0a07f: T,
     pub k_3aeea99f36: T,
     pub k_3af2252bbd: T,
     pub k_3af3755811: T,
+    pub k_3af5f233bc: T,
     pub k_3af797bd5d: T,
     pub k_3afa643991: T,
     pub k_3b03ff90ad: T,
@@ -4134,6 +4130,14 @@ pub struct Prepared<T> {
     pub k_3bbb183736: T,
     pub k_3bbf8353d6: T,
     pub k_3bcea6104d: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f1cdfa: T,
+    pub k_3bd0f2cdfa: T,
+    pub k_3bd0f3cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3bd55a826d: T,
     pub k_3bdb159b00: T,
     pub k_3bdc65a093: T,
@@ -4238,6 +4242,7 @@ pub struct Prepared<T> {
     pub k_3e2829598e: T,
     pub k_3e368d5c00: T,
     pub k_3e371fee13: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e40f4e4d3: T,
     pub k_3e45914825: T,
     pub k_3e4a3d2f16: T,
@@ -4298,7 +4303,6 @@ pub struct Prepared<T> {
     pub k_3f7e01cf88: T,
     pub k_3f87c86afa: T,
     pub k_3f8c9f5d39: T,
-    pub k_3f8d3f1cc2: T,
     pub k_3f8d5545ec: T,
     pub k_3f96967338: T,
     pub k_3f99334e14: T,
@@ -4355,11 +4359,6 @@ pub struct Prepared<T> {
     pub k_4084e373c0: T,
     pub k_409207c2d0: T,
     pub k_409629a5e8: T,
-    pub k_409dc7dd46: T,
-    pub k_409dc8dd46: T,
-    pub k_409dc9dd46: T,
-    pub k_409dcadd46: T,
-    pub k_409dccdd46: T,
     pub k_40a6ab745a: T,
     pub k_40a8da8046: T,
     pub k_40b1942f96: T,
@@ -4437,12 +4436,21 @@ pub struct Prepared<T> {
     pub k_4283d603a8: T,
     pub k_4297322c1b: T,
     pub k_429b0e3ba4: T,
+    pub k_42a1156ecb: T,
     pub k_42a16da4e8: T,
     pub k_42a33726e5: T,
     pub k_42a4ad89b5: T,
     pub k_42ab2d8fb9: T,
     pub k_42b6486115: T,
     pub k_42b969de7f: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bccf3e6b: T,
+    pub k_42bcd03e6b: T,
+    pub k_42bcd13e6b: T,
+    pub k_42bcd23e6b: T,
     pub k_42bf1c0935: T,
     pub k_42c8da3675: T,
     pub k_42cce940a8: T,
@@ -4576,6 +4584,7 @@ pub struct Prepared<T> {
     pub k_45742992e8: T,
     pub k_457b07b295: T,
     pub k_458045eb71: T,
+    pub k_458c43cf57: T,
     pub k_459824537f: T,
     pub k_459825537f: T,
     pub k_459826537f: T,
@@ -4583,6 +4592,14 @@ pub struct Prepared<T> {
     pub k_459828537f: T,
     pub k_459829537f: T,
     pub k_4599bf464f: T,
+    pub k_45a1d4e6db: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d6e6db: T,
+    pub k_45a1d7e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_45a3683bf0: T,
     pub k_45a36a3bf0: T,
     pub k_45a36b3bf0: T,
@@ -4906,6 +4923,7 @@ pub struct Prepared<T> {
     pub k_4cbb251763: T,
     pub k_4cbb72ea6c: T,
     pub k_4cbc4a5f04: T,
+    pub k_4cd3a89178: T,
     pub k_4cede47b03: T,
     pub k_4cee3160d5: T,
     pub k_4cee3260d5: T,
@@ -5051,6 +5069,7 @@ pub struct Prepared<T> {
     pub k_4f90843be1: T,
     pub k_4f9105feed: T,
     pub k_4f97c42d60: T,
+    pub k_4f9a4e3898: T,
     pub k_4fa1bfa08e: T,
     pub k_4fa2a52961: T,
     pub k_4fab22b1ad: T,
@@ -5223,10 +5242,6 @@ pub struct Prepared<T> {
     pub k_52f8dab023: T,
     pub k_52faa569ef: T,
     pub k_52fe94271a: T,
-    pub k_5304401e89: T,
-    pub k_5304411e89: T,
-    pub k_5304431e89: T,
-    pub k_5304471e89: T,
     pub k_53048928b5: T,
     pub k_5316eb83ba: T,
     pub k_531d34b15a: T,
@@ -5398,6 +5413,7 @@ pub struct Prepared<T> {
     pub k_566b0d13a0: T,
     pub k_566b0e13a0: T,
     pub k_5672f05a11: T,
+    pub k_567814bc49: T,
     pub k_567b7ba7d9: T,
     pub k_567be10055: T,
     pub k_5687797a8b: T,
@@ -5442,12 +5458,6 @@ pub struct Prepared<T> {
     pub k_573e644831: T,
     pub k_5741292a5d: T,
     pub k_574c9580cb: T,
-    pub k_575ce5e652: T,
-    pub k_575ce6e652: T,
-    pub k_575ce7e652: T,
-    pub k_575ce8e652: T,
-    pub k_575cece652: T,
-    pub k_575cf1e652: T,
     pub k_575f4d89b6: T,
     pub k_576708aa28: T,
     pub k_577867e72e: T,
@@ -5602,6 +5612,7 @@ pub struct Prepared<T> {
     pub k_5a4caae0f8: T,
     pub k_5a51a1afb9: T,
     pub k_5a5377bc12: T,
+    pub k_5a6d63186f: T,
     pub k_5a6e529578: T,
     pub k_5a747555be: T,
     pub k_5a7b34aa1e: T,
@@ -5620,12 +5631,6 @@ pub struct Prepared<T> {
     pub k_5ac37c3d00: T,
     pub k_5ac45467bc: T,
     pub k_5ad599cc9c: T,
-    pub k_5ad8edd92c: T,
-    pub k_5ad8f6d92c: T,
-    pub k_5ad8f8d92c: T,
-    pub k_5ad8f9d92c: T,
-    pub k_5ad8fad92c: T,
-    pub k_5ad8fbd92c: T,
     pub k_5adbfc2b57: T,
     pub k_5ae1acf37d: T,
     pub k_5ae2082880: T,
@@ -5662,6 +5667,7 @@ pub struct Prepared<T> {
     pub k_5b9a5e363e: T,
     pub k_5ba541b7e4: T,
     pub k_5bac091d12: T,
+    pub k_5bb3652f85: T,
     pub k_5bbed2f691: T,
     pub k_5bc1b06488: T,
     pub k_5bc26297fd: T,
@@ -5675,7 +5681,6 @@ pub struct Prepared<T> {
     pub k_5bfd682081: T,
     pub k_5bfe977bd4: T,
     pub k_5c03bfc9f1: T,
-    pub k_5c062c1784: T,
     pub k_5c07862b6b: T,
     pub k_5c101be8c2: T,
     pub k_5c111de8e9: T,
@@ -5725,12 +5730,6 @@ pub struct Prepared<T> {
     pub k_5d35e26df4: T,
     pub k_5d38c995c2: T,
     pub k_5d41188611: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421cd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
-    pub k_5d4221d49e: T,
     pub k_5d4bb49e60: T,
     pub k_5d5b56d913: T,
     pub k_5d605ede3f: T,
@@ -5766,6 +5765,14 @@ pub struct Prepared<T> {
     pub k_5df43c1bb0: T,
     pub k_5df8d8bc9b: T,
     pub k_5df98aaa23: T,
+    pub k_5e1296d25f: T,
+    pub k_5e1297d25f: T,
+    pub k_5e1298d25f: T,
+    pub k_5e1299d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e15c042d2: T,
     pub k_5e197795b5: T,
     pub k_5e1d140ddc: T,
@@ -5868,7 +5875,6 @@ pub struct Prepared<T> {
     pub k_6033f66009: T,
     pub k_6034036009: T,
     pub k_6042ed9fef: T,
-    pub k_60445aabcc: T,
     pub k_604cf55790: T,
     pub k_6059882543: T,
     pub k_605d811bfd: T,
@@ -5969,6 +5975,14 @@ pub struct Prepared<T> {
     pub k_6229212235: T,
     pub k_62303ac057: T,
     pub k_6231eafeb2: T,
+    pub k_6232c799f4: T,
+    pub k_6232c899f4: T,
+    pub k_6232c999f4: T,
+    pub k_6232ca99f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_6234e42b0b: T,
     pub k_6237c62715: T,
     pub k_6237f45e57: T,
@@ -6041,9 +6055,6 @@ pub struct Prepared<T> {
     pub k_638a0bc645: T,
     pub k_6392e76444: T,
     pub k_6399695572: T,
-    pub k_639f967c68: T,
-    pub k_639f977c68: T,
-    pub k_639fa47c68: T,
     pub k_63a0f8a0a5: T,
     pub k_63a169ad25: T,
     pub k_63a6059774: T,
@@ -6070,6 +6081,7 @@ pub struct Prepared<T> {
     pub k_645fd2ff7e: T,
     pub k_6465d9e517: T,
     pub k_6466ad992a: T,
+    pub k_646d70aa1b: T,
     pub k_6473f69c46: T,
     pub k_6477632314: T,
     pub k_6478d8e4ea: T,
@@ -6092,12 +6104,6 @@ pub struct Prepared<T> {
     pub k_64cb05f7ac: T,
     pub k_64ce5bad7f: T,
     pub k_64db83b73c: T,
-    pub k_64ded10da2: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
-    pub k_64dee00da2: T,
     pub k_64e1ac487a: T,
     pub k_64e3353b7e: T,
     pub k_64e4cdd727: T,
@@ -6113,6 +6119,7 @@ pub struct Prepared<T> {
     pub k_652fb87bd5: T,
     pub k_6533460638: T,
     pub k_6540907dce: T,
+    pub k_654a1270e3: T,
     pub k_654b3a3eed: T,
     pub k_6550de57a7: T,
     pub k_6550f3fa7e: T,
@@ -6139,12 +6146,6 @@ pub struct Prepared<T> {
     pub k_659967459a: T,
     pub k_6599e757e6: T,
     pub k_659ac4fdd8: T,
-    pub k_659fd41b53: T,
-    pub k_659fd91b53: T,
-    pub k_659fdd1b53: T,
-    pub k_659fde1b53: T,
-    pub k_659fdf1b53: T,
-    pub k_659fe01b53: T,
     pub k_65a0dd5a56: T,
     pub k_65a2dbd5de: T,
     pub k_65a31a6ad7: T,
@@ -6197,8 +6198,17 @@ pub struct Prepared<T> {
     pub k_66a328f0fb: T,
     pub k_66ad9d435d: T,
     pub k_66b2b7f031: T,
+    pub k_66c6a568d1: T,
     pub k_66ca0b2a61: T,
     pub k_66cb655d43: T,
+    pub k_66df17ec04: T,
+    pub k_66df18ec04: T,
+    pub k_66df19ec04: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_66e266294e: T,
     pub k_66eaa23f00: T,
     pub k_66ed422800: T,
@@ -6211,12 +6221,6 @@ pub struct Prepared<T> {
     pub k_67244878dd: T,
     pub k_672b28d3ba: T,
     pub k_6733ea8ba6: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
-    pub k_6736da9731: T,
-    pub k_6736db9731: T,
     pub k_673d456fc2: T,
     pub k_6751b109fb: T,
     pub k_675205d12d: T,
@@ -6288,12 +6292,6 @@ pub struct Prepared<T> {
     pub k_68f4dc1c56: T,
     pub k_68f610d941: T,
     pub k_68f78b781e: T,
-    pub k_68fa902416: T,
-    pub k_68fa912416: T,
-    pub k_68fa922416: T,
-    pub k_68fa932416: T,
-    pub k_68fa952416: T,
-    pub k_68fa9e2416: T,
     pub k_68fffb0370: T,
     pub k_68fffc0370: T,
     pub k_68fffd0370: T,
@@ -6454,11 +6452,6 @@ pub struct Prepared<T> {
     pub k_6c27df4f69: T,
     pub k_6c33cc031e: T,
     pub k_6c3ab502ed: T,
-    pub k_6c3e37b6f5: T,
-    pub k_6c3e38b6f5: T,
-    pub k_6c3e39b6f5: T,
-    pub k_6c3e3ab6f5: T,
-    pub k_6c3e3bb6f5: T,
     pub k_6c4bdc128b: T,
     pub k_6c4c41446e: T,
     pub k_6c5a97e13b: T,
@@ -6749,12 +6742,6 @@ pub struct Prepared<T> {
     pub k_71bf6e231e: T,
     pub k_71c45de9a4: T,
     pub k_71d2adb215: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45af691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
-    pub k_71d465f691: T,
     pub k_71d7eb0dda: T,
     pub k_71d823114c: T,
     pub k_71dc2b1d0f: T,
@@ -6843,6 +6830,7 @@ pub struct Prepared<T> {
     pub k_73b29c1a46: T,
     pub k_73b7f92bd5: T,
     pub k_73b9f5f132: T,
+    pub k_73c6506d0c: T,
     pub k_73dc0f293a: T,
     pub k_73f08761f3: T,
     pub k_73f0bb857a: T,
@@ -6855,6 +6843,7 @@ pub struct Prepared<T> {
     pub k_741aa4dfbb: T,
     pub k_741ffa8a45: T,
     pub k_7421ab9e73: T,
+    pub k_74231b9156: T,
     pub k_7424b80160: T,
     pub k_7427334b92: T,
     pub k_742a264bbf: T,
@@ -6891,6 +6880,7 @@ pub struct Prepared<T> {
     pub k_750b848986: T,
     pub k_752db5092b: T,
     pub k_7534d933e1: T,
+    pub k_75366e1644: T,
     pub k_753b25e6a9: T,
     pub k_753dd87e0d: T,
     pub k_754b13c2af: T,
@@ -6994,12 +6984,6 @@ pub struct Prepared<T> {
     pub k_777bc063f0: T,
     pub k_778caee829: T,
     pub k_778fe532e9: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b725cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
-    pub k_779b795cf6: T,
     pub k_77a3129a3b: T,
     pub k_77a3e02774: T,
     pub k_77a768a86d: T,
@@ -7088,7 +7072,6 @@ pub struct Prepared<T> {
     pub k_7988caf5b8: T,
     pub k_79954e5e92: T,
     pub k_799a20bbcc: T,
-    pub k_799debf4b0: T,
     pub k_79a2058e6f: T,
     pub k_79a5df69c3: T,
     pub k_79a9bccdfe: T,
@@ -7221,6 +7204,12 @@ pub struct Prepared<T> {
     pub k_7ccdf5a79d: T,
     pub k_7cd3a30538: T,
     pub k_7cd86b43a4: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf5bfe56: T,
+    pub k_7cdf5cfe56: T,
+    pub k_7cdf60fe56: T,
+    pub k_7cdf65fe56: T,
     pub k_7ce58f6050: T,
     pub k_7ce937f123: T,
     pub k_7ceb297986: T,
@@ -7245,10 +7234,6 @@ pub struct Prepared<T> {
     pub k_7d329c3d98: T,
     pub k_7d3446143a: T,
     pub k_7d351bc08e: T,
-    pub k_7d366c1c3b: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36771c3b: T,
-    pub k_7d36791c3b: T,
     pub k_7d490d8cc8: T,
     pub k_7d51887a5e: T,
     pub k_7d518d7a5e: T,
@@ -7329,8 +7314,18 @@ pub struct Prepared<T> {
     pub k_7ef40fb241: T,
     pub k_7efdf3597b: T,
     pub k_7f02517671: T,
+    pub k_7f0583be43: T,
+    pub k_7f0584be43: T,
+    pub k_7f0585be43: T,
+    pub k_7f0586be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f148f809f: T,
     pub k_7f153733b2: T,
+    pub k_7f175e21ab: T,
+    pub k_7f176d21ab: T,
     pub k_7f1794b8a3: T,
     pub k_7f1a0d68ce: T,
     pub k_7f1a1a68ce: T,
@@ -7428,6 +7423,14 @@ pub struct Prepared<T> {
     pub k_80dbd095a5: T,
     pub k_80e1548e51: T,
     pub k_80e395f7fd: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
+    pub k_80e3d8947b: T,
+    pub k_80e3d9947b: T,
+    pub k_80e3da947b: T,
     pub k_80e455c43d: T,
     pub k_80efca9fbe: T,
     pub k_80f38ee679: T,
@@ -7585,6 +7588,7 @@ pub struct Prepared<T> {
     pub k_8459b9638c: T,
     pub k_845a82b317: T,
     pub k_846643d74b: T,
+    pub k_84666d3855: T,
     pub k_8478706f27: T,
     pub k_847f83b4a2: T,
     pub k_84820a0fec: T,
@@ -7717,6 +7721,7 @@ pub struct Prepared<T> {
     pub k_86fad0d610: T,
     pub k_86fbcd99c1: T,
     pub k_86fcfe854e: T,
+    pub k_86fdd069b6: T,
     pub k_87054afba6: T,
     pub k_870574434a: T,
     pub k_870ceded5c: T,
@@ -7780,7 +7785,6 @@ pub struct Prepared<T> {
     pub k_8858efcabb: T,
     pub k_885e5cecc6: T,
     pub k_886324fdeb: T,
-    pub k_886def8bc6: T,
     pub k_886df71680: T,
     pub k_88885da81a: T,
     pub k_888860a81a: T,
@@ -7840,12 +7844,21 @@ pub struct Prepared<T> {
     pub k_89b36b8357: T,
     pub k_89b627dc80: T,
     pub k_89b850a503: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba8dd26c: T,
+    pub k_89ba8ed26c: T,
+    pub k_89ba8fd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
     pub k_89bc7d9c96: T,
     pub k_89bd0d6a57: T,
     pub k_89d270c92f: T,
     pub k_89dd18f2ce: T,
     pub k_89de4e775d: T,
     pub k_89e053e086: T,
+    pub k_89e08ed4ee: T,
     pub k_89e426098c: T,
     pub k_89e624234f: T,
     pub k_89ef25d351: T,
@@ -7857,12 +7870,6 @@ pub struct Prepared<T> {
     pub k_8a0ec0f2de: T,
     pub k_8a0f81b9c2: T,
     pub k_8a1953143e: T,
-    pub k_8a3ece6f2b: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed56f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4db29350: T,
     pub k_8a5261018f: T,
     pub k_8a54efe461: T,
@@ -7926,6 +7933,14 @@ pub struct Prepared<T> {
     pub k_8b7f13b09f: T,
     pub k_8b8218a244: T,
     pub k_8b82cda309: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c4cba2: T,
+    pub k_8b84c5cba2: T,
+    pub k_8b84c6cba2: T,
+    pub k_8b84c7cba2: T,
     pub k_8b84ca3749: T,
     pub k_8b9038d1ad: T,
     pub k_8ba04b08bc: T,
@@ -7935,6 +7950,7 @@ pub struct Prepared<T> {
     pub k_8bc3db86c4: T,
     pub k_8bd35f9915: T,
     pub k_8bdd93e3f3: T,
+    pub k_8be0534905: T,
     pub k_8be585870e: T,
     pub k_8be96bdf14: T,
     pub k_8bf8c3873e: T,
@@ -7953,12 +7969,6 @@ pub struct Prepared<T> {
     pub k_8c0e532941: T,
     pub k_8c12f52af7: T,
     pub k_8c14595f56: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15737270: T,
-    pub k_8c15747270: T,
-    pub k_8c15767270: T,
     pub k_8c1870f1b6: T,
     pub k_8c2028f00f: T,
     pub k_8c34c88e4a: T,
@@ -7993,7 +8003,21 @@ pub struct Prepared<T> {
     pub k_8cbfbe2962: T,
     pub k_8cc115a0e6: T,
     pub k_8cd81fdc15: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d3b12b: T,
+    pub k_8cd9d4b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8cd9ddb12b: T,
     pub k_8ce98c8a5d: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
+    pub k_8ceaa62d24: T,
+    pub k_8ceaa72d24: T,
+    pub k_8ceaa82d24: T,
     pub k_8cee14e253: T,
     pub k_8cf8584ac3: T,
     pub k_8cfcba4c9e: T,
@@ -8268,12 +8292,6 @@ pub struct Prepared<T> {
     pub k_926233ac4d: T,
     pub k_926234ac4d: T,
     pub k_927d2f0c0e: T,
-    pub k_927f99d8d6: T,
-    pub k_927f9ad8d6: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_928701296c: T,
     pub k_928dec0cf9: T,
     pub k_928f4ea967: T,
@@ -8317,6 +8335,7 @@ pub struct Prepared<T> {
     pub k_937889bb46: T,
     pub k_9379f032b5: T,
     pub k_9385deea94: T,
+    pub k_938ba61b6c: T,
     pub k_9396168fc2: T,
     pub k_9397d4680b: T,
     pub k_93985f6182: T,
@@ -8325,6 +8344,7 @@ pub struct Prepared<T> {
     pub k_939d8a589a: T,
     pub k_93a65915ca: T,
     pub k_93a714c05b: T,
+    pub k_93a7ce10ce: T,
     pub k_93b0e99ee3: T,
     pub k_93b4cc4d00: T,
     pub k_93bdd955cb: T,
@@ -8393,6 +8413,7 @@ pub struct Prepared<T> {
     pub k_952f915cd8: T,
     pub k_9532c0ff59: T,
     pub k_95330138b6: T,
+    pub k_95393338ad: T,
     pub k_953da1beca: T,
     pub k_95477a155b: T,
     pub k_95477b155b: T,
@@ -8410,6 +8431,7 @@ pub struct Prepared<T> {
     pub k_956b2fce2c: T,
     pub k_9571875759: T,
     pub k_9571b776c4: T,
+    pub k_957a1a04ac: T,
     pub k_957b5096cd: T,
     pub k_957d9e0a5a: T,
     pub k_957f3a61cf: T,
@@ -8428,14 +8450,11 @@ pub struct Prepared<T> {
     pub k_95a2ce338e: T,
     pub k_95a6fcf20a: T,
     pub k_95a811e614: T,
-    pub k_95b1c62ee3: T,
-    pub k_95b1c72ee3: T,
-    pub k_95b1c82ee3: T,
-    pub k_95b1cd2ee3: T,
     pub k_95b6ff9058: T,
     pub k_95c383a4d6: T,
     pub k_95c7d497b5: T,
     pub k_95d074cd87: T,
+    pub k_95d825ad17: T,
     pub k_95f19b9157: T,
     pub k_95f44aef93: T,
     pub k_95fed0591d: T,
@@ -8451,6 +8470,7 @@ pub struct Prepared<T> {
     pub k_963502e527: T,
     pub k_96372f1c06: T,
     pub k_963d35c30c: T,
+    pub k_9640d64b0d: T,
     pub k_965699230b: T,
     pub k_9659f6859d: T,
     pub k_965c659d9a: T,
@@ -8498,12 +8518,6 @@ pub struct Prepared<T> {
     pub k_97263796bd: T,
     pub k_97264096bd: T,
     pub k_9740d2eb90: T,
-    pub k_97445e025b: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_974469025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_9744935789: T,
     pub k_974bb3a085: T,
     pub k_9757e6d817: T,
@@ -8512,6 +8526,7 @@ pub struct Prepared<T> {
     pub k_976687d56c: T,
     pub k_977c51a490: T,
     pub k_9783837923: T,
+    pub k_9795238b7d: T,
     pub k_979e4c345d: T,
     pub k_97a71b1af2: T,
     pub k_97acd552e4: T,
@@ -8555,11 +8570,20 @@ pub struct Prepared<T> {
     pub k_986fdf9086: T,
     pub k_987cc7cae7: T,
     pub k_98821c8c63: T,
+    pub k_9892c56f03: T,
+    pub k_9892c66f03: T,
+    pub k_9892c76f03: T,
+    pub k_9892c86f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
     pub k_9898dfcbd5: T,
     pub k_989e015d5f: T,
     pub k_98ae95fd7e: T,
     pub k_98b68e75ce: T,
     pub k_98b8276733: T,
+    pub k_98b956d6ed: T,
     pub k_98c32c2716: T,
     pub k_98c9fdcf77: T,
     pub k_98cf0d0af2: T,
@@ -8581,6 +8605,14 @@ pub struct Prepared<T> {
     pub k_99322de40e: T,
     pub k_994e085200: T,
     pub k_995099bbb3: T,
+    pub k_995863fa53: T,
+    pub k_995864fa53: T,
+    pub k_995865fa53: T,
+    pub k_995866fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_995de0225c: T,
     pub k_995f55bdc9: T,
     pub k_9962ff899a: T,
@@ -8659,6 +8691,7 @@ pub struct Prepared<T> {
     pub k_9adcb206af: T,
     pub k_9ae3029289: T,
     pub k_9ae980f79f: T,
+    pub k_9aeb17af01: T,
     pub k_9afdafc526: T,
     pub k_9b02cc6212: T,
     pub k_9b0cee8cd1: T,
@@ -8669,6 +8702,9 @@ pub struct Prepared<T> {
     pub k_9b0d4a9c02: T,
     pub k_9b0d4b9c02: T,
     pub k_9b117a0543: T,
+    pub k_9b188b2804: T,
+    pub k_9b188c2804: T,
+    pub k_9b188e2804: T,
     pub k_9b19e8f160: T,
     pub k_9b1e10eff5: T,
     pub k_9b200609ab: T,
@@ -8749,6 +8785,14 @@ pub struct Prepared<T> {
     pub k_9c96366a29: T,
     pub k_9ca62317d2: T,
     pub k_9cac8777e5: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb1490c50: T,
+    pub k_9cb14a0c50: T,
+    pub k_9cb14b0c50: T,
+    pub k_9cb14c0c50: T,
     pub k_9cb78e4c62: T,
     pub k_9cbd5016e9: T,
     pub k_9cdf08e4a6: T,
@@ -8759,12 +8803,12 @@ pub struct Prepared<T> {
     pub k_9d0d029147: T,
     pub k_9d0d0907f6: T,
     pub k_9d11e497c9: T,
-    pub k_9d1bbea837: T,
     pub k_9d1d3a43c7: T,
     pub k_9d1ed203b2: T,
     pub k_9d22695754: T,
     pub k_9d244a191f: T,
     pub k_9d248f470b: T,
+    pub k_9d26affeaa: T,
     pub k_9d29453a0d: T,
     pub k_9d2e81995c: T,
     pub k_9d3358e44a: T,
@@ -8888,8 +8932,10 @@ pub struct Prepared<T> {
     pub k_9fcc0a46ac: T,
     pub k_9fd05e37a7: T,
     pub k_9fe4cdac69: T,
+    pub k_9fe58a2ff4: T,
     pub k_9ff3e87207: T,
     pub k_a003432774: T,
+    pub k_a00b693fd5: T,
     pub k_a00bf08e2d: T,
     pub k_a0107c08f0: T,
     pub k_a010a2a707: T,
@@ -9040,7 +9086,6 @@ pub struct Prepared<T> {
     pub k_a35bb55239: T,
     pub k_a3615b1cec: T,
     pub k_a363df7494: T,
-    pub k_a3647c4b00: T,
     pub k_a3652b37a6: T,
     pub k_a36b053717: T,
     pub k_a36bfedd70: T,
@@ -9062,12 +9107,6 @@ pub struct Prepared<T> {
     pub k_a3decc96cb: T,
     pub k_a3e212a7b7: T,
     pub k_a3e3ba8292: T,
-    pub k_a3e79c6b13: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
-    pub k_a3e7ab6b13: T,
     pub k_a3e9174f43: T,
     pub k_a3f51f8265: T,
     pub k_a3f70356a1: T,
@@ -9211,6 +9250,7 @@ pub struct Prepared<T> {
     pub k_a6e9e8c42c: T,
     pub k_a6fd80f1f4: T,
     pub k_a6fe5f1363: T,
+    pub k_a7027d6c2b: T,
     pub k_a710426d24: T,
     pub k_a714aed12c: T,
     pub k_a7168e836d: T,
@@ -9323,12 +9363,6 @@ pub struct Prepared<T> {
     pub k_a9e5145a38: T,
     pub k_a9e6de3448: T,
     pub k_a9ee9df062: T,
-    pub k_a9f52b44fc: T,
-    pub k_a9f52c44fc: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_a9ffbb0902: T,
     pub k_aa05ff8b1e: T,
     pub k_aa0d6987f2: T,
@@ -9412,12 +9446,6 @@ pub struct Prepared<T> {
     pub k_ab7975653b: T,
     pub k_ab7976653b: T,
     pub k_ab7977653b: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7b9f0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ab7baa0d1c: T,
     pub k_ab7bf67363: T,
     pub k_ab84615d91: T,
     pub k_ab876d30b5: T,
@@ -9425,6 +9453,7 @@ pub struct Prepared<T> {
     pub k_aba31e26d0: T,
     pub k_aba8daf191: T,
     pub k_ababc77b58: T,
+    pub k_abb40638ca: T,
     pub k_abb83a2660: T,
     pub k_abb8a6b5d3: T,
     pub k_abcb06e416: T,
@@ -9452,12 +9481,6 @@ pub struct Prepared<T> {
     pub k_ac2f72ebed: T,
     pub k_ac3be5c5e5: T,
     pub k_ac4216c219: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fc8863: T,
-    pub k_ac44fd8863: T,
-    pub k_ac44ff8863: T,
     pub k_ac4bbf7363: T,
     pub k_ac4de3f96d: T,
     pub k_ac4e63c88e: T,
@@ -9519,12 +9542,7 @@ pub struct Prepared<T> {
     pub k_adc8d00794: T,
     pub k_adce75660f: T,
     pub k_add30ed8ce: T,
-    pub k_addcb2737e: T,
-    pub k_addcb6737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
-    pub k_addcbd737e: T,
+    pub k_addf012ab4: T,
     pub k_adf9921ce2: T,
     pub k_adfadf471b: T,
     pub k_adfede41b8: T,
@@ -9539,6 +9557,7 @@ pub struct Prepared<T> {
     pub k_ae18a55f3d: T,
     pub k_ae1e1c176b: T,
     pub k_ae23e22f04: T,
+    pub k_ae34c39f52: T,
     pub k_ae35e6ee75: T,
     pub k_ae45953196: T,
     pub k_ae4728fc31: T,
@@ -9685,6 +9704,14 @@ pub struct Prepared<T> {
     pub k_b1189d3b26: T,
     pub k_b118d79969: T,
     pub k_b119a00c04: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af47593: T,
+    pub k_b11af57593: T,
+    pub k_b11af67593: T,
+    pub k_b11af77593: T,
     pub k_b1214744fb: T,
     pub k_b121780483: T,
     pub k_b122359c27: T,
@@ -9761,6 +9788,7 @@ pub struct Prepared<T> {
     pub k_b288980a17: T,
     pub k_b28c0e6c9a: T,
     pub k_b28c1c6c9a: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2a246f783: T,
     pub k_b2aeb61bce: T,
@@ -9839,11 +9867,6 @@ pub struct Prepared<T> {
     pub k_b408d286aa: T,
     pub k_b409a9408e: T,
     pub k_b4112ebe26: T,
-    pub k_b4115c6d12: T,
-    pub k_b411666d12: T,
-    pub k_b411676d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b4208c9be4: T,
     pub k_b426d3a3e5: T,
     pub k_b4380c2040: T,
@@ -9894,6 +9917,7 @@ pub struct Prepared<T> {
     pub k_b525b9507e: T,
     pub k_b525ba507e: T,
     pub k_b5278bb4fc: T,
+    pub k_b530fc0ad9: T,
     pub k_b5334bf183: T,
     pub k_b550deef34: T,
     pub k_b556a6c941: T,
@@ -9937,6 +9961,10 @@ pub struct Prepared<T> {
     pub k_b61d7d3538: T,
     pub k_b625d10437: T,
     pub k_b62af23d67: T,
+    pub k_b632462e5c: T,
+    pub k_b632482e5c: T,
+    pub k_b632492e5c: T,
+    pub k_b6324b2e5c: T,
     pub k_b64304c495: T,
     pub k_b647ad2cc1: T,
     pub k_b64951b582: T,
@@ -10054,6 +10082,7 @@ pub struct Prepared<T> {
     pub k_b878527f91: T,
     pub k_b8895cb777: T,
     pub k_b88e446626: T,
+    pub k_b893595abb: T,
     pub k_b8940b4893: T,
     pub k_b8946eb00e: T,
     pub k_b894c7c23c: T,
@@ -10142,12 +10171,6 @@ pub struct Prepared<T> {
     pub k_ba3fdb479c: T,
     pub k_ba4022b846: T,
     pub k_ba4c891345: T,
-    pub k_ba53c7b857: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
-    pub k_ba53d6b857: T,
     pub k_ba56a25ebd: T,
     pub k_ba5e7efa8f: T,
     pub k_ba6099f212: T,
@@ -10206,6 +10229,9 @@ pub struct Prepared<T> {
     pub k_bb7e5a9f63: T,
     pub k_bb7e5b9f63: T,
     pub k_bb7e5c9f63: T,
+    pub k_bb8118aa1f: T,
+    pub k_bb811daa1f: T,
+    pub k_bb811eaa1f: T,
     pub k_bb8e39fbdd: T,
     pub k_bb90844517: T,
     pub k_bba0b78510: T,
@@ -10253,8 +10279,17 @@ pub struct Prepared<T> {
     pub k_bc258de0da: T,
     pub k_bc26a5b494: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
     pub k_bc349cf0c7: T,
     pub k_bc3be28e92: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400a74cb: T,
+    pub k_bc400b74cb: T,
+    pub k_bc400c74cb: T,
+    pub k_bc400d74cb: T,
     pub k_bc461886ba: T,
     pub k_bc461986ba: T,
     pub k_bc4ea5c26d: T,
@@ -10332,7 +10367,6 @@ pub struct Prepared<T> {
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
     pub k_bd7c7683ee: T,
-    pub k_bd83dc1c79: T,
     pub k_bd8816876e: T,
     pub k_bd886bee2f: T,
     pub k_bd8d333784: T,
@@ -10355,6 +10389,7 @@ pub struct Prepared<T> {
     pub k_bdd509cf08: T,
     pub k_bddd151388: T,
     pub k_bde0d1f520: T,
+    pub k_bdf082fa1a: T,
     pub k_bdfd1a87fa: T,
     pub k_be045b68f7: T,
     pub k_be045c68f7: T,
@@ -10420,12 +10455,6 @@ pub struct Prepared<T> {
     pub k_bf3eb1cbc9: T,
     pub k_bf3ecbe881: T,
     pub k_bf49968809: T,
-    pub k_bf4b72373c: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7b373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf5283a7f9: T,
     pub k_bf5f7d9282: T,
     pub k_bf661a5b37: T,
@@ -10489,6 +10518,7 @@ pub struct Prepared<T> {
     pub k_c094c2fcff: T,
     pub k_c0957c63aa: T,
     pub k_c0958163aa: T,
+    pub k_c09f75e9aa: T,
     pub k_c0a363621a: T,
     pub k_c0a371a396: T,
     pub k_c0a95a4c88: T,
@@ -10517,6 +10547,7 @@ pub struct Prepared<T> {
     pub k_c12cc32dc0: T,
     pub k_c135382d62: T,
     pub k_c140fcf2a3: T,
+    pub k_c1515fbe4a: T,
     pub k_c154a4af3b: T,
     pub k_c161170bfe: T,
     pub k_c162312ba3: T,
@@ -10570,6 +10601,14 @@ pub struct Prepared<T> {
     pub k_c266937399: T,
     pub k_c26a691ba7: T,
     pub k_c26c54fadc: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
+    pub k_c26cb83397: T,
+    pub k_c26cb93397: T,
+    pub k_c26cba3397: T,
     pub k_c270af4188: T,
     pub k_c27120d074: T,
     pub k_c27546e12d: T,
@@ -10812,13 +10851,13 @@ pub struct Prepared<T> {
     pub k_c7a7f63fbf: T,
     pub k_c7ba6aaa89: T,
     pub k_c7c86c3066: T,
-    pub k_c7d0be12b8: T,
     pub k_c7d633fdcb: T,
     pub k_c7d96a40de: T,
     pub k_c7da0162eb: T,
     pub k_c7df54b67e: T,
     pub k_c7e9a292ac: T,
     pub k_c7ec6c175d: T,
+    pub k_c7ed4649d0: T,
     pub k_c7f953a423: T,
     pub k_c7fa8d2bd0: T,
     pub k_c80f504db5: T,
@@ -10836,12 +10875,6 @@ pub struct Prepared<T> {
     pub k_c83a583deb: T,
     pub k_c83e02c913: T,
     pub k_c83eaa6616: T,
-    pub k_c84540ec11: T,
-    pub k_c84541ec11: T,
-    pub k_c84542ec11: T,
-    pub k_c84543ec11: T,
-    pub k_c84544ec11: T,
-    pub k_c8454fec11: T,
     pub k_c84974bca6: T,
     pub k_c851a1fd6c: T,
     pub k_c85dfa7e2d: T,
@@ -11180,19 +11213,12 @@ pub struct Prepared<T> {
     pub k_cf05ec29de: T,
     pub k_cf0c69c4b6: T,
     pub k_cf111828d9: T,
-    pub k_cf11359ca0: T,
-    pub k_cf11399ca0: T,
-    pub k_cf113a9ca0: T,
-    pub k_cf113b9ca0: T,
-    pub k_cf113c9ca0: T,
-    pub k_cf11409ca0: T,
     pub k_cf1675fb86: T,
     pub k_cf1a7206bc: T,
     pub k_cf1db5e33d: T,
     pub k_cf1f7feeb4: T,
     pub k_cf2862ad59: T,
     pub k_cf30cb7de2: T,
-    pub k_cf33f712bc: T,
     pub k_cf3cf14884: T,
     pub k_cf3cf44884: T,
     pub k_cf3cf64884: T,
@@ -11209,10 +11235,6 @@ pub struct Prepared<T> {
     pub k_cf627f63bf: T,
     pub k_cf64e264ea: T,
     pub k_cf64fb6c5d: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8b1729: T,
-    pub k_cf6b8c1729: T,
-    pub k_cf6b961729: T,
     pub k_cf6c64541b: T,
     pub k_cf71f1f85c: T,
     pub k_cf74e18f01: T,
@@ -11265,6 +11287,7 @@ pub struct Prepared<T> {
     pub k_d0798f6b0c: T,
     pub k_d079dca13f: T,
     pub k_d07a930b3a: T,
+    pub k_d0808b0b14: T,
     pub k_d08498f10d: T,
     pub k_d094e27719: T,
     pub k_d0a5bb1623: T,
@@ -11313,11 +11336,6 @@ pub struct Prepared<T> {
     pub k_d1b5f461c7: T,
     pub k_d1b8c9cf3e: T,
     pub k_d1ba315f2f: T,
-    pub k_d1be217e0f: T,
-    pub k_d1be257e0f: T,
-    pub k_d1be267e0f: T,
-    pub k_d1be277e0f: T,
-    pub k_d1be287e0f: T,
     pub k_d1c27f0282: T,
     pub k_d1cd3fc8ec: T,
     pub k_d1d4453588: T,
@@ -11354,12 +11372,6 @@ pub struct Prepared<T> {
     pub k_d25dec0b86: T,
     pub k_d261bfc988: T,
     pub k_d2683e73d0: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a42f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
-    pub k_d26a47f2e6: T,
     pub k_d26d899153: T,
     pub k_d2730d810b: T,
     pub k_d27371b2d0: T,
@@ -11398,9 +11410,6 @@ pub struct Prepared<T> {
     pub k_d369aea374: T,
     pub k_d36f6ed9f3: T,
     pub k_d36fed7a88: T,
-    pub k_d371df320c: T,
-    pub k_d371e8320c: T,
-    pub k_d371e9320c: T,
     pub k_d38371205f: T,
     pub k_d384987c3a: T,
     pub k_d3931b61f1: T,
@@ -11438,6 +11447,8 @@ pub struct Prepared<T> {
     pub k_d44f7a749a: T,
     pub k_d45dd9ffa1: T,
     pub k_d461ddd02d: T,
+    pub k_d46b03344f: T,
+    pub k_d46b12344f: T,
     pub k_d46d866418: T,
     pub k_d476ee77a3: T,
     pub k_d4777fa255: T,
@@ -11490,6 +11501,7 @@ pub struct Prepared<T> {
     pub k_d54899a918: T,
     pub k_d54cc67276: T,
     pub k_d552f38d08: T,
+    pub k_d55856684e: T,
     pub k_d567ad3560: T,
     pub k_d570195e72: T,
     pub k_d5704c5483: T,
@@ -11609,11 +11621,7 @@ pub struct Prepared<T> {
     pub k_d7f672e7c3: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c659d9: T,
     pub k_d7f8c7430e: T,
-    pub k_d7f8c759d9: T,
-    pub k_d7f8c959d9: T,
     pub k_d807fa4a38: T,
     pub k_d80841bf63: T,
     pub k_d80842bf63: T,
@@ -11668,6 +11676,10 @@ pub struct Prepared<T> {
     pub k_d91e96625e: T,
     pub k_d9242df41a: T,
     pub k_d92ee356d7: T,
+    pub k_d930216bbf: T,
+    pub k_d930226bbf: T,
+    pub k_d930246bbf: T,
+    pub k_d930276bbf: T,
     pub k_d9383e194c: T,
     pub k_d95a30b9e4: T,
     pub k_d95da340a3: T,
@@ -11693,7 +11705,6 @@ pub struct Prepared<T> {
     pub k_d9de3667da: T,
     pub k_d9e0d272e9: T,
     pub k_d9e203866d: T,
-    pub k_d9e22412c2: T,
     pub k_d9e3f82e6d: T,
     pub k_d9eb3327ea: T,
     pub k_da006b4262: T,
@@ -11822,6 +11833,7 @@ pub struct Prepared<T> {
     pub k_dce9f0b6eb: T,
     pub k_dceaf19257: T,
     pub k_dcef3e4a68: T,
+    pub k_dd139a4452: T,
     pub k_dd1ec3ad31: T,
     pub k_dd229c0507: T,
     pub k_dd246d3332: T,
@@ -11926,7 +11938,6 @@ pub struct Prepared<T> {
     pub k_df27728b82: T,
     pub k_df299ac9f4: T,
     pub k_df2c5c8037: T,
-    pub k_df31990eb9: T,
     pub k_df389965c2: T,
     pub k_df3da1c3cc: T,
     pub k_df49d426b2: T,
@@ -11967,10 +11978,6 @@ pub struct Prepared<T> {
     pub k_e0092e8c9c: T,
     pub k_e012f04ee0: T,
     pub k_e01acc7f02: T,
-    pub k_e020d64388: T,
-    pub k_e020d84388: T,
-    pub k_e020d94388: T,
-    pub k_e020db4388: T,
     pub k_e025835ad8: T,
     pub k_e031d7173b: T,
     pub k_e0383c1bdd: T,
@@ -12005,6 +12012,7 @@ pub struct Prepared<T> {
     pub k_e0dd15f323: T,
     pub k_e0e17f4f57: T,
     pub k_e0e309ee84: T,
+    pub k_e0eba4593d: T,
     pub k_e0f4f80c6d: T,
     pub k_e0f662dc61: T,
     pub k_e0f698c254: T,
@@ -12015,7 +12023,6 @@ pub struct Prepared<T> {
     pub k_e10f63b30c: T,
     pub k_e1194387d6: T,
     pub k_e121c59a60: T,
-    pub k_e12a4d12c6: T,
     pub k_e1316c88f8: T,
     pub k_e138d48de0: T,
     pub k_e13d2f506d: T,
@@ -12093,10 +12100,6 @@ pub struct Prepared<T> {
     pub k_e2906ace47: T,
     pub k_e2922d2bf1: T,
     pub k_e294bb57b7: T,
-    pub k_e296e88867: T,
-    pub k_e296ea8867: T,
-    pub k_e296eb8867: T,
-    pub k_e296ed8867: T,
     pub k_e29de2d0a8: T,
     pub k_e29ee3a611: T,
     pub k_e2a22fdbb7: T,
@@ -12414,6 +12417,7 @@ pub struct Prepared<T> {
     pub k_e95148a132: T,
     pub k_e9541641cd: T,
     pub k_e9552fab98: T,
+    pub k_e9585f7ac8: T,
     pub k_e95e3ada6e: T,
     pub k_e9736b1932: T,
     pub k_e973b51657: T,
@@ -12424,6 +12428,7 @@ pub struct Prepared<T> {
     pub k_e99ee1e48c: T,
     pub k_e9bbf633d0: T,
     pub k_e9c22e5aff: T,
+    pub k_e9c75a9403: T,
     pub k_e9c933af67: T,
     pub k_e9d7f83aab: T,
     pub k_e9dfd3500e: T,
@@ -12444,12 +12449,6 @@ pub struct Prepared<T> {
     pub k_ea45958062: T,
     pub k_ea494d2ecb: T,
     pub k_ea50157945: T,
-    pub k_ea53494dcc: T,
-    pub k_ea534b4dcc: T,
-    pub k_ea534c4dcc: T,
-    pub k_ea534d4dcc: T,
-    pub k_ea534e4dcc: T,
-    pub k_ea53504dcc: T,
     pub k_ea556beec5: T,
     pub k_ea6bbfb3c4: T,
     pub k_ea7379b339: T,
@@ -12490,11 +12489,9 @@ pub struct Prepared<T> {
     pub k_eb36d2112a: T,
     pub k_eb46d6bb51: T,
     pub k_eb4ce1d0eb: T,
-    pub k_eb509e625d: T,
     pub k_eb5b894048: T,
     pub k_eb62bdae09: T,
     pub k_eb676c7263: T,
-    pub k_eb69de3ec0: T,
     pub k_eb6f46a249: T,
     pub k_eb71df5829: T,
     pub k_eb86913f9d: T,
@@ -12539,7 +12536,6 @@ pub struct Prepared<T> {
     pub k_ec6c2254d4: T,
     pub k_ec6f9fd63a: T,
     pub k_ec72075ab6: T,
-    pub k_ec72a3a865: T,
     pub k_ec74b136a5: T,
     pub k_ec7a121b7f: T,
     pub k_ec8601cdfa: T,
@@ -12554,12 +12550,6 @@ pub struct Prepared<T> {
     pub k_ecb57ed571: T,
     pub k_ecb57fd571: T,
     pub k_ecb580d571: T,
-    pub k_ecc58672f7: T,
-    pub k_ecc58a72f7: T,
-    pub k_ecc58b72f7: T,
-    pub k_ecc58c72f7: T,
-    pub k_ecc58d72f7: T,
-    pub k_ecc59172f7: T,
     pub k_ecc6457647: T,
     pub k_ecc786ba6c: T,
     pub k_ecc84a75f5: T,
@@ -12576,6 +12566,7 @@ pub struct Prepared<T> {
     pub k_ed1a4f1006: T,
     pub k_ed1aa3205a: T,
     pub k_ed1ab84d94: T,
+    pub k_ed2076edd1: T,
     pub k_ed3426c91d: T,
     pub k_ed3f1235e1: T,
     pub k_ed4968ba58: T,
@@ -12687,6 +12678,7 @@ pub struct Prepared<T> {
     pub k_efabf9df4b: T,
     pub k_efb1c1bd57: T,
     pub k_efbd0ffb3c: T,
+    pub k_efbef55e34: T,
     pub k_efc6c1d934: T,
     pub k_efcdf745d2: T,
     pub k_efda349415: T,
@@ -12698,10 +12690,6 @@ pub struct Prepared<T> {
     pub k_eff9d46e1c: T,
     pub k_f0111f1745: T,
     pub k_f012f97c48: T,
-    pub k_f0151ccf37: T,
-    pub k_f01529cf37: T,
-    pub k_f0152acf37: T,
-    pub k_f0152bcf37: T,
     pub k_f01cdfc284: T,
     pub k_f02511b46a: T,
     pub k_f025c14170: T,
@@ -12750,12 +12738,6 @@ pub struct Prepared<T> {
     pub k_f11c5dc8a3: T,
     pub k_f11fda3b15: T,
     pub k_f123f6342c: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6e8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
-    pub k_f12d7b8d91: T,
     pub k_f12d85e531: T,
     pub k_f1334615f7: T,
     pub k_f145d27d8a: T,
@@ -12777,12 +12759,6 @@ pub struct Prepared<T> {
     pub k_f19dfa0354: T,
     pub k_f1a5d41b94: T,
     pub k_f1ab0e3559: T,
-    pub k_f1ab21e7c8: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
-    pub k_f1ab30e7c8: T,
     pub k_f1af14651c: T,
     pub k_f1b418f11a: T,
     pub k_f1b5272bd4: T,
@@ -12824,13 +12800,10 @@ pub struct Prepared<T> {
     pub k_f2965bd3ee: T,
     pub k_f2965ed3ee: T,
     pub k_f29665d3ee: T,
-    pub k_f298cb6260: T,
     pub k_f29ef41453: T,
     pub k_f2a24bc1d1: T,
     pub k_f2accf0b2a: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f2b348ee19: T,
-    pub k_f2bb614b2d: T,
     pub k_f2d5fb9113: T,
     pub k_f2d6964abd: T,
     pub k_f2dc47baac: T,
@@ -12876,6 +12849,7 @@ pub struct Prepared<T> {
     pub k_f3a32a24cb: T,
     pub k_f3a75ed9ea: T,
     pub k_f3aa530bae: T,
+    pub k_f3ab7516cf: T,
     pub k_f3ad04e328: T,
     pub k_f3b11d9553: T,
     pub k_f3bf95d3b4: T,
@@ -12890,7 +12864,6 @@ pub struct Prepared<T> {
     pub k_f3ce13a906: T,
     pub k_f3ce8958c0: T,
     pub k_f3d16ec568: T,
-    pub k_f3d5bca868: T,
     pub k_f3e9ae3f23: T,
     pub k_f3ebca7687: T,
     pub k_f3ebd1a068: T,
@@ -12935,6 +12908,7 @@ pub struct Prepared<T> {
     pub k_f4e093c57c: T,
     pub k_f4e4102d58: T,
     pub k_f4f0ad158e: T,
+    pub k_f4f0be83fe: T,
     pub k_f5064bf4bd: T,
     pub k_f5066fe995: T,
     pub k_f511bb72a9: T,
@@ -12988,6 +12962,7 @@ pub struct Prepared<T> {
     pub k_f5fda0b3b6: T,
     pub k_f5ffee35cf: T,
     pub k_f60bc46601: T,
+    pub k_f6112e691b: T,
     pub k_f613d38caa: T,
     pub k_f615dd67d4: T,
     pub k_f61f585394: T,
@@ -13002,11 +12977,6 @@ pub struct Prepared<T> {
     pub k_f6427aedd2: T,
     pub k_f64ec52a34: T,
     pub k_f653ebf579: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65624323c: T,
-    pub k_f65625323c: T,
-    pub k_f65627323c: T,
     pub k_f656cd2a39: T,
     pub k_f65d1a7d03: T,
     pub k_f664b12718: T,
@@ -13031,6 +13001,7 @@ pub struct Prepared<T> {
     pub k_f6acb112eb: T,
     pub k_f6addc2275: T,
     pub k_f6b58202d2: T,
+    pub k_f6b727f96a: T,
     pub k_f6c155bc3f: T,
     pub k_f6c2f9257e: T,
     pub k_f6d21d1fcd: T,
@@ -13176,7 +13147,6 @@ pub struct Prepared<T> {
     pub k_f9e01704fd: T,
     pub k_f9e01b04fd: T,
     pub k_f9e02004fd: T,
-    pub k_f9e0f46264: T,
     pub k_f9e93fe8d0: T,
     pub k_f9eb55ae80: T,
     pub k_f9eb8599c9: T,
@@ -13185,8 +13155,6 @@ pub struct Prepared<T> {
     pub k_f9f5584d4d: T,
     pub k_f9f7e70195: T,
     pub k_fa090a7cbd: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa210a5c69: T,
     pub k_fa2a60c523: T,
     pub k_fa2a62c523: T,
@@ -13212,7 +13180,6 @@ pub struct Prepared<T> {
     pub k_fa731fc2bb: T,
     pub k_fa738f81dc: T,
     pub k_fa76f1e6a7: T,
-    pub k_fa83c012d4: T,
     pub k_fa874373fe: T,
     pub k_fa874573fe: T,
     pub k_fa874673fe: T,
@@ -13231,6 +13198,7 @@ pub struct Prepared<T> {
     pub k_fab6348500: T,
     pub k_fab834f9da: T,
     pub k_facfb2d8fe: T,
+    pub k_fad868eec4: T,
     pub k_fadabf146f: T,
     pub k_fadac9146f: T,
     pub k_fadaca146f: T,
@@ -13304,7 +13272,6 @@ pub struct Prepared<T> {
     pub k_fc999a7780: T,
     pub k_fc9c0e831c: T,
     pub k_fca38f0d34: T,
-    pub k_fcad41605f: T,
     pub k_fcb53837ce: T,
     pub k_fccdff066c: T,
     pub k_fcd0111a97: T,
@@ -13397,13 +13364,6 @@ pub struct Prepared<T> {
     pub k_fe755d5b7c: T,
     pub k_fe755e5b7c: T,
     pub k_fe755f5b7c: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe870d9fed: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87149fed: T,
-    pub k_fe87189fed: T,
     pub k_fe8b24f537: T,
     pub k_fe8bc424e5: T,
     pub k_fe96017ac4: T,
@@ -13465,6 +13425,7 @@ pub struct Prepared<T> {
     pub k_ffd2440c33: T,
     pub k_ffdb6272ac: T,
     pub k_ffdcb93922: T,
+    pub k_ffddb48a64: T,
     pub k_ffddcea2f1: T,
     pub k_ffe0bbc564: T,
     pub k_ffe29a3443: T,
@@ -13483,7 +13444,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 12463)
+        write!(f, "Prepared {{ {} values }}", 12433)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -13664,6 +13625,8 @@ impl<T: Real> Prepared<T> {
         let h_6677f1a7c9 = k_57c56a38a2 * k_d422db534f;
         let k_471d20a299 = h_0e81779363;
         let h_69d2df1fb4 = k_435fa33984 * k_471d20a299;
+        let k_7d5e05a53a = h_1fe9c8964e;
+        let h_6ff36d3fe3 = k_435fa33984 * k_7d5e05a53a;
         let k_6333aef613 = h_1fe9c8964e;
         let h_703b7f525e = k_435fa33984 * k_6333aef613;
         let k_62a7179d89 = h_0e81779363;
@@ -13774,6 +13737,8 @@ impl<T: Real> Prepared<T> {
         let h_d8ef036283 = k_0755a01802 * k_435fa33984;
         let k_11f670867b = h_1fe9c8964e;
         let h_d921ae034d = T::c(0.0) * k_11f670867b;
+        let k_df31990eb9 = rocket_mass;
+        let h_dbb4324dbb = k_435fa33984 * k_df31990eb9;
         let k_a22e611e39 = h_0e81779363;
         let h_de8dd9a707 = k_435fa33984 * k_a22e611e39;
         let k_dd2a46efe2 = h_e440db9e8a;
@@ -14435,13 +14400,6 @@ impl<T: Real> Prepared<T> {
         let h_615397b381 = h_bb9fa26f7c * pivot_x;
         let h_1232347d75 = T::c(0.5) * h_615397b381;
         let k_048712cbb0 = h_1232347d75;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_3afb192d80 = h_48045c1351 * h_c0a22ca4b2;
-        let h_52c825449e = T::c(252.0) * h_3afb192d80;
-        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
-        let h_9c5528522d = T::c(78.0) * h_e26dcacbd0;
-        let h_e537b67bac = h_52c825449e + h_9c5528522d;
-        let k_048ea1626b = h_e537b67bac;
         let k_0497540d0c = h_db941e9a01;
         let k_04a58ffeed = h_36b281030b;
         let h_68e780515a = T::c(-0.005555555555555556) * h_ad72cd9084;
@@ -14460,26 +14418,9 @@ impl<T: Real> Prepared<T> {
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let k_04bd117e47 = h_f333e14148;
         let k_04bedb568e = rocket_mass;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
-        let h_b91f581ac8 = h_4292cb7b27 * h_c0a22ca4b2;
-        let h_01b589d827 = T::c(-12.0) * h_b91f581ac8;
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_a0021b1340 = h_5262e8f8fe * h_c0a22ca4b2;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
-        let h_b983c831c5 = h_a0021b1340 * h_db8671b91c;
-        let h_eba3dd8698 = h_01b589d827 + h_b983c831c5;
-        let h_3d1ece2b6d = h_eba3dd8698 * ramp_support;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
-        let h_907a241bce = h_3d1ece2b6d + h_b1e5d4b2bf;
-        let k_04c2d13ece = h_907a241bce;
         let k_04c2e0bd5b = h_0e81779363;
         let k_04cafabe9b = h_c57e2a933e;
         let k_04cb4e0514 = rocket_mass;
-        let h_e6997e48ff = T::c(-6.0) * h_e26dcacbd0;
-        let k_04cca74b37 = h_e6997e48ff;
         let k_04db88089a = h_30681fcf3b;
         let k_04dc795829 = h_0e81779363;
         let k_04dec5490a = h_0e81779363;
@@ -14676,6 +14617,61 @@ impl<T: Real> Prepared<T> {
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_067a317406 = h_aa8d9a0527;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_46c3d970f4 = h_2ad4afc362 + h_df2d6a7c67;
+        let h_bd09923f10 = h_46c3d970f4 * h_489487a9e7;
+        let h_d24cd3b1d0 = h_5c40cb00c0 + h_bd09923f10;
+        let h_c22c1f3f3a = T::c(-0.03333333333333333) * h_d24cd3b1d0;
+        let k_067e544526 = h_c22c1f3f3a;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_3923ec3f92 = h_9b8fcf6c6a + h_ce57e01247;
+        let h_f3e64ff6fc = h_3923ec3f92 * h_d24a0eb08c;
+        let h_38b6507007 = h_4f1a6a19ff + h_f3e64ff6fc;
+        let h_403ee1e978 = T::c(-0.023809523809523808) * h_38b6507007;
+        let k_067e554526 = h_403ee1e978;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_2d73a91074 = h_861f706225 + h_89c3562795;
+        let h_616bc80689 = h_2d73a91074 * h_e8369eb713;
+        let h_6c21287513 = h_616bc80689 + h_a2bd0a40e1;
+        let h_76be1f450b = T::c(-0.017857142857142856) * h_6c21287513;
+        let k_067e564526 = h_76be1f450b;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_0682a2904b = rocket_mass;
         let k_068a4faf9e = h_0e81779363;
         let k_06982081d9 = h_1fe9c8964e;
@@ -14685,7 +14681,6 @@ impl<T: Real> Prepared<T> {
         let k_069a934e02 = h_23752f85d2;
         let k_069f9c4f71 = h_3e90b964c2;
         let k_06a24aaa8b = h_0e81779363;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
         let h_704a8061f0 = T::c(-8.0) * h_b04482ee9e;
@@ -14719,45 +14714,6 @@ impl<T: Real> Prepared<T> {
         let k_06aedbb2ab = h_07419fb5e1;
         let k_06b22a2039 = h_1fe9c8964e;
         let k_06b3fe4cfb = h_a7932e5189;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
-        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
-        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_8df311d955;
-        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
-        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
-        let h_9f5808eed2 = h_9cf08557a0 * h_c0a22ca4b2;
-        let h_234a21e325 = h_312fd29dc6 + h_9f5808eed2;
-        let h_b76828f5f9 = h_234a21e325 * ramp_length;
-        let h_7b907f7967 = h_24f7dc3969 + h_b76828f5f9;
-        let h_92ee9dbe6c = -(h_50af629c46);
-        let h_b214fb86ef = h_7b907f7967 * h_92ee9dbe6c;
-        let k_06bd8f5fa6 = h_b214fb86ef;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
-        let h_30d903e46d = h_5175444006 * h_c0a22ca4b2;
-        let h_78901b14f9 = T::c(25.0) * h_30d903e46d;
-        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
-        let h_57fbc3668a = T::c(-50.0) * h_22a28d3b94;
-        let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
-        let h_54778cd749 = T::c(24.0) * ramp_support;
-        let h_a10693e8be = h_54778cd749 * h_c0a22ca4b2;
-        let h_85cc70bf16 = h_81a992e89a + h_a10693e8be;
-        let h_dd632f5cb0 = h_85cc70bf16 * h_bb9fa26f7c;
-        let h_959d53a9c2 = h_57fbc3668a + h_dd632f5cb0;
-        let h_801b7fcfd7 = h_959d53a9c2 * ramp_length;
-        let h_388ddf3ba7 = h_78901b14f9 + h_801b7fcfd7;
-        let h_cbe60455c1 = T::c(-0.5) * h_79f1264f85;
-        let h_87eb0f54c7 = h_388ddf3ba7 * h_cbe60455c1;
-        let k_06bd945fa6 = h_87eb0f54c7;
         let k_06be19c504 = h_0e81779363;
         let k_06c01b4620 = h_0e81779363;
         let k_06c2dd6cf3 = h_35ac32db74;
@@ -14786,6 +14742,8 @@ impl<T: Real> Prepared<T> {
         let k_06fa2b535f = rocket_mass;
         let k_07014ced3e = h_1fe9c8964e;
         let k_070b5fa684 = h_eb53bbb13a;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let k_071deadbe0 = h_4f6e71a2e4;
         let k_071ec94b82 = pivot_z;
         let k_07256bef1c = h_0e81779363;
@@ -14814,6 +14772,14 @@ impl<T: Real> Prepared<T> {
         let k_0772ee6336 = h_1fe9c8964e;
         let k_07746443f3 = h_f32cd54148;
         let k_077d0f773e = h_0e81779363;
+        let h_36dc37814a = T::c(-20.0) * ramp_support;
+        let h_655e6bd8a4 = h_36dc37814a * h_7a402b5b5c;
+        let h_7b5e21f58f = T::c(100.0) * h_98215528fe;
+        let h_09acb33eb0 = h_655e6bd8a4 + h_7b5e21f58f;
+        let h_470f330aba = h_09acb33eb0 * ramp_length;
+        let h_055c20a660 = h_470f330aba + h_5259e7fcd5;
+        let h_efbbc191e6 = T::c(-0.005) * h_055c20a660;
+        let k_0785dda72d = h_efbbc191e6;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_69d3ed9125 = T::c(8.0) * h_919cbba54a;
@@ -14842,10 +14808,8 @@ impl<T: Real> Prepared<T> {
         let k_07b03028b3 = h_75373af58b;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_36b1baa26d = T::c(-2.0) * h_3133b7405f * h_3ef48005f1;
+        let k_07bb5ce23e = h_36b1baa26d;
         let k_07c1678d02 = h_0e81779363;
         let k_07c2a39407 = h_1fe9c8964e;
         let k_07c5a709e0 = h_32bbf3d76a;
@@ -14869,6 +14833,7 @@ impl<T: Real> Prepared<T> {
         let k_08099c9f99 = h_c57e2a933e;
         let h_b965e6855f = T::c(8.0) * ramp_support;
         let h_5bb4151497 = h_b965e6855f * h_c0a22ca4b2;
+        let h_81a992e89a = h_c0a22ca4b2 * h_f4a43e6de7;
         let h_454a1e54b5 = h_5bb4151497 + h_81a992e89a;
         let h_44c54d9166 = h_454a1e54b5 * h_50af629c46;
         let h_ebe708f8e7 = T::c(-19.085714285714285) * h_44c54d9166;
@@ -15002,6 +14967,7 @@ impl<T: Real> Prepared<T> {
         let k_087223d3ac = h_81e39f6e30;
         let k_08823d55c8 = h_21e4471d26;
         let h_9924183727 = T::c(4.0) * h_3133b7405f;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
         let h_dbd4cb59a8 = h_9924183727 * h_9de90c5b16;
         let k_088347a968 = h_dbd4cb59a8;
         let k_089eeb3c56 = h_1fe9c8964e;
@@ -15017,6 +14983,8 @@ impl<T: Real> Prepared<T> {
         let h_106e5449df = h_1c21257925 + h_77c8e3be9f;
         let h_bf010a6919 = h_106e5449df * h_4a62741d6a;
         let k_08afa399f2 = h_bf010a6919;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_cb8edf91ab = T::c(-1.5) * h_919cbba54a;
         let h_5d1d926ae9 = h_10abb4c9a9 * h_cb8edf91ab;
         let k_08afa599f2 = h_5d1d926ae9;
@@ -15038,15 +15006,14 @@ impl<T: Real> Prepared<T> {
         let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
         let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
         let k_092048bd95 = h_c53a5efe87;
+        let h_786496951d = h_0cec116157 * h_432148da56;
         let h_a34c409534 = T::c(3.141592653589793) * ramp_mass_per_length;
-        let h_ce7dc3e231 = h_49de9da116 * h_a34c409534;
-        let h_d6f93ad734 = h_ce7dc3e231 * pivot_z;
         let h_400eea56c3 = h_66fb5c79bb * h_a34c409534;
         let h_e0c6b9ef97 = h_400eea56c3 * pivot_z;
-        let h_6688aaaf73 = h_d6f93ad734 + h_e0c6b9ef97;
+        let h_0ca8f4d347 = h_786496951d + h_e0c6b9ef97;
         let h_ee4152ec61 = T::c(0.000462962962962963) * h_17e1e99b4e;
-        let h_dc756aca48 = h_6688aaaf73 * h_ee4152ec61;
-        let k_09234c6c3a = h_dc756aca48;
+        let h_2c444e8302 = h_0ca8f4d347 * h_ee4152ec61;
+        let k_09234c6c3a = h_2c444e8302;
         let k_09248ae2dc = h_0e81779363;
         let k_0928e08fa8 = h_0e81779363;
         let k_0932dd4cc3 = h_fcc68df7f1;
@@ -15086,9 +15053,6 @@ impl<T: Real> Prepared<T> {
         let k_0966fb6450 = h_bd183d27ac;
         let h_be936f369c = T::c(-10.0) * h_5c40cb00c0;
         let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_fe896960bb = T::c(-3.0) * h_b04482ee9e;
         let h_8c22a9bf0e = h_7e3b695fcd + h_fe896960bb;
         let h_32f6499952 = h_8c22a9bf0e * ramp_length;
@@ -15136,6 +15100,7 @@ impl<T: Real> Prepared<T> {
         let k_09875e5ee4 = h_9f6c29308b;
         let h_f3a0f8f043 = T::c(30.0) * h_50af629c46;
         let k_098888a1bb = h_f3a0f8f043;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
         let h_f2dc4933c8 = h_7f3adc5b60 + h_db8671b91c;
         let h_97d31ea50d = h_919cbba54a * h_f2dc4933c8;
         let h_4a542596e9 = T::c(3.0) * h_97d31ea50d;
@@ -15156,9 +15121,9 @@ impl<T: Real> Prepared<T> {
         let h_111a4348de = T::c(42.0) * ramp_support;
         let h_adebae113e = T::c(13.0) * ramp_length;
         let h_6dc83372e5 = h_111a4348de + h_adebae113e;
-        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
-        let h_37a5f6f634 = h_6dc83372e5 * h_ca90ec5e20;
-        let k_09cc42f157 = h_37a5f6f634;
+        let h_e86ed76dae = h_6dc83372e5 * h_919cbba54a;
+        let h_c0859b6ae6 = T::c(-6.0) * h_e86ed76dae;
+        let k_09cc42f157 = h_c0859b6ae6;
         let k_09d1d3d724 = h_0e81779363;
         let k_09d75efd0f = h_0e81779363;
         let k_09d761f959 = rocket_mass;
@@ -15239,7 +15204,6 @@ impl<T: Real> Prepared<T> {
         let h_4e2ddbc141 = h_17e0a4b661 * h_17e0a4b661;
         let h_8d11b9362b = h_4e2ddbc141.recip();
         let h_06f051e909 = h_79f1264f85 * h_8d11b9362b;
-        let h_36dc37814a = T::c(-20.0) * ramp_support;
         let h_04de6f8726 = h_36dc37814a + h_7f3adc5b60;
         let h_a0c69b5e44 = h_04de6f8726 * ramp_length;
         let h_b3ee20227d = h_697ee96594 + h_a0c69b5e44;
@@ -15287,49 +15251,6 @@ impl<T: Real> Prepared<T> {
         let h_c550bae7ae = h_3ed140c7b4 + h_dd99e4c3d7;
         let h_6fb04587d4 = h_9e2c752ab3 * h_c550bae7ae;
         let k_0aa8e1948b = h_6fb04587d4;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
-        let h_29e68abed8 = h_43d4c6f957 * h_c0a22ca4b2;
-        let h_6d325296d4 = h_b769649f0a * h_c0a22ca4b2;
-        let h_4651afc61b = h_3261eb91fd + h_6d325296d4;
-        let h_0f4317042f = h_4651afc61b * ramp_length;
-        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
-        let h_b951d3cfc0 = h_b1c7356f88 * h_c0a22ca4b2;
-        let h_855b6f09b8 = h_0f4317042f + h_b951d3cfc0;
-        let h_bb002f1bd1 = h_855b6f09b8 * ramp_length;
-        let h_ff89a99955 = h_29e68abed8 + h_bb002f1bd1;
-        let h_8c7773effb = h_e62adfdcff * h_ff89a99955;
-        let k_0aaaecfcf8 = h_8c7773effb;
-        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_fe98f79ecb = h_16bf5b07a1 * h_c6f6414145;
-        let k_0aaaedfcf8 = h_fe98f79ecb;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
-        let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
-        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
-        let h_69822e1f85 = h_35e099a2e4 * h_c0a22ca4b2;
-        let h_bed5eac4a7 = T::c(126.0) * h_77c8e3be9f;
-        let h_08c71b2c0e = h_bed5eac4a7 * h_c0a22ca4b2;
-        let h_e1061834b5 = T::c(-26.0) * ramp_support;
-        let h_35a326aaf0 = h_c0a22ca4b2 * h_e1061834b5;
-        let h_ad836953ae = h_1fe61274c2 + h_35a326aaf0;
-        let h_ca481906e4 = h_ad836953ae * ramp_length;
-        let h_aa82177a07 = h_08c71b2c0e + h_ca481906e4;
-        let h_7645e4838e = h_aa82177a07 * ramp_length;
-        let h_be1e2c4cf9 = T::c(-200.0) * h_43138696bd;
-        let h_f59a534b8a = h_be1e2c4cf9 * h_c0a22ca4b2;
-        let h_e3b9e13125 = h_7645e4838e + h_f59a534b8a;
-        let h_d6eda51918 = h_e3b9e13125 * ramp_length;
-        let h_669375be5b = h_69822e1f85 + h_d6eda51918;
-        let h_6a3524fce2 = T::c(2.0) * h_79f1264f85;
-        let h_ade62edfdc = h_669375be5b * h_6a3524fce2;
-        let k_0aaaf3fcf8 = h_ade62edfdc;
         let k_0ab46c395e = h_35a0c7abf9;
         let k_0abad05e6f = rocket_mass;
         let k_0abe5cc76b = h_1fe9c8964e;
@@ -15367,10 +15288,11 @@ impl<T: Real> Prepared<T> {
         let k_0aea3f7a4f = rocket_mass;
         let k_0af7ecbac2 = h_c57e2a933e;
         let k_0b079e00c8 = rocket_mass;
+        let h_3548ab053e = h_b04482ee9e * h_ebc5612be1;
+        let h_57ed585918 = h_3548ab053e + h_400eea56c3;
         let h_83be625b67 = T::c(0.000925925925925926) * h_17e1e99b4e;
-        let h_d4f124aa2e = h_400eea56c3 + h_ce7dc3e231;
-        let h_05e786c120 = h_83be625b67 * h_d4f124aa2e;
-        let k_0b12778584 = h_05e786c120;
+        let h_9e52d194ec = h_57ed585918 * h_83be625b67;
+        let k_0b12778584 = h_9e52d194ec;
         let h_5448684b4e = T::c(11.0) * h_77c8e3be9f;
         let h_dfc819b132 = h_522de4af53 + h_a29a14402f;
         let h_d3b41c3dd4 = h_dfc819b132 * ramp_length;
@@ -15457,30 +15379,7 @@ impl<T: Real> Prepared<T> {
         let k_0be5982127 = h_1da98d1ef8;
         let k_0bfe06a06d = h_8ddbdcc1b5;
         let k_0c04be8406 = rocket_mass;
-        let h_909550fadb = h_445ac66ced * h_50af629c46;
-        let h_8af66cead1 = T::c(48.0) * h_909550fadb;
-        let h_52a4b47228 = h_2b062210a1 * h_8af66cead1;
-        let h_c7cabfd33a = T::c(-72.0) * h_a0021b1340;
-        let h_143c7435ee = h_52a4b47228 + h_c7cabfd33a;
-        let h_cb2951a4a5 = h_143c7435ee * ramp_support;
-        let h_ff008dce53 = T::c(28.0) * h_b91f581ac8;
-        let h_e64598a858 = h_cb2951a4a5 + h_ff008dce53;
-        let h_2f96203584 = h_e64598a858 * ramp_support;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_d9b92a7d69 = h_2f96203584 + h_c279506a9a;
-        let k_0c0afa3ed2 = h_d9b92a7d69;
         let k_0c1497b63a = h_e440db9e8a;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
-        let k_0c14d04b3b = h_3309fef3f7;
         let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
         let h_d56dbb1591 = h_13a64ae49a + h_c12ed620de;
         let h_c0f962fffc = h_d56dbb1591 * h_f194c95f93;
@@ -15549,8 +15448,10 @@ impl<T: Real> Prepared<T> {
         let k_0c2f9f2c57 = h_9d04a6d471;
         let k_0c306cca45 = h_30681fcf3b;
         let k_0c3ab0222a = h_0e81779363;
-        let h_b666157179 = h_3306d3d848 * h_8d11b9362b * h_9ffefc4aa0;
-        let k_0c3d0259b3 = h_b666157179;
+        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
+        let h_6196ea330e = T::c(-3.0) * h_8d11b9362b;
+        let h_fb87c0943d = h_3211f27028 * h_6196ea330e;
+        let k_0c3d0259b3 = h_fb87c0943d;
         let h_a12d378b12 = h_4e2ddbc141 * h_b65a71107e;
         let h_ac02f939ff = h_a12d378b12.recip();
         let h_a2bec7c48e = h_9ffefc4aa0 * h_ac02f939ff;
@@ -15578,59 +15479,6 @@ impl<T: Real> Prepared<T> {
         let h_325ba29e99 = h_7a402b5b5c * h_c6cf720759;
         let h_020a0ce07e = T::c(-0.0761904761904762) * h_325ba29e99;
         let k_0c79989dd0 = h_020a0ce07e;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_90d4fae0f7 = T::c(11.0) * ramp_length;
-        let h_35affd714d = h_90d4fae0f7 * h_c0a22ca4b2;
-        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
-        let h_64f9ecf2c5 = h_c0a22ca4b2 * h_e25dd8c0b1;
-        let h_c1afc5a20d = h_35affd714d + h_64f9ecf2c5;
-        let h_824aa42b98 = h_6e7ee1f299 * h_c1afc5a20d;
-        let k_0c8f3663a8 = h_824aa42b98;
-        let h_078b90c5db = T::c(-11.0) * ramp_length;
-        let h_38befdb3bf = h_078b90c5db * h_c0a22ca4b2;
-        let h_99c2f49169 = h_2b062210a1 + h_38befdb3bf;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_838fb93e76 = h_99c2f49169 * h_9c6b370bd3;
-        let k_0c8f3763a8 = h_838fb93e76;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
-        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
-        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
-        let k_0c8f3863a8 = h_6be7647207;
-        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
-        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
-        let h_6c24eb52db = h_7146f3aeec * ramp_length;
-        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
-        let h_a3b05321b2 = h_44e7745240 * ramp_length;
-        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
-        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
-        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
-        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
-        let k_0c8f3963a8 = h_e10364ebfd;
-        let k_0c8f3d63a9 = h_0755ca5e96;
-        let h_6305a15c10 = T::c(-0.02) * h_79f1264f85;
-        let h_77158f1693 = T::c(229.0) * h_1fe61274c2;
-        let h_a0c6b96f79 = T::c(-32.0) * h_2b062210a1;
-        let h_3018e2bae1 = h_77158f1693 + h_a0c6b96f79;
-        let h_ca09c99970 = h_3018e2bae1 * ramp_length;
-        let h_d8e660b307 = T::c(-756.0) * h_edcf68b115;
-        let h_1acc686e50 = h_ca09c99970 + h_d8e660b307;
-        let h_a0aae8f58f = h_1acc686e50 * ramp_length;
-        let h_9d9c7f72c1 = T::c(162.0) * h_43138696bd;
-        let h_f7b294998b = h_9d9c7f72c1 * h_c0a22ca4b2;
-        let h_79acaaa296 = h_a0aae8f58f + h_f7b294998b;
-        let h_42bae466c8 = h_79acaaa296 * ramp_length;
-        let h_5fe5fce53f = T::c(297.0) * h_30d903e46d;
-        let h_de5b311c8d = h_42bae466c8 + h_5fe5fce53f;
-        let h_fe37630ee3 = h_6305a15c10 * h_de5b311c8d;
-        let k_0c8f4263a9 = h_fe37630ee3;
         let k_0c905b3bff = h_1fe9c8964e;
         let k_0c91e9e16c = h_0e81779363;
         let k_0ca11f2c8d = rocket_mass;
@@ -15641,56 +15489,6 @@ impl<T: Real> Prepared<T> {
         let k_0cb1d67f5f = h_1fe9c8964e;
         let k_0cbb7f83a2 = h_6881798312;
         let k_0cbd440269 = h_36b281030b;
-        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
-        let h_c56a406090 = h_656c08bec9 * h_6a512a8187 * h_869ba62d08;
-        let k_0cc1480529 = h_c56a406090;
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
-        let h_21ec125b0d = ramp_length * ramp_modulus;
-        let h_eaff84a4b3 = -(h_21ec125b0d);
-        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_c6ad1ff377 = h_b0834ad65e * h_b629ce3e57;
-        let k_0cc14a0529 = h_c6ad1ff377;
-        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
-        let h_f703b2a959 = h_656c08bec9 * h_725fd782fd;
-        let h_d4e41629bf = h_445ac66ced * h_f703b2a959;
-        let k_0cc14b0529 = h_d4e41629bf;
-        let h_083760c30a = T::c(14.0) * h_f5b612bf1d;
-        let h_a9dad2ca87 = h_083760c30a + h_eaff84a4b3;
-        let h_59b38f1b65 = h_a9dad2ca87 * ramp_length;
-        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
-        let h_b3f21b4db2 = T::c(-36.0) * h_9c8f14066d;
-        let h_e8d9f372ce = h_59b38f1b65 + h_b3f21b4db2;
-        let h_4ad6740425 = h_e8d9f372ce * ramp_length;
-        let h_b72de08d88 = h_43138696bd * ramp_modulus;
-        let h_c45b570f21 = T::c(24.0) * h_b72de08d88;
-        let h_2a3b22c48a = h_4ad6740425 + h_c45b570f21;
-        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
-        let h_785d8f8fab = h_2a3b22c48a * h_be7cfea75a;
-        let k_0cc14c0529 = h_785d8f8fab;
-        let h_62db1d2df1 = h_869ba62d08 * h_919cbba54a;
-        let h_7d4b37fbf5 = T::c(6.0) * h_9c8f14066d;
-        let h_afd0000f6f = T::c(-6.0) * h_f5b612bf1d;
-        let h_e01179c4fb = h_21ec125b0d + h_afd0000f6f;
-        let h_d4f64e6d13 = h_e01179c4fb * ramp_length;
-        let h_aaf95afe91 = h_7d4b37fbf5 + h_d4f64e6d13;
-        let h_7bbbf22d62 = h_62db1d2df1 * h_aaf95afe91;
-        let k_0cc14d0529 = h_7bbbf22d62;
-        let h_c1453973f2 = h_79f1264f85 * h_869ba62d08;
-        let h_0105e7d7b0 = T::c(-200.0) * h_b72de08d88;
-        let h_7f0e0840cc = T::c(126.0) * h_9c8f14066d;
-        let h_942acc5697 = T::c(-26.0) * h_f5b612bf1d;
-        let h_d435c58646 = h_21ec125b0d + h_942acc5697;
-        let h_d096784731 = h_d435c58646 * ramp_length;
-        let h_4d8d747ad9 = h_7f0e0840cc + h_d096784731;
-        let h_d1f373f668 = h_4d8d747ad9 * ramp_length;
-        let h_0317dc2c9f = h_0105e7d7b0 + h_d1f373f668;
-        let h_47fcec7aaf = h_0317dc2c9f * ramp_length;
-        let h_e16439c56d = h_35e099a2e4 * ramp_modulus;
-        let h_c8e8e7c9d3 = h_47fcec7aaf + h_e16439c56d;
-        let h_7f853e7a5f = h_c1453973f2 * h_c8e8e7c9d3;
-        let k_0cc14f0529 = h_7f853e7a5f;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
         let k_0cc3f2125e = h_6916684d27;
         let k_0ccae1361d = h_0e81779363;
@@ -15719,6 +15517,7 @@ impl<T: Real> Prepared<T> {
         let k_0ce841511c = h_fa9de01898;
         let k_0ceb007343 = h_1fe9c8964e;
         let k_0cebc3b5f8 = h_1fe9c8964e;
+        let k_0cef60bc04 = pivot_x;
         let h_20fd5a12ad = T::c(-0.007142857142857143) * h_7a402b5b5c;
         let k_0cf405d194 = h_20fd5a12ad;
         let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
@@ -15775,6 +15574,7 @@ impl<T: Real> Prepared<T> {
         let k_0d5232f899 = h_8f21f83c47;
         let h_0a9c149f4d = T::c(21.0) * ramp_support;
         let h_05dcd33540 = h_0a9c149f4d + h_6de98724e1;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
         let h_f0bf39278d = h_05dcd33540 * h_16bf5b07a1;
         let k_0d5ab2cc14 = h_f0bf39278d;
         let k_0d62f03501 = h_14bd3e67c9;
@@ -15906,8 +15706,8 @@ impl<T: Real> Prepared<T> {
         let h_52474967c1 = h_006ead4b06 + h_74ac2ffcf8;
         let h_ff9a62ee90 = h_52474967c1 * ramp_length;
         let h_9a5ef4b7c5 = h_e31a58e220 + h_ff9a62ee90;
-        let h_546b74f782 = h_6a3524fce2 * h_8d11b9362b * h_9a5ef4b7c5;
-        let k_0eb418e962 = h_546b74f782;
+        let h_06a1095adb = T::c(2.0) * h_06f051e909 * h_9a5ef4b7c5;
+        let k_0eb418e962 = h_06a1095adb;
         let h_0b7560170c = T::c(-7100.0) * h_77c8e3be9f;
         let h_2163d722c7 = T::c(3796.0) * ramp_support;
         let h_e0d1b83bfe = T::c(-579.0) * ramp_length;
@@ -15940,21 +15740,6 @@ impl<T: Real> Prepared<T> {
         let k_0ef14bc402 = h_a103bf06df;
         let k_0eff6fea46 = h_1fe9c8964e;
         let k_0f08144c4a = rocket_mass;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_290d713905 = h_be7cfea75a * h_ff89a99955;
-        let k_0f0891ee7d = h_290d713905;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_7894a566b0;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
-        let h_1f85d86da8 = h_669375be5b * h_79f1264f85;
-        let h_6e1cb4f930 = h_1f85d86da8 * h_869ba62d08;
-        let k_0f0898ee7d = h_6e1cb4f930;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
@@ -15983,7 +15768,6 @@ impl<T: Real> Prepared<T> {
         let h_b1739f8b8e = h_9ffefc4aa0 * h_b840d85952;
         let h_b19aece55b = T::c(1.5) * h_b1739f8b8e;
         let k_0f6a3c3c6a = h_b19aece55b;
-        let h_3211f27028 = h_9ffefc4aa0 * ramp_support;
         let h_9aced1a6b0 = h_3211f27028 * h_8d11b9362b;
         let k_0f6a413c6a = h_9aced1a6b0;
         let k_0f6cb7bfeb = h_fc69cb6b99;
@@ -16009,7 +15793,6 @@ impl<T: Real> Prepared<T> {
         let h_d3beb99e9f = h_2bba8006ff * h_e2b8d8dbf7;
         let h_fc1c8a5828 = T::c(0.004761904761904762) * h_d3beb99e9f;
         let k_0f91719310 = h_fc1c8a5828;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
         let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
         let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
         let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
@@ -16018,6 +15801,16 @@ impl<T: Real> Prepared<T> {
         let k_0f91739310 = h_9a66ca9b61;
         let h_345ff47d1b = T::c(-0.0031746031746031746) * h_80cc227fdd;
         let k_0f91769310 = h_345ff47d1b;
+        let h_a0f07bc853 = T::c(16.0) * h_77c8e3be9f;
+        let h_6582d6353d = h_7a402b5b5c * h_a0f07bc853;
+        let h_f4c90ee807 = T::c(25.0) * ramp_length;
+        let h_1df1b8998a = h_7a402b5b5c * h_f4c90ee807;
+        let h_b30f0ec9aa = T::c(-40.0) * h_af693278f2;
+        let h_ecba7819a5 = h_1df1b8998a + h_b30f0ec9aa;
+        let h_ec11eaf1c3 = h_ecba7819a5 * ramp_length;
+        let h_bb20982ad7 = h_6582d6353d + h_ec11eaf1c3;
+        let h_5d55fe5d97 = T::c(-0.02) * h_bb20982ad7;
+        let k_0f9581bd80 = h_5d55fe5d97;
         let k_0f9cb075bf = h_eb53bbb13a;
         let k_0f9f960998 = h_0e81779363;
         let k_0fa04aaa28 = h_c57e2a933e;
@@ -16036,6 +15829,7 @@ impl<T: Real> Prepared<T> {
         let k_0fdc8e5768 = h_0e81779363;
         let k_0fe0b4014f = h_fc69cb6b99;
         let h_e7cfdfc78c = h_3d4163b9a1 + h_6de98724e1;
+        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
         let h_faeb232622 = h_10abb4c9a9 * h_e6378fb974;
         let h_f78a3e368d = h_e7cfdfc78c * h_faeb232622;
         let k_0fe2f9fe82 = h_f78a3e368d;
@@ -16044,7 +15838,6 @@ impl<T: Real> Prepared<T> {
         let k_0fee0c7987 = h_0e81779363;
         let k_0ff2521d13 = h_0e81779363;
         let k_0ff36ff839 = h_c57e2a933e;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
@@ -16135,14 +15928,13 @@ impl<T: Real> Prepared<T> {
         let h_dc677a4110 = h_3080727c89 + h_e8b35f8944;
         let h_fbe682df6e = h_dc677a4110 * ramp_length;
         let h_3f45ff67f6 = h_d04c17f389 + h_fbe682df6e;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_71c886e4a0 = h_445ac66ced * h_79f1264f85;
-        let h_92d4e2dc14 = T::c(4.0) * h_71c886e4a0;
-        let h_ff1f165d9f = h_3f45ff67f6 * h_92d4e2dc14;
-        let k_112e43bfe7 = h_ff1f165d9f;
-        let h_6c8c1adc3f = h_d16e7331ff * ramp_area_moment;
-        let h_646b27687c = h_445ac66ced * h_6c8c1adc3f;
-        let h_0bed0ae180 = T::c(4.0) * h_646b27687c;
-        let k_112e46bfe7 = h_0bed0ae180;
+        let h_60f8c7844d = T::c(4.0) * h_3f45ff67f6 * h_71c886e4a0;
+        let k_112e43bfe7 = h_60f8c7844d;
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
+        let h_d0503d6608 = h_892c9b640c * h_c1c5c3a5ac;
+        let k_112e46bfe7 = h_d0503d6608;
         let h_87ba1a3b3e = T::c(-2.0) * h_10abb4c9a9;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_d4f37f5c2b = h_87ba1a3b3e * h_c8f2554d78;
@@ -16154,15 +15946,17 @@ impl<T: Real> Prepared<T> {
         let h_588333c371 = h_64d6e0f0ff * ramp_length;
         let h_97bfdb277f = T::c(36.0) * h_005b7a217a;
         let h_2698c1ec8f = h_588333c371 + h_97bfdb277f;
-        let h_a5c88f2bf5 = T::c(4.0) * h_909550fadb;
-        let h_7c11626923 = h_2698c1ec8f * h_a5c88f2bf5;
-        let k_112e48bfe7 = h_7c11626923;
+        let h_909550fadb = h_445ac66ced * h_50af629c46;
+        let h_d39e0c7938 = T::c(4.0) * h_2698c1ec8f * h_909550fadb;
+        let k_112e48bfe7 = h_d39e0c7938;
         let h_bd0a1eb6f6 = -(h_9fd0b682e0);
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
         let h_fab9647997 = T::c(12.0) * h_5262e8f8fe;
         let h_ea48c739e4 = h_6e2b3754d3 * h_fab9647997;
         let k_112e49bfe7 = h_ea48c739e4;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_cd766ac6e0 = h_869ba62d08 * h_c8f2554d78;
         let h_b6145d5acb = h_10abb4c9a9 * h_cd766ac6e0;
         let k_112e4cbfe7 = h_b6145d5acb;
@@ -16181,6 +15975,8 @@ impl<T: Real> Prepared<T> {
         let h_12ffc53706 = T::c(0.016666666666666666) * h_8aeeacaf03;
         let k_1143c3fd68 = h_12ffc53706;
         let k_1148d46b72 = h_1fe9c8964e;
+        let h_5dfb709141 = h_5ee1b0c47d + h_af693278f2;
+        let k_114e0dddca = h_5dfb709141;
         let k_1154eb9fc9 = h_1fe9c8964e;
         let k_115873d188 = h_fc69cb6b99;
         let k_115944d9b8 = h_1fe9c8964e;
@@ -16215,10 +16011,12 @@ impl<T: Real> Prepared<T> {
         let h_ec7105256f = T::c(-95.0) * ramp_length;
         let h_9f91f8abd3 = h_add05bb825 + h_ec7105256f;
         let h_a495efea32 = h_9f91f8abd3 * ramp_length;
+        let h_bed5eac4a7 = T::c(126.0) * h_77c8e3be9f;
         let h_bb1bb7b62a = h_a495efea32 + h_bed5eac4a7;
         let h_2bf89f47c9 = h_b4bc72f652 * h_bb1bb7b62a;
         let k_11652045f9 = h_2bf89f47c9;
         let h_65d130fdc2 = T::c(13.0) * h_77c8e3be9f;
+        let h_e1061834b5 = T::c(-26.0) * ramp_support;
         let h_1d487dabd7 = h_139461169d + h_e1061834b5;
         let h_bffbcf17ea = h_1d487dabd7 * ramp_length;
         let h_80aea5c71e = h_65d130fdc2 + h_bffbcf17ea;
@@ -16238,6 +16036,7 @@ impl<T: Real> Prepared<T> {
         let k_11858ac8f7 = h_0e81779363;
         let k_1189cd1640 = h_14bd3e67c9;
         let k_1195ff3dde = rocket_mass;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_2faa928368 = T::c(2.0) * h_c2258727ec;
         let k_119bc7c4e3 = h_2faa928368;
         let k_119e5376a6 = h_c57e2a933e;
@@ -16400,7 +16199,6 @@ impl<T: Real> Prepared<T> {
         let h_1a97537cef = h_388cc77d2e * h_adf94cd3c4;
         let h_26a8484ad9 = T::c(0.0004329004329004329) * h_1a97537cef;
         let k_134841b946 = h_26a8484ad9;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
         let h_5df6127877 = h_6858b92301 + h_faf6b1db63;
         let h_84e02da7b0 = h_5df6127877 * ramp_length;
         let h_324a152a3d = h_6e3c7a29f3 + h_84e02da7b0;
@@ -16413,15 +16211,14 @@ impl<T: Real> Prepared<T> {
         let k_136b398ee7 = h_0e81779363;
         let k_136fd3c041 = rocket_mass;
         let k_137044acdc = h_1fe9c8964e;
-        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
-        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
-        let k_137c913399 = h_8150e1b2f8;
-        let k_137c933399 = h_8150e1b2f8;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
+        let h_4474594de3 = T::c(2.0) * ramp_damping;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_137c913399 = h_f43f9290eb;
+        let k_137c933399 = h_f43f9290eb;
         let h_23f4664f87 = T::c(2.0) * h_d3b07c2212;
         let h_59288cafe7 = h_23f4664f87 * h_b20c3931b4;
         let k_137c943399 = h_59288cafe7;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_6f434fb280 = h_4474594de3 * h_adce86f527;
         let k_137c953399 = h_6f434fb280;
@@ -16495,7 +16292,6 @@ impl<T: Real> Prepared<T> {
         let h_634862ebad = T::c(-42.0) * h_815b3cd6b2;
         let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
         let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
         let h_b63e4181c7 = h_494744d5a6 + h_552a3382eb;
         let h_aefc06cc75 = h_b63e4181c7 * ramp_length;
         let h_cdbe7260aa = h_68b8bf0757 + h_aefc06cc75;
@@ -16614,8 +16410,9 @@ impl<T: Real> Prepared<T> {
         let k_14c728e270 = h_0e81779363;
         let h_06c5e6df39 = T::c(4.0) * h_17e1e99b4e;
         let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_e59d76c20d = h_06c5e6df39 * h_75bc08d13f * h_c0a22ca4b2;
-        let k_14d2e11f2e = h_e59d76c20d;
+        let h_adab281dc0 = h_75bc08d13f * h_c0a22ca4b2;
+        let h_67744d1280 = h_06c5e6df39 * h_adab281dc0;
+        let k_14d2e11f2e = h_67744d1280;
         let k_14e3aad9b6 = h_0e81779363;
         let k_14e738874e = pivot_z;
         let k_14e8258445 = h_0e81779363;
@@ -16644,12 +16441,18 @@ impl<T: Real> Prepared<T> {
         let k_1537709b59 = h_36b281030b;
         let k_153bcedab1 = h_1fe9c8964e;
         let k_153cd0417d = h_0e81779363;
+        let h_173f1d1457 = h_0cf30d6157 * h_432148da56;
         let h_ae146feff6 = h_615397b381 * h_a34c409534;
         let h_783f871956 = -(h_ae146feff6);
-        let h_d6f21ed734 = h_ce7dc3e231 * pivot_x;
-        let h_7519969d8d = h_783f871956 + h_d6f21ed734;
-        let h_2e2c4892cb = h_7519969d8d * h_ee4152ec61;
-        let k_153eabf1c2 = h_2e2c4892cb;
+        let h_12bdc3beb0 = h_173f1d1457 + h_783f871956;
+        let h_82544b3c1f = h_12bdc3beb0 * h_ee4152ec61;
+        let k_153eabf1c2 = h_82544b3c1f;
+        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
+        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
+        let h_138d029816 = h_ef2b4cc405 * ramp_length;
+        let h_48e8c2a728 = h_138d029816 + h_5259e7fcd5;
+        let h_c66a477d6e = T::c(-0.5) * h_48e8c2a728;
+        let k_154310e1a3 = h_c66a477d6e;
         let k_154f7fbe6e = h_4f6e71a2e4;
         let k_155c5aa52c = h_fc69cb6b99;
         let k_155cf9c2b5 = h_14bd3e67c9;
@@ -16703,34 +16506,6 @@ impl<T: Real> Prepared<T> {
         let k_15d40d271e = h_30681fcf3b;
         let k_15eb1c8212 = h_fc69cb6b99;
         let k_15eca0591f = h_db941e9a01;
-        let h_d011143204 = T::c(-4.0) * ramp_length;
-        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
-        let h_e090ad89f7 = T::c(26.0) * ramp_support;
-        let h_ff7b74357e = h_c0a22ca4b2 * h_e090ad89f7;
-        let h_be7de77b43 = h_dc0b50f706 + h_ff7b74357e;
-        let h_7d5af67c9d = h_bb9fa26f7c * h_be7de77b43;
-        let h_3e2caa5af9 = h_57fbc3668a + h_7d5af67c9d;
-        let h_5f4b9a8590 = h_3e2caa5af9 * ramp_length;
-        let h_223012587a = h_5f4b9a8590 + h_78901b14f9;
-        let h_9fad0cfac7 = h_223012587a * h_cbe60455c1;
-        let k_15fc9f0c13 = h_9fad0cfac7;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_d73df65a3f = -(h_d16e7331ff);
-        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
-        let h_f043238201 = h_d73df65a3f * h_ff8102cae1;
-        let k_15fca50c13 = h_f043238201;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_8ab6d36e24 = h_57ece896d8 * h_c0a22ca4b2;
-        let h_f85765fdf5 = h_5a35bd2089 + h_8ab6d36e24;
-        let h_967365103b = h_bb9fa26f7c * h_f85765fdf5;
-        let h_0157219710 = h_24f7dc3969 + h_967365103b;
-        let h_4895e88a8d = h_0157219710 * h_92ee9dbe6c;
-        let k_15fca60c13 = h_4895e88a8d;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_1604e7b8ad = h_c57e2a933e;
         let k_1606079399 = rocket_mass;
         let k_160ed7dbce = h_0e81779363;
@@ -16793,9 +16568,8 @@ impl<T: Real> Prepared<T> {
         let h_931dbbc63d = T::c(-2.0) * h_50af629c46;
         let h_3570d9021c = ramp_section_modulus * ramp_section_modulus;
         let h_e3d49f066c = h_3570d9021c.recip();
-        let h_deb2d06887 = h_931dbbc63d * h_e3d49f066c;
-        let h_ad9ccf1fdf = h_8a72ea4426 * h_deb2d06887;
-        let k_165842469f = h_ad9ccf1fdf;
+        let h_73e204789a = h_8a72ea4426 * h_931dbbc63d * h_e3d49f066c;
+        let k_165842469f = h_73e204789a;
         let h_1b73b72719 = T::c(-2.0) * h_e3d49f066c;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
@@ -16805,18 +16579,17 @@ impl<T: Real> Prepared<T> {
         let h_c94d234342 = h_42527e2bb6 * h_919cbba54a;
         let h_81309d816a = h_1b73b72719 * h_c94d234342;
         let k_165843469f = h_81309d816a;
-        let h_a54a00a041 = h_c5fef3dd1e * h_e3d49f066c;
-        let h_5777df4e9b = h_6e2b3754d3 * h_a54a00a041;
-        let k_165844469f = h_5777df4e9b;
+        let h_d0d6568153 = h_6e2b3754d3 * h_c5fef3dd1e * h_e3d49f066c;
+        let k_165844469f = h_d0d6568153;
+        let h_75ce3d78d7 = h_c8f2554d78 * h_e3d49f066c;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_5db2d9cde3 = h_e3d49f066c * h_f91dbb0a8f;
-        let k_165845469f = h_5db2d9cde3;
-        let h_f07bf053a0 = h_725fd782fd * h_c8f2554d78;
-        let h_d226621152 = h_e3d49f066c * h_f07bf053a0;
-        let k_165846469f = h_d226621152;
-        let h_70440f2c0d = h_5175444006 * ramp_area_moment;
-        let h_50b4d97a56 = T::c(100.0) * h_70440f2c0d;
+        let h_06654894b1 = h_75ce3d78d7 * h_e5dce690ee;
+        let k_165845469f = h_06654894b1;
+        let h_725fd782fd = T::c(-2.0) * h_6a512a8187;
+        let h_31d4a36196 = h_725fd782fd * h_75ce3d78d7;
+        let k_165846469f = h_31d4a36196;
+        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
+        let h_27db41e740 = h_35e099a2e4 * ramp_area_moment;
         let h_9b150be00d = T::c(126.0) * h_005b7a217a;
         let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
         let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
@@ -16826,10 +16599,10 @@ impl<T: Real> Prepared<T> {
         let h_d68022422e = T::c(-200.0) * h_db541d4d66;
         let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
         let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
-        let h_26cb4ebc07 = h_50b4d97a56 + h_a6cc251dde;
-        let h_1f4e96b936 = h_26cb4ebc07 * h_79f1264f85;
-        let h_af6ae27312 = h_1b73b72719 * h_1f4e96b936;
-        let k_165851469f = h_af6ae27312;
+        let h_4ad4f14d90 = h_27db41e740 + h_a6cc251dde;
+        let h_22c59fc456 = h_4ad4f14d90 * h_79f1264f85;
+        let h_93b44ca2d7 = h_1b73b72719 * h_22c59fc456;
+        let k_165851469f = h_93b44ca2d7;
         let k_165cc86c5d = rocket_mass;
         let k_1668de580a = h_4f6e71a2e4;
         let k_166b8a98e6 = h_0e81779363;
@@ -16849,19 +16622,8 @@ impl<T: Real> Prepared<T> {
         let k_169a3562bc = h_eb53bbb13a;
         let k_169fac2a40 = h_1fe9c8964e;
         let k_16b023e0a2 = h_0e81779363;
-        let h_53aa10709e = T::c(-52.0) * h_b91f581ac8;
-        let h_11e5baaa24 = T::c(252.0) * h_a0021b1340;
-        let h_755ea91530 = T::c(-400.0) * h_909550fadb * h_c0a22ca4b2;
-        let h_315a6c0fac = T::c(200.0) * h_71c886e4a0;
-        let h_9d275b26f2 = h_2b062210a1 * h_315a6c0fac;
-        let h_27192556c0 = h_755ea91530 + h_9d275b26f2;
-        let h_9185040705 = h_27192556c0 * ramp_support;
-        let h_c4363d10b5 = h_11e5baaa24 + h_9185040705;
-        let h_b30885e7a8 = h_c4363d10b5 * ramp_support;
-        let h_9610f53dee = h_53aa10709e + h_b30885e7a8;
-        let h_45c2379355 = h_9610f53dee * ramp_support;
-        let h_d439614398 = h_45c2379355 + h_b1e5d4b2bf;
-        let k_16b9273ed9 = h_d439614398;
+        let h_6bf5b10f11 = T::c(-0.045) * h_48e8c2a728;
+        let k_16b94098de = h_6bf5b10f11;
         let h_d02f7a74bf = T::c(-0.016666666666666666) * h_a7e676ea88;
         let k_16bb183c11 = h_d02f7a74bf;
         let k_16be37dd85 = h_4f6e71a2e4;
@@ -16946,12 +16708,11 @@ impl<T: Real> Prepared<T> {
         let k_1823ac25dc = h_1fe9c8964e;
         let k_183cda642b = h_14bd3e67c9;
         let k_1848e5990d = h_21e4471d26;
-        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
-        let h_967d99265e = h_892c9b640c * h_e6378fb974;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_0dac17f3de = h_967d99265e + h_c4572a06e6;
-        let k_185017fdab = h_0dac17f3de;
+        let h_0c5546f248 = h_445ac66ced * h_8cf0c3a677 * h_c1c5c3a5ac;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_2e0d3fbf35 = T::c(-2.0) * h_445ac66ced * h_ff46dbf589;
+        let h_165d67beb3 = h_0c5546f248 + h_2e0d3fbf35;
+        let k_185017fdab = h_165d67beb3;
         let k_185d70daa1 = h_0e81779363;
         let h_0f158afe3b = T::c(0.007142857142857143) * h_64a3138809;
         let k_18701ccfd2 = h_0f158afe3b;
@@ -17013,6 +16774,7 @@ impl<T: Real> Prepared<T> {
         let h_8b24d53fe5 = h_f0b81dfe59.recip();
         let h_802b15e73c = T::c(-15709.09090909091) * h_8b24d53fe5;
         let k_195164e645 = h_802b15e73c;
+        let h_54778cd749 = T::c(24.0) * ramp_support;
         let h_250cca43fb = h_54778cd749 + h_7185c5ac44;
         let h_6630571532 = T::c(1200.0) * h_250cca43fb * h_8b24d53fe5;
         let k_195165e645 = h_6630571532;
@@ -17029,7 +16791,6 @@ impl<T: Real> Prepared<T> {
         let k_1975ede2f7 = h_d4f37f5c2b;
         let h_e903e5b1b0 = h_6e2b3754d3 * h_dd4e3fdbc6;
         let k_1975eee2f7 = h_e903e5b1b0;
-        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_ac0fe4e25b = h_725fd782fd * h_ff46dbf589;
         let k_1975efe2f7 = h_ac0fe4e25b;
         let k_1975f0e2f7 = h_e903e5b1b0;
@@ -17048,6 +16809,7 @@ impl<T: Real> Prepared<T> {
         let k_1991f576fa = h_1fe9c8964e;
         let k_1995cd1acd = h_0e81779363;
         let k_19a1a1a454 = rocket_mass;
+        let k_19a24dc532 = h_1fe9c8964e;
         let h_f2c03e2da9 = h_919cbba54a * h_c0a22ca4b2;
         let h_fbb0621d5a = T::c(38.17142857142857) * h_f2c03e2da9;
         let k_19a9e43312 = h_fbb0621d5a;
@@ -17102,30 +16864,6 @@ impl<T: Real> Prepared<T> {
         let h_14eb143c53 = h_4ab56913e8 * h_5b6e6d7aeb;
         let h_f99d75fa34 = T::c(-0.002380952380952381) * h_14eb143c53;
         let k_19e6706205 = h_f99d75fa34;
-        let h_62ae1d8637 = T::c(18.0) * h_f2c03e2da9;
-        let k_19ea4d0fba = h_62ae1d8637;
-        let h_9bc5c26268 = T::c(18.0) * h_44c54d9166;
-        let k_19ea4e0fba = h_9bc5c26268;
-        let h_99b0ec12fe = T::c(-48.0) * h_2b062210a1;
-        let h_ef92869843 = h_7f3adc5b60 * h_c0a22ca4b2;
-        let h_4dfbd88dc9 = h_99b0ec12fe + h_ef92869843;
-        let h_42f9165c1b = h_4dfbd88dc9 * ramp_length;
-        let h_6ddde0df46 = T::c(60.0) * h_edcf68b115;
-        let h_4f9f4626de = h_42f9165c1b + h_6ddde0df46;
-        let h_e560b551bc = T::c(18.0) * h_4f9f4626de * h_79f1264f85;
-        let k_19ea4f0fba = h_e560b551bc;
-        let h_5275f45ae3 = T::c(400.0) * h_22a28d3b94;
-        let h_780bb0dfaf = T::c(-500.0) * h_edcf68b115;
-        let h_19f4b4e2b7 = T::c(-13.0) * ramp_length;
-        let h_b349852b74 = h_19f4b4e2b7 * h_c0a22ca4b2;
-        let h_dcc384e846 = T::c(168.0) * h_2b062210a1;
-        let h_c5baf5839e = h_b349852b74 + h_dcc384e846;
-        let h_889ad67265 = h_c5baf5839e * ramp_length;
-        let h_be28615cc1 = h_780bb0dfaf + h_889ad67265;
-        let h_88f43ac2ea = h_be28615cc1 * ramp_length;
-        let h_6e9191bbc8 = h_5275f45ae3 + h_88f43ac2ea;
-        let h_f3f6c5b327 = T::c(18.0) * h_6e9191bbc8 * h_7755beb370;
-        let k_19ea580fba = h_f3f6c5b327;
         let k_19ec1b4775 = h_bcaa8d1793;
         let k_19ece3fdb3 = h_a103bf06df;
         let k_19ee45816b = h_0e81779363;
@@ -17161,6 +16899,7 @@ impl<T: Real> Prepared<T> {
         let h_a0ca207066 = h_d55cf170a9 * h_e283b5818b;
         let k_1a5233a64a = h_a0ca207066;
         let h_dc5a710559 = T::c(-7.0) * ramp_length;
+        let h_e25dd8c0b1 = T::c(10.0) * ramp_support;
         let h_cf053e5c07 = h_dc5a710559 + h_e25dd8c0b1;
         let h_f3de28ab54 = T::c(1.5) * h_8d11b9362b;
         let h_f33746ebbc = h_cf053e5c07 * h_d16e7331ff * h_f3de28ab54;
@@ -17215,6 +16954,9 @@ impl<T: Real> Prepared<T> {
         let k_1b339298f4 = h_0e81779363;
         let h_5127725d6d = T::c(0.08333333333333333) * h_2eebbc5e86;
         let k_1b35f2c152 = h_5127725d6d;
+        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
+        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1b4049dff8 = h_9fa2d313e1;
         let k_1b5300ffd6 = h_36b281030b;
         let k_1b539f3ccb = h_303cc2c48f;
         let k_1b5bc8325d = h_1fe9c8964e;
@@ -17229,6 +16971,7 @@ impl<T: Real> Prepared<T> {
         let k_1b77d3c03b = gravity;
         let k_1b7e6e7e99 = h_23da392525;
         let h_85e4153a4d = T::c(6.0) * ramp_support;
+        let h_d011143204 = T::c(-4.0) * ramp_length;
         let h_82147c6c04 = h_85e4153a4d + h_d011143204;
         let h_4132522403 = h_82147c6c04 * ramp_length;
         let h_6e011b18a2 = h_4132522403 + h_ac880cc5d2;
@@ -17268,25 +17011,21 @@ impl<T: Real> Prepared<T> {
         let h_669079c2e3 = h_48ce0d7d99 * ramp_length;
         let h_754e4b127b = T::c(60.0) * h_db541d4d66;
         let h_1b8bad14c7 = h_669079c2e3 + h_754e4b127b;
-        let h_3664985676 = T::c(-4.0) * h_71c886e4a0;
-        let h_3b53001658 = h_1b8bad14c7 * h_3664985676;
-        let k_1ba169e51e = h_3b53001658;
+        let h_c19fbf7867 = T::c(-4.0) * h_1b8bad14c7 * h_71c886e4a0;
+        let k_1ba169e51e = h_c19fbf7867;
         let h_33a45289d6 = -(h_8cf0c3a677);
         let h_7aef363808 = T::c(2.0) * h_9fd0b682e0;
         let h_230c2b896a = h_33a45289d6 + h_7aef363808;
         let h_eda61e6660 = h_10abb4c9a9 * h_adf94cd3c4;
         let h_ffb9a7bd3c = h_230c2b896a * h_869ba62d08 * h_eda61e6660;
         let k_1ba16ae51e = h_ffb9a7bd3c;
-        let h_5e053a3a4b = T::c(-4.0) * h_5262e8f8fe;
         let h_0b3c1339fb = T::c(3.0) * h_8cf0c3a677;
         let h_e02dfe667f = h_0b3c1339fb + h_bd0a1eb6f6;
-        let h_a4c55e22e2 = h_5e053a3a4b * h_e02dfe667f;
-        let k_1ba16be51e = h_a4c55e22e2;
-        let h_581a6b8ec6 = h_10abb4c9a9 * h_445ac66ced;
-        let h_9e5ceb6732 = h_581a6b8ec6 * h_e6378fb974;
-        let h_ba6ceb3271 = h_230c2b896a * h_9e5ceb6732;
-        let k_1ba16de51e = h_ba6ceb3271;
-        let h_9799571d40 = T::c(300.0) * h_70440f2c0d;
+        let h_80f747d0d2 = T::c(-4.0) * h_5262e8f8fe * h_e02dfe667f;
+        let k_1ba16be51e = h_80f747d0d2;
+        let h_4e6ef92728 = h_230c2b896a * h_445ac66ced * h_faeb232622;
+        let k_1ba16de51e = h_4e6ef92728;
+        let h_9871c4681a = T::c(300.0) * h_5175444006 * ramp_area_moment;
         let h_bc47a9855e = T::c(-39.0) * h_8cf0c3a677;
         let h_db8e779a0d = h_9fd0b682e0 + h_bc47a9855e;
         let h_aca0227eb9 = h_db8e779a0d * ramp_length;
@@ -17296,10 +17035,9 @@ impl<T: Real> Prepared<T> {
         let h_cca8a2ea82 = T::c(-500.0) * h_db541d4d66;
         let h_67443b11f8 = h_290d0f344a + h_cca8a2ea82;
         let h_ddc121341b = h_67443b11f8 * ramp_length;
-        let h_ad9c0c3ad0 = h_9799571d40 + h_ddc121341b;
-        let h_ea13862702 = T::c(-4.0) * h_445ac66ced;
-        let h_df8de08c9b = h_7755beb370 * h_ad9c0c3ad0 * h_ea13862702;
-        let k_1ba176e51e = h_df8de08c9b;
+        let h_04457c356e = h_9871c4681a + h_ddc121341b;
+        let h_78ca117aac = T::c(-4.0) * h_04457c356e * h_445ac66ced * h_7755beb370;
+        let k_1ba176e51e = h_78ca117aac;
         let k_1ba676cef9 = rocket_mass;
         let k_1ba9da786d = h_1fe9c8964e;
         let k_1bc83c160d = h_1fe9c8964e;
@@ -17347,8 +17085,6 @@ impl<T: Real> Prepared<T> {
         let h_43422dc42e = h_a30b31ac9c + h_b04cc55ab5;
         let h_7877724cee = T::c(0.00003968253968253968) * h_263b028fb7 * h_43422dc42e;
         let k_1c11e49062 = h_7877724cee;
-        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
-        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
         let k_1c12009700 = h_9fa2d313e1;
         let k_1c178b4416 = h_0e81779363;
         let h_e3a831c400 = T::c(-6.0) * h_50af629c46;
@@ -17387,6 +17123,20 @@ impl<T: Real> Prepared<T> {
         let k_1c682fa81b = h_0e81779363;
         let h_c22b214ac3 = T::c(0.002380952380952381) * h_1d28020ee9;
         let k_1c69a2222f = h_c22b214ac3;
+        let h_218fb00c52 = h_d98853e241 + ramp_length;
+        let h_3eafb1488c = h_218fb00c52 * h_d16e7331ff;
+        let k_1c7975f7d7 = h_3eafb1488c;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
+        let k_1c7976f7d7 = h_5a85191e1e;
+        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
+        let k_1c7977f7d7 = h_c9935e5a28;
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7978f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c7979f7d7 = h_fea8d4907f;
+        let k_1c797af7d7 = h_50ff316469;
         let k_1c7f202b3c = rocket_mass;
         let k_1c810053ed = h_1fe9c8964e;
         let k_1c8cbc3c20 = rocket_mass;
@@ -17397,28 +17147,9 @@ impl<T: Real> Prepared<T> {
         let k_1c92327cd8 = h_77aa65beb1;
         let k_1c9338ab7e = h_c57e2a933e;
         let k_1c9571b197 = h_14bd3e67c9;
-        let h_a3f35defc0 = h_c0a22ca4b2 * h_d1a385cb0f;
-        let h_b93d5b301d = h_5a35bd2089 + h_a3f35defc0;
-        let h_a5fc6caaed = h_569431c7e7 * h_b93d5b301d;
-        let k_1c9ec81ce8 = h_a5fc6caaed;
-        let h_01c3acdb85 = h_0a9c149f4d * h_c0a22ca4b2;
-        let h_78504a3d84 = h_01c3acdb85 + h_5a35bd2089;
-        let h_f8c59e6940 = h_16bf5b07a1 * h_78504a3d84;
-        let k_1c9ec91ce8 = h_f8c59e6940;
-        let h_f255ca5ab8 = h_2d151e832d + h_5a35bd2089;
-        let h_2b1907e7ee = h_eda61e6660 * h_f255ca5ab8;
-        let h_f92a875391 = T::c(2.0) * h_2b1907e7ee;
-        let k_1c9eca1ce8 = h_f92a875391;
-        let h_4ea3f973f7 = h_5a35bd2089 + h_ec0745ffa8;
-        let h_5b064a9454 = h_16bf5b07a1 * h_4ea3f973f7;
-        let k_1c9ecb1ce8 = h_5b064a9454;
-        let h_69143a0c77 = h_f255ca5ab8 * h_faeb232622;
-        let k_1c9ecd1ce8 = h_69143a0c77;
-        let h_820ec8175e = h_adc233a78e * h_c0a22ca4b2;
-        let h_db45202b99 = h_5a35bd2089 + h_820ec8175e;
-        let h_3b5f0212cf = h_569431c7e7 * h_db45202b99;
-        let k_1c9ed61ce8 = h_3b5f0212cf;
         let k_1c9f112294 = h_2d778736f7;
+        let h_7576991914 = T::c(-0.405) * h_48e8c2a728;
+        let k_1cd2feea43 = h_7576991914;
         let k_1cd45ec88b = h_1fe9c8964e;
         let k_1cdc2fd501 = h_1fe9c8964e;
         let k_1cdfb4b79b = h_c57e2a933e;
@@ -17435,22 +17166,6 @@ impl<T: Real> Prepared<T> {
         let k_1d399aedce = h_0e81779363;
         let k_1d39bc0ab2 = rocket_mass;
         let k_1d3f146ff2 = h_0e81779363;
-        let h_bd53254b31 = T::c(13.0) * h_9fd0b682e0;
-        let h_fb6e3bbfaa = T::c(42.0) * h_8cf0c3a677;
-        let h_2449fd6e91 = h_bd53254b31 + h_fb6e3bbfaa;
-        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
-        let h_276de44a3f = h_2449fd6e91 * h_e9152c69b9;
-        let k_1d3f164f73 = h_276de44a3f;
-        let h_14da2e4fc5 = T::c(-6.0) * h_6c8c1adc3f;
-        let k_1d3f1b4f73 = h_14da2e4fc5;
-        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
-        let h_59bb783cbe = h_ca58ee0edd + h_d859ce080d;
-        let h_c24b17ca75 = h_59bb783cbe * h_e9152c69b9;
-        let k_1d3f1c4f73 = h_c24b17ca75;
-        let h_d1e9608950 = T::c(12.0) * h_8cf0c3a677;
-        let h_04090f8673 = h_28a9914fa1 + h_d1e9608950;
-        let h_5f5c70cf7b = h_04090f8673 * h_ca90ec5e20;
-        let k_1d3f1d4f73 = h_5f5c70cf7b;
         let k_1d4bf71f4c = h_0e81779363;
         let k_1d4c8d810d = h_2d778736f7;
         let k_1d5994c7a0 = h_1fe9c8964e;
@@ -17482,6 +17197,8 @@ impl<T: Real> Prepared<T> {
         let k_1de5bd8b0b = h_c79ef3b6eb;
         let k_1dec5e5c5c = h_1fe9c8964e;
         let k_1df459afe8 = h_4280665215;
+        let h_ed9dde3f9e = T::c(-0.02) * h_48e8c2a728;
+        let k_1df7388c61 = h_ed9dde3f9e;
         let k_1e068ca366 = h_1c1af5bcf1;
         let k_1e06a89a01 = rocket_mass;
         let k_1e071ba427 = h_0e81779363;
@@ -17501,7 +17218,6 @@ impl<T: Real> Prepared<T> {
         let k_1e33acfc54 = h_0e81779363;
         let k_1e36a14036 = h_68e780515a;
         let k_1e45cb7dcf = h_4c036e6999;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
         let h_22c5a4f91a = h_d1183c5748 + h_d7edec89b9;
         let h_eca1ef9345 = h_22c5a4f91a * ramp_length;
@@ -17524,24 +17240,6 @@ impl<T: Real> Prepared<T> {
         let h_e266a38717 = h_987d5dc34b + h_fe2bc176a8;
         let h_439a625714 = T::c(0.00009259259259259259) * h_41dd8d5c20 * h_e266a38717;
         let k_1e5a91bea7 = h_439a625714;
-        let h_cd309b5ff6 = T::c(13.0) * h_f5b612bf1d;
-        let h_9929727915 = h_21ec125b0d + h_cd309b5ff6;
-        let h_469ef94062 = h_446a32e2b9 * h_9929727915;
-        let k_1e5df89f40 = h_469ef94062;
-        let h_fedc4d2d68 = T::c(3.0) * h_f5b612bf1d;
-        let h_f38a78554c = h_21ec125b0d + h_fedc4d2d68;
-        let h_8b36c5b3d5 = h_446a32e2b9 * h_f38a78554c;
-        let k_1e5dfa9f40 = h_8b36c5b3d5;
-        let h_ca27e6c7c5 = T::c(7.0) * h_f5b612bf1d;
-        let h_14530441b5 = h_21ec125b0d + h_ca27e6c7c5;
-        let h_699bba6e00 = h_14530441b5 * h_c5fef3dd1e;
-        let k_1e5dfb9f40 = h_699bba6e00;
-        let k_1e5dfc9f40 = h_f703b2a959;
-        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
-        let h_7e1b44034d = h_7f4e4c6866 * h_c5fef3dd1e;
-        let k_1e5dfd9f40 = h_7e1b44034d;
-        let h_ba7a1a7754 = h_656c08bec9 * h_e5dce690ee;
-        let k_1e5dff9f40 = h_ba7a1a7754;
         let k_1e638b23f2 = h_0e81779363;
         let k_1e6572e8d2 = rocket_mass;
         let k_1e70b09540 = h_f01ea38d07;
@@ -17581,7 +17279,6 @@ impl<T: Real> Prepared<T> {
         let h_5e20b6d371 = h_54bbd5ba3a * h_c3fa210c70;
         let k_1ee4668324 = h_5e20b6d371;
         let k_1ee6a44710 = h_0e81779363;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1ef3401998 = h_6a9d9c6a48;
         let k_1ef4c630d1 = h_303cc2c48f;
         let k_1ef5d6d137 = h_1fe9c8964e;
@@ -17610,8 +17307,8 @@ impl<T: Real> Prepared<T> {
         let k_1f641dfa08 = h_1fe9c8964e;
         let k_1f6c8ca965 = rocket_mass;
         let k_1f6c98c79c = h_1fe9c8964e;
-        let h_2199a9c853 = h_c5fef3dd1e * ramp_support;
-        let k_1f70d25270 = h_2199a9c853;
+        let h_e7755f9922 = h_a272403f70 * h_d16e7331ff;
+        let k_1f70d25270 = h_e7755f9922;
         let k_1f758b21ac = h_36b281030b;
         let k_1f7d7728c3 = rocket_mass;
         let k_1f849bea56 = h_fc69cb6b99;
@@ -17627,8 +17324,8 @@ impl<T: Real> Prepared<T> {
         let h_eb4e63d751 = h_aba9b8dc41 * h_e78d1b22dc;
         let k_1fae8306ec = h_eb4e63d751;
         let k_1fb126ac33 = h_1fe9c8964e;
-        let h_79ad2fc9a5 = h_445ac66ced * h_f07bf053a0;
-        let k_1fb350fdaf = h_79ad2fc9a5;
+        let h_1ff44b8d27 = h_445ac66ced * h_725fd782fd * h_c8f2554d78;
+        let k_1fb350fdaf = h_1ff44b8d27;
         let k_1fb9d33703 = h_1fe9c8964e;
         let k_1fc0eb8d78 = h_0e81779363;
         let k_1fc8ba1e84 = h_c57e2a933e;
@@ -17685,8 +17382,8 @@ impl<T: Real> Prepared<T> {
         let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_935d42703c = h_1266cc0bdc * h_eda61e6660;
         let k_2021942efb = h_935d42703c;
-        let h_dc9da2bdb1 = h_10abb4c9a9 * h_a6ac2f6747;
-        let k_2021952efb = h_dc9da2bdb1;
+        let h_efde1384fe = h_c0a22ca4b2 * h_faeb232622;
+        let k_2021952efb = h_efde1384fe;
         let k_202ba3887f = h_0e81779363;
         let k_202ebf74bb = h_0e81779363;
         let k_2036283cfa = h_9df60e108d;
@@ -17700,9 +17397,18 @@ impl<T: Real> Prepared<T> {
         let k_205032b956 = h_806a0944a5;
         let k_20619daf25 = h_1fe9c8964e;
         let k_206524e198 = h_a7932e5189;
+        let k_206784572f = h_c22c1f3f3a;
+        let k_206785572f = h_ab35edc942;
+        let k_206786572f = h_76be1f450b;
+        let k_206787572f = h_403ee1e978;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
         let k_2085b8c1f0 = h_36b281030b;
+        let k_208a255969 = h_1fe9c8964e;
         let k_208d9998a2 = h_36b281030b;
         let k_209694ef51 = h_17b0f35230;
         let k_209fc93a34 = h_23752f85d2;
@@ -17807,6 +17513,61 @@ impl<T: Real> Prepared<T> {
         let k_21b51323ba = h_0e81779363;
         let k_21b7313136 = h_36b281030b;
         let k_21bae01c68 = h_0e81779363;
+        let h_c03b0c1422 = T::c(468750.0) * h_1fee1cc90a;
+        let h_d83f694170 = T::c(-109375.0) * h_9dcd04426b;
+        let h_eddf63b254 = h_c03b0c1422 + h_d83f694170;
+        let h_6501ae8fbe = h_d24a0eb08c * h_eddf63b254;
+        let h_47ed2c1236 = h_4f1a6a19ff + h_6501ae8fbe;
+        let h_a3197d9984 = T::c(-0.00000030476190476190477) * h_47ed2c1236;
+        let k_21bc62bd13 = h_a3197d9984;
+        let h_c0edfd133b = T::c(2734375.0) * h_1fee1cc90a;
+        let h_e4d69df50b = T::c(-625000.0) * h_9dcd04426b;
+        let h_e86e900b9d = h_c0edfd133b + h_e4d69df50b;
+        let h_daf9ed679f = h_e8369eb713 * h_e86e900b9d;
+        let h_c93507238d = h_a2bd0a40e1 + h_daf9ed679f;
+        let h_406b638dc5 = T::c(-0.000000045714285714285715) * h_c93507238d;
+        let k_21bc63bd13 = h_406b638dc5;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_0ddc6fd299 = T::c(78125.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_d117f350b4 = h_0ddc6fd299 + h_b144c988a5;
+        let h_195e7a80ff = h_489487a9e7 * h_d117f350b4;
+        let h_3441c93572 = h_195e7a80ff + h_5c40cb00c0;
+        let h_179a8b3f77 = T::c(-0.0000021333333333333334) * h_3441c93572;
+        let k_21bc65bd13 = h_179a8b3f77;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_e12c88439f = h_ee4c9c1646 * h_f194c95f93;
         let k_21bf6c4350 = h_e12c88439f;
         let h_1fdd237093 = h_7882042e28 + h_82eb73cf89;
@@ -17830,11 +17591,16 @@ impl<T: Real> Prepared<T> {
         let k_21d861f205 = h_0e81779363;
         let k_21d8c0e685 = rocket_mass;
         let k_21e2a01ad8 = h_6a9d9c6a48;
+        let h_656c08bec9 = h_9ffefc4aa0 * ramp_modulus;
         let h_056388997e = h_656c08bec9 * h_87ba1a3b3e;
         let k_21e436151c = h_056388997e;
+        let h_f5b612bf1d = ramp_modulus * ramp_support;
+        let h_0aa477eaa3 = T::c(2.0) * h_f5b612bf1d;
+        let h_21ec125b0d = ramp_length * ramp_modulus;
         let h_2e8de7ee21 = h_0aa477eaa3 + h_21ec125b0d;
         let h_999d1b9578 = h_2e8de7ee21 * h_9924183727;
         let k_21e437151c = h_999d1b9578;
+        let h_7f4e4c6866 = h_21ec125b0d + h_f5b612bf1d;
         let h_2f34cecc51 = h_7f4e4c6866 * h_ee448f11f7;
         let k_21e438151c = h_2f34cecc51;
         let h_7b5d2a98f5 = T::c(-4.0) * h_6a512a8187;
@@ -17850,8 +17616,9 @@ impl<T: Real> Prepared<T> {
         let k_21efac50d3 = rocket_mass;
         let k_21f175cdb3 = h_0e81779363;
         let h_1f4dd85d9e = -(h_a4c113b7e6);
-        let h_bf3a698127 = h_1f4dd85d9e * h_cde2b714a4 * h_d16e7331ff;
-        let k_21fc189894 = h_bf3a698127;
+        let h_ba0022b1af = h_1f4dd85d9e * h_d16e7331ff;
+        let h_fc2ca05713 = h_ba0022b1af * h_cde2b714a4;
+        let k_21fc189894 = h_fc2ca05713;
         let h_03ab05a43e = h_35043c5da3 * h_ebc5612be1;
         let h_02a56d497d = h_4caf691911 + h_4e81320b16;
         let h_f95b396fc3 = h_02a56d497d * h_bb9fa26f7c;
@@ -17882,8 +17649,6 @@ impl<T: Real> Prepared<T> {
         let k_2259f6209f = h_4f6e71a2e4;
         let k_225aa0637c = h_1fe9c8964e;
         let k_226578a703 = h_e440db9e8a;
-        let h_a0f07bc853 = T::c(16.0) * h_77c8e3be9f;
-        let h_6582d6353d = h_7a402b5b5c * h_a0f07bc853;
         let h_8b25f927b7 = h_6582d6353d + h_bbf23e6754;
         let h_655522c110 = h_4b60119cd6 * h_8b25f927b7;
         let k_226687f1e4 = h_655522c110;
@@ -17955,6 +17720,7 @@ impl<T: Real> Prepared<T> {
         let k_236a4f9b5a = h_36b281030b;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
         let k_236df3f6e2 = h_072857ccf1;
+        let k_2381474a85 = h_1fe9c8964e;
         let k_2393ec6b07 = h_c57e2a933e;
         let k_23982bd76e = h_c57e2a933e;
         let k_23a0972521 = h_1229c2313f;
@@ -17983,6 +17749,8 @@ impl<T: Real> Prepared<T> {
         let k_240e212f54 = h_6c246b0ae5;
         let k_240e3c43b7 = h_14bd3e67c9;
         let k_24128f5b97 = h_21e4471d26;
+        let h_eaff84a4b3 = -(h_21ec125b0d);
+        let h_b0834ad65e = h_0aa477eaa3 + h_eaff84a4b3;
         let h_d3946f441b = T::c(19.085714285714285) * h_919cbba54a;
         let h_714b6b1a4a = h_b0834ad65e * h_d3946f441b;
         let k_2415061aed = h_714b6b1a4a;
@@ -17991,6 +17759,7 @@ impl<T: Real> Prepared<T> {
         let h_0ea873354c = -(h_f5b612bf1d);
         let h_cb7d37c4ee = h_0ea873354c + h_21ec125b0d;
         let h_2582841013 = h_cb7d37c4ee * ramp_length;
+        let h_9c8f14066d = h_77c8e3be9f * ramp_modulus;
         let h_48f79d58f2 = h_2582841013 + h_9c8f14066d;
         let h_b1f05959b3 = h_48f79d58f2 * h_e004a6fd8f;
         let k_2415111aed = h_b1f05959b3;
@@ -18060,9 +17829,6 @@ impl<T: Real> Prepared<T> {
         let h_094b1a2d2e = T::c(24.0) * h_919cbba54a;
         let k_24cbdf14dd = h_094b1a2d2e;
         let k_24d214bd94 = h_4f6e71a2e4;
-        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
-        let h_48ed08adf3 = h_638d85818b * h_c0a22ca4b2;
-        let k_24d5a458a3 = h_48ed08adf3;
         let k_24da48b9d1 = h_0e81779363;
         let k_24e68405d8 = h_0e81779363;
         let h_68aa49f508 = h_a09ea164a6 * h_d16e7331ff;
@@ -18086,8 +17852,8 @@ impl<T: Real> Prepared<T> {
         let k_2526873b0d = h_1fe9c8964e;
         let k_252e759a79 = h_1fe9c8964e;
         let k_253dbb1bf2 = h_c57e2a933e;
-        let h_c33ebdcc09 = h_d4f124aa2e * h_ee4152ec61;
-        let k_253df32616 = h_c33ebdcc09;
+        let h_4202ed08e8 = h_57ed585918 * h_ee4152ec61;
+        let k_253df32616 = h_4202ed08e8;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_2542b6a979 = h_f73e90d628;
         let k_254589b06a = h_5249c27cc6;
@@ -18157,61 +17923,10 @@ impl<T: Real> Prepared<T> {
         let k_25ef321db4 = h_c57e2a933e;
         let k_25f00f4a42 = rocket_mass;
         let k_25fce18d5b = h_0e81779363;
-        let h_b6ca4c30b4 = T::c(0.02) * h_79f1264f85;
-        let h_32a503be6b = T::c(1078.0) * h_22a28d3b94;
-        let h_252106d1d6 = T::c(352.0) * h_2b062210a1;
-        let h_7b0e8361d0 = T::c(91.0) * ramp_length;
-        let h_9db3714700 = h_7b0e8361d0 * h_c0a22ca4b2;
-        let h_93dc301c07 = h_252106d1d6 + h_9db3714700;
-        let h_50e343a596 = h_93dc301c07 * ramp_length;
-        let h_c5c50591f9 = T::c(-1764.0) * h_edcf68b115;
-        let h_01e4ba5945 = h_50e343a596 + h_c5c50591f9;
-        let h_4a22c1ad76 = h_01e4ba5945 * ramp_length;
-        let h_7bc5c9f499 = h_32a503be6b + h_4a22c1ad76;
-        let h_bef878b824 = h_7bc5c9f499 * ramp_length;
-        let h_cedb35cb5b = T::c(343.0) * h_30d903e46d;
-        let h_dcfe63c99b = h_bef878b824 + h_cedb35cb5b;
-        let h_6c45e8b399 = h_b6ca4c30b4 * h_dcfe63c99b;
-        let k_25fe6e5489 = h_6c45e8b399;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_cce2653164 = h_1fe61274c2 + h_8f206c6de7;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_c86b62ccac = h_cce2653164 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_c86b62ccac;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_8ecf32a85b = h_5bfc94ea2a * h_c0a22ca4b2;
-        let h_fb5a9017aa = h_3261eb91fd + h_8ecf32a85b;
-        let h_69981f0246 = h_ae57018186 * h_fb5a9017aa;
-        let k_25fe7b5489 = h_69981f0246;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_89604ce511 = T::c(-31.0) * ramp_length;
-        let h_45d464ff51 = h_89604ce511 * h_c0a22ca4b2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_c79a03783d = h_45d464ff51 + h_e050d537ad;
-        let h_4a302e08ae = h_c79a03783d * ramp_length;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_d2a1207f2e = h_4a302e08ae + h_74e3e5aeaa;
-        let h_0cecf4b409 = h_11b068d15e * h_d2a1207f2e;
-        let k_25fe7c5489 = h_0cecf4b409;
-        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
-        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
-        let h_030c4da478 = h_c0a22ca4b2 * h_d4b4379f04;
-        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
-        let h_e6d9a67d59 = T::c(22.0) * ramp_length;
-        let h_60907c9347 = h_c0a22ca4b2 * h_e6d9a67d59;
-        let h_2e097abc6d = h_04a4e1ea38 + h_60907c9347;
-        let h_bcf52d2f14 = h_2e097abc6d * ramp_length;
-        let h_2811c0f16f = h_030c4da478 + h_bcf52d2f14;
-        let h_69cf149f37 = h_2811c0f16f * ramp_length;
-        let h_1a7ce1dfe8 = h_58d010da12 + h_69cf149f37;
-        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
-        let h_8db3d6b56d = h_1a7ce1dfe8 * h_cd59b3b3b8;
-        let k_25fe7d5489 = h_8db3d6b56d;
         let k_26008cda10 = h_0e81779363;
         let h_c51b06fcd5 = h_01fd901f6e * h_f194c95f93;
         let k_26035bd29a = h_c51b06fcd5;
         let k_26116b3557 = h_0e81779363;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_2637b92284 = h_c57e2a933e;
         let k_263907c8af = pivot_x;
         let k_263ada0ad5 = h_21e4471d26;
@@ -18230,9 +17945,9 @@ impl<T: Real> Prepared<T> {
         let k_267d0b54a5 = h_1fe9c8964e;
         let h_c7bede5489 = T::c(2.6666666666666665) * h_e7de4569a5;
         let k_267de82732 = h_c7bede5489;
-        let h_55d73d4e9a = h_16bb0c2146 * h_be24ddf8f3;
-        let h_5a663cc974 = h_55d73d4e9a * h_e6378fb974;
-        let k_267de92732 = h_5a663cc974;
+        let h_5c4073249c = h_be24ddf8f3 * h_e7de4569a5;
+        let h_ed112b3f7b = T::c(-2.0) * h_5c4073249c;
+        let k_267de92732 = h_ed112b3f7b;
         let k_267e4f889b = h_1fe9c8964e;
         let k_267fcc1a53 = h_0e81779363;
         let k_2681b544af = h_918b25187f;
@@ -18268,7 +17983,7 @@ impl<T: Real> Prepared<T> {
         let k_271f632333 = h_e440db9e8a;
         let k_272843fec2 = rocket_mass;
         let k_2741356041 = h_0e81779363;
-        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
         let h_8726f8b042 = h_446a32e2b9 * h_941d70f0f6;
         let k_2745bb2e2b = h_8726f8b042;
         let k_274e7a5d9f = h_0e81779363;
@@ -18277,23 +17992,29 @@ impl<T: Real> Prepared<T> {
         let h_e1008084a1 = h_cc2cce2ff0 * ramp_length;
         let h_5ca4e4b843 = h_bed5eac4a7 + h_e1008084a1;
         let h_3d7090428b = h_5ca4e4b843 * ramp_length;
+        let h_be1e2c4cf9 = T::c(-200.0) * h_43138696bd;
         let h_f32af4d92e = h_3d7090428b + h_be1e2c4cf9;
         let h_2b9081a32e = h_f32af4d92e * ramp_length;
         let h_24537b9fe1 = h_2b9081a32e + h_35e099a2e4;
-        let h_bebb19c186 = h_24537b9fe1 * h_c1453973f2;
-        let k_2762577758 = h_bebb19c186;
+        let h_96d3499436 = h_24537b9fe1 * h_79f1264f85 * h_869ba62d08;
+        let k_2762577758 = h_96d3499436;
         let h_bdf5e76db5 = h_a46c279bd9 + h_b67bef4d7e;
-        let h_a905dcedfb = h_62db1d2df1 * h_bdf5e76db5;
-        let k_2762597758 = h_a905dcedfb;
+        let h_ba8efe7e77 = h_869ba62d08 * h_919cbba54a * h_bdf5e76db5;
+        let k_2762597758 = h_ba8efe7e77;
+        let h_43d4c6f957 = T::c(24.0) * h_43138696bd;
         let h_43c5e7b179 = h_a1b561a869 + h_b769649f0a;
         let h_635ba76f5a = h_43c5e7b179 * ramp_length;
+        let h_b1c7356f88 = T::c(-36.0) * h_77c8e3be9f;
         let h_0bfec01717 = h_635ba76f5a + h_b1c7356f88;
         let h_cfff9228ff = h_0bfec01717 * ramp_length;
         let h_944ba053bc = h_43d4c6f957 + h_cfff9228ff;
+        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
         let h_2db4c4ea4b = h_944ba053bc * h_be7cfea75a;
         let k_27625a7758 = h_2db4c4ea4b;
-        let h_75e4217e04 = h_47e3063220 * h_50ff316469;
-        let k_27625b7758 = h_75e4217e04;
+        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
+        let h_970a600c21 = h_039d30e19a * h_6a512a8187;
+        let h_6b7a9e2a95 = h_445ac66ced * h_970a600c21;
+        let k_27625b7758 = h_6b7a9e2a95;
         let h_2fd154b1d3 = h_6b2b0b1f89 * h_d16e7331ff;
         let h_03e9ee16ee = h_2fd154b1d3 * h_869ba62d08;
         let k_27625c7758 = h_03e9ee16ee;
@@ -18304,46 +18025,6 @@ impl<T: Real> Prepared<T> {
         let k_2772e71809 = h_0e81779363;
         let k_277872b74a = h_0e81779363;
         let k_277e2b73de = rocket_mass;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_69f0610e54 = h_35affd714d + h_745438b9dc;
-        let h_8a526eea5d = h_69f0610e54 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_c84569d91d = h_8a526eea5d + h_d58cd96e26;
-        let h_d5a17cda3a = h_11b068d15e * h_c84569d91d;
-        let k_2782e472b6 = h_d5a17cda3a;
-        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
-        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
-        let h_1c7b127706 = h_60907c9347 + h_78b2eff777;
-        let h_ee5e045271 = h_1c7b127706 * ramp_length;
-        let h_1503e5adb1 = h_1dde27af0a + h_ee5e045271;
-        let h_7f260d7fa1 = h_1503e5adb1 * ramp_length;
-        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
-        let h_3c60a5e5da = h_7f260d7fa1 + h_99f131f4d1;
-        let h_9546e4cfac = h_3c60a5e5da * h_cd59b3b3b8;
-        let k_2782e572b6 = h_9546e4cfac;
-        let h_68ea45e4e8 = h_8f206c6de7 + h_ef92869843;
-        let h_4d2d31a1ab = h_68ea45e4e8 * h_ef10ba6d03;
-        let k_2782e672b6 = h_4d2d31a1ab;
-        let h_2469570670 = h_b6efa8b96b * h_c0a22ca4b2;
-        let h_3274fd6670 = h_c0a22ca4b2 * h_dc5a710559;
-        let h_570c012c66 = h_2469570670 + h_3274fd6670;
-        let h_a05fed70db = h_570c012c66 * h_ae57018186;
-        let k_2782e772b6 = h_a05fed70db;
-        let k_2782e972b6 = h_0755ca5e96;
-        let h_60f362d093 = T::c(5103.0) * h_30d903e46d;
-        let h_97a7e89a9b = T::c(104.0) * h_2b062210a1;
-        let h_b858244271 = T::c(-85.0) * h_1fe61274c2;
-        let h_ccb6baed78 = h_97a7e89a9b + h_b858244271;
-        let h_4858ff641b = h_ccb6baed78 * ramp_length;
-        let h_8f55fe57e8 = T::c(3240.0) * h_edcf68b115;
-        let h_2cbd546131 = h_4858ff641b + h_8f55fe57e8;
-        let h_0f5a589804 = h_2cbd546131 * ramp_length;
-        let h_90023ba261 = T::c(-8262.0) * h_22a28d3b94;
-        let h_372a855231 = h_0f5a589804 + h_90023ba261;
-        let h_78a33aef26 = h_372a855231 * ramp_length;
-        let h_8a4bae4882 = h_60f362d093 + h_78a33aef26;
-        let h_2caa989f97 = h_8a4bae4882 * h_b6ca4c30b4;
-        let k_2782f272b6 = h_2caa989f97;
         let k_278532da40 = h_1fe9c8964e;
         let h_f772436a29 = T::c(0.0761904761904762) * h_325ba29e99;
         let k_278bd5261a = h_f772436a29;
@@ -18455,6 +18136,7 @@ impl<T: Real> Prepared<T> {
         let k_27f2c53d7d = h_21e4471d26;
         let k_27f3c2dcd7 = h_e13bded230;
         let k_27f96b4008 = h_14127810fe;
+        let k_27fdff3940 = h_1fe9c8964e;
         let k_27ffca97e2 = h_1229c2313f;
         let h_c6dfa486a3 = -(turret_x);
         let k_2809d02891 = h_c6dfa486a3;
@@ -18467,41 +18149,6 @@ impl<T: Real> Prepared<T> {
         let k_2824609638 = rocket_mass;
         let h_6cfe49d3e3 = T::c(6.0) * h_16bb0c2146;
         let k_282a5c8aab = h_6cfe49d3e3;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_09edd77ba6 = h_2469570670 + h_b5e3343f79;
-        let h_8f81b65cc6 = h_09edd77ba6 * h_ae57018186;
-        let k_282e0d39c0 = h_8f81b65cc6;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_815690a595 = T::c(595.0) * h_2b062210a1;
-        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
-        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
-        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
-        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
-        let h_a576434c1b = h_f355f5338b * ramp_length;
-        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
-        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
-        let k_282e0f39c0 = h_dd1afa863f;
-        let h_256baac0dd = T::c(-2210.0) * h_2b062210a1;
-        let h_5ef9566fbc = T::c(100.0) * h_1fe61274c2;
-        let h_c81be4fb17 = h_256baac0dd + h_5ef9566fbc;
-        let h_263b65e31a = h_c81be4fb17 * ramp_length;
-        let h_5185762a76 = T::c(9072.0) * h_edcf68b115;
-        let h_8901d8fed6 = h_263b65e31a + h_5185762a76;
-        let h_5309f103e0 = h_8901d8fed6 * ramp_length;
-        let h_f380fc0d59 = T::c(-12150.0) * h_22a28d3b94;
-        let h_e6c93eed2d = h_5309f103e0 + h_f380fc0d59;
-        let h_b645dd7292 = h_e6c93eed2d * ramp_length;
-        let h_8509aa5714 = h_60f362d093 + h_b645dd7292;
-        let h_a787112973 = h_8509aa5714 * h_b6ca4c30b4;
-        let k_282e1039c0 = h_a787112973;
         let k_2833036355 = h_1fe9c8964e;
         let h_c68b0623ff = T::c(3.0) * h_8d11b9362b;
         let k_28414f30d1 = h_c68b0623ff;
@@ -18529,15 +18176,6 @@ impl<T: Real> Prepared<T> {
         let k_28a2caed3d = h_0e81779363;
         let k_28b8cc2f15 = h_4f6e71a2e4;
         let k_28c10a8280 = h_1fe9c8964e;
-        let h_8afd6edb12 = T::c(-6.0) * h_79f1264f85;
-        let h_2ccdf0e7a9 = h_3f45ff67f6 * h_8afd6edb12;
-        let k_28c19e47aa = h_2ccdf0e7a9;
-        let k_28c1a947aa = h_14da2e4fc5;
-        let h_ce820db507 = h_2698c1ec8f * h_e3a831c400;
-        let k_28c1ab47aa = h_ce820db507;
-        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
-        let h_5ae01a023b = h_6e2b3754d3 * h_df963dd87c;
-        let k_28c1ac47aa = h_5ae01a023b;
         let k_28ca603269 = h_fed14a3e65;
         let k_28cac27b0c = h_0e81779363;
         let k_28d36c8c0d = h_e13bded230;
@@ -18583,6 +18221,69 @@ impl<T: Real> Prepared<T> {
         let k_29a7141570 = h_0e81779363;
         let h_577813e658 = h_22be2febf0 * h_5f9339fb0f;
         let k_29b6447812 = h_577813e658;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_07bab44330 = T::c(-600000.0) * h_9dcd04426b;
+        let h_f7dff20607 = T::c(5000000.0) * h_1fee1cc90a;
+        let h_f0856a60d8 = h_07bab44330 + h_f7dff20607;
+        let h_4e69cdbbd0 = h_489487a9e7 * h_f0856a60d8;
+        let h_0ca85d3822 = h_4e69cdbbd0 + h_5c40cb00c0;
+        let h_91e1841831 = T::c(-0.000000033333333333333334) * h_0ca85d3822;
+        let k_29b8318757 = h_91e1841831;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
+        let h_1e39e4203d = T::c(-80000000.0) * h_9dcd04426b;
+        let h_a2583d316b = T::c(700000000.0) * h_1fee1cc90a;
+        let h_999ea511aa = h_1e39e4203d + h_a2583d316b;
+        let h_dd48d67271 = h_999ea511aa * h_e8369eb713;
+        let h_880d48f59c = h_a2bd0a40e1 + h_dd48d67271;
+        let h_5c61ec38d3 = T::c(-0.00000000017857142857142858) * h_880d48f59c;
+        let k_29b8338757 = h_5c61ec38d3;
+        let h_302faa6be9 = T::c(-7000000.0) * h_9dcd04426b;
+        let h_f09a89d5b1 = T::c(60000000.0) * h_1fee1cc90a;
+        let h_4dd8f83853 = h_302faa6be9 + h_f09a89d5b1;
+        let h_e35b154bd6 = h_4dd8f83853 * h_d24a0eb08c;
+        let h_fd8d8800f3 = h_4f1a6a19ff + h_e35b154bd6;
+        let h_4e4cac8fdc = T::c(-0.000000002380952380952381) * h_fd8d8800f3;
+        let k_29b8348757 = h_4e4cac8fdc;
         let k_29b96a08e3 = h_483cbd6584;
         let k_29bf6bff18 = h_bcaa8d1793;
         let k_29bf775e51 = h_c57e2a933e;
@@ -18605,37 +18306,38 @@ impl<T: Real> Prepared<T> {
         let k_2a3178b4aa = h_0e81779363;
         let k_2a326ddfcd = rocket_mass;
         let k_2a3443b23b = rocket_mass;
-        let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
-        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
-        let h_2ba691c13b = h_7a402b5b5c * h_9d9c7f72c1;
+        let h_80f9fa3962 = T::c(162.0) * h_35043c5da3;
         let h_14b9b63ca9 = T::c(-64.0) * h_5259e7fcd5;
         let h_e448003935 = h_18feb2ef21 + h_65b918bc58;
         let h_630a472a38 = h_e448003935 * ramp_length;
         let h_890f5cf7a8 = h_14b9b63ca9 + h_630a472a38;
         let h_922b519865 = h_890f5cf7a8 * ramp_length;
-        let h_83ca702234 = h_2ba691c13b + h_922b519865;
-        let h_d27125dfbd = h_83ca702234 * ramp_length;
-        let h_9d859c6ba1 = h_2e7a922b11 + h_d27125dfbd;
-        let h_e6a9cd4639 = h_9d859c6ba1 * ramp_length;
-        let h_5f11e5adcc = h_b1da431365 + h_e6a9cd4639;
-        let h_5da75e4429 = h_4a62741d6a * h_5f11e5adcc;
-        let h_bae5126e10 = T::c(0.007142857142857143) * h_5da75e4429;
-        let k_2a3517d177 = h_bae5126e10;
+        let h_0dd8dacc02 = h_80f9fa3962 + h_922b519865;
+        let h_2b86ccc773 = h_0dd8dacc02 * ramp_length;
+        let h_2e7a922b11 = T::c(-137.0) * h_97fe3ca776;
+        let h_e7f2a26345 = h_2b86ccc773 + h_2e7a922b11;
+        let h_78fa213fac = h_e7f2a26345 * ramp_length;
+        let h_b1da431365 = T::c(40.0) * h_4b195f6f39;
+        let h_142ce56ba6 = h_78fa213fac + h_b1da431365;
+        let h_919f1138e2 = h_142ce56ba6 * h_4a62741d6a;
+        let h_959d1c984d = T::c(0.007142857142857143) * h_919f1138e2;
+        let k_2a3517d177 = h_959d1c984d;
         let k_2a4b69e22b = h_0e81779363;
         let k_2a4c390f13 = rocket_mass;
         let k_2a54901bc7 = pivot_z;
         let k_2a58355157 = h_e13bded230;
         let k_2a593de77b = h_0e81779363;
-        let h_14921cd0ea = T::c(28.0) * h_646b27687c;
-        let h_31139d9c4d = h_8af66cead1 * h_8cf0c3a677;
-        let h_f76b613591 = T::c(-72.0) * h_919cbba54a;
-        let h_462ba51a64 = h_892c9b640c * h_f76b613591;
-        let h_f480519199 = h_31139d9c4d + h_462ba51a64;
-        let h_ffd0f5c2cd = h_f480519199 * ramp_support;
-        let h_08d698e004 = h_14921cd0ea + h_ffd0f5c2cd;
-        let h_92731eae23 = h_08d698e004 * ramp_support;
-        let h_fa4c2f8d97 = h_92731eae23 + h_967d99265e;
-        let k_2a617dfdb6 = h_fa4c2f8d97;
+        let h_707b26c12e = T::c(48.0) * h_8cf0c3a677 * h_909550fadb;
+        let h_8e1cfdeafc = h_892c9b640c * h_919cbba54a;
+        let h_93d5c93cf3 = T::c(-72.0) * h_8e1cfdeafc;
+        let h_3d04dd86c2 = h_707b26c12e + h_93d5c93cf3;
+        let h_0c713cf60c = h_3d04dd86c2 * ramp_support;
+        let h_84da0362e0 = h_892c9b640c * h_d16e7331ff;
+        let h_2e8a475b6c = T::c(28.0) * h_84da0362e0;
+        let h_18c7ee10fa = h_0c713cf60c + h_2e8a475b6c;
+        let h_a128a387cc = h_18c7ee10fa * ramp_support;
+        let h_2b71692759 = h_2e0d3fbf35 + h_a128a387cc;
+        let k_2a617dfdb6 = h_2b71692759;
         let k_2a62ba7454 = h_4f6e71a2e4;
         let k_2a6586bcb4 = h_0e81779363;
         let h_345c148df7 = -(stabilizer_mass);
@@ -18693,7 +18395,7 @@ impl<T: Real> Prepared<T> {
         let k_2b7499a428 = h_2f100d3c52;
         let k_2b78ef3f90 = h_1fe9c8964e;
         let k_2b7eb515dc = rocket_mass;
-        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2b8af19c00 = h_36b1baa26d;
         let h_747557162b = T::c(0.16666666666666666) * h_0d27090bd8;
         let k_2b907a6943 = h_747557162b;
         let k_2b912981f1 = h_6e328098a7;
@@ -18767,6 +18469,7 @@ impl<T: Real> Prepared<T> {
         let k_2c1db891d4 = h_8ddbdcc1b5;
         let k_2c257dea7e = rocket_mass;
         let k_2c28a5456e = h_0e81779363;
+        let k_2c3f092cef = h_1fe9c8964e;
         let k_2c52c20308 = rocket_mass;
         let k_2c5d6d499f = h_0e81779363;
         let k_2c614c6908 = h_0e81779363;
@@ -18827,6 +18530,69 @@ impl<T: Real> Prepared<T> {
         let k_2d0040d47b = h_f90d963617;
         let h_aec4c40d0a = h_a7e676ea88 * h_dfa1a5199b;
         let k_2d054bcde9 = h_aec4c40d0a;
+        let h_1d0a1fa84b = T::c(6561.0) * h_a2bd0a40e1;
+        let h_82584aefc9 = T::c(-240000000.0) * h_9dcd04426b;
+        let h_2e7679e367 = h_82584aefc9 + h_a2583d316b;
+        let h_8ca699f3cf = h_2e7679e367 * h_e8369eb713;
+        let h_c307e87cc4 = h_1d0a1fa84b + h_8ca699f3cf;
+        let h_d57e3cbc5b = T::c(-0.00000000017857142857142858) * h_c307e87cc4;
+        let k_2d08e1a95f = h_d57e3cbc5b;
+        let h_1a1f4eb90a = T::c(20000000.0) * h_1fee1cc90a;
+        let h_84456f82bf = h_1a1f4eb90a + h_302faa6be9;
+        let h_38f6137fa7 = h_84456f82bf * h_d24a0eb08c;
+        let h_b64dd4dd35 = T::c(729.0) * h_4f1a6a19ff;
+        let h_1e51ba6241 = h_38f6137fa7 + h_b64dd4dd35;
+        let h_e7aa1570b3 = T::c(-0.000000007142857142857143) * h_1e51ba6241;
+        let k_2d08e2a95f = h_e7aa1570b3;
+        let h_73ad0d7e75 = T::c(-1800000.0) * h_9dcd04426b;
+        let h_b89c1f46a1 = h_73ad0d7e75 + h_f7dff20607;
+        let h_86434e545c = h_489487a9e7 * h_b89c1f46a1;
+        let h_b2456819ee = T::c(729.0) * h_5c40cb00c0;
+        let h_b5bf4952d4 = h_86434e545c + h_b2456819ee;
+        let h_0164ed9f79 = T::c(-0.000000033333333333333334) * h_b5bf4952d4;
+        let k_2d08e3a95f = h_0164ed9f79;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let k_2d19bcbe1b = h_0e81779363;
         let k_2d202fdc0a = h_c57e2a933e;
         let k_2d2ae93a04 = h_4f6e71a2e4;
@@ -18842,6 +18608,7 @@ impl<T: Real> Prepared<T> {
         let k_2d512077cf = h_0e81779363;
         let k_2d5aebace7 = rocket_mass;
         let k_2d62160ac3 = h_0e81779363;
+        let k_2d71bd1223 = h_0e81779363;
         let k_2d8298c03f = h_0e81779363;
         let h_754bc3b580 = T::c(4.0) * h_612ba13bbd;
         let h_5efc5c01d8 = h_3eb93a0465 + h_754bc3b580;
@@ -18866,6 +18633,118 @@ impl<T: Real> Prepared<T> {
         let k_2dfdbeaf61 = h_f29c47842f;
         let k_2dfdcc242a = h_0e81779363;
         let k_2e03c13bfe = rocket_mass;
+        let h_11b3b8fe61 = T::c(27.0) * h_5c40cb00c0;
+        let h_5a16deac32 = T::c(378.0) * h_815b3cd6b2;
+        let h_956e1eed3e = T::c(2205.0) * h_651ec603d0;
+        let h_01fb50e6fd = T::c(-55462.0) * h_9dcd04426b;
+        let h_973967a7ae = T::c(33987.0) * h_1fee1cc90a;
+        let h_6b41a93dce = h_01fb50e6fd + h_973967a7ae;
+        let h_8709291b3d = h_6b41a93dce * ramp_length;
+        let h_d7c7e9df0a = T::c(12005.0) * h_b04482ee9e;
+        let h_73783fe426 = h_8709291b3d + h_d7c7e9df0a;
+        let h_918cf55910 = h_73783fe426 * ramp_length;
+        let h_fdb449d38b = T::c(6860.0) * h_29f88c6087;
+        let h_454207adba = h_918cf55910 + h_fdb449d38b;
+        let h_f227efc0d6 = h_454207adba * ramp_length;
+        let h_3f857995c8 = h_956e1eed3e + h_f227efc0d6;
+        let h_a90e09ae67 = h_3f857995c8 * ramp_length;
+        let h_ca831796b8 = h_5a16deac32 + h_a90e09ae67;
+        let h_c3cea2c7d0 = h_ca831796b8 * ramp_length;
+        let h_3c42fb7dc4 = h_11b3b8fe61 + h_c3cea2c7d0;
+        let h_c64504caaa = T::c(-0.0000009) * h_3c42fb7dc4;
+        let k_2e0dd62ebe = h_c64504caaa;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_02c603a055 = T::c(13608.0) * h_4f1a6a19ff;
+        let h_c009fc5ebe = T::c(518616.0) * h_815b3cd6b2;
+        let h_5a48b19de7 = T::c(1512630.0) * h_651ec603d0;
+        let h_4ec06c8bd2 = T::c(2823576.0) * h_29f88c6087;
+        let h_4b5783671f = T::c(3294172.0) * h_b04482ee9e;
+        let h_daae296576 = T::c(-24470552.0) * h_9dcd04426b;
+        let h_f2e6394114 = T::c(16196089.0) * h_1fee1cc90a;
+        let h_12c5d00f8b = h_daae296576 + h_f2e6394114;
+        let h_f31d5c567d = h_12c5d00f8b * ramp_length;
+        let h_f9456b8b4b = h_4b5783671f + h_f31d5c567d;
+        let h_f9739b57b2 = h_f9456b8b4b * ramp_length;
+        let h_90063b97cf = h_4ec06c8bd2 + h_f9739b57b2;
+        let h_a196a6951d = h_90063b97cf * ramp_length;
+        let h_17cc9141b7 = h_5a48b19de7 + h_a196a6951d;
+        let h_f9f91e8c35 = h_17cc9141b7 * ramp_length;
+        let h_3cd5099b0b = h_c009fc5ebe + h_f9f91e8c35;
+        let h_a3255e5cb3 = h_3cd5099b0b * ramp_length;
+        let h_d9d4620ecc = T::c(111132.0) * h_5c40cb00c0;
+        let h_79e91979be = h_a3255e5cb3 + h_d9d4620ecc;
+        let h_201883f100 = h_79e91979be * ramp_length;
+        let h_7efc71ee14 = h_02c603a055 + h_201883f100;
+        let h_31f9c40904 = h_7efc71ee14 * ramp_length;
+        let h_ad04d8d493 = T::c(729.0) * h_a2bd0a40e1;
+        let h_ef6f0630fc = h_31f9c40904 + h_ad04d8d493;
+        let h_d649f08f02 = T::c(-0.0000000016071428571428572) * h_ef6f0630fc;
+        let k_2e0dd82ebe = h_d649f08f02;
+        let h_e710c7f6fd = T::c(1323.0) * h_5c40cb00c0;
+        let h_354bc12590 = T::c(9261.0) * h_815b3cd6b2;
+        let h_b20bafc32a = T::c(36015.0) * h_651ec603d0;
+        let h_24f3e96cf2 = T::c(-686273.0) * h_9dcd04426b;
+        let h_f23f948cc8 = T::c(437909.0) * h_1fee1cc90a;
+        let h_4710235d6f = h_24f3e96cf2 + h_f23f948cc8;
+        let h_503d8fc5d9 = h_4710235d6f * ramp_length;
+        let h_ca0233ffe5 = T::c(117649.0) * h_b04482ee9e;
+        let h_d2d07c0e36 = h_503d8fc5d9 + h_ca0233ffe5;
+        let h_72266cb0d1 = h_d2d07c0e36 * ramp_length;
+        let h_f8dcfcd635 = T::c(84035.0) * h_29f88c6087;
+        let h_4ac95ab3d4 = h_72266cb0d1 + h_f8dcfcd635;
+        let h_c4fce119e7 = h_4ac95ab3d4 * ramp_length;
+        let h_f0dd6dc420 = h_b20bafc32a + h_c4fce119e7;
+        let h_77e9583495 = h_f0dd6dc420 * ramp_length;
+        let h_3f66742ebb = h_354bc12590 + h_77e9583495;
+        let h_f9e8557746 = h_3f66742ebb * ramp_length;
+        let h_dddae39cf9 = h_e710c7f6fd + h_f9e8557746;
+        let h_066dd82eda = h_dddae39cf9 * ramp_length;
+        let h_b2751d91f1 = T::c(81.0) * h_4f1a6a19ff;
+        let h_87acabb644 = h_066dd82eda + h_b2751d91f1;
+        let h_bbe1c98703 = T::c(-0.00000006428571428571429) * h_87acabb644;
+        let k_2e0dd92ebe = h_bbe1c98703;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_4ec611ead7 = h_782daa6ceb * h_a4c113b7e6;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
@@ -18959,10 +18838,11 @@ impl<T: Real> Prepared<T> {
         let k_2f34d46f69 = h_7e0c3383e6;
         let h_e815a9d4b0 = h_e004a6fd8f * h_ed2d883284;
         let k_2f34d56f69 = h_e815a9d4b0;
-        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
-        let k_2f34d66f69 = h_37ef50dcb4;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
+        let k_2f34d66f69 = h_d542f11f31;
         let k_2f34d76f69 = h_e815a9d4b0;
-        let k_2f34d86f69 = h_37ef50dcb4;
+        let k_2f34d86f69 = h_d542f11f31;
         let k_2f37defc73 = h_1fe9c8964e;
         let k_2f41c5ff15 = h_c57e2a933e;
         let h_40fe633da2 = T::c(26.0) * h_d16e7331ff;
@@ -19012,12 +18892,73 @@ impl<T: Real> Prepared<T> {
         let k_3003557f82 = h_1fe9c8964e;
         let k_300d6221a9 = h_10d479e91b;
         let k_300fc57b64 = h_0e81779363;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_9f0ca68508 = T::c(-37500.0) * h_9dcd04426b;
+        let h_db8f62e193 = h_0ddc6fd299 + h_9f0ca68508;
+        let h_86c8177ab0 = h_489487a9e7 * h_db8f62e193;
+        let h_eb592b16c9 = T::c(64.0) * h_5c40cb00c0;
+        let h_b6012b216e = h_86c8177ab0 + h_eb592b16c9;
+        let h_30c16b4879 = T::c(-0.0000021333333333333334) * h_b6012b216e;
+        let k_30108991b0 = h_30c16b4879;
+        let h_29d6fad246 = T::c(234375.0) * h_1fee1cc90a;
+        let h_a2560d52fc = h_29d6fad246 + h_d83f694170;
+        let h_1cdffc0cfb = h_a2560d52fc * h_d24a0eb08c;
+        let h_90dc5cee38 = T::c(64.0) * h_4f1a6a19ff;
+        let h_7c9c7adba4 = h_1cdffc0cfb + h_90dc5cee38;
+        let h_d4b03cc922 = T::c(-0.0000006095238095238095) * h_7c9c7adba4;
+        let k_30108a91b0 = h_d4b03cc922;
+        let h_0c6eeec667 = T::c(256.0) * h_a2bd0a40e1;
+        let h_80dc730a99 = T::c(-1250000.0) * h_9dcd04426b;
+        let h_9c3f6a0585 = h_80dc730a99 + h_c0edfd133b;
+        let h_d10bf5ce04 = h_9c3f6a0585 * h_e8369eb713;
+        let h_6a9568f433 = h_0c6eeec667 + h_d10bf5ce04;
+        let h_6b53f12c6a = T::c(-0.000000045714285714285715) * h_6a9568f433;
+        let k_30108b91b0 = h_6b53f12c6a;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
         let k_301bb33b91 = h_617461e79f;
         let k_30236ddfa2 = h_07ac98759b;
         let k_302d536097 = h_0e81779363;
         let k_3037f906d2 = h_0e81779363;
         let k_3042464f80 = h_14bd3e67c9;
         let k_3047b91332 = h_1fe9c8964e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3050ca2a33 = h_1fe9c8964e;
         let k_3052d65d2f = h_0e81779363;
         let k_30567898ce = h_1fe9c8964e;
@@ -19059,9 +19000,6 @@ impl<T: Real> Prepared<T> {
         let h_edab77aa83 = T::c(-0.009523809523809525) * h_17bb9d619b;
         let k_30f4941b12 = h_edab77aa83;
         let k_30f8fca3a9 = h_1fe9c8964e;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
         let k_3103f13905 = h_87d2343fff;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
@@ -19083,20 +19021,30 @@ impl<T: Real> Prepared<T> {
         let h_6fa570b832 = ramp_area_moment * ramp_damping;
         let h_b9fdeea63a = h_2194cd03a3 * h_6fa570b832;
         let k_315a308706 = h_b9fdeea63a;
-        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
-        let h_04cb1b03ff = h_03df0dce25 * h_6fa570b832;
-        let k_315a338706 = h_04cb1b03ff;
-        let h_29823df682 = h_4474594de3 * h_8cf0c3a677;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_edaa665f2e = h_6fa570b832 * h_a699831094;
+        let k_315a338706 = h_edaa665f2e;
+        let h_8aca47b026 = h_6fa570b832 * h_a09ea164a6;
         let h_b76d2f2cfd = h_6fa570b832 * h_a1b561a869;
-        let h_28a8aad02e = h_29823df682 + h_b76d2f2cfd;
-        let h_57b158d632 = h_28a8aad02e * h_dd4e3fdbc6;
-        let k_315a348706 = h_57b158d632;
+        let h_7d6efc68cc = h_8aca47b026 + h_b76d2f2cfd;
+        let h_155ceb7182 = h_7d6efc68cc * h_dd4e3fdbc6;
+        let k_315a348706 = h_155ceb7182;
         let h_e3a5ff66aa = T::c(-2.0) * h_c2258727ec;
         let h_6be5516bf1 = h_6fa570b832 * h_e3a5ff66aa;
         let k_315a358706 = h_6be5516bf1;
-        let k_315a368706 = h_57b158d632;
-        let k_315a398706 = h_04cb1b03ff;
+        let k_315a368706 = h_155ceb7182;
+        let k_315a398706 = h_edaa665f2e;
         let k_315a6822a7 = h_6e328098a7;
+        let h_a5997ee9de = h_218fb00c52 * h_d73df65a3f;
+        let k_315a9c55ff = h_a5997ee9de;
+        let h_8bc69c66c9 = h_7f7e0d6604 * h_d16e7331ff;
+        let k_315a9d55ff = h_8bc69c66c9;
+        let h_28cb8f29a5 = h_941d70f0f6 * h_d73df65a3f;
+        let k_315a9e55ff = h_28cb8f29a5;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let k_315b17856d = rocket_mass;
         let k_316248ed22 = rocket_mass;
         let k_316277ccee = h_0e81779363;
@@ -19121,49 +19069,47 @@ impl<T: Real> Prepared<T> {
         let h_c33b02407a = T::c(2.4) * h_938e22e018;
         let k_318f865770 = h_c33b02407a;
         let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_334d95d0d2 = h_03df0dce25 * h_999890b5ab;
-        let k_3197d55956 = h_334d95d0d2;
+        let h_44d9ae3f48 = h_999890b5ab * h_a699831094;
+        let k_3197d55956 = h_44d9ae3f48;
         let h_5517986625 = T::c(-4.0) * h_23c00a2b54;
         let h_6f1e9a4607 = h_5517986625 * h_999890b5ab;
         let k_3197d65956 = h_6f1e9a4607;
-        let h_4042af29bb = h_4474594de3 * h_f5b612bf1d;
+        let h_757c847244 = h_999890b5ab * h_a09ea164a6;
         let h_9d0838d8ad = h_999890b5ab * h_a1b561a869;
-        let h_89868b077f = h_4042af29bb + h_9d0838d8ad;
-        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
-        let h_e025112933 = h_89868b077f * h_b34b77f871;
-        let k_3197d75956 = h_e025112933;
+        let h_062170e350 = h_757c847244 + h_9d0838d8ad;
+        let h_d075a8df42 = h_062170e350 * h_b34b77f871;
+        let k_3197d75956 = h_d075a8df42;
         let h_34f5bde38d = h_999890b5ab * h_fec6234107;
-        let h_d3350ecbb0 = T::c(-5.0) * ramp_damping;
-        let h_7cb95c19b5 = h_d3350ecbb0 * h_f5b612bf1d;
+        let h_0a90abc753 = h_98b86a2bc9 * h_999890b5ab;
         let h_c6519e2cd7 = h_522de4af53 * h_999890b5ab;
-        let h_6cf90ddca6 = h_7cb95c19b5 + h_c6519e2cd7;
-        let h_9238c271e3 = h_6cf90ddca6 * ramp_length;
-        let h_8158a10ba8 = h_34f5bde38d + h_9238c271e3;
+        let h_41a100dd05 = h_0a90abc753 + h_c6519e2cd7;
+        let h_3c0e017079 = h_41a100dd05 * ramp_length;
+        let h_265f7c8205 = h_34f5bde38d + h_3c0e017079;
         let h_c06dfab173 = T::c(-2.4) * h_50af629c46;
-        let h_81a143de83 = h_8158a10ba8 * h_c06dfab173;
-        let k_3197d85956 = h_81a143de83;
-        let h_1b5f49f2e6 = h_84c2bba14a * h_89868b077f;
-        let k_3197d95956 = h_1b5f49f2e6;
-        let h_49ee9a0c83 = T::c(73.0) * ramp_length;
-        let h_837cd4f67b = h_49ee9a0c83 * h_999890b5ab;
-        let h_963b83d1f2 = T::c(-105.0) * ramp_damping;
-        let h_b2719d6905 = h_963b83d1f2 * h_f5b612bf1d;
-        let h_1923c2ef67 = h_837cd4f67b + h_b2719d6905;
-        let h_02aa484760 = h_1923c2ef67 * ramp_length;
+        let h_e4d6f35db9 = h_265f7c8205 * h_c06dfab173;
+        let k_3197d85956 = h_e4d6f35db9;
+        let h_cca9c1e5d3 = h_062170e350 * h_84c2bba14a;
+        let k_3197d95956 = h_cca9c1e5d3;
         let h_8a142c810e = T::c(105.0) * h_77c8e3be9f;
         let h_b39d2d02d6 = h_8a142c810e * h_999890b5ab;
-        let h_383e494edc = h_02aa484760 + h_b39d2d02d6;
-        let h_0fba614195 = h_383e494edc * h_8bda594220;
-        let k_3197da5956 = h_0fba614195;
+        let h_cfd9ca768f = T::c(-105.0) * ramp_support;
+        let h_498f871a6b = h_999890b5ab * h_cfd9ca768f;
+        let h_49ee9a0c83 = T::c(73.0) * ramp_length;
+        let h_837cd4f67b = h_49ee9a0c83 * h_999890b5ab;
+        let h_52ab677424 = h_498f871a6b + h_837cd4f67b;
+        let h_df52e23102 = h_52ab677424 * ramp_length;
+        let h_8a106591fe = h_b39d2d02d6 + h_df52e23102;
+        let h_0467ab5e84 = h_8a106591fe * h_8bda594220;
+        let k_3197da5956 = h_0467ab5e84;
         let k_31a12b8250 = h_e440db9e8a;
         let k_31a19674ff = h_c57e2a933e;
-        let h_33f9984215 = h_892c9b640c * h_aaa856d68a;
-        let h_8fcc55373d = T::c(-12.0) * h_646b27687c;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_250db32d46 = T::c(-12.0) * h_84da0362e0;
         let h_dc397bde88 = h_8cf0c3a677 * h_fab9647997;
-        let h_74bbf28ce0 = h_8fcc55373d + h_dc397bde88;
-        let h_41bc800bce = h_74bbf28ce0 * ramp_support;
-        let h_b4548e12fe = h_33f9984215 + h_41bc800bce;
-        let k_31a926fdb9 = h_b4548e12fe;
+        let h_a1fc46227b = h_250db32d46 + h_dc397bde88;
+        let h_2f6b5ae32c = h_a1fc46227b * ramp_support;
+        let h_e54d6e3b28 = h_05fe1f9b6b + h_2f6b5ae32c;
+        let k_31a926fdb9 = h_e54d6e3b28;
         let h_8da9fbb445 = T::c(-15.0) * h_98215528fe;
         let h_cb8e8959e2 = T::c(46.0) * h_af693278f2;
         let h_5dd7c14172 = h_8da9fbb445 + h_cb8e8959e2;
@@ -19176,6 +19122,118 @@ impl<T: Real> Prepared<T> {
         let k_31d6d2e915 = h_4f6e71a2e4;
         let k_31d6f66291 = h_73d04b4772;
         let k_31d87b72f0 = h_1fe9c8964e;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_b81f3784f8 = T::c(2401.0) * h_5c40cb00c0;
+        let h_5dda3a61c3 = T::c(6174.0) * h_815b3cd6b2;
+        let h_43ddcd6adb = T::c(1215.0) * h_b04482ee9e;
+        let h_307ce37964 = T::c(65321.0) * h_1fee1cc90a;
+        let h_599faf7a54 = T::c(-85506.0) * h_9dcd04426b;
+        let h_beaa541a99 = h_307ce37964 + h_599faf7a54;
+        let h_8f4d83dc85 = h_beaa541a99 * ramp_length;
+        let h_0bc799db35 = h_43ddcd6adb + h_8f4d83dc85;
+        let h_2b9176d4fb = h_0bc799db35 * ramp_length;
+        let h_7674842cd7 = T::c(3780.0) * h_29f88c6087;
+        let h_81d38ee755 = h_2b9176d4fb + h_7674842cd7;
+        let h_038d89d637 = h_81d38ee755 * ramp_length;
+        let h_0c4e41f984 = T::c(6615.0) * h_651ec603d0;
+        let h_0d3007d3db = h_038d89d637 + h_0c4e41f984;
+        let h_97d9f88226 = h_0d3007d3db * ramp_length;
+        let h_85606a82b3 = h_5dda3a61c3 + h_97d9f88226;
+        let h_d9a2f0f1cd = h_85606a82b3 * ramp_length;
+        let h_0e377ba945 = h_b81f3784f8 + h_d9a2f0f1cd;
+        let h_5f0dd84d0a = T::c(-0.0000016333333333333333) * h_0e377ba945;
+        let k_31dbaae2c9 = h_5f0dd84d0a;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
+        let h_9c1b710068 = T::c(74088.0) * h_815b3cd6b2;
+        let h_a1a2f80572 = T::c(39690.0) * h_651ec603d0;
+        let h_8f97adead0 = T::c(2916.0) * h_b04482ee9e;
+        let h_1ddfa35e1c = T::c(1341127.0) * h_1fee1cc90a;
+        let h_8dfbd079c5 = T::c(-1632296.0) * h_9dcd04426b;
+        let h_516459e83c = h_1ddfa35e1c + h_8dfbd079c5;
+        let h_a146296a5f = h_516459e83c * ramp_length;
+        let h_84dfcfa0a7 = h_8f97adead0 + h_a146296a5f;
+        let h_3cecd7376e = h_84dfcfa0a7 * ramp_length;
+        let h_739dc55dcd = T::c(13608.0) * h_29f88c6087;
+        let h_1cae59020e = h_3cecd7376e + h_739dc55dcd;
+        let h_d6a38e723e = h_1cae59020e * ramp_length;
+        let h_3efb04e7f1 = h_a1a2f80572 + h_d6a38e723e;
+        let h_b320145b04 = h_3efb04e7f1 * ramp_length;
+        let h_5a6b6850e6 = h_9c1b710068 + h_b320145b04;
+        let h_8b0e3d7f2c = h_5a6b6850e6 * ramp_length;
+        let h_b54dd197e4 = T::c(86436.0) * h_5c40cb00c0;
+        let h_021dcbef8a = h_8b0e3d7f2c + h_b54dd197e4;
+        let h_53e8c3f280 = h_021dcbef8a * ramp_length;
+        let h_f56d5782d2 = T::c(57624.0) * h_4f1a6a19ff;
+        let h_67361a1f1c = h_53e8c3f280 + h_f56d5782d2;
+        let h_0a61f225df = h_67361a1f1c * ramp_length;
+        let h_7cb4447644 = T::c(16807.0) * h_a2bd0a40e1;
+        let h_bd07d63db6 = h_0a61f225df + h_7cb4447644;
+        let h_e8ba1078eb = T::c(-0.00000006125) * h_bd07d63db6;
+        let k_31dbace2c9 = h_e8ba1078eb;
+        let h_aad48180fd = T::c(7203.0) * h_5c40cb00c0;
+        let h_af411d4b70 = T::c(729.0) * h_b04482ee9e;
+        let h_252d10d6cf = T::c(113709.0) * h_1fee1cc90a;
+        let h_67413dcf44 = T::c(-142753.0) * h_9dcd04426b;
+        let h_221d772843 = h_252d10d6cf + h_67413dcf44;
+        let h_c5e278a73a = h_221d772843 * ramp_length;
+        let h_8cd9c7d610 = h_af411d4b70 + h_c5e278a73a;
+        let h_89b8ae57b0 = h_8cd9c7d610 * ramp_length;
+        let h_c933cfa5cf = T::c(2835.0) * h_29f88c6087;
+        let h_5117f2a2fe = h_89b8ae57b0 + h_c933cfa5cf;
+        let h_cd74a2e1c4 = h_5117f2a2fe * ramp_length;
+        let h_b932f7ea73 = h_0c4e41f984 + h_cd74a2e1c4;
+        let h_efbdcf7358 = h_b932f7ea73 * ramp_length;
+        let h_fb108920cd = h_354bc12590 + h_efbdcf7358;
+        let h_d602a2bac9 = h_fb108920cd * ramp_length;
+        let h_0498dbfba0 = h_aad48180fd + h_d602a2bac9;
+        let h_94097b3014 = h_0498dbfba0 * ramp_length;
+        let h_b5556e49b1 = T::c(2401.0) * h_4f1a6a19ff;
+        let h_a4585d80ae = h_94097b3014 + h_b5556e49b1;
+        let h_fe5d253ca0 = T::c(-0.0000008166666666666666) * h_a4585d80ae;
+        let k_31dbade2c9 = h_fe5d253ca0;
         let k_31df320b9a = h_c57e2a933e;
         let k_31ea8183bd = h_fc69cb6b99;
         let k_31eca891b6 = h_1fe9c8964e;
@@ -19270,6 +19328,7 @@ impl<T: Real> Prepared<T> {
         let k_329274180e = h_c57e2a933e;
         let k_329c88a56e = h_4c93531125;
         let k_32a9120203 = h_0e81779363;
+        let k_32ab33d80d = h_21e4471d26;
         let h_0aacf7a038 = T::c(125.0) * ramp_support;
         let h_2c5324c9aa = T::c(256.0) * ramp_length;
         let h_4e79698073 = h_0aacf7a038 + h_2c5324c9aa;
@@ -19302,26 +19361,17 @@ impl<T: Real> Prepared<T> {
         let h_c790374ca7 = h_b382022f54 + h_cb895170af;
         let h_1b90b3ec4c = h_14feb21816 * h_c790374ca7;
         let k_32b9d765f7 = h_1b90b3ec4c;
+        let h_e090ad89f7 = T::c(26.0) * ramp_support;
         let h_13f90e0e89 = h_e090ad89f7 + ramp_length;
         let h_d35e797f05 = h_13f90e0e89 * h_931dbbc63d;
         let k_32b9da65f7 = h_d35e797f05;
         let h_d7b5d75a1b = T::c(0.6666666666666666) * h_79f1264f85;
         let h_165d8014ee = T::c(928.0) * ramp_support;
+        let h_7b0e8361d0 = T::c(91.0) * ramp_length;
         let h_f9e93e2c99 = h_165d8014ee + h_7b0e8361d0;
         let h_3a4c91aaac = h_d7b5d75a1b * h_f9e93e2c99;
         let k_32b9db65f7 = h_3a4c91aaac;
         let k_32bd581442 = h_42082e17a7;
-        let h_e312c28971 = h_40fe633da2 * h_c0a22ca4b2;
-        let k_32c6af8b36 = h_e312c28971;
-        let h_e1f299d205 = h_c0a22ca4b2 * h_c5fef3dd1e;
-        let k_32c6b28b36 = h_e1f299d205;
-        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
-        let k_32c6b38b36 = h_a5d0dc9a0a;
-        let h_a8f8f98cf6 = h_94c1bbe782 * h_c0a22ca4b2;
-        let k_32c6b48b36 = h_a8f8f98cf6;
-        let h_6aa59dd706 = h_9df60e108d * h_c0a22ca4b2;
-        let k_32c6b58b36 = h_6aa59dd706;
-        let k_32c6b88b36 = h_e4e1dfedef;
         let k_32c7c5bb3e = rocket_mass;
         let k_32d994177a = h_c57e2a933e;
         let k_32ec025ff8 = h_1fe9c8964e;
@@ -19391,6 +19441,7 @@ impl<T: Real> Prepared<T> {
         let h_0ac94ffdca = h_54087dfc4e + h_fec6234107;
         let h_9275a4c78a = h_0ac94ffdca * h_e62adfdcff;
         let k_3305c4daf3 = h_9275a4c78a;
+        let h_d4b4379f04 = T::c(63.0) * h_77c8e3be9f;
         let h_ff0ef76142 = T::c(35.0) * ramp_support;
         let h_6328ebd58d = h_6de98724e1 + h_ff0ef76142;
         let h_f76d181bb3 = h_6328ebd58d * ramp_length;
@@ -19540,12 +19591,11 @@ impl<T: Real> Prepared<T> {
         let k_34e0b04ffd = h_0e81779363;
         let k_34e7c329db = h_376838e911;
         let k_34ee386c19 = rocket_mass;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_479374cb5b = h_3f5f94e20c * h_b20c3931b4;
-        let k_34f87544f2 = h_479374cb5b;
+        let h_d0783e65e6 = T::c(-4.0) * h_777954efba;
+        let k_34f87544f2 = h_d0783e65e6;
         let h_010f76b5cc = h_0f7766c036 * h_e5eaa4473e;
         let k_34f87644f2 = h_010f76b5cc;
-        let k_34f87f44f2 = h_479374cb5b;
+        let k_34f87f44f2 = h_d0783e65e6;
         let k_34f909d786 = rocket_mass;
         let k_3504fef495 = h_abb1cc3518;
         let h_83c0609ce1 = T::c(-0.00003968253968253968) * h_1a60ba804c;
@@ -19557,18 +19607,6 @@ impl<T: Real> Prepared<T> {
         let k_352e9e83ae = h_b9e07c162d;
         let k_352f03c9be = h_0e81779363;
         let k_3530842366 = rocket_mass;
-        let h_f305ca63e9 = h_0755ca5e96 * h_e3d49f066c;
-        let k_3533ca9351 = h_f305ca63e9;
-        let h_abf178da4d = h_a54a00a041 * h_f95a41e4f7;
-        let k_3533cb9351 = h_abf178da4d;
-        let h_a69abfcbf5 = h_1b73b72719 * h_8f7bfbd3f7;
-        let k_3533cc9351 = h_a69abfcbf5;
-        let h_6a0a35fb57 = h_deb2d06887 * h_ff89a99955;
-        let k_3533cd9351 = h_6a0a35fb57;
-        let h_b0425bea3e = h_1b73b72719 * h_6355f83c98;
-        let k_3533d19351 = h_b0425bea3e;
-        let h_59d676200b = h_1b73b72719 * h_1f85d86da8;
-        let k_3533d69351 = h_59d676200b;
         let h_3f63160585 = T::c(-0.05) * h_e5a53cad5d;
         let k_353743ff93 = h_3f63160585;
         let k_354574432f = h_14bd3e67c9;
@@ -19588,15 +19626,15 @@ impl<T: Real> Prepared<T> {
         let h_1add7561b6 = h_999890b5ab * h_e3a5ff66aa;
         let k_3561d0bd0f = h_1add7561b6;
         let k_3561d3bd0f = h_6f1e9a4607;
-        let h_5be24a9244 = h_f5b612bf1d * ramp_damping;
         let h_a53af1bfef = h_999890b5ab * ramp_length;
-        let h_f22d791b9e = h_5be24a9244 + h_a53af1bfef;
-        let h_8e7e813930 = h_ee448f11f7 * h_f22d791b9e;
-        let k_3561d4bd0f = h_8e7e813930;
-        let h_7865871950 = h_4042af29bb + h_a53af1bfef;
-        let h_5d4197a06f = h_7865871950 * h_9924183727;
-        let k_3561d5bd0f = h_5d4197a06f;
-        let k_3561d6bd0f = h_8e7e813930;
+        let h_dd6083bd1a = h_999890b5ab * ramp_support;
+        let h_40532ea101 = h_a53af1bfef + h_dd6083bd1a;
+        let h_9538044534 = h_40532ea101 * h_ee448f11f7;
+        let k_3561d4bd0f = h_9538044534;
+        let h_c9bab4d1f9 = h_757c847244 + h_a53af1bfef;
+        let h_5fcf1ff9c5 = h_9924183727 * h_c9bab4d1f9;
+        let k_3561d5bd0f = h_5fcf1ff9c5;
+        let k_3561d6bd0f = h_9538044534;
         let k_3561d9bd0f = h_6f1e9a4607;
         let k_3565e1c7ea = h_5832317bce;
         let k_35665a88ed = h_5af0a4c6de;
@@ -19793,6 +19831,8 @@ impl<T: Real> Prepared<T> {
         let k_375f16dc19 = h_1fe9c8964e;
         let k_376cf1fe5b = h_0e81779363;
         let k_377eefb757 = h_0e81779363;
+        let h_ba9b462c0c = T::c(-0.005) * h_48e8c2a728;
+        let k_37803da5c3 = h_ba9b462c0c;
         let k_37814609ee = h_c57e2a933e;
         let h_2a052dcefa = h_2afafe27d4 * h_73c30a36ab;
         let k_378b82b898 = h_2a052dcefa;
@@ -19805,23 +19845,23 @@ impl<T: Real> Prepared<T> {
         let h_9dd44dde0b = h_23f4664f87 * h_f95a41e4f7;
         let k_37a5f16eaf = h_9dd44dde0b;
         let k_37a889eb7e = h_eaa0a6c84f;
-        let k_37b35c21e7 = h_0fba614195;
-        let h_9f0d08b801 = h_89868b077f * h_d3946f441b;
-        let k_37b35d21e7 = h_9f0d08b801;
+        let k_37b35c21e7 = h_0467ab5e84;
+        let h_933d83ef09 = h_062170e350 * h_d3946f441b;
+        let k_37b35d21e7 = h_933d83ef09;
         let k_37b35e21e7 = h_6f1e9a4607;
-        let k_37b35f21e7 = h_e025112933;
-        let k_37b36121e7 = h_334d95d0d2;
+        let k_37b35f21e7 = h_d075a8df42;
+        let k_37b36121e7 = h_44d9ae3f48;
         let h_5c233abd88 = T::c(605.0) * h_77c8e3be9f;
         let h_0c25dfbf90 = h_5c233abd88 * h_999890b5ab;
-        let h_4458c82a0d = T::c(-605.0) * ramp_damping;
-        let h_30384b86bb = h_4458c82a0d * h_f5b612bf1d;
+        let h_1b11bbac8a = T::c(-605.0) * ramp_support;
+        let h_1fb02afc69 = h_1b11bbac8a * h_999890b5ab;
         let h_6a5e43799f = T::c(283.0) * ramp_length;
         let h_70b82154d7 = h_6a5e43799f * h_999890b5ab;
-        let h_dd99909d75 = h_30384b86bb + h_70b82154d7;
-        let h_ca69a7abd4 = h_dd99909d75 * ramp_length;
-        let h_6c33c1b9cc = h_0c25dfbf90 + h_ca69a7abd4;
-        let h_0306be1cc6 = h_6c33c1b9cc * h_8bda594220;
-        let k_37b36a21e7 = h_0306be1cc6;
+        let h_4d632499f8 = h_1fb02afc69 + h_70b82154d7;
+        let h_48ac0fd070 = h_4d632499f8 * ramp_length;
+        let h_3af04e63fe = h_0c25dfbf90 + h_48ac0fd070;
+        let h_9ead33f6a2 = h_3af04e63fe * h_8bda594220;
+        let k_37b36a21e7 = h_9ead33f6a2;
         let k_37bcb8b238 = h_1fe9c8964e;
         let k_37c308d35f = h_21e4471d26;
         let h_195bb4dad4 = T::c(-0.007142857142857143) * ramp_mass_per_length;
@@ -19832,19 +19872,10 @@ impl<T: Real> Prepared<T> {
         let h_2ffd6a4cbd = h_37c75d0421 * h_a55ea08c31;
         let k_37dd80258d = h_2ffd6a4cbd;
         let k_37e42383aa = h_0e81779363;
-        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
-        let h_ceae6ed429 = T::c(26.0) * h_3766643022;
-        let h_88fcf306c1 = h_3754956b2a + h_ceae6ed429;
-        let k_37e44b12f7 = h_88fcf306c1;
         let k_37e5c1d372 = h_30681fcf3b;
         let h_58165d7c98 = T::c(-0.08333333333333333) * h_a7e676ea88;
         let k_37e6896b11 = h_58165d7c98;
         let k_37e882f97c = rocket_mass;
-        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
-        let h_9f34d173f1 = h_43eb4fd574 * h_c0a22ca4b2;
-        let k_37f0e6ce6f = h_9f34d173f1;
         let h_6778f63142 = T::c(0.007142857142857143) * h_8c9c64bcfe;
         let k_37f517d48c = h_6778f63142;
         let k_37f7890b32 = h_35ac32db74;
@@ -19871,12 +19902,6 @@ impl<T: Real> Prepared<T> {
         let k_383fd49b47 = h_c57e2a933e;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_38448733c3 = h_0e81779363;
-        let h_84fb8f0af5 = T::c(12.0) * h_3afb192d80;
-        let h_f2591c6878 = T::c(-12.0) * h_e26dcacbd0;
-        let h_047048ca7d = h_84fb8f0af5 + h_f2591c6878;
-        let h_dd71e0be2c = h_047048ca7d * ramp_support;
-        let h_2a1f620a9b = h_3754956b2a + h_dd71e0be2c;
-        let k_3845161cbf = h_2a1f620a9b;
         let k_3847a33c15 = h_f0ab53e620;
         let k_384eb6a2b3 = h_0e81779363;
         let k_3858d367df = h_0e81779363;
@@ -19885,6 +19910,31 @@ impl<T: Real> Prepared<T> {
         let k_386edc79ae = h_21e4471d26;
         let k_387787d1ee = h_4f6e71a2e4;
         let k_387a88a2e8 = h_1da98d1ef8;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
+        let h_40e97c774f = T::c(0.125) * h_b895049356 * h_fdc2c21ba9;
+        let k_387f2c47f0 = h_40e97c774f;
+        let h_20df1e06c7 = T::c(0.14285714285714285) * h_b895049356 * h_e8369eb713;
+        let k_387f2d47f0 = h_20df1e06c7;
+        let h_7a6d3cfb47 = T::c(0.16666666666666666) * h_b895049356 * h_d24a0eb08c;
+        let k_387f2e47f0 = h_7a6d3cfb47;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
         let k_3887698367 = h_0e81779363;
         let k_388cee17de = h_1fe9c8964e;
         let k_38a1af1e2d = h_6881798312;
@@ -19897,6 +19947,7 @@ impl<T: Real> Prepared<T> {
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
         let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_9923dbf3f1 = -(h_43138696bd);
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -19908,10 +19959,10 @@ impl<T: Real> Prepared<T> {
         let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
         let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
-        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
-        let h_f9f8dd9a2b = h_5c2b39a7c7 + h_fcef7b1c5f;
-        let k_38cc49a9fb = h_f9f8dd9a2b;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
+        let h_52dd9c7d12 = h_5c2b39a7c7 + h_a1ca3f120b;
+        let k_38cc49a9fb = h_52dd9c7d12;
         let h_a51ab6fdda = h_3ef48005f1 * h_9924183727;
         let k_38da1d1f43 = h_a51ab6fdda;
         let k_38e82870e5 = h_df58037708;
@@ -19948,14 +19999,14 @@ impl<T: Real> Prepared<T> {
         let k_394f4f084f = h_c57e2a933e;
         let k_39598e22a5 = h_0e81779363;
         let k_395bbfee81 = h_0e81779363;
-        let h_f13f65853a = h_89868b077f * h_dd4e3fdbc6;
-        let k_395bf0b5cb = h_f13f65853a;
+        let h_312333c810 = h_062170e350 * h_dd4e3fdbc6;
+        let k_395bf0b5cb = h_312333c810;
         let k_395bf1b5cb = h_1add7561b6;
-        let k_395bf2b5cb = h_f13f65853a;
-        let k_395bf3b5cb = h_334d95d0d2;
+        let k_395bf2b5cb = h_312333c810;
+        let k_395bf3b5cb = h_44d9ae3f48;
         let h_0da0f1fac7 = h_2194cd03a3 * h_999890b5ab;
         let k_395bf6b5cb = h_0da0f1fac7;
-        let k_395bfdb5cb = h_334d95d0d2;
+        let k_395bfdb5cb = h_44d9ae3f48;
         let k_39677631e0 = h_0e81779363;
         let k_396b29f18a = h_47cdd5f329;
         let k_396fb08904 = h_1fe9c8964e;
@@ -20086,16 +20137,23 @@ impl<T: Real> Prepared<T> {
         let k_3a87ee88d3 = h_0e81779363;
         let k_3a8b935e59 = h_c39e921076;
         let k_3a8d7fbb18 = h_1fe9c8964e;
-        let h_331104cc68 = h_1266cc0bdc * h_de87160fef;
-        let h_0147c6cdf5 = h_331104cc68 * h_b97a1956a2;
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_f2c9bb0879 = h_b97a1956a2 * h_ca7438a34b;
+        let h_75978a37b9 = T::c(-4.0) * h_f2c9bb0879;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
         let h_b5d24255d9 = h_09e041aa96 * h_6916c0587d;
         let h_d8d14cc00e = h_70f124f8e1 + h_b5d24255d9;
         let h_7b1d3e9520 = h_d8d14cc00e * ramp_support;
-        let h_01a4dcc161 = h_0147c6cdf5 + h_0351b18fda + h_7b1d3e9520;
-        let k_3a968516d6 = h_01a4dcc161;
+        let h_ad2b538073 = h_342e31eaf6 + h_75978a37b9 + h_7b1d3e9520;
+        let k_3a968516d6 = h_ad2b538073;
         let k_3a9a0dbf42 = h_9f6c29308b;
         let h_9133aabbb2 = h_7def8dbfb7 + h_85e4153a4d;
         let h_540f69f415 = T::c(3.0) * h_7755beb370 * h_9133aabbb2;
@@ -20104,6 +20162,7 @@ impl<T: Real> Prepared<T> {
         let k_3a9c4c612a = h_2eea62e233;
         let h_a9eb898035 = T::c(4.0) * h_54087dfc4e;
         let h_2f86ed9cde = h_a9eb898035 + h_fec6234107;
+        let h_6a3524fce2 = T::c(2.0) * h_79f1264f85;
         let h_5342e9f082 = h_2f86ed9cde * h_6a3524fce2;
         let k_3a9c51612a = h_5342e9f082;
         let h_49776f5031 = h_3d02ad786b + h_ff0ef76142;
@@ -20122,14 +20181,24 @@ impl<T: Real> Prepared<T> {
         let k_3abfb14eb8 = rocket_mass;
         let k_3ac329ec0f = h_e440db9e8a;
         let k_3aca3c3834 = rocket_mass;
+        let k_3ad6ead071 = h_1fe9c8964e;
         let k_3adfd816fd = rocket_mass;
         let k_3ae11f94c7 = rocket_mass;
+        let h_0af3d2827d = h_7a402b5b5c * h_ac880cc5d2;
+        let h_6aced76e08 = T::c(-30.0) * h_af693278f2;
+        let h_65f3e24f9b = h_1df1b8998a + h_6aced76e08;
+        let h_e512772ea6 = h_65f3e24f9b * ramp_length;
+        let h_280031bbb2 = h_0af3d2827d + h_e512772ea6;
+        let h_59fbc38c72 = T::c(-0.02) * h_280031bbb2;
+        let k_3ae865ef1f = h_59fbc38c72;
         let k_3aebc0a07f = h_5249c27cc6;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
         let k_3aeea99f36 = h_6b1071c068;
         let k_3af2252bbd = h_e86751510a;
         let k_3af3755811 = h_1fe9c8964e;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let k_3af797bd5d = h_3e90b964c2;
         let k_3afa643991 = h_1fe9c8964e;
         let k_3b03ff90ad = h_e1ad59efb5;
@@ -20218,6 +20287,71 @@ impl<T: Real> Prepared<T> {
         let k_3bbf8353d6 = h_c6b1f401ab;
         let h_2d8619822e = T::c(-0.00003968253968253968) * h_2c5c00899b;
         let k_3bcea6104d = h_2d8619822e;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_57c5611509 = T::c(100000000.0) * h_1fee1cc90a;
+        let h_c9d988170a = h_1e39e4203d + h_57c5611509;
+        let h_3b57cea3e5 = h_c9d988170a * h_e8369eb713;
+        let h_d151763854 = T::c(823543.0) * h_a2bd0a40e1;
+        let h_0cdd35d65d = h_3b57cea3e5 + h_d151763854;
+        let h_5cc39f0960 = T::c(-0.00000000125) * h_0cdd35d65d;
+        let k_3bd0f1cdfa = h_5cc39f0960;
+        let h_33bf077f9f = T::c(823543.0) * h_4f1a6a19ff;
+        let h_c92c87ab37 = T::c(-49000000.0) * h_9dcd04426b;
+        let h_f50cefc372 = h_c92c87ab37 + h_f09a89d5b1;
+        let h_b09cf855f4 = h_d24a0eb08c * h_f50cefc372;
+        let h_5667dc617e = h_33bf077f9f + h_b09cf855f4;
+        let h_3d4a8b4407 = T::c(-0.000000002380952380952381) * h_5667dc617e;
+        let k_3bd0f2cdfa = h_3d4a8b4407;
+        let h_f25550a396 = T::c(-4200000.0) * h_9dcd04426b;
+        let h_231b6281a7 = h_f25550a396 + h_f7dff20607;
+        let h_62b5488a22 = h_231b6281a7 * h_489487a9e7;
+        let h_c049d15a7a = T::c(117649.0) * h_5c40cb00c0;
+        let h_cc8e12db97 = h_62b5488a22 + h_c049d15a7a;
+        let h_f66425b230 = T::c(-0.000000033333333333333334) * h_cc8e12db97;
+        let k_3bd0f3cdfa = h_f66425b230;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3bd55a826d = h_0e81779363;
         let k_3bdb159b00 = rocket_mass;
         let k_3bdc65a093 = rocket_mass;
@@ -20237,7 +20371,6 @@ impl<T: Real> Prepared<T> {
         let h_2643649b11 = h_600dfa76dd * h_e348662e68;
         let k_3bfcd54949 = h_2643649b11;
         let h_e231d4fdd3 = h_17e1e99b4e * h_7755beb370;
-        let h_f4c90ee807 = T::c(25.0) * ramp_length;
         let h_fc4eb1494d = h_ca2e8ace27 + h_f4c90ee807;
         let h_7494c94fb6 = h_e231d4fdd3 * h_fc4eb1494d;
         let h_be9673c738 = T::c(3.3333333333333335) * h_7494c94fb6;
@@ -20298,9 +20431,8 @@ impl<T: Real> Prepared<T> {
         let h_5f429ccec0 = h_50af629c46 * h_c5ce794fa6;
         let h_01837cbbca = T::c(8.0) * h_5f429ccec0;
         let k_3c6f148f4c = h_01837cbbca;
-        let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
-        let h_7723756b77 = h_0f56dfad33 * h_6dc83372e5;
-        let k_3c6f158f4c = h_7723756b77;
+        let h_acc862b199 = T::c(-3.0) * h_e86ed76dae;
+        let k_3c6f158f4c = h_acc862b199;
         let h_193013d003 = T::c(120.0) * h_79f1264f85;
         let k_3c6f168f4c = h_193013d003;
         let h_f8a4242157 = h_7def8dbfb7 + h_a09ea164a6;
@@ -20396,6 +20528,13 @@ impl<T: Real> Prepared<T> {
         let k_3e2829598e = h_81bd18424b;
         let k_3e368d5c00 = h_1fe9c8964e;
         let k_3e371fee13 = h_c57e2a933e;
+        let h_d8f941aea6 = T::c(-180.0) * h_af693278f2;
+        let h_64f52429ec = h_7b5e21f58f + h_d8f941aea6;
+        let h_297a121957 = h_64f52429ec * ramp_length;
+        let h_b65d0339f4 = h_7a402b5b5c * h_cbaa04aab2;
+        let h_7924393f35 = h_297a121957 + h_b65d0339f4;
+        let h_c9b68a0d8c = T::c(-0.005) * h_7924393f35;
+        let k_3e3c4b0c57 = h_c9b68a0d8c;
         let k_3e40f4e4d3 = h_e440db9e8a;
         let h_dd81eee3a6 = h_00d6abf96c * h_5f9339fb0f;
         let k_3e45914825 = h_dd81eee3a6;
@@ -20429,8 +20568,8 @@ impl<T: Real> Prepared<T> {
         let k_3e6f6cd30f = h_9da548bcf6;
         let k_3e6f6dd30f = h_a87c24c1b7;
         let k_3e77c9877f = h_1fe9c8964e;
-        let h_7cbf4cf967 = h_e9152c69b9 * h_f2dc4933c8;
-        let k_3e8c157327 = h_7cbf4cf967;
+        let h_26492b7f3b = T::c(6.0) * h_97d31ea50d;
+        let k_3e8c157327 = h_26492b7f3b;
         let k_3e91f32cb6 = h_1fe9c8964e;
         let k_3e95cb7cd3 = h_1fe9c8964e;
         let k_3eab7f127c = h_eb53bbb13a;
@@ -20478,17 +20617,6 @@ impl<T: Real> Prepared<T> {
         let k_3f7e01cf88 = h_c57e2a933e;
         let k_3f87c86afa = h_c57e2a933e;
         let k_3f8c9f5d39 = h_0e81779363;
-        let h_c550b291d2 = h_50af629c46 * ramp_support;
-        let h_938824f3d8 = h_c0a22ca4b2 * h_c550b291d2;
-        let h_48bf2bedd3 = T::c(48.0) * h_938824f3d8;
-        let h_c554307696 = h_c0a22ca4b2 * h_f76b613591;
-        let h_dd3768f25e = h_48bf2bedd3 + h_c554307696;
-        let h_2701ac2af3 = h_dd3768f25e * ramp_support;
-        let h_54acf27793 = T::c(28.0) * h_e26dcacbd0;
-        let h_e94adc3a06 = h_2701ac2af3 + h_54acf27793;
-        let h_ba2e974fec = h_e94adc3a06 * ramp_support;
-        let h_8ef69c1c46 = h_a6ac2f6747 + h_ba2e974fec;
-        let k_3f8d3f1cc2 = h_8ef69c1c46;
         let k_3f8d5545ec = h_0e81779363;
         let k_3f96967338 = h_0e81779363;
         let h_2a76146ca6 = h_688ecce0a7 * h_aba9b8dc41;
@@ -20588,18 +20716,12 @@ impl<T: Real> Prepared<T> {
         let k_4084e373c0 = h_1da98d1ef8;
         let k_409207c2d0 = h_81bd18424b;
         let k_409629a5e8 = h_35ac32db74;
-        let k_409dc7dd46 = h_14da2e4fc5;
-        let h_fc2412e012 = h_6cfe49d3e3 * ramp_area_moment;
-        let k_409dc8dd46 = h_fc2412e012;
-        let k_409dc9dd46 = h_ce820db507;
-        let k_409dcadd46 = h_5ae01a023b;
-        let k_409dccdd46 = h_2ccdf0e7a9;
         let k_40a6ab745a = h_7e2b8bbce4;
         let k_40a8da8046 = h_4f6e71a2e4;
         let k_40b1942f96 = h_1fe9c8964e;
         let k_40b4dc2473 = h_7277673434;
-        let h_a0c9da60ba = h_7519969d8d * h_83be625b67;
-        let k_40b9b0d3a1 = h_a0c9da60ba;
+        let h_e548b0d09e = h_12bdc3beb0 * h_83be625b67;
+        let k_40b9b0d3a1 = h_e548b0d09e;
         let k_40bd7814d1 = h_5361d08556;
         let k_40c6ee41f4 = h_c83e169cb0;
         let h_8d64cccae5 = T::c(-0.00009259259259259259) * h_4e81320b16;
@@ -20647,8 +20769,8 @@ impl<T: Real> Prepared<T> {
         let k_4196e88ddf = h_46953f097e;
         let h_86436afec1 = T::c(-4.0) * h_cde2b714a4 * h_e283b5818b;
         let k_4196e98ddf = h_86436afec1;
-        let h_5a14a8f231 = h_3754956b2a * h_6a512a8187;
-        let k_41ae618895 = h_5a14a8f231;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_41ae618895 = h_de7834afa7;
         let h_76a1066a3a = h_9bb1f50d3b * h_a41f084034;
         let k_41af882e5d = h_76a1066a3a;
         let k_41b0b58298 = h_c57e2a933e;
@@ -20688,6 +20810,7 @@ impl<T: Real> Prepared<T> {
         let k_4283d603a8 = h_0ae4fcfdac;
         let k_4297322c1b = h_0e81779363;
         let k_429b0e3ba4 = h_1fe9c8964e;
+        let k_42a1156ecb = h_16bb0c2146;
         let k_42a16da4e8 = h_1fe9c8964e;
         let h_694503a792 = T::c(-0.014285714285714285) * h_89e613965b;
         let k_42a33726e5 = h_694503a792;
@@ -20696,6 +20819,33 @@ impl<T: Real> Prepared<T> {
         let k_42ab2d8fb9 = h_1fe9c8964e;
         let k_42b6486115 = rocket_mass;
         let k_42b969de7f = h_30681fcf3b;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_8215cc7101 = h_03495b2f75 * h_489487a9e7;
+        let h_0b5ef621f1 = h_815b3cd6b2 + h_8215cc7101;
+        let h_d8d3c990d3 = T::c(0.2) * h_0b5ef621f1;
+        let k_42bccf3e6b = h_d8d3c990d3;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
+        let h_6dc54402db = h_03495b2f75 * h_e8369eb713;
+        let h_3dc6682d5d = h_4f1a6a19ff + h_6dc54402db;
+        let h_91836dc24b = T::c(0.14285714285714285) * h_3dc6682d5d;
+        let k_42bcd13e6b = h_91836dc24b;
+        let h_a595e85898 = h_03495b2f75 * h_d24a0eb08c;
+        let h_531a066141 = h_5c40cb00c0 + h_a595e85898;
+        let h_fae76bebbc = T::c(0.16666666666666666) * h_531a066141;
+        let k_42bcd23e6b = h_fae76bebbc;
         let k_42bf1c0935 = h_0e81779363;
         let k_42c8da3675 = h_0e81779363;
         let k_42cce940a8 = h_0e81779363;
@@ -20748,9 +20898,9 @@ impl<T: Real> Prepared<T> {
         let h_143c4df0b0 = h_56ee54571e * h_fd98ba20ee;
         let k_43d4d53c9b = h_143c4df0b0;
         let h_0a5d207402 = h_51c11b3724 + h_b965e6855f;
-        let h_1a656f9ab9 = h_0a5d207402 * h_50af629c46;
-        let h_c073fe18b8 = T::c(6.0) * h_1a656f9ab9;
-        let k_43dd4630d2 = h_c073fe18b8;
+        let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
+        let h_98ad0e4770 = h_0a5d207402 * h_94edcb2c3f;
+        let k_43dd4630d2 = h_98ad0e4770;
         let k_43e4b38e72 = h_5249c27cc6;
         let k_43e9376760 = h_e440db9e8a;
         let h_26aa5a91c1 = T::c(-0.08333333333333333) * h_2eebbc5e86;
@@ -20859,16 +21009,17 @@ impl<T: Real> Prepared<T> {
         let k_44e8463492 = h_8ddbdcc1b5;
         let k_44e86b0ebd = h_1da98d1ef8;
         let k_44ea83bbdd = h_0e81779363;
-        let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
-        let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
         let h_f8ca6ed2be = T::c(143.0) * ramp_length;
         let h_47231f4f05 = h_c0a22ca4b2 * h_f8ca6ed2be;
-        let h_69c76ab054 = T::c(-287.0) * h_2b062210a1;
-        let h_a3dc0dbe11 = h_47231f4f05 + h_69c76ab054;
-        let h_e996edbcfd = h_a3dc0dbe11 * ramp_length;
-        let h_dc27370894 = h_6540788e53 + h_e996edbcfd;
-        let h_b98373625e = h_3d6b34ae8f * h_dc27370894;
-        let k_44ef7fb1a6 = h_b98373625e;
+        let h_8c1a1dc8b4 = T::c(-287.0) * ramp_support;
+        let h_6875ec9394 = h_8c1a1dc8b4 * h_c0a22ca4b2;
+        let h_c874008f0c = h_47231f4f05 + h_6875ec9394;
+        let h_60d20fe2a5 = h_c874008f0c * ramp_length;
+        let h_524f081318 = T::c(287.0) * h_77c8e3be9f;
+        let h_6540788e53 = h_524f081318 * h_c0a22ca4b2;
+        let h_8cd0c7035b = h_60d20fe2a5 + h_6540788e53;
+        let h_16efa3b881 = h_3d6b34ae8f * h_8cd0c7035b;
+        let k_44ef7fb1a6 = h_16efa3b881;
         let h_6e91905003 = h_6de98724e1 + h_dbe9b7782f;
         let h_1dd6bedf50 = h_6e91905003 * ramp_length;
         let h_0f47229061 = h_1dd6bedf50 + h_7b51dbce88;
@@ -20894,8 +21045,8 @@ impl<T: Real> Prepared<T> {
         let k_454b12ee3d = h_0e81779363;
         let k_454b77be70 = h_1fe9c8964e;
         let h_9fbc8db05c = T::c(-0.000462962962962963) * h_17e1e99b4e;
-        let h_d17cff98a2 = h_9fbc8db05c * h_d4f124aa2e;
-        let k_454ba65471 = h_d17cff98a2;
+        let h_2f06bb1b1e = h_57ed585918 * h_9fbc8db05c;
+        let k_454ba65471 = h_2f06bb1b1e;
         let k_454beb3875 = h_1fe9c8964e;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
@@ -20913,6 +21064,7 @@ impl<T: Real> Prepared<T> {
         let k_45742992e8 = h_e13bded230;
         let k_457b07b295 = h_c27bbaa631;
         let k_458045eb71 = h_0e81779363;
+        let k_458c43cf57 = h_4f6e71a2e4;
         let h_0efb6fad4a = h_b0834ad65e * h_b34b77f871;
         let k_459824537f = h_0efb6fad4a;
         let k_459825537f = h_b1f05959b3;
@@ -20921,6 +21073,14 @@ impl<T: Real> Prepared<T> {
         let k_459828537f = h_2f34cecc51;
         let k_459829537f = h_a79235a3c6;
         let k_4599bf464f = h_e78d1b22dc;
+        let k_45a1d4e6db = h_d8d3c990d3;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d6e6db = h_91836dc24b;
+        let k_45a1d7e6db = h_fae76bebbc;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_5187c5a19a = T::c(0.0000111000111000111) * h_f5b9488bc9;
         let k_45a3683bf0 = h_5187c5a19a;
         let k_45a36a3bf0 = h_d6eab20655;
@@ -21081,18 +21241,18 @@ impl<T: Real> Prepared<T> {
         let k_477784777e = h_c57e2a933e;
         let k_477a7cea00 = h_68e780515a;
         let k_477bcbdb2e = h_eb53bbb13a;
-        let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
-        let k_477ebd959b = h_c0a83aec78;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_477ec8959b = h_d292020d06;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_477ebd959b = h_afcac5950b;
+        let h_27a501f5be = h_1266cc0bdc * h_c2258727ec;
+        let k_477ec8959b = h_27a501f5be;
         let k_477ec9959b = h_f73e90d628;
         let k_477eca959b = h_e9749bbabc;
-        let k_477ecb959b = h_c0a83aec78;
+        let k_477ecb959b = h_afcac5950b;
         let k_477ecc959b = h_e9749bbabc;
         let k_4781ba0e4a = h_c57e2a933e;
         let h_612fef9adb = T::c(-0.08333333333333333) * h_80cc227fdd;
         let k_4782ac297b = h_612fef9adb;
-        let k_4785631f4a = h_e59d76c20d;
+        let k_4785631f4a = h_67744d1280;
         let k_4788dc8f18 = h_0e81779363;
         let k_478b651627 = h_0e81779363;
         let k_479c6ddd72 = h_1fe9c8964e;
@@ -21301,8 +21461,8 @@ impl<T: Real> Prepared<T> {
         let h_5912bbc042 = h_0a197c0210 * h_f8cff2ec95;
         let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
         let h_f4770f41ef = h_1cc2914994 * ramp_support;
-        let h_f153544c53 = h_f4770f41ef + h_fcef7b1c5f;
-        let k_4b52294c8c = h_f153544c53;
+        let h_dcd9ee77a7 = h_a1ca3f120b + h_f4770f41ef;
+        let k_4b52294c8c = h_dcd9ee77a7;
         let k_4b64f82da2 = h_30681fcf3b;
         let k_4b693bbd03 = rocket_mass;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
@@ -21410,6 +21570,8 @@ impl<T: Real> Prepared<T> {
         let k_4cbb251763 = h_1fe9c8964e;
         let k_4cbb72ea6c = h_0e81779363;
         let k_4cbc4a5f04 = h_14bd3e67c9;
+        let h_d586564485 = T::c(-0.32) * h_48e8c2a728;
+        let k_4cd3a89178 = h_d586564485;
         let h_6b38cc9d2e = T::c(-0.0031746031746031746) * h_a9f79c00bc;
         let k_4cede47b03 = h_6b38cc9d2e;
         let h_50e5a42b19 = T::c(2400.0) * h_79f1264f85;
@@ -21452,8 +21614,8 @@ impl<T: Real> Prepared<T> {
         let h_a87a92ea5d = T::c(-8.0) * h_5b5b6c174c;
         let h_083808a2e4 = h_a87a92ea5d * h_ca7438a34b;
         let k_4d8e31e612 = h_083808a2e4;
-        let h_9895c7f899 = h_331104cc68 * h_5b5b6c174c;
-        let k_4d8e32e612 = h_9895c7f899;
+        let h_83707c6a2d = T::c(-4.0) * h_5b5b6c174c * h_ca7438a34b;
+        let k_4d8e32e612 = h_83707c6a2d;
         let k_4d8e33e612 = h_4d1b2a4d84;
         let h_d58599a703 = h_f8cff2ec95 * h_faeb232622;
         let k_4d8e34e612 = h_d58599a703;
@@ -21593,9 +21755,6 @@ impl<T: Real> Prepared<T> {
         let k_4f2192c9bd = rocket_mass;
         let k_4f241b0df4 = h_1fe9c8964e;
         let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
-        let h_009ec60fe0 = h_7a402b5b5c * h_a272403f70;
-        let h_ef2b4cc405 = h_009ec60fe0 + h_98215528fe;
-        let h_138d029816 = h_ef2b4cc405 * ramp_length;
         let h_5590ed627d = h_5e862e711c + h_bcaa8d1793;
         let h_b24c9d7a41 = h_5590ed627d * h_a272403f70;
         let h_781b9982ba = h_138d029816 + h_b24c9d7a41;
@@ -21617,14 +21776,16 @@ impl<T: Real> Prepared<T> {
         let k_4f7083b6c1 = h_0e81779363;
         let k_4f7287d427 = h_1fe9c8964e;
         let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
-        let h_a068e12bd2 = h_ca90ec5e20 * h_d5163ead9c;
-        let k_4f84c56889 = h_a068e12bd2;
+        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
+        let h_117a6481ad = T::c(-6.0) * h_405d722fd4;
+        let k_4f84c56889 = h_117a6481ad;
         let k_4f8710b2cc = h_0e81779363;
         let k_4f87ace547 = h_4f6e71a2e4;
         let k_4f90843be1 = h_0e81779363;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
         let k_4f9105feed = h_efe7cf7d7a;
         let k_4f97c42d60 = h_0e81779363;
+        let k_4f9a4e3898 = h_1fe9c8964e;
         let k_4fa1bfa08e = h_0560d9258f;
         let k_4fa2a52961 = h_3b5e04de96;
         let h_8b6016e7e3 = T::c(1.2) * h_938e22e018;
@@ -21669,7 +21830,7 @@ impl<T: Real> Prepared<T> {
         let k_50107d3699 = h_0e81779363;
         let k_501380e692 = rocket_mass;
         let k_5016e89cae = rocket_mass;
-        let k_50206bceb0 = h_bf3a698127;
+        let k_50206bceb0 = h_fc2ca05713;
         let k_5020ced537 = h_4f6e71a2e4;
         let k_502a6b7779 = h_4f6e71a2e4;
         let k_502d0483e1 = rocket_mass;
@@ -21748,13 +21909,14 @@ impl<T: Real> Prepared<T> {
         let k_517470da25 = h_a1bc8781d8;
         let k_517471da25 = h_10237f260a;
         let h_2bc077f73a = h_49ee9a0c83 * h_c0a22ca4b2;
-        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
-        let h_5db2a616e4 = h_2bc077f73a + h_a31d0e860d;
-        let h_54d8e60daf = h_5db2a616e4 * ramp_length;
+        let h_fba6033fc3 = T::c(-140.0) * ramp_support;
+        let h_7aeb009a10 = h_c0a22ca4b2 * h_fba6033fc3;
+        let h_4dd89635c8 = h_2bc077f73a + h_7aeb009a10;
+        let h_77e08a5eae = h_4dd89635c8 * ramp_length;
         let h_da85e0f671 = T::c(175.0) * h_edcf68b115;
-        let h_bfa1361480 = h_54d8e60daf + h_da85e0f671;
-        let h_8201bab663 = h_a9ec9cdbb3 * h_bfa1361480;
-        let k_517472da25 = h_8201bab663;
+        let h_b1a88faf60 = h_77e08a5eae + h_da85e0f671;
+        let h_5369fe3452 = h_a9ec9cdbb3 * h_b1a88faf60;
+        let k_517472da25 = h_5369fe3452;
         let k_517473da25 = h_ebe708f8e7;
         let h_5ab83d16ec = T::c(-2420.0) * h_2b062210a1;
         let h_fca3889902 = T::c(849.0) * h_1fe61274c2;
@@ -21790,6 +21952,7 @@ impl<T: Real> Prepared<T> {
         let h_f2aefe1f8d = T::c(-72.0) * ramp_support;
         let h_368e7add53 = h_7cedef8978 + h_f2aefe1f8d;
         let h_87a5a933e9 = h_368e7add53 * ramp_length;
+        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
         let h_51c451d8e7 = h_87a5a933e9 + h_eb42354466;
         let h_71fe213d18 = h_51c451d8e7 * h_b4bc72f652;
         let k_51a980c7be = h_71fe213d18;
@@ -21936,29 +22099,14 @@ impl<T: Real> Prepared<T> {
         let k_52d8e84b40 = h_c57e2a933e;
         let k_52e0845c91 = h_1fe9c8964e;
         let k_52e1d1635d = h_1da98d1ef8;
-        let h_abb9e351df = h_8bda594220 * h_dc27370894;
-        let k_52e3dcd66b = h_abb9e351df;
+        let h_da3e2eef84 = h_8bda594220 * h_8cd0c7035b;
+        let k_52e3dcd66b = h_da3e2eef84;
         let k_52e9578d88 = h_c57e2a933e;
         let k_52eff82aac = h_1fe9c8964e;
         let k_52f32d040c = rocket_mass;
         let k_52f8dab023 = h_c57e2a933e;
         let k_52faa569ef = rocket_mass;
         let k_52fe94271a = rocket_mass;
-        let h_a5987be724 = T::c(-216.0) * h_a63344df6f;
-        let k_5304401e89 = h_a5987be724;
-        let h_3f3c0afead = T::c(-36.0) * h_f2c03e2da9;
-        let k_5304411e89 = h_3f3c0afead;
-        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
-        let h_267e7ec33e = h_c0a22ca4b2 * h_d222732a69;
-        let k_5304431e89 = h_267e7ec33e;
-        let h_a81b65c9a2 = h_23ece06e59 * h_c0a22ca4b2;
-        let h_ccea7a4d90 = h_a67dbb9e50 * h_c0a22ca4b2;
-        let h_ce8313b9ef = h_a81b65c9a2 + h_ccea7a4d90;
-        let h_0fa453d8b8 = h_ce8313b9ef * ramp_length;
-        let h_3a41af2eeb = h_bc55e444fc * h_c0a22ca4b2;
-        let h_287dad88ac = h_0fa453d8b8 + h_3a41af2eeb;
-        let h_13c13ac740 = T::c(-36.0) * h_287dad88ac * h_79f1264f85;
-        let k_5304471e89 = h_13c13ac740;
         let k_53048928b5 = h_eb53bbb13a;
         let k_5316eb83ba = h_1fe9c8964e;
         let k_531d34b15a = h_1fe9c8964e;
@@ -22074,13 +22222,11 @@ impl<T: Real> Prepared<T> {
         let h_4ac1a67322 = h_b860279f08 * h_bb9fa26f7c;
         let h_2a484183a0 = T::c(0.06666666666666667) * h_4ac1a67322;
         let k_551002d3be = h_2a484183a0;
-        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
         let h_c70e0961f3 = h_80b540e694 + h_c75e6a871e;
         let h_3f9c684b53 = h_c70e0961f3 * ramp_length;
         let h_58b0887041 = h_3f9c684b53 + h_e63c9c4f74;
         let h_6a66460471 = T::c(-0.004761904761904762) * h_58b0887041 * h_a4c113b7e6;
         let k_551005d3be = h_6a66460471;
-        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
         let h_2fc7001c93 = h_80b540e694 + h_df2d6a7c67;
         let h_6f2e5caed0 = h_2fc7001c93 * ramp_length;
         let h_b9d7397d26 = h_6f2e5caed0 + h_e63c9c4f74;
@@ -22247,8 +22393,8 @@ impl<T: Real> Prepared<T> {
         let k_56690e974b = rocket_mass;
         let h_b6b2d69505 = T::c(1.3333333333333333) * h_eda61e6660;
         let k_566b0d13a0 = h_b6b2d69505;
-        let h_7260ba8a54 = h_153e4b73fb * h_e6378fb974;
-        let k_566b0e13a0 = h_7260ba8a54;
+        let h_4f8333164d = h_941a97c971 * h_a272403f70;
+        let k_566b0e13a0 = h_4f8333164d;
         let h_2a4d71cd36 = T::c(6.0) * h_2af7478010;
         let h_e95d01591f = -(h_4caf691911);
         let h_c602293869 = h_2e1d482cea + h_e95d01591f;
@@ -22258,6 +22404,8 @@ impl<T: Real> Prepared<T> {
         let h_cfed17bd4b = h_03ab05a43e + h_46f25a3e4b;
         let h_12d42f6eb1 = T::c(-0.00009259259259259259) * h_c1578ba6c4 * h_cfed17bd4b;
         let k_5672f05a11 = h_12d42f6eb1;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_567b7ba7d9 = rocket_mass;
         let k_567be10055 = rocket_mass;
         let h_a8561161a2 = -(h_919cbba54a);
@@ -22293,7 +22441,6 @@ impl<T: Real> Prepared<T> {
         let h_d6b767e767 = T::c(0.016666666666666666) * h_8786e2f793;
         let k_56fc70ab82 = h_d6b767e767;
         let h_01f207383c = T::c(9.0) * h_29f88c6087;
-        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
         let h_5e2ffb3bbc = h_861f706225 + h_9b8fcf6c6a;
         let h_1bf384226f = h_5e2ffb3bbc * ramp_length;
         let h_43fa21c326 = h_1bf384226f + h_953122bde5;
@@ -22330,18 +22477,7 @@ impl<T: Real> Prepared<T> {
         let k_5734e7f6c4 = h_35ac32db74;
         let k_573e644831 = h_0e81779363;
         let k_5741292a5d = h_0e81779363;
-        let h_fea8d4907f = -(h_50ff316469);
         let k_574c9580cb = h_fea8d4907f;
-        let k_575ce5e652 = h_f07bf053a0;
-        let h_80964c2109 = h_446a32e2b9 * h_6e2b3754d3;
-        let k_575ce6e652 = h_80964c2109;
-        let h_03ff450f43 = h_16bf5b07a1 * h_42527e2bb6;
-        let k_575ce7e652 = h_03ff450f43;
-        let h_ff357421f9 = h_8a72ea4426 * h_e62adfdcff;
-        let k_575ce8e652 = h_ff357421f9;
-        let k_575cece652 = h_f91dbb0a8f;
-        let h_20fd109dcf = h_26cb4ebc07 * h_6a3524fce2;
-        let k_575cf1e652 = h_20fd109dcf;
         let k_575f4d89b6 = h_9f6c29308b;
         let k_576708aa28 = h_e440db9e8a;
         let k_577867e72e = h_1fe9c8964e;
@@ -22350,37 +22486,34 @@ impl<T: Real> Prepared<T> {
         let k_578870311e = h_1fe9c8964e;
         let k_5797e9797a = h_0e81779363;
         let k_579dd5dff8 = h_e440db9e8a;
-        let h_b2f316c0e2 = h_28a8aad02e * h_84c2bba14a;
-        let k_57a6e0ed8d = h_b2f316c0e2;
+        let h_f933cf913f = h_7d6efc68cc * h_84c2bba14a;
+        let k_57a6e0ed8d = h_f933cf913f;
         let h_5634b1b89c = h_524f081318 * h_6fa570b832;
-        let h_bbc6e151c1 = T::c(-287.0) * ramp_damping;
-        let h_c5751a4904 = h_8cf0c3a677 * h_bbc6e151c1;
+        let h_41ce83f237 = h_6fa570b832 * h_8c1a1dc8b4;
         let h_dcb3dd7093 = h_6fa570b832 * h_f8ca6ed2be;
-        let h_273271a2e4 = h_c5751a4904 + h_dcb3dd7093;
-        let h_b5c826a01f = h_273271a2e4 * ramp_length;
-        let h_10e2190988 = h_5634b1b89c + h_b5c826a01f;
-        let h_fec7ef4364 = h_10e2190988 * h_8bda594220;
-        let k_57a6e1ed8d = h_fec7ef4364;
-        let h_1595cc7416 = h_8cf0c3a677 * ramp_damping;
+        let h_d9fa959ee0 = h_41ce83f237 + h_dcb3dd7093;
+        let h_6175b0270d = h_d9fa959ee0 * ramp_length;
+        let h_1b88ed37d1 = h_5634b1b89c + h_6175b0270d;
+        let h_7ad856a0cb = h_1b88ed37d1 * h_8bda594220;
+        let k_57a6e1ed8d = h_7ad856a0cb;
+        let h_31b5ed35ad = h_6fa570b832 * ramp_support;
         let h_6c61c495a9 = h_6fa570b832 * ramp_length;
-        let h_5038f77ea9 = h_1595cc7416 + h_6c61c495a9;
-        let h_088a4348ac = h_5038f77ea9 * h_ee448f11f7;
-        let k_57a6e2ed8d = h_088a4348ac;
+        let h_8da9d2ce7b = h_31b5ed35ad + h_6c61c495a9;
+        let h_e494f068b7 = h_8da9d2ce7b * h_ee448f11f7;
+        let k_57a6e2ed8d = h_e494f068b7;
         let h_2fe6e23a5d = h_6fa570b832 * h_77c8e3be9f;
-        let h_37b6a79163 = -(ramp_damping);
-        let h_73bc91c0e4 = h_37b6a79163 * h_8cf0c3a677;
-        let h_f6ab7ec065 = h_6c61c495a9 + h_73bc91c0e4;
-        let h_3200776c1c = h_f6ab7ec065 * ramp_length;
-        let h_f4e1b4e988 = h_2fe6e23a5d + h_3200776c1c;
-        let h_e64198b54a = h_e004a6fd8f * h_f4e1b4e988;
-        let k_57a6e3ed8d = h_e64198b54a;
-        let k_57a6e5ed8d = h_57b158d632;
-        let h_7f812ac493 = h_28a8aad02e * h_d3946f441b;
-        let k_57a6eeed8d = h_7f812ac493;
+        let h_fd2d3eea68 = h_3d4163b9a1 * h_6fa570b832;
+        let h_ac4b267bde = h_6c61c495a9 + h_fd2d3eea68;
+        let h_ca20990443 = h_ac4b267bde * ramp_length;
+        let h_7e521c1205 = h_2fe6e23a5d + h_ca20990443;
+        let h_4f1b5a5914 = h_7e521c1205 * h_e004a6fd8f;
+        let k_57a6e3ed8d = h_4f1b5a5914;
+        let k_57a6e5ed8d = h_155ceb7182;
+        let h_8c8a379cb4 = h_7d6efc68cc * h_d3946f441b;
+        let k_57a6eeed8d = h_8c8a379cb4;
         let k_57a884c2d2 = rocket_mass;
         let k_57ab313e53 = h_8ddbdcc1b5;
         let k_57ba383d86 = h_b31ac59d2e;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -22394,10 +22527,10 @@ impl<T: Real> Prepared<T> {
         let k_57f2eddef9 = h_f73e90d628;
         let k_57f2eedef9 = h_dbd4cb59a8;
         let k_57f2efdef9 = h_7e0c3383e6;
-        let h_50cc29dd68 = h_06c5e6df39 * h_f27d631fbf;
-        let k_57f2f0def9 = h_50cc29dd68;
+        let h_a1e810f15a = h_06c5e6df39 * h_adf94cd3c4 * h_c0a22ca4b2;
+        let k_57f2f0def9 = h_a1e810f15a;
         let k_57f2f1def9 = h_7e0c3383e6;
-        let k_57f2f2def9 = h_50cc29dd68;
+        let k_57f2f2def9 = h_a1e810f15a;
         let k_57f9d10481 = rocket_mass;
         let h_a009573cd8 = T::c(-5.0) * h_f14d3853ae;
         let h_22afa2b91e = h_3b77b1de26 + h_a009573cd8;
@@ -22499,16 +22632,14 @@ impl<T: Real> Prepared<T> {
         let k_59487ce716 = h_d1570b8c9d;
         let k_59487d6b2a = h_1fe9c8964e;
         let k_595d0b0707 = h_fbf402d52b;
-        let k_59654099b2 = h_2199a9c853;
+        let k_59654099b2 = h_e7755f9922;
         let k_596914b3ce = h_4f6e71a2e4;
         let k_596bcf9b1a = rocket_mass;
         let k_598592339d = h_07ac98759b;
-        let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
         let k_598d057b41 = h_5a85191e1e;
         let k_598d067b41 = h_97d31ea50d;
-        let h_b4e00514ce = h_959a615a30 * h_e3a831c400;
-        let k_598d0b7b41 = h_b4e00514ce;
-        let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
+        let h_6d7e0a8d76 = T::c(-6.0) * h_057fa0c52a;
+        let k_598d0b7b41 = h_6d7e0a8d76;
         let k_598d0c7b41 = h_94edcb2c3f;
         let k_598e7c55b7 = rocket_mass;
         let k_5990ef36f2 = h_0e81779363;
@@ -22532,7 +22663,6 @@ impl<T: Real> Prepared<T> {
         let k_59e46d6b6d = rocket_mass;
         let k_59e8e68344 = h_6a9d9c6a48;
         let k_59ecc4bddd = h_36b281030b;
-        let h_655e6bd8a4 = h_36dc37814a * h_7a402b5b5c;
         let h_461c5e603b = h_655e6bd8a4 + h_c8997e4749;
         let h_c73e92a0c4 = h_461c5e603b * ramp_length;
         let h_f86dbd2306 = h_3bb1ab4586 + h_c73e92a0c4;
@@ -22549,7 +22679,6 @@ impl<T: Real> Prepared<T> {
         let k_5a224328c3 = h_c57e2a933e;
         let k_5a251a3886 = h_e13bded230;
         let k_5a26476631 = rocket_mass;
-        let h_6196ea330e = T::c(-3.0) * h_8d11b9362b;
         let k_5a28f315e9 = h_6196ea330e;
         let h_7b60325d41 = T::c(8.8) * h_b993f2de82;
         let k_5a2c05d66e = h_7b60325d41;
@@ -22565,6 +22694,7 @@ impl<T: Real> Prepared<T> {
         let k_5a4caae0f8 = h_4d007922bb;
         let k_5a51a1afb9 = h_d38f696e5b;
         let k_5a5377bc12 = rocket_mass;
+        let k_5a6d63186f = h_06cb07c963;
         let k_5a6e529578 = h_35ac32db74;
         let k_5a747555be = h_1fe9c8964e;
         let k_5a7b34aa1e = h_1da98d1ef8;
@@ -22585,19 +22715,9 @@ impl<T: Real> Prepared<T> {
         let k_5ac37c3d00 = h_67ff9e9fd0;
         let k_5ac45467bc = h_4f6e71a2e4;
         let k_5ad599cc9c = h_5249c27cc6;
-        let h_7ec832a24d = h_6a3524fce2 * h_c8e8e7c9d3;
-        let k_5ad8edd92c = h_7ec832a24d;
-        let k_5ad8f6d92c = h_ba7a1a7754;
-        let h_01bf1180a6 = h_446a32e2b9 * h_b0834ad65e;
-        let k_5ad8f8d92c = h_01bf1180a6;
-        let k_5ad8f9d92c = h_f703b2a959;
-        let h_5a72990c11 = h_2a3b22c48a * h_e62adfdcff;
-        let k_5ad8fad92c = h_5a72990c11;
-        let h_5e38e6f3ac = h_16bf5b07a1 * h_aaf95afe91;
-        let k_5ad8fbd92c = h_5e38e6f3ac;
         let k_5adbfc2b57 = h_0e81779363;
         let k_5ae1acf37d = h_1fe9c8964e;
-        let k_5ae2082880 = h_2199a9c853;
+        let k_5ae2082880 = h_e7755f9922;
         let k_5ae6e86557 = h_a0aed43cf9;
         let h_0f1fe8925b = T::c(0.0004329004329004329) * h_2eddda727f;
         let k_5ae8c8fe9d = h_0f1fe8925b;
@@ -22636,6 +22756,7 @@ impl<T: Real> Prepared<T> {
         let k_5b9a5e363e = h_28785c973a;
         let k_5ba541b7e4 = h_0e81779363;
         let k_5bac091d12 = h_aba9b8dc41;
+        let k_5bb3652f85 = rocket_mass;
         let k_5bbed2f691 = rocket_mass;
         let k_5bc1b06488 = h_1fe9c8964e;
         let k_5bc26297fd = h_1fe9c8964e;
@@ -22651,9 +22772,6 @@ impl<T: Real> Prepared<T> {
         let k_5bfe977bd4 = h_7c0a14ba7f;
         let h_2ef15e33b2 = T::c(72.0) * h_919cbba54a;
         let k_5c03bfc9f1 = h_2ef15e33b2;
-        let h_184821f600 = T::c(-6.0) * ramp_modulus;
-        let h_69d7c943b6 = h_16bb0c2146 * h_184821f600;
-        let k_5c062c1784 = h_69d7c943b6;
         let k_5c07862b6b = h_e440db9e8a;
         let k_5c101be8c2 = h_21e4471d26;
         let k_5c111de8e9 = h_0b606b693e;
@@ -22705,12 +22823,6 @@ impl<T: Real> Prepared<T> {
         let h_fa7e32e61d = h_ed4a788427 * turret_x;
         let k_5d38c995c2 = h_fa7e32e61d;
         let k_5d41188611 = h_c57e2a933e;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421bd49e = h_fe98f79ecb;
-        let k_5d421cd49e = h_8c7773effb;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_60ff22d6da;
-        let k_5d4221d49e = h_ade62edfdc;
         let k_5d4bb49e60 = h_14bd3e67c9;
         let k_5d5b56d913 = h_36b281030b;
         let k_5d605ede3f = h_35ac32db74;
@@ -22756,6 +22868,112 @@ impl<T: Real> Prepared<T> {
         let k_5df43c1bb0 = h_36b281030b;
         let k_5df8d8bc9b = h_0e81779363;
         let k_5df98aaa23 = h_c57e2a933e;
+        let h_699b66d2ab = T::c(32.0) * h_4f1a6a19ff;
+        let h_d432d8e87a = T::c(1512.0) * h_815b3cd6b2;
+        let h_5d07b136f6 = T::c(3780.0) * h_651ec603d0;
+        let h_c25d13cada = T::c(35703.0) * h_1fee1cc90a;
+        let h_e0bcbc261f = T::c(-52136.0) * h_9dcd04426b;
+        let h_98e28e45d8 = h_c25d13cada + h_e0bcbc261f;
+        let h_3603355010 = h_98e28e45d8 * ramp_length;
+        let h_77eda7d963 = T::c(5103.0) * h_b04482ee9e;
+        let h_6ff875d9fb = h_3603355010 + h_77eda7d963;
+        let h_2b4412b8fb = h_6ff875d9fb * ramp_length;
+        let h_c27955ffb9 = T::c(5670.0) * h_29f88c6087;
+        let h_a0c4165d1c = h_2b4412b8fb + h_c27955ffb9;
+        let h_bf0aac5a01 = h_a0c4165d1c * ramp_length;
+        let h_222e5c7ba1 = h_5d07b136f6 + h_bf0aac5a01;
+        let h_faed3f0612 = h_222e5c7ba1 * ramp_length;
+        let h_ffc25a44a4 = h_d432d8e87a + h_faed3f0612;
+        let h_11931365ad = h_ffc25a44a4 * ramp_length;
+        let h_cac58a30c4 = T::c(336.0) * h_5c40cb00c0;
+        let h_3c38cbfe7b = h_11931365ad + h_cac58a30c4;
+        let h_7187a6450e = h_3c38cbfe7b * ramp_length;
+        let h_fd573c7acb = h_699b66d2ab + h_7187a6450e;
+        let h_dd8505b212 = T::c(-0.000001219047619047619) * h_fd573c7acb;
+        let k_5e1296d25f = h_dd8505b212;
+        let h_95ac93133f = T::c(192.0) * h_4f1a6a19ff;
+        let h_0209703c54 = T::c(5670.0) * h_651ec603d0;
+        let h_6f442a5c31 = T::c(-75938.0) * h_9dcd04426b;
+        let h_d22153014f = T::c(54121.0) * h_1fee1cc90a;
+        let h_42bc702064 = h_6f442a5c31 + h_d22153014f;
+        let h_da409a30c0 = h_42bc702064 * ramp_length;
+        let h_c264c965ae = h_77eda7d963 + h_da409a30c0;
+        let h_25514fe014 = h_c264c965ae * ramp_length;
+        let h_2b1bed05d5 = T::c(6804.0) * h_29f88c6087;
+        let h_bcf48f0f63 = h_25514fe014 + h_2b1bed05d5;
+        let h_227f04204b = h_bcf48f0f63 * ramp_length;
+        let h_5ea1d44fb3 = h_0209703c54 + h_227f04204b;
+        let h_18b1517e8c = h_5ea1d44fb3 * ramp_length;
+        let h_834e520c10 = T::c(3024.0) * h_815b3cd6b2;
+        let h_21954a16f4 = h_18b1517e8c + h_834e520c10;
+        let h_97345a7648 = h_21954a16f4 * ramp_length;
+        let h_def4b4814d = T::c(1008.0) * h_5c40cb00c0;
+        let h_64df06a14f = h_97345a7648 + h_def4b4814d;
+        let h_e5c5cedbfd = h_64df06a14f * ramp_length;
+        let h_16d3879b45 = h_95ac93133f + h_e5c5cedbfd;
+        let h_c42f1bc585 = h_16d3879b45 * ramp_length;
+        let h_d31950e237 = T::c(16.0) * h_a2bd0a40e1;
+        let h_0f47ba0205 = h_c42f1bc585 + h_d31950e237;
+        let h_67f6d81762 = T::c(-0.0000007314285714285714) * h_0f47ba0205;
+        let k_5e1297d25f = h_67f6d81762;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_32fbe4a055 = T::c(540.0) * h_651ec603d0;
+        let h_1d44ff9adc = T::c(-8646.0) * h_9dcd04426b;
+        let h_88ffa27584 = T::c(5651.0) * h_1fee1cc90a;
+        let h_b6a4d20371 = h_1d44ff9adc + h_88ffa27584;
+        let h_0eceb637f8 = h_b6a4d20371 * ramp_length;
+        let h_2e2a49d0f1 = h_0eceb637f8 + h_43ddcd6adb;
+        let h_3020ee9d18 = h_2e2a49d0f1 * ramp_length;
+        let h_63bf32e0b2 = T::c(1080.0) * h_29f88c6087;
+        let h_4709696275 = h_3020ee9d18 + h_63bf32e0b2;
+        let h_8a53e82cb4 = h_4709696275 * ramp_length;
+        let h_4b8e151233 = h_32fbe4a055 + h_8a53e82cb4;
+        let h_8b1b7c87af = h_4b8e151233 * ramp_length;
+        let h_47449a38e5 = h_28734fd302 + h_8b1b7c87af;
+        let h_fb0a37e71d = h_47449a38e5 * ramp_length;
+        let h_b6e2b96e0b = h_aff05b5da6 + h_fb0a37e71d;
+        let h_4961ffb47d = T::c(-0.000008533333333333334) * h_b6e2b96e0b;
+        let k_5e1299d25f = h_4961ffb47d;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e15c042d2 = h_0e81779363;
         let k_5e197795b5 = h_1fe9c8964e;
         let k_5e1d140ddc = h_c57e2a933e;
@@ -22818,8 +23036,9 @@ impl<T: Real> Prepared<T> {
         let k_5efc40ee5c = h_c57e2a933e;
         let k_5f10186950 = h_2d778736f7;
         let k_5f162aee21 = rocket_mass;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f35f5112c = h_e440db9e8a;
         let k_5f373a5cb0 = rocket_mass;
         let k_5f382d36fa = h_072857ccf1;
@@ -22879,7 +23098,6 @@ impl<T: Real> Prepared<T> {
         let k_6033f66009 = h_7c5b0a9da7;
         let k_6034036009 = h_76f512abfb;
         let k_6042ed9fef = h_0e81779363;
-        let k_60445aabcc = h_267e7ec33e;
         let k_604cf55790 = h_f32cd54148;
         let k_6059882543 = h_6e328098a7;
         let k_605d811bfd = h_e440db9e8a;
@@ -22993,12 +23211,28 @@ impl<T: Real> Prepared<T> {
         let k_6229212235 = h_aba9b8dc41;
         let k_62303ac057 = h_0e81779363;
         let k_6231eafeb2 = rocket_mass;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_7b08476896 = h_445ac66ced * h_c22c1f3f3a;
+        let k_6232c899f4 = h_7b08476896;
+        let h_8d92df6ed0 = h_403ee1e978 * h_445ac66ced;
+        let k_6232c999f4 = h_8d92df6ed0;
+        let h_f53c440653 = h_445ac66ced * h_76be1f450b;
+        let k_6232ca99f4 = h_f53c440653;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_6234e42b0b = h_6a9d9c6a48;
         let k_6237c62715 = rocket_mass;
         let k_6237f45e57 = h_9832962443;
         let k_6238417764 = h_c5fef3dd1e;
         let k_6239542b7a = h_0e81779363;
-        let k_62408605fd = h_c33ebdcc09;
+        let k_62408605fd = h_4202ed08e8;
         let k_62465240fe = rocket_mass;
         let k_62469928eb = h_9f6c29308b;
         let k_6247b6e8f1 = h_14bd3e67c9;
@@ -23085,15 +23319,9 @@ impl<T: Real> Prepared<T> {
         let k_638a0bc645 = h_1fe9c8964e;
         let k_6392e76444 = rocket_mass;
         let k_6399695572 = rocket_mass;
-        let h_2611bf8779 = h_469b1f611c * h_c0a22ca4b2;
-        let k_639f967c68 = h_2611bf8779;
-        let k_639f977c68 = h_c554307696;
-        let h_ffff754993 = T::c(252.0) * h_919cbba54a;
-        let h_52e64fd6b8 = h_c0a22ca4b2 * h_ffff754993;
-        let k_639fa47c68 = h_52e64fd6b8;
         let k_63a0f8a0a5 = h_07f01c7cc8;
         let k_63a169ad25 = h_2d778736f7;
-        let k_63a6059774 = h_665a02d4b1;
+        let k_63a6059774 = h_7f0df53eb4;
         let k_63a903dd21 = rocket_mass;
         let k_63ac459b54 = h_0e81779363;
         let k_63b5ea84fd = h_0e81779363;
@@ -23119,12 +23347,14 @@ impl<T: Real> Prepared<T> {
         let h_b94cc87b38 = -(h_c2258727ec);
         let k_6465d9e517 = h_b94cc87b38;
         let k_6466ad992a = h_0e81779363;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6473f69c46 = h_7277673434;
         let k_6477632314 = h_0e81779363;
         let k_6478d8e4ea = h_7c5bb3db6d;
         let k_647f717062 = h_a15ec9bddb;
         let k_647fc1412d = h_fcc68df7f1;
-        let k_648a57f7f6 = h_c33ebdcc09;
+        let k_648a57f7f6 = h_4202ed08e8;
         let k_648bc8cf2c = h_fc69cb6b99;
         let k_64934bf698 = h_bcaa8d1793;
         let h_0110bc24c4 = T::c(-0.000462962962962963) * h_8c67612977;
@@ -23143,51 +23373,6 @@ impl<T: Real> Prepared<T> {
         let k_64cb05f7ac = h_0e81779363;
         let k_64ce5bad7f = h_1fe9c8964e;
         let k_64db83b73c = h_36b281030b;
-        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
-        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
-        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
-        let h_d325d29d3f = T::c(-25.0) * ramp_length;
-        let h_4edbfa0719 = h_c0a22ca4b2 * h_d325d29d3f;
-        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
-        let h_dd8511e04b = h_bd0ae0df36 * h_c0a22ca4b2;
-        let h_837b2aaa96 = h_4edbfa0719 + h_dd8511e04b;
-        let h_a20b268f90 = h_837b2aaa96 * ramp_length;
-        let h_0ccb0f8a49 = h_4ce1821db1 + h_a20b268f90;
-        let h_f1408ede89 = h_0ccb0f8a49 * ramp_length;
-        let h_46c475368e = h_80d8bb6bbd + h_f1408ede89;
-        let h_cc60ee3869 = h_29410af7f8 * h_46c475368e;
-        let k_64ded10da2 = h_cc60ee3869;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_312ec6b587 = h_c0a22ca4b2 * h_f4c90ee807;
-        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
-        let h_a4c7eff137 = h_312ec6b587 + h_8dc0616862;
-        let h_0e21e0c176 = h_a4c7eff137 * ramp_length;
-        let h_f8ae37858b = h_c0a22ca4b2 * h_e17f6e2913;
-        let h_bed01dc0c9 = h_0e21e0c176 + h_f8ae37858b;
-        let h_32d814c4c0 = h_1f9a5055c7 * h_bed01dc0c9;
-        let k_64ded20da2 = h_32d814c4c0;
-        let h_1c2c68bd0b = h_3318d686ec * h_c0a22ca4b2;
-        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
-        let h_584d2f45dd = h_1c2c68bd0b + h_5ee43fae43;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_b413792d78 = h_584d2f45dd * h_dcda773cf9;
-        let k_64ded30da2 = h_b413792d78;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
-        let h_480a55ee60 = T::c(0.08) * h_79f1264f85;
-        let h_7f80058601 = T::c(512.0) * h_30d903e46d;
-        let h_a61bbee958 = T::c(1512.0) * h_edcf68b115;
-        let h_89dc2498d1 = T::c(-455.0) * h_2b062210a1;
-        let h_42009d0d06 = h_312ec6b587 + h_89dc2498d1;
-        let h_d3cc3f0cb3 = h_42009d0d06 * ramp_length;
-        let h_881ac70e61 = h_a61bbee958 + h_d3cc3f0cb3;
-        let h_58bd67eeb5 = h_881ac70e61 * ramp_length;
-        let h_5f8785aabc = T::c(-1600.0) * h_22a28d3b94;
-        let h_aad48b0291 = h_58bd67eeb5 + h_5f8785aabc;
-        let h_8aae208ff9 = h_aad48b0291 * ramp_length;
-        let h_4a3924c41e = h_7f80058601 + h_8aae208ff9;
-        let h_3b61067ee6 = h_480a55ee60 * h_4a3924c41e;
-        let k_64dee00da2 = h_3b61067ee6;
         let k_64e1ac487a = h_07f01c7cc8;
         let k_64e3353b7e = h_0e81779363;
         let k_64e4cdd727 = h_0e81779363;
@@ -23203,6 +23388,7 @@ impl<T: Real> Prepared<T> {
         let k_652fb87bd5 = h_bca96e44b7;
         let k_6533460638 = h_967e269873;
         let k_6540907dce = h_91dc6af96d;
+        let k_654a1270e3 = h_1fe9c8964e;
         let k_654b3a3eed = h_35ac32db74;
         let k_6550de57a7 = h_f0a1d1d8a2;
         let k_6550f3fa7e = h_1da98d1ef8;
@@ -23231,40 +23417,6 @@ impl<T: Real> Prepared<T> {
         let k_659967459a = h_7e2b8bbce4;
         let k_6599e757e6 = rocket_mass;
         let k_659ac4fdd8 = h_c57e2a933e;
-        let h_61168e7ce5 = T::c(300.0) * h_30d903e46d;
-        let h_682643ecb0 = T::c(252.0) * h_edcf68b115;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_5f2b1482c9 = h_1fe61274c2 + h_299ea57b2d;
-        let h_af8bc1b88c = h_5f2b1482c9 * ramp_length;
-        let h_8429866e98 = h_682643ecb0 + h_af8bc1b88c;
-        let h_60b40be951 = h_8429866e98 * ramp_length;
-        let h_ff3cfff950 = T::c(-500.0) * h_22a28d3b94;
-        let h_329c21a309 = h_60b40be951 + h_ff3cfff950;
-        let h_c850ceaff9 = h_329c21a309 * ramp_length;
-        let h_1bc88ad69d = h_61168e7ce5 + h_c850ceaff9;
-        let h_3c0a8334ea = h_1bc88ad69d * h_7755beb370;
-        let h_57c49e4416 = T::c(-4.0) * h_3c0a8334ea;
-        let k_659fd41b53 = h_57c49e4416;
-        let k_659fd91b53 = h_69143a0c77;
-        let h_8981f29611 = h_c0a22ca4b2 * h_de297ed59d;
-        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
-        let h_317835c2b6 = h_01c3acdb85 + h_3261eb91fd;
-        let h_72adbd37ab = h_317835c2b6 * ramp_length;
-        let h_fea521aa82 = h_4c9b95d7cc + h_72adbd37ab;
-        let h_a41b0b49f3 = h_fea521aa82 * ramp_length;
-        let h_523b12a3da = h_8981f29611 + h_a41b0b49f3;
-        let h_a99a2e78eb = h_523b12a3da * h_7cc63866de;
-        let k_659fdd1b53 = h_a99a2e78eb;
-        let h_0ec4a93c3b = T::c(-9.0) * h_2b062210a1;
-        let h_a3abf52690 = h_0ec4a93c3b + h_1fe61274c2;
-        let h_1ca03d13de = h_a3abf52690 * ramp_length;
-        let h_f0255d407c = h_0af4225e02 * h_c0a22ca4b2;
-        let h_f5f1df0f06 = h_1ca03d13de + h_f0255d407c;
-        let h_1068cd5df4 = h_e004a6fd8f * h_f5f1df0f06;
-        let k_659fde1b53 = h_1068cd5df4;
-        let h_a49ed7322c = h_3f5f94e20c * h_a7f388634c;
-        let k_659fdf1b53 = h_a49ed7322c;
-        let k_659fe01b53 = h_f92a875391;
         let k_65a0dd5a56 = h_32bbf3d76a;
         let k_65a2dbd5de = rocket_mass;
         let k_65a31a6ad7 = h_e13bded230;
@@ -23297,25 +23449,26 @@ impl<T: Real> Prepared<T> {
         let k_6605d31f80 = h_45ad47cda4;
         let k_6608d14b7e = h_0e81779363;
         let k_660c6fe868 = h_0e81779363;
-        let k_662c935f9a = h_c0a83aec78;
-        let k_662c945f9a = h_50cc29dd68;
-        let k_662c955f9a = h_37ef50dcb4;
-        let h_177139b0ff = h_2bc077f73a + h_8dc0616862;
-        let h_4d72bdc132 = h_177139b0ff * ramp_length;
+        let k_662c935f9a = h_afcac5950b;
+        let k_662c945f9a = h_a1e810f15a;
+        let k_662c955f9a = h_d542f11f31;
         let h_7fc92725b5 = h_8a142c810e * h_c0a22ca4b2;
-        let h_fc3701180b = h_4d72bdc132 + h_7fc92725b5;
-        let h_3b6ffff8be = h_8bda594220 * h_fc3701180b;
-        let k_662c965f9a = h_3b6ffff8be;
+        let h_379cef0389 = h_c0a22ca4b2 * h_cfd9ca768f;
+        let h_e23af06ca5 = h_2bc077f73a + h_379cef0389;
+        let h_da59d45b4a = h_e23af06ca5 * ramp_length;
+        let h_fc4dd62d4b = h_7fc92725b5 + h_da59d45b4a;
+        let h_948d4f9c98 = h_8bda594220 * h_fc4dd62d4b;
+        let k_662c965f9a = h_948d4f9c98;
         let h_1870822b04 = T::c(19.085714285714285) * h_b993f2de82;
         let k_662c975f9a = h_1870822b04;
         let h_46c36b4b3f = h_5c233abd88 * h_c0a22ca4b2;
         let h_358d9a48f7 = h_6a5e43799f * h_c0a22ca4b2;
-        let h_6e7d9deeca = T::c(-605.0) * h_2b062210a1;
-        let h_cf8b32edb5 = h_358d9a48f7 + h_6e7d9deeca;
-        let h_a6efff0e25 = h_cf8b32edb5 * ramp_length;
-        let h_23b597f25b = h_46c36b4b3f + h_a6efff0e25;
-        let h_3197e737c4 = h_23b597f25b * h_8bda594220;
-        let k_662c985f9a = h_3197e737c4;
+        let h_dc6a3c20ac = h_1b11bbac8a * h_c0a22ca4b2;
+        let h_288fea1dda = h_358d9a48f7 + h_dc6a3c20ac;
+        let h_b59a2840a9 = h_288fea1dda * ramp_length;
+        let h_de3593f48e = h_46c36b4b3f + h_b59a2840a9;
+        let h_8659470438 = h_8bda594220 * h_de3593f48e;
+        let k_662c985f9a = h_8659470438;
         let h_4b35112f80 = h_398b39123c * h_5dd7c14172;
         let k_662cf00498 = h_4b35112f80;
         let k_66304f0099 = h_1fe9c8964e;
@@ -23339,8 +23492,110 @@ impl<T: Real> Prepared<T> {
         let k_66a328f0fb = h_0e81779363;
         let k_66ad9d435d = h_eb53bbb13a;
         let k_66b2b7f031 = h_fc69cb6b99;
+        let k_66c6a568d1 = h_c66a477d6e;
         let k_66ca0b2a61 = h_6881798312;
         let k_66cb655d43 = h_68769b3e74;
+        let h_40c7e56d85 = T::c(8.0) * h_4f1a6a19ff;
+        let h_2aabee1475 = T::c(28.0) * h_5c40cb00c0;
+        let h_5452b572b5 = T::c(70.0) * h_651ec603d0;
+        let h_5588285802 = T::c(28.0) * h_b04482ee9e;
+        let h_4c45c16046 = T::c(769.0) * h_1fee1cc90a;
+        let h_e63eae8932 = T::c(-1016.0) * h_9dcd04426b;
+        let h_a6d8535991 = h_4c45c16046 + h_e63eae8932;
+        let h_81dd30c3e0 = h_a6d8535991 * ramp_length;
+        let h_332b45a42b = h_5588285802 + h_81dd30c3e0;
+        let h_877a2ad6fe = h_332b45a42b * ramp_length;
+        let h_b3e7f9b854 = T::c(56.0) * h_29f88c6087;
+        let h_57bd86fede = h_877a2ad6fe + h_b3e7f9b854;
+        let h_7cf6b36b20 = h_57bd86fede * ramp_length;
+        let h_71ce358630 = h_5452b572b5 + h_7cf6b36b20;
+        let h_580f66f433 = h_71ce358630 * ramp_length;
+        let h_a683cac018 = T::c(56.0) * h_815b3cd6b2;
+        let h_7742592eda = h_580f66f433 + h_a683cac018;
+        let h_d88c6819bc = h_7742592eda * ramp_length;
+        let h_b8a13d5fc8 = h_2aabee1475 + h_d88c6819bc;
+        let h_7ff14420f5 = h_b8a13d5fc8 * ramp_length;
+        let h_f3cbc6ee28 = h_40c7e56d85 + h_7ff14420f5;
+        let h_257cef2e5a = h_f3cbc6ee28 * ramp_length;
+        let h_b68e40987d = h_257cef2e5a + h_a2bd0a40e1;
+        let h_55274dbd24 = T::c(-0.00006975446428571428) * h_b68e40987d;
+        let k_66df17ec04 = h_55274dbd24;
+        let h_199d9bf6dc = T::c(7.0) * h_5c40cb00c0;
+        let h_8f3b4849ce = T::c(21.0) * h_815b3cd6b2;
+        let h_47064edfb7 = T::c(35.0) * h_651ec603d0;
+        let h_644f2cf637 = T::c(35.0) * h_29f88c6087;
+        let h_3e2fdc0954 = T::c(321.0) * h_1fee1cc90a;
+        let h_51a80fe294 = T::c(-441.0) * h_9dcd04426b;
+        let h_88f16c7f8b = h_3e2fdc0954 + h_51a80fe294;
+        let h_f359e82e75 = h_88f16c7f8b * ramp_length;
+        let h_c650e5f1b1 = h_4b2598ebc2 + h_f359e82e75;
+        let h_b168582a24 = h_c650e5f1b1 * ramp_length;
+        let h_6a6b263be4 = h_644f2cf637 + h_b168582a24;
+        let h_57e8a30b2c = h_6a6b263be4 * ramp_length;
+        let h_688c57fa0d = h_47064edfb7 + h_57e8a30b2c;
+        let h_e9e1baef89 = h_688c57fa0d * ramp_length;
+        let h_1e176e5c5f = h_8f3b4849ce + h_e9e1baef89;
+        let h_fea5c71c46 = h_1e176e5c5f * ramp_length;
+        let h_f4fddadafb = h_199d9bf6dc + h_fea5c71c46;
+        let h_deef6a6d16 = h_f4fddadafb * ramp_length;
+        let h_605a27e85b = h_4f1a6a19ff + h_deef6a6d16;
+        let h_e1eb5ff5c9 = T::c(-0.00018601190476190475) * h_605a27e85b;
+        let k_66df18ec04 = h_e1eb5ff5c9;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6f5e398b5e = T::c(-186.0) * h_9dcd04426b;
+        let h_8ea54248a5 = T::c(129.0) * h_1fee1cc90a;
+        let h_48a219e31e = h_6f5e398b5e + h_8ea54248a5;
+        let h_026953eacb = h_48a219e31e * ramp_length;
+        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
+        let h_fbe1471f11 = h_026953eacb + h_4939d33d30;
+        let h_cf9ed301d8 = h_fbe1471f11 * ramp_length;
+        let h_c184f8f29e = h_bcb0fccfc6 + h_cf9ed301d8;
+        let h_2d0e204409 = h_c184f8f29e * ramp_length;
+        let h_6bd60910df = h_1fd168898f + h_2d0e204409;
+        let h_3870b8bc71 = h_6bd60910df * ramp_length;
+        let h_16525804a5 = h_0ed0c7de11 + h_3870b8bc71;
+        let h_6b37394237 = h_16525804a5 * ramp_length;
+        let h_4e65f30d4b = h_5c40cb00c0 + h_6b37394237;
+        let h_2fb80d172d = T::c(-0.0005208333333333333) * h_4e65f30d4b;
+        let k_66df19ec04 = h_2fb80d172d;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_66e266294e = h_0e81779363;
         let k_66eaa23f00 = h_680523816a;
         let k_66ed422800 = rocket_mass;
@@ -23352,26 +23607,8 @@ impl<T: Real> Prepared<T> {
         let k_67214f5f11 = h_0e81779363;
         let k_67244878dd = h_1fe9c8964e;
         let k_672b28d3ba = h_8690316cae;
-        let h_346de8ae78 = h_faf0ccf8c8 * ramp_support;
-        let k_6733ea8ba6 = h_346de8ae78;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_f5f936772f = h_2faa928368 * h_f52c39109a;
-        let k_6736d79731 = h_f5f936772f;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
-        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
-        let k_6736d99731 = h_d397377a68;
-        let h_ead5b267c9 = h_5170acaada * h_c0a22ca4b2;
-        let h_96c1658a4e = h_5ee43fae43 + h_ead5b267c9;
-        let h_6d7a04f448 = h_96c1658a4e * h_c5fef3dd1e;
-        let k_6736da9731 = h_6d7a04f448;
-        let h_322c2c843d = h_b6ede73aff * h_c0a22ca4b2;
-        let h_e3dc6cf9b6 = h_c0a22ca4b2 * h_d98853e241;
-        let h_6c4c906eda = h_322c2c843d + h_e3dc6cf9b6;
-        let h_734ec735d9 = h_6c4c906eda * h_c5fef3dd1e;
-        let k_6736db9731 = h_734ec735d9;
+        let h_2a28717d63 = h_3133b7405f * h_a272403f70;
+        let k_6733ea8ba6 = h_2a28717d63;
         let k_673d456fc2 = h_57b5ae865c;
         let k_6751b109fb = h_26262931d6;
         let k_675205d12d = h_1fe9c8964e;
@@ -23421,8 +23658,8 @@ impl<T: Real> Prepared<T> {
         let h_1156b86966 = T::c(0.000462962962962963) * h_eac69a8054;
         let k_680af0407c = h_1156b86966;
         let h_fe2a300ce3 = h_6470360c92 * h_7b5d2a98f5 * h_d16e7331ff;
-        let h_94ab87bcd6 = h_8150e1b2f8 + h_fe2a300ce3;
-        let k_681a0d1d38 = h_94ab87bcd6;
+        let h_f87203acf6 = h_f43f9290eb + h_fe2a300ce3;
+        let k_681a0d1d38 = h_f87203acf6;
         let k_681ca18ed8 = h_0e81779363;
         let k_681f43f6c8 = h_1fe9c8964e;
         let k_6837738d78 = h_8c9e997dda;
@@ -23457,35 +23694,6 @@ impl<T: Real> Prepared<T> {
         let k_68f4dc1c56 = h_a78c525189;
         let k_68f610d941 = h_e440db9e8a;
         let k_68f78b781e = h_65d5e89428;
-        let h_480754e6aa = h_f95a41e4f7 * h_fab9647997;
-        let k_68fa902416 = h_480754e6aa;
-        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
-        let h_ec9a308ed0 = h_57486b6ad0 * h_c0a22ca4b2;
-        let h_e5913f0366 = h_ec9a308ed0 + h_ef92869843;
-        let h_38772295de = h_e5913f0366 * ramp_length;
-        let h_440152ae9c = h_38772295de + h_f688397234;
-        let h_7fc4f998f2 = h_440152ae9c * h_a5c88f2bf5;
-        let k_68fa912416 = h_7fc4f998f2;
-        let h_46e0128d6d = h_47e3063220 * h_4f1fdbf475;
-        let k_68fa922416 = h_46e0128d6d;
-        let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_e59b06cad0 = h_445ac66ced * h_a56d6eca29;
-        let k_68fa932416 = h_e59b06cad0;
-        let h_f927caf680 = h_4f1fdbf475 * h_869ba62d08;
-        let k_68fa952416 = h_f927caf680;
-        let h_f198de4dfe = T::c(126.0) * ramp_support;
-        let h_ed92398579 = h_c0a22ca4b2 * h_f198de4dfe;
-        let h_2fce4ee2bc = h_b349852b74 + h_ed92398579;
-        let h_99d73df34f = h_2fce4ee2bc * ramp_length;
-        let h_52182479c8 = T::c(-300.0) * h_77c8e3be9f;
-        let h_9a82582713 = h_52182479c8 * h_c0a22ca4b2;
-        let h_556dcc6a2e = h_99d73df34f + h_9a82582713;
-        let h_4f2c1ff680 = h_556dcc6a2e * ramp_length;
-        let h_e517b807d1 = T::c(200.0) * h_43138696bd;
-        let h_502f97f09d = h_c0a22ca4b2 * h_e517b807d1;
-        let h_40cdc10ff3 = h_4f2c1ff680 + h_502f97f09d;
-        let h_7460742cc1 = h_40cdc10ff3 * h_92d4e2dc14;
-        let k_68fa9e2416 = h_7460742cc1;
         let h_84dc130623 = T::c(0.0007936507936507937) * h_37fa0a507c;
         let k_68fffb0370 = h_84dc130623;
         let h_7018ed3a49 = h_7a858e10cd * h_ffec38ad6d;
@@ -23511,7 +23719,6 @@ impl<T: Real> Prepared<T> {
         let k_6924510c99 = h_c57e2a933e;
         let k_6925df873d = rocket_mass;
         let k_6927d461f7 = h_e440db9e8a;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
         let h_f2dcd0c209 = h_4a460a4b87 * ramp_length;
@@ -23601,7 +23808,7 @@ impl<T: Real> Prepared<T> {
         let k_6a272ea8c9 = h_0e81779363;
         let k_6a29c8daf4 = h_1fe9c8964e;
         let k_6a2f8f28d2 = h_1fe9c8964e;
-        let k_6a2ff161b7 = h_c0a83aec78;
+        let k_6a2ff161b7 = h_afcac5950b;
         let k_6a403a0600 = h_0e81779363;
         let k_6a4239a89d = h_1fe9c8964e;
         let k_6a47b86da3 = h_1fe9c8964e;
@@ -23668,7 +23875,6 @@ impl<T: Real> Prepared<T> {
         let k_6b380a444d = h_0e81779363;
         let h_3d31921dec = h_a272403f70 * h_aee694d244;
         let h_654a95e53a = h_3d31921dec + h_ce10146329;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_333da6aeb7 = h_654a95e53a * h_79f724e5af;
         let k_6b3b72027e = h_333da6aeb7;
         let k_6b47ff4b13 = h_c57e2a933e;
@@ -23680,7 +23886,7 @@ impl<T: Real> Prepared<T> {
         let k_6b9d52b63f = h_35ac32db74;
         let k_6b9fba6a8d = h_0e81779363;
         let k_6ba11d5a3c = h_1fe9c8964e;
-        let k_6ba29d0cb2 = h_94ab87bcd6;
+        let k_6ba29d0cb2 = h_f87203acf6;
         let k_6ba578bd70 = h_4f6e71a2e4;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6bbe226fba = rocket_mass;
@@ -23710,31 +23916,6 @@ impl<T: Real> Prepared<T> {
         let h_9660b1c42b = h_22be2febf0 * h_d861999d06;
         let k_6c33cc031e = h_9660b1c42b;
         let k_6c3ab502ed = h_36b281030b;
-        let h_3728b8ff5b = h_6cfe49d3e3 * ramp_modulus;
-        let k_6c3e37b6f5 = h_3728b8ff5b;
-        let h_d55def9027 = h_184821f600 * h_d16e7331ff;
-        let k_6c3e38b6f5 = h_d55def9027;
-        let h_14499f08a0 = h_b0834ad65e * h_df963dd87c;
-        let k_6c3e39b6f5 = h_14499f08a0;
-        let h_ab80df2983 = T::c(7.0) * h_21ec125b0d;
-        let h_c76b1a6d49 = T::c(-36.0) * h_f5b612bf1d;
-        let h_b70f432705 = h_ab80df2983 + h_c76b1a6d49;
-        let h_3ad3eaf52f = h_b70f432705 * ramp_length;
-        let h_7df387b311 = T::c(36.0) * h_9c8f14066d;
-        let h_a5cf2b1aba = h_3ad3eaf52f + h_7df387b311;
-        let h_a866d8d57f = h_a5cf2b1aba * h_e3a831c400;
-        let k_6c3e3ab6f5 = h_a866d8d57f;
-        let h_0501f886b0 = T::c(-300.0) * h_9c8f14066d;
-        let h_8ffb6bfac4 = T::c(-13.0) * h_21ec125b0d;
-        let h_ba2d1d6637 = T::c(126.0) * h_f5b612bf1d;
-        let h_687b9b346e = h_8ffb6bfac4 + h_ba2d1d6637;
-        let h_3f2472b963 = h_687b9b346e * ramp_length;
-        let h_3a9c592756 = h_0501f886b0 + h_3f2472b963;
-        let h_758ac3f3a8 = h_3a9c592756 * ramp_length;
-        let h_7b9e7e334a = T::c(200.0) * h_b72de08d88;
-        let h_3bd01ebe81 = h_758ac3f3a8 + h_7b9e7e334a;
-        let h_186e628cab = h_3bd01ebe81 * h_8afd6edb12;
-        let k_6c3e3bb6f5 = h_186e628cab;
         let k_6c4bdc128b = h_0e81779363;
         let h_de77f3281e = T::c(0.007142857142857143) * h_89e613965b;
         let k_6c4c41446e = h_de77f3281e;
@@ -23908,7 +24089,7 @@ impl<T: Real> Prepared<T> {
         let k_6e470afdc4 = h_1fe9c8964e;
         let k_6e483ed916 = h_c57e2a933e;
         let k_6e542f8457 = h_9339c32a24;
-        let k_6e5434977a = h_b98373625e;
+        let k_6e5434977a = h_16efa3b881;
         let k_6e54a30748 = h_4f6e71a2e4;
         let k_6e55723739 = h_30681fcf3b;
         let k_6e559e420b = h_1fe9c8964e;
@@ -23984,9 +24165,9 @@ impl<T: Real> Prepared<T> {
         let k_6fc711ef18 = h_e440db9e8a;
         let k_6fc81ca01d = h_4f6e71a2e4;
         let k_6fc89e4e82 = h_a923e8ee32;
-        let k_6fd08b6409 = h_8150e1b2f8;
+        let k_6fd08b6409 = h_f43f9290eb;
         let k_6fd08c6409 = h_59288cafe7;
-        let k_6fd08d6409 = h_8150e1b2f8;
+        let k_6fd08d6409 = h_f43f9290eb;
         let k_6fd08e6409 = h_59288cafe7;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fd39020b8 = h_1fe9c8964e;
@@ -24014,18 +24195,18 @@ impl<T: Real> Prepared<T> {
         let k_705129ac65 = h_fcc68df7f1;
         let k_7057644754 = h_21e4471d26;
         let k_705db5b748 = h_e440db9e8a;
-        let k_705f817bec = h_e025112933;
-        let k_705f867bec = h_f13f65853a;
+        let k_705f817bec = h_d075a8df42;
+        let k_705f867bec = h_312333c810;
+        let h_c835fbcc0f = h_3d4163b9a1 * h_999890b5ab;
+        let h_4e29cee02c = h_a53af1bfef + h_c835fbcc0f;
+        let h_072d25dfac = h_4e29cee02c * ramp_length;
         let h_6f40090e80 = h_77c8e3be9f * h_999890b5ab;
-        let h_8c45436a48 = h_37b6a79163 * h_f5b612bf1d;
-        let h_a14868bb17 = h_8c45436a48 + h_a53af1bfef;
-        let h_b6b7f46f31 = h_a14868bb17 * ramp_length;
-        let h_58f41e6402 = h_6f40090e80 + h_b6b7f46f31;
-        let h_bf46af7f75 = h_58f41e6402 * h_e004a6fd8f;
-        let k_705f8a7bec = h_bf46af7f75;
-        let k_705f8b7bec = h_e025112933;
-        let k_705f8c7bec = h_bf46af7f75;
-        let k_705f8d7bec = h_8e7e813930;
+        let h_cdd33ea4c0 = h_072d25dfac + h_6f40090e80;
+        let h_b59d0b8fa0 = h_cdd33ea4c0 * h_e004a6fd8f;
+        let k_705f8a7bec = h_b59d0b8fa0;
+        let k_705f8b7bec = h_d075a8df42;
+        let k_705f8c7bec = h_b59d0b8fa0;
+        let k_705f8d7bec = h_9538044534;
         let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
         let k_70630e9c88 = h_d68520fedd;
         let k_706490c8fd = h_30681fcf3b;
@@ -24123,37 +24304,6 @@ impl<T: Real> Prepared<T> {
         let k_71bf6e231e = rocket_mass;
         let k_71c45de9a4 = h_9ffe4d7c86;
         let k_71d2adb215 = h_21e4471d26;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_dc67f69fea = h_1c2c68bd0b + h_a6b5d2e3ee;
-        let h_53fb984141 = h_dc67f69fea * h_dcda773cf9;
-        let k_71d458f691 = h_53fb984141;
-        let k_71d459f691 = h_265848e8ff;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_aa16389be5 = h_1014ebd4f7 * h_c0a22ca4b2;
-        let h_df3769b49a = h_312ec6b587 + h_a31d0e860d;
-        let h_fe767a91bb = h_df3769b49a * ramp_length;
-        let h_826f6d1f01 = h_aa16389be5 + h_fe767a91bb;
-        let h_f5a33075e6 = h_1f20c48a79 * h_826f6d1f01;
-        let k_71d45af691 = h_f5a33075e6;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_a2305a9387 = h_312ec6b587 + h_b7eb28a4ba;
-        let h_cf938a2b10 = h_a2305a9387 * ramp_length;
-        let h_f3269946ab = h_c0a22ca4b2 * h_f3222fc3f7;
-        let h_99fa11c46b = h_cf938a2b10 + h_f3269946ab;
-        let h_094c109420 = h_1f9a5055c7 * h_99fa11c46b;
-        let k_71d45bf691 = h_094c109420;
-        let k_71d45ef691 = h_0755ca5e96;
-        let h_2a4976e381 = T::c(108.0) * h_30d903e46d;
-        let h_8c9a12f6be = T::c(260.0) * h_2b062210a1;
-        let h_272d82ac66 = h_4edbfa0719 + h_8c9a12f6be;
-        let h_aea37eb19f = h_272d82ac66 * ramp_length;
-        let h_bcc53e7ba9 = T::c(-378.0) * h_edcf68b115;
-        let h_36334d7720 = h_aea37eb19f + h_bcc53e7ba9;
-        let h_8f4e2a3c3b = h_36334d7720 * h_bb9fa26f7c;
-        let h_4245e77252 = h_2a4976e381 + h_8f4e2a3c3b;
-        let h_67f13b78c4 = T::c(-0.08) * h_79f1264f85;
-        let h_bf3f642ea5 = h_4245e77252 * h_67f13b78c4;
-        let k_71d465f691 = h_bf3f642ea5;
         let k_71d7eb0dda = rocket_mass;
         let k_71d823114c = h_1fe9c8964e;
         let k_71dc2b1d0f = h_0e81779363;
@@ -24179,8 +24329,8 @@ impl<T: Real> Prepared<T> {
         let k_726ea85237 = h_eeff3ee8e5;
         let k_728035264e = h_f333e14148;
         let k_728073ea93 = rocket_mass;
-        let h_3b901c5aaa = h_23b597f25b * h_66dd9ae130;
-        let k_728d48512b = h_3b901c5aaa;
+        let h_e6fff2d7ea = h_66dd9ae130 * h_de3593f48e;
+        let k_728d48512b = h_e6fff2d7ea;
         let k_728eb3ae1e = h_5249c27cc6;
         let k_729532659e = h_1fe9c8964e;
         let k_72a32ad6af = h_1fe9c8964e;
@@ -24197,8 +24347,9 @@ impl<T: Real> Prepared<T> {
         let h_7926edacc5 = T::c(-0.016666666666666666) * h_510b13c89f;
         let k_72c4dc4cd4 = h_7926edacc5;
         let k_72cfd08877 = h_1fe9c8964e;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_72d4a81f63 = h_20e3966df1;
+        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
+        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
+        let k_72d4a81f63 = h_06081bf64c;
         let k_72d753bbff = h_8ddbdcc1b5;
         let k_72d8488cb3 = h_1fe9c8964e;
         let h_9c01034b72 = h_18bdeb0a42 * h_73d5722f6c;
@@ -24222,10 +24373,8 @@ impl<T: Real> Prepared<T> {
         let k_73380a3cc6 = h_3ebd0d1629;
         let k_73461b8cf6 = h_0e81779363;
         let h_2e54e4aeaf = T::c(-64.0) * h_9dcd04426b;
-        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
         let h_2af15fa065 = h_2e54e4aeaf + h_fd67d6544f;
         let h_0001fe9de1 = h_2af15fa065 * ramp_length;
-        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
         let h_9218391eab = h_0001fe9de1 + h_7cb7bd9582;
         let h_495c7aeb47 = h_9218391eab * h_a212bdc3b8;
         let k_73481e579d = h_495c7aeb47;
@@ -24248,7 +24397,7 @@ impl<T: Real> Prepared<T> {
         let k_73a103f80d = h_0e81779363;
         let k_73a4d1ef7b = h_8afca01881;
         let k_73a7746119 = h_9fc2ba84fd;
-        let k_73a77d6119 = h_dc9da2bdb1;
+        let k_73a77d6119 = h_efde1384fe;
         let k_73a77f6119 = h_cd3429a436;
         let k_73a7806119 = h_935d42703c;
         let k_73a7816119 = h_5a1de89547;
@@ -24256,6 +24405,7 @@ impl<T: Real> Prepared<T> {
         let k_73b29c1a46 = h_35ac32db74;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let k_73b9f5f132 = h_5832317bce;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73dc0f293a = h_e78d1b22dc;
         let k_73f08761f3 = h_1fe9c8964e;
         let k_73f0bb857a = h_0e81779363;
@@ -24269,6 +24419,8 @@ impl<T: Real> Prepared<T> {
         let h_4461dc2fd5 = T::c(-0.16666666666666666) * h_05537f68db;
         let k_741ffa8a45 = h_4461dc2fd5;
         let k_7421ab9e73 = h_0e81779363;
+        let h_5f88a768b3 = h_445ac66ced * h_c66a477d6e;
+        let k_74231b9156 = h_5f88a768b3;
         let k_7424b80160 = h_1fe9c8964e;
         let k_7427334b92 = h_1fe9c8964e;
         let k_742a264bbf = h_c57e2a933e;
@@ -24306,6 +24458,8 @@ impl<T: Real> Prepared<T> {
         let k_750b848986 = h_1fe9c8964e;
         let k_752db5092b = h_1fe9c8964e;
         let k_7534d933e1 = h_c57e2a933e;
+        let h_7d213bf6ef = T::c(20.0) * h_79f1264f85;
+        let k_75366e1644 = h_7d213bf6ef;
         let k_753b25e6a9 = h_36b281030b;
         let k_753dd87e0d = h_0e81779363;
         let k_754b13c2af = h_532b717602;
@@ -24413,40 +24567,6 @@ impl<T: Real> Prepared<T> {
         let k_777bc063f0 = h_6de2969e65;
         let k_778caee829 = rocket_mass;
         let k_778fe532e9 = h_0e81779363;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
-        let h_c2f652d351 = h_22132a56ae + h_312ec6b587;
-        let h_7b16bba624 = h_c2f652d351 * ramp_length;
-        let h_545a42c3ce = h_4c9b95d7cc + h_7b16bba624;
-        let h_2548198f35 = h_545a42c3ce * ramp_length;
-        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
-        let h_4d7c90e588 = h_2548198f35 + h_e822b64197;
-        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
-        let h_c3e21d74c5 = h_4d7c90e588 * h_c48218fb3d;
-        let k_779b725cf6 = h_c3e21d74c5;
-        let h_f1419a2437 = T::c(15.0) * ramp_support;
-        let h_cebbb294f3 = h_c0a22ca4b2 * h_f1419a2437;
-        let h_a0605e9e6b = h_4edbfa0719 + h_cebbb294f3;
-        let h_d87ed199d4 = h_a0605e9e6b * ramp_length;
-        let h_649f6221ab = h_d87ed199d4 + h_f0255d407c;
-        let h_9a94c5bcec = h_1f20c48a79 * h_649f6221ab;
-        let k_779b735cf6 = h_9a94c5bcec;
-        let h_24b6c807e5 = h_1c2c68bd0b + h_2b062210a1;
-        let h_f3e20405b5 = h_24b6c807e5 * h_dcda773cf9;
-        let k_779b745cf6 = h_f3e20405b5;
-        let k_779b755cf6 = h_265848e8ff;
-        let h_0b4c008a65 = T::c(65.0) * h_2b062210a1;
-        let h_29dd17bcf4 = h_0b4c008a65 + h_4edbfa0719;
-        let h_fed3ddce10 = h_29dd17bcf4 * ramp_length;
-        let h_11593e98ed = h_682643ecb0 + h_fed3ddce10;
-        let h_6c787a3fb9 = h_11593e98ed * ramp_length;
-        let h_e9f73b9b9a = T::c(-400.0) * h_22a28d3b94;
-        let h_e6d70da159 = h_6c787a3fb9 + h_e9f73b9b9a;
-        let h_4646e4da0f = h_e6d70da159 * ramp_length;
-        let h_7f86975af9 = T::c(128.0) * h_30d903e46d;
-        let h_2fe179ea5a = h_4646e4da0f + h_7f86975af9;
-        let h_6f2696bc9a = h_2fe179ea5a * h_67f13b78c4;
-        let k_779b795cf6 = h_6f2696bc9a;
         let k_77a3129a3b = h_0e81779363;
         let k_77a3e02774 = h_0e81779363;
         let k_77a768a86d = h_21e4471d26;
@@ -24572,8 +24692,6 @@ impl<T: Real> Prepared<T> {
         let k_7988caf5b8 = h_5832317bce;
         let k_79954e5e92 = rocket_mass;
         let k_799a20bbcc = h_1fe9c8964e;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79a2058e6f = h_4f6e71a2e4;
         let k_79a5df69c3 = h_1fe9c8964e;
         let k_79a9bccdfe = h_1fe9c8964e;
@@ -24615,7 +24733,7 @@ impl<T: Real> Prepared<T> {
         let h_4ca12678c0 = h_10abb4c9a9 * h_add84b682f;
         let h_93d4eead5c = T::c(-0.08333333333333333) * h_4ca12678c0;
         let k_7a8fd201c3 = h_93d4eead5c;
-        let k_7a9052a43c = h_50cc29dd68;
+        let k_7a9052a43c = h_a1e810f15a;
         let k_7a951979e6 = h_1fe9c8964e;
         let k_7a95fc9073 = h_1fe9c8964e;
         let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
@@ -24639,7 +24757,6 @@ impl<T: Real> Prepared<T> {
         let h_9157a36841 = T::c(120.0) * h_50af629c46;
         let k_7af3187e76 = h_9157a36841;
         let k_7af5116df6 = h_1fe9c8964e;
-        let h_218fb00c52 = h_d98853e241 + ramp_length;
         let h_b08315cebd = h_218fb00c52 * h_446a32e2b9;
         let k_7b048639cf = h_b08315cebd;
         let k_7b0636679c = h_1fe9c8964e;
@@ -24738,6 +24855,12 @@ impl<T: Real> Prepared<T> {
         let k_7ccdf5a79d = h_4f6e71a2e4;
         let k_7cd3a30538 = h_e440db9e8a;
         let k_7cd86b43a4 = h_1fe9c8964e;
+        let k_7cdf59fe56 = h_cc519a9a86;
+        let k_7cdf5afe56 = h_87d2343fff;
+        let k_7cdf5bfe56 = h_09d502a853;
+        let k_7cdf5cfe56 = h_87d2343fff;
+        let k_7cdf60fe56 = h_e8a528315a;
+        let k_7cdf65fe56 = h_09d502a853;
         let k_7ce58f6050 = rocket_mass;
         let k_7ce937f123 = h_1fe9c8964e;
         let k_7ceb297986 = h_30681fcf3b;
@@ -24766,19 +24889,6 @@ impl<T: Real> Prepared<T> {
         let k_7d3446143a = h_b93f54af2b;
         let h_4e962584ef = T::c(-0.0761904761904762) * h_87b2ae4bb5;
         let k_7d351bc08e = h_4e962584ef;
-        let h_8f8889e9b1 = h_111a4348de * h_c0a22ca4b2;
-        let h_e9fc302677 = h_adebae113e * h_c0a22ca4b2;
-        let h_8d161cb9aa = h_8f8889e9b1 + h_e9fc302677;
-        let h_7ffdab5751 = h_8d161cb9aa * h_e9152c69b9;
-        let k_7d366c1c3b = h_7ffdab5751;
-        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
-        let h_2e8a5e4bb0 = h_603c14f659 * h_e9152c69b9;
-        let k_7d36761c3b = h_2e8a5e4bb0;
-        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
-        let h_9c5df68f66 = h_4010bd9353 + h_ef92869843;
-        let h_5e59d5253d = h_9c5df68f66 * h_ca90ec5e20;
-        let k_7d36771c3b = h_5e59d5253d;
-        let k_7d36791c3b = h_e6997e48ff;
         let h_38f71f9155 = h_398b39123c * h_ed0b351c10;
         let k_7d490d8cc8 = h_38f71f9155;
         let k_7d51887a5e = h_e14fd72b95;
@@ -24844,12 +24954,12 @@ impl<T: Real> Prepared<T> {
         let k_7eacd6e6e9 = h_1fe9c8964e;
         let h_b91803ca8b = h_1266cc0bdc * h_23c00a2b54;
         let k_7ead3f3b56 = h_b91803ca8b;
-        let k_7ead403b56 = h_37ef50dcb4;
+        let k_7ead403b56 = h_d542f11f31;
         let h_27add7c6f2 = h_0f9905731d * h_c06dfab173;
         let k_7ead413b56 = h_27add7c6f2;
         let k_7ead423b56 = h_7b60325d41;
-        let k_7ead463b56 = h_c0a83aec78;
-        let k_7ead4b3b56 = h_3b6ffff8be;
+        let k_7ead463b56 = h_afcac5950b;
+        let k_7ead4b3b56 = h_948d4f9c98;
         let k_7eba679ec6 = h_1fe9c8964e;
         let k_7ebf9890ef = h_36b281030b;
         let h_459ce2692a = h_286beab49a * h_89e613965b;
@@ -24867,8 +24977,73 @@ impl<T: Real> Prepared<T> {
         let k_7ef40fb241 = h_0e81779363;
         let k_7efdf3597b = h_0e81779363;
         let k_7f02517671 = h_9f6c29308b;
+        let h_3effb4c59c = T::c(-192.0) * h_9dcd04426b;
+        let h_85bef5783e = T::c(320.0) * h_1fee1cc90a;
+        let h_09b47000c6 = h_3effb4c59c + h_85bef5783e;
+        let h_d4b0483098 = h_09b47000c6 * h_489487a9e7;
+        let h_92aff347de = h_5c40cb00c0 + h_d4b0483098;
+        let h_6f59053b63 = T::c(-0.0005208333333333333) * h_92aff347de;
+        let k_7f0583be43 = h_6f59053b63;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_26f80a7fa4 = T::c(-1024.0) * h_9dcd04426b;
+        let h_d372fd37a4 = T::c(1792.0) * h_1fee1cc90a;
+        let h_55c81ff712 = h_26f80a7fa4 + h_d372fd37a4;
+        let h_4caa73bc9b = h_55c81ff712 * h_e8369eb713;
+        let h_b75416433f = h_4caa73bc9b + h_a2bd0a40e1;
+        let h_8874c9e514 = T::c(-0.00006975446428571428) * h_b75416433f;
+        let k_7f0585be43 = h_8874c9e514;
+        let h_325b55df73 = T::c(-448.0) * h_9dcd04426b;
+        let h_c56dabcb4f = T::c(768.0) * h_1fee1cc90a;
+        let h_2af9fdff33 = h_325b55df73 + h_c56dabcb4f;
+        let h_3042af07bf = h_2af9fdff33 * h_d24a0eb08c;
+        let h_7e7a71caa0 = h_3042af07bf + h_4f1a6a19ff;
+        let h_05f08ef299 = T::c(-0.00018601190476190475) * h_7e7a71caa0;
+        let k_7f0586be43 = h_05f08ef299;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_db0707016f = h_331504eb6c + h_6d260ed59c;
+        let h_f5415abf09 = T::c(0.025) * h_db0707016f;
+        let k_7f0587be43 = h_f5415abf09;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f148f809f = h_6e328098a7;
         let k_7f153733b2 = h_0e81779363;
+        let h_9259828ee5 = T::c(-10.0) * h_7d8f3a25b9;
+        let k_7f175e21ab = h_9259828ee5;
+        let k_7f176d21ab = h_94edcb2c3f;
         let k_7f1794b8a3 = h_0e81779363;
         let k_7f1a0d68ce = h_7d920b4ce3;
         let k_7f1a1a68ce = h_86422b7cd6;
@@ -24895,16 +25070,17 @@ impl<T: Real> Prepared<T> {
         let k_7f68ae085d = h_0e81779363;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74203e67 = h_9dd44dde0b;
-        let k_7f74213e67 = h_5a14a8f231;
+        let k_7f74213e67 = h_de7834afa7;
         let k_7f74223e67 = h_9dd44dde0b;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7f742f3e67 = h_5a14a8f231;
+        let k_7f742f3e67 = h_de7834afa7;
         let k_7f74cfba83 = h_c57e2a933e;
         let k_7f82c56777 = h_2171beb3de;
         let k_7f82ca6777 = h_ac0fe4e25b;
         let h_918f503a34 = h_6e2b3754d3 * h_84c2bba14a;
         let k_7f82ce6777 = h_918f503a34;
         let h_8a44903d0b = T::c(-5.0) * h_8cf0c3a677;
+        let h_d859ce080d = T::c(3.0) * h_9fd0b682e0;
         let h_dc496eac9d = h_8a44903d0b + h_d859ce080d;
         let h_3a6f1eef02 = h_dc496eac9d * ramp_length;
         let h_4d0dfe79d7 = T::c(5.0) * h_005b7a217a;
@@ -24964,7 +25140,7 @@ impl<T: Real> Prepared<T> {
         let k_808b91aab2 = h_0e81779363;
         let k_808c30bb1e = h_e440db9e8a;
         let k_80902114d4 = rocket_mass;
-        let k_809529e9a0 = h_37a5f6f634;
+        let k_809529e9a0 = h_c0859b6ae6;
         let k_80a2b7072c = rocket_mass;
         let k_80a81ca9df = h_0e81779363;
         let k_80af7adf26 = h_23752f85d2;
@@ -24983,6 +25159,68 @@ impl<T: Real> Prepared<T> {
         let k_80dbd095a5 = h_1fe9c8964e;
         let k_80e1548e51 = h_e13bded230;
         let k_80e395f7fd = h_36b281030b;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_16c2b884f6 = h_331504eb6c + h_f47ab0cf7a;
+        let h_3b73b3b41f = T::c(0.05) * h_16c2b884f6;
+        let k_80e3d4947b = h_3b73b3b41f;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
+        let h_636c3397a0 = T::c(4096.0) * h_5c40cb00c0;
+        let h_aac8af3e52 = T::c(-75000.0) * h_9dcd04426b;
+        let h_e6e6a80de1 = h_0ddc6fd299 + h_aac8af3e52;
+        let h_cb1458a19e = h_489487a9e7 * h_e6e6a80de1;
+        let h_b877ec6888 = h_636c3397a0 + h_cb1458a19e;
+        let h_5818501d74 = T::c(-0.0000021333333333333334) * h_b877ec6888;
+        let k_80e3d8947b = h_5818501d74;
+        let h_0d045083b7 = T::c(-218750.0) * h_9dcd04426b;
+        let h_5730ced62e = h_0d045083b7 + h_29d6fad246;
+        let h_909dd23e64 = h_5730ced62e * h_d24a0eb08c;
+        let h_b82e0fd300 = T::c(8192.0) * h_4f1a6a19ff;
+        let h_10e85dcc96 = h_909dd23e64 + h_b82e0fd300;
+        let h_37d2228817 = T::c(-0.0000006095238095238095) * h_10e85dcc96;
+        let k_80e3d9947b = h_37d2228817;
+        let h_b3b97902db = T::c(-2500000.0) * h_9dcd04426b;
+        let h_444edf2ea0 = h_b3b97902db + h_c0edfd133b;
+        let h_4d5a1a7a7f = h_444edf2ea0 * h_e8369eb713;
+        let h_507dc517e2 = T::c(65536.0) * h_a2bd0a40e1;
+        let h_e24bcc215f = h_4d5a1a7a7f + h_507dc517e2;
+        let h_46dc6e4c1f = T::c(-0.000000045714285714285715) * h_e24bcc215f;
+        let k_80e3da947b = h_46dc6e4c1f;
         let k_80e455c43d = h_c57e2a933e;
         let k_80efca9fbe = h_1fe9c8964e;
         let k_80f38ee679 = h_1fe9c8964e;
@@ -25030,6 +25268,7 @@ impl<T: Real> Prepared<T> {
         let k_81db775869 = h_21e4471d26;
         let k_81de17eaaa = h_1fe9c8964e;
         let k_81e9e71783 = h_0e81779363;
+        let h_d222732a69 = T::c(-18.0) * h_8d11b9362b;
         let k_81f534afe3 = h_d222732a69;
         let k_81ffff7ddf = h_2baffa2e06;
         let k_820775e397 = h_e440db9e8a;
@@ -25040,8 +25279,8 @@ impl<T: Real> Prepared<T> {
         let k_822906c94a = h_c57e2a933e;
         let k_822cbc9cec = h_c57e2a933e;
         let k_824e5a9472 = h_c57e2a933e;
-        let h_d4d10b424c = h_23b597f25b * h_3d6b34ae8f;
-        let k_825030b1c9 = h_d4d10b424c;
+        let h_4085f7387d = h_3d6b34ae8f * h_de3593f48e;
+        let k_825030b1c9 = h_4085f7387d;
         let k_82528a32e8 = rocket_mass;
         let k_82582cfb3f = h_0e81779363;
         let k_82602f7695 = h_303cc2c48f;
@@ -25100,7 +25339,7 @@ impl<T: Real> Prepared<T> {
         let h_cc3ca1ab43 = T::c(-0.05714285714285714) * h_87b2ae4bb5;
         let k_8365c6ed48 = h_cc3ca1ab43;
         let k_83698ad925 = h_0e81779363;
-        let k_836dd461c5 = h_3b6ffff8be;
+        let k_836dd461c5 = h_948d4f9c98;
         let k_83707ffca4 = h_21b536a3ca;
         let h_36281abd82 = h_0b22b51638 * turret_mass;
         let k_837080fca4 = h_36281abd82;
@@ -25151,6 +25390,8 @@ impl<T: Real> Prepared<T> {
         let h_9b50a8ff3b = T::c(0.08333333333333333) * h_264c73b89a;
         let k_845a82b317 = h_9b50a8ff3b;
         let k_846643d74b = h_1fe9c8964e;
+        let h_750ba73915 = T::c(-0.245) * h_48e8c2a728;
+        let k_84666d3855 = h_750ba73915;
         let k_8478706f27 = h_1fe9c8964e;
         let k_847f83b4a2 = rocket_mass;
         let k_84820a0fec = h_0e81779363;
@@ -25185,13 +25426,13 @@ impl<T: Real> Prepared<T> {
         let k_8544ba3c03 = h_6de2969e65;
         let k_854b73253f = h_0e81779363;
         let k_85521fff90 = rocket_mass;
-        let k_85598ba443 = h_37ef50dcb4;
+        let k_85598ba443 = h_d542f11f31;
         let k_855c1a6c8e = h_7c5bb3db6d;
         let k_855ed42bae = rocket_mass;
         let k_856c8728c4 = h_1da98d1ef8;
         let k_856faf3459 = h_97c4b5a00d;
         let k_8571e357fe = h_0e81779363;
-        let k_857522c2a9 = h_a0c9da60ba;
+        let k_857522c2a9 = h_e548b0d09e;
         let k_8591920914 = h_ce4912ce68;
         let k_859a515cf1 = h_4f6e71a2e4;
         let k_859b1f28f9 = h_0e81779363;
@@ -25275,15 +25516,15 @@ impl<T: Real> Prepared<T> {
         let k_86e385a865 = h_3ebd0d1629;
         let k_86e387a865 = h_ffa33ba28f;
         let k_86e60a48b8 = h_1fe9c8964e;
-        let h_7cf36c0b56 = h_1f4e96b936 * h_869ba62d08;
-        let k_86e8ae19f4 = h_7cf36c0b56;
+        let h_5d72e03057 = h_22c59fc456 * h_869ba62d08;
+        let k_86e8ae19f4 = h_5d72e03057;
         let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
         let k_86e8af19f4 = h_3d05241dc9;
         let h_4d6e97ef7f = h_869ba62d08 * h_c94d234342;
         let k_86e8b019f4 = h_4d6e97ef7f;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
-        let k_86e8b219f4 = h_79ad2fc9a5;
+        let h_4fe5860c78 = h_6e2b3754d3 * h_869ba62d08 * h_d16e7331ff;
+        let k_86e8b119f4 = h_4fe5860c78;
+        let k_86e8b219f4 = h_1ff44b8d27;
         let k_86e8b319f4 = h_6cc2161e71;
         let k_86e94d627f = h_e14b49c7c3;
         let k_86eeb002f3 = h_2fd154b1d3;
@@ -25304,11 +25545,12 @@ impl<T: Real> Prepared<T> {
         let k_86f672135b = rocket_mass;
         let k_86fad0d610 = h_6e328098a7;
         let k_86fbcd99c1 = h_6e328098a7;
-        let h_68aa2255b5 = h_078b90c5db * h_7a402b5b5c;
         let h_b8edbb4ed5 = h_111a4348de * h_7a402b5b5c;
-        let h_2cb457408c = h_68aa2255b5 + h_b8edbb4ed5;
-        let h_c9db45be3e = h_2cb457408c * h_398b39123c;
-        let k_86fcfe854e = h_c9db45be3e;
+        let h_fcfc9dc034 = T::c(-11.0) * h_98215528fe;
+        let h_8eeb5e01f6 = h_b8edbb4ed5 + h_fcfc9dc034;
+        let h_f6a1b50532 = h_398b39123c * h_8eeb5e01f6;
+        let k_86fcfe854e = h_f6a1b50532;
+        let k_86fdd069b6 = rocket_mass;
         let k_87054afba6 = h_4f6e71a2e4;
         let k_870574434a = h_0e81779363;
         let k_870ceded5c = h_0e81779363;
@@ -25340,7 +25582,7 @@ impl<T: Real> Prepared<T> {
         let k_878a344019 = h_0e81779363;
         let k_87acb6f732 = h_0e81779363;
         let k_87ad0ee9ab = h_0b87267f0f;
-        let k_87ad419788 = h_d4d10b424c;
+        let k_87ad419788 = h_4085f7387d;
         let k_87bf800117 = rocket_mass;
         let k_87c7cdd441 = h_0e81779363;
         let k_87c88470fb = h_0e81779363;
@@ -25372,21 +25614,18 @@ impl<T: Real> Prepared<T> {
         let k_8858da7c1b = h_0e81779363;
         let k_8858efcabb = h_4f6e71a2e4;
         let k_885e5cecc6 = h_1fe9c8964e;
-        let h_cb7842cffe = T::c(-400.0) * h_50af629c46;
-        let h_328083e08a = h_892c9b640c * h_cb7842cffe;
-        let h_abe8a44f47 = h_315a6c0fac * h_8cf0c3a677;
-        let h_3aad73568a = h_328083e08a + h_abe8a44f47;
-        let h_479d8e9d97 = h_3aad73568a * ramp_support;
-        let h_b91e82a1ab = h_892c9b640c * h_ffff754993;
-        let h_f93edaf86b = h_479d8e9d97 + h_b91e82a1ab;
-        let h_b208393c73 = h_f93edaf86b * ramp_support;
-        let h_b8ac14b733 = T::c(-52.0) * h_646b27687c;
-        let h_efde2da344 = h_b208393c73 + h_b8ac14b733;
-        let h_16068987fc = h_efde2da344 * ramp_support;
-        let h_53ec2e57f9 = h_16068987fc + h_33f9984215;
-        let k_886324fdeb = h_53ec2e57f9;
-        let h_c4d6cb3691 = h_638d85818b * ramp_area_moment;
-        let k_886def8bc6 = h_c4d6cb3691;
+        let h_6a2892bbf5 = T::c(-52.0) * h_84da0362e0;
+        let h_a84172ac02 = T::c(200.0) * h_71c886e4a0 * h_8cf0c3a677;
+        let h_d1a9c4f3ee = T::c(-400.0) * h_50af629c46 * h_892c9b640c;
+        let h_e317d2d197 = h_a84172ac02 + h_d1a9c4f3ee;
+        let h_27f7b89270 = h_e317d2d197 * ramp_support;
+        let h_edeba24efb = T::c(252.0) * h_8e1cfdeafc;
+        let h_6861ec2d03 = h_27f7b89270 + h_edeba24efb;
+        let h_eb2e147c6f = h_6861ec2d03 * ramp_support;
+        let h_8ef9b5a024 = h_6a2892bbf5 + h_eb2e147c6f;
+        let h_83feb0d8fe = h_8ef9b5a024 * ramp_support;
+        let h_0c89c996c2 = h_05fe1f9b6b + h_83feb0d8fe;
+        let k_886324fdeb = h_0c89c996c2;
         let k_886df71680 = h_9e18aa160e;
         let k_88885da81a = h_a8863a77ea;
         let k_888860a81a = h_4558e3704c;
@@ -25464,12 +25703,21 @@ impl<T: Real> Prepared<T> {
         let k_89b36b8357 = h_1fe9c8964e;
         let k_89b627dc80 = h_db941e9a01;
         let k_89b850a503 = rocket_mass;
-        let k_89bc7d9c96 = h_20e3966df1;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba8dd26c = h_c22c1f3f3a;
+        let k_89ba8ed26c = h_403ee1e978;
+        let k_89ba8fd26c = h_76be1f450b;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89bc7d9c96 = h_06081bf64c;
         let k_89bd0d6a57 = h_ce967f200c;
         let k_89d270c92f = h_6881798312;
         let k_89dd18f2ce = h_1fe9c8964e;
         let k_89de4e775d = rocket_mass;
         let k_89e053e086 = h_81e39f6e30;
+        let k_89e08ed4ee = h_5ee1b0c47d;
         let k_89e426098c = h_1fe9c8964e;
         let k_89e624234f = rocket_mass;
         let k_89ef25d351 = h_c51b06fcd5;
@@ -25481,19 +25729,6 @@ impl<T: Real> Prepared<T> {
         let k_8a0ec0f2de = h_e2d798002a;
         let k_8a0f81b9c2 = h_0e81779363;
         let k_8a1953143e = h_c57e2a933e;
-        let h_5ea00b40f5 = h_1fe61274c2 + h_e3dc6cf9b6;
-        let h_2c7dc6333c = h_446a32e2b9 * h_5ea00b40f5;
-        let k_8a3ece6f2b = h_2c7dc6333c;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
-        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
-        let k_8a3ed46f2b = h_1bc239774f;
-        let h_7d4833fa55 = h_1fe61274c2 + h_5ee43fae43;
-        let h_22a9649490 = h_7d4833fa55 * h_c5fef3dd1e;
-        let k_8a3ed56f2b = h_22a9649490;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a4db29350 = h_7e2b8bbce4;
         let k_8a5261018f = rocket_mass;
         let k_8a54efe461 = h_e440db9e8a;
@@ -25530,9 +25765,8 @@ impl<T: Real> Prepared<T> {
         let h_e4e400074a = h_3133b7405f * h_a09ea164a6;
         let k_8aff880474 = h_e4e400074a;
         let k_8b0ab817fe = h_47cdd5f329;
-        let h_f35116e773 = T::c(4.0) * h_ca7438a34b;
-        let h_71ab5e3893 = h_8848f41800 * h_f35116e773;
-        let k_8b0c54fb19 = h_71ab5e3893;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_8b0c54fb19 = h_8626064983;
         let k_8b1aafea65 = h_bcaa8d1793;
         let k_8b1bd1cae7 = h_8ddbdcc1b5;
         let k_8b1e4a538e = h_143c4df0b0;
@@ -25548,8 +25782,8 @@ impl<T: Real> Prepared<T> {
         let k_8b334c4892 = h_999ef8c39d;
         let h_6dcc6608a2 = T::c(-1.5) * h_6b2b0b1f89 * h_e283b5818b;
         let k_8b334d4892 = h_6dcc6608a2;
-        let h_5e39d18e39 = h_1f4dd85d9e * h_69f5aeaa97;
-        let k_8b33524892 = h_5e39d18e39;
+        let h_9c0ee395d2 = h_ba0022b1af * ramp_support;
+        let k_8b33524892 = h_9c0ee395d2;
         let k_8b405f06eb = h_0e81779363;
         let k_8b476cc57d = rocket_mass;
         let k_8b490b5bfe = h_1fe9c8964e;
@@ -25567,6 +25801,70 @@ impl<T: Real> Prepared<T> {
         let k_8b7f13b09f = h_806a0944a5;
         let k_8b8218a244 = h_21e4471d26;
         let k_8b82cda309 = h_655522c110;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_3202fea576 = T::c(531441.0) * h_5c40cb00c0;
+        let h_c81b1461e9 = T::c(-5400000.0) * h_9dcd04426b;
+        let h_8d97aa90d8 = h_c81b1461e9 + h_f7dff20607;
+        let h_c00515edf6 = h_489487a9e7 * h_8d97aa90d8;
+        let h_0cc07909a3 = h_3202fea576 + h_c00515edf6;
+        let h_616a403f1a = T::c(-0.000000033333333333333334) * h_0cc07909a3;
+        let k_8b84c4cba2 = h_616a403f1a;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
+        let h_34816458cf = T::c(43046721.0) * h_a2bd0a40e1;
+        let h_de92d8e6ad = T::c(-720000000.0) * h_9dcd04426b;
+        let h_3924123797 = h_a2583d316b + h_de92d8e6ad;
+        let h_83e60192f7 = h_3924123797 * h_e8369eb713;
+        let h_376e2f11e6 = h_34816458cf + h_83e60192f7;
+        let h_da5a8d98d8 = T::c(-0.00000000017857142857142858) * h_376e2f11e6;
+        let k_8b84c6cba2 = h_da5a8d98d8;
+        let h_c4d7bf3344 = T::c(-21000000.0) * h_9dcd04426b;
+        let h_d7a1322a9f = h_1a1f4eb90a + h_c4d7bf3344;
+        let h_b9f8e395b1 = h_d24a0eb08c * h_d7a1322a9f;
+        let h_e355f5c428 = T::c(1594323.0) * h_4f1a6a19ff;
+        let h_f30bea377b = h_b9f8e395b1 + h_e355f5c428;
+        let h_471c1c145f = T::c(-0.000000007142857142857143) * h_f30bea377b;
+        let k_8b84c7cba2 = h_471c1c145f;
         let k_8b84ca3749 = pivot_x;
         let k_8b9038d1ad = h_21e4471d26;
         let k_8ba04b08bc = h_c57e2a933e;
@@ -25576,6 +25874,7 @@ impl<T: Real> Prepared<T> {
         let k_8bc3db86c4 = h_e0dc533c25;
         let k_8bd35f9915 = h_4f6e71a2e4;
         let k_8bdd93e3f3 = h_1fe9c8964e;
+        let k_8be0534905 = rocket_mass;
         let k_8be585870e = h_f32cd54148;
         let k_8be96bdf14 = rocket_mass;
         let h_8df2df7aee = h_51c11b3724 + h_5a507b23d5;
@@ -25620,6 +25919,7 @@ impl<T: Real> Prepared<T> {
         let h_e2812cc108 = h_a9eb898035 + h_cc4c03d7eb;
         let h_9969a91b05 = h_6a3524fce2 * h_e2812cc108;
         let k_8bf8cd873e = h_9969a91b05;
+        let h_bd0ae0df36 = T::c(245.0) * ramp_support;
         let h_4ca66f9752 = h_3d02ad786b + h_bd0ae0df36;
         let h_1559037dbe = h_4ca66f9752 * ramp_length;
         let h_808f6d517b = T::c(804.0) * h_77c8e3be9f;
@@ -25635,42 +25935,6 @@ impl<T: Real> Prepared<T> {
         let h_69552ad322 = T::c(0.03333333333333333) * ramp_mass_per_length;
         let k_8c12f52af7 = h_69552ad322;
         let k_8c14595f56 = rocket_mass;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
-        let h_5731141881 = h_2b062210a1 + h_94980d6351;
-        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
-        let k_8c15717270 = h_88f406b02e;
-        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
-        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
-        let k_8c15727270 = h_f9f9c78b2e;
-        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
-        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
-        let h_e390a7d41c = h_24d8bded12 * ramp_length;
-        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
-        let h_572ff5d84b = h_df0c55c495 * ramp_length;
-        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
-        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
-        let k_8c15737270 = h_282bc67809;
-        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
-        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
-        let h_d9eb9e94ca = h_09d86e9fd8 + h_f0255d407c;
-        let h_167a74ccbc = h_1f20c48a79 * h_d9eb9e94ca;
-        let k_8c15747270 = h_167a74ccbc;
-        let h_4e6c1ea086 = T::c(-180.0) * h_edcf68b115;
-        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
-        let h_923dabb7ed = h_8ff61f8f38 * h_c0a22ca4b2;
-        let h_b44e719a67 = h_17c93b307d + h_923dabb7ed;
-        let h_ab40ea8ded = h_b44e719a67 * ramp_length;
-        let h_19330b7a2c = h_4e6c1ea086 + h_ab40ea8ded;
-        let h_2802f8b934 = h_19330b7a2c * ramp_length;
-        let h_857c84d0de = T::c(-112.0) * h_22a28d3b94;
-        let h_e189bc1441 = h_2802f8b934 + h_857c84d0de;
-        let h_f1dac657a2 = h_e189bc1441 * ramp_length;
-        let h_dccbf4e46d = h_7f86975af9 + h_f1dac657a2;
-        let h_8a2f2579b0 = h_67f13b78c4 * h_dccbf4e46d;
-        let k_8c15767270 = h_8a2f2579b0;
         let k_8c1870f1b6 = h_81e39f6e30;
         let k_8c2028f00f = h_aa2ab089c3;
         let k_8c34c88e4a = h_aa8d9a0527;
@@ -25706,7 +25970,116 @@ impl<T: Real> Prepared<T> {
         let k_8cbfbe2962 = h_e440db9e8a;
         let k_8cc115a0e6 = h_0e81779363;
         let k_8cd81fdc15 = h_303cc2c48f;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d3b12b = h_87d2343fff;
+        let k_8cd9d4b12b = h_09d502a853;
+        let k_8cd9d8b12b = h_cc519a9a86;
+        let k_8cd9ddb12b = h_87d2343fff;
         let k_8ce98c8a5d = h_fc69cb6b99;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_e07c9b1347 = T::c(108.0) * h_815b3cd6b2;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_2cf8a91ec8 = T::c(-2062.0) * h_9dcd04426b;
+        let h_c155613381 = T::c(1507.0) * h_1fee1cc90a;
+        let h_59ec4297f6 = h_2cf8a91ec8 + h_c155613381;
+        let h_b1c475637e = h_59ec4297f6 * ramp_length;
+        let h_b5e32e751c = h_2868ea5a1f + h_b1c475637e;
+        let h_6758cb0e40 = h_b5e32e751c * ramp_length;
+        let h_a4e6001ee6 = h_03a2eafcc8 + h_6758cb0e40;
+        let h_3e85eb14f2 = h_a4e6001ee6 * ramp_length;
+        let h_78e3007701 = T::c(180.0) * h_651ec603d0;
+        let h_cc2e29757b = h_3e85eb14f2 + h_78e3007701;
+        let h_fe48ad756e = h_cc2e29757b * ramp_length;
+        let h_84d87c0eb1 = h_e07c9b1347 + h_fe48ad756e;
+        let h_90518eebe9 = h_84d87c0eb1 * ramp_length;
+        let h_46183dff1f = h_11b3b8fe61 + h_90518eebe9;
+        let h_2c081a9073 = T::c(-0.0000576) * h_46183dff1f;
+        let k_8ceaa62d24 = h_2c081a9073;
+        let h_9afc5ed3bf = T::c(560.0) * h_29f88c6087;
+        let h_36a87829ce = T::c(9264.0) * h_1fee1cc90a;
+        let h_aee912131d = T::c(-12103.0) * h_9dcd04426b;
+        let h_f3d0bb9d31 = h_36a87829ce + h_aee912131d;
+        let h_9349da2fdf = h_f3d0bb9d31 * ramp_length;
+        let h_c94154d23d = T::c(224.0) * h_b04482ee9e;
+        let h_da0fa9fbbe = h_9349da2fdf + h_c94154d23d;
+        let h_d95a90463c = h_da0fa9fbbe * ramp_length;
+        let h_97f748b927 = h_9afc5ed3bf + h_d95a90463c;
+        let h_9272fea8c2 = h_97f748b927 * ramp_length;
+        let h_c54dfaaec3 = T::c(840.0) * h_651ec603d0;
+        let h_8dddaec7f2 = h_9272fea8c2 + h_c54dfaaec3;
+        let h_1b964396c5 = h_8dddaec7f2 * ramp_length;
+        let h_fa0876ce39 = T::c(756.0) * h_815b3cd6b2;
+        let h_82dc8ca6ab = h_1b964396c5 + h_fa0876ce39;
+        let h_924da966b4 = h_82dc8ca6ab * ramp_length;
+        let h_b6831a95a8 = T::c(378.0) * h_5c40cb00c0;
+        let h_2ab52a848d = h_924da966b4 + h_b6831a95a8;
+        let h_cbea1dbe4f = h_2ab52a848d * ramp_length;
+        let h_18d4dca7b5 = h_b2751d91f1 + h_cbea1dbe4f;
+        let h_00e4e0f64b = T::c(-0.00000822857142857143) * h_18d4dca7b5;
+        let k_8ceaa72d24 = h_00e4e0f64b;
+        let h_437f942a47 = T::c(3888.0) * h_4f1a6a19ff;
+        let h_02fbb26449 = T::c(12096.0) * h_815b3cd6b2;
+        let h_2a6c12ef78 = T::c(10080.0) * h_651ec603d0;
+        let h_5a333d99a4 = T::c(5376.0) * h_29f88c6087;
+        let h_68de34478c = T::c(1792.0) * h_b04482ee9e;
+        let h_d77573810e = T::c(164959.0) * h_1fee1cc90a;
+        let h_fb49070fb5 = T::c(-207992.0) * h_9dcd04426b;
+        let h_4fc218e8da = h_d77573810e + h_fb49070fb5;
+        let h_e778288db3 = h_4fc218e8da * ramp_length;
+        let h_6693b3539c = h_68de34478c + h_e778288db3;
+        let h_5d7a046e13 = h_6693b3539c * ramp_length;
+        let h_f3fdcb34ec = h_5a333d99a4 + h_5d7a046e13;
+        let h_8d2ea01f76 = h_f3fdcb34ec * ramp_length;
+        let h_ea954c5c5f = h_2a6c12ef78 + h_8d2ea01f76;
+        let h_bbdbb254d0 = h_ea954c5c5f * ramp_length;
+        let h_22724fd2e9 = h_02fbb26449 + h_bbdbb254d0;
+        let h_13f6184b08 = h_22724fd2e9 * ramp_length;
+        let h_e7f3b5da37 = T::c(9072.0) * h_5c40cb00c0;
+        let h_1d66fcfb3a = h_13f6184b08 + h_e7f3b5da37;
+        let h_9af7b72cb2 = h_1d66fcfb3a * ramp_length;
+        let h_00a557193d = h_437f942a47 + h_9af7b72cb2;
+        let h_4da3dfdb21 = h_00a557193d * ramp_length;
+        let h_7e53ae65af = h_4da3dfdb21 + h_ad04d8d493;
+        let h_1e1b48b159 = T::c(-0.00000041142857142857144) * h_7e53ae65af;
+        let k_8ceaa82d24 = h_1e1b48b159;
         let k_8cee14e253 = h_0e81779363;
         let k_8cf8584ac3 = h_0e81779363;
         let k_8cfcba4c9e = h_1fe9c8964e;
@@ -25838,8 +26211,8 @@ impl<T: Real> Prepared<T> {
         let k_8ed194f835 = h_0e81779363;
         let k_8ed5a64fc0 = rocket_mass;
         let k_8ed8821277 = h_1fe9c8964e;
-        let h_d2a4c67540 = h_6688aaaf73 * h_9fbc8db05c;
-        let k_8eda361751 = h_d2a4c67540;
+        let h_7a19fa854d = h_0ca8f4d347 * h_9fbc8db05c;
+        let k_8eda361751 = h_7a19fa854d;
         let k_8ede3f063b = h_1fe9c8964e;
         let k_8ee6546cbd = h_c57e2a933e;
         let k_8ee82f2a57 = h_e440db9e8a;
@@ -26058,10 +26431,10 @@ impl<T: Real> Prepared<T> {
         let k_922a24a5bc = h_c57e2a933e;
         let k_92302cf3ed = h_1fe9c8964e;
         let k_923327695d = h_8ddbdcc1b5;
-        let k_923a6a2ab6 = h_37ef50dcb4;
+        let k_923a6a2ab6 = h_d542f11f31;
         let k_923a6f2ab6 = h_e9749bbabc;
         let k_923a732ab6 = h_e815a9d4b0;
-        let k_923a742ab6 = h_37ef50dcb4;
+        let k_923a742ab6 = h_d542f11f31;
         let k_923a752ab6 = h_e815a9d4b0;
         let k_923a762ab6 = h_7e0c3383e6;
         let k_923d0028a2 = h_1fe9c8964e;
@@ -26074,6 +26447,7 @@ impl<T: Real> Prepared<T> {
         let k_924eb336c1 = rocket_mass;
         let k_9250be7cb2 = h_be6940a1c1;
         let h_0ff00f4e4f = T::c(-12.0) * ramp_support;
+        let h_d325d29d3f = T::c(-25.0) * ramp_length;
         let h_dae347856c = h_0ff00f4e4f + h_d325d29d3f;
         let h_6375d1d9b4 = h_dae347856c * ramp_length;
         let h_a04741fee7 = h_6375d1d9b4 + h_a46c279bd9;
@@ -26089,38 +26463,6 @@ impl<T: Real> Prepared<T> {
         let h_e8b62cbb0c = T::c(-9.5) * h_4a62741d6a;
         let k_926234ac4d = h_e8b62cbb0c;
         let k_927d2f0c0e = h_1fe9c8964e;
-        let h_7ea2e79040 = T::c(-432.0) * h_22a28d3b94;
-        let h_730936755c = T::c(270.0) * h_edcf68b115;
-        let h_02caa36f42 = T::c(64.0) * h_2b062210a1;
-        let h_effbc4c96c = h_a879b12cca * h_c0a22ca4b2;
-        let h_5f4a841288 = h_02caa36f42 + h_effbc4c96c;
-        let h_c78f42fe87 = h_5f4a841288 * ramp_length;
-        let h_36145bbb35 = h_730936755c + h_c78f42fe87;
-        let h_8e4a4207eb = h_36145bbb35 * ramp_length;
-        let h_99dd50b4ba = h_7ea2e79040 + h_8e4a4207eb;
-        let h_56605a7a7c = h_99dd50b4ba * ramp_length;
-        let h_c745f8b154 = h_2a4976e381 + h_56605a7a7c;
-        let h_16b1acc288 = h_67f13b78c4 * h_c745f8b154;
-        let k_927f99d8d6 = h_16b1acc288;
-        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
-        let h_163b0b8d17 = h_3274fd6670 + h_d3828288f7;
-        let h_714f1800e9 = h_163b0b8d17 * ramp_length;
-        let h_dff02a9fc8 = h_714f1800e9 + h_aa16389be5;
-        let h_1c5039fa65 = h_1f9a5055c7 * h_dff02a9fc8;
-        let k_927f9ad8d6 = h_1c5039fa65;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_af13d2ac37 = h_a10693e8be + h_b1dc79cb81;
-        let h_63fa618553 = h_af13d2ac37 * ramp_length;
-        let h_2c5204d611 = h_63fa618553 + h_f3269946ab;
-        let h_b2d3036bd6 = h_1f9a5055c7 * h_2c5204d611;
-        let k_927f9bd8d6 = h_b2d3036bd6;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
-        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
-        let k_927f9dd8d6 = h_b91bf46b87;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_928701296c = h_1fe9c8964e;
         let k_928dec0cf9 = h_e13bded230;
         let k_928f4ea967 = h_581f18641f;
@@ -26135,8 +26477,7 @@ impl<T: Real> Prepared<T> {
         let k_92bfe0ec4e = h_0e81779363;
         let k_92c809a486 = h_6cc125b4a6;
         let k_92d84f8ed5 = h_4d8cd32271;
-        let h_0173152e12 = T::c(-2.0) * h_50ff316469;
-        let k_92e5cab0d5 = h_0173152e12;
+        let k_92e5cab0d5 = h_970a600c21;
         let k_92e758c094 = h_65d5e89428;
         let k_92ef11e54e = h_0e81779363;
         let k_92f04f66a3 = h_8ddbdcc1b5;
@@ -26144,12 +26485,12 @@ impl<T: Real> Prepared<T> {
         let k_92fcada1c0 = rocket_mass;
         let k_93009ee8cb = h_1da98d1ef8;
         let k_93039ce287 = h_0e81779363;
-        let h_753234bce5 = h_3bd3b66b4b * h_a6ac2f6747;
-        let k_930f9c1336 = h_753234bce5;
+        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
+        let k_930f9c1336 = h_a1fbe22785;
         let h_a4c05213a4 = h_22d91111fa * h_c06dfab173;
         let k_930f9f1336 = h_a4c05213a4;
         let k_930fa01336 = h_7406ae4b08;
-        let k_930fa11336 = h_e59d76c20d;
+        let k_930fa11336 = h_67744d1280;
         let k_930fa21336 = h_fad6502021;
         let k_930fa51336 = h_9bb1f3b8b7;
         let k_9316cb8268 = h_1fe9c8964e;
@@ -26168,6 +26509,11 @@ impl<T: Real> Prepared<T> {
         let k_937889bb46 = h_1fe9c8964e;
         let k_9379f032b5 = h_47cdd5f329;
         let k_9385deea94 = h_0e81779363;
+        let h_30b0b84528 = h_1df1b8998a + h_655e6bd8a4;
+        let h_7ed9a97eb8 = h_30b0b84528 * ramp_length;
+        let h_192208bc4c = h_7ed9a97eb8 + h_cb93ce21c4;
+        let h_51cbc75273 = T::c(-0.02) * h_192208bc4c;
+        let k_938ba61b6c = h_51cbc75273;
         let k_9396168fc2 = h_ad7f739805;
         let k_9397d4680b = h_1fe9c8964e;
         let k_93985f6182 = h_4f6e71a2e4;
@@ -26178,6 +26524,8 @@ impl<T: Real> Prepared<T> {
         let k_939d8a589a = h_c57e2a933e;
         let k_93a65915ca = h_4f6e71a2e4;
         let k_93a714c05b = h_1fe9c8964e;
+        let h_ec42dc22f4 = T::c(-0.18) * h_48e8c2a728;
+        let k_93a7ce10ce = h_ec42dc22f4;
         let k_93b0e99ee3 = h_c57e2a933e;
         let k_93b4cc4d00 = h_1fe9c8964e;
         let k_93bdd955cb = h_0e81779363;
@@ -26189,7 +26537,7 @@ impl<T: Real> Prepared<T> {
         let k_93e8346d40 = h_4f6e71a2e4;
         let k_93e961a44b = h_7b60325d41;
         let k_93f0539038 = rocket_mass;
-        let k_93feada2be = h_a068e12bd2;
+        let k_93feada2be = h_117a6481ad;
         let k_9401208d02 = h_0e81779363;
         let k_940243d68a = h_6b1c94d23d;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
@@ -26265,11 +26613,12 @@ impl<T: Real> Prepared<T> {
         let k_952f915cd8 = h_0e81779363;
         let k_9532c0ff59 = h_21e4471d26;
         let k_95330138b6 = h_e440db9e8a;
+        let k_95393338ad = h_35ac32db74;
         let k_953da1beca = h_58606b6869;
-        let h_6e59dc1199 = h_a2c1ecc6d4 * h_c0a22ca4b2 * h_eda61e6660;
-        let k_95477a155b = h_6e59dc1199;
+        let h_8901d38812 = h_adab281dc0 * h_b9cda87c02;
+        let k_95477a155b = h_8901d38812;
         let k_95477b155b = h_0f5ce05147;
-        let k_95477c155b = h_6e59dc1199;
+        let k_95477c155b = h_8901d38812;
         let k_95477d155b = h_0f5ce05147;
         let h_51047234fc = T::c(4.0) * h_6470360c92;
         let h_f78880a7df = T::c(5.0) * h_5a70fe5dde;
@@ -26278,7 +26627,7 @@ impl<T: Real> Prepared<T> {
         let h_f21435e29b = h_12e32dc9ae * h_8d11b9362b;
         let h_edce6fcf46 = h_260338cd1d * h_f21435e29b;
         let k_95477e155b = h_edce6fcf46;
-        let k_95477f155b = h_9895c7f899;
+        let k_95477f155b = h_83707c6a2d;
         let k_9547d48ded = h_80b72638cd;
         let k_954c65346a = h_0e81779363;
         let k_9551fdc2a8 = h_30681fcf3b;
@@ -26289,9 +26638,10 @@ impl<T: Real> Prepared<T> {
         let k_956b2fce2c = h_14bd3e67c9;
         let k_9571875759 = h_36b281030b;
         let k_9571b776c4 = h_0e81779363;
+        let k_957a1a04ac = h_7d8b9a1c44;
         let k_957b5096cd = h_0e81779363;
         let k_957d9e0a5a = h_8ddbdcc1b5;
-        let k_957f3a61cf = h_50cc29dd68;
+        let k_957f3a61cf = h_a1e810f15a;
         let k_9581263e09 = h_6e328098a7;
         let k_95831eab16 = h_c57e2a933e;
         let k_9585d5aae7 = rocket_mass;
@@ -26312,23 +26662,11 @@ impl<T: Real> Prepared<T> {
         let k_95a2ce338e = h_4f6e71a2e4;
         let k_95a6fcf20a = h_1fe9c8964e;
         let k_95a811e614 = h_6a9d9c6a48;
-        let h_81bb387acb = h_c0a22ca4b2 * h_ca2e8ace27;
-        let h_fd2c3500f3 = h_81bb387acb + h_ef92869843;
-        let h_1af27e91f8 = T::c(18.0) * h_50af629c46 * h_fd2c3500f3;
-        let k_95b1c62ee3 = h_1af27e91f8;
-        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
-        let h_cec025856f = h_473a416d93 + h_5bb4151497;
-        let h_85de12a45d = h_cec025856f * h_e3a831c400;
-        let k_95b1c72ee3 = h_85de12a45d;
-        let k_95b1c82ee3 = h_62ae1d8637;
-        let h_a12320be8e = h_74f5341c9a * h_c0a22ca4b2;
-        let h_bde790b5e1 = h_a12320be8e + h_e9fc302677;
-        let h_4c3a8b95ca = T::c(-18.0) * h_50af629c46 * h_bde790b5e1;
-        let k_95b1cd2ee3 = h_4c3a8b95ca;
         let k_95b6ff9058 = h_db941e9a01;
         let k_95c383a4d6 = rocket_mass;
         let k_95c7d497b5 = h_21e4471d26;
         let k_95d074cd87 = h_6916684d27;
+        let k_95d825ad17 = h_1fe9c8964e;
         let k_95f19b9157 = h_1fe9c8964e;
         let k_95f44aef93 = h_68e780515a;
         let k_95fed0591d = rocket_mass;
@@ -26345,6 +26683,7 @@ impl<T: Real> Prepared<T> {
         let k_963502e527 = h_bf42b846d7;
         let k_96372f1c06 = h_1fe9c8964e;
         let k_963d35c30c = h_c57e2a933e;
+        let k_9640d64b0d = rocket_mass;
         let k_965699230b = h_0e81779363;
         let k_9659f6859d = h_a78c525189;
         let k_965c659d9a = h_1fe9c8964e;
@@ -26407,12 +26746,6 @@ impl<T: Real> Prepared<T> {
         let k_97263796bd = h_4c036e6999;
         let k_97264096bd = h_9fd4b2ca3a;
         let k_9740d2eb90 = h_2adb351faf;
-        let k_97445e025b = h_6e1cb4f930;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_974469025b = h_290d713905;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_7894a566b0;
         let k_9744935789 = h_d64da6613e;
         let k_974bb3a085 = h_0e81779363;
         let k_9757e6d817 = h_14bd3e67c9;
@@ -26422,6 +26755,7 @@ impl<T: Real> Prepared<T> {
         let h_5ec6ecad81 = h_5efc5c01d8 * h_c5757def33;
         let k_977c51a490 = h_5ec6ecad81;
         let k_9783837923 = h_0e81779363;
+        let k_9795238b7d = h_1fe9c8964e;
         let k_979e4c345d = h_0e81779363;
         let k_97a71b1af2 = h_0e81779363;
         let k_97acd552e4 = h_bca96e44b7;
@@ -26457,8 +26791,8 @@ impl<T: Real> Prepared<T> {
         let k_98334b8645 = h_c57e2a933e;
         let k_9841b5bf4c = h_0e81779363;
         let k_98474c98ab = h_c57e2a933e;
-        let h_9891b18095 = h_2cb457408c * h_73c30a36ab;
-        let k_98515dd1a5 = h_9891b18095;
+        let h_c86c10ad54 = h_73c30a36ab * h_8eeb5e01f6;
+        let k_98515dd1a5 = h_c86c10ad54;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let k_985d83723f = h_0e81779363;
         let k_985ecf69a9 = h_e440db9e8a;
@@ -26468,11 +26802,31 @@ impl<T: Real> Prepared<T> {
         let k_986fdf9086 = h_6a69e8845b;
         let k_987cc7cae7 = h_1da98d1ef8;
         let k_98821c8c63 = h_1229c2313f;
+        let h_13654b963a = h_2dc471b366 * h_d24a0eb08c;
+        let k_9892c56f03 = h_13654b963a;
+        let h_df569385c1 = T::c(-0.14285714285714285) * h_e8369eb713
+            * ramp_mass_per_length;
+        let k_9892c66f03 = h_df569385c1;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let h_01b161158a = T::c(-0.2) * h_489487a9e7 * ramp_mass_per_length;
+        let k_9892c86f03 = h_01b161158a;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_896b931fa2 = h_dcc9016816 * h_f29c47842f;
+        let k_9892ca6f03 = h_896b931fa2;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
         let k_9898dfcbd5 = h_0e81779363;
         let k_989e015d5f = h_1fe9c8964e;
         let k_98ae95fd7e = h_36b281030b;
         let k_98b68e75ce = h_82d2f1ac64;
         let k_98b8276733 = h_1fe9c8964e;
+        let h_7573abd422 = T::c(-60.0) * h_af693278f2;
+        let h_c5cc86b21b = h_7573abd422 + h_7b5e21f58f;
+        let h_94d1a2bd6e = h_c5cc86b21b * ramp_length;
+        let h_f6b275872b = h_0af3d2827d + h_94d1a2bd6e;
+        let h_68d0dd1513 = T::c(-0.005) * h_f6b275872b;
+        let k_98b956d6ed = h_68d0dd1513;
         let k_98c32c2716 = h_0e81779363;
         let k_98c9fdcf77 = h_c57e2a933e;
         let k_98cf0d0af2 = h_9e77c3aef0;
@@ -26496,6 +26850,111 @@ impl<T: Real> Prepared<T> {
         let k_99322de40e = h_0e81779363;
         let k_994e085200 = h_0e81779363;
         let k_995099bbb3 = h_36b281030b;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_06806ba481 = T::c(240.0) * h_651ec603d0;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_2b105c571a = T::c(7221.0) * h_1fee1cc90a;
+        let h_72579aafbe = T::c(-12606.0) * h_9dcd04426b;
+        let h_e391ba644e = h_2b105c571a + h_72579aafbe;
+        let h_b59eae34f7 = h_e391ba644e * ramp_length;
+        let h_e34b250475 = h_42c8099a43 + h_b59eae34f7;
+        let h_3aeec057dd = h_e34b250475 * ramp_length;
+        let h_524c07d090 = T::c(1280.0) * h_29f88c6087;
+        let h_e4d67faae2 = h_3aeec057dd + h_524c07d090;
+        let h_b93a0b8b50 = h_e4d67faae2 * ramp_length;
+        let h_4f23aabb47 = h_06806ba481 + h_b93a0b8b50;
+        let h_97f6fc4d14 = h_4f23aabb47 * ramp_length;
+        let h_17e3a160be = h_0a4996504b + h_97f6fc4d14;
+        let h_706552f3f5 = h_17e3a160be * ramp_length;
+        let h_d70c8db257 = h_5c40cb00c0 + h_706552f3f5;
+        let h_40ca68d71f = T::c(-0.0000021333333333333334) * h_d70c8db257;
+        let k_995864fa53 = h_40ca68d71f;
+        let h_b703c027f4 = T::c(336.0) * h_815b3cd6b2;
+        let h_987e1ee031 = T::c(21504.0) * h_b04482ee9e;
+        let h_25fa02768c = T::c(-80703.0) * h_9dcd04426b;
+        let h_9fb658ea47 = T::c(47634.0) * h_1fee1cc90a;
+        let h_554a21436f = h_25fa02768c + h_9fb658ea47;
+        let h_db4acaaa3a = h_554a21436f * ramp_length;
+        let h_c75a599d3f = h_987e1ee031 + h_db4acaaa3a;
+        let h_4d92d33119 = h_c75a599d3f * ramp_length;
+        let h_e4f13e555b = T::c(8960.0) * h_29f88c6087;
+        let h_6ad422f744 = h_4d92d33119 + h_e4f13e555b;
+        let h_40641aa7c6 = h_6ad422f744 * ramp_length;
+        let h_eb1b191a3b = T::c(2240.0) * h_651ec603d0;
+        let h_a93d29c059 = h_40641aa7c6 + h_eb1b191a3b;
+        let h_e3949f371d = h_a93d29c059 * ramp_length;
+        let h_8c77708a6b = h_b703c027f4 + h_e3949f371d;
+        let h_5b51f25455 = h_8c77708a6b * ramp_length;
+        let h_4f7dd944a2 = h_2aabee1475 + h_5b51f25455;
+        let h_15ec49122b = h_4f7dd944a2 * ramp_length;
+        let h_26cfc02d5f = h_15ec49122b + h_4f1a6a19ff;
+        let h_0f77311ba6 = T::c(-0.00000030476190476190477) * h_26cfc02d5f;
+        let k_995865fa53 = h_0f77311ba6;
+        let h_1f234e6853 = T::c(3584.0) * h_815b3cd6b2;
+        let h_6aebd6d078 = T::c(17920.0) * h_651ec603d0;
+        let h_46bb511fd7 = T::c(114688.0) * h_b04482ee9e;
+        let h_3648368e3d = T::c(-493928.0) * h_9dcd04426b;
+        let h_ed18812a55 = T::c(299911.0) * h_1fee1cc90a;
+        let h_0ea8425f38 = h_3648368e3d + h_ed18812a55;
+        let h_cfddec586c = h_0ea8425f38 * ramp_length;
+        let h_f18376e232 = h_46bb511fd7 + h_cfddec586c;
+        let h_3de7f35c4f = h_f18376e232 * ramp_length;
+        let h_e41ce5a8a8 = T::c(57344.0) * h_29f88c6087;
+        let h_dfc2d34552 = h_3de7f35c4f + h_e41ce5a8a8;
+        let h_a1108faee8 = h_dfc2d34552 * ramp_length;
+        let h_29825b285e = h_6aebd6d078 + h_a1108faee8;
+        let h_5980dff998 = h_29825b285e * ramp_length;
+        let h_0d4fe2c6fe = h_1f234e6853 + h_5980dff998;
+        let h_c95f8b09ff = h_0d4fe2c6fe * ramp_length;
+        let h_e5ce53e4ac = T::c(448.0) * h_5c40cb00c0;
+        let h_a5a7a60ef7 = h_c95f8b09ff + h_e5ce53e4ac;
+        let h_377d75ef12 = h_a5a7a60ef7 * ramp_length;
+        let h_698de0dcac = h_377d75ef12 + h_699b66d2ab;
+        let h_da88054af7 = h_698de0dcac * ramp_length;
+        let h_973a42a79f = h_a2bd0a40e1 + h_da88054af7;
+        let h_793e0b2fb6 = T::c(-0.000000045714285714285715) * h_973a42a79f;
+        let k_995866fa53 = h_793e0b2fb6;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_995de0225c = h_8ddbdcc1b5;
         let k_995f55bdc9 = h_c57e2a933e;
         let k_9962ff899a = h_0e81779363;
@@ -26519,7 +26978,7 @@ impl<T: Real> Prepared<T> {
         let k_99c8335493 = h_1fe9c8964e;
         let k_99cd308eac = h_0e81779363;
         let k_99ce030f46 = h_0e81779363;
-        let k_99ce8451ee = h_bae5126e10;
+        let k_99ce8451ee = h_959d1c984d;
         let k_99dc4b3f35 = h_fc69cb6b99;
         let k_99e3ae6a4d = h_07915b0ca8;
         let k_99e4e9a1ec = h_1fe9c8964e;
@@ -26540,7 +26999,7 @@ impl<T: Real> Prepared<T> {
         let k_9a3ea08747 = h_1fe9c8964e;
         let k_9a3f3622f7 = h_5832317bce;
         let k_9a405c57bd = h_0e81779363;
-        let k_9a421d24bf = h_8150e1b2f8;
+        let k_9a421d24bf = h_f43f9290eb;
         let k_9a4944bf7b = h_0e81779363;
         let k_9a4fa28079 = h_1da98d1ef8;
         let k_9a4fa864d1 = h_fc69cb6b99;
@@ -26583,6 +27042,7 @@ impl<T: Real> Prepared<T> {
         let k_9adcb206af = h_680523816a;
         let k_9ae3029289 = h_0e81779363;
         let k_9ae980f79f = h_1fe9c8964e;
+        let k_9aeb17af01 = h_0e81779363;
         let k_9afdafc526 = h_8a5d9741b8;
         let k_9b02cc6212 = h_0e81779363;
         let k_9b0cee8cd1 = h_a103bf06df;
@@ -26600,6 +27060,10 @@ impl<T: Real> Prepared<T> {
         let h_4d7d974365 = h_250cbfcb7b * h_9d40fbd47f;
         let k_9b0d4b9c02 = h_4d7d974365;
         let k_9b117a0543 = h_0e81779363;
+        let k_9b188b2804 = h_6d7e0a8d76;
+        let k_9b188c2804 = h_16bf5b07a1;
+        let h_0cbd0f397d = h_c5ce794fa6 * h_e62adfdcff;
+        let k_9b188e2804 = h_0cbd0f397d;
         let k_9b19e8f160 = h_47cdd5f329;
         let k_9b1e10eff5 = h_c57e2a933e;
         let k_9b200609ab = h_1fe9c8964e;
@@ -26625,7 +27089,7 @@ impl<T: Real> Prepared<T> {
         let k_9ba3edd72c = h_1da98d1ef8;
         let k_9ba48c392b = h_0e81779363;
         let k_9bb1f3422e = h_68e780515a;
-        let k_9bb2539ca0 = h_753234bce5;
+        let k_9bb2539ca0 = h_a1fbe22785;
         let k_9bba161362 = h_0e81779363;
         let k_9bbe6994d3 = h_36b281030b;
         let h_1933eef699 = h_6b773ae7ab * h_92bb594232;
@@ -26648,7 +27112,7 @@ impl<T: Real> Prepared<T> {
         let k_9c06b17432 = h_1fe9c8964e;
         let k_9c06ca3a2e = h_36b281030b;
         let k_9c07e791ba = h_4c93531125;
-        let k_9c08a841ae = h_d292020d06;
+        let k_9c08a841ae = h_27a501f5be;
         let k_9c09676d18 = rocket_mass;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c1ce6ff30 = rocket_mass;
@@ -26656,8 +27120,8 @@ impl<T: Real> Prepared<T> {
         let k_9c2e42aba9 = h_fc1c8a5828;
         let k_9c318fa3ac = h_8ddbdcc1b5;
         let k_9c388e3345 = h_b0aa48514a;
-        let h_3bef3d2fc6 = h_66dd9ae130 * h_fc3701180b;
-        let k_9c38933345 = h_3bef3d2fc6;
+        let h_3a07d960c5 = h_66dd9ae130 * h_fc4dd62d4b;
+        let k_9c38933345 = h_3a07d960c5;
         let k_9c3932f09e = h_08b2934c2a;
         let k_9c3ac990cd = h_9624e96ab8;
         let k_9c414d1d63 = h_6a66460471;
@@ -26670,13 +27134,13 @@ impl<T: Real> Prepared<T> {
         let k_9c58f905ed = h_87c1f71275;
         let k_9c59fe39e1 = h_b28e3eec93;
         let k_9c6489e291 = h_1fe9c8964e;
-        let h_1562156b8f = h_28a8aad02e * h_b34b77f871;
-        let k_9c7d9879b7 = h_1562156b8f;
-        let k_9c7da379b7 = h_57b158d632;
-        let k_9c7da479b7 = h_088a4348ac;
-        let k_9c7da579b7 = h_e64198b54a;
-        let k_9c7da679b7 = h_1562156b8f;
-        let k_9c7da779b7 = h_e64198b54a;
+        let h_674aa800cd = h_7d6efc68cc * h_b34b77f871;
+        let k_9c7d9879b7 = h_674aa800cd;
+        let k_9c7da379b7 = h_155ceb7182;
+        let k_9c7da479b7 = h_e494f068b7;
+        let k_9c7da579b7 = h_4f1b5a5914;
+        let k_9c7da679b7 = h_674aa800cd;
+        let k_9c7da779b7 = h_4f1b5a5914;
         let k_9c7ff1671e = h_8ddbdcc1b5;
         let k_9c8ed8e783 = h_6881798312;
         let k_9c911ebd7b = h_0e81779363;
@@ -26684,6 +27148,61 @@ impl<T: Real> Prepared<T> {
         let k_9c96366a29 = h_fc69cb6b99;
         let k_9ca62317d2 = h_e2d798002a;
         let k_9cac8777e5 = h_36b281030b;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_e72af1ee5f = T::c(156250.0) * h_1fee1cc90a;
+        let h_eed5e0b6e9 = h_d83f694170 + h_e72af1ee5f;
+        let h_1a0cdb38d8 = h_d24a0eb08c * h_eed5e0b6e9;
+        let h_bbc980751c = h_1a0cdb38d8 + h_b64dd4dd35;
+        let h_96c0dfc2b3 = T::c(-0.0000009142857142857143) * h_bbc980751c;
+        let k_9cb1490c50 = h_96c0dfc2b3;
+        let h_68a6f242dc = T::c(-1875000.0) * h_9dcd04426b;
+        let h_9906ed01a6 = h_68a6f242dc + h_c0edfd133b;
+        let h_d0bd23a9db = h_9906ed01a6 * h_e8369eb713;
+        let h_5967e93196 = h_1d0a1fa84b + h_d0bd23a9db;
+        let h_adc1a31700 = T::c(-0.000000045714285714285715) * h_5967e93196;
+        let k_9cb14a0c50 = h_adc1a31700;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
+        let h_9169cd4178 = T::c(-56250.0) * h_9dcd04426b;
+        let h_0c258c7d42 = h_0ddc6fd299 + h_9169cd4178;
+        let h_f0d2e3fe2e = h_0c258c7d42 * h_489487a9e7;
+        let h_368b44592e = h_b2456819ee + h_f0d2e3fe2e;
+        let h_fbd4a879b0 = T::c(-0.0000021333333333333334) * h_368b44592e;
+        let k_9cb14c0c50 = h_fbd4a879b0;
         let k_9cb78e4c62 = h_0e81779363;
         let k_9cbd5016e9 = h_0e81779363;
         let k_9cdf08e4a6 = h_0e81779363;
@@ -26694,22 +27213,12 @@ impl<T: Real> Prepared<T> {
         let k_9d0d029147 = h_82fae38e37;
         let k_9d0d0907f6 = h_db941e9a01;
         let k_9d11e497c9 = h_0e81779363;
-        let h_0a197f0955 = T::c(-756.0) * h_f2c03e2da9;
-        let h_07513ae097 = T::c(1800.0) * h_50af629c46 * h_c0a22ca4b2;
-        let h_d4519023b0 = h_79f1264f85 * ramp_support;
-        let h_30b4395af1 = h_c0a22ca4b2 * h_d4519023b0;
-        let h_a23ce60fec = T::c(-1200.0) * h_30b4395af1;
-        let h_a0565ea6ab = h_07513ae097 + h_a23ce60fec;
-        let h_74a7b8fe5d = h_a0565ea6ab * ramp_support;
-        let h_59b17bc4b7 = h_0a197f0955 + h_74a7b8fe5d;
-        let h_4cc6772021 = h_59b17bc4b7 * ramp_support;
-        let h_d2d4954d55 = h_4cc6772021 + h_9c5528522d;
-        let k_9d1bbea837 = h_d2d4954d55;
         let k_9d1d3a43c7 = h_3e90b964c2;
         let k_9d1ed203b2 = h_3e90b964c2;
         let k_9d22695754 = h_bb2b81a73a;
         let k_9d244a191f = h_11dac7b477;
         let k_9d248f470b = h_1fe9c8964e;
+        let k_9d26affeaa = rocket_mass;
         let k_9d29453a0d = rocket_mass;
         let k_9d2e81995c = h_1fe9c8964e;
         let k_9d3358e44a = h_1fe9c8964e;
@@ -26774,11 +27283,11 @@ impl<T: Real> Prepared<T> {
         let k_9e84a0e1e7 = h_fc69cb6b99;
         let k_9e99aedd62 = h_e13bded230;
         let k_9eab7e3b98 = h_e13bded230;
-        let k_9eafb29d04 = h_753234bce5;
+        let k_9eafb29d04 = h_a1fbe22785;
         let k_9eafb99d04 = h_d68520fedd;
-        let k_9eafbc9d04 = h_753234bce5;
+        let k_9eafbc9d04 = h_a1fbe22785;
         let k_9eafbd9d04 = h_07b3ad83bb;
-        let k_9eafbe9d04 = h_20e3966df1;
+        let k_9eafbe9d04 = h_06081bf64c;
         let k_9eafbf9d04 = h_07b3ad83bb;
         let h_4b316daed1 = T::c(-0.00009259259259259259) * h_eac69a8054;
         let k_9eb7df8fc3 = h_4b316daed1;
@@ -26798,7 +27307,7 @@ impl<T: Real> Prepared<T> {
         let k_9ee8703511 = h_7e0c3383e6;
         let k_9ee8713511 = h_e815a9d4b0;
         let k_9ee8723511 = h_7b60325d41;
-        let k_9ee8733511 = h_abb9e351df;
+        let k_9ee8733511 = h_da3e2eef84;
         let k_9ee9c3dd17 = rocket_mass;
         let k_9eec7d02de = h_e92b4107de;
         let k_9ef33db850 = h_0e81779363;
@@ -26839,16 +27348,18 @@ impl<T: Real> Prepared<T> {
         let k_9fcc0a46ac = h_f64dfe6573;
         let k_9fd05e37a7 = h_0e81779363;
         let k_9fe4cdac69 = rocket_mass;
+        let k_9fe58a2ff4 = h_0e81779363;
         let k_9ff3e87207 = h_0e81779363;
         let h_ed269e6b98 = T::c(0.08333333333333333) * h_510b13c89f;
         let k_a003432774 = h_ed269e6b98;
+        let k_a00b693fd5 = h_1fe9c8964e;
         let k_a00bf08e2d = rocket_mass;
         let k_a0107c08f0 = h_1fe9c8964e;
         let k_a010a2a707 = h_15d1e0a303;
         let k_a012229a6f = h_0e81779363;
         let k_a01a6cfaea = rocket_mass;
         let k_a027f864a5 = h_8ddbdcc1b5;
-        let k_a02d6361d6 = h_37ef50dcb4;
+        let k_a02d6361d6 = h_d542f11f31;
         let k_a02eb9a156 = rocket_mass;
         let k_a02f20f162 = h_0e81779363;
         let k_a02fa77e4a = h_c57e2a933e;
@@ -26918,8 +27429,8 @@ impl<T: Real> Prepared<T> {
         let k_a212def8bd = h_9dd44dde0b;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a212e0f8bd = h_9dd44dde0b;
-        let k_a212e1f8bd = h_5a14a8f231;
-        let k_a212e3f8bd = h_5a14a8f231;
+        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e3f8bd = h_de7834afa7;
         let k_a21c6f4072 = h_0e81779363;
         let k_a21efcaf8b = h_0e81779363;
         let k_a220f97ada = h_1fe9c8964e;
@@ -27032,7 +27543,6 @@ impl<T: Real> Prepared<T> {
         let k_a35bb55239 = rocket_mass;
         let k_a3615b1cec = h_88368562fd;
         let k_a363df7494 = h_ed4a788427;
-        let k_a3647c4b00 = h_d2d4954d55;
         let k_a3652b37a6 = h_60480b58e3;
         let k_a36b053717 = rocket_mass;
         let k_a36bfedd70 = h_8ddbdcc1b5;
@@ -27055,46 +27565,6 @@ impl<T: Real> Prepared<T> {
         let k_a3decc96cb = h_bcaa8d1793;
         let k_a3e212a7b7 = h_0e81779363;
         let k_a3e3ba8292 = h_21e4471d26;
-        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
-        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
-        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
-        let h_768feeed62 = h_beff64cea2 + h_dd7e511234;
-        let h_ccec459b6d = h_768feeed62 * ramp_length;
-        let h_8a616ce2ab = h_8bc2061e5c + h_ccec459b6d;
-        let h_fa22f6fa57 = h_8a616ce2ab * ramp_length;
-        let h_b21ecedc6b = h_76cd8e7bcf + h_fa22f6fa57;
-        let h_531e80027a = h_8f09a0b677 * h_b21ecedc6b;
-        let k_a3e79c6b13 = h_531e80027a;
-        let h_972ada1ebc = h_b25c3c60cc * h_c0a22ca4b2;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_23f18dd3fd = h_972ada1ebc + h_fcf864baa7;
-        let h_0c753e0af7 = h_23f18dd3fd * h_7ed252d057;
-        let k_a3e79d6b13 = h_0c753e0af7;
-        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
-        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
-        let k_a3e79e6b13 = h_b229970a19;
-        let h_6e2198c04f = h_c0a22ca4b2 * h_faefbaf016;
-        let h_a374fc3f8e = h_64f9ecf2c5 + h_6e2198c04f;
-        let h_a70ef604db = h_6e7ee1f299 * h_a374fc3f8e;
-        let k_a3e79f6b13 = h_a70ef604db;
-        let k_a3e7a06b13 = h_0755ca5e96;
-        let h_63c000f765 = T::c(17.0) * h_30d903e46d;
-        let h_11cf91a2b0 = h_c0a22ca4b2 * h_f1de13218c;
-        let h_174f9670fc = T::c(-235.0) * h_1fe61274c2;
-        let h_9505e9d461 = T::c(-424.0) * h_2b062210a1;
-        let h_fa2cceacb8 = h_174f9670fc + h_9505e9d461;
-        let h_bfbd8d7c68 = h_fa2cceacb8 * ramp_length;
-        let h_23d937be8e = h_11cf91a2b0 + h_bfbd8d7c68;
-        let h_107be885a1 = h_23d937be8e * ramp_length;
-        let h_737381fcca = T::c(182.0) * h_22a28d3b94;
-        let h_d89808c4d9 = h_107be885a1 + h_737381fcca;
-        let h_7bcc4c486c = h_d89808c4d9 * ramp_length;
-        let h_6de0c7845c = h_63c000f765 + h_7bcc4c486c;
-        let h_6f701b2f31 = h_6305a15c10 * h_6de0c7845c;
-        let k_a3e7ab6b13 = h_6f701b2f31;
         let k_a3e9174f43 = rocket_mass;
         let k_a3f51f8265 = h_5249c27cc6;
         let k_a3f70356a1 = h_0e81779363;
@@ -27104,8 +27574,8 @@ impl<T: Real> Prepared<T> {
         let k_a3f93c8284 = h_81c423dfdc;
         let h_91f11208a4 = T::c(-120.0) * h_7755beb370;
         let k_a3f93f8284 = h_91f11208a4;
-        let h_e04043e1dd = h_6a1f30afa0 * h_72fe97a194;
-        let k_a3f9418284 = h_e04043e1dd;
+        let h_8121890cc9 = T::c(-2.0) * h_0cc1d1fb2d;
+        let k_a3f9418284 = h_8121890cc9;
         let h_0bdb66885c = T::c(10.0) * h_35b2e8764a;
         let k_a3f9428284 = h_0bdb66885c;
         let k_a3f9f4195c = h_0e81779363;
@@ -27124,7 +27594,7 @@ impl<T: Real> Prepared<T> {
         let k_a4222f703b = h_1fe9c8964e;
         let k_a432bd3216 = h_0e81779363;
         let k_a438fd1f99 = h_4f6e71a2e4;
-        let k_a441dac9c4 = h_3bef3d2fc6;
+        let k_a441dac9c4 = h_3a07d960c5;
         let k_a44f33a34b = h_4f6e71a2e4;
         let k_a44faaeb66 = h_0e81779363;
         let k_a46a18613d = h_de12d53427;
@@ -27259,6 +27729,7 @@ impl<T: Real> Prepared<T> {
         let k_a6e9e8c42c = h_5969861719;
         let k_a6fd80f1f4 = h_c57e2a933e;
         let k_a6fe5f1363 = h_1156b86966;
+        let k_a7027d6c2b = h_c66a477d6e;
         let k_a710426d24 = h_2cb0b23365;
         let k_a714aed12c = h_c57e2a933e;
         let k_a7168e836d = h_0e81779363;
@@ -27323,45 +27794,46 @@ impl<T: Real> Prepared<T> {
         let k_a852593fbc = h_0e81779363;
         let k_a858b9beed = h_0e81779363;
         let k_a865efcd66 = h_e9749bbabc;
+        let h_a5d0dc9a0a = T::c(-2.0) * h_4f1fdbf475;
         let k_a865f0cd66 = h_a5d0dc9a0a;
         let k_a865f1cd66 = h_e9749bbabc;
-        let k_a865f2cd66 = h_c0a83aec78;
-        let k_a865f5cd66 = h_d292020d06;
-        let k_a865fccd66 = h_c0a83aec78;
+        let k_a865f2cd66 = h_afcac5950b;
+        let k_a865f5cd66 = h_27a501f5be;
+        let k_a865fccd66 = h_afcac5950b;
         let k_a8711e2d2c = h_65d5e89428;
         let k_a882e90d13 = h_9f6c29308b;
         let k_a883159944 = h_c57e2a933e;
         let k_a89af3bd5d = h_21e4471d26;
         let k_a89b34a0bd = h_36b281030b;
         let k_a8a4844a69 = h_bdb46cc85a;
-        let k_a8b4fbb1b4 = h_b2f316c0e2;
+        let k_a8b4fbb1b4 = h_f933cf913f;
         let h_3ddb8f7607 = h_6fa570b832 * h_fec6234107;
-        let h_42bed397bc = h_8cf0c3a677 * h_d3350ecbb0;
         let h_be65f05753 = h_522de4af53 * h_6fa570b832;
-        let h_9cf98a18a2 = h_42bed397bc + h_be65f05753;
-        let h_7acb922be8 = h_9cf98a18a2 * ramp_length;
-        let h_38e30a533c = h_3ddb8f7607 + h_7acb922be8;
-        let h_1ccf18eaf1 = h_38e30a533c * h_c06dfab173;
-        let k_a8b4fcb1b4 = h_1ccf18eaf1;
-        let k_a8b4fdb1b4 = h_1562156b8f;
+        let h_cef08ba378 = h_6fa570b832 * h_98b86a2bc9;
+        let h_b87676a1dc = h_be65f05753 + h_cef08ba378;
+        let h_4d3e49d7e1 = h_b87676a1dc * ramp_length;
+        let h_dd7c5a3b79 = h_3ddb8f7607 + h_4d3e49d7e1;
+        let h_a3d302edd5 = h_c06dfab173 * h_dd7c5a3b79;
+        let k_a8b4fcb1b4 = h_a3d302edd5;
+        let k_a8b4fdb1b4 = h_674aa800cd;
         let h_6786ea9315 = h_5517986625 * h_6fa570b832;
         let k_a8b4feb1b4 = h_6786ea9315;
-        let k_a8b4ffb1b4 = h_04cb1b03ff;
+        let k_a8b4ffb1b4 = h_edaa665f2e;
         let h_32d8170f8a = h_6fa570b832 * h_8a142c810e;
         let h_2ee54712ee = h_49ee9a0c83 * h_6fa570b832;
-        let h_fd6e86a64b = h_8cf0c3a677 * h_963b83d1f2;
-        let h_c59172243d = h_2ee54712ee + h_fd6e86a64b;
-        let h_4566561c01 = h_c59172243d * ramp_length;
-        let h_0efef3996d = h_32d8170f8a + h_4566561c01;
-        let h_060a10f681 = h_0efef3996d * h_8bda594220;
-        let k_a8b50ab1b4 = h_060a10f681;
+        let h_b798f8a546 = h_6fa570b832 * h_cfd9ca768f;
+        let h_07f185b871 = h_2ee54712ee + h_b798f8a546;
+        let h_ef9983707a = h_07f185b871 * ramp_length;
+        let h_5a08dbeac2 = h_32d8170f8a + h_ef9983707a;
+        let h_51e94b7c45 = h_5a08dbeac2 * h_8bda594220;
+        let k_a8b50ab1b4 = h_51e94b7c45;
         let k_a8bbc457cc = h_0e81779363;
         let k_a8bd09b098 = h_c57e2a933e;
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a8e4e88fbf = h_1fe9c8964e;
         let k_a90a3b2457 = h_0e81779363;
         let k_a90ec98aaa = h_0e81779363;
-        let k_a910fa1b99 = h_e59d76c20d;
+        let k_a910fa1b99 = h_67744d1280;
         let h_0cf80468cd = T::c(-12.0) * h_424a71d82a;
         let h_816fa40778 = T::c(12.0) * h_d1890a9735;
         let h_45c0ccc5ca = h_0cf80468cd + h_816fa40778;
@@ -27402,12 +27874,6 @@ impl<T: Real> Prepared<T> {
         let k_a9e5145a38 = h_1fe9c8964e;
         let k_a9e6de3448 = h_36b281030b;
         let k_a9ee9df062 = h_8a5d9741b8;
-        let k_a9f52b44fc = h_2c7dc6333c;
-        let k_a9f52c44fc = h_22a9649490;
-        let k_a9f52d44fc = h_1bc239774f;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let h_02fd564a1f = T::c(0.00007215007215007215) * h_d3c1248dae;
         let k_a9ffbb0902 = h_02fd564a1f;
         let k_aa05ff8b1e = h_0e81779363;
@@ -27444,9 +27910,9 @@ impl<T: Real> Prepared<T> {
         let h_473704012d = h_7e9adc7654 + h_8a95395b99;
         let h_6736667cff = h_0901b6becf * h_473704012d;
         let k_aa44b8fbd8 = h_6736667cff;
-        let h_e99d301607 = h_8d11b9362b * h_a969118405 * h_e5eaa4473e;
-        let k_aa44bdfbd8 = h_e99d301607;
         let h_b831c30ff8 = h_50af629c46 * h_8d11b9362b;
+        let h_1d49f25d68 = T::c(4.0) * h_a969118405 * h_b831c30ff8;
+        let k_aa44bdfbd8 = h_1d49f25d68;
         let h_8572f812d1 = T::c(-17.0) * ramp_support;
         let h_a082efc4b9 = h_6e33a779b9 + h_8572f812d1;
         let h_877a36d2fd = h_a082efc4b9 * ramp_length;
@@ -27467,11 +27933,10 @@ impl<T: Real> Prepared<T> {
         let k_aa544133d4 = h_6916684d27;
         let h_d9b5a449ba = h_a8561161a2 * h_d5163ead9c;
         let k_aa564078eb = h_d9b5a449ba;
-        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
         let k_aa564178eb = h_c9935e5a28;
         let k_aa564778eb = h_16bf5b07a1;
         let k_aa5791fe65 = h_0e81779363;
-        let k_aa5d999ca8 = h_753234bce5;
+        let k_aa5d999ca8 = h_a1fbe22785;
         let k_aa60778157 = h_eb53bbb13a;
         let k_aa6afb13ee = h_441b087c38;
         let k_aa6b42f245 = h_07915b0ca8;
@@ -27522,40 +27987,6 @@ impl<T: Real> Prepared<T> {
         let k_ab7975653b = h_71fb84c7f7;
         let k_ab7976653b = h_7833f6f99f;
         let k_ab7977653b = h_2986915827;
-        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
-        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_e311e9381c;
-        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
-        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_c7fed4c6de;
-        let h_80778c5d91 = h_c0a22ca4b2 * h_f64fdb19ec;
-        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
-        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
-        let h_84dbe316a2 = h_83e0017899 * ramp_length;
-        let h_0b0b187362 = h_80778c5d91 + h_84dbe316a2;
-        let h_6e50344697 = h_0b0b187362 * ramp_length;
-        let h_5539564b29 = h_6e50344697 + h_80d8bb6bbd;
-        let h_8a100fadb5 = h_29410af7f8 * h_5539564b29;
-        let k_ab7b9f0d1c = h_8a100fadb5;
-        let h_184bc43450 = h_299ea57b2d + h_ead5b267c9;
-        let h_217ab44e29 = h_184bc43450 * ramp_length;
-        let h_1a4bfe1883 = h_217ab44e29 + h_f8ae37858b;
-        let h_497f2ffcae = h_1a4bfe1883 * h_1f9a5055c7;
-        let k_ab7ba00d1c = h_497f2ffcae;
-        let k_ab7ba30d1c = h_0755ca5e96;
-        let h_1c0fc605a3 = T::c(-448.0) * h_22a28d3b94;
-        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
-        let h_c41e950899 = T::c(183.0) * h_2b062210a1;
-        let h_d2becca255 = h_bb417a9728 * h_c0a22ca4b2;
-        let h_4e6ee97d51 = h_c41e950899 + h_d2becca255;
-        let h_95613eaed2 = h_4e6ee97d51 * ramp_length;
-        let h_1b0c716454 = h_67314bbad5 + h_95613eaed2;
-        let h_9267d905a3 = h_1b0c716454 * ramp_length;
-        let h_e57187edfc = h_1c0fc605a3 + h_9267d905a3;
-        let h_e7cc6d9cd4 = h_e57187edfc * ramp_length;
-        let h_c2b983609e = h_7f80058601 + h_e7cc6d9cd4;
-        let h_00a411b710 = h_480a55ee60 * h_c2b983609e;
-        let k_ab7baa0d1c = h_00a411b710;
         let h_30f6941ba8 = T::c(-0.00009259259259259259) * h_46aaa8fd18;
         let k_ab7bf67363 = h_30f6941ba8;
         let k_ab84615d91 = h_0e81779363;
@@ -27564,6 +27995,7 @@ impl<T: Real> Prepared<T> {
         let k_aba31e26d0 = h_30681fcf3b;
         let k_aba8daf191 = h_21e4471d26;
         let k_ababc77b58 = h_08b2934c2a;
+        let k_abb40638ca = h_0e81779363;
         let k_abb83a2660 = h_0e81779363;
         let k_abb8a6b5d3 = h_30681fcf3b;
         let k_abcb06e416 = h_bcaa8d1793;
@@ -27593,8 +28025,8 @@ impl<T: Real> Prepared<T> {
         let k_ac0e26ecd2 = h_1fe9c8964e;
         let k_ac1618d8b9 = h_0e81779363;
         let k_ac1d1c7130 = h_30681fcf3b;
-        let h_b0d55f4e2c = h_55d73d4e9a * h_aaa856d68a;
-        let k_ac1e7cb866 = h_b0d55f4e2c;
+        let h_bae278a028 = T::c(2.0) * h_5c4073249c;
+        let k_ac1e7cb866 = h_bae278a028;
         let h_6c9d228ea6 = T::c(-2.6666666666666665) * h_e7de4569a5;
         let k_ac1e7db866 = h_6c9d228ea6;
         let k_ac2f6eebed = h_5c2048709b;
@@ -27607,40 +28039,6 @@ impl<T: Real> Prepared<T> {
         let k_ac2f72ebed = h_c5b53f9080;
         let k_ac3be5c5e5 = h_fc69cb6b99;
         let k_ac4216c219 = h_0e81779363;
-        let k_ac44f88863 = h_0755ca5e96;
-        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
-        let h_08314e5212 = h_5aefd6722e + h_dd7e511234;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_726a966c21 = h_08314e5212 * h_1015bd0f3d;
-        let k_ac44fa8863 = h_726a966c21;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_39937e972e = h_56a781e586 * h_c0a22ca4b2;
-        let h_eeae3d6ec3 = h_312ec6b587 + h_39937e972e;
-        let h_154754333f = h_eeae3d6ec3 * ramp_length;
-        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
-        let h_2e1d0b3bdd = h_154754333f + h_b05b4b00c1;
-        let h_cba16ac163 = h_2e1d0b3bdd * ramp_length;
-        let h_c1074034e8 = h_29e68abed8 + h_cba16ac163;
-        let h_f5fb77471c = h_c1074034e8 * h_c48218fb3d;
-        let k_ac44fc8863 = h_f5fb77471c;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_2aa0cfd497 = h_31f3f06bc3 + h_4edbfa0719;
-        let h_254bb4258b = h_2aa0cfd497 * ramp_length;
-        let h_7f097e991f = h_254bb4258b + h_f3269946ab;
-        let h_25564bc93e = h_1f20c48a79 * h_7f097e991f;
-        let k_ac44fd8863 = h_25564bc93e;
-        let h_4f93551d19 = T::c(28.0) * h_30d903e46d;
-        let h_3cdc4987ba = h_c0a22ca4b2 * h_e10fc4e597;
-        let h_27bd8e90c5 = T::c(-130.0) * h_2b062210a1;
-        let h_ce2bee7abb = h_27bd8e90c5 + h_4edbfa0719;
-        let h_7dd91b7603 = h_ce2bee7abb * ramp_length;
-        let h_fbd1cd39a1 = h_3cdc4987ba + h_7dd91b7603;
-        let h_521581de18 = h_fbd1cd39a1 * ramp_length;
-        let h_97b112746f = h_521581de18 + h_f59a534b8a;
-        let h_979d2e4f85 = h_97b112746f * ramp_length;
-        let h_2630174e63 = h_4f93551d19 + h_979d2e4f85;
-        let h_bf58cb3c0e = h_2630174e63 * h_67f13b78c4;
-        let k_ac44ff8863 = h_bf58cb3c0e;
         let k_ac4bbf7363 = h_0e81779363;
         let k_ac4de3f96d = h_c57e2a933e;
         let k_ac4e63c88e = h_1fe9c8964e;
@@ -27700,17 +28098,11 @@ impl<T: Real> Prepared<T> {
         let k_adc25afc00 = h_47cdd5f329;
         let k_adc4ec6b12 = h_1fe9c8964e;
         let k_adc7eaeda4 = h_9c01034b72;
-        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_adc8cf0794 = h_03495b2f75;
         let k_adc8d00794 = h_741c1fcbe4;
         let k_adce75660f = h_36b281030b;
         let k_add30ed8ce = h_e440db9e8a;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb6737e = h_8c7773effb;
-        let k_addcb7737e = h_fe98f79ecb;
-        let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_265848e8ff;
-        let k_addcbd737e = h_ade62edfdc;
+        let k_addf012ab4 = h_445ac66ced;
         let k_adf9921ce2 = h_7277673434;
         let k_adfadf471b = h_21e4471d26;
         let k_adfede41b8 = h_e9749bbabc;
@@ -27724,7 +28116,9 @@ impl<T: Real> Prepared<T> {
         let k_ae1872bbe0 = h_fc69cb6b99;
         let k_ae18a55f3d = h_0e81779363;
         let k_ae1e1c176b = pivot_z;
+        let h_df963dd87c = T::c(-18.0) * h_919cbba54a;
         let k_ae23e22f04 = h_df963dd87c;
+        let k_ae34c39f52 = h_1fe9c8964e;
         let k_ae35e6ee75 = h_fc69cb6b99;
         let k_ae45953196 = h_1fe9c8964e;
         let k_ae4728fc31 = rocket_mass;
@@ -27862,13 +28256,13 @@ impl<T: Real> Prepared<T> {
         let k_b0a3d612cb = h_0e81779363;
         let k_b0a64c47ba = h_36b281030b;
         let k_b0a6755df4 = h_a78c525189;
-        let h_5d081d8f3f = T::c(-0.000925925925925926) * h_17e1e99b4e * h_6688aaaf73;
-        let k_b0a6a2b435 = h_5d081d8f3f;
+        let h_c4c87c956b = T::c(-0.000925925925925926) * h_0ca8f4d347 * h_17e1e99b4e;
+        let k_b0a6a2b435 = h_c4c87c956b;
         let k_b0aaf63636 = h_1870822b04;
         let k_b0aaff3636 = h_e9749bbabc;
         let k_b0ab013636 = h_e815a9d4b0;
         let k_b0ab023636 = h_7e0c3383e6;
-        let k_b0ab033636 = h_abb9e351df;
+        let k_b0ab033636 = h_da3e2eef84;
         let k_b0ab043636 = h_7b60325d41;
         let k_b0b9045605 = h_0e81779363;
         let k_b0bc8ce97e = h_30681fcf3b;
@@ -27888,6 +28282,107 @@ impl<T: Real> Prepared<T> {
         let k_b1189d3b26 = girder_arm;
         let k_b118d79969 = h_68e780515a;
         let k_b119a00c04 = rocket_mass;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_621f2d4cb9 = T::c(40824.0) * h_815b3cd6b2;
+        let h_e7d1ad2c42 = T::c(504.0) * h_29f88c6087;
+        let h_39c8dcd8c7 = T::c(7654321.0) * h_1fee1cc90a;
+        let h_a680459510 = T::c(-8888888.0) * h_9dcd04426b;
+        let h_4191c3245b = h_39c8dcd8c7 + h_a680459510;
+        let h_24271337cb = h_4191c3245b * ramp_length;
+        let h_30e0aa1191 = h_24271337cb + h_5588285802;
+        let h_edbf3402f2 = h_30e0aa1191 * ramp_length;
+        let h_b8f7d085cf = h_e7d1ad2c42 + h_edbf3402f2;
+        let h_8a39fc7b43 = h_b8f7d085cf * ramp_length;
+        let h_f2572a943c = h_0209703c54 + h_8a39fc7b43;
+        let h_63b15a12ba = h_f2572a943c * ramp_length;
+        let h_c0b28a3b85 = h_621f2d4cb9 + h_63b15a12ba;
+        let h_a6a2321c07 = h_c0b28a3b85 * ramp_length;
+        let h_d69a06ffa4 = T::c(183708.0) * h_5c40cb00c0;
+        let h_a54f036337 = h_a6a2321c07 + h_d69a06ffa4;
+        let h_8c151e77fd = h_a54f036337 * ramp_length;
+        let h_de0b069727 = T::c(472392.0) * h_4f1a6a19ff;
+        let h_44376b0ff4 = h_8c151e77fd + h_de0b069727;
+        let h_060eaa3354 = h_44376b0ff4 * ramp_length;
+        let h_b09c4f7a45 = T::c(531441.0) * h_a2bd0a40e1;
+        let h_bf0f0f2978 = h_060eaa3354 + h_b09c4f7a45;
+        let h_3d51866ac0 = T::c(-0.000000014464285714285715) * h_bf0f0f2978;
+        let k_b11af47593 = h_3d51866ac0;
+        let h_7856fb4c37 = T::c(19683.0) * h_4f1a6a19ff;
+        let h_b3cb7442e9 = T::c(15309.0) * h_5c40cb00c0;
+        let h_151e2401ae = T::c(945.0) * h_651ec603d0;
+        let h_c5566a5169 = T::c(105.0) * h_29f88c6087;
+        let h_a6ab768195 = T::c(218107.0) * h_1fee1cc90a;
+        let h_d695389021 = T::c(-259259.0) * h_9dcd04426b;
+        let h_ddf7a38448 = h_a6ab768195 + h_d695389021;
+        let h_ca8c6b510d = h_ddf7a38448 * ramp_length;
+        let h_a737a99b23 = h_ca8c6b510d + h_e63c9c4f74;
+        let h_f0026a0edd = h_a737a99b23 * ramp_length;
+        let h_f0e5cd6ccb = h_c5566a5169 + h_f0026a0edd;
+        let h_f2aa7f1d34 = h_f0e5cd6ccb * ramp_length;
+        let h_92a1a48dcd = h_151e2401ae + h_f2aa7f1d34;
+        let h_9c74686243 = h_92a1a48dcd * ramp_length;
+        let h_c485e6555d = T::c(5103.0) * h_815b3cd6b2;
+        let h_729ac3c76d = h_9c74686243 + h_c485e6555d;
+        let h_ed26d61415 = h_729ac3c76d * ramp_length;
+        let h_5c8f297241 = h_b3cb7442e9 + h_ed26d61415;
+        let h_94917a766e = h_5c8f297241 * ramp_length;
+        let h_3c0484e781 = h_7856fb4c37 + h_94917a766e;
+        let h_b5f37b09c4 = T::c(-0.0000005785714285714286) * h_3c0484e781;
+        let k_b11af57593 = h_b5f37b09c4;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_09e8caf5f9 = T::c(60.0) * h_29f88c6087;
+        let h_39aaedf86a = T::c(-22222.0) * h_9dcd04426b;
+        let h_d928afcbeb = T::c(18107.0) * h_1fee1cc90a;
+        let h_79d3779249 = h_39aaedf86a + h_d928afcbeb;
+        let h_aeaf719e4e = h_79d3779249 * ramp_length;
+        let h_bdd2c158f1 = h_aeaf719e4e + h_ea4ca24eeb;
+        let h_abbd3912b1 = h_bdd2c158f1 * ramp_length;
+        let h_9220fde97f = h_09e8caf5f9 + h_abbd3912b1;
+        let h_ce39336a76 = h_9220fde97f * ramp_length;
+        let h_eedde2c4da = h_32bfed5724 + h_ce39336a76;
+        let h_aec409414f = h_eedde2c4da * ramp_length;
+        let h_d241ff7220 = T::c(1458.0) * h_815b3cd6b2;
+        let h_340d96c59a = h_aec409414f + h_d241ff7220;
+        let h_54d9d688d2 = h_340d96c59a * ramp_length;
+        let h_dbb076495d = T::c(2187.0) * h_5c40cb00c0;
+        let h_432c4d0c0b = h_54d9d688d2 + h_dbb076495d;
+        let h_d7ac1e1ac5 = T::c(-0.0000081) * h_432c4d0c0b;
+        let k_b11af67593 = h_d7ac1e1ac5;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b1214744fb = h_c57e2a933e;
         let k_b121780483 = h_0e81779363;
         let k_b122359c27 = h_1fe9c8964e;
@@ -27900,6 +28395,8 @@ impl<T: Real> Prepared<T> {
         let k_b14b757b67 = h_52f256f0bd;
         let k_b14b767b67 = h_935d42703c;
         let k_b14b777b67 = h_52f256f0bd;
+        let h_5aefd6722e = h_7def8dbfb7 * h_c0a22ca4b2;
+        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
         let h_df07babbef = h_5aefd6722e + h_a6b5d2e3ee;
         let h_4d2352093c = h_df07babbef * h_f21435e29b;
         let k_b14b787b67 = h_4d2352093c;
@@ -27979,6 +28476,11 @@ impl<T: Real> Prepared<T> {
         let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
         let k_b28c0e6c9a = h_4f14d911c3;
         let k_b28c1c6c9a = h_87492c0d20;
+        let h_889ac1fd99 = h_106d37cb58 + h_3378a18a2b;
+        let h_1b3c513876 = h_889ac1fd99 * ramp_length;
+        let h_aeabc6fc86 = h_1b3c513876 + h_5259e7fcd5;
+        let h_3d33d944b5 = T::c(-0.125) * h_aeabc6fc86;
+        let k_b2954d3e7f = h_3d33d944b5;
         let h_0b7dd2396b = T::c(3.0) * h_790a284d23;
         let h_f6aec59501 = h_0b7dd2396b + h_6116794c7e;
         let h_1f2636173d = h_f6aec59501 * ramp_length;
@@ -28012,6 +28514,7 @@ impl<T: Real> Prepared<T> {
         let k_b2da3de6e5 = h_1f3f71c9c5;
         let k_b2da3ee6e5 = h_5139730d90;
         let k_b2e16cb409 = h_1fe9c8964e;
+        let h_43eb4fd574 = T::c(18.0) * h_8d11b9362b;
         let k_b2ecc0542e = h_43eb4fd574;
         let k_b2ee873619 = h_1fe9c8964e;
         let k_b2f659b444 = h_f90d963617;
@@ -28097,15 +28600,6 @@ impl<T: Real> Prepared<T> {
         let k_b408d286aa = h_1fe9c8964e;
         let k_b409a9408e = h_1229c2313f;
         let k_b4112ebe26 = h_0e81779363;
-        let h_fce39748d3 = h_40cdc10ff3 * h_8afd6edb12;
-        let k_b4115c6d12 = h_fce39748d3;
-        let h_844f12f12e = T::c(-18.0) * h_b993f2de82;
-        let k_b411666d12 = h_844f12f12e;
-        let h_ba4f085720 = h_440152ae9c * h_e3a831c400;
-        let k_b411676d12 = h_ba4f085720;
-        let h_a5e911a62e = h_6cfe49d3e3 * h_c0a22ca4b2;
-        let k_b411686d12 = h_a5e911a62e;
-        let k_b411696d12 = h_e6997e48ff;
         let k_b4208c9be4 = rocket_mass;
         let k_b426d3a3e5 = h_5449077a6e;
         let k_b4380c2040 = h_a103bf06df;
@@ -28132,6 +28626,7 @@ impl<T: Real> Prepared<T> {
         let h_b7eb68df75 = h_78252cc4bd + h_d98bd19e4c;
         let h_a7fbeb139f = T::c(0.6666666666666666) * h_029c433a4b * h_b7eb68df75;
         let k_b4397c2998 = h_a7fbeb139f;
+        let h_90d4fae0f7 = T::c(11.0) * ramp_length;
         let h_08bb6027a9 = h_85e4153a4d + h_90d4fae0f7;
         let h_f8198e171e = T::c(-12.857142857142858) * h_029c433a4b * h_08bb6027a9;
         let k_b4397d2998 = h_f8198e171e;
@@ -28168,21 +28663,24 @@ impl<T: Real> Prepared<T> {
         let k_b4809e1c31 = h_e440db9e8a;
         let k_b48c7dbd98 = h_1fe9c8964e;
         let k_b48dfd027d = h_b6b2d69505;
-        let k_b48dfe027d = h_7260ba8a54;
+        let k_b48dfe027d = h_4f8333164d;
         let k_b49c1dbed2 = rocket_mass;
         let k_b4c81a6dc0 = h_3e90b964c2;
         let k_b4eb5caedf = h_aa8d9a0527;
         let k_b50203427f = h_c57e2a933e;
         let k_b5031b94b5 = h_35ac32db74;
+        let h_638d85818b = T::c(-6.0) * h_16bb0c2146;
         let k_b50a769d57 = h_638d85818b;
         let k_b50ab61479 = rocket_mass;
         let k_b517d6c8a5 = rocket_mass;
         let k_b51fe76dd1 = h_1fe9c8964e;
         let k_b5212707a8 = h_aa8d9a0527;
+        let h_0f56dfad33 = T::c(-3.0) * h_919cbba54a;
         let k_b525b9507e = h_0f56dfad33;
         let h_0766cc177e = h_3cffaafd0c * h_919cbba54a;
         let k_b525ba507e = h_0766cc177e;
         let k_b5278bb4fc = h_4f6e71a2e4;
+        let k_b530fc0ad9 = h_0e81779363;
         let k_b5334bf183 = h_21e4471d26;
         let k_b550deef34 = h_6881798312;
         let k_b556a6c941 = h_e13bded230;
@@ -28211,6 +28709,7 @@ impl<T: Real> Prepared<T> {
         let h_1f511e754b = T::c(216.0) * h_43138696bd;
         let h_291067b2b5 = T::c(-396.0) * h_77c8e3be9f;
         let h_60f063a075 = T::c(214.0) * ramp_support;
+        let h_89604ce511 = T::c(-31.0) * ramp_length;
         let h_db0a302b3d = h_60f063a075 + h_89604ce511;
         let h_690014559c = h_db0a302b3d * ramp_length;
         let h_2ac79ae885 = h_291067b2b5 + h_690014559c;
@@ -28269,8 +28768,12 @@ impl<T: Real> Prepared<T> {
         let k_b61d7d3538 = h_0e81779363;
         let k_b625d10437 = h_1fe9c8964e;
         let k_b62af23d67 = rocket_mass;
+        let h_cb3be1dfae = h_6dc83372e5 * h_a8561161a2;
+        let k_b632462e5c = h_cb3be1dfae;
+        let k_b632482e5c = h_d9b5a449ba;
+        let k_b632492e5c = h_97d31ea50d;
+        let k_b6324b2e5c = h_d16e7331ff;
         let h_1deb066f33 = T::c(69.0) * h_29f88c6087;
-        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
         let h_3a9a525053 = h_3bf62ad014 + h_a00776857f;
         let h_f6a9056eda = h_3a9a525053 * ramp_length;
         let h_e70d2ec6a8 = h_4939d33d30 + h_f6a9056eda;
@@ -28299,12 +28802,12 @@ impl<T: Real> Prepared<T> {
         let k_b6804ed2b4 = h_db941e9a01;
         let k_b6841b5b88 = h_11d2dbe140;
         let k_b68d40b1fe = h_0e81779363;
-        let k_b698a8fdf8 = h_c0a83aec78;
-        let k_b698abfdf8 = h_3b6ffff8be;
+        let k_b698a8fdf8 = h_afcac5950b;
+        let k_b698abfdf8 = h_948d4f9c98;
         let k_b698acfdf8 = h_1870822b04;
         let k_b698adfdf8 = h_b91803ca8b;
-        let k_b698aefdf8 = h_37ef50dcb4;
-        let k_b698b1fdf8 = h_3197e737c4;
+        let k_b698aefdf8 = h_d542f11f31;
+        let k_b698b1fdf8 = h_8659470438;
         let k_b69a765495 = h_0e81779363;
         let k_b6a2efdd6d = h_0e81779363;
         let k_b6a6481450 = h_eb53bbb13a;
@@ -28317,12 +28820,12 @@ impl<T: Real> Prepared<T> {
         let k_b6c8b0d997 = h_0e81779363;
         let k_b6c900c6aa = h_1da98d1ef8;
         let k_b6ca595254 = rocket_mass;
-        let k_b6d0dcbf00 = h_20e3966df1;
-        let k_b6d0dfbf00 = h_e59d76c20d;
+        let k_b6d0dcbf00 = h_06081bf64c;
+        let k_b6d0dfbf00 = h_67744d1280;
         let k_b6d0e0bf00 = h_543772df30;
         let k_b6d0e1bf00 = h_a51ab6fdda;
         let k_b6d0e2bf00 = h_543772df30;
-        let k_b6d0e5bf00 = h_e59d76c20d;
+        let k_b6d0e5bf00 = h_67744d1280;
         let k_b6e0983bf6 = rocket_mass;
         let k_b6e2b423a7 = h_c57e2a933e;
         let k_b6e7dadfec = rocket_mass;
@@ -28384,7 +28887,7 @@ impl<T: Real> Prepared<T> {
         let k_b7df8411a7 = h_35ac32db74;
         let k_b7e4a75c1f = h_e073948109;
         let k_b7f07e0795 = h_4f6e71a2e4;
-        let k_b7f0fda45f = h_c0a83aec78;
+        let k_b7f0fda45f = h_afcac5950b;
         let k_b80cd5e20f = h_9f6c29308b;
         let k_b811e60cb3 = h_1fe9c8964e;
         let k_b817419c1a = rocket_mass;
@@ -28407,6 +28910,13 @@ impl<T: Real> Prepared<T> {
         let k_b878527f91 = rocket_mass;
         let k_b8895cb777 = rocket_mass;
         let k_b88e446626 = h_483cbd6584;
+        let h_dd59ad4adf = h_7a402b5b5c * h_fba6033fc3;
+        let h_87d06700c9 = h_7b5e21f58f + h_dd59ad4adf;
+        let h_0cd05e15a2 = h_87d06700c9 * ramp_length;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_b7799954ad = h_0cd05e15a2 + h_91db9b1b42;
+        let h_40ed44eb22 = T::c(-0.005) * h_b7799954ad;
+        let k_b893595abb = h_40ed44eb22;
         let k_b8940b4893 = rocket_mass;
         let k_b8946eb00e = h_c57e2a933e;
         let k_b894c7c23c = h_c57e2a933e;
@@ -28441,7 +28951,7 @@ impl<T: Real> Prepared<T> {
         let h_38d3a1ed8b = T::c(-12.0) * h_42305ef131;
         let k_b917627bb9 = h_38d3a1ed8b;
         let k_b917637bb9 = h_0239fa2a6a;
-        let k_b917647bb9 = h_6e59dc1199;
+        let k_b917647bb9 = h_8901d38812;
         let h_06733c8f45 = T::c(-9.0) * h_919cbba54a;
         let k_b9248aafaf = h_06733c8f45;
         let k_b92804eb34 = rocket_mass;
@@ -28467,7 +28977,7 @@ impl<T: Real> Prepared<T> {
         let k_b97844f132 = h_0e81779363;
         let k_b97ab9043b = h_0e81779363;
         let k_b984fa3a00 = h_0e81779363;
-        let k_b986d661e4 = h_3197e737c4;
+        let k_b986d661e4 = h_8659470438;
         let k_b98af6a731 = h_c19c48c54a;
         let k_b9a51c8632 = h_4f6e71a2e4;
         let k_b9a839a624 = h_0e81779363;
@@ -28509,12 +29019,6 @@ impl<T: Real> Prepared<T> {
         let k_ba3fdb479c = h_1fe9c8964e;
         let k_ba4022b846 = h_c57e2a933e;
         let k_ba4c891345 = h_e78d1b22dc;
-        let k_ba53c7b857 = h_22a9649490;
-        let k_ba53c8b857 = h_1bc239774f;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
-        let k_ba53d6b857 = h_2c7dc6333c;
         let k_ba56a25ebd = h_b9ec79ac25;
         let k_ba5e7efa8f = h_0e81779363;
         let k_ba6099f212 = h_0e81779363;
@@ -28559,6 +29063,7 @@ impl<T: Real> Prepared<T> {
         let h_63287cc0fb = h_7d1c0d16fb * h_8c941e08cf;
         let k_bb3d2f609a = h_63287cc0fb;
         let h_876ab9bf4f = T::c(59.0) * ramp_length;
+        let h_f1419a2437 = T::c(15.0) * ramp_support;
         let h_a9174188aa = h_876ab9bf4f + h_f1419a2437;
         let h_c70196f5fe = h_14feb21816 * h_a9174188aa;
         let k_bb3d30609a = h_c70196f5fe;
@@ -28602,6 +29107,11 @@ impl<T: Real> Prepared<T> {
         let k_bb7e5b9f63 = h_4f0b16eb4d;
         let h_1a116f86ae = T::c(-34.285714285714285) * h_6b4d4ccaaf;
         let k_bb7e5c9f63 = h_1a116f86ae;
+        let h_afe0aeba63 = h_931dbbc63d * h_c5ce794fa6;
+        let k_bb8118aa1f = h_afe0aeba63;
+        let h_e6b15522bf = T::c(6.0) * h_057fa0c52a;
+        let k_bb811daa1f = h_e6b15522bf;
+        let k_bb811eaa1f = h_569431c7e7;
         let k_bb8e39fbdd = h_a103bf06df;
         let k_bb90844517 = h_fc69cb6b99;
         let k_bba0b78510 = h_0e81779363;
@@ -28621,8 +29131,8 @@ impl<T: Real> Prepared<T> {
         let k_bbf4f94601 = rocket_mass;
         let k_bbf7e1c733 = h_0e81779363;
         let k_bbf7e2b3ef = h_1fe9c8964e;
-        let h_937a82151f = h_aba9b8dc41 * h_dcc9016816 * h_f29c47842f;
-        let k_bbfd37f597 = h_937a82151f;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd39f597 = h_d0ef3837a6;
         let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
@@ -28663,8 +29173,108 @@ impl<T: Real> Prepared<T> {
         let k_bc258de0da = h_1fe9c8964e;
         let k_bc26a5b494 = h_6e328098a7;
         let k_bc29563ea3 = h_aa2ab089c3;
+        let k_bc2ff6c4dd = h_a7932e5189;
         let k_bc349cf0c7 = rocket_mass;
         let k_bc3be28e92 = h_0e81779363;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_ba4b3d0693 = T::c(1024.0) * h_4f1a6a19ff;
+        let h_30c7177dcf = T::c(1792.0) * h_5c40cb00c0;
+        let h_8afd87fe96 = T::c(1344.0) * h_815b3cd6b2;
+        let h_18723d1228 = T::c(22461.0) * h_1fee1cc90a;
+        let h_c8b11891c5 = T::c(-27342.0) * h_9dcd04426b;
+        let h_840732ffc8 = h_18723d1228 + h_c8b11891c5;
+        let h_c6caf5f968 = h_840732ffc8 * ramp_length;
+        let h_f7716d26cc = h_4b2598ebc2 + h_c6caf5f968;
+        let h_7ab157d815 = h_f7716d26cc * ramp_length;
+        let h_923af84cc9 = T::c(140.0) * h_29f88c6087;
+        let h_85e9a0ca0d = h_7ab157d815 + h_923af84cc9;
+        let h_e3b9d8811a = h_85e9a0ca0d * ramp_length;
+        let h_f75979c6e0 = T::c(560.0) * h_651ec603d0;
+        let h_ebcb68ae1e = h_e3b9d8811a + h_f75979c6e0;
+        let h_df0bc87a9c = h_ebcb68ae1e * ramp_length;
+        let h_15a237bb34 = h_8afd87fe96 + h_df0bc87a9c;
+        let h_830bb294ff = h_15a237bb34 * ramp_length;
+        let h_8e9246d815 = h_30c7177dcf + h_830bb294ff;
+        let h_c824816ace = h_8e9246d815 * ramp_length;
+        let h_8f08496d3e = h_ba4b3d0693 + h_c824816ace;
+        let h_7ca97c0da8 = T::c(-0.000004876190476190476) * h_8f08496d3e;
+        let k_bc400a74cb = h_7ca97c0da8;
+        let h_8ed2ada824 = T::c(1024.0) * h_a2bd0a40e1;
+        let h_472b126e33 = T::c(2048.0) * h_4f1a6a19ff;
+        let h_b7b7a88bc9 = T::c(280.0) * h_651ec603d0;
+        let h_a112a77870 = T::c(-39062.0) * h_9dcd04426b;
+        let h_a234efbfb6 = T::c(32959.0) * h_1fee1cc90a;
+        let h_e3234b89e6 = h_a112a77870 + h_a234efbfb6;
+        let h_6de5d44f81 = h_e3234b89e6 * ramp_length;
+        let h_40a96216ac = h_6de5d44f81 + h_e63c9c4f74;
+        let h_d74f3c6583 = h_40a96216ac * ramp_length;
+        let h_ec1601bb9f = h_b3e7f9b854 + h_d74f3c6583;
+        let h_d2a8b7e1bd = h_ec1601bb9f * ramp_length;
+        let h_7c7407653d = h_b7b7a88bc9 + h_d2a8b7e1bd;
+        let h_2cec71473d = h_7c7407653d * ramp_length;
+        let h_5ff3098c3a = T::c(896.0) * h_815b3cd6b2;
+        let h_3a4872fb89 = h_2cec71473d + h_5ff3098c3a;
+        let h_17bbb9721d = h_3a4872fb89 * ramp_length;
+        let h_1666b072be = h_17bbb9721d + h_30c7177dcf;
+        let h_49d2559e0e = h_1666b072be * ramp_length;
+        let h_f0d17441d7 = h_472b126e33 + h_49d2559e0e;
+        let h_cecce7c3f7 = h_f0d17441d7 * ramp_length;
+        let h_edea0baf22 = h_8ed2ada824 + h_cecce7c3f7;
+        let h_3b77995795 = T::c(-0.0000029257142857142858) * h_edea0baf22;
+        let k_bc400b74cb = h_3b77995795;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let h_0bcf6d804c = T::c(3711.0) * h_1fee1cc90a;
+        let h_20c748136b = T::c(-4686.0) * h_9dcd04426b;
+        let h_c3f2e6b0e8 = h_0bcf6d804c + h_20c748136b;
+        let h_c99b2d1622 = h_c3f2e6b0e8 * ramp_length;
+        let h_985d952f3d = h_4939d33d30 + h_c99b2d1622;
+        let h_9a530dc962 = h_985d952f3d * ramp_length;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_f6f4303184 = h_9a530dc962 + h_a671e0a510;
+        let h_8e3410febc = h_f6f4303184 * ramp_length;
+        let h_b8fe8c2dc4 = h_06806ba481 + h_8e3410febc;
+        let h_7748ae2253 = h_b8fe8c2dc4 * ramp_length;
+        let h_82f0024d9c = T::c(384.0) * h_815b3cd6b2;
+        let h_14c56c7e1b = h_7748ae2253 + h_82f0024d9c;
+        let h_7a40590737 = h_14c56c7e1b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_6f73c5e696 = h_7a40590737 + h_97f0ca0078;
+        let h_2511819f2d = T::c(-0.000034133333333333334) * h_6f73c5e696;
+        let k_bc400d74cb = h_2511819f2d;
         let k_bc461886ba = h_3e8d1f826f;
         let k_bc461986ba = h_831e96cef2;
         let k_bc4ea5c26d = h_0e81779363;
@@ -28673,6 +29283,7 @@ impl<T: Real> Prepared<T> {
         let k_bc5ceebcc9 = h_380ec901e0;
         let h_424dcf2d83 = T::c(-24.0) * h_0901b6becf * h_6b2b0b1f89;
         let k_bc5cefbcc9 = h_424dcf2d83;
+        let h_57486b6ad0 = T::c(-36.0) * ramp_support;
         let h_7266411962 = h_57486b6ad0 + h_7f3adc5b60;
         let h_be04306933 = h_7266411962 * ramp_length;
         let h_7411dd6b72 = h_be04306933 + h_eb42354466;
@@ -28697,7 +29308,7 @@ impl<T: Real> Prepared<T> {
         let k_bc80b721f9 = h_38d3a1ed8b;
         let k_bc80c021f9 = h_d58599a703;
         let k_bc80c221f9 = h_0239fa2a6a;
-        let k_bc80c321f9 = h_6e59dc1199;
+        let k_bc80c321f9 = h_8901d38812;
         let k_bc80c421f9 = h_b2699cfeab;
         let k_bc80c521f9 = h_38d3a1ed8b;
         let k_bc8252beea = h_1fe9c8964e;
@@ -28756,17 +29367,6 @@ impl<T: Real> Prepared<T> {
         let k_bd7c6b83ee = h_95f41ae3de;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd7c7683ee = h_2a79366943;
-        let h_1b528efba8 = T::c(-52.0) * h_e26dcacbd0;
-        let h_c779a9451e = T::c(200.0) * h_30b4395af1;
-        let h_d6f7a090a2 = h_c0a22ca4b2 * h_cb7842cffe;
-        let h_a007a5a57b = h_c779a9451e + h_d6f7a090a2;
-        let h_2b54149587 = h_a007a5a57b * ramp_support;
-        let h_f3a300e19a = h_2b54149587 + h_52e64fd6b8;
-        let h_4d3d9ca33d = h_f3a300e19a * ramp_support;
-        let h_078b662652 = h_1b528efba8 + h_4d3d9ca33d;
-        let h_fba206bffb = h_078b662652 * ramp_support;
-        let h_077cfbe3a4 = h_3754956b2a + h_fba206bffb;
-        let k_bd83dc1c79 = h_077cfbe3a4;
         let k_bd8816876e = h_0e81779363;
         let k_bd886bee2f = h_0e81779363;
         let k_bd8d333784 = h_1fe9c8964e;
@@ -28779,9 +29379,10 @@ impl<T: Real> Prepared<T> {
         let k_bda96c30e6 = h_c57e2a933e;
         let k_bdbade3259 = h_7b40b2fdf4;
         let k_bdc02b5009 = rocket_mass;
-        let k_bdc725631d = h_8201bab663;
+        let k_bdc725631d = h_5369fe3452;
         let k_bdc72c631d = h_673a0f9d9b;
         let h_39960289ce = h_36dc37814a * h_c0a22ca4b2;
+        let h_473a416d93 = h_51c11b3724 * h_c0a22ca4b2;
         let h_1f30c9fef1 = h_39960289ce + h_473a416d93;
         let h_80679c762f = h_1f30c9fef1 * ramp_length;
         let h_949dcb6aba = h_aa554053ec * h_c0a22ca4b2;
@@ -28797,6 +29398,7 @@ impl<T: Real> Prepared<T> {
         let k_bddd151388 = h_0e81779363;
         let h_f5c4f73920 = T::c(0.00009259259259259259) * h_eac69a8054;
         let k_bde0d1f520 = h_f5c4f73920;
+        let k_bdf082fa1a = rocket_mass;
         let k_bdfd1a87fa = rocket_mass;
         let h_c60f2f089c = T::c(178.0) * ramp_support;
         let h_ed73e3e49c = h_ba801be46c + h_c60f2f089c;
@@ -28879,40 +29481,6 @@ impl<T: Real> Prepared<T> {
         let k_bf3eb1cbc9 = h_1fe9c8964e;
         let k_bf3ecbe881 = h_fbf402d52b;
         let k_bf49968809 = h_3e90b964c2;
-        let h_7a4828f012 = T::c(51.0) * h_1fe61274c2;
-        let h_906870def8 = T::c(-138.0) * h_2b062210a1;
-        let h_e3617238f1 = h_7a4828f012 + h_906870def8;
-        let h_3004835ffb = h_e3617238f1 * ramp_length;
-        let h_b18b65add3 = T::c(-54.0) * h_edcf68b115;
-        let h_6aef16344f = h_3004835ffb + h_b18b65add3;
-        let h_37153d635b = h_6aef16344f * ramp_length;
-        let h_b66ea33bf5 = T::c(88.0) * h_22a28d3b94;
-        let h_0bb61c1d46 = h_37153d635b + h_b66ea33bf5;
-        let h_6805d83a7e = h_0bb61c1d46 * ramp_length;
-        let h_d37a70e14e = h_4f93551d19 + h_6805d83a7e;
-        let h_6463e4776f = h_67f13b78c4 * h_d37a70e14e;
-        let k_bf4b72373c = h_6463e4776f;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
-        let h_7bd56dac1e = h_38befdb3bf + h_486c53e664;
-        let h_ac1889192b = h_7bd56dac1e * ramp_length;
-        let h_8dc1744590 = h_ac1889192b + h_f688397234;
-        let h_7b99250610 = h_8dc1744590 * ramp_length;
-        let h_2a56748cc2 = h_29e68abed8 + h_7b99250610;
-        let h_08790f36bd = h_2a56748cc2 * h_c48218fb3d;
-        let k_bf4b7b373c = h_08790f36bd;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_c3af734009 = h_ead43b1e63 + h_f3269946ab;
-        let h_7e7e9a3d5d = h_1f20c48a79 * h_c3af734009;
-        let k_bf4b7c373c = h_7e7e9a3d5d;
-        let h_7ded10ea18 = h_3274fd6670 + h_dd7e511234;
-        let h_d436003d8d = h_1015bd0f3d * h_7ded10ea18;
-        let k_bf4b7d373c = h_d436003d8d;
-        let h_a834bf11b7 = h_1e39b5a806 + h_ef92869843;
-        let h_fd65c7b97d = h_a834bf11b7 * h_e92dcde855;
-        let k_bf4b7e373c = h_fd65c7b97d;
         let k_bf5283a7f9 = h_15d1e0a303;
         let k_bf5f7d9282 = h_5249c27cc6;
         let k_bf661a5b37 = h_64a3138809;
@@ -28989,8 +29557,8 @@ impl<T: Real> Prepared<T> {
         let h_8583eff518 = h_5404777633 + h_ce1d3c00c3;
         let h_f97a524f83 = T::c(4.5) * h_52c1272977 * h_8583eff518;
         let k_c05c134349 = h_f97a524f83;
-        let h_68182e3467 = h_469b1f611c * h_8d11b9362b;
-        let k_c05c154349 = h_68182e3467;
+        let h_afb218383b = T::c(12.0) * h_52c1272977;
+        let k_c05c154349 = h_afb218383b;
         let h_a78d180c19 = T::c(-33.0) * ramp_support;
         let h_8e506295b0 = h_7def8dbfb7 + h_a78d180c19;
         let h_a09d66bb39 = h_8e506295b0 * ramp_length;
@@ -29012,6 +29580,7 @@ impl<T: Real> Prepared<T> {
         let k_c094c2fcff = h_0e81779363;
         let k_c0957c63aa = h_513145bb64;
         let k_c0958163aa = h_9bbe20fdc1;
+        let k_c09f75e9aa = rocket_mass;
         let k_c0a363621a = h_0e81779363;
         let k_c0a371a396 = h_593714ee45;
         let k_c0a95a4c88 = h_4f6e71a2e4;
@@ -29040,6 +29609,7 @@ impl<T: Real> Prepared<T> {
         let k_c12cc32dc0 = h_0e81779363;
         let k_c135382d62 = h_5127725d6d;
         let k_c140fcf2a3 = h_a78c525189;
+        let k_c1515fbe4a = h_1fe9c8964e;
         let k_c154a4af3b = h_6d86ecf403;
         let k_c161170bfe = h_14bd3e67c9;
         let k_c162312ba3 = h_e440db9e8a;
@@ -29114,8 +29684,114 @@ impl<T: Real> Prepared<T> {
         let k_c25849ed45 = h_3e90b964c2;
         let k_c25d2f0847 = h_0e81779363;
         let k_c266937399 = h_4f6e71a2e4;
-        let k_c26a691ba7 = h_753234bce5;
+        let k_c26a691ba7 = h_a1fbe22785;
         let k_c26c54fadc = h_abcf205f25;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
+        let h_14ffa50d1c = T::c(1215.0) * h_651ec603d0;
+        let h_2d3741a342 = T::c(131441.0) * h_1fee1cc90a;
+        let h_bf16e30dde = T::c(-245706.0) * h_9dcd04426b;
+        let h_bef4e63903 = h_2d3741a342 + h_bf16e30dde;
+        let h_317505812d = h_bef4e63903 * ramp_length;
+        let h_5c85713487 = T::c(98415.0) * h_b04482ee9e;
+        let h_f770cd9979 = h_317505812d + h_5c85713487;
+        let h_3b7dcc61cd = h_f770cd9979 * ramp_length;
+        let h_6c1bab933b = T::c(14580.0) * h_29f88c6087;
+        let h_4800f99f60 = h_3b7dcc61cd + h_6c1bab933b;
+        let h_2a93b37eb6 = h_4800f99f60 * ramp_length;
+        let h_0b6155c4e5 = h_14ffa50d1c + h_2a93b37eb6;
+        let h_5f088b444a = h_0b6155c4e5 * ramp_length;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_93a7f5be3a = h_5f088b444a + h_71803fa00e;
+        let h_e2592cc0df = h_93a7f5be3a * ramp_length;
+        let h_72ac14603d = h_5c40cb00c0 + h_e2592cc0df;
+        let h_afb87c2109 = T::c(-0.000000033333333333333334) * h_72ac14603d;
+        let k_c26cb83397 = h_afb87c2109;
+        let h_aca2e18191 = T::c(25515.0) * h_651ec603d0;
+        let h_633b77277c = T::c(229635.0) * h_29f88c6087;
+        let h_29dfecf018 = T::c(-3279913.0) * h_9dcd04426b;
+        let h_9edbdff12a = T::c(1782969.0) * h_1fee1cc90a;
+        let h_820a8f9d85 = h_29dfecf018 + h_9edbdff12a;
+        let h_2cacf8a59e = h_820a8f9d85 * ramp_length;
+        let h_94eeb0b1f5 = T::c(1240029.0) * h_b04482ee9e;
+        let h_5139622595 = h_2cacf8a59e + h_94eeb0b1f5;
+        let h_d15d5c7c0b = h_5139622595 * ramp_length;
+        let h_d6ce28d2ed = h_633b77277c + h_d15d5c7c0b;
+        let h_d3372e9f82 = h_d6ce28d2ed * ramp_length;
+        let h_adf4cf9192 = h_aca2e18191 + h_d3372e9f82;
+        let h_f8da927de9 = h_adf4cf9192 * ramp_length;
+        let h_fda2dea7c2 = T::c(1701.0) * h_815b3cd6b2;
+        let h_b60a74b322 = h_f8da927de9 + h_fda2dea7c2;
+        let h_8dfdfccb48 = h_b60a74b322 * ramp_length;
+        let h_eae2b8faf9 = h_00e84cb482 + h_8dfdfccb48;
+        let h_394c1110d4 = h_eae2b8faf9 * ramp_length;
+        let h_d0eb94f813 = h_394c1110d4 + h_4f1a6a19ff;
+        let h_049150d3d5 = T::c(-0.000000002380952380952381) * h_d0eb94f813;
+        let k_c26cb93397 = h_049150d3d5;
+        let h_1412a4461e = T::c(72.0) * h_4f1a6a19ff;
+        let h_10a71e6ed7 = T::c(3306744.0) * h_29f88c6087;
+        let h_33f1f5b397 = T::c(23046721.0) * h_1fee1cc90a;
+        let h_c3242d00db = T::c(-41736248.0) * h_9dcd04426b;
+        let h_51daee1084 = h_33f1f5b397 + h_c3242d00db;
+        let h_2eb5b31d33 = h_51daee1084 * ramp_length;
+        let h_b75b93b8da = T::c(14880348.0) * h_b04482ee9e;
+        let h_b6f1bd9e90 = h_2eb5b31d33 + h_b75b93b8da;
+        let h_4004f2045a = h_b6f1bd9e90 * ramp_length;
+        let h_62f1d1a1b6 = h_10a71e6ed7 + h_4004f2045a;
+        let h_2d68c19f71 = h_62f1d1a1b6 * ramp_length;
+        let h_a561a779bf = T::c(459270.0) * h_651ec603d0;
+        let h_1b38deb0d3 = h_2d68c19f71 + h_a561a779bf;
+        let h_487c8a2ab3 = h_1b38deb0d3 * ramp_length;
+        let h_cfb66bea45 = h_487c8a2ab3 + h_621f2d4cb9;
+        let h_002c252790 = h_cfb66bea45 * ramp_length;
+        let h_4c843d85aa = T::c(2268.0) * h_5c40cb00c0;
+        let h_5f185b2ea4 = h_002c252790 + h_4c843d85aa;
+        let h_185ec54a71 = h_5f185b2ea4 * ramp_length;
+        let h_43177afd6c = h_1412a4461e + h_185ec54a71;
+        let h_a86985f5ed = h_43177afd6c * ramp_length;
+        let h_b7eaae99d8 = h_a2bd0a40e1 + h_a86985f5ed;
+        let h_8fd81c929d = T::c(-0.00000000017857142857142858) * h_b7eaae99d8;
+        let k_c26cba3397 = h_8fd81c929d;
         let k_c270af4188 = h_e440db9e8a;
         let k_c27120d074 = h_c57e2a933e;
         let k_c27546e12d = rocket_mass;
@@ -29174,7 +29850,7 @@ impl<T: Real> Prepared<T> {
         let k_c3cab39a71 = h_db941e9a01;
         let k_c3cc2e173f = h_0e81779363;
         let k_c3cd57f88a = h_0e81779363;
-        let k_c3dc01a3e9 = h_5a14a8f231;
+        let k_c3dc01a3e9 = h_de7834afa7;
         let k_c3dc182439 = h_1fe9c8964e;
         let k_c3e23992d4 = h_0e81779363;
         let h_6da477b505 = T::c(19.085714285714285) * h_10fe4e53e6;
@@ -29240,7 +29916,7 @@ impl<T: Real> Prepared<T> {
         let k_c532b9346b = h_1fe9c8964e;
         let k_c5395719c7 = h_15d1e0a303;
         let k_c548c2e50c = h_14bd3e67c9;
-        let k_c557b5a0db = h_bf3a698127;
+        let k_c557b5a0db = h_fc2ca05713;
         let k_c56806b750 = h_1fe9c8964e;
         let k_c56c228c67 = h_c57e2a933e;
         let k_c5734bb8e2 = h_0e81779363;
@@ -29250,7 +29926,7 @@ impl<T: Real> Prepared<T> {
         let k_c575928be1 = rocket_mass;
         let k_c57d487d9a = h_1da98d1ef8;
         let k_c57ea4dd42 = h_0e81779363;
-        let k_c5875baf74 = h_37ef50dcb4;
+        let k_c5875baf74 = h_d542f11f31;
         let k_c595ff699f = h_42082e17a7;
         let k_c59e96cf16 = h_1d7b71c935;
         let h_fe68d6ab61 = T::c(-0.06666666666666667) * h_17bb9d619b;
@@ -29296,7 +29972,7 @@ impl<T: Real> Prepared<T> {
         let k_c697798a3b = h_c57e2a933e;
         let k_c699fbb2cc = h_47cdd5f329;
         let k_c69acf6f50 = h_1fe9c8964e;
-        let k_c69bc99a81 = h_bf3a698127;
+        let k_c69bc99a81 = h_fc2ca05713;
         let k_c69cd81140 = h_0e81779363;
         let k_c69f099633 = h_e440db9e8a;
         let k_c6a2992f63 = h_68e780515a;
@@ -29397,7 +30073,7 @@ impl<T: Real> Prepared<T> {
         let k_c742803702 = h_de12d53427;
         let k_c7433b7812 = h_1fe9c8964e;
         let k_c74d79d61d = h_6916684d27;
-        let k_c757ed41c6 = h_c0a83aec78;
+        let k_c757ed41c6 = h_afcac5950b;
         let k_c75f4e03bd = h_30681fcf3b;
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_c7620c139f = h_6018c52e32;
@@ -29427,10 +30103,7 @@ impl<T: Real> Prepared<T> {
         let k_c7a59b8258 = h_1fe9c8964e;
         let k_c7a7f63fbf = rocket_mass;
         let k_c7ba6aaa89 = h_e1ad59efb5;
-        let k_c7c86c3066 = h_2199a9c853;
-        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
-        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
-        let k_c7d0be12b8 = h_42ad85368c;
+        let k_c7c86c3066 = h_e7755f9922;
         let k_c7d633fdcb = h_0e81779363;
         let h_91158610f9 = T::c(0.00018518518518518518) * h_eac69a8054;
         let k_c7d96a40de = h_91158610f9;
@@ -29438,6 +30111,7 @@ impl<T: Real> Prepared<T> {
         let k_c7df54b67e = h_bcaa8d1793;
         let k_c7e9a292ac = h_2e8bc669e9;
         let k_c7ec6c175d = h_0e81779363;
+        let k_c7ed4649d0 = h_fc69cb6b99;
         let k_c7f953a423 = rocket_mass;
         let k_c7fa8d2bd0 = rocket_mass;
         let k_c80f504db5 = h_8ddbdcc1b5;
@@ -29456,21 +30130,6 @@ impl<T: Real> Prepared<T> {
         let k_c83a583deb = h_5361d08556;
         let k_c83e02c913 = h_1fe9c8964e;
         let k_c83eaa6616 = rocket_mass;
-        let h_b3bd2f552a = T::c(7.0) * h_8cf0c3a677;
-        let h_fa7462a06b = h_9fd0b682e0 + h_b3bd2f552a;
-        let h_9bfd06c27c = h_c5fef3dd1e * h_fa7462a06b;
-        let k_c84540ec11 = h_9bfd06c27c;
-        let h_240c44a1a4 = h_0b3c1339fb + h_9fd0b682e0;
-        let h_6a1c44a891 = h_240c44a1a4 * h_446a32e2b9;
-        let k_c84541ec11 = h_6a1c44a891;
-        let h_c42244ec06 = h_c5fef3dd1e * h_d0bbe617b5;
-        let k_c84542ec11 = h_c42244ec06;
-        let k_c84543ec11 = h_f07bf053a0;
-        let k_c84544ec11 = h_f91dbb0a8f;
-        let h_d9152a071d = T::c(13.0) * h_8cf0c3a677;
-        let h_285385cd68 = h_9fd0b682e0 + h_d9152a071d;
-        let h_88e1442076 = h_285385cd68 * h_446a32e2b9;
-        let k_c8454fec11 = h_88e1442076;
         let k_c84974bca6 = h_feaa4dd6ff;
         let k_c851a1fd6c = h_0e81779363;
         let k_c85dfa7e2d = h_0e81779363;
@@ -29569,6 +30228,7 @@ impl<T: Real> Prepared<T> {
         let k_ca8608f20d = h_abb1cc3518;
         let k_ca8b00e2bd = h_e86751510a;
         let k_ca8dce25d8 = h_0e81779363;
+        let h_1a656f9ab9 = h_0a5d207402 * h_50af629c46;
         let h_b277b28348 = T::c(3.0) * h_1a656f9ab9;
         let k_ca92fd6ed4 = h_b277b28348;
         let h_d4201375de = T::c(-32.0) * h_50af629c46;
@@ -29638,9 +30298,9 @@ impl<T: Real> Prepared<T> {
         let k_cb486d6210 = h_db941e9a01;
         let k_cb48deeb66 = h_1fe9c8964e;
         let k_cb500eb35e = h_0e81779363;
-        let k_cb508eeb9d = h_7cf36c0b56;
-        let k_cb5092eb9d = h_79ad2fc9a5;
-        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb508eeb9d = h_5d72e03057;
+        let k_cb5092eb9d = h_1ff44b8d27;
+        let k_cb5093eb9d = h_4fe5860c78;
         let k_cb5094eb9d = h_4d6e97ef7f;
         let k_cb5095eb9d = h_3d05241dc9;
         let k_cb5099eb9d = h_6cc2161e71;
@@ -29701,11 +30361,11 @@ impl<T: Real> Prepared<T> {
         let k_cc2350b480 = h_c57e2a933e;
         let k_cc37b893c1 = h_c30c0975ac;
         let k_cc3c3f6582 = h_6be5516bf1;
-        let k_cc3c416582 = h_088a4348ac;
-        let h_5d6b270625 = h_29823df682 + h_6c61c495a9;
-        let h_3915c889cf = h_5d6b270625 * h_9924183727;
-        let k_cc3c426582 = h_3915c889cf;
-        let k_cc3c436582 = h_088a4348ac;
+        let k_cc3c416582 = h_e494f068b7;
+        let h_db81e49321 = h_6c61c495a9 + h_8aca47b026;
+        let h_be0546098b = h_9924183727 * h_db81e49321;
+        let k_cc3c426582 = h_be0546098b;
+        let k_cc3c436582 = h_e494f068b7;
         let k_cc3c446582 = h_6786ea9315;
         let k_cc3c466582 = h_6786ea9315;
         let k_cc4783eb9d = rocket_mass;
@@ -29792,8 +30452,8 @@ impl<T: Real> Prepared<T> {
         let k_ce076f4588 = h_1fe9c8964e;
         let k_ce097e1d89 = rocket_mass;
         let k_ce098bd516 = h_69d3ed9125;
-        let h_db6ab1c758 = h_0f56dfad33 * h_d5163ead9c;
-        let k_ce098cd516 = h_db6ab1c758;
+        let h_24cb98dffc = T::c(-3.0) * h_405d722fd4;
+        let k_ce098cd516 = h_24cb98dffc;
         let k_ce0c19f273 = h_21e4471d26;
         let k_ce0eeddd98 = h_0e81779363;
         let k_ce114e32b4 = h_1fe9c8964e;
@@ -29841,19 +30501,12 @@ impl<T: Real> Prepared<T> {
         let k_cf05ec29de = h_0e81779363;
         let k_cf0c69c4b6 = h_4f6e71a2e4;
         let k_cf111828d9 = h_1fe9c8964e;
-        let k_cf11359ca0 = h_7cf36c0b56;
-        let k_cf11399ca0 = h_79ad2fc9a5;
-        let k_cf113a9ca0 = h_ae40e9357a;
-        let k_cf113b9ca0 = h_4d6e97ef7f;
-        let k_cf113c9ca0 = h_3d05241dc9;
-        let k_cf11409ca0 = h_6cc2161e71;
         let k_cf1675fb86 = h_0e81779363;
         let k_cf1a7206bc = h_0e81779363;
         let k_cf1db5e33d = h_0e81779363;
         let k_cf1f7feeb4 = rocket_mass;
         let k_cf2862ad59 = h_0e81779363;
         let k_cf30cb7de2 = h_2a550ea79a;
-        let k_cf33f712bc = h_265848e8ff;
         let h_810efd8f65 = h_4574eaf1ce * h_562aae05b1;
         let k_cf3cf14884 = h_810efd8f65;
         let h_7a3628d09b = h_5b5b6c174c * h_b34b77f871;
@@ -29874,10 +30527,6 @@ impl<T: Real> Prepared<T> {
         let k_cf627f63bf = h_1fe9c8964e;
         let k_cf64e264ea = rocket_mass;
         let k_cf64fb6c5d = h_1fe9c8964e;
-        let k_cf6b891729 = h_e6997e48ff;
-        let k_cf6b8b1729 = h_5e59d5253d;
-        let k_cf6b8c1729 = h_2e8a5e4bb0;
-        let k_cf6b961729 = h_7ffdab5751;
         let k_cf6c64541b = h_1fe9c8964e;
         let k_cf71f1f85c = h_0e81779363;
         let k_cf74e18f01 = h_0e81779363;
@@ -29900,19 +30549,19 @@ impl<T: Real> Prepared<T> {
         let k_cfcebf226a = h_0e81779363;
         let k_cfcf362f12 = h_1fe9c8964e;
         let k_cfd0589035 = rocket_mass;
-        let k_cfe324d97f = h_9f0d08b801;
-        let k_cfe32dd97f = h_f13f65853a;
-        let k_cfe32fd97f = h_bf46af7f75;
-        let k_cfe330d97f = h_8e7e813930;
+        let k_cfe324d97f = h_933d83ef09;
+        let k_cfe32dd97f = h_312333c810;
+        let k_cfe32fd97f = h_b59d0b8fa0;
+        let k_cfe330d97f = h_9538044534;
         let h_5b92ee61b7 = h_999890b5ab * h_f8ca6ed2be;
-        let h_91a1ae9ef2 = h_bbc6e151c1 * h_f5b612bf1d;
-        let h_2a31c74b36 = h_5b92ee61b7 + h_91a1ae9ef2;
-        let h_84417689fe = h_2a31c74b36 * ramp_length;
+        let h_b8ed24843d = h_8c1a1dc8b4 * h_999890b5ab;
+        let h_5ed4838991 = h_5b92ee61b7 + h_b8ed24843d;
+        let h_5a1b355fe5 = h_5ed4838991 * ramp_length;
         let h_ae69b21b38 = h_524f081318 * h_999890b5ab;
-        let h_a1781c15be = h_84417689fe + h_ae69b21b38;
-        let h_5e11bed5aa = h_8bda594220 * h_a1781c15be;
-        let k_cfe331d97f = h_5e11bed5aa;
-        let k_cfe332d97f = h_1b5f49f2e6;
+        let h_21261472c4 = h_5a1b355fe5 + h_ae69b21b38;
+        let h_e8188dfb7f = h_21261472c4 * h_8bda594220;
+        let k_cfe331d97f = h_e8188dfb7f;
+        let k_cfe332d97f = h_cca9c1e5d3;
         let k_cfe65511c4 = h_0e81779363;
         let k_cff2e7086b = h_1fe9c8964e;
         let k_cff575443a = h_36b281030b;
@@ -29940,6 +30589,11 @@ impl<T: Real> Prepared<T> {
         let k_d0798f6b0c = rocket_mass;
         let k_d079dca13f = h_bcaa8d1793;
         let k_d07a930b3a = h_db941e9a01;
+        let h_94fd0ee78c = h_18feb2ef21 + h_1df1b8998a;
+        let h_0d40b212d2 = h_94fd0ee78c * ramp_length;
+        let h_0f095072e1 = h_0d40b212d2 + h_5259e7fcd5;
+        let h_430f069d82 = T::c(-0.02) * h_0f095072e1;
+        let k_d0808b0b14 = h_430f069d82;
         let k_d08498f10d = rocket_mass;
         let k_d094e27719 = h_1fe9c8964e;
         let k_d0a5bb1623 = h_55dc08d122;
@@ -29989,11 +30643,6 @@ impl<T: Real> Prepared<T> {
         let k_d1b5f461c7 = h_0e81779363;
         let k_d1b8c9cf3e = h_3f2239e23b;
         let k_d1ba315f2f = h_1fe9c8964e;
-        let k_d1be217e0f = h_f3f6c5b327;
-        let k_d1be257e0f = h_9f34d173f1;
-        let k_d1be267e0f = h_62ae1d8637;
-        let k_d1be277e0f = h_9bc5c26268;
-        let k_d1be287e0f = h_e560b551bc;
         let k_d1c27f0282 = h_1fe9c8964e;
         let k_d1cd3fc8ec = h_1fe9c8964e;
         let k_d1d4453588 = rocket_mass;
@@ -30033,37 +30682,6 @@ impl<T: Real> Prepared<T> {
         let k_d25dec0b86 = h_5832317bce;
         let k_d261bfc988 = h_4f6e71a2e4;
         let k_d2683e73d0 = h_73d04b4772;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
-        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
-        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
-        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
-        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
-        let k_d26a41f2e6 = h_548542fef0;
-        let h_aade08e18c = h_c0a22ca4b2 * h_ff0ef76142;
-        let h_77a0c6dfa4 = h_845123ae30 + h_aade08e18c;
-        let h_e3ec0d9e17 = h_77a0c6dfa4 * ramp_length;
-        let h_936955c001 = h_67314bbad5 + h_e3ec0d9e17;
-        let h_8645d31b6d = h_936955c001 * ramp_length;
-        let h_2e949c16f8 = h_8645d31b6d + h_e0c2f40cad;
-        let h_a344bc8584 = h_2e949c16f8 * h_8f09a0b677;
-        let k_d26a42f2e6 = h_a344bc8584;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_da1c11afb7 = h_2a3ac3706e * h_c0a22ca4b2;
-        let h_8bbf4b71ab = h_2b062210a1 + h_da1c11afb7;
-        let h_f8e506f321 = h_8bbf4b71ab * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_f8e506f321;
-        let h_c0790e9c97 = T::c(-100.0) * h_1fe61274c2;
-        let h_edf22a2e90 = h_27bd8e90c5 + h_c0790e9c97;
-        let h_2ee1a42458 = h_edf22a2e90 * ramp_length;
-        let h_1fbb5eb99a = h_2ee1a42458 + h_a61bbee958;
-        let h_6369b6ad65 = h_1fbb5eb99a * ramp_length;
-        let h_dce0a11de9 = T::c(-1350.0) * h_22a28d3b94;
-        let h_dabd76b4ef = h_6369b6ad65 + h_dce0a11de9;
-        let h_b0e579ed0d = h_dabd76b4ef * ramp_length;
-        let h_6957be2fd5 = h_5fe5fce53f + h_b0e579ed0d;
-        let h_04058669a2 = h_6305a15c10 * h_6957be2fd5;
-        let k_d26a47f2e6 = h_04058669a2;
         let h_6aeb4c05fa = h_3e504134f2 * h_9cf355f44e;
         let k_d26d899153 = h_6aeb4c05fa;
         let k_d2730d810b = rocket_mass;
@@ -30103,9 +30721,6 @@ impl<T: Real> Prepared<T> {
         let k_d369aea374 = h_0e81779363;
         let k_d36f6ed9f3 = h_0e81779363;
         let k_d36fed7a88 = h_c57e2a933e;
-        let k_d371df320c = h_13c13ac740;
-        let k_d371e8320c = h_a5987be724;
-        let k_d371e9320c = h_3f3c0afead;
         let k_d38371205f = h_c6dfa486a3;
         let k_d384987c3a = h_0e81779363;
         let k_d3931b61f1 = h_21e4471d26;
@@ -30144,6 +30759,9 @@ impl<T: Real> Prepared<T> {
         let k_d44f7a749a = h_1fe9c8964e;
         let k_d45dd9ffa1 = h_1fe9c8964e;
         let k_d461ddd02d = h_0e81779363;
+        let h_7ed7a81816 = T::c(10.0) * h_7d8f3a25b9;
+        let k_d46b03344f = h_7ed7a81816;
+        let k_d46b12344f = h_e3a831c400;
         let k_d46d866418 = h_1fe9c8964e;
         let h_f18a27ae88 = h_71a20ea1b8 * h_9dd13e57af * h_d16e7331ff;
         let k_d476ee77a3 = h_f18a27ae88;
@@ -30164,7 +30782,7 @@ impl<T: Real> Prepared<T> {
         let k_d4b038ac8a = h_688ecce0a7;
         let k_d4b041ac8a = h_1a82d7f754;
         let k_d4b1560bf8 = h_1fe9c8964e;
-        let k_d4b57232fb = h_753234bce5;
+        let k_d4b57232fb = h_a1fbe22785;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let k_d4c9de1199 = h_e440db9e8a;
         let k_d4d5311ba5 = h_e13bded230;
@@ -30198,18 +30816,14 @@ impl<T: Real> Prepared<T> {
         let k_d54cc67276 = rocket_mass;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
         let k_d552f38d08 = h_9372c77e38;
+        let k_d55856684e = h_0e81779363;
         let k_d567ad3560 = h_fc69cb6b99;
         let k_d570195e72 = h_3e90b964c2;
         let k_d5704c5483 = h_0e81779363;
-        let h_cb3be1dfae = h_6dc83372e5 * h_a8561161a2;
         let k_d573859490 = h_cb3be1dfae;
-        let h_3eafb1488c = h_218fb00c52 * h_d16e7331ff;
         let k_d573869490 = h_3eafb1488c;
-        let h_9259828ee5 = T::c(-10.0) * h_7d8f3a25b9;
         let k_d573879490 = h_9259828ee5;
-        let h_0cbd0f397d = h_c5ce794fa6 * h_e62adfdcff;
         let k_d573889490 = h_0cbd0f397d;
-        let h_7d213bf6ef = T::c(20.0) * h_79f1264f85;
         let k_d5738a9490 = h_7d213bf6ef;
         let k_d57859f14e = h_1fe9c8964e;
         let k_d586485c86 = h_0e81779363;
@@ -30272,19 +30886,19 @@ impl<T: Real> Prepared<T> {
         let k_d6c649c0ad = h_9ffe4d7c86;
         let k_d6c96acf8b = h_1fe9c8964e;
         let k_d6c9854f93 = h_1fe9c8964e;
-        let k_d6cd42bde4 = h_1562156b8f;
+        let k_d6cd42bde4 = h_674aa800cd;
         let k_d6cd43bde4 = h_6786ea9315;
-        let k_d6cd44bde4 = h_7f812ac493;
-        let k_d6cd45bde4 = h_060a10f681;
-        let k_d6cd48bde4 = h_04cb1b03ff;
+        let k_d6cd44bde4 = h_8c8a379cb4;
+        let k_d6cd45bde4 = h_51e94b7c45;
+        let k_d6cd48bde4 = h_edaa665f2e;
         let h_269f38a1f9 = h_5c233abd88 * h_6fa570b832;
-        let h_1cf82b8647 = h_4458c82a0d * h_8cf0c3a677;
+        let h_2c5b4902ac = h_1b11bbac8a * h_6fa570b832;
         let h_3c417bb007 = h_6a5e43799f * h_6fa570b832;
-        let h_82f17b7caa = h_1cf82b8647 + h_3c417bb007;
-        let h_eaea724eaa = h_82f17b7caa * ramp_length;
-        let h_f0f34bdb37 = h_269f38a1f9 + h_eaea724eaa;
-        let h_be839a0b81 = h_8bda594220 * h_f0f34bdb37;
-        let k_d6cd4fbde4 = h_be839a0b81;
+        let h_841d1a0556 = h_2c5b4902ac + h_3c417bb007;
+        let h_ae253c907b = h_841d1a0556 * ramp_length;
+        let h_b4e2a55d2d = h_269f38a1f9 + h_ae253c907b;
+        let h_ac3b4674a7 = h_8bda594220 * h_b4e2a55d2d;
+        let k_d6cd4fbde4 = h_ac3b4674a7;
         let k_d6dd29a9fb = rocket_mass;
         let k_d6e3ea285f = h_0e81779363;
         let h_9f9fb13c17 = ground_damping * h_2be58a67af;
@@ -30310,12 +30924,12 @@ impl<T: Real> Prepared<T> {
         let k_d77fcf1280 = h_fcc68df7f1;
         let k_d78c2e7d67 = h_30681fcf3b;
         let k_d78c645a54 = h_e440db9e8a;
-        let k_d798a1af7e = h_37ef50dcb4;
+        let k_d798a1af7e = h_d542f11f31;
         let k_d79c0e6263 = h_0e81779363;
         let k_d7a19167bf = h_0e81779363;
         let k_d7a7154e48 = h_c66ccfd1ff;
         let k_d7a775d64e = h_4f6e71a2e4;
-        let k_d7aa649f92 = h_b0d55f4e2c;
+        let k_d7aa649f92 = h_bae278a028;
         let k_d7aa659f92 = h_6c9d228ea6;
         let k_d7b13e1b62 = h_0e81779363;
         let k_d7bd012e01 = rocket_mass;
@@ -30332,11 +30946,7 @@ impl<T: Real> Prepared<T> {
         let k_d7f672e7c3 = h_1da98d1ef8;
         let k_d7f8bc430e = h_58d1e4d40f;
         let k_d7f8bd430e = h_f90d963617;
-        let k_d7f8c459d9 = h_e6997e48ff;
-        let k_d7f8c659d9 = h_ba4f085720;
         let k_d7f8c7430e = h_f90d963617;
-        let k_d7f8c759d9 = h_844f12f12e;
-        let k_d7f8c959d9 = h_fce39748d3;
         let k_d807fa4a38 = h_0e81779363;
         let k_d80841bf63 = h_cd50187367;
         let k_d80842bf63 = h_673a0f9d9b;
@@ -30368,10 +30978,10 @@ impl<T: Real> Prepared<T> {
         let k_d89c3c0509 = rocket_mass;
         let k_d89da9332b = h_4f6e71a2e4;
         let k_d8a9eb540b = h_c57e2a933e;
-        let k_d8aa965081 = h_753234bce5;
+        let k_d8aa965081 = h_a1fbe22785;
         let k_d8aa995081 = h_9bb1f3b8b7;
         let k_d8aa9a5081 = h_8c9e997dda;
-        let k_d8aa9b5081 = h_e59d76c20d;
+        let k_d8aa9b5081 = h_67744d1280;
         let k_d8aa9c5081 = h_fad6502021;
         let k_d8aa9f5081 = h_a04c3168e7;
         let k_d8ae781e0c = h_0e81779363;
@@ -30395,13 +31005,18 @@ impl<T: Real> Prepared<T> {
         let k_d91e96625e = h_0e81779363;
         let k_d9242df41a = h_1fe9c8964e;
         let k_d92ee356d7 = h_6d86ecf403;
+        let k_d930216bbf = h_405d722fd4;
+        let h_8b7e96a08c = h_a8561161a2 * h_f2dc4933c8;
+        let k_d930226bbf = h_8b7e96a08c;
+        let k_d930246bbf = h_d73df65a3f;
+        let k_d930276bbf = h_e86ed76dae;
         let k_d9383e194c = rocket_mass;
         let k_d95a30b9e4 = rocket_mass;
         let k_d95da340a3 = h_0f158afe3b;
         let k_d95febe5ad = h_04f8f5bdf2;
         let k_d966293481 = h_1fe9c8964e;
         let k_d968e6947f = h_e440db9e8a;
-        let k_d9693341d1 = h_c0a83aec78;
+        let k_d9693341d1 = h_afcac5950b;
         let k_d97098fa3e = h_0e81779363;
         let k_d97170112b = h_1fe9c8964e;
         let k_d97306808c = rocket_mass;
@@ -30420,9 +31035,6 @@ impl<T: Real> Prepared<T> {
         let k_d9de3667da = h_de12d53427;
         let k_d9e0d272e9 = h_1fe9c8964e;
         let k_d9e203866d = h_fc69cb6b99;
-        let h_8879346c27 = T::c(-14.0) * h_3766643022;
-        let h_11b3479183 = h_8879346c27 + h_a6ac2f6747;
-        let k_d9e22412c2 = h_11b3479183;
         let k_d9e3f82e6d = h_21e4471d26;
         let k_d9eb3327ea = h_fbf402d52b;
         let k_da006b4262 = h_0e81779363;
@@ -30436,8 +31048,8 @@ impl<T: Real> Prepared<T> {
         let k_da2523d137 = h_0ec04f5c4a;
         let k_da258d82f2 = h_0e81779363;
         let k_da3c2518dc = h_638d85818b;
-        let h_6f06764a07 = h_7519969d8d * h_9fbc8db05c;
-        let k_da44beeaa2 = h_6f06764a07;
+        let h_ef86f51488 = h_12bdc3beb0 * h_9fbc8db05c;
+        let k_da44beeaa2 = h_ef86f51488;
         let k_da469d1f9c = h_c57e2a933e;
         let h_d89dbc4b71 = T::c(-0.0031746031746031746) * h_76755df803;
         let k_da47673d91 = h_d89dbc4b71;
@@ -30510,9 +31122,9 @@ impl<T: Real> Prepared<T> {
         let k_dbf4c8aabe = h_e440db9e8a;
         let k_dbfa966349 = h_36b281030b;
         let k_dbfc4bf18a = rocket_mass;
-        let k_dbfd7f32ff = h_e59d76c20d;
-        let h_74e736198f = T::c(-4.0) * h_3133b7405f * h_9de90c5b16;
-        let k_dc00b01819 = h_74e736198f;
+        let k_dbfd7f32ff = h_67744d1280;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_dc00b01819 = h_202eddb9b7;
         let k_dc06f2f19e = h_164f7b4b72;
         let k_dc0b6e29d3 = h_0e81779363;
         let k_dc13fcb8d3 = h_0e81779363;
@@ -30564,6 +31176,8 @@ impl<T: Real> Prepared<T> {
         let k_dce9f0b6eb = h_8ddbdcc1b5;
         let k_dceaf19257 = h_e440db9e8a;
         let k_dcef3e4a68 = h_1fe9c8964e;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd1ec3ad31 = h_14127810fe;
         let k_dd229c0507 = h_d02f7a74bf;
         let k_dd246d3332 = rocket_mass;
@@ -30648,11 +31262,11 @@ impl<T: Real> Prepared<T> {
         let k_deb1f20583 = h_024bef8227;
         let h_8eb0a75250 = h_9ffefc4aa0 * h_a87a92ea5d * h_c0a22ca4b2;
         let k_deb73568ea = h_8eb0a75250;
-        let k_deb73868ea = h_dc9da2bdb1;
+        let k_deb73868ea = h_efde1384fe;
         let k_deb73968ea = h_99c1ec8b0a;
         let k_deb73a68ea = h_1a5cd2d1bb;
         let k_deb73b68ea = h_99c1ec8b0a;
-        let k_deb73e68ea = h_dc9da2bdb1;
+        let k_deb73e68ea = h_efde1384fe;
         let k_dec29d6c70 = h_1fe9c8964e;
         let k_dec4c7a86d = h_db941e9a01;
         let k_deccd785d7 = h_1da98d1ef8;
@@ -30672,7 +31286,6 @@ impl<T: Real> Prepared<T> {
         let k_df27728b82 = h_0e81779363;
         let k_df299ac9f4 = h_1fe9c8964e;
         let k_df2c5c8037 = h_e13bded230;
-        let k_df31990eb9 = rocket_mass;
         let k_df389965c2 = h_1fe9c8964e;
         let k_df3da1c3cc = h_f0a1d1d8a2;
         let h_bc874d6a2f = h_203ff57a59 * h_ed4a788427;
@@ -30722,20 +31335,6 @@ impl<T: Real> Prepared<T> {
         let k_e0092e8c9c = h_e440db9e8a;
         let k_e012f04ee0 = rocket_mass;
         let k_e01acc7f02 = h_1fe9c8964e;
-        let k_e020d64388 = h_d55def9027;
-        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
-        let h_a44eb48aae = h_ab80df2983 + h_aced8134c6;
-        let h_4ae3ddb0e6 = h_a44eb48aae * h_ca90ec5e20;
-        let k_e020d84388 = h_4ae3ddb0e6;
-        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
-        let h_f446148cb5 = h_0aa477eaa3 + h_928016f9e0;
-        let h_66890052c6 = h_e9152c69b9 * h_f446148cb5;
-        let k_e020d94388 = h_66890052c6;
-        let h_3a8eef7bc2 = T::c(13.0) * h_21ec125b0d;
-        let h_6655ab5881 = T::c(42.0) * h_f5b612bf1d;
-        let h_70f6408e30 = h_3a8eef7bc2 + h_6655ab5881;
-        let h_483824bf9c = h_70f6408e30 * h_e9152c69b9;
-        let k_e020db4388 = h_483824bf9c;
         let k_e025835ad8 = h_e440db9e8a;
         let k_e031d7173b = h_1fe9c8964e;
         let k_e0383c1bdd = h_36b281030b;
@@ -30770,6 +31369,7 @@ impl<T: Real> Prepared<T> {
         let k_e0dd15f323 = h_c57e2a933e;
         let k_e0e17f4f57 = h_4f6e71a2e4;
         let k_e0e309ee84 = h_e8fa7f0518;
+        let k_e0eba4593d = h_1fe9c8964e;
         let k_e0f4f80c6d = rocket_mass;
         let k_e0f662dc61 = h_1fe9c8964e;
         let k_e0f698c254 = h_1fe9c8964e;
@@ -30780,9 +31380,6 @@ impl<T: Real> Prepared<T> {
         let k_e10f63b30c = h_822c213e4f;
         let k_e1194387d6 = h_c57e2a933e;
         let k_e121c59a60 = h_0e81779363;
-        let h_c85654c6ad = T::c(6.0) * h_3766643022;
-        let h_6c0ef59630 = h_3754956b2a + h_c85654c6ad;
-        let k_e12a4d12c6 = h_6c0ef59630;
         let k_e1316c88f8 = h_21e4471d26;
         let k_e138d48de0 = h_4f6e71a2e4;
         let k_e13d2f506d = h_fc69cb6b99;
@@ -30790,8 +31387,8 @@ impl<T: Real> Prepared<T> {
         let k_e140668402 = h_fa7e32e61d;
         let k_e143f796ce = h_8ddbdcc1b5;
         let k_e14f38a565 = h_21e4471d26;
-        let h_2b6fa96f41 = h_66dd9ae130 * h_dc27370894;
-        let k_e164d12cbb = h_2b6fa96f41;
+        let h_637e65e790 = h_66dd9ae130 * h_8cd0c7035b;
+        let k_e164d12cbb = h_637e65e790;
         let h_7060f13f66 = T::c(0.002777777777777778) * h_ae146feff6;
         let k_e166a2fc2b = h_7060f13f66;
         let k_e1688c919d = h_0e81779363;
@@ -30866,10 +31463,6 @@ impl<T: Real> Prepared<T> {
         let k_e2906ace47 = h_303cc2c48f;
         let k_e2922d2bf1 = rocket_mass;
         let k_e294bb57b7 = h_1fe9c8964e;
-        let k_e296e88867 = h_fce39748d3;
-        let k_e296ea8867 = h_844f12f12e;
-        let k_e296eb8867 = h_ba4f085720;
-        let k_e296ed8867 = h_e6997e48ff;
         let k_e29de2d0a8 = h_e13bded230;
         let k_e29ee3a611 = rocket_mass;
         let k_e2a22fdbb7 = h_1fe9c8964e;
@@ -30952,7 +31545,7 @@ impl<T: Real> Prepared<T> {
         let k_e33915b3b4 = h_fc69cb6b99;
         let k_e339e0baa8 = h_0b606b693e;
         let k_e339e1baa8 = h_3a06a777b5;
-        let k_e34046a478 = h_3b6ffff8be;
+        let k_e34046a478 = h_948d4f9c98;
         let k_e344bc0f95 = h_1458e5f575;
         let k_e34aeb011a = h_9f6c29308b;
         let k_e350f480e3 = h_0b5ca45f63;
@@ -30972,7 +31565,7 @@ impl<T: Real> Prepared<T> {
         let k_e38f303506 = h_fc69cb6b99;
         let k_e3974d50d2 = h_21922de358;
         let k_e39db3a977 = h_18cdfcdc85;
-        let k_e3abd5b0d7 = h_0173152e12;
+        let k_e3abd5b0d7 = h_970a600c21;
         let k_e3b0ce795d = h_0e81779363;
         let k_e3b0f4b20e = h_1fe9c8964e;
         let k_e3b440e22a = h_1194027aeb;
@@ -31157,7 +31750,7 @@ impl<T: Real> Prepared<T> {
         let k_e6e4fb5a06 = h_0745211d18;
         let k_e6f2c0286b = h_0e81779363;
         let k_e6f2e9b10f = h_ef8c7c7b82;
-        let k_e6fdc902ee = h_d2a4c67540;
+        let k_e6fdc902ee = h_7a19fa854d;
         let k_e6fe6e6d99 = h_0e81779363;
         let k_e708fcc485 = h_db941e9a01;
         let k_e71e840ee3 = h_8918125f3c;
@@ -31206,10 +31799,14 @@ impl<T: Real> Prepared<T> {
         let k_e7d4be5296 = h_736f01b38b;
         let h_937237beb3 = T::c(-1.5) * h_24537b9fe1 * h_9e2c752ab3;
         let k_e7d4c25296 = h_937237beb3;
+        let h_19f4b4e2b7 = T::c(-13.0) * ramp_length;
+        let h_f198de4dfe = T::c(126.0) * ramp_support;
         let h_add651eaec = h_19f4b4e2b7 + h_f198de4dfe;
         let h_3fb22a8c9c = h_add651eaec * ramp_length;
+        let h_52182479c8 = T::c(-300.0) * h_77c8e3be9f;
         let h_1e491b91da = h_3fb22a8c9c + h_52182479c8;
         let h_2d4eab7e20 = h_1e491b91da * ramp_length;
+        let h_e517b807d1 = T::c(200.0) * h_43138696bd;
         let h_9f209b4e66 = h_2d4eab7e20 + h_e517b807d1;
         let h_e1e0ba5e23 = T::c(-1.8) * h_9e2c752ab3 * h_9f209b4e66;
         let k_e7d4c35296 = h_e1e0ba5e23;
@@ -31224,7 +31821,7 @@ impl<T: Real> Prepared<T> {
         let k_e7d4c95296 = h_eeae3c2bf1;
         let h_dd647669c2 = T::c(0.5) * h_615a93b381;
         let k_e7d62a6cf3 = h_dd647669c2;
-        let k_e7e1aba956 = h_50cc29dd68;
+        let k_e7e1aba956 = h_a1e810f15a;
         let k_e7e2484dc7 = h_87d2343fff;
         let k_e7f40bd470 = rocket_mass;
         let h_58915d8a48 = h_ab5ea4f27a * h_c40a8126e3;
@@ -31245,7 +31842,7 @@ impl<T: Real> Prepared<T> {
         let k_e87533c9ed = h_fcc68df7f1;
         let k_e87b540aee = h_1fe9c8964e;
         let k_e87cdda81a = h_0e81779363;
-        let k_e884b2daf9 = h_d17cff98a2;
+        let k_e884b2daf9 = h_2f06bb1b1e;
         let k_e89802d0ec = h_c331d7b384;
         let k_e89a27d7a7 = rocket_mass;
         let k_e89b7e3dba = h_8ddbdcc1b5;
@@ -31260,18 +31857,19 @@ impl<T: Real> Prepared<T> {
         let k_e9090d1567 = h_21fec26ceb;
         let k_e90c274769 = h_7277673434;
         let k_e90c922bb2 = h_47cdd5f329;
-        let k_e91a558ded = h_c0a83aec78;
-        let k_e91a568ded = h_50cc29dd68;
-        let k_e91a578ded = h_37ef50dcb4;
+        let k_e91a558ded = h_afcac5950b;
+        let k_e91a568ded = h_a1e810f15a;
+        let k_e91a578ded = h_d542f11f31;
         let k_e91a588ded = h_27add7c6f2;
         let k_e91a598ded = h_7b60325d41;
-        let k_e91a5a8ded = h_3b6ffff8be;
+        let k_e91a5a8ded = h_948d4f9c98;
         let k_e91bccc471 = h_e0b5535004;
         let k_e94f56549f = rocket_mass;
         let k_e950a92f48 = h_efd80b25f5;
         let k_e95148a132 = h_e0dc533c25;
         let k_e9541641cd = h_21e4471d26;
         let k_e9552fab98 = h_1fe9c8964e;
+        let k_e9585f7ac8 = h_5dfb709141;
         let h_702903e179 = h_73c30a36ab * h_d0414fcf66;
         let k_e95e3ada6e = h_702903e179;
         let k_e9736b1932 = h_58bfb74022;
@@ -31284,6 +31882,8 @@ impl<T: Real> Prepared<T> {
         let k_e99ee1e48c = h_bf42b846d7;
         let k_e9bbf633d0 = rocket_mass;
         let k_e9c22e5aff = h_14bd3e67c9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9c933af67 = h_36b281030b;
         let k_e9d7f83aab = h_1fe9c8964e;
         let k_e9dfd3500e = h_0e81779363;
@@ -31305,15 +31905,6 @@ impl<T: Real> Prepared<T> {
         let k_ea45958062 = h_5043f15532;
         let k_ea494d2ecb = h_55dc08d122;
         let k_ea50157945 = h_de12d53427;
-        let h_a3d91d4a51 = h_40cdc10ff3 * h_c258145860;
-        let k_ea53494dcc = h_a3d91d4a51;
-        let h_38a3150991 = T::c(12.0) * h_b993f2de82;
-        let k_ea534b4dcc = h_38a3150991;
-        let h_594ae3ae18 = h_440152ae9c * h_e5eaa4473e;
-        let k_ea534c4dcc = h_594ae3ae18;
-        let k_ea534d4dcc = h_a5d0dc9a0a;
-        let k_ea534e4dcc = h_a56d6eca29;
-        let k_ea53504dcc = h_e4e1dfedef;
         let k_ea556beec5 = h_21e4471d26;
         let k_ea6bbfb3c4 = h_14bd3e67c9;
         let k_ea7379b339 = h_fcc68df7f1;
@@ -31335,9 +31926,9 @@ impl<T: Real> Prepared<T> {
         let k_eab2074d79 = h_70e766c232;
         let k_eab22fb83a = h_3e90b964c2;
         let k_eab35296fb = h_bb2b81a73a;
-        let k_eac812c486 = h_479374cb5b;
+        let k_eac812c486 = h_d0783e65e6;
         let k_eac81fc486 = h_010f76b5cc;
-        let k_eac820c486 = h_479374cb5b;
+        let k_eac820c486 = h_d0783e65e6;
         let k_eacfc2738a = h_a103bf06df;
         let k_ead0dc7b5f = h_1fe9c8964e;
         let k_ead26ee8c0 = h_21e4471d26;
@@ -31354,11 +31945,9 @@ impl<T: Real> Prepared<T> {
         let k_eb36d2112a = h_fc69cb6b99;
         let k_eb46d6bb51 = h_5832317bce;
         let k_eb4ce1d0eb = h_35ac32db74;
-        let k_eb509e625d = h_e6997e48ff;
         let k_eb5b894048 = h_2e8bc669e9;
         let k_eb62bdae09 = h_b6fd064d9b;
         let k_eb676c7263 = h_8ddbdcc1b5;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb6f46a249 = rocket_mass;
         let k_eb71df5829 = h_0e81779363;
         let k_eb86913f9d = h_6cc125b4a6;
@@ -31389,7 +31978,7 @@ impl<T: Real> Prepared<T> {
         let k_ebff698ec5 = h_1fe9c8964e;
         let k_ec0466faaf = h_0e81779363;
         let k_ec0f9b77fd = h_0d51e0f686;
-        let k_ec1705d039 = h_6f06764a07;
+        let k_ec1705d039 = h_ef86f51488;
         let k_ec1fc72fce = h_bcaa8d1793;
         let k_ec20b54f76 = h_0e81779363;
         let h_f2339c9cdb = cm_height * h_8f21f83c47;
@@ -31405,13 +31994,6 @@ impl<T: Real> Prepared<T> {
         let k_ec6c2254d4 = h_fc69cb6b99;
         let k_ec6f9fd63a = h_8ddbdcc1b5;
         let k_ec72075ab6 = h_07915b0ca8;
-        let h_142b708e01 = T::c(-42.0) * h_e26dcacbd0;
-        let h_645411fe77 = T::c(-216.0) * h_938824f3d8;
-        let h_b7638e1451 = T::c(216.0) * h_f2c03e2da9;
-        let h_2c6dde1445 = h_645411fe77 + h_b7638e1451;
-        let h_e69a5a01a6 = h_2c6dde1445 * ramp_support;
-        let h_3688288da4 = h_142b708e01 + h_e69a5a01a6;
-        let k_ec72a3a865 = h_3688288da4;
         let k_ec74b136a5 = h_36b281030b;
         let k_ec7a121b7f = h_c57e2a933e;
         let k_ec8601cdfa = rocket_mass;
@@ -31448,21 +32030,10 @@ impl<T: Real> Prepared<T> {
         let k_ecb57ed571 = h_eec7b43039;
         let h_e03b6c1f4f = T::c(-653.3333333333334) * h_5bb161594c;
         let k_ecb57fd571 = h_e03b6c1f4f;
+        let h_e6d9a67d59 = T::c(22.0) * ramp_length;
         let h_80eedd9f09 = h_5a507b23d5 + h_e6d9a67d59;
         let h_dd715713c6 = T::c(120.0) * h_5bb161594c * h_80eedd9f09;
         let k_ecb580d571 = h_dd715713c6;
-        let h_566f1b8f2a = h_9e5ceb6732 * h_f255ca5ab8;
-        let k_ecc58672f7 = h_566f1b8f2a;
-        let h_c861b96967 = h_3664985676 * h_523b12a3da;
-        let k_ecc58a72f7 = h_c861b96967;
-        let h_9087410b88 = h_1068cd5df4 * h_445ac66ced;
-        let k_ecc58b72f7 = h_9087410b88;
-        let h_840fec00cc = h_5e053a3a4b * h_a7f388634c;
-        let k_ecc58c72f7 = h_840fec00cc;
-        let h_8218cd2577 = h_2b1907e7ee * h_869ba62d08;
-        let k_ecc58d72f7 = h_8218cd2577;
-        let h_8b8ebb53eb = h_3c0a8334ea * h_ea13862702;
-        let k_ecc59172f7 = h_8b8ebb53eb;
         let k_ecc6457647 = h_4b316daed1;
         let k_ecc786ba6c = h_0e81779363;
         let k_ecc84a75f5 = h_47cdd5f329;
@@ -31479,6 +32050,8 @@ impl<T: Real> Prepared<T> {
         let k_ed1a4f1006 = h_0e81779363;
         let k_ed1aa3205a = h_21e4471d26;
         let k_ed1ab84d94 = h_1fe9c8964e;
+        let h_6fa6c901c0 = T::c(-0.08) * h_48e8c2a728;
+        let k_ed2076edd1 = h_6fa6c901c0;
         let h_218001fbea = ground_stiffness * h_2be58a67af;
         let k_ed3426c91d = h_218001fbea;
         let k_ed3f1235e1 = h_0e81779363;
@@ -31533,7 +32106,6 @@ impl<T: Real> Prepared<T> {
         let k_ee643a87ba = h_c4fa5376f2;
         let k_ee70b8b386 = h_c57e2a933e;
         let k_ee763efe7b = h_61572f9aa9;
-        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
         let k_ee78d64fc8 = h_4c79ede582;
         let k_ee78d74fc8 = h_d16e7331ff;
         let k_ee8627f565 = h_ddf23ce4ee;
@@ -31597,6 +32169,8 @@ impl<T: Real> Prepared<T> {
         let k_efabf9df4b = rocket_mass;
         let k_efb1c1bd57 = h_4f6e71a2e4;
         let k_efbd0ffb3c = h_c57e2a933e;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc6c1d934 = h_14bd3e67c9;
         let k_efcdf745d2 = h_0e81779363;
         let k_efda349415 = h_1fe9c8964e;
@@ -31608,10 +32182,6 @@ impl<T: Real> Prepared<T> {
         let k_eff9d46e1c = h_ff72cfe2c6;
         let k_f0111f1745 = h_1fe9c8964e;
         let k_f012f97c48 = h_1fe9c8964e;
-        let k_f0151ccf37 = h_186e628cab;
-        let k_f01529cf37 = h_d55def9027;
-        let k_f0152acf37 = h_14499f08a0;
-        let k_f0152bcf37 = h_a866d8d57f;
         let k_f01cdfc284 = h_ee7ee8ae59;
         let k_f02511b46a = h_abb1cc3518;
         let k_f025c14170 = h_a4c113b7e6;
@@ -31662,38 +32232,6 @@ impl<T: Real> Prepared<T> {
         let k_f11fda3b15 = h_35ac32db74;
         let h_28651862c6 = T::c(-0.0031746031746031746) * h_ec9914eadc;
         let k_f123f6342c = h_28651862c6;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
-        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
-        let h_466d0914f7 = h_f284b2f979 * ramp_length;
-        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
-        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
-        let h_3c80793648 = h_37ead70a91 * ramp_length;
-        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
-        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
-        let k_f12d6e8d91 = h_6bef96a8c0;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_7d0487f289 = h_8ecf32a85b + h_b5e3343f79;
-        let h_978e35c29c = h_7d0487f289 * h_ae57018186;
-        let k_f12d708d91 = h_978e35c29c;
-        let k_f12d728d91 = h_0755ca5e96;
-        let h_2fc217b400 = T::c(3528.0) * h_edcf68b115;
-        let h_35368127ff = T::c(-1430.0) * h_2b062210a1;
-        let h_855b6c41aa = h_35368127ff + h_5ef9566fbc;
-        let h_adef6c98fd = h_855b6c41aa * ramp_length;
-        let h_6522b94317 = h_2fc217b400 + h_adef6c98fd;
-        let h_59016fed86 = h_6522b94317 * ramp_length;
-        let h_f53fb257fe = T::c(-2450.0) * h_22a28d3b94;
-        let h_63ba1396c8 = h_59016fed86 + h_f53fb257fe;
-        let h_a66afe8272 = h_63ba1396c8 * ramp_length;
-        let h_8825afb7a4 = h_a66afe8272 + h_cedb35cb5b;
-        let h_00d0142f36 = h_8825afb7a4 * h_b6ca4c30b4;
-        let k_f12d7b8d91 = h_00d0142f36;
         let k_f12d85e531 = h_56bb665b96;
         let k_f1334615f7 = pivot_z;
         let k_f145d27d8a = h_c57e2a933e;
@@ -31715,35 +32253,6 @@ impl<T: Real> Prepared<T> {
         let k_f19dfa0354 = h_1fe9c8964e;
         let k_f1a5d41b94 = h_0e81779363;
         let k_f1ab0e3559 = h_0e81779363;
-        let h_6e91b78f5e = T::c(-250.0) * h_22a28d3b94;
-        let h_b92a044039 = T::c(-910.0) * h_2b062210a1;
-        let h_f5d337129b = h_b92a044039 + h_c0790e9c97;
-        let h_86589b2c74 = h_f5d337129b * ramp_length;
-        let h_ada13c9ebb = T::c(1008.0) * h_edcf68b115;
-        let h_2f5322e829 = h_86589b2c74 + h_ada13c9ebb;
-        let h_d92eb2238a = h_2f5322e829 * ramp_length;
-        let h_b363220a51 = h_6e91b78f5e + h_d92eb2238a;
-        let h_848f145586 = h_b363220a51 * ramp_length;
-        let h_ab3838d973 = h_63c000f765 + h_848f145586;
-        let h_5bc9213169 = h_6305a15c10 * h_ab3838d973;
-        let k_f1ab21e7c8 = h_5bc9213169;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_31d0a25346 = h_5ee43fae43 + h_da1c11afb7;
-        let h_c957fd77ed = h_31d0a25346 * h_9c6b370bd3;
-        let k_f1ab2ee7c8 = h_c957fd77ed;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_ad84a5d33e = h_666529fe17 + h_972ada1ebc;
-        let h_565520e7b9 = h_7ed252d057 * h_ad84a5d33e;
-        let k_f1ab2fe7c8 = h_565520e7b9;
-        let h_b7784e3fc5 = h_845123ae30 + h_dd8511e04b;
-        let h_8ed373d5e3 = h_b7784e3fc5 * ramp_length;
-        let h_70d910c40e = h_80778c5d91 + h_8ed373d5e3;
-        let h_fc90bc4a28 = h_70d910c40e * ramp_length;
-        let h_0637812f8d = h_76cd8e7bcf + h_fc90bc4a28;
-        let h_cb4f8888b4 = h_0637812f8d * h_8f09a0b677;
-        let k_f1ab30e7c8 = h_cb4f8888b4;
         let k_f1af14651c = h_7d0f1c69d2;
         let k_f1b418f11a = rocket_mass;
         let k_f1b5272bd4 = h_ed4a788427;
@@ -31789,15 +32298,10 @@ impl<T: Real> Prepared<T> {
         let k_f2965bd3ee = h_5738f990b6;
         let k_f2965ed3ee = h_7833f6f99f;
         let k_f29665d3ee = h_9339c32a24;
-        let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
-        let h_35f2320b86 = h_84fb8f0af5 + h_d72e8f0ba5;
-        let k_f298cb6260 = h_35f2320b86;
         let k_f29ef41453 = rocket_mass;
         let k_f2a24bc1d1 = rocket_mass;
         let k_f2accf0b2a = h_574d4742fa;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2b348ee19 = h_5187c5a19a;
-        let k_f2bb614b2d = h_3688288da4;
         let k_f2d5fb9113 = rocket_mass;
         let k_f2d6964abd = h_1fe9c8964e;
         let k_f2dc47baac = h_14bd3e67c9;
@@ -31831,6 +32335,7 @@ impl<T: Real> Prepared<T> {
         let k_f37661d998 = h_d220f4ca16;
         let h_18f1870b3a = T::c(5.0) * h_9c8f14066d;
         let h_25dc8db854 = T::c(-5.0) * h_f5b612bf1d;
+        let h_928016f9e0 = T::c(3.0) * h_21ec125b0d;
         let h_91d7ec9843 = h_25dc8db854 + h_928016f9e0;
         let h_ff83ae74e7 = h_91d7ec9843 * ramp_length;
         let h_6dc7394986 = h_18f1870b3a + h_ff83ae74e7;
@@ -31857,6 +32362,7 @@ impl<T: Real> Prepared<T> {
         let k_f3a32a24cb = h_1fe9c8964e;
         let k_f3a75ed9ea = h_32559509a8;
         let k_f3aa530bae = h_0d574c00b7;
+        let k_f3ab7516cf = h_1fe9c8964e;
         let k_f3ad04e328 = h_e440db9e8a;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3bf95d3b4 = h_3e90b964c2;
@@ -31873,9 +32379,6 @@ impl<T: Real> Prepared<T> {
         let k_f3ce13a906 = h_35ac32db74;
         let k_f3ce8958c0 = h_cc785ba827;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_403255e2e2 = T::c(-36.0) * h_3afb192d80;
-        let h_8c0814c7c5 = h_403255e2e2 + h_d72e8f0ba5;
-        let k_f3d5bca868 = h_8c0814c7c5;
         let k_f3e9ae3f23 = h_0e81779363;
         let k_f3ebca7687 = h_1fe9c8964e;
         let k_f3ebd1a068 = h_1fe9c8964e;
@@ -31924,6 +32427,7 @@ impl<T: Real> Prepared<T> {
         let k_f4e093c57c = h_1fe9c8964e;
         let k_f4e4102d58 = h_14bd3e67c9;
         let k_f4f0ad158e = h_e14fd72b95;
+        let k_f4f0be83fe = h_1fe9c8964e;
         let k_f5064bf4bd = h_30681fcf3b;
         let k_f5066fe995 = h_0e81779363;
         let k_f511bb72a9 = h_c57e2a933e;
@@ -31950,6 +32454,7 @@ impl<T: Real> Prepared<T> {
         let k_f59b31588e = h_0e81779363;
         let k_f5a013090d = h_1da98d1ef8;
         let k_f5a0182dbd = h_35ac32db74;
+        let h_ca90ec5e20 = T::c(-6.0) * h_919cbba54a;
         let k_f5a2fd8807 = h_ca90ec5e20;
         let k_f5a868309c = h_1fe9c8964e;
         let k_f5a94f5b3b = h_1fe9c8964e;
@@ -31979,26 +32484,22 @@ impl<T: Real> Prepared<T> {
         let k_f5fda0b3b6 = h_e440db9e8a;
         let k_f5ffee35cf = h_c57e2a933e;
         let k_f60bc46601 = h_0e81779363;
+        let k_f6112e691b = h_1fe9c8964e;
         let k_f613d38caa = h_15d1e0a303;
         let k_f615dd67d4 = h_010d0f7df8;
         let k_f61f585394 = rocket_mass;
         let k_f62124c0d0 = h_35a0c7abf9;
         let k_f6270e5959 = h_1fe9c8964e;
         let k_f6364bcd9d = h_048a5f8977;
-        let k_f63ef1569b = h_f9f8dd9a2b;
+        let k_f63ef1569b = h_52dd9c7d12;
         let k_f63f0909ad = h_1fe9c8964e;
         let h_bcf56426ce = T::c(-0.03333333333333333) * h_985fa0c763;
         let k_f63f710f01 = h_bcf56426ce;
         let k_f6414e2361 = h_b0aa48514a;
-        let k_f641572361 = h_3bef3d2fc6;
+        let k_f641572361 = h_3a07d960c5;
         let k_f6427aedd2 = h_c57e2a933e;
         let k_f64ec52a34 = h_1fe9c8964e;
         let k_f653ebf579 = h_c0e9156f04;
-        let k_f65622323c = h_e6997e48ff;
-        let k_f65623323c = h_a5e911a62e;
-        let k_f65624323c = h_ba4f085720;
-        let k_f65625323c = h_844f12f12e;
-        let k_f65627323c = h_fce39748d3;
         let k_f656cd2a39 = h_619fbf34a5;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f664b12718 = h_7025832522;
@@ -32015,7 +32516,7 @@ impl<T: Real> Prepared<T> {
         let k_f691c09c70 = h_47cdd5f329;
         let k_f691faa711 = h_eb53bbb13a;
         let k_f697b3ee5e = h_fed14a3e65;
-        let k_f69c05683b = h_346de8ae78;
+        let k_f69c05683b = h_2a28717d63;
         let k_f69e8528a9 = h_c57e2a933e;
         let k_f69f5e54e1 = rocket_mass;
         let k_f6a9d941a7 = rocket_mass;
@@ -32023,6 +32524,7 @@ impl<T: Real> Prepared<T> {
         let k_f6acb112eb = h_1fe9c8964e;
         let k_f6addc2275 = h_e440db9e8a;
         let k_f6b58202d2 = h_1fe9c8964e;
+        let k_f6b727f96a = h_1fe9c8964e;
         let k_f6c155bc3f = h_f32cd54148;
         let k_f6c2f9257e = rocket_mass;
         let k_f6d21d1fcd = h_5832317bce;
@@ -32088,7 +32590,6 @@ impl<T: Real> Prepared<T> {
         let k_f83fd658f4 = h_0e81779363;
         let k_f8470b7a2f = h_e440db9e8a;
         let k_f85ba14577 = h_1fe9c8964e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f85d5bd4c0 = h_15d1e0a303;
         let k_f869bcee21 = h_0e81779363;
@@ -32143,8 +32644,8 @@ impl<T: Real> Prepared<T> {
         let k_f929d4d602 = h_30681fcf3b;
         let k_f92aea0286 = rocket_mass;
         let k_f92b39a507 = h_0e81779363;
-        let h_bad026d1de = T::c(-0.007142857142857143) * h_5da75e4429;
-        let k_f92e84ef46 = h_bad026d1de;
+        let h_b852102f82 = T::c(-0.007142857142857143) * h_919f1138e2;
+        let k_f92e84ef46 = h_b852102f82;
         let k_f92ea2ce28 = h_8ddbdcc1b5;
         let k_f92f694a5f = h_1fe9c8964e;
         let k_f93b1becae = h_e13bded230;
@@ -32161,7 +32662,7 @@ impl<T: Real> Prepared<T> {
         let k_f97e833cb7 = h_20c35a82b8;
         let k_f9907e9651 = rocket_mass;
         let k_f991a64ad5 = h_1fe9c8964e;
-        let k_f994c7e8ab = h_5d081d8f3f;
+        let k_f994c7e8ab = h_c4c87c956b;
         let k_f99af24148 = h_dc1a7f77cf;
         let k_f99f4cfcbd = h_0e81779363;
         let k_f9a0fd9622 = h_0e81779363;
@@ -32174,7 +32675,7 @@ impl<T: Real> Prepared<T> {
         let h_fcd56182da = h_a6d6f77c49 * h_ec1499c575;
         let k_f9d0b2299f = h_fcd56182da;
         let k_f9d5294558 = rocket_mass;
-        let k_f9d801a961 = h_50cc29dd68;
+        let k_f9d801a961 = h_a1e810f15a;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_a725f3779d = cm_height * h_9eb954c0ca;
@@ -32195,9 +32696,6 @@ impl<T: Real> Prepared<T> {
         let h_f8b0b611eb = h_b315a86919 + h_f3714d5259;
         let h_cea1cace2f = h_8bda594220 * h_f8b0b611eb;
         let k_f9e02004fd = h_cea1cace2f;
-        let h_67ec1b50da = T::c(-72.0) * h_3afb192d80;
-        let h_d0cd5225c2 = h_142b708e01 + h_67ec1b50da;
-        let k_f9e0f46264 = h_d0cd5225c2;
         let k_f9e93fe8d0 = h_21e4471d26;
         let k_f9eb55ae80 = pivot_z;
         let k_f9eb8599c9 = h_1fe9c8964e;
@@ -32206,10 +32704,6 @@ impl<T: Real> Prepared<T> {
         let k_f9f5584d4d = h_fcc68df7f1;
         let k_f9f7e70195 = h_c331d7b384;
         let k_fa090a7cbd = h_21e4471d26;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
-        let k_fa15243ec8 = h_b9bc02f51b;
-        let k_fa1e7a4b31 = h_8c0814c7c5;
         let k_fa210a5c69 = h_0e81779363;
         let k_fa2a60c523 = h_f7d0dd2651;
         let k_fa2a62c523 = h_71fb84c7f7;
@@ -32235,7 +32729,6 @@ impl<T: Real> Prepared<T> {
         let k_fa731fc2bb = h_0e81779363;
         let k_fa738f81dc = rocket_mass;
         let k_fa76f1e6a7 = h_1fe9c8964e;
-        let k_fa83c012d4 = h_0755ca5e96;
         let k_fa874373fe = h_3ebd0d1629;
         let k_fa874573fe = h_bd183d27ac;
         let k_fa874673fe = h_5738f990b6;
@@ -32259,6 +32752,8 @@ impl<T: Real> Prepared<T> {
         let k_fab6348500 = h_28785c973a;
         let k_fab834f9da = h_1fe9c8964e;
         let k_facfb2d8fe = h_0e81779363;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let k_fadabf146f = h_58bfb74022;
         let k_fadac9146f = h_26262931d6;
         let k_fadaca146f = h_2adb351faf;
@@ -32336,7 +32831,6 @@ impl<T: Real> Prepared<T> {
         let k_fc999a7780 = h_c57e2a933e;
         let k_fc9c0e831c = h_0e81779363;
         let k_fca38f0d34 = rocket_mass;
-        let k_fcad41605f = h_48ed08adf3;
         let k_fcb53837ce = h_1fe9c8964e;
         let k_fccdff066c = h_1fe9c8964e;
         let k_fcd0111a97 = h_21e4471d26;
@@ -32350,6 +32844,7 @@ impl<T: Real> Prepared<T> {
         let k_fd00f854e8 = h_4f6e71a2e4;
         let k_fd11410ac0 = h_8ddbdcc1b5;
         let k_fd1beba3e5 = h_36b281030b;
+        let h_8a4b15a0ee = T::c(4.0) * h_f2c9bb0879;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -32366,6 +32861,13 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_ff01ef8435 = h_6a512a8187 * h_c5e9027b04 * h_ca7438a34b;
+        let h_d2352819b0 = h_c4d4f1ae84 + h_ff01ef8435;
+        let h_7354be86e1 = h_0ff00f4e4f * h_d2352819b0;
+        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
+        let h_02bada771c = h_7354be86e1 + h_b421313f79;
+        let h_a7aa8b380c = h_02bada771c * ramp_support;
         let h_5f781a704f = T::c(36.0) * h_0735d39b9b * h_bfff1cbed3;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -32380,21 +32882,13 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
         let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
         let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_30590cfee9 = h_5f781a704f + h_b5d24255d9 + h_db4686ae44;
         let h_cf401c5aa9 = h_30590cfee9 * ramp_length;
-        let h_d41f26fb85 = h_b97a1956a2 * h_f35116e773;
-        let h_361881e926 = h_6355f83c98 * h_c5e9027b04 * ramp_damping;
-        let h_55e617c069 = h_361881e926 + h_c4d4f1ae84;
-        let h_7c4a2be74a = h_0ff00f4e4f * h_55e617c069;
-        let h_b421313f79 = T::c(24.0) * h_09e041aa96 * h_c5e9027b04;
-        let h_d6c61fd8b7 = h_7c4a2be74a + h_b421313f79;
-        let h_d7057cb1ca = h_d6c61fd8b7 * ramp_support;
-        let h_627d77023d = h_cf401c5aa9 + h_d41f26fb85 + h_d7057cb1ca;
-        let k_fd2d014617 = h_627d77023d;
+        let h_32ed72a62d = h_8a4b15a0ee + h_a7aa8b380c + h_cf401c5aa9;
+        let k_fd2d014617 = h_32ed72a62d;
         let k_fd3431f2ec = h_6e328098a7;
         let k_fd3975a4fd = rocket_mass;
         let k_fd412c4015 = h_5b5573dfce;
@@ -32458,7 +32952,7 @@ impl<T: Real> Prepared<T> {
         let k_fe406e34c4 = h_0e81779363;
         let k_fe40e75521 = h_e440db9e8a;
         let k_fe48851630 = h_fc69cb6b99;
-        let k_fe49a3f916 = h_7cbf4cf967;
+        let k_fe49a3f916 = h_26492b7f3b;
         let k_fe49b00a40 = h_0e81779363;
         let k_fe4d9b69f3 = h_36b281030b;
         let k_fe50ed2e30 = h_1fe9c8964e;
@@ -32477,13 +32971,6 @@ impl<T: Real> Prepared<T> {
         let k_fe755e5b7c = h_0ad415b91d;
         let h_a6cac82e16 = T::c(0.03333333333333333) * h_17bb9d619b;
         let k_fe755f5b7c = h_a6cac82e16;
-        let k_fe83e9a86f = h_e6997e48ff;
-        let k_fe870d9fed = h_ade62edfdc;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_60ff22d6da;
-        let k_fe87139fed = h_fe98f79ecb;
-        let k_fe87149fed = h_8c7773effb;
-        let k_fe87189fed = h_0755ca5e96;
         let k_fe8b24f537 = h_0e81779363;
         let k_fe8bc424e5 = h_0e81779363;
         let k_fe96017ac4 = h_441b087c38;
@@ -32505,7 +32992,7 @@ impl<T: Real> Prepared<T> {
         let k_fed995e669 = h_0e81779363;
         let k_fedae48d25 = h_0e81779363;
         let k_fef00d7018 = rocket_mass;
-        let k_fef73cb2f2 = h_8150e1b2f8;
+        let k_fef73cb2f2 = h_f43f9290eb;
         let k_fef74b3281 = h_0e81779363;
         let h_8639d07b81 = T::c(-0.007142857142857143) * h_4d16b8d666;
         let k_fef9be3ada = h_8639d07b81;
@@ -32553,13 +33040,15 @@ impl<T: Real> Prepared<T> {
         let k_ff9f649af0 = rocket_mass;
         let k_ffa21ba57c = h_14127810fe;
         let k_ffa2f743cd = h_0e81779363;
-        let k_ffbb415ce9 = h_f153544c53;
+        let k_ffbb415ce9 = h_dcd9ee77a7;
         let k_ffc2a30240 = h_a015639309;
         let k_ffcb44ad2d = h_e440db9e8a;
         let k_ffcf694bbb = h_1fe9c8964e;
         let k_ffd2440c33 = h_c57e2a933e;
         let k_ffdb6272ac = h_fc69cb6b99;
         let k_ffdcb93922 = h_5e20b6d371;
+        let h_cf8f5bc31e = T::c(-0.125) * h_48e8c2a728;
+        let k_ffddb48a64 = h_cf8f5bc31e;
         let k_ffddcea2f1 = rocket_mass;
         let k_ffe0bbc564 = h_1fe9c8964e;
         let k_ffe29a3443 = h_21e4471d26;
@@ -32651,6 +33140,7 @@ impl<T: Real> Prepared<T> {
             h_65f521642f,
             h_6677f1a7c9,
             h_69d2df1fb4,
+            h_6ff36d3fe3,
             h_703b7f525e,
             h_70abd4606a,
             h_72c0d98a22,
@@ -32705,6 +33195,7 @@ impl<T: Real> Prepared<T> {
             h_d8d739e61e,
             h_d8ef036283,
             h_d921ae034d,
+            h_dbb4324dbb,
             h_de8dd9a707,
             h_deaef34fab,
             h_def91b8431,
@@ -32954,7 +33445,6 @@ impl<T: Real> Prepared<T> {
             k_04844d8581,
             k_0484aee229,
             k_048712cbb0,
-            k_048ea1626b,
             k_0497540d0c,
             k_04a58ffeed,
             k_04a59fffe8,
@@ -32968,11 +33458,9 @@ impl<T: Real> Prepared<T> {
             k_04b720c806,
             k_04bd117e47,
             k_04bedb568e,
-            k_04c2d13ece,
             k_04c2e0bd5b,
             k_04cafabe9b,
             k_04cb4e0514,
-            k_04cca74b37,
             k_04db88089a,
             k_04dc795829,
             k_04dec5490a,
@@ -33050,6 +33538,14 @@ impl<T: Real> Prepared<T> {
             k_06762a2cdc,
             k_0677730af6,
             k_067a317406,
+            k_067e534526,
+            k_067e544526,
+            k_067e554526,
+            k_067e564526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_0682a2904b,
             k_068a4faf9e,
             k_06982081d9,
@@ -33062,12 +33558,6 @@ impl<T: Real> Prepared<T> {
             k_06aedbb2ab,
             k_06b22a2039,
             k_06b3fe4cfb,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd8f5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
-            k_06bd945fa6,
             k_06be19c504,
             k_06c01b4620,
             k_06c2dd6cf3,
@@ -33082,6 +33572,7 @@ impl<T: Real> Prepared<T> {
             k_06fa2b535f,
             k_07014ced3e,
             k_070b5fa684,
+            k_071d26af11,
             k_071deadbe0,
             k_071ec94b82,
             k_07256bef1c,
@@ -33106,6 +33597,7 @@ impl<T: Real> Prepared<T> {
             k_0772ee6336,
             k_07746443f3,
             k_077d0f773e,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07a04952a2,
             k_07a05452a2,
@@ -33271,12 +33763,6 @@ impl<T: Real> Prepared<T> {
             k_0aa8de948b,
             k_0aa8df948b,
             k_0aa8e1948b,
-            k_0aaae8fcf8,
-            k_0aaaecfcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
-            k_0aaaf3fcf8,
             k_0ab46c395e,
             k_0abad05e6f,
             k_0abe5cc76b,
@@ -33337,9 +33823,7 @@ impl<T: Real> Prepared<T> {
             k_0be5982127,
             k_0bfe06a06d,
             k_0c04be8406,
-            k_0c0afa3ed2,
             k_0c1497b63a,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c1948038b,
             k_0c1b3ed334,
@@ -33374,12 +33858,6 @@ impl<T: Real> Prepared<T> {
             k_0c6b1479b4,
             k_0c75038c3f,
             k_0c79989dd0,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3963a8,
-            k_0c8f3d63a9,
-            k_0c8f4263a9,
             k_0c905b3bff,
             k_0c91e9e16c,
             k_0ca11f2c8d,
@@ -33388,12 +33866,6 @@ impl<T: Real> Prepared<T> {
             k_0cb1d67f5f,
             k_0cbb7f83a2,
             k_0cbd440269,
-            k_0cc1480529,
-            k_0cc14a0529,
-            k_0cc14b0529,
-            k_0cc14c0529,
-            k_0cc14d0529,
-            k_0cc14f0529,
             k_0cc3f2125e,
             k_0ccae1361d,
             k_0ccde6447c,
@@ -33408,6 +33880,7 @@ impl<T: Real> Prepared<T> {
             k_0ce841511c,
             k_0ceb007343,
             k_0cebc3b5f8,
+            k_0cef60bc04,
             k_0cf405d194,
             k_0cf68e354f,
             k_0cf695354f,
@@ -33483,12 +33956,6 @@ impl<T: Real> Prepared<T> {
             k_0ef14bc402,
             k_0eff6fea46,
             k_0f08144c4a,
-            k_0f088dee7d,
-            k_0f0891ee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
-            k_0f0898ee7d,
             k_0f111fe242,
             k_0f189e8984,
             k_0f1ec55fc3,
@@ -33516,6 +33983,7 @@ impl<T: Real> Prepared<T> {
             k_0f91719310,
             k_0f91739310,
             k_0f91769310,
+            k_0f9581bd80,
             k_0f9cb075bf,
             k_0f9f960998,
             k_0fa04aaa28,
@@ -33603,6 +34071,7 @@ impl<T: Real> Prepared<T> {
             k_113e020ba5,
             k_1143c3fd68,
             k_1148d46b72,
+            k_114e0dddca,
             k_1154eb9fc9,
             k_115873d188,
             k_115944d9b8,
@@ -33800,6 +34269,7 @@ impl<T: Real> Prepared<T> {
             k_153bcedab1,
             k_153cd0417d,
             k_153eabf1c2,
+            k_154310e1a3,
             k_154f7fbe6e,
             k_155c5aa52c,
             k_155cf9c2b5,
@@ -33818,12 +34288,6 @@ impl<T: Real> Prepared<T> {
             k_15d40d271e,
             k_15eb1c8212,
             k_15eca0591f,
-            k_15fc9f0c13,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fca60c13,
-            k_15fcaa0c13,
             k_1604e7b8ad,
             k_1606079399,
             k_160ed7dbce,
@@ -33871,7 +34335,7 @@ impl<T: Real> Prepared<T> {
             k_169a3562bc,
             k_169fac2a40,
             k_16b023e0a2,
-            k_16b9273ed9,
+            k_16b94098de,
             k_16bb183c11,
             k_16be37dd85,
             k_16bf17f7e2,
@@ -33978,6 +34442,7 @@ impl<T: Real> Prepared<T> {
             k_1991f576fa,
             k_1995cd1acd,
             k_19a1a1a454,
+            k_19a24dc532,
             k_19a9e43312,
             k_19a9e63312,
             k_19a9e73312,
@@ -34002,10 +34467,6 @@ impl<T: Real> Prepared<T> {
             k_19e2fe4dbb,
             k_19e4820563,
             k_19e6706205,
-            k_19ea4d0fba,
-            k_19ea4e0fba,
-            k_19ea4f0fba,
-            k_19ea580fba,
             k_19ec1b4775,
             k_19ece3fdb3,
             k_19ee45816b,
@@ -34070,6 +34531,7 @@ impl<T: Real> Prepared<T> {
             k_1b2fcd7421,
             k_1b339298f4,
             k_1b35f2c152,
+            k_1b4049dff8,
             k_1b5300ffd6,
             k_1b539f3ccb,
             k_1b5bc8325d,
@@ -34147,6 +34609,12 @@ impl<T: Real> Prepared<T> {
             k_1c61ae82f5,
             k_1c682fa81b,
             k_1c69a2222f,
+            k_1c7975f7d7,
+            k_1c7976f7d7,
+            k_1c7977f7d7,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
             k_1c7f202b3c,
             k_1c810053ed,
             k_1c8cbc3c20,
@@ -34156,13 +34624,8 @@ impl<T: Real> Prepared<T> {
             k_1c92327cd8,
             k_1c9338ab7e,
             k_1c9571b197,
-            k_1c9ec81ce8,
-            k_1c9ec91ce8,
-            k_1c9eca1ce8,
-            k_1c9ecb1ce8,
-            k_1c9ecd1ce8,
-            k_1c9ed61ce8,
             k_1c9f112294,
+            k_1cd2feea43,
             k_1cd45ec88b,
             k_1cdc2fd501,
             k_1cdfb4b79b,
@@ -34178,10 +34641,6 @@ impl<T: Real> Prepared<T> {
             k_1d399aedce,
             k_1d39bc0ab2,
             k_1d3f146ff2,
-            k_1d3f164f73,
-            k_1d3f1b4f73,
-            k_1d3f1c4f73,
-            k_1d3f1d4f73,
             k_1d4bf71f4c,
             k_1d4c8d810d,
             k_1d5994c7a0,
@@ -34205,6 +34664,7 @@ impl<T: Real> Prepared<T> {
             k_1de5bd8b0b,
             k_1dec5e5c5c,
             k_1df459afe8,
+            k_1df7388c61,
             k_1e068ca366,
             k_1e06a89a01,
             k_1e071ba427,
@@ -34219,12 +34679,6 @@ impl<T: Real> Prepared<T> {
             k_1e56afeeee,
             k_1e574ebc86,
             k_1e5a91bea7,
-            k_1e5df89f40,
-            k_1e5dfa9f40,
-            k_1e5dfb9f40,
-            k_1e5dfc9f40,
-            k_1e5dfd9f40,
-            k_1e5dff9f40,
             k_1e638b23f2,
             k_1e6572e8d2,
             k_1e70b09540,
@@ -34244,7 +34698,6 @@ impl<T: Real> Prepared<T> {
             k_1ec5eefa60,
             k_1ee4668324,
             k_1ee6a44710,
-            k_1eec231cb0,
             k_1ef3401998,
             k_1ef4c630d1,
             k_1ef5d6d137,
@@ -34321,8 +34774,17 @@ impl<T: Real> Prepared<T> {
             k_205032b956,
             k_20619daf25,
             k_206524e198,
+            k_206784572f,
+            k_206785572f,
+            k_206786572f,
+            k_206787572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_2085b8c1f0,
+            k_208a255969,
             k_208d9998a2,
             k_209694ef51,
             k_209fc93a34,
@@ -34392,6 +34854,14 @@ impl<T: Real> Prepared<T> {
             k_21b51323ba,
             k_21b7313136,
             k_21bae01c68,
+            k_21bc62bd13,
+            k_21bc63bd13,
+            k_21bc64bd13,
+            k_21bc65bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21bf6c4350,
             k_21c2bdaf8b,
             k_21c631bdab,
@@ -34481,6 +34951,7 @@ impl<T: Real> Prepared<T> {
             k_2366015b23,
             k_236a4f9b5a,
             k_236df3f6e2,
+            k_2381474a85,
             k_2393ec6b07,
             k_23982bd76e,
             k_23a0972521,
@@ -34551,7 +35022,6 @@ impl<T: Real> Prepared<T> {
             k_24c6d1defd,
             k_24cbdf14dd,
             k_24d214bd94,
-            k_24d5a458a3,
             k_24da48b9d1,
             k_24e68405d8,
             k_24ecae4f0a,
@@ -34609,16 +35079,9 @@ impl<T: Real> Prepared<T> {
             k_25ef321db4,
             k_25f00f4a42,
             k_25fce18d5b,
-            k_25fe6e5489,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
-            k_25fe7d5489,
             k_26008cda10,
             k_26035bd29a,
             k_26116b3557,
-            k_2633d01cb4,
             k_2637b92284,
             k_263907c8af,
             k_263ada0ad5,
@@ -34679,12 +35142,6 @@ impl<T: Real> Prepared<T> {
             k_2772e71809,
             k_277872b74a,
             k_277e2b73de,
-            k_2782e472b6,
-            k_2782e572b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
-            k_2782f272b6,
             k_278532da40,
             k_278bd5261a,
             k_27a0a2f1c4,
@@ -34713,6 +35170,7 @@ impl<T: Real> Prepared<T> {
             k_27f2c53d7d,
             k_27f3c2dcd7,
             k_27f96b4008,
+            k_27fdff3940,
             k_27ffca97e2,
             k_2809d02891,
             k_280af17eb8,
@@ -34722,12 +35180,6 @@ impl<T: Real> Prepared<T> {
             k_28219a6bd2,
             k_2824609638,
             k_282a5c8aab,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
-            k_282e0f39c0,
-            k_282e1039c0,
             k_2833036355,
             k_28414f30d1,
             k_28415030d1,
@@ -34747,10 +35199,6 @@ impl<T: Real> Prepared<T> {
             k_28a2caed3d,
             k_28b8cc2f15,
             k_28c10a8280,
-            k_28c19e47aa,
-            k_28c1a947aa,
-            k_28c1ab47aa,
-            k_28c1ac47aa,
             k_28ca603269,
             k_28cac27b0c,
             k_28d36c8c0d,
@@ -34788,6 +35236,14 @@ impl<T: Real> Prepared<T> {
             k_29a4eaa429,
             k_29a7141570,
             k_29b6447812,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8318757,
+            k_29b8328757,
+            k_29b8338757,
+            k_29b8348757,
             k_29b96a08e3,
             k_29bf6bff18,
             k_29bf775e51,
@@ -34899,6 +35355,7 @@ impl<T: Real> Prepared<T> {
             k_2c1db891d4,
             k_2c257dea7e,
             k_2c28a5456e,
+            k_2c3f092cef,
             k_2c52c20308,
             k_2c5d6d499f,
             k_2c614c6908,
@@ -34932,6 +35389,14 @@ impl<T: Real> Prepared<T> {
             k_2d003fd47b,
             k_2d0040d47b,
             k_2d054bcde9,
+            k_2d08e1a95f,
+            k_2d08e2a95f,
+            k_2d08e3a95f,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d19bcbe1b,
             k_2d202fdc0a,
             k_2d2ae93a04,
@@ -34947,6 +35412,7 @@ impl<T: Real> Prepared<T> {
             k_2d512077cf,
             k_2d5aebace7,
             k_2d62160ac3,
+            k_2d71bd1223,
             k_2d8298c03f,
             k_2d84b7e5b3,
             k_2d8cd6c571,
@@ -34967,6 +35433,14 @@ impl<T: Real> Prepared<T> {
             k_2dfdbeaf61,
             k_2dfdcc242a,
             k_2e03c13bfe,
+            k_2e0dd62ebe,
+            k_2e0dd72ebe,
+            k_2e0dd82ebe,
+            k_2e0dd92ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
@@ -35077,12 +35551,21 @@ impl<T: Real> Prepared<T> {
             k_3003557f82,
             k_300d6221a9,
             k_300fc57b64,
+            k_30108891b0,
+            k_30108991b0,
+            k_30108a91b0,
+            k_30108b91b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
             k_301bb33b91,
             k_30236ddfa2,
             k_302d536097,
             k_3037f906d2,
             k_3042464f80,
             k_3047b91332,
+            k_304b1c60f8,
             k_3050ca2a33,
             k_3052d65d2f,
             k_30567898ce,
@@ -35116,7 +35599,6 @@ impl<T: Real> Prepared<T> {
             k_30f4911b12,
             k_30f4941b12,
             k_30f8fca3a9,
-            k_30fd691cbb,
             k_3103f13905,
             k_3104709fac,
             k_31198dfdb8,
@@ -35136,6 +35618,12 @@ impl<T: Real> Prepared<T> {
             k_315a368706,
             k_315a398706,
             k_315a6822a7,
+            k_315a9c55ff,
+            k_315a9d55ff,
+            k_315a9e55ff,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_315b17856d,
             k_316248ed22,
             k_316277ccee,
@@ -35166,6 +35654,14 @@ impl<T: Real> Prepared<T> {
             k_31d6d2e915,
             k_31d6f66291,
             k_31d87b72f0,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbaae2c9,
+            k_31dbabe2c9,
+            k_31dbace2c9,
+            k_31dbade2c9,
             k_31df320b9a,
             k_31ea8183bd,
             k_31eca891b6,
@@ -35210,6 +35706,7 @@ impl<T: Real> Prepared<T> {
             k_329274180e,
             k_329c88a56e,
             k_32a9120203,
+            k_32ab33d80d,
             k_32b9d065f7,
             k_32b9d165f7,
             k_32b9d465f7,
@@ -35219,12 +35716,6 @@ impl<T: Real> Prepared<T> {
             k_32b9da65f7,
             k_32b9db65f7,
             k_32bd581442,
-            k_32c6af8b36,
-            k_32c6b28b36,
-            k_32c6b38b36,
-            k_32c6b48b36,
-            k_32c6b58b36,
-            k_32c6b88b36,
             k_32c7c5bb3e,
             k_32d994177a,
             k_32ec025ff8,
@@ -35355,12 +35846,6 @@ impl<T: Real> Prepared<T> {
             k_352e9e83ae,
             k_352f03c9be,
             k_3530842366,
-            k_3533ca9351,
-            k_3533cb9351,
-            k_3533cc9351,
-            k_3533cd9351,
-            k_3533d19351,
-            k_3533d69351,
             k_353743ff93,
             k_354574432f,
             k_354770734a,
@@ -35480,6 +35965,7 @@ impl<T: Real> Prepared<T> {
             k_375f16dc19,
             k_376cf1fe5b,
             k_377eefb757,
+            k_37803da5c3,
             k_37814609ee,
             k_378b82b898,
             k_3790e506f2,
@@ -35503,11 +35989,9 @@ impl<T: Real> Prepared<T> {
             k_37dbc86afb,
             k_37dd80258d,
             k_37e42383aa,
-            k_37e44b12f7,
             k_37e5c1d372,
             k_37e6896b11,
             k_37e882f97c,
-            k_37f0e6ce6f,
             k_37f517d48c,
             k_37f7890b32,
             k_37f89fb430,
@@ -35528,7 +36012,6 @@ impl<T: Real> Prepared<T> {
             k_383fd49b47,
             k_3842eb3abf,
             k_38448733c3,
-            k_3845161cbf,
             k_3847a33c15,
             k_384eb6a2b3,
             k_3858d367df,
@@ -35537,6 +36020,14 @@ impl<T: Real> Prepared<T> {
             k_386edc79ae,
             k_387787d1ee,
             k_387a88a2e8,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2c47f0,
+            k_387f2d47f0,
+            k_387f2e47f0,
+            k_387f2f47f0,
             k_3887698367,
             k_388cee17de,
             k_38a1af1e2d,
@@ -35649,12 +36140,15 @@ impl<T: Real> Prepared<T> {
             k_3abfb14eb8,
             k_3ac329ec0f,
             k_3aca3c3834,
+            k_3ad6ead071,
             k_3adfd816fd,
             k_3ae11f94c7,
+            k_3ae865ef1f,
             k_3aebc0a07f,
             k_3aeea99f36,
             k_3af2252bbd,
             k_3af3755811,
+            k_3af5f233bc,
             k_3af797bd5d,
             k_3afa643991,
             k_3b03ff90ad,
@@ -35693,6 +36187,14 @@ impl<T: Real> Prepared<T> {
             k_3bbb183736,
             k_3bbf8353d6,
             k_3bcea6104d,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f1cdfa,
+            k_3bd0f2cdfa,
+            k_3bd0f3cdfa,
+            k_3bd0f4cdfa,
             k_3bd55a826d,
             k_3bdb159b00,
             k_3bdc65a093,
@@ -35797,6 +36299,7 @@ impl<T: Real> Prepared<T> {
             k_3e2829598e,
             k_3e368d5c00,
             k_3e371fee13,
+            k_3e3c4b0c57,
             k_3e40f4e4d3,
             k_3e45914825,
             k_3e4a3d2f16,
@@ -35857,7 +36360,6 @@ impl<T: Real> Prepared<T> {
             k_3f7e01cf88,
             k_3f87c86afa,
             k_3f8c9f5d39,
-            k_3f8d3f1cc2,
             k_3f8d5545ec,
             k_3f96967338,
             k_3f99334e14,
@@ -35914,11 +36416,6 @@ impl<T: Real> Prepared<T> {
             k_4084e373c0,
             k_409207c2d0,
             k_409629a5e8,
-            k_409dc7dd46,
-            k_409dc8dd46,
-            k_409dc9dd46,
-            k_409dcadd46,
-            k_409dccdd46,
             k_40a6ab745a,
             k_40a8da8046,
             k_40b1942f96,
@@ -35996,12 +36493,21 @@ impl<T: Real> Prepared<T> {
             k_4283d603a8,
             k_4297322c1b,
             k_429b0e3ba4,
+            k_42a1156ecb,
             k_42a16da4e8,
             k_42a33726e5,
             k_42a4ad89b5,
             k_42ab2d8fb9,
             k_42b6486115,
             k_42b969de7f,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bccf3e6b,
+            k_42bcd03e6b,
+            k_42bcd13e6b,
+            k_42bcd23e6b,
             k_42bf1c0935,
             k_42c8da3675,
             k_42cce940a8,
@@ -36135,6 +36641,7 @@ impl<T: Real> Prepared<T> {
             k_45742992e8,
             k_457b07b295,
             k_458045eb71,
+            k_458c43cf57,
             k_459824537f,
             k_459825537f,
             k_459826537f,
@@ -36142,6 +36649,14 @@ impl<T: Real> Prepared<T> {
             k_459828537f,
             k_459829537f,
             k_4599bf464f,
+            k_45a1d4e6db,
+            k_45a1d5e6db,
+            k_45a1d6e6db,
+            k_45a1d7e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_45a3683bf0,
             k_45a36a3bf0,
             k_45a36b3bf0,
@@ -36465,6 +36980,7 @@ impl<T: Real> Prepared<T> {
             k_4cbb251763,
             k_4cbb72ea6c,
             k_4cbc4a5f04,
+            k_4cd3a89178,
             k_4cede47b03,
             k_4cee3160d5,
             k_4cee3260d5,
@@ -36610,6 +37126,7 @@ impl<T: Real> Prepared<T> {
             k_4f90843be1,
             k_4f9105feed,
             k_4f97c42d60,
+            k_4f9a4e3898,
             k_4fa1bfa08e,
             k_4fa2a52961,
             k_4fab22b1ad,
@@ -36782,10 +37299,6 @@ impl<T: Real> Prepared<T> {
             k_52f8dab023,
             k_52faa569ef,
             k_52fe94271a,
-            k_5304401e89,
-            k_5304411e89,
-            k_5304431e89,
-            k_5304471e89,
             k_53048928b5,
             k_5316eb83ba,
             k_531d34b15a,
@@ -36957,6 +37470,7 @@ impl<T: Real> Prepared<T> {
             k_566b0d13a0,
             k_566b0e13a0,
             k_5672f05a11,
+            k_567814bc49,
             k_567b7ba7d9,
             k_567be10055,
             k_5687797a8b,
@@ -37001,12 +37515,6 @@ impl<T: Real> Prepared<T> {
             k_573e644831,
             k_5741292a5d,
             k_574c9580cb,
-            k_575ce5e652,
-            k_575ce6e652,
-            k_575ce7e652,
-            k_575ce8e652,
-            k_575cece652,
-            k_575cf1e652,
             k_575f4d89b6,
             k_576708aa28,
             k_577867e72e,
@@ -37161,6 +37669,7 @@ impl<T: Real> Prepared<T> {
             k_5a4caae0f8,
             k_5a51a1afb9,
             k_5a5377bc12,
+            k_5a6d63186f,
             k_5a6e529578,
             k_5a747555be,
             k_5a7b34aa1e,
@@ -37179,12 +37688,6 @@ impl<T: Real> Prepared<T> {
             k_5ac37c3d00,
             k_5ac45467bc,
             k_5ad599cc9c,
-            k_5ad8edd92c,
-            k_5ad8f6d92c,
-            k_5ad8f8d92c,
-            k_5ad8f9d92c,
-            k_5ad8fad92c,
-            k_5ad8fbd92c,
             k_5adbfc2b57,
             k_5ae1acf37d,
             k_5ae2082880,
@@ -37221,6 +37724,7 @@ impl<T: Real> Prepared<T> {
             k_5b9a5e363e,
             k_5ba541b7e4,
             k_5bac091d12,
+            k_5bb3652f85,
             k_5bbed2f691,
             k_5bc1b06488,
             k_5bc26297fd,
@@ -37234,7 +37738,6 @@ impl<T: Real> Prepared<T> {
             k_5bfd682081,
             k_5bfe977bd4,
             k_5c03bfc9f1,
-            k_5c062c1784,
             k_5c07862b6b,
             k_5c101be8c2,
             k_5c111de8e9,
@@ -37284,12 +37787,6 @@ impl<T: Real> Prepared<T> {
             k_5d35e26df4,
             k_5d38c995c2,
             k_5d41188611,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421cd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
-            k_5d4221d49e,
             k_5d4bb49e60,
             k_5d5b56d913,
             k_5d605ede3f,
@@ -37325,6 +37822,14 @@ impl<T: Real> Prepared<T> {
             k_5df43c1bb0,
             k_5df8d8bc9b,
             k_5df98aaa23,
+            k_5e1296d25f,
+            k_5e1297d25f,
+            k_5e1298d25f,
+            k_5e1299d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e15c042d2,
             k_5e197795b5,
             k_5e1d140ddc,
@@ -37427,7 +37932,6 @@ impl<T: Real> Prepared<T> {
             k_6033f66009,
             k_6034036009,
             k_6042ed9fef,
-            k_60445aabcc,
             k_604cf55790,
             k_6059882543,
             k_605d811bfd,
@@ -37528,6 +38032,14 @@ impl<T: Real> Prepared<T> {
             k_6229212235,
             k_62303ac057,
             k_6231eafeb2,
+            k_6232c799f4,
+            k_6232c899f4,
+            k_6232c999f4,
+            k_6232ca99f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_6234e42b0b,
             k_6237c62715,
             k_6237f45e57,
@@ -37600,9 +38112,6 @@ impl<T: Real> Prepared<T> {
             k_638a0bc645,
             k_6392e76444,
             k_6399695572,
-            k_639f967c68,
-            k_639f977c68,
-            k_639fa47c68,
             k_63a0f8a0a5,
             k_63a169ad25,
             k_63a6059774,
@@ -37629,6 +38138,7 @@ impl<T: Real> Prepared<T> {
             k_645fd2ff7e,
             k_6465d9e517,
             k_6466ad992a,
+            k_646d70aa1b,
             k_6473f69c46,
             k_6477632314,
             k_6478d8e4ea,
@@ -37651,12 +38161,6 @@ impl<T: Real> Prepared<T> {
             k_64cb05f7ac,
             k_64ce5bad7f,
             k_64db83b73c,
-            k_64ded10da2,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
-            k_64dee00da2,
             k_64e1ac487a,
             k_64e3353b7e,
             k_64e4cdd727,
@@ -37672,6 +38176,7 @@ impl<T: Real> Prepared<T> {
             k_652fb87bd5,
             k_6533460638,
             k_6540907dce,
+            k_654a1270e3,
             k_654b3a3eed,
             k_6550de57a7,
             k_6550f3fa7e,
@@ -37698,12 +38203,6 @@ impl<T: Real> Prepared<T> {
             k_659967459a,
             k_6599e757e6,
             k_659ac4fdd8,
-            k_659fd41b53,
-            k_659fd91b53,
-            k_659fdd1b53,
-            k_659fde1b53,
-            k_659fdf1b53,
-            k_659fe01b53,
             k_65a0dd5a56,
             k_65a2dbd5de,
             k_65a31a6ad7,
@@ -37756,8 +38255,17 @@ impl<T: Real> Prepared<T> {
             k_66a328f0fb,
             k_66ad9d435d,
             k_66b2b7f031,
+            k_66c6a568d1,
             k_66ca0b2a61,
             k_66cb655d43,
+            k_66df17ec04,
+            k_66df18ec04,
+            k_66df19ec04,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_66e266294e,
             k_66eaa23f00,
             k_66ed422800,
@@ -37770,12 +38278,6 @@ impl<T: Real> Prepared<T> {
             k_67244878dd,
             k_672b28d3ba,
             k_6733ea8ba6,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
-            k_6736da9731,
-            k_6736db9731,
             k_673d456fc2,
             k_6751b109fb,
             k_675205d12d,
@@ -37847,12 +38349,6 @@ impl<T: Real> Prepared<T> {
             k_68f4dc1c56,
             k_68f610d941,
             k_68f78b781e,
-            k_68fa902416,
-            k_68fa912416,
-            k_68fa922416,
-            k_68fa932416,
-            k_68fa952416,
-            k_68fa9e2416,
             k_68fffb0370,
             k_68fffc0370,
             k_68fffd0370,
@@ -38013,11 +38509,6 @@ impl<T: Real> Prepared<T> {
             k_6c27df4f69,
             k_6c33cc031e,
             k_6c3ab502ed,
-            k_6c3e37b6f5,
-            k_6c3e38b6f5,
-            k_6c3e39b6f5,
-            k_6c3e3ab6f5,
-            k_6c3e3bb6f5,
             k_6c4bdc128b,
             k_6c4c41446e,
             k_6c5a97e13b,
@@ -38308,12 +38799,6 @@ impl<T: Real> Prepared<T> {
             k_71bf6e231e,
             k_71c45de9a4,
             k_71d2adb215,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45af691,
-            k_71d45bf691,
-            k_71d45ef691,
-            k_71d465f691,
             k_71d7eb0dda,
             k_71d823114c,
             k_71dc2b1d0f,
@@ -38402,6 +38887,7 @@ impl<T: Real> Prepared<T> {
             k_73b29c1a46,
             k_73b7f92bd5,
             k_73b9f5f132,
+            k_73c6506d0c,
             k_73dc0f293a,
             k_73f08761f3,
             k_73f0bb857a,
@@ -38414,6 +38900,7 @@ impl<T: Real> Prepared<T> {
             k_741aa4dfbb,
             k_741ffa8a45,
             k_7421ab9e73,
+            k_74231b9156,
             k_7424b80160,
             k_7427334b92,
             k_742a264bbf,
@@ -38450,6 +38937,7 @@ impl<T: Real> Prepared<T> {
             k_750b848986,
             k_752db5092b,
             k_7534d933e1,
+            k_75366e1644,
             k_753b25e6a9,
             k_753dd87e0d,
             k_754b13c2af,
@@ -38553,12 +39041,6 @@ impl<T: Real> Prepared<T> {
             k_777bc063f0,
             k_778caee829,
             k_778fe532e9,
-            k_779b6e5cf6,
-            k_779b725cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
-            k_779b795cf6,
             k_77a3129a3b,
             k_77a3e02774,
             k_77a768a86d,
@@ -38647,7 +39129,6 @@ impl<T: Real> Prepared<T> {
             k_7988caf5b8,
             k_79954e5e92,
             k_799a20bbcc,
-            k_799debf4b0,
             k_79a2058e6f,
             k_79a5df69c3,
             k_79a9bccdfe,
@@ -38780,6 +39261,12 @@ impl<T: Real> Prepared<T> {
             k_7ccdf5a79d,
             k_7cd3a30538,
             k_7cd86b43a4,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf5bfe56,
+            k_7cdf5cfe56,
+            k_7cdf60fe56,
+            k_7cdf65fe56,
             k_7ce58f6050,
             k_7ce937f123,
             k_7ceb297986,
@@ -38804,10 +39291,6 @@ impl<T: Real> Prepared<T> {
             k_7d329c3d98,
             k_7d3446143a,
             k_7d351bc08e,
-            k_7d366c1c3b,
-            k_7d36761c3b,
-            k_7d36771c3b,
-            k_7d36791c3b,
             k_7d490d8cc8,
             k_7d51887a5e,
             k_7d518d7a5e,
@@ -38888,8 +39371,18 @@ impl<T: Real> Prepared<T> {
             k_7ef40fb241,
             k_7efdf3597b,
             k_7f02517671,
+            k_7f0583be43,
+            k_7f0584be43,
+            k_7f0585be43,
+            k_7f0586be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f148f809f,
             k_7f153733b2,
+            k_7f175e21ab,
+            k_7f176d21ab,
             k_7f1794b8a3,
             k_7f1a0d68ce,
             k_7f1a1a68ce,
@@ -38987,6 +39480,14 @@ impl<T: Real> Prepared<T> {
             k_80dbd095a5,
             k_80e1548e51,
             k_80e395f7fd,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
+            k_80e3d8947b,
+            k_80e3d9947b,
+            k_80e3da947b,
             k_80e455c43d,
             k_80efca9fbe,
             k_80f38ee679,
@@ -39144,6 +39645,7 @@ impl<T: Real> Prepared<T> {
             k_8459b9638c,
             k_845a82b317,
             k_846643d74b,
+            k_84666d3855,
             k_8478706f27,
             k_847f83b4a2,
             k_84820a0fec,
@@ -39276,6 +39778,7 @@ impl<T: Real> Prepared<T> {
             k_86fad0d610,
             k_86fbcd99c1,
             k_86fcfe854e,
+            k_86fdd069b6,
             k_87054afba6,
             k_870574434a,
             k_870ceded5c,
@@ -39339,7 +39842,6 @@ impl<T: Real> Prepared<T> {
             k_8858efcabb,
             k_885e5cecc6,
             k_886324fdeb,
-            k_886def8bc6,
             k_886df71680,
             k_88885da81a,
             k_888860a81a,
@@ -39399,12 +39901,21 @@ impl<T: Real> Prepared<T> {
             k_89b36b8357,
             k_89b627dc80,
             k_89b850a503,
+            k_89ba8cd26c,
+            k_89ba8dd26c,
+            k_89ba8ed26c,
+            k_89ba8fd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
             k_89bc7d9c96,
             k_89bd0d6a57,
             k_89d270c92f,
             k_89dd18f2ce,
             k_89de4e775d,
             k_89e053e086,
+            k_89e08ed4ee,
             k_89e426098c,
             k_89e624234f,
             k_89ef25d351,
@@ -39416,12 +39927,6 @@ impl<T: Real> Prepared<T> {
             k_8a0ec0f2de,
             k_8a0f81b9c2,
             k_8a1953143e,
-            k_8a3ece6f2b,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed56f2b,
-            k_8a3ed96f2b,
             k_8a4db29350,
             k_8a5261018f,
             k_8a54efe461,
@@ -39485,6 +39990,14 @@ impl<T: Real> Prepared<T> {
             k_8b7f13b09f,
             k_8b8218a244,
             k_8b82cda309,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c4cba2,
+            k_8b84c5cba2,
+            k_8b84c6cba2,
+            k_8b84c7cba2,
             k_8b84ca3749,
             k_8b9038d1ad,
             k_8ba04b08bc,
@@ -39494,6 +40007,7 @@ impl<T: Real> Prepared<T> {
             k_8bc3db86c4,
             k_8bd35f9915,
             k_8bdd93e3f3,
+            k_8be0534905,
             k_8be585870e,
             k_8be96bdf14,
             k_8bf8c3873e,
@@ -39512,12 +40026,6 @@ impl<T: Real> Prepared<T> {
             k_8c0e532941,
             k_8c12f52af7,
             k_8c14595f56,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15737270,
-            k_8c15747270,
-            k_8c15767270,
             k_8c1870f1b6,
             k_8c2028f00f,
             k_8c34c88e4a,
@@ -39552,7 +40060,21 @@ impl<T: Real> Prepared<T> {
             k_8cbfbe2962,
             k_8cc115a0e6,
             k_8cd81fdc15,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d3b12b,
+            k_8cd9d4b12b,
+            k_8cd9d8b12b,
+            k_8cd9ddb12b,
             k_8ce98c8a5d,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
+            k_8ceaa62d24,
+            k_8ceaa72d24,
+            k_8ceaa82d24,
             k_8cee14e253,
             k_8cf8584ac3,
             k_8cfcba4c9e,
@@ -39827,12 +40349,6 @@ impl<T: Real> Prepared<T> {
             k_926233ac4d,
             k_926234ac4d,
             k_927d2f0c0e,
-            k_927f99d8d6,
-            k_927f9ad8d6,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_928701296c,
             k_928dec0cf9,
             k_928f4ea967,
@@ -39876,6 +40392,7 @@ impl<T: Real> Prepared<T> {
             k_937889bb46,
             k_9379f032b5,
             k_9385deea94,
+            k_938ba61b6c,
             k_9396168fc2,
             k_9397d4680b,
             k_93985f6182,
@@ -39884,6 +40401,7 @@ impl<T: Real> Prepared<T> {
             k_939d8a589a,
             k_93a65915ca,
             k_93a714c05b,
+            k_93a7ce10ce,
             k_93b0e99ee3,
             k_93b4cc4d00,
             k_93bdd955cb,
@@ -39952,6 +40470,7 @@ impl<T: Real> Prepared<T> {
             k_952f915cd8,
             k_9532c0ff59,
             k_95330138b6,
+            k_95393338ad,
             k_953da1beca,
             k_95477a155b,
             k_95477b155b,
@@ -39969,6 +40488,7 @@ impl<T: Real> Prepared<T> {
             k_956b2fce2c,
             k_9571875759,
             k_9571b776c4,
+            k_957a1a04ac,
             k_957b5096cd,
             k_957d9e0a5a,
             k_957f3a61cf,
@@ -39987,14 +40507,11 @@ impl<T: Real> Prepared<T> {
             k_95a2ce338e,
             k_95a6fcf20a,
             k_95a811e614,
-            k_95b1c62ee3,
-            k_95b1c72ee3,
-            k_95b1c82ee3,
-            k_95b1cd2ee3,
             k_95b6ff9058,
             k_95c383a4d6,
             k_95c7d497b5,
             k_95d074cd87,
+            k_95d825ad17,
             k_95f19b9157,
             k_95f44aef93,
             k_95fed0591d,
@@ -40010,6 +40527,7 @@ impl<T: Real> Prepared<T> {
             k_963502e527,
             k_96372f1c06,
             k_963d35c30c,
+            k_9640d64b0d,
             k_965699230b,
             k_9659f6859d,
             k_965c659d9a,
@@ -40057,12 +40575,6 @@ impl<T: Real> Prepared<T> {
             k_97263796bd,
             k_97264096bd,
             k_9740d2eb90,
-            k_97445e025b,
-            k_974465025b,
-            k_974468025b,
-            k_974469025b,
-            k_97446a025b,
-            k_97446b025b,
             k_9744935789,
             k_974bb3a085,
             k_9757e6d817,
@@ -40071,6 +40583,7 @@ impl<T: Real> Prepared<T> {
             k_976687d56c,
             k_977c51a490,
             k_9783837923,
+            k_9795238b7d,
             k_979e4c345d,
             k_97a71b1af2,
             k_97acd552e4,
@@ -40114,11 +40627,20 @@ impl<T: Real> Prepared<T> {
             k_986fdf9086,
             k_987cc7cae7,
             k_98821c8c63,
+            k_9892c56f03,
+            k_9892c66f03,
+            k_9892c76f03,
+            k_9892c86f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
             k_9898dfcbd5,
             k_989e015d5f,
             k_98ae95fd7e,
             k_98b68e75ce,
             k_98b8276733,
+            k_98b956d6ed,
             k_98c32c2716,
             k_98c9fdcf77,
             k_98cf0d0af2,
@@ -40140,6 +40662,14 @@ impl<T: Real> Prepared<T> {
             k_99322de40e,
             k_994e085200,
             k_995099bbb3,
+            k_995863fa53,
+            k_995864fa53,
+            k_995865fa53,
+            k_995866fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_995de0225c,
             k_995f55bdc9,
             k_9962ff899a,
@@ -40218,6 +40748,7 @@ impl<T: Real> Prepared<T> {
             k_9adcb206af,
             k_9ae3029289,
             k_9ae980f79f,
+            k_9aeb17af01,
             k_9afdafc526,
             k_9b02cc6212,
             k_9b0cee8cd1,
@@ -40228,6 +40759,9 @@ impl<T: Real> Prepared<T> {
             k_9b0d4a9c02,
             k_9b0d4b9c02,
             k_9b117a0543,
+            k_9b188b2804,
+            k_9b188c2804,
+            k_9b188e2804,
             k_9b19e8f160,
             k_9b1e10eff5,
             k_9b200609ab,
@@ -40308,6 +40842,14 @@ impl<T: Real> Prepared<T> {
             k_9c96366a29,
             k_9ca62317d2,
             k_9cac8777e5,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb1490c50,
+            k_9cb14a0c50,
+            k_9cb14b0c50,
+            k_9cb14c0c50,
             k_9cb78e4c62,
             k_9cbd5016e9,
             k_9cdf08e4a6,
@@ -40318,12 +40860,12 @@ impl<T: Real> Prepared<T> {
             k_9d0d029147,
             k_9d0d0907f6,
             k_9d11e497c9,
-            k_9d1bbea837,
             k_9d1d3a43c7,
             k_9d1ed203b2,
             k_9d22695754,
             k_9d244a191f,
             k_9d248f470b,
+            k_9d26affeaa,
             k_9d29453a0d,
             k_9d2e81995c,
             k_9d3358e44a,
@@ -40447,8 +40989,10 @@ impl<T: Real> Prepared<T> {
             k_9fcc0a46ac,
             k_9fd05e37a7,
             k_9fe4cdac69,
+            k_9fe58a2ff4,
             k_9ff3e87207,
             k_a003432774,
+            k_a00b693fd5,
             k_a00bf08e2d,
             k_a0107c08f0,
             k_a010a2a707,
@@ -40599,7 +41143,6 @@ impl<T: Real> Prepared<T> {
             k_a35bb55239,
             k_a3615b1cec,
             k_a363df7494,
-            k_a3647c4b00,
             k_a3652b37a6,
             k_a36b053717,
             k_a36bfedd70,
@@ -40621,12 +41164,6 @@ impl<T: Real> Prepared<T> {
             k_a3decc96cb,
             k_a3e212a7b7,
             k_a3e3ba8292,
-            k_a3e79c6b13,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
-            k_a3e7ab6b13,
             k_a3e9174f43,
             k_a3f51f8265,
             k_a3f70356a1,
@@ -40770,6 +41307,7 @@ impl<T: Real> Prepared<T> {
             k_a6e9e8c42c,
             k_a6fd80f1f4,
             k_a6fe5f1363,
+            k_a7027d6c2b,
             k_a710426d24,
             k_a714aed12c,
             k_a7168e836d,
@@ -40882,12 +41420,6 @@ impl<T: Real> Prepared<T> {
             k_a9e5145a38,
             k_a9e6de3448,
             k_a9ee9df062,
-            k_a9f52b44fc,
-            k_a9f52c44fc,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_a9ffbb0902,
             k_aa05ff8b1e,
             k_aa0d6987f2,
@@ -40971,12 +41503,6 @@ impl<T: Real> Prepared<T> {
             k_ab7975653b,
             k_ab7976653b,
             k_ab7977653b,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7b9f0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
-            k_ab7baa0d1c,
             k_ab7bf67363,
             k_ab84615d91,
             k_ab876d30b5,
@@ -40984,6 +41510,7 @@ impl<T: Real> Prepared<T> {
             k_aba31e26d0,
             k_aba8daf191,
             k_ababc77b58,
+            k_abb40638ca,
             k_abb83a2660,
             k_abb8a6b5d3,
             k_abcb06e416,
@@ -41011,12 +41538,6 @@ impl<T: Real> Prepared<T> {
             k_ac2f72ebed,
             k_ac3be5c5e5,
             k_ac4216c219,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fc8863,
-            k_ac44fd8863,
-            k_ac44ff8863,
             k_ac4bbf7363,
             k_ac4de3f96d,
             k_ac4e63c88e,
@@ -41078,12 +41599,7 @@ impl<T: Real> Prepared<T> {
             k_adc8d00794,
             k_adce75660f,
             k_add30ed8ce,
-            k_addcb2737e,
-            k_addcb6737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
-            k_addcbd737e,
+            k_addf012ab4,
             k_adf9921ce2,
             k_adfadf471b,
             k_adfede41b8,
@@ -41098,6 +41614,7 @@ impl<T: Real> Prepared<T> {
             k_ae18a55f3d,
             k_ae1e1c176b,
             k_ae23e22f04,
+            k_ae34c39f52,
             k_ae35e6ee75,
             k_ae45953196,
             k_ae4728fc31,
@@ -41244,6 +41761,14 @@ impl<T: Real> Prepared<T> {
             k_b1189d3b26,
             k_b118d79969,
             k_b119a00c04,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af47593,
+            k_b11af57593,
+            k_b11af67593,
+            k_b11af77593,
             k_b1214744fb,
             k_b121780483,
             k_b122359c27,
@@ -41320,6 +41845,7 @@ impl<T: Real> Prepared<T> {
             k_b288980a17,
             k_b28c0e6c9a,
             k_b28c1c6c9a,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2a246f783,
             k_b2aeb61bce,
@@ -41398,11 +41924,6 @@ impl<T: Real> Prepared<T> {
             k_b408d286aa,
             k_b409a9408e,
             k_b4112ebe26,
-            k_b4115c6d12,
-            k_b411666d12,
-            k_b411676d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b4208c9be4,
             k_b426d3a3e5,
             k_b4380c2040,
@@ -41453,6 +41974,7 @@ impl<T: Real> Prepared<T> {
             k_b525b9507e,
             k_b525ba507e,
             k_b5278bb4fc,
+            k_b530fc0ad9,
             k_b5334bf183,
             k_b550deef34,
             k_b556a6c941,
@@ -41496,6 +42018,10 @@ impl<T: Real> Prepared<T> {
             k_b61d7d3538,
             k_b625d10437,
             k_b62af23d67,
+            k_b632462e5c,
+            k_b632482e5c,
+            k_b632492e5c,
+            k_b6324b2e5c,
             k_b64304c495,
             k_b647ad2cc1,
             k_b64951b582,
@@ -41613,6 +42139,7 @@ impl<T: Real> Prepared<T> {
             k_b878527f91,
             k_b8895cb777,
             k_b88e446626,
+            k_b893595abb,
             k_b8940b4893,
             k_b8946eb00e,
             k_b894c7c23c,
@@ -41701,12 +42228,6 @@ impl<T: Real> Prepared<T> {
             k_ba3fdb479c,
             k_ba4022b846,
             k_ba4c891345,
-            k_ba53c7b857,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
-            k_ba53d6b857,
             k_ba56a25ebd,
             k_ba5e7efa8f,
             k_ba6099f212,
@@ -41765,6 +42286,9 @@ impl<T: Real> Prepared<T> {
             k_bb7e5a9f63,
             k_bb7e5b9f63,
             k_bb7e5c9f63,
+            k_bb8118aa1f,
+            k_bb811daa1f,
+            k_bb811eaa1f,
             k_bb8e39fbdd,
             k_bb90844517,
             k_bba0b78510,
@@ -41812,8 +42336,17 @@ impl<T: Real> Prepared<T> {
             k_bc258de0da,
             k_bc26a5b494,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
             k_bc349cf0c7,
             k_bc3be28e92,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400a74cb,
+            k_bc400b74cb,
+            k_bc400c74cb,
+            k_bc400d74cb,
             k_bc461886ba,
             k_bc461986ba,
             k_bc4ea5c26d,
@@ -41891,7 +42424,6 @@ impl<T: Real> Prepared<T> {
             k_bd7c6b83ee,
             k_bd7c6c83ee,
             k_bd7c7683ee,
-            k_bd83dc1c79,
             k_bd8816876e,
             k_bd886bee2f,
             k_bd8d333784,
@@ -41914,6 +42446,7 @@ impl<T: Real> Prepared<T> {
             k_bdd509cf08,
             k_bddd151388,
             k_bde0d1f520,
+            k_bdf082fa1a,
             k_bdfd1a87fa,
             k_be045b68f7,
             k_be045c68f7,
@@ -41979,12 +42512,6 @@ impl<T: Real> Prepared<T> {
             k_bf3eb1cbc9,
             k_bf3ecbe881,
             k_bf49968809,
-            k_bf4b72373c,
-            k_bf4b77373c,
-            k_bf4b7b373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf5283a7f9,
             k_bf5f7d9282,
             k_bf661a5b37,
@@ -42048,6 +42575,7 @@ impl<T: Real> Prepared<T> {
             k_c094c2fcff,
             k_c0957c63aa,
             k_c0958163aa,
+            k_c09f75e9aa,
             k_c0a363621a,
             k_c0a371a396,
             k_c0a95a4c88,
@@ -42076,6 +42604,7 @@ impl<T: Real> Prepared<T> {
             k_c12cc32dc0,
             k_c135382d62,
             k_c140fcf2a3,
+            k_c1515fbe4a,
             k_c154a4af3b,
             k_c161170bfe,
             k_c162312ba3,
@@ -42129,6 +42658,14 @@ impl<T: Real> Prepared<T> {
             k_c266937399,
             k_c26a691ba7,
             k_c26c54fadc,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
+            k_c26cb83397,
+            k_c26cb93397,
+            k_c26cba3397,
             k_c270af4188,
             k_c27120d074,
             k_c27546e12d,
@@ -42371,13 +42908,13 @@ impl<T: Real> Prepared<T> {
             k_c7a7f63fbf,
             k_c7ba6aaa89,
             k_c7c86c3066,
-            k_c7d0be12b8,
             k_c7d633fdcb,
             k_c7d96a40de,
             k_c7da0162eb,
             k_c7df54b67e,
             k_c7e9a292ac,
             k_c7ec6c175d,
+            k_c7ed4649d0,
             k_c7f953a423,
             k_c7fa8d2bd0,
             k_c80f504db5,
@@ -42395,12 +42932,6 @@ impl<T: Real> Prepared<T> {
             k_c83a583deb,
             k_c83e02c913,
             k_c83eaa6616,
-            k_c84540ec11,
-            k_c84541ec11,
-            k_c84542ec11,
-            k_c84543ec11,
-            k_c84544ec11,
-            k_c8454fec11,
             k_c84974bca6,
             k_c851a1fd6c,
             k_c85dfa7e2d,
@@ -42739,19 +43270,12 @@ impl<T: Real> Prepared<T> {
             k_cf05ec29de,
             k_cf0c69c4b6,
             k_cf111828d9,
-            k_cf11359ca0,
-            k_cf11399ca0,
-            k_cf113a9ca0,
-            k_cf113b9ca0,
-            k_cf113c9ca0,
-            k_cf11409ca0,
             k_cf1675fb86,
             k_cf1a7206bc,
             k_cf1db5e33d,
             k_cf1f7feeb4,
             k_cf2862ad59,
             k_cf30cb7de2,
-            k_cf33f712bc,
             k_cf3cf14884,
             k_cf3cf44884,
             k_cf3cf64884,
@@ -42768,10 +43292,6 @@ impl<T: Real> Prepared<T> {
             k_cf627f63bf,
             k_cf64e264ea,
             k_cf64fb6c5d,
-            k_cf6b891729,
-            k_cf6b8b1729,
-            k_cf6b8c1729,
-            k_cf6b961729,
             k_cf6c64541b,
             k_cf71f1f85c,
             k_cf74e18f01,
@@ -42824,6 +43344,7 @@ impl<T: Real> Prepared<T> {
             k_d0798f6b0c,
             k_d079dca13f,
             k_d07a930b3a,
+            k_d0808b0b14,
             k_d08498f10d,
             k_d094e27719,
             k_d0a5bb1623,
@@ -42872,11 +43393,6 @@ impl<T: Real> Prepared<T> {
             k_d1b5f461c7,
             k_d1b8c9cf3e,
             k_d1ba315f2f,
-            k_d1be217e0f,
-            k_d1be257e0f,
-            k_d1be267e0f,
-            k_d1be277e0f,
-            k_d1be287e0f,
             k_d1c27f0282,
             k_d1cd3fc8ec,
             k_d1d4453588,
@@ -42913,12 +43429,6 @@ impl<T: Real> Prepared<T> {
             k_d25dec0b86,
             k_d261bfc988,
             k_d2683e73d0,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a42f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
-            k_d26a47f2e6,
             k_d26d899153,
             k_d2730d810b,
             k_d27371b2d0,
@@ -42957,9 +43467,6 @@ impl<T: Real> Prepared<T> {
             k_d369aea374,
             k_d36f6ed9f3,
             k_d36fed7a88,
-            k_d371df320c,
-            k_d371e8320c,
-            k_d371e9320c,
             k_d38371205f,
             k_d384987c3a,
             k_d3931b61f1,
@@ -42997,6 +43504,8 @@ impl<T: Real> Prepared<T> {
             k_d44f7a749a,
             k_d45dd9ffa1,
             k_d461ddd02d,
+            k_d46b03344f,
+            k_d46b12344f,
             k_d46d866418,
             k_d476ee77a3,
             k_d4777fa255,
@@ -43049,6 +43558,7 @@ impl<T: Real> Prepared<T> {
             k_d54899a918,
             k_d54cc67276,
             k_d552f38d08,
+            k_d55856684e,
             k_d567ad3560,
             k_d570195e72,
             k_d5704c5483,
@@ -43168,11 +43678,7 @@ impl<T: Real> Prepared<T> {
             k_d7f672e7c3,
             k_d7f8bc430e,
             k_d7f8bd430e,
-            k_d7f8c459d9,
-            k_d7f8c659d9,
             k_d7f8c7430e,
-            k_d7f8c759d9,
-            k_d7f8c959d9,
             k_d807fa4a38,
             k_d80841bf63,
             k_d80842bf63,
@@ -43227,6 +43733,10 @@ impl<T: Real> Prepared<T> {
             k_d91e96625e,
             k_d9242df41a,
             k_d92ee356d7,
+            k_d930216bbf,
+            k_d930226bbf,
+            k_d930246bbf,
+            k_d930276bbf,
             k_d9383e194c,
             k_d95a30b9e4,
             k_d95da340a3,
@@ -43252,7 +43762,6 @@ impl<T: Real> Prepared<T> {
             k_d9de3667da,
             k_d9e0d272e9,
             k_d9e203866d,
-            k_d9e22412c2,
             k_d9e3f82e6d,
             k_d9eb3327ea,
             k_da006b4262,
@@ -43381,6 +43890,7 @@ impl<T: Real> Prepared<T> {
             k_dce9f0b6eb,
             k_dceaf19257,
             k_dcef3e4a68,
+            k_dd139a4452,
             k_dd1ec3ad31,
             k_dd229c0507,
             k_dd246d3332,
@@ -43485,7 +43995,6 @@ impl<T: Real> Prepared<T> {
             k_df27728b82,
             k_df299ac9f4,
             k_df2c5c8037,
-            k_df31990eb9,
             k_df389965c2,
             k_df3da1c3cc,
             k_df49d426b2,
@@ -43526,10 +44035,6 @@ impl<T: Real> Prepared<T> {
             k_e0092e8c9c,
             k_e012f04ee0,
             k_e01acc7f02,
-            k_e020d64388,
-            k_e020d84388,
-            k_e020d94388,
-            k_e020db4388,
             k_e025835ad8,
             k_e031d7173b,
             k_e0383c1bdd,
@@ -43564,6 +44069,7 @@ impl<T: Real> Prepared<T> {
             k_e0dd15f323,
             k_e0e17f4f57,
             k_e0e309ee84,
+            k_e0eba4593d,
             k_e0f4f80c6d,
             k_e0f662dc61,
             k_e0f698c254,
@@ -43574,7 +44080,6 @@ impl<T: Real> Prepared<T> {
             k_e10f63b30c,
             k_e1194387d6,
             k_e121c59a60,
-            k_e12a4d12c6,
             k_e1316c88f8,
             k_e138d48de0,
             k_e13d2f506d,
@@ -43652,10 +44157,6 @@ impl<T: Real> Prepared<T> {
             k_e2906ace47,
             k_e2922d2bf1,
             k_e294bb57b7,
-            k_e296e88867,
-            k_e296ea8867,
-            k_e296eb8867,
-            k_e296ed8867,
             k_e29de2d0a8,
             k_e29ee3a611,
             k_e2a22fdbb7,
@@ -43973,6 +44474,7 @@ impl<T: Real> Prepared<T> {
             k_e95148a132,
             k_e9541641cd,
             k_e9552fab98,
+            k_e9585f7ac8,
             k_e95e3ada6e,
             k_e9736b1932,
             k_e973b51657,
@@ -43983,6 +44485,7 @@ impl<T: Real> Prepared<T> {
             k_e99ee1e48c,
             k_e9bbf633d0,
             k_e9c22e5aff,
+            k_e9c75a9403,
             k_e9c933af67,
             k_e9d7f83aab,
             k_e9dfd3500e,
@@ -44003,12 +44506,6 @@ impl<T: Real> Prepared<T> {
             k_ea45958062,
             k_ea494d2ecb,
             k_ea50157945,
-            k_ea53494dcc,
-            k_ea534b4dcc,
-            k_ea534c4dcc,
-            k_ea534d4dcc,
-            k_ea534e4dcc,
-            k_ea53504dcc,
             k_ea556beec5,
             k_ea6bbfb3c4,
             k_ea7379b339,
@@ -44049,11 +44546,9 @@ impl<T: Real> Prepared<T> {
             k_eb36d2112a,
             k_eb46d6bb51,
             k_eb4ce1d0eb,
-            k_eb509e625d,
             k_eb5b894048,
             k_eb62bdae09,
             k_eb676c7263,
-            k_eb69de3ec0,
             k_eb6f46a249,
             k_eb71df5829,
             k_eb86913f9d,
@@ -44098,7 +44593,6 @@ impl<T: Real> Prepared<T> {
             k_ec6c2254d4,
             k_ec6f9fd63a,
             k_ec72075ab6,
-            k_ec72a3a865,
             k_ec74b136a5,
             k_ec7a121b7f,
             k_ec8601cdfa,
@@ -44113,12 +44607,6 @@ impl<T: Real> Prepared<T> {
             k_ecb57ed571,
             k_ecb57fd571,
             k_ecb580d571,
-            k_ecc58672f7,
-            k_ecc58a72f7,
-            k_ecc58b72f7,
-            k_ecc58c72f7,
-            k_ecc58d72f7,
-            k_ecc59172f7,
             k_ecc6457647,
             k_ecc786ba6c,
             k_ecc84a75f5,
@@ -44135,6 +44623,7 @@ impl<T: Real> Prepared<T> {
             k_ed1a4f1006,
             k_ed1aa3205a,
             k_ed1ab84d94,
+            k_ed2076edd1,
             k_ed3426c91d,
             k_ed3f1235e1,
             k_ed4968ba58,
@@ -44246,6 +44735,7 @@ impl<T: Real> Prepared<T> {
             k_efabf9df4b,
             k_efb1c1bd57,
             k_efbd0ffb3c,
+            k_efbef55e34,
             k_efc6c1d934,
             k_efcdf745d2,
             k_efda349415,
@@ -44257,10 +44747,6 @@ impl<T: Real> Prepared<T> {
             k_eff9d46e1c,
             k_f0111f1745,
             k_f012f97c48,
-            k_f0151ccf37,
-            k_f01529cf37,
-            k_f0152acf37,
-            k_f0152bcf37,
             k_f01cdfc284,
             k_f02511b46a,
             k_f025c14170,
@@ -44309,12 +44795,6 @@ impl<T: Real> Prepared<T> {
             k_f11c5dc8a3,
             k_f11fda3b15,
             k_f123f6342c,
-            k_f12d6d8d91,
-            k_f12d6e8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
-            k_f12d7b8d91,
             k_f12d85e531,
             k_f1334615f7,
             k_f145d27d8a,
@@ -44336,12 +44816,6 @@ impl<T: Real> Prepared<T> {
             k_f19dfa0354,
             k_f1a5d41b94,
             k_f1ab0e3559,
-            k_f1ab21e7c8,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
-            k_f1ab30e7c8,
             k_f1af14651c,
             k_f1b418f11a,
             k_f1b5272bd4,
@@ -44383,13 +44857,10 @@ impl<T: Real> Prepared<T> {
             k_f2965bd3ee,
             k_f2965ed3ee,
             k_f29665d3ee,
-            k_f298cb6260,
             k_f29ef41453,
             k_f2a24bc1d1,
             k_f2accf0b2a,
-            k_f2b1eb3ec4,
             k_f2b348ee19,
-            k_f2bb614b2d,
             k_f2d5fb9113,
             k_f2d6964abd,
             k_f2dc47baac,
@@ -44435,6 +44906,7 @@ impl<T: Real> Prepared<T> {
             k_f3a32a24cb,
             k_f3a75ed9ea,
             k_f3aa530bae,
+            k_f3ab7516cf,
             k_f3ad04e328,
             k_f3b11d9553,
             k_f3bf95d3b4,
@@ -44449,7 +44921,6 @@ impl<T: Real> Prepared<T> {
             k_f3ce13a906,
             k_f3ce8958c0,
             k_f3d16ec568,
-            k_f3d5bca868,
             k_f3e9ae3f23,
             k_f3ebca7687,
             k_f3ebd1a068,
@@ -44494,6 +44965,7 @@ impl<T: Real> Prepared<T> {
             k_f4e093c57c,
             k_f4e4102d58,
             k_f4f0ad158e,
+            k_f4f0be83fe,
             k_f5064bf4bd,
             k_f5066fe995,
             k_f511bb72a9,
@@ -44547,6 +45019,7 @@ impl<T: Real> Prepared<T> {
             k_f5fda0b3b6,
             k_f5ffee35cf,
             k_f60bc46601,
+            k_f6112e691b,
             k_f613d38caa,
             k_f615dd67d4,
             k_f61f585394,
@@ -44561,11 +45034,6 @@ impl<T: Real> Prepared<T> {
             k_f6427aedd2,
             k_f64ec52a34,
             k_f653ebf579,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65624323c,
-            k_f65625323c,
-            k_f65627323c,
             k_f656cd2a39,
             k_f65d1a7d03,
             k_f664b12718,
@@ -44590,6 +45058,7 @@ impl<T: Real> Prepared<T> {
             k_f6acb112eb,
             k_f6addc2275,
             k_f6b58202d2,
+            k_f6b727f96a,
             k_f6c155bc3f,
             k_f6c2f9257e,
             k_f6d21d1fcd,
@@ -44735,7 +45204,6 @@ impl<T: Real> Prepared<T> {
             k_f9e01704fd,
             k_f9e01b04fd,
             k_f9e02004fd,
-            k_f9e0f46264,
             k_f9e93fe8d0,
             k_f9eb55ae80,
             k_f9eb8599c9,
@@ -44744,8 +45212,6 @@ impl<T: Real> Prepared<T> {
             k_f9f5584d4d,
             k_f9f7e70195,
             k_fa090a7cbd,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa210a5c69,
             k_fa2a60c523,
             k_fa2a62c523,
@@ -44771,7 +45237,6 @@ impl<T: Real> Prepared<T> {
             k_fa731fc2bb,
             k_fa738f81dc,
             k_fa76f1e6a7,
-            k_fa83c012d4,
             k_fa874373fe,
             k_fa874573fe,
             k_fa874673fe,
@@ -44790,6 +45255,7 @@ impl<T: Real> Prepared<T> {
             k_fab6348500,
             k_fab834f9da,
             k_facfb2d8fe,
+            k_fad868eec4,
             k_fadabf146f,
             k_fadac9146f,
             k_fadaca146f,
@@ -44863,7 +45329,6 @@ impl<T: Real> Prepared<T> {
             k_fc999a7780,
             k_fc9c0e831c,
             k_fca38f0d34,
-            k_fcad41605f,
             k_fcb53837ce,
             k_fccdff066c,
             k_fcd0111a97,
@@ -44956,13 +45421,6 @@ impl<T: Real> Prepared<T> {
             k_fe755d5b7c,
             k_fe755e5b7c,
             k_fe755f5b7c,
-            k_fe83e9a86f,
-            k_fe870d9fed,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87149fed,
-            k_fe87189fed,
             k_fe8b24f537,
             k_fe8bc424e5,
             k_fe96017ac4,
@@ -45024,6 +45482,7 @@ impl<T: Real> Prepared<T> {
             k_ffd2440c33,
             k_ffdb6272ac,
             k_ffdcb93922,
+            k_ffddb48a64,
             k_ffddcea2f1,
             k_ffe0bbc564,
             k_ffe29a3443,
@@ -47394,7 +47853,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1343 per call (1448 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
+///Total ops: 1343 per call (1449 hoisted to `Prepared::new`; 12384 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -48503,7 +48962,7 @@ pub fn energies<T: Real>(
 ///- `21`: D2 [damping]: girder connection
 ///- `22`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 1463 per call (1428 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
+///Total ops: 1463 per call (1429 hoisted to `Prepared::new`; 12369 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -49792,7 +50251,7 @@ pub fn forces<T: Real>(
 ///- `43`: K[7][8] = d2V/dxi7dxi8
 ///- `44`: K[8][8] = d2V/dxi8dxi8
 ///
-///Total ops: 1187 per call (1068 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
+///Total ops: 1187 per call (1067 hoisted to `Prepared::new`; 12392 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -50861,7 +51320,7 @@ pub fn stiffness<T: Real>(
 ///- `43`: C[7][8]
 ///- `44`: C[8][8]
 ///
-///Total ops: 10 per call (215 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (214 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -50943,7 +51402,7 @@ pub fn damping<T: Real>(
 ///- `10`: d/dt rocket_x
 ///- `11`: d/dt rocket_z
 ///
-///Total ops: 175 per call (105 hoisted to `Prepared::new`; 664 in the expression trees before elimination).
+///Total ops: 175 per call (106 hoisted to `Prepared::new`; 664 in the expression trees before elimination).
 pub fn outputs<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -51148,22 +51607,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 87 per call (203 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
+///Total ops: 30 per call (72 hoisted to `Prepared::new`; 172 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -51191,30 +51643,6 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_e84a27c7ae = pre.k_5d4221d49e * xi8;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_73bd8ad394 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
-        + t_e84a27c7ae + t_fa6cbe8c47;
-    let t_058ac45974 = pre.k_ba53d6b857 * xi8;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_99228f8002 = t_058ac45974 + t_1148ec46ba + t_8d03741065 + t_d4b55c955d
-        + t_e3f82dbf6f + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
-    let t_f39d54d485 = pre.k_97445e025b * xi8;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
-        + t_f39d54d485 + t_fc7620161a;
     let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
@@ -51223,48 +51651,11 @@ pub fn observed<T: Real>(
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_fedbda0e69 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_87c81c7056
         + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_6cd6c1d989 = pre.k_7d366c1c3b * xi8;
-    let t_48773fb827 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0 + t_6cd6c1d989;
-    let t_01a375bacc = pre.k_d7f8c959d9 * xi8;
-    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_19ac7cc9e5 = t_01a375bacc + t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_6beb585f50 = pre.k_f65627323c * xi8;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_d1a521ece7 = pre.k_f65624323c * xi7;
-    let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
-        + t_d1a521ece7;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_73bd8ad394;
-    let ramp_bending_moment_at_pivot = t_99228f8002;
-    let ramp_bending_stress_at_support = t_fdf7d13dae;
     let ramp_bending_strain_at_support = t_fedbda0e69;
-    let ramp_shear_force_at_pivot = t_48773fb827;
-    let ramp_shear_force_below_support = t_19ac7cc9e5;
-    let ramp_shear_force_above_support = t_029cce8005;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -51272,23 +51663,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 87 per call (203 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
+///Total ops: 30 per call (72 hoisted to `Prepared::new`; 172 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -51316,30 +51700,6 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_c6e39f41f8 = dxi8 * pre.k_0aaaf3fcf8;
-    let t_8ae32087a9 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
-        + t_bc3d39c880 + t_c6e39f41f8;
-    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_ef5bed0b58 = dxi8 * pre.k_8a3ece6f2b;
-    let t_c3b076ecac = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
-        + t_c05cf41444 + t_ef5bed0b58;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_5030cc3b27 = dxi8 * pre.k_0f0898ee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
-    let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
-        + t_a089d9086a + t_dc0d441a94;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
@@ -51348,47 +51708,15 @@ pub fn observed_rates<T: Real>(
     let t_a525530e75 = dxi8 * pre.k_cb508eeb9d;
     let t_9f71cf5879 = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
         + t_510df7ea99 + t_a525530e75;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_505982df1d = dxi8 * pre.k_cf6b961729;
-    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
-    let t_4584d3cc52 = t_03497074ea + t_39a161ed78 + t_505982df1d + t_f770081a46;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
-    let t_e6f3b99e55 = dxi8 * pre.k_e296e88867;
-    let t_d7c712b27b = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0 + t_e6f3b99e55;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_507e3e8868 = dxi8 * pre.k_b4115c6d12;
-    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
-        + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_8ae32087a9;
-    let rate_of_ramp_bending_moment_at_pivot = t_c3b076ecac;
-    let rate_of_ramp_bending_stress_at_support = t_afa0e8371a;
     let rate_of_ramp_bending_strain_at_support = t_9f71cf5879;
-    let rate_of_ramp_shear_force_at_pivot = t_4584d3cc52;
-    let rate_of_ramp_shear_force_below_support = t_d7c712b27b;
-    let rate_of_ramp_shear_force_above_support = t_4a4e3d3be5;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -51397,15 +51725,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 1474 per call (609 hoisted to `Prepared::new`; 16712 in the expression trees before elimination).
+///Total ops: 1825 per call (739 hoisted to `Prepared::new`; 17432 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -51433,13 +51766,9 @@ pub fn accelerated<T: Real>(
     let a7 = a[7];
     let a8 = a[8];
     let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
-    let t_5d5bf8c6ce = pre.k_0bc377f994 * t_609dea5a76;
-    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
-    let t_248d6ea24b = t_3fff19670c + t_5d5bf8c6ce + t_80ec44a7c8;
-    let t_1c4c213f6c = t_248d6ea24b * xi2;
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
     let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
     let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
     let t_511e3bff32 = t_cf6361f1e2 * xi2;
@@ -51452,6 +51781,8 @@ pub fn accelerated<T: Real>(
     let t_df2199b68f = pre.k_c76d9d81be * t_b6980a308b;
     let t_717ce1dd6b = pre.k_3f2eb3e62c + t_df2199b68f;
     let t_24984ccc91 = t_717ce1dd6b * xi5;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_a647d4ce8b = t_511e3bff32 * t_8693a5ec29;
     let t_3040566d8e = pre.k_eee504ab8a * t_a647d4ce8b;
     let t_f4ae86299a = pre.k_d5738a9490 * xi2;
@@ -51536,19 +51867,6 @@ pub fn accelerated<T: Real>(
     let t_9b228e15ea = t_32858e1185 + t_5188f1f377 + t_724bef380e + t_75c2a1be86
         + t_b27ea97768 + t_e5cb7bcfa1;
     let t_5600f8c536 = t_9b228e15ea * xi8;
-    let t_5d3a200cc1 = pre.k_464cea289b * t_609dea5a76;
-    let t_188476aa1b = pre.k_0caf9d2dbb * t_8693a5ec29;
-    let t_3b1d643d5a = t_e3e5e22e2c * t_e3e5e22e2c;
-    let t_40e73882ba = pre.k_a649866fc6 * t_3b1d643d5a;
-    let t_97bdeede19 = pre.k_4f6c72dab8 + t_40e73882ba;
-    let t_50efc9488b = t_97bdeede19 * xi7;
-    let t_12e10fd08c = t_8693a5ec29 * t_e3e5e22e2c;
-    let t_cca16661e4 = pre.k_6a58b5f96a * t_12e10fd08c;
-    let t_27f34e03d4 = pre.k_f2881dec18 * t_e3e5e22e2c;
-    let t_d37e5644a2 = pre.k_36ec0d7c0f + t_27f34e03d4;
-    let t_e7a16f431a = t_609dea5a76 * t_d37e5644a2;
-    let t_6c04ed9352 = t_188476aa1b + t_50efc9488b + t_cca16661e4 + t_e7a16f431a;
-    let t_7a163881ed = t_6c04ed9352 * xi7;
     let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
     let t_42898af3a9 = t_9aa300e6b8 * t_e3e5e22e2c;
     let t_d2c3a0d022 = t_42898af3a9 * xi7;
@@ -51565,6 +51883,18 @@ pub fn accelerated<T: Real>(
     let t_12eca38e91 = t_0727eb9d73 + t_3d5ba97974 + t_4f5b97078e + t_68d47a8cf2
         + t_e4b5bf4133;
     let t_7eb7f95298 = t_12eca38e91 * xi6;
+    let t_4ad2c82d15 = pre.k_6a58b5f96a * t_e3e5e22e2c;
+    let t_3b8faf8c87 = pre.k_0caf9d2dbb + t_4ad2c82d15;
+    let t_02b4344fd7 = t_3b8faf8c87 * t_8693a5ec29;
+    let t_3b1d643d5a = t_e3e5e22e2c * t_e3e5e22e2c;
+    let t_40e73882ba = pre.k_a649866fc6 * t_3b1d643d5a;
+    let t_97bdeede19 = pre.k_4f6c72dab8 + t_40e73882ba;
+    let t_50efc9488b = t_97bdeede19 * xi7;
+    let t_27f34e03d4 = pre.k_f2881dec18 * t_e3e5e22e2c;
+    let t_d37e5644a2 = pre.k_36ec0d7c0f + t_27f34e03d4;
+    let t_e7a16f431a = t_609dea5a76 * t_d37e5644a2;
+    let t_9123225559 = t_02b4344fd7 + t_50efc9488b + t_e7a16f431a;
+    let t_8bd1cd47cd = t_9123225559 * xi7;
     let t_e536821252 = pre.k_e1c7af63cf * t_76dd43490b;
     let t_fb254e02fe = pre.k_f1f04a360b + t_e536821252;
     let t_6304354aaf = t_609dea5a76 * t_fb254e02fe;
@@ -51590,6 +51920,10 @@ pub fn accelerated<T: Real>(
     let t_55a7887b10 = t_6304354aaf + t_7b04efcfc8 + t_7fd4ea9cb4 + t_ad65403837
         + t_e7d82210f0 + t_f062836a07 + t_f9836b9e02;
     let t_9ff8af529a = t_55a7887b10 * xi5;
+    let t_3fff19670c = pre.k_034577ff4f * t_8693a5ec29;
+    let t_80ec44a7c8 = pre.k_9fb0f95be7 * xi2;
+    let t_7396f80af3 = t_3fff19670c + t_80ec44a7c8;
+    let t_b1d54a6a50 = t_7396f80af3 * xi2;
     let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
     let t_acc6922e35 = t_2f5ada800b * t_8693a5ec29;
     let t_1ee4c12da7 = pre.k_6f91a5f40f * t_acc6922e35;
@@ -51620,90 +51954,49 @@ pub fn accelerated<T: Real>(
     let t_07a059c3b2 = t_1ee4c12da7 + t_511ef478fe + t_742fc29b08 + t_844e25034b
         + t_9197b0af2b + t_92aa832849 + t_9f51723857 + t_c5b3207a61;
     let t_d47252c7ff = t_07a059c3b2 * xi4;
-    let t_2c8721f256 = pre.k_bbfd37f597 + t_1c4c213f6c + t_495d410a5c + t_5600f8c536
-        + t_5d3a200cc1 + t_7a163881ed + t_7eb7f95298 + t_9ff8af529a + t_d4517fb139
-        + t_d47252c7ff;
-    let t_1066971fd9 = a1 * t_2c8721f256;
+    let t_7b736f875e = pre.k_0bc377f994 * xi2;
+    let t_cdaab6cd51 = pre.k_464cea289b + t_7b736f875e;
+    let t_f5bafefbed = t_609dea5a76 * t_cdaab6cd51;
+    let t_509f5c372a = pre.k_bbfd37f597 + t_495d410a5c + t_5600f8c536 + t_7eb7f95298
+        + t_8bd1cd47cd + t_9ff8af529a + t_b1d54a6a50 + t_d4517fb139 + t_d47252c7ff
+        + t_f5bafefbed;
+    let t_18a2f972aa = a1 * t_509f5c372a;
     let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
-    let t_3ea2109256 = a7 * pre.k_bbfd3df597;
-    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
-    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
-    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
-    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
-    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
-    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
-    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
-    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
-    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
-    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
-    let t_6f9e60eaf4 = t_48c7b6df95 + t_d96142a96a;
-    let t_6ca7400ddc = t_6f9e60eaf4 * xi4;
-    let t_170442250e = a0 * pre.k_4782ac297b;
-    let t_13dd238261 = a0 * pre.k_5909722f5e;
-    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
-    let t_8b0b624e2f = t_76dd43490b * t_97e832c564;
-    let t_8f1fc9d690 = pre.k_8f00dc2736 + t_170442250e + t_8b0b624e2f;
-    let t_6519e471dc = t_609dea5a76 * t_8f1fc9d690;
-    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
-    let t_cb805a1619 = a2 * pre.k_e53641f788;
-    let t_5677300c2d = t_574c3cba54 + t_cb805a1619;
-    let t_a7ca03c28a = t_5677300c2d * t_76dd43490b;
-    let t_f6190f18ea = t_6519e471dc + t_a7ca03c28a;
-    let t_944e2aa663 = t_f6190f18ea * xi5;
-    let t_95b148b3fe = a8 * pre.k_bbfd3ef597;
-    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
-    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
-    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
-    let t_8fe987fa75 = a7 * t_e3e5e22e2c;
-    let t_39c47ad353 = pre.k_eb46d6bb51 * t_8fe987fa75;
-    let t_ed4c79fae9 = a6 * t_9aa300e6b8;
-    let t_3e41fd97b4 = pre.k_9a3f3622f7 * t_ed4c79fae9;
-    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
-    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
-    let t_c9e5c82fce = t_e002a51ee7 * xi2;
-    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
-    let t_eac1dac931 = t_de331cf805 * xi5;
-    let t_0837ce4706 = a2 * t_eac1dac931;
-    let t_6627a95e0b = pre.k_d25dec0b86 * t_0837ce4706;
-    let t_bfae35a592 = a5 * t_76dd43490b;
-    let t_7ce6523c0b = pre.k_3565e1c7ea * t_bfae35a592;
-    let t_e221affcd3 = a4 * t_2f5ada800b;
-    let t_7ee9ff8b48 = pre.k_9b522c06d5 * t_e221affcd3;
-    let t_7062ff68c5 = a3 * t_511e3bff32;
-    let t_91342d9550 = pre.k_04abeb9806 * t_7062ff68c5;
-    let t_0d0a3bceae = a8 * t_b69f240dac;
-    let t_9488a889ac = pre.k_0746e7aa12 * t_0d0a3bceae;
-    let t_4f678147f2 = pre.k_098888a1bb * xi2;
-    let t_59a295c577 = pre.k_09888ba1bb + t_4f678147f2;
-    let t_f2e06e2d17 = t_59a295c577 * xi2;
-    let t_994294f585 = pre.k_09888aa1bb + t_f2e06e2d17;
-    let t_7326c6ebee = t_994294f585 * xi2;
-    let t_1bd4b13744 = pre.k_03f6dbe848 + t_7326c6ebee;
-    let t_29579d6c51 = t_1bd4b13744 * xi2;
-    let t_528be931e9 = pre.k_68ee815046 + t_29579d6c51;
-    let t_284b732a44 = a2 * t_528be931e9;
-    let t_926ed24b70 = t_284b732a44 * xi7;
-    let t_94fb6b6ad3 = pre.k_e067e2213e * t_926ed24b70;
+    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
+    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
+    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
+    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
+    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
+    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
+    let t_b7687cc4ac = a2 * pre.k_47d353b966;
+    let t_f0f318ec62 = pre.k_6229212235 * thrust;
+    let t_e835863606 = t_b7687cc4ac + t_f0f318ec62;
+    let t_56132a2612 = t_511e3bff32 * t_e835863606;
+    let t_6ba42f9bc5 = a2 * xi2;
     let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
     let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
-    let t_baaa521035 = t_72f1a8122e * xi3;
-    let t_39a8665c0b = a2 * t_baaa521035;
-    let t_b4317f3829 = pre.k_232451083e * t_39a8665c0b;
-    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
-    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
-    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
-    let t_c5e49bd303 = t_28e37b45cc * xi4;
-    let t_73de560b1e = a2 * t_c5e49bd303;
-    let t_e08fc9a78f = pre.k_0e5af2e428 * t_73de560b1e;
-    let t_4d302527ff = pre.k_ce098bd516 * xi2;
-    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
-    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
-    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
-    let t_a4fb6762ac = t_74f6285e43 * xi2;
-    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
-    let t_95d6d668a6 = t_c212af0e96 * xi6;
-    let t_758dbc8ac0 = a2 * t_95d6d668a6;
-    let t_e8aa1c1f05 = pre.k_083b31a0e9 * t_758dbc8ac0;
+    let t_ffe36a3e05 = pre.k_232451083e * t_6ba42f9bc5 * t_72f1a8122e;
+    let t_9f0679b8e8 = t_1f3739b483 + t_56132a2612 + t_ffe36a3e05;
+    let t_2659eed438 = t_9f0679b8e8 * xi3;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_2817e2e65d = pre.k_3565e1c7ea * t_2c6f9a4b58 * t_76dd43490b;
+    let t_00217bff11 = a3 * xi2;
+    let t_35cd161690 = pre.k_04abeb9806 * t_00217bff11 * t_511e3bff32;
+    let t_077fad10b4 = a4 * xi2;
+    let t_3ded0ea305 = pre.k_9b522c06d5 * t_077fad10b4 * t_2f5ada800b;
+    let t_3ea2109256 = a7 * pre.k_bbfd3df597;
+    let t_a5b105a88d = a8 * xi2;
+    let t_4682532a48 = pre.k_0746e7aa12 * t_a5b105a88d * t_b69f240dac;
+    let t_0529472b6c = a2 * pre.k_fb092b15ce;
+    let t_472ddd46d2 = pre.k_5bac091d12 * thrust;
+    let t_7f00827329 = t_0529472b6c + t_472ddd46d2;
+    let t_404074b55f = t_7f00827329 * t_b69f240dac;
+    let t_78f6e51d3b = a0 * pre.k_b550deef34;
+    let t_11e1900b8f = pre.k_97ce4b727b + t_78f6e51d3b;
+    let t_29c335efbf = t_11e1900b8f * t_b69f240dac;
+    let t_f77a731d95 = a0 * pre.k_3f99334e14;
+    let t_254efc3762 = pre.k_fef9be3ada + t_29c335efbf + t_f77a731d95;
+    let t_ae16ed5599 = t_254efc3762 * t_609dea5a76;
     let t_6ac3f66126 = pre.k_3c6f168f4c * xi2;
     let t_6f9cdb0234 = pre.k_3c6f178f4c + t_6ac3f66126;
     let t_21d297d473 = t_6f9cdb0234 * xi2;
@@ -51714,89 +52007,100 @@ pub fn accelerated<T: Real>(
     let t_6a8baf5bd0 = pre.k_7b048639cf + t_69a0f9b3b5;
     let t_0eda425151 = t_6a8baf5bd0 * xi2;
     let t_0f3c1d66cc = pre.k_56617415c3 + t_0eda425151;
-    let t_1e8060ff9d = t_0f3c1d66cc * xi8;
-    let t_c009fe5cdb = a2 * t_1e8060ff9d;
-    let t_eac92b7d4b = pre.k_99b4504e41 * t_c009fe5cdb;
-    let t_1e67fc0422 = t_230ade9b51 + t_39c47ad353 + t_3e41fd97b4 + t_6627a95e0b
-        + t_7ce6523c0b + t_7ee9ff8b48 + t_91342d9550 + t_9488a889ac + t_94fb6b6ad3
-        + t_b4317f3829 + t_e08fc9a78f + t_e8aa1c1f05 + t_eac92b7d4b;
-    let t_994ffc9118 = t_1e67fc0422 * xi2;
-    let t_031104e876 = dxi8 * pre.k_fbad2185bd;
-    let t_0438ab5300 = dxi7 * pre.k_fbad2885bd;
-    let t_312d46bbeb = dxi5 * pre.k_36c899cb29;
-    let t_0bdd7f2e8b = pre.k_8d6763c58e * t_821cd16c3e;
-    let t_950bb813d0 = pre.k_3249e31a92 + t_0bdd7f2e8b;
-    let t_59042146e5 = dxi4 * t_950bb813d0;
-    let t_93065ba104 = dxi3 * pre.k_247db616cd;
-    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
-    let t_b7111342a4 = t_55b6e0efd5 * t_e3e5e22e2c;
-    let t_9430945631 = pre.k_0f863c7e52 * t_b7111342a4;
-    let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
-    let t_4ea3d77297 = t_682b3eb7a9 * t_e3e5e22e2c;
-    let t_f1dba34d23 = pre.k_44e8463492 * t_4ea3d77297;
-    let t_a11aeac2db = dxi7 * t_e3e5e22e2c;
-    let t_8f910f5405 = pre.k_8bfcd052ec * t_a11aeac2db;
+    let t_38d4f64966 = t_0f3c1d66cc * t_6ba42f9bc5;
+    let t_c8c7092b15 = pre.k_99b4504e41 * t_38d4f64966;
+    let t_879f1f2b28 = t_404074b55f + t_ae16ed5599 + t_c8c7092b15;
+    let t_47ac1adb7e = t_879f1f2b28 * xi8;
+    let t_a2d339a98e = pre.k_f11c5dc8a3 * t_e3e5e22e2c;
+    let t_8107253247 = pre.k_0bd5112694 + t_a2d339a98e;
+    let t_a40a3f4d24 = a0 * t_8107253247;
+    let t_b70b436c59 = pre.k_0430a8f7d9 * t_e3e5e22e2c;
+    let t_e9b2e3040f = pre.k_cb48018715 + t_a40a3f4d24 + t_b70b436c59;
+    let t_43c5faec00 = t_609dea5a76 * t_e9b2e3040f;
+    let t_7a9ad71557 = a2 * pre.k_2bcc79c167 * t_e3e5e22e2c;
+    let t_4f678147f2 = pre.k_098888a1bb * xi2;
+    let t_59a295c577 = pre.k_09888ba1bb + t_4f678147f2;
+    let t_f2e06e2d17 = t_59a295c577 * xi2;
+    let t_994294f585 = pre.k_09888aa1bb + t_f2e06e2d17;
+    let t_7326c6ebee = t_994294f585 * xi2;
+    let t_1bd4b13744 = pre.k_03f6dbe848 + t_7326c6ebee;
+    let t_29579d6c51 = t_1bd4b13744 * xi2;
+    let t_528be931e9 = pre.k_68ee815046 + t_29579d6c51;
+    let t_a04d698959 = t_528be931e9 * t_6ba42f9bc5;
+    let t_92f2ff9862 = pre.k_e067e2213e * t_a04d698959;
+    let t_4ac9b26177 = t_e3e5e22e2c * thrust;
+    let t_e46a26ca3b = pre.k_b0152d2759 * t_4ac9b26177;
+    let t_85b64d4c93 = t_43c5faec00 + t_7a9ad71557 + t_92f2ff9862 + t_e46a26ca3b;
+    let t_4850c2892f = t_85b64d4c93 * xi7;
+    let t_050916015b = dxi3 * pre.k_247db516cd;
+    let t_4a58e5b87f = dxi4 * t_2f5ada800b;
+    let t_ce69cb09e5 = t_4a58e5b87f * t_9aa300e6b8;
+    let t_1832c8658f = pre.k_06e7f6c8ca * t_ce69cb09e5;
     let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
-    let t_bddbdb5805 = pre.k_a36bfedd70 * t_d0d3e2ca51;
+    let t_919c686cf8 = t_9aa300e6b8 * t_d0d3e2ca51;
+    let t_1eb48fbfe5 = pre.k_be35a5c992 * t_919c686cf8;
+    let t_55b6e0efd5 = dxi5 * t_76dd43490b;
+    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
+    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
+    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
     let t_e7176258ff = dxi8 * t_b69f240dac;
-    let t_e9a0cc76d1 = pre.k_5fe5a2ca69 * t_e7176258ff;
-    let t_32bcc1b866 = t_8f910f5405 + t_bddbdb5805 + t_e9a0cc76d1;
-    let t_f76c7293a2 = t_32bcc1b866 * t_e3e5e22e2c;
-    let t_cc0c39c57f = t_031104e876 + t_0438ab5300 + t_312d46bbeb + t_59042146e5
-        + t_93065ba104 + t_9430945631 + t_f1dba34d23 + t_f76c7293a2;
-    let t_06f1493ec6 = t_cc0c39c57f * xi7;
+    let t_a90f61f992 = pre.k_a32f786e05 * t_e7176258ff;
+    let t_682b3eb7a9 = dxi6 * t_9aa300e6b8;
+    let t_d0a0f8227b = pre.k_e4fc490b00 * t_682b3eb7a9;
+    let t_a11aeac2db = dxi7 * t_e3e5e22e2c;
+    let t_fc387d8454 = pre.k_cb2f481b25 * t_a11aeac2db;
+    let t_cef21aa921 = t_a90f61f992 + t_d0a0f8227b + t_fc387d8454;
+    let t_c6fdfa6106 = t_9aa300e6b8 * t_cef21aa921;
+    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
+    let t_ef4fb90d0f = dxi8 * pre.k_7a96fae10b;
+    let t_fd6a095638 = dxi4 * pre.k_3249e41a92;
+    let t_bbc142816e = t_050916015b + t_1832c8658f + t_1eb48fbfe5 + t_a0f29ecd1c
+        + t_c0e470f546 + t_c6fdfa6106 + t_d27132fc2f + t_ef4fb90d0f + t_fd6a095638;
+    let t_1cd13a57d6 = t_bbc142816e * xi6;
+    let t_0779963e89 = dxi4 * pre.k_3a87e4b09c;
+    let t_00a37e1090 = t_2f5ada800b * t_d0d3e2ca51;
+    let t_2ffd3693b0 = pre.k_957d9e0a5a * t_00a37e1090;
     let t_3e3bb635e6 = dxi6 * pre.k_3a87e6b09c;
     let t_5383f93f70 = dxi3 * pre.k_247db316cd;
-    let t_5a69ee0287 = dxi8 * pre.k_3a87e8b09c;
-    let t_45798a129f = pre.k_f92ea2ce28 * t_57f7a72d21;
-    let t_a18d00649c = pre.k_3a87e4b09c + t_45798a129f;
-    let t_7566bad47c = dxi4 * t_a18d00649c;
     let t_23146d998c = pre.k_633de40e12 * t_682b3eb7a9;
     let t_3ce098c4b7 = pre.k_72d753bbff * t_55b6e0efd5;
     let t_ba5571f6d5 = pre.k_c5c60e2f6d * t_a11aeac2db;
-    let t_c801af56ff = pre.k_957d9e0a5a * t_d0d3e2ca51;
     let t_ce488cfb26 = pre.k_d5ac1a3366 * t_e7176258ff;
-    let t_d1cf566e46 = t_23146d998c + t_3ce098c4b7 + t_ba5571f6d5 + t_c801af56ff
-        + t_ce488cfb26;
-    let t_8c196ae736 = t_2f5ada800b * t_d1cf566e46;
+    let t_d329cba488 = pre.k_f92ea2ce28 * t_4a58e5b87f;
+    let t_23b35221cb = t_23146d998c + t_3ce098c4b7 + t_ba5571f6d5 + t_ce488cfb26
+        + t_d329cba488;
+    let t_59f53da7b9 = t_23b35221cb * t_2f5ada800b;
+    let t_5a69ee0287 = dxi8 * pre.k_3a87e8b09c;
     let t_a46cfaceb5 = dxi5 * pre.k_3a87e3b09c;
     let t_f310877430 = dxi7 * pre.k_3a87e5b09c;
-    let t_2507c2dc34 = t_3e3bb635e6 + t_5383f93f70 + t_5a69ee0287 + t_7566bad47c
-        + t_8c196ae736 + t_a46cfaceb5 + t_f310877430;
-    let t_0ccab9ee07 = t_2507c2dc34 * xi4;
-    let t_1c4d488986 = dxi8 * pre.k_0f91769310;
-    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
-    let t_9420ca2f77 = dxi7 * pre.k_0f91719310;
-    let t_c557dea917 = dxi5 * pre.k_0f91739310;
-    let t_6eaac12ef4 = pre.k_fcf17285ff * t_cc46519fea;
-    let t_6d7a11737d = pre.k_3249e51a92 + t_6eaac12ef4;
-    let t_c7cf8901d2 = dxi4 * t_6d7a11737d;
-    let t_00af2025e4 = pre.k_d31defcb1e * t_d0d3e2ca51;
-    let t_234a06fa12 = pre.k_5e7a8bddb5 * t_e7176258ff;
-    let t_5511e0903f = pre.k_f9c1846378 * t_682b3eb7a9;
-    let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
-    let t_a69ebd46ec = pre.k_ecb106d1d4 * t_a11aeac2db;
-    let t_c3cda1c02b = t_00af2025e4 + t_234a06fa12 + t_5511e0903f + t_a1d82fc2e5
-        + t_a69ebd46ec;
-    let t_e3bb20e8fb = t_76dd43490b * t_c3cda1c02b;
-    let t_fd249004ca = dxi6 * pre.k_0f91709310;
-    let t_95586a8d4c = t_1c4d488986 + t_2411c5bc7b + t_9420ca2f77 + t_c557dea917
-        + t_c7cf8901d2 + t_e3bb20e8fb + t_fd249004ca;
-    let t_4af726f4a8 = t_95586a8d4c * xi5;
+    let t_ee9954d526 = t_0779963e89 + t_2ffd3693b0 + t_3e3bb635e6 + t_5383f93f70
+        + t_59f53da7b9 + t_5a69ee0287 + t_a46cfaceb5 + t_f310877430;
+    let t_37b6781733 = t_ee9954d526 * xi4;
     let t_f3143be0ef = t_528be931e9 * t_9aa300e6b8;
     let t_10260f53b7 = pre.k_570b391073 * t_f3143be0ef;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
     let t_2e2eaf46f7 = t_c212af0e96 * t_e3e5e22e2c;
     let t_aa9fa08859 = pre.k_6103187993 * t_2e2eaf46f7;
     let t_1763294180 = t_10260f53b7 + t_aa9fa08859;
     let t_1c22eb7b67 = t_1763294180 * xi7;
+    let t_95d6d668a6 = t_c212af0e96 * xi6;
     let t_a7738274a8 = t_95d6d668a6 * t_9aa300e6b8;
     let t_9defa198c1 = pre.k_af1a02b350 * t_a7738274a8;
     let t_ed71664bb7 = t_1c22eb7b67 + t_9defa198c1;
     let t_1325958377 = t_ed71664bb7 * xi6;
+    let t_baaa521035 = t_72f1a8122e * xi3;
     let t_82ade8f879 = t_511e3bff32 * t_baaa521035;
     let t_015371cc8e = pre.k_7954ff1851 * t_82ade8f879;
     let t_d3e215357f = t_2f5ada800b * t_72f1a8122e;
     let t_9779683534 = pre.k_aa1e31bac0 * t_d3e215357f;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
     let t_17be75db08 = t_28e37b45cc * t_511e3bff32;
     let t_c0d223fde3 = pre.k_37d84ee589 * t_17be75db08;
     let t_dbf73f9cf4 = t_9779683534 + t_c0d223fde3;
@@ -51821,6 +52125,10 @@ pub fn accelerated<T: Real>(
     let t_9534df1075 = t_5d8773db1b * xi6;
     let t_534cc2d1dd = t_72f1a8122e * t_76dd43490b;
     let t_55931d1d03 = pre.k_9bc84fc0c3 * t_534cc2d1dd;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
     let t_b2c50dc993 = t_511e3bff32 * t_de331cf805;
     let t_6a1d304936 = pre.k_55f9279529 * t_b2c50dc993;
     let t_57805bfb84 = t_55931d1d03 + t_6a1d304936;
@@ -51845,6 +52153,7 @@ pub fn accelerated<T: Real>(
     let t_b68932557e = pre.k_c05a68074f * t_3151dfbd16;
     let t_8db20e9bbc = t_1bcdc36e4c + t_b68932557e;
     let t_5ec16b4faf = t_8db20e9bbc * xi6;
+    let t_eac1dac931 = t_de331cf805 * xi5;
     let t_b4de71cf31 = t_76dd43490b * t_eac1dac931;
     let t_a2c7cdd901 = pre.k_e89b7e3dba * t_b4de71cf31;
     let t_eab2e144cc = t_528be931e9 * t_76dd43490b;
@@ -51855,6 +52164,7 @@ pub fn accelerated<T: Real>(
     let t_ddbdf99f6f = t_6836544309 * xi7;
     let t_1cacaa7891 = t_4ca6dcb489 + t_5ec16b4faf + t_a2c7cdd901 + t_ddbdf99f6f;
     let t_96c8f67922 = t_1cacaa7891 * xi5;
+    let t_1e8060ff9d = t_0f3c1d66cc * xi8;
     let t_26fd844250 = t_1e8060ff9d * t_b69f240dac;
     let t_3db8b1db27 = pre.k_25a4944d78 * t_26fd844250;
     let t_bf464ae483 = t_528be931e9 * t_b69f240dac;
@@ -51871,6 +52181,7 @@ pub fn accelerated<T: Real>(
     let t_50a7d98edf = t_788b395ade * xi6;
     let t_48f40afe12 = t_3db8b1db27 + t_4dc4a135df + t_50a7d98edf;
     let t_a798e4b031 = t_48f40afe12 * xi8;
+    let t_c5e49bd303 = t_28e37b45cc * xi4;
     let t_e9e65eb998 = t_2f5ada800b * t_c5e49bd303;
     let t_7bb6cabb9b = pre.k_4444283270 * t_e9e65eb998;
     let t_5cedd1b435 = t_28e37b45cc * t_76dd43490b;
@@ -51903,108 +52214,149 @@ pub fn accelerated<T: Real>(
     let t_952804209a = t_1325958377 + t_2fd74047ee + t_3fcba331c4 + t_555d41fd1b
         + t_96c8f67922 + t_a798e4b031 + t_d05d23a34a;
     let t_56151a0620 = dxi2 * t_952804209a;
+    let t_031104e876 = dxi8 * pre.k_fbad2185bd;
+    let t_312d46bbeb = dxi5 * pre.k_36c899cb29;
+    let t_5f69e82606 = dxi4 * pre.k_3249e31a92;
+    let t_bbe0c3cb48 = pre.k_8bfcd052ec * t_3b1d643d5a;
+    let t_e37761248f = pre.k_fbad2885bd + t_bbe0c3cb48;
+    let t_6690910b45 = dxi7 * t_e37761248f;
+    let t_71c021655e = t_e3e5e22e2c * t_e7176258ff;
+    let t_6d60ca9132 = pre.k_5fe5a2ca69 * t_71c021655e;
+    let t_93065ba104 = dxi3 * pre.k_247db616cd;
+    let t_b7111342a4 = t_55b6e0efd5 * t_e3e5e22e2c;
+    let t_9430945631 = pre.k_0f863c7e52 * t_b7111342a4;
+    let t_c0841cb6b5 = t_4a58e5b87f * t_e3e5e22e2c;
+    let t_ade867a442 = pre.k_8d6763c58e * t_c0841cb6b5;
+    let t_3d9383a898 = t_d0d3e2ca51 * t_e3e5e22e2c;
+    let t_be3e4f73b2 = pre.k_a36bfedd70 * t_3d9383a898;
+    let t_4ea3d77297 = t_682b3eb7a9 * t_e3e5e22e2c;
+    let t_f1dba34d23 = pre.k_44e8463492 * t_4ea3d77297;
+    let t_ff9b37123e = t_031104e876 + t_312d46bbeb + t_5f69e82606 + t_6690910b45
+        + t_6d60ca9132 + t_93065ba104 + t_9430945631 + t_ade867a442 + t_be3e4f73b2
+        + t_f1dba34d23;
+    let t_5b4c0f8248 = t_ff9b37123e * xi7;
+    let t_1aab31387d = dxi3 * pre.k_2e16a1c829;
+    let t_23038415ee = dxi8 * pre.k_2e16a6c829;
+    let t_2c7b1ff3e2 = dxi7 * pre.k_2e16a5c829;
+    let t_3b2318bc96 = dxi4 * pre.k_2e16a2c829;
+    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
+    let t_17beb39fa6 = pre.k_3499091fbb * t_a11aeac2db;
+    let t_2121169059 = pre.k_3429addda5 * t_682b3eb7a9;
+    let t_58187cc150 = pre.k_8003cd52dd * t_e7176258ff;
+    let t_64f59c5252 = pre.k_f16e1dc9e2 * t_4a58e5b87f;
+    let t_cf0d46eed2 = pre.k_df74c04e59 * t_d0d3e2ca51;
+    let t_da47321066 = pre.k_0b2add4344 * t_55b6e0efd5;
+    let t_0b3ca3fe12 = t_17beb39fa6 + t_2121169059 + t_58187cc150 + t_64f59c5252
+        + t_cf0d46eed2 + t_da47321066;
+    let t_d680f31238 = t_0b3ca3fe12 * t_511e3bff32;
+    let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
+    let t_bf895271fc = t_1aab31387d + t_23038415ee + t_2c7b1ff3e2 + t_3b2318bc96
+        + t_5ac143620e + t_d680f31238 + t_fdfc2f5ecb;
+    let t_78bf1a968f = t_bf895271fc * xi3;
     let t_082665d247 = dxi5 * pre.k_36c896cb29;
+    let t_d24390d227 = t_b69f240dac * t_d0d3e2ca51;
+    let t_08d3ad8c52 = pre.k_c573d91d35 * t_d24390d227;
+    let t_3dd55860a9 = t_4a58e5b87f * t_b69f240dac;
+    let t_15e0b7cafa = pre.k_14931bb438 * t_3dd55860a9;
     let t_181111e5d1 = dxi3 * pre.k_247dbf16cd;
-    let t_251fd753cd = pre.k_14931bb438 * t_f254c5f919;
-    let t_61e9c4f1c0 = pre.k_3249f21a92 + t_251fd753cd;
-    let t_32394a4591 = dxi4 * t_61e9c4f1c0;
     let t_ac830b751d = t_55b6e0efd5 * t_b69f240dac;
     let t_40fcd54b23 = pre.k_3fac81072f * t_ac830b751d;
     let t_53348da279 = dxi7 * pre.k_dc06f2f19e;
-    let t_312504cebd = pre.k_c573d91d35 * t_d0d3e2ca51;
+    let t_5e8f2ba864 = pre.k_cbf0fb4b80 * t_a11aeac2db;
     let t_69f42243d1 = pre.k_7c153898a2 * t_e7176258ff;
-    let t_fb5d08c8f3 = t_312504cebd + t_69f42243d1;
-    let t_721446bd8e = t_b69f240dac * t_fb5d08c8f3;
+    let t_0947f3c945 = t_5e8f2ba864 + t_69f42243d1;
+    let t_5ae4e36098 = t_0947f3c945 * t_b69f240dac;
     let t_7f98b3fa70 = dxi8 * pre.k_94f293df02;
+    let t_b726c13c27 = dxi4 * pre.k_3249f21a92;
     let t_ca311d5ddb = dxi6 * pre.k_d1b8c9cf3e;
     let t_6719b84064 = t_682b3eb7a9 * t_b69f240dac;
     let t_dd3c9db051 = pre.k_a1beff1c74 * t_6719b84064;
-    let t_71746ea1a0 = t_a11aeac2db * t_b69f240dac;
-    let t_effe998495 = pre.k_cbf0fb4b80 * t_71746ea1a0;
-    let t_dc1d250c69 = t_082665d247 + t_181111e5d1 + t_32394a4591 + t_40fcd54b23
-        + t_53348da279 + t_721446bd8e + t_7f98b3fa70 + t_ca311d5ddb + t_dd3c9db051
-        + t_effe998495;
-    let t_9a9307d6d6 = t_dc1d250c69 * xi8;
-    let t_c866556bba = t_511e3bff32 * t_682b3eb7a9;
-    let t_037930e650 = pre.k_3429addda5 * t_c866556bba;
-    let t_23038415ee = dxi8 * pre.k_2e16a6c829;
-    let t_2c7b1ff3e2 = dxi7 * pre.k_2e16a5c829;
-    let t_a493c9ec62 = t_511e3bff32 * t_e7176258ff;
-    let t_585b1df7c3 = pre.k_8003cd52dd * t_a493c9ec62;
-    let t_5ac143620e = dxi5 * pre.k_2e16a3c829;
-    let t_59c7b9ac7a = t_511e3bff32 * t_a11aeac2db;
-    let t_8e3fb49589 = pre.k_3499091fbb * t_59c7b9ac7a;
-    let t_016a311590 = pre.k_df74c04e59 * t_eb103ff6da;
-    let t_2170ff744a = pre.k_2e16a1c829 + t_016a311590;
-    let t_911053cd1f = dxi3 * t_2170ff744a;
-    let t_8461eda1d4 = pre.k_f16e1dc9e2 * t_01acb724ac;
-    let t_1169a72e60 = pre.k_2e16a2c829 + t_8461eda1d4;
-    let t_d8872f0023 = dxi4 * t_1169a72e60;
-    let t_5e2f963aa1 = t_511e3bff32 * t_55b6e0efd5;
-    let t_f27051ea85 = pre.k_0b2add4344 * t_5e2f963aa1;
-    let t_fdfc2f5ecb = dxi6 * pre.k_2e16a4c829;
-    let t_2bcccee2e4 = t_037930e650 + t_23038415ee + t_2c7b1ff3e2 + t_585b1df7c3
-        + t_5ac143620e + t_8e3fb49589 + t_911053cd1f + t_d8872f0023 + t_f27051ea85
-        + t_fdfc2f5ecb;
-    let t_bf5c38ff22 = t_2bcccee2e4 * xi3;
-    let t_050916015b = dxi3 * pre.k_247db516cd;
-    let t_a7351cfcfb = pre.k_06e7f6c8ca * t_1f09ad9a67;
-    let t_ba2c9599a7 = pre.k_3249e41a92 + t_a7351cfcfb;
-    let t_1b6aba622c = dxi4 * t_ba2c9599a7;
-    let t_a90f61f992 = pre.k_a32f786e05 * t_e7176258ff;
-    let t_d0a0f8227b = pre.k_e4fc490b00 * t_682b3eb7a9;
-    let t_f2e2c11ad4 = pre.k_be35a5c992 * t_d0d3e2ca51;
-    let t_fc387d8454 = pre.k_cb2f481b25 * t_a11aeac2db;
-    let t_d580f44a34 = t_a90f61f992 + t_d0a0f8227b + t_f2e2c11ad4 + t_fc387d8454;
-    let t_41683af629 = t_9aa300e6b8 * t_d580f44a34;
-    let t_68ad3b3cbc = t_55b6e0efd5 * t_9aa300e6b8;
-    let t_a0f29ecd1c = pre.k_722817d835 * t_68ad3b3cbc;
-    let t_c0e470f546 = dxi5 * pre.k_36c898cb29;
-    let t_d27132fc2f = dxi6 * pre.k_7a96f4e10b;
-    let t_ef4fb90d0f = dxi8 * pre.k_7a96fae10b;
-    let t_2bc5a0e0d8 = t_050916015b + t_1b6aba622c + t_41683af629 + t_a0f29ecd1c
-        + t_c0e470f546 + t_d27132fc2f + t_ef4fb90d0f;
-    let t_dcb0a23157 = t_2bc5a0e0d8 * xi6;
-    let t_06ec6508a9 = t_06f1493ec6 + t_0ccab9ee07 + t_4af726f4a8 + t_56151a0620
-        + t_9a9307d6d6 + t_bf5c38ff22 + t_dcb0a23157;
-    let t_9cb5a88d09 = dxi1 * t_06ec6508a9;
-    let t_1a39f2134f = a0 * pre.k_57bea0ee12;
-    let t_3590cc2a4b = a0 * pre.k_f52e3684b8;
-    let t_0881690747 = pre.k_c6b598094d + t_3590cc2a4b;
-    let t_58b2db4afa = t_0881690747 * t_511e3bff32;
-    let t_0cf1b46736 = pre.k_f9d0b2299f + t_1a39f2134f + t_58b2db4afa;
-    let t_1f3739b483 = t_0cf1b46736 * t_609dea5a76;
-    let t_f15017cccb = t_511e3bff32 * thrust;
-    let t_2e896ef006 = pre.k_6229212235 * t_f15017cccb;
-    let t_56695505fc = a2 * pre.k_47d353b966 * t_511e3bff32;
-    let t_e5b1eaa9f2 = t_1f3739b483 + t_2e896ef006 + t_56695505fc;
-    let t_b8542c777d = t_e5b1eaa9f2 * xi3;
-    let t_730df2ba70 = a0 * pre.k_0bd5112694;
-    let t_49f64eb6e0 = a0 * pre.k_f11c5dc8a3;
-    let t_970c1a02fb = pre.k_0430a8f7d9 + t_49f64eb6e0;
-    let t_8297c0e6ee = t_970c1a02fb * t_e3e5e22e2c;
-    let t_1ef0ac17e1 = pre.k_cb48018715 + t_730df2ba70 + t_8297c0e6ee;
-    let t_3f4ffa773e = t_1ef0ac17e1 * t_609dea5a76;
-    let t_4e425d9551 = pre.k_b0152d2759 * thrust;
-    let t_5e3f6b4d80 = a2 * pre.k_2bcc79c167;
-    let t_40af4accc1 = t_4e425d9551 + t_5e3f6b4d80;
-    let t_edd36b4ee1 = t_40af4accc1 * t_e3e5e22e2c;
-    let t_553ab8efab = t_3f4ffa773e + t_edd36b4ee1;
-    let t_bc0ae3564b = t_553ab8efab * xi7;
-    let t_0529472b6c = a2 * pre.k_fb092b15ce;
-    let t_472ddd46d2 = pre.k_5bac091d12 * thrust;
-    let t_7f00827329 = t_0529472b6c + t_472ddd46d2;
-    let t_404074b55f = t_7f00827329 * t_b69f240dac;
-    let t_78f6e51d3b = a0 * pre.k_b550deef34;
-    let t_11e1900b8f = pre.k_97ce4b727b + t_78f6e51d3b;
-    let t_29c335efbf = t_11e1900b8f * t_b69f240dac;
-    let t_f77a731d95 = a0 * pre.k_3f99334e14;
-    let t_254efc3762 = pre.k_fef9be3ada + t_29c335efbf + t_f77a731d95;
-    let t_ae16ed5599 = t_254efc3762 * t_609dea5a76;
-    let t_6860abaeb8 = t_404074b55f + t_ae16ed5599;
-    let t_c0fb8ffd42 = t_6860abaeb8 * xi8;
-    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
-    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_2df09cc543 = t_082665d247 + t_08d3ad8c52 + t_15e0b7cafa + t_181111e5d1
+        + t_40fcd54b23 + t_53348da279 + t_5ae4e36098 + t_7f98b3fa70 + t_b726c13c27
+        + t_ca311d5ddb + t_dd3c9db051;
+    let t_9b0bc312bc = t_2df09cc543 * xi8;
+    let t_1c4d488986 = dxi8 * pre.k_0f91769310;
+    let t_2411c5bc7b = dxi3 * pre.k_247db416cd;
+    let t_2d33324185 = t_76dd43490b * t_d0d3e2ca51;
+    let t_622d0d67d9 = pre.k_d31defcb1e * t_2d33324185;
+    let t_234a06fa12 = pre.k_5e7a8bddb5 * t_e7176258ff;
+    let t_5511e0903f = pre.k_f9c1846378 * t_682b3eb7a9;
+    let t_a1d82fc2e5 = pre.k_92f04f66a3 * t_55b6e0efd5;
+    let t_a69ebd46ec = pre.k_ecb106d1d4 * t_a11aeac2db;
+    let t_64af5520b9 = t_234a06fa12 + t_5511e0903f + t_a1d82fc2e5 + t_a69ebd46ec;
+    let t_7481edc713 = t_64af5520b9 * t_76dd43490b;
+    let t_9420ca2f77 = dxi7 * pre.k_0f91719310;
+    let t_9ebc242ebf = dxi4 * pre.k_3249e51a92;
+    let t_c557dea917 = dxi5 * pre.k_0f91739310;
+    let t_721bccc7d4 = t_4a58e5b87f * t_76dd43490b;
+    let t_f69b4841e2 = pre.k_fcf17285ff * t_721bccc7d4;
+    let t_fd249004ca = dxi6 * pre.k_0f91709310;
+    let t_a5c59f2fec = t_1c4d488986 + t_2411c5bc7b + t_622d0d67d9 + t_7481edc713
+        + t_9420ca2f77 + t_9ebc242ebf + t_c557dea917 + t_f69b4841e2 + t_fd249004ca;
+    let t_b65accd324 = t_a5c59f2fec * xi5;
+    let t_36538e86e5 = t_1cd13a57d6 + t_37b6781733 + t_56151a0620 + t_5b4c0f8248
+        + t_78bf1a968f + t_9b0bc312bc + t_b65accd324;
+    let t_71c350b04e = dxi1 * t_36538e86e5;
+    let t_439dfbeff2 = a2 * pre.k_e85c4adfbc;
+    let t_7d128f6089 = pre.k_9621ba98fa * thrust;
+    let t_7994b10e3c = t_439dfbeff2 + t_7d128f6089;
+    let t_48c7b6df95 = t_2f5ada800b * t_7994b10e3c;
+    let t_deb19c3f21 = a0 * pre.k_66ca0b2a61;
+    let t_6a4c456c1a = pre.k_4bfbcc673b + t_deb19c3f21;
+    let t_38977c59e1 = t_2f5ada800b * t_6a4c456c1a;
+    let t_8d2b773aac = a0 * pre.k_e4eff65be1;
+    let t_cb13359fb9 = pre.k_e973b51657 + t_38977c59e1 + t_8d2b773aac;
+    let t_d96142a96a = t_609dea5a76 * t_cb13359fb9;
+    let t_a73ab83ab3 = t_28e37b45cc * t_6ba42f9bc5;
+    let t_dea2a16646 = pre.k_0e5af2e428 * t_a73ab83ab3;
+    let t_688f210f7f = t_48c7b6df95 + t_d96142a96a + t_dea2a16646;
+    let t_77d02e22ab = t_688f210f7f * xi4;
+    let t_b571df30ca = a0 * pre.k_0d6919f429;
+    let t_5bdea533e8 = pre.k_f12d85e531 + t_b571df30ca;
+    let t_4149fa98e5 = t_5bdea533e8 * t_9aa300e6b8;
+    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
+    let t_91663ce67a = pre.k_287fbe251b + t_4149fa98e5 + t_ccdcbff35a;
+    let t_03fc314286 = t_609dea5a76 * t_91663ce67a;
+    let t_e4a953ac83 = t_6ba42f9bc5 * t_c212af0e96;
+    let t_843e55b2cf = pre.k_083b31a0e9 * t_e4a953ac83;
+    let t_6b18867c0c = a2 * pre.k_e9ee60e174;
+    let t_ffdb78662f = pre.k_dd4f01e822 * thrust;
+    let t_f5f9c373ee = t_6b18867c0c + t_ffdb78662f;
+    let t_d48c6f8f66 = t_9aa300e6b8 * t_f5f9c373ee;
+    let t_408e7a274e = t_03fc314286 + t_843e55b2cf + t_d48c6f8f66;
+    let t_7cd977ab08 = t_408e7a274e * xi6;
+    let t_95b148b3fe = a8 * pre.k_bbfd3ef597;
+    let t_170442250e = a0 * pre.k_4782ac297b;
+    let t_13dd238261 = a0 * pre.k_5909722f5e;
+    let t_97e832c564 = pre.k_c992a88c21 + t_13dd238261;
+    let t_8b0b624e2f = t_76dd43490b * t_97e832c564;
+    let t_8f1fc9d690 = pre.k_8f00dc2736 + t_170442250e + t_8b0b624e2f;
+    let t_6519e471dc = t_609dea5a76 * t_8f1fc9d690;
+    let t_574c3cba54 = pre.k_3d3f508340 * thrust;
+    let t_cb805a1619 = a2 * pre.k_e53641f788;
+    let t_5677300c2d = t_574c3cba54 + t_cb805a1619;
+    let t_a7ca03c28a = t_5677300c2d * t_76dd43490b;
+    let t_4a5e92ccd4 = t_6ba42f9bc5 * t_de331cf805;
+    let t_fc57496c43 = pre.k_d25dec0b86 * t_4a5e92ccd4;
+    let t_983d21d2ac = t_6519e471dc + t_a7ca03c28a + t_fc57496c43;
+    let t_a40805d952 = t_983d21d2ac * xi5;
+    let t_2f509cf99d = dxi3 * xi2;
+    let t_13a6a82268 = pre.k_0e1bcd7465 * t_2f509cf99d * t_72f1a8122e;
+    let t_76c675ad3b = dxi7 * t_528be931e9;
+    let t_05594b6f8e = pre.k_5a7b34aa1e * t_76c675ad3b;
+    let t_a44801da69 = dxi6 * t_c212af0e96;
+    let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
+    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
+    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
+    let t_9808b6c99c = dxi5 * t_de331cf805;
+    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
+    let t_149dfc104e = dxi8 * t_0f3c1d66cc;
+    let t_f462c98dba = pre.k_7a6f4355e3 * t_149dfc104e;
+    let t_31b4a027ba = t_05594b6f8e + t_3167ecaacc + t_4d68606831 + t_d500819505
+        + t_f462c98dba;
+    let t_c59b59de0f = t_31b4a027ba * xi2;
+    let t_269c2b6978 = pre.k_435fa33984 * xi2;
+    let t_0efb2c5b17 = pre.k_7988caf5b8 * t_269c2b6978 * xi3;
     let t_40c34e4995 = pre.k_8dedeb6c62 * xi2;
     let t_5f5c09f83e = pre.k_8dede46c62 + t_40c34e4995;
     let t_5e95fd556c = t_5f5c09f83e * xi2;
@@ -52013,77 +52365,57 @@ pub fn accelerated<T: Real>(
     let t_e7ac2670a6 = pre.k_809529e9a0 + t_408c10df71;
     let t_cd7de21aa6 = t_e7ac2670a6 * xi2;
     let t_b220ab73ac = pre.k_dc7dd7d245 + t_cd7de21aa6;
-    let t_390e00cdde = t_b220ab73ac * xi8;
-    let t_04b15cbb4e = pre.k_94bc54acbf * t_390e00cdde;
-    let t_640423a5af = pre.k_8e922d7189 * xi2;
-    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
-    let t_a03af6f1a9 = t_57ff7ce83b * xi5;
-    let t_04ffc05cc3 = pre.k_e53f940051 * t_a03af6f1a9;
+    let t_392faccdde = t_b220ab73ac * xi2;
+    let t_3110c6c485 = pre.k_94bc54acbf * t_392faccdde * xi8;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_2f72dca403 = t_7f7d139370 * xi2;
+    let t_3b458fda5a = pre.k_9d5c239262 * t_2f72dca403 * xi4;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_536c3d2262 = t_38e09dee46 * xi2;
+    let t_6c0b70b9a2 = pre.k_de7587bee3 * t_536c3d2262 * xi6;
     let t_23fbd967ba = pre.k_7af3187e76 * xi2;
     let t_2ca525bf6d = pre.k_7af3177e76 + t_23fbd967ba;
     let t_892f4b862b = t_2ca525bf6d * xi2;
     let t_c7032015da = pre.k_fe49a3f916 + t_892f4b862b;
     let t_d98574be74 = t_c7032015da * xi2;
     let t_09213051ef = pre.k_910458df95 + t_d98574be74;
-    let t_252852f47a = t_09213051ef * xi7;
-    let t_4086697f42 = pre.k_5994c47584 * t_252852f47a;
-    let t_269fcf6978 = pre.k_435fa33984 * xi3;
-    let t_63f3b3b2ad = pre.k_7988caf5b8 * t_269fcf6978;
-    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
-    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
-    let t_edb32d9c01 = t_a9bc911b34 * xi2;
-    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
-    let t_537a152262 = t_38e09dee46 * xi6;
-    let t_6c5b85e237 = pre.k_de7587bee3 * t_537a152262;
-    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
-    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
-    let t_2f8740a404 = t_7f7d139370 * xi4;
-    let t_b55937a023 = pre.k_9d5c239262 * t_2f8740a404;
-    let t_13a1cc629f = t_04b15cbb4e + t_04ffc05cc3 + t_4086697f42 + t_63f3b3b2ad
-        + t_6c5b85e237 + t_b55937a023;
-    let t_1b1af118ee = dxi2 * t_13a1cc629f * xi2;
-    let t_76c675ad3b = dxi7 * t_528be931e9;
-    let t_05594b6f8e = pre.k_5a7b34aa1e * t_76c675ad3b;
-    let t_a44801da69 = dxi6 * t_c212af0e96;
-    let t_3167ecaacc = pre.k_4c92f1fa6a * t_a44801da69;
-    let t_28d52c0f84 = dxi4 * t_28e37b45cc;
-    let t_4d68606831 = pre.k_297af3de97 * t_28d52c0f84;
-    let t_106d3bf6b6 = dxi3 * t_72f1a8122e;
-    let t_8a2ee4efe1 = pre.k_0e1bcd7465 * t_106d3bf6b6;
-    let t_9808b6c99c = dxi5 * t_de331cf805;
-    let t_d500819505 = pre.k_8935a922d0 * t_9808b6c99c;
-    let t_149dfc104e = dxi8 * t_0f3c1d66cc;
-    let t_f462c98dba = pre.k_7a6f4355e3 * t_149dfc104e;
-    let t_2c924f9dd6 = t_05594b6f8e + t_3167ecaacc + t_4d68606831 + t_8a2ee4efe1
-        + t_d500819505 + t_f462c98dba;
-    let t_40f952b869 = t_2c924f9dd6 * xi2;
-    let t_be35918369 = t_1b1af118ee + t_40f952b869;
-    let t_e95a1cc8a9 = dxi2 * t_be35918369;
+    let t_251dcef47a = t_09213051ef * xi2;
+    let t_6f108f2031 = pre.k_5994c47584 * t_251dcef47a * xi7;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_a044d6f1a9 = t_57ff7ce83b * xi2;
+    let t_b89bc5d682 = pre.k_e53f940051 * t_a044d6f1a9 * xi5;
+    let t_51dc32310a = t_0efb2c5b17 + t_3110c6c485 + t_3b458fda5a + t_6c0b70b9a2
+        + t_6f108f2031 + t_b89bc5d682;
+    let t_e75064d0e4 = dxi2 * t_51dc32310a;
+    let t_0d929638be = t_13a6a82268 + t_c59b59de0f + t_e75064d0e4;
+    let t_d3f037180c = dxi2 * t_0d929638be;
+    let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
+    let t_e1be7718be = a3 * pre.k_bbfd39f597;
+    let t_5760f0dbdf = a0 * pre.k_80f90c8389;
+    let t_6bf0829d5d = pre.k_f387805071 + t_5760f0dbdf;
+    let t_230ade9b51 = t_6bf0829d5d * t_8693a5ec29;
+    let t_8fe987fa75 = a7 * t_e3e5e22e2c;
+    let t_39c47ad353 = pre.k_eb46d6bb51 * t_8fe987fa75;
+    let t_f4fc5bddbe = t_230ade9b51 + t_39c47ad353;
+    let t_ea9189d4ff = t_f4fc5bddbe * xi2;
     let t_9be307c619 = a0 * pre.k_f85ca64384;
     let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
     let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
-    let t_b571df30ca = a0 * pre.k_0d6919f429;
-    let t_5bdea533e8 = pre.k_f12d85e531 + t_b571df30ca;
-    let t_4149fa98e5 = t_5bdea533e8 * t_9aa300e6b8;
-    let t_ccdcbff35a = a0 * pre.k_4b794e9bb9;
-    let t_91663ce67a = pre.k_287fbe251b + t_4149fa98e5 + t_ccdcbff35a;
-    let t_03fc314286 = t_609dea5a76 * t_91663ce67a;
-    let t_6b18867c0c = a2 * pre.k_e9ee60e174;
-    let t_ffdb78662f = pre.k_dd4f01e822 * thrust;
-    let t_f5f9c373ee = t_6b18867c0c + t_ffdb78662f;
-    let t_d48c6f8f66 = t_9aa300e6b8 * t_f5f9c373ee;
-    let t_5b75ed6f6e = t_03fc314286 + t_d48c6f8f66;
-    let t_fa23d778b0 = t_5b75ed6f6e * xi6;
+    let t_def0f018b3 = a6 * xi2;
+    let t_f23ff562ce = pre.k_9a3f3622f7 * t_9aa300e6b8 * t_def0f018b3;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_9fac398444 = t_1066971fd9 + t_1b7dbe23ca + t_3ea2109256 + t_6ca7400ddc
-        + t_944e2aa663 + t_95b148b3fe + t_994ffc9118 + t_9cb5a88d09 + t_b8542c777d
-        + t_bc0ae3564b + t_c0fb8ffd42 + t_dcbb738c69 + t_e1be7718be + t_e95a1cc8a9
-        + t_ef6f53dca4 + t_fa23d778b0 + t_fe8caac76d;
+    let t_bbcd5a36fa = t_18a2f972aa + t_1b7dbe23ca + t_2659eed438 + t_2817e2e65d
+        + t_35cd161690 + t_3ded0ea305 + t_3ea2109256 + t_4682532a48 + t_47ac1adb7e
+        + t_4850c2892f + t_71c350b04e + t_77d02e22ab + t_7cd977ab08 + t_95b148b3fe
+        + t_a40805d952 + t_d3f037180c + t_dcbb738c69 + t_e1be7718be + t_ea9189d4ff
+        + t_ef6f53dca4 + t_f23ff562ce + t_fe8caac76d;
     let t_4481b03e6b = a2 * pre.k_c223a56bbc;
-    let t_8ebd360fca = pre.k_87fe2fe885 * t_2f5ada800b;
-    let t_6a6edd79c2 = pre.k_0213a3f729 + t_8ebd360fca;
-    let t_004f670b4e = dxi4 * t_6a6edd79c2;
-    let t_1dfbd3f244 = dxi7 * pre.k_0213a4f729;
+    let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
     let t_39d60d8da1 = pre.k_f8aa7b0163 * t_1e8060ff9d;
     let t_6c0d75a810 = pre.k_e741ee9715 * t_95d6d668a6;
     let t_7c9d5dae75 = pre.k_154f7fbe6e * t_eac1dac931;
@@ -52093,23 +52425,25 @@ pub fn accelerated<T: Real>(
     let t_01c967dec4 = t_39d60d8da1 + t_6c0d75a810 + t_7c9d5dae75 + t_babc0e8897
         + t_c0e85cb1f2 + t_f87dc8b332;
     let t_279dbb7838 = dxi2 * t_01c967dec4;
+    let t_29e54b96ce = dxi3 * pre.k_0213a8f729;
     let t_2b59297980 = dxi6 * pre.k_0213a5f729;
+    let t_2dc999df28 = pre.k_cffa4fc8e0 * t_d0d3e2ca51;
+    let t_56650b258f = pre.k_87fe2fe885 * t_4a58e5b87f;
     let t_86db3ddc49 = pre.k_b5278bb4fc * t_682b3eb7a9;
     let t_90f945a5c9 = pre.k_0141eb0b7c * t_55b6e0efd5;
-    let t_6cb1806b4b = pre.k_cffa4fc8e0 * t_511e3bff32;
-    let t_53249447bc = pre.k_0213a8f729 + t_6cb1806b4b;
-    let t_97591d1d90 = dxi3 * t_53249447bc;
     let t_9cba59b920 = dxi5 * pre.k_0213a2f729;
-    let t_a391cf089a = pre.k_23b26b9fa8 * t_a11aeac2db;
     let t_22ae316894 = pre.k_8fada04f8f * xi2;
     let t_23375ed15b = pre.k_078b5aebb8 + t_22ae316894;
     let t_cdccbe9f9a = dxi1 * t_23375ed15b;
+    let t_5cb0000482 = pre.k_23b26b9fa8 * t_e3e5e22e2c;
+    let t_a1af2d5dcf = pre.k_0213a4f729 + t_5cb0000482;
+    let t_d4394bd0ab = dxi7 * t_a1af2d5dcf;
     let t_e301a6dc08 = dxi8 * pre.k_0213aff729;
     let t_f4033cb25f = pre.k_1668de580a * t_e7176258ff;
-    let t_e2cea36562 = t_004f670b4e + t_1dfbd3f244 + t_279dbb7838 + t_2b59297980
-        + t_86db3ddc49 + t_90f945a5c9 + t_97591d1d90 + t_9cba59b920 + t_a391cf089a
-        + t_cdccbe9f9a + t_e301a6dc08 + t_f4033cb25f;
-    let t_52344238bd = dxi1 * t_e2cea36562;
+    let t_b974ff7c3f = t_17c30219b8 + t_279dbb7838 + t_29e54b96ce + t_2b59297980
+        + t_2dc999df28 + t_56650b258f + t_86db3ddc49 + t_90f945a5c9 + t_9cba59b920
+        + t_cdccbe9f9a + t_d4394bd0ab + t_e301a6dc08 + t_f4033cb25f;
+    let t_4caab566fb = dxi1 * t_b974ff7c3f;
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
@@ -52136,11 +52470,247 @@ pub fn accelerated<T: Real>(
     let t_78b49b2fc5 = t_0311ea5449 + t_0ab7c08823 + t_4d3109ae1d + t_8c87c56064
         + t_d5198dd7c7 + t_df18bc33b1 + t_e7003b4b14 + t_ef351dc919;
     let t_e1bee2460d = a1 * t_78b49b2fc5;
-    let t_547a987310 = t_4481b03e6b + t_52344238bd + t_a31745ec82 + t_e1bee2460d
+    let t_3a844d3878 = t_4481b03e6b + t_4caab566fb + t_a31745ec82 + t_e1bee2460d
         - thrust;
     let t_80a36aa460 = a0 * pre.k_85135d18da;
     let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
     let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
+    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
+    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
+    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
+    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
+    let t_5f64da727c = a0 * pre.k_219666fafb;
+    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
+    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
+    let t_98811d6132 = t_76dd43490b * t_92318a27b2;
+    let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
+    let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
+    let t_9113aa91dd = a2 * pre.k_22d202062d * t_de331cf805;
+    let t_ec556e2368 = pre.k_ed9c032ac9 * t_4a5e92ccd4;
+    let t_b7dcf2f245 = t_21f6123ec0 + t_4d8341ce60 + t_9113aa91dd + t_ec556e2368;
+    let t_02edf6fb6e = t_b7dcf2f245 * xi5;
+    let t_3b303ade1f = a2 * pre.k_eb946c6997;
+    let t_fe6f6a2509 = pre.k_91e26b9072 * thrust;
+    let t_5f52424450 = t_3b303ade1f + t_fe6f6a2509;
+    let t_171a2f788e = t_511e3bff32 * t_5f52424450;
+    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
+    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
+    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
+    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
+    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
+    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
+    let t_2647f89c84 = a2 * pre.k_38274d5834;
+    let t_65e9971766 = pre.k_2fc1ade55b * t_6ba42f9bc5;
+    let t_ffebbe1798 = t_2647f89c84 + t_65e9971766;
+    let t_ea3a35e014 = t_72f1a8122e * t_ffebbe1798;
+    let t_181caa8426 = t_171a2f788e + t_4e08e6ce1a + t_ea3a35e014;
+    let t_07bc578543 = t_181caa8426 * xi3;
+    let t_bc90eb503b = pre.k_aa2700457b * t_e3e5e22e2c;
+    let t_6e9dd14569 = pre.k_2c9d4ddaa0 + t_bc90eb503b;
+    let t_28bbcf0c06 = a0 * t_6e9dd14569;
+    let t_36a61104e2 = pre.k_4c15db76e0 * t_e3e5e22e2c;
+    let t_4dee103a4f = pre.k_cd43dac674 + t_28bbcf0c06 + t_36a61104e2;
+    let t_3be5b95031 = t_4dee103a4f * t_609dea5a76;
+    let t_7470c5f06c = pre.k_8eecd56fc2 * t_528be931e9;
+    let t_d1deb32354 = pre.k_f6d21d1fcd * t_e3e5e22e2c;
+    let t_edd948ec2c = t_7470c5f06c + t_d1deb32354;
+    let t_af8602b327 = a2 * t_edd948ec2c;
+    let t_bea60f7907 = pre.k_0453c993b9 * t_4ac9b26177;
+    let t_d4a30a9be2 = pre.k_121b7f3a3c * t_a04d698959;
+    let t_c7dc17e4f2 = t_3be5b95031 + t_af8602b327 + t_bea60f7907 + t_d4a30a9be2;
+    let t_1a2b606ddc = t_c7dc17e4f2 * xi7;
+    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
+    let t_6db14e5030 = pre.k_7edc9b06be * t_a73ab83ab3;
+    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
+    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
+    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
+    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
+    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
+    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
+    let t_7c470e4607 = a2 * pre.k_e40846138f;
+    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
+    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
+    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
+    let t_86eddded77 = t_60651e832f + t_6db14e5030 + t_6fa9ba3f39 + t_ddb11e706c;
+    let t_1eb51ce197 = t_86eddded77 * xi4;
+    let t_21f2aad280 = a8 * pre.k_6928d478f8;
+    let t_8e053bc0ff = pre.k_eb051bef70 * t_00217bff11;
+    let t_d0d031e653 = a3 * pre.k_ed99bb34e7;
+    let t_7a5eb0d342 = t_8e053bc0ff + t_d0d031e653;
+    let t_226ea1dbd3 = t_511e3bff32 * t_7a5eb0d342;
+    let t_29e01994d2 = pre.k_abd0f00e8a * t_8fe987fa75;
+    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
+    let t_46f9f4fd96 = pre.k_f66cbe46fe * t_a044d6f1a9;
+    let t_7fbec6a92e = pre.k_c83eaa6616 * t_57ff7ce83b;
+    let t_e62b69fdf6 = t_46f9f4fd96 + t_7fbec6a92e;
+    let t_25a95222c1 = t_e62b69fdf6 * xi5;
+    let t_cf57bae2dc = pre.k_d8ba559cea * t_09213051ef;
+    let t_efc7d966d8 = pre.k_cb6b37f86e * t_251dcef47a;
+    let t_5f35fd0acf = t_cf57bae2dc + t_efc7d966d8;
+    let t_6631e05974 = t_5f35fd0acf * xi7;
+    let t_850e7f2ea0 = pre.k_059727736b * t_7f7d139370;
+    let t_f069cbba80 = pre.k_6f042f9e04 * t_2f72dca403;
+    let t_5f3f65f759 = t_850e7f2ea0 + t_f069cbba80;
+    let t_70ffc331a2 = t_5f3f65f759 * xi4;
+    let t_b053944a7a = pre.k_a32de57d4c * t_269c2b6978;
+    let t_9a4e8c6fcf = pre.h_dbb4324dbb + t_b053944a7a;
+    let t_82f03ca344 = t_9a4e8c6fcf * xi3;
+    let t_85a20ad317 = pre.k_53cac417cf * t_392faccdde;
+    let t_8e1d31a0e4 = pre.k_3c8675fc89 * t_b220ab73ac;
+    let t_ff0107efb8 = t_85a20ad317 + t_8e1d31a0e4;
+    let t_94ff4f2afa = t_ff0107efb8 * xi8;
+    let t_5840119bef = pre.k_da780225d3 * t_536c3d2262;
+    let t_8571fb447f = pre.k_fd3975a4fd * t_38e09dee46;
+    let t_662dfcdb90 = t_5840119bef + t_8571fb447f;
+    let t_ec048b5964 = t_662dfcdb90 * xi6;
+    let t_beb84c3fec = t_25a95222c1 + t_6631e05974 + t_70ffc331a2 + t_82f03ca344
+        + t_94ff4f2afa + t_ec048b5964;
+    let t_61341deb4d = dxi2 * t_beb84c3fec;
+    let t_632502894c = pre.k_6943a47f24 * t_76c675ad3b;
+    let t_6eb07249f8 = pre.k_22e9afdf08 * t_2f509cf99d;
+    let t_d781e38f22 = dxi3 * pre.k_6e54a30748;
+    let t_2c552ac244 = t_6eb07249f8 + t_d781e38f22;
+    let t_643442cfe6 = t_2c552ac244 * t_72f1a8122e;
+    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
+    let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
+    let t_8342a1f333 = pre.k_e22a9ec297 * t_149dfc104e;
+    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
+    let t_fb6fe6d890 = pre.k_487f3a013d * t_76c675ad3b;
+    let t_540eadc9c5 = t_3d2e5a5c1a + t_736e178806 + t_8342a1f333 + t_ead51ca75f
+        + t_fb6fe6d890;
+    let t_8a6ce3ec46 = t_540eadc9c5 * xi2;
+    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
+    let t_bac515f9c1 = pre.k_31d6d2e915 * t_149dfc104e;
+    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
+    let t_48ce94c46e = t_0e4ccc4ec0 + t_61341deb4d + t_632502894c + t_643442cfe6
+        + t_8a6ce3ec46 + t_a2f1c47163 + t_bac515f9c1 + t_ce82c3f3f6;
+    let t_31161ff544 = dxi2 * t_48ce94c46e;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_7c0afa791c = pre.k_7365eef354 * t_36a4c6b7c8;
+    let t_942934f75b = pre.k_27e7f713d3 + t_7c0afa791c;
+    let t_00dbf233d4 = t_942934f75b * xi8;
+    let t_0624c6a6fd = pre.k_2d4a01efed * t_cf282924c3;
+    let t_353cb7fb4c = pre.k_b152624b93 * t_8693a5ec29;
+    let t_a67ced2585 = pre.k_6fffd1ad39 * t_b69f240dac;
+    let t_5dafd2c5e6 = pre.k_b7a25b3853 + t_a67ced2585;
+    let t_b6c4ae4960 = t_5dafd2c5e6 * t_609dea5a76;
+    let t_94a28c9b84 = pre.k_0e36a32f80 * t_1dcd86a7fa;
+    let t_21500831de = pre.k_cab1d28a8d + t_94a28c9b84;
+    let t_e74f789b70 = t_21500831de * xi6;
+    let t_59d3a73160 = pre.k_6550f3fa7e * t_7a5dad6390;
+    let t_8122fc24ad = pre.k_00612ab9a8 + t_59d3a73160;
+    let t_fc41c664f1 = t_8122fc24ad * xi7;
+    let t_0ec2c3158d = t_00dbf233d4 + t_0624c6a6fd + t_353cb7fb4c + t_b6c4ae4960
+        + t_e74f789b70 + t_fc41c664f1;
+    let t_084e61ef9b = t_0ec2c3158d * xi8;
+    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
+    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
+    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_66c03fd47b = pre.k_88e0bb3172 * t_821cd16c3e;
+    let t_5585199d9e = pre.k_802d472999 + t_66c03fd47b;
+    let t_764f4b3476 = t_5585199d9e * xi7;
+    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
+    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
+    let t_7894525506 = t_09812b8cca * xi4;
+    let t_902295ce2c = pre.k_35eaeef296 * t_f254c5f919;
+    let t_52345a2cd1 = pre.k_569840de43 + t_902295ce2c;
+    let t_a974b8c0a6 = t_52345a2cd1 * xi8;
+    let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
+    let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
+    let t_c4d567a22c = t_4fb012ee06 * xi6;
+    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
+    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
+    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
+    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
+    let t_e6afd4659c = t_3b4fc251a6 + t_64a15e64dc + t_764f4b3476 + t_7894525506
+        + t_a974b8c0a6 + t_c4d567a22c + t_f701bf0ba0 + t_f9bbb2deca;
+    let t_325e807c3b = t_e6afd4659c * xi4;
+    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
+    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
+    let t_331870a1b0 = t_4a34ec7c2d * xi5;
+    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
+    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
+    let t_44c3365bab = t_32b46e131b * xi6;
+    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
+    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
+    let t_45498583f6 = t_c7790ba50a * xi3;
+    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
+    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
+    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
+    let t_7a8473c7a1 = pre.k_3eb467cf7f * t_a647d4ce8b;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_ea7bca9616 = pre.k_f2e3bd6340 * t_35b48f8606;
+    let t_7ee487a2f8 = pre.k_086f16185d + t_ea7bca9616;
+    let t_bb0c51ee54 = t_7ee487a2f8 * xi7;
+    let t_8027de4e3b = pre.k_f5a013090d * t_954e370d00;
+    let t_d190ff2eb2 = pre.k_1dd8dc2065 + t_8027de4e3b;
+    let t_f75180f082 = t_d190ff2eb2 * xi8;
+    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
+    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
+    let t_fbeccdbfdb = t_d28f868e71 * xi4;
+    let t_1fb44cddc9 = t_331870a1b0 + t_44c3365bab + t_45498583f6 + t_4bdf82175c
+        + t_7a8473c7a1 + t_ba0a894aac + t_bb0c51ee54 + t_f75180f082 + t_fbeccdbfdb;
+    let t_3dd071633c = t_1fb44cddc9 * xi3;
+    let t_0933365b35 = pre.k_754b13c2af * t_e3e5e22e2c;
+    let t_615a46ec4f = pre.k_0fa14b1d3b + t_0933365b35;
+    let t_826bd169ac = t_615a46ec4f * t_8693a5ec29;
+    let t_0d093f99e8 = pre.k_43419d35d9 * t_e3e5e22e2c;
+    let t_78d23ba52d = pre.k_2d054bcde9 + t_0d093f99e8;
+    let t_90fce5b595 = t_609dea5a76 * t_78d23ba52d;
+    let t_1932e4ee5a = pre.k_564098a993 * t_3b1d643d5a;
+    let t_a9219f8983 = pre.k_5ae8c8fe9d + t_1932e4ee5a;
+    let t_c4077fb2a4 = t_a9219f8983 * xi7;
+    let t_af177076ae = t_826bd169ac + t_90fce5b595 + t_c4077fb2a4;
+    let t_468667185c = t_af177076ae * xi7;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
+    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
+    let t_0d86ab1e0d = pre.k_6bcef97916 + t_0c8cbff16e + t_4b238cf844;
+    let t_7a7ce08560 = t_0d86ab1e0d * xi2;
+    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
+    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
+    let t_000055329f = t_08ce1aeb28 * xi5;
+    let t_12a806d682 = pre.k_f492ffefd3 * t_53c63fb2ac;
+    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
+    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
+    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_0e226b4c8b = pre.k_5f81fa2e56 * t_0579df78b6;
+    let t_82a084b7f1 = pre.k_76e9af7eb7 + t_0e226b4c8b;
+    let t_62850f4b86 = t_82a084b7f1 * xi8;
+    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
+    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
+    let t_660fbe7aeb = t_71f02fd511 * xi6;
+    let t_a41a9aa071 = pre.k_987cc7cae7 * t_977203bbc0;
+    let t_7c124180ef = pre.k_58b089550a + t_a41a9aa071;
+    let t_d3a4bb8398 = t_7c124180ef * xi7;
+    let t_24e9df7431 = t_000055329f + t_12a806d682 + t_2bc94f1043 + t_34bed754a4
+        + t_62850f4b86 + t_660fbe7aeb + t_d3a4bb8398;
+    let t_9577538d86 = t_24e9df7431 * xi5;
+    let t_2fe1bd7991 = pre.k_0f8194cd6c * t_a6012728c0;
+    let t_dfd83803e6 = pre.k_15d18dba2c * t_9aa300e6b8;
+    let t_db1ae42420 = pre.k_91e62c3743 + t_dfd83803e6;
+    let t_402e82323c = t_609dea5a76 * t_db1ae42420;
+    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
+    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
+    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
+    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
+    let t_f8abe67d19 = pre.k_3430a897b7 * t_d2c3a0d022;
+    let t_d191eaa741 = t_2fe1bd7991 + t_402e82323c + t_6b176e0ee5 + t_be2e43979f
+        + t_f8abe67d19;
+    let t_db74bc3c41 = t_d191eaa741 * xi6;
+    let t_0a604b562b = pre.k_e5e6e35422 * xi2;
+    let t_ad112f6812 = pre.k_6b3b72027e + t_0a604b562b;
+    let t_df8f8119bb = t_609dea5a76 * t_ad112f6812;
+    let t_357a507be5 = pre.k_6928cd78f8 + t_084e61ef9b + t_325e807c3b + t_3dd071633c
+        + t_468667185c + t_4c52e10641 + t_7a7ce08560 + t_9577538d86 + t_db74bc3c41
+        + t_df8f8119bb;
+    let t_5a7c466aa6 = a1 * t_357a507be5;
+    let t_40a0b43001 = pre.k_046a9ab027 * t_077fad10b4;
+    let t_e2223fa882 = a4 * pre.k_c3269b9476;
+    let t_c893065054 = t_40a0b43001 + t_e2223fa882;
+    let t_674c22a40f = t_2f5ada800b * t_c893065054;
     let t_2665d1279e = a2 * pre.k_667baf1728;
     let t_8b5baea3d3 = pre.k_e950a92f48 * thrust;
     let t_acd7d07894 = t_2665d1279e + t_8b5baea3d3;
@@ -52152,134 +52722,95 @@ pub fn accelerated<T: Real>(
     let t_e7092abf83 = pre.k_ff096635ca + t_0bcc47cb5c + t_a8d7168a8b;
     let t_65073e7411 = t_609dea5a76 * t_e7092abf83;
     let t_a9228ab552 = a2 * pre.k_09f3d96ed1 * t_c212af0e96;
-    let t_4605dd9de8 = t_5ea945cbc2 + t_65073e7411 + t_a9228ab552;
-    let t_049884b0b6 = t_4605dd9de8 * xi6;
-    let t_0009f90bd6 = pre.k_eb946c6997 * t_511e3bff32;
-    let t_53eaff1246 = pre.k_38274d5834 * t_72f1a8122e;
-    let t_5c3963a36d = t_0009f90bd6 + t_53eaff1246;
-    let t_42fc805c39 = a2 * t_5c3963a36d;
-    let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
-    let t_ee6c24953f = a0 * pre.k_73b9f5f132;
-    let t_27ebdc5b96 = pre.k_eed4b9340a + t_ee6c24953f;
-    let t_726d6db523 = t_27ebdc5b96 * t_511e3bff32;
-    let t_1f2c93b495 = pre.k_0b9b4aca84 + t_6216d3a3c7 + t_726d6db523;
-    let t_4e08e6ce1a = t_1f2c93b495 * t_609dea5a76;
-    let t_7ffb9e9afe = pre.k_91e26b9072 * t_f15017cccb;
-    let t_1d925cd4bf = t_42fc805c39 + t_4e08e6ce1a + t_7ffb9e9afe;
-    let t_0d1686cec9 = t_1d925cd4bf * xi3;
-    let t_2bed9de74f = pre.k_0cbb7f83a2 * t_758dbc8ac0;
-    let t_3253c9da6d = pre.k_121b7f3a3c * t_926ed24b70;
-    let t_7f4dec416e = pre.k_9c8ed8e783 * t_8fe987fa75;
-    let t_7fc44ddc1c = pre.k_7edc9b06be * t_73de560b1e;
-    let t_8a4abc8be6 = pre.k_2fc1ade55b * t_39a8665c0b;
-    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
-    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
-    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
-    let t_9c93250257 = pre.k_eb051bef70 * t_7062ff68c5;
-    let t_b00550e8ff = pre.k_7b526f3bf5 * t_ed4c79fae9;
-    let t_c1d6ed0928 = pre.k_046a9ab027 * t_e221affcd3;
-    let t_c881678936 = pre.k_89d270c92f * t_0d0a3bceae;
-    let t_d5eebb8eb8 = pre.k_828d0543b9 * t_bfae35a592;
-    let t_d78983076a = pre.k_3b59312338 * t_c009fe5cdb;
-    let t_ec81c43415 = pre.k_ed9c032ac9 * t_0837ce4706;
-    let t_090390bbf7 = t_2bed9de74f + t_3253c9da6d + t_7f4dec416e + t_7fc44ddc1c
-        + t_8a4abc8be6 + t_8bf37f2d74 + t_9c93250257 + t_b00550e8ff + t_c1d6ed0928
-        + t_c881678936 + t_d5eebb8eb8 + t_d78983076a + t_ec81c43415;
-    let t_1a742fd120 = t_090390bbf7 * xi2;
-    let t_21f2aad280 = a8 * pre.k_6928d478f8;
-    let t_29e01994d2 = pre.k_abd0f00e8a * t_8fe987fa75;
-    let t_42adefeca3 = pre.k_ed99bb34e7 * t_7062ff68c5;
-    let t_0e4ccc4ec0 = pre.k_0b43fc3347 * t_9808b6c99c;
-    let t_3d2e5a5c1a = pre.k_6340466247 * t_9808b6c99c;
-    let t_736e178806 = pre.k_2c1db891d4 * t_a44801da69;
-    let t_8342a1f333 = pre.k_e22a9ec297 * t_149dfc104e;
-    let t_ead51ca75f = pre.k_9c7ff1671e * t_28d52c0f84;
-    let t_fb6fe6d890 = pre.k_487f3a013d * t_76c675ad3b;
-    let t_ff4ddf4ceb = pre.k_22e9afdf08 * t_106d3bf6b6;
-    let t_73251f6ca5 = t_3d2e5a5c1a + t_736e178806 + t_8342a1f333 + t_ead51ca75f
-        + t_fb6fe6d890 + t_ff4ddf4ceb;
-    let t_137350cd27 = t_73251f6ca5 * xi2;
-    let t_36f879bebb = pre.k_6e54a30748 * t_106d3bf6b6;
-    let t_632502894c = pre.k_6943a47f24 * t_76c675ad3b;
-    let t_17509556eb = pre.k_cb6b37f86e * t_252852f47a;
-    let t_438e4e5d2f = pre.k_da780225d3 * t_537a152262;
-    let t_6a93049253 = pre.k_a32de57d4c * t_269fcf6978;
-    let t_c249866e90 = pre.k_f66cbe46fe * t_a03af6f1a9;
-    let t_e295b07aa5 = pre.k_53cac417cf * t_390e00cdde;
-    let t_ec7822b84a = pre.k_6f042f9e04 * t_2f8740a404;
-    let t_24361a09a5 = t_17509556eb + t_438e4e5d2f + t_6a93049253 + t_c249866e90
-        + t_e295b07aa5 + t_ec7822b84a;
-    let t_214d20e57c = t_24361a09a5 * xi2;
-    let t_27ad034923 = pre.k_fd3975a4fd * t_537a152262;
-    let t_5ee34d43ca = pre.k_3c8675fc89 * t_390e00cdde;
-    let t_98b727079d = pre.k_d8ba559cea * t_252852f47a;
-    let t_bb9d310c49 = pre.k_059727736b * t_2f8740a404;
-    let t_bfc272f4c1 = pre.k_df31990eb9 * t_269fcf6978;
-    let t_c31ae64fb2 = pre.k_c83eaa6616 * t_a03af6f1a9;
-    let t_c244f5595d = t_214d20e57c + t_27ad034923 + t_5ee34d43ca + t_98b727079d
-        + t_bb9d310c49 + t_bfc272f4c1 + t_c31ae64fb2;
-    let t_6331403531 = dxi2 * t_c244f5595d;
-    let t_a2f1c47163 = pre.k_ad426bc217 * t_a44801da69;
-    let t_bac515f9c1 = pre.k_31d6d2e915 * t_149dfc104e;
-    let t_ce82c3f3f6 = pre.k_de1de12624 * t_28d52c0f84;
-    let t_4c951cf256 = t_0e4ccc4ec0 + t_137350cd27 + t_36f879bebb + t_632502894c
-        + t_6331403531 + t_a2f1c47163 + t_bac515f9c1 + t_ce82c3f3f6;
-    let t_46ca0d7305 = dxi2 * t_4c951cf256;
-    let t_50018b2327 = a5 * pre.k_6928c978f8;
-    let t_54fbb0bf92 = pre.k_693b451d41 * t_0d0a3bceae;
-    let t_007b524f7a = pre.k_8eecd56fc2 * t_284b732a44;
-    let t_28c96a9b28 = pre.k_0453c993b9 * thrust;
-    let t_ad1ca5af0e = a2 * pre.k_f6d21d1fcd;
-    let t_061d15a9fa = t_28c96a9b28 + t_ad1ca5af0e;
-    let t_0a898b60f0 = t_061d15a9fa * t_e3e5e22e2c;
-    let t_5d4caa923b = a0 * pre.k_2c9d4ddaa0;
-    let t_a82ae7565d = a0 * pre.k_aa2700457b;
-    let t_d5b74683fa = pre.k_4c15db76e0 + t_a82ae7565d;
-    let t_dd4f0e1998 = t_d5b74683fa * t_e3e5e22e2c;
-    let t_db577187d4 = pre.k_cd43dac674 + t_5d4caa923b + t_dd4f0e1998;
-    let t_3837e634e2 = t_609dea5a76 * t_db577187d4;
-    let t_ab3c692042 = t_007b524f7a + t_0a898b60f0 + t_3837e634e2;
-    let t_654b133a0b = t_ab3c692042 * xi7;
-    let t_6aeb7e4348 = pre.k_c3269b9476 * t_e221affcd3;
-    let t_72a111c31a = pre.k_4d4260022d * t_bfae35a592;
+    let t_dfd7d891f0 = pre.k_0cbb7f83a2 * t_e4a953ac83;
+    let t_eef6b5ab79 = t_5ea945cbc2 + t_65073e7411 + t_a9228ab552 + t_dfd7d891f0;
+    let t_7534b7dc3f = t_eef6b5ab79 * xi6;
     let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
-    let t_0eb2ad335a = dxi7 * pre.k_42f54c4b8e;
-    let t_24740b8b1c = dxi8 * pre.k_42f5454b8e;
-    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
-    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
-    let t_5435ccd516 = pre.k_ed77646d44 * t_a493c9ec62;
-    let t_7361d2c08b = pre.k_deccd785d7 * t_01acb724ac;
-    let t_ad1a70519e = pre.k_42f5494b8e + t_7361d2c08b;
-    let t_55a546951c = dxi4 * t_ad1a70519e;
-    let t_994932e0ca = pre.k_2f04bb5341 * t_59c7b9ac7a;
-    let t_b1cf80cdf9 = pre.k_eea046b540 * t_c866556bba;
-    let t_b07f5b00e7 = pre.k_2ecbd302b3 * t_eb103ff6da;
-    let t_aeafe1c9e3 = pre.k_42f5504b8e + t_b07f5b00e7;
-    let t_b3e768f01c = dxi3 * t_aeafe1c9e3;
-    let t_ddfe23e235 = pre.k_a4b5a1dabe * t_5e2f963aa1;
-    let t_b6fb762a8e = t_0eb2ad335a + t_24740b8b1c + t_3d47587eef + t_533c2375b6
-        + t_5435ccd516 + t_55a546951c + t_994932e0ca + t_b1cf80cdf9 + t_b3e768f01c
-        + t_ddfe23e235;
-    let t_5a0e08da5e = t_b6fb762a8e * xi3;
+    let t_4bb8736a53 = pre.k_ac8ce076a2 * t_e7176258ff;
+    let t_cd18a3175e = pre.k_c514ca6710 * t_a11aeac2db;
+    let t_e37142b3aa = t_4bb8736a53 + t_cd18a3175e;
+    let t_029bbbbdd1 = t_b69f240dac * t_e37142b3aa;
+    let t_04426cf0b0 = dxi5 * pre.k_80af80df26;
+    let t_0dc8c919d5 = dxi7 * pre.k_52b8e9e681;
+    let t_79b7f6ec85 = pre.k_e54009fac5 * t_d24390d227;
+    let t_998e43b8b7 = dxi6 * pre.k_65ea34f3d7;
+    let t_a38bdc8dcb = pre.k_ae944f73fe * t_6719b84064;
+    let t_a93d9aae61 = dxi4 * pre.k_897849979c;
+    let t_af748fb7a5 = dxi3 * pre.k_0a429dc152;
+    let t_b2542c7959 = pre.k_7900dee2af * t_ac830b751d;
+    let t_e076d590e4 = pre.k_3580daef76 * t_3dd55860a9;
+    let t_e818eb0e63 = dxi8 * pre.k_3f29a1d9f2;
+    let t_9d81e8a3ae = t_029bbbbdd1 + t_04426cf0b0 + t_0dc8c919d5 + t_79b7f6ec85
+        + t_998e43b8b7 + t_a38bdc8dcb + t_a93d9aae61 + t_af748fb7a5 + t_b2542c7959
+        + t_e076d590e4 + t_e818eb0e63;
+    let t_1136ce30d7 = t_9d81e8a3ae * xi8;
+    let t_19c60da935 = dxi4 * pre.k_897854979c;
     let t_1ceb4ad76f = dxi5 * pre.k_209fcc3a34;
     let t_31296ab6a6 = dxi3 * pre.k_0a429ac152;
     let t_19824a4bae = pre.k_856c8728c4 * t_a11aeac2db;
     let t_3a7c16b18f = pre.k_c04057bf50 * t_55b6e0efd5;
-    let t_6ee94ba9a5 = pre.k_d7f672e7c3 * t_d0d3e2ca51;
     let t_8cfdc2482c = pre.k_9a4fa28079 * t_682b3eb7a9;
     let t_90584330e4 = pre.k_b1839cdef1 * t_e7176258ff;
-    let t_5007c4f397 = t_19824a4bae + t_3a7c16b18f + t_6ee94ba9a5 + t_8cfdc2482c
-        + t_90584330e4;
-    let t_4f4480c0c2 = t_5007c4f397 * t_76dd43490b;
+    let t_c9c3c1abfb = t_19824a4bae + t_3a7c16b18f + t_8cfdc2482c + t_90584330e4;
+    let t_36bc40d0e3 = t_76dd43490b * t_c9c3c1abfb;
+    let t_4b8f342cbc = pre.k_d7f672e7c3 * t_2d33324185;
     let t_afa08ea1c7 = dxi7 * pre.k_209fca3a34;
     let t_c5dfbe335c = dxi6 * pre.k_209fc93a34;
+    let t_e0958260ce = pre.k_223e703e69 * t_721bccc7d4;
     let t_ec41258c27 = dxi8 * pre.k_209fd73a34;
-    let t_d81b6c9d02 = pre.k_223e703e69 * t_cc46519fea;
-    let t_f0ee294957 = pre.k_897854979c + t_d81b6c9d02;
-    let t_f166b9a616 = dxi4 * t_f0ee294957;
-    let t_8146b7f705 = t_1ceb4ad76f + t_31296ab6a6 + t_4f4480c0c2 + t_afa08ea1c7
-        + t_c5dfbe335c + t_ec41258c27 + t_f166b9a616;
-    let t_652326584f = t_8146b7f705 * xi5;
+    let t_e0f55c289c = t_19c60da935 + t_1ceb4ad76f + t_31296ab6a6 + t_36bc40d0e3
+        + t_4b8f342cbc + t_afa08ea1c7 + t_c5dfbe335c + t_e0958260ce + t_ec41258c27;
+    let t_164a4145d7 = t_e0f55c289c * xi5;
+    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
+    let t_41d4d9f1b1 = pre.k_f372ff01de * t_919c686cf8;
+    let t_43fd0fb33b = dxi8 * pre.k_b28c1c6c9a;
+    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
+    let t_552a3b20bb = dxi4 * pre.k_897853979c;
+    let t_5b030651f3 = pre.k_387a88a2e8 * t_ce69cb09e5;
+    let t_047a2e44fa = pre.k_52e1d1635d * t_a11aeac2db;
+    let t_82ec1458ee = pre.k_7a5e4dbd9c * t_682b3eb7a9;
+    let t_b3e09c4441 = pre.k_8e4bb44e9a * t_e7176258ff;
+    let t_205d54995c = t_047a2e44fa + t_82ec1458ee + t_b3e09c4441;
+    let t_9b7c0f9253 = t_205d54995c * t_9aa300e6b8;
+    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
+    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
+    let t_f182c160b9 = t_11c5011383 + t_41d4d9f1b1 + t_43fd0fb33b + t_453aed7290
+        + t_552a3b20bb + t_5b030651f3 + t_9b7c0f9253 + t_9ec939f4ea + t_e1f77855c1;
+    let t_25f313ca3e = t_f182c160b9 * xi6;
+    let t_0d20dfed24 = pre.k_3d5b94fdd4 * t_b7111342a4;
+    let t_1b565e7783 = pre.k_d5d41121dd * t_c0841cb6b5;
+    let t_1e2e2bae4d = dxi4 * pre.k_897852979c;
+    let t_2ff627006d = pre.k_7394d2dac5 * t_71c021655e;
+    let t_409a2a56f5 = pre.k_7db41acdd6 * t_3d9383a898;
+    let t_9489a46e2d = pre.k_97dd94f726 * t_4ea3d77297;
+    let t_a209a7808f = dxi5 * pre.k_80af7bdf26;
+    let t_c06606b8d9 = dxi8 * pre.k_4be7931ca8;
+    let t_cd95a8067c = dxi3 * pre.k_0a429cc152;
+    let t_cc78b60df5 = pre.k_14fa4e8587 * t_3b1d643d5a;
+    let t_e24cfb6d92 = pre.k_4be7921ca8 + t_cc78b60df5;
+    let t_fca69c7050 = dxi7 * t_e24cfb6d92;
+    let t_538e8b3600 = t_0d20dfed24 + t_1b565e7783 + t_1e2e2bae4d + t_2ff627006d
+        + t_409a2a56f5 + t_9489a46e2d + t_a209a7808f + t_c06606b8d9 + t_cd95a8067c
+        + t_fca69c7050;
+    let t_4e838f5f4c = t_538e8b3600 * xi7;
+    let t_0eb2ad335a = dxi7 * pre.k_42f54c4b8e;
+    let t_24740b8b1c = dxi8 * pre.k_42f5454b8e;
+    let t_249d2a31f1 = dxi4 * pre.k_42f5494b8e;
+    let t_12f0e21db3 = pre.k_eea046b540 * t_682b3eb7a9;
+    let t_159a0fe073 = pre.k_a4b5a1dabe * t_55b6e0efd5;
+    let t_7604a56088 = pre.k_ed77646d44 * t_e7176258ff;
+    let t_779fe1a0b5 = pre.k_deccd785d7 * t_4a58e5b87f;
+    let t_7f0d192e64 = pre.k_2ecbd302b3 * t_d0d3e2ca51;
+    let t_84e1a6af99 = pre.k_2f04bb5341 * t_a11aeac2db;
+    let t_be591cd2f0 = t_12f0e21db3 + t_159a0fe073 + t_7604a56088 + t_779fe1a0b5
+        + t_7f0d192e64 + t_84e1a6af99;
+    let t_3c718f0c78 = t_511e3bff32 * t_be591cd2f0;
+    let t_3d47587eef = dxi5 * pre.k_42f54a4b8e;
+    let t_533c2375b6 = dxi6 * pre.k_42f54b4b8e;
+    let t_e0eaa11971 = dxi3 * pre.k_42f5504b8e;
+    let t_834f4643fe = t_0eb2ad335a + t_24740b8b1c + t_249d2a31f1 + t_3c718f0c78
+        + t_3d47587eef + t_533c2375b6 + t_e0eaa11971;
+    let t_5054339694 = t_834f4643fe * xi3;
     let t_d7689f18b5 = pre.k_d4d6f6c489 * t_e3e5e22e2c;
     let t_60381990df = pre.k_4619b61fe5 + t_d7689f18b5;
     let t_00675e4d04 = t_60381990df * xi7;
@@ -52301,23 +52832,6 @@ pub fn accelerated<T: Real>(
     let t_77d4820761 = t_00675e4d04 + t_31560a8072 + t_321d681e2c + t_96eb979829
         + t_be580423d9 + t_e69800f5e8;
     let t_665d7bd173 = dxi1 * t_77d4820761;
-    let t_0d20dfed24 = pre.k_3d5b94fdd4 * t_b7111342a4;
-    let t_13fc1b1edd = dxi7 * pre.k_4be7921ca8;
-    let t_efb08ca27f = pre.k_d5d41121dd * t_821cd16c3e;
-    let t_788f4daeb6 = pre.k_897852979c + t_efb08ca27f;
-    let t_4a33672790 = dxi4 * t_788f4daeb6;
-    let t_9489a46e2d = pre.k_97dd94f726 * t_4ea3d77297;
-    let t_a209a7808f = dxi5 * pre.k_80af7bdf26;
-    let t_294c9a0313 = pre.k_14fa4e8587 * t_a11aeac2db;
-    let t_6f41e6f021 = pre.k_7394d2dac5 * t_e7176258ff;
-    let t_c6710aa5a8 = pre.k_7db41acdd6 * t_d0d3e2ca51;
-    let t_74a9c43e21 = t_294c9a0313 + t_6f41e6f021 + t_c6710aa5a8;
-    let t_b743533318 = t_74a9c43e21 * t_e3e5e22e2c;
-    let t_c06606b8d9 = dxi8 * pre.k_4be7931ca8;
-    let t_cd95a8067c = dxi3 * pre.k_0a429cc152;
-    let t_84a0cd2c1f = t_0d20dfed24 + t_13fc1b1edd + t_4a33672790 + t_9489a46e2d
-        + t_a209a7808f + t_b743533318 + t_c06606b8d9 + t_cd95a8067c;
-    let t_7b71f3a60b = t_84a0cd2c1f * xi7;
     let t_016c58c58d = pre.k_44e86b0ebd * t_26fd844250;
     let t_3558162529 = pre.k_b4718c69f6 * t_bf464ae483;
     let t_40128950a9 = pre.k_6a7a3fa5f8 * t_96675398e0;
@@ -52400,64 +52914,27 @@ pub fn accelerated<T: Real>(
     let t_010431efbf = pre.k_2298ff7f80 + t_3b771274d9 + t_510fc0dea4 + t_9ad5d78e00
         + t_b663bebe10 + t_dbd41c1e05 + t_eeaaa6e641 + t_f1579fa425;
     let t_7e1cfd5fc3 = dxi2 * t_010431efbf;
-    let t_11c5011383 = pre.k_7d54f32173 * t_68ad3b3cbc;
-    let t_249b064738 = pre.k_387a88a2e8 * t_1f09ad9a67;
-    let t_ed4a37df20 = pre.k_897853979c + t_249b064738;
-    let t_341a271bc9 = dxi4 * t_ed4a37df20;
-    let t_43fd0fb33b = dxi8 * pre.k_b28c1c6c9a;
-    let t_453aed7290 = dxi5 * pre.k_80af7adf26;
-    let t_9ec939f4ea = dxi6 * pre.k_b28c0e6c9a;
-    let t_047a2e44fa = pre.k_52e1d1635d * t_a11aeac2db;
-    let t_0f904b7f1f = pre.k_f372ff01de * t_d0d3e2ca51;
-    let t_82ec1458ee = pre.k_7a5e4dbd9c * t_682b3eb7a9;
-    let t_b3e09c4441 = pre.k_8e4bb44e9a * t_e7176258ff;
-    let t_77acbefd00 = t_047a2e44fa + t_0f904b7f1f + t_82ec1458ee + t_b3e09c4441;
-    let t_ae4202ad00 = t_77acbefd00 * t_9aa300e6b8;
-    let t_e1f77855c1 = dxi3 * pre.k_0a429bc152;
-    let t_1130670928 = t_11c5011383 + t_341a271bc9 + t_43fd0fb33b + t_453aed7290
-        + t_9ec939f4ea + t_ae4202ad00 + t_e1f77855c1;
-    let t_d077e890ef = t_1130670928 * xi6;
-    let t_4bb8736a53 = pre.k_ac8ce076a2 * t_e7176258ff;
-    let t_68b1ddbcdb = pre.k_e54009fac5 * t_d0d3e2ca51;
-    let t_ccafcc60ee = t_4bb8736a53 + t_68b1ddbcdb;
-    let t_039fd64d83 = t_b69f240dac * t_ccafcc60ee;
-    let t_04426cf0b0 = dxi5 * pre.k_80af80df26;
-    let t_0dc8c919d5 = dxi7 * pre.k_52b8e9e681;
-    let t_e191a9ab3e = pre.k_3580daef76 * t_f254c5f919;
-    let t_ba727878ef = pre.k_897849979c + t_e191a9ab3e;
-    let t_3dafe1ee96 = dxi4 * t_ba727878ef;
-    let t_998e43b8b7 = dxi6 * pre.k_65ea34f3d7;
-    let t_a38bdc8dcb = pre.k_ae944f73fe * t_6719b84064;
-    let t_af748fb7a5 = dxi3 * pre.k_0a429dc152;
-    let t_b2542c7959 = pre.k_7900dee2af * t_ac830b751d;
-    let t_d5487b8731 = pre.k_c514ca6710 * t_71746ea1a0;
-    let t_e818eb0e63 = dxi8 * pre.k_3f29a1d9f2;
-    let t_82aa3ef5b4 = t_039fd64d83 + t_04426cf0b0 + t_0dc8c919d5 + t_3dafe1ee96
-        + t_998e43b8b7 + t_a38bdc8dcb + t_af748fb7a5 + t_b2542c7959 + t_d5487b8731
-        + t_e818eb0e63;
-    let t_f10cff7ea5 = t_82aa3ef5b4 * xi8;
     let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
-    let t_a9cfc9cb94 = pre.k_4c4f29208a * t_57f7a72d21;
-    let t_9952ea3c70 = pre.k_3463f7698a + t_a9cfc9cb94;
-    let t_678c8aff19 = dxi4 * t_9952ea3c70;
     let t_6bb10ef98a = dxi8 * pre.k_346403698a;
+    let t_7fabbaf34b = pre.k_5047ff4bee * t_00a37e1090;
     let t_1f8ae13b93 = pre.k_ee911655f4 * t_a11aeac2db;
     let t_3dfbcf2efb = pre.k_cfaa84b090 * t_e7176258ff;
     let t_441b1fb89a = pre.k_c764c41791 * t_682b3eb7a9;
-    let t_76370c802b = pre.k_5047ff4bee * t_d0d3e2ca51;
     let t_cc81c44215 = pre.k_181b7c15ba * t_55b6e0efd5;
-    let t_3b4aff99c4 = t_1f8ae13b93 + t_3dfbcf2efb + t_441b1fb89a + t_76370c802b
-        + t_cc81c44215;
-    let t_a657b89d65 = t_2f5ada800b * t_3b4aff99c4;
+    let t_e9f91d6175 = pre.k_4c4f29208a * t_4a58e5b87f;
+    let t_b79ac04432 = t_1f8ae13b93 + t_3dfbcf2efb + t_441b1fb89a + t_cc81c44215
+        + t_e9f91d6175;
+    let t_a413bb81aa = t_2f5ada800b * t_b79ac04432;
     let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
     let t_b0e6f20502 = dxi7 * pre.k_3463f8698a;
+    let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
     let t_e18550e38f = dxi6 * pre.k_3463f9698a;
-    let t_8a353c84af = t_05c3ca22e4 + t_678c8aff19 + t_6bb10ef98a + t_a657b89d65
-        + t_aef4370c5f + t_b0e6f20502 + t_e18550e38f;
-    let t_ffc5dd547f = t_8a353c84af * xi4;
-    let t_a81eec3dd3 = t_5a0e08da5e + t_652326584f + t_665d7bd173 + t_7b71f3a60b
-        + t_7e1cfd5fc3 + t_d077e890ef + t_f10cff7ea5 + t_ffc5dd547f;
-    let t_78ae0ac2f7 = dxi1 * t_a81eec3dd3;
+    let t_2ae2cdfa88 = t_05c3ca22e4 + t_6bb10ef98a + t_7fabbaf34b + t_a413bb81aa
+        + t_aef4370c5f + t_b0e6f20502 + t_b77c9664f7 + t_e18550e38f;
+    let t_86f357816c = t_2ae2cdfa88 * xi4;
+    let t_6092536926 = t_1136ce30d7 + t_164a4145d7 + t_25f313ca3e + t_4e838f5f4c
+        + t_5054339694 + t_665d7bd173 + t_7e1cfd5fc3 + t_86f357816c;
+    let t_84bcb97797 = dxi1 * t_6092536926;
     let t_111c49e614 = a2 * pre.k_c381533f34 * t_0f3c1d66cc;
     let t_2e2e98b6cd = a0 * pre.k_4991f8b83c;
     let t_a2f754477f = pre.k_e7996e6431 + t_2e2e98b6cd;
@@ -52469,166 +52946,259 @@ pub fn accelerated<T: Real>(
     let t_ad3d5875c7 = a2 * pre.k_af7bd34d71;
     let t_5024edc20b = t_8685cff060 + t_ad3d5875c7;
     let t_6336067870 = t_5024edc20b * t_b69f240dac;
-    let t_03a4f5c6b3 = t_111c49e614 + t_388cb2cd61 + t_6336067870;
-    let t_a50dafc62c = t_03a4f5c6b3 * xi8;
-    let t_a10d468890 = a2 * pre.k_d06b1d65a9;
-    let t_ae0f4b0e2f = pre.k_ed972f1922 * thrust;
-    let t_b33458e192 = t_a10d468890 + t_ae0f4b0e2f;
-    let t_21f6123ec0 = t_76dd43490b * t_b33458e192;
-    let t_5f64da727c = a0 * pre.k_219666fafb;
-    let t_5fd6c6099b = a0 * pre.k_2fdd4d40e8;
-    let t_92318a27b2 = pre.k_9495965cfd + t_5fd6c6099b;
-    let t_98811d6132 = t_76dd43490b * t_92318a27b2;
-    let t_44aa07604c = pre.k_166ccb116c + t_5f64da727c + t_98811d6132;
-    let t_4d8341ce60 = t_44aa07604c * t_609dea5a76;
-    let t_9113aa91dd = a2 * pre.k_22d202062d * t_de331cf805;
-    let t_1b5b43262a = t_21f6123ec0 + t_4d8341ce60 + t_9113aa91dd;
-    let t_b22dcd3906 = t_1b5b43262a * xi5;
+    let t_f3fe4272d5 = pre.k_3b59312338 * t_38d4f64966;
+    let t_a5bada08ea = t_111c49e614 + t_388cb2cd61 + t_6336067870 + t_f3fe4272d5;
+    let t_8e09cd0d64 = t_a5bada08ea * xi8;
+    let t_0e55d7bdde = a8 * pre.k_693b451d41;
+    let t_b3ab18006b = pre.k_89d270c92f * t_a5b105a88d;
+    let t_7dca583a0a = t_0e55d7bdde + t_b3ab18006b;
+    let t_a2e0f59d47 = t_7dca583a0a * t_b69f240dac;
+    let t_49e1613ae0 = pre.k_828d0543b9 * t_2c6f9a4b58;
+    let t_aeb33ce90b = a5 * pre.k_4d4260022d;
+    let t_b6ea0199f4 = t_49e1613ae0 + t_aeb33ce90b;
+    let t_a50df67285 = t_76dd43490b * t_b6ea0199f4;
+    let t_66cedd6573 = pre.k_7b526f3bf5 * t_def0f018b3;
+    let t_dbce58104a = a6 * pre.k_e13f7fb9f1;
+    let t_ad709d5cf3 = t_66cedd6573 + t_dbce58104a;
+    let t_b5133373ea = t_9aa300e6b8 * t_ad709d5cf3;
     let t_b9c54465b5 = a7 * pre.k_6928cb78f8;
+    let t_7f4dec416e = pre.k_9c8ed8e783 * t_8fe987fa75;
+    let t_53650e14c7 = a0 * pre.k_38a1af1e2d;
+    let t_f2622b736e = pre.k_881f6144d9 + t_53650e14c7;
+    let t_8bf37f2d74 = t_8693a5ec29 * t_f2622b736e;
+    let t_bb0ea8c373 = t_7f4dec416e + t_8bf37f2d74;
+    let t_dd1ddbf171 = t_bb0ea8c373 * xi2;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
-    let t_7c0afa791c = pre.k_7365eef354 * t_36a4c6b7c8;
-    let t_942934f75b = pre.k_27e7f713d3 + t_7c0afa791c;
-    let t_00dbf233d4 = t_942934f75b * xi8;
-    let t_0624c6a6fd = pre.k_2d4a01efed * t_cf282924c3;
-    let t_353cb7fb4c = pre.k_b152624b93 * t_8693a5ec29;
-    let t_a67ced2585 = pre.k_6fffd1ad39 * t_b69f240dac;
-    let t_5dafd2c5e6 = pre.k_b7a25b3853 + t_a67ced2585;
-    let t_b6c4ae4960 = t_5dafd2c5e6 * t_609dea5a76;
-    let t_94a28c9b84 = pre.k_0e36a32f80 * t_1dcd86a7fa;
-    let t_21500831de = pre.k_cab1d28a8d + t_94a28c9b84;
-    let t_e74f789b70 = t_21500831de * xi6;
-    let t_59d3a73160 = pre.k_6550f3fa7e * t_7a5dad6390;
-    let t_8122fc24ad = pre.k_00612ab9a8 + t_59d3a73160;
-    let t_fc41c664f1 = t_8122fc24ad * xi7;
-    let t_0ec2c3158d = t_00dbf233d4 + t_0624c6a6fd + t_353cb7fb4c + t_b6c4ae4960
-        + t_e74f789b70 + t_fc41c664f1;
-    let t_084e61ef9b = t_0ec2c3158d * xi8;
-    let t_1315014d47 = pre.k_b464a6c4b7 * t_cc46519fea;
-    let t_fb1d5de7e0 = pre.k_e7ac8338a8 + t_1315014d47;
-    let t_3b4fc251a6 = t_fb1d5de7e0 * xi5;
-    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
-    let t_66c03fd47b = pre.k_88e0bb3172 * t_821cd16c3e;
-    let t_5585199d9e = pre.k_802d472999 + t_66c03fd47b;
-    let t_764f4b3476 = t_5585199d9e * xi7;
-    let t_701d1741b5 = pre.k_ef5c0d6281 * t_57f7a72d21;
-    let t_09812b8cca = pre.k_b93f3f1bfc + t_701d1741b5;
-    let t_7894525506 = t_09812b8cca * xi4;
-    let t_902295ce2c = pre.k_35eaeef296 * t_f254c5f919;
-    let t_52345a2cd1 = pre.k_569840de43 + t_902295ce2c;
-    let t_a974b8c0a6 = t_52345a2cd1 * xi8;
-    let t_b0819416c6 = pre.k_6b2c8ffa4c * t_1f09ad9a67;
-    let t_4fb012ee06 = pre.k_fe547d31dc + t_b0819416c6;
-    let t_c4d567a22c = t_4fb012ee06 * xi6;
-    let t_f701bf0ba0 = pre.k_142370451a * t_acc6922e35;
-    let t_1e1d458a28 = pre.k_cec9ca93de * t_2f5ada800b;
-    let t_5ee82cc755 = pre.k_3aeea99f36 + t_1e1d458a28;
-    let t_f9bbb2deca = t_5ee82cc755 * t_609dea5a76;
-    let t_e6afd4659c = t_3b4fc251a6 + t_64a15e64dc + t_764f4b3476 + t_7894525506
-        + t_a974b8c0a6 + t_c4d567a22c + t_f701bf0ba0 + t_f9bbb2deca;
-    let t_325e807c3b = t_e6afd4659c * xi4;
-    let t_435b3e4448 = pre.k_754b13c2af * t_12e10fd08c;
-    let t_0d093f99e8 = pre.k_43419d35d9 * t_e3e5e22e2c;
-    let t_78d23ba52d = pre.k_2d054bcde9 + t_0d093f99e8;
-    let t_90fce5b595 = t_609dea5a76 * t_78d23ba52d;
-    let t_1932e4ee5a = pre.k_564098a993 * t_3b1d643d5a;
-    let t_a9219f8983 = pre.k_5ae8c8fe9d + t_1932e4ee5a;
-    let t_c4077fb2a4 = t_a9219f8983 * xi7;
-    let t_dfb8ce9834 = pre.k_0fa14b1d3b * t_8693a5ec29;
-    let t_2e8b0b794e = t_435b3e4448 + t_90fce5b595 + t_c4077fb2a4 + t_dfb8ce9834;
-    let t_3295e8bf40 = t_2e8b0b794e * xi7;
-    let t_0c8cbff16e = pre.k_363ad7b98f * t_8693a5ec29;
-    let t_42b047cb6f = pre.k_e5e6e35422 * t_609dea5a76;
-    let t_4b238cf844 = pre.k_6d70af6b53 * xi2;
-    let t_00a5ae6a23 = pre.k_6bcef97916 + t_0c8cbff16e + t_42b047cb6f + t_4b238cf844;
-    let t_392cb9f717 = t_00a5ae6a23 * xi2;
-    let t_455acde4f1 = pre.k_1653553140 * t_b6980a308b;
-    let t_4a34ec7c2d = pre.k_f1b6820615 + t_455acde4f1;
-    let t_331870a1b0 = t_4a34ec7c2d * xi5;
-    let t_98b6189f11 = pre.k_5b0c63f045 * t_512b59daa8;
-    let t_32b46e131b = pre.k_1d29680ebb + t_98b6189f11;
-    let t_44c3365bab = t_32b46e131b * xi6;
-    let t_49b58642c2 = pre.k_c62af460d8 * t_eb103ff6da;
-    let t_c7790ba50a = pre.k_5ff5010676 + t_49b58642c2;
-    let t_45498583f6 = t_c7790ba50a * xi3;
-    let t_c59e7712bf = pre.k_d0b7de2696 * t_511e3bff32;
-    let t_7ddaed4d1f = pre.k_0ff60e4db5 + t_c59e7712bf;
-    let t_4bdf82175c = t_609dea5a76 * t_7ddaed4d1f;
-    let t_7a8473c7a1 = pre.k_3eb467cf7f * t_a647d4ce8b;
-    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
-    let t_ea7bca9616 = pre.k_f2e3bd6340 * t_35b48f8606;
-    let t_7ee487a2f8 = pre.k_086f16185d + t_ea7bca9616;
-    let t_bb0c51ee54 = t_7ee487a2f8 * xi7;
-    let t_8027de4e3b = pre.k_f5a013090d * t_954e370d00;
-    let t_d190ff2eb2 = pre.k_1dd8dc2065 + t_8027de4e3b;
-    let t_f75180f082 = t_d190ff2eb2 * xi8;
-    let t_a8ffd2981f = pre.k_e55d9d430b * t_01acb724ac;
-    let t_d28f868e71 = pre.k_72b5cbfdd1 + t_a8ffd2981f;
-    let t_fbeccdbfdb = t_d28f868e71 * xi4;
-    let t_1fb44cddc9 = t_331870a1b0 + t_44c3365bab + t_45498583f6 + t_4bdf82175c
-        + t_7a8473c7a1 + t_ba0a894aac + t_bb0c51ee54 + t_f75180f082 + t_fbeccdbfdb;
-    let t_3dd071633c = t_1fb44cddc9 * xi3;
-    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
-    let t_4c67a18101 = pre.k_6b3b72027e * t_609dea5a76;
-    let t_15ef27b71a = pre.k_471653f7be * t_f8f1374240;
-    let t_08ce1aeb28 = pre.k_3bbf8353d6 + t_15ef27b71a;
-    let t_000055329f = t_08ce1aeb28 * xi5;
-    let t_12a806d682 = pre.k_f492ffefd3 * t_53c63fb2ac;
-    let t_f9851298fa = pre.k_856faf3459 * t_76dd43490b;
-    let t_8f6ad10a8b = pre.k_7f56793d0d + t_f9851298fa;
-    let t_2bc94f1043 = t_609dea5a76 * t_8f6ad10a8b;
-    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
-    let t_0e226b4c8b = pre.k_5f81fa2e56 * t_0579df78b6;
-    let t_82a084b7f1 = pre.k_76e9af7eb7 + t_0e226b4c8b;
-    let t_62850f4b86 = t_82a084b7f1 * xi8;
-    let t_7ebc9bc992 = pre.k_76dce60ccc * t_b3e5d827bb;
-    let t_71f02fd511 = pre.k_069a934e02 + t_7ebc9bc992;
-    let t_660fbe7aeb = t_71f02fd511 * xi6;
-    let t_a41a9aa071 = pre.k_987cc7cae7 * t_977203bbc0;
-    let t_7c124180ef = pre.k_58b089550a + t_a41a9aa071;
-    let t_d3a4bb8398 = t_7c124180ef * xi7;
-    let t_24e9df7431 = t_000055329f + t_12a806d682 + t_2bc94f1043 + t_34bed754a4
-        + t_62850f4b86 + t_660fbe7aeb + t_d3a4bb8398;
-    let t_9577538d86 = t_24e9df7431 * xi5;
-    let t_2fe1bd7991 = pre.k_0f8194cd6c * t_a6012728c0;
-    let t_dfd83803e6 = pre.k_15d18dba2c * t_9aa300e6b8;
-    let t_db1ae42420 = pre.k_91e62c3743 + t_dfd83803e6;
-    let t_402e82323c = t_609dea5a76 * t_db1ae42420;
-    let t_6146ea8509 = pre.k_d03803f9d4 * t_b91853a22c;
-    let t_d13753b5a0 = pre.k_59487ce716 + t_6146ea8509;
-    let t_6b176e0ee5 = t_d13753b5a0 * xi6;
-    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
-    let t_f8abe67d19 = pre.k_3430a897b7 * t_d2c3a0d022;
-    let t_d191eaa741 = t_2fe1bd7991 + t_402e82323c + t_6b176e0ee5 + t_be2e43979f
-        + t_f8abe67d19;
-    let t_db74bc3c41 = t_d191eaa741 * xi6;
-    let t_3c7ffdcf8d = pre.k_6928cd78f8 + t_084e61ef9b + t_325e807c3b + t_3295e8bf40
-        + t_392cb9f717 + t_3dd071633c + t_4c52e10641 + t_4c67a18101 + t_9577538d86
-        + t_db74bc3c41;
-    let t_e59c0603eb = a1 * t_3c7ffdcf8d;
-    let t_60651e832f = a2 * pre.k_defabd46fb * t_28e37b45cc;
-    let t_3ce7da5a89 = a0 * pre.k_8a993ce5bb;
-    let t_1777aa144b = pre.k_457b07b295 + t_3ce7da5a89;
-    let t_bb30d6c48f = t_1777aa144b * t_2f5ada800b;
-    let t_cc46aa9f2d = a0 * pre.k_54f7120ff7;
-    let t_1b48236621 = pre.k_bd382a8d35 + t_bb30d6c48f + t_cc46aa9f2d;
-    let t_6fa9ba3f39 = t_1b48236621 * t_609dea5a76;
-    let t_7c470e4607 = a2 * pre.k_e40846138f;
-    let t_c95e777eb0 = pre.k_2be6eb01a4 * thrust;
-    let t_ab9bc94965 = t_7c470e4607 + t_c95e777eb0;
-    let t_ddb11e706c = t_2f5ada800b * t_ab9bc94965;
-    let t_a442f25889 = t_60651e832f + t_6fa9ba3f39 + t_ddb11e706c;
-    let t_f51d7d19b3 = t_a442f25889 * xi4;
     let t_f63569bfbf = a6 * pre.k_6928ca78f8;
-    let t_fa9e3c9b5b = pre.k_e13f7fb9f1 * t_ed4c79fae9;
-    let t_ff3c4e2f4c = t_00fb5bcb94 + t_049884b0b6 + t_0d1686cec9 + t_1a742fd120
-        + t_21f2aad280 + t_29e01994d2 + t_42adefeca3 + t_46ca0d7305 + t_50018b2327
-        + t_54fbb0bf92 + t_654b133a0b + t_6aeb7e4348 + t_72a111c31a + t_75d28f5fe9
-        + t_78ae0ac2f7 + t_a50dafc62c + t_b22dcd3906 + t_b9c54465b5 + t_e434669e16
-        + t_e59c0603eb + t_f51d7d19b3 + t_f63569bfbf + t_fa9e3c9b5b;
-    let cylinder_force = t_9fac398444;
-    let pivot_force_along_ramp = t_547a987310;
-    let pivot_force_normal = t_ff3c4e2f4c;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let t_8a8d87033b = t_00fb5bcb94 + t_02edf6fb6e + t_07bc578543 + t_1a2b606ddc
+        + t_1eb51ce197 + t_21f2aad280 + t_226ea1dbd3 + t_29e01994d2 + t_31161ff544
+        + t_50018b2327 + t_5a7c466aa6 + t_674c22a40f + t_7534b7dc3f + t_75d28f5fe9
+        + t_84bcb97797 + t_8e09cd0d64 + t_a2e0f59d47 + t_a50df67285 + t_b5133373ea
+        + t_b9c54465b5 + t_dd1ddbf171 + t_e434669e16 + t_f63569bfbf;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_acfe59e783 = a8 * pre.k_9b188e2804;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_eb318aab4c = pre.k_bb8118aa1f * xi8;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_e16a008a19 = t_abe8de9d44 + t_eb318aab4c + t_f3a19917e1;
+    let t_e6c637eda6 = t_4169bae1ff * t_e16a008a19;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_d653830898 = t_5893e442d5 + t_acfe59e783 + t_e6c637eda6 + t_fe1a0574a8;
+    let t_1461ebf192 = pre.k_89ba8dd26c * t_d653830898;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_47ebae7671 = pre.k_89ba91d26c * t_489e80f645;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_52bb0c0a5c = pre.k_89ba90d26c * t_f56211ca3b;
+    let t_8893e72dfc = a8 * pre.k_75366e1644;
+    let t_f37a89aa8a = pre.k_5a6d63186f * t_4169bae1ff * xi8;
+    let t_17a5d28cd9 = t_8893e72dfc + t_f37a89aa8a;
+    let t_81594e99fe = pre.k_89ba8fd26c * t_17a5d28cd9;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_fb7ec13f48 = pre.k_d930276bbf * xi8;
+    let t_ed628a2457 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6 + t_fb7ec13f48;
+    let t_65222dad03 = t_4169bae1ff * t_ed628a2457;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_a073a96c60 = a8 * pre.k_b632462e5c;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_9755623fcc = t_65222dad03 + t_6b60adccd7 + t_a073a96c60 + t_e0038cfa6a
+        + t_e8b0681467;
+    let t_9de9085e09 = pre.k_89ba8cd26c * t_9755623fcc;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_310ab2e06e = pre.k_8cd9ddb12b * xi8;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_ed114650e0 = t_14a8840ba8 + t_310ab2e06e + t_3c73273c12 + t_6cb3af5ddc
+        + t_8ee0b2163b + t_bccb9a85b6;
+    let t_4cfd76f4b2 = t_4169bae1ff * t_ed114650e0;
+    let t_8766297f24 = a8 * pre.k_7cdf65fe56;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_3c7a575507 = t_26235bb835 + t_3c2d325a17 + t_4cfd76f4b2 + t_8766297f24
+        + t_9e40e933eb + t_c80b1196be + t_db95bcf70f - a1;
+    let t_a0b6e90d90 = pre.k_89ba92d26c * t_3c7a575507;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_437685afda = a2 * pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_07f411ad55 = dxi8 * pre.k_2d71bd1223 * t_0f3c1d66cc;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_09264fa4bd = pre.k_208a255969 * t_09213051ef * xi7;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_95bf186ca5 = pre.k_27fdff3940 * t_b220ab73ac * xi8;
+    let t_ca058014c5 = t_09264fa4bd + t_0d74a35cca + t_3f7cb28b2e + t_558be77e94
+        + t_5bed59671c + t_95bf186ca5;
+    let t_6ae4716cf2 = dxi2 * t_ca058014c5;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_cda5d2848f = dxi7 * pre.k_abb40638ca * t_528be931e9;
+    let t_02df2e4823 = t_07f411ad55 + t_3fc81b81bd + t_6ae4716cf2 + t_75c3572d5b
+        + t_85c55b2f85 + t_ba469cf51a + t_cda5d2848f;
+    let t_5e29241273 = dxi2 * t_02df2e4823;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_9f6665af30 = pre.k_8be0534905 * t_b69f240dac * xi8;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_f71ae34677 = pre.k_bdf082fa1a * t_e3e5e22e2c * xi7;
+    let t_a351e59bda = t_16732da82d + t_698c11f8a5 + t_9f6665af30 + t_bac7b11b04
+        + t_d9704c0fb4 + t_f71ae34677;
+    let t_afd7bf7b59 = dxi1 * t_a351e59bda;
+    let t_81f7973a8d = t_60dd1e0729 + t_afd7bf7b59;
+    let t_6f59d3d7e4 = dxi1 * t_81f7973a8d;
+    let t_9235fdbe0c = a7 * pre.k_654a1270e3 * t_e3e5e22e2c;
+    let t_3615f14b64 = pre.k_4f9a4e3898 * t_0f3c1d66cc * xi8;
+    let t_65541b04fd = pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_6a8a1cd0e8 = pre.k_9795238b7d * t_528be931e9 * xi7;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_d6e575346c = t_3615f14b64 + t_65541b04fd + t_6a8a1cd0e8 + t_f4f79ade69;
+    let t_a4bdd8785d = a2 * t_d6e575346c;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_cae8832756 = a8 * pre.k_3ad6ead071 * t_b69f240dac;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_f7e67335fc = a2 * pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_fc78a816dd = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_319985a0c7
+        + t_437685afda + t_5e29241273 + t_6f59d3d7e4 + t_9235fdbe0c + t_a4bdd8785d
+        + t_c4807a7fab + t_cae8832756 + t_defe8c6c28 + t_f7e67335fc;
+    let t_a91ebdb225 = rocket_beyond_section0 * t_fc78a816dd;
+    let t_19039cf4d1 = pre.k_d46b03344f * xi8;
+    let t_d0722de00d = pre.k_d46b12344f * xi7;
+    let t_66817ba118 = t_19039cf4d1 + t_d0722de00d;
+    let t_36feacc681 = t_4169bae1ff * t_66817ba118;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_dae7077718 = a8 * pre.k_7f175e21ab;
+    let t_43aec0b5e3 = t_36feacc681 + t_576f448a27 + t_dae7077718;
+    let t_c144de8b90 = pre.k_89ba8ed26c * t_43aec0b5e3;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_4f3d02893e = pre.k_315a9c55ff * xi8;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_ecd7a7bfce = t_2b705712d7 + t_4f3d02893e + t_8a272b15c6 + t_9593e77656
+        + t_a3b71ec1ec + t_f016c72b94;
+    let t_0d7170ae6f = t_4169bae1ff * t_ecd7a7bfce;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_c1294347e5 = a8 * pre.k_1c7975f7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_471bc689ff = t_00ef604a60 + t_0d7170ae6f + t_63d26a1b4b + t_94ce39da06
+        + t_c1294347e5 + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_fdfa6263ad = pre.k_89ba93d26c * t_471bc689ff;
+    let t_745070f52d = t_1461ebf192 + t_2b14c93b40 + t_47ebae7671 + t_52bb0c0a5c
+        + t_81594e99fe + t_9de9085e09 + t_a0b6e90d90 + t_a91ebdb225 + t_c144de8b90
+        + t_fdfa6263ad;
+    let t_05f2ac8283 = pre.k_6232c899f4 * t_d653830898;
+    let t_13d46f3432 = pre.k_6232c799f4 * t_9755623fcc;
+    let t_34238808a3 = pre.k_6232c999f4 * t_43aec0b5e3;
+    let t_382e61e852 = pre.k_addf012ab4 * t_a91ebdb225;
+    let t_511976f7ac = pre.k_6232ce99f4 * t_471bc689ff;
+    let t_5a2b96575d = pre.k_6232cd99f4 * t_3c7a575507;
+    let t_886c4dccec = pre.k_6232ca99f4 * t_17a5d28cd9;
+    let t_a905a34eef = pre.k_6232cc99f4 * t_489e80f645;
+    let t_d44524d0a8 = pre.k_6232cb99f4 * t_f56211ca3b;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_b66a5be48e = t_05f2ac8283 + t_13d46f3432 + t_34238808a3 + t_382e61e852
+        + t_511976f7ac + t_5a2b96575d + t_886c4dccec + t_a905a34eef + t_d44524d0a8
+        + t_d581bf97bc;
+    let t_011c3ac376 = pre.k_9892cc6f03 * t_489e80f645;
+    let t_0f01773236 = pre.k_73c6506d0c * t_fc78a816dd * xi2;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3498ddad43 = pre.k_387f2f47f0 * t_9755623fcc;
+    let t_368577ba9e = pre.k_387f2847f0 * t_471bc689ff;
+    let t_4821dd6770 = pre.k_387f2d47f0 * t_43aec0b5e3;
+    let t_5e3771a77d = pre.k_387f2c47f0 * t_17a5d28cd9;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_8b686e9814 = pre.k_387f2e47f0 * t_d653830898;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_b8cdc4fed3 = pre.k_387f2947f0 * t_3c7a575507;
+    let t_0c3db194aa = t_0f01773236 + t_1f552d6cb7 + t_3498ddad43 + t_368577ba9e
+        + t_4821dd6770 + t_5e3771a77d + t_6eb7a532b8 + t_8b686e9814 + t_adf54a0b3a
+        + t_b8cdc4fed3;
+    let t_1d7c56de74 = pre.k_9892ca6f03 * t_471bc689ff;
+    let t_2d4be150a2 = pre.k_9892c66f03 * t_17a5d28cd9;
+    let t_3c344eacec = pre.k_9892c86f03 * t_d653830898;
+    let t_482bdc0dd3 = pre.k_9892c56f03 * t_43aec0b5e3;
+    let t_8beaaa5230 = pre.k_9892c76f03 * t_9755623fcc;
+    let t_a17457732e = pre.k_9892cb6f03 * t_f56211ca3b;
+    let t_cc80c47e39 = pre.k_9892c96f03 * t_3c7a575507;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_fa2e57b8e8 = rocket_beyond_section1_step * t_fc78a816dd;
+    let t_289bc86cd0 = t_011c3ac376 + t_0c3db194aa + t_1d7c56de74 + t_2d4be150a2
+        + t_3c344eacec + t_482bdc0dd3 + t_8beaaa5230 + t_a17457732e + t_cc80c47e39
+        + t_ce8a84c08a + t_fa2e57b8e8;
+    let t_1a9363f611 = pre.k_42bcd23e6b * t_43aec0b5e3;
+    let t_4f9263633e = pre.k_42bccd3e6b * t_471bc689ff;
+    let t_504af0db8e = pre.k_42bcd13e6b * t_17a5d28cd9;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_95bcf0a8ea = pre.k_42bccc3e6b * t_f56211ca3b;
+    let t_98993cb824 = pre.k_42bcce3e6b * t_3c7a575507;
+    let t_a6cdab6ba7 = pre.k_42bcd03e6b * t_9755623fcc;
+    let t_b8326cb1dd = pre.k_42bccb3e6b * t_489e80f645;
+    let t_c763095fff = rocket_beyond_section0_step * t_fc78a816dd;
+    let t_f08218c628 = pre.k_42bccf3e6b * t_d653830898;
+    let t_2cdaa91aaf = t_0c3db194aa + t_1a9363f611 + t_4f9263633e + t_504af0db8e
+        + t_5cb2833310 + t_95bcf0a8ea + t_98993cb824 + t_a6cdab6ba7 + t_b8326cb1dd
+        + t_c763095fff + t_f08218c628;
+    let t_27cfa79bcc = pre.k_45a1d4e6db * t_d653830898;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_7951d52a11 = pre.k_45a1dae6db * t_471bc689ff;
+    let t_7d6fa8c784 = pre.k_45a1d9e6db * t_f56211ca3b;
+    let t_83f4c4e043 = pre.k_45a1d5e6db * t_9755623fcc;
+    let t_9d672c5228 = pre.k_45a1dbe6db * t_3c7a575507;
+    let t_a19db6f7fe = pre.k_45a1d6e6db * t_17a5d28cd9;
+    let t_d01c86e34c = pre.k_45a1d7e6db * t_43aec0b5e3;
+    let t_db087d202c = pre.k_45a1d8e6db * t_489e80f645;
+    let t_0464cef701 = t_27cfa79bcc + t_407d914a64 + t_7951d52a11 + t_7d6fa8c784
+        + t_83f4c4e043 + t_9d672c5228 + t_a19db6f7fe + t_c763095fff + t_d01c86e34c
+        + t_db087d202c;
+    let cylinder_force = t_bbcd5a36fa;
+    let pivot_force_along_ramp = t_3a844d3878;
+    let pivot_force_normal = t_8a8d87033b;
+    let ramp_bending_moment_at_support = t_745070f52d;
+    let ramp_bending_stress_at_support = t_b66a5be48e;
+    let ramp_shear_force_at_pivot = t_289bc86cd0;
+    let ramp_shear_force_below_support = t_2cdaa91aaf;
+    let ramp_shear_force_above_support = t_0464cef701;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -52656,218 +53226,609 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 242 per call (688 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
+///Total ops: 726 per call (1718 hoisted to `Prepared::new`; 4905 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
     let xi4 = q[4];
     let xi5 = q[5];
     let xi6 = q[6];
     let xi7 = q[7];
     let xi8 = q[8];
-    let t_0432c15587 = pre.k_a9f52b44fc * xi8;
-    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_227cbb115a = t_0432c15587 + t_18d2a1755e + t_5cb020be3b + t_c00475d0b8
-        + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_2b30f90d6b = pre.k_f1ab21e7c8 * xi8;
-    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_e80068ab55 = t_0b5c569022 + t_1e6c678dd5 + t_2b30f90d6b + t_8415bf8735
-        + t_b018f89da4 + t_eb8b50aa17;
-    let t_0e056ce51d = pre.k_ac44ff8863 * xi8;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_98e4db781a = t_0e056ce51d + t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1
-        + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_a81949eea9 = pre.k_d26a47f2e6 * xi8;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
-    let t_df31d47b7a = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_a81949eea9
-        + t_c0e666dd8b + t_ed70f382c8;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_6a104630ef = pre.k_779b725cf6 * xi7;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_de58d269ee = pre.k_779b795cf6 * xi8;
-    let t_6857863712 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
-        + t_dd79fd8190 + t_de58d269ee;
-    let t_02359f4ddc = pre.k_15fc9f0c13 * xi8;
-    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_9b854847af = t_02359f4ddc + t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94
-        + t_f4417cff39 + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_bc5753145d = pre.k_71d465f691 * xi8;
-    let t_08f4f2087f = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
-        + t_90b116b188 + t_bc5753145d;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
-    let t_6902602df4 = pre.k_f12d7b8d91 * xi8;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_efad23b7b0 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_6902602df4
-        + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_190b26c84b = pre.k_64ded10da2 * xi7;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b23bc59989 = pre.k_64dee00da2 * xi8;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_8c392abcdd = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
-        + t_b23bc59989 + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_944711a850 = pre.k_282e1039c0 * xi8;
-    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_1337b8eeec = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_944711a850
-        + t_d8ef4a4113 + t_e3821419bd;
-    let t_34e2c4573b = pre.k_fe870d9fed * xi8;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_95164ac3ec = pre.k_fe87149fed * xi7;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_e036d341b8 = t_34e2c4573b + t_84a277091c + t_95164ac3ec + t_a5bd42b05c
-        + t_e59d328b6b + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_43d7696aeb = pre.k_addcbd737e * xi8;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_9a3621e06b = pre.k_addcb6737e * xi7;
-    let t_6db1ca4588 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_43d7696aeb
-        + t_6151899f68 + t_9a3621e06b;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_9c5eb341ca = pre.k_2782f272b6 * xi8;
-    let t_53fcb46017 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
-        + t_768f46e49e + t_9c5eb341ca;
-    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_b668783097 = pre.k_ab7baa0d1c * xi8;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_3dbd4745b6 = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
-        + t_b668783097 + t_d55c126845;
-    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_c62aa4910d = pre.k_25fe6e5489 * xi8;
-    let t_f81c0e7a82 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
-        + t_b4dd17c3f1 + t_c62aa4910d;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
-    let t_d93e17c2b2 = pre.k_927f99d8d6 * xi8;
-    let t_cbae3b715b = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
-        + t_d5aecb602d + t_d93e17c2b2;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_92c7104577 = pre.k_06bd945fa6 * xi8;
-    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_8351cef01c = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_92c7104577
-        + t_b7f6fa280b + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_5912216ac1 = pre.k_8c15767270 * xi8;
-    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_c64a228892 = t_175803d8e8 + t_43690ae250 + t_5912216ac1 + t_b7b71efb56
-        + t_ccc6cd9426 + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_c3177cd1c3 = pre.k_0c8f4263a9 * xi8;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_fe44163b90 = t_5a62ab8a4d + t_9e43397801 + t_c3177cd1c3 + t_d6509ff84c
-        + t_d9c3be2d78 + t_f3a60870ed;
-    let t_2f43014d1f = pre.k_bf4b72373c * xi8;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
-    let t_791b03ff32 = t_2f43014d1f + t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d
-        + t_e5def55aef + t_ffdc62ed16;
-    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_ff7b4e482f = pre.k_a3e7ab6b13 * xi8;
-    let t_de27014e02 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
-        + t_fb112179ee + t_ff7b4e482f;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_2822f2271e = pre.k_6736da9731 * xi7;
-    let t_92bd7f853c = pre.k_6736db9731 * xi8;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_a50747a35b = t_12d63b16bb + t_2822f2271e + t_92bd7f853c + t_a7d81a4389
-        + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let dxi4 = v[4];
+    let dxi5 = v[5];
+    let dxi6 = v[6];
+    let dxi7 = v[7];
+    let dxi8 = v[8];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let a7 = a[7];
+    let a8 = a[8];
+    let xi2_past_support = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_19039cf4d1 = pre.k_d46b03344f * xi8;
+    let t_d0722de00d = pre.k_d46b12344f * xi7;
+    let t_66817ba118 = t_19039cf4d1 + t_d0722de00d;
+    let t_36feacc681 = t_4169bae1ff * t_66817ba118;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_dae7077718 = a8 * pre.k_7f175e21ab;
+    let t_43aec0b5e3 = t_36feacc681 + t_576f448a27 + t_dae7077718;
+    let t_1888307ed1 = pre.k_29b8348757 * t_43aec0b5e3;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_c49736f27c = a4 * pre.k_957a1a04ac;
+    let t_489e80f645 = t_1912cb65a7 + t_c49736f27c;
+    let t_246d50b449 = pre.k_29b82d8757 * t_489e80f645;
+    let t_8893e72dfc = a8 * pre.k_75366e1644;
+    let t_f37a89aa8a = pre.k_5a6d63186f * t_4169bae1ff * xi8;
+    let t_17a5d28cd9 = t_8893e72dfc + t_f37a89aa8a;
+    let t_4879c195fc = pre.k_29b8338757 * t_17a5d28cd9;
+    let t_b4b32a7459 = a1 * pre.k_0cef60bc04;
+    let t_659e67f4ed = a0 + t_b4b32a7459;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_b0a2519a9b = t_659e67f4ed * t_8693a5ec29;
+    let t_bdcccb2ccf = a1 * pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_f56211ca3b = t_b0a2519a9b + t_bdcccb2ccf;
+    let t_56cae87782 = pre.k_29b82e8757 * t_f56211ca3b;
+    let t_812e2cfb5f = pre.k_574c9580cb * xi2;
+    let t_302b942d8d = pre.k_a7ea1e8c74 + t_812e2cfb5f;
+    let t_3f66dd6c49 = t_302b942d8d * xi2;
+    let t_9af291c0e9 = xi2_past_support * xi2_past_support;
+    let t_2057b5de49 = t_9af291c0e9 * xi2_past_support;
+    let t_538ea962f9 = pre.k_5dee3b7a5d * t_2057b5de49;
+    let t_2f5ada800b = t_3f66dd6c49 + t_538ea962f9;
+    let t_11c4fb7d2d = a4 * pre.k_e0eba4593d * t_2f5ada800b;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_169cac0b39 = a3 * pre.k_2381474a85 * t_511e3bff32;
+    let t_5492c0dde1 = pre.k_ee78d74fc8 * xi2;
+    let t_0966627d89 = pre.k_ee78d64fc8 + t_5492c0dde1;
+    let t_80adcf841f = t_0966627d89 * xi2;
+    let t_b3f0d3388e = pre.k_e7e2484dc7 + t_80adcf841f;
+    let t_76dd43490b = t_b3f0d3388e * xi2;
+    let t_283b0052c8 = a5 * pre.k_f3ab7516cf * t_76dd43490b;
+    let t_8ec1deab9b = a0 * pre.k_19a24dc532;
+    let t_ce2d102aab = a1 * pre.k_95393338ad;
+    let t_81bc22aa42 = pre.k_32ab33d80d + t_8ec1deab9b + t_ce2d102aab;
+    let t_319985a0c7 = t_81bc22aa42 * t_8693a5ec29;
+    let t_3bcea2cd0a = pre.k_b2287179f7 * xi2;
+    let t_e002a51ee7 = pre.k_a134174229 + t_3bcea2cd0a;
+    let t_c9e5c82fce = t_e002a51ee7 * xi2;
+    let t_de331cf805 = pre.k_3103f13905 + t_c9e5c82fce;
+    let t_437685afda = a2 * pre.k_f6112e691b * t_de331cf805 * xi5;
+    let t_6ac3f66126 = pre.k_3c6f168f4c * xi2;
+    let t_6f9cdb0234 = pre.k_3c6f178f4c + t_6ac3f66126;
+    let t_21d297d473 = t_6f9cdb0234 * xi2;
+    let t_8aef624d48 = pre.k_3c6f148f4c + t_21d297d473;
+    let t_7c78b20029 = t_8aef624d48 * xi2;
+    let t_78d2b68594 = pre.k_3c6f158f4c + t_7c78b20029;
+    let t_69a0f9b3b5 = t_78d2b68594 * xi2;
+    let t_6a8baf5bd0 = pre.k_7b048639cf + t_69a0f9b3b5;
+    let t_0eda425151 = t_6a8baf5bd0 * xi2;
+    let t_0f3c1d66cc = pre.k_56617415c3 + t_0eda425151;
+    let t_07f411ad55 = dxi8 * pre.k_2d71bd1223 * t_0f3c1d66cc;
+    let t_36107ea5d3 = pre.k_e3abd5b0d7 * xi2;
+    let t_4643b96a47 = pre.k_5d8690a0e5 * t_9af291c0e9;
+    let t_28e37b45cc = pre.k_2af31df35d + t_36107ea5d3 + t_4643b96a47;
+    let t_3fc81b81bd = dxi4 * pre.k_9aeb17af01 * t_28e37b45cc;
+    let t_23fbd967ba = pre.k_7af3187e76 * xi2;
+    let t_2ca525bf6d = pre.k_7af3177e76 + t_23fbd967ba;
+    let t_892f4b862b = t_2ca525bf6d * xi2;
+    let t_c7032015da = pre.k_fe49a3f916 + t_892f4b862b;
+    let t_d98574be74 = t_c7032015da * xi2;
+    let t_09213051ef = pre.k_910458df95 + t_d98574be74;
+    let t_09264fa4bd = pre.k_208a255969 * t_09213051ef * xi7;
+    let t_0d74a35cca = pre.h_6ff36d3fe3 * xi3;
+    let t_640423a5af = pre.k_8e922d7189 * xi2;
+    let t_57ff7ce83b = pre.k_1a57137124 + t_640423a5af;
+    let t_3f7cb28b2e = pre.k_f6b727f96a * t_57ff7ce83b * xi5;
+    let t_d9e0097ff0 = pre.k_b50a769d57 * xi2_past_support;
+    let t_7f7d139370 = pre.k_92e5cab0d5 + t_d9e0097ff0;
+    let t_558be77e94 = pre.k_2c3f092cef * t_7f7d139370 * xi4;
+    let t_074b52db17 = pre.k_24cbdf14dd * xi2;
+    let t_a9bc911b34 = pre.k_93feada2be + t_074b52db17;
+    let t_edb32d9c01 = t_a9bc911b34 * xi2;
+    let t_38e09dee46 = pre.k_c33732ab49 + t_edb32d9c01;
+    let t_5bed59671c = pre.k_a00b693fd5 * t_38e09dee46 * xi6;
+    let t_40c34e4995 = pre.k_8dedeb6c62 * xi2;
+    let t_5f5c09f83e = pre.k_8dede46c62 + t_40c34e4995;
+    let t_5e95fd556c = t_5f5c09f83e * xi2;
+    let t_055174fdb5 = pre.k_8dede56c62 + t_5e95fd556c;
+    let t_408c10df71 = t_055174fdb5 * xi2;
+    let t_e7ac2670a6 = pre.k_809529e9a0 + t_408c10df71;
+    let t_cd7de21aa6 = t_e7ac2670a6 * xi2;
+    let t_b220ab73ac = pre.k_dc7dd7d245 + t_cd7de21aa6;
+    let t_95bf186ca5 = pre.k_27fdff3940 * t_b220ab73ac * xi8;
+    let t_ca058014c5 = t_09264fa4bd + t_0d74a35cca + t_3f7cb28b2e + t_558be77e94
+        + t_5bed59671c + t_95bf186ca5;
+    let t_6ae4716cf2 = dxi2 * t_ca058014c5;
+    let t_4d302527ff = pre.k_ce098bd516 * xi2;
+    let t_7bb3e57ed4 = pre.k_ce098cd516 + t_4d302527ff;
+    let t_ec551dcdf2 = t_7bb3e57ed4 * xi2;
+    let t_74f6285e43 = pre.k_2745bb2e2b + t_ec551dcdf2;
+    let t_a4fb6762ac = t_74f6285e43 * xi2;
+    let t_c212af0e96 = pre.k_45c195ee09 + t_a4fb6762ac;
+    let t_75c3572d5b = dxi6 * pre.k_b530fc0ad9 * t_c212af0e96;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_85c55b2f85 = dxi3 * pre.k_9fe58a2ff4 * t_72f1a8122e;
+    let t_ba469cf51a = dxi5 * pre.k_d55856684e * t_de331cf805;
+    let t_4f678147f2 = pre.k_098888a1bb * xi2;
+    let t_59a295c577 = pre.k_09888ba1bb + t_4f678147f2;
+    let t_f2e06e2d17 = t_59a295c577 * xi2;
+    let t_994294f585 = pre.k_09888aa1bb + t_f2e06e2d17;
+    let t_7326c6ebee = t_994294f585 * xi2;
+    let t_1bd4b13744 = pre.k_03f6dbe848 + t_7326c6ebee;
+    let t_29579d6c51 = t_1bd4b13744 * xi2;
+    let t_528be931e9 = pre.k_68ee815046 + t_29579d6c51;
+    let t_cda5d2848f = dxi7 * pre.k_abb40638ca * t_528be931e9;
+    let t_02df2e4823 = t_07f411ad55 + t_3fc81b81bd + t_6ae4716cf2 + t_75c3572d5b
+        + t_85c55b2f85 + t_ba469cf51a + t_cda5d2848f;
+    let t_5e29241273 = dxi2 * t_02df2e4823;
+    let t_60dd1e0729 = dxi2 * pre.k_458c43cf57;
+    let t_16732da82d = pre.k_c09f75e9aa * t_2f5ada800b * xi4;
+    let t_698c11f8a5 = pre.k_9640d64b0d * t_511e3bff32 * xi3;
+    let t_f4ae86299a = pre.k_d5738a9490 * xi2;
+    let t_f4010014ee = pre.k_d573879490 + t_f4ae86299a;
+    let t_a2dea81674 = t_f4010014ee * xi2;
+    let t_fd9d41ff4a = pre.k_d573889490 + t_a2dea81674;
+    let t_bb8393d72d = t_fd9d41ff4a * xi2;
+    let t_3f756d4c28 = pre.k_d573859490 + t_bb8393d72d;
+    let t_b7de751ea6 = t_3f756d4c28 * xi2;
+    let t_b46aae463d = pre.k_d573869490 + t_b7de751ea6;
+    let t_2d79bb9e4d = t_b46aae463d * xi2;
+    let t_d26894510b = pre.k_7b65c24081 + t_2d79bb9e4d;
+    let t_b69f240dac = t_d26894510b * xi2;
+    let t_9f6665af30 = pre.k_8be0534905 * t_b69f240dac * xi8;
+    let t_bac7b11b04 = pre.k_86fdd069b6 * t_76dd43490b * xi5;
+    let t_04841ba349 = pre.k_aa564778eb * xi2;
+    let t_197b05bf89 = pre.k_aa564078eb + t_04841ba349;
+    let t_030fc71da4 = t_197b05bf89 * xi2;
+    let t_319dd7597e = pre.k_aa564178eb + t_030fc71da4;
+    let t_dfcc434f1c = t_319dd7597e * xi2;
+    let t_d2040cdb18 = pre.k_de98da232e + t_dfcc434f1c;
+    let t_9aa300e6b8 = t_d2040cdb18 * xi2;
+    let t_d9704c0fb4 = pre.k_9d26affeaa * t_9aa300e6b8 * xi6;
+    let t_cee42f8400 = pre.k_598d0c7b41 * xi2;
+    let t_e1485c8277 = pre.k_598d0b7b41 + t_cee42f8400;
+    let t_93ac0103af = t_e1485c8277 * xi2;
+    let t_88ba2c63fe = pre.k_598d067b41 + t_93ac0103af;
+    let t_6a55d9e8e9 = t_88ba2c63fe * xi2;
+    let t_435e81b230 = pre.k_598d057b41 + t_6a55d9e8e9;
+    let t_563b774571 = t_435e81b230 * xi2;
+    let t_4177fee9eb = pre.k_795bb67e4d + t_563b774571;
+    let t_e3e5e22e2c = t_4177fee9eb * xi2;
+    let t_f71ae34677 = pre.k_bdf082fa1a * t_e3e5e22e2c * xi7;
+    let t_a351e59bda = t_16732da82d + t_698c11f8a5 + t_9f6665af30 + t_bac7b11b04
+        + t_d9704c0fb4 + t_f71ae34677;
+    let t_afd7bf7b59 = dxi1 * t_a351e59bda;
+    let t_81f7973a8d = t_60dd1e0729 + t_afd7bf7b59;
+    let t_6f59d3d7e4 = dxi1 * t_81f7973a8d;
+    let t_9235fdbe0c = a7 * pre.k_654a1270e3 * t_e3e5e22e2c;
+    let t_3615f14b64 = pre.k_4f9a4e3898 * t_0f3c1d66cc * xi8;
+    let t_65541b04fd = pre.k_ae34c39f52 * t_28e37b45cc * xi4;
+    let t_6a8a1cd0e8 = pre.k_9795238b7d * t_528be931e9 * xi7;
+    let t_f4f79ade69 = pre.k_95d825ad17 * t_72f1a8122e * xi3;
+    let t_d6e575346c = t_3615f14b64 + t_65541b04fd + t_6a8a1cd0e8 + t_f4f79ade69;
+    let t_a4bdd8785d = a2 * t_d6e575346c;
+    let t_3a48bfe85c = pre.k_5bb3652f85 * xi2;
+    let t_628752abbe = pre.k_c7ed4649d0 * t_609dea5a76;
+    let t_8017f65494 = t_3a48bfe85c + t_628752abbe;
+    let t_c4807a7fab = a1 * t_8017f65494;
+    let t_cae8832756 = a8 * pre.k_3ad6ead071 * t_b69f240dac;
+    let t_defe8c6c28 = a6 * pre.k_c1515fbe4a * t_9aa300e6b8;
+    let t_f7e67335fc = a2 * pre.k_f4f0be83fe * t_c212af0e96 * xi6;
+    let t_fc78a816dd = t_11c4fb7d2d + t_169cac0b39 + t_283b0052c8 + t_319985a0c7
+        + t_437685afda + t_5e29241273 + t_6f59d3d7e4 + t_9235fdbe0c + t_a4bdd8785d
+        + t_c4807a7fab + t_cae8832756 + t_defe8c6c28 + t_f7e67335fc;
+    let t_7812d561ba = rocket_beyond_section2 * t_fc78a816dd;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_0f01773236 = pre.k_73c6506d0c * t_fc78a816dd * xi2;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_fb7ec13f48 = pre.k_d930276bbf * xi8;
+    let t_ed628a2457 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6 + t_fb7ec13f48;
+    let t_65222dad03 = t_4169bae1ff * t_ed628a2457;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_a073a96c60 = a8 * pre.k_b632462e5c;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_9755623fcc = t_65222dad03 + t_6b60adccd7 + t_a073a96c60 + t_e0038cfa6a
+        + t_e8b0681467;
+    let t_3498ddad43 = pre.k_387f2f47f0 * t_9755623fcc;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_4f3d02893e = pre.k_315a9c55ff * xi8;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_ecd7a7bfce = t_2b705712d7 + t_4f3d02893e + t_8a272b15c6 + t_9593e77656
+        + t_a3b71ec1ec + t_f016c72b94;
+    let t_0d7170ae6f = t_4169bae1ff * t_ecd7a7bfce;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_c1294347e5 = a8 * pre.k_1c7975f7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_471bc689ff = t_00ef604a60 + t_0d7170ae6f + t_63d26a1b4b + t_94ce39da06
+        + t_c1294347e5 + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_368577ba9e = pre.k_387f2847f0 * t_471bc689ff;
+    let t_4821dd6770 = pre.k_387f2d47f0 * t_43aec0b5e3;
+    let t_5e3771a77d = pre.k_387f2c47f0 * t_17a5d28cd9;
+    let t_6eb7a532b8 = pre.k_387f2b47f0 * t_f56211ca3b;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_acfe59e783 = a8 * pre.k_9b188e2804;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_eb318aab4c = pre.k_bb8118aa1f * xi8;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_e16a008a19 = t_abe8de9d44 + t_eb318aab4c + t_f3a19917e1;
+    let t_e6c637eda6 = t_4169bae1ff * t_e16a008a19;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_d653830898 = t_5893e442d5 + t_acfe59e783 + t_e6c637eda6 + t_fe1a0574a8;
+    let t_8b686e9814 = pre.k_387f2e47f0 * t_d653830898;
+    let t_adf54a0b3a = pre.k_387f2a47f0 * t_489e80f645;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_310ab2e06e = pre.k_8cd9ddb12b * xi8;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_ed114650e0 = t_14a8840ba8 + t_310ab2e06e + t_3c73273c12 + t_6cb3af5ddc
+        + t_8ee0b2163b + t_bccb9a85b6;
+    let t_4cfd76f4b2 = t_4169bae1ff * t_ed114650e0;
+    let t_8766297f24 = a8 * pre.k_7cdf65fe56;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_3c7a575507 = t_26235bb835 + t_3c2d325a17 + t_4cfd76f4b2 + t_8766297f24
+        + t_9e40e933eb + t_c80b1196be + t_db95bcf70f - a1;
+    let t_b8cdc4fed3 = pre.k_387f2947f0 * t_3c7a575507;
+    let t_0c3db194aa = t_0f01773236 + t_1f552d6cb7 + t_3498ddad43 + t_368577ba9e
+        + t_4821dd6770 + t_5e3771a77d + t_6eb7a532b8 + t_8b686e9814 + t_adf54a0b3a
+        + t_b8cdc4fed3;
+    let t_ad88f53398 = pre.k_dd139a4452 * t_0c3db194aa;
+    let t_c3f9d580dd = pre.k_29b82f8757 * t_471bc689ff;
+    let t_d00ab5c266 = pre.k_29b8328757 * t_9755623fcc;
+    let t_f70dd72726 = pre.k_29b8318757 * t_d653830898;
+    let t_ff22fc2fd7 = pre.k_29b8308757 * t_3c7a575507;
+    let t_caf3eeeacf = t_1888307ed1 + t_246d50b449 + t_4879c195fc + t_56cae87782
+        + t_7812d561ba + t_8c19c4b402 + t_ad88f53398 + t_c3f9d580dd + t_d00ab5c266
+        + t_f70dd72726 + t_ff22fc2fd7;
+    let t_09dc4d5114 = pre.k_21bc66bd13 * t_3c7a575507;
+    let t_2ca1e929b4 = pre.k_21bc62bd13 * t_43aec0b5e3;
+    let t_342f5c3389 = pre.k_567814bc49 * t_0c3db194aa;
+    let t_3f2e2a6b56 = rocket_beyond_section3 * t_fc78a816dd;
+    let t_4b7f2d82a7 = pre.k_21bc63bd13 * t_17a5d28cd9;
+    let t_692a3afa24 = pre.k_21bc67bd13 * t_471bc689ff;
+    let t_920c9e68c7 = pre.k_21bc68bd13 * t_f56211ca3b;
+    let t_a82b12f3c6 = pre.k_21bc65bd13 * t_d653830898;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_e994ec4aa7 = pre.k_21bc69bd13 * t_489e80f645;
+    let t_ebcee0dfd8 = pre.k_21bc64bd13 * t_9755623fcc;
+    let t_faa2216d1b = t_09dc4d5114 + t_2ca1e929b4 + t_342f5c3389 + t_3f2e2a6b56
+        + t_4b7f2d82a7 + t_692a3afa24 + t_920c9e68c7 + t_a82b12f3c6 + t_b04b4a186c
+        + t_e994ec4aa7 + t_ebcee0dfd8;
+    let t_0f2f3d48cb = pre.k_2d08e5a95f * t_471bc689ff;
+    let t_3ce17e931b = pre.k_2d08e3a95f * t_d653830898;
+    let t_a74c9e01a1 = pre.k_2d08e2a95f * t_43aec0b5e3;
+    let t_b73a0d5f13 = pre.k_2d08e7a95f * t_489e80f645;
+    let t_b83832dd9e = rocket_beyond_section4 * t_fc78a816dd;
+    let t_be3bf0726f = pre.k_2d08e1a95f * t_17a5d28cd9;
+    let t_c443dfdddb = pre.k_e9c75a9403 * t_0c3db194aa;
+    let t_e081c0a5ea = pre.k_2d08e8a95f * t_f56211ca3b;
+    let t_e6e7d430d4 = pre.k_2d08e4a95f * t_9755623fcc;
+    let t_f337f1df02 = pre.k_2d08e6a95f * t_3c7a575507;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_f829c97e6e = t_0f2f3d48cb + t_3ce17e931b + t_a74c9e01a1 + t_b73a0d5f13
+        + t_b83832dd9e + t_be3bf0726f + t_c443dfdddb + t_e081c0a5ea + t_e6e7d430d4
+        + t_f337f1df02 + t_f59567082c;
+    let t_370e02cbe6 = pre.k_30108b91b0 * t_17a5d28cd9;
+    let t_5f5da91599 = pre.k_30108d91b0 * t_489e80f645;
+    let t_9bd4529361 = pre.k_30108991b0 * t_d653830898;
+    let t_9f847e70d9 = rocket_beyond_section5 * t_fc78a816dd;
+    let t_a3344e3ba8 = pre.k_30108e91b0 * t_3c7a575507;
+    let t_ad89bf98f8 = pre.k_30108a91b0 * t_43aec0b5e3;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_c849fe9a22 = pre.k_30108f91b0 * t_471bc689ff;
+    let t_d1621c13fc = pre.k_30108c91b0 * t_f56211ca3b;
+    let t_f70d3f5e98 = pre.k_30108891b0 * t_9755623fcc;
+    let t_f96ce2d138 = pre.k_646d70aa1b * t_0c3db194aa;
+    let t_d0b51ac6bd = t_370e02cbe6 + t_5f5da91599 + t_9bd4529361 + t_9f847e70d9
+        + t_a3344e3ba8 + t_ad89bf98f8 + t_bea3443203 + t_c849fe9a22 + t_d1621c13fc
+        + t_f70d3f5e98 + t_f96ce2d138;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_4e0467bc7c = pre.k_7f0583be43 * t_d653830898;
+    let t_7c0f3f1ac7 = rocket_beyond_section6 * t_fc78a816dd;
+    let t_86597e2335 = pre.k_7f0584be43 * t_9755623fcc;
+    let t_867389d7e3 = pre.k_7f0588be43 * t_f56211ca3b;
+    let t_876dcc34f2 = pre.k_7f0586be43 * t_43aec0b5e3;
+    let t_b39ffc887f = pre.k_7f0585be43 * t_17a5d28cd9;
+    let t_d49ab4f19c = pre.k_7f058abe43 * t_3c7a575507;
+    let t_dd2c7ede99 = pre.k_7f0587be43 * t_489e80f645;
+    let t_df669d3769 = pre.k_efbef55e34 * t_0c3db194aa;
+    let t_e563e180e9 = pre.k_7f0589be43 * t_471bc689ff;
+    let t_c22ba34b15 = t_1c07497c71 + t_4e0467bc7c + t_7c0f3f1ac7 + t_86597e2335
+        + t_867389d7e3 + t_876dcc34f2 + t_b39ffc887f + t_d49ab4f19c + t_dd2c7ede99
+        + t_df669d3769 + t_e563e180e9;
+    let t_0063082b36 = pre.k_9cb14a0c50 * t_17a5d28cd9;
+    let t_57da008057 = pre.k_9cb1490c50 * t_43aec0b5e3;
+    let t_645ce3519f = pre.k_9cb14c0c50 * t_d653830898;
+    let t_78b4ec63de = pre.k_9cb1460c50 * t_471bc689ff;
+    let t_82be963491 = rocket_beyond_section7 * t_fc78a816dd;
+    let t_a751108001 = pre.k_304b1c60f8 * t_0c3db194aa;
+    let t_be930b98a6 = pre.k_9cb1480c50 * t_489e80f645;
+    let t_bfe08a64aa = pre.k_9cb1470c50 * t_f56211ca3b;
+    let t_c1bebb2f73 = pre.k_9cb14b0c50 * t_9755623fcc;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_f58a80474b = pre.k_9cb1450c50 * t_3c7a575507;
+    let t_f9a8f30184 = t_0063082b36 + t_57da008057 + t_645ce3519f + t_78b4ec63de
+        + t_82be963491 + t_a751108001 + t_be930b98a6 + t_bfe08a64aa + t_c1bebb2f73
+        + t_eb22f9e3cc + t_f58a80474b;
+    let t_4015291f74 = pre.k_3bd0f1cdfa * t_17a5d28cd9;
+    let t_476bd15dab = pre.k_3bd0edcdfa * t_471bc689ff;
+    let t_5e5447c8d3 = pre.k_3bd0f4cdfa * t_9755623fcc;
+    let t_69af6dd0b0 = pre.k_3bd0f2cdfa * t_43aec0b5e3;
+    let t_794843e291 = pre.k_3bd0efcdfa * t_489e80f645;
+    let t_a9b8ac955a = pre.k_3bd0eecdfa * t_3c7a575507;
+    let t_bec36bb76e = pre.k_3bd0f0cdfa * t_f56211ca3b;
+    let t_c8d6bf6d8a = rocket_beyond_section8 * t_fc78a816dd;
+    let t_ccf0540ba3 = pre.k_fad868eec4 * t_0c3db194aa;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_ff7cae89d4 = pre.k_3bd0f3cdfa * t_d653830898;
+    let t_7b4cef64ac = t_4015291f74 + t_476bd15dab + t_5e5447c8d3 + t_69af6dd0b0
+        + t_794843e291 + t_a9b8ac955a + t_bec36bb76e + t_c8d6bf6d8a + t_ccf0540ba3
+        + t_efa9da9cb8 + t_ff7cae89d4;
+    let t_1765526c6a = pre.k_80e3d6947b * t_471bc689ff;
+    let t_28ef6eacd6 = pre.k_80e3da947b * t_17a5d28cd9;
+    let t_332238d0e4 = pre.k_80e3d7947b * t_9755623fcc;
+    let t_37002d928c = rocket_beyond_section9 * t_fc78a816dd;
+    let t_5330d54937 = pre.k_80e3d5947b * t_3c7a575507;
+    let t_600f3a7f2b = pre.k_071d26af11 * t_0c3db194aa;
+    let t_9f1c85959a = pre.k_80e3d9947b * t_43aec0b5e3;
+    let t_b0b04ce7c1 = pre.k_80e3d3947b * t_f56211ca3b;
+    let t_b8f0223bab = pre.k_80e3d8947b * t_d653830898;
+    let t_bdcfb6beb6 = pre.k_80e3d4947b * t_489e80f645;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_3b9d805f53 = t_1765526c6a + t_28ef6eacd6 + t_332238d0e4 + t_37002d928c
+        + t_5330d54937 + t_600f3a7f2b + t_9f1c85959a + t_b0b04ce7c1 + t_b8f0223bab
+        + t_bdcfb6beb6 + t_eaa04b71f7;
+    let t_2747f4f8b6 = pre.k_8b84c0cba2 * t_489e80f645;
+    let t_3fa31b5d18 = pre.k_8b84c2cba2 * t_471bc689ff;
+    let t_5b6bfd2c10 = pre.k_8b84c6cba2 * t_17a5d28cd9;
+    let t_5fb9ffde53 = pre.k_8b84c3cba2 * t_3c7a575507;
+    let t_702facab63 = pre.k_8b84c5cba2 * t_9755623fcc;
+    let t_7ee82a38b1 = rocket_beyond_section10 * t_fc78a816dd;
+    let t_88dad9f7c7 = pre.k_8b84c7cba2 * t_43aec0b5e3;
+    let t_968f5c76bf = pre.k_8b84c4cba2 * t_d653830898;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_c2b1f0dcaf = pre.k_3af5f233bc * t_0c3db194aa;
+    let t_ff4e3023af = pre.k_8b84c1cba2 * t_f56211ca3b;
+    let t_cfc430050b = t_2747f4f8b6 + t_3fa31b5d18 + t_5b6bfd2c10 + t_5fb9ffde53
+        + t_702facab63 + t_7ee82a38b1 + t_88dad9f7c7 + t_968f5c76bf + t_c26996497b
+        + t_c2b1f0dcaf + t_ff4e3023af;
+    let t_31582eece0 = pre.k_20678b572f * t_3c7a575507;
+    let t_3edbce431a = pre.k_206786572f * t_17a5d28cd9;
+    let t_5546d86620 = pre.k_206784572f * t_d653830898;
+    let t_5ba6ca26f8 = pre.k_206789572f * t_f56211ca3b;
+    let t_5d2ab60817 = pre.k_206788572f * t_489e80f645;
+    let t_72ac152539 = pre.k_206787572f * t_43aec0b5e3;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_a91ebdb225 = rocket_beyond_section0 * t_fc78a816dd;
+    let t_df5e79d836 = pre.k_206785572f * t_9755623fcc;
+    let t_f9e705ed01 = pre.k_20678a572f * t_471bc689ff;
+    let t_6f7c73a2f0 = t_31582eece0 + t_3edbce431a + t_5546d86620 + t_5ba6ca26f8
+        + t_5d2ab60817 + t_72ac152539 + t_83bdd4b2e0 + t_a91ebdb225 + t_df5e79d836
+        + t_f9e705ed01;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_3bcc647e67 = pre.k_067e574526 * t_f56211ca3b;
+    let t_5de2f74d0f = pre.k_067e564526 * t_17a5d28cd9;
+    let t_a31e28a6c1 = pre.k_067e534526 * t_9755623fcc;
+    let t_c03801beb9 = pre.k_067e554526 * t_43aec0b5e3;
+    let t_c152fafa9f = pre.k_067e584526 * t_489e80f645;
+    let t_cdc9216448 = pre.k_067e5a4526 * t_471bc689ff;
+    let t_eb98fd85a0 = pre.k_067e544526 * t_d653830898;
+    let t_eeb20af393 = pre.k_067e594526 * t_3c7a575507;
+    let t_3e801cd13b = t_1a590108d9 + t_3bcc647e67 + t_5de2f74d0f + t_a31e28a6c1
+        + t_a91ebdb225 + t_c03801beb9 + t_c152fafa9f + t_cdc9216448 + t_eb98fd85a0
+        + t_eeb20af393;
+    let t_1d70a90235 = pre.k_b11af07593 * t_471bc689ff;
+    let t_3b5611be00 = pre.k_b11af47593 * t_17a5d28cd9;
+    let t_3bc2e815b0 = pre.k_b11af17593 * t_3c7a575507;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_74bc51e429 = pre.k_b11af37593 * t_f56211ca3b;
+    let t_85df53e8d6 = pre.k_b11af67593 * t_d653830898;
+    let t_911b77216c = rocket_beyond_section11 * t_fc78a816dd;
+    let t_925571fd22 = pre.k_b11af57593 * t_43aec0b5e3;
+    let t_96c84b9caa = pre.k_b11af27593 * t_489e80f645;
+    let t_f11b03e320 = pre.k_b11af77593 * t_9755623fcc;
+    let t_616e02b46d = t_1d70a90235 + t_3b5611be00 + t_3bc2e815b0 + t_600aa78d03
+        + t_74bc51e429 + t_85df53e8d6 + t_911b77216c + t_925571fd22 + t_96c84b9caa
+        + t_f11b03e320;
+    let t_26caac1c28 = pre.k_bc400c74cb * t_9755623fcc;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_5747ddf6c7 = rocket_beyond_section12 * t_fc78a816dd;
+    let t_5d81bbb9cb = pre.k_bc400d74cb * t_d653830898;
+    let t_a84bdca4fe = pre.k_bc400674cb * t_3c7a575507;
+    let t_bca63450d7 = pre.k_bc400874cb * t_f56211ca3b;
+    let t_c9746a2343 = pre.k_bc400b74cb * t_17a5d28cd9;
+    let t_d127308b8b = pre.k_bc400974cb * t_489e80f645;
+    let t_dbfa006ae0 = pre.k_bc400774cb * t_471bc689ff;
+    let t_f29f241214 = pre.k_bc400a74cb * t_43aec0b5e3;
+    let t_fb826a3bd1 = t_26caac1c28 + t_3f06623390 + t_5747ddf6c7 + t_5d81bbb9cb
+        + t_a84bdca4fe + t_bca63450d7 + t_c9746a2343 + t_d127308b8b + t_dbfa006ae0
+        + t_f29f241214;
+    let t_0c7170d8ed = rocket_beyond_section13 * t_fc78a816dd;
+    let t_1361c2118b = pre.k_31dbade2c9 * t_43aec0b5e3;
+    let t_2a623744f5 = pre.k_31dbaae2c9 * t_d653830898;
+    let t_2b2ac29f59 = pre.k_31dbace2c9 * t_17a5d28cd9;
+    let t_3ad1f3f10a = pre.k_31dba8e2c9 * t_471bc689ff;
+    let t_566d9c69f3 = pre.k_31dbabe2c9 * t_9755623fcc;
+    let t_609e16530e = pre.k_31dba7e2c9 * t_f56211ca3b;
+    let t_665ed2ec38 = pre.k_31dba6e2c9 * t_489e80f645;
+    let t_b08da214dc = pre.k_31dba9e2c9 * t_3c7a575507;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_e2d94b1aee = t_0c7170d8ed + t_1361c2118b + t_2a623744f5 + t_2b2ac29f59
+        + t_3ad1f3f10a + t_566d9c69f3 + t_609e16530e + t_665ed2ec38 + t_b08da214dc
+        + t_ee4623ef49;
+    let t_0f7c69404a = pre.k_8ceaa72d24 * t_43aec0b5e3;
+    let t_1425bb198a = pre.k_8ceaa42d24 * t_471bc689ff;
+    let t_2b0aae8bdf = pre.k_8ceaa32d24 * t_3c7a575507;
+    let t_6388d3ecf6 = pre.k_8ceaa62d24 * t_d653830898;
+    let t_7854369eb4 = pre.k_8ceaa82d24 * t_17a5d28cd9;
+    let t_963976aa75 = pre.k_8ceaa22d24 * t_489e80f645;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_d1aef3a795 = pre.k_8ceaa52d24 * t_9755623fcc;
+    let t_ebda68e1d2 = pre.k_8ceaa12d24 * t_f56211ca3b;
+    let t_ee0367aaab = rocket_beyond_section14 * t_fc78a816dd;
+    let t_a4e0f9726a = t_0f7c69404a + t_1425bb198a + t_2b0aae8bdf + t_6388d3ecf6
+        + t_7854369eb4 + t_963976aa75 + t_d149808af5 + t_d1aef3a795 + t_ebda68e1d2
+        + t_ee0367aaab;
+    let t_20c05ea652 = pre.k_66df19ec04 * t_d653830898;
+    let t_21093c3202 = pre.k_66df1cec04 * t_3c7a575507;
+    let t_2a89057945 = rocket_beyond_section15 * t_fc78a816dd;
+    let t_89bf99f050 = pre.k_66df1dec04 * t_489e80f645;
+    let t_8cfb454ca1 = pre.k_66df1aec04 * t_9755623fcc;
+    let t_cee3e6f91e = pre.k_66df18ec04 * t_43aec0b5e3;
+    let t_e2c177c04c = pre.k_66df17ec04 * t_17a5d28cd9;
+    let t_fad6ade9c6 = pre.k_66df1bec04 * t_471bc689ff;
+    let t_fb9e7e1a4e = pre.k_66df1eec04 * t_f56211ca3b;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_ffb589781a = t_20c05ea652 + t_21093c3202 + t_2a89057945 + t_89bf99f050
+        + t_8cfb454ca1 + t_cee3e6f91e + t_e2c177c04c + t_fad6ade9c6 + t_fb9e7e1a4e
+        + t_fd90f1f98a;
+    let t_1bb19384bb = pre.k_5e129ad25f * t_3c7a575507;
+    let t_2040023804 = pre.k_5e1298d25f * t_9755623fcc;
+    let t_24a966f9e9 = pre.k_5e129bd25f * t_471bc689ff;
+    let t_60069f858c = pre.k_5e1296d25f * t_43aec0b5e3;
+    let t_68766d1072 = pre.k_5e129cd25f * t_f56211ca3b;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_7345a8dca4 = pre.k_5e1297d25f * t_17a5d28cd9;
+    let t_947d4c1b4c = pre.k_5e129dd25f * t_489e80f645;
+    let t_bd85b8e6f1 = pre.k_5e1299d25f * t_d653830898;
+    let t_c3b2d9b67e = rocket_beyond_section16 * t_fc78a816dd;
+    let t_2a71bafd71 = t_1bb19384bb + t_2040023804 + t_24a966f9e9 + t_60069f858c
+        + t_68766d1072 + t_68da05a600 + t_7345a8dca4 + t_947d4c1b4c + t_bd85b8e6f1
+        + t_c3b2d9b67e;
+    let t_0b3d0a6078 = rocket_beyond_section17 * t_fc78a816dd;
+    let t_397fe2c4c4 = pre.k_2e0dd62ebe * t_d653830898;
+    let t_4878e820f2 = pre.k_2e0ddd2ebe * t_3c7a575507;
+    let t_64d46a016a = pre.k_2e0dd82ebe * t_17a5d28cd9;
+    let t_65643ffeab = pre.k_2e0dd72ebe * t_9755623fcc;
+    let t_6fb45b2c85 = pre.k_2e0ddc2ebe * t_471bc689ff;
+    let t_7d831eb283 = pre.k_2e0ddb2ebe * t_f56211ca3b;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9208493146 = pre.k_2e0dda2ebe * t_489e80f645;
+    let t_b4615e2d32 = pre.k_2e0dd92ebe * t_43aec0b5e3;
+    let t_e1bf7a5098 = t_0b3d0a6078 + t_397fe2c4c4 + t_4878e820f2 + t_64d46a016a
+        + t_65643ffeab + t_6fb45b2c85 + t_7d831eb283 + t_8c43b5b327 + t_9208493146
+        + t_b4615e2d32;
+    let t_02eb0ea609 = pre.k_995865fa53 * t_43aec0b5e3;
+    let t_0725ea5838 = pre.k_995868fa53 * t_489e80f645;
+    let t_0fb34e7ce9 = rocket_beyond_section18 * t_fc78a816dd;
+    let t_4282c393e4 = pre.k_995867fa53 * t_f56211ca3b;
+    let t_746f544303 = pre.k_995863fa53 * t_9755623fcc;
+    let t_79d5fd8cab = pre.k_995864fa53 * t_d653830898;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_93b2616758 = pre.k_99586afa53 * t_471bc689ff;
+    let t_ada4596dd9 = pre.k_995866fa53 * t_17a5d28cd9;
+    let t_cb7ed2056d = pre.k_995869fa53 * t_3c7a575507;
+    let t_b01eb563ea = t_02eb0ea609 + t_0725ea5838 + t_0fb34e7ce9 + t_4282c393e4
+        + t_746f544303 + t_79d5fd8cab + t_8672c961c5 + t_93b2616758 + t_ada4596dd9
+        + t_cb7ed2056d;
+    let t_1178665244 = pre.k_c26cb43397 * t_489e80f645;
+    let t_2000b34f54 = pre.k_c26cb53397 * t_3c7a575507;
+    let t_4c7c5eb2c1 = pre.k_c26cb33397 * t_f56211ca3b;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_72c86ceff3 = pre.k_c26cb83397 * t_d653830898;
+    let t_8baec5faa5 = pre.k_c26cba3397 * t_17a5d28cd9;
+    let t_97be306bfa = pre.k_c26cb93397 * t_43aec0b5e3;
+    let t_9e0fd08c8f = pre.k_c26cb63397 * t_471bc689ff;
+    let t_c6b5312cc5 = pre.k_c26cb73397 * t_9755623fcc;
+    let t_cf016b4a76 = rocket_beyond_section19 * t_fc78a816dd;
+    let t_2e0258bfba = t_1178665244 + t_2000b34f54 + t_4c7c5eb2c1 + t_6dadb4d6f2
+        + t_72c86ceff3 + t_8baec5faa5 + t_97be306bfa + t_9e0fd08c8f + t_c6b5312cc5
+        + t_cf016b4a76;
     [
-        t_227cbb115a,
-        t_e80068ab55,
-        t_98e4db781a,
-        t_df31d47b7a,
-        t_6857863712,
-        t_9b854847af,
-        t_08f4f2087f,
-        t_efad23b7b0,
-        t_8c392abcdd,
-        t_1337b8eeec,
-        t_e036d341b8,
-        t_6db1ca4588,
-        t_53fcb46017,
-        t_3dbd4745b6,
-        t_f81c0e7a82,
-        t_cbae3b715b,
-        t_8351cef01c,
-        t_c64a228892,
-        t_fe44163b90,
-        t_791b03ff32,
-        t_de27014e02,
-        t_a50747a35b,
+        T::c(0.0),
+        t_caf3eeeacf,
+        t_faa2216d1b,
+        t_f829c97e6e,
+        t_d0b51ac6bd,
+        t_c22ba34b15,
+        t_f9a8f30184,
+        t_7b4cef64ac,
+        t_3b9d805f53,
+        t_cfc430050b,
+        t_6f7c73a2f0,
+        t_3e801cd13b,
+        t_616e02b46d,
+        t_fb826a3bd1,
+        t_e2d94b1aee,
+        t_a4e0f9726a,
+        t_ffb589781a,
+        t_2a71bafd71,
+        t_e1bf7a5098,
+        t_b01eb563ea,
+        t_2e0258bfba,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -60065,7 +61026,7 @@ pub fn jacobians<T: Real>(
 ///- `34`: dr[8]/dcontact_a
 ///- `35`: dr[8]/dcontact_d
 ///
-///Total ops: 655 per call (704 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
+///Total ops: 655 per call (703 hoisted to `Prepared::new`; 1105 in the expression trees before elimination).
 pub fn input_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -60957,7 +61918,7 @@ pub fn input_jacobian<T: Real>(
 ///- `268`: dr[8]/dramp_damping
 ///- `269`: dr[8]/driding_mass
 ///
-///Total ops: 13823 per call (4567 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
+///Total ops: 13823 per call (4562 hoisted to `Prepared::new`; 91330 in the expression trees before elimination).
 pub fn parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -71751,7 +72712,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `214`: d(d/dt rocket_z)/ddxi7
 ///- `215`: d(d/dt rocket_z)/ddxi8
 ///
-///Total ops: 246 per call (121 hoisted to `Prepared::new`; 1609 in the expression trees before elimination).
+///Total ops: 246 per call (120 hoisted to `Prepared::new`; 1609 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -72587,7 +73548,7 @@ pub fn output_jacobian<T: Real>(
 ///- `358`: d(d/dt rocket_z)/dramp_damping
 ///- `359`: d(d/dt rocket_z)/driding_mass
 ///
-///Total ops: 480 per call (215 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
+///Total ops: 480 per call (217 hoisted to `Prepared::new`; 1699 in the expression trees before elimination).
 pub fn output_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -73445,158 +74406,32 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `51`: d(girder_force)/ddxi6
 ///- `52`: d(girder_force)/ddxi7
 ///- `53`: d(girder_force)/ddxi8
-///- `54`: d(ramp_bending_moment_at_support)/dxi0
-///- `55`: d(ramp_bending_moment_at_support)/dxi1
-///- `56`: d(ramp_bending_moment_at_support)/dxi2
-///- `57`: d(ramp_bending_moment_at_support)/dxi3
-///- `58`: d(ramp_bending_moment_at_support)/dxi4
-///- `59`: d(ramp_bending_moment_at_support)/dxi5
-///- `60`: d(ramp_bending_moment_at_support)/dxi6
-///- `61`: d(ramp_bending_moment_at_support)/dxi7
-///- `62`: d(ramp_bending_moment_at_support)/dxi8
-///- `63`: d(ramp_bending_moment_at_support)/ddxi0
-///- `64`: d(ramp_bending_moment_at_support)/ddxi1
-///- `65`: d(ramp_bending_moment_at_support)/ddxi2
-///- `66`: d(ramp_bending_moment_at_support)/ddxi3
-///- `67`: d(ramp_bending_moment_at_support)/ddxi4
-///- `68`: d(ramp_bending_moment_at_support)/ddxi5
-///- `69`: d(ramp_bending_moment_at_support)/ddxi6
-///- `70`: d(ramp_bending_moment_at_support)/ddxi7
-///- `71`: d(ramp_bending_moment_at_support)/ddxi8
-///- `72`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `73`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `74`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `75`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `76`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `77`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `78`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `79`: d(ramp_bending_moment_at_pivot)/dxi7
-///- `80`: d(ramp_bending_moment_at_pivot)/dxi8
-///- `81`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `82`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `83`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `84`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `85`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `86`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `87`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `88`: d(ramp_bending_moment_at_pivot)/ddxi7
-///- `89`: d(ramp_bending_moment_at_pivot)/ddxi8
-///- `90`: d(ramp_bending_stress_at_support)/dxi0
-///- `91`: d(ramp_bending_stress_at_support)/dxi1
-///- `92`: d(ramp_bending_stress_at_support)/dxi2
-///- `93`: d(ramp_bending_stress_at_support)/dxi3
-///- `94`: d(ramp_bending_stress_at_support)/dxi4
-///- `95`: d(ramp_bending_stress_at_support)/dxi5
-///- `96`: d(ramp_bending_stress_at_support)/dxi6
-///- `97`: d(ramp_bending_stress_at_support)/dxi7
-///- `98`: d(ramp_bending_stress_at_support)/dxi8
-///- `99`: d(ramp_bending_stress_at_support)/ddxi0
-///- `100`: d(ramp_bending_stress_at_support)/ddxi1
-///- `101`: d(ramp_bending_stress_at_support)/ddxi2
-///- `102`: d(ramp_bending_stress_at_support)/ddxi3
-///- `103`: d(ramp_bending_stress_at_support)/ddxi4
-///- `104`: d(ramp_bending_stress_at_support)/ddxi5
-///- `105`: d(ramp_bending_stress_at_support)/ddxi6
-///- `106`: d(ramp_bending_stress_at_support)/ddxi7
-///- `107`: d(ramp_bending_stress_at_support)/ddxi8
-///- `108`: d(ramp_bending_strain_at_support)/dxi0
-///- `109`: d(ramp_bending_strain_at_support)/dxi1
-///- `110`: d(ramp_bending_strain_at_support)/dxi2
-///- `111`: d(ramp_bending_strain_at_support)/dxi3
-///- `112`: d(ramp_bending_strain_at_support)/dxi4
-///- `113`: d(ramp_bending_strain_at_support)/dxi5
-///- `114`: d(ramp_bending_strain_at_support)/dxi6
-///- `115`: d(ramp_bending_strain_at_support)/dxi7
-///- `116`: d(ramp_bending_strain_at_support)/dxi8
-///- `117`: d(ramp_bending_strain_at_support)/ddxi0
-///- `118`: d(ramp_bending_strain_at_support)/ddxi1
-///- `119`: d(ramp_bending_strain_at_support)/ddxi2
-///- `120`: d(ramp_bending_strain_at_support)/ddxi3
-///- `121`: d(ramp_bending_strain_at_support)/ddxi4
-///- `122`: d(ramp_bending_strain_at_support)/ddxi5
-///- `123`: d(ramp_bending_strain_at_support)/ddxi6
-///- `124`: d(ramp_bending_strain_at_support)/ddxi7
-///- `125`: d(ramp_bending_strain_at_support)/ddxi8
-///- `126`: d(ramp_shear_force_at_pivot)/dxi0
-///- `127`: d(ramp_shear_force_at_pivot)/dxi1
-///- `128`: d(ramp_shear_force_at_pivot)/dxi2
-///- `129`: d(ramp_shear_force_at_pivot)/dxi3
-///- `130`: d(ramp_shear_force_at_pivot)/dxi4
-///- `131`: d(ramp_shear_force_at_pivot)/dxi5
-///- `132`: d(ramp_shear_force_at_pivot)/dxi6
-///- `133`: d(ramp_shear_force_at_pivot)/dxi7
-///- `134`: d(ramp_shear_force_at_pivot)/dxi8
-///- `135`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `136`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `137`: d(ramp_shear_force_at_pivot)/ddxi2
-///- `138`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `139`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `140`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `141`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `142`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `143`: d(ramp_shear_force_at_pivot)/ddxi8
-///- `144`: d(ramp_shear_force_below_support)/dxi0
-///- `145`: d(ramp_shear_force_below_support)/dxi1
-///- `146`: d(ramp_shear_force_below_support)/dxi2
-///- `147`: d(ramp_shear_force_below_support)/dxi3
-///- `148`: d(ramp_shear_force_below_support)/dxi4
-///- `149`: d(ramp_shear_force_below_support)/dxi5
-///- `150`: d(ramp_shear_force_below_support)/dxi6
-///- `151`: d(ramp_shear_force_below_support)/dxi7
-///- `152`: d(ramp_shear_force_below_support)/dxi8
-///- `153`: d(ramp_shear_force_below_support)/ddxi0
-///- `154`: d(ramp_shear_force_below_support)/ddxi1
-///- `155`: d(ramp_shear_force_below_support)/ddxi2
-///- `156`: d(ramp_shear_force_below_support)/ddxi3
-///- `157`: d(ramp_shear_force_below_support)/ddxi4
-///- `158`: d(ramp_shear_force_below_support)/ddxi5
-///- `159`: d(ramp_shear_force_below_support)/ddxi6
-///- `160`: d(ramp_shear_force_below_support)/ddxi7
-///- `161`: d(ramp_shear_force_below_support)/ddxi8
-///- `162`: d(ramp_shear_force_above_support)/dxi0
-///- `163`: d(ramp_shear_force_above_support)/dxi1
-///- `164`: d(ramp_shear_force_above_support)/dxi2
-///- `165`: d(ramp_shear_force_above_support)/dxi3
-///- `166`: d(ramp_shear_force_above_support)/dxi4
-///- `167`: d(ramp_shear_force_above_support)/dxi5
-///- `168`: d(ramp_shear_force_above_support)/dxi6
-///- `169`: d(ramp_shear_force_above_support)/dxi7
-///- `170`: d(ramp_shear_force_above_support)/dxi8
-///- `171`: d(ramp_shear_force_above_support)/ddxi0
-///- `172`: d(ramp_shear_force_above_support)/ddxi1
-///- `173`: d(ramp_shear_force_above_support)/ddxi2
-///- `174`: d(ramp_shear_force_above_support)/ddxi3
-///- `175`: d(ramp_shear_force_above_support)/ddxi4
-///- `176`: d(ramp_shear_force_above_support)/ddxi5
-///- `177`: d(ramp_shear_force_above_support)/ddxi6
-///- `178`: d(ramp_shear_force_above_support)/ddxi7
-///- `179`: d(ramp_shear_force_above_support)/ddxi8
-///- `180`: d(ramp_shear_jump_at_support)/dxi0
-///- `181`: d(ramp_shear_jump_at_support)/dxi1
-///- `182`: d(ramp_shear_jump_at_support)/dxi2
-///- `183`: d(ramp_shear_jump_at_support)/dxi3
-///- `184`: d(ramp_shear_jump_at_support)/dxi4
-///- `185`: d(ramp_shear_jump_at_support)/dxi5
-///- `186`: d(ramp_shear_jump_at_support)/dxi6
-///- `187`: d(ramp_shear_jump_at_support)/dxi7
-///- `188`: d(ramp_shear_jump_at_support)/dxi8
-///- `189`: d(ramp_shear_jump_at_support)/ddxi0
-///- `190`: d(ramp_shear_jump_at_support)/ddxi1
-///- `191`: d(ramp_shear_jump_at_support)/ddxi2
-///- `192`: d(ramp_shear_jump_at_support)/ddxi3
-///- `193`: d(ramp_shear_jump_at_support)/ddxi4
-///- `194`: d(ramp_shear_jump_at_support)/ddxi5
-///- `195`: d(ramp_shear_jump_at_support)/ddxi6
-///- `196`: d(ramp_shear_jump_at_support)/ddxi7
-///- `197`: d(ramp_shear_jump_at_support)/ddxi8
+///- `54`: d(ramp_bending_strain_at_support)/dxi0
+///- `55`: d(ramp_bending_strain_at_support)/dxi1
+///- `56`: d(ramp_bending_strain_at_support)/dxi2
+///- `57`: d(ramp_bending_strain_at_support)/dxi3
+///- `58`: d(ramp_bending_strain_at_support)/dxi4
+///- `59`: d(ramp_bending_strain_at_support)/dxi5
+///- `60`: d(ramp_bending_strain_at_support)/dxi6
+///- `61`: d(ramp_bending_strain_at_support)/dxi7
+///- `62`: d(ramp_bending_strain_at_support)/dxi8
+///- `63`: d(ramp_bending_strain_at_support)/ddxi0
+///- `64`: d(ramp_bending_strain_at_support)/ddxi1
+///- `65`: d(ramp_bending_strain_at_support)/ddxi2
+///- `66`: d(ramp_bending_strain_at_support)/ddxi3
+///- `67`: d(ramp_bending_strain_at_support)/ddxi4
+///- `68`: d(ramp_bending_strain_at_support)/ddxi5
+///- `69`: d(ramp_bending_strain_at_support)/ddxi6
+///- `70`: d(ramp_bending_strain_at_support)/ddxi7
+///- `71`: d(ramp_bending_strain_at_support)/ddxi8
 ///
-///Total ops: 8 per call (204 hoisted to `Prepared::new`; 594 in the expression trees before elimination).
+///Total ops: 8 per call (73 hoisted to `Prepared::new`; 134 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 198] {
+) -> [T; 72] {
     let contact_a = u[2];
     let contact_d = u[3];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -73665,138 +74500,12 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        pre.k_3f8d3f1cc2,
-        pre.k_bd83dc1c79,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        pre.k_d9e22412c2,
-        pre.k_37e44b12f7,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        pre.k_0c0afa3ed2,
-        pre.k_16b9273ed9,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
         pre.k_2a617dfdb6,
         pre.k_886324fdeb,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        pre.k_f9e0f46264,
-        pre.k_048ea1626b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        pre.k_ec72a3a865,
-        pre.k_9d1bbea837,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        pre.k_f2bb614b2d,
-        pre.k_a3647c4b00,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -73901,254 +74610,44 @@ pub fn observed_jacobian<T: Real>(
 ///- `87`: d(girder_force)/dgirder_damping
 ///- `88`: d(girder_force)/dramp_damping
 ///- `89`: d(girder_force)/driding_mass
-///- `90`: d(ramp_bending_moment_at_support)/dgravity
-///- `91`: d(ramp_bending_moment_at_support)/dchassis_mass
-///- `92`: d(ramp_bending_moment_at_support)/dstabilizer_mass
-///- `93`: d(ramp_bending_moment_at_support)/dturret_mass
-///- `94`: d(ramp_bending_moment_at_support)/dcarriage_mass
-///- `95`: d(ramp_bending_moment_at_support)/dramp_mass_per_length
-///- `96`: d(ramp_bending_moment_at_support)/drocket_mass
-///- `97`: d(ramp_bending_moment_at_support)/dground_stiffness
-///- `98`: d(ramp_bending_moment_at_support)/dgirder_stiffness
-///- `99`: d(ramp_bending_moment_at_support)/dgirder_arm
-///- `100`: d(ramp_bending_moment_at_support)/dramp_modulus
-///- `101`: d(ramp_bending_moment_at_support)/dramp_area_moment
-///- `102`: d(ramp_bending_moment_at_support)/dramp_section_modulus
-///- `103`: d(ramp_bending_moment_at_support)/dfriction
-///- `104`: d(ramp_bending_moment_at_support)/delevation_deg
-///- `105`: d(ramp_bending_moment_at_support)/dpivot_x
-///- `106`: d(ramp_bending_moment_at_support)/dpivot_z
-///- `107`: d(ramp_bending_moment_at_support)/dturret_x
-///- `108`: d(ramp_bending_moment_at_support)/dturret_z
-///- `109`: d(ramp_bending_moment_at_support)/dcarriage_z
-///- `110`: d(ramp_bending_moment_at_support)/dsupport_a
-///- `111`: d(ramp_bending_moment_at_support)/dsupport_d
-///- `112`: d(ramp_bending_moment_at_support)/dcm_height
-///- `113`: d(ramp_bending_moment_at_support)/dramp_support
-///- `114`: d(ramp_bending_moment_at_support)/dramp_length
-///- `115`: d(ramp_bending_moment_at_support)/dchassis_pitch_inertia
-///- `116`: d(ramp_bending_moment_at_support)/dground_damping
-///- `117`: d(ramp_bending_moment_at_support)/dgirder_damping
-///- `118`: d(ramp_bending_moment_at_support)/dramp_damping
-///- `119`: d(ramp_bending_moment_at_support)/driding_mass
-///- `120`: d(ramp_bending_moment_at_pivot)/dgravity
-///- `121`: d(ramp_bending_moment_at_pivot)/dchassis_mass
-///- `122`: d(ramp_bending_moment_at_pivot)/dstabilizer_mass
-///- `123`: d(ramp_bending_moment_at_pivot)/dturret_mass
-///- `124`: d(ramp_bending_moment_at_pivot)/dcarriage_mass
-///- `125`: d(ramp_bending_moment_at_pivot)/dramp_mass_per_length
-///- `126`: d(ramp_bending_moment_at_pivot)/drocket_mass
-///- `127`: d(ramp_bending_moment_at_pivot)/dground_stiffness
-///- `128`: d(ramp_bending_moment_at_pivot)/dgirder_stiffness
-///- `129`: d(ramp_bending_moment_at_pivot)/dgirder_arm
-///- `130`: d(ramp_bending_moment_at_pivot)/dramp_modulus
-///- `131`: d(ramp_bending_moment_at_pivot)/dramp_area_moment
-///- `132`: d(ramp_bending_moment_at_pivot)/dramp_section_modulus
-///- `133`: d(ramp_bending_moment_at_pivot)/dfriction
-///- `134`: d(ramp_bending_moment_at_pivot)/delevation_deg
-///- `135`: d(ramp_bending_moment_at_pivot)/dpivot_x
-///- `136`: d(ramp_bending_moment_at_pivot)/dpivot_z
-///- `137`: d(ramp_bending_moment_at_pivot)/dturret_x
-///- `138`: d(ramp_bending_moment_at_pivot)/dturret_z
-///- `139`: d(ramp_bending_moment_at_pivot)/dcarriage_z
-///- `140`: d(ramp_bending_moment_at_pivot)/dsupport_a
-///- `141`: d(ramp_bending_moment_at_pivot)/dsupport_d
-///- `142`: d(ramp_bending_moment_at_pivot)/dcm_height
-///- `143`: d(ramp_bending_moment_at_pivot)/dramp_support
-///- `144`: d(ramp_bending_moment_at_pivot)/dramp_length
-///- `145`: d(ramp_bending_moment_at_pivot)/dchassis_pitch_inertia
-///- `146`: d(ramp_bending_moment_at_pivot)/dground_damping
-///- `147`: d(ramp_bending_moment_at_pivot)/dgirder_damping
-///- `148`: d(ramp_bending_moment_at_pivot)/dramp_damping
-///- `149`: d(ramp_bending_moment_at_pivot)/driding_mass
-///- `150`: d(ramp_bending_stress_at_support)/dgravity
-///- `151`: d(ramp_bending_stress_at_support)/dchassis_mass
-///- `152`: d(ramp_bending_stress_at_support)/dstabilizer_mass
-///- `153`: d(ramp_bending_stress_at_support)/dturret_mass
-///- `154`: d(ramp_bending_stress_at_support)/dcarriage_mass
-///- `155`: d(ramp_bending_stress_at_support)/dramp_mass_per_length
-///- `156`: d(ramp_bending_stress_at_support)/drocket_mass
-///- `157`: d(ramp_bending_stress_at_support)/dground_stiffness
-///- `158`: d(ramp_bending_stress_at_support)/dgirder_stiffness
-///- `159`: d(ramp_bending_stress_at_support)/dgirder_arm
-///- `160`: d(ramp_bending_stress_at_support)/dramp_modulus
-///- `161`: d(ramp_bending_stress_at_support)/dramp_area_moment
-///- `162`: d(ramp_bending_stress_at_support)/dramp_section_modulus
-///- `163`: d(ramp_bending_stress_at_support)/dfriction
-///- `164`: d(ramp_bending_stress_at_support)/delevation_deg
-///- `165`: d(ramp_bending_stress_at_support)/dpivot_x
-///- `166`: d(ramp_bending_stress_at_support)/dpivot_z
-///- `167`: d(ramp_bending_stress_at_support)/dturret_x
-///- `168`: d(ramp_bending_stress_at_support)/dturret_z
-///- `169`: d(ramp_bending_stress_at_support)/dcarriage_z
-///- `170`: d(ramp_bending_stress_at_support)/dsupport_a
-///- `171`: d(ramp_bending_stress_at_support)/dsupport_d
-///- `172`: d(ramp_bending_stress_at_support)/dcm_height
-///- `173`: d(ramp_bending_stress_at_support)/dramp_support
-///- `174`: d(ramp_bending_stress_at_support)/dramp_length
-///- `175`: d(ramp_bending_stress_at_support)/dchassis_pitch_inertia
-///- `176`: d(ramp_bending_stress_at_support)/dground_damping
-///- `177`: d(ramp_bending_stress_at_support)/dgirder_damping
-///- `178`: d(ramp_bending_stress_at_support)/dramp_damping
-///- `179`: d(ramp_bending_stress_at_support)/driding_mass
-///- `180`: d(ramp_bending_strain_at_support)/dgravity
-///- `181`: d(ramp_bending_strain_at_support)/dchassis_mass
-///- `182`: d(ramp_bending_strain_at_support)/dstabilizer_mass
-///- `183`: d(ramp_bending_strain_at_support)/dturret_mass
-///- `184`: d(ramp_bending_strain_at_support)/dcarriage_mass
-///- `185`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
-///- `186`: d(ramp_bending_strain_at_support)/drocket_mass
-///- `187`: d(ramp_bending_strain_at_support)/dground_stiffness
-///- `188`: d(ramp_bending_strain_at_support)/dgirder_stiffness
-///- `189`: d(ramp_bending_strain_at_support)/dgirder_arm
-///- `190`: d(ramp_bending_strain_at_support)/dramp_modulus
-///- `191`: d(ramp_bending_strain_at_support)/dramp_area_moment
-///- `192`: d(ramp_bending_strain_at_support)/dramp_section_modulus
-///- `193`: d(ramp_bending_strain_at_support)/dfriction
-///- `194`: d(ramp_bending_strain_at_support)/delevation_deg
-///- `195`: d(ramp_bending_strain_at_support)/dpivot_x
-///- `196`: d(ramp_bending_strain_at_support)/dpivot_z
-///- `197`: d(ramp_bending_strain_at_support)/dturret_x
-///- `198`: d(ramp_bending_strain_at_support)/dturret_z
-///- `199`: d(ramp_bending_strain_at_support)/dcarriage_z
-///- `200`: d(ramp_bending_strain_at_support)/dsupport_a
-///- `201`: d(ramp_bending_strain_at_support)/dsupport_d
-///- `202`: d(ramp_bending_strain_at_support)/dcm_height
-///- `203`: d(ramp_bending_strain_at_support)/dramp_support
-///- `204`: d(ramp_bending_strain_at_support)/dramp_length
-///- `205`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
-///- `206`: d(ramp_bending_strain_at_support)/dground_damping
-///- `207`: d(ramp_bending_strain_at_support)/dgirder_damping
-///- `208`: d(ramp_bending_strain_at_support)/dramp_damping
-///- `209`: d(ramp_bending_strain_at_support)/driding_mass
-///- `210`: d(ramp_shear_force_at_pivot)/dgravity
-///- `211`: d(ramp_shear_force_at_pivot)/dchassis_mass
-///- `212`: d(ramp_shear_force_at_pivot)/dstabilizer_mass
-///- `213`: d(ramp_shear_force_at_pivot)/dturret_mass
-///- `214`: d(ramp_shear_force_at_pivot)/dcarriage_mass
-///- `215`: d(ramp_shear_force_at_pivot)/dramp_mass_per_length
-///- `216`: d(ramp_shear_force_at_pivot)/drocket_mass
-///- `217`: d(ramp_shear_force_at_pivot)/dground_stiffness
-///- `218`: d(ramp_shear_force_at_pivot)/dgirder_stiffness
-///- `219`: d(ramp_shear_force_at_pivot)/dgirder_arm
-///- `220`: d(ramp_shear_force_at_pivot)/dramp_modulus
-///- `221`: d(ramp_shear_force_at_pivot)/dramp_area_moment
-///- `222`: d(ramp_shear_force_at_pivot)/dramp_section_modulus
-///- `223`: d(ramp_shear_force_at_pivot)/dfriction
-///- `224`: d(ramp_shear_force_at_pivot)/delevation_deg
-///- `225`: d(ramp_shear_force_at_pivot)/dpivot_x
-///- `226`: d(ramp_shear_force_at_pivot)/dpivot_z
-///- `227`: d(ramp_shear_force_at_pivot)/dturret_x
-///- `228`: d(ramp_shear_force_at_pivot)/dturret_z
-///- `229`: d(ramp_shear_force_at_pivot)/dcarriage_z
-///- `230`: d(ramp_shear_force_at_pivot)/dsupport_a
-///- `231`: d(ramp_shear_force_at_pivot)/dsupport_d
-///- `232`: d(ramp_shear_force_at_pivot)/dcm_height
-///- `233`: d(ramp_shear_force_at_pivot)/dramp_support
-///- `234`: d(ramp_shear_force_at_pivot)/dramp_length
-///- `235`: d(ramp_shear_force_at_pivot)/dchassis_pitch_inertia
-///- `236`: d(ramp_shear_force_at_pivot)/dground_damping
-///- `237`: d(ramp_shear_force_at_pivot)/dgirder_damping
-///- `238`: d(ramp_shear_force_at_pivot)/dramp_damping
-///- `239`: d(ramp_shear_force_at_pivot)/driding_mass
-///- `240`: d(ramp_shear_force_below_support)/dgravity
-///- `241`: d(ramp_shear_force_below_support)/dchassis_mass
-///- `242`: d(ramp_shear_force_below_support)/dstabilizer_mass
-///- `243`: d(ramp_shear_force_below_support)/dturret_mass
-///- `244`: d(ramp_shear_force_below_support)/dcarriage_mass
-///- `245`: d(ramp_shear_force_below_support)/dramp_mass_per_length
-///- `246`: d(ramp_shear_force_below_support)/drocket_mass
-///- `247`: d(ramp_shear_force_below_support)/dground_stiffness
-///- `248`: d(ramp_shear_force_below_support)/dgirder_stiffness
-///- `249`: d(ramp_shear_force_below_support)/dgirder_arm
-///- `250`: d(ramp_shear_force_below_support)/dramp_modulus
-///- `251`: d(ramp_shear_force_below_support)/dramp_area_moment
-///- `252`: d(ramp_shear_force_below_support)/dramp_section_modulus
-///- `253`: d(ramp_shear_force_below_support)/dfriction
-///- `254`: d(ramp_shear_force_below_support)/delevation_deg
-///- `255`: d(ramp_shear_force_below_support)/dpivot_x
-///- `256`: d(ramp_shear_force_below_support)/dpivot_z
-///- `257`: d(ramp_shear_force_below_support)/dturret_x
-///- `258`: d(ramp_shear_force_below_support)/dturret_z
-///- `259`: d(ramp_shear_force_below_support)/dcarriage_z
-///- `260`: d(ramp_shear_force_below_support)/dsupport_a
-///- `261`: d(ramp_shear_force_below_support)/dsupport_d
-///- `262`: d(ramp_shear_force_below_support)/dcm_height
-///- `263`: d(ramp_shear_force_below_support)/dramp_support
-///- `264`: d(ramp_shear_force_below_support)/dramp_length
-///- `265`: d(ramp_shear_force_below_support)/dchassis_pitch_inertia
-///- `266`: d(ramp_shear_force_below_support)/dground_damping
-///- `267`: d(ramp_shear_force_below_support)/dgirder_damping
-///- `268`: d(ramp_shear_force_below_support)/dramp_damping
-///- `269`: d(ramp_shear_force_below_support)/driding_mass
-///- `270`: d(ramp_shear_force_above_support)/dgravity
-///- `271`: d(ramp_shear_force_above_support)/dchassis_mass
-///- `272`: d(ramp_shear_force_above_support)/dstabilizer_mass
-///- `273`: d(ramp_shear_force_above_support)/dturret_mass
-///- `274`: d(ramp_shear_force_above_support)/dcarriage_mass
-///- `275`: d(ramp_shear_force_above_support)/dramp_mass_per_length
-///- `276`: d(ramp_shear_force_above_support)/drocket_mass
-///- `277`: d(ramp_shear_force_above_support)/dground_stiffness
-///- `278`: d(ramp_shear_force_above_support)/dgirder_stiffness
-///- `279`: d(ramp_shear_force_above_support)/dgirder_arm
-///- `280`: d(ramp_shear_force_above_support)/dramp_modulus
-///- `281`: d(ramp_shear_force_above_support)/dramp_area_moment
-///- `282`: d(ramp_shear_force_above_support)/dramp_section_modulus
-///- `283`: d(ramp_shear_force_above_support)/dfriction
-///- `284`: d(ramp_shear_force_above_support)/delevation_deg
-///- `285`: d(ramp_shear_force_above_support)/dpivot_x
-///- `286`: d(ramp_shear_force_above_support)/dpivot_z
-///- `287`: d(ramp_shear_force_above_support)/dturret_x
-///- `288`: d(ramp_shear_force_above_support)/dturret_z
-///- `289`: d(ramp_shear_force_above_support)/dcarriage_z
-///- `290`: d(ramp_shear_force_above_support)/dsupport_a
-///- `291`: d(ramp_shear_force_above_support)/dsupport_d
-///- `292`: d(ramp_shear_force_above_support)/dcm_height
-///- `293`: d(ramp_shear_force_above_support)/dramp_support
-///- `294`: d(ramp_shear_force_above_support)/dramp_length
-///- `295`: d(ramp_shear_force_above_support)/dchassis_pitch_inertia
-///- `296`: d(ramp_shear_force_above_support)/dground_damping
-///- `297`: d(ramp_shear_force_above_support)/dgirder_damping
-///- `298`: d(ramp_shear_force_above_support)/dramp_damping
-///- `299`: d(ramp_shear_force_above_support)/driding_mass
-///- `300`: d(ramp_shear_jump_at_support)/dgravity
-///- `301`: d(ramp_shear_jump_at_support)/dchassis_mass
-///- `302`: d(ramp_shear_jump_at_support)/dstabilizer_mass
-///- `303`: d(ramp_shear_jump_at_support)/dturret_mass
-///- `304`: d(ramp_shear_jump_at_support)/dcarriage_mass
-///- `305`: d(ramp_shear_jump_at_support)/dramp_mass_per_length
-///- `306`: d(ramp_shear_jump_at_support)/drocket_mass
-///- `307`: d(ramp_shear_jump_at_support)/dground_stiffness
-///- `308`: d(ramp_shear_jump_at_support)/dgirder_stiffness
-///- `309`: d(ramp_shear_jump_at_support)/dgirder_arm
-///- `310`: d(ramp_shear_jump_at_support)/dramp_modulus
-///- `311`: d(ramp_shear_jump_at_support)/dramp_area_moment
-///- `312`: d(ramp_shear_jump_at_support)/dramp_section_modulus
-///- `313`: d(ramp_shear_jump_at_support)/dfriction
-///- `314`: d(ramp_shear_jump_at_support)/delevation_deg
-///- `315`: d(ramp_shear_jump_at_support)/dpivot_x
-///- `316`: d(ramp_shear_jump_at_support)/dpivot_z
-///- `317`: d(ramp_shear_jump_at_support)/dturret_x
-///- `318`: d(ramp_shear_jump_at_support)/dturret_z
-///- `319`: d(ramp_shear_jump_at_support)/dcarriage_z
-///- `320`: d(ramp_shear_jump_at_support)/dsupport_a
-///- `321`: d(ramp_shear_jump_at_support)/dsupport_d
-///- `322`: d(ramp_shear_jump_at_support)/dcm_height
-///- `323`: d(ramp_shear_jump_at_support)/dramp_support
-///- `324`: d(ramp_shear_jump_at_support)/dramp_length
-///- `325`: d(ramp_shear_jump_at_support)/dchassis_pitch_inertia
-///- `326`: d(ramp_shear_jump_at_support)/dground_damping
-///- `327`: d(ramp_shear_jump_at_support)/dgirder_damping
-///- `328`: d(ramp_shear_jump_at_support)/dramp_damping
-///- `329`: d(ramp_shear_jump_at_support)/driding_mass
+///- `90`: d(ramp_bending_strain_at_support)/dgravity
+///- `91`: d(ramp_bending_strain_at_support)/dchassis_mass
+///- `92`: d(ramp_bending_strain_at_support)/dstabilizer_mass
+///- `93`: d(ramp_bending_strain_at_support)/dturret_mass
+///- `94`: d(ramp_bending_strain_at_support)/dcarriage_mass
+///- `95`: d(ramp_bending_strain_at_support)/dramp_mass_per_length
+///- `96`: d(ramp_bending_strain_at_support)/drocket_mass
+///- `97`: d(ramp_bending_strain_at_support)/dground_stiffness
+///- `98`: d(ramp_bending_strain_at_support)/dgirder_stiffness
+///- `99`: d(ramp_bending_strain_at_support)/dgirder_arm
+///- `100`: d(ramp_bending_strain_at_support)/dramp_modulus
+///- `101`: d(ramp_bending_strain_at_support)/dramp_area_moment
+///- `102`: d(ramp_bending_strain_at_support)/dramp_section_modulus
+///- `103`: d(ramp_bending_strain_at_support)/dfriction
+///- `104`: d(ramp_bending_strain_at_support)/delevation_deg
+///- `105`: d(ramp_bending_strain_at_support)/dpivot_x
+///- `106`: d(ramp_bending_strain_at_support)/dpivot_z
+///- `107`: d(ramp_bending_strain_at_support)/dturret_x
+///- `108`: d(ramp_bending_strain_at_support)/dturret_z
+///- `109`: d(ramp_bending_strain_at_support)/dcarriage_z
+///- `110`: d(ramp_bending_strain_at_support)/dsupport_a
+///- `111`: d(ramp_bending_strain_at_support)/dsupport_d
+///- `112`: d(ramp_bending_strain_at_support)/dcm_height
+///- `113`: d(ramp_bending_strain_at_support)/dramp_support
+///- `114`: d(ramp_bending_strain_at_support)/dramp_length
+///- `115`: d(ramp_bending_strain_at_support)/dchassis_pitch_inertia
+///- `116`: d(ramp_bending_strain_at_support)/dground_damping
+///- `117`: d(ramp_bending_strain_at_support)/dgirder_damping
+///- `118`: d(ramp_bending_strain_at_support)/dramp_damping
+///- `119`: d(ramp_bending_strain_at_support)/driding_mass
 ///
-///Total ops: 303 per call (557 hoisted to `Prepared::new`; 2555 in the expression trees before elimination).
+///Total ops: 69 per call (195 hoisted to `Prepared::new`; 528 in the expression trees before elimination).
 pub fn observed_parameter_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 330] {
+) -> [T; 120] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -74171,13 +74670,13 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_dc98bd6dd3 = dxi1 * pre.k_6533460638;
     let t_d7b3a39ff2 = t_dc98bd6dd3 - dxi0;
     let t_15b2aad65a = contact_a * t_d7b3a39ff2;
-    let t_2ac9d2bdd7 = contact_d * (-xi0);
-    let t_d3b6c91fb7 = contact_d * xi1;
-    let t_a4028a5759 = pre.k_4637e05466 * t_d3b6c91fb7;
-    let t_e74cf10697 = t_2ac9d2bdd7 + t_a4028a5759;
-    let t_1b645e4496 = contact_d * dxi1 * pre.k_bc5612552c;
-    let t_9cc50ced5d = pre.k_6e341a79a9 * t_d3b6c91fb7;
-    let t_f85e48d3f8 = t_1b645e4496 + t_9cc50ced5d;
+    let t_145b9d4b8a = pre.k_4637e05466 * xi1;
+    let t_cc07707256 = t_145b9d4b8a - xi0;
+    let t_8ab3320385 = contact_d * t_cc07707256;
+    let t_570e649b07 = dxi1 * pre.k_bc5612552c;
+    let t_74cbcfebcd = pre.k_6e341a79a9 * xi1;
+    let t_c178dd2fd4 = t_570e649b07 + t_74cbcfebcd;
+    let t_70a9b462ef = contact_d * t_c178dd2fd4;
     let t_13f4de363a = dxi1 * pre.k_0d44b098ff;
     let t_0956c7d396 = t_13f4de363a - dxi0;
     let t_53c85a34fc = contact_d * t_0956c7d396;
@@ -74186,110 +74685,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_c922609473 = pre.k_e8f1d893bd * xi1;
     let t_010cff5519 = t_b747957562 + t_c922609473;
     let t_335758c0b1 = dxi1 * pre.k_600198aad7;
-    let t_18e789b1b9 = pre.k_575ce5e652 * xi4;
-    let t_592bfe514a = pre.k_575cece652 * xi3;
-    let t_729d6ee0f9 = pre.k_575cf1e652 * xi8;
-    let t_94fed94616 = pre.k_575ce6e652 * xi5;
-    let t_b066b85a74 = pre.k_575ce8e652 * xi7;
-    let t_e9dbc741e3 = pre.k_575ce7e652 * xi6;
-    let t_692b45a544 = t_18e789b1b9 + t_592bfe514a + t_729d6ee0f9 + t_94fed94616
-        + t_b066b85a74 + t_e9dbc741e3;
-    let t_089c7fa6dd = pre.k_5ad8f6d92c * xi3;
-    let t_0aed029318 = pre.k_5ad8edd92c * xi8;
-    let t_36bb8f92de = pre.k_5ad8fad92c * xi7;
-    let t_5adb1f419b = pre.k_5ad8fbd92c * xi6;
-    let t_c70ce49a3d = pre.k_5ad8f9d92c * xi4;
-    let t_c7c2c85d96 = pre.k_5ad8f8d92c * xi5;
-    let t_8cfab72674 = t_089c7fa6dd + t_0aed029318 + t_36bb8f92de + t_5adb1f419b
-        + t_c70ce49a3d + t_c7c2c85d96;
-    let t_62cbf17794 = pre.k_ea53494dcc * xi8;
-    let t_8719288adc = pre.k_ea534c4dcc * xi7;
-    let t_b98b8b6c6f = pre.k_ea534d4dcc * xi4;
-    let t_d16ae7c83a = pre.k_ea534e4dcc * xi5;
-    let t_f55e359ac4 = pre.k_ea53504dcc * xi3;
-    let t_f7c10f0215 = pre.k_ea534b4dcc * xi6;
-    let t_e3a2d972a0 = t_62cbf17794 + t_8719288adc + t_b98b8b6c6f + t_d16ae7c83a
-        + t_f55e359ac4 + t_f7c10f0215;
-    let t_1b29ac9ad1 = pre.k_659fd91b53 * xi3;
-    let t_4622938a29 = pre.k_659fe01b53 * xi4;
-    let t_5a237b0b96 = pre.k_659fdd1b53 * xi7;
-    let t_a2cb552427 = pre.k_659fdf1b53 * xi5;
-    let t_c527b1b9f8 = pre.k_659fd41b53 * xi8;
-    let t_f3892a8bca = pre.k_659fde1b53 * xi6;
-    let t_b9f0072ca4 = t_1b29ac9ad1 + t_4622938a29 + t_5a237b0b96 + t_a2cb552427
-        + t_c527b1b9f8 + t_f3892a8bca;
-    let t_1e281f406b = pre.k_c8454fec11 * xi8;
-    let t_2cc09d8298 = pre.k_c84544ec11 * xi3;
-    let t_65f4cd4ea7 = pre.k_c84540ec11 * xi7;
-    let t_6ffafb7b9a = pre.k_c84541ec11 * xi6;
-    let t_988d519aa8 = pre.k_c84542ec11 * xi5;
-    let t_eb9684133e = pre.k_c84543ec11 * xi4;
-    let t_72a75c7fe7 = t_1e281f406b + t_2cc09d8298 + t_65f4cd4ea7 + t_6ffafb7b9a
-        + t_988d519aa8 + t_eb9684133e;
-    let t_20d2494e04 = pre.k_1e5df89f40 * xi8;
-    let t_2780a72142 = pre.k_1e5dfc9f40 * xi4;
-    let t_566369e388 = pre.k_1e5dfb9f40 * xi7;
-    let t_6b6b863d04 = pre.k_1e5dfa9f40 * xi6;
-    let t_888f078bd8 = pre.k_1e5dfd9f40 * xi5;
-    let t_97b8d5e420 = pre.k_1e5dff9f40 * xi3;
-    let t_8890af3dd4 = t_20d2494e04 + t_2780a72142 + t_566369e388 + t_6b6b863d04
-        + t_888f078bd8 + t_97b8d5e420;
-    let t_00b73b685e = pre.k_32c6af8b36 * xi8;
-    let t_0dd08b080e = pre.k_32c6b88b36 * xi3;
-    let t_336b81c44e = pre.k_32c6b38b36 * xi4;
-    let t_522114b918 = pre.k_32c6b58b36 * xi6;
-    let t_baf4a9b9fa = pre.k_32c6b48b36 * xi7;
-    let t_d084f15879 = pre.k_32c6b28b36 * xi5;
-    let t_75ac467d6f = t_00b73b685e + t_0dd08b080e + t_336b81c44e + t_522114b918
-        + t_baf4a9b9fa + t_d084f15879;
-    let t_2e7177145e = pre.k_1c9ed61ce8 * xi8;
-    let t_5b12a0c56c = pre.k_1c9ecd1ce8 * xi3;
-    let t_67132f03e9 = pre.k_1c9eca1ce8 * xi4;
-    let t_a00122a839 = pre.k_1c9ec91ce8 * xi7;
-    let t_a79be69dbb = pre.k_1c9ecb1ce8 * xi5;
-    let t_f848cb25c1 = pre.k_1c9ec81ce8 * xi6;
-    let t_cb1bbc3859 = t_2e7177145e + t_5b12a0c56c + t_67132f03e9 + t_a00122a839
-        + t_a79be69dbb + t_f848cb25c1;
-    let t_2283da53fd = pre.k_cf11399ca0 * xi4;
-    let t_2a3c1df2c7 = pre.k_cf113b9ca0 * xi6;
-    let t_4fcc95680f = pre.k_cf11409ca0 * xi3;
-    let t_b60284df82 = pre.k_cf113c9ca0 * xi7;
-    let t_c8eb5a1f6a = pre.k_cf113a9ca0 * xi5;
-    let t_e5f29fbe93 = pre.k_cf11359ca0 * xi8;
-    let t_f0f8417daf = t_2283da53fd + t_2a3c1df2c7 + t_4fcc95680f + t_b60284df82
-        + t_c8eb5a1f6a + t_e5f29fbe93;
-    let t_309f9e0c52 = pre.k_0cc14c0529 * xi7;
-    let t_5517617bee = pre.k_0cc14a0529 * xi5;
-    let t_6ec4155ece = pre.k_0cc14f0529 * xi8;
-    let t_8ac17fe1b6 = pre.k_0cc14b0529 * xi4;
-    let t_b1f18c7b09 = pre.k_0cc1480529 * xi3;
-    let t_de012f8c5b = pre.k_0cc14d0529 * xi6;
-    let t_1645d9efe7 = t_309f9e0c52 + t_5517617bee + t_6ec4155ece + t_8ac17fe1b6
-        + t_b1f18c7b09 + t_de012f8c5b;
-    let t_361d080ffe = pre.k_3533cb9351 * xi5;
-    let t_4059361ab8 = pre.k_3533cd9351 * xi7;
-    let t_6e5c739b95 = pre.k_3533d19351 * xi3;
-    let t_a838afdf23 = pre.k_3533cc9351 * xi6;
-    let t_b602b82b87 = pre.k_3533d69351 * xi8;
-    let t_d36120ee28 = pre.k_3533ca9351 * xi4;
-    let t_7dfccab126 = t_361d080ffe + t_4059361ab8 + t_6e5c739b95 + t_a838afdf23
-        + t_b602b82b87 + t_d36120ee28;
-    let t_1cbc395460 = pre.k_68fa952416 * xi3;
-    let t_1d4a546707 = pre.k_68fa902416 * xi6;
-    let t_34ce5fffeb = pre.k_68fa922416 * xi4;
-    let t_39c5b3688b = pre.k_68fa9e2416 * xi8;
-    let t_b39a96f86b = pre.k_68fa912416 * xi7;
-    let t_cb4abf3ca9 = pre.k_68fa932416 * xi5;
-    let t_93422a3385 = t_1cbc395460 + t_1d4a546707 + t_34ce5fffeb + t_39c5b3688b
-        + t_b39a96f86b + t_cb4abf3ca9;
-    let t_80420c1d88 = pre.k_ecc59172f7 * xi8;
-    let t_9d85a71636 = pre.k_ecc58d72f7 * xi4;
-    let t_a7238283c1 = pre.k_ecc58a72f7 * xi7;
-    let t_bf67750b54 = pre.k_ecc58c72f7 * xi5;
-    let t_c7f3de6280 = pre.k_ecc58b72f7 * xi6;
-    let t_da1ad010fd = pre.k_ecc58672f7 * xi3;
-    let t_cba4d781f3 = t_80420c1d88 + t_9d85a71636 + t_a7238283c1 + t_bf67750b54
-        + t_c7f3de6280 + t_da1ad010fd;
     let t_15f5ced103 = pre.k_27625a7758 * xi7;
     let t_285320868d = pre.k_27625b7758 * xi4;
     let t_8fa34f450e = pre.k_2762597758 * xi6;
@@ -74322,74 +74717,6 @@ pub fn observed_parameter_jacobian<T: Real>(
     let t_f35c20883a = pre.k_1ba176e51e * xi8;
     let t_47cdbf3f86 = t_1b88f9741b + t_30ad87d9bf + t_56ba07007a + t_99fcd704fe
         + t_dda88ccad3 + t_f35c20883a;
-    let t_0ce096c0d6 = pre.k_1d3f1d4f73 * xi7;
-    let t_66fcfe3697 = pre.k_1d3f164f73 * xi8;
-    let t_707d9a66af = pre.k_1d3f1b4f73 * xi5;
-    let t_9579b670f2 = pre.k_1d3f1c4f73 * xi6;
-    let t_ba03c30afe = t_0ce096c0d6 + t_66fcfe3697 + t_707d9a66af + t_9579b670f2;
-    let t_0ab5b7faf9 = pre.k_e020d94388 * xi6;
-    let t_0c45d0d087 = pre.k_e020db4388 * xi8;
-    let t_2ff21d77c8 = pre.k_e020d64388 * xi5;
-    let t_86c11427a0 = pre.k_e020d84388 * xi7;
-    let t_7afd292792 = t_0ab5b7faf9 + t_0c45d0d087 + t_2ff21d77c8 + t_86c11427a0;
-    let t_05b33f11a0 = pre.k_639fa47c68 * xi8;
-    let t_37a62732c9 = pre.k_639f967c68 * xi6;
-    let t_e4d30f7d75 = pre.k_639f977c68 * xi7;
-    let t_8c6149690a = t_05b33f11a0 + t_37a62732c9 + t_e4d30f7d75;
-    let t_2b021b6b64 = pre.k_95b1c62ee3 * xi7;
-    let t_6ccc7e0b3a = pre.k_95b1c82ee3 * xi5;
-    let t_91b90833da = pre.k_95b1c72ee3 * xi6;
-    let t_9e57839c93 = pre.k_95b1cd2ee3 * xi8;
-    let t_b95fe892d0 = t_2b021b6b64 + t_6ccc7e0b3a + t_91b90833da + t_9e57839c93;
-    let t_64c32a05f3 = pre.k_28c1ac47aa * xi6;
-    let t_69780f4338 = pre.k_28c19e47aa * xi8;
-    let t_6c7b23846b = pre.k_28c1a947aa * xi5;
-    let t_b3430e422a = pre.k_28c1ab47aa * xi7;
-    let t_8efa20e5b4 = t_64c32a05f3 + t_69780f4338 + t_6c7b23846b + t_b3430e422a;
-    let t_1b19f30cf4 = pre.k_f0151ccf37 * xi8;
-    let t_7ae2b7da11 = pre.k_f0152bcf37 * xi7;
-    let t_9434b8aa0c = pre.k_f01529cf37 * xi5;
-    let t_998a5b8f76 = pre.k_f0152acf37 * xi6;
-    let t_b056bc6840 = t_1b19f30cf4 + t_7ae2b7da11 + t_9434b8aa0c + t_998a5b8f76;
-    let t_0187bf32e1 = pre.k_d371e9320c * xi6;
-    let t_99ad5d97c4 = pre.k_d371e8320c * xi7;
-    let t_f82eb764a8 = pre.k_d371df320c * xi8;
-    let t_ac77914462 = t_0187bf32e1 + t_99ad5d97c4 + t_f82eb764a8;
-    let t_1fc1845309 = pre.k_19ea4f0fba * xi7;
-    let t_2de831d5e4 = pre.k_19ea4e0fba * xi6;
-    let t_349d84d47b = pre.k_19ea4d0fba * xi5;
-    let t_acb593a25b = pre.k_19ea580fba * xi8;
-    let t_ea71fa2b07 = t_1fc1845309 + t_2de831d5e4 + t_349d84d47b + t_acb593a25b;
-    let t_02d83f6810 = pre.k_409dc9dd46 * xi7;
-    let t_5070752d21 = pre.k_409dc8dd46 * xi4;
-    let t_5ae8efd3b4 = pre.k_409dcadd46 * xi6;
-    let t_6d2a31aa68 = pre.k_409dccdd46 * xi8;
-    let t_bee0e9dde8 = pre.k_409dc7dd46 * xi5;
-    let t_195156a2e3 = t_02d83f6810 + t_5070752d21 + t_5ae8efd3b4 + t_6d2a31aa68
-        + t_bee0e9dde8;
-    let t_7572e95577 = pre.k_6c3e3bb6f5 * xi8;
-    let t_822a707e0a = pre.k_6c3e37b6f5 * xi4;
-    let t_85363a41d8 = pre.k_6c3e39b6f5 * xi6;
-    let t_e87e129589 = pre.k_6c3e38b6f5 * xi5;
-    let t_ff1682beeb = pre.k_6c3e3ab6f5 * xi7;
-    let t_a1f3908fa6 = t_7572e95577 + t_822a707e0a + t_85363a41d8 + t_e87e129589
-        + t_ff1682beeb;
-    let t_223fb10c55 = pre.k_5304401e89 * xi7;
-    let t_244c22b4e6 = pre.k_5304471e89 * xi8;
-    let t_4e409676eb = pre.k_5304431e89 * xi4;
-    let t_93c882f36e = pre.k_5304411e89 * xi6;
-    let t_77983e90ff = t_223fb10c55 + t_244c22b4e6 + t_4e409676eb + t_93c882f36e;
-    let t_4031a49ace = pre.k_d1be257e0f * xi4;
-    let t_6ec0f5d47b = pre.k_d1be277e0f * xi6;
-    let t_9e7d5050e6 = pre.k_d1be217e0f * xi8;
-    let t_cc9bd9487f = pre.k_d1be267e0f * xi5;
-    let t_ed2e531024 = pre.k_d1be287e0f * xi7;
-    let t_e294180803 = t_4031a49ace + t_6ec0f5d47b + t_9e7d5050e6 + t_cc9bd9487f
-        + t_ed2e531024;
-    let t_220985cb6b = pre.k_886def8bc6 * xi4;
-    let t_ee2bc6a10e = pre.k_5c062c1784 * xi4;
-    let t_f85d9eb5e2 = pre.k_37f0e6ce6f * xi4;
-    let t_c9671e8b0d = pre.k_60445aabcc * xi4;
     [
         T::c(0.0),
         T::c(0.0),
@@ -74428,7 +74755,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_e74cf10697,
+        t_8ab3320385,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -74442,7 +74769,7 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_f85e48d3f8,
+        t_70a9b462ef,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
@@ -74491,96 +74818,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        t_692b45a544,
-        t_8cfab72674,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_e3a2d972a0,
-        t_b9f0072ca4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_72a75c7fe7,
-        t_8890af3dd4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_75ac467d6f,
-        t_cb1bbc3859,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f0f8417daf,
-        t_1645d9efe7,
-        t_7dfccab126,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_93422a3385,
-        t_cba4d781f3,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         t_21b38392b5,
         t_dfe58b3cbd,
@@ -74596,126 +74833,6 @@ pub fn observed_parameter_jacobian<T: Real>(
         T::c(0.0),
         t_245139dae4,
         t_47cdbf3f86,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_ba03c30afe,
-        t_7afd292792,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_8c6149690a,
-        t_b95fe892d0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_8efa20e5b4,
-        t_b056bc6840,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_ac77914462,
-        t_ea71fa2b07,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_195156a2e3,
-        t_a1f3908fa6,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_77983e90ff,
-        t_e294180803,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_220985cb6b,
-        t_ee2bc6a10e,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        t_f85d9eb5e2,
-        t_c9671e8b0d,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -144,10 +144,11 @@ impl crate::model::Model<3> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -645,23 +646,8 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
         },
     ],
@@ -681,11 +667,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -822,7 +833,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 292 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 380 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -890,8 +901,12 @@ pub struct Prepared<T> {
     pub k_046fb40702: T,
     pub k_04f60f76bf: T,
     pub k_0643902347: T,
-    pub k_06bd8b5fa6: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
     pub k_06c38d7605: T,
+    pub k_071d26af11: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_081556eedb: T,
     pub k_081559eedb: T,
@@ -899,60 +914,82 @@ pub struct Prepared<T> {
     pub k_08cd940edb: T,
     pub k_08cd970edb: T,
     pub k_0a743eb88c: T,
-    pub k_0aaae8fcf8: T,
     pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c1768a99f: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
     pub k_0f801711b1: T,
+    pub k_0f9581bd80: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_114e0dddca: T,
     pub k_12d7460700: T,
     pub k_148e07b072: T,
     pub k_152656c4a9: T,
-    pub k_15fcaa0c13: T,
+    pub k_154310e1a3: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_16b94098de: T,
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1bf6c900c3: T,
     pub k_1c12009700: T,
+    pub k_1cd2feea43: T,
     pub k_1d9296dc30: T,
     pub k_1de5bd8b0b: T,
-    pub k_1eec231cb0: T,
+    pub k_1df7388c61: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_20e0fc7ec2: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21ea066c4e: T,
     pub k_2366015b23: T,
     pub k_244e63b195: T,
     pub k_248f64c65d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25fe795489: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
-    pub k_282e0b39c0: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b8308757: T,
     pub k_2a86b2f597: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d5eb40432: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e1ca87e88: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_304b1c60f8: T,
     pub k_3104709fac: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba9e2c9: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
@@ -964,21 +1001,38 @@ pub struct Prepared<T> {
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_37803da5c3: T,
     pub k_3847a33c15: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
+    pub k_3ae865ef1f: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
     pub k_3d8d04f017: T,
+    pub k_3e3c4b0c57: T,
     pub k_3feb833930: T,
     pub k_40bd7814d1: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
+    pub k_42a1126ecb: T,
     pub k_42a4ad89b5: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bcce3e6b: T,
     pub k_42f5504b8e: T,
     pub k_438f04148a: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dbe6db: T,
     pub k_4619ba1fe5: T,
     pub k_464cea289b: T,
     pub k_4762ea9c10: T,
@@ -986,6 +1040,7 @@ pub struct Prepared<T> {
     pub k_4b0299fdc8: T,
     pub k_4b26189766: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4df8850817: T,
     pub k_4f252f3cfb: T,
     pub k_4f9105feed: T,
@@ -998,6 +1053,7 @@ pub struct Prepared<T> {
     pub k_553fd90650: T,
     pub k_553fde0650: T,
     pub k_55818fb105: T,
+    pub k_567814bc49: T,
     pub k_56da3c9c18: T,
     pub k_57bea0ee12: T,
     pub k_58bf854d3f: T,
@@ -1008,18 +1064,26 @@ pub struct Prepared<T> {
     pub k_5c111de8e9: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
-    pub k_5d4218d49e: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e656c378b: T,
     pub k_5f4aa876e5: T,
     pub k_5ff5010676: T,
     pub k_60e5ca7a14: T,
     pub k_62028b53d4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
     pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
-    pub k_64ded50da2: T,
+    pub k_646d70aa1b: T,
     pub k_65bcc7a525: T,
+    pub k_66c6a568d1: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_672b28d3ba: T,
-    pub k_6736d69731: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
     pub k_6928cd78f8: T,
@@ -1032,90 +1096,123 @@ pub struct Prepared<T> {
     pub k_6e6828019d: T,
     pub k_6edd484365: T,
     pub k_6edd494365: T,
-    pub k_71d45ef691: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_7623f2db45: T,
-    pub k_779b6e5cf6: T,
     pub k_78ec0ac5dd: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7b22dced88: T,
     pub k_7b95632626: T,
     pub k_7b95682626: T,
+    pub k_7cdf5ffe56: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f058abe43: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
+    pub k_84666d3855: T,
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_86150b2d27: T,
     pub k_86e8b319f4: T,
-    pub k_8a3ed96f2b: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_8ad85435e5: T,
     pub k_8b29212920: T,
-    pub k_8c156f7270: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
     pub k_8f8d6f1dec: T,
     pub k_8fac629698: T,
     pub k_90b36d5eee: T,
     pub k_90c32ae5a7: T,
     pub k_9178336308: T,
-    pub k_927f9ed8d6: T,
-    pub k_974465025b: T,
+    pub k_938ba61b6c: T,
+    pub k_93a7ce10ce: T,
+    pub k_957a2004ac: T,
+    pub k_9892c96f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
+    pub k_98b956d6ed: T,
     pub k_98f090558e: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
     pub k_9965549067: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d33e15ea2: T,
     pub k_9dea713861: T,
-    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
     pub k_a57a481143: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
-    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ac44f88863: T,
     pub k_ad58bc26e6: T,
-    pub k_addcb2737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
     pub k_b1f52362d2: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7af367183: T,
+    pub k_b893595abb: T,
     pub k_b93afd5c2c: T,
     pub k_b9f6876817: T,
-    pub k_ba53cbb857: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bbfd37f597: T,
     pub k_bbfd38f597: T,
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
     pub k_bc7961f750: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
-    pub k_bf4b77373c: T,
     pub k_bf661a5b37: T,
     pub k_bf96d479d8: T,
     pub k_c037323efd: T,
     pub k_c037353efd: T,
     pub k_c180c247f8: T,
     pub k_c21836681c: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
     pub k_c58d5f43e2: T,
     pub k_c6c25611f1: T,
     pub k_c864c5bdd1: T,
@@ -1124,12 +1221,13 @@ pub struct Prepared<T> {
     pub k_ca594e6ee1: T,
     pub k_cb5099eb9d: T,
     pub k_ce14e2a217: T,
-    pub k_d26a3ef2e6: T,
+    pub k_d0808b0b14: T,
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
     pub k_d4ba4f1c86: T,
     pub k_d5fd27f1af: T,
     pub k_db2075f090: T,
+    pub k_dd139a4452: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_e3d160843c: T,
@@ -1143,17 +1241,18 @@ pub struct Prepared<T> {
     pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e9585f7ac8: T,
+    pub k_e9c75a9403: T,
     pub k_ea45958062: T,
-    pub k_eb69de3ec0: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_eeb39407cd: T,
     pub k_eeed68a406: T,
     pub k_ef3a37b3f5: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
-    pub k_f12d728d91: T,
-    pub k_f1ab2ce7c8: T,
+    pub k_efbef55e34: T,
     pub k_f21c74fcf0: T,
     pub k_f41070ea3a: T,
     pub k_f4f0ad158e: T,
@@ -1167,11 +1266,11 @@ pub struct Prepared<T> {
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
     pub k_fa2a67c523: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
+    pub k_fad868eec4: T,
     pub k_fbef89d92a: T,
     pub k_fdb3eb3897: T,
-    pub k_fe87189fed: T,
+    pub k_ffddb48a64: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -1181,7 +1280,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 320)
+        write!(f, "Prepared {{ {} values }}", 408)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1277,16 +1376,45 @@ impl<T: Real> Prepared<T> {
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
-        let k_06bd8b5fa6 = h_2a77c5a555;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e584526 = h_709b0f1af2;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e594526 = h_8a2e4834eb;
         let k_06c38d7605 = h_ea1fb527ac;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_e7911a2fc2 = h_5259e7fcd5 + h_ff4f6c9cd1;
+        let h_7c2732c3df = T::c(-0.005) * h_e7911a2fc2;
+        let k_0785dda72d = h_7c2732c3df;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_757b781cd7 = support_d * support_d;
@@ -1295,61 +1423,66 @@ impl<T: Real> Prepared<T> {
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_04a8f2622c = gravity * h_faf6b1db63;
-        let h_b35df42ad6 = T::c(-4.0) * gravity * h_9dcd04426b;
-        let h_5733e80d4c = h_04a8f2622c + h_b35df42ad6;
-        let h_8197ca3b0d = h_5733e80d4c * ramp_length;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_f1e8ee528f = gravity * h_77c8e3be9f * h_b7aeb05498;
-        let h_672149b037 = h_8197ca3b0d + h_f1e8ee528f;
-        let h_e958d8629f = h_672149b037 * h_a4c113b7e6;
-        let h_2ac9789a07 = T::c(0.16666666666666666) * h_e958d8629f;
-        let k_0892c63a17 = h_2ac9789a07;
+        let h_7ff2217a39 = T::c(3.0) * h_5259e7fcd5;
+        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_80aab09822 = h_8076f4d16a + h_88503b8400;
+        let h_95225de2d7 = h_80aab09822 * ramp_length;
+        let h_fe67330d5b = h_7ff2217a39 + h_95225de2d7;
+        let h_5e00e8b386 = h_a4c113b7e6 * h_fe67330d5b;
+        let h_a8387e4112 = T::c(0.16666666666666666) * h_5e00e8b386;
+        let k_0892c63a17 = h_a8387e4112;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_2a77c5a555;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
-        let h_dd492801b5 = gravity * h_5b80f0e186;
-        let h_5e778e8316 = h_04a8f2622c + h_dd492801b5;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_7ea5cb0903 = h_3b6981f882 + h_8076f4d16a;
         let h_aba9b8dc41 = ramp_support.recip();
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_288a77fef3 = h_5e778e8316 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_288a77fef3;
+        let h_c4ef530a78 = h_7ea5cb0903 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_c4ef530a78;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_132969c126 = T::c(4.0) * h_8848f41800 * h_c8f2554d78 * ramp_damping
             * ramp_modulus;
         let k_0c0f4a8fa2 = h_132969c126;
-        let h_158992f1cb = gravity * h_0beb55cc6b;
+        let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_87f8210214 = h_158992f1cb + h_95db367490;
-        let h_24e2a53a72 = T::c(-0.16666666666666666) * h_87f8210214 * h_b2fb01256c;
-        let k_0c1768a99f = h_24e2a53a72;
-        let k_0c8f3d63a9 = h_2a77c5a555;
+        let h_242ad15da1 = h_6795743b75 + h_95db367490;
+        let h_109780b017 = T::c(-0.16666666666666666) * h_242ad15da1 * h_b2fb01256c;
+        let k_0c1768a99f = h_109780b017;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
-        let k_0f088dee7d = h_5e8915c3bf;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
+        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_bc68ad868b = h_41163eaf75 + h_c70922c038;
+        let h_5f777d6e84 = T::c(-0.02) * h_bc68ad868b;
+        let k_0f9581bd80 = h_5f777d6e84;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
@@ -1362,6 +1495,9 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
+        let h_1ba8fa33c0 = -(h_2d68f0464a);
+        let h_95f9b69ab0 = h_1ba8fa33c0 + h_8dbed87d34;
+        let k_114e0dddca = h_95f9b69ab0;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
@@ -1381,22 +1517,33 @@ impl<T: Real> Prepared<T> {
         let h_2c7f70e699 = h_0153db1e7b + h_c99e2f92ef;
         let h_1fd36efe21 = h_2c7f70e699 * ramp_length;
         let k_148e07b072 = h_1fd36efe21;
-        let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
-        let k_152656c4a9 = h_5edc8c90e6;
-        let k_15fcaa0c13 = h_2a77c5a555;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
+        let k_152656c4a9 = h_002ca46d64;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_f31169683f = h_5259e7fcd5 + h_65af558f45;
+        let h_dd447a2226 = T::c(-0.5) * h_f31169683f;
+        let k_154310e1a3 = h_dd447a2226;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
+        let h_bfd69cdd7a = T::c(-0.045) * h_f31169683f;
+        let k_16b94098de = h_bfd69cdd7a;
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let h_7b5538fcbf = carriage_mass * gravity;
         let h_c9d142b208 = carriage_z + cm_height;
         let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
         let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
-        let h_7b7defd9ee = gravity * h_4f59b373c5;
-        let k_1c12009700 = h_7b7defd9ee;
+        let k_1c12009700 = h_132321b231;
+        let h_d2bd9a61e5 = T::c(-0.405) * h_f31169683f;
+        let k_1cd2feea43 = h_d2bd9a61e5;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_10f37c7326 = h_1fee1cc90a * h_f333e14148;
         let h_38b9f384d2 = h_0beb55cc6b * pivot_x;
@@ -1406,9 +1553,9 @@ impl<T: Real> Prepared<T> {
         let k_1d9296dc30 = h_26fd9c9c76;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
-        let k_1eec231cb0 = h_2a77c5a555;
-        let h_2301d60e2f = gravity * h_5043f15532;
-        let k_20166b1629 = h_2301d60e2f;
+        let h_b58e448776 = T::c(-0.02) * h_f31169683f;
+        let k_1df7388c61 = h_b58e448776;
+        let k_20166b1629 = h_aa3c533991;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
@@ -1416,6 +1563,9 @@ impl<T: Real> Prepared<T> {
         let h_442555e257 = T::c(2.0) * h_fab9832033;
         let h_1de976eb8d = h_442555e257 * ramp_damping;
         let k_203b69e24c = h_1de976eb8d;
+        let k_206788572f = h_709b0f1af2;
+        let k_206789572f = h_f582192126;
+        let k_20678b572f = h_8a2e4834eb;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
@@ -1424,27 +1574,113 @@ impl<T: Real> Prepared<T> {
         let h_a1b083d044 = h_78aa5ab5a7 + h_cd3c155089;
         let h_334b2f8871 = gravity * h_a1b083d044;
         let k_20e0fc7ec2 = h_334b2f8871;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc66bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc69bd13 = h_9fc176bfc1;
         let h_74be117e90 = T::c(-0.16666666666666666) * h_8cced48f45;
         let k_21ea066c4e = h_74be117e90;
         let k_2366015b23 = h_fed14a3e65;
         let k_244e63b195 = h_442555e257;
-        let k_248f64c65d = h_2301d60e2f;
+        let k_248f64c65d = h_aa3c533991;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_2a77c5a555;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let k_2782e972b6 = h_2a77c5a555;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_282e0b39c0 = h_2a77c5a555;
-        let k_2a86b2f597 = h_2ac9789a07;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b82d8757 = h_a95a857d17;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b8308757 = h_cbdc1c41ed;
+        let k_2a86b2f597 = h_a8387e4112;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_5287236e1c = h_37c75d0421 * h_87f8210214;
-        let k_2d5eb40432 = h_5287236e1c;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e6a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e7a95f = h_51f8995455;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
+        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
+        let k_2d5eb40432 = h_cda0ecf880;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0dda2ebe = h_0faa4f3ca9;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddd2ebe = h_42ddd3a24b;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -1452,13 +1688,62 @@ impl<T: Real> Prepared<T> {
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_16ba9f667e = gravity * h_7f4812e227;
         let k_2e1ca87e88 = h_16ba9f667e;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108d91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108e91b0 = h_b246e7ee1e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba6e2c9 = h_5e88c51bcd;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba9e2c9 = h_3bc0afa189;
         let k_328873d9ea = h_e06828c376;
-        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
-        let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
-        let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
-        let k_333bfd77eb = h_eb07039ae1;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
+        let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
+        let k_333bfd77eb = h_dfefcad078;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -1476,7 +1761,19 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
+        let h_9c697065a3 = T::c(-0.005) * h_f31169683f;
+        let k_37803da5c3 = h_9c697065a3;
         let k_3847a33c15 = h_f0ab53e620;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2947f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2a47f0 = h_7c354f82ec;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
         let k_3a207400d8 = h_04c4da379c;
@@ -1485,24 +1782,77 @@ impl<T: Real> Prepared<T> {
         let k_3a207900d8 = h_c383476dc5;
         let h_0b606b693e = ground_stiffness * support_d;
         let k_3a3f893f54 = h_0b606b693e;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_d7ff74aa5b = T::c(9.0) * h_5259e7fcd5;
+        let h_f70a313f72 = h_bdb86206ce + h_d7ff74aa5b;
+        let h_ff1593f7f1 = T::c(-0.02) * h_f70a313f72;
+        let k_3ae865ef1f = h_ff1593f7f1;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0eecdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0efcdfa = h_3bd1a2b8c6;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d8d04f017 = h_07915b0ca8;
-        let h_e061acc376 = h_5043f15532 * pivot_x;
-        let k_3feb833930 = h_e061acc376;
+        let h_8fb3256b0a = T::c(81.0) * h_5259e7fcd5;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_1bbbf3964d = h_8fb3256b0a + h_b356ae2118;
+        let h_a46c670435 = T::c(-0.005) * h_1bbbf3964d;
+        let k_3e3c4b0c57 = h_a46c670435;
+        let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
+        let k_3feb833930 = h_ed8e1d393f;
         let k_40bd7814d1 = h_5361d08556;
         let k_410e6e735c = h_fed14a3e65;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
+        let k_42a1126ecb = h_cc519a9a86;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_a4d1a10909 = -(h_6116794c7e);
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bccb3e6b = h_a0af381853;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_9039acf7c4 = -(h_d3d9e918be);
+        let h_aa58834d43 = h_29f88c6087 + h_9039acf7c4;
+        let h_01e8db2653 = T::c(0.3333333333333333) * h_aa58834d43;
+        let k_42bcce3e6b = h_01e8db2653;
         let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
         let k_42f5504b8e = h_afdb3899f9;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
+        let k_45a1d8e6db = h_a0af381853;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dbe6db = h_01e8db2653;
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
         let h_defaf12507 = h_aed5e82b1b * h_b2fb01256c;
         let k_4619ba1fe5 = h_defaf12507;
@@ -1512,16 +1862,17 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_49eb898936 = h_24e2a53a72;
-        let k_4b0299fdc8 = h_f86299734c;
+        let k_49eb898936 = h_109780b017;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
+        let k_4b0299fdc8 = h_45114ea4d9;
         let k_4b26189766 = h_442555e257;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
+        let h_3c253957ce = T::c(-0.32) * h_f31169683f;
+        let k_4cd3a89178 = h_3c253957ce;
         let k_4df8850817 = h_4d007922bb;
         let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
         let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
         let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
         let k_4f252f3cfb = h_f45dbfd9e7;
@@ -1552,8 +1903,9 @@ impl<T: Real> Prepared<T> {
         let k_553fd90650 = h_5969861719;
         let k_553fde0650 = h_5969861719;
         let k_55818fb105 = h_6a509fe0a2;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_56da3c9c18 = h_1de976eb8d;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
@@ -1563,12 +1915,37 @@ impl<T: Real> Prepared<T> {
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
         let k_5b05ba6a2c = h_bb75f7d7a1;
-        let k_5bca342ef8 = h_24e2a53a72;
+        let k_5bca342ef8 = h_109780b017;
         let k_5c111de8e9 = h_0b606b693e;
-        let k_5c6da56916 = h_5edc8c90e6;
+        let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_2a77c5a555;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129ad25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129dd25f = h_242ea2659d;
         let k_5e656c378b = h_07915b0ca8;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
@@ -1576,21 +1953,50 @@ impl<T: Real> Prepared<T> {
         let k_60e5ca7a14 = h_74be117e90;
         let h_7365f2dd91 = T::c(0.3333333333333333) * h_7e21cc051e;
         let k_62028b53d4 = h_7365f2dd91;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cc99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232cd99f4 = h_2a35b44fd9;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
         let k_6359dcd9f7 = h_6a509fe0a2;
-        let k_64ded50da2 = h_2a77c5a555;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_65bcc7a525 = h_6a509fe0a2;
+        let k_66c6a568d1 = h_dd447a2226;
+        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1cec04 = h_907f1bfa87;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1dec04 = h_135b7a7613;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_2a77c5a555;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
         let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
         let k_6928cd78f8 = h_5fd51aeaa6;
-        let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_62638cbbdb = h_861f706225 + h_d1183c5748;
         let h_259c9bd437 = h_62638cbbdb * ramp_length;
         let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
@@ -1599,6 +2005,7 @@ impl<T: Real> Prepared<T> {
         let k_6928ce78f8 = h_27dfd09205;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
         let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
@@ -1610,19 +2017,19 @@ impl<T: Real> Prepared<T> {
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
         let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_5287236e1c;
+        let k_6d608cfb59 = h_cda0ecf880;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let k_71d45ef691 = h_2a77c5a555;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
-        let h_d7b8f0a90f = gravity * h_43bde59b47;
-        let k_745805888e = h_d7b8f0a90f;
+        let h_6cf7b3626a = h_445ac66ced * h_dd447a2226;
+        let k_74231b9156 = h_6cf7b3626a;
+        let h_b66682dfa9 = T::c(-0.5) * h_7a402b5b5c * h_bb9fa26f7c;
+        let k_745805888e = h_b66682dfa9;
         let h_71cb4b0129 = h_a6d6f77c49 * h_e2c3773845;
         let k_7623f2db45 = h_71cb4b0129;
-        let k_779b6e5cf6 = h_2a77c5a555;
         let k_78ec0ac5dd = h_fed14a3e65;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
@@ -1632,8 +2039,50 @@ impl<T: Real> Prepared<T> {
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
+        let k_7cdf5ffe56 = h_50ff316469;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f0587be43 = h_3579eddf96;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f058abe43 = h_f8780b0481;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d4947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d5947b = h_e1f96d80e6;
         let k_81ffff7ddf = h_2baffa2e06;
         let h_aa668488d5 = h_9efaf1ec6d * ramp_damping;
         let k_83347cd0ab = h_aa668488d5;
@@ -1642,6 +2091,8 @@ impl<T: Real> Prepared<T> {
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
+        let h_33550872fa = T::c(-0.245) * h_f31169683f;
+        let k_84666d3855 = h_33550872fa;
         let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
@@ -1649,64 +2100,190 @@ impl<T: Real> Prepared<T> {
         let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
         let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
         let k_8511a718c4 = h_cc766688fb;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_b1ce24d126 = h_a272403f70 * riding_mass;
         let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
         let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
         let k_85135d18da = h_f3d51e4c64;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
-        let k_86e8b319f4 = h_f86299734c;
-        let k_8a3ed96f2b = h_2a77c5a555;
+        let k_86e8b319f4 = h_45114ea4d9;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_709b0f1af2;
+        let k_89ba92d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_1ba8fa33c0;
         let k_8ad85435e5 = h_f490559b3d;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_2a77c5a555;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c0cba2 = h_a0b2c993c6;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c3cba2 = h_558652fe56;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_8cd9d8b12b = h_fea8d4907f;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa22d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa32d24 = h_be0367f233;
         let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
         let k_8f8d6f1dec = h_7f2dbfc87a;
         let k_8fac629698 = h_6a509fe0a2;
         let k_90b36d5eee = h_74be117e90;
         let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
-        let k_927f9ed8d6 = h_2a77c5a555;
-        let k_974465025b = h_5e8915c3bf;
+        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_e7002d9781 = h_2335978fa5 + h_759fc71441;
+        let h_9722e1ead3 = T::c(-0.02) * h_e7002d9781;
+        let k_938ba61b6c = h_9722e1ead3;
+        let h_183a1d9039 = T::c(-0.18) * h_f31169683f;
+        let k_93a7ce10ce = h_183a1d9039;
+        let h_e8a528315a = h_41dd8d5c20 * ramp_support;
+        let k_957a2004ac = h_e8a528315a;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
+        let k_9892c96f03 = h_835a26ae05;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_43bde59b47;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_50a9589534 = h_4f2c5ab963 + h_d7ff74aa5b;
+        let h_dcb7d7d78a = T::c(-0.005) * h_50a9589534;
+        let k_98b956d6ed = h_dcb7d7d78a;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995868fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_995869fa53 = h_09fc5ce455;
         let k_9965549067 = h_6a509fe0a2;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let h_bff30e819a = T::c(0.08333333333333333) * h_e958d8629f;
-        let k_9c58f905ed = h_bff30e819a;
+        let h_027ce0ff94 = T::c(0.08333333333333333) * h_5e00e8b386;
+        let k_9c58f905ed = h_027ce0ff94;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1450c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1480c50 = h_5687a7b871;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let h_295b5d859c = h_8a5158cc8a * h_a6d6f77c49;
         let k_9d33e15ea2 = h_295b5d859c;
         let k_9dea713861 = h_1a3d66ffaa;
-        let k_a3e7a06b13 = h_2a77c5a555;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_dd447a2226;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_a9f53044fc = h_2a77c5a555;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7ba30d1c = h_2a77c5a555;
-        let k_ac44f88863 = h_2a77c5a555;
-        let h_243bbca7c3 = T::c(-0.08333333333333333) * h_e958d8629f;
-        let k_ad58bc26e6 = h_243bbca7c3;
-        let k_addcb2737e = h_2a77c5a555;
-        let k_ae0f881cf2 = h_eb07039ae1;
-        let h_c2818d52d4 = T::c(-0.16666666666666666) * h_e958d8629f;
-        let k_af9bba298e = h_c2818d52d4;
+        let h_c483a2338f = T::c(-0.08333333333333333) * h_5e00e8b386;
+        let k_ad58bc26e6 = h_c483a2338f;
+        let k_ae0f881cf2 = h_dfefcad078;
+        let h_2f15e7f5b1 = T::c(-0.16666666666666666) * h_5e00e8b386;
+        let k_af9bba298e = h_2f15e7f5b1;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af17593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af27593 = h_1ca87ec417;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
@@ -1714,10 +2291,12 @@ impl<T: Real> Prepared<T> {
         let h_0188fd8430 = h_0797f68aef + h_71797d61e8;
         let h_4c6da1361f = T::c(0.5) * h_0188fd8430;
         let k_b1f52362d2 = h_4c6da1361f;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
-        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
-        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_0cd9431154 = h_142b33d9ea + h_88503b8400;
+        let h_499ba2ded6 = h_0cd9431154 * ramp_length;
+        let h_4a01a6024f = h_499ba2ded6 + h_5259e7fcd5;
+        let h_89da09d0ce = T::c(-0.125) * h_4a01a6024f;
+        let k_b2954d3e7f = h_89da09d0ce;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
@@ -1730,42 +2309,98 @@ impl<T: Real> Prepared<T> {
         let h_6b10e485fe = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
             + h_2738090a83 + h_8ebce7ecc8 + h_ca355debad;
         let h_9055032cf5 = T::c(3.0) * h_6b10e485fe;
-        let h_60105d376f = h_34c9c8f306 + h_9055032cf5;
-        let h_5d64fc97cb = T::c(0.16666666666666666) * h_60105d376f;
-        let k_b2a0e46813 = h_5d64fc97cb;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_4d947571e6 = T::c(3.0) * h_5ec9703597 * ramp_mass_per_length;
+        let h_b258269330 = h_4d947571e6 + h_6116794c7e;
+        let h_f09aa9612d = h_b258269330 * ramp_length;
+        let h_5c8d153b35 = h_9055032cf5 + h_f09aa9612d;
+        let h_d320139381 = T::c(0.16666666666666666) * h_5c8d153b35;
+        let k_b2a0e46813 = h_d320139381;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let k_b7af367183 = h_07915b0ca8;
+        let h_91db9b1b42 = T::c(49.0) * h_5259e7fcd5;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_0882e94863 = h_91db9b1b42 + h_f0c13401b6;
+        let h_48503348c7 = T::c(-0.005) * h_0882e94863;
+        let k_b893595abb = h_48503348c7;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
         let k_b9f6876817 = h_70e23c53da;
-        let k_ba53cbb857 = h_2a77c5a555;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
-            * ramp_mass_per_length;
-        let k_bbfd37f597 = h_05ffc21a40;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_101b458ab8 = T::c(0.08333333333333333) * h_025222eb80 * h_b24bae4b43;
         let k_bbfd38f597 = h_101b458ab8;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
         let h_4ec3dc90f7 = T::c(0.3333333333333333) * h_8cced48f45;
         let k_bc0b12be1a = h_4ec3dc90f7;
+        let h_a7932e5189 = -(pivot_z);
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400674cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400974cb = h_55d72d7acc;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_bc7961f750 = h_0fe7073868;
-        let k_bd49000970 = h_243bbca7c3;
+        let k_bd49000970 = h_c483a2338f;
         let k_be9c746199 = h_f490559b3d;
-        let k_bf4b77373c = h_2a77c5a555;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c180c247f8 = h_74be117e90;
         let k_c21836681c = h_70261b61fc;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb43397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb53397 = h_bce959ac9c;
         let k_c58d5f43e2 = h_30aedd7e67;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
@@ -1774,46 +2409,57 @@ impl<T: Real> Prepared<T> {
         let k_ca48a0bf4f = h_fed14a3e65;
         let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
         let k_ca594e6ee1 = h_2c19ec5aaa;
-        let k_cb5099eb9d = h_f86299734c;
+        let k_cb5099eb9d = h_45114ea4d9;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
-        let k_d26a3ef2e6 = h_2a77c5a555;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_7fd041a94c = h_5259e7fcd5 + h_66c61933c1;
+        let h_3804b0a80f = T::c(-0.02) * h_7fd041a94c;
+        let k_d0808b0b14 = h_3804b0a80f;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
         let k_db2075f090 = h_56b66b8d62;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
         let h_ff414a5c8d = T::c(-0.3333333333333333) * h_8cced48f45;
         let k_e40900c3e7 = h_ff414a5c8d;
-        let h_724afbd0e5 = T::c(0.3333333333333333) * h_60105d376f;
-        let k_e4c7ca6ad2 = h_724afbd0e5;
+        let h_967134d445 = T::c(0.3333333333333333) * h_5c8d153b35;
+        let k_e4c7ca6ad2 = h_967134d445;
         let h_cca5a2107c = -(h_6ea3907c05);
         let k_e5eb0af87c = h_cca5a2107c;
-        let k_e62889e57c = h_2301d60e2f;
-        let k_e6de8be0db = h_243bbca7c3;
+        let k_e62889e57c = h_aa3c533991;
+        let k_e6de8be0db = h_c483a2338f;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
+        let k_e9585f7ac8 = h_95f9b69ab0;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_ea45958062 = h_5043f15532;
-        let k_eb69de3ec0 = h_5e8915c3bf;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
         let k_ec3b1cb028 = h_edab4337ca;
         let k_ed0984a74e = h_70261b61fc;
-        let k_eeb39407cd = h_5287236e1c;
-        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
-        let k_eeed68a406 = h_0f1dc08e02;
+        let h_06e08b6a02 = T::c(-0.08) * h_f31169683f;
+        let k_ed2076edd1 = h_06e08b6a02;
+        let k_eeb39407cd = h_cda0ecf880;
+        let h_7276d1e8d8 = T::c(0.16666666666666666) * h_f09aa9612d;
+        let k_eeed68a406 = h_7276d1e8d8;
         let k_ef3a37b3f5 = h_b77fa2d52e;
         let k_ef839886a3 = h_f0e76e80ac;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_f12d728d91 = h_2a77c5a555;
-        let k_f1ab2ce7c8 = h_2a77c5a555;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_f21c74fcf0 = h_967e269873;
         let h_c141a87293 = T::c(0.5) * h_ca355debad;
         let k_f41070ea3a = h_c141a87293;
@@ -1827,8 +2473,8 @@ impl<T: Real> Prepared<T> {
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let h_85b59a36f9 = h_5e778e8316 * h_a6d6f77c49;
-        let k_f9d0b2299f = h_85b59a36f9;
+        let h_b802cfe493 = h_7ea5cb0903 * h_a6d6f77c49;
+        let k_f9d0b2299f = h_b802cfe493;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
@@ -1838,13 +2484,15 @@ impl<T: Real> Prepared<T> {
         let k_f9d9faa03c = h_09df037661;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_7b680d2c91 = -(h_511883a9a5);
         let k_fbef89d92a = h_7b680d2c91;
         let k_fdb3eb3897 = h_f0e76e80ac;
-        let k_fe87189fed = h_2a77c5a555;
+        let h_b9e3182102 = T::c(-0.125) * h_f31169683f;
+        let k_ffddb48a64 = h_b9e3182102;
         Prepared {
             gravity,
             chassis_mass,
@@ -1884,8 +2532,12 @@ impl<T: Real> Prepared<T> {
             k_046fb40702,
             k_04f60f76bf,
             k_0643902347,
-            k_06bd8b5fa6,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
             k_06c38d7605,
+            k_071d26af11,
+            k_0785dda72d,
             k_078b5aebb8,
             k_081556eedb,
             k_081559eedb,
@@ -1893,60 +2545,82 @@ impl<T: Real> Prepared<T> {
             k_08cd940edb,
             k_08cd970edb,
             k_0a743eb88c,
-            k_0aaae8fcf8,
             k_0b9b4aca84,
             k_0c0f4a8fa2,
             k_0c1768a99f,
-            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d5232f899,
             k_0eb6799831,
-            k_0f088dee7d,
             k_0f801711b1,
+            k_0f9581bd80,
             k_0fd4641968,
             k_0fd4671968,
             k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
+            k_114e0dddca,
             k_12d7460700,
             k_148e07b072,
             k_152656c4a9,
-            k_15fcaa0c13,
+            k_154310e1a3,
             k_16257770e1,
             k_16257c70e1,
+            k_16b94098de,
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1bf6c900c3,
             k_1c12009700,
+            k_1cd2feea43,
             k_1d9296dc30,
             k_1de5bd8b0b,
-            k_1eec231cb0,
+            k_1df7388c61,
             k_20166b1629,
             k_203b69e24c,
+            k_206788572f,
+            k_206789572f,
+            k_20678b572f,
             k_207be83140,
             k_20e0fc7ec2,
+            k_21bc66bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21ea066c4e,
             k_2366015b23,
             k_244e63b195,
             k_248f64c65d,
             k_25aeb18550,
             k_25aeb28550,
-            k_25fe795489,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_2782e972b6,
             k_280af17eb8,
-            k_282e0b39c0,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b8308757,
             k_2a86b2f597,
             k_2cce799636,
             k_2cce7c9636,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d5eb40432,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e1ca87e88,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_304b1c60f8,
             k_3104709fac,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba9e2c9,
             k_328873d9ea,
             k_333bfd77eb,
             k_33b8b455b7,
@@ -1958,21 +2632,38 @@ impl<T: Real> Prepared<T> {
             k_36ddef2e2f,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_37803da5c3,
             k_3847a33c15,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
             k_3a207400d8,
             k_3a207900d8,
             k_3a3f893f54,
+            k_3ae865ef1f,
+            k_3af5f233bc,
             k_3b4eea89b2,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
             k_3c2e64d13d,
             k_3d21fb4ad7,
             k_3d8d04f017,
+            k_3e3c4b0c57,
             k_3feb833930,
             k_40bd7814d1,
             k_410e6e735c,
             k_4283d603a8,
+            k_42a1126ecb,
             k_42a4ad89b5,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bcce3e6b,
             k_42f5504b8e,
             k_438f04148a,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dbe6db,
             k_4619ba1fe5,
             k_464cea289b,
             k_4762ea9c10,
@@ -1980,6 +2671,7 @@ impl<T: Real> Prepared<T> {
             k_4b0299fdc8,
             k_4b26189766,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4df8850817,
             k_4f252f3cfb,
             k_4f9105feed,
@@ -1992,6 +2684,7 @@ impl<T: Real> Prepared<T> {
             k_553fd90650,
             k_553fde0650,
             k_55818fb105,
+            k_567814bc49,
             k_56da3c9c18,
             k_57bea0ee12,
             k_58bf854d3f,
@@ -2002,18 +2695,26 @@ impl<T: Real> Prepared<T> {
             k_5c111de8e9,
             k_5c6da56916,
             k_5cd3f6998c,
-            k_5d4218d49e,
+            k_5e129ad25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e656c378b,
             k_5f4aa876e5,
             k_5ff5010676,
             k_60e5ca7a14,
             k_62028b53d4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
             k_631e5a0302,
             k_6359dcd9f7,
-            k_64ded50da2,
+            k_646d70aa1b,
             k_65bcc7a525,
+            k_66c6a568d1,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_672b28d3ba,
-            k_6736d69731,
             k_68c5530fcd,
             k_68c5560fcd,
             k_6928cd78f8,
@@ -2026,90 +2727,123 @@ impl<T: Real> Prepared<T> {
             k_6e6828019d,
             k_6edd484365,
             k_6edd494365,
-            k_71d45ef691,
             k_726c3dafea,
             k_726ea85237,
+            k_74231b9156,
             k_745805888e,
             k_7623f2db45,
-            k_779b6e5cf6,
             k_78ec0ac5dd,
             k_79ac8fede4,
             k_79af5efc44,
             k_7b22dced88,
             k_7b95632626,
             k_7b95682626,
+            k_7cdf5ffe56,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f058abe43,
             k_7f61fa587c,
             k_7f61ff587c,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
             k_81ffff7ddf,
             k_83347cd0ab,
             k_83707ffca4,
             k_837080fca4,
             k_83aebaf72f,
+            k_84666d3855,
             k_8511a718c4,
             k_85135d18da,
             k_86150b2d27,
             k_86e8b319f4,
-            k_8a3ed96f2b,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89e08ed4ee,
             k_8ad85435e5,
             k_8b29212920,
-            k_8c156f7270,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c3cba2,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
             k_8f8d6f1dec,
             k_8fac629698,
             k_90b36d5eee,
             k_90c32ae5a7,
             k_9178336308,
-            k_927f9ed8d6,
-            k_974465025b,
+            k_938ba61b6c,
+            k_93a7ce10ce,
+            k_957a2004ac,
+            k_9892c96f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
+            k_98b956d6ed,
             k_98f090558e,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
             k_9965549067,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
+            k_9cb1450c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
             k_9ce1d18d55,
             k_9d33e15ea2,
             k_9dea713861,
-            k_a3e7a06b13,
             k_a54c2fa192,
             k_a57a481143,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
-            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
-            k_ab7ba30d1c,
-            k_ac44f88863,
             k_ad58bc26e6,
-            k_addcb2737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
             k_afef644ab1,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
             k_b1f52362d2,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b659068b42,
             k_b6590b8b42,
             k_b7af367183,
+            k_b893595abb,
             k_b93afd5c2c,
             k_b9f6876817,
-            k_ba53cbb857,
             k_bab2667272,
             k_bab26b7272,
             k_bbfd37f597,
             k_bbfd38f597,
             k_bc06b311ea,
             k_bc0b12be1a,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400874cb,
+            k_bc400974cb,
             k_bc7961f750,
             k_bd49000970,
             k_be9c746199,
-            k_bf4b77373c,
             k_bf661a5b37,
             k_bf96d479d8,
             k_c037323efd,
             k_c037353efd,
             k_c180c247f8,
             k_c21836681c,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
             k_c58d5f43e2,
             k_c6c25611f1,
             k_c864c5bdd1,
@@ -2118,12 +2852,13 @@ impl<T: Real> Prepared<T> {
             k_ca594e6ee1,
             k_cb5099eb9d,
             k_ce14e2a217,
-            k_d26a3ef2e6,
+            k_d0808b0b14,
             k_d2cfab1501,
             k_d368dca297,
             k_d4ba4f1c86,
             k_d5fd27f1af,
             k_db2075f090,
+            k_dd139a4452,
             k_dd61f9107f,
             k_dd61fc107f,
             k_e3d160843c,
@@ -2137,17 +2872,18 @@ impl<T: Real> Prepared<T> {
             k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e9585f7ac8,
+            k_e9c75a9403,
             k_ea45958062,
-            k_eb69de3ec0,
             k_ec3b1cb028,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_eeb39407cd,
             k_eeed68a406,
             k_ef3a37b3f5,
             k_ef839886a3,
             k_ef96fb666f,
-            k_f12d728d91,
-            k_f1ab2ce7c8,
+            k_efbef55e34,
             k_f21c74fcf0,
             k_f41070ea3a,
             k_f4f0ad158e,
@@ -2161,11 +2897,11 @@ impl<T: Real> Prepared<T> {
             k_f9d0b2299f,
             k_f9d9faa03c,
             k_fa2a67c523,
-            k_fa83c012d4,
             k_fa8c33ea3d,
+            k_fad868eec4,
             k_fbef89d92a,
             k_fdb3eb3897,
-            k_fe87189fed,
+            k_ffddb48a64,
         }
     }
 }
@@ -2182,7 +2918,7 @@ impl<T: Real> Prepared<T> {
 ///- `7`: f[1] (equation of xi1)
 ///- `8`: f[2] (equation of xi3)
 ///
-///Total ops: 110 per call (181 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
+///Total ops: 110 per call (182 hoisted to `Prepared::new`; 1050 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2297,7 +3033,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 89 per call (170 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
+///Total ops: 89 per call (171 hoisted to `Prepared::new`; 776 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2405,7 +3141,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 137 per call (163 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
+///Total ops: 137 per call (164 hoisted to `Prepared::new`; 763 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2589,7 +3325,7 @@ pub fn forces<T: Real>(
 ///- `4`: K[1][2] = d2V/dxi1dxi3
 ///- `5`: K[2][2] = d2V/dxi3dxi3
 ///
-///Total ops: 26 per call (56 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
+///Total ops: 26 per call (54 hoisted to `Prepared::new`; 283 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -2717,18 +3453,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
+///Total ops: 20 per call (17 hoisted to `Prepared::new`; 47 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 7] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -2751,26 +3484,12 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_fa6cbe8c47;
-    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
-    let ramp_bending_stress_at_support = t_fc7620161a;
     let ramp_bending_strain_at_support = t_ad2562bbc1;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -2778,19 +3497,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 23 per call (19 hoisted to `Prepared::new`; 76 in the expression trees before elimination).
+///Total ops: 20 per call (17 hoisted to `Prepared::new`; 47 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 7] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -2813,24 +3529,15 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
-    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
-    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
     let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
     ]
 }
@@ -2840,15 +3547,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 72 per call (132 hoisted to `Prepared::new`; 846 in the expression trees before elimination).
+///Total ops: 131 per call (181 hoisted to `Prepared::new`; 1139 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi3 = q[2];
     let dxi1 = v[1];
@@ -2914,10 +3626,70 @@ pub fn accelerated<T: Real>(
     let t_9d9c9e3e08 = pre.k_6928cd78f8 + t_4c52e10641 + t_4c67a18101 + t_c90bd77888;
     let t_c57b5a6523 = a1 * t_9d9c9e3e08;
     let t_bde060e233 = t_00fb5bcb94 + t_6d96724473 + t_98ee37ecf4 + t_c57b5a6523;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_376cef2ae5 = a2 * pre.k_957a2004ac;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32de912aae = t_4169bae1ff * xi3;
+    let t_a8be93308b = pre.k_42a1126ecb * t_32de912aae;
+    let t_743ada0d72 = t_376cef2ae5 + t_a8be93308b - a1;
+    let t_3ba388a766 = pre.k_89ba91d26c * t_743ada0d72;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_765fc1668d = pre.k_8cd9d8b12b * t_32de912aae;
+    let t_4dbe0f64de = t_2f1f33f4cb + t_765fc1668d;
+    let t_c5301adb6d = pre.k_89ba92d26c * t_4dbe0f64de;
+    let t_6c6f5987df = t_280e2b70ef + t_2b14c93b40 + t_3ba388a766 + t_c5301adb6d;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_634b80651a = pre.k_6232cc99f4 * t_743ada0d72;
+    let t_6bbda33415 = pre.k_6232cd99f4 * t_4dbe0f64de;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_f002fb5d47 = t_484dea7a6d + t_634b80651a + t_6bbda33415 + t_d581bf97bc;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_9bda9a5001 = pre.k_387f2a47f0 * t_743ada0d72;
+    let t_d470f1818e = pre.k_387f2947f0 * t_4dbe0f64de;
+    let t_381823d818 = t_1f552d6cb7 + t_3a421ce2de + t_9bda9a5001 + t_d470f1818e;
+    let t_49c3fc5f3d = pre.k_9892c96f03 * t_4dbe0f64de;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_5ad6f47de3 = pre.k_9892cc6f03 * t_743ada0d72;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_1794ad24a7 = t_381823d818 + t_49c3fc5f3d + t_4b5be67386 + t_5ad6f47de3
+        + t_ce8a84c08a;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_8587cfa722 = pre.k_42bccb3e6b * t_743ada0d72;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_feda3f54f3 = pre.k_42bcce3e6b * t_4dbe0f64de;
+    let t_550146b616 = t_381823d818 + t_5cb2833310 + t_8587cfa722 + t_f1269ef13a
+        + t_feda3f54f3;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_5100a6296d = pre.k_45a1dbe6db * t_4dbe0f64de;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_c59fda9edb = pre.k_45a1d8e6db * t_743ada0d72;
+    let t_af5fe15345 = t_407d914a64 + t_5100a6296d + t_6a72d728c0 + t_c59fda9edb;
     let cylinder_force = t_55abe643aa;
     let pivot_force_along_ramp = t_b0cc9612b7;
     let pivot_force_normal = t_bde060e233;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let ramp_bending_moment_at_support = t_6c6f5987df;
+    let ramp_bending_stress_at_support = t_f002fb5d47;
+    let ramp_shear_force_at_pivot = t_1794ad24a7;
+    let ramp_shear_force_below_support = t_550146b616;
+    let ramp_shear_force_above_support = t_af5fe15345;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -2945,59 +3717,182 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+///Total ops: 183 per call (486 hoisted to `Prepared::new`; 1774 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let dxi1 = v[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_376cef2ae5 = a2 * pre.k_957a2004ac;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_32de912aae = t_4169bae1ff * xi3;
+    let t_a8be93308b = pre.k_42a1126ecb * t_32de912aae;
+    let t_743ada0d72 = t_376cef2ae5 + t_a8be93308b - a1;
+    let t_9bda9a5001 = pre.k_387f2a47f0 * t_743ada0d72;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_765fc1668d = pre.k_8cd9d8b12b * t_32de912aae;
+    let t_4dbe0f64de = t_2f1f33f4cb + t_765fc1668d;
+    let t_d470f1818e = pre.k_387f2947f0 * t_4dbe0f64de;
+    let t_381823d818 = t_1f552d6cb7 + t_3a421ce2de + t_9bda9a5001 + t_d470f1818e;
+    let t_5ba6bf65d9 = pre.k_dd139a4452 * t_381823d818;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_df5d32b063 = pre.k_29b8308757 * t_4dbe0f64de;
+    let t_e9db32d05d = pre.k_29b82d8757 * t_743ada0d72;
+    let t_bb690b39e4 = t_5a181efc3a + t_5ba6bf65d9 + t_8c19c4b402 + t_df5d32b063
+        + t_e9db32d05d;
+    let t_4b2ea386d0 = pre.k_567814bc49 * t_381823d818;
+    let t_659258cef4 = pre.k_21bc66bd13 * t_4dbe0f64de;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_dca7857b59 = pre.k_21bc69bd13 * t_743ada0d72;
+    let t_5d96b0f9c5 = t_4b2ea386d0 + t_659258cef4 + t_b04b4a186c + t_cb2d7c7ffb
+        + t_dca7857b59;
+    let t_0f2a3a0b7e = pre.k_2d08e6a95f * t_4dbe0f64de;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_8a60a6ff78 = pre.k_2d08e7a95f * t_743ada0d72;
+    let t_c53639319d = pre.k_e9c75a9403 * t_381823d818;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_ab751f2aaa = t_0f2a3a0b7e + t_692516683c + t_8a60a6ff78 + t_c53639319d
+        + t_f59567082c;
+    let t_a833cec926 = pre.k_30108e91b0 * t_4dbe0f64de;
+    let t_bde8fa6313 = pre.k_30108d91b0 * t_743ada0d72;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_da7eeec654 = pre.k_646d70aa1b * t_381823d818;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_840544b82e = t_a833cec926 + t_bde8fa6313 + t_bea3443203 + t_da7eeec654
+        + t_fcd89d0af7;
+    let t_0ba233b5e3 = pre.k_7f058abe43 * t_4dbe0f64de;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_508bcf5605 = pre.k_efbef55e34 * t_381823d818;
+    let t_c1539ed075 = pre.k_7f0587be43 * t_743ada0d72;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_de39f7ad80 = t_0ba233b5e3 + t_1c07497c71 + t_508bcf5605 + t_c1539ed075
+        + t_e929c7ebf3;
+    let t_184dc55313 = pre.k_9cb1480c50 * t_743ada0d72;
+    let t_5a16ae5c6f = pre.k_9cb1450c50 * t_4dbe0f64de;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_f37da6bd4f = pre.k_304b1c60f8 * t_381823d818;
+    let t_9949239a2c = t_184dc55313 + t_5a16ae5c6f + t_7fa300be8d + t_eb22f9e3cc
+        + t_f37da6bd4f;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_8a98241628 = pre.k_3bd0eecdfa * t_4dbe0f64de;
+    let t_af065761da = pre.k_3bd0efcdfa * t_743ada0d72;
+    let t_b6e9b20758 = pre.k_fad868eec4 * t_381823d818;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_7578dc50fc = t_4dcdae5ec0 + t_8a98241628 + t_af065761da + t_b6e9b20758
+        + t_efa9da9cb8;
+    let t_90396605e4 = pre.k_80e3d5947b * t_4dbe0f64de;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_abb507037c = pre.k_80e3d4947b * t_743ada0d72;
+    let t_d20cf6f64e = pre.k_071d26af11 * t_381823d818;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_7cad11c83c = t_90396605e4 + t_a154cdcae2 + t_abb507037c + t_d20cf6f64e
+        + t_eaa04b71f7;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_bd0531f36c = pre.k_3af5f233bc * t_381823d818;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_f0cf155dd0 = pre.k_8b84c3cba2 * t_4dbe0f64de;
+    let t_fa6e8e991b = pre.k_8b84c0cba2 * t_743ada0d72;
+    let t_077f5639d2 = t_91e6bffa12 + t_bd0531f36c + t_c26996497b + t_f0cf155dd0
+        + t_fa6e8e991b;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_3ad2cfee3b = pre.k_20678b572f * t_4dbe0f64de;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_a35cf2fe6d = pre.k_206788572f * t_743ada0d72;
+    let t_a11f6423e7 = t_12b5927360 + t_3ad2cfee3b + t_83bdd4b2e0 + t_a35cf2fe6d;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_4045dc6bd3 = pre.k_067e594526 * t_4dbe0f64de;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_e0125f5644 = pre.k_067e584526 * t_743ada0d72;
+    let t_3c25e07bb6 = t_1a590108d9 + t_4045dc6bd3 + t_6279060dd8 + t_e0125f5644;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_93998b801a = pre.k_b11af17593 * t_4dbe0f64de;
+    let t_dac38eb04d = pre.k_b11af27593 * t_743ada0d72;
+    let t_98fa4be450 = t_600aa78d03 + t_84f04a4feb + t_93998b801a + t_dac38eb04d;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_40ac83d769 = pre.k_bc400674cb * t_4dbe0f64de;
+    let t_99dc3b19f1 = pre.k_bc400974cb * t_743ada0d72;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_d04d2dd036 = t_3f06623390 + t_40ac83d769 + t_99dc3b19f1 + t_df993f941d;
+    let t_0b17a6167b = pre.k_31dba6e2c9 * t_743ada0d72;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_b67e023e61 = pre.k_31dba9e2c9 * t_4dbe0f64de;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_94636ae0a8 = t_0b17a6167b + t_36052f6350 + t_b67e023e61 + t_ee4623ef49;
+    let t_638ed99fba = pre.k_8ceaa22d24 * t_743ada0d72;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_c36b55be4a = pre.k_8ceaa32d24 * t_4dbe0f64de;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_b93f2c3cd1 = t_638ed99fba + t_6d0e23afe8 + t_c36b55be4a + t_d149808af5;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_b21e51b17e = pre.k_66df1cec04 * t_4dbe0f64de;
+    let t_d50eb7fec9 = pre.k_66df1dec04 * t_743ada0d72;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_052cbf8769 = t_2eb3191c44 + t_b21e51b17e + t_d50eb7fec9 + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_1aceaab4c9 = pre.k_5e129ad25f * t_4dbe0f64de;
+    let t_514449e124 = pre.k_5e129dd25f * t_743ada0d72;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_06dcbf1aa7 = t_0fb5021f9b + t_1aceaab4c9 + t_514449e124 + t_68da05a600;
+    let t_0a06997401 = pre.k_2e0ddd2ebe * t_4dbe0f64de;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9044135104 = pre.k_2e0dda2ebe * t_743ada0d72;
+    let t_79e0ac76f4 = t_0a06997401 + t_87974f2076 + t_8c43b5b327 + t_9044135104;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_7e07e9eb39 = pre.k_995869fa53 * t_4dbe0f64de;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_eec1912d61 = pre.k_995868fa53 * t_743ada0d72;
+    let t_eab64af195 = t_44546c3c02 + t_7e07e9eb39 + t_8672c961c5 + t_eec1912d61;
+    let t_21ab95aa9a = pre.k_c26cb53397 * t_4dbe0f64de;
+    let t_223760240a = pre.k_c26cb43397 * t_743ada0d72;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_8dbe12ca5f = t_21ab95aa9a + t_223760240a + t_6dadb4d6f2 + t_feb42268d3;
     [
-        t_d519c4bc8d,
-        t_1e6c678dd5,
-        t_e844a24b05,
-        t_20c78c1e0c,
-        t_abffb0b85d,
-        t_89cf42c479,
-        t_0d5e288f57,
-        t_dbee9a58ad,
-        t_aa5e637b41,
-        t_2948086b4b,
-        t_84a277091c,
-        t_159228a50b,
-        t_51fac20eef,
-        t_d55c126845,
-        t_9cd064e7ef,
-        t_296c29fc89,
-        t_33e13e10b8,
-        t_175803d8e8,
-        t_d6509ff84c,
-        t_ad6c3fa8b3,
-        t_6d2432e40a,
-        t_db12fbac09,
+        T::c(0.0),
+        t_bb690b39e4,
+        t_5d96b0f9c5,
+        t_ab751f2aaa,
+        t_840544b82e,
+        t_de39f7ad80,
+        t_9949239a2c,
+        t_7578dc50fc,
+        t_7cad11c83c,
+        t_077f5639d2,
+        t_a11f6423e7,
+        t_3c25e07bb6,
+        t_98fa4be450,
+        t_d04d2dd036,
+        t_94636ae0a8,
+        t_b93f2c3cd1,
+        t_052cbf8769,
+        t_06dcbf1aa7,
+        t_79e0ac76f4,
+        t_eab64af195,
+        t_8dbe12ca5f,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -3176,7 +4071,7 @@ pub fn parameter_jacobian<T: Real>(
 ///- `46`: d(d/dt tip_direction)/ddxi1
 ///- `47`: d(d/dt tip_direction)/ddxi3
 ///
-///Total ops: 0 per call (11 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
+///Total ops: 0 per call (12 hoisted to `Prepared::new`; 46 in the expression trees before elimination).
 pub fn output_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3268,38 +4163,20 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `15`: d(girder_force)/ddxi0
 ///- `16`: d(girder_force)/ddxi1
 ///- `17`: d(girder_force)/ddxi3
-///- `18`: d(ramp_bending_moment_at_support)/dxi0
-///- `19`: d(ramp_bending_moment_at_support)/dxi1
-///- `20`: d(ramp_bending_moment_at_support)/dxi3
-///- `21`: d(ramp_bending_moment_at_support)/ddxi0
-///- `22`: d(ramp_bending_moment_at_support)/ddxi1
-///- `23`: d(ramp_bending_moment_at_support)/ddxi3
-///- `24`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `25`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `26`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `27`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `28`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `29`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `30`: d(ramp_bending_stress_at_support)/dxi0
-///- `31`: d(ramp_bending_stress_at_support)/dxi1
-///- `32`: d(ramp_bending_stress_at_support)/dxi3
-///- `33`: d(ramp_bending_stress_at_support)/ddxi0
-///- `34`: d(ramp_bending_stress_at_support)/ddxi1
-///- `35`: d(ramp_bending_stress_at_support)/ddxi3
-///- `36`: d(ramp_bending_strain_at_support)/dxi0
-///- `37`: d(ramp_bending_strain_at_support)/dxi1
-///- `38`: d(ramp_bending_strain_at_support)/dxi3
-///- `39`: d(ramp_bending_strain_at_support)/ddxi0
-///- `40`: d(ramp_bending_strain_at_support)/ddxi1
-///- `41`: d(ramp_bending_strain_at_support)/ddxi3
+///- `18`: d(ramp_bending_strain_at_support)/dxi0
+///- `19`: d(ramp_bending_strain_at_support)/dxi1
+///- `20`: d(ramp_bending_strain_at_support)/dxi3
+///- `21`: d(ramp_bending_strain_at_support)/ddxi0
+///- `22`: d(ramp_bending_strain_at_support)/ddxi1
+///- `23`: d(ramp_bending_strain_at_support)/ddxi3
 ///
-///Total ops: 8 per call (19 hoisted to `Prepared::new`; 55 in the expression trees before elimination).
+///Total ops: 8 per call (17 hoisted to `Prepared::new`; 29 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 42] {
+) -> [T; 24] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -3328,24 +4205,6 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_4283d603a8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_1eec231cb0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -159,10 +159,11 @@ impl crate::model::Model<4> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -665,44 +666,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -721,11 +687,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -862,7 +853,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_2.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 446 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 529 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -932,9 +923,13 @@ pub struct Prepared<T> {
     pub k_046fb40702: T,
     pub k_04f60f76bf: T,
     pub k_0643902347: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd905fa6: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_06c38d7605: T,
+    pub k_071d26af11: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
@@ -944,27 +939,23 @@ pub struct Prepared<T> {
     pub k_08cd970edb: T,
     pub k_0a4299c152: T,
     pub k_0a743eb88c: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
+    pub k_0f9581bd80: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_114e0dddca: T,
     pub k_12d7460700: T,
     pub k_12d7490700: T,
     pub k_13056e5873: T,
@@ -974,59 +965,86 @@ pub struct Prepared<T> {
     pub k_15264fc4a9: T,
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
+    pub k_154310e1a3: T,
     pub k_156e5de194: T,
-    pub k_15fca30c13: T,
-    pub k_15fcaa0c13: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
+    pub k_16b94098de: T,
     pub k_16c39d90ad: T,
     pub k_1a4a47a41f: T,
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1bf6c900c3: T,
     pub k_1c12009700: T,
+    pub k_1c797af7d7: T,
+    pub k_1c797bf7d7: T,
+    pub k_1cd2feea43: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
     pub k_1de5bd8b0b: T,
-    pub k_1eec231cb0: T,
+    pub k_1df7388c61: T,
     pub k_1f53dec66a: T,
     pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_20e0fc7ec2: T,
     pub k_21989fa62a: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21ea066c4e: T,
     pub k_2366015b23: T,
     pub k_244e63b195: T,
     pub k_247db316cd: T,
     pub k_248f64c65d: T,
-    pub k_24d5a458a3: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_2782e672b6: T,
-    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2b8af19c00: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d5eb40432: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
+    pub k_304b1c60f8: T,
     pub k_3104709fac: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
     pub k_33b8b455b7: T,
@@ -1039,26 +1057,47 @@ pub struct Prepared<T> {
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_37803da5c3: T,
     pub k_3847a33c15: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
     pub k_3a207400d8: T,
     pub k_3a207900d8: T,
     pub k_3a3f893f54: T,
     pub k_3a840a77ef: T,
     pub k_3a87e4b09c: T,
+    pub k_3ae865ef1f: T,
     pub k_3aeea99f36: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
     pub k_3d8d04f017: T,
+    pub k_3e3c4b0c57: T,
     pub k_3feb833930: T,
     pub k_40bd7814d1: T,
     pub k_4105ca6987: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
     pub k_42f5494b8e: T,
     pub k_42f5504b8e: T,
     pub k_438f04148a: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_4619b31fe5: T,
     pub k_4619ba1fe5: T,
     pub k_464cea289b: T,
@@ -1068,6 +1107,7 @@ pub struct Prepared<T> {
     pub k_4b26189766: T,
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4d46bb49b8: T,
     pub k_4df8850817: T,
     pub k_4f252f3cfb: T,
@@ -1085,6 +1125,7 @@ pub struct Prepared<T> {
     pub k_553fde0650: T,
     pub k_55818fb105: T,
     pub k_560dafe499: T,
+    pub k_567814bc49: T,
     pub k_56da3c9c18: T,
     pub k_57bea0ee12: T,
     pub k_580851470b: T,
@@ -1097,8 +1138,10 @@ pub struct Prepared<T> {
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421dd49e: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e656c378b: T,
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
@@ -1108,19 +1151,25 @@ pub struct Prepared<T> {
     pub k_60e5ca7a14: T,
     pub k_61a63ffe87: T,
     pub k_62028b53d4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_624e56aa62: T,
     pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
+    pub k_646d70aa1b: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
+    pub k_66c6a568d1: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_672b28d3ba: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
@@ -1138,18 +1187,14 @@ pub struct Prepared<T> {
     pub k_6edd494365: T,
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
-    pub k_71d459f691: T,
-    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_72b5cbfdd1: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_7623f2db45: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b755cf6: T,
     pub k_78ec0ac5dd: T,
-    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -1159,11 +1204,21 @@ pub struct Prepared<T> {
     pub k_7b95632626: T,
     pub k_7b95682626: T,
     pub k_7be4bf5857: T,
+    pub k_7cdf5ffe56: T,
+    pub k_7cdf60fe56: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
     pub k_7f736f19c9: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
     pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
@@ -1171,6 +1226,7 @@ pub struct Prepared<T> {
     pub k_83707ffca4: T,
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
+    pub k_84666d3855: T,
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_86150b2d27: T,
@@ -1178,14 +1234,25 @@ pub struct Prepared<T> {
     pub k_86e8b319f4: T,
     pub k_875d642203: T,
     pub k_8954e53031: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
-    pub k_8c156f7270: T,
-    pub k_8c15727270: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
     pub k_8dd5a44439: T,
     pub k_8e05386d9f: T,
     pub k_8f8d6f1dec: T,
@@ -1193,67 +1260,73 @@ pub struct Prepared<T> {
     pub k_90b36d5eee: T,
     pub k_90c32ae5a7: T,
     pub k_9178336308: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
+    pub k_957a1f04ac: T,
     pub k_96c8eb6803: T,
-    pub k_974465025b: T,
-    pub k_97446a025b: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
+    pub k_98b956d6ed: T,
     pub k_98f090558e: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c58f905ed: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d33e15ea2: T,
     pub k_9dea713861: T,
     pub k_9e760391cd: T,
     pub k_a212dff8bd: T,
     pub k_a3615b1cec: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
     pub k_a57a481143: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fb8863: T,
     pub k_ad58bc26e6: T,
-    pub k_addcb2737e: T,
-    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
     pub k_afef644ab1: T,
     pub k_b070ea2527: T,
     pub k_b08390147d: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
     pub k_b1f52362d2: T,
     pub k_b202f7e11f: T,
+    pub k_b2954d3e7f: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
-    pub k_b411686d12: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
+    pub k_b893595abb: T,
     pub k_b93afd5c2c: T,
     pub k_b93f3f1bfc: T,
     pub k_b9f6876817: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
@@ -1263,13 +1336,16 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
     pub k_bc7961f750: T,
     pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf96d479d8: T,
     pub k_c037323efd: T,
@@ -1281,6 +1357,10 @@ pub struct Prepared<T> {
     pub k_c1f7d30697: T,
     pub k_c1f7d80697: T,
     pub k_c21836681c: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
     pub k_c48eb91230: T,
     pub k_c58d5e43e2: T,
     pub k_c58d5f43e2: T,
@@ -1296,9 +1376,7 @@ pub struct Prepared<T> {
     pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
-    pub k_cf33f712bc: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a43f2e6: T,
+    pub k_d0808b0b14: T,
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
     pub k_d4a8e848be: T,
@@ -1309,6 +1387,7 @@ pub struct Prepared<T> {
     pub k_da6840172b: T,
     pub k_da6845172b: T,
     pub k_db2075f090: T,
+    pub k_dd139a4452: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_e21cca2f87: T,
@@ -1325,28 +1404,25 @@ pub struct Prepared<T> {
     pub k_e79fb463f2: T,
     pub k_e7b6c2620d: T,
     pub k_e7b6c5620d: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
+    pub k_e9c75a9403: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
-    pub k_eb69de3ec0: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_eeb39407cd: T,
     pub k_eeed68a406: T,
     pub k_ef3a37b3f5: T,
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d728d91: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
+    pub k_efbef55e34: T,
     pub k_f21c74fcf0: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
     pub k_f4f0ad158e: T,
-    pub k_f65623323c: T,
     pub k_f697b3ee5e: T,
     pub k_f73152cb03: T,
     pub k_f7c61e6674: T,
@@ -1359,13 +1435,11 @@ pub struct Prepared<T> {
     pub k_f9d9faa03c: T,
     pub k_fa2a64c523: T,
     pub k_fa2a67c523: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
+    pub k_fad868eec4: T,
     pub k_fbef89d92a: T,
-    pub k_fcad41605f: T,
     pub k_fdb3eb3897: T,
-    pub k_fe87119fed: T,
-    pub k_fe87189fed: T,
+    pub k_ffddb48a64: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -1375,7 +1449,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 474)
+        write!(f, "Prepared {{ {} values }}", 557)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1447,6 +1521,10 @@ impl<T: Real> Prepared<T> {
         let k_0213a8f729 = h_0c6fbebb35;
         let h_27a43a9d22 = T::c(0.5) * chassis_pitch_inertia;
         let k_028a8bd8a0 = h_27a43a9d22;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
@@ -1457,24 +1535,11 @@ impl<T: Real> Prepared<T> {
         let h_9923dbf3f1 = -(h_43138696bd);
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
         let h_9ffefc4aa0 = ramp_length.recip();
-        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_16bd32cecd = h_2318376db4 * h_de87160fef;
-        let h_a3f97b87ba = T::c(-4.0) * h_16bd32cecd * h_c0a22ca4b2;
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1484,8 +1549,9 @@ impl<T: Real> Prepared<T> {
         let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
+        let h_01a8ef2c27 = h_50ff316469 * h_c538eca1d5;
         let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_159c7d8ea9 = T::c(6.0) * h_6355f83c98 * h_c538eca1d5 * h_ccbd12e321;
+        let h_5c8af2c344 = T::c(6.0) * h_01a8ef2c27 * h_c0a22ca4b2 * h_ccbd12e321;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
@@ -1493,10 +1559,18 @@ impl<T: Real> Prepared<T> {
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
         let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
         let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
-        let h_ea52e45e52 = h_159c7d8ea9 + h_bdb9451b91;
-        let h_c83b1348e5 = h_ea52e45e52 * ramp_support;
-        let h_6660572847 = h_18648e4343 + h_a3f97b87ba + h_c83b1348e5;
-        let k_03aef29aff = h_6660572847;
+        let h_30554e5cbc = h_5c8af2c344 + h_bdb9451b91;
+        let h_a0425d264c = h_30554e5cbc * ramp_support;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_a48a8aa7c3 = h_2318376db4 * h_ca7438a34b;
+        let h_a909d3535f = T::c(-4.0) * h_a48a8aa7c3;
+        let h_204e5cfdf6 = h_8b5f65e0dc + h_a0425d264c + h_a909d3535f;
+        let k_03aef29aff = h_204e5cfdf6;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -1514,9 +1588,9 @@ impl<T: Real> Prepared<T> {
         let k_03e14ea735 = h_536bd48556;
         let h_e159fb2b95 = ground_damping * support_a;
         let k_03e153a735 = h_e159fb2b95;
-        let h_07988d776a = h_6116794c7e * pivot_z;
-        let h_49694d9b9c = T::c(0.5) * h_07988d776a;
-        let k_046fb40702 = h_49694d9b9c;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let h_e06828c376 = h_5043f15532 * pivot_z;
+        let k_046fb40702 = h_e06828c376;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
@@ -1528,55 +1602,93 @@ impl<T: Real> Prepared<T> {
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
-        let k_06bd8b5fa6 = h_3b3ceb8181;
-        let h_07b79a8425 = h_e48946fd32 * ramp_support;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_93562bd2ce = h_07b79a8425 + h_1fe61274c2;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_51ea1f1958 = h_93562bd2ce * h_c2258727ec;
-        let k_06bd905fa6 = h_51ea1f1958;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let h_f0f557d06a = h_18557eceeb + h_deedda7570;
+        let h_5df63aa54d = h_f0f557d06a * ramp_length;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_06c38d7605 = h_ea1fb527ac;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_a5f96fc9c3 = h_4383878e20 + h_5a70fe5dde;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_83616769d8 = h_a5f96fc9c3 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_83616769d8;
+        let h_6740041e3c = h_3133b7405f * h_a5f96fc9c3;
+        let h_6bb907515f = T::c(-2.0) * h_6740041e3c;
+        let k_07bb5ce23e = h_6bb907515f;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
-        let h_04a8f2622c = gravity * h_faf6b1db63;
-        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
+        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
-        let h_11c8a889b0 = h_04a8f2622c + h_88503b8400;
-        let h_2f02297a5f = h_11c8a889b0 * ramp_length;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_eaeb02722f = h_2f02297a5f + h_e740014ceb;
-        let h_071c82df3a = h_a4c113b7e6 * h_eaeb02722f;
-        let h_1685c9d106 = T::c(0.16666666666666666) * h_071c82df3a;
-        let k_0892c63a17 = h_1685c9d106;
+        let h_80aab09822 = h_8076f4d16a + h_88503b8400;
+        let h_95225de2d7 = h_80aab09822 * ramp_length;
+        let h_188061f91c = h_02137416f1 + h_95225de2d7;
+        let h_3ebf842bd6 = h_188061f91c * h_a4c113b7e6;
+        let h_9e82c544a6 = T::c(0.16666666666666666) * h_3ebf842bd6;
+        let k_0892c63a17 = h_9e82c544a6;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d0537fdf06 = -(h_9dcd04426b);
@@ -1594,51 +1706,34 @@ impl<T: Real> Prepared<T> {
         let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
         let k_0a4299c152 = h_1aca25bf5c;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_3b3ceb8181;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
-        let h_216948cf73 = h_04a8f2622c + h_3b6981f882;
+        let h_7ea5cb0903 = h_3b6981f882 + h_8076f4d16a;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
         let h_8293b6b4eb = T::c(0.16666666666666666) * h_6a512a8187;
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
-        let h_f37a6ca8b3 = h_216948cf73 * h_fe6ec723d9;
-        let k_0b9b4aca84 = h_f37a6ca8b3;
+        let h_c4ef530a78 = h_7ea5cb0903 * h_fe6ec723d9;
+        let k_0b9b4aca84 = h_c4ef530a78;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
-        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
-        let k_0c0f4a8fa2 = h_c434bc366b;
-        let h_3309fef3f7 = T::c(-6.0) * h_c0a22ca4b2 * h_da8628fa83;
-        let k_0c14d04b3b = h_3309fef3f7;
-        let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_0c0f4a8fa2 = h_8626064983;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_242ad15da1 = h_6795743b75 + h_95db367490;
-        let h_109780b017 = T::c(-0.16666666666666666) * h_242ad15da1 * h_b2fb01256c;
-        let k_0c1768a99f = h_109780b017;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
+        let k_0c1768a99f = h_f3b242ef10;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
+        let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_0b5b4c60b4 = h_3b3ceb8181 * h_445ac66ced;
-        let k_0f088dee7d = h_0b5b4c60b4;
-        let h_a344eaefc8 = h_265848e8ff * h_445ac66ced;
-        let k_0f0894ee7d = h_a344eaefc8;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
@@ -1649,11 +1744,18 @@ impl<T: Real> Prepared<T> {
         let h_fc788df80d = h_d0a5de9b47 + h_feb21bda55;
         let h_8edc64c42e = h_85f032b2d2 * h_fc788df80d;
         let k_0f83689d96 = h_8edc64c42e;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_3e56fc65e0 = h_faf6b1db63 * pivot_x;
         let h_8a5158cc8a = h_0dd9818383 + h_3e56fc65e0;
@@ -1662,28 +1764,29 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
+        let h_ed4a788427 = -(gravity);
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
         let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_12d7460700 = h_297b7aeb3b;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
-        let k_12d7490700 = h_ddeff436aa;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_ce0fa8ff33 = T::c(0.016666666666666666) * h_17e1e99b4e * h_d7232cd1a7;
+        let k_12d7490700 = h_ce0fa8ff33;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_270f0e1883 = T::c(2.0) * h_c1578ba6c4 * h_f8cff2ec95;
+        let k_137c953399 = h_270f0e1883;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -1731,28 +1834,34 @@ impl<T: Real> Prepared<T> {
         let h_415942255f = h_8b567a3473 * ramp_length;
         let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
-        let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
-            * h_c538eca1d5;
-        let h_af21bac470 = h_415942255f + h_ab1c5e9c00;
-        let k_15331ea9c7 = h_af21bac470;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_983974bea0 = T::c(-0.03333333333333333) * h_01a8ef2c27 * h_5c40cb00c0;
+        let h_e43be40e57 = h_415942255f + h_983974bea0;
+        let k_15331ea9c7 = h_e43be40e57;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_6f10188720 = T::c(3.0) * h_43138696bd * h_7a402b5b5c;
         let h_c1e3c9e651 = h_5bc02020d0 + h_6f10188720;
         let h_215e8cadef = h_c1578ba6c4 * h_c1e3c9e651;
         let h_38423c1951 = T::c(-0.016666666666666666) * h_215e8cadef;
         let k_156e5de194 = h_38423c1951;
-        let k_15fca30c13 = h_265848e8ff;
-        let k_15fcaa0c13 = h_3b3ceb8181;
         let k_16257770e1 = h_fed14a3e65;
         let k_16257c70e1 = h_fed14a3e65;
-        let h_3c132b72b2 = -(h_07988d776a);
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
-        let h_362c111754 = h_3c132b72b2 + h_cb787df1b4;
+        let h_a7932e5189 = -(pivot_z);
+        let h_e61137f962 = h_6116794c7e * h_a7932e5189;
+        let h_a84415d2f9 = h_cb787df1b4 + h_e61137f962;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
-        let h_159a67c5a3 = h_362c111754 * h_fd98ba20ee;
-        let k_16c39d90ad = h_159a67c5a3;
+        let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
+        let k_16c39d90ad = h_5cf094452b;
         let h_96151031af = T::c(-2.0) * h_29f88c6087;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -1769,15 +1878,21 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
         let k_1c12009700 = h_132321b231;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c797af7d7 = h_fea8d4907f;
+        let k_1c797bf7d7 = h_50ff316469;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
         let h_a14dc34c2b = T::c(0.03333333333333333) * h_215e8cadef;
         let k_1cdaddf1cc = h_a14dc34c2b;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
@@ -1789,17 +1904,24 @@ impl<T: Real> Prepared<T> {
         let k_1d9296dc30 = h_f88ff4d934;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
-        let k_1eec231cb0 = h_3b3ceb8181;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let k_1f53dec66a = h_7b40b2fdf4;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_6836eca9ca = h_445ac66ced * h_6a512a8187;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_efb53b6bbd = h_6836eca9ca * h_c8f2554d78;
         let h_fc405a4310 = T::c(-2.0) * h_efb53b6bbd;
         let k_1fb350fdaf = h_fc405a4310;
         let k_20166b1629 = h_aa3c533991;
-        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
-        let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
-        let k_203b69e24c = h_075c81b6e7;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_e6c632f920 = h_10abb4c9a9 * h_de87160fef * h_e48946fd32;
+        let k_203b69e24c = h_e6c632f920;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
@@ -1810,46 +1932,163 @@ impl<T: Real> Prepared<T> {
         let k_20e0fc7ec2 = h_334b2f8871;
         let h_2c67c5e639 = T::c(0.016666666666666666) * h_215e8cadef;
         let k_21989fa62a = h_2c67c5e639;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
         let k_21ea066c4e = h_9ea006049c;
         let k_2366015b23 = h_fed14a3e65;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
         let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
         let k_247db316cd = h_9f1044fcbf;
         let k_248f64c65d = h_aa3c533991;
-        let h_538eff38cb = h_16bb0c2146 * h_c0a22ca4b2;
-        let h_36a4aecb75 = T::c(-6.0) * h_538eff38cb;
-        let k_24d5a458a3 = h_36a4aecb75;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_3b3ceb8181;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
-        let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_265848e8ff;
-        let k_2a86b2f597 = h_1685c9d106;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let k_2a86b2f597 = h_9e82c544a6;
         let k_2a917415a4 = h_8edc64c42e;
-        let k_2b8af19c00 = h_83616769d8;
+        let k_2b8af19c00 = h_6bb907515f;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
-        let k_2d5eb40432 = h_cda0ecf880;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -1859,11 +2098,79 @@ impl<T: Real> Prepared<T> {
         let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
         let k_2e1ca87e88 = h_47a8feae56;
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
-        let h_5ee447e024 = h_362c111754 * h_b3859a9f25;
-        let k_2e621ca3fb = h_5ee447e024;
+        let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
+        let k_2e621ca3fb = h_044b63e788;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
-        let k_328873d9ea = h_49694d9b9c;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let k_328873d9ea = h_e06828c376;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
@@ -1887,7 +2194,31 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let k_3847a33c15 = h_f0ab53e620;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_8f95cdda4e = h_b895049356 * h_dcc9016816;
+        let h_7c354f82ec = T::c(0.3333333333333333) * h_8f95cdda4e;
+        let k_387f2947f0 = h_7c354f82ec;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
         let k_3a207400d8 = h_04c4da379c;
@@ -1901,15 +2232,68 @@ impl<T: Real> Prepared<T> {
         let k_3a840a77ef = h_88368562fd;
         let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
         let k_3a87e4b09c = h_2e86dd6936;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
         let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_23c308a4ec = h_589a7f8b25 * h_fc788df80d;
         let k_3aeea99f36 = h_23c308a4ec;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d8d04f017 = h_07915b0ca8;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
         let h_ed8e1d393f = T::c(0.5) * h_079fa9776a;
         let k_3feb833930 = h_ed8e1d393f;
         let k_40bd7814d1 = h_5361d08556;
@@ -1918,14 +2302,31 @@ impl<T: Real> Prepared<T> {
         let k_4105ca6987 = h_17b0f35230;
         let k_410e6e735c = h_fed14a3e65;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_d3d9e918be = h_dcc9016816 * ramp_mass_per_length;
+        let h_9039acf7c4 = -(h_d3d9e918be);
+        let h_aa58834d43 = h_29f88c6087 + h_9039acf7c4;
+        let h_01e8db2653 = T::c(0.3333333333333333) * h_aa58834d43;
+        let k_42bccd3e6b = h_01e8db2653;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
         let k_42f5494b8e = h_1aca25bf5c;
         let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
         let k_42f5504b8e = h_afdb3899f9;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_438f04148a = h_986b306633;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_01e8db2653;
+        let k_45a1dbe6db = h_a0af381853;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_4619b31fe5 = h_aa8d9a0527;
         let h_aed5e82b1b = T::c(-0.16666666666666666) * h_41c798b6b4;
@@ -1937,29 +2338,30 @@ impl<T: Real> Prepared<T> {
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
-        let k_49eb898936 = h_109780b017;
+        let k_49eb898936 = h_f3b242ef10;
         let h_525c9b7034 = T::c(2.0) * h_efb53b6bbd;
         let k_4b0299fdc8 = h_525c9b7034;
         let k_4b26189766 = h_ae038bb605;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_4ca08618d7 = h_f73e90d628;
+        let h_9944bb6449 = T::c(-2.0) * h_c1578ba6c4;
+        let h_ad604757ef = h_9944bb6449 * h_c0a22ca4b2;
+        let k_4ca08618d7 = h_ad604757ef;
+        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
-        let h_048a461b97 = T::c(6.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_9e6c91be0a = -(h_8dbed87d34);
-        let h_a41b5d03fb = h_04a8f2622c + h_9e6c91be0a;
-        let h_79c1a817aa = h_a41b5d03fb * ramp_length;
-        let h_425046701f = h_048a461b97 + h_79c1a817aa;
-        let h_693ed84bd8 = h_425046701f * ramp_length;
-        let h_a2afc31fb1 = h_693ed84bd8 + h_6f10188720;
-        let h_77fc78e39c = h_a2afc31fb1 * h_c1578ba6c4;
-        let h_34537860f0 = T::c(0.016666666666666666) * h_77fc78e39c;
-        let k_4d46bb49b8 = h_34537860f0;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_8a17ecfd43 = h_8076f4d16a + h_f7248a4e87;
+        let h_6db1e9343b = h_8a17ecfd43 * ramp_length;
+        let h_cc74ffcf56 = T::c(6.0) * h_b23707a477;
+        let h_f4882d10f8 = h_6db1e9343b + h_cc74ffcf56;
+        let h_82c71126fb = h_f4882d10f8 * ramp_length;
+        let h_92256a45ca = h_6f10188720 + h_82c71126fb;
+        let h_e5571a82ce = h_92256a45ca * h_c1578ba6c4;
+        let h_9cee4384f7 = T::c(0.016666666666666666) * h_e5571a82ce;
+        let k_4d46bb49b8 = h_9cee4384f7;
         let k_4df8850817 = h_4d007922bb;
         let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
         let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
         let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
         let k_4f252f3cfb = h_f45dbfd9e7;
@@ -1979,8 +2381,8 @@ impl<T: Real> Prepared<T> {
         let h_574a40f039 = gravity * h_68952c6b24;
         let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
         let k_5183c858dd = h_d5bf84c50f;
-        let h_a20b69b9d1 = h_362c111754 * h_85f032b2d2;
-        let k_5186b7ebb5 = h_a20b69b9d1;
+        let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
+        let k_5186b7ebb5 = h_9b5e1a4152;
         let h_0de07d8383 = h_5b80f0e186 * pivot_z;
         let h_3e5d8865e0 = h_faf6b1db63 * pivot_z;
         let h_e2c3773845 = h_0de07d8383 + h_3e5d8865e0;
@@ -1996,32 +2398,62 @@ impl<T: Real> Prepared<T> {
         let k_553fde0650 = h_5969861719;
         let k_55818fb105 = h_efe7cf7d7a;
         let k_560dafe499 = h_17b0f35230;
-        let k_56da3c9c18 = h_075c81b6e7;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
+        let k_56da3c9c18 = h_e6c632f920;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
         let k_57bea0ee12 = h_f699da74f9;
-        let h_cefab167a5 = T::c(-0.016666666666666666) * h_77fc78e39c;
-        let k_580851470b = h_cefab167a5;
+        let h_c68485d483 = T::c(-0.016666666666666666) * h_e5571a82ce;
+        let k_580851470b = h_c68485d483;
         let k_58bf854d3f = h_07915b0ca8;
         let k_5a4caae0f8 = h_4d007922bb;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_109780b017;
+        let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c6da46916 = h_aa1c7ac900;
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_3b3ceb8181;
-        let k_5d421dd49e = h_265848e8ff;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5edd6c1434 = h_cefab167a5;
-        let h_a2abc4a591 = h_93562bd2ce * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_a2abc4a591;
+        let k_5edd6c1434 = h_c68485d483;
+        let h_07b79a8425 = h_e48946fd32 * ramp_support;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_93562bd2ce = h_07b79a8425 + h_1fe61274c2;
+        let h_f0be5546eb = h_3133b7405f * h_93562bd2ce;
+        let h_299864fedc = T::c(-2.0) * h_f0be5546eb;
+        let k_5f2274b1b5 = h_299864fedc;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
@@ -2032,45 +2464,69 @@ impl<T: Real> Prepared<T> {
         let k_60e5ca7a14 = h_9ea006049c;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_f30ac2cb40 = -(h_fb99ddbe5c);
-        let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
-        let h_0bae64b6f6 = h_5e54fd51ef * h_fd98ba20ee;
-        let k_61a63ffe87 = h_0bae64b6f6;
+        let h_6dc29559e3 = h_02137416f1 + h_f30ac2cb40;
+        let h_f76bb36364 = h_6dc29559e3 * h_fd98ba20ee;
+        let k_61a63ffe87 = h_f76bb36364;
         let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
         let k_62028b53d4 = h_7d67c645b3;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_624e56aa62 = h_17b0f35230;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
         let k_6359dcd9f7 = h_efe7cf7d7a;
-        let k_63a6059774 = h_a2abc4a591;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_3b3ceb8181;
+        let k_63a6059774 = h_299864fedc;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_8edc64c42e;
         let h_fc5154ceec = T::c(-0.03333333333333333) * h_215e8cadef;
         let k_6640df3c58 = h_fc5154ceec;
+        let k_66c6a568d1 = h_71599180be;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_3b3ceb8181;
-        let h_f93fcdcc58 = h_e48946fd32 * ramp_length;
-        let h_e0cace6ceb = h_2b062210a1 + h_f93fcdcc58;
-        let h_4a768e3c0c = T::c(2.0) * h_c2258727ec * h_e0cace6ceb;
-        let k_6736d79731 = h_4a768e3c0c;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
         let h_9ae7877ad4 = h_aba9b8dc41 * h_aed5e82b1b * h_bb9fa26f7c;
         let k_6928cd78f8 = h_9ae7877ad4;
         let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_62638cbbdb = h_861f706225 + h_d1183c5748;
         let h_259c9bd437 = h_62638cbbdb * ramp_length;
         let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
         let h_27dfd09205 = T::c(0.08333333333333333) * h_5dd2bb53b6 * h_aba9b8dc41
             * h_b2fb01256c;
         let k_6928ce78f8 = h_27dfd09205;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
@@ -2080,10 +2536,9 @@ impl<T: Real> Prepared<T> {
         let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
         let k_6928cf78f8 = h_d418afe3c6;
         let k_6a5c34ec19 = h_c66ccfd1ff;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_6ad68f5eb8 = h_a6ae022208;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
+        let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
+        let k_6ad68f5eb8 = h_2baffa2e06;
         let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -2092,38 +2547,33 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
-        let k_6ba99c3cee = h_49694d9b9c;
-        let k_6d608cfb59 = h_cda0ecf880;
+        let k_6ba99c3cee = h_e06828c376;
+        let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_8edc64c42e;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08f6409 = h_270f0e1883;
         let k_6fe0e2cbc9 = h_8edc64c42e;
-        let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_3b3ceb8181;
-        let k_7209ef9df8 = h_34537860f0;
+        let k_7209ef9df8 = h_9cee4384f7;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72b5cbfdd1 = h_1aca25bf5c;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
         let h_71cb4b0129 = h_a6d6f77c49 * h_e2c3773845;
         let k_7623f2db45 = h_71cb4b0129;
-        let k_779b6e5cf6 = h_3b3ceb8181;
-        let k_779b755cf6 = h_265848e8ff;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_7a69981450 = h_cefab167a5;
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
-        let k_7abc2f1c3b = h_61fcf42bd7;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_7abc341c3b = h_20e3966df1;
+        let k_7a69981450 = h_c68485d483;
+        let h_7e26d10452 = T::c(4.0) * h_6740041e3c;
+        let k_7abc2f1c3b = h_7e26d10452;
+        let h_4328bdd404 = h_9944bb6449 * h_f8cff2ec95;
+        let k_7abc341c3b = h_4328bdd404;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_7b22dced88 = h_30aedd7e67;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
@@ -2131,22 +2581,100 @@ impl<T: Real> Prepared<T> {
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
         let k_7be4bf5857 = h_7b40b2fdf4;
+        let h_e8a528315a = h_41dd8d5c20 * ramp_support;
+        let k_7cdf5ffe56 = h_e8a528315a;
+        let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
+        let k_7cdf60fe56 = h_cc519a9a86;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_7effa7fc98 = h_a86135c5da * h_b7aeb05498;
+        let h_6341b688fe = h_6d260ed59c + h_7effa7fc98;
+        let h_b3813735fc = T::c(0.025) * h_6341b688fe;
+        let k_7f0587be43 = h_b3813735fc;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7fbd6549d3 = h_a20b69b9d1;
+        let k_7fbd6549d3 = h_9b5e1a4152;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_07c4e6093e = h_7effa7fc98 + h_f47ab0cf7a;
+        let h_4e79479593 = T::c(0.05) * h_07c4e6093e;
+        let k_80e3d4947b = h_4e79479593;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
         let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
         let k_81b128f6dc = h_4f6c889f9d;
-        let k_81ffff7ddf = h_a6ae022208;
-        let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
-        let k_83347cd0ab = h_ec0d18d32b;
-        let k_833483d0ab = h_20e3966df1;
+        let k_81ffff7ddf = h_2baffa2e06;
+        let h_7cd5c32121 = T::c(-4.0) * h_10abb4c9a9 * h_ca7438a34b;
+        let k_83347cd0ab = h_7cd5c32121;
+        let k_833483d0ab = h_4328bdd404;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_44101bc23a = h_21b536a3ca * turret_x;
         let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
@@ -2154,9 +2682,6 @@ impl<T: Real> Prepared<T> {
         let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
         let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
         let k_8511a718c4 = h_cc766688fb;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_b1ce24d126 = h_a272403f70 * riding_mass;
         let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
         let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
@@ -2169,13 +2694,15 @@ impl<T: Real> Prepared<T> {
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_8a0ec0f2de = h_159a67c5a3;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let k_8a3ed96f2b = h_3b3ceb8181;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_04b360c94e;
+        let k_8a0ec0f2de = h_5cf094452b;
         let k_8ad85435e5 = h_f490559b3d;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
         let h_8df14ddce2 = h_5c4f044d50 * h_f8cff2ec95;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
@@ -2202,7 +2729,7 @@ impl<T: Real> Prepared<T> {
         let h_d667608b8a = T::c(24.0) * h_ead5125a53;
         let h_cad8406e11 = h_2e389113a6 + h_d667608b8a;
         let h_3e99b08192 = h_cad8406e11 * ramp_support;
-        let h_7583de7c5b = h_16bd32cecd * h_943f5160f8;
+        let h_cb441a3c1e = T::c(4.0) * h_a48a8aa7c3;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
         let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_44dae9e44b = T::c(-36.0) * h_916001e609;
@@ -2218,7 +2745,6 @@ impl<T: Real> Prepared<T> {
         let h_a1c1556de7 = h_0081aa224b * ramp_length;
         let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
         let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
-        let h_a86135c5da = h_5175444006 * ramp_support;
         let h_d0d4e347a2 = T::c(-6.0) * h_a86135c5da;
         let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
         let h_9157c19ba9 = h_61787c1a6a * ramp_length;
@@ -2229,49 +2755,183 @@ impl<T: Real> Prepared<T> {
         let h_d458c6dac6 = h_6f6bc923d9 * ramp_length;
         let h_b1d1c35e43 = h_9e0c705001 + h_bdb9451b91 + h_d458c6dac6;
         let h_d098aff2f6 = h_b1d1c35e43 * ramp_length;
-        let h_bb2a09198c = h_3e99b08192 + h_7583de7c5b + h_d098aff2f6;
-        let k_8b0c54fb19 = h_bb2a09198c;
+        let h_55c8fb5166 = h_3e99b08192 + h_cb441a3c1e + h_d098aff2f6;
+        let k_8b0c54fb19 = h_55c8fb5166;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_3b3ceb8181;
-        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
-        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
-        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
-        let k_8c15727270 = h_3023c4d385;
-        let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
-        let k_8dd5a44439 = h_5cb6a96e43;
-        let h_93d847b446 = h_362c111754 * h_589a7f8b25;
-        let k_8e05386d9f = h_93d847b446;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d8b12b = h_cc519a9a86;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_9298535124 = h_6dc29559e3 * h_85f032b2d2;
+        let k_8dd5a44439 = h_9298535124;
+        let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
+        let k_8e05386d9f = h_3afa220378;
         let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
         let k_8f8d6f1dec = h_e7934a32e7;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_90b36d5eee = h_9ea006049c;
         let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
-        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
-        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
-        let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_3b3ceb8181;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_c275242883 = h_fc788df80d * h_fcb326f179;
         let k_93993fb1d1 = h_c275242883;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
+        let h_7d8b9a1c44 = -(h_16bb0c2146);
+        let k_957a1f04ac = h_7d8b9a1c44;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_974465025b = h_0b5b4c60b4;
-        let k_97446a025b = h_a344eaefc8;
         let k_985b3ddcb1 = h_9f1044fcbf;
-        let h_6f26dcd50f = h_362c111754 * h_7d927b1364;
-        let k_986fdf9086 = h_6f26dcd50f;
+        let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
+        let k_986fdf9086 = h_0fc17016f9;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
+        let k_9892ca6f03 = h_835a26ae05;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_9965549067 = h_efe7cf7d7a;
-        let k_9997e824c7 = h_ddeff436aa;
+        let k_9997e824c7 = h_ce0fa8ff33;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
-        let h_515c95003e = T::c(0.08333333333333333) * h_071c82df3a;
-        let k_9c58f905ed = h_515c95003e;
+        let h_36c87f027d = T::c(0.08333333333333333) * h_3ebf842bd6;
+        let k_9c58f905ed = h_36c87f027d;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let h_295b5d859c = h_8a5158cc8a * h_a6d6f77c49;
         let k_9d33e15ea2 = h_295b5d859c;
@@ -2279,44 +2939,53 @@ impl<T: Real> Prepared<T> {
         let k_9e760391cd = h_38423c1951;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a3615b1cec = h_88368562fd;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a5d7030855 = h_cefab167a5;
+        let k_a5d7030855 = h_c68485d483;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_71599180be;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_3b3ceb8181;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
-        let h_91eb97ca11 = h_d7aab8d1ae + h_f93fcdcc58;
-        let h_9ab9ba97d0 = T::c(-0.4) * h_91eb97ca11 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_9ab9ba97d0;
-        let k_ab7ba30d1c = h_3b3ceb8181;
-        let k_ac44f88863 = h_3b3ceb8181;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_9e23c9b4b2 = T::c(-0.08333333333333333) * h_071c82df3a;
-        let k_ad58bc26e6 = h_9e23c9b4b2;
-        let k_addcb2737e = h_3b3ceb8181;
-        let k_addcb9737e = h_265848e8ff;
+        let h_b6027c8587 = T::c(-0.08333333333333333) * h_3ebf842bd6;
+        let k_ad58bc26e6 = h_b6027c8587;
         let k_ae0f881cf2 = h_dfefcad078;
-        let h_cbd9b5c0dc = T::c(-0.16666666666666666) * h_071c82df3a;
-        let k_af9bba298e = h_cbd9b5c0dc;
+        let h_25ba559ced = T::c(-0.16666666666666666) * h_3ebf842bd6;
+        let k_af9bba298e = h_25ba559ced;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
-        let k_b08390147d = h_0bae64b6f6;
+        let k_b08390147d = h_f76bb36364;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
@@ -2326,7 +2995,13 @@ impl<T: Real> Prepared<T> {
         let k_b1f52362d2 = h_4c6da1361f;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
         let k_b202f7e11f = h_d1e26f7af6;
-        let k_b296a2bc2b = h_5cb6a96e43;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
+        let k_b296a2bc2b = h_9298535124;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
@@ -2347,51 +3022,75 @@ impl<T: Real> Prepared<T> {
         let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
         let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
         let k_b2a0e46813 = h_c5dd77580a;
-        let k_b3bb02e25b = h_0bae64b6f6;
-        let h_59351146be = T::c(6.0) * h_538eff38cb;
-        let k_b411686d12 = h_59351146be;
+        let k_b3bb02e25b = h_f76bb36364;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
         let k_b93f3f1bfc = h_657f9fedc4;
         let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
         let k_b9f6876817 = h_7f9652e222;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba862a7d80 = h_159a67c5a3;
+        let k_ba862a7d80 = h_5cf094452b;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
-        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
-            * ramp_mass_per_length;
-        let k_bbfd37f597 = h_05ffc21a40;
+        let h_db3f4ffc83 = T::c(-0.3333333333333333) * h_8f95cdda4e;
+        let k_bbfd37f597 = h_db3f4ffc83;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd38f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd39f597 = h_5237b48b72;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd39f597 = h_c4bad1b079;
         let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
         let k_bc06b311ea = h_43428a18e2;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
-        let k_bc29563ea3 = h_34537860f0;
+        let k_bc29563ea3 = h_9cee4384f7;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_bc7961f750 = h_0fe7073868;
-        let h_796bb1669f = h_589a7f8b25 * h_5e54fd51ef;
-        let k_bd382a8d35 = h_796bb1669f;
-        let k_bd49000970 = h_9e23c9b4b2;
+        let h_65d2875d66 = h_589a7f8b25 * h_6dc29559e3;
+        let k_bd382a8d35 = h_65d2875d66;
+        let k_bd49000970 = h_b6027c8587;
         let k_be9c746199 = h_f490559b3d;
         let h_9a69a4c01c = h_b3859a9f25 * h_fc788df80d;
         let k_bf3ecbe881 = h_9a69a4c01c;
-        let k_bf4b77373c = h_3b3ceb8181;
-        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
-        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
-        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
@@ -2447,19 +3146,44 @@ impl<T: Real> Prepared<T> {
         let k_c1710a46cf = h_4bdc9515fd;
         let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
-        let h_f0be5546eb = h_3133b7405f * h_93562bd2ce;
         let h_a415806798 = T::c(4.0) * h_f0be5546eb;
         let k_c1f7d30697 = h_a415806798;
-        let k_c1f7d80697 = h_f73e90d628;
+        let k_c1f7d80697 = h_ad604757ef;
         let k_c21836681c = h_70261b61fc;
-        let h_6cf2142ad0 = h_362c111754 * h_fcb326f179;
-        let k_c48eb91230 = h_6cf2142ad0;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_38cb67097e = h_a84415d2f9 * h_fcb326f179;
+        let k_c48eb91230 = h_38cb67097e;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
         let k_c5eded556f = h_a14dc34c2b;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
-        let k_c7085b9f76 = h_159a67c5a3;
+        let k_c7085b9f76 = h_5cf094452b;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
@@ -2472,23 +3196,28 @@ impl<T: Real> Prepared<T> {
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
-        let k_cf33f712bc = h_265848e8ff;
-        let k_d26a3ef2e6 = h_3b3ceb8181;
-        let k_d26a43f2e6 = h_265848e8ff;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
-        let k_d4a8e848be = h_34537860f0;
+        let k_d4a8e848be = h_9cee4384f7;
         let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
         let h_b6184552fb = h_7d927b1364 * h_fc788df80d;
         let k_d6c3e8bdf7 = h_b6184552fb;
-        let k_d8b05b021c = h_5cb6a96e43;
+        let k_d8b05b021c = h_9298535124;
         let k_da6840172b = h_51d0331a2c;
         let k_da6845172b = h_17b0f35230;
         let k_db2075f090 = h_56b66b8d62;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_e21cca2f87 = h_cefab167a5;
+        let k_e21cca2f87 = h_c68485d483;
         let k_e2c7ca14ee = h_d1359c9968;
         let k_e3d160843c = h_b07f281c51;
         let k_e3d163843c = h_078c7409d9;
@@ -2501,52 +3230,50 @@ impl<T: Real> Prepared<T> {
         let h_cca5a2107c = -(h_6ea3907c05);
         let k_e5eb0af87c = h_cca5a2107c;
         let k_e62889e57c = h_aa3c533991;
-        let k_e6de8be0db = h_9e23c9b4b2;
+        let k_e6de8be0db = h_b6027c8587;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let h_bac0710bfd = h_5e54fd51ef * h_fcb326f179;
-        let k_e973b51657 = h_bac0710bfd;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
+        let k_e9585f7ac8 = h_03f787a449;
+        let h_cbf7754aba = h_6dc29559e3 * h_fcb326f179;
+        let k_e973b51657 = h_cbf7754aba;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let k_eb69de3ec0 = h_0b5b4c60b4;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
-        let k_eeb39407cd = h_cda0ecf880;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
+        let k_eeb39407cd = h_951a5d69bd;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
         let k_ef3a37b3f5 = h_2a689c57ba;
-        let k_ef839386a3 = h_ddeff436aa;
+        let k_ef839386a3 = h_ce0fa8ff33;
         let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let k_f12d728d91 = h_3b3ceb8181;
-        let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_265848e8ff;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f2b1eb3ec4 = h_a344eaefc8;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f65623323c = h_59351146be;
         let k_f697b3ee5e = h_fed14a3e65;
         let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_8edc64c42e;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let h_c44b82ae35 = h_216948cf73 * h_a6d6f77c49;
-        let k_f9d0b2299f = h_c44b82ae35;
+        let h_b802cfe493 = h_7ea5cb0903 * h_a6d6f77c49;
+        let k_f9d0b2299f = h_b802cfe493;
         let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
@@ -2558,15 +3285,15 @@ impl<T: Real> Prepared<T> {
         let k_fa2a64c523 = h_2986915827;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_174f7c7b57 = -(h_d5bf84c50f);
         let k_fbef89d92a = h_174f7c7b57;
-        let k_fcad41605f = h_36a4aecb75;
         let k_fdb3eb3897 = h_297b7aeb3b;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87189fed = h_3b3ceb8181;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
         Prepared {
             gravity,
             chassis_mass,
@@ -2608,9 +3335,13 @@ impl<T: Real> Prepared<T> {
             k_046fb40702,
             k_04f60f76bf,
             k_0643902347,
-            k_06bd8b5fa6,
-            k_06bd905fa6,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_06c38d7605,
+            k_071d26af11,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
@@ -2620,27 +3351,23 @@ impl<T: Real> Prepared<T> {
             k_08cd970edb,
             k_0a4299c152,
             k_0a743eb88c,
-            k_0aaae8fcf8,
-            k_0aaaeffcf8,
             k_0b9b4aca84,
             k_0c0f4a8fa2,
-            k_0c14d04b3b,
             k_0c1768a99f,
-            k_0c8f3663a8,
-            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d5232f899,
             k_0eb6799831,
-            k_0f088dee7d,
-            k_0f0894ee7d,
             k_0f801711b1,
             k_0f83689d96,
+            k_0f9581bd80,
             k_0fd4641968,
             k_0fd4671968,
             k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
+            k_114e0dddca,
             k_12d7460700,
             k_12d7490700,
             k_13056e5873,
@@ -2650,59 +3377,86 @@ impl<T: Real> Prepared<T> {
             k_15264fc4a9,
             k_152656c4a9,
             k_15331ea9c7,
+            k_154310e1a3,
             k_156e5de194,
-            k_15fca30c13,
-            k_15fcaa0c13,
             k_16257770e1,
             k_16257c70e1,
+            k_16b94098de,
             k_16c39d90ad,
             k_1a4a47a41f,
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1bf6c900c3,
             k_1c12009700,
+            k_1c797af7d7,
+            k_1c797bf7d7,
+            k_1cd2feea43,
             k_1cdaddf1cc,
             k_1d9296dc30,
             k_1de5bd8b0b,
-            k_1eec231cb0,
+            k_1df7388c61,
             k_1f53dec66a,
             k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_20e0fc7ec2,
             k_21989fa62a,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21ea066c4e,
             k_2366015b23,
             k_244e63b195,
             k_247db316cd,
             k_248f64c65d,
-            k_24d5a458a3,
             k_25aeb18550,
             k_25aeb28550,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_2782e672b6,
-            k_2782e972b6,
             k_280af17eb8,
-            k_282e0b39c0,
-            k_282e0c39c0,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
             k_2a86b2f597,
             k_2a917415a4,
             k_2b8af19c00,
             k_2cce799636,
             k_2cce7c9636,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d5eb40432,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
+            k_304b1c60f8,
             k_3104709fac,
+            k_315aa055ff,
+            k_315aa155ff,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
             k_328873d9ea,
             k_333bfd77eb,
             k_33b8b455b7,
@@ -2715,26 +3469,47 @@ impl<T: Real> Prepared<T> {
             k_36ddef2e2f,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_37803da5c3,
             k_3847a33c15,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
             k_3a207400d8,
             k_3a207900d8,
             k_3a3f893f54,
             k_3a840a77ef,
             k_3a87e4b09c,
+            k_3ae865ef1f,
             k_3aeea99f36,
+            k_3af5f233bc,
             k_3b4eea89b2,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
             k_3c2e64d13d,
             k_3d21fb4ad7,
             k_3d8d04f017,
+            k_3e3c4b0c57,
             k_3feb833930,
             k_40bd7814d1,
             k_4105ca6987,
             k_410e6e735c,
             k_4283d603a8,
+            k_42a1156ecb,
             k_42a4ad89b5,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
             k_42f5494b8e,
             k_42f5504b8e,
             k_438f04148a,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_4619b31fe5,
             k_4619ba1fe5,
             k_464cea289b,
@@ -2744,6 +3519,7 @@ impl<T: Real> Prepared<T> {
             k_4b26189766,
             k_4ca08618d7,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4d46bb49b8,
             k_4df8850817,
             k_4f252f3cfb,
@@ -2761,6 +3537,7 @@ impl<T: Real> Prepared<T> {
             k_553fde0650,
             k_55818fb105,
             k_560dafe499,
+            k_567814bc49,
             k_56da3c9c18,
             k_57bea0ee12,
             k_580851470b,
@@ -2773,8 +3550,10 @@ impl<T: Real> Prepared<T> {
             k_5c6da46916,
             k_5c6da56916,
             k_5cd3f6998c,
-            k_5d4218d49e,
-            k_5d421dd49e,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e656c378b,
             k_5edd6c1434,
             k_5f2274b1b5,
@@ -2784,19 +3563,25 @@ impl<T: Real> Prepared<T> {
             k_60e5ca7a14,
             k_61a63ffe87,
             k_62028b53d4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_624e56aa62,
             k_631e5a0302,
             k_6359dcd9f7,
             k_63a6059774,
-            k_64ded40da2,
-            k_64ded50da2,
+            k_646d70aa1b,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
+            k_66c6a568d1,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_672b28d3ba,
-            k_6736d69731,
-            k_6736d79731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
@@ -2814,18 +3599,14 @@ impl<T: Real> Prepared<T> {
             k_6edd494365,
             k_6fd08f6409,
             k_6fe0e2cbc9,
-            k_71d459f691,
-            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
             k_72b5cbfdd1,
+            k_74231b9156,
             k_745805888e,
             k_7623f2db45,
-            k_779b6e5cf6,
-            k_779b755cf6,
             k_78ec0ac5dd,
-            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -2835,11 +3616,21 @@ impl<T: Real> Prepared<T> {
             k_7b95632626,
             k_7b95682626,
             k_7be4bf5857,
+            k_7cdf5ffe56,
+            k_7cdf60fe56,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f61fa587c,
             k_7f61ff587c,
             k_7f736f19c9,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
             k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
@@ -2847,6 +3638,7 @@ impl<T: Real> Prepared<T> {
             k_83707ffca4,
             k_837080fca4,
             k_83aebaf72f,
+            k_84666d3855,
             k_8511a718c4,
             k_85135d18da,
             k_86150b2d27,
@@ -2854,14 +3646,25 @@ impl<T: Real> Prepared<T> {
             k_86e8b319f4,
             k_875d642203,
             k_8954e53031,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
+            k_89e08ed4ee,
             k_8a0ec0f2de,
-            k_8a3ed26f2b,
-            k_8a3ed96f2b,
             k_8ad85435e5,
             k_8b0c54fb19,
             k_8b29212920,
-            k_8c156f7270,
-            k_8c15727270,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8cd9d1b12b,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
             k_8dd5a44439,
             k_8e05386d9f,
             k_8f8d6f1dec,
@@ -2869,67 +3672,73 @@ impl<T: Real> Prepared<T> {
             k_90b36d5eee,
             k_90c32ae5a7,
             k_9178336308,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
+            k_957a1f04ac,
             k_96c8eb6803,
-            k_974465025b,
-            k_97446a025b,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
+            k_98b956d6ed,
             k_98f090558e,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c58f905ed,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
             k_9ce1d18d55,
             k_9d33e15ea2,
             k_9dea713861,
             k_9e760391cd,
             k_a212dff8bd,
             k_a3615b1cec,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a54c2fa192,
             k_a57a481143,
             k_a5d7030855,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
-            k_ab7b9e0d1c,
-            k_ab7ba30d1c,
-            k_ac44f88863,
-            k_ac44fb8863,
             k_ad58bc26e6,
-            k_addcb2737e,
-            k_addcb9737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
             k_afef644ab1,
             k_b070ea2527,
             k_b08390147d,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
             k_b1f52362d2,
             k_b202f7e11f,
+            k_b2954d3e7f,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
-            k_b411686d12,
             k_b659068b42,
             k_b6590b8b42,
             k_b7aa0dedaa,
             k_b7af367183,
+            k_b893595abb,
             k_b93afd5c2c,
             k_b93f3f1bfc,
             k_b9f6876817,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
@@ -2939,13 +3748,16 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
             k_bc7961f750,
             k_bd382a8d35,
             k_bd49000970,
             k_be9c746199,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf96d479d8,
             k_c037323efd,
@@ -2957,6 +3769,10 @@ impl<T: Real> Prepared<T> {
             k_c1f7d30697,
             k_c1f7d80697,
             k_c21836681c,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
             k_c48eb91230,
             k_c58d5e43e2,
             k_c58d5f43e2,
@@ -2972,9 +3788,7 @@ impl<T: Real> Prepared<T> {
             k_cb5099eb9d,
             k_cb77e50c3a,
             k_ce14e2a217,
-            k_cf33f712bc,
-            k_d26a3ef2e6,
-            k_d26a43f2e6,
+            k_d0808b0b14,
             k_d2cfab1501,
             k_d368dca297,
             k_d4a8e848be,
@@ -2985,6 +3799,7 @@ impl<T: Real> Prepared<T> {
             k_da6840172b,
             k_da6845172b,
             k_db2075f090,
+            k_dd139a4452,
             k_dd61f9107f,
             k_dd61fc107f,
             k_e21cca2f87,
@@ -3001,28 +3816,25 @@ impl<T: Real> Prepared<T> {
             k_e79fb463f2,
             k_e7b6c2620d,
             k_e7b6c5620d,
+            k_e9585f7ac8,
             k_e973b51657,
+            k_e9c75a9403,
             k_ea45958062,
             k_eab0b97970,
-            k_eb69de3ec0,
             k_ec3b1cb028,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_eeb39407cd,
             k_eeed68a406,
             k_ef3a37b3f5,
             k_ef839386a3,
             k_ef839886a3,
             k_ef96fb666f,
-            k_f12d6f8d91,
-            k_f12d728d91,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
+            k_efbef55e34,
             k_f21c74fcf0,
-            k_f2b1eb3ec4,
             k_f3b11d9553,
             k_f41070ea3a,
             k_f4f0ad158e,
-            k_f65623323c,
             k_f697b3ee5e,
             k_f73152cb03,
             k_f7c61e6674,
@@ -3035,13 +3847,11 @@ impl<T: Real> Prepared<T> {
             k_f9d9faa03c,
             k_fa2a64c523,
             k_fa2a67c523,
-            k_fa83c012d4,
             k_fa8c33ea3d,
+            k_fad868eec4,
             k_fbef89d92a,
-            k_fcad41605f,
             k_fdb3eb3897,
-            k_fe87119fed,
-            k_fe87189fed,
+            k_ffddb48a64,
         }
     }
 }
@@ -3063,7 +3873,7 @@ impl<T: Real> Prepared<T> {
 ///- `12`: f[2] (equation of xi3)
 ///- `13`: f[3] (equation of xi4)
 ///
-///Total ops: 180 per call (443 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
+///Total ops: 180 per call (447 hoisted to `Prepared::new`; 9217 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3248,7 +4058,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 132 per call (266 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
+///Total ops: 132 per call (270 hoisted to `Prepared::new`; 4972 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3393,7 +4203,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 180 per call (261 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
+///Total ops: 180 per call (265 hoisted to `Prepared::new`; 4959 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3625,7 +4435,7 @@ pub fn forces<T: Real>(
 ///- `8`: K[2][3] = d2V/dxi3dxi4
 ///- `9`: K[3][3] = d2V/dxi4dxi4
 ///
-///Total ops: 46 per call (93 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
+///Total ops: 46 per call (94 hoisted to `Prepared::new`; 3486 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3706,7 +4516,7 @@ pub fn stiffness<T: Real>(
 ///- `8`: C[2][3]
 ///- `9`: C[3][3]
 ///
-///Total ops: 10 per call (141 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
+///Total ops: 10 per call (140 hoisted to `Prepared::new`; 340 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -3803,22 +4613,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 33 per call (34 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 58 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -3842,44 +4645,14 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_01ea7f42a4 = t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_d742e78d99 = t_1148ec46ba + t_f1020ff8b8;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_cbc8f0ec78 = t_691ce00b0a + t_fc7620161a;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_9640b4b7be = t_8218b47f8d + t_ad2562bbc1;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_01ea7f42a4;
-    let ramp_bending_moment_at_pivot = t_d742e78d99;
-    let ramp_bending_stress_at_support = t_cbc8f0ec78;
     let ramp_bending_strain_at_support = t_9640b4b7be;
-    let ramp_shear_force_at_pivot = T::c(0.0);
-    let ramp_shear_force_below_support = T::c(0.0);
-    let ramp_shear_force_above_support = t_37788ab023;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -3887,23 +4660,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 33 per call (34 hoisted to `Prepared::new`; 153 in the expression trees before elimination).
+///Total ops: 22 per call (18 hoisted to `Prepared::new`; 58 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -3927,43 +4693,18 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_82b3370ef5 = t_36382557f6 + t_5bb3d7fa4d;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_646b8b16da = t_a4d3470e40 + t_be8ffcfba5;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_dd6c063510 = t_4c94ff2e1c + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_a5a1497711 = t_038d05b40a + t_275ba1edba;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_82b3370ef5;
-    let rate_of_ramp_bending_moment_at_pivot = t_646b8b16da;
-    let rate_of_ramp_bending_stress_at_support = t_dd6c063510;
     let rate_of_ramp_bending_strain_at_support = t_a5a1497711;
-    let rate_of_ramp_shear_force_at_pivot = T::c(0.0);
-    let rate_of_ramp_shear_force_below_support = T::c(0.0);
-    let rate_of_ramp_shear_force_above_support = t_3bc7b321b2;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -3972,15 +4713,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 124 per call (222 hoisted to `Prepared::new`; 6045 in the expression trees before elimination).
+///Total ops: 208 per call (300 hoisted to `Prepared::new`; 6501 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
@@ -4092,10 +4838,90 @@ pub fn accelerated<T: Real>(
     let t_f865b4429e = t_bbb1dfd47e * xi4;
     let t_7b2faf4fbf = t_00fb5bcb94 + t_3674802482 + t_4a9f05c45e + t_6d96724473
         + t_75d28f5fe9 + t_f865b4429e;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_c92077ce6b = pre.k_89ba91d26c * t_a7da80002a;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_59fc87fa59 = t_8a272b15c6 + t_a3b71ec1ec;
+    let t_9d34e85dd7 = t_4169bae1ff * t_59fc87fa59;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_52a58316fd = t_9d34e85dd7 + t_afae1e047c + t_cd7f723ce3;
+    let t_d53d274d8b = pre.k_89ba93d26c * t_52a58316fd;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_16186ab39c = t_3c73273c12 + t_8ee0b2163b;
+    let t_1b226dc697 = t_16186ab39c * t_4169bae1ff;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_f5626935f3 = t_1b226dc697 + t_2f1f33f4cb + t_3c2d325a17 - a1;
+    let t_f0a2aa39a8 = pre.k_89ba92d26c * t_f5626935f3;
+    let t_756a2c6957 = t_280e2b70ef + t_2b14c93b40 + t_c92077ce6b + t_d53d274d8b
+        + t_f0a2aa39a8;
+    let t_24e245df9e = pre.k_6232cc99f4 * t_a7da80002a;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_670c890c08 = pre.k_6232ce99f4 * t_52a58316fd;
+    let t_b4f7235955 = pre.k_6232cd99f4 * t_f5626935f3;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_956a0f6bcf = t_24e245df9e + t_484dea7a6d + t_670c890c08 + t_b4f7235955
+        + t_d581bf97bc;
+    let t_2cfce66219 = pre.k_9892ca6f03 * t_52a58316fd;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_87c6f7f972 = pre.k_9892cc6f03 * t_a7da80002a;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_f4557b05b5 = pre.k_9892c96f03 * t_f5626935f3;
+    let t_18e631c9d0 = pre.k_387f2947f0 * t_f5626935f3;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_63ba09d1d7 = pre.k_387f2847f0 * t_52a58316fd;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_fd36bea317 = t_18e631c9d0 + t_1f552d6cb7 + t_3a421ce2de + t_63ba09d1d7
+        + t_fa136db41d;
+    let t_72b3b87abf = t_2cfce66219 + t_4b5be67386 + t_87c6f7f972 + t_ce8a84c08a
+        + t_f4557b05b5 + t_fd36bea317;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_a5efd8190f = pre.k_42bccd3e6b * t_52a58316fd;
+    let t_ed1fa7ec26 = pre.k_42bcce3e6b * t_f5626935f3;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_f8e18ddf04 = pre.k_42bccb3e6b * t_a7da80002a;
+    let t_ecc15863cb = t_5cb2833310 + t_a5efd8190f + t_ed1fa7ec26 + t_f1269ef13a
+        + t_f8e18ddf04 + t_fd36bea317;
+    let t_3bd5d80c63 = pre.k_45a1d8e6db * t_a7da80002a;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_5b535a107c = pre.k_45a1dbe6db * t_f5626935f3;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_c8897df08c = pre.k_45a1dae6db * t_52a58316fd;
+    let t_8d6b04a69e = t_3bd5d80c63 + t_407d914a64 + t_5b535a107c + t_6a72d728c0
+        + t_c8897df08c;
     let cylinder_force = t_914a74efc2;
     let pivot_force_along_ramp = t_2db0aaab12;
     let pivot_force_normal = t_7b2faf4fbf;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let ramp_bending_moment_at_support = t_756a2c6957;
+    let ramp_bending_stress_at_support = t_956a0f6bcf;
+    let ramp_shear_force_at_pivot = t_72b3b87abf;
+    let ramp_shear_force_below_support = t_ecc15863cb;
+    let ramp_shear_force_above_support = t_8d6b04a69e;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -4123,104 +4949,227 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 66 per call (50 hoisted to `Prepared::new`; 538 in the expression trees before elimination).
+///Total ops: 238 per call (659 hoisted to `Prepared::new`; 2487 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_bf8e9aec0c = t_c00475d0b8 + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_673ff1e36c = t_0b5c569022 + t_1e6c678dd5;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_1915e55678 = t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_f151735a34 = t_20c78c1e0c + t_8fc28d1ce3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_9819d6e875 = t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_039066d2a0 = t_89cf42c479 + t_d67a06fa94;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_c6bb4b8b91 = t_0d5e288f57 + t_90b116b188;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_932f2c6232 = t_9f8798b6b9 + t_dbee9a58ad;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_d49e02c786 = t_83bbe25ffa + t_aa5e637b41;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_487d7d2fb6 = t_2948086b4b + t_3aa2b691d6;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_d461b3b7d4 = t_84a277091c + t_a5bd42b05c;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_3812d9edef = t_159228a50b + t_36ab9e308c;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_678fdedf70 = t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_53b6aa2c4b = t_2916b873e1 + t_d55c126845;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b6987b3da9 = t_82d4d32551 + t_9cd064e7ef;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_18e4396a1a = t_296c29fc89 + t_c5a030ee3a;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_33b174f295 = t_146b5f6125 + t_33e13e10b8;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_0ca976788a = t_175803d8e8 + t_43690ae250;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_96b012cc6a = t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_c84a914098 = t_8e409321d0 + t_ad6c3fa8b3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_c39119b437 = t_6d2432e40a + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_795dba782f = t_12d63b16bb + t_db12fbac09;
+    let dxi1 = v[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_59fc87fa59 = t_8a272b15c6 + t_a3b71ec1ec;
+    let t_9d34e85dd7 = t_4169bae1ff * t_59fc87fa59;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_52a58316fd = t_9d34e85dd7 + t_afae1e047c + t_cd7f723ce3;
+    let t_4e9b6da147 = pre.k_29b82f8757 * t_52a58316fd;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_16186ab39c = t_3c73273c12 + t_8ee0b2163b;
+    let t_1b226dc697 = t_16186ab39c * t_4169bae1ff;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_f5626935f3 = t_1b226dc697 + t_2f1f33f4cb + t_3c2d325a17 - a1;
+    let t_cb04ff823b = pre.k_29b8308757 * t_f5626935f3;
+    let t_18e631c9d0 = pre.k_387f2947f0 * t_f5626935f3;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_63ba09d1d7 = pre.k_387f2847f0 * t_52a58316fd;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_fd36bea317 = t_18e631c9d0 + t_1f552d6cb7 + t_3a421ce2de + t_63ba09d1d7
+        + t_fa136db41d;
+    let t_deb77836a6 = pre.k_dd139a4452 * t_fd36bea317;
+    let t_ed37373712 = pre.k_29b82d8757 * t_a7da80002a;
+    let t_633287cd04 = t_4e9b6da147 + t_5a181efc3a + t_8c19c4b402 + t_cb04ff823b
+        + t_deb77836a6 + t_ed37373712;
+    let t_0f0b3d844e = pre.k_21bc69bd13 * t_a7da80002a;
+    let t_38c747930e = pre.k_21bc67bd13 * t_52a58316fd;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_eb6e2e2314 = pre.k_567814bc49 * t_fd36bea317;
+    let t_f7f03fa116 = pre.k_21bc66bd13 * t_f5626935f3;
+    let t_0418b69b84 = t_0f0b3d844e + t_38c747930e + t_b04b4a186c + t_cb2d7c7ffb
+        + t_eb6e2e2314 + t_f7f03fa116;
+    let t_19aff7b5f9 = pre.k_2d08e5a95f * t_52a58316fd;
+    let t_2a14e2a501 = pre.k_2d08e6a95f * t_f5626935f3;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_8094ab1807 = pre.k_2d08e7a95f * t_a7da80002a;
+    let t_b7e81dc6d4 = pre.k_e9c75a9403 * t_fd36bea317;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_53c77158e9 = t_19aff7b5f9 + t_2a14e2a501 + t_692516683c + t_8094ab1807
+        + t_b7e81dc6d4 + t_f59567082c;
+    let t_2aa93670d6 = pre.k_646d70aa1b * t_fd36bea317;
+    let t_a7a5810a08 = pre.k_30108e91b0 * t_f5626935f3;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_c31d5d0ef8 = pre.k_30108d91b0 * t_a7da80002a;
+    let t_c9c96b599e = pre.k_30108f91b0 * t_52a58316fd;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_159fe09fc4 = t_2aa93670d6 + t_a7a5810a08 + t_bea3443203 + t_c31d5d0ef8
+        + t_c9c96b599e + t_fcd89d0af7;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_21fbb5beb3 = pre.k_efbef55e34 * t_fd36bea317;
+    let t_2718319338 = pre.k_7f058abe43 * t_f5626935f3;
+    let t_b06af6f558 = pre.k_7f0587be43 * t_a7da80002a;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_efe5040d60 = pre.k_7f0589be43 * t_52a58316fd;
+    let t_55f409ebb0 = t_1c07497c71 + t_21fbb5beb3 + t_2718319338 + t_b06af6f558
+        + t_e929c7ebf3 + t_efe5040d60;
+    let t_453dc8cea2 = pre.k_9cb1480c50 * t_a7da80002a;
+    let t_4851f8fcc7 = pre.k_9cb1460c50 * t_52a58316fd;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_8496d73b57 = pre.k_304b1c60f8 * t_fd36bea317;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_eb7623cca0 = pre.k_9cb1450c50 * t_f5626935f3;
+    let t_0b15fe719c = t_453dc8cea2 + t_4851f8fcc7 + t_7fa300be8d + t_8496d73b57
+        + t_eb22f9e3cc + t_eb7623cca0;
+    let t_3cd2cd8cd6 = pre.k_3bd0edcdfa * t_52a58316fd;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_5dcc2771ea = pre.k_3bd0efcdfa * t_a7da80002a;
+    let t_95a6c1f434 = pre.k_fad868eec4 * t_fd36bea317;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_fea3c9cb4c = pre.k_3bd0eecdfa * t_f5626935f3;
+    let t_9fe00cd688 = t_3cd2cd8cd6 + t_4dcdae5ec0 + t_5dcc2771ea + t_95a6c1f434
+        + t_efa9da9cb8 + t_fea3c9cb4c;
+    let t_09edda6798 = pre.k_80e3d4947b * t_a7da80002a;
+    let t_66fd57088e = pre.k_80e3d5947b * t_f5626935f3;
+    let t_67a4ade6cd = pre.k_80e3d6947b * t_52a58316fd;
+    let t_84989a88ff = pre.k_071d26af11 * t_fd36bea317;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_75a73062ef = t_09edda6798 + t_66fd57088e + t_67a4ade6cd + t_84989a88ff
+        + t_a154cdcae2 + t_eaa04b71f7;
+    let t_40c1b2adfb = pre.k_8b84c3cba2 * t_f5626935f3;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_9cf3fe2664 = pre.k_8b84c2cba2 * t_52a58316fd;
+    let t_bafdd50f0e = pre.k_3af5f233bc * t_fd36bea317;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_f0a292b1aa = pre.k_8b84c0cba2 * t_a7da80002a;
+    let t_ea36927f88 = t_40c1b2adfb + t_91e6bffa12 + t_9cf3fe2664 + t_bafdd50f0e
+        + t_c26996497b + t_f0a292b1aa;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_9a51e1c532 = pre.k_206788572f * t_a7da80002a;
+    let t_d052f189ec = pre.k_20678a572f * t_52a58316fd;
+    let t_df07ad88a6 = pre.k_20678b572f * t_f5626935f3;
+    let t_aaed9efe9b = t_12b5927360 + t_83bdd4b2e0 + t_9a51e1c532 + t_d052f189ec
+        + t_df07ad88a6;
+    let t_087162b2c4 = pre.k_067e584526 * t_a7da80002a;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_bc6122d004 = pre.k_067e5a4526 * t_52a58316fd;
+    let t_c62f82b960 = pre.k_067e594526 * t_f5626935f3;
+    let t_3697d04247 = t_087162b2c4 + t_1a590108d9 + t_6279060dd8 + t_bc6122d004
+        + t_c62f82b960;
+    let t_1cef003ef2 = pre.k_b11af27593 * t_a7da80002a;
+    let t_5fbfc0b718 = pre.k_b11af17593 * t_f5626935f3;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_bb61bbc9da = pre.k_b11af07593 * t_52a58316fd;
+    let t_71d9657227 = t_1cef003ef2 + t_5fbfc0b718 + t_600aa78d03 + t_84f04a4feb
+        + t_bb61bbc9da;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_a094249a15 = pre.k_bc400774cb * t_52a58316fd;
+    let t_bfede5d55d = pre.k_bc400974cb * t_a7da80002a;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_ef0efe7057 = pre.k_bc400674cb * t_f5626935f3;
+    let t_23e157d780 = t_3f06623390 + t_a094249a15 + t_bfede5d55d + t_df993f941d
+        + t_ef0efe7057;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_36a064db61 = pre.k_31dba9e2c9 * t_f5626935f3;
+    let t_9069dc1241 = pre.k_31dba6e2c9 * t_a7da80002a;
+    let t_a0c1e0c6b8 = pre.k_31dba8e2c9 * t_52a58316fd;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_6b72558b8a = t_36052f6350 + t_36a064db61 + t_9069dc1241 + t_a0c1e0c6b8
+        + t_ee4623ef49;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_71cdd05737 = pre.k_8ceaa32d24 * t_f5626935f3;
+    let t_c1e6a7a77d = pre.k_8ceaa42d24 * t_52a58316fd;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_d6e897d79c = pre.k_8ceaa22d24 * t_a7da80002a;
+    let t_ae92bfc78d = t_6d0e23afe8 + t_71cdd05737 + t_c1e6a7a77d + t_d149808af5
+        + t_d6e897d79c;
+    let t_0210ef01aa = pre.k_66df1cec04 * t_f5626935f3;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_b263d4e0e8 = pre.k_66df1dec04 * t_a7da80002a;
+    let t_f205d55dda = pre.k_66df1bec04 * t_52a58316fd;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_61da10bc24 = t_0210ef01aa + t_2eb3191c44 + t_b263d4e0e8 + t_f205d55dda
+        + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_412b284334 = pre.k_5e129ad25f * t_f5626935f3;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_ccac6c0b7e = pre.k_5e129bd25f * t_52a58316fd;
+    let t_d9ac5e1e4d = pre.k_5e129dd25f * t_a7da80002a;
+    let t_56ea7b40b2 = t_0fb5021f9b + t_412b284334 + t_68da05a600 + t_ccac6c0b7e
+        + t_d9ac5e1e4d;
+    let t_239acca42e = pre.k_2e0ddd2ebe * t_f5626935f3;
+    let t_5854bff11b = pre.k_2e0dda2ebe * t_a7da80002a;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_b52d9444ec = pre.k_2e0ddc2ebe * t_52a58316fd;
+    let t_80183014ce = t_239acca42e + t_5854bff11b + t_87974f2076 + t_8c43b5b327
+        + t_b52d9444ec;
+    let t_110647ade0 = pre.k_995868fa53 * t_a7da80002a;
+    let t_11922c854a = pre.k_99586afa53 * t_52a58316fd;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_caf61b7cb8 = pre.k_995869fa53 * t_f5626935f3;
+    let t_45f10d764b = t_110647ade0 + t_11922c854a + t_44546c3c02 + t_8672c961c5
+        + t_caf61b7cb8;
+    let t_150f4dd963 = pre.k_c26cb63397 * t_52a58316fd;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_891314c779 = pre.k_c26cb53397 * t_f5626935f3;
+    let t_902019fa62 = pre.k_c26cb43397 * t_a7da80002a;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_5145f04ef4 = t_150f4dd963 + t_6dadb4d6f2 + t_891314c779 + t_902019fa62
+        + t_feb42268d3;
     [
-        t_bf8e9aec0c,
-        t_673ff1e36c,
-        t_1915e55678,
-        t_f151735a34,
-        t_9819d6e875,
-        t_039066d2a0,
-        t_c6bb4b8b91,
-        t_932f2c6232,
-        t_d49e02c786,
-        t_487d7d2fb6,
-        t_d461b3b7d4,
-        t_3812d9edef,
-        t_678fdedf70,
-        t_53b6aa2c4b,
-        t_b6987b3da9,
-        t_18e4396a1a,
-        t_33b174f295,
-        t_0ca976788a,
-        t_96b012cc6a,
-        t_c84a914098,
-        t_c39119b437,
-        t_795dba782f,
+        T::c(0.0),
+        t_633287cd04,
+        t_0418b69b84,
+        t_53c77158e9,
+        t_159fe09fc4,
+        t_55f409ebb0,
+        t_0b15fe719c,
+        t_9fe00cd688,
+        t_75a73062ef,
+        t_ea36927f88,
+        t_aaed9efe9b,
+        t_3697d04247,
+        t_71d9657227,
+        t_23e157d780,
+        t_6b72558b8a,
+        t_ae92bfc78d,
+        t_61da10bc24,
+        t_56ea7b40b2,
+        t_80183014ce,
+        t_45f10d764b,
+        t_5145f04ef4,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -4529,78 +5478,22 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `21`: d(girder_force)/ddxi1
 ///- `22`: d(girder_force)/ddxi3
 ///- `23`: d(girder_force)/ddxi4
-///- `24`: d(ramp_bending_moment_at_support)/dxi0
-///- `25`: d(ramp_bending_moment_at_support)/dxi1
-///- `26`: d(ramp_bending_moment_at_support)/dxi3
-///- `27`: d(ramp_bending_moment_at_support)/dxi4
-///- `28`: d(ramp_bending_moment_at_support)/ddxi0
-///- `29`: d(ramp_bending_moment_at_support)/ddxi1
-///- `30`: d(ramp_bending_moment_at_support)/ddxi3
-///- `31`: d(ramp_bending_moment_at_support)/ddxi4
-///- `32`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `33`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `34`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `35`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `36`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `37`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `38`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `39`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `40`: d(ramp_bending_stress_at_support)/dxi0
-///- `41`: d(ramp_bending_stress_at_support)/dxi1
-///- `42`: d(ramp_bending_stress_at_support)/dxi3
-///- `43`: d(ramp_bending_stress_at_support)/dxi4
-///- `44`: d(ramp_bending_stress_at_support)/ddxi0
-///- `45`: d(ramp_bending_stress_at_support)/ddxi1
-///- `46`: d(ramp_bending_stress_at_support)/ddxi3
-///- `47`: d(ramp_bending_stress_at_support)/ddxi4
-///- `48`: d(ramp_bending_strain_at_support)/dxi0
-///- `49`: d(ramp_bending_strain_at_support)/dxi1
-///- `50`: d(ramp_bending_strain_at_support)/dxi3
-///- `51`: d(ramp_bending_strain_at_support)/dxi4
-///- `52`: d(ramp_bending_strain_at_support)/ddxi0
-///- `53`: d(ramp_bending_strain_at_support)/ddxi1
-///- `54`: d(ramp_bending_strain_at_support)/ddxi3
-///- `55`: d(ramp_bending_strain_at_support)/ddxi4
-///- `56`: d(ramp_shear_force_at_pivot)/dxi0
-///- `57`: d(ramp_shear_force_at_pivot)/dxi1
-///- `58`: d(ramp_shear_force_at_pivot)/dxi3
-///- `59`: d(ramp_shear_force_at_pivot)/dxi4
-///- `60`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `61`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `62`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `63`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `64`: d(ramp_shear_force_below_support)/dxi0
-///- `65`: d(ramp_shear_force_below_support)/dxi1
-///- `66`: d(ramp_shear_force_below_support)/dxi3
-///- `67`: d(ramp_shear_force_below_support)/dxi4
-///- `68`: d(ramp_shear_force_below_support)/ddxi0
-///- `69`: d(ramp_shear_force_below_support)/ddxi1
-///- `70`: d(ramp_shear_force_below_support)/ddxi3
-///- `71`: d(ramp_shear_force_below_support)/ddxi4
-///- `72`: d(ramp_shear_force_above_support)/dxi0
-///- `73`: d(ramp_shear_force_above_support)/dxi1
-///- `74`: d(ramp_shear_force_above_support)/dxi3
-///- `75`: d(ramp_shear_force_above_support)/dxi4
-///- `76`: d(ramp_shear_force_above_support)/ddxi0
-///- `77`: d(ramp_shear_force_above_support)/ddxi1
-///- `78`: d(ramp_shear_force_above_support)/ddxi3
-///- `79`: d(ramp_shear_force_above_support)/ddxi4
-///- `80`: d(ramp_shear_jump_at_support)/dxi0
-///- `81`: d(ramp_shear_jump_at_support)/dxi1
-///- `82`: d(ramp_shear_jump_at_support)/dxi3
-///- `83`: d(ramp_shear_jump_at_support)/dxi4
-///- `84`: d(ramp_shear_jump_at_support)/ddxi0
-///- `85`: d(ramp_shear_jump_at_support)/ddxi1
-///- `86`: d(ramp_shear_jump_at_support)/ddxi3
-///- `87`: d(ramp_shear_jump_at_support)/ddxi4
+///- `24`: d(ramp_bending_strain_at_support)/dxi0
+///- `25`: d(ramp_bending_strain_at_support)/dxi1
+///- `26`: d(ramp_bending_strain_at_support)/dxi3
+///- `27`: d(ramp_bending_strain_at_support)/dxi4
+///- `28`: d(ramp_bending_strain_at_support)/ddxi0
+///- `29`: d(ramp_bending_strain_at_support)/ddxi1
+///- `30`: d(ramp_bending_strain_at_support)/ddxi3
+///- `31`: d(ramp_bending_strain_at_support)/ddxi4
 ///
-///Total ops: 8 per call (41 hoisted to `Prepared::new`; 122 in the expression trees before elimination).
+///Total ops: 8 per call (18 hoisted to `Prepared::new`; 38 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 88] {
+) -> [T; 32] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -4638,64 +5531,8 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -162,10 +162,11 @@ impl crate::model::Model<5> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -673,44 +674,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -729,11 +695,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -870,7 +861,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_3.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 636 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 711 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -942,15 +933,18 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
-    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05b4efa34a: T,
     pub k_0643902347: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
+    pub k_067e534526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
+    pub k_071d26af11: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
@@ -961,33 +955,26 @@ pub struct Prepared<T> {
     pub k_0a4299c152: T,
     pub k_0a429ac152: T,
     pub k_0a743eb88c: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
     pub k_0f91739310: T,
+    pub k_0f9581bd80: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0ff60e4db5: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_114e0dddca: T,
     pub k_125ed53565: T,
     pub k_12d7460700: T,
     pub k_12d7480700: T,
@@ -1003,16 +990,15 @@ pub struct Prepared<T> {
     pub k_152650c4a9: T,
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
+    pub k_154310e1a3: T,
     pub k_156e5de194: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fcaa0c13: T,
     pub k_15ff8dad59: T,
     pub k_15ff8ead59: T,
     pub k_15ff8fad59: T,
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_166ccb116c: T,
+    pub k_16b94098de: T,
     pub k_16c39d90ad: T,
     pub k_185017fdab: T,
     pub k_19e2f34dbb: T,
@@ -1021,23 +1007,38 @@ pub struct Prepared<T> {
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1bf6c900c3: T,
     pub k_1c12009700: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
+    pub k_1c797bf7d7: T,
+    pub k_1cd2feea43: T,
     pub k_1cdaddf1cc: T,
     pub k_1d9296dc30: T,
     pub k_1de5bd8b0b: T,
+    pub k_1df7388c61: T,
     pub k_1e7a34baed: T,
-    pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
+    pub k_206785572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_209fcc3a34: T,
     pub k_20e0fc7ec2: T,
     pub k_219666fafb: T,
     pub k_21989fa62a: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21ea066c4e: T,
     pub k_2366015b23: T,
     pub k_24352e9bfc: T,
@@ -1045,39 +1046,56 @@ pub struct Prepared<T> {
     pub k_247db316cd: T,
     pub k_247db416cd: T,
     pub k_248f64c65d: T,
-    pub k_24d5a458a3: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8328757: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2b8af19c00: T,
     pub k_2c9ee1100e: T,
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d5eb40432: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
-    pub k_30fd691cbb: T,
+    pub k_30108891b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
+    pub k_304b1c60f8: T,
     pub k_3104709fac: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_316c901042: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbabe2c9: T,
     pub k_3249e51a92: T,
     pub k_328873d9ea: T,
     pub k_333bfd77eb: T,
@@ -1094,8 +1112,14 @@ pub struct Prepared<T> {
     pub k_36ddef2e2f: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_37803da5c3: T,
     pub k_3842eb3abf: T,
     pub k_3847a33c15: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2f47f0: T,
     pub k_38ba9a9c8d: T,
     pub k_38cb5ab00b: T,
     pub k_3a07797809: T,
@@ -1106,13 +1130,21 @@ pub struct Prepared<T> {
     pub k_3a87e3b09c: T,
     pub k_3a87e4b09c: T,
     pub k_3a968516d6: T,
+    pub k_3ae865ef1f: T,
     pub k_3aeea99f36: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3bbf8353d6: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3d21fb4ad7: T,
     pub k_3d8d04f017: T,
     pub k_3dfb670e81: T,
+    pub k_3e3c4b0c57: T,
     pub k_3f2eb3e62c: T,
     pub k_3feb833930: T,
     pub k_405639035a: T,
@@ -1121,13 +1153,24 @@ pub struct Prepared<T> {
     pub k_4105ca6987: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bcd03e6b: T,
     pub k_42f5494b8e: T,
     pub k_42f54a4b8e: T,
     pub k_42f5504b8e: T,
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
     pub k_454d4377f6: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_4619b31fe5: T,
     pub k_4619b41fe5: T,
     pub k_4619ba1fe5: T,
@@ -1142,6 +1185,7 @@ pub struct Prepared<T> {
     pub k_4ca08518d7: T,
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
     pub k_4df8850817: T,
@@ -1167,6 +1211,7 @@ pub struct Prepared<T> {
     pub k_55818fb105: T,
     pub k_560daee499: T,
     pub k_560dafe499: T,
+    pub k_567814bc49: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
     pub k_57bea0ee12: T,
@@ -1182,9 +1227,11 @@ pub struct Prepared<T> {
     pub k_5c6da46916: T,
     pub k_5c6da56916: T,
     pub k_5cd3f6998c: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
+    pub k_5e1298d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e656c378b: T,
     pub k_5edd6c1434: T,
     pub k_5f2274b1b5: T,
@@ -1197,24 +1244,30 @@ pub struct Prepared<T> {
     pub k_61a63ffe87: T,
     pub k_61d38f1426: T,
     pub k_62028b53d4: T,
+    pub k_6232c799f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_624e55aa62: T,
     pub k_624e56aa62: T,
     pub k_631e5a0302: T,
     pub k_6359dcd9f7: T,
     pub k_63a6059774: T,
     pub k_63fd01cd5e: T,
+    pub k_646d70aa1b: T,
     pub k_64bf1f8d5f: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
+    pub k_66c6a568d1: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_672b28d3ba: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
@@ -1238,24 +1291,18 @@ pub struct Prepared<T> {
     pub k_6fd08f6409: T,
     pub k_6fe0e2cbc9: T,
     pub k_70e65eedaa: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_72b5cbfdd1: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_7623f2db45: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_786c50beee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
-    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -1267,9 +1314,16 @@ pub struct Prepared<T> {
     pub k_7b95682626: T,
     pub k_7be4bf5857: T,
     pub k_7bfce908ee: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5ffe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ceb284ab0: T,
-    pub k_7d36791c3b: T,
     pub k_7ea0fabdfd: T,
+    pub k_7f0584be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -1277,6 +1331,11 @@ pub struct Prepared<T> {
     pub k_7f74223e67: T,
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
     pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
@@ -1286,6 +1345,7 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
+    pub k_84666d3855: T,
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_85a77af39c: T,
@@ -1297,16 +1357,29 @@ pub struct Prepared<T> {
     pub k_875d642203: T,
     pub k_8954e53031: T,
     pub k_897854979c: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c5cba2: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
     pub k_8d16051c6e: T,
     pub k_8dd5a44439: T,
     pub k_8e05386d9f: T,
@@ -1318,23 +1391,36 @@ pub struct Prepared<T> {
     pub k_90b9b9a685: T,
     pub k_90c32ae5a7: T,
     pub k_9178336308: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
+    pub k_957a1f04ac: T,
     pub k_96c8eb6803: T,
-    pub k_974465025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c76f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
+    pub k_98b956d6ed: T,
     pub k_98f090558e: T,
+    pub k_995863fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c19b21ce8: T,
     pub k_9c58f905ed: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb14b0c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
     pub k_9d33e15ea2: T,
@@ -1348,34 +1434,20 @@ pub struct Prepared<T> {
     pub k_a212def8bd: T,
     pub k_a212dff8bd: T,
     pub k_a3615b1cec: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
     pub k_a57a481143: T,
     pub k_a5d7030855: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a7717a401e: T,
     pub k_a7a124a1b3: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
-    pub k_addcb2737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -1384,26 +1456,29 @@ pub struct Prepared<T> {
     pub k_b070eb2527: T,
     pub k_b08390147d: T,
     pub k_b0d8d412f8: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af77593: T,
     pub k_b1f52362d2: T,
     pub k_b202f6e11f: T,
     pub k_b202f7e11f: T,
+    pub k_b2954d3e7f: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
+    pub k_b6324a2e5c: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
+    pub k_b893595abb: T,
     pub k_b93afd5c2c: T,
     pub k_b93f3f1bfc: T,
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
     pub k_ba010f12ee: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
@@ -1414,14 +1489,17 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400c74cb: T,
     pub k_bc7961f750: T,
     pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf96d479d8: T,
     pub k_c037323efd: T,
@@ -1439,6 +1517,11 @@ pub struct Prepared<T> {
     pub k_c21836681c: T,
     pub k_c22c2550c1: T,
     pub k_c255177e68: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
     pub k_c48eb91230: T,
     pub k_c58d5d43e2: T,
     pub k_c58d5e43e2: T,
@@ -1446,7 +1529,6 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
-    pub k_c7d0be12b8: T,
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
@@ -1457,15 +1539,11 @@ pub struct Prepared<T> {
     pub k_cb5099eb9d: T,
     pub k_cb77e50c3a: T,
     pub k_ce14e2a217: T,
-    pub k_cf33f712bc: T,
-    pub k_cf6b891729: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
+    pub k_d0808b0b14: T,
     pub k_d177ea5734: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
@@ -1473,9 +1551,9 @@ pub struct Prepared<T> {
     pub k_d4ba4f1c86: T,
     pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
-    pub k_d7f8c459d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
+    pub k_d930246bbf: T,
     pub k_da683f172b: T,
     pub k_da6840172b: T,
     pub k_da6845172b: T,
@@ -1483,10 +1561,10 @@ pub struct Prepared<T> {
     pub k_db2075f090: T,
     pub k_db20bae850: T,
     pub k_dc4ba714eb: T,
+    pub k_dd139a4452: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_e21cca2f87: T,
-    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3d160843c: T,
@@ -1504,14 +1582,15 @@ pub struct Prepared<T> {
     pub k_e7b6c5620d: T,
     pub k_e7c79ae598: T,
     pub k_e95148a132: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
+    pub k_e9c75a9403: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
-    pub k_eb509e625d: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_ee9cc9f8be: T,
     pub k_eeb39407cd: T,
     pub k_eeed68a406: T,
@@ -1520,23 +1599,15 @@ pub struct Prepared<T> {
     pub k_ef839386a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
+    pub k_efbef55e34: T,
     pub k_f1b6820615: T,
     pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f3b11d9553: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
     pub k_f4f0ad158e: T,
     pub k_f560e78276: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
     pub k_f73152cb03: T,
@@ -1549,21 +1620,16 @@ pub struct Prepared<T> {
     pub k_f99daf8d7b: T,
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
-    pub k_fa15243ec8: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
+    pub k_fad868eec4: T,
     pub k_fadacc146f: T,
     pub k_fbef89d92a: T,
-    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87189fed: T,
+    pub k_ffddb48a64: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -1573,7 +1639,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 664)
+        write!(f, "Prepared {{ {} values }}", 739)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1666,26 +1732,10 @@ impl<T: Real> Prepared<T> {
         let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
         let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
         let k_036c51c821 = h_40a7e7cfca;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_18648e4343 = h_47af4780a6 * h_812ea82cd7 * h_f8cff2ec95;
         let h_ccbd12e321 = ramp_damping * ramp_support;
         let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1697,26 +1747,42 @@ impl<T: Real> Prepared<T> {
         let h_c538eca1d5 = h_c79376ad46.recip();
         let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
         let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
         let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
         let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
         let h_3613027510 = h_70f124f8e1 + h_bdb9451b91;
         let h_35bb83d091 = h_3613027510 * ramp_support;
+        let h_812ea82cd7 = h_6a512a8187 * ramp_length;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_28154c7629 = h_a272403f70 * ramp_length;
         let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
         let h_2318376db4 = h_21e9c9c221.recip();
         let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
-        let h_16bd32cecd = h_2318376db4 * h_de87160fef;
-        let h_a3f97b87ba = T::c(-4.0) * h_16bd32cecd * h_c0a22ca4b2;
-        let h_4897c4c03d = h_18648e4343 + h_35bb83d091 + h_a3f97b87ba;
-        let k_03aef29aff = h_4897c4c03d;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_a48a8aa7c3 = h_2318376db4 * h_ca7438a34b;
+        let h_a909d3535f = T::c(-4.0) * h_a48a8aa7c3;
+        let h_2b9724868a = h_35bb83d091 + h_8b5f65e0dc + h_a909d3535f;
+        let k_03aef29aff = h_2b9724868a;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -1737,10 +1803,6 @@ impl<T: Real> Prepared<T> {
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_046fb40702 = h_e06828c376;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_4604118f2b = h_312d9added * h_d16e7331ff;
-        let k_04cca74b37 = h_4604118f2b;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
@@ -1759,68 +1821,108 @@ impl<T: Real> Prepared<T> {
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
-        let k_06bd8b5fa6 = h_3b3ceb8181;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
-        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
-        let k_06bd905fa6 = h_17e9f43409;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_f0f557d06a = h_18557eceeb + h_deedda7570;
+        let h_5df63aa54d = h_f0f557d06a * ramp_length;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let k_06c38d7605 = h_ea1fb527ac;
-        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_b43adb2ff6 = T::c(10.0) * h_5259e7fcd5;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_62e1d03bf4 = T::c(10.0) * h_b23707a477;
         let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
         let h_8dbed87d34 = gravity * h_9dcd04426b;
         let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
         let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
         let h_fd4b02e22f = h_4b08822698 * ramp_length;
-        let h_66c818c177 = h_b43adb2ff6 + h_fd4b02e22f;
-        let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
-        let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
-        let k_06f02362a2 = h_ef14e24f19;
+        let h_095532519c = h_62e1d03bf4 + h_fd4b02e22f;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_de39890afc = h_095532519c * h_41dd8d5c20;
+        let h_fae068fc83 = T::c(0.016666666666666666) * h_de39890afc;
+        let k_06f02362a2 = h_fae068fc83;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
+        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
+        let h_16bb0c2146 = h_0c189f0464.recip();
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
         let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
         let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
         let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
-        let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
-        let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_a40607245e = h_3133b7405f * h_3ef48005f1;
+        let h_59173de33a = T::c(-2.0) * h_a40607245e;
+        let k_07bb5ce23e = h_59173de33a;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
         let h_950658bf35 = h_3e74a6246f + h_88503b8400;
         let h_6d2f01bc41 = h_950658bf35 * ramp_length;
-        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
-        let h_e5223f507b = h_a4c113b7e6 * h_a73a599ede;
-        let h_bba3033f7f = T::c(0.16666666666666666) * h_e5223f507b;
-        let k_0892c63a17 = h_bba3033f7f;
+        let h_8f84f3e953 = h_02137416f1 + h_6d2f01bc41;
+        let h_3aae09fef6 = h_8f84f3e953 * h_a4c113b7e6;
+        let h_f1da5f8c18 = T::c(0.16666666666666666) * h_3aae09fef6;
+        let k_0892c63a17 = h_f1da5f8c18;
         let h_f49a799b3d = h_fed14a3e65 * support_d;
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d0537fdf06 = -(h_9dcd04426b);
@@ -1838,7 +1940,6 @@ impl<T: Real> Prepared<T> {
         let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
         let k_0a4299c152 = h_1aca25bf5c;
         let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
         let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
         let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
@@ -1848,15 +1949,6 @@ impl<T: Real> Prepared<T> {
         let h_ae8d9da7a4 = T::c(0.03333333333333333) * h_1dcfe6835d;
         let k_0a429ac152 = h_ae8d9da7a4;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_3b3ceb8181;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_f344f2064c = h_3261eb91fd + h_7c48009786;
-        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
-        let k_0aaaeefcf8 = h_8db88c7075;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -1868,53 +1960,29 @@ impl<T: Real> Prepared<T> {
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
-        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
-        let k_0c0f4a8fa2 = h_c434bc366b;
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
-        let h_6795743b75 = T::c(3.0) * h_8dbed87d34;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_0c0f4a8fa2 = h_8626064983;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_242ad15da1 = h_6795743b75 + h_95db367490;
-        let h_109780b017 = T::c(-0.16666666666666666) * h_242ad15da1 * h_b2fb01256c;
-        let k_0c1768a99f = h_109780b017;
-        let k_0c7d854371 = h_ef14e24f19;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
-        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
-        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
-        let k_0c8f3763a8 = h_75002679b5;
-        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
+        let k_0c1768a99f = h_f3b242ef10;
+        let k_0c7d854371 = h_fae068fc83;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_0b5b4c60b4 = h_3b3ceb8181 * h_445ac66ced;
-        let k_0f088dee7d = h_0b5b4c60b4;
-        let h_528985e245 = h_445ac66ced * h_446a32e2b9;
-        let h_a4e69bf221 = h_528985e245 * h_f344f2064c;
-        let k_0f0893ee7d = h_a4e69bf221;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
         let h_48ed5ac928 = h_77c8e3be9f * h_f8cff2ec95;
         let h_8cce935f8e = h_3d4163b9a1 * h_f8cff2ec95;
         let h_f8243c2716 = h_5a70fe5dde + h_8cce935f8e;
         let h_fa4eb678e9 = h_f8243c2716 * ramp_length;
         let h_3236a88d7d = h_48ed5ac928 + h_fa4eb678e9;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
         let h_489487a9e7 = h_a862679693 * ramp_length;
         let h_50af629c46 = h_489487a9e7.recip();
         let h_ddff9922db = h_3236a88d7d * h_50af629c46;
@@ -1939,11 +2007,18 @@ impl<T: Real> Prepared<T> {
         let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
         let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
         let k_0f91739310 = h_9a66ca9b61;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
@@ -1953,6 +2028,8 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
         let k_125ed53565 = h_63cf1e18a9;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
@@ -1961,20 +2038,18 @@ impl<T: Real> Prepared<T> {
         let h_b37449ca80 = h_0790dfbda5 * h_bb9fa26f7c;
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_12d7460700 = h_297b7aeb3b;
-        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_41b74347bf = T::c(-0.016666666666666666) * h_f477800bd7 * ramp_length;
         let k_12d7480700 = h_41b74347bf;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_ddeff436aa = T::c(0.016666666666666666) * h_109c279592 * h_17e1e99b4e;
-        let k_12d7490700 = h_ddeff436aa;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_ce0fa8ff33 = T::c(0.016666666666666666) * h_17e1e99b4e * h_d7232cd1a7;
+        let k_12d7490700 = h_ce0fa8ff33;
         let h_4f998bcb15 = h_18bdeb0a42 * h_9ffefc4aa0;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_12f4a4a41b = h_c19c48c54a;
@@ -1986,24 +2061,27 @@ impl<T: Real> Prepared<T> {
         let k_137c953399 = h_6f434fb280;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
+        let h_d16e7331ff = h_dcc9016816.recip();
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
         let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
         let k_137c963399 = h_e46d6bed32;
-        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
-        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
-        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
-        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
-        let h_58bbeb3755 = T::c(3.0) * h_5175444006 * h_7a402b5b5c;
-        let h_c32b891d6a = h_51a00c1ae2 + h_58bbeb3755;
-        let h_0f9b71f856 = h_c32b891d6a * h_d3b07c2212;
-        let h_8afec967bd = T::c(0.016666666666666666) * h_0f9b71f856;
-        let k_13bc58a2d2 = h_8afec967bd;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
+        let h_b025de40c6 = h_b04482ee9e * h_ed4a788427;
+        let h_e9d56542a5 = h_306ae6642b + h_b025de40c6;
+        let h_7ac7570865 = h_e9d56542a5 * ramp_length;
+        let h_a9a1d869bf = h_3b264f63c1 + h_7ac7570865;
+        let h_85bf1ae775 = h_a9a1d869bf * ramp_length;
+        let h_beec8362df = h_58bbeb3755 + h_85bf1ae775;
+        let h_6922dd5ad6 = h_beec8362df * h_d3b07c2212;
+        let h_f8a28467b1 = T::c(0.016666666666666666) * h_6922dd5ad6;
+        let k_13bc58a2d2 = h_f8a28467b1;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -2058,7 +2136,12 @@ impl<T: Real> Prepared<T> {
         let h_e95d9b8e55 = h_0b287c45da * ramp_length;
         let h_3ee2984f1f = h_ab1c5e9c00 + h_e95d9b8e55;
         let k_15331ea9c7 = h_3ee2984f1f;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
         let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
@@ -2066,14 +2149,9 @@ impl<T: Real> Prepared<T> {
         let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
         let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
         let k_156e5de194 = h_61cce34515;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
+        let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
         let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
@@ -2087,12 +2165,10 @@ impl<T: Real> Prepared<T> {
         let h_49c45f2270 = h_bc03192e05 * ramp_length;
         let h_3d0165dd6e = h_39be5f2a0c + h_49c45f2270;
         let h_99b4693f84 = h_3d0165dd6e * ramp_length;
-        let h_a86135c5da = h_5175444006 * ramp_support;
-        let h_a4a1105610 = T::c(4.0) * h_a86135c5da * ramp_mass_per_length;
-        let h_22cb308ece = h_99b4693f84 + h_a4a1105610;
-        let h_90406c3103 = h_22cb308ece * h_d3b07c2212;
-        let h_676951ddb0 = T::c(0.002380952380952381) * h_90406c3103;
-        let k_15ff8ead59 = h_676951ddb0;
+        let h_ade87045f2 = h_5c4d16c7cb + h_99b4693f84;
+        let h_a9383bb7bf = h_ade87045f2 * h_d3b07c2212;
+        let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
+        let k_15ff8ead59 = h_9ffe4d7c86;
         let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_88e7f20072 = T::c(0.016666666666666666) * h_136c0b9d52;
         let k_15ff8fad59 = h_88e7f20072;
@@ -2101,19 +2177,25 @@ impl<T: Real> Prepared<T> {
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
         let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
         let k_166ccb116c = h_f220a6a22b;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_e61137f962 = h_6116794c7e * h_a7932e5189;
         let h_a84415d2f9 = h_cb787df1b4 + h_e61137f962;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_16c39d90ad = h_5cf094452b;
-        let h_a470a0422a = h_47e3063220 * h_adf94cd3c4 * ramp_area_moment;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
+        let h_445ac66ced = ramp_section_modulus.recip();
         let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_3e0c6c8098 = h_a470a0422a + h_c4572a06e6;
-        let k_185017fdab = h_3e0c6c8098;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_0c5546f248 = h_445ac66ced * h_8cf0c3a677 * h_c1c5c3a5ac;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_a470a0422a = h_47e3063220 * h_adf94cd3c4 * ramp_area_moment;
+        let h_be2bec22b4 = h_0c5546f248 + h_a470a0422a;
+        let k_185017fdab = h_be2bec22b4;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -2135,15 +2217,24 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let h_3e0803397d = carriage_mass * cm_height;
         let h_a8f5659d33 = carriage_mass * carriage_z;
         let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
         let h_62ab13103e = gravity * h_32e5f1cb63;
         let k_1bf6c900c3 = h_62ab13103e;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
-        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
         let k_1c12009700 = h_132321b231;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let h_d17d22999b = -(h_3844462fb0);
+        let k_1c7979f7d7 = h_d17d22999b;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c797af7d7 = h_fea8d4907f;
+        let k_1c797bf7d7 = h_50ff316469;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
         let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
         let k_1cdaddf1cc = h_80c0698e3f;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
@@ -2155,22 +2246,30 @@ impl<T: Real> Prepared<T> {
         let k_1d9296dc30 = h_f88ff4d934;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let h_1c7197b2a9 = h_45b443cda4 * h_9dcd04426b;
         let h_816769d790 = h_1fee1cc90a * h_a78c525189;
         let h_a7e676ea88 = h_1c7197b2a9 + h_816769d790;
         let h_6d86ecf403 = T::c(0.08333333333333333) * h_a7e676ea88;
         let k_1e7a34baed = h_6d86ecf403;
-        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1f53dec66a = h_7b40b2fdf4;
-        let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
-        let k_1f941fe7ed = h_8dce2ea956;
+        let h_949290ee0c = T::c(-0.016666666666666666) * h_de39890afc;
+        let k_1f941fe7ed = h_949290ee0c;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_c4ae018a5d = h_47e3063220 * h_6a512a8187 * h_c8f2554d78;
         let k_1fb350fdaf = h_c4ae018a5d;
         let k_20166b1629 = h_aa3c533991;
-        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
-        let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
-        let k_203b69e24c = h_075c81b6e7;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_4bb5198460 = h_10abb4c9a9 * h_ca7438a34b;
+        let h_5f11ba2620 = T::c(2.0) * h_4bb5198460;
+        let k_203b69e24c = h_5f11ba2620;
+        let k_206785572f = h_ab35edc942;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
@@ -2185,10 +2284,49 @@ impl<T: Real> Prepared<T> {
         let k_219666fafb = h_7484a80747;
         let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
         let k_21989fa62a = h_32f1289c73;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
         let k_21ea066c4e = h_9ea006049c;
         let k_2366015b23 = h_fed14a3e65;
         let k_24352e9bfc = h_ac28ee4ec6;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
         let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
@@ -2196,55 +2334,156 @@ impl<T: Real> Prepared<T> {
         let h_8665c610d0 = T::c(-0.03333333333333333) * h_1dcfe6835d;
         let k_247db416cd = h_8665c610d0;
         let k_248f64c65d = h_aa3c533991;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_24d5a458a3 = h_918bad83d3;
         let h_5e862e711c = gravity * riding_mass;
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_3b3ceb8181;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
-        let h_866591b85d = h_830c63bb9b * h_ae57018186;
-        let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
-        let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
-        let k_2a86b2f597 = h_bba3033f7f;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
+        let k_2a86b2f597 = h_f1da5f8c18;
         let k_2a917415a4 = h_1fa89cd628;
-        let k_2b8af19c00 = h_8cf8accf79;
-        let h_b04b6307aa = T::c(-0.004761904761904762) * h_90406c3103;
-        let k_2c9ee1100e = h_b04b6307aa;
+        let k_2b8af19c00 = h_59173de33a;
+        let h_86422b7cd6 = T::c(-0.004761904761904762) * h_a9383bb7bf;
+        let k_2c9ee1100e = h_86422b7cd6;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_cda0ecf880 = h_242ad15da1 * h_37c75d0421;
-        let k_2d5eb40432 = h_cda0ecf880;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -2257,33 +2496,121 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_044b63e788 = h_a84415d2f9 * h_b3859a9f25;
         let k_2e621ca3fb = h_044b63e788;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
-        let h_5ba17cc66a = T::c(5.0) * h_5259e7fcd5;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
-        let h_824448fa0e = h_5ba17cc66a + h_8c0b0fe18c;
-        let h_e71f52f1a8 = h_824448fa0e * h_adf94cd3c4;
-        let h_b4cfec9b72 = T::c(0.016666666666666666) * h_e71f52f1a8;
-        let k_316c901042 = h_b4cfec9b72;
-        let h_7f7845501a = h_22cb308ece * h_d16e7331ff;
-        let h_0e1f163b85 = h_7f7845501a * h_d8b1c5eb64;
-        let h_af6e8c31f6 = T::c(-0.004761904761904762) * h_0e1f163b85;
-        let k_3249e51a92 = h_af6e8c31f6;
+        let h_969a55df03 = T::c(5.0) * h_b23707a477;
+        let h_5e98d0b4dc = h_8c0b0fe18c + h_969a55df03;
+        let h_7ccf1d8f54 = h_5e98d0b4dc * h_adf94cd3c4;
+        let h_d9aae7c511 = T::c(0.016666666666666666) * h_7ccf1d8f54;
+        let k_316c901042 = h_d9aae7c511;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
+        let h_f9e79d6df8 = h_ade87045f2 * h_d16e7331ff;
+        let h_8e412743c9 = h_d8b1c5eb64 * h_f9e79d6df8;
+        let h_d1e064d489 = T::c(-0.004761904761904762) * h_8e412743c9;
+        let k_3249e51a92 = h_d1e064d489;
         let k_328873d9ea = h_e06828c376;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let h_acb66f9e69 = h_adf94cd3c4 * h_e5dce690ee * h_f8cff2ec95;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_5b86724353 = h_23c00a2b54 * h_4474594de3 * h_c0a22ca4b2;
         let h_f7530d1885 = T::c(-4.0) * h_6470360c92 * h_6a512a8187 * h_d16e7331ff;
-        let h_c6a24cae3e = h_acb66f9e69 + h_f7530d1885;
-        let k_3385f2c4b6 = h_c6a24cae3e;
+        let h_6a6620c2a8 = h_5b86724353 + h_f7530d1885;
+        let k_3385f2c4b6 = h_6a6620c2a8;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2291,8 +2618,8 @@ impl<T: Real> Prepared<T> {
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
         let k_33fc703f67 = support_d;
-        let h_6011640797 = T::c(0.004761904761904762) * h_0e1f163b85;
-        let k_3463f6698a = h_6011640797;
+        let h_07cf950394 = T::c(0.004761904761904762) * h_8e412743c9;
+        let k_3463f6698a = h_07cf950394;
         let h_313da602d5 = h_3e85734f2d * h_aba9b8dc41;
         let h_a44b44ccd4 = h_313da602d5 * h_c1578ba6c4;
         let h_f7cd769f6f = T::c(0.009523809523809525) * h_a44b44ccd4;
@@ -2312,13 +2639,36 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
         let k_3847a33c15 = h_f0ab53e620;
-        let k_38ba9a9c8d = h_8afec967bd;
-        let k_38cb5ab00b = h_8afec967bd;
-        let h_bc2d78f30d = T::c(-0.03333333333333333) * h_e71f52f1a8;
-        let k_3a07797809 = h_bc2d78f30d;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_1f204fbbd3 = T::c(0.3333333333333333) * h_b895049356 * h_dcc9016816;
+        let k_387f2947f0 = h_1f204fbbd3;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
+        let k_387f2b47f0 = h_4f59b373c5;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
+        let k_38ba9a9c8d = h_f8a28467b1;
+        let k_38cb5ab00b = h_f8a28467b1;
+        let h_5df029af4d = T::c(-0.03333333333333333) * h_7ccf1d8f54;
+        let k_3a07797809 = h_5df029af4d;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
         let k_3a207400d8 = h_04c4da379c;
@@ -2330,7 +2680,7 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
-        let k_3a87e3b09c = h_af6e8c31f6;
+        let k_3a87e3b09c = h_d1e064d489;
         let h_2e86dd6936 = T::c(-0.009523809523809525) * h_a44b44ccd4;
         let k_3a87e4b09c = h_2e86dd6936;
         let h_a60928d56e = T::c(-12.0) * h_9ffefc4aa0 * h_c5e9027b04;
@@ -2340,29 +2690,89 @@ impl<T: Real> Prepared<T> {
         let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
         let h_4c458e25af = h_07d897cfff + h_63d148f2fe;
         let h_14ddf95779 = h_4c458e25af * ramp_support;
-        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
-        let h_fcef7b1c5f = h_8830d274a3 * h_f8cff2ec95;
-        let h_c3aa9763f3 = h_14ddf95779 + h_fcef7b1c5f;
-        let k_3a968516d6 = h_c3aa9763f3;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
+        let h_90ab0b3d3b = h_14ddf95779 + h_a1ca3f120b;
+        let k_3a968516d6 = h_90ab0b3d3b;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_d3f5903eea = h_31df8b4f21 * h_589a7f8b25;
         let k_3aeea99f36 = h_d3f5903eea;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3c2e64d13d = h_07915b0ca8;
         let k_3d21fb4ad7 = h_43bde59b47;
         let k_3d8d04f017 = h_07915b0ca8;
-        let h_1e12f1dd5d = T::c(0.03333333333333333) * h_e71f52f1a8;
-        let k_3dfb670e81 = h_1e12f1dd5d;
+        let h_46c3c8997d = T::c(0.03333333333333333) * h_7ccf1d8f54;
+        let k_3dfb670e81 = h_46c3c8997d;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
         let k_3f2eb3e62c = h_8665c610d0;
         let h_e061acc376 = h_5043f15532 * pivot_x;
         let k_3feb833930 = h_e061acc376;
-        let h_b01ef5ea6c = T::c(-0.016666666666666666) * h_e71f52f1a8;
-        let k_405639035a = h_b01ef5ea6c;
+        let h_fdee535819 = T::c(-0.016666666666666666) * h_7ccf1d8f54;
+        let k_405639035a = h_fdee535819;
         let k_40bd7814d1 = h_5361d08556;
         let k_4105c96987 = h_88e7f20072;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
@@ -2370,8 +2780,25 @@ impl<T: Real> Prepared<T> {
         let k_4105ca6987 = h_17b0f35230;
         let k_410e6e735c = h_fed14a3e65;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
         let k_42f5494b8e = h_1aca25bf5c;
         let k_42f54a4b8e = h_ae8d9da7a4;
         let h_afdb3899f9 = T::c(0.06666666666666667) * h_78379792d7;
@@ -2383,6 +2810,11 @@ impl<T: Real> Prepared<T> {
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_4619b31fe5 = h_aa8d9a0527;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
@@ -2404,29 +2836,35 @@ impl<T: Real> Prepared<T> {
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfe51d1 = h_d0a3211f74;
-        let k_49eb898936 = h_109780b017;
+        let k_49eb898936 = h_f3b242ef10;
         let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
         let k_4b0299fdc8 = h_45114ea4d9;
         let k_4b26189766 = h_ae038bb605;
-        let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
-        let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
-        let k_4ca08518d7 = h_aff326395d;
+        let h_07b79a8425 = h_e48946fd32 * ramp_support;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_cabc5ed00c = h_07b79a8425 + h_3261eb91fd;
+        let h_a8235dfa3e = h_cabc5ed00c * h_d3b07c2212;
+        let h_91e6ce4a7f = T::c(-2.0) * h_a8235dfa3e;
+        let k_4ca08518d7 = h_91e6ce4a7f;
         let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
         let k_4ca08618d7 = h_f73e90d628;
+        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
-        let h_324b4253b0 = T::c(6.0) * h_5259e7fcd5;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
         let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
         let h_c6d5e39d13 = h_370956bb49 * ramp_length;
-        let h_a2e90f1d80 = h_324b4253b0 + h_c6d5e39d13;
-        let h_384e899c1f = h_a2e90f1d80 * ramp_length;
-        let h_274298f847 = h_384e899c1f + h_ced7b55893;
-        let h_0f1e403235 = h_274298f847 * h_c1578ba6c4;
-        let h_2032e92cf2 = T::c(0.016666666666666666) * h_0f1e403235;
-        let k_4d46bb49b8 = h_2032e92cf2;
-        let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
-        let k_4d5e9f9afa = h_794afb0764;
+        let h_cc74ffcf56 = T::c(6.0) * h_b23707a477;
+        let h_c5840124ba = h_c6d5e39d13 + h_cc74ffcf56;
+        let h_44ad631704 = h_c5840124ba * ramp_length;
+        let h_1f59502444 = h_44ad631704 + h_ced7b55893;
+        let h_c98b2917d9 = h_1f59502444 * h_c1578ba6c4;
+        let h_c7d16d4eb1 = T::c(0.016666666666666666) * h_c98b2917d9;
+        let k_4d46bb49b8 = h_c7d16d4eb1;
+        let h_404db25656 = T::c(2.0) * h_a8235dfa3e;
+        let k_4d5e9f9afa = h_404db25656;
         let k_4df8850817 = h_4d007922bb;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
@@ -2438,11 +2876,8 @@ impl<T: Real> Prepared<T> {
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
-        let k_4eb3e52fe7 = h_aff326395d;
+        let k_4eb3e52fe7 = h_91e6ce4a7f;
         let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
         let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
         let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
         let k_4f252f3cfb = h_f45dbfd9e7;
@@ -2450,7 +2885,7 @@ impl<T: Real> Prepared<T> {
         let k_4f9105feed = h_efe7cf7d7a;
         let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
         let k_50a048898c = h_1188fc8dea;
-        let k_516b8d4273 = h_8dce2ea956;
+        let k_516b8d4273 = h_949290ee0c;
         let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
         let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
@@ -2465,7 +2900,7 @@ impl<T: Real> Prepared<T> {
         let k_5183c858dd = h_d5bf84c50f;
         let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
         let k_5186b7ebb5 = h_9b5e1a4152;
-        let k_51d602a284 = h_af6e8c31f6;
+        let k_51d602a284 = h_d1e064d489;
         let h_0de07d8383 = h_5b80f0e186 * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
         let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
@@ -2483,23 +2918,24 @@ impl<T: Real> Prepared<T> {
         let k_55818fb105 = h_efe7cf7d7a;
         let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
-        let k_56da3c9c18 = h_075c81b6e7;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
+        let k_56da3c9c18 = h_5f11ba2620;
         let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
         let k_56f351b1b1 = h_5e89992dd3;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
         let k_57bea0ee12 = h_f699da74f9;
-        let h_ebb31d8bcf = T::c(-0.016666666666666666) * h_0f1e403235;
-        let k_580851470b = h_ebb31d8bcf;
+        let h_243c122104 = T::c(-0.016666666666666666) * h_c98b2917d9;
+        let k_580851470b = h_243c122104;
         let k_58bf854d3f = h_07915b0ca8;
         let k_5a4caae0f8 = h_4d007922bb;
         let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_091703fc98 = gravity * h_1a3d66ffaa;
         let k_5b05ba6a2c = h_091703fc98;
-        let k_5bca342ef8 = h_109780b017;
+        let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
         let k_5c6da36916 = h_be0f165ca9;
@@ -2507,13 +2943,55 @@ impl<T: Real> Prepared<T> {
         let k_5c6da56916 = h_002ca46d64;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_3b3ceb8181;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_8db88c7075;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5edd6c1434 = h_ebb31d8bcf;
-        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5edd6c1434 = h_243c122104;
+        let h_93562bd2ce = h_07b79a8425 + h_1fe61274c2;
+        let h_f0be5546eb = h_3133b7405f * h_93562bd2ce;
+        let h_299864fedc = T::c(-2.0) * h_f0be5546eb;
+        let k_5f2274b1b5 = h_299864fedc;
         let k_5f4aa876e5 = h_0ae4fcfdac;
         let k_5f955aeb1f = h_63cf1e18a9;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
@@ -2526,46 +3004,79 @@ impl<T: Real> Prepared<T> {
         let k_60e5ca7a14 = h_9ea006049c;
         let h_fb99ddbe5c = h_7a402b5b5c * h_bb9fa26f7c;
         let h_f30ac2cb40 = -(h_fb99ddbe5c);
-        let h_5e54fd51ef = h_e740014ceb + h_f30ac2cb40;
-        let h_0bae64b6f6 = h_5e54fd51ef * h_fd98ba20ee;
-        let k_61a63ffe87 = h_0bae64b6f6;
+        let h_6dc29559e3 = h_02137416f1 + h_f30ac2cb40;
+        let h_f76bb36364 = h_6dc29559e3 * h_fd98ba20ee;
+        let k_61a63ffe87 = h_f76bb36364;
         let k_61d38f1426 = h_0f15556330;
         let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
         let k_62028b53d4 = h_7d67c645b3;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
         let k_6359dcd9f7 = h_efe7cf7d7a;
-        let k_63a6059774 = h_8448303fbf;
-        let k_63fd01cd5e = h_8afec967bd;
+        let k_63a6059774 = h_299864fedc;
+        let k_63fd01cd5e = h_f8a28467b1;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_64bf1f8d5f = h_2e8bc669e9;
-        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
-        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
-        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
-        let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_1fa89cd628;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
+        let k_66c6a568d1 = h_71599180be;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_3b3ceb8181;
-        let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
-        let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
-        let h_c7813e42af = T::c(2.0) * h_c2258727ec * h_d566645aa3;
-        let k_6736d79731 = h_c7813e42af;
-        let h_d2b92c1cb2 = T::c(-2.0) * h_a3bacca758;
-        let k_6736d89731 = h_d2b92c1cb2;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
         let h_27108d7381 = h_37767c58ea * ramp_length;
         let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
@@ -2580,9 +3091,6 @@ impl<T: Real> Prepared<T> {
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_e45ba65ef2 = h_5dd2bb53b6 * h_fcb326f179 * ramp_length;
         let k_6928ce78f8 = h_e45ba65ef2;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
@@ -2598,7 +3106,6 @@ impl<T: Real> Prepared<T> {
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
         let k_6ad68f5eb8 = h_2baffa2e06;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
         let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
@@ -2608,54 +3115,42 @@ impl<T: Real> Prepared<T> {
         let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
         let k_6b3b72027e = h_13bd65433e;
         let k_6ba99c3cee = h_e06828c376;
-        let k_6d608cfb59 = h_cda0ecf880;
+        let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_1fa89cd628;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_8e6ded5ed2 = T::c(-0.016666666666666666) * h_0f9b71f856;
-        let k_6ee3ae054d = h_8e6ded5ed2;
+        let h_621fbc9ed9 = T::c(-0.016666666666666666) * h_6922dd5ad6;
+        let k_6ee3ae054d = h_621fbc9ed9;
         let k_6fd08e6409 = h_e46d6bed32;
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_1fa89cd628;
-        let k_70e65eedaa = h_676951ddb0;
-        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
-        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
-        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
-        let k_71d458f691 = h_d796b342f6;
-        let k_71d459f691 = h_265848e8ff;
-        let k_71d45ef691 = h_3b3ceb8181;
-        let k_7209ef9df8 = h_2032e92cf2;
+        let k_70e65eedaa = h_9ffe4d7c86;
+        let k_7209ef9df8 = h_c7d16d4eb1;
         let h_079fa9776a = h_6116794c7e * pivot_x;
         let h_a3a3ed8668 = T::c(-0.5) * h_079fa9776a;
         let k_726c3dafea = h_a3a3ed8668;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72b5cbfdd1 = h_1aca25bf5c;
-        let k_7378362581 = h_b01ef5ea6c;
+        let k_7378362581 = h_fdee535819;
         let k_73b7f92bd5 = h_2e8bc669e9;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let h_d2f4a37bc3 = T::c(-0.5) * h_fb99ddbe5c;
         let k_745805888e = h_d2f4a37bc3;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
-        let k_779b6e5cf6 = h_3b3ceb8181;
-        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
-        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
-        let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_265848e8ff;
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_786c50beee = h_76ed16e3d7;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_8e6ded5ed2;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
+        let k_7942dfe173 = h_621fbc9ed9;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_7a69981450 = h_ebb31d8bcf;
+        let k_7a69981450 = h_243c122104;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_0d7739a98f = T::c(4.0) * h_3133b7405f * h_3ef48005f1;
-        let k_7abc2f1c3b = h_0d7739a98f;
+        let h_80840a7440 = T::c(4.0) * h_a40607245e;
+        let k_7abc2f1c3b = h_80840a7440;
         let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
         let k_7abc341c3b = h_20e3966df1;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
@@ -2666,24 +3161,114 @@ impl<T: Real> Prepared<T> {
         let k_7b95682626 = h_aa62610c86;
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce908ee = h_15ed1c4874;
-        let k_7ceb284ab0 = h_1e12f1dd5d;
-        let k_7d36791c3b = h_4604118f2b;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
+        let k_7cdf59fe56 = h_87d2343fff;
+        let h_e8a528315a = h_41dd8d5c20 * ramp_support;
+        let k_7cdf5ffe56 = h_e8a528315a;
+        let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
+        let k_7cdf60fe56 = h_cc519a9a86;
+        let k_7ceb284ab0 = h_46c3c8997d;
         let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
         let k_7ea0fabdfd = h_d4c22c60fa;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_7effa7fc98 = h_a86135c5da * h_b7aeb05498;
+        let h_6341b688fe = h_6d260ed59c + h_7effa7fc98;
+        let h_b3813735fc = T::c(0.025) * h_6341b688fe;
+        let k_7f0587be43 = h_b3813735fc;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let h_9976434df8 = h_55e9c689fb * h_a7e676ea88;
         let k_7f56793d0d = h_9976434df8;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74223e67 = h_794afb0764;
+        let k_7f74223e67 = h_404db25656;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_9b5e1a4152;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_07c4e6093e = h_7effa7fc98 + h_f47ab0cf7a;
+        let h_4e79479593 = T::c(0.05) * h_07c4e6093e;
+        let k_80e3d4947b = h_4e79479593;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
         let h_4f6c889f9d = T::c(-0.004761904761904762) * h_a44b44ccd4;
         let k_81b128f6dc = h_4f6c889f9d;
         let k_81ffff7ddf = h_2baffa2e06;
-        let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
-        let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
-        let k_83347cd0ab = h_d68520fedd;
+        let h_d4686b187c = T::c(-4.0) * h_4bb5198460;
+        let k_83347cd0ab = h_d4686b187c;
         let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
         let k_833482d0ab = h_d706ea1351;
         let k_833483d0ab = h_20e3966df1;
@@ -2694,6 +3279,8 @@ impl<T: Real> Prepared<T> {
         let k_83aebaf72f = h_43bde59b47;
         let h_8d0654a818 = T::c(0.16666666666666666) * h_25c7577e74;
         let k_83e8d07b3a = h_8d0654a818;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
@@ -2701,34 +3288,33 @@ impl<T: Real> Prepared<T> {
         let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
         let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
         let k_8511a718c4 = h_cc766688fb;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_b1ce24d126 = h_a272403f70 * riding_mass;
         let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
         let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
         let k_85135d18da = h_f3d51e4c64;
-        let k_85a77af39c = h_ef14e24f19;
-        let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
-        let k_86150b2d27 = h_7c55ee7d70;
+        let k_85a77af39c = h_fae068fc83;
+        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
+        let k_86150b2d27 = h_0dd1abc304;
         let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
         let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
-        let h_618fb995f8 = h_528985e245 * h_cca9b52c8e;
-        let k_86e8b119f4 = h_618fb995f8;
+        let h_e3d1f698e4 = T::c(2.0) * h_445ac66ced * h_cca9b52c8e * h_d16e7331ff;
+        let k_86e8b119f4 = h_e3d1f698e4;
         let k_86e8b219f4 = h_c4ae018a5d;
         let k_86e8b319f4 = h_45114ea4d9;
-        let k_875d632203 = h_b04b6307aa;
+        let k_875d632203 = h_86422b7cd6;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_897854979c = h_6011640797;
+        let k_897854979c = h_07cf950394;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_8a0ec0f2de = h_5cf094452b;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_e093f746e1 = T::c(-2.0) * h_40547a3567;
-        let k_8a3ed36f2b = h_e093f746e1;
-        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
         let h_d667608b8a = T::c(24.0) * h_ead5125a53;
         let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
@@ -2756,7 +3342,6 @@ impl<T: Real> Prepared<T> {
         let h_e73558e972 = T::c(-12.0) * h_805f31da87 * ramp_support;
         let h_971edaa5ba = h_d667608b8a + h_e73558e972;
         let h_5a0466a68f = h_971edaa5ba * ramp_support;
-        let h_7583de7c5b = h_16bd32cecd * h_943f5160f8;
         let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
         let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
@@ -2782,25 +3367,104 @@ impl<T: Real> Prepared<T> {
         let h_db4686ae44 = h_4f5aa078bf * ramp_length;
         let h_f7791fca29 = h_9e0c705001 + h_bdb9451b91 + h_db4686ae44;
         let h_c042abbc5f = h_f7791fca29 * ramp_length;
-        let h_0bc047e7f9 = h_5a0466a68f + h_7583de7c5b + h_c042abbc5f;
-        let k_8b0c54fb19 = h_0bc047e7f9;
+        let h_cb441a3c1e = T::c(4.0) * h_a48a8aa7c3;
+        let h_b1bdbfcb4e = h_5a0466a68f + h_c042abbc5f + h_cb441a3c1e;
+        let k_8b0c54fb19 = h_b1bdbfcb4e;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8c156f7270 = h_3b3ceb8181;
-        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
-        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
-        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
-        let k_8c15717270 = h_7f27648036;
-        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
-        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
-        let k_8c15727270 = h_3023c4d385;
-        let h_b1a2e23854 = T::c(0.004761904761904762) * h_90406c3103;
-        let k_8d16051c6e = h_b1a2e23854;
-        let h_5cb6a96e43 = h_5e54fd51ef * h_85f032b2d2;
-        let k_8dd5a44439 = h_5cb6a96e43;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
+        let k_8cd9d1b12b = h_e8a528315a;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d8b12b = h_cc519a9a86;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
+        let k_8d16051c6e = h_a1dc5b8c56;
+        let h_9298535124 = h_6dc29559e3 * h_85f032b2d2;
+        let k_8dd5a44439 = h_9298535124;
         let h_3afa220378 = h_589a7f8b25 * h_a84415d2f9;
         let k_8e05386d9f = h_3afa220378;
         let k_8e99a867ff = h_c19c48c54a;
@@ -2813,47 +3477,143 @@ impl<T: Real> Prepared<T> {
         let k_90b9b9a685 = h_2e8bc669e9;
         let k_90c32ae5a7 = h_8f4a3f48d2;
         let k_9178336308 = h_8db51cdd4f;
-        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
-        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
-        let k_927f9cd8d6 = h_833451c619;
-        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
-        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
-        let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_3b3ceb8181;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let h_f62bcdd67d = h_31df8b4f21 * h_fcb326f179;
         let k_93993fb1d1 = h_f62bcdd67d;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
+        let h_7d8b9a1c44 = -(h_16bb0c2146);
+        let k_957a1f04ac = h_7d8b9a1c44;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_974465025b = h_0b5b4c60b4;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_a4e69bf221;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_a0fe6f0cbd = T::c(-0.3333333333333333) * h_dcc9016816;
+        let h_f8b34a28fd = h_a0fe6f0cbd * ramp_mass_per_length;
+        let k_9892ca6f03 = h_f8b34a28fd;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_9965549067 = h_efe7cf7d7a;
-        let k_9997e824c7 = h_ddeff436aa;
+        let k_9997e824c7 = h_ce0fa8ff33;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
-        let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
-        let k_9c58f905ed = h_8cca8766ab;
+        let h_de19d83134 = T::c(0.08333333333333333) * h_3aae09fef6;
+        let k_9c58f905ed = h_de19d83134;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_6d86ecf403;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
         let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
-        let h_d4fc440c42 = T::c(-0.16666666666666666) * h_c5e9027b04;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_070ed3f375 = T::c(-0.009523809523809525) * h_69f5aeaa97 * h_c538eca1d5;
         let h_895926458b = T::c(0.03333333333333333) * h_adf94cd3c4 * h_c5e9027b04;
-        let h_cda3d0edcf = h_070ed3f375 + h_895926458b;
-        let h_e0ad47e002 = h_77c8e3be9f * h_cda3d0edcf;
-        let h_d5757b672a = h_d4fc440c42 + h_e0ad47e002;
-        let h_1bb6d49294 = h_77c8e3be9f * h_d5757b672a;
+        let h_deda1f97e7 = T::c(-0.009523809523809525) * h_c538eca1d5 * h_d16e7331ff
+            * ramp_support;
+        let h_a5eab00358 = h_895926458b + h_deda1f97e7;
+        let h_061d33bcd2 = h_77c8e3be9f * h_a5eab00358;
+        let h_d4fc440c42 = T::c(-0.16666666666666666) * h_c5e9027b04;
+        let h_976da2f0cd = h_061d33bcd2 + h_d4fc440c42;
+        let h_08533ddae0 = h_77c8e3be9f * h_976da2f0cd;
         let h_1c6304b33a = T::c(0.08333333333333333) * h_6a512a8187;
-        let h_b04fa6c29d = h_1bb6d49294 + h_1c6304b33a;
-        let h_46067375d7 = h_b04482ee9e * h_b04fa6c29d;
+        let h_4f15fc124d = h_08533ddae0 + h_1c6304b33a;
+        let h_39815f12ad = h_4f15fc124d * h_b04482ee9e;
         let h_69ced2eacd = T::c(-0.023809523809523808) * h_2e533ffd02;
         let h_b428f89ee7 = T::c(0.13333333333333333) * h_9dcd04426b * h_c538eca1d5;
         let h_27cdc5e363 = h_69ced2eacd + h_b428f89ee7;
@@ -2871,75 +3631,85 @@ impl<T: Real> Prepared<T> {
         let h_ff9002a112 = h_8eb8f7dd07 * h_9dcd04426b;
         let h_7622b723bb = h_f68f4b13ee + h_ff9002a112;
         let h_6e55045642 = h_7622b723bb * ramp_length;
-        let h_d383d24280 = h_46067375d7 + h_6e55045642;
-        let k_9dbdb42fcd = h_d383d24280;
+        let h_c7a20a72dc = h_39815f12ad + h_6e55045642;
+        let k_9dbdb42fcd = h_c7a20a72dc;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e760391cd = h_61cce34515;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
         let k_a12ca8be27 = h_2e8bc669e9;
-        let k_a212def8bd = h_794afb0764;
+        let k_a212def8bd = h_404db25656;
         let k_a212dff8bd = h_557d1a4f1d;
         let k_a3615b1cec = h_88368562fd;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
-        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
-        let k_a3e79e6b13 = h_0855019857;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
-        let k_a5d7030855 = h_ebb31d8bcf;
+        let k_a5d7030855 = h_243c122104;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_71599180be;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
         let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
         let k_a7717a401e = h_6972e35221;
-        let k_a7a124a1b3 = h_676951ddb0;
-        let k_a9f52e44fc = h_e093f746e1;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_3b3ceb8181;
+        let k_a7a124a1b3 = h_9ffe4d7c86;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
-        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_0ad2877369;
-        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
-        let h_ffcbf4f995 = h_26f684d55f + h_d7aab8d1ae;
-        let h_4422208ade = T::c(-0.4) * h_c2258727ec * h_ffcbf4f995;
-        let k_ab7b9e0d1c = h_4422208ade;
-        let k_ab7ba30d1c = h_3b3ceb8181;
-        let k_ac44f88863 = h_3b3ceb8181;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
-        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
-        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
-        let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
-        let k_ad58bc26e6 = h_eb617e111d;
+        let h_36755ac47a = T::c(-0.08333333333333333) * h_3aae09fef6;
+        let k_ad58bc26e6 = h_36755ac47a;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_addcb2737e = h_3b3ceb8181;
-        let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
-        let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
-        let k_af9bba298e = h_42b7dfe121;
+        let h_4dc5c40766 = T::c(-0.16666666666666666) * h_3aae09fef6;
+        let k_af9bba298e = h_4dc5c40766;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_2986915827 = T::c(0.06666666666666667) * h_f91f79db02;
         let k_b070ea2527 = h_2986915827;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
-        let k_b08390147d = h_0bae64b6f6;
-        let k_b0d8d412f8 = h_ef14e24f19;
+        let k_b08390147d = h_f76bb36364;
+        let k_b0d8d412f8 = h_fae068fc83;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
         let h_42f2602eec = pivot_x * pivot_x;
@@ -2951,7 +3721,13 @@ impl<T: Real> Prepared<T> {
         let k_b202f6e11f = h_b070fd09c6;
         let h_d1e26f7af6 = T::c(-0.06666666666666667) * h_f91f79db02;
         let k_b202f7e11f = h_d1e26f7af6;
-        let k_b296a2bc2b = h_5cb6a96e43;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
+        let k_b296a2bc2b = h_9298535124;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
@@ -2972,15 +3748,20 @@ impl<T: Real> Prepared<T> {
         let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
         let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
         let k_b2a0e46813 = h_c5dd77580a;
-        let k_b3bb02e25b = h_0bae64b6f6;
-        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
-        let k_b411686d12 = h_4eb40aec39;
-        let k_b411696d12 = h_4604118f2b;
+        let k_b3bb02e25b = h_f76bb36364;
+        let k_b6324a2e5c = h_d16e7331ff;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let h_657f9fedc4 = T::c(0.004761904761904762) * h_a44b44ccd4;
@@ -2988,23 +3769,18 @@ impl<T: Real> Prepared<T> {
         let k_b98af6a731 = h_c19c48c54a;
         let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
         let k_b9f6876817 = h_7f9652e222;
-        let k_ba010f12ee = h_8e6ded5ed2;
-        let k_ba53c9b857 = h_e093f746e1;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_3b3ceb8181;
+        let k_ba010f12ee = h_621fbc9ed9;
         let k_ba862a7d80 = h_5cf094452b;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
-        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
-            * ramp_mass_per_length;
-        let k_bbfd37f597 = h_05ffc21a40;
+        let h_03a6f75a48 = h_a0fe6f0cbd * h_b895049356;
+        let k_bbfd37f597 = h_03a6f75a48;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd38f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd39f597 = h_5237b48b72;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd39f597 = h_c4bad1b079;
         let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
         let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
         let k_bbfd3af597 = h_96c51c4b14;
@@ -3012,22 +3788,57 @@ impl<T: Real> Prepared<T> {
         let k_bc06b311ea = h_43428a18e2;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
-        let k_bc29563ea3 = h_2032e92cf2;
+        let k_bc29563ea3 = h_c7d16d4eb1;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_bc7961f750 = h_0fe7073868;
-        let h_796bb1669f = h_589a7f8b25 * h_5e54fd51ef;
-        let k_bd382a8d35 = h_796bb1669f;
-        let k_bd49000970 = h_eb617e111d;
+        let h_65d2875d66 = h_589a7f8b25 * h_6dc29559e3;
+        let k_bd382a8d35 = h_65d2875d66;
+        let k_bd49000970 = h_36755ac47a;
         let k_be9c746199 = h_f490559b3d;
         let h_954820f756 = h_31df8b4f21 * h_b3859a9f25;
         let k_bf3ecbe881 = h_954820f756;
-        let k_bf4b77373c = h_3b3ceb8181;
-        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
-        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
-        let k_bf4b7d373c = h_18480ac778;
-        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
-        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
-        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
@@ -3035,7 +3846,7 @@ impl<T: Real> Prepared<T> {
         let k_c0d12ba986 = h_61cce34515;
         let k_c135382d62 = h_0f15556330;
         let k_c154a4af3b = h_6d86ecf403;
-        let k_c1632f933d = h_676951ddb0;
+        let k_c1632f933d = h_9ffe4d7c86;
         let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
         let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
         let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
@@ -3087,13 +3898,54 @@ impl<T: Real> Prepared<T> {
         let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
-        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
-        let k_c1f7d30697 = h_d20d513c78;
+        let h_a415806798 = T::c(4.0) * h_f0be5546eb;
+        let k_c1f7d30697 = h_a415806798;
         let k_c1f7d80697 = h_f73e90d628;
         let k_c21836681c = h_70261b61fc;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
         let h_38cb67097e = h_a84415d2f9 * h_fcb326f179;
         let k_c48eb91230 = h_38cb67097e;
         let k_c58d5d43e2 = h_88e7f20072;
@@ -3103,59 +3955,54 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_5cf094452b;
-        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
-        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
-        let k_c7d0be12b8 = h_42ad85368c;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
         let h_2c19ec5aaa = h_079fa9776a * h_79f724e5af;
         let k_ca594e6ee1 = h_2c19ec5aaa;
-        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
-        let k_cabe07458a = h_e3a53559db;
+        let h_f5cd241192 = T::c(-4.0) * h_f0be5546eb;
+        let k_cabe07458a = h_f5cd241192;
         let k_cb5092eb9d = h_c4ae018a5d;
-        let k_cb5093eb9d = h_618fb995f8;
+        let k_cb5093eb9d = h_e3d1f698e4;
         let k_cb5099eb9d = h_45114ea4d9;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
-        let k_cf33f712bc = h_265848e8ff;
-        let k_cf6b891729 = h_4604118f2b;
         let k_d00d2f0ca9 = h_d706ea1351;
         let h_b96b74096e = T::c(-4.0) * h_ddff9922db;
         let k_d00d350ca9 = h_b96b74096e;
         let k_d00d360ca9 = h_f1d0748251;
-        let k_d177ea5734 = h_b01ef5ea6c;
-        let k_d26a3ef2e6 = h_3b3ceb8181;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
-        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
-        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_124fef32b1;
-        let k_d2b46863a7 = h_8dce2ea956;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
+        let k_d177ea5734 = h_fdee535819;
+        let k_d2b46863a7 = h_949290ee0c;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
-        let k_d4a8e848be = h_2032e92cf2;
+        let k_d4a8e848be = h_c7d16d4eb1;
         let k_d4ba4f1c86 = h_a3a3ed8668;
         let k_d5fd27f1af = h_0b606b693e;
         let h_8e401a94dd = h_31df8b4f21 * h_7d927b1364;
         let k_d6c3e8bdf7 = h_8e401a94dd;
-        let k_d7f8c459d9 = h_4604118f2b;
-        let k_d8b05b021c = h_5cb6a96e43;
+        let k_d8b05b021c = h_9298535124;
         let k_d92ee356d7 = h_6d86ecf403;
-        let k_da683f172b = h_676951ddb0;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let k_d930246bbf = h_d73df65a3f;
+        let k_da683f172b = h_9ffe4d7c86;
         let k_da6840172b = h_51d0331a2c;
         let k_da6845172b = h_17b0f35230;
-        let k_dae6dbe894 = h_ef14e24f19;
+        let k_dae6dbe894 = h_fae068fc83;
         let k_db2075f090 = h_56b66b8d62;
         let k_db20bae850 = h_e0dc533c25;
         let k_dc4ba714eb = h_c19c48c54a;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_e21cca2f87 = h_ebb31d8bcf;
-        let k_e296ed8867 = h_4604118f2b;
+        let k_e21cca2f87 = h_243c122104;
         let k_e2c7ca14ee = h_d1359c9968;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_e3652a825a = h_b69a26561a;
@@ -3170,58 +4017,50 @@ impl<T: Real> Prepared<T> {
         let h_cca5a2107c = -(h_6ea3907c05);
         let k_e5eb0af87c = h_cca5a2107c;
         let k_e62889e57c = h_aa3c533991;
-        let k_e6de8be0db = h_eb617e111d;
+        let k_e6de8be0db = h_36755ac47a;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
-        let k_e7ac8338a8 = h_6011640797;
+        let k_e7ac8338a8 = h_07cf950394;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
         let h_c4fa5376f2 = T::c(0.16666666666666666) * h_a7e676ea88;
         let k_e7c79ae598 = h_c4fa5376f2;
         let k_e95148a132 = h_e0dc533c25;
-        let h_bac0710bfd = h_5e54fd51ef * h_fcb326f179;
-        let k_e973b51657 = h_bac0710bfd;
+        let k_e9585f7ac8 = h_03f787a449;
+        let h_cbf7754aba = h_6dc29559e3 * h_fcb326f179;
+        let k_e973b51657 = h_cbf7754aba;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let k_eb509e625d = h_4604118f2b;
-        let k_eb69de3ec0 = h_0b5b4c60b4;
-        let k_eb9bc41a2a = h_8e6ded5ed2;
+        let k_eb9bc41a2a = h_621fbc9ed9;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ee9cc9f8be = h_6d86ecf403;
-        let k_eeb39407cd = h_cda0ecf880;
+        let k_eeb39407cd = h_951a5d69bd;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
         let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef839286a3 = h_41b74347bf;
-        let k_ef839386a3 = h_ddeff436aa;
+        let k_ef839386a3 = h_ce0fa8ff33;
         let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_3b3ceb8181;
-        let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
-        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
-        let k_f1ab2ee7c8 = h_3e04961a23;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_f1b6820615 = h_ae8d9da7a4;
         let h_baa711eb30 = h_81863e3c45 * h_a7e676ea88;
         let k_f1f04a360b = h_baa711eb30;
         let k_f21c74fcf0 = h_967e269873;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
         let k_f41070ea3a = h_5ca9f02105;
-        let k_f489a7fecd = h_8dce2ea956;
+        let k_f489a7fecd = h_949290ee0c;
         let k_f4f0ad158e = h_e14fd72b95;
         let k_f560e78276 = h_e0dc533c25;
-        let k_f65622323c = h_4604118f2b;
-        let k_f65623323c = h_4eb40aec39;
         let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
         let k_f65d1a7d03 = h_0560d9258f;
         let k_f697b3ee5e = h_fed14a3e65;
@@ -3229,13 +4068,12 @@ impl<T: Real> Prepared<T> {
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_1fa89cd628;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
         let k_f85ca64384 = h_4f59b373c5;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_8afec967bd;
+        let k_f99daf8d7b = h_f8a28467b1;
         let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
         let k_f9d0b2299f = h_01f1cc8840;
         let h_5594b27939 = cm_height * h_1f3b511ea5;
@@ -3246,34 +4084,28 @@ impl<T: Real> Prepared<T> {
         let h_6f0c8a7513 = gravity * h_01d7cd8278;
         let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
         let k_f9d9faa03c = h_d94be9a64c;
-        let h_298a5daa04 = h_47e3063220 * h_f27d631fbf;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_9916496fe1 = h_298a5daa04 + h_55e7ceb688;
-        let k_fa15243ec8 = h_9916496fe1;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fadacc146f = h_676951ddb0;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
+        let k_fadacc146f = h_9ffe4d7c86;
         let h_174f7c7b57 = -(h_d5bf84c50f);
         let k_fbef89d92a = h_174f7c7b57;
-        let k_fcad41605f = h_918bad83d3;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_2c5186bc08 = h_919cbba54a * h_a2c1ecc6d4 * h_c0a22ca4b2;
-        let h_96ce8c9d35 = T::c(4.0) * h_50af629c46 * h_6470360c92;
-        let h_58a95ac08d = h_2c5186bc08 + h_96ce8c9d35;
-        let h_01975d317d = h_58a95ac08d * ramp_support;
         let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
-        let h_a639829953 = h_01975d317d + h_b729fd3e64;
-        let k_fd2d014617 = h_a639829953;
+        let h_919cbba54a = h_a862679693.recip();
+        let h_2577b6fb72 = T::c(-4.0) * h_919cbba54a * h_f8cff2ec95;
+        let h_96ce8c9d35 = T::c(4.0) * h_50af629c46 * h_6470360c92;
+        let h_4cd9ef18aa = h_2577b6fb72 + h_96ce8c9d35;
+        let h_ff0e2dae9a = h_4cd9ef18aa * ramp_support;
+        let h_0cf5b3dcb4 = h_b729fd3e64 + h_ff0e2dae9a;
+        let k_fd2d014617 = h_0cf5b3dcb4;
         let k_fdb3eb3897 = h_297b7aeb3b;
-        let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_8db88c7075;
-        let k_fe87189fed = h_3b3ceb8181;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
         Prepared {
             gravity,
             chassis_mass,
@@ -3317,15 +4149,18 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
-            k_04cca74b37,
             k_04f60f76bf,
             k_05b4efa34a,
             k_0643902347,
-            k_06bd8b5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
+            k_067e534526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_06c38d7605,
             k_06f02362a2,
+            k_071d26af11,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
@@ -3336,33 +4171,26 @@ impl<T: Real> Prepared<T> {
             k_0a4299c152,
             k_0a429ac152,
             k_0a743eb88c,
-            k_0aaae8fcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0b9b4aca84,
             k_0c0f4a8fa2,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3d63a9,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d5232f899,
             k_0eb6799831,
-            k_0f088dee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
             k_0f91739310,
+            k_0f9581bd80,
             k_0fd4641968,
             k_0fd4671968,
             k_0ff60e4db5,
             k_11175297e3,
             k_11175797e3,
+            k_114e0dddca,
             k_125ed53565,
             k_12d7460700,
             k_12d7480700,
@@ -3378,16 +4206,15 @@ impl<T: Real> Prepared<T> {
             k_152650c4a9,
             k_152656c4a9,
             k_15331ea9c7,
+            k_154310e1a3,
             k_156e5de194,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fcaa0c13,
             k_15ff8dad59,
             k_15ff8ead59,
             k_15ff8fad59,
             k_16257770e1,
             k_16257c70e1,
             k_166ccb116c,
+            k_16b94098de,
             k_16c39d90ad,
             k_185017fdab,
             k_19e2f34dbb,
@@ -3396,23 +4223,38 @@ impl<T: Real> Prepared<T> {
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1bf6c900c3,
             k_1c12009700,
+            k_1c7979f7d7,
+            k_1c797af7d7,
+            k_1c797bf7d7,
+            k_1cd2feea43,
             k_1cdaddf1cc,
             k_1d9296dc30,
             k_1de5bd8b0b,
+            k_1df7388c61,
             k_1e7a34baed,
-            k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
             k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
+            k_206785572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_209fcc3a34,
             k_20e0fc7ec2,
             k_219666fafb,
             k_21989fa62a,
+            k_21bc64bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21ea066c4e,
             k_2366015b23,
             k_24352e9bfc,
@@ -3420,39 +4262,56 @@ impl<T: Real> Prepared<T> {
             k_247db316cd,
             k_247db416cd,
             k_248f64c65d,
-            k_24d5a458a3,
             k_25aeb18550,
             k_25aeb28550,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_280af17eb8,
             k_2817f065f3,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8328757,
             k_2a86b2f597,
             k_2a917415a4,
             k_2b8af19c00,
             k_2c9ee1100e,
             k_2cce799636,
             k_2cce7c9636,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d5eb40432,
+            k_2e0dd72ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
-            k_30fd691cbb,
+            k_30108891b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
+            k_304b1c60f8,
             k_3104709fac,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_316c901042,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbabe2c9,
             k_3249e51a92,
             k_328873d9ea,
             k_333bfd77eb,
@@ -3469,8 +4328,14 @@ impl<T: Real> Prepared<T> {
             k_36ddef2e2f,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_37803da5c3,
             k_3842eb3abf,
             k_3847a33c15,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2f47f0,
             k_38ba9a9c8d,
             k_38cb5ab00b,
             k_3a07797809,
@@ -3481,13 +4346,21 @@ impl<T: Real> Prepared<T> {
             k_3a87e3b09c,
             k_3a87e4b09c,
             k_3a968516d6,
+            k_3ae865ef1f,
             k_3aeea99f36,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3bbf8353d6,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f4cdfa,
             k_3c2e64d13d,
             k_3d21fb4ad7,
             k_3d8d04f017,
             k_3dfb670e81,
+            k_3e3c4b0c57,
             k_3f2eb3e62c,
             k_3feb833930,
             k_405639035a,
@@ -3496,13 +4369,24 @@ impl<T: Real> Prepared<T> {
             k_4105ca6987,
             k_410e6e735c,
             k_4283d603a8,
+            k_42a1156ecb,
             k_42a4ad89b5,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bcd03e6b,
             k_42f5494b8e,
             k_42f54a4b8e,
             k_42f5504b8e,
             k_438f04148a,
             k_4439aaec7f,
             k_454d4377f6,
+            k_45a1d5e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_4619b31fe5,
             k_4619b41fe5,
             k_4619ba1fe5,
@@ -3517,6 +4401,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08518d7,
             k_4ca08618d7,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4d46bb49b8,
             k_4d5e9f9afa,
             k_4df8850817,
@@ -3542,6 +4427,7 @@ impl<T: Real> Prepared<T> {
             k_55818fb105,
             k_560daee499,
             k_560dafe499,
+            k_567814bc49,
             k_56da3c9c18,
             k_56f351b1b1,
             k_57bea0ee12,
@@ -3557,9 +4443,11 @@ impl<T: Real> Prepared<T> {
             k_5c6da46916,
             k_5c6da56916,
             k_5cd3f6998c,
-            k_5d4218d49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
+            k_5e1298d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e656c378b,
             k_5edd6c1434,
             k_5f2274b1b5,
@@ -3572,24 +4460,30 @@ impl<T: Real> Prepared<T> {
             k_61a63ffe87,
             k_61d38f1426,
             k_62028b53d4,
+            k_6232c799f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_624e55aa62,
             k_624e56aa62,
             k_631e5a0302,
             k_6359dcd9f7,
             k_63a6059774,
             k_63fd01cd5e,
+            k_646d70aa1b,
             k_64bf1f8d5f,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
+            k_66c6a568d1,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_672b28d3ba,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
@@ -3613,24 +4507,18 @@ impl<T: Real> Prepared<T> {
             k_6fd08f6409,
             k_6fe0e2cbc9,
             k_70e65eedaa,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
             k_72b5cbfdd1,
             k_7378362581,
             k_73b7f92bd5,
+            k_74231b9156,
             k_745805888e,
             k_7623f2db45,
-            k_779b6e5cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_786c50beee,
             k_78ec0ac5dd,
             k_7942dfe173,
-            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -3642,9 +4530,16 @@ impl<T: Real> Prepared<T> {
             k_7b95682626,
             k_7be4bf5857,
             k_7bfce908ee,
+            k_7cdf59fe56,
+            k_7cdf5ffe56,
+            k_7cdf60fe56,
             k_7ceb284ab0,
-            k_7d36791c3b,
             k_7ea0fabdfd,
+            k_7f0584be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -3652,6 +4547,11 @@ impl<T: Real> Prepared<T> {
             k_7f74223e67,
             k_7f74233e67,
             k_7fbd6549d3,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
             k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
@@ -3661,6 +4561,7 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8d07b3a,
+            k_84666d3855,
             k_8511a718c4,
             k_85135d18da,
             k_85a77af39c,
@@ -3672,16 +4573,29 @@ impl<T: Real> Prepared<T> {
             k_875d642203,
             k_8954e53031,
             k_897854979c,
+            k_89ba8cd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
+            k_89e08ed4ee,
             k_8a0ec0f2de,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed96f2b,
             k_8ad85435e5,
             k_8b0c54fb19,
             k_8b29212920,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c5cba2,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
             k_8d16051c6e,
             k_8dd5a44439,
             k_8e05386d9f,
@@ -3693,23 +4607,36 @@ impl<T: Real> Prepared<T> {
             k_90b9b9a685,
             k_90c32ae5a7,
             k_9178336308,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
+            k_957a1f04ac,
             k_96c8eb6803,
-            k_974465025b,
-            k_97446a025b,
-            k_97446b025b,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c76f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
+            k_98b956d6ed,
             k_98f090558e,
+            k_995863fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_9965549067,
             k_9997e824c7,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c19b21ce8,
             k_9c58f905ed,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb14b0c50,
             k_9ce1d18d55,
             k_9d176a6d32,
             k_9d33e15ea2,
@@ -3723,34 +4650,20 @@ impl<T: Real> Prepared<T> {
             k_a212def8bd,
             k_a212dff8bd,
             k_a3615b1cec,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a54c2fa192,
             k_a57a481143,
             k_a5d7030855,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
             k_a7717a401e,
             k_a7a124a1b3,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aac76134ae,
             k_ab790062cf,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7ba30d1c,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
             k_ad58bc26e6,
             k_adc7eaeda4,
-            k_addcb2737e,
-            k_addcb8737e,
-            k_addcb9737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -3759,26 +4672,29 @@ impl<T: Real> Prepared<T> {
             k_b070eb2527,
             k_b08390147d,
             k_b0d8d412f8,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af77593,
             k_b1f52362d2,
             k_b202f6e11f,
             k_b202f7e11f,
+            k_b2954d3e7f,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
-            k_b411686d12,
-            k_b411696d12,
+            k_b6324a2e5c,
             k_b659068b42,
             k_b6590b8b42,
             k_b7aa0dedaa,
             k_b7af367183,
+            k_b893595abb,
             k_b93afd5c2c,
             k_b93f3f1bfc,
             k_b98af6a731,
             k_b9f6876817,
             k_ba010f12ee,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
@@ -3789,14 +4705,17 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400c74cb,
             k_bc7961f750,
             k_bd382a8d35,
             k_bd49000970,
             k_be9c746199,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf96d479d8,
             k_c037323efd,
@@ -3814,6 +4733,11 @@ impl<T: Real> Prepared<T> {
             k_c21836681c,
             k_c22c2550c1,
             k_c255177e68,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
             k_c48eb91230,
             k_c58d5d43e2,
             k_c58d5e43e2,
@@ -3821,7 +4745,6 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
-            k_c7d0be12b8,
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
@@ -3832,15 +4755,11 @@ impl<T: Real> Prepared<T> {
             k_cb5099eb9d,
             k_cb77e50c3a,
             k_ce14e2a217,
-            k_cf33f712bc,
-            k_cf6b891729,
             k_d00d2f0ca9,
             k_d00d350ca9,
             k_d00d360ca9,
+            k_d0808b0b14,
             k_d177ea5734,
-            k_d26a3ef2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d2b46863a7,
             k_d2cfab1501,
             k_d368dca297,
@@ -3848,9 +4767,9 @@ impl<T: Real> Prepared<T> {
             k_d4ba4f1c86,
             k_d5fd27f1af,
             k_d6c3e8bdf7,
-            k_d7f8c459d9,
             k_d8b05b021c,
             k_d92ee356d7,
+            k_d930246bbf,
             k_da683f172b,
             k_da6840172b,
             k_da6845172b,
@@ -3858,10 +4777,10 @@ impl<T: Real> Prepared<T> {
             k_db2075f090,
             k_db20bae850,
             k_dc4ba714eb,
+            k_dd139a4452,
             k_dd61f9107f,
             k_dd61fc107f,
             k_e21cca2f87,
-            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3d160843c,
@@ -3879,14 +4798,15 @@ impl<T: Real> Prepared<T> {
             k_e7b6c5620d,
             k_e7c79ae598,
             k_e95148a132,
+            k_e9585f7ac8,
             k_e973b51657,
+            k_e9c75a9403,
             k_ea45958062,
             k_eab0b97970,
-            k_eb509e625d,
-            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ec3b1cb028,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_ee9cc9f8be,
             k_eeb39407cd,
             k_eeed68a406,
@@ -3895,23 +4815,15 @@ impl<T: Real> Prepared<T> {
             k_ef839386a3,
             k_ef839886a3,
             k_ef96fb666f,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
+            k_efbef55e34,
             k_f1b6820615,
             k_f1f04a360b,
             k_f21c74fcf0,
-            k_f2b1eb3ec4,
             k_f3b11d9553,
             k_f41070ea3a,
             k_f489a7fecd,
             k_f4f0ad158e,
             k_f560e78276,
-            k_f65622323c,
-            k_f65623323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
             k_f73152cb03,
@@ -3924,21 +4836,16 @@ impl<T: Real> Prepared<T> {
             k_f99daf8d7b,
             k_f9d0b2299f,
             k_f9d9faa03c,
-            k_fa15243ec8,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
-            k_fa83c012d4,
             k_fa8c33ea3d,
+            k_fad868eec4,
             k_fadacc146f,
             k_fbef89d92a,
-            k_fcad41605f,
             k_fd2d014617,
             k_fdb3eb3897,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87189fed,
+            k_ffddb48a64,
         }
     }
 }
@@ -3966,7 +4873,7 @@ impl<T: Real> Prepared<T> {
 ///- `18`: f[3] (equation of xi4)
 ///- `19`: f[4] (equation of xi5)
 ///
-///Total ops: 274 per call (621 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
+///Total ops: 274 per call (625 hoisted to `Prepared::new`; 12215 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4221,7 +5128,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 183 per call (392 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
+///Total ops: 183 per call (395 hoisted to `Prepared::new`; 6226 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4404,7 +5311,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 231 per call (387 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
+///Total ops: 231 per call (390 hoisted to `Prepared::new`; 6213 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4679,7 +5586,7 @@ pub fn forces<T: Real>(
 ///- `13`: K[3][4] = d2V/dxi4dxi5
 ///- `14`: K[4][4] = d2V/dxi5dxi5
 ///
-///Total ops: 73 per call (154 hoisted to `Prepared::new`; 4789 in the expression trees before elimination).
+///Total ops: 73 per call (155 hoisted to `Prepared::new`; 4789 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4792,7 +5699,7 @@ pub fn stiffness<T: Real>(
 ///- `13`: C[3][4]
 ///- `14`: C[4][4]
 ///
-///Total ops: 10 per call (175 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
+///Total ops: 10 per call (173 hoisted to `Prepared::new`; 461 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -4899,22 +5806,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 45 per call (58 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
+///Total ops: 24 per call (31 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -4939,52 +5839,15 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_bda901b8ea = t_0ee6b0cd89 + t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_c9c405f6e5 = t_1148ec46ba + t_d4b55c955d + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_70c730d376 = t_2e438f408a + t_691ce00b0a + t_fc7620161a;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_a49156bc28 = t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_2caaab2805 = t_37788ab023 + t_bc7207f146;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_bda901b8ea;
-    let ramp_bending_moment_at_pivot = t_c9c405f6e5;
-    let ramp_bending_stress_at_support = t_70c730d376;
     let ramp_bending_strain_at_support = t_a49156bc28;
-    let ramp_shear_force_at_pivot = t_007aeb9e2c;
-    let ramp_shear_force_below_support = t_30dbd71ed6;
-    let ramp_shear_force_above_support = t_2caaab2805;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -4992,23 +5855,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 45 per call (58 hoisted to `Prepared::new`; 227 in the expression trees before elimination).
+///Total ops: 24 per call (31 hoisted to `Prepared::new`; 73 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -5033,51 +5889,19 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_78a5dbaaf7 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_0f9606e5b4 = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_eb8228510a = t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_5c8a93a0f1 = t_038d05b40a + t_16cdfb9878 + t_275ba1edba;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_c08db90456 = t_3bc7b321b2 + t_ec8517d277;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_78a5dbaaf7;
-    let rate_of_ramp_bending_moment_at_pivot = t_0f9606e5b4;
-    let rate_of_ramp_bending_stress_at_support = t_eb8228510a;
     let rate_of_ramp_bending_strain_at_support = t_5c8a93a0f1;
-    let rate_of_ramp_shear_force_at_pivot = t_03497074ea;
-    let rate_of_ramp_shear_force_below_support = t_8441c3fc88;
-    let rate_of_ramp_shear_force_above_support = t_c08db90456;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -5086,15 +5910,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 187 per call (303 hoisted to `Prepared::new`; 7705 in the expression trees before elimination).
+///Total ops: 295 per call (396 hoisted to `Prepared::new`; 8224 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
@@ -5127,30 +5956,6 @@ pub fn accelerated<T: Real>(
     let t_0d331f3f9b = dxi1 * t_32da5db7d5;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
-    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
-    let t_bc53c57016 = pre.k_51d602a284 * xi4;
-    let t_c4b8cc1af5 = pre.k_1a3a8d2f54 * xi5;
-    let t_ea49c32493 = t_ad65403837 + t_bc53c57016 + t_c4b8cc1af5;
-    let t_17ab928947 = t_ea49c32493 * xi5;
-    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
-    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
-    let t_4bf49ff98a = t_312bb865f9 + t_511ef478fe;
-    let t_7b95bde54d = t_4bf49ff98a * xi4;
-    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
-    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
-    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
-    let t_8669403f79 = pre.k_98f090558e * xi3;
-    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
-    let t_9683fe0d2f = t_4ee37c5e51 + t_7c96b6a1a8 + t_8669403f79 + t_b548a3b128;
-    let t_dd739f93d9 = t_9683fe0d2f * xi3;
-    let t_14b9f9686a = pre.k_f1f04a360b * xi5;
-    let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
-    let t_91802a9058 = pre.k_93993fb1d1 * xi4;
-    let t_6ea4b9c0d0 = pre.k_464cea289b + t_14b9f9686a + t_66b1918a8a + t_91802a9058;
-    let t_eda3ff9843 = t_609dea5a76 * t_6ea4b9c0d0;
-    let t_ff8138dcad = pre.k_bbfd37f597 + t_17ab928947 + t_7b95bde54d + t_d4517fb139
-        + t_dd739f93d9 + t_eda3ff9843;
-    let t_4a2727402d = a1 * t_ff8138dcad;
     let t_170442250e = a0 * pre.k_4782ac297b;
     let t_e2882e8b27 = pre.k_8f00dc2736 + t_170442250e;
     let t_4cf1f5dbbb = t_e2882e8b27 * xi5;
@@ -5162,14 +5967,39 @@ pub fn accelerated<T: Real>(
     let t_d4add0fcbd = t_5d764c5c33 * xi3;
     let t_83eef92538 = t_4cf1f5dbbb + t_91fd5b694d + t_d4add0fcbd;
     let t_67e5af978d = t_609dea5a76 * t_83eef92538;
+    let t_64cbdf2280 = pre.k_c48eb91230 * xi4;
+    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
+    let t_ae1bd34380 = pre.k_7623f2db45 * xi3;
+    let t_8a49db3e2f = pre.k_ca594e6ee1 + t_64cbdf2280 + t_a5a5f1b1ad + t_ae1bd34380;
+    let t_90086b9a24 = a1 * t_8a49db3e2f;
+    let t_9be307c619 = a0 * pre.k_f85ca64384;
+    let t_b21b0c10df = pre.k_1c12009700 + t_90086b9a24 + t_9be307c619;
+    let t_beec8707b6 = t_8693a5ec29 * t_b21b0c10df;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
+    let t_052cab10a9 = t_4ee37c5e51 + t_8669403f79 + t_b548a3b128;
+    let t_ac374c0c80 = t_052cab10a9 * xi3;
+    let t_6fda49d7f2 = xi5 * xi5;
+    let t_dc70def8e4 = pre.k_1a3a8d2f54 * t_6fda49d7f2;
+    let t_14b9f9686a = pre.k_f1f04a360b * xi5;
+    let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
+    let t_91802a9058 = pre.k_93993fb1d1 * xi4;
+    let t_6ea4b9c0d0 = pre.k_464cea289b + t_14b9f9686a + t_66b1918a8a + t_91802a9058;
+    let t_eda3ff9843 = t_609dea5a76 * t_6ea4b9c0d0;
+    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
+    let t_bc50517016 = pre.k_51d602a284 * xi5;
+    let t_3cf4cf8374 = t_312bb865f9 + t_bc50517016;
+    let t_ef0444e659 = t_3cf4cf8374 * xi4;
+    let t_1652304377 = pre.k_bbfd37f597 + t_ac374c0c80 + t_dc70def8e4 + t_eda3ff9843
+        + t_ef0444e659;
+    let t_d0c268a457 = a1 * t_1652304377;
     let t_d7e3254976 = a2 * pre.k_bbfd38f597;
     let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
     let t_e1be7718be = a3 * pre.k_bbfd39f597;
-    let t_9be307c619 = a0 * pre.k_f85ca64384;
-    let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
-    let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
-    let t_ef143247a7 = t_0d331f3f9b + t_4a2727402d + t_67e5af978d + t_d7e3254976
-        + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4;
+    let t_fcb34d35d8 = t_0d331f3f9b + t_67e5af978d + t_beec8707b6 + t_d0c268a457
+        + t_d7e3254976 + t_dcbb738c69 + t_e1be7718be;
+    let t_9d2244540f = a1 * pre.k_bc7961f750 * t_8693a5ec29;
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
     let t_a31745ec82 = t_21034089db * t_609dea5a76;
@@ -5183,38 +6013,9 @@ pub fn accelerated<T: Real>(
     let t_8bd5b4eefe = pre.k_a12ca8be27 * xi5;
     let t_9edfce9675 = pre.k_3d8d04f017 * xi3;
     let t_df18bc33b1 = pre.k_90c32ae5a7 * t_609dea5a76;
-    let t_ef351dc919 = pre.k_bc7961f750 * t_8693a5ec29;
-    let t_db72b334a8 = t_3105752fdf + t_8bd5b4eefe + t_9edfce9675 + t_df18bc33b1
-        + t_ef351dc919;
-    let t_f30fba4aad = a1 * t_db72b334a8;
-    let t_ee7fc1fbc7 = t_a31745ec82 + t_e221556a84 + t_f30fba4aad;
-    let t_80a36aa460 = a0 * pre.k_85135d18da;
-    let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
-    let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
-    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
-    let t_772b03481b = pre.k_e7ac8338a8 * xi4;
-    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
-    let t_b4016ed2ca = t_34bed754a4 + t_772b03481b + t_d672a2ec46;
-    let t_335fe92f09 = t_b4016ed2ca * xi5;
-    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
-    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
-    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
-    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
-    let t_8151783f3b = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_c53260a35f;
-    let t_693db8bd2f = t_609dea5a76 * t_8151783f3b;
-    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
-    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
-    let t_34a38618f5 = t_64a15e64dc + t_e40b4d6dc7;
-    let t_cfaac42fd5 = t_34a38618f5 * xi4;
-    let t_04313799eb = pre.k_f1b6820615 * xi5;
-    let t_0c1020151b = pre.k_5ff5010676 * xi3;
-    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
-    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
-    let t_9bcd6a02d8 = t_04313799eb + t_0c1020151b + t_a0340226ec + t_ba0a894aac;
-    let t_f572c6205e = t_9bcd6a02d8 * xi3;
-    let t_b8ae3613e7 = pre.k_6928cd78f8 + t_335fe92f09 + t_4c52e10641 + t_693db8bd2f
-        + t_cfaac42fd5 + t_f572c6205e;
-    let t_10c66d041d = a1 * t_b8ae3613e7;
+    let t_46f7113989 = t_3105752fdf + t_8bd5b4eefe + t_9edfce9675 + t_df18bc33b1;
+    let t_f312bd927c = a1 * t_46f7113989;
+    let t_acacf5a6b5 = t_9d2244540f + t_a31745ec82 + t_e221556a84 + t_f312bd927c;
     let t_05c3ca22e4 = dxi3 * pre.k_0a4299c152;
     let t_aef4370c5f = dxi5 * pre.k_3463f6698a;
     let t_b77c9664f7 = dxi4 * pre.k_3463f7698a;
@@ -5237,6 +6038,14 @@ pub fn accelerated<T: Real>(
     let t_f1d7cc8805 = t_11e70fa152 * xi3;
     let t_6900b8c990 = t_56bc6dcfcb + t_8a2941504c + t_97b5c450d1 + t_f1d7cc8805;
     let t_4b253c4fc9 = dxi1 * t_6900b8c990;
+    let t_80a36aa460 = a0 * pre.k_85135d18da;
+    let t_19f9ae565d = pre.k_8e05386d9f * xi4;
+    let t_73b7e29ca0 = pre.k_a7717a401e * xi5;
+    let t_fd97c8a878 = pre.k_51f9d5c017 * xi3;
+    let t_766b56307a = pre.k_8511a718c4 + t_19f9ae565d + t_73b7e29ca0 + t_fd97c8a878;
+    let t_bc6b3025f7 = a1 * t_766b56307a;
+    let t_17ae546e5c = pre.k_4f252f3cfb + t_80a36aa460 + t_bc6b3025f7;
+    let t_5b5d8598f1 = t_17ae546e5c * t_8693a5ec29;
     let t_6d96724473 = a2 * pre.k_6928ce78f8;
     let t_6216d3a3c7 = a0 * pre.k_f73152cb03;
     let t_6c0807857c = pre.k_0b9b4aca84 + t_6216d3a3c7;
@@ -5250,13 +6059,124 @@ pub fn accelerated<T: Real>(
     let t_d1cc54cb7f = t_b5da276981 + t_b74c7f4c88 + t_bea0a027dc;
     let t_73744f60e7 = t_609dea5a76 * t_d1cc54cb7f;
     let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_2600d2a448 = pre.k_3bbf8353d6 * t_6fda49d7f2;
+    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
+    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
+    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
+    let t_8151783f3b = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_c53260a35f;
+    let t_693db8bd2f = t_609dea5a76 * t_8151783f3b;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_69dc4d7eb0 = t_04313799eb + t_0c1020151b + t_a0340226ec;
+    let t_8c6845cac6 = t_69dc4d7eb0 * xi3;
+    let t_77275f481b = pre.k_e7ac8338a8 * xi5;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_acdf62fe35 = t_77275f481b + t_e40b4d6dc7;
+    let t_a4b5c9f861 = t_acdf62fe35 * xi4;
+    let t_96ab38ef81 = pre.k_6928cd78f8 + t_2600d2a448 + t_693db8bd2f + t_8c6845cac6
+        + t_a4b5c9f861;
+    let t_c09e41eb3f = a1 * t_96ab38ef81;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
-    let t_d859c4f209 = t_00fb5bcb94 + t_10c66d041d + t_4b253c4fc9 + t_6d96724473
-        + t_73744f60e7 + t_75d28f5fe9 + t_e434669e16;
-    let cylinder_force = t_ef143247a7;
-    let pivot_force_along_ramp = t_ee7fc1fbc7;
-    let pivot_force_normal = t_d859c4f209;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let t_555c3ee2da = t_4b253c4fc9 + t_5b5d8598f1 + t_6d96724473 + t_73744f60e7
+        + t_75d28f5fe9 + t_c09e41eb3f + t_e434669e16;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_b821b67d45 = t_2b705712d7 + t_8a272b15c6 + t_a3b71ec1ec;
+    let t_6ba860aa06 = t_4169bae1ff * t_b821b67d45;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_f9f244f7ec = t_63d26a1b4b + t_6ba860aa06 + t_afae1e047c + t_cd7f723ce3;
+    let t_816074cf08 = pre.k_89ba93d26c * t_f9f244f7ec;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_89de9cb2e5 = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b;
+    let t_1406c6d622 = t_4169bae1ff * t_89de9cb2e5;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_b85d61de2a = t_1406c6d622 + t_2f1f33f4cb + t_3c2d325a17 + t_c80b1196be - a1;
+    let t_8cdddea74d = pre.k_89ba92d26c * t_b85d61de2a;
+    let t_1c7341dfd6 = pre.k_d930246bbf * t_4169bae1ff * xi5;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_76d1910fa6 = t_1c7341dfd6 + t_b62445762c;
+    let t_9023c98b7b = pre.k_89ba8cd26c * t_76d1910fa6;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_c92077ce6b = pre.k_89ba91d26c * t_a7da80002a;
+    let t_d2a0f35353 = t_280e2b70ef + t_2b14c93b40 + t_816074cf08 + t_8cdddea74d
+        + t_9023c98b7b + t_c92077ce6b;
+    let t_01c22dd7b4 = pre.k_6232cd99f4 * t_b85d61de2a;
+    let t_083a6fbebc = pre.k_6232ce99f4 * t_f9f244f7ec;
+    let t_24e245df9e = pre.k_6232cc99f4 * t_a7da80002a;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_8eed7c54e9 = pre.k_6232c799f4 * t_76d1910fa6;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_e1e8626f88 = t_01c22dd7b4 + t_083a6fbebc + t_24e245df9e + t_484dea7a6d
+        + t_8eed7c54e9 + t_d581bf97bc;
+    let t_0147bdb2e0 = pre.k_387f2947f0 * t_b85d61de2a;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_a5225bc27f = pre.k_387f2847f0 * t_f9f244f7ec;
+    let t_ca3c9706ce = pre.k_387f2f47f0 * t_76d1910fa6;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_2776b2a14b = t_0147bdb2e0 + t_1f552d6cb7 + t_3a421ce2de + t_a5225bc27f
+        + t_ca3c9706ce + t_fa136db41d;
+    let t_4333a28ebe = pre.k_9892c96f03 * t_b85d61de2a;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_87c6f7f972 = pre.k_9892cc6f03 * t_a7da80002a;
+    let t_c64b931f75 = pre.k_9892ca6f03 * t_f9f244f7ec;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_fb0273f34c = pre.k_9892c76f03 * t_76d1910fa6;
+    let t_5674f20a05 = t_2776b2a14b + t_4333a28ebe + t_4b5be67386 + t_87c6f7f972
+        + t_c64b931f75 + t_ce8a84c08a + t_fb0273f34c;
+    let t_15e5750cc2 = pre.k_42bcd03e6b * t_76d1910fa6;
+    let t_1f2bea1e39 = pre.k_42bccd3e6b * t_f9f244f7ec;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_7709e0409a = pre.k_42bcce3e6b * t_b85d61de2a;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_f8e18ddf04 = pre.k_42bccb3e6b * t_a7da80002a;
+    let t_2af7d3254b = t_15e5750cc2 + t_1f2bea1e39 + t_2776b2a14b + t_5cb2833310
+        + t_7709e0409a + t_f1269ef13a + t_f8e18ddf04;
+    let t_32ae347d1f = pre.k_45a1d5e6db * t_76d1910fa6;
+    let t_3bd5d80c63 = pre.k_45a1d8e6db * t_a7da80002a;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_50b2d8d838 = pre.k_45a1dae6db * t_f9f244f7ec;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_745fbaa293 = pre.k_45a1dbe6db * t_b85d61de2a;
+    let t_9c2b845300 = t_32ae347d1f + t_3bd5d80c63 + t_407d914a64 + t_50b2d8d838
+        + t_6a72d728c0 + t_745fbaa293;
+    let cylinder_force = t_fcb34d35d8;
+    let pivot_force_along_ramp = t_acacf5a6b5;
+    let pivot_force_normal = t_555c3ee2da;
+    let ramp_bending_moment_at_support = t_d2a0f35353;
+    let ramp_bending_stress_at_support = t_e1e8626f88;
+    let ramp_shear_force_at_pivot = t_5674f20a05;
+    let ramp_shear_force_below_support = t_2af7d3254b;
+    let ramp_shear_force_above_support = t_9c2b845300;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -5284,127 +6204,257 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 110 per call (113 hoisted to `Prepared::new`; 821 in the expression trees before elimination).
+///Total ops: 292 per call (864 hoisted to `Prepared::new`; 2987 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
     let xi5 = q[4];
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_4abc3a552c = t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_bdd01ccfe5 = t_0b5c569022 + t_1e6c678dd5 + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_73bd067f6e = t_44ed47d3ff + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_c3f12edea0 = t_20c78c1e0c + t_8fc28d1ce3 + t_c0e666dd8b;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_ab0d9960de = t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_b837d736ff = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_6df83b39e6 = t_0d5e288f57 + t_0fe4f15d94 + t_90b116b188;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_4379d890de = t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_afd21c15d1 = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_13b6b602f5 = t_2948086b4b + t_3aa2b691d6 + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_286837d5fc = t_84a277091c + t_a5bd42b05c + t_e59d328b6b;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_925dacaf3e = t_159228a50b + t_36ab9e308c + t_6151899f68;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_460c72e2db = t_04c7d4b96c + t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_075e3d481d = t_2916b873e1 + t_6bc31f6d6b + t_d55c126845;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_9fd0ed0047 = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_5125a0d1f6 = t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_62ab22ade9 = t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_e0ee9487e2 = t_175803d8e8 + t_43690ae250 + t_f5885a1f6d;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_6359edbe10 = t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_f32870e846 = t_8e409321d0 + t_ad6c3fa8b3 + t_e5def55aef;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4822fe59ff = t_6d2432e40a + t_b34dd668ee + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_033cc3b152 = t_12d63b16bb + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_b821b67d45 = t_2b705712d7 + t_8a272b15c6 + t_a3b71ec1ec;
+    let t_6ba860aa06 = t_4169bae1ff * t_b821b67d45;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_f9f244f7ec = t_63d26a1b4b + t_6ba860aa06 + t_afae1e047c + t_cd7f723ce3;
+    let t_0b0b4ad6bf = pre.k_29b82f8757 * t_f9f244f7ec;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_89de9cb2e5 = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b;
+    let t_1406c6d622 = t_4169bae1ff * t_89de9cb2e5;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_b85d61de2a = t_1406c6d622 + t_2f1f33f4cb + t_3c2d325a17 + t_c80b1196be - a1;
+    let t_159251cd33 = pre.k_29b8308757 * t_b85d61de2a;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_0147bdb2e0 = pre.k_387f2947f0 * t_b85d61de2a;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_a5225bc27f = pre.k_387f2847f0 * t_f9f244f7ec;
+    let t_1c7341dfd6 = pre.k_d930246bbf * t_4169bae1ff * xi5;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_76d1910fa6 = t_1c7341dfd6 + t_b62445762c;
+    let t_ca3c9706ce = pre.k_387f2f47f0 * t_76d1910fa6;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_2776b2a14b = t_0147bdb2e0 + t_1f552d6cb7 + t_3a421ce2de + t_a5225bc27f
+        + t_ca3c9706ce + t_fa136db41d;
+    let t_985387f515 = pre.k_dd139a4452 * t_2776b2a14b;
+    let t_e8ad8620a9 = pre.k_29b8328757 * t_76d1910fa6;
+    let t_ed37373712 = pre.k_29b82d8757 * t_a7da80002a;
+    let t_0c2f2a7c4b = t_0b0b4ad6bf + t_159251cd33 + t_5a181efc3a + t_8c19c4b402
+        + t_985387f515 + t_e8ad8620a9 + t_ed37373712;
+    let t_0f0b3d844e = pre.k_21bc69bd13 * t_a7da80002a;
+    let t_21768a6c92 = pre.k_21bc64bd13 * t_76d1910fa6;
+    let t_3d9a334dd3 = pre.k_21bc66bd13 * t_b85d61de2a;
+    let t_6c79f6bb92 = pre.k_21bc67bd13 * t_f9f244f7ec;
+    let t_842f3cea67 = pre.k_567814bc49 * t_2776b2a14b;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_e172427e0a = t_0f0b3d844e + t_21768a6c92 + t_3d9a334dd3 + t_6c79f6bb92
+        + t_842f3cea67 + t_b04b4a186c + t_cb2d7c7ffb;
+    let t_23c3163e62 = pre.k_e9c75a9403 * t_2776b2a14b;
+    let t_54a0b27178 = pre.k_2d08e5a95f * t_f9f244f7ec;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_6f1fa964bf = pre.k_2d08e4a95f * t_76d1910fa6;
+    let t_8094ab1807 = pre.k_2d08e7a95f * t_a7da80002a;
+    let t_be9a450149 = pre.k_2d08e6a95f * t_b85d61de2a;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_5cd42e9ff4 = t_23c3163e62 + t_54a0b27178 + t_692516683c + t_6f1fa964bf
+        + t_8094ab1807 + t_be9a450149 + t_f59567082c;
+    let t_09b176c2fe = pre.k_30108e91b0 * t_b85d61de2a;
+    let t_5ce5c90825 = pre.k_30108f91b0 * t_f9f244f7ec;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_c31d5d0ef8 = pre.k_30108d91b0 * t_a7da80002a;
+    let t_ced499cd52 = pre.k_646d70aa1b * t_2776b2a14b;
+    let t_da49cbb7ef = pre.k_30108891b0 * t_76d1910fa6;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_1065ea5907 = t_09b176c2fe + t_5ce5c90825 + t_bea3443203 + t_c31d5d0ef8
+        + t_ced499cd52 + t_da49cbb7ef + t_fcd89d0af7;
+    let t_091cdfe7cf = pre.k_efbef55e34 * t_2776b2a14b;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_93fdd37bdb = pre.k_7f0589be43 * t_f9f244f7ec;
+    let t_b06af6f558 = pre.k_7f0587be43 * t_a7da80002a;
+    let t_e48f49530f = pre.k_7f0584be43 * t_76d1910fa6;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_f2b41974c0 = pre.k_7f058abe43 * t_b85d61de2a;
+    let t_77a66947b5 = t_091cdfe7cf + t_1c07497c71 + t_93fdd37bdb + t_b06af6f558
+        + t_e48f49530f + t_e929c7ebf3 + t_f2b41974c0;
+    let t_23a87e594e = pre.k_304b1c60f8 * t_2776b2a14b;
+    let t_344510ef3f = pre.k_9cb1450c50 * t_b85d61de2a;
+    let t_453dc8cea2 = pre.k_9cb1480c50 * t_a7da80002a;
+    let t_7c04a8254c = pre.k_9cb1460c50 * t_f9f244f7ec;
+    let t_7d8994dc57 = pre.k_9cb14b0c50 * t_76d1910fa6;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_322e8fae18 = t_23a87e594e + t_344510ef3f + t_453dc8cea2 + t_7c04a8254c
+        + t_7d8994dc57 + t_7fa300be8d + t_eb22f9e3cc;
+    let t_10b7acbac7 = pre.k_3bd0eecdfa * t_b85d61de2a;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_5dcc2771ea = pre.k_3bd0efcdfa * t_a7da80002a;
+    let t_c94eb23f5d = pre.k_fad868eec4 * t_2776b2a14b;
+    let t_cd8669510f = pre.k_3bd0f4cdfa * t_76d1910fa6;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f8410a489b = pre.k_3bd0edcdfa * t_f9f244f7ec;
+    let t_d9d1e23d6c = t_10b7acbac7 + t_4dcdae5ec0 + t_5dcc2771ea + t_c94eb23f5d
+        + t_cd8669510f + t_efa9da9cb8 + t_f8410a489b;
+    let t_0533ea8f3f = pre.k_80e3d7947b * t_76d1910fa6;
+    let t_09edda6798 = pre.k_80e3d4947b * t_a7da80002a;
+    let t_66b5523eec = pre.k_80e3d5947b * t_b85d61de2a;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_a718350bab = pre.k_80e3d6947b * t_f9f244f7ec;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_ec7b5fd9a4 = pre.k_071d26af11 * t_2776b2a14b;
+    let t_dcdf10b5b4 = t_0533ea8f3f + t_09edda6798 + t_66b5523eec + t_a154cdcae2
+        + t_a718350bab + t_eaa04b71f7 + t_ec7b5fd9a4;
+    let t_072032c4f6 = pre.k_3af5f233bc * t_2776b2a14b;
+    let t_8155b9909d = pre.k_8b84c2cba2 * t_f9f244f7ec;
+    let t_8be1c8e7f9 = pre.k_8b84c5cba2 * t_76d1910fa6;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_c8d495aabd = pre.k_8b84c3cba2 * t_b85d61de2a;
+    let t_f0a292b1aa = pre.k_8b84c0cba2 * t_a7da80002a;
+    let t_27dc9497b1 = t_072032c4f6 + t_8155b9909d + t_8be1c8e7f9 + t_91e6bffa12
+        + t_c26996497b + t_c8d495aabd + t_f0a292b1aa;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_3a7b951c86 = pre.k_20678a572f * t_f9f244f7ec;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_9a51e1c532 = pre.k_206788572f * t_a7da80002a;
+    let t_9a86f3d744 = pre.k_206785572f * t_76d1910fa6;
+    let t_f225b3b1de = pre.k_20678b572f * t_b85d61de2a;
+    let t_2a4b87f7d5 = t_12b5927360 + t_3a7b951c86 + t_83bdd4b2e0 + t_9a51e1c532
+        + t_9a86f3d744 + t_f225b3b1de;
+    let t_087162b2c4 = pre.k_067e584526 * t_a7da80002a;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_49cf6444e2 = pre.k_067e594526 * t_b85d61de2a;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_ac894bcedc = pre.k_067e534526 * t_76d1910fa6;
+    let t_e3baa45f79 = pre.k_067e5a4526 * t_f9f244f7ec;
+    let t_0b3fe88984 = t_087162b2c4 + t_1a590108d9 + t_49cf6444e2 + t_6279060dd8
+        + t_ac894bcedc + t_e3baa45f79;
+    let t_1cef003ef2 = pre.k_b11af27593 * t_a7da80002a;
+    let t_355e832dda = pre.k_b11af07593 * t_f9f244f7ec;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_8f485913ef = pre.k_b11af17593 * t_b85d61de2a;
+    let t_e28c60cbb3 = pre.k_b11af77593 * t_76d1910fa6;
+    let t_2290a09b4a = t_1cef003ef2 + t_355e832dda + t_600aa78d03 + t_84f04a4feb
+        + t_8f485913ef + t_e28c60cbb3;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_57d2cd0397 = pre.k_bc400c74cb * t_76d1910fa6;
+    let t_695c860262 = pre.k_bc400774cb * t_f9f244f7ec;
+    let t_6e77b1bfcb = pre.k_bc400674cb * t_b85d61de2a;
+    let t_bfede5d55d = pre.k_bc400974cb * t_a7da80002a;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_0ff85e1392 = t_3f06623390 + t_57d2cd0397 + t_695c860262 + t_6e77b1bfcb
+        + t_bfede5d55d + t_df993f941d;
+    let t_26d2add889 = pre.k_31dbabe2c9 * t_76d1910fa6;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_9069dc1241 = pre.k_31dba6e2c9 * t_a7da80002a;
+    let t_b6d506b127 = pre.k_31dba9e2c9 * t_b85d61de2a;
+    let t_c88fd42d7a = pre.k_31dba8e2c9 * t_f9f244f7ec;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_8a0cf6f3e6 = t_26d2add889 + t_36052f6350 + t_9069dc1241 + t_b6d506b127
+        + t_c88fd42d7a + t_ee4623ef49;
+    let t_651a3b2a87 = pre.k_8ceaa52d24 * t_76d1910fa6;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_73d1292db1 = pre.k_8ceaa42d24 * t_f9f244f7ec;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_d6e897d79c = pre.k_8ceaa22d24 * t_a7da80002a;
+    let t_f13683a6ac = pre.k_8ceaa32d24 * t_b85d61de2a;
+    let t_44ca255e52 = t_651a3b2a87 + t_6d0e23afe8 + t_73d1292db1 + t_d149808af5
+        + t_d6e897d79c + t_f13683a6ac;
+    let t_08c8d57c70 = pre.k_66df1aec04 * t_76d1910fa6;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_8a23d1fe6b = pre.k_66df1cec04 * t_b85d61de2a;
+    let t_af8abde79a = pre.k_66df1bec04 * t_f9f244f7ec;
+    let t_b263d4e0e8 = pre.k_66df1dec04 * t_a7da80002a;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_dc5b43bfa9 = t_08c8d57c70 + t_2eb3191c44 + t_8a23d1fe6b + t_af8abde79a
+        + t_b263d4e0e8 + t_fd90f1f98a;
+    let t_059e8205f0 = pre.k_5e129bd25f * t_f9f244f7ec;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_29ab25601e = pre.k_5e1298d25f * t_76d1910fa6;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_c61bc33ccf = pre.k_5e129ad25f * t_b85d61de2a;
+    let t_d9ac5e1e4d = pre.k_5e129dd25f * t_a7da80002a;
+    let t_e317c9ff18 = t_059e8205f0 + t_0fb5021f9b + t_29ab25601e + t_68da05a600
+        + t_c61bc33ccf + t_d9ac5e1e4d;
+    let t_5524043399 = pre.k_2e0ddc2ebe * t_f9f244f7ec;
+    let t_5854bff11b = pre.k_2e0dda2ebe * t_a7da80002a;
+    let t_7fb07011e2 = pre.k_2e0ddd2ebe * t_b85d61de2a;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_d3cf216913 = pre.k_2e0dd72ebe * t_76d1910fa6;
+    let t_3a075b5389 = t_5524043399 + t_5854bff11b + t_7fb07011e2 + t_87974f2076
+        + t_8c43b5b327 + t_d3cf216913;
+    let t_110647ade0 = pre.k_995868fa53 * t_a7da80002a;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_a7935b2012 = pre.k_99586afa53 * t_f9f244f7ec;
+    let t_c6b627bbec = pre.k_995869fa53 * t_b85d61de2a;
+    let t_eb4ca768bd = pre.k_995863fa53 * t_76d1910fa6;
+    let t_4e484ef014 = t_110647ade0 + t_44546c3c02 + t_8672c961c5 + t_a7935b2012
+        + t_c6b627bbec + t_eb4ca768bd;
+    let t_1d55f4f4cf = pre.k_c26cb53397 * t_b85d61de2a;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_902019fa62 = pre.k_c26cb43397 * t_a7da80002a;
+    let t_b6bca24f80 = pre.k_c26cb63397 * t_f9f244f7ec;
+    let t_f253af04c0 = pre.k_c26cb73397 * t_76d1910fa6;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_6c402d5f16 = t_1d55f4f4cf + t_6dadb4d6f2 + t_902019fa62 + t_b6bca24f80
+        + t_f253af04c0 + t_feb42268d3;
     [
-        t_4abc3a552c,
-        t_bdd01ccfe5,
-        t_73bd067f6e,
-        t_c3f12edea0,
-        t_ab0d9960de,
-        t_b837d736ff,
-        t_6df83b39e6,
-        t_4379d890de,
-        t_afd21c15d1,
-        t_13b6b602f5,
-        t_286837d5fc,
-        t_925dacaf3e,
-        t_460c72e2db,
-        t_075e3d481d,
-        t_9fd0ed0047,
-        t_5125a0d1f6,
-        t_62ab22ade9,
-        t_e0ee9487e2,
-        t_6359edbe10,
-        t_f32870e846,
-        t_4822fe59ff,
-        t_033cc3b152,
+        T::c(0.0),
+        t_0c2f2a7c4b,
+        t_e172427e0a,
+        t_5cd42e9ff4,
+        t_1065ea5907,
+        t_77a66947b5,
+        t_322e8fae18,
+        t_d9d1e23d6c,
+        t_dcdf10b5b4,
+        t_27dc9497b1,
+        t_2a4b87f7d5,
+        t_0b3fe88984,
+        t_2290a09b4a,
+        t_0ff85e1392,
+        t_8a0cf6f3e6,
+        t_44ca255e52,
+        t_dc5b43bfa9,
+        t_e317c9ff18,
+        t_3a075b5389,
+        t_4e484ef014,
+        t_6c402d5f16,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -5751,94 +6801,24 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `27`: d(girder_force)/ddxi3
 ///- `28`: d(girder_force)/ddxi4
 ///- `29`: d(girder_force)/ddxi5
-///- `30`: d(ramp_bending_moment_at_support)/dxi0
-///- `31`: d(ramp_bending_moment_at_support)/dxi1
-///- `32`: d(ramp_bending_moment_at_support)/dxi3
-///- `33`: d(ramp_bending_moment_at_support)/dxi4
-///- `34`: d(ramp_bending_moment_at_support)/dxi5
-///- `35`: d(ramp_bending_moment_at_support)/ddxi0
-///- `36`: d(ramp_bending_moment_at_support)/ddxi1
-///- `37`: d(ramp_bending_moment_at_support)/ddxi3
-///- `38`: d(ramp_bending_moment_at_support)/ddxi4
-///- `39`: d(ramp_bending_moment_at_support)/ddxi5
-///- `40`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `41`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `42`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `43`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `44`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `45`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `46`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `47`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `48`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `49`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `50`: d(ramp_bending_stress_at_support)/dxi0
-///- `51`: d(ramp_bending_stress_at_support)/dxi1
-///- `52`: d(ramp_bending_stress_at_support)/dxi3
-///- `53`: d(ramp_bending_stress_at_support)/dxi4
-///- `54`: d(ramp_bending_stress_at_support)/dxi5
-///- `55`: d(ramp_bending_stress_at_support)/ddxi0
-///- `56`: d(ramp_bending_stress_at_support)/ddxi1
-///- `57`: d(ramp_bending_stress_at_support)/ddxi3
-///- `58`: d(ramp_bending_stress_at_support)/ddxi4
-///- `59`: d(ramp_bending_stress_at_support)/ddxi5
-///- `60`: d(ramp_bending_strain_at_support)/dxi0
-///- `61`: d(ramp_bending_strain_at_support)/dxi1
-///- `62`: d(ramp_bending_strain_at_support)/dxi3
-///- `63`: d(ramp_bending_strain_at_support)/dxi4
-///- `64`: d(ramp_bending_strain_at_support)/dxi5
-///- `65`: d(ramp_bending_strain_at_support)/ddxi0
-///- `66`: d(ramp_bending_strain_at_support)/ddxi1
-///- `67`: d(ramp_bending_strain_at_support)/ddxi3
-///- `68`: d(ramp_bending_strain_at_support)/ddxi4
-///- `69`: d(ramp_bending_strain_at_support)/ddxi5
-///- `70`: d(ramp_shear_force_at_pivot)/dxi0
-///- `71`: d(ramp_shear_force_at_pivot)/dxi1
-///- `72`: d(ramp_shear_force_at_pivot)/dxi3
-///- `73`: d(ramp_shear_force_at_pivot)/dxi4
-///- `74`: d(ramp_shear_force_at_pivot)/dxi5
-///- `75`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `76`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `77`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `78`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `79`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `80`: d(ramp_shear_force_below_support)/dxi0
-///- `81`: d(ramp_shear_force_below_support)/dxi1
-///- `82`: d(ramp_shear_force_below_support)/dxi3
-///- `83`: d(ramp_shear_force_below_support)/dxi4
-///- `84`: d(ramp_shear_force_below_support)/dxi5
-///- `85`: d(ramp_shear_force_below_support)/ddxi0
-///- `86`: d(ramp_shear_force_below_support)/ddxi1
-///- `87`: d(ramp_shear_force_below_support)/ddxi3
-///- `88`: d(ramp_shear_force_below_support)/ddxi4
-///- `89`: d(ramp_shear_force_below_support)/ddxi5
-///- `90`: d(ramp_shear_force_above_support)/dxi0
-///- `91`: d(ramp_shear_force_above_support)/dxi1
-///- `92`: d(ramp_shear_force_above_support)/dxi3
-///- `93`: d(ramp_shear_force_above_support)/dxi4
-///- `94`: d(ramp_shear_force_above_support)/dxi5
-///- `95`: d(ramp_shear_force_above_support)/ddxi0
-///- `96`: d(ramp_shear_force_above_support)/ddxi1
-///- `97`: d(ramp_shear_force_above_support)/ddxi3
-///- `98`: d(ramp_shear_force_above_support)/ddxi4
-///- `99`: d(ramp_shear_force_above_support)/ddxi5
-///- `100`: d(ramp_shear_jump_at_support)/dxi0
-///- `101`: d(ramp_shear_jump_at_support)/dxi1
-///- `102`: d(ramp_shear_jump_at_support)/dxi3
-///- `103`: d(ramp_shear_jump_at_support)/dxi4
-///- `104`: d(ramp_shear_jump_at_support)/dxi5
-///- `105`: d(ramp_shear_jump_at_support)/ddxi0
-///- `106`: d(ramp_shear_jump_at_support)/ddxi1
-///- `107`: d(ramp_shear_jump_at_support)/ddxi3
-///- `108`: d(ramp_shear_jump_at_support)/ddxi4
-///- `109`: d(ramp_shear_jump_at_support)/ddxi5
+///- `30`: d(ramp_bending_strain_at_support)/dxi0
+///- `31`: d(ramp_bending_strain_at_support)/dxi1
+///- `32`: d(ramp_bending_strain_at_support)/dxi3
+///- `33`: d(ramp_bending_strain_at_support)/dxi4
+///- `34`: d(ramp_bending_strain_at_support)/dxi5
+///- `35`: d(ramp_bending_strain_at_support)/ddxi0
+///- `36`: d(ramp_bending_strain_at_support)/ddxi1
+///- `37`: d(ramp_bending_strain_at_support)/ddxi3
+///- `38`: d(ramp_bending_strain_at_support)/ddxi4
+///- `39`: d(ramp_bending_strain_at_support)/ddxi5
 ///
-///Total ops: 8 per call (68 hoisted to `Prepared::new`; 180 in the expression trees before elimination).
+///Total ops: 8 per call (31 hoisted to `Prepared::new`; 50 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 110] {
+) -> [T; 40] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -5882,79 +6862,9 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

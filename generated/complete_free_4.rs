@@ -165,10 +165,11 @@ impl crate::model::Model<6> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -681,44 +682,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -737,11 +703,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -878,7 +869,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 861 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 930 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -953,18 +944,20 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
-    pub k_04c2d13ece: T,
-    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05b4efa34a: T,
     pub k_0643902347: T,
+    pub k_067e534526: T,
+    pub k_067e544526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_069a934e02: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06f02362a2: T,
+    pub k_071d26af11: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07bb5ce23e: T,
     pub k_081556eedb: T,
@@ -977,33 +970,22 @@ pub struct Prepared<T> {
     pub k_0a429ac152: T,
     pub k_0a429bc152: T,
     pub k_0a743eb88c: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0b9b4aca84: T,
     pub k_0c0f4a8fa2: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cbdd3b132: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d5232f899: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
     pub k_0f91709310: T,
     pub k_0f91739310: T,
+    pub k_0f9581bd80: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
     pub k_0febb2a049: T,
@@ -1011,6 +993,7 @@ pub struct Prepared<T> {
     pub k_10180218d2: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_114e0dddca: T,
     pub k_125ed53565: T,
     pub k_12d7460700: T,
     pub k_12d7480700: T,
@@ -1029,11 +1012,8 @@ pub struct Prepared<T> {
     pub k_152651c4a9: T,
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
+    pub k_154310e1a3: T,
     pub k_156e5de194: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fcaa0c13: T,
     pub k_15ff8cad59: T,
     pub k_15ff8dad59: T,
     pub k_15ff8ead59: T,
@@ -1041,6 +1021,7 @@ pub struct Prepared<T> {
     pub k_16257770e1: T,
     pub k_16257c70e1: T,
     pub k_166ccb116c: T,
+    pub k_16b94098de: T,
     pub k_16c39d90ad: T,
     pub k_185017fdab: T,
     pub k_19e2f34dbb: T,
@@ -1050,28 +1031,46 @@ pub struct Prepared<T> {
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1bf6c900c3: T,
     pub k_1c12009700: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
+    pub k_1c797bf7d7: T,
+    pub k_1cd2feea43: T,
     pub k_1cdaddf1cc: T,
     pub k_1d29680ebb: T,
     pub k_1d769e6ee9: T,
     pub k_1d9296dc30: T,
     pub k_1de5bd8b0b: T,
+    pub k_1df7388c61: T,
     pub k_1e068ca366: T,
     pub k_1e7a34baed: T,
-    pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_1fb350fdaf: T,
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
+    pub k_206784572f: T,
+    pub k_206785572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_209fc93a34: T,
     pub k_209fcc3a34: T,
     pub k_20e0fc7ec2: T,
     pub k_219666fafb: T,
     pub k_21989fa62a: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc65bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21ea066c4e: T,
     pub k_230d11a24e: T,
     pub k_2366015b23: T,
@@ -1081,32 +1080,24 @@ pub struct Prepared<T> {
     pub k_247db416cd: T,
     pub k_247db516cd: T,
     pub k_248f64c65d: T,
-    pub k_24d5a458a3: T,
     pub k_2578f0947d: T,
     pub k_2578f2947d: T,
     pub k_2578f3947d: T,
     pub k_2578f5947d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
-    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_2782e472b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_280af17eb8: T,
     pub k_2817f065f3: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
     pub k_287fbe251b: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8318757: T,
+    pub k_29b8328757: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
     pub k_2aa0d3a6cc: T,
@@ -1119,18 +1110,46 @@ pub struct Prepared<T> {
     pub k_2cce799636: T,
     pub k_2cce7c9636: T,
     pub k_2d0040d47b: T,
+    pub k_2d08e3a95f: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d5eb40432: T,
     pub k_2d6bc517f6: T,
+    pub k_2e0dd62ebe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
     pub k_2e16a4c829: T,
     pub k_2e1ca87e88: T,
     pub k_2e621ca3fb: T,
-    pub k_30fd691cbb: T,
+    pub k_30108891b0: T,
+    pub k_30108991b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
+    pub k_304b1c60f8: T,
     pub k_3104709fac: T,
+    pub k_315a9e55ff: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_316c901042: T,
     pub k_31a926fdb9: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbaae2c9: T,
+    pub k_31dbabe2c9: T,
     pub k_321604639a: T,
     pub k_3249e41a92: T,
     pub k_3249e51a92: T,
@@ -1154,10 +1173,16 @@ pub struct Prepared<T> {
     pub k_37374b76a7: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
+    pub k_37803da5c3: T,
     pub k_37f89fb430: T,
     pub k_3842eb3abf: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2e47f0: T,
+    pub k_387f2f47f0: T,
     pub k_38ba9a9c8d: T,
     pub k_38cb5ab00b: T,
     pub k_3917cb7c3f: T,
@@ -1171,10 +1196,18 @@ pub struct Prepared<T> {
     pub k_3a87e6b09c: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
+    pub k_3ae865ef1f: T,
     pub k_3aeea99f36: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3bbf8353d6: T,
     pub k_3bc381a5fe: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f3cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3c53ca43d3: T,
     pub k_3cb4c39c0a: T,
@@ -1182,6 +1215,7 @@ pub struct Prepared<T> {
     pub k_3d8d04f017: T,
     pub k_3dec46ecdb: T,
     pub k_3dfb670e81: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e4a3d2f16: T,
     pub k_3f2eb3e62c: T,
     pub k_3feb833930: T,
@@ -1194,7 +1228,14 @@ pub struct Prepared<T> {
     pub k_410c79d6b7: T,
     pub k_410e6e735c: T,
     pub k_4283d603a8: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bccf3e6b: T,
+    pub k_42bcd03e6b: T,
     pub k_42f5494b8e: T,
     pub k_42f54a4b8e: T,
     pub k_42f54b4b8e: T,
@@ -1202,6 +1243,12 @@ pub struct Prepared<T> {
     pub k_438f04148a: T,
     pub k_4439aaec7f: T,
     pub k_454d4377f6: T,
+    pub k_45a1d4e6db: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_4619b31fe5: T,
     pub k_4619b41fe5: T,
     pub k_4619b51fe5: T,
@@ -1225,6 +1272,7 @@ pub struct Prepared<T> {
     pub k_4ca08518d7: T,
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
     pub k_4df8850817: T,
@@ -1257,6 +1305,7 @@ pub struct Prepared<T> {
     pub k_560daee499: T,
     pub k_560dafe499: T,
     pub k_562922dd78: T,
+    pub k_567814bc49: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
     pub k_57bea0ee12: T,
@@ -1277,10 +1326,12 @@ pub struct Prepared<T> {
     pub k_5c6da56916: T,
     pub k_5c9cd28ec3: T,
     pub k_5cd3f6998c: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
+    pub k_5e1298d25f: T,
+    pub k_5e1299d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e528ba0e1: T,
     pub k_5e656c378b: T,
     pub k_5e6fb11a00: T,
@@ -1295,6 +1346,12 @@ pub struct Prepared<T> {
     pub k_61a63ffe87: T,
     pub k_61d38f1426: T,
     pub k_62028b53d4: T,
+    pub k_6232c799f4: T,
+    pub k_6232c899f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_624e54aa62: T,
     pub k_624e55aa62: T,
     pub k_624e56aa62: T,
@@ -1308,21 +1365,21 @@ pub struct Prepared<T> {
     pub k_63a6059774: T,
     pub k_63fd01cd5e: T,
     pub k_6431512996: T,
+    pub k_646d70aa1b: T,
     pub k_6472e3e397: T,
     pub k_64bf1f8d5f: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_6640df3c58: T,
+    pub k_66c6a568d1: T,
+    pub k_66df19ec04: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_672b28d3ba: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
     pub k_67cc5bc4e6: T,
     pub k_68c5530fcd: T,
     pub k_68c5560fcd: T,
@@ -1351,16 +1408,13 @@ pub struct Prepared<T> {
     pub k_6fe0e2cbc9: T,
     pub k_70e65bedaa: T,
     pub k_70e65eedaa: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
     pub k_7209ef9df8: T,
     pub k_726c3dafea: T,
     pub k_726ea85237: T,
     pub k_72b5cbfdd1: T,
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_75d2ac732b: T,
     pub k_75dc4cd170: T,
@@ -1370,17 +1424,12 @@ pub struct Prepared<T> {
     pub k_766bd66bab: T,
     pub k_766bd86bab: T,
     pub k_768357977f: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_77da37cabe: T,
     pub k_7866e00eda: T,
     pub k_786c50beee: T,
     pub k_786c51beee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
-    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_7a69981450: T,
@@ -1396,11 +1445,19 @@ pub struct Prepared<T> {
     pub k_7be4bf5857: T,
     pub k_7bfce608ee: T,
     pub k_7bfce908ee: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf5ffe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ceb284ab0: T,
     pub k_7d3446143a: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36791c3b: T,
     pub k_7ea0fabdfd: T,
+    pub k_7f0583be43: T,
+    pub k_7f0584be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
     pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -1410,6 +1467,12 @@ pub struct Prepared<T> {
     pub k_7f74233e67: T,
     pub k_7fbd6549d3: T,
     pub k_80af7adf26: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
+    pub k_80e3d8947b: T,
     pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
     pub k_83347cd0ab: T,
@@ -1420,6 +1483,7 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
+    pub k_84666d3855: T,
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
     pub k_85297f6c7a: T,
@@ -1437,18 +1501,33 @@ pub struct Prepared<T> {
     pub k_8954e53031: T,
     pub k_897853979c: T,
     pub k_897854979c: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba8dd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b29212920: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15747270: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c4cba2: T,
+    pub k_8b84c5cba2: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d3b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
+    pub k_8ceaa62d24: T,
     pub k_8d0189a4fc: T,
     pub k_8d0f61948f: T,
     pub k_8d16021c6e: T,
@@ -1469,27 +1548,42 @@ pub struct Prepared<T> {
     pub k_91e62c3743: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_93404d821e: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
+    pub k_957a1f04ac: T,
     pub k_96c8eb6803: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_982b201843: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c76f03: T,
+    pub k_9892c86f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
+    pub k_98b956d6ed: T,
     pub k_98f090558e: T,
+    pub k_995863fa53: T,
+    pub k_995864fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_9965549067: T,
     pub k_9997e824c7: T,
+    pub k_9b18892804: T,
     pub k_9be8ab0bd1: T,
     pub k_9be8b00bd1: T,
     pub k_9c19b21ce8: T,
     pub k_9c58f905ed: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb14b0c50: T,
+    pub k_9cb14c0c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
     pub k_9d33e15ea2: T,
@@ -1504,10 +1598,6 @@ pub struct Prepared<T> {
     pub k_a212dff8bd: T,
     pub k_a212e1f8bd: T,
     pub k_a3615b1cec: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a54c2fa192: T,
     pub k_a57a481143: T,
     pub k_a5bd8dfee0: T,
@@ -1517,6 +1607,7 @@ pub struct Prepared<T> {
     pub k_a6ba1d955e: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
     pub k_a7717a401e: T,
@@ -1524,27 +1615,11 @@ pub struct Prepared<T> {
     pub k_a7a125a1b3: T,
     pub k_a8ccbd680d: T,
     pub k_a9b3481820: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_aaa446a6c6: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fd8863: T,
     pub k_ad58bc26e6: T,
     pub k_adc7eaeda4: T,
-    pub k_addcb2737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
     pub k_ae0f881cf2: T,
     pub k_af9bba298e: T,
     pub k_afef5f4ab1: T,
@@ -1554,37 +1629,41 @@ pub struct Prepared<T> {
     pub k_b070eb2527: T,
     pub k_b08390147d: T,
     pub k_b0d8d412f8: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af67593: T,
+    pub k_b11af77593: T,
     pub k_b14d27451a: T,
     pub k_b1f52362d2: T,
     pub k_b202f6e11f: T,
     pub k_b202f7e11f: T,
     pub k_b202f9e11f: T,
     pub k_b28c0e6c9a: T,
+    pub k_b2954d3e7f: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3bb02e25b: T,
-    pub k_b411666d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b595ee8531: T,
+    pub k_b6324a2e5c: T,
+    pub k_b6324b2e5c: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
+    pub k_b893595abb: T,
     pub k_b93afd5c2c: T,
     pub k_b93f3f1bfc: T,
     pub k_b94b1c3689: T,
     pub k_b98af6a731: T,
     pub k_b9f6876817: T,
     pub k_ba010f12ee: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba6ae28fd5: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
+    pub k_bb811eaa1f: T,
     pub k_bbfd37f597: T,
     pub k_bbfd38f597: T,
     pub k_bbfd39f597: T,
@@ -1593,16 +1672,19 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400c74cb: T,
+    pub k_bc400d74cb: T,
     pub k_bc7961f750: T,
     pub k_bd382a8d35: T,
     pub k_bd49000970: T,
     pub k_bd7c6c83ee: T,
     pub k_be9c746199: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf96d479d8: T,
     pub k_c037323efd: T,
@@ -1625,6 +1707,12 @@ pub struct Prepared<T> {
     pub k_c22c2250c1: T,
     pub k_c22c2550c1: T,
     pub k_c255177e68: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
+    pub k_c26cb83397: T,
     pub k_c48eb91230: T,
     pub k_c58d5c43e2: T,
     pub k_c58d5d43e2: T,
@@ -1633,7 +1721,6 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c6c25611f1: T,
     pub k_c7085b9f76: T,
-    pub k_c7d0be12b8: T,
     pub k_c864c5bdd1: T,
     pub k_c96edd14e0: T,
     pub k_ca48a0bf4f: T,
@@ -1647,18 +1734,12 @@ pub struct Prepared<T> {
     pub k_cc1f52d5a1: T,
     pub k_ce14e2a217: T,
     pub k_ceb4c6688d: T,
-    pub k_cf33f712bc: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8c1729: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d340ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
+    pub k_d0808b0b14: T,
     pub k_d177ea5734: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
@@ -1669,10 +1750,10 @@ pub struct Prepared<T> {
     pub k_d5fd27f1af: T,
     pub k_d6c3e8bdf7: T,
     pub k_d7f8bd430e: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c759d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
+    pub k_d930216bbf: T,
+    pub k_d930246bbf: T,
     pub k_da683f172b: T,
     pub k_da6840172b: T,
     pub k_da6842172b: T,
@@ -1684,14 +1765,12 @@ pub struct Prepared<T> {
     pub k_db596c9b67: T,
     pub k_dc4a41619c: T,
     pub k_dc4ba714eb: T,
+    pub k_dd139a4452: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
     pub k_e0e309ee84: T,
-    pub k_e12a4d12c6: T,
     pub k_e20ee655a0: T,
     pub k_e21cca2f87: T,
-    pub k_e296ea8867: T,
-    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3d160843c: T,
@@ -1713,17 +1792,18 @@ pub struct Prepared<T> {
     pub k_e7c4ddfc1e: T,
     pub k_e7c79ae598: T,
     pub k_e95148a132: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
+    pub k_e9c75a9403: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
     pub k_eac820c486: T,
     pub k_eb01aa29f1: T,
-    pub k_eb509e625d: T,
     pub k_eb592f952c: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ec3b1cb028: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_ee9cc9f8be: T,
     pub k_eeb39407cd: T,
     pub k_eeed68a406: T,
@@ -1733,34 +1813,21 @@ pub struct Prepared<T> {
     pub k_ef839586a3: T,
     pub k_ef839886a3: T,
     pub k_ef96fb666f: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
+    pub k_efbef55e34: T,
     pub k_f189ff523c: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
     pub k_f1b6820615: T,
     pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
-    pub k_f298cb6260: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f39fd44b6d: T,
     pub k_f3b11d9553: T,
     pub k_f3d16ec568: T,
-    pub k_f3d5bca868: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
     pub k_f4cb9c14f8: T,
     pub k_f4de0ae233: T,
     pub k_f4f0ad158e: T,
     pub k_f560e78276: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65625323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
     pub k_f73152cb03: T,
@@ -1775,28 +1842,21 @@ pub struct Prepared<T> {
     pub k_f9c7cabaa5: T,
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa2a62c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
+    pub k_fad868eec4: T,
     pub k_fadac9146f: T,
     pub k_fadacc146f: T,
     pub k_fbc03feabd: T,
     pub k_fbef89d92a: T,
-    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fdb3eb3897: T,
     pub k_fe547d31dc: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87189fed: T,
     pub k_ff096635ca: T,
+    pub k_ffddb48a64: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -1806,7 +1866,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 889)
+        write!(f, "Prepared {{ {} values }}", 958)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -1907,23 +1967,19 @@ impl<T: Real> Prepared<T> {
         let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
         let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
         let k_036c51c821 = h_40a7e7cfca;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_89f1d148f7 = T::c(14.0) * h_5259e7fcd5;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_b057edbf2e = T::c(14.0) * h_b23707a477;
         let h_66fb5c79bb = -(h_bb9fa26f7c);
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
-        let h_34ef29a617 = h_89f1d148f7 + h_bbf23e6754;
+        let h_42c2c735d1 = h_b057edbf2e + h_bbf23e6754;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
-        let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
-        let k_039788ec1d = h_fa8c1fda8b;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_460b73033d = h_2318376db4 * h_999890b5ab;
-        let h_3ef2f4ed27 = T::c(-4.0) * h_460b73033d * h_9ffefc4aa0;
+        let h_4e809fd573 = h_42c2c735d1 * h_adf94cd3c4;
+        let h_cb7a7a9683 = T::c(-0.004761904761904762) * h_4e809fd573;
+        let k_039788ec1d = h_cb7a7a9683;
+        let h_76cea81094 = T::c(-12.0) * ramp_damping;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_06ed7c8a80 = h_76cea81094 * h_c0a22ca4b2;
         let h_3d4163b9a1 = -(ramp_support);
         let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_6a512a8187 = h_af65d6e2f2.recip();
@@ -1937,10 +1993,9 @@ impl<T: Real> Prepared<T> {
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
         let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_8a85665b5f = T::c(-12.0) * h_999890b5ab;
-        let h_4d803ff2a6 = h_42362561ea * h_8a85665b5f;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
+        let h_0b1a11b2a6 = h_06ed7c8a80 * h_42362561ea;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -1949,25 +2004,31 @@ impl<T: Real> Prepared<T> {
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_786d883329 = h_c538eca1d5 * h_f5b612bf1d;
-        let h_e2297b9ba7 = h_50ff316469 * h_5b63aa2483 * h_786d883329;
-        let h_e672a3aa29 = h_4d803ff2a6 + h_e2297b9ba7;
-        let h_da3b7db3ea = h_e672a3aa29 * ramp_support;
-        let h_356c455823 = h_3ef2f4ed27 + h_da3b7db3ea;
-        let h_a27056974b = h_356c455823 * ramp_area_moment;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_b64bc6a9c8 = h_0b1a11b2a6 + h_70f124f8e1;
+        let h_02c0db5780 = h_b64bc6a9c8 * ramp_support;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
-        let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
-        let h_799f9cf17b = h_a27056974b + h_e65793227b;
-        let k_03aef29aff = h_799f9cf17b;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_a48a8aa7c3 = h_2318376db4 * h_ca7438a34b;
+        let h_a909d3535f = T::c(-4.0) * h_a48a8aa7c3;
+        let h_b5eb3bcb99 = h_02c0db5780 + h_8b5f65e0dc + h_a909d3535f;
+        let k_03aef29aff = h_b5eb3bcb99;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -1989,27 +2050,6 @@ impl<T: Real> Prepared<T> {
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_ff5c4467ef = h_adf94cd3c4 * ramp_modulus;
-        let h_1ad03671a3 = h_869ba62d08 * h_ff5c4467ef;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_aced8134c6 = T::c(12.0) * h_f5b612bf1d;
-        let h_193d0ee5f4 = h_5262e8f8fe * h_aced8134c6;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
-        let h_42d8bdbdb8 = T::c(-12.0) * h_445ac66ced;
-        let h_c69c7232e0 = h_36d12c7d21 * h_42d8bdbdb8;
-        let h_67bf64369b = h_193d0ee5f4 + h_c69c7232e0;
-        let h_1c598828ef = h_67bf64369b * ramp_support;
-        let h_ccef372be1 = h_1ad03671a3 + h_1c598828ef;
-        let h_a470ca4e6a = h_ccef372be1 * ramp_area_moment;
-        let k_04c2d13ece = h_a470ca4e6a;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_4604118f2b = h_312d9added * h_d16e7331ff;
-        let k_04cca74b37 = h_4604118f2b;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
@@ -2020,75 +2060,124 @@ impl<T: Real> Prepared<T> {
         let k_04f60f76bf = h_2a689c57ba;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
-        let h_cbfb7ccbae = -(h_64aa0f8809);
-        let h_554b6b84cf = h_09a8db8490 + h_cbfb7ccbae;
-        let h_f423f52c83 = T::c(-0.08333333333333333) * h_554b6b84cf;
-        let k_05b4efa34a = h_f423f52c83;
+        let h_a7932e5189 = -(pivot_z);
+        let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
+        let h_25c7577e74 = h_09a8db8490 + h_870fd99aa3;
+        let h_e0dc533c25 = T::c(-0.08333333333333333) * h_25c7577e74;
+        let k_05b4efa34a = h_e0dc533c25;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_46c3d970f4 = h_2ad4afc362 + h_df2d6a7c67;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_bd09923f10 = h_46c3d970f4 * h_489487a9e7;
+        let h_d24cd3b1d0 = h_5c40cb00c0 + h_bd09923f10;
+        let h_c22c1f3f3a = T::c(-0.03333333333333333) * h_d24cd3b1d0;
+        let k_067e544526 = h_c22c1f3f3a;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_f0f557d06a = h_18557eceeb + h_deedda7570;
+        let h_5df63aa54d = h_f0f557d06a * ramp_length;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let h_559b76efcd = T::c(-0.004761904761904762) * h_aba9b8dc41;
         let h_43495390f8 = h_544aa7e4c7 * h_559b76efcd;
         let k_069a934e02 = h_43495390f8;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
-        let k_06bd8b5fa6 = h_3b3ceb8181;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_0d2f5495d5 = T::c(3.0) * h_2b062210a1;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_c9373771e9 = h_0d2f5495d5 + h_3261eb91fd;
-        let h_3463e653f3 = h_c9373771e9 * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_3463e653f3;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
-        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
-        let k_06bd905fa6 = h_17e9f43409;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
         let k_06c38d7605 = h_ea1fb527ac;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_b43adb2ff6 = T::c(10.0) * h_5259e7fcd5;
+        let h_62e1d03bf4 = T::c(10.0) * h_b23707a477;
         let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
         let h_8dbed87d34 = gravity * h_9dcd04426b;
         let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
         let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
         let h_fd4b02e22f = h_4b08822698 * ramp_length;
-        let h_66c818c177 = h_b43adb2ff6 + h_fd4b02e22f;
-        let h_a32bb48755 = h_66c818c177 * h_9ffefc4aa0;
-        let h_5251ce86ba = h_7e8987e6a7 * h_a32bb48755;
-        let k_06f02362a2 = h_5251ce86ba;
+        let h_095532519c = h_62e1d03bf4 + h_fd4b02e22f;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_de39890afc = h_095532519c * h_41dd8d5c20;
+        let h_fae068fc83 = T::c(0.016666666666666666) * h_de39890afc;
+        let k_06f02362a2 = h_fae068fc83;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_4383878e20 = h_ccbd12e321 * h_e48946fd32;
-        let h_20a30c9fd3 = ramp_damping * ramp_length;
-        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_a5f96fc9c3 = h_4383878e20 + h_5a70fe5dde;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
         let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_83616769d8 = h_a5f96fc9c3 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_83616769d8;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_20a30c9fd3 = ramp_damping * ramp_length;
+        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
+        let h_a40607245e = h_3133b7405f * h_3ef48005f1;
+        let h_59173de33a = T::c(-2.0) * h_a40607245e;
+        let k_07bb5ce23e = h_59173de33a;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
         let h_77c7027acc = support_a * support_a;
         let h_5c4b5c867f = ground_stiffness * h_77c7027acc;
         let k_081559eedb = h_5c4b5c867f;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
         let h_950658bf35 = h_3e74a6246f + h_88503b8400;
         let h_6d2f01bc41 = h_950658bf35 * ramp_length;
-        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
-        let h_e5223f507b = h_a4c113b7e6 * h_a73a599ede;
-        let h_bba3033f7f = T::c(0.16666666666666666) * h_e5223f507b;
-        let k_0892c63a17 = h_bba3033f7f;
+        let h_8f84f3e953 = h_02137416f1 + h_6d2f01bc41;
+        let h_3aae09fef6 = h_8f84f3e953 * h_a4c113b7e6;
+        let h_f1da5f8c18 = T::c(0.16666666666666666) * h_3aae09fef6;
+        let k_0892c63a17 = h_f1da5f8c18;
         let h_79be72484c = T::c(0.004761904761904762) * h_3211f27028;
         let h_158d46dbd2 = T::c(-0.004761904761904762) + h_79be72484c;
         let h_72bac3945d = h_158d46dbd2 * h_9dcd04426b;
@@ -2099,9 +2188,6 @@ impl<T: Real> Prepared<T> {
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d0537fdf06 = -(h_9dcd04426b);
@@ -2117,8 +2203,6 @@ impl<T: Real> Prepared<T> {
         let h_fe771a16fa = h_a04e85ce7c * h_c1578ba6c4;
         let h_1aca25bf5c = T::c(-0.06666666666666667) * h_fe771a16fa;
         let k_0a4299c152 = h_1aca25bf5c;
-        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
         let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
         let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
@@ -2136,24 +2220,6 @@ impl<T: Real> Prepared<T> {
         let h_0069ab1a1a = h_3bcfb6839d * h_d64ad68159;
         let k_0a429bc152 = h_0069ab1a1a;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_3b3ceb8181;
-        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
-        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_0557ad8d1b = T::c(2.0) * h_8f7bfbd3f7;
-        let k_0aaaedfcf8 = h_0557ad8d1b;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_f344f2064c = h_3261eb91fd + h_7c48009786;
-        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
-        let k_0aaaeefcf8 = h_8db88c7075;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -2161,77 +2227,39 @@ impl<T: Real> Prepared<T> {
         let h_fe6ec723d9 = h_084b96851c * h_8293b6b4eb;
         let h_64df4df2b9 = h_ccc2684b0f * h_fe6ec723d9;
         let k_0b9b4aca84 = h_64df4df2b9;
-        let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
-        let k_0c0f4a8fa2 = h_897236d9a4;
-        let h_c5afb3034a = T::c(-6.0) * h_980aed90a6;
-        let k_0c14d04b3b = h_c5afb3034a;
+        let h_8626064983 = T::c(4.0) * h_8848f41800 * h_ca7438a34b;
+        let k_0c0f4a8fa2 = h_8626064983;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_e295471e08 = T::c(3.0) * gravity;
         let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
         let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
         let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
         let k_0c1768a99f = h_f3b242ef10;
-        let k_0c7d854371 = h_5251ce86ba;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
-        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
-        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
-        let k_0c8f3763a8 = h_75002679b5;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
-        let h_0728bc6308 = T::c(36.0) * h_edcf68b115;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_73868c93db = h_0728bc6308 + h_5a5f37c121;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_4fc94eaf4e = h_73868c93db * h_7ed252d057;
-        let k_0c8f3863a8 = h_4fc94eaf4e;
-        let k_0c8f3d63a9 = h_3b3ceb8181;
+        let k_0c7d854371 = h_fae068fc83;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let k_0cbdd3b132 = h_91f4fcda97;
         let h_ce04c7e55e = h_77c7027acc * h_c66ccfd1ff;
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_1d22d58320 = h_b629ce3e57 * h_f344f2064c;
-        let k_0f0893ee7d = h_1d22d58320;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
+        let h_50af629c46 = h_489487a9e7.recip();
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
-        let h_859430fe75 = h_edcf68b115 * ramp_damping;
-        let h_226bb34323 = h_3b0b8507ae + h_859430fe75;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_5e7c1589ea = h_226bb34323 * h_50af629c46;
-        let h_59c54a3f5f = T::c(2.0) * h_5e7c1589ea;
-        let k_0f111fe242 = h_59c54a3f5f;
+        let h_48ed5ac928 = h_77c8e3be9f * h_f8cff2ec95;
+        let h_edeabf3ea2 = h_3b0b8507ae + h_48ed5ac928;
+        let h_8e5697a481 = h_50af629c46 * h_edeabf3ea2;
+        let h_f25740ef08 = T::c(2.0) * h_8e5697a481;
+        let k_0f111fe242 = h_f25740ef08;
         let h_967e269873 = -(support_a);
         let k_0f801711b1 = h_967e269873;
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
@@ -2253,26 +2281,34 @@ impl<T: Real> Prepared<T> {
         let h_c8789e46c4 = h_18bdeb0a42 * h_2bba8006ff;
         let h_9a66ca9b61 = T::c(-0.009523809523809525) * h_c8789e46c4;
         let k_0f91739310 = h_9a66ca9b61;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
         let k_0febb2a049 = h_3b84f8bdb3;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
         let k_0ff60e4db5 = h_7ace489767;
-        let k_10180218d2 = h_fa8c1fda8b;
+        let k_10180218d2 = h_cb7a7a9683;
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_426a39f04c = T::c(0.08333333333333333) * h_554b6b84cf;
-        let k_125ed53565 = h_426a39f04c;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
+        let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
+        let k_125ed53565 = h_63cf1e18a9;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
@@ -2280,20 +2316,19 @@ impl<T: Real> Prepared<T> {
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_12d7460700 = h_297b7aeb3b;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
-        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_b6fd064d9b = h_8918125f3c * h_f477800bd7;
         let k_12d7480700 = h_b6fd064d9b;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_12d7490700 = h_ae24faad01;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_dcb034baf7 = h_7e8987e6a7 * h_d7232cd1a7;
+        let k_12d7490700 = h_dcb034baf7;
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_12d74b0700 = h_3e98f19761;
@@ -2303,33 +2338,35 @@ impl<T: Real> Prepared<T> {
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
-        let k_137c933399 = h_1abc0dde9e;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
-        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_04b0929b30 = h_3bd3b66b4b * h_adf94cd3c4;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
+        let h_3982b8df8e = h_04b0929b30 * h_e48946fd32;
+        let k_137c933399 = h_3982b8df8e;
+        let h_6921915ffa = h_c1578ba6c4 * h_f8cff2ec95;
+        let h_f833510549 = T::c(2.0) * h_6921915ffa;
+        let k_137c953399 = h_f833510549;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
-        let h_d58cf51b29 = h_2335a33710 + h_4383878e20;
-        let h_e41d0932d8 = h_d3b07c2212 * h_d58cf51b29;
-        let h_7784905b48 = T::c(2.0) * h_e41d0932d8;
-        let k_137c963399 = h_7784905b48;
+        let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
+        let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
+        let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
+        let k_137c963399 = h_e46d6bed32;
         let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
-        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
-        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
         let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
-        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
-        let h_996f631fea = h_1229d30772 + h_51a00c1ae2;
-        let h_49732751c4 = h_996f631fea * h_d3b07c2212;
-        let h_6204c7d607 = T::c(0.016666666666666666) * h_49732751c4;
-        let k_13bc58a2d2 = h_6204c7d607;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
+        let h_b025de40c6 = h_b04482ee9e * h_ed4a788427;
+        let h_e9d56542a5 = h_306ae6642b + h_b025de40c6;
+        let h_7ac7570865 = h_e9d56542a5 * ramp_length;
+        let h_a9a1d869bf = h_3b264f63c1 + h_7ac7570865;
+        let h_85bf1ae775 = h_a9a1d869bf * ramp_length;
+        let h_7dffde3590 = h_1229d30772 + h_85bf1ae775;
+        let h_1264dcf64a = h_7dffde3590 * h_d3b07c2212;
+        let h_4af4082bec = T::c(0.016666666666666666) * h_1264dcf64a;
+        let k_13bc58a2d2 = h_4af4082bec;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
         let h_139461169d = T::c(-2.0) * ramp_length;
@@ -2345,7 +2382,6 @@ impl<T: Real> Prepared<T> {
         let h_2c7f70e699 = h_0153db1e7b + h_c99e2f92ef;
         let h_1fd36efe21 = h_2c7f70e699 * ramp_length;
         let k_148e07b072 = h_1fd36efe21;
-        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
         let h_be24ddf8f3 = ramp_length + ramp_support;
         let h_aa1c7ac900 = -(h_41dd8d5c20 * h_be24ddf8f3);
         let k_15264fc4a9 = h_aa1c7ac900;
@@ -2380,12 +2416,16 @@ impl<T: Real> Prepared<T> {
         let h_2e274aa500 = h_afcc49f6d3 * ramp_length;
         let h_9cea2c22cd = h_001fdea240 + h_2e274aa500;
         let h_29f3aa92ee = h_9cea2c22cd * ramp_length;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
         let h_9532fa710b = h_29f3aa92ee + h_ab1c5e9c00;
         let k_15331ea9c7 = h_9532fa710b;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
         let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
@@ -2393,21 +2433,10 @@ impl<T: Real> Prepared<T> {
         let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
         let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
         let k_156e5de194 = h_61cce34515;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_d99a725186 = h_0d2f5495d5 + h_ea41197f75;
-        let h_3381bec3bb = -(h_d16e7331ff * h_d99a725186);
-        let k_15fca50c13 = h_3381bec3bb;
-        let k_15fcaa0c13 = h_3b3ceb8181;
         let h_4558e3704c = T::c(-0.002380952380952381) * h_544aa7e4c7;
         let k_15ff8cad59 = h_4558e3704c;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
-        let h_a86135c5da = h_5175444006 * ramp_support;
-        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
         let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
@@ -2434,20 +2463,27 @@ impl<T: Real> Prepared<T> {
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
         let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
         let k_166ccb116c = h_f220a6a22b;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
         let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_e2d798002a = h_15461ddcb2 * h_fd98ba20ee;
         let k_16c39d90ad = h_e2d798002a;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
+        let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
+        let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
         let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_0f03ee3125 = h_16ba14c4a8 * ramp_support;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
-        let h_ba3739ba6c = h_0f03ee3125 + h_8946ccbffe;
-        let h_26a51cb992 = h_ba3739ba6c * ramp_area_moment;
-        let k_185017fdab = h_26a51cb992;
+        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
+        let h_4e80d3f5b8 = h_8d30b63473 + h_afb5465a7b;
+        let k_185017fdab = h_4e80d3f5b8;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
@@ -2473,13 +2509,27 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
         let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
         let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
+        let k_1b4049dff8 = h_9fa2d313e1;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let k_1c12009700 = h_9fa2d313e1;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
+        let k_1c7978f7d7 = h_c9935e5a28;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7979f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c797af7d7 = h_fea8d4907f;
+        let k_1c797bf7d7 = h_50ff316469;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
         let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
         let k_1cdaddf1cc = h_80c0698e3f;
         let k_1d29680ebb = h_0069ab1a1a;
@@ -2494,28 +2544,35 @@ impl<T: Real> Prepared<T> {
         let k_1d9296dc30 = h_f88ff4d934;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let k_1e068ca366 = h_d196bb87a4;
         let h_1c7197b2a9 = h_45b443cda4 * h_9dcd04426b;
         let h_b3ef3eca62 = -(h_64a3138809);
         let h_edf15729da = h_1c7197b2a9 + h_b3ef3eca62;
         let h_6b3795c438 = T::c(0.08333333333333333) * h_edf15729da;
         let k_1e7a34baed = h_6b3795c438;
-        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1f53dec66a = h_7b40b2fdf4;
-        let h_9bb1f50d3b = T::c(-0.016666666666666666) * h_17e1e99b4e;
-        let h_47da5613d7 = h_9bb1f50d3b * h_a32bb48755;
-        let k_1f941fe7ed = h_47da5613d7;
+        let h_949290ee0c = T::c(-0.016666666666666666) * h_de39890afc;
+        let k_1f941fe7ed = h_949290ee0c;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
         let h_b39c5d9494 = h_47e3063220 * h_a0dfa2ce24;
         let k_1fb350fdaf = h_b39c5d9494;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
-        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
-        let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
-        let k_203b69e24c = h_075c81b6e7;
-        let h_dc5968d607 = T::c(0.004761904761904762) * h_1c7909d9f7;
-        let k_205032b956 = h_dc5968d607;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_e6c632f920 = h_10abb4c9a9 * h_de87160fef * h_e48946fd32;
+        let k_203b69e24c = h_e6c632f920;
+        let h_398adb6908 = T::c(0.004761904761904762) * h_4e809fd573;
+        let k_205032b956 = h_398adb6908;
+        let k_206784572f = h_c22c1f3f3a;
+        let k_206785572f = h_ab35edc942;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
@@ -2531,12 +2588,58 @@ impl<T: Real> Prepared<T> {
         let k_219666fafb = h_7484a80747;
         let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
         let k_21989fa62a = h_32f1289c73;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_0ddc6fd299 = T::c(78125.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_d117f350b4 = h_0ddc6fd299 + h_b144c988a5;
+        let h_195e7a80ff = h_489487a9e7 * h_d117f350b4;
+        let h_3441c93572 = h_195e7a80ff + h_5c40cb00c0;
+        let h_179a8b3f77 = T::c(-0.0000021333333333333334) * h_3441c93572;
+        let k_21bc65bd13 = h_179a8b3f77;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
+        let h_552a3382eb = h_ff2a58dab3 * ramp_length;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
         let k_21ea066c4e = h_9ea006049c;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
         let k_230d11a24e = h_10d479e91b;
         let k_2366015b23 = h_fed14a3e65;
-        let k_24352e9bfc = h_59c54a3f5f;
+        let k_24352e9bfc = h_f25740ef08;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
         let h_9f1044fcbf = T::c(0.06666666666666667) * h_fe771a16fa;
@@ -2547,13 +2650,13 @@ impl<T: Real> Prepared<T> {
         let h_e8fa7f0518 = h_3bcfb6839d * h_9e6893b11e;
         let k_247db516cd = h_e8fa7f0518;
         let k_248f64c65d = h_aa3c533991;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_24d5a458a3 = h_918bad83d3;
         let h_521c880bc6 = h_17e1e99b4e * h_3bcfb6839d;
         let h_293a3d6400 = T::c(0.002380952380952381) * h_521c880bc6;
         let k_2578f0947d = h_293a3d6400;
         let k_2578f2947d = h_4558e3704c;
+        let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
         let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
         let h_04ed375dd8 = -(h_651ec603d0);
@@ -2581,77 +2684,78 @@ impl<T: Real> Prepared<T> {
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let k_25fe795489 = h_3b3ceb8181;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
-        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
-        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
-        let h_107575d7aa = h_11b068d15e * h_9862d02534;
-        let k_25fe7c5489 = h_107575d7aa;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
-        let h_367b10299c = h_eb822e9b15 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
-        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
-        let k_2782e472b6 = h_d7889acb02;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
-        let h_866591b85d = h_830c63bb9b * h_ae57018186;
-        let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_3b3ceb8181;
         let k_280af17eb8 = h_0ab7e72840;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
-        let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
         let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
         let h_7175920bbd = h_2d68f0464a * h_bd560cfb59;
         let k_287fbe251b = h_7175920bbd;
-        let k_2a86b2f597 = h_bba3033f7f;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_e2dbd743c1 = T::c(44.0) * h_b04482ee9e;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_07bab44330 = T::c(-600000.0) * h_9dcd04426b;
+        let h_f7dff20607 = T::c(5000000.0) * h_1fee1cc90a;
+        let h_f0856a60d8 = h_07bab44330 + h_f7dff20607;
+        let h_4e69cdbbd0 = h_489487a9e7 * h_f0856a60d8;
+        let h_0ca85d3822 = h_4e69cdbbd0 + h_5c40cb00c0;
+        let h_91e1841831 = T::c(-0.000000033333333333333334) * h_0ca85d3822;
+        let k_29b8318757 = h_91e1841831;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
+        let k_2a86b2f597 = h_f1da5f8c18;
         let k_2a917415a4 = h_4280665215;
-        let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
-        let h_997635cca4 = h_95db367490 + h_b642c0a625;
-        let h_5c6b809fbf = h_997635cca4 * h_9bb1f50d3b;
-        let k_2aa0d3a6cc = h_5c6b809fbf;
+        let h_fbd0c6ae63 = T::c(5.0) * gravity;
+        let h_0a5a8731f6 = h_9dcd04426b * h_fbd0c6ae63;
+        let h_756fab1754 = h_0a5a8731f6 + h_95db367490;
+        let h_eb9cb82dbb = T::c(-0.016666666666666666) * h_17e1e99b4e * h_756fab1754;
+        let k_2aa0d3a6cc = h_eb9cb82dbb;
         let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_83616769d8;
+        let k_2b8af19c00 = h_59173de33a;
         let k_2c5e9100df = h_f666656f3d;
         let h_86422b7cd6 = T::c(-0.004761904761904762) * h_a9383bb7bf;
         let k_2c9ee1100e = h_86422b7cd6;
@@ -2659,20 +2763,138 @@ impl<T: Real> Prepared<T> {
         let k_2c9ee4100e = h_dc2241cbd7;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let h_a150d63f25 = h_919cbba54a * h_f344f2064c;
-        let h_75d5cc3795 = T::c(-4.0) * h_a150d63f25;
-        let k_2d0040d47b = h_75d5cc3795;
+        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
+        let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
+        let k_2d0040d47b = h_0cedb48a9d;
+        let h_73ad0d7e75 = T::c(-1800000.0) * h_9dcd04426b;
+        let h_b89c1f46a1 = h_73ad0d7e75 + h_f7dff20607;
+        let h_86434e545c = h_489487a9e7 * h_b89c1f46a1;
+        let h_b2456819ee = T::c(729.0) * h_5c40cb00c0;
+        let h_b5bf4952d4 = h_86434e545c + h_b2456819ee;
+        let h_0164ed9f79 = T::c(-0.000000033333333333333334) * h_b5bf4952d4;
+        let k_2d08e3a95f = h_0164ed9f79;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
         let k_2d5eb40432 = h_951a5d69bd;
         let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
         let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
         let h_1b222146aa = h_6cd50b1a03 + h_c73a504af3;
         let h_64b265bba0 = h_1b222146aa * ramp_length;
-        let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_357998dddf = h_64b265bba0 + h_828d877879;
-        let h_d5988808a1 = h_357998dddf * h_adf94cd3c4;
-        let h_de2fcb0209 = T::c(0.004761904761904762) * h_d5988808a1;
-        let k_2d6bc517f6 = h_de2fcb0209;
+        let h_f3b3b4259c = T::c(21.0) * h_b23707a477;
+        let h_534cf8f178 = h_64b265bba0 + h_f3b3b4259c;
+        let h_f780703bb8 = h_534cf8f178 * h_adf94cd3c4;
+        let h_dfffba372f = T::c(0.004761904761904762) * h_f780703bb8;
+        let k_2d6bc517f6 = h_dfffba372f;
+        let h_11b3b8fe61 = T::c(27.0) * h_5c40cb00c0;
+        let h_5a16deac32 = T::c(378.0) * h_815b3cd6b2;
+        let h_956e1eed3e = T::c(2205.0) * h_651ec603d0;
+        let h_01fb50e6fd = T::c(-55462.0) * h_9dcd04426b;
+        let h_973967a7ae = T::c(33987.0) * h_1fee1cc90a;
+        let h_6b41a93dce = h_01fb50e6fd + h_973967a7ae;
+        let h_8709291b3d = h_6b41a93dce * ramp_length;
+        let h_d7c7e9df0a = T::c(12005.0) * h_b04482ee9e;
+        let h_73783fe426 = h_8709291b3d + h_d7c7e9df0a;
+        let h_918cf55910 = h_73783fe426 * ramp_length;
+        let h_fdb449d38b = T::c(6860.0) * h_29f88c6087;
+        let h_454207adba = h_918cf55910 + h_fdb449d38b;
+        let h_f227efc0d6 = h_454207adba * ramp_length;
+        let h_3f857995c8 = h_956e1eed3e + h_f227efc0d6;
+        let h_a90e09ae67 = h_3f857995c8 * ramp_length;
+        let h_ca831796b8 = h_5a16deac32 + h_a90e09ae67;
+        let h_c3cea2c7d0 = h_ca831796b8 * ramp_length;
+        let h_3c42fb7dc4 = h_11b3b8fe61 + h_c3cea2c7d0;
+        let h_c64504caaa = T::c(-0.0000009) * h_3c42fb7dc4;
+        let k_2e0dd62ebe = h_c64504caaa;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -2686,29 +2908,144 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_376838e911 = h_15461ddcb2 * h_b3859a9f25;
         let k_2e621ca3fb = h_376838e911;
-        let h_7a68704025 = h_c1c5c3a5ac * h_f5b612bf1d;
-        let h_aa7f44b31a = T::c(-2.0) * h_ff5c4467ef;
-        let h_54d44ca700 = h_7a68704025 + h_aa7f44b31a;
-        let h_cef1609038 = h_54d44ca700 * ramp_area_moment;
-        let k_30fd691cbb = h_cef1609038;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_9f0ca68508 = T::c(-37500.0) * h_9dcd04426b;
+        let h_db8f62e193 = h_0ddc6fd299 + h_9f0ca68508;
+        let h_86c8177ab0 = h_489487a9e7 * h_db8f62e193;
+        let h_eb592b16c9 = T::c(64.0) * h_5c40cb00c0;
+        let h_b6012b216e = h_86c8177ab0 + h_eb592b16c9;
+        let h_30c16b4879 = T::c(-0.0000021333333333333334) * h_b6012b216e;
+        let k_30108991b0 = h_30c16b4879;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
+        let h_28cb8f29a5 = h_941d70f0f6 * h_d73df65a3f;
+        let k_315a9e55ff = h_28cb8f29a5;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
+        let h_2d2df93965 = h_b04482ee9e * h_fbd0c6ae63;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
-        let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
-        let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_8a73d37dbb = h_8c0b0fe18c + h_d8a267de02;
-        let h_96eb193993 = h_8a73d37dbb * h_adf94cd3c4;
-        let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
-        let k_316c901042 = h_626f89056a;
-        let h_266145965c = T::c(12.0) * h_5262e8f8fe * ramp_support;
-        let h_fdd3f08d1a = h_42d8bdbdb8 * h_d16e7331ff;
-        let h_3950c76951 = h_266145965c + h_fdd3f08d1a;
-        let h_6cb2fe13ea = h_3950c76951 * ramp_support;
-        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
-        let h_7819996686 = h_6cb2fe13ea + h_c60048bb26;
-        let h_058dedbb9b = h_7819996686 * ramp_area_moment;
-        let k_31a926fdb9 = h_058dedbb9b;
+        let h_3a23d0a319 = h_2d2df93965 + h_8c0b0fe18c;
+        let h_aa017c8e65 = h_3a23d0a319 * h_adf94cd3c4;
+        let h_8dca230957 = T::c(0.016666666666666666) * h_aa017c8e65;
+        let k_316c901042 = h_8dca230957;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_7a9690f61a = T::c(12.0) * h_919cbba54a * h_931d8560da;
+        let h_cca2f32209 = T::c(-12.0) * h_445ac66ced * h_d16e7331ff * ramp_area_moment;
+        let h_0451c13817 = h_7a9690f61a + h_cca2f32209;
+        let h_8c27f8a3c3 = h_0451c13817 * ramp_support;
+        let h_af115de879 = h_05fe1f9b6b + h_8c27f8a3c3;
+        let k_31a926fdb9 = h_af115de879;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_b81f3784f8 = T::c(2401.0) * h_5c40cb00c0;
+        let h_5dda3a61c3 = T::c(6174.0) * h_815b3cd6b2;
+        let h_43ddcd6adb = T::c(1215.0) * h_b04482ee9e;
+        let h_307ce37964 = T::c(65321.0) * h_1fee1cc90a;
+        let h_599faf7a54 = T::c(-85506.0) * h_9dcd04426b;
+        let h_beaa541a99 = h_307ce37964 + h_599faf7a54;
+        let h_8f4d83dc85 = h_beaa541a99 * ramp_length;
+        let h_0bc799db35 = h_43ddcd6adb + h_8f4d83dc85;
+        let h_2b9176d4fb = h_0bc799db35 * ramp_length;
+        let h_7674842cd7 = T::c(3780.0) * h_29f88c6087;
+        let h_81d38ee755 = h_2b9176d4fb + h_7674842cd7;
+        let h_038d89d637 = h_81d38ee755 * ramp_length;
+        let h_0c4e41f984 = T::c(6615.0) * h_651ec603d0;
+        let h_0d3007d3db = h_038d89d637 + h_0c4e41f984;
+        let h_97d9f88226 = h_0d3007d3db * ramp_length;
+        let h_85606a82b3 = h_5dda3a61c3 + h_97d9f88226;
+        let h_d9a2f0f1cd = h_85606a82b3 * ramp_length;
+        let h_0e377ba945 = h_b81f3784f8 + h_d9a2f0f1cd;
+        let h_5f0dd84d0a = T::c(-0.0000016333333333333333) * h_0e377ba945;
+        let k_31dbaae2c9 = h_5f0dd84d0a;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
         let k_321604639a = h_de6b709ca0;
         let h_56f5ea10e2 = h_919cbba54a * h_9c3d7da38b;
         let h_cbad3114b2 = h_56f5ea10e2 * h_9e6893b11e;
@@ -2716,19 +3053,15 @@ impl<T: Real> Prepared<T> {
         let h_f9e79d6df8 = h_ade87045f2 * h_d16e7331ff;
         let h_3a1cf01648 = h_9e6893b11e * h_f9e79d6df8;
         let k_3249e51a92 = h_3a1cf01648;
-        let k_326402e2c8 = h_dc5968d607;
+        let k_326402e2c8 = h_398adb6908;
         let k_328873d9ea = h_1b40491d85;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
-        let h_68c37a8f1a = h_999890b5ab * h_9f381fb480;
-        let h_693c8b5f12 = h_d16e7331ff * h_f5b612bf1d;
-        let h_7195428391 = T::c(-4.0) * h_3bd3b66b4b * h_693c8b5f12;
-        let h_6ae03e356e = h_68c37a8f1a + h_7195428391;
-        let h_1b2d672d10 = h_6ae03e356e * ramp_area_moment;
-        let k_3385f2c4b6 = h_1b2d672d10;
+        let h_f7530d1885 = T::c(-4.0) * h_6470360c92 * h_6a512a8187 * h_d16e7331ff;
+        let h_62598dd96a = h_3982b8df8e + h_f7530d1885;
+        let k_3385f2c4b6 = h_62598dd96a;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
@@ -2747,9 +3080,8 @@ impl<T: Real> Prepared<T> {
         let k_34a5f8cbaf = h_f2c8f51f12;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
-        let h_3f5f94e20c = T::c(-4.0) * h_919cbba54a;
-        let h_87a0d60213 = h_3f5f94e20c * h_d58cf51b29;
-        let k_34f87544f2 = h_87a0d60213;
+        let h_bcfd54e650 = h_3f5f94e20c * h_d15b438ea2;
+        let k_34f87544f2 = h_bcfd54e650;
         let h_fcf9dfa317 = h_6a512a8187 * h_b04482ee9e;
         let h_6fb619ae3c = T::c(-0.08333333333333333) * h_fcf9dfa317;
         let h_baf3be39a1 = T::c(0.1) * h_6a512a8187 * h_9dcd04426b;
@@ -2766,24 +3098,40 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_47cadfd2e2 = T::c(-12.0) * h_36d12c7d21;
-        let h_842398283b = h_919cbba54a * h_f5b612bf1d;
-        let h_6e0dba871d = T::c(12.0) * h_842398283b;
-        let h_59896599dc = h_47cadfd2e2 + h_6e0dba871d;
-        let h_145a6740e8 = h_59896599dc * ramp_support;
-        let h_3d05a6284e = T::c(2.0) * h_ff5c4467ef;
-        let h_0b6c0816e8 = h_145a6740e8 + h_3d05a6284e;
-        let h_8e437d5378 = h_0b6c0816e8 * ramp_area_moment;
-        let k_3845161cbf = h_8e437d5378;
         let k_3847a33c15 = h_f0ab53e620;
-        let k_38ba9a9c8d = h_6204c7d607;
-        let k_38cb5ab00b = h_6204c7d607;
-        let k_3917cb7c3f = h_5c6b809fbf;
-        let h_919a33b4c1 = T::c(-0.03333333333333333) * h_96eb193993;
-        let k_3a07797809 = h_919a33b4c1;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_1f204fbbd3 = T::c(0.3333333333333333) * h_b895049356 * h_dcc9016816;
+        let k_387f2947f0 = h_1f204fbbd3;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_26a0794792 = h_3b5e04de96 * h_b895049356;
+        let k_387f2b47f0 = h_26a0794792;
+        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
+        let h_7a6d3cfb47 = T::c(0.16666666666666666) * h_b895049356 * h_d24a0eb08c;
+        let k_387f2e47f0 = h_7a6d3cfb47;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
+        let k_38ba9a9c8d = h_4af4082bec;
+        let k_38cb5ab00b = h_4af4082bec;
+        let k_3917cb7c3f = h_eb9cb82dbb;
+        let h_0c0175efb0 = T::c(-0.03333333333333333) * h_aa017c8e65;
+        let k_3a07797809 = h_0c0175efb0;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
         let k_3a207400d8 = h_04c4da379c;
@@ -2803,44 +3151,101 @@ impl<T: Real> Prepared<T> {
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_66b0c09645 = h_999890b5ab * h_e06b65da08;
-        let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
-        let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
+        let h_6916c0587d = T::c(-12.0) * h_c5e9027b04;
+        let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
-        let h_1a408ad906 = h_0d24b9cb38 * h_999890b5ab;
-        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_53e57556ea = T::c(6.0) * h_75bc08d13f * h_786d883329;
-        let h_6cb21e524b = h_1a408ad906 + h_53e57556ea;
-        let h_ccbb4e3b0c = h_6cb21e524b * ramp_support;
-        let h_734eb2c054 = h_66b0c09645 + h_ccbb4e3b0c;
-        let h_af216b7fe8 = h_734eb2c054 * ramp_area_moment;
-        let k_3a968516d6 = h_af216b7fe8;
-        let k_3ac37454b5 = h_de2fcb0209;
+        let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
+        let h_5912bbc042 = h_0a197c0210 * h_f8cff2ec95;
+        let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
+        let h_f4770f41ef = h_1cc2914994 * ramp_support;
+        let h_dcd9ee77a7 = h_a1ca3f120b + h_f4770f41ef;
+        let k_3a968516d6 = h_dcd9ee77a7;
+        let k_3ac37454b5 = h_dfffba372f;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
         let k_3aeea99f36 = h_6b1071c068;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
         let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
-        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
+        let h_2f951cc29e = T::c(15.0) * h_b23707a477;
         let h_0187aefb7f = h_88503b8400 + h_95db367490;
         let h_f581272b5d = h_0187aefb7f * ramp_length;
-        let h_0e85713dca = h_158f952fd5 + h_f581272b5d;
-        let h_13ddd7c51a = h_0e85713dca * ramp_length;
+        let h_c0473a49d8 = h_2f951cc29e + h_f581272b5d;
+        let h_0a29e3df14 = h_c0473a49d8 * ramp_length;
         let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_ee4025eba1 = h_13ddd7c51a + h_dc5979ec6b;
-        let h_9590ee8825 = h_ee4025eba1 * ramp_length;
-        let h_39b53ad540 = h_34b04d60ec + h_9590ee8825;
-        let h_3d18ba0e8d = h_39b53ad540 * ramp_length;
+        let h_f922945a87 = h_0a29e3df14 + h_dc5979ec6b;
+        let h_91b18eea69 = h_f922945a87 * ramp_length;
+        let h_f1a80f20b4 = h_34b04d60ec + h_91b18eea69;
+        let h_07019c2f32 = h_f1a80f20b4 * ramp_length;
         let h_83664e9b7e = T::c(30.0) * h_7a402b5b5c * h_a86135c5da;
-        let h_16f60fcdf2 = h_3d18ba0e8d + h_83664e9b7e;
-        let h_4172f5b4c5 = h_0e0a93b717 * h_16f60fcdf2;
-        let h_3a1976795e = T::c(0.002380952380952381) * h_4172f5b4c5;
-        let k_3bc381a5fe = h_3a1976795e;
+        let h_802174c299 = h_07019c2f32 + h_83664e9b7e;
+        let h_6a89b98620 = h_0e0a93b717 * h_802174c299;
+        let h_4780a12e0f = T::c(0.002380952380952381) * h_6a89b98620;
+        let k_3bc381a5fe = h_4780a12e0f;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_f25550a396 = T::c(-4200000.0) * h_9dcd04426b;
+        let h_231b6281a7 = h_f25550a396 + h_f7dff20607;
+        let h_62b5488a22 = h_231b6281a7 * h_489487a9e7;
+        let h_c049d15a7a = T::c(117649.0) * h_5c40cb00c0;
+        let h_cc8e12db97 = h_62b5488a22 + h_c049d15a7a;
+        let h_f66425b230 = T::c(-0.000000033333333333333334) * h_cc8e12db97;
+        let k_3bd0f3cdfa = h_f66425b230;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3c2e64d13d = h_07915b0ca8;
         let h_8ed4b0a887 = h_1fee1cc90a * h_dfa1a5199b;
         let k_3c53ca43d3 = h_8ed4b0a887;
@@ -2848,6 +3253,7 @@ impl<T: Real> Prepared<T> {
         let h_f0a09bd675 = h_522de4af53 * h_f8cff2ec95;
         let h_5ae764ba3d = h_227cef19f9 + h_f0a09bd675;
         let h_301f437157 = h_5ae764ba3d * ramp_length;
+        let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
         let h_e20b60f01e = h_f8cff2ec95 * h_fec6234107;
         let h_7f71cbe99c = h_301f437157 + h_e20b60f01e;
         let h_8d23fc7ce8 = h_50af629c46 * h_7f71cbe99c;
@@ -2857,24 +3263,30 @@ impl<T: Real> Prepared<T> {
         let k_3d8d04f017 = h_07915b0ca8;
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
         let k_3dec46ecdb = h_178d45687d;
-        let h_685e7f182f = T::c(0.03333333333333333) * h_96eb193993;
-        let k_3dfb670e81 = h_685e7f182f;
-        let h_0247f1acd6 = T::c(7.2) * h_999890b5ab * h_d16e7331ff;
-        let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
-        let h_4f06646f72 = h_aced8134c6 * h_b7b2b59b1b;
-        let h_a0e2241551 = h_8a85665b5f * h_919cbba54a;
-        let h_0fe7f49ae7 = h_4f06646f72 + h_a0e2241551;
-        let h_834a03348c = h_0fe7f49ae7 * ramp_support;
-        let h_9cd8cba9a7 = h_0247f1acd6 + h_834a03348c;
-        let h_cef2b397b4 = h_9cd8cba9a7 * ramp_area_moment;
-        let k_3e4a3d2f16 = h_cef2b397b4;
+        let h_1c6c4e9c92 = T::c(0.03333333333333333) * h_aa017c8e65;
+        let k_3dfb670e81 = h_1c6c4e9c92;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
+        let h_9da47aec4c = T::c(7.2) * h_d16e7331ff * h_f8cff2ec95;
+        let h_d1890a9735 = h_50af629c46 * h_6470360c92;
+        let h_816fa40778 = T::c(12.0) * h_d1890a9735;
+        let h_81b7bee8de = h_06ed7c8a80 * h_919cbba54a;
+        let h_a5f73508b9 = h_816fa40778 + h_81b7bee8de;
+        let h_e2ff6a137d = h_a5f73508b9 * ramp_support;
+        let h_bb4af127ca = h_9da47aec4c + h_e2ff6a137d;
+        let k_3e4a3d2f16 = h_bb4af127ca;
         let k_3f2eb3e62c = h_8665c610d0;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
         let k_3feb833930 = h_4fac948ad1;
         let h_952ef23a82 = T::c(-0.004761904761904762) * h_544aa7e4c7;
         let k_405638bce0 = h_952ef23a82;
-        let h_9ed02cceec = T::c(-0.016666666666666666) * h_96eb193993;
-        let k_405639035a = h_9ed02cceec;
+        let h_79b4112851 = T::c(-0.016666666666666666) * h_aa017c8e65;
+        let k_405639035a = h_79b4112851;
         let k_40bd7814d1 = h_5361d08556;
         let k_4105c86987 = h_293a3d6400;
         let k_4105c96987 = h_88e7f20072;
@@ -2885,8 +3297,28 @@ impl<T: Real> Prepared<T> {
         let k_410c79d6b7 = h_21922de358;
         let k_410e6e735c = h_fed14a3e65;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_8215cc7101 = h_03495b2f75 * h_489487a9e7;
+        let h_0b5ef621f1 = h_815b3cd6b2 + h_8215cc7101;
+        let h_d8d3c990d3 = T::c(0.2) * h_0b5ef621f1;
+        let k_42bccf3e6b = h_d8d3c990d3;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
         let k_42f5494b8e = h_1aca25bf5c;
         let k_42f54a4b8e = h_ae8d9da7a4;
         let k_42f54b4b8e = h_0069ab1a1a;
@@ -2899,6 +3331,12 @@ impl<T: Real> Prepared<T> {
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let k_45a1d4e6db = h_d8d3c990d3;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_4619b31fe5 = h_aa8d9a0527;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
@@ -2918,6 +3356,7 @@ impl<T: Real> Prepared<T> {
         let h_26e9bf9582 = h_544aa7e4c7 * h_81863e3c45;
         let k_4782ac297b = h_26e9bf9582;
         let k_47ea8c388e = h_2e8bc669e9;
+        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
         let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
         let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
         let k_493dfd51d1 = h_96ab2e22b8;
@@ -2925,69 +3364,70 @@ impl<T: Real> Prepared<T> {
         let h_440c648ca8 = h_1bda734516 * h_d3b07c2212;
         let h_d0a3211f74 = T::c(-4.0) * h_440c648ca8;
         let k_493dfe51d1 = h_d0a3211f74;
-        let k_49a127ab43 = h_fa8c1fda8b;
+        let k_49a127ab43 = h_cb7a7a9683;
         let k_49eb898936 = h_f3b242ef10;
         let h_610e7fad7c = h_869ba62d08 * h_a0dfa2ce24;
         let k_4b0299fdc8 = h_610e7fad7c;
         let k_4b26189766 = h_ae038bb605;
-        let h_86d0434e99 = h_999890b5ab * h_c1c5c3a5ac;
-        let h_cb3e342605 = T::c(-8.0) * h_842398283b * ramp_damping;
-        let h_c575dbf848 = h_86d0434e99 + h_cb3e342605;
-        let h_7b6993d153 = h_c575dbf848 * ramp_area_moment;
-        let k_4b52294c8c = h_7b6993d153;
+        let h_91ce425549 = T::c(-8.0) * h_6470360c92 * h_919cbba54a;
+        let h_b729fd3e64 = h_c1c5c3a5ac * h_f8cff2ec95;
+        let h_b4f267ae36 = h_91ce425549 + h_b729fd3e64;
+        let k_4b52294c8c = h_b4f267ae36;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
-        let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
-        let k_4bd22302f9 = h_43ec93cddf;
+        let h_0ddde71033 = T::c(-0.002380952380952381) * h_f780703bb8;
+        let k_4bd22302f9 = h_0ddde71033;
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
         let k_4c35cb9b5e = h_3ebd0d1629;
         let k_4c957077f9 = h_0cddb80685;
-        let h_8c3f49b60b = h_a699831094 * h_c0a22ca4b2;
-        let k_4ca08418d7 = h_8c3f49b60b;
-        let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
-        let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
-        let k_4ca08518d7 = h_aff326395d;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_4ca08618d7 = h_f73e90d628;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_4ca08718d7 = h_d292020d06;
-        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_4ca08418d7 = h_06cf6afc9a;
+        let h_f813a2e968 = h_d3b07c2212 * h_f95a41e4f7;
+        let h_84ddae4aeb = T::c(-2.0) * h_f813a2e968;
+        let k_4ca08518d7 = h_84ddae4aeb;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_4ca08618d7 = h_e9efda2a65;
+        let h_27a501f5be = h_1266cc0bdc * h_c2258727ec;
+        let k_4ca08718d7 = h_27a501f5be;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
         let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
         let h_c6d5e39d13 = h_370956bb49 * ramp_length;
-        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
-        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
-        let h_847011b28a = h_6c27ff8a75 + h_ced7b55893;
-        let h_2e31ea0b4b = h_847011b28a * h_c1578ba6c4;
-        let h_9e9cdcf53b = T::c(0.016666666666666666) * h_2e31ea0b4b;
-        let k_4d46bb49b8 = h_9e9cdcf53b;
-        let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
-        let k_4d5e9f9afa = h_794afb0764;
+        let h_cc74ffcf56 = T::c(6.0) * h_b23707a477;
+        let h_c5840124ba = h_c6d5e39d13 + h_cc74ffcf56;
+        let h_44ad631704 = h_c5840124ba * ramp_length;
+        let h_1f59502444 = h_44ad631704 + h_ced7b55893;
+        let h_c98b2917d9 = h_1f59502444 * h_c1578ba6c4;
+        let h_c7d16d4eb1 = T::c(0.016666666666666666) * h_c98b2917d9;
+        let k_4d46bb49b8 = h_c7d16d4eb1;
+        let h_4676314f2d = T::c(2.0) * h_f813a2e968;
+        let k_4d5e9f9afa = h_4676314f2d;
         let k_4df8850817 = h_4d007922bb;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_4e2c087ea4 = h_ccbed13ec8;
-        let h_0eefd52f94 = T::c(4.0) * h_a150d63f25;
-        let k_4eb3e22fe7 = h_0eefd52f94;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
+        let k_4eb3e22fe7 = h_d542f11f31;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_3eb9a9e52d = T::c(-4.0) * h_1ff7ca02e4;
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
-        let k_4eb3e52fe7 = h_aff326395d;
+        let k_4eb3e52fe7 = h_84ddae4aeb;
         let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
         let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
         let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
         let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
         let k_4f252f3cfb = h_f45dbfd9e7;
-        let h_e085cbcc28 = T::c(-0.002380952380952381) * h_4172f5b4c5;
-        let k_4f762597a4 = h_e085cbcc28;
+        let h_7d9a5541ac = T::c(-0.002380952380952381) * h_6a89b98620;
+        let k_4f762597a4 = h_7d9a5541ac;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
         let k_4f9105feed = h_efe7cf7d7a;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
@@ -3001,19 +3441,19 @@ impl<T: Real> Prepared<T> {
         let k_4fab22b1ad = h_ac66abc986;
         let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
         let k_50a048898c = h_1188fc8dea;
-        let k_516b8d4273 = h_47da5613d7;
-        let h_28bdd967aa = gravity * h_64a3138809;
+        let k_516b8d4273 = h_949290ee0c;
         let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
         let h_7c86d885a9 = gravity * h_fa35c63abd;
-        let h_a5a0e20ea3 = h_28bdd967aa + h_7c86d885a9;
-        let k_5183c758dd = h_a5a0e20ea3;
-        let h_013dfdf834 = carriage_mass + h_15baeaf1c7;
-        let h_45f6bfaaf1 = chassis_mass + turret_mass;
-        let h_be18029292 = h_013dfdf834 + h_45f6bfaaf1;
-        let h_d676c6d5df = h_be18029292 + riding_mass;
-        let h_0bd4fb6e90 = gravity * h_d676c6d5df;
-        let h_511883a9a5 = h_0bd4fb6e90 + h_2d68f0464a;
-        let k_5183c858dd = h_511883a9a5;
+        let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
+        let h_6ea3907c05 = h_7c86d885a9 + h_ad90fb6c23;
+        let k_5183c758dd = h_6ea3907c05;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_36cb7b4bd0 = h_15baeaf1c7 + turret_mass;
+        let h_740f732f7b = h_1f3b511ea5 + h_36cb7b4bd0;
+        let h_68952c6b24 = h_740f732f7b + riding_mass;
+        let h_574a40f039 = gravity * h_68952c6b24;
+        let h_d5bf84c50f = h_2d68f0464a + h_574a40f039;
+        let k_5183c858dd = h_d5bf84c50f;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
         let k_51d602a284 = h_3a1cf01648;
@@ -3037,16 +3477,17 @@ impl<T: Real> Prepared<T> {
         let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
-        let k_56da3c9c18 = h_075c81b6e7;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
+        let k_56da3c9c18 = h_e6c632f920;
         let h_5e89992dd3 = T::c(2.0) * h_1ff7ca02e4;
         let k_56f351b1b1 = h_5e89992dd3;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
         let k_57bea0ee12 = h_f699da74f9;
-        let h_93ba579e5f = T::c(-0.016666666666666666) * h_2e31ea0b4b;
-        let k_580851470b = h_93ba579e5f;
+        let h_243c122104 = T::c(-0.016666666666666666) * h_c98b2917d9;
+        let k_580851470b = h_243c122104;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
         let k_58a17207a1 = h_ccbed13ec8;
@@ -3055,9 +3496,10 @@ impl<T: Real> Prepared<T> {
         let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
         let k_59487ce716 = h_d1570b8c9d;
         let k_5a4caae0f8 = h_4d007922bb;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let k_5b05ba6a2c = h_bb75f7d7a1;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
         let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c50629770 = h_5e89992dd3;
@@ -3068,18 +3510,78 @@ impl<T: Real> Prepared<T> {
         let k_5c9cd28ec3 = h_4558e3704c;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_3b3ceb8181;
-        let k_5d421bd49e = h_0557ad8d1b;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_8db88c7075;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_32fbe4a055 = T::c(540.0) * h_651ec603d0;
+        let h_1d44ff9adc = T::c(-8646.0) * h_9dcd04426b;
+        let h_88ffa27584 = T::c(5651.0) * h_1fee1cc90a;
+        let h_b6a4d20371 = h_1d44ff9adc + h_88ffa27584;
+        let h_0eceb637f8 = h_b6a4d20371 * ramp_length;
+        let h_2e2a49d0f1 = h_0eceb637f8 + h_43ddcd6adb;
+        let h_3020ee9d18 = h_2e2a49d0f1 * ramp_length;
+        let h_63bf32e0b2 = T::c(1080.0) * h_29f88c6087;
+        let h_4709696275 = h_3020ee9d18 + h_63bf32e0b2;
+        let h_8a53e82cb4 = h_4709696275 * ramp_length;
+        let h_4b8e151233 = h_32fbe4a055 + h_8a53e82cb4;
+        let h_8b1b7c87af = h_4b8e151233 * ramp_length;
+        let h_47449a38e5 = h_28734fd302 + h_8b1b7c87af;
+        let h_fb0a37e71d = h_47449a38e5 * ramp_length;
+        let h_b6e2b96e0b = h_aff05b5da6 + h_fb0a37e71d;
+        let h_4961ffb47d = T::c(-0.000008533333333333334) * h_b6e2b96e0b;
+        let k_5e1299d25f = h_4961ffb47d;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5e6fb11a00 = h_3a1976795e;
-        let k_5edd6c1434 = h_93ba579e5f;
-        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5e6fb11a00 = h_4780a12e0f;
+        let k_5edd6c1434 = h_243c122104;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_5f955aeb1f = h_426a39f04c;
+        let k_5f955aeb1f = h_63cf1e18a9;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
         let h_24b1f7082b = -(h_812ea82cd7);
@@ -3088,80 +3590,117 @@ impl<T: Real> Prepared<T> {
         let k_6028825eb1 = h_1dbcc7aeef;
         let k_60b17fa53c = h_6b3795c438;
         let k_60e5ca7a14 = h_9ea006049c;
-        let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
-        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
-        let k_61a63ffe87 = h_c53a5efe87;
+        let h_94cb18ae7a = h_02137416f1 + h_bbf23e6754;
+        let h_da3be7a381 = h_94cb18ae7a * h_fd98ba20ee;
+        let k_61a63ffe87 = h_da3be7a381;
         let k_61d38f1426 = h_0f15556330;
         let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
         let k_62028b53d4 = h_7d67c645b3;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_7b08476896 = h_445ac66ced * h_c22c1f3f3a;
+        let k_6232c899f4 = h_7b08476896;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_624e54aa62 = h_293a3d6400;
         let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
-        let k_633233f381 = h_8c3f49b60b;
-        let k_633235f381 = h_0eefd52f94;
+        let k_633233f381 = h_06cf6afc9a;
+        let k_633235f381 = h_d542f11f31;
         let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
         let k_633236f381 = h_1c7fca54f3;
         let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
         let k_633238f381 = h_f970ca2fbf;
-        let k_6343686146 = h_fa8c1fda8b;
+        let k_6343686146 = h_cb7a7a9683;
         let k_6359dcd9f7 = h_efe7cf7d7a;
-        let k_63a6059774 = h_8448303fbf;
-        let k_63fd01cd5e = h_6204c7d607;
+        let k_63a6059774 = h_7f0df53eb4;
+        let k_63fd01cd5e = h_4af4082bec;
         let k_6431512996 = h_10d479e91b;
-        let h_4acff7c92e = h_7e8987e6a7 * h_997635cca4;
-        let k_6472e3e397 = h_4acff7c92e;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
+        let h_025261feba = h_756fab1754 * h_7e8987e6a7;
+        let k_6472e3e397 = h_025261feba;
         let k_64bf1f8d5f = h_2e8bc669e9;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
-        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
-        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
-        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
-        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
-        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
-        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
-        let k_64ded20da2 = h_724cb7a6c2;
-        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
-        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
-        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
-        let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_3b3ceb8181;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
         let k_65de8cc44d = h_4280665215;
         let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
         let k_6640df3c58 = h_bd1f7c3c32;
+        let k_66c6a568d1 = h_71599180be;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6f5e398b5e = T::c(-186.0) * h_9dcd04426b;
+        let h_8ea54248a5 = T::c(129.0) * h_1fee1cc90a;
+        let h_48a219e31e = h_6f5e398b5e + h_8ea54248a5;
+        let h_026953eacb = h_48a219e31e * ramp_length;
+        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
+        let h_fbe1471f11 = h_026953eacb + h_4939d33d30;
+        let h_cf9ed301d8 = h_fbe1471f11 * ramp_length;
+        let h_c184f8f29e = h_bcb0fccfc6 + h_cf9ed301d8;
+        let h_2d0e204409 = h_c184f8f29e * ramp_length;
+        let h_6bd60910df = h_1fd168898f + h_2d0e204409;
+        let h_3870b8bc71 = h_6bd60910df * ramp_length;
+        let h_16525804a5 = h_0ed0c7de11 + h_3870b8bc71;
+        let h_6b37394237 = h_16525804a5 * ramp_length;
+        let h_4e65f30d4b = h_5c40cb00c0 + h_6b37394237;
+        let h_2fb80d172d = T::c(-0.0005208333333333333) * h_4e65f30d4b;
+        let k_66df19ec04 = h_2fb80d172d;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_3b3ceb8181;
-        let h_26f684d55f = T::c(2.0) * h_1fe61274c2;
-        let h_d566645aa3 = h_26f684d55f + h_2b062210a1;
-        let h_c7813e42af = T::c(2.0) * h_c2258727ec * h_d566645aa3;
-        let k_6736d79731 = h_c7813e42af;
-        let h_c5fef3dd1e = T::c(-2.0) * h_d16e7331ff;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_af1c4188ce = T::c(-4.0) * h_1fe61274c2;
-        let h_a0792b793a = h_0d2f5495d5 + h_af1c4188ce;
-        let h_58f9ca16ed = h_a0792b793a * h_c5fef3dd1e;
-        let k_6736d99731 = h_58f9ca16ed;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_1abc0dde9e;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
-        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let k_691422cc40 = h_3982b8df8e;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
         let h_27108d7381 = h_37767c58ea * ramp_length;
         let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
         let h_80065fdb32 = h_bd560cfb59 * h_fcc8e4ecbd;
         let k_6928c878f8 = h_80065fdb32;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
         let h_ff12587311 = T::c(0.016666666666666666) * h_084b96851c * h_2410d47faf;
         let k_6928c978f8 = h_ff12587311;
         let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
@@ -3172,9 +3711,6 @@ impl<T: Real> Prepared<T> {
         let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
         let h_4e8b3b5607 = h_084b96851c * h_5dd2bb53b6 * h_fd98ba20ee;
         let k_6928ce78f8 = h_4e8b3b5607;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
@@ -3187,88 +3723,61 @@ impl<T: Real> Prepared<T> {
         let k_69ac69f511 = h_13ae530c57;
         let k_6a5c34ec19 = h_c66ccfd1ff;
         let k_6ad6239f71 = h_b6fd064d9b;
-        let h_b58b88c0eb = -(h_c57cd3ecdd);
-        let h_a6ae022208 = h_812ea82cd7 + h_b58b88c0eb;
-        let k_6ad68f5eb8 = h_a6ae022208;
-        let h_79f724e5af = T::c(0.5) * h_aba9b8dc41;
+        let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
+        let h_2baffa2e06 = h_812ea82cd7 + h_8e27811ffa;
+        let k_6ad68f5eb8 = h_2baffa2e06;
         let h_578a4aca97 = h_78aa5ab5a7 * h_a272403f70;
         let h_144eae0dfb = h_9dcd04426b * h_f32cd54148;
         let h_119153e2dd = h_144eae0dfb + h_64aa0f8809;
         let h_ce10146329 = h_119153e2dd * ramp_length;
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
-        let h_13bd65433e = h_79f724e5af * h_ffd7b96ca9;
-        let k_6b3b72027e = h_13bd65433e;
-        let h_402d0bfb36 = h_8a85665b5f * h_adddec3aa6;
-        let h_5590c877f8 = h_402d0bfb36 + h_53e57556ea;
-        let h_39486facaa = h_5590c877f8 * ramp_support;
-        let h_f2dab23866 = h_39486facaa + h_66b0c09645;
-        let h_7d0e90bb09 = h_f2dab23866 * ramp_area_moment;
-        let k_6ba29d0cb2 = h_7d0e90bb09;
+        let h_bc1c66985e = T::c(0.5) * h_aba9b8dc41 * h_ffd7b96ca9;
+        let k_6b3b72027e = h_bc1c66985e;
+        let h_8aa2738361 = h_6916c0587d * h_ca7438a34b;
+        let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
+        let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
+        let h_52dd9c7d12 = h_5c2b39a7c7 + h_a1ca3f120b;
+        let k_6ba29d0cb2 = h_52dd9c7d12;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6d608cfb59 = h_951a5d69bd;
         let k_6dd3d8ea30 = h_4280665215;
         let k_6e6828019d = h_43bde59b47;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_bb97267451 = T::c(-0.016666666666666666) * h_49732751c4;
-        let k_6ee3ae054d = h_bb97267451;
-        let k_6fd08d6409 = h_1abc0dde9e;
-        let k_6fd08e6409 = h_7784905b48;
-        let k_6fd08f6409 = h_6f434fb280;
+        let h_72216abf5d = T::c(-0.016666666666666666) * h_1264dcf64a;
+        let k_6ee3ae054d = h_72216abf5d;
+        let k_6fd08d6409 = h_3982b8df8e;
+        let k_6fd08e6409 = h_e46d6bed32;
+        let k_6fd08f6409 = h_f833510549;
         let k_6fe0e2cbc9 = h_4280665215;
         let k_70e65bedaa = h_63538d2d05;
         let k_70e65eedaa = h_9ffe4d7c86;
-        let h_e2fb1300d7 = T::c(4.0) * h_2b062210a1;
-        let h_782f9c2dee = h_98a223c3bb + h_e2fb1300d7;
-        let h_d796b342f6 = h_782f9c2dee * h_dcda773cf9;
-        let k_71d458f691 = h_d796b342f6;
-        let k_71d459f691 = h_265848e8ff;
-        let h_37756d471d = T::c(18.0) * h_edcf68b115;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
-        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
-        let h_0850b74326 = h_37756d471d + h_e91fd19176;
-        let h_52587ff3c9 = h_0850b74326 * h_1f9a5055c7;
-        let k_71d45bf691 = h_52587ff3c9;
-        let k_71d45ef691 = h_3b3ceb8181;
-        let k_7209ef9df8 = h_9e9cdcf53b;
+        let k_7209ef9df8 = h_c7d16d4eb1;
         let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72b5cbfdd1 = h_1aca25bf5c;
-        let k_7378362581 = h_9ed02cceec;
+        let k_7378362581 = h_79b4112851;
         let k_73b7f92bd5 = h_2e8bc669e9;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
         let k_745805888e = h_66bb09a098;
-        let k_75d2ac732b = h_3a1976795e;
+        let k_75d2ac732b = h_4780a12e0f;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_75dc4cd170 = h_9e77c3aef0;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
-        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
-        let k_766bd36bab = h_b5f388f065;
-        let h_8e1d066c18 = T::c(4.0) * h_919cbba54a * h_d58cf51b29;
-        let k_766bd56bab = h_8e1d066c18;
+        let h_ae22f774f9 = h_04b0929b30 * h_2d571e0cfe;
+        let k_766bd36bab = h_ae22f774f9;
+        let h_8e0c542976 = h_b34b77f871 * h_d15b438ea2;
+        let k_766bd56bab = h_8e0c542976;
         let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
         let k_766bd66bab = h_25e31b90dd;
         let h_053473596b = T::c(-2.4) * h_8d23fc7ce8;
         let k_766bd86bab = h_053473596b;
         let k_768357977f = h_ac66abc986;
-        let k_779b6e5cf6 = h_3b3ceb8181;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
-        let h_76d34b8230 = T::c(-25.0) * h_1fe61274c2;
-        let h_594e558bb1 = h_6f032397ea + h_76d34b8230;
-        let h_ae0aa77cfd = h_594e558bb1 * ramp_length;
-        let h_c2a13eff0b = T::c(12.0) * h_edcf68b115;
-        let h_846b5e5910 = h_ae0aa77cfd + h_c2a13eff0b;
-        let h_cf7774baeb = h_1f20c48a79 * h_846b5e5910;
-        let k_779b735cf6 = h_cf7774baeb;
-        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
-        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
-        let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_265848e8ff;
         let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
         let k_77da37cabe = h_672e5dda99;
         let k_7866e00eda = h_9e77c3aef0;
@@ -3277,67 +3786,168 @@ impl<T: Real> Prepared<T> {
         let h_5738f990b6 = T::c(0.004761904761904762) * h_544aa7e4c7;
         let k_786c51beee = h_5738f990b6;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_bb97267451;
-        let h_02ce06de92 = T::c(6.0) * h_980aed90a6;
-        let k_799debf4b0 = h_02ce06de92;
+        let k_7942dfe173 = h_72216abf5d;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_7a69981450 = h_93ba579e5f;
+        let k_7a69981450 = h_243c122104;
         let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
         let k_7a96f4e10b = h_7916895c69;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_61fcf42bd7 = T::c(4.0) * h_3133b7405f * h_a5f96fc9c3;
-        let k_7abc2f1c3b = h_61fcf42bd7;
+        let h_80840a7440 = T::c(4.0) * h_a40607245e;
+        let k_7abc2f1c3b = h_80840a7440;
         let k_7abc311c3b = h_25e31b90dd;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_7abc341c3b = h_20e3966df1;
+        let h_053560a608 = T::c(-2.0) * h_6921915ffa;
+        let k_7abc341c3b = h_053560a608;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_7b22dced88 = h_30aedd7e67;
         let h_3a06a777b5 = h_757b781cd7 * h_fed14a3e65;
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
-        let k_7b9faf94cc = h_3a1976795e;
+        let k_7b9faf94cc = h_4780a12e0f;
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce608ee = h_f666656f3d;
         let k_7bfce908ee = h_15ed1c4874;
-        let k_7ceb284ab0 = h_685e7f182f;
-        let k_7d3446143a = h_5c6b809fbf;
-        let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
-        let h_e5d8a4cfcc = T::c(6.0) * h_919cbba54a * h_da9c1f76bb;
-        let k_7d36761c3b = h_e5d8a4cfcc;
-        let k_7d36791c3b = h_4604118f2b;
-        let h_57d3494f77 = h_554b6b84cf * h_81863e3c45;
-        let k_7ea0fabdfd = h_57d3494f77;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
+        let k_7cdf59fe56 = h_87d2343fff;
+        let k_7cdf5afe56 = h_09d502a853;
+        let h_8d66c81180 = h_17e1e99b4e * h_3211f27028;
+        let k_7cdf5ffe56 = h_8d66c81180;
+        let h_cc519a9a86 = h_3d4163b9a1 * h_41dd8d5c20;
+        let k_7cdf60fe56 = h_cc519a9a86;
+        let k_7ceb284ab0 = h_1c6c4e9c92;
+        let k_7d3446143a = h_eb9cb82dbb;
+        let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
+        let k_7ea0fabdfd = h_d4c22c60fa;
+        let h_3effb4c59c = T::c(-192.0) * h_9dcd04426b;
+        let h_85bef5783e = T::c(320.0) * h_1fee1cc90a;
+        let h_09b47000c6 = h_3effb4c59c + h_85bef5783e;
+        let h_d4b0483098 = h_09b47000c6 * h_489487a9e7;
+        let h_92aff347de = h_5c40cb00c0 + h_d4b0483098;
+        let h_6f59053b63 = T::c(-0.0005208333333333333) * h_92aff347de;
+        let k_7f0583be43 = h_6f59053b63;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_db0707016f = h_331504eb6c + h_6d260ed59c;
+        let h_f5415abf09 = T::c(0.025) * h_db0707016f;
+        let k_7f0587be43 = h_f5415abf09;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
         let h_99582c5417 = h_55e9c689fb * h_edf15729da;
         let k_7f56793d0d = h_99582c5417;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let h_ba7738188d = h_9f381fb480 * h_c0a22ca4b2;
-        let k_7f74213e67 = h_ba7738188d;
-        let k_7f74223e67 = h_794afb0764;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
+        let k_7f74223e67 = h_4676314f2d;
         let k_7f74233e67 = h_557d1a4f1d;
         let k_7fbd6549d3 = h_4aa70c64fd;
         let k_80af7adf26 = h_43495390f8;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_16c2b884f6 = h_331504eb6c + h_f47ab0cf7a;
+        let h_3b73b3b41f = T::c(0.05) * h_16c2b884f6;
+        let k_80e3d4947b = h_3b73b3b41f;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
+        let h_636c3397a0 = T::c(4096.0) * h_5c40cb00c0;
+        let h_aac8af3e52 = T::c(-75000.0) * h_9dcd04426b;
+        let h_e6e6a80de1 = h_0ddc6fd299 + h_aac8af3e52;
+        let h_cb1458a19e = h_489487a9e7 * h_e6e6a80de1;
+        let h_b877ec6888 = h_636c3397a0 + h_cb1458a19e;
+        let h_5818501d74 = T::c(-0.0000021333333333333334) * h_b877ec6888;
+        let k_80e3d8947b = h_5818501d74;
         let h_6034d232db = h_559b76efcd * h_8e029e45ee;
         let k_81b128f6dc = h_6034d232db;
-        let k_81ffff7ddf = h_a6ae022208;
-        let h_ec0d18d32b = T::c(-4.0) * h_c2258727ec * h_f8cff2ec95;
-        let k_83347cd0ab = h_ec0d18d32b;
-        let k_833481d0ab = h_b5f388f065;
-        let h_bad878cd78 = T::c(-2.0) * h_e41d0932d8;
-        let k_833482d0ab = h_bad878cd78;
-        let k_833483d0ab = h_20e3966df1;
+        let k_81ffff7ddf = h_2baffa2e06;
+        let h_7cd5c32121 = T::c(-4.0) * h_10abb4c9a9 * h_ca7438a34b;
+        let k_83347cd0ab = h_7cd5c32121;
+        let k_833481d0ab = h_ae22f774f9;
+        let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
+        let k_833482d0ab = h_d706ea1351;
+        let k_833483d0ab = h_053560a608;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
-        let h_a9c3dae3c1 = gravity * h_56b66b8d62;
-        let k_837080fca4 = h_a9c3dae3c1;
+        let h_44101bc23a = h_21b536a3ca * turret_x;
+        let k_837080fca4 = h_44101bc23a;
         let k_83aebaf72f = h_43bde59b47;
-        let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
-        let k_83e8d07b3a = h_3f96888503;
+        let h_8d0654a818 = T::c(0.16666666666666666) * h_25c7577e74;
+        let k_83e8d07b3a = h_8d0654a818;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
@@ -3345,7 +3955,6 @@ impl<T: Real> Prepared<T> {
         let h_32333ec3bb = h_400b00ee95 + h_5804fcc1a5;
         let h_cc766688fb = h_32333ec3bb * h_35f8ad207f;
         let k_8511a718c4 = h_cc766688fb;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_b1ce24d126 = h_a272403f70 * riding_mass;
         let h_fc5312e2e5 = h_7e3b695fcd + h_b1ce24d126;
         let h_f3d51e4c64 = h_35f8ad207f * h_fc5312e2e5;
@@ -3354,24 +3963,23 @@ impl<T: Real> Prepared<T> {
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
         let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
         let k_85297f6c7a = h_a5e9bc5790;
-        let k_853aa87b41 = h_e085cbcc28;
-        let k_85a77af39c = h_5251ce86ba;
-        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
-        let k_86150b2d27 = h_0dd1abc304;
-        let h_033c978dd2 = h_a46c279bd9 * ramp_area_moment;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let k_853aa87b41 = h_7d9a5541ac;
+        let k_85a77af39c = h_fae068fc83;
+        let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
+        let k_86150b2d27 = h_7c55ee7d70;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
         let h_9fd0b682e0 = ramp_area_moment * ramp_length;
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
         let h_58456251a7 = h_88e5f6f016 * ramp_length;
-        let h_ceffab7511 = h_033c978dd2 + h_58456251a7;
-        let h_8c346b1e8e = h_869ba62d08 * h_919cbba54a * h_ceffab7511;
-        let k_86e8b019f4 = h_8c346b1e8e;
+        let h_88b2ad5bc7 = T::c(6.0) * h_77c8e3be9f * ramp_area_moment;
+        let h_6c6f5d6c31 = h_58456251a7 + h_88b2ad5bc7;
+        let h_122f55db01 = h_6c6f5d6c31 * h_869ba62d08 * h_919cbba54a;
+        let k_86e8b019f4 = h_122f55db01;
         let h_bd0a1eb6f6 = -(h_9fd0b682e0);
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
+        let h_4fe5860c78 = h_6e2b3754d3 * h_869ba62d08 * h_d16e7331ff;
+        let k_86e8b119f4 = h_4fe5860c78;
         let k_86e8b219f4 = h_b39c5d9494;
         let k_86e8b319f4 = h_610e7fad7c;
         let k_875d622203 = h_dc2241cbd7;
@@ -3390,16 +3998,15 @@ impl<T: Real> Prepared<T> {
         let k_8954e53031 = h_0d574c00b7;
         let k_897853979c = h_96cec234ac;
         let k_897854979c = h_59ba80fc92;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba8dd26c = h_c22c1f3f3a;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_8a0ec0f2de = h_e2d798002a;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
-        let h_515a6bd81d = h_446a32e2b9 * h_a7fa4d5855;
-        let k_8a3ed46f2b = h_515a6bd81d;
-        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_65d3197a56 = h_1f16b2fed8 * h_460b73033d;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -3415,21 +4022,13 @@ impl<T: Real> Prepared<T> {
         let h_1f00febf80 = h_0e1d485ad2 * ramp_support;
         let h_3c1325540e = h_0469810c10 + h_1f00febf80;
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
-        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_38050b8ea1 = h_0735d39b9b * h_f5b612bf1d * ramp_damping;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_4d90eb426b = h_5c4f044d50 * h_999890b5ab;
-        let h_536fe34bbd = h_38050b8ea1 + h_4d90eb426b;
-        let h_88b11910d8 = T::c(-12.0) * h_536fe34bbd * ramp_support;
-        let h_c6e375bc86 = T::c(24.0) * h_42362561ea * h_999890b5ab;
-        let h_472c61c9ea = h_88b11910d8 + h_c6e375bc86;
-        let h_c2be45eab9 = h_472c61c9ea * ramp_support;
-        let h_6ca9504672 = h_65d3197a56 + h_c2be45eab9;
-        let h_45485bb54d = h_6ca9504672 * ramp_area_moment;
-        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
+        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -3445,55 +4044,156 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
-        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_d973d8bc83 = T::c(36.0) * h_3708d58b00 * h_999890b5ab;
-        let h_e5fb046cf6 = h_4d803ff2a6 + h_d973d8bc83;
-        let h_dae7eec9c0 = h_e5fb046cf6 * ramp_area_moment;
-        let h_651ee50974 = h_b8d388ec50 + h_dae7eec9c0;
-        let h_b6f08c985c = h_651ee50974 * ramp_length;
-        let h_1bac340ef9 = h_45485bb54d + h_b6f08c985c;
-        let k_8b0c54fb19 = h_1bac340ef9;
-        let h_56bd678d62 = turret_mass * turret_z;
-        let h_f7ac1ce745 = cm_height * turret_mass;
-        let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
-        let h_86c0c2746a = gravity * h_c20fe208e3;
-        let k_8b29212920 = h_86c0c2746a;
-        let k_8c156f7270 = h_3b3ceb8181;
-        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
-        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
-        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
-        let k_8c15717270 = h_7f27648036;
-        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
-        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
-        let k_8c15727270 = h_3023c4d385;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_59f215aa94 = h_26f684d55f + h_299ea57b2d;
-        let h_9f104d063a = h_59f215aa94 * ramp_length;
-        let h_4655866724 = h_9f104d063a + h_c2a13eff0b;
-        let h_0022a23d8c = h_1f20c48a79 * h_4655866724;
-        let k_8c15747270 = h_0022a23d8c;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_1a11bdfa50 = h_0b1a11b2a6 + h_9e0c705001 + h_db4686ae44;
+        let h_634c94d9a8 = h_1a11bdfa50 * ramp_length;
+        let h_91958382eb = T::c(24.0) * h_42362561ea * h_f8cff2ec95;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_8df14ddce2 = h_5c4f044d50 * h_f8cff2ec95;
+        let h_805f31da87 = h_8df14ddce2 + h_c4d4f1ae84;
+        let h_e73558e972 = T::c(-12.0) * h_805f31da87 * ramp_support;
+        let h_a061e94604 = h_91958382eb + h_e73558e972;
+        let h_97542beaf8 = h_a061e94604 * ramp_support;
+        let h_cb441a3c1e = T::c(4.0) * h_a48a8aa7c3;
+        let h_7f96ef83a9 = h_634c94d9a8 + h_97542beaf8 + h_cb441a3c1e;
+        let k_8b0c54fb19 = h_7f96ef83a9;
+        let h_d483bddb69 = cm_height + turret_z;
+        let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
+        let k_8b29212920 = h_77d7539ee5;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_3202fea576 = T::c(531441.0) * h_5c40cb00c0;
+        let h_c81b1461e9 = T::c(-5400000.0) * h_9dcd04426b;
+        let h_8d97aa90d8 = h_c81b1461e9 + h_f7dff20607;
+        let h_c00515edf6 = h_489487a9e7 * h_8d97aa90d8;
+        let h_0cc07909a3 = h_3202fea576 + h_c00515edf6;
+        let h_616a403f1a = T::c(-0.000000033333333333333334) * h_0cc07909a3;
+        let k_8b84c4cba2 = h_616a403f1a;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
+        let k_8cd9d1b12b = h_8d66c81180;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d3b12b = h_87d2343fff;
+        let k_8cd9d8b12b = h_cc519a9a86;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_e07c9b1347 = T::c(108.0) * h_815b3cd6b2;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_2cf8a91ec8 = T::c(-2062.0) * h_9dcd04426b;
+        let h_c155613381 = T::c(1507.0) * h_1fee1cc90a;
+        let h_59ec4297f6 = h_2cf8a91ec8 + h_c155613381;
+        let h_b1c475637e = h_59ec4297f6 * ramp_length;
+        let h_b5e32e751c = h_2868ea5a1f + h_b1c475637e;
+        let h_6758cb0e40 = h_b5e32e751c * ramp_length;
+        let h_a4e6001ee6 = h_03a2eafcc8 + h_6758cb0e40;
+        let h_3e85eb14f2 = h_a4e6001ee6 * ramp_length;
+        let h_78e3007701 = T::c(180.0) * h_651ec603d0;
+        let h_cc2e29757b = h_3e85eb14f2 + h_78e3007701;
+        let h_fe48ad756e = h_cc2e29757b * ramp_length;
+        let h_84d87c0eb1 = h_e07c9b1347 + h_fe48ad756e;
+        let h_90518eebe9 = h_84d87c0eb1 * ramp_length;
+        let h_46183dff1f = h_11b3b8fe61 + h_90518eebe9;
+        let h_2c081a9073 = T::c(-0.0000576) * h_46183dff1f;
+        let k_8ceaa62d24 = h_2c081a9073;
         let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
         let k_8d0189a4fc = h_25dcec164d;
-        let k_8d0f61948f = h_e085cbcc28;
+        let k_8d0f61948f = h_7d9a5541ac;
         let h_e631afa9cc = T::c(0.004761904761904762) * h_1029aae41e;
         let k_8d16021c6e = h_e631afa9cc;
         let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
         let k_8d16051c6e = h_a1dc5b8c56;
         let k_8d8ce5e547 = h_3b84f8bdb3;
-        let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
-        let k_8dd5a44439 = h_92255d1201;
+        let h_53cd3d1f0b = h_85f032b2d2 * h_94cb18ae7a;
+        let k_8dd5a44439 = h_53cd3d1f0b;
         let h_b47504fce3 = h_15461ddcb2 * h_589a7f8b25;
         let k_8e05386d9f = h_b47504fce3;
         let k_8e99a867ff = h_c19c48c54a;
-        let k_8eb1f09c81 = h_3a1976795e;
+        let k_8eb1f09c81 = h_4780a12e0f;
         let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
         let k_8f00dc2736 = h_8df38cc3ca;
-        let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
-        let k_8f8d6f1dec = h_7f2dbfc87a;
+        let h_e7934a32e7 = h_69ca79d154 + h_740f732f7b;
+        let k_8f8d6f1dec = h_e7934a32e7;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
@@ -3503,44 +4203,160 @@ impl<T: Real> Prepared<T> {
         let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
         let k_91e62c3743 = h_8797178be9;
         let k_91fa786ebe = h_9e77c3aef0;
-        let k_9250be7cb2 = h_4acff7c92e;
-        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
-        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
-        let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
-        let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
-        let k_927f9bd8d6 = h_4739fca8e9;
-        let h_5ae6ce453e = h_1fe61274c2 + h_e2fb1300d7;
-        let h_833451c619 = h_5ae6ce453e * h_dcda773cf9;
-        let k_927f9cd8d6 = h_833451c619;
-        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
-        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
-        let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_3b3ceb8181;
+        let k_9250be7cb2 = h_025261feba;
         let k_93404d821e = h_91f4fcda97;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
         let k_93993fb1d1 = h_4a5d8d6c17;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
+        let h_7d8b9a1c44 = -(h_16bb0c2146);
+        let k_957a1f04ac = h_7d8b9a1c44;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_1d22d58320;
-        let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
-        let k_982b201843 = h_02a54f4010;
+        let h_eb07bf47f7 = T::c(0.002380952380952381) * h_f780703bb8;
+        let k_982b201843 = h_eb07bf47f7;
         let k_985b3ddcb1 = h_9f1044fcbf;
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let h_01b161158a = T::c(-0.2) * h_489487a9e7 * ramp_mass_per_length;
+        let k_9892c86f03 = h_01b161158a;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_a0fe6f0cbd = T::c(-0.3333333333333333) * h_dcc9016816;
+        let h_f8b34a28fd = h_a0fe6f0cbd * ramp_mass_per_length;
+        let k_9892ca6f03 = h_f8b34a28fd;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_06806ba481 = T::c(240.0) * h_651ec603d0;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_2b105c571a = T::c(7221.0) * h_1fee1cc90a;
+        let h_72579aafbe = T::c(-12606.0) * h_9dcd04426b;
+        let h_e391ba644e = h_2b105c571a + h_72579aafbe;
+        let h_b59eae34f7 = h_e391ba644e * ramp_length;
+        let h_e34b250475 = h_42c8099a43 + h_b59eae34f7;
+        let h_3aeec057dd = h_e34b250475 * ramp_length;
+        let h_524c07d090 = T::c(1280.0) * h_29f88c6087;
+        let h_e4d67faae2 = h_3aeec057dd + h_524c07d090;
+        let h_b93a0b8b50 = h_e4d67faae2 * ramp_length;
+        let h_4f23aabb47 = h_06806ba481 + h_b93a0b8b50;
+        let h_97f6fc4d14 = h_4f23aabb47 * ramp_length;
+        let h_17e3a160be = h_0a4996504b + h_97f6fc4d14;
+        let h_706552f3f5 = h_17e3a160be * ramp_length;
+        let h_d70c8db257 = h_5c40cb00c0 + h_706552f3f5;
+        let h_40ca68d71f = T::c(-0.0000021333333333333334) * h_d70c8db257;
+        let k_995864fa53 = h_40ca68d71f;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_9965549067 = h_efe7cf7d7a;
-        let k_9997e824c7 = h_ae24faad01;
+        let k_9997e824c7 = h_dcb034baf7;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let k_9b18892804 = h_16bf5b07a1;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
-        let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
-        let k_9c58f905ed = h_8cca8766ab;
+        let h_de19d83134 = T::c(0.08333333333333333) * h_3aae09fef6;
+        let k_9c58f905ed = h_de19d83134;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
+        let h_9169cd4178 = T::c(-56250.0) * h_9dcd04426b;
+        let h_0c258c7d42 = h_0ddc6fd299 + h_9169cd4178;
+        let h_f0d2e3fe2e = h_0c258c7d42 * h_489487a9e7;
+        let h_368b44592e = h_b2456819ee + h_f0d2e3fe2e;
+        let h_fbd4a879b0 = T::c(-0.0000021333333333333334) * h_368b44592e;
+        let k_9cb14c0c50 = h_fbd4a879b0;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_6b3795c438;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
@@ -3580,89 +4396,40 @@ impl<T: Real> Prepared<T> {
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
         let k_a12ca8be27 = h_2e8bc669e9;
-        let k_a212def8bd = h_794afb0764;
+        let k_a212def8bd = h_4676314f2d;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e1f8bd = h_ba7738188d;
+        let k_a212e1f8bd = h_de7834afa7;
         let k_a3615b1cec = h_88368562fd;
-        let h_713e88463b = T::c(24.0) * h_edcf68b115;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_c332391378 = h_713e88463b + h_fcf864baa7;
-        let h_fd399b0d6d = h_7ed252d057 * h_c332391378;
-        let k_a3e79d6b13 = h_fd399b0d6d;
-        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
-        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
-        let k_a3e79e6b13 = h_0855019857;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_3b3ceb8181;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a5bd8dfee0 = h_4558e3704c;
-        let k_a5d7030855 = h_93ba579e5f;
-        let k_a5e4dc1f3b = h_4acff7c92e;
+        let k_a5d7030855 = h_243c122104;
+        let k_a5e4dc1f3b = h_025261feba;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
+        let k_a7027d6c2b = h_71599180be;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let h_a80d20297b = h_554b6b84cf * h_55e9c689fb;
-        let k_a7717a401e = h_a80d20297b;
+        let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
+        let k_a7717a401e = h_6972e35221;
         let k_a7a124a1b3 = h_9ffe4d7c86;
         let k_a7a125a1b3 = h_63538d2d05;
         let k_a8ccbd680d = h_2f100d3c52;
-        let k_a9b3481820 = h_e085cbcc28;
-        let k_a9f52d44fc = h_515a6bd81d;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_3b3ceb8181;
-        let k_aaa446a6c6 = h_5c6b809fbf;
+        let k_a9b3481820 = h_7d9a5541ac;
+        let k_aaa446a6c6 = h_eb9cb82dbb;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
-        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_0ad2877369;
-        let h_ffcbf4f995 = h_26f684d55f + h_d7aab8d1ae;
-        let h_4422208ade = T::c(-0.4) * h_c2258727ec * h_ffcbf4f995;
-        let k_ab7b9e0d1c = h_4422208ade;
-        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
-        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
-        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
-        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
-        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
-        let k_ab7ba00d1c = h_d1f883a5b3;
-        let k_ab7ba30d1c = h_3b3ceb8181;
-        let k_ac44f88863 = h_3b3ceb8181;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
-        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
-        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
-        let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
-        let h_3658b78016 = h_15e1da29ec * ramp_length;
-        let h_1b62919690 = h_3658b78016 + h_37756d471d;
-        let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
-        let k_ac44fd8863 = h_48aef5f482;
-        let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
-        let k_ad58bc26e6 = h_eb617e111d;
+        let h_36755ac47a = T::c(-0.08333333333333333) * h_3aae09fef6;
+        let k_ad58bc26e6 = h_36755ac47a;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_addcb2737e = h_3b3ceb8181;
-        let k_addcb7737e = h_0557ad8d1b;
-        let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_265848e8ff;
         let k_ae0f881cf2 = h_dfefcad078;
-        let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
-        let k_af9bba298e = h_42b7dfe121;
+        let h_4dc5c40766 = T::c(-0.16666666666666666) * h_3aae09fef6;
+        let k_af9bba298e = h_4dc5c40766;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
         let h_cd91921143 = T::c(-0.004761904761904762) * h_521c880bc6;
@@ -3671,8 +4438,65 @@ impl<T: Real> Prepared<T> {
         let k_b070ea2527 = h_2986915827;
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
-        let k_b08390147d = h_c53a5efe87;
-        let k_b0d8d412f8 = h_5251ce86ba;
+        let k_b08390147d = h_da3be7a381;
+        let k_b0d8d412f8 = h_fae068fc83;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_09e8caf5f9 = T::c(60.0) * h_29f88c6087;
+        let h_39aaedf86a = T::c(-22222.0) * h_9dcd04426b;
+        let h_d928afcbeb = T::c(18107.0) * h_1fee1cc90a;
+        let h_79d3779249 = h_39aaedf86a + h_d928afcbeb;
+        let h_aeaf719e4e = h_79d3779249 * ramp_length;
+        let h_bdd2c158f1 = h_aeaf719e4e + h_ea4ca24eeb;
+        let h_abbd3912b1 = h_bdd2c158f1 * ramp_length;
+        let h_9220fde97f = h_09e8caf5f9 + h_abbd3912b1;
+        let h_ce39336a76 = h_9220fde97f * ramp_length;
+        let h_eedde2c4da = h_32bfed5724 + h_ce39336a76;
+        let h_aec409414f = h_eedde2c4da * ramp_length;
+        let h_d241ff7220 = T::c(1458.0) * h_815b3cd6b2;
+        let h_340d96c59a = h_aec409414f + h_d241ff7220;
+        let h_54d9d688d2 = h_340d96c59a * ramp_length;
+        let h_dbb076495d = T::c(2187.0) * h_5c40cb00c0;
+        let h_432c4d0c0b = h_54d9d688d2 + h_dbb076495d;
+        let h_d7ac1e1ac5 = T::c(-0.0000081) * h_432c4d0c0b;
+        let k_b11af67593 = h_d7ac1e1ac5;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b14d27451a = h_9e77c3aef0;
         let h_5971121d5f = pivot_z * pivot_z;
         let h_0797f68aef = h_5971121d5f * riding_mass;
@@ -3689,7 +4513,13 @@ impl<T: Real> Prepared<T> {
         let k_b202f9e11f = h_8f26a4da77;
         let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
         let k_b28c0e6c9a = h_4f14d911c3;
-        let k_b296a2bc2b = h_92255d1201;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
+        let k_b296a2bc2b = h_53cd3d1f0b;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
         let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
@@ -3697,91 +4527,140 @@ impl<T: Real> Prepared<T> {
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
-        let h_280e070f6d = h_dd98c53862 * turret_mass;
         let h_f97ec30195 = turret_z * turret_z;
-        let h_653e6e7365 = h_f97ec30195 * turret_mass;
-        let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_d55097e327 = h_dd98c53862 + h_f97ec30195;
+        let h_8ebce7ecc8 = h_d55097e327 * turret_mass;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_d91100ce5a = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_831629bf48 + h_ca355debad;
-        let h_91c5ed5b66 = T::c(3.0) * h_d91100ce5a;
-        let h_38cdac9f93 = h_34c9c8f306 + h_91c5ed5b66;
-        let h_d5c07328db = T::c(0.16666666666666666) * h_38cdac9f93;
-        let k_b2a0e46813 = h_d5c07328db;
-        let k_b3bb02e25b = h_c53a5efe87;
-        let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
-        let k_b411666d12 = h_4daa6c0177;
-        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
-        let k_b411686d12 = h_4eb40aec39;
-        let k_b411696d12 = h_4604118f2b;
-        let k_b595ee8531 = h_dc5968d607;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_3b4a41325e = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_8ebce7ecc8 + h_ea8e0537be;
+        let h_8f5452c937 = T::c(3.0) * h_3b4a41325e;
+        let h_fd4779c634 = h_34c9c8f306 + h_8f5452c937;
+        let h_c5dd77580a = T::c(0.16666666666666666) * h_fd4779c634;
+        let k_b2a0e46813 = h_c5dd77580a;
+        let k_b3bb02e25b = h_da3be7a381;
+        let k_b595ee8531 = h_398adb6908;
+        let k_b6324a2e5c = h_d16e7331ff;
+        let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
+        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
+        let h_f95e9f4e12 = -(h_405d722fd4);
+        let k_b6324b2e5c = h_f95e9f4e12;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let h_2bd273b30d = h_6344bbbf37 * h_8e029e45ee;
         let k_b93f3f1bfc = h_2bd273b30d;
         let k_b94b1c3689 = h_ccbed13ec8;
         let k_b98af6a731 = h_c19c48c54a;
-        let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
-        let k_b9f6876817 = h_70e23c53da;
-        let k_ba010f12ee = h_bb97267451;
-        let k_ba53c8b857 = h_515a6bd81d;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba6ae28fd5 = h_ba7738188d;
+        let h_7f9652e222 = T::c(0.5) * h_e7934a32e7;
+        let k_b9f6876817 = h_7f9652e222;
+        let k_ba010f12ee = h_72216abf5d;
+        let k_ba6ae28fd5 = h_de7834afa7;
         let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
-        let h_05ffc21a40 = T::c(-0.3333333333333333) * h_aba9b8dc41 * h_dcc9016816
-            * ramp_mass_per_length;
-        let k_bbfd37f597 = h_05ffc21a40;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let k_bb811eaa1f = h_569431c7e7;
+        let h_03a6f75a48 = h_a0fe6f0cbd * h_b895049356;
+        let k_bbfd37f597 = h_03a6f75a48;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd38f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd39f597 = h_5237b48b72;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd39f597 = h_c4bad1b079;
         let h_a36231b26a = T::c(-0.016666666666666666) * h_084b96851c;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
         let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
         let h_f50623012c = h_a36231b26a * h_b561e7ddb4;
         let k_bbfd3af597 = h_f50623012c;
         let h_938879f3a0 = h_a36231b26a * h_d9d0f4e031;
         let k_bbfd3bf597 = h_938879f3a0;
-        let h_e998cb6d91 = T::c(0.5) * h_831629bf48;
-        let k_bc06b311ea = h_e998cb6d91;
+        let h_43428a18e2 = T::c(0.5) * h_8ebce7ecc8;
+        let k_bc06b311ea = h_43428a18e2;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
-        let k_bc29563ea3 = h_9e9cdcf53b;
+        let k_bc29563ea3 = h_c7d16d4eb1;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let h_0bcf6d804c = T::c(3711.0) * h_1fee1cc90a;
+        let h_20c748136b = T::c(-4686.0) * h_9dcd04426b;
+        let h_c3f2e6b0e8 = h_0bcf6d804c + h_20c748136b;
+        let h_c99b2d1622 = h_c3f2e6b0e8 * ramp_length;
+        let h_985d952f3d = h_4939d33d30 + h_c99b2d1622;
+        let h_9a530dc962 = h_985d952f3d * ramp_length;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_f6f4303184 = h_9a530dc962 + h_a671e0a510;
+        let h_8e3410febc = h_f6f4303184 * ramp_length;
+        let h_b8fe8c2dc4 = h_06806ba481 + h_8e3410febc;
+        let h_7748ae2253 = h_b8fe8c2dc4 * ramp_length;
+        let h_82f0024d9c = T::c(384.0) * h_815b3cd6b2;
+        let h_14c56c7e1b = h_7748ae2253 + h_82f0024d9c;
+        let h_7a40590737 = h_14c56c7e1b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_6f73c5e696 = h_7a40590737 + h_97f0ca0078;
+        let h_2511819f2d = T::c(-0.000034133333333333334) * h_6f73c5e696;
+        let k_bc400d74cb = h_2511819f2d;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_bc7961f750 = h_0fe7073868;
-        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
-        let k_bd382a8d35 = h_26a3718e33;
-        let k_bd49000970 = h_eb617e111d;
+        let h_f823347e43 = h_589a7f8b25 * h_94cb18ae7a;
+        let k_bd382a8d35 = h_f823347e43;
+        let k_bd49000970 = h_36755ac47a;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_be9c746199 = h_f490559b3d;
         let h_fbf402d52b = h_ab5215f45d * h_b3859a9f25;
         let k_bf3ecbe881 = h_fbf402d52b;
-        let k_bf4b77373c = h_3b3ceb8181;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_1eb612862b = h_37756d471d + h_ead43b1e63;
-        let h_02bced4fcf = h_1eb612862b * h_1f20c48a79;
-        let k_bf4b7c373c = h_02bced4fcf;
-        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
-        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
-        let k_bf4b7d373c = h_18480ac778;
-        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
-        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
-        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
         let k_bf96d479d8 = h_e14fd72b95;
         let k_c037323efd = h_5700fd6973;
@@ -3843,16 +4722,76 @@ impl<T: Real> Prepared<T> {
         let k_c180c247f8 = h_9ea006049c;
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
-        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
-        let k_c1f7d30697 = h_d20d513c78;
+        let h_42e0fe6529 = T::c(4.0) * h_f061fc5dc0;
+        let k_c1f7d30697 = h_42e0fe6529;
         let k_c1f7d50697 = h_1c7fca54f3;
-        let k_c1f7d80697 = h_f73e90d628;
+        let k_c1f7d80697 = h_e9efda2a65;
         let k_c21836681c = h_70261b61fc;
-        let k_c21d458fac = h_43ec93cddf;
+        let k_c21d458fac = h_0ddde71033;
         let k_c22c2250c1 = h_96ab2e22b8;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
+        let h_14ffa50d1c = T::c(1215.0) * h_651ec603d0;
+        let h_2d3741a342 = T::c(131441.0) * h_1fee1cc90a;
+        let h_bf16e30dde = T::c(-245706.0) * h_9dcd04426b;
+        let h_bef4e63903 = h_2d3741a342 + h_bf16e30dde;
+        let h_317505812d = h_bef4e63903 * ramp_length;
+        let h_5c85713487 = T::c(98415.0) * h_b04482ee9e;
+        let h_f770cd9979 = h_317505812d + h_5c85713487;
+        let h_3b7dcc61cd = h_f770cd9979 * ramp_length;
+        let h_6c1bab933b = T::c(14580.0) * h_29f88c6087;
+        let h_4800f99f60 = h_3b7dcc61cd + h_6c1bab933b;
+        let h_2a93b37eb6 = h_4800f99f60 * ramp_length;
+        let h_0b6155c4e5 = h_14ffa50d1c + h_2a93b37eb6;
+        let h_5f088b444a = h_0b6155c4e5 * ramp_length;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_93a7f5be3a = h_5f088b444a + h_71803fa00e;
+        let h_e2592cc0df = h_93a7f5be3a * ramp_length;
+        let h_72ac14603d = h_5c40cb00c0 + h_e2592cc0df;
+        let h_afb87c2109 = T::c(-0.000000033333333333333334) * h_72ac14603d;
+        let k_c26cb83397 = h_afb87c2109;
         let h_3aecee0981 = h_15461ddcb2 * h_fcb326f179;
         let k_c48eb91230 = h_3aecee0981;
         let k_c58d5c43e2 = h_293a3d6400;
@@ -3863,19 +4802,16 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_e2d798002a;
-        let h_62fc6ed85e = h_693c8b5f12 + h_ff5c4467ef;
-        let h_11a0ceda5b = T::c(-2.0) * h_62fc6ed85e * ramp_area_moment;
-        let k_c7d0be12b8 = h_11a0ceda5b;
         let k_c864c5bdd1 = h_967e269873;
         let k_c96edd14e0 = h_70261b61fc;
         let k_ca48a0bf4f = h_fed14a3e65;
         let h_69b0fa3e21 = h_8137d19400 * h_89e613965b;
         let k_ca594e6ee1 = h_69b0fa3e21;
-        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
-        let k_cabe07458a = h_e3a53559db;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_cabe07458a = h_202eddb9b7;
         let k_cb5092eb9d = h_b39c5d9494;
-        let k_cb5093eb9d = h_ae40e9357a;
-        let k_cb5094eb9d = h_8c346b1e8e;
+        let k_cb5093eb9d = h_4fe5860c78;
+        let k_cb5094eb9d = h_122f55db01;
         let k_cb5099eb9d = h_610e7fad7c;
         let k_cb77e50c3a = h_7b40b2fdf4;
         let k_cc1f52d5a1 = h_ccbed13ec8;
@@ -3883,67 +4819,53 @@ impl<T: Real> Prepared<T> {
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_cf33f712bc = h_265848e8ff;
-        let k_cf6b891729 = h_4604118f2b;
-        let k_cf6b8c1729 = h_e5d8a4cfcc;
-        let k_d00d2f0ca9 = h_bad878cd78;
-        let k_d00d340ca9 = h_8e1d066c18;
-        let h_2835935c21 = T::c(-4.0) * h_5e7c1589ea;
-        let k_d00d350ca9 = h_2835935c21;
+        let k_d00d2f0ca9 = h_d706ea1351;
+        let k_d00d340ca9 = h_8e0c542976;
+        let h_a782d6befa = T::c(-4.0) * h_8e5697a481;
+        let k_d00d350ca9 = h_a782d6befa;
         let k_d00d360ca9 = h_f1d0748251;
-        let k_d177ea5734 = h_9ed02cceec;
-        let k_d26a3ef2e6 = h_3b3ceb8181;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_c42d773c6c = T::c(-15.0) * h_2b062210a1;
-        let h_96478362b1 = h_0013ec8c5f + h_c42d773c6c;
-        let h_d2a01fcdf6 = h_96478362b1 * ramp_length;
-        let h_f8c31b24ae = h_0728bc6308 + h_d2a01fcdf6;
-        let h_3e4a7ee0a6 = h_7ed252d057 * h_f8c31b24ae;
-        let k_d26a41f2e6 = h_3e4a7ee0a6;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
-        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
-        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_124fef32b1;
-        let k_d2b46863a7 = h_47da5613d7;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
+        let k_d177ea5734 = h_79b4112851;
+        let k_d2b46863a7 = h_949290ee0c;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
         let h_950abb8f94 = h_64a3138809 * h_bd560cfb59;
         let k_d3d0e65221 = h_950abb8f94;
-        let k_d4a8e848be = h_9e9cdcf53b;
+        let k_d4a8e848be = h_c7d16d4eb1;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let k_d5fd27f1af = h_0b606b693e;
         let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
         let k_d6c3e8bdf7 = h_b9ec79ac25;
-        let k_d7f8bd430e = h_75d5cc3795;
-        let k_d7f8c459d9 = h_4604118f2b;
-        let k_d7f8c759d9 = h_4daa6c0177;
-        let k_d8b05b021c = h_92255d1201;
+        let k_d7f8bd430e = h_0cedb48a9d;
+        let k_d8b05b021c = h_53cd3d1f0b;
         let k_d92ee356d7 = h_6b3795c438;
+        let k_d930216bbf = h_405d722fd4;
+        let k_d930246bbf = h_d73df65a3f;
         let k_da683f172b = h_9ffe4d7c86;
         let k_da6840172b = h_51d0331a2c;
         let k_da6842172b = h_63538d2d05;
         let k_da6845172b = h_17b0f35230;
         let k_da93107645 = h_9e77c3aef0;
-        let k_dae6dbe894 = h_5251ce86ba;
+        let k_dae6dbe894 = h_fae068fc83;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_f423f52c83;
+        let k_db20bae850 = h_e0dc533c25;
         let k_db596c9b67 = h_cbad3114b2;
         let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
         let k_dc4a41619c = h_ea73d9dd3c;
         let k_dc4ba714eb = h_c19c48c54a;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
         let k_e0e309ee84 = h_e8fa7f0518;
-        let h_0d393e0ca4 = T::c(6.0) * h_693c8b5f12;
-        let h_862ac72201 = h_0d393e0ca4 + h_3d05a6284e;
-        let h_f7e4bbff0e = h_862ac72201 * ramp_area_moment;
-        let k_e12a4d12c6 = h_f7e4bbff0e;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_93ba579e5f;
-        let k_e296ea8867 = h_4daa6c0177;
-        let k_e296ed8867 = h_4604118f2b;
+        let k_e21cca2f87 = h_243c122104;
         let k_e2c7ca14ee = h_d1359c9968;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_e3652a825a = h_b69a26561a;
@@ -3978,162 +4900,123 @@ impl<T: Real> Prepared<T> {
         let h_d43b69d494 = h_59edad5a7b * h_b04482ee9e;
         let h_feb609498b = h_4b533ed718 + h_d43b69d494;
         let k_e4ac1d53d4 = h_feb609498b;
-        let h_5fadac041e = T::c(0.3333333333333333) * h_38cdac9f93;
-        let k_e4c7ca6ad2 = h_5fadac041e;
+        let h_08b014e5d2 = T::c(0.3333333333333333) * h_fd4779c634;
+        let k_e4c7ca6ad2 = h_08b014e5d2;
         let k_e4ccf296a2 = h_de6b709ca0;
         let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
         let k_e4eff65be1 = h_c4d402a322;
         let k_e5a48b1a6e = h_5738f990b6;
-        let h_4b0c293088 = -(h_a5a0e20ea3);
-        let k_e5eb0af87c = h_4b0c293088;
+        let h_cca5a2107c = -(h_6ea3907c05);
+        let k_e5eb0af87c = h_cca5a2107c;
         let k_e62889e57c = h_aa3c533991;
-        let k_e6de8be0db = h_eb617e111d;
+        let k_e6de8be0db = h_36755ac47a;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
         let k_e7ac8338a8 = h_59ba80fc92;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let k_e7c4ddfc1e = h_75d5cc3795;
+        let k_e7c4ddfc1e = h_0cedb48a9d;
         let h_7b0563ab31 = T::c(0.16666666666666666) * h_edf15729da;
         let k_e7c79ae598 = h_7b0563ab31;
-        let k_e95148a132 = h_f423f52c83;
-        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
-        let k_e973b51657 = h_c86d69b13d;
+        let k_e95148a132 = h_e0dc533c25;
+        let k_e9585f7ac8 = h_03f787a449;
+        let h_32b76c33b1 = h_94cb18ae7a * h_fcb326f179;
+        let k_e973b51657 = h_32b76c33b1;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
-        let k_eac820c486 = h_87a0d60213;
-        let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
-        let k_eb01aa29f1 = h_f7c4440924;
-        let k_eb509e625d = h_4604118f2b;
-        let k_eb592f952c = h_fa8c1fda8b;
-        let k_eb69de3ec0 = h_42160b0de1;
-        let k_eb9bc41a2a = h_bb97267451;
+        let k_eac820c486 = h_bcfd54e650;
+        let h_5e5b3bd438 = T::c(-0.004761904761904762) * h_f780703bb8;
+        let k_eb01aa29f1 = h_5e5b3bd438;
+        let k_eb592f952c = h_cb7a7a9683;
+        let k_eb9bc41a2a = h_72216abf5d;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
         let k_ed0984a74e = h_70261b61fc;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ee9cc9f8be = h_6b3795c438;
         let k_eeb39407cd = h_951a5d69bd;
         let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
         let k_eeed68a406 = h_0f1dc08e02;
         let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef839286a3 = h_b6fd064d9b;
-        let k_ef839386a3 = h_ae24faad01;
+        let k_ef839386a3 = h_dcb034baf7;
         let k_ef839586a3 = h_3e98f19761;
         let k_ef839886a3 = h_297b7aeb3b;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_3b3ceb8181;
-        let k_f189ff523c = h_dc5968d607;
-        let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
-        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
-        let k_f1ab2ee7c8 = h_3e04961a23;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
-        let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
-        let k_f1ab2fe7c8 = h_13c7730ddb;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
+        let k_f189ff523c = h_398adb6908;
         let k_f1b6820615 = h_ae8d9da7a4;
         let h_107d7ba393 = h_81863e3c45 * h_edf15729da;
         let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
-        let h_0a04f03bde = T::c(18.0) * h_36d12c7d21;
-        let h_96f2ced844 = h_0a04f03bde + h_6e0dba871d;
-        let h_ac000055da = h_96f2ced844 * ramp_area_moment;
-        let k_f298cb6260 = h_ac000055da;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f39fd44b6d = h_4acff7c92e;
+        let k_f39fd44b6d = h_025261feba;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_d89e5576bd = T::c(-36.0) * h_842398283b;
-        let h_82c14be4e8 = h_0a04f03bde + h_d89e5576bd;
-        let h_7b7f06be8e = h_82c14be4e8 * ramp_area_moment;
-        let k_f3d5bca868 = h_7b7f06be8e;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
-        let k_f489a7fecd = h_47da5613d7;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f489a7fecd = h_949290ee0c;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_f71cf2a27d;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f560e78276 = h_f423f52c83;
-        let k_f65622323c = h_4604118f2b;
-        let k_f65623323c = h_4eb40aec39;
-        let k_f65625323c = h_4daa6c0177;
-        let h_fd784cbef4 = T::c(-0.16666666666666666) * h_554b6b84cf;
-        let k_f65d1a7d03 = h_fd784cbef4;
+        let k_f560e78276 = h_e0dc533c25;
+        let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
+        let k_f65d1a7d03 = h_0560d9258f;
         let k_f697b3ee5e = h_fed14a3e65;
         let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_4280665215;
-        let h_4f59b373c5 = h_6116794c7e * h_79f724e5af;
-        let k_f85ca64384 = h_4f59b373c5;
-        let k_f880e6d98b = h_43ec93cddf;
+        let k_f85ca64384 = h_26a0794792;
+        let k_f880e6d98b = h_0ddde71033;
         let k_f8905fc6d4 = h_2d68f0464a;
-        let k_f89060c6d4 = h_28bdd967aa;
+        let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_6204c7d607;
-        let k_f9c7cabaa5 = h_5c6b809fbf;
+        let k_f99daf8d7b = h_4af4082bec;
+        let k_f9c7cabaa5 = h_eb9cb82dbb;
         let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
         let k_f9d0b2299f = h_01f1cc8840;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
-        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
-            + h_a1b083d044;
-        let h_e85a9f9b7c = gravity * h_fda8815f00;
-        let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
-        let k_f9d9faa03c = h_eeb789a583;
-        let h_3ddf368662 = h_16ba14c4a8 * h_f5b612bf1d;
-        let h_4f6c7d01a3 = h_47e3063220 * h_ff5c4467ef;
-        let h_0a43464980 = h_3ddf368662 + h_4f6c7d01a3;
-        let h_ffcb19b27f = h_0a43464980 * ramp_area_moment;
-        let k_fa15243ec8 = h_ffcb19b27f;
-        let k_fa1e7a4b31 = h_7b7f06be8e;
+        let h_930be219a3 = h_d483bddb69 * turret_mass;
+        let h_01d7cd8278 = h_5594b27939 + h_7f4812e227 + h_930be219a3 + h_a1b083d044
+            + h_a8f5659d33;
+        let h_6f0c8a7513 = gravity * h_01d7cd8278;
+        let h_d94be9a64c = h_6f0c8a7513 + h_986b306633;
+        let k_f9d9faa03c = h_d94be9a64c;
         let k_fa2a62c523 = h_cd91921143;
         let k_fa2a64c523 = h_2986915827;
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let k_fadac9146f = h_63538d2d05;
         let k_fadacc146f = h_9ffe4d7c86;
         let k_fbc03feabd = h_ccbed13ec8;
-        let h_7b680d2c91 = -(h_511883a9a5);
-        let k_fbef89d92a = h_7b680d2c91;
-        let k_fcad41605f = h_918bad83d3;
-        let h_a4297c7f8a = T::c(4.0) * h_b7b2b59b1b * h_f5b612bf1d;
-        let h_e7efd61a9e = h_3f5f94e20c * h_999890b5ab;
-        let h_6ba68d75f7 = h_a4297c7f8a + h_e7efd61a9e;
-        let h_203720960a = h_6ba68d75f7 * ramp_support;
-        let h_ca31d7fa87 = h_203720960a + h_86d0434e99;
-        let h_300bb36a49 = h_ca31d7fa87 * ramp_area_moment;
-        let k_fd2d014617 = h_300bb36a49;
+        let h_174f7c7b57 = -(h_d5bf84c50f);
+        let k_fbef89d92a = h_174f7c7b57;
+        let h_0791d9f4bb = h_3f5f94e20c * h_f8cff2ec95;
+        let h_e1653dbbcd = T::c(4.0) * h_d1890a9735;
+        let h_efb1dc4269 = h_0791d9f4bb + h_e1653dbbcd;
+        let h_6d2672ab05 = h_efb1dc4269 * ramp_support;
+        let h_e79ceec0f1 = h_6d2672ab05 + h_b729fd3e64;
+        let k_fd2d014617 = h_e79ceec0f1;
         let k_fdb3eb3897 = h_297b7aeb3b;
         let k_fe547d31dc = h_96cec234ac;
-        let k_fe83e9a86f = h_4604118f2b;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_8db88c7075;
-        let k_fe87139fed = h_0557ad8d1b;
-        let k_fe87189fed = h_3b3ceb8181;
         let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
         let k_ff096635ca = h_74c40c27cd;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
         Prepared {
             gravity,
             chassis_mass,
@@ -4180,18 +5063,20 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
-            k_04c2d13ece,
-            k_04cca74b37,
             k_04f60f76bf,
             k_05b4efa34a,
             k_0643902347,
+            k_067e534526,
+            k_067e544526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_069a934e02,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
             k_06c38d7605,
             k_06f02362a2,
+            k_071d26af11,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07bb5ce23e,
             k_081556eedb,
@@ -4204,33 +5089,22 @@ impl<T: Real> Prepared<T> {
             k_0a429ac152,
             k_0a429bc152,
             k_0a743eb88c,
-            k_0aaae8fcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0b9b4aca84,
             k_0c0f4a8fa2,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3d63a9,
             k_0cbdd3b132,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d5232f899,
             k_0eb6799831,
-            k_0f088dee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
             k_0f91709310,
             k_0f91739310,
+            k_0f9581bd80,
             k_0fd4641968,
             k_0fd4671968,
             k_0febb2a049,
@@ -4238,6 +5112,7 @@ impl<T: Real> Prepared<T> {
             k_10180218d2,
             k_11175297e3,
             k_11175797e3,
+            k_114e0dddca,
             k_125ed53565,
             k_12d7460700,
             k_12d7480700,
@@ -4256,11 +5131,8 @@ impl<T: Real> Prepared<T> {
             k_152651c4a9,
             k_152656c4a9,
             k_15331ea9c7,
+            k_154310e1a3,
             k_156e5de194,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fcaa0c13,
             k_15ff8cad59,
             k_15ff8dad59,
             k_15ff8ead59,
@@ -4268,6 +5140,7 @@ impl<T: Real> Prepared<T> {
             k_16257770e1,
             k_16257c70e1,
             k_166ccb116c,
+            k_16b94098de,
             k_16c39d90ad,
             k_185017fdab,
             k_19e2f34dbb,
@@ -4277,28 +5150,46 @@ impl<T: Real> Prepared<T> {
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1bf6c900c3,
             k_1c12009700,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
+            k_1c797bf7d7,
+            k_1cd2feea43,
             k_1cdaddf1cc,
             k_1d29680ebb,
             k_1d769e6ee9,
             k_1d9296dc30,
             k_1de5bd8b0b,
+            k_1df7388c61,
             k_1e068ca366,
             k_1e7a34baed,
-            k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
             k_1fb350fdaf,
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
+            k_206784572f,
+            k_206785572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_209fc93a34,
             k_209fcc3a34,
             k_20e0fc7ec2,
             k_219666fafb,
             k_21989fa62a,
+            k_21bc64bd13,
+            k_21bc65bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21ea066c4e,
             k_230d11a24e,
             k_2366015b23,
@@ -4308,32 +5199,24 @@ impl<T: Real> Prepared<T> {
             k_247db416cd,
             k_247db516cd,
             k_248f64c65d,
-            k_24d5a458a3,
             k_2578f0947d,
             k_2578f2947d,
             k_2578f3947d,
             k_2578f5947d,
             k_25aeb18550,
             k_25aeb28550,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
-            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_2782e472b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_280af17eb8,
             k_2817f065f3,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
             k_287fbe251b,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8318757,
+            k_29b8328757,
             k_2a86b2f597,
             k_2a917415a4,
             k_2aa0d3a6cc,
@@ -4346,18 +5229,46 @@ impl<T: Real> Prepared<T> {
             k_2cce799636,
             k_2cce7c9636,
             k_2d0040d47b,
+            k_2d08e3a95f,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d5eb40432,
             k_2d6bc517f6,
+            k_2e0dd62ebe,
+            k_2e0dd72ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
             k_2e16a4c829,
             k_2e1ca87e88,
             k_2e621ca3fb,
-            k_30fd691cbb,
+            k_30108891b0,
+            k_30108991b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
+            k_304b1c60f8,
             k_3104709fac,
+            k_315a9e55ff,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_316c901042,
             k_31a926fdb9,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbaae2c9,
+            k_31dbabe2c9,
             k_321604639a,
             k_3249e41a92,
             k_3249e51a92,
@@ -4381,10 +5292,16 @@ impl<T: Real> Prepared<T> {
             k_37374b76a7,
             k_3755bf0b4b,
             k_3755c00b4b,
+            k_37803da5c3,
             k_37f89fb430,
             k_3842eb3abf,
-            k_3845161cbf,
             k_3847a33c15,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2e47f0,
+            k_387f2f47f0,
             k_38ba9a9c8d,
             k_38cb5ab00b,
             k_3917cb7c3f,
@@ -4398,10 +5315,18 @@ impl<T: Real> Prepared<T> {
             k_3a87e6b09c,
             k_3a968516d6,
             k_3ac37454b5,
+            k_3ae865ef1f,
             k_3aeea99f36,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3bbf8353d6,
             k_3bc381a5fe,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f3cdfa,
+            k_3bd0f4cdfa,
             k_3c2e64d13d,
             k_3c53ca43d3,
             k_3cb4c39c0a,
@@ -4409,6 +5334,7 @@ impl<T: Real> Prepared<T> {
             k_3d8d04f017,
             k_3dec46ecdb,
             k_3dfb670e81,
+            k_3e3c4b0c57,
             k_3e4a3d2f16,
             k_3f2eb3e62c,
             k_3feb833930,
@@ -4421,7 +5347,14 @@ impl<T: Real> Prepared<T> {
             k_410c79d6b7,
             k_410e6e735c,
             k_4283d603a8,
+            k_42a1156ecb,
             k_42a4ad89b5,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bccf3e6b,
+            k_42bcd03e6b,
             k_42f5494b8e,
             k_42f54a4b8e,
             k_42f54b4b8e,
@@ -4429,6 +5362,12 @@ impl<T: Real> Prepared<T> {
             k_438f04148a,
             k_4439aaec7f,
             k_454d4377f6,
+            k_45a1d4e6db,
+            k_45a1d5e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_4619b31fe5,
             k_4619b41fe5,
             k_4619b51fe5,
@@ -4452,6 +5391,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08518d7,
             k_4ca08618d7,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4d46bb49b8,
             k_4d5e9f9afa,
             k_4df8850817,
@@ -4484,6 +5424,7 @@ impl<T: Real> Prepared<T> {
             k_560daee499,
             k_560dafe499,
             k_562922dd78,
+            k_567814bc49,
             k_56da3c9c18,
             k_56f351b1b1,
             k_57bea0ee12,
@@ -4504,10 +5445,12 @@ impl<T: Real> Prepared<T> {
             k_5c6da56916,
             k_5c9cd28ec3,
             k_5cd3f6998c,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
+            k_5e1298d25f,
+            k_5e1299d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e528ba0e1,
             k_5e656c378b,
             k_5e6fb11a00,
@@ -4522,6 +5465,12 @@ impl<T: Real> Prepared<T> {
             k_61a63ffe87,
             k_61d38f1426,
             k_62028b53d4,
+            k_6232c799f4,
+            k_6232c899f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_624e54aa62,
             k_624e55aa62,
             k_624e56aa62,
@@ -4535,21 +5484,21 @@ impl<T: Real> Prepared<T> {
             k_63a6059774,
             k_63fd01cd5e,
             k_6431512996,
+            k_646d70aa1b,
             k_6472e3e397,
             k_64bf1f8d5f,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_6640df3c58,
+            k_66c6a568d1,
+            k_66df19ec04,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_672b28d3ba,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
             k_67cc5bc4e6,
             k_68c5530fcd,
             k_68c5560fcd,
@@ -4578,16 +5527,13 @@ impl<T: Real> Prepared<T> {
             k_6fe0e2cbc9,
             k_70e65bedaa,
             k_70e65eedaa,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45bf691,
-            k_71d45ef691,
             k_7209ef9df8,
             k_726c3dafea,
             k_726ea85237,
             k_72b5cbfdd1,
             k_7378362581,
             k_73b7f92bd5,
+            k_74231b9156,
             k_745805888e,
             k_75d2ac732b,
             k_75dc4cd170,
@@ -4597,17 +5543,12 @@ impl<T: Real> Prepared<T> {
             k_766bd66bab,
             k_766bd86bab,
             k_768357977f,
-            k_779b6e5cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_77da37cabe,
             k_7866e00eda,
             k_786c50beee,
             k_786c51beee,
             k_78ec0ac5dd,
             k_7942dfe173,
-            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_7a69981450,
@@ -4623,11 +5564,19 @@ impl<T: Real> Prepared<T> {
             k_7be4bf5857,
             k_7bfce608ee,
             k_7bfce908ee,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf5ffe56,
+            k_7cdf60fe56,
             k_7ceb284ab0,
             k_7d3446143a,
-            k_7d36761c3b,
-            k_7d36791c3b,
             k_7ea0fabdfd,
+            k_7f0583be43,
+            k_7f0584be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
             k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -4637,6 +5586,12 @@ impl<T: Real> Prepared<T> {
             k_7f74233e67,
             k_7fbd6549d3,
             k_80af7adf26,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
+            k_80e3d8947b,
             k_81b128f6dc,
             k_81ffff7ddf,
             k_83347cd0ab,
@@ -4647,6 +5602,7 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8d07b3a,
+            k_84666d3855,
             k_8511a718c4,
             k_85135d18da,
             k_85297f6c7a,
@@ -4664,18 +5620,33 @@ impl<T: Real> Prepared<T> {
             k_8954e53031,
             k_897853979c,
             k_897854979c,
+            k_89ba8cd26c,
+            k_89ba8dd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
+            k_89e08ed4ee,
             k_8a0ec0f2de,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed96f2b,
             k_8ad85435e5,
             k_8b0c54fb19,
             k_8b29212920,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15747270,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c4cba2,
+            k_8b84c5cba2,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d3b12b,
+            k_8cd9d8b12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
+            k_8ceaa62d24,
             k_8d0189a4fc,
             k_8d0f61948f,
             k_8d16021c6e,
@@ -4696,27 +5667,42 @@ impl<T: Real> Prepared<T> {
             k_91e62c3743,
             k_91fa786ebe,
             k_9250be7cb2,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_93404d821e,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
+            k_957a1f04ac,
             k_96c8eb6803,
-            k_974465025b,
-            k_974468025b,
-            k_97446a025b,
-            k_97446b025b,
             k_982b201843,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c76f03,
+            k_9892c86f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
+            k_98b956d6ed,
             k_98f090558e,
+            k_995863fa53,
+            k_995864fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_9965549067,
             k_9997e824c7,
+            k_9b18892804,
             k_9be8ab0bd1,
             k_9be8b00bd1,
             k_9c19b21ce8,
             k_9c58f905ed,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb14b0c50,
+            k_9cb14c0c50,
             k_9ce1d18d55,
             k_9d176a6d32,
             k_9d33e15ea2,
@@ -4731,10 +5717,6 @@ impl<T: Real> Prepared<T> {
             k_a212dff8bd,
             k_a212e1f8bd,
             k_a3615b1cec,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a54c2fa192,
             k_a57a481143,
             k_a5bd8dfee0,
@@ -4744,6 +5726,7 @@ impl<T: Real> Prepared<T> {
             k_a6ba1d955e,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a729aab06b,
             k_a729adb06b,
             k_a7717a401e,
@@ -4751,27 +5734,11 @@ impl<T: Real> Prepared<T> {
             k_a7a125a1b3,
             k_a8ccbd680d,
             k_a9b3481820,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_aaa446a6c6,
             k_aac76134ae,
             k_ab790062cf,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fd8863,
             k_ad58bc26e6,
             k_adc7eaeda4,
-            k_addcb2737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
             k_ae0f881cf2,
             k_af9bba298e,
             k_afef5f4ab1,
@@ -4781,37 +5748,41 @@ impl<T: Real> Prepared<T> {
             k_b070eb2527,
             k_b08390147d,
             k_b0d8d412f8,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af67593,
+            k_b11af77593,
             k_b14d27451a,
             k_b1f52362d2,
             k_b202f6e11f,
             k_b202f7e11f,
             k_b202f9e11f,
             k_b28c0e6c9a,
+            k_b2954d3e7f,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3bb02e25b,
-            k_b411666d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b595ee8531,
+            k_b6324a2e5c,
+            k_b6324b2e5c,
             k_b659068b42,
             k_b6590b8b42,
             k_b7aa0dedaa,
             k_b7af367183,
+            k_b893595abb,
             k_b93afd5c2c,
             k_b93f3f1bfc,
             k_b94b1c3689,
             k_b98af6a731,
             k_b9f6876817,
             k_ba010f12ee,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba6ae28fd5,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
+            k_bb811eaa1f,
             k_bbfd37f597,
             k_bbfd38f597,
             k_bbfd39f597,
@@ -4820,16 +5791,19 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400c74cb,
+            k_bc400d74cb,
             k_bc7961f750,
             k_bd382a8d35,
             k_bd49000970,
             k_bd7c6c83ee,
             k_be9c746199,
             k_bf3ecbe881,
-            k_bf4b77373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf96d479d8,
             k_c037323efd,
@@ -4852,6 +5826,12 @@ impl<T: Real> Prepared<T> {
             k_c22c2250c1,
             k_c22c2550c1,
             k_c255177e68,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
+            k_c26cb83397,
             k_c48eb91230,
             k_c58d5c43e2,
             k_c58d5d43e2,
@@ -4860,7 +5840,6 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c6c25611f1,
             k_c7085b9f76,
-            k_c7d0be12b8,
             k_c864c5bdd1,
             k_c96edd14e0,
             k_ca48a0bf4f,
@@ -4874,18 +5853,12 @@ impl<T: Real> Prepared<T> {
             k_cc1f52d5a1,
             k_ce14e2a217,
             k_ceb4c6688d,
-            k_cf33f712bc,
-            k_cf6b891729,
-            k_cf6b8c1729,
             k_d00d2f0ca9,
             k_d00d340ca9,
             k_d00d350ca9,
             k_d00d360ca9,
+            k_d0808b0b14,
             k_d177ea5734,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d2b46863a7,
             k_d2cfab1501,
             k_d368dca297,
@@ -4896,10 +5869,10 @@ impl<T: Real> Prepared<T> {
             k_d5fd27f1af,
             k_d6c3e8bdf7,
             k_d7f8bd430e,
-            k_d7f8c459d9,
-            k_d7f8c759d9,
             k_d8b05b021c,
             k_d92ee356d7,
+            k_d930216bbf,
+            k_d930246bbf,
             k_da683f172b,
             k_da6840172b,
             k_da6842172b,
@@ -4911,14 +5884,12 @@ impl<T: Real> Prepared<T> {
             k_db596c9b67,
             k_dc4a41619c,
             k_dc4ba714eb,
+            k_dd139a4452,
             k_dd61f9107f,
             k_dd61fc107f,
             k_e0e309ee84,
-            k_e12a4d12c6,
             k_e20ee655a0,
             k_e21cca2f87,
-            k_e296ea8867,
-            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3d160843c,
@@ -4940,17 +5911,18 @@ impl<T: Real> Prepared<T> {
             k_e7c4ddfc1e,
             k_e7c79ae598,
             k_e95148a132,
+            k_e9585f7ac8,
             k_e973b51657,
+            k_e9c75a9403,
             k_ea45958062,
             k_eab0b97970,
             k_eac820c486,
             k_eb01aa29f1,
-            k_eb509e625d,
             k_eb592f952c,
-            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ec3b1cb028,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_ee9cc9f8be,
             k_eeb39407cd,
             k_eeed68a406,
@@ -4960,34 +5932,21 @@ impl<T: Real> Prepared<T> {
             k_ef839586a3,
             k_ef839886a3,
             k_ef96fb666f,
-            k_f12d6d8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
+            k_efbef55e34,
             k_f189ff523c,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
             k_f1b6820615,
             k_f1f04a360b,
             k_f21c74fcf0,
             k_f233639235,
-            k_f298cb6260,
-            k_f2b1eb3ec4,
             k_f39fd44b6d,
             k_f3b11d9553,
             k_f3d16ec568,
-            k_f3d5bca868,
             k_f41070ea3a,
             k_f489a7fecd,
             k_f4cb9c14f8,
             k_f4de0ae233,
             k_f4f0ad158e,
             k_f560e78276,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65625323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
             k_f73152cb03,
@@ -5002,28 +5961,21 @@ impl<T: Real> Prepared<T> {
             k_f9c7cabaa5,
             k_f9d0b2299f,
             k_f9d9faa03c,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa2a62c523,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
-            k_fa83c012d4,
             k_fa8c33ea3d,
+            k_fad868eec4,
             k_fadac9146f,
             k_fadacc146f,
             k_fbc03feabd,
             k_fbef89d92a,
-            k_fcad41605f,
             k_fd2d014617,
             k_fdb3eb3897,
             k_fe547d31dc,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87189fed,
             k_ff096635ca,
+            k_ffddb48a64,
         }
     }
 }
@@ -5058,7 +6010,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of xi5)
 ///- `26`: f[5] (equation of xi6)
 ///
-///Total ops: 391 per call (785 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
+///Total ops: 391 per call (786 hoisted to `Prepared::new`; 15146 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5402,7 +6354,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 245 per call (500 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
+///Total ops: 245 per call (499 hoisted to `Prepared::new`; 7423 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -5632,7 +6584,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 292 per call (495 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
+///Total ops: 292 per call (494 hoisted to `Prepared::new`; 7410 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6111,7 +7063,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 10 per call (211 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
+///Total ops: 10 per call (190 hoisted to `Prepared::new`; 572 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6228,22 +7180,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 59 per call (88 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
+///Total ops: 26 per call (40 hoisted to `Prepared::new`; 97 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -6269,61 +7214,16 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_9e2e0daf2f = t_0ee6b0cd89 + t_6abab6a1c8 + t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_8ec9b030c9 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_f2f6b73984 = t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_de3ecac66e = t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_9e2e0daf2f;
-    let ramp_bending_moment_at_pivot = t_8ec9b030c9;
-    let ramp_bending_stress_at_support = t_813b756dc6;
     let ramp_bending_strain_at_support = t_f2f6b73984;
-    let ramp_shear_force_at_pivot = t_1236433268;
-    let ramp_shear_force_below_support = t_de3ecac66e;
-    let ramp_shear_force_above_support = t_28c8f013f9;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -6331,23 +7231,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 59 per call (88 hoisted to `Prepared::new`; 351 in the expression trees before elimination).
+///Total ops: 26 per call (40 hoisted to `Prepared::new`; 97 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -6373,60 +7266,20 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_c9d89885a1 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_bc3d39c880;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_ca0427195b = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5 + t_c05cf41444;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
     let t_65b642259e = t_038d05b40a + t_16cdfb9878 + t_275ba1edba + t_510df7ea99;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_4410c764f2 = t_03497074ea + t_39a161ed78;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_983de48f0b = t_491c5a8c09 + t_8441c3fc88;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_c9d89885a1;
-    let rate_of_ramp_bending_moment_at_pivot = t_ca0427195b;
-    let rate_of_ramp_bending_stress_at_support = t_1ca06d5bfb;
     let rate_of_ramp_bending_strain_at_support = t_65b642259e;
-    let rate_of_ramp_shear_force_at_pivot = t_4410c764f2;
-    let rate_of_ramp_shear_force_below_support = t_983de48f0b;
-    let rate_of_ramp_shear_force_above_support = t_b2133b6141;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -6435,15 +7288,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 260 per call (357 hoisted to `Prepared::new`; 9351 in the expression trees before elimination).
+///Total ops: 396 per call (478 hoisted to `Prepared::new`; 9933 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
@@ -6503,15 +7361,18 @@ pub fn accelerated<T: Real>(
     let t_a8535ee56f = t_4cf1f5dbbb + t_4f711686e2 + t_91fd5b694d + t_d4add0fcbd;
     let t_2fcbb1a54d = t_609dea5a76 * t_a8535ee56f;
     let t_312bb865f9 = pre.k_81b128f6dc * xi4;
-    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
     let t_adbc77238e = pre.k_db596c9b67 * xi6;
     let t_bc50517016 = pre.k_51d602a284 * xi5;
-    let t_2a2601c80e = t_312bb865f9 + t_511ef478fe + t_adbc77238e + t_bc50517016;
-    let t_45748b7a10 = t_2a2601c80e * xi4;
-    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
-    let t_e27eaf34a6 = pre.k_8d0189a4fc * xi6;
-    let t_2731b56714 = pre.k_ca594e6ee1 + t_a5a5f1b1ad + t_e27eaf34a6;
-    let t_4f6cb1fff8 = t_2731b56714 * t_8693a5ec29;
+    let t_f87f0aa134 = t_312bb865f9 + t_adbc77238e + t_bc50517016;
+    let t_26ea91be10 = t_f87f0aa134 * xi4;
+    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
+    let t_8669403f79 = pre.k_98f090558e * xi3;
+    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
+    let t_cd2e813f33 = pre.k_e0e309ee84 * xi6;
+    let t_1904c5b92c = t_4ee37c5e51 + t_8669403f79 + t_b548a3b128 + t_cd2e813f33;
+    let t_2fce7d1e0d = t_1904c5b92c * xi3;
+    let t_0d8bd70dc2 = xi6 * xi6;
+    let t_3946b0fb93 = pre.k_dc4a41619c * t_0d8bd70dc2;
     let t_14b9f9686a = pre.k_f1f04a360b * xi5;
     let t_66b1918a8a = pre.k_9d33e15ea2 * xi3;
     let t_772ad23d79 = pre.k_d3d0e65221 * xi6;
@@ -6519,23 +7380,20 @@ pub fn accelerated<T: Real>(
     let t_46fa65ef42 = pre.k_464cea289b + t_14b9f9686a + t_66b1918a8a + t_772ad23d79
         + t_91802a9058;
     let t_6ff09aa54f = t_46fa65ef42 * t_609dea5a76;
-    let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
-    let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
-    let t_8669403f79 = pre.k_98f090558e * xi3;
-    let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
-    let t_cd2e813f33 = pre.k_e0e309ee84 * xi6;
-    let t_0d60e9ef39 = t_4ee37c5e51 + t_7c96b6a1a8 + t_8669403f79 + t_b548a3b128
-        + t_cd2e813f33;
-    let t_ae2c6065d7 = t_0d60e9ef39 * xi3;
-    let t_419f570f41 = pre.k_dc4a41619c * xi6;
-    let t_e583cdf4d2 = pre.k_1e068ca366 * xi5;
-    let t_dd5d896ca0 = t_419f570f41 + t_e583cdf4d2;
-    let t_db23290e2c = t_dd5d896ca0 * xi6;
-    let t_6fda49d7f2 = xi5 * xi5;
-    let t_dc70def8e4 = pre.k_1a3a8d2f54 * t_6fda49d7f2;
-    let t_7636ab7604 = pre.k_bbfd37f597 + t_45748b7a10 + t_4f6cb1fff8 + t_6ff09aa54f
-        + t_ae2c6065d7 + t_db23290e2c + t_dc70def8e4;
-    let t_b26c2f1222 = a1 * t_7636ab7604;
+    let t_64cbdf2280 = pre.k_c48eb91230 * xi4;
+    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
+    let t_ae1bd34380 = pre.k_7623f2db45 * xi3;
+    let t_e27eaf34a6 = pre.k_8d0189a4fc * xi6;
+    let t_cef4be490c = pre.k_ca594e6ee1 + t_64cbdf2280 + t_a5a5f1b1ad + t_ae1bd34380
+        + t_e27eaf34a6;
+    let t_d41bc17f2c = t_8693a5ec29 * t_cef4be490c;
+    let t_c4b8cc1af5 = pre.k_1a3a8d2f54 * xi5;
+    let t_e58025f4d2 = pre.k_1e068ca366 * xi6;
+    let t_c293c84e46 = t_c4b8cc1af5 + t_e58025f4d2;
+    let t_e830640940 = t_c293c84e46 * xi5;
+    let t_c4fe4d1b1b = pre.k_bbfd37f597 + t_26ea91be10 + t_2fce7d1e0d + t_3946b0fb93
+        + t_6ff09aa54f + t_d41bc17f2c + t_e830640940;
+    let t_ac193c205f = a1 * t_c4fe4d1b1b;
     let t_d7e3254976 = a2 * pre.k_bbfd38f597;
     let t_dcbb738c69 = a4 * pre.k_bbfd3af597;
     let t_e1be7718be = a3 * pre.k_bbfd39f597;
@@ -6543,7 +7401,7 @@ pub fn accelerated<T: Real>(
     let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
     let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_a5e1c9d6d2 = t_2253f9504d + t_2fcbb1a54d + t_b26c2f1222 + t_d7e3254976
+    let t_d43ccfb95b = t_2253f9504d + t_2fcbb1a54d + t_ac193c205f + t_d7e3254976
         + t_dcbb738c69 + t_e1be7718be + t_ef6f53dca4 + t_fe8caac76d;
     let t_4613f87cf6 = a0 * pre.k_1de5bd8b0b;
     let t_21034089db = pre.k_631e5a0302 + t_4613f87cf6;
@@ -6602,21 +7460,22 @@ pub fn accelerated<T: Real>(
     let t_a281869f0a = t_1037478960 + t_8524f17661 + t_89a77f4fb2 + t_9a7eb43feb
         + t_9e88ab429f;
     let t_045057ed12 = dxi1 * t_a281869f0a;
-    let t_008b589281 = pre.k_069a934e02 * xi5;
-    let t_e8c4a1a1a4 = pre.k_59487ce716 * xi6;
-    let t_8ddc65a118 = t_008b589281 + t_e8c4a1a1a4;
-    let t_07075ca5b3 = t_8ddc65a118 * xi6;
-    let t_2600d2a448 = pre.k_3bbf8353d6 * t_6fda49d7f2;
-    let t_5e24dcb9c6 = pre.k_fe547d31dc * xi6;
-    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
-    let t_77275f481b = pre.k_e7ac8338a8 * xi5;
-    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
-    let t_1c3a8427d0 = t_5e24dcb9c6 + t_64a15e64dc + t_77275f481b + t_e40b4d6dc7;
-    let t_4428ddc256 = t_1c3a8427d0 * xi4;
+    let t_50018b2327 = a5 * pre.k_6928c978f8;
+    let t_6d96724473 = a2 * pre.k_6928ce78f8;
+    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_76a211e288 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec;
+    let t_3e392622ec = t_76a211e288 * xi3;
+    let t_19f9ae565d = pre.k_8e05386d9f * xi4;
     let t_73b7e29ca0 = pre.k_a7717a401e * xi5;
     let t_94f0da7a9e = pre.k_01097cf2bd * xi6;
-    let t_5f1c3faaa7 = pre.k_8511a718c4 + t_73b7e29ca0 + t_94f0da7a9e;
-    let t_5de6a56ed2 = t_5f1c3faaa7 * t_8693a5ec29;
+    let t_fd97c8a878 = pre.k_51f9d5c017 * xi3;
+    let t_c727f0e0b8 = pre.k_8511a718c4 + t_19f9ae565d + t_73b7e29ca0 + t_94f0da7a9e
+        + t_fd97c8a878;
+    let t_5961d258d9 = t_8693a5ec29 * t_c727f0e0b8;
     let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
     let t_925c0173c3 = pre.k_7f56793d0d * xi5;
     let t_c53260a35f = pre.k_3aeea99f36 * xi4;
@@ -6624,20 +7483,19 @@ pub fn accelerated<T: Real>(
     let t_9d62784899 = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_c53260a35f
         + t_cdd4dc220c;
     let t_67e62d6969 = t_609dea5a76 * t_9d62784899;
-    let t_04313799eb = pre.k_f1b6820615 * xi5;
-    let t_0c1020151b = pre.k_5ff5010676 * xi3;
-    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
-    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
-    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
-    let t_2102e81509 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec
-        + t_ba0a894aac;
-    let t_851e000a16 = t_2102e81509 * xi3;
-    let t_f7bc53ac50 = pre.k_6928cd78f8 + t_07075ca5b3 + t_2600d2a448 + t_4428ddc256
-        + t_5de6a56ed2 + t_67e62d6969 + t_851e000a16;
-    let t_39ef417f1b = a1 * t_f7bc53ac50;
-    let t_50018b2327 = a5 * pre.k_6928c978f8;
-    let t_6d96724473 = a2 * pre.k_6928ce78f8;
-    let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
+    let t_5e24dcb9c6 = pre.k_fe547d31dc * xi6;
+    let t_77275f481b = pre.k_e7ac8338a8 * xi5;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_a56a909fdb = t_5e24dcb9c6 + t_77275f481b + t_e40b4d6dc7;
+    let t_724551adec = t_a56a909fdb * xi4;
+    let t_c0cb2c7b16 = pre.k_59487ce716 * t_0d8bd70dc2;
+    let t_0087c09281 = pre.k_069a934e02 * xi6;
+    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
+    let t_53ddfb93d7 = t_0087c09281 + t_d672a2ec46;
+    let t_ea126ad1ff = t_53ddfb93d7 * xi5;
+    let t_c09a6b3416 = pre.k_6928cd78f8 + t_3e392622ec + t_5961d258d9 + t_67e62d6969
+        + t_724551adec + t_c0cb2c7b16 + t_ea126ad1ff;
+    let t_9234fdbbd1 = a1 * t_c09a6b3416;
     let t_0bcc47cb5c = a0 * pre.k_3c53ca43d3;
     let t_459bb6a02a = pre.k_ff096635ca + t_0bcc47cb5c;
     let t_a1dc817622 = t_459bb6a02a * xi6;
@@ -6653,12 +7511,124 @@ pub fn accelerated<T: Real>(
     let t_2fead5f346 = t_a1dc817622 + t_b5da276981 + t_b74c7f4c88 + t_bea0a027dc;
     let t_9caa49ffed = t_2fead5f346 * t_609dea5a76;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
-    let t_ac4cfc6a1a = t_00fb5bcb94 + t_045057ed12 + t_39ef417f1b + t_50018b2327
-        + t_6d96724473 + t_75d28f5fe9 + t_9caa49ffed + t_e434669e16;
-    let cylinder_force = t_a5e1c9d6d2;
+    let t_3741c448e5 = t_00fb5bcb94 + t_045057ed12 + t_50018b2327 + t_6d96724473
+        + t_75d28f5fe9 + t_9234fdbbd1 + t_9caa49ffed + t_e434669e16;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_f11c2c177c = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b + t_bccb9a85b6;
+    let t_697283ecbd = t_4169bae1ff * t_f11c2c177c;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_c4ecd6ed5e = t_2f1f33f4cb + t_3c2d325a17 + t_697283ecbd + t_c80b1196be
+        + t_db95bcf70f - a1;
+    let t_518489b408 = pre.k_89ba92d26c * t_c4ecd6ed5e;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_65483c4006 = t_12682422b6 + t_d8b9694ea4;
+    let t_8c85e35513 = t_4169bae1ff * t_65483c4006;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_80d34927a7 = t_6b60adccd7 + t_8c85e35513 + t_b62445762c;
+    let t_7dcbfb3dfe = pre.k_89ba8cd26c * t_80d34927a7;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_c92077ce6b = pre.k_89ba91d26c * t_a7da80002a;
+    let t_24e7779304 = a5 * pre.k_9b18892804;
+    let t_b324d6ac14 = pre.k_bb811eaa1f * t_4169bae1ff * xi6;
+    let t_fdad54b923 = t_24e7779304 + t_b324d6ac14;
+    let t_c9fa821dda = pre.k_89ba8dd26c * t_fdad54b923;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_ed4d71535a = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec;
+    let t_e579a9ec3e = t_4169bae1ff * t_ed4d71535a;
+    let t_0c5f8edb94 = t_00ef604a60 + t_63d26a1b4b + t_afae1e047c + t_cd7f723ce3
+        + t_e579a9ec3e;
+    let t_cc59d82a15 = pre.k_89ba93d26c * t_0c5f8edb94;
+    let t_214e11310f = t_280e2b70ef + t_2b14c93b40 + t_518489b408 + t_7dcbfb3dfe
+        + t_c92077ce6b + t_c9fa821dda + t_cc59d82a15;
+    let t_17ac1f0629 = pre.k_6232c799f4 * t_80d34927a7;
+    let t_24e245df9e = pre.k_6232cc99f4 * t_a7da80002a;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_66bd27b56f = pre.k_6232c899f4 * t_fdad54b923;
+    let t_b5a2dbfe87 = pre.k_6232ce99f4 * t_0c5f8edb94;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_fd3cb2f974 = pre.k_6232cd99f4 * t_c4ecd6ed5e;
+    let t_442c48ff32 = t_17ac1f0629 + t_24e245df9e + t_484dea7a6d + t_66bd27b56f
+        + t_b5a2dbfe87 + t_d581bf97bc + t_fd3cb2f974;
+    let t_21010586ed = pre.k_9892c76f03 * t_80d34927a7;
+    let t_49534cc580 = pre.k_9892c86f03 * t_fdad54b923;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_87c6f7f972 = pre.k_9892cc6f03 * t_a7da80002a;
+    let t_1446824479 = pre.k_387f2e47f0 * t_fdad54b923;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_464f6be5f2 = pre.k_387f2f47f0 * t_80d34927a7;
+    let t_9e2b24edfd = pre.k_387f2847f0 * t_0c5f8edb94;
+    let t_a12f256e92 = pre.k_387f2947f0 * t_c4ecd6ed5e;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_9966227c9f = t_1446824479 + t_1f552d6cb7 + t_3a421ce2de + t_464f6be5f2
+        + t_9e2b24edfd + t_a12f256e92 + t_fa136db41d;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_fe6aafe6f3 = pre.k_9892c96f03 * t_c4ecd6ed5e;
+    let t_ffb1f62f12 = pre.k_9892ca6f03 * t_0c5f8edb94;
+    let t_cd55f7ce8c = t_21010586ed + t_49534cc580 + t_4b5be67386 + t_87c6f7f972
+        + t_9966227c9f + t_ce8a84c08a + t_fe6aafe6f3 + t_ffb1f62f12;
+    let t_3be406a063 = pre.k_42bcd03e6b * t_80d34927a7;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_7c8cc386cc = pre.k_42bccd3e6b * t_0c5f8edb94;
+    let t_e41c186d70 = pre.k_42bcce3e6b * t_c4ecd6ed5e;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_f2f433692f = pre.k_42bccf3e6b * t_fdad54b923;
+    let t_f8e18ddf04 = pre.k_42bccb3e6b * t_a7da80002a;
+    let t_b16aef35f0 = t_3be406a063 + t_5cb2833310 + t_7c8cc386cc + t_9966227c9f
+        + t_e41c186d70 + t_f1269ef13a + t_f2f433692f + t_f8e18ddf04;
+    let t_132912610b = pre.k_45a1d5e6db * t_80d34927a7;
+    let t_3bd5d80c63 = pre.k_45a1d8e6db * t_a7da80002a;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_65c83fb54c = pre.k_45a1d4e6db * t_fdad54b923;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_725e8b72ad = pre.k_45a1dae6db * t_0c5f8edb94;
+    let t_b943f63316 = pre.k_45a1dbe6db * t_c4ecd6ed5e;
+    let t_708d384588 = t_132912610b + t_3bd5d80c63 + t_407d914a64 + t_65c83fb54c
+        + t_6a72d728c0 + t_725e8b72ad + t_b943f63316;
+    let cylinder_force = t_d43ccfb95b;
     let pivot_force_along_ramp = t_fa0ed3aeec;
-    let pivot_force_normal = t_ac4cfc6a1a;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let pivot_force_normal = t_3741c448e5;
+    let ramp_bending_moment_at_support = t_214e11310f;
+    let ramp_bending_stress_at_support = t_442c48ff32;
+    let ramp_shear_force_at_pivot = t_cd55f7ce8c;
+    let ramp_shear_force_below_support = t_b16aef35f0;
+    let ramp_shear_force_above_support = t_708d384588;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -6686,150 +7656,293 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 154 per call (236 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
+///Total ops: 350 per call (1096 hoisted to `Prepared::new`; 3550 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
     let xi5 = q[4];
     let xi6 = q[5];
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_5fca6fccf9 = t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_37d41520ae = t_0b5c569022 + t_1e6c678dd5 + t_b018f89da4 + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_cc19a39e8e = t_44ed47d3ff + t_e683d2b0c1 + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ac3e73f1a2 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_57fa2262bf = t_298a0d2c4c + t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_42a211895b = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39 + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_75b7bc0c51 = t_0d5e288f57 + t_0fe4f15d94 + t_7a333276ff + t_90b116b188;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_079edc7dc0 = t_2a517d1e5b + t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_9ec41dd76c = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41 + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_e3d11b234d = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_3b7b831f52 = t_84a277091c + t_a5bd42b05c + t_e59d328b6b + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_3f7753b032 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_b0d271c448 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_e216cc48df = t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05 + t_d55c126845;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_c845ce4a4e = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef + t_b4dd17c3f1;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_f3a394744a = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_1e53c8ef22 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_6cced2dedd = t_175803d8e8 + t_43690ae250 + t_ccc6cd9426 + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_6a44703840 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_c379c1e47a = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4a2ffe47c0 = t_6d2432e40a + t_71a49e8496 + t_b34dd668ee + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_1fdf867bcf = t_12d63b16bb + t_a7d81a4389 + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_65483c4006 = t_12682422b6 + t_d8b9694ea4;
+    let t_8c85e35513 = t_4169bae1ff * t_65483c4006;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_80d34927a7 = t_6b60adccd7 + t_8c85e35513 + t_b62445762c;
+    let t_051163a7fa = pre.k_29b8328757 * t_80d34927a7;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_f11c2c177c = t_3c73273c12 + t_6cb3af5ddc + t_8ee0b2163b + t_bccb9a85b6;
+    let t_697283ecbd = t_4169bae1ff * t_f11c2c177c;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_c4ecd6ed5e = t_2f1f33f4cb + t_3c2d325a17 + t_697283ecbd + t_c80b1196be
+        + t_db95bcf70f - a1;
+    let t_716f98eadf = pre.k_29b8308757 * t_c4ecd6ed5e;
+    let t_24e7779304 = a5 * pre.k_9b18892804;
+    let t_b324d6ac14 = pre.k_bb811eaa1f * t_4169bae1ff * xi6;
+    let t_fdad54b923 = t_24e7779304 + t_b324d6ac14;
+    let t_1446824479 = pre.k_387f2e47f0 * t_fdad54b923;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_464f6be5f2 = pre.k_387f2f47f0 * t_80d34927a7;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_ed4d71535a = t_2b705712d7 + t_8a272b15c6 + t_9593e77656 + t_a3b71ec1ec;
+    let t_e579a9ec3e = t_4169bae1ff * t_ed4d71535a;
+    let t_0c5f8edb94 = t_00ef604a60 + t_63d26a1b4b + t_afae1e047c + t_cd7f723ce3
+        + t_e579a9ec3e;
+    let t_9e2b24edfd = pre.k_387f2847f0 * t_0c5f8edb94;
+    let t_a12f256e92 = pre.k_387f2947f0 * t_c4ecd6ed5e;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_9966227c9f = t_1446824479 + t_1f552d6cb7 + t_3a421ce2de + t_464f6be5f2
+        + t_9e2b24edfd + t_a12f256e92 + t_fa136db41d;
+    let t_8be1c9a479 = pre.k_dd139a4452 * t_9966227c9f;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_9984509c97 = pre.k_29b82f8757 * t_0c5f8edb94;
+    let t_b336e40079 = pre.k_29b8318757 * t_fdad54b923;
+    let t_ed37373712 = pre.k_29b82d8757 * t_a7da80002a;
+    let t_0002342f42 = t_051163a7fa + t_5a181efc3a + t_716f98eadf + t_8be1c9a479
+        + t_8c19c4b402 + t_9984509c97 + t_b336e40079 + t_ed37373712;
+    let t_01fdf6fd02 = pre.k_21bc66bd13 * t_c4ecd6ed5e;
+    let t_07523ef9ce = pre.k_21bc67bd13 * t_0c5f8edb94;
+    let t_0f0b3d844e = pre.k_21bc69bd13 * t_a7da80002a;
+    let t_9b55e31be1 = pre.k_567814bc49 * t_9966227c9f;
+    let t_a517bfe65a = pre.k_21bc64bd13 * t_80d34927a7;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_b78f48ce14 = pre.k_21bc65bd13 * t_fdad54b923;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_c80b61047e = t_01fdf6fd02 + t_07523ef9ce + t_0f0b3d844e + t_9b55e31be1
+        + t_a517bfe65a + t_b04b4a186c + t_b78f48ce14 + t_cb2d7c7ffb;
+    let t_202012776b = pre.k_2d08e4a95f * t_80d34927a7;
+    let t_493a85ca6a = pre.k_e9c75a9403 * t_9966227c9f;
+    let t_523675ec78 = pre.k_2d08e5a95f * t_0c5f8edb94;
+    let t_5736981c2d = pre.k_2d08e3a95f * t_fdad54b923;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_8094ab1807 = pre.k_2d08e7a95f * t_a7da80002a;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_fa48ad9718 = pre.k_2d08e6a95f * t_c4ecd6ed5e;
+    let t_66328d66a7 = t_202012776b + t_493a85ca6a + t_523675ec78 + t_5736981c2d
+        + t_692516683c + t_8094ab1807 + t_f59567082c + t_fa48ad9718;
+    let t_083c260e94 = pre.k_646d70aa1b * t_9966227c9f;
+    let t_239ed30ae6 = pre.k_30108891b0 * t_80d34927a7;
+    let t_39b00f044b = pre.k_30108f91b0 * t_0c5f8edb94;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_bfe500380a = pre.k_30108991b0 * t_fdad54b923;
+    let t_c31d5d0ef8 = pre.k_30108d91b0 * t_a7da80002a;
+    let t_ecaef78587 = pre.k_30108e91b0 * t_c4ecd6ed5e;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_632497e234 = t_083c260e94 + t_239ed30ae6 + t_39b00f044b + t_bea3443203
+        + t_bfe500380a + t_c31d5d0ef8 + t_ecaef78587 + t_fcd89d0af7;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_279b535d51 = pre.k_7f0583be43 * t_fdad54b923;
+    let t_5dc9497f18 = pre.k_7f058abe43 * t_c4ecd6ed5e;
+    let t_718c6ee129 = pre.k_7f0589be43 * t_0c5f8edb94;
+    let t_8e0949d4aa = pre.k_efbef55e34 * t_9966227c9f;
+    let t_b06af6f558 = pre.k_7f0587be43 * t_a7da80002a;
+    let t_c5fb366d3b = pre.k_7f0584be43 * t_80d34927a7;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_bbc4cd1b11 = t_1c07497c71 + t_279b535d51 + t_5dc9497f18 + t_718c6ee129
+        + t_8e0949d4aa + t_b06af6f558 + t_c5fb366d3b + t_e929c7ebf3;
+    let t_16dcf06388 = pre.k_9cb1460c50 * t_0c5f8edb94;
+    let t_178f1755a7 = pre.k_304b1c60f8 * t_9966227c9f;
+    let t_453dc8cea2 = pre.k_9cb1480c50 * t_a7da80002a;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_a80806f418 = pre.k_9cb14b0c50 * t_80d34927a7;
+    let t_c97075021c = pre.k_9cb14c0c50 * t_fdad54b923;
+    let t_d258c97de8 = pre.k_9cb1450c50 * t_c4ecd6ed5e;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_8c316e3354 = t_16dcf06388 + t_178f1755a7 + t_453dc8cea2 + t_7fa300be8d
+        + t_a80806f418 + t_c97075021c + t_d258c97de8 + t_eb22f9e3cc;
+    let t_4ae1c5efc1 = pre.k_fad868eec4 * t_9966227c9f;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_5dcc2771ea = pre.k_3bd0efcdfa * t_a7da80002a;
+    let t_7a97a8b166 = pre.k_3bd0eecdfa * t_c4ecd6ed5e;
+    let t_9a9ba8c475 = pre.k_3bd0f3cdfa * t_fdad54b923;
+    let t_e3b48458b2 = pre.k_3bd0f4cdfa * t_80d34927a7;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f236cac19c = pre.k_3bd0edcdfa * t_0c5f8edb94;
+    let t_2a46c961b0 = t_4ae1c5efc1 + t_4dcdae5ec0 + t_5dcc2771ea + t_7a97a8b166
+        + t_9a9ba8c475 + t_e3b48458b2 + t_efa9da9cb8 + t_f236cac19c;
+    let t_09edda6798 = pre.k_80e3d4947b * t_a7da80002a;
+    let t_18a84e40fb = pre.k_80e3d7947b * t_80d34927a7;
+    let t_7a22f534a2 = pre.k_80e3d5947b * t_c4ecd6ed5e;
+    let t_7b266a6a4f = pre.k_80e3d8947b * t_fdad54b923;
+    let t_7e387954a0 = pre.k_071d26af11 * t_9966227c9f;
+    let t_9c601a47d0 = pre.k_80e3d6947b * t_0c5f8edb94;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_d26ffcdf2d = t_09edda6798 + t_18a84e40fb + t_7a22f534a2 + t_7b266a6a4f
+        + t_7e387954a0 + t_9c601a47d0 + t_a154cdcae2 + t_eaa04b71f7;
+    let t_067e8744b1 = pre.k_8b84c2cba2 * t_0c5f8edb94;
+    let t_14b8abd642 = pre.k_8b84c4cba2 * t_fdad54b923;
+    let t_2c618489fe = pre.k_8b84c3cba2 * t_c4ecd6ed5e;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_f0a292b1aa = pre.k_8b84c0cba2 * t_a7da80002a;
+    let t_f0d4cc9f9e = pre.k_3af5f233bc * t_9966227c9f;
+    let t_f5f5a882ea = pre.k_8b84c5cba2 * t_80d34927a7;
+    let t_d6341f0ee0 = t_067e8744b1 + t_14b8abd642 + t_2c618489fe + t_91e6bffa12
+        + t_c26996497b + t_f0a292b1aa + t_f0d4cc9f9e + t_f5f5a882ea;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_531a36c878 = pre.k_20678b572f * t_c4ecd6ed5e;
+    let t_64ab0e406e = pre.k_206784572f * t_fdad54b923;
+    let t_7e9cdcc656 = pre.k_206785572f * t_80d34927a7;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_96ea791eb5 = pre.k_20678a572f * t_0c5f8edb94;
+    let t_9a51e1c532 = pre.k_206788572f * t_a7da80002a;
+    let t_2b9ad7f675 = t_12b5927360 + t_531a36c878 + t_64ab0e406e + t_7e9cdcc656
+        + t_83bdd4b2e0 + t_96ea791eb5 + t_9a51e1c532;
+    let t_087162b2c4 = pre.k_067e584526 * t_a7da80002a;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_3f8736cbfd = pre.k_067e534526 * t_80d34927a7;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_9c743061f3 = pre.k_067e594526 * t_c4ecd6ed5e;
+    let t_b9006b88db = pre.k_067e5a4526 * t_0c5f8edb94;
+    let t_da813ce35a = pre.k_067e544526 * t_fdad54b923;
+    let t_3f1928678e = t_087162b2c4 + t_1a590108d9 + t_3f8736cbfd + t_6279060dd8
+        + t_9c743061f3 + t_b9006b88db + t_da813ce35a;
+    let t_1cef003ef2 = pre.k_b11af27593 * t_a7da80002a;
+    let t_49183c3b9d = pre.k_b11af67593 * t_fdad54b923;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_a20925c970 = pre.k_b11af77593 * t_80d34927a7;
+    let t_cc2f812986 = pre.k_b11af07593 * t_0c5f8edb94;
+    let t_cd9f1d543f = pre.k_b11af17593 * t_c4ecd6ed5e;
+    let t_bb42b323fa = t_1cef003ef2 + t_49183c3b9d + t_600aa78d03 + t_84f04a4feb
+        + t_a20925c970 + t_cc2f812986 + t_cd9f1d543f;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_40db97fe05 = pre.k_bc400774cb * t_0c5f8edb94;
+    let t_6c3ad66df0 = pre.k_bc400d74cb * t_fdad54b923;
+    let t_8092b1df6d = pre.k_bc400c74cb * t_80d34927a7;
+    let t_bfede5d55d = pre.k_bc400974cb * t_a7da80002a;
+    let t_d5b6e5218e = pre.k_bc400674cb * t_c4ecd6ed5e;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_4eb0b1736d = t_3f06623390 + t_40db97fe05 + t_6c3ad66df0 + t_8092b1df6d
+        + t_bfede5d55d + t_d5b6e5218e + t_df993f941d;
+    let t_03f922e5ca = pre.k_31dbaae2c9 * t_fdad54b923;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_9069dc1241 = pre.k_31dba6e2c9 * t_a7da80002a;
+    let t_e474e27a12 = pre.k_31dbabe2c9 * t_80d34927a7;
+    let t_ec69ee419b = pre.k_31dba9e2c9 * t_c4ecd6ed5e;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_f9004711a2 = pre.k_31dba8e2c9 * t_0c5f8edb94;
+    let t_a65cf0e72e = t_03f922e5ca + t_36052f6350 + t_9069dc1241 + t_e474e27a12
+        + t_ec69ee419b + t_ee4623ef49 + t_f9004711a2;
+    let t_155242bcc0 = pre.k_8ceaa52d24 * t_80d34927a7;
+    let t_3107d090a0 = pre.k_8ceaa62d24 * t_fdad54b923;
+    let t_5875b7086f = pre.k_8ceaa32d24 * t_c4ecd6ed5e;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_aac99d3a5d = pre.k_8ceaa42d24 * t_0c5f8edb94;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_d6e897d79c = pre.k_8ceaa22d24 * t_a7da80002a;
+    let t_1c63c3e991 = t_155242bcc0 + t_3107d090a0 + t_5875b7086f + t_6d0e23afe8
+        + t_aac99d3a5d + t_d149808af5 + t_d6e897d79c;
+    let t_27aa9ba068 = pre.k_66df1aec04 * t_80d34927a7;
+    let t_2ddf5cbee6 = pre.k_66df19ec04 * t_fdad54b923;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_b263d4e0e8 = pre.k_66df1dec04 * t_a7da80002a;
+    let t_edb0c0ddad = pre.k_66df1cec04 * t_c4ecd6ed5e;
+    let t_f739ce6d2e = pre.k_66df1bec04 * t_0c5f8edb94;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_0cf739450c = t_27aa9ba068 + t_2ddf5cbee6 + t_2eb3191c44 + t_b263d4e0e8
+        + t_edb0c0ddad + t_f739ce6d2e + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_567b637a6f = pre.k_5e1299d25f * t_fdad54b923;
+    let t_6126411453 = pre.k_5e129ad25f * t_c4ecd6ed5e;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_bca9105d3f = pre.k_5e1298d25f * t_80d34927a7;
+    let t_c73b83d8c1 = pre.k_5e129bd25f * t_0c5f8edb94;
+    let t_d9ac5e1e4d = pre.k_5e129dd25f * t_a7da80002a;
+    let t_f13fae6871 = t_0fb5021f9b + t_567b637a6f + t_6126411453 + t_68da05a600
+        + t_bca9105d3f + t_c73b83d8c1 + t_d9ac5e1e4d;
+    let t_468bebb33d = pre.k_2e0dd72ebe * t_80d34927a7;
+    let t_5854bff11b = pre.k_2e0dda2ebe * t_a7da80002a;
+    let t_7577561abf = pre.k_2e0ddc2ebe * t_0c5f8edb94;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_91a53396c9 = pre.k_2e0ddd2ebe * t_c4ecd6ed5e;
+    let t_9f31370db3 = pre.k_2e0dd62ebe * t_fdad54b923;
+    let t_9a4b5ab1ce = t_468bebb33d + t_5854bff11b + t_7577561abf + t_87974f2076
+        + t_8c43b5b327 + t_91a53396c9 + t_9f31370db3;
+    let t_045db6c7d6 = pre.k_995869fa53 * t_c4ecd6ed5e;
+    let t_110647ade0 = pre.k_995868fa53 * t_a7da80002a;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_9f0ea55dd4 = pre.k_995864fa53 * t_fdad54b923;
+    let t_9f82df60d0 = pre.k_995863fa53 * t_80d34927a7;
+    let t_c884268bbd = pre.k_99586afa53 * t_0c5f8edb94;
+    let t_a57c94ad98 = t_045db6c7d6 + t_110647ade0 + t_44546c3c02 + t_8672c961c5
+        + t_9f0ea55dd4 + t_9f82df60d0 + t_c884268bbd;
+    let t_67522e5691 = pre.k_c26cb53397 * t_c4ecd6ed5e;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_83a9881b33 = pre.k_c26cb83397 * t_fdad54b923;
+    let t_902019fa62 = pre.k_c26cb43397 * t_a7da80002a;
+    let t_c25e6aac46 = pre.k_c26cb63397 * t_0c5f8edb94;
+    let t_ef50dc4bc0 = pre.k_c26cb73397 * t_80d34927a7;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_b6eb94670b = t_67522e5691 + t_6dadb4d6f2 + t_83a9881b33 + t_902019fa62
+        + t_c25e6aac46 + t_ef50dc4bc0 + t_feb42268d3;
     [
-        t_5fca6fccf9,
-        t_37d41520ae,
-        t_cc19a39e8e,
-        t_ac3e73f1a2,
-        t_57fa2262bf,
-        t_42a211895b,
-        t_75b7bc0c51,
-        t_079edc7dc0,
-        t_9ec41dd76c,
-        t_e3d11b234d,
-        t_3b7b831f52,
-        t_3f7753b032,
-        t_b0d271c448,
-        t_e216cc48df,
-        t_c845ce4a4e,
-        t_f3a394744a,
-        t_1e53c8ef22,
-        t_6cced2dedd,
-        t_6a44703840,
-        t_c379c1e47a,
-        t_4a2ffe47c0,
-        t_1fdf867bcf,
+        T::c(0.0),
+        t_0002342f42,
+        t_c80b61047e,
+        t_66328d66a7,
+        t_632497e234,
+        t_bbc4cd1b11,
+        t_8c316e3354,
+        t_2a46c961b0,
+        t_d26ffcdf2d,
+        t_d6341f0ee0,
+        t_2b9ad7f675,
+        t_3f1928678e,
+        t_bb42b323fa,
+        t_4eb0b1736d,
+        t_a65cf0e72e,
+        t_1c63c3e991,
+        t_0cf739450c,
+        t_f13fae6871,
+        t_9a4b5ab1ce,
+        t_a57c94ad98,
+        t_b6eb94670b,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -7214,110 +8327,26 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `33`: d(girder_force)/ddxi4
 ///- `34`: d(girder_force)/ddxi5
 ///- `35`: d(girder_force)/ddxi6
-///- `36`: d(ramp_bending_moment_at_support)/dxi0
-///- `37`: d(ramp_bending_moment_at_support)/dxi1
-///- `38`: d(ramp_bending_moment_at_support)/dxi3
-///- `39`: d(ramp_bending_moment_at_support)/dxi4
-///- `40`: d(ramp_bending_moment_at_support)/dxi5
-///- `41`: d(ramp_bending_moment_at_support)/dxi6
-///- `42`: d(ramp_bending_moment_at_support)/ddxi0
-///- `43`: d(ramp_bending_moment_at_support)/ddxi1
-///- `44`: d(ramp_bending_moment_at_support)/ddxi3
-///- `45`: d(ramp_bending_moment_at_support)/ddxi4
-///- `46`: d(ramp_bending_moment_at_support)/ddxi5
-///- `47`: d(ramp_bending_moment_at_support)/ddxi6
-///- `48`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `49`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `50`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `51`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `52`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `53`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `54`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `55`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `56`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `57`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `58`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `59`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `60`: d(ramp_bending_stress_at_support)/dxi0
-///- `61`: d(ramp_bending_stress_at_support)/dxi1
-///- `62`: d(ramp_bending_stress_at_support)/dxi3
-///- `63`: d(ramp_bending_stress_at_support)/dxi4
-///- `64`: d(ramp_bending_stress_at_support)/dxi5
-///- `65`: d(ramp_bending_stress_at_support)/dxi6
-///- `66`: d(ramp_bending_stress_at_support)/ddxi0
-///- `67`: d(ramp_bending_stress_at_support)/ddxi1
-///- `68`: d(ramp_bending_stress_at_support)/ddxi3
-///- `69`: d(ramp_bending_stress_at_support)/ddxi4
-///- `70`: d(ramp_bending_stress_at_support)/ddxi5
-///- `71`: d(ramp_bending_stress_at_support)/ddxi6
-///- `72`: d(ramp_bending_strain_at_support)/dxi0
-///- `73`: d(ramp_bending_strain_at_support)/dxi1
-///- `74`: d(ramp_bending_strain_at_support)/dxi3
-///- `75`: d(ramp_bending_strain_at_support)/dxi4
-///- `76`: d(ramp_bending_strain_at_support)/dxi5
-///- `77`: d(ramp_bending_strain_at_support)/dxi6
-///- `78`: d(ramp_bending_strain_at_support)/ddxi0
-///- `79`: d(ramp_bending_strain_at_support)/ddxi1
-///- `80`: d(ramp_bending_strain_at_support)/ddxi3
-///- `81`: d(ramp_bending_strain_at_support)/ddxi4
-///- `82`: d(ramp_bending_strain_at_support)/ddxi5
-///- `83`: d(ramp_bending_strain_at_support)/ddxi6
-///- `84`: d(ramp_shear_force_at_pivot)/dxi0
-///- `85`: d(ramp_shear_force_at_pivot)/dxi1
-///- `86`: d(ramp_shear_force_at_pivot)/dxi3
-///- `87`: d(ramp_shear_force_at_pivot)/dxi4
-///- `88`: d(ramp_shear_force_at_pivot)/dxi5
-///- `89`: d(ramp_shear_force_at_pivot)/dxi6
-///- `90`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `91`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `92`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `93`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `94`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `95`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `96`: d(ramp_shear_force_below_support)/dxi0
-///- `97`: d(ramp_shear_force_below_support)/dxi1
-///- `98`: d(ramp_shear_force_below_support)/dxi3
-///- `99`: d(ramp_shear_force_below_support)/dxi4
-///- `100`: d(ramp_shear_force_below_support)/dxi5
-///- `101`: d(ramp_shear_force_below_support)/dxi6
-///- `102`: d(ramp_shear_force_below_support)/ddxi0
-///- `103`: d(ramp_shear_force_below_support)/ddxi1
-///- `104`: d(ramp_shear_force_below_support)/ddxi3
-///- `105`: d(ramp_shear_force_below_support)/ddxi4
-///- `106`: d(ramp_shear_force_below_support)/ddxi5
-///- `107`: d(ramp_shear_force_below_support)/ddxi6
-///- `108`: d(ramp_shear_force_above_support)/dxi0
-///- `109`: d(ramp_shear_force_above_support)/dxi1
-///- `110`: d(ramp_shear_force_above_support)/dxi3
-///- `111`: d(ramp_shear_force_above_support)/dxi4
-///- `112`: d(ramp_shear_force_above_support)/dxi5
-///- `113`: d(ramp_shear_force_above_support)/dxi6
-///- `114`: d(ramp_shear_force_above_support)/ddxi0
-///- `115`: d(ramp_shear_force_above_support)/ddxi1
-///- `116`: d(ramp_shear_force_above_support)/ddxi3
-///- `117`: d(ramp_shear_force_above_support)/ddxi4
-///- `118`: d(ramp_shear_force_above_support)/ddxi5
-///- `119`: d(ramp_shear_force_above_support)/ddxi6
-///- `120`: d(ramp_shear_jump_at_support)/dxi0
-///- `121`: d(ramp_shear_jump_at_support)/dxi1
-///- `122`: d(ramp_shear_jump_at_support)/dxi3
-///- `123`: d(ramp_shear_jump_at_support)/dxi4
-///- `124`: d(ramp_shear_jump_at_support)/dxi5
-///- `125`: d(ramp_shear_jump_at_support)/dxi6
-///- `126`: d(ramp_shear_jump_at_support)/ddxi0
-///- `127`: d(ramp_shear_jump_at_support)/ddxi1
-///- `128`: d(ramp_shear_jump_at_support)/ddxi3
-///- `129`: d(ramp_shear_jump_at_support)/ddxi4
-///- `130`: d(ramp_shear_jump_at_support)/ddxi5
-///- `131`: d(ramp_shear_jump_at_support)/ddxi6
+///- `36`: d(ramp_bending_strain_at_support)/dxi0
+///- `37`: d(ramp_bending_strain_at_support)/dxi1
+///- `38`: d(ramp_bending_strain_at_support)/dxi3
+///- `39`: d(ramp_bending_strain_at_support)/dxi4
+///- `40`: d(ramp_bending_strain_at_support)/dxi5
+///- `41`: d(ramp_bending_strain_at_support)/dxi6
+///- `42`: d(ramp_bending_strain_at_support)/ddxi0
+///- `43`: d(ramp_bending_strain_at_support)/ddxi1
+///- `44`: d(ramp_bending_strain_at_support)/ddxi3
+///- `45`: d(ramp_bending_strain_at_support)/ddxi4
+///- `46`: d(ramp_bending_strain_at_support)/ddxi5
+///- `47`: d(ramp_bending_strain_at_support)/ddxi6
 ///
-///Total ops: 8 per call (106 hoisted to `Prepared::new`; 280 in the expression trees before elimination).
+///Total ops: 8 per call (41 hoisted to `Prepared::new`; 70 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 132] {
+) -> [T; 48] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -7367,94 +8396,10 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

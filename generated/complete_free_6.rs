@@ -171,10 +171,11 @@ impl crate::model::Model<8> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -697,44 +698,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
     ],
     accelerated: &[
@@ -753,11 +719,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the ramp at P along the upper normal n (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -894,7 +885,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("complete_free_6.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1400 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1463 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -975,23 +966,24 @@ pub struct Prepared<T> {
     pub k_03e14ea735: T,
     pub k_03e153a735: T,
     pub k_046fb40702: T,
-    pub k_048ea1626b: T,
-    pub k_04c2d13ece: T,
-    pub k_04cca74b37: T,
     pub k_04f60f76bf: T,
     pub k_05438272f4: T,
     pub k_05b4efa34a: T,
     pub k_0643902347: T,
+    pub k_067e534526: T,
+    pub k_067e544526: T,
+    pub k_067e554526: T,
+    pub k_067e564526: T,
+    pub k_067e574526: T,
+    pub k_067e584526: T,
+    pub k_067e594526: T,
+    pub k_067e5a4526: T,
     pub k_069a934e02: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd8f5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
-    pub k_06bd945fa6: T,
     pub k_06c38d7605: T,
     pub k_06d27b1e8d: T,
     pub k_06f02362a2: T,
+    pub k_071d26af11: T,
+    pub k_0785dda72d: T,
     pub k_078b5aebb8: T,
     pub k_07a9061504: T,
     pub k_07bb5ce23e: T,
@@ -1010,41 +1002,22 @@ pub struct Prepared<T> {
     pub k_0a429dc152: T,
     pub k_0a45f4991f: T,
     pub k_0a743eb88c: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaecfcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
-    pub k_0aaaf3fcf8: T,
     pub k_0b9b4aca84: T,
     pub k_0bd5112694: T,
-    pub k_0c0afa3ed2: T,
     pub k_0c0f4a8fa2: T,
-    pub k_0c14d04b3b: T,
     pub k_0c1768a99f: T,
     pub k_0c7d854371: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3963a8: T,
-    pub k_0c8f3d63a9: T,
-    pub k_0c8f4263a9: T,
     pub k_0caf9d2dbb: T,
     pub k_0cbdd3b132: T,
     pub k_0cc3f2125e: T,
     pub k_0cdea79358: T,
     pub k_0cdeaa9358: T,
+    pub k_0cef60bc04: T,
     pub k_0d5232f899: T,
     pub k_0d9353d693: T,
     pub k_0da0a1a61d: T,
     pub k_0e6262b2f7: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0891ee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
-    pub k_0f0898ee7d: T,
     pub k_0f111fe242: T,
     pub k_0f801711b1: T,
     pub k_0f83689d96: T,
@@ -1052,6 +1025,7 @@ pub struct Prepared<T> {
     pub k_0f91719310: T,
     pub k_0f91739310: T,
     pub k_0f91769310: T,
+    pub k_0f9581bd80: T,
     pub k_0fa14b1d3b: T,
     pub k_0fd4641968: T,
     pub k_0fd4671968: T,
@@ -1061,6 +1035,7 @@ pub struct Prepared<T> {
     pub k_10cde78e22: T,
     pub k_11175297e3: T,
     pub k_11175797e3: T,
+    pub k_114e0dddca: T,
     pub k_125ed53565: T,
     pub k_12847ecbcf: T,
     pub k_12d73d0700: T,
@@ -1089,13 +1064,8 @@ pub struct Prepared<T> {
     pub k_152652c4a9: T,
     pub k_152656c4a9: T,
     pub k_15331ea9c7: T,
+    pub k_154310e1a3: T,
     pub k_156e5de194: T,
-    pub k_15fc9f0c13: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fca60c13: T,
-    pub k_15fcaa0c13: T,
     pub k_15ff8bad59: T,
     pub k_15ff8cad59: T,
     pub k_15ff8dad59: T,
@@ -1106,7 +1076,7 @@ pub struct Prepared<T> {
     pub k_16257c70e1: T,
     pub k_166ccb116c: T,
     pub k_16abd3e2e5: T,
-    pub k_16b9273ed9: T,
+    pub k_16b94098de: T,
     pub k_16c39d90ad: T,
     pub k_16fea7e816: T,
     pub k_16feb0e816: T,
@@ -1121,8 +1091,16 @@ pub struct Prepared<T> {
     pub k_1a90aecf12: T,
     pub k_1b2fc87421: T,
     pub k_1b2fcd7421: T,
+    pub k_1b4049dff8: T,
     pub k_1bf6c900c3: T,
     pub k_1c12009700: T,
+    pub k_1c7976f7d7: T,
+    pub k_1c7977f7d7: T,
+    pub k_1c7978f7d7: T,
+    pub k_1c7979f7d7: T,
+    pub k_1c797af7d7: T,
+    pub k_1c797bf7d7: T,
+    pub k_1cd2feea43: T,
     pub k_1cdaddf1cc: T,
     pub k_1d29680ebb: T,
     pub k_1d769e6ee9: T,
@@ -1130,12 +1108,12 @@ pub struct Prepared<T> {
     pub k_1dbbbf7b0c: T,
     pub k_1dd8dc2065: T,
     pub k_1de5bd8b0b: T,
+    pub k_1df7388c61: T,
     pub k_1e068ca366: T,
     pub k_1e45cb7dcf: T,
     pub k_1e45d67dcf: T,
     pub k_1e66077a72: T,
     pub k_1e7a34baed: T,
-    pub k_1eec231cb0: T,
     pub k_1f53dec66a: T,
     pub k_1f941fe7ed: T,
     pub k_1fae8306ec: T,
@@ -1143,6 +1121,14 @@ pub struct Prepared<T> {
     pub k_20166b1629: T,
     pub k_203b69e24c: T,
     pub k_205032b956: T,
+    pub k_206784572f: T,
+    pub k_206785572f: T,
+    pub k_206786572f: T,
+    pub k_206787572f: T,
+    pub k_206788572f: T,
+    pub k_206789572f: T,
+    pub k_20678a572f: T,
+    pub k_20678b572f: T,
     pub k_207be83140: T,
     pub k_209fc93a34: T,
     pub k_209fca3a34: T,
@@ -1151,6 +1137,14 @@ pub struct Prepared<T> {
     pub k_20e0fc7ec2: T,
     pub k_219666fafb: T,
     pub k_21989fa62a: T,
+    pub k_21bc62bd13: T,
+    pub k_21bc63bd13: T,
+    pub k_21bc64bd13: T,
+    pub k_21bc65bd13: T,
+    pub k_21bc66bd13: T,
+    pub k_21bc67bd13: T,
+    pub k_21bc68bd13: T,
+    pub k_21bc69bd13: T,
     pub k_21ea066c4e: T,
     pub k_221485cb55: T,
     pub k_22e161ab0f: T,
@@ -1169,7 +1163,6 @@ pub struct Prepared<T> {
     pub k_247db616cd: T,
     pub k_247dbf16cd: T,
     pub k_248f64c65d: T,
-    pub k_24d5a458a3: T,
     pub k_2578e7947d: T,
     pub k_2578f0947d: T,
     pub k_2578f2947d: T,
@@ -1177,38 +1170,27 @@ pub struct Prepared<T> {
     pub k_2578f5947d: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
-    pub k_25fe6e5489: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
-    pub k_25fe7d5489: T,
-    pub k_2633d01cb4: T,
     pub k_26dd7d0c31: T,
     pub k_26dd800c31: T,
     pub k_271701366f: T,
-    pub k_2782e472b6: T,
-    pub k_2782e572b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
-    pub k_2782f272b6: T,
     pub k_27dda4f4f2: T,
     pub k_27e7f713d3: T,
     pub k_280af17eb8: T,
     pub k_281082a0ab: T,
     pub k_2817f065f3: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
-    pub k_282e0f39c0: T,
-    pub k_282e1039c0: T,
     pub k_2837c38bd1: T,
     pub k_2850b3fdcb: T,
     pub k_287fbe251b: T,
     pub k_291eaf6fcf: T,
     pub k_299f66ca0f: T,
+    pub k_29b82d8757: T,
+    pub k_29b82e8757: T,
+    pub k_29b82f8757: T,
+    pub k_29b8308757: T,
+    pub k_29b8318757: T,
+    pub k_29b8328757: T,
+    pub k_29b8338757: T,
+    pub k_29b8348757: T,
     pub k_2a617dfdb6: T,
     pub k_2a86b2f597: T,
     pub k_2a917415a4: T,
@@ -1228,8 +1210,24 @@ pub struct Prepared<T> {
     pub k_2d003fd47b: T,
     pub k_2d0040d47b: T,
     pub k_2d054bcde9: T,
+    pub k_2d08e1a95f: T,
+    pub k_2d08e2a95f: T,
+    pub k_2d08e3a95f: T,
+    pub k_2d08e4a95f: T,
+    pub k_2d08e5a95f: T,
+    pub k_2d08e6a95f: T,
+    pub k_2d08e7a95f: T,
+    pub k_2d08e8a95f: T,
     pub k_2d5eb40432: T,
     pub k_2d6bc517f6: T,
+    pub k_2e0dd62ebe: T,
+    pub k_2e0dd72ebe: T,
+    pub k_2e0dd82ebe: T,
+    pub k_2e0dd92ebe: T,
+    pub k_2e0dda2ebe: T,
+    pub k_2e0ddb2ebe: T,
+    pub k_2e0ddc2ebe: T,
+    pub k_2e0ddd2ebe: T,
     pub k_2e16a1c829: T,
     pub k_2e16a2c829: T,
     pub k_2e16a3c829: T,
@@ -1240,10 +1238,32 @@ pub struct Prepared<T> {
     pub k_2e621ca3fb: T,
     pub k_2f394b8534: T,
     pub k_2ffbb7bc6c: T,
-    pub k_30fd691cbb: T,
+    pub k_30108891b0: T,
+    pub k_30108991b0: T,
+    pub k_30108a91b0: T,
+    pub k_30108b91b0: T,
+    pub k_30108c91b0: T,
+    pub k_30108d91b0: T,
+    pub k_30108e91b0: T,
+    pub k_30108f91b0: T,
+    pub k_304b1c60f8: T,
     pub k_3104709fac: T,
+    pub k_315a9c55ff: T,
+    pub k_315a9d55ff: T,
+    pub k_315a9e55ff: T,
+    pub k_315a9f55ff: T,
+    pub k_315aa055ff: T,
+    pub k_315aa155ff: T,
     pub k_316c901042: T,
     pub k_31a926fdb9: T,
+    pub k_31dba6e2c9: T,
+    pub k_31dba7e2c9: T,
+    pub k_31dba8e2c9: T,
+    pub k_31dba9e2c9: T,
+    pub k_31dbaae2c9: T,
+    pub k_31dbabe2c9: T,
+    pub k_31dbace2c9: T,
+    pub k_31dbade2c9: T,
     pub k_321604639a: T,
     pub k_324404427b: T,
     pub k_3249e31a92: T,
@@ -1284,12 +1304,19 @@ pub struct Prepared<T> {
     pub k_37374b76a7: T,
     pub k_3755bf0b4b: T,
     pub k_3755c00b4b: T,
-    pub k_37e44b12f7: T,
+    pub k_37803da5c3: T,
     pub k_37f89fb430: T,
     pub k_3842eb3abf: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_385b6294ed: T,
+    pub k_387f2847f0: T,
+    pub k_387f2947f0: T,
+    pub k_387f2a47f0: T,
+    pub k_387f2b47f0: T,
+    pub k_387f2c47f0: T,
+    pub k_387f2d47f0: T,
+    pub k_387f2e47f0: T,
+    pub k_387f2f47f0: T,
     pub k_38ba9a9c8d: T,
     pub k_38cb5ab00b: T,
     pub k_3917cb7c3f: T,
@@ -1305,7 +1332,9 @@ pub struct Prepared<T> {
     pub k_3a87e8b09c: T,
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
+    pub k_3ae865ef1f: T,
     pub k_3aeea99f36: T,
+    pub k_3af5f233bc: T,
     pub k_3b4eea89b2: T,
     pub k_3b7fa97ba5: T,
     pub k_3b7faa7ba5: T,
@@ -1321,6 +1350,14 @@ pub struct Prepared<T> {
     pub k_3bb4c483bd: T,
     pub k_3bbf8353d6: T,
     pub k_3bc381a5fe: T,
+    pub k_3bd0edcdfa: T,
+    pub k_3bd0eecdfa: T,
+    pub k_3bd0efcdfa: T,
+    pub k_3bd0f0cdfa: T,
+    pub k_3bd0f1cdfa: T,
+    pub k_3bd0f2cdfa: T,
+    pub k_3bd0f3cdfa: T,
+    pub k_3bd0f4cdfa: T,
     pub k_3c2e64d13d: T,
     pub k_3c53ca43d3: T,
     pub k_3cb4c39c0a: T,
@@ -1329,11 +1366,11 @@ pub struct Prepared<T> {
     pub k_3dec46ecdb: T,
     pub k_3dfb670e81: T,
     pub k_3e0e0c473f: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e4a3d2f16: T,
     pub k_3ef0caebaa: T,
     pub k_3f29a1d9f2: T,
     pub k_3f2eb3e62c: T,
-    pub k_3f8d3f1cc2: T,
     pub k_3f99334e14: T,
     pub k_3feb833930: T,
     pub k_405637bce0: T,
@@ -1353,7 +1390,16 @@ pub struct Prepared<T> {
     pub k_417477c9ff: T,
     pub k_41d65c9b59: T,
     pub k_4283d603a8: T,
+    pub k_42a1156ecb: T,
     pub k_42a4ad89b5: T,
+    pub k_42bccb3e6b: T,
+    pub k_42bccc3e6b: T,
+    pub k_42bccd3e6b: T,
+    pub k_42bcce3e6b: T,
+    pub k_42bccf3e6b: T,
+    pub k_42bcd03e6b: T,
+    pub k_42bcd13e6b: T,
+    pub k_42bcd23e6b: T,
     pub k_42f5454b8e: T,
     pub k_42f5494b8e: T,
     pub k_42f54a4b8e: T,
@@ -1368,6 +1414,14 @@ pub struct Prepared<T> {
     pub k_4538ed1e92: T,
     pub k_454757800b: T,
     pub k_454d4377f6: T,
+    pub k_45a1d4e6db: T,
+    pub k_45a1d5e6db: T,
+    pub k_45a1d6e6db: T,
+    pub k_45a1d7e6db: T,
+    pub k_45a1d8e6db: T,
+    pub k_45a1d9e6db: T,
+    pub k_45a1dae6db: T,
+    pub k_45a1dbe6db: T,
     pub k_4619b31fe5: T,
     pub k_4619b41fe5: T,
     pub k_4619b51fe5: T,
@@ -1404,6 +1458,7 @@ pub struct Prepared<T> {
     pub k_4ca08518d7: T,
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4d46bb49b8: T,
     pub k_4d5e9f9afa: T,
     pub k_4dba73f282: T,
@@ -1457,6 +1512,7 @@ pub struct Prepared<T> {
     pub k_560daee499: T,
     pub k_560dafe499: T,
     pub k_562922dd78: T,
+    pub k_567814bc49: T,
     pub k_569840de43: T,
     pub k_56da3c9c18: T,
     pub k_56f351b1b1: T,
@@ -1471,6 +1527,7 @@ pub struct Prepared<T> {
     pub k_59487ce716: T,
     pub k_5a4bbc55ba: T,
     pub k_5a4caae0f8: T,
+    pub k_5a6d63186f: T,
     pub k_5ae8c8fe9d: T,
     pub k_5b05b96a2c: T,
     pub k_5b05ba6a2c: T,
@@ -1488,13 +1545,15 @@ pub struct Prepared<T> {
     pub k_5c9cd18ec3: T,
     pub k_5c9cd28ec3: T,
     pub k_5cd3f6998c: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421cd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
-    pub k_5d4221d49e: T,
     pub k_5dd2201d9b: T,
+    pub k_5e1296d25f: T,
+    pub k_5e1297d25f: T,
+    pub k_5e1298d25f: T,
+    pub k_5e1299d25f: T,
+    pub k_5e129ad25f: T,
+    pub k_5e129bd25f: T,
+    pub k_5e129cd25f: T,
+    pub k_5e129dd25f: T,
     pub k_5e527da0e1: T,
     pub k_5e528aa0e1: T,
     pub k_5e528ba0e1: T,
@@ -1520,6 +1579,14 @@ pub struct Prepared<T> {
     pub k_61a63ffe87: T,
     pub k_61d38f1426: T,
     pub k_62028b53d4: T,
+    pub k_6232c799f4: T,
+    pub k_6232c899f4: T,
+    pub k_6232c999f4: T,
+    pub k_6232ca99f4: T,
+    pub k_6232cb99f4: T,
+    pub k_6232cc99f4: T,
+    pub k_6232cd99f4: T,
+    pub k_6232ce99f4: T,
     pub k_624e53aa62: T,
     pub k_624e54aa62: T,
     pub k_624e55aa62: T,
@@ -1541,28 +1608,26 @@ pub struct Prepared<T> {
     pub k_6412ce6dc0: T,
     pub k_6431512996: T,
     pub k_644571e96b: T,
+    pub k_646d70aa1b: T,
     pub k_6472e3e397: T,
     pub k_64b49a62da: T,
     pub k_64bf1f8d5f: T,
-    pub k_64ded10da2: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
-    pub k_64dee00da2: T,
     pub k_6505727b01: T,
     pub k_6540907dce: T,
     pub k_65bcc7a525: T,
     pub k_65de8cc44d: T,
     pub k_65ea34f3d7: T,
     pub k_6640df3c58: T,
+    pub k_66c6a568d1: T,
+    pub k_66df17ec04: T,
+    pub k_66df18ec04: T,
+    pub k_66df19ec04: T,
+    pub k_66df1aec04: T,
+    pub k_66df1bec04: T,
+    pub k_66df1cec04: T,
+    pub k_66df1dec04: T,
+    pub k_66df1eec04: T,
     pub k_672b28d3ba: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
-    pub k_6736da9731: T,
-    pub k_6736db9731: T,
     pub k_67cc5bc4e6: T,
     pub k_67faa1fff8: T,
     pub k_681a0d1d38: T,
@@ -1611,12 +1676,6 @@ pub struct Prepared<T> {
     pub k_70e65cedaa: T,
     pub k_70e65eedaa: T,
     pub k_713b98942f: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45af691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
-    pub k_71d465f691: T,
     pub k_7209ef9df8: T,
     pub k_725ce46926: T,
     pub k_726c3dafea: T,
@@ -1625,7 +1684,9 @@ pub struct Prepared<T> {
     pub k_7378362581: T,
     pub k_73b7f92bd5: T,
     pub k_73dc0f293a: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
+    pub k_7536671644: T,
     pub k_759f008893: T,
     pub k_75d2ac732b: T,
     pub k_75dc4cd170: T,
@@ -1641,12 +1702,6 @@ pub struct Prepared<T> {
     pub k_768357977f: T,
     pub k_76e9af7eb7: T,
     pub k_777bc063f0: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b725cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
-    pub k_779b795cf6: T,
     pub k_77da37cabe: T,
     pub k_7866e00eda: T,
     pub k_786c50beee: T,
@@ -1655,7 +1710,6 @@ pub struct Prepared<T> {
     pub k_786c5bbeee: T,
     pub k_78ec0ac5dd: T,
     pub k_7942dfe173: T,
-    pub k_799debf4b0: T,
     pub k_79ac8fede4: T,
     pub k_79af5efc44: T,
     pub k_79eb48883d: T,
@@ -1680,16 +1734,28 @@ pub struct Prepared<T> {
     pub k_7bfce708ee: T,
     pub k_7bfce908ee: T,
     pub k_7bfcec08ee: T,
+    pub k_7cdf59fe56: T,
+    pub k_7cdf5afe56: T,
+    pub k_7cdf5bfe56: T,
+    pub k_7cdf5cfe56: T,
+    pub k_7cdf5ffe56: T,
+    pub k_7cdf60fe56: T,
     pub k_7ceb284ab0: T,
     pub k_7cf93605a4: T,
     pub k_7d3446143a: T,
-    pub k_7d366c1c3b: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36771c3b: T,
-    pub k_7d36791c3b: T,
     pub k_7dc07bec8d: T,
     pub k_7e2311ae86: T,
     pub k_7ea0fabdfd: T,
+    pub k_7f0583be43: T,
+    pub k_7f0584be43: T,
+    pub k_7f0585be43: T,
+    pub k_7f0586be43: T,
+    pub k_7f0587be43: T,
+    pub k_7f0588be43: T,
+    pub k_7f0589be43: T,
+    pub k_7f058abe43: T,
+    pub k_7f176c21ab: T,
+    pub k_7f176d21ab: T,
     pub k_7f56793d0d: T,
     pub k_7f61fa587c: T,
     pub k_7f61ff587c: T,
@@ -1705,6 +1771,14 @@ pub struct Prepared<T> {
     pub k_80af7adf26: T,
     pub k_80af7bdf26: T,
     pub k_80af80df26: T,
+    pub k_80e3d3947b: T,
+    pub k_80e3d4947b: T,
+    pub k_80e3d5947b: T,
+    pub k_80e3d6947b: T,
+    pub k_80e3d7947b: T,
+    pub k_80e3d8947b: T,
+    pub k_80e3d9947b: T,
+    pub k_80e3da947b: T,
     pub k_815a55e0a3: T,
     pub k_81b128f6dc: T,
     pub k_81ffff7ddf: T,
@@ -1721,6 +1795,7 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8d07b3a: T,
+    pub k_84666d3855: T,
     pub k_8504562786: T,
     pub k_8511a718c4: T,
     pub k_85135d18da: T,
@@ -1750,25 +1825,44 @@ pub struct Prepared<T> {
     pub k_897853979c: T,
     pub k_897854979c: T,
     pub k_8987cd57d0: T,
+    pub k_89ba8cd26c: T,
+    pub k_89ba8dd26c: T,
+    pub k_89ba8ed26c: T,
+    pub k_89ba8fd26c: T,
+    pub k_89ba90d26c: T,
+    pub k_89ba91d26c: T,
+    pub k_89ba92d26c: T,
+    pub k_89ba93d26c: T,
+    pub k_89e08ed4ee: T,
     pub k_8a086c1cdd: T,
     pub k_8a0ec0f2de: T,
-    pub k_8a3ece6f2b: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed56f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8ad85435e5: T,
     pub k_8b0c54fb19: T,
     pub k_8b270c08f0: T,
     pub k_8b29212920: T,
     pub k_8b82cda309: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15737270: T,
-    pub k_8c15747270: T,
-    pub k_8c15767270: T,
+    pub k_8b84c0cba2: T,
+    pub k_8b84c1cba2: T,
+    pub k_8b84c2cba2: T,
+    pub k_8b84c3cba2: T,
+    pub k_8b84c4cba2: T,
+    pub k_8b84c5cba2: T,
+    pub k_8b84c6cba2: T,
+    pub k_8b84c7cba2: T,
+    pub k_8cd9d1b12b: T,
+    pub k_8cd9d2b12b: T,
+    pub k_8cd9d3b12b: T,
+    pub k_8cd9d4b12b: T,
+    pub k_8cd9d8b12b: T,
+    pub k_8cd9ddb12b: T,
+    pub k_8ceaa12d24: T,
+    pub k_8ceaa22d24: T,
+    pub k_8ceaa32d24: T,
+    pub k_8ceaa42d24: T,
+    pub k_8ceaa52d24: T,
+    pub k_8ceaa62d24: T,
+    pub k_8ceaa72d24: T,
+    pub k_8ceaa82d24: T,
     pub k_8d0189a4fc: T,
     pub k_8d0f61948f: T,
     pub k_8d12f194fb: T,
@@ -1797,38 +1891,49 @@ pub struct Prepared<T> {
     pub k_91e62c3743: T,
     pub k_91fa786ebe: T,
     pub k_9250be7cb2: T,
-    pub k_927f99d8d6: T,
-    pub k_927f9ad8d6: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_92d84f8ed5: T,
     pub k_933ffa3049: T,
     pub k_93404d821e: T,
+    pub k_938ba61b6c: T,
     pub k_93993fb1d1: T,
+    pub k_93a7ce10ce: T,
     pub k_9456ca4744: T,
     pub k_94d1ee38ce: T,
     pub k_94f293df02: T,
     pub k_9534602a95: T,
+    pub k_957a1f04ac: T,
     pub k_95d074cd87: T,
     pub k_96c8eb6803: T,
-    pub k_97445e025b: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_974469025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_97b6c4659d: T,
     pub k_982b201843: T,
     pub k_985b3ddcb1: T,
     pub k_986fdf9086: T,
+    pub k_9892c56f03: T,
+    pub k_9892c66f03: T,
+    pub k_9892c76f03: T,
+    pub k_9892c86f03: T,
+    pub k_9892c96f03: T,
+    pub k_9892ca6f03: T,
+    pub k_9892cb6f03: T,
+    pub k_9892cc6f03: T,
+    pub k_98b956d6ed: T,
     pub k_98f090558e: T,
+    pub k_995863fa53: T,
+    pub k_995864fa53: T,
+    pub k_995865fa53: T,
+    pub k_995866fa53: T,
+    pub k_995867fa53: T,
+    pub k_995868fa53: T,
+    pub k_995869fa53: T,
+    pub k_99586afa53: T,
     pub k_99615c03c8: T,
     pub k_9965549067: T,
     pub k_998a5a97aa: T,
     pub k_9997e824c7: T,
     pub k_9a421d24bf: T,
+    pub k_9b18892804: T,
+    pub k_9b188b2804: T,
+    pub k_9b188c2804: T,
     pub k_9b676ece97: T,
     pub k_9ba1f30fd5: T,
     pub k_9be57bfc41: T,
@@ -1841,9 +1946,16 @@ pub struct Prepared<T> {
     pub k_9c3ac990cd: T,
     pub k_9c4fd4a3eb: T,
     pub k_9c58f905ed: T,
+    pub k_9cb1450c50: T,
+    pub k_9cb1460c50: T,
+    pub k_9cb1470c50: T,
+    pub k_9cb1480c50: T,
+    pub k_9cb1490c50: T,
+    pub k_9cb14a0c50: T,
+    pub k_9cb14b0c50: T,
+    pub k_9cb14c0c50: T,
     pub k_9ce1d18d55: T,
     pub k_9d176a6d32: T,
-    pub k_9d1bbea837: T,
     pub k_9d33e15ea2: T,
     pub k_9d9bfb1304: T,
     pub k_9db2fda720: T,
@@ -1869,14 +1981,7 @@ pub struct Prepared<T> {
     pub k_a2ca411b8a: T,
     pub k_a344c5e1bc: T,
     pub k_a3615b1cec: T,
-    pub k_a3647c4b00: T,
     pub k_a3909638c2: T,
-    pub k_a3e79c6b13: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
-    pub k_a3e7ab6b13: T,
     pub k_a4176692ba: T,
     pub k_a46a18613d: T,
     pub k_a4b7072dd9: T,
@@ -1891,6 +1996,7 @@ pub struct Prepared<T> {
     pub k_a6ba1d955e: T,
     pub k_a6e9e3c42c: T,
     pub k_a6e9e8c42c: T,
+    pub k_a7027d6c2b: T,
     pub k_a726ddf9ed: T,
     pub k_a729aab06b: T,
     pub k_a729adb06b: T,
@@ -1912,29 +2018,11 @@ pub struct Prepared<T> {
     pub k_a9adca5d5b: T,
     pub k_a9b3481820: T,
     pub k_a9ebfcb010: T,
-    pub k_a9f52b44fc: T,
-    pub k_a9f52c44fc: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_a9ffbb0902: T,
     pub k_aaa446a6c6: T,
     pub k_aac76134ae: T,
     pub k_ab790062cf: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7b9f0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
-    pub k_ab7baa0d1c: T,
     pub k_abfd88a4e1: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fc8863: T,
-    pub k_ac44fd8863: T,
-    pub k_ac44ff8863: T,
     pub k_ad58bc26e6: T,
     pub k_ada1347558: T,
     pub k_ada1397558: T,
@@ -1943,12 +2031,6 @@ pub struct Prepared<T> {
     pub k_ada13f7558: T,
     pub k_ada1407558: T,
     pub k_adc7eaeda4: T,
-    pub k_addcb2737e: T,
-    pub k_addcb6737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
-    pub k_addcbd737e: T,
     pub k_adf7c87603: T,
     pub k_ae0f881cf2: T,
     pub k_af4e0f59bf: T,
@@ -1964,6 +2046,14 @@ pub struct Prepared<T> {
     pub k_b07328df61: T,
     pub k_b08390147d: T,
     pub k_b0d8d412f8: T,
+    pub k_b11af07593: T,
+    pub k_b11af17593: T,
+    pub k_b11af27593: T,
+    pub k_b11af37593: T,
+    pub k_b11af47593: T,
+    pub k_b11af57593: T,
+    pub k_b11af67593: T,
+    pub k_b11af77593: T,
     pub k_b14d27451a: T,
     pub k_b152624b93: T,
     pub k_b1f52362d2: T,
@@ -1975,24 +2065,25 @@ pub struct Prepared<T> {
     pub k_b240d2420c: T,
     pub k_b28c0e6c9a: T,
     pub k_b28c1c6c9a: T,
+    pub k_b2954d3e7f: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b3207ae772: T,
     pub k_b3bb02e25b: T,
-    pub k_b4115c6d12: T,
-    pub k_b411666d12: T,
-    pub k_b411676d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b426d3a3e5: T,
     pub k_b595ee8531: T,
     pub k_b62effc402: T,
+    pub k_b632482e5c: T,
+    pub k_b632492e5c: T,
+    pub k_b6324a2e5c: T,
+    pub k_b6324b2e5c: T,
     pub k_b659068b42: T,
     pub k_b6590b8b42: T,
     pub k_b7720ddb3b: T,
     pub k_b7a25b3853: T,
     pub k_b7aa0dedaa: T,
     pub k_b7af367183: T,
+    pub k_b893595abb: T,
     pub k_b93afd5c2c: T,
     pub k_b93f3f1bfc: T,
     pub k_b94b1c3689: T,
@@ -2001,17 +2092,14 @@ pub struct Prepared<T> {
     pub k_b9fcaba7ae: T,
     pub k_ba010f12ee: T,
     pub k_ba4c891345: T,
-    pub k_ba53c7b857: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
-    pub k_ba53d6b857: T,
     pub k_ba6ae28fd5: T,
     pub k_ba862a7d80: T,
     pub k_bab2667272: T,
     pub k_bab26b7272: T,
     pub k_bae4edaf69: T,
+    pub k_bb8118aa1f: T,
+    pub k_bb811daa1f: T,
+    pub k_bb811eaa1f: T,
     pub k_bba57e0f36: T,
     pub k_bbfd37f597: T,
     pub k_bbfd38f597: T,
@@ -2023,6 +2111,15 @@ pub struct Prepared<T> {
     pub k_bc06b311ea: T,
     pub k_bc0b12be1a: T,
     pub k_bc29563ea3: T,
+    pub k_bc2ff6c4dd: T,
+    pub k_bc400674cb: T,
+    pub k_bc400774cb: T,
+    pub k_bc400874cb: T,
+    pub k_bc400974cb: T,
+    pub k_bc400a74cb: T,
+    pub k_bc400b74cb: T,
+    pub k_bc400c74cb: T,
+    pub k_bc400d74cb: T,
     pub k_bc7961f750: T,
     pub k_bccf883640: T,
     pub k_bd382a8d35: T,
@@ -2030,17 +2127,10 @@ pub struct Prepared<T> {
     pub k_bd7c6b83ee: T,
     pub k_bd7c6c83ee: T,
     pub k_bd7c7683ee: T,
-    pub k_bd83dc1c79: T,
     pub k_bdb6443930: T,
     pub k_be9c746199: T,
     pub k_bebf86867f: T,
     pub k_bf3ecbe881: T,
-    pub k_bf4b72373c: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7b373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf661a5b37: T,
     pub k_bf847ed633: T,
     pub k_bf96d479d8: T,
@@ -2074,6 +2164,14 @@ pub struct Prepared<T> {
     pub k_c22c2350c1: T,
     pub k_c22c2550c1: T,
     pub k_c255177e68: T,
+    pub k_c26cb33397: T,
+    pub k_c26cb43397: T,
+    pub k_c26cb53397: T,
+    pub k_c26cb63397: T,
+    pub k_c26cb73397: T,
+    pub k_c26cb83397: T,
+    pub k_c26cb93397: T,
+    pub k_c26cba3397: T,
     pub k_c2cf0b207c: T,
     pub k_c4091c2303: T,
     pub k_c48eb91230: T,
@@ -2092,7 +2190,6 @@ pub struct Prepared<T> {
     pub k_c742803702: T,
     pub k_c76a4385b8: T,
     pub k_c7a4857291: T,
-    pub k_c7d0be12b8: T,
     pub k_c82d272b65: T,
     pub k_c836fb3f44: T,
     pub k_c864c5bdd1: T,
@@ -2120,11 +2217,6 @@ pub struct Prepared<T> {
     pub k_ce14e2a217: T,
     pub k_ce644f4420: T,
     pub k_ceb4c6688d: T,
-    pub k_cf33f712bc: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8b1729: T,
-    pub k_cf6b8c1729: T,
-    pub k_cf6b961729: T,
     pub k_d00d2a0ca9: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d330ca9: T,
@@ -2132,21 +2224,18 @@ pub struct Prepared<T> {
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
     pub k_d0443e0787: T,
+    pub k_d0808b0b14: T,
     pub k_d177ea5734: T,
     pub k_d1b8c9cf3e: T,
     pub k_d1cf5a961e: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a42f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
-    pub k_d26a47f2e6: T,
     pub k_d2805a3e41: T,
     pub k_d2b46863a7: T,
     pub k_d2cfab1501: T,
     pub k_d368dca297: T,
     pub k_d3be0ba73f: T,
     pub k_d3d0e65221: T,
+    pub k_d46b03344f: T,
+    pub k_d46b12344f: T,
     pub k_d4a8e848be: T,
     pub k_d4ba4f1c86: T,
     pub k_d4c83a1616: T,
@@ -2155,16 +2244,15 @@ pub struct Prepared<T> {
     pub k_d6c3e8bdf7: T,
     pub k_d7f8bc430e: T,
     pub k_d7f8bd430e: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c659d9: T,
     pub k_d7f8c7430e: T,
-    pub k_d7f8c759d9: T,
-    pub k_d7f8c959d9: T,
     pub k_d8b05b021c: T,
     pub k_d92ee356d7: T,
+    pub k_d930216bbf: T,
+    pub k_d930226bbf: T,
+    pub k_d930246bbf: T,
+    pub k_d930276bbf: T,
     pub k_d95da340a3: T,
     pub k_d9b1bc8802: T,
-    pub k_d9e22412c2: T,
     pub k_da683c172b: T,
     pub k_da683f172b: T,
     pub k_da6840172b: T,
@@ -2181,6 +2269,7 @@ pub struct Prepared<T> {
     pub k_dc06f2f19e: T,
     pub k_dc4a41619c: T,
     pub k_dc4ba714eb: T,
+    pub k_dd139a4452: T,
     pub k_dd229c0507: T,
     pub k_dd61f9107f: T,
     pub k_dd61fc107f: T,
@@ -2190,14 +2279,9 @@ pub struct Prepared<T> {
     pub k_de600f52ce: T,
     pub k_e022d58ed2: T,
     pub k_e0e309ee84: T,
-    pub k_e12a4d12c6: T,
     pub k_e20d30558a: T,
     pub k_e20ee655a0: T,
     pub k_e21cca2f87: T,
-    pub k_e296e88867: T,
-    pub k_e296ea8867: T,
-    pub k_e296eb8867: T,
-    pub k_e296ed8867: T,
     pub k_e2c7ca14ee: T,
     pub k_e3652a825a: T,
     pub k_e3b440e22a: T,
@@ -2228,8 +2312,10 @@ pub struct Prepared<T> {
     pub k_e7c79ae598: T,
     pub k_e8f27b0358: T,
     pub k_e95148a132: T,
+    pub k_e9585f7ac8: T,
     pub k_e973b51657: T,
     pub k_e9be274cfc: T,
+    pub k_e9c75a9403: T,
     pub k_ea45958062: T,
     pub k_eab0b97970: T,
     pub k_eac812c486: T,
@@ -2237,14 +2323,12 @@ pub struct Prepared<T> {
     pub k_eac820c486: T,
     pub k_eb01aa29f1: T,
     pub k_eb020348e3: T,
-    pub k_eb509e625d: T,
     pub k_eb592f952c: T,
-    pub k_eb69de3ec0: T,
     pub k_eb9bc41a2a: T,
     pub k_ebf83dcd43: T,
     pub k_ec3b1cb028: T,
-    pub k_ec72a3a865: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_ed75f914f5: T,
     pub k_ee8627f565: T,
     pub k_ee9cc9f8be: T,
@@ -2260,34 +2344,19 @@ pub struct Prepared<T> {
     pub k_ef839886a3: T,
     pub k_ef9633e281: T,
     pub k_ef96fb666f: T,
+    pub k_efbef55e34: T,
     pub k_eff9d46e1c: T,
     pub k_f0822f489b: T,
     pub k_f1045cd3b7: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6e8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
-    pub k_f12d7b8d91: T,
     pub k_f189ff523c: T,
-    pub k_f1ab21e7c8: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
-    pub k_f1ab30e7c8: T,
     pub k_f1b6820615: T,
     pub k_f1f04a360b: T,
     pub k_f21c74fcf0: T,
     pub k_f233639235: T,
-    pub k_f298cb6260: T,
-    pub k_f2b1eb3ec4: T,
-    pub k_f2bb614b2d: T,
     pub k_f2f5f13cc1: T,
     pub k_f39fd44b6d: T,
     pub k_f3b11d9553: T,
     pub k_f3d16ec568: T,
-    pub k_f3d5bca868: T,
     pub k_f41070ea3a: T,
     pub k_f489a7fecd: T,
     pub k_f4cb9c14f8: T,
@@ -2297,11 +2366,6 @@ pub struct Prepared<T> {
     pub k_f63ef1569b: T,
     pub k_f6414e2361: T,
     pub k_f641572361: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65624323c: T,
-    pub k_f65625323c: T,
-    pub k_f65627323c: T,
     pub k_f65d1a7d03: T,
     pub k_f697b3ee5e: T,
     pub k_f73152cb03: T,
@@ -2316,18 +2380,15 @@ pub struct Prepared<T> {
     pub k_f9c7cabaa5: T,
     pub k_f9d0b2299f: T,
     pub k_f9d9faa03c: T,
-    pub k_f9e0f46264: T,
     pub k_f9f299db69: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa2a60c523: T,
     pub k_fa2a62c523: T,
     pub k_fa2a63c523: T,
     pub k_fa2a64c523: T,
     pub k_fa2a65c523: T,
     pub k_fa2a67c523: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
+    pub k_fad868eec4: T,
     pub k_fadabf146f: T,
     pub k_fadac9146f: T,
     pub k_fadaca146f: T,
@@ -2336,22 +2397,15 @@ pub struct Prepared<T> {
     pub k_fbad2885bd: T,
     pub k_fbc03feabd: T,
     pub k_fbef89d92a: T,
-    pub k_fcad41605f: T,
     pub k_fd2d014617: T,
     pub k_fd4df19a5e: T,
     pub k_fdb3eb3897: T,
     pub k_fe547d31dc: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe870d9fed: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87149fed: T,
-    pub k_fe87189fed: T,
     pub k_fef9be3ada: T,
     pub k_ff096635ca: T,
     pub k_ff99cde23a: T,
     pub k_ffbb415ce9: T,
+    pub k_ffddb48a64: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -2361,7 +2415,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1428)
+        write!(f, "Prepared {{ {} values }}", 1491)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2415,17 +2469,17 @@ impl<T: Real> Prepared<T> {
         let h_64583edd2a = h_4ec611ead7 * ramp_length;
         let h_70261b61fc = T::c(0.016666666666666666) * h_64583edd2a;
         let k_00173aa410 = h_70261b61fc;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_2335978fa5 = T::c(4.0) * h_5259e7fcd5;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
         let h_bb9fa26f7c = ramp_length * ramp_length;
         let h_66fb5c79bb = -(h_bb9fa26f7c);
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
-        let h_aa83731853 = h_2335978fa5 + h_bbf23e6754;
+        let h_1849f53ff9 = h_a92893d225 + h_bbf23e6754;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_5aecd00ac6 = h_aa83731853 * h_adf94cd3c4;
-        let h_4ac7760ae9 = T::c(-0.007142857142857143) * h_5aecd00ac6;
-        let k_00338947e8 = h_4ac7760ae9;
+        let h_c0ef819fcf = h_1849f53ff9 * h_adf94cd3c4;
+        let h_94b18c7e55 = T::c(-0.007142857142857143) * h_c0ef819fcf;
+        let k_00338947e8 = h_94b18c7e55;
         let h_04ea829e61 = T::c(2.0) * h_9dcd04426b;
         let h_deedda7570 = -(h_1fee1cc90a);
         let h_544aa7e4c7 = h_04ea829e61 + h_deedda7570;
@@ -2488,62 +2542,63 @@ impl<T: Real> Prepared<T> {
         let k_028a8bd8a0 = h_27a43a9d22;
         let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
         let k_036c51c821 = h_40a7e7cfca;
-        let h_89f1d148f7 = T::c(14.0) * h_5259e7fcd5;
-        let h_34ef29a617 = h_89f1d148f7 + h_bbf23e6754;
-        let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
-        let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
-        let k_039788ec1d = h_fa8c1fda8b;
-        let h_a272403f70 = T::c(-2.0) * ramp_support;
-        let h_28154c7629 = h_a272403f70 * ramp_length;
-        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
-        let h_2318376db4 = h_21e9c9c221.recip();
-        let h_999890b5ab = ramp_damping * ramp_modulus;
-        let h_460b73033d = h_2318376db4 * h_999890b5ab;
-        let h_3ef2f4ed27 = T::c(-4.0) * h_460b73033d * h_9ffefc4aa0;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_b057edbf2e = T::c(14.0) * h_b23707a477;
+        let h_42c2c735d1 = h_b057edbf2e + h_bbf23e6754;
+        let h_4e809fd573 = h_42c2c735d1 * h_adf94cd3c4;
+        let h_cb7a7a9683 = T::c(-0.004761904761904762) * h_4e809fd573;
+        let k_039788ec1d = h_cb7a7a9683;
+        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
+        let h_ccbd12e321 = ramp_damping * ramp_support;
+        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
         let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_c2ef46d381 = h_49de9da116 * ramp_length;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
-        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
-        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
-        let h_c5e9027b04 = h_38de96e8ff.recip();
-        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
-        let h_8a85665b5f = T::c(-12.0) * h_999890b5ab;
-        let h_4d803ff2a6 = h_42362561ea * h_8a85665b5f;
-        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
-        let h_5b63aa2483 = T::c(6.0) * ramp_damping;
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
         let h_71a17f4947 = T::c(-3.0) * h_bb9fa26f7c;
         let h_52e7911c55 = h_0127de4b8b + h_71a17f4947;
         let h_7ca6ad0536 = h_52e7911c55 * ramp_support;
+        let h_dcc9016816 = h_bb9fa26f7c * ramp_length;
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
-        let h_f5b612bf1d = ramp_modulus * ramp_support;
-        let h_786d883329 = h_c538eca1d5 * h_f5b612bf1d;
-        let h_e2297b9ba7 = h_50ff316469 * h_5b63aa2483 * h_786d883329;
-        let h_e672a3aa29 = h_4d803ff2a6 + h_e2297b9ba7;
-        let h_da3b7db3ea = h_e672a3aa29 * ramp_support;
-        let h_356c455823 = h_3ef2f4ed27 + h_da3b7db3ea;
-        let h_a27056974b = h_356c455823 * ramp_area_moment;
+        let h_bc73c02096 = T::c(6.0) * h_c538eca1d5;
+        let h_45037d739d = h_6470360c92 * h_bc73c02096;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
+        let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
+        let h_70f124f8e1 = h_45037d739d * h_50ff316469;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
+        let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
+        let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
+        let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
+        let h_c5e9027b04 = h_38de96e8ff.recip();
+        let h_42362561ea = h_6a512a8187 * h_c5e9027b04;
+        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
+        let h_ead5125a53 = h_42362561ea * h_f8cff2ec95;
+        let h_bdb9451b91 = T::c(-12.0) * h_ead5125a53;
+        let h_3613027510 = h_70f124f8e1 + h_bdb9451b91;
+        let h_35bb83d091 = h_3613027510 * ramp_support;
         let h_812ea82cd7 = h_6a512a8187 * ramp_length;
-        let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
         let h_5508b30e94 = h_3306d3d848 + ramp_length;
         let h_98704c943d = h_5508b30e94 * ramp_length;
         let h_000ae8d525 = h_49de9da116 + h_98704c943d;
         let h_620db3d190 = h_000ae8d525 * ramp_length;
         let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
         let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_980aed90a6 = h_c0a22ca4b2 * h_da8628fa83;
-        let h_e65793227b = h_5b63aa2483 * h_812ea82cd7 * h_980aed90a6;
-        let h_799f9cf17b = h_a27056974b + h_e65793227b;
-        let k_03aef29aff = h_799f9cf17b;
+        let h_8b5f65e0dc = T::c(6.0) * h_812ea82cd7 * h_da8628fa83 * h_f8cff2ec95;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
+        let h_a272403f70 = T::c(-2.0) * ramp_support;
+        let h_28154c7629 = h_a272403f70 * ramp_length;
+        let h_21e9c9c221 = h_28154c7629 + h_77c8e3be9f + h_bb9fa26f7c;
+        let h_2318376db4 = h_21e9c9c221.recip();
+        let h_de87160fef = h_9ffefc4aa0 * ramp_damping;
+        let h_16bd32cecd = h_2318376db4 * h_de87160fef;
+        let h_d2c73e36fe = h_1266cc0bdc * h_16bd32cecd;
+        let h_045fd8a1a2 = h_35bb83d091 + h_8b5f65e0dc + h_d2c73e36fe;
+        let k_03aef29aff = h_045fd8a1a2;
         let h_0ab7e72840 = stabilizer_mass * support_a;
         let h_f0362c5d3c = -(stabilizer_mass * support_d);
         let h_8cd3e604d2 = h_0ab7e72840 + h_f0362c5d3c;
@@ -2564,32 +2619,6 @@ impl<T: Real> Prepared<T> {
         let h_475b0c0bd9 = pivot_z * ramp_mass_per_length;
         let h_1b40491d85 = h_3b5e04de96 * h_475b0c0bd9;
         let k_046fb40702 = h_1b40491d85;
-        let h_d16e7331ff = h_dcc9016816.recip();
-        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
-        let h_f47237709d = T::c(78.0) * h_36d12c7d21;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_919cbba54a = h_a862679693.recip();
-        let h_842398283b = h_919cbba54a * h_f5b612bf1d;
-        let h_fb12b00f85 = T::c(252.0) * h_842398283b;
-        let h_b7abe2cddb = h_f47237709d + h_fb12b00f85;
-        let h_59360963db = h_b7abe2cddb * ramp_area_moment;
-        let k_048ea1626b = h_59360963db;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_ff5c4467ef = h_adf94cd3c4 * ramp_modulus;
-        let h_1ad03671a3 = h_869ba62d08 * h_ff5c4467ef;
-        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
-        let h_a879d1078b = T::c(12.0) * h_5262e8f8fe * h_f5b612bf1d;
-        let h_c71f87ddcf = h_36d12c7d21 * h_445ac66ced;
-        let h_c4d6b9f4e3 = T::c(-12.0) * h_c71f87ddcf;
-        let h_d6ba5bbcbc = h_a879d1078b + h_c4d6b9f4e3;
-        let h_55c46db152 = h_d6ba5bbcbc * ramp_support;
-        let h_df9f1646de = h_1ad03671a3 + h_55c46db152;
-        let h_72f37ae64f = h_df9f1646de * ramp_area_moment;
-        let k_04c2d13ece = h_72f37ae64f;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_4604118f2b = h_312d9added * h_d16e7331ff;
-        let k_04cca74b37 = h_4604118f2b;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
         let h_128f8d949c = T::c(3.0) * pivot_z;
@@ -2598,72 +2627,103 @@ impl<T: Real> Prepared<T> {
         let h_9e53a6b629 = h_b2fb01256c * h_ee4c9c1646;
         let h_2a689c57ba = T::c(0.16666666666666666) * h_9e53a6b629;
         let k_04f60f76bf = h_2a689c57ba;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_919cbba54a = h_a862679693.recip();
         let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_7c48009786 = T::c(2.0) * h_2b062210a1;
-        let h_f344f2064c = h_3261eb91fd + h_7c48009786;
-        let h_a150d63f25 = h_919cbba54a * h_f344f2064c;
-        let h_75d5cc3795 = T::c(-4.0) * h_a150d63f25;
-        let k_05438272f4 = h_75d5cc3795;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
+        let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
+        let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
+        let k_05438272f4 = h_f90d963617;
         let h_45ad47cda4 = T::c(2.0) * pivot_z;
         let h_09a8db8490 = h_45ad47cda4 * h_9dcd04426b;
-        let h_cbfb7ccbae = -(h_64aa0f8809);
-        let h_554b6b84cf = h_09a8db8490 + h_cbfb7ccbae;
-        let h_f423f52c83 = T::c(-0.08333333333333333) * h_554b6b84cf;
-        let k_05b4efa34a = h_f423f52c83;
+        let h_a7932e5189 = -(pivot_z);
+        let h_870fd99aa3 = h_1fee1cc90a * h_a7932e5189;
+        let h_25c7577e74 = h_09a8db8490 + h_870fd99aa3;
+        let h_e0dc533c25 = T::c(-0.08333333333333333) * h_25c7577e74;
+        let k_05b4efa34a = h_e0dc533c25;
         let h_fed14a3e65 = -(ground_stiffness);
         let h_f490559b3d = h_fed14a3e65 * support_a;
         let k_0643902347 = h_f490559b3d;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_410e65e485 = h_605848eb64 + h_6858b92301;
+        let h_8ee842fcc1 = h_410e65e485 * h_a862679693;
+        let h_51252b6fe3 = h_815b3cd6b2 + h_8ee842fcc1;
+        let h_ab35edc942 = T::c(-0.05) * h_51252b6fe3;
+        let k_067e534526 = h_ab35edc942;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_46c3d970f4 = h_2ad4afc362 + h_df2d6a7c67;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_bd09923f10 = h_46c3d970f4 * h_489487a9e7;
+        let h_d24cd3b1d0 = h_5c40cb00c0 + h_bd09923f10;
+        let h_c22c1f3f3a = T::c(-0.03333333333333333) * h_d24cd3b1d0;
+        let k_067e544526 = h_c22c1f3f3a;
+        let h_28f72e2833 = h_43138696bd * h_5175444006;
+        let h_4f1a6a19ff = h_28f72e2833 * ramp_mass_per_length;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_3923ec3f92 = h_9b8fcf6c6a + h_ce57e01247;
+        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
+        let h_f3e64ff6fc = h_3923ec3f92 * h_d24a0eb08c;
+        let h_38b6507007 = h_4f1a6a19ff + h_f3e64ff6fc;
+        let h_403ee1e978 = T::c(-0.023809523809523808) * h_38b6507007;
+        let k_067e554526 = h_403ee1e978;
+        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_2d73a91074 = h_861f706225 + h_89c3562795;
+        let h_e8369eb713 = h_a862679693 * h_dcc9016816;
+        let h_616bc80689 = h_2d73a91074 * h_e8369eb713;
+        let h_b9b56873f5 = h_5175444006 * h_5175444006;
+        let h_a2bd0a40e1 = h_b9b56873f5 * ramp_mass_per_length;
+        let h_6c21287513 = h_616bc80689 + h_a2bd0a40e1;
+        let h_76be1f450b = T::c(-0.017857142857142856) * h_6c21287513;
+        let k_067e564526 = h_76be1f450b;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_067e574526 = h_f582192126;
+        let h_494744d5a6 = T::c(-10.0) * h_b04482ee9e;
+        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
+        let h_f0f557d06a = h_18557eceeb + h_deedda7570;
+        let h_5df63aa54d = h_f0f557d06a * ramp_length;
+        let h_3bffe5497d = h_494744d5a6 + h_5df63aa54d;
+        let h_18ba5c98bd = h_3bffe5497d * ramp_length;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_8fdb07cc92 = h_18ba5c98bd + h_56371ebbda;
+        let h_1d387a5ad6 = h_8fdb07cc92 * ramp_length;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_54261f00f4 = h_1d387a5ad6 + h_9e1a50c7a8;
+        let h_35869d0629 = h_54261f00f4 * ramp_length;
+        let h_457eda5e09 = h_35869d0629 + h_815b3cd6b2;
+        let h_13f1ef23ec = T::c(0.2) * h_457eda5e09;
+        let k_067e584526 = h_13f1ef23ec;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_067e594526 = h_709b0f1af2;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_a24b98287a = h_a00776857f + h_d1183c5748;
+        let h_bc91a23b32 = h_a24b98287a * h_dcc9016816;
+        let h_5326f868a8 = h_651ec603d0 + h_bc91a23b32;
+        let h_8a2e4834eb = T::c(-0.08333333333333333) * h_5326f868a8;
+        let k_067e5a4526 = h_8a2e4834eb;
         let h_23752f85d2 = T::c(-0.004761904761904762) * h_80cc227fdd;
         let k_069a934e02 = h_23752f85d2;
-        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
-        let h_3b3ceb8181 = h_50ff316469 * h_e48946fd32;
-        let k_06bd8b5fa6 = h_3b3ceb8181;
-        let h_0d2f5495d5 = T::c(3.0) * h_2b062210a1;
-        let h_c9373771e9 = h_0d2f5495d5 + h_3261eb91fd;
-        let h_3463e653f3 = h_c9373771e9 * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_3463e653f3;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_92ee9dbe6c = -(h_50af629c46);
-        let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
-        let h_24f7dc3969 = h_8efe8e27ce * h_c0a22ca4b2;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_6de98724e1 = T::c(2.0) * ramp_length;
-        let h_312fd29dc6 = h_34945d8a3a * h_6de98724e1;
-        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
-        let h_50995b1af5 = T::c(-9.0) * h_edcf68b115;
-        let h_65cd47ecb1 = h_312fd29dc6 + h_50995b1af5;
-        let h_c2b4b39e09 = h_65cd47ecb1 * ramp_length;
-        let h_a8ca81cb9b = h_24f7dc3969 + h_c2b4b39e09;
-        let h_92d81bfe45 = h_92ee9dbe6c * h_a8ca81cb9b;
-        let k_06bd8f5fa6 = h_92d81bfe45;
-        let h_355d873e4c = h_1fe61274c2 + h_7c48009786;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_17e9f43409 = h_355d873e4c * h_c2258727ec;
-        let k_06bd905fa6 = h_17e9f43409;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_30d903e46d = h_5175444006 * h_c0a22ca4b2;
-        let h_78901b14f9 = T::c(25.0) * h_30d903e46d;
-        let h_22a28d3b94 = h_43138696bd * h_c0a22ca4b2;
-        let h_57fbc3668a = T::c(-50.0) * h_22a28d3b94;
-        let h_529dff2ca8 = T::c(-3.0) * h_1fe61274c2;
-        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
-        let h_ff5a46cd9d = h_529dff2ca8 + h_62ff4ac20a;
-        let h_f8d5930a03 = h_bb9fa26f7c * h_ff5a46cd9d;
-        let h_31b64c4577 = h_57fbc3668a + h_f8d5930a03;
-        let h_dbadcd94e9 = h_31b64c4577 * ramp_length;
-        let h_ade165cd19 = h_78901b14f9 + h_dbadcd94e9;
-        let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
-        let h_79f1264f85 = h_d24a0eb08c.recip();
-        let h_cbe60455c1 = T::c(-0.5) * h_79f1264f85;
-        let h_da11211eb0 = h_ade165cd19 * h_cbe60455c1;
-        let k_06bd945fa6 = h_da11211eb0;
         let k_06c38d7605 = h_ea1fb527ac;
         let h_0520e8ce61 = T::c(-44.0) * h_9dcd04426b;
         let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
@@ -2674,17 +2734,27 @@ impl<T: Real> Prepared<T> {
         let h_d79096599d = h_5e377c037a * h_9ffefc4aa0;
         let h_9624e96ab8 = T::c(-0.00007215007215007215) * h_d79096599d;
         let k_06d27b1e8d = h_9624e96ab8;
-        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
-        let h_b43adb2ff6 = T::c(10.0) * h_5259e7fcd5;
+        let h_62e1d03bf4 = T::c(10.0) * h_b23707a477;
         let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
         let h_8dbed87d34 = gravity * h_9dcd04426b;
         let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
         let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
         let h_fd4b02e22f = h_4b08822698 * ramp_length;
-        let h_66c818c177 = h_b43adb2ff6 + h_fd4b02e22f;
-        let h_63120963a0 = h_41dd8d5c20 * h_66c818c177;
-        let h_ef14e24f19 = T::c(0.016666666666666666) * h_63120963a0;
-        let k_06f02362a2 = h_ef14e24f19;
+        let h_095532519c = h_62e1d03bf4 + h_fd4b02e22f;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_de39890afc = h_095532519c * h_41dd8d5c20;
+        let h_fae068fc83 = T::c(0.016666666666666666) * h_de39890afc;
+        let k_06f02362a2 = h_fae068fc83;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_43bde59b47 = T::c(-0.5) * h_6116794c7e;
         let k_078b5aebb8 = h_43bde59b47;
         let h_146650888a = T::c(88.0) * h_1fee1cc90a;
@@ -2696,18 +2766,16 @@ impl<T: Real> Prepared<T> {
         let h_64fbceb8d7 = h_5053b1937e * h_9ffefc4aa0;
         let h_5449077a6e = T::c(0.00000555000555000555) * h_64fbceb8d7;
         let k_07a9061504 = h_5449077a6e;
-        let h_20a30c9fd3 = ramp_damping * ramp_length;
-        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_ccbd12e321 = ramp_damping * ramp_support;
-        let h_6470360c92 = h_c0a22ca4b2 * h_ccbd12e321;
-        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
-        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
         let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_8cf8accf79 = h_3ef48005f1 * h_faf0ccf8c8;
-        let k_07bb5ce23e = h_8cf8accf79;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_20a30c9fd3 = ramp_damping * ramp_length;
+        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
+        let h_5f63e1a108 = T::c(2.0) * h_6470360c92;
+        let h_3ef48005f1 = h_5a70fe5dde + h_5f63e1a108;
+        let h_a40607245e = h_3133b7405f * h_3ef48005f1;
+        let h_59173de33a = T::c(-2.0) * h_a40607245e;
+        let k_07bb5ce23e = h_59173de33a;
         let h_757b781cd7 = support_d * support_d;
         let h_d20622289d = ground_stiffness * h_757b781cd7;
         let k_081556eedb = h_d20622289d;
@@ -2716,21 +2784,21 @@ impl<T: Real> Prepared<T> {
         let k_081559eedb = h_5c4b5c867f;
         let h_d8b1c5eb64 = h_17e1e99b4e * h_aba9b8dc41;
         let h_9e6893b11e = T::c(-0.004761904761904762) * h_d8b1c5eb64;
-        let h_2ad4afc362 = T::c(-6.0) * h_9dcd04426b;
         let h_f186228abb = h_1fee1cc90a + h_2ad4afc362;
         let h_520655b169 = h_f186228abb * ramp_length;
         let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
         let h_ea3a92973a = h_520655b169 + h_e63c9c4f74;
         let h_75af72bd07 = h_9e6893b11e * h_ea3a92973a;
         let k_086f16185d = h_75af72bd07;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
         let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
         let h_950658bf35 = h_3e74a6246f + h_88503b8400;
         let h_6d2f01bc41 = h_950658bf35 * ramp_length;
-        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_a73a599ede = h_6d2f01bc41 + h_e740014ceb;
-        let h_e5223f507b = h_a4c113b7e6 * h_a73a599ede;
-        let h_bba3033f7f = T::c(0.16666666666666666) * h_e5223f507b;
-        let k_0892c63a17 = h_bba3033f7f;
+        let h_8f84f3e953 = h_02137416f1 + h_6d2f01bc41;
+        let h_3aae09fef6 = h_8f84f3e953 * h_a4c113b7e6;
+        let h_f1da5f8c18 = T::c(0.16666666666666666) * h_3aae09fef6;
+        let k_0892c63a17 = h_f1da5f8c18;
         let h_79be72484c = T::c(0.004761904761904762) * h_3211f27028;
         let h_158d46dbd2 = T::c(-0.004761904761904762) + h_79be72484c;
         let h_72bac3945d = h_158d46dbd2 * h_9dcd04426b;
@@ -2741,6 +2809,7 @@ impl<T: Real> Prepared<T> {
         let k_08cd940edb = h_f49a799b3d;
         let h_0b5647693e = ground_stiffness * support_a;
         let k_08cd970edb = h_0b5647693e;
+        let h_50af629c46 = h_489487a9e7.recip();
         let h_3d6b34ae8f = T::c(0.05714285714285714) * h_50af629c46;
         let h_d3cc5df23c = h_77c8e3be9f * ramp_damping;
         let h_bfff1cbed3 = h_c0a22ca4b2 * h_d3cc5df23c;
@@ -2753,8 +2822,6 @@ impl<T: Real> Prepared<T> {
         let h_1194027aeb = h_3d6b34ae8f * h_b18e98a86a;
         let k_0a0fb59bed = h_1194027aeb;
         let h_2bba8006ff = h_9ffefc4aa0 * h_aba9b8dc41;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d0537fdf06 = -(h_9dcd04426b);
@@ -2769,7 +2836,6 @@ impl<T: Real> Prepared<T> {
         let h_a88bdd2ae6 = h_2bba8006ff * h_3aa4a5f656;
         let h_030895d74e = T::c(-0.06666666666666667) * h_a88bdd2ae6;
         let k_0a4299c152 = h_030895d74e;
-        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_e3e0701a3b = h_2ad4afc362 + h_faf6b1db63;
         let h_8d6f3ced14 = h_e3e0701a3b * ramp_length;
         let h_ea4ca24eeb = T::c(5.0) * h_b04482ee9e;
@@ -2786,7 +2852,6 @@ impl<T: Real> Prepared<T> {
         let k_0a429bc152 = h_0069ab1a1a;
         let k_0a429cc152 = h_75af72bd07;
         let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
-        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
         let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
         let h_3dc13f36cc = h_89c3562795 + h_a73bf18c01;
         let h_f41badd4ad = h_3dc13f36cc * ramp_length;
@@ -2798,49 +2863,6 @@ impl<T: Real> Prepared<T> {
         let h_02dd399c89 = h_72bac3945d + h_8cf561d8f9;
         let k_0a45f4991f = h_02dd399c89;
         let k_0a743eb88c = support_d;
-        let k_0aaae8fcf8 = h_3b3ceb8181;
-        let h_6343f65395 = T::c(-36.0) * h_edcf68b115;
-        let h_ca9831e4d2 = T::c(14.0) * h_2b062210a1;
-        let h_dc472296f5 = h_3261eb91fd + h_ca9831e4d2;
-        let h_b9bfb96eea = h_dc472296f5 * ramp_length;
-        let h_94563eec6e = h_6343f65395 + h_b9bfb96eea;
-        let h_8be1a2e9fc = h_94563eec6e * ramp_length;
-        let h_bc836fe19e = T::c(24.0) * h_22a28d3b94;
-        let h_dba2795456 = h_8be1a2e9fc + h_bc836fe19e;
-        let h_e62adfdcff = T::c(2.0) * h_50af629c46;
-        let h_46f638c80f = h_dba2795456 * h_e62adfdcff;
-        let k_0aaaecfcf8 = h_46f638c80f;
-        let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
-        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_0557ad8d1b = T::c(2.0) * h_8f7bfbd3f7;
-        let k_0aaaedfcf8 = h_0557ad8d1b;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_8db88c7075 = h_446a32e2b9 * h_f344f2064c;
-        let k_0aaaeefcf8 = h_8db88c7075;
-        let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
-        let h_59b7802cf0 = T::c(-200.0) * h_22a28d3b94;
-        let h_a27b08021c = T::c(-26.0) * h_2b062210a1;
-        let h_4331f2baf9 = h_1fe61274c2 + h_a27b08021c;
-        let h_0947aca9c5 = h_4331f2baf9 * ramp_length;
-        let h_953b60ec94 = T::c(126.0) * h_edcf68b115;
-        let h_d7c09db6c8 = h_0947aca9c5 + h_953b60ec94;
-        let h_ac26b1b38f = h_d7c09db6c8 * ramp_length;
-        let h_16c9b26dcd = h_59b7802cf0 + h_ac26b1b38f;
-        let h_294ec557a7 = h_16c9b26dcd * ramp_length;
-        let h_35e099a2e4 = T::c(100.0) * h_5175444006;
-        let h_69822e1f85 = h_35e099a2e4 * h_c0a22ca4b2;
-        let h_8bd5ea8ab8 = h_294ec557a7 + h_69822e1f85;
-        let h_366ef7da51 = h_79f1264f85 * h_8bd5ea8ab8;
-        let h_fbd0540084 = T::c(2.0) * h_366ef7da51;
-        let k_0aaaf3fcf8 = h_fbd0540084;
         let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
         let h_ccc2684b0f = h_3b6981f882 + h_3e74a6246f;
         let h_084b96851c = h_aba9b8dc41 * ramp_length;
@@ -2850,90 +2872,23 @@ impl<T: Real> Prepared<T> {
         let k_0b9b4aca84 = h_64df4df2b9;
         let h_625d3a6ba4 = T::c(0.016666666666666666) * h_80cc227fdd;
         let k_0bd5112694 = h_625d3a6ba4;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_4f6c7d01a3 = h_47e3063220 * h_ff5c4467ef;
-        let h_46c0bb1626 = T::c(28.0) * h_c71f87ddcf;
-        let h_a17fe98301 = h_919cbba54a * ramp_modulus;
-        let h_f5cca40db9 = h_445ac66ced * h_a17fe98301;
-        let h_a8d906e6ca = T::c(-72.0) * h_f5cca40db9;
-        let h_909550fadb = h_445ac66ced * h_50af629c46;
-        let h_f6b494decb = T::c(48.0) * h_909550fadb * h_f5b612bf1d;
-        let h_32359bd6b3 = h_a8d906e6ca + h_f6b494decb;
-        let h_a5464a81c6 = h_32359bd6b3 * ramp_support;
-        let h_90e2a44475 = h_46c0bb1626 + h_a5464a81c6;
-        let h_d09774062c = h_90e2a44475 * ramp_support;
-        let h_50aeddca44 = h_4f6c7d01a3 + h_d09774062c;
-        let h_e21c8bd4f7 = h_50aeddca44 * ramp_area_moment;
-        let k_0c0afa3ed2 = h_e21c8bd4f7;
-        let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
         let h_48456cd35e = h_b5671880b7 * ramp_length;
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
-        let h_f8cff2ec95 = h_c0a22ca4b2 * ramp_damping;
-        let h_897236d9a4 = h_1f16b2fed8 * h_8848f41800 * h_f8cff2ec95;
-        let k_0c0f4a8fa2 = h_897236d9a4;
-        let h_c5afb3034a = T::c(-6.0) * h_980aed90a6;
-        let k_0c14d04b3b = h_c5afb3034a;
+        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
+        let h_c434bc366b = h_8848f41800 * h_943f5160f8 * h_de87160fef;
+        let k_0c0f4a8fa2 = h_c434bc366b;
         let h_225734decc = T::c(-2.0) * gravity;
         let h_95db367490 = h_1fee1cc90a * h_225734decc;
-        let h_e295471e08 = T::c(3.0) * gravity;
         let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
         let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
         let h_f3b242ef10 = T::c(-0.16666666666666666) * h_b2fb01256c * h_d1652fcb2e;
         let k_0c1768a99f = h_f3b242ef10;
-        let k_0c7d854371 = h_ef14e24f19;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
-        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
-        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
-        let k_0c8f3763a8 = h_75002679b5;
-        let h_0728bc6308 = T::c(36.0) * h_edcf68b115;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_73868c93db = h_0728bc6308 + h_5a5f37c121;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_4fc94eaf4e = h_73868c93db * h_7ed252d057;
-        let k_0c8f3863a8 = h_4fc94eaf4e;
-        let h_682ee90216 = T::c(-27.0) * h_edcf68b115;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_fffb8d5dd7 = T::c(-154.0) * h_2b062210a1;
-        let h_7146f3aeec = h_845123ae30 + h_fffb8d5dd7;
-        let h_6c24eb52db = h_7146f3aeec * ramp_length;
-        let h_44e7745240 = h_682ee90216 + h_6c24eb52db;
-        let h_a3b05321b2 = h_44e7745240 * ramp_length;
-        let h_e0c2f40cad = T::c(81.0) * h_22a28d3b94;
-        let h_715ee1db7a = h_a3b05321b2 + h_e0c2f40cad;
-        let h_8f09a0b677 = T::c(-0.04) * h_50af629c46;
-        let h_e10364ebfd = h_715ee1db7a * h_8f09a0b677;
-        let k_0c8f3963a8 = h_e10364ebfd;
-        let k_0c8f3d63a9 = h_3b3ceb8181;
-        let h_5fe5fce53f = T::c(297.0) * h_30d903e46d;
-        let h_49a26ff608 = T::c(162.0) * h_22a28d3b94;
-        let h_77158f1693 = T::c(229.0) * h_1fe61274c2;
-        let h_a0c6b96f79 = T::c(-32.0) * h_2b062210a1;
-        let h_3018e2bae1 = h_77158f1693 + h_a0c6b96f79;
-        let h_ca09c99970 = h_3018e2bae1 * ramp_length;
-        let h_d8e660b307 = T::c(-756.0) * h_edcf68b115;
-        let h_1acc686e50 = h_ca09c99970 + h_d8e660b307;
-        let h_a0aae8f58f = h_1acc686e50 * ramp_length;
-        let h_add02df9a6 = h_49a26ff608 + h_a0aae8f58f;
-        let h_a658ff79cd = h_add02df9a6 * ramp_length;
-        let h_5cb32601bf = h_5fe5fce53f + h_a658ff79cd;
-        let h_6305a15c10 = T::c(-0.02) * h_79f1264f85;
-        let h_eca9ee1168 = h_5cb32601bf * h_6305a15c10;
-        let k_0c8f4263a9 = h_eca9ee1168;
+        let k_0c7d854371 = h_fae068fc83;
         let h_bd560cfb59 = T::c(0.016666666666666666) * h_aba9b8dc41;
-        let h_2868bb88ec = h_554b6b84cf * h_bd560cfb59;
-        let k_0caf9d2dbb = h_2868bb88ec;
+        let h_c3beb7bca2 = h_25c7577e74 * h_bd560cfb59;
+        let k_0caf9d2dbb = h_c3beb7bca2;
         let h_91f4fcda97 = T::c(0.016666666666666666) * h_64aa0f8809;
         let k_0cbdd3b132 = h_91f4fcda97;
         let h_6916684d27 = T::c(-0.016666666666666666) * h_544aa7e4c7;
@@ -2942,49 +2897,38 @@ impl<T: Real> Prepared<T> {
         let k_0cdea79358 = h_ce04c7e55e;
         let h_c6164e632f = h_757b781cd7 * h_c66ccfd1ff;
         let k_0cdeaa9358 = h_c6164e632f;
+        let k_0cef60bc04 = pivot_x;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
-        let h_a9a65f7cc4 = T::c(11.0) * h_5259e7fcd5;
-        let h_25b55ae233 = h_a9a65f7cc4 + h_bbf23e6754;
-        let h_90161f8790 = h_25b55ae233 * h_adf94cd3c4;
-        let h_995f9fc2c7 = T::c(-0.003463203463203463) * h_90161f8790;
-        let k_0d9353d693 = h_995f9fc2c7;
+        let h_420dfdee4c = T::c(11.0) * h_b23707a477;
+        let h_4b2e387eae = h_420dfdee4c + h_bbf23e6754;
+        let h_1c09facb6f = h_4b2e387eae * h_adf94cd3c4;
+        let h_be85cae426 = T::c(-0.003463203463203463) * h_1c09facb6f;
+        let k_0d9353d693 = h_be85cae426;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
+        let h_edcf68b115 = h_77c8e3be9f * h_c0a22ca4b2;
         let h_ed2d883284 = h_eb4847d457 + h_edcf68b115;
         let h_1ff7ca02e4 = h_50af629c46 * h_ed2d883284;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_0da0a1a61d = h_b69a26561a;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_9f381fb480 = h_adf94cd3c4 * h_e5dce690ee;
-        let h_68c37a8f1a = h_999890b5ab * h_9f381fb480;
         let h_3bd3b66b4b = h_6a512a8187 * ramp_damping;
-        let h_693c8b5f12 = h_d16e7331ff * h_f5b612bf1d;
-        let h_7195428391 = T::c(-4.0) * h_3bd3b66b4b * h_693c8b5f12;
-        let h_6ae03e356e = h_68c37a8f1a + h_7195428391;
-        let h_1b2d672d10 = h_6ae03e356e * ramp_area_moment;
-        let k_0e6262b2f7 = h_1b2d672d10;
+        let h_09e041aa96 = h_3bd3b66b4b * h_c0a22ca4b2;
+        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
+        let h_8150e1b2f8 = h_09e041aa96 * h_aaa856d68a;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_f7530d1885 = T::c(-4.0) * h_6470360c92 * h_6a512a8187 * h_d16e7331ff;
+        let h_7adc0803ff = h_8150e1b2f8 + h_f7530d1885;
+        let k_0e6262b2f7 = h_7adc0803ff;
         let h_4927dce37d = h_475b0c0bd9 * h_bb9fa26f7c;
         let k_0eb6799831 = h_4927dce37d;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_be7cfea75a = h_50af629c46 * h_869ba62d08;
-        let h_f00471bae5 = h_be7cfea75a * h_dba2795456;
-        let k_0f0891ee7d = h_f00471bae5;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_1d22d58320 = h_b629ce3e57 * h_f344f2064c;
-        let k_0f0893ee7d = h_1d22d58320;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
-        let h_3e1924b301 = h_366ef7da51 * h_869ba62d08;
-        let k_0f0898ee7d = h_3e1924b301;
         let h_89f62efe6c = -(h_6470360c92);
         let h_8f34a3a9b7 = h_5a70fe5dde + h_89f62efe6c;
         let h_3b0b8507ae = h_8f34a3a9b7 * ramp_length;
         let h_0f7766c036 = h_3b0b8507ae + h_bfff1cbed3;
+        let h_e62adfdcff = T::c(2.0) * h_50af629c46;
         let h_237778446b = h_0f7766c036 * h_e62adfdcff;
         let k_0f111fe242 = h_237778446b;
         let h_967e269873 = -(support_a);
@@ -3000,14 +2944,12 @@ impl<T: Real> Prepared<T> {
         let h_1c1af5bcf1 = T::c(0.004761904761904762) * h_80cc227fdd;
         let k_0f91709310 = h_1c1af5bcf1;
         let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
-        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
         let h_ff2a58dab3 = h_1fee1cc90a + h_a00776857f;
         let h_552a3382eb = h_ff2a58dab3 * ramp_length;
         let h_e2b8d8dbf7 = h_52bf06a60f + h_552a3382eb;
         let h_d3beb99e9f = h_2bba8006ff * h_e2b8d8dbf7;
         let h_fc1c8a5828 = T::c(0.004761904761904762) * h_d3beb99e9f;
         let k_0f91719310 = h_fc1c8a5828;
-        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
         let h_cd37e9af0f = h_ce57e01247 + h_faf6b1db63;
         let h_cf46b35c66 = h_cd37e9af0f * ramp_length;
         let h_18bdeb0a42 = h_cf46b35c66 + h_e63c9c4f74;
@@ -3016,27 +2958,32 @@ impl<T: Real> Prepared<T> {
         let k_0f91739310 = h_9a66ca9b61;
         let h_345ff47d1b = T::c(-0.0031746031746031746) * h_80cc227fdd;
         let k_0f91769310 = h_345ff47d1b;
-        let h_1af5178541 = h_554b6b84cf * h_dfa1a5199b;
-        let k_0fa14b1d3b = h_1af5178541;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
+        let h_20db73f186 = h_25c7577e74 * h_dfa1a5199b;
+        let k_0fa14b1d3b = h_20db73f186;
         let h_5361d08556 = h_c66ccfd1ff * support_a;
         let k_0fd4641968 = h_5361d08556;
         let h_e14fd72b95 = ground_damping * support_d;
         let k_0fd4671968 = h_e14fd72b95;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
         let h_3b84f8bdb3 = T::c(-0.016666666666666666) * h_2d68f0464a;
         let k_0febb2a049 = h_3b84f8bdb3;
-        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
         let h_0dd9818383 = h_5b80f0e186 * pivot_x;
         let h_1df1a38cfe = h_1fee1cc90a * h_45b443cda4;
         let h_490f70211c = h_0dd9818383 + h_1df1a38cfe;
         let h_7ace489767 = h_490f70211c * h_fe6ec723d9;
         let k_0ff60e4db5 = h_7ace489767;
-        let k_10180218d2 = h_fa8c1fda8b;
+        let k_10180218d2 = h_cb7a7a9683;
+        let h_79f1264f85 = h_d24a0eb08c.recip();
         let h_263b028fb7 = h_17e1e99b4e * h_79f1264f85;
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
         let h_b2bb48f64d = h_7a402b5b5c * h_fdac39ae61;
         let h_8aee1d6d53 = T::c(-175.0) * h_b2bb48f64d;
-        let h_a86135c5da = h_5175444006 * ramp_support;
         let h_4b195f6f39 = h_7a402b5b5c * h_a86135c5da;
         let h_73e5cbeb28 = T::c(210.0) * h_4b195f6f39;
         let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
@@ -3053,7 +3000,6 @@ impl<T: Real> Prepared<T> {
         let h_9ec171919f = h_c7ccb31a89 * ramp_length;
         let h_f29639e29d = h_8aee1d6d53 + h_9ec171919f;
         let h_a9803a6fed = h_f29639e29d * ramp_length;
-        let h_28f72e2833 = h_43138696bd * h_5175444006;
         let h_fbe2c3bb3e = T::c(50.0) * h_28f72e2833 * h_7a402b5b5c;
         let h_bb0e6515bc = h_a9803a6fed + h_fbe2c3bb3e;
         let h_e2566b90fc = h_263b028fb7 * h_bb0e6515bc;
@@ -3062,14 +3008,17 @@ impl<T: Real> Prepared<T> {
         let h_5700fd6973 = T::c(0.5) * ground_damping;
         let k_11175297e3 = h_5700fd6973;
         let k_11175797e3 = h_5700fd6973;
-        let h_426a39f04c = T::c(0.08333333333333333) * h_554b6b84cf;
-        let k_125ed53565 = h_426a39f04c;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
+        let h_63cf1e18a9 = T::c(0.08333333333333333) * h_25c7577e74;
+        let k_125ed53565 = h_63cf1e18a9;
         let h_9936fd6666 = T::c(-7.0) * h_8dbed87d34;
         let h_bb8f0f3abd = h_95db367490 + h_9936fd6666;
         let h_64036f588e = h_bb8f0f3abd * ramp_length;
-        let h_b888e5ae4f = h_64036f588e + h_89f1d148f7;
-        let h_e509241e40 = T::c(-0.002380952380952381) * h_41dd8d5c20 * h_b888e5ae4f;
-        let k_12847ecbcf = h_e509241e40;
+        let h_cb57dba5be = h_64036f588e + h_b057edbf2e;
+        let h_1fca7fa22f = h_41dd8d5c20 * h_cb57dba5be;
+        let h_11e6554dc1 = T::c(-0.002380952380952381) * h_1fca7fa22f;
+        let k_12847ecbcf = h_11e6554dc1;
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_0817025def = T::c(0.007142857142857143) * h_17699b4622 * ramp_length;
         let k_12d73d0700 = h_0817025def;
@@ -3080,21 +3029,19 @@ impl<T: Real> Prepared<T> {
         let h_297b7aeb3b = h_85f032b2d2 * h_b37449ca80;
         let k_12d7460700 = h_297b7aeb3b;
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
-        let h_18557eceeb = T::c(5.0) * h_9dcd04426b;
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_b6fd064d9b = h_8918125f3c * h_f477800bd7;
         let k_12d7480700 = h_b6fd064d9b;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_12d7490700 = h_ae24faad01;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_dcb034baf7 = h_7e8987e6a7 * h_d7232cd1a7;
+        let k_12d7490700 = h_dcb034baf7;
         let h_537490f0fd = T::c(7.0) * h_9dcd04426b;
         let h_fe47656c9b = h_215294c4c8 + h_537490f0fd;
         let h_1fb1276882 = T::c(0.002380952380952381) * h_fe47656c9b * ramp_length;
@@ -3106,47 +3053,45 @@ impl<T: Real> Prepared<T> {
         let k_12f4a4a41b = h_c19c48c54a;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_1abc0dde9e = h_3bd3b66b4b * h_adf94cd3c4 * h_e48946fd32;
-        let k_137c913399 = h_1abc0dde9e;
-        let k_137c933399 = h_1abc0dde9e;
+        let k_137c913399 = h_8150e1b2f8;
+        let k_137c933399 = h_8150e1b2f8;
         let h_2335a33710 = h_a1b561a869 * h_f8cff2ec95;
         let h_d15b438ea2 = h_2335a33710 + h_5f63e1a108;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_0aa4d17692 = h_d15b438ea2 * h_d3b07c2212;
         let h_e46d6bed32 = T::c(2.0) * h_0aa4d17692;
         let k_137c943399 = h_e46d6bed32;
-        let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_c1578ba6c4 = h_9ffefc4aa0 * h_a4c113b7e6;
-        let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
-        let h_6f434fb280 = h_4474594de3 * h_adce86f527;
-        let k_137c953399 = h_6f434fb280;
+        let h_6921915ffa = h_c1578ba6c4 * h_f8cff2ec95;
+        let h_f833510549 = T::c(2.0) * h_6921915ffa;
+        let k_137c953399 = h_f833510549;
         let k_137c963399 = h_e46d6bed32;
         let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
+        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
         let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
         let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_52aa9dca74 = h_306ae6642b + h_747283c7aa;
-        let h_2891fd1ab3 = h_52aa9dca74 * ramp_length;
-        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_989e75db9b = h_2891fd1ab3 + h_3b264f63c1;
-        let h_51a00c1ae2 = h_989e75db9b * ramp_length;
-        let h_996f631fea = h_1229d30772 + h_51a00c1ae2;
-        let h_49732751c4 = h_996f631fea * h_d3b07c2212;
-        let h_6204c7d607 = T::c(0.016666666666666666) * h_49732751c4;
-        let k_13bc58a2d2 = h_6204c7d607;
+        let h_b025de40c6 = h_b04482ee9e * h_ed4a788427;
+        let h_e9d56542a5 = h_306ae6642b + h_b025de40c6;
+        let h_7ac7570865 = h_e9d56542a5 * ramp_length;
+        let h_a9a1d869bf = h_3b264f63c1 + h_7ac7570865;
+        let h_85bf1ae775 = h_a9a1d869bf * ramp_length;
+        let h_7dffde3590 = h_1229d30772 + h_85bf1ae775;
+        let h_1264dcf64a = h_7dffde3590 * h_d3b07c2212;
+        let h_4af4082bec = T::c(0.016666666666666666) * h_1264dcf64a;
+        let k_13bc58a2d2 = h_4af4082bec;
+        let h_e48946fd32 = T::c(2.0) * h_c0a22ca4b2;
         let h_557d1a4f1d = h_c1578ba6c4 * h_e48946fd32;
         let k_13c71064d3 = h_557d1a4f1d;
-        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
-        let h_016e058e78 = h_d8bd336ed0 * h_f5b612bf1d;
-        let h_07ef28af39 = T::c(-17.6) * h_016e058e78;
-        let h_08eae360f4 = h_999890b5ab * h_d16e7331ff;
-        let h_b457f7dd08 = T::c(8.8) * h_08eae360f4;
-        let h_4eb42a7ccd = h_07ef28af39 + h_b457f7dd08;
-        let h_88c0fb3923 = h_4eb42a7ccd * ramp_area_moment;
-        let k_142cd528b6 = h_88c0fb3923;
-        let k_145414977c = h_995f9fc2c7;
-        let h_570d78fb70 = T::c(0.003463203463203463) * h_90161f8790;
-        let k_147325b886 = h_570d78fb70;
+        let h_623ebb6ea5 = h_d16e7331ff * ramp_damping;
+        let h_10fe4e53e6 = h_623ebb6ea5 * h_c0a22ca4b2;
+        let h_522564d71b = T::c(8.8) * h_10fe4e53e6;
+        let h_2d615f40d5 = h_6470360c92 * h_919cbba54a;
+        let h_938cee73f0 = T::c(-17.6) * h_2d615f40d5;
+        let h_9a958f26e2 = h_522564d71b + h_938cee73f0;
+        let k_142cd528b6 = h_9a958f26e2;
+        let k_145414977c = h_be85cae426;
+        let h_b0034c4bae = T::c(0.003463203463203463) * h_1c09facb6f;
+        let k_147325b886 = h_b0034c4bae;
         let h_139461169d = T::c(-2.0) * ramp_length;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
         let h_97ed1c708f = h_02e55d5bc1 * ramp_support;
@@ -3196,43 +3141,23 @@ impl<T: Real> Prepared<T> {
         let h_2e274aa500 = h_afcc49f6d3 * ramp_length;
         let h_9cea2c22cd = h_001fdea240 + h_2e274aa500;
         let h_29f3aa92ee = h_9cea2c22cd * ramp_length;
-        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
         let h_ab1c5e9c00 = T::c(-0.03333333333333333) * h_50ff316469 * h_5c40cb00c0
             * h_c538eca1d5;
         let h_9532fa710b = h_29f3aa92ee + h_ab1c5e9c00;
         let k_15331ea9c7 = h_9532fa710b;
-        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
         let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
-        let h_e0caf4f611 = h_401103964c + h_5bc02020d0;
-        let h_2fa4c12526 = h_c1578ba6c4 * h_e0caf4f611;
-        let h_d9ea58d26c = T::c(-0.016666666666666666) * h_2fa4c12526;
-        let k_156e5de194 = h_d9ea58d26c;
-        let h_af1c4188ce = T::c(-4.0) * h_1fe61274c2;
-        let h_c67e53a12b = T::c(26.0) * h_2b062210a1;
-        let h_b1f3b93bbc = h_af1c4188ce + h_c67e53a12b;
-        let h_04e0b1bbae = h_b1f3b93bbc * h_bb9fa26f7c;
-        let h_f3c102e536 = h_04e0b1bbae + h_57fbc3668a;
-        let h_f3cd8b2195 = h_f3c102e536 * ramp_length;
-        let h_817c7cbbcc = h_78901b14f9 + h_f3cd8b2195;
-        let h_57fe0379c9 = h_817c7cbbcc * h_cbe60455c1;
-        let k_15fc9f0c13 = h_57fe0379c9;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_d99a725186 = h_0d2f5495d5 + h_ea41197f75;
-        let h_3381bec3bb = -(h_d16e7331ff * h_d99a725186);
-        let k_15fca50c13 = h_3381bec3bb;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_ccd8a12173 = T::c(-7.0) * h_2b062210a1;
-        let h_d9c7163e9b = h_5a35bd2089 + h_ccd8a12173;
-        let h_4abc80cf1e = h_bb9fa26f7c * h_d9c7163e9b;
-        let h_229761c308 = h_24f7dc3969 + h_4abc80cf1e;
-        let h_4461fa195e = h_229761c308 * h_92ee9dbe6c;
-        let k_15fca60c13 = h_4461fa195e;
-        let k_15fcaa0c13 = h_3b3ceb8181;
+        let h_ced7b55893 = T::c(3.0) * h_35043c5da3;
+        let h_fc83e45c76 = h_5bc02020d0 + h_ced7b55893;
+        let h_2ef581105c = h_c1578ba6c4 * h_fc83e45c76;
+        let h_61cce34515 = T::c(-0.016666666666666666) * h_2ef581105c;
+        let k_156e5de194 = h_61cce34515;
         let h_c47586994b = h_9ffefc4aa0 * h_e2b8d8dbf7;
         let h_babc721d50 = T::c(-0.002380952380952381) * h_c47586994b;
         let k_15ff8bad59 = h_babc721d50;
@@ -3240,8 +3165,7 @@ impl<T: Real> Prepared<T> {
         let k_15ff8cad59 = h_4558e3704c;
         let h_d8a5cb378c = T::c(0.004761904761904762) * h_4f998bcb15;
         let k_15ff8dad59 = h_d8a5cb378c;
-        let h_1328036dae = T::c(4.0) * ramp_mass_per_length;
-        let h_1c60e92750 = h_1328036dae * h_a86135c5da;
+        let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
         let h_0caff14b1c = T::c(-4.0) * h_1fee1cc90a;
@@ -3254,10 +3178,10 @@ impl<T: Real> Prepared<T> {
         let h_49c45f2270 = h_bc03192e05 * ramp_length;
         let h_3d0165dd6e = h_39be5f2a0c + h_49c45f2270;
         let h_99b4693f84 = h_3d0165dd6e * ramp_length;
-        let h_d4673e173c = h_1c60e92750 + h_99b4693f84;
-        let h_b79322cfa8 = h_d3b07c2212 * h_d4673e173c;
-        let h_99cbcb30b7 = T::c(0.002380952380952381) * h_b79322cfa8;
-        let k_15ff8ead59 = h_99cbcb30b7;
+        let h_ade87045f2 = h_5c4d16c7cb + h_99b4693f84;
+        let h_a9383bb7bf = h_ade87045f2 * h_d3b07c2212;
+        let h_9ffe4d7c86 = T::c(0.002380952380952381) * h_a9383bb7bf;
+        let k_15ff8ead59 = h_9ffe4d7c86;
         let h_136c0b9d52 = h_17e1e99b4e * h_d28828e8e5;
         let h_88e7f20072 = T::c(0.016666666666666666) * h_136c0b9d52;
         let k_15ff8fad59 = h_88e7f20072;
@@ -3268,32 +3192,17 @@ impl<T: Real> Prepared<T> {
         let h_55e9c689fb = T::c(0.08333333333333333) * h_aba9b8dc41;
         let h_f220a6a22b = h_55e9c689fb * h_7d0bb9e9bf;
         let k_166ccb116c = h_f220a6a22b;
-        let h_142b33d9ea = T::c(4.0) * h_2d68f0464a;
+        let h_053427eeb3 = T::c(23.0) * h_b23707a477;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
         let h_5b6014e79d = T::c(-15.0) * h_8dbed87d34;
-        let h_efaace199e = h_142b33d9ea + h_5b6014e79d;
-        let h_ae5c0e9d0d = h_efaace199e * ramp_length;
-        let h_c2cdadfe2f = T::c(23.0) * h_5259e7fcd5;
-        let h_9243f372e2 = h_ae5c0e9d0d + h_c2cdadfe2f;
-        let h_8c5a733517 = h_9243f372e2 * h_adf94cd3c4;
-        let h_f68ae587e8 = T::c(-0.004761904761904762) * h_8c5a733517;
-        let k_16abd3e2e5 = h_f68ae587e8;
-        let h_8c81b02264 = T::c(-52.0) * h_c71f87ddcf;
-        let h_e4783fb5f0 = T::c(200.0) * h_79f1264f85;
-        let h_1b9af11dd4 = h_e4783fb5f0 * h_f5b612bf1d;
-        let h_a36d8281f3 = h_1b9af11dd4 * h_445ac66ced;
-        let h_16a7fdad8f = h_50af629c46 * ramp_modulus;
-        let h_5123e39720 = T::c(-400.0) * h_16a7fdad8f;
-        let h_a6f9d0f0e3 = h_445ac66ced * h_5123e39720;
-        let h_a66d32d558 = h_a36d8281f3 + h_a6f9d0f0e3;
-        let h_5a8d092ffb = h_a66d32d558 * ramp_support;
-        let h_a03baed941 = T::c(252.0) * h_f5cca40db9;
-        let h_100b4095a9 = h_5a8d092ffb + h_a03baed941;
-        let h_93a85be200 = h_100b4095a9 * ramp_support;
-        let h_e6ba0db9c0 = h_8c81b02264 + h_93a85be200;
-        let h_dc607ed1aa = h_e6ba0db9c0 * ramp_support;
-        let h_911895d037 = h_1ad03671a3 + h_dc607ed1aa;
-        let h_5b2827ffee = h_911895d037 * ramp_area_moment;
-        let k_16b9273ed9 = h_5b2827ffee;
+        let h_abd84b6f82 = h_48411fb88a + h_5b6014e79d;
+        let h_482d8428ab = h_abd84b6f82 * ramp_length;
+        let h_cded9d711e = h_053427eeb3 + h_482d8428ab;
+        let h_5339acea63 = h_adf94cd3c4 * h_cded9d711e;
+        let h_20dab32083 = T::c(-0.004761904761904762) * h_5339acea63;
+        let k_16abd3e2e5 = h_20dab32083;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let h_cb787df1b4 = h_128f8d949c * h_b04482ee9e;
         let h_d07418974a = h_475b0c0bd9 * h_66fb5c79bb;
         let h_15461ddcb2 = h_cb787df1b4 + h_d07418974a;
@@ -3312,20 +3221,23 @@ impl<T: Real> Prepared<T> {
         let h_66dd9ae130 = T::c(0.11428571428571428) * h_50af629c46;
         let h_7c5b0a9da7 = h_4ab17934b5 * h_66dd9ae130;
         let k_16feb0e816 = h_7c5b0a9da7;
-        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
-        let h_46faab9065 = T::c(4.0) * ramp_support;
-        let h_78c877d4ec = h_4292cb7b27 * h_46faab9065;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_892c9b640c = h_445ac66ced * ramp_area_moment;
         let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_8946ccbffe = h_445ac66ced * h_e6378fb974;
-        let h_db4762fa6d = h_78c877d4ec + h_8946ccbffe;
-        let h_96de56051d = h_db4762fa6d * ramp_area_moment;
-        let k_185017fdab = h_96de56051d;
+        let h_967d99265e = h_892c9b640c * h_e6378fb974;
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_931d8560da = h_445ac66ced * h_8cf0c3a677;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_afb5465a7b = h_931d8560da * h_c1c5c3a5ac;
+        let h_8fce7709b4 = h_967d99265e + h_afb5465a7b;
+        let k_185017fdab = h_8fce7709b4;
         let h_e8cda36565 = T::c(-0.016666666666666666) * h_edf15729da;
         let k_198f960247 = h_e8cda36565;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_15ed1c4874 = T::c(-4.0) * h_9ce569e666;
         let k_19e2f34dbb = h_15ed1c4874;
-        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_e63f5de55d = h_17e1e99b4e * h_adf94cd3c4;
         let h_f666656f3d = h_1266cc0bdc * h_e63f5de55d;
         let k_19e2f44dbb = h_f666656f3d;
@@ -3349,15 +3261,37 @@ impl<T: Real> Prepared<T> {
         let k_1a90aecf12 = h_c66ccfd1ff;
         let k_1b2fc87421 = h_f49a799b3d;
         let k_1b2fcd7421 = h_0b5647693e;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
-        let h_8137d19400 = h_3b5e04de96 * h_aba9b8dc41;
-        let h_9fa2d313e1 = h_7a402b5b5c * h_8137d19400;
-        let k_1c12009700 = h_9fa2d313e1;
-        let h_681563ea2a = T::c(0.03333333333333333) * h_2fa4c12526;
-        let k_1cdaddf1cc = h_681563ea2a;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
+        let k_1c12009700 = h_132321b231;
+        let h_d98853e241 = T::c(13.0) * ramp_support;
+        let h_218fb00c52 = h_d98853e241 + ramp_length;
+        let h_3eafb1488c = h_218fb00c52 * h_d16e7331ff;
+        let k_1c7976f7d7 = h_3eafb1488c;
+        let h_dbe9b7782f = T::c(7.0) * ramp_support;
+        let h_7f7e0d6604 = h_dbe9b7782f + ramp_length;
+        let h_d73df65a3f = -(h_d16e7331ff);
+        let h_5a85191e1e = h_7f7e0d6604 * h_d73df65a3f;
+        let k_1c7977f7d7 = h_5a85191e1e;
+        let h_93ec445ea7 = T::c(3.0) * ramp_support;
+        let h_941d70f0f6 = h_93ec445ea7 + ramp_length;
+        let h_c9935e5a28 = h_941d70f0f6 * h_d16e7331ff;
+        let k_1c7978f7d7 = h_c9935e5a28;
+        let h_4c79ede582 = h_be24ddf8f3 * h_d73df65a3f;
+        let k_1c7979f7d7 = h_4c79ede582;
+        let h_fea8d4907f = -(h_50ff316469);
+        let k_1c797af7d7 = h_fea8d4907f;
+        let k_1c797bf7d7 = h_50ff316469;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
+        let h_80c0698e3f = T::c(0.03333333333333333) * h_2ef581105c;
+        let k_1cdaddf1cc = h_80c0698e3f;
         let k_1d29680ebb = h_0069ab1a1a;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_1d769e6ee9 = h_de6b709ca0;
@@ -3372,11 +3306,12 @@ impl<T: Real> Prepared<T> {
         let k_1dd8dc2065 = h_d349dc42df;
         let h_69ca79d154 = h_1fee1cc90a + riding_mass;
         let k_1de5bd8b0b = h_69ca79d154;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let k_1e068ca366 = h_1c1af5bcf1;
         let h_4c036e6999 = T::c(0.0007215007215007215) * h_544aa7e4c7;
         let k_1e45cb7dcf = h_4c036e6999;
         let h_3d6c78743e = T::c(11.0) * h_b04482ee9e;
-        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
         let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
         let h_22c5a4f91a = h_d1183c5748 + h_d7edec89b9;
         let h_eca1ef9345 = h_22c5a4f91a * ramp_length;
@@ -3384,28 +3319,36 @@ impl<T: Real> Prepared<T> {
         let h_89e370a489 = h_64f9cffce1 * h_9ffefc4aa0;
         let h_9fd4b2ca3a = T::c(-0.0008658008658008658) * h_89e370a489;
         let k_1e45d67dcf = h_9fd4b2ca3a;
-        let h_362d4aada5 = T::c(0.007142857142857143) * h_5aecd00ac6;
-        let k_1e66077a72 = h_362d4aada5;
+        let h_aae42f85ff = T::c(0.007142857142857143) * h_c0ef819fcf;
+        let k_1e66077a72 = h_aae42f85ff;
         let h_6b3795c438 = T::c(0.08333333333333333) * h_edf15729da;
         let k_1e7a34baed = h_6b3795c438;
-        let k_1eec231cb0 = h_3b3ceb8181;
         let k_1f53dec66a = h_7b40b2fdf4;
-        let h_8dce2ea956 = T::c(-0.016666666666666666) * h_63120963a0;
-        let k_1f941fe7ed = h_8dce2ea956;
+        let h_949290ee0c = T::c(-0.016666666666666666) * h_de39890afc;
+        let k_1f941fe7ed = h_949290ee0c;
         let h_8ae572c6db = T::c(0.007142857142857143) * h_aba9b8dc41;
         let h_9787308b00 = h_1fee1cc90a * h_8ae572c6db;
         let k_1fae8306ec = h_9787308b00;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
-        let h_b39c5d9494 = h_47e3063220 * h_a0dfa2ce24;
-        let k_1fb350fdaf = h_b39c5d9494;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_dac87e601b = T::c(-2.0) * h_445ac66ced * h_a0dfa2ce24;
+        let k_1fb350fdaf = h_dac87e601b;
         let k_20166b1629 = h_aa3c533991;
-        let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
-        let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
-        let k_203b69e24c = h_075c81b6e7;
-        let h_dc5968d607 = T::c(0.004761904761904762) * h_1c7909d9f7;
-        let k_205032b956 = h_dc5968d607;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_ca7438a34b = h_c0a22ca4b2 * h_de87160fef;
+        let h_5d84cad176 = T::c(2.0) * h_10abb4c9a9 * h_ca7438a34b;
+        let k_203b69e24c = h_5d84cad176;
+        let h_398adb6908 = T::c(0.004761904761904762) * h_4e809fd573;
+        let k_205032b956 = h_398adb6908;
+        let k_206784572f = h_c22c1f3f3a;
+        let k_206785572f = h_ab35edc942;
+        let k_206786572f = h_76be1f450b;
+        let k_206787572f = h_403ee1e978;
+        let k_206788572f = h_13f1ef23ec;
+        let k_206789572f = h_f582192126;
+        let k_20678a572f = h_8a2e4834eb;
+        let k_20678b572f = h_709b0f1af2;
         let h_37c75d0421 = T::c(0.16666666666666666) * h_b2fb01256c;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_207be83140 = h_07915b0ca8;
@@ -3423,43 +3366,100 @@ impl<T: Real> Prepared<T> {
         let k_20e0fc7ec2 = h_334b2f8871;
         let h_b5ee8a87b8 = T::c(0.08333333333333333) * h_80cc227fdd;
         let k_219666fafb = h_b5ee8a87b8;
-        let h_cb5d58a22a = T::c(0.016666666666666666) * h_2fa4c12526;
-        let k_21989fa62a = h_cb5d58a22a;
+        let h_32f1289c73 = T::c(0.016666666666666666) * h_2ef581105c;
+        let k_21989fa62a = h_32f1289c73;
+        let h_c03b0c1422 = T::c(468750.0) * h_1fee1cc90a;
+        let h_d83f694170 = T::c(-109375.0) * h_9dcd04426b;
+        let h_eddf63b254 = h_c03b0c1422 + h_d83f694170;
+        let h_6501ae8fbe = h_d24a0eb08c * h_eddf63b254;
+        let h_47ed2c1236 = h_4f1a6a19ff + h_6501ae8fbe;
+        let h_a3197d9984 = T::c(-0.00000030476190476190477) * h_47ed2c1236;
+        let k_21bc62bd13 = h_a3197d9984;
+        let h_c0edfd133b = T::c(2734375.0) * h_1fee1cc90a;
+        let h_e4d69df50b = T::c(-625000.0) * h_9dcd04426b;
+        let h_e86e900b9d = h_c0edfd133b + h_e4d69df50b;
+        let h_daf9ed679f = h_e8369eb713 * h_e86e900b9d;
+        let h_c93507238d = h_a2bd0a40e1 + h_daf9ed679f;
+        let h_406b638dc5 = T::c(-0.000000045714285714285715) * h_c93507238d;
+        let k_21bc63bd13 = h_406b638dc5;
+        let h_0f4e3eb1f8 = T::c(12500.0) * h_1fee1cc90a;
+        let h_1a8fa64393 = T::c(-3125.0) * h_9dcd04426b;
+        let h_71c6628728 = h_0f4e3eb1f8 + h_1a8fa64393;
+        let h_1ef710da47 = h_71c6628728 * h_a862679693;
+        let h_3f93786a37 = h_1ef710da47 + h_815b3cd6b2;
+        let h_45ebada12b = T::c(-0.000016) * h_3f93786a37;
+        let k_21bc64bd13 = h_45ebada12b;
+        let h_0ddc6fd299 = T::c(78125.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_d117f350b4 = h_0ddc6fd299 + h_b144c988a5;
+        let h_195e7a80ff = h_489487a9e7 * h_d117f350b4;
+        let h_3441c93572 = h_195e7a80ff + h_5c40cb00c0;
+        let h_179a8b3f77 = T::c(-0.0000021333333333333334) * h_3441c93572;
+        let k_21bc65bd13 = h_179a8b3f77;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_21bc66bd13 = h_9fc176bfc1;
+        let h_1e450625d2 = T::c(1875.0) * h_1fee1cc90a;
+        let h_f3c34d81e7 = T::c(-500.0) * h_9dcd04426b;
+        let h_45a3ead919 = h_1e450625d2 + h_f3c34d81e7;
+        let h_8a8f709ce3 = h_45a3ead919 * h_dcc9016816;
+        let h_6d6df8837d = h_651ec603d0 + h_8a8f709ce3;
+        let h_72e2f9b23c = T::c(-0.00013333333333333334) * h_6d6df8837d;
+        let k_21bc67bd13 = h_72e2f9b23c;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_21bc68bd13 = h_66cb4c4e40;
+        let h_625fb1ec7f = h_0fb846f7ab + h_552a3382eb;
+        let h_35b29b0e10 = h_625fb1ec7f * ramp_length;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_9bacb0be0c = h_35b29b0e10 + h_99f08fb25d;
+        let h_def9a7dcc4 = h_9bacb0be0c * ramp_length;
+        let h_c097110c71 = h_651ec603d0 + h_def9a7dcc4;
+        let h_8d23237e3b = T::c(-0.2) * h_c097110c71 * ramp_length;
+        let k_21bc69bd13 = h_8d23237e3b;
         let h_9ea006049c = T::c(-0.16666666666666666) * h_9e53a6b629;
         let k_21ea066c4e = h_9ea006049c;
+        let h_398b39123c = T::c(-0.002380952380952381) * h_adf94cd3c4;
         let h_5073cc67bf = T::c(-24.0) * h_8dbed87d34;
         let h_b890c20a34 = T::c(7.0) * h_2d68f0464a;
         let h_4d3c437707 = h_5073cc67bf + h_b890c20a34;
         let h_2da13b4b91 = h_4d3c437707 * ramp_length;
-        let h_1bae30f91e = h_2da13b4b91 + h_89f1d148f7;
-        let h_398b39123c = T::c(-0.002380952380952381) * h_adf94cd3c4;
-        let h_795bbdbf6e = h_1bae30f91e * h_398b39123c;
-        let k_221485cb55 = h_795bbdbf6e;
-        let k_22e161ab0f = h_362d4aada5;
+        let h_f35d17b42a = h_2da13b4b91 + h_b057edbf2e;
+        let h_1b3979327d = h_398b39123c * h_f35d17b42a;
+        let k_221485cb55 = h_1b3979327d;
+        let k_22e161ab0f = h_aae42f85ff;
         let h_49ed517137 = T::c(-0.03333333333333333) * h_edf15729da;
         let k_22ee350bc8 = h_49ed517137;
         let h_1bd72d9d8c = T::c(17.0) * h_2d68f0464a;
         let h_353d8ccc63 = T::c(-64.0) * h_8dbed87d34;
         let h_d44ad7c64b = h_1bd72d9d8c + h_353d8ccc63;
         let h_9401f6f87f = h_d44ad7c64b * ramp_length;
-        let h_9b45361884 = T::c(54.0) * h_5259e7fcd5;
-        let h_e3b93f25f2 = h_9401f6f87f + h_9b45361884;
-        let h_54a659cc85 = h_adf94cd3c4 * h_e3b93f25f2;
-        let h_73a9099049 = T::c(0.0007936507936507937) * h_54a659cc85;
-        let k_22f38d3f6f = h_73a9099049;
+        let h_c6dc0a5f32 = T::c(54.0) * h_b23707a477;
+        let h_970d4ff1cd = h_9401f6f87f + h_c6dc0a5f32;
+        let h_359dcff675 = h_970d4ff1cd * h_adf94cd3c4;
+        let h_cfd0bf0f2b = T::c(0.0007936507936507937) * h_359dcff675;
+        let k_22f38d3f6f = h_cfd0bf0f2b;
         let h_10d479e91b = T::c(-0.016666666666666666) * h_64aa0f8809;
         let k_230d11a24e = h_10d479e91b;
         let k_2366015b23 = h_fed14a3e65;
-        let h_41163eaf75 = T::c(16.0) * h_5259e7fcd5;
-        let h_02f8ad676e = h_41163eaf75 + h_bbf23e6754;
+        let h_3e6fad8159 = h_02947a8968 + h_bbf23e6754;
         let h_4b60119cd6 = T::c(0.002380952380952381) * h_adf94cd3c4;
-        let h_10cc815aae = h_02f8ad676e * h_4b60119cd6;
-        let k_23def02147 = h_10cc815aae;
+        let h_b84588ea06 = h_3e6fad8159 * h_4b60119cd6;
+        let k_23def02147 = h_b84588ea06;
         let h_782054802d = T::c(0.00021645021645021645) * h_89e370a489;
         let k_241ef6a425 = h_782054802d;
         let k_24352e9bfc = h_237778446b;
         let h_ce4912ce68 = T::c(-0.014285714285714285) * h_64a3138809;
         let k_244e08a2af = h_ce4912ce68;
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_ae038bb605 = h_c2258727ec * h_e48946fd32;
         let k_244e63b195 = h_ae038bb605;
         let h_ad14636b9e = T::c(0.06666666666666667) * h_a88bdd2ae6;
@@ -3473,16 +3473,12 @@ impl<T: Real> Prepared<T> {
         let h_c83e169cb0 = T::c(0.0015873015873015873) * h_10b0833366;
         let k_247dbf16cd = h_c83e169cb0;
         let k_248f64c65d = h_aa3c533991;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_24d5a458a3 = h_918bad83d3;
         let k_2578e7947d = h_9624e96ab8;
-        let h_73f2097f18 = T::c(0.002380952380952381) * h_17e1e99b4e;
-        let h_11dac7b477 = h_3bcfb6839d * h_73f2097f18;
-        let k_2578f0947d = h_11dac7b477;
+        let h_50f0284945 = T::c(0.002380952380952381) * h_17e1e99b4e * h_3bcfb6839d;
+        let k_2578f0947d = h_50f0284945;
         let k_2578f2947d = h_4558e3704c;
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
-        let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
-        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_047f809e5c = T::c(3.0) * h_5c40cb00c0;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
         let h_04ed375dd8 = -(h_651ec603d0);
         let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
@@ -3495,9 +3491,9 @@ impl<T: Real> Prepared<T> {
         let h_e484be6bc6 = h_a659ebd328 * ramp_length;
         let h_5a85675988 = h_1bfadb5f0c + h_e484be6bc6;
         let h_b8e0e4f7bf = h_5a85675988 * ramp_length;
-        let h_9c3d7da38b = h_766728a1a3 + h_b8e0e4f7bf;
-        let h_9f37f002af = T::c(0.002380952380952381) * h_0e0a93b717 * h_9c3d7da38b;
-        let k_2578f3947d = h_9f37f002af;
+        let h_1574999c7e = h_047f809e5c + h_b8e0e4f7bf;
+        let h_b52ac1874f = T::c(0.002380952380952381) * h_0e0a93b717 * h_1574999c7e;
+        let k_2578f3947d = h_b52ac1874f;
         let h_7ca6f0fdd2 = h_1fee1cc90a + h_5b80f0e186;
         let h_412a4b24c8 = h_7ca6f0fdd2 * ramp_length;
         let h_13d495b529 = h_412a4b24c8 + h_432148da56;
@@ -3508,98 +3504,9 @@ impl<T: Real> Prepared<T> {
         let k_25aeb18550 = h_5e862e711c;
         let h_875ef1f1d0 = gravity * h_8cf89c6b89;
         let k_25aeb28550 = h_875ef1f1d0;
-        let h_32a503be6b = T::c(1078.0) * h_22a28d3b94;
-        let h_252106d1d6 = T::c(352.0) * h_2b062210a1;
-        let h_9f7e5aefe7 = T::c(91.0) * h_1fe61274c2;
-        let h_2f9e0e720c = h_252106d1d6 + h_9f7e5aefe7;
-        let h_c13198a3b6 = h_2f9e0e720c * ramp_length;
-        let h_c5c50591f9 = T::c(-1764.0) * h_edcf68b115;
-        let h_64f3d44a0e = h_c13198a3b6 + h_c5c50591f9;
-        let h_554d42d6f2 = h_64f3d44a0e * ramp_length;
-        let h_995d2d6681 = h_32a503be6b + h_554d42d6f2;
-        let h_5191e288e1 = h_995d2d6681 * ramp_length;
-        let h_cedb35cb5b = T::c(343.0) * h_30d903e46d;
-        let h_09738e7df1 = h_5191e288e1 + h_cedb35cb5b;
-        let h_b6ca4c30b4 = T::c(0.02) * h_79f1264f85;
-        let h_861a15dc9b = h_09738e7df1 * h_b6ca4c30b4;
-        let k_25fe6e5489 = h_861a15dc9b;
-        let k_25fe795489 = h_3b3ceb8181;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
-        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
-        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
-        let h_107575d7aa = h_11b068d15e * h_9862d02534;
-        let k_25fe7c5489 = h_107575d7aa;
-        let h_58d010da12 = T::c(147.0) * h_22a28d3b94;
-        let h_04a4e1ea38 = T::c(-182.0) * h_2b062210a1;
-        let h_30221eaf5b = T::c(22.0) * h_1fe61274c2;
-        let h_0b4f38ac18 = h_04a4e1ea38 + h_30221eaf5b;
-        let h_3cd1cb6721 = h_0b4f38ac18 * ramp_length;
-        let h_f4b0f539a8 = T::c(63.0) * h_edcf68b115;
-        let h_c205676e0b = h_3cd1cb6721 + h_f4b0f539a8;
-        let h_beacc057c6 = h_c205676e0b * ramp_length;
-        let h_2748e2f833 = h_58d010da12 + h_beacc057c6;
-        let h_cd59b3b3b8 = T::c(0.04) * h_50af629c46;
-        let h_a4551d03f3 = h_2748e2f833 * h_cd59b3b3b8;
-        let k_25fe7d5489 = h_a4551d03f3;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_26dd7d0c31 = h_536bd48556;
         let k_26dd800c31 = h_e159fb2b95;
         let k_271701366f = support_d;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
-        let h_367b10299c = h_eb822e9b15 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
-        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
-        let k_2782e472b6 = h_d7889acb02;
-        let h_1dde27af0a = T::c(-891.0) * h_edcf68b115;
-        let h_78b2eff777 = T::c(190.0) * h_2b062210a1;
-        let h_f44c0c88d6 = h_30221eaf5b + h_78b2eff777;
-        let h_a884812b69 = h_f44c0c88d6 * ramp_length;
-        let h_0cc0784237 = h_1dde27af0a + h_a884812b69;
-        let h_174e074a6e = h_0cc0784237 * ramp_length;
-        let h_99f131f4d1 = T::c(729.0) * h_22a28d3b94;
-        let h_a30a5ae72e = h_174e074a6e + h_99f131f4d1;
-        let h_ae6587a047 = h_a30a5ae72e * h_cd59b3b3b8;
-        let k_2782e572b6 = h_ae6587a047;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
-        let h_866591b85d = h_830c63bb9b * h_ae57018186;
-        let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_3b3ceb8181;
-        let h_60f362d093 = T::c(5103.0) * h_30d903e46d;
-        let h_97a7e89a9b = T::c(104.0) * h_2b062210a1;
-        let h_b858244271 = T::c(-85.0) * h_1fe61274c2;
-        let h_ccb6baed78 = h_97a7e89a9b + h_b858244271;
-        let h_4858ff641b = h_ccb6baed78 * ramp_length;
-        let h_8f55fe57e8 = T::c(3240.0) * h_edcf68b115;
-        let h_2cbd546131 = h_4858ff641b + h_8f55fe57e8;
-        let h_0f5a589804 = h_2cbd546131 * ramp_length;
-        let h_90023ba261 = T::c(-8262.0) * h_22a28d3b94;
-        let h_372a855231 = h_0f5a589804 + h_90023ba261;
-        let h_78a33aef26 = h_372a855231 * ramp_length;
-        let h_8a4bae4882 = h_60f362d093 + h_78a33aef26;
-        let h_2caa989f97 = h_8a4bae4882 * h_b6ca4c30b4;
-        let k_2782f272b6 = h_2caa989f97;
         let h_af9ee6af72 = T::c(-19.085714285714285) * h_485ff84d12;
         let k_27dda4f4f2 = h_af9ee6af72;
         let h_b682024567 = h_2bba8006ff * h_5053b1937e;
@@ -3609,41 +3516,6 @@ impl<T: Real> Prepared<T> {
         let k_281082a0ab = h_9624e96ab8;
         let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
         let k_2817f065f3 = h_0f15556330;
-        let k_282e0b39c0 = h_3b3ceb8181;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_815690a595 = T::c(595.0) * h_2b062210a1;
-        let h_a68c8c8fb4 = h_0013ec8c5f + h_815690a595;
-        let h_75b85aae8b = h_a68c8c8fb4 * ramp_length;
-        let h_9885da180e = T::c(-1296.0) * h_edcf68b115;
-        let h_f355f5338b = h_75b85aae8b + h_9885da180e;
-        let h_a576434c1b = h_f355f5338b * ramp_length;
-        let h_38fd1e1e6a = h_99f131f4d1 + h_a576434c1b;
-        let h_dd1afa863f = h_38fd1e1e6a * h_cd59b3b3b8;
-        let k_282e0f39c0 = h_dd1afa863f;
-        let h_256baac0dd = T::c(-2210.0) * h_2b062210a1;
-        let h_5ef9566fbc = T::c(100.0) * h_1fe61274c2;
-        let h_c81be4fb17 = h_256baac0dd + h_5ef9566fbc;
-        let h_263b65e31a = h_c81be4fb17 * ramp_length;
-        let h_5185762a76 = T::c(9072.0) * h_edcf68b115;
-        let h_8901d8fed6 = h_263b65e31a + h_5185762a76;
-        let h_5309f103e0 = h_8901d8fed6 * ramp_length;
-        let h_f380fc0d59 = T::c(-12150.0) * h_22a28d3b94;
-        let h_e6c93eed2d = h_5309f103e0 + h_f380fc0d59;
-        let h_b645dd7292 = h_e6c93eed2d * ramp_length;
-        let h_8509aa5714 = h_60f362d093 + h_b645dd7292;
-        let h_a787112973 = h_8509aa5714 * h_b6ca4c30b4;
-        let k_282e1039c0 = h_a787112973;
         let h_6176834ce7 = T::c(-0.014285714285714285) * h_6a512a8187;
         let h_66595aaae2 = h_6176834ce7 * h_9dcd04426b;
         let h_62f7252f1e = h_1fee1cc90a * h_6a512a8187;
@@ -3654,37 +3526,101 @@ impl<T: Real> Prepared<T> {
         let h_1f1eac6f50 = h_b04482ee9e * h_fcad23b52c;
         let h_c7a852c765 = h_02f4929667 + h_1f1eac6f50;
         let k_2837c38bd1 = h_c7a852c765;
-        let k_2850b3fdcb = h_570d78fb70;
+        let k_2850b3fdcb = h_b0034c4bae;
         let h_7175920bbd = h_2d68f0464a * h_bd560cfb59;
         let k_287fbe251b = h_7175920bbd;
-        let h_95e65fcc78 = T::c(0.016666666666666666) * h_554b6b84cf;
-        let k_291eaf6fcf = h_95e65fcc78;
-        let h_b642c0a625 = T::c(5.0) * h_8dbed87d34;
-        let h_997635cca4 = h_95db367490 + h_b642c0a625;
-        let h_b0f2b15351 = h_17e1e99b4e * h_997635cca4;
-        let h_fae6f64d7a = T::c(0.007142857142857143) * h_b0f2b15351;
-        let k_299f66ca0f = h_fae6f64d7a;
-        let h_58573365b9 = T::c(-72.0) * h_5262e8f8fe;
-        let h_9390af3bfe = h_445ac66ced * ramp_support;
-        let h_a070bea19e = T::c(48.0) * h_50af629c46;
-        let h_69eaae5881 = h_9390af3bfe * h_a070bea19e;
-        let h_edf4e4584f = h_58573365b9 + h_69eaae5881;
-        let h_1fb4e715dc = h_edf4e4584f * ramp_support;
-        let h_6d79232e35 = T::c(28.0) * h_4292cb7b27;
-        let h_0022815d57 = h_1fb4e715dc + h_6d79232e35;
-        let h_c1490c1f2d = h_0022815d57 * ramp_support;
-        let h_3562abade8 = h_8946ccbffe + h_c1490c1f2d;
-        let h_be6b1b151c = h_3562abade8 * ramp_area_moment;
-        let k_2a617dfdb6 = h_be6b1b151c;
-        let k_2a86b2f597 = h_bba3033f7f;
+        let h_4d8cd32271 = T::c(0.016666666666666666) * h_25c7577e74;
+        let k_291eaf6fcf = h_4d8cd32271;
+        let h_fbd0c6ae63 = T::c(5.0) * gravity;
+        let h_0a5a8731f6 = h_9dcd04426b * h_fbd0c6ae63;
+        let h_756fab1754 = h_0a5a8731f6 + h_95db367490;
+        let h_c7bc516081 = h_17e1e99b4e * h_756fab1754;
+        let h_3877b62403 = T::c(0.007142857142857143) * h_c7bc516081;
+        let k_299f66ca0f = h_3877b62403;
+        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
+        let h_c75e6a871e = T::c(8.0) * h_1fee1cc90a;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_7293c02652 = h_c75e6a871e + h_ef0a35c907;
+        let h_a2d3be15f1 = h_7293c02652 * ramp_length;
+        let h_8760a72647 = h_a2d3be15f1 + h_e2dbd743c1;
+        let h_30ddc72884 = h_8760a72647 * ramp_length;
+        let h_f125f2ffea = T::c(-26.0) * h_29f88c6087;
+        let h_b1f24f8c8c = h_30ddc72884 + h_f125f2ffea;
+        let h_54a89cef1f = h_b1f24f8c8c * ramp_length;
+        let h_72197d634c = h_13f684b7c5 + h_54a89cef1f;
+        let h_bcbf4480f0 = h_72197d634c * ramp_length;
+        let h_8efc4c26db = h_815b3cd6b2 + h_bcbf4480f0;
+        let h_1e4f40d566 = T::c(-0.025) * h_8efc4c26db;
+        let k_29b82d8757 = h_1e4f40d566;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_29b82e8757 = h_e8c7590ed3;
+        let h_2c45d3d1b5 = T::c(-4000.0) * h_9dcd04426b;
+        let h_67f087e47b = T::c(30000.0) * h_1fee1cc90a;
+        let h_cf96849c88 = h_2c45d3d1b5 + h_67f087e47b;
+        let h_bf183f4ce1 = h_cf96849c88 * h_dcc9016816;
+        let h_c3148b270b = h_651ec603d0 + h_bf183f4ce1;
+        let h_cbdc1c41ed = T::c(-0.000008333333333333334) * h_c3148b270b;
+        let k_29b82f8757 = h_cbdc1c41ed;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_29b8308757 = h_a95a857d17;
+        let h_07bab44330 = T::c(-600000.0) * h_9dcd04426b;
+        let h_f7dff20607 = T::c(5000000.0) * h_1fee1cc90a;
+        let h_f0856a60d8 = h_07bab44330 + h_f7dff20607;
+        let h_4e69cdbbd0 = h_489487a9e7 * h_f0856a60d8;
+        let h_0ca85d3822 = h_4e69cdbbd0 + h_5c40cb00c0;
+        let h_91e1841831 = T::c(-0.000000033333333333333334) * h_0ca85d3822;
+        let k_29b8318757 = h_91e1841831;
+        let h_4a914e675e = T::c(400000.0) * h_1fee1cc90a;
+        let h_74c00f024c = T::c(-50000.0) * h_9dcd04426b;
+        let h_4b99850d70 = h_4a914e675e + h_74c00f024c;
+        let h_7f7b7b92ce = h_4b99850d70 * h_a862679693;
+        let h_d0258ab1eb = h_7f7b7b92ce + h_815b3cd6b2;
+        let h_1329dc283a = T::c(-0.0000005) * h_d0258ab1eb;
+        let k_29b8328757 = h_1329dc283a;
+        let h_1e39e4203d = T::c(-80000000.0) * h_9dcd04426b;
+        let h_a2583d316b = T::c(700000000.0) * h_1fee1cc90a;
+        let h_999ea511aa = h_1e39e4203d + h_a2583d316b;
+        let h_dd48d67271 = h_999ea511aa * h_e8369eb713;
+        let h_880d48f59c = h_a2bd0a40e1 + h_dd48d67271;
+        let h_5c61ec38d3 = T::c(-0.00000000017857142857142858) * h_880d48f59c;
+        let k_29b8338757 = h_5c61ec38d3;
+        let h_302faa6be9 = T::c(-7000000.0) * h_9dcd04426b;
+        let h_f09a89d5b1 = T::c(60000000.0) * h_1fee1cc90a;
+        let h_4dd8f83853 = h_302faa6be9 + h_f09a89d5b1;
+        let h_e35b154bd6 = h_4dd8f83853 * h_d24a0eb08c;
+        let h_fd8d8800f3 = h_4f1a6a19ff + h_e35b154bd6;
+        let h_4e4cac8fdc = T::c(-0.000000002380952380952381) * h_fd8d8800f3;
+        let k_29b8348757 = h_4e4cac8fdc;
+        let h_84da0362e0 = h_892c9b640c * h_d16e7331ff;
+        let h_2e8a475b6c = T::c(28.0) * h_84da0362e0;
+        let h_2c42e6edb8 = T::c(48.0) * h_50af629c46 * h_931d8560da;
+        let h_8e1cfdeafc = h_892c9b640c * h_919cbba54a;
+        let h_93d5c93cf3 = T::c(-72.0) * h_8e1cfdeafc;
+        let h_f510121d1b = h_2c42e6edb8 + h_93d5c93cf3;
+        let h_ee9e32fbfd = h_f510121d1b * ramp_support;
+        let h_6f67d1e032 = h_2e8a475b6c + h_ee9e32fbfd;
+        let h_b645179d7b = h_6f67d1e032 * ramp_support;
+        let h_e71aeeeb48 = h_967d99265e + h_b645179d7b;
+        let k_2a617dfdb6 = h_e71aeeeb48;
+        let k_2a86b2f597 = h_f1da5f8c18;
         let k_2a917415a4 = h_4280665215;
-        let h_d5aa54e724 = T::c(-0.016666666666666666) * h_b0f2b15351;
-        let k_2aa0d3a6cc = h_d5aa54e724;
+        let h_df7d5c7c8c = T::c(-0.016666666666666666) * h_c7bc516081;
+        let k_2aa0d3a6cc = h_df7d5c7c8c;
         let h_7d0f1c69d2 = T::c(0.03333333333333333) * h_64a3138809;
         let k_2b4633da29 = h_7d0f1c69d2;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_2b7499a428 = h_2f100d3c52;
-        let k_2b8af19c00 = h_8cf8accf79;
+        let k_2b8af19c00 = h_59173de33a;
         let k_2c5e9100df = h_f666656f3d;
         let h_d79b3f9e3b = h_544aa7e4c7 * h_dfa1a5199b;
         let k_2c9d4ddaa0 = h_d79b3f9e3b;
@@ -3704,23 +3640,17 @@ impl<T: Real> Prepared<T> {
         let h_c656bf66d3 = T::c(49.0) * h_5c40cb00c0;
         let h_ab75015b7e = h_1505a9e6a5 + h_c656bf66d3;
         let h_3a3a5bfa12 = h_ab75015b7e * ramp_length;
-        let h_a35e4fd636 = T::c(-60.0) * h_28f72e2833 * ramp_mass_per_length;
-        let h_fe978f505f = h_3a3a5bfa12 + h_a35e4fd636;
-        let h_5f2a04a2c6 = h_fe978f505f * ramp_length;
-        let h_b9b56873f5 = h_5175444006 * h_5175444006;
-        let h_fe48343f22 = T::c(20.0) * h_b9b56873f5 * ramp_mass_per_length;
-        let h_85c99f8a9e = h_5f2a04a2c6 + h_fe48343f22;
-        let h_15fdbccfbc = h_263b028fb7 * h_85c99f8a9e;
-        let h_2eb0398a20 = T::c(-0.0015873015873015873) * h_15fdbccfbc;
-        let k_2c9ed6100e = h_2eb0398a20;
-        let h_81537c5c25 = T::c(-0.004761904761904762) * h_b79322cfa8;
-        let k_2c9ee1100e = h_81537c5c25;
-        let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
+        let h_7f3156d60e = T::c(-60.0) * h_4f1a6a19ff;
+        let h_9162182ce4 = h_3a3a5bfa12 + h_7f3156d60e;
+        let h_503f5f909b = h_9162182ce4 * ramp_length;
+        let h_8fd0d7f8c8 = T::c(20.0) * h_a2bd0a40e1;
+        let h_2e6aa695c3 = h_503f5f909b + h_8fd0d7f8c8;
+        let h_2b8bfb3420 = h_263b028fb7 * h_2e6aa695c3;
+        let h_7d920b4ce3 = T::c(-0.0015873015873015873) * h_2b8bfb3420;
+        let k_2c9ed6100e = h_7d920b4ce3;
+        let h_86422b7cd6 = T::c(-0.004761904761904762) * h_a9383bb7bf;
+        let k_2c9ee1100e = h_86422b7cd6;
         let h_be936f369c = T::c(-10.0) * h_5c40cb00c0;
-        let h_13f684b7c5 = T::c(4.0) * h_651ec603d0;
-        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
-        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
-        let h_7e3b695fcd = h_2410d47faf * ramp_length;
         let h_fe896960bb = T::c(-3.0) * h_b04482ee9e;
         let h_8c22a9bf0e = h_7e3b695fcd + h_fe896960bb;
         let h_32f6499952 = h_8c22a9bf0e * ramp_length;
@@ -3728,36 +3658,214 @@ impl<T: Real> Prepared<T> {
         let h_96a4bdabca = h_0f3308a800 * ramp_length;
         let h_daf3206a4a = h_13f684b7c5 + h_96a4bdabca;
         let h_26c8e0ff78 = h_daf3206a4a * ramp_length;
-        let h_e50859f931 = h_1c60e92750 + h_26c8e0ff78;
-        let h_f778f0e4a5 = h_e50859f931 * ramp_length;
-        let h_ea5982d8df = h_be936f369c + h_f778f0e4a5;
-        let h_1bb44a9fad = h_ea5982d8df * ramp_length;
-        let h_cafb065be9 = h_1328036dae * h_28f72e2833;
-        let h_0a33ada47d = h_1bb44a9fad + h_cafb065be9;
-        let h_c5081a6a59 = h_0a33ada47d * h_50af629c46;
-        let h_4a883af23c = h_86dc0d2cd6 * h_c5081a6a59;
-        let k_2c9ee3100e = h_4a883af23c;
-        let h_56f5ea10e2 = h_919cbba54a * h_9c3d7da38b;
-        let h_80e84d59e3 = h_56f5ea10e2 * h_86dc0d2cd6;
-        let k_2c9ee4100e = h_80e84d59e3;
+        let h_541ea605c1 = h_26c8e0ff78 + h_5c4d16c7cb;
+        let h_ccb5a4bbf1 = h_541ea605c1 * ramp_length;
+        let h_053bfcb213 = h_be936f369c + h_ccb5a4bbf1;
+        let h_2e91451a33 = h_053bfcb213 * ramp_length;
+        let h_cbbfcb91a4 = T::c(4.0) * h_4f1a6a19ff;
+        let h_445e61dca8 = h_2e91451a33 + h_cbbfcb91a4;
+        let h_1e41a58170 = h_445e61dca8 * h_50af629c46;
+        let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
+        let h_4f2139b570 = h_1e41a58170 * h_86dc0d2cd6;
+        let k_2c9ee3100e = h_4f2139b570;
+        let h_e1ef307fd6 = h_1574999c7e * h_919cbba54a;
+        let h_c63c07fda4 = h_86dc0d2cd6 * h_e1ef307fd6;
+        let k_2c9ee4100e = h_c63c07fda4;
         let k_2cce799636 = h_e14fd72b95;
         let k_2cce7c9636 = h_5361d08556;
-        let k_2d0036d47b = h_75d5cc3795;
+        let k_2d0036d47b = h_f90d963617;
         let k_2d003fd47b = h_b69a26561a;
-        let k_2d0040d47b = h_75d5cc3795;
+        let k_2d0040d47b = h_f90d963617;
         let h_081d976b4c = h_dfa1a5199b * h_edf15729da;
         let k_2d054bcde9 = h_081d976b4c;
+        let h_1d0a1fa84b = T::c(6561.0) * h_a2bd0a40e1;
+        let h_82584aefc9 = T::c(-240000000.0) * h_9dcd04426b;
+        let h_2e7679e367 = h_82584aefc9 + h_a2583d316b;
+        let h_8ca699f3cf = h_2e7679e367 * h_e8369eb713;
+        let h_c307e87cc4 = h_1d0a1fa84b + h_8ca699f3cf;
+        let h_d57e3cbc5b = T::c(-0.00000000017857142857142858) * h_c307e87cc4;
+        let k_2d08e1a95f = h_d57e3cbc5b;
+        let h_1a1f4eb90a = T::c(20000000.0) * h_1fee1cc90a;
+        let h_84456f82bf = h_1a1f4eb90a + h_302faa6be9;
+        let h_38f6137fa7 = h_84456f82bf * h_d24a0eb08c;
+        let h_b64dd4dd35 = T::c(729.0) * h_4f1a6a19ff;
+        let h_1e51ba6241 = h_38f6137fa7 + h_b64dd4dd35;
+        let h_e7aa1570b3 = T::c(-0.000000007142857142857143) * h_1e51ba6241;
+        let k_2d08e2a95f = h_e7aa1570b3;
+        let h_73ad0d7e75 = T::c(-1800000.0) * h_9dcd04426b;
+        let h_b89c1f46a1 = h_73ad0d7e75 + h_f7dff20607;
+        let h_86434e545c = h_489487a9e7 * h_b89c1f46a1;
+        let h_b2456819ee = T::c(729.0) * h_5c40cb00c0;
+        let h_b5bf4952d4 = h_86434e545c + h_b2456819ee;
+        let h_0164ed9f79 = T::c(-0.000000033333333333333334) * h_b5bf4952d4;
+        let k_2d08e3a95f = h_0164ed9f79;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_e4019f5bd3 = T::c(-150000.0) * h_9dcd04426b;
+        let h_a1ad862aa8 = h_4a914e675e + h_e4019f5bd3;
+        let h_b81652a47a = h_a1ad862aa8 * h_a862679693;
+        let h_703d40c812 = h_27c304a92e + h_b81652a47a;
+        let h_c81b6f6951 = T::c(-0.0000005) * h_703d40c812;
+        let k_2d08e4a95f = h_c81b6f6951;
+        let h_40be2f9dcd = T::c(27.0) * h_651ec603d0;
+        let h_7eeb30fc40 = T::c(10000.0) * h_1fee1cc90a;
+        let h_34bb5af4ae = h_2c45d3d1b5 + h_7eeb30fc40;
+        let h_fa37cf59c1 = h_34bb5af4ae * h_dcc9016816;
+        let h_fa44120d62 = h_40be2f9dcd + h_fa37cf59c1;
+        let h_4cd9f0157a = T::c(-0.000025) * h_fa44120d62;
+        let k_2d08e5a95f = h_4cd9f0157a;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_2d08e6a95f = h_51f8995455;
+        let h_3e7fddb3a7 = T::c(-12.0) * h_651ec603d0;
+        let h_3e49c9c241 = T::c(38.0) * h_29f88c6087;
+        let h_0bf3244fb5 = T::c(33.0) * h_9dcd04426b;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_0c254558f7 = h_0bf3244fb5 + h_7b838636a8;
+        let h_214b12e6d2 = h_0c254558f7 * ramp_length;
+        let h_d1f4fa116d = T::c(-52.0) * h_b04482ee9e;
+        let h_8a4fa84c89 = h_214b12e6d2 + h_d1f4fa116d;
+        let h_f3f5693013 = h_8a4fa84c89 * ramp_length;
+        let h_ac5f47578d = h_3e49c9c241 + h_f3f5693013;
+        let h_f442ebd978 = h_ac5f47578d * ramp_length;
+        let h_c0d0adc929 = h_3e7fddb3a7 + h_f442ebd978;
+        let h_6551984bdf = h_c0d0adc929 * ramp_length;
+        let h_e1f1b7ef5f = h_6551984bdf + h_815b3cd6b2;
+        let h_1bfa8d628c = T::c(0.025) * h_e1f1b7ef5f;
+        let k_2d08e7a95f = h_1bfa8d628c;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_2d08e8a95f = h_87c35d95bc;
         let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
         let k_2d5eb40432 = h_951a5d69bd;
         let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
         let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
         let h_1b222146aa = h_6cd50b1a03 + h_c73a504af3;
         let h_64b265bba0 = h_1b222146aa * ramp_length;
-        let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_357998dddf = h_64b265bba0 + h_828d877879;
-        let h_d5988808a1 = h_357998dddf * h_adf94cd3c4;
-        let h_de2fcb0209 = T::c(0.004761904761904762) * h_d5988808a1;
-        let k_2d6bc517f6 = h_de2fcb0209;
+        let h_f3b3b4259c = T::c(21.0) * h_b23707a477;
+        let h_534cf8f178 = h_64b265bba0 + h_f3b3b4259c;
+        let h_f780703bb8 = h_534cf8f178 * h_adf94cd3c4;
+        let h_dfffba372f = T::c(0.004761904761904762) * h_f780703bb8;
+        let k_2d6bc517f6 = h_dfffba372f;
+        let h_11b3b8fe61 = T::c(27.0) * h_5c40cb00c0;
+        let h_5a16deac32 = T::c(378.0) * h_815b3cd6b2;
+        let h_956e1eed3e = T::c(2205.0) * h_651ec603d0;
+        let h_01fb50e6fd = T::c(-55462.0) * h_9dcd04426b;
+        let h_973967a7ae = T::c(33987.0) * h_1fee1cc90a;
+        let h_6b41a93dce = h_01fb50e6fd + h_973967a7ae;
+        let h_8709291b3d = h_6b41a93dce * ramp_length;
+        let h_d7c7e9df0a = T::c(12005.0) * h_b04482ee9e;
+        let h_73783fe426 = h_8709291b3d + h_d7c7e9df0a;
+        let h_918cf55910 = h_73783fe426 * ramp_length;
+        let h_fdb449d38b = T::c(6860.0) * h_29f88c6087;
+        let h_454207adba = h_918cf55910 + h_fdb449d38b;
+        let h_f227efc0d6 = h_454207adba * ramp_length;
+        let h_3f857995c8 = h_956e1eed3e + h_f227efc0d6;
+        let h_a90e09ae67 = h_3f857995c8 * ramp_length;
+        let h_ca831796b8 = h_5a16deac32 + h_a90e09ae67;
+        let h_c3cea2c7d0 = h_ca831796b8 * ramp_length;
+        let h_3c42fb7dc4 = h_11b3b8fe61 + h_c3cea2c7d0;
+        let h_c64504caaa = T::c(-0.0000009) * h_3c42fb7dc4;
+        let k_2e0dd62ebe = h_c64504caaa;
+        let h_03328e60b9 = T::c(1470.0) * h_29f88c6087;
+        let h_264f25c9a2 = T::c(-12665.0) * h_9dcd04426b;
+        let h_2b096e8e77 = T::c(7423.0) * h_1fee1cc90a;
+        let h_2644e4f73f = h_264f25c9a2 + h_2b096e8e77;
+        let h_215384450a = h_2644e4f73f * ramp_length;
+        let h_863db22539 = T::c(3430.0) * h_b04482ee9e;
+        let h_e5e9e4906f = h_215384450a + h_863db22539;
+        let h_3d9e5fff6f = h_e5e9e4906f * ramp_length;
+        let h_b8e37eedcb = h_03328e60b9 + h_3d9e5fff6f;
+        let h_1f09d34e6d = h_b8e37eedcb * ramp_length;
+        let h_dab6a3e3ec = T::c(315.0) * h_651ec603d0;
+        let h_541d237954 = h_1f09d34e6d + h_dab6a3e3ec;
+        let h_0f34a871a1 = h_541d237954 * ramp_length;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_c291cf883d = h_0f34a871a1 + h_7f54358298;
+        let h_1c489bbc09 = T::c(-0.0000045) * h_c291cf883d;
+        let k_2e0dd72ebe = h_1c489bbc09;
+        let h_02c603a055 = T::c(13608.0) * h_4f1a6a19ff;
+        let h_c009fc5ebe = T::c(518616.0) * h_815b3cd6b2;
+        let h_5a48b19de7 = T::c(1512630.0) * h_651ec603d0;
+        let h_4ec06c8bd2 = T::c(2823576.0) * h_29f88c6087;
+        let h_4b5783671f = T::c(3294172.0) * h_b04482ee9e;
+        let h_daae296576 = T::c(-24470552.0) * h_9dcd04426b;
+        let h_f2e6394114 = T::c(16196089.0) * h_1fee1cc90a;
+        let h_12c5d00f8b = h_daae296576 + h_f2e6394114;
+        let h_f31d5c567d = h_12c5d00f8b * ramp_length;
+        let h_f9456b8b4b = h_4b5783671f + h_f31d5c567d;
+        let h_f9739b57b2 = h_f9456b8b4b * ramp_length;
+        let h_90063b97cf = h_4ec06c8bd2 + h_f9739b57b2;
+        let h_a196a6951d = h_90063b97cf * ramp_length;
+        let h_17cc9141b7 = h_5a48b19de7 + h_a196a6951d;
+        let h_f9f91e8c35 = h_17cc9141b7 * ramp_length;
+        let h_3cd5099b0b = h_c009fc5ebe + h_f9f91e8c35;
+        let h_a3255e5cb3 = h_3cd5099b0b * ramp_length;
+        let h_d9d4620ecc = T::c(111132.0) * h_5c40cb00c0;
+        let h_79e91979be = h_a3255e5cb3 + h_d9d4620ecc;
+        let h_201883f100 = h_79e91979be * ramp_length;
+        let h_7efc71ee14 = h_02c603a055 + h_201883f100;
+        let h_31f9c40904 = h_7efc71ee14 * ramp_length;
+        let h_ad04d8d493 = T::c(729.0) * h_a2bd0a40e1;
+        let h_ef6f0630fc = h_31f9c40904 + h_ad04d8d493;
+        let h_d649f08f02 = T::c(-0.0000000016071428571428572) * h_ef6f0630fc;
+        let k_2e0dd82ebe = h_d649f08f02;
+        let h_e710c7f6fd = T::c(1323.0) * h_5c40cb00c0;
+        let h_354bc12590 = T::c(9261.0) * h_815b3cd6b2;
+        let h_b20bafc32a = T::c(36015.0) * h_651ec603d0;
+        let h_24f3e96cf2 = T::c(-686273.0) * h_9dcd04426b;
+        let h_f23f948cc8 = T::c(437909.0) * h_1fee1cc90a;
+        let h_4710235d6f = h_24f3e96cf2 + h_f23f948cc8;
+        let h_503d8fc5d9 = h_4710235d6f * ramp_length;
+        let h_ca0233ffe5 = T::c(117649.0) * h_b04482ee9e;
+        let h_d2d07c0e36 = h_503d8fc5d9 + h_ca0233ffe5;
+        let h_72266cb0d1 = h_d2d07c0e36 * ramp_length;
+        let h_f8dcfcd635 = T::c(84035.0) * h_29f88c6087;
+        let h_4ac95ab3d4 = h_72266cb0d1 + h_f8dcfcd635;
+        let h_c4fce119e7 = h_4ac95ab3d4 * ramp_length;
+        let h_f0dd6dc420 = h_b20bafc32a + h_c4fce119e7;
+        let h_77e9583495 = h_f0dd6dc420 * ramp_length;
+        let h_3f66742ebb = h_354bc12590 + h_77e9583495;
+        let h_f9e8557746 = h_3f66742ebb * ramp_length;
+        let h_dddae39cf9 = h_e710c7f6fd + h_f9e8557746;
+        let h_066dd82eda = h_dddae39cf9 * ramp_length;
+        let h_b2751d91f1 = T::c(81.0) * h_4f1a6a19ff;
+        let h_87acabb644 = h_066dd82eda + h_b2751d91f1;
+        let h_bbe1c98703 = T::c(-0.00000006428571428571429) * h_87acabb644;
+        let k_2e0dd92ebe = h_bbe1c98703;
+        let h_a755cecb06 = T::c(0.0334035) * h_457eda5e09;
+        let k_2e0dda2ebe = h_a755cecb06;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_2e0ddb2ebe = h_00bf3373b5;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_bdf8c35870 = T::c(-292.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_390ae731d8 = h_bdf8c35870 + h_ce44964d64;
+        let h_629fed598a = h_390ae731d8 * ramp_length;
+        let h_d4e7aa69ef = T::c(98.0) * h_b04482ee9e;
+        let h_5954816dba = h_629fed598a + h_d4e7aa69ef;
+        let h_39e276219d = h_5954816dba * ramp_length;
+        let h_dfe2d2c8b7 = T::c(28.0) * h_29f88c6087;
+        let h_1fa433ebf0 = h_39e276219d + h_dfe2d2c8b7;
+        let h_b92b3d6fae = h_1fa433ebf0 * ramp_length;
+        let h_b993bf4e82 = h_5bbf9b75d2 + h_b92b3d6fae;
+        let h_42ddd3a24b = T::c(-0.000225) * h_b993bf4e82;
+        let k_2e0ddc2ebe = h_42ddd3a24b;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_2e0ddd2ebe = h_0faa4f3ca9;
         let h_78379792d7 = h_084b96851c * h_4ec611ead7;
         let h_7b29504937 = T::c(-0.06666666666666667) * h_78379792d7;
         let k_2e16a1c829 = h_7b29504937;
@@ -3773,103 +3881,280 @@ impl<T: Real> Prepared<T> {
         let h_b3859a9f25 = T::c(0.16666666666666666) * h_17e1e99b4e;
         let h_376838e911 = h_15461ddcb2 * h_b3859a9f25;
         let k_2e621ca3fb = h_376838e911;
-        let k_2f394b8534 = h_795bbdbf6e;
+        let k_2f394b8534 = h_1b3979327d;
         let h_23fa3df29c = T::c(0.016666666666666666) * h_7d0bb9e9bf;
         let k_2ffbb7bc6c = h_23fa3df29c;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_7a68704025 = h_c1c5c3a5ac * h_f5b612bf1d;
-        let h_aa7f44b31a = T::c(-2.0) * h_ff5c4467ef;
-        let h_54d44ca700 = h_7a68704025 + h_aa7f44b31a;
-        let h_cef1609038 = h_54d44ca700 * ramp_area_moment;
-        let k_30fd691cbb = h_cef1609038;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_f2b7cfbcb8 = T::c(6250.0) * h_1fee1cc90a;
+        let h_fdf8231bcc = h_1a8fa64393 + h_f2b7cfbcb8;
+        let h_4a365a1b76 = h_a862679693 * h_fdf8231bcc;
+        let h_421d15ffac = h_4512a656b5 + h_4a365a1b76;
+        let h_6aaa1e58d4 = T::c(-0.000032) * h_421d15ffac;
+        let k_30108891b0 = h_6aaa1e58d4;
+        let h_9f0ca68508 = T::c(-37500.0) * h_9dcd04426b;
+        let h_db8f62e193 = h_0ddc6fd299 + h_9f0ca68508;
+        let h_86c8177ab0 = h_489487a9e7 * h_db8f62e193;
+        let h_eb592b16c9 = T::c(64.0) * h_5c40cb00c0;
+        let h_b6012b216e = h_86c8177ab0 + h_eb592b16c9;
+        let h_30c16b4879 = T::c(-0.0000021333333333333334) * h_b6012b216e;
+        let k_30108991b0 = h_30c16b4879;
+        let h_29d6fad246 = T::c(234375.0) * h_1fee1cc90a;
+        let h_a2560d52fc = h_29d6fad246 + h_d83f694170;
+        let h_1cdffc0cfb = h_a2560d52fc * h_d24a0eb08c;
+        let h_90dc5cee38 = T::c(64.0) * h_4f1a6a19ff;
+        let h_7c9c7adba4 = h_1cdffc0cfb + h_90dc5cee38;
+        let h_d4b03cc922 = T::c(-0.0000006095238095238095) * h_7c9c7adba4;
+        let k_30108a91b0 = h_d4b03cc922;
+        let h_0c6eeec667 = T::c(256.0) * h_a2bd0a40e1;
+        let h_80dc730a99 = T::c(-1250000.0) * h_9dcd04426b;
+        let h_9c3f6a0585 = h_80dc730a99 + h_c0edfd133b;
+        let h_d10bf5ce04 = h_9c3f6a0585 * h_e8369eb713;
+        let h_6a9568f433 = h_0c6eeec667 + h_d10bf5ce04;
+        let h_6b53f12c6a = T::c(-0.000000045714285714285715) * h_6a9568f433;
+        let k_30108b91b0 = h_6b53f12c6a;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_30108c91b0 = h_d1036a8580;
+        let h_380a5253fb = T::c(-8.0) * h_651ec603d0;
+        let h_03ecdd5590 = T::c(22.0) * h_29f88c6087;
+        let h_d73f8f8be7 = T::c(17.0) * h_9dcd04426b;
+        let h_47f041e07f = h_0caff14b1c + h_d73f8f8be7;
+        let h_3f4fde0005 = h_47f041e07f * ramp_length;
+        let h_87a83f8f1f = T::c(-28.0) * h_b04482ee9e;
+        let h_44104f0573 = h_3f4fde0005 + h_87a83f8f1f;
+        let h_e597026c51 = h_44104f0573 * ramp_length;
+        let h_763d5b1311 = h_03ecdd5590 + h_e597026c51;
+        let h_f64b119604 = h_763d5b1311 * ramp_length;
+        let h_40454c7602 = h_380a5253fb + h_f64b119604;
+        let h_65226d144e = h_40454c7602 * ramp_length;
+        let h_2b70758fdb = h_65226d144e + h_815b3cd6b2;
+        let h_bf9c4ea673 = T::c(0.05) * h_2b70758fdb;
+        let k_30108d91b0 = h_bf9c4ea673;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_30108e91b0 = h_4eff484656;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_5ee22adac2 = h_1e450625d2 + h_51839942d7;
+        let h_068637d8b6 = h_5ee22adac2 * h_dcc9016816;
+        let h_8ccba7714b = T::c(16.0) * h_651ec603d0;
+        let h_47cd93cfeb = h_068637d8b6 + h_8ccba7714b;
+        let h_b246e7ee1e = T::c(-0.00013333333333333334) * h_47cd93cfeb;
+        let k_30108f91b0 = h_b246e7ee1e;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let h_0ae4fcfdac = girder_arm * girder_damping;
         let k_3104709fac = h_0ae4fcfdac;
+        let h_a5997ee9de = h_218fb00c52 * h_d73df65a3f;
+        let k_315a9c55ff = h_a5997ee9de;
+        let h_8bc69c66c9 = h_7f7e0d6604 * h_d16e7331ff;
+        let k_315a9d55ff = h_8bc69c66c9;
+        let h_28cb8f29a5 = h_941d70f0f6 * h_d73df65a3f;
+        let k_315a9e55ff = h_28cb8f29a5;
+        let h_3844462fb0 = h_be24ddf8f3 * h_d16e7331ff;
+        let k_315a9f55ff = h_3844462fb0;
+        let k_315aa055ff = h_50ff316469;
+        let k_315aa155ff = h_fea8d4907f;
+        let h_2d2df93965 = h_b04482ee9e * h_fbd0c6ae63;
         let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
         let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
-        let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
-        let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_8a73d37dbb = h_8c0b0fe18c + h_d8a267de02;
-        let h_96eb193993 = h_8a73d37dbb * h_adf94cd3c4;
-        let h_626f89056a = T::c(0.016666666666666666) * h_96eb193993;
-        let k_316c901042 = h_626f89056a;
-        let h_db8671b91c = T::c(12.0) * ramp_support;
-        let h_238157ef1a = h_5262e8f8fe * h_db8671b91c;
-        let h_28b45ad7f4 = T::c(-12.0) * h_4292cb7b27;
-        let h_602db2a8a3 = h_238157ef1a + h_28b45ad7f4;
-        let h_7da92e2843 = h_602db2a8a3 * ramp_support;
-        let h_c60048bb26 = h_869ba62d08 * h_adf94cd3c4;
-        let h_4e9566d54c = h_7da92e2843 + h_c60048bb26;
-        let h_f4b1873ca8 = h_4e9566d54c * ramp_area_moment;
-        let k_31a926fdb9 = h_f4b1873ca8;
+        let h_3a23d0a319 = h_2d2df93965 + h_8c0b0fe18c;
+        let h_aa017c8e65 = h_3a23d0a319 * h_adf94cd3c4;
+        let h_8dca230957 = T::c(0.016666666666666666) * h_aa017c8e65;
+        let k_316c901042 = h_8dca230957;
+        let h_33f9984215 = h_892c9b640c * h_aaa856d68a;
+        let h_250db32d46 = T::c(-12.0) * h_84da0362e0;
+        let h_7a9690f61a = T::c(12.0) * h_919cbba54a * h_931d8560da;
+        let h_f9dd15c2c4 = h_250db32d46 + h_7a9690f61a;
+        let h_92086fb87e = h_f9dd15c2c4 * ramp_support;
+        let h_e44ca0ead9 = h_33f9984215 + h_92086fb87e;
+        let k_31a926fdb9 = h_e44ca0ead9;
+        let h_55d8855a96 = T::c(0.1251215) * h_457eda5e09;
+        let k_31dba6e2c9 = h_55d8855a96;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_31dba7e2c9 = h_9846ed319f;
+        let h_abc2aba74e = T::c(49.0) * h_651ec603d0;
+        let h_d682289bcf = T::c(-556.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_9e2890ef92 = h_d682289bcf + h_f664267c6b;
+        let h_2c24af2e3f = h_9e2890ef92 * ramp_length;
+        let h_7cb7bd9582 = T::c(54.0) * h_b04482ee9e;
+        let h_b74385fcdb = h_2c24af2e3f + h_7cb7bd9582;
+        let h_88ba55309a = h_b74385fcdb * ramp_length;
+        let h_f99c4ef2f3 = T::c(84.0) * h_29f88c6087;
+        let h_cdc11399df = h_88ba55309a + h_f99c4ef2f3;
+        let h_dcf5560958 = h_cdc11399df * ramp_length;
+        let h_93ed5231ba = h_abc2aba74e + h_dcf5560958;
+        let h_3bc0afa189 = T::c(-0.00040833333333333336) * h_93ed5231ba;
+        let k_31dba8e2c9 = h_3bc0afa189;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_31dba9e2c9 = h_5e88c51bcd;
+        let h_b81f3784f8 = T::c(2401.0) * h_5c40cb00c0;
+        let h_5dda3a61c3 = T::c(6174.0) * h_815b3cd6b2;
+        let h_43ddcd6adb = T::c(1215.0) * h_b04482ee9e;
+        let h_307ce37964 = T::c(65321.0) * h_1fee1cc90a;
+        let h_599faf7a54 = T::c(-85506.0) * h_9dcd04426b;
+        let h_beaa541a99 = h_307ce37964 + h_599faf7a54;
+        let h_8f4d83dc85 = h_beaa541a99 * ramp_length;
+        let h_0bc799db35 = h_43ddcd6adb + h_8f4d83dc85;
+        let h_2b9176d4fb = h_0bc799db35 * ramp_length;
+        let h_7674842cd7 = T::c(3780.0) * h_29f88c6087;
+        let h_81d38ee755 = h_2b9176d4fb + h_7674842cd7;
+        let h_038d89d637 = h_81d38ee755 * ramp_length;
+        let h_0c4e41f984 = T::c(6615.0) * h_651ec603d0;
+        let h_0d3007d3db = h_038d89d637 + h_0c4e41f984;
+        let h_97d9f88226 = h_0d3007d3db * ramp_length;
+        let h_85606a82b3 = h_5dda3a61c3 + h_97d9f88226;
+        let h_d9a2f0f1cd = h_85606a82b3 * ramp_length;
+        let h_0e377ba945 = h_b81f3784f8 + h_d9a2f0f1cd;
+        let h_5f0dd84d0a = T::c(-0.0000016333333333333333) * h_0e377ba945;
+        let k_31dbaae2c9 = h_5f0dd84d0a;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_824fd75053 = T::c(270.0) * h_b04482ee9e;
+        let h_27fc842810 = T::c(-7085.0) * h_9dcd04426b;
+        let h_8fd84c983a = T::c(5107.0) * h_1fee1cc90a;
+        let h_58be74597d = h_27fc842810 + h_8fd84c983a;
+        let h_87aff8c8c5 = h_58be74597d * ramp_length;
+        let h_60dca02a71 = h_824fd75053 + h_87aff8c8c5;
+        let h_b8066a9679 = h_60dca02a71 * ramp_length;
+        let h_5efdde668c = h_0254d4592c + h_b8066a9679;
+        let h_1cc21ac534 = h_5efdde668c * ramp_length;
+        let h_ef34112870 = T::c(735.0) * h_651ec603d0;
+        let h_2637089b1b = h_1cc21ac534 + h_ef34112870;
+        let h_03e3e6f493 = h_2637089b1b * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_6bf45cddec = h_03e3e6f493 + h_7c98778992;
+        let h_48d5da0039 = T::c(-0.0000245) * h_6bf45cddec;
+        let k_31dbabe2c9 = h_48d5da0039;
+        let h_9c1b710068 = T::c(74088.0) * h_815b3cd6b2;
+        let h_a1a2f80572 = T::c(39690.0) * h_651ec603d0;
+        let h_8f97adead0 = T::c(2916.0) * h_b04482ee9e;
+        let h_1ddfa35e1c = T::c(1341127.0) * h_1fee1cc90a;
+        let h_8dfbd079c5 = T::c(-1632296.0) * h_9dcd04426b;
+        let h_516459e83c = h_1ddfa35e1c + h_8dfbd079c5;
+        let h_a146296a5f = h_516459e83c * ramp_length;
+        let h_84dfcfa0a7 = h_8f97adead0 + h_a146296a5f;
+        let h_3cecd7376e = h_84dfcfa0a7 * ramp_length;
+        let h_739dc55dcd = T::c(13608.0) * h_29f88c6087;
+        let h_1cae59020e = h_3cecd7376e + h_739dc55dcd;
+        let h_d6a38e723e = h_1cae59020e * ramp_length;
+        let h_3efb04e7f1 = h_a1a2f80572 + h_d6a38e723e;
+        let h_b320145b04 = h_3efb04e7f1 * ramp_length;
+        let h_5a6b6850e6 = h_9c1b710068 + h_b320145b04;
+        let h_8b0e3d7f2c = h_5a6b6850e6 * ramp_length;
+        let h_b54dd197e4 = T::c(86436.0) * h_5c40cb00c0;
+        let h_021dcbef8a = h_8b0e3d7f2c + h_b54dd197e4;
+        let h_53e8c3f280 = h_021dcbef8a * ramp_length;
+        let h_f56d5782d2 = T::c(57624.0) * h_4f1a6a19ff;
+        let h_67361a1f1c = h_53e8c3f280 + h_f56d5782d2;
+        let h_0a61f225df = h_67361a1f1c * ramp_length;
+        let h_7cb4447644 = T::c(16807.0) * h_a2bd0a40e1;
+        let h_bd07d63db6 = h_0a61f225df + h_7cb4447644;
+        let h_e8ba1078eb = T::c(-0.00000006125) * h_bd07d63db6;
+        let k_31dbace2c9 = h_e8ba1078eb;
+        let h_aad48180fd = T::c(7203.0) * h_5c40cb00c0;
+        let h_af411d4b70 = T::c(729.0) * h_b04482ee9e;
+        let h_252d10d6cf = T::c(113709.0) * h_1fee1cc90a;
+        let h_67413dcf44 = T::c(-142753.0) * h_9dcd04426b;
+        let h_221d772843 = h_252d10d6cf + h_67413dcf44;
+        let h_c5e278a73a = h_221d772843 * ramp_length;
+        let h_8cd9c7d610 = h_af411d4b70 + h_c5e278a73a;
+        let h_89b8ae57b0 = h_8cd9c7d610 * ramp_length;
+        let h_c933cfa5cf = T::c(2835.0) * h_29f88c6087;
+        let h_5117f2a2fe = h_89b8ae57b0 + h_c933cfa5cf;
+        let h_cd74a2e1c4 = h_5117f2a2fe * ramp_length;
+        let h_b932f7ea73 = h_0c4e41f984 + h_cd74a2e1c4;
+        let h_efbdcf7358 = h_b932f7ea73 * ramp_length;
+        let h_fb108920cd = h_354bc12590 + h_efbdcf7358;
+        let h_d602a2bac9 = h_fb108920cd * ramp_length;
+        let h_0498dbfba0 = h_aad48180fd + h_d602a2bac9;
+        let h_94097b3014 = h_0498dbfba0 * ramp_length;
+        let h_b5556e49b1 = T::c(2401.0) * h_4f1a6a19ff;
+        let h_a4585d80ae = h_94097b3014 + h_b5556e49b1;
+        let h_fe5d253ca0 = T::c(-0.0000008166666666666666) * h_a4585d80ae;
+        let k_31dbade2c9 = h_fe5d253ca0;
         let k_321604639a = h_de6b709ca0;
         let k_324404427b = h_af9ee6af72;
-        let h_966ec232e3 = h_9e6893b11e * h_c5081a6a59;
-        let k_3249e31a92 = h_966ec232e3;
-        let h_cbad3114b2 = h_56f5ea10e2 * h_9e6893b11e;
-        let k_3249e41a92 = h_cbad3114b2;
-        let h_f8a15a4371 = h_d16e7331ff * h_d4673e173c;
-        let h_5906eef1d5 = h_9e6893b11e * h_f8a15a4371;
-        let k_3249e51a92 = h_5906eef1d5;
-        let h_f6df7b2b5f = h_79f1264f85 * h_85c99f8a9e;
-        let h_4b82ccb25c = h_d8b1c5eb64 * h_f6df7b2b5f;
-        let h_1bd74d7b8c = T::c(-0.0015873015873015873) * h_4b82ccb25c;
-        let k_3249f21a92 = h_1bd74d7b8c;
-        let k_326402e2c8 = h_dc5968d607;
-        let h_6981567c3e = h_17e1e99b4e * h_50af629c46;
-        let h_6831d7d6cc = T::c(-198.0) * h_4b195f6f39;
-        let h_350a38107b = T::c(-27.0) * h_35043c5da3;
-        let h_9f7a2eb422 = T::c(-22.0) * h_5259e7fcd5;
+        let h_7e80a8a635 = h_1e41a58170 * h_9e6893b11e;
+        let k_3249e31a92 = h_7e80a8a635;
+        let h_31eacada6b = h_9e6893b11e * h_e1ef307fd6;
+        let k_3249e41a92 = h_31eacada6b;
+        let h_f9e79d6df8 = h_ade87045f2 * h_d16e7331ff;
+        let h_3a1cf01648 = h_9e6893b11e * h_f9e79d6df8;
+        let k_3249e51a92 = h_3a1cf01648;
+        let h_b25ec4e266 = h_2e6aa695c3 * h_79f1264f85;
+        let h_5649d080d0 = h_b25ec4e266 * h_d8b1c5eb64;
+        let h_3359e1b4fd = T::c(-0.0015873015873015873) * h_5649d080d0;
+        let k_3249f21a92 = h_3359e1b4fd;
+        let k_326402e2c8 = h_398adb6908;
+        let h_3715c147a1 = T::c(63.0) * h_b2bb48f64d;
+        let h_7346e83ba1 = T::c(-22.0) * h_b23707a477;
         let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
         let h_1d1b5f9b51 = h_9d92803513 + h_b890c20a34;
         let h_beeff8ee2c = h_1d1b5f9b51 * ramp_length;
-        let h_80c1bdb07b = h_9f7a2eb422 + h_beeff8ee2c;
-        let h_adc0df008d = h_80c1bdb07b * ramp_length;
-        let h_8b1b4aa6a7 = h_350a38107b + h_adc0df008d;
-        let h_67c71b4845 = h_8b1b4aa6a7 * ramp_length;
+        let h_a25d7bdfd2 = h_7346e83ba1 + h_beeff8ee2c;
+        let h_0016a53136 = h_a25d7bdfd2 * ramp_length;
+        let h_350a38107b = T::c(-27.0) * h_35043c5da3;
+        let h_0a9895076b = h_0016a53136 + h_350a38107b;
+        let h_4b1102e46c = h_0a9895076b * ramp_length;
         let h_c7dbd6ba35 = T::c(192.0) * h_97fe3ca776;
-        let h_b2681223a0 = h_67c71b4845 + h_c7dbd6ba35;
-        let h_eb0211d9f2 = h_b2681223a0 * ramp_length;
-        let h_9162dce1d0 = h_6831d7d6cc + h_eb0211d9f2;
-        let h_06b055c431 = h_9162dce1d0 * ramp_length;
-        let h_3715c147a1 = T::c(63.0) * h_b2bb48f64d;
-        let h_aac4ee69e5 = h_06b055c431 + h_3715c147a1;
-        let h_46380c4959 = h_6981567c3e * h_aac4ee69e5;
-        let h_09ddeb567f = T::c(0.002380952380952381) * h_46380c4959;
-        let k_3265f343ed = h_09ddeb567f;
+        let h_a65234a598 = h_4b1102e46c + h_c7dbd6ba35;
+        let h_36b11ba4bc = h_a65234a598 * ramp_length;
+        let h_6831d7d6cc = T::c(-198.0) * h_4b195f6f39;
+        let h_e154eeffb1 = h_36b11ba4bc + h_6831d7d6cc;
+        let h_501491f4a8 = h_e154eeffb1 * ramp_length;
+        let h_0ab410434a = h_3715c147a1 + h_501491f4a8;
+        let h_6981567c3e = h_17e1e99b4e * h_50af629c46;
+        let h_127828b43b = h_0ab410434a * h_6981567c3e;
+        let h_3401eb0008 = T::c(0.002380952380952381) * h_127828b43b;
+        let k_3265f343ed = h_3401eb0008;
         let k_328873d9ea = h_1b40491d85;
-        let h_767f63540c = T::c(-0.002380952380952381) * h_46380c4959;
-        let k_329c88a56e = h_767f63540c;
+        let h_4c4582f2b2 = T::c(-0.002380952380952381) * h_127828b43b;
+        let k_329c88a56e = h_4c4582f2b2;
         let h_164f7b4b72 = T::c(0.0007215007215007215) * h_80cc227fdd;
         let k_33065fa776 = h_164f7b4b72;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
-        let k_3385f2c4b6 = h_1b2d672d10;
+        let k_3385f2c4b6 = h_7adc0803ff;
         let k_33b8b455b7 = h_c66ccfd1ff;
         let k_33b8b755b7 = h_c66ccfd1ff;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_f0ab53e620 = girder_stiffness * h_7228565c2c;
         let h_eeff3ee8e5 = T::c(0.5) * h_f0ab53e620;
         let k_33c535b19d = h_eeff3ee8e5;
-        let k_33f6b10fe3 = h_1bd74d7b8c;
+        let k_33f6b10fe3 = h_3359e1b4fd;
         let k_33fc703f67 = support_d;
         let h_eb3fdecdfa = T::c(-0.007142857142857143) * h_aba9b8dc41;
         let h_e496fab2ab = h_64aa0f8809 * h_eb3fdecdfa;
         let k_33fd582413 = h_e496fab2ab;
         let h_8c518f8dd2 = T::c(-0.0001443001443001443) * h_d79096599d;
         let k_3424e017c7 = h_8c518f8dd2;
-        let h_10973fb6d3 = h_d64ad68159 * h_f8a15a4371;
-        let k_3463f6698a = h_10973fb6d3;
+        let h_59ba80fc92 = h_d64ad68159 * h_f9e79d6df8;
+        let k_3463f6698a = h_59ba80fc92;
         let h_3d96ba3158 = h_3e85734f2d * h_a4c113b7e6;
         let h_ad728e5b3e = h_2bba8006ff * h_3d96ba3158;
         let h_6f591bda29 = T::c(0.009523809523809525) * h_ad728e5b3e;
         let k_3463f7698a = h_6f591bda29;
-        let h_491ff7d6b3 = h_c5081a6a59 * h_d64ad68159;
-        let k_3463f8698a = h_491ff7d6b3;
-        let h_96cec234ac = h_56f5ea10e2 * h_d64ad68159;
-        let k_3463f9698a = h_96cec234ac;
-        let h_fe095b14d4 = T::c(0.0015873015873015873) * h_4b82ccb25c;
-        let k_346403698a = h_fe095b14d4;
+        let h_700f51989b = h_1e41a58170 * h_d64ad68159;
+        let k_3463f8698a = h_700f51989b;
+        let h_f839c9c147 = h_d64ad68159 * h_e1ef307fd6;
+        let k_3463f9698a = h_f839c9c147;
+        let h_6dc4dfb615 = T::c(0.0015873015873015873) * h_5649d080d0;
+        let k_346403698a = h_6dc4dfb615;
         let k_34a5f8cbaf = h_f2c8f51f12;
         let h_4d007922bb = girder_arm * girder_stiffness;
         let k_34cfeafecf = h_4d007922bb;
@@ -3907,36 +4192,53 @@ impl<T: Real> Prepared<T> {
         let k_3755bf0b4b = h_bb62b76727;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_3755c00b4b = h_3f1ac196f4;
-        let h_3d05a6284e = T::c(2.0) * h_ff5c4467ef;
-        let h_72055238ac = T::c(26.0) * h_693c8b5f12;
-        let h_f53fa91c46 = h_3d05a6284e + h_72055238ac;
-        let h_db5ca8b096 = h_f53fa91c46 * ramp_area_moment;
-        let k_37e44b12f7 = h_db5ca8b096;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let k_37f89fb430 = h_91f4fcda97;
         let h_8a5d9741b8 = T::c(-0.16666666666666666) * h_544aa7e4c7;
         let k_3842eb3abf = h_8a5d9741b8;
-        let h_47cadfd2e2 = T::c(-12.0) * h_36d12c7d21;
-        let h_6e0dba871d = T::c(12.0) * h_842398283b;
-        let h_59896599dc = h_47cadfd2e2 + h_6e0dba871d;
-        let h_145a6740e8 = h_59896599dc * ramp_support;
-        let h_0b6c0816e8 = h_145a6740e8 + h_3d05a6284e;
-        let h_8e437d5378 = h_0b6c0816e8 * ramp_area_moment;
-        let k_3845161cbf = h_8e437d5378;
         let k_3847a33c15 = h_f0ab53e620;
-        let h_a092bb8bc2 = T::c(913.0) * h_5259e7fcd5;
+        let h_0ca61bb529 = T::c(913.0) * h_b23707a477;
         let h_7535b4f174 = T::c(-633.0) * h_8dbed87d34;
         let h_d7b24c119f = T::c(164.0) * h_2d68f0464a;
         let h_fb4c6beff9 = h_7535b4f174 + h_d7b24c119f;
         let h_c025b5ebc6 = h_fb4c6beff9 * ramp_length;
-        let h_21ccc3d22c = h_a092bb8bc2 + h_c025b5ebc6;
-        let h_96aacc87ef = h_21ccc3d22c * h_adf94cd3c4;
-        let h_f60f64682c = T::c(0.0001443001443001443) * h_96aacc87ef;
-        let k_385b6294ed = h_f60f64682c;
-        let k_38ba9a9c8d = h_6204c7d607;
-        let k_38cb5ab00b = h_6204c7d607;
-        let k_3917cb7c3f = h_d5aa54e724;
-        let h_919a33b4c1 = T::c(-0.03333333333333333) * h_96eb193993;
-        let k_3a07797809 = h_919a33b4c1;
+        let h_c2471a25de = h_0ca61bb529 + h_c025b5ebc6;
+        let h_bbfd34b2aa = h_adf94cd3c4 * h_c2471a25de;
+        let h_d95650a22b = T::c(0.0001443001443001443) * h_bbfd34b2aa;
+        let k_385b6294ed = h_d95650a22b;
+        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
+        let h_a90056ce65 = T::c(0.25) * h_a862679693 * h_b895049356;
+        let k_387f2847f0 = h_a90056ce65;
+        let h_1f204fbbd3 = T::c(0.3333333333333333) * h_b895049356 * h_dcc9016816;
+        let k_387f2947f0 = h_1f204fbbd3;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_06ee072cc8 = T::c(20.0) * h_b04482ee9e;
+        let h_0ca1e32459 = h_605848eb64 + h_8d47030898;
+        let h_4e27af59a3 = h_0ca1e32459 * ramp_length;
+        let h_74ae36dcb4 = h_06ee072cc8 + h_4e27af59a3;
+        let h_6ea2baebd0 = h_74ae36dcb4 * ramp_length;
+        let h_94b0ac3f7a = h_1b318b2a99 + h_6ea2baebd0;
+        let h_36dfd3100c = h_94b0ac3f7a * h_bb9fa26f7c;
+        let h_ad21565f50 = h_36dfd3100c + h_815b3cd6b2;
+        let h_9670338bf5 = T::c(0.05) * h_aba9b8dc41 * h_ad21565f50;
+        let k_387f2a47f0 = h_9670338bf5;
+        let h_26a0794792 = h_3b5e04de96 * h_b895049356;
+        let k_387f2b47f0 = h_26a0794792;
+        let h_fdc2c21ba9 = h_a862679693 * h_a862679693;
+        let h_40e97c774f = T::c(0.125) * h_b895049356 * h_fdc2c21ba9;
+        let k_387f2c47f0 = h_40e97c774f;
+        let h_20df1e06c7 = T::c(0.14285714285714285) * h_b895049356 * h_e8369eb713;
+        let k_387f2d47f0 = h_20df1e06c7;
+        let h_7a6d3cfb47 = T::c(0.16666666666666666) * h_b895049356 * h_d24a0eb08c;
+        let k_387f2e47f0 = h_7a6d3cfb47;
+        let h_ebf6cb2c35 = T::c(0.2) * h_489487a9e7 * h_b895049356;
+        let k_387f2f47f0 = h_ebf6cb2c35;
+        let k_38ba9a9c8d = h_4af4082bec;
+        let k_38cb5ab00b = h_4af4082bec;
+        let k_3917cb7c3f = h_df7d5c7c8c;
+        let h_0c0175efb0 = T::c(-0.03333333333333333) * h_aa017c8e65;
+        let k_3a07797809 = h_0c0175efb0;
         let h_fb73a00bc1 = T::c(0.5) * h_77c7027acc;
         let h_04c4da379c = ground_damping * h_fb73a00bc1;
         let k_3a207400d8 = h_04c4da379c;
@@ -3948,38 +4250,45 @@ impl<T: Real> Prepared<T> {
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
-        let k_3a87e3b09c = h_5906eef1d5;
+        let k_3a87e3b09c = h_3a1cf01648;
         let h_df54a073c4 = T::c(-0.009523809523809525) * h_ad728e5b3e;
         let k_3a87e4b09c = h_df54a073c4;
-        let k_3a87e5b09c = h_966ec232e3;
-        let k_3a87e6b09c = h_cbad3114b2;
-        let k_3a87e8b09c = h_1bd74d7b8c;
+        let k_3a87e5b09c = h_7e80a8a635;
+        let k_3a87e6b09c = h_31eacada6b;
+        let k_3a87e8b09c = h_3359e1b4fd;
         let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
         let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
         let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
         let h_e06b65da08 = h_5a62e50026 + h_a699831094;
-        let h_66b0c09645 = h_999890b5ab * h_e06b65da08;
-        let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
-        let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
+        let h_a1ca3f120b = h_e06b65da08 * h_f8cff2ec95;
+        let h_6916c0587d = T::c(-12.0) * h_c5e9027b04;
+        let h_18e5bc8389 = h_6916c0587d * h_9ffefc4aa0;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
-        let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
-        let h_1a408ad906 = h_0d24b9cb38 * h_999890b5ab;
-        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
-        let h_53e57556ea = T::c(6.0) * h_75bc08d13f * h_786d883329;
-        let h_6cb21e524b = h_1a408ad906 + h_53e57556ea;
-        let h_ccbb4e3b0c = h_6cb21e524b * ramp_support;
-        let h_734eb2c054 = h_66b0c09645 + h_ccbb4e3b0c;
-        let h_af216b7fe8 = h_734eb2c054 * ramp_area_moment;
-        let k_3a968516d6 = h_af216b7fe8;
-        let k_3ac37454b5 = h_de2fcb0209;
+        let h_0a197c0210 = h_18e5bc8389 + h_b341cf0263;
+        let h_5912bbc042 = h_0a197c0210 * h_f8cff2ec95;
+        let h_63d148f2fe = h_45037d739d * h_adf94cd3c4;
+        let h_1cc2914994 = h_5912bbc042 + h_63d148f2fe;
+        let h_f4770f41ef = h_1cc2914994 * ramp_support;
+        let h_dcd9ee77a7 = h_a1ca3f120b + h_f4770f41ef;
+        let k_3a968516d6 = h_dcd9ee77a7;
+        let k_3ac37454b5 = h_dfffba372f;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
         let h_589a7f8b25 = T::c(-0.08333333333333333) * h_d8b1c5eb64;
         let h_6b1071c068 = h_589a7f8b25 * h_ab5215f45d;
         let k_3aeea99f36 = h_6b1071c068;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let h_3b03d724de = T::c(0.5) * stabilizer_mass;
         let k_3b4eea89b2 = h_3b03d724de;
         let k_3b7fa97ba5 = h_2a79366943;
-        let h_4a1738f8da = T::c(0.0007936507936507937) * h_15fdbccfbc;
-        let k_3b7faa7ba5 = h_4a1738f8da;
+        let h_58bfb74022 = T::c(0.0007936507936507937) * h_2b8bfb3420;
+        let k_3b7faa7ba5 = h_58bfb74022;
         let h_a15a24f7dd = T::c(-0.00036075036075036075) * h_544aa7e4c7;
         let k_3b7fab7ba5 = h_a15a24f7dd;
         let k_3b7fac7ba5 = h_9624e96ab8;
@@ -3988,8 +4297,8 @@ impl<T: Real> Prepared<T> {
         let k_3b7faf7ba5 = h_2fd7a657c5;
         let h_348f6f68ab = T::c(0.0000111000111000111) * h_64fbceb8d7;
         let k_3b7fb67ba5 = h_348f6f68ab;
-        let h_d59628c328 = T::c(19.085714285714285) * h_a150d63f25;
-        let k_3bb4bf83bd = h_d59628c328;
+        let h_1870822b04 = T::c(19.085714285714285) * h_b993f2de82;
+        let k_3bb4bf83bd = h_1870822b04;
         let h_bf806b6553 = T::c(287.0) * h_edcf68b115;
         let h_69c76ab054 = T::c(-287.0) * h_2b062210a1;
         let h_c4ce3c4715 = T::c(143.0) * h_1fe61274c2;
@@ -3999,34 +4308,98 @@ impl<T: Real> Prepared<T> {
         let h_8bda594220 = T::c(-0.11428571428571428) * h_50af629c46;
         let h_a60ad7bceb = h_63cdc96c9a * h_8bda594220;
         let k_3bb4c083bd = h_a60ad7bceb;
-        let h_19691a3e7a = T::c(8.8) * h_a150d63f25;
-        let k_3bb4c183bd = h_19691a3e7a;
+        let h_7b60325d41 = T::c(8.8) * h_b993f2de82;
+        let k_3bb4c183bd = h_7b60325d41;
         let h_3eb9a9e52d = T::c(-4.0) * h_1ff7ca02e4;
         let k_3bb4c283bd = h_3eb9a9e52d;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_3bb4c383bd = h_2d329873b7;
-        let h_d17bb5b09e = h_d3b07c2212 * h_f344f2064c;
-        let h_aff326395d = T::c(-2.0) * h_d17bb5b09e;
-        let k_3bb4c483bd = h_aff326395d;
+        let h_f813a2e968 = h_d3b07c2212 * h_f95a41e4f7;
+        let h_84ddae4aeb = T::c(-2.0) * h_f813a2e968;
+        let k_3bb4c483bd = h_84ddae4aeb;
         let h_c6b1f401ab = T::c(0.004761904761904762) * h_c8789e46c4;
         let k_3bbf8353d6 = h_c6b1f401ab;
         let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
-        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
+        let h_2f951cc29e = T::c(15.0) * h_b23707a477;
         let h_0187aefb7f = h_88503b8400 + h_95db367490;
         let h_f581272b5d = h_0187aefb7f * ramp_length;
-        let h_0e85713dca = h_158f952fd5 + h_f581272b5d;
-        let h_13ddd7c51a = h_0e85713dca * ramp_length;
+        let h_c0473a49d8 = h_2f951cc29e + h_f581272b5d;
+        let h_0a29e3df14 = h_c0473a49d8 * ramp_length;
         let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_ee4025eba1 = h_13ddd7c51a + h_dc5979ec6b;
-        let h_9590ee8825 = h_ee4025eba1 * ramp_length;
-        let h_39b53ad540 = h_34b04d60ec + h_9590ee8825;
-        let h_3d18ba0e8d = h_39b53ad540 * ramp_length;
+        let h_f922945a87 = h_0a29e3df14 + h_dc5979ec6b;
+        let h_91b18eea69 = h_f922945a87 * ramp_length;
+        let h_f1a80f20b4 = h_34b04d60ec + h_91b18eea69;
+        let h_07019c2f32 = h_f1a80f20b4 * ramp_length;
         let h_6c9546052e = T::c(30.0) * h_4b195f6f39;
-        let h_78dd2d4ef6 = h_3d18ba0e8d + h_6c9546052e;
-        let h_f94a0b2799 = h_0e0a93b717 * h_78dd2d4ef6;
-        let h_05adf155d5 = T::c(0.002380952380952381) * h_f94a0b2799;
-        let k_3bc381a5fe = h_05adf155d5;
+        let h_ba22b110fd = h_07019c2f32 + h_6c9546052e;
+        let h_96acbc8f88 = h_0e0a93b717 * h_ba22b110fd;
+        let h_8ea6e52b33 = T::c(0.002380952380952381) * h_96acbc8f88;
+        let k_3bc381a5fe = h_8ea6e52b33;
+        let h_aa492c587b = T::c(-28000.0) * h_9dcd04426b;
+        let h_c088656e68 = h_67f087e47b + h_aa492c587b;
+        let h_4674cb5295 = h_c088656e68 * h_dcc9016816;
+        let h_4cdb49d8ff = T::c(2401.0) * h_651ec603d0;
+        let h_0f041eaffe = h_4674cb5295 + h_4cdb49d8ff;
+        let h_f7d312156d = T::c(-0.000008333333333333334) * h_0f041eaffe;
+        let k_3bd0edcdfa = h_f7d312156d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_3bd0eecdfa = h_3bd1a2b8c6;
+        let h_c7e8ed3985 = T::c(5.0) * h_815b3cd6b2;
+        let h_819f5f2833 = T::c(62.0) * h_29f88c6087;
+        let h_bd2269e4da = T::c(37.0) * h_9dcd04426b;
+        let h_de62e10831 = h_7b838636a8 + h_bd2269e4da;
+        let h_af3464fe98 = h_de62e10831 * ramp_length;
+        let h_b8afba15fa = T::c(-68.0) * h_b04482ee9e;
+        let h_9b9ce3c277 = h_af3464fe98 + h_b8afba15fa;
+        let h_c0a950c58f = h_9b9ce3c277 * ramp_length;
+        let h_61b5c70ceb = h_819f5f2833 + h_c0a950c58f;
+        let h_5632090d60 = h_61b5c70ceb * ramp_length;
+        let h_921ebde958 = T::c(-28.0) * h_651ec603d0;
+        let h_bd2d03c8b5 = h_5632090d60 + h_921ebde958;
+        let h_e8b20f16d6 = h_bd2d03c8b5 * ramp_length;
+        let h_99ad0acb5c = h_c7e8ed3985 + h_e8b20f16d6;
+        let h_1994d7c546 = T::c(0.025) * h_99ad0acb5c;
+        let k_3bd0efcdfa = h_1994d7c546;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3bd0f0cdfa = h_886baf1212;
+        let h_57c5611509 = T::c(100000000.0) * h_1fee1cc90a;
+        let h_c9d988170a = h_1e39e4203d + h_57c5611509;
+        let h_3b57cea3e5 = h_c9d988170a * h_e8369eb713;
+        let h_d151763854 = T::c(823543.0) * h_a2bd0a40e1;
+        let h_0cdd35d65d = h_3b57cea3e5 + h_d151763854;
+        let h_5cc39f0960 = T::c(-0.00000000125) * h_0cdd35d65d;
+        let k_3bd0f1cdfa = h_5cc39f0960;
+        let h_33bf077f9f = T::c(823543.0) * h_4f1a6a19ff;
+        let h_c92c87ab37 = T::c(-49000000.0) * h_9dcd04426b;
+        let h_f50cefc372 = h_c92c87ab37 + h_f09a89d5b1;
+        let h_b09cf855f4 = h_d24a0eb08c * h_f50cefc372;
+        let h_5667dc617e = h_33bf077f9f + h_b09cf855f4;
+        let h_3d4a8b4407 = T::c(-0.000000002380952380952381) * h_5667dc617e;
+        let k_3bd0f2cdfa = h_3d4a8b4407;
+        let h_f25550a396 = T::c(-4200000.0) * h_9dcd04426b;
+        let h_231b6281a7 = h_f25550a396 + h_f7dff20607;
+        let h_62b5488a22 = h_231b6281a7 * h_489487a9e7;
+        let h_c049d15a7a = T::c(117649.0) * h_5c40cb00c0;
+        let h_cc8e12db97 = h_62b5488a22 + h_c049d15a7a;
+        let h_f66425b230 = T::c(-0.000000033333333333333334) * h_cc8e12db97;
+        let k_3bd0f3cdfa = h_f66425b230;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_c306a51462 = h_4a914e675e + h_554fcb92fb;
+        let h_d9cf855e9e = h_a862679693 * h_c306a51462;
+        let h_57fddce5d7 = h_c773d033a6 + h_d9cf855e9e;
+        let h_2228e1cb2b = T::c(-0.0000005) * h_57fddce5d7;
+        let k_3bd0f4cdfa = h_2228e1cb2b;
         let k_3c2e64d13d = h_07915b0ca8;
         let h_8ed4b0a887 = h_1fee1cc90a * h_dfa1a5199b;
         let k_3c53ca43d3 = h_8ed4b0a887;
@@ -4043,36 +4416,32 @@ impl<T: Real> Prepared<T> {
         let k_3d8d04f017 = h_07915b0ca8;
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
         let k_3dec46ecdb = h_178d45687d;
-        let h_685e7f182f = T::c(0.03333333333333333) * h_96eb193993;
-        let k_3dfb670e81 = h_685e7f182f;
-        let h_620ecbf6be = T::c(-0.016666666666666666) * h_554b6b84cf;
-        let k_3e0e0c473f = h_620ecbf6be;
-        let h_7f42ec6981 = T::c(7.2) * h_08eae360f4;
-        let h_7430de8b14 = h_919cbba54a * h_999890b5ab;
-        let h_0303c061fd = T::c(-12.0) * h_7430de8b14;
-        let h_b7b2b59b1b = h_50af629c46 * ramp_damping;
-        let h_e4e247e152 = h_b7b2b59b1b * h_f5b612bf1d;
-        let h_32d74a046f = T::c(12.0) * h_e4e247e152;
-        let h_2374c71b41 = h_0303c061fd + h_32d74a046f;
-        let h_d1900a878a = h_2374c71b41 * ramp_support;
-        let h_01cb2582ae = h_7f42ec6981 + h_d1900a878a;
-        let h_8514d81ba1 = h_01cb2582ae * ramp_area_moment;
-        let k_3e4a3d2f16 = h_8514d81ba1;
+        let h_1c6c4e9c92 = T::c(0.03333333333333333) * h_aa017c8e65;
+        let k_3dfb670e81 = h_1c6c4e9c92;
+        let h_d38f696e5b = T::c(-0.016666666666666666) * h_25c7577e74;
+        let k_3e0e0c473f = h_d38f696e5b;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
+        let h_d8bd336ed0 = h_919cbba54a * ramp_damping;
+        let h_424a71d82a = h_c0a22ca4b2 * h_d8bd336ed0;
+        let h_0cf80468cd = T::c(-12.0) * h_424a71d82a;
+        let h_d1890a9735 = h_50af629c46 * h_6470360c92;
+        let h_816fa40778 = T::c(12.0) * h_d1890a9735;
+        let h_45c0ccc5ca = h_0cf80468cd + h_816fa40778;
+        let h_290c30d3f3 = h_45c0ccc5ca * ramp_support;
+        let h_a0a36d82da = T::c(7.2) * h_10fe4e53e6;
+        let h_7b31667e33 = h_290c30d3f3 + h_a0a36d82da;
+        let k_3e4a3d2f16 = h_7b31667e33;
         let h_31a018678d = T::c(-0.007142857142857143) * h_64aa0f8809;
         let k_3ef0caebaa = h_31a018678d;
         let h_12bb968915 = T::c(0.0000222000222000222) * h_b682024567;
         let k_3f29a1d9f2 = h_12bb968915;
         let k_3f2eb3e62c = h_8665c610d0;
-        let h_886c22e5a4 = h_a070bea19e * h_f5b612bf1d;
-        let h_d6fd3a5b2d = T::c(-72.0) * h_a17fe98301;
-        let h_28de289f9e = h_886c22e5a4 + h_d6fd3a5b2d;
-        let h_01bd6bd461 = h_28de289f9e * ramp_support;
-        let h_9c43ad86f7 = T::c(28.0) * h_36d12c7d21;
-        let h_14cb470ac3 = h_01bd6bd461 + h_9c43ad86f7;
-        let h_2b1a4055f9 = h_14cb470ac3 * ramp_support;
-        let h_47e281e4a2 = h_2b1a4055f9 + h_aa7f44b31a;
-        let h_2e86ca6f86 = h_47e281e4a2 * ramp_area_moment;
-        let k_3f8d3f1cc2 = h_2e86ca6f86;
         let h_abba67a742 = h_1fee1cc90a * h_eb3fdecdfa;
         let k_3f99334e14 = h_abba67a742;
         let h_4fac948ad1 = h_3b5e04de96 * h_89e613965b;
@@ -4081,17 +4450,17 @@ impl<T: Real> Prepared<T> {
         let k_405637bce0 = h_f0b5f51835;
         let h_952ef23a82 = T::c(-0.004761904761904762) * h_544aa7e4c7;
         let k_405638bce0 = h_952ef23a82;
-        let h_9ed02cceec = T::c(-0.016666666666666666) * h_96eb193993;
-        let k_405639035a = h_9ed02cceec;
+        let h_79b4112851 = T::c(-0.016666666666666666) * h_aa017c8e65;
+        let k_405639035a = h_79b4112851;
         let h_13ed762e55 = T::c(0.0031746031746031746) * h_544aa7e4c7;
         let k_40563ebce0 = h_13ed762e55;
-        let h_21c6c0e49b = h_02f8ad676e * h_398b39123c;
-        let k_40b5724bae = h_21c6c0e49b;
+        let h_a7adc8f760 = h_398b39123c * h_3e6fad8159;
+        let k_40b5724bae = h_a7adc8f760;
         let k_40bd7814d1 = h_5361d08556;
         let k_40c6ee41f4 = h_c83e169cb0;
         let h_03ab1f464a = T::c(-0.002380952380952381) * h_17e1e99b4e * h_ea3a92973a;
         let k_4105c76987 = h_03ab1f464a;
-        let k_4105c86987 = h_11dac7b477;
+        let k_4105c86987 = h_50f0284945;
         let k_4105c96987 = h_88e7f20072;
         let h_f91f79db02 = h_867a4d325d * h_c1578ba6c4;
         let h_17b0f35230 = T::c(-0.03333333333333333) * h_f91f79db02;
@@ -4105,8 +4474,36 @@ impl<T: Real> Prepared<T> {
         let h_0f158afe3b = T::c(0.007142857142857143) * h_64a3138809;
         let k_41d65c9b59 = h_0f158afe3b;
         let k_4283d603a8 = h_0ae4fcfdac;
+        let k_42a1156ecb = h_16bb0c2146;
         let h_9396c3d265 = h_0bfa205de8 * stabilizer_mass;
         let k_42a4ad89b5 = h_9396c3d265;
+        let h_45a292ac4c = T::c(-0.25) * h_c097110c71;
+        let k_42bccb3e6b = h_45a292ac4c;
+        let k_42bccc3e6b = h_17699b4622;
+        let h_03495b2f75 = -(ramp_mass_per_length);
+        let h_7697d832c1 = h_03495b2f75 * h_dcc9016816;
+        let h_44c444827c = h_29f88c6087 + h_7697d832c1;
+        let h_8dd38e676c = T::c(0.3333333333333333) * h_44c444827c;
+        let k_42bccd3e6b = h_8dd38e676c;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_42bcce3e6b = h_a0af381853;
+        let h_8215cc7101 = h_03495b2f75 * h_489487a9e7;
+        let h_0b5ef621f1 = h_815b3cd6b2 + h_8215cc7101;
+        let h_d8d3c990d3 = T::c(0.2) * h_0b5ef621f1;
+        let k_42bccf3e6b = h_d8d3c990d3;
+        let h_1d362eb437 = h_03495b2f75 * h_a862679693;
+        let h_52a85a6ffc = h_1d362eb437 + h_651ec603d0;
+        let h_5f98166afb = T::c(0.25) * h_52a85a6ffc;
+        let k_42bcd03e6b = h_5f98166afb;
+        let h_6dc54402db = h_03495b2f75 * h_e8369eb713;
+        let h_3dc6682d5d = h_4f1a6a19ff + h_6dc54402db;
+        let h_91836dc24b = T::c(0.14285714285714285) * h_3dc6682d5d;
+        let k_42bcd13e6b = h_91836dc24b;
+        let h_a595e85898 = h_03495b2f75 * h_d24a0eb08c;
+        let h_531a066141 = h_5c40cb00c0 + h_a595e85898;
+        let h_fae76bebbc = T::c(0.16666666666666666) * h_531a066141;
+        let k_42bcd23e6b = h_fae76bebbc;
         let k_42f5454b8e = h_d349dc42df;
         let k_42f5494b8e = h_030895d74e;
         let k_42f54a4b8e = h_ae8d9da7a4;
@@ -4120,18 +4517,25 @@ impl<T: Real> Prepared<T> {
         let k_4439aaec7f = h_40a7e7cfca;
         let h_34bf46dcd4 = T::c(-0.0007215007215007215) * h_544aa7e4c7;
         let k_445d2b251a = h_34bf46dcd4;
-        let k_446748a93e = h_09ddeb567f;
+        let k_446748a93e = h_3401eb0008;
         let h_56c2b9f604 = h_3d6b34ae8f * h_63cdc96c9a;
         let k_44ef7fb1a6 = h_56c2b9f604;
-        let h_dd8eb0f17f = T::c(8.342857142857143) * h_08eae360f4;
-        let h_dea925d4b1 = h_d1900a878a + h_dd8eb0f17f;
-        let h_aecef1801d = h_dea925d4b1 * ramp_area_moment;
-        let k_4538ed1e92 = h_aecef1801d;
+        let h_d3b1351799 = T::c(8.342857142857143) * h_10fe4e53e6;
+        let h_b90b3ddfb0 = h_290c30d3f3 + h_d3b1351799;
+        let k_4538ed1e92 = h_b90b3ddfb0;
         let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
         let k_454757800b = h_e78d1b22dc;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
+        let k_45a1d4e6db = h_d8d3c990d3;
+        let k_45a1d5e6db = h_5f98166afb;
+        let k_45a1d6e6db = h_91836dc24b;
+        let k_45a1d7e6db = h_fae76bebbc;
+        let k_45a1d8e6db = h_45a292ac4c;
+        let k_45a1d9e6db = h_17699b4622;
+        let k_45a1dae6db = h_8dd38e676c;
+        let k_45a1dbe6db = h_a0af381853;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_4619b31fe5 = h_aa8d9a0527;
         let h_072857ccf1 = T::c(-0.08333333333333333) * h_544aa7e4c7;
@@ -4145,15 +4549,16 @@ impl<T: Real> Prepared<T> {
         let k_4619ba1fe5 = h_defaf12507;
         let h_688ecce0a7 = T::c(-0.007142857142857143) * h_1fee1cc90a;
         let k_4619bf1fe5 = h_688ecce0a7;
-        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
-        let h_79efdb7b7a = T::c(-0.5) * h_475b0c0bd9 * h_b24bae4b43;
-        let k_464cea289b = h_79efdb7b7a;
+        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let h_721249aa09 = h_9613ed85a9 * h_b895049356 * pivot_z;
+        let k_464cea289b = h_721249aa09;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_8db51cdd4f = T::c(0.5) * h_8793907c2c;
         let k_4762ea9c10 = h_8db51cdd4f;
         let h_612fef9adb = T::c(-0.08333333333333333) * h_80cc227fdd;
         let k_4782ac297b = h_612fef9adb;
         let k_47ea8c388e = h_2e8bc669e9;
+        let h_75bc08d13f = h_adf94cd3c4 * ramp_damping;
         let h_292a8bb3a8 = h_17e1e99b4e * h_75bc08d13f;
         let h_96ab2e22b8 = h_1266cc0bdc * h_292a8bb3a8;
         let k_493df351d1 = h_96ab2e22b8;
@@ -4163,22 +4568,22 @@ impl<T: Real> Prepared<T> {
         let k_493dfc51d1 = h_d0a3211f74;
         let k_493dfd51d1 = h_96ab2e22b8;
         let k_493dfe51d1 = h_d0a3211f74;
-        let k_49a127ab43 = h_fa8c1fda8b;
+        let k_49a127ab43 = h_cb7a7a9683;
         let k_49eb898936 = h_f3b242ef10;
-        let k_4a8006fdb1 = h_10cc815aae;
+        let k_4a8006fdb1 = h_b84588ea06;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
         let h_610e7fad7c = h_869ba62d08 * h_a0dfa2ce24;
         let k_4b0299fdc8 = h_610e7fad7c;
         let k_4b26189766 = h_ae038bb605;
-        let h_07237ce59b = T::c(-8.0) * h_016e058e78;
-        let h_86d0434e99 = h_999890b5ab * h_c1c5c3a5ac;
-        let h_3416398f13 = h_07237ce59b + h_86d0434e99;
-        let h_13c147c6b8 = h_3416398f13 * ramp_area_moment;
-        let k_4b52294c8c = h_13c147c6b8;
-        let k_4b58adf494 = h_995f9fc2c7;
+        let h_cd8da52ba5 = T::c(4.0) * h_10fe4e53e6;
+        let h_e8320bb3e2 = T::c(-8.0) * h_2d615f40d5;
+        let h_186280c720 = h_cd8da52ba5 + h_e8320bb3e2;
+        let k_4b52294c8c = h_186280c720;
+        let k_4b58adf494 = h_be85cae426;
         let h_22d6a09d54 = h_1fee1cc90a * h_bd560cfb59;
         let k_4b794e9bb9 = h_22d6a09d54;
-        let h_43ec93cddf = T::c(-0.002380952380952381) * h_d5988808a1;
-        let k_4bd22302f9 = h_43ec93cddf;
+        let h_0ddde71033 = T::c(-0.002380952380952381) * h_f780703bb8;
+        let k_4bd22302f9 = h_0ddde71033;
         let h_2eddda727f = h_2bba8006ff * h_64f9cffce1;
         let h_e33d6c0136 = T::c(0.0008658008658008658) * h_2eddda727f;
         let k_4be7921ca8 = h_e33d6c0136;
@@ -4190,63 +4595,63 @@ impl<T: Real> Prepared<T> {
         let k_4c957077f9 = h_0cddb80685;
         let h_854393b8bf = T::c(0.014285714285714285) * h_64aa0f8809;
         let k_4c97b15d07 = h_854393b8bf;
-        let k_4c9f5ce557 = h_362d4aada5;
-        let h_8c3f49b60b = h_a699831094 * h_c0a22ca4b2;
-        let k_4ca08218d7 = h_8c3f49b60b;
-        let k_4ca08318d7 = h_aff326395d;
-        let k_4ca08418d7 = h_8c3f49b60b;
-        let k_4ca08518d7 = h_aff326395d;
-        let h_f73e90d628 = T::c(-2.0) * h_adce86f527;
-        let k_4ca08618d7 = h_f73e90d628;
-        let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
-        let k_4ca08718d7 = h_d292020d06;
-        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
+        let k_4c9f5ce557 = h_aae42f85ff;
+        let h_2d571e0cfe = T::c(-2.0) * h_c0a22ca4b2;
+        let h_06cf6afc9a = h_23c00a2b54 * h_2d571e0cfe;
+        let k_4ca08218d7 = h_06cf6afc9a;
+        let k_4ca08318d7 = h_84ddae4aeb;
+        let k_4ca08418d7 = h_06cf6afc9a;
+        let k_4ca08518d7 = h_84ddae4aeb;
+        let h_e9efda2a65 = h_2d571e0cfe * h_c1578ba6c4;
+        let k_4ca08618d7 = h_e9efda2a65;
+        let h_27a501f5be = h_1266cc0bdc * h_c2258727ec;
+        let k_4ca08718d7 = h_27a501f5be;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
         let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
         let h_c6d5e39d13 = h_370956bb49 * ramp_length;
-        let h_26847afbd7 = h_919ece0dd9 + h_c6d5e39d13;
-        let h_6c27ff8a75 = h_26847afbd7 * ramp_length;
-        let h_188eb03f39 = h_401103964c + h_6c27ff8a75;
-        let h_8874a02bd8 = h_188eb03f39 * h_c1578ba6c4;
-        let h_cc82ec7dde = T::c(0.016666666666666666) * h_8874a02bd8;
-        let k_4d46bb49b8 = h_cc82ec7dde;
-        let h_794afb0764 = T::c(2.0) * h_d17bb5b09e;
-        let k_4d5e9f9afa = h_794afb0764;
-        let h_7d9f5e2591 = T::c(-0.0007936507936507937) * h_54a659cc85;
-        let k_4dba73f282 = h_7d9f5e2591;
+        let h_cc74ffcf56 = T::c(6.0) * h_b23707a477;
+        let h_c5840124ba = h_c6d5e39d13 + h_cc74ffcf56;
+        let h_44ad631704 = h_c5840124ba * ramp_length;
+        let h_1f59502444 = h_44ad631704 + h_ced7b55893;
+        let h_c98b2917d9 = h_1f59502444 * h_c1578ba6c4;
+        let h_c7d16d4eb1 = T::c(0.016666666666666666) * h_c98b2917d9;
+        let k_4d46bb49b8 = h_c7d16d4eb1;
+        let h_4676314f2d = T::c(2.0) * h_f813a2e968;
+        let k_4d5e9f9afa = h_4676314f2d;
+        let h_bb903d1651 = T::c(-0.0007936507936507937) * h_359dcff675;
+        let k_4dba73f282 = h_bb903d1651;
         let k_4df8850817 = h_4d007922bb;
         let h_ccbed13ec8 = T::c(-0.016666666666666666) * h_1fee1cc90a;
         let k_4e2c087ea4 = h_ccbed13ec8;
-        let h_0eefd52f94 = T::c(4.0) * h_a150d63f25;
-        let k_4eb3e02fe7 = h_0eefd52f94;
+        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
+        let k_4eb3e02fe7 = h_37ef50dcb4;
         let k_4eb3e12fe7 = h_3eb9a9e52d;
-        let k_4eb3e22fe7 = h_0eefd52f94;
+        let k_4eb3e22fe7 = h_37ef50dcb4;
         let k_4eb3e32fe7 = h_3eb9a9e52d;
         let k_4eb3e42fe7 = h_2d329873b7;
-        let k_4eb3e52fe7 = h_aff326395d;
+        let k_4eb3e52fe7 = h_84ddae4aeb;
         let h_35f8ad207f = T::c(-0.5) * h_aba9b8dc41;
         let h_4d1197e311 = h_5e862e711c * h_a272403f70;
-        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
-        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
-        let h_65af558f45 = h_3045a98a8a * ramp_length;
         let h_cd4171dbbb = h_4d1197e311 + h_65af558f45;
         let h_f45dbfd9e7 = h_35f8ad207f * h_cd4171dbbb;
         let k_4f252f3cfb = h_f45dbfd9e7;
         let h_2ef1b750c9 = T::c(-0.0004329004329004329) * h_2eddda727f;
         let k_4f6c72dab8 = h_2ef1b750c9;
-        let h_2844ca1d71 = T::c(-0.002380952380952381) * h_f94a0b2799;
-        let k_4f762597a4 = h_2844ca1d71;
+        let h_dc9d585c5a = T::c(-0.002380952380952381) * h_96acbc8f88;
+        let k_4f762597a4 = h_dc9d585c5a;
         let h_efe7cf7d7a = h_37c75d0421 * h_5cdbed7605;
         let k_4f9105feed = h_efe7cf7d7a;
-        let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
         let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
         let h_06a2971978 = h_39b9c42210 + h_d7aab8d1ae;
         let h_14d347b416 = h_06a2971978 * ramp_length;
-        let h_1da7fe88cc = h_12c28778eb + h_14d347b416;
-        let h_5fb9ba440a = h_1da7fe88cc * h_50af629c46;
-        let h_ac66abc986 = T::c(1.2) * h_5fb9ba440a;
-        let k_4fab22b1ad = h_ac66abc986;
+        let h_e7dceb2def = T::c(5.0) * h_edcf68b115;
+        let h_8c25e6f162 = h_14d347b416 + h_e7dceb2def;
+        let h_700d186825 = h_50af629c46 * h_8c25e6f162;
+        let h_21ef5f994e = T::c(1.2) * h_700d186825;
+        let k_4fab22b1ad = h_21ef5f994e;
         let k_4fd399ed6f = h_348f6f68ab;
         let h_9794b900f9 = T::c(0.007142857142857143) * h_2d68f0464a;
         let k_50042f4fab = h_9794b900f9;
@@ -4258,7 +4663,7 @@ impl<T: Real> Prepared<T> {
         let k_50134b7f9d = h_87204cbcf8;
         let h_1188fc8dea = T::c(-0.3333333333333333) * h_dbda359092;
         let k_50a048898c = h_1188fc8dea;
-        let k_516b8d4273 = h_8dce2ea956;
+        let k_516b8d4273 = h_949290ee0c;
         let h_fa35c63abd = h_4251014416 + h_8cf89c6b89;
         let h_7c86d885a9 = gravity * h_fa35c63abd;
         let h_ad90fb6c23 = h_2d68f0464a * pivot_x;
@@ -4273,7 +4678,7 @@ impl<T: Real> Prepared<T> {
         let k_5183c858dd = h_511883a9a5;
         let h_4aa70c64fd = h_15461ddcb2 * h_85f032b2d2;
         let k_5186b7ebb5 = h_4aa70c64fd;
-        let k_51d602a284 = h_5906eef1d5;
+        let k_51d602a284 = h_3a1cf01648;
         let h_0de07d8383 = h_5b80f0e186 * pivot_z;
         let h_99358b28ec = h_1fee1cc90a * h_45ad47cda4;
         let h_a449c209b9 = h_0de07d8383 + h_99358b28ec;
@@ -4281,21 +4686,20 @@ impl<T: Real> Prepared<T> {
         let k_51f9d5c017 = h_117249cd2e;
         let k_52794f376f = h_2fd7a657c5;
         let k_527958376f = h_03ab1f464a;
-        let k_527959376f = h_11dac7b477;
+        let k_527959376f = h_50f0284945;
         let k_52795a376f = h_88e7f20072;
         let k_52795b376f = h_17b0f35230;
         let k_52b8e9e681 = h_8fd7f51fa0;
         let h_5db8cb1a27 = T::c(4.0) * h_485ff84d12;
         let k_533668fd4a = h_5db8cb1a27;
-        let h_943f5160f8 = T::c(4.0) * h_c0a22ca4b2;
         let h_25e31b90dd = h_292a8bb3a8 * h_943f5160f8;
         let k_533669fd4a = h_25e31b90dd;
         let h_34f262838a = T::c(19.085714285714285) * h_485ff84d12;
         let k_53366afd4a = h_34f262838a;
         let h_9bb1f3b8b7 = h_4ab17934b5 * h_8bda594220;
         let k_53366bfd4a = h_9bb1f3b8b7;
-        let h_b5f388f065 = h_3bd3b66b4b * h_c0a22ca4b2 * h_e6378fb974;
-        let k_53366efd4a = h_b5f388f065;
+        let h_a6d52279e8 = h_09e041aa96 * h_e6378fb974;
+        let k_53366efd4a = h_a6d52279e8;
         let h_a04c3168e7 = h_8bda594220 * h_b18e98a86a;
         let k_533675fd4a = h_a04c3168e7;
         let k_53af721c0f = h_5361d08556;
@@ -4311,24 +4715,25 @@ impl<T: Real> Prepared<T> {
         let k_55818fb105 = h_efe7cf7d7a;
         let k_560dabe499 = h_2fd7a657c5;
         let k_560dace499 = h_03ab1f464a;
-        let k_560dade499 = h_11dac7b477;
+        let k_560dade499 = h_50f0284945;
         let k_560daee499 = h_88e7f20072;
         let k_560dafe499 = h_17b0f35230;
         let k_562922dd78 = h_ccbed13ec8;
-        let k_569840de43 = h_fe095b14d4;
-        let k_56da3c9c18 = h_075c81b6e7;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
+        let k_569840de43 = h_6dc4dfb615;
+        let k_56da3c9c18 = h_5d84cad176;
         let h_c5464c5d44 = h_e62adfdcff * h_ed2d883284;
         let k_56f351b1b1 = h_c5464c5d44;
-        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
         let h_49695acf71 = T::c(-0.16666666666666666) * h_6a512a8187;
         let h_a6d6f77c49 = h_084b96851c * h_49695acf71;
         let h_f699da74f9 = h_334aa7a303 * h_a6d6f77c49;
         let k_57bea0ee12 = h_f699da74f9;
-        let h_a94a4a76df = T::c(-0.016666666666666666) * h_8874a02bd8;
-        let k_580851470b = h_a94a4a76df;
+        let h_243c122104 = T::c(-0.016666666666666666) * h_c98b2917d9;
+        let k_580851470b = h_243c122104;
         let h_483cbd6584 = T::c(0.03333333333333333) * h_64aa0f8809;
         let k_583ab465ed = h_483cbd6584;
-        let k_5851e2b870 = h_620ecbf6be;
+        let k_5851e2b870 = h_d38f696e5b;
         let k_58a17207a1 = h_ccbed13ec8;
         let k_58b089550a = h_a7782f0ba1;
         let k_58bf854d3f = h_07915b0ca8;
@@ -4336,14 +4741,17 @@ impl<T: Real> Prepared<T> {
         let h_0c4e4e8313 = h_13d495b529 * h_2bba8006ff;
         let h_d1570b8c9d = T::c(0.0015873015873015873) * h_0c4e4e8313;
         let k_59487ce716 = h_d1570b8c9d;
-        let h_bc0581cdad = h_73f2097f18 * h_9ffefc4aa0 * h_b888e5ae4f;
-        let k_5a4bbc55ba = h_bc0581cdad;
+        let h_16919bd118 = T::c(0.002380952380952381) * h_1fca7fa22f;
+        let k_5a4bbc55ba = h_16919bd118;
         let k_5a4caae0f8 = h_4d007922bb;
+        let h_06cb07c963 = T::c(-20.0) * h_79f1264f85;
+        let k_5a6d63186f = h_06cb07c963;
         let h_0f1fe8925b = T::c(0.0004329004329004329) * h_2eddda727f;
         let k_5ae8c8fe9d = h_0f1fe8925b;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
-        let h_bb75f7d7a1 = h_7b5538fcbf * turret_x;
-        let k_5b05ba6a2c = h_bb75f7d7a1;
+        let h_091703fc98 = gravity * h_1a3d66ffaa;
+        let k_5b05ba6a2c = h_091703fc98;
         let k_5bca342ef8 = h_f3b242ef10;
         let k_5c111de8e9 = h_0b606b693e;
         let k_5c29dcf020 = h_9794b900f9;
@@ -4359,30 +4767,135 @@ impl<T: Real> Prepared<T> {
         let k_5c9cd28ec3 = h_4558e3704c;
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
-        let k_5d4218d49e = h_3b3ceb8181;
-        let k_5d421bd49e = h_0557ad8d1b;
-        let k_5d421cd49e = h_46f638c80f;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_8db88c7075;
-        let k_5d4221d49e = h_fbd0540084;
-        let h_bad16a6720 = T::c(-19.085714285714285) * h_a150d63f25;
-        let k_5dd2201d9b = h_bad16a6720;
+        let h_3ad024f22d = T::c(-19.085714285714285) * h_b993f2de82;
+        let k_5dd2201d9b = h_3ad024f22d;
+        let h_699b66d2ab = T::c(32.0) * h_4f1a6a19ff;
+        let h_d432d8e87a = T::c(1512.0) * h_815b3cd6b2;
+        let h_5d07b136f6 = T::c(3780.0) * h_651ec603d0;
+        let h_c25d13cada = T::c(35703.0) * h_1fee1cc90a;
+        let h_e0bcbc261f = T::c(-52136.0) * h_9dcd04426b;
+        let h_98e28e45d8 = h_c25d13cada + h_e0bcbc261f;
+        let h_3603355010 = h_98e28e45d8 * ramp_length;
+        let h_77eda7d963 = T::c(5103.0) * h_b04482ee9e;
+        let h_6ff875d9fb = h_3603355010 + h_77eda7d963;
+        let h_2b4412b8fb = h_6ff875d9fb * ramp_length;
+        let h_c27955ffb9 = T::c(5670.0) * h_29f88c6087;
+        let h_a0c4165d1c = h_2b4412b8fb + h_c27955ffb9;
+        let h_bf0aac5a01 = h_a0c4165d1c * ramp_length;
+        let h_222e5c7ba1 = h_5d07b136f6 + h_bf0aac5a01;
+        let h_faed3f0612 = h_222e5c7ba1 * ramp_length;
+        let h_ffc25a44a4 = h_d432d8e87a + h_faed3f0612;
+        let h_11931365ad = h_ffc25a44a4 * ramp_length;
+        let h_cac58a30c4 = T::c(336.0) * h_5c40cb00c0;
+        let h_3c38cbfe7b = h_11931365ad + h_cac58a30c4;
+        let h_7187a6450e = h_3c38cbfe7b * ramp_length;
+        let h_fd573c7acb = h_699b66d2ab + h_7187a6450e;
+        let h_dd8505b212 = T::c(-0.000001219047619047619) * h_fd573c7acb;
+        let k_5e1296d25f = h_dd8505b212;
+        let h_95ac93133f = T::c(192.0) * h_4f1a6a19ff;
+        let h_0209703c54 = T::c(5670.0) * h_651ec603d0;
+        let h_6f442a5c31 = T::c(-75938.0) * h_9dcd04426b;
+        let h_d22153014f = T::c(54121.0) * h_1fee1cc90a;
+        let h_42bc702064 = h_6f442a5c31 + h_d22153014f;
+        let h_da409a30c0 = h_42bc702064 * ramp_length;
+        let h_c264c965ae = h_77eda7d963 + h_da409a30c0;
+        let h_25514fe014 = h_c264c965ae * ramp_length;
+        let h_2b1bed05d5 = T::c(6804.0) * h_29f88c6087;
+        let h_bcf48f0f63 = h_25514fe014 + h_2b1bed05d5;
+        let h_227f04204b = h_bcf48f0f63 * ramp_length;
+        let h_5ea1d44fb3 = h_0209703c54 + h_227f04204b;
+        let h_18b1517e8c = h_5ea1d44fb3 * ramp_length;
+        let h_834e520c10 = T::c(3024.0) * h_815b3cd6b2;
+        let h_21954a16f4 = h_18b1517e8c + h_834e520c10;
+        let h_97345a7648 = h_21954a16f4 * ramp_length;
+        let h_def4b4814d = T::c(1008.0) * h_5c40cb00c0;
+        let h_64df06a14f = h_97345a7648 + h_def4b4814d;
+        let h_e5c5cedbfd = h_64df06a14f * ramp_length;
+        let h_16d3879b45 = h_95ac93133f + h_e5c5cedbfd;
+        let h_c42f1bc585 = h_16d3879b45 * ramp_length;
+        let h_d31950e237 = T::c(16.0) * h_a2bd0a40e1;
+        let h_0f47ba0205 = h_c42f1bc585 + h_d31950e237;
+        let h_67f6d81762 = T::c(-0.0000007314285714285714) * h_0f47ba0205;
+        let k_5e1297d25f = h_67f6d81762;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_992b4bfbdf = T::c(-680.0) * h_9dcd04426b;
+        let h_b4f0d82883 = T::c(421.0) * h_1fee1cc90a;
+        let h_622d3a2379 = h_992b4bfbdf + h_b4f0d82883;
+        let h_c257d9b6e1 = h_622d3a2379 * ramp_length;
+        let h_e6e5ac2fd8 = T::c(135.0) * h_b04482ee9e;
+        let h_adb0705a00 = h_c257d9b6e1 + h_e6e5ac2fd8;
+        let h_5074a4ed25 = h_adb0705a00 * ramp_length;
+        let h_d6e14bf142 = T::c(90.0) * h_29f88c6087;
+        let h_af8af2dd93 = h_5074a4ed25 + h_d6e14bf142;
+        let h_c9b5a6d397 = h_af8af2dd93 * ramp_length;
+        let h_a675c6e182 = h_a216b1e3d0 + h_c9b5a6d397;
+        let h_f490884ed9 = h_a675c6e182 * ramp_length;
+        let h_e38fdf8238 = h_5c4d16c7cb + h_f490884ed9;
+        let h_40414cfdbf = T::c(-0.000128) * h_e38fdf8238;
+        let k_5e1298d25f = h_40414cfdbf;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_32fbe4a055 = T::c(540.0) * h_651ec603d0;
+        let h_1d44ff9adc = T::c(-8646.0) * h_9dcd04426b;
+        let h_88ffa27584 = T::c(5651.0) * h_1fee1cc90a;
+        let h_b6a4d20371 = h_1d44ff9adc + h_88ffa27584;
+        let h_0eceb637f8 = h_b6a4d20371 * ramp_length;
+        let h_2e2a49d0f1 = h_0eceb637f8 + h_43ddcd6adb;
+        let h_3020ee9d18 = h_2e2a49d0f1 * ramp_length;
+        let h_63bf32e0b2 = T::c(1080.0) * h_29f88c6087;
+        let h_4709696275 = h_3020ee9d18 + h_63bf32e0b2;
+        let h_8a53e82cb4 = h_4709696275 * ramp_length;
+        let h_4b8e151233 = h_32fbe4a055 + h_8a53e82cb4;
+        let h_8b1b7c87af = h_4b8e151233 * ramp_length;
+        let h_47449a38e5 = h_28734fd302 + h_8b1b7c87af;
+        let h_fb0a37e71d = h_47449a38e5 * ramp_length;
+        let h_b6e2b96e0b = h_aff05b5da6 + h_fb0a37e71d;
+        let h_4961ffb47d = T::c(-0.000008533333333333334) * h_b6e2b96e0b;
+        let k_5e1299d25f = h_4961ffb47d;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_5e129ad25f = h_242ea2659d;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_3820c1cc31 = T::c(-98.0) * h_9dcd04426b;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_e18ff207e9 = h_3820c1cc31 + h_4d125cb9d8;
+        let h_0471eb109d = h_e18ff207e9 * ramp_length;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_0387ebb427 = h_0471eb109d + h_0eaf6e2fe3;
+        let h_c99505a5d4 = h_0387ebb427 * ramp_length;
+        let h_9b29c5fa25 = h_68b8bf0757 + h_c99505a5d4;
+        let h_2249aaeae5 = h_9b29c5fa25 * ramp_length;
+        let h_94a098d08c = T::c(2.0) * h_651ec603d0;
+        let h_a6504831d7 = h_2249aaeae5 + h_94a098d08c;
+        let h_0359ec853d = T::c(-0.0010666666666666667) * h_a6504831d7;
+        let k_5e129bd25f = h_0359ec853d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_5e129cd25f = h_dc3a79e23e;
+        let h_6a36d59332 = T::c(0.053888) * h_457eda5e09;
+        let k_5e129dd25f = h_6a36d59332;
         let k_5e527da0e1 = h_2a79366943;
         let k_5e528aa0e1 = h_babc721d50;
         let k_5e528ba0e1 = h_4558e3704c;
         let k_5e656c378b = h_07915b0ca8;
-        let k_5e6fb11a00 = h_05adf155d5;
+        let k_5e6fb11a00 = h_8ea6e52b33;
         let k_5e8b467804 = h_0cddb80685;
-        let k_5edd6c1434 = h_a94a4a76df;
-        let h_cbe89b141c = h_1bae30f91e * h_4b60119cd6;
-        let k_5eee3e453d = h_cbe89b141c;
-        let h_8448303fbf = h_355d873e4c * h_faf0ccf8c8;
-        let k_5f2274b1b5 = h_8448303fbf;
+        let k_5edd6c1434 = h_243c122104;
+        let h_09e7753771 = h_4b60119cd6 * h_f35d17b42a;
+        let k_5eee3e453d = h_09e7753771;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f4aa876e5 = h_0ae4fcfdac;
-        let k_5f8ecbbe60 = h_e509241e40;
-        let k_5f955aeb1f = h_426a39f04c;
+        let k_5f8ecbbe60 = h_11e6554dc1;
+        let k_5f955aeb1f = h_63cf1e18a9;
         let k_5fc98cb69c = h_15ed1c4874;
-        let k_5fed8ab96f = h_1abc0dde9e;
+        let k_5fed8ab96f = h_8150e1b2f8;
         let h_8aefc886e9 = T::c(0.03333333333333333) * h_78379792d7;
         let k_5ff5010676 = h_8aefc886e9;
         let h_24b1f7082b = -(h_812ea82cd7);
@@ -4391,32 +4904,48 @@ impl<T: Real> Prepared<T> {
         let k_6028825eb1 = h_1dbcc7aeef;
         let k_6033f66009 = h_7c5b0a9da7;
         let k_6034036009 = h_d74aa25af6;
-        let k_6098369326 = h_966ec232e3;
+        let k_6098369326 = h_7e80a8a635;
         let k_60b17fa53c = h_6b3795c438;
         let k_60e5ca7a14 = h_9ea006049c;
         let h_2524dbe44e = T::c(-0.007142857142857143) * h_2d68f0464a;
         let k_6166cb24f0 = h_2524dbe44e;
-        let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
-        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
-        let k_61a63ffe87 = h_c53a5efe87;
+        let h_94cb18ae7a = h_02137416f1 + h_bbf23e6754;
+        let h_da3be7a381 = h_94cb18ae7a * h_fd98ba20ee;
+        let k_61a63ffe87 = h_da3be7a381;
         let k_61d38f1426 = h_0f15556330;
         let h_7d67c645b3 = T::c(0.3333333333333333) * h_e821230757;
         let k_62028b53d4 = h_7d67c645b3;
+        let h_2db28947e1 = h_445ac66ced * h_ab35edc942;
+        let k_6232c799f4 = h_2db28947e1;
+        let h_7b08476896 = h_445ac66ced * h_c22c1f3f3a;
+        let k_6232c899f4 = h_7b08476896;
+        let h_8d92df6ed0 = h_403ee1e978 * h_445ac66ced;
+        let k_6232c999f4 = h_8d92df6ed0;
+        let h_f53c440653 = h_445ac66ced * h_76be1f450b;
+        let k_6232ca99f4 = h_f53c440653;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_6232cb99f4 = h_bb15abc310;
+        let h_8c25f0ea1a = h_13f1ef23ec * h_445ac66ced;
+        let k_6232cc99f4 = h_8c25f0ea1a;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_6232cd99f4 = h_1467161132;
+        let h_2a35b44fd9 = h_445ac66ced * h_8a2e4834eb;
+        let k_6232ce99f4 = h_2a35b44fd9;
         let k_624e53aa62 = h_03ab1f464a;
-        let k_624e54aa62 = h_11dac7b477;
+        let k_624e54aa62 = h_50f0284945;
         let k_624e55aa62 = h_88e7f20072;
         let k_624e56aa62 = h_17b0f35230;
         let k_624e62aa62 = h_2fd7a657c5;
-        let k_629be3e8ea = h_795bbdbf6e;
+        let k_629be3e8ea = h_1b3979327d;
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_631e5a0302 = h_600299e788;
-        let k_633233f381 = h_8c3f49b60b;
-        let k_633235f381 = h_0eefd52f94;
+        let k_633233f381 = h_06cf6afc9a;
+        let k_633235f381 = h_37ef50dcb4;
         let h_1c7fca54f3 = h_943f5160f8 * h_e63f5de55d;
         let k_633236f381 = h_1c7fca54f3;
-        let k_633237f381 = h_19691a3e7a;
-        let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
-        let k_633238f381 = h_f970ca2fbf;
+        let k_633237f381 = h_7b60325d41;
+        let h_11919f4881 = T::c(-2.4) * h_700d186825;
+        let k_633238f381 = h_11919f4881;
         let h_0a56671e88 = T::c(105.0) * h_edcf68b115;
         let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
         let h_f8127c03a8 = T::c(73.0) * h_1fe61274c2;
@@ -4425,62 +4954,22 @@ impl<T: Real> Prepared<T> {
         let h_b10f1e50ac = h_0a56671e88 + h_72f565cd4a;
         let h_349e38a69b = h_8bda594220 * h_b10f1e50ac;
         let k_63323af381 = h_349e38a69b;
-        let k_6343686146 = h_fa8c1fda8b;
+        let k_6343686146 = h_cb7a7a9683;
         let k_6359dcd9f7 = h_efe7cf7d7a;
-        let k_63a6059774 = h_8448303fbf;
-        let k_63ec28d1d5 = h_362d4aada5;
-        let k_63fd01cd5e = h_6204c7d607;
-        let k_6412ce6dc0 = h_09ddeb567f;
+        let k_63a6059774 = h_7f0df53eb4;
+        let k_63ec28d1d5 = h_aae42f85ff;
+        let k_63fd01cd5e = h_4af4082bec;
+        let k_6412ce6dc0 = h_3401eb0008;
         let k_6431512996 = h_10d479e91b;
         let h_53b21f9ff2 = h_63cdc96c9a * h_66dd9ae130;
         let k_644571e96b = h_53b21f9ff2;
-        let h_4acff7c92e = h_7e8987e6a7 * h_997635cca4;
-        let k_6472e3e397 = h_4acff7c92e;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
+        let h_025261feba = h_756fab1754 * h_7e8987e6a7;
+        let k_6472e3e397 = h_025261feba;
         let h_ec067b30db = h_2d68f0464a * h_8ae572c6db;
         let k_64b49a62da = h_ec067b30db;
         let k_64bf1f8d5f = h_2e8bc669e9;
-        let h_29410af7f8 = T::c(0.08) * h_50af629c46;
-        let h_1c6b454498 = T::c(245.0) * h_2b062210a1;
-        let h_76d34b8230 = T::c(-25.0) * h_1fe61274c2;
-        let h_aef7804672 = h_1c6b454498 + h_76d34b8230;
-        let h_3cb00aa42c = h_aef7804672 * ramp_length;
-        let h_4ce1821db1 = T::c(-432.0) * h_edcf68b115;
-        let h_3dd993eaa8 = h_3cb00aa42c + h_4ce1821db1;
-        let h_30b8ef0a2e = h_3dd993eaa8 * ramp_length;
-        let h_80d8bb6bbd = T::c(192.0) * h_22a28d3b94;
-        let h_84297e599d = h_30b8ef0a2e + h_80d8bb6bbd;
-        let h_48838c44dc = h_29410af7f8 * h_84297e599d;
-        let k_64ded10da2 = h_48838c44dc;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
-        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
-        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
-        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
-        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
-        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
-        let k_64ded20da2 = h_724cb7a6c2;
-        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
-        let h_b0ee53766b = T::c(7.0) * h_2b062210a1;
-        let h_2a48a91355 = h_98a223c3bb + h_b0ee53766b;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_00b4570538 = h_2a48a91355 * h_dcda773cf9;
-        let k_64ded30da2 = h_00b4570538;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_3b3ceb8181;
-        let h_480a55ee60 = T::c(0.08) * h_79f1264f85;
-        let h_7f80058601 = T::c(512.0) * h_30d903e46d;
-        let h_a61bbee958 = T::c(1512.0) * h_edcf68b115;
-        let h_89dc2498d1 = T::c(-455.0) * h_2b062210a1;
-        let h_cb1e7df331 = h_5cf23b92c9 + h_89dc2498d1;
-        let h_ca5a7abb3a = h_cb1e7df331 * ramp_length;
-        let h_7fbb15c303 = h_a61bbee958 + h_ca5a7abb3a;
-        let h_0b70442850 = h_7fbb15c303 * ramp_length;
-        let h_5f8785aabc = T::c(-1600.0) * h_22a28d3b94;
-        let h_27035b2ca6 = h_0b70442850 + h_5f8785aabc;
-        let h_efa665b4c8 = h_27035b2ca6 * ramp_length;
-        let h_53e1545e0b = h_7f80058601 + h_efa665b4c8;
-        let h_c6309005d3 = h_480a55ee60 * h_53e1545e0b;
-        let k_64dee00da2 = h_c6309005d3;
         let k_6505727b01 = h_e78d1b22dc;
         let k_6540907dce = h_1dbcc7aeef;
         let k_65bcc7a525 = h_efe7cf7d7a;
@@ -4488,42 +4977,124 @@ impl<T: Real> Prepared<T> {
         let h_6540dbb64c = h_2bba8006ff * h_5e377c037a;
         let h_87492c0d20 = T::c(-0.0001443001443001443) * h_6540dbb64c;
         let k_65ea34f3d7 = h_87492c0d20;
-        let h_a2e5ad0fab = T::c(-0.03333333333333333) * h_2fa4c12526;
-        let k_6640df3c58 = h_a2e5ad0fab;
+        let h_bd1f7c3c32 = T::c(-0.03333333333333333) * h_2ef581105c;
+        let k_6640df3c58 = h_bd1f7c3c32;
+        let k_66c6a568d1 = h_71599180be;
+        let h_40c7e56d85 = T::c(8.0) * h_4f1a6a19ff;
+        let h_2aabee1475 = T::c(28.0) * h_5c40cb00c0;
+        let h_5452b572b5 = T::c(70.0) * h_651ec603d0;
+        let h_5588285802 = T::c(28.0) * h_b04482ee9e;
+        let h_4c45c16046 = T::c(769.0) * h_1fee1cc90a;
+        let h_e63eae8932 = T::c(-1016.0) * h_9dcd04426b;
+        let h_a6d8535991 = h_4c45c16046 + h_e63eae8932;
+        let h_81dd30c3e0 = h_a6d8535991 * ramp_length;
+        let h_332b45a42b = h_5588285802 + h_81dd30c3e0;
+        let h_877a2ad6fe = h_332b45a42b * ramp_length;
+        let h_b3e7f9b854 = T::c(56.0) * h_29f88c6087;
+        let h_57bd86fede = h_877a2ad6fe + h_b3e7f9b854;
+        let h_7cf6b36b20 = h_57bd86fede * ramp_length;
+        let h_71ce358630 = h_5452b572b5 + h_7cf6b36b20;
+        let h_580f66f433 = h_71ce358630 * ramp_length;
+        let h_a683cac018 = T::c(56.0) * h_815b3cd6b2;
+        let h_7742592eda = h_580f66f433 + h_a683cac018;
+        let h_d88c6819bc = h_7742592eda * ramp_length;
+        let h_b8a13d5fc8 = h_2aabee1475 + h_d88c6819bc;
+        let h_7ff14420f5 = h_b8a13d5fc8 * ramp_length;
+        let h_f3cbc6ee28 = h_40c7e56d85 + h_7ff14420f5;
+        let h_257cef2e5a = h_f3cbc6ee28 * ramp_length;
+        let h_b68e40987d = h_257cef2e5a + h_a2bd0a40e1;
+        let h_55274dbd24 = T::c(-0.00006975446428571428) * h_b68e40987d;
+        let k_66df17ec04 = h_55274dbd24;
+        let h_199d9bf6dc = T::c(7.0) * h_5c40cb00c0;
+        let h_8f3b4849ce = T::c(21.0) * h_815b3cd6b2;
+        let h_47064edfb7 = T::c(35.0) * h_651ec603d0;
+        let h_644f2cf637 = T::c(35.0) * h_29f88c6087;
+        let h_4b2598ebc2 = T::c(21.0) * h_b04482ee9e;
+        let h_3e2fdc0954 = T::c(321.0) * h_1fee1cc90a;
+        let h_51a80fe294 = T::c(-441.0) * h_9dcd04426b;
+        let h_88f16c7f8b = h_3e2fdc0954 + h_51a80fe294;
+        let h_f359e82e75 = h_88f16c7f8b * ramp_length;
+        let h_c650e5f1b1 = h_4b2598ebc2 + h_f359e82e75;
+        let h_b168582a24 = h_c650e5f1b1 * ramp_length;
+        let h_6a6b263be4 = h_644f2cf637 + h_b168582a24;
+        let h_57e8a30b2c = h_6a6b263be4 * ramp_length;
+        let h_688c57fa0d = h_47064edfb7 + h_57e8a30b2c;
+        let h_e9e1baef89 = h_688c57fa0d * ramp_length;
+        let h_1e176e5c5f = h_8f3b4849ce + h_e9e1baef89;
+        let h_fea5c71c46 = h_1e176e5c5f * ramp_length;
+        let h_f4fddadafb = h_199d9bf6dc + h_fea5c71c46;
+        let h_deef6a6d16 = h_f4fddadafb * ramp_length;
+        let h_605a27e85b = h_4f1a6a19ff + h_deef6a6d16;
+        let h_e1eb5ff5c9 = T::c(-0.00018601190476190475) * h_605a27e85b;
+        let k_66df18ec04 = h_e1eb5ff5c9;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_6f5e398b5e = T::c(-186.0) * h_9dcd04426b;
+        let h_8ea54248a5 = T::c(129.0) * h_1fee1cc90a;
+        let h_48a219e31e = h_6f5e398b5e + h_8ea54248a5;
+        let h_026953eacb = h_48a219e31e * ramp_length;
+        let h_4939d33d30 = T::c(15.0) * h_b04482ee9e;
+        let h_fbe1471f11 = h_026953eacb + h_4939d33d30;
+        let h_cf9ed301d8 = h_fbe1471f11 * ramp_length;
+        let h_c184f8f29e = h_bcb0fccfc6 + h_cf9ed301d8;
+        let h_2d0e204409 = h_c184f8f29e * ramp_length;
+        let h_6bd60910df = h_1fd168898f + h_2d0e204409;
+        let h_3870b8bc71 = h_6bd60910df * ramp_length;
+        let h_16525804a5 = h_0ed0c7de11 + h_3870b8bc71;
+        let h_6b37394237 = h_16525804a5 * ramp_length;
+        let h_4e65f30d4b = h_5c40cb00c0 + h_6b37394237;
+        let h_2fb80d172d = T::c(-0.0005208333333333333) * h_4e65f30d4b;
+        let k_66df19ec04 = h_2fb80d172d;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5489bacf91 = h_16e4ba61c4 + h_d6d8b93cbf;
+        let h_7eb49ca810 = h_5489bacf91 * ramp_length;
+        let h_5f6f431ea8 = h_6e3c7a29f3 + h_7eb49ca810;
+        let h_d1eaafe93e = h_5f6f431ea8 * ramp_length;
+        let h_6ed05f6e61 = h_56371ebbda + h_d1eaafe93e;
+        let h_0298a97c17 = h_6ed05f6e61 * ramp_length;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_999a6fc8b2 = h_0298a97c17 + h_31c1c9e9d6;
+        let h_d1d3073e5b = h_999a6fc8b2 * ramp_length;
+        let h_d0e3786ddb = h_815b3cd6b2 + h_d1d3073e5b;
+        let h_d9913e7edd = T::c(-0.0015625) * h_d0e3786ddb;
+        let k_66df1aec04 = h_d9913e7edd;
+        let h_a6b8c07f95 = T::c(-28.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_62180d6774 = h_a6b8c07f95 + h_fd67d6544f;
+        let h_166a7cd65a = h_62180d6774 * ramp_length;
+        let h_3d48cb2c8e = h_0fb846f7ab + h_166a7cd65a;
+        let h_83275e4e7d = h_3d48cb2c8e * ramp_length;
+        let h_f1beca2bb8 = h_6ddc4d2207 + h_83275e4e7d;
+        let h_32de4ca59f = h_f1beca2bb8 * ramp_length;
+        let h_44bcdce30a = h_32de4ca59f + h_651ec603d0;
+        let h_907f1bfa87 = T::c(-0.005208333333333333) * h_44bcdce30a;
+        let k_66df1bec04 = h_907f1bfa87;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_66df1cec04 = h_135b7a7613;
+        let h_0c1ae3e834 = T::c(0.0765625) * h_457eda5e09;
+        let k_66df1dec04 = h_0c1ae3e834;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_66df1eec04 = h_d0da841cc4;
         let k_672b28d3ba = h_5d40f640d4;
-        let k_6736d69731 = h_3b3ceb8181;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_bb4d233adf = T::c(2.0) * h_c2258727ec * h_f52c39109a;
-        let k_6736d79731 = h_bb4d233adf;
-        let h_c5fef3dd1e = T::c(-2.0) * h_d16e7331ff;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_a0792b793a = h_0d2f5495d5 + h_af1c4188ce;
-        let h_58f9ca16ed = h_a0792b793a * h_c5fef3dd1e;
-        let k_6736d99731 = h_58f9ca16ed;
-        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
-        let h_8b8a9de15a = h_5ce1127e1e + h_b0ee53766b;
-        let h_cb67e164f9 = h_8b8a9de15a * h_c5fef3dd1e;
-        let k_6736da9731 = h_cb67e164f9;
-        let h_a70584fb44 = T::c(-14.0) * h_1fe61274c2;
-        let h_e26b7673c4 = T::c(13.0) * h_2b062210a1;
-        let h_283727281a = h_a70584fb44 + h_e26b7673c4;
-        let h_57bb6e686c = h_283727281a * h_c5fef3dd1e;
-        let k_6736db9731 = h_57bb6e686c;
         let k_67cc5bc4e6 = h_7b40b2fdf4;
         let k_67faa1fff8 = h_4c036e6999;
-        let h_402d0bfb36 = h_8a85665b5f * h_adddec3aa6;
-        let h_5590c877f8 = h_402d0bfb36 + h_53e57556ea;
-        let h_39486facaa = h_5590c877f8 * ramp_support;
-        let h_f2dab23866 = h_39486facaa + h_66b0c09645;
-        let h_7d0e90bb09 = h_f2dab23866 * ramp_area_moment;
-        let k_681a0d1d38 = h_7d0e90bb09;
+        let h_8aa2738361 = h_6916c0587d * h_ca7438a34b;
+        let h_e12c48aa52 = h_63d148f2fe + h_8aa2738361;
+        let h_5c2b39a7c7 = h_e12c48aa52 * ramp_support;
+        let h_52dd9c7d12 = h_5c2b39a7c7 + h_a1ca3f120b;
+        let k_681a0d1d38 = h_52dd9c7d12;
         let h_2b53cc783e = T::c(-0.007142857142857143) * h_e2566b90fc;
         let k_687fe09c6c = h_2b53cc783e;
         let k_68c5530fcd = h_e159fb2b95;
         let k_68c5560fcd = h_536bd48556;
-        let k_691422cc40 = h_1abc0dde9e;
-        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let k_691422cc40 = h_8150e1b2f8;
         let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
         let h_27108d7381 = h_37767c58ea * ramp_length;
         let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
@@ -4540,16 +5111,13 @@ impl<T: Real> Prepared<T> {
         let k_6928ca78f8 = h_23d2eed452;
         let h_9745b3d621 = T::c(-0.007142857142857143) * h_dac178cefa;
         let k_6928cb78f8 = h_9745b3d621;
-        let h_5fd51aeaa6 = h_aed5e82b1b * h_b24bae4b43;
-        let k_6928cd78f8 = h_5fd51aeaa6;
-        let h_861f706225 = T::c(-8.0) * h_9dcd04426b;
+        let h_9ae7877ad4 = h_aba9b8dc41 * h_aed5e82b1b * h_bb9fa26f7c;
+        let k_6928cd78f8 = h_9ae7877ad4;
         let h_62638cbbdb = h_861f706225 + h_d1183c5748;
         let h_259c9bd437 = h_62638cbbdb * ramp_length;
         let h_5dd2bb53b6 = h_0fb846f7ab + h_259c9bd437;
         let h_4e8b3b5607 = h_084b96851c * h_5dd2bb53b6 * h_fd98ba20ee;
         let k_6928ce78f8 = h_4e8b3b5607;
-        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
-        let h_a24b98287a = h_a00776857f + h_d1183c5748;
         let h_33dcae4e75 = h_a24b98287a * ramp_length;
         let h_a4f6163f93 = T::c(-6.0) * h_b04482ee9e;
         let h_4a460a4b87 = h_33dcae4e75 + h_a4f6163f93;
@@ -4558,7 +5126,7 @@ impl<T: Real> Prepared<T> {
         let h_bb492bcc7a = T::c(-0.016666666666666666) * h_d8b1c5eb64;
         let h_d418afe3c6 = h_b34751a395 * h_bb492bcc7a;
         let k_6928cf78f8 = h_d418afe3c6;
-        let k_692fda2696 = h_767f63540c;
+        let k_692fda2696 = h_4c4582f2b2;
         let h_13ae530c57 = T::c(-0.16666666666666666) * h_edf15729da;
         let k_69ac69f511 = h_13ae530c57;
         let k_6a5c34ec19 = h_c66ccfd1ff;
@@ -4573,7 +5141,7 @@ impl<T: Real> Prepared<T> {
         let h_ffd7b96ca9 = h_578a4aca97 + h_ce10146329;
         let h_bc1c66985e = T::c(0.5) * h_aba9b8dc41 * h_ffd7b96ca9;
         let k_6b3b72027e = h_bc1c66985e;
-        let k_6ba29d0cb2 = h_7d0e90bb09;
+        let k_6ba29d0cb2 = h_52dd9c7d12;
         let k_6ba99c3cee = h_1b40491d85;
         let k_6be54b776e = h_0f158afe3b;
         let k_6d608cfb59 = h_951a5d69bd;
@@ -4584,81 +5152,52 @@ impl<T: Real> Prepared<T> {
         let k_6eb7c37eae = h_0d51e0f686;
         let k_6edd484365 = h_5361d08556;
         let k_6edd494365 = h_c66ccfd1ff;
-        let h_bb97267451 = T::c(-0.016666666666666666) * h_49732751c4;
-        let k_6ee3ae054d = h_bb97267451;
+        let h_72216abf5d = T::c(-0.016666666666666666) * h_1264dcf64a;
+        let k_6ee3ae054d = h_72216abf5d;
         let h_15d4299236 = T::c(0.0004329004329004329) * h_89e370a489;
         let k_6fa6e0a04a = h_15d4299236;
         let k_6fa6e2a04a = h_babc721d50;
-        let h_32397db99a = T::c(0.002380952380952381) * h_0a33ada47d * h_6981567c3e;
-        let k_6fa6e3a04a = h_32397db99a;
+        let h_f5ca41e853 = T::c(0.002380952380952381) * h_445e61dca8 * h_6981567c3e;
+        let k_6fa6e3a04a = h_f5ca41e853;
         let k_6fa6e4a04a = h_03ab1f464a;
         let k_6fa6efa04a = h_a15a24f7dd;
-        let k_6fd08b6409 = h_1abc0dde9e;
+        let k_6fd08b6409 = h_8150e1b2f8;
         let k_6fd08c6409 = h_e46d6bed32;
-        let k_6fd08d6409 = h_1abc0dde9e;
+        let k_6fd08d6409 = h_8150e1b2f8;
         let k_6fd08e6409 = h_e46d6bed32;
-        let k_6fd08f6409 = h_6f434fb280;
+        let k_6fd08f6409 = h_f833510549;
         let k_6fe0e2cbc9 = h_4280665215;
-        let k_707c72d792 = h_21c6c0e49b;
-        let k_70e659edaa = h_4a1738f8da;
-        let k_70e65bedaa = h_9f37f002af;
-        let k_70e65cedaa = h_32397db99a;
-        let k_70e65eedaa = h_99cbcb30b7;
+        let k_707c72d792 = h_a7adc8f760;
+        let k_70e659edaa = h_58bfb74022;
+        let k_70e65bedaa = h_b52ac1874f;
+        let k_70e65cedaa = h_f5ca41e853;
+        let k_70e65eedaa = h_9ffe4d7c86;
         let k_713b98942f = h_345ff47d1b;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_cd19fffce4 = h_98a223c3bb + h_a6b5d2e3ee;
-        let h_a07e36d130 = h_cd19fffce4 * h_dcda773cf9;
-        let k_71d458f691 = h_a07e36d130;
-        let k_71d459f691 = h_265848e8ff;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_308ff0cd94 = T::c(108.0) * h_edcf68b115;
-        let h_a31d0e860d = T::c(-140.0) * h_2b062210a1;
-        let h_b12f3fb05e = h_5cf23b92c9 + h_a31d0e860d;
-        let h_ee2f2bc485 = h_b12f3fb05e * ramp_length;
-        let h_d164b16ae4 = h_308ff0cd94 + h_ee2f2bc485;
-        let h_a0cf55fb8a = h_1f20c48a79 * h_d164b16ae4;
-        let k_71d45af691 = h_a0cf55fb8a;
-        let h_37756d471d = T::c(18.0) * h_edcf68b115;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
-        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
-        let h_0850b74326 = h_37756d471d + h_e91fd19176;
-        let h_52587ff3c9 = h_0850b74326 * h_1f9a5055c7;
-        let k_71d45bf691 = h_52587ff3c9;
-        let k_71d45ef691 = h_3b3ceb8181;
-        let h_2a4976e381 = T::c(108.0) * h_30d903e46d;
-        let h_8c9a12f6be = T::c(260.0) * h_2b062210a1;
-        let h_87e019bbff = h_76d34b8230 + h_8c9a12f6be;
-        let h_9ea79ceb98 = h_87e019bbff * ramp_length;
-        let h_bcc53e7ba9 = T::c(-378.0) * h_edcf68b115;
-        let h_b77d31d59b = h_9ea79ceb98 + h_bcc53e7ba9;
-        let h_a15bbf840c = h_b77d31d59b * h_bb9fa26f7c;
-        let h_065cd3997d = h_2a4976e381 + h_a15bbf840c;
-        let h_67f13b78c4 = T::c(-0.08) * h_79f1264f85;
-        let h_18d495930b = h_065cd3997d * h_67f13b78c4;
-        let k_71d465f691 = h_18d495930b;
-        let k_7209ef9df8 = h_cc82ec7dde;
-        let k_725ce46926 = h_fae6f64d7a;
-        let h_9613ed85a9 = T::c(-0.5) * h_bb9fa26f7c;
+        let k_7209ef9df8 = h_c7d16d4eb1;
+        let k_725ce46926 = h_3877b62403;
         let h_e48d826f7f = h_89e613965b * h_9613ed85a9;
         let k_726c3dafea = h_e48d826f7f;
         let k_726ea85237 = h_eeff3ee8e5;
         let k_72b5cbfdd1 = h_030895d74e;
-        let k_7378362581 = h_9ed02cceec;
+        let k_7378362581 = h_79b4112851;
         let k_73b7f92bd5 = h_2e8bc669e9;
         let k_73dc0f293a = h_e78d1b22dc;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let h_66bb09a098 = h_7a402b5b5c * h_9613ed85a9;
         let k_745805888e = h_66bb09a098;
-        let h_fe7ac81fc1 = T::c(0.004761904761904762) * h_8c5a733517;
-        let k_759f008893 = h_fe7ac81fc1;
-        let k_75d2ac732b = h_05adf155d5;
+        let h_7d213bf6ef = T::c(20.0) * h_79f1264f85;
+        let k_7536671644 = h_7d213bf6ef;
+        let h_c593cb5625 = T::c(0.004761904761904762) * h_5339acea63;
+        let k_759f008893 = h_c593cb5625;
+        let k_75d2ac732b = h_8ea6e52b33;
         let h_9e77c3aef0 = T::c(-0.016666666666666666) * h_64a3138809;
         let k_75dc4cd170 = h_9e77c3aef0;
         let k_75fee6634a = h_e78d1b22dc;
         let h_5c9a2d12c3 = h_a449c209b9 * h_a6d6f77c49;
         let k_7623f2db45 = h_5c9a2d12c3;
         let k_7627af67f1 = h_5449077a6e;
-        let k_766bd36bab = h_b5f388f065;
+        let k_766bd36bab = h_a6d52279e8;
         let k_766bd56bab = h_5db8cb1a27;
         let k_766bd66bab = h_25e31b90dd;
         let h_e58d97e090 = T::c(8.8) * h_485ff84d12;
@@ -4666,47 +5205,11 @@ impl<T: Real> Prepared<T> {
         let h_13b3f8b6c2 = T::c(-2.4) * h_a370483ec8;
         let k_766bd86bab = h_13b3f8b6c2;
         let k_766bda6bab = h_9bb1f3b8b7;
-        let k_768357977f = h_ac66abc986;
+        let k_768357977f = h_21ef5f994e;
         let k_76e9af7eb7 = h_bf09c71ad9;
-        let k_777bc063f0 = h_cbe89b141c;
-        let k_779b6e5cf6 = h_3b3ceb8181;
-        let h_22132a56ae = T::c(-35.0) * h_2b062210a1;
-        let h_d9fb3f7454 = h_22132a56ae + h_5cf23b92c9;
-        let h_0b9a0710c7 = h_d9fb3f7454 * ramp_length;
-        let h_4c9b95d7cc = T::c(-72.0) * h_edcf68b115;
-        let h_a4e1fa7212 = h_0b9a0710c7 + h_4c9b95d7cc;
-        let h_7af7a3b48a = h_a4e1fa7212 * ramp_length;
-        let h_e822b64197 = T::c(48.0) * h_22a28d3b94;
-        let h_aa74d6c770 = h_7af7a3b48a + h_e822b64197;
-        let h_c48218fb3d = T::c(-0.08) * h_50af629c46;
-        let h_41fac3046a = h_aa74d6c770 * h_c48218fb3d;
-        let k_779b725cf6 = h_41fac3046a;
-        let h_6f032397ea = T::c(15.0) * h_2b062210a1;
-        let h_594e558bb1 = h_6f032397ea + h_76d34b8230;
-        let h_ae0aa77cfd = h_594e558bb1 * ramp_length;
-        let h_c2a13eff0b = T::c(12.0) * h_edcf68b115;
-        let h_846b5e5910 = h_ae0aa77cfd + h_c2a13eff0b;
-        let h_cf7774baeb = h_1f20c48a79 * h_846b5e5910;
-        let k_779b735cf6 = h_cf7774baeb;
-        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
-        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
-        let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_265848e8ff;
-        let h_682643ecb0 = T::c(252.0) * h_edcf68b115;
-        let h_0b4c008a65 = T::c(65.0) * h_2b062210a1;
-        let h_af21b66f57 = h_0b4c008a65 + h_76d34b8230;
-        let h_89089bfa2e = h_af21b66f57 * ramp_length;
-        let h_83c50520c6 = h_682643ecb0 + h_89089bfa2e;
-        let h_4b70c05665 = h_83c50520c6 * ramp_length;
-        let h_e9f73b9b9a = T::c(-400.0) * h_22a28d3b94;
-        let h_5aa026beb1 = h_4b70c05665 + h_e9f73b9b9a;
-        let h_38d34b3e47 = h_5aa026beb1 * ramp_length;
-        let h_7f86975af9 = T::c(128.0) * h_30d903e46d;
-        let h_d7636ee4c1 = h_38d34b3e47 + h_7f86975af9;
-        let h_3b4f280c15 = h_67f13b78c4 * h_d7636ee4c1;
-        let k_779b795cf6 = h_3b4f280c15;
-        let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
-        let k_77da37cabe = h_672e5dda99;
+        let k_777bc063f0 = h_09e7753771;
+        let h_b80be6e22c = T::c(2.4) * h_700d186825;
+        let k_77da37cabe = h_b80be6e22c;
         let k_7866e00eda = h_9e77c3aef0;
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_786c50beee = h_76ed16e3d7;
@@ -4717,13 +5220,11 @@ impl<T: Real> Prepared<T> {
         let h_9339c32a24 = T::c(-0.0031746031746031746) * h_544aa7e4c7;
         let k_786c5bbeee = h_9339c32a24;
         let k_78ec0ac5dd = h_fed14a3e65;
-        let k_7942dfe173 = h_bb97267451;
-        let h_02ce06de92 = T::c(6.0) * h_980aed90a6;
-        let k_799debf4b0 = h_02ce06de92;
+        let k_7942dfe173 = h_72216abf5d;
         let k_79ac8fede4 = h_f0362c5d3c;
         let k_79af5efc44 = h_07915b0ca8;
-        let k_79eb48883d = h_95e65fcc78;
-        let k_7a69981450 = h_a94a4a76df;
+        let k_79eb48883d = h_4d8cd32271;
+        let k_7a69981450 = h_243c122104;
         let h_7916895c69 = T::c(-0.0031746031746031746) * h_0c4e4e8313;
         let k_7a96f4e10b = h_7916895c69;
         let h_3f2239e23b = T::c(0.0001443001443001443) * h_6540dbb64c;
@@ -4731,15 +5232,14 @@ impl<T: Real> Prepared<T> {
         let k_7abc2b1c3b = h_25e31b90dd;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_0d7739a98f = T::c(4.0) * h_3133b7405f * h_3ef48005f1;
-        let k_7abc2f1c3b = h_0d7739a98f;
+        let h_80840a7440 = T::c(4.0) * h_a40607245e;
+        let k_7abc2f1c3b = h_80840a7440;
         let k_7abc301c3b = h_f1d0748251;
         let k_7abc311c3b = h_25e31b90dd;
-        let h_67f80fcedf = h_f73e90d628 * ramp_damping;
-        let k_7abc341c3b = h_67f80fcedf;
-        let h_7b607956b4 = T::c(-0.007142857142857143) * h_b0f2b15351;
-        let k_7ad57edcda = h_7b607956b4;
+        let h_053560a608 = T::c(-2.0) * h_6921915ffa;
+        let k_7abc341c3b = h_053560a608;
+        let h_d6189bf5d9 = T::c(-0.007142857142857143) * h_c7bc516081;
+        let k_7ad57edcda = h_d6189bf5d9;
         let h_30aedd7e67 = T::c(0.03333333333333333) * h_64583edd2a;
         let k_7b22dced88 = h_30aedd7e67;
         let k_7b308a075e = h_6916684d27;
@@ -4747,54 +5247,183 @@ impl<T: Real> Prepared<T> {
         let k_7b95632626 = h_3a06a777b5;
         let h_aa62610c86 = h_77c7027acc * h_fed14a3e65;
         let k_7b95682626 = h_aa62610c86;
-        let k_7b9faf94cc = h_05adf155d5;
-        let k_7bb1ad1473 = h_73a9099049;
+        let k_7b9faf94cc = h_8ea6e52b33;
+        let k_7bb1ad1473 = h_cfd0bf0f2b;
         let k_7be4bf5857 = h_7b40b2fdf4;
         let k_7bfce608ee = h_f666656f3d;
         let k_7bfce708ee = h_15ed1c4874;
         let k_7bfce908ee = h_15ed1c4874;
         let k_7bfcec08ee = h_f666656f3d;
-        let k_7ceb284ab0 = h_685e7f182f;
+        let h_87d2343fff = h_adf94cd3c4 * ramp_support;
+        let k_7cdf59fe56 = h_87d2343fff;
+        let k_7cdf5afe56 = h_09d502a853;
+        let k_7cdf5bfe56 = h_87d2343fff;
+        let k_7cdf5cfe56 = h_09d502a853;
+        let h_8d66c81180 = h_17e1e99b4e * h_3211f27028;
+        let k_7cdf5ffe56 = h_8d66c81180;
+        let h_ad01d08cae = -(h_8d66c81180);
+        let k_7cdf60fe56 = h_ad01d08cae;
+        let k_7ceb284ab0 = h_1c6c4e9c92;
         let h_4619b49bf3 = h_64a3138809 * h_eb3fdecdfa;
         let k_7cf93605a4 = h_4619b49bf3;
-        let k_7d3446143a = h_d5aa54e724;
-        let h_0b1ac65ae5 = T::c(13.0) * h_1fe61274c2;
-        let h_1ee5c6a0a4 = T::c(42.0) * h_2b062210a1;
-        let h_9bd5b8fbf2 = h_0b1ac65ae5 + h_1ee5c6a0a4;
-        let h_e9152c69b9 = T::c(6.0) * h_919cbba54a;
-        let h_82d60ddd73 = h_9bd5b8fbf2 * h_e9152c69b9;
-        let k_7d366c1c3b = h_82d60ddd73;
-        let h_da9c1f76bb = h_39b9c42210 + h_7c48009786;
-        let h_9c7e0fdeeb = h_da9c1f76bb * h_e9152c69b9;
-        let k_7d36761c3b = h_9c7e0fdeeb;
-        let h_4010bd9353 = h_c0a22ca4b2 * h_db8671b91c;
-        let h_02a000e005 = h_4010bd9353 + h_f33279b6a8;
-        let h_a414776c27 = T::c(-6.0) * h_02a000e005 * h_919cbba54a;
-        let k_7d36771c3b = h_a414776c27;
-        let k_7d36791c3b = h_4604118f2b;
-        let h_1c7848e56e = T::c(-0.002380952380952381) * h_8c5a733517;
-        let k_7dc07bec8d = h_1c7848e56e;
-        let k_7e2311ae86 = h_7d9f5e2591;
+        let k_7d3446143a = h_df7d5c7c8c;
+        let h_3f56308e4f = T::c(-0.002380952380952381) * h_5339acea63;
+        let k_7dc07bec8d = h_3f56308e4f;
+        let k_7e2311ae86 = h_bb903d1651;
         let h_81863e3c45 = T::c(-0.08333333333333333) * h_aba9b8dc41;
-        let h_57d3494f77 = h_554b6b84cf * h_81863e3c45;
-        let k_7ea0fabdfd = h_57d3494f77;
+        let h_d4c22c60fa = h_25c7577e74 * h_81863e3c45;
+        let k_7ea0fabdfd = h_d4c22c60fa;
+        let h_3effb4c59c = T::c(-192.0) * h_9dcd04426b;
+        let h_85bef5783e = T::c(320.0) * h_1fee1cc90a;
+        let h_09b47000c6 = h_3effb4c59c + h_85bef5783e;
+        let h_d4b0483098 = h_09b47000c6 * h_489487a9e7;
+        let h_92aff347de = h_5c40cb00c0 + h_d4b0483098;
+        let h_6f59053b63 = T::c(-0.0005208333333333333) * h_92aff347de;
+        let k_7f0583be43 = h_6f59053b63;
+        let h_2011b04fe2 = T::c(-80.0) * h_9dcd04426b;
+        let h_8dac90a8bf = T::c(128.0) * h_1fee1cc90a;
+        let h_4cf1fd1f19 = h_2011b04fe2 + h_8dac90a8bf;
+        let h_bbf8dbec62 = h_4cf1fd1f19 * h_a862679693;
+        let h_66659eee4c = h_815b3cd6b2 + h_bbf8dbec62;
+        let h_7c416e2821 = T::c(-0.0015625) * h_66659eee4c;
+        let k_7f0584be43 = h_7c416e2821;
+        let h_26f80a7fa4 = T::c(-1024.0) * h_9dcd04426b;
+        let h_d372fd37a4 = T::c(1792.0) * h_1fee1cc90a;
+        let h_55c81ff712 = h_26f80a7fa4 + h_d372fd37a4;
+        let h_4caa73bc9b = h_55c81ff712 * h_e8369eb713;
+        let h_b75416433f = h_4caa73bc9b + h_a2bd0a40e1;
+        let h_8874c9e514 = T::c(-0.00006975446428571428) * h_b75416433f;
+        let k_7f0585be43 = h_8874c9e514;
+        let h_325b55df73 = T::c(-448.0) * h_9dcd04426b;
+        let h_c56dabcb4f = T::c(768.0) * h_1fee1cc90a;
+        let h_2af9fdff33 = h_325b55df73 + h_c56dabcb4f;
+        let h_3042af07bf = h_2af9fdff33 * h_d24a0eb08c;
+        let h_7e7a71caa0 = h_3042af07bf + h_4f1a6a19ff;
+        let h_05f08ef299 = T::c(-0.00018601190476190475) * h_7e7a71caa0;
+        let k_7f0586be43 = h_05f08ef299;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
+        let h_44ff5e9178 = T::c(50.0) * h_29f88c6087;
+        let h_05f141e18d = T::c(-60.0) * h_b04482ee9e;
+        let h_e6c2da1b64 = T::c(35.0) * h_9dcd04426b;
+        let h_1b87dacb19 = h_7b838636a8 + h_e6c2da1b64;
+        let h_a1a5d479d2 = h_1b87dacb19 * ramp_length;
+        let h_1f3a9eebe0 = h_05f141e18d + h_a1a5d479d2;
+        let h_6fcaa166dc = h_1f3a9eebe0 * ramp_length;
+        let h_dda171fc7e = h_44ff5e9178 + h_6fcaa166dc;
+        let h_15c8c3bc46 = h_dda171fc7e * ramp_length;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_30235b12af = h_15c8c3bc46 + h_b483ae31cb;
+        let h_6d260ed59c = h_30235b12af * ramp_length;
+        let h_db0707016f = h_331504eb6c + h_6d260ed59c;
+        let h_f5415abf09 = T::c(0.025) * h_db0707016f;
+        let k_7f0587be43 = h_f5415abf09;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_7f0588be43 = h_dd029b3e22;
+        let h_59db6a130b = T::c(-32.0) * h_9dcd04426b;
+        let h_64ec4b48ae = T::c(48.0) * h_1fee1cc90a;
+        let h_c2bf45f303 = h_59db6a130b + h_64ec4b48ae;
+        let h_8d10d1247e = h_c2bf45f303 * h_dcc9016816;
+        let h_b128e7637e = h_651ec603d0 + h_8d10d1247e;
+        let h_f8780b0481 = T::c(-0.005208333333333333) * h_b128e7637e;
+        let k_7f0589be43 = h_f8780b0481;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_7f058abe43 = h_3579eddf96;
+        let h_94edcb2c3f = T::c(6.0) * h_50af629c46;
+        let k_7f176c21ab = h_94edcb2c3f;
+        let h_7def8dbfb7 = T::c(5.0) * ramp_length;
+        let h_f8a4242157 = h_7def8dbfb7 + h_a09ea164a6;
+        let h_7d8f3a25b9 = h_79f1264f85 * h_f8a4242157;
+        let h_9259828ee5 = T::c(-10.0) * h_7d8f3a25b9;
+        let k_7f176d21ab = h_9259828ee5;
         let h_99582c5417 = h_55e9c689fb * h_edf15729da;
         let k_7f56793d0d = h_99582c5417;
         let k_7f61fa587c = h_f49a799b3d;
         let k_7f61ff587c = h_0b5647693e;
         let k_7f736f19c9 = h_7b40b2fdf4;
-        let k_7f74203e67 = h_794afb0764;
-        let h_ba7738188d = h_9f381fb480 * h_c0a22ca4b2;
-        let k_7f74213e67 = h_ba7738188d;
-        let k_7f74223e67 = h_794afb0764;
+        let k_7f74203e67 = h_4676314f2d;
+        let h_de7834afa7 = h_23c00a2b54 * h_e48946fd32;
+        let k_7f74213e67 = h_de7834afa7;
+        let k_7f74223e67 = h_4676314f2d;
         let k_7f74233e67 = h_557d1a4f1d;
-        let k_7f742f3e67 = h_ba7738188d;
-        let k_7f9bd1d609 = h_4ac7760ae9;
+        let k_7f742f3e67 = h_de7834afa7;
+        let k_7f9bd1d609 = h_94b18c7e55;
         let k_7fbd6549d3 = h_4aa70c64fd;
-        let k_802d472999 = h_491ff7d6b3;
+        let k_802d472999 = h_700f51989b;
         let k_80af7adf26 = h_23752f85d2;
         let k_80af7bdf26 = h_a7782f0ba1;
         let k_80af80df26 = h_bf09c71ad9;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_80e3d3947b = h_13bfc37f9b;
+        let h_833d78406e = T::c(-16.0) * h_651ec603d0;
+        let h_120021c88e = T::c(34.0) * h_29f88c6087;
+        let h_6543011980 = T::c(-36.0) * h_b04482ee9e;
+        let h_b3b36be655 = T::c(19.0) * h_9dcd04426b;
+        let h_99d1d71f77 = h_0caff14b1c + h_b3b36be655;
+        let h_f7097da581 = h_99d1d71f77 * ramp_length;
+        let h_4e970140bb = h_6543011980 + h_f7097da581;
+        let h_c2968e8c15 = h_4e970140bb * ramp_length;
+        let h_c4370cb6a2 = h_120021c88e + h_c2968e8c15;
+        let h_f3450531e2 = h_c4370cb6a2 * ramp_length;
+        let h_e5afea9fad = h_833d78406e + h_f3450531e2;
+        let h_f47ab0cf7a = h_e5afea9fad * ramp_length;
+        let h_16c2b884f6 = h_331504eb6c + h_f47ab0cf7a;
+        let h_3b73b3b41f = T::c(0.05) * h_16c2b884f6;
+        let k_80e3d4947b = h_3b73b3b41f;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_80e3d5947b = h_20fe056bff;
+        let h_54ae40d8a5 = T::c(-2000.0) * h_9dcd04426b;
+        let h_423a8b51e7 = h_1e450625d2 + h_54ae40d8a5;
+        let h_ddf4841e85 = h_423a8b51e7 * h_dcc9016816;
+        let h_fcec1d5f26 = T::c(256.0) * h_651ec603d0;
+        let h_a90ae30672 = h_ddf4841e85 + h_fcec1d5f26;
+        let h_e1f96d80e6 = T::c(-0.00013333333333333334) * h_a90ae30672;
+        let k_80e3d6947b = h_e1f96d80e6;
+        let h_161ceb6763 = T::c(3125.0) * h_1fee1cc90a;
+        let h_decd76ba9d = h_161ceb6763 + h_1a8fa64393;
+        let h_13f98152eb = h_a862679693 * h_decd76ba9d;
+        let h_dd9b7d2dbf = T::c(256.0) * h_815b3cd6b2;
+        let h_20e621b163 = h_13f98152eb + h_dd9b7d2dbf;
+        let h_be4073ccd3 = T::c(-0.000064) * h_20e621b163;
+        let k_80e3d7947b = h_be4073ccd3;
+        let h_636c3397a0 = T::c(4096.0) * h_5c40cb00c0;
+        let h_aac8af3e52 = T::c(-75000.0) * h_9dcd04426b;
+        let h_e6e6a80de1 = h_0ddc6fd299 + h_aac8af3e52;
+        let h_cb1458a19e = h_489487a9e7 * h_e6e6a80de1;
+        let h_b877ec6888 = h_636c3397a0 + h_cb1458a19e;
+        let h_5818501d74 = T::c(-0.0000021333333333333334) * h_b877ec6888;
+        let k_80e3d8947b = h_5818501d74;
+        let h_0d045083b7 = T::c(-218750.0) * h_9dcd04426b;
+        let h_5730ced62e = h_0d045083b7 + h_29d6fad246;
+        let h_909dd23e64 = h_5730ced62e * h_d24a0eb08c;
+        let h_b82e0fd300 = T::c(8192.0) * h_4f1a6a19ff;
+        let h_10e85dcc96 = h_909dd23e64 + h_b82e0fd300;
+        let h_37d2228817 = T::c(-0.0000006095238095238095) * h_10e85dcc96;
+        let k_80e3d9947b = h_37d2228817;
+        let h_b3b97902db = T::c(-2500000.0) * h_9dcd04426b;
+        let h_444edf2ea0 = h_b3b97902db + h_c0edfd133b;
+        let h_4d5a1a7a7f = h_444edf2ea0 * h_e8369eb713;
+        let h_507dc517e2 = T::c(65536.0) * h_a2bd0a40e1;
+        let h_e24bcc215f = h_4d5a1a7a7f + h_507dc517e2;
+        let h_46dc6e4c1f = T::c(-0.000000045714285714285715) * h_e24bcc215f;
+        let k_80e3da947b = h_46dc6e4c1f;
         let k_815a55e0a3 = h_0f158afe3b;
         let h_3897fb04e5 = T::c(-0.004761904761904762) * h_ad728e5b3e;
         let k_81b128f6dc = h_3897fb04e5;
@@ -4809,23 +5438,25 @@ impl<T: Real> Prepared<T> {
         let k_825030b1c9 = h_3b729fbe48;
         let k_8278c69f43 = h_9624e96ab8;
         let k_82c03f1cda = h_0cddb80685;
-        let k_833477d0ab = h_b5f388f065;
-        let h_4909537e38 = h_d292020d06 * ramp_damping;
-        let k_83347cd0ab = h_4909537e38;
+        let k_833477d0ab = h_a6d52279e8;
+        let h_1a3058b756 = h_10abb4c9a9 * h_1266cc0bdc * h_de87160fef;
+        let k_83347cd0ab = h_1a3058b756;
         let h_d706ea1351 = T::c(-2.0) * h_0aa4d17692;
         let k_833480d0ab = h_d706ea1351;
-        let k_833481d0ab = h_b5f388f065;
+        let k_833481d0ab = h_a6d52279e8;
         let k_833482d0ab = h_d706ea1351;
-        let k_833483d0ab = h_67f80fcedf;
+        let k_833483d0ab = h_053560a608;
         let h_21b536a3ca = gravity * turret_mass;
         let k_83707ffca4 = h_21b536a3ca;
         let h_a9c3dae3c1 = gravity * h_56b66b8d62;
         let k_837080fca4 = h_a9c3dae3c1;
         let k_83aebaf72f = h_43bde59b47;
-        let h_3f96888503 = T::c(0.16666666666666666) * h_554b6b84cf;
-        let k_83e8d07b3a = h_3f96888503;
-        let h_7d85b89314 = T::c(-0.0001443001443001443) * h_96aacc87ef;
-        let k_8504562786 = h_7d85b89314;
+        let h_8d0654a818 = T::c(0.16666666666666666) * h_25c7577e74;
+        let k_83e8d07b3a = h_8d0654a818;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
+        let h_2a0b302783 = T::c(-0.0001443001443001443) * h_bbfd34b2aa;
+        let k_8504562786 = h_2a0b302783;
         let h_400b00ee95 = h_8cf89c6b89 * h_a272403f70;
         let h_2c48cbadd8 = h_9dcd04426b * h_f333e14148;
         let h_0e073627a9 = h_2c48cbadd8 + h_64a3138809;
@@ -4841,16 +5472,14 @@ impl<T: Real> Prepared<T> {
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
         let h_a5e9bc5790 = h_9c1ee0a825 + h_ec3e13eb50;
         let k_85297f6c7a = h_a5e9bc5790;
-        let k_853aa87b41 = h_2844ca1d71;
-        let k_85a77af39c = h_ef14e24f19;
-        let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
-        let k_86150b2d27 = h_0dd1abc304;
-        let k_865bd533b8 = h_e509241e40;
-        let h_27db41e740 = h_35e099a2e4 * ramp_area_moment;
+        let k_853aa87b41 = h_dc9d585c5a;
+        let k_85a77af39c = h_fae068fc83;
+        let h_7c55ee7d70 = h_943f5160f8 * h_c2258727ec;
+        let k_86150b2d27 = h_7c55ee7d70;
+        let k_865bd533b8 = h_11e6554dc1;
         let h_005b7a217a = h_77c8e3be9f * ramp_area_moment;
         let h_9b150be00d = T::c(126.0) * h_005b7a217a;
         let h_9fd0b682e0 = ramp_area_moment * ramp_length;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
         let h_e862e2a304 = T::c(-26.0) * h_8cf0c3a677;
         let h_8ecfecf0e6 = h_9fd0b682e0 + h_e862e2a304;
         let h_a5973393c9 = h_8ecfecf0e6 * ramp_length;
@@ -4860,9 +5489,10 @@ impl<T: Real> Prepared<T> {
         let h_d68022422e = T::c(-200.0) * h_db541d4d66;
         let h_e2ba1a03b2 = h_cb6f11ee97 + h_d68022422e;
         let h_a6cc251dde = h_e2ba1a03b2 * ramp_length;
-        let h_4ad4f14d90 = h_27db41e740 + h_a6cc251dde;
-        let h_79da001de8 = h_4ad4f14d90 * h_79f1264f85 * h_869ba62d08;
-        let k_86e8ae19f4 = h_79da001de8;
+        let h_cd09f456d8 = T::c(100.0) * h_5175444006 * ramp_area_moment;
+        let h_09b6fa73fa = h_a6cc251dde + h_cd09f456d8;
+        let h_fbacaedc17 = h_09b6fa73fa * h_79f1264f85 * h_869ba62d08;
+        let k_86e8ae19f4 = h_fbacaedc17;
         let h_3cb62994ad = T::c(24.0) * h_db541d4d66;
         let h_bd0a1eb6f6 = -(h_9fd0b682e0);
         let h_efaeaf19a6 = T::c(14.0) * h_8cf0c3a677;
@@ -4872,8 +5502,8 @@ impl<T: Real> Prepared<T> {
         let h_c27a2e244b = h_1a0ae780a9 + h_864bf5186a;
         let h_83c090f2ec = h_c27a2e244b * ramp_length;
         let h_8a72ea4426 = h_3cb62994ad + h_83c090f2ec;
-        let h_3d05241dc9 = h_8a72ea4426 * h_be7cfea75a;
-        let k_86e8af19f4 = h_3d05241dc9;
+        let h_444c7a5053 = h_50af629c46 * h_869ba62d08 * h_8a72ea4426;
+        let k_86e8af19f4 = h_444c7a5053;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
         let h_58456251a7 = h_88e5f6f016 * ramp_length;
@@ -4883,31 +5513,30 @@ impl<T: Real> Prepared<T> {
         let k_86e8b019f4 = h_ab76fc3a51;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
         let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
-        let k_86e8b219f4 = h_b39c5d9494;
+        let h_4fe5860c78 = h_6e2b3754d3 * h_869ba62d08 * h_d16e7331ff;
+        let k_86e8b119f4 = h_4fe5860c78;
+        let k_86e8b219f4 = h_dac87e601b;
         let k_86e8b319f4 = h_610e7fad7c;
-        let k_875d582203 = h_2eb0398a20;
-        let k_875d612203 = h_4a883af23c;
-        let k_875d622203 = h_80e84d59e3;
-        let k_875d632203 = h_81537c5c25;
+        let k_875d582203 = h_7d920b4ce3;
+        let k_875d612203 = h_4f2139b570;
+        let k_875d622203 = h_c63c07fda4;
+        let k_875d632203 = h_86422b7cd6;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_875d642203 = h_5b5573dfce;
         let k_87ad419788 = h_3b729fbe48;
         let k_88564a888e = h_1fb1276882;
-        let h_6d42216d37 = T::c(-52.0) * h_4292cb7b27;
-        let h_55f4e18808 = T::c(-400.0) * h_909550fadb;
-        let h_a8f38386a6 = h_9390af3bfe * h_e4783fb5f0;
-        let h_68c301cb85 = h_55f4e18808 + h_a8f38386a6;
-        let h_4352fb19b7 = h_68c301cb85 * ramp_support;
-        let h_8c8d7e345a = T::c(252.0) * h_5262e8f8fe;
-        let h_87bb017cb6 = h_4352fb19b7 + h_8c8d7e345a;
-        let h_762bebd11e = h_87bb017cb6 * ramp_support;
-        let h_514547936c = h_6d42216d37 + h_762bebd11e;
-        let h_9c4f7cb33d = h_514547936c * ramp_support;
-        let h_372a53ba60 = h_9c4f7cb33d + h_c60048bb26;
-        let h_646ca71d44 = h_372a53ba60 * ramp_area_moment;
-        let k_886324fdeb = h_646ca71d44;
+        let h_6a2892bbf5 = T::c(-52.0) * h_84da0362e0;
+        let h_07e1ab09f9 = T::c(200.0) * h_79f1264f85 * h_931d8560da;
+        let h_d1a9c4f3ee = T::c(-400.0) * h_50af629c46 * h_892c9b640c;
+        let h_3f833e9f15 = h_07e1ab09f9 + h_d1a9c4f3ee;
+        let h_903491372d = h_3f833e9f15 * ramp_support;
+        let h_edeba24efb = T::c(252.0) * h_8e1cfdeafc;
+        let h_b07ecb99e0 = h_903491372d + h_edeba24efb;
+        let h_a37d69b9ae = h_b07ecb99e0 * ramp_support;
+        let h_ba87dcd851 = h_6a2892bbf5 + h_a37d69b9ae;
+        let h_ab51bbe61a = h_ba87dcd851 * ramp_support;
+        let h_3534798541 = h_33f9984215 + h_ab51bbe61a;
+        let k_886324fdeb = h_3534798541;
         let h_abf6941812 = T::c(-0.016666666666666666) * h_6a512a8187;
         let h_50f47225cf = h_abf6941812 * h_b04482ee9e;
         let h_fc478df75a = T::c(0.03333333333333333) * h_6a512a8187;
@@ -4919,28 +5548,26 @@ impl<T: Real> Prepared<T> {
         let k_88f555a696 = h_f7a23366f8;
         let h_0d574c00b7 = h_b3859a9f25 * h_f89e6fc9b3;
         let k_8954e53031 = h_0d574c00b7;
-        let k_897849979c = h_fe095b14d4;
-        let k_897852979c = h_491ff7d6b3;
-        let k_897853979c = h_96cec234ac;
-        let k_897854979c = h_10973fb6d3;
-        let k_8987cd57d0 = h_7b607956b4;
+        let k_897849979c = h_6dc4dfb615;
+        let k_897852979c = h_700f51989b;
+        let k_897853979c = h_f839c9c147;
+        let k_897854979c = h_59ba80fc92;
+        let k_8987cd57d0 = h_d6189bf5d9;
+        let k_89ba8cd26c = h_ab35edc942;
+        let k_89ba8dd26c = h_c22c1f3f3a;
+        let k_89ba8ed26c = h_403ee1e978;
+        let k_89ba8fd26c = h_76be1f450b;
+        let k_89ba90d26c = h_f582192126;
+        let k_89ba91d26c = h_13f1ef23ec;
+        let k_89ba92d26c = h_709b0f1af2;
+        let k_89ba93d26c = h_8a2e4834eb;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_8a086c1cdd = h_0cddb80685;
         let k_8a0ec0f2de = h_e2d798002a;
-        let h_d43f69ec6c = h_1fe61274c2 + h_e26b7673c4;
-        let h_b03df0de51 = h_446a32e2b9 * h_d43f69ec6c;
-        let k_8a3ece6f2b = h_b03df0de51;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_a7fa4d5855 = h_0d2f5495d5 + h_1fe61274c2;
-        let h_515a6bd81d = h_446a32e2b9 * h_a7fa4d5855;
-        let k_8a3ed46f2b = h_515a6bd81d;
-        let h_cc779fb126 = h_1fe61274c2 + h_b0ee53766b;
-        let h_6ec29b6f9d = h_c5fef3dd1e * h_cc779fb126;
-        let k_8a3ed56f2b = h_6ec29b6f9d;
-        let k_8a3ed96f2b = h_3b3ceb8181;
         let k_8ad85435e5 = h_f490559b3d;
-        let h_65d3197a56 = h_1f16b2fed8 * h_460b73033d;
+        let h_d667608b8a = T::c(24.0) * h_ead5125a53;
+        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
+        let h_8df14ddce2 = h_5c4f044d50 * h_f8cff2ec95;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -4958,18 +5585,17 @@ impl<T: Real> Prepared<T> {
         let h_55c2bdae81 = h_3c1325540e * ramp_support;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
-        let h_38050b8ea1 = h_0735d39b9b * h_f5b612bf1d * ramp_damping;
-        let h_5c4f044d50 = h_50ff316469 * h_c5e9027b04;
-        let h_4d90eb426b = h_5c4f044d50 * h_999890b5ab;
-        let h_536fe34bbd = h_38050b8ea1 + h_4d90eb426b;
-        let h_88b11910d8 = T::c(-12.0) * h_536fe34bbd * ramp_support;
-        let h_c6e375bc86 = T::c(24.0) * h_42362561ea * h_999890b5ab;
-        let h_472c61c9ea = h_88b11910d8 + h_c6e375bc86;
-        let h_c2be45eab9 = h_472c61c9ea * ramp_support;
-        let h_6ca9504672 = h_65d3197a56 + h_c2be45eab9;
-        let h_45485bb54d = h_6ca9504672 * ramp_area_moment;
-        let h_58059e9f8a = T::c(-36.0) * h_0735d39b9b * h_6470360c92;
+        let h_c4d4f1ae84 = h_0735d39b9b * h_6470360c92;
+        let h_805f31da87 = h_8df14ddce2 + h_c4d4f1ae84;
+        let h_e73558e972 = T::c(-12.0) * h_805f31da87 * ramp_support;
+        let h_971edaa5ba = h_d667608b8a + h_e73558e972;
+        let h_5a0466a68f = h_971edaa5ba * ramp_support;
+        let h_7583de7c5b = h_16bd32cecd * h_943f5160f8;
+        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
+        let h_9e0c705001 = T::c(36.0) * h_3708d58b00 * h_f8cff2ec95;
         let h_8ddcbc886b = T::c(15.0) * h_5175444006;
+        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
         let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
         let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
@@ -4985,97 +5611,232 @@ impl<T: Real> Prepared<T> {
         let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
         let h_93cdbf615c = h_ce6b30cdbb.recip();
         let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_c61a0cbea9 = h_58059e9f8a + h_6e9e388f2b;
-        let h_b8d388ec50 = h_c61a0cbea9 * ramp_length;
-        let h_3708d58b00 = h_0735d39b9b * h_77c8e3be9f;
-        let h_d973d8bc83 = T::c(36.0) * h_3708d58b00 * h_999890b5ab;
-        let h_e5fb046cf6 = h_4d803ff2a6 + h_d973d8bc83;
-        let h_dae7eec9c0 = h_e5fb046cf6 * ramp_area_moment;
-        let h_651ee50974 = h_b8d388ec50 + h_dae7eec9c0;
-        let h_b6f08c985c = h_651ee50974 * ramp_length;
-        let h_1bac340ef9 = h_45485bb54d + h_b6f08c985c;
-        let k_8b0c54fb19 = h_1bac340ef9;
-        let h_e6b93ed985 = T::c(-8.8) * h_a150d63f25;
-        let k_8b270c08f0 = h_e6b93ed985;
+        let h_7de60c548b = T::c(-36.0) * h_c4d4f1ae84;
+        let h_4f5aa078bf = h_6e9e388f2b + h_7de60c548b;
+        let h_db4686ae44 = h_4f5aa078bf * ramp_length;
+        let h_f7791fca29 = h_9e0c705001 + h_bdb9451b91 + h_db4686ae44;
+        let h_c042abbc5f = h_f7791fca29 * ramp_length;
+        let h_0bc047e7f9 = h_5a0466a68f + h_7583de7c5b + h_c042abbc5f;
+        let k_8b0c54fb19 = h_0bc047e7f9;
+        let h_b0aa48514a = T::c(-8.8) * h_b993f2de82;
+        let k_8b270c08f0 = h_b0aa48514a;
         let h_56bd678d62 = turret_mass * turret_z;
         let h_f7ac1ce745 = cm_height * turret_mass;
         let h_c20fe208e3 = h_56bd678d62 + h_f7ac1ce745;
         let h_86c0c2746a = gravity * h_c20fe208e3;
         let k_8b29212920 = h_86c0c2746a;
-        let k_8b82cda309 = h_10cc815aae;
-        let k_8c156f7270 = h_3b3ceb8181;
-        let h_25843c13bd = T::c(4.0) * h_1fe61274c2;
-        let h_9f099b1931 = h_25843c13bd + h_2b062210a1;
-        let h_7f27648036 = h_9f099b1931 * h_dcda773cf9;
-        let k_8c15717270 = h_7f27648036;
-        let h_b86b0dfd49 = T::c(5.0) * h_2b062210a1;
-        let h_acda359dc0 = h_25843c13bd + h_b86b0dfd49;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_3023c4d385 = h_acda359dc0 * h_e92dcde855;
-        let k_8c15727270 = h_3023c4d385;
-        let h_269dac3ebf = T::c(34.0) * h_1fe61274c2;
-        let h_24d8bded12 = h_22132a56ae + h_269dac3ebf;
-        let h_e390a7d41c = h_24d8bded12 * ramp_length;
-        let h_df0c55c495 = h_4c9b95d7cc + h_e390a7d41c;
-        let h_572ff5d84b = h_df0c55c495 * ramp_length;
-        let h_b38e68dba2 = h_572ff5d84b + h_e822b64197;
-        let h_282bc67809 = h_b38e68dba2 * h_c48218fb3d;
-        let k_8c15737270 = h_282bc67809;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
-        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
-        let h_f824854bbd = h_09d86e9fd8 + h_c2a13eff0b;
-        let h_e99ac90d3c = h_1f20c48a79 * h_f824854bbd;
-        let k_8c15747270 = h_e99ac90d3c;
-        let h_857c84d0de = T::c(-112.0) * h_22a28d3b94;
-        let h_17c93b307d = T::c(20.0) * h_1fe61274c2;
-        let h_305fae9fc3 = T::c(119.0) * h_2b062210a1;
-        let h_ae2854dfeb = h_17c93b307d + h_305fae9fc3;
-        let h_132bd40482 = h_ae2854dfeb * ramp_length;
-        let h_4e6c1ea086 = T::c(-180.0) * h_edcf68b115;
-        let h_766746fe21 = h_132bd40482 + h_4e6c1ea086;
-        let h_f3c7c407b2 = h_766746fe21 * ramp_length;
-        let h_5f790ada4f = h_857c84d0de + h_f3c7c407b2;
-        let h_975ffbab80 = h_5f790ada4f * ramp_length;
-        let h_61f6b81907 = h_7f86975af9 + h_975ffbab80;
-        let h_b32df9705b = h_61f6b81907 * h_67f13b78c4;
-        let k_8c15767270 = h_b32df9705b;
+        let k_8b82cda309 = h_b84588ea06;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_3367b57c8a = T::c(-36.0) * h_651ec603d0;
+        let h_cb4e33fbb9 = T::c(39.0) * h_9dcd04426b;
+        let h_b7e59bca48 = h_7b838636a8 + h_cb4e33fbb9;
+        let h_798bc0341f = h_b7e59bca48 * ramp_length;
+        let h_8fb377966c = T::c(-76.0) * h_b04482ee9e;
+        let h_dd6f6873d7 = h_798bc0341f + h_8fb377966c;
+        let h_c47d6bc02f = h_dd6f6873d7 * ramp_length;
+        let h_ef26105df5 = T::c(74.0) * h_29f88c6087;
+        let h_700cddc307 = h_c47d6bc02f + h_ef26105df5;
+        let h_9500a29609 = h_700cddc307 * ramp_length;
+        let h_81651ef74f = h_3367b57c8a + h_9500a29609;
+        let h_8579e9827a = h_81651ef74f * ramp_length;
+        let h_8bef36c577 = h_0c76a4e99f + h_8579e9827a;
+        let h_46cf50be76 = T::c(0.025) * h_8bef36c577;
+        let k_8b84c0cba2 = h_46cf50be76;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_8b84c1cba2 = h_642248fed0;
+        let h_c0836124d7 = T::c(2187.0) * h_651ec603d0;
+        let h_c1ee02b734 = T::c(-12000.0) * h_9dcd04426b;
+        let h_dba5db5bee = h_7eeb30fc40 + h_c1ee02b734;
+        let h_c97ce3940d = h_dba5db5bee * h_dcc9016816;
+        let h_c5e3729498 = h_c0836124d7 + h_c97ce3940d;
+        let h_558652fe56 = T::c(-0.000025) * h_c5e3729498;
+        let k_8b84c2cba2 = h_558652fe56;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_8b84c3cba2 = h_a0b2c993c6;
+        let h_3202fea576 = T::c(531441.0) * h_5c40cb00c0;
+        let h_c81b1461e9 = T::c(-5400000.0) * h_9dcd04426b;
+        let h_8d97aa90d8 = h_c81b1461e9 + h_f7dff20607;
+        let h_c00515edf6 = h_489487a9e7 * h_8d97aa90d8;
+        let h_0cc07909a3 = h_3202fea576 + h_c00515edf6;
+        let h_616a403f1a = T::c(-0.000000033333333333333334) * h_0cc07909a3;
+        let k_8b84c4cba2 = h_616a403f1a;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_968f1f4193 = T::c(-450000.0) * h_9dcd04426b;
+        let h_3b11e550ad = h_4a914e675e + h_968f1f4193;
+        let h_dcb95343b2 = h_3b11e550ad * h_a862679693;
+        let h_728b14b368 = h_b05f81c1c4 + h_dcb95343b2;
+        let h_7541f765b4 = T::c(-0.0000005) * h_728b14b368;
+        let k_8b84c5cba2 = h_7541f765b4;
+        let h_34816458cf = T::c(43046721.0) * h_a2bd0a40e1;
+        let h_de92d8e6ad = T::c(-720000000.0) * h_9dcd04426b;
+        let h_3924123797 = h_a2583d316b + h_de92d8e6ad;
+        let h_83e60192f7 = h_3924123797 * h_e8369eb713;
+        let h_376e2f11e6 = h_34816458cf + h_83e60192f7;
+        let h_da5a8d98d8 = T::c(-0.00000000017857142857142858) * h_376e2f11e6;
+        let k_8b84c6cba2 = h_da5a8d98d8;
+        let h_c4d7bf3344 = T::c(-21000000.0) * h_9dcd04426b;
+        let h_d7a1322a9f = h_1a1f4eb90a + h_c4d7bf3344;
+        let h_b9f8e395b1 = h_d24a0eb08c * h_d7a1322a9f;
+        let h_e355f5c428 = T::c(1594323.0) * h_4f1a6a19ff;
+        let h_f30bea377b = h_b9f8e395b1 + h_e355f5c428;
+        let h_471c1c145f = T::c(-0.000000007142857142857143) * h_f30bea377b;
+        let k_8b84c7cba2 = h_471c1c145f;
+        let k_8cd9d1b12b = h_8d66c81180;
+        let k_8cd9d2b12b = h_09d502a853;
+        let k_8cd9d3b12b = h_87d2343fff;
+        let k_8cd9d4b12b = h_09d502a853;
+        let k_8cd9d8b12b = h_ad01d08cae;
+        let k_8cd9ddb12b = h_87d2343fff;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8ceaa12d24 = h_3e19cb69a1;
+        let h_c6b7e2f3c8 = T::c(0.100512) * h_457eda5e09;
+        let k_8ceaa22d24 = h_c6b7e2f3c8;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_8ceaa32d24 = h_87c361085e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_dd81ea1ecc = T::c(-52.0) * h_9dcd04426b;
+        let h_d1c1b67947 = h_8b4fb99532 + h_dd81ea1ecc;
+        let h_9fbd3a976f = h_d1c1b67947 * ramp_length;
+        let h_fdd158631a = T::c(8.0) * h_b04482ee9e;
+        let h_9a25fa551b = h_9fbd3a976f + h_fdd158631a;
+        let h_299b8e9f8a = h_9a25fa551b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_09fcf9db26 = h_299b8e9f8a + h_fcd1e0a533;
+        let h_60098e6072 = h_09fcf9db26 * ramp_length;
+        let h_23debd42c5 = h_5bbf9b75d2 + h_60098e6072;
+        let h_be0367f233 = T::c(-0.0036) * h_23debd42c5;
+        let k_8ceaa42d24 = h_be0367f233;
+        let h_0da732345b = T::c(90.0) * h_651ec603d0;
+        let h_2c0f251f9a = T::c(120.0) * h_29f88c6087;
+        let h_61c11b8686 = T::c(698.0) * h_1fee1cc90a;
+        let h_67225cbcd9 = T::c(-1015.0) * h_9dcd04426b;
+        let h_d7c3b77a73 = h_61c11b8686 + h_67225cbcd9;
+        let h_15d2788430 = h_d7c3b77a73 * ramp_length;
+        let h_2868ea5a1f = T::c(80.0) * h_b04482ee9e;
+        let h_65bdeb33ba = h_15d2788430 + h_2868ea5a1f;
+        let h_3200da8cc3 = h_65bdeb33ba * ramp_length;
+        let h_7910bec32a = h_2c0f251f9a + h_3200da8cc3;
+        let h_929ba6414c = h_7910bec32a * ramp_length;
+        let h_248ce18f60 = h_0da732345b + h_929ba6414c;
+        let h_301705ad4a = h_248ce18f60 * ramp_length;
+        let h_c453358fc7 = h_301705ad4a + h_7f54358298;
+        let h_164872af7b = T::c(-0.000144) * h_c453358fc7;
+        let k_8ceaa52d24 = h_164872af7b;
+        let h_e07c9b1347 = T::c(108.0) * h_815b3cd6b2;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_2cf8a91ec8 = T::c(-2062.0) * h_9dcd04426b;
+        let h_c155613381 = T::c(1507.0) * h_1fee1cc90a;
+        let h_59ec4297f6 = h_2cf8a91ec8 + h_c155613381;
+        let h_b1c475637e = h_59ec4297f6 * ramp_length;
+        let h_b5e32e751c = h_2868ea5a1f + h_b1c475637e;
+        let h_6758cb0e40 = h_b5e32e751c * ramp_length;
+        let h_a4e6001ee6 = h_03a2eafcc8 + h_6758cb0e40;
+        let h_3e85eb14f2 = h_a4e6001ee6 * ramp_length;
+        let h_78e3007701 = T::c(180.0) * h_651ec603d0;
+        let h_cc2e29757b = h_3e85eb14f2 + h_78e3007701;
+        let h_fe48ad756e = h_cc2e29757b * ramp_length;
+        let h_84d87c0eb1 = h_e07c9b1347 + h_fe48ad756e;
+        let h_90518eebe9 = h_84d87c0eb1 * ramp_length;
+        let h_46183dff1f = h_11b3b8fe61 + h_90518eebe9;
+        let h_2c081a9073 = T::c(-0.0000576) * h_46183dff1f;
+        let k_8ceaa62d24 = h_2c081a9073;
+        let h_9afc5ed3bf = T::c(560.0) * h_29f88c6087;
+        let h_36a87829ce = T::c(9264.0) * h_1fee1cc90a;
+        let h_aee912131d = T::c(-12103.0) * h_9dcd04426b;
+        let h_f3d0bb9d31 = h_36a87829ce + h_aee912131d;
+        let h_9349da2fdf = h_f3d0bb9d31 * ramp_length;
+        let h_c94154d23d = T::c(224.0) * h_b04482ee9e;
+        let h_da0fa9fbbe = h_9349da2fdf + h_c94154d23d;
+        let h_d95a90463c = h_da0fa9fbbe * ramp_length;
+        let h_97f748b927 = h_9afc5ed3bf + h_d95a90463c;
+        let h_9272fea8c2 = h_97f748b927 * ramp_length;
+        let h_c54dfaaec3 = T::c(840.0) * h_651ec603d0;
+        let h_8dddaec7f2 = h_9272fea8c2 + h_c54dfaaec3;
+        let h_1b964396c5 = h_8dddaec7f2 * ramp_length;
+        let h_fa0876ce39 = T::c(756.0) * h_815b3cd6b2;
+        let h_82dc8ca6ab = h_1b964396c5 + h_fa0876ce39;
+        let h_924da966b4 = h_82dc8ca6ab * ramp_length;
+        let h_b6831a95a8 = T::c(378.0) * h_5c40cb00c0;
+        let h_2ab52a848d = h_924da966b4 + h_b6831a95a8;
+        let h_cbea1dbe4f = h_2ab52a848d * ramp_length;
+        let h_18d4dca7b5 = h_b2751d91f1 + h_cbea1dbe4f;
+        let h_00e4e0f64b = T::c(-0.00000822857142857143) * h_18d4dca7b5;
+        let k_8ceaa72d24 = h_00e4e0f64b;
+        let h_437f942a47 = T::c(3888.0) * h_4f1a6a19ff;
+        let h_02fbb26449 = T::c(12096.0) * h_815b3cd6b2;
+        let h_2a6c12ef78 = T::c(10080.0) * h_651ec603d0;
+        let h_5a333d99a4 = T::c(5376.0) * h_29f88c6087;
+        let h_68de34478c = T::c(1792.0) * h_b04482ee9e;
+        let h_d77573810e = T::c(164959.0) * h_1fee1cc90a;
+        let h_fb49070fb5 = T::c(-207992.0) * h_9dcd04426b;
+        let h_4fc218e8da = h_d77573810e + h_fb49070fb5;
+        let h_e778288db3 = h_4fc218e8da * ramp_length;
+        let h_6693b3539c = h_68de34478c + h_e778288db3;
+        let h_5d7a046e13 = h_6693b3539c * ramp_length;
+        let h_f3fdcb34ec = h_5a333d99a4 + h_5d7a046e13;
+        let h_8d2ea01f76 = h_f3fdcb34ec * ramp_length;
+        let h_ea954c5c5f = h_2a6c12ef78 + h_8d2ea01f76;
+        let h_bbdbb254d0 = h_ea954c5c5f * ramp_length;
+        let h_22724fd2e9 = h_02fbb26449 + h_bbdbb254d0;
+        let h_13f6184b08 = h_22724fd2e9 * ramp_length;
+        let h_e7f3b5da37 = T::c(9072.0) * h_5c40cb00c0;
+        let h_1d66fcfb3a = h_13f6184b08 + h_e7f3b5da37;
+        let h_9af7b72cb2 = h_1d66fcfb3a * ramp_length;
+        let h_00a557193d = h_437f942a47 + h_9af7b72cb2;
+        let h_4da3dfdb21 = h_00a557193d * ramp_length;
+        let h_7e53ae65af = h_4da3dfdb21 + h_ad04d8d493;
+        let h_1e1b48b159 = T::c(-0.00000041142857142857144) * h_7e53ae65af;
+        let k_8ceaa82d24 = h_1e1b48b159;
         let h_25dcec164d = h_64aa0f8809 * h_bd560cfb59;
         let k_8d0189a4fc = h_25dcec164d;
-        let k_8d0f61948f = h_2844ca1d71;
-        let k_8d12f194fb = h_73a9099049;
-        let h_ee3ce0ba78 = T::c(0.0015873015873015873) * h_15fdbccfbc;
-        let k_8d15f81c6e = h_ee3ce0ba78;
+        let k_8d0f61948f = h_dc9d585c5a;
+        let k_8d12f194fb = h_cfd0bf0f2b;
+        let h_49175060f2 = T::c(0.0015873015873015873) * h_2b8bfb3420;
+        let k_8d15f81c6e = h_49175060f2;
         let h_0f1d5c3eed = T::c(0.004761904761904762) * h_17e1e99b4e;
-        let h_70830a4d51 = h_0f1d5c3eed * h_56f5ea10e2;
-        let k_8d16021c6e = h_70830a4d51;
-        let h_17fcda650d = h_0f1d5c3eed * h_c5081a6a59;
-        let k_8d16031c6e = h_17fcda650d;
-        let h_f36c2bdce8 = T::c(0.004761904761904762) * h_b79322cfa8;
-        let k_8d16051c6e = h_f36c2bdce8;
-        let h_5247c23ffb = T::c(69.14285714285714) * h_e4e247e152;
-        let h_59cf5b89bb = T::c(-69.14285714285714) * h_7430de8b14;
-        let h_5473c0a128 = h_5247c23ffb + h_59cf5b89bb;
-        let h_ae215f8742 = h_5473c0a128 * ramp_support;
-        let h_f0e6e1ed14 = T::c(32.34285714285714) * h_08eae360f4;
-        let h_e790b34882 = h_ae215f8742 + h_f0e6e1ed14;
-        let h_b8e49693d7 = h_e790b34882 * ramp_area_moment;
-        let k_8d243dcc3e = h_b8e49693d7;
+        let h_93b0a77076 = h_0f1d5c3eed * h_e1ef307fd6;
+        let k_8d16021c6e = h_93b0a77076;
+        let h_7e83b99376 = h_0f1d5c3eed * h_1e41a58170;
+        let k_8d16031c6e = h_7e83b99376;
+        let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
+        let k_8d16051c6e = h_a1dc5b8c56;
+        let h_a0e01c4304 = T::c(69.14285714285714) * h_d1890a9735;
+        let h_dfdf078601 = T::c(-69.14285714285714) * h_424a71d82a;
+        let h_715521d892 = h_a0e01c4304 + h_dfdf078601;
+        let h_5834442ccc = h_715521d892 * ramp_support;
+        let h_d7f8f7f5f1 = T::c(32.34285714285714) * h_10fe4e53e6;
+        let h_ed6e62f34c = h_5834442ccc + h_d7f8f7f5f1;
+        let k_8d243dcc3e = h_ed6e62f34c;
         let k_8d8ce5e547 = h_3b84f8bdb3;
-        let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
-        let k_8dd5a44439 = h_92255d1201;
+        let h_53cd3d1f0b = h_85f032b2d2 * h_94cb18ae7a;
+        let k_8dd5a44439 = h_53cd3d1f0b;
         let h_b47504fce3 = h_15461ddcb2 * h_589a7f8b25;
         let k_8e05386d9f = h_b47504fce3;
-        let k_8e7fdc8116 = h_73a9099049;
+        let k_8e7fdc8116 = h_cfd0bf0f2b;
         let k_8e99a867ff = h_c19c48c54a;
-        let k_8eb1f09c81 = h_05adf155d5;
+        let k_8eb1f09c81 = h_8ea6e52b33;
         let h_8df38cc3ca = h_7d0bb9e9bf * h_81863e3c45;
         let k_8f00dc2736 = h_8df38cc3ca;
         let h_7f2dbfc87a = h_69ca79d154 + h_be18029292;
         let k_8f8d6f1dec = h_7f2dbfc87a;
         let k_8fac629698 = h_efe7cf7d7a;
         let k_906871ef2e = h_e8cda36565;
-        let k_90acce0a86 = h_bad16a6720;
+        let k_90acce0a86 = h_3ad024f22d;
         let k_90b36d5eee = h_9ea006049c;
         let k_90b9b9a685 = h_2e8bc669e9;
         let k_90c32ae5a7 = h_8f4a3f48d2;
@@ -5085,98 +5846,255 @@ impl<T: Real> Prepared<T> {
         let h_8797178be9 = h_64a3138809 * h_dfa1a5199b;
         let k_91e62c3743 = h_8797178be9;
         let k_91fa786ebe = h_9e77c3aef0;
-        let k_9250be7cb2 = h_4acff7c92e;
-        let h_730936755c = T::c(270.0) * h_edcf68b115;
-        let h_02caa36f42 = T::c(64.0) * h_2b062210a1;
-        let h_918bbf3803 = T::c(-35.0) * h_1fe61274c2;
-        let h_009c8f3716 = h_02caa36f42 + h_918bbf3803;
-        let h_c69261ba3d = h_009c8f3716 * ramp_length;
-        let h_b8130c412e = h_730936755c + h_c69261ba3d;
-        let h_5084aabbaa = h_b8130c412e * ramp_length;
-        let h_7ea2e79040 = T::c(-432.0) * h_22a28d3b94;
-        let h_939ee9add5 = h_5084aabbaa + h_7ea2e79040;
-        let h_1e12ea0df5 = h_939ee9add5 * ramp_length;
-        let h_b17387c449 = h_1e12ea0df5 + h_2a4976e381;
-        let h_882355b5e5 = h_67f13b78c4 * h_b17387c449;
-        let k_927f99d8d6 = h_882355b5e5;
-        let h_d3828288f7 = T::c(-76.0) * h_2b062210a1;
-        let h_01257f8125 = h_b8aa779f06 + h_d3828288f7;
-        let h_2b2c25d0a5 = h_01257f8125 * ramp_length;
-        let h_b8f810f112 = h_2b2c25d0a5 + h_308ff0cd94;
-        let h_843b9ca3b1 = h_1f9a5055c7 * h_b8f810f112;
-        let k_927f9ad8d6 = h_843b9ca3b1;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
-        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
-        let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
-        let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
-        let k_927f9bd8d6 = h_4739fca8e9;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_e2d4da0e5d = h_1fe61274c2 + h_b86b0dfd49;
-        let h_8226bf13d2 = h_e2d4da0e5d * h_e92dcde855;
-        let k_927f9dd8d6 = h_8226bf13d2;
-        let k_927f9ed8d6 = h_3b3ceb8181;
-        let k_92d84f8ed5 = h_95e65fcc78;
+        let k_9250be7cb2 = h_025261feba;
+        let k_92d84f8ed5 = h_4d8cd32271;
         let k_933ffa3049 = h_ffa33ba28f;
         let k_93404d821e = h_91f4fcda97;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let h_fcb326f179 = T::c(0.08333333333333333) * h_d8b1c5eb64;
         let h_4a5d8d6c17 = h_ab5215f45d * h_fcb326f179;
         let k_93993fb1d1 = h_4a5d8d6c17;
-        let h_6f68d9a5d7 = T::c(-0.00007215007215007215) * h_96aacc87ef;
-        let k_9456ca4744 = h_6f68d9a5d7;
-        let k_94d1ee38ce = h_767f63540c;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
+        let h_6f65e3e06c = T::c(-0.00007215007215007215) * h_bbfd34b2aa;
+        let k_9456ca4744 = h_6f65e3e06c;
+        let k_94d1ee38ce = h_4c4582f2b2;
         let h_95327845bd = T::c(-0.0000222000222000222) * h_b682024567;
         let k_94f293df02 = h_95327845bd;
-        let k_9534602a95 = h_fae6f64d7a;
+        let k_9534602a95 = h_3877b62403;
+        let h_7d8b9a1c44 = -(h_16bb0c2146);
+        let k_957a1f04ac = h_7d8b9a1c44;
         let k_95d074cd87 = h_6916684d27;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_97445e025b = h_3e1924b301;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_974469025b = h_f00471bae5;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_1d22d58320;
-        let k_97b6c4659d = h_767f63540c;
-        let h_02a54f4010 = T::c(0.002380952380952381) * h_d5988808a1;
-        let k_982b201843 = h_02a54f4010;
+        let k_97b6c4659d = h_4c4582f2b2;
+        let h_eb07bf47f7 = T::c(0.002380952380952381) * h_f780703bb8;
+        let k_982b201843 = h_eb07bf47f7;
         let k_985b3ddcb1 = h_ad14636b9e;
         let h_6a69e8845b = h_15461ddcb2 * h_7d927b1364;
         let k_986fdf9086 = h_6a69e8845b;
+        let h_60692ba656 = T::c(-0.16666666666666666) * h_d24a0eb08c
+            * ramp_mass_per_length;
+        let k_9892c56f03 = h_60692ba656;
+        let h_df569385c1 = T::c(-0.14285714285714285) * h_e8369eb713
+            * ramp_mass_per_length;
+        let k_9892c66f03 = h_df569385c1;
+        let h_2656e54e9d = T::c(-0.25) * h_a862679693 * ramp_mass_per_length;
+        let k_9892c76f03 = h_2656e54e9d;
+        let h_01b161158a = T::c(-0.2) * h_489487a9e7 * ramp_mass_per_length;
+        let k_9892c86f03 = h_01b161158a;
+        let k_9892c96f03 = h_43bde59b47;
+        let h_a0fe6f0cbd = T::c(-0.3333333333333333) * h_dcc9016816;
+        let h_f8b34a28fd = h_a0fe6f0cbd * ramp_mass_per_length;
+        let k_9892ca6f03 = h_f8b34a28fd;
+        let k_9892cb6f03 = h_deedda7570;
+        let k_9892cc6f03 = h_45a292ac4c;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let h_4865638e11 = T::c(-0.03333333333333333) * h_78379792d7;
         let k_98f090558e = h_4865638e11;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_877b07de15 = T::c(-1845.0) * h_9dcd04426b;
+        let h_dcc5d49e63 = T::c(1024.0) * h_1fee1cc90a;
+        let h_44d8574a61 = h_877b07de15 + h_dcc5d49e63;
+        let h_26362fbd14 = h_44d8574a61 * ramp_length;
+        let h_6620223da7 = T::c(640.0) * h_b04482ee9e;
+        let h_14fb21e15a = h_26362fbd14 + h_6620223da7;
+        let h_9d3c149e10 = h_14fb21e15a * ramp_length;
+        let h_2118b46196 = h_03a2eafcc8 + h_9d3c149e10;
+        let h_a94de5af09 = h_2118b46196 * ramp_length;
+        let h_6e8c7e3b4c = h_5a0fe3b40b + h_a94de5af09;
+        let h_9346bdacb5 = h_6e8c7e3b4c * ramp_length;
+        let h_8455f3b7a6 = h_815b3cd6b2 + h_9346bdacb5;
+        let h_6d8559f335 = T::c(-0.000016) * h_8455f3b7a6;
+        let k_995863fa53 = h_6d8559f335;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_06806ba481 = T::c(240.0) * h_651ec603d0;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_2b105c571a = T::c(7221.0) * h_1fee1cc90a;
+        let h_72579aafbe = T::c(-12606.0) * h_9dcd04426b;
+        let h_e391ba644e = h_2b105c571a + h_72579aafbe;
+        let h_b59eae34f7 = h_e391ba644e * ramp_length;
+        let h_e34b250475 = h_42c8099a43 + h_b59eae34f7;
+        let h_3aeec057dd = h_e34b250475 * ramp_length;
+        let h_524c07d090 = T::c(1280.0) * h_29f88c6087;
+        let h_e4d67faae2 = h_3aeec057dd + h_524c07d090;
+        let h_b93a0b8b50 = h_e4d67faae2 * ramp_length;
+        let h_4f23aabb47 = h_06806ba481 + h_b93a0b8b50;
+        let h_97f6fc4d14 = h_4f23aabb47 * ramp_length;
+        let h_17e3a160be = h_0a4996504b + h_97f6fc4d14;
+        let h_706552f3f5 = h_17e3a160be * ramp_length;
+        let h_d70c8db257 = h_5c40cb00c0 + h_706552f3f5;
+        let h_40ca68d71f = T::c(-0.0000021333333333333334) * h_d70c8db257;
+        let k_995864fa53 = h_40ca68d71f;
+        let h_b703c027f4 = T::c(336.0) * h_815b3cd6b2;
+        let h_987e1ee031 = T::c(21504.0) * h_b04482ee9e;
+        let h_25fa02768c = T::c(-80703.0) * h_9dcd04426b;
+        let h_9fb658ea47 = T::c(47634.0) * h_1fee1cc90a;
+        let h_554a21436f = h_25fa02768c + h_9fb658ea47;
+        let h_db4acaaa3a = h_554a21436f * ramp_length;
+        let h_c75a599d3f = h_987e1ee031 + h_db4acaaa3a;
+        let h_4d92d33119 = h_c75a599d3f * ramp_length;
+        let h_e4f13e555b = T::c(8960.0) * h_29f88c6087;
+        let h_6ad422f744 = h_4d92d33119 + h_e4f13e555b;
+        let h_40641aa7c6 = h_6ad422f744 * ramp_length;
+        let h_eb1b191a3b = T::c(2240.0) * h_651ec603d0;
+        let h_a93d29c059 = h_40641aa7c6 + h_eb1b191a3b;
+        let h_e3949f371d = h_a93d29c059 * ramp_length;
+        let h_8c77708a6b = h_b703c027f4 + h_e3949f371d;
+        let h_5b51f25455 = h_8c77708a6b * ramp_length;
+        let h_4f7dd944a2 = h_2aabee1475 + h_5b51f25455;
+        let h_15ec49122b = h_4f7dd944a2 * ramp_length;
+        let h_26cfc02d5f = h_15ec49122b + h_4f1a6a19ff;
+        let h_0f77311ba6 = T::c(-0.00000030476190476190477) * h_26cfc02d5f;
+        let k_995865fa53 = h_0f77311ba6;
+        let h_1f234e6853 = T::c(3584.0) * h_815b3cd6b2;
+        let h_6aebd6d078 = T::c(17920.0) * h_651ec603d0;
+        let h_46bb511fd7 = T::c(114688.0) * h_b04482ee9e;
+        let h_3648368e3d = T::c(-493928.0) * h_9dcd04426b;
+        let h_ed18812a55 = T::c(299911.0) * h_1fee1cc90a;
+        let h_0ea8425f38 = h_3648368e3d + h_ed18812a55;
+        let h_cfddec586c = h_0ea8425f38 * ramp_length;
+        let h_f18376e232 = h_46bb511fd7 + h_cfddec586c;
+        let h_3de7f35c4f = h_f18376e232 * ramp_length;
+        let h_e41ce5a8a8 = T::c(57344.0) * h_29f88c6087;
+        let h_dfc2d34552 = h_3de7f35c4f + h_e41ce5a8a8;
+        let h_a1108faee8 = h_dfc2d34552 * ramp_length;
+        let h_29825b285e = h_6aebd6d078 + h_a1108faee8;
+        let h_5980dff998 = h_29825b285e * ramp_length;
+        let h_0d4fe2c6fe = h_1f234e6853 + h_5980dff998;
+        let h_c95f8b09ff = h_0d4fe2c6fe * ramp_length;
+        let h_e5ce53e4ac = T::c(448.0) * h_5c40cb00c0;
+        let h_a5a7a60ef7 = h_c95f8b09ff + h_e5ce53e4ac;
+        let h_377d75ef12 = h_a5a7a60ef7 * ramp_length;
+        let h_698de0dcac = h_377d75ef12 + h_699b66d2ab;
+        let h_da88054af7 = h_698de0dcac * ramp_length;
+        let h_973a42a79f = h_a2bd0a40e1 + h_da88054af7;
+        let h_793e0b2fb6 = T::c(-0.000000045714285714285715) * h_973a42a79f;
+        let k_995866fa53 = h_793e0b2fb6;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_995867fa53 = h_35cb01f951;
+        let h_3d28a549ab = T::c(0.016384) * h_457eda5e09;
+        let k_995868fa53 = h_3d28a549ab;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_995869fa53 = h_fbda98143c;
+        let h_9e1709ed16 = T::c(96.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_18cfbd3f08 = h_09ab65fb5a + h_3ddc2a7b1a;
+        let h_dfebbefce5 = h_18cfbd3f08 * ramp_length;
+        let h_dc87d50acc = h_9e1709ed16 + h_dfebbefce5;
+        let h_3ebf43669b = h_dc87d50acc * ramp_length;
+        let h_ead08c8b0e = T::c(16.0) * h_29f88c6087;
+        let h_6a0d80173a = h_3ebf43669b + h_ead08c8b0e;
+        let h_bc2b16c85c = h_6a0d80173a * ramp_length;
+        let h_b215c9e5ca = h_651ec603d0 + h_bc2b16c85c;
+        let h_09fc5ce455 = T::c(-0.00013333333333333334) * h_b215c9e5ca;
+        let k_99586afa53 = h_09fc5ce455;
         let k_99615c03c8 = h_28909ef53c;
         let k_9965549067 = h_efe7cf7d7a;
         let k_998a5a97aa = h_d33794a94f;
-        let k_9997e824c7 = h_ae24faad01;
-        let k_9a421d24bf = h_af216b7fe8;
+        let k_9997e824c7 = h_dcb034baf7;
+        let k_9a421d24bf = h_dcd9ee77a7;
+        let h_16bf5b07a1 = T::c(2.0) * h_919cbba54a;
+        let k_9b18892804 = h_16bf5b07a1;
+        let h_5636e6bfb7 = T::c(25.0) * ramp_support;
+        let h_a67dbb9e50 = T::c(21.0) * ramp_length;
+        let h_c5ce794fa6 = h_5636e6bfb7 + h_a67dbb9e50;
+        let h_0cbd0f397d = h_c5ce794fa6 * h_e62adfdcff;
+        let k_9b188b2804 = h_0cbd0f397d;
+        let h_6de98724e1 = T::c(2.0) * ramp_length;
+        let h_959a615a30 = h_6de98724e1 + ramp_support;
+        let h_057fa0c52a = h_50af629c46 * h_959a615a30;
+        let h_6d7e0a8d76 = T::c(-6.0) * h_057fa0c52a;
+        let k_9b188c2804 = h_6d7e0a8d76;
         let k_9b676ece97 = h_2b53cc783e;
-        let k_9ba1f30fd5 = h_362d4aada5;
+        let k_9ba1f30fd5 = h_aae42f85ff;
         let k_9be57bfc41 = h_2b53cc783e;
         let k_9be8ab0bd1 = h_f490559b3d;
         let k_9be8b00bd1 = h_0b606b693e;
         let k_9c19b21ce8 = h_0cddb80685;
         let k_9c2e42aba9 = h_fc1c8a5828;
-        let k_9c388e3345 = h_e6b93ed985;
+        let k_9c388e3345 = h_b0aa48514a;
         let h_6175684f3b = h_66dd9ae130 * h_b10f1e50ac;
         let k_9c38933345 = h_6175684f3b;
         let k_9c3ac990cd = h_9624e96ab8;
-        let k_9c4fd4a3eb = h_7b607956b4;
-        let h_8cca8766ab = T::c(0.08333333333333333) * h_e5223f507b;
-        let k_9c58f905ed = h_8cca8766ab;
+        let k_9c4fd4a3eb = h_d6189bf5d9;
+        let h_de19d83134 = T::c(0.08333333333333333) * h_3aae09fef6;
+        let k_9c58f905ed = h_de19d83134;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_9cb1450c50 = h_5687a7b871;
+        let h_d7a271ab39 = T::c(625.0) * h_1fee1cc90a;
+        let h_3506f29c4f = h_d7a271ab39 + h_f3c34d81e7;
+        let h_7688786bb9 = h_3506f29c4f * h_dcc9016816;
+        let h_79a338c3bd = h_40be2f9dcd + h_7688786bb9;
+        let h_79137ab6af = T::c(-0.0004) * h_79a338c3bd;
+        let k_9cb1460c50 = h_79137ab6af;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_9cb1470c50 = h_6a9bca1860;
+        let h_2342d09f3c = T::c(9.0) * h_9dcd04426b;
+        let h_6c0117fe2f = h_2342d09f3c + h_3bf62ad014;
+        let h_4de3a54f59 = h_6c0117fe2f * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_48bc13aad2 = h_4de3a54f59 + h_d1809fb3de;
+        let h_2b173feaa6 = h_48bc13aad2 * ramp_length;
+        let h_7f8595f2b2 = T::c(14.0) * h_29f88c6087;
+        let h_4baf92c38e = h_2b173feaa6 + h_7f8595f2b2;
+        let h_7b5e389d64 = h_4baf92c38e * ramp_length;
+        let h_7d1774e41c = h_39be5f2a0c + h_7b5e389d64;
+        let h_dff93b2ddb = h_7d1774e41c * ramp_length;
+        let h_92dbe28e3e = h_815b3cd6b2 + h_dff93b2ddb;
+        let h_e487426780 = T::c(0.1) * h_92dbe28e3e;
+        let k_9cb1480c50 = h_e487426780;
+        let h_e72af1ee5f = T::c(156250.0) * h_1fee1cc90a;
+        let h_eed5e0b6e9 = h_d83f694170 + h_e72af1ee5f;
+        let h_1a0cdb38d8 = h_d24a0eb08c * h_eed5e0b6e9;
+        let h_bbc980751c = h_1a0cdb38d8 + h_b64dd4dd35;
+        let h_96c0dfc2b3 = T::c(-0.0000009142857142857143) * h_bbc980751c;
+        let k_9cb1490c50 = h_96c0dfc2b3;
+        let h_68a6f242dc = T::c(-1875000.0) * h_9dcd04426b;
+        let h_9906ed01a6 = h_68a6f242dc + h_c0edfd133b;
+        let h_d0bd23a9db = h_9906ed01a6 * h_e8369eb713;
+        let h_5967e93196 = h_1d0a1fa84b + h_d0bd23a9db;
+        let h_adc1a31700 = T::c(-0.000000045714285714285715) * h_5967e93196;
+        let k_9cb14a0c50 = h_adc1a31700;
+        let h_b9affcd352 = T::c(-9375.0) * h_9dcd04426b;
+        let h_377a4e2941 = h_0f4e3eb1f8 + h_b9affcd352;
+        let h_3ddd9284de = h_377a4e2941 * h_a862679693;
+        let h_066f3f8320 = h_27c304a92e + h_3ddd9284de;
+        let h_efd1b9db2f = T::c(-0.000016) * h_066f3f8320;
+        let k_9cb14b0c50 = h_efd1b9db2f;
+        let h_9169cd4178 = T::c(-56250.0) * h_9dcd04426b;
+        let h_0c258c7d42 = h_0ddc6fd299 + h_9169cd4178;
+        let h_f0d2e3fe2e = h_0c258c7d42 * h_489487a9e7;
+        let h_368b44592e = h_b2456819ee + h_f0d2e3fe2e;
+        let h_fbd4a879b0 = T::c(-0.0000021333333333333334) * h_368b44592e;
+        let k_9cb14c0c50 = h_fbd4a879b0;
         let k_9ce1d18d55 = h_c66ccfd1ff;
         let k_9d176a6d32 = h_6b3795c438;
-        let h_0ff34adb75 = T::c(-1200.0) * h_79f1264f85 * h_f5b612bf1d;
-        let h_1cc01bc131 = T::c(1800.0) * h_16a7fdad8f;
-        let h_b618a6052d = h_0ff34adb75 + h_1cc01bc131;
-        let h_375166a2c6 = h_b618a6052d * ramp_support;
-        let h_cae9f3f283 = T::c(-756.0) * h_a17fe98301;
-        let h_4c31bd4cf1 = h_375166a2c6 + h_cae9f3f283;
-        let h_31d2f816c0 = h_4c31bd4cf1 * ramp_support;
-        let h_de6db4692c = h_31d2f816c0 + h_f47237709d;
-        let h_7e4728ed79 = h_de6db4692c * ramp_area_moment;
-        let k_9d1bbea837 = h_7e4728ed79;
         let h_8699bac49c = h_490f70211c * h_a6d6f77c49;
         let k_9d33e15ea2 = h_8699bac49c;
         let k_9d9bfb1304 = h_2e8bc669e9;
@@ -5213,207 +6131,91 @@ impl<T: Real> Prepared<T> {
         let k_9dbdb42fcd = h_b41958176c;
         let k_9dea713861 = h_1a3d66ffaa;
         let k_9e5098ed9c = h_15d4299236;
-        let k_9e760391cd = h_d9ea58d26c;
-        let k_9eec7d02de = h_1c7848e56e;
-        let k_9f7fc82d04 = h_f60f64682c;
+        let k_9e760391cd = h_61cce34515;
+        let k_9eec7d02de = h_3f56308e4f;
+        let k_9f7fc82d04 = h_d95650a22b;
         let k_9fa71250a8 = h_40a7e7cfca;
         let k_a01b3df69d = h_15ed1c4874;
-        let k_a0e9a8c8a7 = h_09ddeb567f;
+        let k_a0e9a8c8a7 = h_3401eb0008;
         let k_a0f1fbc492 = h_e8cda36565;
         let k_a12ca8be27 = h_2e8bc669e9;
         let k_a176fa680a = h_782054802d;
         let k_a198bde693 = h_23fa3df29c;
-        let k_a212def8bd = h_794afb0764;
+        let k_a212def8bd = h_4676314f2d;
         let k_a212dff8bd = h_557d1a4f1d;
-        let k_a212e0f8bd = h_794afb0764;
-        let k_a212e1f8bd = h_ba7738188d;
-        let k_a212e3f8bd = h_ba7738188d;
+        let k_a212e0f8bd = h_4676314f2d;
+        let k_a212e1f8bd = h_de7834afa7;
+        let k_a212e3f8bd = h_de7834afa7;
         let k_a23c5b111e = h_2b53cc783e;
         let k_a2ca411b8a = h_0f158afe3b;
         let h_c840383e03 = T::c(-0.014285714285714285) * h_1fee1cc90a;
         let k_a344c5e1bc = h_c840383e03;
         let k_a3615b1cec = h_88368562fd;
-        let k_a3647c4b00 = h_7e4728ed79;
         let h_d0774f27d0 = T::c(-0.0000111000111000111) * h_b682024567;
         let k_a3909638c2 = h_d0774f27d0;
-        let h_8bc2061e5c = T::c(99.0) * h_edcf68b115;
-        let h_beff64cea2 = T::c(-166.0) * h_1fe61274c2;
-        let h_93026f6c25 = h_7c48009786 + h_beff64cea2;
-        let h_f3acf190a7 = h_93026f6c25 * ramp_length;
-        let h_1affb9ae8a = h_8bc2061e5c + h_f3acf190a7;
-        let h_7073849863 = h_1affb9ae8a * ramp_length;
-        let h_76cd8e7bcf = T::c(15.0) * h_22a28d3b94;
-        let h_8d38222e0a = h_7073849863 + h_76cd8e7bcf;
-        let h_a7b8e723e7 = h_8d38222e0a * h_8f09a0b677;
-        let k_a3e79c6b13 = h_a7b8e723e7;
-        let h_713e88463b = T::c(24.0) * h_edcf68b115;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_c332391378 = h_713e88463b + h_fcf864baa7;
-        let h_fd399b0d6d = h_7ed252d057 * h_c332391378;
-        let k_a3e79d6b13 = h_fd399b0d6d;
-        let h_9942b2723c = h_b0ee53766b + h_b1dc79cb81;
-        let h_0855019857 = h_9942b2723c * h_9c6b370bd3;
-        let k_a3e79e6b13 = h_0855019857;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_3b3ceb8181;
-        let h_63c000f765 = T::c(17.0) * h_30d903e46d;
-        let h_737381fcca = T::c(182.0) * h_22a28d3b94;
-        let h_174f9670fc = T::c(-235.0) * h_1fe61274c2;
-        let h_9505e9d461 = T::c(-424.0) * h_2b062210a1;
-        let h_fa2cceacb8 = h_174f9670fc + h_9505e9d461;
-        let h_bfbd8d7c68 = h_fa2cceacb8 * ramp_length;
-        let h_edf4830709 = T::c(360.0) * h_edcf68b115;
-        let h_346c88377d = h_bfbd8d7c68 + h_edf4830709;
-        let h_f2ebd2b063 = h_346c88377d * ramp_length;
-        let h_3d3ee0d432 = h_737381fcca + h_f2ebd2b063;
-        let h_dde46e9112 = h_3d3ee0d432 * ramp_length;
-        let h_872962e011 = h_63c000f765 + h_dde46e9112;
-        let h_4547f6b7de = h_6305a15c10 * h_872962e011;
-        let k_a3e7ab6b13 = h_4547f6b7de;
-        let h_a07239d56f = T::c(-38.17142857142857) * h_016e058e78;
-        let h_ecaf96afd0 = T::c(19.085714285714285) * h_08eae360f4;
-        let h_08ad92c5a3 = h_a07239d56f + h_ecaf96afd0;
-        let h_50478d4366 = h_08ad92c5a3 * ramp_area_moment;
-        let k_a4176692ba = h_50478d4366;
-        let k_a46a18613d = h_570d78fb70;
-        let k_a4b7072dd9 = h_4ac7760ae9;
+        let h_6da477b505 = T::c(19.085714285714285) * h_10fe4e53e6;
+        let h_c6dcac846e = T::c(-38.17142857142857) * h_2d615f40d5;
+        let h_c60f97b447 = h_6da477b505 + h_c6dcac846e;
+        let k_a4176692ba = h_c60f97b447;
+        let k_a46a18613d = h_b0034c4bae;
+        let k_a4b7072dd9 = h_94b18c7e55;
         let k_a54c2fa192 = h_8793907c2c;
         let k_a57a481143 = h_c66ccfd1ff;
         let k_a5bd7ffee0 = h_2a79366943;
         let k_a5bd8cfee0 = h_babc721d50;
         let k_a5bd8dfee0 = h_4558e3704c;
-        let k_a5d7030855 = h_a94a4a76df;
-        let k_a5e4dc1f3b = h_4acff7c92e;
+        let k_a5d7030855 = h_243c122104;
+        let k_a5e4dc1f3b = h_025261feba;
         let k_a67fbbeda0 = h_6cfff8329e;
         let k_a6ba1d955e = h_3e98f19761;
         let k_a6e9e3c42c = h_5969861719;
         let k_a6e9e8c42c = h_5969861719;
-        let k_a726ddf9ed = h_bad16a6720;
+        let k_a7027d6c2b = h_71599180be;
+        let k_a726ddf9ed = h_3ad024f22d;
         let h_b07f281c51 = ground_stiffness * h_0bfa205de8;
         let k_a729aab06b = h_b07f281c51;
         let h_078c7409d9 = ground_stiffness * h_fb73a00bc1;
         let k_a729adb06b = h_078c7409d9;
-        let k_a767881846 = h_995f9fc2c7;
-        let h_a80d20297b = h_554b6b84cf * h_55e9c689fb;
-        let k_a7717a401e = h_a80d20297b;
-        let k_a7a124a1b3 = h_99cbcb30b7;
-        let k_a7a125a1b3 = h_9f37f002af;
-        let k_a7a126a1b3 = h_32397db99a;
-        let k_a7a12fa1b3 = h_4a1738f8da;
-        let k_a857ce9ce4 = h_0eefd52f94;
+        let k_a767881846 = h_be85cae426;
+        let h_6972e35221 = h_25c7577e74 * h_55e9c689fb;
+        let k_a7717a401e = h_6972e35221;
+        let k_a7a124a1b3 = h_9ffe4d7c86;
+        let k_a7a125a1b3 = h_b52ac1874f;
+        let k_a7a126a1b3 = h_f5ca41e853;
+        let k_a7a12fa1b3 = h_58bfb74022;
+        let k_a857ce9ce4 = h_37ef50dcb4;
         let k_a857cf9ce4 = h_1c7fca54f3;
-        let k_a857d09ce4 = h_d59628c328;
+        let k_a857d09ce4 = h_1870822b04;
         let k_a857d19ce4 = h_349e38a69b;
-        let k_a857d49ce4 = h_8c3f49b60b;
+        let k_a857d49ce4 = h_06cf6afc9a;
         let h_98b4d40c94 = h_657626e50c * h_8bda594220;
         let k_a857db9ce4 = h_98b4d40c94;
         let k_a8ccbd680d = h_2f100d3c52;
-        let k_a902aa8b71 = h_21c6c0e49b;
-        let h_af61ec9edc = T::c(-32.8) * h_7430de8b14;
-        let h_cdac300889 = T::c(32.8) * h_e4e247e152;
-        let h_8d80bba3ad = h_af61ec9edc + h_cdac300889;
-        let h_5afc517f5e = h_8d80bba3ad * ramp_support;
-        let h_971cd7c63d = T::c(16.34285714285714) * h_08eae360f4;
-        let h_8a74f100e6 = h_5afc517f5e + h_971cd7c63d;
-        let h_b3d96595bf = h_8a74f100e6 * ramp_area_moment;
-        let k_a911be875a = h_b3d96595bf;
+        let k_a902aa8b71 = h_a7adc8f760;
+        let h_3c42000833 = T::c(16.34285714285714) * h_10fe4e53e6;
+        let h_45b1986ecc = T::c(32.8) * h_d1890a9735;
+        let h_e389162880 = T::c(-32.8) * h_424a71d82a;
+        let h_55b2948f78 = h_45b1986ecc + h_e389162880;
+        let h_7f5f7b2667 = h_55b2948f78 * ramp_support;
+        let h_5e2eb1fdcd = h_3c42000833 + h_7f5f7b2667;
+        let k_a911be875a = h_5e2eb1fdcd;
         let k_a9adca5d5b = h_31a018678d;
-        let k_a9b3481820 = h_2844ca1d71;
+        let k_a9b3481820 = h_dc9d585c5a;
         let h_57a5a00dbc = T::c(-0.000937950937950938) * h_1fee1cc90a;
         let h_89a2c1c08c = T::c(-0.0031746031746031746) * h_3211f27028;
         let h_374cadfbb0 = T::c(0.0031746031746031746) + h_89a2c1c08c;
         let h_62cc076ac2 = h_374cadfbb0 * h_9dcd04426b;
         let h_886797d56e = h_57a5a00dbc + h_62cc076ac2;
         let k_a9ebfcb010 = h_886797d56e;
-        let k_a9f52b44fc = h_b03df0de51;
-        let k_a9f52c44fc = h_6ec29b6f9d;
-        let k_a9f52d44fc = h_515a6bd81d;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_3b3ceb8181;
-        let h_d9330bf453 = T::c(0.00007215007215007215) * h_96aacc87ef;
-        let k_a9ffbb0902 = h_d9330bf453;
-        let k_aaa446a6c6 = h_d5aa54e724;
+        let h_0062afb3d9 = T::c(0.00007215007215007215) * h_bbfd34b2aa;
+        let k_a9ffbb0902 = h_0062afb3d9;
+        let k_aaa446a6c6 = h_df7d5c7c8c;
         let k_aac76134ae = h_967e269873;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_ca663127f6 = h_b0ee53766b + h_ea41197f75;
-        let h_0ad2877369 = h_ca663127f6 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_0ad2877369;
-        let h_7adb6c0619 = h_5a35bd2089 + h_d7aab8d1ae;
-        let h_48e74b8db9 = T::c(-0.4) * h_7adb6c0619 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_48e74b8db9;
-        let h_9a489cbd03 = T::c(-43.0) * h_2b062210a1;
-        let h_83e0017899 = h_17c93b307d + h_9a489cbd03;
-        let h_84dbe316a2 = h_83e0017899 * ramp_length;
-        let h_bd131e8506 = T::c(-144.0) * h_edcf68b115;
-        let h_e4b97a5fcf = h_84dbe316a2 + h_bd131e8506;
-        let h_32a917979f = h_e4b97a5fcf * ramp_length;
-        let h_c4ce98d536 = h_32a917979f + h_80d8bb6bbd;
-        let h_a4bb204410 = h_29410af7f8 * h_c4ce98d536;
-        let k_ab7b9f0d1c = h_a4bb204410;
-        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
-        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
-        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
-        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
-        let k_ab7ba00d1c = h_d1f883a5b3;
-        let k_ab7ba30d1c = h_3b3ceb8181;
-        let h_1c0fc605a3 = T::c(-448.0) * h_22a28d3b94;
-        let h_67314bbad5 = T::c(-216.0) * h_edcf68b115;
-        let h_c41e950899 = T::c(183.0) * h_2b062210a1;
-        let h_d2becca255 = h_bb417a9728 * h_c0a22ca4b2;
-        let h_4e6ee97d51 = h_c41e950899 + h_d2becca255;
-        let h_95613eaed2 = h_4e6ee97d51 * ramp_length;
-        let h_1b0c716454 = h_67314bbad5 + h_95613eaed2;
-        let h_9267d905a3 = h_1b0c716454 * ramp_length;
-        let h_e57187edfc = h_1c0fc605a3 + h_9267d905a3;
-        let h_e7cc6d9cd4 = h_e57187edfc * ramp_length;
-        let h_c2b983609e = h_7f80058601 + h_e7cc6d9cd4;
-        let h_00a411b710 = h_480a55ee60 * h_c2b983609e;
-        let k_ab7baa0d1c = h_00a411b710;
         let k_abfd88a4e1 = h_2524dbe44e;
-        let k_ac44f88863 = h_3b3ceb8181;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
-        let h_7891de06eb = h_7c48009786 + h_8d5876792d;
-        let h_a148f90003 = h_1015bd0f3d * h_7891de06eb;
-        let k_ac44fa8863 = h_a148f90003;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_d92ddcbfd7 = T::c(70.0) * h_2b062210a1;
-        let h_cb6f1807ca = h_5cf23b92c9 + h_d92ddcbfd7;
-        let h_146eb81fed = h_cb6f1807ca * ramp_length;
-        let h_b05b4b00c1 = T::c(-108.0) * h_edcf68b115;
-        let h_8c12cc8055 = h_146eb81fed + h_b05b4b00c1;
-        let h_8d42f2b9b8 = h_8c12cc8055 * ramp_length;
-        let h_965fbb7713 = h_8d42f2b9b8 + h_bc836fe19e;
-        let h_90df368dc1 = h_965fbb7713 * h_c48218fb3d;
-        let k_ac44fc8863 = h_90df368dc1;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
-        let h_3658b78016 = h_15e1da29ec * ramp_length;
-        let h_1b62919690 = h_3658b78016 + h_37756d471d;
-        let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
-        let k_ac44fd8863 = h_48aef5f482;
-        let h_4f93551d19 = T::c(28.0) * h_30d903e46d;
-        let h_27bd8e90c5 = T::c(-130.0) * h_2b062210a1;
-        let h_d9d1372b8e = h_27bd8e90c5 + h_76d34b8230;
-        let h_a662a226d6 = h_d9d1372b8e * ramp_length;
-        let h_f4695cd5e0 = T::c(378.0) * h_edcf68b115;
-        let h_384d458cc1 = h_a662a226d6 + h_f4695cd5e0;
-        let h_abb9a506cd = h_384d458cc1 * ramp_length;
-        let h_9bd6cba29a = h_59b7802cf0 + h_abb9a506cd;
-        let h_ff60ed5c18 = h_9bd6cba29a * ramp_length;
-        let h_2287df0929 = h_4f93551d19 + h_ff60ed5c18;
-        let h_0053acd5d2 = h_2287df0929 * h_67f13b78c4;
-        let k_ac44ff8863 = h_0053acd5d2;
-        let h_eb617e111d = T::c(-0.08333333333333333) * h_e5223f507b;
-        let k_ad58bc26e6 = h_eb617e111d;
+        let h_36755ac47a = T::c(-0.08333333333333333) * h_3aae09fef6;
+        let k_ad58bc26e6 = h_36755ac47a;
         let k_ada1347558 = h_34f262838a;
         let k_ada1397558 = h_d706ea1351;
         let h_6d31716f41 = h_550ee61061 * h_8bda594220;
@@ -5423,20 +6225,14 @@ impl<T: Real> Prepared<T> {
         let k_ada13f7558 = h_4d6a6ba90b;
         let k_ada1407558 = h_f1d0748251;
         let k_adc7eaeda4 = h_d8a5cb378c;
-        let k_addcb2737e = h_3b3ceb8181;
-        let k_addcb6737e = h_46f638c80f;
-        let k_addcb7737e = h_0557ad8d1b;
-        let k_addcb8737e = h_8db88c7075;
-        let k_addcb9737e = h_265848e8ff;
-        let k_addcbd737e = h_fbd0540084;
         let k_adf7c87603 = h_0817025def;
         let k_ae0f881cf2 = h_dfefcad078;
-        let k_af4e0f59bf = h_795bbdbf6e;
-        let h_42b7dfe121 = T::c(-0.16666666666666666) * h_e5223f507b;
-        let k_af9bba298e = h_42b7dfe121;
+        let k_af4e0f59bf = h_1b3979327d;
+        let h_4dc5c40766 = T::c(-0.16666666666666666) * h_3aae09fef6;
+        let k_af9bba298e = h_4dc5c40766;
         let k_afef5f4ab1 = ground_stiffness;
         let k_afef644ab1 = ground_stiffness;
-        let k_b062750a64 = h_cbe89b141c;
+        let k_b062750a64 = h_09e7753771;
         let h_f7d0dd2651 = T::c(0.0015873015873015873) * h_e5224b3dc6;
         let k_b070de2527 = h_f7d0dd2651;
         let h_71fb84c7f7 = h_3bcfb6839d * h_86dc0d2cd6;
@@ -5448,8 +6244,109 @@ impl<T: Real> Prepared<T> {
         let h_7833f6f99f = T::c(-0.03333333333333333) * h_136c0b9d52;
         let k_b070eb2527 = h_7833f6f99f;
         let k_b07328df61 = h_0f158afe3b;
-        let k_b08390147d = h_c53a5efe87;
-        let k_b0d8d412f8 = h_ef14e24f19;
+        let k_b08390147d = h_da3be7a381;
+        let k_b0d8d412f8 = h_fae068fc83;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_945ef11b8f = T::c(-148.0) * h_9dcd04426b;
+        let h_0e86776d07 = h_8773194ed1 + h_945ef11b8f;
+        let h_7b0f9cf4d3 = h_0e86776d07 * ramp_length;
+        let h_5bdab51c3d = h_458f468fec + h_7b0f9cf4d3;
+        let h_dc80f0a1a2 = h_5bdab51c3d * ramp_length;
+        let h_c8a1498a97 = h_68b8bf0757 + h_dc80f0a1a2;
+        let h_cea3c89da1 = h_c8a1498a97 * ramp_length;
+        let h_1e69d53a2e = h_40be2f9dcd + h_cea3c89da1;
+        let h_0e19c2f854 = T::c(-0.002025) * h_1e69d53a2e;
+        let k_b11af07593 = h_0e19c2f854;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_b11af17593 = h_1ca87ec417;
+        let h_3b7bb59eda = T::c(0.1750005) * h_457eda5e09;
+        let k_b11af27593 = h_3b7bb59eda;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_b11af37593 = h_30923d9931;
+        let h_621f2d4cb9 = T::c(40824.0) * h_815b3cd6b2;
+        let h_e7d1ad2c42 = T::c(504.0) * h_29f88c6087;
+        let h_39c8dcd8c7 = T::c(7654321.0) * h_1fee1cc90a;
+        let h_a680459510 = T::c(-8888888.0) * h_9dcd04426b;
+        let h_4191c3245b = h_39c8dcd8c7 + h_a680459510;
+        let h_24271337cb = h_4191c3245b * ramp_length;
+        let h_30e0aa1191 = h_24271337cb + h_5588285802;
+        let h_edbf3402f2 = h_30e0aa1191 * ramp_length;
+        let h_b8f7d085cf = h_e7d1ad2c42 + h_edbf3402f2;
+        let h_8a39fc7b43 = h_b8f7d085cf * ramp_length;
+        let h_f2572a943c = h_0209703c54 + h_8a39fc7b43;
+        let h_63b15a12ba = h_f2572a943c * ramp_length;
+        let h_c0b28a3b85 = h_621f2d4cb9 + h_63b15a12ba;
+        let h_a6a2321c07 = h_c0b28a3b85 * ramp_length;
+        let h_d69a06ffa4 = T::c(183708.0) * h_5c40cb00c0;
+        let h_a54f036337 = h_a6a2321c07 + h_d69a06ffa4;
+        let h_8c151e77fd = h_a54f036337 * ramp_length;
+        let h_de0b069727 = T::c(472392.0) * h_4f1a6a19ff;
+        let h_44376b0ff4 = h_8c151e77fd + h_de0b069727;
+        let h_060eaa3354 = h_44376b0ff4 * ramp_length;
+        let h_b09c4f7a45 = T::c(531441.0) * h_a2bd0a40e1;
+        let h_bf0f0f2978 = h_060eaa3354 + h_b09c4f7a45;
+        let h_3d51866ac0 = T::c(-0.000000014464285714285715) * h_bf0f0f2978;
+        let k_b11af47593 = h_3d51866ac0;
+        let h_7856fb4c37 = T::c(19683.0) * h_4f1a6a19ff;
+        let h_b3cb7442e9 = T::c(15309.0) * h_5c40cb00c0;
+        let h_151e2401ae = T::c(945.0) * h_651ec603d0;
+        let h_c5566a5169 = T::c(105.0) * h_29f88c6087;
+        let h_a6ab768195 = T::c(218107.0) * h_1fee1cc90a;
+        let h_d695389021 = T::c(-259259.0) * h_9dcd04426b;
+        let h_ddf7a38448 = h_a6ab768195 + h_d695389021;
+        let h_ca8c6b510d = h_ddf7a38448 * ramp_length;
+        let h_a737a99b23 = h_ca8c6b510d + h_e63c9c4f74;
+        let h_f0026a0edd = h_a737a99b23 * ramp_length;
+        let h_f0e5cd6ccb = h_c5566a5169 + h_f0026a0edd;
+        let h_f2aa7f1d34 = h_f0e5cd6ccb * ramp_length;
+        let h_92a1a48dcd = h_151e2401ae + h_f2aa7f1d34;
+        let h_9c74686243 = h_92a1a48dcd * ramp_length;
+        let h_c485e6555d = T::c(5103.0) * h_815b3cd6b2;
+        let h_729ac3c76d = h_9c74686243 + h_c485e6555d;
+        let h_ed26d61415 = h_729ac3c76d * ramp_length;
+        let h_5c8f297241 = h_b3cb7442e9 + h_ed26d61415;
+        let h_94917a766e = h_5c8f297241 * ramp_length;
+        let h_3c0484e781 = h_7856fb4c37 + h_94917a766e;
+        let h_b5f37b09c4 = T::c(-0.0000005785714285714286) * h_3c0484e781;
+        let k_b11af57593 = h_b5f37b09c4;
+        let h_32bfed5724 = T::c(405.0) * h_651ec603d0;
+        let h_09e8caf5f9 = T::c(60.0) * h_29f88c6087;
+        let h_39aaedf86a = T::c(-22222.0) * h_9dcd04426b;
+        let h_d928afcbeb = T::c(18107.0) * h_1fee1cc90a;
+        let h_79d3779249 = h_39aaedf86a + h_d928afcbeb;
+        let h_aeaf719e4e = h_79d3779249 * ramp_length;
+        let h_bdd2c158f1 = h_aeaf719e4e + h_ea4ca24eeb;
+        let h_abbd3912b1 = h_bdd2c158f1 * ramp_length;
+        let h_9220fde97f = h_09e8caf5f9 + h_abbd3912b1;
+        let h_ce39336a76 = h_9220fde97f * ramp_length;
+        let h_eedde2c4da = h_32bfed5724 + h_ce39336a76;
+        let h_aec409414f = h_eedde2c4da * ramp_length;
+        let h_d241ff7220 = T::c(1458.0) * h_815b3cd6b2;
+        let h_340d96c59a = h_aec409414f + h_d241ff7220;
+        let h_54d9d688d2 = h_340d96c59a * ramp_length;
+        let h_dbb076495d = T::c(2187.0) * h_5c40cb00c0;
+        let h_432c4d0c0b = h_54d9d688d2 + h_dbb076495d;
+        let h_d7ac1e1ac5 = T::c(-0.0000081) * h_432c4d0c0b;
+        let k_b11af67593 = h_d7ac1e1ac5;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_e0a0d30386 = T::c(-5555.0) * h_9dcd04426b;
+        let h_f51e243a98 = T::c(4321.0) * h_1fee1cc90a;
+        let h_ec208f41e5 = h_e0a0d30386 + h_f51e243a98;
+        let h_3e46fd1d74 = h_ec208f41e5 * ramp_length;
+        let h_9bd642f87e = h_3e46fd1d74 + h_6e3c7a29f3;
+        let h_2c8ba92560 = h_9bd642f87e * ramp_length;
+        let h_ac61359366 = h_2c8ba92560 + h_d6e14bf142;
+        let h_0db1b07dba = h_ac61359366 * ramp_length;
+        let h_37819564cf = h_0db1b07dba + h_32bfed5724;
+        let h_26451d424b = h_37819564cf * ramp_length;
+        let h_fd9ea0b94e = h_1fe5e49e25 + h_26451d424b;
+        let h_9873952e00 = T::c(-0.0000405) * h_fd9ea0b94e;
+        let k_b11af77593 = h_9873952e00;
         let k_b14d27451a = h_9e77c3aef0;
         let h_3ca3eecdd9 = h_64aa0f8809 * h_8ae572c6db;
         let k_b152624b93 = h_3ca3eecdd9;
@@ -5470,15 +6367,20 @@ impl<T: Real> Prepared<T> {
         let k_b202f8e11f = h_54fa0d76c1;
         let h_f908471800 = h_0f1d5c3eed * h_3bcfb6839d;
         let k_b202f9e11f = h_f908471800;
-        let k_b240d2420c = h_795bbdbf6e;
+        let k_b240d2420c = h_1b3979327d;
         let h_4f14d911c3 = T::c(0.0031746031746031746) * h_0c4e4e8313;
         let k_b28c0e6c9a = h_4f14d911c3;
         let k_b28c1c6c9a = h_87492c0d20;
-        let k_b296a2bc2b = h_92255d1201;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
+        let k_b296a2bc2b = h_53cd3d1f0b;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_ecb87a9d2f = h_5ec9703597 * h_b7aeb05498;
-        let h_09a3d12339 = h_6116794c7e + h_ecb87a9d2f;
-        let h_34c9c8f306 = h_09a3d12339 * ramp_length;
+        let h_4d947571e6 = T::c(3.0) * h_5ec9703597 * ramp_mass_per_length;
+        let h_b258269330 = h_4d947571e6 + h_6116794c7e;
+        let h_f09aa9612d = h_b258269330 * ramp_length;
         let h_130d0bbd52 = h_77c7027acc * stabilizer_mass;
         let h_2738090a83 = h_757b781cd7 * stabilizer_mass;
         let h_dd98c53862 = turret_x * turret_x;
@@ -5486,51 +6388,52 @@ impl<T: Real> Prepared<T> {
         let h_f97ec30195 = turret_z * turret_z;
         let h_653e6e7365 = h_f97ec30195 * turret_mass;
         let h_831629bf48 = h_280e070f6d + h_653e6e7365;
+        let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_55c67ee7a7 = carriage_z * carriage_z;
-        let h_75da81431b = h_55c67ee7a7 + h_dd98c53862;
-        let h_ca355debad = carriage_mass * h_75da81431b;
-        let h_d91100ce5a = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
-            + h_2738090a83 + h_831629bf48 + h_ca355debad;
-        let h_91c5ed5b66 = T::c(3.0) * h_d91100ce5a;
-        let h_38cdac9f93 = h_34c9c8f306 + h_91c5ed5b66;
-        let h_d5c07328db = T::c(0.16666666666666666) * h_38cdac9f93;
-        let k_b2a0e46813 = h_d5c07328db;
-        let k_b3207ae772 = h_7d9f5e2591;
-        let k_b3bb02e25b = h_c53a5efe87;
-        let h_711de2da26 = T::c(-13.0) * h_1fe61274c2;
-        let h_f8fb442039 = T::c(126.0) * h_2b062210a1;
-        let h_8a797955f2 = h_711de2da26 + h_f8fb442039;
-        let h_58f7c8b253 = h_8a797955f2 * ramp_length;
-        let h_6aa01c8fdb = T::c(-300.0) * h_edcf68b115;
-        let h_5920ea6aa6 = h_58f7c8b253 + h_6aa01c8fdb;
-        let h_223a091215 = h_5920ea6aa6 * ramp_length;
-        let h_507424a0f8 = T::c(200.0) * h_22a28d3b94;
-        let h_8b48b9a21a = h_223a091215 + h_507424a0f8;
-        let h_0bba6fac95 = T::c(-6.0) * h_79f1264f85 * h_8b48b9a21a;
-        let k_b4115c6d12 = h_0bba6fac95;
-        let h_4daa6c0177 = T::c(-18.0) * h_a150d63f25;
-        let k_b411666d12 = h_4daa6c0177;
-        let h_797ebee187 = T::c(-36.0) * h_2b062210a1;
-        let h_38ecaf95a1 = h_797ebee187 + h_f33279b6a8;
-        let h_f44714386a = h_38ecaf95a1 * ramp_length;
-        let h_80edccb4d4 = h_0728bc6308 + h_f44714386a;
-        let h_2c3e0fe5d3 = T::c(-6.0) * h_50af629c46 * h_80edccb4d4;
-        let k_b411676d12 = h_2c3e0fe5d3;
-        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
-        let k_b411686d12 = h_4eb40aec39;
-        let k_b411696d12 = h_4604118f2b;
+        let h_c46e96cf7f = carriage_mass * h_55c67ee7a7;
+        let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
+        let h_fa0e0cfda5 = chassis_pitch_inertia + h_0188fd8430 + h_130d0bbd52
+            + h_2738090a83 + h_831629bf48 + h_ea8e0537be;
+        let h_f4bb6c3d7a = T::c(3.0) * h_fa0e0cfda5;
+        let h_79ba4d0195 = h_f09aa9612d + h_f4bb6c3d7a;
+        let h_c662538741 = T::c(0.16666666666666666) * h_79ba4d0195;
+        let k_b2a0e46813 = h_c662538741;
+        let k_b3207ae772 = h_bb903d1651;
+        let k_b3bb02e25b = h_da3be7a381;
         let k_b426d3a3e5 = h_5449077a6e;
-        let k_b595ee8531 = h_dc5968d607;
-        let k_b62effc402 = h_21c6c0e49b;
+        let k_b595ee8531 = h_398adb6908;
+        let k_b62effc402 = h_a7adc8f760;
+        let h_7f3adc5b60 = T::c(7.0) * ramp_length;
+        let h_db8671b91c = T::c(12.0) * ramp_support;
+        let h_f2dc4933c8 = h_7f3adc5b60 + h_db8671b91c;
+        let h_97d31ea50d = h_919cbba54a * h_f2dc4933c8;
+        let k_b632482e5c = h_97d31ea50d;
+        let h_111a4348de = T::c(42.0) * ramp_support;
+        let h_adebae113e = T::c(13.0) * ramp_length;
+        let h_6dc83372e5 = h_111a4348de + h_adebae113e;
+        let h_a8561161a2 = -(h_919cbba54a);
+        let h_cb3be1dfae = h_6dc83372e5 * h_a8561161a2;
+        let k_b632492e5c = h_cb3be1dfae;
+        let k_b6324a2e5c = h_d16e7331ff;
+        let h_d5163ead9c = h_522de4af53 + h_a09ea164a6;
+        let h_d9b5a449ba = h_a8561161a2 * h_d5163ead9c;
+        let k_b6324b2e5c = h_d9b5a449ba;
         let k_b659068b42 = h_0b606b693e;
         let k_b6590b8b42 = h_f490559b3d;
-        let h_09f7e24a76 = T::c(-0.03333333333333333) * h_554b6b84cf;
-        let k_b7720ddb3b = h_09f7e24a76;
+        let h_3402790b8b = T::c(-0.03333333333333333) * h_25c7577e74;
+        let k_b7720ddb3b = h_3402790b8b;
         let h_461db6268e = h_64a3138809 * h_8ae572c6db;
         let k_b7a25b3853 = h_461db6268e;
         let h_51d0331a2c = T::c(0.004761904761904762) * h_8e029e45ee;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_07915b0ca8;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let h_f7d76f185f = -(h_8793907c2c);
         let k_b93afd5c2c = h_f7d76f185f;
         let h_12c077406a = T::c(0.004761904761904762) * h_ad728e5b3e;
@@ -5539,32 +6442,30 @@ impl<T: Real> Prepared<T> {
         let k_b98af6a731 = h_c19c48c54a;
         let h_70e23c53da = T::c(0.5) * h_7f2dbfc87a;
         let k_b9f6876817 = h_70e23c53da;
-        let k_b9fcaba7ae = h_09ddeb567f;
-        let k_ba010f12ee = h_bb97267451;
+        let k_b9fcaba7ae = h_3401eb0008;
+        let k_ba010f12ee = h_72216abf5d;
         let k_ba4c891345 = h_e78d1b22dc;
-        let k_ba53c7b857 = h_6ec29b6f9d;
-        let k_ba53c8b857 = h_515a6bd81d;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_3b3ceb8181;
-        let k_ba53d6b857 = h_b03df0de51;
-        let k_ba6ae28fd5 = h_ba7738188d;
+        let k_ba6ae28fd5 = h_de7834afa7;
         let k_ba862a7d80 = h_e2d798002a;
         let h_b1dd140057 = ground_damping * h_757b781cd7;
         let k_bab2667272 = h_b1dd140057;
         let h_4a8fc04e40 = ground_damping * h_77c7027acc;
         let k_bab26b7272 = h_4a8fc04e40;
         let k_bae4edaf69 = h_e78d1b22dc;
-        let h_19da1b31e3 = T::c(0.03333333333333333) * h_554b6b84cf;
-        let k_bba57e0f36 = h_19da1b31e3;
-        let h_b895049356 = h_aba9b8dc41 * ramp_mass_per_length;
-        let h_32c49abece = T::c(-0.3333333333333333) * h_b895049356 * h_dcc9016816;
-        let k_bbfd37f597 = h_32c49abece;
+        let h_da06ef11fe = T::c(-2.0) * h_50af629c46 * h_c5ce794fa6;
+        let k_bb8118aa1f = h_da06ef11fe;
+        let h_e6b15522bf = T::c(6.0) * h_057fa0c52a;
+        let k_bb811daa1f = h_e6b15522bf;
+        let h_569431c7e7 = T::c(-2.0) * h_919cbba54a;
+        let k_bb811eaa1f = h_569431c7e7;
+        let h_e1ad59efb5 = T::c(0.03333333333333333) * h_25c7577e74;
+        let k_bba57e0f36 = h_e1ad59efb5;
+        let h_03a6f75a48 = h_a0fe6f0cbd * h_b895049356;
+        let k_bbfd37f597 = h_03a6f75a48;
         let h_d0ef3837a6 = h_b37449ca80 * h_fcb326f179;
         let k_bbfd38f597 = h_d0ef3837a6;
-        let h_5237b48b72 = h_109c279592 * h_bb492bcc7a;
-        let k_bbfd39f597 = h_5237b48b72;
-        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_c4bad1b079 = h_bb492bcc7a * h_d7232cd1a7;
+        let k_bbfd39f597 = h_c4bad1b079;
         let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
         let h_96c51c4b14 = T::c(-0.016666666666666666) * h_084b96851c * h_b561e7ddb4;
         let k_bbfd3af597 = h_96c51c4b14;
@@ -5580,27 +6481,119 @@ impl<T: Real> Prepared<T> {
         let k_bc06b311ea = h_e998cb6d91;
         let h_d5deca4552 = T::c(0.3333333333333333) * h_9e53a6b629;
         let k_bc0b12be1a = h_d5deca4552;
-        let k_bc29563ea3 = h_cc82ec7dde;
+        let k_bc29563ea3 = h_c7d16d4eb1;
+        let k_bc2ff6c4dd = h_a7932e5189;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_bc400674cb = h_55d72d7acc;
+        let h_8d35b85331 = T::c(8.0) * h_651ec603d0;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_b57d7c67dd = h_9c395cdcd9 + h_e181fedcf4;
+        let h_f6a65e13cc = h_b57d7c67dd * ramp_length;
+        let h_96583d81a7 = h_432148da56 + h_f6a65e13cc;
+        let h_b6243a7c77 = h_96583d81a7 * ramp_length;
+        let h_9ded6a7fb6 = h_b6243a7c77 + h_fcd1e0a533;
+        let h_b08ceb35ec = h_9ded6a7fb6 * ramp_length;
+        let h_731ac4097f = h_8d35b85331 + h_b08ceb35ec;
+        let h_d1ec3d84f4 = T::c(-0.004266666666666667) * h_731ac4097f;
+        let k_bc400774cb = h_d1ec3d84f4;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_bc400874cb = h_1ca07170f2;
+        let h_12461a54f9 = T::c(0.150016) * h_457eda5e09;
+        let k_bc400974cb = h_12461a54f9;
+        let h_ba4b3d0693 = T::c(1024.0) * h_4f1a6a19ff;
+        let h_30c7177dcf = T::c(1792.0) * h_5c40cb00c0;
+        let h_8afd87fe96 = T::c(1344.0) * h_815b3cd6b2;
+        let h_18723d1228 = T::c(22461.0) * h_1fee1cc90a;
+        let h_c8b11891c5 = T::c(-27342.0) * h_9dcd04426b;
+        let h_840732ffc8 = h_18723d1228 + h_c8b11891c5;
+        let h_c6caf5f968 = h_840732ffc8 * ramp_length;
+        let h_f7716d26cc = h_4b2598ebc2 + h_c6caf5f968;
+        let h_7ab157d815 = h_f7716d26cc * ramp_length;
+        let h_923af84cc9 = T::c(140.0) * h_29f88c6087;
+        let h_85e9a0ca0d = h_7ab157d815 + h_923af84cc9;
+        let h_e3b9d8811a = h_85e9a0ca0d * ramp_length;
+        let h_f75979c6e0 = T::c(560.0) * h_651ec603d0;
+        let h_ebcb68ae1e = h_e3b9d8811a + h_f75979c6e0;
+        let h_df0bc87a9c = h_ebcb68ae1e * ramp_length;
+        let h_15a237bb34 = h_8afd87fe96 + h_df0bc87a9c;
+        let h_830bb294ff = h_15a237bb34 * ramp_length;
+        let h_8e9246d815 = h_30c7177dcf + h_830bb294ff;
+        let h_c824816ace = h_8e9246d815 * ramp_length;
+        let h_8f08496d3e = h_ba4b3d0693 + h_c824816ace;
+        let h_7ca97c0da8 = T::c(-0.000004876190476190476) * h_8f08496d3e;
+        let k_bc400a74cb = h_7ca97c0da8;
+        let h_8ed2ada824 = T::c(1024.0) * h_a2bd0a40e1;
+        let h_472b126e33 = T::c(2048.0) * h_4f1a6a19ff;
+        let h_b7b7a88bc9 = T::c(280.0) * h_651ec603d0;
+        let h_a112a77870 = T::c(-39062.0) * h_9dcd04426b;
+        let h_a234efbfb6 = T::c(32959.0) * h_1fee1cc90a;
+        let h_e3234b89e6 = h_a112a77870 + h_a234efbfb6;
+        let h_6de5d44f81 = h_e3234b89e6 * ramp_length;
+        let h_40a96216ac = h_6de5d44f81 + h_e63c9c4f74;
+        let h_d74f3c6583 = h_40a96216ac * ramp_length;
+        let h_ec1601bb9f = h_b3e7f9b854 + h_d74f3c6583;
+        let h_d2a8b7e1bd = h_ec1601bb9f * ramp_length;
+        let h_7c7407653d = h_b7b7a88bc9 + h_d2a8b7e1bd;
+        let h_2cec71473d = h_7c7407653d * ramp_length;
+        let h_5ff3098c3a = T::c(896.0) * h_815b3cd6b2;
+        let h_3a4872fb89 = h_2cec71473d + h_5ff3098c3a;
+        let h_17bbb9721d = h_3a4872fb89 * ramp_length;
+        let h_1666b072be = h_17bbb9721d + h_30c7177dcf;
+        let h_49d2559e0e = h_1666b072be * ramp_length;
+        let h_f0d17441d7 = h_472b126e33 + h_49d2559e0e;
+        let h_cecce7c3f7 = h_f0d17441d7 * ramp_length;
+        let h_edea0baf22 = h_8ed2ada824 + h_cecce7c3f7;
+        let h_3b77995795 = T::c(-0.0000029257142857142858) * h_edea0baf22;
+        let k_bc400b74cb = h_3b77995795;
+        let h_a3dbf39e41 = T::c(293.0) * h_1fee1cc90a;
+        let h_a5019fcd58 = T::c(-390.0) * h_9dcd04426b;
+        let h_c057f4c937 = h_a3dbf39e41 + h_a5019fcd58;
+        let h_d2a1ffd376 = h_c057f4c937 * ramp_length;
+        let h_e8f129b1fd = h_d2a1ffd376 + h_ea4ca24eeb;
+        let h_668316d3c7 = h_e8f129b1fd * ramp_length;
+        let h_6b6da5e57f = h_668316d3c7 + h_bcb0fccfc6;
+        let h_9ad39363bd = h_6b6da5e57f * ramp_length;
+        let h_b8bc65034d = T::c(40.0) * h_651ec603d0;
+        let h_bd7d89e567 = h_9ad39363bd + h_b8bc65034d;
+        let h_1d4046ca02 = h_bd7d89e567 * ramp_length;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_c91d049493 = h_1d4046ca02 + h_ee8219b9af;
+        let h_235a9d9861 = T::c(-0.000512) * h_c91d049493;
+        let k_bc400c74cb = h_235a9d9861;
+        let h_0bcf6d804c = T::c(3711.0) * h_1fee1cc90a;
+        let h_20c748136b = T::c(-4686.0) * h_9dcd04426b;
+        let h_c3f2e6b0e8 = h_0bcf6d804c + h_20c748136b;
+        let h_c99b2d1622 = h_c3f2e6b0e8 * ramp_length;
+        let h_985d952f3d = h_4939d33d30 + h_c99b2d1622;
+        let h_9a530dc962 = h_985d952f3d * ramp_length;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_f6f4303184 = h_9a530dc962 + h_a671e0a510;
+        let h_8e3410febc = h_f6f4303184 * ramp_length;
+        let h_b8fe8c2dc4 = h_06806ba481 + h_8e3410febc;
+        let h_7748ae2253 = h_b8fe8c2dc4 * ramp_length;
+        let h_82f0024d9c = T::c(384.0) * h_815b3cd6b2;
+        let h_14c56c7e1b = h_7748ae2253 + h_82f0024d9c;
+        let h_7a40590737 = h_14c56c7e1b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_6f73c5e696 = h_7a40590737 + h_97f0ca0078;
+        let h_2511819f2d = T::c(-0.000034133333333333334) * h_6f73c5e696;
+        let k_bc400d74cb = h_2511819f2d;
         let h_0fe7073868 = h_64aa0f8809 + h_78aa5ab5a7;
         let k_bc7961f750 = h_0fe7073868;
         let k_bccf883640 = h_f666656f3d;
-        let h_26a3718e33 = h_1ffe9589a5 * h_589a7f8b25;
-        let k_bd382a8d35 = h_26a3718e33;
-        let k_bd49000970 = h_eb617e111d;
+        let h_f823347e43 = h_589a7f8b25 * h_94cb18ae7a;
+        let k_bd382a8d35 = h_f823347e43;
+        let k_bd49000970 = h_36755ac47a;
         let k_bd7c6b83ee = h_babc721d50;
         let k_bd7c6c83ee = h_4558e3704c;
         let k_bd7c7683ee = h_2a79366943;
-        let h_78f021e6d9 = h_1b9af11dd4 + h_5123e39720;
-        let h_1fc212acac = h_78f021e6d9 * ramp_support;
-        let h_5306a055da = T::c(252.0) * h_a17fe98301;
-        let h_f9ec4c872f = h_1fc212acac + h_5306a055da;
-        let h_1db7bf3932 = h_f9ec4c872f * ramp_support;
-        let h_aa63ae11ca = T::c(-52.0) * h_36d12c7d21;
-        let h_b62733b625 = h_1db7bf3932 + h_aa63ae11ca;
-        let h_6ffbf6a071 = h_b62733b625 * ramp_support;
-        let h_d330945ec0 = h_3d05a6284e + h_6ffbf6a071;
-        let h_13419d043e = h_d330945ec0 * ramp_area_moment;
-        let k_bd83dc1c79 = h_13419d043e;
         let h_8ca448710a = T::c(-0.0015873015873015873) * h_1fee1cc90a;
         let h_8d7eef0d78 = T::c(0.0031746031746031746) * h_9dcd04426b;
         let h_86e8a37c3d = h_8ca448710a + h_8d7eef0d78;
@@ -5609,58 +6602,24 @@ impl<T: Real> Prepared<T> {
         let k_bebf86867f = h_a15a24f7dd;
         let h_fbf402d52b = h_ab5215f45d * h_b3859a9f25;
         let k_bf3ecbe881 = h_fbf402d52b;
-        let h_7a4828f012 = T::c(51.0) * h_1fe61274c2;
-        let h_906870def8 = T::c(-138.0) * h_2b062210a1;
-        let h_e3617238f1 = h_7a4828f012 + h_906870def8;
-        let h_3004835ffb = h_e3617238f1 * ramp_length;
-        let h_b18b65add3 = T::c(-54.0) * h_edcf68b115;
-        let h_6aef16344f = h_3004835ffb + h_b18b65add3;
-        let h_37153d635b = h_6aef16344f * ramp_length;
-        let h_b66ea33bf5 = T::c(88.0) * h_22a28d3b94;
-        let h_0bb61c1d46 = h_37153d635b + h_b66ea33bf5;
-        let h_6805d83a7e = h_0bb61c1d46 * ramp_length;
-        let h_d37a70e14e = h_4f93551d19 + h_6805d83a7e;
-        let h_6463e4776f = h_67f13b78c4 * h_d37a70e14e;
-        let k_bf4b72373c = h_6463e4776f;
-        let k_bf4b77373c = h_3b3ceb8181;
-        let h_486c53e664 = T::c(-74.0) * h_2b062210a1;
-        let h_4b958ba6fa = h_486c53e664 + h_ba6c38f373;
-        let h_a652f4a7fc = h_4b958ba6fa * ramp_length;
-        let h_09c9324e98 = h_0728bc6308 + h_a652f4a7fc;
-        let h_1876da220d = h_09c9324e98 * ramp_length;
-        let h_7dcefaa575 = h_1876da220d + h_bc836fe19e;
-        let h_4b82a6a4fa = h_7dcefaa575 * h_c48218fb3d;
-        let k_bf4b7b373c = h_4b82a6a4fa;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_1eb612862b = h_37756d471d + h_ead43b1e63;
-        let h_02bced4fcf = h_1eb612862b * h_1f20c48a79;
-        let k_bf4b7c373c = h_02bced4fcf;
-        let h_6cf0211f90 = h_7c48009786 + h_b8aa779f06;
-        let h_18480ac778 = h_1015bd0f3d * h_6cf0211f90;
-        let k_bf4b7d373c = h_18480ac778;
-        let h_ee4e1b5c4d = h_b86b0dfd49 + h_f33279b6a8;
-        let h_4585865a01 = h_e92dcde855 * h_ee4e1b5c4d;
-        let k_bf4b7e373c = h_4585865a01;
         let k_bf661a5b37 = h_64a3138809;
-        let k_bf847ed633 = h_fe7ac81fc1;
+        let k_bf847ed633 = h_c593cb5625;
         let k_bf96d479d8 = h_e14fd72b95;
         let h_1c84a9faf4 = T::c(-0.0000222000222000222) * h_64fbceb8d7;
         let k_bf98382e06 = h_1c84a9faf4;
-        let k_c02ed2e4a1 = h_995f9fc2c7;
-        let k_c034d3d712 = h_bc0581cdad;
+        let k_c02ed2e4a1 = h_be85cae426;
+        let k_c034d3d712 = h_16919bd118;
         let k_c037323efd = h_5700fd6973;
         let k_c037353efd = h_5700fd6973;
         let k_c0bfe7ceda = h_ccbed13ec8;
-        let k_c0d12ba986 = h_d9ea58d26c;
+        let k_c0d12ba986 = h_61cce34515;
         let k_c122c81c5d = h_6916684d27;
         let k_c135382d62 = h_0f15556330;
         let k_c154a4af3b = h_6b3795c438;
-        let k_c16322933d = h_4a1738f8da;
-        let k_c1632f933d = h_99cbcb30b7;
-        let k_c16330933d = h_9f37f002af;
-        let k_c16331933d = h_32397db99a;
+        let k_c16322933d = h_58bfb74022;
+        let k_c1632f933d = h_9ffe4d7c86;
+        let k_c16330933d = h_b52ac1874f;
+        let k_c16331933d = h_f5ca41e853;
         let h_a06c158053 = T::c(2.6666666666666665) * h_42362561ea;
         let h_fe0c90e902 = T::c(-3.0) * h_3708d58b00;
         let h_980c2b9f15 = h_a06c158053 + h_fe0c90e902;
@@ -5713,27 +6672,133 @@ impl<T: Real> Prepared<T> {
         let k_c1ba39a735 = h_d1359c9968;
         let k_c1f7cf0697 = h_1c7fca54f3;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_836b7923a4 = h_3133b7405f * h_355d873e4c;
-        let h_d20d513c78 = T::c(4.0) * h_836b7923a4;
-        let k_c1f7d30697 = h_d20d513c78;
+        let h_42e0fe6529 = T::c(4.0) * h_f061fc5dc0;
+        let k_c1f7d30697 = h_42e0fe6529;
         let k_c1f7d40697 = h_2d329873b7;
         let k_c1f7d50697 = h_1c7fca54f3;
-        let k_c1f7d80697 = h_f73e90d628;
+        let k_c1f7d80697 = h_e9efda2a65;
         let k_c21836681c = h_70261b61fc;
-        let k_c21d458fac = h_43ec93cddf;
+        let k_c21d458fac = h_0ddde71033;
         let k_c22c1850c1 = h_96ab2e22b8;
         let k_c22c2250c1 = h_96ab2e22b8;
         let k_c22c2350c1 = h_d0a3211f74;
         let k_c22c2550c1 = h_d0a3211f74;
         let k_c255177e68 = h_2e8bc669e9;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_c26cb33397 = h_8602caf834;
+        let h_ee25b7d1e7 = T::c(0.0045245) * h_457eda5e09;
+        let k_c26cb43397 = h_ee25b7d1e7;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_c26cb53397 = h_b4ee9a7481;
+        let h_39853e32de = T::c(36.0) * h_29f88c6087;
+        let h_89e0e897e8 = T::c(486.0) * h_b04482ee9e;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_aa4567f7ec = T::c(-1084.0) * h_9dcd04426b;
+        let h_23e1cbb845 = h_050fd9765f + h_aa4567f7ec;
+        let h_f23ceb8577 = h_23e1cbb845 * ramp_length;
+        let h_75514658c1 = h_89e0e897e8 + h_f23ceb8577;
+        let h_3a816fe267 = h_75514658c1 * ramp_length;
+        let h_0275401475 = h_39853e32de + h_3a816fe267;
+        let h_4969254e26 = h_0275401475 * ramp_length;
+        let h_b2fd452d54 = h_4969254e26 + h_651ec603d0;
+        let h_bce959ac9c = T::c(-0.000008333333333333334) * h_b2fd452d54;
+        let k_c26cb63397 = h_bce959ac9c;
+        let h_52345d80ed = T::c(45.0) * h_651ec603d0;
+        let h_263f590c2c = T::c(810.0) * h_29f88c6087;
+        let h_bb6a0086f1 = T::c(-17195.0) * h_9dcd04426b;
+        let h_e8eefa2239 = T::c(9049.0) * h_1fee1cc90a;
+        let h_81d6c0c5a4 = h_bb6a0086f1 + h_e8eefa2239;
+        let h_4e216b716f = h_81d6c0c5a4 * ramp_length;
+        let h_765108eb98 = T::c(7290.0) * h_b04482ee9e;
+        let h_bc68e568c0 = h_4e216b716f + h_765108eb98;
+        let h_b1bebf3233 = h_bc68e568c0 * ramp_length;
+        let h_b3a044f6cf = h_263f590c2c + h_b1bebf3233;
+        let h_c72c9eb2d0 = h_b3a044f6cf * ramp_length;
+        let h_da76859ae7 = h_52345d80ed + h_c72c9eb2d0;
+        let h_ae4d67baa1 = h_da76859ae7 * ramp_length;
+        let h_b29269e0d1 = h_815b3cd6b2 + h_ae4d67baa1;
+        let h_c94b2897a6 = T::c(-0.0000005) * h_b29269e0d1;
+        let k_c26cb73397 = h_c94b2897a6;
+        let h_14ffa50d1c = T::c(1215.0) * h_651ec603d0;
+        let h_2d3741a342 = T::c(131441.0) * h_1fee1cc90a;
+        let h_bf16e30dde = T::c(-245706.0) * h_9dcd04426b;
+        let h_bef4e63903 = h_2d3741a342 + h_bf16e30dde;
+        let h_317505812d = h_bef4e63903 * ramp_length;
+        let h_5c85713487 = T::c(98415.0) * h_b04482ee9e;
+        let h_f770cd9979 = h_317505812d + h_5c85713487;
+        let h_3b7dcc61cd = h_f770cd9979 * ramp_length;
+        let h_6c1bab933b = T::c(14580.0) * h_29f88c6087;
+        let h_4800f99f60 = h_3b7dcc61cd + h_6c1bab933b;
+        let h_2a93b37eb6 = h_4800f99f60 * ramp_length;
+        let h_0b6155c4e5 = h_14ffa50d1c + h_2a93b37eb6;
+        let h_5f088b444a = h_0b6155c4e5 * ramp_length;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_93a7f5be3a = h_5f088b444a + h_71803fa00e;
+        let h_e2592cc0df = h_93a7f5be3a * ramp_length;
+        let h_72ac14603d = h_5c40cb00c0 + h_e2592cc0df;
+        let h_afb87c2109 = T::c(-0.000000033333333333333334) * h_72ac14603d;
+        let k_c26cb83397 = h_afb87c2109;
+        let h_00e84cb482 = T::c(63.0) * h_5c40cb00c0;
+        let h_aca2e18191 = T::c(25515.0) * h_651ec603d0;
+        let h_633b77277c = T::c(229635.0) * h_29f88c6087;
+        let h_29dfecf018 = T::c(-3279913.0) * h_9dcd04426b;
+        let h_9edbdff12a = T::c(1782969.0) * h_1fee1cc90a;
+        let h_820a8f9d85 = h_29dfecf018 + h_9edbdff12a;
+        let h_2cacf8a59e = h_820a8f9d85 * ramp_length;
+        let h_94eeb0b1f5 = T::c(1240029.0) * h_b04482ee9e;
+        let h_5139622595 = h_2cacf8a59e + h_94eeb0b1f5;
+        let h_d15d5c7c0b = h_5139622595 * ramp_length;
+        let h_d6ce28d2ed = h_633b77277c + h_d15d5c7c0b;
+        let h_d3372e9f82 = h_d6ce28d2ed * ramp_length;
+        let h_adf4cf9192 = h_aca2e18191 + h_d3372e9f82;
+        let h_f8da927de9 = h_adf4cf9192 * ramp_length;
+        let h_fda2dea7c2 = T::c(1701.0) * h_815b3cd6b2;
+        let h_b60a74b322 = h_f8da927de9 + h_fda2dea7c2;
+        let h_8dfdfccb48 = h_b60a74b322 * ramp_length;
+        let h_eae2b8faf9 = h_00e84cb482 + h_8dfdfccb48;
+        let h_394c1110d4 = h_eae2b8faf9 * ramp_length;
+        let h_d0eb94f813 = h_394c1110d4 + h_4f1a6a19ff;
+        let h_049150d3d5 = T::c(-0.000000002380952380952381) * h_d0eb94f813;
+        let k_c26cb93397 = h_049150d3d5;
+        let h_1412a4461e = T::c(72.0) * h_4f1a6a19ff;
+        let h_10a71e6ed7 = T::c(3306744.0) * h_29f88c6087;
+        let h_33f1f5b397 = T::c(23046721.0) * h_1fee1cc90a;
+        let h_c3242d00db = T::c(-41736248.0) * h_9dcd04426b;
+        let h_51daee1084 = h_33f1f5b397 + h_c3242d00db;
+        let h_2eb5b31d33 = h_51daee1084 * ramp_length;
+        let h_b75b93b8da = T::c(14880348.0) * h_b04482ee9e;
+        let h_b6f1bd9e90 = h_2eb5b31d33 + h_b75b93b8da;
+        let h_4004f2045a = h_b6f1bd9e90 * ramp_length;
+        let h_62f1d1a1b6 = h_10a71e6ed7 + h_4004f2045a;
+        let h_2d68c19f71 = h_62f1d1a1b6 * ramp_length;
+        let h_a561a779bf = T::c(459270.0) * h_651ec603d0;
+        let h_1b38deb0d3 = h_2d68c19f71 + h_a561a779bf;
+        let h_487c8a2ab3 = h_1b38deb0d3 * ramp_length;
+        let h_cfb66bea45 = h_487c8a2ab3 + h_621f2d4cb9;
+        let h_002c252790 = h_cfb66bea45 * ramp_length;
+        let h_4c843d85aa = T::c(2268.0) * h_5c40cb00c0;
+        let h_5f185b2ea4 = h_002c252790 + h_4c843d85aa;
+        let h_185ec54a71 = h_5f185b2ea4 * ramp_length;
+        let h_43177afd6c = h_1412a4461e + h_185ec54a71;
+        let h_a86985f5ed = h_43177afd6c * ramp_length;
+        let h_b7eaae99d8 = h_a2bd0a40e1 + h_a86985f5ed;
+        let h_8fd81c929d = T::c(-0.00000000017857142857142858) * h_b7eaae99d8;
+        let k_c26cba3397 = h_8fd81c929d;
         let k_c2cf0b207c = h_d33794a94f;
-        let k_c4091c2303 = h_4ac7760ae9;
+        let k_c4091c2303 = h_94b18c7e55;
         let h_3aecee0981 = h_15461ddcb2 * h_fcb326f179;
         let k_c48eb91230 = h_3aecee0981;
         let k_c4cea7fbcd = h_28909ef53c;
         let k_c4f3a1c11c = h_a15a24f7dd;
         let k_c58d5b43e2 = h_03ab1f464a;
-        let k_c58d5c43e2 = h_11dac7b477;
+        let k_c58d5c43e2 = h_50f0284945;
         let k_c58d5d43e2 = h_88e7f20072;
         let k_c58d5e43e2 = h_17b0f35230;
         let k_c58d5f43e2 = h_30aedd7e67;
@@ -5742,61 +6807,53 @@ impl<T: Real> Prepared<T> {
         let h_e6c81ffa28 = T::c(0.00036075036075036075) * h_1fee1cc90a;
         let h_89566378e8 = h_2d7787ce96 + h_e6c81ffa28;
         let k_c5a3043124 = h_89566378e8;
-        let k_c5eded556f = h_681563ea2a;
+        let k_c5eded556f = h_80c0698e3f;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c7085b9f76 = h_e2d798002a;
-        let k_c742803702 = h_570d78fb70;
-        let k_c76a4385b8 = h_6f68d9a5d7;
+        let k_c742803702 = h_b0034c4bae;
+        let k_c76a4385b8 = h_6f65e3e06c;
         let k_c7a4857291 = h_2524dbe44e;
-        let h_62fc6ed85e = h_693c8b5f12 + h_ff5c4467ef;
-        let h_11a0ceda5b = T::c(-2.0) * h_62fc6ed85e * ramp_area_moment;
-        let k_c7d0be12b8 = h_11a0ceda5b;
         let h_b0474310f7 = T::c(-0.002380952380952381) * h_1fee1cc90a;
         let h_af58341a91 = T::c(-0.009523809523809525) * h_3211f27028;
         let h_d50811502a = T::c(0.009523809523809525) + h_af58341a91;
         let h_bf4ae554b8 = h_9dcd04426b * h_d50811502a;
         let h_a4c30001ef = h_b0474310f7 + h_bf4ae554b8;
         let k_c82d272b65 = h_a4c30001ef;
-        let k_c836fb3f44 = h_95e65fcc78;
+        let k_c836fb3f44 = h_4d8cd32271;
         let k_c864c5bdd1 = h_967e269873;
         let k_c90248a739 = h_782054802d;
         let k_c96edd14e0 = h_70261b61fc;
-        let k_c98b6ae829 = h_7b607956b4;
+        let k_c98b6ae829 = h_d6189bf5d9;
         let k_ca48a0bf4f = h_fed14a3e65;
-        let h_69b0fa3e21 = h_8137d19400 * h_89e613965b;
-        let k_ca594e6ee1 = h_69b0fa3e21;
+        let h_f2d6176fb0 = h_26a0794792 * pivot_x;
+        let k_ca594e6ee1 = h_f2d6176fb0;
         let k_cab1d28a8d = h_87492c0d20;
-        let h_e3a53559db = T::c(-4.0) * h_836b7923a4;
-        let k_cabe07458a = h_e3a53559db;
+        let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
+        let k_cabe07458a = h_202eddb9b7;
         let k_cacf943c23 = h_23fa3df29c;
         let h_5d0d36d708 = T::c(0.007142857142857143) * h_64aa0f8809;
         let k_cae5421e9b = h_5d0d36d708;
         let h_4eabe27273 = h_7d0bb9e9bf * h_bd560cfb59;
         let k_cb48018715 = h_4eabe27273;
-        let k_cb508eeb9d = h_79da001de8;
-        let k_cb5092eb9d = h_b39c5d9494;
-        let k_cb5093eb9d = h_ae40e9357a;
+        let k_cb508eeb9d = h_fbacaedc17;
+        let k_cb5092eb9d = h_dac87e601b;
+        let k_cb5093eb9d = h_4fe5860c78;
         let k_cb5094eb9d = h_ab76fc3a51;
-        let k_cb5095eb9d = h_3d05241dc9;
+        let k_cb5095eb9d = h_444c7a5053;
         let k_cb5099eb9d = h_610e7fad7c;
         let k_cb77e50c3a = h_7b40b2fdf4;
-        let k_cc09066709 = h_7d9f5e2591;
+        let k_cc09066709 = h_bb903d1651;
         let k_cc1f52d5a1 = h_ccbed13ec8;
         let h_e81db3a94e = h_7d0bb9e9bf * h_dfa1a5199b;
         let k_cd43dac674 = h_e81db3a94e;
-        let k_cd4439ca3b = h_ba7738188d;
+        let k_cd4439ca3b = h_de7834afa7;
         let h_0c8c091ae7 = -(h_f0ab53e620);
         let k_ce14e2a217 = h_0c8c091ae7;
         let h_ff3f261cb1 = T::c(-0.014285714285714285) * h_64aa0f8809;
         let k_ce644f4420 = h_ff3f261cb1;
         let h_0b1128c74e = T::c(-0.03333333333333333) * h_64a3138809;
         let k_ceb4c6688d = h_0b1128c74e;
-        let k_cf33f712bc = h_265848e8ff;
-        let k_cf6b891729 = h_4604118f2b;
-        let k_cf6b8b1729 = h_a414776c27;
-        let k_cf6b8c1729 = h_9c7e0fdeeb;
-        let k_cf6b961729 = h_82d60ddd73;
         let k_d00d2a0ca9 = h_5db8cb1a27;
         let k_d00d2f0ca9 = h_d706ea1351;
         let k_d00d330ca9 = h_4d6a6ba90b;
@@ -5804,53 +6861,31 @@ impl<T: Real> Prepared<T> {
         let k_d00d350ca9 = h_4d6a6ba90b;
         let k_d00d360ca9 = h_f1d0748251;
         let k_d0443e0787 = h_28909ef53c;
-        let k_d177ea5734 = h_9ed02cceec;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
+        let k_d177ea5734 = h_79b4112851;
         let k_d1b8c9cf3e = h_3f2239e23b;
-        let k_d1cf5a961e = h_fae6f64d7a;
-        let k_d26a3ef2e6 = h_3b3ceb8181;
-        let h_c42d773c6c = T::c(-15.0) * h_2b062210a1;
-        let h_96478362b1 = h_0013ec8c5f + h_c42d773c6c;
-        let h_d2a01fcdf6 = h_96478362b1 * ramp_length;
-        let h_f8c31b24ae = h_0728bc6308 + h_d2a01fcdf6;
-        let h_3e4a7ee0a6 = h_7ed252d057 * h_f8c31b24ae;
-        let k_d26a41f2e6 = h_3e4a7ee0a6;
-        let h_06715d337d = T::c(35.0) * h_2b062210a1;
-        let h_23b681bee9 = h_06715d337d + h_845123ae30;
-        let h_c5ba9adcc1 = h_23b681bee9 * ramp_length;
-        let h_8c67df7a23 = h_67314bbad5 + h_c5ba9adcc1;
-        let h_df38a63eed = h_8c67df7a23 * ramp_length;
-        let h_1e68b0a70f = h_df38a63eed + h_e0c2f40cad;
-        let h_ac39505c9c = h_1e68b0a70f * h_8f09a0b677;
-        let k_d26a42f2e6 = h_ac39505c9c;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
-        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
-        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_124fef32b1;
-        let h_c0790e9c97 = T::c(-100.0) * h_1fe61274c2;
-        let h_edf22a2e90 = h_27bd8e90c5 + h_c0790e9c97;
-        let h_2ee1a42458 = h_edf22a2e90 * ramp_length;
-        let h_1fbb5eb99a = h_2ee1a42458 + h_a61bbee958;
-        let h_6369b6ad65 = h_1fbb5eb99a * ramp_length;
-        let h_dce0a11de9 = T::c(-1350.0) * h_22a28d3b94;
-        let h_dabd76b4ef = h_6369b6ad65 + h_dce0a11de9;
-        let h_b0e579ed0d = h_dabd76b4ef * ramp_length;
-        let h_6957be2fd5 = h_5fe5fce53f + h_b0e579ed0d;
-        let h_04058669a2 = h_6305a15c10 * h_6957be2fd5;
-        let k_d26a47f2e6 = h_04058669a2;
+        let k_d1cf5a961e = h_3877b62403;
         let h_473be520c6 = T::c(0.007142857142857143) * h_fcf9dfa317;
         let h_88b44d7412 = T::c(0.005555555555555556) * h_62f7252f1e;
         let h_d8ef0ad5c9 = h_66595aaae2 + h_88b44d7412;
         let h_8eddf0c0e1 = h_d8ef0ad5c9 * ramp_length;
         let h_e150451030 = h_473be520c6 + h_8eddf0c0e1;
         let k_d2805a3e41 = h_e150451030;
-        let k_d2b46863a7 = h_8dce2ea956;
+        let k_d2b46863a7 = h_949290ee0c;
         let k_d2cfab1501 = support_d;
         let k_d368dca297 = h_fed14a3e65;
         let k_d3be0ba73f = h_2f100d3c52;
         let h_950abb8f94 = h_64a3138809 * h_bd560cfb59;
         let k_d3d0e65221 = h_950abb8f94;
-        let k_d4a8e848be = h_cc82ec7dde;
+        let h_7ed7a81816 = T::c(10.0) * h_7d8f3a25b9;
+        let k_d46b03344f = h_7ed7a81816;
+        let h_e3a831c400 = T::c(-6.0) * h_50af629c46;
+        let k_d46b12344f = h_e3a831c400;
+        let k_d4a8e848be = h_c7d16d4eb1;
         let k_d4ba4f1c86 = h_e48d826f7f;
         let h_4d1902e9a3 = T::c(-0.02857142857142857) * h_9826bfc815;
         let h_5bcc449c15 = T::c(0.014285714285714285) * h_6a512a8187;
@@ -5893,57 +6928,50 @@ impl<T: Real> Prepared<T> {
         let h_b9ec79ac25 = h_7d927b1364 * h_ab5215f45d;
         let k_d6c3e8bdf7 = h_b9ec79ac25;
         let k_d7f8bc430e = h_b69a26561a;
-        let k_d7f8bd430e = h_75d5cc3795;
-        let k_d7f8c459d9 = h_4604118f2b;
-        let k_d7f8c659d9 = h_2c3e0fe5d3;
-        let k_d7f8c7430e = h_75d5cc3795;
-        let k_d7f8c759d9 = h_4daa6c0177;
-        let k_d7f8c959d9 = h_0bba6fac95;
-        let k_d8b05b021c = h_92255d1201;
+        let k_d7f8bd430e = h_f90d963617;
+        let k_d7f8c7430e = h_f90d963617;
+        let k_d8b05b021c = h_53cd3d1f0b;
         let k_d92ee356d7 = h_6b3795c438;
+        let h_405d722fd4 = h_919cbba54a * h_d5163ead9c;
+        let k_d930216bbf = h_405d722fd4;
+        let h_8b7e96a08c = h_a8561161a2 * h_f2dc4933c8;
+        let k_d930226bbf = h_8b7e96a08c;
+        let k_d930246bbf = h_d73df65a3f;
+        let h_e86ed76dae = h_6dc83372e5 * h_919cbba54a;
+        let k_d930276bbf = h_e86ed76dae;
         let k_d95da340a3 = h_0f158afe3b;
-        let k_d9b1bc8802 = h_e509241e40;
-        let h_b8894b0a5c = T::c(-14.0) * h_693c8b5f12;
-        let h_2c1784cb33 = h_aa7f44b31a + h_b8894b0a5c;
-        let h_d956a89743 = h_2c1784cb33 * ramp_area_moment;
-        let k_d9e22412c2 = h_d956a89743;
-        let k_da683c172b = h_4a1738f8da;
-        let k_da683f172b = h_99cbcb30b7;
+        let k_d9b1bc8802 = h_11e6554dc1;
+        let k_da683c172b = h_58bfb74022;
+        let k_da683f172b = h_9ffe4d7c86;
         let k_da6840172b = h_51d0331a2c;
-        let k_da6841172b = h_32397db99a;
-        let k_da6842172b = h_9f37f002af;
+        let k_da6841172b = h_f5ca41e853;
+        let k_da6842172b = h_b52ac1874f;
         let k_da6845172b = h_17b0f35230;
         let k_da93107645 = h_9e77c3aef0;
-        let k_dac6a99417 = h_7d9f5e2591;
-        let k_dae6dbe894 = h_ef14e24f19;
+        let k_dac6a99417 = h_bb903d1651;
+        let k_dae6dbe894 = h_fae068fc83;
         let k_db2075f090 = h_56b66b8d62;
-        let k_db20bae850 = h_f423f52c83;
+        let k_db20bae850 = h_e0dc533c25;
         let k_db497a5398 = h_9794b900f9;
-        let k_db596c9b67 = h_cbad3114b2;
+        let k_db596c9b67 = h_31eacada6b;
         let k_dc06f2f19e = h_164f7b4b72;
         let h_ea73d9dd3c = T::c(-0.0015873015873015873) * h_0c4e4e8313;
         let k_dc4a41619c = h_ea73d9dd3c;
         let k_dc4ba714eb = h_c19c48c54a;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd229c0507 = h_e8cda36565;
         let k_dd61f9107f = ground_damping;
         let k_dd61fc107f = ground_damping;
-        let k_ddbcb90f58 = h_794afb0764;
-        let k_ddf00a1cb8 = h_1c7848e56e;
-        let k_de33f100e9 = h_bc0581cdad;
+        let k_ddbcb90f58 = h_4676314f2d;
+        let k_ddf00a1cb8 = h_3f56308e4f;
+        let k_de33f100e9 = h_16919bd118;
         let k_de600f52ce = h_a15a24f7dd;
-        let k_e022d58ed2 = h_fae6f64d7a;
+        let k_e022d58ed2 = h_3877b62403;
         let k_e0e309ee84 = h_e8fa7f0518;
-        let h_0d393e0ca4 = T::c(6.0) * h_693c8b5f12;
-        let h_862ac72201 = h_0d393e0ca4 + h_3d05a6284e;
-        let h_f7e4bbff0e = h_862ac72201 * ramp_area_moment;
-        let k_e12a4d12c6 = h_f7e4bbff0e;
         let k_e20d30558a = h_e8cda36565;
         let k_e20ee655a0 = h_9e77c3aef0;
-        let k_e21cca2f87 = h_a94a4a76df;
-        let k_e296e88867 = h_0bba6fac95;
-        let k_e296ea8867 = h_4daa6c0177;
-        let k_e296eb8867 = h_2c3e0fe5d3;
-        let k_e296ed8867 = h_4604118f2b;
+        let k_e21cca2f87 = h_243c122104;
         let k_e2c7ca14ee = h_d1359c9968;
         let k_e3652a825a = h_b69a26561a;
         let k_e3b440e22a = h_1194027aeb;
@@ -5976,8 +7004,8 @@ impl<T: Real> Prepared<T> {
         let h_c4637c6418 = h_3d5115f0da * h_b04482ee9e;
         let h_d9afc7c7ab = h_4b533ed718 + h_c4637c6418;
         let k_e4ac1d53d4 = h_d9afc7c7ab;
-        let h_5fadac041e = T::c(0.3333333333333333) * h_38cdac9f93;
-        let k_e4c7ca6ad2 = h_5fadac041e;
+        let h_278f7a7520 = T::c(0.3333333333333333) * h_79ba4d0195;
+        let k_e4c7ca6ad2 = h_278f7a7520;
         let k_e4ccf296a2 = h_de6b709ca0;
         let h_c4d402a322 = h_f89e6fc9b3 * h_fcb326f179;
         let k_e4eff65be1 = h_c4d402a322;
@@ -5988,80 +7016,78 @@ impl<T: Real> Prepared<T> {
         let k_e5cae55f01 = h_5d0d36d708;
         let h_cca5a2107c = -(h_6ea3907c05);
         let k_e5eb0af87c = h_cca5a2107c;
-        let k_e5f03a8757 = h_21c6c0e49b;
+        let k_e5f03a8757 = h_a7adc8f760;
         let k_e62889e57c = h_aa3c533991;
-        let h_76d173b862 = T::c(0.002380952380952381) * h_8c5a733517;
-        let k_e68edf2d01 = h_76d173b862;
-        let k_e6de8be0db = h_eb617e111d;
+        let h_2b0048d0e0 = T::c(0.002380952380952381) * h_5339acea63;
+        let k_e68edf2d01 = h_2b0048d0e0;
+        let k_e6de8be0db = h_36755ac47a;
         let k_e79fb363f2 = h_e14fd72b95;
         let k_e79fb463f2 = h_c66ccfd1ff;
-        let k_e7ac8338a8 = h_10973fb6d3;
+        let k_e7ac8338a8 = h_59ba80fc92;
         let k_e7b6c2620d = h_c383476dc5;
         let k_e7b6c5620d = h_04c4da379c;
-        let k_e7c4ddfc1e = h_75d5cc3795;
+        let k_e7c4ddfc1e = h_f90d963617;
         let h_7b0563ab31 = T::c(0.16666666666666666) * h_edf15729da;
         let k_e7c79ae598 = h_7b0563ab31;
-        let k_e8f27b0358 = h_10cc815aae;
-        let k_e95148a132 = h_f423f52c83;
-        let h_c86d69b13d = h_1ffe9589a5 * h_fcb326f179;
-        let k_e973b51657 = h_c86d69b13d;
-        let k_e9be274cfc = h_e509241e40;
+        let k_e8f27b0358 = h_b84588ea06;
+        let k_e95148a132 = h_e0dc533c25;
+        let k_e9585f7ac8 = h_03f787a449;
+        let h_32b76c33b1 = h_94cb18ae7a * h_fcb326f179;
+        let k_e973b51657 = h_32b76c33b1;
+        let k_e9be274cfc = h_11e6554dc1;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let k_ea45958062 = h_5043f15532;
         let k_eab0b97970 = h_7b40b2fdf4;
         let k_eac812c486 = h_f54fe15bd3;
         let k_eac81fc486 = h_6d25751e1f;
         let k_eac820c486 = h_f54fe15bd3;
-        let h_f7c4440924 = T::c(-0.004761904761904762) * h_d5988808a1;
-        let k_eb01aa29f1 = h_f7c4440924;
-        let k_eb020348e3 = h_bc0581cdad;
-        let k_eb509e625d = h_4604118f2b;
-        let k_eb592f952c = h_fa8c1fda8b;
-        let k_eb69de3ec0 = h_42160b0de1;
-        let k_eb9bc41a2a = h_bb97267451;
+        let h_5e5b3bd438 = T::c(-0.004761904761904762) * h_f780703bb8;
+        let k_eb01aa29f1 = h_5e5b3bd438;
+        let k_eb020348e3 = h_16919bd118;
+        let k_eb592f952c = h_cb7a7a9683;
+        let k_eb9bc41a2a = h_72216abf5d;
         let h_e67c5204ac = h_657626e50c * h_66dd9ae130;
         let k_ebf83dcd43 = h_e67c5204ac;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
         let k_ec3b1cb028 = h_c9de7fa8bb;
-        let h_28d31aaa91 = T::c(216.0) * h_a17fe98301;
-        let h_3f1ba7fd79 = T::c(-216.0) * h_50af629c46 * h_f5b612bf1d;
-        let h_93cc499e49 = h_28d31aaa91 + h_3f1ba7fd79;
-        let h_4f677a3a35 = h_93cc499e49 * ramp_support;
-        let h_6e22a749a7 = T::c(-42.0) * h_36d12c7d21;
-        let h_0f788ace80 = h_4f677a3a35 + h_6e22a749a7;
-        let h_15a8c427a6 = h_0f788ace80 * ramp_area_moment;
-        let k_ec72a3a865 = h_15a8c427a6;
         let k_ed0984a74e = h_70261b61fc;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ed75f914f5 = h_782054802d;
         let k_ee8627f565 = h_ddf23ce4ee;
         let k_ee9cc9f8be = h_6b3795c438;
         let k_eeb39407cd = h_951a5d69bd;
-        let h_0f1dc08e02 = T::c(0.16666666666666666) * h_34c9c8f306;
-        let k_eeed68a406 = h_0f1dc08e02;
+        let h_7276d1e8d8 = T::c(0.16666666666666666) * h_f09aa9612d;
+        let k_eeed68a406 = h_7276d1e8d8;
         let k_ef3a37b3f5 = h_2a689c57ba;
         let k_ef67a04751 = h_28909ef53c;
         let k_ef838f86a3 = h_0817025def;
         let k_ef839286a3 = h_b6fd064d9b;
-        let k_ef839386a3 = h_ae24faad01;
+        let k_ef839386a3 = h_dcb034baf7;
         let k_ef839486a3 = h_1fb1276882;
         let k_ef839586a3 = h_3e98f19761;
         let k_ef839886a3 = h_297b7aeb3b;
         let k_ef9633e281 = h_e78d1b22dc;
         let h_b4404bac15 = h_fb73a00bc1 * stabilizer_mass;
         let k_ef96fb666f = h_b4404bac15;
-        let k_eff9d46e1c = h_6f68d9a5d7;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
+        let k_eff9d46e1c = h_6f65e3e06c;
         let k_f0822f489b = h_6175684f3b;
         let h_8bdd12c558 = T::c(-0.002380952380952381) * h_6a512a8187;
         let h_5b45facf18 = h_75acca30bb + h_8bdd12c558;
         let h_3892246ec8 = h_5b45facf18 * ramp_mass_per_length;
-        let h_c1d91f2689 = T::c(-0.009523809523809525) * h_2e533ffd02 * ramp_support;
-        let h_a8765ee4f4 = h_3892246ec8 + h_c1d91f2689;
-        let h_4355073a73 = h_a8765ee4f4 * ramp_length;
+        let h_b3fb876bf1 = T::c(-0.009523809523809525) * h_9dcd04426b * h_da8628fa83
+            * ramp_length;
+        let h_29b8a80d71 = h_3892246ec8 + h_b3fb876bf1;
+        let h_23d440d93b = h_29b8a80d71 * ramp_length;
         let h_adf7206383 = T::c(-0.06666666666666667) * h_9826bfc815;
         let h_e855cb029e = h_5bcc449c15 + h_adf7206383;
         let h_ceb8754c27 = h_9dcd04426b * h_e855cb029e;
-        let h_e70d34eb8e = h_4355073a73 + h_ceb8754c27;
-        let h_0baacdc293 = h_e70d34eb8e * ramp_length;
+        let h_4011b7fd4a = h_23d440d93b + h_ceb8754c27;
+        let h_162d2008c4 = h_4011b7fd4a * ramp_length;
         let h_09cd3991f9 = T::c(-0.06666666666666667) * h_8cc6a11317;
         let h_a2297618cf = T::c(0.04285714285714286) * h_ead52aef29;
         let h_e855ee80b3 = h_50af629c46 * h_ca32b22717;
@@ -6076,146 +7102,58 @@ impl<T: Real> Prepared<T> {
         let h_4dced7ba3f = h_77c8e3be9f * h_fc7fd663cf;
         let h_55865ec632 = h_4dced7ba3f + h_abf6941812;
         let h_2dbf98df73 = h_55865ec632 * h_b04482ee9e;
-        let h_89369cfae4 = h_0baacdc293 + h_2dbf98df73;
-        let k_f1045cd3b7 = h_89369cfae4;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let h_9fffca75da = T::c(385.0) * h_2b062210a1;
-        let h_f284b2f979 = h_0013ec8c5f + h_9fffca75da;
-        let h_466d0914f7 = h_f284b2f979 * ramp_length;
-        let h_d7d261fc64 = T::c(-504.0) * h_edcf68b115;
-        let h_37ead70a91 = h_466d0914f7 + h_d7d261fc64;
-        let h_3c80793648 = h_37ead70a91 * ramp_length;
-        let h_7debe95a71 = h_3c80793648 + h_58d010da12;
-        let h_6bef96a8c0 = h_7debe95a71 * h_cd59b3b3b8;
-        let k_f12d6e8d91 = h_6bef96a8c0;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_3b3ceb8181;
-        let h_2fc217b400 = T::c(3528.0) * h_edcf68b115;
-        let h_35368127ff = T::c(-1430.0) * h_2b062210a1;
-        let h_855b6c41aa = h_35368127ff + h_5ef9566fbc;
-        let h_adef6c98fd = h_855b6c41aa * ramp_length;
-        let h_6522b94317 = h_2fc217b400 + h_adef6c98fd;
-        let h_59016fed86 = h_6522b94317 * ramp_length;
-        let h_f53fb257fe = T::c(-2450.0) * h_22a28d3b94;
-        let h_63ba1396c8 = h_59016fed86 + h_f53fb257fe;
-        let h_a66afe8272 = h_63ba1396c8 * ramp_length;
-        let h_8825afb7a4 = h_a66afe8272 + h_cedb35cb5b;
-        let h_00d0142f36 = h_8825afb7a4 * h_b6ca4c30b4;
-        let k_f12d7b8d91 = h_00d0142f36;
-        let k_f189ff523c = h_dc5968d607;
-        let h_6e91b78f5e = T::c(-250.0) * h_22a28d3b94;
-        let h_b92a044039 = T::c(-910.0) * h_2b062210a1;
-        let h_f5d337129b = h_b92a044039 + h_c0790e9c97;
-        let h_86589b2c74 = h_f5d337129b * ramp_length;
-        let h_ada13c9ebb = T::c(1008.0) * h_edcf68b115;
-        let h_2f5322e829 = h_86589b2c74 + h_ada13c9ebb;
-        let h_d92eb2238a = h_2f5322e829 * ramp_length;
-        let h_b363220a51 = h_6e91b78f5e + h_d92eb2238a;
-        let h_848f145586 = h_b363220a51 * ramp_length;
-        let h_ab3838d973 = h_63c000f765 + h_848f145586;
-        let h_5bc9213169 = h_6305a15c10 * h_ab3838d973;
-        let k_f1ab21e7c8 = h_5bc9213169;
-        let k_f1ab2ce7c8 = h_3b3ceb8181;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_f81f4903bb = h_0f46e84527 + h_b0ee53766b;
-        let h_3e04961a23 = h_9c6b370bd3 * h_f81f4903bb;
-        let k_f1ab2ee7c8 = h_3e04961a23;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
-        let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
-        let k_f1ab2fe7c8 = h_13c7730ddb;
-        let h_5dfa0f46fe = h_1c6b454498 + h_845123ae30;
-        let h_e34bde4103 = h_5dfa0f46fe * ramp_length;
-        let h_1cc2857b79 = h_bd131e8506 + h_e34bde4103;
-        let h_a02a1c9ed3 = h_1cc2857b79 * ramp_length;
-        let h_6e7be1cc51 = h_76cd8e7bcf + h_a02a1c9ed3;
-        let h_7593f02a59 = h_6e7be1cc51 * h_8f09a0b677;
-        let k_f1ab30e7c8 = h_7593f02a59;
+        let h_de22de3a52 = h_162d2008c4 + h_2dbf98df73;
+        let k_f1045cd3b7 = h_de22de3a52;
+        let k_f189ff523c = h_398adb6908;
         let k_f1b6820615 = h_ae8d9da7a4;
         let h_107d7ba393 = h_81863e3c45 * h_edf15729da;
         let k_f1f04a360b = h_107d7ba393;
         let k_f21c74fcf0 = h_967e269873;
         let k_f233639235 = h_3b84f8bdb3;
-        let h_0a04f03bde = T::c(18.0) * h_36d12c7d21;
-        let h_96f2ced844 = h_0a04f03bde + h_6e0dba871d;
-        let h_ac000055da = h_96f2ced844 * ramp_area_moment;
-        let k_f298cb6260 = h_ac000055da;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
-        let k_f2bb614b2d = h_15a8c427a6;
-        let k_f2f5f13cc1 = h_cbe89b141c;
-        let k_f39fd44b6d = h_4acff7c92e;
+        let k_f2f5f13cc1 = h_09e7753771;
+        let k_f39fd44b6d = h_025261feba;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3d16ec568 = h_ccbed13ec8;
-        let h_d89e5576bd = T::c(-36.0) * h_842398283b;
-        let h_82c14be4e8 = h_0a04f03bde + h_d89e5576bd;
-        let h_7b7f06be8e = h_82c14be4e8 * ramp_area_moment;
-        let k_f3d5bca868 = h_7b7f06be8e;
-        let h_c141a87293 = T::c(0.5) * h_ca355debad;
-        let k_f41070ea3a = h_c141a87293;
-        let k_f489a7fecd = h_8dce2ea956;
+        let h_5ca9f02105 = T::c(0.5) * h_ea8e0537be;
+        let k_f41070ea3a = h_5ca9f02105;
+        let k_f489a7fecd = h_949290ee0c;
         let k_f4cb9c14f8 = h_2f100d3c52;
         let k_f4de0ae233 = h_c1c8c6d38a;
         let k_f4f0ad158e = h_e14fd72b95;
-        let k_f560e78276 = h_f423f52c83;
-        let h_342c00e890 = T::c(4.0) * h_e4e247e152;
-        let h_a1a81cdc50 = T::c(-4.0) * h_7430de8b14;
-        let h_ae000607db = h_342c00e890 + h_a1a81cdc50;
-        let h_e14c2ddc6a = h_ae000607db * ramp_support;
-        let h_ee8dd875f3 = h_86d0434e99 + h_e14c2ddc6a;
-        let h_4218d35462 = h_ee8dd875f3 * ramp_area_moment;
-        let k_f63ef1569b = h_4218d35462;
-        let k_f6414e2361 = h_e6b93ed985;
+        let k_f560e78276 = h_e0dc533c25;
+        let h_79211540f4 = h_1266cc0bdc * h_d8bd336ed0;
+        let h_e1653dbbcd = T::c(4.0) * h_d1890a9735;
+        let h_4656ff6493 = h_79211540f4 + h_e1653dbbcd;
+        let h_0055ee104d = h_4656ff6493 * ramp_support;
+        let h_9d1090cad1 = h_0055ee104d + h_cd8da52ba5;
+        let k_f63ef1569b = h_9d1090cad1;
+        let k_f6414e2361 = h_b0aa48514a;
         let k_f641572361 = h_6175684f3b;
-        let k_f65622323c = h_4604118f2b;
-        let k_f65623323c = h_4eb40aec39;
-        let k_f65624323c = h_2c3e0fe5d3;
-        let k_f65625323c = h_4daa6c0177;
-        let k_f65627323c = h_0bba6fac95;
-        let h_fd784cbef4 = T::c(-0.16666666666666666) * h_554b6b84cf;
-        let k_f65d1a7d03 = h_fd784cbef4;
+        let h_0560d9258f = T::c(-0.16666666666666666) * h_25c7577e74;
+        let k_f65d1a7d03 = h_0560d9258f;
         let k_f697b3ee5e = h_fed14a3e65;
         let h_c2add4bcfd = h_334aa7a303 * h_fe6ec723d9;
         let k_f73152cb03 = h_c2add4bcfd;
         let k_f7c61e6674 = h_3b03d724de;
         let k_f823950da3 = h_4280665215;
-        let h_26a0794792 = h_3b5e04de96 * h_b895049356;
         let k_f85ca64384 = h_26a0794792;
-        let k_f880e6d98b = h_43ec93cddf;
+        let k_f880e6d98b = h_0ddde71033;
         let k_f8905fc6d4 = h_2d68f0464a;
         let k_f89060c6d4 = h_ad90fb6c23;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f8cf2ba40c = h_9b8f73249c;
-        let k_f99daf8d7b = h_6204c7d607;
-        let k_f9c7cabaa5 = h_d5aa54e724;
+        let k_f99daf8d7b = h_4af4082bec;
+        let k_f9c7cabaa5 = h_df7d5c7c8c;
         let h_01f1cc8840 = h_a6d6f77c49 * h_ccc2684b0f;
         let k_f9d0b2299f = h_01f1cc8840;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+        let h_b263e5fc9b = h_32e5f1cb63 + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
             + h_a1b083d044;
-        let h_e85a9f9b7c = gravity * h_fda8815f00;
-        let h_eeb789a583 = h_986b306633 + h_e85a9f9b7c;
-        let k_f9d9faa03c = h_eeb789a583;
-        let h_8efe49d8d8 = T::c(-72.0) * h_842398283b;
-        let h_7ada45965e = h_6e22a749a7 + h_8efe49d8d8;
-        let h_050c30603b = h_7ada45965e * ramp_area_moment;
-        let k_f9e0f46264 = h_050c30603b;
+        let h_97d2135d05 = gravity * h_b263e5fc9b;
+        let h_b73ab2c89b = h_97d2135d05 + h_986b306633;
+        let k_f9d9faa03c = h_b73ab2c89b;
         let k_f9f299db69 = h_6916684d27;
-        let h_b78b54adc8 = T::c(4.0) * h_4292cb7b27 * h_f5b612bf1d;
-        let h_14bf0ff879 = h_4f6c7d01a3 + h_b78b54adc8;
-        let h_e5c25a5855 = h_14bf0ff879 * ramp_area_moment;
-        let k_fa15243ec8 = h_e5c25a5855;
-        let k_fa1e7a4b31 = h_7b7f06be8e;
         let k_fa2a60c523 = h_f7d0dd2651;
         let k_fa2a62c523 = h_71fb84c7f7;
         let k_fa2a63c523 = h_226eace992;
@@ -6223,37 +7161,32 @@ impl<T: Real> Prepared<T> {
         let k_fa2a65c523 = h_7833f6f99f;
         let h_792752d985 = T::c(-0.06666666666666667) * h_64583edd2a;
         let k_fa2a67c523 = h_792752d985;
-        let k_fa83c012d4 = h_3b3ceb8181;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
-        let k_fadabf146f = h_4a1738f8da;
-        let k_fadac9146f = h_9f37f002af;
-        let k_fadaca146f = h_32397db99a;
-        let k_fadacc146f = h_99cbcb30b7;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
+        let k_fadabf146f = h_58bfb74022;
+        let k_fadac9146f = h_b52ac1874f;
+        let k_fadaca146f = h_f5ca41e853;
+        let k_fadacc146f = h_9ffe4d7c86;
         let k_fbad2185bd = h_164f7b4b72;
         let h_227c625971 = T::c(-0.0008658008658008658) * h_2eddda727f;
         let k_fbad2885bd = h_227c625971;
         let k_fbc03feabd = h_ccbed13ec8;
         let h_7b680d2c91 = -(h_511883a9a5);
         let k_fbef89d92a = h_7b680d2c91;
-        let k_fcad41605f = h_918bad83d3;
-        let k_fd2d014617 = h_4218d35462;
+        let k_fd2d014617 = h_9d1090cad1;
         let k_fd4df19a5e = h_31a018678d;
         let k_fdb3eb3897 = h_297b7aeb3b;
-        let k_fe547d31dc = h_96cec234ac;
-        let k_fe83e9a86f = h_4604118f2b;
-        let k_fe870d9fed = h_fbd0540084;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_8db88c7075;
-        let k_fe87139fed = h_0557ad8d1b;
-        let k_fe87149fed = h_46f638c80f;
-        let k_fe87189fed = h_3b3ceb8181;
+        let k_fe547d31dc = h_f839c9c147;
         let h_1ed6c7d21d = h_2d68f0464a * h_eb3fdecdfa;
         let k_fef9be3ada = h_1ed6c7d21d;
         let h_74c40c27cd = h_2d68f0464a * h_dfa1a5199b;
         let k_ff096635ca = h_74c40c27cd;
         let k_ff99cde23a = h_0d3cd899f8;
-        let k_ffbb415ce9 = h_13c147c6b8;
+        let k_ffbb415ce9 = h_186280c720;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
         Prepared {
             gravity,
             chassis_mass,
@@ -6306,23 +7239,24 @@ impl<T: Real> Prepared<T> {
             k_03e14ea735,
             k_03e153a735,
             k_046fb40702,
-            k_048ea1626b,
-            k_04c2d13ece,
-            k_04cca74b37,
             k_04f60f76bf,
             k_05438272f4,
             k_05b4efa34a,
             k_0643902347,
+            k_067e534526,
+            k_067e544526,
+            k_067e554526,
+            k_067e564526,
+            k_067e574526,
+            k_067e584526,
+            k_067e594526,
+            k_067e5a4526,
             k_069a934e02,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd8f5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
-            k_06bd945fa6,
             k_06c38d7605,
             k_06d27b1e8d,
             k_06f02362a2,
+            k_071d26af11,
+            k_0785dda72d,
             k_078b5aebb8,
             k_07a9061504,
             k_07bb5ce23e,
@@ -6341,41 +7275,22 @@ impl<T: Real> Prepared<T> {
             k_0a429dc152,
             k_0a45f4991f,
             k_0a743eb88c,
-            k_0aaae8fcf8,
-            k_0aaaecfcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
-            k_0aaaf3fcf8,
             k_0b9b4aca84,
             k_0bd5112694,
-            k_0c0afa3ed2,
             k_0c0f4a8fa2,
-            k_0c14d04b3b,
             k_0c1768a99f,
             k_0c7d854371,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3963a8,
-            k_0c8f3d63a9,
-            k_0c8f4263a9,
             k_0caf9d2dbb,
             k_0cbdd3b132,
             k_0cc3f2125e,
             k_0cdea79358,
             k_0cdeaa9358,
+            k_0cef60bc04,
             k_0d5232f899,
             k_0d9353d693,
             k_0da0a1a61d,
             k_0e6262b2f7,
             k_0eb6799831,
-            k_0f088dee7d,
-            k_0f0891ee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
-            k_0f0898ee7d,
             k_0f111fe242,
             k_0f801711b1,
             k_0f83689d96,
@@ -6383,6 +7298,7 @@ impl<T: Real> Prepared<T> {
             k_0f91719310,
             k_0f91739310,
             k_0f91769310,
+            k_0f9581bd80,
             k_0fa14b1d3b,
             k_0fd4641968,
             k_0fd4671968,
@@ -6392,6 +7308,7 @@ impl<T: Real> Prepared<T> {
             k_10cde78e22,
             k_11175297e3,
             k_11175797e3,
+            k_114e0dddca,
             k_125ed53565,
             k_12847ecbcf,
             k_12d73d0700,
@@ -6420,13 +7337,8 @@ impl<T: Real> Prepared<T> {
             k_152652c4a9,
             k_152656c4a9,
             k_15331ea9c7,
+            k_154310e1a3,
             k_156e5de194,
-            k_15fc9f0c13,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fca60c13,
-            k_15fcaa0c13,
             k_15ff8bad59,
             k_15ff8cad59,
             k_15ff8dad59,
@@ -6437,7 +7349,7 @@ impl<T: Real> Prepared<T> {
             k_16257c70e1,
             k_166ccb116c,
             k_16abd3e2e5,
-            k_16b9273ed9,
+            k_16b94098de,
             k_16c39d90ad,
             k_16fea7e816,
             k_16feb0e816,
@@ -6452,8 +7364,16 @@ impl<T: Real> Prepared<T> {
             k_1a90aecf12,
             k_1b2fc87421,
             k_1b2fcd7421,
+            k_1b4049dff8,
             k_1bf6c900c3,
             k_1c12009700,
+            k_1c7976f7d7,
+            k_1c7977f7d7,
+            k_1c7978f7d7,
+            k_1c7979f7d7,
+            k_1c797af7d7,
+            k_1c797bf7d7,
+            k_1cd2feea43,
             k_1cdaddf1cc,
             k_1d29680ebb,
             k_1d769e6ee9,
@@ -6461,12 +7381,12 @@ impl<T: Real> Prepared<T> {
             k_1dbbbf7b0c,
             k_1dd8dc2065,
             k_1de5bd8b0b,
+            k_1df7388c61,
             k_1e068ca366,
             k_1e45cb7dcf,
             k_1e45d67dcf,
             k_1e66077a72,
             k_1e7a34baed,
-            k_1eec231cb0,
             k_1f53dec66a,
             k_1f941fe7ed,
             k_1fae8306ec,
@@ -6474,6 +7394,14 @@ impl<T: Real> Prepared<T> {
             k_20166b1629,
             k_203b69e24c,
             k_205032b956,
+            k_206784572f,
+            k_206785572f,
+            k_206786572f,
+            k_206787572f,
+            k_206788572f,
+            k_206789572f,
+            k_20678a572f,
+            k_20678b572f,
             k_207be83140,
             k_209fc93a34,
             k_209fca3a34,
@@ -6482,6 +7410,14 @@ impl<T: Real> Prepared<T> {
             k_20e0fc7ec2,
             k_219666fafb,
             k_21989fa62a,
+            k_21bc62bd13,
+            k_21bc63bd13,
+            k_21bc64bd13,
+            k_21bc65bd13,
+            k_21bc66bd13,
+            k_21bc67bd13,
+            k_21bc68bd13,
+            k_21bc69bd13,
             k_21ea066c4e,
             k_221485cb55,
             k_22e161ab0f,
@@ -6500,7 +7436,6 @@ impl<T: Real> Prepared<T> {
             k_247db616cd,
             k_247dbf16cd,
             k_248f64c65d,
-            k_24d5a458a3,
             k_2578e7947d,
             k_2578f0947d,
             k_2578f2947d,
@@ -6508,38 +7443,27 @@ impl<T: Real> Prepared<T> {
             k_2578f5947d,
             k_25aeb18550,
             k_25aeb28550,
-            k_25fe6e5489,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
-            k_25fe7d5489,
-            k_2633d01cb4,
             k_26dd7d0c31,
             k_26dd800c31,
             k_271701366f,
-            k_2782e472b6,
-            k_2782e572b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
-            k_2782f272b6,
             k_27dda4f4f2,
             k_27e7f713d3,
             k_280af17eb8,
             k_281082a0ab,
             k_2817f065f3,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
-            k_282e0f39c0,
-            k_282e1039c0,
             k_2837c38bd1,
             k_2850b3fdcb,
             k_287fbe251b,
             k_291eaf6fcf,
             k_299f66ca0f,
+            k_29b82d8757,
+            k_29b82e8757,
+            k_29b82f8757,
+            k_29b8308757,
+            k_29b8318757,
+            k_29b8328757,
+            k_29b8338757,
+            k_29b8348757,
             k_2a617dfdb6,
             k_2a86b2f597,
             k_2a917415a4,
@@ -6559,8 +7483,24 @@ impl<T: Real> Prepared<T> {
             k_2d003fd47b,
             k_2d0040d47b,
             k_2d054bcde9,
+            k_2d08e1a95f,
+            k_2d08e2a95f,
+            k_2d08e3a95f,
+            k_2d08e4a95f,
+            k_2d08e5a95f,
+            k_2d08e6a95f,
+            k_2d08e7a95f,
+            k_2d08e8a95f,
             k_2d5eb40432,
             k_2d6bc517f6,
+            k_2e0dd62ebe,
+            k_2e0dd72ebe,
+            k_2e0dd82ebe,
+            k_2e0dd92ebe,
+            k_2e0dda2ebe,
+            k_2e0ddb2ebe,
+            k_2e0ddc2ebe,
+            k_2e0ddd2ebe,
             k_2e16a1c829,
             k_2e16a2c829,
             k_2e16a3c829,
@@ -6571,10 +7511,32 @@ impl<T: Real> Prepared<T> {
             k_2e621ca3fb,
             k_2f394b8534,
             k_2ffbb7bc6c,
-            k_30fd691cbb,
+            k_30108891b0,
+            k_30108991b0,
+            k_30108a91b0,
+            k_30108b91b0,
+            k_30108c91b0,
+            k_30108d91b0,
+            k_30108e91b0,
+            k_30108f91b0,
+            k_304b1c60f8,
             k_3104709fac,
+            k_315a9c55ff,
+            k_315a9d55ff,
+            k_315a9e55ff,
+            k_315a9f55ff,
+            k_315aa055ff,
+            k_315aa155ff,
             k_316c901042,
             k_31a926fdb9,
+            k_31dba6e2c9,
+            k_31dba7e2c9,
+            k_31dba8e2c9,
+            k_31dba9e2c9,
+            k_31dbaae2c9,
+            k_31dbabe2c9,
+            k_31dbace2c9,
+            k_31dbade2c9,
             k_321604639a,
             k_324404427b,
             k_3249e31a92,
@@ -6615,12 +7577,19 @@ impl<T: Real> Prepared<T> {
             k_37374b76a7,
             k_3755bf0b4b,
             k_3755c00b4b,
-            k_37e44b12f7,
+            k_37803da5c3,
             k_37f89fb430,
             k_3842eb3abf,
-            k_3845161cbf,
             k_3847a33c15,
             k_385b6294ed,
+            k_387f2847f0,
+            k_387f2947f0,
+            k_387f2a47f0,
+            k_387f2b47f0,
+            k_387f2c47f0,
+            k_387f2d47f0,
+            k_387f2e47f0,
+            k_387f2f47f0,
             k_38ba9a9c8d,
             k_38cb5ab00b,
             k_3917cb7c3f,
@@ -6636,7 +7605,9 @@ impl<T: Real> Prepared<T> {
             k_3a87e8b09c,
             k_3a968516d6,
             k_3ac37454b5,
+            k_3ae865ef1f,
             k_3aeea99f36,
+            k_3af5f233bc,
             k_3b4eea89b2,
             k_3b7fa97ba5,
             k_3b7faa7ba5,
@@ -6652,6 +7623,14 @@ impl<T: Real> Prepared<T> {
             k_3bb4c483bd,
             k_3bbf8353d6,
             k_3bc381a5fe,
+            k_3bd0edcdfa,
+            k_3bd0eecdfa,
+            k_3bd0efcdfa,
+            k_3bd0f0cdfa,
+            k_3bd0f1cdfa,
+            k_3bd0f2cdfa,
+            k_3bd0f3cdfa,
+            k_3bd0f4cdfa,
             k_3c2e64d13d,
             k_3c53ca43d3,
             k_3cb4c39c0a,
@@ -6660,11 +7639,11 @@ impl<T: Real> Prepared<T> {
             k_3dec46ecdb,
             k_3dfb670e81,
             k_3e0e0c473f,
+            k_3e3c4b0c57,
             k_3e4a3d2f16,
             k_3ef0caebaa,
             k_3f29a1d9f2,
             k_3f2eb3e62c,
-            k_3f8d3f1cc2,
             k_3f99334e14,
             k_3feb833930,
             k_405637bce0,
@@ -6684,7 +7663,16 @@ impl<T: Real> Prepared<T> {
             k_417477c9ff,
             k_41d65c9b59,
             k_4283d603a8,
+            k_42a1156ecb,
             k_42a4ad89b5,
+            k_42bccb3e6b,
+            k_42bccc3e6b,
+            k_42bccd3e6b,
+            k_42bcce3e6b,
+            k_42bccf3e6b,
+            k_42bcd03e6b,
+            k_42bcd13e6b,
+            k_42bcd23e6b,
             k_42f5454b8e,
             k_42f5494b8e,
             k_42f54a4b8e,
@@ -6699,6 +7687,14 @@ impl<T: Real> Prepared<T> {
             k_4538ed1e92,
             k_454757800b,
             k_454d4377f6,
+            k_45a1d4e6db,
+            k_45a1d5e6db,
+            k_45a1d6e6db,
+            k_45a1d7e6db,
+            k_45a1d8e6db,
+            k_45a1d9e6db,
+            k_45a1dae6db,
+            k_45a1dbe6db,
             k_4619b31fe5,
             k_4619b41fe5,
             k_4619b51fe5,
@@ -6735,6 +7731,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08518d7,
             k_4ca08618d7,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4d46bb49b8,
             k_4d5e9f9afa,
             k_4dba73f282,
@@ -6788,6 +7785,7 @@ impl<T: Real> Prepared<T> {
             k_560daee499,
             k_560dafe499,
             k_562922dd78,
+            k_567814bc49,
             k_569840de43,
             k_56da3c9c18,
             k_56f351b1b1,
@@ -6802,6 +7800,7 @@ impl<T: Real> Prepared<T> {
             k_59487ce716,
             k_5a4bbc55ba,
             k_5a4caae0f8,
+            k_5a6d63186f,
             k_5ae8c8fe9d,
             k_5b05b96a2c,
             k_5b05ba6a2c,
@@ -6819,13 +7818,15 @@ impl<T: Real> Prepared<T> {
             k_5c9cd18ec3,
             k_5c9cd28ec3,
             k_5cd3f6998c,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421cd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
-            k_5d4221d49e,
             k_5dd2201d9b,
+            k_5e1296d25f,
+            k_5e1297d25f,
+            k_5e1298d25f,
+            k_5e1299d25f,
+            k_5e129ad25f,
+            k_5e129bd25f,
+            k_5e129cd25f,
+            k_5e129dd25f,
             k_5e527da0e1,
             k_5e528aa0e1,
             k_5e528ba0e1,
@@ -6851,6 +7852,14 @@ impl<T: Real> Prepared<T> {
             k_61a63ffe87,
             k_61d38f1426,
             k_62028b53d4,
+            k_6232c799f4,
+            k_6232c899f4,
+            k_6232c999f4,
+            k_6232ca99f4,
+            k_6232cb99f4,
+            k_6232cc99f4,
+            k_6232cd99f4,
+            k_6232ce99f4,
             k_624e53aa62,
             k_624e54aa62,
             k_624e55aa62,
@@ -6872,28 +7881,26 @@ impl<T: Real> Prepared<T> {
             k_6412ce6dc0,
             k_6431512996,
             k_644571e96b,
+            k_646d70aa1b,
             k_6472e3e397,
             k_64b49a62da,
             k_64bf1f8d5f,
-            k_64ded10da2,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
-            k_64dee00da2,
             k_6505727b01,
             k_6540907dce,
             k_65bcc7a525,
             k_65de8cc44d,
             k_65ea34f3d7,
             k_6640df3c58,
+            k_66c6a568d1,
+            k_66df17ec04,
+            k_66df18ec04,
+            k_66df19ec04,
+            k_66df1aec04,
+            k_66df1bec04,
+            k_66df1cec04,
+            k_66df1dec04,
+            k_66df1eec04,
             k_672b28d3ba,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
-            k_6736da9731,
-            k_6736db9731,
             k_67cc5bc4e6,
             k_67faa1fff8,
             k_681a0d1d38,
@@ -6942,12 +7949,6 @@ impl<T: Real> Prepared<T> {
             k_70e65cedaa,
             k_70e65eedaa,
             k_713b98942f,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45af691,
-            k_71d45bf691,
-            k_71d45ef691,
-            k_71d465f691,
             k_7209ef9df8,
             k_725ce46926,
             k_726c3dafea,
@@ -6956,7 +7957,9 @@ impl<T: Real> Prepared<T> {
             k_7378362581,
             k_73b7f92bd5,
             k_73dc0f293a,
+            k_74231b9156,
             k_745805888e,
+            k_7536671644,
             k_759f008893,
             k_75d2ac732b,
             k_75dc4cd170,
@@ -6972,12 +7975,6 @@ impl<T: Real> Prepared<T> {
             k_768357977f,
             k_76e9af7eb7,
             k_777bc063f0,
-            k_779b6e5cf6,
-            k_779b725cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
-            k_779b795cf6,
             k_77da37cabe,
             k_7866e00eda,
             k_786c50beee,
@@ -6986,7 +7983,6 @@ impl<T: Real> Prepared<T> {
             k_786c5bbeee,
             k_78ec0ac5dd,
             k_7942dfe173,
-            k_799debf4b0,
             k_79ac8fede4,
             k_79af5efc44,
             k_79eb48883d,
@@ -7011,16 +8007,28 @@ impl<T: Real> Prepared<T> {
             k_7bfce708ee,
             k_7bfce908ee,
             k_7bfcec08ee,
+            k_7cdf59fe56,
+            k_7cdf5afe56,
+            k_7cdf5bfe56,
+            k_7cdf5cfe56,
+            k_7cdf5ffe56,
+            k_7cdf60fe56,
             k_7ceb284ab0,
             k_7cf93605a4,
             k_7d3446143a,
-            k_7d366c1c3b,
-            k_7d36761c3b,
-            k_7d36771c3b,
-            k_7d36791c3b,
             k_7dc07bec8d,
             k_7e2311ae86,
             k_7ea0fabdfd,
+            k_7f0583be43,
+            k_7f0584be43,
+            k_7f0585be43,
+            k_7f0586be43,
+            k_7f0587be43,
+            k_7f0588be43,
+            k_7f0589be43,
+            k_7f058abe43,
+            k_7f176c21ab,
+            k_7f176d21ab,
             k_7f56793d0d,
             k_7f61fa587c,
             k_7f61ff587c,
@@ -7036,6 +8044,14 @@ impl<T: Real> Prepared<T> {
             k_80af7adf26,
             k_80af7bdf26,
             k_80af80df26,
+            k_80e3d3947b,
+            k_80e3d4947b,
+            k_80e3d5947b,
+            k_80e3d6947b,
+            k_80e3d7947b,
+            k_80e3d8947b,
+            k_80e3d9947b,
+            k_80e3da947b,
             k_815a55e0a3,
             k_81b128f6dc,
             k_81ffff7ddf,
@@ -7052,6 +8068,7 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8d07b3a,
+            k_84666d3855,
             k_8504562786,
             k_8511a718c4,
             k_85135d18da,
@@ -7081,25 +8098,44 @@ impl<T: Real> Prepared<T> {
             k_897853979c,
             k_897854979c,
             k_8987cd57d0,
+            k_89ba8cd26c,
+            k_89ba8dd26c,
+            k_89ba8ed26c,
+            k_89ba8fd26c,
+            k_89ba90d26c,
+            k_89ba91d26c,
+            k_89ba92d26c,
+            k_89ba93d26c,
+            k_89e08ed4ee,
             k_8a086c1cdd,
             k_8a0ec0f2de,
-            k_8a3ece6f2b,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed56f2b,
-            k_8a3ed96f2b,
             k_8ad85435e5,
             k_8b0c54fb19,
             k_8b270c08f0,
             k_8b29212920,
             k_8b82cda309,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15737270,
-            k_8c15747270,
-            k_8c15767270,
+            k_8b84c0cba2,
+            k_8b84c1cba2,
+            k_8b84c2cba2,
+            k_8b84c3cba2,
+            k_8b84c4cba2,
+            k_8b84c5cba2,
+            k_8b84c6cba2,
+            k_8b84c7cba2,
+            k_8cd9d1b12b,
+            k_8cd9d2b12b,
+            k_8cd9d3b12b,
+            k_8cd9d4b12b,
+            k_8cd9d8b12b,
+            k_8cd9ddb12b,
+            k_8ceaa12d24,
+            k_8ceaa22d24,
+            k_8ceaa32d24,
+            k_8ceaa42d24,
+            k_8ceaa52d24,
+            k_8ceaa62d24,
+            k_8ceaa72d24,
+            k_8ceaa82d24,
             k_8d0189a4fc,
             k_8d0f61948f,
             k_8d12f194fb,
@@ -7128,38 +8164,49 @@ impl<T: Real> Prepared<T> {
             k_91e62c3743,
             k_91fa786ebe,
             k_9250be7cb2,
-            k_927f99d8d6,
-            k_927f9ad8d6,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_92d84f8ed5,
             k_933ffa3049,
             k_93404d821e,
+            k_938ba61b6c,
             k_93993fb1d1,
+            k_93a7ce10ce,
             k_9456ca4744,
             k_94d1ee38ce,
             k_94f293df02,
             k_9534602a95,
+            k_957a1f04ac,
             k_95d074cd87,
             k_96c8eb6803,
-            k_97445e025b,
-            k_974465025b,
-            k_974468025b,
-            k_974469025b,
-            k_97446a025b,
-            k_97446b025b,
             k_97b6c4659d,
             k_982b201843,
             k_985b3ddcb1,
             k_986fdf9086,
+            k_9892c56f03,
+            k_9892c66f03,
+            k_9892c76f03,
+            k_9892c86f03,
+            k_9892c96f03,
+            k_9892ca6f03,
+            k_9892cb6f03,
+            k_9892cc6f03,
+            k_98b956d6ed,
             k_98f090558e,
+            k_995863fa53,
+            k_995864fa53,
+            k_995865fa53,
+            k_995866fa53,
+            k_995867fa53,
+            k_995868fa53,
+            k_995869fa53,
+            k_99586afa53,
             k_99615c03c8,
             k_9965549067,
             k_998a5a97aa,
             k_9997e824c7,
             k_9a421d24bf,
+            k_9b18892804,
+            k_9b188b2804,
+            k_9b188c2804,
             k_9b676ece97,
             k_9ba1f30fd5,
             k_9be57bfc41,
@@ -7172,9 +8219,16 @@ impl<T: Real> Prepared<T> {
             k_9c3ac990cd,
             k_9c4fd4a3eb,
             k_9c58f905ed,
+            k_9cb1450c50,
+            k_9cb1460c50,
+            k_9cb1470c50,
+            k_9cb1480c50,
+            k_9cb1490c50,
+            k_9cb14a0c50,
+            k_9cb14b0c50,
+            k_9cb14c0c50,
             k_9ce1d18d55,
             k_9d176a6d32,
-            k_9d1bbea837,
             k_9d33e15ea2,
             k_9d9bfb1304,
             k_9db2fda720,
@@ -7200,14 +8254,7 @@ impl<T: Real> Prepared<T> {
             k_a2ca411b8a,
             k_a344c5e1bc,
             k_a3615b1cec,
-            k_a3647c4b00,
             k_a3909638c2,
-            k_a3e79c6b13,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
-            k_a3e7ab6b13,
             k_a4176692ba,
             k_a46a18613d,
             k_a4b7072dd9,
@@ -7222,6 +8269,7 @@ impl<T: Real> Prepared<T> {
             k_a6ba1d955e,
             k_a6e9e3c42c,
             k_a6e9e8c42c,
+            k_a7027d6c2b,
             k_a726ddf9ed,
             k_a729aab06b,
             k_a729adb06b,
@@ -7243,29 +8291,11 @@ impl<T: Real> Prepared<T> {
             k_a9adca5d5b,
             k_a9b3481820,
             k_a9ebfcb010,
-            k_a9f52b44fc,
-            k_a9f52c44fc,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_a9ffbb0902,
             k_aaa446a6c6,
             k_aac76134ae,
             k_ab790062cf,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7b9f0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
-            k_ab7baa0d1c,
             k_abfd88a4e1,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fc8863,
-            k_ac44fd8863,
-            k_ac44ff8863,
             k_ad58bc26e6,
             k_ada1347558,
             k_ada1397558,
@@ -7274,12 +8304,6 @@ impl<T: Real> Prepared<T> {
             k_ada13f7558,
             k_ada1407558,
             k_adc7eaeda4,
-            k_addcb2737e,
-            k_addcb6737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
-            k_addcbd737e,
             k_adf7c87603,
             k_ae0f881cf2,
             k_af4e0f59bf,
@@ -7295,6 +8319,14 @@ impl<T: Real> Prepared<T> {
             k_b07328df61,
             k_b08390147d,
             k_b0d8d412f8,
+            k_b11af07593,
+            k_b11af17593,
+            k_b11af27593,
+            k_b11af37593,
+            k_b11af47593,
+            k_b11af57593,
+            k_b11af67593,
+            k_b11af77593,
             k_b14d27451a,
             k_b152624b93,
             k_b1f52362d2,
@@ -7306,24 +8338,25 @@ impl<T: Real> Prepared<T> {
             k_b240d2420c,
             k_b28c0e6c9a,
             k_b28c1c6c9a,
+            k_b2954d3e7f,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b3207ae772,
             k_b3bb02e25b,
-            k_b4115c6d12,
-            k_b411666d12,
-            k_b411676d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b426d3a3e5,
             k_b595ee8531,
             k_b62effc402,
+            k_b632482e5c,
+            k_b632492e5c,
+            k_b6324a2e5c,
+            k_b6324b2e5c,
             k_b659068b42,
             k_b6590b8b42,
             k_b7720ddb3b,
             k_b7a25b3853,
             k_b7aa0dedaa,
             k_b7af367183,
+            k_b893595abb,
             k_b93afd5c2c,
             k_b93f3f1bfc,
             k_b94b1c3689,
@@ -7332,17 +8365,14 @@ impl<T: Real> Prepared<T> {
             k_b9fcaba7ae,
             k_ba010f12ee,
             k_ba4c891345,
-            k_ba53c7b857,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
-            k_ba53d6b857,
             k_ba6ae28fd5,
             k_ba862a7d80,
             k_bab2667272,
             k_bab26b7272,
             k_bae4edaf69,
+            k_bb8118aa1f,
+            k_bb811daa1f,
+            k_bb811eaa1f,
             k_bba57e0f36,
             k_bbfd37f597,
             k_bbfd38f597,
@@ -7354,6 +8384,15 @@ impl<T: Real> Prepared<T> {
             k_bc06b311ea,
             k_bc0b12be1a,
             k_bc29563ea3,
+            k_bc2ff6c4dd,
+            k_bc400674cb,
+            k_bc400774cb,
+            k_bc400874cb,
+            k_bc400974cb,
+            k_bc400a74cb,
+            k_bc400b74cb,
+            k_bc400c74cb,
+            k_bc400d74cb,
             k_bc7961f750,
             k_bccf883640,
             k_bd382a8d35,
@@ -7361,17 +8400,10 @@ impl<T: Real> Prepared<T> {
             k_bd7c6b83ee,
             k_bd7c6c83ee,
             k_bd7c7683ee,
-            k_bd83dc1c79,
             k_bdb6443930,
             k_be9c746199,
             k_bebf86867f,
             k_bf3ecbe881,
-            k_bf4b72373c,
-            k_bf4b77373c,
-            k_bf4b7b373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf661a5b37,
             k_bf847ed633,
             k_bf96d479d8,
@@ -7405,6 +8437,14 @@ impl<T: Real> Prepared<T> {
             k_c22c2350c1,
             k_c22c2550c1,
             k_c255177e68,
+            k_c26cb33397,
+            k_c26cb43397,
+            k_c26cb53397,
+            k_c26cb63397,
+            k_c26cb73397,
+            k_c26cb83397,
+            k_c26cb93397,
+            k_c26cba3397,
             k_c2cf0b207c,
             k_c4091c2303,
             k_c48eb91230,
@@ -7423,7 +8463,6 @@ impl<T: Real> Prepared<T> {
             k_c742803702,
             k_c76a4385b8,
             k_c7a4857291,
-            k_c7d0be12b8,
             k_c82d272b65,
             k_c836fb3f44,
             k_c864c5bdd1,
@@ -7451,11 +8490,6 @@ impl<T: Real> Prepared<T> {
             k_ce14e2a217,
             k_ce644f4420,
             k_ceb4c6688d,
-            k_cf33f712bc,
-            k_cf6b891729,
-            k_cf6b8b1729,
-            k_cf6b8c1729,
-            k_cf6b961729,
             k_d00d2a0ca9,
             k_d00d2f0ca9,
             k_d00d330ca9,
@@ -7463,21 +8497,18 @@ impl<T: Real> Prepared<T> {
             k_d00d350ca9,
             k_d00d360ca9,
             k_d0443e0787,
+            k_d0808b0b14,
             k_d177ea5734,
             k_d1b8c9cf3e,
             k_d1cf5a961e,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a42f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
-            k_d26a47f2e6,
             k_d2805a3e41,
             k_d2b46863a7,
             k_d2cfab1501,
             k_d368dca297,
             k_d3be0ba73f,
             k_d3d0e65221,
+            k_d46b03344f,
+            k_d46b12344f,
             k_d4a8e848be,
             k_d4ba4f1c86,
             k_d4c83a1616,
@@ -7486,16 +8517,15 @@ impl<T: Real> Prepared<T> {
             k_d6c3e8bdf7,
             k_d7f8bc430e,
             k_d7f8bd430e,
-            k_d7f8c459d9,
-            k_d7f8c659d9,
             k_d7f8c7430e,
-            k_d7f8c759d9,
-            k_d7f8c959d9,
             k_d8b05b021c,
             k_d92ee356d7,
+            k_d930216bbf,
+            k_d930226bbf,
+            k_d930246bbf,
+            k_d930276bbf,
             k_d95da340a3,
             k_d9b1bc8802,
-            k_d9e22412c2,
             k_da683c172b,
             k_da683f172b,
             k_da6840172b,
@@ -7512,6 +8542,7 @@ impl<T: Real> Prepared<T> {
             k_dc06f2f19e,
             k_dc4a41619c,
             k_dc4ba714eb,
+            k_dd139a4452,
             k_dd229c0507,
             k_dd61f9107f,
             k_dd61fc107f,
@@ -7521,14 +8552,9 @@ impl<T: Real> Prepared<T> {
             k_de600f52ce,
             k_e022d58ed2,
             k_e0e309ee84,
-            k_e12a4d12c6,
             k_e20d30558a,
             k_e20ee655a0,
             k_e21cca2f87,
-            k_e296e88867,
-            k_e296ea8867,
-            k_e296eb8867,
-            k_e296ed8867,
             k_e2c7ca14ee,
             k_e3652a825a,
             k_e3b440e22a,
@@ -7559,8 +8585,10 @@ impl<T: Real> Prepared<T> {
             k_e7c79ae598,
             k_e8f27b0358,
             k_e95148a132,
+            k_e9585f7ac8,
             k_e973b51657,
             k_e9be274cfc,
+            k_e9c75a9403,
             k_ea45958062,
             k_eab0b97970,
             k_eac812c486,
@@ -7568,14 +8596,12 @@ impl<T: Real> Prepared<T> {
             k_eac820c486,
             k_eb01aa29f1,
             k_eb020348e3,
-            k_eb509e625d,
             k_eb592f952c,
-            k_eb69de3ec0,
             k_eb9bc41a2a,
             k_ebf83dcd43,
             k_ec3b1cb028,
-            k_ec72a3a865,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_ed75f914f5,
             k_ee8627f565,
             k_ee9cc9f8be,
@@ -7591,34 +8617,19 @@ impl<T: Real> Prepared<T> {
             k_ef839886a3,
             k_ef9633e281,
             k_ef96fb666f,
+            k_efbef55e34,
             k_eff9d46e1c,
             k_f0822f489b,
             k_f1045cd3b7,
-            k_f12d6d8d91,
-            k_f12d6e8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
-            k_f12d7b8d91,
             k_f189ff523c,
-            k_f1ab21e7c8,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
-            k_f1ab30e7c8,
             k_f1b6820615,
             k_f1f04a360b,
             k_f21c74fcf0,
             k_f233639235,
-            k_f298cb6260,
-            k_f2b1eb3ec4,
-            k_f2bb614b2d,
             k_f2f5f13cc1,
             k_f39fd44b6d,
             k_f3b11d9553,
             k_f3d16ec568,
-            k_f3d5bca868,
             k_f41070ea3a,
             k_f489a7fecd,
             k_f4cb9c14f8,
@@ -7628,11 +8639,6 @@ impl<T: Real> Prepared<T> {
             k_f63ef1569b,
             k_f6414e2361,
             k_f641572361,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65624323c,
-            k_f65625323c,
-            k_f65627323c,
             k_f65d1a7d03,
             k_f697b3ee5e,
             k_f73152cb03,
@@ -7647,18 +8653,15 @@ impl<T: Real> Prepared<T> {
             k_f9c7cabaa5,
             k_f9d0b2299f,
             k_f9d9faa03c,
-            k_f9e0f46264,
             k_f9f299db69,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa2a60c523,
             k_fa2a62c523,
             k_fa2a63c523,
             k_fa2a64c523,
             k_fa2a65c523,
             k_fa2a67c523,
-            k_fa83c012d4,
             k_fa8c33ea3d,
+            k_fad868eec4,
             k_fadabf146f,
             k_fadac9146f,
             k_fadaca146f,
@@ -7667,22 +8670,15 @@ impl<T: Real> Prepared<T> {
             k_fbad2885bd,
             k_fbc03feabd,
             k_fbef89d92a,
-            k_fcad41605f,
             k_fd2d014617,
             k_fd4df19a5e,
             k_fdb3eb3897,
             k_fe547d31dc,
-            k_fe83e9a86f,
-            k_fe870d9fed,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87149fed,
-            k_fe87189fed,
             k_fef9be3ada,
             k_ff096635ca,
             k_ff99cde23a,
             k_ffbb415ce9,
+            k_ffddb48a64,
         }
     }
 }
@@ -7734,7 +8730,7 @@ impl<T: Real> Prepared<T> {
 ///- `42`: f[6] (equation of xi7)
 ///- `43`: f[7] (equation of xi8)
 ///
-///Total ops: 687 per call (1172 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
+///Total ops: 687 per call (1175 hoisted to `Prepared::new`; 22865 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8306,7 +9302,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 397 per call (756 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
+///Total ops: 397 per call (758 hoisted to `Prepared::new`; 10565 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -8639,7 +9635,7 @@ pub fn energies<T: Real>(
 ///- `19`: D2 [damping]: girder connection
 ///- `20`: D3 [damping]: ramp bending, stiffness-proportional (betar/2) E I int (d/dt eta'')^2
 ///
-///Total ops: 440 per call (751 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
+///Total ops: 440 per call (754 hoisted to `Prepared::new`; 10552 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9102,7 +10098,7 @@ pub fn forces<T: Real>(
 ///- `34`: K[6][7] = d2V/dxi7dxi8
 ///- `35`: K[7][7] = d2V/dxi8dxi8
 ///
-///Total ops: 202 per call (359 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
+///Total ops: 202 per call (355 hoisted to `Prepared::new`; 9858 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9363,7 +10359,7 @@ pub fn stiffness<T: Real>(
 ///- `34`: C[6][7]
 ///- `35`: C[7][7]
 ///
-///Total ops: 10 per call (235 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
+///Total ops: 10 per call (212 hoisted to `Prepared::new`; 868 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -9504,22 +10500,15 @@ pub fn outputs<T: Real>(
 ///- `0`: support_force_a
 ///- `1`: support_force_d
 ///- `2`: girder_force
-///- `3`: ramp_bending_moment_at_support
-///- `4`: ramp_bending_moment_at_pivot
-///- `5`: ramp_bending_stress_at_support
-///- `6`: ramp_bending_strain_at_support
-///- `7`: ramp_shear_force_at_pivot
-///- `8`: ramp_shear_force_below_support
-///- `9`: ramp_shear_force_above_support
-///- `10`: ramp_shear_jump_at_support
+///- `3`: ramp_bending_strain_at_support
 ///
-///Total ops: 87 per call (181 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
+///Total ops: 30 per call (71 hoisted to `Prepared::new`; 172 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 11] {
+) -> [T; 4] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -9547,30 +10536,6 @@ pub fn observed<T: Real>(
     let t_48a4646671 = pre.k_5a4caae0f8 * xi1;
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_1b92fdf2a4 = t_48a4646671 + t_9161e5df31;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_446a4429a9 = pre.k_5d421cd49e * xi7;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_e84a27c7ae = pre.k_5d4221d49e * xi8;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_73bd8ad394 = t_0ee6b0cd89 + t_446a4429a9 + t_6abab6a1c8 + t_c0ffc4112b
-        + t_e84a27c7ae + t_fa6cbe8c47;
-    let t_058ac45974 = pre.k_ba53d6b857 * xi8;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_e3f82dbf6f = pre.k_ba53c7b857 * xi7;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_99228f8002 = t_058ac45974 + t_1148ec46ba + t_8d03741065 + t_d4b55c955d
-        + t_e3f82dbf6f + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_c2bbd7aad9 = pre.k_974469025b * xi7;
-    let t_f39d54d485 = pre.k_97445e025b * xi8;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_fdf7d13dae = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_c2bbd7aad9
-        + t_f39d54d485 + t_fc7620161a;
     let t_1312cb5b79 = pre.k_86e8af19f4 * xi7;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
@@ -9579,48 +10544,11 @@ pub fn observed<T: Real>(
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_fedbda0e69 = t_1312cb5b79 + t_4f103bf62d + t_8218b47f8d + t_87c81c7056
         + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_0ca14deafc = pre.k_7d36771c3b * xi7;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_6cd6c1d989 = pre.k_7d366c1c3b * xi8;
-    let t_48773fb827 = t_007aeb9e2c + t_0ca14deafc + t_5e23a527e0 + t_6cd6c1d989;
-    let t_01a375bacc = pre.k_d7f8c959d9 * xi8;
-    let t_127435e17c = pre.k_d7f8c659d9 * xi7;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_19ac7cc9e5 = t_01a375bacc + t_127435e17c + t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_6beb585f50 = pre.k_f65627323c * xi8;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_d1a521ece7 = pre.k_f65624323c * xi7;
-    let t_029cce8005 = t_1163d11c5b + t_37788ab023 + t_6beb585f50 + t_bc7207f146
-        + t_d1a521ece7;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let support_force_a = t_7cd5f6177a;
     let support_force_d = t_688193caa1;
     let girder_force = t_1b92fdf2a4;
-    let ramp_bending_moment_at_support = t_73bd8ad394;
-    let ramp_bending_moment_at_pivot = t_99228f8002;
-    let ramp_bending_stress_at_support = t_fdf7d13dae;
     let ramp_bending_strain_at_support = t_fedbda0e69;
-    let ramp_shear_force_at_pivot = t_48773fb827;
-    let ramp_shear_force_below_support = t_19ac7cc9e5;
-    let ramp_shear_force_above_support = t_029cce8005;
-    let ramp_shear_jump_at_support = t_f0fda24940;
-    [
-        support_force_a,
-        support_force_d,
-        girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
-        ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
-    ]
+    [support_force_a, support_force_d, girder_force, ramp_bending_strain_at_support]
 }
 ///The observed quantities' time derivatives, which read the accelerations.
 ///
@@ -9628,23 +10556,16 @@ pub fn observed<T: Real>(
 ///- `0`: d/dt support_force_a
 ///- `1`: d/dt support_force_d
 ///- `2`: d/dt girder_force
-///- `3`: d/dt ramp_bending_moment_at_support
-///- `4`: d/dt ramp_bending_moment_at_pivot
-///- `5`: d/dt ramp_bending_stress_at_support
-///- `6`: d/dt ramp_bending_strain_at_support
-///- `7`: d/dt ramp_shear_force_at_pivot
-///- `8`: d/dt ramp_shear_force_below_support
-///- `9`: d/dt ramp_shear_force_above_support
-///- `10`: d/dt ramp_shear_jump_at_support
+///- `3`: d/dt ramp_bending_strain_at_support
 ///
-///Total ops: 87 per call (181 hoisted to `Prepared::new`; 728 in the expression trees before elimination).
+///Total ops: 30 per call (71 hoisted to `Prepared::new`; 172 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 11] {
+) -> [T; 4] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -9672,30 +10593,6 @@ pub fn observed_rates<T: Real>(
     let t_8f847bf9a0 = dxi1 * pre.k_4df8850817;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_dded330566 = t_8f847bf9a0 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_b9732ada6f = dxi7 * pre.k_0aaaecfcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_c6e39f41f8 = dxi8 * pre.k_0aaaf3fcf8;
-    let t_8ae32087a9 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_b9732ada6f
-        + t_bc3d39c880 + t_c6e39f41f8;
-    let t_779193bf41 = dxi7 * pre.k_8a3ed56f2b;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_ef5bed0b58 = dxi8 * pre.k_8a3ece6f2b;
-    let t_c3b076ecac = t_779193bf41 + t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5
-        + t_c05cf41444 + t_ef5bed0b58;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_5030cc3b27 = dxi8 * pre.k_0f0898ee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_dc0d441a94 = dxi7 * pre.k_0f0891ee7d;
-    let t_afa0e8371a = t_2546f6346f + t_4c94ff2e1c + t_5030cc3b27 + t_749d756a72
-        + t_a089d9086a + t_dc0d441a94;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_0a53040a59 = dxi7 * pre.k_cb5095eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
@@ -9704,47 +10601,15 @@ pub fn observed_rates<T: Real>(
     let t_a525530e75 = dxi8 * pre.k_cb508eeb9d;
     let t_9f71cf5879 = t_038d05b40a + t_0a53040a59 + t_16cdfb9878 + t_275ba1edba
         + t_510df7ea99 + t_a525530e75;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_505982df1d = dxi8 * pre.k_cf6b961729;
-    let t_f770081a46 = dxi7 * pre.k_cf6b8b1729;
-    let t_4584d3cc52 = t_03497074ea + t_39a161ed78 + t_505982df1d + t_f770081a46;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_ab301c9ed0 = dxi7 * pre.k_e296eb8867;
-    let t_e6f3b99e55 = dxi8 * pre.k_e296e88867;
-    let t_d7c712b27b = t_491c5a8c09 + t_8441c3fc88 + t_ab301c9ed0 + t_e6f3b99e55;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_507e3e8868 = dxi8 * pre.k_b4115c6d12;
-    let t_8911fb8f0a = dxi7 * pre.k_b411676d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_4a4e3d3be5 = t_3bc7b321b2 + t_507e3e8868 + t_8911fb8f0a + t_ec8517d277
-        + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let rate_of_support_force_a = t_0edc3e2003;
     let rate_of_support_force_d = t_acef1afb4d;
     let rate_of_girder_force = t_dded330566;
-    let rate_of_ramp_bending_moment_at_support = t_8ae32087a9;
-    let rate_of_ramp_bending_moment_at_pivot = t_c3b076ecac;
-    let rate_of_ramp_bending_stress_at_support = t_afa0e8371a;
     let rate_of_ramp_bending_strain_at_support = t_9f71cf5879;
-    let rate_of_ramp_shear_force_at_pivot = t_4584d3cc52;
-    let rate_of_ramp_shear_force_below_support = t_d7c712b27b;
-    let rate_of_ramp_shear_force_above_support = t_4a4e3d3be5;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     [
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
     ]
 }
 ///The quantities that read the accelerations (reactions from momentum balances).
@@ -9753,15 +10618,20 @@ pub fn observed_rates<T: Real>(
 ///- `0`: cylinder_force
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
+///- `3`: ramp_bending_moment_at_support
+///- `4`: ramp_bending_stress_at_support
+///- `5`: ramp_shear_force_at_pivot
+///- `6`: ramp_shear_force_below_support
+///- `7`: ramp_shear_force_above_support
 ///
-///Total ops: 432 per call (497 hoisted to `Prepared::new`; 13401 in the expression trees before elimination).
+///Total ops: 637 per call (677 hoisted to `Prepared::new`; 14109 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 3] {
+) -> [T; 8] {
     let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
@@ -9786,13 +10656,34 @@ pub fn accelerated<T: Real>(
     let a7 = a[7];
     let t_1b7dbe23ca = a6 * pre.k_bbfd3cf597;
     let t_3ea2109256 = a7 * pre.k_bbfd3df597;
-    let t_c3aef83d3d = xi4 * xi4;
-    let t_29e22f3553 = pre.k_81b128f6dc * t_c3aef83d3d;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_0727eb9d73 = pre.k_8d0189a4fc * t_8693a5ec29;
+    let t_419f570f41 = pre.k_dc4a41619c * xi6;
+    let t_b0ecea27b3 = t_0727eb9d73 + t_419f570f41;
+    let t_20eb6920ec = t_b0ecea27b3 * xi6;
+    let t_188476aa1b = pre.k_0caf9d2dbb * t_8693a5ec29;
+    let t_76293a2c8a = pre.k_4f6c72dab8 * xi7;
+    let t_c12a294884 = t_188476aa1b + t_76293a2c8a;
+    let t_505edcb858 = t_c12a294884 * xi7;
+    let t_0ea2cc1e6a = pre.k_33065fa776 * xi7;
+    let t_724bef380e = pre.k_33fd582413 * t_8693a5ec29;
+    let t_bb19d6b756 = pre.k_a3909638c2 * xi8;
+    let t_cc36dc5e66 = pre.k_90e594f503 * xi6;
+    let t_44961efffd = t_0ea2cc1e6a + t_724bef380e + t_bb19d6b756 + t_cc36dc5e66;
+    let t_5e267da553 = t_44961efffd * xi8;
+    let t_312bb865f9 = pre.k_81b128f6dc * xi4;
+    let t_511ef478fe = pre.k_c48eb91230 * t_8693a5ec29;
+    let t_6996bdb5a1 = pre.k_6098369326 * xi7;
+    let t_80bffadc35 = pre.k_33f6b10fe3 * xi8;
+    let t_adbc77238e = pre.k_db596c9b67 * xi6;
+    let t_bc50517016 = pre.k_51d602a284 * xi5;
+    let t_3febb6f2c6 = t_312bb865f9 + t_511ef478fe + t_6996bdb5a1 + t_80bffadc35
+        + t_adbc77238e + t_bc50517016;
+    let t_5f2b599a57 = t_3febb6f2c6 * xi4;
     let t_4ca50c8103 = pre.k_ee8627f565 * xi7;
     let t_4ee37c5e51 = pre.k_985b3ddcb1 * xi4;
     let t_50f877658e = pre.k_40c6ee41f4 * xi8;
-    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
-    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
     let t_7c96b6a1a8 = pre.k_7623f2db45 * t_8693a5ec29;
     let t_8669403f79 = pre.k_98f090558e * xi3;
     let t_b548a3b128 = pre.k_3f2eb3e62c * xi5;
@@ -9802,26 +10693,12 @@ pub fn accelerated<T: Real>(
     let t_7f8bb317e8 = t_e82673f272 * xi3;
     let t_3635b7c801 = pre.k_713b98942f * xi8;
     let t_ad64013a63 = pre.k_9c2e42aba9 * xi7;
-    let t_bc53c57016 = pre.k_51d602a284 * xi4;
+    let t_ad65403837 = pre.k_7ea0fabdfd * t_8693a5ec29;
     let t_c4b8cc1af5 = pre.k_1a3a8d2f54 * xi5;
     let t_e58025f4d2 = pre.k_1e068ca366 * xi6;
-    let t_8adfa53a5d = t_3635b7c801 + t_ad64013a63 + t_bc53c57016 + t_c4b8cc1af5
+    let t_7c759af79f = t_3635b7c801 + t_ad64013a63 + t_ad65403837 + t_c4b8cc1af5
         + t_e58025f4d2;
-    let t_a15ef0123d = t_8adfa53a5d * xi5;
-    let t_4a23600b4e = pre.k_0caf9d2dbb * xi7;
-    let t_64cbdf2280 = pre.k_c48eb91230 * xi4;
-    let t_a5a5f1b1ad = pre.k_7ea0fabdfd * xi5;
-    let t_adf212babb = pre.k_33fd582413 * xi8;
-    let t_e27eaf34a6 = pre.k_8d0189a4fc * xi6;
-    let t_1f2253cfe2 = pre.k_ca594e6ee1 + t_4a23600b4e + t_64cbdf2280 + t_a5a5f1b1ad
-        + t_adf212babb + t_e27eaf34a6;
-    let t_a6684bfbfb = t_1f2253cfe2 * t_8693a5ec29;
-    let t_0ea2cc1e6a = pre.k_33065fa776 * xi7;
-    let t_80cd92dc35 = pre.k_33f6b10fe3 * xi4;
-    let t_bb19d6b756 = pre.k_a3909638c2 * xi8;
-    let t_cc36dc5e66 = pre.k_90e594f503 * xi6;
-    let t_d6dd63bbfa = t_0ea2cc1e6a + t_80cd92dc35 + t_bb19d6b756 + t_cc36dc5e66;
-    let t_ada367c6ba = t_d6dd63bbfa * xi8;
+    let t_8032342dd9 = t_7c759af79f * xi5;
     let t_14b9f9686a = pre.k_f1f04a360b * xi5;
     let t_21d258b34e = pre.k_7cf93605a4 * xi8;
     let t_577b9293aa = pre.k_36ec0d7c0f * xi7;
@@ -9831,17 +10708,10 @@ pub fn accelerated<T: Real>(
     let t_3eb4408610 = pre.k_464cea289b + t_14b9f9686a + t_21d258b34e + t_577b9293aa
         + t_66b1918a8a + t_772ad23d79 + t_91802a9058;
     let t_c178627fdd = t_3eb4408610 * t_609dea5a76;
-    let t_419f570f41 = pre.k_dc4a41619c * xi6;
-    let t_adb5db238e = pre.k_db596c9b67 * xi4;
-    let t_734ad5e8bd = t_419f570f41 + t_adb5db238e;
-    let t_edba1d998f = t_734ad5e8bd * xi6;
-    let t_699a25b5a1 = pre.k_6098369326 * xi4;
-    let t_76293a2c8a = pre.k_4f6c72dab8 * xi7;
-    let t_7aa053d6d4 = t_699a25b5a1 + t_76293a2c8a;
-    let t_fd366de41b = t_7aa053d6d4 * xi7;
-    let t_0ca7120449 = pre.k_bbfd37f597 + t_29e22f3553 + t_7f8bb317e8 + t_a15ef0123d
-        + t_a6684bfbfb + t_ada367c6ba + t_c178627fdd + t_edba1d998f + t_fd366de41b;
-    let t_538681bf95 = a1 * t_0ca7120449;
+    let t_d4517fb139 = pre.k_ca594e6ee1 * t_8693a5ec29;
+    let t_3d6aec172a = pre.k_bbfd37f597 + t_20eb6920ec + t_505edcb858 + t_5e267da553
+        + t_5f2b599a57 + t_7f8bb317e8 + t_8032342dd9 + t_c178627fdd + t_d4517fb139;
+    let t_5426b6e474 = a1 * t_3d6aec172a;
     let t_f77a731d95 = a0 * pre.k_3f99334e14;
     let t_485002889e = pre.k_fef9be3ada + t_f77a731d95;
     let t_322ddbee47 = t_485002889e * xi8;
@@ -9925,7 +10795,7 @@ pub fn accelerated<T: Real>(
     let t_c717ed2f45 = pre.k_1c12009700 + t_9be307c619;
     let t_ef6f53dca4 = t_8693a5ec29 * t_c717ed2f45;
     let t_fe8caac76d = a5 * pre.k_bbfd3bf597;
-    let t_a6029f7cc1 = t_1b7dbe23ca + t_3ea2109256 + t_538681bf95 + t_d67c9254db
+    let t_5d996f95fc = t_1b7dbe23ca + t_3ea2109256 + t_5426b6e474 + t_d67c9254db
         + t_d7e3254976 + t_dcbb738c69 + t_e1be7718be + t_ed1ab0e1b4 + t_ef6f53dca4
         + t_fe8caac76d;
     let t_17c30219b8 = dxi4 * pre.k_0213a3f729;
@@ -9956,59 +10826,6 @@ pub fn accelerated<T: Real>(
     let t_80a36aa460 = a0 * pre.k_85135d18da;
     let t_a53b5e0d20 = pre.k_4f252f3cfb + t_80a36aa460;
     let t_00fb5bcb94 = t_8693a5ec29 * t_a53b5e0d20;
-    let t_097a6afc99 = pre.k_0fa14b1d3b * xi7;
-    let t_19f9ae565d = pre.k_8e05386d9f * xi4;
-    let t_404eb80e40 = pre.k_b152624b93 * xi8;
-    let t_73b7e29ca0 = pre.k_a7717a401e * xi5;
-    let t_94f0da7a9e = pre.k_01097cf2bd * xi6;
-    let t_c0a00d0afb = pre.k_8511a718c4 + t_097a6afc99 + t_19f9ae565d + t_404eb80e40
-        + t_73b7e29ca0 + t_94f0da7a9e;
-    let t_1ae48bbbd4 = t_8693a5ec29 * t_c0a00d0afb;
-    let t_5e2b78b9c6 = pre.k_fe547d31dc * xi4;
-    let t_e8c4a1a1a4 = pre.k_59487ce716 * xi6;
-    let t_ac47703363 = t_5e2b78b9c6 + t_e8c4a1a1a4;
-    let t_2e08317269 = t_ac47703363 * xi6;
-    let t_4721c382fa = pre.k_5ae8c8fe9d * xi7;
-    let t_c6493dd7f9 = pre.k_802d472999 * xi4;
-    let t_2072596363 = t_4721c382fa + t_c6493dd7f9;
-    let t_359a0f84e5 = t_2072596363 * xi7;
-    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
-    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
-    let t_b7bb4762ad = pre.k_2d054bcde9 * xi7;
-    let t_bb3df368bb = pre.k_b7a25b3853 * xi8;
-    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
-    let t_cdd4dc220c = pre.k_91e62c3743 * xi6;
-    let t_db15599dd6 = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_b7bb4762ad
-        + t_bb3df368bb + t_c53260a35f + t_cdd4dc220c;
-    let t_47c44fc9d0 = t_609dea5a76 * t_db15599dd6;
-    let t_6be261d783 = pre.k_cab1d28a8d * xi6;
-    let t_71e7109c3a = pre.k_27e7f713d3 * xi8;
-    let t_8758951075 = pre.k_569840de43 * xi4;
-    let t_965c0de8f5 = pre.k_00612ab9a8 * xi7;
-    let t_f0f8934835 = t_6be261d783 + t_71e7109c3a + t_8758951075 + t_965c0de8f5;
-    let t_a047990d22 = t_f0f8934835 * xi8;
-    let t_ab280922a1 = pre.k_b93f3f1bfc * t_c3aef83d3d;
-    let t_04313799eb = pre.k_f1b6820615 * xi5;
-    let t_0c1020151b = pre.k_5ff5010676 * xi3;
-    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
-    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
-    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
-    let t_ccad5bbff9 = pre.k_1dd8dc2065 * xi8;
-    let t_e40fed2538 = pre.k_086f16185d * xi7;
-    let t_1b34c81168 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec
-        + t_ba0a894aac + t_ccad5bbff9 + t_e40fed2538;
-    let t_c22d703b58 = t_1b34c81168 * xi3;
-    let t_0087c09281 = pre.k_069a934e02 * xi6;
-    let t_309f053bdf = pre.k_58b089550a * xi7;
-    let t_5505d8984c = pre.k_76e9af7eb7 * xi8;
-    let t_772b03481b = pre.k_e7ac8338a8 * xi4;
-    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
-    let t_c6d5744b3e = t_0087c09281 + t_309f053bdf + t_5505d8984c + t_772b03481b
-        + t_d672a2ec46;
-    let t_ed66b0c8e6 = t_c6d5744b3e * xi5;
-    let t_7fc12979a9 = pre.k_6928cd78f8 + t_1ae48bbbd4 + t_2e08317269 + t_359a0f84e5
-        + t_47c44fc9d0 + t_a047990d22 + t_ab280922a1 + t_c22d703b58 + t_ed66b0c8e6;
-    let t_0a79a6f570 = a1 * t_7fc12979a9;
     let t_db5bea403e = a0 * pre.k_1fae8306ec;
     let t_18b4f5d49a = pre.k_64b49a62da + t_db5bea403e;
     let t_3207225ffe = t_18b4f5d49a * xi8;
@@ -10098,15 +10915,226 @@ pub fn accelerated<T: Real>(
     let t_6d96724473 = a2 * pre.k_6928ce78f8;
     let t_75d28f5fe9 = a3 * pre.k_6928cf78f8;
     let t_b9c54465b5 = a7 * pre.k_6928cb78f8;
+    let t_0087c09281 = pre.k_069a934e02 * xi6;
+    let t_309f053bdf = pre.k_58b089550a * xi7;
+    let t_34bed754a4 = pre.k_a7717a401e * t_8693a5ec29;
+    let t_5505d8984c = pre.k_76e9af7eb7 * xi8;
+    let t_d672a2ec46 = pre.k_3bbf8353d6 * xi5;
+    let t_0de3fd4a11 = t_0087c09281 + t_309f053bdf + t_34bed754a4 + t_5505d8984c
+        + t_d672a2ec46;
+    let t_2283d98bfa = t_0de3fd4a11 * xi5;
+    let t_55bde3ddf1 = pre.k_0ff60e4db5 * xi3;
+    let t_925c0173c3 = pre.k_7f56793d0d * xi5;
+    let t_b7bb4762ad = pre.k_2d054bcde9 * xi7;
+    let t_bb3df368bb = pre.k_b7a25b3853 * xi8;
+    let t_c53260a35f = pre.k_3aeea99f36 * xi4;
+    let t_cdd4dc220c = pre.k_91e62c3743 * xi6;
+    let t_db15599dd6 = pre.k_6b3b72027e + t_55bde3ddf1 + t_925c0173c3 + t_b7bb4762ad
+        + t_bb3df368bb + t_c53260a35f + t_cdd4dc220c;
+    let t_47c44fc9d0 = t_609dea5a76 * t_db15599dd6;
+    let t_4c52e10641 = pre.k_8511a718c4 * t_8693a5ec29;
+    let t_5e24dcb9c6 = pre.k_fe547d31dc * xi6;
+    let t_64a15e64dc = pre.k_8e05386d9f * t_8693a5ec29;
+    let t_77275f481b = pre.k_e7ac8338a8 * xi5;
+    let t_874b3d1075 = pre.k_569840de43 * xi8;
+    let t_c6531dd7f9 = pre.k_802d472999 * xi7;
+    let t_e40b4d6dc7 = pre.k_b93f3f1bfc * xi4;
+    let t_44ba70564e = t_5e24dcb9c6 + t_64a15e64dc + t_77275f481b + t_874b3d1075
+        + t_c6531dd7f9 + t_e40b4d6dc7;
+    let t_4e590f0267 = t_44ba70564e * xi4;
+    let t_04313799eb = pre.k_f1b6820615 * xi5;
+    let t_0c1020151b = pre.k_5ff5010676 * xi3;
+    let t_8d0c6a9bed = pre.k_1d29680ebb * xi6;
+    let t_a0340226ec = pre.k_72b5cbfdd1 * xi4;
+    let t_ba0a894aac = pre.k_51f9d5c017 * t_8693a5ec29;
+    let t_ccad5bbff9 = pre.k_1dd8dc2065 * xi8;
+    let t_e40fed2538 = pre.k_086f16185d * xi7;
+    let t_1b34c81168 = t_04313799eb + t_0c1020151b + t_8d0c6a9bed + t_a0340226ec
+        + t_ba0a894aac + t_ccad5bbff9 + t_e40fed2538;
+    let t_c22d703b58 = t_1b34c81168 * xi3;
+    let t_4721c382fa = pre.k_5ae8c8fe9d * xi7;
+    let t_dfb8ce9834 = pre.k_0fa14b1d3b * t_8693a5ec29;
+    let t_4e33699f6d = t_4721c382fa + t_dfb8ce9834;
+    let t_cd34915290 = t_4e33699f6d * xi7;
+    let t_be2e43979f = pre.k_01097cf2bd * t_8693a5ec29;
+    let t_e8c4a1a1a4 = pre.k_59487ce716 * xi6;
+    let t_391379242e = t_be2e43979f + t_e8c4a1a1a4;
+    let t_da71670575 = t_391379242e * xi6;
+    let t_353cb7fb4c = pre.k_b152624b93 * t_8693a5ec29;
+    let t_6be261d783 = pre.k_cab1d28a8d * xi6;
+    let t_71e7109c3a = pre.k_27e7f713d3 * xi8;
+    let t_965c0de8f5 = pre.k_00612ab9a8 * xi7;
+    let t_f929f5144b = t_353cb7fb4c + t_6be261d783 + t_71e7109c3a + t_965c0de8f5;
+    let t_e755010603 = t_f929f5144b * xi8;
+    let t_f011f635c4 = pre.k_6928cd78f8 + t_2283d98bfa + t_47c44fc9d0 + t_4c52e10641
+        + t_4e590f0267 + t_c22d703b58 + t_cd34915290 + t_da71670575 + t_e755010603;
+    let t_dce1bec25f = a1 * t_f011f635c4;
     let t_e434669e16 = a4 * pre.k_6928c878f8;
     let t_f63569bfbf = a6 * pre.k_6928ca78f8;
-    let t_edf40fdf52 = t_00fb5bcb94 + t_0a79a6f570 + t_1936588195 + t_2a3339fb81
-        + t_50018b2327 + t_6d96724473 + t_75d28f5fe9 + t_b9c54465b5 + t_e434669e16
+    let t_d93116b816 = t_00fb5bcb94 + t_1936588195 + t_2a3339fb81 + t_50018b2327
+        + t_6d96724473 + t_75d28f5fe9 + t_b9c54465b5 + t_dce1bec25f + t_e434669e16
         + t_f63569bfbf;
-    let cylinder_force = t_a6029f7cc1;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_310ab2e06e = pre.k_8cd9ddb12b * xi8;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_ed114650e0 = t_14a8840ba8 + t_310ab2e06e + t_3c73273c12 + t_6cb3af5ddc
+        + t_8ee0b2163b + t_bccb9a85b6;
+    let t_4cfd76f4b2 = t_4169bae1ff * t_ed114650e0;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_0c506c71ab = t_26235bb835 + t_2f1f33f4cb + t_3c2d325a17 + t_4cfd76f4b2
+        + t_9e40e933eb + t_c80b1196be + t_db95bcf70f - a1;
+    let t_210ac961a5 = pre.k_89ba92d26c * t_0c506c71ab;
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_280e2b70ef = pre.k_89ba90d26c * t_89f365cf92;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_24e7779304 = a5 * pre.k_9b18892804;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_eb318aab4c = pre.k_bb8118aa1f * xi8;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_e16a008a19 = t_abe8de9d44 + t_eb318aab4c + t_f3a19917e1;
+    let t_e6c637eda6 = t_4169bae1ff * t_e16a008a19;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_de51f362a3 = t_24e7779304 + t_5893e442d5 + t_e6c637eda6 + t_fe1a0574a8;
+    let t_73349f8556 = pre.k_89ba8dd26c * t_de51f362a3;
+    let t_19039cf4d1 = pre.k_d46b03344f * xi8;
+    let t_d0722de00d = pre.k_d46b12344f * xi7;
+    let t_66817ba118 = t_19039cf4d1 + t_d0722de00d;
+    let t_36feacc681 = t_4169bae1ff * t_66817ba118;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_65b672400b = a6 * pre.k_7f176c21ab;
+    let t_fc64a84f88 = t_36feacc681 + t_576f448a27 + t_65b672400b;
+    let t_8382b089f5 = pre.k_89ba8ed26c * t_fc64a84f88;
+    let t_93a6b8d03c = a7 * pre.k_7536671644;
+    let t_f37a89aa8a = pre.k_5a6d63186f * t_4169bae1ff * xi8;
+    let t_4728eefacd = t_93a6b8d03c + t_f37a89aa8a;
+    let t_91d9d92a67 = pre.k_89ba8fd26c * t_4728eefacd;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_c92077ce6b = pre.k_89ba91d26c * t_a7da80002a;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_4f3d02893e = pre.k_315a9c55ff * xi8;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_ecd7a7bfce = t_2b705712d7 + t_4f3d02893e + t_8a272b15c6 + t_9593e77656
+        + t_a3b71ec1ec + t_f016c72b94;
+    let t_0d7170ae6f = t_4169bae1ff * t_ecd7a7bfce;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_892a018973 = t_00ef604a60 + t_0d7170ae6f + t_63d26a1b4b + t_94ce39da06
+        + t_afae1e047c + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_e288f876b9 = pre.k_89ba93d26c * t_892a018973;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_fb7ec13f48 = pre.k_d930276bbf * xi8;
+    let t_ed628a2457 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6 + t_fb7ec13f48;
+    let t_65222dad03 = t_4169bae1ff * t_ed628a2457;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_e34434c7b7 = t_65222dad03 + t_6b60adccd7 + t_b62445762c + t_e0038cfa6a
+        + t_e8b0681467;
+    let t_fa1a50225a = pre.k_89ba8cd26c * t_e34434c7b7;
+    let t_64b0997f85 = t_210ac961a5 + t_280e2b70ef + t_2b14c93b40 + t_73349f8556
+        + t_8382b089f5 + t_91d9d92a67 + t_c92077ce6b + t_e288f876b9 + t_fa1a50225a;
+    let t_24e245df9e = pre.k_6232cc99f4 * t_a7da80002a;
+    let t_484dea7a6d = pre.k_6232cb99f4 * t_89f365cf92;
+    let t_6d9a4ad866 = pre.k_6232cd99f4 * t_0c506c71ab;
+    let t_9b384a8bbf = pre.k_6232c999f4 * t_fc64a84f88;
+    let t_b43aa13706 = pre.k_6232ca99f4 * t_4728eefacd;
+    let t_bc74b1b619 = pre.k_6232c799f4 * t_e34434c7b7;
+    let t_bd5ab19f9a = pre.k_6232ce99f4 * t_892a018973;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_e0965cdff9 = pre.k_6232c899f4 * t_de51f362a3;
+    let t_7ccbd670af = t_24e245df9e + t_484dea7a6d + t_6d9a4ad866 + t_9b384a8bbf
+        + t_b43aa13706 + t_bc74b1b619 + t_bd5ab19f9a + t_d581bf97bc + t_e0965cdff9;
+    let t_04993fa368 = pre.k_9892c86f03 * t_de51f362a3;
+    let t_3924349250 = pre.k_9892c66f03 * t_4728eefacd;
+    let t_4b5be67386 = pre.k_9892cb6f03 * t_89f365cf92;
+    let t_6bda84a71b = pre.k_9892c76f03 * t_e34434c7b7;
+    let t_87c6f7f972 = pre.k_9892cc6f03 * t_a7da80002a;
+    let t_89f84cc918 = pre.k_9892c56f03 * t_fc64a84f88;
+    let t_9caf0b637d = pre.k_9892ca6f03 * t_892a018973;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_d4c0a6d9f4 = pre.k_9892c96f03 * t_0c506c71ab;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_4e51b7bede = pre.k_387f2c47f0 * t_4728eefacd;
+    let t_504e6661ad = pre.k_387f2847f0 * t_892a018973;
+    let t_7fd057af6d = pre.k_387f2d47f0 * t_fc64a84f88;
+    let t_84ecb5a7d4 = pre.k_387f2f47f0 * t_e34434c7b7;
+    let t_ab3eb48175 = pre.k_387f2947f0 * t_0c506c71ab;
+    let t_bdcb61a61f = pre.k_387f2e47f0 * t_de51f362a3;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_ebf4760682 = t_1f552d6cb7 + t_3a421ce2de + t_4e51b7bede + t_504e6661ad
+        + t_7fd057af6d + t_84ecb5a7d4 + t_ab3eb48175 + t_bdcb61a61f + t_fa136db41d;
+    let t_85d8c3826d = t_04993fa368 + t_3924349250 + t_4b5be67386 + t_6bda84a71b
+        + t_87c6f7f972 + t_89f84cc918 + t_9caf0b637d + t_ce8a84c08a + t_d4c0a6d9f4
+        + t_ebf4760682;
+    let t_1f8e3ff88b = pre.k_42bcd23e6b * t_fc64a84f88;
+    let t_3076f3a237 = pre.k_42bcce3e6b * t_0c506c71ab;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_6d49e872b9 = pre.k_42bccf3e6b * t_de51f362a3;
+    let t_86bd85c092 = pre.k_42bcd03e6b * t_e34434c7b7;
+    let t_a0d77bec1a = pre.k_42bccd3e6b * t_892a018973;
+    let t_a60b800f5f = pre.k_42bcd13e6b * t_4728eefacd;
+    let t_f1269ef13a = pre.k_42bccc3e6b * t_89f365cf92;
+    let t_f8e18ddf04 = pre.k_42bccb3e6b * t_a7da80002a;
+    let t_a74fb1fbf4 = t_1f8e3ff88b + t_3076f3a237 + t_5cb2833310 + t_6d49e872b9
+        + t_86bd85c092 + t_a0d77bec1a + t_a60b800f5f + t_ebf4760682 + t_f1269ef13a
+        + t_f8e18ddf04;
+    let t_2da4287539 = pre.k_45a1dbe6db * t_0c506c71ab;
+    let t_36bb490cd2 = pre.k_45a1d4e6db * t_de51f362a3;
+    let t_3bd5d80c63 = pre.k_45a1d8e6db * t_a7da80002a;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_507e29d43d = pre.k_45a1d7e6db * t_fc64a84f88;
+    let t_597d195768 = pre.k_45a1dae6db * t_892a018973;
+    let t_6a72d728c0 = pre.k_45a1d9e6db * t_89f365cf92;
+    let t_6e9f9f2cc7 = pre.k_45a1d6e6db * t_4728eefacd;
+    let t_b372b5ace1 = pre.k_45a1d5e6db * t_e34434c7b7;
+    let t_015e07bbb4 = t_2da4287539 + t_36bb490cd2 + t_3bd5d80c63 + t_407d914a64
+        + t_507e29d43d + t_597d195768 + t_6a72d728c0 + t_6e9f9f2cc7 + t_b372b5ace1;
+    let cylinder_force = t_5d996f95fc;
     let pivot_force_along_ramp = t_bc5c8d749c;
-    let pivot_force_normal = t_edf40fdf52;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal]
+    let pivot_force_normal = t_d93116b816;
+    let ramp_bending_moment_at_support = t_64b0997f85;
+    let ramp_bending_stress_at_support = t_7ccbd670af;
+    let ramp_shear_force_at_pivot = t_85d8c3826d;
+    let ramp_shear_force_below_support = t_a74fb1fbf4;
+    let ramp_shear_force_above_support = t_015e07bbb4;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -10134,218 +11162,379 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 242 per call (633 hoisted to `Prepared::new`; 2575 in the expression trees before elimination).
+///Total ops: 478 per call (1665 hoisted to `Prepared::new`; 4865 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
     let xi5 = q[4];
     let xi6 = q[5];
     let xi7 = q[6];
     let xi8 = q[7];
-    let t_0432c15587 = pre.k_a9f52b44fc * xi8;
-    let t_18d2a1755e = pre.k_a9f52c44fc * xi7;
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_227cbb115a = t_0432c15587 + t_18d2a1755e + t_5cb020be3b + t_c00475d0b8
-        + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_2b30f90d6b = pre.k_f1ab21e7c8 * xi8;
-    let t_8415bf8735 = pre.k_f1ab30e7c8 * xi7;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_e80068ab55 = t_0b5c569022 + t_1e6c678dd5 + t_2b30f90d6b + t_8415bf8735
-        + t_b018f89da4 + t_eb8b50aa17;
-    let t_0e056ce51d = pre.k_ac44ff8863 * xi8;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_dd8f3d08e1 = pre.k_ac44fc8863 * xi7;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_98e4db781a = t_0e056ce51d + t_44ed47d3ff + t_dd8f3d08e1 + t_e683d2b0c1
-        + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_a81949eea9 = pre.k_d26a47f2e6 * xi8;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ed70f382c8 = pre.k_d26a42f2e6 * xi7;
-    let t_df31d47b7a = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_a81949eea9
-        + t_c0e666dd8b + t_ed70f382c8;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_6a104630ef = pre.k_779b725cf6 * xi7;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_de58d269ee = pre.k_779b795cf6 * xi8;
-    let t_6857863712 = t_298a0d2c4c + t_6a104630ef + t_86c9d5b719 + t_abffb0b85d
-        + t_dd79fd8190 + t_de58d269ee;
-    let t_02359f4ddc = pre.k_15fc9f0c13 * xi8;
-    let t_86b98f72e7 = pre.k_15fca60c13 * xi7;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_9b854847af = t_02359f4ddc + t_86b98f72e7 + t_89cf42c479 + t_d67a06fa94
-        + t_f4417cff39 + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_32e806e0a3 = pre.k_71d45af691 * xi7;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_bc5753145d = pre.k_71d465f691 * xi8;
-    let t_08f4f2087f = t_0d5e288f57 + t_0fe4f15d94 + t_32e806e0a3 + t_7a333276ff
-        + t_90b116b188 + t_bc5753145d;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_51a2cc3d2e = pre.k_f12d6e8d91 * xi7;
-    let t_6902602df4 = pre.k_f12d7b8d91 * xi8;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_efad23b7b0 = t_2a517d1e5b + t_2e44412a77 + t_51a2cc3d2e + t_6902602df4
-        + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_190b26c84b = pre.k_64ded10da2 * xi7;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b23bc59989 = pre.k_64dee00da2 * xi8;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_8c392abcdd = t_190b26c84b + t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41
-        + t_b23bc59989 + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_944711a850 = pre.k_282e1039c0 * xi8;
-    let t_d8ef4a4113 = pre.k_282e0f39c0 * xi7;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_1337b8eeec = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_944711a850
-        + t_d8ef4a4113 + t_e3821419bd;
-    let t_34e2c4573b = pre.k_fe870d9fed * xi8;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_95164ac3ec = pre.k_fe87149fed * xi7;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_e036d341b8 = t_34e2c4573b + t_84a277091c + t_95164ac3ec + t_a5bd42b05c
-        + t_e59d328b6b + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_43d7696aeb = pre.k_addcbd737e * xi8;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_9a3621e06b = pre.k_addcb6737e * xi7;
-    let t_6db1ca4588 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_43d7696aeb
-        + t_6151899f68 + t_9a3621e06b;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_69f5be1a0c = pre.k_2782e572b6 * xi7;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_9c5eb341ca = pre.k_2782f272b6 * xi8;
-    let t_53fcb46017 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_69f5be1a0c
-        + t_768f46e49e + t_9c5eb341ca;
-    let t_1948c4d2ad = pre.k_ab7b9f0d1c * xi7;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_b668783097 = pre.k_ab7baa0d1c * xi8;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_3dbd4745b6 = t_1948c4d2ad + t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05
-        + t_b668783097 + t_d55c126845;
-    let t_0f22b2b876 = pre.k_25fe7d5489 * xi7;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_c62aa4910d = pre.k_25fe6e5489 * xi8;
-    let t_f81c0e7a82 = t_0f22b2b876 + t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef
-        + t_b4dd17c3f1 + t_c62aa4910d;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_d5aecb602d = pre.k_927f9ad8d6 * xi7;
-    let t_d93e17c2b2 = pre.k_927f99d8d6 * xi8;
-    let t_cbae3b715b = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a
-        + t_d5aecb602d + t_d93e17c2b2;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_92c7104577 = pre.k_06bd945fa6 * xi8;
-    let t_b7f6fa280b = pre.k_06bd8f5fa6 * xi7;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_8351cef01c = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_92c7104577
-        + t_b7f6fa280b + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_5912216ac1 = pre.k_8c15767270 * xi8;
-    let t_b7b71efb56 = pre.k_8c15737270 * xi7;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_c64a228892 = t_175803d8e8 + t_43690ae250 + t_5912216ac1 + t_b7b71efb56
-        + t_ccc6cd9426 + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_c3177cd1c3 = pre.k_0c8f4263a9 * xi8;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_d9c3be2d78 = pre.k_0c8f3963a8 * xi7;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_fe44163b90 = t_5a62ab8a4d + t_9e43397801 + t_c3177cd1c3 + t_d6509ff84c
-        + t_d9c3be2d78 + t_f3a60870ed;
-    let t_2f43014d1f = pre.k_bf4b72373c * xi8;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_ffdc62ed16 = pre.k_bf4b7b373c * xi7;
-    let t_791b03ff32 = t_2f43014d1f + t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d
-        + t_e5def55aef + t_ffdc62ed16;
-    let t_17b62f26c9 = pre.k_a3e79c6b13 * xi7;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_ff7b4e482f = pre.k_a3e7ab6b13 * xi8;
-    let t_de27014e02 = t_17b62f26c9 + t_6d2432e40a + t_71a49e8496 + t_b34dd668ee
-        + t_fb112179ee + t_ff7b4e482f;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_2822f2271e = pre.k_6736da9731 * xi7;
-    let t_92bd7f853c = pre.k_6736db9731 * xi8;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_a50747a35b = t_12d63b16bb + t_2822f2271e + t_92bd7f853c + t_a7d81a4389
-        + t_c2bbb4bbcc + t_db12fbac09;
+    let dxi1 = v[1];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let a7 = a[7];
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_19039cf4d1 = pre.k_d46b03344f * xi8;
+    let t_d0722de00d = pre.k_d46b12344f * xi7;
+    let t_66817ba118 = t_19039cf4d1 + t_d0722de00d;
+    let t_36feacc681 = t_4169bae1ff * t_66817ba118;
+    let t_576f448a27 = a7 * pre.k_7f176d21ab;
+    let t_65b672400b = a6 * pre.k_7f176c21ab;
+    let t_fc64a84f88 = t_36feacc681 + t_576f448a27 + t_65b672400b;
+    let t_054d94a844 = pre.k_29b8348757 * t_fc64a84f88;
+    let t_00ef604a60 = a5 * pre.k_1c7978f7d7;
+    let t_2b705712d7 = pre.k_315a9f55ff * xi5;
+    let t_4f3d02893e = pre.k_315a9c55ff * xi8;
+    let t_8a272b15c6 = pre.k_315aa055ff * xi4;
+    let t_9593e77656 = pre.k_315a9e55ff * xi6;
+    let t_a3b71ec1ec = pre.k_315aa155ff * xi3;
+    let t_f016c72b94 = pre.k_315a9d55ff * xi7;
+    let t_ecd7a7bfce = t_2b705712d7 + t_4f3d02893e + t_8a272b15c6 + t_9593e77656
+        + t_a3b71ec1ec + t_f016c72b94;
+    let t_0d7170ae6f = t_4169bae1ff * t_ecd7a7bfce;
+    let t_63d26a1b4b = a4 * pre.k_1c7979f7d7;
+    let t_94ce39da06 = a7 * pre.k_1c7976f7d7;
+    let t_afae1e047c = a2 * pre.k_1c797bf7d7;
+    let t_c1d79c6ac3 = a6 * pre.k_1c7977f7d7;
+    let t_cd7f723ce3 = a3 * pre.k_1c797af7d7;
+    let t_892a018973 = t_00ef604a60 + t_0d7170ae6f + t_63d26a1b4b + t_94ce39da06
+        + t_afae1e047c + t_c1d79c6ac3 + t_cd7f723ce3;
+    let t_1efeafa11d = pre.k_29b82f8757 * t_892a018973;
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_574d6b698b = pre.k_0cef60bc04 * t_8693a5ec29;
+    let t_9985e7d3ee = pre.k_bc2ff6c4dd * t_609dea5a76;
+    let t_0d8eaa5ee5 = t_574d6b698b + t_9985e7d3ee;
+    let t_0599701b05 = a1 * t_0d8eaa5ee5;
+    let t_bae65157d8 = a0 * t_8693a5ec29;
+    let t_89f365cf92 = t_0599701b05 + t_bae65157d8;
+    let t_5a181efc3a = pre.k_29b82e8757 * t_89f365cf92;
+    let t_26235bb835 = a6 * pre.k_7cdf5bfe56;
+    let t_2f1f33f4cb = a2 * pre.k_7cdf5ffe56;
+    let t_3c2d325a17 = a3 * pre.k_7cdf60fe56;
+    let t_14a8840ba8 = pre.k_8cd9d4b12b * xi7;
+    let t_310ab2e06e = pre.k_8cd9ddb12b * xi8;
+    let t_3c73273c12 = pre.k_8cd9d1b12b * xi4;
+    let t_6cb3af5ddc = pre.k_8cd9d2b12b * xi5;
+    let t_8ee0b2163b = pre.k_8cd9d8b12b * xi3;
+    let t_bccb9a85b6 = pre.k_8cd9d3b12b * xi6;
+    let t_ed114650e0 = t_14a8840ba8 + t_310ab2e06e + t_3c73273c12 + t_6cb3af5ddc
+        + t_8ee0b2163b + t_bccb9a85b6;
+    let t_4cfd76f4b2 = t_4169bae1ff * t_ed114650e0;
+    let t_9e40e933eb = a7 * pre.k_7cdf5cfe56;
+    let t_c80b1196be = a4 * pre.k_7cdf59fe56;
+    let t_db95bcf70f = a5 * pre.k_7cdf5afe56;
+    let t_0c506c71ab = t_26235bb835 + t_2f1f33f4cb + t_3c2d325a17 + t_4cfd76f4b2
+        + t_9e40e933eb + t_c80b1196be + t_db95bcf70f - a1;
+    let t_78b0433c3d = pre.k_29b8308757 * t_0c506c71ab;
+    let t_24e7779304 = a5 * pre.k_9b18892804;
+    let t_5893e442d5 = a7 * pre.k_9b188b2804;
+    let t_abe8de9d44 = pre.k_bb811daa1f * xi7;
+    let t_eb318aab4c = pre.k_bb8118aa1f * xi8;
+    let t_f3a19917e1 = pre.k_bb811eaa1f * xi6;
+    let t_e16a008a19 = t_abe8de9d44 + t_eb318aab4c + t_f3a19917e1;
+    let t_e6c637eda6 = t_4169bae1ff * t_e16a008a19;
+    let t_fe1a0574a8 = a6 * pre.k_9b188c2804;
+    let t_de51f362a3 = t_24e7779304 + t_5893e442d5 + t_e6c637eda6 + t_fe1a0574a8;
+    let t_80006c3461 = pre.k_29b8318757 * t_de51f362a3;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_12682422b6 = pre.k_d930216bbf * xi6;
+    let t_d8b9694ea4 = pre.k_d930246bbf * xi5;
+    let t_e22c45b8d6 = pre.k_d930226bbf * xi7;
+    let t_fb7ec13f48 = pre.k_d930276bbf * xi8;
+    let t_ed628a2457 = t_12682422b6 + t_d8b9694ea4 + t_e22c45b8d6 + t_fb7ec13f48;
+    let t_65222dad03 = t_4169bae1ff * t_ed628a2457;
+    let t_6b60adccd7 = a5 * pre.k_b6324b2e5c;
+    let t_b62445762c = a4 * pre.k_b6324a2e5c;
+    let t_e0038cfa6a = a6 * pre.k_b632482e5c;
+    let t_e8b0681467 = a7 * pre.k_b632492e5c;
+    let t_e34434c7b7 = t_65222dad03 + t_6b60adccd7 + t_b62445762c + t_e0038cfa6a
+        + t_e8b0681467;
+    let t_a33b26c5bf = pre.k_29b8328757 * t_e34434c7b7;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_3a421ce2de = pre.k_387f2b47f0 * t_89f365cf92;
+    let t_93a6b8d03c = a7 * pre.k_7536671644;
+    let t_f37a89aa8a = pre.k_5a6d63186f * t_4169bae1ff * xi8;
+    let t_4728eefacd = t_93a6b8d03c + t_f37a89aa8a;
+    let t_4e51b7bede = pre.k_387f2c47f0 * t_4728eefacd;
+    let t_504e6661ad = pre.k_387f2847f0 * t_892a018973;
+    let t_7fd057af6d = pre.k_387f2d47f0 * t_fc64a84f88;
+    let t_84ecb5a7d4 = pre.k_387f2f47f0 * t_e34434c7b7;
+    let t_ab3eb48175 = pre.k_387f2947f0 * t_0c506c71ab;
+    let t_bdcb61a61f = pre.k_387f2e47f0 * t_de51f362a3;
+    let t_1912cb65a7 = pre.k_42a1156ecb * t_4169bae1ff * xi4;
+    let t_fd11e06a9a = a3 * pre.k_957a1f04ac;
+    let t_a7da80002a = t_1912cb65a7 + t_fd11e06a9a;
+    let t_fa136db41d = pre.k_387f2a47f0 * t_a7da80002a;
+    let t_ebf4760682 = t_1f552d6cb7 + t_3a421ce2de + t_4e51b7bede + t_504e6661ad
+        + t_7fd057af6d + t_84ecb5a7d4 + t_ab3eb48175 + t_bdcb61a61f + t_fa136db41d;
+    let t_a40688b4d5 = pre.k_dd139a4452 * t_ebf4760682;
+    let t_ed37373712 = pre.k_29b82d8757 * t_a7da80002a;
+    let t_f233b4526d = pre.k_29b8338757 * t_4728eefacd;
+    let t_8b8cfaf492 = t_054d94a844 + t_1efeafa11d + t_5a181efc3a + t_78b0433c3d
+        + t_80006c3461 + t_8c19c4b402 + t_a33b26c5bf + t_a40688b4d5 + t_ed37373712
+        + t_f233b4526d;
+    let t_0f0b3d844e = pre.k_21bc69bd13 * t_a7da80002a;
+    let t_12b27f7dcf = pre.k_21bc63bd13 * t_4728eefacd;
+    let t_455fffbfe2 = pre.k_21bc67bd13 * t_892a018973;
+    let t_6e620abf26 = pre.k_21bc66bd13 * t_0c506c71ab;
+    let t_7db142810b = pre.k_567814bc49 * t_ebf4760682;
+    let t_afd57887ff = pre.k_21bc65bd13 * t_de51f362a3;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_cb2d7c7ffb = pre.k_21bc68bd13 * t_89f365cf92;
+    let t_cd554b6f19 = pre.k_21bc62bd13 * t_fc64a84f88;
+    let t_f45a2b8d3e = pre.k_21bc64bd13 * t_e34434c7b7;
+    let t_90a0e6fc60 = t_0f0b3d844e + t_12b27f7dcf + t_455fffbfe2 + t_6e620abf26
+        + t_7db142810b + t_afd57887ff + t_b04b4a186c + t_cb2d7c7ffb + t_cd554b6f19
+        + t_f45a2b8d3e;
+    let t_1e527b6512 = pre.k_2d08e5a95f * t_892a018973;
+    let t_38c25730bc = pre.k_2d08e6a95f * t_0c506c71ab;
+    let t_692516683c = pre.k_2d08e8a95f * t_89f365cf92;
+    let t_8094ab1807 = pre.k_2d08e7a95f * t_a7da80002a;
+    let t_8161612c86 = pre.k_2d08e4a95f * t_e34434c7b7;
+    let t_997f4ed342 = pre.k_2d08e2a95f * t_fc64a84f88;
+    let t_b08dbaef73 = pre.k_e9c75a9403 * t_ebf4760682;
+    let t_e63818b4af = pre.k_2d08e3a95f * t_de51f362a3;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_fcc1f2daa9 = pre.k_2d08e1a95f * t_4728eefacd;
+    let t_7cc06192d0 = t_1e527b6512 + t_38c25730bc + t_692516683c + t_8094ab1807
+        + t_8161612c86 + t_997f4ed342 + t_b08dbaef73 + t_e63818b4af + t_f59567082c
+        + t_fcc1f2daa9;
+    let t_149e821c14 = pre.k_30108a91b0 * t_fc64a84f88;
+    let t_1685a4ca94 = pre.k_646d70aa1b * t_ebf4760682;
+    let t_28c94f6a96 = pre.k_30108991b0 * t_de51f362a3;
+    let t_3617d48a06 = pre.k_30108e91b0 * t_0c506c71ab;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_c31d5d0ef8 = pre.k_30108d91b0 * t_a7da80002a;
+    let t_dc6d3f3629 = pre.k_30108891b0 * t_e34434c7b7;
+    let t_ede45b4315 = pre.k_30108f91b0 * t_892a018973;
+    let t_f835c0a996 = pre.k_30108b91b0 * t_4728eefacd;
+    let t_fcd89d0af7 = pre.k_30108c91b0 * t_89f365cf92;
+    let t_9c0d887186 = t_149e821c14 + t_1685a4ca94 + t_28c94f6a96 + t_3617d48a06
+        + t_bea3443203 + t_c31d5d0ef8 + t_dc6d3f3629 + t_ede45b4315 + t_f835c0a996
+        + t_fcd89d0af7;
+    let t_0f105e21b6 = pre.k_efbef55e34 * t_ebf4760682;
+    let t_1422147545 = pre.k_7f058abe43 * t_0c506c71ab;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_42c08e74ef = pre.k_7f0589be43 * t_892a018973;
+    let t_76c8ad5451 = pre.k_7f0583be43 * t_de51f362a3;
+    let t_ac3837fea3 = pre.k_7f0586be43 * t_fc64a84f88;
+    let t_b06af6f558 = pre.k_7f0587be43 * t_a7da80002a;
+    let t_c4208718e9 = pre.k_7f0585be43 * t_4728eefacd;
+    let t_cf9a68d355 = pre.k_7f0584be43 * t_e34434c7b7;
+    let t_e929c7ebf3 = pre.k_7f0588be43 * t_89f365cf92;
+    let t_48cf600086 = t_0f105e21b6 + t_1422147545 + t_1c07497c71 + t_42c08e74ef
+        + t_76c8ad5451 + t_ac3837fea3 + t_b06af6f558 + t_c4208718e9 + t_cf9a68d355
+        + t_e929c7ebf3;
+    let t_377596dffe = pre.k_304b1c60f8 * t_ebf4760682;
+    let t_3b60a3fcd3 = pre.k_9cb14c0c50 * t_de51f362a3;
+    let t_453dc8cea2 = pre.k_9cb1480c50 * t_a7da80002a;
+    let t_54eab1299c = pre.k_9cb1460c50 * t_892a018973;
+    let t_66c15e6b76 = pre.k_9cb1450c50 * t_0c506c71ab;
+    let t_7fa300be8d = pre.k_9cb1470c50 * t_89f365cf92;
+    let t_8843e093ef = pre.k_9cb14b0c50 * t_e34434c7b7;
+    let t_9f1ff07600 = pre.k_9cb1490c50 * t_fc64a84f88;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_f4e76998e6 = pre.k_9cb14a0c50 * t_4728eefacd;
+    let t_fc92912717 = t_377596dffe + t_3b60a3fcd3 + t_453dc8cea2 + t_54eab1299c
+        + t_66c15e6b76 + t_7fa300be8d + t_8843e093ef + t_9f1ff07600 + t_eb22f9e3cc
+        + t_f4e76998e6;
+    let t_21d5a19650 = pre.k_fad868eec4 * t_ebf4760682;
+    let t_24538a7a62 = pre.k_3bd0f4cdfa * t_e34434c7b7;
+    let t_4dcdae5ec0 = pre.k_3bd0f0cdfa * t_89f365cf92;
+    let t_5dcc2771ea = pre.k_3bd0efcdfa * t_a7da80002a;
+    let t_67e49b0361 = pre.k_3bd0f1cdfa * t_4728eefacd;
+    let t_a526544291 = pre.k_3bd0edcdfa * t_892a018973;
+    let t_c85c5dbdc1 = pre.k_3bd0eecdfa * t_0c506c71ab;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f089bc7646 = pre.k_3bd0f2cdfa * t_fc64a84f88;
+    let t_f4e49fd83a = pre.k_3bd0f3cdfa * t_de51f362a3;
+    let t_0857e4d92e = t_21d5a19650 + t_24538a7a62 + t_4dcdae5ec0 + t_5dcc2771ea
+        + t_67e49b0361 + t_a526544291 + t_c85c5dbdc1 + t_efa9da9cb8 + t_f089bc7646
+        + t_f4e49fd83a;
+    let t_09edda6798 = pre.k_80e3d4947b * t_a7da80002a;
+    let t_0b61edba58 = pre.k_80e3d8947b * t_de51f362a3;
+    let t_189cea9fa8 = pre.k_071d26af11 * t_ebf4760682;
+    let t_206b94be92 = pre.k_80e3d5947b * t_0c506c71ab;
+    let t_34424c7f72 = pre.k_80e3da947b * t_4728eefacd;
+    let t_a154cdcae2 = pre.k_80e3d3947b * t_89f365cf92;
+    let t_b816dca664 = pre.k_80e3d7947b * t_e34434c7b7;
+    let t_d8a976e9f1 = pre.k_80e3d9947b * t_fc64a84f88;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_fadb136e2d = pre.k_80e3d6947b * t_892a018973;
+    let t_e1c4dd91c7 = t_09edda6798 + t_0b61edba58 + t_189cea9fa8 + t_206b94be92
+        + t_34424c7f72 + t_a154cdcae2 + t_b816dca664 + t_d8a976e9f1 + t_eaa04b71f7
+        + t_fadb136e2d;
+    let t_29e1958b2b = pre.k_8b84c2cba2 * t_892a018973;
+    let t_3101871937 = pre.k_8b84c7cba2 * t_fc64a84f88;
+    let t_4f603669bd = pre.k_3af5f233bc * t_ebf4760682;
+    let t_51f4ccd80b = pre.k_8b84c5cba2 * t_e34434c7b7;
+    let t_91e6bffa12 = pre.k_8b84c1cba2 * t_89f365cf92;
+    let t_c207e53c66 = pre.k_8b84c6cba2 * t_4728eefacd;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_e0eaab0bf3 = pre.k_8b84c3cba2 * t_0c506c71ab;
+    let t_f0a292b1aa = pre.k_8b84c0cba2 * t_a7da80002a;
+    let t_f3724ca5b5 = pre.k_8b84c4cba2 * t_de51f362a3;
+    let t_4856585fee = t_29e1958b2b + t_3101871937 + t_4f603669bd + t_51f4ccd80b
+        + t_91e6bffa12 + t_c207e53c66 + t_c26996497b + t_e0eaab0bf3 + t_f0a292b1aa
+        + t_f3724ca5b5;
+    let t_0e570eee82 = pre.k_206787572f * t_fc64a84f88;
+    let t_12b5927360 = pre.k_206789572f * t_89f365cf92;
+    let t_52897701be = pre.k_20678b572f * t_0c506c71ab;
+    let t_5c88c4f257 = pre.k_20678a572f * t_892a018973;
+    let t_5cf13dfa59 = pre.k_206784572f * t_de51f362a3;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_8733f1b15f = pre.k_206785572f * t_e34434c7b7;
+    let t_8c5d71a561 = pre.k_206786572f * t_4728eefacd;
+    let t_9a51e1c532 = pre.k_206788572f * t_a7da80002a;
+    let t_a2d18b9726 = t_0e570eee82 + t_12b5927360 + t_52897701be + t_5c88c4f257
+        + t_5cf13dfa59 + t_83bdd4b2e0 + t_8733f1b15f + t_8c5d71a561 + t_9a51e1c532;
+    let t_087162b2c4 = pre.k_067e584526 * t_a7da80002a;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_32d3987603 = pre.k_067e534526 * t_e34434c7b7;
+    let t_57c9331832 = pre.k_067e5a4526 * t_892a018973;
+    let t_5b0eb5643a = pre.k_067e544526 * t_de51f362a3;
+    let t_60c115a311 = pre.k_067e594526 * t_0c506c71ab;
+    let t_6279060dd8 = pre.k_067e574526 * t_89f365cf92;
+    let t_67c7b4efdb = pre.k_067e564526 * t_4728eefacd;
+    let t_887a16bb33 = pre.k_067e554526 * t_fc64a84f88;
+    let t_a6df5ff58e = t_087162b2c4 + t_1a590108d9 + t_32d3987603 + t_57c9331832
+        + t_5b0eb5643a + t_60c115a311 + t_6279060dd8 + t_67c7b4efdb + t_887a16bb33;
+    let t_1cef003ef2 = pre.k_b11af27593 * t_a7da80002a;
+    let t_41d3d785b2 = pre.k_b11af07593 * t_892a018973;
+    let t_5aac498a35 = pre.k_b11af57593 * t_fc64a84f88;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_6308408de8 = pre.k_b11af47593 * t_4728eefacd;
+    let t_6fc958e5a7 = pre.k_b11af67593 * t_de51f362a3;
+    let t_84f04a4feb = pre.k_b11af37593 * t_89f365cf92;
+    let t_ed97c34b9a = pre.k_b11af77593 * t_e34434c7b7;
+    let t_f6aa1840cd = pre.k_b11af17593 * t_0c506c71ab;
+    let t_a01b5964f5 = t_1cef003ef2 + t_41d3d785b2 + t_5aac498a35 + t_600aa78d03
+        + t_6308408de8 + t_6fc958e5a7 + t_84f04a4feb + t_ed97c34b9a + t_f6aa1840cd;
+    let t_146fb708aa = pre.k_bc400c74cb * t_e34434c7b7;
+    let t_2c54cdf155 = pre.k_bc400a74cb * t_fc64a84f88;
+    let t_392d1badca = pre.k_bc400774cb * t_892a018973;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_5b5650887c = pre.k_bc400d74cb * t_de51f362a3;
+    let t_bfede5d55d = pre.k_bc400974cb * t_a7da80002a;
+    let t_df993f941d = pre.k_bc400874cb * t_89f365cf92;
+    let t_e717c74d8b = pre.k_bc400b74cb * t_4728eefacd;
+    let t_f3bb98c8e8 = pre.k_bc400674cb * t_0c506c71ab;
+    let t_c490752ab9 = t_146fb708aa + t_2c54cdf155 + t_392d1badca + t_3f06623390
+        + t_5b5650887c + t_bfede5d55d + t_df993f941d + t_e717c74d8b + t_f3bb98c8e8;
+    let t_0b5c8032ce = pre.k_31dbabe2c9 * t_e34434c7b7;
+    let t_1981fc3f0c = pre.k_31dba8e2c9 * t_892a018973;
+    let t_36052f6350 = pre.k_31dba7e2c9 * t_89f365cf92;
+    let t_53267cdcca = pre.k_31dbaae2c9 * t_de51f362a3;
+    let t_9069dc1241 = pre.k_31dba6e2c9 * t_a7da80002a;
+    let t_a3fe7603ba = pre.k_31dbade2c9 * t_fc64a84f88;
+    let t_b1775197bd = pre.k_31dba9e2c9 * t_0c506c71ab;
+    let t_c04a42c4b1 = pre.k_31dbace2c9 * t_4728eefacd;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_b681e9e5d1 = t_0b5c8032ce + t_1981fc3f0c + t_36052f6350 + t_53267cdcca
+        + t_9069dc1241 + t_a3fe7603ba + t_b1775197bd + t_c04a42c4b1 + t_ee4623ef49;
+    let t_14a445c42b = pre.k_8ceaa72d24 * t_fc64a84f88;
+    let t_1eb24d8f31 = pre.k_8ceaa52d24 * t_e34434c7b7;
+    let t_6d0e23afe8 = pre.k_8ceaa12d24 * t_89f365cf92;
+    let t_767a6aafc9 = pre.k_8ceaa32d24 * t_0c506c71ab;
+    let t_ce14c5d285 = pre.k_8ceaa82d24 * t_4728eefacd;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_d6e897d79c = pre.k_8ceaa22d24 * t_a7da80002a;
+    let t_edbedabb30 = pre.k_8ceaa42d24 * t_892a018973;
+    let t_fc93c76736 = pre.k_8ceaa62d24 * t_de51f362a3;
+    let t_c8004364f9 = t_14a445c42b + t_1eb24d8f31 + t_6d0e23afe8 + t_767a6aafc9
+        + t_ce14c5d285 + t_d149808af5 + t_d6e897d79c + t_edbedabb30 + t_fc93c76736;
+    let t_2d5a96052a = pre.k_66df18ec04 * t_fc64a84f88;
+    let t_2eb3191c44 = pre.k_66df1eec04 * t_89f365cf92;
+    let t_6064436512 = pre.k_66df1bec04 * t_892a018973;
+    let t_7c2bca4592 = pre.k_66df1aec04 * t_e34434c7b7;
+    let t_a239e75fa2 = pre.k_66df1cec04 * t_0c506c71ab;
+    let t_b263d4e0e8 = pre.k_66df1dec04 * t_a7da80002a;
+    let t_da1ee13b5f = pre.k_66df17ec04 * t_4728eefacd;
+    let t_e9254f9cce = pre.k_66df19ec04 * t_de51f362a3;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_7deadfb56e = t_2d5a96052a + t_2eb3191c44 + t_6064436512 + t_7c2bca4592
+        + t_a239e75fa2 + t_b263d4e0e8 + t_da1ee13b5f + t_e9254f9cce + t_fd90f1f98a;
+    let t_0fb5021f9b = pre.k_5e129cd25f * t_89f365cf92;
+    let t_27c8db00c4 = pre.k_5e129ad25f * t_0c506c71ab;
+    let t_53ddfea930 = pre.k_5e1297d25f * t_4728eefacd;
+    let t_652e7c096d = pre.k_5e1296d25f * t_fc64a84f88;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_8f7bb7abf3 = pre.k_5e1299d25f * t_de51f362a3;
+    let t_aff5720745 = pre.k_5e1298d25f * t_e34434c7b7;
+    let t_d9ac5e1e4d = pre.k_5e129dd25f * t_a7da80002a;
+    let t_f7ee79f5f2 = pre.k_5e129bd25f * t_892a018973;
+    let t_44704d2eca = t_0fb5021f9b + t_27c8db00c4 + t_53ddfea930 + t_652e7c096d
+        + t_68da05a600 + t_8f7bb7abf3 + t_aff5720745 + t_d9ac5e1e4d + t_f7ee79f5f2;
+    let t_0fec849458 = pre.k_2e0ddd2ebe * t_0c506c71ab;
+    let t_5854bff11b = pre.k_2e0dda2ebe * t_a7da80002a;
+    let t_5876d426c7 = pre.k_2e0dd62ebe * t_de51f362a3;
+    let t_6db817bfc5 = pre.k_2e0ddc2ebe * t_892a018973;
+    let t_87974f2076 = pre.k_2e0ddb2ebe * t_89f365cf92;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9c1537d378 = pre.k_2e0dd72ebe * t_e34434c7b7;
+    let t_b73171e275 = pre.k_2e0dd82ebe * t_4728eefacd;
+    let t_bc710e4b4e = pre.k_2e0dd92ebe * t_fc64a84f88;
+    let t_232ecaf1d5 = t_0fec849458 + t_5854bff11b + t_5876d426c7 + t_6db817bfc5
+        + t_87974f2076 + t_8c43b5b327 + t_9c1537d378 + t_b73171e275 + t_bc710e4b4e;
+    let t_110647ade0 = pre.k_995868fa53 * t_a7da80002a;
+    let t_195a456317 = pre.k_995863fa53 * t_e34434c7b7;
+    let t_44546c3c02 = pre.k_995867fa53 * t_89f365cf92;
+    let t_550a6c9942 = pre.k_995869fa53 * t_0c506c71ab;
+    let t_77609f78c1 = pre.k_995866fa53 * t_4728eefacd;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_a252f72998 = pre.k_99586afa53 * t_892a018973;
+    let t_c310df8141 = pre.k_995865fa53 * t_fc64a84f88;
+    let t_cee3520bd9 = pre.k_995864fa53 * t_de51f362a3;
+    let t_fe9150e2b9 = t_110647ade0 + t_195a456317 + t_44546c3c02 + t_550a6c9942
+        + t_77609f78c1 + t_8672c961c5 + t_a252f72998 + t_c310df8141 + t_cee3520bd9;
+    let t_18d01d5d0b = pre.k_c26cb73397 * t_e34434c7b7;
+    let t_39f782569b = pre.k_c26cb83397 * t_de51f362a3;
+    let t_3a1dfc031a = pre.k_c26cb53397 * t_0c506c71ab;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_902019fa62 = pre.k_c26cb43397 * t_a7da80002a;
+    let t_993f6eb788 = pre.k_c26cb93397 * t_fc64a84f88;
+    let t_b77d1964bf = pre.k_c26cba3397 * t_4728eefacd;
+    let t_c3fbe80a23 = pre.k_c26cb63397 * t_892a018973;
+    let t_feb42268d3 = pre.k_c26cb33397 * t_89f365cf92;
+    let t_a2aa6af549 = t_18d01d5d0b + t_39f782569b + t_3a1dfc031a + t_6dadb4d6f2
+        + t_902019fa62 + t_993f6eb788 + t_b77d1964bf + t_c3fbe80a23 + t_feb42268d3;
     [
-        t_227cbb115a,
-        t_e80068ab55,
-        t_98e4db781a,
-        t_df31d47b7a,
-        t_6857863712,
-        t_9b854847af,
-        t_08f4f2087f,
-        t_efad23b7b0,
-        t_8c392abcdd,
-        t_1337b8eeec,
-        t_e036d341b8,
-        t_6db1ca4588,
-        t_53fcb46017,
-        t_3dbd4745b6,
-        t_f81c0e7a82,
-        t_cbae3b715b,
-        t_8351cef01c,
-        t_c64a228892,
-        t_fe44163b90,
-        t_791b03ff32,
-        t_de27014e02,
-        t_a50747a35b,
+        T::c(0.0),
+        t_8b8cfaf492,
+        t_90a0e6fc60,
+        t_7cc06192d0,
+        t_9c0d887186,
+        t_48cf600086,
+        t_fc92912717,
+        t_0857e4d92e,
+        t_e1c4dd91c7,
+        t_4856585fee,
+        t_a2d18b9726,
+        t_a6df5ff58e,
+        t_a01b5964f5,
+        t_c490752ab9,
+        t_b681e9e5d1,
+        t_c8004364f9,
+        t_7deadfb56e,
+        t_44704d2eca,
+        t_232ecaf1d5,
+        t_fe9150e2b9,
+        t_a2aa6af549,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -10806,142 +11995,30 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `45`: d(girder_force)/ddxi6
 ///- `46`: d(girder_force)/ddxi7
 ///- `47`: d(girder_force)/ddxi8
-///- `48`: d(ramp_bending_moment_at_support)/dxi0
-///- `49`: d(ramp_bending_moment_at_support)/dxi1
-///- `50`: d(ramp_bending_moment_at_support)/dxi3
-///- `51`: d(ramp_bending_moment_at_support)/dxi4
-///- `52`: d(ramp_bending_moment_at_support)/dxi5
-///- `53`: d(ramp_bending_moment_at_support)/dxi6
-///- `54`: d(ramp_bending_moment_at_support)/dxi7
-///- `55`: d(ramp_bending_moment_at_support)/dxi8
-///- `56`: d(ramp_bending_moment_at_support)/ddxi0
-///- `57`: d(ramp_bending_moment_at_support)/ddxi1
-///- `58`: d(ramp_bending_moment_at_support)/ddxi3
-///- `59`: d(ramp_bending_moment_at_support)/ddxi4
-///- `60`: d(ramp_bending_moment_at_support)/ddxi5
-///- `61`: d(ramp_bending_moment_at_support)/ddxi6
-///- `62`: d(ramp_bending_moment_at_support)/ddxi7
-///- `63`: d(ramp_bending_moment_at_support)/ddxi8
-///- `64`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `65`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `66`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `67`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `68`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `69`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `70`: d(ramp_bending_moment_at_pivot)/dxi7
-///- `71`: d(ramp_bending_moment_at_pivot)/dxi8
-///- `72`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `73`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `74`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `75`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `76`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `77`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `78`: d(ramp_bending_moment_at_pivot)/ddxi7
-///- `79`: d(ramp_bending_moment_at_pivot)/ddxi8
-///- `80`: d(ramp_bending_stress_at_support)/dxi0
-///- `81`: d(ramp_bending_stress_at_support)/dxi1
-///- `82`: d(ramp_bending_stress_at_support)/dxi3
-///- `83`: d(ramp_bending_stress_at_support)/dxi4
-///- `84`: d(ramp_bending_stress_at_support)/dxi5
-///- `85`: d(ramp_bending_stress_at_support)/dxi6
-///- `86`: d(ramp_bending_stress_at_support)/dxi7
-///- `87`: d(ramp_bending_stress_at_support)/dxi8
-///- `88`: d(ramp_bending_stress_at_support)/ddxi0
-///- `89`: d(ramp_bending_stress_at_support)/ddxi1
-///- `90`: d(ramp_bending_stress_at_support)/ddxi3
-///- `91`: d(ramp_bending_stress_at_support)/ddxi4
-///- `92`: d(ramp_bending_stress_at_support)/ddxi5
-///- `93`: d(ramp_bending_stress_at_support)/ddxi6
-///- `94`: d(ramp_bending_stress_at_support)/ddxi7
-///- `95`: d(ramp_bending_stress_at_support)/ddxi8
-///- `96`: d(ramp_bending_strain_at_support)/dxi0
-///- `97`: d(ramp_bending_strain_at_support)/dxi1
-///- `98`: d(ramp_bending_strain_at_support)/dxi3
-///- `99`: d(ramp_bending_strain_at_support)/dxi4
-///- `100`: d(ramp_bending_strain_at_support)/dxi5
-///- `101`: d(ramp_bending_strain_at_support)/dxi6
-///- `102`: d(ramp_bending_strain_at_support)/dxi7
-///- `103`: d(ramp_bending_strain_at_support)/dxi8
-///- `104`: d(ramp_bending_strain_at_support)/ddxi0
-///- `105`: d(ramp_bending_strain_at_support)/ddxi1
-///- `106`: d(ramp_bending_strain_at_support)/ddxi3
-///- `107`: d(ramp_bending_strain_at_support)/ddxi4
-///- `108`: d(ramp_bending_strain_at_support)/ddxi5
-///- `109`: d(ramp_bending_strain_at_support)/ddxi6
-///- `110`: d(ramp_bending_strain_at_support)/ddxi7
-///- `111`: d(ramp_bending_strain_at_support)/ddxi8
-///- `112`: d(ramp_shear_force_at_pivot)/dxi0
-///- `113`: d(ramp_shear_force_at_pivot)/dxi1
-///- `114`: d(ramp_shear_force_at_pivot)/dxi3
-///- `115`: d(ramp_shear_force_at_pivot)/dxi4
-///- `116`: d(ramp_shear_force_at_pivot)/dxi5
-///- `117`: d(ramp_shear_force_at_pivot)/dxi6
-///- `118`: d(ramp_shear_force_at_pivot)/dxi7
-///- `119`: d(ramp_shear_force_at_pivot)/dxi8
-///- `120`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `121`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `122`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `123`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `124`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `125`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `126`: d(ramp_shear_force_at_pivot)/ddxi7
-///- `127`: d(ramp_shear_force_at_pivot)/ddxi8
-///- `128`: d(ramp_shear_force_below_support)/dxi0
-///- `129`: d(ramp_shear_force_below_support)/dxi1
-///- `130`: d(ramp_shear_force_below_support)/dxi3
-///- `131`: d(ramp_shear_force_below_support)/dxi4
-///- `132`: d(ramp_shear_force_below_support)/dxi5
-///- `133`: d(ramp_shear_force_below_support)/dxi6
-///- `134`: d(ramp_shear_force_below_support)/dxi7
-///- `135`: d(ramp_shear_force_below_support)/dxi8
-///- `136`: d(ramp_shear_force_below_support)/ddxi0
-///- `137`: d(ramp_shear_force_below_support)/ddxi1
-///- `138`: d(ramp_shear_force_below_support)/ddxi3
-///- `139`: d(ramp_shear_force_below_support)/ddxi4
-///- `140`: d(ramp_shear_force_below_support)/ddxi5
-///- `141`: d(ramp_shear_force_below_support)/ddxi6
-///- `142`: d(ramp_shear_force_below_support)/ddxi7
-///- `143`: d(ramp_shear_force_below_support)/ddxi8
-///- `144`: d(ramp_shear_force_above_support)/dxi0
-///- `145`: d(ramp_shear_force_above_support)/dxi1
-///- `146`: d(ramp_shear_force_above_support)/dxi3
-///- `147`: d(ramp_shear_force_above_support)/dxi4
-///- `148`: d(ramp_shear_force_above_support)/dxi5
-///- `149`: d(ramp_shear_force_above_support)/dxi6
-///- `150`: d(ramp_shear_force_above_support)/dxi7
-///- `151`: d(ramp_shear_force_above_support)/dxi8
-///- `152`: d(ramp_shear_force_above_support)/ddxi0
-///- `153`: d(ramp_shear_force_above_support)/ddxi1
-///- `154`: d(ramp_shear_force_above_support)/ddxi3
-///- `155`: d(ramp_shear_force_above_support)/ddxi4
-///- `156`: d(ramp_shear_force_above_support)/ddxi5
-///- `157`: d(ramp_shear_force_above_support)/ddxi6
-///- `158`: d(ramp_shear_force_above_support)/ddxi7
-///- `159`: d(ramp_shear_force_above_support)/ddxi8
-///- `160`: d(ramp_shear_jump_at_support)/dxi0
-///- `161`: d(ramp_shear_jump_at_support)/dxi1
-///- `162`: d(ramp_shear_jump_at_support)/dxi3
-///- `163`: d(ramp_shear_jump_at_support)/dxi4
-///- `164`: d(ramp_shear_jump_at_support)/dxi5
-///- `165`: d(ramp_shear_jump_at_support)/dxi6
-///- `166`: d(ramp_shear_jump_at_support)/dxi7
-///- `167`: d(ramp_shear_jump_at_support)/dxi8
-///- `168`: d(ramp_shear_jump_at_support)/ddxi0
-///- `169`: d(ramp_shear_jump_at_support)/ddxi1
-///- `170`: d(ramp_shear_jump_at_support)/ddxi3
-///- `171`: d(ramp_shear_jump_at_support)/ddxi4
-///- `172`: d(ramp_shear_jump_at_support)/ddxi5
-///- `173`: d(ramp_shear_jump_at_support)/ddxi6
-///- `174`: d(ramp_shear_jump_at_support)/ddxi7
-///- `175`: d(ramp_shear_jump_at_support)/ddxi8
+///- `48`: d(ramp_bending_strain_at_support)/dxi0
+///- `49`: d(ramp_bending_strain_at_support)/dxi1
+///- `50`: d(ramp_bending_strain_at_support)/dxi3
+///- `51`: d(ramp_bending_strain_at_support)/dxi4
+///- `52`: d(ramp_bending_strain_at_support)/dxi5
+///- `53`: d(ramp_bending_strain_at_support)/dxi6
+///- `54`: d(ramp_bending_strain_at_support)/dxi7
+///- `55`: d(ramp_bending_strain_at_support)/dxi8
+///- `56`: d(ramp_bending_strain_at_support)/ddxi0
+///- `57`: d(ramp_bending_strain_at_support)/ddxi1
+///- `58`: d(ramp_bending_strain_at_support)/ddxi3
+///- `59`: d(ramp_bending_strain_at_support)/ddxi4
+///- `60`: d(ramp_bending_strain_at_support)/ddxi5
+///- `61`: d(ramp_bending_strain_at_support)/ddxi6
+///- `62`: d(ramp_bending_strain_at_support)/ddxi7
+///- `63`: d(ramp_bending_strain_at_support)/ddxi8
 ///
-///Total ops: 8 per call (214 hoisted to `Prepared::new`; 594 in the expression trees before elimination).
+///Total ops: 8 per call (69 hoisted to `Prepared::new`; 134 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 176] {
+) -> [T; 64] {
     let contact_a = u[0];
     let contact_d = u[1];
     let t_43433b1792 = contact_a * pre.k_2366015b23;
@@ -11003,124 +12080,12 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        pre.k_3f8d3f1cc2,
-        pre.k_bd83dc1c79,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        pre.k_d9e22412c2,
-        pre.k_37e44b12f7,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        pre.k_0c0afa3ed2,
-        pre.k_16b9273ed9,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
         pre.k_2a617dfdb6,
         pre.k_886324fdeb,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        pre.k_f9e0f46264,
-        pre.k_048ea1626b,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        pre.k_ec72a3a865,
-        pre.k_9d1bbea837,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        pre.k_f2bb614b2d,
-        pre.k_a3647c4b00,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -168,10 +168,11 @@ impl crate::model::Model<7> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -987,23 +988,8 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
         },
         OutputInfo {
@@ -1033,11 +1019,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the pack at the trunnions P along w, to the right of the line of fire (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -1222,7 +1233,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 2552 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 2667 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1360,6 +1371,7 @@ pub struct Prepared<T> {
     pub k_01e7e7a357: T,
     pub k_01efdf48fc: T,
     pub k_020bc06f15: T,
+    pub k_022ce3e43d: T,
     pub k_0246c8bfdc: T,
     pub k_0281b4ae22: T,
     pub k_02b06be52a: T,
@@ -1376,6 +1388,7 @@ pub struct Prepared<T> {
     pub k_03cd25e58a: T,
     pub k_03e7b2fe60: T,
     pub k_03f4d7418d: T,
+    pub k_04060c5a2d: T,
     pub k_040c0c3abb: T,
     pub k_04207aee37: T,
     pub k_042201fd17: T,
@@ -1400,15 +1413,16 @@ pub struct Prepared<T> {
     pub k_0671962fb1: T,
     pub k_067814e86b: T,
     pub k_0690840660: T,
-    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
+    pub k_071d26af11: T,
     pub k_072d47b885: T,
     pub k_073c9940a3: T,
     pub k_0758dd5511: T,
     pub k_075def7bf7: T,
     pub k_077ba1169b: T,
     pub k_07820b1610: T,
+    pub k_0785dda72d: T,
     pub k_07ac312844: T,
     pub k_07b1b77198: T,
     pub k_07b579da4d: T,
@@ -1423,6 +1437,9 @@ pub struct Prepared<T> {
     pub k_08fe0f2c25: T,
     pub k_09152d7937: T,
     pub k_094431a28d: T,
+    pub k_096bbd8a18: T,
+    pub k_0992d1be1c: T,
+    pub k_09a2dacae5: T,
     pub k_09a3036fa0: T,
     pub k_09be0c5172: T,
     pub k_09cd028d50: T,
@@ -1431,11 +1448,11 @@ pub struct Prepared<T> {
     pub k_09eff7b7b4: T,
     pub k_09fbdbfa54: T,
     pub k_09fbdcfa54: T,
+    pub k_0a0e5a5e7a: T,
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
     pub k_0a60529c08: T,
     pub k_0a7de0b539: T,
-    pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
     pub k_0abc80bc1d: T,
     pub k_0ac34602d0: T,
@@ -1459,7 +1476,6 @@ pub struct Prepared<T> {
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
     pub k_0c7d1c9df8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cb0694f98: T,
     pub k_0cbb1bbd23: T,
     pub k_0cca98a90d: T,
@@ -1486,13 +1502,13 @@ pub struct Prepared<T> {
     pub k_0ed1232b40: T,
     pub k_0eeeb0fa0e: T,
     pub k_0ef7244edf: T,
-    pub k_0f088dee7d: T,
     pub k_0f41d60f53: T,
     pub k_0f5915228a: T,
     pub k_0f59167791: T,
     pub k_0f72141cd7: T,
     pub k_0f850ae6c5: T,
     pub k_0f8ce04dc8: T,
+    pub k_0f9581bd80: T,
     pub k_0fb8bae9a7: T,
     pub k_0fbdd476aa: T,
     pub k_101ad36c40: T,
@@ -1510,11 +1526,13 @@ pub struct Prepared<T> {
     pub k_10f622b5f7: T,
     pub k_1123be06d2: T,
     pub k_11321f0c29: T,
+    pub k_114e0dddca: T,
     pub k_115e62c7a4: T,
     pub k_11a86bcf0f: T,
     pub k_11c8dfe53e: T,
     pub k_1228aa2da2: T,
     pub k_123602a0cb: T,
+    pub k_123fa2cfe8: T,
     pub k_128da0abbd: T,
     pub k_12c61624c1: T,
     pub k_130e38aac8: T,
@@ -1531,12 +1549,13 @@ pub struct Prepared<T> {
     pub k_14fb8a7be3: T,
     pub k_152656c4a9: T,
     pub k_1534a57df9: T,
+    pub k_154310e1a3: T,
     pub k_1547eaab93: T,
     pub k_156de98df0: T,
     pub k_156f7f1d15: T,
+    pub k_158370e401: T,
     pub k_15877f2bcf: T,
     pub k_15b2e23b90: T,
-    pub k_15fcaa0c13: T,
     pub k_1618df8721: T,
     pub k_16469fcddc: T,
     pub k_1647d56a60: T,
@@ -1544,13 +1563,17 @@ pub struct Prepared<T> {
     pub k_165cc86c5d: T,
     pub k_1683fd634f: T,
     pub k_168f9c996f: T,
+    pub k_16b94098de: T,
+    pub k_16dcf3f048: T,
     pub k_16dd6a2b44: T,
+    pub k_16fac49b03: T,
     pub k_16fc0ceeba: T,
     pub k_170b6638e8: T,
     pub k_1740882b8d: T,
     pub k_17498738e3: T,
     pub k_175fc371df: T,
     pub k_176487c677: T,
+    pub k_176e4e9bea: T,
     pub k_176f65469b: T,
     pub k_177a401326: T,
     pub k_17985ae66c: T,
@@ -1584,10 +1607,12 @@ pub struct Prepared<T> {
     pub k_1a7b0a5e47: T,
     pub k_1a9545cd71: T,
     pub k_1aeddc9509: T,
+    pub k_1af0958f3f: T,
     pub k_1b04955661: T,
     pub k_1b1b33d1fe: T,
     pub k_1b2045e2b4: T,
     pub k_1b208e1cf5: T,
+    pub k_1b4049dff8: T,
     pub k_1b43fda181: T,
     pub k_1b513734f7: T,
     pub k_1b55cfdf50: T,
@@ -1595,6 +1620,7 @@ pub struct Prepared<T> {
     pub k_1b663adec7: T,
     pub k_1b7ba37eac: T,
     pub k_1b871d7cb2: T,
+    pub k_1bab14574d: T,
     pub k_1bf6c900c3: T,
     pub k_1c079e408f: T,
     pub k_1c2b357206: T,
@@ -1604,6 +1630,7 @@ pub struct Prepared<T> {
     pub k_1c8302661b: T,
     pub k_1cc592ad53: T,
     pub k_1cd16dd442: T,
+    pub k_1cd2feea43: T,
     pub k_1ceed36935: T,
     pub k_1cf388bb76: T,
     pub k_1cfee43f5a: T,
@@ -1619,6 +1646,7 @@ pub struct Prepared<T> {
     pub k_1dccbf0a7c: T,
     pub k_1ddfd4018b: T,
     pub k_1ddfd9018b: T,
+    pub k_1df7388c61: T,
     pub k_1e1cc2b370: T,
     pub k_1e1fb840c6: T,
     pub k_1e5ac3ff51: T,
@@ -1626,7 +1654,7 @@ pub struct Prepared<T> {
     pub k_1eac6c5ffb: T,
     pub k_1ec225fe89: T,
     pub k_1ecd31284d: T,
-    pub k_1eec231cb0: T,
+    pub k_1f31daef5c: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
     pub k_1f9557582e: T,
@@ -1635,11 +1663,13 @@ pub struct Prepared<T> {
     pub k_1ff6e7271d: T,
     pub k_20067d51a3: T,
     pub k_20166b1629: T,
+    pub k_202686b37d: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
     pub k_203dca3f36: T,
     pub k_205c3c0dd9: T,
     pub k_2071da28dd: T,
+    pub k_208a1e0ebc: T,
     pub k_208e968e1c: T,
     pub k_20a85fadc1: T,
     pub k_20c403b3b2: T,
@@ -1657,6 +1687,7 @@ pub struct Prepared<T> {
     pub k_21d705a9de: T,
     pub k_221dce3f17: T,
     pub k_2228341f83: T,
+    pub k_223e1bc05c: T,
     pub k_2257cc4200: T,
     pub k_22817822aa: T,
     pub k_229a3c6f9c: T,
@@ -1668,6 +1699,7 @@ pub struct Prepared<T> {
     pub k_236196e27b: T,
     pub k_2378abda8e: T,
     pub k_2386d55861: T,
+    pub k_239b43c2c8: T,
     pub k_23ba2cdee5: T,
     pub k_2400e3688c: T,
     pub k_2405b708b6: T,
@@ -1687,6 +1719,7 @@ pub struct Prepared<T> {
     pub k_24cd2f8863: T,
     pub k_24cf7db373: T,
     pub k_24d97125f0: T,
+    pub k_252d87ecbc: T,
     pub k_252de7c9ec: T,
     pub k_253b819e62: T,
     pub k_25467f6d1a: T,
@@ -1700,7 +1733,6 @@ pub struct Prepared<T> {
     pub k_25aeb28550: T,
     pub k_25bf8f66c3: T,
     pub k_25d60b5114: T,
-    pub k_25fe795489: T,
     pub k_2601cf9c47: T,
     pub k_2615facf4c: T,
     pub k_2636980f5b: T,
@@ -1716,12 +1748,10 @@ pub struct Prepared<T> {
     pub k_2762188b96: T,
     pub k_276b734b08: T,
     pub k_2770fdd59a: T,
-    pub k_2782e972b6: T,
     pub k_27a2a9953b: T,
     pub k_27de0d1d94: T,
     pub k_281e8c92b0: T,
     pub k_2827366d03: T,
-    pub k_282e0b39c0: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
     pub k_287921ce6b: T,
@@ -1784,6 +1814,7 @@ pub struct Prepared<T> {
     pub k_2e6800a4e9: T,
     pub k_2eab25b781: T,
     pub k_2ed91a8c2e: T,
+    pub k_2ef5457fce: T,
     pub k_2ef96e753b: T,
     pub k_2f07675822: T,
     pub k_2f0e8c2593: T,
@@ -1803,10 +1834,12 @@ pub struct Prepared<T> {
     pub k_3011355546: T,
     pub k_301b983adb: T,
     pub k_303485b7c6: T,
+    pub k_304b1c60f8: T,
     pub k_3065f10fc2: T,
     pub k_3072e0bdc7: T,
     pub k_3086925491: T,
     pub k_30c9774ace: T,
+    pub k_30ddb83119: T,
     pub k_30f43e4ff7: T,
     pub k_3104709fac: T,
     pub k_3108746d6f: T,
@@ -1826,16 +1859,20 @@ pub struct Prepared<T> {
     pub k_32096d6830: T,
     pub k_3210f9a07c: T,
     pub k_321791e959: T,
+    pub k_324c23262b: T,
     pub k_325b51a716: T,
     pub k_328873d9ea: T,
     pub k_3295345f6f: T,
+    pub k_32ab33d80d: T,
     pub k_32ef082101: T,
     pub k_32ffd1e760: T,
     pub k_3301932aee: T,
     pub k_33170b31b4: T,
     pub k_333bfd77eb: T,
     pub k_335092d937: T,
+    pub k_3352cf5f2d: T,
     pub k_3369e10dc4: T,
+    pub k_336e039c96: T,
     pub k_338363a0e4: T,
     pub k_33935512b5: T,
     pub k_33c535b19d: T,
@@ -1859,18 +1896,22 @@ pub struct Prepared<T> {
     pub k_36513f6dae: T,
     pub k_367142f861: T,
     pub k_367a7f95d1: T,
+    pub k_368264836d: T,
     pub k_36ae57ddd6: T,
     pub k_36e12b62c3: T,
     pub k_3721f63818: T,
     pub k_373b11c34f: T,
     pub k_373bf017e7: T,
+    pub k_3741b6c1ba: T,
     pub k_37615aa7e9: T,
     pub k_376d9bdc5d: T,
     pub k_377f32ee22: T,
+    pub k_37803da5c3: T,
     pub k_37b604a05a: T,
     pub k_37c3644146: T,
     pub k_37cea5a44c: T,
     pub k_37f22363c6: T,
+    pub k_37feeae8dc: T,
     pub k_3800c8334c: T,
     pub k_381d99ec97: T,
     pub k_3827bae6a6: T,
@@ -1891,12 +1932,15 @@ pub struct Prepared<T> {
     pub k_397eed9007: T,
     pub k_39a7d1077a: T,
     pub k_39bcd1256d: T,
+    pub k_39bed3a7a6: T,
     pub k_39d651c15d: T,
     pub k_39d71e8fdd: T,
     pub k_3a07788130: T,
     pub k_3a3e4b67f7: T,
     pub k_3aa7c2dcf5: T,
     pub k_3ac7595aa8: T,
+    pub k_3ae865ef1f: T,
+    pub k_3af5f233bc: T,
     pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b216fd5a7: T,
@@ -1904,10 +1948,12 @@ pub struct Prepared<T> {
     pub k_3b4524fd8c: T,
     pub k_3b80e6b52a: T,
     pub k_3b85f77184: T,
+    pub k_3b8d07f1c0: T,
     pub k_3c13ea5d87: T,
     pub k_3c1ed722b8: T,
     pub k_3c2e64d13d: T,
     pub k_3c3f26ea1a: T,
+    pub k_3c44e3c78b: T,
     pub k_3c569b00f5: T,
     pub k_3c64a2daac: T,
     pub k_3c9b07b279: T,
@@ -1922,9 +1968,12 @@ pub struct Prepared<T> {
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
     pub k_3e0144ca42: T,
+    pub k_3e17a9786b: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e40e83c3c: T,
     pub k_3e6b35f9b9: T,
     pub k_3e6f47530f: T,
+    pub k_3ea267a80f: T,
     pub k_3eb3f5db47: T,
     pub k_3ec62c74af: T,
     pub k_3ee77940b8: T,
@@ -1975,6 +2024,7 @@ pub struct Prepared<T> {
     pub k_429cd43963: T,
     pub k_42bfc7392a: T,
     pub k_42e18926ea: T,
+    pub k_42e2d53186: T,
     pub k_42e7f4134a: T,
     pub k_42fc97457d: T,
     pub k_43321fccde: T,
@@ -1995,12 +2045,14 @@ pub struct Prepared<T> {
     pub k_44eae0ced0: T,
     pub k_4515da23f9: T,
     pub k_4523ec5c57: T,
+    pub k_45477c3513: T,
     pub k_45727d0b56: T,
     pub k_458a9c91cf: T,
     pub k_45bd812ce8: T,
     pub k_45f959c8e4: T,
     pub k_460ae064cb: T,
     pub k_46184237b4: T,
+    pub k_462b20af07: T,
     pub k_464579eff9: T,
     pub k_4656094809: T,
     pub k_46563d45d2: T,
@@ -2029,6 +2081,7 @@ pub struct Prepared<T> {
     pub k_47d82a021b: T,
     pub k_48100f229b: T,
     pub k_48196fe72d: T,
+    pub k_484b9ab165: T,
     pub k_486d495496: T,
     pub k_48af9e3c1a: T,
     pub k_48ba2ac238: T,
@@ -2062,12 +2115,14 @@ pub struct Prepared<T> {
     pub k_4ba71e826e: T,
     pub k_4bf58b11c6: T,
     pub k_4bf8d21d4b: T,
+    pub k_4c02536293: T,
     pub k_4c054acfe5: T,
     pub k_4c1bc24387: T,
     pub k_4c28951c60: T,
     pub k_4c9694a5ad: T,
     pub k_4c97d2c451: T,
     pub k_4cada032b2: T,
+    pub k_4cd3a89178: T,
     pub k_4d1201abe5: T,
     pub k_4d20e63b5e: T,
     pub k_4d6f68c0ee: T,
@@ -2160,6 +2215,7 @@ pub struct Prepared<T> {
     pub k_5610ca20cf: T,
     pub k_5621d401c8: T,
     pub k_56377a5756: T,
+    pub k_567814bc49: T,
     pub k_568521cb03: T,
     pub k_56a073b45b: T,
     pub k_56a8e4d753: T,
@@ -2173,6 +2229,7 @@ pub struct Prepared<T> {
     pub k_572dc4cdac: T,
     pub k_573ae89c37: T,
     pub k_573c17eaa5: T,
+    pub k_5742b8a8f4: T,
     pub k_5749571012: T,
     pub k_578881f8ef: T,
     pub k_5789dad491: T,
@@ -2182,8 +2239,11 @@ pub struct Prepared<T> {
     pub k_57bc31943a: T,
     pub k_57ee5b4902: T,
     pub k_580b664eb2: T,
+    pub k_58158ff46b: T,
     pub k_581bc6dd7c: T,
+    pub k_585b84f748: T,
     pub k_586c595677: T,
+    pub k_586cb67e13: T,
     pub k_5871a61b0a: T,
     pub k_58bf854d3f: T,
     pub k_58e57952b9: T,
@@ -2198,6 +2258,7 @@ pub struct Prepared<T> {
     pub k_59b71d5810: T,
     pub k_59db99eb12: T,
     pub k_59de097297: T,
+    pub k_59e3f80a18: T,
     pub k_5a02e1aeb9: T,
     pub k_5a449d7d1f: T,
     pub k_5a4caae0f8: T,
@@ -2236,13 +2297,13 @@ pub struct Prepared<T> {
     pub k_5cfdf08b22: T,
     pub k_5d037d8a01: T,
     pub k_5d15d35e5d: T,
-    pub k_5d4218d49e: T,
     pub k_5d88b2f4d1: T,
     pub k_5d8b440cb0: T,
     pub k_5dad2a38bd: T,
     pub k_5db01787ca: T,
     pub k_5dbce7aabe: T,
     pub k_5dc47a1de8: T,
+    pub k_5dcdd6a088: T,
     pub k_5df8b39cd6: T,
     pub k_5e0809310e: T,
     pub k_5e27398f0c: T,
@@ -2280,6 +2341,7 @@ pub struct Prepared<T> {
     pub k_605a024b69: T,
     pub k_607aa382c6: T,
     pub k_607f0ed573: T,
+    pub k_6096520585: T,
     pub k_60cc040079: T,
     pub k_60d88e9103: T,
     pub k_60e5ca7a14: T,
@@ -2319,9 +2381,9 @@ pub struct Prepared<T> {
     pub k_6410d6287c: T,
     pub k_642dfdb827: T,
     pub k_644eefd345: T,
+    pub k_646d70aa1b: T,
     pub k_647f48c981: T,
     pub k_6484d9da93: T,
-    pub k_64ded50da2: T,
     pub k_64df5e7750: T,
     pub k_64e9f81d02: T,
     pub k_64f241da3f: T,
@@ -2343,11 +2405,12 @@ pub struct Prepared<T> {
     pub k_667c14d4ed: T,
     pub k_6692305b71: T,
     pub k_66c596b5da: T,
+    pub k_66c6a568d1: T,
     pub k_66e1b66211: T,
     pub k_66ec523b2e: T,
-    pub k_6736d69731: T,
     pub k_67556b7c98: T,
     pub k_678d231dfa: T,
+    pub k_6792cfadb0: T,
     pub k_679890f82b: T,
     pub k_67b6da7f5f: T,
     pub k_67e7aff4a3: T,
@@ -2423,6 +2486,7 @@ pub struct Prepared<T> {
     pub k_6fe33664a1: T,
     pub k_70269c0525: T,
     pub k_7067fabc51: T,
+    pub k_70779ccb05: T,
     pub k_7079c5ae71: T,
     pub k_709ff636ba: T,
     pub k_70ca689018: T,
@@ -2433,12 +2497,13 @@ pub struct Prepared<T> {
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
     pub k_71be55d693: T,
-    pub k_71d45ef691: T,
     pub k_71e3ebf4d0: T,
     pub k_71e4b9d7d1: T,
+    pub k_71e6e84168: T,
     pub k_71ff79909e: T,
     pub k_72187f35db: T,
     pub k_721bf864c8: T,
+    pub k_72409d55c7: T,
     pub k_72416760cf: T,
     pub k_72666b737e: T,
     pub k_7266749802: T,
@@ -2454,9 +2519,11 @@ pub struct Prepared<T> {
     pub k_7360160a0d: T,
     pub k_7391c5305d: T,
     pub k_73ac3a3f0d: T,
+    pub k_73c6506d0c: T,
     pub k_73ee1c6384: T,
     pub k_73f35194a5: T,
     pub k_7404a33aac: T,
+    pub k_74231b9156: T,
     pub k_7449f1f90a: T,
     pub k_74534dbf53: T,
     pub k_745805888e: T,
@@ -2472,16 +2539,18 @@ pub struct Prepared<T> {
     pub k_7521079241: T,
     pub k_759dba48a6: T,
     pub k_75db391e0c: T,
+    pub k_76295191cc: T,
     pub k_764333ede3: T,
     pub k_767915b0ae: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
+    pub k_771ce1d36a: T,
     pub k_772d1b3505: T,
     pub k_772e8c33d8: T,
     pub k_773e5bc809: T,
     pub k_7750942d90: T,
+    pub k_7770d06960: T,
     pub k_7778f1c899: T,
-    pub k_779b6e5cf6: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_78077b068b: T,
@@ -2500,6 +2569,7 @@ pub struct Prepared<T> {
     pub k_791a736130: T,
     pub k_7927fb59a3: T,
     pub k_793939ff90: T,
+    pub k_797d85e99d: T,
     pub k_79cd2a82d4: T,
     pub k_7a08ffab7e: T,
     pub k_7a137d0f3c: T,
@@ -2515,6 +2585,7 @@ pub struct Prepared<T> {
     pub k_7b2d435807: T,
     pub k_7b3596f347: T,
     pub k_7b4f580094: T,
+    pub k_7b60c20c79: T,
     pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
     pub k_7ba34b3fb8: T,
@@ -2604,6 +2675,7 @@ pub struct Prepared<T> {
     pub k_82a78c2b70: T,
     pub k_82a991f98a: T,
     pub k_82afa99ad0: T,
+    pub k_82c488a55f: T,
     pub k_82cf0f44c7: T,
     pub k_82d07a2dbb: T,
     pub k_82e1d3d12a: T,
@@ -2623,6 +2695,7 @@ pub struct Prepared<T> {
     pub k_840306ef6e: T,
     pub k_841699e809: T,
     pub k_84272a1020: T,
+    pub k_84666d3855: T,
     pub k_8485997b15: T,
     pub k_8486120d08: T,
     pub k_848d51d289: T,
@@ -2637,7 +2710,9 @@ pub struct Prepared<T> {
     pub k_85c2d8992d: T,
     pub k_85c3f62673: T,
     pub k_85c41ce16f: T,
+    pub k_85f1e5b2ca: T,
     pub k_860aae7952: T,
+    pub k_8647b0dd22: T,
     pub k_86650bc74d: T,
     pub k_8665dd824b: T,
     pub k_8687f60206: T,
@@ -2661,6 +2736,7 @@ pub struct Prepared<T> {
     pub k_878f48e13c: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
+    pub k_87c29505b4: T,
     pub k_87e31acab8: T,
     pub k_87fa6fc948: T,
     pub k_881dfa4cef: T,
@@ -2683,8 +2759,8 @@ pub struct Prepared<T> {
     pub k_89ad74df23: T,
     pub k_89af8be3e7: T,
     pub k_89b4b21679: T,
+    pub k_89e08ed4ee: T,
     pub k_89f6fe299c: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a4b25ada5: T,
     pub k_8a8fac8a29: T,
     pub k_8aa757e33e: T,
@@ -2704,7 +2780,6 @@ pub struct Prepared<T> {
     pub k_8bc97d3074: T,
     pub k_8bf0521b7f: T,
     pub k_8c14e0db5c: T,
-    pub k_8c156f7270: T,
     pub k_8c256bf488: T,
     pub k_8c3118a1c9: T,
     pub k_8c36b20170: T,
@@ -2753,6 +2828,7 @@ pub struct Prepared<T> {
     pub k_9007c01e1a: T,
     pub k_9008b4e8ee: T,
     pub k_9024b57345: T,
+    pub k_904528bb42: T,
     pub k_9068276180: T,
     pub k_90b1668373: T,
     pub k_90b5d55829: T,
@@ -2766,6 +2842,7 @@ pub struct Prepared<T> {
     pub k_9150789371: T,
     pub k_9178336308: T,
     pub k_91a5744e08: T,
+    pub k_91c861e92e: T,
     pub k_91c8d472cd: T,
     pub k_91d122111e: T,
     pub k_91d7b90623: T,
@@ -2777,7 +2854,6 @@ pub struct Prepared<T> {
     pub k_923b700017: T,
     pub k_9248ba2492: T,
     pub k_9274604b11: T,
-    pub k_927f9ed8d6: T,
     pub k_92911d6197: T,
     pub k_929a8c8166: T,
     pub k_92b9cb512a: T,
@@ -2786,9 +2862,12 @@ pub struct Prepared<T> {
     pub k_92cf497bcd: T,
     pub k_92f89d42a6: T,
     pub k_9318760966: T,
+    pub k_933babd7a9: T,
     pub k_9363fab541: T,
     pub k_937abd5b71: T,
+    pub k_938ba61b6c: T,
     pub k_938d6f0c8c: T,
+    pub k_93a7ce10ce: T,
     pub k_93bd463102: T,
     pub k_93e093bfcb: T,
     pub k_9410f1aa3e: T,
@@ -2808,6 +2887,7 @@ pub struct Prepared<T> {
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
     pub k_950f20e664: T,
+    pub k_9510e77e5d: T,
     pub k_9517eaf05b: T,
     pub k_952647b55f: T,
     pub k_952d069b61: T,
@@ -2830,16 +2910,18 @@ pub struct Prepared<T> {
     pub k_96e19aa42b: T,
     pub k_96ed39e401: T,
     pub k_970d19b552: T,
-    pub k_974465025b: T,
     pub k_974e36169b: T,
     pub k_977ef420e1: T,
+    pub k_978a8e7a94: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
     pub k_980289927b: T,
     pub k_9806a7ece3: T,
     pub k_9827629b10: T,
     pub k_9829c959ad: T,
+    pub k_982ca69097: T,
     pub k_983dce8457: T,
+    pub k_98b956d6ed: T,
     pub k_98c9273b4b: T,
     pub k_98dcc75b93: T,
     pub k_994088574d: T,
@@ -2886,6 +2968,7 @@ pub struct Prepared<T> {
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
+    pub k_9e3927ee07: T,
     pub k_9e565ab465: T,
     pub k_9e5a542e16: T,
     pub k_9e63230ed2: T,
@@ -2896,6 +2979,7 @@ pub struct Prepared<T> {
     pub k_9ed82c3490: T,
     pub k_9ee651d3f8: T,
     pub k_9efb409561: T,
+    pub k_9f1ff87e98: T,
     pub k_9f26f216fd: T,
     pub k_9f2c72afca: T,
     pub k_9f8a6ad3cb: T,
@@ -2906,6 +2990,7 @@ pub struct Prepared<T> {
     pub k_9fef7054e0: T,
     pub k_a001441127: T,
     pub k_a04c0bcab9: T,
+    pub k_a05ef397fb: T,
     pub k_a09343e46a: T,
     pub k_a0b5b1667d: T,
     pub k_a0b67515f4: T,
@@ -2927,6 +3012,7 @@ pub struct Prepared<T> {
     pub k_a25f1bdc13: T,
     pub k_a2672779ed: T,
     pub k_a26c1e41aa: T,
+    pub k_a284ad4ff8: T,
     pub k_a289654e84: T,
     pub k_a29f8fa274: T,
     pub k_a2bc2c350d: T,
@@ -2936,8 +3022,8 @@ pub struct Prepared<T> {
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
     pub k_a324a3d08d: T,
+    pub k_a3475a96be: T,
     pub k_a35f723fe7: T,
-    pub k_a3e7a06b13: T,
     pub k_a3f7e38028: T,
     pub k_a3f8044cc3: T,
     pub k_a3fb3a62fd: T,
@@ -2946,6 +3032,7 @@ pub struct Prepared<T> {
     pub k_a46e0006e3: T,
     pub k_a47980130a: T,
     pub k_a49c20b0c8: T,
+    pub k_a4a6b119ef: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
     pub k_a54c2fa192: T,
@@ -2959,6 +3046,8 @@ pub struct Prepared<T> {
     pub k_a69938a1c1: T,
     pub k_a6ce0b2e05: T,
     pub k_a6e5abe0d1: T,
+    pub k_a6e7c241de: T,
+    pub k_a7027d6c2b: T,
     pub k_a72afb17b2: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
@@ -2993,7 +3082,6 @@ pub struct Prepared<T> {
     pub k_a9d66addfd: T,
     pub k_a9da13b937: T,
     pub k_a9f1dd5368: T,
-    pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_aa07a7c5a2: T,
     pub k_aa385bd49f: T,
@@ -3011,9 +3099,9 @@ pub struct Prepared<T> {
     pub k_ab5a3a306e: T,
     pub k_ab5a7c2f61: T,
     pub k_ab65cbd2e7: T,
+    pub k_ab697a5b09: T,
     pub k_ab782453c8: T,
     pub k_ab790062cf: T,
-    pub k_ab7ba30d1c: T,
     pub k_ab7c133f5e: T,
     pub k_ab8fa1567c: T,
     pub k_ab93d56775: T,
@@ -3022,11 +3110,11 @@ pub struct Prepared<T> {
     pub k_abbfb8197b: T,
     pub k_abe05fab2f: T,
     pub k_abf68eb06c: T,
-    pub k_ac44f88863: T,
     pub k_ac54f73a3b: T,
     pub k_ac554850d6: T,
     pub k_ac5ca4a747: T,
     pub k_ac7bd0313f: T,
+    pub k_acb2bc8c71: T,
     pub k_acc5d451a4: T,
     pub k_acce5cc1dc: T,
     pub k_ad079eac87: T,
@@ -3034,12 +3122,13 @@ pub struct Prepared<T> {
     pub k_ad925c02b4: T,
     pub k_ad936dd5e7: T,
     pub k_adcc986dce: T,
-    pub k_addcb2737e: T,
+    pub k_addf012ab4: T,
     pub k_ade10381c2: T,
     pub k_adef87b095: T,
     pub k_adf07c511d: T,
     pub k_ae0f881cf2: T,
     pub k_ae315bb744: T,
+    pub k_ae4db4ce63: T,
     pub k_ae7b45723b: T,
     pub k_ae7f085e3d: T,
     pub k_ae8ee4740f: T,
@@ -3082,10 +3171,12 @@ pub struct Prepared<T> {
     pub k_b262f318b4: T,
     pub k_b2860f81e6: T,
     pub k_b2940ca7f5: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2a83481a7: T,
     pub k_b2e8f2d805: T,
     pub k_b2eac0deaa: T,
+    pub k_b319645974: T,
     pub k_b33ec20590: T,
     pub k_b39171d32d: T,
     pub k_b3a7b6832c: T,
@@ -3110,6 +3201,7 @@ pub struct Prepared<T> {
     pub k_b5e64f0697: T,
     pub k_b61618157c: T,
     pub k_b62916c826: T,
+    pub k_b63f7dda1b: T,
     pub k_b64c4aa5c7: T,
     pub k_b652a2c78e: T,
     pub k_b655cad5e2: T,
@@ -3119,6 +3211,7 @@ pub struct Prepared<T> {
     pub k_b6b3369303: T,
     pub k_b700c8ad94: T,
     pub k_b7078abb1b: T,
+    pub k_b75ef57559: T,
     pub k_b76498165a: T,
     pub k_b79a3c3197: T,
     pub k_b7af367183: T,
@@ -3137,6 +3230,7 @@ pub struct Prepared<T> {
     pub k_b83fab1aee: T,
     pub k_b87ab8ee4b: T,
     pub k_b883fe2205: T,
+    pub k_b893595abb: T,
     pub k_b89f9fe089: T,
     pub k_b8b1c48e92: T,
     pub k_b8db7ba261: T,
@@ -3158,7 +3252,6 @@ pub struct Prepared<T> {
     pub k_ba07084628: T,
     pub k_ba43ca68f8: T,
     pub k_ba4b0c0f2a: T,
-    pub k_ba53cbb857: T,
     pub k_ba5e3006ea: T,
     pub k_ba76185ddc: T,
     pub k_baa2c7c6fe: T,
@@ -3202,7 +3295,6 @@ pub struct Prepared<T> {
     pub k_bf281aed3a: T,
     pub k_bf37ac300e: T,
     pub k_bf42d6d8f5: T,
-    pub k_bf4b77373c: T,
     pub k_bf4c0fa013: T,
     pub k_bf53408c65: T,
     pub k_bf7356acfc: T,
@@ -3212,6 +3304,7 @@ pub struct Prepared<T> {
     pub k_c07630811c: T,
     pub k_c080f69fd1: T,
     pub k_c087e6ff48: T,
+    pub k_c09d392460: T,
     pub k_c0a45d8e2c: T,
     pub k_c0debce39a: T,
     pub k_c0ec0d3e26: T,
@@ -3222,6 +3315,7 @@ pub struct Prepared<T> {
     pub k_c18e3a34c2: T,
     pub k_c1936c4aae: T,
     pub k_c1a1c57d85: T,
+    pub k_c1c9598caf: T,
     pub k_c1d2b135a5: T,
     pub k_c1dadefb22: T,
     pub k_c1e35a26e6: T,
@@ -3235,6 +3329,7 @@ pub struct Prepared<T> {
     pub k_c2a9491ce2: T,
     pub k_c2d545eae4: T,
     pub k_c2f99fc5b0: T,
+    pub k_c309468d1d: T,
     pub k_c309b80b05: T,
     pub k_c314c797a3: T,
     pub k_c31cdc4033: T,
@@ -3242,6 +3337,7 @@ pub struct Prepared<T> {
     pub k_c3652c9ba9: T,
     pub k_c365fc7f1a: T,
     pub k_c368e20f47: T,
+    pub k_c3bbc3bd9f: T,
     pub k_c3fb93be16: T,
     pub k_c4032ee392: T,
     pub k_c4266313da: T,
@@ -3277,7 +3373,9 @@ pub struct Prepared<T> {
     pub k_c6ce1d3cae: T,
     pub k_c6f0a8e18a: T,
     pub k_c6f98c623b: T,
+    pub k_c705324dbc: T,
     pub k_c70d7984da: T,
+    pub k_c719c00a67: T,
     pub k_c71ae9a65d: T,
     pub k_c747d29dd8: T,
     pub k_c75050f550: T,
@@ -3292,6 +3390,7 @@ pub struct Prepared<T> {
     pub k_c801d073b4: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
+    pub k_c819fb2bc9: T,
     pub k_c8c49f9801: T,
     pub k_c8dfab861a: T,
     pub k_c8fce6dc7e: T,
@@ -3315,6 +3414,7 @@ pub struct Prepared<T> {
     pub k_caa0bb96cf: T,
     pub k_caacb00c92: T,
     pub k_cab6997cc5: T,
+    pub k_cb01dd4a04: T,
     pub k_cb053a657b: T,
     pub k_cb055bf014: T,
     pub k_cb1f7be342: T,
@@ -3350,6 +3450,7 @@ pub struct Prepared<T> {
     pub k_cd8f8fb91c: T,
     pub k_cda89b4977: T,
     pub k_cdabd7030d: T,
+    pub k_cdb2c6ca40: T,
     pub k_cdd4fcb3ac: T,
     pub k_cdf81352c9: T,
     pub k_ce14d949b9: T,
@@ -3373,6 +3474,7 @@ pub struct Prepared<T> {
     pub k_d020b3212b: T,
     pub k_d037191603: T,
     pub k_d05809c63c: T,
+    pub k_d0808b0b14: T,
     pub k_d081a62650: T,
     pub k_d096ac0af4: T,
     pub k_d0b78eb7b8: T,
@@ -3382,6 +3484,7 @@ pub struct Prepared<T> {
     pub k_d11460db61: T,
     pub k_d1185d7ecd: T,
     pub k_d11d25f13f: T,
+    pub k_d1209c52a5: T,
     pub k_d1298b251b: T,
     pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
@@ -3391,12 +3494,12 @@ pub struct Prepared<T> {
     pub k_d1918cb3d3: T,
     pub k_d19c1fc8fe: T,
     pub k_d1a0f4b23a: T,
+    pub k_d1a1d6b27d: T,
     pub k_d1a2ef94b4: T,
     pub k_d1b504492b: T,
     pub k_d20707d60d: T,
     pub k_d213cca859: T,
     pub k_d22e313add: T,
-    pub k_d26a3ef2e6: T,
     pub k_d281939916: T,
     pub k_d281f8396b: T,
     pub k_d28298b288: T,
@@ -3417,6 +3520,7 @@ pub struct Prepared<T> {
     pub k_d352fc8ab7: T,
     pub k_d377f4f1bc: T,
     pub k_d37bdfb057: T,
+    pub k_d388b979d5: T,
     pub k_d394d9c594: T,
     pub k_d3a25ff8c6: T,
     pub k_d3ab3415fa: T,
@@ -3445,6 +3549,7 @@ pub struct Prepared<T> {
     pub k_d63ad55ba8: T,
     pub k_d643789f3d: T,
     pub k_d6442506fb: T,
+    pub k_d648bd67d1: T,
     pub k_d6762e5ce8: T,
     pub k_d6930cd4cb: T,
     pub k_d69c80756c: T,
@@ -3462,6 +3567,7 @@ pub struct Prepared<T> {
     pub k_d7e9834cde: T,
     pub k_d7ea2b9ae2: T,
     pub k_d831717a4c: T,
+    pub k_d857d2171d: T,
     pub k_d85a040314: T,
     pub k_d86d8e1b94: T,
     pub k_d8792dcfd5: T,
@@ -3493,6 +3599,7 @@ pub struct Prepared<T> {
     pub k_dbe646d1b6: T,
     pub k_dbf9587bd0: T,
     pub k_dc0ad7ecc7: T,
+    pub k_dc208bbfcf: T,
     pub k_dc298ede61: T,
     pub k_dc2feb1971: T,
     pub k_dc2fede899: T,
@@ -3502,6 +3609,7 @@ pub struct Prepared<T> {
     pub k_dcbf859ce3: T,
     pub k_dcd65eb48d: T,
     pub k_dcda33d7e6: T,
+    pub k_dd139a4452: T,
     pub k_dd24872649: T,
     pub k_dd397417d0: T,
     pub k_dd438071f1: T,
@@ -3527,6 +3635,7 @@ pub struct Prepared<T> {
     pub k_df6d7cd651: T,
     pub k_dfa22d0317: T,
     pub k_dfac5a120d: T,
+    pub k_dfb011aace: T,
     pub k_dfbe24f3b4: T,
     pub k_dfd49a787b: T,
     pub k_dfd7fedd7f: T,
@@ -3543,9 +3652,11 @@ pub struct Prepared<T> {
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b066bb7: T,
+    pub k_e0ce0589f5: T,
     pub k_e0cfa63d81: T,
     pub k_e0e8a96941: T,
     pub k_e0e905a237: T,
+    pub k_e10b95b319: T,
     pub k_e197c7be24: T,
     pub k_e1b0782f1f: T,
     pub k_e1b7d8b0b5: T,
@@ -3554,6 +3665,7 @@ pub struct Prepared<T> {
     pub k_e20079ad91: T,
     pub k_e2015300d7: T,
     pub k_e20935f056: T,
+    pub k_e23c0c7784: T,
     pub k_e265ca9703: T,
     pub k_e27d285289: T,
     pub k_e28ae4a6df: T,
@@ -3587,6 +3699,7 @@ pub struct Prepared<T> {
     pub k_e57a66b558: T,
     pub k_e5e2c07f83: T,
     pub k_e5eb0af87c: T,
+    pub k_e5f9be8002: T,
     pub k_e61093d8fc: T,
     pub k_e62889e57c: T,
     pub k_e6388b44f1: T,
@@ -3623,17 +3736,21 @@ pub struct Prepared<T> {
     pub k_e8ecf3b32a: T,
     pub k_e90dcf643a: T,
     pub k_e945b1456d: T,
+    pub k_e9585f7ac8: T,
     pub k_e958736a80: T,
     pub k_e95c27cd0d: T,
     pub k_e965c5d3c4: T,
     pub k_e982751ea2: T,
     pub k_e99c3a0aa6: T,
     pub k_e9a1a3038b: T,
+    pub k_e9af1c2999: T,
     pub k_e9b13dc790: T,
     pub k_e9b1993133: T,
     pub k_e9bb7885f3: T,
     pub k_e9bca1fcca: T,
+    pub k_e9c75a9403: T,
     pub k_e9cd204f45: T,
+    pub k_e9e927d9f1: T,
     pub k_e9fe57c0f1: T,
     pub k_ea00632b29: T,
     pub k_ea29480f17: T,
@@ -3647,22 +3764,25 @@ pub struct Prepared<T> {
     pub k_eb2f8f7929: T,
     pub k_eb5bbcbfa9: T,
     pub k_eb64efa8a9: T,
-    pub k_eb69de3ec0: T,
     pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
     pub k_ebc0c44682: T,
     pub k_ebc0fbaae3: T,
     pub k_ebe12277f7: T,
+    pub k_ebeb1c68c2: T,
+    pub k_ec07a4376f: T,
     pub k_ec2c00d293: T,
     pub k_ec37d4877b: T,
     pub k_ec3b1cb028: T,
     pub k_ec4a1e007f: T,
     pub k_ec57fffe06: T,
     pub k_ec7e5d9139: T,
+    pub k_ec8d5730e8: T,
     pub k_eca400ca7e: T,
     pub k_ecb1a590d5: T,
     pub k_ecc5258ea0: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_ed27c7d930: T,
     pub k_ed58743d2c: T,
     pub k_ed766c3846: T,
@@ -3678,17 +3798,20 @@ pub struct Prepared<T> {
     pub k_ee5f802e8b: T,
     pub k_eea69951bb: T,
     pub k_eeb39407cd: T,
+    pub k_eecda2e378: T,
     pub k_eed8c4bc1a: T,
     pub k_eee6282ba7: T,
     pub k_ef0dc5d120: T,
     pub k_ef38223270: T,
     pub k_ef3a37b3f5: T,
+    pub k_ef3b14a9fb: T,
     pub k_ef4144dd36: T,
     pub k_ef8061fd5a: T,
     pub k_ef839886a3: T,
     pub k_ef839986a3: T,
     pub k_ef9cf265ce: T,
     pub k_efac015c56: T,
+    pub k_efbef55e34: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
     pub k_efe192c27c: T,
@@ -3701,12 +3824,10 @@ pub struct Prepared<T> {
     pub k_f07a906d38: T,
     pub k_f11b85b79e: T,
     pub k_f1233814f1: T,
-    pub k_f12d728d91: T,
     pub k_f13b61b731: T,
     pub k_f16a5c10ad: T,
     pub k_f186c61c92: T,
     pub k_f19c2d9379: T,
-    pub k_f1ab2ce7c8: T,
     pub k_f1ac65ece2: T,
     pub k_f1b53ab69a: T,
     pub k_f1c5188801: T,
@@ -3732,6 +3853,7 @@ pub struct Prepared<T> {
     pub k_f376ac92ad: T,
     pub k_f38da25d68: T,
     pub k_f3920974de: T,
+    pub k_f3a74ce398: T,
     pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
     pub k_f400f6e350: T,
@@ -3783,6 +3905,7 @@ pub struct Prepared<T> {
     pub k_f7317d86a7: T,
     pub k_f733929140: T,
     pub k_f73cd7abc4: T,
+    pub k_f741acff88: T,
     pub k_f74bcf41a2: T,
     pub k_f76300dfc1: T,
     pub k_f794f62139: T,
@@ -3803,12 +3926,12 @@ pub struct Prepared<T> {
     pub k_f9d9faa03c: T,
     pub k_f9e71ef52f: T,
     pub k_f9f3f89d3d: T,
+    pub k_f9fe578f11: T,
     pub k_fa207e8cc2: T,
     pub k_fa27aa694d: T,
     pub k_fa36db5465: T,
     pub k_fa38934d6a: T,
     pub k_fa839aeab5: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f0441df: T,
     pub k_fa94a3c3f3: T,
@@ -3817,10 +3940,12 @@ pub struct Prepared<T> {
     pub k_faaf31c321: T,
     pub k_faca87b8ca: T,
     pub k_fad49ec94a: T,
+    pub k_fad868eec4: T,
     pub k_fb03f3b7f6: T,
     pub k_fb14a24918: T,
     pub k_fb328276b1: T,
     pub k_fb3c10ac70: T,
+    pub k_fb41bbe430: T,
     pub k_fb5378e657: T,
     pub k_fb978b9162: T,
     pub k_fbb20bc1f2: T,
@@ -3848,7 +3973,6 @@ pub struct Prepared<T> {
     pub k_fe5a5b6a0e: T,
     pub k_fe71c90230: T,
     pub k_fe84e18925: T,
-    pub k_fe87189fed: T,
     pub k_fe8e2dac6d: T,
     pub k_fea6fa2cd8: T,
     pub k_fea8fe7cdc: T,
@@ -3865,8 +3989,10 @@ pub struct Prepared<T> {
     pub k_ff49e4c19d: T,
     pub k_ffd5a6f78d: T,
     pub k_ffdda05eb7: T,
+    pub k_ffddb48a64: T,
     pub k_ffe5d5bf79: T,
     pub k_ffec0c4d51: T,
+    pub k_fff1e78db5: T,
     pub k_fff8abd0d0: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
@@ -3877,7 +4003,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 2598)
+        write!(f, "Prepared {{ {} values }}", 2713)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -3985,16 +4111,17 @@ impl<T: Real> Prepared<T> {
         let h_0167ddd611 = h_c6dfa486a3 * riding_mass;
         let h_8cf89c6b89 = pivot_x * riding_mass;
         let h_2013b37483 = h_0167ddd611 + h_8cf89c6b89;
-        let h_0ab7e72840 = stabilizer_mass * support_a;
-        let h_0aad632840 = stabilizer_mass * support_d;
-        let h_367da36714 = -(h_0aad632840);
         let h_77872a87cf = carriage_mass + turret_mass;
         let h_e2033605b6 = h_77872a87cf + riding_mass;
         let h_c30ca896bc = h_e2033605b6 * turret_x;
-        let h_dffc48014f = h_0ab7e72840 + h_367da36714 + h_c30ca896bc;
-        let h_a42fab4bfb = h_838a925fd1 * h_dffc48014f;
-        let h_f26e20b473 = h_2013b37483 + h_a42fab4bfb;
-        let k_672b28d3ba = h_f26e20b473;
+        let h_0ab7e72840 = stabilizer_mass * support_a;
+        let h_0aad632840 = stabilizer_mass * support_d;
+        let h_367da36714 = -(h_0aad632840);
+        let h_df4771bc26 = h_0ab7e72840 + h_367da36714;
+        let h_5c43ef6616 = h_c30ca896bc + h_df4771bc26;
+        let h_b418d536fe = h_5c43ef6616 * h_838a925fd1;
+        let h_3b91c103b6 = h_2013b37483 + h_b418d536fe;
+        let k_672b28d3ba = h_3b91c103b6;
         let h_aaadf66579 = h_cc3c84e293 + k_672b28d3ba;
         let k_228b894dfe = h_4dea65bf41;
         let h_b4dc68e5dd = k_228b894dfe * k_57ee5b4902;
@@ -4042,10 +4169,9 @@ impl<T: Real> Prepared<T> {
         let k_f1fa176377 = h_1fee1cc90a;
         let h_2489fc77e3 = h_c7018faeb6 * k_f1fa176377;
         let h_5971121d5f = pivot_z * pivot_z;
-        let h_c9079403d3 = h_5971121d5f * ramp_mass_per_length;
-        let h_3d58855de7 = T::c(-3.0) * h_c9079403d3;
-        let h_3ed42a24f2 = h_3d58855de7 + h_a4d1a10909;
-        let h_c23fb9d0ff = h_3ed42a24f2 * ramp_length;
+        let h_78983d3ae0 = T::c(-3.0) * h_5971121d5f * ramp_mass_per_length;
+        let h_d6b165d9f4 = h_78983d3ae0 + h_a4d1a10909;
+        let h_5770443e3c = h_d6b165d9f4 * ramp_length;
         let h_e65d133a0d = T::c(6.0) * h_59613e4dc3;
         let h_4c72706550 = h_a573e3b1e2 + h_e65d133a0d;
         let h_796fbe8a0e = h_4c72706550 * h_6b344bca4f;
@@ -4086,9 +4212,9 @@ impl<T: Real> Prepared<T> {
         let h_7ec8182588 = T::c(-3.0) * h_23427d88be;
         let h_ce9a48445b = h_28068d8a4d + h_7ec8182588;
         let h_d19fe3ed78 = h_2545dc7842 + h_ce9a48445b;
-        let h_edff8263cc = h_c23fb9d0ff + h_d19fe3ed78;
-        let h_fdf3c06082 = T::c(-0.3333333333333333) * h_edff8263cc;
-        let k_e4c7ca6ad2 = h_fdf3c06082;
+        let h_27e66b1a23 = h_5770443e3c + h_d19fe3ed78;
+        let h_e2f2057417 = T::c(-0.3333333333333333) * h_27e66b1a23;
+        let k_e4c7ca6ad2 = h_e2f2057417;
         let h_fa4f7316bd = h_2489fc77e3 + k_e4c7ca6ad2;
         let h_0664e7193c = h_3e7d0c87a8 * support_half_track;
         let h_80431401d9 = h_838a925fd1 * support_a;
@@ -4110,19 +4236,19 @@ impl<T: Real> Prepared<T> {
         let k_009b0dbee7 = h_4c0de50d04;
         let k_00b9e28b25 = h_bcaa8d1793;
         let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
-        let h_514c39835e = h_697ee96594 * ramp_mass_per_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
-        let h_497cc9804f = h_514c39835e + h_ab36316764;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
         let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
-        let h_7f3813e4e2 = h_497cc9804f * h_da1cccaed5;
-        let h_d846b443c9 = T::c(0.016666666666666666) * h_7f3813e4e2;
-        let k_00c3eaa519 = h_d846b443c9;
+        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
+        let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
+        let k_00c3eaa519 = h_1b203681d0;
         let h_fc69cb6b99 = pivot_z * rocket_mass;
         let k_01124ebade = h_fc69cb6b99;
         let k_0119d7fb5c = rocket_mass;
@@ -4164,6 +4290,18 @@ impl<T: Real> Prepared<T> {
         let k_01efdf48fc = h_64240ec366;
         let h_385d88ba61 = T::c(0.3333333333333333) * h_dcc9016816;
         let k_020bc06f15 = h_385d88ba61;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_30a643be56 = h_b561e7ddb4 * ramp_length;
+        let h_14005f9738 = h_30a643be56 + h_b04482ee9e;
+        let h_67a7a3cba1 = h_14005f9738 * ramp_length;
+        let h_6519c363f9 = h_29f88c6087 + h_67a7a3cba1;
+        let h_17b6d88299 = h_6519c363f9 * h_9ffefc4aa0;
+        let h_930bc2f674 = T::c(-0.08333333333333333) * h_17b6d88299;
+        let k_022ce3e43d = h_930bc2f674;
         let h_082f7c699c = ground_damping_d_right * h_fa1a4e61e3;
         let h_2be58a67af = T::c(-2.0) * support_d;
         let h_204ab8ae4a = h_2be58a67af * h_3ba6c76628;
@@ -4188,8 +4326,8 @@ impl<T: Real> Prepared<T> {
         let k_02b5e04943 = h_9e3d52daa6;
         let h_74ed9f86b6 = -(tube_vertical_offset);
         let k_02f76daf28 = h_74ed9f86b6;
-        let h_c3b6e56a68 = T::c(-0.03333333333333333) * h_7f3813e4e2;
-        let k_02fcdb0a6c = h_c3b6e56a68;
+        let h_9f92ed0f17 = T::c(-0.03333333333333333) * h_4dd8f1a942;
+        let k_02fcdb0a6c = h_9f92ed0f17;
         let h_fcc68df7f1 = T::c(0.5) * rocket_mass;
         let k_02fd1b0bcf = h_fcc68df7f1;
         let h_4a03a00ef7 = ground_damping_d_left * h_3ba6c76628;
@@ -4206,7 +4344,7 @@ impl<T: Real> Prepared<T> {
         let h_cbc0a752a3 = T::c(-0.08333333333333333) * h_1c29d6fdf7;
         let k_032574d636 = h_cbc0a752a3;
         let k_0328a0496b = rocket_mass;
-        let k_0332652db6 = h_c3b6e56a68;
+        let k_0332652db6 = h_9f92ed0f17;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
         let h_f32cd54148 = T::c(-2.0) * pivot_z;
         let h_55eebc20fd = h_1fee1cc90a * h_f32cd54148;
@@ -4217,10 +4355,20 @@ impl<T: Real> Prepared<T> {
         let k_03766e14fa = pivot_z;
         let h_36f70ec628 = h_4fc652bba7 * rocket_mass;
         let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
-        let h_cb1fc6417f = h_36f70ec628 + h_e6a21aad08 + h_f26e20b473;
-        let k_03cd25e58a = h_cb1fc6417f;
+        let h_e68f467bc0 = h_36f70ec628 + h_3b91c103b6 + h_e6a21aad08;
+        let k_03cd25e58a = h_e68f467bc0;
         let k_03e7b2fe60 = h_54d6940b01;
         let k_03f4d7418d = rocket_mass;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_04060c5a2d = h_1ca87ec417;
         let h_4ac831bd9f = -(support_half_track);
         let h_2b51803384 = h_4ac831bd9f * support_d;
         let h_5f597353c8 = ground_stiffness_d_right * h_2b51803384;
@@ -4283,8 +4431,8 @@ impl<T: Real> Prepared<T> {
         let k_05cd42325d = h_7ee1aaffde;
         let h_52e9c20597 = h_3e7d0c87a8 * tube_vertical_offset;
         let k_060fb1472e = h_52e9c20597;
-        let h_209ca0a1a1 = T::c(-0.06666666666666667) * h_7f3813e4e2;
-        let k_0619431fe2 = h_209ca0a1a1;
+        let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
+        let k_0619431fe2 = h_700148e033;
         let k_064177cf7f = h_880cb924a9;
         let h_7e2b8bbce4 = T::c(0.5) * h_e440db9e8a;
         let k_0643875ce0 = h_7e2b8bbce4;
@@ -4296,15 +4444,12 @@ impl<T: Real> Prepared<T> {
         let k_0671962fb1 = h_fc3e6c00ca;
         let k_067814e86b = h_ba85c52569;
         let k_0690840660 = riding_mass;
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
-        let k_06bd8b5fa6 = h_2a77c5a555;
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let h_48eac0c880 = support_d * support_half_track;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
@@ -4327,6 +4472,16 @@ impl<T: Real> Prepared<T> {
         let k_075def7bf7 = h_1749f7ecef;
         let k_077ba1169b = h_43bde59b47;
         let k_07820b1610 = h_880cb924a9;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_129669949c = T::c(3.0) * pivot_x;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
         let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
@@ -4338,6 +4493,7 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
         let h_6e33a779b9 = T::c(6.0) * ramp_length;
         let h_fa34e6e334 = T::c(-15.0) * ramp_support;
         let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
@@ -4370,6 +4526,40 @@ impl<T: Real> Prepared<T> {
         let h_ee5d95c35f = -(ground_stiffness_a_right);
         let k_09152d7937 = h_ee5d95c35f;
         let k_094431a28d = h_b646aaa391;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_228caad0d8 = T::c(-2025.0) * h_651ec603d0;
+        let h_cd4dc72d4b = T::c(28125.0) * h_9dcd04426b;
+        let h_db9fc71cc7 = T::c(-34375.0) * h_1fee1cc90a;
+        let h_f7b2d17f41 = h_cd4dc72d4b + h_db9fc71cc7;
+        let h_e59ea1ead3 = h_dcc9016816 * h_f7b2d17f41;
+        let h_8043fac720 = h_228caad0d8 + h_e59ea1ead3;
+        let h_7a8fef808e = h_8043fac720 * ramp_length;
+        let h_1d8da2f8b7 = h_27c304a92e + h_7a8fef808e;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_ea9a201770 = T::c(0.000008) * h_d16e7331ff;
+        let h_e6f9373247 = h_1d8da2f8b7 * h_ea9a201770;
+        let k_096bbd8a18 = h_e6f9373247;
+        let h_c51718debe = T::c(-647.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_5a854599a9 = h_c51718debe + h_f664267c6b;
+        let h_1935182fef = h_5a854599a9 * ramp_length;
+        let h_99204c22f8 = T::c(187.0) * h_b04482ee9e;
+        let h_ad4c8786b1 = h_1935182fef + h_99204c22f8;
+        let h_cad093cd89 = h_ad4c8786b1 * ramp_length;
+        let h_cc7d47a674 = T::c(91.0) * h_29f88c6087;
+        let h_f03349521c = h_cad093cd89 + h_cc7d47a674;
+        let h_528340fee4 = T::c(-0.00040833333333333336) * h_9ffefc4aa0 * h_f03349521c;
+        let k_0992d1be1c = h_528340fee4;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_09a2dacae5 = h_8602caf834;
         let h_d878ba9437 = gravity * h_1fe9c8964e;
         let k_09a3036fa0 = h_d878ba9437;
         let h_53da3616fd = T::c(0.16666666666666666) * h_1c29d6fdf7;
@@ -4394,6 +4584,8 @@ impl<T: Real> Prepared<T> {
         let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
         let h_a0025f8694 = h_57cebde702 * rocket_mass;
         let k_09fbdcfa54 = h_a0025f8694;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_0a0e5a5e7a = h_00bf3373b5;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
@@ -4409,7 +4601,6 @@ impl<T: Real> Prepared<T> {
         let h_2bedf4cce7 = -(h_2e5225029f);
         let k_0a60529c08 = h_2bedf4cce7;
         let k_0a7de0b539 = h_d19f173510;
-        let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
         let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
         let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
@@ -4427,8 +4618,8 @@ impl<T: Real> Prepared<T> {
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
         let k_0ad4003a49 = rocket_mass;
-        let h_d31ae5dcd0 = T::c(0.03333333333333333) * h_7f3813e4e2;
-        let k_0af23a9044 = h_d31ae5dcd0;
+        let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
+        let k_0af23a9044 = h_a31b5c3f1c;
         let k_0afdbed7c1 = h_ba85c52569;
         let h_769b7c5fcd = h_05c3f8e106 * pivot_z;
         let k_0b43dfc9e8 = h_769b7c5fcd;
@@ -4449,25 +4640,25 @@ impl<T: Real> Prepared<T> {
         let k_0bb59720dd = h_a9be48a29f;
         let k_0bc4d798ae = h_36f70ec628;
         let k_0be1c24820 = rocket_mass;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
-        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
-        let k_0c1768a99f = h_da77ff862d;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
         let h_0e81779363 = T::c(-2.0) * rocket_mass;
         let k_0c7d1c9df8 = h_0e81779363;
-        let k_0c8f3d63a9 = h_2a77c5a555;
         let h_b255cb4832 = -(tube_lateral_offset);
         let h_ffea31a6de = h_7bd940dc30 + h_b255cb4832;
         let h_d0db79ab06 = h_1fe9c8964e * h_ffea31a6de;
         let k_0cb0694f98 = h_d0db79ab06;
-        let h_0c93488aff = T::c(-0.375) * h_1fee1cc90a * pivot_z;
-        let k_0cbb1bbd23 = h_0c93488aff;
+        let h_5cb1a3dbe9 = T::c(-0.375) * h_1fee1cc90a;
+        let h_82764db9ce = h_5cb1a3dbe9 * pivot_z;
+        let k_0cbb1bbd23 = h_82764db9ce;
         let k_0cca98a90d = h_fcc68df7f1;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_0d23013a7f = h_112149f8c0;
@@ -4510,11 +4701,7 @@ impl<T: Real> Prepared<T> {
         let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
         let k_0eeeb0fa0e = h_1968ac153e;
         let k_0ef7244edf = h_54d6940b01;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
-        let k_0f088dee7d = h_5e8915c3bf;
-        let k_0f41d60f53 = h_c3b6e56a68;
+        let k_0f41d60f53 = h_9f92ed0f17;
         let k_0f5915228a = h_05c3f8e106;
         let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
         let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
@@ -4524,6 +4711,14 @@ impl<T: Real> Prepared<T> {
         let k_0f72141cd7 = h_fcc68df7f1;
         let k_0f850ae6c5 = h_fc3e6c00ca;
         let k_0f8ce04dc8 = h_b646aaa391;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let h_c5070e4871 = T::c(-2.0) * tube_vertical_offset;
         let k_0fb8bae9a7 = h_c5070e4871;
         let k_0fbdd476aa = h_385d88ba61;
@@ -4537,7 +4732,6 @@ impl<T: Real> Prepared<T> {
         let k_1073086260 = h_a59d7f56d6;
         let h_e5bd404ff8 = h_918ccc529f * rocket_mass;
         let k_108dc20fb9 = h_e5bd404ff8;
-        let h_d16e7331ff = h_dcc9016816.recip();
         let h_342e9b834a = T::c(-0.5) * h_d16e7331ff;
         let k_10abb81cc3 = h_342e9b834a;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
@@ -4553,6 +4747,10 @@ impl<T: Real> Prepared<T> {
         let k_10f622b5f7 = tube_vertical_offset;
         let k_1123be06d2 = h_cbc0a752a3;
         let k_11321f0c29 = h_fcc68df7f1;
+        let h_ed4a788427 = -(gravity);
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
         let h_d561787a35 = gravity * h_0fb52f0d8e;
@@ -4561,6 +4759,8 @@ impl<T: Real> Prepared<T> {
         let k_11c8dfe53e = h_6e66ee43b1;
         let k_1228aa2da2 = h_cbc0a752a3;
         let k_123602a0cb = h_54d6940b01;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let k_123fa2cfe8 = h_deedda7570;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
         let h_5d8e6fa8d1 = h_2bbc748885 + h_85b6764e3e;
         let h_d030bdad4b = T::c(-0.5) * h_5d8e6fa8d1;
@@ -4580,8 +4780,9 @@ impl<T: Real> Prepared<T> {
         let k_1401bf0fbd = pivot_z;
         let k_141ad2e22c = h_b646aaa391;
         let k_1452830216 = h_838a925fd1;
-        let h_d7b8f0a90f = gravity * h_43bde59b47;
-        let k_147b6fced2 = h_d7b8f0a90f;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
+        let h_b66682dfa9 = T::c(-0.5) * h_7a402b5b5c * h_bb9fa26f7c;
+        let k_147b6fced2 = h_b66682dfa9;
         let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
         let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
         let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
@@ -4605,24 +4806,41 @@ impl<T: Real> Prepared<T> {
         let k_152656c4a9 = h_002ca46d64;
         let h_e46a885902 = T::c(-0.16666666666666666) * h_d3d9e918be;
         let k_1534a57df9 = h_e46a885902;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_1547eaab93 = h_ba3f23eca9;
         let k_156de98df0 = h_54d6940b01;
         let k_156f7f1d15 = h_bccc97dcba;
+        let h_0f1c01c086 = T::c(33.0) * h_29f88c6087;
+        let h_2265439585 = T::c(41.0) * h_b04482ee9e;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_a7ccdc742e = T::c(-181.0) * h_9dcd04426b;
+        let h_e19296b9eb = h_8773194ed1 + h_a7ccdc742e;
+        let h_50d98f5f6a = h_e19296b9eb * ramp_length;
+        let h_7e014151ea = h_2265439585 + h_50d98f5f6a;
+        let h_b1395502c4 = h_7e014151ea * ramp_length;
+        let h_fde164c779 = h_0f1c01c086 + h_b1395502c4;
+        let h_c2a8e0abba = T::c(-0.002025) * h_9ffefc4aa0 * h_fde164c779;
+        let k_158370e401 = h_c2a8e0abba;
+        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
+        let h_dffaa93e02 = h_15baeaf1c7 * h_3ba6c76628;
+        let h_a2b1124e44 = h_dffaa93e02 * support_d;
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
-        let h_2a40ece2f5 = h_0aad632840 * h_3ba6c76628;
-        let h_b62e3b8282 = T::c(2.0) * h_2a40ece2f5;
-        let h_2f3b290b58 = h_b25f6a837f + h_b62e3b8282;
-        let h_1d28fceb27 = h_2f3b290b58 * h_3e7d0c87a8;
+        let h_07d307ecaa = h_a2b1124e44 + h_b25f6a837f;
+        let h_923e08b4d5 = h_07d307ecaa * h_3e7d0c87a8;
         let h_345c148df7 = -(stabilizer_mass);
         let h_e64068d6ac = h_345c148df7 * h_757b781cd7;
-        let h_e6db09537a = h_1d28fceb27 + h_e64068d6ac;
-        let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
-        let k_15877f2bcf = h_379f5390ef;
+        let h_3d05a387bf = h_923e08b4d5 + h_e64068d6ac;
+        let h_a8860d701f = T::c(-0.25) * h_3d05a387bf;
+        let k_15877f2bcf = h_a8860d701f;
         let k_15b2e23b90 = h_d0db79ab06;
-        let k_15fcaa0c13 = h_2a77c5a555;
         let k_1618df8721 = h_b646aaa391;
         let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_16469fcddc = h_835a26ae05;
@@ -4635,7 +4853,23 @@ impl<T: Real> Prepared<T> {
         let h_b96a52fed8 = h_3ba6c76628 * h_a44190291d;
         let h_7e38f04e81 = h_2b378c02ec + h_b96a52fed8;
         let k_168f9c996f = h_7e38f04e81;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_16dcf3f048 = h_709b0f1af2;
         let k_16dd6a2b44 = h_eb53bbb13a;
+        let h_0d351e8bf9 = T::c(3.0) * h_d3d9e918be;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_50709520d8 = h_0d351e8bf9 + h_99f08fb25d;
+        let h_b0911d5493 = h_50709520d8 * ramp_length;
+        let h_fac68dfebd = h_651ec603d0 + h_b0911d5493;
+        let h_878105ac23 = T::c(-0.125) * h_d16e7331ff * h_fac68dfebd;
+        let k_16fac49b03 = h_878105ac23;
         let k_16fc0ceeba = h_83b8a1ecd0;
         let k_170b6638e8 = h_43c56a2771;
         let k_1740882b8d = h_bccc97dcba;
@@ -4643,8 +4877,20 @@ impl<T: Real> Prepared<T> {
         let k_17498738e3 = h_101884f5fb;
         let k_175fc371df = h_c67e329c07;
         let k_176487c677 = h_2afb669cb9;
-        let h_6fe102bae4 = T::c(0.08333333333333333) * h_1c29d6fdf7;
-        let k_176f65469b = h_6fe102bae4;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_176e4e9bea = h_242ea2659d;
+        let h_2194ca6fc6 = T::c(0.08333333333333333) * h_0790dfbda5;
+        let h_aff5b62888 = h_1e48256564 * h_2194ca6fc6;
+        let k_176f65469b = h_aff5b62888;
         let k_177a401326 = rocket_mass;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
@@ -4711,6 +4957,8 @@ impl<T: Real> Prepared<T> {
         let k_1a9545cd71 = h_1fe9c8964e;
         let h_d0f363a8b0 = T::c(0.2357142857142857) * ramp_length;
         let k_1aeddc9509 = h_d0f363a8b0;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_1af0958f3f = h_9846ed319f;
         let k_1b04955661 = h_ba85c52569;
         let h_5139bcd978 = friction * h_d878ba9437;
         let k_1b1b33d1fe = h_5139bcd978;
@@ -4723,6 +4971,11 @@ impl<T: Real> Prepared<T> {
         let h_cbb8fa6f02 = -(h_8228bb279f);
         let k_1b2045e2b4 = h_cbb8fa6f02;
         let k_1b208e1cf5 = h_1fee1cc90a;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
         let k_1b43fda181 = h_0fb52f0d8e;
         let k_1b513734f7 = h_1fe9c8964e;
         let k_1b55cfdf50 = h_b646aaa391;
@@ -4731,7 +4984,6 @@ impl<T: Real> Prepared<T> {
         let k_1b663adec7 = h_ce74d220b6;
         let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
         let h_3c254e7244 = chassis_roll_inertia + h_653e6e7365;
-        let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_658020e696 = h_15baeaf1c7 * h_fa1a4e61e3;
         let h_e9213355b5 = T::c(-2.0) * h_44d1ebbffa;
         let h_e9cff92e6d = -(chassis_roll_inertia);
@@ -4743,11 +4995,21 @@ impl<T: Real> Prepared<T> {
         let h_796d586d72 = h_5f35ead487 + h_6392af854c;
         let k_1b7ba37eac = h_796d586d72;
         let k_1b871d7cb2 = h_4dea65bf41;
-        let h_3e0803397d = carriage_mass * cm_height;
-        let h_a8f5659d33 = carriage_mass * carriage_z;
-        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
-        let h_62ab13103e = gravity * h_32e5f1cb63;
-        let k_1bf6c900c3 = h_62ab13103e;
+        let h_7326cc990a = T::c(15.0) * h_9dcd04426b;
+        let h_80e82d9147 = T::c(-11.0) * h_1fee1cc90a;
+        let h_378c5bd514 = h_7326cc990a + h_80e82d9147;
+        let h_0f2886db64 = h_378c5bd514 * h_dcc9016816;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_82b9c8a806 = h_0f2886db64 + h_9e1a50c7a8;
+        let h_ba014fa898 = h_82b9c8a806 * ramp_length;
+        let h_ca35b9792e = h_815b3cd6b2 + h_ba014fa898;
+        let h_20f4475360 = h_ca35b9792e * h_d16e7331ff;
+        let h_a72d8802e7 = T::c(0.025) * h_20f4475360;
+        let k_1bab14574d = h_a72d8802e7;
+        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_c9d142b208 = carriage_z + cm_height;
+        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
+        let k_1bf6c900c3 = h_c02e5d6dad;
         let k_1c079e408f = h_54d6940b01;
         let k_1c2b357206 = h_5165983eac;
         let k_1c4c250961 = h_1fe9c8964e;
@@ -4760,6 +5022,8 @@ impl<T: Real> Prepared<T> {
         let h_4f6e71a2e4 = T::c(2.0) * rocket_mass;
         let k_1cc592ad53 = h_4f6e71a2e4;
         let k_1cd16dd442 = h_fcc68df7f1;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
         let h_5fb60d4c25 = T::c(-0.5) * rocket_mass;
         let k_1ceed36935 = h_5fb60d4c25;
         let k_1cf388bb76 = ramp_mass_per_length;
@@ -4776,10 +5040,12 @@ impl<T: Real> Prepared<T> {
         let k_1d8a065dbb = h_4dea65bf41;
         let k_1da995942e = h_4fc652bba7;
         let k_1dbd8f9866 = pivot_z;
-        let k_1dccbf0a7c = h_d31ae5dcd0;
+        let k_1dccbf0a7c = h_a31b5c3f1c;
         let k_1ddfd4018b = h_4fc652bba7;
         let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
         let k_1ddfd9018b = h_9da1d0b5d7;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_1e1cc2b370 = h_6806489c03;
         let k_1e1fb840c6 = h_1fe9c8964e;
@@ -4789,17 +5055,35 @@ impl<T: Real> Prepared<T> {
         let k_1eac6c5ffb = h_ceee0311c1;
         let k_1ec225fe89 = h_3e7d0c87a8;
         let k_1ecd31284d = h_4dea65bf41;
-        let k_1eec231cb0 = h_2a77c5a555;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_1f31daef5c = h_0faa4f3ca9;
         let k_1f3613593a = h_97d1aee53b;
-        let k_1f84a8bcf8 = h_209ca0a1a1;
+        let k_1f84a8bcf8 = h_700148e033;
         let k_1f9557582e = h_eb53bbb13a;
         let k_1f9963daba = h_54d6940b01;
         let k_1fa5943a59 = rocket_mass;
         let k_1ff6e7271d = h_07539831b3;
         let k_20067d51a3 = h_b646aaa391;
-        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
-        let h_2301d60e2f = gravity * h_5043f15532;
-        let k_20166b1629 = h_2301d60e2f;
+        let k_20166b1629 = h_aa3c533991;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_202686b37d = h_55d72d7acc;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_6ecace12b4 = h_066ccc30ed + h_2013b37483 + h_ba85c52569;
         let k_2034ff8ef5 = h_6ecace12b4;
@@ -4810,6 +5094,17 @@ impl<T: Real> Prepared<T> {
         let k_203dca3f36 = h_838a925fd1;
         let k_205c3c0dd9 = h_0d7f950da8;
         let k_2071da28dd = rocket_mass;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_9bf1c75cf9 = T::c(19.0) * h_b04482ee9e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_fbb16862d2 = T::c(-59.0) * h_9dcd04426b;
+        let h_5d7d85ef4c = h_8b4fb99532 + h_fbb16862d2;
+        let h_dba9018ba9 = h_5d7d85ef4c * ramp_length;
+        let h_46c4e6139a = h_9bf1c75cf9 + h_dba9018ba9;
+        let h_c2852dd508 = h_46c4e6139a * ramp_length;
+        let h_d17e51d932 = h_bdced1e0b9 + h_c2852dd508;
+        let h_2685e66d03 = T::c(-0.0036) * h_9ffefc4aa0 * h_d17e51d932;
+        let k_208a1e0ebc = h_2685e66d03;
         let k_208e968e1c = h_b646aaa391;
         let k_20a85fadc1 = h_54d6940b01;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
@@ -4854,6 +5149,17 @@ impl<T: Real> Prepared<T> {
         let k_21d705a9de = rocket_mass;
         let k_221dce3f17 = h_fc69cb6b99;
         let k_2228341f83 = h_fc69cb6b99;
+        let h_01f207383c = T::c(9.0) * h_29f88c6087;
+        let h_47455604e8 = T::c(113.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_4b2c1f5426 = T::c(-253.0) * h_9dcd04426b;
+        let h_27035cfae3 = h_09ab65fb5a + h_4b2c1f5426;
+        let h_cf9df9d514 = h_27035cfae3 * ramp_length;
+        let h_376785f4e6 = h_47455604e8 + h_cf9df9d514;
+        let h_60c2dc48ad = h_376785f4e6 * ramp_length;
+        let h_3ddf5b3728 = h_01f207383c + h_60c2dc48ad;
+        let h_79e34171f1 = T::c(-0.00013333333333333334) * h_3ddf5b3728 * h_9ffefc4aa0;
+        let k_223e1bc05c = h_79e34171f1;
         let k_2257cc4200 = rocket_mass;
         let k_22817822aa = h_1fe9c8964e;
         let k_229a3c6f9c = rocket_mass;
@@ -4874,25 +5180,33 @@ impl<T: Real> Prepared<T> {
         let k_2378abda8e = h_fecee984c8;
         let h_3beace2aa6 = h_0fb52f0d8e * pivot_z;
         let k_2386d55861 = h_3beace2aa6;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_239b43c2c8 = h_9fc176bfc1;
         let k_23ba2cdee5 = h_05c3f8e106;
-        let h_6f73ca2f27 = h_6b344bca4f * h_93ec445ea7;
-        let h_ed52707b14 = h_ba524e338c * ramp_support;
-        let h_18167bd12a = h_6f73ca2f27 + h_ed52707b14;
-        let h_4f445cbf4f = h_18167bd12a * ramp_mass_per_length;
         let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
         let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
         let h_87bb1b34d3 = h_1fee1cc90a * h_7cbdb258ce;
-        let h_f40cbc8f29 = h_4f445cbf4f + h_87bb1b34d3;
-        let h_7a42547bd3 = h_37c75d0421 * h_f40cbc8f29;
-        let k_2400e3688c = h_7a42547bd3;
+        let h_2954180b0e = T::c(3.0) * h_e1d292994c;
+        let h_9077b0f82d = h_2954180b0e + h_c8f1a16a3c;
+        let h_c0d62154ed = h_9077b0f82d * h_9dcd04426b;
+        let h_961dfaf80e = h_87bb1b34d3 + h_c0d62154ed;
+        let h_e3e74ea28b = h_37c75d0421 * h_961dfaf80e;
+        let k_2400e3688c = h_e3e74ea28b;
         let k_2405b708b6 = h_838a925fd1;
-        let k_242ec39273 = h_d31ae5dcd0;
+        let k_242ec39273 = h_a31b5c3f1c;
+        let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_fab9832033 = h_b883e0f0fd * h_c8f2554d78;
         let h_442555e257 = T::c(2.0) * h_fab9832033;
         let k_244e63b195 = h_442555e257;
@@ -4911,6 +5225,23 @@ impl<T: Real> Prepared<T> {
         let k_24cd2f8863 = h_1fe9c8964e;
         let k_24cf7db373 = h_5fb60d4c25;
         let k_24d97125f0 = h_eb53bbb13a;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_09d9cac1c8 = T::c(-1710.0) * h_29f88c6087;
+        let h_926cb52873 = T::c(-290.0) * h_b04482ee9e;
+        let h_7a3b228bcc = T::c(16645.0) * h_9dcd04426b;
+        let h_db161dcede = T::c(-11729.0) * h_1fee1cc90a;
+        let h_b2c9a1a508 = h_7a3b228bcc + h_db161dcede;
+        let h_ce8ed32e10 = h_b2c9a1a508 * ramp_length;
+        let h_8ec1ad8d52 = h_926cb52873 + h_ce8ed32e10;
+        let h_f9dc81d579 = h_8ec1ad8d52 * ramp_length;
+        let h_ffa44a2c7e = h_09d9cac1c8 + h_f9dc81d579;
+        let h_030ba13663 = h_ffa44a2c7e * ramp_length;
+        let h_b437b4788f = T::c(-3645.0) * h_651ec603d0;
+        let h_d51b4c64e0 = h_030ba13663 + h_b437b4788f;
+        let h_2e8ebb729c = h_d51b4c64e0 * ramp_length;
+        let h_63941e2759 = h_1fe5e49e25 + h_2e8ebb729c;
+        let h_d59820cc61 = T::c(0.00002025) * h_63941e2759 * h_d16e7331ff;
+        let k_252d87ecbc = h_d59820cc61;
         let k_252de7c9ec = h_442555e257;
         let k_253b819e62 = h_ba85c52569;
         let h_a249893082 = -(h_88c202e4da);
@@ -4935,7 +5266,6 @@ impl<T: Real> Prepared<T> {
         let k_25aeb28550 = h_714f271475;
         let k_25bf8f66c3 = h_3e7d0c87a8;
         let k_25d60b5114 = h_8ce63b7a7c;
-        let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
         let k_2615facf4c = h_3e7d0c87a8;
         let k_2636980f5b = h_d2ec550e64;
@@ -4955,7 +5285,6 @@ impl<T: Real> Prepared<T> {
         let k_2762188b96 = h_1fe9c8964e;
         let k_276b734b08 = rocket_mass;
         let k_2770fdd59a = h_52e9c20597;
-        let k_2782e972b6 = h_2a77c5a555;
         let k_27a2a9953b = h_d878ba9437;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_27de0d1d94 = h_0104f1ce72;
@@ -4969,7 +5298,6 @@ impl<T: Real> Prepared<T> {
         let h_a8a4173369 = h_b340634735 + h_fab555df65;
         let k_281e8c92b0 = h_a8a4173369;
         let k_2827366d03 = h_74ed9f86b6;
-        let k_282e0b39c0 = h_2a77c5a555;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_1007638959 = ground_damping_a_right * h_fa1a4e61e3;
@@ -5006,14 +5334,14 @@ impl<T: Real> Prepared<T> {
         let k_2a98b1d902 = h_0fb52f0d8e;
         let k_2aa146c7ab = h_838a925fd1;
         let k_2ad718bc98 = h_04d5412b0f;
-        let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
-        let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
-        let h_88192ca590 = h_0b0d3ee518 * h_3e7d0c87a8;
-        let h_b6b57bc9bd = h_44d1ebbffa + h_88192ca590;
-        let h_297a3e9961 = T::c(0.25) * h_b6b57bc9bd;
-        let k_2af5b3cb72 = h_297a3e9961;
+        let h_c45d5a185b = T::c(-2.0) * h_3ba6c76628;
+        let h_d543dcaeed = h_0aad632840 * h_c45d5a185b;
+        let h_6a52611a05 = h_b25f6a837f + h_d543dcaeed;
+        let h_11b281291a = h_3e7d0c87a8 * h_6a52611a05;
+        let h_315c19ef8e = h_11b281291a + h_44d1ebbffa;
+        let h_a1a7ee90e1 = T::c(0.25) * h_315c19ef8e;
+        let k_2af5b3cb72 = h_a1a7ee90e1;
         let k_2b0a19427e = h_e6a21aad08;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let k_2b35814576 = h_3b5e04de96;
         let k_2b49cc5126 = h_b646aaa391;
         let k_2b522624ea = h_36f70ec628;
@@ -5033,10 +5361,10 @@ impl<T: Real> Prepared<T> {
         let k_2d047bd1ab = h_1749f7ecef;
         let k_2d100ab948 = h_fcc68df7f1;
         let k_2d145b743e = rocket_mass;
-        let k_2d697dbcdb = h_d31ae5dcd0;
+        let k_2d697dbcdb = h_a31b5c3f1c;
         let k_2d6f60a655 = h_fc69cb6b99;
         let k_2d8ae8e358 = h_1fe9c8964e;
-        let k_2d95e46066 = h_d846b443c9;
+        let k_2d95e46066 = h_1b203681d0;
         let k_2da4127a53 = h_67c22fc0ad;
         let k_2db93a25a7 = h_74ed9f86b6;
         let k_2dc4be4370 = h_fc69cb6b99;
@@ -5068,6 +5396,8 @@ impl<T: Real> Prepared<T> {
         let k_2e6800a4e9 = h_8da6df0761;
         let k_2eab25b781 = h_05c3f8e106;
         let k_2ed91a8c2e = h_fc69cb6b99;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
+        let k_2ef5457fce = h_fa5a6f9328;
         let k_2ef96e753b = h_838a925fd1;
         let k_2f07675822 = h_b646aaa391;
         let k_2f0e8c2593 = h_880cb924a9;
@@ -5075,7 +5405,7 @@ impl<T: Real> Prepared<T> {
         let k_2f4baf2fbc = h_fecee984c8;
         let k_2f6719d591 = h_fcc68df7f1;
         let k_2f93934ed3 = h_fc69cb6b99;
-        let k_2fb5d2e862 = h_6fe102bae4;
+        let k_2fb5d2e862 = h_aff5b62888;
         let k_2fd1175abc = h_54d6940b01;
         let k_2fdaeb27f6 = h_5fb60d4c25;
         let k_2fe2f26f18 = h_ba85c52569;
@@ -5088,17 +5418,29 @@ impl<T: Real> Prepared<T> {
         let k_3011355546 = h_49d75fafb6;
         let k_301b983adb = h_54d6940b01;
         let k_303485b7c6 = h_2bedf4cce7;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3065f10fc2 = h_9af4807e48;
         let k_3072e0bdc7 = h_05cc097735;
         let k_3086925491 = h_cbc0a752a3;
         let k_30c9774ace = h_07539831b3;
+        let h_3f7392a2c8 = T::c(-6400.0) * h_651ec603d0;
+        let h_60e43d1bde = T::c(37500.0) * h_9dcd04426b;
+        let h_8a04c49c07 = h_60e43d1bde + h_db9fc71cc7;
+        let h_bbef3da204 = h_8a04c49c07 * h_dcc9016816;
+        let h_b508f25327 = h_3f7392a2c8 + h_bbef3da204;
+        let h_dbd7b03db4 = h_b508f25327 * ramp_length;
+        let h_e78866f1f6 = T::c(1024.0) * h_815b3cd6b2;
+        let h_80aa06020f = h_dbd7b03db4 + h_e78866f1f6;
+        let h_4be51b13f2 = h_80aa06020f * h_ea9a201770;
+        let k_30ddb83119 = h_4be51b13f2;
         let k_30f43e4ff7 = h_05c3f8e106;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
         let k_3108746d6f = rocket_mass;
         let k_3109c12297 = h_5043f15532;
-        let k_310aea81bf = h_d31ae5dcd0;
+        let k_310aea81bf = h_a31b5c3f1c;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
         let k_311ec84ebd = rocket_mass;
@@ -5107,13 +5449,13 @@ impl<T: Real> Prepared<T> {
         let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
         let h_2fcce43d8d = h_0dcc7f14ce * h_838a925fd1;
-        let h_1c4cae19a8 = h_0664e7193c * h_0ab7e72840;
-        let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
-        let h_71004b275e = h_2fcce43d8d + h_82055f0bd6;
-        let h_41e5f772e3 = h_3e7d0c87a8 * h_71004b275e;
-        let h_ba5a65b306 = h_26ad7f5d51 + h_41e5f772e3;
-        let h_0258c21cee = T::c(-0.5) * h_ba5a65b306;
-        let k_3168c60e00 = h_0258c21cee;
+        let h_2bfe1769a5 = h_0664e7193c * h_15baeaf1c7;
+        let h_c9a23bb1e6 = h_2bfe1769a5 * support_a;
+        let h_83d3c1e3ea = h_2fcce43d8d + h_c9a23bb1e6;
+        let h_d675e9acf0 = h_3e7d0c87a8 * h_83d3c1e3ea;
+        let h_0f82bffde2 = h_26ad7f5d51 + h_d675e9acf0;
+        let h_e207b6c815 = T::c(-0.5) * h_0f82bffde2;
+        let k_3168c60e00 = h_e207b6c815;
         let k_3179eb1cde = rocket_mass;
         let k_317f8167f8 = h_b646aaa391;
         let k_3182f148ab = h_05c3f8e106;
@@ -5124,6 +5466,7 @@ impl<T: Real> Prepared<T> {
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_3210f9a07c = h_03495b2f75;
         let k_321791e959 = h_ceee0311c1;
+        let k_324c23262b = h_a72d8802e7;
         let h_3fccfc5770 = pivot_x * tube_lateral_offset;
         let h_af5edfec40 = h_6b344bca4f * tube_lateral_offset;
         let h_42148b20e1 = h_3fccfc5770 + h_af5edfec40;
@@ -5141,15 +5484,39 @@ impl<T: Real> Prepared<T> {
         let h_5b7960895c = T::c(0.5) * h_f48b5d5425;
         let k_328873d9ea = h_5b7960895c;
         let k_3295345f6f = h_3e7d0c87a8;
+        let k_32ab33d80d = h_d878ba9437;
         let k_32ef082101 = h_0fb52f0d8e;
         let k_32ffd1e760 = h_b646aaa391;
         let k_3301932aee = h_80c880110c;
         let k_33170b31b4 = h_4f6e71a2e4;
         let h_c21db32db3 = h_3d4163b9a1 * h_50ff316469;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
         let k_335092d937 = h_b646aaa391;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_3352cf5f2d = h_b4ee9a7481;
         let k_3369e10dc4 = h_03495b2f75;
+        let h_514a2f8e7e = T::c(-120050.0) * h_651ec603d0;
+        let h_4778343763 = T::c(-1100000.0) * h_1fee1cc90a;
+        let h_e6004dd882 = T::c(1050000.0) * h_9dcd04426b;
+        let h_02045d4422 = h_4778343763 + h_e6004dd882;
+        let h_84ba63ae81 = h_02045d4422 * h_dcc9016816;
+        let h_95a247d3cb = h_514a2f8e7e + h_84ba63ae81;
+        let h_9d2b1b87f1 = h_95a247d3cb * ramp_length;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_18c695c34d = h_9d2b1b87f1 + h_c773d033a6;
+        let h_73035cdf90 = T::c(0.00000025) * h_d16e7331ff;
+        let h_60306a38fe = h_18c695c34d * h_73035cdf90;
+        let k_336e039c96 = h_60306a38fe;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
         let k_33935512b5 = h_835a26ae05;
@@ -5163,7 +5530,6 @@ impl<T: Real> Prepared<T> {
         let k_33e586c05d = h_d878ba9437;
         let k_342851c3e5 = h_4f6e71a2e4;
         let k_345293bd40 = h_05c3f8e106;
-        let h_aba9b8dc41 = ramp_support.recip();
         let k_34bd3299a1 = h_aba9b8dc41;
         let k_34cfd84b41 = h_ba85c52569;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
@@ -5182,22 +5548,44 @@ impl<T: Real> Prepared<T> {
         let k_36513f6dae = h_838a925fd1;
         let k_367142f861 = h_838a925fd1;
         let k_367a7f95d1 = h_b646aaa391;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_368264836d = h_fbda98143c;
         let k_36ae57ddd6 = h_d9edcc0730;
         let k_36e12b62c3 = h_36be9d3df0;
         let k_3721f63818 = h_b646aaa391;
         let k_373b11c34f = h_05cc097735;
         let k_373bf017e7 = h_dff8589eca;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3741b6c1ba = h_886baf1212;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_376d9bdc5d = h_1fe9c8964e;
         let k_377f32ee22 = h_10f7cac538;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
         let h_0257a5cc08 = T::c(2.0) * h_05c3f8e106;
         let k_37c3644146 = h_0257a5cc08;
         let k_37cea5a44c = h_fc3e6c00ca;
-        let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
-        let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
-        let k_37f22363c6 = h_1dcf3567f3;
+        let h_c13d288c81 = h_44d1ebbffa + h_923e08b4d5;
+        let h_156e1c78b1 = T::c(0.25) * h_c13d288c81;
+        let k_37f22363c6 = h_156e1c78b1;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_37feeae8dc = h_d0da841cc4;
         let k_3800c8334c = h_fcc68df7f1;
         let k_381d99ec97 = h_5139bcd978;
         let k_3827bae6a6 = h_1fe9c8964e;
@@ -5220,6 +5608,15 @@ impl<T: Real> Prepared<T> {
         let k_397eed9007 = rocket_mass;
         let k_39a7d1077a = h_07539831b3;
         let k_39bcd1256d = h_d561787a35;
+        let h_4800173a2d = T::c(-50.0) * h_651ec603d0;
+        let h_2008de0429 = T::c(150000.0) * h_9dcd04426b;
+        let h_4a1ec933bb = h_2008de0429 + h_4778343763;
+        let h_a4ef7efc49 = h_4a1ec933bb * h_dcc9016816;
+        let h_a0bc15effe = h_4800173a2d + h_a4ef7efc49;
+        let h_beaf09c43f = h_a0bc15effe * ramp_length;
+        let h_79fa29a475 = h_815b3cd6b2 + h_beaf09c43f;
+        let h_d3679d02cf = h_73035cdf90 * h_79fa29a475;
+        let k_39bed3a7a6 = h_d3679d02cf;
         let k_39d651c15d = h_05c3f8e106;
         let k_39d71e8fdd = h_36be9d3df0;
         let h_e396310c46 = ground_damping_a_left * h_fa1a4e61e3;
@@ -5228,7 +5625,16 @@ impl<T: Real> Prepared<T> {
         let k_3a3e4b67f7 = rocket_mass;
         let k_3aa7c2dcf5 = h_05c3f8e106;
         let k_3ac7595aa8 = h_2e5225029f;
-        let k_3b05ef3d45 = h_6fe102bae4;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
+        let k_3b05ef3d45 = h_aff5b62888;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let k_3b216fd5a7 = h_af4a47edaa;
@@ -5238,21 +5644,38 @@ impl<T: Real> Prepared<T> {
         let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
         let k_3b80e6b52a = h_fa1e02dc56;
         let k_3b85f77184 = h_83b8a1ecd0;
-        let h_19a67e001a = h_3e7d0c87a8 * h_dffc48014f;
+        let h_d2c3265030 = T::c(1350000.0) * h_9dcd04426b;
+        let h_2695ccee0a = h_4778343763 + h_d2c3265030;
+        let h_6103c49ede = h_2695ccee0a * h_dcc9016816;
+        let h_7d14d0028f = T::c(-328050.0) * h_651ec603d0;
+        let h_7651c6e35a = h_6103c49ede + h_7d14d0028f;
+        let h_0901d10c0e = h_7651c6e35a * ramp_length;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_cf9b5d6c2d = h_0901d10c0e + h_b05f81c1c4;
+        let h_377c5e9297 = h_73035cdf90 * h_cf9b5d6c2d;
+        let k_3b8d07f1c0 = h_377c5e9297;
+        let h_20959a3738 = h_3e7d0c87a8 * h_5c43ef6616;
         let h_da7cb7fa93 = h_ffea31a6de * rocket_mass;
-        let h_986700a1a4 = h_19a67e001a + h_c7010e2ec1 + h_da7cb7fa93;
-        let h_08f8b1f782 = -(h_986700a1a4);
-        let k_3c13ea5d87 = h_08f8b1f782;
+        let h_610dfe6252 = h_20959a3738 + h_c7010e2ec1 + h_da7cb7fa93;
+        let h_01ce4204f8 = -(h_610dfe6252);
+        let k_3c13ea5d87 = h_01ce4204f8;
         let k_3c1ed722b8 = h_05c3f8e106;
         let k_3c2e64d13d = h_07915b0ca8;
         let h_8911335529 = T::c(0.275) * h_bb9fa26f7c;
         let k_3c3f26ea1a = h_8911335529;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_3c44e3c78b = h_66cb4c4e40;
         let k_3c569b00f5 = h_1fe9c8964e;
         let k_3c64a2daac = h_3e7d0c87a8;
         let h_8061ce2014 = h_54d6940b01 * pivot_z;
         let k_3c9b07b279 = h_8061ce2014;
         let k_3ca3d7ece4 = h_bcaa8d1793;
-        let k_3cb22d7420 = h_d31ae5dcd0;
+        let k_3cb22d7420 = h_a31b5c3f1c;
         let k_3cf31f385f = h_ba85c52569;
         let k_3cf658c5b4 = h_36be9d3df0;
         let k_3d3a0a3819 = ramp_length;
@@ -5263,10 +5686,29 @@ impl<T: Real> Prepared<T> {
         let k_3da9a49b3f = h_8942c2c7fa;
         let k_3dbad55486 = h_97d1aee53b;
         let k_3e0144ca42 = h_05c3f8e106;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_3e17a9786b = h_a0af381853;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
         let k_3e40e83c3c = h_b646aaa391;
         let k_3e6b35f9b9 = h_fcc68df7f1;
         let h_563ee8a4dd = T::c(-1.5) * h_d16e7331ff;
         let k_3e6f47530f = h_563ee8a4dd;
+        let h_24128d7ecb = T::c(-4050.0) * h_651ec603d0;
+        let h_d670bccb72 = T::c(450000.0) * h_9dcd04426b;
+        let h_d44eb56da1 = h_4778343763 + h_d670bccb72;
+        let h_79bda9284b = h_d44eb56da1 * h_dcc9016816;
+        let h_4953eb5bc0 = h_24128d7ecb + h_79bda9284b;
+        let h_9be5d3ba8d = h_4953eb5bc0 * ramp_length;
+        let h_ad7aa7b3f1 = h_27c304a92e + h_9be5d3ba8d;
+        let h_d2052898c9 = h_73035cdf90 * h_ad7aa7b3f1;
+        let k_3ea267a80f = h_d2052898c9;
         let k_3eb3f5db47 = rocket_mass;
         let k_3ec62c74af = rocket_mass;
         let h_3ecfff8fae = T::c(-0.16666666666666666) * h_1e2bf920ef;
@@ -5288,12 +5730,12 @@ impl<T: Real> Prepared<T> {
         let k_3f965c7e67 = h_471e83b59d;
         let k_3f98526d0f = h_0fb52f0d8e;
         let k_3fa4fff5c7 = tube_vertical_offset;
-        let k_3fa550258a = h_da77ff862d;
+        let k_3fa550258a = h_9a44c528ba;
         let k_3fad17c8e0 = h_1fe9c8964e;
         let k_3fc68cda2c = h_e440db9e8a;
         let k_3fcde9c601 = h_fcc68df7f1;
         let k_3ffcc0a028 = h_5165983eac;
-        let k_4033756c56 = h_d846b443c9;
+        let k_4033756c56 = h_1b203681d0;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_40345842d4 = h_4d8f56f781;
         let k_4039faa73c = h_c94d981927;
@@ -5314,9 +5756,9 @@ impl<T: Real> Prepared<T> {
         let k_41c52847ce = h_43bde59b47;
         let k_41e03415c2 = h_b646aaa391;
         let k_41e7511bc3 = h_74ed9f86b6;
-        let k_4207acf4a1 = h_2301d60e2f;
+        let k_4207acf4a1 = h_aa3c533991;
         let k_42370a11ea = h_bcaa8d1793;
-        let k_424629a60d = h_c3b6e56a68;
+        let k_424629a60d = h_9f92ed0f17;
         let k_424b439936 = h_dff8589eca;
         let k_427f3eb95d = h_1fe9c8964e;
         let k_4283d603a8 = h_cc97cce4d4;
@@ -5324,15 +5766,18 @@ impl<T: Real> Prepared<T> {
         let k_429cd43963 = h_54d6940b01;
         let k_42bfc7392a = h_bccc97dcba;
         let k_42e18926ea = h_fcc68df7f1;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_42e2d53186 = h_1467161132;
         let k_42e7f4134a = h_a7932e5189;
-        let h_c9f6d074b6 = T::c(-0.016666666666666666) * h_7f3813e4e2;
-        let k_42fc97457d = h_c9f6d074b6;
+        let h_4e0979fa27 = T::c(-0.016666666666666666) * h_4dd8f1a942;
+        let k_42fc97457d = h_4e0979fa27;
         let k_43321fccde = h_1fe9c8964e;
         let k_433a65891b = h_5fb60d4c25;
         let k_434a523a53 = h_b33d5ae260;
         let k_435e161d47 = h_0257a5cc08;
         let k_439d748e3f = h_05c3f8e106;
-        let k_43e70b22a2 = h_6fe102bae4;
+        let k_43e70b22a2 = h_aff5b62888;
         let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_44260c6f0f = h_c266dd4f69;
         let k_443d86aa43 = rocket_mass;
@@ -5346,6 +5791,23 @@ impl<T: Real> Prepared<T> {
         let k_44eae0ced0 = h_f674d48aca;
         let k_4515da23f9 = h_471e83b59d;
         let k_4523ec5c57 = h_c266dd4f69;
+        let h_022703c43b = T::c(-2430.0) * h_b04482ee9e;
+        let h_4963438d91 = T::c(20715.0) * h_9dcd04426b;
+        let h_d6e88f0b18 = T::c(-13343.0) * h_1fee1cc90a;
+        let h_d5b55ac547 = h_4963438d91 + h_d6e88f0b18;
+        let h_68ad5e6c97 = h_d5b55ac547 * ramp_length;
+        let h_8aa256faf0 = h_022703c43b + h_68ad5e6c97;
+        let h_a4dcc5854a = h_8aa256faf0 * ramp_length;
+        let h_b708d626cb = T::c(-3570.0) * h_29f88c6087;
+        let h_6c7613d6ef = h_a4dcc5854a + h_b708d626cb;
+        let h_532913d03e = h_6c7613d6ef * ramp_length;
+        let h_7f26d55045 = T::c(-1715.0) * h_651ec603d0;
+        let h_6a5663f7e4 = h_532913d03e + h_7f26d55045;
+        let h_3af0fb654d = h_6a5663f7e4 * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_322595b7b6 = h_3af0fb654d + h_7c98778992;
+        let h_69afe273e9 = T::c(0.00001225) * h_322595b7b6 * h_d16e7331ff;
+        let k_45477c3513 = h_69afe273e9;
         let k_45727d0b56 = h_3e7d0c87a8;
         let k_458a9c91cf = rocket_mass;
         let h_edd573688a = -(h_cc01b55508);
@@ -5354,6 +5816,12 @@ impl<T: Real> Prepared<T> {
         let h_6f8608e17b = T::c(0.5) * h_af785457da;
         let k_460ae064cb = h_6f8608e17b;
         let k_46184237b4 = h_b646aaa391;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_462b20af07 = h_6a9bca1860;
         let k_464579eff9 = h_40b9116e54;
         let k_4656094809 = h_1fe9c8964e;
         let k_46563d45d2 = h_c2153e7b57;
@@ -5389,52 +5857,85 @@ impl<T: Real> Prepared<T> {
         let k_47d82a021b = h_74ed9f86b6;
         let k_48100f229b = h_0257a5cc08;
         let k_48196fe72d = h_ce74d220b6;
+        let h_05a97834df = T::c(4459.0) * h_651ec603d0;
+        let h_5fb89d9a36 = T::c(-42000.0) * h_b04482ee9e;
+        let h_086ef30ba6 = T::c(68000.0) * h_9dcd04426b;
+        let h_983ae59413 = T::c(-30000.0) * h_1fee1cc90a;
+        let h_d6a5abb1d6 = h_086ef30ba6 + h_983ae59413;
+        let h_7f423f7e4a = h_d6a5abb1d6 * ramp_length;
+        let h_e3c6e781a3 = h_5fb89d9a36 + h_7f423f7e4a;
+        let h_15a9aa7aa5 = h_bb9fa26f7c * h_e3c6e781a3;
+        let h_3a69202130 = h_05a97834df + h_15a9aa7aa5;
+        let h_6ca4bd6576 = T::c(-0.000008333333333333334) * h_41dd8d5c20;
+        let h_436ca6c680 = h_3a69202130 * h_6ca4bd6576;
+        let k_484b9ab165 = h_436ca6c680;
         let k_486d495496 = h_05c3f8e106;
         let k_48af9e3c1a = ramp_length;
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_48ba2ac238 = h_efd80b25f5;
         let k_48cb0f1520 = rocket_mass;
         let k_48d00ece21 = h_1fe9c8964e;
-        let h_97fd769723 = T::c(0.5) * h_6e34d6fde1;
-        let k_48d8c05fd4 = h_97fd769723;
+        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
+        let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
+        let k_48d8c05fd4 = h_f5383685ab;
         let k_48defa50f4 = h_7ee1aaffde;
         let k_4976ddc058 = h_c7eb7f97c4;
         let k_497f65f443 = h_54d6940b01;
         let k_49909a7cf3 = h_835a26ae05;
         let k_49c630c613 = h_e948a557f8;
-        let k_49c77dc17b = h_6fe102bae4;
+        let k_49c77dc17b = h_aff5b62888;
         let k_49d3ddb279 = rocket_mass;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
         let k_49de5d4f1d = h_5ce7ffe34d;
         let k_49e3e37bbb = h_1819933b4b;
-        let k_49eb898936 = h_da77ff862d;
+        let k_49eb898936 = h_9a44c528ba;
         let k_4a116597d2 = h_4dea65bf41;
         let k_4a1aa3e721 = h_0fb52f0d8e;
         let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
         let k_4a3f791952 = h_8f9c713d31;
         let k_4a8a767468 = h_eb53bbb13a;
-        let k_4a8fdabe75 = h_d31ae5dcd0;
+        let k_4a8fdabe75 = h_a31b5c3f1c;
         let k_4aaf1adb57 = h_0fb52f0d8e;
         let k_4acf128588 = h_1fe9c8964e;
         let k_4ad82cd7c1 = h_74ed9f86b6;
         let k_4ae22b122e = h_3e7d0c87a8;
         let k_4af4e40c17 = h_1fe9c8964e;
-        let k_4b0299fdc8 = h_f86299734c;
+        let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
+        let k_4b0299fdc8 = h_45114ea4d9;
         let k_4b265cde88 = h_cbc0a752a3;
         let k_4b3a833b7e = h_54d6940b01;
         let k_4b64f82da2 = h_36f70ec628;
         let k_4ba71e826e = h_1fe9c8964e;
         let k_4bf58b11c6 = rocket_mass;
         let k_4bf8d21d4b = ground_stiffness_a_left;
-        let k_4c054acfe5 = h_d31ae5dcd0;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_5c0767e77e = T::c(-135.0) * h_651ec603d0;
+        let h_c2f2f731d3 = T::c(-480.0) * h_29f88c6087;
+        let h_39b4c53254 = T::c(-520.0) * h_b04482ee9e;
+        let h_454ed2fc10 = T::c(-1777.0) * h_1fee1cc90a;
+        let h_50f527554d = T::c(2885.0) * h_9dcd04426b;
+        let h_10610a3676 = h_454ed2fc10 + h_50f527554d;
+        let h_66f3b429b1 = h_10610a3676 * ramp_length;
+        let h_cd5e713274 = h_39b4c53254 + h_66f3b429b1;
+        let h_e6adc6d88d = h_cd5e713274 * ramp_length;
+        let h_0f2be81670 = h_c2f2f731d3 + h_e6adc6d88d;
+        let h_eca828fcd0 = h_0f2be81670 * ramp_length;
+        let h_70659c5f13 = h_5c0767e77e + h_eca828fcd0;
+        let h_f5783fa216 = h_70659c5f13 * ramp_length;
+        let h_97e8b0769c = h_7f54358298 + h_f5783fa216;
+        let h_b75c258c77 = T::c(0.000072) * h_97e8b0769c * h_d16e7331ff;
+        let k_4c02536293 = h_b75c258c77;
+        let k_4c054acfe5 = h_a31b5c3f1c;
         let k_4c1bc24387 = h_471e83b59d;
         let k_4c28951c60 = h_54d6940b01;
         let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
         let k_4c9694a5ad = h_b1a7673cc5;
         let k_4c97d2c451 = h_54d6940b01;
         let k_4cada032b2 = h_838a925fd1;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let k_4d1201abe5 = h_b646aaa391;
         let k_4d20e63b5e = h_2175fbc515;
         let k_4d6f68c0ee = h_1749f7ecef;
@@ -5465,7 +5966,7 @@ impl<T: Real> Prepared<T> {
         let h_aee7163c04 = -(h_aa33badc80);
         let k_4f2987fdce = h_aee7163c04;
         let k_4f66cb3f0f = h_e89400f551;
-        let k_4f9105feed = h_7a42547bd3;
+        let k_4f9105feed = h_e3e74ea28b;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_4fd42237cd = h_e06828c376;
         let k_4fd9b1d396 = ramp_mass_per_length;
@@ -5488,40 +5989,37 @@ impl<T: Real> Prepared<T> {
         let h_f473dc9329 = h_0fa7a92448 * h_1fe9c8964e;
         let k_507b55e425 = h_f473dc9329;
         let k_5087d99304 = h_bef933d7f3;
-        let k_509d12b5ad = h_6fe102bae4;
+        let k_509d12b5ad = h_aff5b62888;
         let k_509fe43b4c = h_1fe9c8964e;
         let k_50ba26d042 = rocket_mass;
-        let k_50ba404e47 = h_d846b443c9;
+        let k_50ba404e47 = h_1b203681d0;
         let k_50da15e03f = h_05c3f8e106;
         let k_50e14abf2c = h_8061ce2014;
         let h_ab1d897048 = h_05c3f8e106 * tube_lateral_offset;
         let k_50fb7fecbe = h_ab1d897048;
         let k_511baf5d4e = h_1fe9c8964e;
-        let k_5165a340c0 = h_d846b443c9;
+        let k_5165a340c0 = h_1b203681d0;
         let k_516e7219e6 = rocket_mass;
-        let h_ed4a788427 = -(gravity);
-        let h_71c8559fca = h_0aad632840 * h_ed4a788427;
-        let h_ee1c6d9a92 = gravity * h_0ab7e72840;
-        let h_74434217e8 = h_71c8559fca + h_ee1c6d9a92;
+        let h_85babebe71 = gravity * h_df4771bc26;
         let h_0b22b51638 = gravity * turret_x;
         let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
-        let h_2398dfd282 = h_74434217e8 + h_9285cce14e;
-        let h_805900b3fa = h_2398dfd282 * h_838a925fd1;
+        let h_0daa546a8f = h_85babebe71 + h_9285cce14e;
+        let h_4332a38e85 = h_0daa546a8f * h_838a925fd1;
         let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
-        let h_64dd64be84 = h_45eb917f09 + h_805900b3fa + h_a0025f8694 + h_b8000df9ab;
-        let k_5183c758dd = h_64dd64be84;
-        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
-        let h_f340b20428 = chassis_mass + h_77872a87cf;
-        let h_7e3fee4dbb = h_7da40c1705 + h_f340b20428;
-        let h_5d7ac289c1 = gravity * h_7e3fee4dbb;
+        let h_152ea001a2 = h_4332a38e85 + h_45eb917f09 + h_a0025f8694 + h_b8000df9ab;
+        let k_5183c758dd = h_152ea001a2;
         let h_9ce77a9969 = h_2d68f0464a + h_bcaa8d1793;
-        let h_f3a3c4ff98 = h_5d7ac289c1 + h_9ce77a9969;
-        let k_5183c858dd = h_f3a3c4ff98;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_2294bd40d9 = h_9ce77a9969 + h_b2fd87a6f4;
+        let k_5183c858dd = h_2294bd40d9;
         let k_519085ed2d = tube_vertical_offset;
         let k_5195d895df = h_fc69cb6b99;
         let k_5196e438d5 = h_5fb60d4c25;
         let k_51c4b67871 = h_1fe9c8964e;
-        let k_51dbe084cf = h_d31ae5dcd0;
+        let k_51dbe084cf = h_a31b5c3f1c;
         let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
         let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
@@ -5530,7 +6028,7 @@ impl<T: Real> Prepared<T> {
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
         let k_525d7b9193 = rocket_mass;
-        let k_526b00e74d = h_c3b6e56a68;
+        let k_526b00e74d = h_9f92ed0f17;
         let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
         let k_526d323c86 = h_acb3f30651;
         let k_5284521792 = h_ba85c52569;
@@ -5565,9 +6063,9 @@ impl<T: Real> Prepared<T> {
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54f4ec55b5 = h_ce74d220b6;
         let k_54f4f27ad9 = h_1547fcdc37;
-        let k_54fc88e9c2 = h_6fe102bae4;
+        let k_54fc88e9c2 = h_aff5b62888;
         let k_55072f0f1f = h_af4a47edaa;
-        let k_553b000085 = h_c3b6e56a68;
+        let k_553b000085 = h_9f92ed0f17;
         let k_5541a13a35 = rocket_mass;
         let k_559d4b64ec = h_fcc68df7f1;
         let k_55a07c7d22 = h_43c56a2771;
@@ -5581,6 +6079,8 @@ impl<T: Real> Prepared<T> {
         let k_5610ca20cf = h_1fe9c8964e;
         let k_5621d401c8 = h_5fb60d4c25;
         let k_56377a5756 = h_b646aaa391;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_568521cb03 = h_a34fa831d0;
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56a8e4d753 = h_fcc68df7f1;
@@ -5598,24 +6098,40 @@ impl<T: Real> Prepared<T> {
         let k_572dc4cdac = h_da7cb7fa93;
         let k_573ae89c37 = rocket_mass;
         let k_573c17eaa5 = h_a59d7f56d6;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_5742b8a8f4 = h_35cb01f951;
         let h_3aec9061c2 = -(h_f5ffdb3043);
         let k_5749571012 = h_3aec9061c2;
         let k_578881f8ef = h_74ed9f86b6;
         let k_5789dad491 = h_d0db79ab06;
-        let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
-        let h_437e928226 = T::c(2.0) * h_9cd3c26249;
         let h_469109b3a0 = h_0dcc7f14ce * h_3e7d0c87a8;
-        let h_b5b5fff819 = h_437e928226 + h_469109b3a0;
-        let h_170fa6609b = h_3e7d0c87a8 * h_b5b5fff819;
-        let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
-        let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
-        let k_578a167788 = h_1d29958ac2;
+        let h_a2baf64e44 = h_dffaa93e02 * support_a;
+        let h_b0a871d939 = h_469109b3a0 + h_a2baf64e44;
+        let h_7bfe4ee21d = h_3e7d0c87a8 * h_b0a871d939;
+        let h_c198b6caec = h_44d1ebbffa + h_7bfe4ee21d;
+        let h_23ea61ea78 = T::c(0.25) * h_c198b6caec;
+        let k_578a167788 = h_23ea61ea78;
         let k_57a846d61c = h_ba85c52569;
         let k_57b98c47b4 = h_0104f1ce72;
         let k_57bc31943a = h_b646aaa391;
         let k_580b664eb2 = h_0fb52f0d8e;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_58158ff46b = h_642248fed0;
         let k_581bc6dd7c = h_b646aaa391;
+        let k_585b84f748 = h_709b0f1af2;
         let k_586c595677 = h_74ed9f86b6;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_586cb67e13 = h_5687a7b871;
         let k_5871a61b0a = h_05c3f8e106;
         let k_58bf854d3f = h_07915b0ca8;
         let k_58e57952b9 = h_a7932e5189;
@@ -5631,12 +6147,13 @@ impl<T: Real> Prepared<T> {
         let k_59a33a9ed5 = h_a719ce179a;
         let k_59b0f874a2 = h_aa536c807a;
         let k_59b71d5810 = h_b646aaa391;
-        let k_59db99eb12 = h_c3b6e56a68;
+        let k_59db99eb12 = h_9f92ed0f17;
         let k_59de097297 = h_0fb52f0d8e;
+        let k_59e3f80a18 = h_5cb1a3dbe9;
         let k_5a02e1aeb9 = h_e26712f97f;
         let k_5a449d7d1f = h_07915b0ca8;
         let k_5a4caae0f8 = h_ef4147a03d;
-        let k_5a59fceecf = h_0c93488aff;
+        let k_5a59fceecf = h_82764db9ce;
         let k_5a6b227a8a = h_e26712f97f;
         let k_5a828b7146 = h_88c202e4da;
         let k_5a9f22e889 = h_b646aaa391;
@@ -5653,16 +6170,15 @@ impl<T: Real> Prepared<T> {
         let h_23544ef5c3 = h_54d6940b01 * h_eb54f13e8e;
         let h_7e235d548c = h_23544ef5c3 * turret_mass;
         let k_5adb5e2fb3 = h_7e235d548c;
-        let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
         let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
-        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
-        let h_513a7752ff = h_2c1ba4780a + h_7a3ea034db;
-        let h_8e868aeae0 = h_513a7752ff * h_a4c113b7e6;
-        let h_0dc4eb62f8 = T::c(0.16666666666666666) * h_8e868aeae0;
-        let k_5ae6e86557 = h_0dc4eb62f8;
-        let h_7b5538fcbf = carriage_mass * gravity;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_80aab09822 = h_8076f4d16a + h_88503b8400;
+        let h_95225de2d7 = h_80aab09822 * ramp_length;
+        let h_188061f91c = h_02137416f1 + h_95225de2d7;
+        let h_3ebf842bd6 = h_188061f91c * h_a4c113b7e6;
+        let h_9e82c544a6 = T::c(0.16666666666666666) * h_3ebf842bd6;
+        let k_5ae6e86557 = h_9e82c544a6;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_27bcd288b3 = h_6b344bca4f * h_7b5538fcbf;
         let k_5b05ba6a2c = h_27bcd288b3;
@@ -5690,16 +6206,21 @@ impl<T: Real> Prepared<T> {
         let k_5ce2144050 = h_07539831b3;
         let k_5cfdf08b22 = h_9af4807e48;
         let k_5d037d8a01 = h_0fb52f0d8e;
-        let k_5d15d35e5d = h_da77ff862d;
-        let k_5d4218d49e = h_2a77c5a555;
-        let k_5d88b2f4d1 = h_d846b443c9;
+        let k_5d15d35e5d = h_9a44c528ba;
+        let k_5d88b2f4d1 = h_1b203681d0;
         let k_5d8b440cb0 = h_d0f363a8b0;
         let k_5dad2a38bd = rocket_mass;
         let k_5db01787ca = h_abbe452a97;
         let k_5dbce7aabe = h_7864504653;
         let k_5dc47a1de8 = h_88c202e4da;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_5dcdd6a088 = h_4eff484656;
         let k_5df8b39cd6 = h_1fe9c8964e;
-        let k_5e0809310e = h_d31ae5dcd0;
+        let k_5e0809310e = h_a31b5c3f1c;
         let k_5e27398f0c = h_4fc652bba7;
         let k_5e371d83cb = rocket_mass;
         let k_5e3cbbbbc3 = h_fcc68df7f1;
@@ -5717,7 +6238,7 @@ impl<T: Real> Prepared<T> {
         let k_5edb9919a3 = h_a7932e5189;
         let k_5edb9a19a3 = h_1749f7ecef;
         let k_5edc44c057 = h_54d6940b01;
-        let k_5ee903d891 = h_6fe102bae4;
+        let k_5ee903d891 = h_aff5b62888;
         let k_5ef280ec5c = h_d878ba9437;
         let k_5f10983ba7 = h_43c56a2771;
         let k_5f151f6df7 = h_6806489c03;
@@ -5741,19 +6262,26 @@ impl<T: Real> Prepared<T> {
         let k_600e8066f2 = h_b646aaa391;
         let k_6019f137b4 = h_4f6e71a2e4;
         let k_605a024b69 = h_769b7c5fcd;
-        let k_607aa382c6 = h_6fe102bae4;
+        let k_607aa382c6 = h_aff5b62888;
         let k_607f0ed573 = h_54d6940b01;
-        let k_60cc040079 = h_6fe102bae4;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_6096520585 = h_dd029b3e22;
+        let k_60cc040079 = h_aff5b62888;
         let k_60d88e9103 = h_a7932e5189;
         let k_60e5ca7a14 = h_07539831b3;
         let k_6102722d1e = h_730d63819f;
         let k_6125eb7acb = h_fc69cb6b99;
-        let k_61577a5b32 = h_6fe102bae4;
+        let k_61577a5b32 = h_aff5b62888;
         let k_615ea1d7b9 = h_b646aaa391;
         let k_61767d7a8e = h_6e66ee43b1;
         let k_618d5f65de = h_1fe9c8964e;
         let k_61a493fb90 = rocket_mass;
-        let k_61b0b2bddb = h_6fe102bae4;
+        let k_61b0b2bddb = h_aff5b62888;
         let k_61b9e20259 = rocket_mass;
         let h_51f2abf901 = T::c(-3.0) * h_d16e7331ff;
         let k_61bcde3ec9 = h_51f2abf901;
@@ -5761,14 +6289,14 @@ impl<T: Real> Prepared<T> {
         let k_61fd5f992a = rocket_mass;
         let k_6222e556cd = h_bcaa8d1793;
         let k_6236d7cd82 = h_632dc6ff37;
-        let k_627118de26 = h_c3b6e56a68;
+        let k_627118de26 = h_9f92ed0f17;
         let k_62b0f44542 = h_3e7d0c87a8;
         let k_62b810df3b = h_49d75fafb6;
         let k_630978c357 = h_b646aaa391;
         let k_6332084d84 = h_36be9d3df0;
         let k_634f7bfe52 = h_4f6e71a2e4;
         let k_6359b5e42d = h_2308d47442;
-        let k_6359dcd9f7 = h_7a42547bd3;
+        let k_6359dcd9f7 = h_e3e74ea28b;
         let k_635fb564ea = h_7e38f04e81;
         let k_636b883304 = rocket_mass;
         let h_813c2804ce = cm_height + pivot_z;
@@ -5786,11 +6314,12 @@ impl<T: Real> Prepared<T> {
         let k_6410d6287c = h_4dea65bf41;
         let k_642dfdb827 = tube_vertical_offset;
         let k_644eefd345 = tube_vertical_offset;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let k_647f48c981 = tube_lateral_offset;
         let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
         let h_94cf7615e0 = gravity * h_61c96ee31c;
         let k_6484d9da93 = h_94cf7615e0;
-        let k_64ded50da2 = h_2a77c5a555;
         let k_64df5e7750 = h_05c3f8e106;
         let k_64e9f81d02 = h_1fe9c8964e;
         let k_64f241da3f = h_f674d48aca;
@@ -5811,14 +6340,24 @@ impl<T: Real> Prepared<T> {
         let k_65ecd791a5 = h_52e9c20597;
         let k_65f081685d = rocket_mass;
         let k_667075d14a = h_1fe9c8964e;
-        let k_667c14d4ed = h_d31ae5dcd0;
+        let k_667c14d4ed = h_a31b5c3f1c;
         let k_6692305b71 = rocket_mass;
         let k_66c596b5da = h_3e7d0c87a8;
+        let k_66c6a568d1 = h_71599180be;
         let k_66e1b66211 = h_1fe9c8964e;
         let k_66ec523b2e = h_fc69cb6b99;
-        let k_6736d69731 = h_2a77c5a555;
         let k_67556b7c98 = rocket_mass;
         let k_678d231dfa = rocket_mass;
+        let h_ee498ace70 = T::c(52000.0) * h_9dcd04426b;
+        let h_0bc9b0dbad = h_983ae59413 + h_ee498ace70;
+        let h_5b3f03c587 = h_0bc9b0dbad * ramp_length;
+        let h_e58f5fac0e = T::c(-18000.0) * h_b04482ee9e;
+        let h_220ff6c99f = h_5b3f03c587 + h_e58f5fac0e;
+        let h_3528eb1ba4 = h_220ff6c99f * h_bb9fa26f7c;
+        let h_c2b478f6ab = T::c(459.0) * h_651ec603d0;
+        let h_89d4036922 = h_3528eb1ba4 + h_c2b478f6ab;
+        let h_a7d9603f7b = h_6ca4bd6576 * h_89d4036922;
+        let k_6792cfadb0 = h_a7d9603f7b;
         let k_679890f82b = h_0e81779363;
         let k_67b6da7f5f = h_1fe9c8964e;
         let k_67e7aff4a3 = h_7f89914635;
@@ -5831,8 +6370,8 @@ impl<T: Real> Prepared<T> {
         let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
-        let k_68f37a5945 = h_a6f0519dc3;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_68f37a5945 = h_951a5d69bd;
         let k_694a6cd3f2 = rocket_mass;
         let k_69632379f0 = h_af4a47edaa;
         let k_69a2528aa3 = h_07915b0ca8;
@@ -5877,8 +6416,8 @@ impl<T: Real> Prepared<T> {
         let k_6c9b764687 = h_a8095d87f3;
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
-        let k_6ca4fbd101 = h_2301d60e2f;
-        let k_6ce153a1e9 = h_d31ae5dcd0;
+        let k_6ca4fbd101 = h_aa3c533991;
+        let k_6ce153a1e9 = h_a31b5c3f1c;
         let k_6d0e4415d2 = h_9f2351509a;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
@@ -5905,9 +6444,14 @@ impl<T: Real> Prepared<T> {
         let k_6fb2ec0688 = h_dd8d35eeb9;
         let k_6fd1506f38 = h_54d6940b01;
         let k_6fe33664a1 = h_44c80418b1;
-        let h_f41c88ba90 = T::c(-0.16666666666666666) * h_8e868aeae0;
-        let k_70269c0525 = h_f41c88ba90;
+        let h_25ba559ced = T::c(-0.16666666666666666) * h_3ebf842bd6;
+        let k_70269c0525 = h_25ba559ced;
         let k_7067fabc51 = h_1fe9c8964e;
+        let h_121c6ff1e0 = h_3bf62ad014 + h_9dcd04426b;
+        let h_8cdc9fdf6c = h_121c6ff1e0 * ramp_length;
+        let h_b6d4fba15f = h_8cdc9fdf6c + h_b04482ee9e;
+        let h_4436f8cab0 = T::c(0.16666666666666666) * h_9ffefc4aa0 * h_b6d4fba15f;
+        let k_70779ccb05 = h_4436f8cab0;
         let k_7079c5ae71 = h_1fe9c8964e;
         let k_709ff636ba = h_4fc652bba7;
         let k_70ca689018 = h_ba85c52569;
@@ -5929,12 +6473,22 @@ impl<T: Real> Prepared<T> {
         let h_9f9c44af3b = h_b1fab72869 + h_efe67f16da;
         let h_31d5b82520 = T::c(0.008333333333333333) * h_9f9c44af3b * h_b2fb01256c;
         let k_71be55d693 = h_31d5b82520;
-        let k_71d45ef691 = h_2a77c5a555;
         let k_71e3ebf4d0 = h_4dea65bf41;
         let k_71e4b9d7d1 = tube_vertical_offset;
+        let k_71e6e84168 = h_a0af381853;
         let k_71ff79909e = h_4f6e71a2e4;
         let k_72187f35db = h_1fe9c8964e;
         let k_721bf864c8 = h_838a925fd1;
+        let h_d13cbe76be = T::c(-16.0) * h_1fee1cc90a;
+        let h_fe6f24c967 = T::c(32.0) * h_9dcd04426b;
+        let h_e9c95773bf = h_d13cbe76be + h_fe6f24c967;
+        let h_394efe821a = h_e9c95773bf * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_1588aa309a = h_394efe821a + h_d1809fb3de;
+        let h_53193f62e1 = h_1588aa309a * h_bb9fa26f7c;
+        let h_9475ed693a = h_53193f62e1 + h_651ec603d0;
+        let h_3aab5442e0 = T::c(-0.015625) * h_41dd8d5c20 * h_9475ed693a;
+        let k_72409d55c7 = h_3aab5442e0;
         let k_72416760cf = rocket_mass;
         let k_72666b737e = h_b646aaa391;
         let h_ca2e0a09f7 = h_05c3f8e106 * h_f32cd54148;
@@ -5944,22 +6498,25 @@ impl<T: Real> Prepared<T> {
         let k_7266749802 = h_ed4287f106;
         let k_726768d36d = tube_vertical_offset;
         let k_726ea85237 = h_57df6dbd81;
-        let k_72b954ac0f = h_6fe102bae4;
+        let k_72b954ac0f = h_aff5b62888;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_72ffd60707 = h_eb53bbb13a;
         let k_731ba435d9 = h_3e7d0c87a8;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_7331065556 = h_3e7d0c87a8;
         let k_733a98e6ed = h_c67e329c07;
-        let k_7360160a0d = h_c3b6e56a68;
+        let k_7360160a0d = h_9f92ed0f17;
         let k_7391c5305d = h_c67e329c07;
         let k_73ac3a3f0d = h_dff8589eca;
+        let k_73c6506d0c = h_efd80b25f5;
         let k_73ee1c6384 = h_a34fa831d0;
         let k_73f35194a5 = rocket_mass;
         let k_7404a33aac = rocket_mass;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let k_7449f1f90a = h_fcc68df7f1;
         let k_74534dbf53 = h_3e7d0c87a8;
-        let k_745805888e = h_d7b8f0a90f;
+        let k_745805888e = h_b66682dfa9;
         let k_747b5c89d0 = h_54d6940b01;
         let k_748434298a = h_e8a528315a;
         let k_7498149104 = rocket_mass;
@@ -5973,26 +6530,63 @@ impl<T: Real> Prepared<T> {
         let k_7521079241 = h_8a62814471;
         let k_759dba48a6 = h_0257a5cc08;
         let k_75db391e0c = h_fc3e6c00ca;
+        let h_1cf6e40db7 = T::c(-0.0004) * h_41dd8d5c20;
+        let h_193449a37e = T::c(-625.0) * h_1fee1cc90a;
+        let h_418f52f21c = T::c(1000.0) * h_9dcd04426b;
+        let h_25f20b1c29 = h_193449a37e + h_418f52f21c;
+        let h_a51249d67d = h_25f20b1c29 * ramp_length;
+        let h_c9cf231738 = T::c(-250.0) * h_b04482ee9e;
+        let h_a6798e112f = h_a51249d67d + h_c9cf231738;
+        let h_4154ac639f = h_a6798e112f * h_bb9fa26f7c;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_3205bd47b2 = h_4154ac639f + h_5bbf9b75d2;
+        let h_ecd8348476 = h_1cf6e40db7 * h_3205bd47b2;
+        let k_76295191cc = h_ecd8348476;
         let k_764333ede3 = h_54d6940b01;
         let k_767915b0ae = rocket_mass;
         let k_76bf905dd9 = h_5165983eac;
         let k_76c11a6084 = h_cbc0a752a3;
+        let h_a766a8c5a1 = T::c(-240.0) * h_29f88c6087;
+        let h_841eab5a8e = T::c(-2251.0) * h_1fee1cc90a;
+        let h_d77e9d52c6 = T::c(4255.0) * h_9dcd04426b;
+        let h_4e59e382b7 = h_841eab5a8e + h_d77e9d52c6;
+        let h_3b9416348a = h_4e59e382b7 * ramp_length;
+        let h_754e9b2a4d = T::c(-1760.0) * h_b04482ee9e;
+        let h_adf8c28e68 = h_3b9416348a + h_754e9b2a4d;
+        let h_fe76db48d9 = h_adf8c28e68 * ramp_length;
+        let h_54f8b7b480 = h_a766a8c5a1 + h_fe76db48d9;
+        let h_6966709796 = h_54f8b7b480 * ramp_length;
+        let h_14d144f131 = h_6966709796 + h_9e1a50c7a8;
+        let h_27c5d7c817 = h_14d144f131 * ramp_length;
+        let h_b83261978d = h_27c5d7c817 + h_815b3cd6b2;
+        let h_7132d78be6 = h_b83261978d * h_ea9a201770;
+        let k_771ce1d36a = h_7132d78be6;
         let k_772d1b3505 = h_05c3f8e106;
         let k_772e8c33d8 = h_53da3616fd;
         let k_773e5bc809 = h_1fe9c8964e;
         let k_7750942d90 = h_05c3f8e106;
+        let h_0afbf57c57 = T::c(-309.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_320111caf1 = h_0afbf57c57 + h_ce44964d64;
+        let h_20690ab1b0 = h_320111caf1 * ramp_length;
+        let h_97b04bd05e = T::c(129.0) * h_b04482ee9e;
+        let h_85ba77cc94 = h_20690ab1b0 + h_97b04bd05e;
+        let h_3eb26417f9 = h_85ba77cc94 * ramp_length;
+        let h_fcbb188605 = T::c(17.0) * h_29f88c6087;
+        let h_f258b6515e = h_3eb26417f9 + h_fcbb188605;
+        let h_b7ef569a13 = T::c(-0.000225) * h_9ffefc4aa0 * h_f258b6515e;
+        let k_7770d06960 = h_b7ef569a13;
         let k_7778f1c899 = h_0fb52f0d8e;
-        let k_779b6e5cf6 = h_2a77c5a555;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_d46ae3c195;
         let k_78077b068b = h_b646aaa391;
-        let k_782b325228 = h_da77ff862d;
+        let k_782b325228 = h_9a44c528ba;
         let k_7863415849 = h_ab1d897048;
         let k_786ed17f43 = h_6f8608e17b;
         let k_787970cf25 = h_1749f7ecef;
         let k_7888118dcf = h_2bedf4cce7;
         let k_788c5cc8d6 = h_0e81779363;
-        let k_78958a1921 = h_6fe102bae4;
+        let k_78958a1921 = h_aff5b62888;
         let k_78a1e4d090 = h_b96cf0865b;
         let k_78c3739726 = h_880cb924a9;
         let k_78e7aa73e9 = h_1fe9c8964e;
@@ -6002,7 +6596,17 @@ impl<T: Real> Prepared<T> {
         let k_791a736130 = h_b96cf0865b;
         let k_7927fb59a3 = h_fc3e6c00ca;
         let k_793939ff90 = ramp_mass_per_length;
-        let k_79cd2a82d4 = h_d31ae5dcd0;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_a6e5bcef62 = T::c(-400.0) * h_651ec603d0;
+        let h_672ab6fc8a = T::c(18750.0) * h_9dcd04426b;
+        let h_79656f50f6 = h_672ab6fc8a + h_db9fc71cc7;
+        let h_c0f7bc97fc = h_79656f50f6 * h_dcc9016816;
+        let h_727c383584 = h_a6e5bcef62 + h_c0f7bc97fc;
+        let h_f3626ac1f7 = h_727c383584 * ramp_length;
+        let h_b8a7ed5a34 = h_ee8219b9af + h_f3626ac1f7;
+        let h_1572526ab9 = h_b8a7ed5a34 * h_ea9a201770;
+        let k_797d85e99d = h_1572526ab9;
+        let k_79cd2a82d4 = h_a31b5c3f1c;
         let k_7a08ffab7e = h_54d6940b01;
         let k_7a137d0f3c = h_471e83b59d;
         let k_7a4bf32277 = rocket_mass;
@@ -6018,11 +6622,18 @@ impl<T: Real> Prepared<T> {
         let k_7aa18eb07e = h_b96cf0865b;
         let k_7ac5cbd888 = h_471e83b59d;
         let k_7ac60e89be = rocket_mass;
-        let k_7b22dced88 = h_d31ae5dcd0;
+        let k_7b22dced88 = h_a31b5c3f1c;
         let k_7b2d435807 = rocket_mass;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_7b3596f347 = h_a4968ab97f;
         let k_7b4f580094 = h_fecee984c8;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_7b60c20c79 = h_d1036a8580;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7ba34b3fb8 = rocket_mass;
@@ -6034,9 +6645,9 @@ impl<T: Real> Prepared<T> {
         let k_7c23053842 = h_1749f7ecef;
         let k_7c333c98a0 = h_3e7d0c87a8;
         let k_7c59cdd578 = h_fc3e6c00ca;
-        let h_58641f48cb = h_54d6940b01 * h_dffc48014f;
-        let k_7c666e6e49 = h_58641f48cb;
-        let k_7c98db6640 = h_c3b6e56a68;
+        let h_c23cd9729a = h_54d6940b01 * h_5c43ef6616;
+        let k_7c666e6e49 = h_c23cd9729a;
+        let k_7c98db6640 = h_9f92ed0f17;
         let k_7ca5272080 = h_fcc68df7f1;
         let h_0139dd96f1 = ground_stiffness_d_right * h_9bbe20fdc1;
         let h_163f8090c3 = h_0139dd96f1 + h_93f7799f20;
@@ -6131,10 +6742,27 @@ impl<T: Real> Prepared<T> {
         let k_827435353e = h_880cb924a9;
         let k_8279fe2170 = h_1fee1cc90a;
         let k_827e7215a3 = h_3b5e04de96;
-        let k_828d4fec18 = h_c9f6d074b6;
+        let k_828d4fec18 = h_4e0979fa27;
         let k_82a78c2b70 = rocket_mass;
         let k_82a991f98a = rocket_mass;
-        let k_82afa99ad0 = h_6fe102bae4;
+        let k_82afa99ad0 = h_aff5b62888;
+        let h_1e7daa09b6 = T::c(-105.0) * h_29f88c6087;
+        let h_247d1070fa = T::c(-502.0) * h_1fee1cc90a;
+        let h_e76a3bf5e6 = T::c(885.0) * h_9dcd04426b;
+        let h_3148f391e2 = h_247d1070fa + h_e76a3bf5e6;
+        let h_9ffa1f0e38 = h_3148f391e2 * ramp_length;
+        let h_dc535f0c28 = T::c(-270.0) * h_b04482ee9e;
+        let h_5d68dd4a2c = h_9ffa1f0e38 + h_dc535f0c28;
+        let h_b1a0a70ea3 = h_5d68dd4a2c * ramp_length;
+        let h_7e3c5352eb = h_1e7daa09b6 + h_b1a0a70ea3;
+        let h_5e9cd3e415 = h_7e3c5352eb * ramp_length;
+        let h_d7eaee12e8 = T::c(-10.0) * h_651ec603d0;
+        let h_a3705ad785 = h_5e9cd3e415 + h_d7eaee12e8;
+        let h_cb6ef962a2 = h_a3705ad785 * ramp_length;
+        let h_ec8ea27f20 = T::c(2.0) * h_815b3cd6b2;
+        let h_3337f21a43 = h_cb6ef962a2 + h_ec8ea27f20;
+        let h_387826452e = T::c(0.000128) * h_3337f21a43 * h_d16e7331ff;
+        let k_82c488a55f = h_387826452e;
         let k_82cf0f44c7 = rocket_mass;
         let k_82d07a2dbb = tube_lateral_offset;
         let k_82e1d3d12a = h_36f70ec628;
@@ -6154,8 +6782,10 @@ impl<T: Real> Prepared<T> {
         let k_83e155549a = h_0fb52f0d8e;
         let k_83e8f9cf00 = h_3aec9061c2;
         let k_840306ef6e = h_1fe9c8964e;
-        let k_841699e809 = h_6fe102bae4;
+        let k_841699e809 = h_aff5b62888;
         let k_84272a1020 = rocket_mass;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let k_8485997b15 = h_c731127b99;
         let k_8486120d08 = h_a59d7f56d6;
         let k_848d51d289 = h_8ce63b7a7c;
@@ -6166,11 +6796,21 @@ impl<T: Real> Prepared<T> {
         let k_854976331d = h_abbe452a97;
         let k_854a8ebb20 = h_3aec9061c2;
         let k_855a8ee982 = h_838a925fd1;
-        let k_8580773fd7 = h_c3b6e56a68;
+        let k_8580773fd7 = h_9f92ed0f17;
         let k_85c2d8992d = h_c266dd4f69;
         let k_85c3f62673 = h_5139bcd978;
         let k_85c41ce16f = rocket_mass;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_85f1e5b2ca = h_3bd1a2b8c6;
         let k_860aae7952 = h_e948a557f8;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8647b0dd22 = h_3e19cb69a1;
         let k_86650bc74d = h_1fe9c8964e;
         let k_8665dd824b = h_3e7d0c87a8;
         let k_8687f60206 = h_cbc0a752a3;
@@ -6179,12 +6819,12 @@ impl<T: Real> Prepared<T> {
         let k_86db852ce0 = h_fcc68df7f1;
         let k_86ddb92ee1 = h_b646aaa391;
         let k_86e8797776 = h_eb53bbb13a;
-        let k_86e8b319f4 = h_f86299734c;
+        let k_86e8b319f4 = h_45114ea4d9;
         let k_87077b6408 = h_05c3f8e106;
         let k_871e189a65 = h_1819933b4b;
         let k_872bddd4f5 = rocket_mass;
         let k_872ea1bce6 = h_53da3616fd;
-        let k_87409ba671 = h_c3b6e56a68;
+        let k_87409ba671 = h_9f92ed0f17;
         let k_8744b96b27 = h_066ccc30ed;
         let k_875fa3ecf1 = h_3109a38db6;
         let k_876d39946f = h_af4a47edaa;
@@ -6200,6 +6840,8 @@ impl<T: Real> Prepared<T> {
         let h_9ccfc91d01 = ground_damping_a_right * h_2bfb94f217;
         let h_cba1adccbd = h_6f592ac3d7 + h_9ccfc91d01;
         let k_87a4d3b699 = h_cba1adccbd;
+        let h_640869979a = h_445ac66ced * h_a72d8802e7;
+        let k_87c29505b4 = h_640869979a;
         let k_87e31acab8 = h_d0db79ab06;
         let k_87fa6fc948 = h_7e2b8bbce4;
         let k_881dfa4cef = h_bcaa8d1793;
@@ -6214,16 +6856,16 @@ impl<T: Real> Prepared<T> {
         let k_88d39e2d07 = h_9f2351509a;
         let k_88d39f2d07 = h_a44190291d;
         let k_88d3a32d07 = h_7e38f04e81;
-        let k_88e8fef22e = h_c3b6e56a68;
+        let k_88e8fef22e = h_9f92ed0f17;
         let k_88f08262ca = h_38a01073dc;
         let k_892b2bc538 = h_af4a47edaa;
         let k_893e6f6905 = tube_vertical_offset;
-        let k_89537a258b = h_d846b443c9;
+        let k_89537a258b = h_1b203681d0;
         let k_89ad74df23 = h_1fe9c8964e;
         let k_89af8be3e7 = h_d0f363a8b0;
         let k_89b4b21679 = rocket_mass;
+        let k_89e08ed4ee = h_04b360c94e;
         let k_89f6fe299c = h_1819933b4b;
-        let k_8a3ed96f2b = h_2a77c5a555;
         let k_8a4b25ada5 = h_1fe9c8964e;
         let h_ac327fff71 = h_d6da8baa7c * turret_x;
         let h_e0729f6115 = h_c5070e4871 * pivot_x;
@@ -6260,10 +6902,9 @@ impl<T: Real> Prepared<T> {
         let k_8bc97d3074 = h_3e7d0c87a8;
         let k_8bf0521b7f = rocket_mass;
         let k_8c14e0db5c = h_54d6940b01;
-        let k_8c156f7270 = h_2a77c5a555;
         let k_8c256bf488 = h_683176ee59;
         let k_8c3118a1c9 = h_cbb8fa6f02;
-        let k_8c36b20170 = h_0c93488aff;
+        let k_8c36b20170 = h_82764db9ce;
         let k_8c3a0b5a38 = h_54d6940b01;
         let k_8c47b07884 = rocket_mass;
         let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
@@ -6277,13 +6918,12 @@ impl<T: Real> Prepared<T> {
         let k_8d07713bc2 = h_36f70ec628;
         let h_1c4298213d = h_0aad632840 * h_4ac831bd9f;
         let h_4d71bda539 = h_838a925fd1 * h_99b158ddc2;
-        let h_faa65547f0 = h_0664e7193c * h_0aad632840;
-        let h_7783f6166f = T::c(2.0) * h_faa65547f0;
-        let h_8e21441283 = h_4d71bda539 + h_7783f6166f;
-        let h_3f5ccbe1d2 = h_3e7d0c87a8 * h_8e21441283;
-        let h_d8a2d786a5 = h_1c4298213d + h_3f5ccbe1d2;
-        let h_3394f10f41 = T::c(-0.5) * h_d8a2d786a5;
-        let k_8d089e33a1 = h_3394f10f41;
+        let h_c9914fb1e6 = h_2bfe1769a5 * support_d;
+        let h_5f663a5c7b = h_4d71bda539 + h_c9914fb1e6;
+        let h_e47d8a8d63 = h_3e7d0c87a8 * h_5f663a5c7b;
+        let h_6936df6822 = h_1c4298213d + h_e47d8a8d63;
+        let h_6ad231d993 = T::c(-0.5) * h_6936df6822;
+        let k_8d089e33a1 = h_6ad231d993;
         let k_8d382d7c32 = h_d72b35069f;
         let k_8d4b2f999b = rocket_mass;
         let h_910259abcd = T::c(2.0) * h_30301d7049;
@@ -6323,19 +6963,25 @@ impl<T: Real> Prepared<T> {
         let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
         let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
         let k_8f6f6a8fc5 = h_4cfe4d88aa;
-        let h_ea9ad2b89a = h_1fee1cc90a + h_7e3fee4dbb + rocket_mass;
-        let k_8f8d6f1dec = h_ea9ad2b89a;
+        let h_306c9d558c = h_1fee1cc90a + h_72dd334d0b + rocket_mass;
+        let k_8f8d6f1dec = h_306c9d558c;
         let k_8fbc350043 = h_05cc097735;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8feb1babca = h_d31ae5dcd0;
+        let k_8feb1babca = h_a31b5c3f1c;
         let k_9002676c37 = h_fc69cb6b99;
         let k_9007c01e1a = h_0104f1ce72;
         let k_9008b4e8ee = rocket_mass;
         let k_9024b57345 = tube_vertical_offset;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_904528bb42 = h_a95a857d17;
         let k_9068276180 = rocket_mass;
         let k_90b1668373 = h_03495b2f75;
-        let k_90b5d55829 = h_6fe102bae4;
+        let k_90b5d55829 = h_aff5b62888;
         let k_90cc56705a = h_31d5b82520;
         let k_90d77ee48c = h_54d6940b01;
         let k_90dc30a5e6 = h_a44190291d;
@@ -6346,6 +6992,8 @@ impl<T: Real> Prepared<T> {
         let k_9150789371 = h_74ed9f86b6;
         let k_9178336308 = h_9fb1b84e7a;
         let k_91a5744e08 = h_f57435b751;
+        let h_11317f3294 = h_6806489c03 * h_aba9b8dc41;
+        let k_91c861e92e = h_11317f3294;
         let k_91c8d472cd = h_1fe9c8964e;
         let k_91d122111e = h_52e9c20597;
         let h_c51fc19586 = -(h_822b1bf777);
@@ -6356,14 +7004,13 @@ impl<T: Real> Prepared<T> {
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
         let k_91fd6d1175 = h_abbe452a97;
-        let k_9215a337aa = h_a6f0519dc3;
+        let k_9215a337aa = h_951a5d69bd;
         let k_921e39f913 = h_496ba38878;
         let k_9221129fcd = h_0e81779363;
         let k_923b700017 = h_3e7d0c87a8;
         let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
         let k_9248ba2492 = h_c7b3370d49;
         let k_9274604b11 = h_1749f7ecef;
-        let k_927f9ed8d6 = h_2a77c5a555;
         let k_92911d6197 = h_838a925fd1;
         let k_929a8c8166 = h_ae0bc68a46;
         let k_92b9cb512a = h_75cb423c4e;
@@ -6372,9 +7019,28 @@ impl<T: Real> Prepared<T> {
         let k_92cf497bcd = ground_damping_a_right;
         let k_92f89d42a6 = h_f592cb402b;
         let k_9318760966 = rocket_mass;
+        let h_4c30e25f5d = T::c(19.0) * h_651ec603d0;
+        let h_abc78f0ad8 = T::c(44000.0) * h_9dcd04426b;
+        let h_6d5878b196 = h_983ae59413 + h_abc78f0ad8;
+        let h_0b93e61b82 = h_6d5878b196 * ramp_length;
+        let h_3d40a91f64 = T::c(-6000.0) * h_b04482ee9e;
+        let h_7b575fb315 = h_0b93e61b82 + h_3d40a91f64;
+        let h_641cdd7aff = h_7b575fb315 * h_bb9fa26f7c;
+        let h_1dea9a2330 = h_4c30e25f5d + h_641cdd7aff;
+        let h_24aed6fb08 = h_1dea9a2330 * h_6ca4bd6576;
+        let k_933babd7a9 = h_24aed6fb08;
         let k_9363fab541 = h_cbc0a752a3;
         let k_937abd5b71 = h_37847bcd5b;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let k_938d6f0c8c = h_54d6940b01;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
         let k_93bd463102 = h_c731127b99;
         let k_93e093bfcb = h_838a925fd1;
         let k_9410f1aa3e = h_ba85c52569;
@@ -6398,6 +7064,21 @@ impl<T: Real> Prepared<T> {
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
         let k_950f20e664 = h_54d6940b01;
+        let h_96a7add128 = T::c(31135.0) * h_9dcd04426b;
+        let h_afc52e85c8 = T::c(-17027.0) * h_1fee1cc90a;
+        let h_12023a98be = h_96a7add128 + h_afc52e85c8;
+        let h_983c9bed5a = h_12023a98be * ramp_length;
+        let h_be0feab8ad = T::c(-11270.0) * h_b04482ee9e;
+        let h_a757b046c1 = h_983c9bed5a + h_be0feab8ad;
+        let h_40626f2a7e = h_a757b046c1 * ramp_length;
+        let h_89dce11d95 = T::c(-2730.0) * h_29f88c6087;
+        let h_406ff27af0 = h_40626f2a7e + h_89dce11d95;
+        let h_858a6025df = h_406ff27af0 * ramp_length;
+        let h_8720c39beb = h_5c0767e77e + h_858a6025df;
+        let h_dd214c11a6 = h_8720c39beb * ramp_length;
+        let h_8c0b69b49b = h_7f54358298 + h_dd214c11a6;
+        let h_da9dd1b7bf = T::c(0.00000225) * h_8c0b69b49b * h_d16e7331ff;
+        let k_9510e77e5d = h_da9dd1b7bf;
         let h_4d10bcaca4 = -(h_35a48a2f6c);
         let k_9517eaf05b = h_4d10bcaca4;
         let k_952647b55f = h_b1a7673cc5;
@@ -6416,15 +7097,20 @@ impl<T: Real> Prepared<T> {
         let k_9621e0914d = h_3d0f0e67c8;
         let k_967e541d9c = h_4f6e71a2e4;
         let k_969863b409 = h_31d5b82520;
-        let k_969cf9e6b6 = h_d846b443c9;
+        let k_969cf9e6b6 = h_1b203681d0;
         let k_96a8cb3e83 = h_3e7d0c87a8;
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_96e19aa42b = h_a2dc0272fb;
         let k_96ed39e401 = pivot_z;
         let k_970d19b552 = h_97d1aee53b;
-        let k_974465025b = h_5e8915c3bf;
         let k_974e36169b = h_838a925fd1;
         let k_977ef420e1 = h_822b1bf777;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_978a8e7a94 = h_51f8995455;
         let k_97e912bfaf = h_b1a7673cc5;
         let k_97fb071100 = h_5165983eac;
         let k_980289927b = h_7864504653;
@@ -6435,7 +7121,14 @@ impl<T: Real> Prepared<T> {
         let k_9806a7ece3 = h_cb0f252095;
         let k_9827629b10 = rocket_mass;
         let k_9829c959ad = h_fcc68df7f1;
+        let k_982ca69097 = h_878105ac23;
         let k_983dce8457 = rocket_mass;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let k_98c9273b4b = h_6806489c03;
         let k_98dcc75b93 = h_07988d776a;
         let h_9a11ab7b68 = h_bcaa8d1793 * tube_vertical_offset;
@@ -6469,13 +7162,13 @@ impl<T: Real> Prepared<T> {
         let k_9c3f23e412 = h_fc69cb6b99;
         let k_9c43e85a51 = h_badf5db471;
         let k_9c488434c3 = rocket_mass;
-        let h_3f90b079e1 = T::c(0.08333333333333333) * h_8e868aeae0;
-        let k_9c58f905ed = h_3f90b079e1;
+        let h_36c87f027d = T::c(0.08333333333333333) * h_3ebf842bd6;
+        let k_9c58f905ed = h_36c87f027d;
         let k_9c7338b88d = h_1fe9c8964e;
         let k_9c87d256e2 = h_fcc68df7f1;
         let k_9c960e418d = h_31d5b82520;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d6da01abf = h_d31ae5dcd0;
+        let k_9d6da01abf = h_a31b5c3f1c;
         let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
         let k_9d998296d1 = h_64240ec366;
@@ -6487,6 +7180,7 @@ impl<T: Real> Prepared<T> {
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
         let k_9e0223de93 = h_dff8589eca;
+        let k_9e3927ee07 = h_930bc2f674;
         let k_9e565ab465 = rocket_mass;
         let k_9e5a542e16 = h_b646aaa391;
         let k_9e63230ed2 = rocket_mass;
@@ -6495,9 +7189,18 @@ impl<T: Real> Prepared<T> {
         let k_9e95541f24 = h_05c3f8e106;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_9eafb99d04 = h_80b9268adc;
-        let k_9ed82c3490 = h_d7b8f0a90f;
+        let k_9ed82c3490 = h_b66682dfa9;
         let k_9ee651d3f8 = ramp_mass_per_length;
         let k_9efb409561 = h_822b1bf777;
+        let h_7969d4c73d = T::c(-25.0) * h_651ec603d0;
+        let h_96b0cb700e = T::c(9375.0) * h_9dcd04426b;
+        let h_35204c0a7c = h_96b0cb700e + h_db9fc71cc7;
+        let h_cd314238e6 = h_35204c0a7c * h_dcc9016816;
+        let h_a72d7685b5 = h_7969d4c73d + h_cd314238e6;
+        let h_4385f3b194 = h_a72d7685b5 * ramp_length;
+        let h_6c341f6bdc = h_4385f3b194 + h_815b3cd6b2;
+        let h_bd19a9ba13 = h_6c341f6bdc * h_ea9a201770;
+        let k_9f1ff87e98 = h_bd19a9ba13;
         let k_9f26f216fd = h_54d6940b01;
         let k_9f2c72afca = h_1fe9c8964e;
         let k_9f8a6ad3cb = h_0e81779363;
@@ -6505,9 +7208,11 @@ impl<T: Real> Prepared<T> {
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
         let k_9fc3522722 = h_e256f9cc5d;
-        let k_9fef7054e0 = h_d31ae5dcd0;
+        let k_9fef7054e0 = h_a31b5c3f1c;
         let k_a001441127 = h_b646aaa391;
         let k_a04c0bcab9 = h_3e7d0c87a8;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_a05ef397fb = h_dc3a79e23e;
         let k_a09343e46a = h_b96cf0865b;
         let k_a0b5b1667d = h_fc69cb6b99;
         let k_a0b67515f4 = h_2013b37483;
@@ -6529,6 +7234,8 @@ impl<T: Real> Prepared<T> {
         let k_a25f1bdc13 = h_1819933b4b;
         let k_a2672779ed = h_d273d11c34;
         let k_a26c1e41aa = h_36f70ec628;
+        let h_c98b14c28f = h_aba9b8dc41 * h_aff5b62888;
+        let k_a284ad4ff8 = h_c98b14c28f;
         let h_68aef676c0 = h_2b1a8a985f * h_51f2abf901;
         let h_9ae908b11e = h_68aef676c0 * ramp_damping;
         let k_a289654e84 = h_9ae908b11e;
@@ -6540,12 +7247,20 @@ impl<T: Real> Prepared<T> {
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
         let k_a324a3d08d = h_6806489c03;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_a3475a96be = h_135b7a7613;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
-        let k_a3e7a06b13 = h_2a77c5a555;
         let k_a3f7e38028 = h_1819933b4b;
         let k_a3f8044cc3 = h_4dea65bf41;
-        let k_a3fb3a62fd = h_d846b443c9;
+        let k_a3fb3a62fd = h_1b203681d0;
         let k_a462323e44 = h_52e9c20597;
         let k_a46234b57d = tube_vertical_offset;
         let k_a46e0006e3 = h_1fe9c8964e;
@@ -6554,11 +7269,18 @@ impl<T: Real> Prepared<T> {
         let h_6ba2da1262 = h_106d8a5b7b + h_e4bd843e37;
         let h_3fb7e08be4 = T::c(-0.5) * h_6ba2da1262;
         let k_a49c20b0c8 = h_3fb7e08be4;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_a4a6b119ef = h_20fe056bff;
         let k_a4ff73b763 = h_2192bcdeb0;
         let k_a5149dc3c9 = h_ac66fe9a7d;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
-        let k_a55a52bd5f = h_a6f0519dc3;
+        let k_a55a52bd5f = h_951a5d69bd;
         let k_a57e888c30 = h_43c56a2771;
         let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
@@ -6568,11 +7290,14 @@ impl<T: Real> Prepared<T> {
         let k_a69938a1c1 = h_5139bcd978;
         let k_a6ce0b2e05 = h_abbe452a97;
         let k_a6e5abe0d1 = h_a34fa831d0;
+        let h_06f0001b66 = h_445ac66ced * h_930bc2f674;
+        let k_a6e7c241de = h_06f0001b66;
+        let k_a7027d6c2b = h_71599180be;
         let h_5fae74f4ce = h_838a925fd1 * h_a3d2f8dd8d;
         let h_df2d8e19e4 = h_5fae74f4ce + h_9779da92d5;
         let h_2941bc8dd5 = h_54d6940b01 * h_df2d8e19e4;
         let k_a72afb17b2 = h_2941bc8dd5;
-        let k_a7411e72ca = h_d846b443c9;
+        let k_a7411e72ca = h_1b203681d0;
         let k_a743268ac5 = h_496ba38878;
         let k_a74a680d1d = h_a59d7f56d6;
         let k_a759ea09ad = h_e06828c376;
@@ -6599,7 +7324,7 @@ impl<T: Real> Prepared<T> {
         let k_a93ec80fb4 = h_5139bcd978;
         let k_a97786b2c8 = h_1819933b4b;
         let k_a97f28f7aa = h_4fc652bba7;
-        let k_a991fedc05 = h_6fe102bae4;
+        let k_a991fedc05 = h_aff5b62888;
         let k_a99ab59fd8 = h_163f8090c3;
         let k_a9bb920344 = rocket_mass;
         let k_a9bccd20a4 = h_abbe452a97;
@@ -6607,11 +7332,10 @@ impl<T: Real> Prepared<T> {
         let k_a9d66addfd = h_8d49987a91;
         let k_a9da13b937 = h_c7eb7f97c4;
         let k_a9f1dd5368 = h_05c3f8e106;
-        let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
         let k_aa385bd49f = h_1749f7ecef;
-        let k_aa678c14dc = h_c3b6e56a68;
+        let k_aa678c14dc = h_9f92ed0f17;
         let k_aa75727fc5 = h_1749f7ecef;
         let k_aa8172c654 = h_ba9353e942;
         let k_aa82840a51 = h_74ed9f86b6;
@@ -6636,10 +7360,10 @@ impl<T: Real> Prepared<T> {
         let k_ab5a3a306e = h_c2153e7b57;
         let k_ab5a7c2f61 = h_cba7956f54;
         let k_ab65cbd2e7 = h_1fe9c8964e;
+        let k_ab697a5b09 = h_1fe9c8964e;
         let k_ab782453c8 = h_54d6940b01;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7ba30d1c = h_2a77c5a555;
         let k_ab7c133f5e = h_1749f7ecef;
         let k_ab8fa1567c = h_f592cb402b;
         let k_ab93d56775 = h_ee5d95c35f;
@@ -6649,11 +7373,21 @@ impl<T: Real> Prepared<T> {
         let k_abbfb8197b = h_fa1e02dc56;
         let k_abe05fab2f = h_7864504653;
         let k_abf68eb06c = h_9393749dfa;
-        let k_ac44f88863 = h_2a77c5a555;
         let k_ac54f73a3b = rocket_mass;
         let k_ac554850d6 = h_54d6940b01;
         let k_ac5ca4a747 = h_68aef676c0;
         let k_ac7bd0313f = h_74ed9f86b6;
+        let h_1255a8f55e = T::c(19.0) * h_29f88c6087;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_12a72008de = T::c(-1103.0) * h_9dcd04426b;
+        let h_3801ab49b9 = h_050fd9765f + h_12a72008de;
+        let h_60abdb3e9b = h_3801ab49b9 * ramp_length;
+        let h_a7c3fbdb3c = T::c(523.0) * h_b04482ee9e;
+        let h_6891eba752 = h_60abdb3e9b + h_a7c3fbdb3c;
+        let h_58301f61b9 = h_6891eba752 * ramp_length;
+        let h_4b3802e7fa = h_1255a8f55e + h_58301f61b9;
+        let h_6f0da96169 = T::c(-0.000008333333333333334) * h_4b3802e7fa * h_9ffefc4aa0;
+        let k_acb2bc8c71 = h_6f0da96169;
         let k_acc5d451a4 = h_d9edcc0730;
         let k_acce5cc1dc = h_efd80b25f5;
         let k_ad079eac87 = h_883c55bddb;
@@ -6663,12 +7397,14 @@ impl<T: Real> Prepared<T> {
         let k_ad936dd5e7 = h_d05e6e9e09;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_adcc986dce = h_55aee657c9;
-        let k_addcb2737e = h_2a77c5a555;
+        let k_addf012ab4 = h_445ac66ced;
         let k_ade10381c2 = h_838a925fd1;
         let k_adef87b095 = h_838a925fd1;
         let k_adf07c511d = h_cbc0a752a3;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae315bb744 = rocket_mass;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_ae4db4ce63 = h_17699b4622;
         let k_ae7b45723b = rocket_mass;
         let k_ae7f085e3d = h_0fb52f0d8e;
         let k_ae8ee4740f = h_c6415a8127;
@@ -6676,7 +7412,7 @@ impl<T: Real> Prepared<T> {
         let k_aeca1de599 = h_5139bcd978;
         let k_af039b9854 = h_05c3f8e106;
         let k_af0fd28122 = h_d878ba9437;
-        let k_af1d95a6bd = h_d31ae5dcd0;
+        let k_af1d95a6bd = h_a31b5c3f1c;
         let k_af4f2d46b4 = h_05c3f8e106;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af6ef5d85f = h_f0a3dd95d0;
@@ -6700,7 +7436,7 @@ impl<T: Real> Prepared<T> {
         let k_b0e366b815 = h_ceee0311c1;
         let k_b1198fb0cc = h_a7932e5189;
         let k_b121f5fdb8 = h_ae3f3b5fca;
-        let k_b135827d9a = h_6fe102bae4;
+        let k_b135827d9a = h_aff5b62888;
         let k_b15ad16989 = h_6e66ee43b1;
         let k_b17d43ce9c = h_54d6940b01;
         let k_b19c8f3fc0 = h_b255cb4832;
@@ -6731,34 +7467,51 @@ impl<T: Real> Prepared<T> {
         let k_b262f318b4 = rocket_mass;
         let k_b2860f81e6 = h_8942c2c7fa;
         let k_b2940ca7f5 = h_54d6940b01;
-        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
-        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
         let h_10d463d120 = T::c(6.0) * turret_x;
         let h_afeffb09d7 = h_10d463d120 + h_c2819db240;
         let h_aa09bd928e = h_6b344bca4f * h_afeffb09d7;
+        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
+        let h_69687b93cd = h_aa09bd928e + h_ec44b5ad32;
         let h_143c63adf9 = T::c(-6.0) * turret_x;
         let h_676b65d2db = T::c(6.0) * pivot_x;
         let h_29b685afb2 = h_143c63adf9 + h_676b65d2db;
         let h_af4b542859 = h_29b685afb2 * turret_x;
-        let h_ef0d7635c0 = h_aa09bd928e + h_af4b542859;
-        let h_62747f1511 = h_62a87de5e1 + h_ef0d7635c0;
-        let h_b211493d95 = h_62747f1511 * ramp_mass_per_length;
-        let h_fa224e3788 = h_4b5558d0b2 * ramp_mass_per_length;
-        let h_f023da5650 = T::c(3.0) * h_fa224e3788;
-        let h_2d9f61a719 = h_a4d1a10909 + h_b211493d95 + h_f023da5650;
-        let h_71744f9a92 = h_2d9f61a719 * ramp_length;
+        let h_40d7c87167 = h_69687b93cd + h_af4b542859;
         let h_1e2f60640f = h_38758171ef + h_42f2602eec;
         let h_afd338869c = h_1e2f60640f + h_5971121d5f;
         let h_d0a20301cf = T::c(-3.0) * h_afd338869c;
-        let h_ec44b5ad32 = T::c(3.0) * h_4b5558d0b2;
-        let h_2ee03e5130 = h_d0a20301cf + h_ec44b5ad32 + h_ef0d7635c0;
-        let h_8c9cf76335 = h_2ee03e5130 * rocket_mass;
-        let h_a439da9860 = h_71744f9a92 + h_8c9cf76335 + h_d19fe3ed78;
-        let h_56bfb74268 = T::c(-0.16666666666666666) * h_a439da9860;
-        let k_b2a0e46813 = h_56bfb74268;
+        let h_5be347d3ca = h_40d7c87167 + h_d0a20301cf;
+        let h_b5d4861021 = h_5be347d3ca * rocket_mass;
+        let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
+        let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
+        let h_5f7c30791a = h_40d7c87167 + h_62a87de5e1;
+        let h_35932c8543 = h_5f7c30791a * ramp_mass_per_length;
+        let h_4a3810490f = h_35932c8543 + h_a4d1a10909;
+        let h_e6ba4e092e = h_4a3810490f * ramp_length;
+        let h_5334cd93d7 = h_b5d4861021 + h_d19fe3ed78 + h_e6ba4e092e;
+        let h_823453063c = T::c(-0.16666666666666666) * h_5334cd93d7;
+        let k_b2a0e46813 = h_823453063c;
         let k_b2a83481a7 = h_1fe9c8964e;
         let k_b2e8f2d805 = h_1819933b4b;
         let k_b2eac0deaa = h_abbe452a97;
+        let h_cf4c55415b = T::c(-0.00013333333333333334) * h_41dd8d5c20;
+        let h_81e01869ab = T::c(-1500.0) * h_b04482ee9e;
+        let h_912b280251 = T::c(-1875.0) * h_1fee1cc90a;
+        let h_e7ba347956 = T::c(3500.0) * h_9dcd04426b;
+        let h_21ffe04e2d = h_912b280251 + h_e7ba347956;
+        let h_da1a420b58 = h_21ffe04e2d * ramp_length;
+        let h_e650556e69 = h_81e01869ab + h_da1a420b58;
+        let h_a0b8695fc8 = h_bb9fa26f7c * h_e650556e69;
+        let h_e66d274246 = T::c(64.0) * h_651ec603d0;
+        let h_f9d1a40de7 = h_a0b8695fc8 + h_e66d274246;
+        let h_9247c5f4b7 = h_cf4c55415b * h_f9d1a40de7;
+        let k_b319645974 = h_9247c5f4b7;
         let k_b33ec20590 = h_b646aaa391;
         let k_b39171d32d = h_3e7d0c87a8;
         let k_b3a7b6832c = h_eb53bbb13a;
@@ -6786,6 +7539,8 @@ impl<T: Real> Prepared<T> {
         let k_b5e64f0697 = h_07539831b3;
         let k_b61618157c = h_0fb52f0d8e;
         let k_b62916c826 = h_ee22f96f7d;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_b63f7dda1b = h_f582192126;
         let k_b64c4aa5c7 = h_838a925fd1;
         let k_b652a2c78e = h_74ed9f86b6;
         let k_b655cad5e2 = h_1fe9c8964e;
@@ -6795,6 +7550,8 @@ impl<T: Real> Prepared<T> {
         let k_b6b3369303 = h_4dea65bf41;
         let k_b700c8ad94 = h_0257a5cc08;
         let k_b7078abb1b = h_5c00ac70fb;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_b75ef57559 = h_1ca07170f2;
         let k_b76498165a = h_eb53bbb13a;
         let k_b79a3c3197 = h_1fe9c8964e;
         let k_b7af367183 = h_07915b0ca8;
@@ -6813,9 +7570,16 @@ impl<T: Real> Prepared<T> {
         let k_b83fab1aee = h_3e7d0c87a8;
         let k_b87ab8ee4b = h_3e7d0c87a8;
         let k_b883fe2205 = h_ba85c52569;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let k_b89f9fe089 = h_1b11f3dfcb;
         let k_b8b1c48e92 = h_54d6940b01;
-        let k_b8db7ba261 = h_d846b443c9;
+        let k_b8db7ba261 = h_1b203681d0;
         let k_b8e8ed2bd3 = h_c51fc19586;
         let k_b8f6c4d58a = h_cbc0a752a3;
         let k_b8fc16c457 = h_1fe9c8964e;
@@ -6830,12 +7594,11 @@ impl<T: Real> Prepared<T> {
         let k_b9d4086e0a = tube_vertical_offset;
         let k_b9df12a267 = h_bcaa8d1793;
         let k_b9e22857db = h_0257a5cc08;
-        let h_2f89a8340e = T::c(0.5) * h_ea9ad2b89a;
-        let k_b9f6876817 = h_2f89a8340e;
+        let h_e1e27f601e = T::c(0.5) * h_306c9d558c;
+        let k_b9f6876817 = h_e1e27f601e;
         let k_ba07084628 = h_74ed9f86b6;
         let k_ba43ca68f8 = rocket_mass;
         let k_ba4b0c0f2a = h_10f7cac538;
-        let k_ba53cbb857 = h_2a77c5a555;
         let h_4bb3cb0795 = h_b79b5f70ef * turret_x;
         let h_45b443cda4 = T::c(2.0) * pivot_x;
         let h_3ad0515e7b = h_45b443cda4 + h_84353743fb;
@@ -6844,14 +7607,14 @@ impl<T: Real> Prepared<T> {
         let h_5ed0c06dad = h_2fa0825c36 * h_fcc68df7f1;
         let k_ba5e3006ea = h_5ed0c06dad;
         let k_ba76185ddc = h_cbc0a752a3;
+        let h_688d9af723 = h_0daa546a8f * h_3e7d0c87a8;
         let h_cc8db15848 = h_ed4a788427 * tube_lateral_offset;
         let h_cd309f021c = gravity * h_7bd940dc30;
         let h_9094745bb4 = h_cc8db15848 + h_cd309f021c;
         let h_71e6c6d001 = h_9094745bb4 * rocket_mass;
         let h_cda085f135 = h_2d68f0464a * h_7bd940dc30;
-        let h_d5c022af40 = h_2398dfd282 * h_3e7d0c87a8;
-        let h_e4935551f6 = h_71e6c6d001 + h_cda085f135 + h_d5c022af40;
-        let k_baa2c7c6fe = h_e4935551f6;
+        let h_2e5ed08ee1 = h_688d9af723 + h_71e6c6d001 + h_cda085f135;
+        let k_baa2c7c6fe = h_2e5ed08ee1;
         let k_bac3168fa0 = h_fcc68df7f1;
         let k_bacf0db469 = h_880cb924a9;
         let k_bad631b096 = h_38a01073dc;
@@ -6888,9 +7651,9 @@ impl<T: Real> Prepared<T> {
         let k_bd224b3bbd = h_f8304ce48d;
         let k_bd2fc72f38 = h_05c3f8e106;
         let k_bd41184aaf = h_1fe9c8964e;
-        let h_3a35a0843f = T::c(-0.08333333333333333) * h_8e868aeae0;
-        let k_bd49000970 = h_3a35a0843f;
-        let k_bd7ebe6940 = h_7a42547bd3;
+        let h_b6027c8587 = T::c(-0.08333333333333333) * h_3ebf842bd6;
+        let k_bd49000970 = h_b6027c8587;
+        let k_bd7ebe6940 = h_e3e74ea28b;
         let k_bd86e49cc1 = h_5139bcd978;
         let k_bdec921291 = h_74ed9f86b6;
         let k_be5badb629 = rocket_mass;
@@ -6899,10 +7662,9 @@ impl<T: Real> Prepared<T> {
         let k_becbe15cd4 = h_7e38f04e81;
         let k_bee91ddd74 = h_b646aaa391;
         let k_bef3cb964f = rocket_mass;
-        let k_bf281aed3a = h_c3b6e56a68;
+        let k_bf281aed3a = h_9f92ed0f17;
         let k_bf37ac300e = h_cbc0a752a3;
         let k_bf42d6d8f5 = h_822b1bf777;
-        let k_bf4b77373c = h_2a77c5a555;
         let k_bf4c0fa013 = h_e948a557f8;
         let k_bf53408c65 = h_ba85c52569;
         let k_bf7356acfc = h_fcc68df7f1;
@@ -6912,8 +7674,15 @@ impl<T: Real> Prepared<T> {
         let k_c07630811c = h_fd6cb9a94a;
         let k_c080f69fd1 = h_54d6940b01;
         let k_c087e6ff48 = h_e440db9e8a;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_c09d392460 = h_a0b2c993c6;
         let k_c0a45d8e2c = h_37847bcd5b;
-        let k_c0debce39a = h_c3b6e56a68;
+        let k_c0debce39a = h_9f92ed0f17;
         let k_c0ec0d3e26 = h_a719ce179a;
         let k_c123fccd44 = h_ba85c52569;
         let k_c1402c6cf1 = h_1749f7ecef;
@@ -6922,12 +7691,21 @@ impl<T: Real> Prepared<T> {
         let k_c18e3a34c2 = h_52e9c20597;
         let k_c1936c4aae = h_54d6940b01;
         let k_c1a1c57d85 = h_d2ec550e64;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_c1c9598caf = h_5e88c51bcd;
         let k_c1d2b135a5 = h_d2ec550e64;
         let k_c1dadefb22 = rocket_mass;
         let k_c1e35a26e6 = h_fcc68df7f1;
         let k_c1f68dd363 = h_fcc68df7f1;
-        let k_c21836681c = h_d846b443c9;
-        let k_c228485841 = h_c3b6e56a68;
+        let k_c21836681c = h_1b203681d0;
+        let k_c228485841 = h_9f92ed0f17;
         let k_c23b4dbded = h_fcc68df7f1;
         let k_c279245b1f = h_1fe9c8964e;
         let k_c291cf9680 = h_471e83b59d;
@@ -6935,19 +7713,21 @@ impl<T: Real> Prepared<T> {
         let k_c2a9491ce2 = h_4fc652bba7;
         let k_c2d545eae4 = rocket_mass;
         let k_c2f99fc5b0 = h_f674d48aca;
+        let k_c309468d1d = h_4436f8cab0;
         let k_c309b80b05 = h_3e7d0c87a8;
         let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
         let k_c314c797a3 = h_91531c1d4b;
         let k_c31cdc4033 = h_05c3f8e106;
         let h_7976e02bc4 = h_e838807ada * rocket_mass;
-        let h_2407e3b2f1 = h_c9079403d3 + h_fa224e3788;
-        let h_f6b31d6167 = h_2407e3b2f1 * ramp_length;
-        let h_f561df8306 = h_6392af854c + h_7976e02bc4 + h_f6b31d6167;
-        let h_2933fc9077 = T::c(0.5) * h_f561df8306;
-        let k_c322115b91 = h_2933fc9077;
+        let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
+        let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
+        let h_ce125b7162 = h_6392af854c + h_7976e02bc4 + h_cb81e66b08;
+        let h_78362ead09 = T::c(0.5) * h_ce125b7162;
+        let k_c322115b91 = h_78362ead09;
         let k_c3652c9ba9 = h_0fb52f0d8e;
         let k_c365fc7f1a = h_1749f7ecef;
         let k_c368e20f47 = h_b646aaa391;
+        let k_c3bbc3bd9f = h_a72d8802e7;
         let k_c3fb93be16 = h_1fe9c8964e;
         let k_c4032ee392 = h_3e7d0c87a8;
         let k_c4266313da = h_d561787a35;
@@ -6964,8 +7744,8 @@ impl<T: Real> Prepared<T> {
         let k_c54323719d = h_fcc68df7f1;
         let k_c555029a87 = h_b646aaa391;
         let k_c55ac6763f = tube_vertical_offset;
-        let h_6f1dedb52b = -(h_e4935551f6);
-        let k_c58409ca4e = h_6f1dedb52b;
+        let h_6fd2ea2bc5 = -(h_2e5ed08ee1);
+        let k_c58409ca4e = h_6fd2ea2bc5;
         let k_c585281b03 = h_67c22fc0ad;
         let k_c5a2c03aae = h_b646aaa391;
         let k_c5aebdc710 = h_fcc68df7f1;
@@ -6982,17 +7762,28 @@ impl<T: Real> Prepared<T> {
         let k_c68aef2650 = h_fdcd658580;
         let k_c68cdf268d = rocket_mass;
         let k_c69049e39d = h_5139bcd978;
-        let h_2b5aad6d96 = h_88192ca590 + h_e64068d6ac;
-        let h_7750b41633 = T::c(-0.25) * h_2b5aad6d96;
-        let k_c6a27052c5 = h_7750b41633;
-        let k_c6b0ca882d = h_0dc4eb62f8;
+        let h_aefab84fa3 = h_11b281291a + h_e64068d6ac;
+        let h_58a374ec8c = T::c(-0.25) * h_aefab84fa3;
+        let k_c6a27052c5 = h_58a374ec8c;
+        let k_c6b0ca882d = h_9e82c544a6;
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c6ca3d7423 = h_3e7d0c87a8;
         let k_c6ce1d3cae = h_3e7d0c87a8;
         let k_c6f0a8e18a = h_9a9971c73f;
         let k_c6f98c623b = rocket_mass;
+        let h_0c973eef28 = T::c(-2250.0) * h_b04482ee9e;
+        let h_e42d567c17 = T::c(4000.0) * h_9dcd04426b;
+        let h_4a30f96a7c = h_912b280251 + h_e42d567c17;
+        let h_314fc084bb = h_4a30f96a7c * ramp_length;
+        let h_5beee95ad7 = h_0c973eef28 + h_314fc084bb;
+        let h_14c9671cf3 = h_5beee95ad7 * h_bb9fa26f7c;
+        let h_be9bd14df6 = T::c(189.0) * h_651ec603d0;
+        let h_ed2d606328 = h_14c9671cf3 + h_be9bd14df6;
+        let h_60051e7b92 = h_cf4c55415b * h_ed2d606328;
+        let k_c705324dbc = h_60051e7b92;
         let k_c70d7984da = h_05c3f8e106;
+        let k_c719c00a67 = h_1fe9c8964e;
         let k_c71ae9a65d = h_0e81779363;
         let k_c747d29dd8 = h_49d75fafb6;
         let k_c75050f550 = rocket_mass;
@@ -7007,22 +7798,29 @@ impl<T: Real> Prepared<T> {
         let k_c801d073b4 = h_fc69cb6b99;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_c819fb2bc9 = h_13bfc37f9b;
         let k_c8c49f9801 = h_03495b2f75;
         let k_c8dfab861a = h_36be9d3df0;
         let k_c8fce6dc7e = h_d0db79ab06;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c923cea047 = h_c9f6d074b6;
+        let k_c923cea047 = h_4e0979fa27;
         let k_c92a822968 = rocket_mass;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c9bd514005 = h_d31ae5dcd0;
+        let k_c9bd514005 = h_a31b5c3f1c;
         let k_c9eb048ca0 = h_af4a47edaa;
         let k_c9fad79115 = h_7ee1aaffde;
         let k_c9fc7be58d = h_aa33badc80;
         let k_ca01c9e9a7 = rocket_mass;
         let k_ca0388edd7 = h_52e9c20597;
         let k_ca4261d31e = h_a34fa831d0;
-        let k_ca42a27dd9 = h_d31ae5dcd0;
+        let k_ca42a27dd9 = h_a31b5c3f1c;
         let k_ca4ef266d6 = rocket_mass;
         let k_ca5ff7ed0a = h_2bedf4cce7;
         let k_ca615227ed = h_cbc0a752a3;
@@ -7031,11 +7829,18 @@ impl<T: Real> Prepared<T> {
         let k_caa0bb96cf = rocket_mass;
         let k_caacb00c92 = h_ba85c52569;
         let k_cab6997cc5 = h_9f2351509a;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_cb01dd4a04 = h_3579eddf96;
         let k_cb053a657b = h_112149f8c0;
         let k_cb055bf014 = h_3e7d0c87a8;
         let k_cb1f7be342 = h_43c56a2771;
         let k_cb40a06a36 = h_03495b2f75;
-        let k_cb5099eb9d = h_f86299734c;
+        let k_cb5099eb9d = h_45114ea4d9;
         let k_cb5c1631de = h_769b7c5fcd;
         let k_cb74aa53b6 = h_03495b2f75;
         let k_cb7961cba4 = h_05c3f8e106;
@@ -7069,6 +7874,22 @@ impl<T: Real> Prepared<T> {
         let k_cd8f8fb91c = h_fcc68df7f1;
         let k_cda89b4977 = h_385d88ba61;
         let k_cdabd7030d = h_813c2804ce;
+        let h_0d7d938390 = T::c(0.00078125) * h_d16e7331ff;
+        let h_8421f340b3 = T::c(-121.0) * h_1fee1cc90a;
+        let h_aa833bd6f5 = T::c(205.0) * h_9dcd04426b;
+        let h_6441d66feb = h_8421f340b3 + h_aa833bd6f5;
+        let h_6d2283a364 = h_6441d66feb * ramp_length;
+        let h_760a6eb6ac = T::c(-50.0) * h_b04482ee9e;
+        let h_1a9840412f = h_6d2283a364 + h_760a6eb6ac;
+        let h_7283baa3bc = h_1a9840412f * ramp_length;
+        let h_dbc0cea261 = T::c(-30.0) * h_29f88c6087;
+        let h_a02ecdfe85 = h_7283baa3bc + h_dbc0cea261;
+        let h_80c8554abb = h_a02ecdfe85 * ramp_length;
+        let h_345c4ea041 = h_80c8554abb + h_9e1a50c7a8;
+        let h_1986b72e4d = h_345c4ea041 * ramp_length;
+        let h_d30acf920c = h_1986b72e4d + h_815b3cd6b2;
+        let h_dc067bb0a8 = h_0d7d938390 * h_d30acf920c;
+        let k_cdb2c6ca40 = h_dc067bb0a8;
         let k_cdd4fcb3ac = h_2192bcdeb0;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_ce14d949b9 = h_1fe9c8964e;
@@ -7082,7 +7903,7 @@ impl<T: Real> Prepared<T> {
         let k_cec3dc6fa7 = h_0fb52f0d8e;
         let k_cec6972f57 = h_b646aaa391;
         let k_cef7ffb517 = h_bcaa8d1793;
-        let k_cf2fc61e5a = h_6fe102bae4;
+        let k_cf2fc61e5a = h_aff5b62888;
         let k_cf34804194 = h_d19f173510;
         let k_cfa167bc36 = h_c731127b99;
         let k_cfc0c9546e = rocket_mass;
@@ -7092,6 +7913,12 @@ impl<T: Real> Prepared<T> {
         let k_d020b3212b = h_0ee5199a68;
         let k_d037191603 = h_744dcdd0f8;
         let k_d05809c63c = h_05c3f8e106;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
         let k_d081a62650 = h_3e7d0c87a8;
         let k_d096ac0af4 = h_0257a5cc08;
         let k_d0b78eb7b8 = h_eb53bbb13a;
@@ -7103,6 +7930,23 @@ impl<T: Real> Prepared<T> {
         let k_d11460db61 = rocket_mass;
         let k_d1185d7ecd = h_ce74d220b6;
         let k_d11d25f13f = h_f507dab804;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_220290d726 = T::c(-90.0) * h_29f88c6087;
+        let h_048c65dcad = T::c(-391.0) * h_1fee1cc90a;
+        let h_c76ffc233c = T::c(580.0) * h_9dcd04426b;
+        let h_b0fa61b9ba = h_048c65dcad + h_c76ffc233c;
+        let h_7c31e981d5 = h_b0fa61b9ba * ramp_length;
+        let h_d58229cf6a = T::c(-35.0) * h_b04482ee9e;
+        let h_a1b84c995f = h_7c31e981d5 + h_d58229cf6a;
+        let h_94b9831212 = h_a1b84c995f * ramp_length;
+        let h_acbd088585 = h_220290d726 + h_94b9831212;
+        let h_2a36e7916d = h_acbd088585 * ramp_length;
+        let h_a649fd988f = T::c(-80.0) * h_651ec603d0;
+        let h_f423e158a4 = h_2a36e7916d + h_a649fd988f;
+        let h_7ffa090519 = h_f423e158a4 * ramp_length;
+        let h_0fe8b38ffa = h_4512a656b5 + h_7ffa090519;
+        let h_9efb894343 = T::c(0.000512) * h_0fe8b38ffa * h_d16e7331ff;
+        let k_d1209c52a5 = h_9efb894343;
         let k_d1298b251b = h_b646aaa391;
         let k_d148c5bb7b = h_5165983eac;
         let h_3ea8b4449b = -(h_354a5233c0);
@@ -7114,12 +7958,21 @@ impl<T: Real> Prepared<T> {
         let k_d1918cb3d3 = h_3e7d0c87a8;
         let k_d19c1fc8fe = h_74ed9f86b6;
         let k_d1a0f4b23a = h_1fe9c8964e;
+        let h_3d6c78743e = T::c(11.0) * h_b04482ee9e;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_82d1cf2413 = h_ef0a35c907 + h_fd67d6544f;
+        let h_d6430498d0 = h_82d1cf2413 * ramp_length;
+        let h_df86631ac3 = h_3d6c78743e + h_d6430498d0;
+        let h_f133062550 = h_df86631ac3 * ramp_length;
+        let h_620033293b = h_878ed0460b + h_f133062550;
+        let h_524800922a = T::c(-0.005208333333333333) * h_620033293b * h_9ffefc4aa0;
+        let k_d1a1d6b27d = h_524800922a;
         let k_d1a2ef94b4 = h_b646aaa391;
         let k_d1b504492b = h_05c3f8e106;
         let k_d20707d60d = h_0fb52f0d8e;
         let k_d213cca859 = h_dd8d35eeb9;
         let k_d22e313add = h_7e2b8bbce4;
-        let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d281939916 = h_6806489c03;
         let k_d281f8396b = pivot_z;
         let k_d28298b288 = rocket_mass;
@@ -7132,7 +7985,7 @@ impl<T: Real> Prepared<T> {
         let k_d2dfc330e3 = h_9a11ab7b68;
         let k_d2e0afda98 = h_751f0db203;
         let k_d30146cbfe = h_838a925fd1;
-        let k_d3266fab5e = h_97fd769723;
+        let k_d3266fab5e = h_f5383685ab;
         let k_d3299fc862 = h_fcc68df7f1;
         let k_d337b19f4e = h_471e83b59d;
         let k_d337de32a8 = h_0104f1ce72;
@@ -7141,12 +7994,17 @@ impl<T: Real> Prepared<T> {
         let k_d352fc8ab7 = h_1b944066ed;
         let k_d377f4f1bc = h_8911335529;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
-        let h_07ea04b984 = T::c(-2.0) * h_9cd3c26249;
-        let h_85668755b4 = h_07ea04b984 + h_469109b3a0;
-        let h_714b5f3ea3 = h_3e7d0c87a8 * h_85668755b4;
-        let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
-        let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
-        let k_d37bdfb057 = h_8f6c098b54;
+        let h_fede54f945 = h_0ab7e72840 * h_c45d5a185b;
+        let h_a69d372d0c = h_469109b3a0 + h_fede54f945;
+        let h_fc78b3738c = h_3e7d0c87a8 * h_a69d372d0c;
+        let h_3b5dcda269 = h_10e5fcc32e + h_fc78b3738c;
+        let h_d2dffdeb62 = T::c(-0.25) * h_3b5dcda269;
+        let k_d37bdfb057 = h_d2dffdeb62;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_d388b979d5 = h_e8c7590ed3;
         let k_d394d9c594 = h_1fe9c8964e;
         let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
         let h_907da5ddc6 = h_4d223449c4 * turret_mass;
@@ -7159,7 +8017,7 @@ impl<T: Real> Prepared<T> {
         let k_d4292b33e4 = h_b646aaa391;
         let k_d452cfed7e = h_d0db79ab06;
         let k_d463c5b5f5 = h_730d63819f;
-        let k_d4ba477320 = h_3a35a0843f;
+        let k_d4ba477320 = h_b6027c8587;
         let h_ba567ac5ad = h_4fc652bba7 * h_6116794c7e;
         let h_fd616316c5 = h_ba567ac5ad + h_ca2e0a09f7;
         let h_775c583d22 = T::c(-0.5) * h_fd616316c5;
@@ -7169,7 +8027,7 @@ impl<T: Real> Prepared<T> {
         let k_d54977f3d3 = h_88c202e4da;
         let k_d556fcb201 = h_1fe9c8964e;
         let k_d55709619e = rocket_mass;
-        let k_d59f6019a4 = h_d846b443c9;
+        let k_d59f6019a4 = h_1b203681d0;
         let k_d5a69bad83 = h_1f8fd54c4c;
         let k_d5a94fc12c = h_fcc68df7f1;
         let k_d5b3512cb5 = h_1fe9c8964e;
@@ -7180,6 +8038,7 @@ impl<T: Real> Prepared<T> {
         let k_d63ad55ba8 = h_a34fa831d0;
         let k_d643789f3d = h_fc69cb6b99;
         let k_d6442506fb = h_fcc68df7f1;
+        let k_d648bd67d1 = h_930bc2f674;
         let k_d6762e5ce8 = h_36f70ec628;
         let k_d6930cd4cb = h_aba9b8dc41;
         let k_d69c80756c = h_74ed9f86b6;
@@ -7191,18 +8050,28 @@ impl<T: Real> Prepared<T> {
         let k_d73a65e288 = h_3e7d0c87a8;
         let k_d74935b43c = h_0fb52f0d8e;
         let k_d77f180031 = h_f674d48aca;
-        let k_d7bf50b96f = h_6fe102bae4;
+        let k_d7bf50b96f = h_aff5b62888;
         let k_d7c99300fb = h_74ed9f86b6;
         let k_d7d81536c9 = tube_vertical_offset;
         let k_d7e9834cde = h_f674d48aca;
         let k_d7ea2b9ae2 = h_c731127b99;
-        let k_d831717a4c = h_d31ae5dcd0;
+        let k_d831717a4c = h_a31b5c3f1c;
+        let h_be91284b2c = T::c(76000.0) * h_9dcd04426b;
+        let h_643a28d8f0 = h_983ae59413 + h_be91284b2c;
+        let h_8de5ac37cc = h_643a28d8f0 * ramp_length;
+        let h_a2acba0947 = T::c(-54000.0) * h_b04482ee9e;
+        let h_00e2f9e537 = h_8de5ac37cc + h_a2acba0947;
+        let h_509119f08f = h_00e2f9e537 * h_bb9fa26f7c;
+        let h_934cd4d097 = T::c(8019.0) * h_651ec603d0;
+        let h_2e287814c5 = h_509119f08f + h_934cd4d097;
+        let h_12823197bb = h_2e287814c5 * h_6ca4bd6576;
+        let k_d857d2171d = h_12823197bb;
         let k_d85a040314 = h_f803af832f;
         let k_d86d8e1b94 = h_7e38f04e81;
         let k_d8792dcfd5 = h_b646aaa391;
         let k_d8b7d1ee79 = rocket_mass;
         let k_d8b7f71752 = h_b255cb4832;
-        let k_d8c58ed133 = h_d846b443c9;
+        let k_d8c58ed133 = h_1b203681d0;
         let k_d8d7ad8c89 = ramp_mass_per_length;
         let k_d8d7e8618f = h_bbbecf19a1;
         let k_d8dd969fd1 = h_74ed9f86b6;
@@ -7231,23 +8100,27 @@ impl<T: Real> Prepared<T> {
         let k_dbb8a84599 = ground_damping_a_left;
         let k_dbe646d1b6 = h_a34fa831d0;
         let k_dbf9587bd0 = h_3e7d0c87a8;
-        let k_dc0ad7ecc7 = h_d846b443c9;
+        let k_dc0ad7ecc7 = h_1b203681d0;
+        let h_53c6d39f80 = h_0104f1ce72 * h_aba9b8dc41;
+        let k_dc208bbfcf = h_53c6d39f80;
         let k_dc298ede61 = h_1fe9c8964e;
         let k_dc2feb1971 = h_0257a5cc08;
         let k_dc2fede899 = ramp_mass_per_length;
         let k_dcb95d0546 = h_0e81779363;
         let k_dcb9611b85 = h_1fe9c8964e;
-        let k_dcb9661508 = h_c3b6e56a68;
+        let k_dcb9661508 = h_9f92ed0f17;
         let k_dcbf859ce3 = h_0257a5cc08;
         let k_dcd65eb48d = h_1b944066ed;
-        let k_dcda33d7e6 = h_d31ae5dcd0;
+        let k_dcda33d7e6 = h_a31b5c3f1c;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd24872649 = rocket_mass;
         let k_dd397417d0 = h_af4a47edaa;
         let k_dd438071f1 = h_0e81779363;
         let k_dd60623898 = h_36be9d3df0;
         let k_dd76d9a252 = h_ba85c52569;
         let k_dd97410db0 = h_9f2351509a;
-        let k_ddb559f2c4 = h_d31ae5dcd0;
+        let k_ddb559f2c4 = h_a31b5c3f1c;
         let k_ddc78cbd5c = h_3e7d0c87a8;
         let k_ddf02c4c31 = h_74ed9f86b6;
         let k_ddf2a708c7 = h_a249893082;
@@ -7261,13 +8134,14 @@ impl<T: Real> Prepared<T> {
         let k_de99eb7542 = h_1fe9c8964e;
         let k_deb0dd0dc9 = h_e46a885902;
         let k_deb31b239a = h_05c3f8e106;
+        let h_bbe38790fb = T::c(-2.0) * h_0664e7193c;
+        let h_0a5d36aaee = h_0ab7e72840 * h_bbe38790fb;
+        let h_e837e0cd7a = h_0a5d36aaee + h_2fcce43d8d;
+        let h_6e675c5f6a = h_3e7d0c87a8 * h_e837e0cd7a;
         let h_714a2d19df = h_2bfb94f217 * stabilizer_mass;
-        let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
-        let h_1cae6cd94e = h_2fcce43d8d + h_7356013821;
-        let h_e981bc6eb4 = h_1cae6cd94e * h_3e7d0c87a8;
-        let h_7753a899c5 = h_714a2d19df + h_e981bc6eb4;
-        let h_85715093ec = T::c(-0.5) * h_7753a899c5;
-        let k_debfe73184 = h_85715093ec;
+        let h_5ccdf32e78 = h_6e675c5f6a + h_714a2d19df;
+        let h_23c6969fdc = T::c(-0.5) * h_5ccdf32e78;
+        let k_debfe73184 = h_23c6969fdc;
         let k_df119fba57 = h_b646aaa391;
         let k_df2295714e = h_838a925fd1;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
@@ -7276,25 +8150,38 @@ impl<T: Real> Prepared<T> {
         let h_59139a5aa3 = h_3109a38db6 + turret_x;
         let k_dfa22d0317 = h_59139a5aa3;
         let k_dfac5a120d = h_fc69cb6b99;
+        let k_dfb011aace = h_f582192126;
         let k_dfbe24f3b4 = h_3a588f0856;
         let k_dfd49a787b = rocket_mass;
         let k_dfd7fedd7f = h_d19f173510;
         let k_dff7560fde = h_cbc0a752a3;
         let k_e003bc1c12 = h_2d155f3a0c;
-        let k_e008fdf413 = h_d31ae5dcd0;
+        let k_e008fdf413 = h_a31b5c3f1c;
         let k_e013547b7d = h_b646aaa391;
         let k_e018765cf0 = h_54d6940b01;
         let k_e03cd4858b = h_b646aaa391;
         let k_e047a505bf = h_d19f173510;
-        let k_e055c8a18a = h_c3b6e56a68;
+        let k_e055c8a18a = h_9f92ed0f17;
         let k_e06bb93c69 = h_3e7d0c87a8;
         let k_e076959ba4 = h_1fe9c8964e;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b066bb7 = h_bbbecf19a1;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_9ba0ef5247 = T::c(-74.0) * h_9dcd04426b;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e9af47a4c8 = h_9ba0ef5247 + h_9c395cdcd9;
+        let h_35b064251e = h_e9af47a4c8 * ramp_length;
+        let h_a478d9af22 = h_35b064251e + h_9bf1c75cf9;
+        let h_b9372d9bf9 = h_a478d9af22 * ramp_length;
+        let h_6de7e82518 = h_68b8bf0757 + h_b9372d9bf9;
+        let h_70ca49e12f = T::c(-0.004266666666666667) * h_6de7e82518 * h_9ffefc4aa0;
+        let k_e0ce0589f5 = h_70ca49e12f;
         let k_e0cfa63d81 = h_4f6e71a2e4;
         let k_e0e8a96941 = h_1fe9c8964e;
         let k_e0e905a237 = h_c34adbfa59;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_e10b95b319 = h_bb15abc310;
         let k_e197c7be24 = rocket_mass;
         let k_e1b0782f1f = h_38a01073dc;
         let k_e1b7d8b0b5 = h_0fb52f0d8e;
@@ -7303,7 +8190,8 @@ impl<T: Real> Prepared<T> {
         let k_e20079ad91 = h_88c202e4da;
         let k_e2015300d7 = h_471e83b59d;
         let k_e20935f056 = rocket_mass;
-        let k_e265ca9703 = h_c3b6e56a68;
+        let k_e23c0c7784 = h_43bde59b47;
+        let k_e265ca9703 = h_9f92ed0f17;
         let k_e27d285289 = h_36f70ec628;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e292d26a00 = h_b646aaa391;
@@ -7339,10 +8227,20 @@ impl<T: Real> Prepared<T> {
         let k_e560cb07e0 = tube_vertical_offset;
         let k_e57a66b558 = h_52e9c20597;
         let k_e5e2c07f83 = h_de7224b09a;
-        let h_cee8072e34 = -(h_64dd64be84);
-        let k_e5eb0af87c = h_cee8072e34;
+        let h_278e99cf99 = -(h_152ea001a2);
+        let k_e5eb0af87c = h_278e99cf99;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_569c51a2cb = T::c(-106.0) * h_9dcd04426b;
+        let h_0f3297cd7d = h_4d125cb9d8 + h_569c51a2cb;
+        let h_18d4d188ec = h_0f3297cd7d * ramp_length;
+        let h_ae12afd81b = h_18d4d188ec + h_2265439585;
+        let h_799b6666dd = h_ae12afd81b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_6737390795 = h_799b6666dd + h_fcd1e0a533;
+        let h_de9cb300ea = T::c(-0.0010666666666666667) * h_6737390795 * h_9ffefc4aa0;
+        let k_e5f9be8002 = h_de9cb300ea;
         let k_e61093d8fc = rocket_mass;
-        let k_e62889e57c = h_2301d60e2f;
+        let k_e62889e57c = h_aa3c533991;
         let k_e6388b44f1 = ramp_mass_per_length;
         let k_e63c9d814c = h_4fc652bba7;
         let k_e6461007b8 = h_3e7d0c87a8;
@@ -7351,7 +8249,7 @@ impl<T: Real> Prepared<T> {
         let k_e67f0ced84 = h_05c3f8e106;
         let k_e68e076f16 = h_b646aaa391;
         let k_e6a9f1bea3 = tube_vertical_offset;
-        let k_e6de8be0db = h_3a35a0843f;
+        let k_e6de8be0db = h_b6027c8587;
         let k_e7077eabc4 = h_1749f7ecef;
         let k_e7228fd6b6 = h_4c0de50d04;
         let k_e72c776dbb = ramp_mass_per_length;
@@ -7363,8 +8261,8 @@ impl<T: Real> Prepared<T> {
         let k_e79f7e89c3 = h_838a925fd1;
         let k_e7a777d49c = h_04d5412b0f;
         let k_e7abc311e1 = h_838a925fd1;
-        let h_14f0e8c3f2 = h_74434217e8 * h_838a925fd1;
-        let k_e81235d8f1 = h_14f0e8c3f2;
+        let h_0e07018bda = h_838a925fd1 * h_85babebe71;
+        let k_e81235d8f1 = h_0e07018bda;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e8130efc0a = h_fc3e6c00ca;
@@ -7379,17 +8277,37 @@ impl<T: Real> Prepared<T> {
         let k_e8ecf3b32a = h_838a925fd1;
         let k_e90dcf643a = h_fcc68df7f1;
         let k_e945b1456d = h_1fe9c8964e;
+        let k_e9585f7ac8 = h_03f787a449;
         let k_e958736a80 = h_3109a38db6;
         let k_e95c27cd0d = h_fc69cb6b99;
         let k_e965c5d3c4 = h_b646aaa391;
         let k_e982751ea2 = h_cbc0a752a3;
         let k_e99c3a0aa6 = h_af4a47edaa;
         let k_e9a1a3038b = h_e06828c376;
+        let h_9113fc16d7 = h_5043f15532 * h_aba9b8dc41;
+        let k_e9af1c2999 = h_9113fc16d7;
         let k_e9b13dc790 = h_b646aaa391;
         let k_e9b1993133 = h_b646aaa391;
         let k_e9bb7885f3 = h_4d10bcaca4;
         let k_e9bca1fcca = h_880cb924a9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9cd204f45 = h_3e7d0c87a8;
+        let h_b3b5df1d90 = T::c(-990.0) * h_29f88c6087;
+        let h_1349fa375e = T::c(-17010.0) * h_b04482ee9e;
+        let h_25d624b146 = T::c(-19001.0) * h_1fee1cc90a;
+        let h_ad1b5a08f2 = T::c(37005.0) * h_9dcd04426b;
+        let h_7942565366 = h_25d624b146 + h_ad1b5a08f2;
+        let h_539b1ac17b = h_7942565366 * ramp_length;
+        let h_dd3f0f4ac2 = h_1349fa375e + h_539b1ac17b;
+        let h_df148abf93 = h_dd3f0f4ac2 * ramp_length;
+        let h_3cde653c3a = h_b3b5df1d90 + h_df148abf93;
+        let h_e5b28a4f2c = h_3cde653c3a * ramp_length;
+        let h_42d8c490ed = h_9e1a50c7a8 + h_e5b28a4f2c;
+        let h_7db715759b = h_42d8c490ed * ramp_length;
+        let h_f63171aad9 = h_7db715759b + h_815b3cd6b2;
+        let h_fb72a7433b = h_73035cdf90 * h_f63171aad9;
+        let k_e9e927d9f1 = h_fb72a7433b;
         let k_e9fe57c0f1 = h_05c3f8e106;
         let k_ea00632b29 = h_1fe9c8964e;
         let k_ea29480f17 = h_3e7d0c87a8;
@@ -7403,20 +8321,29 @@ impl<T: Real> Prepared<T> {
         let k_eb2f8f7929 = h_b646aaa391;
         let k_eb5bbcbfa9 = h_e18a96b83f;
         let k_eb64efa8a9 = h_1fe9c8964e;
-        let k_eb69de3ec0 = h_5e8915c3bf;
-        let h_07be737b6d = T::c(-3.0) * h_fa224e3788;
         let h_4be4304359 = h_29b685afb2 * h_6b344bca4f;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
+        let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
         let h_fdc3fd0499 = h_afeffb09d7 * turret_x;
-        let h_be52a4a658 = h_4be4304359 + h_4cda444675 + h_fdc3fd0499;
-        let h_77bc0df31a = h_be52a4a658 * ramp_mass_per_length;
-        let h_047daf0243 = h_07be737b6d + h_6116794c7e + h_77bc0df31a;
-        let h_eca2a0f6f5 = h_02a763fc32 * h_047daf0243;
-        let k_eba2e0d13f = h_eca2a0f6f5;
+        let h_ff5e8e5398 = h_4be4304359 + h_4cda444675 + h_cba3fcd4f0 + h_fdc3fd0499;
+        let h_6a66a38cc7 = h_ff5e8e5398 * ramp_mass_per_length;
+        let h_66370724c7 = h_6116794c7e + h_6a66a38cc7;
+        let h_e10cadd878 = h_02a763fc32 * h_66370724c7;
+        let k_eba2e0d13f = h_e10cadd878;
         let k_ebae19b7dc = h_05cc097735;
         let k_ebc0c44682 = rocket_mass;
         let k_ebc0fbaae3 = h_9f2351509a;
         let k_ebe12277f7 = h_54d6940b01;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_ebeb1c68c2 = h_87c361085e;
+        let k_ec07a4376f = rocket_mass;
         let k_ec2c00d293 = h_e89400f551;
         let k_ec37d4877b = h_b646aaa391;
         let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
@@ -7428,10 +8355,13 @@ impl<T: Real> Prepared<T> {
         let h_77d97c84e6 = -(h_4b3dc8d569);
         let k_ec57fffe06 = h_77d97c84e6;
         let k_ec7e5d9139 = h_6806489c03;
+        let k_ec8d5730e8 = h_17699b4622;
         let k_eca400ca7e = h_43c56a2771;
         let k_ecb1a590d5 = h_b646aaa391;
         let k_ecc5258ea0 = h_1fe9c8964e;
-        let k_ed0984a74e = h_d846b443c9;
+        let k_ed0984a74e = h_1b203681d0;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ed27c7d930 = h_31d5b82520;
         let k_ed58743d2c = h_a59d7f56d6;
         let k_ed766c3846 = h_7e38f04e81;
@@ -7446,20 +8376,25 @@ impl<T: Real> Prepared<T> {
         let k_ee321d9ad3 = h_fa1e02dc56;
         let k_ee5f802e8b = pivot_z;
         let k_eea69951bb = h_b646aaa391;
-        let k_eeb39407cd = h_a6f0519dc3;
+        let k_eeb39407cd = h_951a5d69bd;
+        let k_eecda2e378 = h_1fe9c8964e;
         let k_eed8c4bc1a = h_36f70ec628;
         let k_eee6282ba7 = h_1fe9c8964e;
         let k_ef0dc5d120 = rocket_mass;
         let k_ef38223270 = tube_vertical_offset;
         let k_ef3a37b3f5 = h_abbe452a97;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_ef3b14a9fb = h_30923d9931;
         let k_ef4144dd36 = h_b646aaa391;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839886a3 = h_cbc0a752a3;
         let k_ef839986a3 = h_05c3f8e106;
         let k_ef9cf265ce = h_fc9eec446f;
         let k_efac015c56 = h_54d6940b01;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc198cd68 = h_ee5d95c35f;
-        let k_efc7f699a7 = h_c3b6e56a68;
+        let k_efc7f699a7 = h_9f92ed0f17;
         let k_efe192c27c = h_3e7d0c87a8;
         let k_f012cb5875 = h_6806489c03;
         let k_f0325770ed = h_cbc0a752a3;
@@ -7470,14 +8405,12 @@ impl<T: Real> Prepared<T> {
         let k_f07a906d38 = h_54d6940b01;
         let k_f11b85b79e = h_54d6940b01;
         let k_f1233814f1 = h_578c4dbf1e;
-        let k_f12d728d91 = h_2a77c5a555;
         let k_f13b61b731 = h_2013b37483;
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_f16a5c10ad = h_65c08e37da;
         let k_f186c61c92 = h_52e9c20597;
         let h_2e3887f6c8 = h_a74c4e0f47 * rocket_mass;
         let k_f19c2d9379 = h_2e3887f6c8;
-        let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f1ac65ece2 = h_8911335529;
         let k_f1b53ab69a = h_c5070e4871;
         let k_f1c5188801 = h_07915b0ca8;
@@ -7490,13 +8423,12 @@ impl<T: Real> Prepared<T> {
         let k_f2a33cf86f = h_b646aaa391;
         let k_f2a60b743e = h_53da3616fd;
         let k_f2b0d92939 = rocket_mass;
-        let h_21acc3bac4 = h_10e5fcc32e + h_170fa6609b;
-        let h_05699ac28a = T::c(-0.25) * h_21acc3bac4;
-        let k_f2b15fbfad = h_05699ac28a;
+        let h_650727c375 = h_10e5fcc32e + h_7bfe4ee21d;
+        let h_cdbd2f02c6 = T::c(-0.25) * h_650727c375;
+        let k_f2b15fbfad = h_cdbd2f02c6;
         let k_f2b92b6a07 = h_0e81779363;
         let k_f2c37e7553 = rocket_mass;
         let k_f2df71f164 = h_05c3f8e106;
-        let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let k_f2f883d142 = h_9b8f73249c;
         let k_f331600371 = h_3b5e04de96;
         let k_f33b6b7f76 = h_1fee1cc90a;
@@ -7507,11 +8439,21 @@ impl<T: Real> Prepared<T> {
         let k_f376ac92ad = h_9b5838c44c;
         let k_f38da25d68 = h_a9be48a29f;
         let k_f3920974de = tube_vertical_offset;
+        let h_27534d16ec = T::c(128.0) * h_651ec603d0;
+        let h_0a29bc7221 = T::c(-1000.0) * h_b04482ee9e;
+        let h_2636cd5a9d = T::c(1500.0) * h_9dcd04426b;
+        let h_78b3d1a655 = h_193449a37e + h_2636cd5a9d;
+        let h_d482c2076f = h_78b3d1a655 * ramp_length;
+        let h_b9ef60be60 = h_0a29bc7221 + h_d482c2076f;
+        let h_2e2f64a09b = h_b9ef60be60 * h_bb9fa26f7c;
+        let h_4be771abf2 = h_27534d16ec + h_2e2f64a09b;
+        let h_f5ea14e8cf = h_1cf6e40db7 * h_4be771abf2;
+        let k_f3a74ce398 = h_f5ea14e8cf;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
         let k_f400f6e350 = h_54d6940b01;
-        let h_77d9d79206 = h_54d6940b01 * h_74434217e8;
-        let k_f402b1f56c = h_77d9d79206;
+        let h_c380ac6965 = h_54d6940b01 * h_85babebe71;
+        let k_f402b1f56c = h_c380ac6965;
         let k_f4059f6741 = h_3b5e04de96;
         let k_f40d7f93cc = h_3e7d0c87a8;
         let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
@@ -7521,7 +8463,6 @@ impl<T: Real> Prepared<T> {
         let h_ca1ffa7471 = T::c(-0.5) * h_ed35e873cc;
         let k_f41070ea3a = h_ca1ffa7471;
         let k_f4345689b2 = h_b646aaa391;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
         let k_f45d6cb2ca = h_fa5a6f9328;
         let k_f45f27a751 = h_fcc68df7f1;
         let k_f487876a93 = h_ac66fe9a7d;
@@ -7534,9 +8475,9 @@ impl<T: Real> Prepared<T> {
         let k_f521e75d34 = h_838a925fd1;
         let k_f528220f4a = rocket_mass;
         let k_f54cd8b24a = h_1fe9c8964e;
-        let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
-        let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
-        let k_f5601e7ec6 = h_b64c914e85;
+        let h_fcbdc52d83 = h_44d1ebbffa + h_fc78b3738c;
+        let h_e03f68e0f8 = T::c(0.25) * h_fcbdc52d83;
+        let k_f5601e7ec6 = h_e03f68e0f8;
         let k_f56f9d3eed = h_4d10bcaca4;
         let k_f57b5dc892 = h_a34fa831d0;
         let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
@@ -7561,7 +8502,7 @@ impl<T: Real> Prepared<T> {
         let k_f600d3392a = h_ae0bc68a46;
         let k_f60d8cd7fd = ramp_mass_per_length;
         let k_f618d173ba = h_52e9c20597;
-        let k_f649a03ab1 = h_c9f6d074b6;
+        let k_f649a03ab1 = h_4e0979fa27;
         let k_f64fcd9e94 = h_0fb52f0d8e;
         let k_f653fdfde1 = rocket_mass;
         let k_f676404b9c = h_b646aaa391;
@@ -7575,10 +8516,11 @@ impl<T: Real> Prepared<T> {
         let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
         let k_f711ced060 = h_835a26ae05;
-        let k_f72d2878d9 = h_d31ae5dcd0;
+        let k_f72d2878d9 = h_a31b5c3f1c;
         let k_f7317d86a7 = h_cdc78ca500;
-        let k_f733929140 = h_6fe102bae4;
+        let k_f733929140 = h_aff5b62888;
         let k_f73cd7abc4 = h_e440db9e8a;
+        let k_f741acff88 = h_709b0f1af2;
         let k_f74bcf41a2 = h_d561787a35;
         let k_f76300dfc1 = h_54d6940b01;
         let k_f794f62139 = rocket_mass;
@@ -7588,7 +8530,7 @@ impl<T: Real> Prepared<T> {
         let k_f7eef28a42 = rocket_mass;
         let k_f8641385dd = h_0e81779363;
         let k_f8a9e4e66f = h_fcc68df7f1;
-        let k_f8dc20c3dc = h_d31ae5dcd0;
+        let k_f8dc20c3dc = h_a31b5c3f1c;
         let k_f8e20f25ac = h_ba3f23eca9;
         let h_ff99c6eb13 = -(h_e6b47856e9);
         let k_f8e48b4373 = h_ff99c6eb13;
@@ -7597,28 +8539,30 @@ impl<T: Real> Prepared<T> {
         let k_f950c9b502 = h_838a925fd1;
         let k_f9515413bf = h_1fe9c8964e;
         let k_f9b0b4606f = ramp_mass_per_length;
-        let h_13f2f51ca4 = cm_height * h_f340b20428;
+        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_45f6bfaaf1 = chassis_mass + turret_mass;
+        let h_5358e64d45 = cm_height * h_45f6bfaaf1;
         let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_0844ddde1d = h_13f2f51ca4 + h_56bd678d62 + h_7f4812e227 + h_a1b083d044
-            + h_a8f5659d33;
-        let h_0e96eaab55 = gravity * h_0844ddde1d;
-        let h_1a79606d1e = h_0e96eaab55 + h_986b306633 + h_a8095d87f3;
-        let k_f9d9faa03c = h_1a79606d1e;
+        let h_fda8815f00 = h_1b11a9599e + h_5358e64d45 + h_56bd678d62 + h_7f4812e227
+            + h_a1b083d044;
+        let h_e85a9f9b7c = gravity * h_fda8815f00;
+        let h_311ee14207 = h_986b306633 + h_a8095d87f3 + h_e85a9f9b7c;
+        let k_f9d9faa03c = h_311ee14207;
         let k_f9e71ef52f = h_fcc68df7f1;
         let k_f9f3f89d3d = h_1fe9c8964e;
+        let k_f9fe578f11 = h_f582192126;
         let k_fa207e8cc2 = h_1f0cf6bbce;
-        let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
-        let h_7e3162a53e = h_4d71bda539 + h_ff35aaa6af;
-        let h_0340d82eae = h_3e7d0c87a8 * h_7e3162a53e;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
-        let h_ccf44102ed = h_0340d82eae + h_3ba40570da;
-        let h_97eca3b4b0 = T::c(-0.5) * h_ccf44102ed;
-        let k_fa27aa694d = h_97eca3b4b0;
+        let h_9d514183ff = h_0aad632840 * h_bbe38790fb;
+        let h_31415ba015 = h_4d71bda539 + h_9d514183ff;
+        let h_c30e6833d6 = h_31415ba015 * h_3e7d0c87a8;
+        let h_7d370cc519 = h_3ba40570da + h_c30e6833d6;
+        let h_21ffc7c34f = T::c(-0.5) * h_7d370cc519;
+        let k_fa27aa694d = h_21ffc7c34f;
         let k_fa36db5465 = h_05c3f8e106;
         let k_fa38934d6a = h_c731127b99;
-        let h_96918fed8a = T::c(0.5) * h_f6b31d6167;
-        let k_fa839aeab5 = h_96918fed8a;
-        let k_fa83c012d4 = h_2a77c5a555;
+        let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
+        let k_fa839aeab5 = h_486e112812;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8f0441df = h_b1a7673cc5;
@@ -7628,18 +8572,29 @@ impl<T: Real> Prepared<T> {
         let k_faaf31c321 = h_c5db3eb376;
         let k_faca87b8ca = h_880cb924a9;
         let k_fad49ec94a = h_471e83b59d;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_fb03f3b7f6 = h_f6f82e23ca;
         let k_fb14a24918 = h_0fb52f0d8e;
         let k_fb328276b1 = h_1fe9c8964e;
         let k_fb3c10ac70 = rocket_mass;
+        let h_1f1e899f38 = T::c(240.0) * h_9dcd04426b;
+        let h_b77108cbdb = T::c(-352.0) * h_1fee1cc90a;
+        let h_fb8285205f = h_1f1e899f38 + h_b77108cbdb;
+        let h_14a0e38706 = h_dcc9016816 * h_fb8285205f;
+        let h_78fc9342f7 = h_14a0e38706 + h_d7eaee12e8;
+        let h_58f3099447 = h_78fc9342f7 * ramp_length;
+        let h_9a32995303 = h_58f3099447 + h_815b3cd6b2;
+        let h_8cf80a589c = h_0d7d938390 * h_9a32995303;
+        let k_fb41bbe430 = h_8cf80a589c;
         let k_fb5378e657 = h_40b9116e54;
         let k_fb978b9162 = h_1fe9c8964e;
         let k_fbb20bc1f2 = rocket_mass;
-        let k_fbed9c4e50 = h_c3b6e56a68;
-        let h_a56ad9f7f2 = -(h_f3a3c4ff98);
-        let k_fbef89d92a = h_a56ad9f7f2;
-        let k_fc170a97ce = h_c9f6d074b6;
+        let k_fbed9c4e50 = h_9f92ed0f17;
+        let h_570809734e = -(h_2294bd40d9);
+        let k_fbef89d92a = h_570809734e;
+        let k_fc170a97ce = h_4e0979fa27;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
@@ -7663,7 +8618,6 @@ impl<T: Real> Prepared<T> {
         let k_fe5a5b6a0e = rocket_mass;
         let k_fe71c90230 = tube_vertical_offset;
         let k_fe84e18925 = h_880cb924a9;
-        let k_fe87189fed = h_2a77c5a555;
         let k_fe8e2dac6d = rocket_mass;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea8fe7cdc = h_b96cf0865b;
@@ -7681,8 +8635,16 @@ impl<T: Real> Prepared<T> {
         let k_ff49e4c19d = h_eb53bbb13a;
         let k_ffd5a6f78d = rocket_mass;
         let k_ffdda05eb7 = h_74ed9f86b6;
-        let k_ffe5d5bf79 = h_c9f6d074b6;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
+        let k_ffe5d5bf79 = h_4e0979fa27;
         let k_ffec0c4d51 = h_880cb924a9;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_fff1e78db5 = h_87c35d95bc;
         let k_fff8abd0d0 = h_0fb52f0d8e;
         Prepared {
             gravity,
@@ -7775,6 +8737,7 @@ impl<T: Real> Prepared<T> {
             k_01e7e7a357,
             k_01efdf48fc,
             k_020bc06f15,
+            k_022ce3e43d,
             k_0246c8bfdc,
             k_0281b4ae22,
             k_02b06be52a,
@@ -7791,6 +8754,7 @@ impl<T: Real> Prepared<T> {
             k_03cd25e58a,
             k_03e7b2fe60,
             k_03f4d7418d,
+            k_04060c5a2d,
             k_040c0c3abb,
             k_04207aee37,
             k_042201fd17,
@@ -7815,15 +8779,16 @@ impl<T: Real> Prepared<T> {
             k_0671962fb1,
             k_067814e86b,
             k_0690840660,
-            k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
+            k_071d26af11,
             k_072d47b885,
             k_073c9940a3,
             k_0758dd5511,
             k_075def7bf7,
             k_077ba1169b,
             k_07820b1610,
+            k_0785dda72d,
             k_07ac312844,
             k_07b1b77198,
             k_07b579da4d,
@@ -7838,6 +8803,9 @@ impl<T: Real> Prepared<T> {
             k_08fe0f2c25,
             k_09152d7937,
             k_094431a28d,
+            k_096bbd8a18,
+            k_0992d1be1c,
+            k_09a2dacae5,
             k_09a3036fa0,
             k_09be0c5172,
             k_09cd028d50,
@@ -7846,11 +8814,11 @@ impl<T: Real> Prepared<T> {
             k_09eff7b7b4,
             k_09fbdbfa54,
             k_09fbdcfa54,
+            k_0a0e5a5e7a,
             k_0a13948200,
             k_0a578ba9a2,
             k_0a60529c08,
             k_0a7de0b539,
-            k_0aaae8fcf8,
             k_0aad575bed,
             k_0abc80bc1d,
             k_0ac34602d0,
@@ -7874,7 +8842,6 @@ impl<T: Real> Prepared<T> {
             k_0c588a483b,
             k_0c5a68c1ec,
             k_0c7d1c9df8,
-            k_0c8f3d63a9,
             k_0cb0694f98,
             k_0cbb1bbd23,
             k_0cca98a90d,
@@ -7901,13 +8868,13 @@ impl<T: Real> Prepared<T> {
             k_0ed1232b40,
             k_0eeeb0fa0e,
             k_0ef7244edf,
-            k_0f088dee7d,
             k_0f41d60f53,
             k_0f5915228a,
             k_0f59167791,
             k_0f72141cd7,
             k_0f850ae6c5,
             k_0f8ce04dc8,
+            k_0f9581bd80,
             k_0fb8bae9a7,
             k_0fbdd476aa,
             k_101ad36c40,
@@ -7925,11 +8892,13 @@ impl<T: Real> Prepared<T> {
             k_10f622b5f7,
             k_1123be06d2,
             k_11321f0c29,
+            k_114e0dddca,
             k_115e62c7a4,
             k_11a86bcf0f,
             k_11c8dfe53e,
             k_1228aa2da2,
             k_123602a0cb,
+            k_123fa2cfe8,
             k_128da0abbd,
             k_12c61624c1,
             k_130e38aac8,
@@ -7946,12 +8915,13 @@ impl<T: Real> Prepared<T> {
             k_14fb8a7be3,
             k_152656c4a9,
             k_1534a57df9,
+            k_154310e1a3,
             k_1547eaab93,
             k_156de98df0,
             k_156f7f1d15,
+            k_158370e401,
             k_15877f2bcf,
             k_15b2e23b90,
-            k_15fcaa0c13,
             k_1618df8721,
             k_16469fcddc,
             k_1647d56a60,
@@ -7959,13 +8929,17 @@ impl<T: Real> Prepared<T> {
             k_165cc86c5d,
             k_1683fd634f,
             k_168f9c996f,
+            k_16b94098de,
+            k_16dcf3f048,
             k_16dd6a2b44,
+            k_16fac49b03,
             k_16fc0ceeba,
             k_170b6638e8,
             k_1740882b8d,
             k_17498738e3,
             k_175fc371df,
             k_176487c677,
+            k_176e4e9bea,
             k_176f65469b,
             k_177a401326,
             k_17985ae66c,
@@ -7999,10 +8973,12 @@ impl<T: Real> Prepared<T> {
             k_1a7b0a5e47,
             k_1a9545cd71,
             k_1aeddc9509,
+            k_1af0958f3f,
             k_1b04955661,
             k_1b1b33d1fe,
             k_1b2045e2b4,
             k_1b208e1cf5,
+            k_1b4049dff8,
             k_1b43fda181,
             k_1b513734f7,
             k_1b55cfdf50,
@@ -8010,6 +8986,7 @@ impl<T: Real> Prepared<T> {
             k_1b663adec7,
             k_1b7ba37eac,
             k_1b871d7cb2,
+            k_1bab14574d,
             k_1bf6c900c3,
             k_1c079e408f,
             k_1c2b357206,
@@ -8019,6 +8996,7 @@ impl<T: Real> Prepared<T> {
             k_1c8302661b,
             k_1cc592ad53,
             k_1cd16dd442,
+            k_1cd2feea43,
             k_1ceed36935,
             k_1cf388bb76,
             k_1cfee43f5a,
@@ -8034,6 +9012,7 @@ impl<T: Real> Prepared<T> {
             k_1dccbf0a7c,
             k_1ddfd4018b,
             k_1ddfd9018b,
+            k_1df7388c61,
             k_1e1cc2b370,
             k_1e1fb840c6,
             k_1e5ac3ff51,
@@ -8041,7 +9020,7 @@ impl<T: Real> Prepared<T> {
             k_1eac6c5ffb,
             k_1ec225fe89,
             k_1ecd31284d,
-            k_1eec231cb0,
+            k_1f31daef5c,
             k_1f3613593a,
             k_1f84a8bcf8,
             k_1f9557582e,
@@ -8050,11 +9029,13 @@ impl<T: Real> Prepared<T> {
             k_1ff6e7271d,
             k_20067d51a3,
             k_20166b1629,
+            k_202686b37d,
             k_2034ff8ef5,
             k_2039b2e936,
             k_203dca3f36,
             k_205c3c0dd9,
             k_2071da28dd,
+            k_208a1e0ebc,
             k_208e968e1c,
             k_20a85fadc1,
             k_20c403b3b2,
@@ -8072,6 +9053,7 @@ impl<T: Real> Prepared<T> {
             k_21d705a9de,
             k_221dce3f17,
             k_2228341f83,
+            k_223e1bc05c,
             k_2257cc4200,
             k_22817822aa,
             k_229a3c6f9c,
@@ -8083,6 +9065,7 @@ impl<T: Real> Prepared<T> {
             k_236196e27b,
             k_2378abda8e,
             k_2386d55861,
+            k_239b43c2c8,
             k_23ba2cdee5,
             k_2400e3688c,
             k_2405b708b6,
@@ -8102,6 +9085,7 @@ impl<T: Real> Prepared<T> {
             k_24cd2f8863,
             k_24cf7db373,
             k_24d97125f0,
+            k_252d87ecbc,
             k_252de7c9ec,
             k_253b819e62,
             k_25467f6d1a,
@@ -8115,7 +9099,6 @@ impl<T: Real> Prepared<T> {
             k_25aeb28550,
             k_25bf8f66c3,
             k_25d60b5114,
-            k_25fe795489,
             k_2601cf9c47,
             k_2615facf4c,
             k_2636980f5b,
@@ -8131,12 +9114,10 @@ impl<T: Real> Prepared<T> {
             k_2762188b96,
             k_276b734b08,
             k_2770fdd59a,
-            k_2782e972b6,
             k_27a2a9953b,
             k_27de0d1d94,
             k_281e8c92b0,
             k_2827366d03,
-            k_282e0b39c0,
             k_284b2c91b3,
             k_284c7bd1c7,
             k_287921ce6b,
@@ -8199,6 +9180,7 @@ impl<T: Real> Prepared<T> {
             k_2e6800a4e9,
             k_2eab25b781,
             k_2ed91a8c2e,
+            k_2ef5457fce,
             k_2ef96e753b,
             k_2f07675822,
             k_2f0e8c2593,
@@ -8218,10 +9200,12 @@ impl<T: Real> Prepared<T> {
             k_3011355546,
             k_301b983adb,
             k_303485b7c6,
+            k_304b1c60f8,
             k_3065f10fc2,
             k_3072e0bdc7,
             k_3086925491,
             k_30c9774ace,
+            k_30ddb83119,
             k_30f43e4ff7,
             k_3104709fac,
             k_3108746d6f,
@@ -8241,16 +9225,20 @@ impl<T: Real> Prepared<T> {
             k_32096d6830,
             k_3210f9a07c,
             k_321791e959,
+            k_324c23262b,
             k_325b51a716,
             k_328873d9ea,
             k_3295345f6f,
+            k_32ab33d80d,
             k_32ef082101,
             k_32ffd1e760,
             k_3301932aee,
             k_33170b31b4,
             k_333bfd77eb,
             k_335092d937,
+            k_3352cf5f2d,
             k_3369e10dc4,
+            k_336e039c96,
             k_338363a0e4,
             k_33935512b5,
             k_33c535b19d,
@@ -8274,18 +9262,22 @@ impl<T: Real> Prepared<T> {
             k_36513f6dae,
             k_367142f861,
             k_367a7f95d1,
+            k_368264836d,
             k_36ae57ddd6,
             k_36e12b62c3,
             k_3721f63818,
             k_373b11c34f,
             k_373bf017e7,
+            k_3741b6c1ba,
             k_37615aa7e9,
             k_376d9bdc5d,
             k_377f32ee22,
+            k_37803da5c3,
             k_37b604a05a,
             k_37c3644146,
             k_37cea5a44c,
             k_37f22363c6,
+            k_37feeae8dc,
             k_3800c8334c,
             k_381d99ec97,
             k_3827bae6a6,
@@ -8306,12 +9298,15 @@ impl<T: Real> Prepared<T> {
             k_397eed9007,
             k_39a7d1077a,
             k_39bcd1256d,
+            k_39bed3a7a6,
             k_39d651c15d,
             k_39d71e8fdd,
             k_3a07788130,
             k_3a3e4b67f7,
             k_3aa7c2dcf5,
             k_3ac7595aa8,
+            k_3ae865ef1f,
+            k_3af5f233bc,
             k_3b05ef3d45,
             k_3b2062efb5,
             k_3b216fd5a7,
@@ -8319,10 +9314,12 @@ impl<T: Real> Prepared<T> {
             k_3b4524fd8c,
             k_3b80e6b52a,
             k_3b85f77184,
+            k_3b8d07f1c0,
             k_3c13ea5d87,
             k_3c1ed722b8,
             k_3c2e64d13d,
             k_3c3f26ea1a,
+            k_3c44e3c78b,
             k_3c569b00f5,
             k_3c64a2daac,
             k_3c9b07b279,
@@ -8337,9 +9334,12 @@ impl<T: Real> Prepared<T> {
             k_3da9a49b3f,
             k_3dbad55486,
             k_3e0144ca42,
+            k_3e17a9786b,
+            k_3e3c4b0c57,
             k_3e40e83c3c,
             k_3e6b35f9b9,
             k_3e6f47530f,
+            k_3ea267a80f,
             k_3eb3f5db47,
             k_3ec62c74af,
             k_3ee77940b8,
@@ -8390,6 +9390,7 @@ impl<T: Real> Prepared<T> {
             k_429cd43963,
             k_42bfc7392a,
             k_42e18926ea,
+            k_42e2d53186,
             k_42e7f4134a,
             k_42fc97457d,
             k_43321fccde,
@@ -8410,12 +9411,14 @@ impl<T: Real> Prepared<T> {
             k_44eae0ced0,
             k_4515da23f9,
             k_4523ec5c57,
+            k_45477c3513,
             k_45727d0b56,
             k_458a9c91cf,
             k_45bd812ce8,
             k_45f959c8e4,
             k_460ae064cb,
             k_46184237b4,
+            k_462b20af07,
             k_464579eff9,
             k_4656094809,
             k_46563d45d2,
@@ -8444,6 +9447,7 @@ impl<T: Real> Prepared<T> {
             k_47d82a021b,
             k_48100f229b,
             k_48196fe72d,
+            k_484b9ab165,
             k_486d495496,
             k_48af9e3c1a,
             k_48ba2ac238,
@@ -8477,12 +9481,14 @@ impl<T: Real> Prepared<T> {
             k_4ba71e826e,
             k_4bf58b11c6,
             k_4bf8d21d4b,
+            k_4c02536293,
             k_4c054acfe5,
             k_4c1bc24387,
             k_4c28951c60,
             k_4c9694a5ad,
             k_4c97d2c451,
             k_4cada032b2,
+            k_4cd3a89178,
             k_4d1201abe5,
             k_4d20e63b5e,
             k_4d6f68c0ee,
@@ -8575,6 +9581,7 @@ impl<T: Real> Prepared<T> {
             k_5610ca20cf,
             k_5621d401c8,
             k_56377a5756,
+            k_567814bc49,
             k_568521cb03,
             k_56a073b45b,
             k_56a8e4d753,
@@ -8588,6 +9595,7 @@ impl<T: Real> Prepared<T> {
             k_572dc4cdac,
             k_573ae89c37,
             k_573c17eaa5,
+            k_5742b8a8f4,
             k_5749571012,
             k_578881f8ef,
             k_5789dad491,
@@ -8597,8 +9605,11 @@ impl<T: Real> Prepared<T> {
             k_57bc31943a,
             k_57ee5b4902,
             k_580b664eb2,
+            k_58158ff46b,
             k_581bc6dd7c,
+            k_585b84f748,
             k_586c595677,
+            k_586cb67e13,
             k_5871a61b0a,
             k_58bf854d3f,
             k_58e57952b9,
@@ -8613,6 +9624,7 @@ impl<T: Real> Prepared<T> {
             k_59b71d5810,
             k_59db99eb12,
             k_59de097297,
+            k_59e3f80a18,
             k_5a02e1aeb9,
             k_5a449d7d1f,
             k_5a4caae0f8,
@@ -8651,13 +9663,13 @@ impl<T: Real> Prepared<T> {
             k_5cfdf08b22,
             k_5d037d8a01,
             k_5d15d35e5d,
-            k_5d4218d49e,
             k_5d88b2f4d1,
             k_5d8b440cb0,
             k_5dad2a38bd,
             k_5db01787ca,
             k_5dbce7aabe,
             k_5dc47a1de8,
+            k_5dcdd6a088,
             k_5df8b39cd6,
             k_5e0809310e,
             k_5e27398f0c,
@@ -8695,6 +9707,7 @@ impl<T: Real> Prepared<T> {
             k_605a024b69,
             k_607aa382c6,
             k_607f0ed573,
+            k_6096520585,
             k_60cc040079,
             k_60d88e9103,
             k_60e5ca7a14,
@@ -8734,9 +9747,9 @@ impl<T: Real> Prepared<T> {
             k_6410d6287c,
             k_642dfdb827,
             k_644eefd345,
+            k_646d70aa1b,
             k_647f48c981,
             k_6484d9da93,
-            k_64ded50da2,
             k_64df5e7750,
             k_64e9f81d02,
             k_64f241da3f,
@@ -8758,11 +9771,12 @@ impl<T: Real> Prepared<T> {
             k_667c14d4ed,
             k_6692305b71,
             k_66c596b5da,
+            k_66c6a568d1,
             k_66e1b66211,
             k_66ec523b2e,
-            k_6736d69731,
             k_67556b7c98,
             k_678d231dfa,
+            k_6792cfadb0,
             k_679890f82b,
             k_67b6da7f5f,
             k_67e7aff4a3,
@@ -8838,6 +9852,7 @@ impl<T: Real> Prepared<T> {
             k_6fe33664a1,
             k_70269c0525,
             k_7067fabc51,
+            k_70779ccb05,
             k_7079c5ae71,
             k_709ff636ba,
             k_70ca689018,
@@ -8848,12 +9863,13 @@ impl<T: Real> Prepared<T> {
             k_7194c0e094,
             k_71958d34a5,
             k_71be55d693,
-            k_71d45ef691,
             k_71e3ebf4d0,
             k_71e4b9d7d1,
+            k_71e6e84168,
             k_71ff79909e,
             k_72187f35db,
             k_721bf864c8,
+            k_72409d55c7,
             k_72416760cf,
             k_72666b737e,
             k_7266749802,
@@ -8869,9 +9885,11 @@ impl<T: Real> Prepared<T> {
             k_7360160a0d,
             k_7391c5305d,
             k_73ac3a3f0d,
+            k_73c6506d0c,
             k_73ee1c6384,
             k_73f35194a5,
             k_7404a33aac,
+            k_74231b9156,
             k_7449f1f90a,
             k_74534dbf53,
             k_745805888e,
@@ -8887,16 +9905,18 @@ impl<T: Real> Prepared<T> {
             k_7521079241,
             k_759dba48a6,
             k_75db391e0c,
+            k_76295191cc,
             k_764333ede3,
             k_767915b0ae,
             k_76bf905dd9,
             k_76c11a6084,
+            k_771ce1d36a,
             k_772d1b3505,
             k_772e8c33d8,
             k_773e5bc809,
             k_7750942d90,
+            k_7770d06960,
             k_7778f1c899,
-            k_779b6e5cf6,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_78077b068b,
@@ -8915,6 +9935,7 @@ impl<T: Real> Prepared<T> {
             k_791a736130,
             k_7927fb59a3,
             k_793939ff90,
+            k_797d85e99d,
             k_79cd2a82d4,
             k_7a08ffab7e,
             k_7a137d0f3c,
@@ -8930,6 +9951,7 @@ impl<T: Real> Prepared<T> {
             k_7b2d435807,
             k_7b3596f347,
             k_7b4f580094,
+            k_7b60c20c79,
             k_7b65f2991e,
             k_7b8ef57007,
             k_7ba34b3fb8,
@@ -9019,6 +10041,7 @@ impl<T: Real> Prepared<T> {
             k_82a78c2b70,
             k_82a991f98a,
             k_82afa99ad0,
+            k_82c488a55f,
             k_82cf0f44c7,
             k_82d07a2dbb,
             k_82e1d3d12a,
@@ -9038,6 +10061,7 @@ impl<T: Real> Prepared<T> {
             k_840306ef6e,
             k_841699e809,
             k_84272a1020,
+            k_84666d3855,
             k_8485997b15,
             k_8486120d08,
             k_848d51d289,
@@ -9052,7 +10076,9 @@ impl<T: Real> Prepared<T> {
             k_85c2d8992d,
             k_85c3f62673,
             k_85c41ce16f,
+            k_85f1e5b2ca,
             k_860aae7952,
+            k_8647b0dd22,
             k_86650bc74d,
             k_8665dd824b,
             k_8687f60206,
@@ -9076,6 +10102,7 @@ impl<T: Real> Prepared<T> {
             k_878f48e13c,
             k_87a1f48aa7,
             k_87a4d3b699,
+            k_87c29505b4,
             k_87e31acab8,
             k_87fa6fc948,
             k_881dfa4cef,
@@ -9098,8 +10125,8 @@ impl<T: Real> Prepared<T> {
             k_89ad74df23,
             k_89af8be3e7,
             k_89b4b21679,
+            k_89e08ed4ee,
             k_89f6fe299c,
-            k_8a3ed96f2b,
             k_8a4b25ada5,
             k_8a8fac8a29,
             k_8aa757e33e,
@@ -9119,7 +10146,6 @@ impl<T: Real> Prepared<T> {
             k_8bc97d3074,
             k_8bf0521b7f,
             k_8c14e0db5c,
-            k_8c156f7270,
             k_8c256bf488,
             k_8c3118a1c9,
             k_8c36b20170,
@@ -9168,6 +10194,7 @@ impl<T: Real> Prepared<T> {
             k_9007c01e1a,
             k_9008b4e8ee,
             k_9024b57345,
+            k_904528bb42,
             k_9068276180,
             k_90b1668373,
             k_90b5d55829,
@@ -9181,6 +10208,7 @@ impl<T: Real> Prepared<T> {
             k_9150789371,
             k_9178336308,
             k_91a5744e08,
+            k_91c861e92e,
             k_91c8d472cd,
             k_91d122111e,
             k_91d7b90623,
@@ -9192,7 +10220,6 @@ impl<T: Real> Prepared<T> {
             k_923b700017,
             k_9248ba2492,
             k_9274604b11,
-            k_927f9ed8d6,
             k_92911d6197,
             k_929a8c8166,
             k_92b9cb512a,
@@ -9201,9 +10228,12 @@ impl<T: Real> Prepared<T> {
             k_92cf497bcd,
             k_92f89d42a6,
             k_9318760966,
+            k_933babd7a9,
             k_9363fab541,
             k_937abd5b71,
+            k_938ba61b6c,
             k_938d6f0c8c,
+            k_93a7ce10ce,
             k_93bd463102,
             k_93e093bfcb,
             k_9410f1aa3e,
@@ -9223,6 +10253,7 @@ impl<T: Real> Prepared<T> {
             k_94fea0fafc,
             k_9505f86da1,
             k_950f20e664,
+            k_9510e77e5d,
             k_9517eaf05b,
             k_952647b55f,
             k_952d069b61,
@@ -9245,16 +10276,18 @@ impl<T: Real> Prepared<T> {
             k_96e19aa42b,
             k_96ed39e401,
             k_970d19b552,
-            k_974465025b,
             k_974e36169b,
             k_977ef420e1,
+            k_978a8e7a94,
             k_97e912bfaf,
             k_97fb071100,
             k_980289927b,
             k_9806a7ece3,
             k_9827629b10,
             k_9829c959ad,
+            k_982ca69097,
             k_983dce8457,
+            k_98b956d6ed,
             k_98c9273b4b,
             k_98dcc75b93,
             k_994088574d,
@@ -9301,6 +10334,7 @@ impl<T: Real> Prepared<T> {
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
+            k_9e3927ee07,
             k_9e565ab465,
             k_9e5a542e16,
             k_9e63230ed2,
@@ -9311,6 +10345,7 @@ impl<T: Real> Prepared<T> {
             k_9ed82c3490,
             k_9ee651d3f8,
             k_9efb409561,
+            k_9f1ff87e98,
             k_9f26f216fd,
             k_9f2c72afca,
             k_9f8a6ad3cb,
@@ -9321,6 +10356,7 @@ impl<T: Real> Prepared<T> {
             k_9fef7054e0,
             k_a001441127,
             k_a04c0bcab9,
+            k_a05ef397fb,
             k_a09343e46a,
             k_a0b5b1667d,
             k_a0b67515f4,
@@ -9342,6 +10378,7 @@ impl<T: Real> Prepared<T> {
             k_a25f1bdc13,
             k_a2672779ed,
             k_a26c1e41aa,
+            k_a284ad4ff8,
             k_a289654e84,
             k_a29f8fa274,
             k_a2bc2c350d,
@@ -9351,8 +10388,8 @@ impl<T: Real> Prepared<T> {
             k_a2eaf2d0c2,
             k_a2ebfa926c,
             k_a324a3d08d,
+            k_a3475a96be,
             k_a35f723fe7,
-            k_a3e7a06b13,
             k_a3f7e38028,
             k_a3f8044cc3,
             k_a3fb3a62fd,
@@ -9361,6 +10398,7 @@ impl<T: Real> Prepared<T> {
             k_a46e0006e3,
             k_a47980130a,
             k_a49c20b0c8,
+            k_a4a6b119ef,
             k_a4ff73b763,
             k_a5149dc3c9,
             k_a54c2fa192,
@@ -9374,6 +10412,8 @@ impl<T: Real> Prepared<T> {
             k_a69938a1c1,
             k_a6ce0b2e05,
             k_a6e5abe0d1,
+            k_a6e7c241de,
+            k_a7027d6c2b,
             k_a72afb17b2,
             k_a7411e72ca,
             k_a743268ac5,
@@ -9408,7 +10448,6 @@ impl<T: Real> Prepared<T> {
             k_a9d66addfd,
             k_a9da13b937,
             k_a9f1dd5368,
-            k_a9f53044fc,
             k_a9f8ea24f5,
             k_aa07a7c5a2,
             k_aa385bd49f,
@@ -9426,9 +10465,9 @@ impl<T: Real> Prepared<T> {
             k_ab5a3a306e,
             k_ab5a7c2f61,
             k_ab65cbd2e7,
+            k_ab697a5b09,
             k_ab782453c8,
             k_ab790062cf,
-            k_ab7ba30d1c,
             k_ab7c133f5e,
             k_ab8fa1567c,
             k_ab93d56775,
@@ -9437,11 +10476,11 @@ impl<T: Real> Prepared<T> {
             k_abbfb8197b,
             k_abe05fab2f,
             k_abf68eb06c,
-            k_ac44f88863,
             k_ac54f73a3b,
             k_ac554850d6,
             k_ac5ca4a747,
             k_ac7bd0313f,
+            k_acb2bc8c71,
             k_acc5d451a4,
             k_acce5cc1dc,
             k_ad079eac87,
@@ -9449,12 +10488,13 @@ impl<T: Real> Prepared<T> {
             k_ad925c02b4,
             k_ad936dd5e7,
             k_adcc986dce,
-            k_addcb2737e,
+            k_addf012ab4,
             k_ade10381c2,
             k_adef87b095,
             k_adf07c511d,
             k_ae0f881cf2,
             k_ae315bb744,
+            k_ae4db4ce63,
             k_ae7b45723b,
             k_ae7f085e3d,
             k_ae8ee4740f,
@@ -9497,10 +10537,12 @@ impl<T: Real> Prepared<T> {
             k_b262f318b4,
             k_b2860f81e6,
             k_b2940ca7f5,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2a83481a7,
             k_b2e8f2d805,
             k_b2eac0deaa,
+            k_b319645974,
             k_b33ec20590,
             k_b39171d32d,
             k_b3a7b6832c,
@@ -9525,6 +10567,7 @@ impl<T: Real> Prepared<T> {
             k_b5e64f0697,
             k_b61618157c,
             k_b62916c826,
+            k_b63f7dda1b,
             k_b64c4aa5c7,
             k_b652a2c78e,
             k_b655cad5e2,
@@ -9534,6 +10577,7 @@ impl<T: Real> Prepared<T> {
             k_b6b3369303,
             k_b700c8ad94,
             k_b7078abb1b,
+            k_b75ef57559,
             k_b76498165a,
             k_b79a3c3197,
             k_b7af367183,
@@ -9552,6 +10596,7 @@ impl<T: Real> Prepared<T> {
             k_b83fab1aee,
             k_b87ab8ee4b,
             k_b883fe2205,
+            k_b893595abb,
             k_b89f9fe089,
             k_b8b1c48e92,
             k_b8db7ba261,
@@ -9573,7 +10618,6 @@ impl<T: Real> Prepared<T> {
             k_ba07084628,
             k_ba43ca68f8,
             k_ba4b0c0f2a,
-            k_ba53cbb857,
             k_ba5e3006ea,
             k_ba76185ddc,
             k_baa2c7c6fe,
@@ -9617,7 +10661,6 @@ impl<T: Real> Prepared<T> {
             k_bf281aed3a,
             k_bf37ac300e,
             k_bf42d6d8f5,
-            k_bf4b77373c,
             k_bf4c0fa013,
             k_bf53408c65,
             k_bf7356acfc,
@@ -9627,6 +10670,7 @@ impl<T: Real> Prepared<T> {
             k_c07630811c,
             k_c080f69fd1,
             k_c087e6ff48,
+            k_c09d392460,
             k_c0a45d8e2c,
             k_c0debce39a,
             k_c0ec0d3e26,
@@ -9637,6 +10681,7 @@ impl<T: Real> Prepared<T> {
             k_c18e3a34c2,
             k_c1936c4aae,
             k_c1a1c57d85,
+            k_c1c9598caf,
             k_c1d2b135a5,
             k_c1dadefb22,
             k_c1e35a26e6,
@@ -9650,6 +10695,7 @@ impl<T: Real> Prepared<T> {
             k_c2a9491ce2,
             k_c2d545eae4,
             k_c2f99fc5b0,
+            k_c309468d1d,
             k_c309b80b05,
             k_c314c797a3,
             k_c31cdc4033,
@@ -9657,6 +10703,7 @@ impl<T: Real> Prepared<T> {
             k_c3652c9ba9,
             k_c365fc7f1a,
             k_c368e20f47,
+            k_c3bbc3bd9f,
             k_c3fb93be16,
             k_c4032ee392,
             k_c4266313da,
@@ -9692,7 +10739,9 @@ impl<T: Real> Prepared<T> {
             k_c6ce1d3cae,
             k_c6f0a8e18a,
             k_c6f98c623b,
+            k_c705324dbc,
             k_c70d7984da,
+            k_c719c00a67,
             k_c71ae9a65d,
             k_c747d29dd8,
             k_c75050f550,
@@ -9707,6 +10756,7 @@ impl<T: Real> Prepared<T> {
             k_c801d073b4,
             k_c80bd13ca8,
             k_c8136818e0,
+            k_c819fb2bc9,
             k_c8c49f9801,
             k_c8dfab861a,
             k_c8fce6dc7e,
@@ -9730,6 +10780,7 @@ impl<T: Real> Prepared<T> {
             k_caa0bb96cf,
             k_caacb00c92,
             k_cab6997cc5,
+            k_cb01dd4a04,
             k_cb053a657b,
             k_cb055bf014,
             k_cb1f7be342,
@@ -9765,6 +10816,7 @@ impl<T: Real> Prepared<T> {
             k_cd8f8fb91c,
             k_cda89b4977,
             k_cdabd7030d,
+            k_cdb2c6ca40,
             k_cdd4fcb3ac,
             k_cdf81352c9,
             k_ce14d949b9,
@@ -9788,6 +10840,7 @@ impl<T: Real> Prepared<T> {
             k_d020b3212b,
             k_d037191603,
             k_d05809c63c,
+            k_d0808b0b14,
             k_d081a62650,
             k_d096ac0af4,
             k_d0b78eb7b8,
@@ -9797,6 +10850,7 @@ impl<T: Real> Prepared<T> {
             k_d11460db61,
             k_d1185d7ecd,
             k_d11d25f13f,
+            k_d1209c52a5,
             k_d1298b251b,
             k_d148c5bb7b,
             k_d153e5f87d,
@@ -9806,12 +10860,12 @@ impl<T: Real> Prepared<T> {
             k_d1918cb3d3,
             k_d19c1fc8fe,
             k_d1a0f4b23a,
+            k_d1a1d6b27d,
             k_d1a2ef94b4,
             k_d1b504492b,
             k_d20707d60d,
             k_d213cca859,
             k_d22e313add,
-            k_d26a3ef2e6,
             k_d281939916,
             k_d281f8396b,
             k_d28298b288,
@@ -9832,6 +10886,7 @@ impl<T: Real> Prepared<T> {
             k_d352fc8ab7,
             k_d377f4f1bc,
             k_d37bdfb057,
+            k_d388b979d5,
             k_d394d9c594,
             k_d3a25ff8c6,
             k_d3ab3415fa,
@@ -9860,6 +10915,7 @@ impl<T: Real> Prepared<T> {
             k_d63ad55ba8,
             k_d643789f3d,
             k_d6442506fb,
+            k_d648bd67d1,
             k_d6762e5ce8,
             k_d6930cd4cb,
             k_d69c80756c,
@@ -9877,6 +10933,7 @@ impl<T: Real> Prepared<T> {
             k_d7e9834cde,
             k_d7ea2b9ae2,
             k_d831717a4c,
+            k_d857d2171d,
             k_d85a040314,
             k_d86d8e1b94,
             k_d8792dcfd5,
@@ -9908,6 +10965,7 @@ impl<T: Real> Prepared<T> {
             k_dbe646d1b6,
             k_dbf9587bd0,
             k_dc0ad7ecc7,
+            k_dc208bbfcf,
             k_dc298ede61,
             k_dc2feb1971,
             k_dc2fede899,
@@ -9917,6 +10975,7 @@ impl<T: Real> Prepared<T> {
             k_dcbf859ce3,
             k_dcd65eb48d,
             k_dcda33d7e6,
+            k_dd139a4452,
             k_dd24872649,
             k_dd397417d0,
             k_dd438071f1,
@@ -9942,6 +11001,7 @@ impl<T: Real> Prepared<T> {
             k_df6d7cd651,
             k_dfa22d0317,
             k_dfac5a120d,
+            k_dfb011aace,
             k_dfbe24f3b4,
             k_dfd49a787b,
             k_dfd7fedd7f,
@@ -9958,9 +11018,11 @@ impl<T: Real> Prepared<T> {
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b066bb7,
+            k_e0ce0589f5,
             k_e0cfa63d81,
             k_e0e8a96941,
             k_e0e905a237,
+            k_e10b95b319,
             k_e197c7be24,
             k_e1b0782f1f,
             k_e1b7d8b0b5,
@@ -9969,6 +11031,7 @@ impl<T: Real> Prepared<T> {
             k_e20079ad91,
             k_e2015300d7,
             k_e20935f056,
+            k_e23c0c7784,
             k_e265ca9703,
             k_e27d285289,
             k_e28ae4a6df,
@@ -10002,6 +11065,7 @@ impl<T: Real> Prepared<T> {
             k_e57a66b558,
             k_e5e2c07f83,
             k_e5eb0af87c,
+            k_e5f9be8002,
             k_e61093d8fc,
             k_e62889e57c,
             k_e6388b44f1,
@@ -10038,17 +11102,21 @@ impl<T: Real> Prepared<T> {
             k_e8ecf3b32a,
             k_e90dcf643a,
             k_e945b1456d,
+            k_e9585f7ac8,
             k_e958736a80,
             k_e95c27cd0d,
             k_e965c5d3c4,
             k_e982751ea2,
             k_e99c3a0aa6,
             k_e9a1a3038b,
+            k_e9af1c2999,
             k_e9b13dc790,
             k_e9b1993133,
             k_e9bb7885f3,
             k_e9bca1fcca,
+            k_e9c75a9403,
             k_e9cd204f45,
+            k_e9e927d9f1,
             k_e9fe57c0f1,
             k_ea00632b29,
             k_ea29480f17,
@@ -10062,22 +11130,25 @@ impl<T: Real> Prepared<T> {
             k_eb2f8f7929,
             k_eb5bbcbfa9,
             k_eb64efa8a9,
-            k_eb69de3ec0,
             k_eba2e0d13f,
             k_ebae19b7dc,
             k_ebc0c44682,
             k_ebc0fbaae3,
             k_ebe12277f7,
+            k_ebeb1c68c2,
+            k_ec07a4376f,
             k_ec2c00d293,
             k_ec37d4877b,
             k_ec3b1cb028,
             k_ec4a1e007f,
             k_ec57fffe06,
             k_ec7e5d9139,
+            k_ec8d5730e8,
             k_eca400ca7e,
             k_ecb1a590d5,
             k_ecc5258ea0,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_ed27c7d930,
             k_ed58743d2c,
             k_ed766c3846,
@@ -10093,17 +11164,20 @@ impl<T: Real> Prepared<T> {
             k_ee5f802e8b,
             k_eea69951bb,
             k_eeb39407cd,
+            k_eecda2e378,
             k_eed8c4bc1a,
             k_eee6282ba7,
             k_ef0dc5d120,
             k_ef38223270,
             k_ef3a37b3f5,
+            k_ef3b14a9fb,
             k_ef4144dd36,
             k_ef8061fd5a,
             k_ef839886a3,
             k_ef839986a3,
             k_ef9cf265ce,
             k_efac015c56,
+            k_efbef55e34,
             k_efc198cd68,
             k_efc7f699a7,
             k_efe192c27c,
@@ -10116,12 +11190,10 @@ impl<T: Real> Prepared<T> {
             k_f07a906d38,
             k_f11b85b79e,
             k_f1233814f1,
-            k_f12d728d91,
             k_f13b61b731,
             k_f16a5c10ad,
             k_f186c61c92,
             k_f19c2d9379,
-            k_f1ab2ce7c8,
             k_f1ac65ece2,
             k_f1b53ab69a,
             k_f1c5188801,
@@ -10147,6 +11219,7 @@ impl<T: Real> Prepared<T> {
             k_f376ac92ad,
             k_f38da25d68,
             k_f3920974de,
+            k_f3a74ce398,
             k_f3c989c421,
             k_f3fea40af7,
             k_f400f6e350,
@@ -10198,6 +11271,7 @@ impl<T: Real> Prepared<T> {
             k_f7317d86a7,
             k_f733929140,
             k_f73cd7abc4,
+            k_f741acff88,
             k_f74bcf41a2,
             k_f76300dfc1,
             k_f794f62139,
@@ -10218,12 +11292,12 @@ impl<T: Real> Prepared<T> {
             k_f9d9faa03c,
             k_f9e71ef52f,
             k_f9f3f89d3d,
+            k_f9fe578f11,
             k_fa207e8cc2,
             k_fa27aa694d,
             k_fa36db5465,
             k_fa38934d6a,
             k_fa839aeab5,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8f0441df,
             k_fa94a3c3f3,
@@ -10232,10 +11306,12 @@ impl<T: Real> Prepared<T> {
             k_faaf31c321,
             k_faca87b8ca,
             k_fad49ec94a,
+            k_fad868eec4,
             k_fb03f3b7f6,
             k_fb14a24918,
             k_fb328276b1,
             k_fb3c10ac70,
+            k_fb41bbe430,
             k_fb5378e657,
             k_fb978b9162,
             k_fbb20bc1f2,
@@ -10263,7 +11339,6 @@ impl<T: Real> Prepared<T> {
             k_fe5a5b6a0e,
             k_fe71c90230,
             k_fe84e18925,
-            k_fe87189fed,
             k_fe8e2dac6d,
             k_fea6fa2cd8,
             k_fea8fe7cdc,
@@ -10280,8 +11355,10 @@ impl<T: Real> Prepared<T> {
             k_ff49e4c19d,
             k_ffd5a6f78d,
             k_ffdda05eb7,
+            k_ffddb48a64,
             k_ffe5d5bf79,
             k_ffec0c4d51,
+            k_fff1e78db5,
             k_fff8abd0d0,
         }
     }
@@ -11314,7 +12391,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 1316 per call (806 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
+///Total ops: 1316 per call (803 hoisted to `Prepared::new`; 12033 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -12428,7 +13505,7 @@ pub fn energies<T: Real>(
 ///- `27`: D2 [damping]: girder connection
 ///- `28`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 1591 per call (844 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
+///Total ops: 1591 per call (840 hoisted to `Prepared::new`; 12520 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -13967,7 +15044,7 @@ pub fn forces<T: Real>(
 ///- `26`: K[5][6] = d2V/dyawdzeta1
 ///- `27`: K[6][6] = d2V/dzeta1dzeta1
 ///
-///Total ops: 135 per call (246 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
+///Total ops: 135 per call (247 hoisted to `Prepared::new`; 1090 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -14662,19 +15739,16 @@ pub fn outputs<T: Real>(
 ///- `4`: support_force_a
 ///- `5`: support_force_d
 ///- `6`: girder_force
-///- `7`: ramp_bending_moment_at_support
-///- `8`: ramp_bending_moment_at_pivot
-///- `9`: ramp_bending_stress_at_support
-///- `10`: ramp_bending_strain_at_support
-///- `11`: ramp_lateral_bending_moment_at_pivot
+///- `7`: ramp_bending_strain_at_support
+///- `8`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 107 per call (96 hoisted to `Prepared::new`; 646 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 12] {
+) -> [T; 9] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[3];
@@ -14766,9 +15840,6 @@ pub fn observed<T: Real>(
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_e0ff814ba3 = pre.k_d037191603 * roll;
     let t_fef02e294d = t_48a4646671 + t_65d0d408b3 + t_9161e5df31 + t_e0ff814ba3;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_98c9b5cf34 = pre.k_6c2d8b1231 * zeta1;
     let support_force_a_left = t_7eb8d7b56a;
@@ -14778,9 +15849,6 @@ pub fn observed<T: Real>(
     let support_force_a = t_02f3511a94;
     let support_force_d = t_5465a6e710;
     let girder_force = t_fef02e294d;
-    let ramp_bending_moment_at_support = t_fa6cbe8c47;
-    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
-    let ramp_bending_stress_at_support = t_fc7620161a;
     let ramp_bending_strain_at_support = t_ad2562bbc1;
     let ramp_lateral_bending_moment_at_pivot = t_98c9b5cf34;
     [
@@ -14791,9 +15859,6 @@ pub fn observed<T: Real>(
         support_force_a,
         support_force_d,
         girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
         ramp_bending_strain_at_support,
         ramp_lateral_bending_moment_at_pivot,
     ]
@@ -14808,20 +15873,17 @@ pub fn observed<T: Real>(
 ///- `4`: d/dt support_force_a
 ///- `5`: d/dt support_force_d
 ///- `6`: d/dt girder_force
-///- `7`: d/dt ramp_bending_moment_at_support
-///- `8`: d/dt ramp_bending_moment_at_pivot
-///- `9`: d/dt ramp_bending_stress_at_support
-///- `10`: d/dt ramp_bending_strain_at_support
-///- `11`: d/dt ramp_lateral_bending_moment_at_pivot
+///- `7`: d/dt ramp_bending_strain_at_support
+///- `8`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 107 per call (96 hoisted to `Prepared::new`; 646 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 12] {
+) -> [T; 9] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[3];
@@ -14913,9 +15975,6 @@ pub fn observed_rates<T: Real>(
     let t_d5268be8f7 = droll * pre.k_ca63bf1429;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_05e08a0744 = t_8f847bf9a0 + t_adb4ee8e34 + t_d5268be8f7 + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_f57da659eb = dzeta1 * pre.k_680a1d978c;
     let rate_of_support_force_a_left = t_f357dc1f6b;
@@ -14925,9 +15984,6 @@ pub fn observed_rates<T: Real>(
     let rate_of_support_force_a = t_ad1c79d220;
     let rate_of_support_force_d = t_f8bf5b6b00;
     let rate_of_girder_force = t_05e08a0744;
-    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
-    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
-    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
     let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     let rate_of_ramp_lateral_bending_moment_at_pivot = t_f57da659eb;
     [
@@ -14938,9 +15994,6 @@ pub fn observed_rates<T: Real>(
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
         rate_of_ramp_lateral_bending_moment_at_pivot,
     ]
@@ -14952,15 +16005,20 @@ pub fn observed_rates<T: Real>(
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
+///- `4`: ramp_bending_moment_at_support
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
 ///
-///Total ops: 706 per call (106 hoisted to `Prepared::new`; 91 in the expression trees before elimination).
+///Total ops: 814 per call (198 hoisted to `Prepared::new`; 593 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 4] {
+) -> [T; 9] {
     let xi1 = q[1];
     let xi2 = q[2];
     let xi3 = q[3];
@@ -14981,6 +16039,9 @@ pub fn accelerated<T: Real>(
     let a4 = a[4];
     let a5 = a[5];
     let a6 = a[6];
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section0_step = (q[2] - pre.ramp_support).step();
+    let rocket_beyond_section1_step = (q[2] - (T::c(0.0))).step();
     let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
     let t_3aae186c68 = a5 * pre.k_c365fc7f1a * roll;
     let t_67bb913248 = a4 * pre.k_1ddfd9018b;
@@ -15334,12 +16395,11 @@ pub fn accelerated<T: Real>(
     let t_84578498f8 = pre.k_2cab36dc72 + t_1010126f08 + t_2bad663f88 + t_664c821283
         + t_6e9a292963 + t_94d452fda1 + t_c8e7452a77;
     let t_2d9a0a8f3d = pre.k_acce5cc1dc * t_84578498f8 * yaw;
-    let t_33c47c24d6 = a6 * yaw;
-    let t_d0c2a81ca7 = a5 * zeta1;
-    let t_194637ddbe = t_33c47c24d6 + t_d0c2a81ca7;
-    let t_6890102995 = dzeta1 * t_24fba0dc66;
-    let t_edae162053 = t_6890102995 - t_194637ddbe;
-    let t_1efe7e8b13 = pre.k_5d8b440cb0 * t_edae162053;
+    let t_d596f6f239 = pre.k_0d55b42b85 + t_a10ed5bcf8;
+    let t_82c4031537 = t_d596f6f239 * thrust;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
     let t_725e6d9509 = t_d4f86ea879 * xi3;
     let t_7f36560a39 = a3 * t_609dea5a76;
     let t_9c14ba017c = t_725e6d9509 + t_7f36560a39;
@@ -15347,16 +16407,19 @@ pub fn accelerated<T: Real>(
     let t_72a2b02cb5 = t_21c0e9018f + t_6d5104415b;
     let t_ea88f0236f = dxi1 * t_72a2b02cb5;
     let t_c215241624 = t_9c14ba017c + t_ea88f0236f;
-    let t_5a3ab331e6 = pre.k_9d99f171ae * t_c215241624;
-    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
-    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
-    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
+    let t_499922ff57 = pre.k_7391c5305d * t_c215241624;
+    let t_33c47c24d6 = a6 * yaw;
+    let t_d0c2a81ca7 = a5 * zeta1;
+    let t_194637ddbe = t_33c47c24d6 + t_d0c2a81ca7;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_edae162053 = t_6890102995 - t_194637ddbe;
+    let t_aea6ac6608 = pre.k_f1ac65ece2 * t_edae162053;
     let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
     let t_da12687f29 = a1 * (-t_609dea5a76);
     let t_394795cc83 = t_8480f2e73e + t_da12687f29;
-    let t_f2cc4e0f80 = pre.k_d7363b8546 * t_394795cc83;
-    let t_4a57d3deba = t_1efe7e8b13 + t_5a3ab331e6 + t_d5abf3741b + t_f2cc4e0f80;
-    let t_d3ebf1f560 = pre.k_bb7fabe050 * t_4a57d3deba;
+    let t_e4d2a7ed6d = pre.k_0fbdd476aa * t_394795cc83;
+    let t_0f4439333f = t_48888e7d2f + t_499922ff57 + t_aea6ac6608 + t_e4d2a7ed6d;
+    let t_164662c619 = pre.k_b09b9d0006 * t_0f4439333f;
     let t_29d4204742 = -(t_ca80d343a7 * yaw);
     let t_af8183f4e3 = a1 * pre.k_b58232cc54;
     let t_674c2fb5df = t_af8183f4e3 - a2;
@@ -15391,7 +16454,65 @@ pub fn accelerated<T: Real>(
     let t_fb47e4810d = a5 * t_11e20022a0;
     let t_81f38d35b9 = t_29d4204742 + t_5c2e6b1578 + t_632d35a558 + t_6bcd0da698
         + t_a58ca1dc40 + t_fa9c104055 + t_fb47e4810d;
+    let t_ee4d662bc3 = t_81f38d35b9 * xi2;
+    let t_3ccce19ef0 = pre.k_f5880ab166 * t_ee4d662bc3;
+    let t_6bb2878b5a = pre.k_7bcaf4a5b6 - t_8f50ad47e7;
+    let t_811566cfec = t_6bb2878b5a * t_b84e3b8ab9;
+    let t_5b14f203ca = pre.k_7df7b231a0 * t_d9d1799c1e;
+    let t_76f67c15be = pre.k_80b5e16353 * t_fb63a58e93;
+    let t_1652b15221 = pre.k_27a2a9953b + t_76f67c15be;
+    let t_779dce8d02 = t_1652b15221 * t_511e3bff32;
+    let t_02b7ede0fe = pre.k_782b325228 + t_5b14f203ca + t_779dce8d02;
+    let t_82c1d1e264 = t_02b7ede0fe * xi3;
+    let t_980fb11933 = pre.k_20d8836c24 * t_fb63a58e93;
+    let t_244ac14209 = pre.k_11a86bcf0f + t_164662c619 + t_3ccce19ef0 + t_811566cfec
+        + t_82c1d1e264 + t_980fb11933;
+    let t_98139acc5d = t_244ac14209 * t_609dea5a76;
+    let t_3ae168cb03 = pre.k_6dca21de07 * t_e6de329309;
+    let t_68b50bbf3d = t_511e3bff32 * t_81f38d35b9;
+    let t_d1c266af85 = pre.k_0328a0496b * t_68b50bbf3d;
+    let t_03f5659d3c = pre.k_b812396c74 * t_394795cc83;
+    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
+    let t_5419d1132f = pre.k_71be55d693 * t_edae162053;
+    let t_821b6589d1 = pre.k_0d82ec0a77 * t_c215241624;
+    let t_210a53a06b = t_03f5659d3c + t_3f77225b6d + t_5419d1132f + t_821b6589d1;
+    let t_ee8668013f = pre.k_f9b0b4606f * t_210a53a06b;
+    let t_fde2ed12a1 = t_d1c266af85 + t_ee8668013f;
+    let t_50a4e97df2 = t_fde2ed12a1 * xi3;
+    let t_c0e26d9d2f = pre.k_7a814aa5c2 + t_8f50ad47e7;
+    let t_a9affc9fa8 = t_c0e26d9d2f * t_d53691f869;
+    let t_bd3b76fad9 = pre.k_65f081685d * t_f6e81ce1ab;
+    let t_f0035f7567 = pre.k_3182f148ab * t_81f38d35b9;
+    let t_fe774124c2 = pre.k_42370a11ea * xi2;
+    let t_21047e9bcc = pre.k_6ca4fbd101 + t_3ae168cb03 + t_50a4e97df2 + t_a9affc9fa8
+        + t_bd3b76fad9 + t_f0035f7567 + t_fe774124c2;
+    let t_9c24669121 = t_21047e9bcc * t_8693a5ec29;
+    let t_6975d0e100 = pre.k_6b6a4ea9b8 * t_81f38d35b9;
     let t_0c2221cba3 = t_81f38d35b9 * t_cf138fe393;
+    let t_3f20e592f1 = pre.k_e8d68a0cf2 * t_0c2221cba3;
+    let t_1efe7e8b13 = pre.k_5d8b440cb0 * t_edae162053;
+    let t_5a3ab331e6 = pre.k_9d99f171ae * t_c215241624;
+    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
+    let t_f2cc4e0f80 = pre.k_d7363b8546 * t_394795cc83;
+    let t_4a57d3deba = t_1efe7e8b13 + t_5a3ab331e6 + t_d5abf3741b + t_f2cc4e0f80;
+    let t_6cbd7e92af = pre.k_e6388b44f1 * t_4a57d3deba;
+    let t_97e43240fe = t_3f20e592f1 + t_6cbd7e92af;
+    let t_d17046d2ee = t_97e43240fe * zeta1;
+    let t_da20efaa5e = t_6975d0e100 + t_d17046d2ee;
+    let t_d934071eab = roll * t_da20efaa5e;
+    let t_f434cd348f = pre.k_8bf0521b7f * t_fb63a58e93;
+    let t_a5d763dbb1 = pre.k_e83893fa84 + t_f434cd348f;
+    let t_4628000f0e = t_a5d763dbb1 * t_cf138fe393;
+    let t_a9dfc58a60 = pre.k_f60d8cd7fd * t_9f80e7ad6c;
+    let t_44a6427392 = pre.k_0e04c9d9a1 + t_4628000f0e + t_a9dfc58a60;
+    let t_04d58deca3 = t_44a6427392 * zeta1;
+    let t_acdbad3315 = pre.k_04b1b68eb6 * t_fb63a58e93;
+    let t_bfb8ed0bcc = pre.k_0b60c32fd7 + t_04d58deca3 + t_acdbad3315;
+    let t_df60802b48 = t_bfb8ed0bcc * yaw;
+    let t_cd740fb999 = t_82c4031537 + t_98139acc5d + t_9c24669121 + t_d934071eab
+        + t_df60802b48;
+    let t_a22900df7c = pre.k_ce428a6c42 * t_cd740fb999;
+    let t_d3ebf1f560 = pre.k_bb7fabe050 * t_4a57d3deba;
     let t_ec1dfb62d0 = pre.k_86650bc74d * t_0c2221cba3;
     let t_dc47922f6e = t_d3ebf1f560 + t_ec1dfb62d0;
     let t_00732932c9 = t_dc47922f6e * zeta1;
@@ -15404,13 +16525,7 @@ pub fn accelerated<T: Real>(
     let t_7c458de1a0 = t_eb7cf014da * yaw;
     let t_9368bf2d16 = pre.k_3fa4fff5c7 + t_a10ed5bcf8;
     let t_8e2f7719f7 = t_9368bf2d16 * t_d53691f869;
-    let t_03f5659d3c = pre.k_b812396c74 * t_394795cc83;
-    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
-    let t_5419d1132f = pre.k_71be55d693 * t_edae162053;
-    let t_821b6589d1 = pre.k_0d82ec0a77 * t_c215241624;
-    let t_210a53a06b = t_03f5659d3c + t_3f77225b6d + t_5419d1132f + t_821b6589d1;
     let t_3178b65784 = pre.k_e72c776dbb * t_210a53a06b;
-    let t_68b50bbf3d = t_511e3bff32 * t_81f38d35b9;
     let t_761013409b = pre.k_229a3c6f9c * t_68b50bbf3d;
     let t_eaacaec1dc = t_3178b65784 + t_761013409b;
     let t_25d01e3d10 = t_eaacaec1dc * xi3;
@@ -15419,13 +16534,7 @@ pub fn accelerated<T: Real>(
     let t_58c0006dd6 = roll * t_5dd6f6ec34;
     let t_ad18c4b6cc = pre.k_c8c49f9801 * t_09e5ac6fea;
     let t_d2911aca28 = pre.k_64e9f81d02 * t_8bf82854be;
-    let t_ee4d662bc3 = t_81f38d35b9 * xi2;
     let t_1b23f61907 = pre.k_e365ddfdf9 * t_ee4d662bc3;
-    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
-    let t_499922ff57 = pre.k_7391c5305d * t_c215241624;
-    let t_aea6ac6608 = pre.k_f1ac65ece2 * t_edae162053;
-    let t_e4d2a7ed6d = pre.k_0fbdd476aa * t_394795cc83;
-    let t_0f4439333f = t_48888e7d2f + t_499922ff57 + t_aea6ac6608 + t_e4d2a7ed6d;
     let t_260c8adb4b = pre.k_4fd9b1d396 * t_0f4439333f;
     let t_9d772abf0b = pre.k_e3c9554344 - t_8f50ad47e7;
     let t_d6e1c42036 = t_9d772abf0b * t_b84e3b8ab9;
@@ -15459,67 +16568,9 @@ pub fn accelerated<T: Real>(
     let t_efffe947ae = pre.k_48196fe72d * t_81f38d35b9;
     let t_1802fe630b = t_00732932c9 + t_7c458de1a0 + t_8e2f7719f7 + t_d06fea5200
         + t_d38ace28d2 + t_efffe947ae;
-    let t_35e48f5c5c = pre.k_d6930cd4cb * roll * t_1802fe630b;
-    let t_d596f6f239 = pre.k_0d55b42b85 + t_a10ed5bcf8;
-    let t_82c4031537 = t_d596f6f239 * thrust;
-    let t_164662c619 = pre.k_b09b9d0006 * t_0f4439333f;
-    let t_3ccce19ef0 = pre.k_f5880ab166 * t_ee4d662bc3;
-    let t_6bb2878b5a = pre.k_7bcaf4a5b6 - t_8f50ad47e7;
-    let t_811566cfec = t_6bb2878b5a * t_b84e3b8ab9;
-    let t_5b14f203ca = pre.k_7df7b231a0 * t_d9d1799c1e;
-    let t_76f67c15be = pre.k_80b5e16353 * t_fb63a58e93;
-    let t_1652b15221 = pre.k_27a2a9953b + t_76f67c15be;
-    let t_779dce8d02 = t_1652b15221 * t_511e3bff32;
-    let t_02b7ede0fe = pre.k_782b325228 + t_5b14f203ca + t_779dce8d02;
-    let t_82c1d1e264 = t_02b7ede0fe * xi3;
-    let t_980fb11933 = pre.k_20d8836c24 * t_fb63a58e93;
-    let t_244ac14209 = pre.k_11a86bcf0f + t_164662c619 + t_3ccce19ef0 + t_811566cfec
-        + t_82c1d1e264 + t_980fb11933;
-    let t_98139acc5d = t_244ac14209 * t_609dea5a76;
-    let t_3ae168cb03 = pre.k_6dca21de07 * t_e6de329309;
-    let t_d1c266af85 = pre.k_0328a0496b * t_68b50bbf3d;
-    let t_ee8668013f = pre.k_f9b0b4606f * t_210a53a06b;
-    let t_fde2ed12a1 = t_d1c266af85 + t_ee8668013f;
-    let t_50a4e97df2 = t_fde2ed12a1 * xi3;
-    let t_c0e26d9d2f = pre.k_7a814aa5c2 + t_8f50ad47e7;
-    let t_a9affc9fa8 = t_c0e26d9d2f * t_d53691f869;
-    let t_bd3b76fad9 = pre.k_65f081685d * t_f6e81ce1ab;
-    let t_f0035f7567 = pre.k_3182f148ab * t_81f38d35b9;
-    let t_fe774124c2 = pre.k_42370a11ea * xi2;
-    let t_21047e9bcc = pre.k_6ca4fbd101 + t_3ae168cb03 + t_50a4e97df2 + t_a9affc9fa8
-        + t_bd3b76fad9 + t_f0035f7567 + t_fe774124c2;
-    let t_9c24669121 = t_21047e9bcc * t_8693a5ec29;
-    let t_6975d0e100 = pre.k_6b6a4ea9b8 * t_81f38d35b9;
-    let t_3f20e592f1 = pre.k_e8d68a0cf2 * t_0c2221cba3;
-    let t_6cbd7e92af = pre.k_e6388b44f1 * t_4a57d3deba;
-    let t_97e43240fe = t_3f20e592f1 + t_6cbd7e92af;
-    let t_d17046d2ee = t_97e43240fe * zeta1;
-    let t_da20efaa5e = t_6975d0e100 + t_d17046d2ee;
-    let t_d934071eab = roll * t_da20efaa5e;
-    let t_f434cd348f = pre.k_8bf0521b7f * t_fb63a58e93;
-    let t_a5d763dbb1 = pre.k_e83893fa84 + t_f434cd348f;
-    let t_4628000f0e = t_a5d763dbb1 * t_cf138fe393;
-    let t_a9dfc58a60 = pre.k_f60d8cd7fd * t_9f80e7ad6c;
-    let t_44a6427392 = pre.k_0e04c9d9a1 + t_4628000f0e + t_a9dfc58a60;
-    let t_04d58deca3 = t_44a6427392 * zeta1;
-    let t_acdbad3315 = pre.k_04b1b68eb6 * t_fb63a58e93;
-    let t_bfb8ed0bcc = pre.k_0b60c32fd7 + t_04d58deca3 + t_acdbad3315;
-    let t_df60802b48 = t_bfb8ed0bcc * yaw;
-    let t_cd740fb999 = t_82c4031537 + t_98139acc5d + t_9c24669121 + t_d934071eab
-        + t_df60802b48;
-    let t_a22900df7c = pre.k_ce428a6c42 * t_cd740fb999;
-    let t_d149737dfc = t_2d9a0a8f3d + t_35e48f5c5c + t_a22900df7c;
-    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
-    let t_55f098bad5 = pre.k_47a4f5df12 * t_edae162053;
-    let t_812d30a4e1 = pre.k_f4059f6741 * t_394795cc83;
-    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
-    let t_b3070fbe07 = pre.k_abe05fab2f * t_c215241624;
-    let t_b5881ff61e = t_55f098bad5 + t_812d30a4e1 + t_af0994dd44 + t_b3070fbe07;
-    let t_68b2dca27f = pre.k_81b73be161 * t_b5881ff61e;
-    let t_a2e0214447 = t_8693a5ec29 * thrust;
-    let t_d5f604135d = pre.k_e823aa9e47 * t_81f38d35b9;
-    let t_cc6089b24c = t_1f746a5e76 + t_68b2dca27f + t_a2e0214447 + t_d5f604135d;
-    let t_299830562d = t_8693a5ec29 * t_cc6089b24c;
+    let t_4fec4a4f63 = roll * t_1802fe630b;
+    let t_cf6d4ed503 = pre.k_d6930cd4cb * t_4fec4a4f63;
+    let t_0f44461e15 = t_2d9a0a8f3d + t_a22900df7c + t_cf6d4ed503;
     let t_5d144372a1 = pre.k_f2c37e7553 * t_09acc8d7f1;
     let t_77d298433d = pre.k_2ffeb32691 * t_873643e3a4;
     let t_a4af94d61f = pre.k_01cf08d03e * t_f1561a0b46;
@@ -15532,11 +16583,22 @@ pub fn accelerated<T: Real>(
     let t_bedfdd42b7 = t_8693a5ec29 * t_b84e3b8ab9;
     let t_fd776be7d6 = t_5d144372a1 + t_6e057b329d + t_7efcc43801 + t_8282246208
         + t_bedfdd42b7;
-    let t_98253b7a79 = t_8693a5ec29 * t_fd776be7d6;
-    let t_3f859a03e3 = t_98253b7a79 * yaw;
     let t_3994aa244e = t_609dea5a76 * t_fd776be7d6;
     let t_52562fb1ff = roll * t_3994aa244e;
-    let t_f26367400f = t_299830562d + t_3f859a03e3 + t_52562fb1ff;
+    let t_19e58bd2ae = t_fd776be7d6 * yaw;
+    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
+    let t_55f098bad5 = pre.k_47a4f5df12 * t_edae162053;
+    let t_812d30a4e1 = pre.k_f4059f6741 * t_394795cc83;
+    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
+    let t_b3070fbe07 = pre.k_abe05fab2f * t_c215241624;
+    let t_b5881ff61e = t_55f098bad5 + t_812d30a4e1 + t_af0994dd44 + t_b3070fbe07;
+    let t_68b2dca27f = pre.k_81b73be161 * t_b5881ff61e;
+    let t_a2e0214447 = t_8693a5ec29 * thrust;
+    let t_d5f604135d = pre.k_e823aa9e47 * t_81f38d35b9;
+    let t_cc6089b24c = t_1f746a5e76 + t_68b2dca27f + t_a2e0214447 + t_d5f604135d;
+    let t_78525a9480 = t_19e58bd2ae + t_cc6089b24c;
+    let t_c2853a0bb2 = t_78525a9480 * t_8693a5ec29;
+    let t_f506971598 = t_52562fb1ff + t_c2853a0bb2;
     let t_8fac2bb2c8 = pre.k_7e0002115f * t_f289eca2fc;
     let t_00b94b05b0 = pre.k_5dbce7aabe * t_a5162c1815;
     let t_0a58b94ea7 = pre.k_0a7de0b539 * t_646d270918;
@@ -15549,26 +16611,125 @@ pub fn accelerated<T: Real>(
     let t_9feb1002d9 = pre.k_8af821e2ab + t_8fac2bb2c8 + t_9ba9ec03fd + t_b909d97ce7
         + t_dba058f9a9;
     let t_d3761ded14 = t_609dea5a76 * t_9feb1002d9;
-    let t_7598de6b8f = t_d3761ded14 - t_f26367400f;
+    let t_42bce4f44f = t_d3761ded14 - t_f506971598;
+    let t_1163655e08 = pre.k_528aa495ed * t_4fec4a4f63;
     let t_372fefc981 = pre.k_48ba2ac238 * t_cd740fb999;
     let t_7c113dd01a = pre.k_34bd3299a1 * t_84578498f8;
     let t_c8ef9ce44e = t_3994aa244e + t_7c113dd01a;
     let t_4713931bd6 = t_c8ef9ce44e * yaw;
-    let t_2156967b2d = pre.k_528aa495ed * t_1802fe630b;
-    let t_be374001aa = t_2156967b2d - t_98253b7a79;
-    let t_6c40c9a54e = roll * t_be374001aa;
-    let t_c0d6dd8a23 = t_8693a5ec29 * t_9feb1002d9;
     let t_eda5fcb8cc = t_609dea5a76 * t_cc6089b24c;
-    let t_1096a681ad = t_372fefc981 + t_4713931bd6 + t_6c40c9a54e + t_c0d6dd8a23
-        + t_eda5fcb8cc;
+    let t_7f1492685f = -(roll * t_fd776be7d6);
+    let t_449f853359 = t_7f1492685f + t_9feb1002d9;
+    let t_f2fdd649d2 = t_449f853359 * t_8693a5ec29;
+    let t_ec02394f20 = t_1163655e08 + t_372fefc981 + t_4713931bd6 + t_eda5fcb8cc
+        + t_f2fdd649d2;
     let t_c332d821d8 = roll * t_9feb1002d9;
     let t_ce3ebd4185 = -(t_cc6089b24c * yaw);
     let t_8a78848b0a = t_c332d821d8 + t_ce3ebd4185 + t_fd776be7d6;
-    let cylinder_force = t_d149737dfc;
-    let pivot_force_along_ramp = t_7598de6b8f;
-    let pivot_force_normal = t_1096a681ad;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_1c2ac3f2c6 = (-roll) * t_873643e3a4;
+    let t_24b5ac5aaa = t_1c2ac3f2c6 + t_60aab9c771;
+    let t_2f86d47655 = t_24b5ac5aaa * t_8693a5ec29;
+    let t_f187a9a46f = t_873643e3a4 * yaw;
+    let t_4968c03c49 = t_394795cc83 + t_f187a9a46f;
+    let t_3f6b96e81a = t_4968c03c49 * t_609dea5a76;
+    let t_d33ca56af9 = t_2f86d47655 + t_3f6b96e81a;
+    let t_39ac9f0113 = pre.k_16dcf3f048 * t_d33ca56af9;
+    let t_207853e4b9 = (-roll) * t_6d5f03aaa8;
+    let t_941eef073d = t_207853e4b9 + t_646d270918;
+    let t_082417a7ff = t_8693a5ec29 * t_941eef073d;
+    let t_eab58a13ea = t_6d5f03aaa8 * yaw;
+    let t_3966628355 = t_eab58a13ea + t_edae162053;
+    let t_de0b48fbf1 = t_3966628355 * t_609dea5a76;
+    let t_003aae8d7d = t_082417a7ff + t_de0b48fbf1;
+    let t_6f69e90810 = pre.k_324c23262b * t_003aae8d7d;
+    let t_3095d952fe = t_59f5cef9a0 * yaw;
+    let t_e1a167d43f = t_2fcb5d11f9 + t_3095d952fe;
+    let t_070d52aecd = t_609dea5a76 * t_e1a167d43f;
+    let t_e8997f6aad = t_59f5cef9a0 * (-roll);
+    let t_2c2bc5824e = t_e8997f6aad + t_f289eca2fc;
+    let t_e8bf32d89c = t_2c2bc5824e * t_8693a5ec29;
+    let t_e63b17f460 = t_070d52aecd + t_e8bf32d89c;
+    let t_85622e379b = pre.k_b63f7dda1b * t_e63b17f460;
+    let t_c18e90120b = t_f1561a0b46 * yaw;
+    let t_8606014d72 = t_c18e90120b + t_c215241624;
+    let t_6295f13e5a = t_609dea5a76 * t_8606014d72;
+    let t_58679fafa4 = (-roll) * t_f1561a0b46;
+    let t_ec807ba1e3 = t_58679fafa4 + t_a5162c1815;
+    let t_81da33d6cf = t_8693a5ec29 * t_ec807ba1e3;
+    let t_16d2f215d0 = t_6295f13e5a + t_81da33d6cf;
+    let t_9a83e1fe7d = pre.k_9e3927ee07 * t_16d2f215d0;
+    let t_0ef3daeeda = pre.k_eecda2e378 * t_81f38d35b9;
+    let t_c923d31d8a = pre.k_ab697a5b09 * t_09acc8d7f1 * yaw;
+    let t_74b841ba21 = t_0ef3daeeda + t_c923d31d8a;
+    let t_4372fa03d0 = t_609dea5a76 * t_74b841ba21;
+    let t_1dc2f4071e = pre.k_ec07a4376f * roll * t_09acc8d7f1;
+    let t_517d3bc67d = pre.k_c719c00a67 * t_fb63a58e93;
+    let t_2d64a41f8e = pre.k_32ab33d80d + t_1dc2f4071e + t_517d3bc67d;
+    let t_4efbb1c381 = t_2d64a41f8e * t_8693a5ec29;
+    let t_342b9af88b = t_4372fa03d0 + t_4efbb1c381;
+    let t_d0da52917a = rocket_beyond_section0 * t_342b9af88b;
+    let t_96ae604d3a = t_2b14c93b40 + t_39ac9f0113 + t_6f69e90810 + t_85622e379b
+        + t_9a83e1fe7d + t_d0da52917a;
+    let t_0c4e8cbb3a = pre.k_42e2d53186 * t_d33ca56af9;
+    let t_6ea68ff473 = pre.k_a6e7c241de * t_16d2f215d0;
+    let t_714b4d1205 = pre.k_87c29505b4 * t_003aae8d7d;
+    let t_99360d3841 = pre.k_e10b95b319 * t_e63b17f460;
+    let t_ae70a4048e = pre.k_addf012ab4 * t_d0da52917a;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_d06fbd35de = t_0c4e8cbb3a + t_6ea68ff473 + t_714b4d1205 + t_99360d3841
+        + t_ae70a4048e + t_d581bf97bc;
+    let t_1598764f94 = pre.k_59e3f80a18 * t_003aae8d7d;
+    let t_21e9ec983c = rocket_beyond_section1_step * t_342b9af88b;
+    let t_00efba5ef9 = pre.k_dc208bbfcf * t_003aae8d7d;
+    let t_13925e1e0d = pre.k_a284ad4ff8 * t_16d2f215d0;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_7275362818 = pre.k_e9af1c2999 * t_e63b17f460;
+    let t_8c857f2b70 = pre.k_73c6506d0c * t_342b9af88b * xi2;
+    let t_a9785e3d95 = pre.k_91c861e92e * t_d33ca56af9;
+    let t_37aff9a010 = t_00efba5ef9 + t_13925e1e0d + t_1f552d6cb7 + t_7275362818
+        + t_8c857f2b70 + t_a9785e3d95;
+    let t_5986637580 = pre.k_123fa2cfe8 * t_e63b17f460;
+    let t_b25664e99a = pre.k_2ef5457fce * t_16d2f215d0;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_ed638d4e53 = pre.k_e23c0c7784 * t_d33ca56af9;
+    let t_772e809309 = t_1598764f94 + t_21e9ec983c + t_37aff9a010 + t_5986637580
+        + t_b25664e99a + t_ce8a84c08a + t_ed638d4e53;
+    let t_32c9a3288b = pre.k_71e6e84168 * t_d33ca56af9;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_6c0575c529 = rocket_beyond_section0_step * t_342b9af88b;
+    let t_6f54355dfe = pre.k_16fac49b03 * t_003aae8d7d;
+    let t_bb81d5c770 = pre.k_70779ccb05 * t_16d2f215d0;
+    let t_ec7aea793c = pre.k_ec8d5730e8 * t_e63b17f460;
+    let t_998e54dc39 = t_32c9a3288b + t_37aff9a010 + t_5cb2833310 + t_6c0575c529
+        + t_6f54355dfe + t_bb81d5c770 + t_ec7aea793c;
+    let t_2bcf91d973 = pre.k_3e17a9786b * t_d33ca56af9;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_4de783fc09 = pre.k_ae4db4ce63 * t_e63b17f460;
+    let t_9becaa8093 = pre.k_c309468d1d * t_16d2f215d0;
+    let t_d568e438e4 = pre.k_982ca69097 * t_003aae8d7d;
+    let t_7467fe9a40 = t_2bcf91d973 + t_407d914a64 + t_4de783fc09 + t_6c0575c529
+        + t_9becaa8093 + t_d568e438e4;
+    let cylinder_force = t_0f44461e15;
+    let pivot_force_along_ramp = t_42bce4f44f;
+    let pivot_force_normal = t_ec02394f20;
     let pivot_force_lateral = t_8a78848b0a;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
+    let ramp_bending_moment_at_support = t_96ae604d3a;
+    let ramp_bending_stress_at_support = t_d06fbd35de;
+    let ramp_shear_force_at_pivot = t_772e809309;
+    let ramp_shear_force_below_support = t_998e54dc39;
+    let ramp_shear_force_above_support = t_7467fe9a40;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        pivot_force_lateral,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -15596,59 +16757,607 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+///Total ops: 636 per call (784 hoisted to `Prepared::new`; 2846 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
+    let xi2 = q[2];
     let xi3 = q[3];
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let roll = q[4];
+    let yaw = q[5];
+    let zeta1 = q[6];
+    let dxi1 = v[1];
+    let dxi2 = v[2];
+    let dxi3 = v[3];
+    let droll = v[4];
+    let dyaw = v[5];
+    let dzeta1 = v[6];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let rocket_beyond_section0 = (q[2] - pre.ramp_support).max(T::c(0.0));
+    let rocket_beyond_section2 = (q[2] - (pre.ramp_support * T::c(0.1))).max(T::c(0.0));
+    let rocket_beyond_section3 = (q[2] - (pre.ramp_support * T::c(0.2))).max(T::c(0.0));
+    let rocket_beyond_section4 = (q[2] - (pre.ramp_support * T::c(0.3))).max(T::c(0.0));
+    let rocket_beyond_section5 = (q[2] - (pre.ramp_support * T::c(0.4))).max(T::c(0.0));
+    let rocket_beyond_section6 = (q[2] - (pre.ramp_support * T::c(0.5))).max(T::c(0.0));
+    let rocket_beyond_section7 = (q[2] - (pre.ramp_support * T::c(0.6))).max(T::c(0.0));
+    let rocket_beyond_section8 = (q[2] - (pre.ramp_support * T::c(0.7))).max(T::c(0.0));
+    let rocket_beyond_section9 = (q[2] - (pre.ramp_support * T::c(0.8))).max(T::c(0.0));
+    let rocket_beyond_section10 = (q[2] - (pre.ramp_support * T::c(0.9))).max(T::c(0.0));
+    let rocket_beyond_section11 = (q[2]
+        - (pre.ramp_support * T::c(0.9) + pre.ramp_length * T::c(0.1)))
+        .max(T::c(0.0));
+    let rocket_beyond_section12 = (q[2]
+        - (pre.ramp_support * T::c(0.8) + pre.ramp_length * T::c(0.2)))
+        .max(T::c(0.0));
+    let rocket_beyond_section13 = (q[2]
+        - (pre.ramp_support * T::c(0.7) + pre.ramp_length * T::c(0.3)))
+        .max(T::c(0.0));
+    let rocket_beyond_section14 = (q[2]
+        - (pre.ramp_support * T::c(0.6) + pre.ramp_length * T::c(0.4)))
+        .max(T::c(0.0));
+    let rocket_beyond_section15 = (q[2]
+        - (pre.ramp_support * T::c(0.5) + pre.ramp_length * T::c(0.5)))
+        .max(T::c(0.0));
+    let rocket_beyond_section16 = (q[2]
+        - (pre.ramp_support * T::c(0.4) + pre.ramp_length * T::c(0.6)))
+        .max(T::c(0.0));
+    let rocket_beyond_section17 = (q[2]
+        - (pre.ramp_support * T::c(0.3) + pre.ramp_length * T::c(0.7)))
+        .max(T::c(0.0));
+    let rocket_beyond_section18 = (q[2]
+        - (pre.ramp_support * T::c(0.2) + pre.ramp_length * T::c(0.8)))
+        .max(T::c(0.0));
+    let rocket_beyond_section19 = (q[2]
+        - (pre.ramp_support * T::c(0.1) + pre.ramp_length * T::c(0.9)))
+        .max(T::c(0.0));
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_6d5f03aaa8 = a6 + T::c(0.0);
+    let t_207853e4b9 = (-roll) * t_6d5f03aaa8;
+    let t_2ad1a29c2a = T::c(2.0) * dzeta1;
+    let t_825be18bd5 = droll * t_2ad1a29c2a;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_e90222b122 = a6 * roll;
+    let t_646d270918 = t_825be18bd5 + t_d555f13c23 + t_e90222b122;
+    let t_941eef073d = t_207853e4b9 + t_646d270918;
+    let t_082417a7ff = t_8693a5ec29 * t_941eef073d;
+    let t_eab58a13ea = t_6d5f03aaa8 * yaw;
+    let t_33c47c24d6 = a6 * yaw;
+    let t_d0c2a81ca7 = a5 * zeta1;
+    let t_194637ddbe = t_33c47c24d6 + t_d0c2a81ca7;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_edae162053 = t_6890102995 - t_194637ddbe;
+    let t_3966628355 = t_eab58a13ea + t_edae162053;
+    let t_de0b48fbf1 = t_3966628355 * t_609dea5a76;
+    let t_003aae8d7d = t_082417a7ff + t_de0b48fbf1;
+    let t_24ad9f3e4a = pre.k_39bed3a7a6 * t_003aae8d7d;
+    let t_23ae1a48de = T::c(2.0) * dxi3;
+    let t_141e1c877a = t_23ae1a48de * t_609dea5a76;
+    let t_24da83827f = dyaw * t_141e1c877a;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_21c0e9018f = dxi3 * t_7ca3b12037;
+    let t_ad3673efd2 = droll * t_21c0e9018f;
+    let t_8c1361d616 = droll * xi3;
+    let t_9776fbc1e2 = dxi3 * roll;
+    let t_6888bc6940 = t_8c1361d616 + t_9776fbc1e2;
+    let t_6f5784cf2f = t_609dea5a76 * t_6888bc6940;
+    let t_0efc80f2b1 = dxi3 * yaw;
+    let t_fc669de6d0 = dyaw * xi3;
+    let t_dbe00f28dc = t_0efc80f2b1 + t_fc669de6d0;
+    let t_9d950ec466 = t_8693a5ec29 * t_dbe00f28dc;
+    let t_b8b337c958 = t_6f5784cf2f + t_9d950ec466;
+    let t_28babc34de = T::c(-2.0) * t_b8b337c958;
+    let t_7251b95ce0 = xi3 * yaw;
+    let t_0531c8566b = t_7251b95ce0 * (-t_609dea5a76);
+    let t_6466ba2957 = roll * t_8693a5ec29;
+    let t_a47729c6d1 = t_6466ba2957 * xi3;
+    let t_be5a2b407b = t_0531c8566b + t_a47729c6d1;
+    let t_e75c5d2b69 = dxi1 * t_be5a2b407b;
+    let t_a59308336c = t_28babc34de + t_e75c5d2b69;
+    let t_d97731a40d = dxi1 * t_a59308336c;
+    let t_974c1aba13 = t_24da83827f + t_ad3673efd2 + t_d97731a40d;
+    let t_077c3910b4 = a4 * xi3;
+    let t_27ba9df279 = a1 * xi3 * yaw;
+    let t_a39dc55f6b = a3 * roll;
+    let t_3a9b5af41a = t_077c3910b4 + t_27ba9df279 + t_a39dc55f6b;
+    let t_26b8c8c3a3 = t_3a9b5af41a * t_8693a5ec29;
+    let t_144ef0724e = t_609dea5a76 * xi3;
+    let t_6fede86332 = a1 * roll;
+    let t_299966c6ac = t_144ef0724e * t_6fede86332;
+    let t_e7e98e60da = t_26b8c8c3a3 + t_299966c6ac;
+    let t_3d65a07d36 = t_609dea5a76 * yaw;
+    let t_678fa78846 = a3 * t_3d65a07d36;
+    let t_01d895c595 = t_678fa78846 - t_e7e98e60da;
+    let t_ba87a2ba18 = a5 * t_144ef0724e;
+    let t_e96e5bcc35 = t_01d895c595 + t_ba87a2ba18;
+    let t_f1561a0b46 = t_974c1aba13 + t_e96e5bcc35;
+    let t_c18e90120b = t_f1561a0b46 * yaw;
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_7f36560a39 = a3 * t_609dea5a76;
+    let t_9c14ba017c = t_725e6d9509 + t_7f36560a39;
+    let t_fdd3eb6e0f = dxi1 * xi3;
+    let t_6d5104415b = (-t_609dea5a76) * t_fdd3eb6e0f;
+    let t_72a2b02cb5 = t_21c0e9018f + t_6d5104415b;
+    let t_ea88f0236f = dxi1 * t_72a2b02cb5;
+    let t_c215241624 = t_9c14ba017c + t_ea88f0236f;
+    let t_8606014d72 = t_c18e90120b + t_c215241624;
+    let t_6295f13e5a = t_609dea5a76 * t_8606014d72;
+    let t_58679fafa4 = (-roll) * t_f1561a0b46;
+    let t_ae85586180 = (-t_8693a5ec29) * t_fdd3eb6e0f;
+    let t_4e7b674b4d = t_141e1c877a + t_ae85586180;
+    let t_1f71887afc = dxi1 * t_4e7b674b4d;
+    let t_5c42c9e4e7 = a1 * t_144ef0724e;
+    let t_e15b5660f3 = a3 * t_8693a5ec29;
+    let t_264bd74b7f = t_5c42c9e4e7 + t_e15b5660f3;
+    let t_a5162c1815 = t_1f71887afc + t_264bd74b7f;
+    let t_ec807ba1e3 = t_58679fafa4 + t_a5162c1815;
+    let t_81da33d6cf = t_8693a5ec29 * t_ec807ba1e3;
+    let t_16d2f215d0 = t_6295f13e5a + t_81da33d6cf;
+    let t_5c6b489fff = pre.k_933babd7a9 * t_16d2f215d0;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_b763b3cc1e = t_8693a5ec29 * t_8d792ba925;
+    let t_c695cc137e = t_24fba0dc66 * t_609dea5a76;
+    let t_7b2e926adf = t_8693a5ec29 * yaw;
+    let t_ab2f5ccbbb = roll * t_609dea5a76;
+    let t_ed14645307 = t_7b2e926adf + t_ab2f5ccbbb;
+    let t_e42eb5812d = dxi1 * t_ed14645307;
+    let t_db455c613b = t_b763b3cc1e + t_c695cc137e + t_e42eb5812d;
+    let t_7dbcca8362 = dxi1 * t_db455c613b;
+    let t_c274e02398 = t_6fede86332 - a5;
+    let t_a9f5dd68d0 = t_8693a5ec29 * t_c274e02398;
+    let t_231aa00717 = a1 * t_3d65a07d36;
+    let t_2ae4596623 = a4 * t_609dea5a76;
+    let t_ee77e384ea = t_231aa00717 + t_2ae4596623;
+    let t_873643e3a4 = t_7dbcca8362 + t_a9f5dd68d0 - t_ee77e384ea;
+    let t_1c2ac3f2c6 = (-roll) * t_873643e3a4;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_60aab9c771 = t_a539300b9a + t_d4f86ea879;
+    let t_24b5ac5aaa = t_1c2ac3f2c6 + t_60aab9c771;
+    let t_2f86d47655 = t_24b5ac5aaa * t_8693a5ec29;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_da12687f29 = a1 * (-t_609dea5a76);
+    let t_394795cc83 = t_8480f2e73e + t_da12687f29;
+    let t_f187a9a46f = t_873643e3a4 * yaw;
+    let t_4968c03c49 = t_394795cc83 + t_f187a9a46f;
+    let t_3f6b96e81a = t_4968c03c49 * t_609dea5a76;
+    let t_d33ca56af9 = t_2f86d47655 + t_3f6b96e81a;
+    let t_7dba1a684a = pre.k_904528bb42 * t_d33ca56af9;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_93b4dd519d = pre.k_3e6f47530f * xi2;
+    let t_4573b3894c = pre.k_94b5d95b2a + t_93b4dd519d;
+    let t_3100017771 = t_4573b3894c * xi2;
+    let t_78b11aec41 = a2 * t_3100017771 * zeta1;
+    let t_a2b4e8c5a8 = pre.k_10abb81cc3 * xi2;
+    let t_1bcd448024 = pre.k_10abb91cc3 + t_a2b4e8c5a8;
+    let t_8c4cff8eae = xi2 * xi2;
+    let t_cf138fe393 = t_1bcd448024 * t_8c4cff8eae;
+    let t_a95e4169b7 = a6 * t_cf138fe393;
+    let t_ca80d343a7 = t_78b11aec41 + t_a95e4169b7;
+    let t_29d4204742 = -(t_ca80d343a7 * yaw);
+    let t_af8183f4e3 = a1 * pre.k_b58232cc54;
+    let t_674c2fb5df = t_af8183f4e3 - a2;
+    let t_5c2e6b1578 = t_674c2fb5df * t_8693a5ec29;
+    let t_358deb6a1d = dxi2 * yaw;
+    let t_dc555f0908 = pre.k_61bcde3ec9 * xi2;
+    let t_8efc99323f = pre.k_faaf31c321 + t_dc555f0908;
+    let t_2bd0f97aa2 = t_358deb6a1d * (-zeta1) * t_8efc99323f;
+    let t_e0c80169c3 = dzeta1 * t_3100017771 * yaw;
+    let t_a7db014ed9 = t_3100017771 * zeta1;
+    let t_e7cd068e0c = dyaw * t_a7db014ed9;
+    let t_652da659da = t_e0c80169c3 + t_e7cd068e0c;
+    let t_50d84f031b = T::c(-2.0) * t_652da659da;
+    let t_a5e40b3402 = t_2bd0f97aa2 + t_50d84f031b;
+    let t_09e9240e5e = dxi2 * t_a5e40b3402;
+    let t_cf5445d804 = dxi2 * dxi2;
+    let t_5adf8a1a4c = pre.k_435fa33984 * t_cf5445d804;
+    let t_39370fb621 = t_5adf8a1a4c * xi3;
+    let t_a71fa582e7 = pre.k_ff2909e3f6 * xi2;
+    let t_72f1a8122e = pre.k_08a740f0d2 + t_a71fa582e7;
+    let t_0737af42d9 = dxi2 * t_72f1a8122e;
+    let t_9487749029 = t_0737af42d9 * t_23ae1a48de;
+    let t_5b434057c7 = t_39370fb621 + t_9487749029;
+    let t_a428214824 = t_5b434057c7 * t_609dea5a76;
+    let t_b7d74f0f45 = t_6890102995 * t_cf138fe393;
+    let t_a2ddcdd5d9 = t_a428214824 + t_b7d74f0f45;
+    let t_20009a1477 = t_09e9240e5e + t_a2ddcdd5d9;
+    let t_99b46e71ca = t_8693a5ec29 * xi2;
+    let t_f9db7aa8ad = pre.k_65aaffecdd * xi2;
+    let t_cf6361f1e2 = pre.k_748434298a + t_f9db7aa8ad;
+    let t_511e3bff32 = t_cf6361f1e2 * xi2;
+    let t_ad191fd3b4 = t_511e3bff32 * (-xi3);
+    let t_59a2469e54 = pre.k_ffdda05eb7 + t_ad191fd3b4;
+    let t_ecdd8b4e4d = t_59a2469e54 * t_609dea5a76;
+    let t_3670b65cd6 = t_99b46e71ca + t_ecdd8b4e4d;
+    let t_0ab13aff99 = dxi1 * t_3670b65cd6;
+    let t_761141e269 = t_0737af42d9 * xi3;
+    let t_d0d3e2ca51 = dxi3 * t_511e3bff32;
+    let t_fb27c98075 = t_761141e269 + t_d0d3e2ca51;
+    let t_b545aa466b = t_8693a5ec29 * t_fb27c98075;
+    let t_e98a671ef6 = dxi2 * t_609dea5a76;
+    let t_74eb694da7 = t_b545aa466b + t_e98a671ef6;
+    let t_bfc9f1e3a0 = T::c(-2.0) * t_74eb694da7;
+    let t_0b110ab2c2 = t_0ab13aff99 + t_bfc9f1e3a0;
+    let t_696eb28264 = dxi1 * t_0b110ab2c2;
+    let t_632d35a558 = t_20009a1477 + t_696eb28264;
+    let t_325230a08c = (-t_609dea5a76) * xi2;
+    let t_9e8c61dc2d = pre.k_478ded6f10 + t_325230a08c;
+    let t_6bcd0da698 = a1 * t_9e8c61dc2d;
+    let t_a58ca1dc40 = t_511e3bff32 * t_9c14ba017c;
+    let t_16a176ef0e = a2 * t_72f1a8122e;
+    let t_fa9c104055 = t_144ef0724e * t_16a176ef0e;
+    let t_8f50ad47e7 = t_cf138fe393 * zeta1;
+    let t_11e20022a0 = pre.k_478de96f10 - t_8f50ad47e7;
+    let t_fb47e4810d = a5 * t_11e20022a0;
+    let t_81f38d35b9 = t_29d4204742 + t_5c2e6b1578 + t_632d35a558 + t_6bcd0da698
+        + t_a58ca1dc40 + t_fa9c104055 + t_fb47e4810d;
+    let t_0ef3daeeda = pre.k_eecda2e378 * t_81f38d35b9;
+    let t_0fe2af60ce = t_511e3bff32 * t_e96e5bcc35;
+    let t_2c6f9a4b58 = a5 * xi2;
+    let t_03fdb68e31 = t_16a176ef0e * xi3;
+    let t_7a9d42bd61 = roll * t_03fdb68e31;
+    let t_88772ba2ae = a2 * yaw;
+    let t_c213e5f74d = t_2c6f9a4b58 + t_7a9d42bd61 + t_88772ba2ae;
+    let t_25f758f01a = a4 * pre.k_ca7b8e64c5;
+    let t_b5cd82111f = pre.k_b652a2c78e * yaw;
+    let t_f5d05e17df = roll * xi2;
+    let t_0a5bb2acfb = t_b5cd82111f + t_f5d05e17df;
+    let t_9d112c6745 = a1 * t_0a5bb2acfb;
+    let t_dc61c4fefc = t_25f758f01a + t_9d112c6745 - t_c213e5f74d;
+    let t_5e996cd57d = t_8693a5ec29 * t_dc61c4fefc;
+    let t_6b10bd640f = t_fa9c104055 * yaw;
+    let t_a24f53dbb2 = pre.k_e6a9f1bea3 * t_609dea5a76;
+    let t_edbabbdb1d = pre.k_2b9a4768b8 + t_a24f53dbb2;
+    let t_758c6f43c8 = a5 * t_edbabbdb1d;
+    let t_7a75c4c7f6 = a2 * roll * (-t_609dea5a76);
+    let t_094fccff7d = pre.k_47d82a021b * yaw;
+    let t_7ddc16eb74 = t_ad191fd3b4 * yaw;
+    let t_66acf8b08c = t_7ddc16eb74 + t_f5d05e17df;
+    let t_f7a939b17d = t_094fccff7d + t_66acf8b08c;
+    let t_594fbb357f = t_609dea5a76 * t_f7a939b17d;
+    let t_2bf8211660 = pre.k_893e6f6905 * roll;
+    let t_a10ed5bcf8 = t_511e3bff32 * xi3;
+    let t_9498ce8dc7 = roll * t_a10ed5bcf8;
+    let t_a98cfb9597 = xi2 * yaw;
+    let t_e5a36111d7 = t_9498ce8dc7 + t_a98cfb9597;
+    let t_e97797396f = t_2bf8211660 + t_e5a36111d7;
+    let t_b55331c051 = t_8693a5ec29 * t_e97797396f;
+    let t_949ca463e6 = t_594fbb357f + t_b55331c051;
+    let t_7608513c41 = dxi1 * t_949ca463e6;
+    let t_7835ec61aa = dyaw * t_511e3bff32;
+    let t_d6b881d7cf = t_0737af42d9 * yaw;
+    let t_ade855cb22 = t_7835ec61aa + t_d6b881d7cf;
+    let t_a6d0444b71 = t_ade855cb22 * xi3;
+    let t_f0619fad73 = t_d0d3e2ca51 * yaw;
+    let t_14976c39cc = t_a6d0444b71 + t_f0619fad73;
+    let t_49af62605d = T::c(-2.0) * t_14976c39cc;
+    let t_3b77e7cb48 = dxi2 * roll;
+    let t_8c16b5d616 = droll * xi2;
+    let t_b798829e01 = t_3b77e7cb48 + t_8c16b5d616;
+    let t_bdb29c83ad = T::c(2.0) * t_b798829e01;
+    let t_5cf6e453c2 = t_49af62605d + t_bdb29c83ad;
+    let t_d719911077 = dyaw * pre.k_f1b53ab69a;
+    let t_ce59d50b9f = t_5cf6e453c2 + t_d719911077;
+    let t_93d38eccd5 = t_8693a5ec29 * t_ce59d50b9f;
+    let t_69b57e300f = droll * pre.k_0fb8bae9a7;
+    let t_081393691b = roll * t_d0d3e2ca51;
+    let t_994715ff0a = roll * t_0737af42d9;
+    let t_ec74102394 = droll * t_511e3bff32;
+    let t_f347703246 = t_994715ff0a + t_ec74102394;
+    let t_2e9816ba98 = t_f347703246 * xi3;
+    let t_fc6a01e6d0 = dyaw * xi2;
+    let t_8c46a4dcdf = t_081393691b + t_2e9816ba98 + t_358deb6a1d + t_fc6a01e6d0;
+    let t_89a0427589 = T::c(-2.0) * t_8c46a4dcdf;
+    let t_e084c9a6a0 = t_69b57e300f + t_89a0427589;
+    let t_eab3951af1 = t_609dea5a76 * t_e084c9a6a0;
+    let t_137a798e89 = t_7608513c41 + t_93d38eccd5 + t_eab3951af1;
+    let t_18a8b49618 = dxi1 * t_137a798e89;
+    let t_3369dc8676 = dxi2 * t_8efc99323f * zeta1;
+    let t_ef28a0e7fa = t_2ad1a29c2a * t_3100017771;
+    let t_4a7f15516d = t_3369dc8676 + t_ef28a0e7fa;
+    let t_138e110052 = dxi2 * t_4a7f15516d;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_5dac80478b = t_0737af42d9 * t_b37c2c1e4c;
+    let t_8de997f9c3 = t_5adf8a1a4c * (-roll);
+    let t_3872d8fd93 = t_5dac80478b + t_8de997f9c3;
+    let t_4016edec39 = t_3872d8fd93 * xi3;
+    let t_4d3a11de03 = dxi2 * dyaw;
+    let t_5ff4e8fbbf = dxi3 * t_f347703246;
+    let t_5babfaab76 = t_4d3a11de03 + t_5ff4e8fbbf;
+    let t_6aac8f67bf = T::c(-2.0) * t_5babfaab76;
+    let t_b7c1d1fcc3 = t_4016edec39 + t_6aac8f67bf;
+    let t_38441561af = t_8693a5ec29 * t_b7c1d1fcc3;
+    let t_1f54195dc2 = dxi2 * t_b37c2c1e4c;
+    let t_420b1a640f = t_23ae1a48de * t_ade855cb22;
+    let t_1e965a8a04 = T::c(2.0) * dyaw * t_72f1a8122e;
+    let t_9b3fe9635f = pre.k_435fa33984 * t_358deb6a1d;
+    let t_ff915c6027 = t_1e965a8a04 + t_9b3fe9635f;
+    let t_861940416b = dxi2 * t_ff915c6027 * xi3;
+    let t_ae2f467d91 = t_1f54195dc2 + t_420b1a640f + t_861940416b;
+    let t_f04c79e959 = t_609dea5a76 * t_ae2f467d91;
+    let t_ad380d8cd6 = t_38441561af + t_f04c79e959;
+    let t_fb9971ebb1 = t_138e110052 + t_ad380d8cd6;
+    let t_848da830d2 = t_18a8b49618 + t_fb9971ebb1;
+    let t_d3d8a6977f = pre.k_2b9a4868b8 + t_325230a08c;
+    let t_a01c9ff649 = a4 * t_d3d8a6977f;
+    let t_1292c2131d = pre.k_578881f8ef * roll * t_609dea5a76;
+    let t_197b6a7bdf = t_325230a08c * yaw;
+    let t_a846e7795f = t_1292c2131d + t_197b6a7bdf;
+    let t_e5bb3f2f66 = a1 * t_a846e7795f;
+    let t_09acc8d7f1 = t_0fe2af60ce + t_5e996cd57d + t_6b10bd640f + t_758c6f43c8
+        + t_7a75c4c7f6 + t_848da830d2 + t_a01c9ff649 + t_ca80d343a7 + t_e5bb3f2f66;
+    let t_c923d31d8a = pre.k_ab697a5b09 * t_09acc8d7f1 * yaw;
+    let t_74b841ba21 = t_0ef3daeeda + t_c923d31d8a;
+    let t_4372fa03d0 = t_609dea5a76 * t_74b841ba21;
+    let t_1dc2f4071e = pre.k_ec07a4376f * roll * t_09acc8d7f1;
+    let t_c86beceecd = pre.k_d7d81536c9 * t_609dea5a76;
+    let t_c8a66ac048 = pre.k_1073056260 + t_c86beceecd;
+    let t_0cc2e00895 = a1 * t_c8a66ac048;
+    let t_c1f833b715 = (-a1) * xi2;
+    let t_badbff587f = t_03fdb68e31 + t_c1f833b715;
+    let t_4988eb4f56 = t_8693a5ec29 * t_badbff587f;
+    let t_5a93b5c216 = t_264bd74b7f * t_511e3bff32;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_7ae1917951 = a5 * pre.k_1d31ec224a;
+    let t_11bb469b79 = t_7ae1917951 + t_ca80d343a7;
+    let t_b55fee4766 = roll * t_11bb469b79;
+    let t_5a85391cd6 = a4 * yaw;
+    let t_ccabdbde58 = pre.k_e66f196c0e * t_5a85391cd6;
+    let t_adbf2df27e = dyaw * pre.k_7521079241;
+    let t_c54bdf9c05 = t_2ad1a29c2a * t_cf138fe393;
+    let t_e1a246d01a = t_adbf2df27e + t_c54bdf9c05;
+    let t_46b5d66379 = droll * t_e1a246d01a;
+    let t_8a244cc914 = t_3b77e7cb48 * t_4a7f15516d;
+    let t_6cc7ab7153 = t_5b434057c7 * t_8693a5ec29;
+    let t_749f398fa8 = dxi2 * t_8d792ba925 * t_a7db014ed9;
+    let t_deea3eb727 = t_6cc7ab7153 + t_749f398fa8;
+    let t_7d1865365b = t_8a244cc914 + t_deea3eb727;
+    let t_18dd42a563 = pre.k_04a2085ec1 + t_ad191fd3b4;
+    let t_b94188972f = t_18dd42a563 * t_8693a5ec29;
+    let t_dcc2b78ff0 = t_325230a08c + t_b94188972f;
+    let t_68d83abd88 = dxi1 * t_dcc2b78ff0;
+    let t_0e35f39634 = dxi2 * t_7ca3b12037;
+    let t_8f0bbfecc0 = T::c(2.0) * t_609dea5a76 * t_fb27c98075;
+    let t_e1d35c466f = t_0e35f39634 + t_8f0bbfecc0;
+    let t_78ddf4313c = t_68d83abd88 + t_e1d35c466f;
+    let t_e9e41bb99f = dxi1 * t_78ddf4313c;
+    let t_d1ef7efc60 = t_46b5d66379 + t_7d1865365b + t_e9e41bb99f;
+    let t_cac6ac92fc = pre.k_1073086260 + t_8f50ad47e7;
+    let t_ee8cf27a8b = a4 * t_cac6ac92fc;
+    let t_fb63a58e93 = a0 + t_0cc2e00895 + t_4988eb4f56 + t_5a93b5c216 + t_9dfc301408
+        + t_b55fee4766 + t_ccabdbde58 + t_d1ef7efc60 + t_ee8cf27a8b;
+    let t_517d3bc67d = pre.k_c719c00a67 * t_fb63a58e93;
+    let t_2d64a41f8e = pre.k_32ab33d80d + t_1dc2f4071e + t_517d3bc67d;
+    let t_4efbb1c381 = t_2d64a41f8e * t_8693a5ec29;
+    let t_342b9af88b = t_4372fa03d0 + t_4efbb1c381;
+    let t_90538144f7 = rocket_beyond_section2 * t_342b9af88b;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_ba6eb02028 = a5 * pre.k_5edb9a19a3;
+    let t_f23e3e1a76 = a4 * pre.k_5edb9919a3;
+    let t_59f5cef9a0 = T::c(0.0) + t_ba6eb02028 + t_f23e3e1a76;
+    let t_3095d952fe = t_59f5cef9a0 * yaw;
+    let t_e1a167d43f = t_2fcb5d11f9 + t_3095d952fe;
+    let t_070d52aecd = t_609dea5a76 * t_e1a167d43f;
+    let t_e8997f6aad = t_59f5cef9a0 * (-roll);
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_3aae186c68 = a5 * pre.k_c365fc7f1a * roll;
+    let t_67bb913248 = a4 * pre.k_1ddfd9018b;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_e6ba2d613e = pre.k_f496d98166 * t_5a85391cd6;
+    let t_f289eca2fc = a0 + t_0845cdd98a + t_3aae186c68 + t_67bb913248 + t_8986369966
+        + t_e6ba2d613e;
+    let t_2c2bc5824e = t_e8997f6aad + t_f289eca2fc;
+    let t_e8bf32d89c = t_2c2bc5824e * t_8693a5ec29;
+    let t_e63b17f460 = t_070d52aecd + t_e8bf32d89c;
+    let t_ae555b9909 = pre.k_d388b979d5 * t_e63b17f460;
+    let t_00efba5ef9 = pre.k_dc208bbfcf * t_003aae8d7d;
+    let t_13925e1e0d = pre.k_a284ad4ff8 * t_16d2f215d0;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_7275362818 = pre.k_e9af1c2999 * t_e63b17f460;
+    let t_8c857f2b70 = pre.k_73c6506d0c * t_342b9af88b * xi2;
+    let t_a9785e3d95 = pre.k_91c861e92e * t_d33ca56af9;
+    let t_37aff9a010 = t_00efba5ef9 + t_13925e1e0d + t_1f552d6cb7 + t_7275362818
+        + t_8c857f2b70 + t_a9785e3d95;
+    let t_cb97964544 = pre.k_dd139a4452 * t_37aff9a010;
+    let t_b52f3012f1 = t_24ad9f3e4a + t_5c6b489fff + t_7dba1a684a + t_8c19c4b402
+        + t_90538144f7 + t_ae555b9909 + t_cb97964544;
+    let t_18fad9bcc5 = rocket_beyond_section3 * t_342b9af88b;
+    let t_4bc0b23551 = pre.k_567814bc49 * t_37aff9a010;
+    let t_531361a41c = pre.k_239b43c2c8 * t_d33ca56af9;
+    let t_655a04e118 = pre.k_3c44e3c78b * t_e63b17f460;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_c85cd3c49f = pre.k_76295191cc * t_16d2f215d0;
+    let t_d4ee63d2f4 = pre.k_9f1ff87e98 * t_003aae8d7d;
+    let t_6b9b73fda7 = t_18fad9bcc5 + t_4bc0b23551 + t_531361a41c + t_655a04e118
+        + t_b04b4a186c + t_c85cd3c49f + t_d4ee63d2f4;
+    let t_499cabc345 = pre.k_978a8e7a94 * t_d33ca56af9;
+    let t_5d7a007b38 = pre.k_fff1e78db5 * t_e63b17f460;
+    let t_6a571fa754 = rocket_beyond_section4 * t_342b9af88b;
+    let t_8d68948d08 = pre.k_6792cfadb0 * t_16d2f215d0;
+    let t_a4ceb11336 = pre.k_3ea267a80f * t_003aae8d7d;
+    let t_f57c3d3194 = pre.k_e9c75a9403 * t_37aff9a010;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_26f5222dc4 = t_499cabc345 + t_5d7a007b38 + t_6a571fa754 + t_8d68948d08
+        + t_a4ceb11336 + t_f57c3d3194 + t_f59567082c;
+    let t_1f66c50a4b = rocket_beyond_section5 * t_342b9af88b;
+    let t_1f99b64d86 = pre.k_5dcdd6a088 * t_d33ca56af9;
+    let t_32f9c12e7b = pre.k_797d85e99d * t_003aae8d7d;
+    let t_62f2709e24 = pre.k_b319645974 * t_16d2f215d0;
+    let t_89f7a9c2f2 = pre.k_646d70aa1b * t_37aff9a010;
+    let t_b4c5361ea2 = pre.k_7b60c20c79 * t_e63b17f460;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_d569da1c6c = t_1f66c50a4b + t_1f99b64d86 + t_32f9c12e7b + t_62f2709e24
+        + t_89f7a9c2f2 + t_b4c5361ea2 + t_bea3443203;
+    let t_08a63f26de = pre.k_cb01dd4a04 * t_d33ca56af9;
+    let t_12c378f2d5 = pre.k_efbef55e34 * t_37aff9a010;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_9f8bea757c = pre.k_fb41bbe430 * t_003aae8d7d;
+    let t_c1c002fe98 = pre.k_72409d55c7 * t_16d2f215d0;
+    let t_f9f35a3004 = rocket_beyond_section6 * t_342b9af88b;
+    let t_fab4214ac5 = pre.k_6096520585 * t_e63b17f460;
+    let t_7994b4c397 = t_08a63f26de + t_12c378f2d5 + t_1c07497c71 + t_9f8bea757c
+        + t_c1c002fe98 + t_f9f35a3004 + t_fab4214ac5;
+    let t_42f8ef869d = pre.k_304b1c60f8 * t_37aff9a010;
+    let t_567b17b660 = pre.k_096bbd8a18 * t_003aae8d7d;
+    let t_66aea0762d = rocket_beyond_section7 * t_342b9af88b;
+    let t_89621e740d = pre.k_586cb67e13 * t_d33ca56af9;
+    let t_e12c3acfc6 = pre.k_c705324dbc * t_16d2f215d0;
+    let t_e45f5a6191 = pre.k_462b20af07 * t_e63b17f460;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_b11c1e4b15 = t_42f8ef869d + t_567b17b660 + t_66aea0762d + t_89621e740d
+        + t_e12c3acfc6 + t_e45f5a6191 + t_eb22f9e3cc;
+    let t_07aac0c014 = pre.k_fad868eec4 * t_37aff9a010;
+    let t_1af1b96845 = pre.k_3741b6c1ba * t_e63b17f460;
+    let t_7ed5c9a123 = pre.k_85f1e5b2ca * t_d33ca56af9;
+    let t_b5a82252b7 = rocket_beyond_section8 * t_342b9af88b;
+    let t_bbf6f21199 = pre.k_484b9ab165 * t_16d2f215d0;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_fe7a295722 = pre.k_336e039c96 * t_003aae8d7d;
+    let t_b93f7e86ba = t_07aac0c014 + t_1af1b96845 + t_7ed5c9a123 + t_b5a82252b7
+        + t_bbf6f21199 + t_efa9da9cb8 + t_fe7a295722;
+    let t_0a01c89f77 = pre.k_f3a74ce398 * t_16d2f215d0;
+    let t_25a9fcfd7e = pre.k_c819fb2bc9 * t_e63b17f460;
+    let t_3156351b74 = rocket_beyond_section9 * t_342b9af88b;
+    let t_a52a2d17ac = pre.k_071d26af11 * t_37aff9a010;
+    let t_b6c5c21424 = pre.k_a4a6b119ef * t_d33ca56af9;
+    let t_bd65f77c5f = pre.k_30ddb83119 * t_003aae8d7d;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_e1ca07847c = t_0a01c89f77 + t_25a9fcfd7e + t_3156351b74 + t_a52a2d17ac
+        + t_b6c5c21424 + t_bd65f77c5f + t_eaa04b71f7;
+    let t_494c8db88f = pre.k_c09d392460 * t_d33ca56af9;
+    let t_88c93417fa = rocket_beyond_section10 * t_342b9af88b;
+    let t_c0f9662871 = pre.k_3b8d07f1c0 * t_003aae8d7d;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_d8e39a1134 = pre.k_d857d2171d * t_16d2f215d0;
+    let t_e5e8a871dc = pre.k_58158ff46b * t_e63b17f460;
+    let t_e7d287410f = pre.k_3af5f233bc * t_37aff9a010;
+    let t_577a5b57e6 = t_494c8db88f + t_88c93417fa + t_c0f9662871 + t_c26996497b
+        + t_d8e39a1134 + t_e5e8a871dc + t_e7d287410f;
+    let t_700b579c75 = pre.k_022ce3e43d * t_16d2f215d0;
+    let t_7a2c7e5e13 = pre.k_f9fe578f11 * t_e63b17f460;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_d0da52917a = rocket_beyond_section0 * t_342b9af88b;
+    let t_d13cc0de74 = pre.k_585b84f748 * t_d33ca56af9;
+    let t_dadfc03506 = pre.k_c3bbc3bd9f * t_003aae8d7d;
+    let t_462ea58c6c = t_700b579c75 + t_7a2c7e5e13 + t_83bdd4b2e0 + t_d0da52917a
+        + t_d13cc0de74 + t_dadfc03506;
+    let t_12acc5ffce = pre.k_f741acff88 * t_d33ca56af9;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_37ce4a04be = pre.k_1bab14574d * t_003aae8d7d;
+    let t_ac6354be25 = pre.k_dfb011aace * t_e63b17f460;
+    let t_acb5fb93e8 = pre.k_d648bd67d1 * t_16d2f215d0;
+    let t_c04f9bb258 = t_12acc5ffce + t_1a590108d9 + t_37ce4a04be + t_ac6354be25
+        + t_acb5fb93e8 + t_d0da52917a;
+    let t_22c1abf2b0 = pre.k_252d87ecbc * t_003aae8d7d;
+    let t_2772fd2d09 = pre.k_04060c5a2d * t_d33ca56af9;
+    let t_36f00057e4 = pre.k_ef3b14a9fb * t_e63b17f460;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_b64058f2d6 = rocket_beyond_section11 * t_342b9af88b;
+    let t_bc1012b577 = pre.k_158370e401 * t_16d2f215d0;
+    let t_332ba56f5f = t_22c1abf2b0 + t_2772fd2d09 + t_36f00057e4 + t_600aa78d03
+        + t_b64058f2d6 + t_bc1012b577;
+    let t_16cd46002a = pre.k_e0ce0589f5 * t_16d2f215d0;
+    let t_1c33a6d3bd = rocket_beyond_section12 * t_342b9af88b;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_591816e18f = pre.k_d1209c52a5 * t_003aae8d7d;
+    let t_66eb764c1f = pre.k_202686b37d * t_d33ca56af9;
+    let t_bce89d3b12 = pre.k_b75ef57559 * t_e63b17f460;
+    let t_1a0381a29f = t_16cd46002a + t_1c33a6d3bd + t_3f06623390 + t_591816e18f
+        + t_66eb764c1f + t_bce89d3b12;
+    let t_2ee725bcbd = pre.k_c1c9598caf * t_d33ca56af9;
+    let t_54a78aca2e = pre.k_45477c3513 * t_003aae8d7d;
+    let t_84c27d07bb = pre.k_0992d1be1c * t_16d2f215d0;
+    let t_a5147eecda = pre.k_1af0958f3f * t_e63b17f460;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_f9b9fc2ba4 = rocket_beyond_section13 * t_342b9af88b;
+    let t_e0e569f493 = t_2ee725bcbd + t_54a78aca2e + t_84c27d07bb + t_a5147eecda
+        + t_ee4623ef49 + t_f9b9fc2ba4;
+    let t_281c9a3709 = pre.k_8647b0dd22 * t_e63b17f460;
+    let t_51eba3b85e = rocket_beyond_section14 * t_342b9af88b;
+    let t_5af616a7c0 = pre.k_ebeb1c68c2 * t_d33ca56af9;
+    let t_92e3133f13 = pre.k_208a1e0ebc * t_16d2f215d0;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_f6946d375b = pre.k_4c02536293 * t_003aae8d7d;
+    let t_5c2873ebcd = t_281c9a3709 + t_51eba3b85e + t_5af616a7c0 + t_92e3133f13
+        + t_d149808af5 + t_f6946d375b;
+    let t_3d6e2319b8 = pre.k_37feeae8dc * t_e63b17f460;
+    let t_7dc061f9f7 = rocket_beyond_section15 * t_342b9af88b;
+    let t_94d40237fd = pre.k_d1a1d6b27d * t_16d2f215d0;
+    let t_b59b878b5d = pre.k_cdb2c6ca40 * t_003aae8d7d;
+    let t_bda4b35dc0 = pre.k_a3475a96be * t_d33ca56af9;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_96ddcb38bb = t_3d6e2319b8 + t_7dc061f9f7 + t_94d40237fd + t_b59b878b5d
+        + t_bda4b35dc0 + t_fd90f1f98a;
+    let t_1c47fb0063 = pre.k_e5f9be8002 * t_16d2f215d0;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_921db88fe7 = pre.k_176e4e9bea * t_d33ca56af9;
+    let t_cf959df080 = pre.k_82c488a55f * t_003aae8d7d;
+    let t_d3fab0aca2 = pre.k_a05ef397fb * t_e63b17f460;
+    let t_dc19154238 = rocket_beyond_section16 * t_342b9af88b;
+    let t_7974a1cac8 = t_1c47fb0063 + t_68da05a600 + t_921db88fe7 + t_cf959df080
+        + t_d3fab0aca2 + t_dc19154238;
+    let t_37537ab986 = pre.k_7770d06960 * t_16d2f215d0;
+    let t_68eb210b57 = pre.k_1f31daef5c * t_d33ca56af9;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_a4541f55c3 = pre.k_9510e77e5d * t_003aae8d7d;
+    let t_af257b3145 = pre.k_0a0e5a5e7a * t_e63b17f460;
+    let t_efdc7e76de = rocket_beyond_section17 * t_342b9af88b;
+    let t_e0c24329b0 = t_37537ab986 + t_68eb210b57 + t_8c43b5b327 + t_a4541f55c3
+        + t_af257b3145 + t_efdc7e76de;
+    let t_71ad64633e = pre.k_771ce1d36a * t_003aae8d7d;
+    let t_81e8583bb4 = pre.k_368264836d * t_d33ca56af9;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_c9d24bad53 = pre.k_223e1bc05c * t_16d2f215d0;
+    let t_e9bc99c842 = pre.k_5742b8a8f4 * t_e63b17f460;
+    let t_fa8f9690c9 = rocket_beyond_section18 * t_342b9af88b;
+    let t_fb096d8900 = t_71ad64633e + t_81e8583bb4 + t_8672c961c5 + t_c9d24bad53
+        + t_e9bc99c842 + t_fa8f9690c9;
+    let t_2ea1d06977 = pre.k_09a2dacae5 * t_e63b17f460;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_7e64a778e8 = pre.k_e9e927d9f1 * t_003aae8d7d;
+    let t_a4a8150d8b = rocket_beyond_section19 * t_342b9af88b;
+    let t_c15ce483f7 = pre.k_3352cf5f2d * t_d33ca56af9;
+    let t_c60f40cd24 = pre.k_acb2bc8c71 * t_16d2f215d0;
+    let t_91ca2b353f = t_2ea1d06977 + t_6dadb4d6f2 + t_7e64a778e8 + t_a4a8150d8b
+        + t_c15ce483f7 + t_c60f40cd24;
     [
-        t_d519c4bc8d,
-        t_1e6c678dd5,
-        t_e844a24b05,
-        t_20c78c1e0c,
-        t_abffb0b85d,
-        t_89cf42c479,
-        t_0d5e288f57,
-        t_dbee9a58ad,
-        t_aa5e637b41,
-        t_2948086b4b,
-        t_84a277091c,
-        t_159228a50b,
-        t_51fac20eef,
-        t_d55c126845,
-        t_9cd064e7ef,
-        t_296c29fc89,
-        t_33e13e10b8,
-        t_175803d8e8,
-        t_d6509ff84c,
-        t_ad6c3fa8b3,
-        t_6d2432e40a,
-        t_db12fbac09,
+        T::c(0.0),
+        t_b52f3012f1,
+        t_6b9b73fda7,
+        t_26f5222dc4,
+        t_d569da1c6c,
+        t_7994b4c397,
+        t_b11c1e4b15,
+        t_b93f7e86ba,
+        t_e1ca07847c,
+        t_577a5b57e6,
+        t_462ea58c6c,
+        t_c04f9bb258,
+        t_332ba56f5f,
+        t_1a0381a29f,
+        t_e0e569f493,
+        t_5c2873ebcd,
+        t_96ddcb38bb,
+        t_7974a1cac8,
+        t_e0c24329b0,
+        t_fb096d8900,
+        t_91ca2b353f,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -17361,84 +19070,42 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `95`: d(girder_force)/ddroll
 ///- `96`: d(girder_force)/ddyaw
 ///- `97`: d(girder_force)/ddzeta1
-///- `98`: d(ramp_bending_moment_at_support)/dxi0
-///- `99`: d(ramp_bending_moment_at_support)/dxi1
-///- `100`: d(ramp_bending_moment_at_support)/dxi2
-///- `101`: d(ramp_bending_moment_at_support)/dxi3
-///- `102`: d(ramp_bending_moment_at_support)/droll
-///- `103`: d(ramp_bending_moment_at_support)/dyaw
-///- `104`: d(ramp_bending_moment_at_support)/dzeta1
-///- `105`: d(ramp_bending_moment_at_support)/ddxi0
-///- `106`: d(ramp_bending_moment_at_support)/ddxi1
-///- `107`: d(ramp_bending_moment_at_support)/ddxi2
-///- `108`: d(ramp_bending_moment_at_support)/ddxi3
-///- `109`: d(ramp_bending_moment_at_support)/ddroll
-///- `110`: d(ramp_bending_moment_at_support)/ddyaw
-///- `111`: d(ramp_bending_moment_at_support)/ddzeta1
-///- `112`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `113`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `114`: d(ramp_bending_moment_at_pivot)/dxi2
-///- `115`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `116`: d(ramp_bending_moment_at_pivot)/droll
-///- `117`: d(ramp_bending_moment_at_pivot)/dyaw
-///- `118`: d(ramp_bending_moment_at_pivot)/dzeta1
-///- `119`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `120`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `121`: d(ramp_bending_moment_at_pivot)/ddxi2
-///- `122`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `123`: d(ramp_bending_moment_at_pivot)/ddroll
-///- `124`: d(ramp_bending_moment_at_pivot)/ddyaw
-///- `125`: d(ramp_bending_moment_at_pivot)/ddzeta1
-///- `126`: d(ramp_bending_stress_at_support)/dxi0
-///- `127`: d(ramp_bending_stress_at_support)/dxi1
-///- `128`: d(ramp_bending_stress_at_support)/dxi2
-///- `129`: d(ramp_bending_stress_at_support)/dxi3
-///- `130`: d(ramp_bending_stress_at_support)/droll
-///- `131`: d(ramp_bending_stress_at_support)/dyaw
-///- `132`: d(ramp_bending_stress_at_support)/dzeta1
-///- `133`: d(ramp_bending_stress_at_support)/ddxi0
-///- `134`: d(ramp_bending_stress_at_support)/ddxi1
-///- `135`: d(ramp_bending_stress_at_support)/ddxi2
-///- `136`: d(ramp_bending_stress_at_support)/ddxi3
-///- `137`: d(ramp_bending_stress_at_support)/ddroll
-///- `138`: d(ramp_bending_stress_at_support)/ddyaw
-///- `139`: d(ramp_bending_stress_at_support)/ddzeta1
-///- `140`: d(ramp_bending_strain_at_support)/dxi0
-///- `141`: d(ramp_bending_strain_at_support)/dxi1
-///- `142`: d(ramp_bending_strain_at_support)/dxi2
-///- `143`: d(ramp_bending_strain_at_support)/dxi3
-///- `144`: d(ramp_bending_strain_at_support)/droll
-///- `145`: d(ramp_bending_strain_at_support)/dyaw
-///- `146`: d(ramp_bending_strain_at_support)/dzeta1
-///- `147`: d(ramp_bending_strain_at_support)/ddxi0
-///- `148`: d(ramp_bending_strain_at_support)/ddxi1
-///- `149`: d(ramp_bending_strain_at_support)/ddxi2
-///- `150`: d(ramp_bending_strain_at_support)/ddxi3
-///- `151`: d(ramp_bending_strain_at_support)/ddroll
-///- `152`: d(ramp_bending_strain_at_support)/ddyaw
-///- `153`: d(ramp_bending_strain_at_support)/ddzeta1
-///- `154`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
-///- `155`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
-///- `156`: d(ramp_lateral_bending_moment_at_pivot)/dxi2
-///- `157`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
-///- `158`: d(ramp_lateral_bending_moment_at_pivot)/droll
-///- `159`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
-///- `160`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
-///- `161`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
-///- `162`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
-///- `163`: d(ramp_lateral_bending_moment_at_pivot)/ddxi2
-///- `164`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
-///- `165`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
-///- `166`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
-///- `167`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
+///- `98`: d(ramp_bending_strain_at_support)/dxi0
+///- `99`: d(ramp_bending_strain_at_support)/dxi1
+///- `100`: d(ramp_bending_strain_at_support)/dxi2
+///- `101`: d(ramp_bending_strain_at_support)/dxi3
+///- `102`: d(ramp_bending_strain_at_support)/droll
+///- `103`: d(ramp_bending_strain_at_support)/dyaw
+///- `104`: d(ramp_bending_strain_at_support)/dzeta1
+///- `105`: d(ramp_bending_strain_at_support)/ddxi0
+///- `106`: d(ramp_bending_strain_at_support)/ddxi1
+///- `107`: d(ramp_bending_strain_at_support)/ddxi2
+///- `108`: d(ramp_bending_strain_at_support)/ddxi3
+///- `109`: d(ramp_bending_strain_at_support)/ddroll
+///- `110`: d(ramp_bending_strain_at_support)/ddyaw
+///- `111`: d(ramp_bending_strain_at_support)/ddzeta1
+///- `112`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
+///- `113`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
+///- `114`: d(ramp_lateral_bending_moment_at_pivot)/dxi2
+///- `115`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
+///- `116`: d(ramp_lateral_bending_moment_at_pivot)/droll
+///- `117`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
+///- `118`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
+///- `119`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
+///- `120`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
+///- `121`: d(ramp_lateral_bending_moment_at_pivot)/ddxi2
+///- `122`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
+///- `123`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
+///- `124`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
+///- `125`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
 ///
-///Total ops: 60 per call (98 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
+///Total ops: 60 per call (96 hoisted to `Prepared::new`; 527 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 168] {
+) -> [T; 126] {
     let contact_a_left = u[4];
     let contact_a_right = u[5];
     let contact_d_left = u[6];
@@ -17600,48 +19267,6 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         pre.k_68d2e46c62,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_1eec231cb0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -165,10 +165,11 @@ impl crate::model::Model<6> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -905,23 +906,8 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
         },
         OutputInfo {
@@ -951,11 +937,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the pack at the trunnions P along w, to the right of the line of fire (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -1128,7 +1139,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 1186 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 1294 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1238,6 +1249,7 @@ pub struct Prepared<T> {
     pub k_01befc25ab: T,
     pub k_01cf08d03e: T,
     pub k_020bc06f15: T,
+    pub k_022ce3e43d: T,
     pub k_0281b4ae22: T,
     pub k_02b5e04943: T,
     pub k_031e110afe: T,
@@ -1245,6 +1257,7 @@ pub struct Prepared<T> {
     pub k_0332652db6: T,
     pub k_036e94b562: T,
     pub k_03cd25e58a: T,
+    pub k_04060c5a2d: T,
     pub k_0410541983: T,
     pub k_042b3e0f96: T,
     pub k_0469eaef1a: T,
@@ -1255,10 +1268,11 @@ pub struct Prepared<T> {
     pub k_05cd42325d: T,
     pub k_0619431fe2: T,
     pub k_0690840660: T,
-    pub k_06bd8b5fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
+    pub k_071d26af11: T,
     pub k_0758dd5511: T,
+    pub k_0785dda72d: T,
     pub k_07ac312844: T,
     pub k_07b1b77198: T,
     pub k_07d11a4d0a: T,
@@ -1269,14 +1283,17 @@ pub struct Prepared<T> {
     pub k_08e8e62bed: T,
     pub k_09152d7937: T,
     pub k_09317192f2: T,
+    pub k_096bbd8a18: T,
+    pub k_0992d1be1c: T,
+    pub k_09a2dacae5: T,
     pub k_09be0c5172: T,
     pub k_09e476b937: T,
     pub k_09eff7b7b4: T,
+    pub k_0a0e5a5e7a: T,
     pub k_0a13948200: T,
     pub k_0a578ba9a2: T,
     pub k_0a60529c08: T,
     pub k_0a7de0b539: T,
-    pub k_0aaae8fcf8: T,
     pub k_0aad575bed: T,
     pub k_0abc80bc1d: T,
     pub k_0acbbc2bc8: T,
@@ -1290,7 +1307,6 @@ pub struct Prepared<T> {
     pub k_0c1768a99f: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
-    pub k_0c8f3d63a9: T,
     pub k_0cbb1bbd23: T,
     pub k_0d5232f899: T,
     pub k_0d7bf74700: T,
@@ -1304,17 +1320,19 @@ pub struct Prepared<T> {
     pub k_0e7f318b94: T,
     pub k_0ea873ecdf: T,
     pub k_0eb6799831: T,
-    pub k_0f088dee7d: T,
     pub k_0f41d60f53: T,
     pub k_0f59167791: T,
     pub k_0f850ae6c5: T,
+    pub k_0f9581bd80: T,
     pub k_0fbdd476aa: T,
     pub k_109345ba4e: T,
     pub k_10b8d7bf5b: T,
     pub k_10d9cc227e: T,
     pub k_1123be06d2: T,
+    pub k_114e0dddca: T,
     pub k_115e62c7a4: T,
     pub k_1228aa2da2: T,
+    pub k_123fa2cfe8: T,
     pub k_128da0abbd: T,
     pub k_137987ac7d: T,
     pub k_1401bf0fbd: T,
@@ -1325,20 +1343,25 @@ pub struct Prepared<T> {
     pub k_14fb8a7be3: T,
     pub k_152656c4a9: T,
     pub k_1534a57df9: T,
+    pub k_154310e1a3: T,
     pub k_1547eaab93: T,
     pub k_156bab6e3e: T,
     pub k_156f7f1d15: T,
+    pub k_158370e401: T,
     pub k_15877f2bcf: T,
     pub k_158c57d52f: T,
-    pub k_15fcaa0c13: T,
     pub k_1647d56a60: T,
     pub k_168f9c996f: T,
     pub k_16b5bb50fc: T,
+    pub k_16b94098de: T,
     pub k_16daef1b0c: T,
+    pub k_16dcf3f048: T,
+    pub k_16fac49b03: T,
     pub k_16fc0ceeba: T,
     pub k_1740882b8d: T,
     pub k_175fc371df: T,
     pub k_176487c677: T,
+    pub k_176e4e9bea: T,
     pub k_176f65469b: T,
     pub k_17985ae66c: T,
     pub k_179c2cffa7: T,
@@ -1356,24 +1379,31 @@ pub struct Prepared<T> {
     pub k_1a760c6ac0: T,
     pub k_1a798b7c2f: T,
     pub k_1aeddc9509: T,
+    pub k_1af0958f3f: T,
     pub k_1b2045e2b4: T,
+    pub k_1b4049dff8: T,
+    pub k_1bab14574d: T,
     pub k_1bf6c900c3: T,
     pub k_1c2b357206: T,
     pub k_1c8302661b: T,
+    pub k_1cd2feea43: T,
     pub k_1cf388bb76: T,
     pub k_1d1bc5aeda: T,
     pub k_1d668f8049: T,
     pub k_1d8a065dbb: T,
     pub k_1ddfd2018b: T,
     pub k_1ddfd4018b: T,
+    pub k_1df7388c61: T,
     pub k_1e1cc2b370: T,
-    pub k_1eec231cb0: T,
+    pub k_1f31daef5c: T,
     pub k_1f3613593a: T,
     pub k_1f84a8bcf8: T,
     pub k_1fb9e64a63: T,
     pub k_20166b1629: T,
+    pub k_202686b37d: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
+    pub k_208a1e0ebc: T,
     pub k_20c403b3b2: T,
     pub k_20cbca2856: T,
     pub k_20cda9f3c9: T,
@@ -1381,6 +1411,7 @@ pub struct Prepared<T> {
     pub k_214b63dab7: T,
     pub k_21855c11cf: T,
     pub k_21b0873a93: T,
+    pub k_223e1bc05c: T,
     pub k_22ae6e592c: T,
     pub k_22c2274076: T,
     pub k_22cefb49c7: T,
@@ -1388,6 +1419,7 @@ pub struct Prepared<T> {
     pub k_2376346169: T,
     pub k_23782f07bd: T,
     pub k_2378abda8e: T,
+    pub k_239b43c2c8: T,
     pub k_2400e3688c: T,
     pub k_2405b708b6: T,
     pub k_242ec39273: T,
@@ -1401,13 +1433,13 @@ pub struct Prepared<T> {
     pub k_24b6de609c: T,
     pub k_24ba1e860b: T,
     pub k_24c4809a6d: T,
+    pub k_252d87ecbc: T,
     pub k_252de7c9ec: T,
     pub k_25467f6d1a: T,
     pub k_258e676cc0: T,
     pub k_25aeb18550: T,
     pub k_25aeb28550: T,
     pub k_25d60b5114: T,
-    pub k_25fe795489: T,
     pub k_2601cf9c47: T,
     pub k_2636980f5b: T,
     pub k_265befa7be: T,
@@ -1417,10 +1449,8 @@ pub struct Prepared<T> {
     pub k_269cee9e1b: T,
     pub k_2706a5d9d5: T,
     pub k_27543dbab2: T,
-    pub k_2782e972b6: T,
     pub k_27d14ba757: T,
     pub k_27de0d1d94: T,
-    pub k_282e0b39c0: T,
     pub k_284b2c91b3: T,
     pub k_284c7bd1c7: T,
     pub k_28e4510dcc: T,
@@ -1447,17 +1477,20 @@ pub struct Prepared<T> {
     pub k_2de57b5886: T,
     pub k_2dfca4762c: T,
     pub k_2e6800a4e9: T,
+    pub k_2ef5457fce: T,
     pub k_2f4baf2fbc: T,
     pub k_2fb5d2e862: T,
     pub k_2fe7452e23: T,
     pub k_2ffeb32691: T,
     pub k_30223aeb78: T,
+    pub k_304b1c60f8: T,
     pub k_3065f10fc2: T,
     pub k_3068fabefc: T,
     pub k_3072e0bdc7: T,
     pub k_307ab4f2e3: T,
     pub k_30c9774ace: T,
     pub k_30cf2a94ca: T,
+    pub k_30ddb83119: T,
     pub k_3104709fac: T,
     pub k_3109c12297: T,
     pub k_311df48e92: T,
@@ -1465,11 +1498,14 @@ pub struct Prepared<T> {
     pub k_3168c60e00: T,
     pub k_32096d6830: T,
     pub k_3210f9a07c: T,
+    pub k_324c23262b: T,
     pub k_327f62d76e: T,
     pub k_328873d9ea: T,
     pub k_33373ea130: T,
     pub k_333bfd77eb: T,
+    pub k_3352cf5f2d: T,
     pub k_3369e10dc4: T,
+    pub k_336e039c96: T,
     pub k_338363a0e4: T,
     pub k_33935512b5: T,
     pub k_33c535b19d: T,
@@ -1481,14 +1517,18 @@ pub struct Prepared<T> {
     pub k_357bf7e19d: T,
     pub k_35858f09f0: T,
     pub k_367142f861: T,
+    pub k_368264836d: T,
     pub k_36ae57ddd6: T,
     pub k_36ddef2e2f: T,
     pub k_373b11c34f: T,
     pub k_373bf017e7: T,
+    pub k_3741b6c1ba: T,
     pub k_37615aa7e9: T,
     pub k_377f32ee22: T,
+    pub k_37803da5c3: T,
     pub k_37b604a05a: T,
     pub k_37f22363c6: T,
+    pub k_37feeae8dc: T,
     pub k_38393ce6e4: T,
     pub k_3847a33c15: T,
     pub k_384f200a22: T,
@@ -1497,22 +1537,30 @@ pub struct Prepared<T> {
     pub k_38e91fbea6: T,
     pub k_39266f8ab3: T,
     pub k_394dd85d3d: T,
+    pub k_39bed3a7a6: T,
     pub k_39d71e8fdd: T,
     pub k_3aaed6918f: T,
     pub k_3ac7595aa8: T,
+    pub k_3ae865ef1f: T,
+    pub k_3af5f233bc: T,
     pub k_3b05ef3d45: T,
     pub k_3b2062efb5: T,
     pub k_3b4b4cc240: T,
     pub k_3b85f77184: T,
+    pub k_3b8d07f1c0: T,
     pub k_3c13ea5d87: T,
     pub k_3c2e64d13d: T,
     pub k_3c3f26ea1a: T,
+    pub k_3c44e3c78b: T,
     pub k_3cf658c5b4: T,
     pub k_3d3a0a3819: T,
     pub k_3d67095624: T,
     pub k_3da9a49b3f: T,
     pub k_3dbad55486: T,
+    pub k_3e17a9786b: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e4a3d2f16: T,
+    pub k_3ea267a80f: T,
     pub k_3ee77940b8: T,
     pub k_3efd605296: T,
     pub k_3efe9684c4: T,
@@ -1535,6 +1583,7 @@ pub struct Prepared<T> {
     pub k_424b439936: T,
     pub k_4283d603a8: T,
     pub k_42bfc7392a: T,
+    pub k_42e2d53186: T,
     pub k_42e7f4134a: T,
     pub k_42fc97457d: T,
     pub k_434a523a53: T,
@@ -1543,9 +1592,11 @@ pub struct Prepared<T> {
     pub k_44a38777fa: T,
     pub k_44eae0ced0: T,
     pub k_4523ec5c57: T,
+    pub k_45477c3513: T,
     pub k_45bd812ce8: T,
     pub k_45f959c8e4: T,
     pub k_460ae064cb: T,
+    pub k_462b20af07: T,
     pub k_464579eff9: T,
     pub k_46563d45d2: T,
     pub k_465d66f506: T,
@@ -1554,6 +1605,7 @@ pub struct Prepared<T> {
     pub k_478b462b5b: T,
     pub k_47a4f5df12: T,
     pub k_47b2fc0fdc: T,
+    pub k_484b9ab165: T,
     pub k_48af9e3c1a: T,
     pub k_48ba2ac238: T,
     pub k_48d8c05fd4: T,
@@ -1570,9 +1622,11 @@ pub struct Prepared<T> {
     pub k_4b0299fdc8: T,
     pub k_4b265cde88: T,
     pub k_4bf8d21d4b: T,
+    pub k_4c02536293: T,
     pub k_4c054acfe5: T,
     pub k_4c9694a5ad: T,
     pub k_4ca08718d7: T,
+    pub k_4cd3a89178: T,
     pub k_4d4a745e38: T,
     pub k_4d820c1bc4: T,
     pub k_4ddf1ae89f: T,
@@ -1616,19 +1670,25 @@ pub struct Prepared<T> {
     pub k_55e28d6469: T,
     pub k_5609761ecf: T,
     pub k_560fb8edd5: T,
+    pub k_567814bc49: T,
     pub k_56a073b45b: T,
     pub k_56bc13b68d: T,
     pub k_56d79e4937: T,
     pub k_56da3c9c18: T,
     pub k_5721ecca9b: T,
+    pub k_5742b8a8f4: T,
     pub k_5749571012: T,
     pub k_578a167788: T,
     pub k_57ee5b4902: T,
+    pub k_58158ff46b: T,
+    pub k_585b84f748: T,
+    pub k_586cb67e13: T,
     pub k_58bf854d3f: T,
     pub k_593f8bd7a0: T,
     pub k_59a33a9ed5: T,
     pub k_59b0f874a2: T,
     pub k_59db99eb12: T,
+    pub k_59e3f80a18: T,
     pub k_5a0f25acd5: T,
     pub k_5a4caae0f8: T,
     pub k_5a828b7146: T,
@@ -1648,12 +1708,12 @@ pub struct Prepared<T> {
     pub k_5cd3f6998c: T,
     pub k_5cfdf08b22: T,
     pub k_5d15d35e5d: T,
-    pub k_5d4218d49e: T,
     pub k_5d88b2f4d1: T,
     pub k_5d8b440cb0: T,
     pub k_5db01787ca: T,
     pub k_5dbce7aabe: T,
     pub k_5dc47a1de8: T,
+    pub k_5dcdd6a088: T,
     pub k_5e0809310e: T,
     pub k_5e494278c4: T,
     pub k_5e67fcc356: T,
@@ -1668,6 +1728,7 @@ pub struct Prepared<T> {
     pub k_5face2a4f8: T,
     pub k_601d658985: T,
     pub k_607aa382c6: T,
+    pub k_6096520585: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
     pub k_6102722d1e: T,
@@ -1681,8 +1742,8 @@ pub struct Prepared<T> {
     pub k_6371a2207f: T,
     pub k_63cc41a175: T,
     pub k_63fe9d5bd5: T,
+    pub k_646d70aa1b: T,
     pub k_6484d9da93: T,
-    pub k_64ded50da2: T,
     pub k_64df0ee413: T,
     pub k_6504b5ed8b: T,
     pub k_6561b33afe: T,
@@ -1691,7 +1752,8 @@ pub struct Prepared<T> {
     pub k_65c4f6d41c: T,
     pub k_65cafa59e2: T,
     pub k_667c14d4ed: T,
-    pub k_6736d69731: T,
+    pub k_66c6a568d1: T,
+    pub k_6792cfadb0: T,
     pub k_67e7aff4a3: T,
     pub k_67f576b2a3: T,
     pub k_67fd3ba448: T,
@@ -1732,6 +1794,7 @@ pub struct Prepared<T> {
     pub k_6f7828f9dd: T,
     pub k_6f878cedfa: T,
     pub k_6fb2ec0688: T,
+    pub k_70779ccb05: T,
     pub k_70e834d9f2: T,
     pub k_714fb42166: T,
     pub k_7159bc1001: T,
@@ -1739,7 +1802,8 @@ pub struct Prepared<T> {
     pub k_7194c0e094: T,
     pub k_71958d34a5: T,
     pub k_71be55d693: T,
-    pub k_71d45ef691: T,
+    pub k_71e6e84168: T,
+    pub k_72409d55c7: T,
     pub k_7266749802: T,
     pub k_726ea85237: T,
     pub k_728d62a430: T,
@@ -1750,14 +1814,17 @@ pub struct Prepared<T> {
     pub k_7360160a0d: T,
     pub k_7391c5305d: T,
     pub k_73ac3a3f0d: T,
+    pub k_74231b9156: T,
     pub k_745805888e: T,
     pub k_747b5c89d0: T,
     pub k_74f72bdcb3: T,
     pub k_75db391e0c: T,
+    pub k_76295191cc: T,
     pub k_76bf905dd9: T,
     pub k_76c11a6084: T,
+    pub k_771ce1d36a: T,
     pub k_772e8c33d8: T,
-    pub k_779b6e5cf6: T,
+    pub k_7770d06960: T,
     pub k_77e9b13ee3: T,
     pub k_77ee44b6b4: T,
     pub k_782b325228: T,
@@ -1770,11 +1837,13 @@ pub struct Prepared<T> {
     pub k_791a736130: T,
     pub k_7927fb59a3: T,
     pub k_793939ff90: T,
+    pub k_797d85e99d: T,
     pub k_79cd2a82d4: T,
     pub k_7a5e76fba3: T,
     pub k_7aa18eb07e: T,
     pub k_7b22dced88: T,
     pub k_7b4f580094: T,
+    pub k_7b60c20c79: T,
     pub k_7b65f2991e: T,
     pub k_7b8ef57007: T,
     pub k_7bdfddf2d0: T,
@@ -1812,6 +1881,7 @@ pub struct Prepared<T> {
     pub k_827e7215a3: T,
     pub k_828d4fec18: T,
     pub k_82afa99ad0: T,
+    pub k_82c488a55f: T,
     pub k_832669059f: T,
     pub k_83347cd0ab: T,
     pub k_8334cfbea4: T,
@@ -1820,6 +1890,7 @@ pub struct Prepared<T> {
     pub k_837080fca4: T,
     pub k_83aebaf72f: T,
     pub k_83e8f9cf00: T,
+    pub k_84666d3855: T,
     pub k_8485997b15: T,
     pub k_848d51d289: T,
     pub k_84cb58efa4: T,
@@ -1828,9 +1899,11 @@ pub struct Prepared<T> {
     pub k_854976331d: T,
     pub k_8580773fd7: T,
     pub k_85c2d8992d: T,
+    pub k_85f1e5b2ca: T,
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
     pub k_863a7666ec: T,
+    pub k_8647b0dd22: T,
     pub k_8687f60206: T,
     pub k_86e8b319f4: T,
     pub k_871e189a65: T,
@@ -1839,6 +1912,7 @@ pub struct Prepared<T> {
     pub k_8744b96b27: T,
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
+    pub k_87c29505b4: T,
     pub k_882e8991a9: T,
     pub k_88a711d457: T,
     pub k_88d39e2d07: T,
@@ -1847,9 +1921,9 @@ pub struct Prepared<T> {
     pub k_88e8fef22e: T,
     pub k_89537a258b: T,
     pub k_89af8be3e7: T,
+    pub k_89e08ed4ee: T,
     pub k_89e7486cbf: T,
     pub k_8a33312af7: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a8fac8a29: T,
     pub k_8ab44537c1: T,
     pub k_8af821e2ab: T,
@@ -1858,7 +1932,6 @@ pub struct Prepared<T> {
     pub k_8b2847d5b3: T,
     pub k_8b29212920: T,
     pub k_8bc02630bd: T,
-    pub k_8c156f7270: T,
     pub k_8c3118a1c9: T,
     pub k_8c36b20170: T,
     pub k_8c5b8232a5: T,
@@ -1878,6 +1951,7 @@ pub struct Prepared<T> {
     pub k_8feb1babca: T,
     pub k_8fee0c6543: T,
     pub k_9007c01e1a: T,
+    pub k_904528bb42: T,
     pub k_90b1668373: T,
     pub k_90b36d5eee: T,
     pub k_90b5d55829: T,
@@ -1885,6 +1959,7 @@ pub struct Prepared<T> {
     pub k_90dc30a5e6: T,
     pub k_9178336308: T,
     pub k_91a5744e08: T,
+    pub k_91c861e92e: T,
     pub k_91d7b90623: T,
     pub k_91dc331bac: T,
     pub k_91fd6d1175: T,
@@ -1892,18 +1967,21 @@ pub struct Prepared<T> {
     pub k_921e39f913: T,
     pub k_9248ba2492: T,
     pub k_9274604b11: T,
-    pub k_927f9ed8d6: T,
     pub k_929a8c8166: T,
     pub k_92cf497bcd: T,
     pub k_92f89d42a6: T,
     pub k_931f787be0: T,
+    pub k_933babd7a9: T,
     pub k_9363fab541: T,
     pub k_937abd5b71: T,
+    pub k_938ba61b6c: T,
+    pub k_93a7ce10ce: T,
     pub k_93bd463102: T,
     pub k_93ef380006: T,
     pub k_941bddf7bf: T,
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
+    pub k_9510e77e5d: T,
     pub k_952647b55f: T,
     pub k_952d069b61: T,
     pub k_9535e61050: T,
@@ -1915,15 +1993,17 @@ pub struct Prepared<T> {
     pub k_969863b409: T,
     pub k_969cf9e6b6: T,
     pub k_970d19b552: T,
-    pub k_974465025b: T,
     pub k_976a4bc291: T,
     pub k_977d0d2eed: T,
     pub k_977ef420e1: T,
+    pub k_978a8e7a94: T,
     pub k_978e2e3144: T,
     pub k_97e912bfaf: T,
     pub k_97fb071100: T,
     pub k_980289927b: T,
     pub k_9806a7ece3: T,
+    pub k_982ca69097: T,
+    pub k_98b956d6ed: T,
     pub k_98c9273b4b: T,
     pub k_997564d8f1: T,
     pub k_999365ebfc: T,
@@ -1947,13 +2027,16 @@ pub struct Prepared<T> {
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
+    pub k_9e3927ee07: T,
     pub k_9ed82c3490: T,
     pub k_9ee651d3f8: T,
     pub k_9efb409561: T,
+    pub k_9f1ff87e98: T,
     pub k_9f9ba02364: T,
     pub k_9f9ba12364: T,
     pub k_9f9ba22364: T,
     pub k_9fc3522722: T,
+    pub k_a05ef397fb: T,
     pub k_a09343e46a: T,
     pub k_a0b67515f4: T,
     pub k_a0c364c7eb: T,
@@ -1965,15 +2048,17 @@ pub struct Prepared<T> {
     pub k_a21b818e95: T,
     pub k_a228c7a398: T,
     pub k_a269088e11: T,
+    pub k_a284ad4ff8: T,
     pub k_a2cefce11c: T,
     pub k_a2e2bded16: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2ebfa926c: T,
     pub k_a324a3d08d: T,
+    pub k_a3475a96be: T,
     pub k_a35f723fe7: T,
-    pub k_a3e7a06b13: T,
     pub k_a3fb3a62fd: T,
     pub k_a49c20b0c8: T,
+    pub k_a4a6b119ef: T,
     pub k_a4d0ebef7c: T,
     pub k_a4ff73b763: T,
     pub k_a5149dc3c9: T,
@@ -1981,6 +2066,8 @@ pub struct Prepared<T> {
     pub k_a59e8a709c: T,
     pub k_a604743e85: T,
     pub k_a6ce0b2e05: T,
+    pub k_a6e7c241de: T,
+    pub k_a7027d6c2b: T,
     pub k_a702e31bc7: T,
     pub k_a7411e72ca: T,
     pub k_a743268ac5: T,
@@ -1992,7 +2079,6 @@ pub struct Prepared<T> {
     pub k_a991fedc05: T,
     pub k_a99ab59fd8: T,
     pub k_a9bccd20a4: T,
-    pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_aa07a7c5a2: T,
     pub k_aa8172c654: T,
@@ -2003,21 +2089,20 @@ pub struct Prepared<T> {
     pub k_ab0e6f69d6: T,
     pub k_ab5a3a306e: T,
     pub k_ab790062cf: T,
-    pub k_ab7ba30d1c: T,
     pub k_ab8fa1567c: T,
     pub k_ab93d56775: T,
     pub k_abb0cb20c4: T,
     pub k_abbfb8197b: T,
     pub k_abe05fab2f: T,
     pub k_ac3adf910e: T,
-    pub k_ac44f88863: T,
+    pub k_acb2bc8c71: T,
     pub k_acb6db2f44: T,
     pub k_acce5cc1dc: T,
     pub k_ad936dd5e7: T,
     pub k_ad9c37352a: T,
-    pub k_addcb2737e: T,
     pub k_adf07c511d: T,
     pub k_ae0f881cf2: T,
+    pub k_ae4db4ce63: T,
     pub k_ae8ee4740f: T,
     pub k_aeb2e152a8: T,
     pub k_aec103c43b: T,
@@ -2040,11 +2125,13 @@ pub struct Prepared<T> {
     pub k_b22e50439f: T,
     pub k_b2447a8d63: T,
     pub k_b2860f81e6: T,
+    pub k_b2954d3e7f: T,
     pub k_b2a0e46813: T,
     pub k_b2e8f2d805: T,
     pub k_b2eac0deaa: T,
     pub k_b30fa07b08: T,
     pub k_b3167446fa: T,
+    pub k_b319645974: T,
     pub k_b38c9065ff: T,
     pub k_b3c7c19f08: T,
     pub k_b4145c653f: T,
@@ -2055,8 +2142,10 @@ pub struct Prepared<T> {
     pub k_b5740a16a6: T,
     pub k_b5ac12205e: T,
     pub k_b62916c826: T,
+    pub k_b63f7dda1b: T,
     pub k_b6b3369303: T,
     pub k_b7078abb1b: T,
+    pub k_b75ef57559: T,
     pub k_b7af367183: T,
     pub k_b7b66bcc8a: T,
     pub k_b7ba49eb1e: T,
@@ -2066,6 +2155,7 @@ pub struct Prepared<T> {
     pub k_b812396c74: T,
     pub k_b8286a8205: T,
     pub k_b8875fc019: T,
+    pub k_b893595abb: T,
     pub k_b89f9fe089: T,
     pub k_b8d85c0a64: T,
     pub k_b8db7ba261: T,
@@ -2078,7 +2168,6 @@ pub struct Prepared<T> {
     pub k_b99608cf69: T,
     pub k_b9f6876817: T,
     pub k_ba4b0c0f2a: T,
-    pub k_ba53cbb857: T,
     pub k_ba709b9694: T,
     pub k_badf058055: T,
     pub k_bb36ffd1ba: T,
@@ -2099,19 +2188,22 @@ pub struct Prepared<T> {
     pub k_bf1fb06411: T,
     pub k_bf281aed3a: T,
     pub k_bf42d6d8f5: T,
-    pub k_bf4b77373c: T,
+    pub k_c09d392460: T,
     pub k_c0a45d8e2c: T,
     pub k_c0debce39a: T,
     pub k_c1310c4c4c: T,
     pub k_c1a1c57d85: T,
     pub k_c1ba39178c: T,
+    pub k_c1c9598caf: T,
     pub k_c1d2b135a5: T,
     pub k_c21836681c: T,
     pub k_c228485841: T,
     pub k_c2f99fc5b0: T,
+    pub k_c309468d1d: T,
     pub k_c309b80b05: T,
     pub k_c322115b91: T,
     pub k_c365fb7f1a: T,
+    pub k_c3bbc3bd9f: T,
     pub k_c45becde5e: T,
     pub k_c58409ca4e: T,
     pub k_c585281b03: T,
@@ -2120,12 +2212,14 @@ pub struct Prepared<T> {
     pub k_c6a27052c5: T,
     pub k_c6c25611f1: T,
     pub k_c6f0a8e18a: T,
+    pub k_c705324dbc: T,
     pub k_c7397c1852: T,
     pub k_c7678c7ccf: T,
     pub k_c7972322f3: T,
     pub k_c7bf4d2ed2: T,
     pub k_c80bd13ca8: T,
     pub k_c8136818e0: T,
+    pub k_c819fb2bc9: T,
     pub k_c84e194c4e: T,
     pub k_c8c49f9801: T,
     pub k_c90aa725b4: T,
@@ -2140,6 +2234,7 @@ pub struct Prepared<T> {
     pub k_ca615227ed: T,
     pub k_ca63bf1429: T,
     pub k_cab6997cc5: T,
+    pub k_cb01dd4a04: T,
     pub k_cb053a657b: T,
     pub k_cb40a06a36: T,
     pub k_cb5099eb9d: T,
@@ -2157,6 +2252,7 @@ pub struct Prepared<T> {
     pub k_cd403e1b33: T,
     pub k_cd816a5291: T,
     pub k_cda89b4977: T,
+    pub k_cdb2c6ca40: T,
     pub k_cdd4fcb3ac: T,
     pub k_cde084462d: T,
     pub k_cdf81352c9: T,
@@ -2171,15 +2267,17 @@ pub struct Prepared<T> {
     pub k_cfd1d9a0e5: T,
     pub k_cff566043d: T,
     pub k_d037191603: T,
+    pub k_d0808b0b14: T,
     pub k_d106797af4: T,
     pub k_d11d25f13f: T,
+    pub k_d1209c52a5: T,
     pub k_d148c5bb7b: T,
     pub k_d153e5f87d: T,
     pub k_d156511a51: T,
+    pub k_d1a1d6b27d: T,
     pub k_d1ad2e6be1: T,
     pub k_d211c79ab6: T,
     pub k_d213cca859: T,
-    pub k_d26a3ef2e6: T,
     pub k_d2a0e80843: T,
     pub k_d2b0b01b86: T,
     pub k_d2c7ba618e: T,
@@ -2191,6 +2289,7 @@ pub struct Prepared<T> {
     pub k_d352fc8ab7: T,
     pub k_d377f4f1bc: T,
     pub k_d37bdfb057: T,
+    pub k_d388b979d5: T,
     pub k_d3a25ff8c6: T,
     pub k_d45aa098f4: T,
     pub k_d463c5b5f5: T,
@@ -2199,6 +2298,7 @@ pub struct Prepared<T> {
     pub k_d54977f3d3: T,
     pub k_d59f6019a4: T,
     pub k_d5c949a9aa: T,
+    pub k_d648bd67d1: T,
     pub k_d67d4d2cb4: T,
     pub k_d6930cd4cb: T,
     pub k_d6a088ddc8: T,
@@ -2210,6 +2310,7 @@ pub struct Prepared<T> {
     pub k_d7ea2b9ae2: T,
     pub k_d7f3e4961a: T,
     pub k_d831717a4c: T,
+    pub k_d857d2171d: T,
     pub k_d86d8e1b94: T,
     pub k_d8c58ed133: T,
     pub k_d8d7ad8c89: T,
@@ -2226,12 +2327,14 @@ pub struct Prepared<T> {
     pub k_dbb47d11cb: T,
     pub k_dbb8a84599: T,
     pub k_dc0ad7ecc7: T,
+    pub k_dc208bbfcf: T,
     pub k_dc2fede899: T,
     pub k_dc897fb4ea: T,
     pub k_dc8c69b7ed: T,
     pub k_dcb9661508: T,
     pub k_dcd65eb48d: T,
     pub k_dcda33d7e6: T,
+    pub k_dd139a4452: T,
     pub k_dd60623898: T,
     pub k_dd97410db0: T,
     pub k_ddb559f2c4: T,
@@ -2242,6 +2345,7 @@ pub struct Prepared<T> {
     pub k_deb0dd0dc9: T,
     pub k_debfe73184: T,
     pub k_df5300640c: T,
+    pub k_dfb011aace: T,
     pub k_dfbe24f3b4: T,
     pub k_dfd7fedd7f: T,
     pub k_e003bc1c12: T,
@@ -2251,9 +2355,12 @@ pub struct Prepared<T> {
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b056bb7: T,
+    pub k_e0ce0589f5: T,
+    pub k_e10b95b319: T,
     pub k_e1f9b41966: T,
     pub k_e1face43c3: T,
     pub k_e20079ad91: T,
+    pub k_e23c0c7784: T,
     pub k_e28ae4a6df: T,
     pub k_e2b5350864: T,
     pub k_e2f8459927: T,
@@ -2268,6 +2375,7 @@ pub struct Prepared<T> {
     pub k_e55283bc2b: T,
     pub k_e5e2c07f83: T,
     pub k_e5eb0af87c: T,
+    pub k_e5f9be8002: T,
     pub k_e62889e57c: T,
     pub k_e6388b44f1: T,
     pub k_e65d20aa73: T,
@@ -2282,31 +2390,39 @@ pub struct Prepared<T> {
     pub k_e837e575f1: T,
     pub k_e849d3325b: T,
     pub k_e8f334a997: T,
+    pub k_e9585f7ac8: T,
     pub k_e9a1a3038b: T,
+    pub k_e9af1c2999: T,
     pub k_e9bb7885f3: T,
+    pub k_e9c75a9403: T,
+    pub k_e9e927d9f1: T,
     pub k_ea8226b646: T,
     pub k_ea9b6e10ee: T,
     pub k_eaf2ee878b: T,
     pub k_eb56e59adc: T,
     pub k_eb5a032185: T,
     pub k_eb5bbcbfa9: T,
-    pub k_eb69de3ec0: T,
     pub k_eba2e0d13f: T,
     pub k_ebae19b7dc: T,
     pub k_ebc0fbaae3: T,
+    pub k_ebeb1c68c2: T,
     pub k_ec2c00d293: T,
     pub k_ec3b1cb028: T,
     pub k_ec57fffe06: T,
     pub k_ec7e5d9139: T,
+    pub k_ec8d5730e8: T,
     pub k_ed0984a74e: T,
+    pub k_ed2076edd1: T,
     pub k_ed27c7d930: T,
     pub k_ed766c3846: T,
     pub k_ed992f3095: T,
     pub k_ee1e18824c: T,
     pub k_eeb39407cd: T,
     pub k_ef3a37b3f5: T,
+    pub k_ef3b14a9fb: T,
     pub k_ef8061fd5a: T,
     pub k_ef839886a3: T,
+    pub k_efbef55e34: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
     pub k_f012cb5875: T,
@@ -2314,9 +2430,7 @@ pub struct Prepared<T> {
     pub k_f043d2ab64: T,
     pub k_f04e1e8039: T,
     pub k_f1233814f1: T,
-    pub k_f12d728d91: T,
     pub k_f16a5c10ad: T,
-    pub k_f1ab2ce7c8: T,
     pub k_f1ac65ece2: T,
     pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
@@ -2329,6 +2443,7 @@ pub struct Prepared<T> {
     pub k_f354765a95: T,
     pub k_f358cc71a9: T,
     pub k_f38da25d68: T,
+    pub k_f3a74ce398: T,
     pub k_f3c81a04fc: T,
     pub k_f3c989c421: T,
     pub k_f3fea40af7: T,
@@ -2361,22 +2476,25 @@ pub struct Prepared<T> {
     pub k_f72d2878d9: T,
     pub k_f7317ca600: T,
     pub k_f733929140: T,
+    pub k_f741acff88: T,
     pub k_f8e20f25ac: T,
     pub k_f8e48b4373: T,
     pub k_f9031d6ceb: T,
     pub k_f91163e619: T,
     pub k_f9b0b4606f: T,
     pub k_f9d9faa03c: T,
+    pub k_f9fe578f11: T,
     pub k_fa27aa694d: T,
     pub k_fa38934d6a: T,
     pub k_fa73237e99: T,
     pub k_fa839aeab5: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8f0441df: T,
     pub k_fa94a3c3f3: T,
     pub k_fa9e17d568: T,
+    pub k_fad868eec4: T,
     pub k_faf9052d6c: T,
+    pub k_fb41bbe430: T,
     pub k_fb5378e657: T,
     pub k_fb748f000d: T,
     pub k_fbef89d92a: T,
@@ -2391,7 +2509,6 @@ pub struct Prepared<T> {
     pub k_fe32542c81: T,
     pub k_fe4195d87c: T,
     pub k_fe45c74e60: T,
-    pub k_fe87189fed: T,
     pub k_fea6fa2cd8: T,
     pub k_fea8fe7cdc: T,
     pub k_fea8ff7cdc: T,
@@ -2399,7 +2516,9 @@ pub struct Prepared<T> {
     pub k_feb002230f: T,
     pub k_fee68ce849: T,
     pub k_feeadaae83: T,
+    pub k_ffddb48a64: T,
     pub k_ffe5d5bf79: T,
+    pub k_fff1e78db5: T,
 }
 impl<T: Copy> Clone for Prepared<T> {
     fn clone(&self) -> Self {
@@ -2409,7 +2528,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 1228)
+        write!(f, "Prepared {{ {} values }}", 1336)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -2615,19 +2734,19 @@ impl<T: Real> Prepared<T> {
         let h_4c0de50d04 = h_0c4694df19 + h_80542001d9;
         let k_009b0dbee7 = h_4c0de50d04;
         let h_77c8e3be9f = ramp_support * ramp_support;
-        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
-        let h_514c39835e = h_697ee96594 * ramp_mass_per_length;
+        let h_b04482ee9e = h_77c8e3be9f * ramp_mass_per_length;
+        let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
         let h_8d47030898 = T::c(-15.0) * h_9dcd04426b;
         let h_9b8fcf6c6a = T::c(6.0) * h_1fee1cc90a;
         let h_a69a30e1a3 = h_8d47030898 + h_9b8fcf6c6a;
         let h_ab36316764 = h_a69a30e1a3 * ramp_length;
-        let h_497cc9804f = h_514c39835e + h_ab36316764;
+        let h_782daa6ceb = h_6e3c7a29f3 + h_ab36316764;
         let h_17e0a4b661 = h_b65a71107e * h_b65a71107e;
         let h_a4c113b7e6 = h_17e0a4b661.recip();
         let h_da1cccaed5 = h_a4c113b7e6 * ramp_length;
-        let h_7f3813e4e2 = h_497cc9804f * h_da1cccaed5;
-        let h_d846b443c9 = T::c(0.016666666666666666) * h_7f3813e4e2;
-        let k_00c3eaa519 = h_d846b443c9;
+        let h_4dd8f1a942 = h_782daa6ceb * h_da1cccaed5;
+        let h_1b203681d0 = T::c(0.016666666666666666) * h_4dd8f1a942;
+        let k_00c3eaa519 = h_1b203681d0;
         let h_3ba6c76628 = h_838a925fd1 * support_half_track;
         let h_67c22fc0ad = -(ground_stiffness_a_left);
         let h_707c3c1036 = h_3ba6c76628 * h_67c22fc0ad;
@@ -2661,6 +2780,19 @@ impl<T: Real> Prepared<T> {
         let k_01cf08d03e = h_7864504653;
         let h_385d88ba61 = T::c(0.3333333333333333) * h_dcc9016816;
         let k_020bc06f15 = h_385d88ba61;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_30a643be56 = h_b561e7ddb4 * ramp_length;
+        let h_14005f9738 = h_30a643be56 + h_b04482ee9e;
+        let h_67a7a3cba1 = h_14005f9738 * ramp_length;
+        let h_6519c363f9 = h_29f88c6087 + h_67a7a3cba1;
+        let h_9ffefc4aa0 = ramp_length.recip();
+        let h_17b6d88299 = h_6519c363f9 * h_9ffefc4aa0;
+        let h_930bc2f674 = T::c(-0.08333333333333333) * h_17b6d88299;
+        let k_022ce3e43d = h_930bc2f674;
         let h_029220525f = ground_damping_a_left * h_80431401d9;
         let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
         let h_40b9116e54 = h_029220525f + h_dba574cb23;
@@ -2675,8 +2807,8 @@ impl<T: Real> Prepared<T> {
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
         let k_032574d636 = h_cbc0a752a3;
-        let h_c3b6e56a68 = T::c(-0.03333333333333333) * h_7f3813e4e2;
-        let k_0332652db6 = h_c3b6e56a68;
+        let h_9f92ed0f17 = T::c(-0.03333333333333333) * h_4dd8f1a942;
+        let k_0332652db6 = h_9f92ed0f17;
         let h_33745023f6 = h_3bf62ad014 * pivot_z;
         let h_38c0cf84d2 = h_0beb55cc6b * pivot_z;
         let h_6974282898 = h_33745023f6 + h_38c0cf84d2;
@@ -2686,7 +2818,17 @@ impl<T: Real> Prepared<T> {
         let h_e6a21aad08 = h_1fee1cc90a * h_4fc652bba7;
         let h_344f00a8d4 = h_a759713f88 + h_e6a21aad08;
         let k_03cd25e58a = h_344f00a8d4;
-        let k_0410541983 = h_c3b6e56a68;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_04060c5a2d = h_1ca87ec417;
+        let k_0410541983 = h_9f92ed0f17;
         let h_053f9873be = -(h_fa1a4e61e3);
         let h_84beb696a5 = ground_stiffness_d_left * h_053f9873be;
         let h_ade1e1daa4 = ground_stiffness_d_left * h_757b781cd7;
@@ -2708,9 +2850,8 @@ impl<T: Real> Prepared<T> {
         let k_04c9dbc4f8 = h_83b8a1ecd0;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
-        let h_4ac831bd9f = -(support_half_track);
-        let h_2b40743384 = h_4ac831bd9f * support_a;
-        let h_d822119221 = ground_stiffness_a_left * h_2b40743384;
+        let h_2bfb94f217 = support_a * support_half_track;
+        let h_8cac6afc3d = h_2bfb94f217 * h_67c22fc0ad;
         let h_8e24fb2da2 = h_77c7027acc * h_838a925fd1;
         let h_168f79eaa2 = ground_stiffness_a_left * h_8e24fb2da2;
         let h_b646aaa391 = -(h_838a925fd1);
@@ -2721,46 +2862,51 @@ impl<T: Real> Prepared<T> {
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
         let h_270619bd50 = h_168f79eaa2 + h_365185d25d + h_8cc0e9e4f9;
         let h_d99e450c5e = h_270619bd50 * h_3e7d0c87a8;
-        let h_e80574b8a8 = h_d822119221 + h_d99e450c5e;
-        let k_04fde899c4 = h_e80574b8a8;
+        let h_6ad2933c6d = h_8cac6afc3d + h_d99e450c5e;
+        let k_04fde899c4 = h_6ad2933c6d;
         let h_07915b0ca8 = h_37c75d0421 * h_41c798b6b4;
         let k_0515e97079 = h_07915b0ca8;
         let h_53a1e30a2b = ground_damping_a_right * h_1ac8088776;
         let h_67c29bac14 = ground_damping_a_right * h_3ba6c76628;
         let h_7ee1aaffde = h_53a1e30a2b + h_67c29bac14;
         let k_05cd42325d = h_7ee1aaffde;
-        let h_209ca0a1a1 = T::c(-0.06666666666666667) * h_7f3813e4e2;
-        let k_0619431fe2 = h_209ca0a1a1;
+        let h_700148e033 = T::c(-0.06666666666666667) * h_4dd8f1a942;
+        let k_0619431fe2 = h_700148e033;
         let k_0690840660 = riding_mass;
-        let h_9ffefc4aa0 = ramp_length.recip();
-        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
-        let h_f91dbb0a8f = h_c8f2554d78 * h_e5dce690ee;
-        let h_2a77c5a555 = h_f91dbb0a8f * ramp_modulus;
-        let k_06bd8b5fa6 = h_2a77c5a555;
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
         let h_126bb5841f = T::c(-0.5) * h_54f166a221;
         let k_0758dd5511 = h_126bb5841f;
-        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
-        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
-        let h_f3495c27df = h_9dcd04426b * h_ba524e338c;
+        let h_57553a6fbc = h_c8f1a16a3c * ramp_support;
+        let h_96cc426318 = h_93ec445ea7 * pivot_x;
+        let h_ded148c6ce = h_57553a6fbc + h_96cc426318;
+        let h_93def9c446 = h_ded148c6ce * ramp_mass_per_length;
         let h_b383e1c80b = T::c(2.0) * turret_x;
         let h_f333e14148 = T::c(-2.0) * pivot_x;
         let h_b79b5f70ef = h_b383e1c80b + h_f333e14148;
         let h_fe208ea246 = h_1fee1cc90a * h_b79b5f70ef;
-        let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
-        let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
-        let k_07ac312844 = h_05cc097735;
+        let h_880aef9ce2 = h_93def9c446 + h_fe208ea246;
+        let h_f745ca0b40 = h_880aef9ce2 * h_f194c95f93;
+        let k_07ac312844 = h_f745ca0b40;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
         let h_6e33a779b9 = T::c(6.0) * ramp_length;
         let h_fa34e6e334 = T::c(-15.0) * ramp_support;
         let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
@@ -2771,22 +2917,21 @@ impl<T: Real> Prepared<T> {
         let h_d19f173510 = T::c(0.375) * ramp_length;
         let k_07d11a4d0a = h_d19f173510;
         let k_083ea53694 = h_3e7d0c87a8;
-        let k_086506ebc2 = h_05cc097735;
+        let k_086506ebc2 = h_f745ca0b40;
         let h_9aa765f4b5 = ground_stiffness_a_left * h_80431401d9;
         let h_e87bf0910b = ground_stiffness_a_left * h_0664e7193c;
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
         let k_086a69a91d = h_dd8d35eeb9;
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_2c1ba4780a = T::c(3.0) * h_77c8e3be9f * h_7a402b5b5c;
-        let h_5bc971a167 = T::c(-4.0) * h_7a402b5b5c * ramp_support;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
         let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_fc7ec5c11c = h_5bc971a167 + h_8076f4d16a;
-        let h_7a3ea034db = h_fc7ec5c11c * ramp_length;
-        let h_513a7752ff = h_2c1ba4780a + h_7a3ea034db;
-        let h_8e868aeae0 = h_513a7752ff * h_a4c113b7e6;
-        let h_0dc4eb62f8 = T::c(0.16666666666666666) * h_8e868aeae0;
-        let k_0892c63a17 = h_0dc4eb62f8;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_80aab09822 = h_8076f4d16a + h_88503b8400;
+        let h_95225de2d7 = h_80aab09822 * ramp_length;
+        let h_188061f91c = h_02137416f1 + h_95225de2d7;
+        let h_3ebf842bd6 = h_188061f91c * h_a4c113b7e6;
+        let h_9e82c544a6 = T::c(0.16666666666666666) * h_3ebf842bd6;
+        let k_0892c63a17 = h_9e82c544a6;
         let h_ab03ea6aa6 = ground_stiffness_d_left * h_80542001d9;
         let h_e879823276 = ground_stiffness_d_left * h_0c4694df19;
         let h_b33d5ae260 = h_ab03ea6aa6 + h_e879823276;
@@ -2796,6 +2941,40 @@ impl<T: Real> Prepared<T> {
         let k_09152d7937 = h_ee5d95c35f;
         let h_1819933b4b = T::c(0.2357142857142857) * h_1fee1cc90a;
         let k_09317192f2 = h_1819933b4b;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_a86135c5da = h_5175444006 * ramp_support;
+        let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_228caad0d8 = T::c(-2025.0) * h_651ec603d0;
+        let h_cd4dc72d4b = T::c(28125.0) * h_9dcd04426b;
+        let h_db9fc71cc7 = T::c(-34375.0) * h_1fee1cc90a;
+        let h_f7b2d17f41 = h_cd4dc72d4b + h_db9fc71cc7;
+        let h_e59ea1ead3 = h_dcc9016816 * h_f7b2d17f41;
+        let h_8043fac720 = h_228caad0d8 + h_e59ea1ead3;
+        let h_7a8fef808e = h_8043fac720 * ramp_length;
+        let h_1d8da2f8b7 = h_27c304a92e + h_7a8fef808e;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_ea9a201770 = T::c(0.000008) * h_d16e7331ff;
+        let h_e6f9373247 = h_1d8da2f8b7 * h_ea9a201770;
+        let k_096bbd8a18 = h_e6f9373247;
+        let h_c51718debe = T::c(-647.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_5a854599a9 = h_c51718debe + h_f664267c6b;
+        let h_1935182fef = h_5a854599a9 * ramp_length;
+        let h_99204c22f8 = T::c(187.0) * h_b04482ee9e;
+        let h_ad4c8786b1 = h_1935182fef + h_99204c22f8;
+        let h_cad093cd89 = h_ad4c8786b1 * ramp_length;
+        let h_cc7d47a674 = T::c(91.0) * h_29f88c6087;
+        let h_f03349521c = h_cad093cd89 + h_cc7d47a674;
+        let h_528340fee4 = T::c(-0.00040833333333333336) * h_9ffefc4aa0 * h_f03349521c;
+        let k_0992d1be1c = h_528340fee4;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_09a2dacae5 = h_8602caf834;
         let h_53da3616fd = T::c(0.16666666666666666) * h_1c29d6fdf7;
         let k_09be0c5172 = h_53da3616fd;
         let k_09e476b937 = h_36be9d3df0;
@@ -2812,6 +2991,8 @@ impl<T: Real> Prepared<T> {
         let h_9ef40c6928 = h_65e9bf6606 + h_93f7799f20;
         let h_2afb669cb9 = T::c(0.5) * h_9ef40c6928;
         let k_09eff7b7b4 = h_2afb669cb9;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_0a0e5a5e7a = h_00bf3373b5;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
@@ -2827,7 +3008,6 @@ impl<T: Real> Prepared<T> {
         let h_2bedf4cce7 = -(h_2e5225029f);
         let k_0a60529c08 = h_2bedf4cce7;
         let k_0a7de0b539 = h_d19f173510;
-        let k_0aaae8fcf8 = h_2a77c5a555;
         let k_0aad575bed = h_b96cf0865b;
         let h_7bd940dc30 = h_3e7d0c87a8 * turret_x;
         let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
@@ -2846,9 +3026,9 @@ impl<T: Real> Prepared<T> {
         let h_0ee5199a68 = h_065b8c3cd8 + h_e60d916d93;
         let h_1c0eb6a959 = T::c(0.5) * h_0ee5199a68;
         let k_0acd647afd = h_1c0eb6a959;
-        let h_d31ae5dcd0 = T::c(0.03333333333333333) * h_7f3813e4e2;
-        let k_0af23a9044 = h_d31ae5dcd0;
-        let k_0af8be3f88 = h_c3b6e56a68;
+        let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
+        let k_0af23a9044 = h_a31b5c3f1c;
+        let k_0af8be3f88 = h_9f92ed0f17;
         let h_3328ce935a = ground_damping_a_left * h_053f9873be;
         let h_f6d69b52fb = ground_damping_a_left * h_77c7027acc;
         let h_785ebcc5d0 = h_3328ce935a + h_f6d69b52fb;
@@ -2875,20 +3055,22 @@ impl<T: Real> Prepared<T> {
         let h_7b8d99f1a3 = h_48456cd35e + h_77c8e3be9f;
         let h_8848f41800 = h_7b8d99f1a3.recip();
         let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_f58f793ea5 = h_999890b5ab * h_c8f2554d78;
         let h_89ba28ea2a = T::c(4.0) * h_8848f41800 * h_f58f793ea5;
         let k_0c0f4a8fa2 = h_89ba28ea2a;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
-        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
-        let k_0c1768a99f = h_da77ff862d;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
-        let k_0c8f3d63a9 = h_2a77c5a555;
-        let h_0c93488aff = T::c(-0.375) * h_1fee1cc90a * pivot_z;
-        let k_0cbb1bbd23 = h_0c93488aff;
+        let h_5cb1a3dbe9 = T::c(-0.375) * h_1fee1cc90a;
+        let h_82764db9ce = h_5cb1a3dbe9 * pivot_z;
+        let k_0cbb1bbd23 = h_82764db9ce;
         let h_8f21f83c47 = chassis_mass * gravity;
         let k_0d5232f899 = h_8f21f83c47;
         let h_91531c1d4b = T::c(0.75) * h_1fee1cc90a;
@@ -2903,16 +3085,12 @@ impl<T: Real> Prepared<T> {
         let k_0e0ce38c53 = h_c3d3a49455;
         let k_0e1d288d80 = h_67c22fc0ad;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
-        let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
-        let k_0e7f318b94 = h_dff8589eca;
+        let h_b0e2c65ba9 = h_37c75d0421 * h_880aef9ce2;
+        let k_0e7f318b94 = h_b0e2c65ba9;
         let k_0ea873ecdf = h_b603917a24;
         let h_07988d776a = h_6116794c7e * pivot_z;
         let k_0eb6799831 = h_07988d776a;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_f86299734c = h_445ac66ced * h_f91dbb0a8f;
-        let h_5e8915c3bf = h_f86299734c * ramp_modulus;
-        let k_0f088dee7d = h_5e8915c3bf;
-        let k_0f41d60f53 = h_c3b6e56a68;
+        let k_0f41d60f53 = h_9f92ed0f17;
         let h_1b1a1bf3bd = h_0beb55cc6b * h_7bd940dc30;
         let h_98a0c3fa7b = T::c(-2.0) * h_c7010e2ec1;
         let h_63d1843e33 = h_1b1a1bf3bd + h_98a0c3fa7b;
@@ -2924,6 +3102,14 @@ impl<T: Real> Prepared<T> {
         let h_dd50cc9a6a = h_028188f412 * h_b2fb01256c;
         let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0f850ae6c5 = h_fc3e6c00ca;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let k_0fbdd476aa = h_385d88ba61;
         let k_109345ba4e = turret_torsion_stiffness;
         let h_46faab9065 = T::c(4.0) * ramp_support;
@@ -2933,9 +3119,14 @@ impl<T: Real> Prepared<T> {
         let k_10b8d7bf5b = h_c67e329c07;
         let k_10d9cc227e = h_a9be48a29f;
         let k_1123be06d2 = h_cbc0a752a3;
+        let h_1ba8fa33c0 = -(h_2d68f0464a);
+        let h_95f9b69ab0 = h_1ba8fa33c0 + h_8dbed87d34;
+        let k_114e0dddca = h_95f9b69ab0;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
         let k_1228aa2da2 = h_cbc0a752a3;
+        let h_deedda7570 = -(h_1fee1cc90a);
+        let k_123fa2cfe8 = h_deedda7570;
         let h_2bbc748885 = h_0c4694df19 * stabilizer_mass;
         let h_5d8e6fa8d1 = h_2bbc748885 + h_85b6764e3e;
         let h_d030bdad4b = T::c(-0.5) * h_5d8e6fa8d1;
@@ -2943,14 +3134,13 @@ impl<T: Real> Prepared<T> {
         let h_ae0bc68a46 = T::c(-0.16666666666666666) * h_1c29d6fdf7;
         let k_137987ac7d = h_ae0bc68a46;
         let k_1401bf0fbd = pivot_z;
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_b66682dfa9 = T::c(-0.5) * h_7a402b5b5c * h_bb9fa26f7c;
         let k_147b6fced2 = h_b66682dfa9;
-        let k_148e07b072 = h_d31ae5dcd0;
-        let h_0309f9b2f3 = ground_stiffness_a_right * h_0c4694df19;
-        let h_11544a8702 = ground_stiffness_a_right * h_80431401d9;
-        let h_bccc97dcba = h_0309f9b2f3 + h_11544a8702;
-        let h_d2ec550e64 = -(h_bccc97dcba);
-        let k_14dfa484ea = h_d2ec550e64;
+        let k_148e07b072 = h_a31b5c3f1c;
+        let h_a94640953e = h_0c4694df19 + h_80431401d9;
+        let h_ded0c38206 = h_a94640953e * h_ee5d95c35f;
+        let k_14dfa484ea = h_ded0c38206;
         let k_14f0f2b024 = h_e256f9cc5d;
         let h_2f19ee1425 = T::c(-2.0) * h_8cf89c6b89;
         let h_2326e3fbf0 = h_2f19ee1425 + h_59613e4dc3;
@@ -2964,15 +3154,34 @@ impl<T: Real> Prepared<T> {
         let h_d0f1b7b5de = T::c(0.5) * h_f9c73b9136;
         let k_14fb8a7be3 = h_d0f1b7b5de;
         let h_02e55d5bc1 = h_139461169d + ramp_support;
-        let h_5edc8c90e6 = h_02e55d5bc1 * h_17e1e99b4e * h_9ffefc4aa0;
-        let k_152656c4a9 = h_5edc8c90e6;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_002ca46d64 = h_02e55d5bc1 * h_41dd8d5c20;
+        let k_152656c4a9 = h_002ca46d64;
         let h_e46a885902 = T::c(-0.16666666666666666) * h_d3d9e918be;
         let k_1534a57df9 = h_e46a885902;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_1547eaab93 = h_ba3f23eca9;
         let h_aee7163c04 = -(h_aa33badc80);
         let k_156bab6e3e = h_aee7163c04;
-        let k_156f7f1d15 = h_bccc97dcba;
+        let h_ca53f20e2b = ground_stiffness_a_right * h_a94640953e;
+        let k_156f7f1d15 = h_ca53f20e2b;
+        let h_0f1c01c086 = T::c(33.0) * h_29f88c6087;
+        let h_2265439585 = T::c(41.0) * h_b04482ee9e;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_a7ccdc742e = T::c(-181.0) * h_9dcd04426b;
+        let h_e19296b9eb = h_8773194ed1 + h_a7ccdc742e;
+        let h_50d98f5f6a = h_e19296b9eb * ramp_length;
+        let h_7e014151ea = h_2265439585 + h_50d98f5f6a;
+        let h_b1395502c4 = h_7e014151ea * ramp_length;
+        let h_fde164c779 = h_0f1c01c086 + h_b1395502c4;
+        let h_c2a8e0abba = T::c(-0.002025) * h_9ffefc4aa0 * h_fde164c779;
+        let k_158370e401 = h_c2a8e0abba;
         let h_35f9f3e806 = h_053f9873be * stabilizer_mass;
         let h_99b158ddc2 = h_2738090a83 + h_35f9f3e806;
         let h_b25f6a837f = h_3e7d0c87a8 * h_99b158ddc2;
@@ -2986,7 +3195,6 @@ impl<T: Real> Prepared<T> {
         let h_379f5390ef = T::c(-0.25) * h_e6db09537a;
         let k_15877f2bcf = h_379f5390ef;
         let k_158c57d52f = h_cf1335dba8;
-        let k_15fcaa0c13 = h_2a77c5a555;
         let k_1647d56a60 = h_9af4807e48;
         let h_2b378c02ec = ground_damping_a_left * h_1ac8088776;
         let h_a44190291d = -(ground_damping_a_left);
@@ -2995,14 +3203,42 @@ impl<T: Real> Prepared<T> {
         let k_168f9c996f = h_7e38f04e81;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_16b5bb50fc = h_0104f1ce72;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let h_0b9285fb19 = h_6974282898 * h_e816f7b1e2;
         let k_16daef1b0c = h_0b9285fb19;
+        let h_5b80f0e186 = T::c(-3.0) * h_9dcd04426b;
+        let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_16dcf3f048 = h_709b0f1af2;
+        let h_0d351e8bf9 = T::c(3.0) * h_d3d9e918be;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_50709520d8 = h_0d351e8bf9 + h_99f08fb25d;
+        let h_b0911d5493 = h_50709520d8 * ramp_length;
+        let h_fac68dfebd = h_651ec603d0 + h_b0911d5493;
+        let h_878105ac23 = T::c(-0.125) * h_d16e7331ff * h_fac68dfebd;
+        let k_16fac49b03 = h_878105ac23;
         let k_16fc0ceeba = h_83b8a1ecd0;
-        let k_1740882b8d = h_bccc97dcba;
+        let k_1740882b8d = h_ca53f20e2b;
         let k_175fc371df = h_c67e329c07;
         let k_176487c677 = h_2afb669cb9;
-        let h_6fe102bae4 = T::c(0.08333333333333333) * h_1c29d6fdf7;
-        let k_176f65469b = h_6fe102bae4;
+        let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
+        let h_3d80a4ae8e = T::c(9.0) * h_b04482ee9e;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_176e4e9bea = h_242ea2659d;
+        let h_2194ca6fc6 = T::c(0.08333333333333333) * h_0790dfbda5;
+        let h_aff5b62888 = h_1e48256564 * h_2194ca6fc6;
+        let k_176f65469b = h_aff5b62888;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
@@ -3022,17 +3258,14 @@ impl<T: Real> Prepared<T> {
         let h_fc3f44fcdf = h_bc71db7a05 + h_fe2c802c71;
         let k_18c9141f96 = h_fc3f44fcdf;
         let k_191d0de7be = h_4c0de50d04;
-        let h_0b202cdda9 = ground_stiffness_a_right * h_513145bb64;
-        let h_8806b5ae49 = ground_stiffness_a_right * h_8f216343b0;
-        let h_0ca2b050fa = ground_stiffness_a_right * h_77c7027acc;
-        let h_14a36c08a6 = ground_stiffness_a_right * h_053f9873be;
-        let h_60092932ad = h_0ca2b050fa + h_14a36c08a6;
-        let h_f8c8fe60e6 = h_3e7d0c87a8 * h_60092932ad;
-        let h_b508051037 = h_8806b5ae49 + h_f8c8fe60e6;
-        let h_4b10b77434 = h_3e7d0c87a8 * h_b508051037;
-        let h_f1e4d6a2c2 = h_0b202cdda9 + h_4b10b77434;
-        let h_bcc22469ad = T::c(-0.5) * h_f1e4d6a2c2;
-        let k_192be39d80 = h_bcc22469ad;
+        let h_5c39a0d662 = h_053f9873be + h_77c7027acc;
+        let h_8c20f3bacc = h_3e7d0c87a8 * h_5c39a0d662;
+        let h_53b9d6c88d = h_8c20f3bacc + h_8f216343b0;
+        let h_a5b52f4dc2 = h_3e7d0c87a8 * h_53b9d6c88d;
+        let h_a494c088d4 = h_513145bb64 + h_a5b52f4dc2;
+        let h_f146f648c8 = ground_stiffness_a_right * h_a494c088d4;
+        let h_30755bdc75 = T::c(-0.5) * h_f146f648c8;
+        let k_192be39d80 = h_30755bdc75;
         let k_197ad22e94 = h_e948a557f8;
         let k_197ad42e94 = h_b96cf0865b;
         let h_e89400f551 = -(ground_damping_d_left);
@@ -3046,12 +3279,14 @@ impl<T: Real> Prepared<T> {
         let k_198d08370b = h_fc3e6c00ca;
         let h_9ce85bfb65 = T::c(0.4714285714285714) * h_1fee1cc90a;
         let k_1a760c6ac0 = h_9ce85bfb65;
-        let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
-        let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
-        let h_4371990799 = T::c(0.5) * h_1968ac153e;
-        let k_1a798b7c2f = h_4371990799;
+        let h_693347dc6e = h_a5b52f4dc2 + h_fa1a4e61e3;
+        let h_823cd14e11 = ground_stiffness_a_right * h_693347dc6e;
+        let h_b12c1d25f2 = T::c(0.5) * h_823cd14e11;
+        let k_1a798b7c2f = h_b12c1d25f2;
         let h_d0f363a8b0 = T::c(0.2357142857142857) * ramp_length;
         let k_1aeddc9509 = h_d0f363a8b0;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_1af0958f3f = h_9846ed319f;
         let h_fd29d31163 = h_757b781cd7 * h_838a925fd1;
         let h_555cc69ef2 = ground_stiffness_d_left * h_fd29d31163;
         let h_1d879e599d = h_0664e7193c * h_2be58a67af;
@@ -3064,15 +3299,32 @@ impl<T: Real> Prepared<T> {
         let h_2ea9e0e5f3 = h_1d283ca4b0 + h_5ea62cf80a;
         let h_05821c95a4 = -(h_2ea9e0e5f3);
         let k_1b2045e2b4 = h_05821c95a4;
-        let h_7b5538fcbf = carriage_mass * gravity;
-        let h_c9d142b208 = carriage_z + cm_height;
-        let h_c02e5d6dad = h_7b5538fcbf * h_c9d142b208;
-        let k_1bf6c900c3 = h_c02e5d6dad;
+        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
+        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_132321b231 = h_aa3c533991 * h_aba9b8dc41;
+        let k_1b4049dff8 = h_132321b231;
+        let h_7326cc990a = T::c(15.0) * h_9dcd04426b;
+        let h_80e82d9147 = T::c(-11.0) * h_1fee1cc90a;
+        let h_378c5bd514 = h_7326cc990a + h_80e82d9147;
+        let h_0f2886db64 = h_378c5bd514 * h_dcc9016816;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_82b9c8a806 = h_0f2886db64 + h_9e1a50c7a8;
+        let h_ba014fa898 = h_82b9c8a806 * ramp_length;
+        let h_ca35b9792e = h_815b3cd6b2 + h_ba014fa898;
+        let h_20f4475360 = h_ca35b9792e * h_d16e7331ff;
+        let h_a72d8802e7 = T::c(0.025) * h_20f4475360;
+        let k_1bab14574d = h_a72d8802e7;
+        let h_3e0803397d = carriage_mass * cm_height;
+        let h_a8f5659d33 = carriage_mass * carriage_z;
+        let h_32e5f1cb63 = h_3e0803397d + h_a8f5659d33;
+        let h_62ab13103e = gravity * h_32e5f1cb63;
+        let k_1bf6c900c3 = h_62ab13103e;
         let k_1c2b357206 = h_5165983eac;
-        let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
-        let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
-        let h_683176ee59 = h_0822698921 + h_f7f80f4437;
-        let k_1c8302661b = h_683176ee59;
+        let h_3ebe9752d3 = ground_stiffness_a_right * h_8ce63b7a7c;
+        let k_1c8302661b = h_3ebe9752d3;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
         let k_1cf388bb76 = ramp_mass_per_length;
         let k_1d1bc5aeda = h_0d7f950da8;
         let h_5567f419ad = h_3ba6c76628 * stabilizer_mass;
@@ -3083,27 +3335,58 @@ impl<T: Real> Prepared<T> {
         let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
         let k_1ddfd2018b = h_9da1d0b5d7;
         let k_1ddfd4018b = h_4fc652bba7;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let h_6806489c03 = T::c(0.3333333333333333) * h_d3d9e918be;
         let k_1e1cc2b370 = h_6806489c03;
-        let k_1eec231cb0 = h_2a77c5a555;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_e63c9c4f74 = T::c(7.0) * h_b04482ee9e;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_1f31daef5c = h_0faa4f3ca9;
         let k_1f3613593a = h_97d1aee53b;
-        let k_1f84a8bcf8 = h_209ca0a1a1;
-        let h_4b87319940 = ground_damping_a_left * h_2b40743384;
+        let k_1f84a8bcf8 = h_700148e033;
+        let h_2ab7e6576d = h_2bfb94f217 * h_a44190291d;
         let h_3de469c7e7 = ground_damping_a_left * h_d61c8cbefe;
         let h_506ffd2261 = h_b646aaa391 * h_e396310c46;
         let h_b72c619348 = ground_damping_a_left * h_8e24fb2da2;
         let h_67c321fa3f = h_3de469c7e7 + h_506ffd2261 + h_b72c619348;
         let h_72f6b94b4c = h_3e7d0c87a8 * h_67c321fa3f;
-        let h_2d91246a4c = h_4b87319940 + h_72f6b94b4c;
-        let h_37dce3ca84 = -(h_2d91246a4c);
-        let k_1fb9e64a63 = h_37dce3ca84;
-        let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
-        let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
+        let h_da6ae1bf86 = h_2ab7e6576d + h_72f6b94b4c;
+        let h_38868e536c = -(h_da6ae1bf86);
+        let k_1fb9e64a63 = h_38868e536c;
         let k_20166b1629 = h_aa3c533991;
+        let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
+        let h_432148da56 = T::c(3.0) * h_b04482ee9e;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_202686b37d = h_55d72d7acc;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
         let k_2034ff8ef5 = h_674ab0c415;
         let k_2039b2e936 = h_ba3f23eca9;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_9bf1c75cf9 = T::c(19.0) * h_b04482ee9e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_fbb16862d2 = T::c(-59.0) * h_9dcd04426b;
+        let h_5d7d85ef4c = h_8b4fb99532 + h_fbb16862d2;
+        let h_dba9018ba9 = h_5d7d85ef4c * ramp_length;
+        let h_46c4e6139a = h_9bf1c75cf9 + h_dba9018ba9;
+        let h_c2852dd508 = h_46c4e6139a * ramp_length;
+        let h_d17e51d932 = h_bdced1e0b9 + h_c2852dd508;
+        let h_2685e66d03 = T::c(-0.0036) * h_9ffefc4aa0 * h_d17e51d932;
+        let k_208a1e0ebc = h_2685e66d03;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
         let h_a84d9233f8 = ground_damping_d_right * h_80542001d9;
         let h_88c202e4da = h_706ee1bf63 + h_a84d9233f8;
@@ -3112,7 +3395,7 @@ impl<T: Real> Prepared<T> {
         let h_a5d215c695 = h_09d6aaee50 + h_e60d916d93;
         let h_d4f78c9940 = T::c(-0.5) * h_a5d215c695;
         let k_20cbca2856 = h_d4f78c9940;
-        let k_20cda9f3c9 = h_2d91246a4c;
+        let k_20cda9f3c9 = h_da6ae1bf86;
         let h_813c2804ce = cm_height + pivot_z;
         let h_9dbe4ca36b = h_5e862e711c * h_813c2804ce;
         let k_20e0fc7ec2 = h_9dbe4ca36b;
@@ -3122,6 +3405,17 @@ impl<T: Real> Prepared<T> {
         let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
+        let h_01f207383c = T::c(9.0) * h_29f88c6087;
+        let h_47455604e8 = T::c(113.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_4b2c1f5426 = T::c(-253.0) * h_9dcd04426b;
+        let h_27035cfae3 = h_09ab65fb5a + h_4b2c1f5426;
+        let h_cf9df9d514 = h_27035cfae3 * ramp_length;
+        let h_376785f4e6 = h_47455604e8 + h_cf9df9d514;
+        let h_60c2dc48ad = h_376785f4e6 * ramp_length;
+        let h_3ddf5b3728 = h_01f207383c + h_60c2dc48ad;
+        let h_79e34171f1 = T::c(-0.00013333333333333334) * h_3ddf5b3728 * h_9ffefc4aa0;
+        let k_223e1bc05c = h_79e34171f1;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
         let h_79c873631c = ground_damping_a_right * h_0c4694df19;
         let h_1547fcdc37 = h_1a3ae1dac2 + h_79c873631c;
@@ -3135,32 +3429,43 @@ impl<T: Real> Prepared<T> {
         let h_d7dbf548f9 = h_c1d8ee4036 * h_f0ab53e620;
         let k_236196e27b = h_d7dbf548f9;
         let k_2376346169 = h_1819933b4b;
+        let h_cda085f135 = h_2d68f0464a * h_7bd940dc30;
+        let h_0b22b51638 = gravity * turret_x;
+        let h_9285cce14e = h_0b22b51638 * h_e2033605b6;
         let h_5959ce0e06 = gravity * h_e0d2a46915;
         let h_ee1c6d9a92 = gravity * h_0ab7e72840;
         let h_f8de70bc7f = h_5959ce0e06 + h_ee1c6d9a92;
-        let h_917fb55294 = gravity * h_77872a87cf;
-        let h_ae4f6383d2 = h_5e862e711c + h_917fb55294;
-        let h_fd740f7cb0 = h_ae4f6383d2 * turret_x;
-        let h_429b7cca31 = h_f8de70bc7f + h_fd740f7cb0;
-        let h_032f2465c9 = h_3e7d0c87a8 * h_429b7cca31;
-        let h_cda085f135 = h_2d68f0464a * h_7bd940dc30;
-        let h_4807dce5ee = h_032f2465c9 + h_cda085f135;
-        let k_23782f07bd = h_4807dce5ee;
+        let h_e04b22655a = h_9285cce14e + h_f8de70bc7f;
+        let h_daf7f026bf = h_3e7d0c87a8 * h_e04b22655a;
+        let h_4784b74025 = h_cda085f135 + h_daf7f026bf;
+        let k_23782f07bd = h_4784b74025;
         let k_2378abda8e = h_fecee984c8;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_239b43c2c8 = h_9fc176bfc1;
+        let h_75816abd3e = h_6b344bca4f * ramp_support;
+        let h_c67b108f67 = pivot_x * ramp_support;
+        let h_f62423664b = h_75816abd3e + h_c67b108f67;
+        let h_f17b7ed658 = T::c(3.0) * h_f62423664b;
+        let h_2643744d89 = h_57553a6fbc + h_f17b7ed658;
+        let h_74f98e62d7 = h_2643744d89 * ramp_mass_per_length;
         let h_4e8ffa6647 = T::c(-2.0) * h_e1d292994c;
         let h_7cbdb258ce = h_4e8ffa6647 + h_b383e1c80b;
         let h_87bb1b34d3 = h_1fee1cc90a * h_7cbdb258ce;
-        let h_2954180b0e = T::c(3.0) * h_e1d292994c;
-        let h_9077b0f82d = h_2954180b0e + h_c8f1a16a3c;
-        let h_c0d62154ed = h_9077b0f82d * h_9dcd04426b;
-        let h_961dfaf80e = h_87bb1b34d3 + h_c0d62154ed;
-        let h_e3e74ea28b = h_37c75d0421 * h_961dfaf80e;
-        let k_2400e3688c = h_e3e74ea28b;
+        let h_3aeea97535 = h_74f98e62d7 + h_87bb1b34d3;
+        let h_de883dfa8a = h_37c75d0421 * h_3aeea97535;
+        let k_2400e3688c = h_de883dfa8a;
         let k_2405b708b6 = h_838a925fd1;
-        let k_242ec39273 = h_d31ae5dcd0;
+        let k_242ec39273 = h_a31b5c3f1c;
         let h_522f8af5c4 = h_5043f15532 * h_7bd940dc30;
         let k_24403416af = h_522f8af5c4;
         let k_24471643fa = h_838a925fd1;
+        let h_3d4163b9a1 = -(ramp_support);
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
         let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
         let h_10abb4c9a9 = h_1b305fcb6e.recip();
         let h_b883e0f0fd = h_10abb4c9a9 * ramp_modulus;
@@ -3175,6 +3480,23 @@ impl<T: Real> Prepared<T> {
         let k_24b6de609c = h_ae0bc68a46;
         let k_24ba1e860b = h_822b1bf777;
         let k_24c4809a6d = h_7ee1aaffde;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_09d9cac1c8 = T::c(-1710.0) * h_29f88c6087;
+        let h_926cb52873 = T::c(-290.0) * h_b04482ee9e;
+        let h_7a3b228bcc = T::c(16645.0) * h_9dcd04426b;
+        let h_db161dcede = T::c(-11729.0) * h_1fee1cc90a;
+        let h_b2c9a1a508 = h_7a3b228bcc + h_db161dcede;
+        let h_ce8ed32e10 = h_b2c9a1a508 * ramp_length;
+        let h_8ec1ad8d52 = h_926cb52873 + h_ce8ed32e10;
+        let h_f9dc81d579 = h_8ec1ad8d52 * ramp_length;
+        let h_ffa44a2c7e = h_09d9cac1c8 + h_f9dc81d579;
+        let h_030ba13663 = h_ffa44a2c7e * ramp_length;
+        let h_b437b4788f = T::c(-3645.0) * h_651ec603d0;
+        let h_d51b4c64e0 = h_030ba13663 + h_b437b4788f;
+        let h_2e8ebb729c = h_d51b4c64e0 * ramp_length;
+        let h_63941e2759 = h_1fe5e49e25 + h_2e8ebb729c;
+        let h_d59820cc61 = T::c(0.00002025) * h_63941e2759 * h_d16e7331ff;
+        let k_252d87ecbc = h_d59820cc61;
         let k_252de7c9ec = h_442555e257;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
@@ -3185,19 +3507,18 @@ impl<T: Real> Prepared<T> {
         let h_d9a2f871de = ground_damping_d_right * h_b100b6f3b5;
         let h_11c6066c75 = h_19ca44eade + h_62c1cc207a + h_d9a2f871de;
         let h_572c4d8e16 = h_11c6066c75 * h_3e7d0c87a8;
-        let h_2b51803384 = h_4ac831bd9f * support_d;
-        let h_bf300ec014 = ground_damping_d_right * h_2b51803384;
-        let h_76a8231d5f = h_572c4d8e16 + h_bf300ec014;
-        let h_5bf928cf50 = -(h_76a8231d5f);
-        let k_258e676cc0 = h_5bf928cf50;
+        let h_730d63819f = -(ground_damping_d_right);
+        let h_8fbdcf0c19 = h_48eac0c880 * h_730d63819f;
+        let h_d722eed7e7 = h_572c4d8e16 + h_8fbdcf0c19;
+        let h_f56332de44 = -(h_d722eed7e7);
+        let k_258e676cc0 = h_f56332de44;
         let k_25aeb18550 = h_5e862e711c;
         let h_25e1b7eead = h_5e862e711c * h_6b344bca4f;
         let h_714f271475 = h_25e1b7eead + h_45eb917f09;
         let k_25aeb28550 = h_714f271475;
         let k_25d60b5114 = h_8ce63b7a7c;
-        let k_25fe795489 = h_2a77c5a555;
         let k_2601cf9c47 = h_de7224b09a;
-        let k_2636980f5b = h_d2ec550e64;
+        let k_2636980f5b = h_ded0c38206;
         let k_265befa7be = h_0d7f950da8;
         let h_9611157378 = h_54d6940b01 * support_d;
         let h_bc4c41850a = h_3ba6c76628 + h_9611157378;
@@ -3211,11 +3532,9 @@ impl<T: Real> Prepared<T> {
         let k_2706a5d9d5 = h_97d1aee53b;
         let h_447253a594 = h_37c75d0421 * h_6974282898;
         let k_27543dbab2 = h_447253a594;
-        let k_2782e972b6 = h_2a77c5a555;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_27d14ba757 = h_4d8f56f781;
         let k_27de0d1d94 = h_0104f1ce72;
-        let k_282e0b39c0 = h_2a77c5a555;
         let h_d4a2f056f2 = T::c(-0.1875) * h_7a402b5b5c;
         let k_284b2c91b3 = h_d4a2f056f2;
         let h_632dc6ff37 = T::c(0.5) * h_f0a3dd95d0;
@@ -3230,11 +3549,10 @@ impl<T: Real> Prepared<T> {
         let k_295259f580 = h_c9c12ca5d3;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
-        let h_730d63819f = -(ground_damping_d_right);
         let k_29f489a25a = h_730d63819f;
         let k_2a5ba57bf6 = h_4dea65bf41;
         let k_2a8352e106 = h_cbc0a752a3;
-        let k_2a86b2f597 = h_0dc4eb62f8;
+        let k_2a86b2f597 = h_9e82c544a6;
         let k_2ad718bc98 = h_04d5412b0f;
         let h_f7193c1509 = T::c(-2.0) * h_2a40ece2f5;
         let h_0b0d3ee518 = h_b25f6a837f + h_f7193c1509;
@@ -3250,10 +3568,10 @@ impl<T: Real> Prepared<T> {
         let k_2c8bbb9709 = h_bc4c41850a;
         let k_2c9c3c1f07 = h_b33d5ae260;
         let k_2cd6034175 = h_ac66fe9a7d;
-        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
-        let k_2d5eb40432 = h_a6f0519dc3;
-        let k_2d697dbcdb = h_d31ae5dcd0;
-        let k_2d95e46066 = h_d846b443c9;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
+        let k_2d697dbcdb = h_a31b5c3f1c;
+        let k_2d95e46066 = h_1b203681d0;
         let k_2da4127a53 = h_67c22fc0ad;
         let k_2de57b5886 = h_53da3616fd;
         let k_2dfca4762c = h_2308d47442;
@@ -3261,14 +3579,18 @@ impl<T: Real> Prepared<T> {
         let h_5cb0e9b1ad = h_b067d77eb2 + h_bc810ab2eb;
         let h_d324f01816 = T::c(-0.5) * h_5cb0e9b1ad;
         let k_2e6800a4e9 = h_d324f01816;
+        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
+        let k_2ef5457fce = h_fa5a6f9328;
         let k_2f4baf2fbc = h_fecee984c8;
-        let k_2fb5d2e862 = h_6fe102bae4;
+        let k_2fb5d2e862 = h_aff5b62888;
         let k_2fe7452e23 = h_cbc0a752a3;
         let k_2ffeb32691 = h_3b5e04de96;
-        let k_30223aeb78 = h_5bf928cf50;
+        let k_30223aeb78 = h_f56332de44;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3065f10fc2 = h_9af4807e48;
         let k_3068fabefc = h_07915b0ca8;
-        let k_3072e0bdc7 = h_05cc097735;
+        let k_3072e0bdc7 = h_f745ca0b40;
         let h_16d21ae2eb = ground_stiffness_a_left * h_65a4622b39;
         let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
         let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
@@ -3280,8 +3602,17 @@ impl<T: Real> Prepared<T> {
         let h_f42091aec2 = -(h_a8a4173369);
         let k_307ab4f2e3 = h_f42091aec2;
         let k_30c9774ace = h_cf1335dba8;
-        let h_fa5a6f9328 = h_41c798b6b4 * h_f194c95f93;
         let k_30cf2a94ca = h_fa5a6f9328;
+        let h_3f7392a2c8 = T::c(-6400.0) * h_651ec603d0;
+        let h_60e43d1bde = T::c(37500.0) * h_9dcd04426b;
+        let h_8a04c49c07 = h_60e43d1bde + h_db9fc71cc7;
+        let h_bbef3da204 = h_8a04c49c07 * h_dcc9016816;
+        let h_b508f25327 = h_3f7392a2c8 + h_bbef3da204;
+        let h_dbd7b03db4 = h_b508f25327 * ramp_length;
+        let h_e78866f1f6 = T::c(1024.0) * h_815b3cd6b2;
+        let h_80aa06020f = h_dbd7b03db4 + h_e78866f1f6;
+        let h_4be51b13f2 = h_80aa06020f * h_ea9a201770;
+        let k_30ddb83119 = h_4be51b13f2;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
@@ -3289,6 +3620,7 @@ impl<T: Real> Prepared<T> {
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
         let k_3156deef06 = h_2bedf4cce7;
+        let h_069b5184e2 = h_2bfb94f217 * h_345c148df7;
         let h_09f14a6e01 = h_838a925fd1 * stabilizer_mass;
         let h_4a4379940b = h_09f14a6e01 * h_77c7027acc;
         let h_654fd8b678 = h_44d1ebbffa * h_b646aaa391;
@@ -3297,13 +3629,13 @@ impl<T: Real> Prepared<T> {
         let h_82055f0bd6 = T::c(2.0) * h_1c4cae19a8;
         let h_2f04ded308 = h_4cdeb41f24 + h_82055f0bd6;
         let h_20714ae68c = h_2f04ded308 * h_3e7d0c87a8;
-        let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
-        let h_0348e21c87 = h_20714ae68c + h_26ad7f5d51;
-        let h_de7d53ffcc = T::c(-0.5) * h_0348e21c87;
-        let k_3168c60e00 = h_de7d53ffcc;
+        let h_bbe6b796b2 = h_069b5184e2 + h_20714ae68c;
+        let h_6a826c3983 = T::c(-0.5) * h_bbe6b796b2;
+        let k_3168c60e00 = h_6a826c3983;
         let k_32096d6830 = h_cf1335dba8;
         let h_03495b2f75 = -(ramp_mass_per_length);
         let k_3210f9a07c = h_03495b2f75;
+        let k_324c23262b = h_a72d8802e7;
         let k_327f62d76e = h_36be9d3df0;
         let k_328873d9ea = h_e06828c376;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
@@ -3312,16 +3644,39 @@ impl<T: Real> Prepared<T> {
         let h_8e2a49455f = ground_damping_a_right * h_8e24fb2da2;
         let h_79c33d63a4 = h_156ac62a2e + h_1d0e9c8b44 + h_8e2a49455f;
         let h_9bcf2da1e2 = h_3e7d0c87a8 * h_79c33d63a4;
-        let h_2bfb94f217 = support_a * support_half_track;
         let h_9ccfc91d01 = ground_damping_a_right * h_2bfb94f217;
         let h_772b517d57 = h_9bcf2da1e2 + h_9ccfc91d01;
         let h_d90b213757 = -(h_772b517d57);
         let k_33373ea130 = h_d90b213757;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_8e27811ffa = h_3d4163b9a1 * h_6a512a8187;
         let h_3d025d373e = h_8e27811ffa * h_9ffefc4aa0;
+        let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_eb07039ae1 = h_3d025d373e + h_e5dce690ee;
         let k_333bfd77eb = h_eb07039ae1;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_3352cf5f2d = h_b4ee9a7481;
         let k_3369e10dc4 = h_03495b2f75;
+        let h_514a2f8e7e = T::c(-120050.0) * h_651ec603d0;
+        let h_4778343763 = T::c(-1100000.0) * h_1fee1cc90a;
+        let h_e6004dd882 = T::c(1050000.0) * h_9dcd04426b;
+        let h_02045d4422 = h_4778343763 + h_e6004dd882;
+        let h_84ba63ae81 = h_02045d4422 * h_dcc9016816;
+        let h_95a247d3cb = h_514a2f8e7e + h_84ba63ae81;
+        let h_9d2b1b87f1 = h_95a247d3cb * ramp_length;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_18c695c34d = h_9d2b1b87f1 + h_c773d033a6;
+        let h_73035cdf90 = T::c(0.00000025) * h_d16e7331ff;
+        let h_60306a38fe = h_18c695c34d * h_73035cdf90;
+        let k_336e039c96 = h_60306a38fe;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
         let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
@@ -3334,35 +3689,54 @@ impl<T: Real> Prepared<T> {
         let h_57df6dbd81 = T::c(-0.5) * h_1356244f60;
         let k_33c535b19d = h_57df6dbd81;
         let k_33d4085413 = h_4dea65bf41;
-        let h_aba9b8dc41 = ramp_support.recip();
         let k_34bd3299a1 = h_aba9b8dc41;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
         let k_34cfeafecf = h_ef4147a03d;
-        let h_d9edcc0730 = -(h_683176ee59);
-        let k_352556f231 = h_d9edcc0730;
+        let h_9941e064ca = h_8ce63b7a7c * h_ee5d95c35f;
+        let k_352556f231 = h_9941e064ca;
         let k_353ee226e2 = h_e948a557f8;
         let k_357bf7e19d = h_835a26ae05;
         let k_35858f09f0 = h_83b8a1ecd0;
         let k_367142f861 = h_838a925fd1;
-        let k_36ae57ddd6 = h_d9edcc0730;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_368264836d = h_fbda98143c;
+        let k_36ae57ddd6 = h_9941e064ca;
         let k_36ddef2e2f = h_07915b0ca8;
-        let k_373b11c34f = h_05cc097735;
-        let k_373bf017e7 = h_dff8589eca;
+        let k_373b11c34f = h_f745ca0b40;
+        let k_373bf017e7 = h_b0e2c65ba9;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3741b6c1ba = h_886baf1212;
         let k_37615aa7e9 = h_04d5412b0f;
         let k_377f32ee22 = h_10f7cac538;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let h_0a261b1230 = -(h_b96cf0865b);
         let k_37b604a05a = h_0a261b1230;
         let h_02b6b4c449 = h_1d28fceb27 + h_44d1ebbffa;
         let h_1dcf3567f3 = T::c(0.25) * h_02b6b4c449;
         let k_37f22363c6 = h_1dcf3567f3;
-        let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
-        let h_802fd93c80 = ground_stiffness_a_right * h_35183e41da;
-        let h_8287c54fce = h_47d8ba04d1 * h_b646aaa391;
-        let h_c29a41784c = ground_stiffness_a_right * h_8e24fb2da2;
-        let h_199710cdf3 = h_802fd93c80 + h_8287c54fce + h_c29a41784c;
-        let h_fc2709fec5 = h_199710cdf3 * h_3e7d0c87a8;
-        let h_8c805944b8 = h_89f1059eac + h_fc2709fec5;
-        let k_38393ce6e4 = h_8c805944b8;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_37feeae8dc = h_d0da841cc4;
+        let h_e76e5c95a8 = h_b646aaa391 * h_fa1a4e61e3;
+        let h_b5758ccb22 = h_35183e41da + h_8e24fb2da2 + h_e76e5c95a8;
+        let h_93fb2599a4 = h_3e7d0c87a8 * h_b5758ccb22;
+        let h_54e6f6f51b = h_2bfb94f217 + h_93fb2599a4;
+        let h_e891146a60 = ground_stiffness_a_right * h_54e6f6f51b;
+        let k_38393ce6e4 = h_e891146a60;
         let h_0d748e21c6 = -(h_1356244f60);
         let k_3847a33c15 = h_0d748e21c6;
         let h_1f0c1b08e1 = h_3ba6c76628 * h_730d63819f;
@@ -3375,16 +3749,44 @@ impl<T: Real> Prepared<T> {
         let k_38cafe6c1b = h_6e34d6fde1;
         let k_38e91fbea6 = h_7864504653;
         let k_39266f8ab3 = h_1819933b4b;
-        let k_394dd85d3d = h_d2ec550e64;
+        let k_394dd85d3d = h_ded0c38206;
+        let h_4800173a2d = T::c(-50.0) * h_651ec603d0;
+        let h_2008de0429 = T::c(150000.0) * h_9dcd04426b;
+        let h_4a1ec933bb = h_2008de0429 + h_4778343763;
+        let h_a4ef7efc49 = h_4a1ec933bb * h_dcc9016816;
+        let h_a0bc15effe = h_4800173a2d + h_a4ef7efc49;
+        let h_beaf09c43f = h_a0bc15effe * ramp_length;
+        let h_79fa29a475 = h_815b3cd6b2 + h_beaf09c43f;
+        let h_d3679d02cf = h_73035cdf90 * h_79fa29a475;
+        let k_39bed3a7a6 = h_d3679d02cf;
         let k_39d71e8fdd = h_36be9d3df0;
         let k_3aaed6918f = h_2bedf4cce7;
         let k_3ac7595aa8 = h_2e5225029f;
-        let k_3b05ef3d45 = h_6fe102bae4;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
+        let k_3b05ef3d45 = h_aff5b62888;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_3b4b4cc240 = h_55aee657c9;
         let k_3b85f77184 = h_83b8a1ecd0;
+        let h_d2c3265030 = T::c(1350000.0) * h_9dcd04426b;
+        let h_2695ccee0a = h_4778343763 + h_d2c3265030;
+        let h_6103c49ede = h_2695ccee0a * h_dcc9016816;
+        let h_7d14d0028f = T::c(-328050.0) * h_651ec603d0;
+        let h_7651c6e35a = h_6103c49ede + h_7d14d0028f;
+        let h_0901d10c0e = h_7651c6e35a * ramp_length;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_cf9b5d6c2d = h_0901d10c0e + h_b05f81c1c4;
+        let h_377c5e9297 = h_73035cdf90 * h_cf9b5d6c2d;
+        let k_3b8d07f1c0 = h_377c5e9297;
         let h_5b0d82e44c = h_3e7d0c87a8 * h_abc77c7efe;
         let h_8db1c6836e = h_5b0d82e44c + h_c7010e2ec1;
         let h_6788dd67a0 = -(h_8db1c6836e);
@@ -3392,36 +3794,61 @@ impl<T: Real> Prepared<T> {
         let k_3c2e64d13d = h_07915b0ca8;
         let h_8911335529 = T::c(0.275) * h_bb9fa26f7c;
         let k_3c3f26ea1a = h_8911335529;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_3c44e3c78b = h_66cb4c4e40;
         let k_3cf658c5b4 = h_36be9d3df0;
         let k_3d3a0a3819 = ramp_length;
         let k_3d67095624 = h_cbc0a752a3;
         let k_3da9a49b3f = h_6806489c03;
         let k_3dbad55486 = h_97d1aee53b;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_3e17a9786b = h_a0af381853;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
-        let h_d16e7331ff = h_dcc9016816.recip();
         let h_623ebb6ea5 = h_d16e7331ff * ramp_damping;
         let h_f0bc9892ba = h_2b1a8a985f * h_623ebb6ea5;
         let h_2364878b08 = T::c(3.0) * h_f0bc9892ba;
         let k_3e4a3d2f16 = h_2364878b08;
+        let h_24128d7ecb = T::c(-4050.0) * h_651ec603d0;
+        let h_d670bccb72 = T::c(450000.0) * h_9dcd04426b;
+        let h_d44eb56da1 = h_4778343763 + h_d670bccb72;
+        let h_79bda9284b = h_d44eb56da1 * h_dcc9016816;
+        let h_4953eb5bc0 = h_24128d7ecb + h_79bda9284b;
+        let h_9be5d3ba8d = h_4953eb5bc0 * ramp_length;
+        let h_ad7aa7b3f1 = h_27c304a92e + h_9be5d3ba8d;
+        let h_d2052898c9 = h_73035cdf90 * h_ad7aa7b3f1;
+        let k_3ea267a80f = h_d2052898c9;
         let k_3ee77940b8 = h_e46a885902;
         let k_3efd605296 = ramp_mass_per_length;
         let k_3efe9684c4 = h_07915b0ca8;
-        let k_3f4a545736 = h_dff8589eca;
+        let k_3f4a545736 = h_b0e2c65ba9;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
         let k_3f506f60a2 = h_e231e6d1f0;
         let k_3f61178f32 = h_37847bcd5b;
         let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
         let k_3fa5660be7 = h_35e2cd07d8;
         let k_3ffcc0a028 = h_5165983eac;
-        let k_4033756c56 = h_d846b443c9;
+        let k_4033756c56 = h_1b203681d0;
         let k_4039faa73c = h_c94d981927;
         let k_40a02344ba = h_c7eb7f97c4;
         let k_40a2d0d7c4 = h_4dea65bf41;
-        let k_411b4bf2f4 = h_0c93488aff;
+        let k_411b4bf2f4 = h_82764db9ce;
         let h_36fa6c2663 = h_3e7d0c87a8 * h_838a925fd1;
         let h_cd0209c29b = chassis_roll_inertia * h_36fa6c2663;
         let k_411ca0e708 = h_cd0209c29b;
-        let k_411ea07466 = h_d31ae5dcd0;
+        let k_411ea07466 = h_a31b5c3f1c;
         let h_7704138b94 = ground_damping_d_left * h_48eac0c880;
         let h_44874227ea = ground_damping_d_left * h_1d879e599d;
         let h_5dc49cfa17 = ground_damping_d_left * h_fd29d31163;
@@ -3433,36 +3860,62 @@ impl<T: Real> Prepared<T> {
         let k_412fef5196 = h_c95be36deb;
         let k_41c52847ce = h_43bde59b47;
         let k_4207acf4a1 = h_aa3c533991;
-        let k_424629a60d = h_c3b6e56a68;
-        let k_424b439936 = h_dff8589eca;
+        let k_424629a60d = h_9f92ed0f17;
+        let k_424b439936 = h_b0e2c65ba9;
         let k_4283d603a8 = h_cc97cce4d4;
-        let k_42bfc7392a = h_bccc97dcba;
+        let k_42bfc7392a = h_ca53f20e2b;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_42e2d53186 = h_1467161132;
         let k_42e7f4134a = h_a7932e5189;
-        let h_c9f6d074b6 = T::c(-0.016666666666666666) * h_7f3813e4e2;
-        let k_42fc97457d = h_c9f6d074b6;
+        let h_4e0979fa27 = T::c(-0.016666666666666666) * h_4dd8f1a942;
+        let k_42fc97457d = h_4e0979fa27;
         let k_434a523a53 = h_b33d5ae260;
-        let k_43e70b22a2 = h_6fe102bae4;
+        let k_43e70b22a2 = h_aff5b62888;
         let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_44260c6f0f = h_c266dd4f69;
         let k_44a38777fa = h_332846e9cb;
         let h_f674d48aca = T::c(-0.008333333333333333) * h_dd50cc9a6a;
         let k_44eae0ced0 = h_f674d48aca;
         let k_4523ec5c57 = h_c266dd4f69;
+        let h_022703c43b = T::c(-2430.0) * h_b04482ee9e;
+        let h_4963438d91 = T::c(20715.0) * h_9dcd04426b;
+        let h_d6e88f0b18 = T::c(-13343.0) * h_1fee1cc90a;
+        let h_d5b55ac547 = h_4963438d91 + h_d6e88f0b18;
+        let h_68ad5e6c97 = h_d5b55ac547 * ramp_length;
+        let h_8aa256faf0 = h_022703c43b + h_68ad5e6c97;
+        let h_a4dcc5854a = h_8aa256faf0 * ramp_length;
+        let h_b708d626cb = T::c(-3570.0) * h_29f88c6087;
+        let h_6c7613d6ef = h_a4dcc5854a + h_b708d626cb;
+        let h_532913d03e = h_6c7613d6ef * ramp_length;
+        let h_7f26d55045 = T::c(-1715.0) * h_651ec603d0;
+        let h_6a5663f7e4 = h_532913d03e + h_7f26d55045;
+        let h_3af0fb654d = h_6a5663f7e4 * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_322595b7b6 = h_3af0fb654d + h_7c98778992;
+        let h_69afe273e9 = T::c(0.00001225) * h_322595b7b6 * h_d16e7331ff;
+        let k_45477c3513 = h_69afe273e9;
         let h_e1a0056be4 = -(h_5cb0e9b1ad);
         let k_45bd812ce8 = h_e1a0056be4;
         let k_45f959c8e4 = h_ae0bc68a46;
         let h_6f8608e17b = T::c(0.5) * h_af785457da;
         let k_460ae064cb = h_6f8608e17b;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_462b20af07 = h_6a9bca1860;
         let k_464579eff9 = h_40b9116e54;
-        let h_5f597353c8 = ground_stiffness_d_right * h_2b51803384;
+        let h_7baed605e9 = h_48eac0c880 * h_83b8a1ecd0;
         let h_5eac1e468d = ground_stiffness_d_right * h_fd29d31163;
         let h_8263a16c79 = h_65e9bf6606 * h_b646aaa391;
         let h_be2f9f6ba6 = ground_stiffness_d_right * h_b100b6f3b5;
         let h_f54543f355 = h_5eac1e468d + h_8263a16c79 + h_be2f9f6ba6;
         let h_c77cfe5803 = h_3e7d0c87a8 * h_f54543f355;
-        let h_e42d5469de = h_5f597353c8 + h_c77cfe5803;
-        let h_5eb1370e91 = -(h_e42d5469de);
-        let k_46563d45d2 = h_5eb1370e91;
+        let h_a477d9b97a = h_7baed605e9 + h_c77cfe5803;
+        let h_2d0fb6c698 = -(h_a477d9b97a);
+        let k_46563d45d2 = h_2d0fb6c698;
         let h_1e4675ee35 = girder_arm * h_54d6940b01;
         let h_744dcdd0f8 = girder_stiffness * h_1e4675ee35;
         let k_465d66f506 = h_744dcdd0f8;
@@ -3475,6 +3928,18 @@ impl<T: Real> Prepared<T> {
         let k_478b462b5b = h_bf5b4e2b45;
         let k_47a4f5df12 = h_d19f173510;
         let k_47b2fc0fdc = h_cbc0a752a3;
+        let h_05a97834df = T::c(4459.0) * h_651ec603d0;
+        let h_5fb89d9a36 = T::c(-42000.0) * h_b04482ee9e;
+        let h_086ef30ba6 = T::c(68000.0) * h_9dcd04426b;
+        let h_983ae59413 = T::c(-30000.0) * h_1fee1cc90a;
+        let h_d6a5abb1d6 = h_086ef30ba6 + h_983ae59413;
+        let h_7f423f7e4a = h_d6a5abb1d6 * ramp_length;
+        let h_e3c6e781a3 = h_5fb89d9a36 + h_7f423f7e4a;
+        let h_15a9aa7aa5 = h_bb9fa26f7c * h_e3c6e781a3;
+        let h_3a69202130 = h_05a97834df + h_15a9aa7aa5;
+        let h_6ca4bd6576 = T::c(-0.000008333333333333334) * h_41dd8d5c20;
+        let h_436ca6c680 = h_3a69202130 * h_6ca4bd6576;
+        let k_484b9ab165 = h_436ca6c680;
         let k_48af9e3c1a = ramp_length;
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_48ba2ac238 = h_efd80b25f5;
@@ -3489,59 +3954,78 @@ impl<T: Real> Prepared<T> {
         let h_42c0af9ede = h_2b1a8a985f * h_d16e7331ff;
         let h_5ce7ffe34d = T::c(1.5) * h_42c0af9ede;
         let k_49de5d4f1d = h_5ce7ffe34d;
-        let k_49eb898936 = h_da77ff862d;
+        let k_49eb898936 = h_9a44c528ba;
         let k_4a116597d2 = h_4dea65bf41;
         let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
         let k_4a3f791952 = h_8f9c713d31;
-        let k_4a8fdabe75 = h_d31ae5dcd0;
-        let k_4b0299fdc8 = h_f86299734c;
+        let k_4a8fdabe75 = h_a31b5c3f1c;
+        let h_45114ea4d9 = h_445ac66ced * h_c8f2554d78 * h_e5dce690ee;
+        let k_4b0299fdc8 = h_45114ea4d9;
         let k_4b265cde88 = h_cbc0a752a3;
         let k_4bf8d21d4b = ground_stiffness_a_left;
-        let k_4c054acfe5 = h_d31ae5dcd0;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_5c0767e77e = T::c(-135.0) * h_651ec603d0;
+        let h_c2f2f731d3 = T::c(-480.0) * h_29f88c6087;
+        let h_39b4c53254 = T::c(-520.0) * h_b04482ee9e;
+        let h_454ed2fc10 = T::c(-1777.0) * h_1fee1cc90a;
+        let h_50f527554d = T::c(2885.0) * h_9dcd04426b;
+        let h_10610a3676 = h_454ed2fc10 + h_50f527554d;
+        let h_66f3b429b1 = h_10610a3676 * ramp_length;
+        let h_cd5e713274 = h_39b4c53254 + h_66f3b429b1;
+        let h_e6adc6d88d = h_cd5e713274 * ramp_length;
+        let h_0f2be81670 = h_c2f2f731d3 + h_e6adc6d88d;
+        let h_eca828fcd0 = h_0f2be81670 * ramp_length;
+        let h_70659c5f13 = h_5c0767e77e + h_eca828fcd0;
+        let h_f5783fa216 = h_70659c5f13 * ramp_length;
+        let h_97e8b0769c = h_7f54358298 + h_f5783fa216;
+        let h_b75c258c77 = T::c(0.000072) * h_97e8b0769c * h_d16e7331ff;
+        let k_4c02536293 = h_b75c258c77;
+        let k_4c054acfe5 = h_a31b5c3f1c;
         let h_b1a7673cc5 = h_4dea65bf41 * h_4fc652bba7;
         let k_4c9694a5ad = h_b1a7673cc5;
         let h_9efaf1ec6d = T::c(-4.0) * h_fab9832033;
         let k_4ca08718d7 = h_9efaf1ec6d;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let k_4d4a745e38 = h_2013b37483;
         let k_4d820c1bc4 = h_ee5d95c35f;
         let h_b94a136e13 = h_80431401d9 * stabilizer_mass;
         let h_fa5bbeb5a5 = h_6cf4e9f181 + h_b94a136e13;
         let h_7bee2609d6 = T::c(0.5) * h_fa5bbeb5a5;
         let k_4ddf1ae89f = h_7bee2609d6;
-        let h_a94640953e = h_0c4694df19 + h_80431401d9;
         let h_bef933d7f3 = -(h_a94640953e);
         let k_4de291d698 = h_bef933d7f3;
         let k_4df8850817 = h_ef4147a03d;
         let k_4e6733c6fa = h_53da3616fd;
         let k_4e6d411c5f = h_ee5d95c35f;
-        let k_4efab51984 = h_76a8231d5f;
+        let k_4efab51984 = h_d722eed7e7;
         let h_a421bd4402 = h_36fa6c2663 * h_f0ab53e620;
         let k_4f0c28a342 = h_a421bd4402;
         let k_4f66cb3f0f = h_e89400f551;
-        let k_4f9105feed = h_e3e74ea28b;
+        let k_4f9105feed = h_de883dfa8a;
         let k_4fd42237cd = h_e06828c376;
         let k_4fd9b1d396 = ramp_mass_per_length;
         let k_4ff50e546e = h_ba3f23eca9;
         let k_5018c2b786 = h_bbbecf19a1;
         let k_505158e3a5 = h_d7dbf548f9;
         let k_5087d99304 = h_bef933d7f3;
-        let k_509d12b5ad = h_6fe102bae4;
-        let k_50ba404e47 = h_d846b443c9;
-        let k_5165a340c0 = h_d846b443c9;
+        let k_509d12b5ad = h_aff5b62888;
+        let k_50ba404e47 = h_1b203681d0;
+        let k_5165a340c0 = h_1b203681d0;
+        let h_532b47a177 = h_838a925fd1 * h_e04b22655a;
         let h_1ca73de34c = gravity * h_6b344bca4f;
         let h_57cebde702 = h_1ca73de34c + h_918ccc529f;
         let h_b8000df9ab = h_1fee1cc90a * h_57cebde702;
-        let h_e51d4b71d9 = h_429b7cca31 * h_838a925fd1;
-        let h_ea478275d1 = h_45eb917f09 + h_b8000df9ab + h_e51d4b71d9;
-        let k_5183c758dd = h_ea478275d1;
-        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
+        let h_c7fa6f5852 = h_45eb917f09 + h_532b47a177 + h_b8000df9ab;
+        let k_5183c758dd = h_c7fa6f5852;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
-        let h_50f153c6d9 = chassis_mass + h_15baeaf1c7;
-        let h_5014c7988d = h_50f153c6d9 + h_77872a87cf;
-        let h_b4bc80ee48 = gravity * h_5014c7988d;
-        let h_366d899923 = h_600299e788 + h_b4bc80ee48;
-        let k_5183c858dd = h_366d899923;
-        let k_51dbe084cf = h_d31ae5dcd0;
+        let h_7da40c1705 = h_15baeaf1c7 + riding_mass;
+        let h_9af506dbaf = h_77872a87cf + h_7da40c1705;
+        let h_72dd334d0b = chassis_mass + h_9af506dbaf;
+        let h_b2fd87a6f4 = gravity * h_72dd334d0b;
+        let h_a4c24f3a0a = h_2d68f0464a + h_b2fd87a6f4;
+        let k_5183c858dd = h_a4c24f3a0a;
+        let k_51dbe084cf = h_a31b5c3f1c;
         let h_9ab3d9ae70 = T::c(-2.0) * h_2013b37483;
         let k_523f28b386 = h_9ab3d9ae70;
         let h_a28d8e6c05 = -(chassis_pitch_inertia);
@@ -3549,14 +4033,13 @@ impl<T: Real> Prepared<T> {
         let h_aebb6a2629 = h_a28d8e6c05 + h_decf06a6d0;
         let h_3ba1950172 = T::c(-0.5) * h_aebb6a2629;
         let k_524c80b062 = h_3ba1950172;
-        let k_526b00e74d = h_c3b6e56a68;
-        let h_0b22b51638 = gravity * turret_x;
+        let k_526b00e74d = h_9f92ed0f17;
         let h_acb3f30651 = h_0b22b51638 * h_838aafb3ce;
         let k_526d323c86 = h_acb3f30651;
         let k_528aa495ed = h_efd80b25f5;
         let h_f57435b751 = T::c(0.5) * ground_damping_d_left;
         let k_52a28a38e7 = h_f57435b751;
-        let k_52ca9da504 = h_76a8231d5f;
+        let k_52ca9da504 = h_d722eed7e7;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
@@ -3575,22 +4058,26 @@ impl<T: Real> Prepared<T> {
         let k_54a1c2c183 = h_60fdaf1ea3;
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54f4f27ad9 = h_1547fcdc37;
-        let k_54fc88e9c2 = h_6fe102bae4;
-        let k_553b000085 = h_c3b6e56a68;
+        let k_54fc88e9c2 = h_aff5b62888;
+        let k_553b000085 = h_9f92ed0f17;
         let k_55e28d6469 = h_838a925fd1;
         let h_751f0db203 = T::c(0.5) * h_0d7f950da8;
         let k_5609761ecf = h_751f0db203;
         let h_1b11f3dfcb = h_838aafb3ce * h_d39d45bc4d;
         let k_560fb8edd5 = h_1b11f3dfcb;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_56a073b45b = h_83b8a1ecd0;
-        let k_56bc13b68d = h_683176ee59;
+        let k_56bc13b68d = h_3ebe9752d3;
         let k_56d79e4937 = h_b33d5ae260;
         let h_57573a0ce5 = h_10abb4c9a9 * h_f58f793ea5;
         let h_aa536c807a = T::c(2.0) * h_57573a0ce5;
         let k_56da3c9c18 = h_aa536c807a;
         let k_5721ecca9b = h_6806489c03;
-        let h_235895e5cb = -(h_e80574b8a8);
-        let k_5749571012 = h_235895e5cb;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_5742b8a8f4 = h_35cb01f951;
+        let h_7998fec167 = -(h_6ad2933c6d);
+        let k_5749571012 = h_7998fec167;
         let h_9cd3c26249 = h_0ab7e72840 * h_3ba6c76628;
         let h_437e928226 = T::c(2.0) * h_9cd3c26249;
         let h_0dcc7f14ce = h_130d0bbd52 + h_35f9f3e806;
@@ -3600,6 +4087,21 @@ impl<T: Real> Prepared<T> {
         let h_7c2855c82c = h_170fa6609b + h_44d1ebbffa;
         let h_1d29958ac2 = T::c(0.25) * h_7c2855c82c;
         let k_578a167788 = h_1d29958ac2;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_58158ff46b = h_642248fed0;
+        let k_585b84f748 = h_709b0f1af2;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_586cb67e13 = h_5687a7b871;
         let k_58bf854d3f = h_07915b0ca8;
         let h_54525e1173 = -(h_3ba6c76628);
         let h_83cf6184bf = h_1ad1ec8776 + h_54525e1173;
@@ -3607,28 +4109,30 @@ impl<T: Real> Prepared<T> {
         let k_593f8bd7a0 = h_6e3ab8f168;
         let k_59a33a9ed5 = h_bf5b4e2b45;
         let k_59b0f874a2 = h_aa536c807a;
-        let k_59db99eb12 = h_c3b6e56a68;
+        let k_59db99eb12 = h_9f92ed0f17;
+        let k_59e3f80a18 = h_5cb1a3dbe9;
         let k_5a0f25acd5 = h_4dea65bf41;
         let k_5a4caae0f8 = h_ef4147a03d;
         let k_5a828b7146 = h_88c202e4da;
-        let h_7f4812e227 = cm_height * h_15baeaf1c7;
-        let h_16ba9f667e = gravity * h_7f4812e227;
-        let k_5abedf8bb5 = h_16ba9f667e;
-        let k_5ad4f4f828 = h_dff8589eca;
+        let h_28e5f36f38 = cm_height * gravity;
+        let h_47a8feae56 = h_15baeaf1c7 * h_28e5f36f38;
+        let k_5abedf8bb5 = h_47a8feae56;
+        let k_5ad4f4f828 = h_b0e2c65ba9;
         let h_23544ef5c3 = h_54d6940b01 * h_eb54f13e8e;
         let h_7e235d548c = h_23544ef5c3 * turret_mass;
         let k_5adb5e2fb3 = h_7e235d548c;
+        let h_7b5538fcbf = carriage_mass * gravity;
         let k_5b05b96a2c = h_7b5538fcbf;
         let h_27bcd288b3 = h_6b344bca4f * h_7b5538fcbf;
         let k_5b05ba6a2c = h_27bcd288b3;
-        let h_d1f61f40b1 = -(h_1968ac153e);
-        let k_5b2f5bcc3d = h_d1f61f40b1;
+        let h_3181833744 = h_693347dc6e * h_ee5d95c35f;
+        let k_5b2f5bcc3d = h_3181833744;
         let k_5b7033e9c1 = h_53da3616fd;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
-        let k_5bca342ef8 = h_da77ff862d;
+        let k_5bca342ef8 = h_9a44c528ba;
         let k_5c2ef72356 = h_53da3616fd;
-        let k_5c6da56916 = h_5edc8c90e6;
+        let k_5c6da56916 = h_002ca46d64;
         let h_a1d9f8917d = h_67c22fc0ad * h_77c7027acc;
         let h_78187c4da0 = h_a1d9f8917d + h_b340634735;
         let k_5c6e908e46 = h_78187c4da0;
@@ -3637,21 +4141,26 @@ impl<T: Real> Prepared<T> {
         let h_192ecaf778 = T::c(0.5) * chassis_mass;
         let k_5cd3f6998c = h_192ecaf778;
         let k_5cfdf08b22 = h_9af4807e48;
-        let k_5d15d35e5d = h_da77ff862d;
-        let k_5d4218d49e = h_2a77c5a555;
-        let k_5d88b2f4d1 = h_d846b443c9;
+        let k_5d15d35e5d = h_9a44c528ba;
+        let k_5d88b2f4d1 = h_1b203681d0;
         let k_5d8b440cb0 = h_d0f363a8b0;
         let k_5db01787ca = h_447253a594;
         let k_5dbce7aabe = h_7864504653;
         let k_5dc47a1de8 = h_88c202e4da;
-        let k_5e0809310e = h_d31ae5dcd0;
-        let k_5e494278c4 = h_683176ee59;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_5dcdd6a088 = h_4eff484656;
+        let k_5e0809310e = h_a31b5c3f1c;
+        let k_5e494278c4 = h_3ebe9752d3;
         let h_f592cb402b = -(h_7e38f04e81);
         let k_5e67fcc356 = h_f592cb402b;
         let k_5e839e3968 = h_447253a594;
         let k_5edb9919a3 = h_1749f7ecef;
         let k_5edb9c19a3 = h_a7932e5189;
-        let k_5ee903d891 = h_6fe102bae4;
+        let k_5ee903d891 = h_aff5b62888;
         let k_5f151f6df7 = h_6806489c03;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aa676e5 = h_63f9a29ce0;
@@ -3671,47 +4180,65 @@ impl<T: Real> Prepared<T> {
         let k_5f7797dc83 = h_1083185403;
         let k_5face2a4f8 = h_37847bcd5b;
         let k_601d658985 = h_0d7f950da8;
-        let k_607aa382c6 = h_6fe102bae4;
-        let k_60cc040079 = h_6fe102bae4;
+        let k_607aa382c6 = h_aff5b62888;
+        let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_6096520585 = h_dd029b3e22;
+        let k_60cc040079 = h_aff5b62888;
         let k_60e5ca7a14 = h_cf1335dba8;
         let k_6102722d1e = h_730d63819f;
-        let k_61577a5b32 = h_6fe102bae4;
-        let k_61b0b2bddb = h_6fe102bae4;
+        let k_61577a5b32 = h_aff5b62888;
+        let k_61b0b2bddb = h_aff5b62888;
         let k_61f34f9216 = h_a4d1a10909;
         let k_6236d7cd82 = h_632dc6ff37;
-        let k_627118de26 = h_c3b6e56a68;
+        let k_627118de26 = h_9f92ed0f17;
         let k_6332084d84 = h_36be9d3df0;
-        let k_6359dcd9f7 = h_e3e74ea28b;
+        let k_6359dcd9f7 = h_de883dfa8a;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
         let k_63cc41a175 = h_53da3616fd;
         let k_63fe9d5bd5 = h_c95be36deb;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
         let h_61c96ee31c = h_54d6940b01 * h_59613e4dc3;
         let h_94cf7615e0 = gravity * h_61c96ee31c;
         let k_6484d9da93 = h_94cf7615e0;
-        let k_64ded50da2 = h_2a77c5a555;
         let k_64df0ee413 = h_af785457da;
         let k_6504b5ed8b = h_c266dd4f69;
         let k_6561b33afe = h_b603917a24;
         let k_658c552de1 = h_bbbecf19a1;
-        let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
-        let k_65a69d8429 = h_d0b1dfcdf9;
+        let h_2c994669ac = h_a494c088d4 * h_ee5d95c35f;
+        let k_65a69d8429 = h_2c994669ac;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
-        let k_65cafa59e2 = h_d31ae5dcd0;
-        let k_667c14d4ed = h_d31ae5dcd0;
-        let k_6736d69731 = h_2a77c5a555;
-        let k_67e7aff4a3 = h_e42d5469de;
+        let k_65cafa59e2 = h_a31b5c3f1c;
+        let k_667c14d4ed = h_a31b5c3f1c;
+        let k_66c6a568d1 = h_71599180be;
+        let h_ee498ace70 = T::c(52000.0) * h_9dcd04426b;
+        let h_0bc9b0dbad = h_983ae59413 + h_ee498ace70;
+        let h_5b3f03c587 = h_0bc9b0dbad * ramp_length;
+        let h_e58f5fac0e = T::c(-18000.0) * h_b04482ee9e;
+        let h_220ff6c99f = h_5b3f03c587 + h_e58f5fac0e;
+        let h_3528eb1ba4 = h_220ff6c99f * h_bb9fa26f7c;
+        let h_c2b478f6ab = T::c(459.0) * h_651ec603d0;
+        let h_89d4036922 = h_3528eb1ba4 + h_c2b478f6ab;
+        let h_a7d9603f7b = h_6ca4bd6576 * h_89d4036922;
+        let k_6792cfadb0 = h_a7d9603f7b;
+        let k_67e7aff4a3 = h_a477d9b97a;
         let k_67f576b2a3 = h_2308d47442;
-        let h_7ed82f6fde = -(h_8c805944b8);
-        let k_67fd3ba448 = h_7ed82f6fde;
+        let h_1432429ca9 = h_54e6f6f51b * h_ee5d95c35f;
+        let k_67fd3ba448 = h_1432429ca9;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
         let h_0cb3f514f5 = T::c(3.0) * h_2b1a8a985f * h_adf94cd3c4;
         let k_680a1d978c = h_0cb3f514f5;
         let k_68d2e46c62 = h_63f9a29ce0;
         let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
-        let k_68f37a5945 = h_a6f0519dc3;
+        let k_68f37a5945 = h_951a5d69bd;
         let k_69a2528aa3 = h_07915b0ca8;
         let k_69abbc3f59 = h_c731127b99;
         let k_6a3590282c = h_c3d3a49455;
@@ -3734,7 +4261,7 @@ impl<T: Real> Prepared<T> {
         let h_be8cc2cc3b = T::c(0.5) * ground_damping_a_right;
         let k_6ca2028287 = h_be8cc2cc3b;
         let k_6ca4fbd101 = h_aa3c533991;
-        let k_6ce153a1e9 = h_d31ae5dcd0;
+        let k_6ce153a1e9 = h_a31b5c3f1c;
         let k_6d0e4415d2 = h_9f2351509a;
         let k_6d3923a2bf = h_b603917a24;
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
@@ -3748,9 +4275,14 @@ impl<T: Real> Prepared<T> {
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
-        let k_6f7828f9dd = h_683176ee59;
+        let k_6f7828f9dd = h_3ebe9752d3;
         let k_6f878cedfa = h_c7eb7f97c4;
         let k_6fb2ec0688 = h_dd8d35eeb9;
+        let h_121c6ff1e0 = h_3bf62ad014 + h_9dcd04426b;
+        let h_8cdc9fdf6c = h_121c6ff1e0 * ramp_length;
+        let h_b6d4fba15f = h_8cdc9fdf6c + h_b04482ee9e;
+        let h_4436f8cab0 = T::c(0.16666666666666666) * h_9ffefc4aa0 * h_b6d4fba15f;
+        let k_70779ccb05 = h_4436f8cab0;
         let h_1694bc4c6a = h_d4dff94e2b.cos();
         let h_6edd1eab1e = h_1694bc4c6a.recip();
         let h_ae3f3b5fca = T::c(-1.5) * h_6edd1eab1e * h_9ffefc4aa0;
@@ -3767,43 +4299,109 @@ impl<T: Real> Prepared<T> {
         let h_9f9c44af3b = h_b1fab72869 + h_efe67f16da;
         let h_31d5b82520 = T::c(0.008333333333333333) * h_9f9c44af3b * h_b2fb01256c;
         let k_71be55d693 = h_31d5b82520;
-        let k_71d45ef691 = h_2a77c5a555;
+        let k_71e6e84168 = h_a0af381853;
+        let h_d13cbe76be = T::c(-16.0) * h_1fee1cc90a;
+        let h_fe6f24c967 = T::c(32.0) * h_9dcd04426b;
+        let h_e9c95773bf = h_d13cbe76be + h_fe6f24c967;
+        let h_394efe821a = h_e9c95773bf * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_1588aa309a = h_394efe821a + h_d1809fb3de;
+        let h_53193f62e1 = h_1588aa309a * h_bb9fa26f7c;
+        let h_9475ed693a = h_53193f62e1 + h_651ec603d0;
+        let h_3aab5442e0 = T::c(-0.015625) * h_41dd8d5c20 * h_9475ed693a;
+        let k_72409d55c7 = h_3aab5442e0;
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
         let k_728d62a430 = h_fc3e6c00ca;
-        let k_72b954ac0f = h_6fe102bae4;
+        let k_72b954ac0f = h_aff5b62888;
         let k_72dc2bc3d2 = h_6e3ab8f168;
         let k_732b5cdb63 = h_3e7d0c87a8;
         let k_733a98e6ed = h_c67e329c07;
-        let k_7360160a0d = h_c3b6e56a68;
+        let k_7360160a0d = h_9f92ed0f17;
         let k_7391c5305d = h_c67e329c07;
-        let k_73ac3a3f0d = h_dff8589eca;
+        let k_73ac3a3f0d = h_b0e2c65ba9;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let k_745805888e = h_b66682dfa9;
         let k_747b5c89d0 = h_54d6940b01;
         let k_74f72bdcb3 = h_05821c95a4;
         let k_75db391e0c = h_fc3e6c00ca;
+        let h_1cf6e40db7 = T::c(-0.0004) * h_41dd8d5c20;
+        let h_193449a37e = T::c(-625.0) * h_1fee1cc90a;
+        let h_418f52f21c = T::c(1000.0) * h_9dcd04426b;
+        let h_25f20b1c29 = h_193449a37e + h_418f52f21c;
+        let h_a51249d67d = h_25f20b1c29 * ramp_length;
+        let h_c9cf231738 = T::c(-250.0) * h_b04482ee9e;
+        let h_a6798e112f = h_a51249d67d + h_c9cf231738;
+        let h_4154ac639f = h_a6798e112f * h_bb9fa26f7c;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_3205bd47b2 = h_4154ac639f + h_5bbf9b75d2;
+        let h_ecd8348476 = h_1cf6e40db7 * h_3205bd47b2;
+        let k_76295191cc = h_ecd8348476;
         let k_76bf905dd9 = h_5165983eac;
         let k_76c11a6084 = h_cbc0a752a3;
+        let h_a766a8c5a1 = T::c(-240.0) * h_29f88c6087;
+        let h_841eab5a8e = T::c(-2251.0) * h_1fee1cc90a;
+        let h_d77e9d52c6 = T::c(4255.0) * h_9dcd04426b;
+        let h_4e59e382b7 = h_841eab5a8e + h_d77e9d52c6;
+        let h_3b9416348a = h_4e59e382b7 * ramp_length;
+        let h_754e9b2a4d = T::c(-1760.0) * h_b04482ee9e;
+        let h_adf8c28e68 = h_3b9416348a + h_754e9b2a4d;
+        let h_fe76db48d9 = h_adf8c28e68 * ramp_length;
+        let h_54f8b7b480 = h_a766a8c5a1 + h_fe76db48d9;
+        let h_6966709796 = h_54f8b7b480 * ramp_length;
+        let h_14d144f131 = h_6966709796 + h_9e1a50c7a8;
+        let h_27c5d7c817 = h_14d144f131 * ramp_length;
+        let h_b83261978d = h_27c5d7c817 + h_815b3cd6b2;
+        let h_7132d78be6 = h_b83261978d * h_ea9a201770;
+        let k_771ce1d36a = h_7132d78be6;
         let k_772e8c33d8 = h_53da3616fd;
-        let k_779b6e5cf6 = h_2a77c5a555;
+        let h_0afbf57c57 = T::c(-309.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_320111caf1 = h_0afbf57c57 + h_ce44964d64;
+        let h_20690ab1b0 = h_320111caf1 * ramp_length;
+        let h_97b04bd05e = T::c(129.0) * h_b04482ee9e;
+        let h_85ba77cc94 = h_20690ab1b0 + h_97b04bd05e;
+        let h_3eb26417f9 = h_85ba77cc94 * ramp_length;
+        let h_fcbb188605 = T::c(17.0) * h_29f88c6087;
+        let h_f258b6515e = h_3eb26417f9 + h_fcbb188605;
+        let h_b7ef569a13 = T::c(-0.000225) * h_9ffefc4aa0 * h_f258b6515e;
+        let k_7770d06960 = h_b7ef569a13;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
-        let k_782b325228 = h_da77ff862d;
+        let k_782b325228 = h_9a44c528ba;
         let k_786ed17f43 = h_6f8608e17b;
         let k_7888118dcf = h_2bedf4cce7;
-        let k_78958a1921 = h_6fe102bae4;
+        let k_78958a1921 = h_aff5b62888;
         let k_78a1e4d090 = h_b96cf0865b;
-        let k_78b5586dba = h_c3b6e56a68;
+        let k_78b5586dba = h_9f92ed0f17;
         let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
         let k_78fe3c8087 = h_9a9971c73f;
         let k_791a736130 = h_b96cf0865b;
         let k_7927fb59a3 = h_fc3e6c00ca;
         let k_793939ff90 = ramp_mass_per_length;
-        let k_79cd2a82d4 = h_d31ae5dcd0;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_a6e5bcef62 = T::c(-400.0) * h_651ec603d0;
+        let h_672ab6fc8a = T::c(18750.0) * h_9dcd04426b;
+        let h_79656f50f6 = h_672ab6fc8a + h_db9fc71cc7;
+        let h_c0f7bc97fc = h_79656f50f6 * h_dcc9016816;
+        let h_727c383584 = h_a6e5bcef62 + h_c0f7bc97fc;
+        let h_f3626ac1f7 = h_727c383584 * ramp_length;
+        let h_b8a7ed5a34 = h_ee8219b9af + h_f3626ac1f7;
+        let h_1572526ab9 = h_b8a7ed5a34 * h_ea9a201770;
+        let k_797d85e99d = h_1572526ab9;
+        let k_79cd2a82d4 = h_a31b5c3f1c;
         let k_7a5e76fba3 = h_cbc0a752a3;
         let k_7aa18eb07e = h_b96cf0865b;
-        let k_7b22dced88 = h_d31ae5dcd0;
+        let k_7b22dced88 = h_a31b5c3f1c;
         let k_7b4f580094 = h_fecee984c8;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_7b60c20c79 = h_d1036a8580;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b8ef57007 = h_822b1bf777;
         let k_7bdfddf2d0 = h_5cb0e9b1ad;
@@ -3811,7 +4409,7 @@ impl<T: Real> Prepared<T> {
         let k_7c01ce2aaf = h_3e0771b093;
         let k_7c59cdd578 = h_fc3e6c00ca;
         let k_7c840d5038 = h_e948a557f8;
-        let k_7c98db6640 = h_c3b6e56a68;
+        let k_7c98db6640 = h_9f92ed0f17;
         let h_479afd083e = h_757b781cd7 * h_83b8a1ecd0;
         let h_c6d82288c0 = h_479afd083e + h_93f7799f20;
         let h_6abd75a444 = T::c(-0.5) * h_c6d82288c0;
@@ -3822,14 +4420,14 @@ impl<T: Real> Prepared<T> {
         let k_7d7867c3f4 = h_d73d131a73;
         let k_7df7b231a0 = h_03495b2f75;
         let k_7e0002115f = riding_mass;
-        let k_7e4d39b344 = h_1968ac153e;
-        let k_7e5d84b98d = h_d2ec550e64;
+        let k_7e4d39b344 = h_823cd14e11;
+        let k_7e5d84b98d = h_ded0c38206;
         let k_7eb24103aa = h_ac66fe9a7d;
         let h_f828a69d56 = h_b646aaa391 * support_a;
         let h_8bd8b60508 = h_0664e7193c + h_f828a69d56;
         let k_7eb3a4d357 = h_8bd8b60508;
         let k_7f1beb94a3 = h_97d1aee53b;
-        let k_7f7593f9b6 = h_6fe102bae4;
+        let k_7f7593f9b6 = h_aff5b62888;
         let k_7f91f64b10 = h_97d1aee53b;
         let k_7fc9926a39 = h_ae0bc68a46;
         let h_ad9521e959 = -(h_fc3f44fcdf);
@@ -3860,8 +4458,25 @@ impl<T: Real> Prepared<T> {
         let k_81ffff7ddf = h_2baffa2e06;
         let k_8279fe2170 = h_1fee1cc90a;
         let k_827e7215a3 = h_3b5e04de96;
-        let k_828d4fec18 = h_c9f6d074b6;
-        let k_82afa99ad0 = h_6fe102bae4;
+        let k_828d4fec18 = h_4e0979fa27;
+        let k_82afa99ad0 = h_aff5b62888;
+        let h_1e7daa09b6 = T::c(-105.0) * h_29f88c6087;
+        let h_247d1070fa = T::c(-502.0) * h_1fee1cc90a;
+        let h_e76a3bf5e6 = T::c(885.0) * h_9dcd04426b;
+        let h_3148f391e2 = h_247d1070fa + h_e76a3bf5e6;
+        let h_9ffa1f0e38 = h_3148f391e2 * ramp_length;
+        let h_dc535f0c28 = T::c(-270.0) * h_b04482ee9e;
+        let h_5d68dd4a2c = h_9ffa1f0e38 + h_dc535f0c28;
+        let h_b1a0a70ea3 = h_5d68dd4a2c * ramp_length;
+        let h_7e3c5352eb = h_1e7daa09b6 + h_b1a0a70ea3;
+        let h_5e9cd3e415 = h_7e3c5352eb * ramp_length;
+        let h_d7eaee12e8 = T::c(-10.0) * h_651ec603d0;
+        let h_a3705ad785 = h_5e9cd3e415 + h_d7eaee12e8;
+        let h_cb6ef962a2 = h_a3705ad785 * ramp_length;
+        let h_ec8ea27f20 = T::c(2.0) * h_815b3cd6b2;
+        let h_3337f21a43 = h_cb6ef962a2 + h_ec8ea27f20;
+        let h_387826452e = T::c(0.000128) * h_3337f21a43 * h_d16e7331ff;
+        let k_82c488a55f = h_387826452e;
         let k_832669059f = h_1819933b4b;
         let h_80b9268adc = T::c(-4.0) * h_57573a0ce5;
         let k_83347cd0ab = h_80b9268adc;
@@ -3872,71 +4487,87 @@ impl<T: Real> Prepared<T> {
         let h_cc099a827c = h_21b536a3ca * h_6b344bca4f;
         let k_837080fca4 = h_cc099a827c;
         let k_83aebaf72f = h_43bde59b47;
-        let k_83e8f9cf00 = h_235895e5cb;
+        let k_83e8f9cf00 = h_7998fec167;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let k_8485997b15 = h_c731127b99;
         let k_848d51d289 = h_8ce63b7a7c;
         let k_84cb58efa4 = h_1547fcdc37;
         let k_84d6f530cf = h_f674d48aca;
         let k_853e3d1581 = h_2e5225029f;
         let k_854976331d = h_447253a594;
-        let k_8580773fd7 = h_c3b6e56a68;
+        let k_8580773fd7 = h_9f92ed0f17;
         let k_85c2d8992d = h_c266dd4f69;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_85f1e5b2ca = h_3bd1a2b8c6;
         let k_860aae7952 = h_e948a557f8;
         let h_f6f82e23ca = T::c(4.0) * h_fab9832033;
         let k_86150b2d27 = h_f6f82e23ca;
         let k_863a7666ec = h_cbc0a752a3;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8647b0dd22 = h_3e19cb69a1;
         let k_8687f60206 = h_cbc0a752a3;
-        let k_86e8b319f4 = h_f86299734c;
+        let k_86e8b319f4 = h_45114ea4d9;
         let k_871e189a65 = h_1819933b4b;
         let k_872ea1bce6 = h_53da3616fd;
-        let k_87409ba671 = h_c3b6e56a68;
+        let k_87409ba671 = h_9f92ed0f17;
         let k_8744b96b27 = h_066ccc30ed;
         let k_87a1f48aa7 = h_9ae9ecacbf;
         let k_87a4d3b699 = h_772b517d57;
+        let h_640869979a = h_445ac66ced * h_a72d8802e7;
+        let k_87c29505b4 = h_640869979a;
         let k_882e8991a9 = h_fc3e6c00ca;
         let k_88a711d457 = h_ae0bc68a46;
         let k_88d39e2d07 = h_9f2351509a;
         let k_88d39f2d07 = h_a44190291d;
         let k_88d3a02d07 = h_7e38f04e81;
-        let k_88e8fef22e = h_c3b6e56a68;
-        let k_89537a258b = h_d846b443c9;
+        let k_88e8fef22e = h_9f92ed0f17;
+        let k_89537a258b = h_1b203681d0;
         let k_89af8be3e7 = h_d0f363a8b0;
+        let k_89e08ed4ee = h_1ba8fa33c0;
         let k_89e7486cbf = h_1fee1cc90a;
         let k_8a33312af7 = h_e06828c376;
-        let k_8a3ed96f2b = h_2a77c5a555;
         let k_8a8fac8a29 = h_e06828c376;
         let k_8ab44537c1 = h_9af4807e48;
+        let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_8af821e2ab = h_600299e788;
         let k_8b0c54fb19 = h_d10d0734c8;
         let k_8b2088d4ab = h_835a26ae05;
-        let k_8b2847d5b3 = h_c3b6e56a68;
+        let k_8b2847d5b3 = h_9f92ed0f17;
         let h_d483bddb69 = cm_height + turret_z;
         let h_77d7539ee5 = h_21b536a3ca * h_d483bddb69;
         let k_8b29212920 = h_77d7539ee5;
-        let k_8bc02630bd = h_d31ae5dcd0;
-        let k_8c156f7270 = h_2a77c5a555;
+        let k_8bc02630bd = h_a31b5c3f1c;
         let k_8c3118a1c9 = h_05821c95a4;
-        let k_8c36b20170 = h_0c93488aff;
+        let k_8c36b20170 = h_82764db9ce;
         let k_8c5b8232a5 = h_fc3e6c00ca;
         let k_8c6169f81b = h_772b517d57;
         let h_2ebe614132 = T::c(-3.0) * h_f0bc9892ba;
         let k_8cb0126a5d = h_2ebe614132;
-        let h_1c4298213d = h_0aad632840 * h_4ac831bd9f;
         let h_79dda21eb4 = h_09f14a6e01 * h_757b781cd7;
         let h_26d097f452 = h_654fd8b678 + h_79dda21eb4;
         let h_faa65547f0 = h_0664e7193c * h_0aad632840;
         let h_7783f6166f = T::c(2.0) * h_faa65547f0;
         let h_1abdd6ba39 = h_26d097f452 + h_7783f6166f;
         let h_3df966283f = h_1abdd6ba39 * h_3e7d0c87a8;
-        let h_1919a49346 = h_1c4298213d + h_3df966283f;
-        let h_b8aacb57db = T::c(-0.5) * h_1919a49346;
-        let k_8d089e33a1 = h_b8aacb57db;
+        let h_a49f3d95dd = h_345c148df7 * h_48eac0c880;
+        let h_55a44945b6 = h_3df966283f + h_a49f3d95dd;
+        let h_4c41ac1f1c = T::c(-0.5) * h_55a44945b6;
+        let k_8d089e33a1 = h_4c41ac1f1c;
         let k_8d382d7c32 = h_d0f1b7b5de;
         let k_8e1efc781a = h_b603917a24;
         let k_8e2b85d82c = h_53da3616fd;
         let k_8ef83d7195 = h_7e38f04e81;
         let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f25e2816a = h_fc3e6c00ca;
+        let h_129669949c = T::c(3.0) * pivot_x;
+        let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
         let h_0731b9ab22 = h_6b344bca4f * h_ba524e338c;
         let h_41cb1b7047 = T::c(3.0) * h_42f2602eec;
         let h_540136efbd = T::c(3.0) * turret_x;
@@ -3950,20 +4581,28 @@ impl<T: Real> Prepared<T> {
         let h_d524f6ac16 = h_dabdae56b7 * ramp_length;
         let h_4cfe4d88aa = T::c(0.3333333333333333) * h_d524f6ac16;
         let k_8f6f6a8fc5 = h_4cfe4d88aa;
-        let h_fcfcb5bfe7 = h_1fee1cc90a + h_5014c7988d + riding_mass;
-        let k_8f8d6f1dec = h_fcfcb5bfe7;
+        let h_1a1728ca22 = h_1fee1cc90a + h_72dd334d0b;
+        let k_8f8d6f1dec = h_1a1728ca22;
         let k_8fbc84032b = h_0a261b1230;
         let k_8fc31ead54 = h_67c22fc0ad;
-        let k_8feb1babca = h_d31ae5dcd0;
-        let k_8fee0c6543 = h_5eb1370e91;
+        let k_8feb1babca = h_a31b5c3f1c;
+        let k_8fee0c6543 = h_2d0fb6c698;
         let k_9007c01e1a = h_0104f1ce72;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_904528bb42 = h_a95a857d17;
         let k_90b1668373 = h_03495b2f75;
         let k_90b36d5eee = h_cf1335dba8;
-        let k_90b5d55829 = h_6fe102bae4;
+        let k_90b5d55829 = h_aff5b62888;
         let k_90cc56705a = h_31d5b82520;
         let k_90dc30a5e6 = h_a44190291d;
         let k_9178336308 = h_9fb1b84e7a;
         let k_91a5744e08 = h_f57435b751;
+        let h_11317f3294 = h_6806489c03 * h_aba9b8dc41;
+        let k_91c861e92e = h_11317f3294;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
         let h_4b5558d0b2 = h_582887009c * h_dd98c53862;
@@ -3972,25 +4611,58 @@ impl<T: Real> Prepared<T> {
         let h_50fb730347 = T::c(0.5) * h_8bb2d90cbb;
         let k_91dc331bac = h_50fb730347;
         let k_91fd6d1175 = h_447253a594;
-        let k_9215a337aa = h_a6f0519dc3;
+        let k_9215a337aa = h_951a5d69bd;
         let k_921e39f913 = h_496ba38878;
         let h_c7b3370d49 = T::c(-0.75) * h_1fee1cc90a;
         let k_9248ba2492 = h_c7b3370d49;
         let k_9274604b11 = h_1749f7ecef;
-        let k_927f9ed8d6 = h_2a77c5a555;
         let k_929a8c8166 = h_ae0bc68a46;
         let k_92cf497bcd = ground_damping_a_right;
         let k_92f89d42a6 = h_f592cb402b;
         let k_931f787be0 = h_0ee5199a68;
+        let h_4c30e25f5d = T::c(19.0) * h_651ec603d0;
+        let h_abc78f0ad8 = T::c(44000.0) * h_9dcd04426b;
+        let h_6d5878b196 = h_983ae59413 + h_abc78f0ad8;
+        let h_0b93e61b82 = h_6d5878b196 * ramp_length;
+        let h_3d40a91f64 = T::c(-6000.0) * h_b04482ee9e;
+        let h_7b575fb315 = h_0b93e61b82 + h_3d40a91f64;
+        let h_641cdd7aff = h_7b575fb315 * h_bb9fa26f7c;
+        let h_1dea9a2330 = h_4c30e25f5d + h_641cdd7aff;
+        let h_24aed6fb08 = h_1dea9a2330 * h_6ca4bd6576;
+        let k_933babd7a9 = h_24aed6fb08;
         let k_9363fab541 = h_cbc0a752a3;
         let k_937abd5b71 = h_37847bcd5b;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
         let k_93bd463102 = h_c731127b99;
         let h_029e9ce6e2 = h_2013b37483 * h_6b344bca4f;
         let h_fa1e02dc56 = h_029e9ce6e2 + h_0d7f950da8;
         let k_93ef380006 = h_fa1e02dc56;
-        let k_941bddf7bf = h_2d91246a4c;
+        let k_941bddf7bf = h_da6ae1bf86;
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
+        let h_96a7add128 = T::c(31135.0) * h_9dcd04426b;
+        let h_afc52e85c8 = T::c(-17027.0) * h_1fee1cc90a;
+        let h_12023a98be = h_96a7add128 + h_afc52e85c8;
+        let h_983c9bed5a = h_12023a98be * ramp_length;
+        let h_be0feab8ad = T::c(-11270.0) * h_b04482ee9e;
+        let h_a757b046c1 = h_983c9bed5a + h_be0feab8ad;
+        let h_40626f2a7e = h_a757b046c1 * ramp_length;
+        let h_89dce11d95 = T::c(-2730.0) * h_29f88c6087;
+        let h_406ff27af0 = h_40626f2a7e + h_89dce11d95;
+        let h_858a6025df = h_406ff27af0 * ramp_length;
+        let h_8720c39beb = h_5c0767e77e + h_858a6025df;
+        let h_dd214c11a6 = h_8720c39beb * ramp_length;
+        let h_8c0b69b49b = h_7f54358298 + h_dd214c11a6;
+        let h_da9dd1b7bf = T::c(0.00000225) * h_8c0b69b49b * h_d16e7331ff;
+        let k_9510e77e5d = h_da9dd1b7bf;
         let k_952647b55f = h_b1a7673cc5;
         let k_952d069b61 = h_b603917a24;
         let k_9535e61050 = h_4dea65bf41;
@@ -4000,12 +4672,17 @@ impl<T: Real> Prepared<T> {
         let k_9621e0914d = h_3e0771b093;
         let k_967607550c = h_cf1335dba8;
         let k_969863b409 = h_31d5b82520;
-        let k_969cf9e6b6 = h_d846b443c9;
+        let k_969cf9e6b6 = h_1b203681d0;
         let k_970d19b552 = h_97d1aee53b;
-        let k_974465025b = h_5e8915c3bf;
         let k_976a4bc291 = h_43bde59b47;
         let k_977d0d2eed = h_d7dbf548f9;
         let k_977ef420e1 = h_822b1bf777;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_978a8e7a94 = h_51f8995455;
         let h_a78e157baa = T::c(-3.0) * h_42c0af9ede;
         let k_978e2e3144 = h_a78e157baa;
         let k_97e912bfaf = h_b1a7673cc5;
@@ -4016,6 +4693,13 @@ impl<T: Real> Prepared<T> {
         let h_d753e68a85 = h_4c7263c65d + h_9779da92d5;
         let h_cb0f252095 = h_54d6940b01 * h_d753e68a85;
         let k_9806a7ece3 = h_cb0f252095;
+        let k_982ca69097 = h_878105ac23;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let k_98c9273b4b = h_6806489c03;
         let h_63add0bba6 = h_1749f7ecef * h_6b344bca4f;
         let h_a74c4e0f47 = h_63add0bba6 + h_86c7335ae5;
@@ -4023,18 +4707,18 @@ impl<T: Real> Prepared<T> {
         let h_2da1673d37 = h_8d0056edd9 + h_fa1e02dc56;
         let k_997564d8f1 = h_2da1673d37;
         let k_999365ebfc = h_674ab0c415;
-        let k_99fce88f89 = h_bcc22469ad;
+        let k_99fce88f89 = h_30755bdc75;
         let k_9ae00377b0 = h_9a9971c73f;
         let k_9b0842b0b4 = h_7ee1aaffde;
         let k_9b12403609 = h_8a17f632b6;
         let k_9b310a2f9e = h_d324f01816;
         let k_9b3ec0787b = h_83b8a1ecd0;
         let k_9c43e85a51 = h_6abd75a444;
-        let h_3f90b079e1 = T::c(0.08333333333333333) * h_8e868aeae0;
-        let k_9c58f905ed = h_3f90b079e1;
+        let h_36c87f027d = T::c(0.08333333333333333) * h_3ebf842bd6;
+        let k_9c58f905ed = h_36c87f027d;
         let k_9c960e418d = h_31d5b82520;
         let k_9ce193844e = h_b33d5ae260;
-        let k_9d6da01abf = h_d31ae5dcd0;
+        let k_9d6da01abf = h_a31b5c3f1c;
         let k_9d723361b4 = h_a9be48a29f;
         let k_9d821473bf = h_54d6940b01;
         let k_9d99f171ae = h_31d5b82520;
@@ -4044,14 +4728,26 @@ impl<T: Real> Prepared<T> {
         let h_db4361e46c = carriage_mass * h_6b344bca4f;
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
-        let k_9e0223de93 = h_dff8589eca;
+        let k_9e0223de93 = h_b0e2c65ba9;
+        let k_9e3927ee07 = h_930bc2f674;
         let k_9ed82c3490 = h_b66682dfa9;
         let k_9ee651d3f8 = ramp_mass_per_length;
         let k_9efb409561 = h_822b1bf777;
+        let h_7969d4c73d = T::c(-25.0) * h_651ec603d0;
+        let h_96b0cb700e = T::c(9375.0) * h_9dcd04426b;
+        let h_35204c0a7c = h_96b0cb700e + h_db9fc71cc7;
+        let h_cd314238e6 = h_35204c0a7c * h_dcc9016816;
+        let h_a72d7685b5 = h_7969d4c73d + h_cd314238e6;
+        let h_4385f3b194 = h_a72d7685b5 * ramp_length;
+        let h_6c341f6bdc = h_4385f3b194 + h_815b3cd6b2;
+        let h_bd19a9ba13 = h_6c341f6bdc * h_ea9a201770;
+        let k_9f1ff87e98 = h_bd19a9ba13;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
         let k_9f9ba22364 = h_bbbecf19a1;
         let k_9fc3522722 = h_e256f9cc5d;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_a05ef397fb = h_dc3a79e23e;
         let k_a09343e46a = h_b96cf0865b;
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
@@ -4063,16 +4759,33 @@ impl<T: Real> Prepared<T> {
         let k_a21b818e95 = h_cf1335dba8;
         let k_a228c7a398 = h_c731127b99;
         let k_a269088e11 = h_a9be48a29f;
+        let h_c98b14c28f = h_aba9b8dc41 * h_aff5b62888;
+        let k_a284ad4ff8 = h_c98b14c28f;
         let k_a2cefce11c = h_9bfc57a3a2;
         let k_a2e2bded16 = h_5a5c7468b5;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2ebfa926c = h_f51fbe7f72;
         let k_a324a3d08d = h_6806489c03;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_a3475a96be = h_135b7a7613;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_a35f723fe7 = h_c34adbfa59;
-        let k_a3e7a06b13 = h_2a77c5a555;
-        let k_a3fb3a62fd = h_d846b443c9;
+        let k_a3fb3a62fd = h_1b203681d0;
         let k_a49c20b0c8 = h_c266dd4f69;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_a4a6b119ef = h_20fe056bff;
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let h_3e41a5fa15 = -(h_5c238181b0);
         let k_a4d0ebef7c = h_3e41a5fa15;
@@ -4083,18 +4796,20 @@ impl<T: Real> Prepared<T> {
         let k_a59e8a709c = h_c731127b99;
         let k_a604743e85 = h_c821649182;
         let k_a6ce0b2e05 = h_447253a594;
+        let h_06f0001b66 = h_445ac66ced * h_930bc2f674;
+        let k_a6e7c241de = h_06f0001b66;
+        let k_a7027d6c2b = h_71599180be;
         let k_a702e31bc7 = h_aa33badc80;
-        let k_a7411e72ca = h_d846b443c9;
+        let k_a7411e72ca = h_1b203681d0;
         let k_a743268ac5 = h_496ba38878;
         let k_a82154a69a = h_cbc0a752a3;
         let k_a87a47b9c9 = h_fa1e02dc56;
         let k_a8a64df845 = h_ba3f23eca9;
         let k_a8cc3e524d = h_835a26ae05;
         let k_a97786b2c8 = h_1819933b4b;
-        let k_a991fedc05 = h_6fe102bae4;
+        let k_a991fedc05 = h_aff5b62888;
         let k_a99ab59fd8 = h_c6d82288c0;
         let k_a9bccd20a4 = h_447253a594;
-        let k_a9f53044fc = h_2a77c5a555;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_aa07a7c5a2 = h_ae3f3b5fca;
         let k_aa8172c654 = h_0cb3f514f5;
@@ -4110,40 +4825,50 @@ impl<T: Real> Prepared<T> {
         let h_a9ce15e319 = h_1526aae6ec + h_37c857702c;
         let h_9e2228a74d = T::c(0.16666666666666666) * h_a9ce15e319;
         let k_ab0e6f69d6 = h_9e2228a74d;
-        let k_ab5a3a306e = h_5eb1370e91;
+        let k_ab5a3a306e = h_2d0fb6c698;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let k_ab7ba30d1c = h_2a77c5a555;
         let k_ab8fa1567c = h_f592cb402b;
         let k_ab93d56775 = h_ee5d95c35f;
         let k_abb0cb20c4 = h_e46a885902;
         let k_abbfb8197b = h_fa1e02dc56;
         let k_abe05fab2f = h_7864504653;
         let k_ac3adf910e = h_95383a5465;
-        let k_ac44f88863 = h_2a77c5a555;
+        let h_1255a8f55e = T::c(19.0) * h_29f88c6087;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_12a72008de = T::c(-1103.0) * h_9dcd04426b;
+        let h_3801ab49b9 = h_050fd9765f + h_12a72008de;
+        let h_60abdb3e9b = h_3801ab49b9 * ramp_length;
+        let h_a7c3fbdb3c = T::c(523.0) * h_b04482ee9e;
+        let h_6891eba752 = h_60abdb3e9b + h_a7c3fbdb3c;
+        let h_58301f61b9 = h_6891eba752 * ramp_length;
+        let h_4b3802e7fa = h_1255a8f55e + h_58301f61b9;
+        let h_6f0da96169 = T::c(-0.000008333333333333334) * h_4b3802e7fa * h_9ffefc4aa0;
+        let k_acb2bc8c71 = h_6f0da96169;
         let k_acb6db2f44 = h_a4d1a10909;
         let k_acce5cc1dc = h_efd80b25f5;
         let h_d05e6e9e09 = T::c(0.55) * h_6116794c7e;
         let k_ad936dd5e7 = h_d05e6e9e09;
         let k_ad9c37352a = h_6806489c03;
-        let k_addcb2737e = h_2a77c5a555;
         let k_adf07c511d = h_cbc0a752a3;
         let k_ae0f881cf2 = h_eb07039ae1;
+        let h_17699b4622 = h_9dcd04426b + h_deedda7570;
+        let k_ae4db4ce63 = h_17699b4622;
         let k_ae8ee4740f = h_c6415a8127;
         let h_8d49987a91 = h_7bd940dc30 * h_9ab3d9ae70;
         let k_aeb2e152a8 = h_8d49987a91;
         let k_aec103c43b = h_496ba38878;
-        let k_af1d95a6bd = h_d31ae5dcd0;
+        let k_af1d95a6bd = h_a31b5c3f1c;
         let k_af30cf3696 = pivot_z;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af76fe5423 = h_9f2351509a;
-        let h_f41c88ba90 = T::c(-0.16666666666666666) * h_8e868aeae0;
-        let k_af9bba298e = h_f41c88ba90;
+        let h_25ba559ced = T::c(-0.16666666666666666) * h_3ebf842bd6;
+        let k_af9bba298e = h_25ba559ced;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
         let h_f3a0352cd6 = T::c(0.5) * h_b7f77cc6d1;
         let k_afd4a32be8 = h_f3a0352cd6;
         let k_affc9b96c0 = h_d4a2f056f2;
-        let k_b001709141 = h_8c805944b8;
+        let k_b001709141 = h_e891146a60;
         let h_268a666b28 = h_1fee1cc90a * h_3e7d0c87a8 * h_6463ef4975;
         let h_2d1c0449ae = T::c(-2.0) * h_09f14a6e01 * h_fa1a4e61e3;
         let h_8558f0b60f = h_838a925fd1 * h_ccf1897586;
@@ -4153,7 +4878,7 @@ impl<T: Real> Prepared<T> {
         let h_b22b2f51eb = -(h_83497dcc1e);
         let k_b089fef859 = h_b22b2f51eb;
         let k_b09b9d0006 = ramp_mass_per_length;
-        let k_b0c1aa96af = h_37dce3ca84;
+        let k_b0c1aa96af = h_38868e536c;
         let k_b121f5fdb8 = h_ae3f3b5fca;
         let k_b1e4b5bbea = h_9f2351509a;
         let k_b1e4b6bbea = h_a44190291d;
@@ -4174,6 +4899,12 @@ impl<T: Real> Prepared<T> {
         let h_b690c4c3a1 = carriage_mass * h_23544ef5c3;
         let k_b2447a8d63 = h_b690c4c3a1;
         let k_b2860f81e6 = h_6806489c03;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
         let h_10d463d120 = T::c(6.0) * turret_x;
@@ -4194,7 +4925,19 @@ impl<T: Real> Prepared<T> {
         let k_b2e8f2d805 = h_1819933b4b;
         let k_b2eac0deaa = h_447253a594;
         let k_b30fa07b08 = h_4dea65bf41;
-        let k_b3167446fa = h_e42d5469de;
+        let k_b3167446fa = h_a477d9b97a;
+        let h_cf4c55415b = T::c(-0.00013333333333333334) * h_41dd8d5c20;
+        let h_81e01869ab = T::c(-1500.0) * h_b04482ee9e;
+        let h_912b280251 = T::c(-1875.0) * h_1fee1cc90a;
+        let h_e7ba347956 = T::c(3500.0) * h_9dcd04426b;
+        let h_21ffe04e2d = h_912b280251 + h_e7ba347956;
+        let h_da1a420b58 = h_21ffe04e2d * ramp_length;
+        let h_e650556e69 = h_81e01869ab + h_da1a420b58;
+        let h_a0b8695fc8 = h_bb9fa26f7c * h_e650556e69;
+        let h_e66d274246 = T::c(64.0) * h_651ec603d0;
+        let h_f9d1a40de7 = h_a0b8695fc8 + h_e66d274246;
+        let h_9247c5f4b7 = h_cf4c55415b * h_f9d1a40de7;
+        let k_b319645974 = h_9247c5f4b7;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_b38c9065ff = h_a4968ab97f;
         let k_b3c7c19f08 = h_cbc0a752a3;
@@ -4206,35 +4949,45 @@ impl<T: Real> Prepared<T> {
         let k_b5740a16a6 = h_4c0de50d04;
         let k_b5ac12205e = h_54d6940b01;
         let k_b62916c826 = h_ee22f96f7d;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_b63f7dda1b = h_f582192126;
         let k_b6b3369303 = h_4dea65bf41;
         let k_b7078abb1b = h_5c00ac70fb;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_b75ef57559 = h_1ca07170f2;
         let k_b7af367183 = h_07915b0ca8;
-        let k_b7b66bcc8a = h_4371990799;
+        let k_b7b66bcc8a = h_b12c1d25f2;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_ae3f3b5fca;
         let k_b7ce92ce5e = h_8d0056edd9;
         let k_b8020f98ff = h_53da3616fd;
         let k_b812396c74 = h_c67e329c07;
         let k_b8286a8205 = h_63f9a29ce0;
-        let k_b8875fc019 = h_d9edcc0730;
+        let k_b8875fc019 = h_9941e064ca;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let k_b89f9fe089 = h_1b11f3dfcb;
         let k_b8d85c0a64 = h_04d5412b0f;
-        let k_b8db7ba261 = h_d846b443c9;
+        let k_b8db7ba261 = h_1b203681d0;
         let k_b8e8ed2bd3 = h_c51fc19586;
         let k_b8f6c4d58a = h_cbc0a752a3;
-        let k_b937a17eaf = h_683176ee59;
+        let k_b937a17eaf = h_3ebe9752d3;
         let k_b93afd5c2c = h_41faea89f9;
         let h_54b1b004a1 = T::c(3.0) * h_42c0af9ede;
         let k_b96b912d80 = h_54b1b004a1;
         let k_b97cc8da0e = h_3b5e04de96;
         let k_b99608cf69 = h_694b194bd2;
-        let h_9f2fa00fff = T::c(0.5) * h_fcfcb5bfe7;
-        let k_b9f6876817 = h_9f2fa00fff;
+        let h_52e6963550 = T::c(0.5) * h_1a1728ca22;
+        let k_b9f6876817 = h_52e6963550;
         let k_ba4b0c0f2a = h_10f7cac538;
-        let k_ba53cbb857 = h_2a77c5a555;
         let k_ba709b9694 = h_cbc0a752a3;
         let k_badf058055 = h_10f7cac538;
-        let k_bb36ffd1ba = h_dff8589eca;
+        let k_bb36ffd1ba = h_b0e2c65ba9;
         let k_bb47046e22 = h_730d63819f;
         let k_bb7fabe050 = h_03495b2f75;
         let k_bbb3b64e48 = h_e231e6d1f0;
@@ -4250,27 +5003,43 @@ impl<T: Real> Prepared<T> {
         let k_bca3f4e420 = riding_mass;
         let k_bcb52a9948 = h_6806489c03;
         let k_bce8c70c01 = h_fc3e6c00ca;
-        let h_3a35a0843f = T::c(-0.08333333333333333) * h_8e868aeae0;
-        let k_bd49000970 = h_3a35a0843f;
-        let k_bd7ebe6940 = h_e3e74ea28b;
-        let k_bebd7678d5 = h_d31ae5dcd0;
+        let h_b6027c8587 = T::c(-0.08333333333333333) * h_3ebf842bd6;
+        let k_bd49000970 = h_b6027c8587;
+        let k_bd7ebe6940 = h_de883dfa8a;
+        let k_bebd7678d5 = h_a31b5c3f1c;
         let k_becbe15cd4 = h_7e38f04e81;
         let h_499c62fa21 = h_54d6940b01 * h_9779da92d5;
         let k_beffc258e9 = h_499c62fa21;
         let k_bf1fb06411 = h_4dea65bf41;
-        let k_bf281aed3a = h_c3b6e56a68;
+        let k_bf281aed3a = h_9f92ed0f17;
         let k_bf42d6d8f5 = h_822b1bf777;
-        let k_bf4b77373c = h_2a77c5a555;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_c09d392460 = h_a0b2c993c6;
         let k_c0a45d8e2c = h_37847bcd5b;
-        let k_c0debce39a = h_c3b6e56a68;
+        let k_c0debce39a = h_9f92ed0f17;
         let h_caabfae47e = -(turret_torsion_stiffness);
         let k_c1310c4c4c = h_caabfae47e;
-        let k_c1a1c57d85 = h_d2ec550e64;
-        let k_c1ba39178c = h_235895e5cb;
-        let k_c1d2b135a5 = h_d2ec550e64;
-        let k_c21836681c = h_d846b443c9;
-        let k_c228485841 = h_c3b6e56a68;
+        let k_c1a1c57d85 = h_ded0c38206;
+        let k_c1ba39178c = h_7998fec167;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_c1c9598caf = h_5e88c51bcd;
+        let k_c1d2b135a5 = h_ded0c38206;
+        let k_c21836681c = h_1b203681d0;
+        let k_c228485841 = h_9f92ed0f17;
         let k_c2f99fc5b0 = h_f674d48aca;
+        let k_c309468d1d = h_4436f8cab0;
         let k_c309b80b05 = h_3e7d0c87a8;
         let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
         let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
@@ -4278,10 +5047,11 @@ impl<T: Real> Prepared<T> {
         let h_4d0e18c282 = T::c(0.5) * h_187daf0184;
         let k_c322115b91 = h_4d0e18c282;
         let k_c365fb7f1a = h_1749f7ecef;
+        let k_c3bbc3bd9f = h_a72d8802e7;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
-        let h_470b1c5c2c = -(h_4807dce5ee);
-        let k_c58409ca4e = h_470b1c5c2c;
+        let h_0607458860 = -(h_4784b74025);
+        let k_c58409ca4e = h_0607458860;
         let k_c585281b03 = h_67c22fc0ad;
         let k_c5c1879941 = h_91531c1d4b;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
@@ -4294,6 +5064,16 @@ impl<T: Real> Prepared<T> {
         let h_096458e145 = T::c(0.5) * turret_mass;
         let k_c6c25611f1 = h_096458e145;
         let k_c6f0a8e18a = h_9a9971c73f;
+        let h_0c973eef28 = T::c(-2250.0) * h_b04482ee9e;
+        let h_e42d567c17 = T::c(4000.0) * h_9dcd04426b;
+        let h_4a30f96a7c = h_912b280251 + h_e42d567c17;
+        let h_314fc084bb = h_4a30f96a7c * ramp_length;
+        let h_5beee95ad7 = h_0c973eef28 + h_314fc084bb;
+        let h_14c9671cf3 = h_5beee95ad7 * h_bb9fa26f7c;
+        let h_be9bd14df6 = T::c(189.0) * h_651ec603d0;
+        let h_ed2d606328 = h_14c9671cf3 + h_be9bd14df6;
+        let h_60051e7b92 = h_cf4c55415b * h_ed2d606328;
+        let k_c705324dbc = h_60051e7b92;
         let h_441b9d8b77 = h_03287180c4 * h_54d6940b01;
         let k_c7397c1852 = h_441b9d8b77;
         let k_c7678c7ccf = h_9a9971c73f;
@@ -4301,14 +5081,21 @@ impl<T: Real> Prepared<T> {
         let k_c7bf4d2ed2 = h_a44190291d;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c8136818e0 = ground_damping_d_right;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_c819fb2bc9 = h_13bfc37f9b;
         let k_c84e194c4e = h_07988d776a;
         let k_c8c49f9801 = h_03495b2f75;
         let h_8d193f99ee = -(h_6f62d805f9);
         let k_c90aa725b4 = h_8d193f99ee;
-        let k_c923cea047 = h_c9f6d074b6;
+        let k_c923cea047 = h_4e0979fa27;
         let k_c94098f1d7 = h_dceaca17ea;
         let k_c98ac8503f = ground_damping_d_left;
-        let k_c9bd514005 = h_d31ae5dcd0;
+        let k_c9bd514005 = h_a31b5c3f1c;
         let h_910259abcd = T::c(2.0) * h_30301d7049;
         let k_c9cd70f5d2 = h_910259abcd;
         let k_c9d3cfa2f4 = h_1819933b4b;
@@ -4317,9 +5104,16 @@ impl<T: Real> Prepared<T> {
         let k_ca615227ed = h_cbc0a752a3;
         let k_ca63bf1429 = h_744dcdd0f8;
         let k_cab6997cc5 = h_9f2351509a;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_cb01dd4a04 = h_3579eddf96;
         let k_cb053a657b = h_112149f8c0;
         let k_cb40a06a36 = h_03495b2f75;
-        let k_cb5099eb9d = h_f86299734c;
+        let k_cb5099eb9d = h_45114ea4d9;
         let k_cb74aa53b6 = h_03495b2f75;
         let h_b9a1b5bada = h_838aafb3ce * turret_x;
         let k_cbb072aa35 = h_b9a1b5bada;
@@ -4331,12 +5125,28 @@ impl<T: Real> Prepared<T> {
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
         let k_ccc0ff7354 = h_07915b0ca8;
-        let k_cce260baf5 = h_683176ee59;
+        let k_cce260baf5 = h_3ebe9752d3;
         let k_ccfd0b2331 = h_97d1aee53b;
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd403e1b33 = h_332846e9cb;
         let k_cd816a5291 = h_c34adbfa59;
         let k_cda89b4977 = h_385d88ba61;
+        let h_0d7d938390 = T::c(0.00078125) * h_d16e7331ff;
+        let h_8421f340b3 = T::c(-121.0) * h_1fee1cc90a;
+        let h_aa833bd6f5 = T::c(205.0) * h_9dcd04426b;
+        let h_6441d66feb = h_8421f340b3 + h_aa833bd6f5;
+        let h_6d2283a364 = h_6441d66feb * ramp_length;
+        let h_760a6eb6ac = T::c(-50.0) * h_b04482ee9e;
+        let h_1a9840412f = h_6d2283a364 + h_760a6eb6ac;
+        let h_7283baa3bc = h_1a9840412f * ramp_length;
+        let h_dbc0cea261 = T::c(-30.0) * h_29f88c6087;
+        let h_a02ecdfe85 = h_7283baa3bc + h_dbc0cea261;
+        let h_80c8554abb = h_a02ecdfe85 * ramp_length;
+        let h_345c4ea041 = h_80c8554abb + h_9e1a50c7a8;
+        let h_1986b72e4d = h_345c4ea041 * ramp_length;
+        let h_d30acf920c = h_1986b72e4d + h_815b3cd6b2;
+        let h_dc067bb0a8 = h_0d7d938390 * h_d30acf920c;
+        let k_cdb2c6ca40 = h_dc067bb0a8;
         let k_cdd4fcb3ac = h_2192bcdeb0;
         let k_cde084462d = h_fa1e02dc56;
         let k_cdf81352c9 = h_e18a96b83f;
@@ -4346,26 +5156,58 @@ impl<T: Real> Prepared<T> {
         let k_ce4c011aad = h_c7eb7f97c4;
         let h_3a588f0856 = h_36fa6c2663 * h_8793907c2c;
         let k_ced197b1e7 = h_3a588f0856;
-        let k_cf2fc61e5a = h_6fe102bae4;
+        let k_cf2fc61e5a = h_aff5b62888;
         let k_cf34804194 = h_d19f173510;
         let k_cfa167bc36 = h_c731127b99;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_cfd1d9a0e5 = h_2eda45a09c;
         let k_cff566043d = h_97d1aee53b;
         let k_d037191603 = h_744dcdd0f8;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
         let k_d106797af4 = h_e06828c376;
         let k_d11d25f13f = h_60fdaf1ea3;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_220290d726 = T::c(-90.0) * h_29f88c6087;
+        let h_048c65dcad = T::c(-391.0) * h_1fee1cc90a;
+        let h_c76ffc233c = T::c(580.0) * h_9dcd04426b;
+        let h_b0fa61b9ba = h_048c65dcad + h_c76ffc233c;
+        let h_7c31e981d5 = h_b0fa61b9ba * ramp_length;
+        let h_d58229cf6a = T::c(-35.0) * h_b04482ee9e;
+        let h_a1b84c995f = h_7c31e981d5 + h_d58229cf6a;
+        let h_94b9831212 = h_a1b84c995f * ramp_length;
+        let h_acbd088585 = h_220290d726 + h_94b9831212;
+        let h_2a36e7916d = h_acbd088585 * ramp_length;
+        let h_a649fd988f = T::c(-80.0) * h_651ec603d0;
+        let h_f423e158a4 = h_2a36e7916d + h_a649fd988f;
+        let h_7ffa090519 = h_f423e158a4 * ramp_length;
+        let h_0fe8b38ffa = h_4512a656b5 + h_7ffa090519;
+        let h_9efb894343 = T::c(0.000512) * h_0fe8b38ffa * h_d16e7331ff;
+        let k_d1209c52a5 = h_9efb894343;
         let k_d148c5bb7b = h_5165983eac;
         let h_6cc342c293 = -(h_78187c4da0);
         let k_d153e5f87d = h_6cc342c293;
         let k_d156511a51 = h_838a925fd1;
-        let k_d1ad2e6be1 = h_d31ae5dcd0;
+        let h_3d6c78743e = T::c(11.0) * h_b04482ee9e;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_82d1cf2413 = h_ef0a35c907 + h_fd67d6544f;
+        let h_d6430498d0 = h_82d1cf2413 * ramp_length;
+        let h_df86631ac3 = h_3d6c78743e + h_d6430498d0;
+        let h_f133062550 = h_df86631ac3 * ramp_length;
+        let h_620033293b = h_878ed0460b + h_f133062550;
+        let h_524800922a = T::c(-0.005208333333333333) * h_620033293b * h_9ffefc4aa0;
+        let k_d1a1d6b27d = h_524800922a;
+        let k_d1ad2e6be1 = h_a31b5c3f1c;
         let k_d211c79ab6 = h_1fee1cc90a;
         let k_d213cca859 = h_dd8d35eeb9;
-        let k_d26a3ef2e6 = h_2a77c5a555;
         let k_d2a0e80843 = h_c94d981927;
         let k_d2b0b01b86 = h_751f0db203;
-        let k_d2c7ba618e = h_f1e4d6a2c2;
+        let k_d2c7ba618e = h_f146f648c8;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2e0afda98 = h_751f0db203;
         let k_d3266fab5e = h_f5383685ab;
@@ -4381,30 +5223,46 @@ impl<T: Real> Prepared<T> {
         let h_0ed82517fa = h_10e5fcc32e + h_714b5f3ea3;
         let h_8f6c098b54 = T::c(-0.25) * h_0ed82517fa;
         let k_d37bdfb057 = h_8f6c098b54;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_d388b979d5 = h_e8c7590ed3;
         let h_4d223449c4 = h_0b22b51638 * h_54d6940b01;
         let h_907da5ddc6 = h_4d223449c4 * turret_mass;
         let k_d3a25ff8c6 = h_907da5ddc6;
-        let k_d45aa098f4 = h_6fe102bae4;
+        let k_d45aa098f4 = h_aff5b62888;
         let k_d463c5b5f5 = h_730d63819f;
-        let k_d4ba477320 = h_3a35a0843f;
+        let k_d4ba477320 = h_b6027c8587;
         let h_fa01ac8fd1 = h_43bde59b47 * h_4fc652bba7;
         let k_d4ba4f1c86 = h_fa01ac8fd1;
         let k_d54977f3d3 = h_88c202e4da;
-        let k_d59f6019a4 = h_d846b443c9;
-        let k_d5c949a9aa = h_dff8589eca;
+        let k_d59f6019a4 = h_1b203681d0;
+        let k_d5c949a9aa = h_b0e2c65ba9;
+        let k_d648bd67d1 = h_930bc2f674;
         let k_d67d4d2cb4 = h_5a5c7468b5;
         let k_d6930cd4cb = h_aba9b8dc41;
         let k_d6a088ddc8 = h_cbc0a752a3;
         let k_d703e3168c = h_822b1bf777;
-        let k_d734e26fb7 = h_683176ee59;
+        let k_d734e26fb7 = h_3ebe9752d3;
         let k_d7363b8546 = h_8911335529;
         let k_d77f180031 = h_f674d48aca;
-        let k_d7bf50b96f = h_6fe102bae4;
+        let k_d7bf50b96f = h_aff5b62888;
         let k_d7ea2b9ae2 = h_c731127b99;
         let k_d7f3e4961a = h_07915b0ca8;
-        let k_d831717a4c = h_d31ae5dcd0;
+        let k_d831717a4c = h_a31b5c3f1c;
+        let h_be91284b2c = T::c(76000.0) * h_9dcd04426b;
+        let h_643a28d8f0 = h_983ae59413 + h_be91284b2c;
+        let h_8de5ac37cc = h_643a28d8f0 * ramp_length;
+        let h_a2acba0947 = T::c(-54000.0) * h_b04482ee9e;
+        let h_00e2f9e537 = h_8de5ac37cc + h_a2acba0947;
+        let h_509119f08f = h_00e2f9e537 * h_bb9fa26f7c;
+        let h_934cd4d097 = T::c(8019.0) * h_651ec603d0;
+        let h_2e287814c5 = h_509119f08f + h_934cd4d097;
+        let h_12823197bb = h_2e287814c5 * h_6ca4bd6576;
+        let k_d857d2171d = h_12823197bb;
         let k_d86d8e1b94 = h_7e38f04e81;
-        let k_d8c58ed133 = h_d846b443c9;
+        let k_d8c58ed133 = h_1b203681d0;
         let k_d8d7ad8c89 = ramp_mass_per_length;
         let k_d8d7e8618f = h_bbbecf19a1;
         let k_d9ec38ee81 = h_97d1aee53b;
@@ -4421,21 +5279,25 @@ impl<T: Real> Prepared<T> {
         let k_db7b72c21a = h_1c0eb6a959;
         let k_dbb47d11cb = h_fa01ac8fd1;
         let k_dbb8a84599 = ground_damping_a_left;
-        let k_dc0ad7ecc7 = h_d846b443c9;
+        let k_dc0ad7ecc7 = h_1b203681d0;
+        let h_53c6d39f80 = h_0104f1ce72 * h_aba9b8dc41;
+        let k_dc208bbfcf = h_53c6d39f80;
         let k_dc2fede899 = ramp_mass_per_length;
         let k_dc897fb4ea = h_2e5225029f;
-        let k_dc8c69b7ed = h_6fe102bae4;
-        let k_dcb9661508 = h_c3b6e56a68;
+        let k_dc8c69b7ed = h_aff5b62888;
+        let k_dcb9661508 = h_9f92ed0f17;
         let k_dcd65eb48d = h_1b944066ed;
-        let k_dcda33d7e6 = h_d31ae5dcd0;
+        let k_dcda33d7e6 = h_a31b5c3f1c;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd60623898 = h_36be9d3df0;
         let k_dd97410db0 = h_9f2351509a;
-        let k_ddb559f2c4 = h_d31ae5dcd0;
+        let k_ddb559f2c4 = h_a31b5c3f1c;
         let k_ddf2a708c7 = h_a249893082;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
         let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
         let k_de09c002ba = h_09c7806619;
-        let k_de27187b8e = h_e80574b8a8;
+        let k_de27187b8e = h_6ad2933c6d;
         let k_de3782b05e = h_e18a96b83f;
         let k_deb0dd0dc9 = h_e46a885902;
         let h_7356013821 = T::c(-2.0) * h_1c4cae19a8;
@@ -4447,25 +5309,39 @@ impl<T: Real> Prepared<T> {
         let k_debfe73184 = h_25ea94284d;
         let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
         let k_df5300640c = h_a125fb4ac3;
+        let k_dfb011aace = h_f582192126;
         let k_dfbe24f3b4 = h_3a588f0856;
         let k_dfd7fedd7f = h_d19f173510;
-        let k_e003bc1c12 = h_37dce3ca84;
+        let k_e003bc1c12 = h_38868e536c;
         let k_e047a505bf = h_d19f173510;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_e04fcf4785 = h_c68ff9b185;
-        let k_e055c8a18a = h_c3b6e56a68;
+        let k_e055c8a18a = h_9f92ed0f17;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b056bb7 = h_bbbecf19a1;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_9ba0ef5247 = T::c(-74.0) * h_9dcd04426b;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e9af47a4c8 = h_9ba0ef5247 + h_9c395cdcd9;
+        let h_35b064251e = h_e9af47a4c8 * ramp_length;
+        let h_a478d9af22 = h_35b064251e + h_9bf1c75cf9;
+        let h_b9372d9bf9 = h_a478d9af22 * ramp_length;
+        let h_6de7e82518 = h_68b8bf0757 + h_b9372d9bf9;
+        let h_70ca49e12f = T::c(-0.004266666666666667) * h_6de7e82518 * h_9ffefc4aa0;
+        let k_e0ce0589f5 = h_70ca49e12f;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_e10b95b319 = h_bb15abc310;
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e1face43c3 = h_f674d48aca;
         let k_e20079ad91 = h_88c202e4da;
+        let k_e23c0c7784 = h_43bde59b47;
         let k_e28ae4a6df = h_bbbecf19a1;
         let k_e2b5350864 = h_c345d98e2f;
-        let k_e2f8459927 = h_5bf928cf50;
+        let k_e2f8459927 = h_f56332de44;
         let k_e315a10255 = h_36be9d3df0;
         let k_e321400b6e = h_8bd8b60508;
-        let k_e374269d81 = h_d2ec550e64;
+        let k_e374269d81 = h_ded0c38206;
         let h_5060a9f84d = T::c(-2.0) * h_fa1e02dc56;
         let k_e3e4fa40e7 = h_5060a9f84d;
         let k_e44522ce54 = h_f674d48aca;
@@ -4475,13 +5351,23 @@ impl<T: Real> Prepared<T> {
         let h_d51ae0a324 = carriage_mass * h_4d223449c4;
         let k_e55283bc2b = h_d51ae0a324;
         let k_e5e2c07f83 = h_de7224b09a;
-        let h_6f00427642 = -(h_ea478275d1);
-        let k_e5eb0af87c = h_6f00427642;
+        let h_012039cbaf = -(h_c7fa6f5852);
+        let k_e5eb0af87c = h_012039cbaf;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_569c51a2cb = T::c(-106.0) * h_9dcd04426b;
+        let h_0f3297cd7d = h_4d125cb9d8 + h_569c51a2cb;
+        let h_18d4d188ec = h_0f3297cd7d * ramp_length;
+        let h_ae12afd81b = h_18d4d188ec + h_2265439585;
+        let h_799b6666dd = h_ae12afd81b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_6737390795 = h_799b6666dd + h_fcd1e0a533;
+        let h_de9cb300ea = T::c(-0.0010666666666666667) * h_6737390795 * h_9ffefc4aa0;
+        let k_e5f9be8002 = h_de9cb300ea;
         let k_e62889e57c = h_aa3c533991;
         let k_e6388b44f1 = ramp_mass_per_length;
         let k_e65d20aa73 = h_cbc0a752a3;
-        let k_e6a2006d3a = h_d31ae5dcd0;
-        let k_e6de8be0db = h_3a35a0843f;
+        let k_e6a2006d3a = h_a31b5c3f1c;
+        let k_e6de8be0db = h_b6027c8587;
         let k_e6eedf9294 = h_2ea9e0e5f3;
         let k_e7077eabc4 = h_1749f7ecef;
         let k_e7228fd6b6 = h_4c0de50d04;
@@ -4493,15 +5379,34 @@ impl<T: Real> Prepared<T> {
         let k_e837e575f1 = h_a125fb4ac3;
         let k_e849d3325b = h_b33d5ae260;
         let k_e8f334a997 = h_1fee1cc90a;
+        let k_e9585f7ac8 = h_95f9b69ab0;
         let k_e9a1a3038b = h_e06828c376;
-        let k_e9bb7885f3 = h_7ed82f6fde;
-        let k_ea8226b646 = h_683176ee59;
+        let h_9113fc16d7 = h_5043f15532 * h_aba9b8dc41;
+        let k_e9af1c2999 = h_9113fc16d7;
+        let k_e9bb7885f3 = h_1432429ca9;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
+        let h_b3b5df1d90 = T::c(-990.0) * h_29f88c6087;
+        let h_1349fa375e = T::c(-17010.0) * h_b04482ee9e;
+        let h_25d624b146 = T::c(-19001.0) * h_1fee1cc90a;
+        let h_ad1b5a08f2 = T::c(37005.0) * h_9dcd04426b;
+        let h_7942565366 = h_25d624b146 + h_ad1b5a08f2;
+        let h_539b1ac17b = h_7942565366 * ramp_length;
+        let h_dd3f0f4ac2 = h_1349fa375e + h_539b1ac17b;
+        let h_df148abf93 = h_dd3f0f4ac2 * ramp_length;
+        let h_3cde653c3a = h_b3b5df1d90 + h_df148abf93;
+        let h_e5b28a4f2c = h_3cde653c3a * ramp_length;
+        let h_42d8c490ed = h_9e1a50c7a8 + h_e5b28a4f2c;
+        let h_7db715759b = h_42d8c490ed * ramp_length;
+        let h_f63171aad9 = h_7db715759b + h_815b3cd6b2;
+        let h_fb72a7433b = h_73035cdf90 * h_f63171aad9;
+        let k_e9e927d9f1 = h_fb72a7433b;
+        let k_ea8226b646 = h_3ebe9752d3;
         let k_ea9b6e10ee = h_e948a557f8;
         let k_eaf2ee878b = h_f51fbe7f72;
         let k_eb56e59adc = h_b603917a24;
         let k_eb5a032185 = h_a8a4173369;
         let k_eb5bbcbfa9 = h_e18a96b83f;
-        let k_eb69de3ec0 = h_5e8915c3bf;
         let h_4be4304359 = h_29b685afb2 * h_6b344bca4f;
         let h_4cda444675 = T::c(3.0) * h_5ec9703597;
         let h_cba3fcd4f0 = T::c(-3.0) * h_4b5558d0b2;
@@ -4511,12 +5416,20 @@ impl<T: Real> Prepared<T> {
         let h_66370724c7 = h_6116794c7e + h_6a66a38cc7;
         let h_e10cadd878 = h_02a763fc32 * h_66370724c7;
         let k_eba2e0d13f = h_e10cadd878;
-        let k_ebae19b7dc = h_05cc097735;
+        let k_ebae19b7dc = h_f745ca0b40;
         let k_ebc0fbaae3 = h_9f2351509a;
+        let h_458f468fec = T::c(2.0) * h_b04482ee9e;
+        let h_ce57e01247 = T::c(-7.0) * h_9dcd04426b;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_ebeb1c68c2 = h_87c361085e;
         let k_ec2c00d293 = h_e89400f551;
-        let h_8e6450c4d8 = chassis_mass * cm_height;
-        let h_edab4337ca = gravity * h_8e6450c4d8;
-        let k_ec3b1cb028 = h_edab4337ca;
+        let h_c9de7fa8bb = chassis_mass * h_28e5f36f38;
+        let k_ec3b1cb028 = h_c9de7fa8bb;
         let h_42ebe42eec = pivot_x * pivot_z;
         let h_548d83d7a4 = h_c6dfa486a3 * pivot_z;
         let h_5b55f953c6 = h_42ebe42eec + h_548d83d7a4;
@@ -4525,26 +5438,31 @@ impl<T: Real> Prepared<T> {
         let h_80e867e4b0 = -(h_942d0ac0b0);
         let k_ec57fffe06 = h_80e867e4b0;
         let k_ec7e5d9139 = h_6806489c03;
-        let k_ed0984a74e = h_d846b443c9;
+        let k_ec8d5730e8 = h_17699b4622;
+        let k_ed0984a74e = h_1b203681d0;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ed27c7d930 = h_31d5b82520;
         let k_ed766c3846 = h_7e38f04e81;
         let k_ed992f3095 = h_a5d215c695;
         let k_ee1e18824c = h_ee5d95c35f;
-        let k_eeb39407cd = h_a6f0519dc3;
+        let k_eeb39407cd = h_951a5d69bd;
         let k_ef3a37b3f5 = h_447253a594;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_ef3b14a9fb = h_30923d9931;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839886a3 = h_cbc0a752a3;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc198cd68 = h_ee5d95c35f;
-        let k_efc7f699a7 = h_c3b6e56a68;
+        let k_efc7f699a7 = h_9f92ed0f17;
         let k_f012cb5875 = h_6806489c03;
         let k_f0325770ed = h_cbc0a752a3;
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04e1e8039 = h_e89400f551;
         let k_f1233814f1 = h_578c4dbf1e;
-        let k_f12d728d91 = h_2a77c5a555;
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_f16a5c10ad = h_65c08e37da;
-        let k_f1ab2ce7c8 = h_2a77c5a555;
         let k_f1ac65ece2 = h_8911335529;
         let k_f1c5188801 = h_07915b0ca8;
         let k_f1d7aafea2 = h_b33d5ae260;
@@ -4559,6 +5477,16 @@ impl<T: Real> Prepared<T> {
         let k_f354765a95 = h_cbc0a752a3;
         let k_f358cc71a9 = h_8a62814471;
         let k_f38da25d68 = h_a9be48a29f;
+        let h_27534d16ec = T::c(128.0) * h_651ec603d0;
+        let h_0a29bc7221 = T::c(-1000.0) * h_b04482ee9e;
+        let h_2636cd5a9d = T::c(1500.0) * h_9dcd04426b;
+        let h_78b3d1a655 = h_193449a37e + h_2636cd5a9d;
+        let h_d482c2076f = h_78b3d1a655 * ramp_length;
+        let h_b9ef60be60 = h_0a29bc7221 + h_d482c2076f;
+        let h_2e2f64a09b = h_b9ef60be60 * h_bb9fa26f7c;
+        let h_4be771abf2 = h_27534d16ec + h_2e2f64a09b;
+        let h_f5ea14e8cf = h_1cf6e40db7 * h_4be771abf2;
+        let k_f3a74ce398 = h_f5ea14e8cf;
         let k_f3c81a04fc = h_1fee1cc90a;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3fea40af7 = h_88c202e4da;
@@ -4579,7 +5507,7 @@ impl<T: Real> Prepared<T> {
         let h_87b15f4574 = h_44d1ebbffa + h_714b5f3ea3;
         let h_b64c914e85 = T::c(0.25) * h_87b15f4574;
         let k_f5601e7ec6 = h_b64c914e85;
-        let k_f56f9d3eed = h_7ed82f6fde;
+        let k_f56f9d3eed = h_1432429ca9;
         let h_4ab277c4ff = h_41cb1b7047 * riding_mass;
         let h_a7dc5c9c18 = T::c(3.0) * h_8cf89c6b89;
         let h_f24a21f260 = T::c(-3.0) * h_59613e4dc3;
@@ -4596,7 +5524,7 @@ impl<T: Real> Prepared<T> {
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
         let k_f60d8cd7fd = ramp_mass_per_length;
-        let k_f649a03ab1 = h_c9f6d074b6;
+        let k_f649a03ab1 = h_4e0979fa27;
         let h_75de32a03a = T::c(-0.4714285714285714) * h_1fee1cc90a;
         let k_f6aabe0efd = h_75de32a03a;
         let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
@@ -4606,21 +5534,27 @@ impl<T: Real> Prepared<T> {
         let k_f6edbcad74 = h_9af4807e48;
         let k_f6fc636014 = h_838a925fd1;
         let k_f711ced060 = h_835a26ae05;
-        let k_f72d2878d9 = h_d31ae5dcd0;
+        let k_f72d2878d9 = h_a31b5c3f1c;
         let k_f7317ca600 = h_a421bd4402;
-        let k_f733929140 = h_6fe102bae4;
+        let k_f733929140 = h_aff5b62888;
+        let k_f741acff88 = h_709b0f1af2;
         let k_f8e20f25ac = h_ba3f23eca9;
-        let h_ff99c6eb13 = -(h_e6b47856e9);
-        let k_f8e48b4373 = h_ff99c6eb13;
+        let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
+        let k_f8e48b4373 = h_7ec933bad5;
         let k_f9031d6ceb = h_c266dd4f69;
         let k_f91163e619 = h_5043f15532;
         let k_f9b0b4606f = ramp_mass_per_length;
-        let h_1b11a9599e = carriage_mass * h_c9d142b208;
+        let h_1f3b511ea5 = carriage_mass + chassis_mass;
+        let h_5594b27939 = cm_height * h_1f3b511ea5;
+        let h_788f87bcd4 = h_813c2804ce * riding_mass;
+        let h_7f4812e227 = cm_height * h_15baeaf1c7;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
-        let h_3e3af65253 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3;
-        let h_b46b65e18a = gravity * h_3e3af65253;
-        let h_38f116721f = h_986b306633 + h_9dbe4ca36b + h_b46b65e18a;
-        let k_f9d9faa03c = h_38f116721f;
+        let h_b164f561a5 = h_5594b27939 + h_788f87bcd4 + h_7f4812e227 + h_930be219a3
+            + h_a8f5659d33;
+        let h_623998e429 = gravity * h_b164f561a5;
+        let h_f252d38d01 = h_623998e429 + h_986b306633;
+        let k_f9d9faa03c = h_f252d38d01;
+        let k_f9fe578f11 = h_f582192126;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
         let h_ff35aaa6af = T::c(-2.0) * h_faa65547f0;
         let h_ee0dca8a01 = h_26d097f452 + h_ff35aaa6af;
@@ -4632,19 +5566,29 @@ impl<T: Real> Prepared<T> {
         let k_fa73237e99 = h_35e2cd07d8;
         let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
         let k_fa839aeab5 = h_486e112812;
-        let k_fa83c012d4 = h_2a77c5a555;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8f0441df = h_b1a7673cc5;
         let k_fa94a3c3f3 = h_730d63819f;
         let k_fa9e17d568 = h_499c62fa21;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_faf9052d6c = h_101884f5fb;
+        let h_1f1e899f38 = T::c(240.0) * h_9dcd04426b;
+        let h_b77108cbdb = T::c(-352.0) * h_1fee1cc90a;
+        let h_fb8285205f = h_1f1e899f38 + h_b77108cbdb;
+        let h_14a0e38706 = h_dcc9016816 * h_fb8285205f;
+        let h_78fc9342f7 = h_14a0e38706 + h_d7eaee12e8;
+        let h_58f3099447 = h_78fc9342f7 * ramp_length;
+        let h_9a32995303 = h_58f3099447 + h_815b3cd6b2;
+        let h_8cf80a589c = h_0d7d938390 * h_9a32995303;
+        let k_fb41bbe430 = h_8cf80a589c;
         let k_fb5378e657 = h_40b9116e54;
         let k_fb748f000d = h_6806489c03;
-        let h_be2b6b803a = -(h_366d899923);
-        let k_fbef89d92a = h_be2b6b803a;
-        let k_fc170a97ce = h_c9f6d074b6;
+        let h_0ba0b0178a = -(h_a4c24f3a0a);
+        let k_fbef89d92a = h_0ba0b0178a;
+        let k_fc170a97ce = h_4e0979fa27;
         let h_6261663a5c = h_653e6e7365 + h_9487e7459b;
         let h_36cba5ea0e = T::c(0.5) * h_6261663a5c;
         let k_fc67a55f27 = h_36cba5ea0e;
@@ -4657,15 +5601,22 @@ impl<T: Real> Prepared<T> {
         let k_fe32542c81 = h_ac66fe9a7d;
         let k_fe4195d87c = h_53da3616fd;
         let k_fe45c74e60 = h_822b1bf777;
-        let k_fe87189fed = h_2a77c5a555;
-        let k_fea6fa2cd8 = h_d2ec550e64;
+        let k_fea6fa2cd8 = h_ded0c38206;
         let k_fea8fe7cdc = h_b96cf0865b;
         let k_fea8ff7cdc = h_e89400f551;
         let k_fea9007cdc = h_e948a557f8;
         let k_feb002230f = h_03495b2f75;
         let k_fee68ce849 = h_c51fc19586;
         let k_feeadaae83 = h_1819933b4b;
-        let k_ffe5d5bf79 = h_c9f6d074b6;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
+        let k_ffe5d5bf79 = h_4e0979fa27;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_fff1e78db5 = h_87c35d95bc;
         Prepared {
             gravity,
             chassis_mass,
@@ -4733,6 +5684,7 @@ impl<T: Real> Prepared<T> {
             k_01befc25ab,
             k_01cf08d03e,
             k_020bc06f15,
+            k_022ce3e43d,
             k_0281b4ae22,
             k_02b5e04943,
             k_031e110afe,
@@ -4740,6 +5692,7 @@ impl<T: Real> Prepared<T> {
             k_0332652db6,
             k_036e94b562,
             k_03cd25e58a,
+            k_04060c5a2d,
             k_0410541983,
             k_042b3e0f96,
             k_0469eaef1a,
@@ -4750,10 +5703,11 @@ impl<T: Real> Prepared<T> {
             k_05cd42325d,
             k_0619431fe2,
             k_0690840660,
-            k_06bd8b5fa6,
             k_06c38d7605,
             k_06ca92d589,
+            k_071d26af11,
             k_0758dd5511,
+            k_0785dda72d,
             k_07ac312844,
             k_07b1b77198,
             k_07d11a4d0a,
@@ -4764,14 +5718,17 @@ impl<T: Real> Prepared<T> {
             k_08e8e62bed,
             k_09152d7937,
             k_09317192f2,
+            k_096bbd8a18,
+            k_0992d1be1c,
+            k_09a2dacae5,
             k_09be0c5172,
             k_09e476b937,
             k_09eff7b7b4,
+            k_0a0e5a5e7a,
             k_0a13948200,
             k_0a578ba9a2,
             k_0a60529c08,
             k_0a7de0b539,
-            k_0aaae8fcf8,
             k_0aad575bed,
             k_0abc80bc1d,
             k_0acbbc2bc8,
@@ -4785,7 +5742,6 @@ impl<T: Real> Prepared<T> {
             k_0c1768a99f,
             k_0c588a483b,
             k_0c5a68c1ec,
-            k_0c8f3d63a9,
             k_0cbb1bbd23,
             k_0d5232f899,
             k_0d7bf74700,
@@ -4799,17 +5755,19 @@ impl<T: Real> Prepared<T> {
             k_0e7f318b94,
             k_0ea873ecdf,
             k_0eb6799831,
-            k_0f088dee7d,
             k_0f41d60f53,
             k_0f59167791,
             k_0f850ae6c5,
+            k_0f9581bd80,
             k_0fbdd476aa,
             k_109345ba4e,
             k_10b8d7bf5b,
             k_10d9cc227e,
             k_1123be06d2,
+            k_114e0dddca,
             k_115e62c7a4,
             k_1228aa2da2,
+            k_123fa2cfe8,
             k_128da0abbd,
             k_137987ac7d,
             k_1401bf0fbd,
@@ -4820,20 +5778,25 @@ impl<T: Real> Prepared<T> {
             k_14fb8a7be3,
             k_152656c4a9,
             k_1534a57df9,
+            k_154310e1a3,
             k_1547eaab93,
             k_156bab6e3e,
             k_156f7f1d15,
+            k_158370e401,
             k_15877f2bcf,
             k_158c57d52f,
-            k_15fcaa0c13,
             k_1647d56a60,
             k_168f9c996f,
             k_16b5bb50fc,
+            k_16b94098de,
             k_16daef1b0c,
+            k_16dcf3f048,
+            k_16fac49b03,
             k_16fc0ceeba,
             k_1740882b8d,
             k_175fc371df,
             k_176487c677,
+            k_176e4e9bea,
             k_176f65469b,
             k_17985ae66c,
             k_179c2cffa7,
@@ -4851,24 +5814,31 @@ impl<T: Real> Prepared<T> {
             k_1a760c6ac0,
             k_1a798b7c2f,
             k_1aeddc9509,
+            k_1af0958f3f,
             k_1b2045e2b4,
+            k_1b4049dff8,
+            k_1bab14574d,
             k_1bf6c900c3,
             k_1c2b357206,
             k_1c8302661b,
+            k_1cd2feea43,
             k_1cf388bb76,
             k_1d1bc5aeda,
             k_1d668f8049,
             k_1d8a065dbb,
             k_1ddfd2018b,
             k_1ddfd4018b,
+            k_1df7388c61,
             k_1e1cc2b370,
-            k_1eec231cb0,
+            k_1f31daef5c,
             k_1f3613593a,
             k_1f84a8bcf8,
             k_1fb9e64a63,
             k_20166b1629,
+            k_202686b37d,
             k_2034ff8ef5,
             k_2039b2e936,
+            k_208a1e0ebc,
             k_20c403b3b2,
             k_20cbca2856,
             k_20cda9f3c9,
@@ -4876,6 +5846,7 @@ impl<T: Real> Prepared<T> {
             k_214b63dab7,
             k_21855c11cf,
             k_21b0873a93,
+            k_223e1bc05c,
             k_22ae6e592c,
             k_22c2274076,
             k_22cefb49c7,
@@ -4883,6 +5854,7 @@ impl<T: Real> Prepared<T> {
             k_2376346169,
             k_23782f07bd,
             k_2378abda8e,
+            k_239b43c2c8,
             k_2400e3688c,
             k_2405b708b6,
             k_242ec39273,
@@ -4896,13 +5868,13 @@ impl<T: Real> Prepared<T> {
             k_24b6de609c,
             k_24ba1e860b,
             k_24c4809a6d,
+            k_252d87ecbc,
             k_252de7c9ec,
             k_25467f6d1a,
             k_258e676cc0,
             k_25aeb18550,
             k_25aeb28550,
             k_25d60b5114,
-            k_25fe795489,
             k_2601cf9c47,
             k_2636980f5b,
             k_265befa7be,
@@ -4912,10 +5884,8 @@ impl<T: Real> Prepared<T> {
             k_269cee9e1b,
             k_2706a5d9d5,
             k_27543dbab2,
-            k_2782e972b6,
             k_27d14ba757,
             k_27de0d1d94,
-            k_282e0b39c0,
             k_284b2c91b3,
             k_284c7bd1c7,
             k_28e4510dcc,
@@ -4942,17 +5912,20 @@ impl<T: Real> Prepared<T> {
             k_2de57b5886,
             k_2dfca4762c,
             k_2e6800a4e9,
+            k_2ef5457fce,
             k_2f4baf2fbc,
             k_2fb5d2e862,
             k_2fe7452e23,
             k_2ffeb32691,
             k_30223aeb78,
+            k_304b1c60f8,
             k_3065f10fc2,
             k_3068fabefc,
             k_3072e0bdc7,
             k_307ab4f2e3,
             k_30c9774ace,
             k_30cf2a94ca,
+            k_30ddb83119,
             k_3104709fac,
             k_3109c12297,
             k_311df48e92,
@@ -4960,11 +5933,14 @@ impl<T: Real> Prepared<T> {
             k_3168c60e00,
             k_32096d6830,
             k_3210f9a07c,
+            k_324c23262b,
             k_327f62d76e,
             k_328873d9ea,
             k_33373ea130,
             k_333bfd77eb,
+            k_3352cf5f2d,
             k_3369e10dc4,
+            k_336e039c96,
             k_338363a0e4,
             k_33935512b5,
             k_33c535b19d,
@@ -4976,14 +5952,18 @@ impl<T: Real> Prepared<T> {
             k_357bf7e19d,
             k_35858f09f0,
             k_367142f861,
+            k_368264836d,
             k_36ae57ddd6,
             k_36ddef2e2f,
             k_373b11c34f,
             k_373bf017e7,
+            k_3741b6c1ba,
             k_37615aa7e9,
             k_377f32ee22,
+            k_37803da5c3,
             k_37b604a05a,
             k_37f22363c6,
+            k_37feeae8dc,
             k_38393ce6e4,
             k_3847a33c15,
             k_384f200a22,
@@ -4992,22 +5972,30 @@ impl<T: Real> Prepared<T> {
             k_38e91fbea6,
             k_39266f8ab3,
             k_394dd85d3d,
+            k_39bed3a7a6,
             k_39d71e8fdd,
             k_3aaed6918f,
             k_3ac7595aa8,
+            k_3ae865ef1f,
+            k_3af5f233bc,
             k_3b05ef3d45,
             k_3b2062efb5,
             k_3b4b4cc240,
             k_3b85f77184,
+            k_3b8d07f1c0,
             k_3c13ea5d87,
             k_3c2e64d13d,
             k_3c3f26ea1a,
+            k_3c44e3c78b,
             k_3cf658c5b4,
             k_3d3a0a3819,
             k_3d67095624,
             k_3da9a49b3f,
             k_3dbad55486,
+            k_3e17a9786b,
+            k_3e3c4b0c57,
             k_3e4a3d2f16,
+            k_3ea267a80f,
             k_3ee77940b8,
             k_3efd605296,
             k_3efe9684c4,
@@ -5030,6 +6018,7 @@ impl<T: Real> Prepared<T> {
             k_424b439936,
             k_4283d603a8,
             k_42bfc7392a,
+            k_42e2d53186,
             k_42e7f4134a,
             k_42fc97457d,
             k_434a523a53,
@@ -5038,9 +6027,11 @@ impl<T: Real> Prepared<T> {
             k_44a38777fa,
             k_44eae0ced0,
             k_4523ec5c57,
+            k_45477c3513,
             k_45bd812ce8,
             k_45f959c8e4,
             k_460ae064cb,
+            k_462b20af07,
             k_464579eff9,
             k_46563d45d2,
             k_465d66f506,
@@ -5049,6 +6040,7 @@ impl<T: Real> Prepared<T> {
             k_478b462b5b,
             k_47a4f5df12,
             k_47b2fc0fdc,
+            k_484b9ab165,
             k_48af9e3c1a,
             k_48ba2ac238,
             k_48d8c05fd4,
@@ -5065,9 +6057,11 @@ impl<T: Real> Prepared<T> {
             k_4b0299fdc8,
             k_4b265cde88,
             k_4bf8d21d4b,
+            k_4c02536293,
             k_4c054acfe5,
             k_4c9694a5ad,
             k_4ca08718d7,
+            k_4cd3a89178,
             k_4d4a745e38,
             k_4d820c1bc4,
             k_4ddf1ae89f,
@@ -5111,19 +6105,25 @@ impl<T: Real> Prepared<T> {
             k_55e28d6469,
             k_5609761ecf,
             k_560fb8edd5,
+            k_567814bc49,
             k_56a073b45b,
             k_56bc13b68d,
             k_56d79e4937,
             k_56da3c9c18,
             k_5721ecca9b,
+            k_5742b8a8f4,
             k_5749571012,
             k_578a167788,
             k_57ee5b4902,
+            k_58158ff46b,
+            k_585b84f748,
+            k_586cb67e13,
             k_58bf854d3f,
             k_593f8bd7a0,
             k_59a33a9ed5,
             k_59b0f874a2,
             k_59db99eb12,
+            k_59e3f80a18,
             k_5a0f25acd5,
             k_5a4caae0f8,
             k_5a828b7146,
@@ -5143,12 +6143,12 @@ impl<T: Real> Prepared<T> {
             k_5cd3f6998c,
             k_5cfdf08b22,
             k_5d15d35e5d,
-            k_5d4218d49e,
             k_5d88b2f4d1,
             k_5d8b440cb0,
             k_5db01787ca,
             k_5dbce7aabe,
             k_5dc47a1de8,
+            k_5dcdd6a088,
             k_5e0809310e,
             k_5e494278c4,
             k_5e67fcc356,
@@ -5163,6 +6163,7 @@ impl<T: Real> Prepared<T> {
             k_5face2a4f8,
             k_601d658985,
             k_607aa382c6,
+            k_6096520585,
             k_60cc040079,
             k_60e5ca7a14,
             k_6102722d1e,
@@ -5176,8 +6177,8 @@ impl<T: Real> Prepared<T> {
             k_6371a2207f,
             k_63cc41a175,
             k_63fe9d5bd5,
+            k_646d70aa1b,
             k_6484d9da93,
-            k_64ded50da2,
             k_64df0ee413,
             k_6504b5ed8b,
             k_6561b33afe,
@@ -5186,7 +6187,8 @@ impl<T: Real> Prepared<T> {
             k_65c4f6d41c,
             k_65cafa59e2,
             k_667c14d4ed,
-            k_6736d69731,
+            k_66c6a568d1,
+            k_6792cfadb0,
             k_67e7aff4a3,
             k_67f576b2a3,
             k_67fd3ba448,
@@ -5227,6 +6229,7 @@ impl<T: Real> Prepared<T> {
             k_6f7828f9dd,
             k_6f878cedfa,
             k_6fb2ec0688,
+            k_70779ccb05,
             k_70e834d9f2,
             k_714fb42166,
             k_7159bc1001,
@@ -5234,7 +6237,8 @@ impl<T: Real> Prepared<T> {
             k_7194c0e094,
             k_71958d34a5,
             k_71be55d693,
-            k_71d45ef691,
+            k_71e6e84168,
+            k_72409d55c7,
             k_7266749802,
             k_726ea85237,
             k_728d62a430,
@@ -5245,14 +6249,17 @@ impl<T: Real> Prepared<T> {
             k_7360160a0d,
             k_7391c5305d,
             k_73ac3a3f0d,
+            k_74231b9156,
             k_745805888e,
             k_747b5c89d0,
             k_74f72bdcb3,
             k_75db391e0c,
+            k_76295191cc,
             k_76bf905dd9,
             k_76c11a6084,
+            k_771ce1d36a,
             k_772e8c33d8,
-            k_779b6e5cf6,
+            k_7770d06960,
             k_77e9b13ee3,
             k_77ee44b6b4,
             k_782b325228,
@@ -5265,11 +6272,13 @@ impl<T: Real> Prepared<T> {
             k_791a736130,
             k_7927fb59a3,
             k_793939ff90,
+            k_797d85e99d,
             k_79cd2a82d4,
             k_7a5e76fba3,
             k_7aa18eb07e,
             k_7b22dced88,
             k_7b4f580094,
+            k_7b60c20c79,
             k_7b65f2991e,
             k_7b8ef57007,
             k_7bdfddf2d0,
@@ -5307,6 +6316,7 @@ impl<T: Real> Prepared<T> {
             k_827e7215a3,
             k_828d4fec18,
             k_82afa99ad0,
+            k_82c488a55f,
             k_832669059f,
             k_83347cd0ab,
             k_8334cfbea4,
@@ -5315,6 +6325,7 @@ impl<T: Real> Prepared<T> {
             k_837080fca4,
             k_83aebaf72f,
             k_83e8f9cf00,
+            k_84666d3855,
             k_8485997b15,
             k_848d51d289,
             k_84cb58efa4,
@@ -5323,9 +6334,11 @@ impl<T: Real> Prepared<T> {
             k_854976331d,
             k_8580773fd7,
             k_85c2d8992d,
+            k_85f1e5b2ca,
             k_860aae7952,
             k_86150b2d27,
             k_863a7666ec,
+            k_8647b0dd22,
             k_8687f60206,
             k_86e8b319f4,
             k_871e189a65,
@@ -5334,6 +6347,7 @@ impl<T: Real> Prepared<T> {
             k_8744b96b27,
             k_87a1f48aa7,
             k_87a4d3b699,
+            k_87c29505b4,
             k_882e8991a9,
             k_88a711d457,
             k_88d39e2d07,
@@ -5342,9 +6356,9 @@ impl<T: Real> Prepared<T> {
             k_88e8fef22e,
             k_89537a258b,
             k_89af8be3e7,
+            k_89e08ed4ee,
             k_89e7486cbf,
             k_8a33312af7,
-            k_8a3ed96f2b,
             k_8a8fac8a29,
             k_8ab44537c1,
             k_8af821e2ab,
@@ -5353,7 +6367,6 @@ impl<T: Real> Prepared<T> {
             k_8b2847d5b3,
             k_8b29212920,
             k_8bc02630bd,
-            k_8c156f7270,
             k_8c3118a1c9,
             k_8c36b20170,
             k_8c5b8232a5,
@@ -5373,6 +6386,7 @@ impl<T: Real> Prepared<T> {
             k_8feb1babca,
             k_8fee0c6543,
             k_9007c01e1a,
+            k_904528bb42,
             k_90b1668373,
             k_90b36d5eee,
             k_90b5d55829,
@@ -5380,6 +6394,7 @@ impl<T: Real> Prepared<T> {
             k_90dc30a5e6,
             k_9178336308,
             k_91a5744e08,
+            k_91c861e92e,
             k_91d7b90623,
             k_91dc331bac,
             k_91fd6d1175,
@@ -5387,18 +6402,21 @@ impl<T: Real> Prepared<T> {
             k_921e39f913,
             k_9248ba2492,
             k_9274604b11,
-            k_927f9ed8d6,
             k_929a8c8166,
             k_92cf497bcd,
             k_92f89d42a6,
             k_931f787be0,
+            k_933babd7a9,
             k_9363fab541,
             k_937abd5b71,
+            k_938ba61b6c,
+            k_93a7ce10ce,
             k_93bd463102,
             k_93ef380006,
             k_941bddf7bf,
             k_94fea0fafc,
             k_9505f86da1,
+            k_9510e77e5d,
             k_952647b55f,
             k_952d069b61,
             k_9535e61050,
@@ -5410,15 +6428,17 @@ impl<T: Real> Prepared<T> {
             k_969863b409,
             k_969cf9e6b6,
             k_970d19b552,
-            k_974465025b,
             k_976a4bc291,
             k_977d0d2eed,
             k_977ef420e1,
+            k_978a8e7a94,
             k_978e2e3144,
             k_97e912bfaf,
             k_97fb071100,
             k_980289927b,
             k_9806a7ece3,
+            k_982ca69097,
+            k_98b956d6ed,
             k_98c9273b4b,
             k_997564d8f1,
             k_999365ebfc,
@@ -5442,13 +6462,16 @@ impl<T: Real> Prepared<T> {
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
+            k_9e3927ee07,
             k_9ed82c3490,
             k_9ee651d3f8,
             k_9efb409561,
+            k_9f1ff87e98,
             k_9f9ba02364,
             k_9f9ba12364,
             k_9f9ba22364,
             k_9fc3522722,
+            k_a05ef397fb,
             k_a09343e46a,
             k_a0b67515f4,
             k_a0c364c7eb,
@@ -5460,15 +6483,17 @@ impl<T: Real> Prepared<T> {
             k_a21b818e95,
             k_a228c7a398,
             k_a269088e11,
+            k_a284ad4ff8,
             k_a2cefce11c,
             k_a2e2bded16,
             k_a2eaf2d0c2,
             k_a2ebfa926c,
             k_a324a3d08d,
+            k_a3475a96be,
             k_a35f723fe7,
-            k_a3e7a06b13,
             k_a3fb3a62fd,
             k_a49c20b0c8,
+            k_a4a6b119ef,
             k_a4d0ebef7c,
             k_a4ff73b763,
             k_a5149dc3c9,
@@ -5476,6 +6501,8 @@ impl<T: Real> Prepared<T> {
             k_a59e8a709c,
             k_a604743e85,
             k_a6ce0b2e05,
+            k_a6e7c241de,
+            k_a7027d6c2b,
             k_a702e31bc7,
             k_a7411e72ca,
             k_a743268ac5,
@@ -5487,7 +6514,6 @@ impl<T: Real> Prepared<T> {
             k_a991fedc05,
             k_a99ab59fd8,
             k_a9bccd20a4,
-            k_a9f53044fc,
             k_a9f8ea24f5,
             k_aa07a7c5a2,
             k_aa8172c654,
@@ -5498,21 +6524,20 @@ impl<T: Real> Prepared<T> {
             k_ab0e6f69d6,
             k_ab5a3a306e,
             k_ab790062cf,
-            k_ab7ba30d1c,
             k_ab8fa1567c,
             k_ab93d56775,
             k_abb0cb20c4,
             k_abbfb8197b,
             k_abe05fab2f,
             k_ac3adf910e,
-            k_ac44f88863,
+            k_acb2bc8c71,
             k_acb6db2f44,
             k_acce5cc1dc,
             k_ad936dd5e7,
             k_ad9c37352a,
-            k_addcb2737e,
             k_adf07c511d,
             k_ae0f881cf2,
+            k_ae4db4ce63,
             k_ae8ee4740f,
             k_aeb2e152a8,
             k_aec103c43b,
@@ -5535,11 +6560,13 @@ impl<T: Real> Prepared<T> {
             k_b22e50439f,
             k_b2447a8d63,
             k_b2860f81e6,
+            k_b2954d3e7f,
             k_b2a0e46813,
             k_b2e8f2d805,
             k_b2eac0deaa,
             k_b30fa07b08,
             k_b3167446fa,
+            k_b319645974,
             k_b38c9065ff,
             k_b3c7c19f08,
             k_b4145c653f,
@@ -5550,8 +6577,10 @@ impl<T: Real> Prepared<T> {
             k_b5740a16a6,
             k_b5ac12205e,
             k_b62916c826,
+            k_b63f7dda1b,
             k_b6b3369303,
             k_b7078abb1b,
+            k_b75ef57559,
             k_b7af367183,
             k_b7b66bcc8a,
             k_b7ba49eb1e,
@@ -5561,6 +6590,7 @@ impl<T: Real> Prepared<T> {
             k_b812396c74,
             k_b8286a8205,
             k_b8875fc019,
+            k_b893595abb,
             k_b89f9fe089,
             k_b8d85c0a64,
             k_b8db7ba261,
@@ -5573,7 +6603,6 @@ impl<T: Real> Prepared<T> {
             k_b99608cf69,
             k_b9f6876817,
             k_ba4b0c0f2a,
-            k_ba53cbb857,
             k_ba709b9694,
             k_badf058055,
             k_bb36ffd1ba,
@@ -5594,19 +6623,22 @@ impl<T: Real> Prepared<T> {
             k_bf1fb06411,
             k_bf281aed3a,
             k_bf42d6d8f5,
-            k_bf4b77373c,
+            k_c09d392460,
             k_c0a45d8e2c,
             k_c0debce39a,
             k_c1310c4c4c,
             k_c1a1c57d85,
             k_c1ba39178c,
+            k_c1c9598caf,
             k_c1d2b135a5,
             k_c21836681c,
             k_c228485841,
             k_c2f99fc5b0,
+            k_c309468d1d,
             k_c309b80b05,
             k_c322115b91,
             k_c365fb7f1a,
+            k_c3bbc3bd9f,
             k_c45becde5e,
             k_c58409ca4e,
             k_c585281b03,
@@ -5615,12 +6647,14 @@ impl<T: Real> Prepared<T> {
             k_c6a27052c5,
             k_c6c25611f1,
             k_c6f0a8e18a,
+            k_c705324dbc,
             k_c7397c1852,
             k_c7678c7ccf,
             k_c7972322f3,
             k_c7bf4d2ed2,
             k_c80bd13ca8,
             k_c8136818e0,
+            k_c819fb2bc9,
             k_c84e194c4e,
             k_c8c49f9801,
             k_c90aa725b4,
@@ -5635,6 +6669,7 @@ impl<T: Real> Prepared<T> {
             k_ca615227ed,
             k_ca63bf1429,
             k_cab6997cc5,
+            k_cb01dd4a04,
             k_cb053a657b,
             k_cb40a06a36,
             k_cb5099eb9d,
@@ -5652,6 +6687,7 @@ impl<T: Real> Prepared<T> {
             k_cd403e1b33,
             k_cd816a5291,
             k_cda89b4977,
+            k_cdb2c6ca40,
             k_cdd4fcb3ac,
             k_cde084462d,
             k_cdf81352c9,
@@ -5666,15 +6702,17 @@ impl<T: Real> Prepared<T> {
             k_cfd1d9a0e5,
             k_cff566043d,
             k_d037191603,
+            k_d0808b0b14,
             k_d106797af4,
             k_d11d25f13f,
+            k_d1209c52a5,
             k_d148c5bb7b,
             k_d153e5f87d,
             k_d156511a51,
+            k_d1a1d6b27d,
             k_d1ad2e6be1,
             k_d211c79ab6,
             k_d213cca859,
-            k_d26a3ef2e6,
             k_d2a0e80843,
             k_d2b0b01b86,
             k_d2c7ba618e,
@@ -5686,6 +6724,7 @@ impl<T: Real> Prepared<T> {
             k_d352fc8ab7,
             k_d377f4f1bc,
             k_d37bdfb057,
+            k_d388b979d5,
             k_d3a25ff8c6,
             k_d45aa098f4,
             k_d463c5b5f5,
@@ -5694,6 +6733,7 @@ impl<T: Real> Prepared<T> {
             k_d54977f3d3,
             k_d59f6019a4,
             k_d5c949a9aa,
+            k_d648bd67d1,
             k_d67d4d2cb4,
             k_d6930cd4cb,
             k_d6a088ddc8,
@@ -5705,6 +6745,7 @@ impl<T: Real> Prepared<T> {
             k_d7ea2b9ae2,
             k_d7f3e4961a,
             k_d831717a4c,
+            k_d857d2171d,
             k_d86d8e1b94,
             k_d8c58ed133,
             k_d8d7ad8c89,
@@ -5721,12 +6762,14 @@ impl<T: Real> Prepared<T> {
             k_dbb47d11cb,
             k_dbb8a84599,
             k_dc0ad7ecc7,
+            k_dc208bbfcf,
             k_dc2fede899,
             k_dc897fb4ea,
             k_dc8c69b7ed,
             k_dcb9661508,
             k_dcd65eb48d,
             k_dcda33d7e6,
+            k_dd139a4452,
             k_dd60623898,
             k_dd97410db0,
             k_ddb559f2c4,
@@ -5737,6 +6780,7 @@ impl<T: Real> Prepared<T> {
             k_deb0dd0dc9,
             k_debfe73184,
             k_df5300640c,
+            k_dfb011aace,
             k_dfbe24f3b4,
             k_dfd7fedd7f,
             k_e003bc1c12,
@@ -5746,9 +6790,12 @@ impl<T: Real> Prepared<T> {
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b056bb7,
+            k_e0ce0589f5,
+            k_e10b95b319,
             k_e1f9b41966,
             k_e1face43c3,
             k_e20079ad91,
+            k_e23c0c7784,
             k_e28ae4a6df,
             k_e2b5350864,
             k_e2f8459927,
@@ -5763,6 +6810,7 @@ impl<T: Real> Prepared<T> {
             k_e55283bc2b,
             k_e5e2c07f83,
             k_e5eb0af87c,
+            k_e5f9be8002,
             k_e62889e57c,
             k_e6388b44f1,
             k_e65d20aa73,
@@ -5777,31 +6825,39 @@ impl<T: Real> Prepared<T> {
             k_e837e575f1,
             k_e849d3325b,
             k_e8f334a997,
+            k_e9585f7ac8,
             k_e9a1a3038b,
+            k_e9af1c2999,
             k_e9bb7885f3,
+            k_e9c75a9403,
+            k_e9e927d9f1,
             k_ea8226b646,
             k_ea9b6e10ee,
             k_eaf2ee878b,
             k_eb56e59adc,
             k_eb5a032185,
             k_eb5bbcbfa9,
-            k_eb69de3ec0,
             k_eba2e0d13f,
             k_ebae19b7dc,
             k_ebc0fbaae3,
+            k_ebeb1c68c2,
             k_ec2c00d293,
             k_ec3b1cb028,
             k_ec57fffe06,
             k_ec7e5d9139,
+            k_ec8d5730e8,
             k_ed0984a74e,
+            k_ed2076edd1,
             k_ed27c7d930,
             k_ed766c3846,
             k_ed992f3095,
             k_ee1e18824c,
             k_eeb39407cd,
             k_ef3a37b3f5,
+            k_ef3b14a9fb,
             k_ef8061fd5a,
             k_ef839886a3,
+            k_efbef55e34,
             k_efc198cd68,
             k_efc7f699a7,
             k_f012cb5875,
@@ -5809,9 +6865,7 @@ impl<T: Real> Prepared<T> {
             k_f043d2ab64,
             k_f04e1e8039,
             k_f1233814f1,
-            k_f12d728d91,
             k_f16a5c10ad,
-            k_f1ab2ce7c8,
             k_f1ac65ece2,
             k_f1c5188801,
             k_f1d7aafea2,
@@ -5824,6 +6878,7 @@ impl<T: Real> Prepared<T> {
             k_f354765a95,
             k_f358cc71a9,
             k_f38da25d68,
+            k_f3a74ce398,
             k_f3c81a04fc,
             k_f3c989c421,
             k_f3fea40af7,
@@ -5856,22 +6911,25 @@ impl<T: Real> Prepared<T> {
             k_f72d2878d9,
             k_f7317ca600,
             k_f733929140,
+            k_f741acff88,
             k_f8e20f25ac,
             k_f8e48b4373,
             k_f9031d6ceb,
             k_f91163e619,
             k_f9b0b4606f,
             k_f9d9faa03c,
+            k_f9fe578f11,
             k_fa27aa694d,
             k_fa38934d6a,
             k_fa73237e99,
             k_fa839aeab5,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8f0441df,
             k_fa94a3c3f3,
             k_fa9e17d568,
+            k_fad868eec4,
             k_faf9052d6c,
+            k_fb41bbe430,
             k_fb5378e657,
             k_fb748f000d,
             k_fbef89d92a,
@@ -5886,7 +6944,6 @@ impl<T: Real> Prepared<T> {
             k_fe32542c81,
             k_fe4195d87c,
             k_fe45c74e60,
-            k_fe87189fed,
             k_fea6fa2cd8,
             k_fea8fe7cdc,
             k_fea8ff7cdc,
@@ -5894,7 +6951,9 @@ impl<T: Real> Prepared<T> {
             k_feb002230f,
             k_fee68ce849,
             k_feeadaae83,
+            k_ffddb48a64,
             k_ffe5d5bf79,
+            k_fff1e78db5,
         }
     }
 }
@@ -5929,7 +6988,7 @@ impl<T: Real> Prepared<T> {
 ///- `25`: f[4] (equation of yaw)
 ///- `26`: f[5] (equation of zeta1)
 ///
-///Total ops: 610 per call (585 hoisted to `Prepared::new`; 4977 in the expression trees before elimination).
+///Total ops: 610 per call (574 hoisted to `Prepared::new`; 4977 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6459,7 +7518,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 502 per call (672 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
+///Total ops: 502 per call (667 hoisted to `Prepared::new`; 6725 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -6897,7 +7956,7 @@ pub fn energies<T: Real>(
 ///- `25`: D2 [damping]: girder connection
 ///- `26`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 676 per call (743 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
+///Total ops: 676 per call (741 hoisted to `Prepared::new`; 7214 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7522,7 +8581,7 @@ pub fn forces<T: Real>(
 ///- `19`: K[4][5] = d2V/dyawdzeta1
 ///- `20`: K[5][5] = d2V/dzeta1dzeta1
 ///
-///Total ops: 68 per call (227 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
+///Total ops: 68 per call (217 hoisted to `Prepared::new`; 915 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7636,7 +8695,7 @@ pub fn stiffness<T: Real>(
 ///- `19`: C[4][5]
 ///- `20`: C[5][5]
 ///
-///Total ops: 45 per call (182 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
+///Total ops: 45 per call (179 hoisted to `Prepared::new`; 618 in the expression trees before elimination).
 pub fn damping<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -7844,19 +8903,16 @@ pub fn outputs<T: Real>(
 ///- `4`: support_force_a
 ///- `5`: support_force_d
 ///- `6`: girder_force
-///- `7`: ramp_bending_moment_at_support
-///- `8`: ramp_bending_moment_at_pivot
-///- `9`: ramp_bending_stress_at_support
-///- `10`: ramp_bending_strain_at_support
-///- `11`: ramp_lateral_bending_moment_at_pivot
+///- `7`: ramp_bending_strain_at_support
+///- `8`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 107 per call (93 hoisted to `Prepared::new`; 646 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 12] {
+) -> [T; 9] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -7948,9 +9004,6 @@ pub fn observed<T: Real>(
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_e0ff814ba3 = pre.k_d037191603 * roll;
     let t_fef02e294d = t_48a4646671 + t_65d0d408b3 + t_9161e5df31 + t_e0ff814ba3;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_fc7620161a = pre.k_974465025b * xi3;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_98c9b5cf34 = pre.k_6c2d8b1231 * zeta1;
     let support_force_a_left = t_7eb8d7b56a;
@@ -7960,9 +9013,6 @@ pub fn observed<T: Real>(
     let support_force_a = t_02f3511a94;
     let support_force_d = t_5465a6e710;
     let girder_force = t_fef02e294d;
-    let ramp_bending_moment_at_support = t_fa6cbe8c47;
-    let ramp_bending_moment_at_pivot = t_f1020ff8b8;
-    let ramp_bending_stress_at_support = t_fc7620161a;
     let ramp_bending_strain_at_support = t_ad2562bbc1;
     let ramp_lateral_bending_moment_at_pivot = t_98c9b5cf34;
     [
@@ -7973,9 +9023,6 @@ pub fn observed<T: Real>(
         support_force_a,
         support_force_d,
         girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
         ramp_bending_strain_at_support,
         ramp_lateral_bending_moment_at_pivot,
     ]
@@ -7990,20 +9037,17 @@ pub fn observed<T: Real>(
 ///- `4`: d/dt support_force_a
 ///- `5`: d/dt support_force_d
 ///- `6`: d/dt girder_force
-///- `7`: d/dt ramp_bending_moment_at_support
-///- `8`: d/dt ramp_bending_moment_at_pivot
-///- `9`: d/dt ramp_bending_stress_at_support
-///- `10`: d/dt ramp_bending_strain_at_support
-///- `11`: d/dt ramp_lateral_bending_moment_at_pivot
+///- `7`: d/dt ramp_bending_strain_at_support
+///- `8`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 110 per call (98 hoisted to `Prepared::new`; 675 in the expression trees before elimination).
+///Total ops: 107 per call (93 hoisted to `Prepared::new`; 646 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 12] {
+) -> [T; 9] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -8095,9 +9139,6 @@ pub fn observed_rates<T: Real>(
     let t_f173bd79cb = a3 * pre.k_5f4aa676e5;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_51f8ab750b = t_8f847bf9a0 + t_d5268be8f7 + t_f173bd79cb + t_fb92faeaa4;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_f57da659eb = dzeta1 * pre.k_680a1d978c;
     let rate_of_support_force_a_left = t_abf50bef99;
@@ -8107,9 +9148,6 @@ pub fn observed_rates<T: Real>(
     let rate_of_support_force_a = t_88d90d7725;
     let rate_of_support_force_d = t_cc77e3f9e6;
     let rate_of_girder_force = t_51f8ab750b;
-    let rate_of_ramp_bending_moment_at_support = t_36382557f6;
-    let rate_of_ramp_bending_moment_at_pivot = t_a4d3470e40;
-    let rate_of_ramp_bending_stress_at_support = t_4c94ff2e1c;
     let rate_of_ramp_bending_strain_at_support = t_038d05b40a;
     let rate_of_ramp_lateral_bending_moment_at_pivot = t_f57da659eb;
     [
@@ -8120,9 +9158,6 @@ pub fn observed_rates<T: Real>(
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
         rate_of_ramp_lateral_bending_moment_at_pivot,
     ]
@@ -8134,15 +9169,20 @@ pub fn observed_rates<T: Real>(
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
+///- `4`: ramp_bending_moment_at_support
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
 ///
-///Total ops: 316 per call (72 hoisted to `Prepared::new`; 91 in the expression trees before elimination).
+///Total ops: 396 per call (167 hoisted to `Prepared::new`; 581 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 4] {
+) -> [T; 9] {
     let xi1 = q[1];
     let xi3 = q[2];
     let roll = q[3];
@@ -8159,17 +9199,44 @@ pub fn accelerated<T: Real>(
     let a3 = a[3];
     let a4 = a[4];
     let a5 = a[5];
-    let t_6fede86332 = a1 * roll;
-    let t_0176863f34 = t_6fede86332 - a4;
+    let t_4169bae1ff = dxi1 * dxi1;
     let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
     let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_c494a69f4b = (-a1) * t_609dea5a76;
+    let t_9a0d5e8fdb = t_8480f2e73e + t_c494a69f4b;
+    let t_36415b8dc8 = pre.k_0fbdd476aa * t_9a0d5e8fdb;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_398ebe45a9 = a5 * yaw;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_cf811d5a96 = t_398ebe45a9 + t_d555f13c23;
+    let t_f3946e966c = t_6890102995 - t_cf811d5a96;
+    let t_3a1f53d9a7 = pre.k_f1ac65ece2 * t_f3946e966c;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_29415bf9e3 = t_4162dee1ff * t_7ca3b12037;
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_38fafa9e7d = t_a539300b9a * xi3;
+    let t_eaacddc6de = t_29415bf9e3 + t_38fafa9e7d;
+    let t_0ba7e59fc9 = t_725e6d9509 + t_9dfc301408 + t_eaacddc6de;
+    let t_4cb4998ed2 = pre.k_7391c5305d * t_0ba7e59fc9;
+    let t_a48e2e785f = t_36415b8dc8 + t_3a1f53d9a7 + t_48888e7d2f + t_4cb4998ed2;
+    let t_08de393332 = pre.k_4fd9b1d396 * t_a48e2e785f * yaw;
+    let t_6fede86332 = a1 * roll;
+    let t_0176863f34 = t_6fede86332 - a4;
     let t_3d8e2b8823 = t_0176863f34 * t_8693a5ec29;
     let t_7cf19b680e = dxi1 * yaw;
     let t_8d792ba925 = T::c(2.0) * droll;
     let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
     let t_43fda7884d = dxi1 * t_8693a5ec29;
     let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
-    let t_24fba0dc66 = T::c(-2.0) * dyaw;
     let t_5ddc32b9f1 = dxi1 * roll;
     let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
     let t_c9655670e8 = dxi1 * t_609dea5a76;
@@ -8195,9 +9262,7 @@ pub fn accelerated<T: Real>(
     let t_88772ba2ae = a2 * yaw;
     let t_3c254a102f = t_077c3910b4 + t_38393e2603 + t_88772ba2ae;
     let t_51857c0d73 = t_3c254a102f * t_609dea5a76;
-    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
     let t_0668000f95 = droll * dxi3;
-    let t_4162dee1ff = dxi1 * dxi3;
     let t_a6780cefb3 = t_4162dee1ff * yaw;
     let t_d53ad2e181 = t_0668000f95 + t_a6780cefb3;
     let t_0bc4454b8f = t_7ca3b12037 * t_d53ad2e181;
@@ -8217,33 +9282,28 @@ pub fn accelerated<T: Real>(
     let t_b2c34a7282 = a5 + T::c(0.0);
     let t_e927effc3f = pre.k_d377f4f1bc * t_b2c34a7282;
     let t_4ea3aaaa19 = t_4b0048400c + t_d87d982a15 + t_e165e51695 + t_e927effc3f;
-    let t_4cce20b8c7 = pre.k_c8c49f9801 * t_4ea3aaaa19 * t_8693a5ec29;
-    let t_4169bae1ff = dxi1 * dxi1;
-    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
-    let t_c494a69f4b = (-a1) * t_609dea5a76;
-    let t_9a0d5e8fdb = t_8480f2e73e + t_c494a69f4b;
-    let t_36415b8dc8 = pre.k_0fbdd476aa * t_9a0d5e8fdb;
-    let t_6890102995 = dzeta1 * t_24fba0dc66;
-    let t_398ebe45a9 = a5 * yaw;
-    let t_d555f13c23 = a4 * zeta1;
-    let t_cf811d5a96 = t_398ebe45a9 + t_d555f13c23;
-    let t_f3946e966c = t_6890102995 - t_cf811d5a96;
-    let t_3a1f53d9a7 = pre.k_f1ac65ece2 * t_f3946e966c;
-    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
-    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
-    let t_48888e7d2f = pre.k_827e7215a3 * t_2fcb5d11f9;
-    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
-    let t_725e6d9509 = t_d4f86ea879 * xi3;
-    let t_9dfc301408 = a2 * t_609dea5a76;
-    let t_29415bf9e3 = t_4162dee1ff * t_7ca3b12037;
-    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
-    let t_38fafa9e7d = t_a539300b9a * xi3;
-    let t_eaacddc6de = t_29415bf9e3 + t_38fafa9e7d;
-    let t_0ba7e59fc9 = t_725e6d9509 + t_9dfc301408 + t_eaacddc6de;
-    let t_4cb4998ed2 = pre.k_7391c5305d * t_0ba7e59fc9;
-    let t_a48e2e785f = t_36415b8dc8 + t_3a1f53d9a7 + t_48888e7d2f + t_4cb4998ed2;
+    let t_6813c38951 = pre.k_c8c49f9801 * t_4ea3aaaa19;
+    let t_0729d57d86 = pre.k_0d82ec0a77 * t_0ba7e59fc9;
+    let t_277d69adcb = pre.k_b812396c74 * t_9a0d5e8fdb;
+    let t_28721af4cb = pre.k_71be55d693 * t_f3946e966c;
+    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
+    let t_e7e2775b56 = t_0729d57d86 + t_277d69adcb + t_28721af4cb + t_3f77225b6d;
+    let t_9003c78854 = t_e7e2775b56 * xi3;
+    let t_fdde206140 = pre.k_e72c776dbb * roll * t_9003c78854;
+    let t_3ba8529402 = t_08de393332 + t_6813c38951 + t_fdde206140;
+    let t_5287bd138a = t_3ba8529402 * t_8693a5ec29;
     let t_3199018056 = t_609dea5a76 * t_a48e2e785f;
     let t_5fcfe85025 = pre.k_d8d7ad8c89 * roll * t_3199018056;
+    let t_00e7368b7a = pre.k_07b1b77198 * t_dce36ce8c2;
+    let t_47648e3364 = pre.k_6b212021e9 * t_a461bd3242;
+    let t_b6e198ebf6 = pre.k_9c960e418d * t_b2c34a7282;
+    let t_e8a9e790b9 = pre.k_733a98e6ed * t_f2b9b8bb2f;
+    let t_e9f4f29d15 = t_00e7368b7a + t_47648e3364 + t_b6e198ebf6 + t_e8a9e790b9;
+    let t_0d16d8537a = pre.k_793939ff90 * t_609dea5a76 * t_e9f4f29d15;
+    let t_3d65a07d36 = t_609dea5a76 * yaw;
+    let t_a682dd9311 = pre.k_3369e10dc4 * t_3d65a07d36 * t_e7e2775b56;
+    let t_c1190730d1 = t_0d16d8537a + t_a682dd9311;
+    let t_a79ecbd5a8 = t_c1190730d1 * xi3;
     let t_0be4711f4b = pre.k_d7363b8546 * t_9a0d5e8fdb;
     let t_34ef40a995 = pre.k_5d8b440cb0 * t_f3946e966c;
     let t_7af2c3ef75 = pre.k_9d99f171ae * t_0ba7e59fc9;
@@ -8258,30 +9318,10 @@ pub fn accelerated<T: Real>(
     let t_dda9e031f7 = pre.k_3210f9a07c * t_08285d2505 * yaw;
     let t_836b42452a = t_24af2c5118 + t_dda9e031f7;
     let t_dcd92c532b = t_836b42452a * zeta1;
-    let t_7b2e926adf = t_8693a5ec29 * yaw;
-    let t_f47c742891 = pre.k_4fd9b1d396 * t_7b2e926adf * t_a48e2e785f;
-    let t_0729d57d86 = pre.k_0d82ec0a77 * t_0ba7e59fc9;
-    let t_277d69adcb = pre.k_b812396c74 * t_9a0d5e8fdb;
-    let t_28721af4cb = pre.k_71be55d693 * t_f3946e966c;
-    let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
-    let t_e7e2775b56 = t_0729d57d86 + t_277d69adcb + t_28721af4cb + t_3f77225b6d;
-    let t_4541598b64 = t_8693a5ec29 * t_e7e2775b56;
-    let t_b8c0829ee3 = pre.k_e72c776dbb * roll * t_4541598b64;
-    let t_00e7368b7a = pre.k_07b1b77198 * t_dce36ce8c2;
-    let t_47648e3364 = pre.k_6b212021e9 * t_a461bd3242;
-    let t_b6e198ebf6 = pre.k_9c960e418d * t_b2c34a7282;
-    let t_e8a9e790b9 = pre.k_733a98e6ed * t_f2b9b8bb2f;
-    let t_e9f4f29d15 = t_00e7368b7a + t_47648e3364 + t_b6e198ebf6 + t_e8a9e790b9;
-    let t_5ca2f49b6b = pre.k_793939ff90 * t_e9f4f29d15;
-    let t_8552246b18 = pre.k_3369e10dc4 * t_e7e2775b56 * yaw;
-    let t_fd1e6eb32f = t_5ca2f49b6b + t_8552246b18;
-    let t_c95f88077b = t_609dea5a76 * t_fd1e6eb32f;
-    let t_7cde26a2e1 = t_b8c0829ee3 + t_c95f88077b;
-    let t_fd0842e4f0 = t_7cde26a2e1 * xi3;
-    let t_7ea3c53a96 = t_4cce20b8c7 + t_5fcfe85025 + t_dcd92c532b + t_f47c742891
-        + t_fd0842e4f0;
-    let t_5d5aa9cc71 = pre.k_d6930cd4cb * roll * t_7ea3c53a96;
-    let t_a56cde9cbf = pre.k_8156ddde4b * roll * t_08285d2505;
+    let t_ea85305eb6 = t_5287bd138a + t_5fcfe85025 + t_a79ecbd5a8 + t_dcd92c532b;
+    let t_d635061445 = roll * t_ea85305eb6;
+    let t_0013472c87 = pre.k_d6930cd4cb * t_d635061445;
+    let t_042001c199 = pre.k_b09b9d0006 * t_3199018056;
     let t_2b7313f62f = dzeta1 * t_8d792ba925;
     let t_3f6d466bcd = a3 * zeta1;
     let t_cded282bd3 = a5 * roll;
@@ -8306,60 +9346,59 @@ pub fn accelerated<T: Real>(
     let t_60aab9c771 = t_a539300b9a + t_d4f86ea879;
     let t_c3a49fa21b = pre.k_b5695ee820 * t_60aab9c771;
     let t_da148ac40d = t_107d928a78 + t_7b9c8a6fe3 + t_b117a7781d + t_c3a49fa21b;
-    let t_b83f30a4d9 = pre.k_9ee651d3f8 * t_da148ac40d;
-    let t_c45981280b = pre.k_4976ddc058 + t_a56cde9cbf + t_b83f30a4d9;
-    let t_62cb2e0f6d = t_c45981280b * zeta1;
-    let t_45ff238556 = pre.k_198087e81e * t_516dcea827;
-    let t_94165afee7 = pre.k_2b35814576 * t_20e60c6680;
-    let t_c44d61eab7 = pre.k_020bc06f15 * t_60aab9c771;
-    let t_ff5677dc21 = pre.k_3c3f26ea1a * t_c84c8c33a7;
-    let t_2210e9bbf4 = t_45ff238556 + t_94165afee7 + t_c44d61eab7 + t_ff5677dc21;
-    let t_99883dac2b = pre.k_90b1668373 * t_2210e9bbf4;
-    let t_2f183f7bde = pre.k_147b6fced2 + t_99883dac2b;
-    let t_697847bd76 = t_2f183f7bde * t_7b2e926adf;
-    let t_812fdccb31 = pre.k_969863b409 * t_c84c8c33a7;
-    let t_aa98e04f0a = pre.k_b42dc3b55d * t_516dcea827;
-    let t_ab3b487f90 = pre.k_38e91fbea6 * t_20e60c6680;
-    let t_f76f824b0b = pre.k_10b8d7bf5b * t_60aab9c771;
-    let t_c71a164084 = t_812fdccb31 + t_aa98e04f0a + t_ab3b487f90 + t_f76f824b0b;
-    let t_9bd53eff5e = pre.k_1cf388bb76 * t_c71a164084;
-    let t_77b5caa593 = pre.k_9215a337aa + t_9bd53eff5e;
-    let t_d448ea1c57 = t_609dea5a76 * t_77b5caa593 * yaw;
-    let t_30a7a29ded = pre.k_cb74aa53b6 * t_e9f4f29d15;
-    let t_10a603ab4e = pre.k_b22e50439f * t_c71a164084;
-    let t_2de3d3c1d1 = pre.k_5d15d35e5d + t_10a603ab4e;
-    let t_807a745102 = roll * t_2de3d3c1d1;
-    let t_aeb5e63e79 = t_30a7a29ded + t_807a745102;
-    let t_d7e4c3321d = t_8693a5ec29 * t_aeb5e63e79;
-    let t_214627f6ee = t_d448ea1c57 + t_d7e4c3321d;
-    let t_69e0b3de01 = t_214627f6ee * xi3;
-    let t_66608331a3 = pre.k_cb40a06a36 * t_4ea3aaaa19;
-    let t_d7c461ed55 = pre.k_feb002230f * t_2210e9bbf4;
-    let t_bb5429e6db = pre.k_9ed82c3490 + t_d7c461ed55;
-    let t_fe9a7aaffd = roll * t_bb5429e6db;
-    let t_3cd1f4adb7 = t_66608331a3 + t_fe9a7aaffd;
-    let t_e102740897 = t_3cd1f4adb7 * t_609dea5a76;
-    let t_86917a5eec = t_62cb2e0f6d + t_697847bd76 + t_69e0b3de01 + t_e102740897;
-    let t_942c0ac1fd = pre.k_acce5cc1dc * t_86917a5eec * yaw;
-    let t_042001c199 = pre.k_b09b9d0006 * t_3199018056;
     let t_d43327a89a = pre.k_f60d8cd7fd * t_da148ac40d;
     let t_260d77ecd2 = pre.k_0e04c9d9a1 + t_d43327a89a;
     let t_04493df6d3 = t_260d77ecd2 * yaw;
     let t_e586404a72 = pre.k_e6388b44f1 * roll * t_6d576812eb;
     let t_f66b9ec483 = t_04493df6d3 + t_e586404a72;
     let t_367d71f579 = t_f66b9ec483 * zeta1;
+    let t_44e2f80a41 = pre.k_f9b0b4606f * t_9003c78854;
+    let t_45ff238556 = pre.k_198087e81e * t_516dcea827;
+    let t_94165afee7 = pre.k_2b35814576 * t_20e60c6680;
+    let t_c44d61eab7 = pre.k_020bc06f15 * t_60aab9c771;
+    let t_ff5677dc21 = pre.k_3c3f26ea1a * t_c84c8c33a7;
+    let t_2210e9bbf4 = t_45ff238556 + t_94165afee7 + t_c44d61eab7 + t_ff5677dc21;
+    let t_c5211a0915 = pre.k_6dca21de07 * t_2210e9bbf4;
+    let t_5bacee5591 = pre.k_6ca4fbd101 + t_44e2f80a41 + t_c5211a0915;
+    let t_5e8f94322d = t_5bacee5591 * t_8693a5ec29;
+    let t_812fdccb31 = pre.k_969863b409 * t_c84c8c33a7;
+    let t_aa98e04f0a = pre.k_b42dc3b55d * t_516dcea827;
+    let t_ab3b487f90 = pre.k_38e91fbea6 * t_20e60c6680;
+    let t_f76f824b0b = pre.k_10b8d7bf5b * t_60aab9c771;
+    let t_c71a164084 = t_812fdccb31 + t_aa98e04f0a + t_ab3b487f90 + t_f76f824b0b;
     let t_0eebb5e425 = pre.k_7df7b231a0 * t_c71a164084;
     let t_33eb4befeb = pre.k_782b325228 + t_0eebb5e425;
-    let t_4d07a6871e = t_33eb4befeb * t_609dea5a76;
-    let t_6f922b9ae4 = pre.k_f9b0b4606f * t_4541598b64;
-    let t_07bfa0c05b = t_4d07a6871e + t_6f922b9ae4;
-    let t_65f35a9fb8 = t_07bfa0c05b * xi3;
-    let t_c5211a0915 = pre.k_6dca21de07 * t_2210e9bbf4;
-    let t_b7675ea9e7 = pre.k_6ca4fbd101 + t_c5211a0915;
-    let t_beb1867994 = t_8693a5ec29 * t_b7675ea9e7;
-    let t_41afa65d3b = t_042001c199 + t_367d71f579 + t_65f35a9fb8 + t_beb1867994;
-    let t_e31e007efe = pre.k_ce428a6c42 * t_41afa65d3b;
-    let t_2643307c54 = t_5d5aa9cc71 + t_942c0ac1fd + t_e31e007efe;
+    let t_783a185b88 = t_33eb4befeb * t_609dea5a76 * xi3;
+    let t_b2bfee267d = t_042001c199 + t_367d71f579 + t_5e8f94322d + t_783a185b88;
+    let t_76a37eaf38 = pre.k_ce428a6c42 * t_b2bfee267d;
+    let t_9bd53eff5e = pre.k_1cf388bb76 * t_c71a164084;
+    let t_77b5caa593 = pre.k_9215a337aa + t_9bd53eff5e;
+    let t_18be46208a = t_3d65a07d36 * t_77b5caa593 * xi3;
+    let t_30a7a29ded = pre.k_cb74aa53b6 * t_e9f4f29d15;
+    let t_10a603ab4e = pre.k_b22e50439f * t_c71a164084;
+    let t_2de3d3c1d1 = pre.k_5d15d35e5d + t_10a603ab4e;
+    let t_807a745102 = roll * t_2de3d3c1d1;
+    let t_aeb5e63e79 = t_30a7a29ded + t_807a745102;
+    let t_50a887996a = t_aeb5e63e79 * xi3;
+    let t_99883dac2b = pre.k_90b1668373 * t_2210e9bbf4;
+    let t_2f183f7bde = pre.k_147b6fced2 + t_99883dac2b;
+    let t_beb2fac49f = t_2f183f7bde * yaw;
+    let t_fd9b9907a2 = t_50a887996a + t_beb2fac49f;
+    let t_3a070a7a05 = t_8693a5ec29 * t_fd9b9907a2;
+    let t_a56cde9cbf = pre.k_8156ddde4b * roll * t_08285d2505;
+    let t_b83f30a4d9 = pre.k_9ee651d3f8 * t_da148ac40d;
+    let t_c45981280b = pre.k_4976ddc058 + t_a56cde9cbf + t_b83f30a4d9;
+    let t_62cb2e0f6d = t_c45981280b * zeta1;
+    let t_66608331a3 = pre.k_cb40a06a36 * t_4ea3aaaa19;
+    let t_d7c461ed55 = pre.k_feb002230f * t_2210e9bbf4;
+    let t_bb5429e6db = pre.k_9ed82c3490 + t_d7c461ed55;
+    let t_fe9a7aaffd = roll * t_bb5429e6db;
+    let t_3cd1f4adb7 = t_66608331a3 + t_fe9a7aaffd;
+    let t_e102740897 = t_3cd1f4adb7 * t_609dea5a76;
+    let t_cf483ff468 = t_18be46208a + t_3a070a7a05 + t_62cb2e0f6d + t_e102740897;
+    let t_57dc6ad7f2 = t_cf483ff468 * yaw;
+    let t_8ed8563fed = pre.k_acce5cc1dc * t_57dc6ad7f2;
+    let t_c19fa7e6a2 = t_0013472c87 + t_76a37eaf38 + t_8ed8563fed;
     let t_03037d708f = pre.k_7e0002115f * t_20e60c6680;
     let t_8116d950a2 = pre.k_3d3a0a3819 * t_20e60c6680;
     let t_99663b7a6a = pre.k_5dbce7aabe * t_516dcea827;
@@ -8368,7 +9407,6 @@ pub fn accelerated<T: Real>(
     let t_1767276ad5 = t_8116d950a2 + t_99663b7a6a + t_c19b18c0f0 + t_cf33c6f9b7;
     let t_a598acd9b9 = pre.k_3efd605296 * t_1767276ad5;
     let t_7347062160 = pre.k_8af821e2ab + t_03037d708f + t_a598acd9b9;
-    let t_264abf223e = t_609dea5a76 * t_7347062160;
     let t_2b3378dac6 = pre.k_2ffeb32691 * t_f2b9b8bb2f;
     let t_623bff9530 = pre.k_01cf08d03e * t_dce36ce8c2;
     let t_9fd658c9fa = pre.k_e047a505bf * t_b2c34a7282;
@@ -8377,8 +9415,10 @@ pub fn accelerated<T: Real>(
     let t_32d5a1e033 = pre.k_dc2fede899 * t_0025e7fbd0;
     let t_60404ccdf2 = pre.k_0690840660 * t_a461bd3242;
     let t_ad886518f2 = t_32d5a1e033 + t_60404ccdf2;
-    let t_2bf79075ec = t_8693a5ec29 * t_ad886518f2;
-    let t_a14505d4f5 = t_2bf79075ec * yaw;
+    let t_bbee2c451b = -(roll * t_ad886518f2);
+    let t_910cecd1db = t_7347062160 + t_bbee2c451b;
+    let t_1c39d33f76 = t_609dea5a76 * t_910cecd1db;
+    let t_8f6d64beda = t_ad886518f2 * yaw;
     let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
     let t_3b41adc099 = pre.k_47a4f5df12 * t_f3946e966c;
     let t_4175ecc38d = pre.k_abe05fab2f * t_0ba7e59fc9;
@@ -8387,30 +9427,109 @@ pub fn accelerated<T: Real>(
     let t_4c5f48682f = t_3b41adc099 + t_4175ecc38d + t_87cb8e9bfb + t_af0994dd44;
     let t_45d40e13b1 = pre.k_81b73be161 * t_4c5f48682f;
     let t_90aea09e43 = t_1f746a5e76 + t_45d40e13b1;
-    let t_c78e770f00 = t_8693a5ec29 * t_90aea09e43;
-    let t_8d3b9bc2da = t_609dea5a76 * t_ad886518f2;
-    let t_c79dde65fa = roll * t_8d3b9bc2da;
-    let t_1ca37656e1 = t_a14505d4f5 + t_c78e770f00 + t_c79dde65fa;
-    let t_114dcf4e95 = t_264abf223e - t_1ca37656e1;
-    let t_ae29eedbcf = pre.k_34bd3299a1 * t_86917a5eec;
-    let t_3286cb98b0 = t_8d3b9bc2da + t_ae29eedbcf;
-    let t_3a5ff0636f = t_3286cb98b0 * yaw;
-    let t_3c99d378f9 = t_609dea5a76 * t_90aea09e43;
-    let t_5f9e68ce59 = pre.k_48ba2ac238 * t_41afa65d3b;
-    let t_bff4c35cf4 = pre.k_528aa495ed * t_7ea3c53a96;
-    let t_e3e74a0f95 = t_bff4c35cf4 - t_2bf79075ec;
-    let t_5faba3f0ea = roll * t_e3e74a0f95;
-    let t_9fce87b5de = t_7347062160 * t_8693a5ec29;
-    let t_1bd5e46456 = t_3a5ff0636f + t_3c99d378f9 + t_5f9e68ce59 + t_5faba3f0ea
-        + t_9fce87b5de;
+    let t_0f76575abb = t_8f6d64beda + t_90aea09e43;
+    let t_ac23b47634 = -(t_0f76575abb * t_8693a5ec29);
+    let t_d70657dd50 = t_1c39d33f76 + t_ac23b47634;
+    let t_01f75bc4dc = t_8693a5ec29 * t_910cecd1db;
+    let t_447082e82f = t_0f76575abb * t_609dea5a76;
+    let t_7a64850233 = pre.k_48ba2ac238 * t_b2bfee267d;
+    let t_9d0b97d456 = pre.k_528aa495ed * t_d635061445;
+    let t_cae0633ee1 = pre.k_34bd3299a1 * t_57dc6ad7f2;
+    let t_3883a4c0a4 = t_01f75bc4dc + t_447082e82f + t_7a64850233 + t_9d0b97d456
+        + t_cae0633ee1;
     let t_00f58c95a7 = -(t_90aea09e43 * yaw);
     let t_3ae889f449 = roll * t_7347062160;
     let t_53af610c42 = t_00f58c95a7 + t_3ae889f449 + t_ad886518f2;
-    let cylinder_force = t_2643307c54;
-    let pivot_force_along_ramp = t_114dcf4e95;
-    let pivot_force_normal = t_1bd5e46456;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_3255620de2 = (-roll) * t_f2b9b8bb2f;
+    let t_a86221d219 = t_3255620de2 + t_60aab9c771;
+    let t_13a57984be = t_8693a5ec29 * t_a86221d219;
+    let t_6c8d878151 = t_f2b9b8bb2f * yaw;
+    let t_bb853d7792 = t_6c8d878151 + t_9a0d5e8fdb;
+    let t_bd783147eb = t_609dea5a76 * t_bb853d7792;
+    let t_97e75b6a22 = t_13a57984be + t_bd783147eb;
+    let t_46ae2c36e1 = pre.k_16dcf3f048 * t_97e75b6a22;
+    let t_e39d489ad0 = (-roll) * t_a461bd3242;
+    let t_1dc8a22167 = t_20e60c6680 + t_e39d489ad0;
+    let t_782995dbc1 = t_1dc8a22167 * t_8693a5ec29;
+    let t_f0efe018db = t_a461bd3242 * yaw;
+    let t_3952e5b099 = t_2fcb5d11f9 + t_f0efe018db;
+    let t_860df85056 = t_3952e5b099 * t_609dea5a76;
+    let t_2d4c951c82 = t_782995dbc1 + t_860df85056;
+    let t_6195886a2c = pre.k_b63f7dda1b * t_2d4c951c82;
+    let t_8c74b95dbe = t_dce36ce8c2 * yaw;
+    let t_62b0b206f2 = t_0ba7e59fc9 + t_8c74b95dbe;
+    let t_087c7772f9 = t_609dea5a76 * t_62b0b206f2;
+    let t_688db7ec5e = (-roll) * t_dce36ce8c2;
+    let t_52afed8e02 = t_516dcea827 + t_688db7ec5e;
+    let t_2b51730089 = t_52afed8e02 * t_8693a5ec29;
+    let t_94923cab87 = t_087c7772f9 + t_2b51730089;
+    let t_8adfc667a2 = pre.k_9e3927ee07 * t_94923cab87;
+    let t_1eacd120db = (-roll) * t_b2c34a7282;
+    let t_f20bf3b597 = t_1eacd120db + t_c84c8c33a7;
+    let t_1dbe80a364 = t_8693a5ec29 * t_f20bf3b597;
+    let t_74f5b53981 = t_b2c34a7282 * yaw;
+    let t_60de969c73 = t_74f5b53981 + t_f3946e966c;
+    let t_d462a84177 = t_609dea5a76 * t_60de969c73;
+    let t_eddc45a8a4 = t_1dbe80a364 + t_d462a84177;
+    let t_e5c47eb2a7 = pre.k_324c23262b * t_eddc45a8a4;
+    let t_1a43001cf7 = t_2b14c93b40 + t_46ae2c36e1 + t_6195886a2c + t_8adfc667a2
+        + t_e5c47eb2a7;
+    let t_280c7d67e8 = pre.k_42e2d53186 * t_97e75b6a22;
+    let t_498ef76a70 = pre.k_a6e7c241de * t_94923cab87;
+    let t_c42f1abca8 = pre.k_87c29505b4 * t_eddc45a8a4;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_eff477a40b = pre.k_e10b95b319 * t_2d4c951c82;
+    let t_c2330f41af = t_280c7d67e8 + t_498ef76a70 + t_c42f1abca8 + t_d581bf97bc
+        + t_eff477a40b;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_90655f8292 = pre.k_a284ad4ff8 * t_94923cab87;
+    let t_9e88a66a8f = pre.k_e9af1c2999 * t_2d4c951c82;
+    let t_cddb74b4b9 = pre.k_dc208bbfcf * t_eddc45a8a4;
+    let t_e84570a5fe = pre.k_91c861e92e * t_97e75b6a22;
+    let t_0233ec49c3 = t_1f552d6cb7 + t_90655f8292 + t_9e88a66a8f + t_cddb74b4b9
+        + t_e84570a5fe;
+    let t_19538433b0 = pre.k_59e3f80a18 * t_eddc45a8a4;
+    let t_1a8f5a43e2 = pre.k_123fa2cfe8 * t_2d4c951c82;
+    let t_3e691f850d = pre.k_e23c0c7784 * t_97e75b6a22;
+    let t_509504b14f = pre.k_2ef5457fce * t_94923cab87;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_5ff0eaf2c3 = t_0233ec49c3 + t_19538433b0 + t_1a8f5a43e2 + t_3e691f850d
+        + t_509504b14f + t_ce8a84c08a;
+    let t_5777710413 = pre.k_70779ccb05 * t_94923cab87;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_791896cd96 = pre.k_16fac49b03 * t_eddc45a8a4;
+    let t_be4f810a16 = pre.k_71e6e84168 * t_97e75b6a22;
+    let t_ecfc82e078 = pre.k_ec8d5730e8 * t_2d4c951c82;
+    let t_c2da91ac43 = t_0233ec49c3 + t_5777710413 + t_5cb2833310 + t_791896cd96
+        + t_be4f810a16 + t_ecfc82e078;
+    let t_2026c4a2dc = pre.k_c309468d1d * t_94923cab87;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_90d263711e = pre.k_982ca69097 * t_eddc45a8a4;
+    let t_91ff37d489 = pre.k_3e17a9786b * t_97e75b6a22;
+    let t_963d35fbea = pre.k_ae4db4ce63 * t_2d4c951c82;
+    let t_0e2f35d35c = t_2026c4a2dc + t_407d914a64 + t_90d263711e + t_91ff37d489
+        + t_963d35fbea;
+    let cylinder_force = t_c19fa7e6a2;
+    let pivot_force_along_ramp = t_d70657dd50;
+    let pivot_force_normal = t_3883a4c0a4;
     let pivot_force_lateral = t_53af610c42;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
+    let ramp_bending_moment_at_support = t_1a43001cf7;
+    let ramp_bending_stress_at_support = t_c2330f41af;
+    let ramp_shear_force_at_pivot = t_5ff0eaf2c3;
+    let ramp_shear_force_below_support = t_c2da91ac43;
+    let ramp_shear_force_above_support = t_0e2f35d35c;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        pivot_force_lateral,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -8438,59 +9557,328 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 22 per call (8 hoisted to `Prepared::new`; 198 in the expression trees before elimination).
+///Total ops: 346 per call (763 hoisted to `Prepared::new`; 2806 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
+    let roll = q[3];
+    let yaw = q[4];
+    let zeta1 = q[5];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let droll = v[3];
+    let dyaw = v[4];
+    let dzeta1 = v[5];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_4162dee1ff = dxi1 * dxi3;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_29415bf9e3 = t_4162dee1ff * t_7ca3b12037;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_a539300b9a = t_4169bae1ff * (-t_609dea5a76);
+    let t_38fafa9e7d = t_a539300b9a * xi3;
+    let t_eaacddc6de = t_29415bf9e3 + t_38fafa9e7d;
+    let t_0ba7e59fc9 = t_725e6d9509 + t_9dfc301408 + t_eaacddc6de;
+    let t_00249fff11 = a3 * xi3;
+    let t_0a2973b878 = a2 * roll;
+    let t_d30c3cd9bd = a1 * xi3;
+    let t_d962af47a4 = t_d30c3cd9bd * yaw;
+    let t_2101f083ac = t_00249fff11 + t_0a2973b878 + t_d962af47a4;
+    let t_4664d70589 = -(t_2101f083ac * t_8693a5ec29);
+    let t_077c3910b4 = a4 * xi3;
+    let t_38393e2603 = roll * (-a1) * xi3;
+    let t_88772ba2ae = a2 * yaw;
+    let t_3c254a102f = t_077c3910b4 + t_38393e2603 + t_88772ba2ae;
+    let t_51857c0d73 = t_3c254a102f * t_609dea5a76;
+    let t_0668000f95 = droll * dxi3;
+    let t_a6780cefb3 = t_4162dee1ff * yaw;
+    let t_d53ad2e181 = t_0668000f95 + t_a6780cefb3;
+    let t_0bc4454b8f = t_7ca3b12037 * t_d53ad2e181;
+    let t_43fda7884d = dxi1 * t_8693a5ec29;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_5ddc32b9f1 = dxi1 * roll;
+    let t_bb6cfbfa5a = t_24fba0dc66 + t_5ddc32b9f1;
+    let t_8af0b9e910 = t_43fda7884d * t_bb6cfbfa5a;
+    let t_7cf19b680e = dxi1 * yaw;
+    let t_b37c2c1e4c = T::c(-2.0) * droll;
+    let t_b5b8f7cf58 = t_b37c2c1e4c - t_7cf19b680e;
+    let t_c9655670e8 = dxi1 * t_609dea5a76;
+    let t_bbd721c766 = t_b5b8f7cf58 * t_c9655670e8;
+    let t_628ed6c21e = t_8af0b9e910 + t_bbd721c766;
+    let t_a4ef93fa96 = t_628ed6c21e * xi3;
+    let t_7e4488198e = T::c(2.0) * dxi3 * dyaw;
+    let t_c2f34173ef = T::c(-2.0) * roll * t_4162dee1ff;
+    let t_6c90d70d4e = t_7e4488198e + t_c2f34173ef;
+    let t_f5d6740ef8 = t_609dea5a76 * t_6c90d70d4e;
+    let t_54ad923f67 = t_0bc4454b8f + t_a4ef93fa96 + t_f5d6740ef8;
+    let t_dce36ce8c2 = t_4664d70589 + t_51857c0d73 + t_54ad923f67;
+    let t_8c74b95dbe = t_dce36ce8c2 * yaw;
+    let t_62b0b206f2 = t_0ba7e59fc9 + t_8c74b95dbe;
+    let t_087c7772f9 = t_609dea5a76 * t_62b0b206f2;
+    let t_66e0d6c780 = T::c(2.0) * t_4162dee1ff * t_609dea5a76;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_a7f565ddb8 = t_8480f2e73e * (-xi3);
+    let t_83618f6043 = t_66e0d6c780 + t_a7f565ddb8;
+    let t_d31b7edffc = a2 * t_8693a5ec29;
+    let t_d66c75fe95 = t_609dea5a76 * t_d30c3cd9bd;
+    let t_516dcea827 = t_83618f6043 + t_d31b7edffc + t_d66c75fe95;
+    let t_688db7ec5e = (-roll) * t_dce36ce8c2;
+    let t_52afed8e02 = t_516dcea827 + t_688db7ec5e;
+    let t_2b51730089 = t_52afed8e02 * t_8693a5ec29;
+    let t_94923cab87 = t_087c7772f9 + t_2b51730089;
+    let t_90655f8292 = pre.k_a284ad4ff8 * t_94923cab87;
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_1138d53a58 = a4 * pre.k_c365fb7f1a * roll;
+    let t_d5cc800d4e = pre.k_f496dc8166 * yaw;
+    let t_19f5a2312b = pre.k_1ddfd2018b + t_d5cc800d4e;
+    let t_292843f148 = a3 * t_19f5a2312b;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_20e60c6680 = a0 + t_0845cdd98a + t_1138d53a58 + t_292843f148 + t_8986369966;
+    let t_74909c6723 = a3 * pre.k_5edb9c19a3;
+    let t_f23e3e1a76 = a4 * pre.k_5edb9919a3;
+    let t_a461bd3242 = T::c(0.0) + t_74909c6723 + t_f23e3e1a76;
+    let t_e39d489ad0 = (-roll) * t_a461bd3242;
+    let t_1dc8a22167 = t_20e60c6680 + t_e39d489ad0;
+    let t_782995dbc1 = t_1dc8a22167 * t_8693a5ec29;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_f0efe018db = t_a461bd3242 * yaw;
+    let t_3952e5b099 = t_2fcb5d11f9 + t_f0efe018db;
+    let t_860df85056 = t_3952e5b099 * t_609dea5a76;
+    let t_2d4c951c82 = t_782995dbc1 + t_860df85056;
+    let t_9e88a66a8f = pre.k_e9af1c2999 * t_2d4c951c82;
+    let t_b2c34a7282 = a5 + T::c(0.0);
+    let t_1eacd120db = (-roll) * t_b2c34a7282;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_2b7313f62f = dzeta1 * t_8d792ba925;
+    let t_3f6d466bcd = a3 * zeta1;
+    let t_cded282bd3 = a5 * roll;
+    let t_c84c8c33a7 = t_2b7313f62f + t_3f6d466bcd + t_cded282bd3;
+    let t_f20bf3b597 = t_1eacd120db + t_c84c8c33a7;
+    let t_1dbe80a364 = t_8693a5ec29 * t_f20bf3b597;
+    let t_74f5b53981 = t_b2c34a7282 * yaw;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_398ebe45a9 = a5 * yaw;
+    let t_d555f13c23 = a4 * zeta1;
+    let t_cf811d5a96 = t_398ebe45a9 + t_d555f13c23;
+    let t_f3946e966c = t_6890102995 - t_cf811d5a96;
+    let t_60de969c73 = t_74f5b53981 + t_f3946e966c;
+    let t_d462a84177 = t_609dea5a76 * t_60de969c73;
+    let t_eddc45a8a4 = t_1dbe80a364 + t_d462a84177;
+    let t_cddb74b4b9 = pre.k_dc208bbfcf * t_eddc45a8a4;
+    let t_6fede86332 = a1 * roll;
+    let t_0176863f34 = t_6fede86332 - a4;
+    let t_3d8e2b8823 = t_0176863f34 * t_8693a5ec29;
+    let t_04dd7efec8 = t_7cf19b680e + t_8d792ba925;
+    let t_5ab873ba8f = t_04dd7efec8 * t_43fda7884d;
+    let t_e24fd757ae = t_bb6cfbfa5a * t_c9655670e8;
+    let t_aee1af27f1 = t_5ab873ba8f + t_e24fd757ae;
+    let t_53c17cd3be = a1 * yaw;
+    let t_1cf8951d8d = a3 + t_53c17cd3be;
+    let t_c7f473f53a = -(t_1cf8951d8d * t_609dea5a76);
+    let t_f2b9b8bb2f = t_3d8e2b8823 + t_aee1af27f1 + t_c7f473f53a;
+    let t_3255620de2 = (-roll) * t_f2b9b8bb2f;
+    let t_60aab9c771 = t_a539300b9a + t_d4f86ea879;
+    let t_a86221d219 = t_3255620de2 + t_60aab9c771;
+    let t_13a57984be = t_8693a5ec29 * t_a86221d219;
+    let t_6c8d878151 = t_f2b9b8bb2f * yaw;
+    let t_c494a69f4b = (-a1) * t_609dea5a76;
+    let t_9a0d5e8fdb = t_8480f2e73e + t_c494a69f4b;
+    let t_bb853d7792 = t_6c8d878151 + t_9a0d5e8fdb;
+    let t_bd783147eb = t_609dea5a76 * t_bb853d7792;
+    let t_97e75b6a22 = t_13a57984be + t_bd783147eb;
+    let t_e84570a5fe = pre.k_91c861e92e * t_97e75b6a22;
+    let t_0233ec49c3 = t_1f552d6cb7 + t_90655f8292 + t_9e88a66a8f + t_cddb74b4b9
+        + t_e84570a5fe;
+    let t_1c1f6aff73 = pre.k_dd139a4452 * t_0233ec49c3;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_951bbd7b31 = pre.k_39bed3a7a6 * t_eddc45a8a4;
+    let t_9b9ec3ad49 = pre.k_d388b979d5 * t_2d4c951c82;
+    let t_9cfc10a470 = pre.k_933babd7a9 * t_94923cab87;
+    let t_fc339d1ef0 = pre.k_904528bb42 * t_97e75b6a22;
+    let t_0ad477fe21 = t_1c1f6aff73 + t_8c19c4b402 + t_951bbd7b31 + t_9b9ec3ad49
+        + t_9cfc10a470 + t_fc339d1ef0;
+    let t_24f0c5c9dc = pre.k_9f1ff87e98 * t_eddc45a8a4;
+    let t_570a7b1f17 = pre.k_567814bc49 * t_0233ec49c3;
+    let t_9b24ff056b = pre.k_239b43c2c8 * t_97e75b6a22;
+    let t_aff1cdce78 = pre.k_3c44e3c78b * t_2d4c951c82;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_c782c463f7 = pre.k_76295191cc * t_94923cab87;
+    let t_5a6a9a1a10 = t_24f0c5c9dc + t_570a7b1f17 + t_9b24ff056b + t_aff1cdce78
+        + t_b04b4a186c + t_c782c463f7;
+    let t_135207f7dc = pre.k_978a8e7a94 * t_97e75b6a22;
+    let t_3e53f7380a = pre.k_fff1e78db5 * t_2d4c951c82;
+    let t_6e3ddcc3ab = pre.k_3ea267a80f * t_eddc45a8a4;
+    let t_8ad2e3c045 = pre.k_6792cfadb0 * t_94923cab87;
+    let t_f3feb51cef = pre.k_e9c75a9403 * t_0233ec49c3;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_b87ed95a15 = t_135207f7dc + t_3e53f7380a + t_6e3ddcc3ab + t_8ad2e3c045
+        + t_f3feb51cef + t_f59567082c;
+    let t_13457207ca = pre.k_646d70aa1b * t_0233ec49c3;
+    let t_740e476ff9 = pre.k_7b60c20c79 * t_2d4c951c82;
+    let t_a767dcf0ee = pre.k_5dcdd6a088 * t_97e75b6a22;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_e06280ae3f = pre.k_797d85e99d * t_eddc45a8a4;
+    let t_e72c8ac06d = pre.k_b319645974 * t_94923cab87;
+    let t_9b1dd9d6e2 = t_13457207ca + t_740e476ff9 + t_a767dcf0ee + t_bea3443203
+        + t_e06280ae3f + t_e72c8ac06d;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_2d90b556db = pre.k_efbef55e34 * t_0233ec49c3;
+    let t_8ae8062cba = pre.k_fb41bbe430 * t_eddc45a8a4;
+    let t_9b7cdbaac0 = pre.k_cb01dd4a04 * t_97e75b6a22;
+    let t_cfb585e254 = pre.k_72409d55c7 * t_94923cab87;
+    let t_de6a5f58f6 = pre.k_6096520585 * t_2d4c951c82;
+    let t_84485567ad = t_1c07497c71 + t_2d90b556db + t_8ae8062cba + t_9b7cdbaac0
+        + t_cfb585e254 + t_de6a5f58f6;
+    let t_86de26d8a8 = pre.k_304b1c60f8 * t_0233ec49c3;
+    let t_98b2bea06d = pre.k_462b20af07 * t_2d4c951c82;
+    let t_dc2be09976 = pre.k_c705324dbc * t_94923cab87;
+    let t_ea8bb47258 = pre.k_586cb67e13 * t_97e75b6a22;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_fa1dd64b87 = pre.k_096bbd8a18 * t_eddc45a8a4;
+    let t_fade8444f0 = t_86de26d8a8 + t_98b2bea06d + t_dc2be09976 + t_ea8bb47258
+        + t_eb22f9e3cc + t_fa1dd64b87;
+    let t_3897019271 = pre.k_fad868eec4 * t_0233ec49c3;
+    let t_98672e4ec3 = pre.k_3741b6c1ba * t_2d4c951c82;
+    let t_d3b15eb8a3 = pre.k_85f1e5b2ca * t_97e75b6a22;
+    let t_d8d2150c6a = pre.k_484b9ab165 * t_94923cab87;
+    let t_e9d6450e5f = pre.k_336e039c96 * t_eddc45a8a4;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_2409b38beb = t_3897019271 + t_98672e4ec3 + t_d3b15eb8a3 + t_d8d2150c6a
+        + t_e9d6450e5f + t_efa9da9cb8;
+    let t_84e741490f = pre.k_a4a6b119ef * t_97e75b6a22;
+    let t_86d5232cd4 = pre.k_30ddb83119 * t_eddc45a8a4;
+    let t_b75c272fe5 = pre.k_c819fb2bc9 * t_2d4c951c82;
+    let t_c1be6719fe = pre.k_f3a74ce398 * t_94923cab87;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_f066717791 = pre.k_071d26af11 * t_0233ec49c3;
+    let t_3bd572982c = t_84e741490f + t_86d5232cd4 + t_b75c272fe5 + t_c1be6719fe
+        + t_eaa04b71f7 + t_f066717791;
+    let t_3c333610d5 = pre.k_3af5f233bc * t_0233ec49c3;
+    let t_63bdde6d3f = pre.k_3b8d07f1c0 * t_eddc45a8a4;
+    let t_6e690a1e7f = pre.k_58158ff46b * t_2d4c951c82;
+    let t_705a6e3df7 = pre.k_c09d392460 * t_97e75b6a22;
+    let t_b9fca7ed78 = pre.k_d857d2171d * t_94923cab87;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_117abf5536 = t_3c333610d5 + t_63bdde6d3f + t_6e690a1e7f + t_705a6e3df7
+        + t_b9fca7ed78 + t_c26996497b;
+    let t_46e0d2d1c6 = pre.k_585b84f748 * t_97e75b6a22;
+    let t_4e66501932 = pre.k_f9fe578f11 * t_2d4c951c82;
+    let t_4f683889d4 = pre.k_022ce3e43d * t_94923cab87;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_c63bdbec44 = pre.k_c3bbc3bd9f * t_eddc45a8a4;
+    let t_c80e32937b = t_46e0d2d1c6 + t_4e66501932 + t_4f683889d4 + t_83bdd4b2e0
+        + t_c63bdbec44;
+    let t_00e0c25c59 = pre.k_d648bd67d1 * t_94923cab87;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_5bc328956d = pre.k_dfb011aace * t_2d4c951c82;
+    let t_75599b156b = pre.k_f741acff88 * t_97e75b6a22;
+    let t_7f9850f5b6 = pre.k_1bab14574d * t_eddc45a8a4;
+    let t_206d27eb38 = t_00e0c25c59 + t_1a590108d9 + t_5bc328956d + t_75599b156b
+        + t_7f9850f5b6;
+    let t_175ee1ccb8 = pre.k_ef3b14a9fb * t_2d4c951c82;
+    let t_1e0a56f500 = pre.k_04060c5a2d * t_97e75b6a22;
+    let t_4039f9811c = pre.k_252d87ecbc * t_eddc45a8a4;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_cc9d25f56a = pre.k_158370e401 * t_94923cab87;
+    let t_5a36e75b90 = t_175ee1ccb8 + t_1e0a56f500 + t_4039f9811c + t_600aa78d03
+        + t_cc9d25f56a;
+    let t_1cda02dc1d = pre.k_202686b37d * t_97e75b6a22;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_403505deec = pre.k_d1209c52a5 * t_eddc45a8a4;
+    let t_a6632928ed = pre.k_e0ce0589f5 * t_94923cab87;
+    let t_bd6a35a24d = pre.k_b75ef57559 * t_2d4c951c82;
+    let t_c16f93dfa9 = t_1cda02dc1d + t_3f06623390 + t_403505deec + t_a6632928ed
+        + t_bd6a35a24d;
+    let t_0a00e86c4c = pre.k_0992d1be1c * t_94923cab87;
+    let t_0c62d2e731 = pre.k_c1c9598caf * t_97e75b6a22;
+    let t_33d612f8f9 = pre.k_45477c3513 * t_eddc45a8a4;
+    let t_c3a7369bd6 = pre.k_1af0958f3f * t_2d4c951c82;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_fdf8d2da84 = t_0a00e86c4c + t_0c62d2e731 + t_33d612f8f9 + t_c3a7369bd6
+        + t_ee4623ef49;
+    let t_215a5426c7 = pre.k_4c02536293 * t_eddc45a8a4;
+    let t_4204ef90a6 = pre.k_208a1e0ebc * t_94923cab87;
+    let t_46af51e605 = pre.k_8647b0dd22 * t_2d4c951c82;
+    let t_4a69c2c667 = pre.k_ebeb1c68c2 * t_97e75b6a22;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_904a6f11f2 = t_215a5426c7 + t_4204ef90a6 + t_46af51e605 + t_4a69c2c667
+        + t_d149808af5;
+    let t_5cbf1df611 = pre.k_d1a1d6b27d * t_94923cab87;
+    let t_b6e71a2275 = pre.k_37feeae8dc * t_2d4c951c82;
+    let t_bdd5b06ddb = pre.k_a3475a96be * t_97e75b6a22;
+    let t_bfd65b8c9b = pre.k_cdb2c6ca40 * t_eddc45a8a4;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_c483762fc4 = t_5cbf1df611 + t_b6e71a2275 + t_bdd5b06ddb + t_bfd65b8c9b
+        + t_fd90f1f98a;
+    let t_2a3d7de41f = pre.k_e5f9be8002 * t_94923cab87;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_8c8aa83195 = pre.k_82c488a55f * t_eddc45a8a4;
+    let t_e95e040431 = pre.k_176e4e9bea * t_97e75b6a22;
+    let t_fb261317bf = pre.k_a05ef397fb * t_2d4c951c82;
+    let t_518c8a5975 = t_2a3d7de41f + t_68da05a600 + t_8c8aa83195 + t_e95e040431
+        + t_fb261317bf;
+    let t_4bc2be3185 = pre.k_7770d06960 * t_94923cab87;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_9e48b53fd7 = pre.k_9510e77e5d * t_eddc45a8a4;
+    let t_d6e3f2f272 = pre.k_1f31daef5c * t_97e75b6a22;
+    let t_f658a907af = pre.k_0a0e5a5e7a * t_2d4c951c82;
+    let t_fa263cce11 = t_4bc2be3185 + t_8c43b5b327 + t_9e48b53fd7 + t_d6e3f2f272
+        + t_f658a907af;
+    let t_1320f7b507 = pre.k_5742b8a8f4 * t_2d4c951c82;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_b19d081d7b = pre.k_771ce1d36a * t_eddc45a8a4;
+    let t_de075fea1c = pre.k_368264836d * t_97e75b6a22;
+    let t_f7e2f55ca7 = pre.k_223e1bc05c * t_94923cab87;
+    let t_7882b33296 = t_1320f7b507 + t_8672c961c5 + t_b19d081d7b + t_de075fea1c
+        + t_f7e2f55ca7;
+    let t_4b4dac31b6 = pre.k_acb2bc8c71 * t_94923cab87;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_7e42488119 = pre.k_3352cf5f2d * t_97e75b6a22;
+    let t_a9d754be96 = pre.k_e9e927d9f1 * t_eddc45a8a4;
+    let t_b3968563a4 = pre.k_09a2dacae5 * t_2d4c951c82;
+    let t_120959caca = t_4b4dac31b6 + t_6dadb4d6f2 + t_7e42488119 + t_a9d754be96
+        + t_b3968563a4;
     [
-        t_d519c4bc8d,
-        t_1e6c678dd5,
-        t_e844a24b05,
-        t_20c78c1e0c,
-        t_abffb0b85d,
-        t_89cf42c479,
-        t_0d5e288f57,
-        t_dbee9a58ad,
-        t_aa5e637b41,
-        t_2948086b4b,
-        t_84a277091c,
-        t_159228a50b,
-        t_51fac20eef,
-        t_d55c126845,
-        t_9cd064e7ef,
-        t_296c29fc89,
-        t_33e13e10b8,
-        t_175803d8e8,
-        t_d6509ff84c,
-        t_ad6c3fa8b3,
-        t_6d2432e40a,
-        t_db12fbac09,
+        T::c(0.0),
+        t_0ad477fe21,
+        t_5a6a9a1a10,
+        t_b87ed95a15,
+        t_9b1dd9d6e2,
+        t_84485567ad,
+        t_fade8444f0,
+        t_2409b38beb,
+        t_3bd572982c,
+        t_117abf5536,
+        t_c80e32937b,
+        t_206d27eb38,
+        t_5a36e75b90,
+        t_c16f93dfa9,
+        t_fdf8d2da84,
+        t_904a6f11f2,
+        t_c483762fc4,
+        t_518c8a5975,
+        t_fa263cce11,
+        t_7882b33296,
+        t_120959caca,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -9211,74 +10599,38 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `81`: d(girder_force)/ddroll
 ///- `82`: d(girder_force)/ddyaw
 ///- `83`: d(girder_force)/ddzeta1
-///- `84`: d(ramp_bending_moment_at_support)/dxi0
-///- `85`: d(ramp_bending_moment_at_support)/dxi1
-///- `86`: d(ramp_bending_moment_at_support)/dxi3
-///- `87`: d(ramp_bending_moment_at_support)/droll
-///- `88`: d(ramp_bending_moment_at_support)/dyaw
-///- `89`: d(ramp_bending_moment_at_support)/dzeta1
-///- `90`: d(ramp_bending_moment_at_support)/ddxi0
-///- `91`: d(ramp_bending_moment_at_support)/ddxi1
-///- `92`: d(ramp_bending_moment_at_support)/ddxi3
-///- `93`: d(ramp_bending_moment_at_support)/ddroll
-///- `94`: d(ramp_bending_moment_at_support)/ddyaw
-///- `95`: d(ramp_bending_moment_at_support)/ddzeta1
-///- `96`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `97`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `98`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `99`: d(ramp_bending_moment_at_pivot)/droll
-///- `100`: d(ramp_bending_moment_at_pivot)/dyaw
-///- `101`: d(ramp_bending_moment_at_pivot)/dzeta1
-///- `102`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `103`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `104`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `105`: d(ramp_bending_moment_at_pivot)/ddroll
-///- `106`: d(ramp_bending_moment_at_pivot)/ddyaw
-///- `107`: d(ramp_bending_moment_at_pivot)/ddzeta1
-///- `108`: d(ramp_bending_stress_at_support)/dxi0
-///- `109`: d(ramp_bending_stress_at_support)/dxi1
-///- `110`: d(ramp_bending_stress_at_support)/dxi3
-///- `111`: d(ramp_bending_stress_at_support)/droll
-///- `112`: d(ramp_bending_stress_at_support)/dyaw
-///- `113`: d(ramp_bending_stress_at_support)/dzeta1
-///- `114`: d(ramp_bending_stress_at_support)/ddxi0
-///- `115`: d(ramp_bending_stress_at_support)/ddxi1
-///- `116`: d(ramp_bending_stress_at_support)/ddxi3
-///- `117`: d(ramp_bending_stress_at_support)/ddroll
-///- `118`: d(ramp_bending_stress_at_support)/ddyaw
-///- `119`: d(ramp_bending_stress_at_support)/ddzeta1
-///- `120`: d(ramp_bending_strain_at_support)/dxi0
-///- `121`: d(ramp_bending_strain_at_support)/dxi1
-///- `122`: d(ramp_bending_strain_at_support)/dxi3
-///- `123`: d(ramp_bending_strain_at_support)/droll
-///- `124`: d(ramp_bending_strain_at_support)/dyaw
-///- `125`: d(ramp_bending_strain_at_support)/dzeta1
-///- `126`: d(ramp_bending_strain_at_support)/ddxi0
-///- `127`: d(ramp_bending_strain_at_support)/ddxi1
-///- `128`: d(ramp_bending_strain_at_support)/ddxi3
-///- `129`: d(ramp_bending_strain_at_support)/ddroll
-///- `130`: d(ramp_bending_strain_at_support)/ddyaw
-///- `131`: d(ramp_bending_strain_at_support)/ddzeta1
-///- `132`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
-///- `133`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
-///- `134`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
-///- `135`: d(ramp_lateral_bending_moment_at_pivot)/droll
-///- `136`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
-///- `137`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
-///- `138`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
-///- `139`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
-///- `140`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
-///- `141`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
-///- `142`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
-///- `143`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
+///- `84`: d(ramp_bending_strain_at_support)/dxi0
+///- `85`: d(ramp_bending_strain_at_support)/dxi1
+///- `86`: d(ramp_bending_strain_at_support)/dxi3
+///- `87`: d(ramp_bending_strain_at_support)/droll
+///- `88`: d(ramp_bending_strain_at_support)/dyaw
+///- `89`: d(ramp_bending_strain_at_support)/dzeta1
+///- `90`: d(ramp_bending_strain_at_support)/ddxi0
+///- `91`: d(ramp_bending_strain_at_support)/ddxi1
+///- `92`: d(ramp_bending_strain_at_support)/ddxi3
+///- `93`: d(ramp_bending_strain_at_support)/ddroll
+///- `94`: d(ramp_bending_strain_at_support)/ddyaw
+///- `95`: d(ramp_bending_strain_at_support)/ddzeta1
+///- `96`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
+///- `97`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
+///- `98`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
+///- `99`: d(ramp_lateral_bending_moment_at_pivot)/droll
+///- `100`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
+///- `101`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
+///- `102`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
+///- `103`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
+///- `104`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
+///- `105`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
+///- `106`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
+///- `107`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
 ///
-///Total ops: 60 per call (98 hoisted to `Prepared::new`; 553 in the expression trees before elimination).
+///Total ops: 60 per call (93 hoisted to `Prepared::new`; 527 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 144] {
+) -> [T; 108] {
     let contact_a_left = u[2];
     let contact_a_right = u[3];
     let contact_d_left = u[4];
@@ -9426,42 +10778,6 @@ pub fn observed_jacobian<T: Real>(
         pre.k_4283d603a8,
         T::c(0.0),
         pre.k_68d2e46c62,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_1eec231cb0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

@@ -638,10 +638,11 @@ impl crate::model::Model<12> for Equations {
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     ) {
         let pre: &Prepared<f64> = pre.get();
-        let o = field_values(pre, q, v, inputs(u));
+        let o = field_values(pre, q, v, inputs(u), a);
         out[..o.len()].copy_from_slice(&o);
     }
     fn field_positions(p: &[f64], out: &mut [f64]) {
@@ -1408,44 +1409,9 @@ pub static INFO: ModelInfo = ModelInfo {
             unit: "N",
         },
         OutputInfo {
-            key: "ramp_bending_moment_at_support",
-            description: "E I eta''(l9), the ramp's bending moment over the elevating cylinder (negative: hogging)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_moment_at_pivot",
-            description: "E I eta''(0), the ramp's bending moment at the pivot P (the exact beam has 0 at the pin)",
-            unit: "N m",
-        },
-        OutputInfo {
-            key: "ramp_bending_stress_at_support",
-            description: "E I eta''(l9) / W, the bending stress at the cylinder support",
-            unit: "Pa",
-        },
-        OutputInfo {
             key: "ramp_bending_strain_at_support",
-            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support (a strain gauge's reading)",
+            description: "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
             unit: "m/m",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_at_pivot",
-            description: "-E I eta'''(0), the ramp's shear force at the pivot P",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_below_support",
-            description: "-E I eta'''(l9-), the ramp's shear force just below the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_force_above_support",
-            description: "-E I eta'''(l9+), the ramp's shear force just above the elevating cylinder",
-            unit: "N",
-        },
-        OutputInfo {
-            key: "ramp_shear_jump_at_support",
-            description: "V(l9-) - V(l9+), the jump of the shear force at the elevating cylinder (the cylinder's force in the exact beam; see cylinder_force)",
-            unit: "N",
         },
         OutputInfo {
             key: "ramp_lateral_bending_moment_at_pivot",
@@ -1474,11 +1440,36 @@ pub static INFO: ModelInfo = ModelInfo {
             description: "force of the top construction on the pack at the trunnions P along w, to the right of the line of fire (momentum balance)",
             unit: "N",
         },
+        OutputInfo {
+            key: "ramp_bending_moment_at_support",
+            description: "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+            unit: "N m",
+        },
+        OutputInfo {
+            key: "ramp_bending_stress_at_support",
+            description: "M(l9) / W, the bending stress at the cylinder support",
+            unit: "Pa",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_at_pivot",
+            description: "the ramp's shear force at the pivot P, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_below_support",
+            description: "the ramp's shear force just below the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
+        OutputInfo {
+            key: "ramp_shear_force_above_support",
+            description: "the ramp's shear force just above the elevating cylinder, from the loads beyond it (force summation)",
+            unit: "N",
+        },
     ],
     fields: &[
         FieldInfo {
             key: "ramp_bending_moment",
-            description: "E I eta''(lambda) along the ramp, from the pivot (0) to the tip (l10)",
+            description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)",
             unit: "N m",
             position_unit: "m",
             stations: 22,
@@ -1651,7 +1642,7 @@ pub static INFO: ModelInfo = ModelInfo {
     sensitivities: false,
     listing: include_str!("spatial_free_4.txt"),
 };
-///Everything that depends on the parameters only: the parameters by name and 3876 values computed once per launch.
+///Everything that depends on the parameters only: the parameters by name and 4023 values computed once per launch.
 pub struct Prepared<T> {
     ///gravitational acceleration [m/s^2].
     pub gravity: T,
@@ -1759,6 +1750,7 @@ pub struct Prepared<T> {
     pub h_fa4f7316bd: T,
     pub k_0001217f95: T,
     pub k_00070f2e64: T,
+    pub k_001afdc97a: T,
     pub k_003b7ef039: T,
     pub k_003fd65ad0: T,
     pub k_00405fe9f2: T,
@@ -1794,12 +1786,15 @@ pub struct Prepared<T> {
     pub k_0201bc30d3: T,
     pub k_020bc06f15: T,
     pub k_021df4a824: T,
+    pub k_022ce3e43d: T,
     pub k_022d873a72: T,
+    pub k_0234c8921b: T,
     pub k_0264fbc507: T,
     pub k_0281b4ae22: T,
     pub k_0297ffecdf: T,
     pub k_02b5e04943: T,
     pub k_031e110afe: T,
+    pub k_032233c68f: T,
     pub k_032574d636: T,
     pub k_0332652db6: T,
     pub k_033decc4f7: T,
@@ -1814,6 +1809,7 @@ pub struct Prepared<T> {
     pub k_03cd25e58a: T,
     pub k_03d305225c: T,
     pub k_03eb0910eb: T,
+    pub k_04060c5a2d: T,
     pub k_040f9f1657: T,
     pub k_041ac72e07: T,
     pub k_042b3e0f96: T,
@@ -1825,9 +1821,7 @@ pub struct Prepared<T> {
     pub k_0472d8f461: T,
     pub k_047477597c: T,
     pub k_04c20b93a4: T,
-    pub k_04c2d13ece: T,
     pub k_04c9dbc4f8: T,
-    pub k_04cca74b37: T,
     pub k_04cd4ee2ca: T,
     pub k_04d42c0c95: T,
     pub k_04e47f1507: T,
@@ -1850,19 +1844,18 @@ pub struct Prepared<T> {
     pub k_066feab06d: T,
     pub k_067951b9e9: T,
     pub k_0690840660: T,
-    pub k_06bd8b5fa6: T,
-    pub k_06bd8e5fa6: T,
-    pub k_06bd905fa6: T,
-    pub k_06bd915fa6: T,
     pub k_06c38d7605: T,
     pub k_06ca92d589: T,
     pub k_06e38f3d81: T,
     pub k_06f02362a2: T,
     pub k_06f55397ff: T,
     pub k_071381242f: T,
+    pub k_071d26af11: T,
+    pub k_0722f2cf86: T,
     pub k_0758dd5511: T,
     pub k_07617ea4e8: T,
     pub k_076796ecdf: T,
+    pub k_0785dda72d: T,
     pub k_07ac312844: T,
     pub k_07b1b77198: T,
     pub k_07c6c1ea89: T,
@@ -1895,7 +1888,10 @@ pub struct Prepared<T> {
     pub k_0955eec9dc: T,
     pub k_0957b983f8: T,
     pub k_09583dcfc3: T,
+    pub k_096bbd8a18: T,
     pub k_09707174af: T,
+    pub k_0992d1be1c: T,
+    pub k_09a2dacae5: T,
     pub k_09b562a061: T,
     pub k_09be0c5172: T,
     pub k_09dcbe2358: T,
@@ -1903,6 +1899,7 @@ pub struct Prepared<T> {
     pub k_09e476b937: T,
     pub k_09eff7b7b4: T,
     pub k_09fa68a2b0: T,
+    pub k_0a0e5a5e7a: T,
     pub k_0a13948200: T,
     pub k_0a1f32d51b: T,
     pub k_0a29c996a3: T,
@@ -1913,10 +1910,6 @@ pub struct Prepared<T> {
     pub k_0a7de0b539: T,
     pub k_0a87a48beb: T,
     pub k_0a99d95b16: T,
-    pub k_0aaae8fcf8: T,
-    pub k_0aaaedfcf8: T,
-    pub k_0aaaeefcf8: T,
-    pub k_0aaaeffcf8: T,
     pub k_0aad575bed: T,
     pub k_0abc7dbc1d: T,
     pub k_0abc7ebc1d: T,
@@ -1926,6 +1919,7 @@ pub struct Prepared<T> {
     pub k_0acd647afd: T,
     pub k_0ade1fa2fa: T,
     pub k_0af23a9044: T,
+    pub k_0b5f56007b: T,
     pub k_0b62654d74: T,
     pub k_0b66b3a656: T,
     pub k_0b9bc591f0: T,
@@ -1938,21 +1932,18 @@ pub struct Prepared<T> {
     pub k_0bebb2adf6: T,
     pub k_0c0f4a8fa2: T,
     pub k_0c0f579269: T,
-    pub k_0c14d04b3b: T,
+    pub k_0c162c6ba0: T,
     pub k_0c1768a99f: T,
     pub k_0c37133cff: T,
     pub k_0c3968f99a: T,
     pub k_0c3da1045f: T,
+    pub k_0c5804eaff: T,
     pub k_0c588a483b: T,
     pub k_0c5a68c1ec: T,
     pub k_0c61ef53fa: T,
     pub k_0c7d854371: T,
     pub k_0c8232762e: T,
     pub k_0c8c78664f: T,
-    pub k_0c8f3663a8: T,
-    pub k_0c8f3763a8: T,
-    pub k_0c8f3863a8: T,
-    pub k_0c8f3d63a9: T,
     pub k_0c924c04f6: T,
     pub k_0cb4e777e2: T,
     pub k_0cbb1bbd23: T,
@@ -1961,6 +1952,7 @@ pub struct Prepared<T> {
     pub k_0cbb20bd23: T,
     pub k_0cbdd3b132: T,
     pub k_0cbf9d1eea: T,
+    pub k_0d05b624ea: T,
     pub k_0d1140c1a5: T,
     pub k_0d1c1774de: T,
     pub k_0d35dd2af1: T,
@@ -1972,6 +1964,7 @@ pub struct Prepared<T> {
     pub k_0d880b1166: T,
     pub k_0d94923a3f: T,
     pub k_0da2e5ae9e: T,
+    pub k_0db012159c: T,
     pub k_0dd70b5716: T,
     pub k_0df4ad55db: T,
     pub k_0e04c4d9a1: T,
@@ -1984,6 +1977,7 @@ pub struct Prepared<T> {
     pub k_0e1d288d80: T,
     pub k_0e3634a12e: T,
     pub k_0e5bcb7d24: T,
+    pub k_0e72868c6b: T,
     pub k_0e7f318b94: T,
     pub k_0e841bcb02: T,
     pub k_0ea873ecdf: T,
@@ -1993,10 +1987,6 @@ pub struct Prepared<T> {
     pub k_0ed8ce0eb6: T,
     pub k_0ee4e7619c: T,
     pub k_0ee4e8619c: T,
-    pub k_0f088dee7d: T,
-    pub k_0f0892ee7d: T,
-    pub k_0f0893ee7d: T,
-    pub k_0f0894ee7d: T,
     pub k_0f24583506: T,
     pub k_0f3857ca86: T,
     pub k_0f385eca86: T,
@@ -2006,6 +1996,7 @@ pub struct Prepared<T> {
     pub k_0f61535961: T,
     pub k_0f76afd0c2: T,
     pub k_0f850ae6c5: T,
+    pub k_0f9581bd80: T,
     pub k_0fa4c5bc70: T,
     pub k_0fbdd476aa: T,
     pub k_0fd56125d9: T,
@@ -2021,11 +2012,14 @@ pub struct Prepared<T> {
     pub k_10e6576a07: T,
     pub k_1123be06d2: T,
     pub k_1141087806: T,
+    pub k_114e0dddca: T,
     pub k_115e62c7a4: T,
+    pub k_11d3b95f1b: T,
     pub k_11d55a9440: T,
     pub k_11e801a73e: T,
     pub k_1215c5ece6: T,
     pub k_1228aa2da2: T,
+    pub k_123fa2cfe8: T,
     pub k_12569e4621: T,
     pub k_125ed53565: T,
     pub k_12821ac02b: T,
@@ -2033,6 +2027,7 @@ pub struct Prepared<T> {
     pub k_12cb5cb0c0: T,
     pub k_13056e5873: T,
     pub k_13056f47ef: T,
+    pub k_13121c6ba8: T,
     pub k_13325c5401: T,
     pub k_13328710cd: T,
     pub k_1367989488: T,
@@ -2051,6 +2046,7 @@ pub struct Prepared<T> {
     pub k_1457925c65: T,
     pub k_147b6fced2: T,
     pub k_148e07b072: T,
+    pub k_1490882336: T,
     pub k_14c84d91e3: T,
     pub k_14ce54af36: T,
     pub k_14cf2a5947: T,
@@ -2060,6 +2056,7 @@ pub struct Prepared<T> {
     pub k_14e2ba1d09: T,
     pub k_14f98a4f54: T,
     pub k_14fb8a7be3: T,
+    pub k_1506ba0d0e: T,
     pub k_15264fc4a9: T,
     pub k_152650c4a9: T,
     pub k_152651c4a9: T,
@@ -2071,19 +2068,18 @@ pub struct Prepared<T> {
     pub k_1537163a3f: T,
     pub k_1537183a3f: T,
     pub k_15371b3a3f: T,
+    pub k_154310e1a3: T,
     pub k_1547eaab93: T,
     pub k_155aa02a88: T,
     pub k_156e5de194: T,
     pub k_156f7f1d15: T,
+    pub k_158370e401: T,
     pub k_15877f2bcf: T,
     pub k_15c0f33008: T,
+    pub k_15d9585469: T,
     pub k_15e0395b9e: T,
     pub k_15e38d6516: T,
     pub k_15eccbe9c5: T,
-    pub k_15fca30c13: T,
-    pub k_15fca40c13: T,
-    pub k_15fca50c13: T,
-    pub k_15fcaa0c13: T,
     pub k_1625a19a0b: T,
     pub k_163460636a: T,
     pub k_1647d56a60: T,
@@ -2095,11 +2091,14 @@ pub struct Prepared<T> {
     pub k_168f9c996f: T,
     pub k_16a03daf30: T,
     pub k_16b77494f2: T,
+    pub k_16b94098de: T,
     pub k_16c2e9ece4: T,
     pub k_16c39d90ad: T,
     pub k_16c480926f: T,
     pub k_16d3ce41e2: T,
+    pub k_16dcf3f048: T,
     pub k_16df6e5aa6: T,
+    pub k_16fac49b03: T,
     pub k_16fc0ceeba: T,
     pub k_172f893198: T,
     pub k_1737d34322: T,
@@ -2107,10 +2106,13 @@ pub struct Prepared<T> {
     pub k_1742d4665b: T,
     pub k_175fc371df: T,
     pub k_176487c677: T,
+    pub k_176e4e9bea: T,
     pub k_176f65469b: T,
+    pub k_179042a996: T,
     pub k_17985ae66c: T,
     pub k_179c2cffa7: T,
     pub k_17abae2433: T,
+    pub k_17b7474fd4: T,
     pub k_17d6ebf4ba: T,
     pub k_17dd4c9e7a: T,
     pub k_17fd5639f6: T,
@@ -2157,17 +2159,22 @@ pub struct Prepared<T> {
     pub k_1ab50d0a2c: T,
     pub k_1ab5120a2c: T,
     pub k_1abb31efb3: T,
+    pub k_1aebcca985: T,
     pub k_1aec590a53: T,
     pub k_1aeddc9509: T,
+    pub k_1af0958f3f: T,
     pub k_1b1d838652: T,
     pub k_1b2045e2b4: T,
     pub k_1b3abe4a03: T,
     pub k_1b402299f5: T,
+    pub k_1b4049dff8: T,
     pub k_1b42992c6c: T,
     pub k_1b59c0c9e6: T,
     pub k_1b6d49a2c1: T,
     pub k_1b74b69134: T,
     pub k_1b8fcd9ffa: T,
+    pub k_1b95b7a449: T,
+    pub k_1bab14574d: T,
     pub k_1baf87246a: T,
     pub k_1bbbe70a87: T,
     pub k_1bdb9a7bc6: T,
@@ -2175,20 +2182,25 @@ pub struct Prepared<T> {
     pub k_1c0168eee7: T,
     pub k_1c02dbe6ae: T,
     pub k_1c11a755b9: T,
+    pub k_1c20b78445: T,
     pub k_1c2b357206: T,
     pub k_1c2c3577ea: T,
     pub k_1c4904bcae: T,
+    pub k_1c4e6fad6b: T,
     pub k_1c55038191: T,
     pub k_1c5cb09e38: T,
+    pub k_1c6c00febc: T,
     pub k_1c7347ee01: T,
     pub k_1c8302661b: T,
     pub k_1c8b3a5702: T,
     pub k_1c987a4c00: T,
     pub k_1cc69476b4: T,
+    pub k_1cd2feea43: T,
     pub k_1cdaddf1cc: T,
     pub k_1ce3265673: T,
     pub k_1ceaec1617: T,
     pub k_1cf388bb76: T,
+    pub k_1d0e42591f: T,
     pub k_1d1ae98819: T,
     pub k_1d2853a999: T,
     pub k_1d4a9d2437: T,
@@ -2200,9 +2212,12 @@ pub struct Prepared<T> {
     pub k_1d8a075dbb: T,
     pub k_1d8a085dbb: T,
     pub k_1d8e05d94a: T,
+    pub k_1da6faa454: T,
     pub k_1dcf99f781: T,
+    pub k_1dd605abe4: T,
     pub k_1ddfd4018b: T,
     pub k_1ddfd7018b: T,
+    pub k_1df7388c61: T,
     pub k_1e1cc2b370: T,
     pub k_1e2f14c5ba: T,
     pub k_1e539ebcf2: T,
@@ -2221,8 +2236,8 @@ pub struct Prepared<T> {
     pub k_1edaba0a7a: T,
     pub k_1edabb0a7a: T,
     pub k_1edabc0a7a: T,
-    pub k_1eec231cb0: T,
     pub k_1f0d9f138f: T,
+    pub k_1f31daef5c: T,
     pub k_1f3613593a: T,
     pub k_1f3615593a: T,
     pub k_1f3616593a: T,
@@ -2235,11 +2250,14 @@ pub struct Prepared<T> {
     pub k_1fb350fdaf: T,
     pub k_200fd5a3c8: T,
     pub k_20166b1629: T,
+    pub k_201eddb6bf: T,
+    pub k_202686b37d: T,
     pub k_2034ff8ef5: T,
     pub k_2039b2e936: T,
     pub k_205032b956: T,
     pub k_20561ac385: T,
     pub k_20784f82a4: T,
+    pub k_208a1e0ebc: T,
     pub k_209dcf4412: T,
     pub k_20bf4b6cad: T,
     pub k_20c403b3b2: T,
@@ -2256,9 +2274,11 @@ pub struct Prepared<T> {
     pub k_21989fa62a: T,
     pub k_21b0873a93: T,
     pub k_21c25dc70a: T,
+    pub k_21e41a89e6: T,
     pub k_2204f69ffd: T,
     pub k_221441e9cf: T,
     pub k_222056b105: T,
+    pub k_223e1bc05c: T,
     pub k_2246b65ac4: T,
     pub k_2293b153fe: T,
     pub k_22ae6e592c: T,
@@ -2277,6 +2297,7 @@ pub struct Prepared<T> {
     pub k_236196e27b: T,
     pub k_2378abda8e: T,
     pub k_238ce0d286: T,
+    pub k_239b43c2c8: T,
     pub k_23d1b1f964: T,
     pub k_23ed5a9564: T,
     pub k_23ee2487de: T,
@@ -2305,9 +2326,10 @@ pub struct Prepared<T> {
     pub k_24ba1e860b: T,
     pub k_24bf846511: T,
     pub k_24c4809a6d: T,
-    pub k_24d5a458a3: T,
+    pub k_252d87ecbc: T,
     pub k_252de7c9ec: T,
     pub k_25467f6d1a: T,
+    pub k_254c34c3b1: T,
     pub k_25535356c1: T,
     pub k_25749f669a: T,
     pub k_258e676cc0: T,
@@ -2322,13 +2344,8 @@ pub struct Prepared<T> {
     pub k_25f61492d0: T,
     pub k_25f7823fc6: T,
     pub k_25f91da4a4: T,
-    pub k_25fe795489: T,
-    pub k_25fe7a5489: T,
-    pub k_25fe7b5489: T,
-    pub k_25fe7c5489: T,
     pub k_2601cf9c47: T,
     pub k_261646d244: T,
-    pub k_2633d01cb4: T,
     pub k_2636980f5b: T,
     pub k_26374b781c: T,
     pub k_265062407c: T,
@@ -2360,25 +2377,18 @@ pub struct Prepared<T> {
     pub k_2749af3142: T,
     pub k_27543dbab2: T,
     pub k_2778675c63: T,
-    pub k_2782e472b6: T,
-    pub k_2782e672b6: T,
-    pub k_2782e772b6: T,
-    pub k_2782e972b6: T,
     pub k_27859fa5f3: T,
     pub k_27a8f5a759: T,
     pub k_27cd50b50d: T,
     pub k_27d0128820: T,
     pub k_27de0d1d94: T,
+    pub k_27eeb1cb1b: T,
     pub k_27f1f34813: T,
     pub k_27f6d55523: T,
     pub k_27f84b685c: T,
     pub k_280c1e8d77: T,
     pub k_280eb92afd: T,
     pub k_2817f065f3: T,
-    pub k_282e0b39c0: T,
-    pub k_282e0c39c0: T,
-    pub k_282e0d39c0: T,
-    pub k_282e0e39c0: T,
     pub k_283059e1fa: T,
     pub k_283de25a5d: T,
     pub k_284a918557: T,
@@ -2396,6 +2406,7 @@ pub struct Prepared<T> {
     pub k_2913c0eeb1: T,
     pub k_2920e707d4: T,
     pub k_292ef43de9: T,
+    pub k_2948d60dd1: T,
     pub k_295259f580: T,
     pub k_2963ffbdf0: T,
     pub k_2979127907: T,
@@ -2420,6 +2431,7 @@ pub struct Prepared<T> {
     pub k_2b80d84c3d: T,
     pub k_2b8af19c00: T,
     pub k_2b99fd1005: T,
+    pub k_2bbcc232a7: T,
     pub k_2bd0ade9e8: T,
     pub k_2bef4ccd03: T,
     pub k_2c33712de4: T,
@@ -2435,6 +2447,8 @@ pub struct Prepared<T> {
     pub k_2d09c7dee9: T,
     pub k_2d185ab4ae: T,
     pub k_2d1bdd6f2e: T,
+    pub k_2d1c2f4661: T,
+    pub k_2d266f25b1: T,
     pub k_2d38a8425a: T,
     pub k_2d41b7656c: T,
     pub k_2d5dea38e3: T,
@@ -2463,26 +2477,31 @@ pub struct Prepared<T> {
     pub k_2eae130aaf: T,
     pub k_2eaed9516a: T,
     pub k_2ecfff6273: T,
+    pub k_2ef5457fce: T,
     pub k_2ef71ca75c: T,
     pub k_2f0bc8bd04: T,
     pub k_2f4baf2fbc: T,
     pub k_2f77ff0e4b: T,
+    pub k_2f896baf15: T,
     pub k_2f99ac45e1: T,
     pub k_2fa4804ac8: T,
     pub k_2fb5d2e862: T,
+    pub k_2fc9c5318d: T,
     pub k_2fe7452e23: T,
     pub k_2ffeb32691: T,
     pub k_3014439549: T,
+    pub k_304b1c60f8: T,
     pub k_3050250c10: T,
     pub k_3052ddd00f: T,
     pub k_305db68533: T,
     pub k_3065f10fc2: T,
     pub k_30707fd65b: T,
     pub k_3072e0bdc7: T,
+    pub k_307421223f: T,
     pub k_309cd9ad9e: T,
     pub k_30c9774ace: T,
     pub k_30cbe5bed9: T,
-    pub k_30fd691cbb: T,
+    pub k_30ddb83119: T,
     pub k_3104709fac: T,
     pub k_3109c12297: T,
     pub k_311df48e92: T,
@@ -2501,6 +2520,8 @@ pub struct Prepared<T> {
     pub k_3210f9a07c: T,
     pub k_3213f64c35: T,
     pub k_321604639a: T,
+    pub k_3236f78bdd: T,
+    pub k_324c23262b: T,
     pub k_326402e2c8: T,
     pub k_326e1a31ad: T,
     pub k_328873d9ea: T,
@@ -2510,8 +2531,11 @@ pub struct Prepared<T> {
     pub k_32fad82461: T,
     pub k_331a300e1e: T,
     pub k_333bfd77eb: T,
+    pub k_334486dc69: T,
+    pub k_3352cf5f2d: T,
     pub k_335387571b: T,
     pub k_3369e10dc4: T,
+    pub k_336e039c96: T,
     pub k_337bd5e266: T,
     pub k_338363a0e4: T,
     pub k_3385f2c4b6: T,
@@ -2547,10 +2571,12 @@ pub struct Prepared<T> {
     pub k_35b36fbc0b: T,
     pub k_35e397762e: T,
     pub k_36132ef80a: T,
+    pub k_362425c259: T,
     pub k_36441cd02d: T,
     pub k_366d2373ca: T,
     pub k_367142f861: T,
     pub k_36731d42bc: T,
+    pub k_368264836d: T,
     pub k_36a3ccd1e6: T,
     pub k_36ae57ddd6: T,
     pub k_36b7b89fc6: T,
@@ -2560,6 +2586,7 @@ pub struct Prepared<T> {
     pub k_372043a761: T,
     pub k_373b11c34f: T,
     pub k_373bf017e7: T,
+    pub k_3741b6c1ba: T,
     pub k_3745be9d25: T,
     pub k_3747368d3e: T,
     pub k_374c8c5ff3: T,
@@ -2567,15 +2594,16 @@ pub struct Prepared<T> {
     pub k_376200bd03: T,
     pub k_376202e0ce: T,
     pub k_377f32ee22: T,
+    pub k_37803da5c3: T,
     pub k_379d416911: T,
     pub k_37b604a05a: T,
     pub k_37cf921635: T,
     pub k_37f22363c6: T,
+    pub k_37feeae8dc: T,
     pub k_380466b9ee: T,
     pub k_38103aff1f: T,
     pub k_3822e6ed5d: T,
     pub k_38393ce6e4: T,
-    pub k_3845161cbf: T,
     pub k_3847a33c15: T,
     pub k_38501d5988: T,
     pub k_385bcd0c72: T,
@@ -2595,6 +2623,7 @@ pub struct Prepared<T> {
     pub k_395849d135: T,
     pub k_39658cbe6b: T,
     pub k_39b32e990f: T,
+    pub k_39bed3a7a6: T,
     pub k_39d71e8fdd: T,
     pub k_39dfac4695: T,
     pub k_39eb94b4f6: T,
@@ -2617,16 +2646,20 @@ pub struct Prepared<T> {
     pub k_3a968516d6: T,
     pub k_3ac37454b5: T,
     pub k_3ac7595aa8: T,
+    pub k_3ae865ef1f: T,
     pub k_3aed919f28: T,
+    pub k_3af5f233bc: T,
     pub k_3b05ef3d45: T,
     pub k_3b0a23aed5: T,
     pub k_3b1d707f17: T,
     pub k_3b2062efb5: T,
+    pub k_3b20ecb7b0: T,
     pub k_3b2c4c2b04: T,
     pub k_3b43caf1b2: T,
     pub k_3b73c9783b: T,
     pub k_3b7b98f6aa: T,
     pub k_3b85f77184: T,
+    pub k_3b8d07f1c0: T,
     pub k_3baee9ec56: T,
     pub k_3bafcc9df2: T,
     pub k_3bc381a5fe: T,
@@ -2635,8 +2668,10 @@ pub struct Prepared<T> {
     pub k_3c2e64d13d: T,
     pub k_3c30512c62: T,
     pub k_3c3f26ea1a: T,
+    pub k_3c44e3c78b: T,
     pub k_3c79729ddf: T,
     pub k_3c86c9dd6a: T,
+    pub k_3c9677c41b: T,
     pub k_3ca7e3cdea: T,
     pub k_3cb4c39c0a: T,
     pub k_3cccdedf14: T,
@@ -2668,14 +2703,17 @@ pub struct Prepared<T> {
     pub k_3dfb670e81: T,
     pub k_3dfecfb115: T,
     pub k_3e11680653: T,
+    pub k_3e17a9786b: T,
     pub k_3e1ed3a188: T,
     pub k_3e3103e90c: T,
+    pub k_3e3c4b0c57: T,
     pub k_3e4a3d2f16: T,
     pub k_3e4fd553f0: T,
     pub k_3e506e69b3: T,
     pub k_3e664fc4cf: T,
     pub k_3e7f3045f7: T,
     pub k_3e93ce0e91: T,
+    pub k_3ea267a80f: T,
     pub k_3ece228053: T,
     pub k_3ee77940b8: T,
     pub k_3ef425e295: T,
@@ -2723,6 +2761,7 @@ pub struct Prepared<T> {
     pub k_41fe9324eb: T,
     pub k_4207acf4a1: T,
     pub k_422c0660c4: T,
+    pub k_4239d10e46: T,
     pub k_424629a60d: T,
     pub k_424b439936: T,
     pub k_4259d27e3c: T,
@@ -2733,6 +2772,7 @@ pub struct Prepared<T> {
     pub k_42bfc7392a: T,
     pub k_42d36137c3: T,
     pub k_42d8b0d752: T,
+    pub k_42e2d53186: T,
     pub k_42e4cfaabf: T,
     pub k_42e7f4134a: T,
     pub k_42fc97457d: T,
@@ -2754,12 +2794,14 @@ pub struct Prepared<T> {
     pub k_446ee286cd: T,
     pub k_447c3ffee9: T,
     pub k_449ca49415: T,
+    pub k_44a7a012d1: T,
     pub k_44bb49c21c: T,
     pub k_44d07b730e: T,
     pub k_44e28b71e2: T,
     pub k_44eae0ced0: T,
     pub k_4504a6e9ef: T,
     pub k_4523ec5c57: T,
+    pub k_45477c3513: T,
     pub k_454d4377f6: T,
     pub k_454e02b119: T,
     pub k_4584b24fe5: T,
@@ -2771,6 +2813,7 @@ pub struct Prepared<T> {
     pub k_4626d7f701: T,
     pub k_4626d8f701: T,
     pub k_4626daf701: T,
+    pub k_462b20af07: T,
     pub k_463238e347: T,
     pub k_464579eff9: T,
     pub k_46563d45d2: T,
@@ -2790,6 +2833,7 @@ pub struct Prepared<T> {
     pub k_47b240bee3: T,
     pub k_47b2fc0fdc: T,
     pub k_47c5ae0ed8: T,
+    pub k_47daa55fb6: T,
     pub k_47de5efd79: T,
     pub k_47e5206d60: T,
     pub k_47ea8c388e: T,
@@ -2798,15 +2842,19 @@ pub struct Prepared<T> {
     pub k_4803e4bb9a: T,
     pub k_4803e5bb9a: T,
     pub k_4809bd22cf: T,
+    pub k_48295572f0: T,
+    pub k_484b9ab165: T,
     pub k_487f096cbf: T,
     pub k_48af9e3c1a: T,
     pub k_48ba2ac238: T,
+    pub k_48cc1bc30b: T,
     pub k_48d8c05fd4: T,
     pub k_48dbe295e1: T,
     pub k_48defa50f4: T,
     pub k_48e9460c64: T,
     pub k_48e9aec602: T,
     pub k_49289fe87a: T,
+    pub k_496147521f: T,
     pub k_496dee592f: T,
     pub k_4976d8c058: T,
     pub k_4976dac058: T,
@@ -2828,10 +2876,12 @@ pub struct Prepared<T> {
     pub k_49f9479202: T,
     pub k_49f977327a: T,
     pub k_4a006042a8: T,
+    pub k_4a0ba342d2: T,
     pub k_4a116297d2: T,
     pub k_4a116397d2: T,
     pub k_4a116597d2: T,
     pub k_4a116897d2: T,
+    pub k_4a1216fb58: T,
     pub k_4a2169df0e: T,
     pub k_4a26c7480c: T,
     pub k_4a3f791952: T,
@@ -2862,6 +2912,7 @@ pub struct Prepared<T> {
     pub k_4bf8309b9d: T,
     pub k_4bf8d21d4b: T,
     pub k_4c00beb676: T,
+    pub k_4c02536293: T,
     pub k_4c054acfe5: T,
     pub k_4c1506d877: T,
     pub k_4c6845d337: T,
@@ -2876,6 +2927,7 @@ pub struct Prepared<T> {
     pub k_4ca08618d7: T,
     pub k_4ca08718d7: T,
     pub k_4ccd22f309: T,
+    pub k_4cd3a89178: T,
     pub k_4ce2a58fb0: T,
     pub k_4cf47a0d8d: T,
     pub k_4d2f051331: T,
@@ -2897,6 +2949,7 @@ pub struct Prepared<T> {
     pub k_4e1c12f379: T,
     pub k_4e1ddcc084: T,
     pub k_4e2c087ea4: T,
+    pub k_4e5cc0cfcd: T,
     pub k_4e6d411c5f: T,
     pub k_4e709ebd02: T,
     pub k_4e7e94918c: T,
@@ -2920,6 +2973,7 @@ pub struct Prepared<T> {
     pub k_4f9105feed: T,
     pub k_4fa4065870: T,
     pub k_4fab22b1ad: T,
+    pub k_4fbc6a204a: T,
     pub k_4fd42237cd: T,
     pub k_4fd5edae89: T,
     pub k_4fd9b1d396: T,
@@ -2936,6 +2990,7 @@ pub struct Prepared<T> {
     pub k_50ba404e47: T,
     pub k_50cc6ca807: T,
     pub k_50ef13e9e4: T,
+    pub k_5110fd9890: T,
     pub k_51161e5f2f: T,
     pub k_512145e83d: T,
     pub k_51214ae83d: T,
@@ -2952,6 +3007,7 @@ pub struct Prepared<T> {
     pub k_5183c758dd: T,
     pub k_5183c858dd: T,
     pub k_5186b7ebb5: T,
+    pub k_51a0fbadcb: T,
     pub k_51d53f5ba2: T,
     pub k_51dbe084cf: T,
     pub k_521a391983: T,
@@ -2972,6 +3028,7 @@ pub struct Prepared<T> {
     pub k_52f1ee6bd5: T,
     pub k_530d916e8f: T,
     pub k_532977d618: T,
+    pub k_532f87e7d3: T,
     pub k_5335fbcc55: T,
     pub k_536f8f57fd: T,
     pub k_537234f63d: T,
@@ -3022,6 +3079,7 @@ pub struct Prepared<T> {
     pub k_5640d39831: T,
     pub k_56592c9c36: T,
     pub k_5660cf9f5d: T,
+    pub k_567814bc49: T,
     pub k_568b2f5de6: T,
     pub k_569de00dfc: T,
     pub k_56a073b45b: T,
@@ -3029,11 +3087,14 @@ pub struct Prepared<T> {
     pub k_56d3a92889: T,
     pub k_56d79e4937: T,
     pub k_56da3c9c18: T,
+    pub k_56e14b604c: T,
+    pub k_56e50639e0: T,
     pub k_56e9664d86: T,
     pub k_56f351b1b1: T,
     pub k_571c3a5dc7: T,
     pub k_5721ecca9b: T,
     pub k_573bb8b96c: T,
+    pub k_5742b8a8f4: T,
     pub k_5749571012: T,
     pub k_5781969f4c: T,
     pub k_578a167788: T,
@@ -3045,16 +3106,22 @@ pub struct Prepared<T> {
     pub k_5801003298: T,
     pub k_580851470b: T,
     pub k_580eb55fb2: T,
+    pub k_58158ff46b: T,
     pub k_5820d98f61: T,
     pub k_582bf09d93: T,
     pub k_5838b632ea: T,
+    pub k_5840247e4c: T,
+    pub k_585b84f748: T,
+    pub k_586cb67e13: T,
     pub k_587924bdf8: T,
     pub k_587f87790c: T,
     pub k_5882c7c353: T,
     pub k_5884d96d6d: T,
     pub k_589813396a: T,
     pub k_58a17207a1: T,
+    pub k_58b205fa1f: T,
     pub k_58bf854d3f: T,
+    pub k_58cfafbc6a: T,
     pub k_58d6495e9f: T,
     pub k_58dddf0771: T,
     pub k_58de58c37f: T,
@@ -3066,6 +3133,7 @@ pub struct Prepared<T> {
     pub k_593f8bd7a0: T,
     pub k_5967f6548d: T,
     pub k_596f659f3b: T,
+    pub k_598b012295: T,
     pub k_5997907386: T,
     pub k_59a33a9ed5: T,
     pub k_59a422055e: T,
@@ -3073,11 +3141,13 @@ pub struct Prepared<T> {
     pub k_59c5c1b7bc: T,
     pub k_59c69f6f32: T,
     pub k_59db99eb12: T,
+    pub k_59e3f80a18: T,
     pub k_59ea7b1aae: T,
     pub k_5a0968ca84: T,
     pub k_5a405722bc: T,
     pub k_5a405a22bc: T,
     pub k_5a4caae0f8: T,
+    pub k_5a6b353a5c: T,
     pub k_5a828b7146: T,
     pub k_5a96cc41ad: T,
     pub k_5a9a00f2a8: T,
@@ -3103,6 +3173,7 @@ pub struct Prepared<T> {
     pub k_5be22f4f28: T,
     pub k_5bfc7d4233: T,
     pub k_5c2ef72356: T,
+    pub k_5c591078e2: T,
     pub k_5c6da26916: T,
     pub k_5c6da36916: T,
     pub k_5c6da46916: T,
@@ -3120,10 +3191,6 @@ pub struct Prepared<T> {
     pub k_5cfdf08b22: T,
     pub k_5d15d35e5d: T,
     pub k_5d321b0a99: T,
-    pub k_5d4218d49e: T,
-    pub k_5d421bd49e: T,
-    pub k_5d421dd49e: T,
-    pub k_5d421ed49e: T,
     pub k_5d5f8a8f82: T,
     pub k_5d88b2f4d1: T,
     pub k_5d8b440cb0: T,
@@ -3131,6 +3198,7 @@ pub struct Prepared<T> {
     pub k_5db01787ca: T,
     pub k_5dbce7aabe: T,
     pub k_5dc47a1de8: T,
+    pub k_5dcdd6a088: T,
     pub k_5de0246505: T,
     pub k_5e0809310e: T,
     pub k_5e3c6de444: T,
@@ -3171,6 +3239,7 @@ pub struct Prepared<T> {
     pub k_605ea79f9f: T,
     pub k_60604fc3df: T,
     pub k_607aa382c6: T,
+    pub k_6096520585: T,
     pub k_6098c65442: T,
     pub k_60cc040079: T,
     pub k_60e5ca7a14: T,
@@ -3190,6 +3259,7 @@ pub struct Prepared<T> {
     pub k_6207bcd06a: T,
     pub k_6213116387: T,
     pub k_6236d7cd82: T,
+    pub k_626c3618b1: T,
     pub k_627118de26: T,
     pub k_6297079119: T,
     pub k_62a67b57ac: T,
@@ -3207,6 +3277,7 @@ pub struct Prepared<T> {
     pub k_6359dcd9f7: T,
     pub k_636766e4b8: T,
     pub k_6371a2207f: T,
+    pub k_637c1dbae7: T,
     pub k_638961213b: T,
     pub k_639d184a4d: T,
     pub k_639ed99665: T,
@@ -3218,6 +3289,7 @@ pub struct Prepared<T> {
     pub k_63f4973ce9: T,
     pub k_63fd01cd5e: T,
     pub k_63fe9d5bd5: T,
+    pub k_6403cef456: T,
     pub k_642f9426b1: T,
     pub k_6431512996: T,
     pub k_6442c27e47: T,
@@ -3225,15 +3297,12 @@ pub struct Prepared<T> {
     pub k_64473e7c6d: T,
     pub k_64473f7c6d: T,
     pub k_6461b56817: T,
+    pub k_646d70aa1b: T,
     pub k_6472e3e397: T,
     pub k_6484d9da93: T,
     pub k_64a2d6c4c4: T,
     pub k_64b1eb1e02: T,
     pub k_64bbd0bae4: T,
-    pub k_64ded20da2: T,
-    pub k_64ded30da2: T,
-    pub k_64ded40da2: T,
-    pub k_64ded50da2: T,
     pub k_6540758573: T,
     pub k_6540907dce: T,
     pub k_6561b33afe: T,
@@ -3260,15 +3329,13 @@ pub struct Prepared<T> {
     pub k_6694ed9ada: T,
     pub k_66999df1ca: T,
     pub k_66bc87e44a: T,
+    pub k_66c6a568d1: T,
     pub k_66fb5da719: T,
     pub k_6706516311: T,
     pub k_67142ac33d: T,
     pub k_6725ac0538: T,
-    pub k_6736d69731: T,
-    pub k_6736d79731: T,
-    pub k_6736d89731: T,
-    pub k_6736d99731: T,
     pub k_674cfe0156: T,
+    pub k_6792cfadb0: T,
     pub k_6798b78cf3: T,
     pub k_679b21231f: T,
     pub k_67a2b17c9a: T,
@@ -3314,6 +3381,8 @@ pub struct Prepared<T> {
     pub k_6a84036c46: T,
     pub k_6a85337d4f: T,
     pub k_6a922dc487: T,
+    pub k_6a957c577d: T,
+    pub k_6a9a037ecb: T,
     pub k_6aa2f0c7be: T,
     pub k_6aa4fe0fb3: T,
     pub k_6aaaf8ed65: T,
@@ -3327,6 +3396,7 @@ pub struct Prepared<T> {
     pub k_6af43748ed: T,
     pub k_6b084ebd11: T,
     pub k_6b0c5f9dca: T,
+    pub k_6b13a314f2: T,
     pub k_6b1eb633d7: T,
     pub k_6b212021e9: T,
     pub k_6b323cc27e: T,
@@ -3349,6 +3419,7 @@ pub struct Prepared<T> {
     pub k_6c2d8b1231: T,
     pub k_6c2d8e1231: T,
     pub k_6c33a5d41f: T,
+    pub k_6c40c51ad9: T,
     pub k_6c45b9e09c: T,
     pub k_6c6bcca36a: T,
     pub k_6c705dac5f: T,
@@ -3369,6 +3440,7 @@ pub struct Prepared<T> {
     pub k_6da513eebd: T,
     pub k_6daae93d61: T,
     pub k_6dca21de07: T,
+    pub k_6dd12c6cac: T,
     pub k_6dd3d8ea30: T,
     pub k_6df7db392d: T,
     pub k_6e0c54904a: T,
@@ -3385,6 +3457,7 @@ pub struct Prepared<T> {
     pub k_6ecb6d7b69: T,
     pub k_6ed9b2c1c8: T,
     pub k_6ee306d53b: T,
+    pub k_6ef6428d49: T,
     pub k_6f22e979db: T,
     pub k_6f5fc505cf: T,
     pub k_6f665093d2: T,
@@ -3401,6 +3474,7 @@ pub struct Prepared<T> {
     pub k_7022e8f326: T,
     pub k_70438381d2: T,
     pub k_705e203a5e: T,
+    pub k_70779ccb05: T,
     pub k_707c689ff2: T,
     pub k_70a01582c4: T,
     pub k_70ca307e14: T,
@@ -3409,6 +3483,7 @@ pub struct Prepared<T> {
     pub k_70e832d9f2: T,
     pub k_70e833d9f2: T,
     pub k_70e834d9f2: T,
+    pub k_70f618240c: T,
     pub k_712319974a: T,
     pub k_714fb42166: T,
     pub k_7159b91001: T,
@@ -3416,6 +3491,7 @@ pub struct Prepared<T> {
     pub k_7159bc1001: T,
     pub k_7159bf1001: T,
     pub k_715c76b196: T,
+    pub k_716ad2abe8: T,
     pub k_7179871ceb: T,
     pub k_71938c5bac: T,
     pub k_7194c0e094: T,
@@ -3423,14 +3499,13 @@ pub struct Prepared<T> {
     pub k_71ad65ac02: T,
     pub k_71b1d4b617: T,
     pub k_71be55d693: T,
-    pub k_71d458f691: T,
-    pub k_71d459f691: T,
-    pub k_71d45bf691: T,
-    pub k_71d45ef691: T,
+    pub k_71e6e84168: T,
     pub k_71ee4d6c94: T,
     pub k_7209ef9df8: T,
     pub k_722cea41b8: T,
     pub k_723c611eda: T,
+    pub k_72409d55c7: T,
+    pub k_725ea30409: T,
     pub k_7266749802: T,
     pub k_726ea85237: T,
     pub k_727055b5a6: T,
@@ -3461,6 +3536,7 @@ pub struct Prepared<T> {
     pub k_73d3fce3b2: T,
     pub k_73d54968f0: T,
     pub k_73fa8968e2: T,
+    pub k_74231b9156: T,
     pub k_74251f665e: T,
     pub k_745805888e: T,
     pub k_746b38f017: T,
@@ -3483,6 +3559,7 @@ pub struct Prepared<T> {
     pub k_75ffa467a8: T,
     pub k_75ffa667a8: T,
     pub k_7627cdfa0a: T,
+    pub k_76295191cc: T,
     pub k_763db550f4: T,
     pub k_764d960f10: T,
     pub k_7663d4c05b: T,
@@ -3502,16 +3579,16 @@ pub struct Prepared<T> {
     pub k_77144f2182: T,
     pub k_7714542182: T,
     pub k_77162a8564: T,
+    pub k_771ce1d36a: T,
     pub k_7722f2421b: T,
     pub k_772e8c33d8: T,
     pub k_775344a2e8: T,
     pub k_776b0c17f6: T,
+    pub k_7770d06960: T,
+    pub k_777763fba3: T,
     pub k_779075a0d7: T,
-    pub k_779b6e5cf6: T,
-    pub k_779b735cf6: T,
-    pub k_779b745cf6: T,
-    pub k_779b755cf6: T,
     pub k_77ab79b795: T,
+    pub k_77b201cdc4: T,
     pub k_77b806627b: T,
     pub k_77c7865916: T,
     pub k_77d78e1a45: T,
@@ -3552,8 +3629,8 @@ pub struct Prepared<T> {
     pub k_7972938114: T,
     pub k_7976e3b1ad: T,
     pub k_7979d49a33: T,
+    pub k_797d85e99d: T,
     pub k_79892daad8: T,
-    pub k_799debf4b0: T,
     pub k_79bf07ef8f: T,
     pub k_79cd2a82d4: T,
     pub k_7a1fc1e328: T,
@@ -3575,12 +3652,15 @@ pub struct Prepared<T> {
     pub k_7b22dced88: T,
     pub k_7b4f580094: T,
     pub k_7b57aaf062: T,
+    pub k_7b598c2308: T,
+    pub k_7b60c20c79: T,
     pub k_7b65f2991e: T,
     pub k_7b7a18865f: T,
     pub k_7b7cf2eae6: T,
     pub k_7b802d6a44: T,
     pub k_7b89183544: T,
     pub k_7b8ef57007: T,
+    pub k_7b951a0a5d: T,
     pub k_7b9faf94cc: T,
     pub k_7bc8e64038: T,
     pub k_7bdfddf2d0: T,
@@ -3610,8 +3690,7 @@ pub struct Prepared<T> {
     pub k_7d28df22b2: T,
     pub k_7d2a621e0f: T,
     pub k_7d3446143a: T,
-    pub k_7d36761c3b: T,
-    pub k_7d36791c3b: T,
+    pub k_7d4bc76564: T,
     pub k_7d5d7111b5: T,
     pub k_7d616f455d: T,
     pub k_7d642b55b9: T,
@@ -3621,9 +3700,12 @@ pub struct Prepared<T> {
     pub k_7d87fb47e5: T,
     pub k_7dc1c38e68: T,
     pub k_7dc8735a1b: T,
+    pub k_7df53764c0: T,
     pub k_7df7b231a0: T,
     pub k_7e0002115f: T,
+    pub k_7e3aa3fcbe: T,
     pub k_7e3ed1891f: T,
+    pub k_7e47310b73: T,
     pub k_7e5d84b98d: T,
     pub k_7e793aaac0: T,
     pub k_7e9f379e41: T,
@@ -3661,6 +3743,8 @@ pub struct Prepared<T> {
     pub k_7f9b709cd0: T,
     pub k_7faf456151: T,
     pub k_7fb8950632: T,
+    pub k_7fbfbbc049: T,
+    pub k_7fc6925a3f: T,
     pub k_7fd3024c7d: T,
     pub k_7fd3034c7d: T,
     pub k_7fd3054c7d: T,
@@ -3675,6 +3759,7 @@ pub struct Prepared<T> {
     pub k_8058899399: T,
     pub k_806796a2a3: T,
     pub k_8069cb2272: T,
+    pub k_807002599b: T,
     pub k_807e0915f5: T,
     pub k_808a5997b9: T,
     pub k_80a1c06539: T,
@@ -3708,6 +3793,7 @@ pub struct Prepared<T> {
     pub k_8292f430f8: T,
     pub k_82afa99ad0: T,
     pub k_82bf12e09d: T,
+    pub k_82c488a55f: T,
     pub k_82c54c3bbb: T,
     pub k_82e4d82750: T,
     pub k_830970ffa7: T,
@@ -3731,20 +3817,24 @@ pub struct Prepared<T> {
     pub k_83e8f9cf00: T,
     pub k_841c72ad9c: T,
     pub k_8431f5a376: T,
+    pub k_8445c10f07: T,
     pub k_84481b4ffb: T,
     pub k_844a69c7bc: T,
     pub k_844a6cc7bc: T,
     pub k_845feba4ca: T,
     pub k_845ff2a4ca: T,
+    pub k_84666d3855: T,
     pub k_8469841cfd: T,
     pub k_84853f7ae2: T,
     pub k_8485997b15: T,
     pub k_848d51d289: T,
     pub k_8490bd7e5e: T,
+    pub k_849b7e6315: T,
     pub k_84b21274da: T,
     pub k_84cb58efa4: T,
     pub k_84e1cffbab: T,
     pub k_85297f6c7a: T,
+    pub k_8530452554: T,
     pub k_8531e56ea9: T,
     pub k_85348ade24: T,
     pub k_853aa87b41: T,
@@ -3763,10 +3853,12 @@ pub struct Prepared<T> {
     pub k_85c2d8992d: T,
     pub k_85e35308b5: T,
     pub k_85e7b774bb: T,
+    pub k_85f1e5b2ca: T,
     pub k_86069fb162: T,
     pub k_860aae7952: T,
     pub k_86150b2d27: T,
     pub k_86292be1ea: T,
+    pub k_8647b0dd22: T,
     pub k_865436fdd6: T,
     pub k_86754f76e5: T,
     pub k_8687f60206: T,
@@ -3775,6 +3867,7 @@ pub struct Prepared<T> {
     pub k_869f863275: T,
     pub k_86a7dae9cb: T,
     pub k_86cd23fb06: T,
+    pub k_86dcd6393c: T,
     pub k_86e5dd54e6: T,
     pub k_86e8b019f4: T,
     pub k_86e8b119f4: T,
@@ -3795,6 +3888,7 @@ pub struct Prepared<T> {
     pub k_87a1f48aa7: T,
     pub k_87a4d3b699: T,
     pub k_87be2a364b: T,
+    pub k_87c29505b4: T,
     pub k_87d616ac60: T,
     pub k_87dd931b3b: T,
     pub k_87fd935731: T,
@@ -3823,14 +3917,12 @@ pub struct Prepared<T> {
     pub k_89a96c6aca: T,
     pub k_89af8be3e7: T,
     pub k_89cc40b463: T,
+    pub k_89e08ed4ee: T,
+    pub k_89e6f835aa: T,
     pub k_89ea20e1a5: T,
     pub k_8a0ec0f2de: T,
     pub k_8a1ba01233: T,
     pub k_8a2cabb789: T,
-    pub k_8a3ed26f2b: T,
-    pub k_8a3ed36f2b: T,
-    pub k_8a3ed46f2b: T,
-    pub k_8a3ed96f2b: T,
     pub k_8a80f48d94: T,
     pub k_8a8a93b369: T,
     pub k_8a8fac8a29: T,
@@ -3849,6 +3941,7 @@ pub struct Prepared<T> {
     pub k_8b369c274f: T,
     pub k_8b56fb7604: T,
     pub k_8b7417fa98: T,
+    pub k_8b9b033d11: T,
     pub k_8ba7a1b2d8: T,
     pub k_8ba9f87b68: T,
     pub k_8bb922b510: T,
@@ -3856,10 +3949,6 @@ pub struct Prepared<T> {
     pub k_8bb928b510: T,
     pub k_8bc02630bd: T,
     pub k_8bfc3c7da3: T,
-    pub k_8c156f7270: T,
-    pub k_8c15717270: T,
-    pub k_8c15727270: T,
-    pub k_8c15747270: T,
     pub k_8c3118a1c9: T,
     pub k_8c36b00170: T,
     pub k_8c36b10170: T,
@@ -3907,12 +3996,15 @@ pub struct Prepared<T> {
     pub k_8f8d6f1dec: T,
     pub k_8f8f31f448: T,
     pub k_8fbc84032b: T,
+    pub k_8fc0ac1a33: T,
     pub k_8fc31ead54: T,
     pub k_8fd4d9dfaf: T,
     pub k_8fe8203c58: T,
     pub k_8feb1babca: T,
     pub k_9007c01e1a: T,
     pub k_9008d7ded5: T,
+    pub k_904528bb42: T,
+    pub k_9081d5fc7a: T,
     pub k_908326f0b7: T,
     pub k_9086cc3331: T,
     pub k_9093fec6ac: T,
@@ -3936,6 +4028,7 @@ pub struct Prepared<T> {
     pub k_919b4935e2: T,
     pub k_91a5744e08: T,
     pub k_91c435a0c4: T,
+    pub k_91c861e92e: T,
     pub k_91d64fb350: T,
     pub k_91d7b90623: T,
     pub k_91dc331bac: T,
@@ -3952,11 +4045,8 @@ pub struct Prepared<T> {
     pub k_9248bd2492: T,
     pub k_9250be7cb2: T,
     pub k_9274604b11: T,
+    pub k_9278d4e7ae: T,
     pub k_927e0e6e69: T,
-    pub k_927f9bd8d6: T,
-    pub k_927f9cd8d6: T,
-    pub k_927f9dd8d6: T,
-    pub k_927f9ed8d6: T,
     pub k_9297635437: T,
     pub k_929a8c8166: T,
     pub k_92b175a390: T,
@@ -3974,6 +4064,7 @@ pub struct Prepared<T> {
     pub k_930cee6f77: T,
     pub k_9322ac5c7e: T,
     pub k_9331702bb6: T,
+    pub k_933babd7a9: T,
     pub k_93404d821e: T,
     pub k_9363fab541: T,
     pub k_936f1a6f33: T,
@@ -3981,7 +4072,9 @@ pub struct Prepared<T> {
     pub k_937abd5b71: T,
     pub k_937b4b44b7: T,
     pub k_937eac6b0e: T,
+    pub k_938ba61b6c: T,
     pub k_93a17d8638: T,
+    pub k_93a7ce10ce: T,
     pub k_93ae5fc859: T,
     pub k_93b136ef96: T,
     pub k_93bd463102: T,
@@ -3998,6 +4091,7 @@ pub struct Prepared<T> {
     pub k_94fea0fafc: T,
     pub k_9505f86da1: T,
     pub k_9508fb3f72: T,
+    pub k_9510e77e5d: T,
     pub k_951979d702: T,
     pub k_952644b55f: T,
     pub k_952645b55f: T,
@@ -4026,6 +4120,7 @@ pub struct Prepared<T> {
     pub k_965fc21dbf: T,
     pub k_96603e8b63: T,
     pub k_96644c69a3: T,
+    pub k_9678f9b554: T,
     pub k_9688220b35: T,
     pub k_969863b409: T,
     pub k_969cf9e6b6: T,
@@ -4044,15 +4139,12 @@ pub struct Prepared<T> {
     pub k_97125aef8f: T,
     pub k_9731f12fa7: T,
     pub k_973911eb52: T,
-    pub k_974465025b: T,
-    pub k_974468025b: T,
-    pub k_97446a025b: T,
-    pub k_97446b025b: T,
     pub k_9762eb7b20: T,
     pub k_976c5cc5e3: T,
     pub k_977ef420e1: T,
     pub k_97804f6f30: T,
     pub k_9787656cae: T,
+    pub k_978a8e7a94: T,
     pub k_9791e2622a: T,
     pub k_97952b435a: T,
     pub k_97a8fbef06: T,
@@ -4076,14 +4168,17 @@ pub struct Prepared<T> {
     pub k_9813752cf0: T,
     pub k_982aee9c2b: T,
     pub k_982b201843: T,
+    pub k_982ca69097: T,
     pub k_98588a3368: T,
     pub k_986b2b6b23: T,
     pub k_986fdf9086: T,
     pub k_987fbaf5e2: T,
     pub k_988013da71: T,
     pub k_9887e632c5: T,
+    pub k_98b956d6ed: T,
     pub k_98c9273b4b: T,
     pub k_98e2613cae: T,
+    pub k_98ef87ecf4: T,
     pub k_9902ef33ed: T,
     pub k_990fd1fa5c: T,
     pub k_9943057337: T,
@@ -4110,10 +4205,12 @@ pub struct Prepared<T> {
     pub k_9b310a2f9e: T,
     pub k_9b38741dee: T,
     pub k_9b3ec0787b: T,
+    pub k_9b574eb02a: T,
     pub k_9b5d80f246: T,
     pub k_9b6bac6a20: T,
     pub k_9b6fa9782d: T,
     pub k_9b876c57a3: T,
+    pub k_9b95aee272: T,
     pub k_9b9994ad35: T,
     pub k_9ba4a3600e: T,
     pub k_9ba64918d6: T,
@@ -4165,6 +4262,7 @@ pub struct Prepared<T> {
     pub k_9dea713861: T,
     pub k_9dedead025: T,
     pub k_9e0223de93: T,
+    pub k_9e3927ee07: T,
     pub k_9e48f91aa4: T,
     pub k_9e4e6def29: T,
     pub k_9e4f7d22d2: T,
@@ -4185,6 +4283,7 @@ pub struct Prepared<T> {
     pub k_9efb409561: T,
     pub k_9f09106907: T,
     pub k_9f10affdae: T,
+    pub k_9f1ff87e98: T,
     pub k_9f63ae3bf2: T,
     pub k_9f64b51f90: T,
     pub k_9f672986c0: T,
@@ -4205,6 +4304,7 @@ pub struct Prepared<T> {
     pub k_a05e742037: T,
     pub k_a05e752037: T,
     pub k_a05e7a2037: T,
+    pub k_a05ef397fb: T,
     pub k_a06e780306: T,
     pub k_a09343e46a: T,
     pub k_a0b64a06d8: T,
@@ -4238,17 +4338,21 @@ pub struct Prepared<T> {
     pub k_a21e64deee: T,
     pub k_a22156b503: T,
     pub k_a228c7a398: T,
+    pub k_a284ad4ff8: T,
     pub k_a28dfb30f5: T,
     pub k_a295159a18: T,
+    pub k_a2b6bba5b8: T,
     pub k_a2c3047b9f: T,
     pub k_a2cefce11c: T,
     pub k_a2d27b6aa0: T,
     pub k_a2e2bded16: T,
+    pub k_a2e8651ace: T,
     pub k_a2eaf2d0c2: T,
     pub k_a2eb53013f: T,
     pub k_a2ebfa926c: T,
     pub k_a324a3d08d: T,
     pub k_a335273df3: T,
+    pub k_a3475a96be: T,
     pub k_a35f723fe7: T,
     pub k_a3615b1cec: T,
     pub k_a362752428: T,
@@ -4259,10 +4363,6 @@ pub struct Prepared<T> {
     pub k_a3bbbd6665: T,
     pub k_a3cd3a1344: T,
     pub k_a3d94853cb: T,
-    pub k_a3e79d6b13: T,
-    pub k_a3e79e6b13: T,
-    pub k_a3e79f6b13: T,
-    pub k_a3e7a06b13: T,
     pub k_a3ecda3e8e: T,
     pub k_a3fb3a62fd: T,
     pub k_a406c5c26b: T,
@@ -4273,16 +4373,19 @@ pub struct Prepared<T> {
     pub k_a44f12d975: T,
     pub k_a453600f79: T,
     pub k_a49c20b0c8: T,
+    pub k_a4a6b119ef: T,
     pub k_a4b44afe34: T,
     pub k_a4c2c1b1a5: T,
     pub k_a4c70b4bd2: T,
     pub k_a4e9d4e794: T,
+    pub k_a4f956fa43: T,
     pub k_a4ff73b763: T,
     pub k_a50fc4dea8: T,
     pub k_a5149dc3c9: T,
     pub k_a517d5b6a1: T,
     pub k_a51f875b44: T,
     pub k_a52128e6c4: T,
+    pub k_a531c9d02d: T,
     pub k_a549c23e62: T,
     pub k_a54c2fa192: T,
     pub k_a57c229b4b: T,
@@ -4308,7 +4411,9 @@ pub struct Prepared<T> {
     pub k_a6c0ab4310: T,
     pub k_a6ce0b2e05: T,
     pub k_a6d6036bb9: T,
+    pub k_a6e7c241de: T,
     pub k_a6f3ac571f: T,
+    pub k_a7027d6c2b: T,
     pub k_a7266846d3: T,
     pub k_a732e7f1f1: T,
     pub k_a7411e72ca: T,
@@ -4345,10 +4450,6 @@ pub struct Prepared<T> {
     pub k_a9bccd20a4: T,
     pub k_a9d9c8fdb4: T,
     pub k_a9e58b344c: T,
-    pub k_a9f52d44fc: T,
-    pub k_a9f52e44fc: T,
-    pub k_a9f52f44fc: T,
-    pub k_a9f53044fc: T,
     pub k_a9f8ea24f5: T,
     pub k_a9fa6d1849: T,
     pub k_a9fcd10bc6: T,
@@ -4374,10 +4475,6 @@ pub struct Prepared<T> {
     pub k_ab0e6f69d6: T,
     pub k_ab5a3a306e: T,
     pub k_ab790062cf: T,
-    pub k_ab7b9d0d1c: T,
-    pub k_ab7b9e0d1c: T,
-    pub k_ab7ba00d1c: T,
-    pub k_ab7ba30d1c: T,
     pub k_ab85b10301: T,
     pub k_ab8fa1567c: T,
     pub k_ab93d56775: T,
@@ -4392,22 +4489,22 @@ pub struct Prepared<T> {
     pub k_abe63b5776: T,
     pub k_ac20e12204: T,
     pub k_ac2abec690: T,
-    pub k_ac44f88863: T,
-    pub k_ac44fa8863: T,
-    pub k_ac44fb8863: T,
-    pub k_ac44fd8863: T,
     pub k_ac56b2c82d: T,
     pub k_ac5abe8313: T,
     pub k_ac88e2f363: T,
     pub k_aca9b5abaf: T,
+    pub k_acb2bc8c71: T,
     pub k_acce5cc1dc: T,
     pub k_acef754ce6: T,
+    pub k_ad34303231: T,
     pub k_ad4173a184: T,
     pub k_ad42eafd8b: T,
+    pub k_ad4ce87563: T,
     pub k_ad7e6b38b7: T,
     pub k_ad861ff3ad: T,
     pub k_ad8620f3ad: T,
     pub k_ad8621f3ad: T,
+    pub k_ad8eea54d1: T,
     pub k_ad936ad5e7: T,
     pub k_ad936bd5e7: T,
     pub k_ad936cd5e7: T,
@@ -4419,10 +4516,6 @@ pub struct Prepared<T> {
     pub k_adcd843599: T,
     pub k_adcdbee1ad: T,
     pub k_adcfd12189: T,
-    pub k_addcb2737e: T,
-    pub k_addcb7737e: T,
-    pub k_addcb8737e: T,
-    pub k_addcb9737e: T,
     pub k_adf07c511d: T,
     pub k_ae05acfd54: T,
     pub k_ae0f881cf2: T,
@@ -4430,8 +4523,10 @@ pub struct Prepared<T> {
     pub k_ae322bf407: T,
     pub k_ae38676db8: T,
     pub k_ae3e76c888: T,
+    pub k_ae4db4ce63: T,
     pub k_ae62facd60: T,
     pub k_ae682d08b2: T,
+    pub k_ae69063b70: T,
     pub k_ae77c84707: T,
     pub k_ae8ee4740f: T,
     pub k_aea105a730: T,
@@ -4443,6 +4538,7 @@ pub struct Prepared<T> {
     pub k_aed2d078dd: T,
     pub k_aef992ff34: T,
     pub k_af1d95a6bd: T,
+    pub k_af1e4a9453: T,
     pub k_af51578fa4: T,
     pub k_af5b98a28c: T,
     pub k_af63c8af18: T,
@@ -4484,11 +4580,13 @@ pub struct Prepared<T> {
     pub k_b202f7e11f: T,
     pub k_b202f9e11f: T,
     pub k_b216de9456: T,
+    pub k_b223deeebf: T,
     pub k_b22e50439f: T,
     pub k_b2447a8d63: T,
     pub k_b25a9d07f2: T,
     pub k_b26785eb74: T,
     pub k_b2860f81e6: T,
+    pub k_b2954d3e7f: T,
     pub k_b296a2bc2b: T,
     pub k_b2a0e46813: T,
     pub k_b2e8f2d805: T,
@@ -4497,6 +4595,8 @@ pub struct Prepared<T> {
     pub k_b2e8f7d805: T,
     pub k_b2eac0deaa: T,
     pub k_b30c20cc7c: T,
+    pub k_b30d0c2327: T,
+    pub k_b319645974: T,
     pub k_b32af8bb65: T,
     pub k_b32af9bb65: T,
     pub k_b32afebb65: T,
@@ -4513,9 +4613,6 @@ pub struct Prepared<T> {
     pub k_b3f1a03916: T,
     pub k_b3fe143ef1: T,
     pub k_b4004f4bcd: T,
-    pub k_b411666d12: T,
-    pub k_b411686d12: T,
-    pub k_b411696d12: T,
     pub k_b4145c653f: T,
     pub k_b41544d0cc: T,
     pub k_b4172bbc40: T,
@@ -4530,6 +4627,7 @@ pub struct Prepared<T> {
     pub k_b50f945e92: T,
     pub k_b510a2966b: T,
     pub k_b52f9fc65b: T,
+    pub k_b5435a3d72: T,
     pub k_b545b7bd6f: T,
     pub k_b5687673d2: T,
     pub k_b568885f54: T,
@@ -4542,12 +4640,15 @@ pub struct Prepared<T> {
     pub k_b5ac12205e: T,
     pub k_b5b6e276b1: T,
     pub k_b5bc452290: T,
+    pub k_b5c84551e5: T,
+    pub k_b5ead2e471: T,
     pub k_b60d118f7a: T,
     pub k_b60e7b08b6: T,
     pub k_b611afd27d: T,
     pub k_b62916c826: T,
     pub k_b62f6fecd1: T,
     pub k_b638640b4f: T,
+    pub k_b63f7dda1b: T,
     pub k_b65b7a4c97: T,
     pub k_b65b7b4c97: T,
     pub k_b6b3339303: T,
@@ -4559,6 +4660,7 @@ pub struct Prepared<T> {
     pub k_b709ba1d9a: T,
     pub k_b747258258: T,
     pub k_b749109499: T,
+    pub k_b75ef57559: T,
     pub k_b78112f32c: T,
     pub k_b78297e7d6: T,
     pub k_b792c63873: T,
@@ -4573,12 +4675,14 @@ pub struct Prepared<T> {
     pub k_b7f87fe2bd: T,
     pub k_b7fffac83e: T,
     pub k_b8020f98ff: T,
+    pub k_b80521292c: T,
     pub k_b80b541ff1: T,
     pub k_b812396c74: T,
     pub k_b816144020: T,
     pub k_b8286a8205: T,
     pub k_b82eee3576: T,
     pub k_b82fc7ea22: T,
+    pub k_b893595abb: T,
     pub k_b89f9fe089: T,
     pub k_b8b072a978: T,
     pub k_b8d88f11e7: T,
@@ -4602,14 +4706,11 @@ pub struct Prepared<T> {
     pub k_ba49a658b2: T,
     pub k_ba4b0c0f2a: T,
     pub k_ba4b35a45d: T,
-    pub k_ba53c8b857: T,
-    pub k_ba53c9b857: T,
-    pub k_ba53cab857: T,
-    pub k_ba53cbb857: T,
     pub k_ba6ae28fd5: T,
     pub k_ba7c83c3e7: T,
     pub k_bab506c2f7: T,
     pub k_badf058055: T,
+    pub k_baf3863d6f: T,
     pub k_bb20c0c26f: T,
     pub k_bb47046e22: T,
     pub k_bb47a9cb68: T,
@@ -4627,6 +4728,7 @@ pub struct Prepared<T> {
     pub k_bc7bffccfd: T,
     pub k_bca3f4e420: T,
     pub k_bcb52a9948: T,
+    pub k_bcc7c9ad2e: T,
     pub k_bd12bb678d: T,
     pub k_bd1c242990: T,
     pub k_bd1dd62e0b: T,
@@ -4635,12 +4737,14 @@ pub struct Prepared<T> {
     pub k_bd2e47af9a: T,
     pub k_bd2e48af9a: T,
     pub k_bd49000970: T,
+    pub k_bd52306eba: T,
     pub k_bd5eea3a54: T,
     pub k_bd7ebe6940: T,
     pub k_bd98c699ed: T,
     pub k_bddb8c3674: T,
     pub k_bde4ba89b5: T,
     pub k_bdeba3424d: T,
+    pub k_be061c9aca: T,
     pub k_be074d0522: T,
     pub k_be178be680: T,
     pub k_be2af916c0: T,
@@ -4653,10 +4757,6 @@ pub struct Prepared<T> {
     pub k_bf281aed3a: T,
     pub k_bf31c6ce56: T,
     pub k_bf42d6d8f5: T,
-    pub k_bf4b77373c: T,
-    pub k_bf4b7c373c: T,
-    pub k_bf4b7d373c: T,
-    pub k_bf4b7e373c: T,
     pub k_bf871ade6d: T,
     pub k_bfea8c3227: T,
     pub k_bfea8f3227: T,
@@ -4664,6 +4764,7 @@ pub struct Prepared<T> {
     pub k_c05395d126: T,
     pub k_c074abc409: T,
     pub k_c082c3d00d: T,
+    pub k_c09d392460: T,
     pub k_c0a45d8e2c: T,
     pub k_c0bfe7ceda: T,
     pub k_c0c9d273d0: T,
@@ -4680,6 +4781,7 @@ pub struct Prepared<T> {
     pub k_c1a2e485ef: T,
     pub k_c1b0b15fcc: T,
     pub k_c1ba39a735: T,
+    pub k_c1c9598caf: T,
     pub k_c1cff4955a: T,
     pub k_c1d2b135a5: T,
     pub k_c1e94b5f17: T,
@@ -4702,6 +4804,7 @@ pub struct Prepared<T> {
     pub k_c28fdff676: T,
     pub k_c2ec8dff4a: T,
     pub k_c2f99fc5b0: T,
+    pub k_c309468d1d: T,
     pub k_c309b80b05: T,
     pub k_c322115b91: T,
     pub k_c32a2ce151: T,
@@ -4713,6 +4816,7 @@ pub struct Prepared<T> {
     pub k_c3ac9913d4: T,
     pub k_c3b0acd8cd: T,
     pub k_c3b4989123: T,
+    pub k_c3bbc3bd9f: T,
     pub k_c3be978dc5: T,
     pub k_c3c1dc4970: T,
     pub k_c3d9a9c35c: T,
@@ -4726,6 +4830,7 @@ pub struct Prepared<T> {
     pub k_c4d0812135: T,
     pub k_c4d084b114: T,
     pub k_c4d9fbdd1c: T,
+    pub k_c4e9c7bbe7: T,
     pub k_c504e0cdcb: T,
     pub k_c50cd99ad7: T,
     pub k_c52d6b4059: T,
@@ -4743,6 +4848,7 @@ pub struct Prepared<T> {
     pub k_c5eded556f: T,
     pub k_c5ee61eaee: T,
     pub k_c627edf72a: T,
+    pub k_c66104fa05: T,
     pub k_c669cdd621: T,
     pub k_c66bd4e252: T,
     pub k_c68aef2650: T,
@@ -4754,18 +4860,20 @@ pub struct Prepared<T> {
     pub k_c6c8f677c4: T,
     pub k_c6f0a8e18a: T,
     pub k_c70334b8d2: T,
+    pub k_c705324dbc: T,
     pub k_c713a34ccd: T,
+    pub k_c76492b0c2: T,
     pub k_c7678c7ccf: T,
     pub k_c7972322f3: T,
     pub k_c79ba4d12a: T,
     pub k_c7b6b5367a: T,
     pub k_c7bf4d2ed2: T,
     pub k_c7cda96a30: T,
-    pub k_c7d0be12b8: T,
     pub k_c80bd13ca8: T,
     pub k_c80daeaa65: T,
     pub k_c8136818e0: T,
     pub k_c8173215af: T,
+    pub k_c819fb2bc9: T,
     pub k_c81d462d13: T,
     pub k_c8754c9c21: T,
     pub k_c87a242bba: T,
@@ -4805,8 +4913,10 @@ pub struct Prepared<T> {
     pub k_cae304742b: T,
     pub k_cafe8c9c0a: T,
     pub k_caffd3d6ca: T,
+    pub k_cb01dd4a04: T,
     pub k_cb053a657b: T,
     pub k_cb0d1db0d2: T,
+    pub k_cb18f099da: T,
     pub k_cb40a06a36: T,
     pub k_cb5092eb9d: T,
     pub k_cb5093eb9d: T,
@@ -4827,6 +4937,7 @@ pub struct Prepared<T> {
     pub k_ccb2137a41: T,
     pub k_ccb25a089c: T,
     pub k_ccc0ff7354: T,
+    pub k_ccc275d142: T,
     pub k_ccc73fd429: T,
     pub k_ccc9c84879: T,
     pub k_cce260baf5: T,
@@ -4838,11 +4949,13 @@ pub struct Prepared<T> {
     pub k_cd15407fdd: T,
     pub k_cd3bfc9adc: T,
     pub k_cd403e1b33: T,
+    pub k_cd454b3f81: T,
     pub k_cd5db0e40e: T,
     pub k_cd64661264: T,
     pub k_cd7602ae14: T,
     pub k_cd85a6a3b1: T,
     pub k_cda89b4977: T,
+    pub k_cdb2c6ca40: T,
     pub k_cdd4fcb3ac: T,
     pub k_cdd8f8ad5b: T,
     pub k_cdf81352c9: T,
@@ -4871,10 +4984,7 @@ pub struct Prepared<T> {
     pub k_cf2fc61e5a: T,
     pub k_cf33368529: T,
     pub k_cf335bd78f: T,
-    pub k_cf33f712bc: T,
     pub k_cf34804194: T,
-    pub k_cf6b891729: T,
-    pub k_cf6b8c1729: T,
     pub k_cf85160849: T,
     pub k_cf93a334ba: T,
     pub k_cfa167bc36: T,
@@ -4886,13 +4996,16 @@ pub struct Prepared<T> {
     pub k_cff568043d: T,
     pub k_cff569043d: T,
     pub k_cff56b043d: T,
+    pub k_cff83f3ed4: T,
     pub k_d00d2f0ca9: T,
     pub k_d00d340ca9: T,
     pub k_d00d350ca9: T,
     pub k_d00d360ca9: T,
+    pub k_d0319c2058: T,
     pub k_d037191603: T,
     pub k_d03d20806e: T,
     pub k_d05197760d: T,
+    pub k_d0808b0b14: T,
     pub k_d08d7881d2: T,
     pub k_d0942f559c: T,
     pub k_d0db86b422: T,
@@ -4903,6 +5016,7 @@ pub struct Prepared<T> {
     pub k_d117fa223a: T,
     pub k_d11a540bf9: T,
     pub k_d11d25f13f: T,
+    pub k_d1209c52a5: T,
     pub k_d12d3a195b: T,
     pub k_d148c5bb7b: T,
     pub k_d14b976318: T,
@@ -4912,6 +5026,7 @@ pub struct Prepared<T> {
     pub k_d156511a51: T,
     pub k_d16c45d4be: T,
     pub k_d179df3c5d: T,
+    pub k_d1a1d6b27d: T,
     pub k_d1a237d3f5: T,
     pub k_d1a706ca75: T,
     pub k_d1a8d06a36: T,
@@ -4924,10 +5039,6 @@ pub struct Prepared<T> {
     pub k_d213cca859: T,
     pub k_d24b37cfbe: T,
     pub k_d25767d130: T,
-    pub k_d26a3ef2e6: T,
-    pub k_d26a41f2e6: T,
-    pub k_d26a43f2e6: T,
-    pub k_d26a44f2e6: T,
     pub k_d27af361db: T,
     pub k_d2a0e60843: T,
     pub k_d2a0e70843: T,
@@ -4950,9 +5061,11 @@ pub struct Prepared<T> {
     pub k_d3570a3c93: T,
     pub k_d377f4f1bc: T,
     pub k_d37bdfb057: T,
+    pub k_d388b979d5: T,
     pub k_d3a1b1a15e: T,
     pub k_d3a25ff8c6: T,
     pub k_d3a68055d0: T,
+    pub k_d3a9bf117b: T,
     pub k_d3be0ba73f: T,
     pub k_d4172b5471: T,
     pub k_d451d8d202: T,
@@ -4978,7 +5091,9 @@ pub struct Prepared<T> {
     pub k_d5f630b94b: T,
     pub k_d6109646ed: T,
     pub k_d6234d0a16: T,
+    pub k_d648bd67d1: T,
     pub k_d653a37a88: T,
+    pub k_d66a3c53b7: T,
     pub k_d66cd58df8: T,
     pub k_d67eaa3858: T,
     pub k_d6923fd20e: T,
@@ -4994,6 +5109,7 @@ pub struct Prepared<T> {
     pub k_d74383cff2: T,
     pub k_d75f1b84ee: T,
     pub k_d77626735b: T,
+    pub k_d7766653a1: T,
     pub k_d77f180031: T,
     pub k_d78fb97a88: T,
     pub k_d7ad8a2780: T,
@@ -5001,12 +5117,11 @@ pub struct Prepared<T> {
     pub k_d7dc3dc01f: T,
     pub k_d7ea2b9ae2: T,
     pub k_d7ef0128d7: T,
-    pub k_d7f8c459d9: T,
-    pub k_d7f8c759d9: T,
     pub k_d813979772: T,
     pub k_d816270a51: T,
     pub k_d831717a4c: T,
     pub k_d8378b1303: T,
+    pub k_d857d2171d: T,
     pub k_d86d8e1b94: T,
     pub k_d87103f8c9: T,
     pub k_d879dcf924: T,
@@ -5060,13 +5175,17 @@ pub struct Prepared<T> {
     pub k_dc0ad7ecc7: T,
     pub k_dc0cbba848: T,
     pub k_dc0fc44476: T,
+    pub k_dc208bbfcf: T,
     pub k_dc2fede899: T,
+    pub k_dc603cabad: T,
     pub k_dc6da07611: T,
     pub k_dc6f3bf996: T,
     pub k_dcb9661508: T,
+    pub k_dccc0ab5e5: T,
     pub k_dcd65eb48d: T,
     pub k_dcda33d7e6: T,
     pub k_dcfdb40a1a: T,
+    pub k_dd139a4452: T,
     pub k_dd1ad41889: T,
     pub k_dd60623898: T,
     pub k_dd7339e3bf: T,
@@ -5085,6 +5204,8 @@ pub struct Prepared<T> {
     pub k_de28cf9707: T,
     pub k_de3782b05e: T,
     pub k_de383fe8db: T,
+    pub k_de449ce1db: T,
+    pub k_de44a40183: T,
     pub k_de4dc9a0b8: T,
     pub k_de751da86b: T,
     pub k_deae922c4d: T,
@@ -5105,11 +5226,13 @@ pub struct Prepared<T> {
     pub k_df859c9ed0: T,
     pub k_dfa4d38da1: T,
     pub k_dfaaa1ded1: T,
+    pub k_dfb011aace: T,
     pub k_dfbe24f3b4: T,
     pub k_dfd7fedd7f: T,
     pub k_dfe256871a: T,
     pub k_dfebf7e0c9: T,
     pub k_e003bc1c12: T,
+    pub k_e006658f72: T,
     pub k_e0131a4d5b: T,
     pub k_e0197850d5: T,
     pub k_e01be0a008: T,
@@ -5117,17 +5240,20 @@ pub struct Prepared<T> {
     pub k_e047a505bf: T,
     pub k_e055c8a18a: T,
     pub k_e0602a05ae: T,
+    pub k_e078c1639d: T,
+    pub k_e090dc509b: T,
     pub k_e09b026bb7: T,
     pub k_e09b036bb7: T,
     pub k_e09b086bb7: T,
     pub k_e09eb597e3: T,
     pub k_e0b9869250: T,
     pub k_e0c45eebf2: T,
+    pub k_e0ce0589f5: T,
     pub k_e0e6914bbe: T,
     pub k_e0f94a9f26: T,
     pub k_e0ffe500c1: T,
+    pub k_e10b95b319: T,
     pub k_e121fa8dfe: T,
-    pub k_e12a4d12c6: T,
     pub k_e132e77615: T,
     pub k_e1782ec2fc: T,
     pub k_e17831c2fc: T,
@@ -5137,12 +5263,11 @@ pub struct Prepared<T> {
     pub k_e20079ad91: T,
     pub k_e214998842: T,
     pub k_e21cca2f87: T,
+    pub k_e23c0c7784: T,
     pub k_e24046c68c: T,
     pub k_e257aa1ec5: T,
     pub k_e28631207d: T,
     pub k_e28ae4a6df: T,
-    pub k_e296ea8867: T,
-    pub k_e296ed8867: T,
     pub k_e2b5350864: T,
     pub k_e2bc430451: T,
     pub k_e2d43d037e: T,
@@ -5154,6 +5279,7 @@ pub struct Prepared<T> {
     pub k_e31555e9b7: T,
     pub k_e31ba8f2c5: T,
     pub k_e321400b6e: T,
+    pub k_e350dd84a4: T,
     pub k_e3652a825a: T,
     pub k_e3705f9a8e: T,
     pub k_e374269d81: T,
@@ -5173,6 +5299,7 @@ pub struct Prepared<T> {
     pub k_e43f6d163e: T,
     pub k_e44522ce54: T,
     pub k_e47057e13d: T,
+    pub k_e4762e8031: T,
     pub k_e47f961955: T,
     pub k_e4aa21978b: T,
     pub k_e4ac1d53d4: T,
@@ -5198,6 +5325,7 @@ pub struct Prepared<T> {
     pub k_e5e2c07f83: T,
     pub k_e5e726c658: T,
     pub k_e5eb0af87c: T,
+    pub k_e5f9be8002: T,
     pub k_e602bd8d61: T,
     pub k_e609b5a33f: T,
     pub k_e609bf11b9: T,
@@ -5232,15 +5360,19 @@ pub struct Prepared<T> {
     pub k_e8c3cc22ad: T,
     pub k_e90f689ee2: T,
     pub k_e93788a35e: T,
+    pub k_e9585f7ac8: T,
     pub k_e97deba518: T,
     pub k_e987f3cc0c: T,
     pub k_e98d684d4c: T,
     pub k_e998d4b0ab: T,
     pub k_e99cef87fc: T,
     pub k_e9a1a3038b: T,
+    pub k_e9af1c2999: T,
     pub k_e9bb7885f3: T,
+    pub k_e9c75a9403: T,
     pub k_e9d7402844: T,
     pub k_e9dcde2b24: T,
+    pub k_e9e927d9f1: T,
     pub k_e9fa1713d4: T,
     pub k_ea22c6d22c: T,
     pub k_ea44ae09e5: T,
@@ -5266,14 +5398,13 @@ pub struct Prepared<T> {
     pub k_eb125bf256: T,
     pub k_eb14065636: T,
     pub k_eb140d5636: T,
-    pub k_eb509e625d: T,
     pub k_eb592f952c: T,
     pub k_eb5bbcbfa9: T,
     pub k_eb6962769f: T,
-    pub k_eb69de3ec0: T,
     pub k_eb6eab9257: T,
     pub k_eb70fd697a: T,
     pub k_eb71139c59: T,
+    pub k_eb7fe0fe88: T,
     pub k_eb8a8625c3: T,
     pub k_eb8a8725c3: T,
     pub k_eb9bc41a2a: T,
@@ -5281,6 +5412,7 @@ pub struct Prepared<T> {
     pub k_ebae19b7dc: T,
     pub k_ebb51fc7af: T,
     pub k_ebc0fbaae3: T,
+    pub k_ebeb1c68c2: T,
     pub k_ebf8cf8200: T,
     pub k_ec2c00d293: T,
     pub k_ec31c000ff: T,
@@ -5293,13 +5425,16 @@ pub struct Prepared<T> {
     pub k_ec7e5d9139: T,
     pub k_ec83126c5b: T,
     pub k_ec8b6519fc: T,
+    pub k_ec8d5730e8: T,
     pub k_ecabbedfbe: T,
     pub k_ecb6fb6263: T,
     pub k_ecf7d5da76: T,
     pub k_ed0984a74e: T,
     pub k_ed17a8072f: T,
+    pub k_ed2076edd1: T,
     pub k_ed21412bd4: T,
     pub k_ed27c7d930: T,
+    pub k_ed6bf48632: T,
     pub k_ed766c3846: T,
     pub k_ed7ff09a85: T,
     pub k_ed8c392adc: T,
@@ -5321,12 +5456,14 @@ pub struct Prepared<T> {
     pub k_eebfee640d: T,
     pub k_eefea2f2e7: T,
     pub k_ef3a37b3f5: T,
+    pub k_ef3b14a9fb: T,
     pub k_ef574dcd90: T,
     pub k_ef8061fd5a: T,
     pub k_ef839286a3: T,
     pub k_ef839386a3: T,
     pub k_ef839586a3: T,
     pub k_ef839886a3: T,
+    pub k_efbef55e34: T,
     pub k_efc198cd68: T,
     pub k_efc7f699a7: T,
     pub k_efd1e59a92: T,
@@ -5343,22 +5480,21 @@ pub struct Prepared<T> {
     pub k_f043d2ab64: T,
     pub k_f04c1ab74c: T,
     pub k_f04db53e9d: T,
+    pub k_f04e0d5f04: T,
     pub k_f04e1e8039: T,
     pub k_f0518bd731: T,
     pub k_f099488e06: T,
+    pub k_f0a9d48f1a: T,
     pub k_f0ddc1baeb: T,
     pub k_f0ddc8baeb: T,
     pub k_f0f2d3f1b8: T,
+    pub k_f0fa149b98: T,
     pub k_f1049f223c: T,
     pub k_f109e77293: T,
     pub k_f11a83d670: T,
     pub k_f11cc954c0: T,
     pub k_f11dd40655: T,
     pub k_f1233814f1: T,
-    pub k_f12d6d8d91: T,
-    pub k_f12d6f8d91: T,
-    pub k_f12d708d91: T,
-    pub k_f12d728d91: T,
     pub k_f150e76e37: T,
     pub k_f16a5710ad: T,
     pub k_f16a5910ad: T,
@@ -5368,10 +5504,6 @@ pub struct Prepared<T> {
     pub k_f189ff523c: T,
     pub k_f1a9d160fb: T,
     pub k_f1a9f758d6: T,
-    pub k_f1ab2ce7c8: T,
-    pub k_f1ab2de7c8: T,
-    pub k_f1ab2ee7c8: T,
-    pub k_f1ab2fe7c8: T,
     pub k_f1ac65ece2: T,
     pub k_f1c5188801: T,
     pub k_f1d7aafea2: T,
@@ -5380,13 +5512,13 @@ pub struct Prepared<T> {
     pub k_f22d49b4fa: T,
     pub k_f233639235: T,
     pub k_f25430856d: T,
+    pub k_f2586d669b: T,
     pub k_f25cb9761f: T,
     pub k_f26f9cce2a: T,
     pub k_f28d3557f5: T,
-    pub k_f298cb6260: T,
+    pub k_f28e903dee: T,
     pub k_f29c10a876: T,
     pub k_f2b15fbfad: T,
-    pub k_f2b1eb3ec4: T,
     pub k_f2eff3ad19: T,
     pub k_f2f3b2b0ea: T,
     pub k_f2f883d142: T,
@@ -5394,11 +5526,13 @@ pub struct Prepared<T> {
     pub k_f331600371: T,
     pub k_f354765a95: T,
     pub k_f358cc71a9: T,
+    pub k_f35c2ac434: T,
     pub k_f38da25d68: T,
     pub k_f38da45d68: T,
     pub k_f38da55d68: T,
     pub k_f38da75d68: T,
     pub k_f39d924f82: T,
+    pub k_f3a74ce398: T,
     pub k_f3a872729a: T,
     pub k_f3adae40c1: T,
     pub k_f3b11d9553: T,
@@ -5406,10 +5540,10 @@ pub struct Prepared<T> {
     pub k_f3c2326c62: T,
     pub k_f3c989c421: T,
     pub k_f3d305bb11: T,
-    pub k_f3d5bca868: T,
     pub k_f3fea40af7: T,
     pub k_f402b1f56c: T,
     pub k_f4059f6741: T,
+    pub k_f4071af2c4: T,
     pub k_f41070ea3a: T,
     pub k_f41d122b3d: T,
     pub k_f4432c645c: T,
@@ -5432,6 +5566,7 @@ pub struct Prepared<T> {
     pub k_f52860f7c8: T,
     pub k_f52c652d36: T,
     pub k_f5334358bd: T,
+    pub k_f547eb84f2: T,
     pub k_f5598739ac: T,
     pub k_f5598839ac: T,
     pub k_f5598939ac: T,
@@ -5446,6 +5581,7 @@ pub struct Prepared<T> {
     pub k_f5913f682a: T,
     pub k_f59144682a: T,
     pub k_f59173af23: T,
+    pub k_f596632b82: T,
     pub k_f5a4d8fd81: T,
     pub k_f5af37182a: T,
     pub k_f5cb6780a2: T,
@@ -5454,9 +5590,6 @@ pub struct Prepared<T> {
     pub k_f60d8cd7fd: T,
     pub k_f622fde97d: T,
     pub k_f649a03ab1: T,
-    pub k_f65622323c: T,
-    pub k_f65623323c: T,
-    pub k_f65625323c: T,
     pub k_f65dfb4c94: T,
     pub k_f666d25e30: T,
     pub k_f6901e4be1: T,
@@ -5481,12 +5614,14 @@ pub struct Prepared<T> {
     pub k_f733929140: T,
     pub k_f739f40850: T,
     pub k_f73f4f8313: T,
+    pub k_f741acff88: T,
     pub k_f77f74cd94: T,
     pub k_f780f2367c: T,
     pub k_f7aa8d6f70: T,
     pub k_f7af88a94c: T,
     pub k_f7c55409dc: T,
     pub k_f7dac69e3a: T,
+    pub k_f827bd9ce2: T,
     pub k_f84849b3be: T,
     pub k_f84d954fcb: T,
     pub k_f880e6d98b: T,
@@ -5498,6 +5633,7 @@ pub struct Prepared<T> {
     pub k_f9031d6ceb: T,
     pub k_f90647f796: T,
     pub k_f91163e619: T,
+    pub k_f938c386b4: T,
     pub k_f95312a276: T,
     pub k_f9646c2d8c: T,
     pub k_f993d66e56: T,
@@ -5505,12 +5641,12 @@ pub struct Prepared<T> {
     pub k_f9b0b4606f: T,
     pub k_f9c7cabaa5: T,
     pub k_f9d9faa03c: T,
+    pub k_f9ea08a102: T,
     pub k_f9fbf0cfad: T,
     pub k_f9fbf6cfad: T,
     pub k_f9fbf7cfad: T,
+    pub k_f9fe578f11: T,
     pub k_fa1100203f: T,
-    pub k_fa15243ec8: T,
-    pub k_fa1e7a4b31: T,
     pub k_fa26be3cd2: T,
     pub k_fa27aa694d: T,
     pub k_fa38934d6a: T,
@@ -5520,7 +5656,6 @@ pub struct Prepared<T> {
     pub k_fa762f9ca1: T,
     pub k_fa797f029b: T,
     pub k_fa839aeab5: T,
-    pub k_fa83c012d4: T,
     pub k_fa8c33ea3d: T,
     pub k_fa8de3a022: T,
     pub k_fa8f0141df: T,
@@ -5533,13 +5668,16 @@ pub struct Prepared<T> {
     pub k_fa9c737981: T,
     pub k_fa9e17d568: T,
     pub k_faa2fac7a1: T,
+    pub k_faa77f4faa: T,
     pub k_faafb57580: T,
+    pub k_fad868eec4: T,
     pub k_fada546185: T,
     pub k_fadac9146f: T,
     pub k_fadacc146f: T,
     pub k_fadd0201cf: T,
     pub k_fafcae3474: T,
     pub k_fb3ffba965: T,
+    pub k_fb41bbe430: T,
     pub k_fb4d718e0d: T,
     pub k_fb5378e657: T,
     pub k_fb5598a32f: T,
@@ -5562,7 +5700,7 @@ pub struct Prepared<T> {
     pub k_fc67a55f27: T,
     pub k_fc687c5656: T,
     pub k_fc7a3d8807: T,
-    pub k_fcad41605f: T,
+    pub k_fcb0e677d6: T,
     pub k_fcd736f20e: T,
     pub k_fcd738f20e: T,
     pub k_fcd739f20e: T,
@@ -5573,6 +5711,7 @@ pub struct Prepared<T> {
     pub k_fd2aa3205b: T,
     pub k_fd2d014617: T,
     pub k_fd3a63d912: T,
+    pub k_fd499ec30b: T,
     pub k_fd78877449: T,
     pub k_fd9d96abc6: T,
     pub k_fdb3eb3897: T,
@@ -5587,11 +5726,6 @@ pub struct Prepared<T> {
     pub k_fe7e746f73: T,
     pub k_fe804762bf: T,
     pub k_fe82bb9143: T,
-    pub k_fe83e9a86f: T,
-    pub k_fe87119fed: T,
-    pub k_fe87129fed: T,
-    pub k_fe87139fed: T,
-    pub k_fe87189fed: T,
     pub k_fe8981cd7b: T,
     pub k_fea06aa98b: T,
     pub k_fea14052ab: T,
@@ -5601,8 +5735,10 @@ pub struct Prepared<T> {
     pub k_fea9057cdc: T,
     pub k_feb002230f: T,
     pub k_febe664ad9: T,
+    pub k_fec85755e7: T,
     pub k_fee68ce849: T,
     pub k_feee1d93ea: T,
+    pub k_ff0dede5e3: T,
     pub k_ff0f0e010a: T,
     pub k_ff60dc18a8: T,
     pub k_ff658dfcaf: T,
@@ -5610,7 +5746,9 @@ pub struct Prepared<T> {
     pub k_ff8914ef25: T,
     pub k_ff92255d2f: T,
     pub k_ffcfe7c803: T,
+    pub k_ffddb48a64: T,
     pub k_ffe5d5bf79: T,
+    pub k_fff1e78db5: T,
     pub k_fff4fbb37b: T,
     pub k_fffc6c4c4c: T,
 }
@@ -5622,7 +5760,7 @@ impl<T: Copy> Clone for Prepared<T> {
 impl<T: Copy> Copy for Prepared<T> {}
 impl<T> std::fmt::Debug for Prepared<T> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "Prepared {{ {} values }}", 3918)
+        write!(f, "Prepared {{ {} values }}", 4065)
     }
 }
 impl<T: Real> Prepared<T> {
@@ -5858,16 +5996,25 @@ impl<T: Real> Prepared<T> {
         let h_842db61ef2 = h_365b52ed95 + h_bf2293252d;
         let h_a772010a97 = T::c(-0.08333333333333333) * h_842db61ef2;
         let k_00070f2e64 = h_a772010a97;
+        let h_0018d157e4 = h_544aa7e4c7 * h_bb9fa26f7c;
+        let h_43138696bd = h_77c8e3be9f * ramp_support;
+        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
+        let h_96151031af = T::c(-2.0) * h_29f88c6087;
+        let h_7d8388bb08 = h_0018d157e4 + h_96151031af;
+        let h_4e1bbea53a = h_7d8388bb08 * ramp_length;
+        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
+        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
+        let h_1984908256 = h_4e1bbea53a + h_651ec603d0;
+        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_98cfb143e8 = T::c(-0.08333333333333333) * h_d16e7331ff;
+        let h_3316436a94 = h_1984908256 * h_98cfb143e8;
+        let k_001afdc97a = h_3316436a94;
         let h_17699b4622 = h_9dcd04426b + h_deedda7570;
         let h_285f076621 = T::c(-0.03333333333333333) * ramp_length;
         let h_9ed0b1e0ff = h_17699b4622 * h_285f076621;
         let k_003b7ef039 = h_9ed0b1e0ff;
         let h_f0e197b6d6 = T::c(-0.002380952380952381) * h_17699b4622;
         let k_003fd65ad0 = h_f0e197b6d6;
-        let h_5175444006 = h_77c8e3be9f * h_77c8e3be9f;
-        let h_651ec603d0 = h_5175444006 * ramp_mass_per_length;
-        let h_43138696bd = h_77c8e3be9f * ramp_support;
-        let h_29f88c6087 = h_43138696bd * ramp_mass_per_length;
         let h_6f2c03338c = T::c(2.0) * h_29f88c6087;
         let h_953122bde5 = T::c(-2.0) * h_b04482ee9e;
         let h_d0537fdf06 = -(h_9dcd04426b);
@@ -5888,19 +6035,17 @@ impl<T: Real> Prepared<T> {
         let h_8918125f3c = T::c(-0.016666666666666666) * ramp_length;
         let h_3e98f19761 = h_17699b4622 * h_8918125f3c;
         let k_00560975b2 = h_3e98f19761;
-        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
-        let h_03c74f7c48 = h_43138696bd * h_b7aeb05498;
+        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
         let h_0fb846f7ab = T::c(6.0) * h_b04482ee9e;
         let h_215294c4c8 = T::c(-3.0) * h_1fee1cc90a;
         let h_d40d3585cd = h_215294c4c8 + h_d0537fdf06;
         let h_f9cb6470a5 = h_d40d3585cd * ramp_length;
         let h_f7242b3a1f = h_0fb846f7ab + h_f9cb6470a5;
         let h_7f6f8821aa = h_f7242b3a1f * ramp_length;
-        let h_109c279592 = h_03c74f7c48 + h_7f6f8821aa;
-        let h_7e8987e6a7 = T::c(0.016666666666666666) * h_17e1e99b4e;
-        let h_ae24faad01 = h_109c279592 * h_7e8987e6a7;
-        let k_00669c78ef = h_ae24faad01;
-        let h_d16e7331ff = h_dcc9016816.recip();
+        let h_878ed0460b = T::c(3.0) * h_29f88c6087;
+        let h_d7232cd1a7 = h_7f6f8821aa + h_878ed0460b;
+        let h_dcb034baf7 = h_7e8987e6a7 * h_d7232cd1a7;
+        let k_00669c78ef = h_dcb034baf7;
         let h_d3b07c2212 = h_17e1e99b4e * h_d16e7331ff;
         let h_34535d9a3d = T::c(0.002380952380952381) * h_d3b07c2212;
         let h_66fca8ba60 = -(h_5175444006);
@@ -5927,27 +6072,27 @@ impl<T: Real> Prepared<T> {
         let h_80542001d9 = h_838a925fd1 * support_d;
         let h_4c0de50d04 = h_0c4694df19 + h_80542001d9;
         let k_009b0dbee7 = h_4c0de50d04;
-        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
-        let h_489487a9e7 = h_a862679693 * ramp_length;
-        let h_50af629c46 = h_489487a9e7.recip();
-        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
-        let h_32f7534ca8 = T::c(-8.0) * h_fdac39ae61;
-        let h_54605f47c2 = h_32f7534ca8 * ramp_mass_per_length;
+        let h_70565a56e5 = T::c(-0.002380952380952381) * h_17e1e99b4e;
         let h_ac1e91015a = h_f89e6fc9b3 * ramp_length;
         let h_943b529d32 = h_6f2c03338c + h_ac1e91015a;
         let h_fd519ed977 = h_943b529d32 * ramp_length;
         let h_fe20752f8e = h_651ec603d0 + h_fd519ed977;
         let h_746f1ad085 = h_bb9fa26f7c * h_fe20752f8e;
-        let h_7319a3b2d6 = h_54605f47c2 + h_746f1ad085;
-        let h_042c815266 = h_7319a3b2d6 * ramp_length;
+        let h_fdac39ae61 = h_5175444006 * h_77c8e3be9f;
+        let h_5c40cb00c0 = h_fdac39ae61 * ramp_mass_per_length;
+        let h_c86872992c = T::c(-8.0) * h_5c40cb00c0;
+        let h_677e8269e0 = h_746f1ad085 + h_c86872992c;
+        let h_3ebb51e50e = h_677e8269e0 * ramp_length;
         let h_28f72e2833 = h_43138696bd * h_5175444006;
-        let h_04d6c6f890 = T::c(5.0) * h_28f72e2833;
-        let h_585e11c6fd = h_04d6c6f890 * ramp_mass_per_length;
-        let h_b21f567527 = h_042c815266 + h_585e11c6fd;
-        let h_391f115e52 = h_50af629c46 * h_b21f567527;
-        let h_70565a56e5 = T::c(-0.002380952380952381) * h_17e1e99b4e;
-        let h_c5d529d146 = h_391f115e52 * h_70565a56e5;
-        let k_00b67735ca = h_c5d529d146;
+        let h_4f1a6a19ff = h_28f72e2833 * ramp_mass_per_length;
+        let h_45a6e9537a = T::c(5.0) * h_4f1a6a19ff;
+        let h_25754fffdc = h_3ebb51e50e + h_45a6e9537a;
+        let h_a862679693 = h_bb9fa26f7c * h_bb9fa26f7c;
+        let h_489487a9e7 = h_a862679693 * ramp_length;
+        let h_50af629c46 = h_489487a9e7.recip();
+        let h_8a930609ab = h_25754fffdc * h_50af629c46;
+        let h_6f289084e3 = h_70565a56e5 * h_8a930609ab;
+        let k_00b67735ca = h_6f289084e3;
         let h_c61f64bc26 = T::c(-0.002380952380952381) * ramp_length;
         let k_00bc01817c = h_c61f64bc26;
         let h_6e3c7a29f3 = T::c(10.0) * h_b04482ee9e;
@@ -5962,26 +6107,24 @@ impl<T: Real> Prepared<T> {
         let k_00c3eaa519 = h_bb5b4e51d5;
         let h_919cbba54a = h_a862679693.recip();
         let h_0e0a93b717 = h_17e1e99b4e * h_919cbba54a;
+        let h_047f809e5c = T::c(3.0) * h_5c40cb00c0;
         let h_815b3cd6b2 = h_a86135c5da * ramp_mass_per_length;
         let h_1bfadb5f0c = T::c(-6.0) * h_815b3cd6b2;
+        let h_04ed375dd8 = -(h_651ec603d0);
         let h_6ddc4d2207 = T::c(4.0) * h_29f88c6087;
         let h_458f468fec = T::c(2.0) * h_b04482ee9e;
         let h_fa308385a2 = h_458f468fec + h_a4d1a10909;
         let h_b204d89e06 = h_fa308385a2 * ramp_length;
         let h_b1faa2c792 = h_6ddc4d2207 + h_b204d89e06;
         let h_78036820d6 = h_b1faa2c792 * ramp_length;
-        let h_03495b2f75 = -(ramp_mass_per_length);
-        let h_d3a87eb1cb = h_03495b2f75 * h_5175444006;
-        let h_e01fe3ebcd = h_78036820d6 + h_d3a87eb1cb;
-        let h_817ccb59e8 = h_e01fe3ebcd * ramp_length;
-        let h_95f6830835 = h_1bfadb5f0c + h_817ccb59e8;
-        let h_1e83101fe5 = h_95f6830835 * ramp_length;
-        let h_766728a1a3 = h_b7aeb05498 * h_fdac39ae61;
-        let h_ee4eb9dfd5 = h_1e83101fe5 + h_766728a1a3;
-        let h_b792424709 = h_0e0a93b717 * h_ee4eb9dfd5;
-        let h_bb315bbd64 = T::c(-0.002380952380952381) * h_b792424709;
-        let k_00c4d21bdc = h_bb315bbd64;
-        let h_96151031af = T::c(-2.0) * h_29f88c6087;
+        let h_a659ebd328 = h_04ed375dd8 + h_78036820d6;
+        let h_e484be6bc6 = h_a659ebd328 * ramp_length;
+        let h_5a85675988 = h_1bfadb5f0c + h_e484be6bc6;
+        let h_b8e0e4f7bf = h_5a85675988 * ramp_length;
+        let h_1574999c7e = h_047f809e5c + h_b8e0e4f7bf;
+        let h_226a274eb6 = h_0e0a93b717 * h_1574999c7e;
+        let h_9c36e11677 = T::c(-0.002380952380952381) * h_226a274eb6;
+        let k_00c4d21bdc = h_9c36e11677;
         let h_faf6b1db63 = T::c(2.0) * h_1fee1cc90a;
         let h_5176e75a43 = h_9dcd04426b + h_faf6b1db63;
         let h_112be32ca4 = h_5176e75a43 * ramp_length;
@@ -6012,7 +6155,7 @@ impl<T: Real> Prepared<T> {
         let h_73f2097f18 = T::c(0.002380952380952381) * h_17e1e99b4e;
         let h_11dac7b477 = h_3bcfb6839d * h_73f2097f18;
         let k_00e565b2a4 = h_11dac7b477;
-        let h_7effa7fc98 = h_a86135c5da * h_b7aeb05498;
+        let h_331504eb6c = T::c(3.0) * h_815b3cd6b2;
         let h_92b477aa1a = T::c(-5.0) * h_29f88c6087;
         let h_703a0f2a30 = T::c(-9.0) * h_b04482ee9e;
         let h_605848eb64 = T::c(4.0) * h_1fee1cc90a;
@@ -6022,11 +6165,11 @@ impl<T: Real> Prepared<T> {
         let h_d979869b5e = h_73d4ffed75 * ramp_length;
         let h_3f93aa8270 = h_92b477aa1a + h_d979869b5e;
         let h_f02293f474 = h_3f93aa8270 * ramp_length;
-        let h_f19fa09876 = h_d3a87eb1cb + h_f02293f474;
-        let h_8db202f89f = h_f19fa09876 * ramp_length;
-        let h_a9f38a4cb9 = h_7effa7fc98 + h_8db202f89f;
-        let h_69ad17a471 = h_34535d9a3d * h_a9f38a4cb9;
-        let k_00ee1b358e = h_69ad17a471;
+        let h_7e52a9da4e = h_04ed375dd8 + h_f02293f474;
+        let h_503455c635 = h_7e52a9da4e * ramp_length;
+        let h_a4274d2568 = h_331504eb6c + h_503455c635;
+        let h_1deb9c8c55 = h_34535d9a3d * h_a4274d2568;
+        let k_00ee1b358e = h_1deb9c8c55;
         let h_066ccc30ed = h_1749f7ecef * h_1fee1cc90a;
         let h_4b8871c0d3 = T::c(0.016666666666666666) * h_066ccc30ed;
         let k_011878bbdb = h_4b8871c0d3;
@@ -6052,6 +6195,7 @@ impl<T: Real> Prepared<T> {
         let h_f477800bd7 = h_18557eceeb + h_215294c4c8;
         let h_54dd428c59 = h_285f076621 * h_f477800bd7;
         let k_014e8f8c76 = h_54dd428c59;
+        let h_03495b2f75 = -(ramp_mass_per_length);
         let k_01560e8199 = h_03495b2f75;
         let h_9bb1f50d3b = T::c(-0.016666666666666666) * h_17e1e99b4e;
         let h_65b8d4d83e = h_9bb1f50d3b * h_d28828e8e5;
@@ -6084,7 +6228,35 @@ impl<T: Real> Prepared<T> {
         let k_020bc06f15 = h_385d88ba61;
         let h_ec3e13eb50 = T::c(0.002380952380952381) * h_1fee1cc90a;
         let k_021df4a824 = h_ec3e13eb50;
+        let h_6858b92301 = T::c(-5.0) * h_9dcd04426b;
+        let h_d1183c5748 = T::c(3.0) * h_1fee1cc90a;
+        let h_b561e7ddb4 = h_6858b92301 + h_d1183c5748;
+        let h_30a643be56 = h_b561e7ddb4 * ramp_length;
+        let h_14005f9738 = h_30a643be56 + h_b04482ee9e;
+        let h_67a7a3cba1 = h_14005f9738 * ramp_length;
+        let h_6519c363f9 = h_29f88c6087 + h_67a7a3cba1;
+        let h_8fbab48019 = T::c(-0.08333333333333333) * h_9ffefc4aa0;
+        let h_e700b3f79f = h_6519c363f9 * h_8fbab48019;
+        let k_022ce3e43d = h_e700b3f79f;
         let k_022d873a72 = h_8918125f3c;
+        let h_3abaf2d22e = T::c(12353145.0) * h_815b3cd6b2;
+        let h_99b0c35a5a = T::c(1500000.0) * h_1fee1cc90a;
+        let h_beeeefe69a = T::c(-2450000.0) * h_9dcd04426b;
+        let h_0df913811a = h_99b0c35a5a + h_beeeefe69a;
+        let h_1b8e41db05 = h_0df913811a * h_dcc9016816;
+        let h_d0e4e890f4 = T::c(-4201750.0) * h_651ec603d0;
+        let h_84c341c742 = h_1b8e41db05 + h_d0e4e890f4;
+        let h_a2e1c1b5fb = h_84c341c742 * ramp_length;
+        let h_41a38976af = h_3abaf2d22e + h_a2e1c1b5fb;
+        let h_3baa94c762 = h_41a38976af * ramp_length;
+        let h_c29e3afccc = T::c(-9882516.0) * h_5c40cb00c0;
+        let h_c03f885959 = h_3baa94c762 + h_c29e3afccc;
+        let h_7ff0e5e381 = h_c03f885959 * ramp_length;
+        let h_a850af4694 = T::c(2470629.0) * h_4f1a6a19ff;
+        let h_c014166fd0 = h_7ff0e5e381 + h_a850af4694;
+        let h_e4c05b4c96 = T::c(0.000000004761904761904762) * h_50af629c46;
+        let h_059f6505a4 = h_c014166fd0 * h_e4c05b4c96;
+        let k_0234c8921b = h_059f6505a4;
         let k_0264fbc507 = h_9ed0b1e0ff;
         let h_029220525f = ground_damping_a_left * h_80431401d9;
         let h_dba574cb23 = ground_damping_a_left * h_0664e7193c;
@@ -6105,6 +6277,22 @@ impl<T: Real> Prepared<T> {
         let h_e256f9cc5d = h_4a03a00ef7 + h_d24c15ba0e;
         let h_e948a557f8 = -(h_e256f9cc5d);
         let k_031e110afe = h_e948a557f8;
+        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_eafb97a37a = T::c(0.000008333333333333334) * h_41dd8d5c20;
+        let h_934cd4d097 = T::c(8019.0) * h_651ec603d0;
+        let h_c874b681b1 = T::c(-21000.0) * h_29f88c6087;
+        let h_59d5982732 = T::c(12000.0) * h_b04482ee9e;
+        let h_fd8607ec27 = T::c(7000.0) * h_9dcd04426b;
+        let h_ff03d55b2c = T::c(-6000.0) * h_1fee1cc90a;
+        let h_c0dfd7724c = h_fd8607ec27 + h_ff03d55b2c;
+        let h_7f25221866 = h_c0dfd7724c * ramp_length;
+        let h_f3b5e5f8ea = h_59d5982732 + h_7f25221866;
+        let h_c94b97ca52 = h_f3b5e5f8ea * ramp_length;
+        let h_f941d13baf = h_c874b681b1 + h_c94b97ca52;
+        let h_cf457203c0 = h_f941d13baf * ramp_length;
+        let h_ffb4fdb33a = h_934cd4d097 + h_cf457203c0;
+        let h_0098096860 = h_eafb97a37a * h_ffb4fdb33a;
+        let k_032233c68f = h_0098096860;
         let h_85f032b2d2 = T::c(-0.08333333333333333) * h_17e1e99b4e;
         let h_2c94a2b27c = T::c(4.0) * h_9dcd04426b;
         let h_0790dfbda5 = h_215294c4c8 + h_2c94a2b27c;
@@ -6121,14 +6309,13 @@ impl<T: Real> Prepared<T> {
         let h_848107ebd9 = T::c(0.0006493506493506494) * h_1fee1cc90a;
         let k_03476a9afb = h_848107ebd9;
         let k_0365bbdc6e = h_11dac7b477;
-        let h_2d68f0464a = gravity * h_1fee1cc90a;
-        let h_1ba8fa33c0 = -(h_2d68f0464a);
-        let h_7a402b5b5c = gravity * ramp_mass_per_length;
-        let h_a09ea164a6 = T::c(2.0) * ramp_support;
-        let h_48e4bf45cc = h_7a402b5b5c * h_a09ea164a6;
-        let h_bc1b89fc7e = h_1ba8fa33c0 + h_48e4bf45cc;
-        let h_40ae359386 = T::c(-0.08333333333333333) * h_bc1b89fc7e;
-        let k_036c51c821 = h_40ae359386;
+        let h_ed4a788427 = -(gravity);
+        let h_04b360c94e = h_1fee1cc90a * h_ed4a788427;
+        let h_bfdfbec076 = T::c(2.0) * gravity;
+        let h_ecd7c777b2 = h_9dcd04426b * h_bfdfbec076;
+        let h_7d0bb9e9bf = h_04b360c94e + h_ecd7c777b2;
+        let h_40a7e7cfca = T::c(-0.08333333333333333) * h_7d0bb9e9bf;
+        let k_036c51c821 = h_40a7e7cfca;
         let h_64aa0f8809 = h_1fee1cc90a * pivot_z;
         let h_8e7484b502 = T::c(-2.0) * h_64aa0f8809;
         let h_128f8d949c = T::c(3.0) * pivot_z;
@@ -6137,15 +6324,16 @@ impl<T: Real> Prepared<T> {
         let h_f194c95f93 = T::c(-0.16666666666666666) * h_b2fb01256c;
         let h_c46aafc320 = h_b4d2584144 * h_f194c95f93;
         let k_036e94b562 = h_c46aafc320;
-        let h_5259e7fcd5 = h_77c8e3be9f * h_7a402b5b5c;
-        let h_89f1d148f7 = T::c(14.0) * h_5259e7fcd5;
+        let h_b23707a477 = gravity * h_b04482ee9e;
+        let h_b057edbf2e = T::c(14.0) * h_b23707a477;
         let h_66fb5c79bb = -(h_bb9fa26f7c);
+        let h_7a402b5b5c = gravity * ramp_mass_per_length;
         let h_bbf23e6754 = h_66fb5c79bb * h_7a402b5b5c;
-        let h_34ef29a617 = h_89f1d148f7 + h_bbf23e6754;
+        let h_42c2c735d1 = h_b057edbf2e + h_bbf23e6754;
         let h_adf94cd3c4 = h_bb9fa26f7c.recip();
-        let h_1c7909d9f7 = h_34ef29a617 * h_adf94cd3c4;
-        let h_fa8c1fda8b = T::c(-0.004761904761904762) * h_1c7909d9f7;
-        let k_039788ec1d = h_fa8c1fda8b;
+        let h_4e809fd573 = h_42c2c735d1 * h_adf94cd3c4;
+        let h_cb7a7a9683 = T::c(-0.004761904761904762) * h_4e809fd573;
+        let k_039788ec1d = h_cb7a7a9683;
         let h_5c4d16c7cb = T::c(4.0) * h_815b3cd6b2;
         let h_39be5f2a0c = T::c(-6.0) * h_651ec603d0;
         let h_2f566b1c4c = T::c(-16.0) * h_29f88c6087;
@@ -6164,29 +6352,14 @@ impl<T: Real> Prepared<T> {
         let h_6ee93c0260 = h_34535d9a3d * h_ade87045f2;
         let k_03a5eb6b34 = h_6ee93c0260;
         let k_03ab5d6829 = h_4558e3704c;
-        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
-        let h_3306d3d848 = T::c(-3.0) * ramp_support;
-        let h_5508b30e94 = h_3306d3d848 + ramp_length;
-        let h_98704c943d = h_5508b30e94 * ramp_length;
-        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
-        let h_620db3d190 = h_000ae8d525 * ramp_length;
-        let h_9923dbf3f1 = -(h_43138696bd);
-        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
-        let h_da8628fa83 = h_e0aa23bfaa.recip();
-        let h_47af4780a6 = T::c(6.0) * h_da8628fa83;
-        let h_20a30c9fd3 = ramp_damping * ramp_length;
         let h_c0a22ca4b2 = ramp_area_moment * ramp_modulus;
-        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
-        let h_3d4163b9a1 = -(ramp_support);
-        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
-        let h_6a512a8187 = h_af65d6e2f2.recip();
-        let h_0351b18fda = h_47af4780a6 * h_5a70fe5dde * h_6a512a8187;
+        let h_1266cc0bdc = T::c(-4.0) * h_c0a22ca4b2;
         let h_e50bf6c17f = h_139461169d * ramp_support;
         let h_78c65c81b0 = h_77c8e3be9f + h_bb9fa26f7c + h_e50bf6c17f;
         let h_f31b3b32e6 = h_78c65c81b0.recip();
-        let h_a0c046b353 = h_c0a22ca4b2 * h_f31b3b32e6;
-        let h_4ddb095997 = T::c(-4.0) * h_9ffefc4aa0 * h_a0c046b353;
+        let h_88cd3751d9 = h_1266cc0bdc * h_9ffefc4aa0 * h_f31b3b32e6;
         let h_85e4153a4d = T::c(6.0) * ramp_support;
+        let h_3d4163b9a1 = -(ramp_support);
         let h_522de4af53 = T::c(3.0) * ramp_length;
         let h_f96e560eac = h_3d4163b9a1 + h_522de4af53;
         let h_0127de4b8b = h_f96e560eac * ramp_support;
@@ -6196,10 +6369,15 @@ impl<T: Real> Prepared<T> {
         let h_c79376ad46 = h_7ca6ad0536 + h_dcc9016816;
         let h_c538eca1d5 = h_c79376ad46.recip();
         let h_44e415e23e = h_85e4153a4d * h_c538eca1d5;
+        let h_af65d6e2f2 = h_3d4163b9a1 + ramp_length;
+        let h_6a512a8187 = h_af65d6e2f2.recip();
         let h_50ff316469 = h_6a512a8187 * h_9ffefc4aa0;
         let h_6355f83c98 = h_50ff316469 * h_c0a22ca4b2;
         let h_8d7ace6c1e = h_44e415e23e * h_6355f83c98;
+        let h_9923dbf3f1 = -(h_43138696bd);
+        let h_49de9da116 = T::c(3.0) * h_77c8e3be9f;
         let h_c2ef46d381 = h_49de9da116 * ramp_length;
+        let h_3306d3d848 = T::c(-3.0) * ramp_support;
         let h_c957e088d3 = h_3306d3d848 * h_bb9fa26f7c;
         let h_38de96e8ff = h_9923dbf3f1 + h_c2ef46d381 + h_c957e088d3 + h_dcc9016816;
         let h_c5e9027b04 = h_38de96e8ff.recip();
@@ -6208,40 +6386,57 @@ impl<T: Real> Prepared<T> {
         let h_983cf0ef0a = h_42362561ea * h_f12d29dc11;
         let h_f9277eb70e = h_8d7ace6c1e + h_983cf0ef0a;
         let h_ed46e3474b = h_f9277eb70e * ramp_support;
-        let h_ce4f8b8518 = h_4ddb095997 + h_ed46e3474b;
-        let h_4eed37d940 = h_ce4f8b8518 * ramp_damping;
-        let h_b43f24caa1 = h_0351b18fda + h_4eed37d940;
-        let k_03aef29aff = h_b43f24caa1;
+        let h_3882b86002 = h_88cd3751d9 + h_ed46e3474b;
+        let h_27f8bb9ab3 = h_3882b86002 * ramp_damping;
+        let h_20a30c9fd3 = ramp_damping * ramp_length;
+        let h_5a70fe5dde = h_20a30c9fd3 * h_c0a22ca4b2;
+        let h_5508b30e94 = h_3306d3d848 + ramp_length;
+        let h_98704c943d = h_5508b30e94 * ramp_length;
+        let h_000ae8d525 = h_49de9da116 + h_98704c943d;
+        let h_620db3d190 = h_000ae8d525 * ramp_length;
+        let h_e0aa23bfaa = h_620db3d190 + h_9923dbf3f1;
+        let h_da8628fa83 = h_e0aa23bfaa.recip();
+        let h_342e31eaf6 = T::c(6.0) * h_5a70fe5dde * h_6a512a8187 * h_da8628fa83;
+        let h_de18a0f306 = h_27f8bb9ab3 + h_342e31eaf6;
+        let k_03aef29aff = h_de18a0f306;
         let h_b3acc62bc6 = h_1fee1cc90a * h_35984a0981;
         let h_5038d2fea3 = h_1d878a5718 + h_b3acc62bc6;
         let k_03cd25e58a = h_5038d2fea3;
-        let h_9b880d2e26 = T::c(-0.004761904761904762) * h_b792424709;
-        let k_03d305225c = h_9b880d2e26;
+        let h_bd183d27ac = T::c(-0.004761904761904762) * h_226a274eb6;
+        let k_03d305225c = h_bd183d27ac;
         let k_03eb0910eb = h_2e8bc669e9;
+        let h_89c3562795 = T::c(7.0) * h_1fee1cc90a;
+        let h_d7edec89b9 = T::c(-11.0) * h_9dcd04426b;
+        let h_4463e03a65 = h_89c3562795 + h_d7edec89b9;
+        let h_c7d63de98b = h_4463e03a65 * ramp_length;
+        let h_99d9889f32 = h_b04482ee9e + h_c7d63de98b;
+        let h_5f9bc734eb = h_99d9889f32 * ramp_length;
+        let h_72ca8b5e59 = h_5f9bc734eb + h_878ed0460b;
+        let h_1ca87ec417 = T::c(-0.0405) * h_72ca8b5e59;
+        let k_04060c5a2d = h_1ca87ec417;
         let h_a9383bb7bf = h_ade87045f2 * h_d3b07c2212;
         let h_a92b8490bc = T::c(-0.002380952380952381) * h_a9383bb7bf;
         let k_040f9f1657 = h_a92b8490bc;
         let h_dd6c41c5a0 = T::c(0.016666666666666666) * h_01fd901f6e * h_b2fb01256c;
         let k_041ac72e07 = h_dd6c41c5a0;
-        let h_053f9873be = -(h_fa1a4e61e3);
-        let h_84beb696a5 = ground_stiffness_d_left * h_053f9873be;
-        let h_ade1e1daa4 = ground_stiffness_d_left * h_757b781cd7;
-        let h_a397ddd7be = h_84beb696a5 + h_ade1e1daa4;
-        let h_024981e301 = h_3e7d0c87a8 * h_a397ddd7be;
+        let h_ba4c96defe = ground_stiffness_d_left * h_fa1a4e61e3;
         let h_4582f5667b = T::c(2.0) * support_d;
         let h_94f31559d9 = h_3ba6c76628 * h_4582f5667b;
         let h_6c5802aefc = ground_stiffness_d_left * h_94f31559d9;
-        let h_5e7a4a0577 = h_024981e301 + h_6c5802aefc;
-        let h_6373307c15 = h_3e7d0c87a8 * h_5e7a4a0577;
-        let h_ba4c96defe = ground_stiffness_d_left * h_fa1a4e61e3;
-        let h_aa33badc80 = h_6373307c15 + h_ba4c96defe;
-        let h_694b194bd2 = T::c(0.5) * h_aa33badc80;
-        let k_042b3e0f96 = h_694b194bd2;
+        let h_053f9873be = -(h_fa1a4e61e3);
+        let h_5b983654d7 = h_053f9873be + h_757b781cd7;
+        let h_07767226b1 = ground_stiffness_d_left * h_5b983654d7;
+        let h_e95ebdee8e = h_07767226b1 * h_3e7d0c87a8;
+        let h_1c74efba38 = h_6c5802aefc + h_e95ebdee8e;
+        let h_bf3c2e68fc = h_1c74efba38 * h_3e7d0c87a8;
+        let h_773dc27fad = h_ba4c96defe + h_bf3c2e68fc;
+        let h_cc7fec8785 = T::c(0.5) * h_773dc27fad;
+        let k_042b3e0f96 = h_cc7fec8785;
         let h_4eb717035a = h_95888d7b2a * h_f477800bd7;
         let k_042df70e9d = h_4eb717035a;
         let k_042e0033b6 = h_7833f6f99f;
         let k_042e6894a0 = h_17b0f35230;
-        let k_045ba8bb47 = h_69ad17a471;
+        let k_045ba8bb47 = h_1deb9c8c55;
         let h_5043f15532 = T::c(0.5) * h_6116794c7e;
         let h_e06828c376 = h_5043f15532 * pivot_z;
         let k_0469eaef1a = h_e06828c376;
@@ -6265,30 +6460,13 @@ impl<T: Real> Prepared<T> {
         let h_33aec142a0 = h_57d4334225 + h_9ddc01a0c7;
         let h_d2357d09ef = h_33aec142a0 * h_85f032b2d2;
         let k_04c20b93a4 = h_d2357d09ef;
-        let h_445ac66ced = ramp_section_modulus.recip();
-        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
-        let h_c74322bf22 = h_4292cb7b27 * h_f12d29dc11;
-        let h_48045c1351 = h_919cbba54a * ramp_support;
-        let h_3afb192d80 = h_48045c1351 * h_c0a22ca4b2;
-        let h_8e2f014f9d = T::c(12.0) * h_445ac66ced;
-        let h_eff5771269 = h_3afb192d80 * h_8e2f014f9d;
-        let h_49588ccdf8 = h_c74322bf22 + h_eff5771269;
-        let h_21f6570f7e = h_49588ccdf8 * ramp_support;
-        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
-        let h_f27d631fbf = h_adf94cd3c4 * h_c0a22ca4b2;
-        let h_b1e5d4b2bf = h_869ba62d08 * h_f27d631fbf;
-        let h_b8714cdfd8 = h_21f6570f7e + h_b1e5d4b2bf;
-        let k_04c2d13ece = h_b8714cdfd8;
         let h_83b8a1ecd0 = -(ground_stiffness_d_right);
         let k_04c9dbc4f8 = h_83b8a1ecd0;
-        let h_e26dcacbd0 = h_c0a22ca4b2 * h_d16e7331ff;
-        let h_e6997e48ff = T::c(-6.0) * h_e26dcacbd0;
-        let k_04cca74b37 = h_e6997e48ff;
         let h_36be9d3df0 = T::c(-0.275) * h_6116794c7e;
         let k_04cd4ee2ca = h_36be9d3df0;
         let h_c34adbfa59 = h_43bde59b47 * pivot_z;
         let k_04d42c0c95 = h_c34adbfa59;
-        let k_04e47f1507 = h_40ae359386;
+        let k_04e47f1507 = h_40a7e7cfca;
         let h_f75add7cff = T::c(0.16666666666666666) * h_dbda359092;
         let k_0515e97079 = h_f75add7cff;
         let h_86dc0d2cd6 = T::c(-0.004761904761904762) * h_17e1e99b4e;
@@ -6296,8 +6474,8 @@ impl<T: Real> Prepared<T> {
         let k_0541cb7aeb = h_71fb84c7f7;
         let h_0a9708923a = h_17699b4622 * h_95888d7b2a;
         let k_056955daac = h_0a9708923a;
-        let h_634fd6cd60 = h_109c279592 * h_9bb1f50d3b;
-        let k_056957daac = h_634fd6cd60;
+        let h_8c38e876bd = h_9bb1f50d3b * h_d7232cd1a7;
+        let k_056957daac = h_8c38e876bd;
         let k_056958daac = h_4eb717035a;
         let h_fd98ba20ee = T::c(0.08333333333333333) * h_17e1e99b4e;
         let h_2814dd111a = h_b37449ca80 * h_fd98ba20ee;
@@ -6331,45 +6509,34 @@ impl<T: Real> Prepared<T> {
         let h_9b5e1a4152 = h_85f032b2d2 * h_a84415d2f9;
         let k_067951b9e9 = h_9b5e1a4152;
         let k_0690840660 = riding_mass;
-        let h_0755ca5e96 = T::c(2.0) * h_6355f83c98;
-        let k_06bd8b5fa6 = h_0755ca5e96;
-        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
-        let h_ec0745ffa8 = h_93ec445ea7 * h_c0a22ca4b2;
-        let h_a7f388634c = h_3261eb91fd + h_ec0745ffa8;
-        let h_8df311d955 = h_a7f388634c * h_d16e7331ff;
-        let k_06bd8e5fa6 = h_8df311d955;
-        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
-        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
-        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
-        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
-        let h_10abb4c9a9 = h_1b305fcb6e.recip();
-        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
-        let h_aed081fe1b = h_9de90c5b16 * h_c2258727ec;
-        let k_06bd905fa6 = h_aed081fe1b;
-        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
-        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
-        let h_40547a3567 = h_34945d8a3a * h_d16e7331ff;
-        let k_06bd915fa6 = h_40547a3567;
         let h_d4dff94e2b = elevation_deg * h_5249c27cc6;
         let k_06c38d7605 = h_d4dff94e2b;
         let h_9bfc57a3a2 = T::c(0.5) * turret_torsion_stiffness;
         let k_06ca92d589 = h_9bfc57a3a2;
         let h_aa8d9a0527 = h_f89e6fc9b3 * h_fd98ba20ee;
         let k_06e38f3d81 = h_aa8d9a0527;
-        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
-        let h_3bb1ab4586 = h_697ee96594 * h_7a402b5b5c;
-        let h_8076f4d16a = T::c(2.0) * h_2d68f0464a;
-        let h_98b86a2bc9 = T::c(-5.0) * ramp_support;
-        let h_e88ec3d217 = h_7a402b5b5c * h_98b86a2bc9;
-        let h_47ba9ee859 = h_8076f4d16a + h_e88ec3d217;
-        let h_59458f23d3 = h_47ba9ee859 * ramp_length;
-        let h_828ae926fb = h_3bb1ab4586 + h_59458f23d3;
-        let h_dd2b86649c = h_828ae926fb * h_9ffefc4aa0;
-        let h_5b559b5885 = h_7e8987e6a7 * h_dd2b86649c;
-        let k_06f02362a2 = h_5b559b5885;
+        let h_62e1d03bf4 = T::c(10.0) * h_b23707a477;
+        let h_3e74a6246f = h_1fee1cc90a * h_bfdfbec076;
+        let h_8dbed87d34 = gravity * h_9dcd04426b;
+        let h_94fa039a81 = T::c(-5.0) * h_8dbed87d34;
+        let h_4b08822698 = h_3e74a6246f + h_94fa039a81;
+        let h_fd4b02e22f = h_4b08822698 * ramp_length;
+        let h_095532519c = h_62e1d03bf4 + h_fd4b02e22f;
+        let h_de39890afc = h_095532519c * h_41dd8d5c20;
+        let h_fae068fc83 = T::c(0.016666666666666666) * h_de39890afc;
+        let k_06f02362a2 = h_fae068fc83;
         let k_06f55397ff = h_03495b2f75;
         let h_b6fd064d9b = h_8918125f3c * h_f477800bd7;
         let k_071381242f = h_b6fd064d9b;
+        let h_41a805b4b4 = T::c(0.2) * ramp_support;
+        let k_071d26af11 = h_41a805b4b4;
+        let h_99f08fb25d = T::c(-4.0) * h_29f88c6087;
+        let h_e8b0ce633e = h_99f08fb25d + h_d3d9e918be;
+        let h_214070a9c2 = h_e8b0ce633e * ramp_length;
+        let h_5bbf9b75d2 = T::c(3.0) * h_651ec603d0;
+        let h_f079a680fe = h_214070a9c2 + h_5bbf9b75d2;
+        let h_1d71b7f0ee = h_98cfb143e8 * h_f079a680fe;
+        let k_0722f2cf86 = h_1d71b7f0ee;
         let h_6cf4e9f181 = h_0664e7193c * stabilizer_mass;
         let h_85b6764e3e = h_80542001d9 * stabilizer_mass;
         let h_54f166a221 = h_6cf4e9f181 + h_85b6764e3e;
@@ -6378,6 +6545,14 @@ impl<T: Real> Prepared<T> {
         let k_07617ea4e8 = h_d1359c9968;
         let h_2f100d3c52 = T::c(0.0007936507936507937) * h_d5a96b82ca;
         let k_076796ecdf = h_2f100d3c52;
+        let h_2d189c7aa9 = T::c(-20.0) * h_8dbed87d34;
+        let h_2d68f0464a = gravity * h_1fee1cc90a;
+        let h_ab5ae641ab = T::c(100.0) * h_2d68f0464a;
+        let h_9edf1233e8 = h_2d189c7aa9 + h_ab5ae641ab;
+        let h_ff4f6c9cd1 = h_9edf1233e8 * ramp_length;
+        let h_257deb3a6f = h_b23707a477 + h_ff4f6c9cd1;
+        let h_132240d5ed = T::c(-0.005) * h_257deb3a6f;
+        let k_0785dda72d = h_132240d5ed;
         let h_c8f1a16a3c = T::c(-3.0) * turret_x;
         let h_ba524e338c = h_129669949c + h_c8f1a16a3c;
         let h_f3495c27df = h_9dcd04426b * h_ba524e338c;
@@ -6388,6 +6563,7 @@ impl<T: Real> Prepared<T> {
         let h_8a25d22c65 = h_f3495c27df + h_fe208ea246;
         let h_05cc097735 = h_8a25d22c65 * h_f194c95f93;
         let k_07ac312844 = h_05cc097735;
+        let h_697ee96594 = T::c(10.0) * h_77c8e3be9f;
         let h_6e33a779b9 = T::c(6.0) * ramp_length;
         let h_fa34e6e334 = T::c(-15.0) * ramp_support;
         let h_1b1dc2265c = h_6e33a779b9 + h_fa34e6e334;
@@ -6402,6 +6578,7 @@ impl<T: Real> Prepared<T> {
         let k_07da957545 = h_952ef23a82;
         let k_07dce2b843 = h_65b8d4d83e;
         let k_07e046ecef = h_12910abd5c;
+        let h_a09ea164a6 = T::c(2.0) * ramp_support;
         let h_6b2b0b1f89 = h_a09ea164a6 + h_a1b561a869;
         let h_6d8d68a58d = T::c(-0.002380952380952381) * h_6b2b0b1f89;
         let k_081757869d = h_6d8d68a58d;
@@ -6414,7 +6591,7 @@ impl<T: Real> Prepared<T> {
         let k_0822ce2191 = h_566e71fc8c;
         let k_083ea53694 = h_3e7d0c87a8;
         let k_083f87740d = h_ad6d50a816;
-        let k_084c8a217b = h_9b880d2e26;
+        let k_084c8a217b = h_bd183d27ac;
         let h_8efe8e27ce = T::c(3.0) * h_43138696bd;
         let h_a46c279bd9 = T::c(6.0) * h_77c8e3be9f;
         let h_ad07422319 = h_3d4163b9a1 + h_f4a43e6de7;
@@ -6432,18 +6609,18 @@ impl<T: Real> Prepared<T> {
         let h_dd8d35eeb9 = h_9aa765f4b5 + h_e87bf0910b;
         let k_086a69a91d = h_dd8d35eeb9;
         let h_d26e873692 = h_73f2097f18 * h_919cbba54a;
-        let h_dcc5567162 = h_d26e873692 * h_ee4eb9dfd5;
-        let k_087e3553fa = h_dcc5567162;
-        let h_e740014ceb = h_49de9da116 * h_7a402b5b5c;
-        let h_af693278f2 = h_7a402b5b5c * ramp_support;
-        let h_ab42decada = T::c(-4.0) * h_af693278f2;
-        let h_0521c47fdb = h_8076f4d16a + h_ab42decada;
-        let h_faa9bea8c6 = h_0521c47fdb * ramp_length;
-        let h_5799878198 = h_e740014ceb + h_faa9bea8c6;
-        let h_204a92c2c5 = h_5799878198 * h_a4c113b7e6;
-        let h_9798491644 = T::c(0.16666666666666666) * h_204a92c2c5;
-        let k_0892c63a17 = h_9798491644;
-        let k_089efa72b2 = h_ae24faad01;
+        let h_f6c25ac2fe = h_1574999c7e * h_d26e873692;
+        let k_087e3553fa = h_f6c25ac2fe;
+        let h_e295471e08 = T::c(3.0) * gravity;
+        let h_02137416f1 = h_b04482ee9e * h_e295471e08;
+        let h_88503b8400 = T::c(-4.0) * h_8dbed87d34;
+        let h_950658bf35 = h_3e74a6246f + h_88503b8400;
+        let h_6d2f01bc41 = h_950658bf35 * ramp_length;
+        let h_8f84f3e953 = h_02137416f1 + h_6d2f01bc41;
+        let h_3aae09fef6 = h_8f84f3e953 * h_a4c113b7e6;
+        let h_f1da5f8c18 = T::c(0.16666666666666666) * h_3aae09fef6;
+        let k_0892c63a17 = h_f1da5f8c18;
+        let k_089efa72b2 = h_dcb034baf7;
         let k_08a11b2c78 = h_45961e1235;
         let h_6cfff8329e = T::c(0.0015873015873015873) * h_d5a96b82ca;
         let k_08a5aa658d = h_6cfff8329e;
@@ -6471,23 +6648,53 @@ impl<T: Real> Prepared<T> {
         let h_fec6234107 = T::c(5.0) * h_77c8e3be9f;
         let h_12c28778eb = h_c0a22ca4b2 * h_fec6234107;
         let h_39b9c42210 = h_522de4af53 * h_c0a22ca4b2;
-        let h_ba0ecd9274 = h_98b86a2bc9 * h_c0a22ca4b2;
-        let h_4dec31bdf6 = h_39b9c42210 + h_ba0ecd9274;
-        let h_facf14c40a = h_4dec31bdf6 * ramp_length;
-        let h_0f9905731d = h_12c28778eb + h_facf14c40a;
-        let h_938e22e018 = h_0f9905731d * h_50af629c46;
-        let h_8b6016e7e3 = T::c(1.2) * h_938e22e018;
-        let k_0955eec9dc = h_8b6016e7e3;
+        let h_2b062210a1 = h_c0a22ca4b2 * ramp_support;
+        let h_d7aab8d1ae = T::c(-5.0) * h_2b062210a1;
+        let h_06a2971978 = h_39b9c42210 + h_d7aab8d1ae;
+        let h_14d347b416 = h_06a2971978 * ramp_length;
+        let h_1da7fe88cc = h_12c28778eb + h_14d347b416;
+        let h_5fb9ba440a = h_1da7fe88cc * h_50af629c46;
+        let h_ac66abc986 = T::c(1.2) * h_5fb9ba440a;
+        let k_0955eec9dc = h_ac66abc986;
         let k_0957b983f8 = h_d8a5cb378c;
         let k_09583dcfc3 = h_6cfff8329e;
+        let h_27c304a92e = T::c(243.0) * h_815b3cd6b2;
+        let h_228caad0d8 = T::c(-2025.0) * h_651ec603d0;
+        let h_cd4dc72d4b = T::c(28125.0) * h_9dcd04426b;
+        let h_db9fc71cc7 = T::c(-34375.0) * h_1fee1cc90a;
+        let h_f7b2d17f41 = h_cd4dc72d4b + h_db9fc71cc7;
+        let h_e59ea1ead3 = h_dcc9016816 * h_f7b2d17f41;
+        let h_8043fac720 = h_228caad0d8 + h_e59ea1ead3;
+        let h_7a8fef808e = h_8043fac720 * ramp_length;
+        let h_1d8da2f8b7 = h_27c304a92e + h_7a8fef808e;
+        let h_ea9a201770 = T::c(0.000008) * h_d16e7331ff;
+        let h_e6f9373247 = h_1d8da2f8b7 * h_ea9a201770;
+        let k_096bbd8a18 = h_e6f9373247;
         let h_4a3c408296 = T::c(-0.016666666666666666) * h_dbda359092;
         let k_09707174af = h_4a3c408296;
+        let h_c51718debe = T::c(-647.0) * h_9dcd04426b;
+        let h_f664267c6b = T::c(369.0) * h_1fee1cc90a;
+        let h_5a854599a9 = h_c51718debe + h_f664267c6b;
+        let h_1935182fef = h_5a854599a9 * ramp_length;
+        let h_99204c22f8 = T::c(187.0) * h_b04482ee9e;
+        let h_ad4c8786b1 = h_1935182fef + h_99204c22f8;
+        let h_cad093cd89 = h_ad4c8786b1 * ramp_length;
+        let h_cc7d47a674 = T::c(91.0) * h_29f88c6087;
+        let h_f03349521c = h_cad093cd89 + h_cc7d47a674;
+        let h_528340fee4 = T::c(-0.00040833333333333336) * h_9ffefc4aa0 * h_f03349521c;
+        let k_0992d1be1c = h_528340fee4;
+        let h_58fec447a9 = T::c(-2.0) * h_9dcd04426b;
+        let h_2410d47faf = h_1fee1cc90a + h_58fec447a9;
+        let h_7e3b695fcd = h_2410d47faf * ramp_length;
+        let h_2ee291a1b8 = h_7e3b695fcd + h_b04482ee9e;
+        let h_8602caf834 = T::c(-0.005) * h_2ee291a1b8;
+        let k_09a2dacae5 = h_8602caf834;
         let k_09b562a061 = h_03495b2f75;
         let h_accd1577a9 = T::c(0.16666666666666666) * h_17e1e99b4e * h_b37449ca80;
         let k_09be0c5172 = h_accd1577a9;
         let k_09dcbe2358 = h_17b0f35230;
         let k_09e3434a2f = h_2f100d3c52;
-        let k_09e476b937 = h_ae24faad01;
+        let k_09e476b937 = h_dcb034baf7;
         let h_65e9bf6606 = ground_stiffness_d_right * h_fa1a4e61e3;
         let h_5b2552a301 = ground_stiffness_d_right * h_053f9873be;
         let h_b34676ba57 = ground_stiffness_d_right * h_757b781cd7;
@@ -6504,20 +6711,22 @@ impl<T: Real> Prepared<T> {
         let h_9ff5336e8e = T::c(0.03333333333333333) * ramp_length;
         let h_793c2b0ac7 = h_9ff5336e8e * h_f477800bd7;
         let k_09fa68a2b0 = h_793c2b0ac7;
+        let h_00bf3373b5 = T::c(-0.045) * h_2ee291a1b8;
+        let k_0a0e5a5e7a = h_00bf3373b5;
         let h_7228565c2c = girder_arm * girder_arm;
         let h_8793907c2c = girder_damping * h_7228565c2c;
         let h_c1d8ee4036 = h_54d6940b01 * h_838a925fd1;
         let h_95383a5465 = h_8793907c2c * h_c1d8ee4036;
         let k_0a13948200 = h_95383a5465;
         let k_0a1f32d51b = h_9ed0b1e0ff;
-        let k_0a29c996a3 = h_dcc5567162;
-        let h_64e747c970 = h_109c279592 * h_17e1e99b4e;
-        let h_842a1da8bb = T::c(-0.03333333333333333) * h_64e747c970;
-        let k_0a3c659873 = h_842a1da8bb;
+        let k_0a29c996a3 = h_f6c25ac2fe;
+        let h_9184725dda = h_17e1e99b4e * h_d7232cd1a7;
+        let h_196d648847 = T::c(-0.03333333333333333) * h_9184725dda;
+        let k_0a3c659873 = h_196d648847;
         let h_9bbe20fdc1 = -(h_757b781cd7);
         let h_5f1ddd7b10 = ground_stiffness_d_left * h_9bbe20fdc1;
-        let h_6f62d805f9 = h_5f1ddd7b10 + h_6373307c15;
-        let k_0a578ba9a2 = h_6f62d805f9;
+        let h_56cb11c538 = h_5f1ddd7b10 + h_bf3c2e68fc;
+        let k_0a578ba9a2 = h_56cb11c538;
         let h_19a575f212 = ground_stiffness_d_left * h_1ad1ec8776;
         let h_f548089109 = ground_stiffness_d_left * h_3ba6c76628;
         let h_2e5225029f = h_19a575f212 + h_f548089109;
@@ -6528,22 +6737,6 @@ impl<T: Real> Prepared<T> {
         let k_0a7de0b539 = h_d19f173510;
         let k_0a87a48beb = h_6ee93c0260;
         let k_0a99d95b16 = h_793c2b0ac7;
-        let k_0aaae8fcf8 = h_0755ca5e96;
-        let h_d982cc0f52 = h_a46c279bd9 * h_c0a22ca4b2;
-        let h_3c132b9cde = T::c(-6.0) * ramp_support;
-        let h_583e585210 = h_3c132b9cde * h_c0a22ca4b2;
-        let h_2aea7c12d2 = h_1fe61274c2 + h_583e585210;
-        let h_f790dd6a49 = h_2aea7c12d2 * ramp_length;
-        let h_c6f6414145 = h_d982cc0f52 + h_f790dd6a49;
-        let h_8f7bfbd3f7 = h_919cbba54a * h_c6f6414145;
-        let h_0557ad8d1b = T::c(2.0) * h_8f7bfbd3f7;
-        let k_0aaaedfcf8 = h_0557ad8d1b;
-        let h_446a32e2b9 = T::c(2.0) * h_d16e7331ff;
-        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
-        let h_60ff22d6da = h_446a32e2b9 * h_f95a41e4f7;
-        let k_0aaaeefcf8 = h_60ff22d6da;
-        let h_265848e8ff = T::c(-2.0) * h_6355f83c98;
-        let k_0aaaeffcf8 = h_265848e8ff;
         let k_0aad575bed = h_b96cf0865b;
         let h_c7010e2ec1 = h_1fee1cc90a * h_7bd940dc30;
         let h_75b45633db = T::c(-0.08333333333333333) * h_c7010e2ec1;
@@ -6570,10 +6763,24 @@ impl<T: Real> Prepared<T> {
         let k_0ade1fa2fa = h_71fb84c7f7;
         let h_a31b5c3f1c = T::c(0.03333333333333333) * h_4dd8f1a942;
         let k_0af23a9044 = h_a31b5c3f1c;
+        let h_809073f76c = T::c(4.0) * h_5c40cb00c0;
+        let h_24976b91cf = T::c(32.0) * h_1fee1cc90a;
+        let h_a73ba2e705 = T::c(-48.0) * h_9dcd04426b;
+        let h_919007d8a8 = h_24976b91cf + h_a73ba2e705;
+        let h_17b3d0493f = h_919007d8a8 * h_dcc9016816;
+        let h_a216b1e3d0 = T::c(30.0) * h_651ec603d0;
+        let h_9aa8f00f63 = h_17b3d0493f + h_a216b1e3d0;
+        let h_f8c6a3c7b7 = h_9aa8f00f63 * ramp_length;
+        let h_fc8998765b = T::c(-21.0) * h_815b3cd6b2;
+        let h_c8f82bdc4c = h_f8c6a3c7b7 + h_fc8998765b;
+        let h_d6e0a32903 = h_c8f82bdc4c * ramp_length;
+        let h_43cf96edab = h_809073f76c + h_d6e0a32903;
+        let h_8e27caf32b = T::c(0.0005208333333333333) * h_919cbba54a;
+        let h_4fb66f54c8 = h_43cf96edab * h_8e27caf32b;
+        let k_0b5f56007b = h_4fb66f54c8;
         let h_f096561aba = T::c(0.0007936507936507937) * h_1fee1cc90a;
         let k_0b62654d74 = h_f096561aba;
         let h_62a8dca850 = T::c(-51.0) * h_b04482ee9e;
-        let h_24976b91cf = T::c(32.0) * h_1fee1cc90a;
         let h_93c5fe9217 = h_24976b91cf + h_7326cc990a;
         let h_64ee9e2c3f = h_93c5fe9217 * ramp_length;
         let h_85a784346b = h_62a8dca850 + h_64ee9e2c3f;
@@ -6584,25 +6791,25 @@ impl<T: Real> Prepared<T> {
         let h_c1e0ba876a = T::c(-15.0) * h_651ec603d0;
         let h_fa5ce49708 = h_1b218257ea + h_c1e0ba876a;
         let h_a070640fc7 = h_fa5ce49708 * ramp_length;
-        let h_919744caf7 = h_7effa7fc98 + h_a070640fc7;
-        let h_5fccd63af1 = h_919744caf7 * h_d3b07c2212;
-        let h_8c01f4abda = T::c(-0.0011904761904761906) * h_5fccd63af1;
-        let k_0b66b3a656 = h_8c01f4abda;
+        let h_84a6ea8107 = h_331504eb6c + h_a070640fc7;
+        let h_028648769b = h_84a6ea8107 * h_d3b07c2212;
+        let h_cbf4cf2252 = T::c(-0.0011904761904761906) * h_028648769b;
+        let k_0b66b3a656 = h_cbf4cf2252;
         let k_0b9bc591f0 = h_ccbed13ec8;
-        let h_f0068f40df = T::c(-3.0) * h_815b3cd6b2;
         let h_1cd4cbc362 = T::c(-2.0) * h_651ec603d0;
         let h_5d0158f431 = h_1fee1cc90a + h_9dcd04426b;
         let h_6097083fa8 = h_5d0158f431 * h_bb9fa26f7c;
-        let h_f96dd06f8b = h_03495b2f75 * h_43138696bd;
-        let h_41b641096c = h_6097083fa8 + h_f96dd06f8b;
-        let h_b3ecf2e2f0 = h_41b641096c * ramp_length;
-        let h_4c13890375 = h_1cd4cbc362 + h_b3ecf2e2f0;
-        let h_f6c2b06a23 = h_4c13890375 * ramp_length;
-        let h_d400dbbe95 = h_f0068f40df + h_f6c2b06a23;
-        let h_8c4d561a39 = h_d400dbbe95 * ramp_length;
-        let h_2d8458d817 = h_766728a1a3 + h_8c4d561a39;
-        let h_0435b142a7 = h_2d8458d817 * h_d26e873692;
-        let k_0ba411c5ee = h_0435b142a7;
+        let h_ca73b107dd = -(h_29f88c6087);
+        let h_96f16e92da = h_6097083fa8 + h_ca73b107dd;
+        let h_25fa42a151 = h_96f16e92da * ramp_length;
+        let h_d498118b00 = h_1cd4cbc362 + h_25fa42a151;
+        let h_066774dc3e = h_d498118b00 * ramp_length;
+        let h_f0068f40df = T::c(-3.0) * h_815b3cd6b2;
+        let h_c4ef047539 = h_066774dc3e + h_f0068f40df;
+        let h_5f091c904a = h_c4ef047539 * ramp_length;
+        let h_ccdf3d53a8 = h_047f809e5c + h_5f091c904a;
+        let h_f00a7a3351 = h_ccdf3d53a8 * h_d26e873692;
+        let k_0ba411c5ee = h_f00a7a3351;
         let h_6819a3b82d = h_3ba6c76628 * h_83b8a1ecd0;
         let h_8e2484f1bb = ground_stiffness_d_right * h_1ad1ec8776;
         let h_04d5412b0f = h_6819a3b82d + h_8e2484f1bb;
@@ -6615,7 +6822,7 @@ impl<T: Real> Prepared<T> {
         let k_0bb59620dd = h_ed6e22e637;
         let h_2fe29b77fe = T::c(0.375) * h_64aa0f8809;
         let k_0bb59720dd = h_2fe29b77fe;
-        let k_0bebb2adf6 = h_9b880d2e26;
+        let k_0bebb2adf6 = h_bd183d27ac;
         let h_1f16b2fed8 = T::c(4.0) * h_9ffefc4aa0;
         let h_a272403f70 = T::c(-2.0) * ramp_support;
         let h_b5671880b7 = h_a272403f70 + ramp_length;
@@ -6627,52 +6834,50 @@ impl<T: Real> Prepared<T> {
         let k_0c0f4a8fa2 = h_897236d9a4;
         let h_037f143057 = T::c(0.0007936507936507937) * h_41c798b6b4;
         let k_0c0f579269 = h_037f143057;
-        let h_312d9added = T::c(-6.0) * h_c0a22ca4b2;
-        let h_e739a54e3f = h_312d9added * h_da8628fa83;
-        let k_0c14d04b3b = h_e739a54e3f;
-        let h_1cac83880d = T::c(-2.0) * h_2d68f0464a;
-        let h_c12ed620de = h_7a402b5b5c * h_93ec445ea7;
-        let h_5a89bf07c7 = h_1cac83880d + h_c12ed620de;
-        let h_da77ff862d = h_5a89bf07c7 * h_f194c95f93;
-        let k_0c1768a99f = h_da77ff862d;
-        let h_a94d7be2da = T::c(0.004761904761904762) * h_b792424709;
-        let k_0c37133cff = h_a94d7be2da;
+        let h_0408a9d007 = T::c(-55.0) * h_651ec603d0;
+        let h_16e4ba61c4 = T::c(49.0) * h_1fee1cc90a;
+        let h_5df1b32a13 = T::c(-170.0) * h_9dcd04426b;
+        let h_4858645e61 = h_16e4ba61c4 + h_5df1b32a13;
+        let h_529bdcb4de = h_4858645e61 * ramp_length;
+        let h_772f34eb68 = T::c(190.0) * h_b04482ee9e;
+        let h_ea52b125b0 = h_529bdcb4de + h_772f34eb68;
+        let h_718442235a = h_ea52b125b0 * ramp_length;
+        let h_85e8284d5c = T::c(-40.0) * h_29f88c6087;
+        let h_1024b6bc08 = h_718442235a + h_85e8284d5c;
+        let h_ce1cbd5377 = h_1024b6bc08 * ramp_length;
+        let h_59a4ec7bec = h_0408a9d007 + h_ce1cbd5377;
+        let h_c352804854 = h_59a4ec7bec * ramp_length;
+        let h_cfda5496f8 = T::c(26.0) * h_815b3cd6b2;
+        let h_5ac9c0346c = h_c352804854 + h_cfda5496f8;
+        let h_df4cc63188 = T::c(0.0006826666666666667) * h_d16e7331ff;
+        let h_8c18e9df01 = h_5ac9c0346c * h_df4cc63188;
+        let k_0c162c6ba0 = h_8c18e9df01;
+        let h_225734decc = T::c(-2.0) * gravity;
+        let h_95db367490 = h_1fee1cc90a * h_225734decc;
+        let h_ebd8097590 = h_9dcd04426b * h_e295471e08;
+        let h_d1652fcb2e = h_95db367490 + h_ebd8097590;
+        let h_9a44c528ba = h_d1652fcb2e * h_f194c95f93;
+        let k_0c1768a99f = h_9a44c528ba;
+        let h_06eeca97ea = T::c(0.004761904761904762) * h_226a274eb6;
+        let k_0c37133cff = h_06eeca97ea;
         let k_0c3968f99a = h_297b7aeb3b;
         let h_ea55b0b7c8 = T::c(-0.0035714285714285713) * ramp_length;
         let k_0c3da1045f = h_ea55b0b7c8;
+        let h_aba9b8dc41 = ramp_support.recip();
+        let h_9ee70312c4 = h_6116794c7e * h_aba9b8dc41;
+        let h_8a8e41e376 = T::c(0.016666666666666666) * h_9ee70312c4;
+        let k_0c5804eaff = h_8a8e41e376;
         let k_0c588a483b = h_ee5d95c35f;
         let h_754d895749 = T::c(0.5) * ground_stiffness_a_right;
         let k_0c5a68c1ec = h_754d895749;
         let k_0c61ef53fa = h_0a9708923a;
-        let k_0c7d854371 = h_5b559b5885;
-        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
-        let h_d3bc2dd166 = ramp_damping * ramp_lateral_area_moment;
-        let h_e14e039903 = h_36d12c7d21 * h_d3bc2dd166;
-        let h_a4152af438 = T::c(8.17142857142857) * h_e14e039903;
-        let k_0c8232762e = h_a4152af438;
+        let k_0c7d854371 = h_fae068fc83;
+        let h_999890b5ab = ramp_damping * ramp_modulus;
+        let h_d286a70a7f = h_d16e7331ff * ramp_lateral_area_moment;
+        let h_18802f8d0a = h_999890b5ab * h_d286a70a7f;
+        let h_e674494734 = T::c(8.17142857142857) * h_18802f8d0a;
+        let k_0c8232762e = h_e674494734;
         let k_0c8c78664f = h_4eb717035a;
-        let h_81bd4fd338 = T::c(10.0) * h_2b062210a1;
-        let h_84c334d106 = T::c(11.0) * h_1fe61274c2;
-        let h_1d74382263 = h_81bd4fd338 + h_84c334d106;
-        let h_6e7ee1f299 = T::c(0.2) * h_c2258727ec;
-        let h_fe9ec3fe21 = h_1d74382263 * h_6e7ee1f299;
-        let k_0c8f3663a8 = h_fe9ec3fe21;
-        let h_9c6b370bd3 = T::c(-0.2) * h_d16e7331ff;
-        let h_ba6c38f373 = T::c(-11.0) * h_1fe61274c2;
-        let h_e5d3da12bf = h_2b062210a1 + h_ba6c38f373;
-        let h_75002679b5 = h_9c6b370bd3 * h_e5d3da12bf;
-        let k_0c8f3763a8 = h_75002679b5;
-        let h_e20fb266e0 = T::c(-29.0) * h_1fe61274c2;
-        let h_eaf0a5033b = T::c(-57.0) * h_2b062210a1;
-        let h_bbb135cc42 = h_e20fb266e0 + h_eaf0a5033b;
-        let h_5a5f37c121 = h_bbb135cc42 * ramp_length;
-        let h_eb42354466 = T::c(36.0) * h_77c8e3be9f;
-        let h_f688397234 = h_c0a22ca4b2 * h_eb42354466;
-        let h_262d64aecc = h_5a5f37c121 + h_f688397234;
-        let h_7ed252d057 = T::c(-0.04) * h_919cbba54a;
-        let h_6be7647207 = h_262d64aecc * h_7ed252d057;
-        let k_0c8f3863a8 = h_6be7647207;
-        let k_0c8f3d63a9 = h_0755ca5e96;
         let k_0c924c04f6 = h_10d479e91b;
         let k_0cb4e777e2 = h_6ee93c0260;
         let h_b4b6a7f18a = T::c(-0.375) * h_64aa0f8809;
@@ -6683,6 +6888,7 @@ impl<T: Real> Prepared<T> {
         let k_0cbb20bd23 = h_91f4fcda97;
         let k_0cbdd3b132 = h_91f4fcda97;
         let k_0cbf9d1eea = h_91f4fcda97;
+        let k_0d05b624ea = h_1d71b7f0ee;
         let k_0d1140c1a5 = h_ecdc0aa906;
         let k_0d1c1774de = h_45961e1235;
         let k_0d35dd2af1 = h_ad6d50a816;
@@ -6715,6 +6921,16 @@ impl<T: Real> Prepared<T> {
         let h_f0a3dd95d0 = h_1007638959 + h_bc71db7a05;
         let k_0d94923a3f = h_f0a3dd95d0;
         let k_0da2e5ae9e = h_11dac7b477;
+        let h_bcb0fccfc6 = T::c(20.0) * h_29f88c6087;
+        let h_0d93baca87 = h_bcb0fccfc6 + h_d3d9e918be;
+        let h_8881c30d47 = h_0d93baca87 * ramp_length;
+        let h_cae5c8563e = T::c(-45.0) * h_651ec603d0;
+        let h_a8820d7112 = h_8881c30d47 + h_cae5c8563e;
+        let h_09994c3c1b = h_a8820d7112 * ramp_length;
+        let h_0a4996504b = T::c(24.0) * h_815b3cd6b2;
+        let h_49746873d9 = h_09994c3c1b + h_0a4996504b;
+        let h_beea834a24 = T::c(-0.016666666666666666) * h_49746873d9 * h_919cbba54a;
+        let k_0db012159c = h_beea834a24;
         let k_0dd70b5716 = h_4558e3704c;
         let h_11ae435194 = T::c(0.002380952380952381) * h_17699b4622;
         let k_0df4ad55db = h_11ae435194;
@@ -6726,7 +6942,7 @@ impl<T: Real> Prepared<T> {
         let k_0e04cad9a1 = h_b0402260ff;
         let h_de6b709ca0 = T::c(0.016666666666666666) * h_2d68f0464a;
         let k_0e04cbd9a1 = h_de6b709ca0;
-        let k_0e06640c4b = h_9b880d2e26;
+        let k_0e06640c4b = h_bd183d27ac;
         let h_2308d47442 = -(h_9af4807e48);
         let k_0e078d1b65 = h_2308d47442;
         let h_c3d3a49455 = T::c(0.5) * ground_stiffness_d_right;
@@ -6743,6 +6959,7 @@ impl<T: Real> Prepared<T> {
         let h_0e529873dd = T::c(-0.03333333333333333) * h_25698bb85c * h_c1578ba6c4;
         let k_0e3634a12e = h_0e529873dd;
         let k_0e5bcb7d24 = h_8ce63b7a7c;
+        let k_0e72868c6b = h_df58037708;
         let h_dff8589eca = h_37c75d0421 * h_8a25d22c65;
         let k_0e7f318b94 = h_dff8589eca;
         let h_86422b7cd6 = T::c(-0.004761904761904762) * h_a9383bb7bf;
@@ -6759,17 +6976,7 @@ impl<T: Real> Prepared<T> {
         let h_7d136f40a1 = T::c(0.002380952380952381) * h_755ebefee8;
         let k_0ed8ce0eb6 = h_7d136f40a1;
         let k_0ee4e7619c = h_6ee93c0260;
-        let k_0ee4e8619c = h_dcc5567162;
-        let h_42160b0de1 = h_6355f83c98 * h_869ba62d08;
-        let k_0f088dee7d = h_42160b0de1;
-        let h_d7ed7efd4d = h_869ba62d08 * h_8f7bfbd3f7;
-        let k_0f0892ee7d = h_d7ed7efd4d;
-        let h_b629ce3e57 = h_869ba62d08 * h_d16e7331ff;
-        let h_7894a566b0 = h_b629ce3e57 * h_f95a41e4f7;
-        let k_0f0893ee7d = h_7894a566b0;
-        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
-        let h_dbe7390e2b = h_47e3063220 * h_6355f83c98;
-        let k_0f0894ee7d = h_dbe7390e2b;
+        let k_0ee4e8619c = h_f6c25ac2fe;
         let h_6d300a6cbb = T::c(0.05) * h_bb9fa26f7c;
         let k_0f24583506 = h_6d300a6cbb;
         let k_0f3857ca86 = h_ec3e13eb50;
@@ -6783,19 +6990,27 @@ impl<T: Real> Prepared<T> {
         let h_cb9963c914 = h_3f5f3b2b5a + h_98a0c3fa7b;
         let h_09811702ec = h_cb9963c914 * h_f194c95f93;
         let k_0f59167791 = h_09811702ec;
-        let k_0f61535961 = h_842a1da8bb;
+        let k_0f61535961 = h_196d648847;
         let k_0f76afd0c2 = h_45961e1235;
         let h_fc3e6c00ca = T::c(0.008333333333333333) * h_dd50cc9a6a;
         let k_0f850ae6c5 = h_fc3e6c00ca;
+        let h_02947a8968 = T::c(16.0) * h_b23707a477;
+        let h_414038fb73 = T::c(25.0) * h_2d68f0464a;
+        let h_77560d35bb = T::c(-40.0) * h_8dbed87d34;
+        let h_ad9e1e00bb = h_414038fb73 + h_77560d35bb;
+        let h_c70922c038 = h_ad9e1e00bb * ramp_length;
+        let h_c19b1f8a19 = h_02947a8968 + h_c70922c038;
+        let h_4af221ee69 = T::c(-0.02) * h_c19b1f8a19;
+        let k_0f9581bd80 = h_4af221ee69;
         let k_0fa4c5bc70 = h_4558e3704c;
         let k_0fbdd476aa = h_385d88ba61;
         let k_0fd56125d9 = h_ead1f6d8a9;
         let k_0febb2a049 = h_3b84f8bdb3;
         let k_10050f893b = h_e256f9cc5d;
         let k_1007bb14a2 = h_11dac7b477;
-        let k_10180218d2 = h_fa8c1fda8b;
-        let h_fde7f91b0b = h_391f115e52 * h_73f2097f18;
-        let k_105a77a89c = h_fde7f91b0b;
+        let k_10180218d2 = h_cb7a7a9683;
+        let h_d5b91833de = h_73f2097f18 * h_8a930609ab;
+        let k_105a77a89c = h_d5b91833de;
         let h_55cca0610f = T::c(-0.004761904761904762) * h_7a402b5b5c;
         let k_10b2797009 = h_55cca0610f;
         let h_46faab9065 = T::c(4.0) * ramp_support;
@@ -6810,13 +7025,37 @@ impl<T: Real> Prepared<T> {
         let k_1123be06d2 = h_297b7aeb3b;
         let h_7105c723ba = T::c(0.002380952380952381) * ramp_length;
         let k_1141087806 = h_7105c723ba;
+        let h_03f787a449 = h_04b360c94e + h_8dbed87d34;
+        let k_114e0dddca = h_03f787a449;
         let h_ac66fe9a7d = -(h_dd8d35eeb9);
         let k_115e62c7a4 = h_ac66fe9a7d;
-        let k_11d55a9440 = h_69ad17a471;
+        let h_1b3249edf5 = T::c(0.0000288) * h_919cbba54a;
+        let h_4d2f09d938 = T::c(162.0) * h_5c40cb00c0;
+        let h_174c9d6518 = T::c(480.0) * h_b04482ee9e;
+        let h_180df7ee52 = T::c(-872.0) * h_9dcd04426b;
+        let h_992519346d = T::c(317.0) * h_1fee1cc90a;
+        let h_0d909ee5ba = h_180df7ee52 + h_992519346d;
+        let h_fda096a5b5 = h_0d909ee5ba * ramp_length;
+        let h_8f35686474 = h_174c9d6518 + h_fda096a5b5;
+        let h_93cc787dd8 = h_8f35686474 * ramp_length;
+        let h_cbcbce3899 = T::c(460.0) * h_29f88c6087;
+        let h_d01109c605 = h_93cc787dd8 + h_cbcbce3899;
+        let h_8a8f04ad0d = h_d01109c605 * ramp_length;
+        let h_ea743bbeee = T::c(-295.0) * h_651ec603d0;
+        let h_abb1d0d85b = h_8a8f04ad0d + h_ea743bbeee;
+        let h_550ec98fb5 = h_abb1d0d85b * ramp_length;
+        let h_6ad01720bc = T::c(-252.0) * h_815b3cd6b2;
+        let h_e41619c8fd = h_550ec98fb5 + h_6ad01720bc;
+        let h_fa1b525edc = h_e41619c8fd * ramp_length;
+        let h_2cac71dce3 = h_4d2f09d938 + h_fa1b525edc;
+        let h_e90d73d3fc = h_1b3249edf5 * h_2cac71dce3;
+        let k_11d3b95f1b = h_e90d73d3fc;
+        let k_11d55a9440 = h_1deb9c8c55;
         let k_11e801a73e = h_2e8bc669e9;
         let h_c19c48c54a = T::c(0.002380952380952381) * h_4f998bcb15;
         let k_1215c5ece6 = h_c19c48c54a;
         let k_1228aa2da2 = h_297b7aeb3b;
+        let k_123fa2cfe8 = h_deedda7570;
         let h_d34c9e9b7f = h_04ea829e61 * pivot_z;
         let h_ddcf003309 = h_870fd99aa3 + h_d34c9e9b7f;
         let h_e56ff62547 = T::c(0.08333333333333333) * h_ddcf003309;
@@ -6830,38 +7069,49 @@ impl<T: Real> Prepared<T> {
         let k_12cb5cb0c0 = h_12910abd5c;
         let h_7b40b2fdf4 = h_85f032b2d2 * h_f89e6fc9b3;
         let k_13056e5873 = h_7b40b2fdf4;
-        let h_97d3784d80 = h_2d68f0464a + h_af693278f2;
-        let h_19eb40644a = h_97d3784d80 * h_bb9fa26f7c;
-        let h_401103964c = h_7a402b5b5c * h_8efe8e27ce;
-        let h_63bda2a9b3 = h_19eb40644a + h_401103964c;
-        let h_554d9a600f = h_63bda2a9b3 * h_c1578ba6c4;
-        let h_e8ea0b9b45 = T::c(-0.016666666666666666) * h_554d9a600f;
-        let k_13056f47ef = h_e8ea0b9b45;
+        let h_1a25563c23 = h_2d68f0464a + h_8dbed87d34;
+        let h_5bc02020d0 = h_1a25563c23 * h_bb9fa26f7c;
+        let h_f3faca5fec = h_29f88c6087 * h_e295471e08;
+        let h_992d592c88 = h_5bc02020d0 + h_f3faca5fec;
+        let h_6763e0d41f = h_992d592c88 * h_c1578ba6c4;
+        let h_f3fa9f7d7f = T::c(-0.016666666666666666) * h_6763e0d41f;
+        let k_13056f47ef = h_f3fa9f7d7f;
+        let h_4c30e25f5d = T::c(19.0) * h_651ec603d0;
+        let h_51839942d7 = T::c(-1000.0) * h_9dcd04426b;
+        let h_db06cbc0be = h_51839942d7 + h_ff03d55b2c;
+        let h_f26af771dd = h_db06cbc0be * ramp_length;
+        let h_af416efa03 = h_59d5982732 + h_f26af771dd;
+        let h_9418db8c1e = h_af416efa03 * ramp_length;
+        let h_c6ce69a042 = T::c(3000.0) * h_29f88c6087;
+        let h_5d733c3279 = h_9418db8c1e + h_c6ce69a042;
+        let h_9485b35d91 = h_5d733c3279 * ramp_length;
+        let h_96ee50f275 = h_4c30e25f5d + h_9485b35d91;
+        let h_868b11ba2a = h_96ee50f275 * h_eafb97a37a;
+        let k_13121c6ba8 = h_868b11ba2a;
         let k_13325c5401 = h_6ee93c0260;
         let k_13328710cd = h_4558e3704c;
-        let k_1367989488 = h_bb315bbd64;
+        let k_1367989488 = h_9c36e11677;
         let h_31dd5b35e7 = T::c(0.004761904761904762) * h_1fee1cc90a;
         let k_1391884d78 = h_31dd5b35e7;
         let h_aba2bc600d = h_0beb55cc6b + h_deedda7570;
         let h_b30314b16b = h_aba2bc600d * h_b2fb01256c;
         let h_691b06abf6 = T::c(-0.002380952380952381) * h_b30314b16b;
         let k_13a8667ffd = h_691b06abf6;
-        let k_13a9355835 = h_dcc5567162;
-        let h_97fe3ca776 = h_5175444006 * h_7a402b5b5c;
-        let h_1229d30772 = T::c(3.0) * h_97fe3ca776;
-        let h_35043c5da3 = h_43138696bd * h_7a402b5b5c;
-        let h_3b264f63c1 = T::c(-9.0) * h_35043c5da3;
-        let h_2795937e7c = h_1cac83880d + h_48e4bf45cc;
-        let h_26af290bd7 = h_2795937e7c * ramp_length;
-        let h_747283c7aa = -(h_5259e7fcd5);
-        let h_ccad341b08 = h_26af290bd7 + h_747283c7aa;
-        let h_d6f5e5c0f0 = h_ccad341b08 * ramp_length;
-        let h_37ea6de7c2 = h_3b264f63c1 + h_d6f5e5c0f0;
-        let h_6b76c50265 = h_37ea6de7c2 * ramp_length;
-        let h_ec9f7c710e = h_1229d30772 + h_6b76c50265;
-        let h_0cc78c1cb5 = h_d3b07c2212 * h_ec9f7c710e;
-        let h_c0d44941d0 = T::c(0.016666666666666666) * h_0cc78c1cb5;
-        let k_13bc58a2d2 = h_c0d44941d0;
+        let k_13a9355835 = h_f6c25ac2fe;
+        let h_14ecd51252 = h_651ec603d0 * h_e295471e08;
+        let h_7c9a6c7d9e = h_95db367490 + h_ecd7c777b2;
+        let h_306ae6642b = h_7c9a6c7d9e * ramp_length;
+        let h_b025de40c6 = h_b04482ee9e * h_ed4a788427;
+        let h_e9d56542a5 = h_306ae6642b + h_b025de40c6;
+        let h_7ac7570865 = h_e9d56542a5 * ramp_length;
+        let h_303ffdef68 = gravity * h_29f88c6087;
+        let h_d578318371 = T::c(-9.0) * h_303ffdef68;
+        let h_7306285c1b = h_7ac7570865 + h_d578318371;
+        let h_9ce4e0cbba = h_7306285c1b * ramp_length;
+        let h_0cb3a12aa5 = h_14ecd51252 + h_9ce4e0cbba;
+        let h_354842324a = h_0cb3a12aa5 * h_d3b07c2212;
+        let h_ad20103eda = T::c(0.016666666666666666) * h_354842324a;
+        let k_13bc58a2d2 = h_ad20103eda;
         let h_adce86f527 = h_c0a22ca4b2 * h_c1578ba6c4;
         let h_cac313a8bc = T::c(2.0) * h_adce86f527;
         let k_13c71064d3 = h_cac313a8bc;
@@ -6870,6 +7120,7 @@ impl<T: Real> Prepared<T> {
         let h_6018c52e32 = T::c(0.08333333333333333) * h_6b2b0b1f89;
         let k_13fde1ec40 = h_6018c52e32;
         let k_1401bf0fbd = pivot_z;
+        let h_1fe61274c2 = h_c0a22ca4b2 * ramp_length;
         let h_2d151e832d = h_3d4163b9a1 * h_c0a22ca4b2;
         let h_ca14d3dc80 = h_1fe61274c2 + h_2d151e832d;
         let h_eb4847d457 = h_ca14d3dc80 * ramp_length;
@@ -6880,12 +7131,35 @@ impl<T: Real> Prepared<T> {
         let k_1403fdc9e2 = h_5e89992dd3;
         let k_14081b3985 = h_2f100d3c52;
         let k_140d64cfca = h_4558e3704c;
-        let h_1ffe9589a5 = h_bbf23e6754 + h_e740014ceb;
-        let h_c53a5efe87 = h_1ffe9589a5 * h_fd98ba20ee;
-        let k_1457925c65 = h_c53a5efe87;
+        let h_94cb18ae7a = h_02137416f1 + h_bbf23e6754;
+        let h_da3be7a381 = h_94cb18ae7a * h_fd98ba20ee;
+        let k_1457925c65 = h_da3be7a381;
         let h_b66682dfa9 = T::c(-0.5) * h_7a402b5b5c * h_bb9fa26f7c;
         let k_147b6fced2 = h_b66682dfa9;
         let k_148e07b072 = h_a31b5c3f1c;
+        let h_8c46d8b29d = T::c(193.0) * h_1fee1cc90a;
+        let h_e82e388890 = T::c(-707.0) * h_9dcd04426b;
+        let h_2e6cdfd36c = h_8c46d8b29d + h_e82e388890;
+        let h_685770e2a6 = h_2e6cdfd36c * ramp_length;
+        let h_76956c2de5 = T::c(-21.0) * h_b04482ee9e;
+        let h_bbc480f840 = h_685770e2a6 + h_76956c2de5;
+        let h_a8422480e3 = h_bbc480f840 * ramp_length;
+        let h_cb1fcfcc17 = T::c(455.0) * h_29f88c6087;
+        let h_87835379c1 = h_a8422480e3 + h_cb1fcfcc17;
+        let h_3059698599 = h_87835379c1 * ramp_length;
+        let h_c285e20c9d = T::c(1400.0) * h_651ec603d0;
+        let h_92999d8b04 = h_3059698599 + h_c285e20c9d;
+        let h_12ad2dc688 = h_92999d8b04 * ramp_length;
+        let h_9b84f55acd = T::c(-168.0) * h_815b3cd6b2;
+        let h_adcdd90ce7 = h_12ad2dc688 + h_9b84f55acd;
+        let h_0db3faaf65 = h_adcdd90ce7 * ramp_length;
+        let h_5e285b0b33 = T::c(-2688.0) * h_5c40cb00c0;
+        let h_e29428e6b3 = h_0db3faaf65 + h_5e285b0b33;
+        let h_5077c39533 = h_e29428e6b3 * ramp_length;
+        let h_549ca3cc01 = T::c(1536.0) * h_4f1a6a19ff;
+        let h_5160f55018 = h_5077c39533 + h_549ca3cc01;
+        let h_855f6b3c8b = T::c(0.000019504761904761905) * h_50af629c46 * h_5160f55018;
+        let k_1490882336 = h_855f6b3c8b;
         let k_14c84d91e3 = h_11ae435194;
         let h_b21af19e21 = T::c(-0.004761904761904762) * h_8e029e45ee;
         let k_14ce54af36 = h_b21af19e21;
@@ -6910,7 +7184,24 @@ impl<T: Real> Prepared<T> {
         let h_f9c73b9136 = h_0d7f950da8 + h_6e34d6fde1;
         let h_d0f1b7b5de = T::c(0.5) * h_f9c73b9136;
         let k_14fb8a7be3 = h_d0f1b7b5de;
-        let h_41dd8d5c20 = h_17e1e99b4e * h_9ffefc4aa0;
+        let h_31c1c9e9d6 = T::c(5.0) * h_651ec603d0;
+        let h_67c1e4beca = T::c(-210.0) * h_29f88c6087;
+        let h_5b2980984f = T::c(410.0) * h_b04482ee9e;
+        let h_29d5717cd4 = T::c(-305.0) * h_9dcd04426b;
+        let h_4663db4c63 = T::c(81.0) * h_1fee1cc90a;
+        let h_c61a0a4bdb = h_29d5717cd4 + h_4663db4c63;
+        let h_ce06efd558 = h_c61a0a4bdb * ramp_length;
+        let h_56aa2f9fdc = h_5b2980984f + h_ce06efd558;
+        let h_d7100f991b = h_56aa2f9fdc * ramp_length;
+        let h_8d93ca9890 = h_67c1e4beca + h_d7100f991b;
+        let h_ab246d4368 = h_8d93ca9890 * ramp_length;
+        let h_000e2ccb0e = h_31c1c9e9d6 + h_ab246d4368;
+        let h_63117eeca5 = h_000e2ccb0e * ramp_length;
+        let h_e89ffd6ad9 = T::c(19.0) * h_815b3cd6b2;
+        let h_c3d143da02 = h_63117eeca5 + h_e89ffd6ad9;
+        let h_e6a5147aed = T::c(0.00008533333333333334) * h_d16e7331ff;
+        let h_a42f14763b = h_c3d143da02 * h_e6a5147aed;
+        let k_1506ba0d0e = h_a42f14763b;
         let h_be24ddf8f3 = ramp_length + ramp_support;
         let h_aa1c7ac900 = -(h_41dd8d5c20 * h_be24ddf8f3);
         let k_15264fc4a9 = h_aa1c7ac900;
@@ -6932,11 +7223,28 @@ impl<T: Real> Prepared<T> {
         let k_1537183a3f = h_75de32a03a;
         let h_e78d1b22dc = T::c(0.007142857142857143) * h_1fee1cc90a;
         let k_15371b3a3f = h_e78d1b22dc;
+        let h_7ac7375462 = h_225734decc * h_9dcd04426b;
+        let h_3045a98a8a = h_2d68f0464a + h_7ac7375462;
+        let h_65af558f45 = h_3045a98a8a * ramp_length;
+        let h_8af4465bed = h_65af558f45 + h_b23707a477;
+        let h_71599180be = T::c(-0.5) * h_8af4465bed;
+        let k_154310e1a3 = h_71599180be;
         let h_ba3f23eca9 = T::c(0.16666666666666666) * h_d3d9e918be;
         let k_1547eaab93 = h_ba3f23eca9;
         let k_155aa02a88 = h_10d479e91b;
-        let k_156e5de194 = h_e8ea0b9b45;
+        let k_156e5de194 = h_f3fa9f7d7f;
         let k_156f7f1d15 = h_bccc97dcba;
+        let h_0f1c01c086 = T::c(33.0) * h_29f88c6087;
+        let h_2265439585 = T::c(41.0) * h_b04482ee9e;
+        let h_8773194ed1 = T::c(107.0) * h_1fee1cc90a;
+        let h_a7ccdc742e = T::c(-181.0) * h_9dcd04426b;
+        let h_e19296b9eb = h_8773194ed1 + h_a7ccdc742e;
+        let h_50d98f5f6a = h_e19296b9eb * ramp_length;
+        let h_7e014151ea = h_2265439585 + h_50d98f5f6a;
+        let h_b1395502c4 = h_7e014151ea * ramp_length;
+        let h_fde164c779 = h_0f1c01c086 + h_b1395502c4;
+        let h_c2a8e0abba = T::c(-0.002025) * h_9ffefc4aa0 * h_fde164c779;
+        let k_158370e401 = h_c2a8e0abba;
         let h_15baeaf1c7 = T::c(2.0) * stabilizer_mass;
         let h_dffaa93e02 = h_15baeaf1c7 * h_3ba6c76628;
         let h_a2b1124e44 = h_dffaa93e02 * support_d;
@@ -6951,20 +7259,26 @@ impl<T: Real> Prepared<T> {
         let h_a8860d701f = T::c(-0.25) * h_3d05a387bf;
         let k_15877f2bcf = h_a8860d701f;
         let k_15c0f33008 = h_793c2b0ac7;
+        let h_2d8d45182b = T::c(5832.0) * h_5c40cb00c0;
+        let h_34b2b9f4a3 = T::c(-49815.0) * h_815b3cd6b2;
+        let h_2c030f971c = T::c(500000.0) * h_1fee1cc90a;
+        let h_bb83001e3a = T::c(-650000.0) * h_9dcd04426b;
+        let h_3c3762fd8c = h_2c030f971c + h_bb83001e3a;
+        let h_1c92224e92 = h_3c3762fd8c * h_dcc9016816;
+        let h_c3178f567d = T::c(114750.0) * h_651ec603d0;
+        let h_08baa099ee = h_1c92224e92 + h_c3178f567d;
+        let h_eb1ffdfeaf = h_08baa099ee * ramp_length;
+        let h_b00a56f7d7 = h_34b2b9f4a3 + h_eb1ffdfeaf;
+        let h_bc77d26aa4 = h_b00a56f7d7 * ramp_length;
+        let h_8d80481309 = h_2d8d45182b + h_bc77d26aa4;
+        let h_e8fed16423 = T::c(0.000000033333333333333334) * h_919cbba54a;
+        let h_34b58cd9a6 = h_8d80481309 * h_e8fed16423;
+        let k_15d9585469 = h_34b58cd9a6;
         let k_15e0395b9e = h_c61f64bc26;
         let h_a1dc5b8c56 = T::c(0.004761904761904762) * h_a9383bb7bf;
         let k_15e38d6516 = h_a1dc5b8c56;
         let h_62243745ed = T::c(0.03333333333333333) * h_f91f79db02;
         let k_15eccbe9c5 = h_62243745ed;
-        let k_15fca30c13 = h_265848e8ff;
-        let h_ea41197f75 = h_139461169d * h_c0a22ca4b2;
-        let h_0dd17aeb0b = h_2b062210a1 + h_ea41197f75;
-        let h_a3bacca758 = h_0dd17aeb0b * h_d16e7331ff;
-        let k_15fca40c13 = h_a3bacca758;
-        let h_ff8102cae1 = h_ea41197f75 + h_ec0745ffa8;
-        let h_bf2aea896c = -(h_d16e7331ff * h_ff8102cae1);
-        let k_15fca50c13 = h_bf2aea896c;
-        let k_15fcaa0c13 = h_0755ca5e96;
         let k_1625a19a0b = h_9f92ed0f17;
         let k_163460636a = h_11ae435194;
         let k_1647d56a60 = h_9af4807e48;
@@ -6993,26 +7307,75 @@ impl<T: Real> Prepared<T> {
         let h_4ba634126e = h_18752dba2a + h_60c3409f5c;
         let h_707246a629 = h_4ba634126e * h_d26e873692;
         let k_16b77494f2 = h_707246a629;
+        let h_67ba5e23c4 = T::c(-0.045) * h_8af4465bed;
+        let k_16b94098de = h_67ba5e23c4;
         let k_16c2e9ece4 = h_d1359c9968;
         let h_5cf094452b = h_a84415d2f9 * h_fd98ba20ee;
         let k_16c39d90ad = h_5cf094452b;
         let k_16c480926f = h_11ae435194;
         let h_3a862c1b5a = T::c(0.03333333333333333) * h_7a402b5b5c;
         let k_16d3ce41e2 = h_3a862c1b5a;
+        let h_334aa7a303 = h_5b80f0e186 + h_faf6b1db63;
+        let h_356cd71273 = h_334aa7a303 * h_bb9fa26f7c;
+        let h_4422bc9779 = h_29f88c6087 + h_356cd71273;
+        let h_709b0f1af2 = T::c(-0.16666666666666666) * h_4422bc9779;
+        let k_16dcf3f048 = h_709b0f1af2;
         let h_784e10d453 = h_17699b4622 * h_9ff5336e8e;
         let k_16df6e5aa6 = h_784e10d453;
+        let h_b7aeb05498 = T::c(3.0) * ramp_mass_per_length;
+        let h_684e3eaac9 = h_b7aeb05498 * h_dcc9016816;
+        let h_0c24ed5176 = h_684e3eaac9 + h_99f08fb25d;
+        let h_4ba66ae544 = h_0c24ed5176 * ramp_length;
+        let h_f97e2dc0ce = h_4ba66ae544 + h_651ec603d0;
+        let h_73cd9f7f98 = T::c(-0.125) * h_d16e7331ff * h_f97e2dc0ce;
+        let k_16fac49b03 = h_73cd9f7f98;
         let k_16fc0ceeba = h_83b8a1ecd0;
         let k_172f893198 = h_51d0331a2c;
-        let k_1737d34322 = h_c5d529d146;
+        let k_1737d34322 = h_6f289084e3;
         let k_1740882b8d = h_bccc97dcba;
-        let k_1742d4665b = h_634fd6cd60;
+        let k_1742d4665b = h_8c38e876bd;
         let k_175fc371df = h_71adf42749;
         let k_176487c677 = h_2afb669cb9;
+        let h_4c4c4cc3d1 = T::c(-24.0) * h_9dcd04426b;
+        let h_e7d85ecc62 = T::c(13.0) * h_1fee1cc90a;
+        let h_06966cb130 = h_4c4c4cc3d1 + h_e7d85ecc62;
+        let h_6c67c0ae83 = h_06966cb130 * ramp_length;
+        let h_22a7fefa06 = h_3d80a4ae8e + h_6c67c0ae83;
+        let h_abd5b7805f = h_22a7fefa06 * ramp_length;
+        let h_b29c697da7 = h_6f2c03338c + h_abd5b7805f;
+        let h_242ea2659d = T::c(-0.005333333333333333) * h_b29c697da7;
+        let k_176e4e9bea = h_242ea2659d;
         let k_176f65469b = h_2814dd111a;
+        let h_5cc30b4ffa = T::c(23625.0) * h_651ec603d0;
+        let h_42601fc272 = T::c(-25000.0) * h_9dcd04426b;
+        let h_6994f9f201 = T::c(15625.0) * h_1fee1cc90a;
+        let h_6562bfe0fc = h_42601fc272 + h_6994f9f201;
+        let h_8e52bbed35 = h_6562bfe0fc * h_dcc9016816;
+        let h_59f9919eb1 = h_5cc30b4ffa + h_8e52bbed35;
+        let h_120e7e1899 = h_59f9919eb1 * ramp_length;
+        let h_8877d849cc = T::c(-19440.0) * h_815b3cd6b2;
+        let h_2b3d9ec17e = h_120e7e1899 + h_8877d849cc;
+        let h_b7257c3008 = h_2b3d9ec17e * ramp_length;
+        let h_ec2a52d8fc = T::c(4374.0) * h_5c40cb00c0;
+        let h_342695dc76 = h_b7257c3008 + h_ec2a52d8fc;
+        let h_85a83de7f5 = T::c(0.0000010666666666666667) * h_919cbba54a;
+        let h_8e6597c162 = h_342695dc76 * h_85a83de7f5;
+        let k_179042a996 = h_8e6597c162;
         let k_17985ae66c = h_2bedf4cce7;
         let h_5165983eac = -(ground_stiffness_d_left);
         let k_179c2cffa7 = h_5165983eac;
         let k_17abae2433 = h_ecdc0aa906;
+        let h_b107ffa645 = T::c(0.0005208333333333333) * h_d16e7331ff;
+        let h_03f0bb32dc = T::c(80.0) * h_9dcd04426b;
+        let h_cc98bc6cea = T::c(-96.0) * h_1fee1cc90a;
+        let h_0cdf77b6c5 = h_03f0bb32dc + h_cc98bc6cea;
+        let h_69448eac9a = h_0cdf77b6c5 * h_dcc9016816;
+        let h_d7eaee12e8 = T::c(-10.0) * h_651ec603d0;
+        let h_6c1b80da6e = h_69448eac9a + h_d7eaee12e8;
+        let h_634a4112aa = h_6c1b80da6e * ramp_length;
+        let h_bdc4271239 = h_331504eb6c + h_634a4112aa;
+        let h_53af9d24d7 = h_b107ffa645 * h_bdc4271239;
+        let k_17b7474fd4 = h_53af9d24d7;
         let k_17d6ebf4ba = h_7d136f40a1;
         let k_17dd4c9e7a = h_a44190291d;
         let h_dda6d7a030 = T::c(0.375) * h_066ccc30ed;
@@ -7033,17 +7396,18 @@ impl<T: Real> Prepared<T> {
         let h_a2c1ecc6d4 = T::c(-4.0) * ramp_damping;
         let h_7fe549dbef = h_0acae4996f * h_a2c1ecc6d4;
         let k_184a46ea58 = h_7fe549dbef;
+        let h_445ac66ced = ramp_section_modulus.recip();
+        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
+        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
+        let h_0c5546f248 = h_445ac66ced * h_8cf0c3a677 * h_c1c5c3a5ac;
+        let h_47e3063220 = T::c(-2.0) * h_445ac66ced;
         let h_ff46dbf589 = h_adf94cd3c4 * ramp_area_moment;
         let h_8d30b63473 = h_47e3063220 * h_ff46dbf589;
-        let h_c1c5c3a5ac = T::c(4.0) * h_d16e7331ff;
-        let h_16ba14c4a8 = h_445ac66ced * h_c1c5c3a5ac;
-        let h_8cf0c3a677 = ramp_area_moment * ramp_support;
-        let h_c4572a06e6 = h_16ba14c4a8 * h_8cf0c3a677;
-        let h_b2cc7d1918 = h_8d30b63473 + h_c4572a06e6;
-        let k_185017fdab = h_b2cc7d1918;
+        let h_90f78ca35d = h_0c5546f248 + h_8d30b63473;
+        let k_185017fdab = h_90f78ca35d;
         let k_185651d5ac = h_ec3e13eb50;
         let k_185654d5ac = h_b0474310f7;
-        let k_187433caad = h_bb315bbd64;
+        let k_187433caad = h_9c36e11677;
         let k_18a379fd98 = h_6ee93c0260;
         let k_18aae02eb3 = h_d8a5cb378c;
         let h_513145bb64 = -(h_77c7027acc);
@@ -7060,18 +7424,19 @@ impl<T: Real> Prepared<T> {
         let k_191d0de7be = h_4c0de50d04;
         let k_192813cb92 = h_2f100d3c52;
         let h_0b202cdda9 = ground_stiffness_a_right * h_513145bb64;
-        let h_5c39a0d662 = h_053f9873be + h_77c7027acc;
-        let h_fecd741635 = ground_stiffness_a_right * h_5c39a0d662;
-        let h_603b0b8056 = h_3e7d0c87a8 * h_fecd741635;
         let h_8806b5ae49 = ground_stiffness_a_right * h_8f216343b0;
-        let h_93fb0c2dad = h_603b0b8056 + h_8806b5ae49;
-        let h_da471e1183 = h_3e7d0c87a8 * h_93fb0c2dad;
-        let h_73160d3199 = h_0b202cdda9 + h_da471e1183;
-        let h_61ec8c07ae = T::c(-0.5) * h_73160d3199;
-        let k_192be39d80 = h_61ec8c07ae;
-        let h_7f58c34b74 = h_a9f38a4cb9 * h_d3b07c2212;
-        let h_70ed121d89 = T::c(-0.002380952380952381) * h_7f58c34b74;
-        let k_193e13c8d3 = h_70ed121d89;
+        let h_0ca2b050fa = ground_stiffness_a_right * h_77c7027acc;
+        let h_14a36c08a6 = ground_stiffness_a_right * h_053f9873be;
+        let h_60092932ad = h_0ca2b050fa + h_14a36c08a6;
+        let h_f8c8fe60e6 = h_3e7d0c87a8 * h_60092932ad;
+        let h_b508051037 = h_8806b5ae49 + h_f8c8fe60e6;
+        let h_4b10b77434 = h_3e7d0c87a8 * h_b508051037;
+        let h_f1e4d6a2c2 = h_0b202cdda9 + h_4b10b77434;
+        let h_bcc22469ad = T::c(-0.5) * h_f1e4d6a2c2;
+        let k_192be39d80 = h_bcc22469ad;
+        let h_4bea66fabf = h_a4274d2568 * h_d3b07c2212;
+        let h_aec43c1cf6 = T::c(-0.002380952380952381) * h_4bea66fabf;
+        let k_193e13c8d3 = h_aec43c1cf6;
         let h_2bd48e67af = T::c(-2.0) * support_a;
         let h_35183e41da = h_0664e7193c * h_2bd48e67af;
         let h_156ac62a2e = ground_damping_a_right * h_35183e41da;
@@ -7097,20 +7462,21 @@ impl<T: Real> Prepared<T> {
         let k_1a05284bed = h_b070fd09c6;
         let k_1a44e8ecea = h_d1359c9968;
         let k_1a5a81fe82 = h_17b0f35230;
-        let h_59dc04d423 = h_34535d9a3d * h_919744caf7;
-        let k_1a760c6ac0 = h_59dc04d423;
-        let h_5eec391cf1 = h_0e0a93b717 * h_2d8458d817;
-        let h_67463d977c = T::c(0.004761904761904762) * h_5eec391cf1;
-        let k_1a760e6ac0 = h_67463d977c;
-        let h_5cac053358 = T::c(0.004761904761904762) * h_7f58c34b74;
-        let k_1a760f6ac0 = h_5cac053358;
+        let h_ece773c8f8 = h_34535d9a3d * h_84a6ea8107;
+        let k_1a760c6ac0 = h_ece773c8f8;
+        let h_ad1994f825 = h_0e0a93b717 * h_ccdf3d53a8;
+        let h_ec5fe6782d = T::c(0.004761904761904762) * h_ad1994f825;
+        let k_1a760e6ac0 = h_ec5fe6782d;
+        let h_66002984c1 = T::c(0.004761904761904762) * h_4bea66fabf;
+        let k_1a760f6ac0 = h_66002984c1;
         let h_0f1d5c3eed = T::c(0.004761904761904762) * h_17e1e99b4e;
-        let h_31ab7f4102 = h_0f1d5c3eed * h_391f115e52;
-        let k_1a76116ac0 = h_31ab7f4102;
+        let h_8381f8f238 = h_0f1d5c3eed * h_8a930609ab;
+        let k_1a76116ac0 = h_8381f8f238;
         let h_47d8ba04d1 = ground_stiffness_a_right * h_fa1a4e61e3;
-        let h_3b97b71802 = h_47d8ba04d1 + h_da471e1183;
-        let h_84661937cb = T::c(0.5) * h_3b97b71802;
-        let k_1a798b7c2f = h_84661937cb;
+        let h_1968ac153e = h_47d8ba04d1 + h_4b10b77434;
+        let h_4371990799 = T::c(0.5) * h_1968ac153e;
+        let k_1a798b7c2f = h_4371990799;
+        let h_36d12c7d21 = h_d16e7331ff * ramp_modulus;
         let h_a753a6e02f = h_36d12c7d21 * ramp_lateral_area_moment;
         let h_5619182ba2 = T::c(-4.0) * h_a753a6e02f;
         let k_1a7b00d71b = h_5619182ba2;
@@ -7124,32 +7490,67 @@ impl<T: Real> Prepared<T> {
         let k_1ab5120a2c = h_b0474310f7;
         let h_a45caf7105 = T::c(-0.16666666666666666) * h_dbda359092;
         let k_1abb31efb3 = h_a45caf7105;
+        let h_43013ced50 = T::c(0.00000016666666666666668) * h_d16e7331ff;
+        let h_2cde772149 = T::c(-950.0) * h_651ec603d0;
+        let h_3c6a8d31f2 = T::c(-550000.0) * h_9dcd04426b;
+        let h_4106f79b4f = T::c(300000.0) * h_1fee1cc90a;
+        let h_24b00953d8 = h_3c6a8d31f2 + h_4106f79b4f;
+        let h_2ebbe1d332 = h_24b00953d8 * ramp_length;
+        let h_9e74ba5193 = T::c(100000.0) * h_b04482ee9e;
+        let h_af5147e656 = h_2ebbe1d332 + h_9e74ba5193;
+        let h_a5fe4bde86 = h_af5147e656 * h_bb9fa26f7c;
+        let h_f03829a148 = h_2cde772149 + h_a5fe4bde86;
+        let h_8b97a06efa = h_f03829a148 * ramp_length;
+        let h_f4e855954e = T::c(47.0) * h_815b3cd6b2;
+        let h_9ab16a4bd1 = h_8b97a06efa + h_f4e855954e;
+        let h_7140ab99bb = h_43013ced50 * h_9ab16a4bd1;
+        let k_1aebcca985 = h_7140ab99bb;
         let k_1aec590a53 = h_10d479e91b;
         let h_d0f363a8b0 = T::c(0.2357142857142857) * ramp_length;
         let k_1aeddc9509 = h_d0f363a8b0;
+        let h_9846ed319f = T::c(-0.245) * h_2ee291a1b8;
+        let k_1af0958f3f = h_9846ed319f;
         let k_1b1d838652 = h_7ee1aaffde;
         let h_6c1d757dfc = ground_stiffness_d_left * h_1d879e599d;
-        let h_aee6ba7f57 = h_838a925fd1 * h_a397ddd7be;
-        let h_f12c5f889b = h_6c1d757dfc + h_aee6ba7f57;
-        let h_1ddbc2b648 = h_3e7d0c87a8 * h_f12c5f889b;
+        let h_93f79bf348 = h_07767226b1 * h_838a925fd1;
+        let h_f106349dbe = h_6c1d757dfc + h_93f79bf348;
+        let h_0e68ca34e2 = h_3e7d0c87a8 * h_f106349dbe;
         let h_5ea62cf80a = ground_stiffness_d_left * h_48eac0c880;
-        let h_8228bb279f = h_1ddbc2b648 + h_5ea62cf80a;
-        let h_cbb8fa6f02 = -(h_8228bb279f);
-        let k_1b2045e2b4 = h_cbb8fa6f02;
+        let h_5729718c3f = h_0e68ca34e2 + h_5ea62cf80a;
+        let h_1c12a72ea8 = -(h_5729718c3f);
+        let k_1b2045e2b4 = h_1c12a72ea8;
         let h_cf7f8e4a42 = T::c(0.007142857142857143) * h_7a402b5b5c;
         let k_1b3abe4a03 = h_cf7f8e4a42;
-        let k_1b402299f5 = h_dcc5567162;
+        let k_1b402299f5 = h_f6c25ac2fe;
+        let h_b24bae4b43 = h_aba9b8dc41 * h_bb9fa26f7c;
+        let h_dac81c84ae = T::c(0.5) * h_7a402b5b5c * h_b24bae4b43;
+        let k_1b4049dff8 = h_dac81c84ae;
         let h_e366106f47 = T::c(-0.002380952380952381) * h_9a83ab3433;
         let k_1b42992c6c = h_e366106f47;
-        let h_039d30e19a = T::c(-2.0) * h_9ffefc4aa0;
         let h_0c189f0464 = h_17e0a4b661 * h_b65a71107e;
         let h_16bb0c2146 = h_0c189f0464.recip();
-        let h_faf0ccf8c8 = h_039d30e19a * h_16bb0c2146;
-        let h_665a02d4b1 = h_9de90c5b16 * h_faf0ccf8c8;
-        let k_1b59c0c9e6 = h_665a02d4b1;
+        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
+        let h_dd7e511234 = h_a09ea164a6 * h_c0a22ca4b2;
+        let h_9de90c5b16 = h_1fe61274c2 + h_dd7e511234;
+        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
+        let h_7f0df53eb4 = T::c(-2.0) * h_f061fc5dc0;
+        let k_1b59c0c9e6 = h_7f0df53eb4;
         let k_1b6d49a2c1 = h_07988d776a;
         let k_1b74b69134 = h_6d300a6cbb;
         let k_1b8fcd9ffa = h_691b06abf6;
+        let h_5f6655b56b = h_8918125f3c * h_aba9b8dc41;
+        let h_efc6075a7d = h_5f6655b56b * h_b561e7ddb4;
+        let k_1b95b7a449 = h_efc6075a7d;
+        let h_80e82d9147 = T::c(-11.0) * h_1fee1cc90a;
+        let h_378c5bd514 = h_7326cc990a + h_80e82d9147;
+        let h_0f2886db64 = h_378c5bd514 * h_dcc9016816;
+        let h_9e1a50c7a8 = T::c(-5.0) * h_651ec603d0;
+        let h_82b9c8a806 = h_0f2886db64 + h_9e1a50c7a8;
+        let h_ba014fa898 = h_82b9c8a806 * ramp_length;
+        let h_ca35b9792e = h_815b3cd6b2 + h_ba014fa898;
+        let h_a76e883971 = T::c(0.025) * h_ca35b9792e;
+        let h_a9ff72cc05 = h_a76e883971 * h_d16e7331ff;
+        let k_1bab14574d = h_a9ff72cc05;
         let k_1baf87246a = h_3e98f19761;
         let k_1bbbe70a87 = pivot_z;
         let k_1bdb9a7bc6 = h_95888d7b2a;
@@ -7161,13 +7562,48 @@ impl<T: Real> Prepared<T> {
         let k_1c02dbe6ae = h_3e98f19761;
         let h_983ed03e4d = T::c(-0.08333333333333333) * h_ddcf003309;
         let k_1c11a755b9 = h_983ed03e4d;
+        let h_417f80146d = h_dcc9016816 * h_f477800bd7;
+        let h_f562350b47 = h_417f80146d + h_9e1a50c7a8;
+        let h_6edb9420ed = h_f562350b47 * ramp_length;
+        let h_015ad58570 = h_331504eb6c + h_6edb9420ed;
+        let h_ef8b66ce92 = T::c(0.016666666666666666) * h_d16e7331ff;
+        let h_aeed16e857 = h_015ad58570 * h_ef8b66ce92;
+        let k_1c20b78445 = h_aeed16e857;
         let k_1c2b357206 = h_5165983eac;
         let k_1c2c3577ea = h_4558e3704c;
         let k_1c4904bcae = h_0a9708923a;
+        let h_37d70a8500 = T::c(207.0) * h_815b3cd6b2;
+        let h_649f0bc85f = T::c(-130.0) * h_29f88c6087;
+        let h_2e30db1057 = T::c(1230.0) * h_b04482ee9e;
+        let h_4775ac6081 = T::c(343.0) * h_1fee1cc90a;
+        let h_d6c9acb442 = T::c(-1165.0) * h_9dcd04426b;
+        let h_884e40ba21 = h_4775ac6081 + h_d6c9acb442;
+        let h_55b285769b = h_884e40ba21 * ramp_length;
+        let h_0b4640491e = h_2e30db1057 + h_55b285769b;
+        let h_7ebceee07d = h_0b4640491e * ramp_length;
+        let h_aa5b729a83 = h_649f0bc85f + h_7ebceee07d;
+        let h_ac5ba46989 = h_aa5b729a83 * ramp_length;
+        let h_d3ca17221f = T::c(-485.0) * h_651ec603d0;
+        let h_750fd89aaf = h_ac5ba46989 + h_d3ca17221f;
+        let h_be9a9f6c9f = h_750fd89aaf * ramp_length;
+        let h_c6fe40699d = h_37d70a8500 + h_be9a9f6c9f;
+        let h_cfe3016dee = T::c(0.0001215) * h_d16e7331ff;
+        let h_3726e3e613 = h_c6fe40699d * h_cfe3016dee;
+        let k_1c4e6fad6b = h_3726e3e613;
         let k_1c55038191 = h_793c2b0ac7;
         let h_471716c8f8 = T::c(0.0015873015873015873) * ramp_length;
         let k_1c5cb09e38 = h_471716c8f8;
-        let k_1c7347ee01 = h_bb315bbd64;
+        let h_2e0b1584d4 = h_17699b4622 * h_dcc9016816;
+        let h_15a772711d = h_2e0b1584d4 + h_31c1c9e9d6;
+        let h_a8e94a3148 = h_15a772711d * ramp_length;
+        let h_a9a83fe8fa = T::c(-9.0) * h_815b3cd6b2;
+        let h_03c0bd2a07 = h_a8e94a3148 + h_a9a83fe8fa;
+        let h_3d9a4ae54c = h_03c0bd2a07 * ramp_length;
+        let h_43d6e38b4a = h_3d9a4ae54c + h_809073f76c;
+        let h_b80a1aa2e6 = T::c(0.016666666666666666) * h_919cbba54a;
+        let h_cbfd83e0c2 = h_43d6e38b4a * h_b80a1aa2e6;
+        let k_1c6c00febc = h_cbfd83e0c2;
+        let k_1c7347ee01 = h_9c36e11677;
         let h_0822698921 = ground_stiffness_a_right * h_1ac8088776;
         let h_f7f80f4437 = ground_stiffness_a_right * h_3ba6c76628;
         let h_683176ee59 = h_0822698921 + h_f7f80f4437;
@@ -7176,11 +7612,15 @@ impl<T: Real> Prepared<T> {
         let k_1c987a4c00 = h_17b0f35230;
         let h_0104f1ce72 = T::c(0.275) * h_6116794c7e;
         let k_1cc69476b4 = h_0104f1ce72;
-        let h_7ce43b74eb = T::c(0.03333333333333333) * h_554d9a600f;
-        let k_1cdaddf1cc = h_7ce43b74eb;
+        let h_858970ee88 = T::c(-0.405) * h_8af4465bed;
+        let k_1cd2feea43 = h_858970ee88;
+        let h_7792188e7b = T::c(0.03333333333333333) * h_6763e0d41f;
+        let k_1cdaddf1cc = h_7792188e7b;
         let k_1ce3265673 = h_c4a2af325d;
         let k_1ceaec1617 = h_45961e1235;
         let k_1cf388bb76 = ramp_mass_per_length;
+        let h_13c3ca01b2 = h_8c38e876bd * h_aba9b8dc41;
+        let k_1d0e42591f = h_13c3ca01b2;
         let k_1d1ae98819 = h_ccbed13ec8;
         let h_730f995981 = T::c(0.0035714285714285713) * h_7a402b5b5c;
         let k_1d2853a999 = h_730f995981;
@@ -7195,11 +7635,46 @@ impl<T: Real> Prepared<T> {
         let k_1d8a065dbb = h_4dea65bf41;
         let k_1d8a075dbb = h_acbc9f70b9;
         let k_1d8a085dbb = h_df58037708;
-        let k_1d8e05d94a = h_0435b142a7;
+        let k_1d8e05d94a = h_f00a7a3351;
+        let h_2e5c13b304 = T::c(12.0) * h_4f1a6a19ff;
+        let h_065435ee6b = T::c(-168.0) * h_5c40cb00c0;
+        let h_0874b04478 = T::c(-21875.0) * h_9dcd04426b;
+        let h_59ca793ab3 = T::c(46875.0) * h_1fee1cc90a;
+        let h_b9af7d8d87 = h_0874b04478 + h_59ca793ab3;
+        let h_582c445ac2 = h_b9af7d8d87 * h_dcc9016816;
+        let h_c3e62a60ec = T::c(-875.0) * h_651ec603d0;
+        let h_a8edb7c448 = h_582c445ac2 + h_c3e62a60ec;
+        let h_3ab526a0df = h_a8edb7c448 * ramp_length;
+        let h_b3e17f3dc7 = T::c(735.0) * h_815b3cd6b2;
+        let h_b296380205 = h_3ab526a0df + h_b3e17f3dc7;
+        let h_aa587265b1 = h_b296380205 * ramp_length;
+        let h_67e18c7043 = h_065435ee6b + h_aa587265b1;
+        let h_86e644b928 = h_67e18c7043 * ramp_length;
+        let h_4603cdec9d = h_2e5c13b304 + h_86e644b928;
+        let h_5cd9063fdc = T::c(0.00000015238095238095238) * h_50af629c46;
+        let h_b39cafe2a8 = h_4603cdec9d * h_5cd9063fdc;
+        let k_1da6faa454 = h_b39cafe2a8;
         let k_1dcf99f781 = h_8918125f3c;
+        let h_2188bd5962 = T::c(60.0) * h_4f1a6a19ff;
+        let h_76d6493550 = T::c(-35.0) * h_651ec603d0;
+        let h_95679d6b9b = h_ce57e01247 + h_d1183c5748;
+        let h_ae9e32076e = h_95679d6b9b * h_dcc9016816;
+        let h_65b3adb48b = h_76d6493550 + h_ae9e32076e;
+        let h_86528abc96 = h_65b3adb48b * ramp_length;
+        let h_be3d01b642 = T::c(147.0) * h_815b3cd6b2;
+        let h_ac95563485 = h_86528abc96 + h_be3d01b642;
+        let h_4e55b7615e = h_ac95563485 * ramp_length;
+        let h_bd0264c28c = h_065435ee6b + h_4e55b7615e;
+        let h_9d1150050f = h_bd0264c28c * ramp_length;
+        let h_1ced63c3c1 = h_2188bd5962 + h_9d1150050f;
+        let h_bfe19da809 = T::c(0.002380952380952381) * h_50af629c46;
+        let h_a361a8d2eb = h_1ced63c3c1 * h_bfe19da809;
+        let k_1dd605abe4 = h_a361a8d2eb;
         let k_1ddfd4018b = h_35984a0981;
         let h_9da1d0b5d7 = h_54d6940b01 * turret_x;
         let k_1ddfd7018b = h_9da1d0b5d7;
+        let h_93245db397 = T::c(-0.02) * h_8af4465bed;
+        let k_1df7388c61 = h_93245db397;
         let k_1e1cc2b370 = h_6806489c03;
         let k_1e2f14c5ba = h_dd6c41c5a0;
         let k_1e539ebcf2 = h_a8863a77ea;
@@ -7229,8 +7704,16 @@ impl<T: Real> Prepared<T> {
         let k_1edaba0a7a = h_8c0c2a9d40;
         let k_1edabb0a7a = h_31ddc52093;
         let k_1edabc0a7a = h_ec3e13eb50;
-        let k_1eec231cb0 = h_0755ca5e96;
         let k_1f0d9f138f = h_0a9708923a;
+        let h_5d0893f0de = T::c(9.0) * h_1fee1cc90a;
+        let h_810aff508b = T::c(-17.0) * h_9dcd04426b;
+        let h_3eefecc360 = h_5d0893f0de + h_810aff508b;
+        let h_8d46b5b892 = h_3eefecc360 * ramp_length;
+        let h_45c23a9ddf = h_8d46b5b892 + h_e63c9c4f74;
+        let h_7de3b8ea17 = h_45c23a9ddf * ramp_length;
+        let h_7d05e6958c = h_29f88c6087 + h_7de3b8ea17;
+        let h_0faa4f3ca9 = T::c(-0.0045) * h_7d05e6958c;
+        let k_1f31daef5c = h_0faa4f3ca9;
         let k_1f3613593a = h_dda6d7a030;
         let k_1f3615593a = h_4b8871c0d3;
         let k_1f3616593a = h_33ef033be7;
@@ -7238,8 +7721,8 @@ impl<T: Real> Prepared<T> {
         let k_1f5dcb18c3 = h_952ef23a82;
         let k_1f7876a27b = h_0d7f950da8;
         let k_1f84a8bcf8 = h_700148e033;
-        let h_ed87883794 = h_9bb1f50d3b * h_dd2b86649c;
-        let k_1f941fe7ed = h_ed87883794;
+        let h_949290ee0c = T::c(-0.016666666666666666) * h_de39890afc;
+        let k_1f941fe7ed = h_949290ee0c;
         let k_1fa4959a96 = h_dd6c41c5a0;
         let h_c8f2554d78 = h_9ffefc4aa0 * ramp_area_moment;
         let h_a0dfa2ce24 = h_6a512a8187 * h_c8f2554d78;
@@ -7249,13 +7732,56 @@ impl<T: Real> Prepared<T> {
         let h_3b5e04de96 = T::c(0.5) * h_bb9fa26f7c;
         let h_aa3c533991 = h_3b5e04de96 * h_7a402b5b5c;
         let k_20166b1629 = h_aa3c533991;
+        let h_cc40456d4c = T::c(-45927.0) * h_5c40cb00c0;
+        let h_07cfdebc4c = T::c(23814.0) * h_815b3cd6b2;
+        let h_543d38d58a = T::c(-4368.0) * h_9dcd04426b;
+        let h_91cf8c7fb2 = T::c(1576.0) * h_1fee1cc90a;
+        let h_84c0b9e78e = h_543d38d58a + h_91cf8c7fb2;
+        let h_7d388b457a = h_84c0b9e78e * ramp_length;
+        let h_a0e7031801 = T::c(-483.0) * h_b04482ee9e;
+        let h_54cef9dbde = h_7d388b457a + h_a0e7031801;
+        let h_156e8eafa9 = h_54cef9dbde * ramp_length;
+        let h_f7fe435946 = T::c(-1225.0) * h_29f88c6087;
+        let h_596b9da171 = h_156e8eafa9 + h_f7fe435946;
+        let h_1f54485f8d = h_596b9da171 * ramp_length;
+        let h_b0cc69436d = T::c(6930.0) * h_651ec603d0;
+        let h_004ca48043 = h_1f54485f8d + h_b0cc69436d;
+        let h_89e362585c = h_004ca48043 * ramp_length;
+        let h_11610d900d = h_07cfdebc4c + h_89e362585c;
+        let h_f7ae00adb9 = h_11610d900d * ramp_length;
+        let h_25aade3e08 = h_cc40456d4c + h_f7ae00adb9;
+        let h_22ba5d9b96 = h_25aade3e08 * ramp_length;
+        let h_7856fb4c37 = T::c(19683.0) * h_4f1a6a19ff;
+        let h_ca8055beeb = h_22ba5d9b96 + h_7856fb4c37;
+        let h_3022e62eee = T::c(0.0000034714285714285715) * h_50af629c46 * h_ca8055beeb;
+        let k_201eddb6bf = h_3022e62eee;
+        let h_2497555b38 = T::c(11.0) * h_1fee1cc90a;
+        let h_a73bf18c01 = T::c(-18.0) * h_9dcd04426b;
+        let h_e6209eb46c = h_2497555b38 + h_a73bf18c01;
+        let h_82a8932f2e = h_e6209eb46c * ramp_length;
+        let h_d6fd25a6c0 = h_432148da56 + h_82a8932f2e;
+        let h_a8e5de3f14 = h_d6fd25a6c0 * ramp_length;
+        let h_493c76fc20 = h_6ddc4d2207 + h_a8e5de3f14;
+        let h_55d72d7acc = T::c(-0.021333333333333333) * h_493c76fc20;
+        let k_202686b37d = h_55d72d7acc;
         let h_674ab0c415 = h_066ccc30ed + h_2013b37483;
         let k_2034ff8ef5 = h_674ab0c415;
         let k_2039b2e936 = h_ba3f23eca9;
-        let h_dc5968d607 = T::c(0.004761904761904762) * h_1c7909d9f7;
-        let k_205032b956 = h_dc5968d607;
+        let h_398adb6908 = T::c(0.004761904761904762) * h_4e809fd573;
+        let k_205032b956 = h_398adb6908;
         let k_20561ac385 = h_12910abd5c;
-        let k_20784f82a4 = h_dcc5567162;
+        let k_20784f82a4 = h_f6c25ac2fe;
+        let h_bdced1e0b9 = T::c(7.0) * h_29f88c6087;
+        let h_9bf1c75cf9 = T::c(19.0) * h_b04482ee9e;
+        let h_8b4fb99532 = T::c(33.0) * h_1fee1cc90a;
+        let h_fbb16862d2 = T::c(-59.0) * h_9dcd04426b;
+        let h_5d7d85ef4c = h_8b4fb99532 + h_fbb16862d2;
+        let h_dba9018ba9 = h_5d7d85ef4c * ramp_length;
+        let h_46c4e6139a = h_9bf1c75cf9 + h_dba9018ba9;
+        let h_c2852dd508 = h_46c4e6139a * ramp_length;
+        let h_d17e51d932 = h_bdced1e0b9 + h_c2852dd508;
+        let h_2685e66d03 = T::c(-0.0036) * h_9ffefc4aa0 * h_d17e51d932;
+        let k_208a1e0ebc = h_2685e66d03;
         let k_209dcf4412 = h_4eb717035a;
         let k_20bf4b6cad = h_ea55b0b7c8;
         let h_706ee1bf63 = ground_damping_d_right * h_0664e7193c;
@@ -7280,19 +7806,51 @@ impl<T: Real> Prepared<T> {
         let k_213d0919ae = h_11dac7b477;
         let h_1e8661d53a = gravity * h_2013b37483;
         let k_21855c11cf = h_1e8661d53a;
-        let h_f41d1c75ee = T::c(0.016666666666666666) * h_554d9a600f;
-        let k_21989fa62a = h_f41d1c75ee;
+        let h_29f0d39380 = T::c(0.016666666666666666) * h_6763e0d41f;
+        let k_21989fa62a = h_29f0d39380;
         let h_11ed46ae7d = ground_stiffness_d_right * h_0664e7193c;
         let h_ece8cb6e69 = ground_stiffness_d_right * h_80542001d9;
         let h_822b1bf777 = h_11ed46ae7d + h_ece8cb6e69;
         let k_21b0873a93 = h_822b1bf777;
         let k_21c25dc70a = h_b6fd064d9b;
-        let k_2204f69ffd = h_fde7f91b0b;
+        let h_2be1363a72 = T::c(0.000017066666666666667) * h_919cbba54a;
+        let h_00cc11e712 = T::c(44.0) * h_5c40cb00c0;
+        let h_470c00ba95 = T::c(-839.0) * h_9dcd04426b;
+        let h_be07225bee = T::c(259.0) * h_1fee1cc90a;
+        let h_c283f294a8 = h_470c00ba95 + h_be07225bee;
+        let h_8a8739895a = h_c283f294a8 * ramp_length;
+        let h_ce9a412f61 = T::c(810.0) * h_b04482ee9e;
+        let h_d4d637fa91 = h_8a8739895a + h_ce9a412f61;
+        let h_72e924ad72 = h_d4d637fa91 * ramp_length;
+        let h_dbc0cea261 = T::c(-30.0) * h_29f88c6087;
+        let h_d7dce7db92 = h_72e924ad72 + h_dbc0cea261;
+        let h_2568825e9f = h_d7dce7db92 * ramp_length;
+        let h_74fc45eaa2 = T::c(-265.0) * h_651ec603d0;
+        let h_7161999894 = h_2568825e9f + h_74fc45eaa2;
+        let h_3c2261fdf6 = h_7161999894 * ramp_length;
+        let h_8f3b4849ce = T::c(21.0) * h_815b3cd6b2;
+        let h_ab310b4cae = h_3c2261fdf6 + h_8f3b4849ce;
+        let h_03f749c6c9 = h_ab310b4cae * ramp_length;
+        let h_6f72b54d0d = h_00cc11e712 + h_03f749c6c9;
+        let h_5ab9598f32 = h_2be1363a72 * h_6f72b54d0d;
+        let k_21e41a89e6 = h_5ab9598f32;
+        let k_2204f69ffd = h_d5b91833de;
         let h_16d986a0b0 = T::c(0.016666666666666666) * h_7a402b5b5c;
         let k_221441e9cf = h_16d986a0b0;
         let k_222056b105 = h_d8a5cb378c;
-        let h_92255d1201 = h_1ffe9589a5 * h_85f032b2d2;
-        let k_2246b65ac4 = h_92255d1201;
+        let h_01f207383c = T::c(9.0) * h_29f88c6087;
+        let h_47455604e8 = T::c(113.0) * h_b04482ee9e;
+        let h_09ab65fb5a = T::c(131.0) * h_1fee1cc90a;
+        let h_4b2c1f5426 = T::c(-253.0) * h_9dcd04426b;
+        let h_27035cfae3 = h_09ab65fb5a + h_4b2c1f5426;
+        let h_cf9df9d514 = h_27035cfae3 * ramp_length;
+        let h_376785f4e6 = h_47455604e8 + h_cf9df9d514;
+        let h_60c2dc48ad = h_376785f4e6 * ramp_length;
+        let h_3ddf5b3728 = h_01f207383c + h_60c2dc48ad;
+        let h_79e34171f1 = T::c(-0.00013333333333333334) * h_3ddf5b3728 * h_9ffefc4aa0;
+        let k_223e1bc05c = h_79e34171f1;
+        let h_53cd3d1f0b = h_85f032b2d2 * h_94cb18ae7a;
+        let k_2246b65ac4 = h_53cd3d1f0b;
         let h_f16fbb31a4 = T::c(-0.016666666666666666) * h_7a402b5b5c;
         let k_2293b153fe = h_f16fbb31a4;
         let h_1a3ae1dac2 = ground_damping_a_right * h_80431401d9;
@@ -7330,8 +7888,15 @@ impl<T: Real> Prepared<T> {
         let k_2378abda8e = h_09811702ec;
         let h_15bfb0558f = T::c(0.002380952380952381) * h_b30314b16b;
         let k_238ce0d286 = h_15bfb0558f;
-        let h_7cac6400d4 = T::c(0.0011904761904761906) * h_5fccd63af1;
-        let k_23d1b1f964 = h_7cac6400d4;
+        let h_3d0e80a688 = T::c(250.0) * h_1fee1cc90a;
+        let h_d6d8b93cbf = T::c(-75.0) * h_9dcd04426b;
+        let h_7b493d2aae = h_3d0e80a688 + h_d6d8b93cbf;
+        let h_9633f01b9d = h_7b493d2aae * h_bb9fa26f7c;
+        let h_2d0c93c1e6 = h_29f88c6087 + h_9633f01b9d;
+        let h_9fc176bfc1 = T::c(-0.0013333333333333333) * h_2d0c93c1e6;
+        let k_239b43c2c8 = h_9fc176bfc1;
+        let h_df26286c97 = T::c(0.0011904761904761906) * h_028648769b;
+        let k_23d1b1f964 = h_df26286c97;
         let k_23ed5a9564 = h_1fee1cc90a;
         let k_23ee2487de = h_ead1f6d8a9;
         let h_5b16529e71 = h_679d3cf35a * h_9dcd04426b;
@@ -7360,6 +7925,9 @@ impl<T: Real> Prepared<T> {
         let k_24471643fa = h_838a925fd1;
         let k_24474b9d4b = h_b21af19e21;
         let k_244c413bd8 = h_a92b8490bc;
+        let h_1b305fcb6e = h_af65d6e2f2 * h_af65d6e2f2;
+        let h_10abb4c9a9 = h_1b305fcb6e.recip();
+        let h_c2258727ec = h_10abb4c9a9 * h_9ffefc4aa0;
         let h_4f1fdbf475 = h_c0a22ca4b2 * h_c2258727ec;
         let h_e4e1dfedef = T::c(2.0) * h_4f1fdbf475;
         let k_244e63b195 = h_e4e1dfedef;
@@ -7382,11 +7950,46 @@ impl<T: Real> Prepared<T> {
         let h_a0c7d825b3 = T::c(0.007142857142857143) * h_6116794c7e;
         let k_24bf846511 = h_a0c7d825b3;
         let k_24c4809a6d = h_7ee1aaffde;
-        let h_918bad83d3 = h_16bb0c2146 * h_312d9added;
-        let k_24d5a458a3 = h_918bad83d3;
+        let h_1fe5e49e25 = T::c(729.0) * h_815b3cd6b2;
+        let h_09d9cac1c8 = T::c(-1710.0) * h_29f88c6087;
+        let h_926cb52873 = T::c(-290.0) * h_b04482ee9e;
+        let h_7a3b228bcc = T::c(16645.0) * h_9dcd04426b;
+        let h_db161dcede = T::c(-11729.0) * h_1fee1cc90a;
+        let h_b2c9a1a508 = h_7a3b228bcc + h_db161dcede;
+        let h_ce8ed32e10 = h_b2c9a1a508 * ramp_length;
+        let h_8ec1ad8d52 = h_926cb52873 + h_ce8ed32e10;
+        let h_f9dc81d579 = h_8ec1ad8d52 * ramp_length;
+        let h_ffa44a2c7e = h_09d9cac1c8 + h_f9dc81d579;
+        let h_030ba13663 = h_ffa44a2c7e * ramp_length;
+        let h_b437b4788f = T::c(-3645.0) * h_651ec603d0;
+        let h_d51b4c64e0 = h_030ba13663 + h_b437b4788f;
+        let h_2e8ebb729c = h_d51b4c64e0 * ramp_length;
+        let h_63941e2759 = h_1fe5e49e25 + h_2e8ebb729c;
+        let h_d59820cc61 = T::c(0.00002025) * h_63941e2759 * h_d16e7331ff;
+        let k_252d87ecbc = h_d59820cc61;
         let k_252de7c9ec = h_e4e1dfedef;
         let h_a249893082 = -(h_88c202e4da);
         let k_25467f6d1a = h_a249893082;
+        let h_44054abaf8 = T::c(63.0) * h_815b3cd6b2;
+        let h_4987056f63 = T::c(-9720.0) * h_b04482ee9e;
+        let h_2026d3d5fb = T::c(11363.0) * h_9dcd04426b;
+        let h_24e21c4c5f = T::c(-4073.0) * h_1fee1cc90a;
+        let h_95cb4c757d = h_2026d3d5fb + h_24e21c4c5f;
+        let h_5b305977ab = h_95cb4c757d * ramp_length;
+        let h_f9d78f9ad5 = h_4987056f63 + h_5b305977ab;
+        let h_35190ac9bb = h_f9d78f9ad5 * ramp_length;
+        let h_dadaf8a023 = T::c(1710.0) * h_29f88c6087;
+        let h_ba6a8d55a0 = h_35190ac9bb + h_dadaf8a023;
+        let h_6d21e74aab = h_ba6a8d55a0 * ramp_length;
+        let h_bf4ff0d140 = T::c(655.0) * h_651ec603d0;
+        let h_3854925c01 = h_6d21e74aab + h_bf4ff0d140;
+        let h_66d2f7824e = h_3854925c01 * ramp_length;
+        let h_93b3319057 = h_44054abaf8 + h_66d2f7824e;
+        let h_56aaa89c07 = h_93b3319057 * ramp_length;
+        let h_5dfb1bb90a = T::c(2.0) * h_5c40cb00c0;
+        let h_901c4cefa3 = h_56aaa89c07 + h_5dfb1bb90a;
+        let h_90b820eeca = h_901c4cefa3 * h_e8fed16423;
+        let k_254c34c3b1 = h_90b820eeca;
         let h_8cf561d8f9 = T::c(0.0012987012987012987) * h_1fee1cc90a;
         let k_25535356c1 = h_8cf561d8f9;
         let h_82147c6c04 = h_85e4153a4d + h_d011143204;
@@ -7427,9 +8030,10 @@ impl<T: Real> Prepared<T> {
         let h_a410e72e51 = gravity * h_0df838f575;
         let k_25aeb28550 = h_a410e72e51;
         let k_25ba44e8ea = h_ead1f6d8a9;
-        let h_b993f2de82 = h_919cbba54a * h_f95a41e4f7;
-        let h_f90d963617 = T::c(-4.0) * h_b993f2de82;
-        let k_25c6b1fa07 = h_f90d963617;
+        let h_3261eb91fd = h_a1b561a869 * h_c0a22ca4b2;
+        let h_f95a41e4f7 = h_3261eb91fd + h_dd7e511234;
+        let h_0cedb48a9d = h_3f5f94e20c * h_f95a41e4f7;
+        let k_25c6b1fa07 = h_0cedb48a9d;
         let h_5abbf36a6c = T::c(0.05) * h_6116794c7e;
         let k_25cba7a05a = h_5abbf36a6c;
         let k_25d60b5114 = h_8ce63b7a7c;
@@ -7437,29 +8041,8 @@ impl<T: Real> Prepared<T> {
         let k_25f61492d0 = h_62243745ed;
         let k_25f7823fc6 = h_b21af19e21;
         let k_25f91da4a4 = h_16d986a0b0;
-        let k_25fe795489 = h_0755ca5e96;
-        let h_cda5bd7a30 = T::c(-10.0) * h_2b062210a1;
-        let h_8bb026d1b1 = h_1fe61274c2 + h_cda5bd7a30;
-        let h_ef10ba6d03 = T::c(-0.2) * h_c2258727ec;
-        let h_884025fead = h_8bb026d1b1 * h_ef10ba6d03;
-        let k_25fe7a5489 = h_884025fead;
-        let h_10a2681243 = T::c(11.0) * h_2b062210a1;
-        let h_64edb15cc4 = h_10a2681243 + h_3261eb91fd;
-        let h_ae57018186 = T::c(0.2) * h_d16e7331ff;
-        let h_4dc5a2d9b9 = h_64edb15cc4 * h_ae57018186;
-        let k_25fe7b5489 = h_4dc5a2d9b9;
-        let h_11b068d15e = T::c(0.04) * h_919cbba54a;
-        let h_74e3e5aeaa = T::c(84.0) * h_edcf68b115;
-        let h_635456f724 = T::c(-31.0) * h_1fe61274c2;
-        let h_e050d537ad = h_3306d3d848 * h_c0a22ca4b2;
-        let h_1f0ffc901a = h_635456f724 + h_e050d537ad;
-        let h_7ad1e40871 = h_1f0ffc901a * ramp_length;
-        let h_9862d02534 = h_74e3e5aeaa + h_7ad1e40871;
-        let h_107575d7aa = h_11b068d15e * h_9862d02534;
-        let k_25fe7c5489 = h_107575d7aa;
         let k_2601cf9c47 = h_de7224b09a;
         let k_261646d244 = h_b259efb012;
-        let k_2633d01cb4 = h_265848e8ff;
         let k_2636980f5b = h_d2ec550e64;
         let k_26374b781c = ramp_mass_per_length;
         let k_265062407c = h_1819933b4b;
@@ -7470,16 +8053,16 @@ impl<T: Real> Prepared<T> {
         let k_266c69c55f = h_bc4c41850a;
         let k_2672495482 = h_4558e3704c;
         let k_2675bfa2ff = h_b33d5ae260;
-        let k_267e80030c = h_bb315bbd64;
+        let k_267e80030c = h_9c36e11677;
         let k_2681c25019 = h_3e7d0c87a8;
         let k_2699cd38f8 = h_0a9708923a;
-        let h_82a56430c5 = T::c(0.03333333333333333) * h_64e747c970;
-        let k_269f8fb9ad = h_82a56430c5;
+        let h_d42e37c9b5 = T::c(0.03333333333333333) * h_9184725dda;
+        let k_269f8fb9ad = h_d42e37c9b5;
         let h_1fdd95b793 = T::c(0.03571428571428571) * h_7a402b5b5c;
         let k_26a8b8f9a7 = h_1fdd95b793;
         let k_26b8b1a3d6 = h_df58037708;
         let k_26e1bcc0b4 = h_14ad8ad99a;
-        let k_26eabed1f3 = h_842a1da8bb;
+        let k_26eabed1f3 = h_196d648847;
         let k_26efc3adf0 = h_8918125f3c;
         let k_2706a5d9d5 = h_dda6d7a030;
         let k_2706a6d9d5 = h_33ef033be7;
@@ -7502,23 +8085,6 @@ impl<T: Real> Prepared<T> {
         let h_f6dedd57af = h_37c75d0421 * h_b4d2584144;
         let k_27543dbab2 = h_f6dedd57af;
         let k_2778675c63 = h_a92b8490bc;
-        let h_745438b9dc = T::c(-177.0) * h_2b062210a1;
-        let h_eb822e9b15 = h_745438b9dc + h_84c334d106;
-        let h_367b10299c = h_eb822e9b15 * ramp_length;
-        let h_d58cd96e26 = T::c(216.0) * h_edcf68b115;
-        let h_626c224f47 = h_367b10299c + h_d58cd96e26;
-        let h_d7889acb02 = h_11b068d15e * h_626c224f47;
-        let k_2782e472b6 = h_d7889acb02;
-        let h_f33279b6a8 = T::c(7.0) * h_1fe61274c2;
-        let h_86e3980e17 = h_cda5bd7a30 + h_f33279b6a8;
-        let h_ad79642a9b = h_86e3980e17 * h_ef10ba6d03;
-        let k_2782e672b6 = h_ad79642a9b;
-        let h_b8aa779f06 = T::c(-7.0) * h_1fe61274c2;
-        let h_d328da3db7 = T::c(17.0) * h_2b062210a1;
-        let h_830c63bb9b = h_b8aa779f06 + h_d328da3db7;
-        let h_866591b85d = h_830c63bb9b * h_ae57018186;
-        let k_2782e772b6 = h_866591b85d;
-        let k_2782e972b6 = h_0755ca5e96;
         let h_833f9d9eb7 = T::c(-2.0) * h_43138696bd;
         let h_1deaf19c21 = T::c(-8.0) * h_77c8e3be9f;
         let h_6de98724e1 = T::c(2.0) * ramp_length;
@@ -7532,10 +8098,25 @@ impl<T: Real> Prepared<T> {
         let h_701650fcbe = h_24cbfe2c19 + h_2eba9f3c39;
         let h_451bec25b6 = T::c(0.004761904761904762) * h_701650fcbe * h_c1578ba6c4;
         let k_27859fa5f3 = h_451bec25b6;
-        let k_27a8f5a759 = h_69ad17a471;
+        let k_27a8f5a759 = h_1deb9c8c55;
         let k_27cd50b50d = h_8e5250004b;
         let k_27d0128820 = h_2e8bc669e9;
         let k_27de0d1d94 = h_0104f1ce72;
+        let h_6f3d22cefb = T::c(-225.0) * h_651ec603d0;
+        let h_69cc7bf734 = T::c(6250.0) * h_b04482ee9e;
+        let h_021a8c0ce4 = T::c(9375.0) * h_1fee1cc90a;
+        let h_b144c988a5 = T::c(-18750.0) * h_9dcd04426b;
+        let h_b28c7c4940 = h_021a8c0ce4 + h_b144c988a5;
+        let h_b21d325a1d = h_b28c7c4940 * ramp_length;
+        let h_ca8f1bacc6 = h_69cc7bf734 + h_b21d325a1d;
+        let h_e538bf11e0 = h_bb9fa26f7c * h_ca8f1bacc6;
+        let h_2128465c2f = h_6f3d22cefb + h_e538bf11e0;
+        let h_49e276d569 = h_2128465c2f * ramp_length;
+        let h_5f3e2b60a8 = T::c(22.0) * h_815b3cd6b2;
+        let h_679ed7237d = h_49e276d569 + h_5f3e2b60a8;
+        let h_895d8b4033 = T::c(0.000005333333333333334) * h_d16e7331ff;
+        let h_bd961bec91 = h_679ed7237d * h_895d8b4033;
+        let k_27eeb1cb1b = h_bd961bec91;
         let h_c977616985 = T::c(-0.009523809523809525) * h_7a402b5b5c;
         let k_27f1f34813 = h_c977616985;
         let h_f908471800 = h_0f1d5c3eed * h_3bcfb6839d;
@@ -7544,22 +8125,9 @@ impl<T: Real> Prepared<T> {
         let h_a23fbe346e = T::c(-0.0007936507936507937) * h_d5a96b82ca;
         let k_280c1e8d77 = h_a23fbe346e;
         let k_280eb92afd = h_2986915827;
-        let h_aeb85f37f9 = T::c(0.08333333333333333) * h_bc1b89fc7e;
-        let k_2817f065f3 = h_aeb85f37f9;
-        let k_282e0b39c0 = h_0755ca5e96;
-        let k_282e0c39c0 = h_265848e8ff;
-        let h_b5e3343f79 = T::c(-10.0) * h_1fe61274c2;
-        let h_aff3865675 = h_b5e3343f79 + h_d328da3db7;
-        let h_c9f26efbce = h_ae57018186 * h_aff3865675;
-        let k_282e0d39c0 = h_c9f26efbce;
-        let h_845123ae30 = T::c(50.0) * h_1fe61274c2;
-        let h_a0abcf919d = T::c(-255.0) * h_2b062210a1;
-        let h_91fc31b079 = h_845123ae30 + h_a0abcf919d;
-        let h_bd230e0218 = h_91fc31b079 * ramp_length;
-        let h_48d53dd2ae = h_bd230e0218 + h_d58cd96e26;
-        let h_5e1dd3b93c = h_11b068d15e * h_48d53dd2ae;
-        let k_282e0e39c0 = h_5e1dd3b93c;
-        let k_283059e1fa = h_fde7f91b0b;
+        let h_0f15556330 = T::c(0.08333333333333333) * h_7d0bb9e9bf;
+        let k_2817f065f3 = h_0f15556330;
+        let k_283059e1fa = h_d5b91833de;
         let h_8755c0159e = T::c(7.0) * h_77c8e3be9f;
         let h_71dac20658 = T::c(-14.0) * ramp_support;
         let h_ee252817c2 = h_6e33a779b9 + h_71dac20658;
@@ -7582,31 +8150,34 @@ impl<T: Real> Prepared<T> {
         let k_28e4510dcc = h_838a925fd1;
         let k_28e4515da7 = h_de7224b09a;
         let k_2905cc2789 = h_5738f990b6;
-        let k_290f73b2d3 = h_ae24faad01;
+        let k_290f73b2d3 = h_dcb034baf7;
         let k_2913c0eeb1 = h_d8a5cb378c;
-        let k_2920e707d4 = h_cbb8fa6f02;
+        let k_2920e707d4 = h_1c12a72ea8;
         let h_0b5346aa90 = T::c(0.0380952380952381) * ramp_length;
         let k_292ef43de9 = h_0b5346aa90;
+        let h_a68619fed2 = T::c(-0.08333333333333333) * h_1fee1cc90a;
+        let k_2948d60dd1 = h_a68619fed2;
         let h_89467e068b = h_9da1d0b5d7 * h_b3acc62bc6;
         let k_295259f580 = h_89467e068b;
-        let k_2963ffbdf0 = h_ae24faad01;
+        let k_2963ffbdf0 = h_dcb034baf7;
         let h_496ba38878 = h_0664e7193c + h_80542001d9;
         let k_2979127907 = h_496ba38878;
         let k_2993c482b7 = h_3e98f19761;
-        let k_29ad3da6db = h_82a56430c5;
+        let k_29ad3da6db = h_d42e37c9b5;
         let k_29dcf47384 = h_8cf561d8f9;
         let h_730d63819f = -(ground_damping_d_right);
         let k_29f489a25a = h_730d63819f;
         let k_29f82be6c3 = h_5738f990b6;
         let k_2a0eecf984 = h_037f143057;
         let k_2a246ecdb1 = h_b259efb012;
-        let k_2a86b2f597 = h_9798491644;
+        let k_2a86b2f597 = h_f1da5f8c18;
         let h_340563b2d7 = T::c(-0.0035714285714285713) * h_7a402b5b5c;
         let k_2a92a80fb7 = h_340563b2d7;
-        let h_fa69d8d898 = h_5a507b23d5 * h_7a402b5b5c;
-        let h_790be00e10 = h_1cac83880d + h_fa69d8d898;
-        let h_9e355f6091 = h_790be00e10 * h_9bb1f50d3b;
-        let k_2aa0d3a6cc = h_9e355f6091;
+        let h_fbd0c6ae63 = T::c(5.0) * gravity;
+        let h_0a5a8731f6 = h_9dcd04426b * h_fbd0c6ae63;
+        let h_756fab1754 = h_0a5a8731f6 + h_95db367490;
+        let h_4906ada1fc = h_756fab1754 * h_9bb1f50d3b;
+        let k_2aa0d3a6cc = h_4906ada1fc;
         let h_35e2cd07d8 = T::c(-2.0) * h_0d7f950da8;
         let k_2aa75934ac = h_35e2cd07d8;
         let k_2ad003eb96 = h_12910abd5c;
@@ -7629,9 +8200,30 @@ impl<T: Real> Prepared<T> {
         let h_65b9f0bd6a = T::c(0.002380952380952381) * h_7a402b5b5c;
         let k_2b80d84c3d = h_65b9f0bd6a;
         let h_61a8278de5 = h_0398dacfca + h_5a70fe5dde;
-        let h_5844dff6ce = h_61a8278de5 * h_faf0ccf8c8;
-        let k_2b8af19c00 = h_5844dff6ce;
-        let k_2b99fd1005 = h_634fd6cd60;
+        let h_6a292f59dd = h_3133b7405f * h_61a8278de5;
+        let h_08a761dc69 = T::c(-2.0) * h_6a292f59dd;
+        let k_2b8af19c00 = h_08a761dc69;
+        let k_2b99fd1005 = h_8c38e876bd;
+        let h_4400794b48 = T::c(45.0) * h_b04482ee9e;
+        let h_396c36cc6c = T::c(107.0) * h_9dcd04426b;
+        let h_fc11354465 = T::c(-97.0) * h_1fee1cc90a;
+        let h_89d8c6f644 = h_396c36cc6c + h_fc11354465;
+        let h_c86d402121 = h_89d8c6f644 * ramp_length;
+        let h_e4bea9d589 = h_4400794b48 + h_c86d402121;
+        let h_06ec093a1b = h_e4bea9d589 * ramp_length;
+        let h_58d7ce3ace = T::c(65.0) * h_29f88c6087;
+        let h_9a13257367 = h_06ec093a1b + h_58d7ce3ace;
+        let h_993baa4728 = h_9a13257367 * ramp_length;
+        let h_a649fd988f = T::c(-80.0) * h_651ec603d0;
+        let h_a872e7c0a1 = h_993baa4728 + h_a649fd988f;
+        let h_f86b2e7eb0 = h_a872e7c0a1 * ramp_length;
+        let h_66c425431b = h_9b84f55acd + h_f86b2e7eb0;
+        let h_c136e85149 = h_66c425431b * ramp_length;
+        let h_c672cb4576 = T::c(128.0) * h_5c40cb00c0;
+        let h_2c42396b0b = h_c136e85149 + h_c672cb4576;
+        let h_bf4484c2e4 = T::c(0.00013653333333333334) * h_919cbba54a;
+        let h_7fb2d95dd1 = h_2c42396b0b * h_bf4484c2e4;
+        let k_2bbcc232a7 = h_7fb2d95dd1;
         let k_2bd0ade9e8 = h_11dac7b477;
         let k_2bef4ccd03 = h_65b8d4d83e;
         let k_2c33712de4 = h_fc3e6c00ca;
@@ -7639,12 +8231,12 @@ impl<T: Real> Prepared<T> {
         let k_2c5e9100df = h_71285a3ece;
         let k_2c7f60252c = h_a8863a77ea;
         let k_2c8bbb9709 = h_bc4c41850a;
-        let k_2c8fd5f4c3 = h_70ed121d89;
+        let k_2c8fd5f4c3 = h_aec43c1cf6;
         let k_2c9c3c1f07 = h_b33d5ae260;
         let k_2ca3eb6c87 = h_11dac7b477;
         let k_2cd47db10b = h_4558e3704c;
         let k_2cd6034175 = h_ac66fe9a7d;
-        let k_2d0040d47b = h_f90d963617;
+        let k_2d0040d47b = h_0cedb48a9d;
         let h_bf8f90d7d5 = h_93ec445ea7 + h_a1b561a869;
         let h_655dd477a9 = T::c(-0.002380952380952381) * h_b2fb01256c * h_bf8f90d7d5;
         let k_2d09c7dee9 = h_655dd477a9;
@@ -7652,23 +8244,47 @@ impl<T: Real> Prepared<T> {
         let h_dceaca17ea = girder_stiffness * h_8a97d6d2aa;
         let h_a4968ab97f = -(h_dceaca17ea);
         let k_2d185ab4ae = h_a4968ab97f;
-        let k_2d1bdd6f2e = h_fde7f91b0b;
+        let k_2d1bdd6f2e = h_d5b91833de;
+        let h_8f562a6d61 = T::c(108.0) * h_5c40cb00c0;
+        let h_7f54358298 = T::c(27.0) * h_815b3cd6b2;
+        let h_3a7eff29e2 = T::c(-255.0) * h_651ec603d0;
+        let h_b5ab438735 = T::c(120.0) * h_b04482ee9e;
+        let h_79f9cbee06 = T::c(-317.0) * h_1fee1cc90a;
+        let h_ee8802de75 = T::c(477.0) * h_9dcd04426b;
+        let h_29bd370893 = h_79f9cbee06 + h_ee8802de75;
+        let h_fd74e0b677 = h_29bd370893 * ramp_length;
+        let h_74aa009f86 = h_b5ab438735 + h_fd74e0b677;
+        let h_57d3717898 = h_74aa009f86 * ramp_length;
+        let h_927cd2ee4e = T::c(-160.0) * h_29f88c6087;
+        let h_46ede999b3 = h_57d3717898 + h_927cd2ee4e;
+        let h_4f48165233 = h_46ede999b3 * ramp_length;
+        let h_065613fbf4 = h_3a7eff29e2 + h_4f48165233;
+        let h_e49db454a5 = h_065613fbf4 * ramp_length;
+        let h_825267f9f9 = h_7f54358298 + h_e49db454a5;
+        let h_d862c12133 = h_825267f9f9 * ramp_length;
+        let h_63ed371bf8 = h_8f562a6d61 + h_d862c12133;
+        let h_21633b73dc = h_1b3249edf5 * h_63ed371bf8;
+        let k_2d1c2f4661 = h_21633b73dc;
+        let h_8af1740eb2 = T::c(0.016666666666666666) * h_445ac66ced;
+        let h_354431ce76 = h_8af1740eb2 * h_919cbba54a;
+        let h_8ed843c2f0 = h_354431ce76 * h_43d6e38b4a;
+        let k_2d266f25b1 = h_8ed843c2f0;
         let k_2d38a8425a = h_566aef4999;
-        let h_3ddc043eca = T::c(8.8) * h_e14e039903;
-        let k_2d41b7656c = h_3ddc043eca;
+        let h_6b3020be71 = T::c(8.8) * h_18802f8d0a;
+        let k_2d41b7656c = h_6b3020be71;
         let k_2d5dea38e3 = h_655dd477a9;
-        let h_a6f0519dc3 = h_37c75d0421 * h_5a89bf07c7;
-        let k_2d5eb40432 = h_a6f0519dc3;
+        let h_951a5d69bd = h_37c75d0421 * h_d1652fcb2e;
+        let k_2d5eb40432 = h_951a5d69bd;
         let k_2d697dbcdb = h_a31b5c3f1c;
-        let h_491d20531d = T::c(-11.0) * h_af693278f2;
-        let h_c5d9a4ebdd = T::c(3.0) * h_2d68f0464a;
-        let h_fdd62fb212 = h_491d20531d + h_c5d9a4ebdd;
-        let h_3aa70634c7 = h_fdd62fb212 * ramp_length;
-        let h_828d877879 = T::c(21.0) * h_5259e7fcd5;
-        let h_1926f2e928 = h_3aa70634c7 + h_828d877879;
-        let h_5c8a220df7 = h_1926f2e928 * h_adf94cd3c4;
-        let h_6f71d2ba03 = T::c(0.004761904761904762) * h_5c8a220df7;
-        let k_2d6bc517f6 = h_6f71d2ba03;
+        let h_6cd50b1a03 = h_1fee1cc90a * h_e295471e08;
+        let h_c73a504af3 = T::c(-11.0) * h_8dbed87d34;
+        let h_1b222146aa = h_6cd50b1a03 + h_c73a504af3;
+        let h_64b265bba0 = h_1b222146aa * ramp_length;
+        let h_f3b3b4259c = T::c(21.0) * h_b23707a477;
+        let h_534cf8f178 = h_64b265bba0 + h_f3b3b4259c;
+        let h_f780703bb8 = h_534cf8f178 * h_adf94cd3c4;
+        let h_dfffba372f = T::c(0.004761904761904762) * h_f780703bb8;
+        let k_2d6bc517f6 = h_dfffba372f;
         let k_2d75ceabae = h_62243745ed;
         let k_2d8635f5a8 = h_0e529873dd;
         let k_2d95e46066 = h_bb5b4e51d5;
@@ -7702,19 +8318,42 @@ impl<T: Real> Prepared<T> {
         let k_2e9065f069 = h_037f143057;
         let h_c4d2d491fc = -(h_fd6cb9a94a);
         let k_2eae130aaf = h_c4d2d491fc;
-        let k_2eaed9516a = h_3b97b71802;
+        let k_2eaed9516a = h_1968ac153e;
         let k_2ecfff6273 = h_a92b8490bc;
+        let k_2ef5457fce = h_a45caf7105;
         let k_2ef71ca75c = h_312b9694bd;
         let k_2f0bc8bd04 = h_9c9342e7ba;
         let k_2f4baf2fbc = h_09811702ec;
         let h_74061650ad = h_56256cb73a * h_fd98ba20ee;
         let k_2f77ff0e4b = h_74061650ad;
+        let h_729d30e5e4 = T::c(50421.0) * h_815b3cd6b2;
+        let h_514a2f8e7e = T::c(-120050.0) * h_651ec603d0;
+        let h_50896087d0 = T::c(-300000.0) * h_1fee1cc90a;
+        let h_f2baaafa9e = T::c(350000.0) * h_9dcd04426b;
+        let h_e8baf1024b = h_50896087d0 + h_f2baaafa9e;
+        let h_9ff5b0d67a = h_dcc9016816 * h_e8baf1024b;
+        let h_80aa1da3c3 = h_514a2f8e7e + h_9ff5b0d67a;
+        let h_feed04be7e = h_80aa1da3c3 * ramp_length;
+        let h_0510eb686d = h_729d30e5e4 + h_feed04be7e;
+        let h_2594077468 = h_0510eb686d * h_43013ced50;
+        let k_2f896baf15 = h_2594077468;
         let k_2f99ac45e1 = h_4558e3704c;
-        let k_2fa4804ac8 = h_0435b142a7;
+        let k_2fa4804ac8 = h_f00a7a3351;
         let k_2fb5d2e862 = h_2814dd111a;
+        let h_4800173a2d = T::c(-50.0) * h_651ec603d0;
+        let h_3a24fb3f48 = T::c(50000.0) * h_9dcd04426b;
+        let h_7522f74d92 = h_3a24fb3f48 + h_50896087d0;
+        let h_5f4fd556de = h_7522f74d92 * h_dcc9016816;
+        let h_01e2a0af6b = h_4800173a2d + h_5f4fd556de;
+        let h_ab5b26127f = h_01e2a0af6b * ramp_length;
+        let h_39341f5229 = h_331504eb6c + h_ab5b26127f;
+        let h_b6b8241408 = h_39341f5229 * h_43013ced50;
+        let k_2fc9c5318d = h_b6b8241408;
         let k_2fe7452e23 = h_297b7aeb3b;
         let k_2ffeb32691 = h_3b5e04de96;
-        let k_3014439549 = h_bb315bbd64;
+        let k_3014439549 = h_9c36e11677;
+        let h_deaf70676f = T::c(0.4) * ramp_support;
+        let k_304b1c60f8 = h_deaf70676f;
         let k_3050250c10 = h_31ddc52093;
         let k_3052ddd00f = h_b6fd064d9b;
         let k_305db68533 = h_6ee93c0260;
@@ -7722,24 +8361,41 @@ impl<T: Real> Prepared<T> {
         let h_835a26ae05 = T::c(-0.3333333333333333) * h_d3d9e918be;
         let k_30707fd65b = h_835a26ae05;
         let k_3072e0bdc7 = h_05cc097735;
+        let h_f72ba548f2 = T::c(-500000.0) * h_1fee1cc90a;
+        let h_3a1d30d257 = h_3a24fb3f48 + h_f72ba548f2;
+        let h_17e3f2fd27 = h_3a1d30d257 * h_dcc9016816;
+        let h_336c5cd7e6 = T::c(250.0) * h_651ec603d0;
+        let h_fbc256d320 = h_17e3f2fd27 + h_336c5cd7e6;
+        let h_05712ab7fc = h_fbc256d320 * ramp_length;
+        let h_f48d5c5233 = T::c(-45.0) * h_815b3cd6b2;
+        let h_20f152fb0b = h_05712ab7fc + h_f48d5c5233;
+        let h_2447495491 = h_20f152fb0b * ramp_length;
+        let h_7738688d77 = h_2447495491 + h_5dfb1bb90a;
+        let h_237dd1a366 = h_7738688d77 * h_e8fed16423;
+        let k_307421223f = h_237dd1a366;
         let k_309cd9ad9e = h_11dac7b477;
         let k_30c9774ace = h_c46aafc320;
         let h_f401cb133a = T::c(0.002380952380952381) * h_b65a71107e;
         let k_30cbe5bed9 = h_f401cb133a;
-        let h_0dfa16bbbd = h_2b062210a1 * h_c1c5c3a5ac;
-        let h_e6378fb974 = T::c(-2.0) * h_adf94cd3c4;
-        let h_a6ac2f6747 = h_c0a22ca4b2 * h_e6378fb974;
-        let h_4d732d10ea = h_0dfa16bbbd + h_a6ac2f6747;
-        let k_30fd691cbb = h_4d732d10ea;
+        let h_3f7392a2c8 = T::c(-6400.0) * h_651ec603d0;
+        let h_60e43d1bde = T::c(37500.0) * h_9dcd04426b;
+        let h_8a04c49c07 = h_60e43d1bde + h_db9fc71cc7;
+        let h_bbef3da204 = h_8a04c49c07 * h_dcc9016816;
+        let h_b508f25327 = h_3f7392a2c8 + h_bbef3da204;
+        let h_dbd7b03db4 = h_b508f25327 * ramp_length;
+        let h_e78866f1f6 = T::c(1024.0) * h_815b3cd6b2;
+        let h_80aa06020f = h_dbd7b03db4 + h_e78866f1f6;
+        let h_4be51b13f2 = h_80aa06020f * h_ea9a201770;
+        let k_30ddb83119 = h_4be51b13f2;
         let h_71d65b4e5a = girder_arm * h_838a925fd1;
         let h_cc97cce4d4 = girder_damping * h_71d65b4e5a;
         let k_3104709fac = h_cc97cce4d4;
         let k_3109c12297 = h_5043f15532;
         let h_c821649182 = T::c(0.5) * ground_stiffness_a_left;
         let k_311df48e92 = h_c821649182;
-        let k_312ac83d3f = h_634fd6cd60;
+        let k_312ac83d3f = h_8c38e876bd;
         let k_312b2eb746 = h_b070fd09c6;
-        let k_312be4bdf9 = h_dcc5567162;
+        let k_312be4bdf9 = h_f6c25ac2fe;
         let k_3156deef06 = h_2bedf4cce7;
         let k_315a0c3edd = h_6d8d68a58d;
         let h_26ad7f5d51 = h_0ab7e72840 * h_4ac831bd9f;
@@ -7752,29 +8408,34 @@ impl<T: Real> Prepared<T> {
         let h_0f82bffde2 = h_26ad7f5d51 + h_d675e9acf0;
         let h_e207b6c815 = T::c(-0.5) * h_0f82bffde2;
         let k_3168c60e00 = h_e207b6c815;
-        let h_d8a267de02 = h_7a402b5b5c * h_fec6234107;
-        let h_a5b2328583 = h_3306d3d848 * h_7a402b5b5c;
-        let h_6d508bd98a = h_2d68f0464a + h_a5b2328583;
-        let h_dfc7f07326 = h_6d508bd98a * ramp_length;
-        let h_9b5045c65c = h_d8a267de02 + h_dfc7f07326;
-        let h_88fb482251 = h_9b5045c65c * h_adf94cd3c4;
-        let h_cb8c6d4e55 = T::c(0.016666666666666666) * h_88fb482251;
-        let k_316c901042 = h_cb8c6d4e55;
+        let h_2d2df93965 = h_b04482ee9e * h_fbd0c6ae63;
+        let h_3b6981f882 = T::c(-3.0) * h_8dbed87d34;
+        let h_28e6c66b71 = h_2d68f0464a + h_3b6981f882;
+        let h_8c0b0fe18c = h_28e6c66b71 * ramp_length;
+        let h_3a23d0a319 = h_2d2df93965 + h_8c0b0fe18c;
+        let h_aa017c8e65 = h_3a23d0a319 * h_adf94cd3c4;
+        let h_8dca230957 = T::c(0.016666666666666666) * h_aa017c8e65;
+        let k_316c901042 = h_8dca230957;
         let k_3186772f1f = h_9759d2ac17;
         let k_318e217d3f = h_c4a2af325d;
-        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
-        let h_15e66ee3ad = h_8cf0c3a677 * h_8e2f014f9d * h_919cbba54a;
+        let h_5262e8f8fe = h_445ac66ced * h_919cbba54a;
+        let h_db5e92bc77 = T::c(12.0) * h_5262e8f8fe * h_8cf0c3a677;
+        let h_4292cb7b27 = h_445ac66ced * h_d16e7331ff;
         let h_eed4a351d4 = T::c(-12.0) * h_4292cb7b27 * ramp_area_moment;
-        let h_6d3d9db37e = h_15e66ee3ad + h_eed4a351d4;
-        let h_47df012040 = h_6d3d9db37e * ramp_support;
-        let h_720b517dd8 = h_05fe1f9b6b + h_47df012040;
-        let k_31a926fdb9 = h_720b517dd8;
+        let h_c2b2d44c71 = h_db5e92bc77 + h_eed4a351d4;
+        let h_033e5fe65f = h_c2b2d44c71 * ramp_support;
+        let h_869ba62d08 = T::c(2.0) * h_445ac66ced;
+        let h_05fe1f9b6b = h_869ba62d08 * h_ff46dbf589;
+        let h_b9ce26b23d = h_033e5fe65f + h_05fe1f9b6b;
+        let k_31a926fdb9 = h_b9ce26b23d;
         let k_3200dd6856 = h_11ae435194;
         let k_32096d6830 = h_c46aafc320;
         let k_3210f9a07c = h_03495b2f75;
         let k_3213f64c35 = h_8c0c2a9d40;
         let k_321604639a = h_de6b709ca0;
-        let k_326402e2c8 = h_dc5968d607;
+        let k_3236f78bdd = h_cbfd83e0c2;
+        let k_324c23262b = h_a9ff72cc05;
+        let k_326402e2c8 = h_398adb6908;
         let k_326e1a31ad = h_9c9342e7ba;
         let k_328873d9ea = h_e06828c376;
         let k_32a49114f3 = h_d8a5cb378c;
@@ -7788,17 +8449,56 @@ impl<T: Real> Prepared<T> {
         let h_e5dce690ee = T::c(2.0) * h_6a512a8187;
         let h_dfefcad078 = h_c21db32db3 + h_e5dce690ee;
         let k_333bfd77eb = h_dfefcad078;
+        let h_53055fa330 = T::c(30.0) * h_b04482ee9e;
+        let h_ad4354a567 = T::c(-39.0) * h_9dcd04426b;
+        let h_cfdd7a8b99 = h_ad4354a567 + h_e7d85ecc62;
+        let h_b0f0e5762b = h_cfdd7a8b99 * ramp_length;
+        let h_34ea747180 = h_53055fa330 + h_b0f0e5762b;
+        let h_543e1b0ae4 = h_34ea747180 * ramp_length;
+        let h_56371ebbda = T::c(10.0) * h_29f88c6087;
+        let h_083bbf1836 = h_543e1b0ae4 + h_56371ebbda;
+        let h_1c7905e01c = h_083bbf1836 * ramp_length;
+        let h_d159de1a1e = h_1c7905e01c + h_c1e0ba876a;
+        let h_5e5d814f42 = h_d159de1a1e * ramp_length;
+        let h_7a06a01f49 = h_5e5d814f42 + h_f0068f40df;
+        let h_e6f7ec0927 = h_7a06a01f49 * ramp_length;
+        let h_03be5f7292 = h_809073f76c + h_e6f7ec0927;
+        let h_a4951f5984 = h_03be5f7292 * h_8e27caf32b;
+        let k_334486dc69 = h_a4951f5984;
+        let h_0eaf6e2fe3 = T::c(27.0) * h_b04482ee9e;
+        let h_7b9ea5548e = T::c(-57.0) * h_9dcd04426b;
+        let h_bba46cb751 = T::c(29.0) * h_1fee1cc90a;
+        let h_d892796044 = h_7b9ea5548e + h_bba46cb751;
+        let h_c72f682d50 = h_d892796044 * ramp_length;
+        let h_f858328f57 = h_0eaf6e2fe3 + h_c72f682d50;
+        let h_7e21f255b9 = h_f858328f57 * ramp_length;
+        let h_0202f0cac5 = h_29f88c6087 + h_7e21f255b9;
+        let h_b4ee9a7481 = T::c(-0.00016666666666666666) * h_0202f0cac5;
+        let k_3352cf5f2d = h_b4ee9a7481;
         let k_335387571b = h_1819933b4b;
         let k_3369e10dc4 = h_03495b2f75;
+        let h_4778343763 = T::c(-1100000.0) * h_1fee1cc90a;
+        let h_e6004dd882 = T::c(1050000.0) * h_9dcd04426b;
+        let h_02045d4422 = h_4778343763 + h_e6004dd882;
+        let h_84ba63ae81 = h_02045d4422 * h_dcc9016816;
+        let h_95a247d3cb = h_514a2f8e7e + h_84ba63ae81;
+        let h_9d2b1b87f1 = h_95a247d3cb * ramp_length;
+        let h_c773d033a6 = T::c(16807.0) * h_815b3cd6b2;
+        let h_18c695c34d = h_9d2b1b87f1 + h_c773d033a6;
+        let h_73035cdf90 = T::c(0.00000025) * h_d16e7331ff;
+        let h_60306a38fe = h_18c695c34d * h_73035cdf90;
+        let k_336e039c96 = h_60306a38fe;
         let k_337bd5e266 = h_63039c64a9;
         let h_c6415a8127 = T::c(0.5) * ground_damping_a_left;
         let k_338363a0e4 = h_c6415a8127;
+        let h_23c00a2b54 = h_6a512a8187 * h_adf94cd3c4;
+        let h_2a1175d8dd = h_23c00a2b54 * h_c0a22ca4b2;
+        let h_2dc450f8db = T::c(2.0) * h_2a1175d8dd;
         let h_c57cd3ecdd = h_6a512a8187 * ramp_support;
-        let h_108b56fcd5 = T::c(-4.0) * h_c57cd3ecdd * h_e26dcacbd0;
-        let h_dbf88c3ba9 = h_e5dce690ee * h_f27d631fbf;
-        let h_b10a289c8b = h_108b56fcd5 + h_dbf88c3ba9;
-        let h_b3c0922335 = h_b10a289c8b * ramp_damping;
-        let k_3385f2c4b6 = h_b3c0922335;
+        let h_dfc9657aa4 = h_1266cc0bdc * h_c57cd3ecdd * h_d16e7331ff;
+        let h_7632594c6d = h_2dc450f8db + h_dfc9657aa4;
+        let h_cdf0f5d618 = h_7632594c6d * ramp_damping;
+        let k_3385f2c4b6 = h_cdf0f5d618;
         let k_338b57ba9e = h_11ae435194;
         let k_33935512b5 = h_835a26ae05;
         let h_2b40743384 = h_4ac831bd9f * support_a;
@@ -7817,14 +8517,13 @@ impl<T: Real> Prepared<T> {
         let k_33c535b19d = h_57df6dbd81;
         let k_33d4085413 = h_7b40b2fdf4;
         let k_33ea4abbae = h_c671f0326e;
-        let k_33f4a3f1ae = h_dcc5567162;
+        let k_33f4a3f1ae = h_f6c25ac2fe;
         let k_3423a8b10f = h_a8863a77ea;
         let k_344b141648 = h_a0c7d825b3;
         let k_34530786ba = h_8fad4fa34d;
         let k_3461195bf4 = h_a0c7d825b3;
         let k_34aae00803 = h_a92b8490bc;
         let k_34af00cfdc = h_ccbed13ec8;
-        let h_aba9b8dc41 = ramp_support.recip();
         let k_34bd3299a1 = h_aba9b8dc41;
         let k_34bffecc6d = h_6ee93c0260;
         let h_ef4147a03d = girder_stiffness * h_71d65b4e5a;
@@ -7836,7 +8535,7 @@ impl<T: Real> Prepared<T> {
         let k_352556f231 = h_d9edcc0730;
         let k_353ee226e2 = h_e948a557f8;
         let k_35463596a9 = h_b21af19e21;
-        let k_35585f3767 = h_a94d7be2da;
+        let k_35585f3767 = h_06eeca97ea;
         let k_356d308760 = h_b6fd064d9b;
         let k_3575ffe46d = h_15bfb0558f;
         let k_357bf7e19d = h_835a26ae05;
@@ -7846,29 +8545,62 @@ impl<T: Real> Prepared<T> {
         let k_35b36fbc0b = h_a8863a77ea;
         let k_35e397762e = h_3e98f19761;
         let k_36132ef80a = h_4558e3704c;
+        let h_19309617a5 = T::c(708588.0) * h_5c40cb00c0;
+        let h_865480b7f2 = T::c(-950000.0) * h_9dcd04426b;
+        let h_84e8430ca4 = h_2c030f971c + h_865480b7f2;
+        let h_2cdb54aaf5 = h_84e8430ca4 * h_dcc9016816;
+        let h_5504bfca7a = T::c(2004750.0) * h_651ec603d0;
+        let h_c1bd3f3250 = h_2cdb54aaf5 + h_5504bfca7a;
+        let h_40966d5a00 = h_c1bd3f3250 * ramp_length;
+        let h_5df8d86818 = T::c(-2263545.0) * h_815b3cd6b2;
+        let h_416142d1be = h_40966d5a00 + h_5df8d86818;
+        let h_a20c8c7058 = h_416142d1be * ramp_length;
+        let h_f1db4848f9 = h_19309617a5 + h_a20c8c7058;
+        let h_8b63322bb6 = h_e8fed16423 * h_f1db4848f9;
+        let k_362425c259 = h_8b63322bb6;
         let k_36441cd02d = h_11ae435194;
         let k_366d2373ca = h_15bfb0558f;
         let k_367142f861 = h_838a925fd1;
         let h_56ee54571e = h_49de9da116 + h_66fb5c79bb;
         let h_9372c77e38 = h_56ee54571e * h_85f032b2d2;
         let k_36731d42bc = h_9372c77e38;
-        let k_36a3ccd1e6 = h_a94d7be2da;
+        let h_9fd65cf451 = T::c(12.0) * h_b04482ee9e;
+        let h_f16f7605c0 = T::c(14.0) * h_1fee1cc90a;
+        let h_fd4d6a27d5 = T::c(-27.0) * h_9dcd04426b;
+        let h_851f7ed3d7 = h_f16f7605c0 + h_fd4d6a27d5;
+        let h_b0a279a24a = h_851f7ed3d7 * ramp_length;
+        let h_90073f23d6 = h_9fd65cf451 + h_b0a279a24a;
+        let h_09725b8e90 = h_90073f23d6 * ramp_length;
+        let h_071154f745 = h_09725b8e90 + h_29f88c6087;
+        let h_fbda98143c = T::c(-0.0013333333333333333) * h_071154f745;
+        let k_368264836d = h_fbda98143c;
+        let k_36a3ccd1e6 = h_06eeca97ea;
         let k_36ae57ddd6 = h_d9edcc0730;
-        let k_36b7b89fc6 = h_634fd6cd60;
+        let k_36b7b89fc6 = h_8c38e876bd;
         let k_36ddef2e2f = h_f75add7cff;
         let k_36ee17e015 = h_0e529873dd;
         let k_36fe92eb8f = h_4dea65bf41;
         let k_372043a761 = h_11ae435194;
         let k_373b11c34f = h_05cc097735;
         let k_373bf017e7 = h_dff8589eca;
+        let h_97fee2ead1 = T::c(100.0) * h_1fee1cc90a;
+        let h_f2ae4817e9 = T::c(-140.0) * h_9dcd04426b;
+        let h_8305974efa = h_97fee2ead1 + h_f2ae4817e9;
+        let h_e6b6ac40ca = h_8305974efa * ramp_length;
+        let h_f75ccb1f75 = T::c(49.0) * h_b04482ee9e;
+        let h_8bdfaf5b1f = h_e6b6ac40ca + h_f75ccb1f75;
+        let h_886baf1212 = T::c(-0.005) * h_8bdfaf5b1f;
+        let k_3741b6c1ba = h_886baf1212;
         let h_716143b165 = T::c(-0.03571428571428571) * h_7a402b5b5c;
         let k_3745be9d25 = h_716143b165;
         let k_3747368d3e = h_10d479e91b;
         let k_374c8c5ff3 = h_4558e3704c;
         let k_37615aa7e9 = h_04d5412b0f;
-        let k_376200bd03 = h_9b880d2e26;
+        let k_376200bd03 = h_bd183d27ac;
         let k_376202e0ce = h_e11956044d;
         let k_377f32ee22 = h_10f7cac538;
+        let h_6e19aef01c = T::c(-0.005) * h_8af4465bed;
+        let k_37803da5c3 = h_6e19aef01c;
         let h_e9a6f82e69 = T::c(-0.016666666666666666) * h_b3acc62bc6;
         let k_379d416911 = h_e9a6f82e69;
         let h_0a261b1230 = -(h_b96cf0865b);
@@ -7878,91 +8610,102 @@ impl<T: Real> Prepared<T> {
         let h_c13d288c81 = h_44d1ebbffa + h_923e08b4d5;
         let h_156e1c78b1 = T::c(0.25) * h_c13d288c81;
         let k_37f22363c6 = h_156e1c78b1;
+        let h_d0da841cc4 = T::c(-0.125) * h_2ee291a1b8;
+        let k_37feeae8dc = h_d0da841cc4;
         let h_112149f8c0 = -(h_7ee1aaffde);
         let k_380466b9ee = h_112149f8c0;
         let k_38103aff1f = h_1eda133e93;
         let h_4d8f56f781 = T::c(0.375) * h_7a402b5b5c;
         let k_3822e6ed5d = h_4d8f56f781;
         let h_89f1059eac = ground_stiffness_a_right * h_2bfb94f217;
-        let h_48eee4ecb1 = h_838a925fd1 * h_fecd741635;
+        let h_6231a3d7a9 = h_60092932ad * h_838a925fd1;
         let h_802fd93c80 = ground_stiffness_a_right * h_35183e41da;
-        let h_e50c4243a2 = h_48eee4ecb1 + h_802fd93c80;
-        let h_ac56a8c49a = h_3e7d0c87a8 * h_e50c4243a2;
-        let h_635038b015 = h_89f1059eac + h_ac56a8c49a;
-        let k_38393ce6e4 = h_635038b015;
-        let h_aaa856d68a = T::c(2.0) * h_adf94cd3c4;
-        let h_3754956b2a = h_aaa856d68a * h_c0a22ca4b2;
-        let h_84fb8f0af5 = T::c(12.0) * h_3afb192d80;
-        let h_f2591c6878 = T::c(-12.0) * h_e26dcacbd0;
-        let h_047048ca7d = h_84fb8f0af5 + h_f2591c6878;
-        let h_dd71e0be2c = h_047048ca7d * ramp_support;
-        let h_2a1f620a9b = h_3754956b2a + h_dd71e0be2c;
-        let k_3845161cbf = h_2a1f620a9b;
+        let h_7078a071d9 = h_6231a3d7a9 + h_802fd93c80;
+        let h_c9a92a432e = h_3e7d0c87a8 * h_7078a071d9;
+        let h_35a48a2f6c = h_89f1059eac + h_c9a92a432e;
+        let k_38393ce6e4 = h_35a48a2f6c;
         let h_0d748e21c6 = -(h_1356244f60);
         let k_3847a33c15 = h_0d748e21c6;
         let k_38501d5988 = h_7105c723ba;
         let k_385bcd0c72 = h_ecdc0aa906;
-        let k_3877021d62 = h_dcc5567162;
+        let k_3877021d62 = h_f6c25ac2fe;
         let k_3898126a8d = h_b21af19e21;
-        let k_38ba9a9c8d = h_c0d44941d0;
+        let k_38ba9a9c8d = h_ad20103eda;
         let h_f8a050f3d9 = chassis_pitch_inertia * h_c1d8ee4036;
         let k_38c30b8667 = h_f8a050f3d9;
         let h_5e458ba036 = T::c(0.004761904761904762) * h_7a402b5b5c;
         let k_38c4a0f101 = h_5e458ba036;
         let k_38cafe6c1b = h_6e34d6fde1;
-        let k_38cb5ab00b = h_c0d44941d0;
+        let k_38cb5ab00b = h_ad20103eda;
         let k_38e91fbea6 = h_7864504653;
         let k_390054ea04 = h_fa50c16744;
         let k_39078674ff = h_7d136f40a1;
-        let k_3917cb7c3f = h_9e355f6091;
-        let k_3932e4229b = h_634fd6cd60;
+        let k_3917cb7c3f = h_4906ada1fc;
+        let k_3932e4229b = h_8c38e876bd;
         let k_394dd85d3d = h_d2ec550e64;
         let h_b02cc1c1aa = T::c(0.0015873015873015873) * h_000ae8d525 * h_9ffefc4aa0;
         let k_395849d135 = h_b02cc1c1aa;
         let k_39658cbe6b = h_a8863a77ea;
         let k_39b32e990f = h_4a3c408296;
+        let h_2008de0429 = T::c(150000.0) * h_9dcd04426b;
+        let h_4a1ec933bb = h_2008de0429 + h_4778343763;
+        let h_a4ef7efc49 = h_4a1ec933bb * h_dcc9016816;
+        let h_a0bc15effe = h_4800173a2d + h_a4ef7efc49;
+        let h_beaf09c43f = h_a0bc15effe * ramp_length;
+        let h_79fa29a475 = h_815b3cd6b2 + h_beaf09c43f;
+        let h_d3679d02cf = h_73035cdf90 * h_79fa29a475;
+        let k_39bed3a7a6 = h_d3679d02cf;
         let k_39d71e8fdd = h_36be9d3df0;
         let k_39dfac4695 = h_4558e3704c;
         let h_64597b82ae = T::c(-0.002380952380952381) * h_8403b04963;
         let k_39eb94b4f6 = h_64597b82ae;
         let k_39eeb40773 = h_65b8d4d83e;
-        let k_39f516fa80 = h_8228bb279f;
-        let k_39fa6550e9 = h_dcc5567162;
-        let h_c45c0f5682 = T::c(-0.03333333333333333) * h_88fb482251;
-        let k_3a07797809 = h_c45c0f5682;
+        let k_39f516fa80 = h_5729718c3f;
+        let k_39fa6550e9 = h_f6c25ac2fe;
+        let h_0c0175efb0 = T::c(-0.03333333333333333) * h_aa017c8e65;
+        let k_3a07797809 = h_0c0175efb0;
         let k_3a0b9d738f = h_3e98f19761;
         let k_3a0bf618f9 = h_4dea65bf41;
         let k_3a0bf718f9 = h_acbc9f70b9;
         let k_3a0bf818f9 = h_df58037708;
         let k_3a0bf918f9 = h_ccbed13ec8;
-        let k_3a103d2930 = h_aa33badc80;
+        let k_3a103d2930 = h_773dc27fad;
         let k_3a20479b0b = h_17b0f35230;
         let h_c266dd4f69 = h_1749f7ecef * h_43bde59b47;
         let k_3a260d7131 = h_c266dd4f69;
         let k_3a39c4e20f = h_6ee93c0260;
         let k_3a548b3a9d = h_15bfb0558f;
-        let k_3a7edddeb3 = h_634fd6cd60;
+        let k_3a7edddeb3 = h_8c38e876bd;
         let h_b425e71853 = h_50ff316469 * ramp_support;
         let h_88368562fd = h_6a512a8187 + h_b425e71853;
         let k_3a840a77ef = h_88368562fd;
-        let h_03df0dce25 = h_6a512a8187 * h_e6378fb974;
-        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
-        let h_8830d274a3 = h_03df0dce25 + h_5a62e50026;
-        let h_13388e6dd1 = h_8830d274a3 * h_c0a22ca4b2;
-        let h_133410283b = h_44e415e23e * h_f27d631fbf;
+        let h_2cb4dff6ed = h_44e415e23e * h_adf94cd3c4 * h_c0a22ca4b2;
         let h_adddec3aa6 = h_9ffefc4aa0 * h_c5e9027b04;
         let h_389a4ea46f = T::c(-12.0) * h_adddec3aa6;
         let h_b341cf0263 = h_6a512a8187 * h_c1c5c3a5ac;
         let h_0d24b9cb38 = h_389a4ea46f + h_b341cf0263;
         let h_54de1664b5 = h_0d24b9cb38 * h_c0a22ca4b2;
-        let h_b0209a2735 = h_133410283b + h_54de1664b5;
-        let h_ce307496a7 = h_b0209a2735 * ramp_support;
-        let h_e5123df1fb = h_13388e6dd1 + h_ce307496a7;
-        let h_277de4aeb4 = h_e5123df1fb * ramp_damping;
-        let k_3a968516d6 = h_277de4aeb4;
-        let k_3ac37454b5 = h_6f71d2ba03;
+        let h_c12be92e32 = h_2cb4dff6ed + h_54de1664b5;
+        let h_7c58b29f14 = h_c12be92e32 * ramp_support;
+        let h_5a62e50026 = T::c(6.0) * h_c5e9027b04;
+        let h_a699831094 = T::c(-2.0) * h_23c00a2b54;
+        let h_e06b65da08 = h_5a62e50026 + h_a699831094;
+        let h_90b6340a3c = h_c0a22ca4b2 * h_e06b65da08;
+        let h_f85dc77924 = h_7c58b29f14 + h_90b6340a3c;
+        let h_a765c29199 = h_f85dc77924 * ramp_damping;
+        let k_3a968516d6 = h_a765c29199;
+        let k_3ac37454b5 = h_dfffba372f;
         let k_3ac7595aa8 = h_2e5225029f;
+        let h_1be6ffb1bc = T::c(9.0) * h_b23707a477;
+        let h_e332723428 = T::c(-30.0) * h_8dbed87d34;
+        let h_c7858d8f64 = h_414038fb73 + h_e332723428;
+        let h_bdb86206ce = h_c7858d8f64 * ramp_length;
+        let h_9f7570f909 = h_1be6ffb1bc + h_bdb86206ce;
+        let h_39135ea76a = T::c(-0.02) * h_9f7570f909;
+        let k_3ae865ef1f = h_39135ea76a;
         let k_3aed919f28 = h_03495b2f75;
+        let h_1216232577 = T::c(0.1) * ramp_support;
+        let k_3af5f233bc = h_1216232577;
         let k_3b05ef3d45 = h_2814dd111a;
         let h_5f35ead487 = h_1fee1cc90a * h_5971121d5f;
         let h_3c254e7244 = chassis_roll_inertia + h_653e6e7365;
@@ -7981,29 +8724,56 @@ impl<T: Real> Prepared<T> {
         let k_3b1d707f17 = h_2f100d3c52;
         let h_37847bcd5b = -(ground_damping_a_right);
         let k_3b2062efb5 = h_37847bcd5b;
-        let k_3b2c4c2b04 = h_dcc5567162;
+        let h_1bb08c5720 = T::c(0.0000045) * h_d16e7331ff;
+        let h_344c6bf34e = T::c(123.0) * h_815b3cd6b2;
+        let h_59d2ef3dc8 = T::c(-2170.0) * h_29f88c6087;
+        let h_747823fa60 = T::c(727.0) * h_1fee1cc90a;
+        let h_c5d45c1a2f = T::c(-2785.0) * h_9dcd04426b;
+        let h_0d35f4e038 = h_747823fa60 + h_c5d45c1a2f;
+        let h_5c35cb7be9 = h_0d35f4e038 * ramp_length;
+        let h_9e340c1efa = T::c(3870.0) * h_b04482ee9e;
+        let h_e0d833692b = h_5c35cb7be9 + h_9e340c1efa;
+        let h_9eba1adbee = h_e0d833692b * ramp_length;
+        let h_befea3f150 = h_59d2ef3dc8 + h_9eba1adbee;
+        let h_561d94c875 = h_befea3f150 * ramp_length;
+        let h_f6ea6c6183 = T::c(235.0) * h_651ec603d0;
+        let h_4be0b211ed = h_561d94c875 + h_f6ea6c6183;
+        let h_ec387fe1e1 = h_4be0b211ed * ramp_length;
+        let h_feea0f084f = h_344c6bf34e + h_ec387fe1e1;
+        let h_16dea31f87 = h_1bb08c5720 * h_feea0f084f;
+        let k_3b20ecb7b0 = h_16dea31f87;
+        let k_3b2c4c2b04 = h_f6c25ac2fe;
         let k_3b43caf1b2 = h_6ee93c0260;
-        let k_3b73c9783b = h_842a1da8bb;
+        let k_3b73c9783b = h_196d648847;
         let k_3b7b98f6aa = h_691b06abf6;
         let k_3b85f77184 = h_83b8a1ecd0;
+        let h_d2c3265030 = T::c(1350000.0) * h_9dcd04426b;
+        let h_2695ccee0a = h_4778343763 + h_d2c3265030;
+        let h_6103c49ede = h_2695ccee0a * h_dcc9016816;
+        let h_7d14d0028f = T::c(-328050.0) * h_651ec603d0;
+        let h_7651c6e35a = h_6103c49ede + h_7d14d0028f;
+        let h_0901d10c0e = h_7651c6e35a * ramp_length;
+        let h_b05f81c1c4 = T::c(59049.0) * h_815b3cd6b2;
+        let h_cf9b5d6c2d = h_0901d10c0e + h_b05f81c1c4;
+        let h_377c5e9297 = h_73035cdf90 * h_cf9b5d6c2d;
+        let k_3b8d07f1c0 = h_377c5e9297;
         let k_3baee9ec56 = h_7105c723ba;
-        let k_3bafcc9df2 = h_7cac6400d4;
+        let k_3bafcc9df2 = h_df26286c97;
+        let h_a02ab51f0b = T::c(-87.0) * gravity * h_651ec603d0;
+        let h_2f951cc29e = T::c(15.0) * h_b23707a477;
+        let h_0187aefb7f = h_88503b8400 + h_95db367490;
+        let h_f581272b5d = h_0187aefb7f * ramp_length;
+        let h_c0473a49d8 = h_2f951cc29e + h_f581272b5d;
+        let h_0a29e3df14 = h_c0473a49d8 * ramp_length;
+        let h_d30e375a08 = T::c(69.0) * h_303ffdef68;
+        let h_4117d4d087 = h_0a29e3df14 + h_d30e375a08;
+        let h_f6e237ee8d = h_4117d4d087 * ramp_length;
+        let h_51dcf0aef6 = h_a02ab51f0b + h_f6e237ee8d;
+        let h_125f9efe77 = h_51dcf0aef6 * ramp_length;
         let h_83664e9b7e = T::c(30.0) * h_7a402b5b5c * h_a86135c5da;
-        let h_34b04d60ec = T::c(-87.0) * h_97fe3ca776;
-        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
-        let h_158f952fd5 = h_278d52cc6b * h_7a402b5b5c;
-        let h_803c975398 = h_1cac83880d + h_ab42decada;
-        let h_27b7d92a18 = h_803c975398 * ramp_length;
-        let h_d113484fb9 = h_158f952fd5 + h_27b7d92a18;
-        let h_ce83530fde = h_d113484fb9 * ramp_length;
-        let h_dc5979ec6b = T::c(69.0) * h_35043c5da3;
-        let h_116b0c41a3 = h_ce83530fde + h_dc5979ec6b;
-        let h_ec85b78c71 = h_116b0c41a3 * ramp_length;
-        let h_ce64dafecf = h_34b04d60ec + h_ec85b78c71;
-        let h_d05a94239d = h_ce64dafecf * ramp_length;
-        let h_26dd9f17dc = h_83664e9b7e + h_d05a94239d;
-        let h_1c2d988b93 = h_26dd9f17dc * h_d26e873692;
-        let k_3bc381a5fe = h_1c2d988b93;
+        let h_3d0bef31c2 = h_125f9efe77 + h_83664e9b7e;
+        let h_c6d0235ac0 = h_3d0bef31c2 * h_d26e873692;
+        let k_3bc381a5fe = h_c6d0235ac0;
         let h_4e33bde84c = h_8207fb3543 * turret_x;
         let h_f274fbc1e5 = h_4e33bde84c + h_df4771bc26;
         let h_cbe3da9a0d = h_3e7d0c87a8 * h_f274fbc1e5;
@@ -8015,8 +8785,23 @@ impl<T: Real> Prepared<T> {
         let k_3c30512c62 = h_6ee93c0260;
         let h_8911335529 = T::c(0.275) * h_bb9fa26f7c;
         let k_3c3f26ea1a = h_8911335529;
+        let h_3dbcb60b2e = T::c(25.0) * h_1fee1cc90a;
+        let h_e3e69f613a = T::c(-10.0) * h_9dcd04426b;
+        let h_4e19f60d0f = h_3dbcb60b2e + h_e3e69f613a;
+        let h_57a24f9626 = h_4e19f60d0f * ramp_length;
+        let h_60dfc81b0e = h_57a24f9626 + h_b04482ee9e;
+        let h_66cb4c4e40 = T::c(-0.02) * h_60dfc81b0e;
+        let k_3c44e3c78b = h_66cb4c4e40;
         let k_3c79729ddf = h_4b8871c0d3;
         let k_3c86c9dd6a = h_784e10d453;
+        let h_aa0bdc1a95 = h_2410d47faf * h_dcc9016816;
+        let h_2b1be9b605 = h_31c1c9e9d6 + h_aa0bdc1a95;
+        let h_455601ef53 = h_2b1be9b605 * ramp_length;
+        let h_5f41f3ee5b = h_1bfadb5f0c + h_455601ef53;
+        let h_71d1877e43 = h_5f41f3ee5b * ramp_length;
+        let h_594dd8b8e8 = h_5dfb1bb90a + h_71d1877e43;
+        let h_e322fd7e12 = h_594dd8b8e8 * h_b80a1aa2e6;
+        let k_3c9677c41b = h_e322fd7e12;
         let k_3ca7e3cdea = h_65b8d4d83e;
         let h_227cef19f9 = T::c(-5.0) * h_6470360c92;
         let h_f0a09bd675 = h_522de4af53 * h_f8cff2ec95;
@@ -8027,21 +8812,22 @@ impl<T: Real> Prepared<T> {
         let h_8d23fc7ce8 = h_50af629c46 * h_7f71cbe99c;
         let h_f71cf2a27d = T::c(1.2) * h_8d23fc7ce8;
         let k_3cb4c39c0a = h_f71cf2a27d;
+        let h_3c132b9cde = T::c(-6.0) * ramp_support;
         let h_64b747b101 = h_3c132b9cde + h_6de98724e1;
         let h_32521d3cc8 = h_64b747b101 * ramp_length;
         let h_58d8d3af45 = h_32521d3cc8 + h_fec6234107;
         let h_3508bd028b = h_58d8d3af45 * h_7e8987e6a7;
         let k_3cccdedf14 = h_3508bd028b;
-        let k_3cde8d0a3a = h_aeb85f37f9;
+        let k_3cde8d0a3a = h_0f15556330;
         let k_3cf658c5b4 = h_36be9d3df0;
         let k_3d3a0a3819 = ramp_length;
         let k_3d3e58a256 = h_784e10d453;
         let k_3d3eb49aa5 = h_4558e3704c;
         let k_3d45c0f332 = h_f401cb133a;
         let k_3d4d0782b2 = h_11dac7b477;
-        let k_3d628bf0d4 = h_9b880d2e26;
+        let k_3d628bf0d4 = h_bd183d27ac;
         let k_3d67095624 = h_297b7aeb3b;
-        let k_3d7f4ff062 = h_8c01f4abda;
+        let k_3d7f4ff062 = h_cbf4cf2252;
         let k_3d9895dc0b = h_7833f6f99f;
         let k_3da9a49b3f = h_6806489c03;
         let k_3dae8a4c12 = h_9c9342e7ba;
@@ -8059,50 +8845,69 @@ impl<T: Real> Prepared<T> {
         let h_178d45687d = T::c(-0.03333333333333333) * h_64aa0f8809;
         let k_3dec46ecdb = h_178d45687d;
         let k_3ded1c32b6 = h_784e10d453;
-        let k_3df1f86342 = h_634fd6cd60;
-        let h_924a4d4430 = T::c(0.03333333333333333) * h_88fb482251;
-        let k_3dfb670e81 = h_924a4d4430;
+        let k_3df1f86342 = h_8c38e876bd;
+        let h_1c6c4e9c92 = T::c(0.03333333333333333) * h_aa017c8e65;
+        let k_3dfb670e81 = h_1c6c4e9c92;
         let k_3dfecfb115 = h_6ee93c0260;
         let k_3e11680653 = h_0104f1ce72;
+        let h_ef1259c8ea = h_a4d1a10909 + h_b04482ee9e;
+        let h_a0af381853 = T::c(0.5) * h_ef1259c8ea;
+        let k_3e17a9786b = h_a0af381853;
         let k_3e1ed3a188 = h_f16fbb31a4;
         let k_3e3103e90c = h_45961e1235;
+        let h_08315042ea = T::c(-180.0) * h_8dbed87d34;
+        let h_3777f60c8b = h_08315042ea + h_ab5ae641ab;
+        let h_b356ae2118 = h_3777f60c8b * ramp_length;
+        let h_e88c2a3654 = T::c(81.0) * h_b23707a477;
+        let h_32f8197856 = h_b356ae2118 + h_e88c2a3654;
+        let h_6d547282dd = T::c(-0.005) * h_32f8197856;
+        let k_3e3c4b0c57 = h_6d547282dd;
         let h_0565cf7196 = h_919cbba54a * h_f12d29dc11;
         let h_7840563c55 = T::c(12.0) * h_2b062210a1 * h_50af629c46;
         let h_bb101806b6 = h_0565cf7196 + h_7840563c55;
         let h_0699e37d44 = h_bb101806b6 * ramp_support;
-        let h_d195ed659b = T::c(7.2) * h_e26dcacbd0;
-        let h_42d4e2cbac = h_0699e37d44 + h_d195ed659b;
-        let h_cbe5c59dd8 = h_42d4e2cbac * ramp_damping;
-        let k_3e4a3d2f16 = h_cbe5c59dd8;
+        let h_923e6c984d = T::c(7.2) * h_c0a22ca4b2 * h_d16e7331ff;
+        let h_8e9423741c = h_0699e37d44 + h_923e6c984d;
+        let h_9a3156befb = h_8e9423741c * ramp_damping;
+        let k_3e4a3d2f16 = h_9a3156befb;
         let k_3e4fd553f0 = h_c671f0326e;
         let h_7ba6443188 = T::c(-0.002380952380952381) * h_4f998bcb15;
         let k_3e506e69b3 = h_7ba6443188;
         let k_3e664fc4cf = h_a8863a77ea;
         let k_3e7f3045f7 = h_ec3e13eb50;
         let k_3e93ce0e91 = h_5738f990b6;
+        let h_24128d7ecb = T::c(-4050.0) * h_651ec603d0;
+        let h_d670bccb72 = T::c(450000.0) * h_9dcd04426b;
+        let h_d44eb56da1 = h_4778343763 + h_d670bccb72;
+        let h_79bda9284b = h_d44eb56da1 * h_dcc9016816;
+        let h_4953eb5bc0 = h_24128d7ecb + h_79bda9284b;
+        let h_9be5d3ba8d = h_4953eb5bc0 * ramp_length;
+        let h_ad7aa7b3f1 = h_27c304a92e + h_9be5d3ba8d;
+        let h_d2052898c9 = h_73035cdf90 * h_ad7aa7b3f1;
+        let k_3ea267a80f = h_d2052898c9;
         let k_3ece228053 = ramp_mass_per_length;
         let k_3ee77940b8 = h_e46a885902;
         let k_3ef425e295 = h_297b7aeb3b;
         let k_3efd605296 = ramp_mass_per_length;
         let k_3efe9684c4 = h_f75add7cff;
         let k_3f28425c50 = h_acbc9f70b9;
-        let k_3f3408f4e7 = h_9b880d2e26;
+        let k_3f3408f4e7 = h_bd183d27ac;
         let k_3f4a545736 = h_dff8589eca;
         let k_3f61178f32 = h_37847bcd5b;
-        let k_3f6333cfe2 = h_dcc5567162;
+        let k_3f6333cfe2 = h_f6c25ac2fe;
         let k_3fa483cbcf = h_8fad4fa34d;
-        let k_3fc8dc6b22 = h_0435b142a7;
+        let k_3fc8dc6b22 = h_f00a7a3351;
         let k_3fdb0aa170 = h_a8863a77ea;
         let k_3ffcc0a028 = h_5165983eac;
-        let k_40182c96ad = h_7cac6400d4;
+        let k_40182c96ad = h_df26286c97;
         let k_4033756c56 = h_bb5b4e51d5;
         let k_4039faa73c = h_c94d981927;
         let k_4039fca73c = h_864177875b;
         let k_4039fda73c = h_75b45633db;
         let k_4039ffa73c = h_9100a95c55;
         let k_405638bce0 = h_952ef23a82;
-        let h_4dd4c6450b = T::c(-0.016666666666666666) * h_88fb482251;
-        let k_405639035a = h_4dd4c6450b;
+        let h_79b4112851 = T::c(-0.016666666666666666) * h_aa017c8e65;
+        let k_405639035a = h_79b4112851;
         let k_405c79cc70 = h_b02cc1c1aa;
         let k_406b0b3d2c = h_4eb717035a;
         let k_4080affdb8 = h_11dac7b477;
@@ -8137,9 +8942,26 @@ impl<T: Real> Prepared<T> {
         let k_41fe9324eb = h_8e5250004b;
         let k_4207acf4a1 = h_aa3c533991;
         let k_422c0660c4 = h_e500b9830c;
+        let h_5463ef50c0 = T::c(0.000144) * h_d16e7331ff;
+        let h_1fd168898f = T::c(15.0) * h_651ec603d0;
+        let h_19951ab98f = T::c(-127.0) * h_1fee1cc90a;
+        let h_f505da14f1 = T::c(285.0) * h_9dcd04426b;
+        let h_e6b88d3f27 = h_19951ab98f + h_f505da14f1;
+        let h_03772972e3 = h_e6b88d3f27 * ramp_length;
+        let h_f3babaf872 = T::c(-120.0) * h_b04482ee9e;
+        let h_9d5fcc2784 = h_03772972e3 + h_f3babaf872;
+        let h_92e34cca98 = h_9d5fcc2784 * ramp_length;
+        let h_ce4a056eb7 = T::c(-80.0) * h_29f88c6087;
+        let h_bb63530272 = h_92e34cca98 + h_ce4a056eb7;
+        let h_f7e34ae76a = h_bb63530272 * ramp_length;
+        let h_cc06f9b3af = h_1fd168898f + h_f7e34ae76a;
+        let h_872e57343f = h_cc06f9b3af * ramp_length;
+        let h_be9ff71609 = h_7f54358298 + h_872e57343f;
+        let h_4265cf5856 = h_5463ef50c0 * h_be9ff71609;
+        let k_4239d10e46 = h_4265cf5856;
         let k_424629a60d = h_9f92ed0f17;
         let k_424b439936 = h_dff8589eca;
-        let k_4259d27e3c = h_842a1da8bb;
+        let k_4259d27e3c = h_196d648847;
         let k_4264b534d9 = h_4558e3704c;
         let k_4283d603a8 = h_cc97cce4d4;
         let k_428a6fb548 = h_0d7f950da8;
@@ -8153,12 +8975,14 @@ impl<T: Real> Prepared<T> {
         let h_a3f0e650e3 = h_3e7d0c87a8 * h_88f58a8bb8;
         let h_5c238181b0 = h_082f7c699c + h_a3f0e650e3;
         let k_42d8b0d752 = h_5c238181b0;
+        let h_1467161132 = h_445ac66ced * h_709b0f1af2;
+        let k_42e2d53186 = h_1467161132;
         let k_42e4cfaabf = h_8cf561d8f9;
         let k_42e7f4134a = h_a7932e5189;
         let h_0c6570977d = h_4ec611ead7 * h_8918125f3c;
         let k_42fc97457d = h_0c6570977d;
-        let h_6993a67abb = T::c(16.34285714285714) * h_e14e039903;
-        let k_43021da686 = h_6993a67abb;
+        let h_0b412ae407 = T::c(16.34285714285714) * h_18802f8d0a;
+        let k_43021da686 = h_0b412ae407;
         let h_19f4b4e2b7 = T::c(-13.0) * ramp_length;
         let h_f1419a2437 = T::c(15.0) * ramp_support;
         let h_aba2f065b3 = h_19f4b4e2b7 + h_f1419a2437;
@@ -8182,17 +9006,35 @@ impl<T: Real> Prepared<T> {
         let k_4424d2a13c = h_ead1f6d8a9;
         let k_44260c6f0f = h_c266dd4f69;
         let k_442bd1d5ae = h_f401cb133a;
-        let k_4439aaec7f = h_40ae359386;
+        let k_4439aaec7f = h_40a7e7cfca;
         let k_446dd898bd = h_4558e3704c;
         let k_446ee286cd = h_c4a2af325d;
         let k_447c3ffee9 = h_c19c48c54a;
         let k_449ca49415 = h_7833f6f99f;
-        let k_44bb49c21c = h_bb315bbd64;
+        let k_44a7a012d1 = h_beea834a24;
+        let k_44bb49c21c = h_9c36e11677;
         let k_44d07b730e = h_71fb84c7f7;
         let k_44e28b71e2 = h_65b8d4d83e;
         let k_44eae0ced0 = h_f674d48aca;
         let k_4504a6e9ef = h_c61f64bc26;
         let k_4523ec5c57 = h_c266dd4f69;
+        let h_022703c43b = T::c(-2430.0) * h_b04482ee9e;
+        let h_4963438d91 = T::c(20715.0) * h_9dcd04426b;
+        let h_d6e88f0b18 = T::c(-13343.0) * h_1fee1cc90a;
+        let h_d5b55ac547 = h_4963438d91 + h_d6e88f0b18;
+        let h_68ad5e6c97 = h_d5b55ac547 * ramp_length;
+        let h_8aa256faf0 = h_022703c43b + h_68ad5e6c97;
+        let h_a4dcc5854a = h_8aa256faf0 * ramp_length;
+        let h_b708d626cb = T::c(-3570.0) * h_29f88c6087;
+        let h_6c7613d6ef = h_a4dcc5854a + h_b708d626cb;
+        let h_532913d03e = h_6c7613d6ef * ramp_length;
+        let h_7f26d55045 = T::c(-1715.0) * h_651ec603d0;
+        let h_6a5663f7e4 = h_532913d03e + h_7f26d55045;
+        let h_3af0fb654d = h_6a5663f7e4 * ramp_length;
+        let h_7c98778992 = T::c(343.0) * h_815b3cd6b2;
+        let h_322595b7b6 = h_3af0fb654d + h_7c98778992;
+        let h_69afe273e9 = T::c(0.00001225) * h_322595b7b6 * h_d16e7331ff;
+        let k_45477c3513 = h_69afe273e9;
         let h_09d502a853 = h_3d4163b9a1 * h_adf94cd3c4;
         let h_0cddb80685 = h_09d502a853 + h_9ffefc4aa0;
         let k_454d4377f6 = h_0cddb80685;
@@ -8210,6 +9052,12 @@ impl<T: Real> Prepared<T> {
         let k_4626d7f701 = h_b2f87a0434;
         let k_4626d8f701 = h_8c0c2a9d40;
         let k_4626daf701 = h_63039c64a9;
+        let h_0349e11d2c = T::c(-30.0) * h_9dcd04426b;
+        let h_3e446aad1a = h_0349e11d2c + h_3dbcb60b2e;
+        let h_e027dca1c6 = h_3e446aad1a * ramp_length;
+        let h_5fdd2dbde1 = h_3d80a4ae8e + h_e027dca1c6;
+        let h_6a9bca1860 = T::c(-0.02) * h_5fdd2dbde1;
+        let k_462b20af07 = h_6a9bca1860;
         let k_463238e347 = h_784e10d453;
         let k_464579eff9 = h_40b9116e54;
         let h_c2153e7b57 = -(h_7f89914635);
@@ -8232,12 +9080,16 @@ impl<T: Real> Prepared<T> {
         let k_4762ea9c10 = h_9fb1b84e7a;
         let k_478246c198 = h_f9c73b9136;
         let k_478c5acfe7 = h_11dac7b477;
-        let k_479ead3daa = h_ed87883794;
+        let k_479ead3daa = h_949290ee0c;
         let k_47a4f5df12 = h_d19f173510;
         let k_47b240bee3 = h_2986915827;
         let k_47b2fc0fdc = h_297b7aeb3b;
         let h_2f7a0d65b2 = T::c(-0.05) * h_7a402b5b5c;
         let k_47c5ae0ed8 = h_2f7a0d65b2;
+        let h_8f05709874 = h_5d0158f431 * h_a1b561a869;
+        let h_ae05f283a1 = h_458f468fec + h_8f05709874;
+        let h_a4495506f0 = h_8fbab48019 * h_ae05f283a1;
+        let k_47daa55fb6 = h_a4495506f0;
         let k_47de5efd79 = h_17b0f35230;
         let k_47e5206d60 = h_9759d2ac17;
         let k_47ea8c388e = h_2e8bc669e9;
@@ -8247,19 +9099,70 @@ impl<T: Real> Prepared<T> {
         let k_4803e5bb9a = h_8c0c2a9d40;
         let h_20fd5a12ad = T::c(-0.007142857142857143) * h_7a402b5b5c;
         let k_4809bd22cf = h_20fd5a12ad;
+        let h_ec8ea27f20 = T::c(2.0) * h_815b3cd6b2;
+        let h_37767c58ea = h_d1183c5748 + h_e3e69f613a;
+        let h_27108d7381 = h_37767c58ea * ramp_length;
+        let h_fcc8e4ecbd = h_27108d7381 + h_6e3c7a29f3;
+        let h_e37a2ac150 = h_bb9fa26f7c * h_fcc8e4ecbd;
+        let h_3699881e6d = h_9e1a50c7a8 + h_e37a2ac150;
+        let h_fe37d4c9b8 = h_3699881e6d * ramp_length;
+        let h_fefff4c422 = h_ec8ea27f20 + h_fe37d4c9b8;
+        let h_61ca69cffd = h_ef8b66ce92 * h_fefff4c422;
+        let k_48295572f0 = h_61ca69cffd;
+        let h_05a97834df = T::c(4459.0) * h_651ec603d0;
+        let h_5fb89d9a36 = T::c(-42000.0) * h_b04482ee9e;
+        let h_086ef30ba6 = T::c(68000.0) * h_9dcd04426b;
+        let h_983ae59413 = T::c(-30000.0) * h_1fee1cc90a;
+        let h_d6a5abb1d6 = h_086ef30ba6 + h_983ae59413;
+        let h_7f423f7e4a = h_d6a5abb1d6 * ramp_length;
+        let h_e3c6e781a3 = h_5fb89d9a36 + h_7f423f7e4a;
+        let h_15a9aa7aa5 = h_bb9fa26f7c * h_e3c6e781a3;
+        let h_3a69202130 = h_05a97834df + h_15a9aa7aa5;
+        let h_6ca4bd6576 = T::c(-0.000008333333333333334) * h_41dd8d5c20;
+        let h_436ca6c680 = h_3a69202130 * h_6ca4bd6576;
+        let k_484b9ab165 = h_436ca6c680;
         let h_3ebd0d1629 = T::c(-0.0031746031746031746) * h_d5a96b82ca;
         let k_487f096cbf = h_3ebd0d1629;
         let k_48af9e3c1a = ramp_length;
         let h_efd80b25f5 = -(h_aba9b8dc41);
         let k_48ba2ac238 = h_efd80b25f5;
+        let h_0254d4592c = T::c(630.0) * h_29f88c6087;
+        let h_10a02323dd = T::c(-903.0) * h_1fee1cc90a;
+        let h_a9ec29b6c1 = T::c(2615.0) * h_9dcd04426b;
+        let h_96960af307 = h_10a02323dd + h_a9ec29b6c1;
+        let h_a796b3134f = h_96960af307 * ramp_length;
+        let h_efbd8054cf = h_022703c43b + h_a796b3134f;
+        let h_263b61de99 = h_efbd8054cf * ramp_length;
+        let h_6a67e06492 = h_0254d4592c + h_263b61de99;
+        let h_a00e1e46ca = h_6a67e06492 * ramp_length;
+        let h_ccd17e13de = T::c(85.0) * h_651ec603d0;
+        let h_fffaad007c = h_a00e1e46ca + h_ccd17e13de;
+        let h_d10f5eee5b = h_fffaad007c * ramp_length;
+        let h_02788d4aa1 = h_331504eb6c + h_d10f5eee5b;
+        let h_37d2380808 = h_02788d4aa1 * h_43013ced50;
+        let k_48cc1bc30b = h_37d2380808;
         let h_9b8f73249c = T::c(0.5) * h_1fee1cc90a;
         let h_f5383685ab = h_86c7335ae5 * h_9b8f73249c;
         let k_48d8c05fd4 = h_f5383685ab;
         let k_48dbe295e1 = h_45961e1235;
         let k_48defa50f4 = h_7ee1aaffde;
-        let k_48e9460c64 = h_bb315bbd64;
+        let k_48e9460c64 = h_9c36e11677;
         let k_48e9aec602 = h_c89544dd4d;
         let k_49289fe87a = h_683176ee59;
+        let h_96b0cb700e = T::c(9375.0) * h_9dcd04426b;
+        let h_b1ae83cff3 = T::c(-15625.0) * h_1fee1cc90a;
+        let h_1b484f928f = h_96b0cb700e + h_b1ae83cff3;
+        let h_d20d2aa10d = h_1b484f928f * h_dcc9016816;
+        let h_f845920bb2 = T::c(10125.0) * h_651ec603d0;
+        let h_7e44038b2a = h_d20d2aa10d + h_f845920bb2;
+        let h_2858208467 = h_7e44038b2a * ramp_length;
+        let h_bb24094ee8 = T::c(-10935.0) * h_815b3cd6b2;
+        let h_eecc898ebd = h_2858208467 + h_bb24094ee8;
+        let h_c719ba796a = h_eecc898ebd * ramp_length;
+        let h_f71d34bd4f = T::c(2916.0) * h_5c40cb00c0;
+        let h_2543e1873a = h_c719ba796a + h_f71d34bd4f;
+        let h_8fcb74b91b = h_2543e1873a * h_85a83de7f5;
+        let k_496147521f = h_8fcb74b91b;
         let k_496dee592f = h_11ae435194;
         let k_4976d8c058 = h_3b84f8bdb3;
         let k_4976dac058 = h_b0402260ff;
@@ -8268,7 +9171,7 @@ impl<T: Real> Prepared<T> {
         let k_4978190c06 = h_c19c48c54a;
         let k_497f6eb140 = h_a31b5c3f1c;
         let k_4988ce1271 = h_6018c52e32;
-        let k_49a127ab43 = h_fa8c1fda8b;
+        let k_49a127ab43 = h_cb7a7a9683;
         let k_49b649dad2 = h_9b5e1a4152;
         let k_49c630c613 = h_e948a557f8;
         let k_49d3278be5 = h_6ee93c0260;
@@ -8277,16 +9180,39 @@ impl<T: Real> Prepared<T> {
         let k_49de5d4f1d = h_2d2079b747;
         let h_c68ff9b185 = -(h_9ef40c6928);
         let k_49e37bb44b = h_c68ff9b185;
-        let k_49e47433fb = h_82a56430c5;
-        let k_49eb898936 = h_da77ff862d;
+        let k_49e47433fb = h_d42e37c9b5;
+        let k_49eb898936 = h_9a44c528ba;
         let k_49f49c2483 = h_ed6e22e637;
         let k_49f9479202 = h_c4a2af325d;
         let k_49f977327a = h_6cfff8329e;
         let k_4a006042a8 = h_7b40b2fdf4;
+        let h_0a8d30a286 = T::c(3125.0) * h_9dcd04426b;
+        let h_e17acf163f = T::c(-3125.0) * h_1fee1cc90a;
+        let h_184ccfab5d = h_0a8d30a286 + h_e17acf163f;
+        let h_6ed96e769c = h_184ccfab5d * h_dcc9016816;
+        let h_ac733d2bad = T::c(-675.0) * h_651ec603d0;
+        let h_bf8be44f1f = h_6ed96e769c + h_ac733d2bad;
+        let h_9624db3d81 = h_bf8be44f1f * ramp_length;
+        let h_9bb48334f8 = h_27c304a92e + h_9624db3d81;
+        let h_699c1fc427 = T::c(0.000016) * h_9bb48334f8 * h_d16e7331ff;
+        let k_4a0ba342d2 = h_699c1fc427;
         let k_4a116297d2 = h_acbc9f70b9;
         let k_4a116397d2 = h_df58037708;
         let k_4a116597d2 = h_4dea65bf41;
         let k_4a116897d2 = h_ccbed13ec8;
+        let h_1b318b2a99 = T::c(-10.0) * h_29f88c6087;
+        let h_eb0a6dd617 = T::c(23.0) * h_9dcd04426b;
+        let h_78a0f8abfe = h_2be3efaf99 + h_eb0a6dd617;
+        let h_2e2fcb1244 = h_78a0f8abfe * h_bb9fa26f7c;
+        let h_8f3fa8e3b1 = h_1b318b2a99 + h_2e2fcb1244;
+        let h_7f25dcfafb = h_8f3fa8e3b1 * ramp_length;
+        let h_498a2887cd = h_7f25dcfafb + h_9e1a50c7a8;
+        let h_9e5dfaf0f8 = h_498a2887cd * ramp_length;
+        let h_2533c593b8 = h_331504eb6c + h_9e5dfaf0f8;
+        let h_862ce8cd24 = h_2533c593b8 * ramp_length;
+        let h_26f164bd81 = h_5dfb1bb90a + h_862ce8cd24;
+        let h_8188b8b77a = h_26f164bd81 * h_8e27caf32b;
+        let k_4a1216fb58 = h_8188b8b77a;
         let k_4a2169df0e = h_95888d7b2a;
         let k_4a26c7480c = h_5abbf36a6c;
         let h_8f9c713d31 = h_9da1d0b5d7 * turret_mass;
@@ -8308,8 +9234,8 @@ impl<T: Real> Prepared<T> {
         let h_6e95aabae7 = T::c(0.0011904761904761906) * h_d3b07c2212 * h_f3cd7972b3;
         let k_4a69bcd055 = h_6e95aabae7;
         let k_4a6ef0e96a = h_6cfff8329e;
-        let k_4a74fa7908 = h_c5d529d146;
-        let k_4a8969bb58 = h_ae24faad01;
+        let k_4a74fa7908 = h_6f289084e3;
+        let k_4a8969bb58 = h_dcb034baf7;
         let k_4a8fdabe75 = h_a31b5c3f1c;
         let k_4aa961098d = h_63039c64a9;
         let k_4aad135d99 = h_f0e197b6d6;
@@ -8333,17 +9259,17 @@ impl<T: Real> Prepared<T> {
         let k_4b19b089ea = h_3e98f19761;
         let k_4b265cde88 = h_297b7aeb3b;
         let k_4b363622a6 = h_0a9708923a;
+        let h_11ff4a5be3 = T::c(-8.0) * h_2b062210a1 * h_919cbba54a;
         let h_a56d6eca29 = h_c0a22ca4b2 * h_c1c5c3a5ac;
-        let h_f50db24b98 = T::c(-8.0) * h_3afb192d80;
-        let h_2b11062e20 = h_a56d6eca29 + h_f50db24b98;
-        let h_989002b117 = h_2b11062e20 * ramp_damping;
-        let k_4b52294c8c = h_989002b117;
+        let h_5451c0000f = h_11ff4a5be3 + h_a56d6eca29;
+        let h_8f7fdef71b = h_5451c0000f * ramp_damping;
+        let k_4b52294c8c = h_8f7fdef71b;
         let k_4b5d42dc7f = h_6cfff8329e;
-        let k_4b633aa855 = h_634fd6cd60;
+        let k_4b633aa855 = h_8c38e876bd;
         let k_4b7635d7db = h_2745120d09;
         let h_8f5d580259 = h_95888d7b2a * h_b65a71107e;
         let k_4bb6a8816d = h_8f5d580259;
-        let k_4bbd0986d1 = h_0435b142a7;
+        let k_4bbd0986d1 = h_f00a7a3351;
         let k_4bbf50545c = h_4b8871c0d3;
         let k_4bc7fd3a82 = h_2745120d09;
         let k_4bd2468731 = h_0e529873dd;
@@ -8351,6 +9277,22 @@ impl<T: Real> Prepared<T> {
         let k_4bf8309b9d = h_7ba6443188;
         let k_4bf8d21d4b = ground_stiffness_a_left;
         let k_4c00beb676 = h_62243745ed;
+        let h_5c0767e77e = T::c(-135.0) * h_651ec603d0;
+        let h_c2f2f731d3 = T::c(-480.0) * h_29f88c6087;
+        let h_39b4c53254 = T::c(-520.0) * h_b04482ee9e;
+        let h_454ed2fc10 = T::c(-1777.0) * h_1fee1cc90a;
+        let h_50f527554d = T::c(2885.0) * h_9dcd04426b;
+        let h_10610a3676 = h_454ed2fc10 + h_50f527554d;
+        let h_66f3b429b1 = h_10610a3676 * ramp_length;
+        let h_cd5e713274 = h_39b4c53254 + h_66f3b429b1;
+        let h_e6adc6d88d = h_cd5e713274 * ramp_length;
+        let h_0f2be81670 = h_c2f2f731d3 + h_e6adc6d88d;
+        let h_eca828fcd0 = h_0f2be81670 * ramp_length;
+        let h_70659c5f13 = h_5c0767e77e + h_eca828fcd0;
+        let h_f5783fa216 = h_70659c5f13 * ramp_length;
+        let h_97e8b0769c = h_7f54358298 + h_f5783fa216;
+        let h_b75c258c77 = T::c(0.000072) * h_97e8b0769c * h_d16e7331ff;
+        let k_4c02536293 = h_b75c258c77;
         let k_4c054acfe5 = h_a31b5c3f1c;
         let k_4c1506d877 = h_2fe29b77fe;
         let k_4c6845d337 = h_2986915827;
@@ -8363,8 +9305,8 @@ impl<T: Real> Prepared<T> {
         let h_1b52a1d7b8 = T::c(0.08333333333333333) * h_b3acc62bc6;
         let k_4c9697a5ad = h_1b52a1d7b8;
         let k_4c9ca1f2a5 = h_8a20872af7;
-        let h_c0a83aec78 = h_6a512a8187 * h_a6ac2f6747;
-        let k_4ca08418d7 = h_c0a83aec78;
+        let h_afcac5950b = T::c(-2.0) * h_2a1175d8dd;
+        let k_4ca08418d7 = h_afcac5950b;
         let h_f813a2e968 = h_d3b07c2212 * h_f95a41e4f7;
         let h_84ddae4aeb = T::c(-2.0) * h_f813a2e968;
         let k_4ca08518d7 = h_84ddae4aeb;
@@ -8373,14 +9315,16 @@ impl<T: Real> Prepared<T> {
         let h_d292020d06 = T::c(-4.0) * h_4f1fdbf475;
         let k_4ca08718d7 = h_d292020d06;
         let k_4ccd22f309 = h_566e71fc8c;
+        let h_a13788387b = T::c(-0.32) * h_8af4465bed;
+        let k_4cd3a89178 = h_a13788387b;
         let k_4ce2a58fb0 = h_4558e3704c;
         let k_4cf47a0d8d = h_35e2cd07d8;
         let k_4d2f051331 = h_11dac7b477;
-        let k_4d5260c526 = h_ae24faad01;
+        let k_4d5260c526 = h_dcb034baf7;
         let h_4676314f2d = T::c(2.0) * h_f813a2e968;
         let k_4d5e9f9afa = h_4676314f2d;
         let k_4d820c1bc4 = h_ee5d95c35f;
-        let k_4d9e7ca03d = h_bb315bbd64;
+        let k_4d9e7ca03d = h_9c36e11677;
         let k_4da43aa3f6 = h_95a9ad50b2;
         let k_4da4e140ca = h_11dac7b477;
         let k_4db29e7790 = h_ead1f6d8a9;
@@ -8398,16 +9342,19 @@ impl<T: Real> Prepared<T> {
         let k_4e05a4dd2c = h_9f92ed0f17;
         let k_4e0e5c1a89 = h_7b40b2fdf4;
         let k_4e1c12f379 = h_b0474310f7;
-        let k_4e1ddcc084 = h_3ddc043eca;
+        let k_4e1ddcc084 = h_6b3020be71;
         let k_4e2c087ea4 = h_ccbed13ec8;
+        let k_4e5cc0cfcd = h_cbfd83e0c2;
         let k_4e6d411c5f = h_ee5d95c35f;
         let k_4e709ebd02 = h_2986915827;
         let k_4e7e94918c = h_65b8d4d83e;
         let k_4e9620290d = h_4558e3704c;
-        let h_37ef50dcb4 = T::c(4.0) * h_b993f2de82;
-        let k_4eb3e22fe7 = h_37ef50dcb4;
+        let h_b34b77f871 = T::c(4.0) * h_919cbba54a;
+        let h_d542f11f31 = h_b34b77f871 * h_f95a41e4f7;
+        let k_4eb3e22fe7 = h_d542f11f31;
         let h_3eb9a9e52d = T::c(-4.0) * h_1ff7ca02e4;
         let k_4eb3e32fe7 = h_3eb9a9e52d;
+        let h_34945d8a3a = h_1fe61274c2 + h_2b062210a1;
         let h_9ce569e666 = h_34945d8a3a * h_d3b07c2212;
         let h_2d329873b7 = T::c(4.0) * h_9ce569e666;
         let k_4eb3e42fe7 = h_2d329873b7;
@@ -8423,15 +9370,33 @@ impl<T: Real> Prepared<T> {
         let h_3a0bb149a4 = T::c(-0.03333333333333333) * h_7a402b5b5c;
         let k_4f709a46a8 = h_3a0bb149a4;
         let k_4f70ae3a09 = h_b6fd064d9b;
-        let h_3aab0acfe9 = T::c(-0.002380952380952381) * h_0e0a93b717 * h_26dd9f17dc;
-        let k_4f762597a4 = h_3aab0acfe9;
+        let h_c4ed7654c0 = T::c(-0.002380952380952381) * h_0e0a93b717 * h_3d0bef31c2;
+        let k_4f762597a4 = h_c4ed7654c0;
         let k_4f88b0a551 = h_e11956044d;
         let k_4f8a137c0c = h_91f4fcda97;
         let k_4f9105feed = h_bf62b07fdd;
         let k_4fa4065870 = h_b259efb012;
-        let k_4fab22b1ad = h_8b6016e7e3;
+        let k_4fab22b1ad = h_ac66abc986;
+        let h_5606729f8b = T::c(0.00005716666666666667) * h_d16e7331ff;
+        let h_2994ab78ad = T::c(-365.0) * h_651ec603d0;
+        let h_4afee5c2c2 = T::c(-570.0) * h_29f88c6087;
+        let h_213e8debea = T::c(1870.0) * h_b04482ee9e;
+        let h_283b4baac7 = T::c(-1585.0) * h_9dcd04426b;
+        let h_f7790c6323 = T::c(447.0) * h_1fee1cc90a;
+        let h_1d2ce3143c = h_283b4baac7 + h_f7790c6323;
+        let h_5a69b255e9 = h_1d2ce3143c * ramp_length;
+        let h_86b68acbfc = h_213e8debea + h_5a69b255e9;
+        let h_bb24d7a1d8 = h_86b68acbfc * ramp_length;
+        let h_891c5711c0 = h_4afee5c2c2 + h_bb24d7a1d8;
+        let h_c2f8619b49 = h_891c5711c0 * ramp_length;
+        let h_ecf4582db3 = h_2994ab78ad + h_c2f8619b49;
+        let h_197a086c35 = h_ecf4582db3 * ramp_length;
+        let h_9dde81170b = T::c(203.0) * h_815b3cd6b2;
+        let h_5c31415b84 = h_197a086c35 + h_9dde81170b;
+        let h_bd154c933d = h_5606729f8b * h_5c31415b84;
+        let k_4fbc6a204a = h_bd154c933d;
         let k_4fd42237cd = h_e06828c376;
-        let k_4fd5edae89 = h_a94d7be2da;
+        let k_4fd5edae89 = h_06eeca97ea;
         let k_4fd9b1d396 = ramp_mass_per_length;
         let k_4fedc8d10b = h_c89544dd4d;
         let k_4ff50e546e = h_ba3f23eca9;
@@ -8441,15 +9406,35 @@ impl<T: Real> Prepared<T> {
         let h_332846e9cb = h_1f0c1b08e1 + h_32c29e46eb;
         let h_bbbecf19a1 = -(h_332846e9cb);
         let k_5018c2b786 = h_bbbecf19a1;
-        let k_501faa00ce = h_69ad17a471;
+        let k_501faa00ce = h_1deb9c8c55;
         let k_505158e3a5 = h_d7dbf548f9;
         let k_5077e386b7 = h_3e98f19761;
-        let k_50869ac15d = h_aeb85f37f9;
+        let k_50869ac15d = h_0f15556330;
         let k_5087d99304 = h_bef933d7f3;
         let k_509d12b5ad = h_2814dd111a;
         let k_50ba404e47 = h_bb5b4e51d5;
         let k_50cc6ca807 = h_784e10d453;
         let k_50ef13e9e4 = h_11dac7b477;
+        let h_7dde0cd27d = T::c(-2457.0) * h_815b3cd6b2;
+        let h_808179e092 = T::c(-735.0) * h_651ec603d0;
+        let h_490249a7b1 = T::c(2240.0) * h_29f88c6087;
+        let h_19f18d9194 = T::c(1848.0) * h_b04482ee9e;
+        let h_07672c0428 = T::c(127.0) * h_1fee1cc90a;
+        let h_fcfac8f541 = T::c(-1995.0) * h_9dcd04426b;
+        let h_eb7b60c17d = h_07672c0428 + h_fcfac8f541;
+        let h_9784a345a3 = h_eb7b60c17d * ramp_length;
+        let h_a881060bd4 = h_19f18d9194 + h_9784a345a3;
+        let h_d5088987c4 = h_a881060bd4 * ramp_length;
+        let h_6ddb7dadb8 = h_490249a7b1 + h_d5088987c4;
+        let h_a39fd33966 = h_6ddb7dadb8 * ramp_length;
+        let h_be10850101 = h_808179e092 + h_a39fd33966;
+        let h_cc5da463cf = h_be10850101 * ramp_length;
+        let h_a4591cbb79 = h_7dde0cd27d + h_cc5da463cf;
+        let h_4d564eceb3 = h_a4591cbb79 * h_bb9fa26f7c;
+        let h_eec786395a = T::c(972.0) * h_4f1a6a19ff;
+        let h_a3cf784a83 = h_4d564eceb3 + h_eec786395a;
+        let h_091ba6bbdb = T::c(0.000004114285714285715) * h_50af629c46 * h_a3cf784a83;
+        let k_5110fd9890 = h_091ba6bbdb;
         let h_d9c9b6a216 = T::c(0.014285714285714285) * h_7a402b5b5c;
         let k_51161e5f2f = h_d9c9b6a216;
         let k_512145e83d = h_5738f990b6;
@@ -8459,8 +9444,8 @@ impl<T: Real> Prepared<T> {
         let k_51214be83d = h_7315ffa85e;
         let h_81e87e8b93 = T::c(-0.004761904761904762) * h_17699b4622;
         let k_51214ce83d = h_81e87e8b93;
-        let k_5136b26d6a = h_fde7f91b0b;
-        let k_51486e9206 = h_0435b142a7;
+        let k_5136b26d6a = h_d5b91833de;
+        let k_51486e9206 = h_f00a7a3351;
         let k_51551d2409 = h_3a862c1b5a;
         let h_1f5997207e = h_1749f7ecef * h_2d68f0464a;
         let h_678c385890 = h_1e8661d53a + h_1f5997207e;
@@ -8468,7 +9453,7 @@ impl<T: Real> Prepared<T> {
         let k_51588dbcd5 = h_9cd4b41db4;
         let k_5159f57953 = h_c19c48c54a;
         let k_5165a340c0 = h_bb5b4e51d5;
-        let k_516b8d4273 = h_ed87883794;
+        let k_516b8d4273 = h_949290ee0c;
         let k_516cd8fdca = h_ead1f6d8a9;
         let h_d003233a12 = gravity * h_1d878a5718;
         let h_ee9008cfeb = h_2d68f0464a * h_35984a0981;
@@ -8481,7 +9466,30 @@ impl<T: Real> Prepared<T> {
         let h_a1c1735574 = h_2d68f0464a + h_3ebd820ec0;
         let k_5183c858dd = h_a1c1735574;
         let k_5186b7ebb5 = h_9b5e1a4152;
-        let k_51d53f5ba2 = h_69ad17a471;
+        let h_b861637a49 = T::c(2646.0) * h_815b3cd6b2;
+        let h_7f27be93c1 = T::c(8064.0) * h_9dcd04426b;
+        let h_9e13a78f1b = T::c(-7796.0) * h_1fee1cc90a;
+        let h_7a2033d382 = h_7f27be93c1 + h_9e13a78f1b;
+        let h_5b4aeb9823 = h_7a2033d382 * ramp_length;
+        let h_95aa89ba23 = T::c(13377.0) * h_b04482ee9e;
+        let h_883a8da9fd = h_5b4aeb9823 + h_95aa89ba23;
+        let h_630645dc9d = h_883a8da9fd * ramp_length;
+        let h_9a24126239 = T::c(-12985.0) * h_29f88c6087;
+        let h_59bff4fbc4 = h_630645dc9d + h_9a24126239;
+        let h_6ca0324f6f = h_59bff4fbc4 * ramp_length;
+        let h_d02d91f04f = T::c(-5250.0) * h_651ec603d0;
+        let h_81cb44af84 = h_6ca0324f6f + h_d02d91f04f;
+        let h_f3096ef839 = h_81cb44af84 * ramp_length;
+        let h_da2cca0ead = h_b861637a49 + h_f3096ef839;
+        let h_02e0dbafe7 = h_da2cca0ead * ramp_length;
+        let h_a8b6f1a73f = T::c(1701.0) * h_5c40cb00c0;
+        let h_c4fcb3ea47 = h_02e0dbafe7 + h_a8b6f1a73f;
+        let h_4396556806 = h_c4fcb3ea47 * ramp_length;
+        let h_f884226635 = T::c(243.0) * h_4f1a6a19ff;
+        let h_73576f107b = h_4396556806 + h_f884226635;
+        let h_289b095a99 = T::c(0.00000012857142857142858) * h_50af629c46 * h_73576f107b;
+        let k_51a0fbadcb = h_289b095a99;
+        let k_51d53f5ba2 = h_1deb9c8c55;
         let k_51dbe084cf = h_a31b5c3f1c;
         let k_521a391983 = h_4558e3704c;
         let k_521d5d4857 = h_312b9694bd;
@@ -8511,6 +9519,20 @@ impl<T: Real> Prepared<T> {
         let k_530d916e8f = ramp_mass_per_length;
         let h_04ec4b48c0 = T::c(7.2) * h_a753a6e02f;
         let k_532977d618 = h_04ec4b48c0;
+        let h_0c76a4e99f = T::c(7.0) * h_815b3cd6b2;
+        let h_b7201fadeb = T::c(-30.0) * h_651ec603d0;
+        let h_22e1c9e352 = T::c(96.0) * h_1fee1cc90a;
+        let h_ad7d8f98c3 = T::c(-240.0) * h_9dcd04426b;
+        let h_748e018755 = h_22e1c9e352 + h_ad7d8f98c3;
+        let h_a5942b0f06 = h_748e018755 * ramp_length;
+        let h_d6fe563d3f = T::c(160.0) * h_b04482ee9e;
+        let h_e02216c49f = h_a5942b0f06 + h_d6fe563d3f;
+        let h_b93b375f70 = h_bb9fa26f7c * h_e02216c49f;
+        let h_199b55e2d0 = h_b7201fadeb + h_b93b375f70;
+        let h_370aa54481 = h_199b55e2d0 * ramp_length;
+        let h_e27a03a085 = h_0c76a4e99f + h_370aa54481;
+        let h_da2f54dc60 = h_b107ffa645 * h_e27a03a085;
+        let k_532f87e7d3 = h_da2f54dc60;
         let h_b7863b83fb = h_1ac8088776 * stabilizer_mass;
         let h_70f3b99473 = h_5567f419ad + h_b7863b83fb;
         let h_c41096834e = T::c(-0.5) * h_70f3b99473;
@@ -8544,7 +9566,7 @@ impl<T: Real> Prepared<T> {
         let h_9f03780c57 = h_30301d7049 + h_516c36b080;
         let h_60fdaf1ea3 = -(h_9f03780c57);
         let k_54a1c2c183 = h_60fdaf1ea3;
-        let k_54af002eb5 = h_9b880d2e26;
+        let k_54af002eb5 = h_bd183d27ac;
         let k_54cb78da2b = h_67c22fc0ad;
         let k_54d133d086 = h_45961e1235;
         let k_54f4f27ad9 = h_1547fcdc37;
@@ -8552,12 +9574,12 @@ impl<T: Real> Prepared<T> {
         let k_550476b91c = h_2745120d09;
         let k_55115d22ac = h_4eb717035a;
         let k_551a5a6708 = h_4558e3704c;
-        let k_551bb5d760 = h_ae24faad01;
+        let k_551bb5d760 = h_dcb034baf7;
         let k_553b000085 = h_9f92ed0f17;
         let k_554401be7b = h_17b0f35230;
         let k_554b7ec4c6 = h_a8863a77ea;
-        let h_0e00306395 = h_790be00e10 * h_7e8987e6a7;
-        let k_554f7dff6e = h_0e00306395;
+        let h_025261feba = h_756fab1754 * h_7e8987e6a7;
+        let k_554f7dff6e = h_025261feba;
         let k_55992c86d7 = h_df58037708;
         let k_559fa7add6 = h_45961e1235;
         let k_55a0a931e4 = h_ecdf228155;
@@ -8579,20 +9601,26 @@ impl<T: Real> Prepared<T> {
         let k_5640d39831 = h_31bd353ed6;
         let k_56592c9c36 = h_9b5e1a4152;
         let k_5660cf9f5d = h_ec3e13eb50;
+        let h_d640a048c9 = T::c(0.8) * ramp_support;
+        let k_567814bc49 = h_d640a048c9;
         let k_568b2f5de6 = h_716143b165;
         let k_569de00dfc = h_df58037708;
         let k_56a073b45b = h_83b8a1ecd0;
         let k_56d30a4eba = h_17b0f35230;
-        let k_56d3a92889 = h_70ed121d89;
+        let k_56d3a92889 = h_aec43c1cf6;
         let k_56d79e4937 = h_b33d5ae260;
         let h_4474594de3 = T::c(2.0) * ramp_damping;
         let h_075c81b6e7 = h_4474594de3 * h_4f1fdbf475;
         let k_56da3c9c18 = h_075c81b6e7;
-        let k_56e9664d86 = h_0435b142a7;
+        let k_56e14b604c = h_ccbed13ec8;
+        let k_56e50639e0 = h_a361a8d2eb;
+        let k_56e9664d86 = h_f00a7a3351;
         let k_56f351b1b1 = h_5e89992dd3;
         let k_571c3a5dc7 = h_691b06abf6;
         let k_5721ecca9b = h_6806489c03;
         let k_573bb8b96c = h_e56ff62547;
+        let h_35cb01f951 = T::c(-0.02) * h_2ee291a1b8;
+        let k_5742b8a8f4 = h_35cb01f951;
         let h_8cc0e9e4f9 = ground_stiffness_a_left * h_d61c8cbefe;
         let h_4cf7c7a6f3 = ground_stiffness_a_left * h_053f9873be;
         let h_86a5bfef20 = ground_stiffness_a_left * h_77c7027acc;
@@ -8617,28 +9645,84 @@ impl<T: Real> Prepared<T> {
         let k_57db5d5c1d = h_45961e1235;
         let k_57f91a845d = h_c2153e7b57;
         let k_5801003298 = h_983ed03e4d;
-        let h_919ece0dd9 = h_7a402b5b5c * h_a46c279bd9;
-        let h_d276f502f9 = h_3d4163b9a1 * h_7a402b5b5c;
-        let h_1954deb9a9 = h_8076f4d16a + h_d276f502f9;
-        let h_ec9cb5a28b = h_1954deb9a9 * ramp_length;
-        let h_7055140c01 = h_919ece0dd9 + h_ec9cb5a28b;
-        let h_59b4ed43ab = h_7055140c01 * ramp_length;
-        let h_536bf47474 = h_401103964c + h_59b4ed43ab;
-        let h_f6c7f08810 = h_536bf47474 * h_c1578ba6c4;
-        let h_2a420b4443 = T::c(-0.016666666666666666) * h_f6c7f08810;
-        let k_580851470b = h_2a420b4443;
+        let h_f7248a4e87 = h_9dcd04426b * h_ed4a788427;
+        let h_370956bb49 = h_3e74a6246f + h_f7248a4e87;
+        let h_c6d5e39d13 = h_370956bb49 * ramp_length;
+        let h_cc74ffcf56 = T::c(6.0) * h_b23707a477;
+        let h_c5840124ba = h_c6d5e39d13 + h_cc74ffcf56;
+        let h_44ad631704 = h_c5840124ba * ramp_length;
+        let h_8a7fad224b = h_44ad631704 + h_f3faca5fec;
+        let h_b79f16810e = h_8a7fad224b * h_c1578ba6c4;
+        let h_3d65929621 = T::c(-0.016666666666666666) * h_b79f16810e;
+        let k_580851470b = h_3d65929621;
         let k_580eb55fb2 = h_4eb717035a;
+        let h_780f6bd60b = T::c(-180.0) * h_9dcd04426b;
+        let h_1739227dc7 = h_780f6bd60b + h_97fee2ead1;
+        let h_5df630f37f = h_1739227dc7 * ramp_length;
+        let h_c255de01fd = T::c(81.0) * h_b04482ee9e;
+        let h_19d32f9742 = h_5df630f37f + h_c255de01fd;
+        let h_642248fed0 = T::c(-0.005) * h_19d32f9742;
+        let k_58158ff46b = h_642248fed0;
         let k_5820d98f61 = h_716143b165;
         let h_76ed16e3d7 = T::c(-0.009523809523809525) * h_4f998bcb15;
         let k_582bf09d93 = h_76ed16e3d7;
         let k_5838b632ea = h_a92b8490bc;
+        let h_8255ef6418 = T::c(0.000011433333333333333) * h_919cbba54a;
+        let h_4ed58f3725 = T::c(784.0) * h_5c40cb00c0;
+        let h_8bd354757c = T::c(-1659.0) * h_815b3cd6b2;
+        let h_cbb0c56e44 = T::c(-215.0) * h_651ec603d0;
+        let h_71525ee224 = T::c(1770.0) * h_29f88c6087;
+        let h_5636d90d75 = T::c(-2479.0) * h_9dcd04426b;
+        let h_790fb07755 = T::c(989.0) * h_1fee1cc90a;
+        let h_1b13321528 = h_5636d90d75 + h_790fb07755;
+        let h_ecad36013c = h_1b13321528 * ramp_length;
+        let h_9e91fafecb = h_ce9a412f61 + h_ecad36013c;
+        let h_929189fc0d = h_9e91fafecb * ramp_length;
+        let h_f73d805cd6 = h_71525ee224 + h_929189fc0d;
+        let h_d85fbe9f34 = h_f73d805cd6 * ramp_length;
+        let h_a42b2246cb = h_cbb0c56e44 + h_d85fbe9f34;
+        let h_fed105f3a6 = h_a42b2246cb * ramp_length;
+        let h_db07c5a4cb = h_8bd354757c + h_fed105f3a6;
+        let h_959e835e0d = h_db07c5a4cb * ramp_length;
+        let h_b9376dd370 = h_4ed58f3725 + h_959e835e0d;
+        let h_3fa426d112 = h_8255ef6418 * h_b9376dd370;
+        let k_5840247e4c = h_3fa426d112;
+        let k_585b84f748 = h_709b0f1af2;
+        let h_6053736850 = T::c(-225.0) * h_9dcd04426b;
+        let h_4b1aa4c4a7 = h_3d0e80a688 + h_6053736850;
+        let h_208337bf64 = h_4b1aa4c4a7 * h_bb9fa26f7c;
+        let h_8cb8647ad4 = T::c(27.0) * h_29f88c6087;
+        let h_78bac0cfe7 = h_208337bf64 + h_8cb8647ad4;
+        let h_5687a7b871 = T::c(-0.0013333333333333333) * h_78bac0cfe7;
+        let k_586cb67e13 = h_5687a7b871;
         let k_587924bdf8 = h_6ee93c0260;
         let k_587f87790c = h_df58037708;
         let k_5882c7c353 = h_d1359c9968;
         let k_5884d96d6d = h_691b06abf6;
         let k_589813396a = h_acbc9f70b9;
         let k_58a17207a1 = h_ccbed13ec8;
+        let h_2a5d0e5483 = T::c(10.0) * h_651ec603d0;
+        let h_d190cd097a = T::c(16.0) * h_9dcd04426b;
+        let h_a31a10b5bb = h_1b1bb046bc + h_d190cd097a;
+        let h_c423f9781e = h_a31a10b5bb * h_dcc9016816;
+        let h_fe3fb8e06e = h_2a5d0e5483 + h_c423f9781e;
+        let h_3c1c933c8b = h_fe3fb8e06e * ramp_length;
+        let h_a5f9a8f85b = h_3c1c933c8b + h_a9a83fe8fa;
+        let h_c79b0b4459 = h_a5f9a8f85b * ramp_length;
+        let h_a6e4aefed7 = h_5dfb1bb90a + h_c79b0b4459;
+        let h_6324c922a4 = h_8e27caf32b * h_a6e4aefed7;
+        let k_58b205fa1f = h_6324c922a4;
         let k_58bf854d3f = h_f75add7cff;
+        let h_c87bf3383d = T::c(5.0) * h_29f88c6087;
+        let h_7e1547f137 = h_d0537fdf06 + h_d1183c5748;
+        let h_7fd2b32019 = h_7e1547f137 * ramp_length;
+        let h_a1463d8af6 = T::c(-7.0) * h_b04482ee9e;
+        let h_217bdacf2c = h_7fd2b32019 + h_a1463d8af6;
+        let h_d6a59b7729 = h_217bdacf2c * ramp_length;
+        let h_8e096965fb = h_c87bf3383d + h_d6a59b7729;
+        let h_900b05b941 = h_8e096965fb * h_9ffefc4aa0;
+        let h_4ea6ca324d = T::c(0.016666666666666666) * h_900b05b941;
+        let k_58cfafbc6a = h_4ea6ca324d;
         let k_58d6495e9f = h_91f4fcda97;
         let h_5209191a28 = T::c(-0.007142857142857143) * h_bb9fa26f7c;
         let k_58dddf0771 = h_5209191a28;
@@ -8654,6 +9738,16 @@ impl<T: Real> Prepared<T> {
         let k_593f8bd7a0 = h_6e3ab8f168;
         let k_5967f6548d = h_9c9342e7ba;
         let k_596f659f3b = h_6ee93c0260;
+        let h_24ceccd0d9 = T::c(100.0) * h_29f88c6087;
+        let h_0c5faad81f = T::c(-119.0) * h_b04482ee9e;
+        let h_e181fedcf4 = T::c(-62.0) * h_9dcd04426b;
+        let h_f35485773a = h_4663db4c63 + h_e181fedcf4;
+        let h_d0e01048b4 = h_f35485773a * ramp_length;
+        let h_347b9de176 = h_0c5faad81f + h_d0e01048b4;
+        let h_8aaae21117 = h_347b9de176 * ramp_length;
+        let h_09e34340a3 = h_24ceccd0d9 + h_8aaae21117;
+        let h_afc296566e = T::c(0.00008533333333333334) * h_09e34340a3 * h_9ffefc4aa0;
+        let k_598b012295 = h_afc296566e;
         let k_5997907386 = h_b259efb012;
         let k_59a33a9ed5 = h_678c385890;
         let k_59a422055e = h_6cfff8329e;
@@ -8661,11 +9755,36 @@ impl<T: Real> Prepared<T> {
         let k_59c5c1b7bc = h_c19c48c54a;
         let k_59c69f6f32 = h_9372c77e38;
         let k_59db99eb12 = h_9f92ed0f17;
+        let h_5cb1a3dbe9 = T::c(-0.375) * h_1fee1cc90a;
+        let k_59e3f80a18 = h_5cb1a3dbe9;
         let k_59ea7b1aae = h_2745120d09;
         let k_5a0968ca84 = h_11ae435194;
-        let k_5a405722bc = h_a94d7be2da;
+        let k_5a405722bc = h_06eeca97ea;
         let k_5a405a22bc = h_a1dc5b8c56;
         let k_5a4caae0f8 = h_ef4147a03d;
+        let h_17227bbea7 = T::c(-1470.0) * h_815b3cd6b2;
+        let h_685f849056 = T::c(770.0) * h_651ec603d0;
+        let h_aab71e0609 = T::c(1185.0) * h_29f88c6087;
+        let h_16542c9929 = T::c(351.0) * h_b04482ee9e;
+        let h_8b6dfd1961 = T::c(180.0) * h_1fee1cc90a;
+        let h_e63eae8932 = T::c(-1016.0) * h_9dcd04426b;
+        let h_106e1ffad1 = h_8b6dfd1961 + h_e63eae8932;
+        let h_e5ed3d0390 = h_106e1ffad1 * ramp_length;
+        let h_429e626198 = h_16542c9929 + h_e5ed3d0390;
+        let h_ee5d0802ca = h_429e626198 * ramp_length;
+        let h_49fbf7062f = h_aab71e0609 + h_ee5d0802ca;
+        let h_92aa4a0558 = h_49fbf7062f * ramp_length;
+        let h_9648ebcf29 = h_685f849056 + h_92aa4a0558;
+        let h_dcc809f6fb = h_9648ebcf29 * ramp_length;
+        let h_00734bf617 = h_17227bbea7 + h_dcc809f6fb;
+        let h_421d499e32 = h_00734bf617 * ramp_length;
+        let h_bc28520eec = T::c(-1029.0) * h_5c40cb00c0;
+        let h_f0bfe2e817 = h_421d499e32 + h_bc28520eec;
+        let h_44203880cb = h_f0bfe2e817 * ramp_length;
+        let h_deb49c59aa = T::c(1029.0) * h_4f1a6a19ff;
+        let h_a3ba2a05a6 = h_44203880cb + h_deb49c59aa;
+        let h_8a6bba1493 = T::c(0.000011433333333333333) * h_50af629c46 * h_a3ba2a05a6;
+        let k_5a6b353a5c = h_8a6bba1493;
         let k_5a828b7146 = h_88c202e4da;
         let k_5a96cc41ad = h_b21af19e21;
         let k_5a9a00f2a8 = h_63039c64a9;
@@ -8690,7 +9809,7 @@ impl<T: Real> Prepared<T> {
         let k_5b9d925e2a = h_9c9342e7ba;
         let h_b220256581 = T::c(0.1875) * h_7a402b5b5c;
         let k_5bb900b8e7 = h_b220256581;
-        let k_5bca342ef8 = h_da77ff862d;
+        let k_5bca342ef8 = h_9a44c528ba;
         let k_5bcd07376f = h_17b0f35230;
         let k_5bce95579e = h_45961e1235;
         let k_5be0f8cd9b = h_65b8d4d83e;
@@ -8698,6 +9817,19 @@ impl<T: Real> Prepared<T> {
         let k_5be22f4f28 = h_ffb513bd22;
         let k_5bfc7d4233 = h_0717cfbb1b;
         let k_5c2ef72356 = h_accd1577a9;
+        let h_5b779665dd = T::c(8.0) * h_9dcd04426b;
+        let h_d13cbe76be = T::c(-16.0) * h_1fee1cc90a;
+        let h_502afb7741 = h_5b779665dd + h_d13cbe76be;
+        let h_87f8a421b1 = h_502afb7741 * ramp_length;
+        let h_a1e9db3db5 = T::c(32.0) * h_b04482ee9e;
+        let h_780567922f = h_87f8a421b1 + h_a1e9db3db5;
+        let h_3f66dfa6e7 = h_780567922f * ramp_length;
+        let h_62a2f84ed5 = T::c(-24.0) * h_29f88c6087;
+        let h_9d600476df = h_3f66dfa6e7 + h_62a2f84ed5;
+        let h_815bded3ff = h_9d600476df * ramp_length;
+        let h_e3bd58c0da = h_31c1c9e9d6 + h_815bded3ff;
+        let h_0639f15aa6 = T::c(0.003125) * h_41dd8d5c20 * h_e3bd58c0da;
+        let k_5c591078e2 = h_0639f15aa6;
         let k_5c6da26916 = h_be0f165ca9;
         let k_5c6da36916 = h_be0f165ca9;
         let k_5c6da46916 = h_aa1c7ac900;
@@ -8722,36 +9854,38 @@ impl<T: Real> Prepared<T> {
         let k_5cdb7f4001 = h_8e5250004b;
         let k_5cf28ab0f0 = h_b21af19e21;
         let k_5cfdf08b22 = h_9af4807e48;
-        let k_5d15d35e5d = h_da77ff862d;
+        let k_5d15d35e5d = h_9a44c528ba;
         let k_5d321b0a99 = h_c671f0326e;
-        let k_5d4218d49e = h_0755ca5e96;
-        let k_5d421bd49e = h_0557ad8d1b;
-        let k_5d421dd49e = h_265848e8ff;
-        let k_5d421ed49e = h_60ff22d6da;
-        let k_5d5f8a8f82 = h_3aab0acfe9;
+        let k_5d5f8a8f82 = h_c4ed7654c0;
         let k_5d88b2f4d1 = h_bb5b4e51d5;
         let k_5d8b440cb0 = h_d0f363a8b0;
         let k_5dab1916f7 = h_a92b8490bc;
         let k_5db01787ca = h_f6dedd57af;
         let k_5dbce7aabe = h_7864504653;
         let k_5dc47a1de8 = h_88c202e4da;
+        let h_27b0c4afa4 = T::c(125.0) * h_1fee1cc90a;
+        let h_3df6356f3f = h_27b0c4afa4 + h_d6d8b93cbf;
+        let h_c443e001cc = h_3df6356f3f * h_bb9fa26f7c;
+        let h_d08de60c4c = h_6ddc4d2207 + h_c443e001cc;
+        let h_4eff484656 = T::c(-0.0026666666666666666) * h_d08de60c4c;
+        let k_5dcdd6a088 = h_4eff484656;
         let k_5de0246505 = h_f0e197b6d6;
         let k_5e0809310e = h_a31b5c3f1c;
         let k_5e3c6de444 = h_a92b8490bc;
         let k_5e494278c4 = h_683176ee59;
         let k_5e528ba0e1 = h_4558e3704c;
-        let k_5e6fb11a00 = h_1c2d988b93;
+        let k_5e6fb11a00 = h_c6d0235ac0;
         let k_5e839e3968 = h_f6dedd57af;
         let k_5e873fcb2d = h_6cfff8329e;
         let k_5e917a091a = h_340563b2d7;
-        let k_5ec1126970 = h_ae24faad01;
+        let k_5ec1126970 = h_dcb034baf7;
         let k_5edb9719a3 = h_a7932e5189;
         let k_5edb9819a3 = h_1749f7ecef;
-        let k_5edd6c1434 = h_2a420b4443;
+        let k_5edd6c1434 = h_3d65929621;
         let k_5ee903d891 = h_2814dd111a;
         let k_5f00a78d74 = h_ead1f6d8a9;
         let k_5f151f6df7 = h_6806489c03;
-        let k_5f2274b1b5 = h_665a02d4b1;
+        let k_5f2274b1b5 = h_7f0df53eb4;
         let k_5f4aa876e5 = h_cc97cce4d4;
         let h_63f9a29ce0 = girder_damping * h_1e4675ee35;
         let k_5f4aab76e5 = h_63f9a29ce0;
@@ -8762,15 +9896,15 @@ impl<T: Real> Prepared<T> {
         let k_5fb88eceeb = h_f401cb133a;
         let k_5fba879989 = h_a8863a77ea;
         let k_5fbc7ff3a7 = h_3e98f19761;
-        let k_5fc62924e1 = h_69ad17a471;
+        let k_5fc62924e1 = h_1deb9c8c55;
         let k_5fcfd4089b = h_1492b44b40;
-        let k_5ffdd515af = h_dcc5567162;
+        let k_5ffdd515af = h_f6c25ac2fe;
         let k_6010e2d351 = h_6ee93c0260;
-        let k_6022bfbbee = h_7cac6400d4;
+        let k_6022bfbbee = h_df26286c97;
         let h_cdf05a7d5a = h_6a512a8187 * h_a1b561a869;
         let h_91dc6af96d = T::c(1.0) + h_c57cd3ecdd + h_cdf05a7d5a;
         let k_6028825eb1 = h_91dc6af96d;
-        let k_60317c0643 = h_bb315bbd64;
+        let k_60317c0643 = h_9c36e11677;
         let k_603b02eff9 = h_91f4fcda97;
         let k_603e05f12c = h_4558e3704c;
         let k_604fed49d8 = h_63039c64a9;
@@ -8779,6 +9913,12 @@ impl<T: Real> Prepared<T> {
         let k_605ea79f9f = h_03495b2f75;
         let k_60604fc3df = h_6d8d68a58d;
         let k_607aa382c6 = h_2814dd111a;
+        let h_a00776857f = T::c(-4.0) * h_9dcd04426b;
+        let h_bfefaba64f = h_605848eb64 + h_a00776857f;
+        let h_865058f5c2 = h_bfefaba64f * ramp_length;
+        let h_0c14fdd73a = h_865058f5c2 + h_b04482ee9e;
+        let h_dd029b3e22 = T::c(-0.125) * h_0c14fdd73a;
+        let k_6096520585 = h_dd029b3e22;
         let k_6098c65442 = h_8fad4fa34d;
         let k_60cc040079 = h_2814dd111a;
         let k_60e5ca7a14 = h_c46aafc320;
@@ -8789,36 +9929,61 @@ impl<T: Real> Prepared<T> {
         let k_6157c2a3e7 = h_7833f6f99f;
         let k_6191c971a6 = h_17b0f35230;
         let k_61a4a9d197 = h_9759d2ac17;
-        let k_61a63ffe87 = h_c53a5efe87;
+        let k_61a63ffe87 = h_da3be7a381;
         let k_61b0b2bddb = h_2814dd111a;
         let k_61bc6fdf70 = h_51d0331a2c;
         let k_61c418d9b4 = h_5cf094452b;
-        let k_61d38f1426 = h_aeb85f37f9;
+        let k_61d38f1426 = h_0f15556330;
         let k_620702b742 = h_4558e3704c;
         let k_6207bcd06a = h_6d300a6cbb;
         let k_6213116387 = h_51d0331a2c;
         let k_6236d7cd82 = h_632dc6ff37;
+        let h_89a8e225ff = T::c(-60.0) * h_5c40cb00c0;
+        let h_28734fd302 = T::c(144.0) * h_815b3cd6b2;
+        let h_3199fed901 = T::c(-105.0) * h_651ec603d0;
+        let h_6beaf6a133 = h_3199fed901 + h_8881c30d47;
+        let h_bef1cd124b = h_6beaf6a133 * ramp_length;
+        let h_a5507b4423 = h_28734fd302 + h_bef1cd124b;
+        let h_b73c2cf58b = h_a5507b4423 * ramp_length;
+        let h_dc8ba206b7 = h_89a8e225ff + h_b73c2cf58b;
+        let h_7963b3a67a = T::c(0.016666666666666666) * h_50af629c46 * h_dc8ba206b7;
+        let k_626c3618b1 = h_7963b3a67a;
         let k_627118de26 = h_9f92ed0f17;
         let k_6297079119 = h_83aa575b06;
-        let k_62a67b57ac = h_842a1da8bb;
+        let k_62a67b57ac = h_196d648847;
         let k_62b214f687 = h_7833f6f99f;
         let k_62b5345153 = h_11ae435194;
         let k_63053284d9 = h_a8863a77ea;
         let k_631455aab0 = h_3b2b647bbc;
         let k_632617684e = h_5209191a28;
         let k_6332084d84 = h_36be9d3df0;
-        let k_633233f381 = h_c0a83aec78;
-        let k_633235f381 = h_37ef50dcb4;
+        let k_633233f381 = h_afcac5950b;
+        let k_633235f381 = h_d542f11f31;
         let h_40e8173f08 = T::c(4.0) * h_0acae4996f;
         let k_633236f381 = h_40e8173f08;
-        let h_7d2fd4d7e2 = T::c(-2.4) * h_938e22e018;
-        let k_633238f381 = h_7d2fd4d7e2;
-        let k_6343686146 = h_fa8c1fda8b;
+        let h_f970ca2fbf = T::c(-2.4) * h_5fb9ba440a;
+        let k_633238f381 = h_f970ca2fbf;
+        let k_6343686146 = h_cb7a7a9683;
         let k_6359dcd9f7 = h_bf62b07fdd;
         let k_636766e4b8 = h_3e98f19761;
         let h_813c2804ce = cm_height + pivot_z;
         let h_986b306633 = h_2d68f0464a * h_813c2804ce;
         let k_6371a2207f = h_986b306633;
+        let h_20d7b65f61 = T::c(0.00013333333333333334) * h_41dd8d5c20;
+        let h_60a9e8c1d4 = T::c(-750.0) * h_29f88c6087;
+        let h_21d6a78678 = T::c(-375.0) * h_1fee1cc90a;
+        let h_317ec5e1ac = T::c(250.0) * h_9dcd04426b;
+        let h_5289e2421f = h_21d6a78678 + h_317ec5e1ac;
+        let h_29802acb19 = h_5289e2421f * ramp_length;
+        let h_851dd425c6 = T::c(750.0) * h_b04482ee9e;
+        let h_42f157a5c5 = h_29802acb19 + h_851dd425c6;
+        let h_bea456a895 = h_42f157a5c5 * ramp_length;
+        let h_5f1bf2dc12 = h_60a9e8c1d4 + h_bea456a895;
+        let h_8ec0d3b9fd = h_5f1bf2dc12 * ramp_length;
+        let h_be9bd14df6 = T::c(189.0) * h_651ec603d0;
+        let h_9fede279a1 = h_8ec0d3b9fd + h_be9bd14df6;
+        let h_ef64efd702 = h_20d7b65f61 * h_9fede279a1;
+        let k_637c1dbae7 = h_ef64efd702;
         let k_638961213b = h_91f4fcda97;
         let k_639d184a4d = h_0a9708923a;
         let k_639ed99665 = h_f0e197b6d6;
@@ -8828,41 +9993,47 @@ impl<T: Real> Prepared<T> {
         let k_63c8809a86 = h_86422b7cd6;
         let k_63cc41a175 = h_accd1577a9;
         let k_63f4973ce9 = h_037f143057;
-        let k_63fd01cd5e = h_c0d44941d0;
+        let k_63fd01cd5e = h_ad20103eda;
         let k_63fe9d5bd5 = h_c4d2d491fc;
+        let h_3897e9cc1d = T::c(168.0) * h_5c40cb00c0;
+        let h_5c8db1c854 = T::c(-3920.0) * h_29f88c6087;
+        let h_8364e1ed20 = T::c(-672.0) * h_b04482ee9e;
+        let h_453f74f586 = T::c(6797.0) * h_9dcd04426b;
+        let h_d5ce5fd26b = T::c(-3505.0) * h_1fee1cc90a;
+        let h_c3c4d4aa35 = h_453f74f586 + h_d5ce5fd26b;
+        let h_c1791b9f64 = h_c3c4d4aa35 * ramp_length;
+        let h_9e91190b53 = h_8364e1ed20 + h_c1791b9f64;
+        let h_8fd2b483ba = h_9e91190b53 * ramp_length;
+        let h_378aee7b18 = h_5c8db1c854 + h_8fd2b483ba;
+        let h_0ad2a13bb9 = h_378aee7b18 * ramp_length;
+        let h_4f12d60bc4 = T::c(385.0) * h_651ec603d0;
+        let h_27080c6068 = h_0ad2a13bb9 + h_4f12d60bc4;
+        let h_f42e97a481 = h_27080c6068 * ramp_length;
+        let h_c9ff32e06c = h_b3e17f3dc7 + h_f42e97a481;
+        let h_67d5ffe01e = h_c9ff32e06c * ramp_length;
+        let h_2c8f7ae03f = h_3897e9cc1d + h_67d5ffe01e;
+        let h_1fe54a27e3 = h_2c8f7ae03f * ramp_length;
+        let h_d934c1e60f = h_1fe54a27e3 + h_2e5c13b304;
+        let h_608691e7f5 = h_5cd9063fdc * h_d934c1e60f;
+        let k_6403cef456 = h_608691e7f5;
         let k_642f9426b1 = h_dceaca17ea;
         let k_6431512996 = h_10d479e91b;
         let k_6442c27e47 = h_4a3c408296;
-        let h_0b135180c7 = T::c(-16.34285714285714) * h_e14e039903;
-        let k_64473c7c6d = h_0b135180c7;
-        let h_3a9b3dd0bd = T::c(-4.0) * h_e14e039903;
-        let k_64473e7c6d = h_3a9b3dd0bd;
-        let h_0d31a7e039 = T::c(-8.8) * h_e14e039903;
-        let k_64473f7c6d = h_0d31a7e039;
+        let h_6d80946357 = T::c(-16.34285714285714) * h_18802f8d0a;
+        let k_64473c7c6d = h_6d80946357;
+        let h_7cfa5c23b9 = T::c(-4.0) * h_18802f8d0a;
+        let k_64473e7c6d = h_7cfa5c23b9;
+        let h_bd460538a2 = T::c(-8.8) * h_18802f8d0a;
+        let k_64473f7c6d = h_bd460538a2;
         let k_6461b56817 = h_45961e1235;
-        let k_6472e3e397 = h_0e00306395;
+        let h_1e32817d27 = T::c(0.6) * ramp_support;
+        let k_646d70aa1b = h_1e32817d27;
+        let k_6472e3e397 = h_025261feba;
         let h_90cf919397 = h_4d223449c4 * riding_mass;
         let k_6484d9da93 = h_90cf919397;
         let k_64a2d6c4c4 = ramp_mass_per_length;
         let k_64b1eb1e02 = h_6ee93c0260;
         let k_64bbd0bae4 = h_f0e197b6d6;
-        let h_1f9a5055c7 = T::c(0.08) * h_919cbba54a;
-        let h_6067c7cc02 = T::c(72.0) * h_edcf68b115;
-        let h_5cf23b92c9 = T::c(25.0) * h_1fe61274c2;
-        let h_8dc0616862 = T::c(-105.0) * h_2b062210a1;
-        let h_22fbc73da9 = h_5cf23b92c9 + h_8dc0616862;
-        let h_c0b0b55ccc = h_22fbc73da9 * ramp_length;
-        let h_2ea4508b17 = h_6067c7cc02 + h_c0b0b55ccc;
-        let h_724cb7a6c2 = h_1f9a5055c7 * h_2ea4508b17;
-        let k_64ded20da2 = h_724cb7a6c2;
-        let h_5ee43fae43 = h_c0a22ca4b2 * h_dbe9b7782f;
-        let h_98a223c3bb = T::c(-5.0) * h_1fe61274c2;
-        let h_1330e09838 = h_5ee43fae43 + h_98a223c3bb;
-        let h_dcda773cf9 = T::c(0.4) * h_d16e7331ff;
-        let h_75d95cf371 = h_1330e09838 * h_dcda773cf9;
-        let k_64ded30da2 = h_75d95cf371;
-        let k_64ded40da2 = h_265848e8ff;
-        let k_64ded50da2 = h_0755ca5e96;
         let k_6540758573 = h_ead1f6d8a9;
         let k_6540907dce = h_91dc6af96d;
         let k_6561b33afe = h_b603917a24;
@@ -8870,21 +10041,21 @@ impl<T: Real> Prepared<T> {
         let k_6572fdcc3d = h_6cfff8329e;
         let k_658c552de1 = h_bbbecf19a1;
         let k_65921374bb = h_b070fd09c6;
-        let h_2a515f9cfc = -(h_73160d3199);
-        let k_65a69d8429 = h_2a515f9cfc;
+        let h_d0b1dfcdf9 = -(h_f1e4d6a2c2);
+        let k_65a69d8429 = h_d0b1dfcdf9;
         let k_65c1c90532 = h_d1359c9968;
         let h_c731127b99 = T::c(0.11785714285714285) * h_1fee1cc90a;
         let k_65c4f6d41c = h_c731127b99;
         let k_65c8ebe3f0 = h_92aeede5e8;
         let k_65cafa59e2 = h_a31b5c3f1c;
-        let k_65e7e0dc09 = h_3a9b3dd0bd;
-        let k_65e7e1dc09 = h_3a9b3dd0bd;
-        let k_65e7e3dc09 = h_3a9b3dd0bd;
+        let k_65e7e0dc09 = h_7cfa5c23b9;
+        let k_65e7e1dc09 = h_7cfa5c23b9;
+        let k_65e7e3dc09 = h_7cfa5c23b9;
         let k_661821d476 = h_1492b44b40;
         let k_662762ce2a = h_d8a5cb378c;
         let k_662fc9112a = h_a8863a77ea;
-        let h_600b1a2913 = T::c(-0.03333333333333333) * h_554d9a600f;
-        let k_6640df3c58 = h_600b1a2913;
+        let h_ac2ac6e43a = T::c(-0.03333333333333333) * h_6763e0d41f;
+        let k_6640df3c58 = h_ac2ac6e43a;
         let k_6658ae90e3 = h_6ee93c0260;
         let k_665bc23d5e = h_0a9708923a;
         let h_e231e6d1f0 = T::c(-0.375) * h_2d68f0464a;
@@ -8893,24 +10064,23 @@ impl<T: Real> Prepared<T> {
         let k_6694ed9ada = h_a772010a97;
         let k_66999df1ca = h_51d0331a2c;
         let k_66bc87e44a = h_8fad4fa34d;
+        let k_66c6a568d1 = h_71599180be;
         let k_66fb5da719 = h_45961e1235;
         let k_6706516311 = h_5209191a28;
         let k_67142ac33d = h_3e98f19761;
         let k_6725ac0538 = h_fa50c16744;
-        let k_6736d69731 = h_0755ca5e96;
-        let h_5a35bd2089 = h_6de98724e1 * h_c0a22ca4b2;
-        let h_f52c39109a = h_2b062210a1 + h_5a35bd2089;
-        let h_bb4d233adf = T::c(2.0) * h_c2258727ec * h_f52c39109a;
-        let k_6736d79731 = h_bb4d233adf;
-        let h_c5fef3dd1e = T::c(-2.0) * h_d16e7331ff;
-        let h_1b8d31875a = h_0dd17aeb0b * h_c5fef3dd1e;
-        let k_6736d89731 = h_1b8d31875a;
-        let h_dc0b50f706 = h_c0a22ca4b2 * h_d011143204;
-        let h_2e04e7fbdc = h_dc0b50f706 + h_ec0745ffa8;
-        let h_d397377a68 = h_2e04e7fbdc * h_c5fef3dd1e;
-        let k_6736d99731 = h_d397377a68;
         let k_674cfe0156 = h_e366106f47;
-        let k_6798b78cf3 = h_dc5968d607;
+        let h_ee498ace70 = T::c(52000.0) * h_9dcd04426b;
+        let h_0bc9b0dbad = h_983ae59413 + h_ee498ace70;
+        let h_5b3f03c587 = h_0bc9b0dbad * ramp_length;
+        let h_e58f5fac0e = T::c(-18000.0) * h_b04482ee9e;
+        let h_220ff6c99f = h_5b3f03c587 + h_e58f5fac0e;
+        let h_3528eb1ba4 = h_220ff6c99f * h_bb9fa26f7c;
+        let h_c2b478f6ab = T::c(459.0) * h_651ec603d0;
+        let h_89d4036922 = h_3528eb1ba4 + h_c2b478f6ab;
+        let h_a7d9603f7b = h_6ca4bd6576 * h_89d4036922;
+        let k_6792cfadb0 = h_a7d9603f7b;
+        let k_6798b78cf3 = h_398adb6908;
         let k_679b21231f = h_71fb84c7f7;
         let k_67a2b17c9a = ramp_mass_per_length;
         let k_67a83fca44 = h_92aeede5e8;
@@ -8920,14 +10090,15 @@ impl<T: Real> Prepared<T> {
         let k_67e7aff4a3 = h_7f89914635;
         let k_67ed9f94b7 = h_9c9342e7ba;
         let h_2b1a8a985f = ramp_lateral_area_moment * ramp_modulus;
-        let h_fa38ff2752 = h_2b1a8a985f * h_aaa856d68a;
-        let k_680a1a978c = h_fa38ff2752;
-        let h_0cb3f514f5 = T::c(3.0) * h_2b1a8a985f * h_adf94cd3c4;
-        let k_680a1d978c = h_0cb3f514f5;
-        let h_a7f2f1d430 = h_2b1a8a985f * h_e6378fb974;
-        let k_680a1f978c = h_a7f2f1d430;
-        let k_680a20978c = h_fa38ff2752;
-        let k_6813114032 = h_bb315bbd64;
+        let h_fba92b1503 = h_2b1a8a985f * h_adf94cd3c4;
+        let h_000ec46ceb = T::c(2.0) * h_fba92b1503;
+        let k_680a1a978c = h_000ec46ceb;
+        let h_f4d0d4a451 = T::c(3.0) * h_fba92b1503;
+        let k_680a1d978c = h_f4d0d4a451;
+        let h_a7c0f543d8 = T::c(-2.0) * h_fba92b1503;
+        let k_680a1f978c = h_a7c0f543d8;
+        let k_680a20978c = h_000ec46ceb;
+        let k_6813114032 = h_9c36e11677;
         let k_68382dc9aa = h_11dac7b477;
         let k_684faef348 = h_c61f64bc26;
         let h_0f791111e6 = T::c(4.0) * h_a753a6e02f;
@@ -8936,9 +10107,9 @@ impl<T: Real> Prepared<T> {
         let k_68d791505e = h_835a26ae05;
         let k_68d9781e25 = ground_stiffness_d_right;
         let k_68f20a2992 = h_6ee93c0260;
-        let k_68f37a5945 = h_a6f0519dc3;
-        let h_acb66f9e69 = h_adf94cd3c4 * h_e5dce690ee * h_f8cff2ec95;
-        let k_691422cc40 = h_acb66f9e69;
+        let k_68f37a5945 = h_951a5d69bd;
+        let h_f43f9290eb = h_2a1175d8dd * h_4474594de3;
+        let k_691422cc40 = h_f43f9290eb;
         let k_69321cbb3c = h_a8863a77ea;
         let k_695d1ed6da = h_4558e3704c;
         let k_69828dc6bd = h_d1e26f7af6;
@@ -8947,10 +10118,10 @@ impl<T: Real> Prepared<T> {
         let k_69ab6c745d = h_15bfb0558f;
         let k_69abbc3f59 = h_c731127b99;
         let k_69cd887e9e = h_6d300a6cbb;
-        let k_69d63e8cb3 = h_7cac6400d4;
+        let k_69d63e8cb3 = h_df26286c97;
         let k_69da412e9b = h_5738f990b6;
         let k_69df914115 = h_d1359c9968;
-        let k_69f7dcb99d = h_fde7f91b0b;
+        let k_69f7dcb99d = h_d5b91833de;
         let k_6a09de4456 = h_c19c48c54a;
         let k_6a350ce8fb = h_6d8d68a58d;
         let k_6a3590282c = h_c3d3a49455;
@@ -8961,6 +10132,30 @@ impl<T: Real> Prepared<T> {
         let k_6a84036c46 = h_a1dc5b8c56;
         let k_6a85337d4f = h_0b5346aa90;
         let k_6a922dc487 = h_6e95aabae7;
+        let h_095246c32b = T::c(3321.0) * h_815b3cd6b2;
+        let h_5d7847944a = T::c(300000.0) * h_b04482ee9e;
+        let h_6a7fb6dcfc = h_4106f79b4f + h_bb83001e3a;
+        let h_b7da80ae39 = h_6a7fb6dcfc * ramp_length;
+        let h_1915ac35ba = h_5d7847944a + h_b7da80ae39;
+        let h_b0165a0319 = h_1915ac35ba * h_bb9fa26f7c;
+        let h_c9fb6c4408 = T::c(-22950.0) * h_651ec603d0;
+        let h_fc84caa582 = h_b0165a0319 + h_c9fb6c4408;
+        let h_c10674faa3 = h_fc84caa582 * ramp_length;
+        let h_d20a551cbf = h_095246c32b + h_c10674faa3;
+        let h_39c926ae56 = h_43013ced50 * h_d20a551cbf;
+        let k_6a957c577d = h_39c926ae56;
+        let h_2f902934b5 = T::c(-2657205.0) * h_815b3cd6b2;
+        let h_1af5216662 = h_d670bccb72 + h_f72ba548f2;
+        let h_d86602fbe6 = h_1af5216662 * h_dcc9016816;
+        let h_f685457a41 = T::c(1640250.0) * h_651ec603d0;
+        let h_03a4c5d99d = h_d86602fbe6 + h_f685457a41;
+        let h_7072a0f4b9 = h_03a4c5d99d * ramp_length;
+        let h_fe558c7507 = h_2f902934b5 + h_7072a0f4b9;
+        let h_6fb304038b = h_fe558c7507 * ramp_length;
+        let h_b7885b9e95 = T::c(1062882.0) * h_5c40cb00c0;
+        let h_2c63683937 = h_6fb304038b + h_b7885b9e95;
+        let h_6b9abfb974 = h_2c63683937 * h_e8fed16423;
+        let k_6a9a037ecb = h_6b9abfb974;
         let k_6aa2f0c7be = h_838a925fd1;
         let k_6aa4fe0fb3 = h_952ef23a82;
         let k_6aaaf8ed65 = h_8911335529;
@@ -8977,17 +10172,29 @@ impl<T: Real> Prepared<T> {
         let k_6af43748ed = h_9da1d0b5d7;
         let k_6b084ebd11 = h_4558e3704c;
         let k_6b0c5f9dca = h_7ba6443188;
+        let h_82c7cbbd89 = T::c(235298.0) * h_5c40cb00c0;
+        let h_88e6e9e6d5 = T::c(-756315.0) * h_815b3cd6b2;
+        let h_02f30fc26a = T::c(600250.0) * h_651ec603d0;
+        let h_577a89ac01 = h_f2baaafa9e + h_f72ba548f2;
+        let h_51e3db6898 = h_577a89ac01 * h_dcc9016816;
+        let h_d0040e23da = h_02f30fc26a + h_51e3db6898;
+        let h_fdf0e3ec84 = h_d0040e23da * ramp_length;
+        let h_500585cecd = h_88e6e9e6d5 + h_fdf0e3ec84;
+        let h_c3aa85137e = h_500585cecd * ramp_length;
+        let h_7d3627ce35 = h_82c7cbbd89 + h_c3aa85137e;
+        let h_6560f1a28f = h_7d3627ce35 * h_e8fed16423;
+        let k_6b13a314f2 = h_6560f1a28f;
         let k_6b1eb633d7 = h_8918125f3c;
         let k_6b212021e9 = h_7864504653;
         let k_6b323cc27e = h_17b0f35230;
         let k_6b37487e50 = h_31ddc52093;
         let k_6b9362b253 = h_0a9708923a;
         let h_ab4c74d1c9 = h_adddec3aa6 * h_f12d29dc11;
-        let h_768a53c91c = h_133410283b + h_ab4c74d1c9;
-        let h_3b1a0f0b1c = h_768a53c91c * ramp_support;
-        let h_2fb06ce648 = h_13388e6dd1 + h_3b1a0f0b1c;
-        let h_68a7d05f61 = h_2fb06ce648 * ramp_damping;
-        let k_6ba29d0cb2 = h_68a7d05f61;
+        let h_42297284c7 = h_2cb4dff6ed + h_ab4c74d1c9;
+        let h_b787561a6d = h_42297284c7 * ramp_support;
+        let h_930ebac0dc = h_90b6340a3c + h_b787561a6d;
+        let h_7dea00c7de = h_930ebac0dc * ramp_damping;
+        let k_6ba29d0cb2 = h_7dea00c7de;
         let k_6bb107a3b5 = h_d1359c9968;
         let k_6bb602a512 = h_65b8d4d83e;
         let k_6bbe2af83a = h_9759d2ac17;
@@ -8995,15 +10202,28 @@ impl<T: Real> Prepared<T> {
         let k_6be7b2b83d = h_e06828c376;
         let k_6be8efd85e = ramp_mass_per_length;
         let k_6beb972116 = h_2e8bc669e9;
-        let k_6c00141e06 = h_dcc5567162;
+        let k_6c00141e06 = h_f6c25ac2fe;
         let k_6c1b9bea02 = h_51d0331a2c;
         let k_6c2095d2c3 = h_a8863a77ea;
         let k_6c2210d495 = h_c19c48c54a;
-        let k_6c2d881231 = h_fa38ff2752;
-        let k_6c2d891231 = h_a7f2f1d430;
-        let k_6c2d8b1231 = h_0cb3f514f5;
-        let k_6c2d8e1231 = h_fa38ff2752;
+        let k_6c2d881231 = h_000ec46ceb;
+        let k_6c2d891231 = h_a7c0f543d8;
+        let k_6c2d8b1231 = h_f4d0d4a451;
+        let k_6c2d8e1231 = h_000ec46ceb;
         let k_6c33a5d41f = h_31dd5b35e7;
+        let h_f81caec434 = T::c(12500.0) * h_9dcd04426b;
+        let h_c2e736b3c9 = h_b1ae83cff3 + h_f81caec434;
+        let h_3b44ce3ca8 = h_c2e736b3c9 * h_dcc9016816;
+        let h_4effb8059f = T::c(32000.0) * h_651ec603d0;
+        let h_797dc461c3 = h_3b44ce3ca8 + h_4effb8059f;
+        let h_3bcfdc87ff = h_797dc461c3 * ramp_length;
+        let h_c238718eda = T::c(-46080.0) * h_815b3cd6b2;
+        let h_ea3db17f10 = h_3bcfdc87ff + h_c238718eda;
+        let h_4b6707b092 = h_ea3db17f10 * ramp_length;
+        let h_d4bb6bdaca = T::c(16384.0) * h_5c40cb00c0;
+        let h_07d110730e = h_4b6707b092 + h_d4bb6bdaca;
+        let h_2dda55dc7d = h_07d110730e * h_85a83de7f5;
+        let k_6c40c51ad9 = h_2dda55dc7d;
         let k_6c45b9e09c = h_ecdc0aa906;
         let k_6c6bcca36a = h_9372c77e38;
         let k_6c705dac5f = h_a249893082;
@@ -9021,18 +10241,28 @@ impl<T: Real> Prepared<T> {
         let h_35dd0e3a0c = h_b7863b83fb + h_d8e3416e9f;
         let h_7ee39bd911 = T::c(-0.5) * h_35dd0e3a0c;
         let k_6d4e7e9ac4 = h_7ee39bd911;
-        let k_6d80a196d9 = h_842a1da8bb;
+        let k_6d80a196d9 = h_196d648847;
         let k_6d829bfc85 = h_17b0f35230;
         let k_6d8ddfab79 = h_b259efb012;
         let k_6da513eebd = h_3e98f19761;
         let k_6daae93d61 = h_4eb717035a;
         let k_6dca21de07 = ramp_mass_per_length;
+        let h_4a92fd3640 = T::c(225.0) * h_29f88c6087;
+        let h_80c706a3c7 = T::c(203.0) * h_1fee1cc90a;
+        let h_7d60ca30a7 = h_80c706a3c7 + h_a7ccdc742e;
+        let h_1a6b533f15 = h_7d60ca30a7 * ramp_length;
+        let h_f789f56e10 = T::c(-247.0) * h_b04482ee9e;
+        let h_f5c424530a = h_1a6b533f15 + h_f789f56e10;
+        let h_e0cddbcd69 = h_f5c424530a * ramp_length;
+        let h_9c67550eea = h_4a92fd3640 + h_e0cddbcd69;
+        let h_1c09dc35f7 = T::c(0.000005333333333333334) * h_9c67550eea * h_9ffefc4aa0;
+        let k_6dd12c6cac = h_1c09dc35f7;
         let k_6dd3d8ea30 = h_d2357d09ef;
         let k_6df7db392d = h_655dd477a9;
         let k_6e0c54904a = h_8918125f3c;
         let k_6e49ac2f71 = h_5abbf36a6c;
-        let h_d715cd46f2 = T::c(-0.002380952380952381) * h_5c8a220df7;
-        let k_6e539430f3 = h_d715cd46f2;
+        let h_0ddde71033 = T::c(-0.002380952380952381) * h_f780703bb8;
+        let k_6e539430f3 = h_0ddde71033;
         let k_6e627438d2 = h_b259efb012;
         let k_6e6828019d = h_43bde59b47;
         let k_6e70ae777d = h_159dba0731;
@@ -9046,6 +10276,29 @@ impl<T: Real> Prepared<T> {
         let h_ace7664689 = h_1ad1ec8776 + h_3ba6c76628;
         let h_f51fbe7f72 = -(h_ace7664689);
         let k_6ee306d53b = h_f51fbe7f72;
+        let h_3d33cb3ec9 = T::c(105.0) * h_5c40cb00c0;
+        let h_6eacad0b22 = T::c(1302.0) * h_815b3cd6b2;
+        let h_ff81382b29 = T::c(-22872.0) * h_1fee1cc90a;
+        let h_ffb5e011c2 = T::c(58240.0) * h_9dcd04426b;
+        let h_57b12b1656 = h_ff81382b29 + h_ffb5e011c2;
+        let h_9e7d50d446 = h_57b12b1656 * ramp_length;
+        let h_de5b1a69f3 = T::c(-39123.0) * h_b04482ee9e;
+        let h_540d085395 = h_9e7d50d446 + h_de5b1a69f3;
+        let h_2ee955e5d9 = h_540d085395 * ramp_length;
+        let h_fd53dc9022 = T::c(-3465.0) * h_29f88c6087;
+        let h_7a2ae41488 = h_2ee955e5d9 + h_fd53dc9022;
+        let h_24ef0ffef9 = h_7a2ae41488 * ramp_length;
+        let h_7260250783 = T::c(5810.0) * h_651ec603d0;
+        let h_05e8b80971 = h_24ef0ffef9 + h_7260250783;
+        let h_92bf908112 = h_05e8b80971 * ramp_length;
+        let h_d5aa81be26 = h_6eacad0b22 + h_92bf908112;
+        let h_4f8cf49a32 = h_d5aa81be26 * ramp_length;
+        let h_87514857c5 = h_3d33cb3ec9 + h_4f8cf49a32;
+        let h_8d2df4678d = h_87514857c5 * ramp_length;
+        let h_9752c64cac = h_28f72e2833 * h_b7aeb05498;
+        let h_7092382980 = h_8d2df4678d + h_9752c64cac;
+        let h_2a8b0d050f = h_7092382980 * h_e4c05b4c96;
+        let k_6ef6428d49 = h_2a8b0d050f;
         let h_1f0cf6bbce = -(h_cba1adccbd);
         let k_6f22e979db = h_1f0cf6bbce;
         let k_6f5fc505cf = h_62243745ed;
@@ -9061,8 +10314,8 @@ impl<T: Real> Prepared<T> {
         let h_fab555df65 = ground_stiffness_a_left * h_fa1a4e61e3;
         let h_a8a4173369 = h_b340634735 + h_fab555df65;
         let k_6fbb8d3400 = h_a8a4173369;
-        let k_6fbec2f310 = h_bb315bbd64;
-        let k_6fd08d6409 = h_acb66f9e69;
+        let k_6fbec2f310 = h_9c36e11677;
+        let k_6fd08d6409 = h_f43f9290eb;
         let h_7b525aea85 = h_7b93f58367 * h_d3b07c2212;
         let h_7206669fcd = T::c(2.0) * h_7b525aea85;
         let k_6fd08e6409 = h_7206669fcd;
@@ -9070,9 +10323,14 @@ impl<T: Real> Prepared<T> {
         let k_6fd08f6409 = h_6f434fb280;
         let k_6fe0e2cbc9 = h_d2357d09ef;
         let k_6fe7ed44a7 = h_71fb84c7f7;
-        let k_7022e8f326 = h_ae24faad01;
+        let k_7022e8f326 = h_dcb034baf7;
         let k_70438381d2 = h_5bd01c7e7e;
         let k_705e203a5e = h_c4a2af325d;
+        let h_121c6ff1e0 = h_3bf62ad014 + h_9dcd04426b;
+        let h_8cdc9fdf6c = h_121c6ff1e0 * ramp_length;
+        let h_b6d4fba15f = h_8cdc9fdf6c + h_b04482ee9e;
+        let h_4436f8cab0 = T::c(0.16666666666666666) * h_9ffefc4aa0 * h_b6d4fba15f;
+        let k_70779ccb05 = h_4436f8cab0;
         let k_707c689ff2 = h_a23fbe346e;
         let k_70a01582c4 = h_f16fbb31a4;
         let k_70ca307e14 = h_f5ffdb3043;
@@ -9085,6 +10343,9 @@ impl<T: Real> Prepared<T> {
         let k_70e833d9f2 = h_28b61e065d;
         let h_b7a3f9c66b = T::c(-1.5) * h_28b61e065d;
         let k_70e834d9f2 = h_b7a3f9c66b;
+        let h_52fe745a39 = T::c(0.016666666666666666) * h_4292cb7b27;
+        let h_391ae05656 = h_52fe745a39 * h_fefff4c422;
+        let k_70f618240c = h_391ae05656;
         let k_712319974a = h_43eba5bfcb;
         let k_714fb42166 = h_f75add7cff;
         let h_87ff0619f7 = T::c(0.03333333333333333) * h_dbda359092;
@@ -9096,10 +10357,21 @@ impl<T: Real> Prepared<T> {
         let h_efe1584739 = T::c(-0.004761904761904762) * h_b30314b16b;
         let k_7159bf1001 = h_efe1584739;
         let k_715c76b196 = h_4558e3704c;
+        let h_7ca21c46d0 = T::c(30.0) * h_29f88c6087;
+        let h_5c4f126016 = T::c(23.0) * h_1fee1cc90a;
+        let h_e08446ca08 = T::c(-16.0) * h_9dcd04426b;
+        let h_fbfdafb18d = h_5c4f126016 + h_e08446ca08;
+        let h_29bf1e40f4 = h_fbfdafb18d * ramp_length;
+        let h_593807415e = T::c(-37.0) * h_b04482ee9e;
+        let h_750a749e93 = h_29bf1e40f4 + h_593807415e;
+        let h_d6eb7bac9f = h_750a749e93 * ramp_length;
+        let h_63fab39e57 = h_7ca21c46d0 + h_d6eb7bac9f;
+        let h_6734d61b5c = T::c(0.0005208333333333333) * h_63fab39e57 * h_9ffefc4aa0;
+        let k_716ad2abe8 = h_6734d61b5c;
         let k_7179871ceb = h_de6b709ca0;
         let k_71938c5bac = h_6806489c03;
-        let h_3c52aca162 = T::c(1.5) * h_e14e039903;
-        let k_7194c0e094 = h_3c52aca162;
+        let h_1b3fceb9f7 = T::c(1.5) * h_18802f8d0a;
+        let k_7194c0e094 = h_1b3fceb9f7;
         let k_71958d34a5 = h_2d2079b747;
         let k_71ad65ac02 = h_17b0f35230;
         let k_71b1d4b617 = h_b070fd09c6;
@@ -9108,30 +10380,44 @@ impl<T: Real> Prepared<T> {
         let h_9f9c44af3b = h_b1fab72869 + h_efe67f16da;
         let h_31d5b82520 = T::c(0.008333333333333333) * h_9f9c44af3b * h_b2fb01256c;
         let k_71be55d693 = h_31d5b82520;
-        let h_a6b5d2e3ee = h_46faab9065 * h_c0a22ca4b2;
-        let h_cd19fffce4 = h_98a223c3bb + h_a6b5d2e3ee;
-        let h_a07e36d130 = h_cd19fffce4 * h_dcda773cf9;
-        let k_71d458f691 = h_a07e36d130;
-        let k_71d459f691 = h_265848e8ff;
-        let h_37756d471d = T::c(18.0) * h_edcf68b115;
-        let h_b7eb28a4ba = T::c(-60.0) * h_2b062210a1;
-        let h_3af8b6a371 = h_5cf23b92c9 + h_b7eb28a4ba;
-        let h_e91fd19176 = h_3af8b6a371 * ramp_length;
-        let h_0850b74326 = h_37756d471d + h_e91fd19176;
-        let h_52587ff3c9 = h_0850b74326 * h_1f9a5055c7;
-        let k_71d45bf691 = h_52587ff3c9;
-        let k_71d45ef691 = h_0755ca5e96;
+        let k_71e6e84168 = h_a0af381853;
         let k_71ee4d6c94 = h_3508bd028b;
-        let h_584f98d5e1 = T::c(0.016666666666666666) * h_f6c7f08810;
-        let k_7209ef9df8 = h_584f98d5e1;
+        let h_ffc861e702 = T::c(0.016666666666666666) * h_b79f16810e;
+        let k_7209ef9df8 = h_ffc861e702;
         let k_722cea41b8 = h_86422b7cd6;
         let k_723c611eda = h_17b0f35230;
+        let h_fe6f24c967 = T::c(32.0) * h_9dcd04426b;
+        let h_e9c95773bf = h_d13cbe76be + h_fe6f24c967;
+        let h_394efe821a = h_e9c95773bf * ramp_length;
+        let h_d1809fb3de = T::c(-16.0) * h_b04482ee9e;
+        let h_1588aa309a = h_394efe821a + h_d1809fb3de;
+        let h_53193f62e1 = h_1588aa309a * h_bb9fa26f7c;
+        let h_9475ed693a = h_53193f62e1 + h_651ec603d0;
+        let h_3aab5442e0 = T::c(-0.015625) * h_41dd8d5c20 * h_9475ed693a;
+        let k_72409d55c7 = h_3aab5442e0;
+        let h_20c6ead47a = T::c(115.0) * h_651ec603d0;
+        let h_34bdc3a88c = T::c(-680.0) * h_29f88c6087;
+        let h_488b1613ce = T::c(1130.0) * h_b04482ee9e;
+        let h_23bbe34b1f = T::c(-790.0) * h_9dcd04426b;
+        let h_d2391878bc = h_23bbe34b1f + h_80c706a3c7;
+        let h_817a11cfb4 = h_d2391878bc * ramp_length;
+        let h_90611fd657 = h_488b1613ce + h_817a11cfb4;
+        let h_44cf8ba089 = h_90611fd657 * ramp_length;
+        let h_69893d29ce = h_34bdc3a88c + h_44cf8ba089;
+        let h_f9788c59e4 = h_69893d29ce * ramp_length;
+        let h_18e2f80f80 = h_20c6ead47a + h_f9788c59e4;
+        let h_afc4083f88 = h_18e2f80f80 * ramp_length;
+        let h_a1ca8bb6a7 = h_5f3e2b60a8 + h_afc4083f88;
+        let h_914ab10b8e = h_895d8b4033 * h_a1ca8bb6a7;
+        let k_725ea30409 = h_914ab10b8e;
         let k_7266749802 = h_c266dd4f69;
         let k_726ea85237 = h_57df6dbd81;
         let k_727055b5a6 = h_62243745ed;
-        let h_20de9cf4ce = T::c(-0.002380952380952381) * h_5eec391cf1;
-        let k_7272b44d0a = h_20de9cf4ce;
+        let h_00d4f3554b = T::c(-0.002380952380952381) * h_ad1994f825;
+        let k_7272b44d0a = h_00d4f3554b;
         let k_72b954ac0f = h_2814dd111a;
+        let h_04d6c6f890 = T::c(5.0) * h_28f72e2833;
+        let h_32f7534ca8 = T::c(-8.0) * h_fdac39ae61;
         let h_467dda2e4e = h_56ee54571e * ramp_length;
         let h_6c5e69fdac = h_467dda2e4e + h_81b7d2c1f5;
         let h_5ad22382b5 = h_6c5e69fdac * ramp_length;
@@ -9158,24 +10444,26 @@ impl<T: Real> Prepared<T> {
         let k_7360160a0d = h_9f92ed0f17;
         let k_73666b7e55 = h_9759d2ac17;
         let k_736a5d7a96 = h_ead1f6d8a9;
-        let k_7378362581 = h_4dd4c6450b;
+        let k_7378362581 = h_79b4112851;
         let k_7380f43eac = h_11ae435194;
         let k_7391c5305d = h_71adf42749;
-        let k_739588befd = h_9b880d2e26;
-        let k_739df0f1d2 = h_20de9cf4ce;
+        let k_739588befd = h_bd183d27ac;
+        let k_739df0f1d2 = h_00d4f3554b;
         let k_73ac3a3f0d = h_dff8589eca;
-        let k_73b5e99e15 = h_7cac6400d4;
-        let k_73d3fce3b2 = h_fde7f91b0b;
-        let k_73d54968f0 = h_9b880d2e26;
+        let k_73b5e99e15 = h_df26286c97;
+        let k_73d3fce3b2 = h_d5b91833de;
+        let k_73d54968f0 = h_bd183d27ac;
         let k_73fa8968e2 = h_e56ff62547;
+        let h_0948cf07f9 = h_445ac66ced * h_71599180be;
+        let k_74231b9156 = h_0948cf07f9;
         let k_74251f665e = h_03495b2f75;
         let k_745805888e = h_b66682dfa9;
         let k_746b38f017 = h_6cfff8329e;
         let k_747b5c89d0 = h_54d6940b01;
-        let k_7495748ebf = h_ae24faad01;
+        let k_7495748ebf = h_dcb034baf7;
         let k_74d0a5c8f8 = h_2986915827;
         let k_74dc4db159 = h_6cfff8329e;
-        let k_74f5edc443 = h_842a1da8bb;
+        let k_74f5edc443 = h_196d648847;
         let k_750b7b507c = h_ead1f6d8a9;
         let k_7526445bd2 = h_d8a5cb378c;
         let k_756c0fc28f = h_11ae435194;
@@ -9183,26 +10471,38 @@ impl<T: Real> Prepared<T> {
         let k_75a6e1e631 = h_784e10d453;
         let k_75bce09ff6 = h_71fb84c7f7;
         let k_75c9186692 = h_2f100d3c52;
-        let k_75d2ac732b = h_1c2d988b93;
+        let k_75d2ac732b = h_c6d0235ac0;
         let k_75db391e0c = h_17b0f35230;
         let k_75dc4cd170 = h_e9a6f82e69;
         let k_75ffa367a8 = h_7206669fcd;
         let k_75ffa467a8 = h_6f434fb280;
-        let k_75ffa667a8 = h_acb66f9e69;
+        let k_75ffa667a8 = h_f43f9290eb;
         let k_7627cdfa0a = h_9c9342e7ba;
+        let h_1cf6e40db7 = T::c(-0.0004) * h_41dd8d5c20;
+        let h_193449a37e = T::c(-625.0) * h_1fee1cc90a;
+        let h_418f52f21c = T::c(1000.0) * h_9dcd04426b;
+        let h_25f20b1c29 = h_193449a37e + h_418f52f21c;
+        let h_a51249d67d = h_25f20b1c29 * ramp_length;
+        let h_c9cf231738 = T::c(-250.0) * h_b04482ee9e;
+        let h_a6798e112f = h_a51249d67d + h_c9cf231738;
+        let h_4154ac639f = h_a6798e112f * h_bb9fa26f7c;
+        let h_3205bd47b2 = h_4154ac639f + h_5bbf9b75d2;
+        let h_ecd8348476 = h_1cf6e40db7 * h_3205bd47b2;
+        let k_76295191cc = h_ecd8348476;
         let k_763db550f4 = h_6ee93c0260;
         let k_764d960f10 = h_03495b2f75;
         let k_7663d4c05b = h_9af4807e48;
-        let h_36bf109aaf = h_03df0dce25 * h_f8cff2ec95;
-        let k_766bd36bab = h_36bf109aaf;
-        let h_a9c26e7802 = T::c(4.0) * h_7b93f58367 * h_919cbba54a;
-        let k_766bd56bab = h_a9c26e7802;
+        let h_03ce8ee533 = T::c(-2.0) * ramp_damping;
+        let h_a1fbe22785 = h_03ce8ee533 * h_2a1175d8dd;
+        let k_766bd36bab = h_a1fbe22785;
+        let h_7c68da114b = h_7b93f58367 * h_b34b77f871;
+        let k_766bd56bab = h_7c68da114b;
         let h_5c12a39eb1 = T::c(4.0) * h_e63f5de55d * h_f8cff2ec95;
         let k_766bd66bab = h_5c12a39eb1;
         let h_053473596b = T::c(-2.4) * h_8d23fc7ce8;
         let k_766bd86bab = h_053473596b;
         let k_76833e2ab6 = h_11ae435194;
-        let k_76b13c9ab9 = h_20de9cf4ce;
+        let k_76b13c9ab9 = h_00d4f3554b;
         let k_76bf905dd9 = h_5165983eac;
         let k_76c11a6084 = h_297b7aeb3b;
         let k_76dbf46436 = h_7105c723ba;
@@ -9213,41 +10513,89 @@ impl<T: Real> Prepared<T> {
         let k_77144f2182 = h_ec3e13eb50;
         let k_7714542182 = h_b0474310f7;
         let k_77162a8564 = h_9c9342e7ba;
+        let h_a766a8c5a1 = T::c(-240.0) * h_29f88c6087;
+        let h_841eab5a8e = T::c(-2251.0) * h_1fee1cc90a;
+        let h_d77e9d52c6 = T::c(4255.0) * h_9dcd04426b;
+        let h_4e59e382b7 = h_841eab5a8e + h_d77e9d52c6;
+        let h_3b9416348a = h_4e59e382b7 * ramp_length;
+        let h_754e9b2a4d = T::c(-1760.0) * h_b04482ee9e;
+        let h_adf8c28e68 = h_3b9416348a + h_754e9b2a4d;
+        let h_fe76db48d9 = h_adf8c28e68 * ramp_length;
+        let h_54f8b7b480 = h_a766a8c5a1 + h_fe76db48d9;
+        let h_6966709796 = h_54f8b7b480 * ramp_length;
+        let h_14d144f131 = h_6966709796 + h_9e1a50c7a8;
+        let h_27c5d7c817 = h_14d144f131 * ramp_length;
+        let h_b83261978d = h_27c5d7c817 + h_815b3cd6b2;
+        let h_7132d78be6 = h_b83261978d * h_ea9a201770;
+        let k_771ce1d36a = h_7132d78be6;
         let h_55aee657c9 = -(h_0ee5199a68);
         let k_7722f2421b = h_55aee657c9;
         let k_772e8c33d8 = h_accd1577a9;
         let h_5b5573dfce = T::c(-0.009523809523809525) * h_8e029e45ee;
         let k_775344a2e8 = h_5b5573dfce;
         let k_776b0c17f6 = h_2013b37483;
+        let h_0afbf57c57 = T::c(-309.0) * h_9dcd04426b;
+        let h_ce44964d64 = T::c(163.0) * h_1fee1cc90a;
+        let h_320111caf1 = h_0afbf57c57 + h_ce44964d64;
+        let h_20690ab1b0 = h_320111caf1 * ramp_length;
+        let h_97b04bd05e = T::c(129.0) * h_b04482ee9e;
+        let h_85ba77cc94 = h_20690ab1b0 + h_97b04bd05e;
+        let h_3eb26417f9 = h_85ba77cc94 * ramp_length;
+        let h_fcbb188605 = T::c(17.0) * h_29f88c6087;
+        let h_f258b6515e = h_3eb26417f9 + h_fcbb188605;
+        let h_b7ef569a13 = T::c(-0.000225) * h_9ffefc4aa0 * h_f258b6515e;
+        let k_7770d06960 = h_b7ef569a13;
+        let h_1d4a6bf0ae = T::c(14467005.0) * h_815b3cd6b2;
+        let h_1ad1ab349e = T::c(-3827250.0) * h_651ec603d0;
+        let h_d76e301d72 = T::c(-1050000.0) * h_9dcd04426b;
+        let h_211c0933a5 = h_2c030f971c + h_d76e301d72;
+        let h_9153975c69 = h_211c0933a5 * h_dcc9016816;
+        let h_b2af762582 = h_1ad1ab349e + h_9153975c69;
+        let h_ad6c2499d4 = h_b2af762582 * ramp_length;
+        let h_de511937ad = h_1d4a6bf0ae + h_ad6c2499d4;
+        let h_4a588981aa = h_de511937ad * ramp_length;
+        let h_9682fc56e9 = T::c(-14880348.0) * h_5c40cb00c0;
+        let h_a8236b6508 = h_4a588981aa + h_9682fc56e9;
+        let h_05f74d40bf = h_a8236b6508 * ramp_length;
+        let h_1219593751 = T::c(4782969.0) * h_4f1a6a19ff;
+        let h_4116514911 = h_05f74d40bf + h_1219593751;
+        let h_58fc153ac8 = T::c(0.000000014285714285714286) * h_50af629c46;
+        let h_642248b29a = h_4116514911 * h_58fc153ac8;
+        let k_777763fba3 = h_642248b29a;
         let k_779075a0d7 = h_ead1f6d8a9;
-        let k_779b6e5cf6 = h_0755ca5e96;
-        let h_1f20c48a79 = T::c(-0.08) * h_919cbba54a;
-        let h_76d34b8230 = T::c(-25.0) * h_1fe61274c2;
-        let h_cebbb294f3 = h_c0a22ca4b2 * h_f1419a2437;
-        let h_e4f48971cf = h_76d34b8230 + h_cebbb294f3;
-        let h_1dcad016cb = h_e4f48971cf * ramp_length;
-        let h_c2a13eff0b = T::c(12.0) * h_edcf68b115;
-        let h_e6338b07b3 = h_1dcad016cb + h_c2a13eff0b;
-        let h_6c337ec402 = h_1f20c48a79 * h_e6338b07b3;
-        let k_779b735cf6 = h_6c337ec402;
-        let h_8fe3da761a = h_2b062210a1 + h_98a223c3bb;
-        let h_2797c4587f = h_8fe3da761a * h_dcda773cf9;
-        let k_779b745cf6 = h_2797c4587f;
-        let k_779b755cf6 = h_265848e8ff;
-        let k_77ab79b795 = h_7cac6400d4;
+        let k_77ab79b795 = h_df26286c97;
+        let h_71803fa00e = T::c(54.0) * h_815b3cd6b2;
+        let h_078733073f = T::c(-135.0) * h_b04482ee9e;
+        let h_2510793095 = T::c(-259.0) * h_1fee1cc90a;
+        let h_7f4153036c = T::c(529.0) * h_9dcd04426b;
+        let h_a2c8f331bd = h_2510793095 + h_7f4153036c;
+        let h_0fa7b84039 = h_a2c8f331bd * ramp_length;
+        let h_0ae622866c = h_078733073f + h_0fa7b84039;
+        let h_982b3025c0 = h_0ae622866c * ramp_length;
+        let h_f83254e413 = T::c(-195.0) * h_29f88c6087;
+        let h_a8ed6c3de1 = h_982b3025c0 + h_f83254e413;
+        let h_120d4c0861 = h_a8ed6c3de1 * ramp_length;
+        let h_bb5a55f068 = h_120d4c0861 + h_d7eaee12e8;
+        let h_a9a09a4c04 = h_bb5a55f068 * ramp_length;
+        let h_9021dccc9f = h_71803fa00e + h_a9a09a4c04;
+        let h_865c05fffd = h_9021dccc9f * ramp_length;
+        let h_aff05b5da6 = T::c(16.0) * h_5c40cb00c0;
+        let h_28b70d214a = h_865c05fffd + h_aff05b5da6;
+        let h_c0ec59bbcd = h_28b70d214a * h_2be1363a72;
+        let k_77b201cdc4 = h_c0ec59bbcd;
         let k_77b806627b = h_b21af19e21;
         let k_77c7865916 = h_159dba0731;
-        let k_77d78e1a45 = h_0435b142a7;
-        let h_c33b02407a = T::c(2.4) * h_938e22e018;
-        let k_77da37cabe = h_c33b02407a;
+        let k_77d78e1a45 = h_f00a7a3351;
+        let h_672e5dda99 = T::c(2.4) * h_5fb9ba440a;
+        let k_77da37cabe = h_672e5dda99;
         let k_77dd326d32 = h_95888d7b2a;
         let k_77e1963ea1 = h_e56ff62547;
         let k_77e9b13ee3 = h_b33d5ae260;
         let k_77ee44b6b4 = h_835a26ae05;
         let k_7811f9b7b2 = h_0e529873dd;
         let k_782952ac28 = h_f401cb133a;
-        let k_782b325228 = h_da77ff862d;
-        let k_782f8809df = h_ae24faad01;
+        let k_782b325228 = h_9a44c528ba;
+        let k_782f8809df = h_dcb034baf7;
         let k_783070d4c2 = h_64597b82ae;
         let k_7836658f0a = ramp_mass_per_length;
         let k_7866dee13b = h_d8a5cb378c;
@@ -9265,41 +10613,48 @@ impl<T: Real> Prepared<T> {
         let h_9a9971c73f = h_1ac8088776 + h_54525e1173;
         let k_78fe3c8087 = h_9a9971c73f;
         let k_79117bd746 = h_a92b8490bc;
-        let k_79130340db = h_c53a5efe87;
+        let k_79130340db = h_da3be7a381;
         let k_7918739ec3 = h_0a9708923a;
         let k_791a736130 = h_b96cf0865b;
         let k_791f193fb3 = h_b259efb012;
         let k_7927fb59a3 = h_fc3e6c00ca;
         let k_793939ff90 = ramp_mass_per_length;
         let k_79429237a0 = h_62243745ed;
-        let h_b4277b2aa0 = T::c(-0.016666666666666666) * h_0cc78c1cb5;
-        let k_7942dfe173 = h_b4277b2aa0;
-        let k_796094610e = h_0435b142a7;
+        let h_6e7d7b63ef = T::c(-0.016666666666666666) * h_354842324a;
+        let k_7942dfe173 = h_6e7d7b63ef;
+        let k_796094610e = h_f00a7a3351;
         let k_7972938114 = h_16d986a0b0;
         let k_7976e3b1ad = h_04d5412b0f;
         let k_7979d49a33 = h_03495b2f75;
+        let h_ee8219b9af = T::c(32.0) * h_815b3cd6b2;
+        let h_a6e5bcef62 = T::c(-400.0) * h_651ec603d0;
+        let h_672ab6fc8a = T::c(18750.0) * h_9dcd04426b;
+        let h_79656f50f6 = h_672ab6fc8a + h_db9fc71cc7;
+        let h_c0f7bc97fc = h_79656f50f6 * h_dcc9016816;
+        let h_727c383584 = h_a6e5bcef62 + h_c0f7bc97fc;
+        let h_f3626ac1f7 = h_727c383584 * ramp_length;
+        let h_b8a7ed5a34 = h_ee8219b9af + h_f3626ac1f7;
+        let h_1572526ab9 = h_b8a7ed5a34 * h_ea9a201770;
+        let k_797d85e99d = h_1572526ab9;
         let k_79892daad8 = h_2986915827;
-        let h_4f821bc036 = h_47af4780a6 * h_c0a22ca4b2;
-        let k_799debf4b0 = h_4f821bc036;
         let k_79bf07ef8f = h_54dd428c59;
         let k_79cd2a82d4 = h_a31b5c3f1c;
         let k_7a1fc1e328 = h_9c9342e7ba;
         let h_a2dc0272fb = -(h_f0a3dd95d0);
         let k_7a2a783e16 = h_a2dc0272fb;
-        let k_7a69981450 = h_2a420b4443;
+        let k_7a69981450 = h_3d65929621;
         let k_7a9bbb01c6 = h_c671f0326e;
         let k_7aa18eb07e = h_b96cf0865b;
         let h_f1d0748251 = T::c(4.0) * h_440c648ca8;
         let k_7abc2e1c3b = h_f1d0748251;
-        let h_3133b7405f = h_16bb0c2146 * h_9ffefc4aa0;
-        let h_58038311bb = T::c(4.0) * h_3133b7405f * h_61a8278de5;
-        let k_7abc2f1c3b = h_58038311bb;
+        let h_ca6aab4428 = T::c(4.0) * h_6a292f59dd;
+        let k_7abc2f1c3b = h_ca6aab4428;
         let k_7abc311c3b = h_5c12a39eb1;
-        let h_20e3966df1 = T::c(-2.0) * h_c1578ba6c4 * h_f8cff2ec95;
-        let k_7abc341c3b = h_20e3966df1;
-        let h_3332adb1a2 = T::c(4.0) * h_e14e039903;
-        let k_7abc35d1e5 = h_3332adb1a2;
-        let k_7abc3cd1e5 = h_3332adb1a2;
+        let h_06081bf64c = h_03ce8ee533 * h_adce86f527;
+        let k_7abc341c3b = h_06081bf64c;
+        let h_5492036a72 = T::c(4.0) * h_18802f8d0a;
+        let k_7abc35d1e5 = h_5492036a72;
+        let k_7abc3cd1e5 = h_5492036a72;
         let k_7ad60e3f63 = h_f096561aba;
         let h_21922de358 = T::c(0.03333333333333333) * h_1fee1cc90a;
         let k_7ae2fda761 = h_21922de358;
@@ -9313,14 +10668,41 @@ impl<T: Real> Prepared<T> {
         let h_35bd8d9b66 = h_1e6706905d + h_4e45672018;
         let h_073f5e2c29 = T::c(-0.08333333333333333) * h_35bd8d9b66;
         let k_7b57aaf062 = h_073f5e2c29;
+        let h_3fe6105923 = T::c(-757.0) * h_b04482ee9e;
+        let h_2b5396e345 = T::c(-136.0) * h_9dcd04426b;
+        let h_80cf9457b2 = h_2b5396e345 + h_4775ac6081;
+        let h_e41353fb28 = h_80cf9457b2 * ramp_length;
+        let h_a3eba6e731 = h_3fe6105923 + h_e41353fb28;
+        let h_4942ba22af = h_a3eba6e731 * ramp_length;
+        let h_a48eabd46d = T::c(550.0) * h_29f88c6087;
+        let h_d987aa1882 = h_4942ba22af + h_a48eabd46d;
+        let h_4c4012cc4f = T::c(0.0001215) * h_9ffefc4aa0 * h_d987aa1882;
+        let k_7b598c2308 = h_4c4012cc4f;
+        let h_52bf06a60f = T::c(4.0) * h_b04482ee9e;
+        let h_af47f6594a = T::c(-20.0) * h_9dcd04426b;
+        let h_0fce2e791f = h_3dbcb60b2e + h_af47f6594a;
+        let h_f15807320e = h_0fce2e791f * ramp_length;
+        let h_3f614ed0b3 = h_52bf06a60f + h_f15807320e;
+        let h_d1036a8580 = T::c(-0.02) * h_3f614ed0b3;
+        let k_7b60c20c79 = h_d1036a8580;
         let k_7b65f2991e = h_2bedf4cce7;
         let k_7b7a18865f = h_4558e3704c;
         let h_d3fed60c99 = T::c(0.009523809523809525) * ramp_length;
         let k_7b7cf2eae6 = h_d3fed60c99;
         let k_7b802d6a44 = h_45961e1235;
-        let k_7b89183544 = h_dcc5567162;
+        let k_7b89183544 = h_f6c25ac2fe;
         let k_7b8ef57007 = h_822b1bf777;
-        let k_7b9faf94cc = h_1c2d988b93;
+        let h_25867acd88 = T::c(-223.0) * h_b04482ee9e;
+        let h_4a162aefb1 = T::c(-79.0) * h_9dcd04426b;
+        let h_4c505aef5e = h_07672c0428 + h_4a162aefb1;
+        let h_9d102b11a1 = h_4c505aef5e * ramp_length;
+        let h_efcd62fc6e = h_25867acd88 + h_9d102b11a1;
+        let h_85ece44c7e = h_efcd62fc6e * ramp_length;
+        let h_c8fda8ad23 = T::c(175.0) * h_29f88c6087;
+        let h_4d68f747af = h_85ece44c7e + h_c8fda8ad23;
+        let h_3ec67cc847 = T::c(0.000144) * h_4d68f747af * h_9ffefc4aa0;
+        let k_7b951a0a5d = h_3ec67cc847;
+        let k_7b9faf94cc = h_c6d0235ac0;
         let k_7bc8e64038 = h_2e8bc669e9;
         let k_7bdfddf2d0 = h_cc01b55508;
         let k_7be4bf5857 = h_7b40b2fdf4;
@@ -9334,9 +10716,9 @@ impl<T: Real> Prepared<T> {
         let k_7c247cb15c = h_d8a5cb378c;
         let k_7c2f774f7d = h_4558e3704c;
         let k_7c316fe05e = h_10d479e91b;
-        let k_7c3a2785c3 = h_dcc5567162;
-        let h_10279ccff0 = T::c(2.0) * h_e14e039903;
-        let k_7c42efe09a = h_10279ccff0;
+        let k_7c3a2785c3 = h_f6c25ac2fe;
+        let h_a73f1ef8a0 = T::c(2.0) * h_18802f8d0a;
+        let k_7c42efe09a = h_a73f1ef8a0;
         let k_7c59cdd578 = h_fc3e6c00ca;
         let k_7c645608d8 = h_793c2b0ac7;
         let k_7c655bf7bd = h_13af022ab8;
@@ -9346,19 +10728,16 @@ impl<T: Real> Prepared<T> {
         let h_163f8090c3 = h_0139dd96f1 + h_93f7799f20;
         let h_badf5db471 = T::c(-0.5) * h_163f8090c3;
         let k_7cc04b326d = h_badf5db471;
-        let k_7ccf7d8113 = h_8c01f4abda;
-        let k_7ceb284ab0 = h_924a4d4430;
+        let k_7ccf7d8113 = h_cbf4cf2252;
+        let k_7ceb284ab0 = h_1c6c4e9c92;
         let k_7cfc567abc = h_8918125f3c;
-        let k_7d1a575e9c = h_842a1da8bb;
+        let k_7d1a575e9c = h_196d648847;
         let k_7d1fddf9a6 = h_4eb717035a;
         let k_7d2451613d = h_3b2b647bbc;
-        let k_7d28df22b2 = h_69ad17a471;
+        let k_7d28df22b2 = h_1deb9c8c55;
         let k_7d2a621e0f = h_51d0331a2c;
-        let k_7d3446143a = h_9e355f6091;
-        let h_603c14f659 = h_39b9c42210 + h_dd7e511234;
-        let h_a7dd29a6e9 = T::c(6.0) * h_603c14f659 * h_919cbba54a;
-        let k_7d36761c3b = h_a7dd29a6e9;
-        let k_7d36791c3b = h_e6997e48ff;
+        let k_7d3446143a = h_4906ada1fc;
+        let k_7d4bc76564 = h_61ca69cffd;
         let k_7d5d7111b5 = h_4eb717035a;
         let k_7d616f455d = h_1819933b4b;
         let k_7d642b55b9 = h_74061650ad;
@@ -9372,9 +10751,46 @@ impl<T: Real> Prepared<T> {
         let k_7d87fb47e5 = h_9b7b249730;
         let k_7dc1c38e68 = h_b6fd064d9b;
         let k_7dc8735a1b = h_8cf561d8f9;
+        let h_2041620e97 = T::c(-12510.0) * h_29f88c6087;
+        let h_5675b18bdf = T::c(-15643.0) * h_9dcd04426b;
+        let h_dc47bf61a6 = T::c(4073.0) * h_1fee1cc90a;
+        let h_af9cc7c028 = h_5675b18bdf + h_dc47bf61a6;
+        let h_8bb6c14aa6 = h_af9cc7c028 * ramp_length;
+        let h_d092a56e4a = T::c(21870.0) * h_b04482ee9e;
+        let h_bfb0379f31 = h_8bb6c14aa6 + h_d092a56e4a;
+        let h_945d8c33f7 = h_bfb0379f31 * ramp_length;
+        let h_d3859648d7 = h_2041620e97 + h_945d8c33f7;
+        let h_950680219b = h_d3859648d7 * ramp_length;
+        let h_ddc6ae0459 = T::c(1645.0) * h_651ec603d0;
+        let h_5195a14570 = h_950680219b + h_ddc6ae0459;
+        let h_31ab0df49e = h_5195a14570 * ramp_length;
+        let h_ee4ec8005f = T::c(537.0) * h_815b3cd6b2;
+        let h_7d1139d037 = h_31ab0df49e + h_ee4ec8005f;
+        let h_0dd0b12012 = h_7d1139d037 * ramp_length;
+        let h_2aabee1475 = T::c(28.0) * h_5c40cb00c0;
+        let h_2791e9056e = h_0dd0b12012 + h_2aabee1475;
+        let h_5b9a019085 = h_2791e9056e * h_e8fed16423;
+        let k_7df53764c0 = h_5b9a019085;
         let k_7df7b231a0 = h_03495b2f75;
         let k_7e0002115f = riding_mass;
-        let k_7e3ed1891f = h_ae24faad01;
+        let k_7e3aa3fcbe = h_072857ccf1;
+        let k_7e3ed1891f = h_dcb034baf7;
+        let h_10fe804ea8 = T::c(-315.0) * h_651ec603d0;
+        let h_a652599c61 = T::c(-30.0) * h_b04482ee9e;
+        let h_a5f3215056 = T::c(-343.0) * h_1fee1cc90a;
+        let h_f91e436d52 = T::c(615.0) * h_9dcd04426b;
+        let h_784078a6db = h_a5f3215056 + h_f91e436d52;
+        let h_acfb53c74e = h_784078a6db * ramp_length;
+        let h_9daef2c698 = h_a652599c61 + h_acfb53c74e;
+        let h_43bbb34f30 = h_9daef2c698 * ramp_length;
+        let h_5811e452ea = T::c(-170.0) * h_29f88c6087;
+        let h_bec0995c30 = h_43bbb34f30 + h_5811e452ea;
+        let h_9ccad0cdc1 = h_bec0995c30 * ramp_length;
+        let h_63243ec4d4 = h_10fe804ea8 + h_9ccad0cdc1;
+        let h_62b0646cbd = h_63243ec4d4 * ramp_length;
+        let h_bb966a3771 = h_27c304a92e + h_62b0646cbd;
+        let h_0997c5a04c = h_bb966a3771 * h_cfe3016dee;
+        let k_7e47310b73 = h_0997c5a04c;
         let k_7e5d84b98d = h_d2ec550e64;
         let k_7e793aaac0 = h_6ee93c0260;
         let h_0885b007af = T::c(-0.002380952380952381) * h_bfeae6df59;
@@ -9396,15 +10812,15 @@ impl<T: Real> Prepared<T> {
         let k_7ee80899b9 = h_11ae435194;
         let k_7ef4bcfd9f = h_5e458ba036;
         let k_7f10efd42a = h_848107ebd9;
-        let k_7f173dc63b = h_fa38ff2752;
+        let k_7f173dc63b = h_000ec46ceb;
         let k_7f1959169c = h_c19c48c54a;
         let k_7f1b46e365 = h_a8863a77ea;
         let k_7f1be994a3 = h_4b8871c0d3;
         let k_7f1bea94a3 = h_33ef033be7;
         let k_7f1beb94a3 = h_dda6d7a030;
         let k_7f1bf094a3 = h_12910abd5c;
-        let h_27fb362d52 = -(h_3b97b71802);
-        let k_7f279a515e = h_27fb362d52;
+        let h_d1f61f40b1 = -(h_1968ac153e);
+        let k_7f279a515e = h_d1f61f40b1;
         let k_7f2a637f7b = h_4558e3704c;
         let k_7f2d4be76e = h_b070fd09c6;
         let k_7f2d4ce76e = h_d1e26f7af6;
@@ -9418,6 +10834,27 @@ impl<T: Real> Prepared<T> {
         let k_7f9b709cd0 = h_5738f990b6;
         let k_7faf456151 = h_ad6d50a816;
         let k_7fb8950632 = h_3b2b647bbc;
+        let h_0dc1a16752 = T::c(495.0) * h_651ec603d0;
+        let h_37cd7f241f = T::c(627.0) * h_9dcd04426b;
+        let h_ff79c84f69 = T::c(-617.0) * h_1fee1cc90a;
+        let h_9090ac7bbb = h_37cd7f241f + h_ff79c84f69;
+        let h_171691d8a8 = h_9090ac7bbb * ramp_length;
+        let h_2026bd78b8 = h_171691d8a8 + h_b5ab438735;
+        let h_97eda07cb8 = h_2026bd78b8 * ramp_length;
+        let h_c752f40304 = T::c(590.0) * h_29f88c6087;
+        let h_990b117416 = h_97eda07cb8 + h_c752f40304;
+        let h_41bc8a7e2c = h_990b117416 * ramp_length;
+        let h_537df69472 = h_0dc1a16752 + h_41bc8a7e2c;
+        let h_82c7d9e8b4 = h_537df69472 * ramp_length;
+        let h_9605a19664 = T::c(-2673.0) * h_815b3cd6b2;
+        let h_b9d0239fad = h_82c7d9e8b4 + h_9605a19664;
+        let h_61f113c54d = h_b9d0239fad * ramp_length;
+        let h_7a254da1d3 = T::c(1458.0) * h_5c40cb00c0;
+        let h_17734e9546 = h_61f113c54d + h_7a254da1d3;
+        let h_a58c55a77e = T::c(0.0000243) * h_919cbba54a;
+        let h_a6a14a8e8c = h_17734e9546 * h_a58c55a77e;
+        let k_7fbfbbc049 = h_a6a14a8e8c;
+        let k_7fc6925a3f = h_e322fd7e12;
         let k_7fd3024c7d = h_a8863a77ea;
         let k_7fd3034c7d = h_17b0f35230;
         let k_7fd3054c7d = h_11dac7b477;
@@ -9438,6 +10875,22 @@ impl<T: Real> Prepared<T> {
         let h_db383ab13d = h_a3f0e650e3 + h_efa7e2ac31;
         let h_92aed94da3 = -(h_db383ab13d);
         let k_8069cb2272 = h_92aed94da3;
+        let h_4e620ed11b = T::c(715.0) * h_651ec603d0;
+        let h_d22291bd48 = T::c(-3330.0) * h_29f88c6087;
+        let h_175d7679cb = T::c(5230.0) * h_b04482ee9e;
+        let h_7056a53553 = T::c(-3565.0) * h_9dcd04426b;
+        let h_f82998d1ba = T::c(903.0) * h_1fee1cc90a;
+        let h_15bcce2418 = h_7056a53553 + h_f82998d1ba;
+        let h_5b48cc9645 = h_15bcce2418 * ramp_length;
+        let h_e7af463914 = h_175d7679cb + h_5b48cc9645;
+        let h_f84ebd1379 = h_e7af463914 * ramp_length;
+        let h_c49587b149 = h_d22291bd48 + h_f84ebd1379;
+        let h_637f7ce84d = h_c49587b149 * ramp_length;
+        let h_e155fcedb0 = h_4e620ed11b + h_637f7ce84d;
+        let h_47ea75730e = h_e155fcedb0 * ramp_length;
+        let h_6cf0732ae1 = h_47ea75730e + h_f4e855954e;
+        let h_d69aafdc71 = h_43013ced50 * h_6cf0732ae1;
+        let k_807002599b = h_d69aafdc71;
         let k_807e0915f5 = h_a8863a77ea;
         let k_808a5997b9 = h_e11956044d;
         let k_80a28c94f7 = h_db383ab13d;
@@ -9455,10 +10908,10 @@ impl<T: Real> Prepared<T> {
         let k_818ab0c134 = h_92aeede5e8;
         let k_81a847fcc6 = h_0a9708923a;
         let k_81b73be161 = ramp_mass_per_length;
-        let k_81bc7b4aca = h_3a9b3dd0bd;
-        let h_ce21ae64c7 = T::c(-7.2) * h_e14e039903;
-        let k_81bc7c4aca = h_ce21ae64c7;
-        let k_81bc7d4aca = h_0d31a7e039;
+        let k_81bc7b4aca = h_7cfa5c23b9;
+        let h_f7deeaa2a2 = T::c(-7.2) * h_18802f8d0a;
+        let k_81bc7c4aca = h_f7deeaa2a2;
+        let k_81bc7d4aca = h_bd460538a2;
         let k_81ed0323f9 = h_1113b7359d;
         let k_81ed0423f9 = h_21560c707a;
         let h_688ecce0a7 = T::c(-0.007142857142857143) * h_1fee1cc90a;
@@ -9468,20 +10921,35 @@ impl<T: Real> Prepared<T> {
         let k_8279fe2170 = h_1fee1cc90a;
         let k_827e7215a3 = h_3b5e04de96;
         let k_828d4fec18 = h_0c6570977d;
-        let k_8292f17943 = h_a94d7be2da;
+        let k_8292f17943 = h_06eeca97ea;
         let k_8292f430f8 = h_f096561aba;
         let k_82afa99ad0 = h_2814dd111a;
-        let h_2488759ae0 = T::c(3.6) * h_e14e039903;
-        let k_82bf12e09d = h_2488759ae0;
+        let h_1f6e12667b = T::c(3.6) * h_18802f8d0a;
+        let k_82bf12e09d = h_1f6e12667b;
+        let h_1e7daa09b6 = T::c(-105.0) * h_29f88c6087;
+        let h_247d1070fa = T::c(-502.0) * h_1fee1cc90a;
+        let h_e76a3bf5e6 = T::c(885.0) * h_9dcd04426b;
+        let h_3148f391e2 = h_247d1070fa + h_e76a3bf5e6;
+        let h_9ffa1f0e38 = h_3148f391e2 * ramp_length;
+        let h_dc535f0c28 = T::c(-270.0) * h_b04482ee9e;
+        let h_5d68dd4a2c = h_9ffa1f0e38 + h_dc535f0c28;
+        let h_b1a0a70ea3 = h_5d68dd4a2c * ramp_length;
+        let h_7e3c5352eb = h_1e7daa09b6 + h_b1a0a70ea3;
+        let h_5e9cd3e415 = h_7e3c5352eb * ramp_length;
+        let h_a3705ad785 = h_5e9cd3e415 + h_d7eaee12e8;
+        let h_cb6ef962a2 = h_a3705ad785 * ramp_length;
+        let h_3337f21a43 = h_cb6ef962a2 + h_ec8ea27f20;
+        let h_387826452e = T::c(0.000128) * h_3337f21a43 * h_d16e7331ff;
+        let k_82c488a55f = h_387826452e;
         let k_82c54c3bbb = h_7d136f40a1;
         let k_82e4d82750 = h_312b9694bd;
         let k_830970ffa7 = h_d8a5cb378c;
         let h_d68520fedd = h_4f1fdbf475 * h_a2c1ecc6d4;
         let k_83347cd0ab = h_d68520fedd;
-        let k_833481d0ab = h_36bf109aaf;
+        let k_833481d0ab = h_a1fbe22785;
         let h_160fba9a74 = T::c(-2.0) * h_7b525aea85;
         let k_833482d0ab = h_160fba9a74;
-        let k_833483d0ab = h_20e3966df1;
+        let k_833483d0ab = h_06081bf64c;
         let k_8334cfbea4 = h_c94d981927;
         let k_8334d0bea4 = h_75b45633db;
         let k_8334d1bea4 = h_864177875b;
@@ -9501,23 +10969,64 @@ impl<T: Real> Prepared<T> {
         let k_83e8f9cf00 = h_3aec9061c2;
         let k_841c72ad9c = h_7833f6f99f;
         let k_8431f5a376 = h_62243745ed;
-        let k_84481b4ffb = h_bb315bbd64;
-        let k_844a69c7bc = h_dcc5567162;
+        let h_015d5395a9 = T::c(-375.0) * h_29f88c6087;
+        let h_3dca39fcfc = T::c(125.0) * h_9dcd04426b;
+        let h_ce2ff3e0ef = h_21d6a78678 + h_3dca39fcfc;
+        let h_db3c9130ed = h_ce2ff3e0ef * ramp_length;
+        let h_b9528cfb41 = h_851dd425c6 + h_db3c9130ed;
+        let h_12d754d857 = h_b9528cfb41 * ramp_length;
+        let h_eef278738b = h_015d5395a9 + h_12d754d857;
+        let h_abac983894 = h_eef278738b * ramp_length;
+        let h_e66d274246 = T::c(64.0) * h_651ec603d0;
+        let h_267d170345 = h_abac983894 + h_e66d274246;
+        let h_d7afb5972a = h_20d7b65f61 * h_267d170345;
+        let k_8445c10f07 = h_d7afb5972a;
+        let k_84481b4ffb = h_9c36e11677;
+        let k_844a69c7bc = h_f6c25ac2fe;
         let k_844a6cc7bc = h_6ee93c0260;
         let k_845feba4ca = h_b0474310f7;
         let k_845ff2a4ca = h_ec3e13eb50;
+        let h_ba1d6447b4 = T::c(-0.245) * h_8af4465bed;
+        let k_84666d3855 = h_ba1d6447b4;
         let k_8469841cfd = h_e11956044d;
         let k_84853f7ae2 = h_fa50c16744;
         let k_8485997b15 = h_c731127b99;
         let k_848d51d289 = h_8ce63b7a7c;
         let k_8490bd7e5e = h_1819933b4b;
+        let h_227b5e4286 = T::c(69629.0) * h_815b3cd6b2;
+        let h_2e39096265 = T::c(-850000.0) * h_9dcd04426b;
+        let h_c7d212acd6 = h_2e39096265 + h_4106f79b4f;
+        let h_a78b855a86 = h_c7d212acd6 * ramp_length;
+        let h_beb30ce6c0 = T::c(700000.0) * h_b04482ee9e;
+        let h_3e1c7d9db7 = h_a78b855a86 + h_beb30ce6c0;
+        let h_0b1059e279 = h_3e1c7d9db7 * h_bb9fa26f7c;
+        let h_d831289664 = T::c(-222950.0) * h_651ec603d0;
+        let h_6ee732fbf4 = h_0b1059e279 + h_d831289664;
+        let h_f52c89e81b = h_6ee732fbf4 * ramp_length;
+        let h_05bbfc4496 = h_227b5e4286 + h_f52c89e81b;
+        let h_85f818578d = h_05bbfc4496 * h_43013ced50;
+        let k_849b7e6315 = h_85f818578d;
         let k_84b21274da = h_6ee93c0260;
         let k_84cb58efa4 = h_1547fcdc37;
         let k_84e1cffbab = h_e9a6f82e69;
         let k_85297f6c7a = h_4558e3704c;
+        let h_dcf68f9210 = T::c(-84.0) * h_5c40cb00c0;
+        let h_dff6b52ae2 = T::c(-1750.0) * h_651ec603d0;
+        let h_554fcb92fb = T::c(-350000.0) * h_9dcd04426b;
+        let h_bbbbb0e885 = h_554fcb92fb + h_99b0c35a5a;
+        let h_ea43cbe85a = h_bbbbb0e885 * h_dcc9016816;
+        let h_6b1d814e1d = h_dff6b52ae2 + h_ea43cbe85a;
+        let h_85d4ceffa2 = h_6b1d814e1d * ramp_length;
+        let h_8920d373a6 = h_85d4ceffa2 + h_b3e17f3dc7;
+        let h_fa02877d01 = h_8920d373a6 * ramp_length;
+        let h_7a5e1acd35 = h_dcf68f9210 + h_fa02877d01;
+        let h_e81032c5dd = h_7a5e1acd35 * ramp_length;
+        let h_05e50173bb = h_9752c64cac + h_e81032c5dd;
+        let h_809ef3ddc0 = h_05e50173bb * h_e4c05b4c96;
+        let k_8530452554 = h_809ef3ddc0;
         let k_8531e56ea9 = h_17b0f35230;
         let k_85348ade24 = h_4558e3704c;
-        let k_853aa87b41 = h_3aab0acfe9;
+        let k_853aa87b41 = h_c4ed7654c0;
         let k_853e3d1581 = h_2e5225029f;
         let k_854976331d = h_f6dedd57af;
         let k_855ff69776 = h_0a9708923a;
@@ -9527,26 +11036,48 @@ impl<T: Real> Prepared<T> {
         let k_858dd4ca20 = h_e78d1b22dc;
         let k_858dd7ca20 = h_31dd5b35e7;
         let k_8591b13f6a = h_31dd5b35e7;
-        let k_85a77af39c = h_5b559b5885;
+        let k_85a77af39c = h_fae068fc83;
         let k_85b8846b0d = h_3e98f19761;
         let k_85be5bb3ef = h_6cfff8329e;
         let k_85bec2e7ec = ramp_mass_per_length;
         let k_85c2d8992d = h_c266dd4f69;
         let k_85e35308b5 = h_b259efb012;
         let k_85e7b774bb = h_f71cf2a27d;
+        let h_8aa90d9002 = T::c(-2100.0) * h_9dcd04426b;
+        let h_f3341ef23f = T::c(2000.0) * h_1fee1cc90a;
+        let h_4cad1c4789 = h_8aa90d9002 + h_f3341ef23f;
+        let h_7e37691851 = h_4cad1c4789 * h_bb9fa26f7c;
+        let h_d58bcc4d73 = T::c(343.0) * h_29f88c6087;
+        let h_5215c3f018 = h_7e37691851 + h_d58bcc4d73;
+        let h_3bd1a2b8c6 = T::c(-0.00016666666666666666) * h_5215c3f018;
+        let k_85f1e5b2ca = h_3bd1a2b8c6;
         let k_86069fb162 = h_51d0331a2c;
         let k_860aae7952 = h_e948a557f8;
         let h_0dd1abc304 = T::c(4.0) * h_4f1fdbf475;
         let k_86150b2d27 = h_0dd1abc304;
         let k_86292be1ea = h_17b0f35230;
+        let h_3e19cb69a1 = T::c(-0.18) * h_2ee291a1b8;
+        let k_8647b0dd22 = h_3e19cb69a1;
         let k_865436fdd6 = h_8a20872af7;
-        let k_86754f76e5 = h_c5d529d146;
+        let k_86754f76e5 = h_6f289084e3;
         let k_8687f60206 = h_297b7aeb3b;
         let k_869572b6cd = h_5e458ba036;
         let k_869e4da822 = h_297b7aeb3b;
         let k_869f863275 = h_9f92ed0f17;
         let k_86a7dae9cb = h_65b8d4d83e;
         let k_86cd23fb06 = h_62243745ed;
+        let h_413cb7fc9d = T::c(18750.0) * h_b04482ee9e;
+        let h_9609d3970d = h_021a8c0ce4 + h_42601fc272;
+        let h_b9fd2d7edb = h_9609d3970d * ramp_length;
+        let h_b91fe7b769 = h_413cb7fc9d + h_b9fd2d7edb;
+        let h_80832ffeaa = h_b91fe7b769 * h_bb9fa26f7c;
+        let h_d7c171a2f7 = T::c(-4725.0) * h_651ec603d0;
+        let h_5c41cd786b = h_80832ffeaa + h_d7c171a2f7;
+        let h_0702874012 = h_5c41cd786b * ramp_length;
+        let h_28d18d9530 = T::c(1296.0) * h_815b3cd6b2;
+        let h_1bdcfbebae = h_0702874012 + h_28d18d9530;
+        let h_da5dbfeab8 = h_1bdcfbebae * h_895d8b4033;
+        let k_86dcd6393c = h_da5dbfeab8;
         let k_86e5dd54e6 = h_12910abd5c;
         let h_033c978dd2 = h_a46c279bd9 * ramp_area_moment;
         let h_55b9e5ee18 = T::c(-6.0) * h_8cf0c3a677;
@@ -9554,13 +11085,13 @@ impl<T: Real> Prepared<T> {
         let h_88e5f6f016 = h_55b9e5ee18 + h_9fd0b682e0;
         let h_58456251a7 = h_88e5f6f016 * ramp_length;
         let h_ceffab7511 = h_033c978dd2 + h_58456251a7;
-        let h_8c346b1e8e = h_869ba62d08 * h_919cbba54a * h_ceffab7511;
-        let k_86e8b019f4 = h_8c346b1e8e;
-        let h_bd0a1eb6f6 = -(h_9fd0b682e0);
+        let h_5e39d48e02 = T::c(2.0) * h_5262e8f8fe * h_ceffab7511;
+        let k_86e8b019f4 = h_5e39d48e02;
+        let h_10a0578fdd = h_a1b561a869 * ramp_area_moment;
         let h_ca58ee0edd = T::c(2.0) * h_8cf0c3a677;
-        let h_6e2b3754d3 = h_bd0a1eb6f6 + h_ca58ee0edd;
-        let h_ae40e9357a = h_6e2b3754d3 * h_b629ce3e57;
-        let k_86e8b119f4 = h_ae40e9357a;
+        let h_cca9b52c8e = h_10a0578fdd + h_ca58ee0edd;
+        let h_82863791f4 = T::c(2.0) * h_4292cb7b27 * h_cca9b52c8e;
+        let k_86e8b119f4 = h_82863791f4;
         let k_86e8b219f4 = h_b39c5d9494;
         let k_86e8b319f4 = h_610e7fad7c;
         let k_87088a484b = h_312b9694bd;
@@ -9574,10 +11105,12 @@ impl<T: Real> Prepared<T> {
         let k_8744b96b27 = h_066ccc30ed;
         let k_8748728d18 = h_566e71fc8c;
         let k_875137c186 = h_63039c64a9;
-        let k_877d6715e9 = h_dcc5567162;
+        let k_877d6715e9 = h_f6c25ac2fe;
         let k_87a1f48aa7 = h_1f5997207e;
         let k_87a4d3b699 = h_cba1adccbd;
         let k_87be2a364b = h_6ee93c0260;
+        let h_949b1941d5 = h_4292cb7b27 * h_a76e883971;
+        let k_87c29505b4 = h_949b1941d5;
         let k_87d616ac60 = h_9c9342e7ba;
         let k_87dd931b3b = ramp_mass_per_length;
         let k_87fd935731 = h_2986915827;
@@ -9598,26 +11131,21 @@ impl<T: Real> Prepared<T> {
         let k_88f555a696 = h_11dac7b477;
         let k_890f1730fb = h_31dd5b35e7;
         let k_892957a578 = h_2f7a0d65b2;
-        let k_893d00a226 = h_7cac6400d4;
+        let k_893d00a226 = h_df26286c97;
         let k_8949e97825 = h_b0474310f7;
         let k_8949f07825 = h_ec3e13eb50;
         let k_89537a258b = h_bb5b4e51d5;
         let k_8958a15c76 = h_11dac7b477;
-        let k_899dcdc841 = h_634fd6cd60;
+        let k_899dcdc841 = h_8c38e876bd;
         let k_89a96c6aca = h_62243745ed;
         let k_89af8be3e7 = h_d0f363a8b0;
         let k_89cc40b463 = h_86422b7cd6;
+        let k_89e08ed4ee = h_04b360c94e;
+        let k_89e6f835aa = h_aeed16e857;
         let k_89ea20e1a5 = h_037f143057;
         let k_8a0ec0f2de = h_5cf094452b;
         let k_8a1ba01233 = h_4558e3704c;
         let k_8a2cabb789 = h_11ae435194;
-        let k_8a3ed26f2b = h_265848e8ff;
-        let h_4907387f8b = h_34945d8a3a * h_c5fef3dd1e;
-        let k_8a3ed36f2b = h_4907387f8b;
-        let h_2afd39c084 = h_1fe61274c2 + h_ec0745ffa8;
-        let h_1bc239774f = h_2afd39c084 * h_446a32e2b9;
-        let k_8a3ed46f2b = h_1bc239774f;
-        let k_8a3ed96f2b = h_0755ca5e96;
         let k_8a80f48d94 = h_7ba6443188;
         let k_8a8a93b369 = h_b21af19e21;
         let k_8a8fac8a29 = h_e06828c376;
@@ -9630,8 +11158,22 @@ impl<T: Real> Prepared<T> {
         let h_600299e788 = h_2d68f0464a + h_5e862e711c;
         let k_8af821e2ab = h_600299e788;
         let k_8b07e6bc26 = h_8f5d580259;
-        let h_601be157d2 = h_1f16b2fed8 * h_a0c046b353;
-        let h_9ea7a193a5 = h_6355f83c98 * h_c5e9027b04;
+        let h_8ddcbc886b = T::c(15.0) * h_5175444006;
+        let h_278d52cc6b = T::c(15.0) * h_77c8e3be9f;
+        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
+        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
+        let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
+        let h_a321e002ef = h_3a7b8c95ba * ramp_length;
+        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
+        let h_0081aa224b = h_a321e002ef + h_bf6e573563;
+        let h_a1c1556de7 = h_0081aa224b * ramp_length;
+        let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
+        let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
+        let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
+        let h_9157c19ba9 = h_61787c1a6a * ramp_length;
+        let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
+        let h_93cdbf615c = h_ce6b30cdbb.recip();
+        let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
         let h_0469810c10 = T::c(-6.0) * h_489487a9e7;
         let h_68023a5fb3 = T::c(15.0) * h_a862679693;
         let h_8c25c8eba1 = T::c(-20.0) * h_dcc9016816;
@@ -9649,40 +11191,27 @@ impl<T: Real> Prepared<T> {
         let h_d24a0eb08c = h_a862679693 * h_bb9fa26f7c;
         let h_4a3a26ec29 = h_55c2bdae81 + h_d24a0eb08c;
         let h_0735d39b9b = h_4a3a26ec29.recip();
+        let h_e92642928a = h_0735d39b9b * h_c0a22ca4b2;
+        let h_8df5b97569 = T::c(-36.0) * h_ccbd12e321 * h_e92642928a;
+        let h_2452a6b163 = h_6e9e388f2b + h_8df5b97569;
+        let h_60aa1b4c0e = h_2452a6b163 * ramp_length;
+        let h_5da1d9782d = T::c(36.0) * h_77c8e3be9f * h_e92642928a;
+        let h_d36d7c4624 = h_5da1d9782d + h_983cf0ef0a;
+        let h_af0af49d5d = h_d36d7c4624 * ramp_damping;
+        let h_a526f1e389 = h_60aa1b4c0e + h_af0af49d5d;
+        let h_0554209b15 = h_a526f1e389 * ramp_length;
+        let h_8284a2ac90 = h_1f16b2fed8 * h_c0a22ca4b2 * h_f31b3b32e6;
+        let h_9ea7a193a5 = h_6355f83c98 * h_c5e9027b04;
         let h_aca4e34e5f = h_0735d39b9b * h_2b062210a1;
         let h_337fa603c3 = h_9ea7a193a5 + h_aca4e34e5f;
         let h_698c2d918d = T::c(-12.0) * h_337fa603c3 * ramp_support;
         let h_96714073de = T::c(24.0) * h_42362561ea * h_c0a22ca4b2;
         let h_6784a724da = h_698c2d918d + h_96714073de;
         let h_b8617b117c = h_6784a724da * ramp_support;
-        let h_5a23bdb3aa = h_601be157d2 + h_b8617b117c;
-        let h_7b51025475 = h_5a23bdb3aa * ramp_damping;
-        let h_8ddcbc886b = T::c(15.0) * h_5175444006;
-        let h_7e6e3a6ae1 = h_3c132b9cde + ramp_length;
-        let h_b67bef4d7e = h_7e6e3a6ae1 * ramp_length;
-        let h_3a7b8c95ba = h_278d52cc6b + h_b67bef4d7e;
-        let h_a321e002ef = h_3a7b8c95ba * ramp_length;
-        let h_bf6e573563 = T::c(-20.0) * h_43138696bd;
-        let h_0081aa224b = h_a321e002ef + h_bf6e573563;
-        let h_a1c1556de7 = h_0081aa224b * ramp_length;
-        let h_5df7a9ea60 = h_8ddcbc886b + h_a1c1556de7;
-        let h_46b067f4a1 = h_5df7a9ea60 * ramp_length;
-        let h_61787c1a6a = h_46b067f4a1 + h_d0d4e347a2;
-        let h_9157c19ba9 = h_61787c1a6a * ramp_length;
-        let h_ce6b30cdbb = h_9157c19ba9 + h_fdac39ae61;
-        let h_93cdbf615c = h_ce6b30cdbb.recip();
-        let h_6e9e388f2b = T::c(12.0) * h_5a70fe5dde * h_93cdbf615c;
-        let h_e92642928a = h_0735d39b9b * h_c0a22ca4b2;
-        let h_8df5b97569 = T::c(-36.0) * h_ccbd12e321 * h_e92642928a;
-        let h_2452a6b163 = h_6e9e388f2b + h_8df5b97569;
-        let h_60aa1b4c0e = h_2452a6b163 * ramp_length;
-        let h_6046e774ed = h_e92642928a * h_eb42354466;
-        let h_18d3f8a4ab = h_6046e774ed + h_983cf0ef0a;
-        let h_b32fbbd507 = h_18d3f8a4ab * ramp_damping;
-        let h_68df170e95 = h_60aa1b4c0e + h_b32fbbd507;
-        let h_cea1b10bd1 = h_68df170e95 * ramp_length;
-        let h_62ce1f1656 = h_7b51025475 + h_cea1b10bd1;
-        let k_8b0c54fb19 = h_62ce1f1656;
+        let h_68ffcdda12 = h_8284a2ac90 + h_b8617b117c;
+        let h_cb7f4c95c3 = h_68ffcdda12 * ramp_damping;
+        let h_3b31494887 = h_0554209b15 + h_cb7f4c95c3;
+        let k_8b0c54fb19 = h_3b31494887;
         let k_8b147e203c = h_6cfff8329e;
         let k_8b191efd5d = h_45961e1235;
         let h_d483bddb69 = cm_height + turret_z;
@@ -9691,6 +11220,25 @@ impl<T: Real> Prepared<T> {
         let k_8b369c274f = h_64597b82ae;
         let k_8b56fb7604 = h_2814dd111a;
         let k_8b7417fa98 = h_65b8d4d83e;
+        let h_0820057f6f = T::c(-2727.0) * h_815b3cd6b2;
+        let h_66fa2ff3c4 = T::c(610.0) * h_29f88c6087;
+        let h_360b176c8e = T::c(617.0) * h_1fee1cc90a;
+        let h_3df3516135 = T::c(-1307.0) * h_9dcd04426b;
+        let h_586f5d44d4 = h_360b176c8e + h_3df3516135;
+        let h_18a2953117 = h_586f5d44d4 * ramp_length;
+        let h_f77b831799 = h_18a2953117 + h_53055fa330;
+        let h_d10586af41 = h_f77b831799 * ramp_length;
+        let h_deaedcc5cf = h_66fa2ff3c4 + h_d10586af41;
+        let h_7e3f6ec46d = h_deaedcc5cf * ramp_length;
+        let h_d259d8de41 = T::c(1805.0) * h_651ec603d0;
+        let h_d2544cd963 = h_7e3f6ec46d + h_d259d8de41;
+        let h_b3f3a7a680 = h_d2544cd963 * ramp_length;
+        let h_f485799e8f = h_0820057f6f + h_b3f3a7a680;
+        let h_061a4af141 = h_f485799e8f * ramp_length;
+        let h_bc30948d3e = T::c(972.0) * h_5c40cb00c0;
+        let h_1ffe08ab7d = h_061a4af141 + h_bc30948d3e;
+        let h_c8fcd0a2b8 = h_1ffe08ab7d * h_a58c55a77e;
+        let k_8b9b033d11 = h_c8fcd0a2b8;
         let k_8ba7a1b2d8 = h_86422b7cd6;
         let k_8ba9f87b68 = h_5cf094452b;
         let k_8bb922b510 = h_8c0c2a9d40;
@@ -9698,23 +11246,7 @@ impl<T: Real> Prepared<T> {
         let k_8bb928b510 = h_63039c64a9;
         let k_8bc02630bd = h_a31b5c3f1c;
         let k_8bfc3c7da3 = h_5abbf36a6c;
-        let k_8c156f7270 = h_0755ca5e96;
-        let h_94980d6351 = h_885feeb794 * h_c0a22ca4b2;
-        let h_5731141881 = h_2b062210a1 + h_94980d6351;
-        let h_88f406b02e = h_5731141881 * h_dcda773cf9;
-        let k_8c15717270 = h_88f406b02e;
-        let h_1e39b5a806 = h_5a507b23d5 * h_c0a22ca4b2;
-        let h_25706c6a93 = h_1e39b5a806 + h_94980d6351;
-        let h_e92dcde855 = T::c(0.4) * h_c2258727ec;
-        let h_f9f9c78b2e = h_25706c6a93 * h_e92dcde855;
-        let k_8c15727270 = h_f9f9c78b2e;
-        let h_299ea57b2d = T::c(-39.0) * h_2b062210a1;
-        let h_f0eeb22945 = h_299ea57b2d + h_5a35bd2089;
-        let h_09d86e9fd8 = h_f0eeb22945 * ramp_length;
-        let h_f824854bbd = h_09d86e9fd8 + h_c2a13eff0b;
-        let h_e99ac90d3c = h_1f20c48a79 * h_f824854bbd;
-        let k_8c15747270 = h_e99ac90d3c;
-        let k_8c3118a1c9 = h_cbb8fa6f02;
+        let k_8c3118a1c9 = h_1c12a72ea8;
         let k_8c36b00170 = h_10d479e91b;
         let k_8c36b10170 = h_1eda133e93;
         let k_8c36b20170 = h_b4b6a7f18a;
@@ -9723,7 +11255,7 @@ impl<T: Real> Prepared<T> {
         let k_8c5b8232a5 = h_fc3e6c00ca;
         let k_8c6ad8af37 = h_28b61e065d;
         let k_8c7f972d7e = h_a92b8490bc;
-        let k_8c801ad496 = h_634fd6cd60;
+        let k_8c801ad496 = h_8c38e876bd;
         let k_8c849b1db9 = h_6cfff8329e;
         let k_8cd362d67e = h_86422b7cd6;
         let k_8cfb1fea10 = h_b21af19e21;
@@ -9737,26 +11269,26 @@ impl<T: Real> Prepared<T> {
         let k_8d089e33a1 = h_6ad231d993;
         let k_8d09160745 = h_12910abd5c;
         let k_8d0c004069 = h_71fb84c7f7;
-        let k_8d16021c6e = h_a94d7be2da;
+        let k_8d16021c6e = h_06eeca97ea;
         let k_8d16051c6e = h_a1dc5b8c56;
         let k_8d2b55b0b6 = h_dff8589eca;
         let k_8d2fe674bf = h_ac28ee4ec6;
         let k_8d382d7c32 = h_d0f1b7b5de;
-        let k_8d46915059 = h_a94d7be2da;
-        let k_8d6d39e0a4 = h_a4152af438;
+        let k_8d46915059 = h_06eeca97ea;
+        let k_8d6d39e0a4 = h_e674494734;
         let k_8db6d36d8c = h_4558e3704c;
         let k_8dc517d384 = h_d3fc2de2c2;
         let k_8dc51ed384 = h_31dd5b35e7;
-        let k_8dd5a44439 = h_92255d1201;
+        let k_8dd5a44439 = h_53cd3d1f0b;
         let k_8ddec668fd = h_ccbed13ec8;
         let k_8e182c9ba6 = h_3508bd028b;
         let k_8e1efc781a = h_b603917a24;
         let k_8e2371d0d3 = h_11ae435194;
         let k_8e2b85d82c = h_accd1577a9;
         let k_8e67ce232c = h_8fad4fa34d;
-        let k_8e96e3554f = h_82a56430c5;
+        let k_8e96e3554f = h_d42e37c9b5;
         let k_8e99a867ff = h_c19c48c54a;
-        let k_8eb1f09c81 = h_1c2d988b93;
+        let k_8eb1f09c81 = h_c6d0235ac0;
         let k_8efbccaa13 = h_a92b8490bc;
         let k_8f0889a1ee = h_67c22fc0ad;
         let k_8f25e2816a = h_fc3e6c00ca;
@@ -9782,16 +11314,41 @@ impl<T: Real> Prepared<T> {
         let k_8f8d6f1dec = h_10a9fe5aa2;
         let k_8f8f31f448 = h_159dba0731;
         let k_8fbc84032b = h_0a261b1230;
+        let h_76028c19a0 = T::c(3072.0) * h_815b3cd6b2;
+        let h_82cea9cf4e = T::c(-9375.0) * h_1fee1cc90a;
+        let h_592b2338a6 = h_82cea9cf4e + h_f81caec434;
+        let h_e6be698fd5 = h_592b2338a6 * h_dcc9016816;
+        let h_497028b3d4 = h_3f7392a2c8 + h_e6be698fd5;
+        let h_e3e9ec0077 = h_497028b3d4 * ramp_length;
+        let h_dc1fcd9225 = h_76028c19a0 + h_e3e9ec0077;
+        let h_8baa3d3ac1 = h_895d8b4033 * h_dc1fcd9225;
+        let k_8fc0ac1a33 = h_8baa3d3ac1;
         let k_8fc31ead54 = h_67c22fc0ad;
         let k_8fd4d9dfaf = h_ea0dd929e4;
-        let k_8fe8203c58 = h_ae24faad01;
+        let k_8fe8203c58 = h_dcb034baf7;
         let k_8feb1babca = h_a31b5c3f1c;
-        let k_9007c01e1a = h_634fd6cd60;
+        let k_9007c01e1a = h_8c38e876bd;
         let k_9008d7ded5 = h_45961e1235;
+        let h_b6e7233fc9 = T::c(-300.0) * h_9dcd04426b;
+        let h_0367a2a2be = h_b6e7233fc9 + h_f3341ef23f;
+        let h_d8c3ce0311 = h_0367a2a2be * h_bb9fa26f7c;
+        let h_0cc0d3c259 = h_29f88c6087 + h_d8c3ce0311;
+        let h_a95a857d17 = T::c(-0.00016666666666666666) * h_0cc0d3c259;
+        let k_904528bb42 = h_a95a857d17;
+        let h_2d9a3d4f0a = T::c(-997.0) * h_b04482ee9e;
+        let h_d5eee97820 = T::c(-856.0) * h_9dcd04426b;
+        let h_fc3240ec4a = h_d5eee97820 + h_f82998d1ba;
+        let h_7c32d4bf0c = h_fc3240ec4a * ramp_length;
+        let h_072befd903 = h_2d9a3d4f0a + h_7c32d4bf0c;
+        let h_3415907f39 = h_072befd903 * ramp_length;
+        let h_3ce0ef6495 = T::c(950.0) * h_29f88c6087;
+        let h_c4b1619f67 = h_3415907f39 + h_3ce0ef6495;
+        let h_2e5b39410d = T::c(0.00000016666666666666668) * h_9ffefc4aa0 * h_c4b1619f67;
+        let k_9081d5fc7a = h_2e5b39410d;
         let k_908326f0b7 = h_691b06abf6;
-        let k_9086cc3331 = h_9b880d2e26;
-        let k_9093fec6ac = h_dcc5567162;
-        let k_90a48a9162 = h_4dd4c6450b;
+        let k_9086cc3331 = h_bd183d27ac;
+        let k_9093fec6ac = h_f6c25ac2fe;
+        let k_90a48a9162 = h_79b4112851;
         let k_90b1668373 = h_03495b2f75;
         let k_90b36d5eee = h_c46aafc320;
         let k_90b5d55829 = h_2814dd111a;
@@ -9813,6 +11370,8 @@ impl<T: Real> Prepared<T> {
         let k_919b4935e2 = h_cdcc5b5dab;
         let k_91a5744e08 = h_f57435b751;
         let k_91c435a0c4 = h_5738f990b6;
+        let h_11317f3294 = h_6806489c03 * h_aba9b8dc41;
+        let k_91c861e92e = h_11317f3294;
         let k_91d64fb350 = h_5eeb2d2c3d;
         let h_c51fc19586 = -(h_822b1bf777);
         let k_91d7b90623 = h_c51fc19586;
@@ -9824,7 +11383,7 @@ impl<T: Real> Prepared<T> {
         let k_91f6d54c5b = h_4dea65bf41;
         let k_91fd6d1175 = h_f6dedd57af;
         let k_920171155a = h_86422b7cd6;
-        let k_9215a337aa = h_a6f0519dc3;
+        let k_9215a337aa = h_951a5d69bd;
         let k_921e39f913 = h_496ba38878;
         let k_92284c0de5 = h_983ed03e4d;
         let k_9233d522e4 = h_14ad8ad99a;
@@ -9834,23 +11393,33 @@ impl<T: Real> Prepared<T> {
         let k_9248bb2492 = h_bf0c86c9b6;
         let k_9248bc2492 = h_9c3740e1d7;
         let k_9248bd2492 = h_21922de358;
-        let k_9250be7cb2 = h_0e00306395;
+        let k_9250be7cb2 = h_025261feba;
         let k_9274604b11 = h_1749f7ecef;
+        let h_3d65be46ff = T::c(15.0) * h_4f1a6a19ff;
+        let h_1e7f70e3f2 = T::c(21.0) * h_5c40cb00c0;
+        let h_634862ebad = T::c(-42.0) * h_815b3cd6b2;
+        let h_5c3fb99461 = T::c(-70.0) * h_651ec603d0;
+        let h_644f2cf637 = T::c(35.0) * h_29f88c6087;
+        let h_502e2fd26d = T::c(105.0) * h_b04482ee9e;
+        let h_7b838636a8 = T::c(-8.0) * h_1fee1cc90a;
+        let h_d61dd4ea55 = T::c(-56.0) * h_9dcd04426b;
+        let h_878711c230 = h_7b838636a8 + h_d61dd4ea55;
+        let h_81bb32fd11 = h_878711c230 * ramp_length;
+        let h_dd0b7c0732 = h_502e2fd26d + h_81bb32fd11;
+        let h_d6af35c89d = h_dd0b7c0732 * ramp_length;
+        let h_490d06bfb0 = h_644f2cf637 + h_d6af35c89d;
+        let h_cd42aafea6 = h_490d06bfb0 * ramp_length;
+        let h_239ec84ad8 = h_5c3fb99461 + h_cd42aafea6;
+        let h_e58c57e4d4 = h_239ec84ad8 * ramp_length;
+        let h_2d3085240e = h_634862ebad + h_e58c57e4d4;
+        let h_9eeb07ef8b = h_2d3085240e * ramp_length;
+        let h_edfbbafd40 = h_1e7f70e3f2 + h_9eeb07ef8b;
+        let h_82d1c4a3f0 = h_edfbbafd40 * ramp_length;
+        let h_2b5b3002be = h_3d65be46ff + h_82d1c4a3f0;
+        let h_46e3a8bc5b = T::c(0.00007440476190476191) * h_50af629c46;
+        let h_22ba84e99a = h_2b5b3002be * h_46e3a8bc5b;
+        let k_9278d4e7ae = h_22ba84e99a;
         let k_927e0e6e69 = h_0717cfbb1b;
-        let h_62ff4ac20a = T::c(24.0) * h_2b062210a1;
-        let h_b1dc79cb81 = T::c(-17.0) * h_1fe61274c2;
-        let h_ccc05a5102 = h_62ff4ac20a + h_b1dc79cb81;
-        let h_7c5a1202c8 = h_ccc05a5102 * ramp_length;
-        let h_825aab53ae = h_37756d471d + h_7c5a1202c8;
-        let h_4739fca8e9 = h_1f9a5055c7 * h_825aab53ae;
-        let k_927f9bd8d6 = h_4739fca8e9;
-        let h_5dd09e7627 = h_1fe61274c2 + h_a6b5d2e3ee;
-        let h_3a211e55a2 = h_5dd09e7627 * h_dcda773cf9;
-        let k_927f9cd8d6 = h_3a211e55a2;
-        let h_b73d64db87 = h_1e39b5a806 + h_1fe61274c2;
-        let h_b91bf46b87 = h_b73d64db87 * h_e92dcde855;
-        let k_927f9dd8d6 = h_b91bf46b87;
-        let k_927f9ed8d6 = h_0755ca5e96;
         let k_9297635437 = h_f908471800;
         let k_929a8c8166 = h_14ad8ad99a;
         let k_92b175a390 = h_f096561aba;
@@ -9859,7 +11428,7 @@ impl<T: Real> Prepared<T> {
         let k_92b6306982 = h_ec3e13eb50;
         let k_92b6316982 = h_b2f87a0434;
         let k_92c1387091 = h_f096561aba;
-        let k_92cd726374 = h_584f98d5e1;
+        let k_92cd726374 = h_ffc861e702;
         let k_92cf497bcd = ground_damping_a_right;
         let k_92e97c6996 = h_9759d2ac17;
         let k_92efa777be = h_8fad4fa34d;
@@ -9867,8 +11436,17 @@ impl<T: Real> Prepared<T> {
         let k_92f89d42a6 = h_f592cb402b;
         let k_92fb4145a8 = h_62243745ed;
         let k_930cee6f77 = h_11ae435194;
-        let k_9322ac5c7e = h_fde7f91b0b;
+        let k_9322ac5c7e = h_d5b91833de;
         let k_9331702bb6 = h_ea55b0b7c8;
+        let h_abc78f0ad8 = T::c(44000.0) * h_9dcd04426b;
+        let h_6d5878b196 = h_983ae59413 + h_abc78f0ad8;
+        let h_0b93e61b82 = h_6d5878b196 * ramp_length;
+        let h_3d40a91f64 = T::c(-6000.0) * h_b04482ee9e;
+        let h_7b575fb315 = h_0b93e61b82 + h_3d40a91f64;
+        let h_641cdd7aff = h_7b575fb315 * h_bb9fa26f7c;
+        let h_1dea9a2330 = h_4c30e25f5d + h_641cdd7aff;
+        let h_24aed6fb08 = h_1dea9a2330 * h_6ca4bd6576;
+        let k_933babd7a9 = h_24aed6fb08;
         let k_93404d821e = h_91f4fcda97;
         let k_9363fab541 = h_297b7aeb3b;
         let k_936f1a6f33 = h_45961e1235;
@@ -9876,7 +11454,16 @@ impl<T: Real> Prepared<T> {
         let k_937abd5b71 = h_37847bcd5b;
         let k_937b4b44b7 = h_4a3c408296;
         let k_937eac6b0e = h_9100a95c55;
+        let h_1c930dd984 = h_2d189c7aa9 + h_414038fb73;
+        let h_759fc71441 = h_1c930dd984 * ramp_length;
+        let h_60510173d9 = T::c(4.0) * gravity;
+        let h_a92893d225 = h_60510173d9 * h_b04482ee9e;
+        let h_dae171de6f = h_759fc71441 + h_a92893d225;
+        let h_03afc96998 = T::c(-0.02) * h_dae171de6f;
+        let k_938ba61b6c = h_03afc96998;
         let k_93a17d8638 = h_d8a5cb378c;
+        let h_c1fbf864bb = T::c(-0.18) * h_8af4465bed;
+        let k_93a7ce10ce = h_c1fbf864bb;
         let h_dea3467554 = T::c(-0.002380952380952381) * h_8e029e45ee;
         let k_93ae5fc859 = h_dea3467554;
         let k_93b136ef96 = h_accd1577a9;
@@ -9886,7 +11473,7 @@ impl<T: Real> Prepared<T> {
         let k_94345787c7 = h_b6fd064d9b;
         let k_9436730ba2 = h_87b1b3037f;
         let k_9458e5dfd6 = h_9c9342e7ba;
-        let k_947167f198 = h_dcc5567162;
+        let k_947167f198 = h_f6c25ac2fe;
         let k_94acf34829 = h_65b8d4d83e;
         let k_94c3db1c13 = h_983ed03e4d;
         let k_94c7b59cef = h_4b8871c0d3;
@@ -9894,13 +11481,28 @@ impl<T: Real> Prepared<T> {
         let k_94fea0fafc = h_0a261b1230;
         let k_9505f86da1 = h_522f8af5c4;
         let k_9508fb3f72 = h_848107ebd9;
+        let h_96a7add128 = T::c(31135.0) * h_9dcd04426b;
+        let h_afc52e85c8 = T::c(-17027.0) * h_1fee1cc90a;
+        let h_12023a98be = h_96a7add128 + h_afc52e85c8;
+        let h_983c9bed5a = h_12023a98be * ramp_length;
+        let h_be0feab8ad = T::c(-11270.0) * h_b04482ee9e;
+        let h_a757b046c1 = h_983c9bed5a + h_be0feab8ad;
+        let h_40626f2a7e = h_a757b046c1 * ramp_length;
+        let h_89dce11d95 = T::c(-2730.0) * h_29f88c6087;
+        let h_406ff27af0 = h_40626f2a7e + h_89dce11d95;
+        let h_858a6025df = h_406ff27af0 * ramp_length;
+        let h_8720c39beb = h_5c0767e77e + h_858a6025df;
+        let h_dd214c11a6 = h_8720c39beb * ramp_length;
+        let h_8c0b69b49b = h_7f54358298 + h_dd214c11a6;
+        let h_da9dd1b7bf = T::c(0.00000225) * h_8c0b69b49b * h_d16e7331ff;
+        let k_9510e77e5d = h_da9dd1b7bf;
         let h_5bd34de9ef = T::c(0.16666666666666666) * h_1fee1cc90a;
         let k_951979d702 = h_5bd34de9ef;
         let k_952644b55f = h_e9a6f82e69;
         let k_952645b55f = h_da1fc70156;
         let k_952646b55f = h_1b52a1d7b8;
         let k_952647b55f = h_bf6a3dfb99;
-        let k_9528b36a14 = h_69ad17a471;
+        let k_9528b36a14 = h_1deb9c8c55;
         let k_952903d9db = h_8e5250004b;
         let k_95298b2798 = h_b0a55fd1ff;
         let k_952d069b61 = h_b603917a24;
@@ -9908,11 +11510,11 @@ impl<T: Real> Prepared<T> {
         let k_9535e71050 = h_acbc9f70b9;
         let k_9535e81050 = h_df58037708;
         let k_9535e91050 = h_ccbed13ec8;
-        let k_954392368e = h_fde7f91b0b;
+        let k_954392368e = h_d5b91833de;
         let k_9545797ada = h_e56ff62547;
         let k_9549f011ef = h_8fad4fa34d;
         let k_95599c37e7 = h_ccbed13ec8;
-        let k_958b2590c7 = h_dcc5567162;
+        let k_958b2590c7 = h_f6c25ac2fe;
         let k_95a1d92438 = h_d1e26f7af6;
         let k_95be1b25c4 = h_a8863a77ea;
         let k_95c05d132f = h_7e38f04e81;
@@ -9923,38 +11525,42 @@ impl<T: Real> Prepared<T> {
         let k_965fc21dbf = h_4558e3704c;
         let k_96603e8b63 = h_54dd428c59;
         let k_96644c69a3 = h_2f100d3c52;
+        let h_b0649d1c2c = h_445ac66ced * h_a361a8d2eb;
+        let k_9678f9b554 = h_b0649d1c2c;
         let k_9688220b35 = h_8c0c2a9d40;
         let k_969863b409 = h_31d5b82520;
         let k_969cf9e6b6 = h_bb5b4e51d5;
         let k_96a5a9af98 = h_8fad4fa34d;
         let k_96c8eb6803 = h_d1359c9968;
-        let k_96cd6b70af = h_dcc5567162;
+        let k_96cd6b70af = h_f6c25ac2fe;
         let k_96e0e57961 = h_178d45687d;
         let k_96ede4c3f7 = h_a8863a77ea;
         let k_96f4a828f8 = h_55cca0610f;
-        let k_96f936eecb = h_0435b142a7;
+        let k_96f936eecb = h_f00a7a3351;
         let k_97032e0691 = h_51d0331a2c;
         let k_970d19b552 = h_dda6d7a030;
         let k_970d1bb552 = h_4b8871c0d3;
         let k_970d1cb552 = h_33ef033be7;
         let k_970d1eb552 = h_12910abd5c;
-        let k_97125aef8f = h_634fd6cd60;
+        let k_97125aef8f = h_8c38e876bd;
         let k_9731f12fa7 = h_1fdd95b793;
         let k_973911eb52 = h_983ed03e4d;
-        let k_974465025b = h_42160b0de1;
-        let k_974468025b = h_d7ed7efd4d;
-        let k_97446a025b = h_dbe7390e2b;
-        let k_97446b025b = h_7894a566b0;
         let k_9762eb7b20 = h_f096561aba;
         let h_688e25543a = T::c(-0.014285714285714285) * h_7a402b5b5c;
         let k_976c5cc5e3 = h_688e25543a;
         let k_977ef420e1 = h_822b1bf777;
         let k_97804f6f30 = h_691b06abf6;
         let k_9787656cae = h_df58037708;
+        let h_cb8970bcaa = T::c(-900.0) * h_9dcd04426b;
+        let h_d36354be5d = h_cb8970bcaa + h_f3341ef23f;
+        let h_e4706db6d9 = h_bb9fa26f7c * h_d36354be5d;
+        let h_1d60a07fc7 = h_8cb8647ad4 + h_e4706db6d9;
+        let h_51f8995455 = T::c(-0.00016666666666666666) * h_1d60a07fc7;
+        let k_978a8e7a94 = h_51f8995455;
         let k_9791e2622a = h_62243745ed;
         let k_97952b435a = h_e500b9830c;
         let k_97a8fbef06 = h_691b06abf6;
-        let k_97bae96903 = h_fde7f91b0b;
+        let k_97bae96903 = h_d5b91833de;
         let k_97c882fdaa = h_28b61e065d;
         let k_97cef1166c = h_0ee5199a68;
         let k_97e1975f77 = h_691b06abf6;
@@ -9962,7 +11568,7 @@ impl<T: Real> Prepared<T> {
         let k_97e914bfaf = h_da1fc70156;
         let k_97e915bfaf = h_1b52a1d7b8;
         let k_97e917bfaf = h_e9a6f82e69;
-        let k_97eb8974c6 = h_5844dff6ce;
+        let k_97eb8974c6 = h_08a761dc69;
         let k_97f9f1fbd2 = h_de6b709ca0;
         let k_97f9f2fbd2 = h_3b84f8bdb3;
         let k_97f9f3fbd2 = h_cdcc5b5dab;
@@ -9971,20 +11577,28 @@ impl<T: Real> Prepared<T> {
         let k_980289927b = h_7864504653;
         let h_2a191666c4 = h_0df838f575 * h_9da1d0b5d7;
         let k_9806a7ece3 = h_2a191666c4;
-        let k_980ae521a3 = h_bb315bbd64;
-        let k_9813752cf0 = h_0435b142a7;
+        let k_980ae521a3 = h_9c36e11677;
+        let k_9813752cf0 = h_f00a7a3351;
         let k_982aee9c2b = h_76ed16e3d7;
-        let h_79b99d6703 = T::c(0.002380952380952381) * h_5c8a220df7;
-        let k_982b201843 = h_79b99d6703;
+        let h_eb07bf47f7 = T::c(0.002380952380952381) * h_f780703bb8;
+        let k_982b201843 = h_eb07bf47f7;
+        let k_982ca69097 = h_73cd9f7f98;
         let k_98588a3368 = h_835a26ae05;
         let k_986b2b6b23 = h_4558e3704c;
         let h_0fc17016f9 = h_7d927b1364 * h_a84415d2f9;
         let k_986fdf9086 = h_0fc17016f9;
         let k_987fbaf5e2 = h_dd6c41c5a0;
-        let k_988013da71 = h_bb315bbd64;
+        let k_988013da71 = h_9c36e11677;
         let k_9887e632c5 = h_65b8d4d83e;
+        let h_9c805b214b = T::c(-60.0) * h_8dbed87d34;
+        let h_ea83bb41dd = h_9c805b214b + h_ab5ae641ab;
+        let h_4f2c5ab963 = h_ea83bb41dd * ramp_length;
+        let h_a5bb793ae0 = h_1be6ffb1bc + h_4f2c5ab963;
+        let h_db6687a6de = T::c(-0.005) * h_a5bb793ae0;
+        let k_98b956d6ed = h_db6687a6de;
         let k_98c9273b4b = h_6806489c03;
         let k_98e2613cae = h_730f995981;
+        let k_98ef87ecf4 = h_4ea6ca324d;
         let k_9902ef33ed = h_0b5346aa90;
         let k_990fd1fa5c = h_4558e3704c;
         let k_9943057337 = h_2e8bc669e9;
@@ -9997,14 +11611,14 @@ impl<T: Real> Prepared<T> {
         let k_997564d8f1 = h_82180e8a65;
         let k_999365ebfc = h_674ab0c415;
         let k_9997b9038a = h_bbbecf19a1;
-        let k_9997e824c7 = h_ae24faad01;
+        let k_9997e824c7 = h_dcb034baf7;
         let k_99b84338eb = h_fc3e6c00ca;
         let k_99bf5c5446 = h_6806489c03;
         let k_99f0d6db8e = h_ead1f6d8a9;
-        let k_99fce88f89 = h_61ec8c07ae;
+        let k_99fce88f89 = h_bcc22469ad;
         let k_9a6cada75e = h_4dea65bf41;
-        let h_12c08bfd90 = T::c(7.2) * h_e14e039903;
-        let k_9a9ea41c38 = h_12c08bfd90;
+        let h_50c708d07c = T::c(7.2) * h_18802f8d0a;
+        let k_9a9ea41c38 = h_50c708d07c;
         let k_9ac2fb90b7 = h_b070fd09c6;
         let k_9ac6e7e3ed = h_655dd477a9;
         let k_9ad284f4ed = h_6ee93c0260;
@@ -10017,16 +11631,36 @@ impl<T: Real> Prepared<T> {
         let k_9b310a2f9e = h_8da6df0761;
         let k_9b38741dee = h_6ee93c0260;
         let k_9b3ec0787b = h_83b8a1ecd0;
+        let h_c1850fb5d8 = T::c(686.0) * h_5c40cb00c0;
+        let h_3a1c0d810d = T::c(-441.0) * h_815b3cd6b2;
+        let h_678029b1ef = T::c(-1085.0) * h_651ec603d0;
+        let h_47e84a3128 = T::c(1259.0) * h_9dcd04426b;
+        let h_4cae8e74ac = T::c(-989.0) * h_1fee1cc90a;
+        let h_a56db8bb16 = h_47e84a3128 + h_4cae8e74ac;
+        let h_0d5b7b2902 = h_a56db8bb16 * ramp_length;
+        let h_ddde7af6e3 = T::c(540.0) * h_b04482ee9e;
+        let h_8bd03eede3 = h_0d5b7b2902 + h_ddde7af6e3;
+        let h_8e77398089 = h_8bd03eede3 * ramp_length;
+        let h_98bdca2c98 = h_7ca21c46d0 + h_8e77398089;
+        let h_d74c53c140 = h_98bdca2c98 * ramp_length;
+        let h_bfdf5e7419 = h_678029b1ef + h_d74c53c140;
+        let h_868df98a57 = h_bfdf5e7419 * ramp_length;
+        let h_60141b8e2b = h_3a1c0d810d + h_868df98a57;
+        let h_c62b54962b = h_60141b8e2b * ramp_length;
+        let h_b8924f71d0 = h_c1850fb5d8 + h_c62b54962b;
+        let h_b1bb6fad3a = h_8255ef6418 * h_b8924f71d0;
+        let k_9b574eb02a = h_b1bb6fad3a;
         let k_9b5d80f246 = h_91f4fcda97;
         let k_9b6bac6a20 = h_655dd477a9;
         let k_9b6fa9782d = h_1492b44b40;
         let k_9b876c57a3 = h_ccbed13ec8;
+        let k_9b95aee272 = h_4ea6ca324d;
         let k_9b9994ad35 = h_f16fbb31a4;
         let k_9ba4a3600e = h_2e5225029f;
         let k_9ba64918d6 = h_2986915827;
         let k_9bb33c61ec = h_2f100d3c52;
         let k_9bc599986f = h_51d0331a2c;
-        let k_9bd53b8620 = h_dcc5567162;
+        let k_9bd53b8620 = h_f6c25ac2fe;
         let k_9bf7337ba8 = h_1fdd95b793;
         let k_9bffd3d3b4 = h_678c385890;
         let k_9c0e1ae1bc = h_dd6c41c5a0;
@@ -10037,9 +11671,9 @@ impl<T: Real> Prepared<T> {
         let k_9c435536e3 = h_793c2b0ac7;
         let k_9c43e85a51 = h_badf5db471;
         let k_9c4dd4337a = h_ead1f6d8a9;
-        let h_d9258cc8f6 = T::c(0.08333333333333333) * h_204a92c2c5;
-        let k_9c58f905ed = h_d9258cc8f6;
-        let k_9c662c410f = h_70ed121d89;
+        let h_de19d83134 = T::c(0.08333333333333333) * h_3aae09fef6;
+        let k_9c58f905ed = h_de19d83134;
+        let k_9c662c410f = h_aec43c1cf6;
         let k_9c76da6a18 = h_312b9694bd;
         let k_9c771c416b = h_7ba6443188;
         let h_2265eca4a6 = chassis_pitch_inertia + h_289214ddce;
@@ -10051,7 +11685,7 @@ impl<T: Real> Prepared<T> {
         let k_9c960e418d = h_31d5b82520;
         let k_9c97e01c6f = h_159dba0731;
         let k_9c99f5df95 = h_a8863a77ea;
-        let k_9ca6f50b6f = h_dcc5567162;
+        let k_9ca6f50b6f = h_f6c25ac2fe;
         let k_9ce193844e = h_b33d5ae260;
         let k_9d02984d98 = h_a8863a77ea;
         let k_9d1159b5f6 = h_3e98f19761;
@@ -10068,7 +11702,7 @@ impl<T: Real> Prepared<T> {
         let k_9d99f171ae = h_31d5b82520;
         let k_9d9bfb1304 = h_2e8bc669e9;
         let k_9dab01294e = h_65b8d4d83e;
-        let k_9daee91dc2 = h_dcc5567162;
+        let k_9daee91dc2 = h_f6c25ac2fe;
         let k_9daf856f6d = h_10f7cac538;
         let k_9daf866f6d = h_37847bcd5b;
         let k_9daf8c6f6d = h_7ee1aaffde;
@@ -10080,26 +11714,35 @@ impl<T: Real> Prepared<T> {
         let k_9dea713861 = h_db4361e46c;
         let k_9dedead025 = h_d4a2f056f2;
         let k_9e0223de93 = h_dff8589eca;
+        let k_9e3927ee07 = h_e700b3f79f;
         let k_9e48f91aa4 = h_c977616985;
-        let k_9e4e6def29 = h_0435b142a7;
-        let k_9e4f7d22d2 = h_0435b142a7;
+        let k_9e4e6def29 = h_f00a7a3351;
+        let k_9e4f7d22d2 = h_f00a7a3351;
         let k_9e610eaf41 = h_28b61e065d;
-        let k_9e760391cd = h_e8ea0b9b45;
+        let k_9e760391cd = h_f3fa9f7d7f;
         let k_9e8f50ffb0 = h_8918125f3c;
         let k_9e9f22e63c = h_c19c48c54a;
         let k_9ea43f5faa = h_e500b9830c;
-        let k_9eaa189f96 = h_842a1da8bb;
+        let k_9eaa189f96 = h_196d648847;
         let k_9eb6367e6d = h_8cf561d8f9;
         let k_9eb8ae7b24 = h_31dd5b35e7;
         let k_9ed82c3490 = h_b66682dfa9;
         let k_9ed9f1e637 = h_de6b709ca0;
         let k_9ee0ef0d02 = h_8cf561d8f9;
-        let k_9ee3dba5a9 = h_82a56430c5;
+        let k_9ee3dba5a9 = h_d42e37c9b5;
         let k_9ee61af208 = h_b02cc1c1aa;
         let k_9ee651d3f8 = ramp_mass_per_length;
         let k_9efb409561 = h_822b1bf777;
         let k_9f09106907 = h_691b06abf6;
         let k_9f10affdae = h_28b61e065d;
+        let h_7969d4c73d = T::c(-25.0) * h_651ec603d0;
+        let h_35204c0a7c = h_96b0cb700e + h_db9fc71cc7;
+        let h_cd314238e6 = h_35204c0a7c * h_dcc9016816;
+        let h_a72d7685b5 = h_7969d4c73d + h_cd314238e6;
+        let h_4385f3b194 = h_a72d7685b5 * ramp_length;
+        let h_6c341f6bdc = h_4385f3b194 + h_815b3cd6b2;
+        let h_bd19a9ba13 = h_6c341f6bdc * h_ea9a201770;
+        let k_9f1ff87e98 = h_bd19a9ba13;
         let k_9f63ae3bf2 = h_2986915827;
         let k_9f64b51f90 = h_d1e26f7af6;
         let k_9f672986c0 = h_ad6d50a816;
@@ -10108,7 +11751,7 @@ impl<T: Real> Prepared<T> {
         let k_9f9b9f2364 = h_bbbecf19a1;
         let k_9f9ba02364 = h_88c202e4da;
         let k_9f9ba12364 = h_730d63819f;
-        let k_9fa71250a8 = h_40ae359386;
+        let k_9fa71250a8 = h_40a7e7cfca;
         let k_9fc3522722 = h_e256f9cc5d;
         let k_9fe175c91e = h_8e5250004b;
         let k_9fefaa2400 = h_6d300a6cbb;
@@ -10121,10 +11764,12 @@ impl<T: Real> Prepared<T> {
         let k_a05e752037 = h_7c14242eee;
         let h_614119c0ed = T::c(-16.34285714285714) * h_a753a6e02f;
         let k_a05e7a2037 = h_614119c0ed;
+        let h_dc3a79e23e = T::c(-0.08) * h_2ee291a1b8;
+        let k_a05ef397fb = h_dc3a79e23e;
         let k_a06e780306 = h_5209191a28;
         let k_a09343e46a = h_b96cf0865b;
-        let h_b90fc81f09 = T::c(-3.0) * h_e14e039903;
-        let k_a0b64a06d8 = h_b90fc81f09;
+        let h_5abd4c8856 = T::c(-3.0) * h_18802f8d0a;
+        let k_a0b64a06d8 = h_5abd4c8856;
         let k_a0b67515f4 = h_2013b37483;
         let k_a0c364c7eb = h_36be9d3df0;
         let k_a0cc328ee5 = h_ead1f6d8a9;
@@ -10141,12 +11786,12 @@ impl<T: Real> Prepared<T> {
         let k_a195f2a454 = h_645ba1ce07;
         let h_9f9cdb95b6 = T::c(0.002380952380952381) * h_bfeae6df59;
         let k_a195f3a454 = h_9f9cdb95b6;
-        let k_a1a8983e7c = h_a94d7be2da;
+        let k_a1a8983e7c = h_06eeca97ea;
         let k_a1b99685cd = h_ac66fe9a7d;
-        let k_a1c48cc18c = h_8228bb279f;
+        let k_a1c48cc18c = h_5729718c3f;
         let k_a1c586689c = h_b21af19e21;
         let k_a1ccae963d = h_e256f9cc5d;
-        let k_a1e16a38ef = h_7cac6400d4;
+        let k_a1e16a38ef = h_df26286c97;
         let k_a1e4c6fa8e = h_10d479e91b;
         let k_a1e4c9fa8e = h_2fe29b77fe;
         let k_a1e4cbfa8e = h_91f4fcda97;
@@ -10154,21 +11799,46 @@ impl<T: Real> Prepared<T> {
         let k_a1ea577b71 = h_2f100d3c52;
         let k_a212def8bd = h_4676314f2d;
         let k_a212dff8bd = h_cac313a8bc;
-        let k_a212e1f8bd = h_dbf88c3ba9;
+        let k_a212e1f8bd = h_2dc450f8db;
         let k_a21e64deee = h_65b8d4d83e;
         let k_a22156b503 = h_b6fd064d9b;
         let k_a228c7a398 = h_c731127b99;
+        let h_c3bcdf190d = h_0790dfbda5 * h_b24bae4b43 * h_fd98ba20ee;
+        let k_a284ad4ff8 = h_c3bcdf190d;
         let k_a28dfb30f5 = h_5cf094452b;
         let k_a295159a18 = h_11ae435194;
+        let k_a2b6bba5b8 = h_aa8d9a0527;
         let k_a2c3047b9f = h_fa50c16744;
         let k_a2cefce11c = h_9bfc57a3a2;
         let k_a2d27b6aa0 = h_17b0f35230;
         let k_a2e2bded16 = h_fd6cb9a94a;
+        let h_1f06085285 = T::c(-23.0) * h_1fee1cc90a;
+        let h_766e1ccd87 = T::c(55.0) * h_9dcd04426b;
+        let h_856b19e3de = h_1f06085285 + h_766e1ccd87;
+        let h_d8b3c88668 = h_856b19e3de * ramp_length;
+        let h_dd02ab1abc = h_a652599c61 + h_d8b3c88668;
+        let h_1c94ff8d6b = h_dd02ab1abc * ramp_length;
+        let h_90b681fa2b = h_1b318b2a99 + h_1c94ff8d6b;
+        let h_d56993de29 = h_90b681fa2b * ramp_length;
+        let h_4acfd6723e = h_31c1c9e9d6 + h_d56993de29;
+        let h_8195a0605f = h_4acfd6723e * ramp_length;
+        let h_f38d6de943 = h_331504eb6c + h_8195a0605f;
+        let h_1cc6804499 = h_b107ffa645 * h_f38d6de943;
+        let k_a2e8651ace = h_1cc6804499;
         let k_a2eaf2d0c2 = h_c731127b99;
         let k_a2eb53013f = h_0717cfbb1b;
         let k_a2ebfa926c = h_f51fbe7f72;
         let k_a324a3d08d = h_6806489c03;
         let k_a335273df3 = h_3e98f19761;
+        let h_5585aa825a = T::c(-9.0) * h_9dcd04426b;
+        let h_df2d6a7c67 = T::c(5.0) * h_1fee1cc90a;
+        let h_75ad8a8d9e = h_5585aa825a + h_df2d6a7c67;
+        let h_5c10e17889 = h_75ad8a8d9e * ramp_length;
+        let h_4afcc2355e = h_432148da56 + h_5c10e17889;
+        let h_fc4077f31a = h_4afcc2355e * ramp_length;
+        let h_c465a0ba44 = h_29f88c6087 + h_fc4077f31a;
+        let h_135b7a7613 = T::c(-0.020833333333333332) * h_c465a0ba44;
+        let k_a3475a96be = h_135b7a7613;
         let k_a35f723fe7 = h_c34adbfa59;
         let k_a3615b1cec = h_88368562fd;
         let k_a362752428 = h_9c3740e1d7;
@@ -10179,22 +11849,6 @@ impl<T: Real> Prepared<T> {
         let k_a3bbbd6665 = h_5cf094452b;
         let k_a3cd3a1344 = h_f16fbb31a4;
         let k_a3d94853cb = h_6018c52e32;
-        let h_713e88463b = T::c(24.0) * h_edcf68b115;
-        let h_77fbc46417 = T::c(-131.0) * h_1fe61274c2;
-        let h_cfb526cf4a = T::c(57.0) * h_2b062210a1;
-        let h_4ac41bc642 = h_77fbc46417 + h_cfb526cf4a;
-        let h_fcf864baa7 = h_4ac41bc642 * ramp_length;
-        let h_c332391378 = h_713e88463b + h_fcf864baa7;
-        let h_fd399b0d6d = h_7ed252d057 * h_c332391378;
-        let k_a3e79d6b13 = h_fd399b0d6d;
-        let h_ca0c8d75ab = h_5ee43fae43 + h_b1dc79cb81;
-        let h_b229970a19 = h_9c6b370bd3 * h_ca0c8d75ab;
-        let k_a3e79e6b13 = h_b229970a19;
-        let h_dc12c3dcf6 = T::c(17.0) * h_1fe61274c2;
-        let h_846ecf33ae = h_81bd4fd338 + h_dc12c3dcf6;
-        let h_53505917a3 = h_6e7ee1f299 * h_846ecf33ae;
-        let k_a3e79f6b13 = h_53505917a3;
-        let k_a3e7a06b13 = h_0755ca5e96;
         let k_a3ecda3e8e = h_a8863a77ea;
         let k_a3fb3a62fd = h_bb5b4e51d5;
         let k_a406c5c26b = h_3b2b647bbc;
@@ -10204,30 +11858,57 @@ impl<T: Real> Prepared<T> {
         let k_a4351959d4 = h_9c9342e7ba;
         let k_a444a8bc1d = h_848107ebd9;
         let k_a44f12d975 = h_6bb6a8961f;
-        let k_a453600f79 = h_fde7f91b0b;
+        let k_a453600f79 = h_d5b91833de;
         let k_a49c20b0c8 = h_c266dd4f69;
+        let h_fc0a986eff = T::c(-150.0) * h_9dcd04426b;
+        let h_3de981c694 = h_27b0c4afa4 + h_fc0a986eff;
+        let h_07d135fdfb = h_3de981c694 * h_bb9fa26f7c;
+        let h_23eaadc385 = T::c(32.0) * h_29f88c6087;
+        let h_c7eb977a1f = h_07d135fdfb + h_23eaadc385;
+        let h_20fe056bff = T::c(-0.0026666666666666666) * h_c7eb977a1f;
+        let k_a4a6b119ef = h_20fe056bff;
         let k_a4b44afe34 = h_16d986a0b0;
         let k_a4c2c1b1a5 = h_b603917a24;
         let k_a4c70b4bd2 = h_9c9342e7ba;
         let k_a4e9d4e794 = h_86422b7cd6;
+        let k_a4f956fa43 = h_a361a8d2eb;
         let k_a4ff73b763 = h_2192bcdeb0;
         let k_a50fc4dea8 = h_62243745ed;
         let k_a5149dc3c9 = h_ac66fe9a7d;
         let k_a517d5b6a1 = h_340563b2d7;
         let k_a51f875b44 = h_10d479e91b;
         let k_a52128e6c4 = h_c7eb7f97c4;
+        let h_3838ed0e2e = T::c(112.0) * h_5c40cb00c0;
+        let h_54e082d023 = T::c(105.0) * h_651ec603d0;
+        let h_03a2eafcc8 = T::c(160.0) * h_29f88c6087;
+        let h_5d6913182f = T::c(-222.0) * h_9dcd04426b;
+        let h_5e859d1922 = T::c(97.0) * h_1fee1cc90a;
+        let h_99e2836dc3 = h_5d6913182f + h_5e859d1922;
+        let h_7c95a3c3a2 = h_99e2836dc3 * ramp_length;
+        let h_64666c6b74 = h_53055fa330 + h_7c95a3c3a2;
+        let h_b8311da826 = h_64666c6b74 * ramp_length;
+        let h_1c2e42a321 = h_03a2eafcc8 + h_b8311da826;
+        let h_b74246ed24 = h_1c2e42a321 * ramp_length;
+        let h_ba4359c8cb = h_54e082d023 + h_b74246ed24;
+        let h_146967b3de = h_ba4359c8cb * ramp_length;
+        let h_5f88a4d55f = T::c(-282.0) * h_815b3cd6b2;
+        let h_6c54ff52ed = h_146967b3de + h_5f88a4d55f;
+        let h_a9e696a270 = h_6c54ff52ed * ramp_length;
+        let h_9e57cb9e8b = h_3838ed0e2e + h_a9e696a270;
+        let h_b731b50cb4 = h_9e57cb9e8b * h_bf4484c2e4;
+        let k_a531c9d02d = h_b731b50cb4;
         let k_a549c23e62 = h_d8a5cb378c;
         let h_2ac1f523a0 = -(h_41faea89f9);
         let k_a54c2fa192 = h_2ac1f523a0;
         let k_a57c229b4b = h_7ba6443188;
         let k_a59e8a709c = h_c731127b99;
-        let k_a5bd4351da = h_634fd6cd60;
+        let k_a5bd4351da = h_8c38e876bd;
         let k_a5bd8dfee0 = h_4558e3704c;
         let k_a5ca7d8267 = h_71fb84c7f7;
-        let k_a5d7030855 = h_2a420b4443;
+        let k_a5d7030855 = h_3d65929621;
         let k_a5d7101dc7 = h_11dac7b477;
         let k_a5de868184 = h_8e5250004b;
-        let k_a5e4dc1f3b = h_0e00306395;
+        let k_a5e4dc1f3b = h_025261feba;
         let k_a604743e85 = h_c821649182;
         let k_a606cdbd70 = h_6d8d68a58d;
         let k_a6371a51a3 = h_03495b2f75;
@@ -10242,7 +11923,10 @@ impl<T: Real> Prepared<T> {
         let k_a6c0ab4310 = h_86422b7cd6;
         let k_a6ce0b2e05 = h_f6dedd57af;
         let k_a6d6036bb9 = h_11dac7b477;
+        let h_7b5262fe94 = h_445ac66ced * h_e700b3f79f;
+        let k_a6e7c241de = h_7b5262fe94;
         let k_a6f3ac571f = h_de6b709ca0;
+        let k_a7027d6c2b = h_71599180be;
         let k_a7266846d3 = h_b6fd064d9b;
         let k_a732e7f1f1 = h_691b06abf6;
         let k_a7411e72ca = h_bb5b4e51d5;
@@ -10256,7 +11940,7 @@ impl<T: Real> Prepared<T> {
         let k_a851d4aa8f = h_793c2b0ac7;
         let k_a86bcc0aae = h_4676314f2d;
         let k_a86bcd0aae = h_cac313a8bc;
-        let k_a86bcf0aae = h_dbf88c3ba9;
+        let k_a86bcf0aae = h_2dc450f8db;
         let k_a87a47b9c9 = h_444f2d3ded;
         let k_a882ee0245 = h_55cca0610f;
         let k_a8a64df845 = h_ba3f23eca9;
@@ -10265,7 +11949,7 @@ impl<T: Real> Prepared<T> {
         let k_a8ccbd680d = h_2f100d3c52;
         let k_a911be875a = h_d10d0734c8;
         let k_a92a47af48 = h_28b61e065d;
-        let k_a96166bac7 = h_20de9cf4ce;
+        let k_a96166bac7 = h_00d4f3554b;
         let k_a96c8e0cc3 = h_17b0f35230;
         let k_a970888006 = h_e948a557f8;
         let k_a97784b2c8 = h_b2f87a0434;
@@ -10274,15 +11958,11 @@ impl<T: Real> Prepared<T> {
         let k_a9778bb2c8 = h_63039c64a9;
         let k_a991fedc05 = h_2814dd111a;
         let k_a99ab59fd8 = h_163f8090c3;
-        let k_a99d19899b = h_69ad17a471;
-        let k_a9b3481820 = h_3aab0acfe9;
+        let k_a99d19899b = h_1deb9c8c55;
+        let k_a9b3481820 = h_c4ed7654c0;
         let k_a9bccd20a4 = h_f6dedd57af;
         let k_a9d9c8fdb4 = h_28b61e065d;
         let k_a9e58b344c = h_d1e26f7af6;
-        let k_a9f52d44fc = h_1bc239774f;
-        let k_a9f52e44fc = h_4907387f8b;
-        let k_a9f52f44fc = h_265848e8ff;
-        let k_a9f53044fc = h_0755ca5e96;
         let k_a9f8ea24f5 = h_d4f78c9940;
         let k_a9fa6d1849 = h_6ee93c0260;
         let k_a9fcd10bc6 = h_af785457da;
@@ -10291,16 +11971,16 @@ impl<T: Real> Prepared<T> {
         let k_aa07a5c5a2 = h_28b61e065d;
         let k_aa07a7c5a2 = h_b7a3f9c66b;
         let k_aa28cb5356 = h_f908471800;
-        let k_aa2f0d3664 = h_bb315bbd64;
+        let k_aa2f0d3664 = h_9c36e11677;
         let k_aa34ac0f00 = h_11dac7b477;
         let k_aa3f221652 = h_707246a629;
-        let k_aa486cf499 = h_9b880d2e26;
-        let k_aa8172c654 = h_0cb3f514f5;
+        let k_aa486cf499 = h_bd183d27ac;
+        let k_aa8172c654 = h_f4d0d4a451;
         let h_82984c390d = T::c(-0.5) * h_db383ab13d;
         let k_aa9bb6bd66 = h_82984c390d;
-        let k_aaa2c81d59 = h_dcc5567162;
-        let k_aaa446a6c6 = h_9e355f6091;
-        let k_aaad644f22 = h_70ed121d89;
+        let k_aaa2c81d59 = h_f6c25ac2fe;
+        let k_aaa446a6c6 = h_4906ada1fc;
+        let k_aaad644f22 = h_aec43c1cf6;
         let k_aad40cc3e1 = h_df58037708;
         let k_aadf77a7b8 = h_e89400f551;
         let k_aae03c69c9 = h_3ebd0d1629;
@@ -10320,59 +12000,69 @@ impl<T: Real> Prepared<T> {
         let k_ab5a3a306e = h_c2153e7b57;
         let h_03e6fa15c4 = T::c(0.5) * riding_mass;
         let k_ab790062cf = h_03e6fa15c4;
-        let h_6c77a54879 = h_5ee43fae43 + h_ea41197f75;
-        let h_e311e9381c = h_6c77a54879 * h_dcda773cf9;
-        let k_ab7b9d0d1c = h_e311e9381c;
-        let h_29a99e7b26 = h_5a35bd2089 + h_ba0ecd9274;
-        let h_c7fed4c6de = T::c(-0.4) * h_29a99e7b26 * h_c2258727ec;
-        let k_ab7b9e0d1c = h_c7fed4c6de;
-        let h_5ce1127e1e = T::c(-8.0) * h_1fe61274c2;
-        let h_58cf88aef3 = h_299ea57b2d + h_5ce1127e1e;
-        let h_9ae1548ed8 = h_58cf88aef3 * ramp_length;
-        let h_bfff70536b = h_6067c7cc02 + h_9ae1548ed8;
-        let h_d1f883a5b3 = h_1f9a5055c7 * h_bfff70536b;
-        let k_ab7ba00d1c = h_d1f883a5b3;
-        let k_ab7ba30d1c = h_0755ca5e96;
-        let k_ab85b10301 = h_3332adb1a2;
+        let k_ab85b10301 = h_5492036a72;
         let k_ab8fa1567c = h_f592cb402b;
         let k_ab93d56775 = h_ee5d95c35f;
         let k_ab958fb755 = h_92aeede5e8;
         let k_abb0cb20c4 = h_e46a885902;
         let k_abbfb8197b = h_444f2d3ded;
-        let k_abcc294f5a = h_ae24faad01;
+        let k_abcc294f5a = h_dcb034baf7;
         let k_abcc4f4f92 = h_b6fd064d9b;
         let k_abe05fab2f = h_7864504653;
         let k_abe0825cc0 = h_87b1b3037f;
         let k_abe11fc35b = h_5b5573dfce;
-        let k_abe63b5776 = h_bb315bbd64;
+        let k_abe63b5776 = h_9c36e11677;
         let k_ac20e12204 = h_566e71fc8c;
         let k_ac2abec690 = h_2f100d3c52;
-        let k_ac44f88863 = h_0755ca5e96;
-        let h_1015bd0f3d = T::c(-0.4) * h_d16e7331ff;
-        let h_8d5876792d = T::c(5.0) * h_1fe61274c2;
-        let h_bef3332e0b = h_8d5876792d + h_dd7e511234;
-        let h_8142396599 = h_1015bd0f3d * h_bef3332e0b;
-        let k_ac44fa8863 = h_8142396599;
-        let k_ac44fb8863 = h_265848e8ff;
-        let h_31f3f06bc3 = T::c(-30.0) * h_2b062210a1;
-        let h_15e1da29ec = h_31f3f06bc3 + h_76d34b8230;
-        let h_3658b78016 = h_15e1da29ec * ramp_length;
-        let h_1b62919690 = h_3658b78016 + h_37756d471d;
-        let h_48aef5f482 = h_1b62919690 * h_1f20c48a79;
-        let k_ac44fd8863 = h_48aef5f482;
         let k_ac56b2c82d = h_4eb717035a;
         let k_ac5abe8313 = h_8a20872af7;
         let k_ac88e2f363 = h_62243745ed;
         let k_aca9b5abaf = h_fa50c16744;
+        let h_1255a8f55e = T::c(19.0) * h_29f88c6087;
+        let h_050fd9765f = T::c(561.0) * h_1fee1cc90a;
+        let h_12a72008de = T::c(-1103.0) * h_9dcd04426b;
+        let h_3801ab49b9 = h_050fd9765f + h_12a72008de;
+        let h_60abdb3e9b = h_3801ab49b9 * ramp_length;
+        let h_a7c3fbdb3c = T::c(523.0) * h_b04482ee9e;
+        let h_6891eba752 = h_60abdb3e9b + h_a7c3fbdb3c;
+        let h_58301f61b9 = h_6891eba752 * ramp_length;
+        let h_4b3802e7fa = h_1255a8f55e + h_58301f61b9;
+        let h_6f0da96169 = T::c(-0.000008333333333333334) * h_4b3802e7fa * h_9ffefc4aa0;
+        let k_acb2bc8c71 = h_6f0da96169;
         let k_acce5cc1dc = h_efd80b25f5;
         let k_acef754ce6 = h_b0a55fd1ff;
+        let h_4b3a89eecc = h_1b318b2a99 + h_d3d9e918be;
+        let h_4171379c87 = h_4b3a89eecc * ramp_length;
+        let h_9a5f442ba3 = h_1fd168898f + h_4171379c87;
+        let h_55f61300e4 = h_9a5f442ba3 * ramp_length;
+        let h_541aab62e9 = h_1bfadb5f0c + h_55f61300e4;
+        let h_143514cefe = h_541aab62e9 * h_b80a1aa2e6;
+        let k_ad34303231 = h_143514cefe;
         let k_ad4173a184 = h_51d0331a2c;
         let k_ad42eafd8b = h_62243745ed;
+        let h_5594e63aa8 = T::c(0.05) * h_9ee70312c4;
+        let k_ad4ce87563 = h_5594e63aa8;
         let h_50e31b739f = T::c(0.009523809523809525) * h_7a402b5b5c;
         let k_ad7e6b38b7 = h_50e31b739f;
         let k_ad861ff3ad = h_31ddc52093;
         let k_ad8620f3ad = h_ec3e13eb50;
         let k_ad8621f3ad = h_b0474310f7;
+        let h_0ed0c7de11 = T::c(6.0) * h_815b3cd6b2;
+        let h_5a0fe3b40b = T::c(20.0) * h_651ec603d0;
+        let h_8d02e4f6fc = T::c(-81.0) * h_1fee1cc90a;
+        let h_aa833bd6f5 = T::c(205.0) * h_9dcd04426b;
+        let h_7a7f107b42 = h_8d02e4f6fc + h_aa833bd6f5;
+        let h_f5c5a4bdc1 = h_7a7f107b42 * ramp_length;
+        let h_a649ccfacc = h_078733073f + h_f5c5a4bdc1;
+        let h_4e3799f3cb = h_a649ccfacc * ramp_length;
+        let h_876734316f = T::c(-15.0) * h_29f88c6087;
+        let h_ec5596ecf9 = h_4e3799f3cb + h_876734316f;
+        let h_713424680c = h_ec5596ecf9 * ramp_length;
+        let h_5caf8529e9 = h_5a0fe3b40b + h_713424680c;
+        let h_8b22127af7 = h_5caf8529e9 * ramp_length;
+        let h_119311f78b = h_0ed0c7de11 + h_8b22127af7;
+        let h_24ffc093d6 = h_119311f78b * h_e6a5147aed;
+        let k_ad8eea54d1 = h_24ffc093d6;
         let h_8673196c49 = T::c(-0.014285714285714285) * h_6116794c7e;
         let k_ad936ad5e7 = h_8673196c49;
         let h_298b76efa7 = T::c(0.03333333333333333) * h_6116794c7e;
@@ -10388,22 +12078,20 @@ impl<T: Real> Prepared<T> {
         let k_adcd843599 = h_8f5d580259;
         let k_adcdbee1ad = h_5eeb2d2c3d;
         let k_adcfd12189 = h_ccbed13ec8;
-        let k_addcb2737e = h_0755ca5e96;
-        let k_addcb7737e = h_0557ad8d1b;
-        let k_addcb8737e = h_60ff22d6da;
-        let k_addcb9737e = h_265848e8ff;
         let k_adf07c511d = h_297b7aeb3b;
-        let k_ae05acfd54 = h_dcc5567162;
+        let k_ae05acfd54 = h_f6c25ac2fe;
         let k_ae0f881cf2 = h_dfefcad078;
         let k_ae2e94fd17 = h_3e98f19761;
         let k_ae322bf407 = h_f0e197b6d6;
         let k_ae38676db8 = h_6cfff8329e;
-        let k_ae3e76c888 = h_fde7f91b0b;
-        let k_ae62facd60 = h_b4277b2aa0;
+        let k_ae3e76c888 = h_d5b91833de;
+        let k_ae4db4ce63 = h_17699b4622;
+        let k_ae62facd60 = h_6e7d7b63ef;
         let k_ae682d08b2 = ramp_mass_per_length;
+        let k_ae69063b70 = h_e322fd7e12;
         let k_ae77c84707 = h_9ed0b1e0ff;
         let k_ae8ee4740f = h_c6415a8127;
-        let k_aea105a730 = h_634fd6cd60;
+        let k_aea105a730 = h_8c38e876bd;
         let k_aeaac4ea97 = h_ead1f6d8a9;
         let k_aec103c43b = h_496ba38878;
         let k_aec2d3db26 = h_983ed03e4d;
@@ -10412,13 +12100,23 @@ impl<T: Real> Prepared<T> {
         let k_aed2d078dd = h_037f143057;
         let k_aef992ff34 = h_43eba5bfcb;
         let k_af1d95a6bd = h_a31b5c3f1c;
+        let h_51856c6c46 = T::c(0.0000005) * h_d16e7331ff;
+        let h_2d0f250e5a = T::c(-100000.0) * h_1fee1cc90a;
+        let h_24a76cb587 = h_2008de0429 + h_2d0f250e5a;
+        let h_68b173c2ab = h_24a76cb587 * h_dcc9016816;
+        let h_71300af73a = T::c(-109350.0) * h_651ec603d0;
+        let h_63e1bd358c = h_68b173c2ab + h_71300af73a;
+        let h_877e6ef155 = h_63e1bd358c * ramp_length;
+        let h_e149a8d621 = h_877e6ef155 + h_b05f81c1c4;
+        let h_eb3f98010c = h_51856c6c46 * h_e149a8d621;
+        let k_af1e4a9453 = h_eb3f98010c;
         let k_af51578fa4 = h_566aef4999;
         let k_af5b98a28c = h_67c22fc0ad;
         let k_af63c8af18 = h_e073948109;
         let k_af76fe5423 = h_9f2351509a;
         let k_af7e61733e = h_8fad4fa34d;
-        let h_cf9cea506d = T::c(-0.16666666666666666) * h_204a92c2c5;
-        let k_af9bba298e = h_cf9cea506d;
+        let h_4dc5c40766 = T::c(-0.16666666666666666) * h_3aae09fef6;
+        let k_af9bba298e = h_4dc5c40766;
         let k_af9f6cf453 = h_a0c7d825b3;
         let k_afb8cdebcd = h_ea0dd929e4;
         let h_b7f77cc6d1 = h_2bbc748885 + h_b94a136e13;
@@ -10427,11 +12125,11 @@ impl<T: Real> Prepared<T> {
         let k_afe2787b2e = h_848107ebd9;
         let k_affc9b96c0 = h_d4a2f056f2;
         let k_b00384b34d = h_b0a55fd1ff;
-        let k_b05104b7af = h_8c01f4abda;
+        let k_b05104b7af = h_cbf4cf2252;
         let k_b05d96b7c3 = h_11ae435194;
         let k_b077d53c59 = h_c4a2af325d;
         let k_b07ebb115e = h_dea3467554;
-        let k_b08390147d = h_c53a5efe87;
+        let k_b08390147d = h_da3be7a381;
         let h_044e27a84b = h_35984a0981 * h_c7010e2ec1;
         let h_fda0908221 = h_3e7d0c87a8 * h_c614019f10;
         let h_9e3750bbc9 = h_044e27a84b + h_fda0908221;
@@ -10440,7 +12138,7 @@ impl<T: Real> Prepared<T> {
         let k_b09b9d0006 = ramp_mass_per_length;
         let h_2d155f3a0c = -(h_d273d11c34);
         let k_b0c1aa96af = h_2d155f3a0c;
-        let k_b0d8d412f8 = h_5b559b5885;
+        let k_b0d8d412f8 = h_fae068fc83;
         let k_b0e8d3fed5 = h_ead1f6d8a9;
         let k_b11e9a3f38 = h_91f4fcda97;
         let k_b121f5fdb8 = h_b7a3f9c66b;
@@ -10448,7 +12146,7 @@ impl<T: Real> Prepared<T> {
         let k_b154587153 = h_8e5250004b;
         let k_b17dfabf09 = h_17b0f35230;
         let k_b1a150aa29 = h_2bedf4cce7;
-        let k_b1b4f658d4 = h_dcc5567162;
+        let k_b1b4f658d4 = h_f6c25ac2fe;
         let k_b1c8008fbf = h_b6fd064d9b;
         let k_b1e4b5bbea = h_9f2351509a;
         let k_b1e4b6bbea = h_a44190291d;
@@ -10471,13 +12169,29 @@ impl<T: Real> Prepared<T> {
         let k_b202f7e11f = h_d1e26f7af6;
         let k_b202f9e11f = h_f908471800;
         let k_b216de9456 = h_b21af19e21;
+        let h_3e651d6616 = T::c(850.0) * h_29f88c6087;
+        let h_1a907683fe = T::c(-604.0) * h_9dcd04426b;
+        let h_3fc01445b5 = h_1a907683fe + h_747823fa60;
+        let h_857e5291ca = h_3fc01445b5 * ramp_length;
+        let h_e5e25abec4 = T::c(-973.0) * h_b04482ee9e;
+        let h_6c47edeb9d = h_857e5291ca + h_e5e25abec4;
+        let h_3fe0133e85 = h_6c47edeb9d * ramp_length;
+        let h_aa02facf4e = h_3e651d6616 + h_3fe0133e85;
+        let h_c3b8eca988 = T::c(0.0000045) * h_9ffefc4aa0 * h_aa02facf4e;
+        let k_b223deeebf = h_c3b8eca988;
         let k_b22e50439f = h_03495b2f75;
         let h_943c51f15f = h_307c9384a3 * h_54d6940b01 * h_dd98c53862;
         let k_b2447a8d63 = h_943c51f15f;
         let k_b25a9d07f2 = h_c19c48c54a;
         let k_b26785eb74 = h_3b2b647bbc;
         let k_b2860f81e6 = h_6806489c03;
-        let k_b296a2bc2b = h_92255d1201;
+        let h_48411fb88a = h_1fee1cc90a * h_60510173d9;
+        let h_e13b2bb14d = h_48411fb88a + h_88503b8400;
+        let h_c7155a9346 = h_e13b2bb14d * ramp_length;
+        let h_3324356e22 = h_b23707a477 + h_c7155a9346;
+        let h_2c8ce4fb56 = T::c(-0.125) * h_3324356e22;
+        let k_b2954d3e7f = h_2c8ce4fb56;
+        let k_b296a2bc2b = h_53cd3d1f0b;
         let h_5ec9703597 = h_42f2602eec + h_5971121d5f;
         let h_62a87de5e1 = T::c(-3.0) * h_5ec9703597;
         let h_3f443a42d9 = T::c(-6.0) * h_f3ff4245d6;
@@ -10501,6 +12215,38 @@ impl<T: Real> Prepared<T> {
         let k_b2e8f7d805 = h_63039c64a9;
         let k_b2eac0deaa = h_f6dedd57af;
         let k_b30c20cc7c = h_8a20872af7;
+        let h_b1684fbf7d = T::c(0.0000009) * h_919cbba54a;
+        let h_559576f03e = T::c(-1735.0) * h_651ec603d0;
+        let h_c2ac84602a = T::c(-2870.0) * h_29f88c6087;
+        let h_170990fc47 = T::c(10290.0) * h_b04482ee9e;
+        let h_3123b8d639 = T::c(-9071.0) * h_9dcd04426b;
+        let h_d8ed41cd09 = T::c(2621.0) * h_1fee1cc90a;
+        let h_55fbe16901 = h_3123b8d639 + h_d8ed41cd09;
+        let h_37550e6007 = h_55fbe16901 * ramp_length;
+        let h_4ad95fc057 = h_170990fc47 + h_37550e6007;
+        let h_ef1554d893 = h_4ad95fc057 * ramp_length;
+        let h_b7bde1f662 = h_c2ac84602a + h_ef1554d893;
+        let h_b394550e9c = h_b7bde1f662 * ramp_length;
+        let h_97778241d5 = h_559576f03e + h_b394550e9c;
+        let h_710c336136 = h_97778241d5 * ramp_length;
+        let h_de549b859d = T::c(549.0) * h_815b3cd6b2;
+        let h_8f1a88a611 = h_710c336136 + h_de549b859d;
+        let h_7105373f2c = h_8f1a88a611 * ramp_length;
+        let h_917871a77b = T::c(216.0) * h_5c40cb00c0;
+        let h_f4129389a0 = h_7105373f2c + h_917871a77b;
+        let h_694dd0506c = h_b1684fbf7d * h_f4129389a0;
+        let k_b30d0c2327 = h_694dd0506c;
+        let h_cf4c55415b = T::c(-0.00013333333333333334) * h_41dd8d5c20;
+        let h_81e01869ab = T::c(-1500.0) * h_b04482ee9e;
+        let h_912b280251 = T::c(-1875.0) * h_1fee1cc90a;
+        let h_e7ba347956 = T::c(3500.0) * h_9dcd04426b;
+        let h_21ffe04e2d = h_912b280251 + h_e7ba347956;
+        let h_da1a420b58 = h_21ffe04e2d * ramp_length;
+        let h_e650556e69 = h_81e01869ab + h_da1a420b58;
+        let h_a0b8695fc8 = h_bb9fa26f7c * h_e650556e69;
+        let h_f9d1a40de7 = h_a0b8695fc8 + h_e66d274246;
+        let h_9247c5f4b7 = h_cf4c55415b * h_f9d1a40de7;
+        let k_b319645974 = h_9247c5f4b7;
         let k_b32af8bb65 = h_8c0c2a9d40;
         let k_b32af9bb65 = h_b2f87a0434;
         let k_b32afebb65 = h_63039c64a9;
@@ -10509,19 +12255,14 @@ impl<T: Real> Prepared<T> {
         let k_b371f68796 = h_e56ff62547;
         let k_b3ac5c8e9a = h_95a9ad50b2;
         let k_b3b69206dc = h_b0a55fd1ff;
-        let k_b3bb02e25b = h_c53a5efe87;
+        let k_b3bb02e25b = h_da3be7a381;
         let k_b3bbf2bc26 = h_31dd5b35e7;
         let k_b3c7c19f08 = h_297b7aeb3b;
         let k_b3cdeb2c69 = h_8852b492d5;
         let k_b3efc11a37 = h_4558e3704c;
-        let k_b3f1a03916 = h_9b880d2e26;
+        let k_b3f1a03916 = h_bd183d27ac;
         let k_b3fe143ef1 = h_17b0f35230;
         let k_b4004f4bcd = h_a0c7d825b3;
-        let h_844f12f12e = T::c(-18.0) * h_b993f2de82;
-        let k_b411666d12 = h_844f12f12e;
-        let h_4eb40aec39 = T::c(6.0) * h_16bb0c2146 * h_c0a22ca4b2;
-        let k_b411686d12 = h_4eb40aec39;
-        let k_b411696d12 = h_e6997e48ff;
         let k_b4145c653f = h_1547fcdc37;
         let k_b41544d0cc = h_f096561aba;
         let k_b4172bbc40 = h_a31b5c3f1c;
@@ -10529,34 +12270,64 @@ impl<T: Real> Prepared<T> {
         let k_b42dc3b55d = h_763717acd5;
         let k_b476ef1801 = h_ea55b0b7c8;
         let k_b487c3398b = h_17b0f35230;
-        let h_37cf342cce = -(h_635038b015);
-        let k_b493df443c = h_37cf342cce;
-        let k_b49d2081e0 = h_dcc5567162;
+        let h_4d10bcaca4 = -(h_35a48a2f6c);
+        let k_b493df443c = h_4d10bcaca4;
+        let k_b49d2081e0 = h_f6c25ac2fe;
         let k_b4ab40c0f4 = h_91f4fcda97;
-        let k_b50814db9d = h_c5d529d146;
+        let k_b50814db9d = h_6f289084e3;
         let h_b2e44db064 = h_2013b37483 * h_9da1d0b5d7;
         let k_b50f945e92 = h_b2e44db064;
         let k_b510a2966b = h_a44190291d;
-        let k_b52f9fc65b = h_fa38ff2752;
+        let k_b52f9fc65b = h_000ec46ceb;
+        let k_b5435a3d72 = h_df58037708;
         let k_b545b7bd6f = h_95383a5465;
         let k_b5687673d2 = h_b259efb012;
         let k_b568885f54 = h_f401cb133a;
         let k_b5695ee820 = h_8911335529;
         let k_b5740a16a6 = h_4c0de50d04;
         let k_b5827ab5ac = h_ead1f6d8a9;
-        let k_b58ce59302 = h_0435b142a7;
+        let k_b58ce59302 = h_f00a7a3351;
         let k_b5981f90bb = h_e11956044d;
         let k_b5a4fd8d5d = h_36be9d3df0;
         let k_b5ac12205e = h_54d6940b01;
-        let h_22a7ca4527 = T::c(3.0) * h_e14e039903;
-        let k_b5b6e276b1 = h_22a7ca4527;
+        let h_85150d27b7 = T::c(3.0) * h_18802f8d0a;
+        let k_b5b6e276b1 = h_85150d27b7;
         let k_b5bc452290 = h_7b40b2fdf4;
+        let h_3771f63742 = T::c(-15000.0) * h_29f88c6087;
+        let h_19ed4e337b = T::c(5000.0) * h_9dcd04426b;
+        let h_0ed9f6f680 = h_19ed4e337b + h_ff03d55b2c;
+        let h_e5076f7170 = h_0ed9f6f680 * ramp_length;
+        let h_97dcbc6c68 = h_59d5982732 + h_e5076f7170;
+        let h_932f98e049 = h_97dcbc6c68 * ramp_length;
+        let h_b13e0989d2 = h_3771f63742 + h_932f98e049;
+        let h_2b9af281b6 = h_b13e0989d2 * ramp_length;
+        let h_9ca5af59eb = h_05a97834df + h_2b9af281b6;
+        let h_779ac96edb = h_9ca5af59eb * h_eafb97a37a;
+        let k_b5c84551e5 = h_779ac96edb;
+        let h_403d053984 = T::c(196608.0) * h_4f1a6a19ff;
+        let h_340ebace52 = T::c(-688128.0) * h_5c40cb00c0;
+        let h_846923f228 = T::c(752640.0) * h_815b3cd6b2;
+        let h_9dee419c11 = T::c(-87500.0) * h_9dcd04426b;
+        let h_7a94819709 = h_59ca793ab3 + h_9dee419c11;
+        let h_057bbb167f = h_7a94819709 * h_dcc9016816;
+        let h_32dd3ac2d1 = T::c(-224000.0) * h_651ec603d0;
+        let h_aaf894cbfd = h_057bbb167f + h_32dd3ac2d1;
+        let h_8abfdb6ec6 = h_aaf894cbfd * ramp_length;
+        let h_7e8b5ec7fc = h_846923f228 + h_8abfdb6ec6;
+        let h_ecc587acaf = h_7e8b5ec7fc * ramp_length;
+        let h_de7caa5136 = h_340ebace52 + h_ecc587acaf;
+        let h_4972015f23 = h_de7caa5136 * ramp_length;
+        let h_1f3d564cdb = h_403d053984 + h_4972015f23;
+        let h_06c97ef57d = h_1f3d564cdb * h_5cd9063fdc;
+        let k_b5ead2e471 = h_06c97ef57d;
         let k_b60d118f7a = h_b21af19e21;
         let k_b60e7b08b6 = h_b6fd064d9b;
-        let k_b611afd27d = h_69ad17a471;
+        let k_b611afd27d = h_1deb9c8c55;
         let k_b62916c826 = h_ee22f96f7d;
         let k_b62f6fecd1 = h_65b8d4d83e;
         let k_b638640b4f = h_332846e9cb;
+        let h_f582192126 = T::c(-0.5) * h_2ee291a1b8;
+        let k_b63f7dda1b = h_f582192126;
         let k_b65b7a4c97 = h_b0474310f7;
         let k_b65b7b4c97 = h_ec3e13eb50;
         let k_b6b3339303 = h_acbc9f70b9;
@@ -10566,34 +12337,53 @@ impl<T: Real> Prepared<T> {
         let k_b6c351acab = h_4a3c408296;
         let k_b7078abb1b = h_5c00ac70fb;
         let k_b709ba1d9a = h_d3fed60c99;
-        let k_b747258258 = h_ae24faad01;
-        let k_b749109499 = h_40ae359386;
+        let k_b747258258 = h_dcb034baf7;
+        let k_b749109499 = h_40a7e7cfca;
+        let h_1ca07170f2 = T::c(-0.32) * h_2ee291a1b8;
+        let k_b75ef57559 = h_1ca07170f2;
         let k_b78112f32c = h_03495b2f75;
-        let k_b78297e7d6 = h_c5d529d146;
+        let k_b78297e7d6 = h_6f289084e3;
         let k_b792c63873 = h_a92b8490bc;
         let k_b7aa0dedaa = h_51d0331a2c;
         let k_b7af367183 = h_f75add7cff;
-        let k_b7b66bcc8a = h_84661937cb;
+        let k_b7b66bcc8a = h_4371990799;
         let k_b7ba49eb1e = ground_stiffness_a_right;
         let k_b7ba9daf4f = h_b7a3f9c66b;
         let k_b7ce92ce5e = h_2f535adf45;
         let k_b7dbc4c4e6 = h_9c9342e7ba;
-        let k_b7de9215f6 = h_9b880d2e26;
+        let k_b7de9215f6 = h_bd183d27ac;
         let k_b7f87fe2bd = h_fc3e6c00ca;
         let k_b7fffac83e = h_c977616985;
         let k_b8020f98ff = h_accd1577a9;
+        let h_613a5e89c4 = T::c(75.0) * h_29f88c6087;
+        let h_2c507e0be1 = T::c(-23.0) * h_9dcd04426b;
+        let h_b70b47d32a = h_16e4ba61c4 + h_2c507e0be1;
+        let h_659fe5df47 = h_b70b47d32a * ramp_length;
+        let h_6a8a97daaf = T::c(-101.0) * h_b04482ee9e;
+        let h_7f9316b3db = h_659fe5df47 + h_6a8a97daaf;
+        let h_a461824920 = h_7f9316b3db * ramp_length;
+        let h_c61b0ba94d = h_613a5e89c4 + h_a461824920;
+        let h_44320342e8 = T::c(0.0006826666666666667) * h_9ffefc4aa0 * h_c61b0ba94d;
+        let k_b80521292c = h_44320342e8;
         let k_b80b541ff1 = h_5209191a28;
         let k_b812396c74 = h_71adf42749;
         let k_b816144020 = h_62243745ed;
         let k_b8286a8205 = h_63f9a29ce0;
         let k_b82eee3576 = h_11ae435194;
         let k_b82fc7ea22 = h_835a26ae05;
+        let h_d5c32622a3 = T::c(49.0) * h_b23707a477;
+        let h_5997c23309 = T::c(-140.0) * h_8dbed87d34;
+        let h_41dc66a926 = h_5997c23309 + h_ab5ae641ab;
+        let h_f0c13401b6 = h_41dc66a926 * ramp_length;
+        let h_e36b3d0d3d = h_d5c32622a3 + h_f0c13401b6;
+        let h_4fe2cfbfbe = T::c(-0.005) * h_e36b3d0d3d;
+        let k_b893595abb = h_4fe2cfbfbe;
         let k_b89f9fe089 = h_5ff9530203;
-        let k_b8b072a978 = h_69ad17a471;
+        let k_b8b072a978 = h_1deb9c8c55;
         let k_b8d88f11e7 = h_a8863a77ea;
         let k_b8db7ba261 = h_bb5b4e51d5;
         let k_b8e8ed2bd3 = h_c51fc19586;
-        let k_b8eeb33914 = h_7cac6400d4;
+        let k_b8eeb33914 = h_df26286c97;
         let k_b8f6c4d58a = h_297b7aeb3b;
         let k_b90ff96d9e = h_6cfff8329e;
         let k_b937a17eaf = h_683176ee59;
@@ -10602,26 +12392,42 @@ impl<T: Real> Prepared<T> {
         let k_b96a29e101 = h_86422b7cd6;
         let k_b97cc8da0e = h_3b5e04de96;
         let k_b98af6a731 = h_c19c48c54a;
-        let k_b99608cf69 = h_694b194bd2;
+        let k_b99608cf69 = h_cc7fec8785;
         let k_b9be3ac282 = h_17b0f35230;
         let k_b9d2c448a5 = h_0717cfbb1b;
         let h_78d592854e = T::c(3.0) * h_a753a6e02f;
         let k_b9df5ae922 = h_78d592854e;
         let h_ed22a28f02 = T::c(0.5) * h_10a9fe5aa2;
         let k_b9f6876817 = h_ed22a28f02;
-        let k_ba010f12ee = h_b4277b2aa0;
+        let k_ba010f12ee = h_6e7d7b63ef;
         let k_ba49a658b2 = h_0a9708923a;
         let k_ba4b0c0f2a = h_10f7cac538;
         let h_101884f5fb = T::c(-0.375) * h_7a402b5b5c;
         let k_ba4b35a45d = h_101884f5fb;
-        let k_ba53c8b857 = h_1bc239774f;
-        let k_ba53c9b857 = h_4907387f8b;
-        let k_ba53cab857 = h_265848e8ff;
-        let k_ba53cbb857 = h_0755ca5e96;
-        let k_ba6ae28fd5 = h_dbf88c3ba9;
+        let k_ba6ae28fd5 = h_2dc450f8db;
         let k_ba7c83c3e7 = h_952ef23a82;
         let k_bab506c2f7 = h_e56ff62547;
         let k_badf058055 = h_10f7cac538;
+        let h_51db8351f5 = T::c(54.0) * h_5c40cb00c0;
+        let h_66bf7f24c6 = T::c(351.0) * h_815b3cd6b2;
+        let h_c655c2d91d = T::c(435.0) * h_651ec603d0;
+        let h_6af7f35cff = T::c(-2621.0) * h_1fee1cc90a;
+        let h_b43e2f1a20 = T::c(6051.0) * h_9dcd04426b;
+        let h_9cc1870898 = h_6af7f35cff + h_b43e2f1a20;
+        let h_14c63b2054 = h_9cc1870898 * ramp_length;
+        let h_f618956738 = T::c(-2940.0) * h_b04482ee9e;
+        let h_0626590d78 = h_14c63b2054 + h_f618956738;
+        let h_a5aad2ac62 = h_0626590d78 * ramp_length;
+        let h_c68773cd01 = T::c(-1330.0) * h_29f88c6087;
+        let h_8f0cc3ba8f = h_a5aad2ac62 + h_c68773cd01;
+        let h_ed60c5c80c = h_8f0cc3ba8f * ramp_length;
+        let h_3e53c3481c = h_c655c2d91d + h_ed60c5c80c;
+        let h_c019d9eb81 = h_3e53c3481c * ramp_length;
+        let h_7f726a5cac = h_66bf7f24c6 + h_c019d9eb81;
+        let h_f3f5d0c418 = h_7f726a5cac * ramp_length;
+        let h_fd61ae4fbc = h_51db8351f5 + h_f3f5d0c418;
+        let h_5d96b34b15 = h_b1684fbf7d * h_fd61ae4fbc;
+        let k_baf3863d6f = h_5d96b34b15;
         let k_bb20c0c26f = h_2f100d3c52;
         let k_bb47046e22 = h_730d63819f;
         let k_bb47a9cb68 = h_7b40b2fdf4;
@@ -10638,12 +12444,22 @@ impl<T: Real> Prepared<T> {
         let k_bc06b311ea = h_1120d20617;
         let k_bc0b12be1a = h_061206dac1;
         let k_bc0f48acae = h_e366106f47;
-        let k_bc29563ea3 = h_584f98d5e1;
+        let k_bc29563ea3 = h_ffc861e702;
         let k_bc58a47d18 = h_fc3e6c00ca;
-        let k_bc77c8c65e = h_a7f2f1d430;
+        let k_bc77c8c65e = h_a7c0f543d8;
         let k_bc7bffccfd = h_65b8d4d83e;
         let k_bca3f4e420 = riding_mass;
         let k_bcb52a9948 = h_6806489c03;
+        let h_40460e5819 = T::c(-3000.0) * h_29f88c6087;
+        let h_be84cfdf0c = h_418f52f21c + h_ff03d55b2c;
+        let h_b2fb6bd518 = h_be84cfdf0c * ramp_length;
+        let h_f6a891f5c2 = h_59d5982732 + h_b2fb6bd518;
+        let h_9cf559277f = h_f6a891f5c2 * ramp_length;
+        let h_fd9072ab39 = h_40460e5819 + h_9cf559277f;
+        let h_5a01f73d40 = h_fd9072ab39 * ramp_length;
+        let h_6130143999 = h_5a01f73d40 + h_c2b478f6ab;
+        let h_4817c66a05 = h_6130143999 * h_eafb97a37a;
+        let k_bcc7c9ad2e = h_4817c66a05;
         let k_bd12bb678d = h_03495b2f75;
         let k_bd1c242990 = h_a8863a77ea;
         let k_bd1dd62e0b = h_a92b8490bc;
@@ -10653,69 +12469,98 @@ impl<T: Real> Prepared<T> {
         let h_0c5d2f5e83 = T::c(0.004761904761904762) * h_9a83ab3433;
         let k_bd2e47af9a = h_0c5d2f5e83;
         let k_bd2e48af9a = h_645ba1ce07;
-        let h_69ee2d771b = T::c(-0.08333333333333333) * h_204a92c2c5;
-        let k_bd49000970 = h_69ee2d771b;
+        let h_36755ac47a = T::c(-0.08333333333333333) * h_3aae09fef6;
+        let k_bd49000970 = h_36755ac47a;
+        let h_e267ed02cf = T::c(26.0) * h_5c40cb00c0;
+        let h_47a6aeaa33 = T::c(-1720.0) * h_29f88c6087;
+        let h_42c8099a43 = T::c(3840.0) * h_b04482ee9e;
+        let h_c943110a5a = T::c(821.0) * h_1fee1cc90a;
+        let h_e1bcb95ff8 = T::c(-3006.0) * h_9dcd04426b;
+        let h_e00431ca1f = h_c943110a5a + h_e1bcb95ff8;
+        let h_5500651231 = h_e00431ca1f * ramp_length;
+        let h_905e22343c = h_42c8099a43 + h_5500651231;
+        let h_f50970bea6 = h_905e22343c * ramp_length;
+        let h_91d640e0ad = h_47a6aeaa33 + h_f50970bea6;
+        let h_eaed7f36bf = h_91d640e0ad * ramp_length;
+        let h_c1db3bee82 = h_5c0767e77e + h_eaed7f36bf;
+        let h_18bbc568f9 = h_c1db3bee82 * ramp_length;
+        let h_e89a975304 = T::c(174.0) * h_815b3cd6b2;
+        let h_c9bcde7a8c = h_18bbc568f9 + h_e89a975304;
+        let h_edeff5a437 = h_c9bcde7a8c * ramp_length;
+        let h_fe975a1ffa = h_e267ed02cf + h_edeff5a437;
+        let h_c5d45fea57 = h_85a83de7f5 * h_fe975a1ffa;
+        let k_bd52306eba = h_c5d45fea57;
         let k_bd5eea3a54 = h_45961e1235;
         let k_bd7ebe6940 = h_bf62b07fdd;
         let k_bd98c699ed = h_d7dbf548f9;
         let k_bddb8c3674 = h_312b9694bd;
         let k_bde4ba89b5 = h_5738f990b6;
         let k_bdeba3424d = h_9c9342e7ba;
+        let h_562dd1de41 = T::c(125.0) * h_651ec603d0;
+        let h_2caff47ef3 = h_0a8d30a286 + h_b1ae83cff3;
+        let h_61f7b746c6 = h_2caff47ef3 * h_dcc9016816;
+        let h_b10ae4d975 = h_562dd1de41 + h_61f7b746c6;
+        let h_8b5ba57ae1 = h_b10ae4d975 * ramp_length;
+        let h_ce8444db09 = h_8b5ba57ae1 + h_f48d5c5233;
+        let h_fa20f84742 = h_ce8444db09 * ramp_length;
+        let h_255f25b6a7 = h_809073f76c + h_fa20f84742;
+        let h_69fadcb151 = h_255f25b6a7 * h_85a83de7f5;
+        let k_be061c9aca = h_69fadcb151;
         let k_be074d0522 = h_65b8d4d83e;
         let k_be178be680 = h_297b7aeb3b;
         let k_be2af916c0 = h_312b9694bd;
         let k_be7795bc2c = h_f096561aba;
         let k_becbe15cd4 = h_7e38f04e81;
-        let k_bedd34d343 = h_20de9cf4ce;
+        let k_bedd34d343 = h_00d4f3554b;
         let k_bf05da0cf3 = h_51d0331a2c;
         let k_bf1a05311a = h_848107ebd9;
         let k_bf210568aa = h_7833f6f99f;
         let k_bf281aed3a = h_9f92ed0f17;
         let k_bf31c6ce56 = h_8fad4fa34d;
         let k_bf42d6d8f5 = h_822b1bf777;
-        let k_bf4b77373c = h_0755ca5e96;
-        let h_0864a91ee8 = T::c(-37.0) * h_1fe61274c2;
-        let h_ae02d7d2b5 = h_0864a91ee8 + h_583e585210;
-        let h_ead43b1e63 = h_ae02d7d2b5 * ramp_length;
-        let h_1eb612862b = h_37756d471d + h_ead43b1e63;
-        let h_02bced4fcf = h_1eb612862b * h_1f20c48a79;
-        let k_bf4b7c373c = h_02bced4fcf;
-        let h_8c52de41ac = h_b8aa779f06 + h_dd7e511234;
-        let h_80683cc4d4 = h_1015bd0f3d * h_8c52de41ac;
-        let k_bf4b7d373c = h_80683cc4d4;
-        let h_98f0f5be34 = h_1e39b5a806 + h_f33279b6a8;
-        let h_52d00fe88f = h_98f0f5be34 * h_e92dcde855;
-        let k_bf4b7e373c = h_52d00fe88f;
-        let k_bf871ade6d = h_7cac6400d4;
+        let k_bf871ade6d = h_df26286c97;
         let k_bfea8c3227 = h_ec3e13eb50;
         let k_bfea8f3227 = h_b0474310f7;
         let k_c028461f76 = h_0d7f950da8;
         let k_c05395d126 = h_2f100d3c52;
         let k_c074abc409 = h_6e95aabae7;
         let k_c082c3d00d = h_784e10d453;
+        let h_2d4a139661 = T::c(729.0) * h_29f88c6087;
+        let h_a5ec511a16 = T::c(-2700.0) * h_9dcd04426b;
+        let h_de5e5f7ee5 = h_a5ec511a16 + h_f3341ef23f;
+        let h_fcc2b73537 = h_bb9fa26f7c * h_de5e5f7ee5;
+        let h_2125232be1 = h_2d4a139661 + h_fcc2b73537;
+        let h_a0b2c993c6 = T::c(-0.00016666666666666666) * h_2125232be1;
+        let k_c09d392460 = h_a0b2c993c6;
         let k_c0a45d8e2c = h_37847bcd5b;
         let k_c0bfe7ceda = h_ccbed13ec8;
         let k_c0c9d273d0 = h_9b5e1a4152;
         let k_c0debce39a = h_9f92ed0f17;
         let k_c0e90061f5 = h_5738f990b6;
-        let k_c1007e653d = h_7cac6400d4;
+        let k_c1007e653d = h_df26286c97;
         let k_c11ce74dbb = h_17b0f35230;
         let k_c1632f933d = h_6ee93c0260;
-        let k_c16330933d = h_dcc5567162;
+        let k_c16330933d = h_f6c25ac2fe;
         let k_c1710a46cf = h_51d0331a2c;
-        let k_c17e0d8354 = h_634fd6cd60;
+        let k_c17e0d8354 = h_8c38e876bd;
         let k_c190d265b0 = h_8918125f3c;
         let k_c1a1c57d85 = h_d2ec550e64;
         let k_c1a2e485ef = h_8fad4fa34d;
         let k_c1b0b15fcc = h_8f5d580259;
         let k_c1ba39a735 = h_d1359c9968;
+        let h_6e8705e876 = h_5c4f126016 + h_ad4354a567;
+        let h_eeb3c7307c = h_6e8705e876 * ramp_length;
+        let h_f30391c454 = h_3d80a4ae8e + h_eeb3c7307c;
+        let h_d07b9ea1b6 = h_f30391c454 * ramp_length;
+        let h_a92f1d6f98 = h_bdced1e0b9 + h_d07b9ea1b6;
+        let h_5e88c51bcd = T::c(-0.008166666666666666) * h_a92f1d6f98;
+        let k_c1c9598caf = h_5e88c51bcd;
         let k_c1cff4955a = h_6cfff8329e;
         let k_c1d2b135a5 = h_d2ec550e64;
         let h_f42091aec2 = -(h_a8a4173369);
         let k_c1e94b5f17 = h_f42091aec2;
         let k_c1ecfd037a = h_6bb6a8961f;
         let k_c1f7d20697 = h_2d329873b7;
-        let h_f061fc5dc0 = h_3133b7405f * h_9de90c5b16;
         let h_42e0fe6529 = T::c(4.0) * h_f061fc5dc0;
         let k_c1f7d30697 = h_42e0fe6529;
         let k_c1f7d50697 = h_40e8173f08;
@@ -10723,7 +12568,7 @@ impl<T: Real> Prepared<T> {
         let k_c1fab5c51d = h_9c9342e7ba;
         let k_c1fd8a3cb2 = h_8cf561d8f9;
         let k_c21836681c = h_bb5b4e51d5;
-        let k_c21d458fac = h_d715cd46f2;
+        let k_c21d458fac = h_0ddde71033;
         let k_c228485841 = h_9f92ed0f17;
         let k_c22c2250c1 = h_7fe549dbef;
         let k_c22c2550c1 = h_d0a3211f74;
@@ -10731,9 +12576,10 @@ impl<T: Real> Prepared<T> {
         let k_c247b6841b = h_b0a55fd1ff;
         let k_c2481d9ee9 = h_037f143057;
         let k_c27ed51427 = h_4558e3704c;
-        let k_c28fdff676 = h_bb315bbd64;
+        let k_c28fdff676 = h_9c36e11677;
         let k_c2ec8dff4a = h_6e95aabae7;
         let k_c2f99fc5b0 = h_f674d48aca;
+        let k_c309468d1d = h_4436f8cab0;
         let k_c309b80b05 = h_3e7d0c87a8;
         let h_44100a2c53 = h_4b5558d0b2 + h_5971121d5f;
         let h_cb81e66b08 = h_1fee1cc90a * h_44100a2c53;
@@ -10750,20 +12596,34 @@ impl<T: Real> Prepared<T> {
         let k_c3ac9913d4 = h_952ef23a82;
         let k_c3b0acd8cd = h_11dac7b477;
         let k_c3b4989123 = h_4eb717035a;
+        let k_c3bbc3bd9f = h_a9ff72cc05;
         let k_c3be978dc5 = h_83aa575b06;
         let k_c3c1dc4970 = h_8fad4fa34d;
         let k_c3d9a9c35c = h_f401cb133a;
-        let k_c3f69c67d8 = h_dcc5567162;
+        let k_c3f69c67d8 = h_f6c25ac2fe;
         let k_c40c0e3cc2 = h_f0e197b6d6;
         let k_c4149b190d = h_2e5d30fcfc;
         let k_c418d649c6 = h_11dac7b477;
         let k_c4570bdb52 = h_65b9f0bd6a;
         let h_ed49151f18 = T::c(0.5) * h_d10d0734c8;
         let k_c45becde5e = h_ed49151f18;
-        let k_c4afeae745 = h_70ed121d89;
+        let k_c4afeae745 = h_aec43c1cf6;
         let k_c4d0812135 = h_86422b7cd6;
         let k_c4d084b114 = h_8c0c2a9d40;
         let k_c4d9fbdd1c = h_fc3e6c00ca;
+        let h_0b3523d345 = T::c(14336.0) * h_5c40cb00c0;
+        let h_50fac47603 = T::c(-28125.0) * h_9dcd04426b;
+        let h_9ee6dfe265 = h_50fac47603 + h_6994f9f201;
+        let h_808b62e88f = h_9ee6dfe265 * h_dcc9016816;
+        let h_c4938631d7 = T::c(48000.0) * h_651ec603d0;
+        let h_b1e47345c0 = h_808b62e88f + h_c4938631d7;
+        let h_4b6ecb07b4 = h_b1e47345c0 * ramp_length;
+        let h_bc80bfc6e6 = T::c(-49920.0) * h_815b3cd6b2;
+        let h_b506f5c16e = h_4b6ecb07b4 + h_bc80bfc6e6;
+        let h_6991ca9a17 = h_b506f5c16e * ramp_length;
+        let h_38ee561d93 = h_0b3523d345 + h_6991ca9a17;
+        let h_f9ad2410a9 = h_38ee561d93 * h_85a83de7f5;
+        let k_c4e9c7bbe7 = h_f9ad2410a9;
         let k_c504e0cdcb = h_c2fd6f9d97;
         let k_c50cd99ad7 = h_f096561aba;
         let k_c52d6b4059 = h_acbc9f70b9;
@@ -10782,9 +12642,10 @@ impl<T: Real> Prepared<T> {
         let k_c5c1889941 = h_5bd34de9ef;
         let k_c5c1899941 = h_21922de358;
         let k_c5c18a9941 = h_9c3740e1d7;
-        let k_c5eded556f = h_7ce43b74eb;
+        let k_c5eded556f = h_7792188e7b;
         let k_c5ee61eaee = h_ecdf228155;
         let k_c627edf72a = h_a772010a97;
+        let k_c66104fa05 = h_aeed16e857;
         let k_c669cdd621 = h_c803effd55;
         let k_c66bd4e252 = h_b070fd09c6;
         let h_daf7cfdce0 = carriage_mass * h_4b5558d0b2;
@@ -10802,22 +12663,45 @@ impl<T: Real> Prepared<T> {
         let k_c6c8f677c4 = h_63039c64a9;
         let k_c6f0a8e18a = h_9a9971c73f;
         let k_c70334b8d2 = h_2986915827;
+        let h_0c973eef28 = T::c(-2250.0) * h_b04482ee9e;
+        let h_e42d567c17 = T::c(4000.0) * h_9dcd04426b;
+        let h_4a30f96a7c = h_912b280251 + h_e42d567c17;
+        let h_314fc084bb = h_4a30f96a7c * ramp_length;
+        let h_5beee95ad7 = h_0c973eef28 + h_314fc084bb;
+        let h_14c9671cf3 = h_5beee95ad7 * h_bb9fa26f7c;
+        let h_ed2d606328 = h_14c9671cf3 + h_be9bd14df6;
+        let h_60051e7b92 = h_cf4c55415b * h_ed2d606328;
+        let k_c705324dbc = h_60051e7b92;
         let k_c713a34ccd = h_74061650ad;
+        let h_bf7d25667e = h_021a8c0ce4 + h_50fac47603;
+        let h_1f64a44580 = h_bf7d25667e * ramp_length;
+        let h_cf4921512c = T::c(25000.0) * h_b04482ee9e;
+        let h_6fdbabf679 = h_1f64a44580 + h_cf4921512c;
+        let h_8c2d9058ea = h_6fdbabf679 * h_bb9fa26f7c;
+        let h_cb426b8ce6 = T::c(-9600.0) * h_651ec603d0;
+        let h_ec783aa725 = h_8c2d9058ea + h_cb426b8ce6;
+        let h_a4e71ede75 = h_ec783aa725 * ramp_length;
+        let h_f0a01ed64c = T::c(3328.0) * h_815b3cd6b2;
+        let h_24f6fead0a = h_a4e71ede75 + h_f0a01ed64c;
+        let h_fdda4d17d1 = h_24f6fead0a * h_895d8b4033;
+        let k_c76492b0c2 = h_fdda4d17d1;
         let k_c7678c7ccf = h_9a9971c73f;
         let k_c7972322f3 = h_c46aafc320;
         let k_c79ba4d12a = h_c19c48c54a;
-        let k_c7b6b5367a = h_69ad17a471;
+        let k_c7b6b5367a = h_1deb9c8c55;
         let k_c7bf4d2ed2 = h_a44190291d;
         let k_c7cda96a30 = h_11ae435194;
-        let h_69f5aeaa97 = h_d16e7331ff * ramp_support;
-        let h_3766643022 = h_69f5aeaa97 * h_c0a22ca4b2;
-        let h_746401ab8e = h_3766643022 + h_f27d631fbf;
-        let h_42ad85368c = T::c(-2.0) * h_746401ab8e;
-        let k_c7d0be12b8 = h_42ad85368c;
         let k_c80bd13ca8 = h_a44190291d;
         let k_c80daeaa65 = h_2e5d30fcfc;
         let k_c8136818e0 = ground_damping_d_right;
         let k_c8173215af = h_4eb717035a;
+        let h_569f02fdb8 = T::c(16.0) * h_b04482ee9e;
+        let h_f3e7fe54da = T::c(-40.0) * h_9dcd04426b;
+        let h_cd44971a47 = h_3dbcb60b2e + h_f3e7fe54da;
+        let h_61d78a3457 = h_cd44971a47 * ramp_length;
+        let h_7b9360aa97 = h_569f02fdb8 + h_61d78a3457;
+        let h_13bfc37f9b = T::c(-0.02) * h_7b9360aa97;
+        let k_c819fb2bc9 = h_13bfc37f9b;
         let k_c81d462d13 = h_11dac7b477;
         let k_c8754c9c21 = h_691b06abf6;
         let k_c87a242bba = h_11ae435194;
@@ -10831,13 +12715,13 @@ impl<T: Real> Prepared<T> {
         let k_c8a95d8232 = h_ccbed13ec8;
         let k_c8beac19cb = h_691b06abf6;
         let k_c8c49f9801 = h_03495b2f75;
-        let h_8d193f99ee = -(h_6f62d805f9);
-        let k_c90aa725b4 = h_8d193f99ee;
+        let h_ca87c0e932 = -(h_56cb11c538);
+        let k_c90aa725b4 = h_ca87c0e932;
         let k_c923cea047 = h_0c6570977d;
         let k_c92c2045b2 = h_acbc9f70b9;
         let k_c92fff6d0d = h_f908471800;
         let k_c96228969d = h_2986915827;
-        let k_c97deba872 = h_ae24faad01;
+        let k_c97deba872 = h_dcb034baf7;
         let k_c98ac8503f = ground_damping_d_left;
         let k_c9a8e9eea9 = h_6cfff8329e;
         let k_c9af66518f = h_b0474310f7;
@@ -10855,17 +12739,34 @@ impl<T: Real> Prepared<T> {
         let k_cab6997cc5 = h_9f2351509a;
         let h_202eddb9b7 = T::c(-4.0) * h_f061fc5dc0;
         let k_cabe07458a = h_202eddb9b7;
-        let k_cac21bd5fb = h_69ad17a471;
+        let k_cac21bd5fb = h_1deb9c8c55;
         let k_cae304742b = h_ecdf228155;
         let h_910259abcd = T::c(2.0) * h_30301d7049;
         let k_cafe8c9c0a = h_910259abcd;
         let k_caffd3d6ca = h_62243745ed;
+        let h_91d541c323 = T::c(-12.0) * h_9dcd04426b;
+        let h_c665b44a06 = T::c(16.0) * h_1fee1cc90a;
+        let h_17ea73968c = h_91d541c323 + h_c665b44a06;
+        let h_23cc65ba74 = h_17ea73968c * h_bb9fa26f7c;
+        let h_8043ac7155 = h_23cc65ba74 + h_29f88c6087;
+        let h_3579eddf96 = T::c(-0.020833333333333332) * h_8043ac7155;
+        let k_cb01dd4a04 = h_3579eddf96;
         let k_cb053a657b = h_112149f8c0;
         let k_cb0d1db0d2 = h_451bec25b6;
+        let h_b16c56d127 = T::c(650.0) * h_29f88c6087;
+        let h_0e78f1601d = T::c(-853.0) * h_b04482ee9e;
+        let h_3ddc2a7b1a = T::c(-244.0) * h_9dcd04426b;
+        let h_ceb2b9ac0d = h_3ddc2a7b1a + h_f7790c6323;
+        let h_d520783980 = h_ceb2b9ac0d * ramp_length;
+        let h_6a714c4afd = h_0e78f1601d + h_d520783980;
+        let h_d7a63d3a5c = h_6a714c4afd * ramp_length;
+        let h_1489849a7f = h_b16c56d127 + h_d7a63d3a5c;
+        let h_afe4386c70 = T::c(0.00005716666666666667) * h_1489849a7f * h_9ffefc4aa0;
+        let k_cb18f099da = h_afe4386c70;
         let k_cb40a06a36 = h_03495b2f75;
         let k_cb5092eb9d = h_b39c5d9494;
-        let k_cb5093eb9d = h_ae40e9357a;
-        let k_cb5094eb9d = h_8c346b1e8e;
+        let k_cb5093eb9d = h_82863791f4;
+        let k_cb5094eb9d = h_5e39d48e02;
         let k_cb5099eb9d = h_610e7fad7c;
         let k_cb53af3325 = h_6d8d68a58d;
         let k_cb566d5c88 = h_983ed03e4d;
@@ -10879,11 +12780,12 @@ impl<T: Real> Prepared<T> {
         let k_cc1966ed5d = h_5738f990b6;
         let k_cc20520eeb = h_7d136f40a1;
         let k_cc5a5dd5e7 = h_ed49151f18;
-        let k_cc5bd22d12 = h_20de9cf4ce;
+        let k_cc5bd22d12 = h_00d4f3554b;
         let k_ccb2137a41 = h_11dac7b477;
         let h_578c4dbf1e = T::c(0.5) * h_5c238181b0;
         let k_ccb25a089c = h_578c4dbf1e;
         let k_ccc0ff7354 = h_f75add7cff;
+        let k_ccc275d142 = h_61ca69cffd;
         let k_ccc73fd429 = h_6ee93c0260;
         let k_ccc9c84879 = h_b4b6a7f18a;
         let k_cce260baf5 = h_683176ee59;
@@ -10895,13 +12797,39 @@ impl<T: Real> Prepared<T> {
         let k_cd15407fdd = h_fc3e6c00ca;
         let k_cd3bfc9adc = h_31dd5b35e7;
         let k_cd403e1b33 = h_332846e9cb;
+        let h_6d259dcb4b = T::c(-400950.0) * h_651ec603d0;
+        let h_0715cc733b = T::c(900000.0) * h_b04482ee9e;
+        let h_3479ef0b4d = h_4106f79b4f + h_865480b7f2;
+        let h_8fc36f5cc1 = h_3479ef0b4d * ramp_length;
+        let h_90c60dfc5b = h_0715cc733b + h_8fc36f5cc1;
+        let h_d66742425c = h_90c60dfc5b * h_bb9fa26f7c;
+        let h_92caad40a7 = h_6d259dcb4b + h_d66742425c;
+        let h_1515ece91b = h_92caad40a7 * ramp_length;
+        let h_9fd2d96eac = T::c(150903.0) * h_815b3cd6b2;
+        let h_85711aff48 = h_1515ece91b + h_9fd2d96eac;
+        let h_a199606aec = h_43013ced50 * h_85711aff48;
+        let k_cd454b3f81 = h_a199606aec;
         let k_cd5db0e40e = h_8fad4fa34d;
         let k_cd64661264 = h_6e95aabae7;
         let k_cd7602ae14 = h_ead1f6d8a9;
         let k_cd85a6a3b1 = h_848107ebd9;
         let k_cda89b4977 = h_385d88ba61;
+        let h_0d7d938390 = T::c(0.00078125) * h_d16e7331ff;
+        let h_8421f340b3 = T::c(-121.0) * h_1fee1cc90a;
+        let h_6441d66feb = h_8421f340b3 + h_aa833bd6f5;
+        let h_6d2283a364 = h_6441d66feb * ramp_length;
+        let h_760a6eb6ac = T::c(-50.0) * h_b04482ee9e;
+        let h_1a9840412f = h_6d2283a364 + h_760a6eb6ac;
+        let h_7283baa3bc = h_1a9840412f * ramp_length;
+        let h_a02ecdfe85 = h_7283baa3bc + h_dbc0cea261;
+        let h_80c8554abb = h_a02ecdfe85 * ramp_length;
+        let h_345c4ea041 = h_80c8554abb + h_9e1a50c7a8;
+        let h_1986b72e4d = h_345c4ea041 * ramp_length;
+        let h_d30acf920c = h_1986b72e4d + h_815b3cd6b2;
+        let h_dc067bb0a8 = h_0d7d938390 * h_d30acf920c;
+        let k_cdb2c6ca40 = h_dc067bb0a8;
         let k_cdd4fcb3ac = h_2192bcdeb0;
-        let k_cdd8f8ad5b = h_8c01f4abda;
+        let k_cdd8f8ad5b = h_cbf4cf2252;
         let k_cdf81352c9 = h_e18a96b83f;
         let k_ce0a715099 = h_312b9694bd;
         let k_ce14e2a217 = h_1356244f60;
@@ -10915,7 +12843,7 @@ impl<T: Real> Prepared<T> {
         let k_ce4c001aad = h_b0402260ff;
         let k_ce4c011aad = h_c7eb7f97c4;
         let k_ce4c061aad = h_3b84f8bdb3;
-        let k_ce7d66563f = h_dcc5567162;
+        let k_ce7d66563f = h_f6c25ac2fe;
         let k_ce8eaa4b4a = h_b2f87a0434;
         let k_ce8eab4b4a = h_8c0c2a9d40;
         let k_ce8eb14b4a = h_63039c64a9;
@@ -10929,29 +12857,55 @@ impl<T: Real> Prepared<T> {
         let k_cf2fc61e5a = h_2814dd111a;
         let k_cf33368529 = h_c46aafc320;
         let k_cf335bd78f = h_d1359c9968;
-        let k_cf33f712bc = h_265848e8ff;
         let k_cf34804194 = h_d19f173510;
-        let k_cf6b891729 = h_e6997e48ff;
-        let k_cf6b8c1729 = h_a7dd29a6e9;
         let k_cf85160849 = h_11ae435194;
         let k_cf93a334ba = h_a31b5c3f1c;
         let k_cfa167bc36 = h_c731127b99;
-        let k_cfb42d4c8e = h_bb315bbd64;
+        let k_cfb42d4c8e = h_9c36e11677;
         let k_cfc25cd35d = h_d1359c9968;
-        let k_cfd317ff69 = h_dcc5567162;
+        let k_cfd317ff69 = h_f6c25ac2fe;
         let k_cfda6ddb99 = h_3e98f19761;
         let k_cff566043d = h_dda6d7a030;
         let k_cff568043d = h_4b8871c0d3;
         let k_cff569043d = h_33ef033be7;
         let k_cff56b043d = h_12910abd5c;
+        let h_046949e751 = T::c(-705.0) * h_815b3cd6b2;
+        let h_f96733354a = h_2c030f971c + h_3c6a8d31f2;
+        let h_870c330cfe = h_dcc9016816 * h_f96733354a;
+        let h_cdb7e3682f = T::c(4750.0) * h_651ec603d0;
+        let h_a0d1639ab1 = h_870c330cfe + h_cdb7e3682f;
+        let h_4bd760b7ce = h_a0d1639ab1 * ramp_length;
+        let h_3aa2bb9c9d = h_046949e751 + h_4bd760b7ce;
+        let h_7d6f85d546 = h_3aa2bb9c9d * ramp_length;
+        let h_1023696808 = h_2aabee1475 + h_7d6f85d546;
+        let h_26d15af3ba = h_1023696808 * h_e8fed16423;
+        let k_cff83f3ed4 = h_26d15af3ba;
         let k_d00d2f0ca9 = h_160fba9a74;
-        let k_d00d340ca9 = h_a9c26e7802;
+        let k_d00d340ca9 = h_7c68da114b;
         let h_b96b74096e = T::c(-4.0) * h_ddff9922db;
         let k_d00d350ca9 = h_b96b74096e;
         let k_d00d360ca9 = h_f1d0748251;
+        let h_41fa2e0aad = T::c(704.0) * h_5c40cb00c0;
+        let h_78753fad89 = T::c(8000.0) * h_651ec603d0;
+        let h_0ea3ed6de7 = h_0874b04478 + h_6994f9f201;
+        let h_e9365243ee = h_0ea3ed6de7 * h_dcc9016816;
+        let h_10eaddc5c8 = h_78753fad89 + h_e9365243ee;
+        let h_267fcaa197 = h_10eaddc5c8 * ramp_length;
+        let h_93b1825577 = T::c(-4560.0) * h_815b3cd6b2;
+        let h_099d8b47da = h_267fcaa197 + h_93b1825577;
+        let h_fddeac6ca1 = h_099d8b47da * ramp_length;
+        let h_7d84ae30e2 = h_41fa2e0aad + h_fddeac6ca1;
+        let h_2c0f1ee630 = h_7d84ae30e2 * h_85a83de7f5;
+        let k_d0319c2058 = h_2c0f1ee630;
         let k_d037191603 = h_744dcdd0f8;
-        let k_d03d20806e = h_3332adb1a2;
+        let k_d03d20806e = h_5492036a72;
         let k_d05197760d = h_d8a5cb378c;
+        let h_9d92803513 = T::c(-10.0) * h_8dbed87d34;
+        let h_c6da32b453 = h_414038fb73 + h_9d92803513;
+        let h_66c61933c1 = h_c6da32b453 * ramp_length;
+        let h_e9bbec3ea4 = h_66c61933c1 + h_b23707a477;
+        let h_667c26c244 = T::c(-0.02) * h_e9bbec3ea4;
+        let k_d0808b0b14 = h_667c26c244;
         let k_d08d7881d2 = h_b6fd064d9b;
         let k_d0942f559c = h_1fee1cc90a;
         let k_d0db86b422 = h_16d986a0b0;
@@ -10962,21 +12916,47 @@ impl<T: Real> Prepared<T> {
         let k_d117fa223a = h_1fee1cc90a;
         let k_d11a540bf9 = h_2308d47442;
         let k_d11d25f13f = h_60fdaf1ea3;
+        let h_4512a656b5 = T::c(16.0) * h_815b3cd6b2;
+        let h_220290d726 = T::c(-90.0) * h_29f88c6087;
+        let h_048c65dcad = T::c(-391.0) * h_1fee1cc90a;
+        let h_c76ffc233c = T::c(580.0) * h_9dcd04426b;
+        let h_b0fa61b9ba = h_048c65dcad + h_c76ffc233c;
+        let h_7c31e981d5 = h_b0fa61b9ba * ramp_length;
+        let h_d58229cf6a = T::c(-35.0) * h_b04482ee9e;
+        let h_a1b84c995f = h_7c31e981d5 + h_d58229cf6a;
+        let h_94b9831212 = h_a1b84c995f * ramp_length;
+        let h_acbd088585 = h_220290d726 + h_94b9831212;
+        let h_2a36e7916d = h_acbd088585 * ramp_length;
+        let h_f423e158a4 = h_2a36e7916d + h_a649fd988f;
+        let h_7ffa090519 = h_f423e158a4 * ramp_length;
+        let h_0fe8b38ffa = h_4512a656b5 + h_7ffa090519;
+        let h_9efb894343 = T::c(0.000512) * h_0fe8b38ffa * h_d16e7331ff;
+        let k_d1209c52a5 = h_9efb894343;
         let k_d12d3a195b = h_3e98f19761;
         let k_d148c5bb7b = h_5165983eac;
-        let k_d14b976318 = h_842a1da8bb;
+        let k_d14b976318 = h_196d648847;
         let h_3ea8b4449b = -(h_354a5233c0);
         let k_d153e5f87d = h_3ea8b4449b;
         let k_d15593d52e = h_8918125f3c;
-        let k_d156388349 = h_dcc5567162;
+        let k_d156388349 = h_f6c25ac2fe;
         let k_d156511a51 = h_838a925fd1;
         let k_d16c45d4be = h_b259efb012;
         let k_d179df3c5d = h_b21af19e21;
+        let h_3d6c78743e = T::c(11.0) * h_b04482ee9e;
+        let h_ef0a35c907 = T::c(-31.0) * h_9dcd04426b;
+        let h_fd67d6544f = T::c(17.0) * h_1fee1cc90a;
+        let h_82d1cf2413 = h_ef0a35c907 + h_fd67d6544f;
+        let h_d6430498d0 = h_82d1cf2413 * ramp_length;
+        let h_df86631ac3 = h_3d6c78743e + h_d6430498d0;
+        let h_f133062550 = h_df86631ac3 * ramp_length;
+        let h_620033293b = h_878ed0460b + h_f133062550;
+        let h_524800922a = T::c(-0.005208333333333333) * h_620033293b * h_9ffefc4aa0;
+        let k_d1a1d6b27d = h_524800922a;
         let k_d1a237d3f5 = h_62243745ed;
         let k_d1a706ca75 = h_64597b82ae;
         let k_d1a8d06a36 = h_159dba0731;
         let k_d1aa3934e0 = h_acbc9f70b9;
-        let k_d1b877760a = h_7cac6400d4;
+        let k_d1b877760a = h_df26286c97;
         let k_d1bf3daaa0 = h_6cfff8329e;
         let k_d1f6313cbc = h_a8863a77ea;
         let k_d1f7ade9b7 = h_0a9708923a;
@@ -10984,19 +12964,6 @@ impl<T: Real> Prepared<T> {
         let k_d213cca859 = h_dd8d35eeb9;
         let k_d24b37cfbe = h_65b8d4d83e;
         let k_d25767d130 = h_d1359c9968;
-        let k_d26a3ef2e6 = h_0755ca5e96;
-        let h_0013ec8c5f = T::c(-50.0) * h_1fe61274c2;
-        let h_07c9537de1 = h_c0a22ca4b2 * h_fa34e6e334;
-        let h_b51c2a104b = h_0013ec8c5f + h_07c9537de1;
-        let h_37a0df1a2b = h_b51c2a104b * ramp_length;
-        let h_14a7e2a6aa = h_37a0df1a2b + h_f688397234;
-        let h_548542fef0 = h_14a7e2a6aa * h_7ed252d057;
-        let k_d26a41f2e6 = h_548542fef0;
-        let k_d26a43f2e6 = h_265848e8ff;
-        let h_0f46e84527 = T::c(10.0) * h_1fe61274c2;
-        let h_25da28a2bf = h_0f46e84527 + h_2b062210a1;
-        let h_124fef32b1 = h_25da28a2bf * h_9c6b370bd3;
-        let k_d26a44f2e6 = h_124fef32b1;
         let k_d27af361db = h_31bd353ed6;
         let k_d2a0e60843 = h_864177875b;
         let k_d2a0e70843 = h_75b45633db;
@@ -11005,7 +12972,7 @@ impl<T: Real> Prepared<T> {
         let k_d2b0b01b86 = h_751f0db203;
         let k_d2b68d0a1e = h_c19c48c54a;
         let k_d2bd3213c8 = h_4eb717035a;
-        let k_d2c7ba618e = h_73160d3199;
+        let k_d2c7ba618e = h_f1e4d6a2c2;
         let k_d2ded5e7f7 = h_54d6940b01;
         let k_d2e0afda98 = h_751f0db203;
         let k_d2f543022e = h_9c9342e7ba;
@@ -11013,11 +12980,11 @@ impl<T: Real> Prepared<T> {
         let k_d3266fab5e = h_f5383685ab;
         let k_d334fb09c1 = h_ec3e13eb50;
         let k_d3350209c1 = h_b0474310f7;
-        let k_d337de32a8 = h_634fd6cd60;
+        let k_d337de32a8 = h_8c38e876bd;
         let k_d339073796 = h_c4d2d491fc;
         let h_1b944066ed = T::c(0.5) * h_dceaca17ea;
         let k_d352fc8ab7 = h_1b944066ed;
-        let k_d3570a3c93 = h_634fd6cd60;
+        let k_d3570a3c93 = h_8c38e876bd;
         let k_d377f4f1bc = h_8911335529;
         let h_10e5fcc32e = h_345c148df7 * h_77c7027acc;
         let h_fede54f945 = h_0ab7e72840 * h_c45d5a185b;
@@ -11026,39 +12993,76 @@ impl<T: Real> Prepared<T> {
         let h_3b5dcda269 = h_10e5fcc32e + h_fc78b3738c;
         let h_d2dffdeb62 = T::c(-0.25) * h_3b5dcda269;
         let k_d37bdfb057 = h_d2dffdeb62;
+        let h_c643c8c8c5 = h_97fee2ead1 + h_af47f6594a;
+        let h_0c2baf6e66 = h_c643c8c8c5 * ramp_length;
+        let h_b31070c85e = h_0c2baf6e66 + h_b04482ee9e;
+        let h_e8c7590ed3 = T::c(-0.005) * h_b31070c85e;
+        let k_d388b979d5 = h_e8c7590ed3;
         let h_bec792f7e9 = T::c(-0.01904761904761905) * h_7a402b5b5c;
         let k_d3a1b1a15e = h_bec792f7e9;
         let h_907da5ddc6 = h_4d223449c4 * turret_mass;
         let k_d3a25ff8c6 = h_907da5ddc6;
         let k_d3a68055d0 = h_9c9342e7ba;
+        let h_4bc599a87e = T::c(-14000.0) * h_651ec603d0;
+        let h_c8d4d1e33f = T::c(-43750.0) * h_9dcd04426b;
+        let h_47229ff6f3 = h_59ca793ab3 + h_c8d4d1e33f;
+        let h_4d808aa1db = h_47229ff6f3 * h_dcc9016816;
+        let h_e7ce64125b = h_4bc599a87e + h_4d808aa1db;
+        let h_043c0c90f1 = h_e7ce64125b * ramp_length;
+        let h_4d2a992ea6 = T::c(23520.0) * h_815b3cd6b2;
+        let h_c4e6a0fa53 = h_043c0c90f1 + h_4d2a992ea6;
+        let h_264480d285 = h_c4e6a0fa53 * ramp_length;
+        let h_e5bc30c3d9 = T::c(-10752.0) * h_5c40cb00c0;
+        let h_7387a873d5 = h_264480d285 + h_e5bc30c3d9;
+        let h_4184469f55 = h_7387a873d5 * ramp_length;
+        let h_63106edce9 = h_4184469f55 + h_549ca3cc01;
+        let h_a2eebd4921 = h_5cd9063fdc * h_63106edce9;
+        let k_d3a9bf117b = h_a2eebd4921;
         let k_d3be0ba73f = h_2f100d3c52;
-        let h_aee7163c04 = -(h_aa33badc80);
-        let k_d4172b5471 = h_aee7163c04;
+        let h_8974192e4c = -(h_773dc27fad);
+        let k_d4172b5471 = h_8974192e4c;
         let k_d451d8d202 = h_4eb717035a;
         let k_d45aa098f4 = h_2814dd111a;
         let k_d463c5b5f5 = h_730d63819f;
         let k_d4661dce69 = h_0fc17016f9;
         let k_d4720514e5 = h_b0474310f7;
         let k_d49b0af5c6 = h_a8863a77ea;
-        let k_d4a8e848be = h_584f98d5e1;
+        let k_d4a8e848be = h_ffc861e702;
         let k_d4b3f46956 = h_8f5d580259;
-        let k_d4ba477320 = h_69ee2d771b;
+        let k_d4ba477320 = h_36755ac47a;
         let h_da7cf61400 = h_35984a0981 * h_43bde59b47;
         let k_d4ba4f1c86 = h_da7cf61400;
         let k_d4de69ef57 = h_15bfb0558f;
         let k_d502f532f2 = h_159dba0731;
         let k_d5199af468 = ramp_mass_per_length;
         let k_d54977f3d3 = h_88c202e4da;
-        let k_d57a45b83b = h_dcc5567162;
+        let k_d57a45b83b = h_f6c25ac2fe;
         let k_d59f6019a4 = h_bb5b4e51d5;
         let k_d5adb25c68 = h_4558e3704c;
         let k_d5c949a9aa = h_dff8589eca;
-        let k_d5d284593e = h_fde7f91b0b;
+        let k_d5d284593e = h_d5b91833de;
         let k_d5d647738d = h_dea3467554;
-        let k_d5f630b94b = h_dcc5567162;
+        let k_d5f630b94b = h_f6c25ac2fe;
         let k_d6109646ed = h_c4a2af325d;
         let k_d6234d0a16 = h_b6fd064d9b;
+        let k_d648bd67d1 = h_e700b3f79f;
         let k_d653a37a88 = h_ead1f6d8a9;
+        let h_b483ae31cb = T::c(-20.0) * h_651ec603d0;
+        let h_8a20c766d9 = T::c(95.0) * h_9dcd04426b;
+        let h_ee2b4d04af = T::c(-49.0) * h_1fee1cc90a;
+        let h_c22b208148 = h_8a20c766d9 + h_ee2b4d04af;
+        let h_120d9f2463 = h_c22b208148 * ramp_length;
+        let h_be84d21e6a = T::c(-15.0) * h_b04482ee9e;
+        let h_365e085e81 = h_120d9f2463 + h_be84d21e6a;
+        let h_3836634029 = h_365e085e81 * ramp_length;
+        let h_3a5ed1878c = T::c(-35.0) * h_29f88c6087;
+        let h_c7c5f1e56f = h_3836634029 + h_3a5ed1878c;
+        let h_bdc260d114 = h_c7c5f1e56f * ramp_length;
+        let h_d197094541 = h_b483ae31cb + h_bdc260d114;
+        let h_5a994d3bb4 = h_d197094541 * ramp_length;
+        let h_9725223123 = h_0a4996504b + h_5a994d3bb4;
+        let h_89101af634 = h_9725223123 * h_df4cc63188;
+        let k_d66a3c53b7 = h_89101af634;
         let k_d66cd58df8 = h_0a9708923a;
         let k_d67eaa3858 = h_c4a2af325d;
         let k_d6923fd20e = h_b0a55fd1ff;
@@ -11075,6 +13079,19 @@ impl<T: Real> Prepared<T> {
         let k_d74383cff2 = h_5738f990b6;
         let k_d75f1b84ee = h_f401cb133a;
         let k_d77626735b = h_7b40b2fdf4;
+        let h_613e2c577a = T::c(0.0004) * h_41dd8d5c20;
+        let h_624a8535a5 = T::c(250.0) * h_b04482ee9e;
+        let h_584d82bf53 = T::c(-125.0) * h_1fee1cc90a;
+        let h_ef720a2bc4 = h_3dca39fcfc + h_584d82bf53;
+        let h_d3f3332285 = h_ef720a2bc4 * ramp_length;
+        let h_12e875e521 = h_624a8535a5 + h_d3f3332285;
+        let h_5a684bbad6 = h_12e875e521 * ramp_length;
+        let h_568d7bd093 = h_015d5395a9 + h_5a684bbad6;
+        let h_0dd3745079 = h_568d7bd093 * ramp_length;
+        let h_27534d16ec = T::c(128.0) * h_651ec603d0;
+        let h_de70a7210e = h_0dd3745079 + h_27534d16ec;
+        let h_ed1467ac52 = h_613e2c577a * h_de70a7210e;
+        let k_d7766653a1 = h_ed1467ac52;
         let k_d77f180031 = h_f674d48aca;
         let k_d78fb97a88 = h_6d8d68a58d;
         let k_d7ad8a2780 = h_784e10d453;
@@ -11082,16 +13099,23 @@ impl<T: Real> Prepared<T> {
         let k_d7dc3dc01f = h_c19c48c54a;
         let k_d7ea2b9ae2 = h_c731127b99;
         let k_d7ef0128d7 = h_17b0f35230;
-        let k_d7f8c459d9 = h_e6997e48ff;
-        let k_d7f8c759d9 = h_844f12f12e;
         let k_d813979772 = h_62243745ed;
         let k_d816270a51 = h_b21af19e21;
         let k_d831717a4c = h_a31b5c3f1c;
         let k_d8378b1303 = h_4eb717035a;
+        let h_be91284b2c = T::c(76000.0) * h_9dcd04426b;
+        let h_643a28d8f0 = h_983ae59413 + h_be91284b2c;
+        let h_8de5ac37cc = h_643a28d8f0 * ramp_length;
+        let h_a2acba0947 = T::c(-54000.0) * h_b04482ee9e;
+        let h_00e2f9e537 = h_8de5ac37cc + h_a2acba0947;
+        let h_509119f08f = h_00e2f9e537 * h_bb9fa26f7c;
+        let h_2e287814c5 = h_509119f08f + h_934cd4d097;
+        let h_12823197bb = h_2e287814c5 * h_6ca4bd6576;
+        let k_d857d2171d = h_12823197bb;
         let k_d86d8e1b94 = h_7e38f04e81;
         let k_d87103f8c9 = h_dea3467554;
         let k_d879dcf924 = h_83aa575b06;
-        let k_d8915d924c = h_0435b142a7;
+        let k_d8915d924c = h_f00a7a3351;
         let k_d8aa97558f = h_3508bd028b;
         let k_d8c58ed133 = h_bb5b4e51d5;
         let k_d8cff5fff1 = h_e500b9830c;
@@ -11099,12 +13123,12 @@ impl<T: Real> Prepared<T> {
         let k_d8d7e8618f = h_bbbecf19a1;
         let k_d8f58e0d6e = h_b0474310f7;
         let k_d92ee356d7 = h_13af022ab8;
-        let k_d97b198f44 = h_ae24faad01;
+        let k_d97b198f44 = h_dcb034baf7;
         let k_d98551ce6e = h_c803effd55;
-        let k_d9c90a839a = h_dcc5567162;
+        let k_d9c90a839a = h_f6c25ac2fe;
         let k_d9d5eaf801 = h_17b0f35230;
-        let k_d9dd247611 = h_10279ccff0;
-        let k_d9e1c169bc = h_bb315bbd64;
+        let k_d9dd247611 = h_a73f1ef8a0;
+        let k_d9e1c169bc = h_9c36e11677;
         let k_d9ec35ee81 = h_12910abd5c;
         let k_d9ec36ee81 = h_4b8871c0d3;
         let k_d9ec37ee81 = h_33ef033be7;
@@ -11112,7 +13136,7 @@ impl<T: Real> Prepared<T> {
         let k_d9f4c29ef0 = h_a8863a77ea;
         let k_d9f7825d0a = h_9f92ed0f17;
         let k_da0385b9ad = h_1fee1cc90a;
-        let k_da11b81df8 = h_842a1da8bb;
+        let k_da11b81df8 = h_196d648847;
         let k_da2502c4c9 = h_dea3467554;
         let h_f6d8ec7d12 = chassis_roll_inertia * h_8c4fb4d38a;
         let k_da3280c7a8 = h_f6d8ec7d12;
@@ -11124,14 +13148,14 @@ impl<T: Real> Prepared<T> {
         let k_da9ef76eac = h_a8863a77ea;
         let h_0e61727e93 = -(h_163f8090c3);
         let k_dab7019eab = h_0e61727e93;
-        let k_dae6dbe894 = h_5b559b5885;
+        let k_dae6dbe894 = h_fae068fc83;
         let k_db13340e14 = h_11dac7b477;
         let h_b05a1ed49b = h_6b344bca4f * turret_mass;
         let k_db2075f090 = h_b05a1ed49b;
         let k_db20bae850 = h_983ed03e4d;
         let k_db28baacbb = h_f75add7cff;
-        let k_db4692fec5 = h_3332adb1a2;
-        let k_db4697fec5 = h_3332adb1a2;
+        let k_db4692fec5 = h_5492036a72;
+        let k_db4697fec5 = h_5492036a72;
         let k_db7b72c21a = h_1c0eb6a959;
         let k_db87586f2c = h_d8a5cb378c;
         let k_dbb47d11cb = h_da7cf61400;
@@ -11139,31 +13163,39 @@ impl<T: Real> Prepared<T> {
         let k_dbb8a84599 = ground_damping_a_left;
         let k_dbc37dd341 = h_62243745ed;
         let k_dbcfddb9a0 = h_3b84f8bdb3;
-        let k_dbd9da5455 = h_dcc5567162;
+        let k_dbd9da5455 = h_f6c25ac2fe;
         let k_dbfe5a7068 = h_9c9342e7ba;
         let k_dc0ad7ecc7 = h_bb5b4e51d5;
         let k_dc0cbba848 = h_5cf094452b;
         let k_dc0fc44476 = h_0a9708923a;
+        let h_0099c43a37 = T::c(0.275) * h_9ee70312c4;
+        let k_dc208bbfcf = h_0099c43a37;
         let k_dc2fede899 = ramp_mass_per_length;
+        let h_d995a996c9 = h_015ad58570 * h_52fe745a39;
+        let k_dc603cabad = h_d995a996c9;
         let k_dc6da07611 = h_fc3e6c00ca;
         let k_dc6f3bf996 = h_f908471800;
         let k_dcb9661508 = h_9f92ed0f17;
+        let h_5017718a48 = h_8af1740eb2 * h_900b05b941;
+        let k_dccc0ab5e5 = h_5017718a48;
         let k_dcd65eb48d = h_1b944066ed;
         let k_dcda33d7e6 = h_a31b5c3f1c;
         let k_dcfdb40a1a = h_9c9342e7ba;
+        let h_2367970aa5 = T::c(0.9) * ramp_support;
+        let k_dd139a4452 = h_2367970aa5;
         let k_dd1ad41889 = h_4558e3704c;
         let k_dd60623898 = h_36be9d3df0;
         let k_dd7339e3bf = h_b6fd064d9b;
         let k_dd97410db0 = h_9f2351509a;
         let k_ddb559f2c4 = h_a31b5c3f1c;
-        let k_ddcb23980e = h_bb315bbd64;
+        let k_ddcb23980e = h_9c36e11677;
         let k_ddcd5052ec = h_b0474310f7;
         let k_ddcd5152ec = h_ec3e13eb50;
         let k_ddcf25aaee = h_31ddc52093;
         let k_dddd0b292f = h_e500b9830c;
         let k_dde9438566 = h_037f143057;
         let k_ddf2a708c7 = h_a249893082;
-        let k_ddf2d2ceab = h_ae24faad01;
+        let k_ddf2d2ceab = h_dcb034baf7;
         let h_02a763fc32 = T::c(0.16666666666666666) * ramp_length;
         let h_09c7806619 = h_02a763fc32 * h_188a0a2a17;
         let k_de09c002ba = h_09c7806619;
@@ -11171,7 +13203,19 @@ impl<T: Real> Prepared<T> {
         let k_de28cf9707 = h_6018c52e32;
         let k_de3782b05e = h_e18a96b83f;
         let k_de383fe8db = h_20fd5a12ad;
-        let k_de4dc9a0b8 = h_69ad17a471;
+        let k_de449ce1db = h_143514cefe;
+        let h_7d269145db = T::c(-330.0) * h_815b3cd6b2;
+        let h_1ae923060e = h_6994f9f201 + h_b144c988a5;
+        let h_573408b6e7 = h_1ae923060e * h_dcc9016816;
+        let h_f20502c5cc = T::c(1125.0) * h_651ec603d0;
+        let h_96fb4e12c7 = h_573408b6e7 + h_f20502c5cc;
+        let h_fd2224d53f = h_96fb4e12c7 * ramp_length;
+        let h_1a962d7819 = h_7d269145db + h_fd2224d53f;
+        let h_b84fa51be3 = h_1a962d7819 * ramp_length;
+        let h_5da9f06a00 = h_b84fa51be3 + h_e267ed02cf;
+        let h_506445952a = h_5da9f06a00 * h_85a83de7f5;
+        let k_de44a40183 = h_506445952a;
+        let k_de4dc9a0b8 = h_1deb9c8c55;
         let k_de751da86b = h_11ae435194;
         let k_deae922c4d = h_c61f64bc26;
         let k_deaf6d80c8 = h_ec3e13eb50;
@@ -11193,17 +13237,30 @@ impl<T: Real> Prepared<T> {
         let k_df13a1d10b = h_c803effd55;
         let k_df303ec047 = h_6018c52e32;
         let k_df3a76b422 = h_df58037708;
-        let h_a125fb4ac3 = T::c(-0.5) * h_6f62d805f9;
-        let k_df5300640c = h_a125fb4ac3;
+        let h_b1f1fcf252 = T::c(-0.5) * h_56cb11c538;
+        let k_df5300640c = h_b1f1fcf252;
         let k_df6b20ac1a = h_2745120d09;
         let k_df859c9ed0 = h_2d155f3a0c;
         let k_dfa4d38da1 = h_5738f990b6;
         let k_dfaaa1ded1 = h_ecdf228155;
+        let k_dfb011aace = h_f582192126;
         let k_dfbe24f3b4 = h_3a588f0856;
         let k_dfd7fedd7f = h_d19f173510;
         let k_dfe256871a = h_f592cb402b;
         let k_dfebf7e0c9 = h_4558e3704c;
         let k_e003bc1c12 = h_2d155f3a0c;
+        let h_b21279d766 = T::c(-112.0) * h_9dcd04426b;
+        let h_f2747a5900 = h_22e1c9e352 + h_b21279d766;
+        let h_913e185899 = h_dcc9016816 * h_f2747a5900;
+        let h_25d8f0735a = h_5c3fb99461 + h_913e185899;
+        let h_d1de5ec582 = h_25d8f0735a * ramp_length;
+        let h_2668707359 = h_be3d01b642 + h_d1de5ec582;
+        let h_f6357195c2 = h_2668707359 * ramp_length;
+        let h_1b45ebb4d4 = h_dcf68f9210 + h_f6357195c2;
+        let h_0b087a22d5 = h_1b45ebb4d4 * ramp_length;
+        let h_9d7d29169a = h_0b087a22d5 + h_3d65be46ff;
+        let h_d7ec724d72 = h_46e3a8bc5b * h_9d7d29169a;
+        let k_e006658f72 = h_d7ec724d72;
         let k_e0131a4d5b = h_848107ebd9;
         let k_e0197850d5 = h_65b9f0bd6a;
         let k_e01be0a008 = h_784e10d453;
@@ -11211,20 +13268,59 @@ impl<T: Real> Prepared<T> {
         let k_e047a505bf = h_d19f173510;
         let k_e055c8a18a = h_9f92ed0f17;
         let k_e0602a05ae = h_8fad4fa34d;
+        let h_60f9f3cf2b = T::c(-1350.0) * h_651ec603d0;
+        let h_1b3e7dc123 = h_2d0f250e5a + h_3a24fb3f48;
+        let h_f587b93c50 = h_1b3e7dc123 * h_dcc9016816;
+        let h_2453c81baf = h_60f9f3cf2b + h_f587b93c50;
+        let h_4f0e706999 = h_2453c81baf * ramp_length;
+        let h_2a2f16ef96 = h_27c304a92e + h_4f0e706999;
+        let h_7f7277efb3 = h_2a2f16ef96 * h_51856c6c46;
+        let k_e078c1639d = h_7f7277efb3;
+        let h_cac58a30c4 = T::c(336.0) * h_5c40cb00c0;
+        let h_2717fe2efe = T::c(-525.0) * h_29f88c6087;
+        let h_bcff746e8e = T::c(-301.0) * h_9dcd04426b;
+        let h_f1776e5aae = T::c(-453.0) * h_1fee1cc90a;
+        let h_1189d6c51c = h_bcff746e8e + h_f1776e5aae;
+        let h_58be07faa4 = h_1189d6c51c * ramp_length;
+        let h_62bbb4d8a5 = T::c(2079.0) * h_b04482ee9e;
+        let h_0c18c0b5bd = h_58be07faa4 + h_62bbb4d8a5;
+        let h_ebb56ee937 = h_0c18c0b5bd * ramp_length;
+        let h_989fdd1418 = h_2717fe2efe + h_ebb56ee937;
+        let h_ac3bb1aa25 = h_989fdd1418 * ramp_length;
+        let h_d7ed202c7d = T::c(-1190.0) * h_651ec603d0;
+        let h_f667d7c2ec = h_ac3bb1aa25 + h_d7ed202c7d;
+        let h_a7b7813c5d = h_f667d7c2ec * ramp_length;
+        let h_0a6da2a49e = h_634862ebad + h_a7b7813c5d;
+        let h_ccea958526 = h_0a6da2a49e * ramp_length;
+        let h_4675d626d3 = h_cac58a30c4 + h_ccea958526;
+        let h_9b1df5e3a6 = h_4675d626d3 * ramp_length;
+        let h_e200ce2c13 = T::c(96.0) * h_4f1a6a19ff;
+        let h_69d0faaccb = h_9b1df5e3a6 + h_e200ce2c13;
+        let h_390b1448dd = T::c(0.000002438095238095238) * h_50af629c46 * h_69d0faaccb;
+        let k_e090dc509b = h_390b1448dd;
         let k_e09b026bb7 = h_730d63819f;
         let k_e09b036bb7 = h_88c202e4da;
         let k_e09b086bb7 = h_bbbecf19a1;
         let k_e09eb597e3 = h_5eeb2d2c3d;
         let k_e0b9869250 = h_c4a2af325d;
-        let k_e0c45eebf2 = h_9b880d2e26;
+        let k_e0c45eebf2 = h_bd183d27ac;
+        let h_68b8bf0757 = T::c(12.0) * h_29f88c6087;
+        let h_9ba0ef5247 = T::c(-74.0) * h_9dcd04426b;
+        let h_9c395cdcd9 = T::c(43.0) * h_1fee1cc90a;
+        let h_e9af47a4c8 = h_9ba0ef5247 + h_9c395cdcd9;
+        let h_35b064251e = h_e9af47a4c8 * ramp_length;
+        let h_a478d9af22 = h_35b064251e + h_9bf1c75cf9;
+        let h_b9372d9bf9 = h_a478d9af22 * ramp_length;
+        let h_6de7e82518 = h_68b8bf0757 + h_b9372d9bf9;
+        let h_70ca49e12f = T::c(-0.004266666666666667) * h_6de7e82518 * h_9ffefc4aa0;
+        let k_e0ce0589f5 = h_70ca49e12f;
         let k_e0e6914bbe = h_a92b8490bc;
-        let k_e0f94a9f26 = h_9b880d2e26;
+        let k_e0f94a9f26 = h_bd183d27ac;
         let k_e0ffe500c1 = h_2745120d09;
+        let h_bb15abc310 = h_445ac66ced * h_f582192126;
+        let k_e10b95b319 = h_bb15abc310;
         let k_e121fa8dfe = h_11dac7b477;
-        let h_c85654c6ad = T::c(6.0) * h_3766643022;
-        let h_6c0ef59630 = h_3754956b2a + h_c85654c6ad;
-        let k_e12a4d12c6 = h_6c0ef59630;
-        let k_e132e77615 = h_2488759ae0;
+        let k_e132e77615 = h_1f6e12667b;
         let k_e1782ec2fc = h_ec3e13eb50;
         let k_e17831c2fc = h_b0474310f7;
         let k_e195e42292 = h_b21af19e21;
@@ -11232,13 +13328,12 @@ impl<T: Real> Prepared<T> {
         let k_e1f9b41966 = h_0d7f950da8;
         let k_e20079ad91 = h_88c202e4da;
         let k_e214998842 = h_51d0331a2c;
-        let k_e21cca2f87 = h_2a420b4443;
+        let k_e21cca2f87 = h_3d65929621;
+        let k_e23c0c7784 = h_43bde59b47;
         let k_e24046c68c = h_6ee93c0260;
         let k_e257aa1ec5 = h_5bd01c7e7e;
         let k_e28631207d = h_a8863a77ea;
         let k_e28ae4a6df = h_bbbecf19a1;
-        let k_e296ea8867 = h_844f12f12e;
-        let k_e296ed8867 = h_e6997e48ff;
         let k_e2b5350864 = h_c345d98e2f;
         let k_e2bc430451 = h_0a9708923a;
         let k_e2d43d037e = h_6ee93c0260;
@@ -11250,6 +13345,18 @@ impl<T: Real> Prepared<T> {
         let k_e31555e9b7 = h_05cc097735;
         let k_e31ba8f2c5 = h_fa50c16744;
         let k_e321400b6e = h_8bd8b60508;
+        let h_7eef9578e7 = T::c(304.0) * h_815b3cd6b2;
+        let h_2b63a98fc9 = T::c(12500.0) * h_b04482ee9e;
+        let h_a7cc46721c = h_021a8c0ce4 + h_0874b04478;
+        let h_4fe35c1a6e = h_a7cc46721c * ramp_length;
+        let h_78738b69c7 = h_2b63a98fc9 + h_4fe35c1a6e;
+        let h_609ea13f1c = h_78738b69c7 * h_bb9fa26f7c;
+        let h_e257469316 = T::c(-1600.0) * h_651ec603d0;
+        let h_591cd94306 = h_609ea13f1c + h_e257469316;
+        let h_c243c36a8f = h_591cd94306 * ramp_length;
+        let h_387dfcf0a7 = h_7eef9578e7 + h_c243c36a8f;
+        let h_bb389833b6 = h_387dfcf0a7 * h_895d8b4033;
+        let k_e350dd84a4 = h_bb389833b6;
         let h_b69a26561a = T::c(4.0) * h_1ff7ca02e4;
         let k_e3652a825a = h_b69a26561a;
         let k_e3705f9a8e = h_6ee93c0260;
@@ -11271,33 +13378,58 @@ impl<T: Real> Prepared<T> {
         let k_e43f6d163e = h_17b0f35230;
         let k_e44522ce54 = h_f674d48aca;
         let k_e47057e13d = h_92aeede5e8;
+        let h_3ecd5e691d = T::c(2187.0) * h_4f1a6a19ff;
+        let h_0e23da7cfa = T::c(-20412.0) * h_5c40cb00c0;
+        let h_639fb08293 = T::c(59535.0) * h_815b3cd6b2;
+        let h_509dd644f5 = h_2c030f971c + h_554fcb92fb;
+        let h_0399d46000 = h_509dd644f5 * h_dcc9016816;
+        let h_b427ce9cd3 = T::c(-47250.0) * h_651ec603d0;
+        let h_88e8c6f380 = h_0399d46000 + h_b427ce9cd3;
+        let h_649aec40ac = h_88e8c6f380 * ramp_length;
+        let h_d53ebf9a96 = h_639fb08293 + h_649aec40ac;
+        let h_43a306ea49 = h_d53ebf9a96 * ramp_length;
+        let h_3f03bcc5e7 = h_0e23da7cfa + h_43a306ea49;
+        let h_b94905fcce = h_3f03bcc5e7 * ramp_length;
+        let h_5823d9405c = h_3ecd5e691d + h_b94905fcce;
+        let h_619c667cf2 = h_5823d9405c * h_58fc153ac8;
+        let k_e4762e8031 = h_619c667cf2;
         let k_e47f961955 = h_0104f1ce72;
         let k_e4aa21978b = h_3e98f19761;
-        let k_e4ac1d53d4 = h_dcc5567162;
+        let k_e4ac1d53d4 = h_f6c25ac2fe;
         let k_e4af893d07 = h_2f7a0d65b2;
         let k_e4bba13c08 = h_45961e1235;
         let k_e4ccf296a2 = h_de6b709ca0;
         let k_e4d1e82fae = h_d1e26f7af6;
-        let k_e4e1a2175f = h_82a56430c5;
+        let k_e4e1a2175f = h_d42e37c9b5;
         let k_e4e39700fc = h_4558e3704c;
         let k_e4e6916749 = h_a1dc5b8c56;
         let k_e4fe8a657e = h_a8863a77ea;
         let k_e505ad0b60 = h_1113b7359d;
         let k_e505ae0b60 = h_21560c707a;
         let k_e505b40b60 = h_688ecce0a7;
-        let k_e508c09c2a = h_bb315bbd64;
+        let k_e508c09c2a = h_9c36e11677;
         let k_e533494ede = h_1f0cf6bbce;
         let k_e54ba7289d = h_f51fbe7f72;
         let h_d51ae0a324 = carriage_mass * h_4d223449c4;
         let k_e55283bc2b = h_d51ae0a324;
         let k_e584d39fdb = h_4558e3704c;
         let k_e594a7df59 = h_17b0f35230;
-        let k_e5bd4ef055 = h_dcc5567162;
+        let k_e5bd4ef055 = h_f6c25ac2fe;
         let k_e5d8be5f86 = h_a1dc5b8c56;
         let k_e5e2c07f83 = h_de7224b09a;
         let k_e5e726c658 = h_a0c7d825b3;
         let h_8a7c888136 = -(h_5cd6224517);
         let k_e5eb0af87c = h_8a7c888136;
+        let h_4d125cb9d8 = T::c(57.0) * h_1fee1cc90a;
+        let h_569c51a2cb = T::c(-106.0) * h_9dcd04426b;
+        let h_0f3297cd7d = h_4d125cb9d8 + h_569c51a2cb;
+        let h_18d4d188ec = h_0f3297cd7d * ramp_length;
+        let h_ae12afd81b = h_18d4d188ec + h_2265439585;
+        let h_799b6666dd = h_ae12afd81b * ramp_length;
+        let h_fcd1e0a533 = T::c(8.0) * h_29f88c6087;
+        let h_6737390795 = h_799b6666dd + h_fcd1e0a533;
+        let h_de9cb300ea = T::c(-0.0010666666666666667) * h_6737390795 * h_9ffefc4aa0;
+        let k_e5f9be8002 = h_de9cb300ea;
         let k_e602bd8d61 = h_037f143057;
         let k_e609b5a33f = h_55cca0610f;
         let k_e609bf11b9 = h_e500b9830c;
@@ -11307,42 +13439,62 @@ impl<T: Real> Prepared<T> {
         let k_e6436f0dad = h_03495b2f75;
         let k_e65d1daa73 = h_3e98f19761;
         let k_e65d1eaa73 = h_b6fd064d9b;
-        let k_e65d1faa73 = h_ae24faad01;
+        let k_e65d1faa73 = h_dcb034baf7;
         let k_e65d20aa73 = h_297b7aeb3b;
-        let k_e6de8be0db = h_69ee2d771b;
+        let k_e6de8be0db = h_36755ac47a;
         let k_e7077eabc4 = h_1749f7ecef;
         let k_e71cff8bc1 = h_a8863a77ea;
         let k_e7228fd6b6 = h_4c0de50d04;
         let k_e72c776dbb = ramp_mass_per_length;
         let k_e764be1649 = h_f908471800;
-        let k_e777b6c387 = h_635038b015;
+        let k_e777b6c387 = h_35a48a2f6c;
         let k_e7a284e02e = h_8fad4fa34d;
         let k_e7b76e1e30 = h_8a20872af7;
-        let k_e7c4ddfc1e = h_f90d963617;
+        let k_e7c4ddfc1e = h_0cedb48a9d;
         let k_e7ca26ec1d = h_707246a629;
         let h_c81281c40b = gravity * h_5a09020ec7;
         let k_e81235d8f1 = h_c81281c40b;
         let h_3f1ac196f4 = gravity * h_15baeaf1c7;
         let k_e81236d8f1 = h_3f1ac196f4;
         let k_e8187ffb7c = h_b2f87a0434;
-        let k_e8239ff1fd = h_a94d7be2da;
-        let k_e837e575f1 = h_a125fb4ac3;
+        let k_e8239ff1fd = h_06eeca97ea;
+        let k_e837e575f1 = h_b1f1fcf252;
         let k_e849d3325b = h_b33d5ae260;
-        let k_e870238e02 = h_dcc5567162;
+        let k_e870238e02 = h_f6c25ac2fe;
         let k_e887da03b2 = h_4a3c408296;
         let k_e8b84da329 = h_952ef23a82;
-        let k_e8c3cc22ad = h_3ddc043eca;
+        let k_e8c3cc22ad = h_6b3020be71;
         let k_e90f689ee2 = h_ccbed13ec8;
         let k_e93788a35e = h_c19c48c54a;
+        let k_e9585f7ac8 = h_03f787a449;
         let k_e97deba518 = h_a8863a77ea;
         let k_e987f3cc0c = h_a8863a77ea;
-        let k_e98d684d4c = h_92255d1201;
+        let k_e98d684d4c = h_53cd3d1f0b;
         let k_e998d4b0ab = h_4558e3704c;
         let k_e99cef87fc = h_7b40b2fdf4;
         let k_e9a1a3038b = h_e06828c376;
-        let k_e9bb7885f3 = h_37cf342cce;
+        let h_837e40b920 = T::c(0.5) * h_9ee70312c4;
+        let k_e9af1c2999 = h_837e40b920;
+        let k_e9bb7885f3 = h_4d10bcaca4;
+        let h_1cc72701a9 = T::c(0.7) * ramp_support;
+        let k_e9c75a9403 = h_1cc72701a9;
         let k_e9d7402844 = h_65b8d4d83e;
         let k_e9dcde2b24 = h_5bd01c7e7e;
+        let h_b3b5df1d90 = T::c(-990.0) * h_29f88c6087;
+        let h_1349fa375e = T::c(-17010.0) * h_b04482ee9e;
+        let h_25d624b146 = T::c(-19001.0) * h_1fee1cc90a;
+        let h_ad1b5a08f2 = T::c(37005.0) * h_9dcd04426b;
+        let h_7942565366 = h_25d624b146 + h_ad1b5a08f2;
+        let h_539b1ac17b = h_7942565366 * ramp_length;
+        let h_dd3f0f4ac2 = h_1349fa375e + h_539b1ac17b;
+        let h_df148abf93 = h_dd3f0f4ac2 * ramp_length;
+        let h_3cde653c3a = h_b3b5df1d90 + h_df148abf93;
+        let h_e5b28a4f2c = h_3cde653c3a * ramp_length;
+        let h_42d8c490ed = h_9e1a50c7a8 + h_e5b28a4f2c;
+        let h_7db715759b = h_42d8c490ed * ramp_length;
+        let h_f63171aad9 = h_7db715759b + h_815b3cd6b2;
+        let h_fb72a7433b = h_73035cdf90 * h_f63171aad9;
+        let k_e9e927d9f1 = h_fb72a7433b;
         let k_e9fa1713d4 = h_793c2b0ac7;
         let k_ea22c6d22c = h_f0e197b6d6;
         let k_ea44ae09e5 = h_03495b2f75;
@@ -11357,29 +13509,39 @@ impl<T: Real> Prepared<T> {
         let k_ea93590226 = h_63039c64a9;
         let k_ea9b6e10ee = h_e948a557f8;
         let k_ea9d59bbf1 = h_91f4fcda97;
-        let k_eaacf9f328 = h_bb315bbd64;
+        let k_eaacf9f328 = h_9c36e11677;
         let k_eac820c486 = h_3edaa196b4;
         let k_eaebc4cfe6 = h_51d0331a2c;
         let k_eaf00a950e = h_20fd5a12ad;
         let k_eaf2ee878b = h_f51fbe7f72;
-        let k_eafab7f48f = h_ae24faad01;
-        let h_80492f527b = T::c(-0.004761904761904762) * h_5c8a220df7;
-        let k_eb01aa29f1 = h_80492f527b;
+        let k_eafab7f48f = h_dcb034baf7;
+        let h_5e5b3bd438 = T::c(-0.004761904761904762) * h_f780703bb8;
+        let k_eb01aa29f1 = h_5e5b3bd438;
         let k_eb124b875c = h_2f100d3c52;
         let k_eb125bf256 = h_c2fd6f9d97;
         let k_eb14065636 = h_0f791111e6;
         let k_eb140d5636 = h_0f791111e6;
-        let k_eb509e625d = h_e6997e48ff;
-        let k_eb592f952c = h_fa8c1fda8b;
+        let k_eb592f952c = h_cb7a7a9683;
         let k_eb5bbcbfa9 = h_e18a96b83f;
         let k_eb6962769f = h_b0402260ff;
-        let k_eb69de3ec0 = h_42160b0de1;
         let k_eb6eab9257 = h_2e5d30fcfc;
         let k_eb70fd697a = h_9c9342e7ba;
         let k_eb71139c59 = h_f0e197b6d6;
+        let h_d93676e8e6 = h_2c030f971c + h_2e39096265;
+        let h_25df1952c7 = h_d93676e8e6 * h_dcc9016816;
+        let h_af38e03ce2 = T::c(1114750.0) * h_651ec603d0;
+        let h_d056afb3c7 = h_25df1952c7 + h_af38e03ce2;
+        let h_297c412fb7 = h_d056afb3c7 * ramp_length;
+        let h_b1f84c6807 = T::c(-1044435.0) * h_815b3cd6b2;
+        let h_3f7872ea5a = h_297c412fb7 + h_b1f84c6807;
+        let h_32af33f553 = h_3f7872ea5a * ramp_length;
+        let h_35862719b1 = T::c(268912.0) * h_5c40cb00c0;
+        let h_97b6108041 = h_32af33f553 + h_35862719b1;
+        let h_dbf9c1d418 = h_97b6108041 * h_e8fed16423;
+        let k_eb7fe0fe88 = h_dbf9c1d418;
         let k_eb8a8625c3 = h_ec3e13eb50;
         let k_eb8a8725c3 = h_b0474310f7;
-        let k_eb9bc41a2a = h_b4277b2aa0;
+        let k_eb9bc41a2a = h_6e7d7b63ef;
         let h_32fad6361f = T::c(6.0) * h_f3ff4245d6;
         let h_047e333f59 = T::c(-6.0) * h_838a925fd1;
         let h_2df333d514 = T::c(6.0) + h_047e333f59;
@@ -11396,10 +13558,17 @@ impl<T: Real> Prepared<T> {
         let k_ebae19b7dc = h_05cc097735;
         let k_ebb51fc7af = h_11dac7b477;
         let k_ebc0fbaae3 = h_9f2351509a;
+        let h_cc5dc9f4f1 = h_605848eb64 + h_ce57e01247;
+        let h_bc72bc4cbd = h_cc5dc9f4f1 * ramp_length;
+        let h_f0deffec47 = h_458f468fec + h_bc72bc4cbd;
+        let h_5689035d6d = h_f0deffec47 * ramp_length;
+        let h_ab6bb87786 = h_29f88c6087 + h_5689035d6d;
+        let h_87c361085e = T::c(-0.036) * h_ab6bb87786;
+        let k_ebeb1c68c2 = h_87c361085e;
         let k_ebf8cf8200 = h_ea55b0b7c8;
         let k_ec2c00d293 = h_e89400f551;
         let k_ec31c000ff = h_d8a5cb378c;
-        let k_ec384c3f30 = h_ae24faad01;
+        let k_ec384c3f30 = h_dcb034baf7;
         let k_ec3a5573e6 = h_7833f6f99f;
         let h_8e6450c4d8 = chassis_mass * cm_height;
         let h_edab4337ca = gravity * h_8e6450c4d8;
@@ -11416,22 +13585,27 @@ impl<T: Real> Prepared<T> {
         let k_ec7e5d9139 = h_6806489c03;
         let k_ec83126c5b = h_11dac7b477;
         let k_ec8b6519fc = h_d9c9b6a216;
+        let k_ec8d5730e8 = h_17699b4622;
         let k_ecabbedfbe = h_10d479e91b;
         let k_ecb6fb6263 = h_11dac7b477;
         let k_ecf7d5da76 = h_3aec9061c2;
         let k_ed0984a74e = h_bb5b4e51d5;
         let k_ed17a8072f = h_c2fd6f9d97;
+        let h_09cab7fe0b = T::c(-0.08) * h_8af4465bed;
+        let k_ed2076edd1 = h_09cab7fe0b;
         let k_ed21412bd4 = h_2f7a0d65b2;
         let k_ed27c7d930 = h_31d5b82520;
+        let h_1d416048e9 = h_354431ce76 * h_594dd8b8e8;
+        let k_ed6bf48632 = h_1d416048e9;
         let k_ed766c3846 = h_7e38f04e81;
-        let k_ed7ff09a85 = h_fde7f91b0b;
+        let k_ed7ff09a85 = h_d5b91833de;
         let k_ed8c392adc = h_a92b8490bc;
         let k_ed93484943 = h_5eeb2d2c3d;
         let k_ed96ee761a = h_b0a55fd1ff;
         let k_ed992f3095 = h_a5d215c695;
         let k_edad658441 = h_c803effd55;
         let k_edadba0de8 = h_83aa575b06;
-        let k_edb4d8fa56 = h_bb315bbd64;
+        let k_edb4d8fa56 = h_9c36e11677;
         let k_edbcffe070 = h_2986915827;
         let k_ee0d0eaccd = h_312b9694bd;
         let k_ee1e18824c = h_ee5d95c35f;
@@ -11440,16 +13614,20 @@ impl<T: Real> Prepared<T> {
         let k_ee687b6bd3 = h_ead1f6d8a9;
         let k_ee959fa642 = h_11dac7b477;
         let k_eeb2939f0e = h_c4a2af325d;
-        let k_eeb39407cd = h_a6f0519dc3;
+        let k_eeb39407cd = h_951a5d69bd;
         let k_eebfee640d = h_4b8871c0d3;
         let k_eefea2f2e7 = h_11dac7b477;
         let k_ef3a37b3f5 = h_f6dedd57af;
+        let h_30923d9931 = T::c(-0.405) * h_2ee291a1b8;
+        let k_ef3b14a9fb = h_30923d9931;
         let k_ef574dcd90 = h_fc3e6c00ca;
         let k_ef8061fd5a = h_bbbecf19a1;
         let k_ef839286a3 = h_b6fd064d9b;
-        let k_ef839386a3 = h_ae24faad01;
+        let k_ef839386a3 = h_dcb034baf7;
         let k_ef839586a3 = h_3e98f19761;
         let k_ef839886a3 = h_297b7aeb3b;
+        let h_9c581a8c16 = T::c(0.5) * ramp_support;
+        let k_efbef55e34 = h_9c581a8c16;
         let k_efc198cd68 = h_ee5d95c35f;
         let k_efc7f699a7 = h_9f92ed0f17;
         let k_efd1e59a92 = h_7833f6f99f;
@@ -11466,30 +13644,46 @@ impl<T: Real> Prepared<T> {
         let k_f043d2ab64 = h_112149f8c0;
         let k_f04c1ab74c = h_64597b82ae;
         let k_f04db53e9d = h_17b0f35230;
+        let k_f04e0d5f04 = h_a4495506f0;
         let k_f04e1e8039 = h_e89400f551;
         let k_f0518bd731 = h_51d0331a2c;
         let k_f099488e06 = h_4558e3704c;
+        let h_4b01246ebe = T::c(935.0) * h_9dcd04426b;
+        let h_9682312f95 = T::c(-447.0) * h_1fee1cc90a;
+        let h_5e8319779e = h_4b01246ebe + h_9682312f95;
+        let h_5ffe026976 = h_5e8319779e * ramp_length;
+        let h_30ebdeb7a2 = h_5ffe026976 + h_dc535f0c28;
+        let h_a3409a293b = h_30ebdeb7a2 * ramp_length;
+        let h_e0554b61d3 = T::c(-330.0) * h_29f88c6087;
+        let h_f5673eaa46 = h_a3409a293b + h_e0554b61d3;
+        let h_194a012d6c = h_f5673eaa46 * ramp_length;
+        let h_34aa77c71d = h_194a012d6c + h_76d6493550;
+        let h_8330606a1e = h_34aa77c71d * ramp_length;
+        let h_966582d8c4 = h_8330606a1e + h_be3d01b642;
+        let h_8ef2aca9b6 = h_5606729f8b * h_966582d8c4;
+        let k_f0a9d48f1a = h_8ef2aca9b6;
         let k_f0ddc1baeb = h_d3fc2de2c2;
         let k_f0ddc8baeb = h_31dd5b35e7;
         let k_f0f2d3f1b8 = h_4d8f56f781;
-        let k_f1049f223c = h_dcc5567162;
+        let h_f8fedef299 = T::c(-23625.0) * h_651ec603d0;
+        let h_815131913c = h_e9365243ee + h_f8fedef299;
+        let h_817e6630ed = h_815131913c * ramp_length;
+        let h_b7947eb8dc = h_639fb08293 + h_817e6630ed;
+        let h_40724085f5 = h_b7947eb8dc * ramp_length;
+        let h_efe1cdb7d8 = T::c(-40824.0) * h_5c40cb00c0;
+        let h_39cfcb2424 = h_40724085f5 + h_efe1cdb7d8;
+        let h_221ca86679 = h_39cfcb2424 * ramp_length;
+        let h_3903d72572 = T::c(8748.0) * h_4f1a6a19ff;
+        let h_9ffb2dc1fb = h_221ca86679 + h_3903d72572;
+        let h_a240205b46 = T::c(0.00000045714285714285715) * h_50af629c46 * h_9ffb2dc1fb;
+        let k_f0fa149b98 = h_a240205b46;
+        let k_f1049f223c = h_f6c25ac2fe;
         let h_2eda45a09c = -(h_d10d0734c8);
         let k_f109e77293 = h_2eda45a09c;
         let k_f11a83d670 = h_073f5e2c29;
         let k_f11cc954c0 = h_5738f990b6;
         let k_f11dd40655 = h_7d136f40a1;
         let k_f1233814f1 = h_578c4dbf1e;
-        let h_9f9307f20b = T::c(-165.0) * h_2b062210a1;
-        let h_e7601d41dd = h_845123ae30 + h_9f9307f20b;
-        let h_6310d57fae = h_e7601d41dd * ramp_length;
-        let h_28c496f748 = h_6310d57fae + h_74e3e5aeaa;
-        let h_454adc84dc = h_11b068d15e * h_28c496f748;
-        let k_f12d6d8d91 = h_454adc84dc;
-        let k_f12d6f8d91 = h_265848e8ff;
-        let h_425fbb349f = h_10a2681243 + h_b5e3343f79;
-        let h_a84f32ecbc = h_425fbb349f * h_ae57018186;
-        let k_f12d708d91 = h_a84f32ecbc;
-        let k_f12d728d91 = h_0755ca5e96;
         let k_f150e76e37 = h_6ee93c0260;
         let h_5fd32e8329 = T::c(0.004761904761904762) * h_b30314b16b;
         let k_f16a5710ad = h_5fd32e8329;
@@ -11500,19 +13694,9 @@ impl<T: Real> Prepared<T> {
         let h_65c08e37da = T::c(-0.016666666666666666) * h_dd50cc9a6a;
         let k_f16a5c10ad = h_65c08e37da;
         let k_f1847f04ea = h_86422b7cd6;
-        let k_f189ff523c = h_dc5968d607;
+        let k_f189ff523c = h_398adb6908;
         let k_f1a9d160fb = h_4558e3704c;
         let k_f1a9f758d6 = h_ccbed13ec8;
-        let k_f1ab2ce7c8 = h_0755ca5e96;
-        let k_f1ab2de7c8 = h_265848e8ff;
-        let h_2a28b2f07e = h_0f46e84527 + h_5ee43fae43;
-        let h_66f19ea279 = h_2a28b2f07e * h_9c6b370bd3;
-        let k_f1ab2ee7c8 = h_66f19ea279;
-        let h_4b0ab08bcd = h_0013ec8c5f + h_8dc0616862;
-        let h_666529fe17 = h_4b0ab08bcd * ramp_length;
-        let h_e99aa6a8ff = h_666529fe17 + h_713e88463b;
-        let h_13c7730ddb = h_7ed252d057 * h_e99aa6a8ff;
-        let k_f1ab2fe7c8 = h_13c7730ddb;
         let k_f1ac65ece2 = h_8911335529;
         let k_f1c5188801 = h_f75add7cff;
         let k_f1d7aafea2 = h_b33d5ae260;
@@ -11521,17 +13705,40 @@ impl<T: Real> Prepared<T> {
         let k_f22d49b4fa = h_a0c7d825b3;
         let k_f233639235 = h_3b84f8bdb3;
         let k_f25430856d = h_297b7aeb3b;
-        let k_f25cb9761f = h_3c52aca162;
+        let h_3b73631155 = T::c(-50.0) * h_29f88c6087;
+        let h_0b3d07c764 = T::c(110.0) * h_b04482ee9e;
+        let h_7d2ba80244 = T::c(-85.0) * h_9dcd04426b;
+        let h_55934ef97d = h_5c4f126016 + h_7d2ba80244;
+        let h_dd1fe09d5a = h_55934ef97d * ramp_length;
+        let h_0ccf8ca704 = h_0b3d07c764 + h_dd1fe09d5a;
+        let h_648bf10664 = h_0ccf8ca704 * ramp_length;
+        let h_f9b0dee255 = h_3b73631155 + h_648bf10664;
+        let h_c1319ea5b6 = h_f9b0dee255 * ramp_length;
+        let h_634b52e2b2 = h_9e1a50c7a8 + h_c1319ea5b6;
+        let h_32d1903d05 = h_634b52e2b2 * ramp_length;
+        let h_e1866b0b0d = h_0c76a4e99f + h_32d1903d05;
+        let h_cd5ce9b9cc = h_b107ffa645 * h_e1866b0b0d;
+        let k_f2586d669b = h_cd5ce9b9cc;
+        let k_f25cb9761f = h_1b3fceb9f7;
         let k_f26f9cce2a = h_a92b8490bc;
         let k_f28d3557f5 = h_9b5e1a4152;
-        let h_d72e8f0ba5 = T::c(18.0) * h_e26dcacbd0;
-        let h_35f2320b86 = h_84fb8f0af5 + h_d72e8f0ba5;
-        let k_f298cb6260 = h_35f2320b86;
+        let h_a270674e6f = T::c(2000.0) * h_651ec603d0;
+        let h_5ef80bd892 = T::c(6250.0) * h_9dcd04426b;
+        let h_f87e757bf0 = h_5ef80bd892 + h_b1ae83cff3;
+        let h_aa095d524d = h_dcc9016816 * h_f87e757bf0;
+        let h_d028623761 = h_a270674e6f + h_aa095d524d;
+        let h_9116f60afb = h_d028623761 * ramp_length;
+        let h_d2fa8a55fe = T::c(-1440.0) * h_815b3cd6b2;
+        let h_a10c20d52b = h_9116f60afb + h_d2fa8a55fe;
+        let h_6327e7ca4f = h_a10c20d52b * ramp_length;
+        let h_97f0ca0078 = T::c(256.0) * h_5c40cb00c0;
+        let h_0a9e53f13b = h_6327e7ca4f + h_97f0ca0078;
+        let h_de052b0afa = h_0a9e53f13b * h_85a83de7f5;
+        let k_f28e903dee = h_de052b0afa;
         let k_f29c10a876 = ramp_mass_per_length;
         let h_650727c375 = h_10e5fcc32e + h_7bfe4ee21d;
         let h_cdbd2f02c6 = T::c(-0.25) * h_650727c375;
         let k_f2b15fbfad = h_cdbd2f02c6;
-        let k_f2b1eb3ec4 = h_dbe7390e2b;
         let k_f2eff3ad19 = h_54dd428c59;
         let k_f2f3b2b0ea = h_037f143057;
         let k_f2f883d142 = h_9b8f73249c;
@@ -11539,25 +13746,45 @@ impl<T: Real> Prepared<T> {
         let k_f331600371 = h_3b5e04de96;
         let k_f354765a95 = h_297b7aeb3b;
         let k_f358cc71a9 = h_8a62814471;
+        let h_350bf78cb6 = T::c(-125.0) * h_6116794c7e;
+        let h_409c00dd99 = h_350bf78cb6 + h_624a8535a5;
+        let h_2f5e47c211 = h_409c00dd99 * h_bb9fa26f7c;
+        let h_286c4afc12 = h_2f5e47c211 + h_5bbf9b75d2;
+        let h_7b0fe441fb = h_286c4afc12 * h_613e2c577a;
+        let k_f35c2ac434 = h_7b0fe441fb;
         let k_f38da25d68 = h_2fe29b77fe;
         let k_f38da45d68 = h_91f4fcda97;
         let k_f38da55d68 = h_ed6e22e637;
         let k_f38da75d68 = h_10d479e91b;
         let k_f39d924f82 = h_5cf094452b;
-        let k_f3a872729a = h_bb315bbd64;
+        let h_0a29bc7221 = T::c(-1000.0) * h_b04482ee9e;
+        let h_2636cd5a9d = T::c(1500.0) * h_9dcd04426b;
+        let h_78b3d1a655 = h_193449a37e + h_2636cd5a9d;
+        let h_d482c2076f = h_78b3d1a655 * ramp_length;
+        let h_b9ef60be60 = h_0a29bc7221 + h_d482c2076f;
+        let h_2e2f64a09b = h_b9ef60be60 * h_bb9fa26f7c;
+        let h_4be771abf2 = h_27534d16ec + h_2e2f64a09b;
+        let h_f5ea14e8cf = h_1cf6e40db7 * h_4be771abf2;
+        let k_f3a74ce398 = h_f5ea14e8cf;
+        let k_f3a872729a = h_9c36e11677;
         let k_f3adae40c1 = h_a92b8490bc;
         let k_f3b11d9553 = h_7b40b2fdf4;
         let k_f3bca49dd4 = h_0a9708923a;
         let k_f3c2326c62 = h_a1dc5b8c56;
         let k_f3c989c421 = h_c34adbfa59;
         let k_f3d305bb11 = h_51d0331a2c;
-        let h_403255e2e2 = T::c(-36.0) * h_3afb192d80;
-        let h_8c0814c7c5 = h_403255e2e2 + h_d72e8f0ba5;
-        let k_f3d5bca868 = h_8c0814c7c5;
         let k_f3fea40af7 = h_88c202e4da;
         let h_5ca1494212 = gravity * h_54d6940b01 * h_df4771bc26;
         let k_f402b1f56c = h_5ca1494212;
         let k_f4059f6741 = h_3b5e04de96;
+        let h_1ffd23b828 = h_5ef80bd892 + h_82cea9cf4e;
+        let h_1d8fbe824c = h_1ffd23b828 * h_dcc9016816;
+        let h_6ffa9c91ed = h_1d8fbe824c + h_a6e5bcef62;
+        let h_3892acf9cd = h_6ffa9c91ed * ramp_length;
+        let h_98a7879fe2 = T::c(96.0) * h_815b3cd6b2;
+        let h_b64d5ba37e = h_3892acf9cd + h_98a7879fe2;
+        let h_5511f767ab = h_895d8b4033 * h_b64d5ba37e;
+        let k_f4071af2c4 = h_5511f767ab;
         let h_3c3146d7d4 = carriage_mass * h_dd98c53862;
         let h_ea8e0537be = h_3c3146d7d4 + h_c46e96cf7f;
         let h_cd9d09fe81 = -(h_ea8e0537be);
@@ -11569,7 +13796,7 @@ impl<T: Real> Prepared<T> {
         let k_f450c7d742 = h_340563b2d7;
         let k_f45ae50104 = h_6ee93c0260;
         let k_f487876a93 = h_ac66fe9a7d;
-        let k_f489a7fecd = h_ed87883794;
+        let k_f489a7fecd = h_949290ee0c;
         let k_f496d78166 = h_1749f7ecef;
         let k_f49e780a78 = h_82984c390d;
         let k_f4a3b48265 = h_f75add7cff;
@@ -11582,9 +13809,25 @@ impl<T: Real> Prepared<T> {
         let k_f515f229aa = h_45961e1235;
         let k_f51b4d874d = h_a8863a77ea;
         let k_f51e094128 = h_e3f18aec68;
-        let k_f52860f7c8 = h_3332adb1a2;
+        let k_f52860f7c8 = h_5492036a72;
         let k_f52c652d36 = h_51d0331a2c;
-        let k_f5334358bd = h_dcc5567162;
+        let k_f5334358bd = h_f6c25ac2fe;
+        let h_580ad0c600 = T::c(70.0) * h_29f88c6087;
+        let h_1c91dddb0b = T::c(-727.0) * h_1fee1cc90a;
+        let h_dc59ad7554 = T::c(1935.0) * h_9dcd04426b;
+        let h_a9d20f49f2 = h_1c91dddb0b + h_dc59ad7554;
+        let h_3ab9df43ab = h_a9d20f49f2 * ramp_length;
+        let h_8f736373fd = T::c(-1470.0) * h_b04482ee9e;
+        let h_8314bd4ed0 = h_3ab9df43ab + h_8f736373fd;
+        let h_a28289e364 = h_8314bd4ed0 * ramp_length;
+        let h_b34136fc7a = h_580ad0c600 + h_a28289e364;
+        let h_34bf59a09e = h_b34136fc7a * ramp_length;
+        let h_db930e6533 = T::c(165.0) * h_651ec603d0;
+        let h_a6c2d7249d = h_34bf59a09e + h_db930e6533;
+        let h_9fd023c81b = h_a6c2d7249d * ramp_length;
+        let h_45ff6f25ff = h_7f54358298 + h_9fd023c81b;
+        let h_f90f627450 = h_1bb08c5720 * h_45ff6f25ff;
+        let k_f547eb84f2 = h_f90f627450;
         let k_f5598739ac = h_8c0c2a9d40;
         let k_f5598839ac = h_b2f87a0434;
         let k_f5598939ac = h_63039c64a9;
@@ -11592,7 +13835,7 @@ impl<T: Real> Prepared<T> {
         let h_e03f68e0f8 = T::c(0.25) * h_fcbdc52d83;
         let k_f5601e7ec6 = h_e03f68e0f8;
         let k_f560e78276 = h_983ed03e4d;
-        let k_f56f9d3eed = h_37cf342cce;
+        let k_f56f9d3eed = h_4d10bcaca4;
         let k_f5726d1e3c = h_8fad4fa34d;
         let h_86ecf4ad54 = T::c(3.0) * riding_mass;
         let h_8d3b0be5ca = h_42f2602eec * h_86ecf4ad54;
@@ -11611,8 +13854,18 @@ impl<T: Real> Prepared<T> {
         let k_f5913f682a = h_10f7cac538;
         let k_f59144682a = h_7ee1aaffde;
         let k_f59173af23 = ramp_mass_per_length;
+        let h_ec6dce0122 = h_2008de0429 + h_f72ba548f2;
+        let h_10b4de27c3 = h_dcc9016816 * h_ec6dce0122;
+        let h_a84b9f1384 = T::c(20250.0) * h_651ec603d0;
+        let h_aad6e2e8aa = h_10b4de27c3 + h_a84b9f1384;
+        let h_a4ad59a7c9 = h_aad6e2e8aa * ramp_length;
+        let h_e13e3d64e9 = h_a4ad59a7c9 + h_bb24094ee8;
+        let h_6ab81ca8b5 = h_e13e3d64e9 * ramp_length;
+        let h_2d0053506d = h_6ab81ca8b5 + h_7a254da1d3;
+        let h_ab8c34d69f = h_2d0053506d * h_e8fed16423;
+        let k_f596632b82 = h_ab8c34d69f;
         let k_f5a4d8fd81 = h_a1dc5b8c56;
-        let k_f5af37182a = h_ae24faad01;
+        let k_f5af37182a = h_dcb034baf7;
         let k_f5cb6780a2 = h_6d8d68a58d;
         let h_55ef427941 = T::c(0.5) * turret_yaw_inertia;
         let k_f5f093b773 = h_55ef427941;
@@ -11620,23 +13873,20 @@ impl<T: Real> Prepared<T> {
         let k_f60d8cd7fd = ramp_mass_per_length;
         let k_f622fde97d = h_9c3740e1d7;
         let k_f649a03ab1 = h_0c6570977d;
-        let k_f65622323c = h_e6997e48ff;
-        let k_f65623323c = h_4eb40aec39;
-        let k_f65625323c = h_844f12f12e;
         let k_f65dfb4c94 = h_6ee93c0260;
         let k_f666d25e30 = h_a8863a77ea;
-        let k_f6901e4be1 = h_ae24faad01;
+        let k_f6901e4be1 = h_dcb034baf7;
         let k_f692e696ce = h_51d0331a2c;
         let k_f69b8af7d1 = h_0b5346aa90;
         let k_f6a6568e81 = h_c89544dd4d;
-        let h_28f1381885 = T::c(-0.004761904761904762) * h_5eec391cf1;
-        let k_f6aabc0efd = h_28f1381885;
-        let h_a457491e71 = T::c(-0.004761904761904762) * h_7f58c34b74;
-        let k_f6aabd0efd = h_a457491e71;
-        let h_48da8ece2e = T::c(-0.002380952380952381) * h_5fccd63af1;
-        let k_f6aabe0efd = h_48da8ece2e;
-        let h_8a851c2b07 = h_391f115e52 * h_86dc0d2cd6;
-        let k_f6aac30efd = h_8a851c2b07;
+        let h_472598f2a1 = T::c(-0.004761904761904762) * h_ad1994f825;
+        let k_f6aabc0efd = h_472598f2a1;
+        let h_c1ddcd4333 = T::c(-0.004761904761904762) * h_4bea66fabf;
+        let k_f6aabd0efd = h_c1ddcd4333;
+        let h_80f811256e = T::c(-0.002380952380952381) * h_028648769b;
+        let k_f6aabe0efd = h_80f811256e;
+        let h_b60d597f67 = h_86dc0d2cd6 * h_8a930609ab;
+        let k_f6aac30efd = h_b60d597f67;
         let h_b1e4a44e77 = T::c(0.014285714285714285) * h_6116794c7e;
         let k_f6cb9d2a76 = h_b1e4a44e77;
         let h_7bf1bd4890 = T::c(-0.55) * h_6116794c7e;
@@ -11655,30 +13905,34 @@ impl<T: Real> Prepared<T> {
         let k_f733929140 = h_2814dd111a;
         let k_f739f40850 = h_4558e3704c;
         let k_f73f4f8313 = h_71fb84c7f7;
-        let k_f77f74cd94 = h_7cac6400d4;
+        let k_f741acff88 = h_709b0f1af2;
+        let k_f77f74cd94 = h_df26286c97;
         let k_f780f2367c = h_0a9708923a;
         let k_f7aa8d6f70 = h_9cd4b41db4;
         let k_f7af88a94c = h_c89544dd4d;
         let k_f7c55409dc = h_a92b8490bc;
-        let k_f7dac69e3a = h_dcc5567162;
+        let k_f7dac69e3a = h_f6c25ac2fe;
+        let k_f827bd9ce2 = h_3316436a94;
         let k_f84849b3be = h_95a9ad50b2;
-        let k_f84d954fcb = h_7cac6400d4;
-        let k_f880e6d98b = h_d715cd46f2;
+        let k_f84d954fcb = h_df26286c97;
+        let k_f880e6d98b = h_0ddde71033;
         let k_f8e20f25ac = h_ba3f23eca9;
-        let h_7ec933bad5 = h_5b55f953c6 * h_deedda7570;
-        let k_f8e48b4373 = h_7ec933bad5;
+        let h_ff99c6eb13 = -(h_e6b47856e9);
+        let k_f8e48b4373 = h_ff99c6eb13;
         let k_f8e78c98b9 = h_71fb84c7f7;
         let k_f8fba43a36 = h_10d479e91b;
         let k_f8ff24c9b4 = h_b259efb012;
         let k_f9031d6ceb = h_c266dd4f69;
         let k_f90647f796 = h_d3fed60c99;
         let k_f91163e619 = h_5043f15532;
-        let k_f95312a276 = h_8c01f4abda;
+        let h_c16f898f41 = T::c(-0.007142857142857143) * h_9ee70312c4;
+        let k_f938c386b4 = h_c16f898f41;
+        let k_f95312a276 = h_cbf4cf2252;
         let k_f9646c2d8c = h_7833f6f99f;
         let k_f993d66e56 = h_74061650ad;
-        let k_f99daf8d7b = h_c0d44941d0;
+        let k_f99daf8d7b = h_ad20103eda;
         let k_f9b0b4606f = ramp_mass_per_length;
-        let k_f9c7cabaa5 = h_9e355f6091;
+        let k_f9c7cabaa5 = h_4906ada1fc;
         let h_1b11a9599e = carriage_mass * h_c9d142b208;
         let h_930be219a3 = h_d483bddb69 * turret_mass;
         let h_31928e0e60 = h_1b11a9599e + h_7f4812e227 + h_8e6450c4d8 + h_930be219a3
@@ -11686,15 +13940,27 @@ impl<T: Real> Prepared<T> {
         let h_3311ad1c93 = gravity * h_31928e0e60;
         let h_09df037661 = h_3311ad1c93 + h_986b306633;
         let k_f9d9faa03c = h_09df037661;
+        let h_47064edfb7 = T::c(35.0) * h_651ec603d0;
+        let h_a671e0a510 = T::c(80.0) * h_29f88c6087;
+        let h_72609f91b0 = T::c(-203.0) * h_1fee1cc90a;
+        let h_d44fe6580b = T::c(565.0) * h_9dcd04426b;
+        let h_cf7b879849 = h_72609f91b0 + h_d44fe6580b;
+        let h_24e76e6075 = h_cf7b879849 * ramp_length;
+        let h_f61cce261f = T::c(-480.0) * h_b04482ee9e;
+        let h_8772ff6b52 = h_24e76e6075 + h_f61cce261f;
+        let h_e8436517e0 = h_8772ff6b52 * ramp_length;
+        let h_6864549e02 = h_a671e0a510 + h_e8436517e0;
+        let h_c3d74b29f0 = h_6864549e02 * ramp_length;
+        let h_65aae3802d = h_47064edfb7 + h_c3d74b29f0;
+        let h_8e18d5d0bc = h_65aae3802d * ramp_length;
+        let h_3b05c26c41 = h_331504eb6c + h_8e18d5d0bc;
+        let h_8afdfac5fb = h_3b05c26c41 * h_895d8b4033;
+        let k_f9ea08a102 = h_8afdfac5fb;
         let k_f9fbf0cfad = h_63039c64a9;
         let k_f9fbf6cfad = h_8c0c2a9d40;
         let k_f9fbf7cfad = h_b2f87a0434;
+        let k_f9fe578f11 = h_f582192126;
         let k_fa1100203f = h_312b9694bd;
-        let h_55e7ceb688 = h_16ba14c4a8 * h_2b062210a1;
-        let h_c279506a9a = h_445ac66ced * h_a6ac2f6747;
-        let h_b9bc02f51b = h_55e7ceb688 + h_c279506a9a;
-        let k_fa15243ec8 = h_b9bc02f51b;
-        let k_fa1e7a4b31 = h_8c0814c7c5;
         let k_fa26be3cd2 = h_793c2b0ac7;
         let h_3ba40570da = h_48eac0c880 * stabilizer_mass;
         let h_9d514183ff = h_0aad632840 * h_bbe38790fb;
@@ -11708,10 +13974,9 @@ impl<T: Real> Prepared<T> {
         let k_fa5baf3696 = h_11ae435194;
         let k_fa6719fa80 = h_f0e197b6d6;
         let k_fa762f9ca1 = h_073f5e2c29;
-        let k_fa797f029b = h_fde7f91b0b;
+        let k_fa797f029b = h_d5b91833de;
         let h_486e112812 = h_44100a2c53 * h_9b8f73249c;
         let k_fa839aeab5 = h_486e112812;
-        let k_fa83c012d4 = h_0755ca5e96;
         let h_131c27094f = T::c(0.5) * carriage_mass;
         let k_fa8c33ea3d = h_131c27094f;
         let k_fa8de3a022 = h_983ed03e4d;
@@ -11719,19 +13984,46 @@ impl<T: Real> Prepared<T> {
         let k_fa8f0241df = h_da1fc70156;
         let k_fa8f0341df = h_1b52a1d7b8;
         let k_fa8f0441df = h_bf6a3dfb99;
-        let k_fa903588d7 = h_ae24faad01;
+        let k_fa903588d7 = h_dcb034baf7;
         let k_fa94a3c3f3 = h_730d63819f;
         let k_fa9554ceef = h_c671f0326e;
         let k_fa9c737981 = h_2e8bc669e9;
         let k_fa9e17d568 = h_b2e44db064;
         let k_faa2fac7a1 = h_f0e197b6d6;
+        let h_3777c1f564 = T::c(-65.0) * h_651ec603d0;
+        let h_47c2f5ef14 = T::c(-460.0) * h_9dcd04426b;
+        let h_2e73fbc9be = h_07672c0428 + h_47c2f5ef14;
+        let h_69f7dfcaf7 = h_2e73fbc9be * ramp_length;
+        let h_ce85563f3d = T::c(570.0) * h_b04482ee9e;
+        let h_c24f77eb1a = h_69f7dfcaf7 + h_ce85563f3d;
+        let h_648843f251 = h_c24f77eb1a * ramp_length;
+        let h_659b2b7acd = T::c(-220.0) * h_29f88c6087;
+        let h_40c40239ef = h_648843f251 + h_659b2b7acd;
+        let h_6803b9e095 = h_40c40239ef * ramp_length;
+        let h_8562161652 = h_3777c1f564 + h_6803b9e095;
+        let h_ab46a39093 = h_8562161652 * ramp_length;
+        let h_bb02c1cb16 = T::c(48.0) * h_815b3cd6b2;
+        let h_6643c78dc9 = h_ab46a39093 + h_bb02c1cb16;
+        let h_61f032183e = h_5463ef50c0 * h_6643c78dc9;
+        let k_faa77f4faa = h_61f032183e;
         let k_faafb57580 = h_037f143057;
+        let h_8051dbfe31 = T::c(0.3) * ramp_support;
+        let k_fad868eec4 = h_8051dbfe31;
         let k_fada546185 = h_12910abd5c;
-        let k_fadac9146f = h_dcc5567162;
+        let k_fadac9146f = h_f6c25ac2fe;
         let k_fadacc146f = h_6ee93c0260;
-        let k_fadd0201cf = h_dcc5567162;
+        let k_fadd0201cf = h_f6c25ac2fe;
         let k_fafcae3474 = h_d9edcc0730;
         let k_fb3ffba965 = h_312b9694bd;
+        let h_1f1e899f38 = T::c(240.0) * h_9dcd04426b;
+        let h_b77108cbdb = T::c(-352.0) * h_1fee1cc90a;
+        let h_fb8285205f = h_1f1e899f38 + h_b77108cbdb;
+        let h_14a0e38706 = h_dcc9016816 * h_fb8285205f;
+        let h_78fc9342f7 = h_14a0e38706 + h_d7eaee12e8;
+        let h_58f3099447 = h_78fc9342f7 * ramp_length;
+        let h_9a32995303 = h_58f3099447 + h_815b3cd6b2;
+        let h_8cf80a589c = h_0d7d938390 * h_9a32995303;
+        let k_fb41bbe430 = h_8cf80a589c;
         let k_fb4d718e0d = h_6cfff8329e;
         let k_fb5378e657 = h_40b9116e54;
         let k_fb5598a32f = h_8fad4fa34d;
@@ -11745,7 +14037,7 @@ impl<T: Real> Prepared<T> {
         let k_fbef89d92a = h_ff2c8f1340;
         let k_fbf11a68c7 = h_b6fd064d9b;
         let k_fc170a97ce = h_0c6570977d;
-        let k_fc456fbac2 = h_634fd6cd60;
+        let k_fc456fbac2 = h_8c38e876bd;
         let k_fc4a11c734 = h_688ecce0a7;
         let k_fc4a13c734 = h_21560c707a;
         let k_fc4a14c734 = h_1113b7359d;
@@ -11758,7 +14050,8 @@ impl<T: Real> Prepared<T> {
         let k_fc67a55f27 = h_36cba5ea0e;
         let k_fc687c5656 = h_2986915827;
         let k_fc7a3d8807 = h_5043f15532;
-        let k_fcad41605f = h_918bad83d3;
+        let h_c45445d07b = h_5f6655b56b * h_d9d0f4e031;
+        let k_fcb0e677d6 = h_c45445d07b;
         let k_fcd736f20e = h_63039c64a9;
         let k_fcd738f20e = h_8c0c2a9d40;
         let k_fcd739f20e = h_b2f87a0434;
@@ -11769,13 +14062,20 @@ impl<T: Real> Prepared<T> {
         let k_fd0dccc9b8 = h_15ed1c4874;
         let k_fd2aa3205b = h_4eb717035a;
         let h_46462e315b = h_3f5f94e20c * h_c0a22ca4b2;
-        let h_bfd0fc49c3 = h_50af629c46 * h_a6b5d2e3ee;
-        let h_0b1c240833 = h_46462e315b + h_bfd0fc49c3;
-        let h_40e99d8f33 = h_0b1c240833 * ramp_support;
-        let h_a57e8cc405 = h_40e99d8f33 + h_a56d6eca29;
-        let h_16fc2f4448 = h_a57e8cc405 * ramp_damping;
-        let k_fd2d014617 = h_16fc2f4448;
+        let h_fe4d591db6 = h_46faab9065 * h_50af629c46 * h_c0a22ca4b2;
+        let h_17e8c4e1ea = h_46462e315b + h_fe4d591db6;
+        let h_9f9f18d453 = h_17e8c4e1ea * ramp_support;
+        let h_506945149d = h_9f9f18d453 + h_a56d6eca29;
+        let h_429d2d7e40 = h_506945149d * ramp_damping;
+        let k_fd2d014617 = h_429d2d7e40;
         let k_fd3a63d912 = h_b6fd064d9b;
+        let h_2bb2134081 = h_0a8d30a286 + h_82cea9cf4e;
+        let h_949b6c3985 = h_2bb2134081 * h_dcc9016816;
+        let h_1616604421 = h_7969d4c73d + h_949b6c3985;
+        let h_2e5cbdc683 = h_1616604421 * ramp_length;
+        let h_0ce79ce333 = h_2e5cbdc683 + h_331504eb6c;
+        let h_01acb44507 = h_0ce79ce333 * h_895d8b4033;
+        let k_fd499ec30b = h_01acb44507;
         let k_fd78877449 = h_83aa575b06;
         let k_fd9d96abc6 = h_1f0cf6bbce;
         let k_fdb3eb3897 = h_297b7aeb3b;
@@ -11783,20 +14083,15 @@ impl<T: Real> Prepared<T> {
         let k_fdb9d685f8 = h_3b84f8bdb3;
         let k_fdfbf98004 = h_10f7cac538;
         let k_fe0d7dc623 = h_f958ac40a3;
-        let k_fe133e8710 = h_634fd6cd60;
+        let k_fe133e8710 = h_8c38e876bd;
         let k_fe32542c81 = h_ac66fe9a7d;
         let k_fe4195d87c = h_accd1577a9;
         let k_fe45c74e60 = h_822b1bf777;
         let k_fe7e746f73 = h_a421bd4402;
         let k_fe804762bf = h_71fb84c7f7;
-        let k_fe82bb9143 = h_634fd6cd60;
-        let k_fe83e9a86f = h_e6997e48ff;
-        let k_fe87119fed = h_265848e8ff;
-        let k_fe87129fed = h_60ff22d6da;
-        let k_fe87139fed = h_0557ad8d1b;
-        let k_fe87189fed = h_0755ca5e96;
+        let k_fe82bb9143 = h_8c38e876bd;
         let k_fe8981cd7b = h_b070fd09c6;
-        let k_fea06aa98b = h_bb315bbd64;
+        let k_fea06aa98b = h_9c36e11677;
         let k_fea14052ab = h_1492b44b40;
         let k_fea6fa2cd8 = h_d2ec550e64;
         let k_fea8fe7cdc = h_b96cf0865b;
@@ -11804,16 +14099,43 @@ impl<T: Real> Prepared<T> {
         let k_fea9057cdc = h_e948a557f8;
         let k_feb002230f = h_03495b2f75;
         let k_febe664ad9 = h_c46aafc320;
+        let h_b64f00f9af = T::c(185.0) * h_651ec603d0;
+        let h_179d4bc89e = T::c(-821.0) * h_1fee1cc90a;
+        let h_e7cf67b6f9 = T::c(2101.0) * h_9dcd04426b;
+        let h_fc6a7aa6de = h_179d4bc89e + h_e7cf67b6f9;
+        let h_499a203dce = h_fc6a7aa6de * ramp_length;
+        let h_ae529491eb = T::c(-1440.0) * h_b04482ee9e;
+        let h_7b9c34c3fa = h_499a203dce + h_ae529491eb;
+        let h_2838215f10 = h_7b9c34c3fa * ramp_length;
+        let h_2a29146e31 = h_2838215f10 + h_ce4a056eb7;
+        let h_fd444e4743 = h_2a29146e31 * ramp_length;
+        let h_87e13e306f = h_b64f00f9af + h_fd444e4743;
+        let h_c52faf241c = h_87e13e306f * ramp_length;
+        let h_eaea09c379 = T::c(51.0) * h_815b3cd6b2;
+        let h_6139754c36 = h_c52faf241c + h_eaea09c379;
+        let h_fddddaa67f = h_6139754c36 * ramp_length;
+        let h_731d6007f5 = h_809073f76c + h_fddddaa67f;
+        let h_b3049beda9 = h_731d6007f5 * h_85a83de7f5;
+        let k_fec85755e7 = h_b3049beda9;
         let k_fee68ce849 = h_c51fc19586;
         let k_feee1d93ea = h_d1359c9968;
+        let k_ff0dede5e3 = h_7963b3a67a;
         let k_ff0f0e010a = h_a8863a77ea;
         let k_ff60dc18a8 = h_03495b2f75;
-        let k_ff658dfcaf = h_634fd6cd60;
+        let k_ff658dfcaf = h_8c38e876bd;
         let k_ff83bfbe4d = h_7b40b2fdf4;
         let k_ff8914ef25 = h_9ed0b1e0ff;
         let k_ff92255d2f = h_159dba0731;
         let k_ffcfe7c803 = h_1fee1cc90a;
+        let h_177a9fc005 = T::c(-0.125) * h_8af4465bed;
+        let k_ffddb48a64 = h_177a9fc005;
         let k_ffe5d5bf79 = h_0c6570977d;
+        let h_e23449e565 = T::c(-60.0) * h_9dcd04426b;
+        let h_f05f980db1 = h_97fee2ead1 + h_e23449e565;
+        let h_9f96d3c1d0 = h_f05f980db1 * ramp_length;
+        let h_175ac02577 = h_3d80a4ae8e + h_9f96d3c1d0;
+        let h_87c35d95bc = T::c(-0.005) * h_175ac02577;
+        let k_fff1e78db5 = h_87c35d95bc;
         let h_eaf7463b7f = T::c(-3.0) * h_a753a6e02f;
         let k_fff4fbb37b = h_eaf7463b7f;
         let k_fffc6c4c4c = h_b0a55fd1ff;
@@ -11882,6 +14204,7 @@ impl<T: Real> Prepared<T> {
             h_fa4f7316bd,
             k_0001217f95,
             k_00070f2e64,
+            k_001afdc97a,
             k_003b7ef039,
             k_003fd65ad0,
             k_00405fe9f2,
@@ -11917,12 +14240,15 @@ impl<T: Real> Prepared<T> {
             k_0201bc30d3,
             k_020bc06f15,
             k_021df4a824,
+            k_022ce3e43d,
             k_022d873a72,
+            k_0234c8921b,
             k_0264fbc507,
             k_0281b4ae22,
             k_0297ffecdf,
             k_02b5e04943,
             k_031e110afe,
+            k_032233c68f,
             k_032574d636,
             k_0332652db6,
             k_033decc4f7,
@@ -11937,6 +14263,7 @@ impl<T: Real> Prepared<T> {
             k_03cd25e58a,
             k_03d305225c,
             k_03eb0910eb,
+            k_04060c5a2d,
             k_040f9f1657,
             k_041ac72e07,
             k_042b3e0f96,
@@ -11948,9 +14275,7 @@ impl<T: Real> Prepared<T> {
             k_0472d8f461,
             k_047477597c,
             k_04c20b93a4,
-            k_04c2d13ece,
             k_04c9dbc4f8,
-            k_04cca74b37,
             k_04cd4ee2ca,
             k_04d42c0c95,
             k_04e47f1507,
@@ -11973,19 +14298,18 @@ impl<T: Real> Prepared<T> {
             k_066feab06d,
             k_067951b9e9,
             k_0690840660,
-            k_06bd8b5fa6,
-            k_06bd8e5fa6,
-            k_06bd905fa6,
-            k_06bd915fa6,
             k_06c38d7605,
             k_06ca92d589,
             k_06e38f3d81,
             k_06f02362a2,
             k_06f55397ff,
             k_071381242f,
+            k_071d26af11,
+            k_0722f2cf86,
             k_0758dd5511,
             k_07617ea4e8,
             k_076796ecdf,
+            k_0785dda72d,
             k_07ac312844,
             k_07b1b77198,
             k_07c6c1ea89,
@@ -12018,7 +14342,10 @@ impl<T: Real> Prepared<T> {
             k_0955eec9dc,
             k_0957b983f8,
             k_09583dcfc3,
+            k_096bbd8a18,
             k_09707174af,
+            k_0992d1be1c,
+            k_09a2dacae5,
             k_09b562a061,
             k_09be0c5172,
             k_09dcbe2358,
@@ -12026,6 +14353,7 @@ impl<T: Real> Prepared<T> {
             k_09e476b937,
             k_09eff7b7b4,
             k_09fa68a2b0,
+            k_0a0e5a5e7a,
             k_0a13948200,
             k_0a1f32d51b,
             k_0a29c996a3,
@@ -12036,10 +14364,6 @@ impl<T: Real> Prepared<T> {
             k_0a7de0b539,
             k_0a87a48beb,
             k_0a99d95b16,
-            k_0aaae8fcf8,
-            k_0aaaedfcf8,
-            k_0aaaeefcf8,
-            k_0aaaeffcf8,
             k_0aad575bed,
             k_0abc7dbc1d,
             k_0abc7ebc1d,
@@ -12049,6 +14373,7 @@ impl<T: Real> Prepared<T> {
             k_0acd647afd,
             k_0ade1fa2fa,
             k_0af23a9044,
+            k_0b5f56007b,
             k_0b62654d74,
             k_0b66b3a656,
             k_0b9bc591f0,
@@ -12061,21 +14386,18 @@ impl<T: Real> Prepared<T> {
             k_0bebb2adf6,
             k_0c0f4a8fa2,
             k_0c0f579269,
-            k_0c14d04b3b,
+            k_0c162c6ba0,
             k_0c1768a99f,
             k_0c37133cff,
             k_0c3968f99a,
             k_0c3da1045f,
+            k_0c5804eaff,
             k_0c588a483b,
             k_0c5a68c1ec,
             k_0c61ef53fa,
             k_0c7d854371,
             k_0c8232762e,
             k_0c8c78664f,
-            k_0c8f3663a8,
-            k_0c8f3763a8,
-            k_0c8f3863a8,
-            k_0c8f3d63a9,
             k_0c924c04f6,
             k_0cb4e777e2,
             k_0cbb1bbd23,
@@ -12084,6 +14406,7 @@ impl<T: Real> Prepared<T> {
             k_0cbb20bd23,
             k_0cbdd3b132,
             k_0cbf9d1eea,
+            k_0d05b624ea,
             k_0d1140c1a5,
             k_0d1c1774de,
             k_0d35dd2af1,
@@ -12095,6 +14418,7 @@ impl<T: Real> Prepared<T> {
             k_0d880b1166,
             k_0d94923a3f,
             k_0da2e5ae9e,
+            k_0db012159c,
             k_0dd70b5716,
             k_0df4ad55db,
             k_0e04c4d9a1,
@@ -12107,6 +14431,7 @@ impl<T: Real> Prepared<T> {
             k_0e1d288d80,
             k_0e3634a12e,
             k_0e5bcb7d24,
+            k_0e72868c6b,
             k_0e7f318b94,
             k_0e841bcb02,
             k_0ea873ecdf,
@@ -12116,10 +14441,6 @@ impl<T: Real> Prepared<T> {
             k_0ed8ce0eb6,
             k_0ee4e7619c,
             k_0ee4e8619c,
-            k_0f088dee7d,
-            k_0f0892ee7d,
-            k_0f0893ee7d,
-            k_0f0894ee7d,
             k_0f24583506,
             k_0f3857ca86,
             k_0f385eca86,
@@ -12129,6 +14450,7 @@ impl<T: Real> Prepared<T> {
             k_0f61535961,
             k_0f76afd0c2,
             k_0f850ae6c5,
+            k_0f9581bd80,
             k_0fa4c5bc70,
             k_0fbdd476aa,
             k_0fd56125d9,
@@ -12144,11 +14466,14 @@ impl<T: Real> Prepared<T> {
             k_10e6576a07,
             k_1123be06d2,
             k_1141087806,
+            k_114e0dddca,
             k_115e62c7a4,
+            k_11d3b95f1b,
             k_11d55a9440,
             k_11e801a73e,
             k_1215c5ece6,
             k_1228aa2da2,
+            k_123fa2cfe8,
             k_12569e4621,
             k_125ed53565,
             k_12821ac02b,
@@ -12156,6 +14481,7 @@ impl<T: Real> Prepared<T> {
             k_12cb5cb0c0,
             k_13056e5873,
             k_13056f47ef,
+            k_13121c6ba8,
             k_13325c5401,
             k_13328710cd,
             k_1367989488,
@@ -12174,6 +14500,7 @@ impl<T: Real> Prepared<T> {
             k_1457925c65,
             k_147b6fced2,
             k_148e07b072,
+            k_1490882336,
             k_14c84d91e3,
             k_14ce54af36,
             k_14cf2a5947,
@@ -12183,6 +14510,7 @@ impl<T: Real> Prepared<T> {
             k_14e2ba1d09,
             k_14f98a4f54,
             k_14fb8a7be3,
+            k_1506ba0d0e,
             k_15264fc4a9,
             k_152650c4a9,
             k_152651c4a9,
@@ -12194,19 +14522,18 @@ impl<T: Real> Prepared<T> {
             k_1537163a3f,
             k_1537183a3f,
             k_15371b3a3f,
+            k_154310e1a3,
             k_1547eaab93,
             k_155aa02a88,
             k_156e5de194,
             k_156f7f1d15,
+            k_158370e401,
             k_15877f2bcf,
             k_15c0f33008,
+            k_15d9585469,
             k_15e0395b9e,
             k_15e38d6516,
             k_15eccbe9c5,
-            k_15fca30c13,
-            k_15fca40c13,
-            k_15fca50c13,
-            k_15fcaa0c13,
             k_1625a19a0b,
             k_163460636a,
             k_1647d56a60,
@@ -12218,11 +14545,14 @@ impl<T: Real> Prepared<T> {
             k_168f9c996f,
             k_16a03daf30,
             k_16b77494f2,
+            k_16b94098de,
             k_16c2e9ece4,
             k_16c39d90ad,
             k_16c480926f,
             k_16d3ce41e2,
+            k_16dcf3f048,
             k_16df6e5aa6,
+            k_16fac49b03,
             k_16fc0ceeba,
             k_172f893198,
             k_1737d34322,
@@ -12230,10 +14560,13 @@ impl<T: Real> Prepared<T> {
             k_1742d4665b,
             k_175fc371df,
             k_176487c677,
+            k_176e4e9bea,
             k_176f65469b,
+            k_179042a996,
             k_17985ae66c,
             k_179c2cffa7,
             k_17abae2433,
+            k_17b7474fd4,
             k_17d6ebf4ba,
             k_17dd4c9e7a,
             k_17fd5639f6,
@@ -12280,17 +14613,22 @@ impl<T: Real> Prepared<T> {
             k_1ab50d0a2c,
             k_1ab5120a2c,
             k_1abb31efb3,
+            k_1aebcca985,
             k_1aec590a53,
             k_1aeddc9509,
+            k_1af0958f3f,
             k_1b1d838652,
             k_1b2045e2b4,
             k_1b3abe4a03,
             k_1b402299f5,
+            k_1b4049dff8,
             k_1b42992c6c,
             k_1b59c0c9e6,
             k_1b6d49a2c1,
             k_1b74b69134,
             k_1b8fcd9ffa,
+            k_1b95b7a449,
+            k_1bab14574d,
             k_1baf87246a,
             k_1bbbe70a87,
             k_1bdb9a7bc6,
@@ -12298,20 +14636,25 @@ impl<T: Real> Prepared<T> {
             k_1c0168eee7,
             k_1c02dbe6ae,
             k_1c11a755b9,
+            k_1c20b78445,
             k_1c2b357206,
             k_1c2c3577ea,
             k_1c4904bcae,
+            k_1c4e6fad6b,
             k_1c55038191,
             k_1c5cb09e38,
+            k_1c6c00febc,
             k_1c7347ee01,
             k_1c8302661b,
             k_1c8b3a5702,
             k_1c987a4c00,
             k_1cc69476b4,
+            k_1cd2feea43,
             k_1cdaddf1cc,
             k_1ce3265673,
             k_1ceaec1617,
             k_1cf388bb76,
+            k_1d0e42591f,
             k_1d1ae98819,
             k_1d2853a999,
             k_1d4a9d2437,
@@ -12323,9 +14666,12 @@ impl<T: Real> Prepared<T> {
             k_1d8a075dbb,
             k_1d8a085dbb,
             k_1d8e05d94a,
+            k_1da6faa454,
             k_1dcf99f781,
+            k_1dd605abe4,
             k_1ddfd4018b,
             k_1ddfd7018b,
+            k_1df7388c61,
             k_1e1cc2b370,
             k_1e2f14c5ba,
             k_1e539ebcf2,
@@ -12344,8 +14690,8 @@ impl<T: Real> Prepared<T> {
             k_1edaba0a7a,
             k_1edabb0a7a,
             k_1edabc0a7a,
-            k_1eec231cb0,
             k_1f0d9f138f,
+            k_1f31daef5c,
             k_1f3613593a,
             k_1f3615593a,
             k_1f3616593a,
@@ -12358,11 +14704,14 @@ impl<T: Real> Prepared<T> {
             k_1fb350fdaf,
             k_200fd5a3c8,
             k_20166b1629,
+            k_201eddb6bf,
+            k_202686b37d,
             k_2034ff8ef5,
             k_2039b2e936,
             k_205032b956,
             k_20561ac385,
             k_20784f82a4,
+            k_208a1e0ebc,
             k_209dcf4412,
             k_20bf4b6cad,
             k_20c403b3b2,
@@ -12379,9 +14728,11 @@ impl<T: Real> Prepared<T> {
             k_21989fa62a,
             k_21b0873a93,
             k_21c25dc70a,
+            k_21e41a89e6,
             k_2204f69ffd,
             k_221441e9cf,
             k_222056b105,
+            k_223e1bc05c,
             k_2246b65ac4,
             k_2293b153fe,
             k_22ae6e592c,
@@ -12400,6 +14751,7 @@ impl<T: Real> Prepared<T> {
             k_236196e27b,
             k_2378abda8e,
             k_238ce0d286,
+            k_239b43c2c8,
             k_23d1b1f964,
             k_23ed5a9564,
             k_23ee2487de,
@@ -12428,9 +14780,10 @@ impl<T: Real> Prepared<T> {
             k_24ba1e860b,
             k_24bf846511,
             k_24c4809a6d,
-            k_24d5a458a3,
+            k_252d87ecbc,
             k_252de7c9ec,
             k_25467f6d1a,
+            k_254c34c3b1,
             k_25535356c1,
             k_25749f669a,
             k_258e676cc0,
@@ -12445,13 +14798,8 @@ impl<T: Real> Prepared<T> {
             k_25f61492d0,
             k_25f7823fc6,
             k_25f91da4a4,
-            k_25fe795489,
-            k_25fe7a5489,
-            k_25fe7b5489,
-            k_25fe7c5489,
             k_2601cf9c47,
             k_261646d244,
-            k_2633d01cb4,
             k_2636980f5b,
             k_26374b781c,
             k_265062407c,
@@ -12483,25 +14831,18 @@ impl<T: Real> Prepared<T> {
             k_2749af3142,
             k_27543dbab2,
             k_2778675c63,
-            k_2782e472b6,
-            k_2782e672b6,
-            k_2782e772b6,
-            k_2782e972b6,
             k_27859fa5f3,
             k_27a8f5a759,
             k_27cd50b50d,
             k_27d0128820,
             k_27de0d1d94,
+            k_27eeb1cb1b,
             k_27f1f34813,
             k_27f6d55523,
             k_27f84b685c,
             k_280c1e8d77,
             k_280eb92afd,
             k_2817f065f3,
-            k_282e0b39c0,
-            k_282e0c39c0,
-            k_282e0d39c0,
-            k_282e0e39c0,
             k_283059e1fa,
             k_283de25a5d,
             k_284a918557,
@@ -12519,6 +14860,7 @@ impl<T: Real> Prepared<T> {
             k_2913c0eeb1,
             k_2920e707d4,
             k_292ef43de9,
+            k_2948d60dd1,
             k_295259f580,
             k_2963ffbdf0,
             k_2979127907,
@@ -12543,6 +14885,7 @@ impl<T: Real> Prepared<T> {
             k_2b80d84c3d,
             k_2b8af19c00,
             k_2b99fd1005,
+            k_2bbcc232a7,
             k_2bd0ade9e8,
             k_2bef4ccd03,
             k_2c33712de4,
@@ -12558,6 +14901,8 @@ impl<T: Real> Prepared<T> {
             k_2d09c7dee9,
             k_2d185ab4ae,
             k_2d1bdd6f2e,
+            k_2d1c2f4661,
+            k_2d266f25b1,
             k_2d38a8425a,
             k_2d41b7656c,
             k_2d5dea38e3,
@@ -12586,26 +14931,31 @@ impl<T: Real> Prepared<T> {
             k_2eae130aaf,
             k_2eaed9516a,
             k_2ecfff6273,
+            k_2ef5457fce,
             k_2ef71ca75c,
             k_2f0bc8bd04,
             k_2f4baf2fbc,
             k_2f77ff0e4b,
+            k_2f896baf15,
             k_2f99ac45e1,
             k_2fa4804ac8,
             k_2fb5d2e862,
+            k_2fc9c5318d,
             k_2fe7452e23,
             k_2ffeb32691,
             k_3014439549,
+            k_304b1c60f8,
             k_3050250c10,
             k_3052ddd00f,
             k_305db68533,
             k_3065f10fc2,
             k_30707fd65b,
             k_3072e0bdc7,
+            k_307421223f,
             k_309cd9ad9e,
             k_30c9774ace,
             k_30cbe5bed9,
-            k_30fd691cbb,
+            k_30ddb83119,
             k_3104709fac,
             k_3109c12297,
             k_311df48e92,
@@ -12624,6 +14974,8 @@ impl<T: Real> Prepared<T> {
             k_3210f9a07c,
             k_3213f64c35,
             k_321604639a,
+            k_3236f78bdd,
+            k_324c23262b,
             k_326402e2c8,
             k_326e1a31ad,
             k_328873d9ea,
@@ -12633,8 +14985,11 @@ impl<T: Real> Prepared<T> {
             k_32fad82461,
             k_331a300e1e,
             k_333bfd77eb,
+            k_334486dc69,
+            k_3352cf5f2d,
             k_335387571b,
             k_3369e10dc4,
+            k_336e039c96,
             k_337bd5e266,
             k_338363a0e4,
             k_3385f2c4b6,
@@ -12670,10 +15025,12 @@ impl<T: Real> Prepared<T> {
             k_35b36fbc0b,
             k_35e397762e,
             k_36132ef80a,
+            k_362425c259,
             k_36441cd02d,
             k_366d2373ca,
             k_367142f861,
             k_36731d42bc,
+            k_368264836d,
             k_36a3ccd1e6,
             k_36ae57ddd6,
             k_36b7b89fc6,
@@ -12683,6 +15040,7 @@ impl<T: Real> Prepared<T> {
             k_372043a761,
             k_373b11c34f,
             k_373bf017e7,
+            k_3741b6c1ba,
             k_3745be9d25,
             k_3747368d3e,
             k_374c8c5ff3,
@@ -12690,15 +15048,16 @@ impl<T: Real> Prepared<T> {
             k_376200bd03,
             k_376202e0ce,
             k_377f32ee22,
+            k_37803da5c3,
             k_379d416911,
             k_37b604a05a,
             k_37cf921635,
             k_37f22363c6,
+            k_37feeae8dc,
             k_380466b9ee,
             k_38103aff1f,
             k_3822e6ed5d,
             k_38393ce6e4,
-            k_3845161cbf,
             k_3847a33c15,
             k_38501d5988,
             k_385bcd0c72,
@@ -12718,6 +15077,7 @@ impl<T: Real> Prepared<T> {
             k_395849d135,
             k_39658cbe6b,
             k_39b32e990f,
+            k_39bed3a7a6,
             k_39d71e8fdd,
             k_39dfac4695,
             k_39eb94b4f6,
@@ -12740,16 +15100,20 @@ impl<T: Real> Prepared<T> {
             k_3a968516d6,
             k_3ac37454b5,
             k_3ac7595aa8,
+            k_3ae865ef1f,
             k_3aed919f28,
+            k_3af5f233bc,
             k_3b05ef3d45,
             k_3b0a23aed5,
             k_3b1d707f17,
             k_3b2062efb5,
+            k_3b20ecb7b0,
             k_3b2c4c2b04,
             k_3b43caf1b2,
             k_3b73c9783b,
             k_3b7b98f6aa,
             k_3b85f77184,
+            k_3b8d07f1c0,
             k_3baee9ec56,
             k_3bafcc9df2,
             k_3bc381a5fe,
@@ -12758,8 +15122,10 @@ impl<T: Real> Prepared<T> {
             k_3c2e64d13d,
             k_3c30512c62,
             k_3c3f26ea1a,
+            k_3c44e3c78b,
             k_3c79729ddf,
             k_3c86c9dd6a,
+            k_3c9677c41b,
             k_3ca7e3cdea,
             k_3cb4c39c0a,
             k_3cccdedf14,
@@ -12791,14 +15157,17 @@ impl<T: Real> Prepared<T> {
             k_3dfb670e81,
             k_3dfecfb115,
             k_3e11680653,
+            k_3e17a9786b,
             k_3e1ed3a188,
             k_3e3103e90c,
+            k_3e3c4b0c57,
             k_3e4a3d2f16,
             k_3e4fd553f0,
             k_3e506e69b3,
             k_3e664fc4cf,
             k_3e7f3045f7,
             k_3e93ce0e91,
+            k_3ea267a80f,
             k_3ece228053,
             k_3ee77940b8,
             k_3ef425e295,
@@ -12846,6 +15215,7 @@ impl<T: Real> Prepared<T> {
             k_41fe9324eb,
             k_4207acf4a1,
             k_422c0660c4,
+            k_4239d10e46,
             k_424629a60d,
             k_424b439936,
             k_4259d27e3c,
@@ -12856,6 +15226,7 @@ impl<T: Real> Prepared<T> {
             k_42bfc7392a,
             k_42d36137c3,
             k_42d8b0d752,
+            k_42e2d53186,
             k_42e4cfaabf,
             k_42e7f4134a,
             k_42fc97457d,
@@ -12877,12 +15248,14 @@ impl<T: Real> Prepared<T> {
             k_446ee286cd,
             k_447c3ffee9,
             k_449ca49415,
+            k_44a7a012d1,
             k_44bb49c21c,
             k_44d07b730e,
             k_44e28b71e2,
             k_44eae0ced0,
             k_4504a6e9ef,
             k_4523ec5c57,
+            k_45477c3513,
             k_454d4377f6,
             k_454e02b119,
             k_4584b24fe5,
@@ -12894,6 +15267,7 @@ impl<T: Real> Prepared<T> {
             k_4626d7f701,
             k_4626d8f701,
             k_4626daf701,
+            k_462b20af07,
             k_463238e347,
             k_464579eff9,
             k_46563d45d2,
@@ -12913,6 +15287,7 @@ impl<T: Real> Prepared<T> {
             k_47b240bee3,
             k_47b2fc0fdc,
             k_47c5ae0ed8,
+            k_47daa55fb6,
             k_47de5efd79,
             k_47e5206d60,
             k_47ea8c388e,
@@ -12921,15 +15296,19 @@ impl<T: Real> Prepared<T> {
             k_4803e4bb9a,
             k_4803e5bb9a,
             k_4809bd22cf,
+            k_48295572f0,
+            k_484b9ab165,
             k_487f096cbf,
             k_48af9e3c1a,
             k_48ba2ac238,
+            k_48cc1bc30b,
             k_48d8c05fd4,
             k_48dbe295e1,
             k_48defa50f4,
             k_48e9460c64,
             k_48e9aec602,
             k_49289fe87a,
+            k_496147521f,
             k_496dee592f,
             k_4976d8c058,
             k_4976dac058,
@@ -12951,10 +15330,12 @@ impl<T: Real> Prepared<T> {
             k_49f9479202,
             k_49f977327a,
             k_4a006042a8,
+            k_4a0ba342d2,
             k_4a116297d2,
             k_4a116397d2,
             k_4a116597d2,
             k_4a116897d2,
+            k_4a1216fb58,
             k_4a2169df0e,
             k_4a26c7480c,
             k_4a3f791952,
@@ -12985,6 +15366,7 @@ impl<T: Real> Prepared<T> {
             k_4bf8309b9d,
             k_4bf8d21d4b,
             k_4c00beb676,
+            k_4c02536293,
             k_4c054acfe5,
             k_4c1506d877,
             k_4c6845d337,
@@ -12999,6 +15381,7 @@ impl<T: Real> Prepared<T> {
             k_4ca08618d7,
             k_4ca08718d7,
             k_4ccd22f309,
+            k_4cd3a89178,
             k_4ce2a58fb0,
             k_4cf47a0d8d,
             k_4d2f051331,
@@ -13020,6 +15403,7 @@ impl<T: Real> Prepared<T> {
             k_4e1c12f379,
             k_4e1ddcc084,
             k_4e2c087ea4,
+            k_4e5cc0cfcd,
             k_4e6d411c5f,
             k_4e709ebd02,
             k_4e7e94918c,
@@ -13043,6 +15427,7 @@ impl<T: Real> Prepared<T> {
             k_4f9105feed,
             k_4fa4065870,
             k_4fab22b1ad,
+            k_4fbc6a204a,
             k_4fd42237cd,
             k_4fd5edae89,
             k_4fd9b1d396,
@@ -13059,6 +15444,7 @@ impl<T: Real> Prepared<T> {
             k_50ba404e47,
             k_50cc6ca807,
             k_50ef13e9e4,
+            k_5110fd9890,
             k_51161e5f2f,
             k_512145e83d,
             k_51214ae83d,
@@ -13075,6 +15461,7 @@ impl<T: Real> Prepared<T> {
             k_5183c758dd,
             k_5183c858dd,
             k_5186b7ebb5,
+            k_51a0fbadcb,
             k_51d53f5ba2,
             k_51dbe084cf,
             k_521a391983,
@@ -13095,6 +15482,7 @@ impl<T: Real> Prepared<T> {
             k_52f1ee6bd5,
             k_530d916e8f,
             k_532977d618,
+            k_532f87e7d3,
             k_5335fbcc55,
             k_536f8f57fd,
             k_537234f63d,
@@ -13145,6 +15533,7 @@ impl<T: Real> Prepared<T> {
             k_5640d39831,
             k_56592c9c36,
             k_5660cf9f5d,
+            k_567814bc49,
             k_568b2f5de6,
             k_569de00dfc,
             k_56a073b45b,
@@ -13152,11 +15541,14 @@ impl<T: Real> Prepared<T> {
             k_56d3a92889,
             k_56d79e4937,
             k_56da3c9c18,
+            k_56e14b604c,
+            k_56e50639e0,
             k_56e9664d86,
             k_56f351b1b1,
             k_571c3a5dc7,
             k_5721ecca9b,
             k_573bb8b96c,
+            k_5742b8a8f4,
             k_5749571012,
             k_5781969f4c,
             k_578a167788,
@@ -13168,16 +15560,22 @@ impl<T: Real> Prepared<T> {
             k_5801003298,
             k_580851470b,
             k_580eb55fb2,
+            k_58158ff46b,
             k_5820d98f61,
             k_582bf09d93,
             k_5838b632ea,
+            k_5840247e4c,
+            k_585b84f748,
+            k_586cb67e13,
             k_587924bdf8,
             k_587f87790c,
             k_5882c7c353,
             k_5884d96d6d,
             k_589813396a,
             k_58a17207a1,
+            k_58b205fa1f,
             k_58bf854d3f,
+            k_58cfafbc6a,
             k_58d6495e9f,
             k_58dddf0771,
             k_58de58c37f,
@@ -13189,6 +15587,7 @@ impl<T: Real> Prepared<T> {
             k_593f8bd7a0,
             k_5967f6548d,
             k_596f659f3b,
+            k_598b012295,
             k_5997907386,
             k_59a33a9ed5,
             k_59a422055e,
@@ -13196,11 +15595,13 @@ impl<T: Real> Prepared<T> {
             k_59c5c1b7bc,
             k_59c69f6f32,
             k_59db99eb12,
+            k_59e3f80a18,
             k_59ea7b1aae,
             k_5a0968ca84,
             k_5a405722bc,
             k_5a405a22bc,
             k_5a4caae0f8,
+            k_5a6b353a5c,
             k_5a828b7146,
             k_5a96cc41ad,
             k_5a9a00f2a8,
@@ -13226,6 +15627,7 @@ impl<T: Real> Prepared<T> {
             k_5be22f4f28,
             k_5bfc7d4233,
             k_5c2ef72356,
+            k_5c591078e2,
             k_5c6da26916,
             k_5c6da36916,
             k_5c6da46916,
@@ -13243,10 +15645,6 @@ impl<T: Real> Prepared<T> {
             k_5cfdf08b22,
             k_5d15d35e5d,
             k_5d321b0a99,
-            k_5d4218d49e,
-            k_5d421bd49e,
-            k_5d421dd49e,
-            k_5d421ed49e,
             k_5d5f8a8f82,
             k_5d88b2f4d1,
             k_5d8b440cb0,
@@ -13254,6 +15652,7 @@ impl<T: Real> Prepared<T> {
             k_5db01787ca,
             k_5dbce7aabe,
             k_5dc47a1de8,
+            k_5dcdd6a088,
             k_5de0246505,
             k_5e0809310e,
             k_5e3c6de444,
@@ -13294,6 +15693,7 @@ impl<T: Real> Prepared<T> {
             k_605ea79f9f,
             k_60604fc3df,
             k_607aa382c6,
+            k_6096520585,
             k_6098c65442,
             k_60cc040079,
             k_60e5ca7a14,
@@ -13313,6 +15713,7 @@ impl<T: Real> Prepared<T> {
             k_6207bcd06a,
             k_6213116387,
             k_6236d7cd82,
+            k_626c3618b1,
             k_627118de26,
             k_6297079119,
             k_62a67b57ac,
@@ -13330,6 +15731,7 @@ impl<T: Real> Prepared<T> {
             k_6359dcd9f7,
             k_636766e4b8,
             k_6371a2207f,
+            k_637c1dbae7,
             k_638961213b,
             k_639d184a4d,
             k_639ed99665,
@@ -13341,6 +15743,7 @@ impl<T: Real> Prepared<T> {
             k_63f4973ce9,
             k_63fd01cd5e,
             k_63fe9d5bd5,
+            k_6403cef456,
             k_642f9426b1,
             k_6431512996,
             k_6442c27e47,
@@ -13348,15 +15751,12 @@ impl<T: Real> Prepared<T> {
             k_64473e7c6d,
             k_64473f7c6d,
             k_6461b56817,
+            k_646d70aa1b,
             k_6472e3e397,
             k_6484d9da93,
             k_64a2d6c4c4,
             k_64b1eb1e02,
             k_64bbd0bae4,
-            k_64ded20da2,
-            k_64ded30da2,
-            k_64ded40da2,
-            k_64ded50da2,
             k_6540758573,
             k_6540907dce,
             k_6561b33afe,
@@ -13383,15 +15783,13 @@ impl<T: Real> Prepared<T> {
             k_6694ed9ada,
             k_66999df1ca,
             k_66bc87e44a,
+            k_66c6a568d1,
             k_66fb5da719,
             k_6706516311,
             k_67142ac33d,
             k_6725ac0538,
-            k_6736d69731,
-            k_6736d79731,
-            k_6736d89731,
-            k_6736d99731,
             k_674cfe0156,
+            k_6792cfadb0,
             k_6798b78cf3,
             k_679b21231f,
             k_67a2b17c9a,
@@ -13437,6 +15835,8 @@ impl<T: Real> Prepared<T> {
             k_6a84036c46,
             k_6a85337d4f,
             k_6a922dc487,
+            k_6a957c577d,
+            k_6a9a037ecb,
             k_6aa2f0c7be,
             k_6aa4fe0fb3,
             k_6aaaf8ed65,
@@ -13450,6 +15850,7 @@ impl<T: Real> Prepared<T> {
             k_6af43748ed,
             k_6b084ebd11,
             k_6b0c5f9dca,
+            k_6b13a314f2,
             k_6b1eb633d7,
             k_6b212021e9,
             k_6b323cc27e,
@@ -13472,6 +15873,7 @@ impl<T: Real> Prepared<T> {
             k_6c2d8b1231,
             k_6c2d8e1231,
             k_6c33a5d41f,
+            k_6c40c51ad9,
             k_6c45b9e09c,
             k_6c6bcca36a,
             k_6c705dac5f,
@@ -13492,6 +15894,7 @@ impl<T: Real> Prepared<T> {
             k_6da513eebd,
             k_6daae93d61,
             k_6dca21de07,
+            k_6dd12c6cac,
             k_6dd3d8ea30,
             k_6df7db392d,
             k_6e0c54904a,
@@ -13508,6 +15911,7 @@ impl<T: Real> Prepared<T> {
             k_6ecb6d7b69,
             k_6ed9b2c1c8,
             k_6ee306d53b,
+            k_6ef6428d49,
             k_6f22e979db,
             k_6f5fc505cf,
             k_6f665093d2,
@@ -13524,6 +15928,7 @@ impl<T: Real> Prepared<T> {
             k_7022e8f326,
             k_70438381d2,
             k_705e203a5e,
+            k_70779ccb05,
             k_707c689ff2,
             k_70a01582c4,
             k_70ca307e14,
@@ -13532,6 +15937,7 @@ impl<T: Real> Prepared<T> {
             k_70e832d9f2,
             k_70e833d9f2,
             k_70e834d9f2,
+            k_70f618240c,
             k_712319974a,
             k_714fb42166,
             k_7159b91001,
@@ -13539,6 +15945,7 @@ impl<T: Real> Prepared<T> {
             k_7159bc1001,
             k_7159bf1001,
             k_715c76b196,
+            k_716ad2abe8,
             k_7179871ceb,
             k_71938c5bac,
             k_7194c0e094,
@@ -13546,14 +15953,13 @@ impl<T: Real> Prepared<T> {
             k_71ad65ac02,
             k_71b1d4b617,
             k_71be55d693,
-            k_71d458f691,
-            k_71d459f691,
-            k_71d45bf691,
-            k_71d45ef691,
+            k_71e6e84168,
             k_71ee4d6c94,
             k_7209ef9df8,
             k_722cea41b8,
             k_723c611eda,
+            k_72409d55c7,
+            k_725ea30409,
             k_7266749802,
             k_726ea85237,
             k_727055b5a6,
@@ -13584,6 +15990,7 @@ impl<T: Real> Prepared<T> {
             k_73d3fce3b2,
             k_73d54968f0,
             k_73fa8968e2,
+            k_74231b9156,
             k_74251f665e,
             k_745805888e,
             k_746b38f017,
@@ -13606,6 +16013,7 @@ impl<T: Real> Prepared<T> {
             k_75ffa467a8,
             k_75ffa667a8,
             k_7627cdfa0a,
+            k_76295191cc,
             k_763db550f4,
             k_764d960f10,
             k_7663d4c05b,
@@ -13625,16 +16033,16 @@ impl<T: Real> Prepared<T> {
             k_77144f2182,
             k_7714542182,
             k_77162a8564,
+            k_771ce1d36a,
             k_7722f2421b,
             k_772e8c33d8,
             k_775344a2e8,
             k_776b0c17f6,
+            k_7770d06960,
+            k_777763fba3,
             k_779075a0d7,
-            k_779b6e5cf6,
-            k_779b735cf6,
-            k_779b745cf6,
-            k_779b755cf6,
             k_77ab79b795,
+            k_77b201cdc4,
             k_77b806627b,
             k_77c7865916,
             k_77d78e1a45,
@@ -13675,8 +16083,8 @@ impl<T: Real> Prepared<T> {
             k_7972938114,
             k_7976e3b1ad,
             k_7979d49a33,
+            k_797d85e99d,
             k_79892daad8,
-            k_799debf4b0,
             k_79bf07ef8f,
             k_79cd2a82d4,
             k_7a1fc1e328,
@@ -13698,12 +16106,15 @@ impl<T: Real> Prepared<T> {
             k_7b22dced88,
             k_7b4f580094,
             k_7b57aaf062,
+            k_7b598c2308,
+            k_7b60c20c79,
             k_7b65f2991e,
             k_7b7a18865f,
             k_7b7cf2eae6,
             k_7b802d6a44,
             k_7b89183544,
             k_7b8ef57007,
+            k_7b951a0a5d,
             k_7b9faf94cc,
             k_7bc8e64038,
             k_7bdfddf2d0,
@@ -13733,8 +16144,7 @@ impl<T: Real> Prepared<T> {
             k_7d28df22b2,
             k_7d2a621e0f,
             k_7d3446143a,
-            k_7d36761c3b,
-            k_7d36791c3b,
+            k_7d4bc76564,
             k_7d5d7111b5,
             k_7d616f455d,
             k_7d642b55b9,
@@ -13744,9 +16154,12 @@ impl<T: Real> Prepared<T> {
             k_7d87fb47e5,
             k_7dc1c38e68,
             k_7dc8735a1b,
+            k_7df53764c0,
             k_7df7b231a0,
             k_7e0002115f,
+            k_7e3aa3fcbe,
             k_7e3ed1891f,
+            k_7e47310b73,
             k_7e5d84b98d,
             k_7e793aaac0,
             k_7e9f379e41,
@@ -13784,6 +16197,8 @@ impl<T: Real> Prepared<T> {
             k_7f9b709cd0,
             k_7faf456151,
             k_7fb8950632,
+            k_7fbfbbc049,
+            k_7fc6925a3f,
             k_7fd3024c7d,
             k_7fd3034c7d,
             k_7fd3054c7d,
@@ -13798,6 +16213,7 @@ impl<T: Real> Prepared<T> {
             k_8058899399,
             k_806796a2a3,
             k_8069cb2272,
+            k_807002599b,
             k_807e0915f5,
             k_808a5997b9,
             k_80a1c06539,
@@ -13831,6 +16247,7 @@ impl<T: Real> Prepared<T> {
             k_8292f430f8,
             k_82afa99ad0,
             k_82bf12e09d,
+            k_82c488a55f,
             k_82c54c3bbb,
             k_82e4d82750,
             k_830970ffa7,
@@ -13854,20 +16271,24 @@ impl<T: Real> Prepared<T> {
             k_83e8f9cf00,
             k_841c72ad9c,
             k_8431f5a376,
+            k_8445c10f07,
             k_84481b4ffb,
             k_844a69c7bc,
             k_844a6cc7bc,
             k_845feba4ca,
             k_845ff2a4ca,
+            k_84666d3855,
             k_8469841cfd,
             k_84853f7ae2,
             k_8485997b15,
             k_848d51d289,
             k_8490bd7e5e,
+            k_849b7e6315,
             k_84b21274da,
             k_84cb58efa4,
             k_84e1cffbab,
             k_85297f6c7a,
+            k_8530452554,
             k_8531e56ea9,
             k_85348ade24,
             k_853aa87b41,
@@ -13886,10 +16307,12 @@ impl<T: Real> Prepared<T> {
             k_85c2d8992d,
             k_85e35308b5,
             k_85e7b774bb,
+            k_85f1e5b2ca,
             k_86069fb162,
             k_860aae7952,
             k_86150b2d27,
             k_86292be1ea,
+            k_8647b0dd22,
             k_865436fdd6,
             k_86754f76e5,
             k_8687f60206,
@@ -13898,6 +16321,7 @@ impl<T: Real> Prepared<T> {
             k_869f863275,
             k_86a7dae9cb,
             k_86cd23fb06,
+            k_86dcd6393c,
             k_86e5dd54e6,
             k_86e8b019f4,
             k_86e8b119f4,
@@ -13918,6 +16342,7 @@ impl<T: Real> Prepared<T> {
             k_87a1f48aa7,
             k_87a4d3b699,
             k_87be2a364b,
+            k_87c29505b4,
             k_87d616ac60,
             k_87dd931b3b,
             k_87fd935731,
@@ -13946,14 +16371,12 @@ impl<T: Real> Prepared<T> {
             k_89a96c6aca,
             k_89af8be3e7,
             k_89cc40b463,
+            k_89e08ed4ee,
+            k_89e6f835aa,
             k_89ea20e1a5,
             k_8a0ec0f2de,
             k_8a1ba01233,
             k_8a2cabb789,
-            k_8a3ed26f2b,
-            k_8a3ed36f2b,
-            k_8a3ed46f2b,
-            k_8a3ed96f2b,
             k_8a80f48d94,
             k_8a8a93b369,
             k_8a8fac8a29,
@@ -13972,6 +16395,7 @@ impl<T: Real> Prepared<T> {
             k_8b369c274f,
             k_8b56fb7604,
             k_8b7417fa98,
+            k_8b9b033d11,
             k_8ba7a1b2d8,
             k_8ba9f87b68,
             k_8bb922b510,
@@ -13979,10 +16403,6 @@ impl<T: Real> Prepared<T> {
             k_8bb928b510,
             k_8bc02630bd,
             k_8bfc3c7da3,
-            k_8c156f7270,
-            k_8c15717270,
-            k_8c15727270,
-            k_8c15747270,
             k_8c3118a1c9,
             k_8c36b00170,
             k_8c36b10170,
@@ -14030,12 +16450,15 @@ impl<T: Real> Prepared<T> {
             k_8f8d6f1dec,
             k_8f8f31f448,
             k_8fbc84032b,
+            k_8fc0ac1a33,
             k_8fc31ead54,
             k_8fd4d9dfaf,
             k_8fe8203c58,
             k_8feb1babca,
             k_9007c01e1a,
             k_9008d7ded5,
+            k_904528bb42,
+            k_9081d5fc7a,
             k_908326f0b7,
             k_9086cc3331,
             k_9093fec6ac,
@@ -14059,6 +16482,7 @@ impl<T: Real> Prepared<T> {
             k_919b4935e2,
             k_91a5744e08,
             k_91c435a0c4,
+            k_91c861e92e,
             k_91d64fb350,
             k_91d7b90623,
             k_91dc331bac,
@@ -14075,11 +16499,8 @@ impl<T: Real> Prepared<T> {
             k_9248bd2492,
             k_9250be7cb2,
             k_9274604b11,
+            k_9278d4e7ae,
             k_927e0e6e69,
-            k_927f9bd8d6,
-            k_927f9cd8d6,
-            k_927f9dd8d6,
-            k_927f9ed8d6,
             k_9297635437,
             k_929a8c8166,
             k_92b175a390,
@@ -14097,6 +16518,7 @@ impl<T: Real> Prepared<T> {
             k_930cee6f77,
             k_9322ac5c7e,
             k_9331702bb6,
+            k_933babd7a9,
             k_93404d821e,
             k_9363fab541,
             k_936f1a6f33,
@@ -14104,7 +16526,9 @@ impl<T: Real> Prepared<T> {
             k_937abd5b71,
             k_937b4b44b7,
             k_937eac6b0e,
+            k_938ba61b6c,
             k_93a17d8638,
+            k_93a7ce10ce,
             k_93ae5fc859,
             k_93b136ef96,
             k_93bd463102,
@@ -14121,6 +16545,7 @@ impl<T: Real> Prepared<T> {
             k_94fea0fafc,
             k_9505f86da1,
             k_9508fb3f72,
+            k_9510e77e5d,
             k_951979d702,
             k_952644b55f,
             k_952645b55f,
@@ -14149,6 +16574,7 @@ impl<T: Real> Prepared<T> {
             k_965fc21dbf,
             k_96603e8b63,
             k_96644c69a3,
+            k_9678f9b554,
             k_9688220b35,
             k_969863b409,
             k_969cf9e6b6,
@@ -14167,15 +16593,12 @@ impl<T: Real> Prepared<T> {
             k_97125aef8f,
             k_9731f12fa7,
             k_973911eb52,
-            k_974465025b,
-            k_974468025b,
-            k_97446a025b,
-            k_97446b025b,
             k_9762eb7b20,
             k_976c5cc5e3,
             k_977ef420e1,
             k_97804f6f30,
             k_9787656cae,
+            k_978a8e7a94,
             k_9791e2622a,
             k_97952b435a,
             k_97a8fbef06,
@@ -14199,14 +16622,17 @@ impl<T: Real> Prepared<T> {
             k_9813752cf0,
             k_982aee9c2b,
             k_982b201843,
+            k_982ca69097,
             k_98588a3368,
             k_986b2b6b23,
             k_986fdf9086,
             k_987fbaf5e2,
             k_988013da71,
             k_9887e632c5,
+            k_98b956d6ed,
             k_98c9273b4b,
             k_98e2613cae,
+            k_98ef87ecf4,
             k_9902ef33ed,
             k_990fd1fa5c,
             k_9943057337,
@@ -14233,10 +16659,12 @@ impl<T: Real> Prepared<T> {
             k_9b310a2f9e,
             k_9b38741dee,
             k_9b3ec0787b,
+            k_9b574eb02a,
             k_9b5d80f246,
             k_9b6bac6a20,
             k_9b6fa9782d,
             k_9b876c57a3,
+            k_9b95aee272,
             k_9b9994ad35,
             k_9ba4a3600e,
             k_9ba64918d6,
@@ -14288,6 +16716,7 @@ impl<T: Real> Prepared<T> {
             k_9dea713861,
             k_9dedead025,
             k_9e0223de93,
+            k_9e3927ee07,
             k_9e48f91aa4,
             k_9e4e6def29,
             k_9e4f7d22d2,
@@ -14308,6 +16737,7 @@ impl<T: Real> Prepared<T> {
             k_9efb409561,
             k_9f09106907,
             k_9f10affdae,
+            k_9f1ff87e98,
             k_9f63ae3bf2,
             k_9f64b51f90,
             k_9f672986c0,
@@ -14328,6 +16758,7 @@ impl<T: Real> Prepared<T> {
             k_a05e742037,
             k_a05e752037,
             k_a05e7a2037,
+            k_a05ef397fb,
             k_a06e780306,
             k_a09343e46a,
             k_a0b64a06d8,
@@ -14361,17 +16792,21 @@ impl<T: Real> Prepared<T> {
             k_a21e64deee,
             k_a22156b503,
             k_a228c7a398,
+            k_a284ad4ff8,
             k_a28dfb30f5,
             k_a295159a18,
+            k_a2b6bba5b8,
             k_a2c3047b9f,
             k_a2cefce11c,
             k_a2d27b6aa0,
             k_a2e2bded16,
+            k_a2e8651ace,
             k_a2eaf2d0c2,
             k_a2eb53013f,
             k_a2ebfa926c,
             k_a324a3d08d,
             k_a335273df3,
+            k_a3475a96be,
             k_a35f723fe7,
             k_a3615b1cec,
             k_a362752428,
@@ -14382,10 +16817,6 @@ impl<T: Real> Prepared<T> {
             k_a3bbbd6665,
             k_a3cd3a1344,
             k_a3d94853cb,
-            k_a3e79d6b13,
-            k_a3e79e6b13,
-            k_a3e79f6b13,
-            k_a3e7a06b13,
             k_a3ecda3e8e,
             k_a3fb3a62fd,
             k_a406c5c26b,
@@ -14396,16 +16827,19 @@ impl<T: Real> Prepared<T> {
             k_a44f12d975,
             k_a453600f79,
             k_a49c20b0c8,
+            k_a4a6b119ef,
             k_a4b44afe34,
             k_a4c2c1b1a5,
             k_a4c70b4bd2,
             k_a4e9d4e794,
+            k_a4f956fa43,
             k_a4ff73b763,
             k_a50fc4dea8,
             k_a5149dc3c9,
             k_a517d5b6a1,
             k_a51f875b44,
             k_a52128e6c4,
+            k_a531c9d02d,
             k_a549c23e62,
             k_a54c2fa192,
             k_a57c229b4b,
@@ -14431,7 +16865,9 @@ impl<T: Real> Prepared<T> {
             k_a6c0ab4310,
             k_a6ce0b2e05,
             k_a6d6036bb9,
+            k_a6e7c241de,
             k_a6f3ac571f,
+            k_a7027d6c2b,
             k_a7266846d3,
             k_a732e7f1f1,
             k_a7411e72ca,
@@ -14468,10 +16904,6 @@ impl<T: Real> Prepared<T> {
             k_a9bccd20a4,
             k_a9d9c8fdb4,
             k_a9e58b344c,
-            k_a9f52d44fc,
-            k_a9f52e44fc,
-            k_a9f52f44fc,
-            k_a9f53044fc,
             k_a9f8ea24f5,
             k_a9fa6d1849,
             k_a9fcd10bc6,
@@ -14497,10 +16929,6 @@ impl<T: Real> Prepared<T> {
             k_ab0e6f69d6,
             k_ab5a3a306e,
             k_ab790062cf,
-            k_ab7b9d0d1c,
-            k_ab7b9e0d1c,
-            k_ab7ba00d1c,
-            k_ab7ba30d1c,
             k_ab85b10301,
             k_ab8fa1567c,
             k_ab93d56775,
@@ -14515,22 +16943,22 @@ impl<T: Real> Prepared<T> {
             k_abe63b5776,
             k_ac20e12204,
             k_ac2abec690,
-            k_ac44f88863,
-            k_ac44fa8863,
-            k_ac44fb8863,
-            k_ac44fd8863,
             k_ac56b2c82d,
             k_ac5abe8313,
             k_ac88e2f363,
             k_aca9b5abaf,
+            k_acb2bc8c71,
             k_acce5cc1dc,
             k_acef754ce6,
+            k_ad34303231,
             k_ad4173a184,
             k_ad42eafd8b,
+            k_ad4ce87563,
             k_ad7e6b38b7,
             k_ad861ff3ad,
             k_ad8620f3ad,
             k_ad8621f3ad,
+            k_ad8eea54d1,
             k_ad936ad5e7,
             k_ad936bd5e7,
             k_ad936cd5e7,
@@ -14542,10 +16970,6 @@ impl<T: Real> Prepared<T> {
             k_adcd843599,
             k_adcdbee1ad,
             k_adcfd12189,
-            k_addcb2737e,
-            k_addcb7737e,
-            k_addcb8737e,
-            k_addcb9737e,
             k_adf07c511d,
             k_ae05acfd54,
             k_ae0f881cf2,
@@ -14553,8 +16977,10 @@ impl<T: Real> Prepared<T> {
             k_ae322bf407,
             k_ae38676db8,
             k_ae3e76c888,
+            k_ae4db4ce63,
             k_ae62facd60,
             k_ae682d08b2,
+            k_ae69063b70,
             k_ae77c84707,
             k_ae8ee4740f,
             k_aea105a730,
@@ -14566,6 +16992,7 @@ impl<T: Real> Prepared<T> {
             k_aed2d078dd,
             k_aef992ff34,
             k_af1d95a6bd,
+            k_af1e4a9453,
             k_af51578fa4,
             k_af5b98a28c,
             k_af63c8af18,
@@ -14607,11 +17034,13 @@ impl<T: Real> Prepared<T> {
             k_b202f7e11f,
             k_b202f9e11f,
             k_b216de9456,
+            k_b223deeebf,
             k_b22e50439f,
             k_b2447a8d63,
             k_b25a9d07f2,
             k_b26785eb74,
             k_b2860f81e6,
+            k_b2954d3e7f,
             k_b296a2bc2b,
             k_b2a0e46813,
             k_b2e8f2d805,
@@ -14620,6 +17049,8 @@ impl<T: Real> Prepared<T> {
             k_b2e8f7d805,
             k_b2eac0deaa,
             k_b30c20cc7c,
+            k_b30d0c2327,
+            k_b319645974,
             k_b32af8bb65,
             k_b32af9bb65,
             k_b32afebb65,
@@ -14636,9 +17067,6 @@ impl<T: Real> Prepared<T> {
             k_b3f1a03916,
             k_b3fe143ef1,
             k_b4004f4bcd,
-            k_b411666d12,
-            k_b411686d12,
-            k_b411696d12,
             k_b4145c653f,
             k_b41544d0cc,
             k_b4172bbc40,
@@ -14653,6 +17081,7 @@ impl<T: Real> Prepared<T> {
             k_b50f945e92,
             k_b510a2966b,
             k_b52f9fc65b,
+            k_b5435a3d72,
             k_b545b7bd6f,
             k_b5687673d2,
             k_b568885f54,
@@ -14665,12 +17094,15 @@ impl<T: Real> Prepared<T> {
             k_b5ac12205e,
             k_b5b6e276b1,
             k_b5bc452290,
+            k_b5c84551e5,
+            k_b5ead2e471,
             k_b60d118f7a,
             k_b60e7b08b6,
             k_b611afd27d,
             k_b62916c826,
             k_b62f6fecd1,
             k_b638640b4f,
+            k_b63f7dda1b,
             k_b65b7a4c97,
             k_b65b7b4c97,
             k_b6b3339303,
@@ -14682,6 +17114,7 @@ impl<T: Real> Prepared<T> {
             k_b709ba1d9a,
             k_b747258258,
             k_b749109499,
+            k_b75ef57559,
             k_b78112f32c,
             k_b78297e7d6,
             k_b792c63873,
@@ -14696,12 +17129,14 @@ impl<T: Real> Prepared<T> {
             k_b7f87fe2bd,
             k_b7fffac83e,
             k_b8020f98ff,
+            k_b80521292c,
             k_b80b541ff1,
             k_b812396c74,
             k_b816144020,
             k_b8286a8205,
             k_b82eee3576,
             k_b82fc7ea22,
+            k_b893595abb,
             k_b89f9fe089,
             k_b8b072a978,
             k_b8d88f11e7,
@@ -14725,14 +17160,11 @@ impl<T: Real> Prepared<T> {
             k_ba49a658b2,
             k_ba4b0c0f2a,
             k_ba4b35a45d,
-            k_ba53c8b857,
-            k_ba53c9b857,
-            k_ba53cab857,
-            k_ba53cbb857,
             k_ba6ae28fd5,
             k_ba7c83c3e7,
             k_bab506c2f7,
             k_badf058055,
+            k_baf3863d6f,
             k_bb20c0c26f,
             k_bb47046e22,
             k_bb47a9cb68,
@@ -14750,6 +17182,7 @@ impl<T: Real> Prepared<T> {
             k_bc7bffccfd,
             k_bca3f4e420,
             k_bcb52a9948,
+            k_bcc7c9ad2e,
             k_bd12bb678d,
             k_bd1c242990,
             k_bd1dd62e0b,
@@ -14758,12 +17191,14 @@ impl<T: Real> Prepared<T> {
             k_bd2e47af9a,
             k_bd2e48af9a,
             k_bd49000970,
+            k_bd52306eba,
             k_bd5eea3a54,
             k_bd7ebe6940,
             k_bd98c699ed,
             k_bddb8c3674,
             k_bde4ba89b5,
             k_bdeba3424d,
+            k_be061c9aca,
             k_be074d0522,
             k_be178be680,
             k_be2af916c0,
@@ -14776,10 +17211,6 @@ impl<T: Real> Prepared<T> {
             k_bf281aed3a,
             k_bf31c6ce56,
             k_bf42d6d8f5,
-            k_bf4b77373c,
-            k_bf4b7c373c,
-            k_bf4b7d373c,
-            k_bf4b7e373c,
             k_bf871ade6d,
             k_bfea8c3227,
             k_bfea8f3227,
@@ -14787,6 +17218,7 @@ impl<T: Real> Prepared<T> {
             k_c05395d126,
             k_c074abc409,
             k_c082c3d00d,
+            k_c09d392460,
             k_c0a45d8e2c,
             k_c0bfe7ceda,
             k_c0c9d273d0,
@@ -14803,6 +17235,7 @@ impl<T: Real> Prepared<T> {
             k_c1a2e485ef,
             k_c1b0b15fcc,
             k_c1ba39a735,
+            k_c1c9598caf,
             k_c1cff4955a,
             k_c1d2b135a5,
             k_c1e94b5f17,
@@ -14825,6 +17258,7 @@ impl<T: Real> Prepared<T> {
             k_c28fdff676,
             k_c2ec8dff4a,
             k_c2f99fc5b0,
+            k_c309468d1d,
             k_c309b80b05,
             k_c322115b91,
             k_c32a2ce151,
@@ -14836,6 +17270,7 @@ impl<T: Real> Prepared<T> {
             k_c3ac9913d4,
             k_c3b0acd8cd,
             k_c3b4989123,
+            k_c3bbc3bd9f,
             k_c3be978dc5,
             k_c3c1dc4970,
             k_c3d9a9c35c,
@@ -14849,6 +17284,7 @@ impl<T: Real> Prepared<T> {
             k_c4d0812135,
             k_c4d084b114,
             k_c4d9fbdd1c,
+            k_c4e9c7bbe7,
             k_c504e0cdcb,
             k_c50cd99ad7,
             k_c52d6b4059,
@@ -14866,6 +17302,7 @@ impl<T: Real> Prepared<T> {
             k_c5eded556f,
             k_c5ee61eaee,
             k_c627edf72a,
+            k_c66104fa05,
             k_c669cdd621,
             k_c66bd4e252,
             k_c68aef2650,
@@ -14877,18 +17314,20 @@ impl<T: Real> Prepared<T> {
             k_c6c8f677c4,
             k_c6f0a8e18a,
             k_c70334b8d2,
+            k_c705324dbc,
             k_c713a34ccd,
+            k_c76492b0c2,
             k_c7678c7ccf,
             k_c7972322f3,
             k_c79ba4d12a,
             k_c7b6b5367a,
             k_c7bf4d2ed2,
             k_c7cda96a30,
-            k_c7d0be12b8,
             k_c80bd13ca8,
             k_c80daeaa65,
             k_c8136818e0,
             k_c8173215af,
+            k_c819fb2bc9,
             k_c81d462d13,
             k_c8754c9c21,
             k_c87a242bba,
@@ -14928,8 +17367,10 @@ impl<T: Real> Prepared<T> {
             k_cae304742b,
             k_cafe8c9c0a,
             k_caffd3d6ca,
+            k_cb01dd4a04,
             k_cb053a657b,
             k_cb0d1db0d2,
+            k_cb18f099da,
             k_cb40a06a36,
             k_cb5092eb9d,
             k_cb5093eb9d,
@@ -14950,6 +17391,7 @@ impl<T: Real> Prepared<T> {
             k_ccb2137a41,
             k_ccb25a089c,
             k_ccc0ff7354,
+            k_ccc275d142,
             k_ccc73fd429,
             k_ccc9c84879,
             k_cce260baf5,
@@ -14961,11 +17403,13 @@ impl<T: Real> Prepared<T> {
             k_cd15407fdd,
             k_cd3bfc9adc,
             k_cd403e1b33,
+            k_cd454b3f81,
             k_cd5db0e40e,
             k_cd64661264,
             k_cd7602ae14,
             k_cd85a6a3b1,
             k_cda89b4977,
+            k_cdb2c6ca40,
             k_cdd4fcb3ac,
             k_cdd8f8ad5b,
             k_cdf81352c9,
@@ -14994,10 +17438,7 @@ impl<T: Real> Prepared<T> {
             k_cf2fc61e5a,
             k_cf33368529,
             k_cf335bd78f,
-            k_cf33f712bc,
             k_cf34804194,
-            k_cf6b891729,
-            k_cf6b8c1729,
             k_cf85160849,
             k_cf93a334ba,
             k_cfa167bc36,
@@ -15009,13 +17450,16 @@ impl<T: Real> Prepared<T> {
             k_cff568043d,
             k_cff569043d,
             k_cff56b043d,
+            k_cff83f3ed4,
             k_d00d2f0ca9,
             k_d00d340ca9,
             k_d00d350ca9,
             k_d00d360ca9,
+            k_d0319c2058,
             k_d037191603,
             k_d03d20806e,
             k_d05197760d,
+            k_d0808b0b14,
             k_d08d7881d2,
             k_d0942f559c,
             k_d0db86b422,
@@ -15026,6 +17470,7 @@ impl<T: Real> Prepared<T> {
             k_d117fa223a,
             k_d11a540bf9,
             k_d11d25f13f,
+            k_d1209c52a5,
             k_d12d3a195b,
             k_d148c5bb7b,
             k_d14b976318,
@@ -15035,6 +17480,7 @@ impl<T: Real> Prepared<T> {
             k_d156511a51,
             k_d16c45d4be,
             k_d179df3c5d,
+            k_d1a1d6b27d,
             k_d1a237d3f5,
             k_d1a706ca75,
             k_d1a8d06a36,
@@ -15047,10 +17493,6 @@ impl<T: Real> Prepared<T> {
             k_d213cca859,
             k_d24b37cfbe,
             k_d25767d130,
-            k_d26a3ef2e6,
-            k_d26a41f2e6,
-            k_d26a43f2e6,
-            k_d26a44f2e6,
             k_d27af361db,
             k_d2a0e60843,
             k_d2a0e70843,
@@ -15073,9 +17515,11 @@ impl<T: Real> Prepared<T> {
             k_d3570a3c93,
             k_d377f4f1bc,
             k_d37bdfb057,
+            k_d388b979d5,
             k_d3a1b1a15e,
             k_d3a25ff8c6,
             k_d3a68055d0,
+            k_d3a9bf117b,
             k_d3be0ba73f,
             k_d4172b5471,
             k_d451d8d202,
@@ -15101,7 +17545,9 @@ impl<T: Real> Prepared<T> {
             k_d5f630b94b,
             k_d6109646ed,
             k_d6234d0a16,
+            k_d648bd67d1,
             k_d653a37a88,
+            k_d66a3c53b7,
             k_d66cd58df8,
             k_d67eaa3858,
             k_d6923fd20e,
@@ -15117,6 +17563,7 @@ impl<T: Real> Prepared<T> {
             k_d74383cff2,
             k_d75f1b84ee,
             k_d77626735b,
+            k_d7766653a1,
             k_d77f180031,
             k_d78fb97a88,
             k_d7ad8a2780,
@@ -15124,12 +17571,11 @@ impl<T: Real> Prepared<T> {
             k_d7dc3dc01f,
             k_d7ea2b9ae2,
             k_d7ef0128d7,
-            k_d7f8c459d9,
-            k_d7f8c759d9,
             k_d813979772,
             k_d816270a51,
             k_d831717a4c,
             k_d8378b1303,
+            k_d857d2171d,
             k_d86d8e1b94,
             k_d87103f8c9,
             k_d879dcf924,
@@ -15183,13 +17629,17 @@ impl<T: Real> Prepared<T> {
             k_dc0ad7ecc7,
             k_dc0cbba848,
             k_dc0fc44476,
+            k_dc208bbfcf,
             k_dc2fede899,
+            k_dc603cabad,
             k_dc6da07611,
             k_dc6f3bf996,
             k_dcb9661508,
+            k_dccc0ab5e5,
             k_dcd65eb48d,
             k_dcda33d7e6,
             k_dcfdb40a1a,
+            k_dd139a4452,
             k_dd1ad41889,
             k_dd60623898,
             k_dd7339e3bf,
@@ -15208,6 +17658,8 @@ impl<T: Real> Prepared<T> {
             k_de28cf9707,
             k_de3782b05e,
             k_de383fe8db,
+            k_de449ce1db,
+            k_de44a40183,
             k_de4dc9a0b8,
             k_de751da86b,
             k_deae922c4d,
@@ -15228,11 +17680,13 @@ impl<T: Real> Prepared<T> {
             k_df859c9ed0,
             k_dfa4d38da1,
             k_dfaaa1ded1,
+            k_dfb011aace,
             k_dfbe24f3b4,
             k_dfd7fedd7f,
             k_dfe256871a,
             k_dfebf7e0c9,
             k_e003bc1c12,
+            k_e006658f72,
             k_e0131a4d5b,
             k_e0197850d5,
             k_e01be0a008,
@@ -15240,17 +17694,20 @@ impl<T: Real> Prepared<T> {
             k_e047a505bf,
             k_e055c8a18a,
             k_e0602a05ae,
+            k_e078c1639d,
+            k_e090dc509b,
             k_e09b026bb7,
             k_e09b036bb7,
             k_e09b086bb7,
             k_e09eb597e3,
             k_e0b9869250,
             k_e0c45eebf2,
+            k_e0ce0589f5,
             k_e0e6914bbe,
             k_e0f94a9f26,
             k_e0ffe500c1,
+            k_e10b95b319,
             k_e121fa8dfe,
-            k_e12a4d12c6,
             k_e132e77615,
             k_e1782ec2fc,
             k_e17831c2fc,
@@ -15260,12 +17717,11 @@ impl<T: Real> Prepared<T> {
             k_e20079ad91,
             k_e214998842,
             k_e21cca2f87,
+            k_e23c0c7784,
             k_e24046c68c,
             k_e257aa1ec5,
             k_e28631207d,
             k_e28ae4a6df,
-            k_e296ea8867,
-            k_e296ed8867,
             k_e2b5350864,
             k_e2bc430451,
             k_e2d43d037e,
@@ -15277,6 +17733,7 @@ impl<T: Real> Prepared<T> {
             k_e31555e9b7,
             k_e31ba8f2c5,
             k_e321400b6e,
+            k_e350dd84a4,
             k_e3652a825a,
             k_e3705f9a8e,
             k_e374269d81,
@@ -15296,6 +17753,7 @@ impl<T: Real> Prepared<T> {
             k_e43f6d163e,
             k_e44522ce54,
             k_e47057e13d,
+            k_e4762e8031,
             k_e47f961955,
             k_e4aa21978b,
             k_e4ac1d53d4,
@@ -15321,6 +17779,7 @@ impl<T: Real> Prepared<T> {
             k_e5e2c07f83,
             k_e5e726c658,
             k_e5eb0af87c,
+            k_e5f9be8002,
             k_e602bd8d61,
             k_e609b5a33f,
             k_e609bf11b9,
@@ -15355,15 +17814,19 @@ impl<T: Real> Prepared<T> {
             k_e8c3cc22ad,
             k_e90f689ee2,
             k_e93788a35e,
+            k_e9585f7ac8,
             k_e97deba518,
             k_e987f3cc0c,
             k_e98d684d4c,
             k_e998d4b0ab,
             k_e99cef87fc,
             k_e9a1a3038b,
+            k_e9af1c2999,
             k_e9bb7885f3,
+            k_e9c75a9403,
             k_e9d7402844,
             k_e9dcde2b24,
+            k_e9e927d9f1,
             k_e9fa1713d4,
             k_ea22c6d22c,
             k_ea44ae09e5,
@@ -15389,14 +17852,13 @@ impl<T: Real> Prepared<T> {
             k_eb125bf256,
             k_eb14065636,
             k_eb140d5636,
-            k_eb509e625d,
             k_eb592f952c,
             k_eb5bbcbfa9,
             k_eb6962769f,
-            k_eb69de3ec0,
             k_eb6eab9257,
             k_eb70fd697a,
             k_eb71139c59,
+            k_eb7fe0fe88,
             k_eb8a8625c3,
             k_eb8a8725c3,
             k_eb9bc41a2a,
@@ -15404,6 +17866,7 @@ impl<T: Real> Prepared<T> {
             k_ebae19b7dc,
             k_ebb51fc7af,
             k_ebc0fbaae3,
+            k_ebeb1c68c2,
             k_ebf8cf8200,
             k_ec2c00d293,
             k_ec31c000ff,
@@ -15416,13 +17879,16 @@ impl<T: Real> Prepared<T> {
             k_ec7e5d9139,
             k_ec83126c5b,
             k_ec8b6519fc,
+            k_ec8d5730e8,
             k_ecabbedfbe,
             k_ecb6fb6263,
             k_ecf7d5da76,
             k_ed0984a74e,
             k_ed17a8072f,
+            k_ed2076edd1,
             k_ed21412bd4,
             k_ed27c7d930,
+            k_ed6bf48632,
             k_ed766c3846,
             k_ed7ff09a85,
             k_ed8c392adc,
@@ -15444,12 +17910,14 @@ impl<T: Real> Prepared<T> {
             k_eebfee640d,
             k_eefea2f2e7,
             k_ef3a37b3f5,
+            k_ef3b14a9fb,
             k_ef574dcd90,
             k_ef8061fd5a,
             k_ef839286a3,
             k_ef839386a3,
             k_ef839586a3,
             k_ef839886a3,
+            k_efbef55e34,
             k_efc198cd68,
             k_efc7f699a7,
             k_efd1e59a92,
@@ -15466,22 +17934,21 @@ impl<T: Real> Prepared<T> {
             k_f043d2ab64,
             k_f04c1ab74c,
             k_f04db53e9d,
+            k_f04e0d5f04,
             k_f04e1e8039,
             k_f0518bd731,
             k_f099488e06,
+            k_f0a9d48f1a,
             k_f0ddc1baeb,
             k_f0ddc8baeb,
             k_f0f2d3f1b8,
+            k_f0fa149b98,
             k_f1049f223c,
             k_f109e77293,
             k_f11a83d670,
             k_f11cc954c0,
             k_f11dd40655,
             k_f1233814f1,
-            k_f12d6d8d91,
-            k_f12d6f8d91,
-            k_f12d708d91,
-            k_f12d728d91,
             k_f150e76e37,
             k_f16a5710ad,
             k_f16a5910ad,
@@ -15491,10 +17958,6 @@ impl<T: Real> Prepared<T> {
             k_f189ff523c,
             k_f1a9d160fb,
             k_f1a9f758d6,
-            k_f1ab2ce7c8,
-            k_f1ab2de7c8,
-            k_f1ab2ee7c8,
-            k_f1ab2fe7c8,
             k_f1ac65ece2,
             k_f1c5188801,
             k_f1d7aafea2,
@@ -15503,13 +17966,13 @@ impl<T: Real> Prepared<T> {
             k_f22d49b4fa,
             k_f233639235,
             k_f25430856d,
+            k_f2586d669b,
             k_f25cb9761f,
             k_f26f9cce2a,
             k_f28d3557f5,
-            k_f298cb6260,
+            k_f28e903dee,
             k_f29c10a876,
             k_f2b15fbfad,
-            k_f2b1eb3ec4,
             k_f2eff3ad19,
             k_f2f3b2b0ea,
             k_f2f883d142,
@@ -15517,11 +17980,13 @@ impl<T: Real> Prepared<T> {
             k_f331600371,
             k_f354765a95,
             k_f358cc71a9,
+            k_f35c2ac434,
             k_f38da25d68,
             k_f38da45d68,
             k_f38da55d68,
             k_f38da75d68,
             k_f39d924f82,
+            k_f3a74ce398,
             k_f3a872729a,
             k_f3adae40c1,
             k_f3b11d9553,
@@ -15529,10 +17994,10 @@ impl<T: Real> Prepared<T> {
             k_f3c2326c62,
             k_f3c989c421,
             k_f3d305bb11,
-            k_f3d5bca868,
             k_f3fea40af7,
             k_f402b1f56c,
             k_f4059f6741,
+            k_f4071af2c4,
             k_f41070ea3a,
             k_f41d122b3d,
             k_f4432c645c,
@@ -15555,6 +18020,7 @@ impl<T: Real> Prepared<T> {
             k_f52860f7c8,
             k_f52c652d36,
             k_f5334358bd,
+            k_f547eb84f2,
             k_f5598739ac,
             k_f5598839ac,
             k_f5598939ac,
@@ -15569,6 +18035,7 @@ impl<T: Real> Prepared<T> {
             k_f5913f682a,
             k_f59144682a,
             k_f59173af23,
+            k_f596632b82,
             k_f5a4d8fd81,
             k_f5af37182a,
             k_f5cb6780a2,
@@ -15577,9 +18044,6 @@ impl<T: Real> Prepared<T> {
             k_f60d8cd7fd,
             k_f622fde97d,
             k_f649a03ab1,
-            k_f65622323c,
-            k_f65623323c,
-            k_f65625323c,
             k_f65dfb4c94,
             k_f666d25e30,
             k_f6901e4be1,
@@ -15604,12 +18068,14 @@ impl<T: Real> Prepared<T> {
             k_f733929140,
             k_f739f40850,
             k_f73f4f8313,
+            k_f741acff88,
             k_f77f74cd94,
             k_f780f2367c,
             k_f7aa8d6f70,
             k_f7af88a94c,
             k_f7c55409dc,
             k_f7dac69e3a,
+            k_f827bd9ce2,
             k_f84849b3be,
             k_f84d954fcb,
             k_f880e6d98b,
@@ -15621,6 +18087,7 @@ impl<T: Real> Prepared<T> {
             k_f9031d6ceb,
             k_f90647f796,
             k_f91163e619,
+            k_f938c386b4,
             k_f95312a276,
             k_f9646c2d8c,
             k_f993d66e56,
@@ -15628,12 +18095,12 @@ impl<T: Real> Prepared<T> {
             k_f9b0b4606f,
             k_f9c7cabaa5,
             k_f9d9faa03c,
+            k_f9ea08a102,
             k_f9fbf0cfad,
             k_f9fbf6cfad,
             k_f9fbf7cfad,
+            k_f9fe578f11,
             k_fa1100203f,
-            k_fa15243ec8,
-            k_fa1e7a4b31,
             k_fa26be3cd2,
             k_fa27aa694d,
             k_fa38934d6a,
@@ -15643,7 +18110,6 @@ impl<T: Real> Prepared<T> {
             k_fa762f9ca1,
             k_fa797f029b,
             k_fa839aeab5,
-            k_fa83c012d4,
             k_fa8c33ea3d,
             k_fa8de3a022,
             k_fa8f0141df,
@@ -15656,13 +18122,16 @@ impl<T: Real> Prepared<T> {
             k_fa9c737981,
             k_fa9e17d568,
             k_faa2fac7a1,
+            k_faa77f4faa,
             k_faafb57580,
+            k_fad868eec4,
             k_fada546185,
             k_fadac9146f,
             k_fadacc146f,
             k_fadd0201cf,
             k_fafcae3474,
             k_fb3ffba965,
+            k_fb41bbe430,
             k_fb4d718e0d,
             k_fb5378e657,
             k_fb5598a32f,
@@ -15685,7 +18154,7 @@ impl<T: Real> Prepared<T> {
             k_fc67a55f27,
             k_fc687c5656,
             k_fc7a3d8807,
-            k_fcad41605f,
+            k_fcb0e677d6,
             k_fcd736f20e,
             k_fcd738f20e,
             k_fcd739f20e,
@@ -15696,6 +18165,7 @@ impl<T: Real> Prepared<T> {
             k_fd2aa3205b,
             k_fd2d014617,
             k_fd3a63d912,
+            k_fd499ec30b,
             k_fd78877449,
             k_fd9d96abc6,
             k_fdb3eb3897,
@@ -15710,11 +18180,6 @@ impl<T: Real> Prepared<T> {
             k_fe7e746f73,
             k_fe804762bf,
             k_fe82bb9143,
-            k_fe83e9a86f,
-            k_fe87119fed,
-            k_fe87129fed,
-            k_fe87139fed,
-            k_fe87189fed,
             k_fe8981cd7b,
             k_fea06aa98b,
             k_fea14052ab,
@@ -15724,8 +18189,10 @@ impl<T: Real> Prepared<T> {
             k_fea9057cdc,
             k_feb002230f,
             k_febe664ad9,
+            k_fec85755e7,
             k_fee68ce849,
             k_feee1d93ea,
+            k_ff0dede5e3,
             k_ff0f0e010a,
             k_ff60dc18a8,
             k_ff658dfcaf,
@@ -15733,7 +18200,9 @@ impl<T: Real> Prepared<T> {
             k_ff8914ef25,
             k_ff92255d2f,
             k_ffcfe7c803,
+            k_ffddb48a64,
             k_ffe5d5bf79,
+            k_fff1e78db5,
             k_fff4fbb37b,
             k_fffc6c4c4c,
         }
@@ -15833,7 +18302,7 @@ impl<T: Real> Prepared<T> {
 ///- `88`: f[10] (equation of zeta3)
 ///- `89`: f[11] (equation of zeta4)
 ///
-///Total ops: 2246 per call (1143 hoisted to `Prepared::new`; 35755 in the expression trees before elimination).
+///Total ops: 2246 per call (1137 hoisted to `Prepared::new`; 35755 in the expression trees before elimination).
 pub fn dynamics<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -17606,7 +20075,7 @@ pub fn dynamics<T: Real>(
 ///- `1`: V
 ///- `2`: D
 ///
-///Total ops: 2082 per call (1210 hoisted to `Prepared::new`; 57113 in the expression trees before elimination).
+///Total ops: 2082 per call (1205 hoisted to `Prepared::new`; 57113 in the expression trees before elimination).
 pub fn energies<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -19196,7 +21665,7 @@ pub fn energies<T: Real>(
 ///- `25`: D2 [damping]: girder connection
 ///- `26`: D3 [damping]: pack bending in both planes, stiffness-proportional
 ///
-///Total ops: 2243 per call (1276 hoisted to `Prepared::new`; 57602 in the expression trees before elimination).
+///Total ops: 2243 per call (1272 hoisted to `Prepared::new`; 57602 in the expression trees before elimination).
 pub fn terms<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21050,7 +23519,7 @@ pub fn forces<T: Real>(
 ///- `76`: K[10][11] = d2V/dzeta3dzeta4
 ///- `77`: K[11][11] = d2V/dzeta4dzeta4
 ///
-///Total ops: 216 per call (405 hoisted to `Prepared::new`; 7114 in the expression trees before elimination).
+///Total ops: 216 per call (406 hoisted to `Prepared::new`; 7114 in the expression trees before elimination).
 pub fn stiffness<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
@@ -21695,23 +24164,16 @@ pub fn outputs<T: Real>(
 ///- `4`: support_force_a
 ///- `5`: support_force_d
 ///- `6`: girder_force
-///- `7`: ramp_bending_moment_at_support
-///- `8`: ramp_bending_moment_at_pivot
-///- `9`: ramp_bending_stress_at_support
-///- `10`: ramp_bending_strain_at_support
-///- `11`: ramp_shear_force_at_pivot
-///- `12`: ramp_shear_force_below_support
-///- `13`: ramp_shear_force_above_support
-///- `14`: ramp_shear_jump_at_support
-///- `15`: ramp_lateral_bending_moment_at_pivot
+///- `7`: ramp_bending_strain_at_support
+///- `8`: ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 152 per call (172 hoisted to `Prepared::new`; 968 in the expression trees before elimination).
+///Total ops: 119 per call (123 hoisted to `Prepared::new`; 714 in the expression trees before elimination).
 pub fn observed<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 16] {
+) -> [T; 9] {
     let xi0 = q[0];
     let xi1 = q[1];
     let xi3 = q[2];
@@ -21809,37 +24271,11 @@ pub fn observed<T: Real>(
     let t_9161e5df31 = dxi1 * pre.k_3104709fac;
     let t_e0ff814ba3 = pre.k_d037191603 * roll;
     let t_fef02e294d = t_48a4646671 + t_65d0d408b3 + t_9161e5df31 + t_e0ff814ba3;
-    let t_0ee6b0cd89 = pre.k_5d421ed49e * xi5;
-    let t_6abab6a1c8 = pre.k_5d421bd49e * xi6;
-    let t_c0ffc4112b = pre.k_5d421dd49e * xi4;
-    let t_fa6cbe8c47 = pre.k_5d4218d49e * xi3;
-    let t_9e2e0daf2f = t_0ee6b0cd89 + t_6abab6a1c8 + t_c0ffc4112b + t_fa6cbe8c47;
-    let t_1148ec46ba = pre.k_ba53cab857 * xi4;
-    let t_8d03741065 = pre.k_ba53c8b857 * xi6;
-    let t_d4b55c955d = pre.k_ba53c9b857 * xi5;
-    let t_f1020ff8b8 = pre.k_ba53cbb857 * xi3;
-    let t_8ec9b030c9 = t_1148ec46ba + t_8d03741065 + t_d4b55c955d + t_f1020ff8b8;
-    let t_2e438f408a = pre.k_97446b025b * xi5;
-    let t_40cbabba19 = pre.k_974468025b * xi6;
-    let t_691ce00b0a = pre.k_97446a025b * xi4;
-    let t_fc7620161a = pre.k_974465025b * xi3;
-    let t_813b756dc6 = t_2e438f408a + t_40cbabba19 + t_691ce00b0a + t_fc7620161a;
     let t_4f103bf62d = pre.k_86e8b019f4 * xi6;
     let t_8218b47f8d = pre.k_86e8b219f4 * xi4;
     let t_ad2562bbc1 = pre.k_86e8b319f4 * xi3;
     let t_f5b0500412 = pre.k_86e8b119f4 * xi5;
     let t_f2f6b73984 = t_4f103bf62d + t_8218b47f8d + t_ad2562bbc1 + t_f5b0500412;
-    let t_007aeb9e2c = pre.k_7d36791c3b * xi5;
-    let t_5e23a527e0 = pre.k_7d36761c3b * xi6;
-    let t_1236433268 = t_007aeb9e2c + t_5e23a527e0;
-    let t_1a52d9afce = pre.k_d7f8c759d9 * xi6;
-    let t_30dbd71ed6 = pre.k_d7f8c459d9 * xi5;
-    let t_de3ecac66e = t_1a52d9afce + t_30dbd71ed6;
-    let t_1163d11c5b = pre.k_f65625323c * xi6;
-    let t_37788ab023 = pre.k_f65623323c * xi4;
-    let t_bc7207f146 = pre.k_f65622323c * xi5;
-    let t_28c8f013f9 = t_1163d11c5b + t_37788ab023 + t_bc7207f146;
-    let t_f0fda24940 = pre.k_24d5a458a3 * xi4;
     let t_656fa59bfb = pre.k_6c2d891231 * zeta3;
     let t_98c9b5cf34 = pre.k_6c2d8b1231 * zeta1;
     let t_d464f54abb = pre.k_6c2d8e1231 * zeta4;
@@ -21852,14 +24288,7 @@ pub fn observed<T: Real>(
     let support_force_a = t_02f3511a94;
     let support_force_d = t_5465a6e710;
     let girder_force = t_fef02e294d;
-    let ramp_bending_moment_at_support = t_9e2e0daf2f;
-    let ramp_bending_moment_at_pivot = t_8ec9b030c9;
-    let ramp_bending_stress_at_support = t_813b756dc6;
     let ramp_bending_strain_at_support = t_f2f6b73984;
-    let ramp_shear_force_at_pivot = t_1236433268;
-    let ramp_shear_force_below_support = t_de3ecac66e;
-    let ramp_shear_force_above_support = t_28c8f013f9;
-    let ramp_shear_jump_at_support = t_f0fda24940;
     let ramp_lateral_bending_moment_at_pivot = t_242252f58e;
     [
         support_force_a_left,
@@ -21869,14 +24298,7 @@ pub fn observed<T: Real>(
         support_force_a,
         support_force_d,
         girder_force,
-        ramp_bending_moment_at_support,
-        ramp_bending_moment_at_pivot,
-        ramp_bending_stress_at_support,
         ramp_bending_strain_at_support,
-        ramp_shear_force_at_pivot,
-        ramp_shear_force_below_support,
-        ramp_shear_force_above_support,
-        ramp_shear_jump_at_support,
         ramp_lateral_bending_moment_at_pivot,
     ]
 }
@@ -21890,24 +24312,17 @@ pub fn observed<T: Real>(
 ///- `4`: d/dt support_force_a
 ///- `5`: d/dt support_force_d
 ///- `6`: d/dt girder_force
-///- `7`: d/dt ramp_bending_moment_at_support
-///- `8`: d/dt ramp_bending_moment_at_pivot
-///- `9`: d/dt ramp_bending_stress_at_support
-///- `10`: d/dt ramp_bending_strain_at_support
-///- `11`: d/dt ramp_shear_force_at_pivot
-///- `12`: d/dt ramp_shear_force_below_support
-///- `13`: d/dt ramp_shear_force_above_support
-///- `14`: d/dt ramp_shear_jump_at_support
-///- `15`: d/dt ramp_lateral_bending_moment_at_pivot
+///- `7`: d/dt ramp_bending_strain_at_support
+///- `8`: d/dt ramp_lateral_bending_moment_at_pivot
 ///
-///Total ops: 152 per call (172 hoisted to `Prepared::new`; 968 in the expression trees before elimination).
+///Total ops: 119 per call (123 hoisted to `Prepared::new`; 714 in the expression trees before elimination).
 pub fn observed_rates<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 16] {
+) -> [T; 9] {
     let dxi0 = v[0];
     let dxi1 = v[1];
     let dxi3 = v[2];
@@ -22005,37 +24420,11 @@ pub fn observed_rates<T: Real>(
     let t_d5268be8f7 = droll * pre.k_ca63bf1429;
     let t_fb92faeaa4 = a1 * pre.k_5f4aa876e5;
     let t_fc28a73d87 = t_31560f6a77 + t_8f847bf9a0 + t_d5268be8f7 + t_fb92faeaa4;
-    let t_218eebdef0 = dxi5 * pre.k_0aaaeefcf8;
-    let t_36382557f6 = dxi3 * pre.k_0aaae8fcf8;
-    let t_5bb3d7fa4d = dxi4 * pre.k_0aaaeffcf8;
-    let t_bc3d39c880 = dxi6 * pre.k_0aaaedfcf8;
-    let t_c9d89885a1 = t_218eebdef0 + t_36382557f6 + t_5bb3d7fa4d + t_bc3d39c880;
-    let t_a076cd2316 = dxi5 * pre.k_8a3ed36f2b;
-    let t_a4d3470e40 = dxi3 * pre.k_8a3ed96f2b;
-    let t_be8ffcfba5 = dxi4 * pre.k_8a3ed26f2b;
-    let t_c05cf41444 = dxi6 * pre.k_8a3ed46f2b;
-    let t_ca0427195b = t_a076cd2316 + t_a4d3470e40 + t_be8ffcfba5 + t_c05cf41444;
-    let t_2546f6346f = dxi6 * pre.k_0f0892ee7d;
-    let t_4c94ff2e1c = dxi3 * pre.k_0f088dee7d;
-    let t_749d756a72 = dxi5 * pre.k_0f0893ee7d;
-    let t_a089d9086a = dxi4 * pre.k_0f0894ee7d;
-    let t_1ca06d5bfb = t_2546f6346f + t_4c94ff2e1c + t_749d756a72 + t_a089d9086a;
     let t_038d05b40a = dxi3 * pre.k_cb5099eb9d;
     let t_16cdfb9878 = dxi5 * pre.k_cb5093eb9d;
     let t_275ba1edba = dxi4 * pre.k_cb5092eb9d;
     let t_510df7ea99 = dxi6 * pre.k_cb5094eb9d;
     let t_65b642259e = t_038d05b40a + t_16cdfb9878 + t_275ba1edba + t_510df7ea99;
-    let t_03497074ea = dxi5 * pre.k_cf6b891729;
-    let t_39a161ed78 = dxi6 * pre.k_cf6b8c1729;
-    let t_4410c764f2 = t_03497074ea + t_39a161ed78;
-    let t_491c5a8c09 = dxi6 * pre.k_e296ea8867;
-    let t_8441c3fc88 = dxi5 * pre.k_e296ed8867;
-    let t_983de48f0b = t_491c5a8c09 + t_8441c3fc88;
-    let t_3bc7b321b2 = dxi4 * pre.k_b411686d12;
-    let t_ec8517d277 = dxi5 * pre.k_b411696d12;
-    let t_ee9d2daf79 = dxi6 * pre.k_b411666d12;
-    let t_b2133b6141 = t_3bc7b321b2 + t_ec8517d277 + t_ee9d2daf79;
-    let t_ee9ce559d7 = dxi4 * pre.k_fcad41605f;
     let t_0484e4fabc = dzeta4 * pre.k_680a1a978c;
     let t_0b343ed26f = dzeta3 * pre.k_680a1f978c;
     let t_7e5dc06035 = dzeta2 * pre.k_680a20978c;
@@ -22048,14 +24437,7 @@ pub fn observed_rates<T: Real>(
     let rate_of_support_force_a = t_5e4d3a55c4;
     let rate_of_support_force_d = t_7fe0e8e2b8;
     let rate_of_girder_force = t_fc28a73d87;
-    let rate_of_ramp_bending_moment_at_support = t_c9d89885a1;
-    let rate_of_ramp_bending_moment_at_pivot = t_ca0427195b;
-    let rate_of_ramp_bending_stress_at_support = t_1ca06d5bfb;
     let rate_of_ramp_bending_strain_at_support = t_65b642259e;
-    let rate_of_ramp_shear_force_at_pivot = t_4410c764f2;
-    let rate_of_ramp_shear_force_below_support = t_983de48f0b;
-    let rate_of_ramp_shear_force_above_support = t_b2133b6141;
-    let rate_of_ramp_shear_jump_at_support = t_ee9ce559d7;
     let rate_of_ramp_lateral_bending_moment_at_pivot = t_e2d83fdfdb;
     [
         rate_of_support_force_a_left,
@@ -22065,14 +24447,7 @@ pub fn observed_rates<T: Real>(
         rate_of_support_force_a,
         rate_of_support_force_d,
         rate_of_girder_force,
-        rate_of_ramp_bending_moment_at_support,
-        rate_of_ramp_bending_moment_at_pivot,
-        rate_of_ramp_bending_stress_at_support,
         rate_of_ramp_bending_strain_at_support,
-        rate_of_ramp_shear_force_at_pivot,
-        rate_of_ramp_shear_force_below_support,
-        rate_of_ramp_shear_force_above_support,
-        rate_of_ramp_shear_jump_at_support,
         rate_of_ramp_lateral_bending_moment_at_pivot,
     ]
 }
@@ -22083,15 +24458,20 @@ pub fn observed_rates<T: Real>(
 ///- `1`: pivot_force_along_ramp
 ///- `2`: pivot_force_normal
 ///- `3`: pivot_force_lateral
+///- `4`: ramp_bending_moment_at_support
+///- `5`: ramp_bending_stress_at_support
+///- `6`: ramp_shear_force_at_pivot
+///- `7`: ramp_shear_force_below_support
+///- `8`: ramp_shear_force_above_support
 ///
-///Total ops: 1075 per call (294 hoisted to `Prepared::new`; 91 in the expression trees before elimination).
+///Total ops: 1273 per call (535 hoisted to `Prepared::new`; 1910 in the expression trees before elimination).
 pub fn accelerated<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
     a: &[T; N],
-) -> [T; 4] {
+) -> [T; 9] {
     let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
@@ -22190,71 +24570,7 @@ pub fn accelerated<T: Real>(
     let t_b79c9c7a1b = t_0d611907e4 + t_0fa2239749 + t_28489c3ae5 + t_6d436bc819
         + t_9571d2b29e + t_9cb2808d1f + t_ae3d79911d + t_b809cc1390 + t_f633f6681f;
     let t_46a7b12626 = t_b79c9c7a1b * zeta3;
-    let t_4e78aa3431 = pre.k_cea654040c * t_46a7b12626;
-    let t_1c5ca67807 = pre.k_a06e780306 * t_9a0d5e8fdb;
-    let t_47a05f5072 = pre.k_f4b8f12780 * t_05d54ded97;
-    let t_481c0e676f = pre.k_684faef348 * t_0d1fd92ce2;
-    let t_7a517fbf47 = pre.k_9ac6e7e3ed * t_04bd903221;
-    let t_88421c629c = pre.k_87103a8732 * t_242e33f518;
-    let t_a15fd096db = pre.k_9e8f50ffb0 * t_2fcb5d11f9;
-    let t_1002da8e6f = a7 * zeta4;
-    let t_1ff0c06957 = a11 * yaw;
-    let t_ce0a5d93fe = t_1002da8e6f + t_1ff0c06957;
-    let t_93bead9980 = dzeta4 * t_24fba0dc66;
-    let t_38bd2692a4 = t_93bead9980 - t_ce0a5d93fe;
-    let t_b01fed3bf3 = pre.k_b3cdeb2c69 * t_38bd2692a4;
-    let t_e4a136f34d = pre.k_edad658441 * t_ac5cd2c15c;
-    let t_5fc757a8e8 = t_1c5ca67807 + t_47a05f5072 + t_481c0e676f + t_7a517fbf47
-        + t_88421c629c + t_a15fd096db + t_b01fed3bf3 + t_e4a136f34d;
-    let t_821224121e = t_5fc757a8e8 * zeta4;
-    let t_6ec3931938 = pre.k_f29c10a876 * t_821224121e;
-    let t_009fe019d1 = pre.k_6a85337d4f * t_0d1fd92ce2;
-    let t_0be4711f4b = pre.k_d7363b8546 * t_9a0d5e8fdb;
-    let t_15a661b55d = pre.k_661821d476 * t_242e33f518;
-    let t_21dcb691dd = pre.k_91d64fb350 * t_7c8568d5c8;
-    let t_3e197182cd = pre.k_9d99f171ae * t_04bd903221;
-    let t_4d83c6a75e = pre.k_060f9d3cf2 * t_8d6ec17b40;
-    let t_6cbe10126a = pre.k_5d8b440cb0 * t_05d54ded97;
-    let t_c780fa6670 = pre.k_9331702bb6 * t_38bd2692a4;
-    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
-    let t_dfa7d4aacf = pre.k_c2ec8dff4a * t_ac5cd2c15c;
-    let t_8b8b9ad526 = t_009fe019d1 + t_0be4711f4b + t_15a661b55d + t_21dcb691dd
-        + t_3e197182cd + t_4d83c6a75e + t_6cbe10126a + t_c780fa6670 + t_d5abf3741b
-        + t_dfa7d4aacf;
-    let t_fd7afe64bb = t_8b8b9ad526 * zeta1;
-    let t_cadded7526 = pre.k_e6388b44f1 * t_fd7afe64bb;
-    let t_25cac00b30 = pre.k_1141087806 * t_8d6ec17b40;
-    let t_2987adc465 = pre.k_0ed8ce0eb6 * t_242e33f518;
-    let t_3b2b338a41 = pre.k_1e2f14c5ba * t_04bd903221;
-    let t_4347c21f36 = pre.k_818ab0c134 * t_2fcb5d11f9;
-    let t_5f8575f94c = pre.k_3d45c0f332 * t_7c8568d5c8;
-    let t_780b6166e4 = pre.k_542fe0be83 * t_05d54ded97;
-    let t_8673bb0502 = pre.k_6207bcd06a * t_9a0d5e8fdb;
-    let t_92c39af137 = pre.k_deae922c4d * t_38bd2692a4;
-    let t_c8e6aad231 = pre.k_011d56f50b * t_ac5cd2c15c;
-    let t_d8622bb1fa = pre.k_f90647f796 * t_0d1fd92ce2;
-    let t_369f91e53a = t_25cac00b30 + t_2987adc465 + t_3b2b338a41 + t_4347c21f36
-        + t_5f8575f94c + t_780b6166e4 + t_8673bb0502 + t_92c39af137 + t_c8e6aad231
-        + t_d8622bb1fa;
-    let t_e24c3fcac6 = t_369f91e53a * zeta2;
-    let t_f0cb361abc = pre.k_f5f5c36e3b * t_e24c3fcac6;
-    let t_9a2b2e9a6a = t_4e78aa3431 + t_6ec3931938 + t_cadded7526 + t_f0cb361abc;
-    let t_3fbaff1236 = roll * t_9a2b2e9a6a;
-    let t_02d6d86340 = pre.k_e7ca26ec1d * t_8d6ec17b40;
-    let t_104e187871 = pre.k_4f88b0a551 * t_242e33f518;
-    let t_25a53b37b1 = pre.k_888db1e41f * t_7c8568d5c8;
-    let t_51b5c13ba4 = pre.k_4bd2468731 * t_04bd903221;
-    let t_54aa5f0568 = pre.k_6e8f8ff833 * t_05d54ded97;
-    let t_71758e52e5 = pre.k_0859e0b5a7 * t_9a0d5e8fdb;
-    let t_c4a7c18d64 = pre.k_e410de8a69 * t_38bd2692a4;
-    let t_d3b76b476a = pre.k_6c45b9e09c * t_0d1fd92ce2;
-    let t_d957ae4dbd = pre.k_cb0d1db0d2 * t_ac5cd2c15c;
-    let t_f908ce0391 = pre.k_6c6bcca36a * t_2fcb5d11f9;
-    let t_3e51dadc12 = t_02d6d86340 + t_104e187871 + t_25a53b37b1 + t_51b5c13ba4
-        + t_54aa5f0568 + t_71758e52e5 + t_c4a7c18d64 + t_d3b76b476a + t_d957ae4dbd
-        + t_f908ce0391;
-    let t_be0066113b = t_3e51dadc12 * xi4;
-    let t_5f7b1ad6ec = pre.k_3ece228053 * t_be0066113b;
+    let t_3e42662e2d = pre.k_764d960f10 * t_46a7b12626;
     let t_02c997699f = pre.k_9ee61af208 * t_7c8568d5c8;
     let t_0a63207632 = pre.k_c3d9a9c35c * t_0d1fd92ce2;
     let t_1bbb7df5df = pre.k_3e4fd553f0 * t_04bd903221;
@@ -22267,76 +24583,12 @@ pub fn accelerated<T: Real>(
     let t_d5c2a10031 = t_02c997699f + t_0a63207632 + t_1bbb7df5df + t_46ad14b5a4
         + t_4b873c6112 + t_60a78df446 + t_72a6725d45 + t_920b8dc98b + t_a2eb8a2fba;
     let t_5627437905 = t_d5c2a10031 * xi6;
-    let t_92efc1e2f0 = pre.k_64a2d6c4c4 * t_5627437905;
-    let t_e1fb9e3c7e = t_8693a5ec29 * (-t_4169bae1ff);
-    let t_0ba55ecd49 = t_e1fb9e3c7e * xi5;
-    let t_23a79e48de = T::c(2.0) * dxi1;
-    let t_c37a60e13d = t_23a79e48de * t_609dea5a76;
-    let t_4db54fba81 = dxi5 * t_c37a60e13d;
-    let t_188a92e8c3 = t_0ba55ecd49 + t_4db54fba81;
-    let t_34242a668f = a1 * t_609dea5a76;
-    let t_412d31b93d = t_34242a668f * xi5;
-    let t_74cb205c33 = a4 * t_8693a5ec29;
-    let t_46c550d25f = t_188a92e8c3 + t_412d31b93d + t_74cb205c33;
-    let t_04619c28b4 = pre.k_0822ce2191 * t_46c550d25f;
-    let t_412999b93d = t_34242a668f * xi6;
-    let t_0ba1f6cd49 = t_e1fb9e3c7e * xi6;
-    let t_b669337d6f = dxi6 * t_c37a60e13d;
-    let t_ca475facb8 = t_0ba1f6cd49 + t_b669337d6f;
-    let t_e0cf659c56 = a5 * t_8693a5ec29;
-    let t_bcd249a8db = t_412999b93d + t_ca475facb8 + t_e0cf659c56;
-    let t_20f365f865 = pre.k_c1b0b15fcc * t_bcd249a8db;
-    let t_99adf271ca = t_8693a5ec29 * xi4;
-    let t_15520ca764 = t_99adf271ca * (-t_4169bae1ff);
-    let t_1b927869db = dxi4 * t_c37a60e13d;
-    let t_29172f4d14 = t_15520ca764 + t_1b927869db;
-    let t_413095b93d = t_34242a668f * xi4;
-    let t_e15b5660f3 = a3 * t_8693a5ec29;
-    let t_042020472e = t_29172f4d14 + t_413095b93d + t_e15b5660f3;
-    let t_2956841a13 = pre.k_ac5abe8313 * t_042020472e;
-    let t_8d792ba925 = T::c(2.0) * droll;
-    let t_2b7313f62f = dzeta1 * t_8d792ba925;
-    let t_ac09fcfdcb = a8 * roll;
-    let t_f9d7116c27 = a6 * zeta1;
-    let t_2e433c1657 = t_2b7313f62f + t_ac09fcfdcb + t_f9d7116c27;
-    let t_29f2e35a6a = pre.k_3c3f26ea1a * t_2e433c1657;
-    let t_88b12b9e71 = dzeta3 * t_8d792ba925;
-    let t_dc0fd2ead3 = a10 * roll;
-    let t_f9d0356c27 = a6 * zeta3;
-    let t_ef0c5b4c7c = t_88b12b9e71 + t_dc0fd2ead3 + t_f9d0356c27;
-    let t_5a4836584c = pre.k_dfaaa1ded1 * t_ef0c5b4c7c;
-    let t_9952c911b0 = dzeta2 * t_8d792ba925;
-    let t_d9769b6fec = a9 * roll;
-    let t_f9cc916c27 = a6 * zeta2;
-    let t_7c928bdba1 = t_9952c911b0 + t_d9769b6fec + t_f9cc916c27;
-    let t_866fafcde9 = pre.k_0f24583506 * t_7c928bdba1;
-    let t_0908b98648 = dzeta4 * t_8d792ba925;
-    let t_47ef78edaa = a11 * roll;
-    let t_f9c6156c27 = a6 * zeta4;
-    let t_1fa474854a = t_0908b98648 + t_47ef78edaa + t_f9c6156c27;
-    let t_8f92ed7c6e = pre.k_b80b541ff1 * t_1fa474854a;
-    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
-    let t_65327b164d = a6 * pre.k_f496d78166 * yaw;
-    let t_23ab10167f = droll * dyaw;
-    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
-    let t_dd92124b16 = a6 * pre.k_1ddfd7018b;
-    let t_dfe60fa9c1 = a7 * pre.k_c365fa7f1a * roll;
-    let t_2ecb8602d1 = a0 + t_0845cdd98a + t_65327b164d + t_8986369966 + t_dd92124b16
-        + t_dfe60fa9c1;
-    let t_94172c7e7a = pre.k_2b35814576 * t_2ecb8602d1;
-    let t_97d702d499 = t_8183f7c4a9 + t_d4f86ea879;
-    let t_9fc7c0259c = pre.k_020bc06f15 * t_97d702d499;
-    let t_41188db93d = t_34242a668f * xi3;
-    let t_0bac5acd49 = t_e1fb9e3c7e * xi3;
-    let t_35dae0ed25 = dxi3 * t_c37a60e13d;
-    let t_65bd857a5c = t_0bac5acd49 + t_35dae0ed25;
-    let t_d31b7edffc = a2 * t_8693a5ec29;
-    let t_87fd3adf47 = t_41188db93d + t_65bd857a5c + t_d31b7edffc;
-    let t_f5d5c263fa = pre.k_198087e81e * t_87fd3adf47;
-    let t_bd20e4dff7 = t_04619c28b4 + t_20f365f865 + t_2956841a13 + t_29f2e35a6a
-        + t_5a4836584c + t_866fafcde9 + t_8f92ed7c6e + t_94172c7e7a + t_9fc7c0259c
-        + t_f5d5c263fa;
-    let t_c9ed9b2a3c = pre.k_6dca21de07 * t_bd20e4dff7;
+    let t_291f212444 = pre.k_9161f8db35 * t_5627437905;
+    let t_1002da8e6f = a7 * zeta4;
+    let t_1ff0c06957 = a11 * yaw;
+    let t_ce0a5d93fe = t_1002da8e6f + t_1ff0c06957;
+    let t_93bead9980 = dzeta4 * t_24fba0dc66;
+    let t_38bd2692a4 = t_93bead9980 - t_ce0a5d93fe;
     let t_18a33b57f5 = pre.k_e3ad9022e5 * t_38bd2692a4;
     let t_277d69adcb = pre.k_b812396c74 * t_9a0d5e8fdb;
     let t_3f77225b6d = pre.k_980289927b * t_2fcb5d11f9;
@@ -22351,7 +24603,7 @@ pub fn accelerated<T: Real>(
         + t_b1f801ac9a + t_c19c11b5f2 + t_cc66857ed3 + t_e5182b67d6 + t_e781f4b247
         + t_e7d3f1aa50;
     let t_24a5563197 = t_9eb043d38a * xi3;
-    let t_d1f39246d0 = pre.k_f9b0b4606f * t_24a5563197;
+    let t_308fad9d51 = pre.k_3369e10dc4 * t_24a5563197;
     let t_05312bf86c = pre.k_081757869d * t_38bd2692a4;
     let t_0df3201681 = pre.k_ac20e12204 * t_9a0d5e8fdb;
     let t_65ef8320c5 = pre.k_6f665093d2 * t_242e33f518;
@@ -22366,72 +24618,24 @@ pub fn accelerated<T: Real>(
         + t_73722ed29e + t_94e1119310 + t_aa951b7dfe + t_cba263680b + t_e307dcdda8
         + t_fcdf6ac5c9;
     let t_2e3bee95da = t_ad48733e1f * xi5;
-    let t_ea15da1872 = pre.k_530d916e8f * t_2e3bee95da;
-    let t_dc0399f9d3 = pre.k_6ca4fbd101 + t_5f7b1ad6ec + t_92efc1e2f0 + t_c9ed9b2a3c
-        + t_d1f39246d0 + t_ea15da1872;
-    let t_5a4f492749 = t_8693a5ec29 * t_dc0399f9d3;
-    let t_0466eab23c = pre.k_4ae7b7d365 * t_2ecb8602d1;
-    let t_1b5db18a29 = pre.k_fcfb06ab61 * t_97d702d499;
-    let t_2d5662e44a = pre.k_71ee4d6c94 * t_87fd3adf47;
-    let t_2e092e0661 = pre.k_d78fb97a88 * t_1fa474854a;
-    let t_38b8cac1a0 = pre.k_9b6fa9782d * t_2e433c1657;
-    let t_9ca2ed3306 = pre.k_376202e0ce * t_042020472e;
-    let t_a6859c359d = pre.k_d75f1b84ee * t_ef0c5b4c7c;
-    let t_b3e9082763 = pre.k_9436730ba2 * t_46c550d25f;
-    let t_cd4d235a3d = pre.k_82c54c3bbb * t_7c928bdba1;
-    let t_fcdf7d92f8 = pre.k_a606cdbd70 * t_bcd249a8db;
-    let t_d91b36fb0c = t_0466eab23c + t_1b5db18a29 + t_2d5662e44a + t_2e092e0661
-        + t_38b8cac1a0 + t_9ca2ed3306 + t_a6859c359d + t_b3e9082763 + t_cd4d235a3d
-        + t_fcdf7d92f8;
-    let t_21db72aad3 = pre.k_76de343c01 * t_d91b36fb0c;
-    let t_9bce0dd31e = pre.k_b749109499 + t_21db72aad3;
-    let t_4272ab12be = t_9bce0dd31e * xi5;
-    let t_34926d2ffa = pre.k_d4b3f46956 * t_97d702d499;
-    let t_38c4c1d959 = pre.k_c190d265b0 * t_2ecb8602d1;
-    let t_524c73994c = pre.k_b3ac5c8e9a * t_042020472e;
-    let t_6d7ab51cba = pre.k_5f5c62dde1 * t_ef0c5b4c7c;
-    let t_908b47c26b = pre.k_adcdbee1ad * t_2e433c1657;
-    let t_9289568de3 = pre.k_2599dea3d2 * t_46c550d25f;
-    let t_9a25d7a717 = pre.k_395849d135 * t_bcd249a8db;
-    let t_b0846e8195 = pre.k_283de25a5d * t_87fd3adf47;
-    let t_f8abe721cf = pre.k_f4432c645c * t_7c928bdba1;
-    let t_f160b7dc7e = t_34926d2ffa + t_38c4c1d959 + t_524c73994c + t_6d7ab51cba
-        + t_908b47c26b + t_9289568de3 + t_9a25d7a717 + t_b0846e8195 + t_f8abe721cf;
-    let t_841a0aa3fa = pre.k_09b562a061 * t_f160b7dc7e;
-    let t_7636c92c58 = pre.k_9ed9f1e637 + t_841a0aa3fa;
-    let t_9480934352 = t_7636c92c58 * xi6;
-    let t_17348f151a = pre.k_385bcd0c72 * t_7c928bdba1;
-    let t_276339e8b0 = pre.k_36ee17e015 * t_87fd3adf47;
-    let t_3d4fabc163 = pre.k_67d58362a7 * t_ef0c5b4c7c;
-    let t_56aff0ba38 = pre.k_d98551ce6e * t_1fa474854a;
-    let t_617d55466a = pre.k_4a69bcd055 * t_2e433c1657;
-    let t_779e4f7165 = pre.k_25749f669a * t_46c550d25f;
-    let t_788f464482 = pre.k_e308003d17 * t_042020472e;
-    let t_b7d42cd4bc = pre.k_67ac2976bf * t_bcd249a8db;
-    let t_c93ad77ce4 = pre.k_36731d42bc * t_2ecb8602d1;
-    let t_db7243131c = pre.k_4c9ca1f2a5 * t_97d702d499;
-    let t_229f3e9791 = t_17348f151a + t_276339e8b0 + t_3d4fabc163 + t_56aff0ba38
-        + t_617d55466a + t_779e4f7165 + t_788f464482 + t_b7d42cd4bc + t_c93ad77ce4
-        + t_db7243131c;
-    let t_501e1fb723 = pre.k_bd12bb678d * t_229f3e9791;
-    let t_9fc985a029 = pre.k_79130340db + t_501e1fb723;
-    let t_c168241835 = t_9fc985a029 * xi4;
-    let t_0b2cfcfa4b = pre.k_b26785eb74 * t_ef0c5b4c7c;
-    let t_0d0ebbac27 = pre.k_969863b409 * t_2e433c1657;
-    let t_113f53dc4d = pre.k_38e91fbea6 * t_2ecb8602d1;
-    let t_2257bc997b = pre.k_b42dc3b55d * t_87fd3adf47;
-    let t_398d8cbeb3 = pre.k_cf248f26c0 * t_042020472e;
-    let t_4d67abbf20 = pre.k_fa9554ceef * t_bcd249a8db;
-    let t_6c9e206c8a = pre.k_3cccdedf14 * t_46c550d25f;
-    let t_723d69aabd = pre.k_9b6bac6a20 * t_1fa474854a;
-    let t_914cb586e4 = pre.k_200fd5a3c8 * t_7c928bdba1;
-    let t_ffe4e6e167 = pre.k_10b8d7bf5b * t_97d702d499;
-    let t_19dd2081ca = t_0b2cfcfa4b + t_0d0ebbac27 + t_113f53dc4d + t_2257bc997b
-        + t_398d8cbeb3 + t_4d67abbf20 + t_6c9e206c8a + t_723d69aabd + t_914cb586e4
-        + t_ffe4e6e167;
-    let t_1e1af19a74 = pre.k_7df7b231a0 * t_19dd2081ca;
-    let t_ff7848f6d1 = pre.k_782b325228 + t_1e1af19a74;
-    let t_d41b47604e = t_ff7848f6d1 * xi3;
+    let t_4b3cdc40ee = pre.k_b78112f32c * t_2e3bee95da;
+    let t_02d6d86340 = pre.k_e7ca26ec1d * t_8d6ec17b40;
+    let t_104e187871 = pre.k_4f88b0a551 * t_242e33f518;
+    let t_25a53b37b1 = pre.k_888db1e41f * t_7c8568d5c8;
+    let t_51b5c13ba4 = pre.k_4bd2468731 * t_04bd903221;
+    let t_54aa5f0568 = pre.k_6e8f8ff833 * t_05d54ded97;
+    let t_71758e52e5 = pre.k_0859e0b5a7 * t_9a0d5e8fdb;
+    let t_c4a7c18d64 = pre.k_e410de8a69 * t_38bd2692a4;
+    let t_d3b76b476a = pre.k_6c45b9e09c * t_0d1fd92ce2;
+    let t_d957ae4dbd = pre.k_cb0d1db0d2 * t_ac5cd2c15c;
+    let t_f908ce0391 = pre.k_6c6bcca36a * t_2fcb5d11f9;
+    let t_3e51dadc12 = t_02d6d86340 + t_104e187871 + t_25a53b37b1 + t_51b5c13ba4
+        + t_54aa5f0568 + t_71758e52e5 + t_c4a7c18d64 + t_d3b76b476a + t_d957ae4dbd
+        + t_f908ce0391;
+    let t_be0066113b = t_3e51dadc12 * xi4;
+    let t_fdb7aeee61 = pre.k_0d880b1166 * t_be0066113b;
+    let t_f503f0808e = t_291f212444 + t_308fad9d51 + t_4b3cdc40ee + t_fdb7aeee61;
+    let t_2da1e2f1d1 = t_609dea5a76 * t_f503f0808e;
     let t_30234f8c50 = pre.k_7391c5305d * t_04bd903221;
     let t_36415b8dc8 = pre.k_0fbdd476aa * t_9a0d5e8fdb;
     let t_441bdefc84 = pre.k_1b74b69134 * t_0d1fd92ce2;
@@ -22445,80 +24649,6 @@ pub fn accelerated<T: Real>(
     let t_7aaf7df950 = t_30234f8c50 + t_36415b8dc8 + t_441bdefc84 + t_48888e7d2f
         + t_4fc3463df7 + t_52efd5b69f + t_54d471c448 + t_579ed7c071 + t_95553671db
         + t_bc47e01f8f;
-    let t_f5fa4bc33a = pre.k_b09b9d0006 * t_7aaf7df950;
-    let t_f0dd6a2c6c = t_4272ab12be + t_9480934352 + t_c168241835 + t_d41b47604e
-        + t_f5fa4bc33a;
-    let t_afe2bebea3 = t_609dea5a76 * t_f0dd6a2c6c;
-    let t_0ae40dfcaf = pre.k_782952ac28 * t_bcd249a8db;
-    let t_255da1620a = pre.k_987fbaf5e2 * t_87fd3adf47;
-    let t_3db7bda0d5 = pre.k_18ecf53dcb * t_ef0c5b4c7c;
-    let t_44ac869ff7 = pre.k_0d1140c1a5 * t_042020472e;
-    let t_5b9e90ce15 = pre.k_292ef43de9 * t_2e433c1657;
-    let t_5cd52ad6ca = pre.k_69cd887e9e * t_97d702d499;
-    let t_6a965d3a2e = pre.k_ab958fb755 * t_2ecb8602d1;
-    let t_70e17ff771 = pre.k_4504a6e9ef * t_1fa474854a;
-    let t_c6bb006f91 = pre.k_7b7cf2eae6 * t_7c928bdba1;
-    let t_f28fa5944f = pre.k_f11dd40655 * t_46c550d25f;
-    let t_20debf52fd = t_0ae40dfcaf + t_255da1620a + t_3db7bda0d5 + t_44ac869ff7
-        + t_5b9e90ce15 + t_5cd52ad6ca + t_6a965d3a2e + t_70e17ff771 + t_c6bb006f91
-        + t_f28fa5944f;
-    let t_5e5b69117e = pre.k_85bec2e7ec * t_20debf52fd;
-    let t_fc1ca02918 = pre.k_0e04cad9a1 + t_5e5b69117e;
-    let t_49c296d20b = t_fc1ca02918 * zeta2;
-    let t_090ac202de = pre.k_ed27c7d930 * t_87fd3adf47;
-    let t_0b697f2b94 = pre.k_cd64661264 * t_042020472e;
-    let t_2da562da16 = pre.k_0c3da1045f * t_1fa474854a;
-    let t_68eec86c2e = pre.k_07d11a4d0a * t_2ecb8602d1;
-    let t_8c164d8532 = pre.k_a6c036bf9e * t_bcd249a8db;
-    let t_d6ccc4f874 = pre.k_fea14052ab * t_46c550d25f;
-    let t_d7c4064901 = pre.k_b5695ee820 * t_97d702d499;
-    let t_de320f4765 = pre.k_6297079119 * t_ef0c5b4c7c;
-    let t_e2e349c646 = pre.k_1aeddc9509 * t_2e433c1657;
-    let t_f6205dba88 = pre.k_a7571ec942 * t_7c928bdba1;
-    let t_4e4eb224e4 = t_090ac202de + t_0b697f2b94 + t_2da562da16 + t_68eec86c2e
-        + t_8c164d8532 + t_d6ccc4f874 + t_d7c4064901 + t_de320f4765 + t_e2e349c646
-        + t_f6205dba88;
-    let t_937f6b3a10 = pre.k_f60d8cd7fd * t_4e4eb224e4;
-    let t_408ff11895 = pre.k_0e04c9d9a1 + t_937f6b3a10;
-    let t_6fbf33c0e6 = t_408ff11895 * zeta1;
-    let t_0aec8a41ef = pre.k_442bd1d5ae * t_46c550d25f;
-    let t_1b60e681e9 = pre.k_a6bbcf82c8 * t_042020472e;
-    let t_6319591ebe = pre.k_83e73abe2f * t_97d702d499;
-    let t_9510c683fe = pre.k_546dd0d5cc * t_87fd3adf47;
-    let t_95c7750786 = pre.k_38501d5988 * t_7c928bdba1;
-    let t_ac0a9aa19f = pre.k_c3be978dc5 * t_2e433c1657;
-    let t_c473f93273 = pre.k_1c5cb09e38 * t_ef0c5b4c7c;
-    let t_ca5e80cfaf = pre.k_70438381d2 * t_bcd249a8db;
-    let t_d7bfa1a46f = pre.k_4a2169df0e * t_2ecb8602d1;
-    let t_27352d3693 = t_0aec8a41ef + t_1b60e681e9 + t_6319591ebe + t_9510c683fe
-        + t_95c7750786 + t_ac0a9aa19f + t_c473f93273 + t_ca5e80cfaf + t_d7bfa1a46f;
-    let t_251519ac50 = pre.k_a8ad0ccb61 * t_27352d3693;
-    let t_406518af7c = pre.k_0e04cbd9a1 + t_251519ac50;
-    let t_7a84ae41f4 = t_406518af7c * zeta3;
-    let t_002cff11f5 = pre.k_2d5dea38e3 * t_87fd3adf47;
-    let t_0b6d363ed5 = pre.k_00bc01817c * t_7c928bdba1;
-    let t_1141244528 = pre.k_df13a1d10b * t_042020472e;
-    let t_23c7b3edd2 = pre.k_20bf4b6cad * t_2e433c1657;
-    let t_581da9d858 = pre.k_ea6363eccf * t_2ecb8602d1;
-    let t_657c640708 = pre.k_f5cb6780a2 * t_46c550d25f;
-    let t_66799a7c10 = pre.k_91112ef61a * t_1fa474854a;
-    let t_d356fbe0ce = pre.k_58dddf0771 * t_97d702d499;
-    let t_0491f648a8 = t_002cff11f5 + t_0b6d363ed5 + t_1141244528 + t_23c7b3edd2
-        + t_581da9d858 + t_657c640708 + t_66799a7c10 + t_d356fbe0ce;
-    let t_364b0dfe59 = pre.k_6be8efd85e * t_0491f648a8;
-    let t_21eae3c635 = pre.k_0e04c4d9a1 + t_364b0dfe59;
-    let t_bb62de1d0c = t_21eae3c635 * zeta4;
-    let t_b99a2650d7 = t_49c296d20b + t_6fbf33c0e6 + t_7a84ae41f4 + t_bb62de1d0c;
-    let t_c106870e09 = t_b99a2650d7 * yaw;
-    let t_be1fbcc693 = t_3fbaff1236 + t_5a4f492749 + t_afe2bebea3 + t_c106870e09;
-    let t_6410c00077 = pre.k_ce428a6c42 * t_be1fbcc693;
-    let t_3e42662e2d = pre.k_764d960f10 * t_46a7b12626;
-    let t_291f212444 = pre.k_9161f8db35 * t_5627437905;
-    let t_308fad9d51 = pre.k_3369e10dc4 * t_24a5563197;
-    let t_4b3cdc40ee = pre.k_b78112f32c * t_2e3bee95da;
-    let t_fdb7aeee61 = pre.k_0d880b1166 * t_be0066113b;
-    let t_f503f0808e = t_291f212444 + t_308fad9d51 + t_4b3cdc40ee + t_fdb7aeee61;
-    let t_2da1e2f1d1 = t_609dea5a76 * t_f503f0808e;
     let t_663d7513f3 = pre.k_4fd9b1d396 * t_7aaf7df950 * t_8693a5ec29;
     let t_280984ec4b = roll * t_c2c35ce6ff;
     let t_c16f5a5377 = T::c(2.0) * dyaw;
@@ -22539,6 +24669,7 @@ pub fn accelerated<T: Real>(
     let t_0a2dea4251 = dyaw * t_c2c35ce6ff;
     let t_4d79b1089c = roll * t_4169bae1ff;
     let t_1449b4b200 = t_0a2dea4251 + t_4d79b1089c;
+    let t_99adf271ca = t_8693a5ec29 * xi4;
     let t_6689724927 = t_1449b4b200 * t_99adf271ca;
     let t_58ac8fffcf = t_0ef0150fd6 + t_2d90b57320 + t_6689724927;
     let t_53c17cd3be = a1 * yaw;
@@ -22650,6 +24781,7 @@ pub fn accelerated<T: Real>(
     let t_ca3bb7e163 = -(t_609dea5a76 * t_fe10ec8081);
     let t_7996c4e72d = t_1449b4b200 * t_609dea5a76;
     let t_8935212374 = t_4169bae1ff * yaw;
+    let t_8d792ba925 = T::c(2.0) * droll;
     let t_fc4150e557 = dxi1 * t_8d792ba925;
     let t_ed1d84d10b = t_8935212374 + t_fc4150e557;
     let t_8adcba679e = t_8693a5ec29 * t_ed1d84d10b;
@@ -22710,6 +24842,20 @@ pub fn accelerated<T: Real>(
     let t_512c033022 = t_2da1e2f1d1 + t_663d7513f3 + t_7bd4ae2b18 + t_973fdab396
         + t_de7d605351 + t_e0d7ca3bc8;
     let t_4eebc158d2 = t_512c033022 * yaw;
+    let t_009fe019d1 = pre.k_6a85337d4f * t_0d1fd92ce2;
+    let t_0be4711f4b = pre.k_d7363b8546 * t_9a0d5e8fdb;
+    let t_15a661b55d = pre.k_661821d476 * t_242e33f518;
+    let t_21dcb691dd = pre.k_91d64fb350 * t_7c8568d5c8;
+    let t_3e197182cd = pre.k_9d99f171ae * t_04bd903221;
+    let t_4d83c6a75e = pre.k_060f9d3cf2 * t_8d6ec17b40;
+    let t_6cbe10126a = pre.k_5d8b440cb0 * t_05d54ded97;
+    let t_c780fa6670 = pre.k_9331702bb6 * t_38bd2692a4;
+    let t_d5abf3741b = pre.k_dfd7fedd7f * t_2fcb5d11f9;
+    let t_dfa7d4aacf = pre.k_c2ec8dff4a * t_ac5cd2c15c;
+    let t_8b8b9ad526 = t_009fe019d1 + t_0be4711f4b + t_15a661b55d + t_21dcb691dd
+        + t_3e197182cd + t_4d83c6a75e + t_6cbe10126a + t_c780fa6670 + t_d5abf3741b
+        + t_dfa7d4aacf;
+    let t_fd7afe64bb = t_8b8b9ad526 * zeta1;
     let t_8446cad489 = pre.k_bb7fabe050 * t_fd7afe64bb;
     let t_3950a2694b = pre.k_7fb8950632 * t_33f513faf9;
     let t_472fac743d = pre.k_8e182c9ba6 * t_adc9321691;
@@ -22773,6 +24919,20 @@ pub fn accelerated<T: Real>(
     let t_1ea4537999 = t_4e84c201c7 + t_6eb065cdb0 + t_783f38b54d + t_962dae01f1
         + t_9dfe814456;
     let t_d4ff84d57d = t_1ea4537999 * t_609dea5a76;
+    let t_25cac00b30 = pre.k_1141087806 * t_8d6ec17b40;
+    let t_2987adc465 = pre.k_0ed8ce0eb6 * t_242e33f518;
+    let t_3b2b338a41 = pre.k_1e2f14c5ba * t_04bd903221;
+    let t_4347c21f36 = pre.k_818ab0c134 * t_2fcb5d11f9;
+    let t_5f8575f94c = pre.k_3d45c0f332 * t_7c8568d5c8;
+    let t_780b6166e4 = pre.k_542fe0be83 * t_05d54ded97;
+    let t_8673bb0502 = pre.k_6207bcd06a * t_9a0d5e8fdb;
+    let t_92c39af137 = pre.k_deae922c4d * t_38bd2692a4;
+    let t_c8e6aad231 = pre.k_011d56f50b * t_ac5cd2c15c;
+    let t_d8622bb1fa = pre.k_f90647f796 * t_0d1fd92ce2;
+    let t_369f91e53a = t_25cac00b30 + t_2987adc465 + t_3b2b338a41 + t_4347c21f36
+        + t_5f8575f94c + t_780b6166e4 + t_8673bb0502 + t_92c39af137 + t_c8e6aad231
+        + t_d8622bb1fa;
+    let t_e24c3fcac6 = t_369f91e53a * zeta2;
     let t_db78e79f61 = pre.k_ea44ae09e5 * t_e24c3fcac6;
     let t_111c9eec97 = pre.k_26374b781c * t_5627437905;
     let t_36be2d238f = pre.k_2dc975fc98 * t_be0066113b;
@@ -22796,10 +24956,231 @@ pub fn accelerated<T: Real>(
     let t_d47e6e8eac = pre.k_c8c49f9801 * t_5dbfbdab4f;
     let t_0e09fcb779 = t_418c0e81a5 + t_d47e6e8eac;
     let t_dc9cc6230e = t_0e09fcb779 * t_8693a5ec29;
+    let t_1c5ca67807 = pre.k_a06e780306 * t_9a0d5e8fdb;
+    let t_47a05f5072 = pre.k_f4b8f12780 * t_05d54ded97;
+    let t_481c0e676f = pre.k_684faef348 * t_0d1fd92ce2;
+    let t_7a517fbf47 = pre.k_9ac6e7e3ed * t_04bd903221;
+    let t_88421c629c = pre.k_87103a8732 * t_242e33f518;
+    let t_a15fd096db = pre.k_9e8f50ffb0 * t_2fcb5d11f9;
+    let t_b01fed3bf3 = pre.k_b3cdeb2c69 * t_38bd2692a4;
+    let t_e4a136f34d = pre.k_edad658441 * t_ac5cd2c15c;
+    let t_5fc757a8e8 = t_1c5ca67807 + t_47a05f5072 + t_481c0e676f + t_7a517fbf47
+        + t_88421c629c + t_a15fd096db + t_b01fed3bf3 + t_e4a136f34d;
+    let t_821224121e = t_5fc757a8e8 * zeta4;
     let t_f269679468 = pre.k_06f55397ff * t_821224121e;
     let t_e9fc0037d0 = t_3e42662e2d + t_4eebc158d2 + t_8446cad489 + t_d4ff84d57d
         + t_db78e79f61 + t_dc9cc6230e + t_f269679468;
-    let t_6f4713c7ea = pre.k_d6930cd4cb * roll * t_e9fc0037d0;
+    let t_cf481a43cd = roll * t_e9fc0037d0;
+    let t_046f7f11c7 = pre.k_d6930cd4cb * t_cf481a43cd;
+    let t_4e78aa3431 = pre.k_cea654040c * t_46a7b12626;
+    let t_6ec3931938 = pre.k_f29c10a876 * t_821224121e;
+    let t_cadded7526 = pre.k_e6388b44f1 * t_fd7afe64bb;
+    let t_f0cb361abc = pre.k_f5f5c36e3b * t_e24c3fcac6;
+    let t_9a2b2e9a6a = t_4e78aa3431 + t_6ec3931938 + t_cadded7526 + t_f0cb361abc;
+    let t_3fbaff1236 = roll * t_9a2b2e9a6a;
+    let t_5f7b1ad6ec = pre.k_3ece228053 * t_be0066113b;
+    let t_92efc1e2f0 = pre.k_64a2d6c4c4 * t_5627437905;
+    let t_e1fb9e3c7e = t_8693a5ec29 * (-t_4169bae1ff);
+    let t_0ba55ecd49 = t_e1fb9e3c7e * xi5;
+    let t_23a79e48de = T::c(2.0) * dxi1;
+    let t_c37a60e13d = t_23a79e48de * t_609dea5a76;
+    let t_4db54fba81 = dxi5 * t_c37a60e13d;
+    let t_188a92e8c3 = t_0ba55ecd49 + t_4db54fba81;
+    let t_34242a668f = a1 * t_609dea5a76;
+    let t_412d31b93d = t_34242a668f * xi5;
+    let t_74cb205c33 = a4 * t_8693a5ec29;
+    let t_46c550d25f = t_188a92e8c3 + t_412d31b93d + t_74cb205c33;
+    let t_04619c28b4 = pre.k_0822ce2191 * t_46c550d25f;
+    let t_412999b93d = t_34242a668f * xi6;
+    let t_0ba1f6cd49 = t_e1fb9e3c7e * xi6;
+    let t_b669337d6f = dxi6 * t_c37a60e13d;
+    let t_ca475facb8 = t_0ba1f6cd49 + t_b669337d6f;
+    let t_e0cf659c56 = a5 * t_8693a5ec29;
+    let t_bcd249a8db = t_412999b93d + t_ca475facb8 + t_e0cf659c56;
+    let t_20f365f865 = pre.k_c1b0b15fcc * t_bcd249a8db;
+    let t_15520ca764 = t_99adf271ca * (-t_4169bae1ff);
+    let t_1b927869db = dxi4 * t_c37a60e13d;
+    let t_29172f4d14 = t_15520ca764 + t_1b927869db;
+    let t_413095b93d = t_34242a668f * xi4;
+    let t_e15b5660f3 = a3 * t_8693a5ec29;
+    let t_042020472e = t_29172f4d14 + t_413095b93d + t_e15b5660f3;
+    let t_2956841a13 = pre.k_ac5abe8313 * t_042020472e;
+    let t_2b7313f62f = dzeta1 * t_8d792ba925;
+    let t_ac09fcfdcb = a8 * roll;
+    let t_f9d7116c27 = a6 * zeta1;
+    let t_2e433c1657 = t_2b7313f62f + t_ac09fcfdcb + t_f9d7116c27;
+    let t_29f2e35a6a = pre.k_3c3f26ea1a * t_2e433c1657;
+    let t_88b12b9e71 = dzeta3 * t_8d792ba925;
+    let t_dc0fd2ead3 = a10 * roll;
+    let t_f9d0356c27 = a6 * zeta3;
+    let t_ef0c5b4c7c = t_88b12b9e71 + t_dc0fd2ead3 + t_f9d0356c27;
+    let t_5a4836584c = pre.k_dfaaa1ded1 * t_ef0c5b4c7c;
+    let t_9952c911b0 = dzeta2 * t_8d792ba925;
+    let t_d9769b6fec = a9 * roll;
+    let t_f9cc916c27 = a6 * zeta2;
+    let t_7c928bdba1 = t_9952c911b0 + t_d9769b6fec + t_f9cc916c27;
+    let t_866fafcde9 = pre.k_0f24583506 * t_7c928bdba1;
+    let t_0908b98648 = dzeta4 * t_8d792ba925;
+    let t_47ef78edaa = a11 * roll;
+    let t_f9c6156c27 = a6 * zeta4;
+    let t_1fa474854a = t_0908b98648 + t_47ef78edaa + t_f9c6156c27;
+    let t_8f92ed7c6e = pre.k_b80b541ff1 * t_1fa474854a;
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_65327b164d = a6 * pre.k_f496d78166 * yaw;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_dd92124b16 = a6 * pre.k_1ddfd7018b;
+    let t_dfe60fa9c1 = a7 * pre.k_c365fa7f1a * roll;
+    let t_2ecb8602d1 = a0 + t_0845cdd98a + t_65327b164d + t_8986369966 + t_dd92124b16
+        + t_dfe60fa9c1;
+    let t_94172c7e7a = pre.k_2b35814576 * t_2ecb8602d1;
+    let t_97d702d499 = t_8183f7c4a9 + t_d4f86ea879;
+    let t_9fc7c0259c = pre.k_020bc06f15 * t_97d702d499;
+    let t_41188db93d = t_34242a668f * xi3;
+    let t_0bac5acd49 = t_e1fb9e3c7e * xi3;
+    let t_35dae0ed25 = dxi3 * t_c37a60e13d;
+    let t_65bd857a5c = t_0bac5acd49 + t_35dae0ed25;
+    let t_d31b7edffc = a2 * t_8693a5ec29;
+    let t_87fd3adf47 = t_41188db93d + t_65bd857a5c + t_d31b7edffc;
+    let t_f5d5c263fa = pre.k_198087e81e * t_87fd3adf47;
+    let t_bd20e4dff7 = t_04619c28b4 + t_20f365f865 + t_2956841a13 + t_29f2e35a6a
+        + t_5a4836584c + t_866fafcde9 + t_8f92ed7c6e + t_94172c7e7a + t_9fc7c0259c
+        + t_f5d5c263fa;
+    let t_c9ed9b2a3c = pre.k_6dca21de07 * t_bd20e4dff7;
+    let t_d1f39246d0 = pre.k_f9b0b4606f * t_24a5563197;
+    let t_ea15da1872 = pre.k_530d916e8f * t_2e3bee95da;
+    let t_dc0399f9d3 = pre.k_6ca4fbd101 + t_5f7b1ad6ec + t_92efc1e2f0 + t_c9ed9b2a3c
+        + t_d1f39246d0 + t_ea15da1872;
+    let t_5a4f492749 = t_8693a5ec29 * t_dc0399f9d3;
+    let t_0466eab23c = pre.k_4ae7b7d365 * t_2ecb8602d1;
+    let t_1b5db18a29 = pre.k_fcfb06ab61 * t_97d702d499;
+    let t_2d5662e44a = pre.k_71ee4d6c94 * t_87fd3adf47;
+    let t_2e092e0661 = pre.k_d78fb97a88 * t_1fa474854a;
+    let t_38b8cac1a0 = pre.k_9b6fa9782d * t_2e433c1657;
+    let t_9ca2ed3306 = pre.k_376202e0ce * t_042020472e;
+    let t_a6859c359d = pre.k_d75f1b84ee * t_ef0c5b4c7c;
+    let t_b3e9082763 = pre.k_9436730ba2 * t_46c550d25f;
+    let t_cd4d235a3d = pre.k_82c54c3bbb * t_7c928bdba1;
+    let t_fcdf7d92f8 = pre.k_a606cdbd70 * t_bcd249a8db;
+    let t_d91b36fb0c = t_0466eab23c + t_1b5db18a29 + t_2d5662e44a + t_2e092e0661
+        + t_38b8cac1a0 + t_9ca2ed3306 + t_a6859c359d + t_b3e9082763 + t_cd4d235a3d
+        + t_fcdf7d92f8;
+    let t_21db72aad3 = pre.k_76de343c01 * t_d91b36fb0c;
+    let t_9bce0dd31e = pre.k_b749109499 + t_21db72aad3;
+    let t_4272ab12be = t_9bce0dd31e * xi5;
+    let t_34926d2ffa = pre.k_d4b3f46956 * t_97d702d499;
+    let t_38c4c1d959 = pre.k_c190d265b0 * t_2ecb8602d1;
+    let t_524c73994c = pre.k_b3ac5c8e9a * t_042020472e;
+    let t_6d7ab51cba = pre.k_5f5c62dde1 * t_ef0c5b4c7c;
+    let t_908b47c26b = pre.k_adcdbee1ad * t_2e433c1657;
+    let t_9289568de3 = pre.k_2599dea3d2 * t_46c550d25f;
+    let t_9a25d7a717 = pre.k_395849d135 * t_bcd249a8db;
+    let t_b0846e8195 = pre.k_283de25a5d * t_87fd3adf47;
+    let t_f8abe721cf = pre.k_f4432c645c * t_7c928bdba1;
+    let t_f160b7dc7e = t_34926d2ffa + t_38c4c1d959 + t_524c73994c + t_6d7ab51cba
+        + t_908b47c26b + t_9289568de3 + t_9a25d7a717 + t_b0846e8195 + t_f8abe721cf;
+    let t_841a0aa3fa = pre.k_09b562a061 * t_f160b7dc7e;
+    let t_7636c92c58 = pre.k_9ed9f1e637 + t_841a0aa3fa;
+    let t_9480934352 = t_7636c92c58 * xi6;
+    let t_17348f151a = pre.k_385bcd0c72 * t_7c928bdba1;
+    let t_276339e8b0 = pre.k_36ee17e015 * t_87fd3adf47;
+    let t_3d4fabc163 = pre.k_67d58362a7 * t_ef0c5b4c7c;
+    let t_56aff0ba38 = pre.k_d98551ce6e * t_1fa474854a;
+    let t_617d55466a = pre.k_4a69bcd055 * t_2e433c1657;
+    let t_779e4f7165 = pre.k_25749f669a * t_46c550d25f;
+    let t_788f464482 = pre.k_e308003d17 * t_042020472e;
+    let t_b7d42cd4bc = pre.k_67ac2976bf * t_bcd249a8db;
+    let t_c93ad77ce4 = pre.k_36731d42bc * t_2ecb8602d1;
+    let t_db7243131c = pre.k_4c9ca1f2a5 * t_97d702d499;
+    let t_229f3e9791 = t_17348f151a + t_276339e8b0 + t_3d4fabc163 + t_56aff0ba38
+        + t_617d55466a + t_779e4f7165 + t_788f464482 + t_b7d42cd4bc + t_c93ad77ce4
+        + t_db7243131c;
+    let t_501e1fb723 = pre.k_bd12bb678d * t_229f3e9791;
+    let t_9fc985a029 = pre.k_79130340db + t_501e1fb723;
+    let t_c168241835 = t_9fc985a029 * xi4;
+    let t_0b2cfcfa4b = pre.k_b26785eb74 * t_ef0c5b4c7c;
+    let t_0d0ebbac27 = pre.k_969863b409 * t_2e433c1657;
+    let t_113f53dc4d = pre.k_38e91fbea6 * t_2ecb8602d1;
+    let t_2257bc997b = pre.k_b42dc3b55d * t_87fd3adf47;
+    let t_398d8cbeb3 = pre.k_cf248f26c0 * t_042020472e;
+    let t_4d67abbf20 = pre.k_fa9554ceef * t_bcd249a8db;
+    let t_6c9e206c8a = pre.k_3cccdedf14 * t_46c550d25f;
+    let t_723d69aabd = pre.k_9b6bac6a20 * t_1fa474854a;
+    let t_914cb586e4 = pre.k_200fd5a3c8 * t_7c928bdba1;
+    let t_ffe4e6e167 = pre.k_10b8d7bf5b * t_97d702d499;
+    let t_19dd2081ca = t_0b2cfcfa4b + t_0d0ebbac27 + t_113f53dc4d + t_2257bc997b
+        + t_398d8cbeb3 + t_4d67abbf20 + t_6c9e206c8a + t_723d69aabd + t_914cb586e4
+        + t_ffe4e6e167;
+    let t_1e1af19a74 = pre.k_7df7b231a0 * t_19dd2081ca;
+    let t_ff7848f6d1 = pre.k_782b325228 + t_1e1af19a74;
+    let t_d41b47604e = t_ff7848f6d1 * xi3;
+    let t_f5fa4bc33a = pre.k_b09b9d0006 * t_7aaf7df950;
+    let t_f0dd6a2c6c = t_4272ab12be + t_9480934352 + t_c168241835 + t_d41b47604e
+        + t_f5fa4bc33a;
+    let t_afe2bebea3 = t_609dea5a76 * t_f0dd6a2c6c;
+    let t_0ae40dfcaf = pre.k_782952ac28 * t_bcd249a8db;
+    let t_255da1620a = pre.k_987fbaf5e2 * t_87fd3adf47;
+    let t_3db7bda0d5 = pre.k_18ecf53dcb * t_ef0c5b4c7c;
+    let t_44ac869ff7 = pre.k_0d1140c1a5 * t_042020472e;
+    let t_5b9e90ce15 = pre.k_292ef43de9 * t_2e433c1657;
+    let t_5cd52ad6ca = pre.k_69cd887e9e * t_97d702d499;
+    let t_6a965d3a2e = pre.k_ab958fb755 * t_2ecb8602d1;
+    let t_70e17ff771 = pre.k_4504a6e9ef * t_1fa474854a;
+    let t_c6bb006f91 = pre.k_7b7cf2eae6 * t_7c928bdba1;
+    let t_f28fa5944f = pre.k_f11dd40655 * t_46c550d25f;
+    let t_20debf52fd = t_0ae40dfcaf + t_255da1620a + t_3db7bda0d5 + t_44ac869ff7
+        + t_5b9e90ce15 + t_5cd52ad6ca + t_6a965d3a2e + t_70e17ff771 + t_c6bb006f91
+        + t_f28fa5944f;
+    let t_5e5b69117e = pre.k_85bec2e7ec * t_20debf52fd;
+    let t_fc1ca02918 = pre.k_0e04cad9a1 + t_5e5b69117e;
+    let t_49c296d20b = t_fc1ca02918 * zeta2;
+    let t_090ac202de = pre.k_ed27c7d930 * t_87fd3adf47;
+    let t_0b697f2b94 = pre.k_cd64661264 * t_042020472e;
+    let t_2da562da16 = pre.k_0c3da1045f * t_1fa474854a;
+    let t_68eec86c2e = pre.k_07d11a4d0a * t_2ecb8602d1;
+    let t_8c164d8532 = pre.k_a6c036bf9e * t_bcd249a8db;
+    let t_d6ccc4f874 = pre.k_fea14052ab * t_46c550d25f;
+    let t_d7c4064901 = pre.k_b5695ee820 * t_97d702d499;
+    let t_de320f4765 = pre.k_6297079119 * t_ef0c5b4c7c;
+    let t_e2e349c646 = pre.k_1aeddc9509 * t_2e433c1657;
+    let t_f6205dba88 = pre.k_a7571ec942 * t_7c928bdba1;
+    let t_4e4eb224e4 = t_090ac202de + t_0b697f2b94 + t_2da562da16 + t_68eec86c2e
+        + t_8c164d8532 + t_d6ccc4f874 + t_d7c4064901 + t_de320f4765 + t_e2e349c646
+        + t_f6205dba88;
+    let t_937f6b3a10 = pre.k_f60d8cd7fd * t_4e4eb224e4;
+    let t_408ff11895 = pre.k_0e04c9d9a1 + t_937f6b3a10;
+    let t_6fbf33c0e6 = t_408ff11895 * zeta1;
+    let t_0aec8a41ef = pre.k_442bd1d5ae * t_46c550d25f;
+    let t_1b60e681e9 = pre.k_a6bbcf82c8 * t_042020472e;
+    let t_6319591ebe = pre.k_83e73abe2f * t_97d702d499;
+    let t_9510c683fe = pre.k_546dd0d5cc * t_87fd3adf47;
+    let t_95c7750786 = pre.k_38501d5988 * t_7c928bdba1;
+    let t_ac0a9aa19f = pre.k_c3be978dc5 * t_2e433c1657;
+    let t_c473f93273 = pre.k_1c5cb09e38 * t_ef0c5b4c7c;
+    let t_ca5e80cfaf = pre.k_70438381d2 * t_bcd249a8db;
+    let t_d7bfa1a46f = pre.k_4a2169df0e * t_2ecb8602d1;
+    let t_27352d3693 = t_0aec8a41ef + t_1b60e681e9 + t_6319591ebe + t_9510c683fe
+        + t_95c7750786 + t_ac0a9aa19f + t_c473f93273 + t_ca5e80cfaf + t_d7bfa1a46f;
+    let t_251519ac50 = pre.k_a8ad0ccb61 * t_27352d3693;
+    let t_406518af7c = pre.k_0e04cbd9a1 + t_251519ac50;
+    let t_7a84ae41f4 = t_406518af7c * zeta3;
+    let t_002cff11f5 = pre.k_2d5dea38e3 * t_87fd3adf47;
+    let t_0b6d363ed5 = pre.k_00bc01817c * t_7c928bdba1;
+    let t_1141244528 = pre.k_df13a1d10b * t_042020472e;
+    let t_23c7b3edd2 = pre.k_20bf4b6cad * t_2e433c1657;
+    let t_581da9d858 = pre.k_ea6363eccf * t_2ecb8602d1;
+    let t_657c640708 = pre.k_f5cb6780a2 * t_46c550d25f;
+    let t_66799a7c10 = pre.k_91112ef61a * t_1fa474854a;
+    let t_d356fbe0ce = pre.k_58dddf0771 * t_97d702d499;
+    let t_0491f648a8 = t_002cff11f5 + t_0b6d363ed5 + t_1141244528 + t_23c7b3edd2
+        + t_581da9d858 + t_657c640708 + t_66799a7c10 + t_d356fbe0ce;
+    let t_364b0dfe59 = pre.k_6be8efd85e * t_0491f648a8;
+    let t_21eae3c635 = pre.k_0e04c4d9a1 + t_364b0dfe59;
+    let t_bb62de1d0c = t_21eae3c635 * zeta4;
+    let t_b99a2650d7 = t_49c296d20b + t_6fbf33c0e6 + t_7a84ae41f4 + t_bb62de1d0c;
+    let t_c106870e09 = t_b99a2650d7 * yaw;
+    let t_be1fbcc693 = t_3fbaff1236 + t_5a4f492749 + t_afe2bebea3 + t_c106870e09;
+    let t_6410c00077 = pre.k_ce428a6c42 * t_be1fbcc693;
     let t_7755478cfa = pre.k_1cf388bb76 * t_19dd2081ca;
     let t_ef8384ddaa = pre.k_9215a337aa + t_7755478cfa;
     let t_18391ccf27 = t_ef8384ddaa * xi3;
@@ -22867,7 +25248,7 @@ pub fn accelerated<T: Real>(
     let t_fd21deeda7 = t_36f4ea5090 + t_476ef61cb4 + t_4ddcebcba4 + t_683e392ae8
         + t_82710e6d4b + t_b318f5f93b + t_b765450762 + t_b9c40aa9c9;
     let t_c136ac48d3 = pre.k_acce5cc1dc * t_fd21deeda7 * yaw;
-    let t_cb4b4ae351 = t_6410c00077 + t_6f4713c7ea + t_c136ac48d3;
+    let t_203e06124b = t_046f7f11c7 + t_6410c00077 + t_c136ac48d3;
     let t_19c2783224 = pre.k_7e0002115f * t_2ecb8602d1;
     let t_27b982c019 = pre.k_3d3a0a3819 * t_2ecb8602d1;
     let t_4f941f8175 = pre.k_d11744ee78 * t_042020472e;
@@ -22885,23 +25266,6 @@ pub fn accelerated<T: Real>(
     let t_b7767d1036 = pre.k_3efd605296 * t_635feeca15;
     let t_32f9d08a75 = pre.k_8af821e2ab + t_19c2783224 + t_b7767d1036;
     let t_1a997fd4b5 = t_32f9d08a75 * t_609dea5a76;
-    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
-    let t_3817bf66a8 = pre.k_abe05fab2f * t_04bd903221;
-    let t_4c09a5455d = pre.k_47a4f5df12 * t_05d54ded97;
-    let t_5786ae352b = pre.k_59c69f6f32 * t_ac5cd2c15c;
-    let t_5b42496f7d = pre.k_6e0c54904a * t_38bd2692a4;
-    let t_87cb8e9bfb = pre.k_f4059f6741 * t_9a0d5e8fdb;
-    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
-    let t_bd53e2d6ca = pre.k_67a83fca44 * t_0d1fd92ce2;
-    let t_c6398dcb7f = pre.k_cf0cb7d2d9 * t_8d6ec17b40;
-    let t_eee13bd330 = pre.k_1dcf99f781 * t_7c8568d5c8;
-    let t_f323d55b46 = pre.k_de28cf9707 * t_242e33f518;
-    let t_ff84c27edb = t_3817bf66a8 + t_4c09a5455d + t_5786ae352b + t_5b42496f7d
-        + t_87cb8e9bfb + t_af0994dd44 + t_bd53e2d6ca + t_c6398dcb7f + t_eee13bd330
-        + t_f323d55b46;
-    let t_6acd5cc620 = pre.k_81b73be161 * t_ff84c27edb;
-    let t_8904e6b984 = t_1f746a5e76 + t_6acd5cc620;
-    let t_afde1b4829 = t_8693a5ec29 * t_8904e6b984;
     let t_3dc31d4c34 = pre.k_23367d4c3b * t_33f513faf9;
     let t_47b16452cf = pre.k_48af9e3c1a * t_2acafc0e4c;
     let t_4ba42cba38 = pre.k_833b8c7469 * t_bb0496a021;
@@ -22918,31 +25282,217 @@ pub fn accelerated<T: Real>(
     let t_945e8b13b7 = pre.k_dc2fede899 * t_e733d86741;
     let t_fbaf359bf6 = pre.k_0690840660 * t_2acafc0e4c;
     let t_2c3442aaa9 = t_945e8b13b7 + t_fbaf359bf6;
-    let t_4d878ad9a8 = t_2c3442aaa9 * t_8693a5ec29;
-    let t_ce91c4cb84 = t_4d878ad9a8 * yaw;
     let t_f85372bd94 = t_2c3442aaa9 * t_609dea5a76;
     let t_f35287845d = roll * t_f85372bd94;
-    let t_1ce253a306 = t_afde1b4829 + t_ce91c4cb84 + t_f35287845d;
-    let t_9ed3dad8f7 = t_1a997fd4b5 - t_1ce253a306;
+    let t_7b23c13d02 = t_2c3442aaa9 * yaw;
+    let t_1f746a5e76 = pre.k_bca3f4e420 * t_2fcb5d11f9;
+    let t_3817bf66a8 = pre.k_abe05fab2f * t_04bd903221;
+    let t_4c09a5455d = pre.k_47a4f5df12 * t_05d54ded97;
+    let t_5786ae352b = pre.k_59c69f6f32 * t_ac5cd2c15c;
+    let t_5b42496f7d = pre.k_6e0c54904a * t_38bd2692a4;
+    let t_87cb8e9bfb = pre.k_f4059f6741 * t_9a0d5e8fdb;
+    let t_af0994dd44 = pre.k_22cefb49c7 * t_2fcb5d11f9;
+    let t_bd53e2d6ca = pre.k_67a83fca44 * t_0d1fd92ce2;
+    let t_c6398dcb7f = pre.k_cf0cb7d2d9 * t_8d6ec17b40;
+    let t_eee13bd330 = pre.k_1dcf99f781 * t_7c8568d5c8;
+    let t_f323d55b46 = pre.k_de28cf9707 * t_242e33f518;
+    let t_ff84c27edb = t_3817bf66a8 + t_4c09a5455d + t_5786ae352b + t_5b42496f7d
+        + t_87cb8e9bfb + t_af0994dd44 + t_bd53e2d6ca + t_c6398dcb7f + t_eee13bd330
+        + t_f323d55b46;
+    let t_6acd5cc620 = pre.k_81b73be161 * t_ff84c27edb;
+    let t_8904e6b984 = t_1f746a5e76 + t_6acd5cc620;
+    let t_7f14d299fe = t_7b23c13d02 + t_8904e6b984;
+    let t_fbca312801 = t_7f14d299fe * t_8693a5ec29;
+    let t_86f9f47624 = t_f35287845d + t_fbca312801;
+    let t_1c796fd505 = t_1a997fd4b5 - t_86f9f47624;
+    let t_173d910150 = pre.k_528aa495ed * t_cf481a43cd;
     let t_4e1e16f4e6 = t_609dea5a76 * t_8904e6b984;
-    let t_6ff1a6bbf1 = t_32f9d08a75 * t_8693a5ec29;
     let t_53b95edc77 = pre.k_34bd3299a1 * t_fd21deeda7;
     let t_33ce4cc3fb = t_53b95edc77 + t_f85372bd94;
     let t_802ef72073 = t_33ce4cc3fb * yaw;
-    let t_32ccabf53f = pre.k_528aa495ed * t_e9fc0037d0;
-    let t_d53756e97f = t_32ccabf53f - t_4d878ad9a8;
-    let t_d58515f1e8 = roll * t_d53756e97f;
+    let t_b0804a71b6 = -(roll * t_2c3442aaa9);
+    let t_1c9cf4f043 = t_32f9d08a75 + t_b0804a71b6;
+    let t_990975a95c = t_1c9cf4f043 * t_8693a5ec29;
     let t_f3d9a89bc3 = pre.k_48ba2ac238 * t_be1fbcc693;
-    let t_55150d9a70 = t_4e1e16f4e6 + t_6ff1a6bbf1 + t_802ef72073 + t_d58515f1e8
+    let t_dc133cf9ce = t_173d910150 + t_4e1e16f4e6 + t_802ef72073 + t_990975a95c
         + t_f3d9a89bc3;
     let t_45ec305dff = roll * t_32f9d08a75;
     let t_86cd2e4e10 = -(t_8904e6b984 * yaw);
     let t_f3f8dc0f13 = t_2c3442aaa9 + t_45ec305dff + t_86cd2e4e10;
-    let cylinder_force = t_cb4b4ae351;
-    let pivot_force_along_ramp = t_9ed3dad8f7;
-    let pivot_force_normal = t_55150d9a70;
+    let t_7596f9e24d = (-roll) * t_bb0496a021;
+    let t_fce58630b1 = t_042020472e + t_7596f9e24d;
+    let t_9710ae73aa = t_8693a5ec29 * t_fce58630b1;
+    let t_b1a989dda2 = t_bb0496a021 * yaw;
+    let t_98496bb8f7 = t_ac5cd2c15c + t_b1a989dda2;
+    let t_b7f3d599b0 = t_609dea5a76 * t_98496bb8f7;
+    let t_15a09aabfe = t_9710ae73aa + t_b7f3d599b0;
+    let t_25dab38497 = pre.k_98ef87ecf4 * t_15a09aabfe;
+    let t_2b14c93b40 = pre.k_154310e1a3 * t_8693a5ec29;
+    let t_13f2df6bb6 = (-roll) * t_81b5b1f69f;
+    let t_c3c8fda37f = t_13f2df6bb6 + t_87fd3adf47;
+    let t_b3da03d4ec = t_8693a5ec29 * t_c3c8fda37f;
+    let t_5aebbd2e45 = t_81b5b1f69f * yaw;
+    let t_f43ef4001e = t_04bd903221 + t_5aebbd2e45;
+    let t_bcfd420724 = t_609dea5a76 * t_f43ef4001e;
+    let t_e30ff2438e = t_b3da03d4ec + t_bcfd420724;
+    let t_397a341250 = pre.k_9e3927ee07 * t_e30ff2438e;
+    let t_e1423e5808 = t_2acafc0e4c * yaw;
+    let t_6d00fcc8be = t_2fcb5d11f9 + t_e1423e5808;
+    let t_58c3b10f24 = t_609dea5a76 * t_6d00fcc8be;
+    let t_739f7c91dd = t_2acafc0e4c * (-roll);
+    let t_edc0c274fd = t_2ecb8602d1 + t_739f7c91dd;
+    let t_5f8539eaa6 = t_8693a5ec29 * t_edc0c274fd;
+    let t_806bf0cea0 = t_58c3b10f24 + t_5f8539eaa6;
+    let t_44042af700 = pre.k_b63f7dda1b * t_806bf0cea0;
+    let t_49931501e3 = t_e36fbd6658 * yaw;
+    let t_42be5a8447 = t_38bd2692a4 + t_49931501e3;
+    let t_067c1cd142 = t_42be5a8447 * t_609dea5a76;
+    let t_533ff7c7f2 = (-roll) * t_e36fbd6658;
+    let t_4c6420d499 = t_1fa474854a + t_533ff7c7f2;
+    let t_f88df03ed6 = t_4c6420d499 * t_8693a5ec29;
+    let t_127bd83b2c = t_067c1cd142 + t_f88df03ed6;
+    let t_5800965282 = pre.k_1dd605abe4 * t_127bd83b2c;
+    let t_7eab034c36 = (-roll) * t_adb8e17160;
+    let t_38af229854 = t_2e433c1657 + t_7eab034c36;
+    let t_47ed52ee1e = t_38af229854 * t_8693a5ec29;
+    let t_c99db4c76c = t_adb8e17160 * yaw;
+    let t_e1eeb437bd = t_05d54ded97 + t_c99db4c76c;
+    let t_b8222e3139 = t_609dea5a76 * t_e1eeb437bd;
+    let t_8b886106e8 = t_47ed52ee1e + t_b8222e3139;
+    let t_77ad772bf2 = pre.k_324c23262b * t_8b886106e8;
+    let t_57cfbd40c4 = t_33f513faf9 * yaw;
+    let t_19b85984f1 = t_57cfbd40c4 + t_8d6ec17b40;
+    let t_1f1bcdc5f5 = t_19b85984f1 * t_609dea5a76;
+    let t_3b02e42f1d = t_33f513faf9 * (-roll);
+    let t_71afc2f220 = t_3b02e42f1d + t_ef0c5b4c7c;
+    let t_cf1dd6198e = t_71afc2f220 * t_8693a5ec29;
+    let t_be061aa42c = t_1f1bcdc5f5 + t_cf1dd6198e;
+    let t_8ee6ff6015 = pre.k_3236f78bdd * t_be061aa42c;
+    let t_d33d1d6770 = t_7f2b06baa1 * yaw;
+    let t_7145150023 = t_0d1fd92ce2 + t_d33d1d6770;
+    let t_4004737288 = t_609dea5a76 * t_7145150023;
+    let t_16eb1d88a8 = (-roll) * t_7f2b06baa1;
+    let t_598bedfa97 = t_16eb1d88a8 + t_7c928bdba1;
+    let t_50d25483a4 = t_598bedfa97 * t_8693a5ec29;
+    let t_ba1705682e = t_4004737288 + t_50d25483a4;
+    let t_959ca2eea0 = pre.k_c66104fa05 * t_ba1705682e;
+    let t_3589378cba = t_ccab9f8ee5 * yaw;
+    let t_5b9894aec0 = t_3589378cba + t_7c8568d5c8;
+    let t_137cac6d95 = t_5b9894aec0 * t_609dea5a76;
+    let t_2b191a96c2 = (-roll) * t_ccab9f8ee5;
+    let t_a3140b7b6c = t_2b191a96c2 + t_bcd249a8db;
+    let t_4aa0a4387b = t_8693a5ec29 * t_a3140b7b6c;
+    let t_ac590f353a = t_137cac6d95 + t_4aa0a4387b;
+    let t_a97f90e292 = pre.k_3c9677c41b * t_ac590f353a;
+    let t_a5f2eae45d = (-roll) * t_adc9321691;
+    let t_3e9eaf914b = t_46c550d25f + t_a5f2eae45d;
+    let t_8ee1536cd5 = t_3e9eaf914b * t_8693a5ec29;
+    let t_89c7f74a7d = t_adc9321691 * yaw;
+    let t_409ff7f675 = t_242e33f518 + t_89c7f74a7d;
+    let t_f3678eb117 = t_409ff7f675 * t_609dea5a76;
+    let t_ceb645a45a = t_8ee1536cd5 + t_f3678eb117;
+    let t_aa5f353f86 = pre.k_48295572f0 * t_ceb645a45a;
+    let t_c8320e6485 = t_8e4d773896 * yaw;
+    let t_fe8e914bfc = t_9a0d5e8fdb + t_c8320e6485;
+    let t_62f5167665 = t_609dea5a76 * t_fe8e914bfc;
+    let t_0838ef4f20 = (-roll) * t_8e4d773896;
+    let t_a9a11d0802 = t_0838ef4f20 + t_97d702d499;
+    let t_7217f72654 = t_8693a5ec29 * t_a9a11d0802;
+    let t_9ebdc0031b = t_62f5167665 + t_7217f72654;
+    let t_e21e47311f = pre.k_16dcf3f048 * t_9ebdc0031b;
+    let t_6a10373c60 = t_25dab38497 + t_2b14c93b40 + t_397a341250 + t_44042af700
+        + t_5800965282 + t_77ad772bf2 + t_8ee6ff6015 + t_959ca2eea0 + t_a97f90e292
+        + t_aa5f353f86 + t_e21e47311f;
+    let t_0652e1100c = pre.k_42e2d53186 * t_9ebdc0031b;
+    let t_1fce89134a = pre.k_e10b95b319 * t_806bf0cea0;
+    let t_5330d56565 = pre.k_ed6bf48632 * t_ac590f353a;
+    let t_571188e5f3 = pre.k_a6e7c241de * t_e30ff2438e;
+    let t_66b72397cb = pre.k_2d266f25b1 * t_be061aa42c;
+    let t_6d264f42ea = pre.k_dc603cabad * t_ba1705682e;
+    let t_88dd55fb65 = pre.k_dccc0ab5e5 * t_15a09aabfe;
+    let t_a6d2242ca4 = pre.k_70f618240c * t_ceb645a45a;
+    let t_c82f977e1f = pre.k_87c29505b4 * t_8b886106e8;
+    let t_d581bf97bc = pre.k_74231b9156 * t_8693a5ec29;
+    let t_e120cc782a = pre.k_9678f9b554 * t_127bd83b2c;
+    let t_658f753424 = t_0652e1100c + t_1fce89134a + t_5330d56565 + t_571188e5f3
+        + t_66b72397cb + t_6d264f42ea + t_88dd55fb65 + t_a6d2242ca4 + t_c82f977e1f
+        + t_d581bf97bc + t_e120cc782a;
+    let t_02528b17f0 = pre.k_a2b6bba5b8 * t_15a09aabfe;
+    let t_2d10c05156 = pre.k_123fa2cfe8 * t_806bf0cea0;
+    let t_38f10c736d = pre.k_7e3aa3fcbe * t_ceb645a45a;
+    let t_58c1f75844 = pre.k_2948d60dd1 * t_ba1705682e;
+    let t_730790a888 = pre.k_56e14b604c * t_be061aa42c;
+    let t_8221c17618 = pre.k_0e72868c6b * t_127bd83b2c;
+    let t_9195b623fe = pre.k_59e3f80a18 * t_8b886106e8;
+    let t_c5bb73529e = pre.k_b5435a3d72 * t_ac590f353a;
+    let t_ce8a84c08a = pre.k_89e08ed4ee * t_8693a5ec29;
+    let t_dc4f7ae870 = pre.k_e23c0c7784 * t_9ebdc0031b;
+    let t_dea2c8d999 = pre.k_2ef5457fce * t_e30ff2438e;
+    let t_07475f1773 = pre.k_91c861e92e * t_9ebdc0031b;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_355ca1ee54 = pre.k_a284ad4ff8 * t_e30ff2438e;
+    let t_44dd02b793 = pre.k_1b95b7a449 * t_ceb645a45a;
+    let t_54f629ac02 = pre.k_ad4ce87563 * t_ba1705682e;
+    let t_629cc77f81 = pre.k_dc208bbfcf * t_8b886106e8;
+    let t_87c8e47a68 = pre.k_e9af1c2999 * t_806bf0cea0;
+    let t_b16bc29f25 = pre.k_f938c386b4 * t_127bd83b2c;
+    let t_b5236dae55 = pre.k_fcb0e677d6 * t_ac590f353a;
+    let t_d0bbfc3e71 = pre.k_0c5804eaff * t_be061aa42c;
+    let t_f8e3ccd8f0 = pre.k_1d0e42591f * t_15a09aabfe;
+    let t_fc558d3c7b = t_07475f1773 + t_1f552d6cb7 + t_355ca1ee54 + t_44dd02b793
+        + t_54f629ac02 + t_629cc77f81 + t_87c8e47a68 + t_b16bc29f25 + t_b5236dae55
+        + t_d0bbfc3e71 + t_f8e3ccd8f0;
+    let t_3bc9201461 = t_02528b17f0 + t_2d10c05156 + t_38f10c736d + t_58c1f75844
+        + t_730790a888 + t_8221c17618 + t_9195b623fe + t_c5bb73529e + t_ce8a84c08a
+        + t_dc4f7ae870 + t_dea2c8d999 + t_fc558d3c7b;
+    let t_0f86545a8b = pre.k_f827bd9ce2 * t_ceb645a45a;
+    let t_20bf11337d = pre.k_626c3618b1 * t_127bd83b2c;
+    let t_49b302a64a = pre.k_70779ccb05 * t_e30ff2438e;
+    let t_5216e31e1a = pre.k_0db012159c * t_be061aa42c;
+    let t_5cb2833310 = pre.k_114e0dddca * t_8693a5ec29;
+    let t_736587fdf0 = pre.k_f04e0d5f04 * t_15a09aabfe;
+    let t_bfcb0533c2 = pre.k_ec8d5730e8 * t_806bf0cea0;
+    let t_cd5569cd73 = pre.k_ad34303231 * t_ac590f353a;
+    let t_d9fb82893f = pre.k_16fac49b03 * t_8b886106e8;
+    let t_dd377f2dc1 = pre.k_0d05b624ea * t_ba1705682e;
+    let t_ed268c8b61 = pre.k_71e6e84168 * t_9ebdc0031b;
+    let t_81bd5e424d = t_0f86545a8b + t_20bf11337d + t_49b302a64a + t_5216e31e1a
+        + t_5cb2833310 + t_736587fdf0 + t_bfcb0533c2 + t_cd5569cd73 + t_d9fb82893f
+        + t_dd377f2dc1 + t_ed268c8b61 + t_fc558d3c7b;
+    let t_156e16f2a9 = pre.k_47daa55fb6 * t_15a09aabfe;
+    let t_33fd5ef3b9 = pre.k_ff0dede5e3 * t_127bd83b2c;
+    let t_407d914a64 = pre.k_e9585f7ac8 * t_8693a5ec29;
+    let t_5ba94d257c = pre.k_3e17a9786b * t_9ebdc0031b;
+    let t_71146d9405 = pre.k_001afdc97a * t_ceb645a45a;
+    let t_7d595ef0b9 = pre.k_0722f2cf86 * t_ba1705682e;
+    let t_b777229f1d = pre.k_982ca69097 * t_8b886106e8;
+    let t_e2d95fa6b4 = pre.k_de449ce1db * t_ac590f353a;
+    let t_e4e108d856 = pre.k_ae4db4ce63 * t_806bf0cea0;
+    let t_e72f7249ac = pre.k_c309468d1d * t_e30ff2438e;
+    let t_ef41dc899d = pre.k_44a7a012d1 * t_be061aa42c;
+    let t_ecacaba053 = t_156e16f2a9 + t_33fd5ef3b9 + t_407d914a64 + t_5ba94d257c
+        + t_71146d9405 + t_7d595ef0b9 + t_b777229f1d + t_e2d95fa6b4 + t_e4e108d856
+        + t_e72f7249ac + t_ef41dc899d;
+    let cylinder_force = t_203e06124b;
+    let pivot_force_along_ramp = t_1c796fd505;
+    let pivot_force_normal = t_dc133cf9ce;
     let pivot_force_lateral = t_f3f8dc0f13;
-    [cylinder_force, pivot_force_along_ramp, pivot_force_normal, pivot_force_lateral]
+    let ramp_bending_moment_at_support = t_6a10373c60;
+    let ramp_bending_stress_at_support = t_658f753424;
+    let ramp_shear_force_at_pivot = t_3bc9201461;
+    let ramp_shear_force_below_support = t_81bd5e424d;
+    let ramp_shear_force_above_support = t_ecacaba053;
+    [
+        cylinder_force,
+        pivot_force_along_ramp,
+        pivot_force_normal,
+        pivot_force_lateral,
+        ramp_bending_moment_at_support,
+        ramp_bending_stress_at_support,
+        ramp_shear_force_at_pivot,
+        ramp_shear_force_below_support,
+        ramp_shear_force_above_support,
+    ]
 }
 ///The values of every field at its stations, field by field.
 ///
@@ -22970,150 +25520,688 @@ pub fn accelerated<T: Real>(
 ///- `20`: ramp_bending_moment[20]
 ///- `21`: ramp_bending_moment[21]
 ///
-///Total ops: 154 per call (247 hoisted to `Prepared::new`; 1251 in the expression trees before elimination).
+///Total ops: 811 per call (2343 hoisted to `Prepared::new`; 9609 in the expression trees before elimination).
 pub fn field_values<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
+    a: &[T; N],
 ) -> [T; 22] {
+    let xi1 = q[1];
     let xi3 = q[2];
     let xi4 = q[3];
     let xi5 = q[4];
     let xi6 = q[5];
-    let t_5cb020be3b = pre.k_a9f52d44fc * xi6;
-    let t_c00475d0b8 = pre.k_a9f52f44fc * xi4;
-    let t_cf3a34a9af = pre.k_a9f52e44fc * xi5;
-    let t_d519c4bc8d = pre.k_a9f53044fc * xi3;
-    let t_5fca6fccf9 = t_5cb020be3b + t_c00475d0b8 + t_cf3a34a9af + t_d519c4bc8d;
-    let t_0b5c569022 = pre.k_f1ab2de7c8 * xi4;
-    let t_1e6c678dd5 = pre.k_f1ab2ce7c8 * xi3;
-    let t_b018f89da4 = pre.k_f1ab2fe7c8 * xi6;
-    let t_eb8b50aa17 = pre.k_f1ab2ee7c8 * xi5;
-    let t_37d41520ae = t_0b5c569022 + t_1e6c678dd5 + t_b018f89da4 + t_eb8b50aa17;
-    let t_44ed47d3ff = pre.k_ac44fa8863 * xi5;
-    let t_e683d2b0c1 = pre.k_ac44fd8863 * xi6;
-    let t_e844a24b05 = pre.k_ac44f88863 * xi3;
-    let t_ea9b564bc8 = pre.k_ac44fb8863 * xi4;
-    let t_cc19a39e8e = t_44ed47d3ff + t_e683d2b0c1 + t_e844a24b05 + t_ea9b564bc8;
-    let t_20c78c1e0c = pre.k_d26a3ef2e6 * xi3;
-    let t_38ed30c7f9 = pre.k_d26a41f2e6 * xi6;
-    let t_8fc28d1ce3 = pre.k_d26a43f2e6 * xi4;
-    let t_c0e666dd8b = pre.k_d26a44f2e6 * xi5;
-    let t_ac3e73f1a2 = t_20c78c1e0c + t_38ed30c7f9 + t_8fc28d1ce3 + t_c0e666dd8b;
-    let t_298a0d2c4c = pre.k_779b735cf6 * xi6;
-    let t_86c9d5b719 = pre.k_779b745cf6 * xi5;
-    let t_abffb0b85d = pre.k_779b6e5cf6 * xi3;
-    let t_dd79fd8190 = pre.k_779b755cf6 * xi4;
-    let t_57fa2262bf = t_298a0d2c4c + t_86c9d5b719 + t_abffb0b85d + t_dd79fd8190;
-    let t_89cf42c479 = pre.k_15fcaa0c13 * xi3;
-    let t_d67a06fa94 = pre.k_15fca30c13 * xi4;
-    let t_f4417cff39 = pre.k_15fca40c13 * xi5;
-    let t_f481c5dd4c = pre.k_15fca50c13 * xi6;
-    let t_42a211895b = t_89cf42c479 + t_d67a06fa94 + t_f4417cff39 + t_f481c5dd4c;
-    let t_0d5e288f57 = pre.k_71d45ef691 * xi3;
-    let t_0fe4f15d94 = pre.k_71d458f691 * xi5;
-    let t_7a333276ff = pre.k_71d45bf691 * xi6;
-    let t_90b116b188 = pre.k_71d459f691 * xi4;
-    let t_75b7bc0c51 = t_0d5e288f57 + t_0fe4f15d94 + t_7a333276ff + t_90b116b188;
-    let t_2a517d1e5b = pre.k_f12d6d8d91 * xi6;
-    let t_2e44412a77 = pre.k_f12d708d91 * xi5;
-    let t_9f8798b6b9 = pre.k_f12d6f8d91 * xi4;
-    let t_dbee9a58ad = pre.k_f12d728d91 * xi3;
-    let t_079edc7dc0 = t_2a517d1e5b + t_2e44412a77 + t_9f8798b6b9 + t_dbee9a58ad;
-    let t_7de4b6d950 = pre.k_64ded30da2 * xi5;
-    let t_83bbe25ffa = pre.k_64ded40da2 * xi4;
-    let t_aa5e637b41 = pre.k_64ded50da2 * xi3;
-    let t_b917c9994e = pre.k_64ded20da2 * xi6;
-    let t_9ec41dd76c = t_7de4b6d950 + t_83bbe25ffa + t_aa5e637b41 + t_b917c9994e;
-    let t_2948086b4b = pre.k_282e0b39c0 * xi3;
-    let t_3aa2b691d6 = pre.k_282e0c39c0 * xi4;
-    let t_88c2c70463 = pre.k_282e0e39c0 * xi6;
-    let t_e3821419bd = pre.k_282e0d39c0 * xi5;
-    let t_e3d11b234d = t_2948086b4b + t_3aa2b691d6 + t_88c2c70463 + t_e3821419bd;
-    let t_84a277091c = pre.k_fe87189fed * xi3;
-    let t_a5bd42b05c = pre.k_fe87119fed * xi4;
-    let t_e59d328b6b = pre.k_fe87129fed * xi5;
-    let t_f430f1dced = pre.k_fe87139fed * xi6;
-    let t_3b7b831f52 = t_84a277091c + t_a5bd42b05c + t_e59d328b6b + t_f430f1dced;
-    let t_0ab23765c6 = pre.k_addcb7737e * xi6;
-    let t_159228a50b = pre.k_addcb2737e * xi3;
-    let t_36ab9e308c = pre.k_addcb9737e * xi4;
-    let t_6151899f68 = pre.k_addcb8737e * xi5;
-    let t_3f7753b032 = t_0ab23765c6 + t_159228a50b + t_36ab9e308c + t_6151899f68;
-    let t_04c7d4b96c = pre.k_2782e772b6 * xi5;
-    let t_3c26d815e6 = pre.k_2782e472b6 * xi6;
-    let t_51fac20eef = pre.k_2782e972b6 * xi3;
-    let t_768f46e49e = pre.k_2782e672b6 * xi4;
-    let t_b0d271c448 = t_04c7d4b96c + t_3c26d815e6 + t_51fac20eef + t_768f46e49e;
-    let t_2916b873e1 = pre.k_ab7b9e0d1c * xi4;
-    let t_6bc31f6d6b = pre.k_ab7b9d0d1c * xi5;
-    let t_94fac35a05 = pre.k_ab7ba00d1c * xi6;
-    let t_d55c126845 = pre.k_ab7ba30d1c * xi3;
-    let t_e216cc48df = t_2916b873e1 + t_6bc31f6d6b + t_94fac35a05 + t_d55c126845;
-    let t_5ccfe00aa5 = pre.k_25fe7b5489 * xi5;
-    let t_82d4d32551 = pre.k_25fe7a5489 * xi4;
-    let t_9cd064e7ef = pre.k_25fe795489 * xi3;
-    let t_b4dd17c3f1 = pre.k_25fe7c5489 * xi6;
-    let t_c845ce4a4e = t_5ccfe00aa5 + t_82d4d32551 + t_9cd064e7ef + t_b4dd17c3f1;
-    let t_2096ad977a = pre.k_927f9bd8d6 * xi6;
-    let t_296c29fc89 = pre.k_927f9ed8d6 * xi3;
-    let t_8937f6d64b = pre.k_927f9cd8d6 * xi5;
-    let t_c5a030ee3a = pre.k_927f9dd8d6 * xi4;
-    let t_f3a394744a = t_2096ad977a + t_296c29fc89 + t_8937f6d64b + t_c5a030ee3a;
-    let t_11a67c2dc6 = pre.k_06bd8e5fa6 * xi6;
-    let t_146b5f6125 = pre.k_06bd905fa6 * xi4;
-    let t_33e13e10b8 = pre.k_06bd8b5fa6 * xi3;
-    let t_bb178fb48c = pre.k_06bd915fa6 * xi5;
-    let t_1e53c8ef22 = t_11a67c2dc6 + t_146b5f6125 + t_33e13e10b8 + t_bb178fb48c;
-    let t_175803d8e8 = pre.k_8c156f7270 * xi3;
-    let t_43690ae250 = pre.k_8c15727270 * xi4;
-    let t_ccc6cd9426 = pre.k_8c15747270 * xi6;
-    let t_f5885a1f6d = pre.k_8c15717270 * xi5;
-    let t_6cced2dedd = t_175803d8e8 + t_43690ae250 + t_ccc6cd9426 + t_f5885a1f6d;
-    let t_5a62ab8a4d = pre.k_0c8f3863a8 * xi6;
-    let t_9e43397801 = pre.k_0c8f3763a8 * xi5;
-    let t_d6509ff84c = pre.k_0c8f3d63a9 * xi3;
-    let t_f3a60870ed = pre.k_0c8f3663a8 * xi4;
-    let t_6a44703840 = t_5a62ab8a4d + t_9e43397801 + t_d6509ff84c + t_f3a60870ed;
-    let t_8e409321d0 = pre.k_bf4b7e373c * xi4;
-    let t_ad6c3fa8b3 = pre.k_bf4b77373c * xi3;
-    let t_d092f8408d = pre.k_bf4b7c373c * xi6;
-    let t_e5def55aef = pre.k_bf4b7d373c * xi5;
-    let t_c379c1e47a = t_8e409321d0 + t_ad6c3fa8b3 + t_d092f8408d + t_e5def55aef;
-    let t_6d2432e40a = pre.k_a3e7a06b13 * xi3;
-    let t_71a49e8496 = pre.k_a3e79d6b13 * xi6;
-    let t_b34dd668ee = pre.k_a3e79e6b13 * xi5;
-    let t_fb112179ee = pre.k_a3e79f6b13 * xi4;
-    let t_4a2ffe47c0 = t_6d2432e40a + t_71a49e8496 + t_b34dd668ee + t_fb112179ee;
-    let t_12d63b16bb = pre.k_6736d79731 * xi4;
-    let t_a7d81a4389 = pre.k_6736d99731 * xi6;
-    let t_c2bbb4bbcc = pre.k_6736d89731 * xi5;
-    let t_db12fbac09 = pre.k_6736d69731 * xi3;
-    let t_1fdf867bcf = t_12d63b16bb + t_a7d81a4389 + t_c2bbb4bbcc + t_db12fbac09;
+    let roll = q[6];
+    let yaw = q[7];
+    let zeta1 = q[8];
+    let zeta2 = q[9];
+    let zeta3 = q[10];
+    let zeta4 = q[11];
+    let dxi1 = v[1];
+    let dxi3 = v[2];
+    let dxi4 = v[3];
+    let dxi5 = v[4];
+    let dxi6 = v[5];
+    let droll = v[6];
+    let dyaw = v[7];
+    let dzeta1 = v[8];
+    let dzeta2 = v[9];
+    let dzeta3 = v[10];
+    let dzeta4 = v[11];
+    let a0 = a[0];
+    let a1 = a[1];
+    let a2 = a[2];
+    let a3 = a[3];
+    let a4 = a[4];
+    let a5 = a[5];
+    let a6 = a[6];
+    let a7 = a[7];
+    let a8 = a[8];
+    let a9 = a[9];
+    let a10 = a[10];
+    let a11 = a[11];
+    let t_738a8935f6 = pre.h_ea1fb527ac - xi1;
+    let (t_609dea5a76, t_8693a5ec29) = t_738a8935f6.sin_cos();
+    let t_2e1100ddc9 = roll * (-a1);
+    let t_380f1d6842 = t_2e1100ddc9 * xi3;
+    let t_88772ba2ae = a2 * yaw;
+    let t_8c7d61b36a = a7 * xi3;
+    let t_58e5d52b32 = t_380f1d6842 + t_88772ba2ae + t_8c7d61b36a;
+    let t_0d02c7dd7a = t_58e5d52b32 * t_609dea5a76;
+    let t_0a2973b878 = a2 * roll;
+    let t_53c17cd3be = a1 * yaw;
+    let t_772ff3b65d = t_53c17cd3be * xi3;
+    let t_deed4c18b3 = a6 * xi3;
+    let t_2afe8076a5 = t_0a2973b878 + t_772ff3b65d + t_deed4c18b3;
+    let t_9fee806579 = t_2afe8076a5 * (-t_8693a5ec29);
+    let t_0668000f95 = droll * dxi3;
+    let t_7cf19b680e = dxi1 * yaw;
+    let t_bccb074644 = dxi3 * t_7cf19b680e;
+    let t_160ba9ceac = t_0668000f95 + t_bccb074644;
+    let t_3633199514 = T::c(-2.0) * t_160ba9ceac;
+    let t_c2c35ce6ff = T::c(-2.0) * dxi1;
+    let t_0a2dea4251 = dyaw * t_c2c35ce6ff;
+    let t_4169bae1ff = dxi1 * dxi1;
+    let t_4d79b1089c = roll * t_4169bae1ff;
+    let t_1449b4b200 = t_0a2dea4251 + t_4d79b1089c;
+    let t_4bb10c5439 = t_1449b4b200 * xi3;
+    let t_2909e2503c = t_3633199514 + t_4bb10c5439;
+    let t_3ab4a43298 = t_2909e2503c * t_8693a5ec29;
+    let t_280984ec4b = roll * t_c2c35ce6ff;
+    let t_64df26056c = dxi3 * t_280984ec4b;
+    let t_c16f5a5377 = T::c(2.0) * dyaw;
+    let t_a8c1a98f9d = dxi3 * t_c16f5a5377;
+    let t_3ec4e5bca2 = (-t_4169bae1ff) * yaw;
+    let t_6f3f59b796 = droll * t_c2c35ce6ff;
+    let t_7121ee907d = t_3ec4e5bca2 + t_6f3f59b796;
+    let t_b17a5bb9d4 = t_7121ee907d * xi3;
+    let t_a27ec490fe = t_64df26056c + t_a8c1a98f9d + t_b17a5bb9d4;
+    let t_f798bdb787 = t_609dea5a76 * t_a27ec490fe;
+    let t_aac4576388 = t_3ab4a43298 + t_f798bdb787;
+    let t_81b5b1f69f = t_0d02c7dd7a + t_9fee806579 + t_aac4576388;
+    let t_13f2df6bb6 = (-roll) * t_81b5b1f69f;
+    let t_34242a668f = a1 * t_609dea5a76;
+    let t_41188db93d = t_34242a668f * xi3;
+    let t_e1fb9e3c7e = t_8693a5ec29 * (-t_4169bae1ff);
+    let t_0bac5acd49 = t_e1fb9e3c7e * xi3;
+    let t_23a79e48de = T::c(2.0) * dxi1;
+    let t_c37a60e13d = t_23a79e48de * t_609dea5a76;
+    let t_35dae0ed25 = dxi3 * t_c37a60e13d;
+    let t_65bd857a5c = t_0bac5acd49 + t_35dae0ed25;
+    let t_d31b7edffc = a2 * t_8693a5ec29;
+    let t_87fd3adf47 = t_41188db93d + t_65bd857a5c + t_d31b7edffc;
+    let t_c3c8fda37f = t_13f2df6bb6 + t_87fd3adf47;
+    let t_b3da03d4ec = t_8693a5ec29 * t_c3c8fda37f;
+    let t_86baba1bb9 = t_8693a5ec29 * t_c2c35ce6ff;
+    let t_716e9b098e = dxi3 * t_86baba1bb9;
+    let t_8183f7c4a9 = t_609dea5a76 * (-t_4169bae1ff);
+    let t_f70b43e221 = t_8183f7c4a9 * xi3;
+    let t_5d4fdd1ad9 = t_716e9b098e + t_f70b43e221;
+    let t_d4f86ea879 = (-a1) * t_8693a5ec29;
+    let t_725e6d9509 = t_d4f86ea879 * xi3;
+    let t_9dfc301408 = a2 * t_609dea5a76;
+    let t_04bd903221 = t_5d4fdd1ad9 + t_725e6d9509 + t_9dfc301408;
+    let t_5aebbd2e45 = t_81b5b1f69f * yaw;
+    let t_f43ef4001e = t_04bd903221 + t_5aebbd2e45;
+    let t_bcfd420724 = t_609dea5a76 * t_f43ef4001e;
+    let t_e30ff2438e = t_b3da03d4ec + t_bcfd420724;
+    let t_15f597490a = pre.k_933babd7a9 * t_e30ff2438e;
+    let t_99adf271ca = t_8693a5ec29 * xi4;
+    let t_15520ca764 = t_99adf271ca * (-t_4169bae1ff);
+    let t_1b927869db = dxi4 * t_c37a60e13d;
+    let t_29172f4d14 = t_15520ca764 + t_1b927869db;
+    let t_413095b93d = t_34242a668f * xi4;
+    let t_e15b5660f3 = a3 * t_8693a5ec29;
+    let t_042020472e = t_29172f4d14 + t_413095b93d + t_e15b5660f3;
+    let t_0e7d890d8c = t_280984ec4b + t_c16f5a5377;
+    let t_9f4b59973a = t_0e7d890d8c * t_609dea5a76;
+    let t_0098c4518e = droll + t_7cf19b680e;
+    let t_7ca3b12037 = T::c(-2.0) * t_8693a5ec29;
+    let t_b58dcad1e5 = t_0098c4518e * t_7ca3b12037;
+    let t_1cbe5bf3e6 = t_9f4b59973a + t_b58dcad1e5;
+    let t_0ef0150fd6 = dxi4 * t_1cbe5bf3e6;
+    let t_5d99eeb44b = t_6f3f59b796 * xi4;
+    let t_944c3da9d0 = t_3ec4e5bca2 * xi4;
+    let t_d53e27bb6a = t_5d99eeb44b + t_944c3da9d0;
+    let t_2d90b57320 = t_609dea5a76 * t_d53e27bb6a;
+    let t_6689724927 = t_1449b4b200 * t_99adf271ca;
+    let t_58ac8fffcf = t_0ef0150fd6 + t_2d90b57320 + t_6689724927;
+    let t_77477bb65d = t_53c17cd3be * xi4;
+    let t_a39dc55f6b = a3 * roll;
+    let t_dee9e418b3 = a6 * xi4;
+    let t_6f9b1e7a8d = t_77477bb65d + t_a39dc55f6b + t_dee9e418b3;
+    let t_ad8e6d285b = (-t_8693a5ec29) * t_6f9b1e7a8d;
+    let t_37f7956842 = t_2e1100ddc9 * xi4;
+    let t_38201ff33f = a3 * yaw;
+    let t_8c8e61b36a = a7 * xi4;
+    let t_a33c64d205 = t_37f7956842 + t_38201ff33f + t_8c8e61b36a;
+    let t_d919f6ec1e = t_609dea5a76 * t_a33c64d205;
+    let t_bb0496a021 = t_58ac8fffcf + t_ad8e6d285b + t_d919f6ec1e;
+    let t_7596f9e24d = (-roll) * t_bb0496a021;
+    let t_fce58630b1 = t_042020472e + t_7596f9e24d;
+    let t_9710ae73aa = t_8693a5ec29 * t_fce58630b1;
+    let t_725b459509 = t_d4f86ea879 * xi4;
+    let t_7f36560a39 = a3 * t_609dea5a76;
+    let t_1e967c23f0 = dxi4 * t_86baba1bb9;
+    let t_f71523e221 = t_8183f7c4a9 * xi4;
+    let t_e51c7588fc = t_1e967c23f0 + t_f71523e221;
+    let t_ac5cd2c15c = t_725b459509 + t_7f36560a39 + t_e51c7588fc;
+    let t_b1a989dda2 = t_bb0496a021 * yaw;
+    let t_98496bb8f7 = t_ac5cd2c15c + t_b1a989dda2;
+    let t_b7f3d599b0 = t_609dea5a76 * t_98496bb8f7;
+    let t_15a09aabfe = t_9710ae73aa + t_b7f3d599b0;
+    let t_2444dcdbe1 = pre.k_13121c6ba8 * t_15a09aabfe;
+    let t_8480f2e73e = t_4169bae1ff * t_8693a5ec29;
+    let t_c494a69f4b = (-a1) * t_609dea5a76;
+    let t_9a0d5e8fdb = t_8480f2e73e + t_c494a69f4b;
+    let t_6fede86332 = a1 * roll;
+    let t_a6c5f505dd = t_6fede86332 - a7;
+    let t_772c33e416 = t_8693a5ec29 * t_a6c5f505dd;
+    let t_fe10ec8081 = a6 + t_53c17cd3be;
+    let t_ca3bb7e163 = -(t_609dea5a76 * t_fe10ec8081);
+    let t_7996c4e72d = t_1449b4b200 * t_609dea5a76;
+    let t_8935212374 = t_4169bae1ff * yaw;
+    let t_8d792ba925 = T::c(2.0) * droll;
+    let t_fc4150e557 = dxi1 * t_8d792ba925;
+    let t_ed1d84d10b = t_8935212374 + t_fc4150e557;
+    let t_8adcba679e = t_8693a5ec29 * t_ed1d84d10b;
+    let t_e860278823 = t_7996c4e72d + t_8adcba679e;
+    let t_8e4d773896 = t_772c33e416 + t_ca3bb7e163 + t_e860278823;
+    let t_c8320e6485 = t_8e4d773896 * yaw;
+    let t_fe8e914bfc = t_9a0d5e8fdb + t_c8320e6485;
+    let t_62f5167665 = t_609dea5a76 * t_fe8e914bfc;
+    let t_0838ef4f20 = (-roll) * t_8e4d773896;
+    let t_97d702d499 = t_8183f7c4a9 + t_d4f86ea879;
+    let t_a9a11d0802 = t_0838ef4f20 + t_97d702d499;
+    let t_7217f72654 = t_8693a5ec29 * t_a9a11d0802;
+    let t_9ebdc0031b = t_62f5167665 + t_7217f72654;
+    let t_07475f1773 = pre.k_91c861e92e * t_9ebdc0031b;
+    let t_1f552d6cb7 = pre.k_1b4049dff8 * t_8693a5ec29;
+    let t_355ca1ee54 = pre.k_a284ad4ff8 * t_e30ff2438e;
+    let t_0ba55ecd49 = t_e1fb9e3c7e * xi5;
+    let t_4db54fba81 = dxi5 * t_c37a60e13d;
+    let t_188a92e8c3 = t_0ba55ecd49 + t_4db54fba81;
+    let t_412d31b93d = t_34242a668f * xi5;
+    let t_74cb205c33 = a4 * t_8693a5ec29;
+    let t_46c550d25f = t_188a92e8c3 + t_412d31b93d + t_74cb205c33;
+    let t_37fab96842 = t_2e1100ddc9 * xi5;
+    let t_5a85391cd6 = a4 * yaw;
+    let t_8c91c5b36a = a7 * xi5;
+    let t_6ceeb26412 = t_37fab96842 + t_5a85391cd6 + t_8c91c5b36a;
+    let t_3e2fdb92f4 = t_609dea5a76 * t_6ceeb26412;
+    let t_774457b65d = t_53c17cd3be * xi5;
+    let t_7b0156ab60 = a4 * roll;
+    let t_dee67018b3 = a6 * xi5;
+    let t_aa034b6963 = t_774457b65d + t_7b0156ab60 + t_dee67018b3;
+    let t_69ee5375b6 = (-t_8693a5ec29) * t_aa034b6963;
+    let t_415c52e1ff = dxi1 * dxi5;
+    let t_54e191f335 = roll * t_415c52e1ff;
+    let t_fdbfc76e0f = dxi1 * xi5;
+    let t_f2fae1a270 = droll * t_fdbfc76e0f;
+    let t_ad6dc83cff = t_54e191f335 + t_f2fae1a270;
+    let t_8d376daac9 = T::c(-2.0) * t_ad6dc83cff;
+    let t_944fa1a9d0 = t_3ec4e5bca2 * xi5;
+    let t_d7fb3cc85b = dxi5 * t_c16f5a5377;
+    let t_9127943d66 = t_8d376daac9 + t_944fa1a9d0 + t_d7fb3cc85b;
+    let t_2fdcdce662 = t_609dea5a76 * t_9127943d66;
+    let t_5604b128ba = t_4d79b1089c * xi5;
+    let t_066e7c0f95 = droll * dxi5;
+    let t_62ffe31d9b = t_415c52e1ff * yaw;
+    let t_ec37909734 = dyaw * t_fdbfc76e0f;
+    let t_33b0981732 = t_066e7c0f95 + t_62ffe31d9b + t_ec37909734;
+    let t_d0c6b814c7 = T::c(-2.0) * t_33b0981732;
+    let t_eb56a8c01b = t_5604b128ba + t_d0c6b814c7;
+    let t_74a89207c9 = t_8693a5ec29 * t_eb56a8c01b;
+    let t_71127e374d = t_2fdcdce662 + t_74a89207c9;
+    let t_adc9321691 = t_3e2fdb92f4 + t_69ee5375b6 + t_71127e374d;
+    let t_a5f2eae45d = (-roll) * t_adc9321691;
+    let t_3e9eaf914b = t_46c550d25f + t_a5f2eae45d;
+    let t_8ee1536cd5 = t_3e9eaf914b * t_8693a5ec29;
+    let t_2ae4596623 = a4 * t_609dea5a76;
+    let t_7257f19509 = t_d4f86ea879 * xi5;
+    let t_b9d924cb93 = dxi5 * t_86baba1bb9;
+    let t_f711bfe221 = t_8183f7c4a9 * xi5;
+    let t_7a6ff126d7 = t_b9d924cb93 + t_f711bfe221;
+    let t_242e33f518 = t_2ae4596623 + t_7257f19509 + t_7a6ff126d7;
+    let t_89c7f74a7d = t_adc9321691 * yaw;
+    let t_409ff7f675 = t_242e33f518 + t_89c7f74a7d;
+    let t_f3678eb117 = t_409ff7f675 * t_609dea5a76;
+    let t_ceb645a45a = t_8ee1536cd5 + t_f3678eb117;
+    let t_44dd02b793 = pre.k_1b95b7a449 * t_ceb645a45a;
+    let t_24fba0dc66 = T::c(-2.0) * dyaw;
+    let t_6a49d903c0 = dzeta2 * t_24fba0dc66;
+    let t_1009e68e6f = a7 * zeta2;
+    let t_e5191f71da = a9 * yaw;
+    let t_e1e37af325 = t_1009e68e6f + t_e5191f71da;
+    let t_0d1fd92ce2 = t_6a49d903c0 - t_e1e37af325;
+    let t_7f2b06baa1 = a9 + T::c(0.0);
+    let t_d33d1d6770 = t_7f2b06baa1 * yaw;
+    let t_7145150023 = t_0d1fd92ce2 + t_d33d1d6770;
+    let t_4004737288 = t_609dea5a76 * t_7145150023;
+    let t_16eb1d88a8 = (-roll) * t_7f2b06baa1;
+    let t_9952c911b0 = dzeta2 * t_8d792ba925;
+    let t_d9769b6fec = a9 * roll;
+    let t_f9cc916c27 = a6 * zeta2;
+    let t_7c928bdba1 = t_9952c911b0 + t_d9769b6fec + t_f9cc916c27;
+    let t_598bedfa97 = t_16eb1d88a8 + t_7c928bdba1;
+    let t_50d25483a4 = t_598bedfa97 * t_8693a5ec29;
+    let t_ba1705682e = t_4004737288 + t_50d25483a4;
+    let t_54f629ac02 = pre.k_ad4ce87563 * t_ba1705682e;
+    let t_2b7313f62f = dzeta1 * t_8d792ba925;
+    let t_ac09fcfdcb = a8 * roll;
+    let t_f9d7116c27 = a6 * zeta1;
+    let t_2e433c1657 = t_2b7313f62f + t_ac09fcfdcb + t_f9d7116c27;
+    let t_adb8e17160 = a8 + T::c(0.0);
+    let t_7eab034c36 = (-roll) * t_adb8e17160;
+    let t_38af229854 = t_2e433c1657 + t_7eab034c36;
+    let t_47ed52ee1e = t_38af229854 * t_8693a5ec29;
+    let t_6890102995 = dzeta1 * t_24fba0dc66;
+    let t_100d3e8e6f = a7 * zeta1;
+    let t_c60561af79 = a8 * yaw;
+    let t_626c012b08 = t_100d3e8e6f + t_c60561af79;
+    let t_05d54ded97 = t_6890102995 - t_626c012b08;
+    let t_c99db4c76c = t_adb8e17160 * yaw;
+    let t_e1eeb437bd = t_05d54ded97 + t_c99db4c76c;
+    let t_b8222e3139 = t_609dea5a76 * t_e1eeb437bd;
+    let t_8b886106e8 = t_47ed52ee1e + t_b8222e3139;
+    let t_629cc77f81 = pre.k_dc208bbfcf * t_8b886106e8;
+    let t_98ef33a460 = a1 * pre.k_42e7f4134a;
+    let t_2fcb5d11f9 = T::c(0.0) + t_98ef33a460;
+    let t_2c73c0a4b3 = a6 * pre.k_5edb9719a3;
+    let t_980f9105af = a7 * pre.k_5edb9819a3;
+    let t_2acafc0e4c = T::c(0.0) + t_2c73c0a4b3 + t_980f9105af;
+    let t_e1423e5808 = t_2acafc0e4c * yaw;
+    let t_6d00fcc8be = t_2fcb5d11f9 + t_e1423e5808;
+    let t_58c3b10f24 = t_609dea5a76 * t_6d00fcc8be;
+    let t_0845cdd98a = a1 * pre.k_1ddfd4018b;
+    let t_65327b164d = a6 * pre.k_f496d78166 * yaw;
+    let t_23ab10167f = droll * dyaw;
+    let t_8986369966 = pre.k_f358cc71a9 * t_23ab10167f;
+    let t_dd92124b16 = a6 * pre.k_1ddfd7018b;
+    let t_dfe60fa9c1 = a7 * pre.k_c365fa7f1a * roll;
+    let t_2ecb8602d1 = a0 + t_0845cdd98a + t_65327b164d + t_8986369966 + t_dd92124b16
+        + t_dfe60fa9c1;
+    let t_739f7c91dd = t_2acafc0e4c * (-roll);
+    let t_edc0c274fd = t_2ecb8602d1 + t_739f7c91dd;
+    let t_5f8539eaa6 = t_8693a5ec29 * t_edc0c274fd;
+    let t_806bf0cea0 = t_58c3b10f24 + t_5f8539eaa6;
+    let t_87c8e47a68 = pre.k_e9af1c2999 * t_806bf0cea0;
+    let t_1002da8e6f = a7 * zeta4;
+    let t_1ff0c06957 = a11 * yaw;
+    let t_ce0a5d93fe = t_1002da8e6f + t_1ff0c06957;
+    let t_93bead9980 = dzeta4 * t_24fba0dc66;
+    let t_38bd2692a4 = t_93bead9980 - t_ce0a5d93fe;
+    let t_e36fbd6658 = a11 + T::c(0.0);
+    let t_49931501e3 = t_e36fbd6658 * yaw;
+    let t_42be5a8447 = t_38bd2692a4 + t_49931501e3;
+    let t_067c1cd142 = t_42be5a8447 * t_609dea5a76;
+    let t_0908b98648 = dzeta4 * t_8d792ba925;
+    let t_47ef78edaa = a11 * roll;
+    let t_f9c6156c27 = a6 * zeta4;
+    let t_1fa474854a = t_0908b98648 + t_47ef78edaa + t_f9c6156c27;
+    let t_533ff7c7f2 = (-roll) * t_e36fbd6658;
+    let t_4c6420d499 = t_1fa474854a + t_533ff7c7f2;
+    let t_f88df03ed6 = t_4c6420d499 * t_8693a5ec29;
+    let t_127bd83b2c = t_067c1cd142 + t_f88df03ed6;
+    let t_b16bc29f25 = pre.k_f938c386b4 * t_127bd83b2c;
+    let t_7740dfb65d = t_53c17cd3be * xi6;
+    let t_cded282bd3 = a5 * roll;
+    let t_dee34818b3 = a6 * xi6;
+    let t_dbf0ef6283 = t_7740dfb65d + t_cded282bd3 + t_dee34818b3;
+    let t_28dfdde184 = (-t_8693a5ec29) * t_dbf0ef6283;
+    let t_37fe216842 = t_2e1100ddc9 * xi6;
+    let t_398ebe45a9 = a5 * yaw;
+    let t_8c8765b36a = a7 * xi6;
+    let t_ba4c281136 = t_37fe216842 + t_398ebe45a9 + t_8c8765b36a;
+    let t_66a934c5c5 = t_609dea5a76 * t_ba4c281136;
+    let t_0678fc0f95 = droll * dxi6;
+    let t_44d3253137 = dxi6 * t_7cf19b680e;
+    let t_8832414724 = t_0678fc0f95 + t_44d3253137;
+    let t_3dd9cd7baa = t_7ca3b12037 * t_8832414724;
+    let t_04bb1563cc = dxi6 * t_280984ec4b;
+    let t_7e6d033c81 = dxi6 * t_c16f5a5377;
+    let t_b1b9167537 = t_04bb1563cc + t_7e6d033c81;
+    let t_6a9cccfebb = t_609dea5a76 * t_b1b9167537;
+    let t_0fedd37886 = t_609dea5a76 * t_7121ee907d;
+    let t_45812b4cc9 = t_1449b4b200 * t_8693a5ec29;
+    let t_843e2a4477 = t_0fedd37886 + t_45812b4cc9;
+    let t_728eec58e8 = t_843e2a4477 * xi6;
+    let t_9441fa4f66 = t_3dd9cd7baa + t_6a9cccfebb + t_728eec58e8;
+    let t_ccab9f8ee5 = t_28dfdde184 + t_66a934c5c5 + t_9441fa4f66;
+    let t_3589378cba = t_ccab9f8ee5 * yaw;
+    let t_6f8cb8404b = a5 * t_609dea5a76;
+    let t_7254499509 = t_d4f86ea879 * xi6;
+    let t_9d8ce27043 = dxi6 * t_86baba1bb9;
+    let t_f71c3fe221 = t_8183f7c4a9 * xi6;
+    let t_85ab6414cd = t_9d8ce27043 + t_f71c3fe221;
+    let t_7c8568d5c8 = t_6f8cb8404b + t_7254499509 + t_85ab6414cd;
+    let t_5b9894aec0 = t_3589378cba + t_7c8568d5c8;
+    let t_137cac6d95 = t_5b9894aec0 * t_609dea5a76;
+    let t_2b191a96c2 = (-roll) * t_ccab9f8ee5;
+    let t_412999b93d = t_34242a668f * xi6;
+    let t_0ba1f6cd49 = t_e1fb9e3c7e * xi6;
+    let t_b669337d6f = dxi6 * t_c37a60e13d;
+    let t_ca475facb8 = t_0ba1f6cd49 + t_b669337d6f;
+    let t_e0cf659c56 = a5 * t_8693a5ec29;
+    let t_bcd249a8db = t_412999b93d + t_ca475facb8 + t_e0cf659c56;
+    let t_a3140b7b6c = t_2b191a96c2 + t_bcd249a8db;
+    let t_4aa0a4387b = t_8693a5ec29 * t_a3140b7b6c;
+    let t_ac590f353a = t_137cac6d95 + t_4aa0a4387b;
+    let t_b5236dae55 = pre.k_fcb0e677d6 * t_ac590f353a;
+    let t_33f513faf9 = a10 + T::c(0.0);
+    let t_57cfbd40c4 = t_33f513faf9 * yaw;
+    let t_1006428e6f = a7 * zeta3;
+    let t_cf99b4b9e7 = a10 * yaw;
+    let t_638b1941ea = t_1006428e6f + t_cf99b4b9e7;
+    let t_2a82ac802e = dzeta3 * t_24fba0dc66;
+    let t_8d6ec17b40 = t_2a82ac802e - t_638b1941ea;
+    let t_19b85984f1 = t_57cfbd40c4 + t_8d6ec17b40;
+    let t_1f1bcdc5f5 = t_19b85984f1 * t_609dea5a76;
+    let t_3b02e42f1d = t_33f513faf9 * (-roll);
+    let t_88b12b9e71 = dzeta3 * t_8d792ba925;
+    let t_dc0fd2ead3 = a10 * roll;
+    let t_f9d0356c27 = a6 * zeta3;
+    let t_ef0c5b4c7c = t_88b12b9e71 + t_dc0fd2ead3 + t_f9d0356c27;
+    let t_71afc2f220 = t_3b02e42f1d + t_ef0c5b4c7c;
+    let t_cf1dd6198e = t_71afc2f220 * t_8693a5ec29;
+    let t_be061aa42c = t_1f1bcdc5f5 + t_cf1dd6198e;
+    let t_d0bbfc3e71 = pre.k_0c5804eaff * t_be061aa42c;
+    let t_f8e3ccd8f0 = pre.k_1d0e42591f * t_15a09aabfe;
+    let t_fc558d3c7b = t_07475f1773 + t_1f552d6cb7 + t_355ca1ee54 + t_44dd02b793
+        + t_54f629ac02 + t_629cc77f81 + t_87c8e47a68 + t_b16bc29f25 + t_b5236dae55
+        + t_d0bbfc3e71 + t_f8e3ccd8f0;
+    let t_3f9c292499 = pre.k_dd139a4452 * t_fc558d3c7b;
+    let t_689d6bbb38 = pre.k_1aebcca985 * t_ceb645a45a;
+    let t_6f977f94ef = pre.k_cff83f3ed4 * t_ac590f353a;
+    let t_8083f1e189 = pre.k_d388b979d5 * t_806bf0cea0;
+    let t_8c19c4b402 = pre.k_0785dda72d * t_8693a5ec29;
+    let t_914851e436 = pre.k_8530452554 * t_127bd83b2c;
+    let t_bc56a3482e = pre.k_2fc9c5318d * t_ba1705682e;
+    let t_bd38d2f3e4 = pre.k_307421223f * t_be061aa42c;
+    let t_daf7645635 = pre.k_39bed3a7a6 * t_8b886106e8;
+    let t_f7ae3799a9 = pre.k_904528bb42 * t_9ebdc0031b;
+    let t_0c89045a7f = t_15f597490a + t_2444dcdbe1 + t_3f9c292499 + t_689d6bbb38
+        + t_6f977f94ef + t_8083f1e189 + t_8c19c4b402 + t_914851e436 + t_bc56a3482e
+        + t_bd38d2f3e4 + t_daf7645635 + t_f7ae3799a9;
+    let t_187d75c1a8 = pre.k_9f1ff87e98 * t_8b886106e8;
+    let t_313ea4fd96 = pre.k_3c44e3c78b * t_806bf0cea0;
+    let t_5285ccf9cb = pre.k_76295191cc * t_e30ff2438e;
+    let t_56e63397a6 = pre.k_be061c9aca * t_be061aa42c;
+    let t_8cb4802b15 = pre.k_27eeb1cb1b * t_ceb645a45a;
+    let t_9d72bfa527 = pre.k_fd499ec30b * t_ba1705682e;
+    let t_b04b4a186c = pre.k_d0808b0b14 * t_8693a5ec29;
+    let t_c7e9fa6259 = pre.k_567814bc49 * t_fc558d3c7b;
+    let t_d3320be955 = pre.k_f35c2ac434 * t_15a09aabfe;
+    let t_d3d3a82f0c = pre.k_239b43c2c8 * t_9ebdc0031b;
+    let t_e9f84bc21e = pre.k_de44a40183 * t_ac590f353a;
+    let t_feff454c12 = pre.k_1da6faa454 * t_127bd83b2c;
+    let t_358117646e = t_187d75c1a8 + t_313ea4fd96 + t_5285ccf9cb + t_56e63397a6
+        + t_8cb4802b15 + t_9d72bfa527 + t_b04b4a186c + t_c7e9fa6259 + t_d3320be955
+        + t_d3d3a82f0c + t_e9f84bc21e + t_feff454c12;
+    let t_407bcba84d = pre.k_fff1e78db5 * t_806bf0cea0;
+    let t_55338e839b = pre.k_3ea267a80f * t_8b886106e8;
+    let t_7a7c1a772f = pre.k_e078c1639d * t_ba1705682e;
+    let t_a0e6171358 = pre.k_e9c75a9403 * t_fc558d3c7b;
+    let t_aad5dc8868 = pre.k_6792cfadb0 * t_e30ff2438e;
+    let t_c319e00ca2 = pre.k_15d9585469 * t_ac590f353a;
+    let t_c919fe3b47 = pre.k_e4762e8031 * t_127bd83b2c;
+    let t_ca79d0f992 = pre.k_f596632b82 * t_be061aa42c;
+    let t_e4883c0a47 = pre.k_6a957c577d * t_ceb645a45a;
+    let t_ee6a71c778 = pre.k_bcc7c9ad2e * t_15a09aabfe;
+    let t_f448d70bce = pre.k_978a8e7a94 * t_9ebdc0031b;
+    let t_f59567082c = pre.k_98b956d6ed * t_8693a5ec29;
+    let t_3c5d729b9a = t_407bcba84d + t_55338e839b + t_7a7c1a772f + t_a0e6171358
+        + t_aad5dc8868 + t_c319e00ca2 + t_c919fe3b47 + t_ca79d0f992 + t_e4883c0a47
+        + t_ee6a71c778 + t_f448d70bce + t_f59567082c;
+    let t_0dca5c832f = pre.k_5dcdd6a088 * t_9ebdc0031b;
+    let t_36e55e7b9b = pre.k_d3a9bf117b * t_127bd83b2c;
+    let t_8255dd4ca9 = pre.k_8445c10f07 * t_15a09aabfe;
+    let t_ac95634e04 = pre.k_797d85e99d * t_8b886106e8;
+    let t_acf9136385 = pre.k_f4071af2c4 * t_ba1705682e;
+    let t_ae3538673d = pre.k_b319645974 * t_e30ff2438e;
+    let t_b7e4ff111d = pre.k_e350dd84a4 * t_ceb645a45a;
+    let t_bea3443203 = pre.k_938ba61b6c * t_8693a5ec29;
+    let t_ca94270569 = pre.k_646d70aa1b * t_fc558d3c7b;
+    let t_e15a90bd31 = pre.k_f28e903dee * t_be061aa42c;
+    let t_e2f36fec9b = pre.k_7b60c20c79 * t_806bf0cea0;
+    let t_e6b1d1cb8c = pre.k_d0319c2058 * t_ac590f353a;
+    let t_e5daec4b4e = t_0dca5c832f + t_36e55e7b9b + t_8255dd4ca9 + t_ac95634e04
+        + t_acf9136385 + t_ae3538673d + t_b7e4ff111d + t_bea3443203 + t_ca94270569
+        + t_e15a90bd31 + t_e2f36fec9b + t_e6b1d1cb8c;
+    let t_011dc15de8 = pre.k_72409d55c7 * t_e30ff2438e;
+    let t_0916388712 = pre.k_e006658f72 * t_127bd83b2c;
+    let t_09fdc15c26 = pre.k_fb41bbe430 * t_8b886106e8;
+    let t_171b621ef6 = pre.k_532f87e7d3 * t_ceb645a45a;
+    let t_19941ab712 = pre.k_cb01dd4a04 * t_9ebdc0031b;
+    let t_1c07497c71 = pre.k_b2954d3e7f * t_8693a5ec29;
+    let t_62393d6d8f = pre.k_17b7474fd4 * t_ba1705682e;
+    let t_62cdfead1c = pre.k_5c591078e2 * t_15a09aabfe;
+    let t_7e01f75e4d = pre.k_0b5f56007b * t_ac590f353a;
+    let t_9a1b52c215 = pre.k_58b205fa1f * t_be061aa42c;
+    let t_adca6ad5b5 = pre.k_6096520585 * t_806bf0cea0;
+    let t_f1a4cf5d42 = pre.k_efbef55e34 * t_fc558d3c7b;
+    let t_efdad786ba = t_011dc15de8 + t_0916388712 + t_09fdc15c26 + t_171b621ef6
+        + t_19941ab712 + t_1c07497c71 + t_62393d6d8f + t_62cdfead1c + t_7e01f75e4d
+        + t_9a1b52c215 + t_adca6ad5b5 + t_f1a4cf5d42;
+    let t_05b8adce0a = pre.k_496147521f * t_be061aa42c;
+    let t_293cae7278 = pre.k_86dcd6393c * t_ceb645a45a;
+    let t_342e861ef8 = pre.k_c705324dbc * t_e30ff2438e;
+    let t_561ad2adf6 = pre.k_4a0ba342d2 * t_ba1705682e;
+    let t_797c4e65a5 = pre.k_096bbd8a18 * t_8b886106e8;
+    let t_99c9c6874f = pre.k_179042a996 * t_ac590f353a;
+    let t_ab6882978b = pre.k_462b20af07 * t_806bf0cea0;
+    let t_bad52f9b09 = pre.k_304b1c60f8 * t_fc558d3c7b;
+    let t_eb22f9e3cc = pre.k_3ae865ef1f * t_8693a5ec29;
+    let t_f02b849880 = pre.k_637c1dbae7 * t_15a09aabfe;
+    let t_fa45891364 = pre.k_586cb67e13 * t_9ebdc0031b;
+    let t_fac2371f1e = pre.k_f0fa149b98 * t_127bd83b2c;
+    let t_7da01a3fb7 = t_05b8adce0a + t_293cae7278 + t_342e861ef8 + t_561ad2adf6
+        + t_797c4e65a5 + t_99c9c6874f + t_ab6882978b + t_bad52f9b09 + t_eb22f9e3cc
+        + t_f02b849880 + t_fa45891364 + t_fac2371f1e;
+    let t_34ad63ea61 = pre.k_2f896baf15 * t_ba1705682e;
+    let t_5deabaf69f = pre.k_85f1e5b2ca * t_9ebdc0031b;
+    let t_68ec003dcb = pre.k_336e039c96 * t_8b886106e8;
+    let t_7ca628e252 = pre.k_6b13a314f2 * t_be061aa42c;
+    let t_a036e05313 = pre.k_484b9ab165 * t_e30ff2438e;
+    let t_a58ae2c18d = pre.k_fad868eec4 * t_fc558d3c7b;
+    let t_b210e2ad4e = pre.k_b5c84551e5 * t_15a09aabfe;
+    let t_b5779e233e = pre.k_0234c8921b * t_127bd83b2c;
+    let t_bf5b073e9c = pre.k_849b7e6315 * t_ceb645a45a;
+    let t_e4d794ef44 = pre.k_eb7fe0fe88 * t_ac590f353a;
+    let t_efa9da9cb8 = pre.k_b893595abb * t_8693a5ec29;
+    let t_f61b1e09e0 = pre.k_3741b6c1ba * t_806bf0cea0;
+    let t_81d3fb51b1 = t_34ad63ea61 + t_5deabaf69f + t_68ec003dcb + t_7ca628e252
+        + t_a036e05313 + t_a58ae2c18d + t_b210e2ad4e + t_b5779e233e + t_bf5b073e9c
+        + t_e4d794ef44 + t_efa9da9cb8 + t_f61b1e09e0;
+    let t_5adcbf7d17 = pre.k_8fc0ac1a33 * t_ba1705682e;
+    let t_6b971c7e1d = pre.k_c819fb2bc9 * t_806bf0cea0;
+    let t_6dcad4ecc3 = pre.k_30ddb83119 * t_8b886106e8;
+    let t_90fda9f05c = pre.k_071d26af11 * t_fc558d3c7b;
+    let t_9a9a486cca = pre.k_f3a74ce398 * t_e30ff2438e;
+    let t_bb002acd4c = pre.k_c76492b0c2 * t_ceb645a45a;
+    let t_cb28f7990d = pre.k_6c40c51ad9 * t_be061aa42c;
+    let t_cc699ab552 = pre.k_b5ead2e471 * t_127bd83b2c;
+    let t_ceb368dc52 = pre.k_d7766653a1 * t_15a09aabfe;
+    let t_d44d9162e1 = pre.k_c4e9c7bbe7 * t_ac590f353a;
+    let t_d81b126fc2 = pre.k_a4a6b119ef * t_9ebdc0031b;
+    let t_eaa04b71f7 = pre.k_0f9581bd80 * t_8693a5ec29;
+    let t_bfe826c0ff = t_5adcbf7d17 + t_6b971c7e1d + t_6dcad4ecc3 + t_90fda9f05c
+        + t_9a9a486cca + t_bb002acd4c + t_cb28f7990d + t_cc699ab552 + t_ceb368dc52
+        + t_d44d9162e1 + t_d81b126fc2 + t_eaa04b71f7;
+    let t_02293282ca = pre.k_032233c68f * t_15a09aabfe;
+    let t_083820e944 = pre.k_58158ff46b * t_806bf0cea0;
+    let t_12c127757c = pre.k_3b8d07f1c0 * t_8b886106e8;
+    let t_23c37b24fb = pre.k_3af5f233bc * t_fc558d3c7b;
+    let t_3956479bf6 = pre.k_af1e4a9453 * t_ba1705682e;
+    let t_3feed19fc5 = pre.k_362425c259 * t_ac590f353a;
+    let t_a9322a212e = pre.k_cd454b3f81 * t_ceb645a45a;
+    let t_b09858bc35 = pre.k_777763fba3 * t_127bd83b2c;
+    let t_b7e221855a = pre.k_c09d392460 * t_9ebdc0031b;
+    let t_c26996497b = pre.k_3e3c4b0c57 * t_8693a5ec29;
+    let t_cec330d0cb = pre.k_6a9a037ecb * t_be061aa42c;
+    let t_e7c2973f5c = pre.k_d857d2171d * t_e30ff2438e;
+    let t_cc21fa4b8c = t_02293282ca + t_083820e944 + t_12c127757c + t_23c37b24fb
+        + t_3956479bf6 + t_3feed19fc5 + t_a9322a212e + t_b09858bc35 + t_b7e221855a
+        + t_c26996497b + t_cec330d0cb + t_e7c2973f5c;
+    let t_0a7a876cbb = pre.k_1c6c00febc * t_be061aa42c;
+    let t_20fe59fdbf = pre.k_a4f956fa43 * t_127bd83b2c;
+    let t_2f647dd32f = pre.k_1c20b78445 * t_ba1705682e;
+    let t_349d148d6a = pre.k_022ce3e43d * t_e30ff2438e;
+    let t_4551971bb0 = pre.k_c3bbc3bd9f * t_8b886106e8;
+    let t_82d36e9491 = pre.k_58cfafbc6a * t_15a09aabfe;
+    let t_83bdd4b2e0 = pre.k_a7027d6c2b * t_8693a5ec29;
+    let t_86108d40ed = pre.k_7d4bc76564 * t_ceb645a45a;
+    let t_a60882d200 = pre.k_f9fe578f11 * t_806bf0cea0;
+    let t_de2567ded3 = pre.k_585b84f748 * t_9ebdc0031b;
+    let t_fb9e460540 = pre.k_7fc6925a3f * t_ac590f353a;
+    let t_b6710bdb05 = t_0a7a876cbb + t_20fe59fdbf + t_2f647dd32f + t_349d148d6a
+        + t_4551971bb0 + t_82d36e9491 + t_83bdd4b2e0 + t_86108d40ed + t_a60882d200
+        + t_de2567ded3 + t_fb9e460540;
+    let t_0d1ce1d34a = pre.k_dfb011aace * t_806bf0cea0;
+    let t_13cb497b93 = pre.k_ccc275d142 * t_ceb645a45a;
+    let t_1a590108d9 = pre.k_66c6a568d1 * t_8693a5ec29;
+    let t_1e9e43b96e = pre.k_ae69063b70 * t_ac590f353a;
+    let t_28048655a6 = pre.k_d648bd67d1 * t_e30ff2438e;
+    let t_834d502840 = pre.k_89e6f835aa * t_ba1705682e;
+    let t_b41f87366a = pre.k_4e5cc0cfcd * t_be061aa42c;
+    let t_c0e1fe428b = pre.k_9b95aee272 * t_15a09aabfe;
+    let t_cb48e41eb2 = pre.k_56e50639e0 * t_127bd83b2c;
+    let t_de17b155bf = pre.k_1bab14574d * t_8b886106e8;
+    let t_f58a1333d3 = pre.k_f741acff88 * t_9ebdc0031b;
+    let t_3012d226be = t_0d1ce1d34a + t_13cb497b93 + t_1a590108d9 + t_1e9e43b96e
+        + t_28048655a6 + t_834d502840 + t_b41f87366a + t_c0e1fe428b + t_cb48e41eb2
+        + t_de17b155bf + t_f58a1333d3;
+    let t_107443b61a = pre.k_201eddb6bf * t_127bd83b2c;
+    let t_149607e751 = pre.k_7b598c2308 * t_15a09aabfe;
+    let t_1c386d7da2 = pre.k_158370e401 * t_e30ff2438e;
+    let t_2bc591a6b5 = pre.k_7e47310b73 * t_ba1705682e;
+    let t_372de6dd1f = pre.k_ef3b14a9fb * t_806bf0cea0;
+    let t_4a4b049c63 = pre.k_1c4e6fad6b * t_ceb645a45a;
+    let t_600aa78d03 = pre.k_1cd2feea43 * t_8693a5ec29;
+    let t_83603b5bd5 = pre.k_252d87ecbc * t_8b886106e8;
+    let t_917bfa2b21 = pre.k_8b9b033d11 * t_ac590f353a;
+    let t_a7dbd6122b = pre.k_04060c5a2d * t_9ebdc0031b;
+    let t_fba94599e6 = pre.k_7fbfbbc049 * t_be061aa42c;
+    let t_f60486749d = t_107443b61a + t_149607e751 + t_1c386d7da2 + t_2bc591a6b5
+        + t_372de6dd1f + t_4a4b049c63 + t_600aa78d03 + t_83603b5bd5 + t_917bfa2b21
+        + t_a7dbd6122b + t_fba94599e6;
+    let t_1169d7c16b = pre.k_d66a3c53b7 * t_ba1705682e;
+    let t_25958d501c = pre.k_0c162c6ba0 * t_ceb645a45a;
+    let t_3f06623390 = pre.k_4cd3a89178 * t_8693a5ec29;
+    let t_7894fbf381 = pre.k_1490882336 * t_127bd83b2c;
+    let t_8819c4121d = pre.k_202686b37d * t_9ebdc0031b;
+    let t_88a0b394aa = pre.k_e0ce0589f5 * t_e30ff2438e;
+    let t_9038b7f598 = pre.k_b75ef57559 * t_806bf0cea0;
+    let t_9dd64f289f = pre.k_a531c9d02d * t_ac590f353a;
+    let t_a8d0f16b28 = pre.k_d1209c52a5 * t_8b886106e8;
+    let t_b7cc111e82 = pre.k_2bbcc232a7 * t_be061aa42c;
+    let t_e925db2738 = pre.k_b80521292c * t_15a09aabfe;
+    let t_25e7aadb76 = t_1169d7c16b + t_25958d501c + t_3f06623390 + t_7894fbf381
+        + t_8819c4121d + t_88a0b394aa + t_9038b7f598 + t_9dd64f289f + t_a8d0f16b28
+        + t_b7cc111e82 + t_e925db2738;
+    let t_366e6524f2 = pre.k_5a6b353a5c * t_127bd83b2c;
+    let t_44c2993a7e = pre.k_9b574eb02a * t_be061aa42c;
+    let t_49196f98a3 = pre.k_f0a9d48f1a * t_ba1705682e;
+    let t_4e834b6b5a = pre.k_5840247e4c * t_ac590f353a;
+    let t_7598800b3d = pre.k_1af0958f3f * t_806bf0cea0;
+    let t_82f38fa0e0 = pre.k_45477c3513 * t_8b886106e8;
+    let t_b21662ae3d = pre.k_0992d1be1c * t_e30ff2438e;
+    let t_d8cc455b62 = pre.k_c1c9598caf * t_9ebdc0031b;
+    let t_dd4428e004 = pre.k_4fbc6a204a * t_ceb645a45a;
+    let t_e73cd6210a = pre.k_cb18f099da * t_15a09aabfe;
+    let t_ee4623ef49 = pre.k_84666d3855 * t_8693a5ec29;
+    let t_3917aa202e = t_366e6524f2 + t_44c2993a7e + t_49196f98a3 + t_4e834b6b5a
+        + t_7598800b3d + t_82f38fa0e0 + t_b21662ae3d + t_d8cc455b62 + t_dd4428e004
+        + t_e73cd6210a + t_ee4623ef49;
+    let t_3483f596c1 = pre.k_faa77f4faa * t_ceb645a45a;
+    let t_4f34ee54a0 = pre.k_208a1e0ebc * t_e30ff2438e;
+    let t_6df6e54499 = pre.k_2d1c2f4661 * t_be061aa42c;
+    let t_781348f834 = pre.k_4239d10e46 * t_ba1705682e;
+    let t_8057c6e51d = pre.k_11d3b95f1b * t_ac590f353a;
+    let t_8a0024417d = pre.k_ebeb1c68c2 * t_9ebdc0031b;
+    let t_8abe3bd0f0 = pre.k_5110fd9890 * t_127bd83b2c;
+    let t_d149808af5 = pre.k_93a7ce10ce * t_8693a5ec29;
+    let t_f8a09b556c = pre.k_8647b0dd22 * t_806bf0cea0;
+    let t_f9de04ac11 = pre.k_7b951a0a5d * t_15a09aabfe;
+    let t_fccbbd944b = pre.k_4c02536293 * t_8b886106e8;
+    let t_0a27e1b9eb = t_3483f596c1 + t_4f34ee54a0 + t_6df6e54499 + t_781348f834
+        + t_8057c6e51d + t_8a0024417d + t_8abe3bd0f0 + t_d149808af5 + t_f8a09b556c
+        + t_f9de04ac11 + t_fccbbd944b;
+    let t_09e0b2cc4b = pre.k_d1a1d6b27d * t_e30ff2438e;
+    let t_34af9fe86f = pre.k_cdb2c6ca40 * t_8b886106e8;
+    let t_6e497ccaa4 = pre.k_716ad2abe8 * t_15a09aabfe;
+    let t_81b2aa3c0b = pre.k_a3475a96be * t_9ebdc0031b;
+    let t_85bef05b7b = pre.k_9278d4e7ae * t_127bd83b2c;
+    let t_aee3695fea = pre.k_4a1216fb58 * t_be061aa42c;
+    let t_cbec14c67e = pre.k_f2586d669b * t_ceb645a45a;
+    let t_d56880139f = pre.k_334486dc69 * t_ac590f353a;
+    let t_dda8f28fa1 = pre.k_37feeae8dc * t_806bf0cea0;
+    let t_e145b17876 = pre.k_a2e8651ace * t_ba1705682e;
+    let t_fd90f1f98a = pre.k_ffddb48a64 * t_8693a5ec29;
+    let t_c2b4da3e71 = t_09e0b2cc4b + t_34af9fe86f + t_6e497ccaa4 + t_81b2aa3c0b
+        + t_85bef05b7b + t_aee3695fea + t_cbec14c67e + t_d56880139f + t_dda8f28fa1
+        + t_e145b17876 + t_fd90f1f98a;
+    let t_4ad38f278f = pre.k_598b012295 * t_15a09aabfe;
+    let t_5ba5b95fb3 = pre.k_e5f9be8002 * t_e30ff2438e;
+    let t_68da05a600 = pre.k_ed2076edd1 * t_8693a5ec29;
+    let t_6b2646e65a = pre.k_21e41a89e6 * t_ac590f353a;
+    let t_71526d6f32 = pre.k_176e4e9bea * t_9ebdc0031b;
+    let t_7b8f092b40 = pre.k_77b201cdc4 * t_be061aa42c;
+    let t_ab38b3ee95 = pre.k_ad8eea54d1 * t_ba1705682e;
+    let t_ac96795be8 = pre.k_a05ef397fb * t_806bf0cea0;
+    let t_c1bc9c4b59 = pre.k_e090dc509b * t_127bd83b2c;
+    let t_d58d54e902 = pre.k_1506ba0d0e * t_ceb645a45a;
+    let t_e5a564edc3 = pre.k_82c488a55f * t_8b886106e8;
+    let t_8c68891208 = t_4ad38f278f + t_5ba5b95fb3 + t_68da05a600 + t_6b2646e65a
+        + t_71526d6f32 + t_7b8f092b40 + t_ab38b3ee95 + t_ac96795be8 + t_c1bc9c4b59
+        + t_d58d54e902 + t_e5a564edc3;
+    let t_028246b3e1 = pre.k_f547eb84f2 * t_ba1705682e;
+    let t_0f37f5132f = pre.k_b223deeebf * t_15a09aabfe;
+    let t_1087aa4618 = pre.k_b30d0c2327 * t_ac590f353a;
+    let t_5bf0b43263 = pre.k_1f31daef5c * t_9ebdc0031b;
+    let t_8c43b5b327 = pre.k_16b94098de * t_8693a5ec29;
+    let t_8cce9a5025 = pre.k_51a0fbadcb * t_127bd83b2c;
+    let t_99a485bd56 = pre.k_9510e77e5d * t_8b886106e8;
+    let t_a80b81a9cd = pre.k_baf3863d6f * t_be061aa42c;
+    let t_b11d12500b = pre.k_0a0e5a5e7a * t_806bf0cea0;
+    let t_be95be8052 = pre.k_7770d06960 * t_e30ff2438e;
+    let t_d98dceda07 = pre.k_3b20ecb7b0 * t_ceb645a45a;
+    let t_dccfa6fe9c = t_028246b3e1 + t_0f37f5132f + t_1087aa4618 + t_5bf0b43263
+        + t_8c43b5b327 + t_8cce9a5025 + t_99a485bd56 + t_a80b81a9cd + t_b11d12500b
+        + t_be95be8052 + t_d98dceda07;
+    let t_0db19f27da = pre.k_368264836d * t_9ebdc0031b;
+    let t_8672c961c5 = pre.k_1df7388c61 * t_8693a5ec29;
+    let t_868dfe5cab = pre.k_f9ea08a102 * t_ba1705682e;
+    let t_8985dc99b7 = pre.k_725ea30409 * t_ceb645a45a;
+    let t_8dacb35ec8 = pre.k_223e1bc05c * t_e30ff2438e;
+    let t_961f5ace66 = pre.k_fec85755e7 * t_be061aa42c;
+    let t_b1fed1143b = pre.k_bd52306eba * t_ac590f353a;
+    let t_b5539bd0e0 = pre.k_771ce1d36a * t_8b886106e8;
+    let t_c2db42d976 = pre.k_5742b8a8f4 * t_806bf0cea0;
+    let t_e8c4032f50 = pre.k_6dd12c6cac * t_15a09aabfe;
+    let t_e8d011b10e = pre.k_6403cef456 * t_127bd83b2c;
+    let t_3de055a56b = t_0db19f27da + t_8672c961c5 + t_868dfe5cab + t_8985dc99b7
+        + t_8dacb35ec8 + t_961f5ace66 + t_b1fed1143b + t_b5539bd0e0 + t_c2db42d976
+        + t_e8c4032f50 + t_e8d011b10e;
+    let t_33d2c31cf5 = pre.k_3352cf5f2d * t_9ebdc0031b;
+    let t_44073c958e = pre.k_48cc1bc30b * t_ba1705682e;
+    let t_58e367be8b = pre.k_7df53764c0 * t_ac590f353a;
+    let t_6ac1831ba2 = pre.k_e9e927d9f1 * t_8b886106e8;
+    let t_6dadb4d6f2 = pre.k_37803da5c3 * t_8693a5ec29;
+    let t_788afaba1a = pre.k_9081d5fc7a * t_15a09aabfe;
+    let t_c1ca9fa2ed = pre.k_09a2dacae5 * t_806bf0cea0;
+    let t_ccf02d3e1a = pre.k_6ef6428d49 * t_127bd83b2c;
+    let t_e674ac8479 = pre.k_254c34c3b1 * t_be061aa42c;
+    let t_f3632673a6 = pre.k_acb2bc8c71 * t_e30ff2438e;
+    let t_f667126f10 = pre.k_807002599b * t_ceb645a45a;
+    let t_551b370b6f = t_33d2c31cf5 + t_44073c958e + t_58e367be8b + t_6ac1831ba2
+        + t_6dadb4d6f2 + t_788afaba1a + t_c1ca9fa2ed + t_ccf02d3e1a + t_e674ac8479
+        + t_f3632673a6 + t_f667126f10;
     [
-        t_5fca6fccf9,
-        t_37d41520ae,
-        t_cc19a39e8e,
-        t_ac3e73f1a2,
-        t_57fa2262bf,
-        t_42a211895b,
-        t_75b7bc0c51,
-        t_079edc7dc0,
-        t_9ec41dd76c,
-        t_e3d11b234d,
-        t_3b7b831f52,
-        t_3f7753b032,
-        t_b0d271c448,
-        t_e216cc48df,
-        t_c845ce4a4e,
-        t_f3a394744a,
-        t_1e53c8ef22,
-        t_6cced2dedd,
-        t_6a44703840,
-        t_c379c1e47a,
-        t_4a2ffe47c0,
-        t_1fdf867bcf,
+        T::c(0.0),
+        t_0c89045a7f,
+        t_358117646e,
+        t_3c5d729b9a,
+        t_e5daec4b4e,
+        t_efdad786ba,
+        t_7da01a3fb7,
+        t_81d3fb51b1,
+        t_bfe826c0ff,
+        t_cc21fa4b8c,
+        t_b6710bdb05,
+        t_3012d226be,
+        t_f60486749d,
+        t_25e7aadb76,
+        t_3917aa202e,
+        t_0a27e1b9eb,
+        t_c2b4da3e71,
+        t_8c68891208,
+        t_dccfa6fe9c,
+        t_3de055a56b,
+        t_551b370b6f,
+        T::c(0.0),
     ]
 }
 ///The positions of every field's stations, field by field.
@@ -24398,230 +27486,62 @@ pub fn output_parameter_jacobian<T: Real>(
 ///- `165`: d(girder_force)/ddzeta2
 ///- `166`: d(girder_force)/ddzeta3
 ///- `167`: d(girder_force)/ddzeta4
-///- `168`: d(ramp_bending_moment_at_support)/dxi0
-///- `169`: d(ramp_bending_moment_at_support)/dxi1
-///- `170`: d(ramp_bending_moment_at_support)/dxi3
-///- `171`: d(ramp_bending_moment_at_support)/dxi4
-///- `172`: d(ramp_bending_moment_at_support)/dxi5
-///- `173`: d(ramp_bending_moment_at_support)/dxi6
-///- `174`: d(ramp_bending_moment_at_support)/droll
-///- `175`: d(ramp_bending_moment_at_support)/dyaw
-///- `176`: d(ramp_bending_moment_at_support)/dzeta1
-///- `177`: d(ramp_bending_moment_at_support)/dzeta2
-///- `178`: d(ramp_bending_moment_at_support)/dzeta3
-///- `179`: d(ramp_bending_moment_at_support)/dzeta4
-///- `180`: d(ramp_bending_moment_at_support)/ddxi0
-///- `181`: d(ramp_bending_moment_at_support)/ddxi1
-///- `182`: d(ramp_bending_moment_at_support)/ddxi3
-///- `183`: d(ramp_bending_moment_at_support)/ddxi4
-///- `184`: d(ramp_bending_moment_at_support)/ddxi5
-///- `185`: d(ramp_bending_moment_at_support)/ddxi6
-///- `186`: d(ramp_bending_moment_at_support)/ddroll
-///- `187`: d(ramp_bending_moment_at_support)/ddyaw
-///- `188`: d(ramp_bending_moment_at_support)/ddzeta1
-///- `189`: d(ramp_bending_moment_at_support)/ddzeta2
-///- `190`: d(ramp_bending_moment_at_support)/ddzeta3
-///- `191`: d(ramp_bending_moment_at_support)/ddzeta4
-///- `192`: d(ramp_bending_moment_at_pivot)/dxi0
-///- `193`: d(ramp_bending_moment_at_pivot)/dxi1
-///- `194`: d(ramp_bending_moment_at_pivot)/dxi3
-///- `195`: d(ramp_bending_moment_at_pivot)/dxi4
-///- `196`: d(ramp_bending_moment_at_pivot)/dxi5
-///- `197`: d(ramp_bending_moment_at_pivot)/dxi6
-///- `198`: d(ramp_bending_moment_at_pivot)/droll
-///- `199`: d(ramp_bending_moment_at_pivot)/dyaw
-///- `200`: d(ramp_bending_moment_at_pivot)/dzeta1
-///- `201`: d(ramp_bending_moment_at_pivot)/dzeta2
-///- `202`: d(ramp_bending_moment_at_pivot)/dzeta3
-///- `203`: d(ramp_bending_moment_at_pivot)/dzeta4
-///- `204`: d(ramp_bending_moment_at_pivot)/ddxi0
-///- `205`: d(ramp_bending_moment_at_pivot)/ddxi1
-///- `206`: d(ramp_bending_moment_at_pivot)/ddxi3
-///- `207`: d(ramp_bending_moment_at_pivot)/ddxi4
-///- `208`: d(ramp_bending_moment_at_pivot)/ddxi5
-///- `209`: d(ramp_bending_moment_at_pivot)/ddxi6
-///- `210`: d(ramp_bending_moment_at_pivot)/ddroll
-///- `211`: d(ramp_bending_moment_at_pivot)/ddyaw
-///- `212`: d(ramp_bending_moment_at_pivot)/ddzeta1
-///- `213`: d(ramp_bending_moment_at_pivot)/ddzeta2
-///- `214`: d(ramp_bending_moment_at_pivot)/ddzeta3
-///- `215`: d(ramp_bending_moment_at_pivot)/ddzeta4
-///- `216`: d(ramp_bending_stress_at_support)/dxi0
-///- `217`: d(ramp_bending_stress_at_support)/dxi1
-///- `218`: d(ramp_bending_stress_at_support)/dxi3
-///- `219`: d(ramp_bending_stress_at_support)/dxi4
-///- `220`: d(ramp_bending_stress_at_support)/dxi5
-///- `221`: d(ramp_bending_stress_at_support)/dxi6
-///- `222`: d(ramp_bending_stress_at_support)/droll
-///- `223`: d(ramp_bending_stress_at_support)/dyaw
-///- `224`: d(ramp_bending_stress_at_support)/dzeta1
-///- `225`: d(ramp_bending_stress_at_support)/dzeta2
-///- `226`: d(ramp_bending_stress_at_support)/dzeta3
-///- `227`: d(ramp_bending_stress_at_support)/dzeta4
-///- `228`: d(ramp_bending_stress_at_support)/ddxi0
-///- `229`: d(ramp_bending_stress_at_support)/ddxi1
-///- `230`: d(ramp_bending_stress_at_support)/ddxi3
-///- `231`: d(ramp_bending_stress_at_support)/ddxi4
-///- `232`: d(ramp_bending_stress_at_support)/ddxi5
-///- `233`: d(ramp_bending_stress_at_support)/ddxi6
-///- `234`: d(ramp_bending_stress_at_support)/ddroll
-///- `235`: d(ramp_bending_stress_at_support)/ddyaw
-///- `236`: d(ramp_bending_stress_at_support)/ddzeta1
-///- `237`: d(ramp_bending_stress_at_support)/ddzeta2
-///- `238`: d(ramp_bending_stress_at_support)/ddzeta3
-///- `239`: d(ramp_bending_stress_at_support)/ddzeta4
-///- `240`: d(ramp_bending_strain_at_support)/dxi0
-///- `241`: d(ramp_bending_strain_at_support)/dxi1
-///- `242`: d(ramp_bending_strain_at_support)/dxi3
-///- `243`: d(ramp_bending_strain_at_support)/dxi4
-///- `244`: d(ramp_bending_strain_at_support)/dxi5
-///- `245`: d(ramp_bending_strain_at_support)/dxi6
-///- `246`: d(ramp_bending_strain_at_support)/droll
-///- `247`: d(ramp_bending_strain_at_support)/dyaw
-///- `248`: d(ramp_bending_strain_at_support)/dzeta1
-///- `249`: d(ramp_bending_strain_at_support)/dzeta2
-///- `250`: d(ramp_bending_strain_at_support)/dzeta3
-///- `251`: d(ramp_bending_strain_at_support)/dzeta4
-///- `252`: d(ramp_bending_strain_at_support)/ddxi0
-///- `253`: d(ramp_bending_strain_at_support)/ddxi1
-///- `254`: d(ramp_bending_strain_at_support)/ddxi3
-///- `255`: d(ramp_bending_strain_at_support)/ddxi4
-///- `256`: d(ramp_bending_strain_at_support)/ddxi5
-///- `257`: d(ramp_bending_strain_at_support)/ddxi6
-///- `258`: d(ramp_bending_strain_at_support)/ddroll
-///- `259`: d(ramp_bending_strain_at_support)/ddyaw
-///- `260`: d(ramp_bending_strain_at_support)/ddzeta1
-///- `261`: d(ramp_bending_strain_at_support)/ddzeta2
-///- `262`: d(ramp_bending_strain_at_support)/ddzeta3
-///- `263`: d(ramp_bending_strain_at_support)/ddzeta4
-///- `264`: d(ramp_shear_force_at_pivot)/dxi0
-///- `265`: d(ramp_shear_force_at_pivot)/dxi1
-///- `266`: d(ramp_shear_force_at_pivot)/dxi3
-///- `267`: d(ramp_shear_force_at_pivot)/dxi4
-///- `268`: d(ramp_shear_force_at_pivot)/dxi5
-///- `269`: d(ramp_shear_force_at_pivot)/dxi6
-///- `270`: d(ramp_shear_force_at_pivot)/droll
-///- `271`: d(ramp_shear_force_at_pivot)/dyaw
-///- `272`: d(ramp_shear_force_at_pivot)/dzeta1
-///- `273`: d(ramp_shear_force_at_pivot)/dzeta2
-///- `274`: d(ramp_shear_force_at_pivot)/dzeta3
-///- `275`: d(ramp_shear_force_at_pivot)/dzeta4
-///- `276`: d(ramp_shear_force_at_pivot)/ddxi0
-///- `277`: d(ramp_shear_force_at_pivot)/ddxi1
-///- `278`: d(ramp_shear_force_at_pivot)/ddxi3
-///- `279`: d(ramp_shear_force_at_pivot)/ddxi4
-///- `280`: d(ramp_shear_force_at_pivot)/ddxi5
-///- `281`: d(ramp_shear_force_at_pivot)/ddxi6
-///- `282`: d(ramp_shear_force_at_pivot)/ddroll
-///- `283`: d(ramp_shear_force_at_pivot)/ddyaw
-///- `284`: d(ramp_shear_force_at_pivot)/ddzeta1
-///- `285`: d(ramp_shear_force_at_pivot)/ddzeta2
-///- `286`: d(ramp_shear_force_at_pivot)/ddzeta3
-///- `287`: d(ramp_shear_force_at_pivot)/ddzeta4
-///- `288`: d(ramp_shear_force_below_support)/dxi0
-///- `289`: d(ramp_shear_force_below_support)/dxi1
-///- `290`: d(ramp_shear_force_below_support)/dxi3
-///- `291`: d(ramp_shear_force_below_support)/dxi4
-///- `292`: d(ramp_shear_force_below_support)/dxi5
-///- `293`: d(ramp_shear_force_below_support)/dxi6
-///- `294`: d(ramp_shear_force_below_support)/droll
-///- `295`: d(ramp_shear_force_below_support)/dyaw
-///- `296`: d(ramp_shear_force_below_support)/dzeta1
-///- `297`: d(ramp_shear_force_below_support)/dzeta2
-///- `298`: d(ramp_shear_force_below_support)/dzeta3
-///- `299`: d(ramp_shear_force_below_support)/dzeta4
-///- `300`: d(ramp_shear_force_below_support)/ddxi0
-///- `301`: d(ramp_shear_force_below_support)/ddxi1
-///- `302`: d(ramp_shear_force_below_support)/ddxi3
-///- `303`: d(ramp_shear_force_below_support)/ddxi4
-///- `304`: d(ramp_shear_force_below_support)/ddxi5
-///- `305`: d(ramp_shear_force_below_support)/ddxi6
-///- `306`: d(ramp_shear_force_below_support)/ddroll
-///- `307`: d(ramp_shear_force_below_support)/ddyaw
-///- `308`: d(ramp_shear_force_below_support)/ddzeta1
-///- `309`: d(ramp_shear_force_below_support)/ddzeta2
-///- `310`: d(ramp_shear_force_below_support)/ddzeta3
-///- `311`: d(ramp_shear_force_below_support)/ddzeta4
-///- `312`: d(ramp_shear_force_above_support)/dxi0
-///- `313`: d(ramp_shear_force_above_support)/dxi1
-///- `314`: d(ramp_shear_force_above_support)/dxi3
-///- `315`: d(ramp_shear_force_above_support)/dxi4
-///- `316`: d(ramp_shear_force_above_support)/dxi5
-///- `317`: d(ramp_shear_force_above_support)/dxi6
-///- `318`: d(ramp_shear_force_above_support)/droll
-///- `319`: d(ramp_shear_force_above_support)/dyaw
-///- `320`: d(ramp_shear_force_above_support)/dzeta1
-///- `321`: d(ramp_shear_force_above_support)/dzeta2
-///- `322`: d(ramp_shear_force_above_support)/dzeta3
-///- `323`: d(ramp_shear_force_above_support)/dzeta4
-///- `324`: d(ramp_shear_force_above_support)/ddxi0
-///- `325`: d(ramp_shear_force_above_support)/ddxi1
-///- `326`: d(ramp_shear_force_above_support)/ddxi3
-///- `327`: d(ramp_shear_force_above_support)/ddxi4
-///- `328`: d(ramp_shear_force_above_support)/ddxi5
-///- `329`: d(ramp_shear_force_above_support)/ddxi6
-///- `330`: d(ramp_shear_force_above_support)/ddroll
-///- `331`: d(ramp_shear_force_above_support)/ddyaw
-///- `332`: d(ramp_shear_force_above_support)/ddzeta1
-///- `333`: d(ramp_shear_force_above_support)/ddzeta2
-///- `334`: d(ramp_shear_force_above_support)/ddzeta3
-///- `335`: d(ramp_shear_force_above_support)/ddzeta4
-///- `336`: d(ramp_shear_jump_at_support)/dxi0
-///- `337`: d(ramp_shear_jump_at_support)/dxi1
-///- `338`: d(ramp_shear_jump_at_support)/dxi3
-///- `339`: d(ramp_shear_jump_at_support)/dxi4
-///- `340`: d(ramp_shear_jump_at_support)/dxi5
-///- `341`: d(ramp_shear_jump_at_support)/dxi6
-///- `342`: d(ramp_shear_jump_at_support)/droll
-///- `343`: d(ramp_shear_jump_at_support)/dyaw
-///- `344`: d(ramp_shear_jump_at_support)/dzeta1
-///- `345`: d(ramp_shear_jump_at_support)/dzeta2
-///- `346`: d(ramp_shear_jump_at_support)/dzeta3
-///- `347`: d(ramp_shear_jump_at_support)/dzeta4
-///- `348`: d(ramp_shear_jump_at_support)/ddxi0
-///- `349`: d(ramp_shear_jump_at_support)/ddxi1
-///- `350`: d(ramp_shear_jump_at_support)/ddxi3
-///- `351`: d(ramp_shear_jump_at_support)/ddxi4
-///- `352`: d(ramp_shear_jump_at_support)/ddxi5
-///- `353`: d(ramp_shear_jump_at_support)/ddxi6
-///- `354`: d(ramp_shear_jump_at_support)/ddroll
-///- `355`: d(ramp_shear_jump_at_support)/ddyaw
-///- `356`: d(ramp_shear_jump_at_support)/ddzeta1
-///- `357`: d(ramp_shear_jump_at_support)/ddzeta2
-///- `358`: d(ramp_shear_jump_at_support)/ddzeta3
-///- `359`: d(ramp_shear_jump_at_support)/ddzeta4
-///- `360`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
-///- `361`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
-///- `362`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
-///- `363`: d(ramp_lateral_bending_moment_at_pivot)/dxi4
-///- `364`: d(ramp_lateral_bending_moment_at_pivot)/dxi5
-///- `365`: d(ramp_lateral_bending_moment_at_pivot)/dxi6
-///- `366`: d(ramp_lateral_bending_moment_at_pivot)/droll
-///- `367`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
-///- `368`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
-///- `369`: d(ramp_lateral_bending_moment_at_pivot)/dzeta2
-///- `370`: d(ramp_lateral_bending_moment_at_pivot)/dzeta3
-///- `371`: d(ramp_lateral_bending_moment_at_pivot)/dzeta4
-///- `372`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
-///- `373`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
-///- `374`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
-///- `375`: d(ramp_lateral_bending_moment_at_pivot)/ddxi4
-///- `376`: d(ramp_lateral_bending_moment_at_pivot)/ddxi5
-///- `377`: d(ramp_lateral_bending_moment_at_pivot)/ddxi6
-///- `378`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
-///- `379`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
-///- `380`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
-///- `381`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta2
-///- `382`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta3
-///- `383`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta4
+///- `168`: d(ramp_bending_strain_at_support)/dxi0
+///- `169`: d(ramp_bending_strain_at_support)/dxi1
+///- `170`: d(ramp_bending_strain_at_support)/dxi3
+///- `171`: d(ramp_bending_strain_at_support)/dxi4
+///- `172`: d(ramp_bending_strain_at_support)/dxi5
+///- `173`: d(ramp_bending_strain_at_support)/dxi6
+///- `174`: d(ramp_bending_strain_at_support)/droll
+///- `175`: d(ramp_bending_strain_at_support)/dyaw
+///- `176`: d(ramp_bending_strain_at_support)/dzeta1
+///- `177`: d(ramp_bending_strain_at_support)/dzeta2
+///- `178`: d(ramp_bending_strain_at_support)/dzeta3
+///- `179`: d(ramp_bending_strain_at_support)/dzeta4
+///- `180`: d(ramp_bending_strain_at_support)/ddxi0
+///- `181`: d(ramp_bending_strain_at_support)/ddxi1
+///- `182`: d(ramp_bending_strain_at_support)/ddxi3
+///- `183`: d(ramp_bending_strain_at_support)/ddxi4
+///- `184`: d(ramp_bending_strain_at_support)/ddxi5
+///- `185`: d(ramp_bending_strain_at_support)/ddxi6
+///- `186`: d(ramp_bending_strain_at_support)/ddroll
+///- `187`: d(ramp_bending_strain_at_support)/ddyaw
+///- `188`: d(ramp_bending_strain_at_support)/ddzeta1
+///- `189`: d(ramp_bending_strain_at_support)/ddzeta2
+///- `190`: d(ramp_bending_strain_at_support)/ddzeta3
+///- `191`: d(ramp_bending_strain_at_support)/ddzeta4
+///- `192`: d(ramp_lateral_bending_moment_at_pivot)/dxi0
+///- `193`: d(ramp_lateral_bending_moment_at_pivot)/dxi1
+///- `194`: d(ramp_lateral_bending_moment_at_pivot)/dxi3
+///- `195`: d(ramp_lateral_bending_moment_at_pivot)/dxi4
+///- `196`: d(ramp_lateral_bending_moment_at_pivot)/dxi5
+///- `197`: d(ramp_lateral_bending_moment_at_pivot)/dxi6
+///- `198`: d(ramp_lateral_bending_moment_at_pivot)/droll
+///- `199`: d(ramp_lateral_bending_moment_at_pivot)/dyaw
+///- `200`: d(ramp_lateral_bending_moment_at_pivot)/dzeta1
+///- `201`: d(ramp_lateral_bending_moment_at_pivot)/dzeta2
+///- `202`: d(ramp_lateral_bending_moment_at_pivot)/dzeta3
+///- `203`: d(ramp_lateral_bending_moment_at_pivot)/dzeta4
+///- `204`: d(ramp_lateral_bending_moment_at_pivot)/ddxi0
+///- `205`: d(ramp_lateral_bending_moment_at_pivot)/ddxi1
+///- `206`: d(ramp_lateral_bending_moment_at_pivot)/ddxi3
+///- `207`: d(ramp_lateral_bending_moment_at_pivot)/ddxi4
+///- `208`: d(ramp_lateral_bending_moment_at_pivot)/ddxi5
+///- `209`: d(ramp_lateral_bending_moment_at_pivot)/ddxi6
+///- `210`: d(ramp_lateral_bending_moment_at_pivot)/ddroll
+///- `211`: d(ramp_lateral_bending_moment_at_pivot)/ddyaw
+///- `212`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta1
+///- `213`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta2
+///- `214`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta3
+///- `215`: d(ramp_lateral_bending_moment_at_pivot)/ddzeta4
 ///
-///Total ops: 60 per call (180 hoisted to `Prepared::new`; 790 in the expression trees before elimination).
+///Total ops: 60 per call (121 hoisted to `Prepared::new`; 580 in the expression trees before elimination).
 pub fn observed_jacobian<T: Real>(
     pre: &Prepared<T>,
     q: &[T; N],
     v: &[T; N],
     u: &[T; NU],
-) -> [T; 384] {
+) -> [T; 216] {
     let contact_a_left = u[2];
     let contact_a_right = u[3];
     let contact_d_left = u[4];
@@ -24857,178 +27777,10 @@ pub fn observed_jacobian<T: Real>(
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),
-        pre.k_1eec231cb0,
-        pre.k_2633d01cb4,
-        pre.k_30fd691cbb,
-        pre.k_3845161cbf,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fa83c012d4,
-        pre.k_cf33f712bc,
-        pre.k_c7d0be12b8,
-        pre.k_e12a4d12c6,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb69de3ec0,
-        pre.k_f2b1eb3ec4,
-        pre.k_fa15243ec8,
-        pre.k_04c2d13ece,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
         pre.k_4b0299fdc8,
         pre.k_1fb350fdaf,
         pre.k_185017fdab,
         pre.k_31a926fdb9,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_eb509e625d,
-        pre.k_f298cb6260,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_fe83e9a86f,
-        pre.k_f3d5bca868,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_0c14d04b3b,
-        pre.k_04cca74b37,
-        pre.k_fa1e7a4b31,
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        T::c(0.0),
-        pre.k_799debf4b0,
-        T::c(0.0),
-        T::c(0.0),
         T::c(0.0),
         T::c(0.0),
         T::c(0.0),

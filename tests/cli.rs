@@ -2207,7 +2207,7 @@ fn salvo_reports_every_rocket_and_the_whole_salvo() {
     let j = json(&o);
     // The 26 intervals, and four more on each side of each interior peak.
     let n = j["scan"].as_array().unwrap().len();
-    assert!(n > 26 && (n - 26) % 8 == 0, "{n} points");
+    assert!(n > 26 && (n - 26).is_multiple_of(8), "{n} points");
     assert_eq!(j["natural_periods_s"].as_array().unwrap().len(), 3);
     let t1 = j["natural_periods_s"][0].as_f64().unwrap();
     assert!((0.1..0.2).contains(&t1), "{j}");

@@ -73,72 +73,9 @@ fn at_rest_the_support_and_girder_forces_balance_the_weights_and_their_moments()
     }
 }
 
-/// The ramp at rest is statically determinate over the cylinder: the overhang a = l10 − l9
-/// under its own weight q4 cos β hogs it by q4 cos β a²/2 there (the largest moment along the
-/// ramp, as the span's moment falls from it to 0 at the pin), and the cylinder carries
-/// q4 cos β l10²/(2 l9) (the rocket at the pivot loads the pin alone). The ramp of N shape
-/// functions converges to them (within 1 % from N = 4, the first to hold a quartic on each
-/// side of the cylinder); the one-term ramp bends uniformly and has no shear.
-#[test]
-fn the_ramp_moment_and_cylinder_force_at_rest_converge_to_statics() {
-    println!("| N | M(l9) [N m] | error | max |M| along the ramp [N m] | at [m] | error | shear jump at l9 [N] | error |");
-    for n in 1..=6 {
-        let (l, p) = launch("complete", Some(n), None);
-        let s = &l.summary;
-        let beta = p.alpha - at_rest(s, "xi1_rad");
-        let q = p.rho_a * p.g * beta.cos();
-        let a = p.l10 - p.l9;
-        let exact_moment = -q * a * a / 2.0;
-        let exact_cylinder = q * p.l10 * p.l10 / (2.0 * p.l9);
-        let moment = at_rest(s, "ramp_bending_moment_at_support_n_m");
-        let d = s.ramp_bending_moment_diagram.as_ref().unwrap();
-        let (k, peak) = d
-            .at_rest_n_m
-            .iter()
-            .enumerate()
-            .max_by(|x, y| x.1.abs().total_cmp(&y.1.abs()))
-            .unwrap();
-        let cylinder = s.static_state.get("ramp_shear_jump_at_support_n").copied();
-        let e_m = moment / exact_moment - 1.0;
-        let e_peak = peak.abs() / exact_moment.abs() - 1.0;
-        let e_c = cylinder.map(|c| c / exact_cylinder - 1.0);
-        println!(
-            "| {n} | {moment:.1} | {e_m:+.2e} | {:.1} | {:.3} | {e_peak:+.2e} | {} | {} |",
-            peak.abs(),
-            d.position_m[k],
-            cylinder.map_or("-".into(), |c| format!("{c:.1}")),
-            e_c.map_or("-".into(), |e| format!("{e:+.2e}")),
-        );
-        if n == 1 {
-            // Uniform: the same moment at every station, and no cylinder reaction.
-            assert!(d
-                .at_rest_n_m
-                .iter()
-                .all(|m| (m / moment - 1.0).abs() < 1e-12));
-            assert!(cylinder.is_none());
-        }
-        // From N = 4, whose quartic holds the exact overhang's deflection (N = 3: 13 % short).
-        if n >= 4 {
-            assert!(e_m.abs() < 0.01, "N = {n}: M(l9) off by {e_m:e}");
-            assert!(e_peak.abs() < 0.01, "N = {n}: max |M| off by {e_peak:e}");
-            assert!(
-                (d.position_m[k] - p.l9).abs() < 1e-9,
-                "the largest |M| is over the cylinder"
-            );
-        }
-        if let Some(e) = e_c.filter(|_| n >= 4) {
-            assert!(e.abs() < 0.01, "N = {n}: cylinder force off by {e:e}");
-        }
-    }
-}
-
-/// A model whose moment over the support at rest misses the statics by more than 5 % says so
-/// in the launch's warnings, naming the model to use: on the reference launcher and on a
-/// heavier, longer one (a 300 mm class pack), every N below 4 and the paper's model; from
-/// N = 4 no warning.
-#[test]
-fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
-    let pack = Case::reference()
+/// A heavier, longer pack than the reference one (a 300 mm class): a second geometry.
+fn pack() -> Case {
+    Case::reference()
         .with("ramp_mass_per_length", 700.0)
         .unwrap()
         .with("ramp_length", 7.6)
@@ -148,8 +85,81 @@ fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
         .with("ramp_area_moment", 2.5e-3)
         .unwrap()
         .with("chassis_mass", 22000.0)
-        .unwrap();
-    for (name, case) in [("reference", Case::reference()), ("pack", pack)] {
+        .unwrap()
+}
+
+/// At rest the ramp is a beam on the pin P and the cylinder at l9 under its weight, q = q4 cos β
+/// across it (the rocket and the riding rockets at P load the pin alone): the overhang hogs by
+/// M(x) = −q (l10 − x)²/2, the span by that plus (l9 − x) F with F = q l10²/(2 l9), and the
+/// shear is V(x) = −q (l10 − x), plus F below l9. The moment and the shear come from the
+/// loads on the ramp (force summation), so they are these statics for any number of shape
+/// functions: at every station of the diagram and at the pivot and the cylinder, to 1e-9 of
+/// the largest, on the reference launcher and on a heavier, longer pack.
+#[test]
+fn at_rest_the_moment_and_shear_along_the_ramp_are_the_statics_for_any_number_of_shape_functions() {
+    println!("| launcher | N | M(l9) [N m] | statics [N m] | worst station error | V(0) [N] | V(l9-) [N] | V(l9+) [N] | worst shear error |");
+    for (name, case) in [("reference", Case::reference()), ("pack", pack())] {
+        for n in [1, 2, 4, 6] {
+            let info = registry::resolve("complete", Some(n)).unwrap();
+            let l = simulate(&case, info, &Settings::default()).unwrap();
+            let s = &l.summary;
+            let p = P::new(&case.for_model(info).unwrap().resolved);
+            let beta = p.alpha - at_rest(s, "xi1_rad");
+            let q = p.rho_a * p.g * beta.cos();
+            let cylinder = q * p.l10 * p.l10 / (2.0 * p.l9);
+            let moment = |x: f64| {
+                let below = if x < p.l9 { (p.l9 - x) * cylinder } else { 0.0 };
+                -q * (p.l10 - x).powi(2) / 2.0 + below
+            };
+            let largest = q * (p.l10 - p.l9).powi(2) / 2.0;
+            let d = s.ramp_bending_moment_diagram.as_ref().unwrap();
+            let worst = d
+                .position_m
+                .iter()
+                .zip(&d.at_rest_n_m)
+                .map(|(&x, &m)| (m - moment(x)).abs() / largest)
+                .fold(0.0, f64::max);
+            let at_support = at_rest(s, "ramp_bending_moment_at_support_n_m");
+            let shears = [
+                ("ramp_shear_force_at_pivot_n", -q * p.l10 + cylinder),
+                (
+                    "ramp_shear_force_below_support_n",
+                    -q * (p.l10 - p.l9) + cylinder,
+                ),
+                ("ramp_shear_force_above_support_n", -q * (p.l10 - p.l9)),
+            ];
+            let worst_shear = shears
+                .iter()
+                .map(|(k, e)| (at_rest(s, k) - e).abs() / (q * p.l10))
+                .fold(0.0, f64::max);
+            println!(
+                "| {name} | {n} | {at_support:.2} | {:.2} | {worst:.1e} | {:.2} | {:.2} | {:.2} | {worst_shear:.1e} |",
+                moment(p.l9),
+                at_rest(s, shears[0].0),
+                at_rest(s, shears[1].0),
+                at_rest(s, shears[2].0),
+            );
+            assert!(
+                ((at_support - moment(p.l9)) / largest).abs() < 1e-9,
+                "{name} N = {n}: M(l9) {at_support} against {}",
+                moment(p.l9)
+            );
+            assert!(worst < 1e-9, "{name} N = {n}: a station off by {worst:e}");
+            assert!(
+                worst_shear < 1e-9,
+                "{name} N = {n}: a shear off by {worst_shear:e}"
+            );
+        }
+    }
+}
+
+/// A model whose moment over the support at rest misses the statics by more than 5 % says so
+/// in the launch's warnings, naming the model to use: the paper's model (its moment is its
+/// one shape function's curvature), on the reference launcher and on a heavier, longer pack;
+/// the complete models, whose moments come from the loads, at any N not.
+#[test]
+fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
+    for (name, case) in [("reference", Case::reference()), ("pack", pack())] {
         for (model, n) in [
             ("paper", 1),
             ("complete", 1),
@@ -166,7 +176,7 @@ fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
                 .iter()
                 .find(|w| w.contains("not converged"));
             println!("{name} {}: {warning:?}", info.name);
-            if model == "complete" && n >= 4 {
+            if model == "complete" {
                 assert!(warning.is_none(), "{name} {}: {warning:?}", info.name);
             } else {
                 let w = warning.unwrap_or_else(|| panic!("{name} {}: no warning", info.name));
@@ -178,6 +188,55 @@ fn a_model_whose_moments_miss_the_statics_at_rest_says_so() {
         }
     }
 }
+
+/// During a launch the moments from the loads converge with the number of shape functions:
+/// the largest |M| along the ramp and over the cylinder of N = 1…5 against N = 6, on the
+/// reference launcher and on a heavier, longer pack (the table is printed).
+#[test]
+fn the_launch_moments_from_the_loads_converge_with_the_number_of_shape_functions() {
+    println!("| launcher | N | max |M| along [N m] | at [m] | at [s] | against N = 6 | max |M(l9)| [N m] | against N = 6 |");
+    for (name, case) in [("reference", Case::reference()), ("pack", pack())] {
+        let peaks: Vec<(f64, f64, f64, f64)> = (1..=6)
+            .map(|n| {
+                let info = registry::resolve("complete", Some(n)).unwrap();
+                let l = simulate(&case, info, &Settings::default()).unwrap();
+                let loads = &l.summary.extremes.loads;
+                let get = |k: &str| loads.get(k).unwrap();
+                (
+                    get("max_abs_ramp_bending_moment_n_m"),
+                    get("max_abs_ramp_bending_moment_at_m"),
+                    get("max_abs_ramp_bending_moment_time_s"),
+                    get("max_abs_ramp_bending_moment_at_support_n_m"),
+                )
+            })
+            .collect();
+        let (along6, support6) = (peaks[5].0, peaks[5].3);
+        for (k, &(along, at, t, support)) in peaks.iter().enumerate() {
+            let (e_along, e_support) = (along / along6 - 1.0, support / support6 - 1.0);
+            println!(
+                "| {name} | {} | {along:.1} | {at:.3} | {t:.5} | {:+.2} % | {support:.1} | {:+.2} % |",
+                k + 1,
+                100.0 * e_along,
+                100.0 * e_support
+            );
+            assert!(
+                e_along.abs() < TOLERANCE_AGAINST_SIX[k],
+                "{name} N = {}: the peak along the ramp off N = 6 by {e_along:e}",
+                k + 1
+            );
+            assert!(
+                e_support.abs() < TOLERANCE_AGAINST_SIX[k],
+                "{name} N = {}: the peak over the cylinder off N = 6 by {e_support:e}",
+                k + 1
+            );
+        }
+    }
+}
+
+/// How far the peak moments of N = 1…6 may lie from N = 6's (measured: N = 1 4.7 % on the
+/// reference launcher and 0.4 % on the pack, N = 2 1.1 %, N = 3 0.7 %, N = 4 and 5 0.16 %;
+/// the curvature's of N = 1 was 61 % short).
+const TOLERANCE_AGAINST_SIX: [f64; 6] = [0.06, 0.015, 0.01, 0.0025, 0.0025, 1e-15];
 
 /// Rows left out on each side of the rocket's crossing of the cylinder.
 const CROSSING_ROWS: usize = 10;

@@ -228,7 +228,7 @@ pub fn functions(model: &Model, d: &Derived) -> Vec<Function> {
         f(
             "field_values",
             "The values of every field at its stations, field by field.",
-            Arguments::State,
+            Arguments::StateAndAccelerations,
             field_values,
         ),
         f(
@@ -636,9 +636,9 @@ pub fn module(
                 out[..o.len()].copy_from_slice(&o);
             }
 
-            fn field_values(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], out: &mut [f64]) {
+            fn field_values(pre: &#runtime::Prepared, q: &[f64; N], v: &[f64; N], u: &[f64; MAX_INPUTS], a: &[f64; N], out: &mut [f64]) {
                 let pre: &Prepared<f64> = pre.get();
-                let o = field_values(pre, q, v, inputs(u));
+                let o = field_values(pre, q, v, inputs(u), a);
                 out[..o.len()].copy_from_slice(&o);
             }
 

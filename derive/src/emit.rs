@@ -1145,12 +1145,11 @@ fn render_function(
                 .position(|c| c.q == p.coordinate)
                 .ok_or("plus variable of an unknown coordinate")?;
             let i = index(i);
-            let offset = offset_parameter(model, &p.offset)?;
-            let offset = format_ident!("{offset}");
+            let offset = offset_tokens(model, &p.offset)?;
             if k < n_plus {
-                quote!((q[#i] - pre.#offset).max(T::c(0.0)))
+                quote!((q[#i] - #offset).max(T::c(0.0)))
             } else {
-                quote!((q[#i] - pre.#offset).step())
+                quote!((q[#i] - #offset).step())
             }
         };
         prologue.push(quote!(let #ident = #source;));
@@ -1228,12 +1227,55 @@ fn render_function(
     })
 }
 
-/// The parameter a plus variable's offset names (offsets are single parameters).
-pub fn offset_parameter(model: &Model, offset: &Atom) -> Result<String, String> {
-    model
+/// A plus variable's offset as code: a parameter, or a sum of parameters with rational
+/// coefficients (a station at a fixed fraction between two points of a body) and a constant.
+fn offset_tokens(model: &Model, offset: &Atom) -> Result<TokenStream, String> {
+    let refuse = || {
+        format!("a plus variable's offset must be a parameter or a rational combination of parameters, not {offset}")
+    };
+    let offset = model.expand_shorthands(offset).expand();
+    if let Some(p) = model
         .parameters
         .iter()
-        .find(|p| Atom::var(p.symbol) == *offset)
-        .map(|p| p.key.clone())
-        .ok_or_else(|| format!("a plus variable's offset must be a parameter, not {offset}"))
+        .find(|p| Atom::var(p.symbol) == offset)
+    {
+        let key = format_ident!("{}", p.key);
+        return Ok(quote!(pre.#key));
+    }
+    let mut constant = offset.clone();
+    let mut terms = vec![];
+    for p in &model.parameters {
+        let c = offset.derivative(p.symbol);
+        if c.is_zero() {
+            continue;
+        }
+        let c = rational(&c).ok_or_else(refuse)?;
+        let key = format_ident!("{}", p.key);
+        let c = constant_tokens(c);
+        terms.push(quote!(pre.#key * #c));
+        constant = constant.replace(Atom::var(p.symbol)).with(Atom::num(0));
+    }
+    let c0 = rational(&constant).ok_or_else(refuse)?;
+    if c0 != 0.0 || terms.is_empty() {
+        let c0 = constant_tokens(c0);
+        terms.push(c0);
+    }
+    Ok(quote!((#(#terms)+*)))
+}
+
+/// A rational number's value, if `e` is one.
+fn rational(e: &Atom) -> Option<f64> {
+    let AtomView::Num(_) = e.as_view() else {
+        return None;
+    };
+    let text = e.to_string();
+    match text.split_once('/') {
+        Some((n, d)) => Some(n.parse::<f64>().ok()? / d.parse::<f64>().ok()?),
+        None => text.parse().ok(),
+    }
+}
+
+/// A constant of the generic scalar.
+fn constant_tokens(c: f64) -> TokenStream {
+    constant(c, Context::Call)
 }

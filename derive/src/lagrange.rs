@@ -452,8 +452,8 @@ pub fn derive(model: &Model) -> Result<Derived, String> {
 }
 
 /// Refuse a named quantity (`Model::name`) anywhere but in the quantities of the
-/// accelerations: the engine differentiates everything else, and a named symbol has no
-/// derivative.
+/// accelerations and the fields' values: the engine differentiates everything else, and a
+/// named symbol has no derivative.
 fn named_only_where_read(model: &Model) -> Result<(), String> {
     let stated = model
         .kinetic
@@ -474,11 +474,12 @@ fn named_only_where_read(model: &Model) -> Result<(), String> {
                 .chain(&f.point)
                 .map(move |e| (f.label.as_str(), e))
         }))
-        .chain(model.fields.iter().flat_map(|f| {
-            f.stations
+        .chain(
+            model
+                .fields
                 .iter()
-                .flat_map(move |(x, v)| [(f.key.as_str(), x), (f.key.as_str(), v)])
-        }));
+                .flat_map(|f| f.stations.iter().map(move |(x, _)| (f.key.as_str(), x))),
+        );
     for (label, e) in stated {
         if let Some(n) = model.named.iter().find(|n| e.contains_symbol(n.symbol)) {
             return Err(format!(

@@ -174,7 +174,8 @@ pub struct Output {
 }
 
 /// A quantity along a body (a beam's bending moment), sampled at stations: each station's
-/// position, an expression of the parameters, and its value, an expression of the state.
+/// position, an expression of the parameters, and its value, an expression of the state and
+/// the accelerations (which may read the named quantities, `Model::name`).
 #[derive(Clone)]
 pub struct Field {
     /// Its key (`ramp_bending_moment`).
@@ -729,6 +730,10 @@ impl Model {
     pub fn simplify_steps(&self, e: &Atom) -> Atom {
         let mut out = e.expand();
         for p in &self.plus_variables {
+            // A plus variable the expression does not hold leaves it as it is.
+            if !out.contains_symbol(p.symbol) && !out.contains_symbol(p.step) {
+                continue;
+            }
             let (u, h) = (Atom::var(p.symbol), Atom::var(p.step));
             let table = exponent_table(&u, &h);
             let mut sum = Atom::num(0);

@@ -88,7 +88,7 @@ pub fn coast<const N: usize>(
         None => stretch.loads(y),
     };
     let rates = |_: f64, y: &Phase<N>| stretch.load_rates(y);
-    let peak = |t: f64, y: &Phase<N>| stretch.peak(t, y);
+    let peak = |t: f64, y: &Phase<N>, rate: Option<&Phase<N>>| stretch.peak(t, y, rate);
     let probe = Probe {
         observed: &observed,
         rates: &rates,
@@ -98,7 +98,7 @@ pub fn coast<const N: usize>(
     };
     let mut watch = Watch::new(stretch.supports.len(), model.info);
     watch.loads.offer(&stretch.loads(&y), t0, Place::Rest);
-    watch.loads.offer_peak(stretch.peak(t0, &y));
+    watch.loads.offer_peak(stretch.peak(t0, &y, None));
     let mut lift_off: Option<LiftOff> = None;
     // The outputs at the current step's start: the last step's end.
     let mut oa = stretch.outputs(&y);
@@ -265,12 +265,14 @@ impl<'a, const N: usize> Stretch<'a, N> {
         load_rates(self.model, &self.pre, y, &self.u, &self.rate(y).v)
     }
 
-    /// The bending moment's peak along the ramp at time t.
-    fn peak(&self, t: f64, y: &Phase<N>) -> Option<Peak> {
+    /// The bending moment's peak along the ramp at time t, from the state's rate in time
+    /// when it is given.
+    fn peak(&self, t: f64, y: &Phase<N>, rate: Option<&Phase<N>>) -> Option<Peak> {
         let info = self.model.info;
         let (first, field) = info.field(MOMENT_FIELD)?;
+        let a = rate.map_or_else(|| self.rate(y).v, |r| r.v);
         let mut all = vec![0.0; info.stations()];
-        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.u, &mut all);
+        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.u, &a, &mut all);
         let range = first..first + field.stations;
         let values = all[range.clone()].to_vec();
         peak_along(&self.positions[range], &values).map(|(at, value)| Peak {

@@ -298,24 +298,57 @@ impl<'a, const N: usize> Context<'a, N> {
         solve_spd(&m, &f).unwrap_or([f64::NAN; N])
     }
 
-    /// A field's stations at a state: (positions, values), if the model has the field.
+    /// A field's stations at a state: (positions, values), if the model has the field; q̈
+    /// from the state's rate on the axis when it is given, else solved for.
     pub fn field(
         &self,
         key: &str,
         s: f64,
         y: &State<N>,
         mode: &Mode,
+        rate: Option<&State<N>>,
+    ) -> Option<(&[f64], Vec<f64>)> {
+        let u = self.inputs(s, mode);
+        let a = self.accelerations_from(s, &u, y, mode, rate);
+        self.field_with(key, &u, y, &a)
+    }
+
+    /// The same before ignition: the thrust zero (the static field).
+    pub fn field_at_rest(
+        &self,
+        key: &str,
+        y: &State<N>,
+        mode: &Mode,
+    ) -> Option<(&[f64], Vec<f64>)> {
+        let mut u = self.inputs(0.0, mode);
+        u[self.roles.thrust] = 0.0;
+        self.field_with(key, &u, y, &self.loads_accelerations(&u, y, mode))
+    }
+
+    fn field_with(
+        &self,
+        key: &str,
+        u: &[f64; MAX_INPUTS],
+        y: &State<N>,
+        a: &[f64; N],
     ) -> Option<(&[f64], Vec<f64>)> {
         let (first, field) = self.model.info.field(key)?;
         let mut all = vec![0.0; self.model.info.stations()];
-        (self.model.field_values)(self.pre, &y.q, &y.v, &self.inputs(s, mode), &mut all);
+        (self.model.field_values)(self.pre, &y.q, &y.v, u, a, &mut all);
         let range = first..first + field.stations;
         Some((&self.field_positions[range.clone()], all[range].to_vec()))
     }
 
     /// A field's largest magnitude along the body at a state, with where (time t = s²).
-    pub fn field_peak(&self, key: &str, s: f64, y: &State<N>, mode: &Mode) -> Option<Peak> {
-        let (at, values) = self.field(key, s, y, mode)?;
+    pub fn field_peak(
+        &self,
+        key: &str,
+        s: f64,
+        y: &State<N>,
+        mode: &Mode,
+        rate: Option<&State<N>>,
+    ) -> Option<Peak> {
+        let (at, values) = self.field(key, s, y, mode, rate)?;
         peak_along(at, &values).map(|(at, value)| Peak {
             value,
             at,

@@ -337,6 +337,9 @@ pub struct LoadWatch {
     pub max: Vec<Option<Reached>>,
     /// The largest |bending moment| along the ramp.
     pub moment: Option<Peak>,
+    /// Whether a load's extremes are reported (an outcome reads them): only those are
+    /// located inside steps, in the order of `ModelInfo::loads`.
+    reported: Vec<bool>,
     /// The last state's values, reused as the next step's start.
     last: Option<Observed>,
 }
@@ -345,10 +348,15 @@ impl LoadWatch {
     /// Nothing seen yet, for a model's loads.
     pub fn new(info: &ModelInfo) -> LoadWatch {
         let loads = info.loads().count();
+        let outcomes = outcomes_of(info);
         LoadWatch {
             observed: info.observed.len(),
             min: vec![None; loads],
             max: vec![None; loads],
+            reported: info
+                .loads()
+                .map(|o| outcomes.iter().any(|r| r.observed == o.key))
+                .collect(),
             ..LoadWatch::default()
         }
     }
@@ -468,8 +476,11 @@ impl LoadWatch {
         let o1 = (probe.observed)(s_end, y_end, f_end.as_ref());
         self.offer(&o0, t_of(step.x0), Place::End { item });
         self.offer(&o1, t_of(s_end), Place::End { item });
-        self.offer_peak((probe.peak)(s_end, y_end));
+        self.offer_peak((probe.peak)(s_end, y_end, f_end.as_ref()));
         for k in 0..n {
+            if !self.reported[k] {
+                continue;
+            }
             let (r0, r1) = (o0[n + k], o1[n + k]);
             // Every extreme inside is located, not only one that could beat the one reached:
             // the quantities of the accelerations (which have no rates) and the moment's
@@ -481,7 +492,7 @@ impl LoadWatch {
                 let y = step.at(x);
                 let o = (probe.observed)(x, &y, None);
                 self.offer(&o, t_of(x), Place::Inside { item, s: x });
-                self.offer_peak((probe.peak)(x, &y));
+                self.offer_peak((probe.peak)(x, &y, None));
             }
         }
         // The end's slopes, the next step's start's: on the continuous extension where the
@@ -537,6 +548,9 @@ impl LoadWatch {
         // a flat extreme's time to 1e-9 s.
         let d = 1e-4 * (s_end - step.x0);
         for (k, i) in (first..o1.len()).enumerate() {
+            if !self.reported[n + k] {
+                continue;
+            }
             let (d0, d1) = (slopes0[k], slopes1[k]);
             if !Direction::Either.crosses(d0, d1) || d0 == 0.0 {
                 continue;
@@ -571,6 +585,9 @@ impl LoadWatch {
             let y = step.at(x);
             let o = (probe.observed)(x, &y, None);
             self.offer(&o, (probe.time)(x), Place::Inside { item, s: x });
+            // The bending along the ramp reads the accelerations too: its peak at the
+            // located instants of theirs.
+            self.offer_peak((probe.peak)(x, &y, None));
         }
     }
 }
@@ -610,8 +627,8 @@ pub struct Probe<'a, const N: usize> {
     /// The quantities of the accelerations alone, q̈ from the state's rate on the axis when
     /// it is given, else solved for.
     pub accelerated: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
-    /// The largest |M| along the ramp.
-    pub peak: &'a dyn Fn(f64, &Phase<N>) -> Option<Peak>,
+    /// The largest |M| along the ramp, from the state's rate on the axis when it is given.
+    pub peak: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Option<Peak>,
     /// t at x (s² on a launch's axis s = √t).
     pub time: fn(f64) -> f64,
 }

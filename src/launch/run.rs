@@ -199,7 +199,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         }
         let rest = Phase { q: q0, v: [0.0; N] };
         let rest_observed = ctx.observed_at_rest(&rest, &mode);
-        let rest_moment = ctx.field(MOMENT_FIELD, 0.0, &rest, &mode);
+        let rest_moment = ctx.field_at_rest(MOMENT_FIELD, &rest, &mode);
         let n = info.observed.len();
         let loads_at_rest = rest_observed[..n].iter().chain(&rest_observed[2 * n..]);
         for (o, v) in info.loads().zip(loads_at_rest) {
@@ -266,7 +266,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             .offer(&ctx.observed(0.0, &y, &mode), 0.0, Place::Rest);
         inside
             .loads
-            .offer_peak(ctx.field_peak(MOMENT_FIELD, 0.0, &y, &mode));
+            .offer_peak(ctx.field_peak(MOMENT_FIELD, 0.0, &y, &mode, None));
         for (k, support) in roles.supports.iter().enumerate() {
             inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
         }
@@ -534,7 +534,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             observed: &|x, y, rate| ctx.observed_from(x, y, mode, rate),
             rates: &|x, y| ctx.observed_rates(x, y, mode),
             accelerated: &|x, y, rate| ctx.accelerated(x, y, mode, rate),
-            peak: &|x, y| ctx.field_peak(MOMENT_FIELD, x, y, mode),
+            peak: &|x, y, rate| ctx.field_peak(MOMENT_FIELD, x, y, mode, rate),
             time: |s| s * s,
         };
         watch.loads.scan(

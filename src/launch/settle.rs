@@ -53,7 +53,7 @@ pub fn watched<const N: usize>(
     out.extend_from_slice(&loads[..n]);
     out.extend_from_slice(&loads[2 * n..]);
     let mut fields = vec![0.0; info.stations()];
-    (model.field_values)(pre, &y.q, &y.v, u, &mut fields);
+    (model.field_values)(pre, &y.q, &y.v, u, a, &mut fields);
     out.extend(fields);
     out
 }
@@ -79,7 +79,7 @@ impl<const N: usize> Settle<N> {
         let l_inv = l.clone().try_inverse()?;
         let a = &l_inv * &k * l_inv.transpose();
         let eigen = SymmetricEigen::new((&a + a.transpose()) * 0.5);
-        if eigen.eigenvalues.iter().any(|w| !(*w > 0.0)) {
+        if eigen.eigenvalues.iter().any(|w| w.is_nan() || *w <= 0.0) {
             return None;
         }
         let shapes = l_inv.transpose() * &eigen.eigenvectors;

@@ -1,15 +1,18 @@
 //! The rigid-ramp statics a launch's loads at rest are checked against: the ramp's bending
 //! moment over its support is that of its own weight on the overhang beyond it, a cantilever.
-//! A model with too few shape functions gets it far too small (one shape function bends the
-//! ramp with one curvature along its whole length); the launch then says so.
+//! A model whose moment is its shape functions' curvature (the paper's) gets it far too small
+//! with few of them (one shape function bends the ramp with one curvature along its whole
+//! length); the launch then says so. The complete and spatial models' moments come from the
+//! loads on the ramp and are the statics at rest for any number of them.
 
 use crate::model::ModelInfo;
 
 /// How far a model's static moment may stray from the statics before the launch warns.
 pub const MOMENT_TOLERANCE: f64 = 0.05;
 
-/// The shape functions from which the moments converge (the quartic holds the overhang's
-/// exact deflection; measured: 0.1 % at N = 4 on the reference and the 300 mm launchers).
+/// The shape functions from which the curvature's moments converge (the quartic holds the
+/// overhang's exact deflection; measured: 0.1 % at N = 4 on the reference and the 300 mm
+/// launchers), and from which the complete model's peak in a launch is within 0.2 %.
 pub const CONVERGED_SHAPE_FUNCTIONS: usize = 4;
 
 /// M over the support at rest by statics [N m]: −q a²/2, q = ρA g cos β the ramp's weight per
@@ -35,7 +38,9 @@ pub fn unconverged_moment(info: &ModelInfo, moment: f64, statics: f64) -> Option
             "{CONVERGED_SHAPE_FUNCTIONS} or more (`ramp_modes` {CONVERGED_SHAPE_FUNCTIONS}, the model {}_{CONVERGED_SHAPE_FUNCTIONS})",
             info.family
         ),
-        _ => format!("the model complete_{CONVERGED_SHAPE_FUNCTIONS}"),
+        _ => format!(
+            "the model complete, whose moments come from the loads on the ramp (complete_{CONVERGED_SHAPE_FUNCTIONS} for a peak within 0.2 % of converged)"
+        ),
     };
     Some(format!(
         "the ramp's bending moment over its support at rest is {:.2} kN m where the statics of its overhang give {:.2} kN m ({:.0} % of it): with {n} shape function{plural} the bending moments, the stress and its verdict are not converged; use {instead}",

@@ -9,8 +9,8 @@ use symbolica::symbol;
 
 use crate::model::{Model, ParameterSpec};
 use crate::models::geometry::{
-    criteria_outputs, curvature, declare, friction_tension, load_outputs, pivot_reaction,
-    point_kinetic, shared_terms, slope, At, Dashpots, Layout,
+    criteria_outputs, curvature, declare, force_summation_bending, friction_tension,
+    pivot_reaction, point_kinetic, shared_terms, slope, support_outputs, At, Dashpots, Layout,
 };
 
 /// The model's name for a layout: `complete`, `complete_4`, `complete_free`, `complete_free_4`.
@@ -238,7 +238,9 @@ pub fn model(layout: Layout) -> Result<Model, String> {
         ground: &c_d,
         girder: &cs_d,
     };
-    load_outputs(&mut m, &l, Some(dashpots));
+    support_outputs(&mut m, &l, Some(dashpots));
     pivot_reaction(&mut m, &l, &m_r, layout.rocket)?;
+    // The ramp's bending from the loads on it, converged for any number of shape functions.
+    force_summation_bending(&mut m, &l, layout.rocket)?;
     Ok(m)
 }

@@ -900,10 +900,15 @@ fn eta_side(l: &Launcher, above: bool) -> Atom {
     l.eta_lambda().replace(Atom::var(l.lambda_plus)).with(plus)
 }
 
-/// The design loads (docs/model.md, "Loads"): the support and girder forces, the ramp's
-/// bending moment, shear and stress where the ramp is supported, the cylinder's reaction
-/// and the bending moment along the ramp.
+/// The design loads (docs/model.md, "Loads"): the support and girder forces, and the ramp's
+/// bending from its curvature (the paper's model).
 pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
+    support_outputs(m, l, dashpots);
+    bending_outputs(m, l);
+}
+
+/// The force of the ground on each support and the girder's force.
+pub fn support_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
     let (xi0, xi1, dxi0, dxi1) = (&l.xi0, &l.xi1, &l.dxi0, &l.dxi1);
     let zero = Atom::num(0);
     let (c_d, cs_d) = dashpots.map_or((zero.clone(), zero.clone()), |d| {
@@ -935,7 +940,6 @@ pub fn load_outputs(m: &mut Model, l: &Launcher, dashpots: Option<Dashpots>) {
         "force in the chassis-stabilizer girder connection at arm l5, cs l5 xi1 + csd l5 xi1_dot",
         &l.cs * &l.l5 * xi1 + &cs_d * &l.l5 * dxi1,
     );
-    bending_outputs(m, l);
 }
 
 /// The ramp's bending in its elevation plane: the bending moment, stress and strain over the
@@ -1124,4 +1128,230 @@ pub fn pivot_reaction(
         normal,
     );
     Ok(())
+}
+
+/// The ramp's bending moment and shear from the loads on it (force summation), for a ramp
+/// whose kinetic energy is that of every moving point (as `pivot_reaction`'s): at a section
+/// λ*, the balance of what lies beyond it towards the tip, which carries the weight and the
+/// inertia of the ramp's mass there, the rocket's load while the rocket is beyond, and the
+/// cylinder's force F for a section below the cylinder:
+///
+///   M(λ*) = ∫_λ*^l10 (λ − λ*) q_n dλ + (ξ2 − λ*)₊ P_n + [λ* < l9] (l9 − λ*) F,
+///   V(λ*) = ∫_λ*^l10 q_n dλ + [ξ2 > λ*] P_n + [λ* < l9] F,
+///
+/// q_n = −q4 n_z − ρA n·r̈(λ) the load per length along n, P_n = −G5 n_z − m5 n·S̈ the
+/// rocket's load on the ramp along n, and F such that the pin at P carries no moment,
+/// M(0) = 0. This is the beam of small deflections, as the hand statics are: the arms are
+/// along the undeflected ramp and the axial loads (thrust, friction, the latch) bend it not,
+/// so F differs from `cylinder_force` (the deflected ramp's balance) by the deflection's
+/// share of the arms, ~1e-4. At rest it is the ramp's statics for any number of shape
+/// functions; in motion the shape functions enter only through the inertia, an integral of
+/// them, which converges much faster than their curvature E I η″ (docs/model.md, "Loads").
+pub fn force_summation_bending(m: &mut Model, l: &Launcher, rocket: bool) -> Result<(), String> {
+    let n = &l.normal;
+    // n·R̈(λ) = Σ_k C_k b_k(λ), b_k the monomials λ^i (λ − l9)₊^j of the shape functions and
+    // C_k of the state and the accelerations, named once.
+    let ramp = l.ramp_point(&At::Lambda);
+    let v = m.velocity(&ramp);
+    let a = Vec2::new(m.time_derivative(&v.x)?, m.time_derivative(&v.z)?);
+    let powers = [l.lam(), Atom::var(l.lambda_plus)];
+    let across = crate::lagrange::simplify(&n.dot(&a));
+    let mut inertia = vec![];
+    for (k, (monomial, c)) in across
+        .coefficient_list::<u8>(&powers)
+        .into_iter()
+        .enumerate()
+    {
+        let c = m.name(
+            &format!("ramp_normal_acceleration_{k}"),
+            c,
+            &format!("the coefficient of {monomial} in the ramp's acceleration across it, n·R̈(λ)"),
+        );
+        inertia.push((monomial, c));
+    }
+    let rocket = if rocket {
+        let s = l.rocket();
+        let v_s = m.velocity(&s);
+        let a_s = Vec2::new(m.time_derivative(&v_s.x)?, m.time_derivative(&v_s.z)?);
+        Some(crate::lagrange::simplify(&n.dot(&a_s)))
+    } else {
+        None
+    };
+    bending_from_loads(
+        m,
+        l,
+        Across {
+            inertia,
+            up: n.z.clone(),
+            rocket,
+        },
+    )
+}
+
+/// What the force summation reads of a model's ramp, across it (along its upper normal n in
+/// the elevation plane): its acceleration n·R̈(λ) = Σ_k C_k b_k(λ) as (b_k, C_k), b_k
+/// functions of λ and C_k of the state and the accelerations; n's upward component n_z (the
+/// weights' share across the ramp); the rocket's acceleration across it, n·S̈, if it rides.
+pub struct Across {
+    pub inertia: Vec<(Atom, Atom)>,
+    pub up: Atom,
+    pub rocket: Option<Atom>,
+}
+
+/// The ramp's bending moment, stress and shear over the cylinder and at the pivot, and the
+/// moment along it, from the loads across it (`force_summation_bending`).
+pub fn bending_from_loads(m: &mut Model, l: &Launcher, across: Across) -> Result<(), String> {
+    let Across {
+        inertia,
+        up,
+        rocket,
+    } = across;
+    let one = Atom::num(1);
+    // −ρA n·∫_x^l10 w(λ) R̈ dλ, w = λ − x (the moment) or 1 (the shear), for a section at x
+    // below the cylinder (its positive part 0) or above it.
+    let beyond = |x: &Atom, below: bool, moment: bool| -> Result<Atom, String> {
+        let plus = if below { Atom::num(0) } else { x - &l.l9 };
+        let lower = At::Point(x.clone(), plus);
+        let w = if moment { l.lam() - x } else { one.clone() };
+        let mut sum = Atom::num(0);
+        for (b, c) in &inertia {
+            sum += l.integrate_ramp(&(&w * b), &lower, &l.tip())? * c;
+        }
+        let to_tip = &l.l10 - x;
+        let weight = if moment {
+            &to_tip * &to_tip / Atom::num(2)
+        } else {
+            to_tip
+        };
+        Ok(-(&l.rho_a * sum) - &l.q4 * &up * weight)
+    };
+    let rocket_load = rocket.map(|across| {
+        m.name(
+            "rocket_load_on_ramp",
+            -(&l.g5 * &up) - &l.m5 * across,
+            "the rocket's load on the ramp along n: its weight less its inertia",
+        )
+    });
+    let zero = Atom::num(0);
+    // The cylinder's force: the moment at the pin of everything but it, over its arm.
+    let mut pin = beyond(&zero, true, true)?;
+    if let Some(p) = &rocket_load {
+        pin += &l.xi2 * p;
+    }
+    let cylinder = m.name(
+        "cylinder_force_small_deflection",
+        -(pin / &l.l9),
+        "the cylinder's force on the ramp along n for which the pin carries no moment (small deflections)",
+    );
+    // A section's moment and shear at x (below the cylinder or not); the rocket's share
+    // through (ξ2 − x)₊ and its step [ξ2 > x], a plus variable per section.
+    let mut gates: Vec<(Atom, Atom, Atom)> = vec![];
+    let mut at = |m: &mut Model, x: &Atom, below: bool| -> Result<(Atom, Atom), String> {
+        let (mut moment, mut shear) = (beyond(x, below, true)?, beyond(x, below, false)?);
+        if below {
+            moment += (&l.l9 - x) * &cylinder;
+            shear += cylinder.clone();
+        }
+        if let Some(p) = &rocket_load {
+            let (u, step) = match gates.iter().find(|(at, _, _)| at == x) {
+                Some((_, u, step)) => (u.clone(), step.clone()),
+                None => {
+                    let name = format!("rocket_beyond_section{}", gates.len());
+                    let u = m.plus_variable(&name, &l.xi2, x.clone());
+                    let step = Atom::var(symbol!(&format!("{name}_step")));
+                    gates.push((x.clone(), u.clone(), step.clone()));
+                    (u, step)
+                }
+            };
+            moment += u * p;
+            shear += step * p;
+        }
+        Ok((moment, shear))
+    };
+    let (moment_support, _) = at(m, &l.l9, false)?;
+    m.observe_accelerated(
+        "ramp_bending_moment_at_support",
+        "N m",
+        "docs/model.md",
+        "the ramp's bending moment over the elevating cylinder from the loads beyond it, the overhang's weight and inertia and the rocket's load (negative: hogging)",
+        moment_support.clone(),
+    );
+    m.observe_accelerated(
+        "ramp_bending_stress_at_support",
+        "Pa",
+        "docs/model.md",
+        "M(l9) / W, the bending stress at the cylinder support",
+        &moment_support / &l.w_r,
+    );
+    let (_, shear_pivot) = at(m, &zero, true)?;
+    let (_, shear_below) = at(m, &l.l9, true)?;
+    let (_, shear_above) = at(m, &l.l9, false)?;
+    for (key, what, value) in [
+        ("ramp_shear_force_at_pivot", "at the pivot P", shear_pivot),
+        (
+            "ramp_shear_force_below_support",
+            "just below the elevating cylinder",
+            shear_below,
+        ),
+        (
+            "ramp_shear_force_above_support",
+            "just above the elevating cylinder",
+            shear_above,
+        ),
+    ] {
+        m.observe_accelerated(
+            key,
+            "N",
+            "docs/model.md",
+            &format!("the ramp's shear force {what}, from the loads beyond it (force summation)"),
+            value,
+        );
+    }
+    // What a strain gauge on the outer fibre over the cylinder reads: the shape functions'
+    // curvature (it converges slower than the moment above; a fit reads it as a channel).
+    let ei = &l.e_mod * &l.i_y;
+    let curvature_at_support = at_point(&d_lambda_times(l, &eta_side(l, false), 2), l, &l.l9);
+    m.observe(
+        "ramp_bending_strain_at_support",
+        "m/m",
+        "docs/model.md",
+        "E I eta''(l9) / (E W), the bending strain of the ramp's outer fibre at the cylinder support from the shape functions' curvature (a strain gauge's reading)",
+        &ei * curvature_at_support / (&l.e_mod * &l.w_r),
+    );
+    // The moment along the ramp at eleven stations on each side of the cylinder, l9 on both.
+    let per_side = 10;
+    let mut stations = vec![];
+    for (below, start, end) in [(true, &zero, &l.l9), (false, &l.l9, &l.l10)] {
+        for k in 0..=per_side {
+            let s = Atom::num(k as i64) / Atom::num(per_side as i64);
+            let x = start + (end - start) * s;
+            // 0 at the pin (the cylinder's force is the one that makes it so) and at the
+            // free tip, exactly: a difference that rounds to 1e-12 would look like motion.
+            let value = if (below && k == 0) || (!below && k == per_side) {
+                zero.clone()
+            } else {
+                at(m, &x, below)?.0
+            };
+            stations.push((x, value));
+        }
+    }
+    m.field(Field {
+        key: "ramp_bending_moment".into(),
+        unit: "N m".into(),
+        position_unit: "m".into(),
+        source: "docs/model.md".into(),
+        description: "the ramp's bending moment along it from the loads beyond each station (force summation), from the pivot (0) to the tip (l10)".into(),
+        stations,
+    });
+    Ok(())
+}
+
+/// The `times`-th derivative along λ of e.
+fn d_lambda_times(l: &Launcher, e: &Atom, times: usize) -> Atom {
+    (0..times).fold(e.clone(), |e, _| e.derivative(l.lambda))
+}
+
+/// e at λ = x.
+fn at_point(e: &Atom, l: &Launcher, x: &Atom) -> Atom {
+    e.replace(l.lam()).with(x.clone())
 }

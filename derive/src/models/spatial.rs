@@ -13,8 +13,8 @@ use symbolica::{parse, symbol};
 
 use crate::model::{Model, ParameterSpec, Vec3};
 use crate::models::geometry::{
-    bending_outputs, d_lambda, declare, declare_chain, friction_tension, legendre, slope,
-    tip_slope, At, Launcher, Layout,
+    bending_from_loads, d_lambda, declare, declare_chain, friction_tension, legendre, slope,
+    tip_slope, Across, At, Launcher, Layout,
 };
 
 /// The model's name for a number of shape functions in each plane, with the sliding rocket
@@ -870,9 +870,28 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
         &l.cs * &l.l5 * &chassis_pitch + &cs_d * &l.l5 * &chassis_dpitch,
     );
 
-    // The pack's bending in its elevation plane as the planar model's, laterally its moment
-    // at the trunnions (a cantilever's largest); what holds the pack.
-    bending_outputs(&mut m, &l);
+    // What holds the pack; its bending in its elevation plane from the loads across it, as
+    // the planar model's, laterally its moment at the trunnions (a cantilever's largest).
+    let (accelerations, rocket_acceleration) =
+        pack_balance(&mut m, &l, (&space, &basis), s.as_ref(), &m_r)?;
+    let mut inertia = vec![];
+    for (t, a) in basis.terms.iter().zip(&accelerations) {
+        let across = m.name(
+            &format!("pack_{}_acceleration_across", t.name),
+            crate::lagrange::simplify(&space.n.dot(a)),
+            &format!("n · the acceleration of the basis' point {}", t.name),
+        );
+        inertia.push((t.g.clone(), across));
+    }
+    bending_from_loads(
+        &mut m,
+        &l,
+        Across {
+            inertia,
+            up: space.n.z.clone(),
+            rocket: rocket_acceleration.map(|a| crate::lagrange::simplify(&space.n.dot(&a))),
+        },
+    )?;
     m.observe(
         "ramp_lateral_bending_moment_at_pivot",
         "N m",
@@ -880,7 +899,6 @@ pub fn model(ramp_modes: usize, rocket: bool) -> Result<Model, String> {
         "E Iz zeta''(0), the pack's lateral bending moment at the trunnions P (the cantilever's largest)",
         &l.e_mod * &i_z * zeta_curvature.replace(l.lam()).with(Atom::num(0)),
     );
-    pack_balance(&mut m, &l, (&space, &basis), s.as_ref(), &m_r)?;
 
     // Outputs: the compressions of the four supports, the tip in both planes, the rocket.
     for support in &SUPPORTS {
@@ -984,7 +1002,7 @@ fn pack_balance(
     (space, basis): (&Space, &PackBasis),
     rocket: Option<&Vec3>,
     riding: &Atom,
-) -> Result<(), String> {
+) -> Result<(Vec<Vec3>, Option<Vec3>), String> {
     let up = Vec3::new(Atom::num(0), Atom::num(0), Atom::num(1));
     let named3 = |m: &mut Model, key: &str, v: &Vec3, what: &str| {
         let [x, y, z] = [("x", &v.x), ("y", &v.y), ("z", &v.z)].map(|(axis, c)| {
@@ -1039,8 +1057,10 @@ fn pack_balance(
     let mut weight = &l.q4 * &l.l10 + riding * &l.g;
     let mut moment = basis.integral(|t| &t.position).cross(&up).scaled(&-(&l.q4));
     let mut thrust = zero_vector();
+    let mut rocket_acceleration = None;
     if let Some(s) = rocket {
         let a_s = m.named_acceleration3("rocket_acceleration", s);
+        rocket_acceleration = Some(a_s.clone());
         let arm = s.minus(&space.pivot);
         momentum_rate = momentum_rate.plus(&a_s.scaled(&l.m5));
         moment_of_inertia_forces = moment_of_inertia_forces.plus(&arm.cross(&a_s).scaled(&l.m5));
@@ -1090,7 +1110,7 @@ fn pack_balance(
     for (key, description, force) in components {
         m.observe_accelerated(key, "N", "docs/dev/spatial-plan.md", description, force);
     }
-    Ok(())
+    Ok((accelerations, rocket_acceleration))
 }
 
 /// The thrust along the tube at S; the friction (from the weight's component normal to the

@@ -97,12 +97,14 @@ pub trait Model<const N: usize>: Copy + Send + Sync + 'static + std::default::De
         a: &[f64; N],
         out: &mut [f64],
     );
-    /// Every field's values at its stations, field after field (`INFO.fields`).
+    /// Every field's values at its stations, field after field (`INFO.fields`), which may
+    /// read the accelerations `a`.
     fn field_values(
         pre: &Prepared,
         q: &[f64; N],
         v: &[f64; N],
         u: &[f64; MAX_INPUTS],
+        a: &[f64; N],
         out: &mut [f64],
     );
     /// The positions of the stations, from the parameters.

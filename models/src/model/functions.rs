@@ -35,7 +35,7 @@ pub struct Functions<const N: usize> {
     pub observed: IntoSlice<N>,
     pub observed_rates: WithAccelerations<N>,
     pub accelerated: WithAccelerations<N>,
-    pub field_values: IntoSlice<N>,
+    pub field_values: WithAccelerations<N>,
     pub field_positions: fn(&[f64], &mut [f64]),
     pub jacobians: Jacobians<N>,
     pub input_jacobian: WithAccelerations<N>,
