@@ -5,7 +5,10 @@
 
 mod common;
 
-use common::{chassis_vertical_momentum, vertical_momentum, Which, P};
+use common::{
+    chassis_vertical_momentum, ramp_velocity_moment_beyond, rocket_velocity, vertical_momentum,
+    Which, P,
+};
 use launcher::launch::Summary;
 use launcher::model::registry;
 use launcher::{simulate, Case, Settings};
@@ -317,6 +320,97 @@ fn worst_vertical_balance(
         }
     }
     (worst, at, series.rows.len())
+}
+
+/// During a launch the moment over the cylinder is the balance of the overhang: its weight,
+/// its inertia (the rate of ∫ (λ − l9) Ṙ dλ from the independent kinematics of `common`, by a
+/// fourth-order central difference over a 20 µs series) and the rocket's load while it is
+/// beyond l9 (its weight less m5 n·S̈): against the model's `ramp_bending_moment_at_support`
+/// at every row away from the release and the rocket's crossing of the cylinder, to 1e-6 of
+/// the launch's largest moment.
+#[test]
+fn the_moment_over_the_cylinder_is_the_balance_of_the_overhang() {
+    for model in ["complete", "complete_4"] {
+        let dt = 2e-5;
+        let (l, p) = launch(model, None, Some(dt));
+        let info = registry::info(model).unwrap();
+        let which = Which::Complete {
+            rocket: true,
+            modes: info.coordinates.len() - 3,
+        };
+        let series = &l.series;
+        let col = |key: &str| series.column(key).unwrap();
+        let state = |r: &[f64]| -> (Vec<f64>, Vec<f64>) {
+            let q = info
+                .coordinates
+                .iter()
+                .map(|c| r[col(&format!("{}_{}", c.key, c.unit))]);
+            let v = info
+                .coordinates
+                .iter()
+                .map(|c| r[col(&format!("d{}_{}_s", c.key, c.unit))]);
+            (q.collect(), v.collect())
+        };
+        let moments: Vec<((f64, f64), (f64, f64))> = series
+            .rows
+            .iter()
+            .map(|r| {
+                let (q, v) = state(r);
+                (
+                    ramp_velocity_moment_beyond(&p, &q, &v, which, p.l9),
+                    rocket_velocity(&p, &q, &v, which),
+                )
+            })
+            .collect();
+        let rate = |i: usize, f: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
+            let g = |k: usize| f(&moments[k]);
+            let d = |a: f64, b: f64, c: f64, e: f64| (a - 8.0 * b + 8.0 * c - e) / (12.0 * dt);
+            let (a, b, c, e) = (g(i - 2), g(i - 1), g(i + 1), g(i + 2));
+            (d(a.0, b.0, c.0, e.0), d(a.1, b.1, c.1, e.1))
+        };
+        let largest = l
+            .summary
+            .extremes
+            .loads
+            .get("max_abs_ramp_bending_moment_at_support_n_m")
+            .unwrap();
+        let (t, xi2, m) = (0, col("xi2_m"), col("ramp_bending_moment_at_support_n_m"));
+        let (mut worst, mut at, mut rows) = (0.0f64, 0.0, 0);
+        for i in 2..series.rows.len() - 2 {
+            let row = |k: usize| &series.rows[k];
+            if (row(i + 2)[t] - row(i - 2)[t] - 4.0 * dt).abs() > 1e-9 * dt || row(i - 2)[t] < 0.01
+            {
+                continue;
+            }
+            let side = |k: usize| series.rows[k.min(series.rows.len() - 1)][xi2] > p.l9;
+            if side(i.saturating_sub(CROSSING_ROWS)) != side(i + CROSSING_ROWS) {
+                continue;
+            }
+            let r = row(i);
+            let beta = p.alpha - r[col("xi1_rad")];
+            let n = (beta.sin(), beta.cos());
+            let inertia = rate(i, |m| m.0);
+            let rocket = rate(i, |m| m.1);
+            let a = p.l10 - p.l9;
+            let mut balance =
+                -p.rho_a * p.g * n.1 * a * a / 2.0 - p.rho_a * (n.0 * inertia.0 + n.1 * inertia.1);
+            if r[xi2] > p.l9 {
+                balance += (r[xi2] - p.l9)
+                    * (-p.m5 * p.g * n.1 - p.m5 * (n.0 * rocket.0 + n.1 * rocket.1));
+            }
+            let e = (balance - r[m]).abs() / largest;
+            rows += 1;
+            if e > worst {
+                (worst, at) = (e, r[t]);
+            }
+        }
+        println!("{model}: the moment over the cylinder against the overhang's balance: worst {worst:.2e} of {largest:.0} N m at t = {at:.5} s, {rows} rows");
+        assert!(rows > 1000, "{model}: {rows} rows compared");
+        assert!(
+            worst < 1e-6,
+            "{model}: off the overhang's balance by {worst:e} at {at} s"
+        );
+    }
 }
 
 /// During a launch, ξ0 moves every point of the model vertically alike, so the vertical

@@ -738,3 +738,32 @@ pub fn chassis_vertical_momentum(p: &P, q: &[f64], v: &[f64], which: Which) -> f
     .map(|&(m, dx, dz)| m * body(p, &rt, dx, dz).1.eps)
     .sum()
 }
+
+/// ∫_x^l10 (λ − x) Ṙ(λ) dλ, the first moment about the section x of the velocities of the
+/// ramp beyond it (its rate, λ fixed, is that of the accelerations: what their inertia
+/// bends the ramp by), by quadrature of the independent kinematics.
+pub fn ramp_velocity_moment_beyond(
+    p: &P,
+    q: &[f64],
+    v: &[f64],
+    which: Which,
+    x: f64,
+) -> (f64, f64) {
+    let qt: Vec<Dual<f64>> = q.iter().zip(v).map(|(&a, &b)| Dual::var(a, b)).collect();
+    let rt = roles(&qt, which);
+    let along = |axis: usize| {
+        quad(x, p.l10, &[p.l9], |lam| {
+            let r = ramp_point(p, &rt, Dual::var(lam, 0.0));
+            (lam - x) * if axis == 0 { r.0.eps } else { r.1.eps }
+        })
+    };
+    (along(0), along(1))
+}
+
+/// The rocket's velocity Ṡ.
+pub fn rocket_velocity(p: &P, q: &[f64], v: &[f64], which: Which) -> (f64, f64) {
+    let qt: Vec<Dual<f64>> = q.iter().zip(v).map(|(&a, &b)| Dual::var(a, b)).collect();
+    let rt = roles(&qt, which);
+    let s = rocket(p, &rt, which);
+    (s.0.eps, s.1.eps)
+}
