@@ -42,6 +42,7 @@ fn main() -> ExitCode {
     };
     let json = match &cli.command {
         Command::Simulate(a) => a.json,
+        Command::Verify(a) => a.json,
         Command::Modes(a) => a.json,
         Command::Sensitivity(a) => a.json,
         Command::Montecarlo(a) => a.json,
@@ -53,6 +54,7 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Simulate(a) => simulate_command(a),
+        Command::Verify(a) => verify_command(a),
         Command::Eval(a) => eval_command(a),
         Command::Params(a) => params_command(a),
         Command::Sweep(a) => sweep_command(a),

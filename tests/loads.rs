@@ -351,7 +351,9 @@ fn the_moment_over_the_cylinder_is_the_balance_of_the_overhang() {
                 .map(|c| r[col(&format!("d{}_{}_s", c.key, c.unit))]);
             (q.collect(), v.collect())
         };
-        let moments: Vec<((f64, f64), (f64, f64))> = series
+        // Per row: ∫ (λ − l9) Ṙ dλ beyond the cylinder, and Ṡ.
+        type Rates = ((f64, f64), (f64, f64));
+        let moments: Vec<Rates> = series
             .rows
             .iter()
             .map(|r| {
@@ -362,7 +364,7 @@ fn the_moment_over_the_cylinder_is_the_balance_of_the_overhang() {
                 )
             })
             .collect();
-        let rate = |i: usize, f: fn(&((f64, f64), (f64, f64))) -> (f64, f64)| {
+        let rate = |i: usize, f: fn(&Rates) -> (f64, f64)| {
             let g = |k: usize| f(&moments[k]);
             let d = |a: f64, b: f64, c: f64, e: f64| (a - 8.0 * b + 8.0 * c - e) / (12.0 * dt);
             let (a, b, c, e) = (g(i - 2), g(i - 1), g(i + 1), g(i + 2));

@@ -29,6 +29,8 @@ pub struct Cli {
 pub enum Command {
     /// Simulate one launch and judge its stability.
     Simulate(SimulateArgs),
+    /// The launch again 100x tighter and with two more shape functions: how far each outcome is converged.
+    Verify(VerifyArgs),
     /// Evaluate M, f, q̈, T and V at one state, for auditing the derived terms.
     Eval(EvalArgs),
     /// Print a launcher file with every key of a model (derived values commented out).
@@ -259,6 +261,23 @@ pub struct SimulateArgs {
     /// (`--strict=stable,ramp_within_allowable`).
     #[arg(long, num_args = 0..=1, require_equals = true, default_missing_value = "all", value_name = "VERDICTS")]
     pub strict: Option<String>,
+    /// Also verify the launch (`launcher verify`): 100x tighter and with two more shape functions.
+    #[arg(long)]
+    pub verify: bool,
+}
+
+/// `verify`.
+#[derive(Args)]
+pub struct VerifyArgs {
+    #[command(flatten)]
+    pub case: CaseArgs,
+    #[command(flatten)]
+    pub model: ModelArgs,
+    #[command(flatten)]
+    pub solver: SolverArgs,
+    /// Print the verification as one JSON object (and errors as a JSON object too).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `eval`.

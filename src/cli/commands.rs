@@ -185,17 +185,60 @@ pub fn simulate_command(a: SimulateArgs) -> Result<ExitCode, Error> {
         write_case(dir, &case, &a.case, model, &simulate_run(&a))?;
         write_launch(dir, &launch, a.plot)?;
     }
+    let verification = if a.verify {
+        let settings = launcher::Settings {
+            output_step: None,
+            ..settings.clone()
+        };
+        let v = launcher::studies::verify::verify(&case, model, &settings)?;
+        if let Some(dir) = &dir {
+            let json = launcher::output::json::pretty(&v);
+            dir.write("verification.json", json.as_bytes())?;
+        }
+        Some(v)
+    } else {
+        None
+    };
     if a.json {
-        let json = launcher::output::json::pretty(&launch.summary);
+        let json = match &verification {
+            // The summary's object with the verification beside its keys.
+            Some(v) => {
+                let mut object = serde_json::to_value(&launch.summary).unwrap_or_default();
+                object["verification"] = serde_json::to_value(v).unwrap_or_default();
+                launcher::output::json::pretty(&object)
+            }
+            None => launcher::output::json::pretty(&launch.summary),
+        };
         print(&format!("{json}\n"))?;
     } else {
         print(&summary_text(&launch.summary))?;
+        if let Some(v) = &verification {
+            print(&format!(
+                "\n{}",
+                launcher::output::text::verification_text(v)
+            ))?;
+        }
         if let Some(dir) = &dir {
             print(&format!("wrote {}\n", dir.path().display()))?;
         }
     }
     if gate.is_some_and(|g| g.iter().any(|v| (v.read)(&launch.summary) == Some(false))) {
         return Ok(ExitCode::from(3));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `verify`: the launch, again tighter and richer; each outcome's change, the verdicts that
+/// held, the moment at rest against the statics, and a line for a report.
+pub fn verify_command(a: VerifyArgs) -> Result<ExitCode, Error> {
+    let case = a.case.load()?;
+    let model = a.model.info()?;
+    note_unused(&case, model);
+    let v = launcher::studies::verify::verify(&case, model, &a.solver.settings(None))?;
+    if a.json {
+        print(&format!("{}\n", launcher::output::json::pretty(&v)))?;
+    } else {
+        print(&launcher::output::text::verification_text(&v))?;
     }
     Ok(ExitCode::SUCCESS)
 }

@@ -111,7 +111,7 @@ pub fn moment_diagram(launch: &Launch, subtitle: &str) -> Option<Chart> {
     let mut chart = Chart::new(
         &format!("Bending moment along the ramp ({subtitle})"),
         "position along the ramp from the pivot λ [m]",
-        "bending moment M = E I η″ [kN m]",
+        "bending moment M [kN m] (negative: hogging)",
         curves,
     );
     chart.include_zero = true;

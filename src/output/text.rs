@@ -181,3 +181,67 @@ fn quantity_row(o: &mut String, q: &Quantity, v: f64) {
         q.unit
     );
 }
+
+/// `verify`'s report: every outcome's change in the tighter and the richer launch, the
+/// verdicts, the moment at rest against the statics, and the line for a report.
+pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
+    let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:.2e}", e));
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        "Verification of the launch ({}): again at rtol {:e}, atol {:e}, and {}.\n",
+        v.model,
+        v.tighter_rtol,
+        v.tighter_atol,
+        v.richer_model.as_ref().map_or(
+            "no richer model (its family has no more shape functions)".to_string(),
+            |m| format!("with the model {m}")
+        )
+    );
+    let _ = writeln!(
+        o,
+        "  {:<52} {:>16} {:>12} {:>12}",
+        "outcome", "value", "tolerance", "shapes"
+    );
+    for c in &v.checks {
+        let mark = if c.headline {
+            ""
+        } else {
+            " (not in the headline)"
+        };
+        let _ = writeln!(
+            o,
+            "  {:<52} {:>16.9e} {:>12} {:>12}{mark}",
+            c.key,
+            c.value,
+            percent(c.tolerance),
+            percent(c.shape_functions)
+        );
+    }
+    o.push('\n');
+    if let Some(s) = &v.statics {
+        let _ = writeln!(
+            o,
+            "the moment over the cylinder at rest: {:.2} kN m; the statics of the overhang: {:.2} kN m ({:.2} % off)",
+            s.model_n_m / 1e3,
+            s.statics_n_m / 1e3,
+            100.0 * s.error
+        );
+    }
+    if v.verdicts_changed.is_empty() {
+        let _ = writeln!(o, "verdicts: every one the same in the three launches");
+    } else {
+        let _ = writeln!(
+            o,
+            "verdicts: NOT converged: {} came out otherwise in a tighter or richer launch",
+            v.verdicts_changed.join(", ")
+        );
+    }
+    let _ = writeln!(
+        o,
+        "converged to {:.2} % (the largest change of an outcome: {})",
+        100.0 * v.converged_to,
+        if v.worst.is_empty() { "none" } else { &v.worst }
+    );
+    o
+}

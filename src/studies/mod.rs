@@ -17,3 +17,4 @@ pub mod paper;
 pub mod record;
 pub mod salvo;
 pub mod sweep;
+pub mod verify;
