@@ -43,6 +43,7 @@ __all__ = [
     "sensitivity",
     "simulate",
     "sweep",
+    "verify",
 ]
 
 ThrustTable = Union[str, "os.PathLike[str]", pd.DataFrame, np.ndarray, Sequence[Sequence[float]], None]
@@ -251,6 +252,13 @@ def sensitivity(model: str = "paper", **options: Any) -> dict:
     """The exact derivative of every outcome with respect to every key (the CLI's
     ``sensitivity --json``: ``parameters``, ``outcomes``, ``derivatives``, ``elasticities``)."""
     return json.loads(_native.sensitivity(_options(model, **options)))
+
+
+def verify(model: str = "paper", **options: Any) -> dict:
+    """The launch again at a tolerance 100x tighter and with two more shape functions (the
+    CLI's ``verify --json``): each outcome's change (``checks``), ``converged_to`` and its
+    ``worst`` outcome, the verdicts that changed, and the moment at rest against the statics."""
+    return json.loads(_native.verify(_options(model, **options)))
 
 
 def limit(

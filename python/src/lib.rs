@@ -413,6 +413,16 @@ fn sensitivity(py: Python<'_>, options: Options) -> PyResult<String> {
         .map_err(value_error)
 }
 
+/// The verification of a launch, as the `verify --json` command prints it.
+#[pyfunction]
+#[pyo3(signature = (options,))]
+fn verify(py: Python<'_>, options: Options) -> PyResult<String> {
+    let inputs = options.inputs(None).map_err(value_error)?;
+    py.detach(|| launcher::studies::verify::verify(&inputs.case, inputs.model, &inputs.settings))
+        .map(|v| launcher::output::json::pretty(&v))
+        .map_err(value_error)
+}
+
 /// Where a verdict flips, as the `limit --json` command prints it.
 #[pyfunction]
 #[pyo3(signature = (options, key, lo, hi, criterion_name, grid, log))]
@@ -768,6 +778,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(identify, m)?)?;
     m.add_function(wrap_pyfunction!(fit, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(verify, m)?)?;
     m.add_function(wrap_pyfunction!(limit, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_design, m)?)?;
     m.add_function(wrap_pyfunction!(montecarlo_cases, m)?)?;

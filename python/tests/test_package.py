@@ -59,6 +59,11 @@ def test_modes_sensitivity_limit_and_montecarlo_equal_the_cli(cli, tmp_path):
         cli("modes", "--at-travel", "3", "--json").stdout)
     assert launcher.sensitivity(model="one-dof") == json.loads(
         cli("sensitivity", "--model", "one-dof", "--json").stdout)
+    verified = launcher.verify(model="complete", ramp_modes=2)
+    assert verified == json.loads(
+        cli("verify", "--model", "complete", "--ramp-modes", "2", "--json").stdout)
+    assert verified["richer_model"] == "complete_4" and verified["verdicts_changed"] == []
+    assert verified["statics"]["error"] < 1e-9
     lim = launcher.limit("ramp_length", 4, 12, "ramp_within_allowable", grid=9)
     assert lim == json.loads(cli("limit", "--vary", "ramp_length=4:12", "--criterion",
                                  "ramp_within_allowable", "--grid", "9", "--json").stdout)
