@@ -52,6 +52,9 @@ fn a_verification_says_how_far_each_outcome_is_converged() {
     let statics = v.statics.as_ref().unwrap();
     assert!(statics.error < 1e-9, "{statics:?}");
     assert!(v.verdicts_changed.is_empty(), "{:?}", v.verdicts_changed);
+    // The energy balance closes (a wrong term of M or f would break it).
+    let energy = v.energy.as_ref().unwrap();
+    assert!(energy.error < 1e-10 && energy.work_j > 1e5, "{energy:?}");
 
     let paper = verify(
         &Case::reference(),
@@ -61,11 +64,22 @@ fn a_verification_says_how_far_each_outcome_is_converged() {
     .unwrap();
     assert!(paper.richer_model.is_none());
     assert!(paper.checks.iter().all(|c| c.shape_functions.is_none()));
-    let e = paper.statics.unwrap().error;
+    let e = paper.statics.as_ref().unwrap().error;
     assert!(
         (e - 0.907).abs() < 0.01,
         "paper's moment at rest off the statics by {e}"
     );
+    // Its headline is that distance, not its tolerance's tiny changes.
+    assert_eq!(paper.converged_to, e);
+    assert_eq!(paper.worst, launcher::studies::verify::STATICS_KEY);
+    // The spatial family has 1 and 4 shape functions: spatial is checked against spatial_4.
+    let spatial = verify(
+        &Case::reference(),
+        registry::info("spatial").unwrap(),
+        &Settings::default(),
+    )
+    .unwrap();
+    assert_eq!(spatial.richer_model.as_deref(), Some("spatial_4"));
 }
 
 /// The command line: text with the report's line, and the same as JSON.

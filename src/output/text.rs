@@ -189,7 +189,7 @@ pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
     let mut o = String::new();
     let _ = writeln!(
         o,
-        "Verification of the launch ({}): again at rtol {:e}, atol {:e}, and {}.\n",
+        "Verification of the launch ({}): again at rtol {:.0e}, atol {:.0e}, and {}.\n",
         v.model,
         v.tighter_rtol,
         v.tighter_atol,
@@ -228,6 +228,15 @@ pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
             100.0 * s.error
         );
     }
+    if let Some(e) = &v.energy {
+        let _ = writeln!(
+            o,
+            "the energy balance to the exit: T + V changed by the work of the forces less the dashpots' to {:.1e} J of {:.3e} J ({:.1e})",
+            e.residual_j,
+            e.work_j,
+            e.error
+        );
+    }
     if v.verdicts_changed.is_empty() {
         let _ = writeln!(o, "verdicts: every one the same in the three launches");
     } else {
@@ -239,9 +248,14 @@ pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
     }
     let _ = writeln!(
         o,
-        "converged to {:.2} % (the largest change of an outcome: {})",
+        "converged to {:.2} % (the largest: {}){}",
         100.0 * v.converged_to,
-        if v.worst.is_empty() { "none" } else { &v.worst }
+        if v.worst.is_empty() { "none" } else { &v.worst },
+        if v.richer_model.is_none() {
+            "; the shape functions not checked (the family has no richer model)"
+        } else {
+            ""
+        }
     );
     o
 }

@@ -13,6 +13,8 @@ use crate::model::{registry, ModelInfo};
 
 /// How much tighter the second launch's tolerances are.
 pub const TIGHTER: f64 = 0.01;
+/// The headline's name for the moment at rest against the statics.
+pub const STATICS_KEY: &str = "the moment over the cylinder at rest against the statics";
 /// How many more shape functions the third launch has (fewer where the family ends sooner).
 pub const MORE_SHAPE_FUNCTIONS: usize = 2;
 
@@ -43,6 +45,22 @@ pub struct StaticsCheck {
     pub error: f64,
 }
 
+/// The energy balance of the launch on the ramp: T + V changes by the work of the point
+/// forces less what the dashpots dissipate, ∫ (Q·q̇ − 2D) dt, over a series every
+/// `ENERGY_STEP` (Simpson's rule; the hold's latch does no work).
+#[derive(Clone, Debug, Serialize)]
+pub struct EnergyCheck {
+    /// ΔE − ∫ (Q·q̇ − 2D) dt [J].
+    pub residual_j: f64,
+    /// ∫ |Q·q̇| dt + ∫ 2D dt, the scale [J].
+    pub work_j: f64,
+    /// |residual| / work.
+    pub error: f64,
+}
+
+/// The series step of the energy balance [s].
+pub const ENERGY_STEP: f64 = 1e-5;
+
 /// The verification of one launch.
 #[derive(Clone, Debug, Serialize)]
 pub struct Verification {
@@ -55,7 +73,8 @@ pub struct Verification {
     pub tighter_atol: f64,
     /// Every numeric outcome of the summary.
     pub checks: Vec<Check>,
-    /// The largest relative change of a headline outcome, both comparisons.
+    /// The largest relative change of a headline outcome, both comparisons, or the moment at
+    /// rest's distance from the statics where that is larger.
     pub converged_to: f64,
     /// Its key.
     pub worst: String,
@@ -63,6 +82,8 @@ pub struct Verification {
     pub verdicts_changed: Vec<String>,
     /// The moment at rest against the statics, where the model has it.
     pub statics: Option<StaticsCheck>,
+    /// The energy balance to the exit, where the model has energies.
+    pub energy: Option<EnergyCheck>,
 }
 
 /// Run the launch as asked, tighter and richer, and compare.
@@ -71,7 +92,18 @@ pub fn verify(
     model: &'static ModelInfo,
     settings: &Settings,
 ) -> Result<Verification, Error> {
-    let base = simulate(case, model, settings)?.summary;
+    // The launch as asked, with a fine series for its energy balance (the series is read off
+    // the steps' continuous extension: the steps are the same).
+    let base = simulate(
+        case,
+        model,
+        &Settings {
+            output_step: Some(ENERGY_STEP),
+            ..settings.clone()
+        },
+    )?;
+    let energy = energy_check(&base);
+    let base = base.summary;
     let tight_settings = Settings {
         rtol: settings.rtol * TIGHTER,
         atol: settings.atol * TIGHTER,
@@ -117,6 +149,11 @@ pub fn verify(
             }
         }
     }
+    // The moment at rest is an answer too: its distance from the statics counts.
+    let statics = statics_check(case, model, &base)?;
+    if let Some(s) = statics.as_ref().filter(|s| s.error > converged_to) {
+        (converged_to, worst) = (s.error, STATICS_KEY.to_string());
+    }
     let verdicts_changed = VERDICTS
         .iter()
         .filter(|v| {
@@ -134,16 +171,71 @@ pub fn verify(
         converged_to,
         worst,
         verdicts_changed,
-        statics: statics_check(case, model, &base)?,
+        statics,
+        energy,
     })
 }
 
-/// The same family with up to two more shape functions, if it has more.
+/// The energy balance over the series' rows on the ramp (to the exit).
+fn energy_check(launch: &crate::launch::Launch) -> Option<EnergyCheck> {
+    let s = &launch.series;
+    let (e, p, d) = (
+        s.column("energy_j")?,
+        s.column("input_power_w")?,
+        s.column("dissipated_power_w")?,
+    );
+    let exit = launch.summary.exit_time_s.unwrap_or(f64::INFINITY);
+    // Evenly spaced rows only (events add rows between), up to the exit.
+    let rows: Vec<&Vec<f64>> = s.rows.iter().filter(|r| r[0] <= exit).collect();
+    let mut evenly: Vec<&Vec<f64>> = vec![];
+    for r in rows {
+        let on_grid = (r[0] / ENERGY_STEP - (r[0] / ENERGY_STEP).round()).abs() < 1e-6;
+        if on_grid && evenly.last().is_none_or(|l| r[0] > l[0]) {
+            evenly.push(r);
+        }
+    }
+    if evenly.len() < 3 {
+        return None;
+    }
+    // An odd number of rows for Simpson's rule.
+    if evenly.len() % 2 == 0 {
+        evenly.pop();
+    }
+    let h = ENERGY_STEP;
+    let (mut work, mut scale) = (0.0, 0.0);
+    for k in (0..evenly.len() - 2).step_by(2) {
+        let f = |r: &Vec<f64>| r[p] - r[d];
+        let g = |r: &Vec<f64>| r[p].abs() + r[d].abs();
+        let (a, b, c) = (evenly[k], evenly[k + 1], evenly[k + 2]);
+        work += h / 3.0 * (f(a) + 4.0 * f(b) + f(c));
+        scale += h / 3.0 * (g(a) + 4.0 * g(b) + g(c));
+    }
+    let (first, last) = (evenly[0], evenly[evenly.len() - 1]);
+    let residual = last[e] - first[e] - work;
+    Some(EnergyCheck {
+        residual_j: residual,
+        work_j: scale,
+        error: if scale > 0.0 {
+            residual.abs() / scale
+        } else {
+            0.0
+        },
+    })
+}
+
+/// The same family with two more shape functions, or else the fewest more it has (the
+/// spatial family: 1 and 4), if it has more.
 fn richer(model: &'static ModelInfo) -> Option<&'static ModelInfo> {
-    (1..=MORE_SHAPE_FUNCTIONS)
-        .rev()
-        .find_map(|more| registry::resolve(model.family, Some(model.variant + more)).ok())
-        .filter(|m| m.name != model.name && m.family == model.family)
+    let more: Vec<&'static ModelInfo> = registry::models()
+        .iter()
+        .copied()
+        .filter(|m| m.family == model.family && m.variant > model.variant)
+        .collect();
+    let wanted = model.variant + MORE_SHAPE_FUNCTIONS;
+    more.iter()
+        .find(|m| m.variant == wanted)
+        .or_else(|| more.iter().min_by_key(|m| m.variant))
+        .copied()
 }
 
 /// |a − b| / |a| (0 where both are 0).
