@@ -198,7 +198,7 @@ fn energy_check(launch: &crate::launch::Launch) -> Option<EnergyCheck> {
         return None;
     }
     // An odd number of rows for Simpson's rule.
-    if evenly.len() % 2 == 0 {
+    if evenly.len().is_multiple_of(2) {
         evenly.pop();
     }
     let h = ENERGY_STEP;
