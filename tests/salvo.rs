@@ -35,6 +35,23 @@ fn rockets(n: usize, interval: f64) -> Vec<Rocket> {
 
 #[test]
 fn a_salvo_of_one_rocket_is_a_launch() {
+    // Its spread: no later round, no deviation.
+    let one = salvo(
+        &Case::reference(),
+        registry::resolve("complete", None).unwrap(),
+        &Settings::default(),
+        &rockets(1, 0.0),
+        End::After(0.0),
+    )
+    .unwrap();
+    for e in &one.exit_spread {
+        assert!(
+            e.std == 0.0 && e.worst_later.is_none() && e.mean == e.first,
+            "{e:?}"
+        );
+        assert!((e.rms - e.first.abs()).abs() <= 1e-15 * e.rms, "{e:?}");
+    }
+    assert!(!one.exit_spread.is_empty());
     let model = registry::resolve("complete", None).unwrap();
     let settings = Settings::default();
     let s = salvo(
@@ -198,6 +215,7 @@ fn after_a_long_damped_interval_every_rocket_sees_the_launch_from_rest() {
         End::After(0.0),
     )
     .unwrap();
+    let mut alone_rates = vec![];
     for (k, r) in s.rockets.iter().enumerate() {
         // From rest with the rockets still to fire riding at the pivot.
         let riding = 274.0 * (2 - k) as f64;
@@ -231,7 +249,44 @@ fn after_a_long_damped_interval_every_rocket_sees_the_launch_from_rest() {
             k + 1
         );
         assert_eq!(r.riding_mass_kg, riding);
+        alone_rates.push(alone.ramp_rate_at_exit_rad_s.unwrap());
     }
+    // The spread of the exit disturbance over the rounds is that of the three launches from
+    // rest (each lighter by the rockets gone): their mean, rms and deviation, and the round
+    // farthest from the first.
+    let n = alone_rates.len() as f64;
+    let mean = alone_rates.iter().sum::<f64>() / n;
+    let rms = (alone_rates.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+    let std = (alone_rates.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+    let spread = s
+        .exit_spread
+        .iter()
+        .find(|e| e.key == "ramp_rate_at_exit_rad_s")
+        .unwrap();
+    eprintln!("{spread:?}; from the launches alone: mean {mean:e}, rms {rms:e}, std {std:e}");
+    for (got, want) in [
+        (spread.mean, mean),
+        (spread.rms, rms),
+        (spread.first, alone_rates[0]),
+    ] {
+        assert!((got - want).abs() < 1e-6 * rms, "{got} against {want}");
+    }
+    assert!(
+        (spread.std - std).abs() < 1e-4 * std,
+        "{} against {std}",
+        spread.std
+    );
+    let farthest =
+        if (alone_rates[1] - alone_rates[0]).abs() > (alone_rates[2] - alone_rates[0]).abs() {
+            2
+        } else {
+            3
+        };
+    assert_eq!(spread.worst_later_round, Some(farthest));
+    assert!(s
+        .exit_spread
+        .iter()
+        .any(|e| e.key == "tip_velocity_at_exit_m_s"));
 }
 
 #[test]

@@ -471,6 +471,26 @@ fn salvo_text(s: &Salvo) -> String {
             ));
         }
     }
+    if s.rockets.len() > 1 && !s.exit_spread.is_empty() {
+        o.push_str("exit disturbance over the rounds (the launcher's share of the dispersion):\n");
+        o.push_str(&format!(
+            " {:<38} {:>13} {:>13} {:>13} {:>13} {:>20}\n",
+            "quantity", "first", "mean", "rms", "std", "worst later (round)"
+        ));
+        for e in &s.exit_spread {
+            o.push_str(&format!(
+                " {:<38} {:>13.6e} {:>13.6e} {:>13.6e} {:>13.6e} {:>20}\n",
+                e.key,
+                e.first,
+                e.mean,
+                e.rms,
+                e.std,
+                e.worst_later
+                    .zip(e.worst_later_round)
+                    .map_or("-".into(), |(v, k)| format!("{v:.6e} ({k})")),
+            ));
+        }
+    }
     o.push_str(&format!(
         "over the salvo (to {:.3} s): min ΔA {} mm, min ΔD {} mm, max |tip| {} mm\n",
         s.end_time_s,

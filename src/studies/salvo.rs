@@ -111,11 +111,83 @@ pub struct Salvo {
     pub loads: Loads,
     /// The first lift-off, if any.
     pub lift_off: Option<LiftOff>,
+    /// Each exit quantity over the rounds: the launcher's share of the dispersion.
+    pub exit_spread: Vec<ExitSpread>,
     /// The end of the simulated time [s].
     pub end_time_s: f64,
     /// The time series of the whole salvo, if one was asked for.
     #[serde(skip)]
     pub series: Series,
+}
+
+/// One exit quantity over a salvo's rounds: what the launcher gives each rocket as it leaves,
+/// the first (fired from rest) apart from the later ones (fired from a moving launcher).
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct ExitSpread {
+    /// The rockets' key (`ramp_rate_at_exit_rad_s`, …).
+    pub key: String,
+    /// The first round's.
+    pub first: f64,
+    /// The mean over every round.
+    pub mean: f64,
+    /// √(mean of the squares) over every round.
+    pub rms: f64,
+    /// The standard deviation about the mean (the spread round to round).
+    pub std: f64,
+    /// The value of the round after the first that differs most from the first's (None for
+    /// one round).
+    pub worst_later: Option<f64>,
+    /// Its round (1-based, as the text and the rows number them).
+    pub worst_later_round: Option<usize>,
+}
+
+/// The exit quantities whose spread a salvo reports: the ramp's tip and its direction at
+/// each exit, and the lateral ones of a spatial model.
+fn exit_spread(rockets: &[RocketResult]) -> Vec<ExitSpread> {
+    let mut keys: Vec<(String, Vec<f64>)> = vec![];
+    let mut push = |key: &str, value: Option<f64>, k: usize| {
+        if let Some(v) = value {
+            match keys.iter_mut().find(|(name, _)| name == key) {
+                Some((_, values)) if values.len() == k => values.push(v),
+                Some(_) => {}
+                None if k == 0 => keys.push((key.to_string(), vec![v])),
+                None => {}
+            }
+        }
+    };
+    for (k, r) in rockets.iter().enumerate() {
+        push("tip_deflection_at_exit_m", r.tip_deflection_at_exit_m, k);
+        push("tip_velocity_at_exit_m_s", r.tip_velocity_at_exit_m_s, k);
+        push("ramp_angle_at_exit_rad", r.ramp_angle_at_exit_rad, k);
+        push("ramp_rate_at_exit_rad_s", r.ramp_rate_at_exit_rad_s, k);
+        for (key, value) in &r.at_exit {
+            push(key, *value, k);
+        }
+    }
+    keys.into_iter()
+        // Only a quantity every round has.
+        .filter(|(_, values)| values.len() == rockets.len())
+        .map(|(key, values)| {
+            let n = values.len() as f64;
+            let mean = values.iter().sum::<f64>() / n;
+            let rms = (values.iter().map(|v| v * v).sum::<f64>() / n).sqrt();
+            let std = (values.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+            let later = values
+                .iter()
+                .enumerate()
+                .skip(1)
+                .max_by(|a, b| (a.1 - values[0]).abs().total_cmp(&(b.1 - values[0]).abs()));
+            ExitSpread {
+                key,
+                first: values[0],
+                mean,
+                rms,
+                std,
+                worst_later: later.map(|(_, v)| *v),
+                worst_later_round: later.map(|(k, _)| k + 1),
+            }
+        })
+        .collect()
 }
 
 fn min(a: Option<f64>, b: Option<f64>) -> Option<f64> {
@@ -417,6 +489,7 @@ pub fn salvo(
     Ok(Salvo {
         model: model.name.to_string(),
         free_model: free.name.to_string(),
+        exit_spread: exit_spread(&results),
         rockets: results,
         stable,
         min_ground_compression_a_m: min_a,
