@@ -685,7 +685,7 @@ fn a_salvo_from_the_central_tube_at_azimuth_zero_is_the_complete_models() {
 
 #[test]
 fn the_best_firing_order_of_a_pack_is_the_best_of_every_order() {
-    use launcher::studies::firing_order::search;
+    use launcher::studies::firing_order::{search, Objective};
     use launcher::studies::salvo::{salvo, End, Rocket};
     let base = Case::reference().with("azimuth_deg", 90.0).unwrap();
     let model = registry::info("spatial").unwrap();
@@ -697,10 +697,19 @@ fn the_best_firing_order_of_a_pack_is_the_best_of_every_order() {
         ignition: 0.0,
         tube: None,
     };
-    let found = search(&base, model, &settings, &tubes, 0.5, rocket).unwrap();
+    let found = search(
+        &base,
+        model,
+        &settings,
+        &tubes,
+        0.5,
+        rocket,
+        Objective::Worst,
+    )
+    .unwrap();
     assert!(found.exhaustive && found.salvos == 25);
-    // Every order fired here, its disturbance written out from the salvo's own fields.
-    let worst_of = |order: &[usize]| -> f64 {
+    // Every order fired here, its disturbances written out from the salvo's own fields.
+    let disturbances = |order: &[usize]| -> Vec<f64> {
         let rockets: Vec<Rocket> = order
             .iter()
             .enumerate()
@@ -719,17 +728,45 @@ fn the_best_firing_order_of_a_pack_is_the_best_of_every_order() {
                 let beta = r.ramp_angle_at_exit_rad.unwrap();
                 (pitch * pitch + (beta.cos() * yaw).powi(2)).sqrt()
             })
-            .fold(0.0, f64::max)
+            .collect()
     };
-    let mut smallest = f64::INFINITY;
+    let worst = |d: &[f64]| d.iter().copied().fold(0.0, f64::max);
+    let rms = |d: &[f64]| (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+    let later = |d: &[f64]| d[1..].iter().copied().fold(0.0, f64::max);
+    let worst_of = |order: &[usize]| worst(&disturbances(order));
+    let (mut smallest, mut smallest_rms, mut smallest_later) =
+        (f64::INFINITY, f64::INFINITY, f64::INFINITY);
     for a in 0..4 {
         for b in (0..4).filter(|&b| b != a) {
             for c in (0..4).filter(|&c| c != a && c != b) {
-                let d = 6 - a - b - c;
-                smallest = smallest.min(worst_of(&[a, b, c, d]));
+                let d = disturbances(&[a, b, c, 6 - a - b - c]);
+                smallest = smallest.min(worst(&d));
+                smallest_rms = smallest_rms.min(rms(&d));
+                smallest_later = smallest_later.min(later(&d));
             }
         }
     }
+    // The other objectives find the best of every order by theirs.
+    let by_rms = search(&base, model, &settings, &tubes, 0.5, rocket, Objective::Rms).unwrap();
+    let by_later = search(
+        &base,
+        model,
+        &settings,
+        &tubes,
+        0.5,
+        rocket,
+        Objective::Later,
+    )
+    .unwrap();
+    eprintln!(
+        "rms: best {:?} {:.6e}; after the first: best {:?} {:.6e}",
+        by_rms.best.tubes,
+        by_rms.best.rms_rad_s,
+        by_later.best.tubes,
+        by_later.best.worst_later_rad_s
+    );
+    assert!((by_rms.best.rms_rad_s / smallest_rms - 1.0).abs() < 1e-14);
+    assert_eq!(by_later.best.worst_later_rad_s, smallest_later);
     eprintln!(
         "row by row {:.6e} rad/s, best {:?} {:.6e} rad/s",
         found.given.worst_rad_s, found.best.tubes, found.best.worst_rad_s

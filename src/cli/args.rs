@@ -266,6 +266,25 @@ pub struct SimulateArgs {
     pub verify: bool,
 }
 
+/// `salvo --order-objective`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum OrderObjective {
+    Worst,
+    Rms,
+    Later,
+}
+
+impl From<OrderObjective> for launcher::studies::firing_order::Objective {
+    fn from(o: OrderObjective) -> Self {
+        use launcher::studies::firing_order::Objective;
+        match o {
+            OrderObjective::Worst => Objective::Worst,
+            OrderObjective::Rms => Objective::Rms,
+            OrderObjective::Later => Objective::Later,
+        }
+    }
+}
+
 /// `verify`.
 #[derive(Args)]
 pub struct VerifyArgs {
@@ -631,6 +650,10 @@ pub struct SalvoArgs {
     /// disturbance is the smallest, against the order given.
     #[arg(long, requires = "tubes")]
     pub best_order: bool,
+    /// What --best-order judges an order by: the worst exit disturbance of any round, their
+    /// root mean square (the dispersion), or the worst of the rounds after the first.
+    #[arg(long, value_enum, default_value = "worst", requires = "best_order")]
+    pub order_objective: OrderObjective,
     /// Follow the launcher until this time after the first ignition [s] (at least to the
     /// last exit; default: the last exit plus one interval, or 1 s).
     #[arg(long, value_name = "T", allow_hyphen_values = true)]

@@ -76,7 +76,8 @@ fn best_order(
         ignition: 0.0,
         tube: None,
     };
-    let found = search(case, model, settings, tubes, interval, rocket)?;
+    let objective = a.order_objective.into();
+    let found = search(case, model, settings, tubes, interval, rocket, objective)?;
     if a.json {
         print(&format!(
             "{}\n",
@@ -91,9 +92,11 @@ fn best_order(
             .map(|&i| format!("{}({:+.3}:{:+.3})", i + 1, tubes[i][0], tubes[i][1]))
             .collect();
         format!(
-            "{}\n    worst exit disturbance {:.6e} rad/s, {}\n",
+            "{}\n    exit disturbance: worst {:.6e} rad/s, rms {:.6e} rad/s, worst after the first {:.6e} rad/s, {}\n",
             order.join(" "),
             o.worst_rad_s,
+            o.rms_rad_s,
+            o.worst_later_rad_s,
             if o.stable { "stable" } else { "UNSTABLE" }
         )
     };
@@ -106,13 +109,25 @@ fn best_order(
         )
     };
     print(&format!(
-        "Firing order of {} tubes at {interval} s ({how}); a rocket's exit disturbance is its tube direction's angular rate at exit, elevation and azimuth together\n  as given (row by row): {}  best:                  {}  the best order's worst disturbance is {:.1} % of the order given\n",
+        "Firing order of {} tubes at {interval} s ({how}); a rocket's exit disturbance is its tube direction's angular rate at exit, elevation and azimuth together; judged by {}\n  as given (row by row): {}  best:                  {}  the best order's {} is {:.1} % of the order given's\n",
         tubes.len(),
+        objective_name(found.objective),
         show(&found.given),
         show(&found.best),
-        100.0 * found.best.worst_rad_s / found.given.worst_rad_s
+        objective_name(found.objective),
+        100.0 * found.objective.of(&found.best) / found.objective.of(&found.given)
     ))?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// What an objective is called in the text.
+fn objective_name(o: launcher::studies::firing_order::Objective) -> &'static str {
+    use launcher::studies::firing_order::Objective;
+    match o {
+        Objective::Worst => "the worst exit disturbance",
+        Objective::Rms => "the rms of the exit disturbances",
+        Objective::Later => "the worst exit disturbance after the first round",
+    }
 }
 
 /// The tubes given to `--tubes`, `y:z` each, one per rocket.

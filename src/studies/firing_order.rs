@@ -1,5 +1,8 @@
-//! The order in which to fire a pack's tubes: the one whose worst exit disturbance is the
-//! smallest. A rocket's exit disturbance is the angular rate of its tube's direction as it
+//! The order in which to fire a pack's tubes: the one whose exit disturbances are the
+//! smallest by an objective: the worst of them (the default), their root mean square (the
+//! launcher's share of the dispersion), or the worst of the rounds after the first (the first,
+//! fired from rest, is alike for every order that starts from the same tube and often the
+//! worst, so it hides what the order changes). A rocket's exit disturbance is the angular rate of its tube's direction as it
 //! leaves, the elevation's and the azimuth's together: |ω| = √(β̇² + cos²β θ̇²) for a
 //! direction at elevation β and azimuth θ. Every order is tried for a pack of up to
 //! `EXHAUSTIVE` tubes; beyond, pairs of rockets are swapped from the row-by-row order until
@@ -29,6 +32,30 @@ pub fn exit_disturbance(r: &super::salvo::RocketResult) -> Option<f64> {
     Some(elevation_rate.hypot(beta.cos() * yaw_rate))
 }
 
+/// What a firing order is judged by.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, serde::Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Objective {
+    /// The largest exit disturbance of any round.
+    #[default]
+    Worst,
+    /// The root mean square of every round's.
+    Rms,
+    /// The largest of the rounds after the first.
+    Later,
+}
+
+impl Objective {
+    /// The objective's value of an order.
+    pub fn of(self, o: &Order) -> f64 {
+        match self {
+            Objective::Worst => o.worst_rad_s,
+            Objective::Rms => o.rms_rad_s,
+            Objective::Later => o.worst_later_rad_s,
+        }
+    }
+}
+
 /// One firing order and what it gives.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Order {
@@ -38,6 +65,10 @@ pub struct Order {
     pub disturbance_rad_s: Vec<f64>,
     /// The largest of them [rad/s].
     pub worst_rad_s: f64,
+    /// Their root mean square [rad/s].
+    pub rms_rad_s: f64,
+    /// The largest of the rounds after the first [rad/s] (0 for one round).
+    pub worst_later_rad_s: f64,
     /// Whether the launcher stayed on its supports.
     pub stable: bool,
 }
@@ -47,7 +78,9 @@ pub struct Order {
 pub struct Search {
     /// Firing the tubes in the order given (row by row).
     pub given: Order,
-    /// The order with the smallest worst disturbance found.
+    /// What the orders were judged by.
+    pub objective: Objective,
+    /// The order with the smallest objective found.
     pub best: Order,
     /// Whether every order was tried (else a local optimum of pairwise swaps).
     pub exhaustive: bool,
@@ -77,9 +110,12 @@ fn fire(
         .iter()
         .map(|r| exit_disturbance(r).unwrap_or(f64::INFINITY))
         .collect();
+    let n = disturbance.len().max(1) as f64;
     Ok(Order {
         tubes: order.to_vec(),
         worst_rad_s: disturbance.iter().copied().fold(0.0, f64::max),
+        rms_rad_s: (disturbance.iter().map(|d| d * d).sum::<f64>() / n).sqrt(),
+        worst_later_rad_s: disturbance.iter().skip(1).copied().fold(0.0, f64::max),
         disturbance_rad_s: disturbance,
         stable: s.stable,
     })
@@ -111,12 +147,12 @@ fn permutations(n: usize) -> Vec<Vec<usize>> {
     out
 }
 
-/// The better of two orders: the smaller worst disturbance, a stable one before an unstable.
-fn better(a: Order, b: Order) -> Order {
-    match (a.stable, b.stable) {
+/// The better of two orders: the smaller objective, a stable one before an unstable.
+fn better(objective: Objective) -> impl Fn(Order, Order) -> Order {
+    move |a, b| match (a.stable, b.stable) {
         (true, false) => a,
         (false, true) => b,
-        _ if b.worst_rad_s < a.worst_rad_s => b,
+        _ if objective.of(&b) < objective.of(&a) => b,
         _ => a,
     }
 }
@@ -129,6 +165,7 @@ pub fn search(
     tubes: &[[f64; 2]],
     interval: f64,
     rocket: Rocket,
+    objective: Objective,
 ) -> Result<Search, Error> {
     if tubes.len() < 2 {
         return Err(Error::usage(
@@ -150,9 +187,10 @@ pub fn search(
             .map(|o| run(o))
             .collect::<Result<Vec<_>, _>>()?;
         let salvos = results.len() + 1;
-        let best = results.into_iter().fold(given.clone(), better);
+        let best = results.into_iter().fold(given.clone(), better(objective));
         return Ok(Search {
             given,
+            objective,
             best,
             exhaustive: true,
             salvos,
@@ -174,7 +212,7 @@ pub fn search(
             })
             .collect::<Result<Vec<_>, _>>()?;
         salvos += tried.len();
-        let next = tried.into_iter().fold(best.clone(), better);
+        let next = tried.into_iter().fold(best.clone(), better(objective));
         if next == best {
             break;
         }
@@ -182,6 +220,7 @@ pub fn search(
     }
     Ok(Search {
         given,
+        objective,
         best,
         exhaustive: false,
         salvos,
