@@ -1310,7 +1310,12 @@ pub fn bending_from_loads(m: &mut Model, l: &Launcher, across: Across) -> Result
     // What a strain gauge on the outer fibre over the cylinder reads: the shape functions'
     // curvature (it converges slower than the moment above; a fit reads it as a channel).
     let ei = &l.e_mod * &l.i_y;
-    let curvature_at_support = at_point(&d_lambda_times(l, &eta_side(l, false), 2), l, &l.l9);
+    // η″ just below l9, where (λ − l9)₊ is 0.
+    let curvature_at_support = curvature(l)
+        .replace(Atom::var(l.lambda_plus))
+        .with(Atom::num(0))
+        .replace(l.lam())
+        .with(l.l9.clone());
     m.observe(
         "ramp_bending_strain_at_support",
         "m/m",
@@ -1344,14 +1349,4 @@ pub fn bending_from_loads(m: &mut Model, l: &Launcher, across: Across) -> Result
         stations,
     });
     Ok(())
-}
-
-/// The `times`-th derivative along λ of e.
-fn d_lambda_times(l: &Launcher, e: &Atom, times: usize) -> Atom {
-    (0..times).fold(e.clone(), |e, _| e.derivative(l.lambda))
-}
-
-/// e at λ = x.
-fn at_point(e: &Atom, l: &Launcher, x: &Atom) -> Atom {
-    e.replace(l.lam()).with(x.clone())
 }
