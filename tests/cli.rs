@@ -2181,8 +2181,8 @@ fn salvo_reports_every_rocket_and_the_whole_salvo() {
         .unwrap();
     assert!((last - (rockets[2]["exit_time_s"].as_f64().unwrap() + 0.5)).abs() < 2e-4);
     for f in [
-        "salvo.json",
-        "salvo.txt",
+        "summary.json",
+        "summary.txt",
         "salvo-tip.png",
         "salvo-ground.svg",
         "launcher.toml",

@@ -674,7 +674,7 @@ pub struct SalvoArgs {
     /// Print the result as one JSON object.
     #[arg(long)]
     pub json: bool,
-    /// Write `salvo.json`, `salvo.txt`, `series.csv`, `launcher.toml` (or the scan's
+    /// Write `summary.json`, `summary.txt` (as every command), `series.csv`, `launcher.toml` (or the scan's
     /// `interval_scan.csv` and figure) into this folder.
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,

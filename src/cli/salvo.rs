@@ -288,8 +288,8 @@ pub fn salvo_command(a: SalvoArgs) -> Result<ExitCode, Error> {
     let text = salvo_text(&s);
     if let Some(dir) = &dir {
         write_case(dir, &case, &a.case, model, &a.solver.run_options())?;
-        dir.write("salvo.json", json.as_bytes())?;
-        dir.write("salvo.txt", text.as_bytes())?;
+        dir.write("summary.json", json.as_bytes())?;
+        dir.write("summary.txt", text.as_bytes())?;
         dir.write("series.csv", series_csv(&s.series)?.as_bytes())?;
         if a.plot {
             salvo_figures(dir, &s)?;
