@@ -109,7 +109,7 @@ fn best_order(
         )
     };
     print(&format!(
-        "Firing order of {} tubes at {interval} s ({how}); a rocket's exit disturbance is its tube direction's angular rate at exit, elevation and azimuth together; judged by {}\n  as given (row by row): {}  best:                  {}  the best order's {} is {:.1} % of the order given's\n",
+        "Firing order of {} tubes at {interval} s ({how}); a rocket's exit disturbance is its tube direction's angular rate at exit, elevation and azimuth together; an order judged by its {}\n  as given (row by row): {}  best:                  {}  the best order's {} is {:.1} % of the order given's\n",
         tubes.len(),
         objective_name(found.objective),
         show(&found.given),
@@ -124,9 +124,9 @@ fn best_order(
 fn objective_name(o: launcher::studies::firing_order::Objective) -> &'static str {
     use launcher::studies::firing_order::Objective;
     match o {
-        Objective::Worst => "the worst exit disturbance",
-        Objective::Rms => "the rms of the exit disturbances",
-        Objective::Later => "the worst exit disturbance after the first round",
+        Objective::Worst => "worst exit disturbance",
+        Objective::Rms => "rms of the exit disturbances",
+        Objective::Later => "worst exit disturbance after the first round",
     }
 }
 

@@ -59,7 +59,9 @@ impl Objective {
 /// One firing order and what it gives.
 #[derive(Clone, Debug, PartialEq, serde::Serialize)]
 pub struct Order {
-    /// The tubes in firing order (indices into the pack's tubes, from 0).
+    /// The tubes in firing order (indices into the pack's tubes, from 0; in the JSON from 1,
+    /// as the text and the `--tubes` list number them).
+    #[serde(serialize_with = "numbered_from_one")]
     pub tubes: Vec<usize>,
     /// Each rocket's exit disturbance [rad/s], in firing order.
     pub disturbance_rad_s: Vec<f64>,
@@ -119,6 +121,11 @@ fn fire(
         disturbance_rad_s: disturbance,
         stable: s.stable,
     })
+}
+
+/// Indices from 0 written as numbers from 1.
+fn numbered_from_one<S: serde::Serializer>(tubes: &[usize], s: S) -> Result<S::Ok, S::Error> {
+    s.collect_seq(tubes.iter().map(|i| i + 1))
 }
 
 /// Every permutation of 0..n.
