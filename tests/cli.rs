@@ -2738,3 +2738,42 @@ fn a_closed_pipe_ends_the_output_quietly() {
     let err = stderr(&o);
     assert!(err.is_empty(), "{err}");
 }
+
+/// `salvo --best-order --json` numbers the tubes from 1, as its text and `--tubes` do, and
+/// says what it judged the orders by; every order's worst, rms and worst after the first.
+#[test]
+fn the_best_order_numbers_its_tubes_as_the_text_does() {
+    let args = [
+        "salvo",
+        "--model",
+        "spatial",
+        "--set",
+        "azimuth_deg=90",
+        "--interval",
+        "0.5",
+        "--rockets",
+        "2",
+        "--tubes",
+        "0.16:0.08,-0.16:0.08",
+        "--best-order",
+        "--order-objective",
+        "rms",
+    ];
+    let o = launcher(&[&args[..], &["--json"]].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = json(&o);
+    assert_eq!(v["given"]["tubes"], serde_json::json!([1, 2]));
+    assert_eq!(v["objective"], "rms");
+    let best = &v["best"];
+    let d: Vec<f64> = best["disturbance_rad_s"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let rms = (d.iter().map(|x| x * x).sum::<f64>() / d.len() as f64).sqrt();
+    assert!((best["rms_rad_s"].as_f64().unwrap() / rms - 1.0).abs() < 1e-12);
+    assert_eq!(best["worst_later_rad_s"].as_f64().unwrap(), d[1]);
+    let text = stdout(&launcher(&args));
+    assert!(text.contains("an order judged by its rms"), "{text}");
+}
