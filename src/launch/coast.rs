@@ -7,7 +7,7 @@
 use super::context::Mode;
 use super::extremes::{extreme_inside, minimum_inside, Place, Watch};
 use super::loads::{
-    accelerated_values, load_rates, load_values, peak_along, Peak, Probe, Rates, MOMENT_FIELD,
+    accelerated_values, load_rates, load_values, moment_peak, Probe, Rates, Sample,
 };
 use super::rest::rest_inputs;
 use super::series::{output_accelerations, state_columns};
@@ -83,12 +83,17 @@ pub fn coast<const N: usize>(
         },
         rows: vec![],
     };
-    let observed = |_: f64, y: &Phase<N>, rate: Option<&Phase<N>>| match rate {
-        Some(rate) => stretch.loads_from(y, &rate.v),
-        None => stretch.loads(y),
-    };
+    let observed = |_: f64, y: &Phase<N>, rate: Option<&Phase<N>>| stretch.loads(y, rate);
     let rates = |_: f64, y: &Phase<N>| stretch.load_rates(y);
-    let peak = |t: f64, y: &Phase<N>, rate: Option<&Phase<N>>| stretch.peak(t, y, rate);
+    let peak = |t: f64, y: &Phase<N>, a: &[f64; N]| {
+        moment_peak(
+            model,
+            &stretch.pre,
+            &stretch.positions,
+            (y, &stretch.u, a),
+            t,
+        )
+    };
     let probe = Probe {
         observed: &observed,
         rates: &rates,
@@ -97,8 +102,9 @@ pub fn coast<const N: usize>(
         time: |t| t,
     };
     let mut watch = Watch::new(stretch.supports.len(), model.info);
-    watch.loads.offer(&stretch.loads(&y), t0, Place::Rest);
-    watch.loads.offer_peak(stretch.peak(t0, &y, None));
+    let start = stretch.loads(&y, None);
+    watch.loads.offer(&start.values, t0, Place::Rest);
+    watch.loads.offer_peak(peak(t0, &y, &start.accelerations));
     let mut lift_off: Option<LiftOff> = None;
     // The outputs at the current step's start: the last step's end.
     let mut oa = stretch.outputs(&y);
@@ -243,14 +249,14 @@ impl<'a, const N: usize> Stretch<'a, N> {
         }
     }
 
-    /// The observed quantities and their rates (which read the accelerations).
-    fn loads(&self, y: &Phase<N>) -> Vec<f64> {
-        self.loads_from(y, &self.rate(y).v)
-    }
-
-    /// The same with the accelerations `a` given.
-    fn loads_from(&self, y: &Phase<N>, a: &[f64; N]) -> Vec<f64> {
-        load_values(self.model, &self.pre, y, &self.u, a)
+    /// The observed quantities, their rates and the quantities of the accelerations, with
+    /// the accelerations: from the state's rate in time when it is given, else solved for.
+    fn loads(&self, y: &Phase<N>, rate: Option<&Phase<N>>) -> Sample<N> {
+        let a = rate.map_or_else(|| self.rate(y).v, |r| r.v);
+        Sample {
+            values: load_values(self.model, &self.pre, y, &self.u, &a),
+            accelerations: a,
+        }
     }
 
     /// The quantities of the accelerations alone at a state, from its rate in time when it
@@ -263,24 +269,6 @@ impl<'a, const N: usize> Stretch<'a, N> {
     /// The rates of the observed quantities alone at a state.
     fn load_rates(&self, y: &Phase<N>) -> Rates {
         load_rates(self.model, &self.pre, y, &self.u, &self.rate(y).v)
-    }
-
-    /// The bending moment's peak along the ramp at time t, from the state's rate in time
-    /// when it is given.
-    fn peak(&self, t: f64, y: &Phase<N>, rate: Option<&Phase<N>>) -> Option<Peak> {
-        let info = self.model.info;
-        let (first, field) = info.field(MOMENT_FIELD)?;
-        let a = rate.map_or_else(|| self.rate(y).v, |r| r.v);
-        let mut all = vec![0.0; info.stations()];
-        (self.model.field_values)(&self.pre, &y.q, &y.v, &self.u, &a, &mut all);
-        let range = first..first + field.stations;
-        let values = all[range.clone()].to_vec();
-        peak_along(&self.positions[range], &values).map(|(at, value)| Peak {
-            value,
-            at,
-            t,
-            stations: values,
-        })
     }
 
     /// A row of the series at time t.

@@ -2,7 +2,9 @@
 //! the ground), the events that change it, and the per-launch context that turns a model's
 //! equations into the right-hand side dy/ds and the event functions.
 
-use super::loads::{accelerated_values, load_rates, load_values, peak_along, Peak, Rates};
+use super::loads::{
+    accelerated_values, field_at, load_rates, load_values, moment_peak, Peak, Rates, Sample,
+};
 use super::rest::rest_inputs;
 use super::roles::Roles;
 use super::ContactModel;
@@ -210,23 +212,22 @@ impl<'a, const N: usize> Context<'a, N> {
     }
 
     /// The observed quantities, their rates, then the quantities of the accelerations at a
-    /// state (the last two read the accelerations).
-    pub fn observed(&self, s: f64, y: &State<N>, mode: &Mode) -> Vec<f64> {
-        self.observed_with(&self.inputs(s, mode), y, mode)
-    }
-
-    /// `observed`, with the accelerations from dy/ds at the state when it is given (the
-    /// integrator's derivative at a step's end: no second solve of M q̈ = f).
+    /// state (the last two read the accelerations), with the accelerations: from dy/ds at the
+    /// state when it is given (the integrator's derivative at a step's end: no second solve
+    /// of M q̈ = f), else solved for.
     pub fn observed_from(
         &self,
         s: f64,
         y: &State<N>,
         mode: &Mode,
         rate: Option<&State<N>>,
-    ) -> Vec<f64> {
+    ) -> Sample<N> {
         let u = self.inputs(s, mode);
         let a = self.accelerations_from(s, &u, y, mode, rate);
-        load_values(&self.model, self.pre, y, &u, &a)
+        Sample {
+            values: load_values(&self.model, self.pre, y, &u, &a),
+            accelerations: a,
+        }
     }
 
     /// q̈ from dy/ds at the state when it is given (q̈ = (dv/ds) / 2s), else solved for.
@@ -298,22 +299,8 @@ impl<'a, const N: usize> Context<'a, N> {
         solve_spd(&m, &f).unwrap_or([f64::NAN; N])
     }
 
-    /// A field's stations at a state: (positions, values), if the model has the field; q̈
-    /// from the state's rate on the axis when it is given, else solved for.
-    pub fn field(
-        &self,
-        key: &str,
-        s: f64,
-        y: &State<N>,
-        mode: &Mode,
-        rate: Option<&State<N>>,
-    ) -> Option<(&[f64], Vec<f64>)> {
-        let u = self.inputs(s, mode);
-        let a = self.accelerations_from(s, &u, y, mode, rate);
-        self.field_with(key, &u, y, &a)
-    }
-
-    /// The same before ignition: the thrust zero (the static field).
+    /// A field's stations at a state before ignition, the thrust zero (the static field):
+    /// (positions, values), if the model has the field.
     pub fn field_at_rest(
         &self,
         key: &str,
@@ -322,39 +309,27 @@ impl<'a, const N: usize> Context<'a, N> {
     ) -> Option<(&[f64], Vec<f64>)> {
         let mut u = self.inputs(0.0, mode);
         u[self.roles.thrust] = 0.0;
-        self.field_with(key, &u, y, &self.loads_accelerations(&u, y, mode))
+        let a = self.loads_accelerations(&u, y, mode);
+        field_at(
+            &self.model,
+            self.pre,
+            &self.field_positions,
+            key,
+            (y, &u, &a),
+        )
     }
 
-    fn field_with(
-        &self,
-        key: &str,
-        u: &[f64; MAX_INPUTS],
-        y: &State<N>,
-        a: &[f64; N],
-    ) -> Option<(&[f64], Vec<f64>)> {
-        let (first, field) = self.model.info.field(key)?;
-        let mut all = vec![0.0; self.model.info.stations()];
-        (self.model.field_values)(self.pre, &y.q, &y.v, u, a, &mut all);
-        let range = first..first + field.stations;
-        Some((&self.field_positions[range.clone()], all[range].to_vec()))
-    }
-
-    /// A field's largest magnitude along the body at a state, with where (time t = s²).
-    pub fn field_peak(
-        &self,
-        key: &str,
-        s: f64,
-        y: &State<N>,
-        mode: &Mode,
-        rate: Option<&State<N>>,
-    ) -> Option<Peak> {
-        let (at, values) = self.field(key, s, y, mode, rate)?;
-        peak_along(at, &values).map(|(at, value)| Peak {
-            value,
-            at,
-            t: s * s,
-            stations: values,
-        })
+    /// The bending moment's largest magnitude along the ramp at a state and its
+    /// accelerations, with where (time t = s²).
+    pub fn moment_peak(&self, s: f64, y: &State<N>, mode: &Mode, a: &[f64; N]) -> Option<Peak> {
+        let u = self.inputs(s, mode);
+        moment_peak(
+            &self.model,
+            self.pre,
+            &self.field_positions,
+            (y, &u, a),
+            s * s,
+        )
     }
 
     /// F_p − G5(sin β + μ cos β): positive once the thrust can move the rocket.

@@ -298,6 +298,48 @@ pub fn accelerated_values<const N: usize>(
     out
 }
 
+/// The loads at one state, with the accelerations they were read at: the moment's peak along
+/// the ramp reads the same (no second solve of M q̈ = f).
+pub struct Sample<const N: usize> {
+    /// The observed quantities, their rates, then the quantities of the accelerations.
+    pub values: Vec<f64>,
+    /// q̈ there.
+    pub accelerations: [f64; N],
+}
+
+/// A field's stations at a state and its accelerations: (positions, values), if the model
+/// has the field; `positions` are every field's (`Model::field_positions`).
+pub fn field_at<'p, const N: usize>(
+    model: &Functions<N>,
+    pre: &Prepared,
+    positions: &'p [f64],
+    key: &str,
+    (y, u, a): (&Phase<N>, &[f64; MAX_INPUTS], &[f64; N]),
+) -> Option<(&'p [f64], Vec<f64>)> {
+    let (first, field) = model.info.field(key)?;
+    let mut all = vec![0.0; model.info.stations()];
+    (model.field_values)(pre, &y.q, &y.v, u, a, &mut all);
+    let range = first..first + field.stations;
+    Some((&positions[range.clone()], all[range].to_vec()))
+}
+
+/// The bending moment's largest magnitude along the ramp at a state, at time t.
+pub fn moment_peak<const N: usize>(
+    model: &Functions<N>,
+    pre: &Prepared,
+    positions: &[f64],
+    state: (&Phase<N>, &[f64; MAX_INPUTS], &[f64; N]),
+    t: f64,
+) -> Option<Peak> {
+    let (at, values) = field_at(model, pre, positions, MOMENT_FIELD, state)?;
+    peak_along(at, &values).map(|(at, value)| Peak {
+        value,
+        at,
+        t,
+        stations: values,
+    })
+}
+
 /// The values and rates of the observed quantities at one state.
 #[derive(Clone, Debug)]
 pub struct Observed {
@@ -458,7 +500,7 @@ impl LoadWatch {
         let (o0, slopes0) = match self.last.take() {
             Some(last) if last.x == step.x0 && last.mode == *mode => (last.values, last.slopes),
             _ => {
-                let o = (probe.observed)(step.x0, &step.y0, Some(&step.f0));
+                let o = (probe.observed)(step.x0, &step.y0, Some(&step.f0)).values;
                 let slopes = accelerated_slopes(
                     probe,
                     &o,
@@ -473,10 +515,11 @@ impl LoadWatch {
         };
         // At the step's end the integrator's derivative there gives the accelerations.
         let f_end = (s_end == step.x1).then_some(step.f1);
-        let o1 = (probe.observed)(s_end, y_end, f_end.as_ref());
+        let end = (probe.observed)(s_end, y_end, f_end.as_ref());
         self.offer(&o0, t_of(step.x0), Place::End { item });
-        self.offer(&o1, t_of(s_end), Place::End { item });
-        self.offer_peak((probe.peak)(s_end, y_end, f_end.as_ref()));
+        self.offer(&end.values, t_of(s_end), Place::End { item });
+        self.offer_peak((probe.peak)(s_end, y_end, &end.accelerations));
+        let o1 = end.values;
         for k in 0..n {
             if !self.reported[k] {
                 continue;
@@ -489,10 +532,7 @@ impl LoadWatch {
                 densify(step);
                 let rate = |x: f64, y: &Phase<N>| (probe.rates)(x, y)[k];
                 let x = locate(step, rate, r0, (s_end, r1), tol);
-                let y = step.at(x);
-                let o = (probe.observed)(x, &y, None);
-                self.offer(&o, t_of(x), Place::Inside { item, s: x });
-                self.offer_peak((probe.peak)(x, &y, None));
+                self.offer_inside(probe, step.at(x), (item, x));
             }
         }
         // The end's slopes, the next step's start's: on the continuous extension where the
@@ -582,13 +622,26 @@ impl LoadWatch {
                 (s_end, d1),
                 tol.max(1e-9 * (s_end - step.x0)),
             );
-            let y = step.at(x);
-            let o = (probe.observed)(x, &y, None);
-            self.offer(&o, (probe.time)(x), Place::Inside { item, s: x });
             // The bending along the ramp reads the accelerations too: its peak at the
             // located instants of theirs.
-            self.offer_peak((probe.peak)(x, &y, None));
+            self.offer_inside(probe, step.at(x), (item, x));
         }
+    }
+
+    /// Offer the loads and the moment's peak at a located state y inside item's step, at x.
+    fn offer_inside<const N: usize>(
+        &mut self,
+        probe: &Probe<N>,
+        y: Phase<N>,
+        (item, x): (usize, f64),
+    ) {
+        let sample = (probe.observed)(x, &y, None);
+        self.offer(
+            &sample.values,
+            (probe.time)(x),
+            Place::Inside { item, s: x },
+        );
+        self.offer_peak((probe.peak)(x, &y, &sample.accelerations));
     }
 }
 
@@ -620,15 +673,15 @@ fn accelerated_slopes<const N: usize>(
 /// rates at (x, y), the bending moment's peak along the ramp there, and the time at x.
 pub struct Probe<'a, const N: usize> {
     /// Values, rates, then the quantities of the accelerations at x, from the state's rate
-    /// on the axis when it is at hand.
-    pub observed: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
+    /// on the axis when it is at hand, with the accelerations read.
+    pub observed: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Sample<N>,
     /// The rates alone (`load_rates`).
     pub rates: &'a dyn Fn(f64, &Phase<N>) -> Rates,
     /// The quantities of the accelerations alone, q̈ from the state's rate on the axis when
     /// it is given, else solved for.
     pub accelerated: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Vec<f64>,
-    /// The largest |M| along the ramp, from the state's rate on the axis when it is given.
-    pub peak: &'a dyn Fn(f64, &Phase<N>, Option<&Phase<N>>) -> Option<Peak>,
+    /// The largest |M| along the ramp at x, at the accelerations given.
+    pub peak: &'a dyn Fn(f64, &Phase<N>, &[f64; N]) -> Option<Peak>,
     /// t at x (s² on a launch's axis s = √t).
     pub time: fn(f64) -> f64,
 }

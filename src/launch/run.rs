@@ -261,12 +261,11 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
         let outside = Watch::new(roles.supports.len(), info);
         // The loads before ignition (thrust zero) and at its first instant, t = 0.
         inside.loads.offer(&rest_observed, 0.0, Place::Rest);
+        let start = ctx.observed_from(0.0, &y, &mode, None);
+        inside.loads.offer(&start.values, 0.0, Place::Rest);
         inside
             .loads
-            .offer(&ctx.observed(0.0, &y, &mode), 0.0, Place::Rest);
-        inside
-            .loads
-            .offer_peak(ctx.field_peak(MOMENT_FIELD, 0.0, &y, &mode, None));
+            .offer_peak(ctx.moment_peak(0.0, &y, &mode, &start.accelerations));
         for (k, support) in roles.supports.iter().enumerate() {
             inside.offer_support(k, start_outputs[support.output], 0.0, Place::Rest);
         }
@@ -534,7 +533,7 @@ impl<'c, 't, const N: usize> Run<'c, 't, N> {
             observed: &|x, y, rate| ctx.observed_from(x, y, mode, rate),
             rates: &|x, y| ctx.observed_rates(x, y, mode),
             accelerated: &|x, y, rate| ctx.accelerated(x, y, mode, rate),
-            peak: &|x, y, rate| ctx.field_peak(MOMENT_FIELD, x, y, mode, rate),
+            peak: &|x, y, a| ctx.moment_peak(x, y, mode, a),
             time: |s| s * s,
         };
         watch.loads.scan(

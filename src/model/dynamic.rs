@@ -56,8 +56,6 @@ pub trait Equations: Send + Sync {
     /// ∂o/∂p of the observed quantities, a row each (None without sensitivities).
     fn observed_parameter_jacobian(&self, q: &[f64], v: &[f64], u: &[f64])
         -> Option<Vec<Vec<f64>>>;
-    /// Every field's values at its stations, at the accelerations `a`.
-    fn field_values(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64>;
 }
 
 struct Erased<const N: usize> {
@@ -227,11 +225,6 @@ impl<const N: usize> Equations for Erased<N> {
             );
             split(&out, np)
         })
-    }
-    fn field_values(&self, q: &[f64], v: &[f64], u: &[f64], a: &[f64]) -> Vec<f64> {
-        let mut out = vec![0.0; self.model.info.stations()];
-        (self.model.field_values)(&self.pre, &arr(q), &arr(v), &slots(u), &arr(a), &mut out);
-        out
     }
 }
 
