@@ -185,7 +185,7 @@ fn quantity_row(o: &mut String, q: &Quantity, v: f64) {
 /// `verify`'s report: every outcome's change in the tighter and the richer launch, the
 /// verdicts, the moment at rest against the statics, and the line for a report.
 pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
-    let percent = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:.2e}", e));
+    let change = |e: Option<f64>| e.map_or("-".to_string(), |e| format!("{:.2e}", e));
     let mut o = String::new();
     let _ = writeln!(
         o,
@@ -214,8 +214,8 @@ pub fn verification_text(v: &crate::studies::verify::Verification) -> String {
             "  {:<52} {:>16.9e} {:>12} {:>12}{mark}",
             c.key,
             c.value,
-            percent(c.tolerance),
-            percent(c.shape_functions)
+            change(c.tolerance),
+            change(c.shape_functions)
         );
     }
     o.push('\n');

@@ -144,29 +144,31 @@ pub struct ExitSpread {
 /// The exit quantities whose spread a salvo reports: the ramp's tip and its direction at
 /// each exit, and the lateral ones of a spatial model.
 fn exit_spread(rockets: &[RocketResult]) -> Vec<ExitSpread> {
-    let mut keys: Vec<(String, Vec<f64>)> = vec![];
-    let mut push = |key: &str, value: Option<f64>, k: usize| {
-        if let Some(v) = value {
-            match keys.iter_mut().find(|(name, _)| name == key) {
-                Some((_, values)) if values.len() == k => values.push(v),
-                Some(_) => {}
-                None if k == 0 => keys.push((key.to_string(), vec![v])),
-                None => {}
-            }
-        }
+    let exit = |r: &RocketResult| -> Vec<(String, Option<f64>)> {
+        let planar = [
+            ("tip_deflection_at_exit_m", r.tip_deflection_at_exit_m),
+            ("tip_velocity_at_exit_m_s", r.tip_velocity_at_exit_m_s),
+            ("ramp_angle_at_exit_rad", r.ramp_angle_at_exit_rad),
+            ("ramp_rate_at_exit_rad_s", r.ramp_rate_at_exit_rad_s),
+        ];
+        planar
+            .into_iter()
+            .map(|(k, v)| (k.to_string(), v))
+            .chain(r.at_exit.iter().map(|(k, v)| (k.clone(), *v)))
+            .collect()
     };
-    for (k, r) in rockets.iter().enumerate() {
-        push("tip_deflection_at_exit_m", r.tip_deflection_at_exit_m, k);
-        push("tip_velocity_at_exit_m_s", r.tip_velocity_at_exit_m_s, k);
-        push("ramp_angle_at_exit_rad", r.ramp_angle_at_exit_rad, k);
-        push("ramp_rate_at_exit_rad_s", r.ramp_rate_at_exit_rad_s, k);
-        for (key, value) in &r.at_exit {
-            push(key, *value, k);
-        }
-    }
-    keys.into_iter()
-        // Only a quantity every round has.
-        .filter(|(_, values)| values.len() == rockets.len())
+    let rows: Vec<_> = rockets.iter().map(exit).collect();
+    let keys = rows
+        .first()
+        .map(|r| r.iter().map(|(k, _)| k.clone()).collect::<Vec<_>>());
+    // Only a quantity every round has (every row holds the same keys in the same order).
+    keys.unwrap_or_default()
+        .into_iter()
+        .enumerate()
+        .filter_map(|(i, key)| {
+            let values: Vec<f64> = rows.iter().map(|r| r[i].1).collect::<Option<_>>()?;
+            Some((key, values))
+        })
         .map(|(key, values)| {
             let n = values.len() as f64;
             let mean = values.iter().sum::<f64>() / n;
